@@ -14,6 +14,7 @@ add_library(moto_reference_sim
   src/simulator.cpp
   src/crosscheck.cpp
   src/initial_state.cpp
+  src/plant_sensors.cpp
 )
 add_library(moto::reference_sim ALIAS moto_reference_sim)
 target_include_directories(moto_reference_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
@@ -34,6 +35,7 @@ add_library(moto_realistic_sim
   src/realistic_actuator_element.cpp
   src/realistic_plant.cpp
   src/realistic_simulator.cpp
+  src/realistic_plant_sensors.cpp
 )
 add_library(moto::realistic_sim ALIAS moto_realistic_sim)
 target_include_directories(moto_realistic_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -6,8 +6,14 @@
 #define BOOST_TEST_MODULE engines_test
 #include <boost/test/unit_test.hpp>
 
+#include <limits>
+
+#include <Eigen/Geometry>
+
 #include "check_close.hpp"
 #include "moto/engines/simbody_run.hpp"
+#include "moto/reference_sim/plant.hpp"
+#include "moto/reference_sim/plant_sensors.hpp"
 #include "moto/rider/replay.hpp"
 #include "test_paths.hpp"
 
@@ -98,4 +104,58 @@ BOOST_AUTO_TEST_CASE(simbody_fall_ends_the_run_cleanly) {
   BOOST_CHECK_LE(std::abs(r.Z[r.Z.size() - 2](ix::phi)), s.fall_roll);  // stopped at the first sample beyond
   BOOST_CHECK_LT(r.status.t_end, s.duration);
   BOOST_CHECK_EQUAL(r.rows.size(), r.Z.size());
+}
+
+// Issue 5/6: with SimbodyRunOptions::sensors the run returns per row the clean measurements y and
+// the plant's dX/dt, taken at the row's state with the input applied from t_k on.
+BOOST_AUTO_TEST_CASE(simbody_run_returns_measurements_per_row) {
+  rider::Scenario s = lane_change();
+  s.duration = 2.0;
+  SensorSet set;
+  for (Channel c : {Channel::v_x_dot, Channel::v_y_dot, Channel::psi_dot, Channel::phi_dot, Channel::f_x, Channel::f_y,
+                    Channel::f_z, Channel::w_x, Channel::w_y, Channel::w_z, Channel::wheel_speed_rear})
+    set.channels.push_back({c, 0.0, 0.0});
+  set.p_GrS_Gr = Eigen::Vector3d(0.3, -0.1, 0.25);
+  set.R_GrS = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  engines::SimbodyRunOptions so;
+  so.sensors = &set;
+  const engines::SimbodyRun r = engines::run_simbody(s, so);
+  BOOST_REQUIRE(r.status.status == SimStatus::completed);
+  BOOST_REQUIRE_EQUAL(r.y.size(), r.rows.size());
+  BOOST_REQUIRE_EQUAL(r.X_dot.size(), r.rows.size());
+  const sim::Plant plant(s.vehicle);
+  // Recomputed with wheel angles 0 (SimbodyRun keeps no wheel angles): the thin-disc wheels are
+  // axisymmetric, so the angles change only the round-off of the wheel-body rotations, ~1e-15
+  // relative per operation through a chain of a few hundred: 1e-12 of the acceleration scale
+  // g + |y| (m/s^2 and rad/s channels alike, both O(1..10) here).
+  double worst = 0.0, worst_prev_u = 0.0;
+  std::size_t k_jump = 1;
+  for (std::size_t k = 1; k < r.rows.size(); ++k)
+    if ((r.rows[k].u - r.rows[k - 1].u).norm() > (r.rows[k_jump].u - r.rows[k_jump - 1].u).norm()) k_jump = k;
+  for (std::size_t k = 0; k < r.rows.size(); ++k) {
+    BOOST_REQUIRE_EQUAL(r.y[k].size(), set.size());
+    const sim::PlantPose pose{r.rows[k].x, r.rows[k].y, 0.0, 0.0};
+    const SimTK::State st = plant.make_state(r.rows[k].X, r.rows[k].u, pose);
+    const Eigen::VectorXd y = sim::measure(plant, st, set);
+    const double scale = s.vehicle.g + y.cwiseAbs().maxCoeff();
+    worst = std::max(worst, (y - r.y[k]).cwiseAbs().maxCoeff() / scale);
+    // dX/dt: the speed and angle rates as y (1e-12 of the scale); the tyre-force rates are
+    // (V_ref / sigma)(F_ss - F), a difference of forces of order F_z amplified by V_ref / sigma
+    // (~1e3 1/s): round-off 16 eps x (v_x / sigma_min) x (F_fz + F_rz) ~ 1e-8 N/s.
+    const State Xd = plant.x_dot(st);
+    const double sigma_min = std::min(s.vehicle.front_wheel.sigma_x, s.vehicle.rear_wheel.sigma_x);
+    const double F_scale = 16 * std::numeric_limits<double>::epsilon() * std::abs(r.rows[k].X(ix::v_x)) / sigma_min *
+                           (plant.static_loads().F_fz + plant.static_loads().F_rz);
+    BOOST_CHECK_LE((Xd - r.X_dot[k]).head<ix::F_fx>().cwiseAbs().maxCoeff(), 1e-12 * scale);
+    BOOST_CHECK_LE((Xd - r.X_dot[k]).tail<4>().cwiseAbs().maxCoeff(), F_scale);
+    BOOST_CHECK_EQUAL(r.y[k](0), r.X_dot[k](ix::v_x));  // same state, same Plant::v_dot
+    if (k == k_jump) {  // with the previous row's input the accelerations differ: y uses u_k
+      const Eigen::VectorXd y_prev = sim::measure(plant, plant.make_state(r.rows[k].X, r.rows[k - 1].u, pose), set);
+      worst_prev_u = (y_prev - r.y[k]).cwiseAbs().maxCoeff() / scale;
+    }
+  }
+  BOOST_TEST_MESSAGE("y vs measure() at the rows: worst " << worst << "; with u_{k-1} at the largest input step: "
+                                                          << worst_prev_u);
+  BOOST_CHECK_LE(worst, 1e-12);
+  BOOST_CHECK_GT(worst_prev_u, 1e3 * 1e-12);
 }

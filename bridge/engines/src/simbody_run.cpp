@@ -6,7 +6,9 @@
 #include "moto/estimator/jourdain.hpp"
 #include "moto/reference_sim/initial_state.hpp"
 #include "moto/reference_sim/plant.hpp"
+#include "moto/reference_sim/plant_sensors.hpp"
 #include "moto/reference_sim/simulator.hpp"
+#include "scenario_run_support.hpp"
 
 namespace moto::engines {
 
@@ -39,16 +41,14 @@ SimbodyRun run_simbody(const rider::Scenario& s, const SimbodyRunOptions& opt) {
   so.control_period = 1.0 / s.sample_rate;
   sim::Simulator simulator(plant, so);
   const FullState Z0 = rider::initial_state(s, cfg);
-  InputPolicy policy = rider::make_policy(s, cfg);
-  const Input u0 = policy(0.0, Z0);
-  // The policy was already asked at t = 0; the simulator asks again at its first control instant,
-  // so a fresh policy keeps the rider's internal state (integrators) identical to the Jourdain run.
-  policy = rider::make_policy(s, cfg);
-  simulator.initialize(Z0, u0);
+  detail::ScenarioPolicy sp = detail::scenario_policy(s, cfg, Z0);
+  InputPolicy& policy = sp.policy;
+  simulator.initialize(Z0, sp.u0);
   const sim::Rider rider = [&](double t, const FullState& Z, const Input&) { return policy(t, Z); };
 
   SimbodyRun out;
   out.status.engine = "simbody";
+  std::vector<sim::PlantPose> poses;  // per row, to rebuild the state with the applied input
   // Run in chunks of one sample so that a fall stops the run at the first sample beyond the limit.
   const long n = std::lround(s.duration * s.sample_rate);
   try {
@@ -56,12 +56,14 @@ SimbodyRun run_simbody(const rider::Scenario& s, const SimbodyRunOptions& opt) {
     for (const auto& smp : first) {
       out.rows.push_back(row_of(plant, smp));
       out.Z.push_back(smp.X);
+      poses.push_back(smp.pose);
     }
     for (long k = 1; k <= n; ++k) {
       const double t = static_cast<double>(k) / s.sample_rate;
       for (const auto& smp : simulator.run(t, rider)) {
         out.rows.push_back(row_of(plant, smp));
         out.Z.push_back(smp.X);
+        poses.push_back(smp.pose);
       }
       if (!out.Z.empty() && std::abs(out.Z.back()(ix::phi)) > s.fall_roll) {
         out.status.status = SimStatus::fall;
@@ -78,18 +80,21 @@ SimbodyRun run_simbody(const rider::Scenario& s, const SimbodyRunOptions& opt) {
     out.status.status = SimStatus::integrator_failure;
     out.status.message = std::string("Simbody integrator failure: ") + e.what();
   }
-  // A sample at a control instant is recorded before the rider acts there (the simulator applies
-  // the rider at the start of the next run), so Sample::u at t_k is the input of [t_k-1, t_k).
-  // The truth log's u is the input applied from t_k on (as in the Jourdain log): shift by one,
-  // and ask the policy once more for the last row (the Jourdain engine does the same).
-  for (size_t k = 0; k + 1 < out.rows.size(); ++k) out.rows[k].u = out.rows[k + 1].u;
-  if (!out.rows.empty() && out.status.status == SimStatus::completed)
-    out.rows.back().u = policy(out.rows.back().t, out.Z.back());
+  detail::shift_inputs_to_applied(out.rows, out.Z, out.status.status, policy);
+  // Measurements and dX/dt after the shift, so that the accelerations see u_k (applied from t_k
+  // on). Both come from the same state rebuilt from the row (X, pose): the integrator's state at
+  // t_k to round-off (the speed map is orthogonal), now holding u_k.
+  out.X_dot.reserve(out.rows.size());
+  if (opt.sensors) out.y.reserve(out.rows.size());
+  for (std::size_t k = 0; k < out.rows.size(); ++k) {
+    const SimTK::State st = plant.make_state(out.rows[k].X, out.rows[k].u, poses[k]);
+    out.X_dot.push_back(plant.x_dot(st));
+    if (opt.sensors) out.y.push_back(sim::measure(plant, st, *opt.sensors));
+  }
   const sim::IntegratorStats st = simulator.stats();
   out.steps_taken = st.steps_taken;
   out.realizations = st.realizations;
-  out.status.samples = out.rows.size();
-  out.status.t_end = out.rows.empty() ? 0.0 : out.rows.back().t;
+  detail::finish_status(out.status, out.rows);
   return out;
 }
 

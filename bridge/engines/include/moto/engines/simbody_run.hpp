@@ -5,17 +5,30 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Core>
+
+#include "moto/estimator/sensors.hpp"
 #include "moto/rider/scenario.hpp"
 
 namespace moto::engines {
 
 struct SimbodyRunOptions {
   double accuracy = 1e-8;  ///< [-] Simbody integrator accuracy (RK-Merson)
+  /// When set, SimbodyRun::y holds the clean measurements of this set at every row, synthesized
+  /// from the plant's own Simbody kinematics (moto::sim::measure, plant_sensors.hpp). Not owned;
+  /// must outlive the call.
+  const SensorSet* sensors = nullptr;
 };
 
 struct SimbodyRun {
   std::vector<rider::TruthRow> rows;  ///< one per scenario sample (same format as the Jourdain log)
   std::vector<FullState> Z;           ///< [X; x; y] per row, `body` speeds
+  /// Clean measurements per row (empty unless SimbodyRunOptions::sensors): y[k] (size
+  /// sensors->size()) at the row's state with the row's input u_k (the one applied from t_k on),
+  /// i.e. sim::measure(plant, plant.make_state(X_k, u_k, pose_k), *sensors).
+  std::vector<Eigen::VectorXd> y;
+  /// The plant's own dX/dt (Plant::x_dot, 14) per row at the same state and input as y. Always filled.
+  std::vector<State> X_dot;
   rider::RunStatus status;
   long steps_taken = 0;               ///< integrator statistics
   long realizations = 0;
