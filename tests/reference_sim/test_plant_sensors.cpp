@@ -120,7 +120,7 @@ BOOST_AUTO_TEST_CASE(matched_plant_measurements_equal_jourdain_output_map) {
 
 // (b1) Realistic plant at rest, settled (4 s, the settle of test_realistic_loads): every body at
 // rest, so a_S = 0 and f = R_OS^T (0, 0, g), with R_OGr = Rz(psi) Rx(phi) Ry(mu) built here from
-// get_X and get_pose (the plant's own pitch mu, ~ -1.7e-3 rad from the two tyre deflections).
+// get_X and get_pose (the plant's own pitch mu, measured +1.18e-3 rad nose down: the front tyre deflects 9.3 mm, the rear 7.8 mm).
 // Tolerance: the remaining transient. The slowest radial/pitch mode of the sprung mass has a
 // damping rate zeta w >= c_susp / (2 m) ~ 1.5 kN s/m / (2 x 303 kg) ~ 2.5 1/s, so after 4 s
 // the initial ~1e-3 m offset from the eq. (10) sag (the tyres' settled_pose is exact only at the
@@ -160,7 +160,7 @@ BOOST_AUTO_TEST_CASE(realistic_at_rest_measures_gravity_in_its_pitched_axes) {
     BOOST_TEST(ef <= 1e-3);
     BOOST_TEST(er <= 1e-4);
     BOOST_TEST(ea <= 1e-3);
-    // The pitch really enters: without it f_x would be off by g sin(mu) ~ 1.7e-2 m/s^2 (>> 1e-3).
+    // The pitch really enters: without it f_x would be off by g sin(mu) ~ 1.2e-2 m/s^2 (>> 1e-3).
     BOOST_TEST(std::abs(plant.params().vehicle.g * std::sin(mu)) > 10 * 1e-3);
   }
 }
