@@ -3,6 +3,8 @@
 add_library(moto_bridge
   src/metrics.cpp
   src/log_csv.cpp
+  src/sensor_log.cpp
+  src/offline_estimate.cpp
 )
 add_library(moto::bridge ALIAS moto_bridge)
 target_include_directories(moto_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

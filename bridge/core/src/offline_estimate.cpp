@@ -1,0 +1,108 @@
+#include "moto/bridge/offline_estimate.hpp"
+
+#include <cmath>
+#include <iomanip>
+#include <memory>
+#include <sstream>
+#include <stdexcept>
+
+#include "moto/estimator/equilibrium.hpp"
+#include "moto/estimator/observer/observer.hpp"
+#include "moto/io/atomic_file.hpp"
+#include "moto/io/gain_io.hpp"
+#include "moto/io/input_error.hpp"
+#include "moto/io/vehicle_loader.hpp"
+
+namespace moto::bridge {
+
+const char* to_string(ObserverForm f) { return f == ObserverForm::discrete ? "discrete" : "continuous"; }
+
+ObserverForm choose_form(const obs::ObserverDesign& d, double log_dt, std::string* reason) {
+  std::ostringstream os;
+  os << std::setprecision(6);
+  ObserverForm form = ObserverForm::continuous;
+  if (!d.discrete) {
+    os << "the gain has no discrete part; continuous observer (eq. 50a, exact ZOH per logged interval)";
+  } else if (std::abs(log_dt - d.discrete->dt) <= kMaxRelativeJitter * d.discrete->dt) {
+    // Same tolerance as the per-sample jitter bound of the log itself: a log accepted at that rate
+    // is, to the same accuracy, sampled at the design's rate.
+    form = ObserverForm::discrete;
+    os << "log rate " << 1.0 / log_dt << " Hz matches the discrete gain's " << d.discrete->rate_hz
+       << " Hz within " << kMaxRelativeJitter * 100 << " %; discrete current-estimate observer";
+  } else {
+    os << "log rate " << 1.0 / log_dt << " Hz differs from the discrete gain's " << d.discrete->rate_hz
+       << " Hz by more than " << kMaxRelativeJitter * 100
+       << " %; continuous observer (eq. 50a, exact ZOH per logged interval)";
+  }
+  if (reason) *reason = os.str();
+  return form;
+}
+
+EstimateSeries estimate_log(const VehicleParams& p, const obs::ObserverDesign& d, const SensorLog& log,
+                            const EstimateOptions& opt) {
+  const std::size_t n = log.t.size();
+  if (n < 2 || log.y.size() != n || log.u.size() != n)
+    throw std::invalid_argument("estimate_log: the log needs at least 2 samples with one measurement and one input each");
+  for (const Eigen::VectorXd& y : log.y)
+    if (y.size() != d.outputs())
+      throw std::invalid_argument("estimate_log: measurement of " + std::to_string(y.size()) + " entries; the gain's sensor set '" +
+                                  d.sensors.name + "' has " + std::to_string(d.outputs()));
+  EstimateSeries s;
+  s.initial_speed = opt.initial_speed > 0.0 ? opt.initial_speed : d.speed;
+  if (!std::isfinite(s.initial_speed) || s.initial_speed > kMaxEquilibriumSpeed)
+    throw std::invalid_argument("initial speed " + std::to_string(s.initial_speed * 3.6) +
+                                " km/h; allowed: (0, " + std::to_string(kMaxEquilibriumSpeed * 3.6) + "] km/h");
+  s.form = choose_form(d, log.dt, &s.form_reason);
+  std::unique_ptr<obs::Observer> observer;
+  if (s.form == ObserverForm::discrete) {
+    observer = obs::make_discrete_observer(d);
+    s.step_dt = d.discrete->dt;
+  } else {
+    observer = std::make_unique<obs::LinearObserver>(d);
+  }
+  observer->set_estimate(obs::paper_initial_estimate(p, s.initial_speed));  // sec. 5
+  s.t = log.t;
+  s.X_hat.reserve(n);
+  s.X_hat.push_back(observer->estimate());
+  for (std::size_t k = 1; k < n; ++k) {
+    if (s.form == ObserverForm::discrete)
+      s.X_hat.push_back(observer->step(log.u[k - 1], log.y[k], s.step_dt));  // u_{k-1}, y_k: current estimate
+    else
+      s.X_hat.push_back(observer->step(log.u[k - 1], log.y[k - 1], log.t[k] - log.t[k - 1]));  // held over [t_{k-1}, t_k]
+  }
+  return s;
+}
+
+void write_estimate_csv(const std::string& path, const std::vector<double>& t, const std::vector<State>& X_hat) {
+  if (t.size() != X_hat.size())
+    throw std::invalid_argument(path + ": " + std::to_string(t.size()) + " times and " + std::to_string(X_hat.size()) +
+                                " estimates; allowed: one estimate per time");
+  io::write_file_atomic(path, [&](std::ostream& os) {
+    os << std::setprecision(17);  // round trip exact
+    os << "time [s]";
+    for (int i = 0; i < ix::n; ++i) os << "," << kStateNames[static_cast<std::size_t>(i)] << " [" << kStateUnits[static_cast<std::size_t>(i)] << "]";
+    os << "\n";
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      os << t[k];
+      for (int i = 0; i < ix::n; ++i) os << "," << X_hat[k](i);
+      os << "\n";
+    }
+  });
+}
+
+EstimateSeries estimate_files(const EstimateFiles& f, const EstimateOptions& opt) {
+  const VehicleParams p = io::load_vehicle(f.vehicle);
+  const obs::ObserverDesign d = io::load_gain_json(f.gain);
+  // The gain records the vehicle only by its [vehicle] name (design.cpp: vehicle_name = p.name);
+  // a gain designed for another machine would converge to the wrong equilibrium without a sign.
+  if (d.vehicle_name != p.name)
+    throw InputError(f.gain, "vehicle",
+                     "the gain was designed for vehicle '" + d.vehicle_name + "', but " + f.vehicle + " is '" + p.name +
+                         "'; allowed: a gain designed for this vehicle (moto design --vehicle " + f.vehicle + ")");
+  const SensorLog log = read_sensor_log(f.log, d.sensors);
+  EstimateSeries s = estimate_log(p, d, log, opt);
+  write_estimate_csv(f.out, s.t, s.X_hat);  // last: every refusal above leaves nothing behind
+  return s;
+}
+
+}  // namespace moto::bridge

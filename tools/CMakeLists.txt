@@ -1,0 +1,5 @@
+# Developer tools (option MOTO_BUILD_TOOLS, default OFF; not part of ctest).
+# moto_make_example_log: regenerates data/logs/example_straight_80kph_imu{,_truth}.csv (README,
+# "Offline estimation").
+add_executable(moto_make_example_log make_example_log.cpp)
+target_link_libraries(moto_make_example_log PRIVATE moto::bridge moto::rider moto::estimator_io CLI11::CLI11 moto::warnings)
