@@ -3,10 +3,11 @@ find_package(benchmark REQUIRED)
 add_executable(moto_bench
   bm_jourdain.cpp
   bm_observer.cpp
+  bm_paper_suite.cpp
 )
 target_compile_definitions(moto_bench PRIVATE MOTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-target_link_libraries(moto_bench PRIVATE moto::estimator moto::estimator_io benchmark::benchmark_main moto::warnings)
+target_link_libraries(moto_bench PRIVATE moto::estimator moto::estimator_io moto::suite benchmark::benchmark_main moto::warnings)
 if(MOTO_WITH_SIMBODY)
-  target_sources(moto_bench PRIVATE bm_simbody.cpp)
+  target_sources(moto_bench PRIVATE bm_simbody.cpp bm_realistic.cpp)
   target_link_libraries(moto_bench PRIVATE moto::engines)
 endif()

@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# The main job: set-up, then the vehicle summary and a short model simulation.
+# The main job: set-up, then the paper's scenario suite (moto paper, docs/paper_suite.md) into
+# results/paper: report.md, per-scenario truth, estimates, metrics.json and figures.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 bash scripts/setup.sh
 mkdir -p results
-./build/bin/moto vehicle data/vehicles/gsxr1000.toml
-./build/bin/moto simulate --engine jourdain --vehicle data/vehicles/gsxr1000.toml --speed-kph 80 --duration 3 \
-  --steer-torque-step 2 --out results/simulate_80kph_steer_step.csv
+./build/bin/moto paper --out results/paper
+echo "report: results/paper/report.md"

@@ -13,6 +13,7 @@ void register_equilibrium(CLI::App& app);
 void register_observability(CLI::App& app);
 void register_design(CLI::App& app);
 void register_modes(CLI::App& app);
+void register_paper(CLI::App& app);
 void register_estimate(CLI::App& app);
 #ifdef MOTO_HAVE_SIMBODY
 void register_crosscheck(CLI::App& app);

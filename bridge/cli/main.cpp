@@ -15,6 +15,7 @@ int main(int argc, char** argv) {
   moto::cli::register_observability(app);
   moto::cli::register_design(app);
   moto::cli::register_modes(app);
+  moto::cli::register_paper(app);
   moto::cli::register_estimate(app);
 #ifdef MOTO_HAVE_SIMBODY
   moto::cli::register_crosscheck(app);

@@ -76,7 +76,7 @@ VecX<T> output_map(const VehicleParams& p, const ModelConfig& cfg, const SensorS
   // (q, q_dot, q_ddot), so a_S includes the v_dot-dependent part, not only the residual one.
   bool need_imu = false;
   for (const auto& c : set.channels) need_imu |= (c.channel >= Channel::f_x && c.channel <= Channel::w_z);
-  Vec3<T> f_S, w_S;
+  Vec3<T> f_S = Vec3<T>::Zero(), w_S = Vec3<T>::Zero();  // set below when the set has IMU channels
   if (need_imu) {
     const Vec7<T> v = X.template segment<7>(ix::v0);
     const Vec7<T> vd = X_dot.template segment<7>(ix::v0);

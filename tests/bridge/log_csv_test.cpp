@@ -62,6 +62,11 @@ BOOST_AUTO_TEST_CASE(nan_cell) {
 }
 BOOST_AUTO_TEST_CASE(jitter_beyond_bound) {
   expect_refusal("jitter.csv", "time [s],tau [N m],f_x [m/s^2]\n0,1,2\n0.005,1,2\n0.010,1,2\n0.0160,1,2\n0.021,1,2\n", "resample");
+  // The late sample is t = 0.016 on file row 5 (header = row 1), also after a blank line (row 6).
+  expect_refusal("jitter_row.csv", "time [s],tau [N m],f_x [m/s^2]\n0,1,2\n0.005,1,2\n0.010,1,2\n0.0160,1,2\n0.021,1,2\n",
+                 "row 5, column 'time'");
+  expect_refusal("jitter_blank.csv", "time [s],tau [N m],f_x [m/s^2]\n0,1,2\n0.005,1,2\n\n0.010,1,2\n0.0160,1,2\n0.021,1,2\n",
+                 "row 6, column 'time'");
 }
 BOOST_AUTO_TEST_CASE(ragged_row) {
   expect_refusal("ragged.csv", "time [s],tau [N m],f_x [m/s^2]\n0,1,2\n0.005,1\n", "row 3");

@@ -202,3 +202,45 @@ BOOST_AUTO_TEST_CASE(replay_records_checked) {
   }
   fs::remove_all(dir);
 }
+
+// --- [estimation] (issue 5: the paper suite) --------------------------------------------------
+
+namespace {
+std::string paper_text(const std::string& name) { return read_text(test::source_path("scenarios/paper/" + name + ".toml")); }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(shipped_paper_suite_scenarios) {
+  const Scenario a = load_scenario(test::source_path("scenarios/paper/gain80_at_50kph.toml"));
+  BOOST_CHECK(a.estimation.present);
+  MOTO_CHECK_CLOSE(a.speed, 50.0 / 3.6, kExact, "plant speed");
+  MOTO_CHECK_CLOSE(a.estimation.design_speed, 80.0 / 3.6, kExact, "design speed");
+  BOOST_CHECK(a.estimation.claim == PaperClaim::off_design);
+  MOTO_CHECK_CLOSE(a.estimation.claim_value, 0.12, kExact, "paper's 12 %");
+  MOTO_CHECK_CLOSE(a.vehicle.rear_body.mass, a.nominal_vehicle.rear_body.mass, kExact, "no mass change");
+
+  // Rider mass +30 % of 75 kg: the PLANT's rear body gains 22.5 kg, the nominal vehicle does not.
+  const Scenario m = load_scenario(test::source_path("scenarios/paper/rider_mass_plus30_50kph.toml"));
+  BOOST_CHECK(m.estimation.claim == PaperClaim::rider_mass);
+  BOOST_CHECK_EQUAL(m.estimation.reference, "straight_50kph");
+  MOTO_CHECK_CLOSE(m.vehicle.rear_body.mass - m.nominal_vehicle.rear_body.mass, 0.3 * 75.0, (Tol{1e-12, 1e-12}),
+                   "plant rear-body mass change [kg]");
+  // Default design speed: the scenario's own speed (a scenario without the key).
+  const Scenario d = load_text(edit(paper_text("straight_80kph"), "design_speed_kph = 80.0", ""));
+  MOTO_CHECK_CLOSE(d.estimation.design_speed, d.speed, kExact, "design speed defaults to the scenario speed");
+  // A scenario without [estimation] has none.
+  BOOST_CHECK(!load_scenario(test::source_path("scenarios/straight_80kph.toml")).estimation.present);
+}
+
+BOOST_AUTO_TEST_CASE(refuses_bad_estimation_tables) {
+  const std::string t = paper_text("rider_mass_plus30_50kph");
+  expect_refusal(edit(t, "final_window = 3.0", "final_window = 20.0"), "estimation.final_window", "longer than the run");
+  expect_refusal(edit(t, "reference = \"straight_50kph\"", ""), "estimation.reference", "nominal-mass scenario");
+  expect_refusal(edit(t, "claim = \"rider_mass\"", "claim = \"fastest\""), "estimation.claim", "rider_mass");
+  expect_refusal(edit(t, "claim_value = 0.001", ""), "estimation.claim_value", "");
+  expect_refusal(edit(t, "rider_mass_change = 0.3", "rider_mass_change = 0.0"), "estimation.rider_mass_change",
+                 "nonzero");
+  expect_refusal(edit(t, "rider_mass_change = 0.3", "rider_mass_change = 0.3\ngain = 2.0"), "estimation.gain",
+                 "unknown key");
+  expect_refusal(edit(paper_text("straight_80kph"), "design_speed_kph = 80.0", "design_speed_kph = 5.0"),
+                 "estimation.design_speed_kph", "250");
+}

@@ -64,6 +64,7 @@ LogTable read_log_csv(const std::string& path, const std::vector<ColumnSpec>& re
   LogTable out;
   out.columns.assign(required.size(), {});
   long row = 1;
+  std::vector<long> file_row;  // file line of each sample (header = 1; blank lines skipped)
   while (std::getline(in, line)) {
     ++row;
     if (trim(line).empty()) continue;
@@ -83,6 +84,7 @@ LogTable read_log_csv(const std::string& path, const std::vector<ColumnSpec>& re
       fail(path, "row " + std::to_string(row) + ", column 'time'",
            "time " + cells[t_col] + " s is not after the previous sample; time must be strictly increasing (no duplicates)");
     out.time.push_back(t);
+    file_row.push_back(row);
     for (size_t k = 0; k < cols.size(); ++k) out.columns[k].push_back(number(cols[k], required[k].name));
   }
   if (out.time.size() < 2) fail(path, "rows", "fewer than 2 samples");
@@ -96,7 +98,8 @@ LogTable read_log_csv(const std::string& path, const std::vector<ColumnSpec>& re
       std::ostringstream os;
       os << "sample period " << dts[k] << " s differs from the median " << out.dt << " s by more than "
          << kMaxRelativeJitter * 100 << " %; resample the log to a uniform rate";
-      fail(path, "row " + std::to_string(k + 2) + ", column 'time'", os.str());
+      // dts[k] ends at sample k + 1: that sample is the one off the grid.
+      fail(path, "row " + std::to_string(file_row[k + 1]) + ", column 'time'", os.str());
     }
   }
   return out;

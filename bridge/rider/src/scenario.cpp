@@ -144,6 +144,33 @@ Scenario load(const TomlReader& root, const std::string& file, const fs::path& b
                          fmt(s.duration) + " s");
   }
 
+  if (auto e = root.optional_table("estimation")) {
+    EstimationSpec& es = s.estimation;
+    es.present = true;
+    es.design_speed = e->number_or("design_speed_kph", s.speed * 3.6,
+                                   Range::closed(kMinEquilibriumSpeed * 3.6, kMaxEquilibriumSpeed * 3.6), "km/h") /
+                      3.6;
+    es.rider_mass_change = e->number_or("rider_mass_change", 0.0, Range::closed(-0.9, 2.0));
+    es.rider_mass = e->number_or("rider_mass", es.rider_mass, Range::closed(20.0, 200.0), "kg");
+    es.rider_height = e->number_or("rider_height", es.rider_height, Range::closed(-0.5, 1.5), "m");
+    es.final_window = e->number_or("final_window", es.final_window, Range::positive(), "s");
+    if (es.final_window > s.duration)
+      e->fail("final_window", fmt(es.final_window) + " s is longer than the run (" + fmt(s.duration) +
+                                  " s); allowed: (0, duration]");
+    const std::string claim = e->choice_or("claim", "none", {"none", "design_speed", "off_design", "rider_mass"});
+    es.claim = claim == "design_speed" ? PaperClaim::design_speed
+               : claim == "off_design" ? PaperClaim::off_design
+               : claim == "rider_mass" ? PaperClaim::rider_mass
+                                       : PaperClaim::none;
+    if (es.claim != PaperClaim::none) es.claim_value = e->number("claim_value", Range::positive());
+    es.reference = e->string_or("reference", "");
+    if (es.claim == PaperClaim::rider_mass && es.reference.empty())
+      e->fail("reference", "missing; allowed: the name of the nominal-mass scenario the rider-mass claim compares with");
+    if (es.claim == PaperClaim::rider_mass && es.rider_mass_change == 0.0)
+      e->fail("rider_mass_change", "0 with claim = \"rider_mass\"; allowed: a nonzero relative change");
+    es.description = e->string_or("description", "");
+  }
+
   s.rider.sample_rate = s.sample_rate;
   if (auto r = root.optional_table("rider")) {
     if (s.type == ManoeuvreType::replay)
@@ -154,11 +181,24 @@ Scenario load(const TomlReader& root, const std::string& file, const fs::path& b
 
   // The vehicle last: its own errors name the vehicle file.
   s.vehicle_file = resolve(sc, "vehicle", vehicle, base_dir);
-  s.vehicle = io::load_vehicle(s.vehicle_file);
+  s.nominal_vehicle = io::load_vehicle(s.vehicle_file);
+  s.vehicle = s.estimation.rider_mass_change == 0.0
+                  ? s.nominal_vehicle
+                  : with_rider_mass_change(s.nominal_vehicle, s.estimation.rider_mass_change * s.estimation.rider_mass,
+                                           s.estimation.rider_height);
   return s;
 }
 
 }  // namespace
+
+const char* to_string(PaperClaim c) {
+  switch (c) {
+    case PaperClaim::design_speed: return "design_speed";
+    case PaperClaim::off_design: return "off_design";
+    case PaperClaim::rider_mass: return "rider_mass";
+    default: return "none";
+  }
+}
 
 const char* to_string(ManoeuvreType t) {
   switch (t) {

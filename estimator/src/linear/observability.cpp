@@ -145,18 +145,25 @@ GramianReport observability_gramian(const Eigen::MatrixXd& A, const Eigen::Matri
 }
 
 std::vector<Eigen::Index> find_decoupled_states(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
-                                                double tol) {
+                                                double tol, double rel_tol) {
   const Eigen::Index n = A.rows();
   require(A.cols() == n && C.cols() == n, "find_decoupled_states: A must be n x n and C p x n");
   require(std::isfinite(tol) && tol >= 0.0, "find_decoupled_states: tol must be finite and >= 0");
+  require(std::isfinite(rel_tol) && rel_tol >= 0.0, "find_decoupled_states: rel_tol must be finite and >= 0");
+  // Per-row thresholds: tol + rel_tol * largest |entry| of the row.
+  Eigen::VectorXd a_tol(n), c_tol(C.rows());
+  for (Eigen::Index i = 0; i < n; ++i) a_tol(i) = tol + rel_tol * (n > 0 ? A.row(i).cwiseAbs().maxCoeff() : 0.0);
+  for (Eigen::Index k = 0; k < C.rows(); ++k) c_tol(k) = tol + rel_tol * C.row(k).cwiseAbs().maxCoeff();
   std::vector<bool> removed(static_cast<std::size_t>(n), false);
   for (bool changed = true; changed;) {
     changed = false;
     for (Eigen::Index j = 0; j < n; ++j) {
       if (removed[static_cast<std::size_t>(j)]) continue;
-      bool decoupled = C.rows() == 0 || C.col(j).cwiseAbs().maxCoeff() <= tol;
+      bool decoupled = true;
+      for (Eigen::Index k = 0; decoupled && k < C.rows(); ++k)
+        if (!(std::abs(C(k, j)) <= c_tol(k))) decoupled = false;
       for (Eigen::Index i = 0; decoupled && i < n; ++i)
-        if (i != j && !removed[static_cast<std::size_t>(i)] && !(std::abs(A(i, j)) <= tol))
+        if (i != j && !removed[static_cast<std::size_t>(i)] && !(std::abs(A(i, j)) <= a_tol(i)))
           decoupled = false;
       if (decoupled) {
         removed[static_cast<std::size_t>(j)] = true;
@@ -172,13 +179,13 @@ std::vector<Eigen::Index> find_decoupled_states(const Eigen::MatrixXd& A, const 
 
 ReducedSystem remove_decoupled_states(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                                       const Eigen::MatrixXd& C, const Eigen::MatrixXd& D,
-                                      double tol) {
+                                      double tol, double rel_tol) {
   const Eigen::Index n = A.rows();
   require(B.rows() == n && D.rows() == C.rows() && D.cols() == B.cols(),
           "remove_decoupled_states: need A n x n, B n x m, C p x n, D p x m");
   ReducedSystem r;
   r.full_size = n;
-  r.removed = find_decoupled_states(A, C, tol);
+  r.removed = find_decoupled_states(A, C, tol, rel_tol);
   std::vector<bool> gone(static_cast<std::size_t>(n), false);
   for (Eigen::Index j : r.removed) gone[static_cast<std::size_t>(j)] = true;
   for (Eigen::Index j = 0; j < n; ++j)

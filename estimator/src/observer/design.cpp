@@ -124,7 +124,8 @@ ObserverDesign design_observer_at(const VehicleParams& p, const ModelConfig& cfg
 
   // Decoupled (undetectable) states out of the design; they get no gain (spec 8).
   const linear::ReducedSystem red =
-      linear::remove_decoupled_states(d.A, d.B, d.C, d.D, opt.observability.decoupled_tol);
+      linear::remove_decoupled_states(d.A, d.B, d.C, d.D, opt.observability.decoupled_tol,
+                                      opt.observability.decoupled_rel_tol);
   for (Eigen::Index j : red.removed) d.undetectable_states.push_back(static_cast<int>(j));
   d.undetectable_eigenvalues.resize(static_cast<Eigen::Index>(red.removed.size()));
   for (std::size_t k = 0; k < red.removed.size(); ++k)

@@ -106,7 +106,7 @@ ObservabilityReport analyze_observability(const VehicleParams& p, const Eigen::M
 
   // Reduced pair: decoupled states removed (they are left out of the design).
   const linear::ReducedSystem red = linear::remove_decoupled_states(
-      A, Eigen::MatrixXd::Zero(n, 1), C, Eigen::MatrixXd::Zero(m, 1), opt.decoupled_tol);
+      A, Eigen::MatrixXd::Zero(n, 1), C, Eigen::MatrixXd::Zero(m, 1), opt.decoupled_tol, opt.decoupled_rel_tol);
   for (Eigen::Index j : red.removed) rep.decoupled_states.push_back(static_cast<int>(j));
   const Eigen::Index nr = red.A.rows();
   Eigen::VectorXd Nr(nr);

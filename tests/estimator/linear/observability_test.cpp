@@ -328,6 +328,11 @@ BOOST_AUTO_TEST_CASE(decoupled_state_removal) {
   A2(0, 2) = 1e-14;
   BOOST_CHECK((lin::find_decoupled_states(A2, C) == std::vector<Eigen::Index>{4}));
   BOOST_CHECK((lin::find_decoupled_states(A2, C, 1e-12) == std::vector<Eigen::Index>{2, 3, 4}));
+  // Relative part: 1e-14 is below 1e-12 of row 0's largest entry only if that entry exceeds 0.01.
+  const double row0 = A2.row(0).cwiseAbs().maxCoeff();
+  BOOST_REQUIRE_GT(row0, 0.01);
+  BOOST_CHECK((lin::find_decoupled_states(A2, C, 0.0, 1e-12) == std::vector<Eigen::Index>{2, 3, 4}));
+  BOOST_CHECK((lin::find_decoupled_states(A2, C, 0.0, 1e-14 / row0 / 2.0) == std::vector<Eigen::Index>{4}));
   // A measured state is never decoupled.
   MatrixXd C2 = C;
   C2(1, 2) = 1.0;

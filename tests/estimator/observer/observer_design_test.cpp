@@ -91,6 +91,19 @@ BOOST_AUTO_TEST_CASE(psi_is_undetectable_and_gets_no_gain) {
   for (int j = 0; j < imu80().outputs(); ++j) BOOST_CHECK_EQUAL(imu80().G(ix::psi, j), 0.0);
 }
 
+BOOST_AUTO_TEST_CASE(heading_is_decoupled_at_every_speed_of_the_range) {
+  // Regression: at 125 and 130 km/h the AD psi column of A held rounding residues (<= 7e-13) and,
+  // with exact-zero decoupling only, the design refused heading as coupled but undetectable.
+  // Every 5 km/h from 10 to 250 km/h, both sensor sets: psi is the one undetectable state.
+  for (double kph = 10.0; kph <= 250.0 + 1e-9; kph += 5.0)
+    for (const SensorSet& set : {paper_set(), imu_set()}) {
+      obs::DesignOptions opt;
+      opt.rate_hz = 0.0;
+      const obs::ObserverDesign d = obs::design_observer(test::gsxr1000(), ModelConfig{}, set, kph / 3.6, {}, opt);
+      BOOST_CHECK_MESSAGE(d.undetectable_states == std::vector<int>{ix::psi}, set.name << " at " << kph << " km/h");
+    }
+}
+
 BOOST_AUTO_TEST_CASE(riccati_residuals_and_gain_formula) {
   for (const obs::ObserverDesign* d : {&paper80(), &imu80()}) {
     BOOST_TEST_CONTEXT("sensor set " << d->sensors.name) {

@@ -41,6 +41,29 @@ struct ReplaySpec {
   InputRecord record;
 };
 
+/// What the paper's section 5 claims for a scenario (docs/scenario_file.md, `[estimation] claim`).
+enum class PaperClaim {
+  none,
+  design_speed,  ///< longitudinal tyre forces within claim_value [N] static error (5 N)
+  off_design,    ///< static velocity error claim_value [-] (0.02 at 100 km/h, 0.12 at 50 km/h)
+  rider_mass     ///< estimates change by less than claim_value [-] (0.001) against `reference`
+};
+const char* to_string(PaperClaim);
+
+/// Observer benchmark settings of a scenario (issue 5, table `[estimation]`, optional).
+struct EstimationSpec {
+  bool present = false;          ///< the file has an [estimation] table
+  double design_speed = 0.0;     ///< [m/s] speed of the fixed observer gain (default: scenario speed)
+  double rider_mass_change = 0.0;  ///< [-] relative change of the rider mass in the PLANT only
+  double rider_mass = 75.0;      ///< [kg] nominal rider mass the change is relative to
+  double rider_height = 0.45;    ///< [m] height of the added point mass above G_r (vehicle_params.hpp)
+  double final_window = 3.0;     ///< [s] window at the end of the run for the static error
+  PaperClaim claim = PaperClaim::none;
+  double claim_value = 0.0;      ///< unit depends on the claim (see PaperClaim)
+  std::string reference;         ///< scenario name the rider-mass claim compares with
+  std::string description;       ///< one line for the report
+};
+
 struct Scenario {
   std::string file;          ///< scenario file as given
   std::string name;          ///< [scenario] name (file stem if absent)
@@ -57,6 +80,11 @@ struct Scenario {
   TurnSpec turn;               ///< when type == turn
   ReplaySpec replay;           ///< when type == replay
   RiderOptions rider;          ///< sample_rate copied from the scenario
+  /// The vehicle as loaded from vehicle_file. `vehicle` above is the PLANT's vehicle: the same,
+  /// unless [estimation] rider_mass_change is set (then the rider mass is changed in `vehicle`
+  /// only; observers are designed on `nominal_vehicle`).
+  VehicleParams nominal_vehicle;
+  EstimationSpec estimation;
 
   SimOptions sim_options() const;
 };

@@ -90,9 +90,13 @@ GramianReport observability_gramian(const Eigen::MatrixXd& A, const Eigen::Matri
 /// so a state that only feeds an already-decoupled state is decoupled too. Such states cannot be
 /// seen by the sensors and do not influence anything the sensors see: they are left out of the
 /// observer design and propagated open loop (heading psi in the `body` formulation, spec 8).
-/// tol >= 0 is an absolute threshold (default 0: exact zeros, as produced by AD Jacobians).
+/// tol >= 0 is an absolute threshold (default 0: exact zeros, as produced by AD Jacobians);
+/// rel_tol >= 0 adds rel_tol times the largest |entry| of the same row of A (or of C): an entry
+/// is treated as zero when |A(i, j)| <= tol + rel_tol max_k |A(i, k)|. The relative part absorbs
+/// AD derivatives of expressions that are mathematically independent of x_j but whose terms
+/// cancel only to rounding (seen for psi at some speeds: ~1e-17 of the row).
 std::vector<Eigen::Index> find_decoupled_states(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
-                                                double tol = 0.0);
+                                                double tol = 0.0, double rel_tol = 0.0);
 
 /// A system with decoupled states deleted, plus the map back to the full state.
 struct ReducedSystem {
@@ -105,11 +109,11 @@ struct ReducedSystem {
   Eigen::Index full_size = 0;         ///< n
 };
 
-/// Deletes the states found by find_decoupled_states(A, C, tol) from (A, B, C, D).
+/// Deletes the states found by find_decoupled_states(A, C, tol, rel_tol) from (A, B, C, D).
 /// A: n x n, B: n x m, C: p x n, D: p x m.
 ReducedSystem remove_decoupled_states(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B,
                                       const Eigen::MatrixXd& C, const Eigen::MatrixXd& D,
-                                      double tol = 0.0);
+                                      double tol = 0.0, double rel_tol = 0.0);
 
 /// Maps an nr x k matrix on the reduced states (e.g. an observer gain) to n x k on the full state,
 /// with rows of removed states set to `fill` (0: those states get no correction: open loop).

@@ -37,6 +37,13 @@ struct ObservabilityOptions {
   double dominant_share = 0.1;
   /// Absolute tolerance of linear::find_decoupled_states (0: exact zeros of the AD Jacobians).
   double decoupled_tol = 0.0;
+  /// Relative part of that tolerance (times the row's largest |entry| of A or C). AD Jacobians of
+  /// psi-free expressions are not always exact zeros: at 125 and 130 km/h the psi column of A holds
+  /// rounding residues up to 7e-13 (row delta_dot, ~1e-16 of the row's largest entry) and the
+  /// design refused heading as "undetectable but coupled". 1e-12 is 4500 eps: far above rounding
+  /// (a few eps of the row), and a physical coupling that small would change the state's
+  /// derivative by less than 1e-12 of its largest term, below what any sensor resolves.
+  double decoupled_rel_tol = 1e-12;
 };
 
 struct ModeInfo {

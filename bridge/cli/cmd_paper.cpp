@@ -1,0 +1,49 @@
+// `moto paper [--out DIR] [--quiet]`: the paper's experiment suite (sec. 5; issue 5), the project's
+// main job: scenarios/paper/*.toml on each plant in the three observer settings, with truth,
+// estimates, metrics.json, gnuplot figures and DIR/report.md. Progress on stderr.
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "moto/suite/paper_suite.hpp"
+
+namespace moto::cli {
+
+namespace {
+struct PaperArgs {
+  suite::SuiteOptions opt;
+  bool quiet = false;
+  bool no_figures = false;
+};
+}  // namespace
+
+void register_paper(CLI::App& app) {
+  auto a = std::make_shared<PaperArgs>();
+  CLI::App* cmd = app.add_subcommand("paper", "Run the paper's scenario suite (sec. 5) and write DIR/report.md");
+  cmd->add_option("--out", a->opt.out_dir, "Output directory (created)")->capture_default_str();
+  cmd->add_option("--scenarios", a->opt.scenario_dir, "Directory of scenario files (*.toml with [estimation])")
+      ->capture_default_str();
+  cmd->add_option("--only", a->opt.only, "Run only these scenarios (names), e.g. straight_100kph,overtaking_100kph")
+      ->delimiter(',');
+  std::string plants_help = "Plants to run, comma separated; available:";
+  for (const auto& p : suite::available_plants()) plants_help += " " + p;
+  plants_help += "; default:";
+  for (const auto& p : suite::default_plants()) plants_help += " " + p;
+  cmd->add_option("--plant", a->opt.plants, plants_help)->delimiter(',');
+  cmd->add_option("--jobs", a->opt.jobs, "Parallel jobs (0: one per hardware thread)")->check(CLI::Range(0, 256));
+  cmd->add_option("--seed", a->opt.seed, "Base seed of the synthesized IMU noise")->capture_default_str();
+  cmd->add_option("--sensors-paper", a->opt.paper_sensors, "Paper sensor-set file")->capture_default_str();
+  cmd->add_option("--sensors-imu", a->opt.imu_sensors, "IMU sensor-set file")->capture_default_str();
+  cmd->add_option("--weights", a->opt.weights, "Design weights file")->capture_default_str();
+  cmd->add_flag("--no-figures", a->no_figures, "Do not draw the PNG figures (no gnuplot needed)");
+  cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->callback([a] {
+    suite::SuiteOptions o = a->opt;
+    o.figures = !a->no_figures;
+    const suite::SuiteResult r = suite::run_paper_suite(o, a->quiet ? nullptr : &std::cerr);
+    std::cout << "moto paper: " << r.scenarios.size() << " scenarios on " << r.plants.size() << " plants in "
+              << r.wall_seconds << " s; report: " << o.out_dir << "/report.md\n";
+  });
+}
+
+}  // namespace moto::cli

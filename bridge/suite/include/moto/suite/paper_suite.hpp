@@ -1,0 +1,79 @@
+// The paper's experiment suite (sec. 5; issue 5): every scenario of a directory (scenarios/paper)
+// on each plant variant, in three observer settings, with truth, estimates, metrics, figures and
+// a report. Constant inputs (scenarios, sensor sets, designs) are built once and shared read-only
+// by parallel jobs (one job per scenario and plant); each job owns its plant, observers and files.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "moto/bridge/metrics.hpp"
+#include "moto/rider/scenario.hpp"
+
+namespace moto::suite {
+
+/// Observer settings of issue 5.
+///  - paper: paper sensor set, `paper` force profile (ModelConfig::paper()), the scenario's fixed
+///    gain (designed at [estimation] design_speed_kph), continuous LinearObserver; noise-free.
+///  - corrected: paper sensor set, `corrected` profile, gain schedule (ScheduledObserver, linear);
+///    noise-free.
+///  - imu: the IMU sensor set (data/sensors/imu.toml) with its noise and bias synthesized,
+///    `corrected` profile, gain schedule.
+enum class Setting { paper, corrected, imu };
+const char* to_string(Setting);
+constexpr std::array<Setting, 3> kSettings{Setting::paper, Setting::corrected, Setting::imu};
+
+struct SuiteOptions {
+  std::string scenario_dir = "scenarios/paper";  ///< every *.toml in it, sorted by file name
+  std::vector<std::string> only;                 ///< scenario names to run (empty: all)
+  std::vector<std::string> plants;               ///< "jourdain", "matched", "realistic" (empty: default_plants())
+  std::string out_dir = "paper_out";
+  std::string paper_sensors = "data/sensors/paper.toml";
+  std::string imu_sensors = "data/sensors/imu.toml";
+  std::string weights = "data/weights/default.toml";
+  std::vector<double> schedule_speeds_kph{30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130};
+  std::uint64_t seed = 20241010;  ///< base seed of the IMU noise (per run: seed_from_label)
+  bool figures = true;            ///< gnuplot PNGs (gnuplot must be installed)
+  int jobs = 0;                   ///< parallel jobs (0: hardware threads)
+};
+
+/// Plants available in this build: matched and realistic with Simbody, else jourdain only.
+std::vector<std::string> default_plants();
+/// All plant names this build can run.
+std::vector<std::string> available_plants();
+
+struct RunSummary {
+  std::string scenario, plant;
+  Setting setting = Setting::paper;
+  std::string observer;     ///< one-line description of the observer and its gain
+  rider::RunStatus plant_status;
+  std::array<bridge::ErrorMetrics, ix::n> metrics{};
+  State static_estimate = State::Zero(), static_truth = State::Zero(), scales = State::Ones();
+  double final_window = 0.0;  ///< [s]
+  std::string dir;            ///< output directory of the run, relative to out_dir
+};
+
+struct ScenarioOutcome {
+  rider::Scenario scenario;
+  std::vector<RunSummary> runs;      ///< plants x settings, plant-major in options order
+  std::vector<std::string> figures;  ///< PNG paths relative to out_dir, one per plant
+};
+
+struct SuiteResult {
+  std::vector<ScenarioOutcome> scenarios;
+  std::vector<std::string> plants;
+  double wall_seconds = 0.0;
+  int jobs = 0;
+  std::string imu_noise_summary;  ///< for the report
+};
+
+/// Runs the suite and writes out_dir/report.md last (atomically; a stale report is removed first,
+/// so a failed run never leaves a complete-looking report). Progress lines go to `progress` when
+/// non-null. Throws moto::InputError for bad scenario/sensor/weights files (before any run) and
+/// std::runtime_error if a job fails (the message names the scenario and plant).
+SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress);
+
+}  // namespace moto::suite

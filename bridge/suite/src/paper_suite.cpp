@@ -1,0 +1,326 @@
+#include "moto/suite/paper_suite.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <atomic>
+#include <chrono>
+#include <filesystem>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <ostream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include "moto/bridge/estimation_run.hpp"
+#include "moto/bridge/sensor_noise.hpp"
+#include "moto/estimator/observer/design.hpp"
+#include "moto/estimator/observer/observer.hpp"
+#include "moto/estimator/observer/schedule.hpp"
+#include "moto/io/atomic_file.hpp"
+#include "moto/io/input_error.hpp"
+#include "moto/io/sensor_loader.hpp"
+#include "moto/io/weights_loader.hpp"
+#include "moto/suite/plants.hpp"
+#include "run_outputs.hpp"
+#include "suite_internal.hpp"
+
+namespace moto::suite {
+
+namespace fs = std::filesystem;
+
+const char* to_string(Setting s) {
+  switch (s) {
+    case Setting::paper: return "paper";
+    case Setting::corrected: return "corrected";
+    default: return "imu";
+  }
+}
+
+namespace {
+
+/// A relative path is looked up from the working directory, then each parent in turn (as the
+/// scenario loader does), so the defaults work from anywhere inside the repository.
+std::string find_upwards(const std::string& given, const char* what) {
+  const fs::path p(given);
+  if (p.is_absolute() || fs::exists(p)) {
+    if (!fs::exists(p)) throw InputError(given, "", std::string(what) + " not found");
+    return p.lexically_normal().string();
+  }
+  fs::path dir = fs::current_path();
+  while (true) {
+    if (fs::exists(dir / p)) return (dir / p).lexically_normal().string();
+    if (dir.parent_path() == dir || dir.empty()) break;
+    dir = dir.parent_path();
+  }
+  throw InputError(given, "", std::string(what) + " not found in the working directory or any parent");
+}
+
+/// Observer designs shared by all jobs of one vehicle file (constant after construction).
+struct Designs {
+  std::map<long, obs::ObserverDesign> fixed_paper;  ///< key: design speed in mm/s
+  obs::GainSchedule schedule_paper, schedule_imu;
+};
+
+long speed_key(double V) { return std::lround(V * 1000.0); }
+
+struct Job {
+  std::size_t scenario = 0;
+  std::string plant;
+};
+
+struct Shared {
+  const SuiteOptions* opt = nullptr;
+  std::vector<rider::Scenario> scenarios;
+  std::map<std::string, Designs> designs;  ///< key: vehicle file
+  SensorSet paper_set, imu_set, merged;
+  fs::path out;
+  std::ostream* progress = nullptr;
+  std::mutex progress_mutex;
+
+  void say(const std::string& line) {
+    if (!progress) return;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    *progress << line << std::endl;
+  }
+};
+
+std::string kph(double V) {
+  std::ostringstream os;
+  os.precision(4);
+  os << V * 3.6;
+  return os.str();
+}
+
+std::unique_ptr<obs::Observer> make_observer(const Shared& sh, const rider::Scenario& s, Setting setting,
+                                             std::string& description) {
+  const Designs& d = sh.designs.at(s.vehicle_file);
+  switch (setting) {
+    case Setting::paper: {
+      const obs::ObserverDesign& g = d.fixed_paper.at(speed_key(s.estimation.design_speed));
+      description = "fixed gain designed at " + kph(g.speed) +
+                    " km/h, paper force profile, paper sensors, continuous (LinearObserver, exact ZOH)";
+      return std::make_unique<obs::LinearObserver>(g);
+    }
+    case Setting::corrected:
+      description = "gain schedule " + kph(d.schedule_paper.min_speed()) + ".." + kph(d.schedule_paper.max_speed()) +
+                    " km/h (" + std::to_string(d.schedule_paper.designs.size()) +
+                    " designs), corrected profile, paper sensors, linear scheduled observer (RK4)";
+      return std::make_unique<obs::ScheduledObserver>(s.nominal_vehicle, ModelConfig{}, d.schedule_paper);
+    default:
+      description = "gain schedule " + kph(d.schedule_imu.min_speed()) + ".." + kph(d.schedule_imu.max_speed()) +
+                    " km/h, corrected profile, IMU sensors with noise and bias, linear scheduled observer (RK4)";
+      return std::make_unique<obs::ScheduledObserver>(s.nominal_vehicle, ModelConfig{}, d.schedule_imu);
+  }
+}
+
+std::vector<RunSummary> run_job(Shared& sh, const Job& job, std::string& figure) {
+  const SuiteOptions& opt = *sh.opt;
+  const rider::Scenario& s = sh.scenarios[job.scenario];
+  const auto t0 = std::chrono::steady_clock::now();
+  const bridge::PlantRecord rec = run_plant(job.plant, s, sh.merged);
+  const double t_plant = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  if (rec.rows.size() < 2)
+    throw std::runtime_error("the plant run has fewer than 2 samples (" + rec.status.message + ")");
+
+  const fs::path dir_rel = fs::path(s.name) / job.plant;
+  const fs::path dir = sh.out / dir_rel;
+  fs::create_directories(dir);
+  rider::write_run((dir / "truth.csv").string(), rec.rows, rec.status);
+
+  const State scales = bridge::nominal_scales(s.nominal_vehicle, s.speed);
+  const State X0 = obs::paper_initial_estimate(s.nominal_vehicle, s.speed);  // sec. 5
+  const int m_paper = sh.paper_set.size();
+  const auto y_paper = bridge::channel_slice(rec.y, 0, m_paper);
+  const auto y_imu = bridge::channel_slice(rec.y, m_paper, sh.imu_set.size());
+  const double fs_hz = s.sample_rate;  // sensors are sampled on the scenario's sample grid
+
+  std::vector<RunSummary> out;
+  std::vector<std::vector<State>> estimates;  // X_hat per setting, for the figure
+  estimates.reserve(kSettings.size());
+  for (Setting setting : kSettings) {
+    RunSummary r;
+    r.scenario = s.name;
+    r.plant = job.plant;
+    r.setting = setting;
+    r.plant_status = rec.status;
+    r.final_window = std::min(s.estimation.final_window, rec.rows.back().t - rec.rows.front().t);
+    r.scales = scales;
+    r.dir = (dir_rel / to_string(setting)).string();
+    std::unique_ptr<obs::Observer> ob = make_observer(sh, s, setting, r.observer);
+    const bool imu = setting == Setting::imu;
+    bridge::SensorNoise noise(imu ? sh.imu_set : sh.paper_set, fs_hz,
+                              bridge::seed_from_label(s.name + "/" + job.plant + "/" + to_string(setting), opt.seed),
+                              /*enabled=*/imu);  // paper and corrected are noise-free, as in the paper
+    const bridge::EstimationResult e =
+        bridge::run_estimation(rec, imu ? y_imu : y_paper, *ob, noise, X0, r.final_window, scales);
+    r.metrics = e.metrics;
+    r.static_estimate = e.static_estimate;
+    r.static_truth = e.static_truth;
+    const fs::path rdir = sh.out / r.dir;
+    fs::create_directories(rdir);
+    write_estimate_csv((rdir / "estimate.csv").string(), rec, e);
+    write_json((rdir / "metrics.json").string(), metrics_json(r));
+    estimates.push_back(e.X_hat);
+    out.push_back(std::move(r));
+  }
+  if (opt.figures) {
+    const fs::path png = dir / "states.png";
+    std::vector<double> t;
+    std::vector<State> truth;
+    for (const auto& row : rec.rows) {
+      t.push_back(row.t);
+      truth.push_back(row.X);
+    }
+    std::vector<Curve> curves;
+    for (std::size_t k = 0; k < kSettings.size(); ++k) curves.push_back({to_string(kSettings[k]), &estimates[k]});
+    plot_states(png.string(), s.name + " - " + job.plant + " plant", t, truth, curves);
+    figure = (dir_rel / "states.png").string();
+  }
+  const double t_all = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  std::ostringstream os;
+  os.precision(3);
+  os << "moto paper: " << s.name << " on " << job.plant << ": " << to_string(rec.status.status) << ", "
+     << rec.rows.size() << " samples, plant " << t_plant << " s, total " << t_all << " s";
+  sh.say(os.str());
+  return out;
+}
+
+std::string noise_summary(const SensorSet& set, double fs) {
+  std::ostringstream os;
+  os.precision(3);
+  os << "IMU set `" << set.name << "` sampled at the scenario rate; per channel sigma = ND sqrt(f_s) and bias: ";
+  for (int i = 0; i < set.size(); ++i) {
+    const auto& c = set.channels[i];
+    os << (i ? ", " : "") << to_string(c.channel) << " " << c.noise_density * std::sqrt(fs) << " / " << c.bias << " "
+       << unit_of(c.channel);
+  }
+  return os.str();
+}
+
+}  // namespace
+
+SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
+  const auto t_start = std::chrono::steady_clock::now();
+  Shared sh;
+  sh.opt = &opt;
+  sh.progress = progress;
+
+  // --- everything is loaded and validated before anything runs or is written ---
+  const std::vector<std::string> plants = opt.plants.empty() ? default_plants() : opt.plants;
+  const std::vector<std::string> avail = available_plants();
+  for (const auto& p : plants)
+    if (std::find(avail.begin(), avail.end(), p) == avail.end()) {
+      std::string a;
+      for (const auto& x : avail) a += (a.empty() ? "" : ", ") + x;
+      throw std::invalid_argument("--plant " + p + ": not available in this build; allowed: " + a);
+    }
+  const std::string dir = find_upwards(opt.scenario_dir, "scenario directory");
+  if (!fs::is_directory(dir)) throw InputError(dir, "", "not a directory; allowed: a directory of scenario files");
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  for (const auto& f : files) {
+    rider::Scenario s = rider::load_scenario(f);
+    if (!s.estimation.present)
+      throw InputError(f, "estimation", "missing; allowed: every scenario of the paper suite has an [estimation] table");
+    if (!opt.only.empty() && std::find(opt.only.begin(), opt.only.end(), s.name) == opt.only.end()) continue;
+    for (const auto& o : sh.scenarios)
+      if (o.name == s.name) throw InputError(f, "scenario.name", "'" + s.name + "' is used by " + o.file + " too");
+    sh.scenarios.push_back(std::move(s));
+  }
+  for (const auto& name : opt.only)
+    if (std::none_of(sh.scenarios.begin(), sh.scenarios.end(), [&](const auto& s) { return s.name == name; }))
+      throw std::invalid_argument("--only " + name + ": no scenario of that name in " + dir);
+  if (sh.scenarios.empty()) throw InputError(dir, "", "no scenario file (*.toml) in the directory");
+
+  sh.paper_set = io::load_sensor_set(find_upwards(opt.paper_sensors, "paper sensor set"));
+  sh.imu_set = io::load_sensor_set(find_upwards(opt.imu_sensors, "IMU sensor set"));
+  sh.merged = bridge::merged_sensor_set(sh.paper_set, sh.imu_set);
+  // The sensors are sampled on the scenario's grid: the sets' rates must be that grid's.
+  for (const auto& s : sh.scenarios)
+    for (const SensorSet* set : {&sh.paper_set, &sh.imu_set})
+      if (std::abs(set->rate_hz - s.sample_rate) > 1e-9 * s.sample_rate)
+        throw InputError(s.file, "scenario.sample_rate",
+                         std::to_string(s.sample_rate) + " Hz differs from the rate_hz " + std::to_string(set->rate_hz) +
+                             " Hz of sensor set '" + set->name + "'; allowed: the sensor rate (sensors are sampled on the scenario's grid)");
+  const obs::DesignWeights w = io::load_weights(find_upwards(opt.weights, "weights file"));
+
+  std::vector<double> grid;
+  for (double v : opt.schedule_speeds_kph) grid.push_back(v / 3.6);
+  obs::DesignOptions dopt;
+  dopt.rate_hz = 0.0;  // the suite runs the continuous observers
+  for (const auto& s : sh.scenarios) {
+    Designs& d = sh.designs[s.vehicle_file];
+    if (d.schedule_paper.designs.empty()) {
+      sh.say("moto paper: designing the gain schedules for " + s.vehicle_file);
+      d.schedule_paper = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, sh.paper_set, grid, w, dopt);
+      d.schedule_imu = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, sh.imu_set, grid, w, dopt);
+    }
+    const long key = speed_key(s.estimation.design_speed);
+    if (!d.fixed_paper.count(key))
+      d.fixed_paper.emplace(key, obs::design_observer(s.nominal_vehicle, ModelConfig::paper(), sh.paper_set,
+                                                      s.estimation.design_speed, w, dopt));
+  }
+
+  sh.out = fs::path(opt.out_dir);
+  fs::create_directories(sh.out);
+  fs::remove(sh.out / "report.md");  // a failed run must not leave an old, complete-looking report
+
+  // --- jobs: one per scenario and plant, run by a small pool of threads ---
+  std::vector<Job> jobs;
+  for (std::size_t i = 0; i < sh.scenarios.size(); ++i)
+    for (const auto& p : plants) jobs.push_back({i, p});
+  const int n_threads = std::max(1, std::min<int>(opt.jobs > 0 ? opt.jobs : static_cast<int>(std::thread::hardware_concurrency()),
+                                                  static_cast<int>(jobs.size())));
+  std::vector<std::vector<RunSummary>> results(jobs.size());
+  std::vector<std::string> figures(jobs.size());
+  std::vector<std::string> errors(jobs.size());
+  std::atomic<std::size_t> next{0};
+  auto worker = [&]() {
+    for (std::size_t j = next++; j < jobs.size(); j = next++) {
+      try {
+        results[j] = run_job(sh, jobs[j], figures[j]);
+      } catch (const std::exception& e) {
+        errors[j] = sh.scenarios[jobs[j].scenario].name + " on " + jobs[j].plant + ": " + e.what();
+      }
+    }
+  };
+  sh.say("moto paper: " + std::to_string(jobs.size()) + " plant runs (" + std::to_string(sh.scenarios.size()) +
+         " scenarios x " + std::to_string(plants.size()) + " plants) x 3 observer settings on " +
+         std::to_string(n_threads) + " threads");
+  std::vector<std::thread> pool;
+  for (int i = 0; i < n_threads; ++i) pool.emplace_back(worker);
+  for (auto& t : pool) t.join();
+  std::string failed;
+  for (const auto& e : errors)
+    if (!e.empty()) failed += (failed.empty() ? "" : "; ") + e;
+  if (!failed.empty()) throw std::runtime_error("moto paper: " + failed);
+
+  SuiteResult r;
+  r.plants = plants;
+  r.jobs = n_threads;
+  r.imu_noise_summary = noise_summary(sh.imu_set, sh.scenarios.front().sample_rate);
+  for (std::size_t i = 0; i < sh.scenarios.size(); ++i) {
+    ScenarioOutcome so;
+    so.scenario = sh.scenarios[i];
+    for (std::size_t j = 0; j < jobs.size(); ++j)
+      if (jobs[j].scenario == i) {
+        for (auto& x : results[j]) so.runs.push_back(std::move(x));
+        if (!figures[j].empty()) so.figures.push_back(figures[j]);
+      }
+    nlohmann::json arr = nlohmann::json::array();
+    for (const auto& x : so.runs) arr.push_back(metrics_json(x));
+    write_json((sh.out / so.scenario.name / "metrics.json").string(), arr);
+    r.scenarios.push_back(std::move(so));
+  }
+  r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
+  const std::string md = report_markdown(r, opt);
+  io::write_file_atomic((sh.out / "report.md").string(), [&](std::ostream& os) { os << md; });
+  sh.say("moto paper: wrote " + (sh.out / "report.md").string());
+  return r;
+}
+
+}  // namespace moto::suite

@@ -1,0 +1,68 @@
+#include "moto/suite/plants.hpp"
+
+#include <stdexcept>
+
+#include "moto/suite/paper_suite.hpp"
+#ifdef MOTO_HAVE_SIMBODY
+#include "moto/engines/realistic_run.hpp"
+#include "moto/engines/simbody_run.hpp"
+#endif
+
+namespace moto::suite {
+
+std::vector<std::string> available_plants() {
+#ifdef MOTO_HAVE_SIMBODY
+  return {"jourdain", "matched", "realistic"};
+#else
+  return {"jourdain"};
+#endif
+}
+
+std::vector<std::string> default_plants() {
+#ifdef MOTO_HAVE_SIMBODY
+  return {"matched", "realistic"};
+#else
+  return {"jourdain"};
+#endif
+}
+
+namespace {
+std::string allowed() {
+  std::string s;
+  for (const auto& p : available_plants()) s += (s.empty() ? "" : ", ") + p;
+  return s;
+}
+}  // namespace
+
+bridge::PlantRecord run_plant(const std::string& plant, const rider::Scenario& s, const SensorSet& sensors) {
+  if (plant == "jourdain") return bridge::record_jourdain(s, sensors);
+#ifdef MOTO_HAVE_SIMBODY
+  if (plant == "matched") {
+    engines::SimbodyRunOptions o;
+    o.sensors = &sensors;
+    engines::SimbodyRun run = engines::run_simbody(s, o);
+    bridge::PlantRecord r;
+    r.plant = plant;
+    r.sensors = sensors;
+    r.status = run.status;
+    r.rows = std::move(run.rows);
+    r.y = std::move(run.y);
+    return r;
+  }
+  if (plant == "realistic") {
+    engines::RealisticRunOptions o;
+    o.sensors = &sensors;
+    engines::RealisticScenarioRun run = engines::run_realistic(s, o);
+    bridge::PlantRecord r;
+    r.plant = plant;
+    r.sensors = sensors;
+    r.status = run.status;
+    r.rows = std::move(run.rows);
+    r.y = std::move(run.y);
+    return r;
+  }
+#endif
+  throw std::invalid_argument("plant '" + plant + "' is not available in this build; allowed: " + allowed());
+}
+
+}  // namespace moto::suite

@@ -1,0 +1,56 @@
+#include "run_outputs.hpp"
+
+#include <ostream>
+
+#include "moto/io/atomic_file.hpp"
+#include "moto/rider/truth_log.hpp"
+
+namespace moto::suite {
+
+void write_estimate_csv(const std::string& path, const bridge::PlantRecord& rec, const bridge::EstimationResult& r) {
+  io::write_file_atomic(path, [&](std::ostream& os) {
+    os << "time [s]";
+    for (int i = 0; i < ix::n; ++i) os << ',' << kStateNames[i] << " [" << kStateUnits[i] << ']';
+    for (int i = 0; i < ix::n; ++i) os << ",e_" << kStateNames[i] << " [" << kStateUnits[i] << ']';
+    os << '\n';
+    for (std::size_t k = 0; k < r.t.size(); ++k) {
+      os << rider::format_number(r.t[k]);
+      for (int i = 0; i < ix::n; ++i) os << ',' << rider::format_number(r.X_hat[k](i));
+      for (int i = 0; i < ix::n; ++i) os << ',' << rider::format_number(r.X_hat[k](i) - rec.rows[k].X(i));
+      os << '\n';
+    }
+  });
+}
+
+nlohmann::json metrics_json(const RunSummary& s) {
+  nlohmann::json j;
+  j["scenario"] = s.scenario;
+  j["plant"] = s.plant;
+  j["observer"] = s.observer;
+  j["setting"] = to_string(s.setting);
+  j["plant_status"] = to_string(s.plant_status.status);
+  j["plant_status_message"] = s.plant_status.message;
+  j["final_window_s"] = s.final_window;
+  nlohmann::json st = nlohmann::json::object();
+  for (int i = 0; i < ix::n; ++i) {
+    const bridge::ErrorMetrics& m = s.metrics[i];
+    st[kStateNames[i]] = {{"unit", kStateUnits[i]},
+                          {"static_error", m.static_error},
+                          {"rmse", m.rmse},
+                          {"peak_error", m.peak_error},
+                          {"static_error_rel", m.static_error_rel},
+                          {"rmse_rel", m.rmse_rel},
+                          {"peak_error_rel", m.peak_error_rel},
+                          {"scale", m.scale},
+                          {"static_estimate", s.static_estimate(i)},
+                          {"static_truth", s.static_truth(i)}};
+  }
+  j["states"] = st;
+  return j;
+}
+
+void write_json(const std::string& path, const nlohmann::json& j) {
+  io::write_file_atomic(path, [&](std::ostream& os) { os << j.dump(2) << '\n'; });
+}
+
+}  // namespace moto::suite

@@ -1,0 +1,26 @@
+// Files of one suite run (internal to moto::suite): estimate CSV and metrics JSON.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "moto/bridge/estimation_run.hpp"
+#include "moto/suite/paper_suite.hpp"
+
+namespace moto::suite {
+
+/// `time [s]`, the 14 estimates `name [unit]`, the 14 errors `e_name [unit]` (estimate - truth);
+/// written atomically.
+void write_estimate_csv(const std::string& path, const bridge::PlantRecord& rec, const bridge::EstimationResult& r);
+
+/// {"scenario", "plant", "observer", "setting", "plant_status", "final_window_s", "states": {name:
+/// {static_error, rmse, peak_error, static_error_rel, rmse_rel, peak_error_rel, scale, unit,
+/// static_estimate, static_truth}}}.
+nlohmann::json metrics_json(const RunSummary& s);
+
+/// Atomic write of a JSON value (2-space indent, trailing newline).
+void write_json(const std::string& path, const nlohmann::json& j);
+
+}  // namespace moto::suite

@@ -1,0 +1,177 @@
+// Tests of bridge/suite (moto paper): a two-scenario suite end to end on the matched Simbody plant
+// (the Jourdain plant in a build without Simbody) with every output file checked, the claims of
+// the report computed from the runs, and the refusals.
+#define BOOST_TEST_MODULE paper_suite_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+#include <unistd.h>
+
+#include "moto/io/input_error.hpp"
+#include "moto/suite/paper_suite.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  BOOST_REQUIRE_MESSAGE(in, "cannot read " << p);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+
+void write_text(const fs::path& p, const std::string& text) {
+  std::ofstream out(p);
+  out << text;
+}
+
+std::string replace(std::string t, const std::string& from, const std::string& to) {
+  const auto pos = t.find(from);
+  BOOST_REQUIRE_MESSAGE(pos != std::string::npos, "not found: " << from);
+  return t.replace(pos, from.size(), to);
+}
+
+/// A scenario directory with shortened copies (8 s, 2 s window) of two suite scenarios and the
+/// vehicle path made absolute (the directory is outside the source tree).
+fs::path short_suite_dir() {
+  const fs::path dir = fs::temp_directory_path() / ("moto_suite_test_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  fs::create_directories(dir / "scenarios");
+  for (const char* name : {"straight_50kph", "rider_mass_plus30_50kph"}) {
+    std::string t = read_text(test::source_path(std::string("scenarios/paper/") + name + ".toml"));
+    t = replace(t, "\"data/vehicles/gsxr1000.toml\"", "\"" + test::source_path("data/vehicles/gsxr1000.toml") + "\"");
+    t = replace(t, "duration = 15.0", "duration = 8.0");
+    t = replace(t, "final_window = 3.0", "final_window = 2.0");
+    write_text(dir / "scenarios" / (std::string(name) + ".toml"), t);
+  }
+  return dir;
+}
+
+suite::SuiteOptions options(const fs::path& dir) {
+  suite::SuiteOptions o;
+  o.scenario_dir = (dir / "scenarios").string();
+  o.out_dir = (dir / "out").string();
+  o.paper_sensors = test::source_path("data/sensors/paper.toml");
+  o.imu_sensors = test::source_path("data/sensors/imu.toml");
+  o.weights = test::source_path("data/weights/default.toml");
+  o.schedule_speeds_kph = {30, 40, 50, 60, 70};
+  o.plants = {suite::default_plants().front()};  // matched with Simbody, else jourdain
+  o.jobs = 2;
+  return o;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
+  const fs::path dir = short_suite_dir();
+  const suite::SuiteOptions o = options(dir);
+  const std::string plant = o.plants.front();
+  std::ostringstream progress;
+  const suite::SuiteResult r = suite::run_paper_suite(o, &progress);
+  BOOST_TEST_MESSAGE(progress.str());
+  BOOST_REQUIRE_EQUAL(r.scenarios.size(), 2u);
+  BOOST_CHECK(progress.str().find("straight_50kph on " + plant) != std::string::npos);
+
+  const fs::path out = o.out_dir;
+  const std::string report = read_text(out / "report.md");
+  BOOST_CHECK(report.find("has no model mismatch") != std::string::npos);
+  BOOST_CHECK(report.find("## straight_50kph") != std::string::npos);
+  BOOST_CHECK(report.find("| " + plant + " / corrected | F_fx ") != std::string::npos);
+  BOOST_CHECK(report.find("estimates change") != std::string::npos);  // the rider-mass claim, computed
+
+  for (const char* name : {"straight_50kph", "rider_mass_plus30_50kph"}) {
+    const fs::path sd = out / name;
+    const nlohmann::json all = nlohmann::json::parse(read_text(sd / "metrics.json"));
+    BOOST_REQUIRE(all.is_array());
+    BOOST_CHECK_EQUAL(all.size(), 3u);  // one plant x three settings
+    for (const auto& m : all) {
+      for (const char* key : {"scenario", "plant", "observer", "states"}) BOOST_CHECK_MESSAGE(m.contains(key), key);
+      BOOST_CHECK_EQUAL(m["scenario"].get<std::string>(), name);
+      BOOST_REQUIRE_EQUAL(m["states"].size(), 14u);
+      for (const auto& [state, v] : m["states"].items())
+        for (const char* key : {"static_error", "rmse", "peak_error", "static_error_rel"})
+          BOOST_CHECK_MESSAGE(v.contains(key) && v[key].is_number(), state << "." << key);
+      const std::string setting = m["setting"].get<std::string>();
+      const fs::path rd = sd / plant / setting;
+      BOOST_CHECK(nlohmann::json::parse(read_text(rd / "metrics.json")) == m);  // per-run copy
+      const std::string est = read_text(rd / "estimate.csv");
+      BOOST_CHECK(est.rfind("time [s],psi [rad],", 0) == 0);
+      BOOST_CHECK(est.find(",e_F_ry [N]\n") != std::string::npos);
+      // 8 s at 200 Hz: header + 1601 rows.
+      BOOST_CHECK_EQUAL(std::count(est.begin(), est.end(), '\n'), 1602);
+      // Noise-free settings against a plant without model mismatch (corrected) converge; the
+      // paper's 5 N claim on the longitudinal forces is checked for every setting but `paper`
+      // (paper profile: the paper's force errors are a model mismatch by design, spec 3).
+      if (setting == "corrected") {
+        BOOST_CHECK_LT(std::abs(m["states"]["F_fx"]["static_error"].get<double>()), 5.0);
+        BOOST_CHECK_LT(std::abs(m["states"]["F_rx"]["static_error"].get<double>()), 5.0);
+        BOOST_CHECK_LT(std::abs(m["states"]["v_x"]["static_error_rel"].get<double>()), 1e-3);
+      }
+    }
+    BOOST_CHECK(fs::exists(sd / plant / "truth.csv"));
+    BOOST_CHECK(fs::exists(sd / plant / "truth.csv.status"));
+    const std::string png = read_text(sd / plant / "states.png");
+    BOOST_CHECK(png.size() > 1000 && png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+  }
+  // No temporary file is left anywhere in the output tree.
+  for (const auto& e : fs::recursive_directory_iterator(out))
+    BOOST_CHECK_MESSAGE(e.path().string().find(".tmp.") == std::string::npos, "left over: " << e.path());
+
+  // Deterministic: a second run writes the same numbers (IMU noise seeded per run label).
+  suite::SuiteOptions o2 = o;
+  o2.out_dir = (dir / "out2").string();
+  o2.figures = false;
+  o2.jobs = 1;
+  suite::run_paper_suite(o2, nullptr);
+  BOOST_CHECK(read_text(out / "straight_50kph" / "metrics.json") ==
+              read_text(fs::path(o2.out_dir) / "straight_50kph" / "metrics.json"));
+  fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(refusals) {
+  const fs::path dir = short_suite_dir();
+  suite::SuiteOptions o = options(dir);
+  o.figures = false;
+  auto refused = [&](const suite::SuiteOptions& opt, const std::string& needle) {
+    try {
+      suite::run_paper_suite(opt, nullptr);
+      BOOST_ERROR("accepted; expected a refusal mentioning " << needle);
+    } catch (const std::exception& e) {
+      BOOST_TEST_MESSAGE("refused: " << e.what());
+      BOOST_CHECK_MESSAGE(std::string(e.what()).find(needle) != std::string::npos, e.what());
+    }
+    BOOST_CHECK(!fs::exists(fs::path(opt.out_dir) / "report.md"));
+  };
+  suite::SuiteOptions a = o;
+  a.scenario_dir = (dir / "nowhere").string();
+  refused(a, "not found");
+  suite::SuiteOptions b = o;
+  b.plants = {"bikesim"};
+  refused(b, "allowed:");
+  suite::SuiteOptions c = o;
+  c.only = {"no_such_scenario"};
+  refused(c, "no_such_scenario");
+  // A scenario sampled off the sensors' rate.
+  {
+    const fs::path f = dir / "scenarios" / "straight_50kph.toml";
+    const std::string good = read_text(f);
+    write_text(f, replace(good, "sample_rate = 200.0", "sample_rate = 100.0"));
+    refused(o, "straight_50kph.toml: scenario.sample_rate: 100");
+    write_text(f, good);
+  }
+  // A scenario without [estimation] in the suite directory: named with its file and key.
+  write_text(dir / "scenarios" / "plain.toml",
+             replace(read_text(test::source_path("scenarios/straight_80kph.toml")), "\"data/vehicles/gsxr1000.toml\"",
+                     "\"" + test::source_path("data/vehicles/gsxr1000.toml") + "\""));
+  refused(o, "plain.toml: estimation: missing");
+  fs::remove_all(dir);
+}
