@@ -137,6 +137,30 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
   fs::remove_all(dir);
 }
 
+BOOST_AUTO_TEST_CASE(realistic_truth_log_has_the_extra_columns) {
+  // The realistic plant's truth log in the suite: the 29 standard columns plus pitch, heave and
+  // suspension travel (issue 6). A build without Simbody must refuse the plant instead.
+  const fs::path dir = short_suite_dir();
+  suite::SuiteOptions o = options(dir);
+  o.plants = {"realistic"};
+  o.only = {"straight_50kph"};
+  o.figures = false;
+  const auto avail = suite::available_plants();
+  if (std::find(avail.begin(), avail.end(), "realistic") == avail.end()) {
+    BOOST_CHECK_THROW(suite::run_paper_suite(o, nullptr), std::invalid_argument);
+    BOOST_TEST_MESSAGE("no Simbody in this build: the realistic plant is refused");
+  } else {
+    suite::run_paper_suite(o, nullptr);
+    std::ifstream in(fs::path(o.out_dir) / "straight_50kph" / "realistic" / "truth.csv");
+    std::string header;
+    std::getline(in, header);
+    BOOST_CHECK_EQUAL(std::count(header.begin(), header.end(), ',') + 1, 34);
+    BOOST_CHECK(header.find("pitch [rad]") != std::string::npos);
+    BOOST_CHECK(fs::exists(fs::path(o.out_dir) / "straight_50kph" / "realistic" / "truth.csv.status"));
+  }
+  fs::remove_all(dir);
+}
+
 BOOST_AUTO_TEST_CASE(refusals) {
   const fs::path dir = short_suite_dir();
   suite::SuiteOptions o = options(dir);

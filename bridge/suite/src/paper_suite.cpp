@@ -127,7 +127,10 @@ std::vector<RunSummary> run_job(Shared& sh, const Job& job, std::string& figure)
   const fs::path dir_rel = fs::path(s.name) / job.plant;
   const fs::path dir = sh.out / dir_rel;
   fs::create_directories(dir);
-  rider::write_run((dir / "truth.csv").string(), rec.rows, rec.status);
+  if (rec.write_truth)
+    rec.write_truth((dir / "truth.csv").string());
+  else
+    rider::write_run((dir / "truth.csv").string(), rec.rows, rec.status);
 
   const State scales = bridge::nominal_scales(s.nominal_vehicle, s.speed);
   const State X0 = obs::paper_initial_estimate(s.nominal_vehicle, s.speed);  // sec. 5

@@ -1,11 +1,13 @@
 #include "moto/suite/plants.hpp"
 
+#include <memory>
 #include <stdexcept>
 
 #include "moto/suite/paper_suite.hpp"
 #ifdef MOTO_HAVE_SIMBODY
 #include "moto/engines/realistic_run.hpp"
 #include "moto/engines/simbody_run.hpp"
+#include "moto/reference_sim/realistic_truth_log.hpp"
 #endif
 
 namespace moto::suite {
@@ -59,6 +61,9 @@ bridge::PlantRecord run_plant(const std::string& plant, const rider::Scenario& s
     r.status = run.status;
     r.rows = std::move(run.rows);
     r.y = std::move(run.y);
+    // The realistic log: the standard columns plus pitch, heave and suspension travel (issue 6).
+    auto samples = std::make_shared<sim::RealisticRun>(std::move(run.run));
+    r.write_truth = [samples](const std::string& path) { sim::write_realistic_run(path, *samples); };
     return r;
   }
 #endif

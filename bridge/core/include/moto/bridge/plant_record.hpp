@@ -4,6 +4,7 @@
 // `matched` and `realistic` plants in moto::engines (they fill the same record).
 #pragma once
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -20,8 +21,10 @@ struct PlantRecord {
   std::vector<Eigen::VectorXd> y;      ///< clean measurements of `sensors`, one per row
   SensorSet sensors;                   ///< channel order of y
   rider::RunStatus status;
-  std::vector<std::string> extra_columns;  ///< names "[unit]" of plant-specific extra truth columns
-  std::vector<Eigen::VectorXd> extras;     ///< per row (e.g. pitch, heave of the realistic plant)
+  /// Writes the plant's own truth log and status sidecar to a path (the realistic plant's log
+  /// carries extra columns: pitch, heave, suspension travel). Empty: the standard 29-column log
+  /// of `rows` (rider::write_run).
+  std::function<void(const std::string& log_path)> write_truth;
 };
 
 /// The channels of `a` followed by those of `b`, with b's mount and rate: one plant pass then
