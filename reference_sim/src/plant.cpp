@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "moto/reference_sim/inertia_check.hpp"
+#include "simtk_convert.hpp"
 
 namespace moto::sim {
 
@@ -17,9 +18,7 @@ using SimTK::Vec3;
 namespace {
 
 /// Simbody inertia from tensor elements (spec 9: Inertia(xx, yy, zz, xy, xz, yz)).
-SimTK::Inertia to_inertia(const Eigen::Matrix3d& I) {
-  return SimTK::Inertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
-}
+using detail::to_inertia;  // simtk_convert.hpp
 
 /// Mass properties about the body frame origin, given the central inertia and the CoM (spec 9).
 SimTK::MassProperties mass_props(const RigidBodyParams& b, const Vec3& com) {

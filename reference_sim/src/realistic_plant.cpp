@@ -8,6 +8,7 @@
 #include <string>
 
 #include "moto/reference_sim/inertia_check.hpp"
+#include "simtk_convert.hpp"
 
 namespace moto::sim {
 
@@ -18,9 +19,7 @@ using SimTK::Vec3;
 
 namespace {
 
-SimTK::Inertia to_inertia(const Eigen::Matrix3d& I) {
-  return SimTK::Inertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2));
-}
+using detail::to_inertia;  // simtk_convert.hpp
 Vec3 simtk(const Eigen::Vector3d& v) { return Vec3(v[0], v[1], v[2]); }
 
 /// Parallel-axis term m ((r.r) 1 - r r^T).
