@@ -26,7 +26,8 @@ Equilibrium straight_running_equilibrium(const VehicleParams& p, const ModelConf
   validate(cfg);
   if (!(V >= kMinEquilibriumSpeed * (1 - 1e-12) && V <= kMaxEquilibriumSpeed * (1 + 1e-12))) {
     std::ostringstream os;
-    os << "equilibrium: speed " << V * 3.6 << " km/h is outside the allowed range 10..250 km/h";
+    os << "equilibrium: speed " << V * 3.6 << " km/h is outside the allowed range " << kMinEquilibriumSpeed * 3.6
+       << ".." << kMaxEquilibriumSpeed * 3.6 << " km/h";
     throw std::invalid_argument(os.str());
   }
   const StaticLoads loads = static_loads(p);
