@@ -36,6 +36,22 @@ std::string allowed() {
 }
 }  // namespace
 
+#ifdef MOTO_HAVE_SIMBODY
+namespace {
+/// The parts every Simbody run has in common (SimbodyRun, RealisticScenarioRun).
+template <class Run>
+bridge::PlantRecord record_of(const std::string& plant, const SensorSet& sensors, Run& run) {
+  bridge::PlantRecord r;
+  r.plant = plant;
+  r.sensors = sensors;
+  r.status = run.status;
+  r.rows = std::move(run.rows);
+  r.y = std::move(run.y);
+  return r;
+}
+}  // namespace
+#endif
+
 bridge::PlantRecord run_plant(const std::string& plant, const rider::Scenario& s, const SensorSet& sensors) {
   if (plant == "jourdain") return bridge::record_jourdain(s, sensors);
 #ifdef MOTO_HAVE_SIMBODY
@@ -43,24 +59,13 @@ bridge::PlantRecord run_plant(const std::string& plant, const rider::Scenario& s
     engines::SimbodyRunOptions o;
     o.sensors = &sensors;
     engines::SimbodyRun run = engines::run_simbody(s, o);
-    bridge::PlantRecord r;
-    r.plant = plant;
-    r.sensors = sensors;
-    r.status = run.status;
-    r.rows = std::move(run.rows);
-    r.y = std::move(run.y);
-    return r;
+    return record_of(plant, sensors, run);
   }
   if (plant == "realistic") {
     engines::RealisticRunOptions o;
     o.sensors = &sensors;
     engines::RealisticScenarioRun run = engines::run_realistic(s, o);
-    bridge::PlantRecord r;
-    r.plant = plant;
-    r.sensors = sensors;
-    r.status = run.status;
-    r.rows = std::move(run.rows);
-    r.y = std::move(run.y);
+    bridge::PlantRecord r = record_of(plant, sensors, run);
     // The realistic log: the standard columns plus pitch, heave and suspension travel (issue 6).
     auto samples = std::make_shared<sim::RealisticRun>(std::move(run.run));
     r.write_truth = [samples](const std::string& path) { sim::write_realistic_run(path, *samples); };
