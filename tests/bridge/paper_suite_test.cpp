@@ -108,9 +108,10 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
       BOOST_CHECK(est.find(",e_F_ry [N]\n") != std::string::npos);
       // 8 s at 200 Hz: header + 1601 rows.
       BOOST_CHECK_EQUAL(std::count(est.begin(), est.end(), '\n'), 1602);
-      // Noise-free settings against a plant without model mismatch (corrected) converge; the
-      // paper's 5 N claim on the longitudinal forces is checked for every setting but `paper`
-      // (paper profile: the paper's force errors are a model mismatch by design, spec 3).
+      // `corrected` against a plant without model mismatch converges. The bounds are loose on
+      // purpose (the suite passes numbers through; the convergence itself is bounded by the linear
+      // error theory in estimation_run_test, ||z|| 0.063 -> 2e-5 after 8 s): the paper's 5 N on
+      // the longitudinal forces, and 1e-3 of V on the forward speed.
       if (setting == "corrected") {
         BOOST_CHECK_LT(std::abs(m["states"]["F_fx"]["static_error"].get<double>()), 5.0);
         BOOST_CHECK_LT(std::abs(m["states"]["F_rx"]["static_error"].get<double>()), 5.0);
