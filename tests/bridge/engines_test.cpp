@@ -11,6 +11,7 @@
 #include <Eigen/Geometry>
 
 #include "check_close.hpp"
+#include "moto/engines/realistic_run.hpp"
 #include "moto/engines/simbody_run.hpp"
 #include "moto/reference_sim/plant.hpp"
 #include "moto/reference_sim/plant_sensors.hpp"
@@ -158,4 +159,42 @@ BOOST_AUTO_TEST_CASE(simbody_run_returns_measurements_per_row) {
                                                           << worst_prev_u);
   BOOST_CHECK_LE(worst, 1e-12);
   BOOST_CHECK_GT(worst_prev_u, 1e3 * 1e-12);
+}
+
+BOOST_AUTO_TEST_CASE(realistic_run_settles_before_the_log) {
+  // run_realistic with settle_time: the log starts at the plant's own straight-running steady
+  // state. Without settling the matched equilibrium on the settled pose moves ~70 N of load from
+  // front to rear within the first second (drag and drive pitch moments); with 3 s of settling
+  // the front load must stay within 1 N over the first logged second: 5x below the resolution of
+  // the paper's 5 N claim, which the suite checks against this plant.
+  rider::Scenario s = rider::load_scenario(test::source_path("scenarios/straight_80kph.toml"));
+  s.duration = 1.0;
+  auto range_F_fz = [](const engines::RealisticScenarioRun& r) {
+    double lo = 1e300, hi = -1e300;
+    for (const auto& row : r.rows) lo = std::min(lo, row.Fz[0]), hi = std::max(hi, row.Fz[0]);
+    return hi - lo;
+  };
+  const engines::RealisticScenarioRun raw = engines::run_realistic(s);
+  engines::RealisticRunOptions o;
+  o.settle_time = 3.0;
+  const engines::RealisticScenarioRun settled = engines::run_realistic(s, o);
+  BOOST_REQUIRE(settled.status.status == SimStatus::completed);
+  BOOST_TEST_MESSAGE("front load range over the first second: " << range_F_fz(raw) << " N from the start, "
+                                                                << range_F_fz(settled) << " N after settling");
+  BOOST_CHECK_GT(range_F_fz(raw), 50.0);
+  BOOST_CHECK_LT(range_F_fz(settled), 1.0);
+  // The log's clock and position start at the end of the settling.
+  BOOST_REQUIRE_EQUAL(settled.rows.size(), raw.rows.size());
+  BOOST_CHECK_EQUAL(settled.rows.front().t, 0.0);
+  MOTO_CHECK_CLOSE(settled.rows.back().t, 1.0, (test::Tol{1e-12, 1e-12}), "last sample time");
+  // x starts near 0: the settling covered V * 3 s from x = -V * 3 s; the speed stays within the
+  // rider's regulation (< 1 % of V over 3 s: < 0.03 V * 1 s of position).
+  MOTO_CHECK_CLOSE(settled.rows.front().x, 0.0, (test::Tol{0.0, 0.03 * s.speed}), "x at t = 0");
+  // Refused for a negative time (a replay scenario is refused too: it is time-indexed).
+  o.settle_time = -1.0;
+  BOOST_CHECK_THROW(engines::run_realistic(s, o), std::invalid_argument);
+  rider::Scenario replay = s;
+  replay.type = rider::ManoeuvreType::replay;
+  o.settle_time = 3.0;
+  BOOST_CHECK_THROW(engines::run_realistic(replay, o), std::invalid_argument);
 }

@@ -53,7 +53,14 @@ RealisticScenarioRun run_realistic(const rider::Scenario& s, const RealisticRunO
   so.sample_period = 1.0 / s.sample_rate;
   so.control_period = 1.0 / s.sample_rate;
   sim::RealisticSimulator simulator(plant, so);
-  const RealisticStart start = realistic_straight_start(plant, s.speed);
+  if (!(opt.settle_time >= 0.0) || !std::isfinite(opt.settle_time))
+    throw std::invalid_argument("run_realistic: settle_time must be >= 0 s, got " + std::to_string(opt.settle_time));
+  if (opt.settle_time > 0.0 && s.type == rider::ManoeuvreType::replay)
+    throw std::invalid_argument("run_realistic: settle_time > 0 with a replay scenario; allowed: 0 (a replay is time-indexed)");
+  RealisticStart start = realistic_straight_start(plant, s.speed);
+  const long n_settle = std::lround(opt.settle_time * s.sample_rate);  // samples run before the log
+  const double t_settle = static_cast<double>(n_settle) / s.sample_rate;  // on the sample grid
+  start.Z(ifull::x) = -s.speed * t_settle;
   // The rider reads Z in `body` speeds (the realistic X has the same meaning, get_X) and designs
   // on the default model, as in run_simbody.
   const ModelConfig design_cfg;
@@ -66,11 +73,12 @@ RealisticScenarioRun run_realistic(const rider::Scenario& s, const RealisticRunO
   out.status.engine = "simbody-realistic";
   // One sample per chunk: the chunk ends at the sample instant (or at the end condition), so the
   // simulator's state is the sample's and gives its full pose (pitch, heave, suspension).
-  auto take = [&](const sim::RealisticRun& chunk) {
+  auto take = [&](const sim::RealisticRun& chunk, bool log) {
     if (chunk.samples.size() > 1)
       throw std::logic_error("run_realistic: a one-sample chunk returned " + std::to_string(chunk.samples.size()) +
                              " samples");
     for (const auto& smp : chunk.samples) {
+      if (!log) continue;  // settling: not logged
       out.run.samples.push_back(smp);
       out.rows.push_back(sim::realistic_truth_row(smp));
       out.Z.push_back(smp.Z);
@@ -84,11 +92,11 @@ RealisticScenarioRun run_realistic(const rider::Scenario& s, const RealisticRunO
     }
     return true;
   };
-  const long n = std::lround(s.duration * s.sample_rate);
+  const long n = std::lround(s.duration * s.sample_rate) + n_settle;
   try {
-    if (take(simulator.run(0.0, rider)))
+    if (take(simulator.run(0.0, rider), n_settle == 0))
       for (long k = 1; k <= n; ++k)
-        if (!take(simulator.run(static_cast<double>(k) / s.sample_rate, rider))) break;
+        if (!take(simulator.run(static_cast<double>(k) / s.sample_rate, rider), k >= n_settle)) break;
   } catch (const std::logic_error&) {
     throw;
   } catch (const std::exception& e) {  // the simulator catches Simbody's own; this is the rider's or ours
@@ -106,7 +114,13 @@ RealisticScenarioRun run_realistic(const rider::Scenario& s, const RealisticRunO
   }
   out.run.status = out.status.status;
   out.run.message = out.status.message;
-  out.run.t_end = simulator.time();
+  out.run.t_end = simulator.time() - t_settle;
+  if (t_settle > 0.0) {  // the log's clock starts at the end of the settling
+    for (auto& r : out.rows) r.t -= t_settle;
+    for (auto& smp : out.run.samples) smp.t -= t_settle;
+    if (out.rows.empty() && out.status.status != SimStatus::completed)
+      out.status.message += " (during the " + std::to_string(t_settle) + " s of settling, before the log)";
+  }
   const sim::IntegratorStats st = simulator.stats();
   out.steps_taken = st.steps_taken;
   out.realizations = st.realizations;

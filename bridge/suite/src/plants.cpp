@@ -64,6 +64,9 @@ bridge::PlantRecord run_plant(const std::string& plant, const rider::Scenario& s
   if (plant == "realistic") {
     engines::RealisticRunOptions o;
     o.sensors = &sensors;
+    // The plant's own straight-running steady state (issue 5): 3 s of settling before t = 0,
+    // ~15 time constants of the slowest settling mode (docs/paper_suite.md).
+    o.settle_time = kRealisticSettleTime;
     engines::RealisticScenarioRun run = engines::run_realistic(s, o);
     bridge::PlantRecord r = record_of(plant, sensors, run);
     // The realistic log: the standard columns plus pitch, heave and suspension travel (issue 6).

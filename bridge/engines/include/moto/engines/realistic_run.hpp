@@ -27,6 +27,14 @@ struct RealisticRunOptions {
   const sim::RealisticParams* params = nullptr;
   sim::RealisticConfig config;          ///< plant switches (default: full model)
   const SensorSet* sensors = nullptr;   ///< when set, RealisticScenarioRun::y is filled (not owned)
+  /// [s] Settling before the log starts (>= 0; not with a replay, which is time-indexed). The
+  /// realistic start (matched equilibrium on the settled pose) is not the realistic plant's own
+  /// steady state: drag and drive pitch moments move load between the tyres, rolling resistance
+  /// needs drive torque. With settle_time > 0 the plant first runs straight with the scenario's
+  /// rider for settle_time, starting at x = -V settle_time so that a manoeuvre (placed by
+  /// distance) is where it would be; the log then starts at t = 0 at the end of the settling,
+  /// the rider's state carried over. 0 (default): log from the realistic start.
+  double settle_time = 0.0;
 };
 
 struct RealisticScenarioRun {

@@ -10,6 +10,9 @@
 
 namespace moto::suite {
 
+/// [s] Settling of the realistic plant before its log starts (engines::RealisticRunOptions).
+constexpr double kRealisticSettleTime = 3.0;
+
 /// Throws std::invalid_argument naming the allowed plants for an unknown or unavailable name.
 bridge::PlantRecord run_plant(const std::string& plant, const rider::Scenario& s, const SensorSet& sensors);
 
