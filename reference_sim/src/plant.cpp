@@ -6,7 +6,7 @@
 #include <stdexcept>
 
 #include "moto/reference_sim/inertia_check.hpp"
-#include "simtk_convert.hpp"
+#include "simtk_support.hpp"
 
 namespace moto::sim {
 
@@ -18,7 +18,7 @@ using SimTK::Vec3;
 namespace {
 
 /// Simbody inertia from tensor elements (spec 9: Inertia(xx, yy, zz, xy, xz, yz)).
-using detail::to_inertia;  // simtk_convert.hpp
+using detail::to_inertia;  // simtk_support.hpp
 
 /// Mass properties about the body frame origin, given the central inertia and the CoM (spec 9).
 SimTK::MassProperties mass_props(const RigidBodyParams& b, const Vec3& com) {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "moto/reference_sim/inertia_check.hpp"
-#include "simtk_convert.hpp"
+#include "simtk_support.hpp"
 
 namespace moto::sim {
 
@@ -19,7 +19,7 @@ using SimTK::Vec3;
 
 namespace {
 
-using detail::to_inertia;  // simtk_convert.hpp
+using detail::to_inertia;  // simtk_support.hpp
 Vec3 simtk(const Eigen::Vector3d& v) { return Vec3(v[0], v[1], v[2]); }
 
 /// Parallel-axis term m ((r.r) 1 - r r^T).

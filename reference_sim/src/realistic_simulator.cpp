@@ -2,6 +2,8 @@
 // samples are report times), plus fall / failure end conditions checked after every internal step.
 #include "moto/reference_sim/realistic_simulator.hpp"
 
+#include "simtk_support.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -170,16 +172,6 @@ RealisticRun RealisticSimulator::run(double t_end, const Rider& rider) {
 double RealisticSimulator::time() const { return impl_->integ->getTime(); }
 const SimTK::State& RealisticSimulator::state() const { return impl_->integ->getState(); }
 
-IntegratorStats RealisticSimulator::stats() const {
-  const SimTK::Integrator& i = *impl_->integ;
-  IntegratorStats st;
-  st.steps_taken = i.getNumStepsTaken();
-  st.steps_attempted = i.getNumStepsAttempted();
-  st.realizations = i.getNumRealizations();
-  st.error_test_failures = i.getNumErrorTestFailures();
-  st.convergence_test_failures = i.getNumConvergenceTestFailures();
-  st.reinitializations = impl_->reinits;
-  return st;
-}
+IntegratorStats RealisticSimulator::stats() const { return detail::integrator_stats(*impl_->integ, impl_->reinits); }
 
 }  // namespace moto::sim

@@ -1,6 +1,8 @@
 // Toroidal compliant tyre (issue 6): see realistic_tyre_element.hpp for the geometry.
 #include "moto/reference_sim/realistic_tyre_element.hpp"
 
+#include "simtk_support.hpp"
+
 #include <algorithm>
 #include <cmath>
 
@@ -27,20 +29,11 @@ RealisticTyreElement::RealisticTyreElement(const SimTK::GeneralForceSubsystem& f
 
 void RealisticTyreElement::realizeTopology(State& s) const { z0_ = forces_->allocateZ(s, SimTK::Vector(4, 0.0)); }
 
-Vec4 RealisticTyreElement::getRelaxedForces(const State& s) const {
-  const SimTK::Vector& z = forces_->getZ(s);
-  return Vec4(z[z0_], z[z0_ + 1], z[z0_ + 2], z[z0_ + 3]);
-}
+Vec4 RealisticTyreElement::getRelaxedForces(const State& s) const { return detail::get_z4(*forces_, s, z0_); }
 
-void RealisticTyreElement::setRelaxedForces(State& s, const Vec4& F) const {
-  SimTK::Vector& z = forces_->updZ(s);
-  for (int i = 0; i < 4; ++i) z[z0_ + i] = F[i];
-}
+void RealisticTyreElement::setRelaxedForces(State& s, const Vec4& F) const { detail::set_z4(*forces_, s, z0_, F); }
 
-Vec4 RealisticTyreElement::getRelaxedForceRates(const State& s) const {
-  const SimTK::Vector& zd = forces_->getZDot(s);
-  return Vec4(zd[z0_], zd[z0_ + 1], zd[z0_ + 2], zd[z0_ + 3]);
-}
+Vec4 RealisticTyreElement::getRelaxedForceRates(const State& s) const { return detail::get_zdot4(*forces_, s, z0_); }
 
 RealisticContact RealisticTyreElement::evaluate_one(const State& s, int k, const Vec4& F) const {
   const MobilizedBody& wheel = matter_->getMobilizedBody(k == kFront ? bodies_.front_wheel : bodies_.rear_wheel);

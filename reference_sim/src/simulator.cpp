@@ -4,6 +4,8 @@
 // initialize may return without stepping, so everything is driven by a loop on the time reached.
 #include "moto/reference_sim/simulator.hpp"
 
+#include "simtk_support.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -126,16 +128,6 @@ double Simulator::time() const { return impl_->integ->getTime(); }
 const SimTK::State& Simulator::state() const { return impl_->integ->getState(); }
 const SimulatorOptions& Simulator::options() const { return impl_->opt; }
 
-IntegratorStats Simulator::stats() const {
-  const SimTK::Integrator& i = *impl_->integ;
-  IntegratorStats st;
-  st.steps_taken = i.getNumStepsTaken();
-  st.steps_attempted = i.getNumStepsAttempted();
-  st.realizations = i.getNumRealizations();
-  st.error_test_failures = i.getNumErrorTestFailures();
-  st.convergence_test_failures = i.getNumConvergenceTestFailures();
-  st.reinitializations = impl_->reinits;
-  return st;
-}
+IntegratorStats Simulator::stats() const { return detail::integrator_stats(*impl_->integ, impl_->reinits); }
 
 }  // namespace moto::sim

@@ -1,6 +1,8 @@
 // Tyre contact, slips, steady-state law and relaxation on Simbody body states (spec 5).
 #include "moto/reference_sim/tyre_force_element.hpp"
 
+#include "simtk_support.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -32,20 +34,11 @@ void TyreForceElement::realizeTopology(State& s) const {
   z0_ = forces_->allocateZ(s, SimTK::Vector(4, 0.0));
 }
 
-Vec4 TyreForceElement::getRelaxedForces(const State& s) const {
-  const SimTK::Vector& z = forces_->getZ(s);
-  return Vec4(z[z0_], z[z0_ + 1], z[z0_ + 2], z[z0_ + 3]);
-}
+Vec4 TyreForceElement::getRelaxedForces(const State& s) const { return detail::get_z4(*forces_, s, z0_); }
 
-void TyreForceElement::setRelaxedForces(State& s, const Vec4& F) const {
-  SimTK::Vector& z = forces_->updZ(s);
-  for (int i = 0; i < 4; ++i) z[z0_ + i] = F[i];
-}
+void TyreForceElement::setRelaxedForces(State& s, const Vec4& F) const { detail::set_z4(*forces_, s, z0_, F); }
 
-Vec4 TyreForceElement::getRelaxedForceRates(const State& s) const {
-  const SimTK::Vector& zd = forces_->getZDot(s);
-  return Vec4(zd[z0_], zd[z0_ + 1], zd[z0_ + 2], zd[z0_ + 3]);
-}
+Vec4 TyreForceElement::getRelaxedForceRates(const State& s) const { return detail::get_zdot4(*forces_, s, z0_); }
 
 ContactSample TyreForceElement::evaluate_one(const State& s, int k, const Vec4& F) const {
   const MobilizedBody& wheel =
