@@ -9,6 +9,7 @@ add_library(moto_estimator
   src/simulate.cpp
   src/equilibrium.cpp
   src/sensors.cpp
+  src/state_scales.cpp
 )
 add_library(moto::estimator ALIAS moto_estimator)
 target_include_directories(moto_estimator PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

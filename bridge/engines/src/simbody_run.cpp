@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "moto/estimator/jourdain.hpp"
+#include "moto/estimator/state_scales.hpp"
 #include "moto/reference_sim/initial_state.hpp"
 #include "moto/reference_sim/plant.hpp"
 #include "moto/reference_sim/plant_sensors.hpp"
@@ -99,16 +100,9 @@ SimbodyRun run_simbody(const rider::Scenario& s, const SimbodyRunOptions& opt) {
 }
 
 FullState trajectory_scales(const VehicleParams& p, double V) {
-  const StaticLoads L = static_loads(p);
   FullState s;
-  s(ix::psi) = s(ix::phi) = s(ix::delta) = 1.0;                     // 1 rad
-  s(ix::v_x) = s(ix::v_y) = V;                                       // initial speed
-  s(ix::psi_dot) = s(ix::phi_dot) = s(ix::delta_dot) = V / 1.0;      // speed over 1 m [1/s]
-  s(ix::thf_dot) = V / p.front_wheel.radius;                         // speed over the wheel radius
-  s(ix::thr_dot) = V / p.rear_wheel.radius;
-  s(ix::F_fx) = s(ix::F_fy) = L.F_fz;                                // static loads
-  s(ix::F_rx) = s(ix::F_ry) = L.F_rz;
-  s(ifull::x) = s(ifull::y) = V * 1.0;                               // distance run in 1 s
+  s.head<ix::n>() = nominal_scales(p, V);  // the 14 states (state_scales.hpp)
+  s(ifull::x) = s(ifull::y) = V * 1.0;     // distance run in 1 s
   return s;
 }
 

@@ -132,7 +132,7 @@ std::vector<RunSummary> run_job(Shared& sh, const Job& job, std::string& figure)
   else
     rider::write_run((dir / "truth.csv").string(), rec.rows, rec.status);
 
-  const State scales = bridge::nominal_scales(s.nominal_vehicle, s.speed);
+  const State scales = nominal_scales(s.nominal_vehicle, s.speed);
   const State X0 = obs::paper_initial_estimate(s.nominal_vehicle, s.speed);  // sec. 5
   const int m_paper = sh.paper_set.size();
   const auto y_paper = bridge::channel_slice(rec.y, 0, m_paper);

@@ -17,6 +17,7 @@
 #include "moto/bridge/metrics.hpp"
 #include "moto/bridge/plant_record.hpp"
 #include "moto/bridge/sensor_noise.hpp"
+#include "moto/estimator/state_scales.hpp"
 #include "moto/estimator/observer/observer.hpp"
 
 namespace moto::bridge {

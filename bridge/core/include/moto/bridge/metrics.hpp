@@ -5,8 +5,6 @@
 #include <string>
 #include <vector>
 
-#include "moto/estimator/state.hpp"
-#include "moto/estimator/vehicle_params.hpp"
 
 namespace moto::bridge {
 
@@ -26,11 +24,5 @@ struct ErrorMetrics {
 /// or a window that contains no sample.
 ErrorMetrics error_metrics(const std::vector<double>& t, const std::vector<double>& truth,
                            const std::vector<double>& estimate, double final_window, double scale);
-
-/// Nominal scale of each of the 14 states at forward speed V [m/s], for the relative figures:
-/// 1 rad for angles, V for v_x and v_y, V / 1 m for the body rates, V / R for the wheel rates,
-/// the static loads of eq. (10) for the tyre forces (spec 4). The same scales as the engines'
-/// trajectory comparison (moto::engines::trajectory_scales).
-State nominal_scales(const VehicleParams& p, double V);
 
 }  // namespace moto::bridge

@@ -41,7 +41,8 @@ SimbodyRun run_simbody(const rider::Scenario& s, const SimbodyRunOptions& opt = 
 
 /// Scales of the trajectory comparison (issue 3): 1 rad for angles, the initial speed for speeds,
 /// initial speed / wheel radius for wheel rates, V / 1 m for yaw/roll/steer rates, the static load
-/// for tyre forces, 1 m ... for positions (x, y) the distance scale V * 1 s.
+/// for tyre forces (moto::nominal_scales, state_scales.hpp); for positions (x, y) the distance
+/// scale V * 1 s.
 FullState trajectory_scales(const VehicleParams& p, double speed);
 
 struct TrajectoryCheck {
