@@ -36,6 +36,7 @@ add_library(moto_realistic_sim
   src/realistic_plant.cpp
   src/realistic_simulator.cpp
   src/realistic_plant_sensors.cpp
+  src/realistic_start.cpp
 )
 add_library(moto::realistic_sim ALIAS moto_realistic_sim)
 target_include_directories(moto_realistic_sim PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -130,7 +130,7 @@ BOOST_AUTO_TEST_CASE(matched_plant_measurements_equal_jourdain_output_map) {
 // 5e-5 rad/s; 1e-4).
 BOOST_AUTO_TEST_CASE(realistic_at_rest_measures_gravity_in_its_pitched_axes) {
   const moto::sim::RealisticPlant plant(moto::test::gsxr1000_realistic());
-  const auto st = moto::test::realistic_straight_start(plant, 0.0);
+  const auto st = moto::sim::realistic_straight_start(plant, 0.0);
   moto::sim::RealisticSimulator sim(plant);
   sim.initialize(st.Z, st.u, st.pose);
   const auto run = sim.run(4.0);
@@ -177,7 +177,7 @@ BOOST_AUTO_TEST_CASE(realistic_at_rest_measures_gravity_in_its_pitched_axes) {
 // bound of 5e-3 m/s^2.
 BOOST_AUTO_TEST_CASE(realistic_paper_channels_are_derivatives_of_get_X) {
   const moto::sim::RealisticPlant plant(moto::test::gsxr1000_realistic());
-  auto st = moto::test::realistic_straight_start(plant, 25.0);
+  auto st = moto::sim::realistic_straight_start(plant, 25.0);
   st.Z(ix::phi_dot) = 0.3;
   st.Z(ix::psi_dot) = 0.2;
   st.u(moto::iu::tau) = 8.0;

@@ -28,7 +28,7 @@ double radius() { return kV * kV / (0.5 * 9.81); }
 moto::sim::RealisticRun run_with(std::function<moto::Input(double, const moto::Input&)> override_u,
                                  const std::string& log_name) {
   RealisticPlant plant(moto::test::gsxr1000_realistic());
-  const auto st = moto::test::realistic_straight_start(plant, kV);
+  const auto st = moto::sim::realistic_straight_start(plant, kV);
   RealisticSimulator sim(plant);
   sim.initialize(st.Z, st.u, st.pose);
   auto run = sim.run(kEvent + 6.0, moto::test::turn_rider(kV, radius(), kV * 1.0, override_u));

@@ -48,7 +48,7 @@ moto::sim::SimulatorOptions options() {
 moto::sim::RealisticRun run_realistic(const moto::sim::RealisticParams& p, const RealisticConfig& cfg,
                                       double accuracy, double* wall = nullptr) {
   RealisticPlant plant(p, cfg);
-  const auto st = moto::test::realistic_straight_start(plant, scenario().speed);
+  const auto st = moto::sim::realistic_straight_start(plant, scenario().speed);
   auto o = options();
   o.accuracy = accuracy;
   RealisticSimulator sim(plant, o);

@@ -67,7 +67,7 @@ BOOST_AUTO_TEST_CASE(mass_split_keeps_table1_distribution) {
 // the disc instead of the crown with a lean, or a sag geometry that moves a wheel by > 14 mm) fails it.
 BOOST_AUTO_TEST_CASE(loads_at_rest_match_eq10) {
   RealisticPlant plant(moto::test::gsxr1000_realistic());
-  const auto st = moto::test::realistic_straight_start(plant, 0.0);
+  const auto st = moto::sim::realistic_straight_start(plant, 0.0);
   RealisticSimulator sim(plant);
   sim.initialize(st.Z, st.u, st.pose);
   const auto run = sim.run(4.0);
@@ -87,7 +87,7 @@ struct Running {
 };
 Running steady_running(const RealisticConfig& cfg, double V) {
   RealisticPlant plant(moto::test::gsxr1000_realistic(), cfg);
-  const auto st = moto::test::realistic_straight_start(plant, V);
+  const auto st = moto::sim::realistic_straight_start(plant, V);
   RealisticSimulator sim(plant);
   sim.initialize(st.Z, st.u, st.pose);
   const auto run = sim.run(5.0, moto::test::speed_hold(V, st.u[iu::tau_D]));
@@ -144,7 +144,7 @@ BOOST_AUTO_TEST_CASE(braking_load_transfer) {
   cfg.aero = false;
   RealisticPlant plant(p, cfg);
   const double V = 100 / 3.6, m = plant.static_loads().m, g = p.vehicle.g;
-  const auto st = moto::test::realistic_straight_start(plant, V);
+  const auto st = moto::sim::realistic_straight_start(plant, V);
   RealisticSimulator sim(plant);
   sim.initialize(st.Z, st.u, st.pose);
   const auto hold = moto::test::speed_hold(V, st.u[iu::tau_D]);

@@ -9,6 +9,7 @@
 #include "moto/reference_sim/realistic_params.hpp"
 #include "moto/reference_sim/realistic_plant.hpp"
 #include "moto/reference_sim/realistic_simulator.hpp"
+#include "moto/reference_sim/realistic_start.hpp"
 #include "test_paths.hpp"
 #include "vehicles.hpp"
 
@@ -18,27 +19,6 @@ inline const sim::RealisticParams& gsxr1000_realistic() {
   static const sim::RealisticParams p =
       sim::load_realistic_params(source_path("data/vehicles/gsxr1000_realistic.toml"), gsxr1000());
   return p;
-}
-
-/// Straight running at V from the matched equilibrium (spec 7) on the settled pose (tyres
-/// compressed by the eq. (10) loads, suspension at static sag).
-struct RealisticStart {
-  FullState Z;
-  Input u;
-  sim::RealisticPose pose;
-};
-inline RealisticStart realistic_straight_start(const sim::RealisticPlant& plant, double V) {
-  RealisticStart r;
-  if (V > 0.0) {
-    const sim::StartCondition sc = sim::straight_running_start(plant.params().vehicle, plant.config().model, V);
-    r.Z = sc.Z;
-    r.u = sc.u;
-  } else {
-    r.Z = FullState::Zero();
-    r.u = Input::Zero();
-  }
-  r.pose = plant.settled_pose();
-  return r;
 }
 
 /// Mean of f over the samples with t in [t0, t1].

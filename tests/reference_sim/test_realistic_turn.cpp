@@ -30,7 +30,7 @@ BOOST_AUTO_TEST_CASE(roll_against_lateral_acceleration) {
   const double V = 25.0;  // m/s
   // Mass-centre height at upright on the settled pose (tyres compressed by the static loads).
   const double h = [&] {
-    const auto st0 = moto::test::realistic_straight_start(plant, V);
+    const auto st0 = moto::sim::realistic_straight_start(plant, V);
     return plant.mass_centre(plant.make_state(st0.Z.head<ix::n>(), st0.u, st0.pose))[2];
   }();
   const double gyro = v.front_wheel.body.I_Bcm_B(1, 1) / v.front_wheel.radius + v.rear_wheel.body.I_Bcm_B(1, 1) / v.rear_wheel.radius;
@@ -38,7 +38,7 @@ BOOST_AUTO_TEST_CASE(roll_against_lateral_acceleration) {
   double worst = 0;
   for (double ay_g : {0.1, 0.2, 0.4, 0.6, 0.7, 0.8}) {
     const double R = V * V / (ay_g * v.g);
-    const auto st = moto::test::realistic_straight_start(plant, V);
+    const auto st = moto::sim::realistic_straight_start(plant, V);
     RealisticSimulator sim(plant);
     sim.initialize(st.Z, st.u, st.pose);
     const auto rider = moto::test::turn_rider(V, R, V * 1.0);

@@ -165,7 +165,7 @@ Traj run_real(const rider::Scenario& sc, double scale, double accuracy, RMode mo
   sim::SimulatorOptions so = sim_options(sc, accuracy);
   if (control_period > 0) so.control_period = control_period;
   sim::RealisticSimulator simr(plant, so);
-  const auto st = engines::realistic_straight_start(plant, sc.speed);
+  const auto st = moto::sim::realistic_straight_start(plant, sc.speed);
   simr.initialize(st.Z, st.u, st.pose);
   auto r = make_rider(sc);
   const double F0[2] = {plant.static_loads().F_fz, plant.static_loads().F_rz};

@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <stdexcept>
 
-#include "moto/reference_sim/initial_state.hpp"
 #include "moto/reference_sim/plant_sensors.hpp"
 #include "moto/reference_sim/realistic_params.hpp"
 #include "moto/reference_sim/realistic_truth_log.hpp"
@@ -30,20 +29,6 @@ sim::RealisticParams realistic_params_for(const rider::Scenario& s, const Realis
   return sim::load_realistic_params(file.string(), s.vehicle);
 }
 
-RealisticStart realistic_straight_start(const sim::RealisticPlant& plant, double V) {
-  RealisticStart r;
-  if (V > 0.0) {
-    const sim::StartCondition sc = sim::straight_running_start(plant.params().vehicle, plant.config().model, V);
-    r.Z = sc.Z;
-    r.u = sc.u;
-  } else {
-    r.Z = FullState::Zero();
-    r.u = Input::Zero();
-  }
-  r.pose = plant.settled_pose();
-  return r;
-}
-
 RealisticScenarioRun run_realistic(const rider::Scenario& s, const RealisticRunOptions& opt) {
   sim::RealisticParams p = opt.params ? *opt.params : realistic_params_for(s, opt);
   p.fall_roll = s.fall_roll;
@@ -57,7 +42,7 @@ RealisticScenarioRun run_realistic(const rider::Scenario& s, const RealisticRunO
     throw std::invalid_argument("run_realistic: settle_time must be >= 0 s, got " + std::to_string(opt.settle_time));
   if (opt.settle_time > 0.0 && s.type == rider::ManoeuvreType::replay)
     throw std::invalid_argument("run_realistic: settle_time > 0 with a replay scenario; allowed: 0 (a replay is time-indexed)");
-  RealisticStart start = realistic_straight_start(plant, s.speed);
+  sim::RealisticStart start = sim::realistic_straight_start(plant, s.speed);
   const long n_settle = std::lround(opt.settle_time * s.sample_rate);  // samples run before the log
   const double t_settle = static_cast<double>(n_settle) / s.sample_rate;  // on the sample grid
   start.Z(ifull::x) = -s.speed * t_settle;

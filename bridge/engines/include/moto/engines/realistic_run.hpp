@@ -12,6 +12,7 @@
 #include "moto/reference_sim/realistic_config.hpp"
 #include "moto/reference_sim/realistic_plant.hpp"
 #include "moto/reference_sim/realistic_simulator.hpp"
+#include "moto/reference_sim/realistic_start.hpp"
 #include "moto/rider/scenario.hpp"
 
 namespace moto::engines {
@@ -57,18 +58,7 @@ struct RealisticScenarioRun {
 /// above) merged with the scenario's vehicle. Throws moto::InputError when not found or invalid.
 sim::RealisticParams realistic_params_for(const rider::Scenario& s, const RealisticRunOptions& opt = {});
 
-/// Straight running at speed V on the realistic plant: the matched spec 7 equilibrium (X, u) on
-/// the settled pose (tyres compressed by the eq. (10) loads, suspension at static sag). Not an
-/// exact equilibrium of the realistic plant (aero lift, rolling resistance, dynamic loads): the
-/// first ~0.5 s settle it. V <= 0: at rest, zero inputs.
-struct RealisticStart {
-  FullState Z;
-  Input u;
-  sim::RealisticPose pose;
-};
-RealisticStart realistic_straight_start(const sim::RealisticPlant& plant, double V);
-
-/// Runs the scenario on the realistic plant from realistic_straight_start at the scenario speed:
+/// Runs the scenario on the realistic plant from sim::realistic_straight_start at the scenario speed:
 /// scenario rider (rider::make_policy, design model ModelConfig{}) or replay at the scenario's
 /// sample rate, the realistic simulator's end conditions (|phi| > scenario fall_roll, ground touch
 /// of the rear body: status `fall`; Simbody failure), every sample up to the end kept.
