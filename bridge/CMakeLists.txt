@@ -3,6 +3,7 @@ add_subdirectory(rider)
 add_subdirectory(runs)
 add_subdirectory(core)
 add_subdirectory(suite)
+add_subdirectory(campaign)
 # moto CLI: one file per command under cli/, registered in main.cpp.
 add_executable(moto
   cli/main.cpp
@@ -14,11 +15,12 @@ add_executable(moto
   cli/cmd_modes.cpp
   cli/cmd_estimate.cpp
   cli/cmd_paper.cpp
+  cli/cmd_campaign.cpp
   cli/output.cpp
 )
 target_include_directories(moto PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_compile_definitions(moto PRIVATE MOTO_VERSION="${PROJECT_VERSION}")  # moto --version
-target_link_libraries(moto PRIVATE moto::estimator moto::estimator_io moto::rider moto::runs moto::bridge moto::suite
+target_link_libraries(moto PRIVATE moto::estimator moto::estimator_io moto::rider moto::runs moto::bridge moto::suite moto::campaign
   CLI11::CLI11 nlohmann_json::nlohmann_json moto::warnings)
 if(MOTO_WITH_SIMBODY)
   # The Simbody-backed command crosscheck; MOTO_HAVE_SIMBODY and -UNDEBUG come with moto::runs.

@@ -8,6 +8,7 @@ add_library(moto_estimator_io
   src/path_resolve.cpp
   src/log_csv.cpp
   src/realistic_params_loader.cpp
+  src/campaign_loader.cpp
 )
 add_library(moto::estimator_io ALIAS moto_estimator_io)
 target_include_directories(moto_estimator_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -1,0 +1,63 @@
+// `moto campaign run FILE --out DIR [--shard i/N] [--threads T]` and `moto campaign report DIR...`:
+// Monte-Carlo campaigns (docs/campaigns.md). run computes the shard's draws not yet in DIR (resume),
+// progress on stderr; report merges result directories and writes DIR/report.md with its figures.
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "moto/campaign/report.hpp"
+#include "moto/campaign/runner.hpp"
+
+namespace moto::cli {
+
+namespace {
+struct CampaignArgs {
+  std::string file, out, shard = "0/1";
+  int threads = 1;
+  bool quiet = false;
+  std::vector<std::string> dirs;
+  std::string report_out;
+  bool allow_missing = false, no_figures = false;
+};
+}  // namespace
+
+void register_campaign(CLI::App& app) {
+  auto a = std::make_shared<CampaignArgs>();
+  CLI::App* cmd = app.add_subcommand("campaign", "Monte-Carlo campaigns: run draws (sharded, resumable), merge and report");
+  cmd->require_subcommand(1);
+  CLI::App* run = cmd->add_subcommand("run", "Compute the draws of a campaign file into DIR/draws (skips complete ones)");
+  run->add_option("file", a->file, "Campaign file (campaigns/*.toml)")->required();
+  run->add_option("--out", a->out, "Output directory (created; shared by all shards)")->required();
+  run->add_option("--shard", a->shard, "This process's share i/N: the draws k with k mod N == i")->capture_default_str();
+  run->add_option("--threads", a->threads, "Draws computed in parallel")->check(CLI::Range(1, 256))->capture_default_str();
+  run->add_flag("--quiet", a->quiet, "No progress on stderr");
+  run->callback([a] {
+    campaign::RunOptions o;
+    o.out_dir = a->out;
+    o.shard = campaign::parse_shard(a->shard);
+    o.threads = a->threads;
+    o.progress = a->quiet ? nullptr : &std::cerr;
+    const campaign::Setup su = campaign::make_setup(a->file);
+    const campaign::RunTotals t = campaign::run_campaign(su, o);
+    std::cout << "moto campaign run: shard " << a->shard << ": " << t.computed << " draws computed, "
+              << t.already_complete << " already complete, of " << t.shard_draws << " in " << t.wall_seconds << " s\n";
+  });
+  CLI::App* rep = cmd->add_subcommand("report", "Merge result directories and write report.md with CDF and sensitivity figures");
+  rep->add_option("dirs", a->dirs, "Result directories (moto campaign run --out); the first receives the report")->required();
+  rep->add_option("--out", a->report_out, "Write the report here instead of the first directory");
+  rep->add_flag("--allow-missing", a->allow_missing, "Report a partial campaign (missing draws listed) instead of refusing");
+  rep->add_flag("--no-figures", a->no_figures, "Do not draw the PNG figures (no gnuplot needed)");
+  rep->callback([a] {
+    campaign::ReportOptions o;
+    o.dirs = a->dirs;
+    o.out_dir = a->report_out.empty() ? a->dirs.front() : a->report_out;
+    o.allow_missing = a->allow_missing;
+    o.figures = !a->no_figures;
+    const campaign::ReportSummary s = campaign::write_report(o);
+    std::cout << "moto campaign report: " << s.draws << " draws merged; report: " << s.report << "\n";
+  });
+}
+
+}  // namespace moto::cli
