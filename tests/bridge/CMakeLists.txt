@@ -33,3 +33,11 @@ endforeach()
 add_test(NAME cli_version
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DEXPECTED=moto\ ${PROJECT_VERSION}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_version.cmake)
+# Monte-Carlo campaigns (bridge/campaign): draws, statistics, runner, merge.
+moto_add_test(NAME campaign_sampling_test SOURCES campaign_sampling_test.cpp LIBS moto::campaign)
+moto_add_test(NAME campaign_run_test SOURCES campaign_run_test.cpp LIBS moto::campaign)
+# moto campaign run as concurrent shard processes into one directory, and kill -9 then resume:
+# both must give the unsharded run's draw files and report byte for byte.
+add_test(NAME campaign_cli_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_cli_test.sh $<TARGET_FILE:moto>
+          ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_campaign.toml ${CMAKE_CURRENT_BINARY_DIR}/campaign_cli_test)
