@@ -41,3 +41,9 @@ moto_add_test(NAME campaign_run_test SOURCES campaign_run_test.cpp LIBS moto::ca
 add_test(NAME campaign_cli_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_cli_test.sh $<TARGET_FILE:moto>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_campaign.toml ${CMAKE_CURRENT_BINARY_DIR}/campaign_cli_test)
+# A refused campaign file: exit 2, one line naming the file and the key (docs/campaigns.md).
+add_test(NAME cli_campaign_refused
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+          "-DARGS=campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad_campaign_out"
+          "-DPREFIX=moto: error: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml: parameters.rolling_resistance.apply: plant 'jourdain' does not apply"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
