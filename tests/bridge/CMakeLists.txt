@@ -36,6 +36,7 @@ add_test(NAME cli_version
 # Monte-Carlo campaigns (bridge/campaign): draws, statistics, runner, merge.
 moto_add_test(NAME campaign_sampling_test SOURCES campaign_sampling_test.cpp LIBS moto::campaign)
 moto_add_test(NAME campaign_run_test SOURCES campaign_run_test.cpp LIBS moto::campaign)
+moto_add_test(NAME campaign_perturb_test SOURCES campaign_perturb_test.cpp LIBS moto::campaign)
 # moto campaign run as concurrent shard processes into one directory, and kill -9 then resume:
 # both must give the unsharded run's draw files and report byte for byte.
 add_test(NAME campaign_cli_test

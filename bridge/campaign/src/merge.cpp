@@ -46,10 +46,12 @@ Merged merge_results(const std::vector<std::string>& dirs) {
     const std::string mpath = (fs::path(dir) / "campaign.json").string();
     if (!fs::exists(mpath)) throw InputError(mpath, "", "missing; allowed: a directory written by moto campaign run");
     const nlohmann::json man = read_json(mpath);
+    for (const char* key : {"campaign_hash", "draws", "parameters", "settings"})
+      if (!man.contains(key)) throw InputError(mpath, key, "missing; allowed: a manifest written by moto campaign run");
     if (first_manifest.empty()) {
       m.manifest = man;
       first_manifest = mpath;
-    } else if (man != m.manifest) {
+    } else if (man.value("campaign_hash", std::string()) != m.manifest["campaign_hash"].get<std::string>()) {
       throw InputError(mpath, "campaign_hash", "differs from " + first_manifest + " (mixed campaign files); allowed: shards of one campaign file");
     }
     const fs::path ddir = fs::path(dir) / "draws";

@@ -93,8 +93,9 @@ void claim_directory(const Setup& su, const std::string& dir) {
   fs::create_directories(fs::path(dir) / "draws");
   const std::string path = (fs::path(dir) / "campaign.json").string();
   const std::string text = manifest(su).dump(2) + "\n";
-  if (fs::exists(path)) {
-    if (read_text(path) != text)
+  if (fs::exists(path)) {  // the same bytes under another file name are the same campaign
+    const nlohmann::json old = nlohmann::json::parse(read_text(path), nullptr, /*allow_exceptions=*/false);
+    if (old.is_discarded() || old.value("campaign_hash", std::string()) != su.campaign.hash)
       throw InputError(path, "campaign_hash", "the directory holds another campaign (or another version of the file " +
                                                   su.campaign.file + "); allowed: one campaign per output directory");
     return;

@@ -1,0 +1,80 @@
+// The plant side of a draw (moto/campaign/perturb.hpp), exact identities on the tiny campaign's
+// scenario and the shipped data:
+//  - total_mass scales every body (total mass x f exactly, up to one rounding per body);
+//  - rider_mass absolute 95 kg adds 20 kg to the nominal 75 kg rider;
+//  - speed offsets are km/h; the nominal vehicle is never touched (the observers' one);
+//  - IMU mount offset, misalignment, noise factor and bias offset land on the right channels;
+//  - realistic-plant rolling resistance and spring rates (Simbody builds).
+#define BOOST_TEST_MODULE campaign_perturb
+#include <boost/test/included/unit_test.hpp>
+
+#include <cmath>
+
+#include "moto/campaign/perturb.hpp"
+#include "moto/estimator/units.hpp"
+#include "moto/io/sensor_loader.hpp"
+#include "test_paths.hpp"
+#ifdef MOTO_HAVE_SIMBODY
+#include "moto/io/realistic_params_loader.hpp"
+#endif
+
+namespace {
+
+using moto::io::ApplyMode;
+
+/// A campaign with the given parameters (name, mode); distributions are irrelevant here.
+moto::io::Campaign campaign(const std::vector<std::pair<std::string, ApplyMode>>& ps) {
+  moto::io::Campaign c;
+  for (const auto& [name, mode] : ps) c.parameters.push_back({0, name, mode, {}});
+  return c;
+}
+
+// Relative round-off bound of a handful of multiplications of O(1) numbers.
+constexpr double kRound = 1e-14;
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(vehicle_and_speed) {
+  moto::rider::Scenario s = moto::rider::load_scenario(moto::test::source_path("scenarios/paper/straight_50kph.toml"));
+  const double m0 = s.vehicle.total_mass(), V0 = s.speed;
+  const auto c = campaign({{"total_mass", ApplyMode::factor}, {"rider_mass", ApplyMode::absolute}, {"speed", ApplyMode::offset}});
+  moto::campaign::perturb_scenario(c, {1.1, 95.0, 3.6}, s);
+  // (m0 * 1.1) + (95 - 75) kg of rider on top.
+  BOOST_TEST(std::abs(s.vehicle.total_mass() - (1.1 * m0 + 20.0)) < kRound * m0);
+  BOOST_TEST(std::abs(s.speed - (V0 + 1.0)) < kRound * V0);  // 3.6 km/h = 1 m/s
+  BOOST_TEST(s.nominal_vehicle.total_mass() == m0);          // the observers' vehicle is untouched
+}
+
+BOOST_AUTO_TEST_CASE(imu_mount_noise_bias) {
+  const moto::SensorSet nominal = moto::io::load_sensor_set(moto::test::source_path("data/sensors/imu.toml"));
+  moto::SensorSet set = nominal;
+  const auto c = campaign({{"imu_x", ApplyMode::offset}, {"imu_yaw", ApplyMode::offset},
+                           {"accel_noise", ApplyMode::factor}, {"gyro_bias_z", ApplyMode::offset}});
+  moto::campaign::perturb_sensors(c, {0.01, 90.0, 2.0, 0.001}, set);
+  BOOST_TEST(std::abs(set.p_GrS_Gr.x() - (nominal.p_GrS_Gr.x() + 0.01)) < kRound);
+  // Yaw by 90 deg: the sensor x axis points along the nominal sensor y axis.
+  const Eigen::Vector3d x_S = nominal.R_GrS.transpose() * set.R_GrS * Eigen::Vector3d::UnitX();
+  BOOST_TEST((x_S - Eigen::Vector3d::UnitY()).norm() < kRound);
+  for (std::size_t i = 0; i < set.channels.size(); ++i) {
+    const moto::Channel ch = set.channels[i].channel;
+    const bool accel = ch == moto::Channel::f_x || ch == moto::Channel::f_y || ch == moto::Channel::f_z;
+    BOOST_TEST(set.channels[i].noise_density == nominal.channels[i].noise_density * (accel ? 2.0 : 1.0));
+    BOOST_TEST(set.channels[i].bias == nominal.channels[i].bias + (ch == moto::Channel::w_z ? 0.001 : 0.0));
+  }
+}
+
+#ifdef MOTO_HAVE_SIMBODY
+BOOST_AUTO_TEST_CASE(realistic_data) {
+  const moto::rider::Scenario s = moto::rider::load_scenario(moto::test::source_path("scenarios/paper/straight_50kph.toml"));
+  const moto::sim::RealisticParams p0 =
+      moto::sim::load_realistic_params(moto::test::source_path("data/vehicles/gsxr1000_realistic.toml"), s.vehicle);
+  moto::sim::RealisticParams p = p0;
+  const auto c = campaign({{"rolling_resistance", ApplyMode::factor}, {"fork_stiffness", ApplyMode::absolute},
+                           {"shock_stiffness", ApplyMode::factor}});
+  moto::campaign::perturb_realistic(c, {2.0, 12345.0, 0.5}, p);
+  BOOST_TEST(p.front_tyre.rolling_resistance == 2.0 * p0.front_tyre.rolling_resistance);
+  BOOST_TEST(p.rear_tyre.rolling_resistance == 2.0 * p0.rear_tyre.rolling_resistance);
+  BOOST_TEST(p.fork.stiffness == 12345.0);
+  BOOST_TEST(p.swing_arm.stiffness == 0.5 * p0.swing_arm.stiffness);
+}
+#endif
