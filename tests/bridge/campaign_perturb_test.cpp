@@ -11,6 +11,7 @@
 #include <cmath>
 
 #include "moto/campaign/perturb.hpp"
+#include "moto/campaign/runner.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "test_paths.hpp"
@@ -76,5 +77,24 @@ BOOST_AUTO_TEST_CASE(realistic_data) {
   BOOST_TEST(p.rear_tyre.rolling_resistance == 2.0 * p0.rear_tyre.rolling_resistance);
   BOOST_TEST(p.fork.stiffness == 12345.0);
   BOOST_TEST(p.swing_arm.stiffness == 0.5 * p0.swing_arm.stiffness);
+}
+#endif
+
+#ifdef MOTO_HAVE_SIMBODY
+// The drawn realistic data reach the plant: one 0.5 s draw completes with metrics, and drawing
+// the rolling resistance 1.5-2x changes the estimation error of v_x (the drive torque and the
+// load transfer change) against the nominal draw of the same campaign without parameters.
+BOOST_AUTO_TEST_CASE(realistic_draw_runs) {
+  const moto::campaign::Setup su =
+      moto::campaign::make_setup(moto::test::source_path("tests/bridge/data/tiny_realistic_campaign.toml"));
+  const nlohmann::json d = moto::campaign::run_draw(su, 0);
+  BOOST_REQUIRE(d["runs"].size() == 1u);
+  const nlohmann::json& r = d["runs"][0];
+  BOOST_TEST(!r.contains("error"), r.dump());
+  BOOST_TEST(r["status"] == "completed");
+  moto::campaign::Setup nominal = su;
+  nominal.campaign.parameters.clear();
+  const nlohmann::json n = moto::campaign::run_draw(nominal, 0);
+  BOOST_TEST(n["runs"][0]["states"]["v_x"] != r["states"]["v_x"]);
 }
 #endif

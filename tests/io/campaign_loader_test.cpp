@@ -92,3 +92,15 @@ BOOST_AUTO_TEST_CASE(header_refusals) {
   refused(zero, "campaign.draws", "");
   refused("[campaign]\nname = \"t\"\n", "campaign.scenarios", "");
 }
+
+BOOST_AUTO_TEST_CASE(shipped_campaigns_load) {
+  // The paper-robustness campaign: the paper suite on the realistic plant, every setting, >= 500 draws.
+  for (const char* f : {"campaigns/paper_robustness.toml", "campaigns/overtaking_8s.toml"}) {
+    const auto c = moto::io::load_campaign(std::string(MOTO_SOURCE_DIR) + "/" + f);
+    BOOST_TEST(c.draws >= 500);
+    BOOST_TEST(c.plants == std::vector<std::string>{"realistic"});
+    BOOST_TEST(c.settings == moto::io::kCampaignSettings);
+    BOOST_TEST(c.parameters.size() >= 20u);
+  }
+  BOOST_TEST(moto::io::load_campaign(std::string(MOTO_SOURCE_DIR) + "/campaigns/paper_robustness.toml").scenarios.size() == 8u);
+}
