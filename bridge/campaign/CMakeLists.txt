@@ -15,6 +15,6 @@ add_library(moto_campaign
 add_library(moto::campaign ALIAS moto_campaign)
 target_include_directories(moto_campaign PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(moto_campaign PUBLIC moto::bridge moto::runs moto::estimator_io nlohmann_json::nlohmann_json
-  PRIVATE moto::warnings)
+  PRIVATE moto::suite moto::warnings)  # suite: the paper suite's schedule speeds
 find_package(Threads REQUIRED)
 target_link_libraries(moto_campaign PRIVATE Threads::Threads)

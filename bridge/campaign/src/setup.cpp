@@ -10,6 +10,7 @@
 #include "moto/io/path_resolve.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/weights_loader.hpp"
+#include "moto/suite/paper_suite.hpp"
 
 namespace moto::campaign {
 
@@ -46,8 +47,8 @@ rider::Scenario find_scenario(const io::Campaign& c, const std::string& entry) {
 }
 
 void design_all(Setup& su, const obs::DesignWeights& w) {
-  std::vector<double> grid;  // the paper suite's schedule speeds (bridge/suite SuiteOptions)
-  for (double v : {30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130}) grid.push_back(units::kph_to_mps(v));
+  std::vector<double> grid;  // the paper suite's schedule speeds
+  for (double v : suite::SuiteOptions{}.schedule_speeds_kph) grid.push_back(units::kph_to_mps(v));
   obs::DesignOptions dopt;
   dopt.rate_hz = 0.0;  // continuous observers, as in the suite
   const auto& st = su.campaign.settings;
