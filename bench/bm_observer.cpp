@@ -30,13 +30,13 @@ const moto::obs::ObserverDesign& design80() {
 void BM_ObserverStep(benchmark::State& st) {
   const auto& d = design80();
   auto o = moto::obs::make_discrete_observer(d);  // DiscreteObserver<4>
-  Eigen::VectorXd y = d.y_star;
-  const moto::Input u = d.u_star;
+  moto::obs::SensorSample s{0.0, d.u_star, d.y_star};
   const double dt = d.discrete->dt;
   for (auto _ : st) {
-    y(0) += 1e-9;  // a changing measurement
-    benchmark::DoNotOptimize(y.data());
-    const moto::State& X = o->step(u, y, dt);
+    s.y(0) += 1e-9;  // a changing measurement
+    s.t += dt;
+    benchmark::DoNotOptimize(s.y.data());
+    const moto::State& X = o->update(s);
     benchmark::DoNotOptimize(X.data());
   }
 }
@@ -51,7 +51,7 @@ void BM_ObserverStepFixed(benchmark::State& st) {
   for (auto _ : st) {
     y(0) += 1e-9;
     benchmark::DoNotOptimize(y.data());
-    const moto::State& X = o.step_fixed(u, y);
+    const moto::State& X = o.step_fixed(u, u, y);
     benchmark::DoNotOptimize(X.data());
   }
 }
@@ -91,10 +91,11 @@ BENCHMARK(BM_DesignObserverFull)->Unit(benchmark::kMillisecond);
 void BM_ExtendedObserverStep(benchmark::State& st) {
   const auto& d = design80();
   moto::obs::ExtendedObserver o(vehicle(), moto::ModelConfig{}, d);
-  o.set_estimate(moto::obs::paper_initial_estimate(vehicle(), d.speed));
-  const Eigen::VectorXd y = d.y_star;
+  o.reset(moto::obs::paper_initial_estimate(vehicle(), d.speed));
+  moto::obs::SensorSample s{0.0, d.u_star, d.y_star};
   for (auto _ : st) {
-    const moto::State& X = o.step(d.u_star, y, 0.005);
+    s.t += 0.005;
+    const moto::State& X = o.update(s);
     benchmark::DoNotOptimize(X.data());
   }
   st.SetLabel(std::to_string(static_cast<int>(std::ceil(0.005 / o.max_substep()))) + " RK4 substeps");

@@ -1,5 +1,5 @@
 // Wall time of the whole paper suite (moto paper; must <= 120 s, goal <= 20 s on the
-// 2-core machine): every scenarios/paper/*.toml on the default plants, three observer settings,
+// 2-core machine): every scenarios/paper/*.toml on the default plants, the five observer settings,
 // all files and figures, into a temporary directory. One iteration is one full suite.
 #include <benchmark/benchmark.h>
 

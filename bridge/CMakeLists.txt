@@ -13,6 +13,7 @@ add_executable(moto
   cli/cmd_design.cpp
   cli/cmd_modes.cpp
   cli/cmd_estimate.cpp
+  cli/cmd_observers.cpp
   cli/cmd_paper.cpp
   cli/output.cpp
 )

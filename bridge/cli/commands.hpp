@@ -15,6 +15,7 @@ void register_design(CLI::App& app);
 void register_modes(CLI::App& app);
 void register_paper(CLI::App& app);
 void register_estimate(CLI::App& app);
+void register_observers(CLI::App& app);
 #ifdef MOTO_HAVE_SIMBODY
 void register_crosscheck(CLI::App& app);
 #endif

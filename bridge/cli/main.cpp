@@ -56,6 +56,7 @@ int main(int argc, char** argv) {
   moto::cli::register_modes(app);
   moto::cli::register_paper(app);
   moto::cli::register_estimate(app);
+  moto::cli::register_observers(app);
 #ifdef MOTO_HAVE_SIMBODY
   moto::cli::register_crosscheck(app);
 #endif

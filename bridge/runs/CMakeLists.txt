@@ -8,6 +8,7 @@ add_library(moto_runs
   src/truth_log.cpp
   src/plant.cpp
   src/jourdain_plant.cpp
+  src/jourdain_plant_noise.cpp
   src/trajectory_check.cpp
 )
 add_library(moto::runs ALIAS moto_runs)

@@ -10,6 +10,7 @@
 #include "check_close.hpp"
 #include "moto/bridge/estimation_run.hpp"
 #include "moto/estimator/observer/design.hpp"
+#include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/observer/schedule.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/sensor_loader.hpp"
@@ -82,17 +83,32 @@ namespace {
 struct Decay {
   double kappa = 0.0, lambda = 0.0;
 };
-Decay decay_of(const obs::ObserverDesign& d, const State& scale) {
+/// The error matrix F (14 x 14) scaled by W = diag(1 / scale) with psi removed (13 x 13), and the
+/// condition number of its eigenvector matrix.
+struct ScaledModes {
+  Eigen::VectorXcd eigenvalues;
+  double kappa = 0.0;
+};
+ScaledModes scaled_modes(const Eigen::MatrixXd& F14, const State& scale) {
   std::vector<int> keep;
   for (int i = 0; i < ix::n; ++i)
     if (i != ix::psi) keep.push_back(i);
   Eigen::MatrixXd F(13, 13);
-  const Eigen::MatrixXd AGC = d.A - d.G * d.C;
   for (int i = 0; i < 13; ++i)
-    for (int j = 0; j < 13; ++j) F(i, j) = AGC(keep[i], keep[j]) * scale(keep[j]) / scale(keep[i]);
+    for (int j = 0; j < 13; ++j) F(i, j) = F14(keep[i], keep[j]) * scale(keep[j]) / scale(keep[i]);
   Eigen::EigenSolver<Eigen::MatrixXd> es(F);
   const Eigen::JacobiSVD<Eigen::MatrixXcd> svd(es.eigenvectors());
-  return {svd.singularValues()(0) / svd.singularValues()(12), -d.slowest_pole()};
+  return {es.eigenvalues(), svd.singularValues()(0) / svd.singularValues()(12)};
+}
+Decay decay_of(const obs::ObserverDesign& d, const State& scale) {
+  return {scaled_modes(d.A - d.G * d.C, scale).kappa, -d.slowest_pole()};
+}
+/// The same for the discrete current-estimate map M = (I - L C) Ad: ||M^k z|| <= kappa rho^k ||z||,
+/// returned as lambda = -ln(rho) / dt so that rho^k = e^{-lambda t_k}.
+Decay discrete_decay_of(const obs::ObserverDesign& d, const State& scale) {
+  const Eigen::MatrixXd M = (Eigen::MatrixXd::Identity(ix::n, ix::n) - d.discrete->L * d.C) * d.discrete->Ad;
+  const ScaledModes m = scaled_modes(M, scale);
+  return {m.kappa, -std::log(m.eigenvalues.cwiseAbs().maxCoeff()) / d.discrete->dt};
 }
 }  // namespace
 
@@ -216,4 +232,46 @@ BOOST_AUTO_TEST_CASE(refuses_mismatched_inputs) {
   one.samples.resize(1);
   BOOST_CHECK_THROW(run_estimation(one, {Eigen::VectorXd::Zero(4)}, ob, none, State::Zero(), 1.0, scale),
                     std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(discrete_and_continuous_observers_on_one_sample_stream_both_match_the_truth) {
+  // One design (paper set, 80 km/h) with its continuous gain G and its 200 Hz discrete gain L; ONE
+  // sample stream (the record's samples: t_k, u_k, y_k read at t_k with u_k) through the same loop
+  // and interface. The plant sits at X* (Newton residual <= 1e-10 relative), so both error
+  // dynamics are exactly linear: continuous e(t) = e^{(A - G C) t} e(0) (ZOH exact for held y = y*),
+  // discrete e_{k|k} = ((I - L C) Ad)^k e_{0|0}. Design bounds: ||z(t)|| <= kappa e^{-lambda t}
+  // ||z(0)|| + floor with kappa the condition number of the scaled modal matrix of each map and
+  // lambda its slowest rate (decay_of, discrete_decay_of); floor: the residual 1e-9 (continuous,
+  // as above) and 1e-9 kappa / (1 - rho) for the discrete map (the residual summed geometrically).
+  const rider::Scenario s = straight80();
+  const runs::RunRecord& r = record();
+  const obs::ObserverDesign d = obs::design_observer(s.nominal_vehicle, ModelConfig{}, paper_set(), s.speed);
+  BOOST_REQUIRE(d.discrete);
+  obs::LinearObserver cont(d);
+  const std::unique_ptr<obs::Observer> disc = obs::make_discrete_observer(d);
+  BOOST_CHECK(cont.sample_use() == obs::SampleUse::held);
+  BOOST_CHECK(disc->sample_use() == obs::SampleUse::current);
+  const State scale = nominal_scales(s.nominal_vehicle, s.speed);
+  const State X0 = obs::paper_initial_estimate(s.nominal_vehicle, s.speed);
+  for (obs::Observer* ob : {static_cast<obs::Observer*>(&cont), disc.get()}) {
+    SensorNoise none(paper_set(), s.sample_rate, 1, /*enabled=*/false);
+    const EstimationResult e = run_estimation(r, channel_slice(y_all(), 0, 4), *ob, none, X0, 2.0, scale);
+    const bool discrete = ob->sample_use() == obs::SampleUse::current;
+    const Decay dec = discrete ? discrete_decay_of(d, scale) : decay_of(d, scale);
+    const double rho = std::exp(-dec.lambda * d.discrete->dt);
+    const double floor = discrete ? 1e-9 * dec.kappa / (1.0 - rho) : 1e-9;
+    // X_hat_0: the prior (continuous) or the prior updated with y_0 (discrete): the bound runs from it.
+    const double z0 = scaled_norm(e.X_hat[0] - r.samples[0].X(), scale);
+    BOOST_TEST_MESSAGE(to_string(ob->sample_use()) << ": kappa " << dec.kappa << ", lambda " << dec.lambda
+                                                   << " 1/s, ||z_0|| " << z0);
+    BOOST_REQUIRE_GT(dec.lambda, 0.3);  // ~0.6 1/s at 80 km/h for both maps
+    for (std::size_t k = 0; k < e.t.size(); k += 100) {
+      const double zk = scaled_norm(e.X_hat[k] - r.samples[k].X(), scale);
+      const double bound = dec.kappa * std::exp(-dec.lambda * e.t[k]) * z0 + floor;
+      BOOST_CHECK_MESSAGE(zk <= bound, to_string(ob->sample_use()) << " t = " << e.t[k] << " s: ||z|| = " << zk
+                                                                   << " > bound " << bound);
+    }
+    // And they do converge (8 s = 4.8 time constants: e^{-4.8} = 8e-3 of the start).
+    BOOST_CHECK_LT(scaled_norm(e.X_hat.back() - r.samples.back().X(), scale), 2e-2 * z0);
+  }
 }

@@ -255,16 +255,23 @@ void check_convergence(const obs::ObserverDesign& d, const std::string& gain_pat
     return r;
   };
   const Eigen::VectorXcd c = Vinv * reduced(s.X_hat.front() - truth.front()).cast<std::complex<double>>();
-  std::unique_ptr<obs::Observer> probe;
-  if (expected_form == ObserverForm::discrete) probe = obs::make_discrete_observer(d);
-  else probe = std::make_unique<obs::LinearObserver>(d);
+  // Discrete: x_{k|k} = M x_{k-1|k-1} + Nb du_{k-1} + L dy_k - LD du_k from x_{k-1|k-1} = truth
+  // (step_fixed, any m); continuous: reset to the truth at t_{k-1} and integrate with row k-1 held.
+  std::unique_ptr<obs::DiscreteObserver<Eigen::Dynamic>> discrete;
+  if (expected_form == ObserverForm::discrete) discrete = std::make_unique<obs::DiscreteObserver<Eigen::Dynamic>>(d);
+  obs::LinearObserver continuous(d);
+  obs::Observer* probe = discrete ? static_cast<obs::Observer*>(discrete.get()) : &continuous;
   Eigen::VectorXd Fmax = Eigen::VectorXd::Zero(nr);  // max_k |(V^-1 d_k)_j|
   double dpsi_max = 0.0;
   for (std::size_t k = 1; k < N; ++k) {
-    probe->set_estimate(truth[k - 1]);
-    const State next = expected_form == ObserverForm::discrete
-                           ? probe->step(log.u[k - 1], log.y[k], d.discrete->dt)
-                           : probe->step(log.u[k - 1], log.y[k - 1], log.t[k] - log.t[k - 1]);
+    probe->reset(truth[k - 1]);
+    State next;
+    if (discrete) {
+      next = discrete->step_fixed(log.u[k - 1], log.u[k], log.y[k]);
+    } else {
+      probe->update({log.t[k - 1], log.u[k - 1], log.y[k - 1]});
+      next = probe->update({log.t[k], log.u[k], log.y[k]});
+    }
     const State defect = next - truth[k];
     Fmax = Fmax.cwiseMax((Vinv * reduced(defect).cast<std::complex<double>>()).cwiseAbs());
     dpsi_max = std::max(dpsi_max, std::abs(defect(psi)));

@@ -93,7 +93,7 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
     const fs::path sd = out / name;
     const nlohmann::json all = nlohmann::json::parse(read_text(sd / "metrics.json"));
     BOOST_REQUIRE(all.is_array());
-    BOOST_CHECK_EQUAL(all.size(), 3u);  // one plant x three settings
+    BOOST_CHECK_EQUAL(all.size(), 5u);  // one plant x the five paper settings
     for (const auto& m : all) {
       for (const char* key : {"scenario", "plant", "observer", "states"}) BOOST_CHECK_MESSAGE(m.contains(key), key);
       BOOST_CHECK_EQUAL(m["scenario"].get<std::string>(), name);
@@ -102,6 +102,14 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
         for (const char* key : {"static_error", "rmse", "peak_error", "static_error_rel"})
           BOOST_CHECK_MESSAGE(v.contains(key) && v[key].is_number(), state << "." << key);
       const std::string setting = m["setting"].get<std::string>();
+      // The Kalman filters report their NEES (a fraction and a positive mean); the others none.
+      const bool kalman = setting == "ekf" || setting == "ukf";
+      BOOST_CHECK_EQUAL(m.contains("nees_inside_95"), kalman);
+      if (kalman) {
+        BOOST_CHECK_GE(m["nees_inside_95"].get<double>(), 0.0);
+        BOOST_CHECK_LE(m["nees_inside_95"].get<double>(), 1.0);
+        BOOST_CHECK_GT(m["nees_mean"].get<double>(), 0.0);
+      }
       const fs::path rd = sd / plant / setting;
       BOOST_CHECK(nlohmann::json::parse(read_text(rd / "metrics.json")) == m);  // per-run copy
       const std::string est = read_text(rd / "estimate.csv");
@@ -136,6 +144,35 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
   suite::run_paper_suite(o2, nullptr);
   BOOST_CHECK(read_text(out / "straight_50kph" / "metrics.json") ==
               read_text(fs::path(o2.out_dir) / "straight_50kph" / "metrics.json"));
+  fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(observer_benchmark_report) {
+  // `moto observers`: the same machinery with the observer settings and its own report: the
+  // summary table first, one row per plant and observer, NEES cells for the Kalman filters only,
+  // and one figure per scenario and plant.
+  const fs::path dir = short_suite_dir();
+  suite::SuiteOptions o = options(dir);
+  o.only = {"straight_50kph"};
+  o.settings = suite::observer_settings();
+  o.report = suite::Report::observers;
+  const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
+  BOOST_REQUIRE_EQUAL(r.scenarios.size(), 1u);
+  BOOST_REQUIRE_EQUAL(r.scenarios[0].runs.size(), 5u);
+  const std::string report = read_text(fs::path(o.out_dir) / "report.md");
+  const auto summary = report.find("## Summary"), first = report.find("## straight_50kph");
+  BOOST_REQUIRE(summary != std::string::npos && first != std::string::npos);
+  BOOST_CHECK_LT(summary, report.find("## How to read"));
+  BOOST_CHECK_LT(report.find("## How to read"), first);
+  const std::string plant = o.plants.front();
+  for (const char* name : {"fixed", "imu", "extended", "ekf", "ukf"})
+    BOOST_CHECK_MESSAGE(report.find("| " + plant + " | " + name + " |") != std::string::npos, name);
+  for (const auto& run : r.scenarios[0].runs) {
+    BOOST_CHECK_EQUAL(run.has_nees, run.setting == suite::Setting::ekf || run.setting == suite::Setting::ukf);
+    BOOST_CHECK_GT(run.cpu_per_update, 0.0);
+  }
+  BOOST_CHECK(report.find("### Peak error over the run") != std::string::npos);
+  BOOST_CHECK(fs::exists(fs::path(o.out_dir) / "straight_50kph" / plant / "states.png"));
   fs::remove_all(dir);
 }
 

@@ -104,8 +104,8 @@ BOOST_AUTO_TEST_CASE(json_round_trip_is_exact) {
   auto o2 = obs::make_discrete_observer(back);
   const Eigen::VectorXd y = imu80().y_star + Eigen::VectorXd::Constant(imu80().outputs(), 0.01);
   for (int k = 0; k < 10; ++k) {
-    o1->step(imu80().u_star, y, imu80().discrete->dt);
-    o2->step(imu80().u_star, y, imu80().discrete->dt);
+    o1->update({k * imu80().discrete->dt, imu80().u_star, y});
+    o2->update({k * imu80().discrete->dt, imu80().u_star, y});
   }
   BOOST_CHECK(o1->estimate() == o2->estimate());
   fs::remove_all(f.parent_path());

@@ -5,7 +5,20 @@
 #include <stdexcept>
 #include <string>
 
+#include <time.h>
+
+#include "moto/estimator/observer/ekf.hpp"
+
 namespace moto::bridge {
+
+namespace {
+/// CPU time of the calling thread [s] (the suite runs its jobs on parallel threads).
+double thread_cpu_seconds() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+}  // namespace
 
 EstimationResult run_estimation(const runs::RunRecord& rec, const std::vector<Eigen::VectorXd>& y_clean,
                                 obs::Observer& obs, SensorNoise& noise, const State& X_hat_0,
@@ -19,17 +32,24 @@ EstimationResult run_estimation(const runs::RunRecord& rec, const std::vector<Ei
   r.final_window = final_window;
   r.t.resize(n);
   r.X_hat.resize(n);
-  r.y.resize(n);
-  obs.set_estimate(X_hat_0);
-  r.X_hat[0] = X_hat_0;
+  std::vector<obs::SensorSample> stream(n);  // built first: the timed loop below holds only the observer
   for (std::size_t k = 0; k < n; ++k) {
-    r.t[k] = rec.samples[k].t;
-    r.y[k] = noise.apply(y_clean[k]);
-    if (k + 1 < n) {
-      const double dt = rec.samples[k + 1].t - rec.samples[k].t;
-      r.X_hat[k + 1] = obs.step(rec.samples[k].u, r.y[k], dt);  // u_k, y_k held over [t_k, t_k+1)
-    }
+    const runs::Sample& smp = rec.samples[k];
+    stream[k] = {smp.t, smp.u, noise.apply(y_clean[k])};  // y_k read at t_k with u_k (sample.hpp)
+    r.t[k] = smp.t;
   }
+  obs.reset(X_hat_0);
+  const bool has_P = obs.covariance() != nullptr;
+  std::vector<Eigen::MatrixXd> P(has_P ? n : 0);  // P_{k|k}, for the NEES after the timed loop
+  const double cpu0 = thread_cpu_seconds();
+  for (std::size_t k = 0; k < n; ++k) {
+    r.X_hat[k] = obs.update(stream[k]);
+    if (has_P) P[k] = *obs.covariance();
+  }
+  r.cpu_per_update = (thread_cpu_seconds() - cpu0) / static_cast<double>(n);
+  r.y.resize(n);
+  for (std::size_t k = 0; k < n; ++k) r.y[k] = std::move(stream[k].y);
+  for (std::size_t k = 0; k < P.size(); ++k) r.nees.push_back(obs::nees(r.X_hat[k], rec.samples[k].X(), P[k]));
   std::vector<double> truth(n), est(n);
   for (int i = 0; i < ix::n; ++i) {
     for (std::size_t k = 0; k < n; ++k) {

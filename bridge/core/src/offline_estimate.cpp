@@ -56,21 +56,18 @@ EstimateSeries estimate_log(const VehicleParams& p, const obs::ObserverDesign& d
   s.form = choose_form(d, log.dt, &s.form_reason);
   std::unique_ptr<obs::Observer> observer;
   if (s.form == ObserverForm::discrete) {
-    observer = obs::make_discrete_observer(d);
+    // Each logged period is within kMaxRelativeJitter of the median, the median within it of the
+    // design's dt, so a period is within (1 + j)^2 - 1 of dt (the discrete step uses dt itself).
+    const double j = io::kMaxRelativeJitter;
+    observer = obs::make_discrete_observer(d, (1.0 + j) * (1.0 + j) - 1.0);
     s.step_dt = d.discrete->dt;
   } else {
     observer = std::make_unique<obs::LinearObserver>(d);
   }
-  observer->set_estimate(obs::paper_initial_estimate(p, s.initial_speed));  // sec. 5
+  observer->reset(obs::paper_initial_estimate(p, s.initial_speed));  // sec. 5
   s.t = log.t;
   s.X_hat.reserve(n);
-  s.X_hat.push_back(observer->estimate());
-  for (std::size_t k = 1; k < n; ++k) {
-    if (s.form == ObserverForm::discrete)
-      s.X_hat.push_back(observer->step(log.u[k - 1], log.y[k], s.step_dt));  // u_{k-1}, y_k: current estimate
-    else
-      s.X_hat.push_back(observer->step(log.u[k - 1], log.y[k - 1], log.t[k] - log.t[k - 1]));  // held over [t_{k-1}, t_k]
-  }
+  for (std::size_t k = 0; k < n; ++k) s.X_hat.push_back(observer->update({log.t[k], log.u[k], log.y[k]}));  // sample.hpp
   return s;
 }
 

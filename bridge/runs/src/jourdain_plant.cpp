@@ -20,8 +20,9 @@ Eigen::VectorXd jourdain_contacts(const VehicleParams& p, const ModelConfig& cfg
 }
 
 RunRecord JourdainPlant::run(const rider::Scenario& s, const RunOptions& opt) const {
-  const Trajectory tr = simulate(s.vehicle, cfg_, rider::initial_state(s, cfg_), rider::make_policy(s, cfg_),
-                                 s.sim_options());
+  const Trajectory tr = noise_.enabled() ? detail::simulate_with_process_noise(s, cfg_, noise_)
+                                         : simulate(s.vehicle, cfg_, rider::initial_state(s, cfg_),
+                                                    rider::make_policy(s, cfg_), s.sim_options());
   RunRecord r;
   r.plant = PlantKind::jourdain;
   if (opt.sensors) r.sensors = *opt.sensors;

@@ -42,25 +42,28 @@ std::string datablock(const std::vector<double>& t, const std::vector<State>& tr
 }  // namespace
 
 void plot_states(const std::string& png, const std::string& title, const std::vector<double>& t,
-                 const std::vector<State>& truth, const std::vector<Curve>& estimates) {
+                 const std::vector<State>& truth, const std::vector<Curve>& estimates, const std::vector<int>& states) {
   for (const Curve& c : estimates)
     if (!c.X || c.X->size() != t.size()) throw std::invalid_argument("plot_states: curve '" + c.label + "' has a wrong length");
   if (truth.size() != t.size()) throw std::invalid_argument("plot_states: truth has a wrong length");
-  const std::string setup = datablock(t, truth, estimates) + "set terminal pngcairo size 1500,1750 font ',9'\n";
+  const int cols = states.size() < 3 ? static_cast<int>(states.size()) : (states.size() == 4 ? 2 : 3);
+  const int rows = static_cast<int>((states.size() + cols - 1) / cols);
+  const std::string setup = datablock(t, truth, estimates) + "set terminal pngcairo size " + std::to_string(500 * cols) +
+                            "," + std::to_string(350 * rows) + " font ',9'\n";
   std::ostringstream gp;
   gp << "set key top right invert font ',8'\n"  // plotted back to front, listed front to back
      << "set grid\n"
      << "set xlabel 'time [s]'\n"
-     << "set multiplot layout 5,3 title " << gnuplot_quote(title + " (black: plant truth)") << " noenhanced\n";
-  static const char* kColors[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd"};
-  for (int i = 0; i < ix::n; ++i) {
+     << "set multiplot layout " << rows << "," << cols << " title " << gnuplot_quote(title + " (black: plant truth)") << " noenhanced\n";
+  static const char* kColors[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
+  for (const int i : states) {
     // Estimates first, the last setting at the back, so the noise-free settings and the truth
     // (drawn last) stay visible over the noisy IMU curve.
     gp << "set title " << gnuplot_quote(std::string(kStateNames[i]) + " [" + kStateUnits[i] + "]") << " noenhanced\n"
        << "plot ";
     for (std::size_t e = estimates.size(); e-- > 0;)
       gp << "$data using 1:" << (2 + ix::n * (1 + e) + i) << " with lines dt " << (e + 2) << " lw 1.5 lc rgb '"
-         << kColors[e % 4] << "' title " << gnuplot_quote(estimates[e].label) << " noenhanced, ";
+         << kColors[e % 6] << "' title " << gnuplot_quote(estimates[e].label) << " noenhanced, ";
     gp << "$data using 1:" << (2 + i) << " with lines lw 2 lc rgb 'black' title 'plant'\n";
   }
   gp << "unset multiplot\n";

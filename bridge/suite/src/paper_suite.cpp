@@ -17,6 +17,7 @@
 #include "moto/bridge/estimation_run.hpp"
 #include "moto/bridge/sensor_noise.hpp"
 #include "moto/estimator/observer/design.hpp"
+#include "moto/estimator/observer/kalman_observer.hpp"
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/observer/schedule.hpp"
 #include "moto/io/atomic_file.hpp"
@@ -27,19 +28,12 @@
 #include "moto/runs/plant.hpp"
 #include "moto/runs/truth_log.hpp"
 #include "run_outputs.hpp"
+#include "settings.hpp"
 #include "suite_internal.hpp"
 
 namespace moto::suite {
 
 namespace fs = std::filesystem;
-
-const char* to_string(Setting s) {
-  switch (s) {
-    case Setting::paper: return "paper";
-    case Setting::corrected: return "corrected";
-    default: return "imu";
-  }
-}
 
 namespace {
 
@@ -52,14 +46,6 @@ std::string find_input(const std::string& given, const char* what) {
   throw InputError(given, "", std::string(what) + " not found in the working directory or any parent");
 }
 
-/// Observer designs shared by all jobs of one vehicle file (constant after construction).
-struct Designs {
-  std::map<long, obs::ObserverDesign> fixed_paper;  ///< key: design speed in mm/s
-  obs::GainSchedule schedule_paper, schedule_imu;
-};
-
-long speed_key(double V) { return std::lround(V * 1000.0); }
-
 struct Job {
   std::size_t scenario = 0;
   runs::PlantKind plant = runs::PlantKind::jourdain;
@@ -68,7 +54,7 @@ struct Job {
 struct Shared {
   const SuiteOptions* opt = nullptr;
   std::vector<rider::Scenario> scenarios;
-  std::map<std::string, Designs> designs;  ///< key: vehicle file
+  std::map<std::string, VehicleDesigns> designs;  ///< key: vehicle file
   SensorSet paper_set, imu_set, merged;
   fs::path out;
   std::ostream* progress = nullptr;
@@ -81,33 +67,29 @@ struct Shared {
   }
 };
 
-std::string kph(double V) {
-  std::ostringstream os;
-  os.precision(4);
-  os << units::mps_to_kph(V);
-  return os.str();
+/// NEES statistics of a run with a covariance: fraction inside the two-sided 95 % chi-square band
+/// of 14 degrees of freedom (obs::chi_square_band_95) and the mean.
+void summarize_nees(const bridge::EstimationResult& e, RunSummary& r) {
+  r.has_nees = !e.nees.empty();
+  if (!r.has_nees) return;
+  const obs::ChiSquareBand band = obs::chi_square_band_95(ix::n);
+  long inside = 0;
+  double sum = 0.0;
+  for (double v : e.nees) {
+    inside += (v >= band.lo && v <= band.hi) ? 1 : 0;
+    sum += v;
+  }
+  r.nees_inside = static_cast<double>(inside) / static_cast<double>(e.nees.size());
+  r.nees_mean = sum / static_cast<double>(e.nees.size());
 }
 
-std::unique_ptr<obs::Observer> make_observer(const Shared& sh, const rider::Scenario& s, Setting setting,
-                                             std::string& description) {
-  const Designs& d = sh.designs.at(s.vehicle_file);
-  switch (setting) {
-    case Setting::paper: {
-      const obs::ObserverDesign& g = d.fixed_paper.at(speed_key(s.estimation.design_speed));
-      description = "fixed gain designed at " + kph(g.speed) +
-                    " km/h, paper force profile, paper sensors, continuous (LinearObserver, exact ZOH)";
-      return std::make_unique<obs::LinearObserver>(g);
-    }
-    case Setting::corrected:
-      description = "gain schedule " + kph(d.schedule_paper.min_speed()) + ".." + kph(d.schedule_paper.max_speed()) +
-                    " km/h (" + std::to_string(d.schedule_paper.designs.size()) +
-                    " designs), corrected profile, paper sensors, linear scheduled observer (RK4)";
-      return std::make_unique<obs::ScheduledObserver>(s.nominal_vehicle, ModelConfig{}, d.schedule_paper);
-    default:
-      description = "gain schedule " + kph(d.schedule_imu.min_speed()) + ".." + kph(d.schedule_imu.max_speed()) +
-                    " km/h, corrected profile, IMU sensors with noise and bias, linear scheduled observer (RK4)";
-      return std::make_unique<obs::ScheduledObserver>(s.nominal_vehicle, ModelConfig{}, d.schedule_imu);
-  }
+/// The states of a run's figure: all 14 for the paper report; v_x, phi, F_fy, F_ry for the
+/// observer benchmark.
+std::vector<int> figure_states(Report report) {
+  if (report == Report::observers) return {ix::v_x, ix::phi, ix::F_fy, ix::F_ry};
+  std::vector<int> all;
+  for (int i = 0; i < ix::n; ++i) all.push_back(i);
+  return all;
 }
 
 /// One observer setting over the job's record: observer, noise, estimation, files.
@@ -123,13 +105,17 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
   r.scales = nominal_scales(s.nominal_vehicle, s.speed);
   r.dir = (fs::path(s.name) / plant / to_string(setting)).string();
   const State X0 = obs::paper_initial_estimate(s.nominal_vehicle, s.speed);  // sec. 5
-  std::unique_ptr<obs::Observer> ob = make_observer(sh, s, setting, r.observer);
-  const bool imu = setting == Setting::imu;
-  // Sensors are sampled on the scenario's sample grid; paper and corrected are noise-free, as in the paper.
-  bridge::SensorNoise noise(imu ? sh.imu_set : sh.paper_set, s.sample_rate,
-                            bridge::seed_from_label(s.name + "/" + plant + "/" + to_string(setting), sh.opt->seed),
-                            /*enabled=*/imu);
+  const SettingSpec& spec = setting_spec(setting);
+  std::unique_ptr<obs::Observer> ob = spec.make({sh.designs.at(s.vehicle_file), s, X0}, r.observer);
+  // Sensors are sampled on the scenario's sample grid; the paper-set settings are noise-free, as in
+  // the paper. Every IMU setting of the run gets the same noise realisation (label ".../imu").
+  bridge::SensorNoise noise(spec.imu ? sh.imu_set : sh.paper_set, s.sample_rate,
+                            bridge::seed_from_label(s.name + "/" + plant + "/" + (spec.imu ? "imu" : to_string(setting)),
+                                                    sh.opt->seed),
+                            /*enabled=*/spec.imu);
   const bridge::EstimationResult e = bridge::run_estimation(rec, y_clean, *ob, noise, X0, r.final_window, r.scales);
+  summarize_nees(e, r);
+  r.cpu_per_update = e.cpu_per_update;
   r.metrics = e.metrics;
   r.static_estimate = e.static_estimate;
   r.static_truth = e.static_truth;
@@ -161,16 +147,17 @@ std::vector<RunSummary> run_job(Shared& sh, const Job& job, std::string& figure)
   const int m_paper = sh.paper_set.size();
   const auto y_paper = bridge::channel_slice(y, 0, m_paper);
   const auto y_imu = bridge::channel_slice(y, m_paper, sh.imu_set.size());
+  const std::vector<Setting>& settings = sh.opt->settings;
   std::vector<RunSummary> out;
-  std::vector<std::vector<State>> estimates(kSettings.size());  // X_hat per setting, for the figure
-  for (std::size_t k = 0; k < kSettings.size(); ++k)
-    out.push_back(run_setting(sh, s, rec, job, kSettings[k], kSettings[k] == Setting::imu ? y_imu : y_paper,
+  std::vector<std::vector<State>> estimates(settings.size());  // X_hat per setting, for the figure
+  for (std::size_t k = 0; k < settings.size(); ++k)
+    out.push_back(run_setting(sh, s, rec, job, settings[k], setting_spec(settings[k]).imu ? y_imu : y_paper,
                               estimates[k]));
   if (sh.opt->figures) {
     std::vector<Curve> curves;
-    for (std::size_t k = 0; k < kSettings.size(); ++k) curves.push_back({to_string(kSettings[k]), &estimates[k]});
+    for (std::size_t k = 0; k < settings.size(); ++k) curves.push_back({to_string(settings[k]), &estimates[k]});
     plot_states((dir / "states.png").string(), s.name + " - " + plant + " plant", runs::sample_times(rec),
-                runs::states(rec), curves);
+                runs::states(rec), curves, figure_states(sh.opt->report));
     figure = (dir_rel / "states.png").string();
   }
   const double t_all = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
@@ -244,26 +231,6 @@ void load_sensors(Shared& sh) {
                              " Hz of sensor set '" + set->name + "'; allowed: the sensor rate (sensors are sampled on the scenario's grid)");
 }
 
-/// Gain schedules per vehicle file and the fixed paper gains per design speed.
-void design_observers(Shared& sh, const obs::DesignWeights& w) {
-  std::vector<double> grid;
-  for (double v : sh.opt->schedule_speeds_kph) grid.push_back(units::kph_to_mps(v));
-  obs::DesignOptions dopt;
-  dopt.rate_hz = 0.0;  // the suite runs the continuous observers
-  for (const auto& s : sh.scenarios) {
-    Designs& d = sh.designs[s.vehicle_file];
-    if (d.schedule_paper.designs.empty()) {
-      sh.say("moto paper: designing the gain schedules for " + s.vehicle_file);
-      d.schedule_paper = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, sh.paper_set, grid, w, dopt);
-      d.schedule_imu = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, sh.imu_set, grid, w, dopt);
-    }
-    const long key = speed_key(s.estimation.design_speed);
-    if (!d.fixed_paper.count(key))
-      d.fixed_paper.emplace(key, obs::design_observer(s.nominal_vehicle, ModelConfig::paper(), sh.paper_set,
-                                                      s.estimation.design_speed, w, dopt));
-  }
-}
-
 /// Runs the jobs on a small pool of threads; results and figures per job. Throws
 /// std::runtime_error naming every failed job.
 void run_jobs(Shared& sh, const std::vector<Job>& jobs, int n_threads, std::vector<std::vector<RunSummary>>& results,
@@ -320,7 +287,8 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   const std::vector<runs::PlantKind> plants = suite_plants(opt);
   load_scenarios(sh, find_input(opt.scenario_dir, "scenario directory"));
   load_sensors(sh);
-  design_observers(sh, io::load_weights(find_input(opt.weights, "weights file")));
+  design_all(sh.scenarios, opt, sh.paper_set, sh.imu_set, io::load_weights(find_input(opt.weights, "weights file")),
+             sh.designs, [&](const std::string& line) { sh.say(line); });
 
   sh.out = fs::path(opt.out_dir);
   fs::create_directories(sh.out);
@@ -333,7 +301,7 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   const int n_threads = std::max(1, std::min<int>(opt.jobs > 0 ? opt.jobs : static_cast<int>(std::thread::hardware_concurrency()),
                                                   static_cast<int>(jobs.size())));
   sh.say("moto paper: " + std::to_string(jobs.size()) + " plant runs (" + std::to_string(sh.scenarios.size()) +
-         " scenarios x " + std::to_string(plants.size()) + " plants) x 3 observer settings on " +
+         " scenarios x " + std::to_string(plants.size()) + " plants) x " + std::to_string(opt.settings.size()) + " observer settings on " +
          std::to_string(n_threads) + " threads");
   std::vector<std::vector<RunSummary>> results;
   std::vector<std::string> figures;
@@ -345,7 +313,7 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   r.imu_noise_summary = noise_summary(sh.imu_set, sh.scenarios.front().sample_rate);
   collect(sh, jobs, results, figures, r);
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
-  const std::string md = report_markdown(r, opt);
+  const std::string md = opt.report == Report::paper ? report_markdown(r, opt) : observers_report_markdown(r, opt);
   io::write_file_atomic((sh.out / "report.md").string(), [&](std::ostream& os) { os << md; });
   sh.say("moto paper: wrote " + (sh.out / "report.md").string());
   return r;

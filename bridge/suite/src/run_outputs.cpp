@@ -31,6 +31,10 @@ nlohmann::json metrics_json(const RunSummary& s) {
   j["plant_status"] = to_string(s.plant_status.status);
   j["plant_status_message"] = s.plant_status.message;
   j["final_window_s"] = s.final_window;
+  if (s.has_nees) {
+    j["nees_inside_95"] = s.nees_inside;
+    j["nees_mean"] = s.nees_mean;
+  }
   nlohmann::json st = nlohmann::json::object();
   for (int i = 0; i < ix::n; ++i) {
     const bridge::ErrorMetrics& m = s.metrics[i];

@@ -15,9 +15,11 @@ namespace moto::suite {
 /// written atomically.
 void write_estimate_csv(const std::string& path, const runs::RunRecord& rec, const bridge::EstimationResult& r);
 
-/// {"scenario", "plant", "observer", "setting", "plant_status", "final_window_s", "states": {name:
+/// {"scenario", "plant", "observer", "setting", "plant_status", "final_window_s", ["nees_inside_95",
+/// "nees_mean": Kalman filters only], "states": {name:
 /// {static_error, rmse, peak_error, static_error_rel, rmse_rel, peak_error_rel, scale, unit,
-/// static_estimate, static_truth}}}.
+/// static_estimate, static_truth}}}. Deterministic (no timing: the CPU time per update is in the
+/// report only).
 nlohmann::json metrics_json(const RunSummary& s);
 
 /// Atomic write of a JSON value (2-space indent, trailing newline).

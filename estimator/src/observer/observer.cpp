@@ -1,4 +1,4 @@
-// Runtime observers, eq. (50a) (spec 8). See observer.hpp and docs/observer.md.
+// Runtime observers, eq. (50a). See observer.hpp and docs/observer.md sec. 5.
 #include "moto/estimator/observer/observer.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -13,15 +13,6 @@
 namespace moto::obs {
 
 namespace {
-
-void check_y(Eigen::Index got, Eigen::Index want) {
-  if (got != want)
-    throw std::invalid_argument("observer step: y has " + std::to_string(got) + " entries, the design has " +
-                                std::to_string(want) + " outputs");
-}
-void check_dt(double dt) {
-  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("observer step: dt must be finite and > 0");
-}
 
 /// Spectral radius of A - G C [1/s].
 double spectral_radius(const Eigen::MatrixXd& A, const Eigen::MatrixXd& G, const Eigen::MatrixXd& C) {
@@ -49,6 +40,34 @@ void rk4(State& X, double dt, double h_max, const F& f) {
 
 }  // namespace
 
+const char* to_string(SampleUse u) { return u == SampleUse::held ? "held" : "current"; }
+
+// ---------------------------------------------------------------- Observer (the sample clock)
+
+const State& Observer::update(const SensorSample& s) {
+  if (s.y.size() != outputs())
+    throw std::invalid_argument("observer update: y has " + std::to_string(s.y.size()) + " entries, the observer has " +
+                                std::to_string(outputs()) + " outputs");
+  if (!std::isfinite(s.t)) throw std::invalid_argument("observer update: non-finite sample time");
+  if (k_ == 0) {
+    start(s);
+  } else {
+    const double dt = s.t - prev_.t;
+    if (!(dt > 0.0))
+      throw std::invalid_argument("observer update: sample time " + std::to_string(s.t) +
+                                  " s does not follow the previous " + std::to_string(prev_.t) + " s");
+    advance(prev_, s, dt);
+  }
+  prev_ = s;
+  ++k_;
+  return estimate();
+}
+
+void Observer::reset(const State& X_hat_0) {
+  restart(X_hat_0);
+  k_ = 0;
+}
+
 // ---------------------------------------------------------------- LinearObserver (continuous)
 
 LinearObserver::LinearObserver(const ObserverDesign& d)
@@ -60,59 +79,71 @@ LinearObserver::LinearObserver(const ObserverDesign& d)
   w_.resize(iu::n + m);
 }
 
-const State& LinearObserver::step(const Input& u, const Eigen::Ref<const Eigen::VectorXd>& y, double dt) {
-  check_y(y.size(), y_star_.size());
-  check_dt(dt);
+void LinearObserver::advance(const SensorSample& prev, const SensorSample&, double dt) {
   if (dt != dt_cached_) {
-    const linear::ZohResult z = linear::zoh(F_, Bw_, dt);  // exact for u, y held over the step
+    const linear::ZohResult z = linear::zoh(F_, Bw_, dt);  // exact for u, y held over the interval
     Phi_ = z.Ad;
     Gamma_ = z.Bd;
     dt_cached_ = dt;
   }
-  w_.head<iu::n>() = u - u_star_;
-  w_.tail(y_star_.size()) = y - y_star_;
+  w_.head<iu::n>() = prev.u - u_star_;  // u_{k-1}, y_{k-1} held over [t_{k-1}, t_k]
+  w_.tail(y_star_.size()) = prev.y - y_star_;
   const State x = X_hat_ - X_star_;
   X_hat_ = X_star_ + Phi_ * x + Gamma_ * w_;
-  return X_hat_;
 }
 
 // ---------------------------------------------------------------- DiscreteObserver
 
 template <int M>
-DiscreteObserver<M>::DiscreteObserver(const ObserverDesign& d) : speed_(d.speed), X_star_(d.X_star), u_star_(d.u_star) {
+DiscreteObserver<M>::DiscreteObserver(const ObserverDesign& d, double rel_jitter)
+    : speed_(d.speed), rel_jitter_(rel_jitter), X_star_(d.X_star), u_star_(d.u_star) {
   if (!d.discrete) throw std::invalid_argument("discrete observer: the design has no discrete part (rate 0)");
   if (M != Eigen::Dynamic && d.outputs() != M)
     throw std::invalid_argument("discrete observer: design has " + std::to_string(d.outputs()) +
                                 " outputs, this instance is for " + std::to_string(M));
+  if (!(rel_jitter >= 0.0 && rel_jitter < 0.5))
+    throw std::invalid_argument("discrete observer: the sample-time tolerance must be in [0, 0.5)");
   const DiscreteDesign& dd = *d.discrete;
   dt_ = dd.dt;
   y_star_ = d.y_star;
-  const Eigen::MatrixXd ILC = Eigen::MatrixXd::Identity(ix::n, ix::n) - dd.L * d.C;
-  Mx_ = ILC * dd.Ad;                  // (I - L C) Ad
-  Nu_ = ILC * dd.Bd - dd.L * d.D;     // (I - L C) Bd - L D
+  ILC_ = MatX::Identity() - dd.L * d.C;
+  Mx_ = ILC_ * dd.Ad;  // (I - L C) Ad
+  Nb_ = ILC_ * dd.Bd;  // (I - L C) Bd
+  LD_ = dd.L * d.D;    // L D
   L_ = dd.L;
   x_.setZero();
   X_hat_ = X_star_;
 }
 
 template <int M>
-void DiscreteObserver<M>::check_step(Eigen::Index m, double dt) const {
-  check_y(m, y_star_.size());
-  if (!(std::abs(dt - dt_) <= 1e-9 * dt_))
-    throw std::invalid_argument("discrete observer step: dt = " + std::to_string(dt) +
+void DiscreteObserver<M>::start(const SensorSample& s) {
+  // x_{0|0} = x_{0|-1} + L (dy_0 - C x_{0|-1} - D du_0): the update without a prediction.
+  State x;
+  x.noalias() = ILC_ * x_;
+  x.noalias() += L_ * (s.y - y_star_);
+  x.noalias() -= LD_ * (s.u - u_star_);
+  x_ = x;
+  X_hat_ = X_star_ + x_;
+}
+
+template <int M>
+void DiscreteObserver<M>::advance(const SensorSample& prev, const SensorSample& s, double dt) {
+  if (!(std::abs(dt - dt_) <= rel_jitter_ * dt_))
+    throw std::invalid_argument("discrete observer update: t_k - t_{k-1} = " + std::to_string(dt) +
                                 " s, the design's sample time is " + std::to_string(dt_) + " s");
+  step_fixed(prev.u, s.u, s.y);
 }
 
 template class DiscreteObserver<4>;
 template class DiscreteObserver<8>;
 template class DiscreteObserver<Eigen::Dynamic>;
 
-std::unique_ptr<Observer> make_discrete_observer(const ObserverDesign& d) {
+std::unique_ptr<Observer> make_discrete_observer(const ObserverDesign& d, double rel_jitter) {
   if (!d.discrete) throw std::invalid_argument("discrete observer: the design has no discrete part (rate 0)");
   switch (d.outputs()) {
-    case 4: return std::make_unique<DiscreteObserver<4>>(d);
-    case 8: return std::make_unique<DiscreteObserver<8>>(d);
-    default: return std::make_unique<DiscreteObserver<Eigen::Dynamic>>(d);
+    case 4: return std::make_unique<DiscreteObserver<4>>(d, rel_jitter);
+    case 8: return std::make_unique<DiscreteObserver<8>>(d, rel_jitter);
+    default: return std::make_unique<DiscreteObserver<Eigen::Dynamic>>(d, rel_jitter);
   }
 }
 
@@ -129,12 +160,8 @@ State ExtendedObserver::rhs(const State& X, const Input& u, const Eigen::VectorX
   return Xd + G_ * (y - g);
 }
 
-const State& ExtendedObserver::step(const Input& u, const Eigen::Ref<const Eigen::VectorXd>& y, double dt) {
-  check_y(y.size(), set_.size());
-  check_dt(dt);
-  const Eigen::VectorXd yh = y;
-  rk4(X_hat_, dt, h_max_, [&](const State& X) { return rhs(X, u, yh); });
-  return X_hat_;
+void ExtendedObserver::advance(const SensorSample& prev, const SensorSample&, double dt) {
+  rk4(X_hat_, dt, h_max_, [&](const State& X) { return rhs(X, prev.u, prev.y); });  // u_{k-1}, y_{k-1} held
 }
 
 // ---------------------------------------------------------------- ScheduledObserver
@@ -163,13 +190,9 @@ State ScheduledObserver::rhs(const State& X, const Input& u, const Eigen::Vector
   return Xd + s.G * (y - output_map<double>(p_, cfg_, set, X, Xd));
 }
 
-const State& ScheduledObserver::step(const Input& u, const Eigen::Ref<const Eigen::VectorXd>& y, double dt) {
-  check_y(y.size(), outputs());
-  check_dt(dt);
-  interpolate_into(schedule_, X_hat_(ix::v_x), point_);  // gain held over the step
-  const Eigen::VectorXd yh = y;
-  rk4(X_hat_, dt, h_max_, [&](const State& X) { return rhs(X, u, yh); });
-  return X_hat_;
+void ScheduledObserver::advance(const SensorSample& prev, const SensorSample&, double dt) {
+  interpolate_into(schedule_, X_hat_(ix::v_x), point_);  // gain held over [t_{k-1}, t_k]
+  rk4(X_hat_, dt, h_max_, [&](const State& X) { return rhs(X, prev.u, prev.y); });  // u_{k-1}, y_{k-1} held
 }
 
 }  // namespace moto::obs

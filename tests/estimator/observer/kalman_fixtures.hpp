@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "moto/estimator/observer/ekf.hpp"
+#include "moto/estimator/observer/kalman_observer.hpp"
 #include "moto/estimator/observer/ukf.hpp"
 #include "moto/estimator/observer/observability_report.hpp"
 #include "moto/estimator/units.hpp"
@@ -128,17 +129,10 @@ LinearComparison compare_with_reference(const obs::LinearKalmanModel& m, const E
   return c;
 }
 
-/// Two-sided 95 % band of a chi-square variable with k degrees of freedom by the Wilson-Hilferty
-/// approximation (chi2_k / k)^(1/3) ~ N(1 - 2 / (9 k), 2 / (9 k)): quantile
-/// k (1 - 2/(9k) + z sqrt(2/(9k)))^3 with z = -+1.959964 (the 2.5 % and 97.5 % normal quantiles).
-/// For k = 14: [5.609, 26.12] against the exact [5.629, 26.119] (error < 0.4 %).
-struct ChiSquareBand {
-  double lo, hi;
-};
-inline ChiSquareBand chi_square_band_95(int k) {
-  const double a = 2.0 / (9.0 * k), z = 1.959963984540054;
-  return {k * std::pow(1.0 - a - z * std::sqrt(a), 3), k * std::pow(1.0 - a + z * std::sqrt(a), 3)};
-}
+/// Two-sided 95 % band of the NEES: the library's (kalman_observer.hpp, Wilson-Hilferty;
+/// k = 14: [5.609, 26.12] against the exact [5.629, 26.119]).
+using obs::ChiSquareBand;
+using obs::chi_square_band_95;
 
 /// The IMU set (data/sensors/imu.toml) of the benchmarks and the consistency runs.
 inline const SensorSet& imu_set() {

@@ -16,6 +16,8 @@
 
 #include "check_close.hpp"
 #include "moto/estimator/linear/discretize.hpp"
+#include "moto/estimator/observer/kalman_observer.hpp"
+#include "moto/estimator/observer/observability_report.hpp"
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/sensor_loader.hpp"
@@ -54,15 +56,15 @@ BOOST_AUTO_TEST_CASE(linear_observer_converges_at_the_slowest_pole_rate) {
   const obs::ObserverDesign& d = paper80();
   obs::LinearObserver o(d);
   // Truth: the linear model at the equilibrium (x = 0, du = 0, dy = 0); the observer starts
-  // perturbed. With y and u held, LinearObserver::step is the exact flow of (50a), so the error
-  // is e^{(A - G C) t} e0 to rounding.
-  o.set_estimate(d.X_star + perturbation());
+  // perturbed. With y and u held, each update is the exact flow of (50a) over the interval, so the
+  // error is e^{(A - G C) t} e0 to rounding.
+  o.reset(d.X_star + perturbation());
   const double dt = 0.005, t1 = 2.0, t2 = 8.0;
   double e1 = 0.0;
   const int n1 = static_cast<int>(std::lround(t1 / dt)), n2 = static_cast<int>(std::lround(t2 / dt));
   const double e0 = err(o.estimate(), d.X_star);
-  for (int k = 1; k <= n2; ++k) {
-    o.step(d.u_star, d.y_star, dt);
+  for (int k = 0; k <= n2; ++k) {  // X_hat_k = the estimate at t_k = k dt (sample k - 1 held before)
+    o.update({k * dt, d.u_star, d.y_star});
     if (k == n1) e1 = err(o.estimate(), d.X_star);
   }
   const double e2 = err(o.estimate(), d.X_star);
@@ -76,8 +78,8 @@ BOOST_AUTO_TEST_CASE(linear_observer_converges_at_the_slowest_pole_rate) {
 
 BOOST_AUTO_TEST_CASE(linear_observer_tracks_a_driven_linear_model) {
   // The truth moves (held steer and drive torque steps, linear model by exact ZOH) and the
-  // observer starts at X*. The observer sees y held over each step from the truth at its start,
-  // so it lags by a sampling error O(dt ||y_dot||); at dt = 1 ms the error must still fall by
+  // observer starts at X*. The observer sees y_k (the truth at t_k with u_k) held over
+  // [t_k, t_k+1), so it lags by a sampling error O(dt ||y_dot||); at dt = 1 ms the error must still fall by
   // the slowest-pole factor over the run, with the lag floor far below the initial error.
   const obs::ObserverDesign& d = paper80();
   obs::LinearObserver o(d);
@@ -85,13 +87,13 @@ BOOST_AUTO_TEST_CASE(linear_observer_tracks_a_driven_linear_model) {
   const linear::ZohResult z = linear::zoh(d.A, d.B, dt);
   State x = perturbation();  // truth, deviation coordinates
   const double e0 = err(o.estimate(), d.X_star + x);
-  for (int k = 0; k < 8000; ++k) {
+  for (int k = 0; k <= 8000; ++k) {  // after sample 8000 estimate and truth are both at t = 8 s
     Input du = Input::Zero();
     du(iu::tau) = (k / 500) % 2 ? 2.0 : -2.0;   // +-2 N m steer torque, 1 Hz square wave
     du(iu::tau_D) = (k / 1000) % 2 ? 5.0 : 0.0;  // drive torque steps
-    const Eigen::VectorXd dy = d.C * x + d.D * du;
-    o.step(d.u_star + du, d.y_star + dy, dt);
-    x = z.Ad * x + z.Bd * du;
+    const Eigen::VectorXd dy = d.C * x + d.D * du;  // y_k with u_k (sample.hpp)
+    o.update({k * dt, d.u_star + du, d.y_star + dy});
+    if (k < 8000) x = z.Ad * x + z.Bd * du;
   }
   const double e8 = err(o.estimate(), d.X_star + x);
   BOOST_TEST_MESSAGE("driven: error " << e0 << " -> " << e8);
@@ -105,22 +107,25 @@ BOOST_AUTO_TEST_CASE(discrete_observer_on_the_sampled_model_converges) {
   const obs::DiscreteDesign& dd = *d.discrete;
   auto o = obs::make_discrete_observer(d);
   BOOST_REQUIRE(dynamic_cast<obs::DiscreteObserver<4>*>(o.get()) != nullptr);  // fixed-size path
-  // Truth: the ZOH-sampled model x_{k+1} = Ad x_k + Bd du_k, dy_{k+1} = C x_{k+1} + D du_k (u held
-  // over the step, y at its end: the observer's convention), driven by a nonzero input. The
-  // current-estimate error then obeys e_{k+1} = (I - L C) Ad e_k exactly, whatever du.
+  // Truth: the ZOH-sampled model x_{k+1} = Ad x_k + Bd du_k (du_k held over [t_k, t_k+1)),
+  // dy_k = C x_k + D du_k (y_k read at t_k with u_k: sample.hpp), driven by a nonzero input that
+  // changes at every sample. The current-estimate error then obeys e_{k|k} = (I - L C) Ad e_{k-1|k-1}
+  // exactly, whatever du (the D du_k term of the update cancels the one of y_k).
   State x = perturbation();
-  o->set_estimate(d.X_star);
+  o->reset(d.X_star);
   const int k1 = 400, k2 = 1600;  // 2 s and 8 s at 200 Hz
   double e1 = 0.0;
   const double e0 = err(o->estimate(), d.X_star + x);
-  for (int k = 1; k <= k2; ++k) {
+  Input du_prev = Input::Zero();
+  for (int k = 0; k <= k2; ++k) {
+    if (k > 0) x = dd.Ad * x + dd.Bd * du_prev;
     Input du = Input::Zero();
     du(iu::tau) = 2.0 * std::sin(0.05 * k);
     du(iu::tau_D) = 3.0 * std::cos(0.02 * k);
-    x = dd.Ad * x + dd.Bd * du;
     const Eigen::VectorXd dy = d.C * x + d.D * du;
-    o->step(d.u_star + du, d.y_star + dy, dd.dt);
+    o->update({k * dd.dt, d.u_star + du, d.y_star + dy});
     if (k == k1) e1 = err(o->estimate(), d.X_star + x);
+    du_prev = du;
   }
   const double e2 = err(o->estimate(), d.X_star + x);
   BOOST_TEST_MESSAGE("discrete observer error " << e0 << " -> " << e1 << " -> " << e2);
@@ -129,22 +134,29 @@ BOOST_AUTO_TEST_CASE(discrete_observer_on_the_sampled_model_converges) {
   // (0.965 / 0.997)^400 ~ 2e-6. Allow 1e-4 relative.
   const double predicted = std::pow(std::abs(dd.eigenvalues(0)), k2 - k1);
   MOTO_CHECK_CLOSE(e2 / e1, predicted, Tol{1e-4, 0.0}, "discrete error decay factor");
-  // The step refuses a sample time other than the design's.
-  BOOST_CHECK_THROW(o->step(d.u_star, d.y_star, 0.01), std::invalid_argument);
-  BOOST_CHECK_THROW(o->step(d.u_star, Eigen::VectorXd::Zero(3), dd.dt), std::invalid_argument);
+  // The update refuses a sample time other than the design's, a time that does not advance, and
+  // a wrong measurement size.
+  BOOST_CHECK_THROW(o->update({(k2 + 2) * dd.dt, d.u_star, d.y_star}), std::invalid_argument);
+  BOOST_CHECK_THROW(o->update({k2 * dd.dt, d.u_star, d.y_star}), std::invalid_argument);
+  BOOST_CHECK_THROW(o->update({(k2 + 1) * dd.dt, d.u_star, Eigen::VectorXd::Zero(3)}), std::invalid_argument);
+  BOOST_CHECK_EQUAL(o->samples(), k2 + 1);  // refused samples are not consumed
 }
 
 BOOST_AUTO_TEST_CASE(discrete_fixed_and_dynamic_paths_agree) {
   const obs::ObserverDesign& d = paper80();
   obs::DiscreteObserver<4> f(d);
   obs::DiscreteObserver<Eigen::Dynamic> g(d);
-  f.set_estimate(d.X_star + perturbation());
-  g.set_estimate(d.X_star + perturbation());
+  f.reset(d.X_star + perturbation());
+  g.reset(d.X_star + perturbation());
   Eigen::Vector4d y = d.y_star;
   y(2) += 0.01;
-  for (int k = 0; k < 50; ++k) {
-    f.step_fixed(d.u_star, y);
-    g.step(d.u_star, y, d.discrete->dt);
+  Input u = d.u_star;
+  u(iu::tau) += 0.5;
+  g.update({0.0, u, y});
+  f.update({0.0, u, y});  // sample 0 through the interface, the rest through step_fixed
+  for (int k = 1; k < 50; ++k) {
+    f.step_fixed(u, u, y);
+    g.update({k * d.discrete->dt, u, y});
   }
   // Same arithmetic up to summation order of the products (fixed-size vs dynamic kernels):
   // ~ 50 steps x 14 terms x eps relative to the largest state (F ~ 100 N).
@@ -158,12 +170,12 @@ BOOST_AUTO_TEST_CASE(extended_observer_converges_from_the_paper_initial_estimate
   // Truth: the nonlinear model at its equilibrium (h(X*, u*) = 0 to 5e-13, so it stays there),
   // measured by the nonlinear output map. Observer: the paper's start (no slip, forces zero).
   const Eigen::VectorXd y = measure(p, ModelConfig{}, d.sensors, d.X_star, d.u_star);
-  o.set_estimate(obs::paper_initial_estimate(p, d.speed));
+  o.reset(obs::paper_initial_estimate(p, d.speed));
   const double dt = 0.005;
   const double e0 = err(o.estimate(), d.X_star);
   double e1 = 0.0;
-  for (int k = 1; k <= 2000; ++k) {
-    o.step(d.u_star, y, dt);
+  for (int k = 0; k <= 2000; ++k) {
+    o.update({k * dt, d.u_star, y});
     if (k == 400) e1 = err(o.estimate(), d.X_star);
   }
   const double e2 = err(o.estimate(), d.X_star);
@@ -223,15 +235,52 @@ BOOST_AUTO_TEST_CASE(scheduled_observer_follows_the_estimated_speed) {
     const obs::ObserverDesign& d80 = s.designs[1];
     const Eigen::VectorXd y = measure(p, ModelConfig{}, d80.sensors, d80.X_star, d80.u_star);
     // Start from the paper's estimate at 75 km/h while the truth runs at 80 km/h.
-    so.set_estimate(obs::paper_initial_estimate(p, units::kph_to_mps(75.0)));
-    so.step(d80.u_star, y, 0.005);
+    so.reset(obs::paper_initial_estimate(p, units::kph_to_mps(75.0)));
+    so.update({0.0, d80.u_star, y});
+    so.update({0.005, d80.u_star, y});
     // The first step's gain is picked at the estimated 75 km/h.
     MOTO_CHECK_CLOSE(so.gain_speed(), units::kph_to_mps(75.0), Tol{1e-12, 0.0}, "gain speed at the first step");
-    for (int k = 1; k < 4000; ++k) so.step(d80.u_star, y, 0.005);
+    for (int k = 2; k <= 4000; ++k) so.update({k * 0.005, d80.u_star, y});
     // After 20 s the speed error has decayed by ~exp(-0.6 * 20) ~ 6e-6 of 1.4 m/s (plus the
     // interpolation mismatch of u* between grid points for the linear model, which shifts its
     // fixed point by O(curvature of tau_D*(V))); require 1e-3 m/s.
     MOTO_CHECK_CLOSE(so.estimate()(ix::v_x), d80.speed, Tol{0.0, 1e-3}, "v_x estimate");
     MOTO_CHECK_CLOSE(so.gain_speed(), d80.speed, Tol{0.0, 1e-3}, "gain speed follows the estimate");
   }
+}
+
+BOOST_AUTO_TEST_CASE(kalman_observer_is_its_filter_on_the_sample_stream) {
+  // EkfObserver / UkfObserver consume the sample record and must give exactly the filter's own
+  // recursion (step(u_k, y_k), which holds u_{k-1} itself): bitwise equal estimates and
+  // covariances; sample 0 is an update without prediction; the sample time is the model's.
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet imu = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  const auto model = std::make_shared<const obs::JourdainKalmanModel>(p, ModelConfig{}, imu, obs::DesignWeights{});
+  const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, kV80);
+  const Eigen::MatrixXd P0 = (0.1 * obs::nominal_state_scale(p)).cwiseAbs2().asDiagonal();
+  const State X0 = obs::paper_initial_estimate(p, kV80);
+  obs::ExtendedKalmanFilter raw(model, X0, P0);
+  obs::EkfObserver ob(obs::ExtendedKalmanFilter(model, X0, P0));
+  BOOST_CHECK(ob.sample_use() == obs::SampleUse::current);
+  BOOST_REQUIRE(ob.covariance() != nullptr);
+  const double dt = model->dt();
+  for (int k = 0; k < 5; ++k) {
+    Input u = eq.u;
+    u(iu::tau) = 0.5 * k;  // an input that changes at every sample: u_{k-1} != u_k
+    const Eigen::VectorXd y = model->measure(eq.X, u);
+    const Eigen::VectorXd x_raw = raw.step(u, y);
+    const State& x_ob = ob.update({k * dt, u, y});
+    BOOST_CHECK(x_ob == State(x_raw));
+    BOOST_CHECK(*ob.covariance() == raw.covariance());
+  }
+  BOOST_CHECK_THROW(ob.update({6.5 * dt, eq.u, model->measure(eq.X, eq.u)}), std::invalid_argument);  // dt off
+  ob.reset(X0);  // back to the prior: no prediction before the next update
+  raw.reset(X0, P0);
+  const Eigen::VectorXd y = model->measure(eq.X, eq.u);
+  BOOST_CHECK(ob.update({10.0, eq.u, y}) == State(raw.step(eq.u, y)));
+  // The NEES band: the exact chi-square 2.5 % and 97.5 % quantiles for 14 dof are 5.6287 and
+  // 26.1189; Wilson-Hilferty is within 0.4 % of both (kalman_observer.hpp).
+  const obs::ChiSquareBand b = obs::chi_square_band_95(14);
+  MOTO_CHECK_CLOSE(b.lo, 5.6287, Tol{4e-3, 0.0}, "chi2 lower quantile");
+  MOTO_CHECK_CLOSE(b.hi, 26.1189, Tol{4e-3, 0.0}, "chi2 upper quantile");
 }

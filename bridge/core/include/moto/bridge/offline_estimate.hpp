@@ -9,16 +9,15 @@
 //  - CONTINUOUS LinearObserver otherwise (eq. (50a) in deviations, exact ZOH over each logged
 //    interval, whatever its length).
 //
-// Stepping convention (observer.hpp, "Timing convention of step"), with row k = (t_k, y_k, u_k),
-// u_k held over [t_k, t_k+1]:
-//  - X_hat_0 = the initial estimate (no update with y_0 in either form);
-//  - discrete, k = 1..N-1:  X_hat_k = step(u_{k-1}, y_k, dt_design), i.e.
-//        x_{k|k-1} = Ad x_{k-1|k-1} + Bd du_{k-1},  x_{k|k} = x_{k|k-1} + L (dy_k - C x_{k|k-1} - D du_{k-1})
-//    (DiscreteDesign; du_{k-1} is the input held over [t_{k-1}, t_k], so y_k must be its left
-//    limit at t_k: the feed-through D du of the acceleration channels uses the same held input);
-//  - continuous, k = 0..N-2:  X_hat_{k+1} = step(u_k, y_k, t_{k+1} - t_k): eq. (50a)
-//        x_hat' = (A - G C) x_hat + G dy_k + (B - G D) du_k   integrated exactly over [t_k, t_k+1]
-//    with u_k and y_k held (y_k is the sample at the start of the interval).
+// Stepping convention: row k = (t_k, y_k, u_k) is one obs::SensorSample (sample.hpp: u_k held
+// over [t_k, t_k+1), y_k read at t_k with u_k in force, both recorded at the same instant) and
+// X_hat_k = observer.update(row k) (observer.hpp), after reset to the initial estimate:
+//  - discrete (SampleUse::current): x_{0|0} is the initial estimate updated with y_0; k >= 1:
+//        x_{k|k-1} = Ad x_{k-1|k-1} + Bd du_{k-1},  x_{k|k} = x_{k|k-1} + L (dy_k - C x_{k|k-1} - D du_k)
+//    with the design's dt (a logged period may differ from it by the log's jitter);
+//  - continuous (SampleUse::held): X_hat_0 = the initial estimate; k >= 1: eq. (50a)
+//        x_hat' = (A - G C) x_hat + G dy_{k-1} + (B - G D) du_{k-1}   integrated exactly over [t_{k-1}, t_k]
+//    with row k-1 held.
 // So the estimate series has one row per log row, at the log's times.
 //
 // Initial estimate: the paper's (sec. 5, obs::paper_initial_estimate): no slip,

@@ -1,6 +1,6 @@
 // The paper's experiment suite (sec. 5): every scenario of a directory (scenarios/paper)
-// on each plant variant, in three observer settings, with truth, estimates, metrics, figures and
-// a report. Constant inputs (scenarios, sensor sets, designs) are built once and shared read-only
+// on each plant variant, in the observer settings of SuiteOptions, with truth, estimates, metrics, figures and
+// a report; or (Report::observers) the observer benchmark on the same machinery. Constant inputs (scenarios, sensor sets, designs) are built once and shared read-only
 // by parallel jobs (one job per scenario and plant); each job owns its plant, observers and files.
 #pragma once
 
@@ -16,16 +16,29 @@
 
 namespace moto::suite {
 
-/// Observer settings.
+/// Observer settings (the table of bridge/suite/src/settings.cpp; adding one: an enum value and a row).
 ///  - paper: paper sensor set, `paper` force profile (ModelConfig::paper()), the scenario's fixed
 ///    gain (designed at [estimation] design_speed_kph), continuous LinearObserver; noise-free.
 ///  - corrected: paper sensor set, `corrected` profile, gain schedule (ScheduledObserver, linear);
 ///    noise-free.
 ///  - imu: the IMU sensor set (data/sensors/imu.toml) with its noise and bias synthesized,
 ///    `corrected` profile, gain schedule.
-enum class Setting { paper, corrected, imu };
+///  - ekf, ukf: the extended / square-root unscented Kalman filter on the Jourdain model
+///    (`corrected` profile), IMU set with noise and bias, Q and R from the weights file
+///    (docs/observer.md sec. 10.1), prior P0 = diag((0.1 N)^2).
+///  - fixed: IMU set with noise and bias, `corrected` profile, the scenario's fixed gain, LinearObserver.
+///  - extended: the same fixed gain in the ExtendedObserver (nonlinear model and output map).
+/// Every IMU setting of a run sees the same noise realisation (seeded by scenario, plant and "imu").
+enum class Setting { paper, corrected, imu, ekf, ukf, fixed_imu, extended_imu };
 const char* to_string(Setting);
-constexpr std::array<Setting, 3> kSettings{Setting::paper, Setting::corrected, Setting::imu};
+/// `moto paper`: paper, corrected, imu, ekf, ukf.
+const std::vector<Setting>& paper_settings();
+/// `moto observers`: fixed, imu (scheduled), extended, ekf, ukf: the observers side by side on the IMU set.
+const std::vector<Setting>& observer_settings();
+
+/// Which report the suite writes: the paper's (claims, per-state tables, all states) or the
+/// observer benchmark's (summary table, NEES, CPU time, figures of v_x, phi, F_fy, F_ry).
+enum class Report { paper, observers };
 
 struct SuiteOptions {
   std::string scenario_dir = "scenarios/paper";  ///< every *.toml in it, sorted by file name
@@ -39,6 +52,8 @@ struct SuiteOptions {
   std::uint64_t seed = 20241010;  ///< base seed of the IMU noise (per run: seed_from_label)
   bool figures = true;            ///< gnuplot PNGs (gnuplot must be installed)
   int jobs = 0;                   ///< parallel jobs (0: hardware threads)
+  std::vector<Setting> settings = paper_settings();  ///< observer settings of every run, in this order
+  Report report = Report::paper;
 };
 
 struct RunSummary {
@@ -50,6 +65,10 @@ struct RunSummary {
   State static_estimate = State::Zero(), static_truth = State::Zero(), scales = State::Ones();
   double final_window = 0.0;  ///< [s]
   std::string dir;            ///< output directory of the run, relative to out_dir
+  bool has_nees = false;      ///< the observer carries a covariance (Kalman filters)
+  double nees_inside = 0.0;   ///< fraction of samples with NEES inside the two-sided 95 % band (14 dof)
+  double nees_mean = 0.0;     ///< mean NEES over the run
+  double cpu_per_update = 0.0;  ///< [s] thread CPU time per observer update
 };
 
 struct ScenarioOutcome {

@@ -64,6 +64,7 @@ class UnscentedKalmanFilter {
   const Eigen::MatrixXd& gain() const { return K_; }             ///< n x m
   double gamma() const { return gamma_; }
   long samples() const { return clock_.k; }
+  const KalmanModel& model() const { return *model_; }
 
  private:
   Eigen::MatrixXd sigma_points(const Eigen::VectorXd& x, const Eigen::MatrixXd& S) const;

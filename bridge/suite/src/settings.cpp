@@ -1,0 +1,132 @@
+// The observer settings of the suite: the one table (settings.hpp).
+#include "settings.hpp"
+
+#include <cmath>
+#include <sstream>
+#include <stdexcept>
+
+#include "moto/estimator/observer/kalman_observer.hpp"
+#include "moto/estimator/observer/observability_report.hpp"
+#include "moto/estimator/units.hpp"
+
+namespace moto::suite {
+
+long speed_key(double V) { return std::lround(V * 1000.0); }
+
+namespace {
+
+std::string kph(double V) {
+  std::ostringstream os;
+  os.precision(4);
+  os << units::mps_to_kph(V);
+  return os.str();
+}
+std::string schedule_text(const obs::GainSchedule& s) {
+  return "gain schedule " + kph(s.min_speed()) + ".." + kph(s.max_speed()) + " km/h (" +
+         std::to_string(s.designs.size()) + " designs)";
+}
+const obs::ObserverDesign& fixed(const std::map<long, obs::ObserverDesign>& m, const rider::Scenario& s) {
+  return m.at(speed_key(s.estimation.design_speed));
+}
+
+std::unique_ptr<obs::Observer> make_paper(const ObserverInputs& in, std::string& d) {
+  const obs::ObserverDesign& g = fixed(in.designs.fixed_paper, in.scenario);
+  d = "fixed gain designed at " + kph(g.speed) +
+      " km/h, paper force profile, paper sensors, continuous (LinearObserver, exact ZOH)";
+  return std::make_unique<obs::LinearObserver>(g);
+}
+std::unique_ptr<obs::Observer> make_corrected(const ObserverInputs& in, std::string& d) {
+  d = schedule_text(in.designs.schedule_paper) + ", corrected profile, paper sensors, linear scheduled observer (RK4)";
+  return std::make_unique<obs::ScheduledObserver>(in.scenario.nominal_vehicle, ModelConfig{}, in.designs.schedule_paper);
+}
+std::unique_ptr<obs::Observer> make_imu(const ObserverInputs& in, std::string& d) {
+  d = schedule_text(in.designs.schedule_imu) +
+      ", corrected profile, IMU sensors with noise and bias, linear scheduled observer (RK4)";
+  return std::make_unique<obs::ScheduledObserver>(in.scenario.nominal_vehicle, ModelConfig{}, in.designs.schedule_imu);
+}
+std::unique_ptr<obs::Observer> make_fixed_imu(const ObserverInputs& in, std::string& d) {
+  const obs::ObserverDesign& g = fixed(in.designs.fixed_imu, in.scenario);
+  d = "fixed gain designed at " + kph(g.speed) + " km/h, corrected profile, IMU sensors with noise and bias, "
+      "continuous (LinearObserver, exact ZOH)";
+  return std::make_unique<obs::LinearObserver>(g);
+}
+std::unique_ptr<obs::Observer> make_extended_imu(const ObserverInputs& in, std::string& d) {
+  const obs::ObserverDesign& g = fixed(in.designs.fixed_imu, in.scenario);
+  d = "extended observer (nonlinear model and output map, RK4) with the fixed gain designed at " + kph(g.speed) +
+      " km/h, corrected profile, IMU sensors with noise and bias";
+  return std::make_unique<obs::ExtendedObserver>(in.scenario.nominal_vehicle, ModelConfig{}, g);
+}
+const char* kKalmanText =
+    " on the Jourdain model (corrected profile), IMU sensors with noise and bias, Q = diag(q) of the weights file "
+    "as process-noise intensity, Rd = R f_s, P0 = diag(N^2) (docs/observer.md sec. 10)";
+std::unique_ptr<obs::Observer> make_ekf(const ObserverInputs& in, std::string& d) {
+  d = std::string("extended Kalman filter") + kKalmanText;
+  return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
+}
+std::unique_ptr<obs::Observer> make_ukf(const ObserverInputs& in, std::string& d) {
+  d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kKalmanText;
+  return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
+}
+
+/// THE table: one row per Setting, in enum order.
+const SettingSpec kTable[] = {
+    {Setting::paper, "paper", false, make_paper},
+    {Setting::corrected, "corrected", false, make_corrected},
+    {Setting::imu, "imu", true, make_imu},
+    {Setting::ekf, "ekf", true, make_ekf},
+    {Setting::ukf, "ukf", true, make_ukf},
+    {Setting::fixed_imu, "fixed", true, make_fixed_imu},
+    {Setting::extended_imu, "extended", true, make_extended_imu},
+};
+
+}  // namespace
+
+const SettingSpec& setting_spec(Setting s) {
+  for (const SettingSpec& r : kTable)
+    if (r.id == s) return r;
+  throw std::logic_error("suite: a setting without a table row");
+}
+
+const char* to_string(Setting s) { return setting_spec(s).name; }
+
+const std::vector<Setting>& paper_settings() {
+  static const std::vector<Setting> s{Setting::paper, Setting::corrected, Setting::imu, Setting::ekf, Setting::ukf};
+  return s;
+}
+const std::vector<Setting>& observer_settings() {
+  static const std::vector<Setting> s{Setting::fixed_imu, Setting::imu, Setting::extended_imu, Setting::ekf,
+                                      Setting::ukf};
+  return s;
+}
+
+void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOptions& opt, const SensorSet& paper_set,
+                const SensorSet& imu_set, const obs::DesignWeights& w, std::map<std::string, VehicleDesigns>& out,
+                const std::function<void(const std::string&)>& say) {
+  std::vector<double> grid;
+  for (double v : opt.schedule_speeds_kph) grid.push_back(units::kph_to_mps(v));
+  obs::DesignOptions dopt;
+  dopt.rate_hz = 0.0;  // the suite runs the continuous Luenberger observers
+  for (const auto& s : scenarios) {
+    VehicleDesigns& d = out[s.vehicle_file];
+    if (d.schedule_paper.designs.empty()) {
+      say("moto paper: designing the gain schedules for " + s.vehicle_file);
+      d.schedule_paper = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, paper_set, grid, w, dopt);
+      d.schedule_imu = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, imu_set, grid, w, dopt);
+      d.kalman = std::make_shared<const obs::JourdainKalmanModel>(s.nominal_vehicle, ModelConfig{}, imu_set, w);
+      // One nominal excursion per state (observability_report.hpp: 0.1 rad, 0.1 m/s lateral, 1 m/s
+      // forward, 100 N): the paper initial estimate's error (tyre forces at zero instead of the
+      // drag and rolling loads, 40..100 N) at about one standard deviation. A tenth of it made the
+      // filters 4..8 sigma sure of wrong forces at t_0 (docs/observer.md sec. 10.6).
+      d.P0 = obs::nominal_state_scale(s.nominal_vehicle).cwiseAbs2().asDiagonal();
+    }
+    const long key = speed_key(s.estimation.design_speed);
+    if (!d.fixed_paper.count(key))
+      d.fixed_paper.emplace(key, obs::design_observer(s.nominal_vehicle, ModelConfig::paper(), paper_set,
+                                                      s.estimation.design_speed, w, dopt));
+    if (!d.fixed_imu.count(key))
+      d.fixed_imu.emplace(key, obs::design_observer(s.nominal_vehicle, ModelConfig{}, imu_set,
+                                                    s.estimation.design_speed, w, dopt));
+  }
+}
+
+}  // namespace moto::suite

@@ -1,0 +1,54 @@
+// The observer settings of the suite (internal to moto::suite): ONE table (settings.cpp) that says,
+// per Setting, its name, its sensor set, whether its measurements carry noise and bias, and how its
+// observer is built from the shared designs. Adding a setting: an enum value in paper_suite.hpp and
+// one row of the table (and, if it needs new constant data, a member of VehicleDesigns).
+#pragma once
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include "moto/estimator/observer/kalman_model.hpp"
+#include "moto/estimator/observer/observer.hpp"
+#include "moto/estimator/observer/schedule.hpp"
+#include "moto/suite/paper_suite.hpp"
+
+namespace moto::suite {
+
+/// Observer designs shared by all jobs of one vehicle file (constant after construction).
+struct VehicleDesigns {
+  std::map<long, obs::ObserverDesign> fixed_paper;  ///< paper sensors, paper profile; key: speed_key
+  std::map<long, obs::ObserverDesign> fixed_imu;    ///< IMU sensors, corrected profile; key: speed_key
+  obs::GainSchedule schedule_paper, schedule_imu;   ///< corrected profile
+  std::shared_ptr<const obs::JourdainKalmanModel> kalman;  ///< IMU set, corrected profile, the weights' Q, R
+  Eigen::MatrixXd P0;  ///< 14 x 14 prior covariance of the Kalman filters [state units^2]
+};
+
+/// Design speed key: the speed in mm/s.
+long speed_key(double V);
+
+/// What a setting's observer is built from.
+struct ObserverInputs {
+  const VehicleDesigns& designs;
+  const rider::Scenario& scenario;
+  const State& X0;  ///< the prior (paper initial estimate)
+};
+
+struct SettingSpec {
+  Setting id;
+  const char* name;
+  bool imu;  ///< IMU set with its noise and bias synthesized; else the paper set, noise-free
+  /// The observer and its one-line description.
+  std::unique_ptr<obs::Observer> (*make)(const ObserverInputs& in, std::string& description);
+};
+
+/// The table row of a setting.
+const SettingSpec& setting_spec(Setting s);
+
+/// Designs every setting may need for the scenarios' vehicle files (schedules once per vehicle,
+/// fixed gains once per design speed) and the Kalman model; progress through `say`.
+void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOptions& opt, const SensorSet& paper_set,
+                const SensorSet& imu_set, const obs::DesignWeights& w, std::map<std::string, VehicleDesigns>& out,
+                const std::function<void(const std::string&)>& say);
+
+}  // namespace moto::suite
