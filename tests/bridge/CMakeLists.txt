@@ -9,6 +9,7 @@ moto_add_test(NAME run_record_test SOURCES run_record_test.cpp LIBS moto::runs)
 if(MOTO_WITH_SIMBODY)
   moto_add_test(NAME runs_test SOURCES runs_test.cpp LIBS moto::runs)
 endif()
+moto_add_test(NAME kalman_plant_consistency_test SOURCES kalman_plant_consistency_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME offline_estimate_test SOURCES offline_estimate_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME paper_suite_test SOURCES paper_suite_test.cpp LIBS moto::suite nlohmann_json::nlohmann_json)
 # CLI usage errors (bridge/cli/main.cpp): exit code 2 and one line "moto <command>: <option>: <message>".

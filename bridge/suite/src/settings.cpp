@@ -115,8 +115,8 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
       d.kalman = std::make_shared<const obs::JourdainKalmanModel>(s.nominal_vehicle, ModelConfig{}, imu_set, w);
       // One nominal excursion per state (observability_report.hpp: 0.1 rad, 0.1 m/s lateral, 1 m/s
       // forward, 100 N): the paper initial estimate's error (tyre forces at zero instead of the
-      // drag and rolling loads, 40..100 N) at about one standard deviation. A tenth of it made the
-      // filters 4..8 sigma sure of wrong forces at t_0 (docs/observer.md sec. 10.6).
+      // drag and rolling loads, 40..100 N) at about one standard deviation (a tenth of it would
+      // make the filters 4..8 sigma sure of wrong forces at t_0; docs/observer.md sec. 10.6).
       d.P0 = obs::nominal_state_scale(s.nominal_vehicle).cwiseAbs2().asDiagonal();
     }
     const long key = speed_key(s.estimation.design_speed);

@@ -25,7 +25,7 @@ namespace moto::suite {
 ///    `corrected` profile, gain schedule.
 ///  - ekf, ukf: the extended / square-root unscented Kalman filter on the Jourdain model
 ///    (`corrected` profile), IMU set with noise and bias, Q and R from the weights file
-///    (docs/observer.md sec. 10.1), prior P0 = diag((0.1 N)^2).
+///    (docs/observer.md sec. 10.1), prior P0 = diag(N^2).
 ///  - fixed: IMU set with noise and bias, `corrected` profile, the scenario's fixed gain, LinearObserver.
 ///  - extended: the same fixed gain in the ExtendedObserver (nonlinear model and output map).
 /// Every IMU setting of a run sees the same noise realisation (seeded by scenario, plant and "imu").
