@@ -57,6 +57,7 @@ int main(int argc, char** argv) {
   moto::cli::register_paper(app);
   moto::cli::register_estimate(app);
   moto::cli::register_campaign(app);
+  moto::cli::register_observers(app);
 #ifdef MOTO_HAVE_SIMBODY
   moto::cli::register_crosscheck(app);
 #endif
