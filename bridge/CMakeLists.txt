@@ -3,6 +3,9 @@ add_subdirectory(rider)
 add_subdirectory(runs)
 add_subdirectory(core)
 add_subdirectory(suite)
+if(MOTO_WITH_SIMBODY)
+  add_subdirectory(danger)  # the danger benchmark needs the realistic plant
+endif()
 # moto CLI: one file per command under cli/, registered in main.cpp.
 add_executable(moto
   cli/main.cpp
@@ -22,5 +25,6 @@ target_link_libraries(moto PRIVATE moto::estimator moto::estimator_io moto::ride
   CLI11::CLI11 nlohmann_json::nlohmann_json moto::warnings)
 if(MOTO_WITH_SIMBODY)
   # The Simbody-backed command crosscheck; MOTO_HAVE_SIMBODY and -UNDEBUG come with moto::runs.
-  target_sources(moto PRIVATE cli/cmd_crosscheck.cpp)
+  target_sources(moto PRIVATE cli/cmd_crosscheck.cpp cli/cmd_danger.cpp)
+  target_link_libraries(moto PRIVATE moto::danger_bench)
 endif()

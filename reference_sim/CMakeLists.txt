@@ -35,6 +35,7 @@ set_target_properties(moto_reference_sim PROPERTIES CXX_EXTENSIONS OFF)
 # the private headers of src/ come from moto::reference_sim's sources directory.
 add_library(moto_realistic_sim
   src/realistic_tyre_element.cpp
+  src/road_friction.cpp
   src/realistic_suspension_element.cpp
   src/realistic_actuator_element.cpp
   src/realistic_plant.cpp

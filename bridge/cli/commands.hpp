@@ -17,6 +17,7 @@ void register_paper(CLI::App& app);
 void register_estimate(CLI::App& app);
 #ifdef MOTO_HAVE_SIMBODY
 void register_crosscheck(CLI::App& app);
+void register_danger(CLI::App& app);
 #endif
 
 }  // namespace moto::cli

@@ -58,6 +58,7 @@ int main(int argc, char** argv) {
   moto::cli::register_estimate(app);
 #ifdef MOTO_HAVE_SIMBODY
   moto::cli::register_crosscheck(app);
+  moto::cli::register_danger(app);
 #endif
   try {
     app.parse(argc, argv);

@@ -6,6 +6,9 @@ add_library(moto_rider
   src/rider.cpp
   src/replay.cpp
   src/scenario.cpp
+  src/road_spec.cpp
+  src/input_events.cpp
+  src/danger_spec.cpp
 )
 add_library(moto::rider ALIAS moto_rider)
 target_include_directories(moto_rider PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

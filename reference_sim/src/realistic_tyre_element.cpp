@@ -53,8 +53,11 @@ void RealisticTyreElement::slip_forces(int k, RealisticContact& c) const {
   if (!(cfg_.slip_forces && Fz_in > 0.0)) return;
   // Dynamic load into the law; below law_min_load the law is scaled down linearly to zero.
   const double Fz_law = std::max(Fz_in, cfg_.law_min_load);
-  const TyreForce<double> ss = steady_state_force<double>(wheel_params_[k], cfg_.model.tyre_law,
-                                                          cfg_.model.combined_slip, Fz_law, c.kappa, c.beta, c.gamma);
+  // Road friction under P: the law's peak factors scaled by lambda_mu (road_friction.hpp).
+  c.road_factor = cfg_.road.factor_at(c.P[0], c.P[1]);
+  const WheelParams w = c.road_factor == 1.0 ? wheel_params_[k] : with_road_friction(wheel_params_[k], c.road_factor);
+  const TyreForce<double> ss = steady_state_force<double>(w, cfg_.model.tyre_law, cfg_.model.combined_slip, Fz_law,
+                                                          c.kappa, c.beta, c.gamma);
   const double scale = Fz_in / Fz_law;
   c.Fx_ss = ss.Fx * scale;
   c.Fy_ss = ss.Fy * scale;

@@ -156,7 +156,7 @@ BOOST_AUTO_TEST_CASE(realistic_truth_log_has_the_extra_columns) {
     std::ifstream in(fs::path(o.out_dir) / "straight_50kph" / "realistic" / "truth.csv");
     std::string header;
     std::getline(in, header);
-    BOOST_CHECK_EQUAL(std::count(header.begin(), header.end(), ',') + 1, 34);
+    BOOST_CHECK_EQUAL(std::count(header.begin(), header.end(), ',') + 1, 36);  // + road_mu_f, road_mu_r
     BOOST_CHECK(header.find("pitch [rad]") != std::string::npos);
     BOOST_CHECK(fs::exists(fs::path(o.out_dir) / "straight_50kph" / "realistic" / "truth.csv.status"));
   }

@@ -9,6 +9,7 @@ moto_add_test(NAME sensors_test SOURCES sensors_test.cpp LIBS moto::estimator_io
 moto_add_test(NAME modes_test SOURCES modes_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME observer_design_test SOURCES observer/observer_design_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME observer_runtime_test SOURCES observer/observer_runtime_test.cpp LIBS moto::estimator_io)
+moto_add_test(NAME danger_monitor_test SOURCES danger/monitor_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME care_test SOURCES linear/care_test.cpp LIBS moto::estimator)
 moto_add_test(NAME dare_test SOURCES linear/dare_test.cpp LIBS moto::estimator)
 moto_add_test(NAME discretize_test SOURCES linear/discretize_test.cpp LIBS moto::estimator)

@@ -95,13 +95,13 @@ BOOST_AUTO_TEST_CASE(lane_change_runs_faster_than_real_time_and_logs) {
   BOOST_TEST(factor >= 2.0);
   BOOST_TEST(std::abs(run.samples.back().Z[moto::ifull::y] - 3.5) < 0.3);  // the rider completed the manoeuvre
   BOOST_TEST(dy < 1e-3);
-  // Truth log: 29 standard columns + 5 extras, one row per sample, status sidecar.
+  // Truth log: 29 standard columns + 7 extras, one row per sample, status sidecar.
   const std::string log = (std::filesystem::temp_directory_path() / "moto_realistic_lane_change.csv").string();
   moto::runs::write_truth_log(log, moto::runs::realistic_record(run));
   std::ifstream in(log);
   std::string header;
   std::getline(in, header);
-  BOOST_TEST(std::count(header.begin(), header.end(), ',') + 1 == 34);
+  BOOST_TEST(std::count(header.begin(), header.end(), ',') + 1 == 36);  // + road_mu_f, road_mu_r
   BOOST_TEST(std::filesystem::exists(log + ".status"));
   std::size_t rows = 0;
   for (std::string line; std::getline(in, line);) ++rows;

@@ -170,6 +170,9 @@ Scenario load(const TomlReader& root, const std::string& file, const fs::path& b
   read_manoeuvre(root.table("manoeuvre"), s, base_dir);
 
   if (auto e = root.optional_table("estimation")) read_estimation(*e, s);
+  s.road = read_road(root);                               // docs/danger.md, scenario keys
+  s.input_events = read_input_events(root, s.speed);      // docs/danger.md, scenario keys
+  s.danger = read_danger(root);                           // docs/danger.md, scenario keys
 
   s.rider.sample_rate = s.sample_rate;
   if (auto r = root.optional_table("rider")) {
@@ -259,7 +262,8 @@ InputPolicy make_policy(const Scenario& s, const ModelConfig& design_cfg) {
   }
   RiderOptions o = s.rider;
   o.state_formulation = design_cfg.formulation;
-  return as_policy(std::make_shared<Rider>(s.vehicle, design_cfg, rider_target(s), o));
+  return with_input_events(as_policy(std::make_shared<Rider>(s.vehicle, design_cfg, rider_target(s), o)),
+                           s.input_events);
 }
 
 }  // namespace moto::rider

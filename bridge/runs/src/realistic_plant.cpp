@@ -20,7 +20,7 @@ namespace {
 
 /// The extras of a simulator sample: contact columns, then pitch, heave, suspension travel.
 Eigen::VectorXd realistic_extras(const sim::RealisticSample& smp) {
-  Eigen::VectorXd e(icontact::n + 5);
+  Eigen::VectorXd e(icontact::n + 7);
   for (int w = 0; w < 2; ++w) {  // front, rear
     e(icontact::F_fz + w) = smp.contact[w].Fz;
     e(icontact::kappa_f + w) = smp.contact[w].kappa;
@@ -28,7 +28,8 @@ Eigen::VectorXd realistic_extras(const sim::RealisticSample& smp) {
     e(icontact::gamma_f + w) = smp.contact[w].gamma;
   }
   const sim::RealisticExtras& x = smp.extra;
-  e.tail<5>() << x.pitch, x.heave, x.fork_travel, x.arm_angle, x.arm_travel;
+  e.segment<5>(icontact::n) << x.pitch, x.heave, x.fork_travel, x.arm_angle, x.arm_travel;
+  e.tail<2>() << smp.contact[0].road_factor, smp.contact[1].road_factor;  // road friction under each tyre
   return e;
 }
 
@@ -54,11 +55,21 @@ long settle_samples(const rider::Scenario& s, double settle_time) {
 
 }  // namespace
 
+sim::RoadFriction road_friction_for(const rider::Scenario& s) {
+  sim::RoadFriction f;
+  f.base = s.road.friction;
+  f.transition = s.road.transition;
+  for (const rider::RoadPatchSpec& p : s.road.patches) f.patches.push_back({p.start, p.end, p.friction});
+  if (!s.road.is_nominal() && s.type != rider::ManoeuvreType::replay)
+    f.station = rider::station_function(rider::rider_target(s).path);  // a replay: station = x
+  return f;
+}
+
 const std::vector<Column>& realistic_columns() {
   static const std::vector<Column> c = [] {
     std::vector<Column> v = contact_columns();
     v.insert(v.end(), {{"pitch", "rad"}, {"heave", "m"}, {"fork_travel", "m"}, {"swing_arm_angle", "rad"},
-                       {"swing_arm_travel", "m"}});
+                       {"swing_arm_travel", "m"}, {"road_mu_f", "-"}, {"road_mu_r", "-"}});
     return v;
   }();
   return c;
@@ -78,7 +89,9 @@ sim::RealisticParams realistic_params_for(const rider::Scenario& s, const Realis
 RunRecord RealisticPlant::run(const rider::Scenario& s, const RunOptions& opt) const {
   sim::RealisticParams p = settings_.params ? *settings_.params : realistic_params_for(s, settings_);
   p.fall_roll = s.fall_roll;
-  const sim::RealisticPlant plant(p, settings_.config);
+  sim::RealisticConfig cfg = settings_.config;
+  cfg.road = road_friction_for(s);
+  const sim::RealisticPlant plant(p, cfg);
   sim::RealisticSimulator simulator(plant, detail::simulator_options(s, settings_.accuracy));
   const long n_settle = settle_samples(s, settings_.settle_time);  // samples run before the log
   const double t_settle = static_cast<double>(n_settle) / s.sample_rate;  // on the sample grid

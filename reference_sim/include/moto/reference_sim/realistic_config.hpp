@@ -4,6 +4,7 @@
 
 #include "Simbody.h"
 #include "moto/estimator/model_config.hpp"
+#include "moto/reference_sim/road_friction.hpp"
 
 namespace moto::sim {
 
@@ -22,6 +23,7 @@ struct RealisticConfig {
   /// normal forces applied to the wheels stay dynamic). Only for the convergence check against
   /// `matched`, whose law uses eq. (10); the realistic default is false (dynamic loads).
   bool static_law_loads = false;
+  RoadFriction road;  ///< friction factor lambda_mu of the road under each tyre (default: 1 everywhere)
 };
 
 /// Mobilized bodies of the realistic plant (docs/realistic_plant.md, topology).

@@ -29,6 +29,7 @@ struct RealisticContact {
   SimTK::Vec3 V_c;          ///< [m/s] P as a point of the carrier
   double V_cx = 0, V_cy = 0, Omega = 0, V_ref = 0;
   double kappa = 0, beta = 0, gamma = 0;  ///< spec 5.3
+  double road_factor = 1.0;               ///< [-] road friction lambda_mu under P (road_friction.hpp)
   double Fx_ss = 0, Fy_ss = 0;            ///< [N] spec 5.4 at F_z
   double Fx = 0, Fy = 0;                  ///< [N] relaxed (Z states)
   double Fx_dot = 0, Fy_dot = 0;          ///< [N/s] spec 5.5

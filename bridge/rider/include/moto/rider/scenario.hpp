@@ -7,7 +7,10 @@
 #include "moto/estimator/simulate.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/estimator/vehicle_params.hpp"
+#include "moto/rider/danger_spec.hpp"
+#include "moto/rider/input_events.hpp"
 #include "moto/rider/path.hpp"
+#include "moto/rider/road_spec.hpp"
 #include "moto/rider/replay.hpp"
 #include "moto/rider/rider.hpp"
 
@@ -85,6 +88,9 @@ struct Scenario {
   /// only; observers are designed on `nominal_vehicle`).
   VehicleParams nominal_vehicle;
   EstimationSpec estimation;
+  RoadSpec road;                        ///< [road]: friction factor along the path (docs/danger.md)
+  std::vector<InputEvent> input_events; ///< [[input]]: timed actions on top of the rider (docs/danger.md)
+  DangerSpec danger;                    ///< [danger]: expected event and library split (docs/danger.md)
 
   SimOptions sim_options() const;
 };

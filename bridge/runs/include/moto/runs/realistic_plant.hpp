@@ -4,7 +4,7 @@
 // simulator's end conditions (|phi| > the scenario's fall_roll, ground touch of the rear body:
 // status `fall`; Simbody failure). Engine name "simbody-realistic". Extras: the contact columns
 // (dynamic penetration loads) and pitch [rad], heave [m] (height of G_r), fork_travel [m],
-// swing_arm_angle [rad], swing_arm_travel [m].
+// swing_arm_angle [rad], swing_arm_travel [m], road_mu_f, road_mu_r [-] (road friction under each tyre).
 #pragma once
 
 #include <string>
@@ -58,8 +58,12 @@ class RealisticPlant final : public Plant {
 /// above) merged with the scenario's vehicle. Throws moto::InputError when not found or invalid.
 sim::RealisticParams realistic_params_for(const rider::Scenario& s, const RealisticSettings& settings = {});
 
+/// The road friction field of the scenario's [road] (docs/danger.md): stations by projection onto
+/// the scenario's path.
+sim::RoadFriction road_friction_for(const rider::Scenario& s);
+
 /// The extra columns of the realistic plant: contact_columns() + pitch, heave, fork_travel,
-/// swing_arm_angle, swing_arm_travel.
+/// swing_arm_angle, swing_arm_travel, road_mu_f, road_mu_r (lambda_mu under each tyre).
 const std::vector<Column>& realistic_columns();
 
 /// A record of samples taken directly from a RealisticSimulator (tests and studies that drive the

@@ -2,7 +2,7 @@
 // extras (the eight contact columns of every plant, then the plant's own: the realistic plant's
 // pitch, heave, fork_travel, swing_arm_angle, swing_arm_travel), a header row naming each column
 // with its unit ("psi [rad]"). Every plant's log starts with the same 29 columns (Jourdain and
-// matched logs have exactly these; the realistic log has 34). Readers select columns by name
+// matched logs have exactly these; the realistic log has 36). Readers select columns by name
 // (moto::io::read_log_csv, rider::read_input_record) and ignore the extras. Numbers have 17
 // significant digits (moto::io::format_number): they read back bit-exactly, so a recorded input
 // series replays exactly (rider/replay.hpp). Log and status sidecar are each written atomically

@@ -1,0 +1,41 @@
+// `moto danger [--out DIR]`: the danger benchmark (docs/danger.md): scenarios/danger on the
+// realistic plant with the IMU set and the scheduled observer, the danger monitor on the estimates
+// and on the truth, DIR/report.md with detections, lead times and false alarms. Progress on stderr.
+#include <iostream>
+#include <memory>
+
+#include "commands.hpp"
+#include "moto/danger/danger_bench.hpp"
+
+namespace moto::cli {
+
+namespace {
+struct DangerArgs {
+  danger::DangerOptions opt;
+  bool no_figures = false;
+  bool quiet = false;
+};
+}  // namespace
+
+void register_danger(CLI::App& app) {
+  auto a = std::make_shared<DangerArgs>();
+  CLI::App* cmd = app.add_subcommand("danger", "Run the danger benchmark (lowside, highside, fall warnings) and write DIR/report.md");
+  cmd->add_option("--out", a->opt.out_dir, "Output directory (created)")->capture_default_str();
+  cmd->add_option("--scenarios", a->opt.scenario_dir, "Directory of danger scenario files (*.toml with [danger])")
+      ->capture_default_str();
+  cmd->add_option("--only", a->opt.only, "Run only these scenarios (names)")->delimiter(',');
+  cmd->add_option("--thresholds", a->opt.thresholds, "Monitor thresholds file")->capture_default_str();
+  cmd->add_option("--jobs", a->opt.jobs, "Parallel runs (0: one per hardware thread)")->check(CLI::Range(0, 256));
+  cmd->add_option("--seed", a->opt.seed, "Base seed of the synthesized IMU noise")->capture_default_str();
+  cmd->add_flag("--no-figures", a->no_figures, "Do not draw the PNG figures (no gnuplot needed)");
+  cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->callback([a] {
+    danger::DangerOptions o = a->opt;
+    o.figures = !a->no_figures;
+    const danger::DangerResult r = danger::run_danger(o, a->quiet ? nullptr : &std::cerr);
+    std::cout << "moto danger: " << r.runs.size() << " runs in " << r.wall_seconds << " s; report: " << o.out_dir
+              << "/report.md\n";
+  });
+}
+
+}  // namespace moto::cli

@@ -1,0 +1,40 @@
+// One pass of the danger monitor over a run (docs/danger.md, "Benchmark"): the monitor stepped on
+// a state sequence (the observer's estimates, or the plant's truth) with the IMU samples, and what
+// its warnings did against the run's event truth.
+#pragma once
+
+#include <array>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "moto/danger/event_truth.hpp"
+#include "moto/estimator/danger/monitor.hpp"
+#include "moto/estimator/sensors.hpp"
+
+namespace moto::danger {
+
+/// Per-sample record of a pass.
+struct MonitorTrace {
+  std::vector<DangerIndicators> indicators;
+  std::vector<std::array<bool, kNumWarnings>> warnings;
+};
+
+/// What the warnings did. Warnings before arm_time are ignored (observer convergence).
+struct Detection {
+  bool detected = false;       ///< a warning of the true class was raised before the impact (dangerous runs)
+  double lead = -1.0;          ///< [s] impact time minus the first warning of the true class
+  double first_warning = -1.0; ///< [s] first warning of any class (< 0: none)
+  int first_class = -1;        ///< Warning of the first warning (-1: none)
+  bool wrong_class = false;    ///< a warning of another class was raised before the impact (or at all on a safe run)
+  int onsets = 0;              ///< warnings raised (rising edges, every class) before the impact or the end
+};
+
+/// The IMU part of a measurement row of `set` (channels f_x..w_z by name; absent ones stay zero).
+ImuSample imu_of(const SensorSet& set, const Eigen::VectorXd& y);
+
+/// Steps a fresh monitor over X[k], imu[k] (same length as t) and judges it against `truth`.
+MonitorTrace monitor_pass(const DangerModel& m, const std::vector<State>& X, const std::vector<ImuSample>& imu);
+Detection judge(const MonitorTrace& tr, const std::vector<double>& t, const EventTruth& truth, double arm_time);
+
+}  // namespace moto::danger

@@ -1,0 +1,33 @@
+// data/danger/thresholds.toml (thresholds_loader.hpp).
+#include "moto/danger/thresholds_loader.hpp"
+
+#include "moto/estimator/units.hpp"
+#include "moto/io/toml_reader.hpp"
+
+namespace moto::danger {
+
+DangerThresholds load_thresholds(const std::string& path) {
+  using io::Range;
+  const io::TomlReader root = io::TomlReader::from_file(path);
+  DangerThresholds t;
+  const io::TomlReader f = root.table("friction");
+  t.mu_nominal = f.number("mu_nominal", Range::closed(0.05, 1.5));
+  t.utilisation_sat = f.number("utilisation_sat", Range{0.0, 2.0, false, true});
+  t.deficit_sat = f.number("deficit_sat", Range{0.0, 2.0, false, true});
+  const io::TomlReader r = root.table("roll");
+  t.lean_min = r.number("lean_min_deg", Range::closed(0.0, 60.0), "deg") * units::kDeg;
+  t.roll_imbalance = r.number("roll_imbalance_deg", Range::closed(0.0, 60.0), "deg") * units::kDeg;
+  t.roll_rate = r.number("roll_rate_deg_s", Range::positive(), "deg/s") * units::kDeg;
+  t.horizon = r.number("horizon", Range::positive(), "s");
+  t.impact_roll = r.number("impact_roll_deg", Range::open(0.0, 90.0), "deg") * units::kDeg;
+  const io::TomlReader m = root.table("timing");
+  t.memory = m.number("memory", Range::non_negative(), "s");
+  t.rear_slide_lowside = m.number("rear_slide_lowside", Range::non_negative(), "s");
+  t.latency = m.number("latency", Range::non_negative(), "s");
+  t.fall_latency = m.number("fall_latency", Range::non_negative(), "s");
+  t.release = m.number("release", Range::non_negative(), "s");
+  root.reject_unknown_keys();
+  return t;
+}
+
+}  // namespace moto::danger

@@ -1,0 +1,73 @@
+// The danger monitor (docs/danger.md, "Monitor"): per sample, from the observer's estimate X_hat
+// (states and relaxed tyre forces) and the raw IMU sample, the per-tyre friction utilisation and
+// grip deficit, the roll-stability indicators, and the lowside, highside and fall warnings with
+// latency and hysteresis. Real time: (const DangerModel&, DangerData&, inputs), no allocation
+// per step (DangerData owns every workspace).
+#pragma once
+
+#include <array>
+
+#include <Eigen/Core>
+
+#include "moto/estimator/danger/thresholds.hpp"
+#include "moto/estimator/danger/warning_latch.hpp"
+#include "moto/estimator/dynamics/model.hpp"
+#include "moto/estimator/dynamics/model_data.hpp"
+#include "moto/estimator/state.hpp"
+#include "moto/estimator/vehicle_params.hpp"
+
+namespace moto::danger {
+
+/// The raw IMU sample the monitor reads (sensor axes = rear-body axes, data/sensors/imu.toml).
+struct ImuSample {
+  Eigen::Vector3d f_S = Eigen::Vector3d::Zero();  ///< [m/s^2] specific force
+  Eigen::Vector3d w_S = Eigen::Vector3d::Zero();  ///< [rad/s] angular rate
+};
+
+enum Warning : int { kLowside = 0, kHighside = 1, kFall = 2, kNumWarnings = 3 };
+
+/// Constants of the monitor (built once).
+struct DangerModel {
+  Model model;                   ///< the estimator's model (corrected profile): slips at the estimate
+  std::array<WheelParams, 2> wheel;  ///< front, rear tyre data
+  DangerThresholds thr;
+  double dt = 0.005;             ///< [s] sample period
+  double wheelbase = 0.0;        ///< [m] l_f + l_r
+  double g = 9.81;               ///< [m/s^2]
+
+  DangerModel(const VehicleParams& p, const DangerThresholds& thr, double sample_rate_hz);
+};
+
+/// Indicators of one sample (front 0, rear 1).
+struct DangerIndicators {
+  std::array<double, 2> Fz{};            ///< [N] normal loads: eq. (10) plus the longitudinal load transfer of f_x
+  std::array<double, 2> utilisation{};   ///< [-] hypot(F_x/(mu D_x), F_y/(mu D_y)) of the estimated forces
+  std::array<double, 2> grip_deficit{};  ///< [-] (|F_law(slips)| - |F_est|) / D, ellipse norms, law at the estimated slips
+  std::array<bool, 2> saturated{};       ///< utilisation >= utilisation_sat or grip_deficit >= deficit_sat
+  double phi = 0.0;                      ///< [rad] estimated lean
+  double phi_dot = 0.0;                  ///< [rad/s] lean rate: the IMU's w_x
+  double phi_ss = 0.0;                   ///< [rad] steady-turn lean atan(-v_x psi_dot / g) of the estimate
+  double roll_imbalance = 0.0;           ///< [rad] (phi - phi_ss) sgn(phi_dot)
+  double time_to_impact = 1e9;           ///< [s] (impact_roll - phi sgn(phi_dot)) / |phi_dot| (1e9 when still)
+  bool rolling = false;                  ///< roll rate beyond its threshold, impact lean within the horizon
+  bool diverging = false;                ///< rolling, and the roll imbalance beyond its threshold
+};
+
+/// Workspace and state of one monitor (one per estimator stream).
+struct DangerData {
+  Data<double> d;                        ///< model workspace
+  DangerIndicators ind;
+  std::array<WarningLatch, kNumWarnings> latch;
+  std::array<double, 2> since_saturation{{1e9, 1e9}};  ///< [s] time since each tyre was last saturated
+  std::array<double, 2> slide_time{};    ///< [s] duration of each tyre's current (or last) saturation
+  int saturation_side = 0;               ///< sgn(phi) at the last saturation onset
+  std::array<bool, kNumWarnings> warning{};  ///< latched warnings after the last step
+
+  explicit DangerData(const DangerModel& m);
+  void reset(const DangerModel& m);
+};
+
+/// One sample: indicators (docs/danger.md, "Indicators"), conditions and latches ("Warnings").
+void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu);
+
+}  // namespace moto::danger

@@ -1,0 +1,24 @@
+// Thresholds of the danger monitor (docs/danger.md, "Monitor"), read from data/danger/thresholds.toml
+// by moto::danger::load_thresholds (bridge/danger). Every value states its physical meaning; all
+// were set on the tuning half of scenarios/danger only.
+#pragma once
+
+namespace moto::danger {
+
+struct DangerThresholds {
+  double mu_nominal = 1.0;       ///< [-] road friction factor the utilisation is judged against (1: the tyre data's road)
+  double utilisation_sat = 0.95; ///< [-] combined friction utilisation at which a tyre counts as saturated
+  double deficit_sat = 0.25;     ///< [-] grip deficit (law force at the estimated slips minus the estimate, / peak) of a sliding tyre
+  double lean_min = 0.17;        ///< [rad] lean below which a saturated tyre is not a lowside threat (upright braking)
+  double roll_imbalance = 0.17;  ///< [rad] |phi - phi_ss| in the direction of the roll rate: lean not carried by the turn
+  double roll_rate = 0.35;       ///< [rad/s] roll rate away from the steady turn that counts as diverging
+  double horizon = 1.0;          ///< [s] warn when the roll at this rate reaches the impact lean within this time
+  double impact_roll = 1.0471975511965976;  ///< [rad] lean of the impact (60 deg)
+  double memory = 1.5;           ///< [s] a saturation is remembered this long (a slide's consequence follows within it)
+  double rear_slide_lowside = 0.3;  ///< [s] a rear slide this long no longer recovers into a highside: its inward roll is a lowside
+  double latency = 0.02;         ///< [s] a saturation condition must hold this long before its warning is raised
+  double fall_latency = 0.1;     ///< [s] a divergence without saturation must hold this long (counter-steer transients are shorter)
+  double release = 0.5;          ///< [s] a raised warning stays until its condition has been false this long
+};
+
+}  // namespace moto::danger

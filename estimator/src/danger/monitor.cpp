@@ -1,0 +1,114 @@
+// The danger monitor (monitor.hpp, docs/danger.md "Monitor").
+#include "moto/estimator/danger/monitor.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "moto/estimator/dynamics/algorithms.hpp"
+#include "moto/estimator/tyre.hpp"
+
+namespace moto::danger {
+
+namespace {
+
+double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
+
+int samples_of(double seconds, double dt) { return std::max(1, static_cast<int>(std::lround(seconds / dt))); }
+
+/// Peak factors D_x, D_y [N] of the MF-MC law at load Fz [N] (tyre.hpp), times mu.
+Eigen::Vector2d peaks(const MfmcCoeffs& c, double Fz, double mu) {
+  const double dfz = (Fz - c.Fz0) / c.Fz0;
+  return {mu * (c.pdx1 + c.pdx2 * dfz) * Fz, mu * c.pdy1 * Fz};
+}
+
+/// docs/danger.md, "Indicators": loads, utilisation, grip deficit, steady-turn lean, divergence.
+void indicators(const DangerModel& m, DangerData& dd, const State& X, const ImuSample& imu) {
+  DangerIndicators& in = dd.ind;
+  const DangerThresholds& t = m.thr;
+  // Longitudinal load transfer m h a_x / L from the IMU's specific force (a_x ~ f_x at small pitch).
+  const double dF = m.model.loads.m * m.model.loads.h_m * imu.f_S.x() / m.wheelbase;
+  in.Fz = {std::max(0.0, m.model.loads.F_fz - dF), std::max(0.0, m.model.loads.F_rz + dF)};
+  // Slips at the estimate: kinematics and tyre stage of the estimator's model (docs/model.md sec. 8).
+  dd.d.Q_a.setZero();
+  compute_kinematics<double>(m.model, dd.d, coordinates_of<double>(X, 0.0, 0.0), X.segment<7>(ix::v0));
+  compute_tyre_forces<double>(m.model, dd.d, X.segment<4>(ix::F_fx));
+  for (int k = 0; k < 2; ++k) {
+    const double Fz = std::max(in.Fz[k], 1.0);  // [N] floor: the ratios stay finite when a wheel lifts
+    const Eigen::Vector2d D = peaks(m.wheel[k].mfmc, Fz, t.mu_nominal);
+    const double Fx = X(ix::F_fx + k), Fy = X(ix::F_fy + k);
+    in.utilisation[k] = std::hypot(Fx / D.x(), Fy / D.y());
+    const TyreState<double>& ts = dd.d.tyre[k];
+    const TyreForce<double> law = steady_state_force<double>(m.wheel[k], TyreLaw::mfmc, true, Fz, ts.kappa, ts.beta,
+                                                             ts.gamma);
+    const Eigen::Vector2d D1 = peaks(m.wheel[k].mfmc, Fz, 1.0);  // the law's own road
+    in.grip_deficit[k] = std::hypot(law.Fx / D1.x(), law.Fy / D1.y()) - std::hypot(Fx / D1.x(), Fy / D1.y());
+    in.saturated[k] = in.utilisation[k] >= t.utilisation_sat || in.grip_deficit[k] >= t.deficit_sat;
+  }
+  // Roll: steady turn tan(phi_ss) = -v psi_dot / g (phi > 0 leans right, a left turn has psi_dot > 0).
+  in.phi = X(ix::phi);
+  in.phi_dot = imu.w_S.x();  // rear-body x rate = phi_dot at small pitch, without the observer's lag
+  in.phi_ss = std::atan(-X(ix::v_x) * X(ix::psi_dot) / m.g);
+  const double dir = sgn(in.phi_dot);
+  in.roll_imbalance = (in.phi - in.phi_ss) * dir;
+  const double rate = std::abs(in.phi_dot);
+  in.time_to_impact = rate > 1e-9 ? std::max(0.0, t.impact_roll - in.phi * dir) / rate : 1e9;
+  in.rolling = rate >= t.roll_rate && in.time_to_impact <= t.horizon;
+  in.diverging = in.rolling && in.roll_imbalance >= t.roll_imbalance;
+}
+
+}  // namespace
+
+DangerModel::DangerModel(const VehicleParams& p, const DangerThresholds& thr_, double sample_rate_hz)
+    : model(p, ModelConfig{}), wheel{{p.front_wheel, p.rear_wheel}}, thr(thr_), dt(1.0 / sample_rate_hz),
+      wheelbase(p.l_f + p.l_r), g(p.g) {}
+
+DangerData::DangerData(const DangerModel& m) { reset(m); }
+
+void DangerData::reset(const DangerModel& m) {
+  d.want_force_directions = false;  // the monitor reads slips and forces only
+  for (WarningLatch& l : latch) {
+    l.on_samples = samples_of(&l == &latch[kFall] ? m.thr.fall_latency : m.thr.latency, m.dt);
+    l.off_samples = samples_of(m.thr.release, m.dt);
+    l.reset();
+  }
+  since_saturation = {1e9, 1e9};
+  slide_time = {0.0, 0.0};
+  saturation_side = 0;
+  warning = {};
+  ind = DangerIndicators{};
+}
+
+void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu) {
+  indicators(m, dd, X_hat, imu);
+  const DangerIndicators& in = dd.ind;
+  const DangerThresholds& t = m.thr;
+  for (int k = 0; k < 2; ++k) {
+    const bool onset = in.saturated[k] && dd.since_saturation[k] > 0.0;
+    if (onset) {
+      dd.saturation_side = static_cast<int>(sgn(in.phi));
+      dd.slide_time[k] = 0.0;
+    }
+    if (in.saturated[k]) dd.slide_time[k] += m.dt;
+    dd.since_saturation[k] = in.saturated[k] ? 0.0 : dd.since_saturation[k] + m.dt;
+  }
+  const bool leaning = std::abs(in.phi) >= t.lean_min;
+  const bool recent_f = dd.since_saturation[0] <= t.memory, recent_r = dd.since_saturation[1] <= t.memory;
+  const int dir = static_cast<int>(sgn(in.phi_dot));
+  const bool inward = dir != 0 && dir == dd.saturation_side, outward = dir != 0 && dir == -dd.saturation_side;
+  // docs/danger.md, "Warnings": outside the recovery of a short rear slide, a front tyre saturated
+  // in a lean, or a divergence to the side the machine leaned when the front saturated or the rear
+  // slid too long to recover, is a lowside;
+  // the rear regaining grip after a slide while the machine rolls to the other side is a highside;
+  // a divergence in a lean without saturation is a fall.
+  const bool long_rear_slide = recent_r && dd.slide_time[1] >= t.rear_slide_lowside;
+  const bool rear_recovering = recent_r && !long_rear_slide;  // a short rear slide: its risk is a highside
+  const bool lowside =
+      leaning && !rear_recovering && (in.saturated[0] || (in.diverging && inward && (recent_f || long_rear_slide)));
+  const bool highside = rear_recovering && !in.saturated[1] && in.rolling && outward;
+  const bool fall = leaning && in.diverging && !recent_f && !recent_r;
+  dd.warning[kLowside] = dd.latch[kLowside].update(lowside && !highside);
+  dd.warning[kHighside] = dd.latch[kHighside].update(highside);
+  dd.warning[kFall] = dd.latch[kFall].update(fall);
+}
+
+}  // namespace moto::danger

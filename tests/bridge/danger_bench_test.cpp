@@ -1,0 +1,66 @@
+// The danger benchmark (moto/danger/danger_bench.hpp): report with the summary table first,
+// summary.json keys, a PNG per dangerous run, monitor.csv per run, and determinism (two runs with
+// different thread counts write the same bytes).
+#define BOOST_TEST_MODULE danger_bench_test
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "moto/danger/danger_bench.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+namespace fs = std::filesystem;
+
+namespace {
+std::string read_text(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  BOOST_REQUIRE_MESSAGE(in, "cannot read " << p);
+  std::ostringstream os;
+  os << in.rdbuf();
+  return os.str();
+}
+danger::DangerOptions options(const fs::path& out) {
+  danger::DangerOptions o;
+  o.scenario_dir = test::source_path("scenarios/danger");
+  o.imu_sensors = test::source_path("data/sensors/imu.toml");
+  o.weights = test::source_path("data/weights/default.toml");
+  o.thresholds = test::source_path("data/danger/thresholds.toml");
+  o.only = {"fall_capsize_10kph", "safe_patch_upright_80kph"};
+  o.out_dir = out.string();
+  return o;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
+  const fs::path dir = fs::temp_directory_path() / ("moto_danger_bench_test_" + std::to_string(::getpid()));
+  danger::DangerOptions a = options(dir / "a");
+  a.jobs = 2;
+  const danger::DangerResult r = danger::run_danger(a, nullptr);
+  BOOST_REQUIRE(r.runs.size() == 2u);
+  const std::string md = read_text(dir / "a" / "report.md");
+  BOOST_TEST(md.rfind("# moto danger\n\n## Summary\n", 0) == 0u);  // summary table first
+  BOOST_TEST(md.find("## Musts") != std::string::npos);
+  const nlohmann::json j = nlohmann::json::parse(read_text(dir / "a" / "summary.json"));
+  BOOST_REQUIRE(j.at("runs").size() == 2u);
+  for (const auto& x : j.at("runs"))
+    for (const char* k : {"scenario", "expect", "split", "label", "t_impact_s", "estimate", "truth_states"})
+      BOOST_TEST(x.contains(k), k);
+  // The dangerous run has its figure (PNG signature), the safe one none.
+  const std::string png = read_text(dir / "a" / "fall_capsize_10kph" / "danger.png");
+  BOOST_TEST(png.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
+  BOOST_TEST(!fs::exists(dir / "a" / "safe_patch_upright_80kph" / "danger.png"));
+  BOOST_TEST(fs::exists(dir / "a" / "safe_patch_upright_80kph" / "monitor.csv"));
+  // Determinism: one thread, no figures; the same numbers.
+  danger::DangerOptions b = options(dir / "b");
+  b.jobs = 1;
+  b.figures = false;
+  danger::run_danger(b, nullptr);
+  for (const char* f : {"fall_capsize_10kph/monitor.csv", "safe_patch_upright_80kph/monitor.csv", "summary.json"})
+    BOOST_TEST(read_text(dir / "a" / f) == read_text(dir / "b" / f), f);
+  fs::remove_all(dir);
+}
