@@ -6,30 +6,28 @@
 
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <iterator>
 
 #include <nlohmann/json.hpp>
+#include <unistd.h>
 
 #include "moto/danger/danger_bench.hpp"
 #include "test_paths.hpp"
 
-using namespace moto;
 namespace fs = std::filesystem;
 
 namespace {
-std::string read_text(const fs::path& p) {
+/// The bytes of a file (empty when it cannot be read: every comparison below then fails).
+std::string bytes_of(const fs::path& p) {
   std::ifstream in(p, std::ios::binary);
-  BOOST_REQUIRE_MESSAGE(in, "cannot read " << p);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
 }
-danger::DangerOptions options(const fs::path& out) {
-  danger::DangerOptions o;
-  o.scenario_dir = test::source_path("scenarios/danger");
-  o.imu_sensors = test::source_path("data/sensors/imu.toml");
-  o.weights = test::source_path("data/weights/default.toml");
-  o.thresholds = test::source_path("data/danger/thresholds.toml");
+moto::danger::DangerOptions options(const fs::path& out) {
+  moto::danger::DangerOptions o;
+  o.scenario_dir = moto::test::source_path("scenarios/danger");
+  o.imu_sensors = moto::test::source_path("data/sensors/imu.toml");
+  o.weights = moto::test::source_path("data/weights/default.toml");
+  o.thresholds = moto::test::source_path("data/danger/thresholds.toml");
   o.only = {"fall_capsize_10kph", "safe_patch_upright_80kph"};
   o.out_dir = out.string();
   return o;
@@ -38,29 +36,29 @@ danger::DangerOptions options(const fs::path& out) {
 
 BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   const fs::path dir = fs::temp_directory_path() / ("moto_danger_bench_test_" + std::to_string(::getpid()));
-  danger::DangerOptions a = options(dir / "a");
+  moto::danger::DangerOptions a = options(dir / "a");
   a.jobs = 2;
-  const danger::DangerResult r = danger::run_danger(a, nullptr);
+  const moto::danger::DangerResult r = moto::danger::run_danger(a, nullptr);
   BOOST_REQUIRE(r.runs.size() == 2u);
-  const std::string md = read_text(dir / "a" / "report.md");
+  const std::string md = bytes_of(dir / "a" / "report.md");
   BOOST_TEST(md.rfind("# moto danger\n\n## Summary\n", 0) == 0u);  // summary table first
   BOOST_TEST(md.find("## Musts") != std::string::npos);
-  const nlohmann::json j = nlohmann::json::parse(read_text(dir / "a" / "summary.json"));
+  const nlohmann::json j = nlohmann::json::parse(bytes_of(dir / "a" / "summary.json"));
   BOOST_REQUIRE(j.at("runs").size() == 2u);
   for (const auto& x : j.at("runs"))
     for (const char* k : {"scenario", "expect", "split", "label", "t_impact_s", "estimate", "truth_states"})
       BOOST_TEST(x.contains(k), k);
   // The dangerous run has its figure (PNG signature), the safe one none.
-  const std::string png = read_text(dir / "a" / "fall_capsize_10kph" / "danger.png");
+  const std::string png = bytes_of(dir / "a" / "fall_capsize_10kph" / "danger.png");
   BOOST_TEST(png.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
   BOOST_TEST(!fs::exists(dir / "a" / "safe_patch_upright_80kph" / "danger.png"));
   BOOST_TEST(fs::exists(dir / "a" / "safe_patch_upright_80kph" / "monitor.csv"));
   // Determinism: one thread, no figures; the same numbers.
-  danger::DangerOptions b = options(dir / "b");
+  moto::danger::DangerOptions b = options(dir / "b");
   b.jobs = 1;
   b.figures = false;
-  danger::run_danger(b, nullptr);
+  moto::danger::run_danger(b, nullptr);
   for (const char* f : {"fall_capsize_10kph/monitor.csv", "safe_patch_upright_80kph/monitor.csv", "summary.json"})
-    BOOST_TEST(read_text(dir / "a" / f) == read_text(dir / "b" / f), f);
+    BOOST_TEST(bytes_of(dir / "a" / f) == bytes_of(dir / "b" / f), f);
   fs::remove_all(dir);
 }

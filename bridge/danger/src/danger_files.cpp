@@ -65,7 +65,7 @@ void plot_run(const std::string& png, const std::string& title, const std::vecto
   b << "set multiplot layout 3,1 title " << bridge::gnuplot_quote(title + " - " + to_string(truth.label) +
                                                                   " (red line: impact)") << " noenhanced\n"
     << "set title 'lean [deg]'\nplot $data u 1:2 w l lw 2 lc rgb 'black' t 'truth', $data u 1:3 w l lc rgb '#d62728' t 'estimate'\n"
-    << "set title 'friction utilisation [-]'\nplot $data u 1:4 w l lc rgb '#1f77b4' t 'front (estimate)', $data u 1:5 w l lc rgb "
+    << "set title 'friction utilisation [-] (clipped at 2)'\nset yrange [0:2]\nplot $data u 1:4 w l lc rgb '#1f77b4' t 'front (estimate)', $data u 1:5 w l lc rgb "
        "'#2ca02c' t 'rear (estimate)', $data u 1:6 w l dt 2 lc rgb '#1f77b4' t 'front (truth)', $data u 1:7 w l dt 2 lc rgb "
        "'#2ca02c' t 'rear (truth)'\n"
     << "set title 'warnings (estimate solid, truth states dashed; lowside 1, highside 2, fall 3)'\nset yrange [-0.2:3.8]\n"

@@ -25,9 +25,13 @@ Eigen::Vector2d peaks(const MfmcCoeffs& c, double Fz, double mu) {
 void indicators(const DangerModel& m, DangerData& dd, const State& X, const ImuSample& imu) {
   DangerIndicators& in = dd.ind;
   const DangerThresholds& t = m.thr;
-  // Longitudinal load transfer m h a_x / L from the IMU's specific force (a_x ~ f_x at small pitch).
+  // Total load m f_v from the vertical specific force f_v = f_y sin(phi) + f_z cos(phi) (rear-body
+  // axes rolled by phi, small pitch), shared as the eq. (10) loads, plus the longitudinal load
+  // transfer m h a_x / L (a_x ~ f_x at small pitch).
+  const double phi = X(ix::phi);
+  const double n = std::clamp((imu.f_S.y() * std::sin(phi) + imu.f_S.z() * std::cos(phi)) / m.g, 0.0, 3.0);
   const double dF = m.model.loads.m * m.model.loads.h_m * imu.f_S.x() / m.wheelbase;
-  in.Fz = {std::max(0.0, m.model.loads.F_fz - dF), std::max(0.0, m.model.loads.F_rz + dF)};
+  in.Fz = {std::max(0.0, n * m.model.loads.F_fz - dF), std::max(0.0, n * m.model.loads.F_rz + dF)};
   // Slips at the estimate: kinematics and tyre stage of the estimator's model (docs/model.md sec. 8).
   dd.d.Q_a.setZero();
   compute_kinematics<double>(m.model, dd.d, coordinates_of<double>(X, 0.0, 0.0), X.segment<7>(ix::v0));
@@ -45,7 +49,7 @@ void indicators(const DangerModel& m, DangerData& dd, const State& X, const ImuS
     in.saturated[k] = in.utilisation[k] >= t.utilisation_sat || in.grip_deficit[k] >= t.deficit_sat;
   }
   // Roll: steady turn tan(phi_ss) = -v psi_dot / g (phi > 0 leans right, a left turn has psi_dot > 0).
-  in.phi = X(ix::phi);
+  in.phi = phi;
   in.phi_dot = imu.w_S.x();  // rear-body x rate = phi_dot at small pitch, without the observer's lag
   in.phi_ss = std::atan(-X(ix::v_x) * X(ix::psi_dot) / m.g);
   const double dir = sgn(in.phi_dot);
@@ -73,6 +77,7 @@ void DangerData::reset(const DangerModel& m) {
   }
   since_saturation = {1e9, 1e9};
   slide_time = {0.0, 0.0};
+  rear_alone = false;
   saturation_side = 0;
   warning = {};
   ind = DangerIndicators{};
@@ -87,6 +92,8 @@ void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const
     if (onset) {
       dd.saturation_side = static_cast<int>(sgn(in.phi));
       dd.slide_time[k] = 0.0;
+      // A rear slide of its own: the front neither saturated now nor within the memory.
+      if (k == 1) dd.rear_alone = !in.saturated[0] && dd.since_saturation[0] > t.memory;
     }
     if (in.saturated[k]) dd.slide_time[k] += m.dt;
     dd.since_saturation[k] = in.saturated[k] ? 0.0 : dd.since_saturation[k] + m.dt;
@@ -101,14 +108,15 @@ void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const
   // the rear regaining grip after a slide while the machine rolls to the other side is a highside;
   // a divergence in a lean without saturation is a fall.
   const bool long_rear_slide = recent_r && dd.slide_time[1] >= t.rear_slide_lowside;
-  const bool rear_recovering = recent_r && !long_rear_slide;  // a short rear slide: its risk is a highside
+  const bool rear_recovering = recent_r && dd.rear_alone && !long_rear_slide;  // a short rear slide: its risk is a highside
   const bool lowside =
       leaning && !rear_recovering && (in.saturated[0] || (in.diverging && inward && (recent_f || long_rear_slide)));
   const bool highside = rear_recovering && !in.saturated[1] && in.rolling && outward;
   const bool fall = leaning && in.diverging && !recent_f && !recent_r;
-  dd.warning[kLowside] = dd.latch[kLowside].update(lowside && !highside);
-  dd.warning[kHighside] = dd.latch[kHighside].update(highside);
-  dd.warning[kFall] = dd.latch[kFall].update(fall);
+  // The first class raised holds: while one warning is up, the others are not raised (one event).
+  const bool cond[kNumWarnings] = {lowside && !highside, highside, fall};
+  const bool any = dd.warning[kLowside] || dd.warning[kHighside] || dd.warning[kFall];
+  for (int w = 0; w < kNumWarnings; ++w) dd.warning[w] = dd.latch[w].update(cond[w] && (!any || dd.warning[w]));
 }
 
 }  // namespace moto::danger

@@ -51,10 +51,10 @@ BOOST_AUTO_TEST_CASE(loads_and_utilisation_by_hand) {
   X(ix::F_fx) = -800.0;  // N: braking front, a lateral force on the rear
   X(ix::F_ry) = 600.0;
   ImuSample imu;
-  imu.f_S.x() = -4.0;  // m/s^2 deceleration
+  imu.f_S << -4.0, 0.0, p.g;  // m/s^2: deceleration, upright (vertical specific force g: load factor 1)
   danger_step(m, dd, X, imu);
   // Load transfer m h a_x / L onto the front (a_x < 0).
-  const double dF = m.model.loads.m * m.model.loads.h_m * (-4.0) / (p.l_f + p.l_r);
+  const double dF = m.model.loads.m * m.model.loads.h_m * (-4.0) / (p.l_f + p.l_r);  // load factor 1
   const double Ff = m.model.loads.F_fz - dF, Fr = m.model.loads.F_rz + dF;
   BOOST_TEST(std::abs(dd.ind.Fz[0] - Ff) < kTol * Ff);
   BOOST_TEST(std::abs(dd.ind.Fz[1] - Fr) < kTol * Fr);
@@ -87,11 +87,13 @@ BOOST_AUTO_TEST_CASE(grip_deficit_is_zero_on_the_law_and_scales_with_the_force) 
     X(ix::F_fy + k) = f.Fy;
     law_norm[k] = std::hypot(f.Fx / peak_x(w.mfmc, Fz[k]), f.Fy / peak_y(w.mfmc, Fz[k]));
   }
-  danger_step(m, dd, X, ImuSample{});
+  ImuSample level;  // vertical specific force g in the lean: load factor 1, the static loads
+  level.f_S << 0.0, p.g * std::sin(-0.4), p.g * std::cos(-0.4);
+  danger_step(m, dd, X, level);
   for (int k = 0; k < 2; ++k) BOOST_TEST(std::abs(dd.ind.grip_deficit[k]) < kTol);
   // Half the law's force (a road of half the friction, sliding): deficit = half the law's ellipse norm.
   X.segment<4>(ix::F_fx) *= 0.5;
-  danger_step(m, dd, X, ImuSample{});
+  danger_step(m, dd, X, level);
   for (int k = 0; k < 2; ++k) {
     BOOST_TEST(law_norm[k] > 0.05);  // a real lateral force, not a trivial zero
     BOOST_TEST(std::abs(dd.ind.grip_deficit[k] - 0.5 * law_norm[k]) < kTol);
@@ -147,6 +149,7 @@ BOOST_AUTO_TEST_CASE(warnings_on_constructed_sequences) {
     for (int k = 0; k < 100; ++k) {
       State X = straight(4.0);
       ImuSample imu;
+      imu.f_S.z() = p.g;
       if (k >= 10) {
         X(ix::phi) = 0.2 + 0.005 * (k - 10);
         imu.w_S.x() = 1.0;
@@ -165,8 +168,10 @@ BOOST_AUTO_TEST_CASE(warnings_on_constructed_sequences) {
     X(ix::phi) = -0.52;
     X(ix::F_fx) = -2.0 * m.model.loads.F_fz;  // beyond mu = 1.3 of the data
     int n_on = 0;
+    ImuSample imu;
+    imu.f_S.z() = p.g;
     for (int k = 0; k < on; ++k) {
-      danger_step(m, dd, X, ImuSample{});
+      danger_step(m, dd, X, imu);
       n_on += dd.warning[kLowside];
     }
     BOOST_TEST(dd.ind.saturated[0]);

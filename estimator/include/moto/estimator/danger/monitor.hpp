@@ -40,7 +40,7 @@ struct DangerModel {
 
 /// Indicators of one sample (front 0, rear 1).
 struct DangerIndicators {
-  std::array<double, 2> Fz{};            ///< [N] normal loads: eq. (10) plus the longitudinal load transfer of f_x
+  std::array<double, 2> Fz{};            ///< [N] normal loads: eq. (10) times f_v / g plus the load transfer of f_x
   std::array<double, 2> utilisation{};   ///< [-] hypot(F_x/(mu D_x), F_y/(mu D_y)) of the estimated forces
   std::array<double, 2> grip_deficit{};  ///< [-] (|F_law(slips)| - |F_est|) / D, ellipse norms, law at the estimated slips
   std::array<bool, 2> saturated{};       ///< utilisation >= utilisation_sat or grip_deficit >= deficit_sat
@@ -61,6 +61,7 @@ struct DangerData {
   std::array<double, 2> since_saturation{{1e9, 1e9}};  ///< [s] time since each tyre was last saturated
   std::array<double, 2> slide_time{};    ///< [s] duration of each tyre's current (or last) saturation
   int saturation_side = 0;               ///< sgn(phi) at the last saturation onset
+  bool rear_alone = false;               ///< the last rear saturation began with the front unsaturated (a rear slide)
   std::array<bool, kNumWarnings> warning{};  ///< latched warnings after the last step
 
   explicit DangerData(const DangerModel& m);

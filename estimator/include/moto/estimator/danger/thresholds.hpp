@@ -7,7 +7,7 @@ namespace moto::danger {
 
 struct DangerThresholds {
   double mu_nominal = 1.0;       ///< [-] road friction factor the utilisation is judged against (1: the tyre data's road)
-  double utilisation_sat = 0.95; ///< [-] combined friction utilisation at which a tyre counts as saturated
+  double utilisation_sat = 1.1;  ///< [-] combined friction utilisation at which a tyre counts as saturated (1 + load-estimate error)
   double deficit_sat = 0.25;     ///< [-] grip deficit (law force at the estimated slips minus the estimate, / peak) of a sliding tyre
   double lean_min = 0.17;        ///< [rad] lean below which a saturated tyre is not a lowside threat (upright braking)
   double roll_imbalance = 0.17;  ///< [rad] |phi - phi_ss| in the direction of the roll rate: lean not carried by the turn
