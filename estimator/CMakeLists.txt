@@ -35,3 +35,5 @@ target_sources(moto_estimator PRIVATE src/linear/riccati_core.cpp src/linear/ric
 # Extended and unscented Kalman filters on a generic sampled model (docs/observer.md "Kalman filters").
 target_sources(moto_estimator PRIVATE src/observer/kalman_model.cpp src/observer/ekf.cpp src/observer/ukf.cpp
   src/observer/kalman_observer.cpp)
+# Danger monitor: friction utilisation, grip deficit, roll divergence, warnings (docs/danger.md).
+target_sources(moto_estimator PRIVATE src/danger/monitor.cpp)

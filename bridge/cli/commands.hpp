@@ -19,6 +19,7 @@ void register_campaign(CLI::App& app);
 void register_observers(CLI::App& app);
 #ifdef MOTO_HAVE_SIMBODY
 void register_crosscheck(CLI::App& app);
+void register_danger(CLI::App& app);
 #endif
 
 }  // namespace moto::cli
