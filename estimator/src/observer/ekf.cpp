@@ -24,6 +24,7 @@ void ExtendedKalmanFilter::reset(const Eigen::VectorXd& x0, const Eigen::MatrixX
   x_ = x0;
   P_prior_ = P_;
   clock_.have_prev = false;
+  have_lin_ = false;
 }
 
 const Eigen::VectorXd& ExtendedKalmanFilter::step(const Eigen::VectorXd& u, const Eigen::VectorXd& y) {
@@ -34,20 +35,29 @@ const Eigen::VectorXd& ExtendedKalmanFilter::step(const Eigen::VectorXd& u, cons
 }
 
 void ExtendedKalmanFilter::predict() {
-  const KalmanTransition tr = model_->transition(x_, clock_.u_prev);  // at (x_{k-1|k-1}, u_{k-1})
-  x_ = model_->propagate(x_, clock_.u_prev);                           // x_{k|k-1} = f(x_{k-1|k-1}, u_{k-1})
-  P_prior_ = detail::symmetric_pd(tr.Phi * P_ * tr.Phi.transpose() + tr.Qd, kWho, "prediction");
+  model_->linearize(x_, clock_.u_prev, lin_);  // f, Phi, Qd (and C for the update) at (x_{k-1|k-1}, u_{k-1})
+  x_ = lin_.x_next;                            // x_{k|k-1} = f(x_{k-1|k-1}, u_{k-1})
+  P_prior_ = detail::symmetric_pd(lin_.Phi * P_ * lin_.Phi.transpose() + lin_.Qd, kWho, "prediction");
+  have_lin_ = true;
 }
 
 void ExtendedKalmanFilter::update(const Eigen::VectorXd& u, const Eigen::VectorXd& y) {
-  const KalmanOutput out = model_->output(x_, u);  // g and C at (x_{k|k-1}, u_k)
+  // g exactly at (x_{k|k-1}, u_k); C from the prediction's Jacobian evaluation (ekf.hpp), or at
+  // the prior itself on the first sample.
+  if (have_lin_) {
+    nu_ = y - model_->measure(x_, u);
+  } else {
+    KalmanOutput out = model_->output(x_, u);
+    nu_ = y - out.y0;
+    lin_.C = std::move(out.C);
+  }
+  const Eigen::MatrixXd& C = lin_.C;
   const Eigen::MatrixXd& Rd = model_->measurement_covariance();
-  nu_ = y - out.y0;
-  const Eigen::MatrixXd PCt = P_prior_ * out.C.transpose();                    // n x m
-  const Eigen::MatrixXd S = detail::symmetric_pd(out.C * PCt + Rd, kWho, "innovation covariance");
+  const Eigen::MatrixXd PCt = P_prior_ * C.transpose();                    // n x m
+  const Eigen::MatrixXd S = detail::symmetric_pd(C * PCt + Rd, kWho, "innovation covariance");
   K_ = S.llt().solve(PCt.transpose()).transpose();                             // P C^T S^-1
   x_ += K_ * nu_;
-  Eigen::MatrixXd IKC = -K_ * out.C;
+  Eigen::MatrixXd IKC = -K_ * C;
   IKC.diagonal().array() += 1.0;
   const Eigen::MatrixXd P = IKC * P_prior_ * IKC.transpose() + K_ * Rd * K_.transpose();  // Joseph form
   P_ = detail::symmetric_pd(P, kWho, "measurement update");

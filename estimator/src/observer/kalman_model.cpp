@@ -9,7 +9,10 @@
 #include <stdexcept>
 #include <string>
 
+#include "exp_discretize.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
+#include "moto/estimator/dynamics/jacobian.hpp"
+#include "moto/estimator/dynamics/output_jacobian.hpp"
 #include "moto/estimator/linear/discretize.hpp"
 
 namespace moto::obs {
@@ -28,6 +31,23 @@ void check_shape(const Eigen::MatrixXd& M, Eigen::Index r, Eigen::Index c, const
 Eigen::MatrixXd sampled_measurement_covariance(const Eigen::MatrixXd& R, double dt) {
   check_dt(dt, "sampled_measurement_covariance");
   return R / dt;  // sigma^2 = R f_s: the sample of white noise of density R (docs/observer.md)
+}
+
+void KalmanModel::linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u, KalmanLinearization& out) const {
+  out.x_next = propagate(x, u);
+  KalmanTransition tr = transition(x, u);
+  out.Phi = std::move(tr.Phi);
+  out.Qd = std::move(tr.Qd);
+  KalmanOutput o = output(x, u);
+  out.C = std::move(o.C);
+  out.D = std::move(o.D);
+}
+
+void KalmanModel::propagate_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                                   Eigen::MatrixXd& Y, Eigen::MatrixXd& Qd) const {
+  Y.resize(X.rows(), X.cols());
+  for (Eigen::Index i = 0; i < X.cols(); ++i) Y.col(i) = propagate(X.col(i), u);
+  Qd = process_covariance(x, u);
 }
 
 // ---------------------------------------------------------------- LinearKalmanModel
@@ -93,7 +113,7 @@ int JourdainKalmanModel::substeps(const Eigen::VectorXd& x) const {
   return std::max(1, static_cast<int>(std::ceil(dt_ * lambda_fast / kRk4HLambda - 1e-12)));
 }
 
-Eigen::VectorXd JourdainKalmanModel::propagate(const Eigen::VectorXd& x, const Eigen::VectorXd& u_) const {
+Eigen::VectorXd JourdainKalmanModel::flow(const Eigen::VectorXd& x, const Eigen::VectorXd& u_) const {
   const Input u = u_;
   const int n = substeps(x);
   const double hs = dt_ / n;
@@ -109,23 +129,83 @@ Eigen::VectorXd JourdainKalmanModel::propagate(const Eigen::VectorXd& x, const E
   return X;
 }
 
+void JourdainKalmanModel::jacobian_pass(const State& x, const Input& u, Linearization& lin,
+                                        OutputLinearization* out) const {
+  JacobianData jd;  // ~30 kB of fixed-size workspace on the stack: no heap, thread-safe
+  compute_jacobians(model_, jd, x, u, lin);                                // A, B, h0: eq. (40c), exact AD
+  if (out != nullptr) *out = outputs_from_linearization(p_, cfg_, set_, x, lin);  // y0, C, D of g(X, h(X, u))
+}
+
+namespace {
+/// Phi, Gamma, Qd of A (14 x 14 [1/s]) with Q (n x n) over dt (exp_discretize.hpp).
+detail::ExpDiscretization discretize_jacobian(const Eigen::Matrix<double, ix::n, ix::n>& A, const Eigen::MatrixXd& Q,
+                                              double dt) {
+  detail::ExpDiscretization e;
+  detail::exp_discretize(A, detail::Mat14(Q), dt, e);
+  return e;
+}
+}  // namespace
+
+Eigen::VectorXd JourdainKalmanModel::propagate(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
+  Linearization lin;
+  jacobian_pass(x, u, lin, nullptr);
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_);
+  return x + e.Gamma * lin.h0;  // exact ZOH step of the linearization at x (header)
+}
+
 KalmanTransition JourdainKalmanModel::transition(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
-  const detail::Jacobians J = detail::jacobians(p_, cfg_, true, nullptr, x, u);
-  const linear::VanLoanResult vl = linear::van_loan(J.lin.A, Q_, dt_);  // Phi = e^{A dt}, Qd
-  return {vl.Phi, vl.W};
+  Linearization lin;
+  jacobian_pass(x, u, lin, nullptr);
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_);
+  return {e.Phi, e.Qd};
 }
 
 Eigen::MatrixXd JourdainKalmanModel::process_covariance(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   return transition(x, u).Qd;
 }
 
+void JourdainKalmanModel::linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u, KalmanLinearization& out) const {
+  Linearization lin;
+  OutputLinearization o;
+  jacobian_pass(x, u, lin, &o);
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_);
+  out.x_next = x + e.Gamma * lin.h0;
+  out.Phi = e.Phi;
+  out.Qd = e.Qd;
+  out.C = o.C;
+  out.D = o.D;
+}
+
+void JourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& x, const Eigen::VectorXd& u_,
+                                           Eigen::MatrixXd& Y, Eigen::MatrixXd& Qd) const {
+  const Input u = u_;
+  Linearization lin;
+  jacobian_pass(x, u, lin, nullptr);
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_);
+  Y.resize(X.rows(), X.cols());
+  Data<double> d;
+  for (Eigen::Index i = 0; i < X.cols(); ++i) {
+    const State chi = X.col(i);
+    Y.col(i) = chi + e.Gamma * h<double>(model_, d, chi, u);  // chi + Gamma(x) h(chi, u) (header)
+  }
+  Qd = e.Qd;
+}
+
 Eigen::VectorXd JourdainKalmanModel::measure(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
-  return moto::measure(p_, cfg_, set_, x, u);
+  const State X = x;
+  State Xd = State::Zero();
+  if (set_.needs_state_derivative()) {
+    Data<double> d;
+    Xd = h<double>(model_, d, X, Input(u));  // X_dot = h(X, u) on the held model
+  }
+  return output_map<double>(p_, cfg_, set_, X, Xd);  // = moto::measure (sensors.hpp)
 }
 
 KalmanOutput JourdainKalmanModel::output(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
-  const detail::Jacobians J = detail::jacobians(p_, cfg_, false, &set_, x, u);
-  return {J.out.y0, J.out.C, J.out.D};
+  Linearization lin;
+  OutputLinearization o;
+  jacobian_pass(x, u, lin, &o);
+  return {o.y0, o.C, o.D};
 }
 
 }  // namespace moto::obs

@@ -123,9 +123,9 @@ Eigen::MatrixXd UnscentedKalmanFilter::sqrt_sum(const Eigen::MatrixXd& Y, const 
 
 void UnscentedKalmanFilter::predict() {
   const Eigen::MatrixXd X = sigma_points(x_, S_);
-  Eigen::MatrixXd Y(X.rows(), X.cols());
-  for (Eigen::Index i = 0; i < X.cols(); ++i) Y.col(i) = model_->propagate(X.col(i), clock_.u_prev);
-  const Eigen::MatrixXd sqrt_Qd = detail::psd_factor(model_->process_covariance(x_, clock_.u_prev));
+  Eigen::MatrixXd Y, Qd;
+  model_->propagate_points(X, x_, clock_.u_prev, Y, Qd);  // Y_i = f(chi_i, u_{k-1}), Qd at x_{k-1|k-1}
+  const Eigen::MatrixXd sqrt_Qd = detail::psd_factor(Qd);
   x_ = weighted_mean(Y);
   S_prior_ = sqrt_sum(Y, x_, sqrt_Qd, "prediction");
 }

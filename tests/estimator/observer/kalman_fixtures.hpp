@@ -200,7 +200,7 @@ ConsistencyResult run_consistency(double speed, bool manoeuvre, double seconds, 
     r.mean_nees += e;
     ++r.samples;
     r.max_abs_phi = std::max(r.max_abs_phi, std::abs(X(ix::phi)));
-    X = model->propagate(X, u) + rng.draw(obs::detail::psd_factor(model->process_covariance(X, u)));
+    X = model->flow(X, u) + rng.draw(obs::detail::psd_factor(model->process_covariance(X, u)));
   }
   r.mean_nees /= r.samples;
   return r;

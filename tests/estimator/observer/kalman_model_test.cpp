@@ -45,24 +45,23 @@ BOOST_AUTO_TEST_CASE(process_covariance_is_the_van_loan_integral) {
 }
 
 BOOST_AUTO_TEST_CASE(jourdain_model_wraps_the_model_functions) {
-  // g = moto::measure, C = linearize_outputs, Phi / Qd = van_loan of linearize's A, Q = diag(q);
-  // f = RK4 of h: at equilibrium h(X*, u*) = 0 (residual ~1e-12 of its scales), so f(X*) = X*
-  // up to dt |h| (psi integrates psi_dot* = 0).
+  // g = moto::measure, C = linearize_outputs (the held Model has the constants the wrappers derive
+  // per call: bitwise equal C, y0 to rounding); at equilibrium h(X*, u*) = 0 (residual ~1e-12 of
+  // its scales), so f(X*) = X* up to dt |h| (psi integrates psi_dot* = 0).
   const obs::DesignWeights w = test::consistency_weights();
   const obs::JourdainKalmanModel m(test::gsxr1000(), ModelConfig{}, test::imu_set(), w);
   const Equilibrium eq = straight_running_equilibrium(test::gsxr1000(), ModelConfig{}, units::kph_to_mps(80.0));
   const obs::KalmanOutput out = m.output(eq.X, eq.u);
   const OutputLinearization ref = linearize_outputs(test::gsxr1000(), ModelConfig{}, test::imu_set(), eq.X, eq.u);
   BOOST_CHECK_EQUAL((out.C - ref.C).norm(), 0.0);
-  BOOST_CHECK_EQUAL((out.y0 - m.measure(eq.X, eq.u)).norm() / out.y0.norm() < 1e-14, true);
-  const obs::KalmanTransition tr = m.transition(eq.X, eq.u);
-  const linear::VanLoanResult vl = linear::van_loan(linearize(test::gsxr1000(), ModelConfig{}, eq.X, eq.u).A,
-                                                    obs::process_weights(w), m.dt());
-  BOOST_CHECK_EQUAL((tr.Phi - vl.Phi).norm(), 0.0);
-  BOOST_CHECK_EQUAL((tr.Qd - vl.W).norm(), 0.0);
+  BOOST_CHECK_LE((out.y0 - m.measure(eq.X, eq.u)).norm() / out.y0.norm(), 1e-14);
+  const Eigen::VectorXd y_ref = measure(test::gsxr1000(), ModelConfig{}, test::imu_set(), eq.X, eq.u);
+  BOOST_CHECK_LE((m.measure(eq.X, eq.u) - y_ref).norm() / y_ref.norm(), 1e-14);
   const State N = obs::nominal_state_scale(test::gsxr1000());
-  const State drift = (m.propagate(eq.X, eq.u) - eq.X).cwiseQuotient(N);
-  BOOST_TEST_MESSAGE("f(X*) - X* in nominal units: " << drift.cwiseAbs().maxCoeff());
-  BOOST_CHECK_LE(drift.cwiseAbs().maxCoeff(), 1e-9);
+  for (const Eigen::VectorXd& f : {m.propagate(eq.X, eq.u), m.flow(eq.X, eq.u)}) {
+    const State drift = (f - eq.X).cwiseQuotient(N);
+    BOOST_TEST_MESSAGE("f(X*) - X* in nominal units: " << drift.cwiseAbs().maxCoeff());
+    BOOST_CHECK_LE(drift.cwiseAbs().maxCoeff(), 1e-9);
+  }
   BOOST_CHECK_EQUAL(m.substeps(eq.X), 9);  // ceil(0.005 * 22.22 / 0.025 / 0.5) = ceil(8.89)
 }

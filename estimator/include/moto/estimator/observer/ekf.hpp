@@ -4,11 +4,14 @@
 // Recursion, per sample k (t_k = t_0 + k dt):
 //
 //   prediction (k >= 1), with u_{k-1} the input held over [t_{k-1}, t_k):
+//     (f, Phi, Qd, C) = KalmanModel::linearize at (x_{k-1|k-1}, u_{k-1})   (one Jacobian evaluation)
 //     x_{k|k-1} = f(x_{k-1|k-1}, u_{k-1})
-//     (Phi, Qd) = transition at (x_{k-1|k-1}, u_{k-1})
 //     P_{k|k-1} = Phi P_{k-1|k-1} Phi^T + Qd
 //   measurement update, y_k read at t_k with the input u_k that starts there:
-//     (y0, C)   = g(x_{k|k-1}, u_k) and dg/dx there;    nu = y_k - y0
+//     y0 = g(x_{k|k-1}, u_k) (exact);  nu = y_k - y0
+//     C  = dg/dx from the prediction's evaluation, at (x_{k-1|k-1}, u_{k-1}) (at k = 0: at the
+//          prior (x_{0|-1}, u_0)); exact for a linear g, otherwise off by the motion over one
+//          sample (docs/observer.md sec. 10.6)
 //     S = C P_{k|k-1} C^T + Rd,   K = P_{k|k-1} C^T S^-1
 //     x_{k|k}   = x_{k|k-1} + K nu
 //     P_{k|k}   = (I - K C) P_{k|k-1} (I - K C)^T + K Rd K^T          (Joseph form)
@@ -65,6 +68,8 @@ class ExtendedKalmanFilter {
   Eigen::MatrixXd K_;        ///< n x m
   Eigen::VectorXd nu_;       ///< m
   detail::SampleClock clock_;  ///< u_{k-1}, sample count
+  KalmanLinearization lin_;    ///< the last prediction's evaluation (its C serves the update)
+  bool have_lin_ = false;      ///< lin_ is from a prediction of this estimate (not before the first)
 };
 
 /// Normalised estimation error squared e^T P^-1 e, e = x_hat - x_true (n), P n x n PD.

@@ -37,6 +37,16 @@ struct KalmanOutput {
   Eigen::MatrixXd D;   ///< m x p (informational: u_k is known, it enters through y0)
 };
 
+/// What the EKF takes from the model at one point (x, u), from one Jacobian evaluation there: the
+/// prediction from (x, u) and the output Jacobian that the update after it uses (ekf.hpp).
+struct KalmanLinearization {
+  Eigen::VectorXd x_next;  ///< n, f(x, u) [state units]
+  Eigen::MatrixXd Phi;     ///< n x n [-], df/dx
+  Eigen::MatrixXd Qd;      ///< n x n [state unit^2]
+  Eigen::MatrixXd C;       ///< m x n, dg/dx at (x, u)
+  Eigen::MatrixXd D;       ///< m x p, dg/du at (x, u) (informational)
+};
+
 /// The sampled model of the header comment. Constant data; every call is const and thread-safe.
 class KalmanModel {
  public:
@@ -57,6 +67,14 @@ class KalmanModel {
   virtual Eigen::MatrixXd process_covariance(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const = 0;
   /// Rd, m x m [output unit^2] (constant).
   virtual const Eigen::MatrixXd& measurement_covariance() const = 0;
+  /// propagate, transition and output at one (x, u) into `out` (reused: no allocation once sized).
+  /// The default calls the three; a model with a shared Jacobian evaluation overrides it.
+  virtual void linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u, KalmanLinearization& out) const;
+  /// Sigma-point prediction around x (n): Y.col(i) = f_x(X.col(i), u) for the columns of X (n x N),
+  /// and Qd at (x, u). The default is f_x = propagate and Qd = process_covariance(x, u); a model may
+  /// use the linearization at x for every point (JourdainKalmanModel). Y and Qd are resized.
+  virtual void propagate_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                                Eigen::MatrixXd& Y, Eigen::MatrixXd& Qd) const;
 };
 
 /// Rd = R / dt: covariance of the sample of a continuous white noise of spectral density R
@@ -101,13 +119,22 @@ Jacobians jacobians(const VehicleParams& p, const ModelConfig& cfg, bool state, 
 }  // namespace detail
 
 /// The Jourdain model, eq. (40c), with the sensor set's output map, as a KalmanModel on the 14
-/// states of eq. (3e) (psi included) and the 4 inputs [N m].
-///  - f: classical RK4 over dt with u held, n_sub = ceil(dt lambda_fast / kRk4HLambda) equal
-///    substeps, lambda_fast = max(|v_x|, v_min) / min(sigma_x, sigma_y) of both tyres [1/s] (the
-///    fastest tyre-relaxation eigenvalue V/sigma, eq. (9) as corrected), at the state propagated;
-///  - Phi, Qd: linear::van_loan on A = dh/dX at (x_k, u_k), i.e. Phi = e^{A dt} (the transition of
-///    the linearization, not the RK4 map: they differ by O((h lambda)^5) per substep);
+/// states of eq. (3e) (psi included) and the 4 inputs [N m]. docs/observer.md sec. 10.1 and 10.6.
+///  - f: the exact zero-order-hold step of the linearization at (x, u) (exponential Euler,
+///    exponential Rosenbrock-Euler): f(x, u) = x + Gamma h(x, u), Gamma = int_0^dt e^{A s} ds,
+///    A = dh/dX at (x, u); one evaluation of h and of A per step, exact for a linear h, local error
+///    O(dt^3) (second derivatives of h), stable for every decaying mode however stiff;
+///  - Phi = e^{A dt}, Qd = int_0^dt e^{A s} Q e^{A^T s} ds and Gamma from one fixed-size series
+///    (exp_discretize.hpp in the sources), so Phi is exactly df/dx of the linearization;
+///  - sigma points (propagate_points): f_x(chi, u) = chi + Gamma(x) h(chi, u) with the Gamma of the
+///    mean x: one h per point;
+///  - flow(): the reference flow, classical RK4 over dt with u held, n_sub = ceil(dt lambda_fast /
+///    kRk4HLambda) equal substeps, lambda_fast = max(|v_x|, v_min) / min(sigma_x, sigma_y) of both
+///    tyres [1/s] (the fastest tyre-relaxation eigenvalue V/sigma, eq. (9) as corrected), at the
+///    state propagated: the plant of the consistency tests and the yardstick of f;
 ///  - Q = process_weights(weights), R = measurement_weights(weights, set), Rd = R / dt.
+/// Every call evaluates on one Model held by the object with workspaces on the stack (const and
+/// thread-safe).
 class JourdainKalmanModel final : public KalmanModel {
  public:
   /// h lambda_fast per substep: at z = h lambda = -0.5 RK4's amplification R(z) is within 2.8e-4
@@ -129,7 +156,14 @@ class JourdainKalmanModel final : public KalmanModel {
   KalmanOutput output(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const override;
   Eigen::MatrixXd process_covariance(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const override;
   const Eigen::MatrixXd& measurement_covariance() const override { return Rd_; }
-  /// RK4 substeps used by propagate() at state x.
+  /// One Jacobian evaluation at (x, u): f, Phi, Qd and C, D.
+  void linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u, KalmanLinearization& out) const override;
+  /// One Jacobian evaluation at x and one h per column of X (n x N).
+  void propagate_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
+                        Eigen::MatrixXd& Y, Eigen::MatrixXd& Qd) const override;
+  /// The reference flow of eq. (40c) over dt with u held (RK4, substeps(x) substeps), n [state units].
+  Eigen::VectorXd flow(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const;
+  /// RK4 substeps used by flow() at state x.
   int substeps(const Eigen::VectorXd& x) const;
   const Eigen::MatrixXd& Q() const { return Q_; }
   const SensorSet& sensors() const { return set_; }
@@ -140,8 +174,11 @@ class JourdainKalmanModel final : public KalmanModel {
   SensorSet set_;
   double dt_;
   double sigma_min_;  ///< [m] smallest relaxation length of both tyres
-  Model model_;       ///< the model constants of (p_, cfg_), derived once for the RK4 evaluations of h
+  Model model_;       ///< the model constants of (p_, cfg_), derived once for every evaluation of h and its Jacobian
   Eigen::MatrixXd Q_, Rd_;
+
+  /// A, B, h0 at (x, u) on model_; with `out`, also y0, C, D of the sensor set.
+  void jacobian_pass(const State& x, const Input& u, Linearization& lin, OutputLinearization* out) const;
 };
 
 }  // namespace moto::obs

@@ -6,7 +6,9 @@
 //   chi_0 = x,  chi_i = x + gamma S_i,  chi_{n+i} = x - gamma S_i       (S_i: column i of S)
 //   Wm_0 = lambda / (n + lambda),  Wc_0 = Wm_0 + 1 - alpha^2 + beta,  Wm_i = Wc_i = 1 / (2 (n + lambda))
 // Recursion per sample k (timing as the EKF: u_{k-1} held over [t_{k-1}, t_k), y_k with u_k):
-//   prediction (k >= 1): Y_i = f(chi_i(x_{k-1|k-1}, S_{k-1|k-1}), u_{k-1}),  x_{k|k-1} = sum Wm_i Y_i,
+//   prediction (k >= 1): Y_i = f(chi_i(x_{k-1|k-1}, S_{k-1|k-1}), u_{k-1}) by
+//     KalmanModel::propagate_points (Jourdain: one h per point with the mean's Gamma, kalman_model.hpp),
+//     x_{k|k-1} = sum Wm_i Y_i,
 //     S_{k|k-1} = qr([sqrt(W_1) (Y_{1..2n} - x_{k|k-1}), sqrt(Qd)]) then a rank-1 Cholesky update with
 //     sqrt(|Wc_0|) (Y_0 - x_{k|k-1}) (sign of Wc_0); Qd at (x_{k-1|k-1}, u_{k-1});
 //   update: sigma points redrawn from (x_{k|k-1}, S_{k|k-1}), Z_i = g(chi_i, u_k), z = sum Wm_i Z_i,

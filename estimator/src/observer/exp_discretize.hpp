@@ -1,0 +1,46 @@
+// Fixed-size (14 x 14) exact discretisation of a linearisation x' = A x + c over one sample dt:
+// the transition Phi = e^{A dt}, the input integral Gamma = int_0^dt e^{A s} ds (so that the exact
+// ZOH step of the linearisation is x + Gamma h(x)) and the Van Loan integral of a process-noise
+// intensity Q, Qd = int_0^dt e^{A s} Q e^{A^T s} ds, from one short-step series and one doubling
+// ladder, with no heap allocation. Private to the Kalman filters (kalman_model.cpp);
+// docs/observer.md sec. 10.6.
+#pragma once
+
+#include <Eigen/Core>
+
+#include "moto/estimator/state.hpp"
+
+namespace moto::obs::detail {
+
+using Mat14 = Eigen::Matrix<double, ix::n, ix::n>;
+
+/// Phi, Gamma, Qd of one sample and the work done.
+struct ExpDiscretization {
+  Mat14 Phi;       ///< e^{A dt} [-]
+  Mat14 Gamma;     ///< int_0^dt e^{A s} ds [s]
+  Mat14 Qd;        ///< int_0^dt e^{A s} Q e^{A^T s} ds [units of Q times s], symmetric
+  int squarings = 0;  ///< doublings k, dt = 2^k h
+  int terms = 0;      ///< series order N of W on the short step h
+};
+
+/// Relative truncation bound of the short-step series (in the balanced 1-norm): the Taylor remainder
+/// theta^{N+1} / (N+1)! e^theta of each of the three series, times 2^k for the doublings, is kept
+/// below it. 1e-12 is three orders below the 1e-9 identities the filters are tested to and eight
+/// below any covariance the filters use (process-noise variances are known to a few digits).
+constexpr double kExpSeriesTolerance = 1e-12;
+
+/// A: 14 x 14 [1/s] finite, Q: 14 x 14 symmetric [state unit^2 / s], dt > 0 [s]. Algorithm:
+///  1. radix-2 diagonal balancing B = D^-1 A D (LAPACK dgebal's scaling loop; exact in floating
+///     point), which cuts ||A dt||_1 from ~1.6e4 to ~7 on the Jourdain Jacobian at 80 km/h;
+///  2. h = dt / 2^k with theta = ||B h||_1 <= 0.25, N the smallest order with the bound above
+///     (theta for E, 2 theta for W: ||L||_1 <= 2 ||B||_1);
+///  3. on h, Horner forms of E = sum_{j<=N} (B h)^j / (j+1)! (Gamma_h = h E, Phi_h = I + B h E) and of
+///     W_h = sum_{j<=N} h^{j+1} / (j+1)! L^j(Qb), L(X) = B X + X B^T, Qb = D^-1 Q D^-1 (the Taylor
+///     series of the Van Loan integrand; Van Loan 1978 thm. 1 gives the same integral);
+///  4. k doublings: W(2t) = W(t) + Phi(t) W(t) Phi(t)^T, Gamma(2t) = Gamma(t) + Phi(t) Gamma(t),
+///     Phi(2t) = Phi(t)^2 (sums of PSD terms for W: no cancellation);
+///  5. back-scaling Phi = D Phi_b D^-1, Gamma = D Gamma_b D^-1, Qd = D W_b D.
+/// N_E + N_W + 1 + 4 k products of 14 x 14 matrices (43 at 80 km/h).
+void exp_discretize(const Mat14& A, const Mat14& Q, double dt, ExpDiscretization& out);
+
+}  // namespace moto::obs::detail
