@@ -25,6 +25,17 @@ constexpr ChannelInfo kChannels[] = {
     {Channel::wheel_speed_rear, "wheel_speed_rear", "rad/s"},
     {Channel::steer_angle, "steer_angle", "rad"}};
 
+/// The rear body's pose alone (the IMU is on it): the kRearBody entries of body_poses
+/// (kinematics.hpp, Table 0 + eq. (1)) by the same operations, without the front assembly and
+/// the wheels (q: 7 [m, rad]; R_OGr [-], p_OGr_O [m]).
+template <class S> void rear_body_pose(const VehicleParams& p, const Vec7<S>& q, Mat3<S>& R_OGr, Vec3<S>& p_OGr_O) {
+  using std::cos; using std::sin;
+  const S cpsi = cos(q(iq::psi)), spsi = sin(q(iq::psi));
+  const S cphi = cos(q(iq::phi)), sphi = sin(q(iq::phi));
+  R_OGr = detail::rot_z_times(cpsi, spsi, detail::rot_x_times_const(cphi, sphi, Eigen::Matrix3d::Identity()));
+  p_OGr_O = Vec3<S>(q(iq::x), q(iq::y), S(0.0)) + detail::times_xz(R_OGr, 0.0, p.h);
+}
+
 template <class T> Vec3<T> vee(const Mat3<T>& W) {
   return Vec3<T>(T(0.5) * (W(2, 1) - W(1, 2)), T(0.5) * (W(0, 2) - W(2, 0)), T(0.5) * (W(1, 0) - W(0, 1)));
 }
@@ -92,15 +103,17 @@ VecX<T> output_map(const VehicleParams& p, const ModelConfig& cfg, const SensorS
     const Vec7<T> q = coordinates_of<T>(X, T(0.0), T(0.0));
     Vec7<Jet<T>> qj;
     for (int j = 0; j < 7; ++j) qj(j) = Jet<T>(q(j), qd(j), qdd(j));
-    const BodyPoses<Jet<T>> P = body_poses(p, qj);
+    Mat3<Jet<T>> R_OGr;
+    Vec3<Jet<T>> p_OGr_O;
+    rear_body_pose(p, qj, R_OGr, p_OGr_O);  // only the rear body: a quarter of body_poses' work
     Mat3<T> R, R1d, R2d;
     Vec3<T> a_G;
     for (int r = 0; r < 3; ++r) {
-      a_G(r) = P.p_OBcm_O[kRearBody](r).f2;
+      a_G(r) = p_OGr_O(r).f2;
       for (int c = 0; c < 3; ++c) {
-        R(r, c) = P.R_OB[kRearBody](r, c).f;
-        R1d(r, c) = P.R_OB[kRearBody](r, c).f1;
-        R2d(r, c) = P.R_OB[kRearBody](r, c).f2;
+        R(r, c) = R_OGr(r, c).f;
+        R1d(r, c) = R_OGr(r, c).f1;
+        R2d(r, c) = R_OGr(r, c).f2;
       }
     }
     const Vec3<T> a_S = a_G + R2d * set.p_GrS_Gr.template cast<T>();  // d2/dt2 (R p_GrS), lever arm and centripetal

@@ -13,34 +13,42 @@
 namespace moto::obs::detail {
 
 using Mat14 = Eigen::Matrix<double, ix::n, ix::n>;
+using Vec14 = Eigen::Matrix<double, ix::n, 1>;
 
 /// Phi, Gamma, Qd of one sample and the work done.
 struct ExpDiscretization {
   Mat14 Phi;       ///< e^{A dt} [-]
-  Mat14 Gamma;     ///< int_0^dt e^{A s} ds [s]
+  Mat14 Gamma;     ///< int_0^dt e^{A s} ds [s] (only when no vector c is given)
+  Vec14 Gamma_c;   ///< Gamma c for the given vector c (zero without it)
   Mat14 Qd;        ///< int_0^dt e^{A s} Q e^{A^T s} ds [units of Q times s], symmetric
   int squarings = 0;  ///< doublings k, dt = 2^k h
   int terms = 0;      ///< series order N of W on the short step h
 };
 
-/// Relative truncation bound of the short-step series (in the balanced 1-norm): the Taylor remainder
-/// theta^{N+1} / (N+1)! e^theta of each of the three series, times 2^k for the doublings, is kept
-/// below it. 1e-12 is three orders below the 1e-9 identities the filters are tested to and eight
-/// below any covariance the filters use (process-noise variances are known to a few digits).
+/// Relative truncation bounds of the short-step series (in the balanced 1-norm): the Taylor
+/// remainder theta^{N+1} / (N+1)! e^theta, times 2^k for the doublings, is kept below them.
+/// Phi and Gamma (the mean and the covariance transition): 1e-12, three orders below the 1e-9
+/// identities the filters are tested to. Qd: 1e-8, six orders below the resolution of any
+/// consistency statistic (the NEES fraction is known to ~2.6 %, kalman_consistency_cases.hpp) and
+/// of the process-noise intensity itself (a design weight of one or two digits); it saves two
+/// products of 35.
 constexpr double kExpSeriesTolerance = 1e-12;
+constexpr double kNoiseSeriesTolerance = 1e-8;
 
 /// A: 14 x 14 [1/s] finite, Q: 14 x 14 symmetric [state unit^2 / s], dt > 0 [s]. Algorithm:
 ///  1. radix-2 diagonal balancing B = D^-1 A D (LAPACK dgebal's scaling loop; exact in floating
 ///     point), which cuts ||A dt||_1 from ~1.6e4 to ~7 on the Jourdain Jacobian at 80 km/h;
-///  2. h = dt / 2^k with theta = ||B h||_1 <= 0.25, N the smallest order with the bound above
-///     (theta for E, 2 theta for W: ||L||_1 <= 2 ||B||_1);
+///  2. h = dt / 2^k with theta = ||B h||_1 <= 1, the orders N the smallest with the bound above
+///     (theta for E, 2 theta for W: ||L||_1 <= 2 ||B||_1), k of least total cost;
 ///  3. on h, Horner forms of E = sum_{j<=N} (B h)^j / (j+1)! (Gamma_h = h E, Phi_h = I + B h E) and of
 ///     W_h = sum_{j<=N} h^{j+1} / (j+1)! L^j(Qb), L(X) = B X + X B^T, Qb = D^-1 Q D^-1 (the Taylor
 ///     series of the Van Loan integrand; Van Loan 1978 thm. 1 gives the same integral);
-///  4. k doublings: W(2t) = W(t) + Phi(t) W(t) Phi(t)^T, Gamma(2t) = Gamma(t) + Phi(t) Gamma(t),
-///     Phi(2t) = Phi(t)^2 (sums of PSD terms for W: no cancellation);
+///  4. k doublings: W(2t) = W(t) + Phi(t) W(t) Phi(t)^T, Gamma(2t) = Gamma(t) + Phi(t) Gamma(t)
+///     (on the vector Gamma c when c is given: the EKF needs only Gamma h(x)), Phi(2t) = Phi(t)^2
+///     (sums of PSD terms for W: no cancellation);
 ///  5. back-scaling Phi = D Phi_b D^-1, Gamma = D Gamma_b D^-1, Qd = D W_b D.
-/// N_E + N_W + 1 + 4 k products of 14 x 14 matrices (43 at 80 km/h).
-void exp_discretize(const Mat14& A, const Mat14& Q, double dt, ExpDiscretization& out);
+/// N_E + N_W + 1 + 3 k products of 14 x 14 matrices with c (4 k without): 33 at 80 km/h.
+/// c: optional 14-vector (units of x per s), null for the Gamma matrix.
+void exp_discretize(const Mat14& A, const Mat14& Q, double dt, const Vec14* c, ExpDiscretization& out);
 
 }  // namespace moto::obs::detail

@@ -137,11 +137,12 @@ void JourdainKalmanModel::jacobian_pass(const State& x, const Input& u, Lineariz
 }
 
 namespace {
-/// Phi, Gamma, Qd of A (14 x 14 [1/s]) with Q (n x n) over dt (exp_discretize.hpp).
+/// Phi, Qd and Gamma c (or the matrix Gamma without c) of A (14 x 14 [1/s]) with Q (n x n) over dt
+/// (exp_discretize.hpp).
 detail::ExpDiscretization discretize_jacobian(const Eigen::Matrix<double, ix::n, ix::n>& A, const Eigen::MatrixXd& Q,
-                                              double dt) {
+                                              double dt, const State* c) {
   detail::ExpDiscretization e;
-  detail::exp_discretize(A, detail::Mat14(Q), dt, e);
+  detail::exp_discretize(A, detail::Mat14(Q), dt, c, e);
   return e;
 }
 }  // namespace
@@ -149,14 +150,14 @@ detail::ExpDiscretization discretize_jacobian(const Eigen::Matrix<double, ix::n,
 Eigen::VectorXd JourdainKalmanModel::propagate(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   Linearization lin;
   jacobian_pass(x, u, lin, nullptr);
-  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_);
-  return x + e.Gamma * lin.h0;  // exact ZOH step of the linearization at x (header)
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, &lin.h0);
+  return x + e.Gamma_c;  // x + Gamma h(x, u): exact ZOH step of the linearization at x (header)
 }
 
 KalmanTransition JourdainKalmanModel::transition(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   Linearization lin;
   jacobian_pass(x, u, lin, nullptr);
-  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_);
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, &lin.h0);
   return {e.Phi, e.Qd};
 }
 
@@ -168,8 +169,8 @@ void JourdainKalmanModel::linearize(const Eigen::VectorXd& x, const Eigen::Vecto
   Linearization lin;
   OutputLinearization o;
   jacobian_pass(x, u, lin, &o);
-  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_);
-  out.x_next = x + e.Gamma * lin.h0;
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, &lin.h0);
+  out.x_next = x + e.Gamma_c;
   out.Phi = e.Phi;
   out.Qd = e.Qd;
   out.C = o.C;
@@ -181,7 +182,7 @@ void JourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, const Eigen
   const Input u = u_;
   Linearization lin;
   jacobian_pass(x, u, lin, nullptr);
-  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_);
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, nullptr);
   Y.resize(X.rows(), X.cols());
   Data<double> d;
   for (Eigen::Index i = 0; i < X.cols(); ++i) {
