@@ -187,7 +187,8 @@ void JourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, const Eigen
   Data<double> d;
   for (Eigen::Index i = 0; i < X.cols(); ++i) {
     const State chi = X.col(i);
-    Y.col(i) = chi + e.Gamma * h<double>(model_, d, chi, u);  // chi + Gamma(x) h(chi, u) (header)
+    const bool centre = (X.col(i) - x).isZero(0.0);  // the mean itself: h(x, u) is lin.h0
+    Y.col(i) = chi + e.Gamma * (centre ? lin.h0 : h<double>(model_, d, chi, u));  // chi + Gamma(x) h(chi, u) (header)
   }
   Qd = e.Qd;
 }

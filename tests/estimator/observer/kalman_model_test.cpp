@@ -65,3 +65,93 @@ BOOST_AUTO_TEST_CASE(jourdain_model_wraps_the_model_functions) {
   }
   BOOST_CHECK_EQUAL(m.substeps(eq.X), 9);  // ceil(0.005 * 22.22 / 0.025 / 0.5) = ceil(8.89)
 }
+
+BOOST_AUTO_TEST_CASE(exponential_discretization_matches_van_loan_and_zoh) {
+  // Phi, Qd of transition() against linear::van_loan (the 28 x 28 block exponential of Van Loan
+  // 1978, Pade 13), and the step f(x) - x = Gamma h(x) against linear::zoh of [A h(x)] (Gamma h =
+  // the ZOH input column), on the Jacobian at 50..250 km/h and at a state off the equilibrium.
+  // Compared in nominal units (N^-1 M N, N^-1 Qd N^-1) so every state weighs alike. Limits: the
+  // series bounds (1e-12 for Phi and Gamma, 1e-8 for Qd, exp_discretize.hpp) plus the rounding
+  // of the two doubling ladders (<= 14 squarings, each ~1e-16 relative times the ~10 growth of
+  // ||Phi|| in these units): 1e-11 and 1e-8.
+  const obs::DesignWeights w = test::consistency_weights();
+  const obs::JourdainKalmanModel m(test::gsxr1000(), ModelConfig{}, test::imu_set(), w);
+  const State N = obs::nominal_state_scale(test::gsxr1000());
+  const Eigen::MatrixXd Ni = N.cwiseInverse().asDiagonal();
+  const auto rel = [&](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, const Eigen::MatrixXd& L,
+                       const Eigen::MatrixXd& R) { return (L * (a - b) * R).norm() / (L * b * R).norm(); };
+  for (const double kph : {50.0, 80.0, 100.0, 250.0}) {
+    const Equilibrium eq = straight_running_equilibrium(test::gsxr1000(), ModelConfig{}, units::kph_to_mps(kph));
+    for (const bool off : {false, true}) {
+      State X = eq.X;
+      if (off) X += 0.1 * N.cwiseProduct(State::LinSpaced(-1.0, 1.0));  // a tenth of a nominal excursion
+      const Linearization lin = linearize(test::gsxr1000(), ModelConfig{}, X, eq.u);
+      const linear::VanLoanResult vl = linear::van_loan(lin.A, obs::process_weights(w), m.dt());
+      const obs::KalmanTransition tr = m.transition(X, eq.u);
+      const Eigen::MatrixXd Nd = N.asDiagonal();
+      const double e_phi = rel(tr.Phi, vl.Phi, Ni, Nd), e_qd = rel(tr.Qd, vl.W, Ni, Ni);
+      const Eigen::VectorXd step = m.propagate(X, eq.u) - X;
+      const Eigen::VectorXd ref = linear::zoh(lin.A, lin.h0, m.dt()).Bd;
+      const double e_step = (Ni * (step - ref)).norm() / std::max((Ni * ref).norm(), 1e-300);
+      BOOST_TEST_MESSAGE(kph << " km/h" << (off ? " off" : "") << ": Phi " << e_phi << ", Qd " << e_qd
+                             << ", Gamma h " << e_step << " (|Gamma h| " << (Ni * ref).norm() << ")");
+      BOOST_CHECK_LE(e_phi, 1e-11);
+      BOOST_CHECK_LE(e_qd, 1e-8);
+      // linear::zoh is Eigen's Pade exponential on the unbalanced [A h] dt (1-norm ~1.6e4): its forward
+      // error in nominal units is ~eps ||A dt||_1 cond ~ 1e-9 (observed <= 2.4e-9): limit 1e-8. The
+      // identity A Gamma h = (Phi - I) h ties Gamma h to the Phi checked above at 1e-11.
+      if (!off) continue;  // at the equilibrium h ~ 1e-12: a relative error means nothing
+      BOOST_CHECK_LE(e_step, 1e-8);
+      const Eigen::VectorXd lhs = lin.A * step, rhs = (tr.Phi - Eigen::MatrixXd::Identity(ix::n, ix::n)) * lin.h0;
+      const double e_id = (Ni * (lhs - rhs)).norm() / (Ni * rhs).norm();
+      BOOST_TEST_MESSAGE("  A Gamma h = (Phi - I) h: " << e_id);
+      BOOST_CHECK_LE(e_id, 1e-11);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(exponential_euler_error_is_small_against_the_process_noise) {
+  // The filters' f (exact ZOH of the linearization: one h) against the reference flow (RK4 with
+  // substeps, flow()), per state in units of the process-noise standard deviation of one sample,
+  // sqrt(Qd_ii): eps = max |f_i - flow_i| / sqrt(Qd_ii), along the consistency run with the steer
+  // doublet (80 km/h, 4 s, the filters' own noise), at the true state and at the UKF's 29 sigma
+  // points (f with the mean's Gamma). Bound: an error of eps sigma per sample, coherent over the
+  // filter's memory of M ~ 30 samples (the slowest filter time constant, 0.15 s), adds at most
+  // M eps sigma against the noise's sqrt(M) sigma; sqrt(30) eps <= 0.1 (a 1 % change of the
+  // variance the filter assumes) gives eps <= 0.018. The first 10 samples (50 ms) are the prior's
+  // transient (X_0 - X* ~ 0.1 N: tyre forces 10 % of the static load off their steady state, and
+  // sigma points 3.74 prior deviations out): there the error is only reported, against the filter's
+  // own deviation sqrt(P_ii) (measured 0.16 at the true state, 2.7 at the sigma points, both at
+  // the first sample: docs/observer.md sec. 10.6).
+  const auto m = std::make_shared<const obs::JourdainKalmanModel>(test::gsxr1000(), ModelConfig{}, test::imu_set(),
+                                                                  test::consistency_weights());
+  const Equilibrium eq = straight_running_equilibrium(test::gsxr1000(), ModelConfig{}, units::kph_to_mps(80.0));
+  double eps_mean = 0.0, eps_sigma = 0.0, eps_P_mean = 0.0, eps_P_sigma = 0.0;
+  const auto worst = [](const Eigen::VectorXd& f, const Eigen::VectorXd& ref, const Eigen::VectorXd& sd, double& eps) {
+    eps = std::max(eps, (f - ref).cwiseAbs().cwiseQuotient(sd).maxCoeff());
+  };
+  const auto on_sample = [&](const obs::UnscentedKalmanFilter& f, const Eigen::VectorXd& X) {
+    Eigen::VectorXd u = eq.u;
+    u(iu::tau) = test::steer_doublet((f.samples() - 1) * m->dt());
+    const bool transient = f.samples() <= 10;
+    const Eigen::MatrixXd& S = f.sqrt_covariance();
+    Eigen::MatrixXd chi(ix::n, 2 * ix::n + 1), Y, Qd;
+    chi.col(0) = f.estimate();
+    chi.middleCols(1, ix::n) = (f.gamma() * S).colwise() + f.estimate();
+    chi.middleCols(1 + ix::n, ix::n) = (-f.gamma() * S).colwise() + f.estimate();
+    m->propagate_points(chi, f.estimate(), u, Y, Qd);
+    const Eigen::VectorXd sd_P = f.covariance().diagonal().cwiseSqrt();
+    const Eigen::VectorXd sd_w = m->process_covariance(X, u).diagonal().cwiseSqrt();
+    worst(m->propagate(X, u), m->flow(X, u), transient ? sd_P : sd_w, transient ? eps_P_mean : eps_mean);
+    for (Eigen::Index i = 0; i < chi.cols(); ++i)
+      worst(Y.col(i), m->flow(chi.col(i), u), transient ? sd_P : Eigen::VectorXd(Qd.diagonal().cwiseSqrt()),
+            transient ? eps_P_sigma : eps_sigma);
+  };
+  const test::ConsistencyResult r =
+      test::run_consistency<obs::UnscentedKalmanFilter>(units::kph_to_mps(80.0), true, 4.0, 41, on_sample);
+  BOOST_TEST_MESSAGE("max |f - flow| / sqrt(Qd_ii) after 50 ms: true state " << eps_mean << ", sigma points "
+                     << eps_sigma << "; first 50 ms / sqrt(P_ii): true state " << eps_P_mean << ", sigma points "
+                     << eps_P_sigma << " (max |phi| " << r.max_abs_phi << " rad)");
+  BOOST_CHECK_LE(eps_mean, 0.018);
+  BOOST_CHECK_LE(eps_sigma, 0.018);
+}
