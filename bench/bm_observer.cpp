@@ -107,9 +107,9 @@ BENCHMARK(BM_ExtendedObserverStep)->Unit(benchmark::kMicrosecond);
 // One sample (prediction over 5 ms + update) of the EKF and the square-root UKF on the Jourdain
 // model, 14 states, IMU set (data/sensors/imu.toml), 80 km/h, consistency-run weights
 // q = (0.1 N)^2 (the cost does not depend on the weights). Requirement EKF <= 40 us, UKF <= 150 us
-// (goals 10 / 50 us). The *Frozen variants use Jacobians computed once at the equilibrium (the same
-// Van Loan, RK4 and output map per step): the filter cost without the Jacobians;
-// BM_KalmanJacobians is the Jacobian work of one EKF step (A at the prediction, C at the update).
+// (goals 10 / 50 us). The filters' f is the exact ZOH step of the linearization (one Jacobian
+// evaluation and one h per step, per sigma point one h; kalman_model.hpp); BM_KalmanJacobians is
+// the Jacobian work, BM_KalmanPieces the discretisation and, for comparison, the RK4 reference flow.
 #include "moto/estimator/linear/discretize.hpp"
 #include "moto/estimator/observer/ekf.hpp"
 #include "moto/estimator/observer/observability_report.hpp"
@@ -132,34 +132,6 @@ std::shared_ptr<const moto::obs::JourdainKalmanModel> jourdain_model() {
 }
 Eigen::MatrixXd prior() { return (0.1 * moto::obs::nominal_state_scale(vehicle())).cwiseAbs2().asDiagonal(); }
 
-/// The Jourdain model with A, C, D frozen at 80 km/h straight running (benchmark only).
-class FrozenJacobianModel final : public moto::obs::KalmanModel {
- public:
-  explicit FrozenJacobianModel(std::shared_ptr<const moto::obs::JourdainKalmanModel> m)
-      : m_(std::move(m)), J_(moto::obs::detail::jacobians(vehicle(), moto::ModelConfig{}, true, &m_->sensors(), eq80().X, eq80().u)) {}
-  int states() const override { return m_->states(); }
-  int inputs() const override { return m_->inputs(); }
-  int outputs() const override { return m_->outputs(); }
-  double dt() const override { return m_->dt(); }
-  Eigen::VectorXd propagate(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const override { return m_->propagate(x, u); }
-  moto::obs::KalmanTransition transition(const Eigen::VectorXd&, const Eigen::VectorXd&) const override {
-    const moto::linear::VanLoanResult vl = moto::linear::van_loan(J_.lin.A, m_->Q(), m_->dt());
-    return {vl.Phi, vl.W};
-  }
-  Eigen::VectorXd measure(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const override { return m_->measure(x, u); }
-  moto::obs::KalmanOutput output(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const override {
-    return {m_->measure(x, u), J_.out.C, J_.out.D};
-  }
-  Eigen::MatrixXd process_covariance(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const override {
-    return transition(x, u).Qd;
-  }
-  const Eigen::MatrixXd& measurement_covariance() const override { return m_->measurement_covariance(); }
-
- private:
-  std::shared_ptr<const moto::obs::JourdainKalmanModel> m_;
-  moto::obs::detail::Jacobians J_;
-};
-
 template <class Filter>
 void run_filter(benchmark::State& st, std::shared_ptr<const moto::obs::KalmanModel> model) {
   Filter f(model, eq80().X, prior());
@@ -171,21 +143,13 @@ void run_filter(benchmark::State& st, std::shared_ptr<const moto::obs::KalmanMod
     const Eigen::VectorXd& x = f.step(u, y);
     benchmark::DoNotOptimize(x.data());
   }
-  st.SetLabel(std::to_string(jourdain_model()->substeps(eq80().X)) + " RK4 substeps");
+  st.SetLabel("exact ZOH of the linearization");
 }
 
 void BM_EkfStep(benchmark::State& st) { run_filter<moto::obs::ExtendedKalmanFilter>(st, jourdain_model()); }
 BENCHMARK(BM_EkfStep)->Unit(benchmark::kMicrosecond);
-void BM_EkfStepFrozen(benchmark::State& st) {
-  run_filter<moto::obs::ExtendedKalmanFilter>(st, std::make_shared<const FrozenJacobianModel>(jourdain_model()));
-}
-BENCHMARK(BM_EkfStepFrozen)->Unit(benchmark::kMicrosecond);
 void BM_UkfStep(benchmark::State& st) { run_filter<moto::obs::UnscentedKalmanFilter>(st, jourdain_model()); }
 BENCHMARK(BM_UkfStep)->Unit(benchmark::kMicrosecond);
-void BM_UkfStepFrozen(benchmark::State& st) {
-  run_filter<moto::obs::UnscentedKalmanFilter>(st, std::make_shared<const FrozenJacobianModel>(jourdain_model()));
-}
-BENCHMARK(BM_UkfStepFrozen)->Unit(benchmark::kMicrosecond);
 
 /// The Jacobians of one EKF step through detail::jacobians: arg 0 = A, B (prediction), arg 1 =
 /// C, D of the IMU set (update).
@@ -202,22 +166,28 @@ void BM_KalmanJacobians(benchmark::State& st) {
 }
 BENCHMARK(BM_KalmanJacobians)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 
-/// The other pieces of an EKF step: the RK4 flow over 5 ms (arg 0) and Van Loan's Phi, Qd (arg 1).
+/// The other pieces: the RK4 reference flow over 5 ms (arg 0, 9 substeps: the filters' f before
+/// the exact-ZOH step), linear::van_loan's dynamic 28 x 28 block exponential (arg 1, the former Phi,
+/// Qd) and JourdainKalmanModel::transition (arg 2: one Jacobian pass and the fixed-size series).
 void BM_KalmanPieces(benchmark::State& st) {
   const auto m = jourdain_model();
   const Eigen::VectorXd x = eq80().X, u = eq80().u;
   const Eigen::MatrixXd A = moto::linearize(vehicle(), moto::ModelConfig{}, eq80().X, eq80().u).A;
   for (auto _ : st) {
     if (st.range(0) == 0) {
-      const Eigen::VectorXd x1 = m->propagate(x, u);
+      const Eigen::VectorXd x1 = m->flow(x, u);
       benchmark::DoNotOptimize(x1.data());
-    } else {
+    } else if (st.range(0) == 1) {
       const moto::linear::VanLoanResult vl = moto::linear::van_loan(A, m->Q(), m->dt());
       benchmark::DoNotOptimize(vl.W.data());
+    } else {
+      const moto::obs::KalmanTransition tr = m->transition(x, u);
+      benchmark::DoNotOptimize(tr.Qd.data());
     }
   }
-  st.SetLabel(st.range(0) == 0 ? "RK4 flow over dt" : "van_loan(A, Q, dt)");
+  const char* labels[] = {"RK4 flow over dt", "van_loan(A, Q, dt)", "transition: A + fixed-size series"};
+  st.SetLabel(labels[st.range(0)]);
 }
-BENCHMARK(BM_KalmanPieces)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_KalmanPieces)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
