@@ -63,7 +63,7 @@ int series_order(double theta, int k, double tol) {
 
 /// The doublings k and orders (N_E for theta, N_W for 2 theta) of least cost N_E + N_W + 1 + c k
 /// products for theta_dt = ||B dt||_1, c = 3 (+1 with the Gamma matrix): the cost is flat near its
-/// minimum (35..37 products for theta_dt = 7.4, the Jourdain Jacobian at 80 km/h).
+/// minimum (32 products for theta_dt = 7.4, the Jourdain Jacobian at 80 km/h, at k = 5).
 struct SeriesPlan {
   int k = 0, N_E = 0, N_W = 0;
 };

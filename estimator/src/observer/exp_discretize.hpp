@@ -47,7 +47,7 @@ constexpr double kNoiseSeriesTolerance = 1e-8;
 ///     (on the vector Gamma c when c is given: the EKF needs only Gamma h(x)), Phi(2t) = Phi(t)^2
 ///     (sums of PSD terms for W: no cancellation);
 ///  5. back-scaling Phi = D Phi_b D^-1, Gamma = D Gamma_b D^-1, Qd = D W_b D.
-/// N_E + N_W + 1 + 3 k products of 14 x 14 matrices with c (4 k without): 33 at 80 km/h.
+/// N_E + N_W + 1 + 3 k products of 14 x 14 matrices with c (4 k without): 32 at 80 km/h (k = 5).
 /// c: optional 14-vector (units of x per s), null for the Gamma matrix.
 void exp_discretize(const Mat14& A, const Mat14& Q, double dt, const Vec14* c, ExpDiscretization& out);
 

@@ -1,6 +1,7 @@
 // Tests of the sampled models of the Kalman filters (estimator/src/observer/kalman_model.cpp;
 // docs/observer.md sec. 10.1): the noise mapping from the design weights to Qd and Rd, the
-// substep rule, and the Jourdain model's f, g and Jacobians against the model functions.
+// substep rule, the Jourdain model's f, g and Jacobians against the model functions, and the
+// fixed-size discretisation against van_loan / zoh and the reference flow (docs/observer.md sec. 10.6).
 #define BOOST_TEST_MODULE kalman_model_test
 #include <boost/test/unit_test.hpp>
 

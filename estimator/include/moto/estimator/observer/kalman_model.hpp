@@ -108,8 +108,9 @@ class LinearKalmanModel final : public KalmanModel {
 
 namespace detail {
 /// Jacobians of the Jourdain model at (X, u): with `state`, A = dh/dX, B = dh/du (eq. (40c)); when
-/// `set` is not null, C, D of y = g(X, h(X, u)). The filters obtain every Jacobian through this one
-/// function (today moto::linearize and moto::linearize_outputs, exact forward AD).
+/// `set` is not null, C, D of y = g(X, h(X, u)), by moto::linearize and moto::linearize_outputs
+/// (exact forward AD; a fresh Model per call). JourdainKalmanModel evaluates the same Jacobians on
+/// its held Model instead (equal C bitwise, kalman_model_test).
 struct Jacobians {
   Linearization lin;         ///< A 14 x 14, B 14 x 4, h0 (unset without `state`)
   OutputLinearization out;   ///< y0, C m x 14, D m x 4 (empty when set is null)
