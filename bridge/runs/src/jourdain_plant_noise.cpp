@@ -1,5 +1,5 @@
 // The jourdain plant with seeded process noise (jourdain_plant.hpp, JourdainProcessNoise): the
-// consistency run of the Kalman filters (docs/observer.md sec. 10.6).
+// consistency run of the Kalman filters (docs/observer.md sec. 10.7).
 #include <cmath>
 #include <cstdint>
 #include <random>
