@@ -1,5 +1,5 @@
 // Consistency of the EKF and the UKF on the jourdain plant with process noise (docs/observer.md
-// sec. 10.6): the plant's straight runs and lane change of scenarios/paper, driven by their rider,
+// sec. 10.7): the plant's straight runs and lane change of scenarios/paper, driven by their rider,
 // with seeded process noise at the filters' own intensity Q (JourdainProcessNoise) and the IMU
 // measured with white noise at the filters' R (biases off: the filters do not model them), through
 // the suite's run loop (bridge::run_estimation). The NEES of x_{k|k} must lie inside the two-sided
