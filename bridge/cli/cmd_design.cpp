@@ -10,7 +10,9 @@
 #include "commands.hpp"
 #include "moto/estimator/observer/design.hpp"
 #include "moto/estimator/units.hpp"
+#include "moto/io/atomic_file.hpp"
 #include "moto/io/gain_io.hpp"
+#include "moto/io/input_file.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/io/weights_loader.hpp"
@@ -28,6 +30,8 @@ struct DesignArgs {
 };
 
 void run_design(const DesignArgs& a) {
+  io::check_outputs_distinct({{"--out", a.out}, {"--header", a.header}, {"--schedule-out", a.schedule_out}},
+                             {{"--vehicle", a.vehicle}, {"--sensors", a.sensors}, {"--weights", a.weights}});
   const VehicleParams p = io::load_vehicle(a.vehicle);
   const SensorSet set = io::load_sensor_set(a.sensors);
   const obs::DesignWeights w = a.weights.empty() ? obs::DesignWeights{} : io::load_weights(a.weights);
@@ -50,10 +54,23 @@ void run_design(const DesignArgs& a) {
   } else if (!a.schedule_out.empty()) {
     throw std::invalid_argument("--schedule-out needs --schedule-kph V1,V2,...");
   }
-  // Everything is designed before anything is written: a refusal leaves no file behind.
-  io::write_gain_json(a.out, d);
-  if (!a.header.empty()) io::write_gain_header(a.header, d);
-  if (!schedule.designs.empty()) io::write_schedule_json(a.schedule_out, schedule);
+  // Everything is designed and checked finite before anything is written, and the files are
+  // staged then renamed together (io::StagedFiles): a refusal or a failed write leaves none behind.
+  io::require_finite_design(a.out, d);
+  io::StagedFiles files;
+  const std::string gain_text = io::gain_json(d);
+  files.stage(a.out, [&](std::ostream& os) { os << gain_text; });
+  if (!a.header.empty()) {
+    const std::string header_text = io::gain_header(d);
+    files.stage(a.header, [&](std::ostream& os) { os << header_text; });
+  }
+  if (!schedule.designs.empty()) {
+    for (std::size_t i = 0; i < schedule.designs.size(); ++i)
+      io::require_finite_design(a.schedule_out + ": designs[" + std::to_string(i) + "]", schedule.designs[i]);
+    const std::string schedule_text = io::schedule_json(schedule);
+    files.stage(a.schedule_out, [&](std::ostream& os) { os << schedule_text; });
+  }
+  files.commit();
 
   if (a.json) {
     std::cout << io::gain_json(d);

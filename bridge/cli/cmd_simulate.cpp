@@ -9,6 +9,9 @@
 #include "moto/estimator/simulate.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/atomic_file.hpp"
+#include "moto/io/finite_output.hpp"
+#include "moto/io/input_error.hpp"
+#include "moto/io/input_file.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "output.hpp"
 #include "moto/rider/scenario.hpp"
@@ -28,6 +31,7 @@ struct SimulateArgs {
   double step_time = 0.5;
   double sample_rate_hz = 100.0;
   double tol = 1e-8;
+  SimOptions budgets;  // max_evaluations_per_second, max_evaluations, max_wall_seconds (simulate.hpp defaults)
   std::string formulation = "body", profile = "corrected", contact = "exact", tyre_law = "mfmc";
   std::string out;
   std::string scenario;
@@ -38,7 +42,11 @@ struct SimulateArgs {
 void run_scenario(const SimulateArgs& a) {
   const rider::Scenario s = rider::load_scenario(a.scenario);
   const runs::PlantKind plant = a.engine == "simbody" ? runs::PlantKind::matched : runs::parse_plant_kind(a.engine);
-  std::filesystem::create_directories(a.out);
+  io::check_output_not_input({"--out", a.out}, {{"--scenario", a.scenario}});
+  std::error_code ec;
+  std::filesystem::create_directories(a.out, ec);
+  if (ec || !std::filesystem::is_directory(a.out))
+    throw InputError("--out", "", a.out + ": cannot create the output directory" + (ec ? " (" + ec.message() + ")" : ""));
   const std::string log = (std::filesystem::path(a.out) / "truth.csv").string();
   const runs::RunRecord r = runs::run_plant(plant, s);
   runs::write_truth_log(log, r);
@@ -55,6 +63,7 @@ void run_simulate(const SimulateArgs& a) {
                                 "use --scenario for the other plants");
   if (a.out.empty()) throw std::invalid_argument("--out: an output CSV path is required");
   if (a.vehicle.empty()) throw std::invalid_argument("--vehicle: required for open-loop runs (or give --scenario)");
+  io::check_output_not_input({"--out", a.out}, {{"--vehicle", a.vehicle}});
   const VehicleParams p = io::load_vehicle(a.vehicle);
   ModelConfig cfg;
   cfg.formulation = parse_formulation(a.formulation);
@@ -71,6 +80,13 @@ void run_simulate(const SimulateArgs& a) {
   opt.sample_dt = 1.0 / a.sample_rate_hz;
   opt.rel_tol = a.tol;
   opt.abs_tol = a.tol;
+  opt.max_evaluations_per_second = a.budgets.max_evaluations_per_second;
+  opt.max_evaluations = a.budgets.max_evaluations;
+  opt.max_wall_seconds = a.budgets.max_wall_seconds;
+  opt.progress = [&](double t, long evaluations, double wall) {  // runs longer than a few seconds
+    std::cerr << "moto simulate: t = " << t << " of " << a.duration << " s, " << evaluations << " model evaluations, "
+              << wall << " s\n";
+  };
   const double t_step = a.step_time, tau = a.steer_torque_step, half = 0.5 * opt.sample_dt;
   const Trajectory tr = simulate(p, cfg, Z0, [&](double t, const FullState&) {
     Input u = eq.u;
@@ -83,19 +99,26 @@ void run_simulate(const SimulateArgs& a) {
   names.insert(names.end(), {"x", "y"});
   units.insert(units.end(), {"m", "m"});
   for (int i = 0; i < iu::n; ++i) { names.push_back(kInputNames[i]); units.push_back("N m"); }
+  // Every row is checked finite before it is written (the temporary is dropped otherwise); a run
+  // that ended early says so in the file itself: a last line `# status: <status>: <message>`.
   io::write_file_atomic(a.out, [&](std::ostream& os) {
     write_csv_header(os, names, units);
     os << std::setprecision(12);
+    Eigen::VectorXd row(1 + ifull::n + iu::n);
     for (size_t k = 0; k < tr.t.size(); ++k) {
-      os << tr.t[k];
-      for (int i = 0; i < ifull::n; ++i) os << "," << tr.Z[k](i);
-      for (int i = 0; i < iu::n; ++i) os << "," << tr.u[k](i);
+      row << tr.t[k], tr.Z[k], tr.u[k];
+      io::require_finite_row(a.out, k + 2, row, names);
+      for (Eigen::Index i = 0; i < row.size(); ++i) os << (i ? "," : "") << row(i);
       os << "\n";
     }
+    if (tr.status != SimStatus::completed) os << "# status: " << to_string(tr.status) << ": " << tr.message << "\n";
   });
+  // A failed run is one error line (main: exit 2); the CSV it leaves ends with its status line.
+  if (tr.status == SimStatus::integrator_failure)
+    throw std::runtime_error(a.out + ": integrator failure: " + tr.message + " (" + std::to_string(tr.t.size()) +
+                             " samples written, last line `# status: ...`)");
   std::cerr << "moto simulate: " << to_string(tr.status) << (tr.message.empty() ? "" : " (" + tr.message + ")") << ", "
             << tr.t.size() << " samples, " << tr.rhs_evaluations << " model evaluations -> " << a.out << "\n";
-  if (tr.status == SimStatus::integrator_failure) throw std::runtime_error("integrator failure: " + tr.message);
 }
 }  // namespace
 
@@ -113,7 +136,15 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--vehicle", a->vehicle, "Vehicle file (TOML), for open-loop runs")->check(CLI::ExistingFile);
   cmd->add_option("--speed-kph", a->speed_kph, "Initial straight-running speed [km/h]")->check(CLI::Range(10.0, 250.0));
   cmd->add_option("--duration", a->duration, "Duration [s]")->check(CLI::Range(1e-3, 3600.0));
-  cmd->add_option("--steer-torque-step", a->steer_torque_step, "Steering torque step [N m] applied from --step-time");
+  cmd->add_option("--steer-torque-step", a->steer_torque_step, "Steering torque step [N m] applied from --step-time")
+      ->check(finite_number());
+  cmd->add_option("--max-evals-per-second", a->budgets.max_evaluations_per_second,
+                  "Stiffness guard: model evaluations allowed per simulated second (default 1e6)")
+      ->check(CLI::Range(1e3, 1e12));
+  cmd->add_option("--max-evals", a->budgets.max_evaluations, "Step budget: model evaluations of the run (default 1e8)")
+      ->check(CLI::Range(1000L, 1000000000000L));
+  cmd->add_option("--max-wall-seconds", a->budgets.max_wall_seconds, "Wall-clock budget of the run [s] (default 600)")
+      ->check(CLI::Range(0.1, 1e6));
   cmd->add_option("--step-time", a->step_time, "Time of the steering torque step [s]")->check(CLI::Range(0.0, 3600.0));
   cmd->add_option("--sample-rate-hz", a->sample_rate_hz, "Output and input-hold rate [Hz]")->check(CLI::Range(1.0, 1e5));
   cmd->add_option("--tol", a->tol, "Integrator relative and absolute tolerance")->check(CLI::Range(1e-14, 1e-2));

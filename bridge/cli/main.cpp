@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cctype>
 #include <exception>
+#include <filesystem>
+#include <stdexcept>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -42,6 +44,34 @@ std::string usage_error_line(const CLI::App& app, const CLI::ParseError& e) {
   return line + ": " + msg;
 }
 
+// "moto <command>" of the subcommand being run ("moto" before one is known).
+std::string command_of(const CLI::App& app) {
+  const std::vector<CLI::App*> sub = app.get_subcommands();
+  return sub.empty() ? "moto" : "moto " + sub.front()->get_name();
+}
+
+// The error contract (README, "Errors and exit codes"): every input error is one line
+// `moto <command>: <file or option>: <key>: <message>` and exit 2; anything the program did not
+// expect is an internal error, exit 3, with what to report.
+constexpr int kExitInput = 2;
+constexpr int kExitInternal = 3;
+
+int internal_error(const CLI::App& app, const std::string& what) {
+  std::string line = what;
+  for (char& c : line)
+    if (c == '\n' || c == '\r') c = ' ';
+  std::cerr << command_of(app) << ": internal error: " << line << "; please report it with the command line, the input files and `moto --version` ("
+            << MOTO_VERSION << ")\n";
+  return kExitInternal;
+}
+
+int input_error(const CLI::App& app, std::string what) {
+  for (char& c : what)
+    if (c == '\n' || c == '\r') c = ' ';
+  std::cerr << command_of(app) << ": " << what << "\n";
+  return kExitInput;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -67,10 +97,19 @@ int main(int argc, char** argv) {
     return e.get_exit_code();  // a command that printed its own one-line error (moto estimate)
   } catch (const CLI::ParseError& e) {
     std::cerr << usage_error_line(app, e) << "\n";  // usage errors: one line, exit 2 like input errors
-    return 2;
+    return kExitInput;
+  } catch (const std::filesystem::filesystem_error& e) {
+    // A path the user gave that the file system refused: the path and the system's reason, without
+    // the library's "filesystem error: " wording.
+    return input_error(app, e.path1().string() + ": " + e.code().message());
+  } catch (const std::invalid_argument& e) {
+    return input_error(app, e.what());  // InputError derives from runtime_error: next clause
+  } catch (const std::runtime_error& e) {
+    return input_error(app, e.what());  // InputError, solver refusals, integrator failures (inputs it cannot run)
   } catch (const std::exception& e) {
-    std::cerr << "moto: error: " << e.what() << "\n";
-    return 2;
+    return internal_error(app, e.what());  // logic_error, bad_alloc, ...: a bug
+  } catch (...) {
+    return internal_error(app, "unknown exception");
   }
   return 0;
 }

@@ -1,5 +1,8 @@
 #include "output.hpp"
 
+#include <cmath>
+#include <cstdlib>
+
 namespace moto::cli {
 
 nlohmann::json to_json(const Eigen::MatrixXd& M) {
@@ -15,6 +18,16 @@ nlohmann::json to_json(const Eigen::MatrixXd& M) {
 void write_csv_header(std::ostream& os, const std::vector<std::string>& names, const std::vector<std::string>& units) {
   for (size_t i = 0; i < names.size(); ++i) os << (i ? "," : "") << names[i] << " [" << units[i] << "]";
   os << "\n";
+}
+
+CLI::Validator finite_number() {
+  return CLI::Validator(
+      [](std::string& text) {
+        char* end = nullptr;
+        const double v = std::strtod(text.c_str(), &end);
+        return std::isfinite(v) ? std::string() : "'" + text + "' is not a finite number";
+      },
+      "FINITE");
 }
 
 }  // namespace moto::cli

@@ -7,6 +7,8 @@ add_library(moto_estimator_io
   src/sensor_loader.cpp
   src/path_resolve.cpp
   src/log_csv.cpp
+  src/input_file.cpp
+  src/finite_output.cpp
   src/realistic_params_loader.cpp
 )
 add_library(moto::estimator_io ALIAS moto_estimator_io)

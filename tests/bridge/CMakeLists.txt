@@ -12,11 +12,27 @@ endif()
 moto_add_test(NAME offline_estimate_test SOURCES offline_estimate_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME paper_suite_test SOURCES paper_suite_test.cpp LIBS moto::suite nlohmann_json::nlohmann_json)
 # CLI usage errors (bridge/cli/main.cpp): exit code 2 and one line "moto <command>: <option>: <message>".
+set(veh ${PROJECT_SOURCE_DIR}/data/vehicles/gsxr1000.toml)
+set(data ${PROJECT_SOURCE_DIR}/data)
+set(imu ${PROJECT_SOURCE_DIR}/data/sensors/imu.toml)
+set(gain ${PROJECT_SOURCE_DIR}/data/logs/example_gain_80kph_imu.json)
+set(log ${PROJECT_SOURCE_DIR}/data/logs/example_straight_80kph_imu.csv)
+set(out ${CMAKE_CURRENT_BINARY_DIR})
 foreach(case
     "unknown_option|simulate|--out|unused.csv|--bogus|moto simulate: --bogus: "
     "out_of_range|simulate|--speed-kph|5|moto simulate: --speed-kph: "
     "not_a_number|simulate|--speed-kph|abc|moto simulate: --speed-kph: "
-    "missing_required|modes|moto modes: --vehicle: ")
+    "missing_required|modes|moto modes: --vehicle: "
+    # Input refusals of every command (README, "Errors and exit codes"): same one-line contract.
+    "simulate_nan_torque|simulate|--vehicle|${veh}|--out|${out}/nan.csv|--steer-torque-step|nan|moto simulate: --steer-torque-step: "
+    "simulate_out_is_input|simulate|--vehicle|${veh}|--out|${veh}|moto simulate: --out: "
+    "estimate_out_is_log|estimate|--vehicle|${veh}|--observer|${gain}|--log|${log}|--out|${log}|moto estimate: --out: "
+    "design_vehicle_is_directory|design|--vehicle|${data}|--speed-kph|80|--sensors|${imu}|--out|${out}/dir.json|moto design: ${data}: is a directory"
+    "equilibrium_directory|equilibrium|--vehicle|${data}|--speed-kph|80|moto equilibrium: ${data}: is a directory"
+    "vehicle_directory|vehicle|${data}|moto vehicle: "
+    "observability_sensors_directory|observability|--vehicle|${veh}|--speed-kph|80|--sensors|${data}|moto observability: "
+    "modes_speed_out_of_range|modes|--vehicle|${veh}|--speeds|1:2:1|moto modes: "
+    "paper_jobs_out_of_range|paper|--jobs|999|moto paper: --jobs: ")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(LENGTH parts n)
@@ -33,3 +49,28 @@ endforeach()
 add_test(NAME cli_version
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DEXPECTED=moto\ ${PROJECT_VERSION}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_version.cmake)
+# All or nothing (moto/io/atomic_file.hpp, StagedFiles): the header cannot be written (its
+# directory does not exist), so the gains JSON staged before it must not appear either.
+add_test(NAME cli_design_header_fails_leaves_nothing
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+          "-DARGS=design|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--out|${out}/aon_gain.json|--header|${out}/no_such_dir/gain.h"
+          "-DPREFIX=moto design: " "-DFILES=${out}/aon_gain.json|${out}/no_such_dir/gain.h"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_all_or_nothing.cmake)
+# Bounded runs (estimator/simulate.hpp budgets): the three extreme cases end within 10 s with a
+# result or a clear refusal (a stiff steering damper, a huge steering step, a tiny wheel radius).
+foreach(case
+    "stiff_damper|K_delta = [0-9.]+|K_delta = 1e9|--duration|1|--steer-torque-step|2"
+    "huge_steer_step|K_delta = [0-9.]+|K_delta = 12.6738|--duration|1|--steer-torque-step|1e9"
+    "tiny_wheel_radius|radius = [0-9.]+|radius = 1e-6|--duration|1|--steer-torque-step|2")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 regex)
+  list(GET parts 2 replacement)
+  list(SUBLIST parts 3 -1 extra)
+  string(REPLACE ";" "|" extra "${extra}")
+  add_test(NAME cli_bounded_run_${name}
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC=${veh} "-DKEY_REGEX=${regex}" "-DREPLACEMENT=${replacement}"
+            -DVEHICLE_OUT=${out}/bounded_${name}.toml -DOUT=${out}/bounded_${name}.csv -DMAX_SECONDS=10
+            "-DARGS=simulate|--engine|jourdain|--vehicle|@VEHICLE@|--speed-kph|80|--out|${out}/bounded_${name}.csv|${extra}"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
+endforeach()

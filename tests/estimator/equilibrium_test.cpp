@@ -6,6 +6,10 @@
 #include "moto/estimator/equilibrium.hpp"
 #include "vehicles.hpp"
 
+#include <cmath>
+#include <limits>
+#include <vector>
+
 using namespace moto;
 using moto::test::Tol;
 
@@ -66,4 +70,119 @@ BOOST_AUTO_TEST_CASE(heading_is_decoupled_in_body_formulation) {
   for (int r : {ix::v_x, ix::thf_dot, ix::thr_dot, ix::F_fx, ix::F_rx})
     for (int c : {ix::phi, ix::delta, ix::v_y, ix::psi_dot, ix::phi_dot, ix::delta_dot, ix::F_fy, ix::F_ry})
       MOTO_CHECK_CLOSE(L.A(r, c), 0.0, Tol{0.0, 1e-9}, "longitudinal row " + std::to_string(r) + " lateral col " + std::to_string(c));
+}
+
+namespace {
+// Geometric scaling of a vehicle: lengths x L, masses x M, inertias x M L^2, frontal area x L^2,
+// MF-MC nominal load x M (so that the tyre sees the same load ratio).
+VehicleParams scaled_vehicle(const VehicleParams& p0, double L, double M) {
+  VehicleParams p = p0;
+  for (double* x : {&p.l_f, &p.l_r, &p.h, &p.a, &p.c, &p.s, &p.e, &p.f}) *x *= L;
+  for (RigidBodyParams* b : {&p.rear_body, &p.front_assembly, &p.front_wheel.body, &p.rear_wheel.body}) {
+    b->mass *= M;
+    b->I_Bcm_B *= M * L * L;
+  }
+  for (WheelParams* w : {&p.front_wheel, &p.rear_wheel}) {
+    w->radius *= L;
+    w->mfmc.Fz0 *= M;
+  }
+  p.A_v *= L * L;
+  p.name += " scaled";
+  return p;
+}
+
+struct FamilyMember {
+  const char* name;
+  double total_mass;                 // [kg]
+  std::vector<double> speeds_kph;    // the vehicle's sane range within 10..250 km/h
+};
+
+// Solves at one point and checks convergence to round-off and a finite linearization; returns 1
+// when the solution's scaled residual is above the old fixed bound 1e-10, else 0.
+int check_member(const VehicleParams& p, const ModelConfig& cfg, double kph, const std::string& what) {
+  Equilibrium eq;
+  try {
+    eq = straight_running_equilibrium(p, cfg, kph / 3.6);
+  } catch (const std::exception& e) {
+    BOOST_ERROR(what << ": " << e.what());
+    return 0;
+  }
+  const Linearization L = linearize(p, cfg, eq.X, eq.u);
+  BOOST_CHECK_MESSAGE(L.A.allFinite() && L.B.allFinite() && L.h0.allFinite(), what << ": linearization not finite");
+  // Recomputed independently of the solver: every row of h within a few rounding floors
+  // (c eps sum|A||X| + |B||u|); stagnation accepts an iterate whose next Newton step is below
+  // 8 ulp, whose residual is then at most ~8 x the floor (one ulp of an unknown moves a row by
+  // about its floor / c), so 8 floors is the bound either way.
+  const State floor =
+      64.0 * std::numeric_limits<double>::epsilon() * (L.A.cwiseAbs() * eq.X.cwiseAbs() + L.B.cwiseAbs() * eq.u.cwiseAbs());
+  for (int k = 0; k < ix::n; ++k)
+    BOOST_CHECK_MESSAGE(std::abs(L.h0(k)) <= 8.0 * floor(k) + 1e-300,
+                        what << ": h_" << kStateNames[k] << " = " << L.h0(k) << ", floor " << floor(k));
+  // Physics: the rear wheel's spin balance tau_D = F_rx R_r (no lateral load at straight running),
+  // to the v_x row's rounding (relative 1e-9 >> 64 eps x the few terms of the row).
+  BOOST_CHECK_MESSAGE(std::abs(eq.u(iu::tau_D) - eq.X(ix::F_rx) * p.rear_wheel.radius) <=
+                          1e-9 * std::abs(eq.u(iu::tau_D)) + 1e-12,
+                      what << ": tau_D != F_rx R_r");
+  return eq.residual > 1e-10 ? 1 : 0;
+}
+}  // namespace
+
+// Scale-aware convergence (docs/model.md sec. 11): a child's bicycle to a 400 kg tourer, linear tyres
+// with slip stiffness 5..1e5 per unit load and MF-MC tyres, relaxation lengths 1e-5..1 m, over each
+// vehicle's sane speed range: Newton converges everywhere and the linearization is finite.
+BOOST_AUTO_TEST_CASE(converges_for_vehicle_family) {
+  const VehicleParams& base = test::gsxr1000();
+  const double m0 = base.total_mass();
+  const std::vector<FamilyMember> family = {{"child's bicycle", 30.0, {10.0, 25.0, 40.0}},
+                                            {"gsxr1000", m0, {10.0, 50.0, 130.0, 250.0}},
+                                            {"400 kg tourer", 400.0, {10.0, 50.0, 130.0, 200.0}}};
+  int solved = 0, beyond_fixed_bound = 0;
+  for (const FamilyMember& v : family) {
+    const double M = v.total_mass / m0, L = std::cbrt(M);
+    const VehicleParams p0 = scaled_vehicle(base, L, M);
+    for (double sigma : {1e-5, 1e-3, 0.1, 1.0}) {
+      VehicleParams p = p0;
+      for (WheelParams* w : {&p.front_wheel, &p.rear_wheel}) w->sigma_x = w->sigma_y = sigma;
+      for (double kph : v.speeds_kph) {
+        const std::string at = std::string(v.name) + ", sigma " + std::to_string(sigma) + " m, " + std::to_string(kph) + " km/h";
+        beyond_fixed_bound += check_member(p, ModelConfig{}, kph, at + ", mfmc");
+        ++solved;
+        ModelConfig lin;
+        lin.tyre_law = TyreLaw::linear;
+        for (double C : {5.0, 1e2, 1e4, 1e5}) {
+          for (WheelParams* w : {&p.front_wheel, &p.rear_wheel}) w->linear.C_kappa = w->linear.C_beta = C;
+          beyond_fixed_bound += check_member(p, lin, kph, at + ", linear C " + std::to_string(C));
+          ++solved;
+        }
+      }
+    }
+  }
+  // 4 relaxation lengths x (3 + 4 + 4) speeds x (1 MF-MC + 4 linear stiffnesses).
+  BOOST_CHECK_EQUAL(solved, 4 * 11 * 5);
+  // The family reaches the regime the fixed bound could not accept (residual scaled by V, V/R_r
+  // and F_rz above 1e-10): the scale-aware criterion is what lets these converge.
+  BOOST_TEST_MESSAGE(beyond_fixed_bound << " of " << solved << " accepted above the fixed 1e-10 bound");
+  BOOST_CHECK_GT(beyond_fixed_bound, 0);
+}
+
+// The failure message names the vehicle file, the speed, the worst row with its floor and a hint.
+BOOST_AUTO_TEST_CASE(failure_message_names_file_speed_row_and_floor) {
+  VehicleParams p = test::gsxr1000();
+  // A rear tyre without longitudinal grip (linear law, C_kappa = 0) cannot balance the drag:
+  // J is singular in the rear slip, so Newton's steps are tiny but the residual stays large.
+  p.rear_wheel.linear.C_kappa = 0.0;
+  ModelConfig cfg;
+  cfg.tyre_law = TyreLaw::linear;
+  try {
+    const Equilibrium eq = straight_running_equilibrium(p, cfg, 200 / 3.6);
+    BOOST_ERROR("expected a refusal; got F_rx " << eq.X(ix::F_rx) << ", residual " << eq.residual << ", floor ratio "
+                                                << eq.floor_ratio << ", stagnated " << eq.stagnated);
+  } catch (const std::runtime_error& e) {
+    const std::string m = e.what();
+    BOOST_TEST_MESSAGE(m);
+    BOOST_CHECK(m.find(p.source_file) == 0);
+    BOOST_CHECK(m.find("200 km/h") != std::string::npos);
+    BOOST_CHECK(m.find("rounding floor") != std::string::npos);
+    BOOST_CHECK(m.find("worst row d") != std::string::npos);
+  }
 }

@@ -108,3 +108,51 @@ BOOST_AUTO_TEST_CASE(fall_ends_the_run_cleanly) {
   BOOST_CHECK_EQUAL(tr.t.size(), tr.Z.size());
   BOOST_CHECK(!tr.message.empty());
 }
+
+// Bounded runs (SimOptions budgets): a steering damper K_delta = 1e9 N m s/rad is stiff (an
+// eigenvalue near K_delta / I_steer ~ 1e10 1/s), so Dormand-Prince would need ~1e10 evaluations
+// per simulated second. The stiffness guard ends the run in its first sample interval, at the
+// first evaluation beyond the interval's budget max(1000, 1e6 x 0.01 s) = 1e4.
+BOOST_AUTO_TEST_CASE(stiff_run_is_stopped_by_the_evaluation_budget) {
+  const VehicleParams& p0 = test::gsxr1000();
+  const Equilibrium eq = straight_running_equilibrium(p0, ModelConfig{}, units::kph_to_mps(80));
+  VehicleParams p = p0;
+  p.K_delta = 1e9;
+  SimOptions opt;
+  opt.duration = 1.0;
+  // A 2 N m steering torque from t = 0: the stiff steering mode is excited in the first interval.
+  const Input u0 = eq.u;
+  const InputPolicy step_now = [u0](double, const FullState&) {
+    Input u = u0;
+    u(iu::tau) = 2.0;
+    return u;
+  };
+  const Trajectory tr = simulate(p, ModelConfig{}, start(eq), step_now, opt);
+  BOOST_CHECK(tr.status == SimStatus::integrator_failure);
+  BOOST_CHECK(tr.budget_exceeded);
+  BOOST_CHECK_MESSAGE(tr.message.find("stiff at t = ") != std::string::npos, tr.message);
+  BOOST_CHECK_EQUAL(tr.t.size(), 1u);  // only the initial sample
+  BOOST_CHECK_EQUAL(tr.rhs_evaluations, 10000 + 1);  // the evaluation beyond the budget throws
+  // The same vehicle with its own damper runs to the end well inside the budget.
+  const Trajectory ok = simulate(p0, ModelConfig{}, start(eq), pulse(eq.u), opt);
+  BOOST_CHECK(ok.status == SimStatus::completed);
+  BOOST_CHECK(!ok.budget_exceeded);
+}
+
+// The total step budget and the wall-clock budget end a run too, each with its own message.
+BOOST_AUTO_TEST_CASE(step_and_wall_budgets_end_the_run) {
+  const VehicleParams& p = test::gsxr1000();
+  const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, units::kph_to_mps(80));
+  SimOptions opt;
+  opt.duration = 2.0;
+  opt.max_evaluations = 200;
+  const Trajectory steps = simulate(p, ModelConfig{}, start(eq), pulse(eq.u), opt);
+  BOOST_CHECK(steps.budget_exceeded);
+  BOOST_CHECK_MESSAGE(steps.message.find("step budget") != std::string::npos, steps.message);
+  BOOST_CHECK_LE(steps.rhs_evaluations, 201);
+  opt.max_evaluations = 100'000'000;
+  opt.max_wall_seconds = 0.0;  // exceeded at the first wall-clock check (every 256 evaluations)
+  const Trajectory wall = simulate(p, ModelConfig{}, start(eq), pulse(eq.u), opt);
+  BOOST_CHECK(wall.budget_exceeded);
+  BOOST_CHECK_MESSAGE(wall.message.find("wall-clock") != std::string::npos, wall.message);
+}

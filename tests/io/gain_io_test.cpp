@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <regex>
 #include <sstream>
 
@@ -145,6 +146,41 @@ BOOST_AUTO_TEST_CASE(loader_refuses_bad_files_naming_the_key) {
   refuse(no_g, "G: missing required key");
   refuse(std::regex_replace(good, std::regex("\"wheel_speed_rear\""), "\"wheel_speed_middle\""),
          "unknown sensor channel");
+}
+
+// Range checks of the numbers read (rates, counts, speeds) and JSON number overflow: each refusal
+// names the file and the key; 1e300 iterations is refused as a non-integer, never cast to int.
+BOOST_AUTO_TEST_CASE(loader_refuses_out_of_range_numbers) {
+  const std::string good = io::gain_json(imu80());
+  auto refuse = [](const std::string& text, const std::string& needle) {
+    try {
+      io::parse_gain_json(text, "g.json");
+      BOOST_ERROR("not refused: " << needle);
+    } catch (const InputError& e) {
+      BOOST_CHECK_MESSAGE(std::string(e.what()).find(needle) != std::string::npos, e.what());
+      BOOST_CHECK_EQUAL(e.file(), "g.json");
+    }
+  };
+  const auto set = [&](const std::string& key, const std::string& value) {
+    return std::regex_replace(good, std::regex("\"" + key + "\": [^,\n]+"), "\"" + key + "\": " + value);
+  };
+  refuse(set("equilibrium_iterations", "1e300"), "equilibrium_iterations");
+  refuse(set("equilibrium_iterations", "2.0"), "equilibrium_iterations");
+  refuse(set("equilibrium_iterations", "-1"), "equilibrium_iterations");
+  refuse(set("rate_hz", "0"), "rate_hz");
+  refuse(set("rate_hz", "-200"), "rate_hz");
+  refuse(set("speed", "1e9"), "speed");
+  refuse(set("riccati_residual", "1e400"), "JSON number out of range");
+  // A gain entry of 1e308 parses (finite) but is refused by every writer's finite check once
+  // it overflows a result; a NaN in a design is refused before writing, naming the key.
+  obs::ObserverDesign d = imu80();
+  d.G(3, 1) = std::numeric_limits<double>::quiet_NaN();
+  try {
+    io::require_finite_design("out.json", d);
+    BOOST_ERROR("NaN in G accepted");
+  } catch (const InputError& e) {
+    BOOST_CHECK_MESSAGE(std::string(e.what()).find("G[3][1]") != std::string::npos, e.what());
+  }
 }
 
 BOOST_AUTO_TEST_CASE(c_header_holds_the_arrays_with_units) {

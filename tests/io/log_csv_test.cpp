@@ -4,6 +4,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <filesystem>
+#include <functional>
 #include <fstream>
 
 #include "check_close.hpp"
@@ -70,4 +71,30 @@ BOOST_AUTO_TEST_CASE(jitter_beyond_bound) {
 }
 BOOST_AUTO_TEST_CASE(ragged_row) {
   expect_refusal("ragged.csv", "time [s],tau [N m],f_x [m/s^2]\n0,1,2\n0.005,1\n", "row 3");
+}
+
+// Decimal notation only: strtod alone would read hex, inf and nan.
+BOOST_AUTO_TEST_CASE(hex_inf_nan_and_overflow_refused) {
+  for (const char* cell : {"0x10", "inf", "nan", "1e400", "1e", "--1", "."})
+    expect_refusal(std::string("cell_") + std::to_string(std::hash<std::string>{}(cell)) + ".csv",
+                   std::string("time [s],tau [N m],f_x [m/s^2]\n0,1,2\n0.005,") + cell + ",2\n", "row 3, column 'tau'");
+}
+BOOST_AUTO_TEST_CASE(decimal_forms_accepted) {
+  const LogTable t = read_log_csv(write("forms.csv", "time [s],tau [N m],f_x [m/s^2]\n0,+1.5,-2e-3\n0.005,.5,3E+2\n"), kCols);
+  MOTO_CHECK_CLOSE(t.columns[0][1], 0.5, Tol{0.0, 0.0}, "tau");
+  MOTO_CHECK_CLOSE(t.columns[1][1], 300.0, Tol{0.0, 0.0}, "f_x");
+}
+BOOST_AUTO_TEST_CASE(utf8_bom_skipped) {
+  const LogTable t = read_log_csv(write("bom.csv", "\xEF\xBB\xBF" + kGood), kCols);
+  BOOST_CHECK_EQUAL(t.time.size(), 3u);
+}
+BOOST_AUTO_TEST_CASE(directory_refused_as_such) {
+  const auto dir = std::filesystem::temp_directory_path() / "moto_log_csv_test";
+  std::filesystem::create_directories(dir);
+  try {
+    read_log_csv(dir.string(), kCols);
+    BOOST_ERROR("directory accepted");
+  } catch (const moto::InputError& e) {
+    BOOST_CHECK_MESSAGE(std::string(e.what()).find("is a directory") != std::string::npos, e.what());
+  }
 }

@@ -10,6 +10,8 @@
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/atomic_file.hpp"
+#include "moto/io/finite_output.hpp"
+#include "moto/io/input_file.hpp"
 #include "moto/io/gain_io.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/io/vehicle_loader.hpp"
@@ -78,12 +80,18 @@ void write_estimate_csv(const std::string& path, const std::vector<double>& t, c
   if (t.size() != X_hat.size())
     throw std::invalid_argument(path + ": " + std::to_string(t.size()) + " times and " + std::to_string(X_hat.size()) +
                                 " estimates; allowed: one estimate per time");
+  std::vector<std::string> columns{"time"};
+  for (int i = 0; i < ix::n; ++i) columns.emplace_back(kStateNames[static_cast<std::size_t>(i)]);
   io::write_file_atomic(path, [&](std::ostream& os) {
     os << std::setprecision(17);  // round trip exact
     os << "time [s]";
     for (int i = 0; i < ix::n; ++i) os << "," << kStateNames[static_cast<std::size_t>(i)] << " [" << kStateUnits[static_cast<std::size_t>(i)] << "]";
     os << "\n";
     for (std::size_t k = 0; k < t.size(); ++k) {
+      // A 1e308 gain entry or log cell can overflow the estimate: refused, first bad row and column.
+      Eigen::Matrix<double, 1 + ix::n, 1> row;
+      row << t[k], X_hat[k];
+      io::require_finite_row(path, k + 2, row, columns);
       os << t[k];
       for (int i = 0; i < ix::n; ++i) os << "," << X_hat[k](i);
       os << "\n";
@@ -92,6 +100,7 @@ void write_estimate_csv(const std::string& path, const std::vector<double>& t, c
 }
 
 EstimateSeries estimate_files(const EstimateFiles& f, const EstimateOptions& opt) {
+  io::check_output_not_input({"--out", f.out}, {{"--vehicle", f.vehicle}, {"--observer", f.gain}, {"--log", f.log}});
   const VehicleParams p = io::load_vehicle(f.vehicle);
   const obs::ObserverDesign d = io::load_gain_json(f.gain);
   // The gain records the vehicle only by its [vehicle] name (design.cpp: vehicle_name = p.name);

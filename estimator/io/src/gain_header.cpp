@@ -132,6 +132,7 @@ std::string gain_header(const obs::ObserverDesign& d, const std::string& P) {
 }
 
 void write_gain_header(const std::string& path, const obs::ObserverDesign& d, const std::string& prefix) {
+  require_finite_design(path, d);
   const std::string text = gain_header(d, prefix);
   write_file_atomic(path, [&](std::ostream& os) { os << text; });
 }

@@ -6,11 +6,14 @@
 
 #include <cmath>
 #include <initializer_list>
+#include <limits>
 #include <string>
 
 #include "json_reader.hpp"
+#include "moto/estimator/equilibrium.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/atomic_file.hpp"
+#include "moto/io/finite_output.hpp"
 
 namespace moto::io {
 
@@ -193,7 +196,7 @@ SensorSet sensor_set_from(const JsonReader& r, const json& j, const std::string&
   const json& ss = r.at(j, "sensor_set", path);
   const std::string sp = path + "sensor_set.";
   set.name = r.string(ss, "name", sp);
-  set.rate_hz = r.number(ss, "rate_hz", sp);
+  set.rate_hz = r.positive(ss, "rate_hz", 1e5, sp);  // [Hz], the sensor loader's range
   set.p_GrS_Gr = r.vector(ss, "mount_p_GrS_Gr", 3, sp);
   set.R_GrS = r.matrix(ss, "R_GrS", 3, 3, sp);
   const json& chans = r.at(ss, "channels", sp);
@@ -231,9 +234,9 @@ void undetectable_from(const JsonReader& r, const json& j, const std::string& pa
 obs::DiscreteDesign discrete_from(const JsonReader& r, const json& dj, const std::string& dp, Eigen::Index m) {
   const Eigen::Index n = ix::n, nu = iu::n;
   obs::DiscreteDesign dd;
-  dd.rate_hz = r.number(dj, "rate_hz", dp);
-  dd.dt = r.number(dj, "dt", dp);
-  if (!(dd.dt > 0.0)) r.fail(dp + "dt", "expected a sample time > 0 s");
+  dd.rate_hz = r.positive(dj, "rate_hz", 1e5, dp);  // [Hz], moto design --rate-hz range
+  dd.dt = r.positive(dj, "dt", std::numeric_limits<double>::max(), dp);  // [s]
+  if (std::abs(dd.dt * dd.rate_hz - 1.0) > 1e-9) r.fail(dp + "dt", "is not 1 / rate_hz");
   const std::string form = r.string(dj, "form", dp);
   if (form != "current_estimate") r.fail(dp + "form", "found '" + form + "'; allowed: 'current_estimate'");
   read_matrices(r, dj, dp,
@@ -256,8 +259,7 @@ obs::ObserverDesign design_from(const json& j, const std::string& file, const st
   obs::ObserverDesign d;
   d.vehicle_name = r.string(j, "vehicle", path);
   d.cfg = model_config_from(r, j, path);
-  d.speed = r.number(j, "speed", path);
-  if (!(d.speed > 0.0)) r.fail(path + "speed", "expected a speed > 0 m/s");
+  d.speed = r.positive(j, "speed", kMaxEquilibriumSpeed, path);  // [m/s], the design range
   d.sensors = sensor_set_from(r, j, path);
   const Eigen::Index m = d.sensors.size(), n = ix::n, nu = iu::n;
   d.weights_name = r.string(j, "weights", path);
@@ -265,7 +267,7 @@ obs::ObserverDesign design_from(const json& j, const std::string& file, const st
   d.u_star = r.vector(j, "u_star", nu, path);
   d.y_star = r.vector(j, "y_star", m, path);
   d.equilibrium_residual = r.number(j, "equilibrium_residual", path);
-  d.equilibrium_iterations = static_cast<int>(r.number(j, "equilibrium_iterations", path));
+  d.equilibrium_iterations = r.integer(j, "equilibrium_iterations", 0, 50, path);  // Newton's iteration cap
   read_matrices(r, j, path,
                 {{"A", &d.A, n, n}, {"B", &d.B, n, nu}, {"C", &d.C, m, n}, {"D", &d.D, m, nu}, {"Q", &d.Q, n, n},
                  {"R", &d.R, m, m}, {"G", &d.G, n, m}, {"P", &d.P, n, n}});
@@ -282,7 +284,23 @@ std::string observability_json(const obs::ObservabilityReport& r) { return obser
 
 std::string gain_json(const obs::ObserverDesign& d) { return design_object(d).dump(2) + "\n"; }
 
+void require_finite_design(const std::string& file, const obs::ObserverDesign& d) {
+  const std::pair<const char*, const Eigen::MatrixXd*> keys[] = {{"A", &d.A}, {"B", &d.B}, {"C", &d.C}, {"D", &d.D},
+                                                                 {"Q", &d.Q}, {"R", &d.R}, {"G", &d.G}, {"P", &d.P}};
+  require_finite_matrix(file, "X_star", d.X_star.transpose());
+  require_finite_matrix(file, "u_star", d.u_star.transpose());
+  require_finite_matrix(file, "y_star", d.y_star.transpose());
+  for (const auto& [key, M] : keys) require_finite_matrix(file, key, *M);
+  if (!d.discrete) return;
+  const obs::DiscreteDesign& dd = *d.discrete;
+  const std::pair<const char*, const Eigen::MatrixXd*> dkeys[] = {{"discrete.Ad", &dd.Ad}, {"discrete.Bd", &dd.Bd},
+                                                                  {"discrete.L", &dd.L}, {"discrete.L_predictor", &dd.L_predictor},
+                                                                  {"discrete.P", &dd.P}};
+  for (const auto& [key, M] : dkeys) require_finite_matrix(file, key, *M);
+}
+
 void write_gain_json(const std::string& path, const obs::ObserverDesign& d) {
+  require_finite_design(path, d);
   const std::string text = gain_json(d);
   write_file_atomic(path, [&](std::ostream& os) { os << text; });
 }
@@ -304,6 +322,7 @@ std::string schedule_json(const obs::GainSchedule& s) {
 }
 
 void write_schedule_json(const std::string& path, const obs::GainSchedule& s) {
+  for (std::size_t i = 0; i < s.designs.size(); ++i) require_finite_design(path + ": designs[" + std::to_string(i) + "]", s.designs[i]);
   const std::string text = schedule_json(s);
   write_file_atomic(path, [&](std::ostream& os) { os << text; });
 }

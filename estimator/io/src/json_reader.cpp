@@ -1,10 +1,10 @@
 // Typed JSON reads with one-line InputError refusals (json_reader.hpp).
 #include "json_reader.hpp"
 
-#include <fstream>
-#include <sstream>
+#include <cstdint>
 
 #include "moto/estimator/state.hpp"
+#include "moto/io/input_file.hpp"
 
 namespace moto::io::detail {
 
@@ -31,6 +31,23 @@ bool JsonReader::boolean(const json& j, const std::string& key, const std::strin
   const json& v = at(j, key, path);
   if (!v.is_boolean()) fail(path + key, "expected true or false");
   return v.get<bool>();
+}
+
+double JsonReader::positive(const json& j, const std::string& key, double hi, const std::string& path) const {
+  const double v = number(j, key, path);
+  if (!(v > 0.0 && v <= hi))
+    fail(path + key, "found " + json(v).dump() + "; allowed: a number in (0, " + json(hi).dump() + "]");
+  return v;
+}
+
+int JsonReader::integer(const json& j, const std::string& key, int lo, int hi, const std::string& path) const {
+  const json& v = at(j, key, path);
+  const std::string allowed = "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+  // Counts are integers: 2.0 and 1e300 are refused (no double-to-int cast of an out-of-range value).
+  if (!v.is_number_integer()) fail(path + key, "found " + v.dump() + "; allowed: " + allowed);
+  const bool too_big = v.is_number_unsigned() && v.get<std::uint64_t>() > static_cast<std::uint64_t>(hi);
+  if (too_big || v.get<std::int64_t>() < lo || v.get<std::int64_t>() > hi) fail(path + key, "found " + v.dump() + "; allowed: " + allowed);
+  return static_cast<int>(v.get<std::int64_t>());
 }
 
 double JsonReader::entry(const json& x, const std::string& key, const std::string& path, const std::string& where) const {
@@ -83,20 +100,28 @@ int JsonReader::state_index(const std::string& name, const std::string& key) con
   fail(key, "unknown state name '" + name + "'");
 }
 
+namespace {
+// nlohmann's "[json.exception.parse_error.101] parse error at line 1, ...": the part after the tag.
+std::string without_prefix(const std::string& what) {
+  const std::size_t close = what.find("] ");
+  return what.rfind("[json.exception.", 0) == 0 && close != std::string::npos ? what.substr(close + 2) : what;
+}
+}  // namespace
+
 json parse_json_text(const std::string& text, const std::string& file) {
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {
-    throw InputError(file, "", std::string("JSON syntax error: ") + e.what());
+    throw InputError(file, "", std::string("JSON syntax error: ") + without_prefix(e.what()));
+  } catch (const json::out_of_range& e) {
+    // nlohmann reports a number beyond the double range (1e400) as out_of_range 406.
+    throw InputError(file, "", std::string("JSON number out of range: ") + without_prefix(e.what()) +
+                                   "; allowed: finite numbers within +-1.8e308");
+  } catch (const json::exception& e) {
+    throw InputError(file, "", std::string("JSON error: ") + without_prefix(e.what()));
   }
 }
 
-std::string read_text_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the file for reading");
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+std::string read_text_file(const std::string& path) { return read_input_file(path); }
 
 }  // namespace moto::io::detail

@@ -19,6 +19,10 @@ struct JsonReader {
 
   const nlohmann::json& at(const nlohmann::json& j, const std::string& key, const std::string& path) const;
   double number(const nlohmann::json& j, const std::string& key, const std::string& path = "") const;
+  /// A number in (0, hi] (rates, speeds).
+  double positive(const nlohmann::json& j, const std::string& key, double hi, const std::string& path = "") const;
+  /// A JSON integer in [lo, hi] (a float such as 2.0 or 1e300 is refused).
+  int integer(const nlohmann::json& j, const std::string& key, int lo, int hi, const std::string& path = "") const;
   std::string string(const nlohmann::json& j, const std::string& key, const std::string& path = "") const;
   bool boolean(const nlohmann::json& j, const std::string& key, const std::string& path = "") const;
   /// [rows x cols] from an array of `rows` arrays of `cols` numbers.

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
-#include <fstream>
 #include <map>
 #include <sstream>
 
 #include "moto/io/input_error.hpp"
+#include "moto/io/input_file.hpp"
 
 namespace moto::io {
 
@@ -32,14 +32,37 @@ std::pair<std::string, std::string> parse_header_cell(const std::string& cell) {
   if (lb == std::string::npos || rb == std::string::npos || rb < lb) return {trim(cell), ""};
   return {trim(cell.substr(0, lb)), trim(cell.substr(lb + 1, rb - lb - 1))};
 }
+// True when s is a decimal number: [+-] digits [. digits] [e [+-] digits] (at least one digit in
+// the mantissa). strtod alone would also take hex (0x10), inf, nan and leading blanks.
+bool is_decimal(const std::string& s) {
+  std::size_t i = 0, digits = 0;
+  auto run = [&] {
+    std::size_t n = 0;
+    while (i < s.size() && s[i] >= '0' && s[i] <= '9') ++i, ++n;
+    return n;
+  };
+  if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+  digits += run();
+  if (i < s.size() && s[i] == '.') ++i, digits += run();
+  if (digits == 0) return false;
+  if (i < s.size() && (s[i] == 'e' || s[i] == 'E')) {
+    ++i;
+    if (i < s.size() && (s[i] == '+' || s[i] == '-')) ++i;
+    if (run() == 0) return false;
+  }
+  return i == s.size();
+}
 [[noreturn]] void fail(const std::string& file, const std::string& where, const std::string& msg) {
   throw InputError(file, where, msg);
 }
 }  // namespace
 
 LogTable read_log_csv(const std::string& path, const std::vector<ColumnSpec>& required) {
-  std::ifstream in(path);
-  if (!in) fail(path, "file", "cannot open the log for reading");
+  return parse_log_csv(read_input_file(path), path, required);  // directory, missing file, UTF-8 BOM: input_file.hpp
+}
+
+LogTable parse_log_csv(const std::string& text, const std::string& path, const std::vector<ColumnSpec>& required) {
+  std::istringstream in(text.compare(0, 3, "\xEF\xBB\xBF") == 0 ? text.substr(3) : text);
   std::string line;
   if (!std::getline(in, line)) fail(path, "header", "the log is empty; expected a header row of `name [unit]` cells");
   const std::vector<std::string> header = split(line);
@@ -73,10 +96,10 @@ LogTable read_log_csv(const std::string& path, const std::vector<ColumnSpec>& re
       fail(path, "row " + std::to_string(row), "has " + std::to_string(cells.size()) + " cells; the header has " + std::to_string(header.size()));
     auto number = [&](size_t c, const std::string& name) {
       const std::string& s = cells[c];
-      char* end = nullptr;
-      const double v = std::strtod(s.c_str(), &end);
-      if (s.empty() || end != s.c_str() + s.size() || !std::isfinite(v))
-        fail(path, "row " + std::to_string(row) + ", column '" + name + "'", "'" + s + "' is not a finite number");
+      const double v = is_decimal(s) ? std::strtod(s.c_str(), nullptr) : std::nan("");
+      if (!std::isfinite(v))
+        fail(path, "row " + std::to_string(row) + ", column '" + name + "'",
+             "'" + s + "' is not a finite decimal number; allowed: e.g. -1.25, 3e-4 (no hex, inf or nan; |x| < 1.8e308)");
       return v;
     };
     const double t = number(t_col, "time");

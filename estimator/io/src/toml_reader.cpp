@@ -1,6 +1,8 @@
 // TomlReader: strict getters over toml++ with "file: key: found; allowed: ..." refusals.
 #include "moto/io/toml_reader.hpp"
 
+#include "moto/io/input_file.hpp"
+
 #include <toml++/toml.h>
 
 #include <algorithm>
@@ -120,12 +122,7 @@ TomlReader TomlReader::from_string(std::string_view text, const std::string& sou
 }
 
 TomlReader TomlReader::from_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path, "", "cannot open the file for reading");
-  std::ostringstream buf;
-  buf << in.rdbuf();
-  if (in.bad()) throw InputError(path, "", "read error");
-  return from_string(buf.str(), path);
+  return from_string(read_input_file(path), path);  // directory, missing file, BOM: input_file.hpp
 }
 
 const std::string& TomlReader::file() const { return doc_->file; }

@@ -19,7 +19,25 @@ struct SimOptions {
   double rel_tol = 1e-8;    ///< [-] integrator relative tolerance
   double abs_tol = 1e-10;   ///< [state units] integrator absolute tolerance
   double fall_roll = 60.0 * units::kPi / 180.0;  ///< [rad] |phi| beyond this ends the run
+
+  // Budgets (docs/reliability.md, "Bounded runs"): a run that exceeds one ends as
+  // integrator_failure with a message saying which budget and why (never runs unbounded).
+  /// [evaluations per simulated second] stiffness guard: one sample interval may use at most
+  /// max(kMinIntervalEvaluations, this x sample_dt) model evaluations. A non-stiff run of the
+  /// shipped vehicles needs ~2e3 /s at rel_tol 1e-8 and ~4e4 /s at 1e-14 (dopri5 steps scale with
+  /// tol^(1/5)); a stiff one (steering damper 1e9 N m s/rad: |lambda| ~ 1e10 1/s) ~1e10 /s.
+  double max_evaluations_per_second = 1e6;
+  long max_evaluations = 100'000'000;  ///< total step budget (model evaluations) of the run
+  double max_wall_seconds = 600.0;     ///< [s] wall-clock budget of the run
+  /// Called about every progress_interval wall seconds with (t [s], evaluations so far, wall [s]);
+  /// empty: silent. The CLI prints it on stderr.
+  std::function<void(double, long, double)> progress;
+  double progress_interval = 2.0;  ///< [s] wall time between progress calls
 };
+
+/// Evaluations one sample interval may always use, whatever its length (an adaptive step needs
+/// 6 evaluations, a few rejected trials included: 1000 leaves ~150 steps per interval).
+constexpr long kMinIntervalEvaluations = 1000;
 
 /// Input at sample time t given the current full state; held until the next sample.
 using InputPolicy = std::function<Input(double t, const FullState& Z)>;
@@ -34,8 +52,11 @@ struct Trajectory {
   SimStatus status = SimStatus::completed;
   std::string message;        ///< why the run ended early, if it did
   long rhs_evaluations = 0;   ///< calls of full_derivative
+  bool budget_exceeded = false;  ///< ended by a budget of SimOptions (status integrator_failure)
 };
 
+/// Integrates from Z0 for opt.duration with the input policy; ends early on a fall, a non-finite
+/// state, an integrator exception or an exceeded budget (status and message say which).
 Trajectory simulate(const VehicleParams& p, const ModelConfig& cfg, const FullState& Z0, const InputPolicy& input,
                     const SimOptions& opt);
 

@@ -1,11 +1,14 @@
 // Atomic output: content is written to a temporary file in the target's directory and renamed
 // over the target only when complete, so a failed or interrupted run never leaves a file that
-// looks finished (rename within one file system is atomic on POSIX).
+// looks finished (rename within one file system is atomic on POSIX). A command that writes
+// several files stages all of them first and renames them only when every one is complete
+// (StagedFiles): a refusal or failure while producing any of them leaves none behind.
 #pragma once
 
 #include <functional>
 #include <ostream>
 #include <string>
+#include <vector>
 
 namespace moto::io {
 
@@ -13,5 +16,30 @@ namespace moto::io {
 /// or the stream fails, the temporary is removed, `path` is untouched, and the error propagates
 /// (std::runtime_error naming the path).
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
+
+/// All-or-nothing writing of several files: stage() writes each one completely into its own
+/// temporary next to its target (an exception there removes every temporary staged so far);
+/// commit() renames them all into place, in staging order. Temporaries not committed are removed
+/// by the destructor, so an exception between stage() and commit() leaves no file behind.
+class StagedFiles {
+ public:
+  StagedFiles() = default;
+  StagedFiles(const StagedFiles&) = delete;
+  StagedFiles& operator=(const StagedFiles&) = delete;
+  ~StagedFiles();
+
+  /// Writes the content of `path` into its temporary (std::runtime_error naming path on failure).
+  void stage(const std::string& path, const std::function<void(std::ostream&)>& write);
+  /// Renames every staged temporary onto its target; throws std::runtime_error naming the first
+  /// path that cannot be renamed (the temporaries not yet renamed are removed).
+  void commit();
+
+ private:
+  void discard() noexcept;
+  struct Staged {
+    std::string target, tmp;
+  };
+  std::vector<Staged> staged_;
+};
 
 }  // namespace moto::io

@@ -19,6 +19,10 @@ namespace moto::io {
 
 /// JSON text of one design (pretty-printed, 2-space indent).
 std::string gain_json(const obs::ObserverDesign& d);
+/// InputError(file, "<key>[i][j]", ...) for the first non-finite entry of the matrices and vectors
+/// a gains file or header carries (X*, u*, y*, A, B, C, D, Q, R, G, P and the discrete part).
+/// Every writer below calls it before writing: no NaN reaches a gains file.
+void require_finite_design(const std::string& file, const obs::ObserverDesign& d);
 void write_gain_json(const std::string& path, const obs::ObserverDesign& d);
 
 /// Reads a gains JSON. Throws moto::InputError("file: key: message") for unreadable files, JSON

@@ -27,6 +27,10 @@ constexpr double kMaxRelativeJitter = 0.01;
 /// missing file, missing column, unit mismatch in the header, a non-numeric or NaN/inf cell, a row
 /// with the wrong number of cells, non-monotonic or duplicate time, jitter beyond kMaxRelativeJitter,
 /// fewer than 2 samples. Nothing is returned unless the whole file is valid.
+/// Cells are decimal numbers only (no hex, inf or nan); a leading UTF-8 BOM is skipped; a directory
+/// is refused as such (moto/io/input_file.hpp).
 LogTable read_log_csv(const std::string& path, const std::vector<ColumnSpec>& required);
+/// The same from the file's text; `source_name` stands for the file in messages (tests, fuzzing).
+LogTable parse_log_csv(const std::string& text, const std::string& source_name, const std::vector<ColumnSpec>& required);
 
 }  // namespace moto::io
