@@ -20,3 +20,4 @@ moto_add_test(NAME kalman_model_test SOURCES observer/kalman_model_test.cpp LIBS
 
 moto_add_test(NAME model_data_test SOURCES model_data_test.cpp reference/jourdain_reference.cpp LIBS moto::estimator_io)
 moto_add_test(NAME jacobian_test SOURCES jacobian_test.cpp reference/jourdain_reference.cpp LIBS moto::estimator_io)
+moto_add_test(NAME observability_scaling_test SOURCES observer/observability_scaling_test.cpp LIBS moto::estimator_io)

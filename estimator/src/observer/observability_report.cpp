@@ -63,7 +63,7 @@ void check_inputs(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C, const Eige
   if (!(R.diagonal().array() > 0.0).all())
     throw std::invalid_argument("analyze_observability: R must have a positive diagonal");
   if (!(opt.horizon > 0.0) || !std::isfinite(opt.horizon))
-    throw std::invalid_argument("analyze_observability: horizon must be finite and > 0");
+    throw std::invalid_argument("observability horizon (--horizon) must be finite and > 0 s");
 }
 
 /// The pair scaled by the state and output scales (full and with the decoupled states removed)
@@ -120,6 +120,26 @@ void add_modes(const Eigen::MatrixXd& A, const linear::ReducedSystem& red, const
 
 }  // namespace
 
+namespace {
+// Output scales Ny [m] of the report (ObservabilityReport::output_scale).
+Eigen::VectorXd balanced_output_scale(const State& N, const Eigen::MatrixXd& A, const Eigen::MatrixXd& C,
+                                      const Eigen::MatrixXd& R) {
+  // Output i is scaled by its noise sqrt(R_ii); a row of the scaled C = Ny^-1 C N longer than
+  // ||N^-1 A N||_2 is shortened to that length. Row scaling of C leaves the rank of
+  // [A - lambda I; C] unchanged, so this changes no exact verdict; it only stops one very precise
+  // sensor (tiny noise density) from inflating ||[A~; C~]||, which normalises every PBH margin,
+  // until all other modes look unobservable.
+  const Eigen::MatrixXd As = N.cwiseInverse().asDiagonal() * A * N.asDiagonal();
+  const double normA = Eigen::JacobiSVD<Eigen::MatrixXd>(As).singularValues()(0);
+  Eigen::VectorXd Ny = R.diagonal().cwiseSqrt();
+  for (Eigen::Index i = 0; i < C.rows(); ++i) {
+    const double row = (C.row(i) * N.asDiagonal()).norm();  // [output unit]
+    if (normA > 0.0 && row > normA * Ny(i)) Ny(i) = row / normA;
+  }
+  return Ny;
+}
+}  // namespace
+
 State nominal_state_scale(const VehicleParams& p) {
   State N;
   N(ix::psi) = N(ix::phi) = N(ix::delta) = 0.1;                     // rad
@@ -147,7 +167,7 @@ ObservabilityReport analyze_observability(const VehicleParams& p, const Eigen::M
   rep.state_scale = opt.state_scale.isZero() ? nominal_state_scale(p) : opt.state_scale;
   if (!(rep.state_scale.array() > 0.0).all() || !rep.state_scale.allFinite())
     throw std::invalid_argument("analyze_observability: state scales must be finite and > 0");
-  rep.output_scale = R.diagonal().cwiseSqrt();
+  rep.output_scale = balanced_output_scale(rep.state_scale, A, C, R);
   rep.pbh_threshold = opt.pbh_threshold;
   rep.weak_information_rate = opt.weak_information_rate;
   rep.horizon = opt.horizon;
