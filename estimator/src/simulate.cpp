@@ -28,17 +28,21 @@ struct Budget {
   }
   // Checked at every model evaluation (the wall clock every 256 of them).
   void check(long in_interval, long total, double t) {
+    // Cheap test first (every evaluation): the message is only composed when a budget is exceeded.
+    const bool stiff = in_interval > interval_limit(), steps = total > opt.max_evaluations;
+    const bool late = (total & 255) == 0 && wall() > opt.max_wall_seconds;
+    if (!stiff && !steps && !late) return;
     std::ostringstream os;
-    if (in_interval > interval_limit())
+    if (stiff)
       os << "stiff at t = " << t << " s: the integrator needed more than " << interval_limit()
          << " model evaluations for one " << opt.sample_dt << " s sample interval (max_evaluations_per_second "
          << opt.max_evaluations_per_second << "); the step size collapsed, e.g. a very large steering damper "
          << "K_delta, input torque or a tiny wheel radius; raise the budget (--max-evals-per-second) to insist";
-    else if (total > opt.max_evaluations)
+    else if (steps)
       os << "step budget exceeded at t = " << t << " s: " << total << " model evaluations (--max-evals " << opt.max_evaluations << ")";
-    else if ((total & 255) == 0 && wall() > opt.max_wall_seconds)
+    else
       os << "wall-clock budget exceeded at t = " << t << " s: " << wall() << " s (--max-wall-seconds " << opt.max_wall_seconds << ")";
-    if (!os.str().empty()) throw BudgetExceeded{os.str()};
+    throw BudgetExceeded{os.str()};
   }
   void report(double t, long total) {
     if (!opt.progress) return;
