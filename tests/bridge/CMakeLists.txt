@@ -49,6 +49,11 @@ endforeach()
 add_test(NAME cli_version
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DEXPECTED=moto\ ${PROJECT_VERSION}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_version.cmake)
+if(MOTO_WITH_SIMBODY)  # moto crosscheck exists only with the Simbody plant
+  add_test(NAME cli_usage_error_crosscheck_directory
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=crosscheck|--vehicle|${data}"
+            "-DPREFIX=moto crosscheck: --vehicle: " -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+endif()
 # All or nothing (moto/io/atomic_file.hpp, StagedFiles): the header cannot be written (its
 # directory does not exist), so the gains JSON staged before it must not appear either.
 add_test(NAME cli_design_header_fails_leaves_nothing
@@ -74,3 +79,10 @@ foreach(case
             "-DARGS=simulate|--engine|jourdain|--vehicle|@VEHICLE@|--speed-kph|80|--out|${out}/bounded_${name}.csv|${extra}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
 endforeach()
+# Nothing wrong accepted: a 1e308 log cell is finite input, but it overflows the estimate; the
+# non-finite result is refused with the first bad row and column, and no estimate is written.
+add_test(NAME cli_estimate_overflow_refused
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC=${log} "-DKEY_REGEX=\n0.005[0-9]*,[^,]+," "-DREPLACEMENT=\n0.005,1e308,"
+          -DVEHICLE_OUT=${out}/overflow_log.csv -DOUT=${out}/overflow_est.csv -DMAX_SECONDS=30 -DEXPECT_RC=2
+          "-DARGS=estimate|--vehicle|${veh}|--observer|${gain}|--log|@VEHICLE@|--out|${out}/overflow_est.csv"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)

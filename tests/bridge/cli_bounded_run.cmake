@@ -2,7 +2,8 @@
 # (exit 0) or a clear refusal (exit 2, last stderr line "moto <command>: ..."), and a CSV it leaves
 # behind after a refusal must say so in its last line ("# status: ..."). The vehicle is SRC with
 # the regular expression KEY_REGEX replaced by REPLACEMENT, written to VEHICLE_OUT; @VEHICLE@ in
-# ARGS (separated by |) stands for it and OUT names the CSV the command writes.
+# ARGS (separated by |) stands for it and OUT names the CSV the command writes. EXPECT_RC, when
+# given, is the one exit code allowed. (SRC may be any text input, e.g. a log.)
 # Usage: cmake -DMOTO=... -DSRC=... -DKEY_REGEX=... -DREPLACEMENT=... -DVEHICLE_OUT=... -DOUT=...
 #              -DARGS=... -DMAX_SECONDS=10 -P cli_bounded_run.cmake
 file(READ "${SRC}" text)
@@ -16,6 +17,9 @@ execute_process(COMMAND "${MOTO}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out
                 TIMEOUT ${MAX_SECONDS})
 string(TIMESTAMP t1 "%s")
 math(EXPR elapsed "${t1} - ${t0}")
+if(DEFINED EXPECT_RC AND NOT rc STREQUAL "${EXPECT_RC}")
+  message(FATAL_ERROR "moto ${args}: exit '${rc}', expected ${EXPECT_RC}; stderr: ${err}")
+endif()
 if(NOT rc STREQUAL "0" AND NOT rc STREQUAL "2")
   message(FATAL_ERROR "moto ${args}: exit '${rc}' after ${elapsed} s (expected 0 or 2 within ${MAX_SECONDS} s); stderr: ${err}")
 endif()
