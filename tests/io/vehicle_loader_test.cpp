@@ -134,14 +134,14 @@ void check_common_table1(const moto::VehicleParams& p) {
   MOTO_CHECK_CLOSE(p.front_assembly.mass, 24.24, kExact, "m_f");
   MOTO_CHECK_CLOSE(p.front_wheel.body.mass, 7.0, kExact, "m_Rf");
   MOTO_CHECK_CLOSE(p.rear_wheel.body.mass, 14.7, kExact, "m_Rr");
-  MOTO_CHECK_CLOSE(p.total_mass(), 303.0, (Tol{1e-12, 0.0}), "total mass (spec 4)");
+  MOTO_CHECK_CLOSE(p.total_mass(), 303.0, (Tol{1e-12, 0.0}), "total mass (docs/model.md sec. 7)");
 
   Eigen::Matrix3d J_Gr, J_Gf;
   J_Gr << 19.466, 0, -3.659, 0, 46.293, 0, -3.659, 0, 31.316;
   J_Gf << 1.965, 0, -0.270, 0, 2.333, 0, -0.270, 0, 0.537;
   MOTO_CHECK_CLOSE_MAT(p.rear_body.I_Bcm_B, J_Gr, kExact, "J_Gr");
   MOTO_CHECK_CLOSE_MAT(p.front_assembly.I_Bcm_B, J_Gf, kExact, "J_Gf");
-  // Tensor element, not its negative (spec 6).
+  // Tensor element, not its negative (docs/model.md sec. 16).
   BOOST_TEST(p.rear_body.I_Bcm_B(0, 2) == -3.659);
   BOOST_TEST(p.front_assembly.I_Bcm_B(2, 0) == -0.270);
 
@@ -162,7 +162,7 @@ void check_common_table1(const moto::VehicleParams& p) {
 
 // Tyre data: MF-MC coefficients and the linear-law stiffnesses.
 void check_common_tyres(const moto::VehicleParams& p) {
-  // Spec 5.4 coefficients: a sample from both ends of each table and every front/rear difference.
+  // docs/model.md sec. 8.4 coefficients: a sample from both ends of each table and every front/rear difference.
   const auto& mf = p.front_wheel.mfmc;
   const auto& mr = p.rear_wheel.mfmc;
   MOTO_CHECK_CLOSE(mf.Fz0, 1100.0, kExact, "front Fz0");
@@ -227,7 +227,7 @@ BOOST_AUTO_TEST_CASE(default_set_loads_with_table1_values) {
   check_common_table1(p);
   MOTO_CHECK_CLOSE_MAT(p.front_wheel.body.I_Bcm_B, diag(0.242, 0.484, 0.242), kExact, "thin-disc J_Rf");
   MOTO_CHECK_CLOSE_MAT(p.rear_wheel.body.I_Bcm_B, diag(0.319, 0.638, 0.319), kExact, "thin-disc J_Rr");
-  BOOST_TEST(p.has_rigid_body_inertias());  // the Simbody plant can take it (spec 6)
+  BOOST_TEST(p.has_rigid_body_inertias());  // the Simbody plant can take it (docs/model.md sec. 16)
 }
 
 BOOST_AUTO_TEST_CASE(paper_set_loads_with_literal_wheel_tensors) {
@@ -237,27 +237,27 @@ BOOST_AUTO_TEST_CASE(paper_set_loads_with_literal_wheel_tensors) {
   check_common_table1(p);
   MOTO_CHECK_CLOSE_MAT(p.front_wheel.body.I_Bcm_B, diag(0.0, 0.484, 0.0), kExact, "Table 1 J_Rf");
   MOTO_CHECK_CLOSE_MAT(p.rear_wheel.body.I_Bcm_B, diag(0.0, 0.638, 0.0), kExact, "Table 1 J_Rr");
-  BOOST_TEST(!p.has_rigid_body_inertias());  // Jourdain model only (spec 6)
+  BOOST_TEST(!p.has_rigid_body_inertias());  // Jourdain model only (docs/model.md sec. 16)
 }
 
 BOOST_AUTO_TEST_CASE(default_set_is_consistent_with_spec_1_and_4) {
   // The file's redundant data agree: l_f equals the front wheel centre placed through a, c, s,
-  // eps (Table 0, spec 1), and the static loads of spec 4 follow from the four bodies.
+  // eps (Table 0, docs/model.md sec. 1), and the static loads of docs/model.md sec. 7 follow from the four bodies.
   const auto p = moto::io::load_vehicle(moto::test::source_path("data/vehicles/gsxr1000.toml"));
   const double ce = std::cos(p.eps), se = std::sin(p.eps);
-  // R2(eps) [x, 0, z] = [ce x - se z, 0, se x + ce z] (spec 1: z-axis (-sin eps, 0, cos eps)).
+  // R2(eps) [x, 0, z] = [ce x - se z, 0, se x + ce z] (docs/model.md sec. 1: z-axis (-sin eps, 0, cos eps)).
   const double x_Rf = ce * (p.a + p.c) + se * p.s, z_Rf = se * (p.a + p.c) - ce * p.s;
   const double x_Gf = ce * (p.a + p.e) - se * p.f;
-  MOTO_CHECK_CLOSE(x_Rf, p.l_f, (Tol{0.0, 1e-3}), "front wheel centre x (spec 1)");
-  MOTO_CHECK_CLOSE(z_Rf, p.front_wheel.radius, (Tol{0.0, 1e-3}), "front wheel centre z (spec 1)");
+  MOTO_CHECK_CLOSE(x_Rf, p.l_f, (Tol{0.0, 1e-3}), "front wheel centre x (docs/model.md sec. 1)");
+  MOTO_CHECK_CLOSE(z_Rf, p.front_wheel.radius, (Tol{0.0, 1e-3}), "front wheel centre z (docs/model.md sec. 1)");
   const double m = p.total_mass();
   const double l_m = (p.front_assembly.mass * x_Gf + p.front_wheel.body.mass * x_Rf -
                       p.rear_wheel.body.mass * p.l_r) / m;
-  MOTO_CHECK_CLOSE(l_m, 0.0457, (Tol{0.0, 5e-5}), "l_m (spec 4)");
+  MOTO_CHECK_CLOSE(l_m, 0.0457, (Tol{0.0, 5e-5}), "l_m (docs/model.md sec. 7)");
   const double F_fz = m * p.g * (p.l_r + l_m) / (p.l_r + p.l_f);
   const double F_rz = m * p.g * (p.l_f - l_m) / (p.l_r + p.l_f);
-  MOTO_CHECK_CLOSE(F_fz, 1494.3, (Tol{0.0, 0.05}), "F_fz (spec 4)");
-  MOTO_CHECK_CLOSE(F_rz, 1478.1, (Tol{0.0, 0.05}), "F_rz (spec 4)");
+  MOTO_CHECK_CLOSE(F_fz, 1494.3, (Tol{0.0, 0.05}), "F_fz (docs/model.md sec. 7)");
+  MOTO_CHECK_CLOSE(F_rz, 1478.1, (Tol{0.0, 0.05}), "F_rz (docs/model.md sec. 7)");
 }
 
 BOOST_AUTO_TEST_CASE(string_loader_matches_file_loader) {

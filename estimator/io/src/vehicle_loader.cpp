@@ -1,4 +1,4 @@
-// Vehicle file -> VehicleParams (format: docs/vehicle_file.md; data: Table 1, spec 5.4 and 6).
+// Vehicle file -> VehicleParams (format: docs/vehicle_file.md; data: Table 1, docs/model.md sec. 8.4 and 16).
 // Everything is read into a local and returned only when the whole file has passed, so a caller
 // never sees a half-loaded vehicle.
 #include "moto/estimator/units.hpp"
@@ -25,7 +25,7 @@ std::string fmt(double x) {
   return os.str();
 }
 
-// Symmetric and positive semi-definite (spec 6: diag(0, J, 0) passes; the triangle inequality is
+// Symmetric and positive semi-definite (docs/model.md sec. 16: diag(0, J, 0) passes; the triangle inequality is
 // the plant's business). Returns the tensor symmetrised so that downstream code sees I = I^T exactly.
 Eigen::Matrix3d read_inertia(const TomlReader& t, const char* key) {
   const Eigen::Matrix3d I = t.matrix3(key, Range::any(), "kg m^2");
@@ -54,7 +54,7 @@ RigidBodyParams read_body(const TomlReader& t) {
 }
 
 MfmcCoeffs read_mfmc(const TomlReader& t) {
-  // Shape and peak factors divide the stiffness (B = K/(C D), spec 5.4): they must be > 0.
+  // Shape and peak factors divide the stiffness (B = K/(C D), docs/model.md sec. 8.4): they must be > 0.
   // The other coefficients are fit parameters of either sign.
   const Range pos = Range::positive(), any = Range::any();
   MfmcCoeffs m;
@@ -94,7 +94,7 @@ MfmcCoeffs read_mfmc(const TomlReader& t) {
 }
 
 LinearTyreCoeffs read_linear(const TomlReader& t) {
-  // Signs of spec 5.3: positive kappa drives, positive beta and gamma push to +n. A negative
+  // Signs of docs/model.md sec. 8.3: positive kappa drives, positive beta and gamma push to +n. A negative
   // coefficient would be a sign-convention mistake, not a tyre.
   LinearTyreCoeffs c;
   c.C_kappa = t.number("C_kappa", Range::positive(), "1/1 (per unit load)");

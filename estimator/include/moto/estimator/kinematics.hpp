@@ -1,5 +1,5 @@
 // Table 0 kinematics: positions and orientations of the four bodies as functions of q
-// (spec 1; eq. (1)). Written once, templated on the scalar so that partial velocities and
+// (docs/model.md sec. 1; eq. (1)). Written once, templated on the scalar so that partial velocities and
 // residual accelerations come from forward-mode AD (dual.hpp) rather than hand derivation.
 #pragma once
 
@@ -25,7 +25,7 @@ template <class S> Mat3<S> R1(const S& phi) {
   R << S(1.0), S(0.0), S(0.0), S(0.0), c, -s, S(0.0), s, c;
   return R;
 }
-/// R2: about y by -eps (its z-axis is (-sin eps, 0, cos eps): the steering axis leans back), spec 1.
+/// R2: about y by -eps (its z-axis is (-sin eps, 0, cos eps): the steering axis leans back), docs/model.md sec. 1.
 inline Eigen::Matrix3d R2(double eps) {
   const double c = std::cos(eps), s = std::sin(eps);
   Eigen::Matrix3d R;
@@ -42,7 +42,7 @@ template <class S> Mat3<S> R3(const S& delta) {
 }
 /// Rz: about z by +psi (R_OV of eq. (1)); same matrix as R3.
 template <class S> Mat3<S> Rz(const S& psi) { return R3(psi); }
-/// Ry: about y by +theta (wheel spin: positive theta rolls forward, spec 1).
+/// Ry: about y by +theta (wheel spin: positive theta rolls forward, docs/model.md sec. 1).
 template <class S> Mat3<S> Ry(const S& theta) {
   using std::cos; using std::sin;
   const S c = cos(theta), s = sin(theta);
@@ -130,7 +130,7 @@ template <class S> BodyPoses<S> body_poses(const VehicleParams& p, const Vec7<S>
   return out;
 }
 
-/// Derived geometry at upright, delta = 0 (spec 1 consequences), exact contact geometry.
+/// Derived geometry at upright, delta = 0 (docs/model.md sec. 1 consequences), exact contact geometry.
 struct UprightGeometry {
   Eigen::Vector3d p_VCf_V;  ///< [m] front wheel centre
   Eigen::Vector3d p_VCr_V;  ///< [m] rear wheel centre

@@ -5,13 +5,13 @@
 
 namespace moto {
 
-/// Generalized speeds (spec 1): `body` = velocity of V in V axes (default), `inertial` = dq/dt.
+/// Generalized speeds (docs/model.md sec. 2): `body` = velocity of V in V axes (default), `inertial` = dq/dt.
 enum class Formulation { body, inertial };
-/// Applied-force profile (spec 3).
+/// Applied-force profile (docs/model.md sec. 6).
 enum class ForceProfile { corrected, paper };
-/// Contact-point geometry (spec 5.1).
+/// Contact-point geometry (docs/model.md sec. 8.1).
 enum class ContactGeometry { exact, paper };
-/// Steady-state tyre law (spec 5.4).
+/// Steady-state tyre law (docs/model.md sec. 8.4).
 enum class TyreLaw { mfmc, linear };
 
 struct ModelConfig {
@@ -19,9 +19,9 @@ struct ModelConfig {
   ForceProfile profile = ForceProfile::corrected;
   ContactGeometry contact = ContactGeometry::exact;
   TyreLaw tyre_law = TyreLaw::mfmc;
-  bool combined_slip = true;   ///< spec 5.4 combined-slip switch; independent of the profile here (paper() turns it off)
-  double v_min = 1.0;          ///< [m/s] floor of V_ref in slips and relaxation rates (spec 5.3)
-  double brake_sign_speed = 0.1;  ///< [rad/s] spin rate scale of the smooth sign of brake torques (spec 3)
+  bool combined_slip = true;   ///< docs/model.md sec. 8.4 combined-slip switch; independent of the profile here (paper() turns it off)
+  double v_min = 1.0;          ///< [m/s] floor of V_ref in slips and relaxation rates (docs/model.md sec. 8.3)
+  double brake_sign_speed = 0.1;  ///< [rad/s] spin rate scale of the smooth sign of brake torques (docs/model.md sec. 6)
 
   /// The paper's literal settings (Table 01): paper profile, paper contact, no combined slip.
   static ModelConfig paper() {

@@ -1,4 +1,4 @@
-// Steady-state tyre forces, spec 5.4 (eq. (4c) made concrete): MF-MC (Pacejka 2002 sec. 11.5 as
+// Steady-state tyre forces, docs/model.md sec. 8.4 (eq. (4c) made concrete): MF-MC (Pacejka 2002 sec. 11.5 as
 // fitted by Evangelou 2004) with optional combined slip, and the `linear` law. Templates over the
 // scalar so that the linearization can differentiate through them exactly.
 #pragma once
@@ -9,13 +9,13 @@
 
 namespace moto {
 
-/// Steady-state tyre force in the contact frame (spec 5.2): Fx along t (forward), Fy along n (left).
+/// Steady-state tyre force in the contact frame (docs/model.md sec. 8.2): Fx along t (forward), Fy along n (left).
 template <class T> struct TyreForce {
   T Fx;  ///< [N]
   T Fy;  ///< [N]
 };
 
-/// MF-MC pure-slip longitudinal force Fx0(kappa) [N] at load Fz [N] (spec 5.4).
+/// MF-MC pure-slip longitudinal force Fx0(kappa) [N] at load Fz [N] (docs/model.md sec. 8.4).
 template <class T> T mfmc_fx0(const MfmcCoeffs& p, const T& Fz, const T& kappa) {
   using std::atan; using std::exp; using std::sin;
   const T dfz = (Fz - p.Fz0) / p.Fz0;
@@ -34,7 +34,7 @@ template <class T> T mfmc_fy0(const MfmcCoeffs& p, const T& Fz, const T& beta, c
   const T dfz = (Fz - p.Fz0) / p.Fz0;
   const T g2 = gamma * gamma;
   const double Cy = p.pcy1, Cg = p.pcy2;
-  const T Dy = p.pdy1 * Fz;  // pdy2 = pdy3 = 0 (spec 5.4)
+  const T Dy = p.pdy1 * Fz;  // pdy2 = pdy3 = 0 (docs/model.md sec. 8.4)
   const T Ky = p.pky1 * p.Fz0 * sin(p.pky2 * atan(Fz / ((p.pky3 + p.pky4 * g2) * p.Fz0))) / (1.0 + p.pky5 * g2);
   const T By = Ky / (Cy * Dy);
   const T Ey = min_of(T(1.0), p.pey1 + p.pey2 * g2 + p.pey4 * gamma * sgn_of(beta));
@@ -46,7 +46,7 @@ template <class T> T mfmc_fy0(const MfmcCoeffs& p, const T& Fz, const T& beta, c
   return Dy * sin(Cy * atan(Bb - Ey * (Bb - atan(Bb))) + Cg * atan(Bgg - Eg * (Bgg - atan(Bgg))));
 }
 
-/// Steady-state force for the configured law (spec 5.4). Fz [N] > 0; kappa [-]; beta, gamma [rad].
+/// Steady-state force for the configured law (docs/model.md sec. 8.4). Fz [N] > 0; kappa [-]; beta, gamma [rad].
 template <class T>
 TyreForce<T> steady_state_force(const WheelParams& w, TyreLaw law, bool combined_slip, const T& Fz,
                                 const T& kappa, const T& beta, const T& gamma) {
@@ -66,7 +66,7 @@ TyreForce<T> steady_state_force(const WheelParams& w, TyreLaw law, bool combined
   return {Fx, Fy};
 }
 
-/// Slip stiffnesses of the MF-MC law at load Fz with zero slip (for reports and spec 5 checks).
+/// Slip stiffnesses of the MF-MC law at load Fz with zero slip (for reports and docs/model.md sec. 8 checks).
 struct SlipStiffness {
   double Kx;  ///< [N]      dFx/dkappa
   double Ky;  ///< [N/rad]  dFy/dbeta

@@ -1,6 +1,6 @@
 // Vehicle model parameters: constant data, loaded and validated once (see moto/io/vehicle_loader.hpp),
 // then passed by const reference to every algorithm. SI units throughout; angles in radians.
-// Symbols follow the paper's Table 1 (spec section 6); docs/notation.md explains the frame names.
+// Symbols follow the paper's Table 1 (docs/model.md sec. 16); docs/notation.md explains the frame names.
 #pragma once
 
 #include <Eigen/Core>
@@ -14,7 +14,7 @@ struct RigidBodyParams {
   Eigen::Matrix3d I_Bcm_B = Eigen::Matrix3d::Zero();  ///< [kg m^2] inertia about own CoM, body axes (tensor elements)
 };
 
-/// MF-MC (motorcycle Magic Formula) coefficients, spec 5.4 (Evangelou 2004). Dimensionless unless noted.
+/// MF-MC (motorcycle Magic Formula) coefficients, docs/model.md sec. 8.4 (Evangelou 2004). Dimensionless unless noted.
 struct MfmcCoeffs {
   double Fz0 = 0.0;  ///< [N] nominal load
   double pcx1 = 0, pdx1 = 0, pdx2 = 0, pex1 = 0, pex2 = 0, pex3 = 0, pex4 = 0;
@@ -26,7 +26,7 @@ struct MfmcCoeffs {
   double rby1 = 0, rby2 = 0, rby3 = 0, rcy1 = 0;
 };
 
-/// Linear tyre law, spec 5.4 `linear`: coefficients per unit load.
+/// Linear tyre law, docs/model.md sec. 8.4 `linear`: coefficients per unit load.
 struct LinearTyreCoeffs {
   double C_kappa = 0.0;  ///< [1/1]   Fx = C_kappa kappa Fz
   double C_beta = 0.0;   ///< [1/rad] Fy = (C_beta beta + C_gamma gamma) Fz
@@ -39,8 +39,8 @@ struct WheelParams {
   double radius = 0.0;       ///< [m] R_f or R_r (Table 1)
   double sigma_x = 0.0;      ///< [m] longitudinal relaxation length (Table 1)
   double sigma_y = 0.0;      ///< [m] lateral relaxation length (Table 1)
-  MfmcCoeffs mfmc;           ///< spec 5.4
-  LinearTyreCoeffs linear;   ///< spec 5.4 `linear`
+  MfmcCoeffs mfmc;           ///< docs/model.md sec. 8.4
+  LinearTyreCoeffs linear;   ///< docs/model.md sec. 8.4 `linear`
 };
 
 struct VehicleParams {
@@ -67,18 +67,18 @@ struct VehicleParams {
   double A_v = 0.0;      ///< [m^2] frontal area
   double rho_air = 0.0;  ///< [kg/m^3] air density
   double K_delta = 0.0;  ///< [N m s/rad] steering damper
-  double g = 9.81;       ///< [m/s^2] gravity, along -z of O (spec 1)
+  double g = 9.81;       ///< [m/s^2] gravity, along -z of O (docs/model.md sec. 1)
 
   /// Total mass [kg].
   double total_mass() const {
     return rear_body.mass + front_assembly.mass + front_wheel.body.mass + rear_wheel.body.mass;
   }
-  /// True when all four inertia tensors satisfy the rigid-body triangle inequalities (spec 6, 9).
+  /// True when all four inertia tensors satisfy the rigid-body triangle inequalities (docs/model.md sec. 16, docs/simbody.md).
   bool has_rigid_body_inertias() const;
 };
 
 /// True when I (tensor elements, about the CoM) is a physically realisable rigid-body inertia:
-/// symmetric, principal moments >= 0 and satisfying the triangle inequalities (spec 9).
+/// symmetric, principal moments >= 0 and satisfying the triangle inequalities (docs/simbody.md).
 bool is_rigid_body_inertia(const Eigen::Matrix3d& I, double rel_tol = 1e-12);
 
 /// The rider is part of the rear body G_r (paper sec. 2). A rider-mass change (paper sec. 5:
