@@ -23,3 +23,6 @@ if(MOTO_WITH_SIMBODY)
 endif()
 add_subdirectory(bridge)
 add_subdirectory(repo)
+if(NOT DEFINED MOTO_INSTALL OR MOTO_INSTALL)  # the option is declared after tests/ in the top level
+  add_subdirectory(package)
+endif()
