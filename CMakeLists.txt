@@ -49,3 +49,4 @@ option(MOTO_INSTALL "install() rules and the exported package moto (find_package
 if(MOTO_INSTALL)
   include(cmake/MotoInstall.cmake)
 endif()
+add_subdirectory(python)  # Python module moto (MOTO_BUILD_PYTHON)

@@ -5,7 +5,8 @@ set -euo pipefail
 cd "$(dirname "$0")/.."
 
 packages=(build-essential cmake libeigen3-dev libboost-dev libboost-test-dev libtomlplusplus-dev
-          libcli11-dev nlohmann-json3-dev libsimbody-dev libbenchmark-dev gnuplot-nox)
+          libcli11-dev nlohmann-json3-dev libsimbody-dev libbenchmark-dev gnuplot-nox
+          python3-dev python3-pybind11 python3-numpy python3-pytest python3-matplotlib)
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
