@@ -26,3 +26,4 @@ add_subdirectory(repo)
 if(NOT DEFINED MOTO_INSTALL OR MOTO_INSTALL)  # the option is declared after tests/ in the top level
   add_subdirectory(package)
 endif()
+add_subdirectory(cheader)

@@ -75,6 +75,35 @@ void emit_matrix(std::ostream& os, const std::string& name, const Eigen::MatrixX
   os << "};\n\n";
 }
 
+/// Self-contained C99 step of the discrete observer (current-estimate form), appended to the
+/// header when the design has a discrete part. Same arithmetic as obs::DiscreteObserver::step:
+/// x <- PHI x + GAMMA_U (u - U_STAR) + L (y - Y_STAR), X_hat = X_STAR + x.
+void emit_c_step(std::ostream& os, const std::string& P) {
+  os << "/* One observer step every " << P << "_DT seconds (C99, no allocation, no library calls).\n"
+     << " * x: deviation estimate x = X_hat - X_STAR [" << P << "_NX], updated in place; start with\n"
+     << " * x = 0 (X_hat = X_STAR) or with the deviation of any initial estimate.\n"
+     << " * u: inputs held over the step [" << P << "_NU] (N m); y: measurements at its end [" << P << "_NY]\n"
+     << " * (channel order and units of " << P << "_Y_STAR). X_hat: the estimate [" << P << "_NX], may be NULL. */\n"
+     << "static inline void " << P << "_step(double x[" << P << "_NX], const double u[" << P << "_NU],\n"
+     << "    const double y[" << P << "_NY], double X_hat[" << P << "_NX]) {\n"
+     << "  double du[" << P << "_NU], dy[" << P << "_NY], xn[" << P << "_NX];\n"
+     << "  int i, j;\n"
+     << "  for (j = 0; j < " << P << "_NU; ++j) du[j] = u[j] - " << P << "_U_STAR[j];\n"
+     << "  for (j = 0; j < " << P << "_NY; ++j) dy[j] = y[j] - " << P << "_Y_STAR[j];\n"
+     << "  for (i = 0; i < " << P << "_NX; ++i) {\n"
+     << "    double s = 0.0;\n"
+     << "    for (j = 0; j < " << P << "_NX; ++j) s += " << P << "_PHI[i][j] * x[j];\n"
+     << "    for (j = 0; j < " << P << "_NU; ++j) s += " << P << "_GAMMA_U[i][j] * du[j];\n"
+     << "    for (j = 0; j < " << P << "_NY; ++j) s += " << P << "_L[i][j] * dy[j];\n"
+     << "    xn[i] = s;\n"
+     << "  }\n"
+     << "  for (i = 0; i < " << P << "_NX; ++i) {\n"
+     << "    x[i] = xn[i];\n"
+     << "    if (X_hat) X_hat[i] = " << P << "_X_STAR[i] + xn[i];\n"
+     << "  }\n"
+     << "}\n\n";
+}
+
 }  // namespace
 
 std::string gain_header(const obs::ObserverDesign& d, const std::string& P) {
@@ -127,6 +156,7 @@ std::string gain_header(const obs::ObserverDesign& d, const std::string& P) {
     emit_matrix(os, P + "_GAMMA_U", ILC * dd.Bd - dd.L * d.D, S, U, "GAMMA_U = (I - L C) BD - L D",
                 "row unit per unit of column j");
   }
+  if (d.discrete) emit_c_step(os, P);
   os << "#endif /* " << guard << " */\n";
   return os.str();
 }
