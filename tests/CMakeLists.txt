@@ -23,3 +23,8 @@ if(MOTO_WITH_SIMBODY)
 endif()
 add_subdirectory(bridge)
 add_subdirectory(fuzz)
+add_subdirectory(repo)
+if(NOT DEFINED MOTO_INSTALL OR MOTO_INSTALL)  # the option is declared after tests/ in the top level
+  add_subdirectory(package)
+endif()
+add_subdirectory(cheader)
