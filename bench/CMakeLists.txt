@@ -8,5 +8,12 @@ add_executable(moto_bench
 target_compile_definitions(moto_bench PRIVATE MOTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(moto_bench PRIVATE moto::estimator moto::estimator_io moto::runs moto::suite benchmark::benchmark_main moto::warnings)
 if(MOTO_WITH_SIMBODY)
-  target_sources(moto_bench PRIVATE bm_simbody.cpp bm_realistic.cpp)  # Simbody plants of moto::runs
+  target_sources(moto_bench PRIVATE bm_realistic.cpp)  # the realistic plant through moto::runs
+  # bm_simbody.cpp drives sim::Plant directly: Simbody headers and -UNDEBUG for that source only
+  # (the other benchmarks compile with NDEBUG like the libraries they measure).
+  add_library(moto_bench_simbody OBJECT bm_simbody.cpp)
+  target_compile_definitions(moto_bench_simbody PRIVATE MOTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  target_link_libraries(moto_bench_simbody PRIVATE moto::reference_sim_internal moto::estimator_io moto::runs
+                        benchmark::benchmark moto::warnings)
+  target_link_libraries(moto_bench PRIVATE moto_bench_simbody)
 endif()

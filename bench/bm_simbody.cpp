@@ -6,7 +6,7 @@
 
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/reference_sim/crosscheck.hpp"
-#include "moto/reference_sim/plant.hpp"
+#include "moto/simbody/plant.hpp"
 #include "moto/runs/jourdain_plant.hpp"
 #include "moto/runs/matched_plant.hpp"
 

@@ -1,7 +1,8 @@
 # moto::runs — the plant layer: one interface (Plant::run(scenario, options) -> RunRecord, plant.hpp)
 # behind a registry keyed by PlantKind, the run record and its truth log, the trajectory check.
 # The Jourdain plant is always built; the Simbody plants (matched, realistic) with MOTO_WITH_SIMBODY,
-# which brings spec 9's -UNDEBUG (PUBLIC, inherited from moto::reference_sim) to every consumer.
+# through the SimTK-free facades of moto/reference_sim/ (no Simbody header, no -UNDEBUG here:
+# docs/architecture.md, "NDEBUG boundary").
 add_library(moto_runs
   src/plant_kind.cpp
   src/run_record.cpp

@@ -27,7 +27,7 @@ ActuatorSample ActuatorForceElement::evaluate(const State& s) const {
   const MobilizedBody& V = body(bodies_.carriage);
   const Vec3 x_V(V.getBodyRotation(s).x());
   a.v_x = SimTK::dot(V.getBodyOriginVelocity(s), x_V);
-  a.drag = -drag_coef_ * a.v_x * std::abs(a.v_x) * x_V;
+  a.F_drag_O = -drag_coef_ * a.v_x * std::abs(a.v_x) * x_V;
   return a;
 }
 
@@ -39,7 +39,7 @@ void ActuatorForceElement::applyForces(const State& s, SimTK::Vector_<SimTK::Spa
   body(bodies_.rear_wheel).applyOneMobilityForce(s, 0, a.rear_torque, mobility_forces);
   body(bodies_.front_wheel).applyOneMobilityForce(s, 0, a.front_torque, mobility_forces);
   // Drag at G_r = [0, 0, h] in the rear-body frame (spec 3).
-  body(bodies_.rear_body).applyForceToBodyPoint(s, Vec3(0, 0, h_), a.drag, body_forces);
+  body(bodies_.rear_body).applyForceToBodyPoint(s, Vec3(0, 0, h_), a.F_drag_O, body_forces);
 }
 
 }  // namespace moto::sim

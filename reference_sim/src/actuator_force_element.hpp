@@ -6,8 +6,8 @@
 #include "input_actuator.hpp"
 #include "moto/estimator/model_config.hpp"
 #include "moto/estimator/vehicle_params.hpp"
-#include "moto/reference_sim/actuator_force_element.hpp"  // ActuatorSample
-#include "moto/reference_sim/tyre_force_element.hpp"      // PlantBodies
+#include "moto/simbody/actuator_force_element.hpp"  // ActuatorSample
+#include "moto/simbody/tyre_force_element.hpp"      // PlantBodies
 
 namespace moto::sim {
 

@@ -26,7 +26,7 @@
 #include <stdexcept>
 
 #include "moto/estimator/jourdain.hpp"
-#include "moto/reference_sim/plant.hpp"
+#include "moto/simbody/plant.hpp"
 
 namespace moto::sim {
 
@@ -132,7 +132,7 @@ CrosscheckResult crosscheck_instant(const VehicleParams& p_jou, const VehiclePar
     for (int k = 0; k < 2; ++k) {
       const TyreState<double>& tj = e.tyre[k];
       double dp = 0.0;
-      for (int a = 0; a < 3; ++a) dp = std::max(dp, std::abs(ct[k].P[a] - tj.p_OP_O[a]));
+      for (int a = 0; a < 3; ++a) dp = std::max(dp, std::abs(ct[k].p_OP_O[a] - tj.p_OP_O[a]));
       note(r.contact_point, dp, i, k);
       note(r.slips, std::abs(ct[k].kappa - tj.kappa), i, 3 * k + 0);
       note(r.slips, std::abs(ct[k].beta - tj.beta), i, 3 * k + 1);

@@ -1,6 +1,6 @@
 // Simbody model of the four-body motorcycle (spec 1, Table 0) and the maps between Simbody's
 // (q, u, z) and the project's X (spec 1). See plant.hpp for the topology and the speed map.
-#include "moto/reference_sim/plant.hpp"
+#include "moto/simbody/plant.hpp"
 
 #include <cmath>
 #include <stdexcept>

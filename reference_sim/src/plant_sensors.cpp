@@ -1,9 +1,9 @@
 // Sensor signals from the matched plant's own Simbody kinematics (docs/model.md sec. 12), and the
 // channel assembly shared with the realistic plant (realistic_plant_sensors.cpp). Conventions and
 // frames: plant_sensors.hpp.
-#include "moto/reference_sim/plant_sensors.hpp"
+#include "moto/simbody/plant_sensors.hpp"
 
-#include "moto/reference_sim/plant.hpp"
+#include "moto/simbody/plant.hpp"
 #include "simtk_convert.hpp"
 
 namespace moto::sim {

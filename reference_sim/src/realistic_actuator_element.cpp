@@ -35,8 +35,8 @@ RealisticActuatorSample RealisticActuatorElement::evaluate(const State& s) const
   const Vec3 x_Gr(rear.getBodyRotation(s).x());
   const Vec3 x_h = Vec3(x_Gr[0], x_Gr[1], 0).normalize();
   a.v_x = SimTK::dot(rear.getBodyOriginVelocity(s), x_h);  // v_OGro_O . x_h
-  a.drag = -drag_coef_ * a.v_x * std::abs(a.v_x) * x_h;
-  a.lift = Vec3(0, 0, lift_coef_ * a.v_x * a.v_x);
+  a.F_drag_O = -drag_coef_ * a.v_x * std::abs(a.v_x) * x_h;
+  a.F_lift_O = Vec3(0, 0, lift_coef_ * a.v_x * a.v_x);
   return a;
 }
 
@@ -51,7 +51,7 @@ void RealisticActuatorElement::applyForces(const State& s, SimTK::Vector_<SimTK:
   const Vec3 k_r(rw.getBodyRotation(s).y());
   rw.applyBodyTorque(s, a.drive_torque * k_r, body_forces);
   rear.applyBodyTorque(s, -a.drive_torque * k_r, body_forces);
-  rear.applyForceToBodyPoint(s, p_GroCp_Gr_, a.drag + a.lift, body_forces);
+  rear.applyForceToBodyPoint(s, p_GroCp_Gr_, a.F_drag_O + a.F_lift_O, body_forces);
 }
 
 }  // namespace moto::sim

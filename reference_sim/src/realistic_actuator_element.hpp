@@ -4,8 +4,8 @@
 #pragma once
 
 #include "input_actuator.hpp"
-#include "moto/reference_sim/realistic_actuator_element.hpp"  // RealisticActuatorSample
-#include "moto/reference_sim/realistic_config.hpp"
+#include "moto/simbody/realistic_actuator_element.hpp"  // RealisticActuatorSample
+#include "moto/simbody/realistic_bodies.hpp"
 #include "moto/reference_sim/realistic_params.hpp"
 
 namespace moto::sim {

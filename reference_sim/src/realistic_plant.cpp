@@ -1,6 +1,6 @@
 // The realistic Simbody plant: topology, mass split, static sag, state maps. See
 // realistic_plant.hpp, docs/realistic_plant.md and docs/notation.md sec. 7 (Simbody names).
-#include "moto/reference_sim/realistic_plant.hpp"
+#include "moto/simbody/realistic_plant.hpp"
 
 #include <cmath>
 #include <limits>
@@ -200,7 +200,7 @@ RealisticPose RealisticPlant::settled_pose() const {
   // Both axles lowered by their deflections: mu = (d_f - d_r)/wheelbase (nose down), and the rear
   // axle height z0 + l_r sin(mu) + R_r cos(mu) = R_r - d_r.
   pose.pitch = std::asin((d_f - d_r) / (v.l_f + v.l_r));
-  pose.heave = -d_r - v.l_r * std::sin(pose.pitch) + v.rear_wheel.radius * (1.0 - std::cos(pose.pitch));
+  pose.heave_Gro = -d_r - v.l_r * std::sin(pose.pitch) + v.rear_wheel.radius * (1.0 - std::cos(pose.pitch));
   return pose;
 }
 
@@ -220,9 +220,9 @@ void RealisticPlant::set_state(SimTK::State& s, const State& X, const RealisticP
   const Vec3 x_h(std::cos(psi), std::sin(psi), 0), y_h(-std::sin(psi), std::cos(psi), 0), z(0, 0, 1);
   const Vec3 e2(-std::sin(psi) * std::cos(phi), std::cos(psi) * std::cos(phi), std::sin(phi));
   const Vec3 w_OGr_O = X[ix::psi_dot] * z + X[ix::phi_dot] * x_h + pose.pitch_rate * e2;
-  const Vec3 v_OGro_O = X[ix::v_x] * x_h + X[ix::v_y] * y_h + pose.heave_rate * z;
+  const Vec3 v_OGro_O = X[ix::v_x] * x_h + X[ix::v_y] * y_h + pose.heave_Gro_rate * z;
   const MobilizedBody::Free& rear = static_cast<const MobilizedBody::Free&>(m.mb(m.bodies.rear_body));
-  rear.setQToFitTransform(s, Transform(R_OGr, Vec3(pose.x, pose.y, pose.heave)));
+  rear.setQToFitTransform(s, Transform(R_OGr, Vec3(pose.x, pose.y, pose.heave_Gro)));
   rear.setUToFitAngularVelocity(s, w_OGr_O);
   rear.setUToFitLinearVelocity(s, v_OGro_O);
   m.mb(m.bodies.front_assembly).setOneQ(s, 0, X[ix::delta]);
@@ -295,9 +295,9 @@ RealisticPose RealisticPlant::get_pose(const SimTK::State& s) const {
   RealisticPose pose;
   pose.x = p_OGro_O[0];
   pose.y = p_OGro_O[1];
-  pose.heave = p_OGro_O[2];
+  pose.heave_Gro = p_OGro_O[2];
   pose.pitch = att[2];
-  pose.heave_rate = rear.getBodyOriginVelocity(s)[2];
+  pose.heave_Gro_rate = rear.getBodyOriginVelocity(s)[2];
   pose.pitch_rate = SimTK::dot(w_OGr_O, y_h) / std::cos(att[1]);
   pose.theta_f = m.mb(m.bodies.front_wheel).getOneQ(s, 0);
   pose.theta_r = m.mb(m.bodies.rear_wheel).getOneQ(s, 0);
@@ -315,7 +315,7 @@ RealisticExtras RealisticPlant::get_extras(const SimTK::State& s) const {
   RealisticExtras e;
   const RealisticPose pose = get_pose(s);
   e.pitch = pose.pitch;
-  e.heave = m.mb(m.bodies.rear_body).findStationLocationInGround(s, Vec3(0, 0, m.p.vehicle.h))[2];
+  e.heave_Gr = m.mb(m.bodies.rear_body).findStationLocationInGround(s, Vec3(0, 0, m.p.vehicle.h))[2];
   const SuspensionSample su = m.susp->evaluate(s);
   e.fork_travel = su.fork_travel;
   e.arm_travel = su.arm_travel;

@@ -5,8 +5,8 @@
 // plant_sensors.cpp, moto::reference_sim).
 #include <cmath>
 
-#include "moto/reference_sim/plant_sensors.hpp"
-#include "moto/reference_sim/realistic_plant.hpp"
+#include "moto/simbody/plant_sensors.hpp"
+#include "moto/simbody/realistic_plant.hpp"
 
 namespace moto::sim {
 

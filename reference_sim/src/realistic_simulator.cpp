@@ -1,12 +1,13 @@
 // Stepping loop of the realistic plant: the shared loop of sampled_loop.hpp (control instants are
 // scheduled events, samples are report times), returning after every internal step so that the
 // fall / failure end conditions are checked after each one.
-#include "moto/reference_sim/realistic_simulator.hpp"
+#include "moto/simbody/realistic_simulator.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
 #include "moto/estimator/units.hpp"
+#include "contact_summary.hpp"
 #include "sampled_loop.hpp"
 
 namespace moto::sim {
@@ -32,7 +33,14 @@ struct RealisticSimulator::Impl {
   }
 
   RealisticSample sample_of(const SimTK::State& s) {
-    return {s.getTime(), full(s), plant->get_inputs(s), plant->get_extras(s), plant->contacts(s)};
+    RealisticSample r;  // evaluated in the order of the members
+    r.t = s.getTime();
+    r.Z = full(s);
+    r.u = plant->get_inputs(s);
+    r.extra = plant->get_extras(s);
+    const std::array<RealisticContact, 2> c = plant->contacts(s);
+    for (int w = 0; w < 2; ++w) r.contact[w] = detail::summary_of(c[w]);  // front, rear
+    return r;
   }
 
   /// Empty when the state is fine, else the reason of a fall (status fall) or a failure.

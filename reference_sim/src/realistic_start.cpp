@@ -1,4 +1,4 @@
-#include "moto/reference_sim/realistic_start.hpp"
+#include "moto/simbody/realistic_start.hpp"
 
 #include "moto/reference_sim/initial_state.hpp"
 

@@ -2,9 +2,9 @@
 // moto/reference_sim/realistic_suspension_element.hpp.
 #pragma once
 
-#include "moto/reference_sim/realistic_config.hpp"
+#include "moto/simbody/realistic_bodies.hpp"
 #include "moto/reference_sim/realistic_params.hpp"
-#include "moto/reference_sim/realistic_suspension_element.hpp"  // SuspensionSample
+#include "moto/simbody/realistic_suspension_element.hpp"  // SuspensionSample
 
 namespace moto::sim {
 

@@ -31,15 +31,15 @@ void RealisticTyreElement::carcass_contact(const State& s, const MobilizedBody& 
   const Vec3& C = w_body.getBodyOriginLocation(s);      // [m] wheel centre, ground
   const Vec3& C_dot = w_body.getBodyOriginVelocity(s);  // [m/s]
   const Vec3& w_OW_O = w_body.getBodyAngularVelocity(s);  // [rad/s] wheel, ground axes
-  const double kz = c.k_w[2];
+  const double kz = c.k_w_O[2];
   const double dz = std::sqrt(std::max(1.0 - kz * kz, 1e-12));  // = |z - kz k_w| = cos(camber)
-  const Vec3 d = (z - kz * c.k_w) / dz;
+  const Vec3 d = (z - kz * c.k_w_O) / dz;
   const double R_c = wheel_params_[k].radius - tc.crown_radius;  // carcass centre-circle radius
   const Vec3 Q = C - R_c * d;
-  c.P = Q - tc.crown_radius * z;
-  c.penetration = -c.P[2];
+  c.p_OP_O = Q - tc.crown_radius * z;
+  c.penetration = -c.p_OP_O[2];
   // d/dt P_z = C_z' - R_c d/dt(dz), dz = sqrt(1 - kz^2), kz' = z.(omega x k_w).
-  const double kz_dot = SimTK::cross(w_OW_O, c.k_w)[2];
+  const double kz_dot = SimTK::cross(w_OW_O, c.k_w_O)[2];
   c.penetration_rate = -(C_dot[2] + R_c * kz * kz_dot / dz);
   if (c.penetration > 0.0) {
     const double damping = cfg_.damping ? tc.radial_damping : 0.0;
@@ -68,14 +68,14 @@ RealisticContact RealisticTyreElement::evaluate_one(const State& s, int k, const
   detail::contact_frame(s, w_body, c);
   carcass_contact(s, w_body, k, c);
   detail::contact_slips(s, w_body, carrier(k), w.radius, cfg_.model.v_min, c);  // at P on the crown
-  c.gamma = -std::asin(std::clamp(c.k_w[2], -1.0, 1.0));
+  c.gamma = -std::asin(std::clamp(c.k_w_O[2], -1.0, 1.0));
   slip_forces(k, c);
   detail::relax(w, F, k, c);
   if (cfg_.slip_forces && cfg_.rolling_resistance)
     c.F_roll = -carcass_[k].rolling_resistance * c.Fz * std::tanh(c.V_cx / roll_sign_speed_);
   const double Fx_applied = cfg_.slip_forces ? c.Fx + c.F_roll : 0.0;
   const double Fy_applied = cfg_.slip_forces ? c.Fy : 0.0;
-  c.force = Fx_applied * c.t + Fy_applied * c.n + c.Fz * z;
+  c.F_O = Fx_applied * c.t_O + Fy_applied * c.n_O + c.Fz * z;
   return c;
 }
 
@@ -95,9 +95,9 @@ void RealisticTyreElement::applyContactForces(const State& s, SimTK::Vector_<Sim
     // At the wheel's material point on the road surface below P (the centre of the contact patch):
     // the normal force is along z, so moving its point along z changes nothing; the slip forces act
     // at road level, as in a real tyre, not at the penetrated crown point P.
-    const Vec3 P_road(c[k].P[0], c[k].P[1], 0.0);
+    const Vec3 P_road(c[k].p_OP_O[0], c[k].p_OP_O[1], 0.0);
     const MobilizedBody& w_body = wheel(k);
-    w_body.applyForceToBodyPoint(s, w_body.findStationAtGroundPoint(s, P_road), c[k].force, body_forces);
+    w_body.applyForceToBodyPoint(s, w_body.findStationAtGroundPoint(s, P_road), c[k].F_O, body_forces);
   }
 }
 

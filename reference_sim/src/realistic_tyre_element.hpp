@@ -7,9 +7,9 @@
 #include <array>
 
 #include "moto/estimator/vehicle_params.hpp"
-#include "moto/reference_sim/realistic_config.hpp"
+#include "moto/simbody/realistic_bodies.hpp"
 #include "moto/reference_sim/realistic_params.hpp"
-#include "moto/reference_sim/realistic_tyre_element.hpp"  // RealisticContact
+#include "moto/simbody/realistic_tyre_element.hpp"  // RealisticContact
 #include "relaxed_tyre_element.hpp"
 
 namespace moto::sim {

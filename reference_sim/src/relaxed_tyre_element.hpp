@@ -58,27 +58,27 @@ class RelaxedTyreElement : public SimTK::Force::Custom::Implementation {
   mutable SimTK::ZIndex z0_;                         ///< first of our 4 Z slots in the force subsystem
 };
 
-/// Axle k_w [-] and contact frame (docs/model.md sec. 8) of a contact record c: sets c.k_w from the wheel's
-/// body y axis, c.t = unit(k_w x z) forward, c.n = z x t left.
+/// Axle k_w [-] and contact frame (docs/model.md sec. 8) of a contact record c: sets c.k_w_O from the wheel's
+/// body y axis, c.t_O = unit(k_w x z) forward, c.n_O = z x t left.
 template <class Contact>
 void contact_frame(const SimTK::State& s, const SimTK::MobilizedBody& wheel, Contact& c) {
   const SimTK::Vec3 z(0, 0, 1);  // ground up (docs/model.md sec. 1)
-  c.k_w = SimTK::Vec3(wheel.getBodyRotation(s).y());
-  const SimTK::Vec3 t_raw = SimTK::cross(c.k_w, z);
-  c.t = t_raw / t_raw.norm();
-  c.n = SimTK::cross(z, c.t);
+  c.k_w_O = SimTK::Vec3(wheel.getBodyRotation(s).y());
+  const SimTK::Vec3 t_raw = SimTK::cross(c.k_w_O, z);
+  c.t_O = t_raw / t_raw.norm();
+  c.n_O = SimTK::cross(z, c.t_O);
 }
 
-/// Slips of docs/model.md sec. 8 at the contact point c.P [m] (ground) of a record whose contact frame is set:
+/// Slips of docs/model.md sec. 8 at the contact point c.p_OP_O [m] (ground) of a record whose contact frame is set:
 /// P as a point fixed in the carrier gives V_c [m/s] and its components V_cx = V_c.t, V_cy = V_c.n;
 /// Omega [rad/s] is the wheel Pin's speed (spin relative to the carrier, about +y); V_ref =
 /// max(|V_cx|, v_min); kappa = (Omega R - V_cx)/V_ref, beta = -V_cy/V_ref. R [m] wheel radius.
 template <class Contact>
 void contact_slips(const SimTK::State& s, const SimTK::MobilizedBody& wheel, const SimTK::MobilizedBody& carrier,
                    double R, double v_min, Contact& c) {
-  c.V_c = carrier.findStationVelocityInGround(s, carrier.findStationAtGroundPoint(s, c.P));
-  c.V_cx = SimTK::dot(c.V_c, c.t);
-  c.V_cy = SimTK::dot(c.V_c, c.n);
+  c.V_c_O = carrier.findStationVelocityInGround(s, carrier.findStationAtGroundPoint(s, c.p_OP_O));
+  c.V_cx = SimTK::dot(c.V_c_O, c.t_O);
+  c.V_cy = SimTK::dot(c.V_c_O, c.n_O);
   c.Omega = wheel.getOneU(s, 0);
   c.V_ref = std::max(std::abs(c.V_cx), v_min);
   c.kappa = (c.Omega * R - c.V_cx) / c.V_ref;

@@ -11,7 +11,7 @@
 
 #include <Simbody.h>
 
-#include "moto/reference_sim/simulator.hpp"  // SimulatorOptions, IntegratorStats
+#include "moto/simbody/simulator.hpp"  // SimulatorOptions, IntegratorStats
 
 namespace moto::sim::detail {
 

@@ -9,7 +9,7 @@
 #include <Simbody.h>
 
 #include "moto/estimator/vehicle_params.hpp"
-#include "moto/reference_sim/tyre_force_element.hpp"  // PlantStaticLoads
+#include "moto/simbody/tyre_force_element.hpp"  // PlantStaticLoads
 
 namespace moto::sim::detail {
 

@@ -1,6 +1,6 @@
 // Time integration of the matched plant with a sampled-data rider (simulator.hpp): the shared
 // stepping loop of sampled_loop.hpp with the plant's state maps.
-#include "moto/reference_sim/simulator.hpp"
+#include "moto/simbody/simulator.hpp"
 
 #include <stdexcept>
 

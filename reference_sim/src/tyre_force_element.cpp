@@ -36,10 +36,10 @@ ContactSample TyreForceElement::evaluate_one(const State& s, int k, const Vec4& 
   // body origin), axle k_w (body y), in the contact frame t, n, z.
   detail::contact_frame(s, w_body, c);
   const Vec3& C = w_body.getBodyOriginLocation(s);
-  const double kz = SimTK::dot(z, c.k_w);
-  const Vec3 d_raw = z - kz * c.k_w;
+  const double kz = SimTK::dot(z, c.k_w_O);
+  const Vec3 d_raw = z - kz * c.k_w_O;
   const Vec3 d = d_raw / d_raw.norm();
-  c.P = C - w.radius * d;
+  c.p_OP_O = C - w.radius * d;
   detail::contact_slips(s, w_body, carrier(k), w.radius, cfg_.v_min, c);
   c.gamma = -std::asin(kz);
   // eq. (10) static load, then the shared steady-state law (tyre.hpp).
@@ -49,7 +49,7 @@ ContactSample TyreForceElement::evaluate_one(const State& s, int k, const Vec4& 
   c.Fx_ss = ss.Fx;
   c.Fy_ss = ss.Fy;
   detail::relax(w, F, k, c);
-  c.force = c.Fx * c.t + c.Fy * c.n + c.Fz * z;
+  c.F_O = c.Fx * c.t_O + c.Fy * c.n_O + c.Fz * z;
   return c;
 }
 
@@ -67,7 +67,7 @@ void TyreForceElement::applyContactForces(const State& s, SimTK::Vector_<SimTK::
   const std::array<ContactSample, 2> c = evaluate(s);
   for (int k = 0; k < 2; ++k) {
     const MobilizedBody& w_body = wheel(k);
-    w_body.applyForceToBodyPoint(s, w_body.findStationAtGroundPoint(s, c[k].P), c[k].force, body_forces);
+    w_body.applyForceToBodyPoint(s, w_body.findStationAtGroundPoint(s, c[k].p_OP_O), c[k].F_O, body_forces);
   }
 }
 

@@ -9,7 +9,7 @@
 
 #include "moto/estimator/model_config.hpp"
 #include "moto/estimator/vehicle_params.hpp"
-#include "moto/reference_sim/tyre_force_element.hpp"  // ContactSample, PlantBodies, PlantStaticLoads
+#include "moto/simbody/tyre_force_element.hpp"  // ContactSample, PlantBodies, PlantStaticLoads
 #include "relaxed_tyre_element.hpp"
 
 namespace moto::sim {

@@ -17,8 +17,8 @@
 #include "moto/runs/matched_plant.hpp"
 #include "moto/runs/realistic_plant.hpp"
 #include "moto/runs/trajectory_check.hpp"
-#include "moto/reference_sim/plant.hpp"
-#include "moto/reference_sim/plant_sensors.hpp"
+#include "moto/simbody/plant.hpp"
+#include "moto/simbody/plant_sensors.hpp"
 #include "moto/rider/replay.hpp"
 #include "test_paths.hpp"
 

@@ -1,11 +1,11 @@
 # Tests of the Simbody plants, one executable and one ctest entry per file, named after the source
-# they test (<source>[_<aspect>]_test). Every target includes Simbody headers through
-# moto::reference_sim, whose PUBLIC -UNDEBUG reaches them; it is repeated here explicitly because a
-# test built with NDEBUG against the Debian Simbody library segfaults in realizeTopology
-# (docs/reference_sim.md). moto::estimator_io: vehicle files and the realistic-params loader.
+# they test (<source>[_<aspect>]_test). Every target drives the Simbody classes directly
+# (moto/simbody/*.hpp) through moto::reference_sim_internal, which carries the private include
+# directory and -UNDEBUG: a test built with NDEBUG against the Debian Simbody library segfaults in
+# realizeTopology (docs/reference_sim.md). moto::estimator_io: vehicle files and the
+# realistic-params loader.
 function(moto_add_sim_test name)
-  moto_add_test(NAME ${name} SOURCES ${name}.cpp LIBS moto::reference_sim moto::estimator_io ${ARGN})
-  target_compile_options(${name} PRIVATE -UNDEBUG)
+  moto_add_test(NAME ${name} SOURCES ${name}.cpp LIBS moto::reference_sim_internal moto::estimator_io ${ARGN})
 endfunction()
 
 # Matched plant.
@@ -19,7 +19,7 @@ moto_add_sim_test(simulator_test)
 
 # Realistic plant.
 function(moto_add_realistic_test name)
-  moto_add_sim_test(${name} moto::realistic_sim ${ARGN})
+  moto_add_sim_test(${name} ${ARGN})
 endfunction()
 moto_add_realistic_test(realistic_plant_loads_test)
 moto_add_realistic_test(realistic_plant_energy_test)
@@ -28,3 +28,8 @@ moto_add_realistic_test(realistic_plant_turn_test moto::rider)
 moto_add_realistic_test(realistic_simulator_falls_test moto::runs moto::rider)
 # Sensor signals from the plants' own kinematics; drives both plants through moto::runs.
 moto_add_realistic_test(plant_sensors_test moto::runs)
+
+# No header of estimator/, bridge/ or reference_sim/include includes a Simbody header (the NDEBUG
+# boundary of docs/architecture.md): a source scan, no build needed.
+add_test(NAME simtk_free_headers_check
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/simtk_free_headers_check.cmake)

@@ -9,7 +9,7 @@
 #include <random>
 
 #include "moto/estimator/jourdain.hpp"
-#include "moto/reference_sim/plant.hpp"
+#include "moto/simbody/plant.hpp"
 
 #include "moto/reference_sim/crosscheck.hpp"
 #include "vehicles.hpp"

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "moto/reference_sim/inertia_check.hpp"
-#include "moto/reference_sim/plant.hpp"
+#include "moto/simbody/plant.hpp"
 #include "vehicles.hpp"
 
 namespace {

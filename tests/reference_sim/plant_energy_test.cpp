@@ -13,7 +13,7 @@
 #include <random>
 
 #include "moto/reference_sim/crosscheck.hpp"
-#include "moto/reference_sim/plant.hpp"
+#include "moto/simbody/plant.hpp"
 #include "vehicles.hpp"
 
 namespace ix = moto::ix;
@@ -55,16 +55,16 @@ BOOST_AUTO_TEST_CASE(power_balance_at_random_states) {
     const SimTK::MobilizedBodyIndex wheels[2] = {B.front_wheel, B.rear_wheel};
     for (int k = 0; k < 2; ++k) {
       const SimTK::MobilizedBody& w = matter.getMobilizedBody(wheels[k]);
-      const SimTK::Vec3 v_P = w.findStationVelocityInGround(s, w.findStationAtGroundPoint(s, contacts[k].P));
-      const double pk = SimTK::dot(contacts[k].force, v_P);
+      const SimTK::Vec3 v_P = w.findStationVelocityInGround(s, w.findStationAtGroundPoint(s, contacts[k].p_OP_O));
+      const double pk = SimTK::dot(contacts[k].F_O, v_P);
       P += pk;
-      P_scale += contacts[k].force.norm() * v_P.norm();
-      P_wrong += SimTK::dot(contacts[k].force, contacts[k].V_c);  // at the carrier's point: wrong
+      P_scale += contacts[k].F_O.norm() * v_P.norm();
+      P_wrong += SimTK::dot(contacts[k].F_O, contacts[k].V_c_O);  // at the carrier's point: wrong
 
     }
     const moto::sim::ActuatorSample act = plant.actuators(s);
     const SimTK::MobilizedBody& rb = matter.getMobilizedBody(B.rear_body);
-    const double p_drag = SimTK::dot(act.drag, rb.findStationVelocityInGround(s, SimTK::Vec3(0, 0, p.h)));
+    const double p_drag = SimTK::dot(act.F_drag_O, rb.findStationVelocityInGround(s, SimTK::Vec3(0, 0, p.h)));
     const double p_steer = act.steer_torque * c.X[ix::delta_dot];
     const double p_rear = act.rear_torque * c.X[ix::thr_dot];
     const double p_front = act.front_torque * c.X[ix::thf_dot];

@@ -10,7 +10,7 @@
 #include "check_close.hpp"
 #include "moto/estimator/equilibrium.hpp"
 #include "moto/estimator/tyre.hpp"
-#include "moto/reference_sim/plant.hpp"
+#include "moto/simbody/plant.hpp"
 #include "vehicles.hpp"
 
 using moto::test::Tol;

@@ -6,7 +6,7 @@
 
 #include "check_close.hpp"
 #include "moto/estimator/jourdain.hpp"
-#include "moto/reference_sim/plant.hpp"
+#include "moto/simbody/plant.hpp"
 #include "vehicles.hpp"
 
 using moto::test::Tol;
@@ -60,7 +60,7 @@ BOOST_AUTO_TEST_CASE(trail) {
   const SimTK::Vec3 k = SimTK::Vec3(front.getBodyRotation(s).z());
   const double lambda = -A[2] / k[2];
   const double x_axis_ground = A[0] + lambda * k[0];
-  const double x_contact = plant.contacts(s)[0].P[0];
+  const double x_contact = plant.contacts(s)[0].p_OP_O[0];
   // Table 1 gives 4 significant digits: the trail is quoted to 0.1 mm.
   MOTO_CHECK_CLOSE(x_axis_ground - x_contact, 0.0965, (Tol{0, 1e-4}), "trail [m]");
   // Rake: the axis leans back by eps.
@@ -80,9 +80,9 @@ BOOST_AUTO_TEST_CASE(roll_sign) {
 BOOST_AUTO_TEST_CASE(steer_sign) {
   const SimTK::State s = at(0, 0.2);
   const moto::sim::ContactSample c = plant.contacts(s)[0];
-  BOOST_TEST(c.t[1] > 0.1);
+  BOOST_TEST(c.t_O[1] > 0.1);
   // The front wheel's axle rotates towards -x when steering left.
-  BOOST_TEST(c.k_w[0] < -0.1);
+  BOOST_TEST(c.k_w_O[0] < -0.1);
 }
 
 // Heading: positive psi turns x_V towards +y; geometry rotates rigidly with psi.
@@ -117,21 +117,21 @@ BOOST_AUTO_TEST_CASE(mass_and_static_loads) {
 BOOST_AUTO_TEST_CASE(contact_points_and_camber) {
   const SimTK::State s = at(0.3, 0.0);
   const auto c = plant.contacts(s);
-  MOTO_CHECK_CLOSE(c[1].P[2], 0.0, (Tol{0, 1e-15}), "rear contact on the ground");
+  MOTO_CHECK_CLOSE(c[1].p_OP_O[2], 0.0, (Tol{0, 1e-15}), "rear contact on the ground");
   // Table 1 rounds a, c, s, eps: the front wheel centre sits at (a + c) sin eps - s cos eps
   // = 0.281960 m instead of R_f = 0.282 m, so the front contact is 40 um below the ground at
   // upright (the model has no pitch freedom to close the loop). Both models share this.
   const double zc0 = (p.a + p.c) * std::sin(p.eps) - p.s * std::cos(p.eps);
-  const double P0z = plant.contacts(at(0, 0))[0].P[2];
+  const double P0z = plant.contacts(at(0, 0))[0].p_OP_O[2];
   MOTO_CHECK_CLOSE(P0z, zc0 - p.front_wheel.radius, (Tol{0, 1e-15}), "front contact height at upright");
   BOOST_TEST(std::abs(P0z) < 1e-4);
-  BOOST_TEST(std::abs(c[0].P[2]) < 1e-4);
+  BOOST_TEST(std::abs(c[0].p_OP_O[2]) < 1e-4);
   MOTO_CHECK_CLOSE(c[1].gamma, -0.3, (Tol{0, 1e-15}), "rear camber");
   // Thin disc rolled about x_V at ground level: centre C = R1(phi)[-l_r, 0, R_r], axle
   // k = (0, cos phi, sin phi), d = unit(z - (z.k)k) = (0, -sin phi, cos phi), so P = C - R_r d
   // = (-l_r, 0, 0): the rear contact stays on the roll axis.
-  MOTO_CHECK_CLOSE(c[1].P[0], -p.l_r, (Tol{0, 1e-15}), "rear contact x");
-  MOTO_CHECK_CLOSE(c[1].P[1], 0.0, (Tol{0, 1e-15}), "rear contact y");
+  MOTO_CHECK_CLOSE(c[1].p_OP_O[0], -p.l_r, (Tol{0, 1e-15}), "rear contact x");
+  MOTO_CHECK_CLOSE(c[1].p_OP_O[1], 0.0, (Tol{0, 1e-15}), "rear contact y");
 }
 
 BOOST_AUTO_TEST_SUITE_END()

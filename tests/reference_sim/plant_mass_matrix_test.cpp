@@ -10,7 +10,7 @@
 
 #include "check_close.hpp"
 #include "moto/reference_sim/crosscheck.hpp"
-#include "moto/reference_sim/plant.hpp"
+#include "moto/simbody/plant.hpp"
 #include "vehicles.hpp"
 
 using moto::test::Tol;

@@ -96,8 +96,8 @@ Running steady_running(const RealisticConfig& cfg, double V) {
   r.Ff = moto::test::window_mean(run.samples, 4.0, 5.0, [](const RealisticSample& s) { return s.extra.F_fz; });
   r.Fr = moto::test::window_mean(run.samples, 4.0, 5.0, [](const RealisticSample& s) { return s.extra.F_rz; });
   const auto a = plant.actuators(sim.state());
-  r.drag = -a.drag[0];
-  r.lift = a.lift[2];
+  r.drag = -a.F_drag_O[0];
+  r.lift = a.F_lift_O[2];
   return r;
 }
 }  // namespace
@@ -167,7 +167,7 @@ BOOST_AUTO_TEST_CASE(braking_load_transfer) {
     const double a = -plant.mass_centre_acceleration(s)[0];
     const SimTK::Vec3 G = plant.mass_centre(s);
     const auto c = plant.contacts(s);
-    const double x_f = c[0].P[0], x_r = c[1].P[0], wb = x_f - x_r;
+    const double x_f = c[0].p_OP_O[0], x_r = c[1].p_OP_O[0], wb = x_f - x_r;
     sum_gain += c[0].Fz - m * g * (G[0] - x_r) / wb;
     sum_naive += c[0].Fz - Ff0;
     sum_ref += m * a * G[2] / wb;

@@ -92,8 +92,8 @@ BOOST_AUTO_TEST_CASE(roll_against_lateral_acceleration) {
       const double phi0 = std::atan(ay / v.g * (1.0 + gyro / (L.m * h)));
       const double crown = std::asin(t * std::sin(phi0) / (h - t));
       const double da = std::asin((t - pen) * std::sin(phi0) / (h - t + pen)) - crown;
-      const double z_cp = plant.get_pose(s).heave + p.p_GroCp_Gr[2];  // [m] upright height of the centre of pressure
-      const double eps_L = plant.actuators(s).lift[2] * (z_cp - t) / (mg * (h - t));
+      const double z_cp = plant.get_pose(s).heave_Gro + p.p_GroCp_Gr[2];  // [m] upright height of the centre of pressure
+      const double eps_L = plant.actuators(s).F_lift_O[2] * (z_cp - t) / (mg * (h - t));
       const double db = eps_L * std::sin(phi) * std::cos(phi);
       const double dh = (1.0 / std::cos(std::atan(ay / v.g)) - 1.0) * dh_per_n;
       const double dc = t * std::sin(phi0) * dh / ((h - t) * (h - t));

@@ -3,7 +3,7 @@
 
 #include <memory>
 
-#include "moto/reference_sim/simulator.hpp"
+#include "moto/simbody/simulator.hpp"
 #include "moto/rider/path.hpp"
 #include "moto/rider/rider.hpp"
 #include "realistic_test_support.hpp"

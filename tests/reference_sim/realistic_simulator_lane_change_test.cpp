@@ -10,10 +10,10 @@
 #include <fstream>
 #include <memory>
 
-#include "moto/reference_sim/plant.hpp"
+#include "moto/simbody/plant.hpp"
 #include "moto/runs/realistic_plant.hpp"
 #include "moto/runs/truth_log.hpp"
-#include "moto/reference_sim/simulator.hpp"
+#include "moto/simbody/simulator.hpp"
 #include "moto/rider/rider.hpp"
 #include "moto/rider/scenario.hpp"
 #include "realistic_test_support.hpp"

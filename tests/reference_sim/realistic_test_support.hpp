@@ -9,9 +9,9 @@
 #include "moto/io/realistic_params_loader.hpp"
 #include "moto/reference_sim/initial_state.hpp"
 #include "moto/reference_sim/realistic_params.hpp"
-#include "moto/reference_sim/realistic_plant.hpp"
-#include "moto/reference_sim/realistic_simulator.hpp"
-#include "moto/reference_sim/realistic_start.hpp"
+#include "moto/simbody/realistic_plant.hpp"
+#include "moto/simbody/realistic_simulator.hpp"
+#include "moto/simbody/realistic_start.hpp"
 #include "test_paths.hpp"
 #include "vehicles.hpp"
 

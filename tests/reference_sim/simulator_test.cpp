@@ -9,7 +9,7 @@
 #include "moto/estimator/equilibrium.hpp"
 #include "moto/estimator/simulate.hpp"
 #include "moto/reference_sim/initial_state.hpp"
-#include "moto/reference_sim/simulator.hpp"
+#include "moto/simbody/simulator.hpp"
 #include "vehicles.hpp"
 
 using moto::test::Tol;

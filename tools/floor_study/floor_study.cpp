@@ -171,8 +171,8 @@ void study_geom(const Study& st) {
     SimTK::State s = mplant.make_state(ref.Z[i].head<ix::n>(), ref.u[i], sim::PlantPose{ref.Z[i][ifull::x], ref.Z[i][ifull::y]});
     mplant.system().realize(s, SimTK::Stage::Velocity);
     const auto c = mplant.contacts(s);
-    zmin = std::min(zmin, c[0].P[2]), zmax = std::max(zmax, c[0].P[2]);
-    zr_min = std::min(zr_min, c[1].P[2]), zr_max = std::max(zr_max, c[1].P[2]);
+    zmin = std::min(zmin, c[0].p_OP_O[2]), zmax = std::max(zmax, c[0].p_OP_O[2]);
+    zr_min = std::min(zr_min, c[1].p_OP_O[2]), zr_max = std::max(zr_max, c[1].p_OP_O[2]);
   }
   std::printf("  matched front contact height: %.1f .. %.1f um (range %.1f um); rear %.2f .. %.2f um\n", zmin * 1e6,
               zmax * 1e6, (zmax - zmin) * 1e6, zr_min * 1e6, zr_max * 1e6);

@@ -12,13 +12,13 @@
 #include <vector>
 
 #include "moto/io/realistic_params_loader.hpp"
-#include "moto/reference_sim/realistic_start.hpp"
+#include "moto/simbody/realistic_start.hpp"
 #include "moto/runs/realistic_plant.hpp"
 #include "moto/reference_sim/initial_state.hpp"
-#include "moto/reference_sim/plant.hpp"
-#include "moto/reference_sim/realistic_plant.hpp"
-#include "moto/reference_sim/realistic_simulator.hpp"
-#include "moto/reference_sim/simulator.hpp"
+#include "moto/simbody/plant.hpp"
+#include "moto/simbody/realistic_plant.hpp"
+#include "moto/simbody/realistic_simulator.hpp"
+#include "moto/simbody/simulator.hpp"
 #include "moto/rider/replay.hpp"
 #include "moto/rider/rider.hpp"
 #include "moto/rider/scenario.hpp"
@@ -165,7 +165,7 @@ inline Traj run_real(const rider::Scenario& sc, double scale, double accuracy, R
       SimTK::State s = simr.state();
       plant.system().realize(s, SimTK::Stage::Velocity);
       const auto c = plant.contacts(s);
-      const double qd = gen_force(m, s, b.front_wheel, c[0].P, c[0].Fz - F0[0], b.front_assembly);
+      const double qd = gen_force(m, s, b.front_wheel, c[0].p_OP_O, c[0].Fz - F0[0], b.front_assembly);
       u[iu::tau] -= qd;
     }
     return u;
@@ -182,12 +182,14 @@ inline Traj run_real(const rider::Scenario& sc, double scale, double accuracy, R
     out.Ffz.push_back(x.extra.F_fz);
     out.Frz.push_back(x.extra.F_rz);
     out.pitch.push_back(x.extra.pitch);
-    out.heave.push_back(x.extra.heave);
+    out.heave.push_back(x.extra.heave_Gr);
     // generalized forces of the load deviation at this sample, realistic geometry
     const double dFf = x.contact[0].Fz - F0[0], dFr = x.contact[1].Fz - F0[1];
     const V3 O(x.Z[ifull::x], x.Z[ifull::y], 0);
-    out.Qphi.push_back(roll_moment(x.contact[0].P, O, x.Z[ix::psi], dFf) +
-                       roll_moment(x.contact[1].P, O, x.Z[ix::psi], dFr));
+    const Eigen::Vector3d& Pf = x.contact[0].p_OP_O;
+    const Eigen::Vector3d& Pr = x.contact[1].p_OP_O;
+    out.Qphi.push_back(roll_moment(V3(Pf[0], Pf[1], Pf[2]), O, x.Z[ix::psi], dFf) +
+                       roll_moment(V3(Pr[0], Pr[1], Pr[2]), O, x.Z[ix::psi], dFr));
   }
   return out;
 }
@@ -235,7 +237,7 @@ inline ExtraTau inject_from(const Traj& real, int part = 0) {
     const double dall = interp(real, real.Ffz, t) - real.F_fz0;
     const double dF = part == 0 ? dall : part == 1 ? m : dall - m;
     const auto c = plant.contacts(s);
-    return gen_force(plant.matter(), s, plant.bodies().front_wheel, c[0].P, dF, plant.bodies().front_assembly);
+    return gen_force(plant.matter(), s, plant.bodies().front_wheel, c[0].p_OP_O, dF, plant.bodies().front_assembly);
   };
 }
 
@@ -253,7 +255,7 @@ inline void print_loads(const char* label, const Traj& r, const sim::Plant& mpla
       mplant.system().realize(s, SimTK::Stage::Velocity);
       const auto c = mplant.contacts(s);
       double qphi = 0;
-      const double qd = gen_force(mplant.matter(), s, mplant.bodies().front_wheel, c[0].P, df,
+      const double qd = gen_force(mplant.matter(), s, mplant.bodies().front_wheel, c[0].p_OP_O, df,
                                   mplant.bodies().front_assembly, &qphi, mplant.bodies().rear_body);
       qdmax = std::max(qdmax, std::abs(qd));
       qphim = std::max(qphim, std::abs(qphi));

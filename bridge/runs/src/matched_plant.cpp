@@ -2,12 +2,12 @@
 // first sample beyond the limit; each sample is completed with u_k by SampledRider.
 #include "moto/runs/matched_plant.hpp"
 
+#include <array>
 #include <cmath>
 #include <string>
+#include <utility>
 
-#include "moto/reference_sim/plant.hpp"
-#include "moto/reference_sim/plant_sensors.hpp"
-#include "moto/reference_sim/simulator.hpp"
+#include "moto/reference_sim/matched_simulation.hpp"
 #include "sampled_rider.hpp"
 
 namespace moto::runs {
@@ -16,11 +16,11 @@ namespace {
 
 /// Completes sample `smp` with u: one Simbody state at (X_k, u_k, pose_k), the integrator's state
 /// at t_k to round-off (the speed map is orthogonal), for the contacts and the measurements.
-void complete(const sim::Plant& plant, const SensorSet* sensors, Sample& smp, const sim::PlantPose& pose,
+void complete(const sim::MatchedSimulation& sim, const SensorSet* sensors, Sample& smp, const sim::PlantPose& pose,
               const Input& u) {
   smp.u = u;
-  const SimTK::State st = plant.make_state(smp.X(), u, pose);
-  const auto c = plant.contacts(st);  // Velocity stage: independent of u
+  sim::PlantProbe probe = sim.probe(smp.X(), u, pose, sensors);
+  const std::array<sim::ContactSummary, 2>& c = probe.contacts;
   smp.extras.resize(icontact::n);
   for (int w = 0; w < 2; ++w) {  // front, rear
     smp.extras(icontact::F_fz + w) = c[w].Fz;
@@ -28,7 +28,7 @@ void complete(const sim::Plant& plant, const SensorSet* sensors, Sample& smp, co
     smp.extras(icontact::beta_f + w) = c[w].beta;
     smp.extras(icontact::gamma_f + w) = c[w].gamma;
   }
-  if (sensors) smp.y = sim::measure(plant, st, *sensors);
+  if (sensors) smp.y = std::move(probe.y);
 }
 
 /// The end condition after a chunk: fall beyond fall_roll, or a non-finite state.
@@ -50,8 +50,7 @@ bool ended(const rider::Scenario& s, const Sample& last, RunStatus& st) {
 
 RunRecord MatchedPlant::run(const rider::Scenario& s, const RunOptions& opt) const {
   const ModelConfig cfg;  // the matched plant: corrected profile, exact contact, body speeds
-  const sim::Plant plant(s.vehicle, cfg);
-  sim::Simulator simulator(plant, detail::simulator_options(s, settings_.accuracy));
+  sim::MatchedSimulation simulator(s.vehicle, cfg, detail::simulator_options(s, settings_.accuracy));
   RunRecord r;
   r.plant = PlantKind::matched;
   if (opt.sensors) r.sensors = *opt.sensors;
@@ -59,7 +58,7 @@ RunRecord MatchedPlant::run(const rider::Scenario& s, const RunOptions& opt) con
   r.status.engine = "simbody";
   sim::PlantPose pose;  // of the pending sample
   const FullState Z0 = rider::initial_state(s, cfg);
-  detail::SampledRider sr(s, cfg, Z0, [&](const Input& u) { complete(plant, opt.sensors, r.samples.back(), pose, u); });
+  detail::SampledRider sr(s, cfg, Z0, [&](const Input& u) { complete(simulator, opt.sensors, r.samples.back(), pose, u); });
   simulator.initialize(Z0, sr.u0());
   const sim::Rider rider = sr.rider();
   auto take = [&](const std::vector<sim::Sample>& chunk) {

@@ -9,9 +9,8 @@
 #include <string>
 
 #include "moto/io/path_resolve.hpp"
-#include "moto/reference_sim/plant_sensors.hpp"
 #include "moto/io/realistic_params_loader.hpp"  // sim::load_realistic_params
-#include "moto/reference_sim/realistic_start.hpp"
+#include "moto/reference_sim/realistic_simulation.hpp"
 #include "sampled_rider.hpp"
 
 namespace moto::runs {
@@ -28,7 +27,7 @@ Eigen::VectorXd realistic_extras(const sim::RealisticSample& smp) {
     e(icontact::gamma_f + w) = smp.contact[w].gamma;
   }
   const sim::RealisticExtras& x = smp.extra;
-  e.tail<5>() << x.pitch, x.heave, x.fork_travel, x.arm_angle, x.arm_travel;
+  e.tail<5>() << x.pitch, x.heave_Gr, x.fork_travel, x.arm_angle, x.arm_travel;
   return e;
 }
 
@@ -78,11 +77,10 @@ sim::RealisticParams realistic_params_for(const rider::Scenario& s, const Realis
 RunRecord RealisticPlant::run(const rider::Scenario& s, const RunOptions& opt) const {
   sim::RealisticParams p = settings_.params ? *settings_.params : realistic_params_for(s, settings_);
   p.fall_roll = s.fall_roll;
-  const sim::RealisticPlant plant(p, settings_.config);
-  sim::RealisticSimulator simulator(plant, detail::simulator_options(s, settings_.accuracy));
+  sim::RealisticSimulation simulator(p, settings_.config, detail::simulator_options(s, settings_.accuracy));
   const long n_settle = settle_samples(s, settings_.settle_time);  // samples run before the log
   const double t_settle = static_cast<double>(n_settle) / s.sample_rate;  // on the sample grid
-  sim::RealisticStart start = sim::realistic_straight_start(plant, s.speed);
+  sim::RealisticStart start = simulator.straight_start(s.speed);
   start.Z(ifull::x) = -s.speed * t_settle;
   RunRecord r;
   r.plant = PlantKind::realistic;
@@ -93,7 +91,7 @@ RunRecord RealisticPlant::run(const rider::Scenario& s, const RunOptions& opt) c
   auto complete = [&](const Input& u) {
     Sample& x = r.samples.back();
     x.u = u;
-    if (opt.sensors) x.y = sim::measure(plant, plant.make_state(x.X(), u, pose), *opt.sensors);
+    if (opt.sensors) x.y = simulator.measure(x.X(), u, pose, *opt.sensors);
   };
   // The rider reads Z in `body` speeds (the realistic X has the same meaning, get_X) and designs
   // on the default model, as on the matched plant.
@@ -109,7 +107,7 @@ RunRecord RealisticPlant::run(const rider::Scenario& s, const RunOptions& opt) c
     for (const sim::RealisticSample& smp : chunk.samples) {
       if (!log) continue;  // settling: not logged
       r.samples.push_back(sample_of(smp, t_settle));
-      pose = plant.get_pose(simulator.state());
+      pose = simulator.pose();
       sr.expect(smp.t, smp.Z);
     }
     if (chunk.status == SimStatus::completed) return true;

@@ -14,7 +14,7 @@
 #include <stdexcept>
 #include <string>
 
-#include "moto/reference_sim/simulator.hpp"
+#include "moto/reference_sim/sim_types.hpp"  // Rider, SimulatorOptions
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/run_record.hpp"
 

@@ -1,8 +1,7 @@
-// Shared declarations of the `realistic` plant: run-time switches, the mobilized bodies
-// the force elements act on, and the derived suspension geometry. See docs/realistic_plant.md.
+// Run-time switches of the `realistic` plant (docs/realistic_plant.md). Free of Simbody types: the
+// mobilized bodies and the derived suspension geometry are in the private moto/simbody/realistic_bodies.hpp.
 #pragma once
 
-#include "Simbody.h"
 #include "moto/estimator/model_config.hpp"
 
 namespace moto::sim {
@@ -22,25 +21,6 @@ struct RealisticConfig {
   /// normal forces applied to the wheels stay dynamic). Only for the convergence check against
   /// `matched`, whose law uses eq. (10); the realistic default is false (dynamic loads).
   bool static_law_loads = false;
-};
-
-/// Mobilized bodies of the realistic plant (docs/realistic_plant.md, topology).
-struct RealisticBodies {
-  SimTK::MobilizedBodyIndex rear_body;       ///< G_r, Free on Ground
-  SimTK::MobilizedBodyIndex front_assembly;  ///< G_f upper (handlebar, stanchions), Pin about the steering axis
-  SimTK::MobilizedBodyIndex lower_fork;      ///< L_f, Slider along the steering axis (Weld when locked)
-  SimTK::MobilizedBodyIndex front_wheel;     ///< R_f, Pin on L_f
-  SimTK::MobilizedBodyIndex swing_arm;       ///< S, Pin on G_r at the pivot (Weld when locked)
-  SimTK::MobilizedBodyIndex rear_wheel;      ///< R_r, Pin on S
-};
-
-/// Suspension geometry derived by the plant from the data and the eq. (10) loads.
-struct SuspensionGeometry {
-  double fork_sag = 0.0;       ///< [m] fork compression from top-out at the nominal position (static)
-  double arm_sag = 0.0;        ///< [m] rear wheel travel from top-out at the nominal position (static)
-  double fork_static_force = 0.0;  ///< [N] axial spring force at the nominal position
-  double arm_static_force = 0.0;   ///< [N] equivalent wheel force at the nominal position
-  SimTK::Vec3 p_GroPivot_Gr;    ///< [m] swing-arm pivot in the rear-body frame
 };
 
 }  // namespace moto::sim

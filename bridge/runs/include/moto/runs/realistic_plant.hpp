@@ -10,7 +10,8 @@
 #include <string>
 
 #include "moto/reference_sim/realistic_config.hpp"
-#include "moto/reference_sim/realistic_simulator.hpp"
+#include "moto/reference_sim/realistic_params.hpp"
+#include "moto/reference_sim/realistic_types.hpp"  // RealisticRun
 #include "moto/runs/plant.hpp"
 
 namespace moto::runs {

@@ -14,7 +14,7 @@ struct ActuatorSample {
   double rear_torque = 0;   ///< [N m] tau_D - tau_Br tanh(Omega_r/w_s), rear wheel vs rear body
   double front_torque = 0;  ///< [N m] -tau_Bf tanh(Omega_f/w_s), front wheel vs front assembly
   double v_x = 0;           ///< [m/s] forward speed of V
-  SimTK::Vec3 drag;         ///< [N] -0.5 rho C_d A_v v_x |v_x| x_V, ground axes, at G_r
+  SimTK::Vec3 F_drag_O;     ///< [N] drag force -0.5 rho C_d A_v v_x |v_x| x_V, in O, at G_r
 };
 
 }  // namespace moto::sim

@@ -1,4 +1,5 @@
-// Time integration of the Simbody plant with a sampled-data rider.
+// Time integration of the Simbody plant with a sampled-data rider (private to reference_sim: the
+// layers above use moto/reference_sim/matched_simulation.hpp).
 // The rider is called every control_period (default 100 Hz) with the current state and returns
 // the inputs held constant until the next call (zero-order hold). Output is sampled every
 // sample_period. Both grids are t0 + k * period (integer k: no drift); the integrator is stopped
@@ -10,42 +11,10 @@
 #include <string>
 #include <vector>
 
-#include "moto/reference_sim/plant.hpp"
+#include "moto/reference_sim/sim_types.hpp"  // SimulatorOptions, IntegratorStats, Sample, Rider
+#include "moto/simbody/plant.hpp"
 
 namespace moto::sim {
-
-enum class IntegratorKind { runge_kutta_merson, runge_kutta_feldberg, runge_kutta_3, cpodes };
-const char* to_string(IntegratorKind);
-/// Parses "rk_merson", "rk_feldberg", "rk3", "cpodes"; throws std::invalid_argument otherwise.
-IntegratorKind parse_integrator_kind(const std::string&);
-
-struct SimulatorOptions {
-  IntegratorKind integrator = IntegratorKind::runge_kutta_merson;
-  double accuracy = 1e-8;        ///< [-] Simbody's relative local error target
-  double sample_period = 0.01;   ///< [s] output sampling
-  double control_period = 0.01;  ///< [s] rider period (100 Hz)
-  double max_step = 0.0;         ///< [s] upper bound on internal steps; 0 = integrator default
-};
-
-/// Integrator statistics since the last initialize() (Simbody's counters).
-struct IntegratorStats {
-  long steps_taken = 0;
-  long steps_attempted = 0;
-  long realizations = 0;
-  long error_test_failures = 0;
-  long convergence_test_failures = 0;
-  long reinitializations = 0;  ///< input changes applied at control instants
-};
-
-struct Sample {
-  double t = 0.0;   ///< [s]
-  FullState X;      ///< [X; x; y]
-  Input u;          ///< inputs in force from t on
-  PlantPose pose;   ///< includes wheel angles
-};
-
-/// Rider: (t, [X; x; y], inputs now) -> inputs for [t, t + control_period).
-using Rider = std::function<Input(double t, const FullState& Z, const Input& u_now)>;
 
 class Simulator {
  public:

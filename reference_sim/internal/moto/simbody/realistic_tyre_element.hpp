@@ -21,19 +21,19 @@ namespace moto::sim {
 
 /// One tyre at one state, ground axes.
 struct RealisticContact {
-  SimTK::Vec3 P;            ///< [m] contact point on the crown
-  SimTK::Vec3 k_w, t, n;    ///< [-] axle, forward, left (spec 5.2)
+  SimTK::Vec3 p_OP_O;       ///< [m] contact point on the crown, from O in O
+  SimTK::Vec3 k_w_O, t_O, n_O;  ///< [-] axle, forward, left, in O (docs/model.md sec. 8, contact frame)
   double penetration = 0;   ///< [m] -P_z
   double penetration_rate = 0;  ///< [m/s]
   double Fz = 0;            ///< [N] normal load from the penetration (dynamic)
-  SimTK::Vec3 V_c;          ///< [m/s] P as a point of the carrier
+  SimTK::Vec3 V_c_O;        ///< [m/s] P as a point of the carrier, in O
   double V_cx = 0, V_cy = 0, Omega = 0, V_ref = 0;
   double kappa = 0, beta = 0, gamma = 0;  ///< spec 5.3
   double Fx_ss = 0, Fy_ss = 0;            ///< [N] spec 5.4 at F_z
   double Fx = 0, Fy = 0;                  ///< [N] relaxed (Z states)
   double Fx_dot = 0, Fy_dot = 0;          ///< [N/s] spec 5.5
   double F_roll = 0;                      ///< [N] rolling resistance along t
-  SimTK::Vec3 force;                      ///< [N] applied to the wheel at P
+  SimTK::Vec3 F_O;                        ///< [N] applied to the wheel at P, in O
   double spring_energy = 0;               ///< [J] 0.5 k pen^2 (pen > 0)
 };
 

@@ -10,26 +10,11 @@
 #include <string>
 #include <vector>
 
-#include "moto/estimator/simulate.hpp"  // SimStatus
-#include "moto/reference_sim/realistic_plant.hpp"
-#include "moto/reference_sim/simulator.hpp"  // SimulatorOptions, IntegratorStats, Rider
+#include "moto/reference_sim/realistic_types.hpp"  // RealisticSample, RealisticRun
+#include "moto/simbody/realistic_plant.hpp"
+#include "moto/simbody/simulator.hpp"  // SimulatorOptions, IntegratorStats, Rider
 
 namespace moto::sim {
-
-struct RealisticSample {
-  double t = 0.0;
-  FullState Z;              ///< [X; x; y], psi unwrapped
-  Input u;                  ///< inputs in force from t on
-  RealisticExtras extra;
-  std::array<RealisticContact, 2> contact;  ///< front, rear (slips, cambers, loads)
-};
-
-struct RealisticRun {
-  std::vector<RealisticSample> samples;
-  SimStatus status = SimStatus::completed;
-  std::string message;  ///< why the run ended early
-  double t_end = 0.0;   ///< [s] time reached
-};
 
 class RealisticSimulator {
  public:

@@ -20,7 +20,7 @@ struct RealisticActuatorSample {
   double rear_brake_torque = 0;  ///< [N m] -tau_Br tanh(Omega_r/w_s), rear wheel vs swing arm
   double front_brake_torque = 0; ///< [N m] -tau_Bf tanh(Omega_f/w_s), front wheel vs lower fork
   double v_x = 0;                ///< [m/s]
-  SimTK::Vec3 drag, lift;        ///< [N] ground axes, at the centre of pressure
+  SimTK::Vec3 F_drag_O, F_lift_O;  ///< [N] drag and lift forces, in O, at the centre of pressure Cp
 };
 
 }  // namespace moto::sim

@@ -29,35 +29,15 @@
 
 #include "Simbody.h"
 #include "moto/estimator/state.hpp"
-#include "moto/reference_sim/realistic_actuator_element.hpp"
-#include "moto/reference_sim/realistic_config.hpp"
+#include "moto/reference_sim/realistic_types.hpp"  // RealisticPose, RealisticExtras
+#include "moto/simbody/realistic_actuator_element.hpp"
+#include "moto/simbody/realistic_bodies.hpp"
 #include "moto/reference_sim/realistic_params.hpp"
-#include "moto/reference_sim/realistic_suspension_element.hpp"
-#include "moto/reference_sim/realistic_tyre_element.hpp"
-#include "moto/reference_sim/tyre_force_element.hpp"  // PlantStaticLoads
+#include "moto/simbody/realistic_suspension_element.hpp"
+#include "moto/simbody/realistic_tyre_element.hpp"
+#include "moto/simbody/tyre_force_element.hpp"  // PlantStaticLoads
 
 namespace moto::sim {
-
-/// Coordinates that X does not carry.
-struct RealisticPose {
-  double x = 0.0, y = 0.0;              ///< [m] V in O
-  double theta_f = 0.0, theta_r = 0.0;  ///< [rad] wheel angles relative to their carriers
-  double heave = 0.0;                   ///< [m] height of Gro (0 at the nominal pose, < 0 when the tyres are compressed)
-  double pitch = 0.0;                   ///< [rad] mu, + nose down
-  double fork = 0.0;                    ///< [m] slider coordinate q_fork (0 = static sag)
-  double arm = 0.0;                     ///< [rad] swing-arm pin angle alpha (0 = static sag)
-  double heave_rate = 0.0, pitch_rate = 0.0, fork_rate = 0.0, arm_rate = 0.0;
-};
-
-/// Extra log columns.
-struct RealisticExtras {
-  double pitch = 0.0;          ///< [rad] mu
-  double heave = 0.0;          ///< [m] height of G_r above the ground
-  double fork_travel = 0.0;    ///< [m] compression from top-out
-  double arm_angle = 0.0;      ///< [rad] swing arm below horizontal in the rear-body frame (static_angle - alpha)
-  double arm_travel = 0.0;     ///< [m] rear wheel travel from top-out
-  double F_fz = 0.0, F_rz = 0.0;  ///< [N] normal loads from the penetration
-};
 
 class RealisticPlant {
  public:

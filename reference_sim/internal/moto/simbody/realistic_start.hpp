@@ -2,7 +2,8 @@
 // straight_running_start for the matched plant.
 #pragma once
 
-#include "moto/reference_sim/realistic_plant.hpp"
+#include "moto/reference_sim/realistic_types.hpp"  // RealisticStart
+#include "moto/simbody/realistic_plant.hpp"
 
 namespace moto::sim {
 
@@ -10,11 +11,6 @@ namespace moto::sim {
 /// the settled pose (tyres compressed by the eq. (10) loads, suspension at static sag). Not an
 /// exact equilibrium of the realistic plant (aero lift, rolling resistance, dynamic loads):
 /// engines::RealisticRunOptions::settle_time settles it. V <= 0: at rest, zero inputs.
-struct RealisticStart {
-  FullState Z;
-  Input u;
-  RealisticPose pose;
-};
 RealisticStart realistic_straight_start(const RealisticPlant& plant, double V);
 
 }  // namespace moto::sim

@@ -27,16 +27,11 @@
 #include "moto/estimator/model_config.hpp"
 #include "moto/estimator/state.hpp"
 #include "moto/estimator/vehicle_params.hpp"
-#include "moto/reference_sim/actuator_force_element.hpp"  // ActuatorSample
-#include "moto/reference_sim/tyre_force_element.hpp"      // ContactSample, PlantBodies, PlantStaticLoads
+#include "moto/reference_sim/sim_types.hpp"  // PlantPose
+#include "moto/simbody/actuator_force_element.hpp"  // ActuatorSample
+#include "moto/simbody/tyre_force_element.hpp"      // ContactSample, PlantBodies, PlantStaticLoads
 
 namespace moto::sim {
-
-/// Generalized coordinates that X does not carry: position of V and wheel spin angles.
-struct PlantPose {
-  double x = 0.0, y = 0.0;              ///< [m] point V in O
-  double theta_f = 0.0, theta_r = 0.0;  ///< [rad] wheel spin angles relative to their carriers
-};
 
 class Plant {
  public:

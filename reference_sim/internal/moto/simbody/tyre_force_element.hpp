@@ -20,10 +20,10 @@ struct PlantStaticLoads {
 
 /// Contact kinematics and forces of one tyre at one state, ground axes (spec 5.1-5.5).
 struct ContactSample {
-  SimTK::Vec3 P;          ///< [m] contact point P = C - R d (spec 5.1)
-  SimTK::Vec3 k_w;        ///< [-] wheel axle unit vector (points left when upright)
-  SimTK::Vec3 t, n;       ///< [-] contact frame: t = unit(k_w x z) forward, n = z x t left (spec 5.2)
-  SimTK::Vec3 V_c;        ///< [m/s] velocity of P as a point fixed in the wheel's carrier (spec 5.3)
+  SimTK::Vec3 p_OP_O;     ///< [m] contact point P = C - R d, from O in O (docs/model.md sec. 8, contact point)
+  SimTK::Vec3 k_w_O;      ///< [-] wheel axle unit vector, in O (points left when upright)
+  SimTK::Vec3 t_O, n_O;   ///< [-] contact frame in O: t = unit(k_w x z) forward, n = z x t left (docs/model.md sec. 8)
+  SimTK::Vec3 V_c_O;      ///< [m/s] velocity of P as a point fixed in the wheel's carrier, in O (docs/model.md sec. 8)
   double V_cx = 0, V_cy = 0;  ///< [m/s] V_c.t, V_c.n
   double Omega = 0;       ///< [rad/s] wheel spin relative to its carrier
   double V_ref = 0;       ///< [m/s] max(|V_cx|, v_min)
@@ -34,7 +34,7 @@ struct ContactSample {
   double Fx_ss = 0, Fy_ss = 0;    ///< [N] steady-state forces (spec 5.4)
   double Fx = 0, Fy = 0;          ///< [N] relaxed forces (Z states)
   double Fx_dot = 0, Fy_dot = 0;  ///< [N/s] (V_ref/sigma)(F_ss - F) (spec 5.5)
-  SimTK::Vec3 force;      ///< [N] Fx t + Fy n + Fz z, applied to the wheel at P
+  SimTK::Vec3 F_O;        ///< [N] Fx t + Fy n + Fz z, applied to the wheel at P, in O
 };
 
 /// Mobilized-body indices the force elements act on.

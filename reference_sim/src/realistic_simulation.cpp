@@ -1,0 +1,43 @@
+// The realistic plant's facade (realistic_simulation.hpp): forwards to sim::RealisticPlant and
+// sim::RealisticSimulator.
+#include "moto/reference_sim/realistic_simulation.hpp"
+
+#include "moto/simbody/plant_sensors.hpp"
+#include "moto/simbody/realistic_plant.hpp"
+#include "moto/simbody/realistic_simulator.hpp"
+#include "moto/simbody/realistic_start.hpp"
+
+namespace moto::sim {
+
+struct RealisticSimulation::Impl {
+  RealisticPlant plant;
+  RealisticSimulator simulator;  // refers to `plant`, which the Impl keeps at a fixed address
+  Impl(const RealisticParams& p, const RealisticConfig& cfg, const SimulatorOptions& opt)
+      : plant(p, cfg), simulator(plant, opt) {}
+};
+
+RealisticSimulation::RealisticSimulation(const RealisticParams& p, const RealisticConfig& cfg,
+                                         const SimulatorOptions& opt)
+    : impl_(std::make_unique<Impl>(p, cfg, opt)) {}
+RealisticSimulation::~RealisticSimulation() = default;
+
+RealisticStart RealisticSimulation::straight_start(double V) const { return realistic_straight_start(impl_->plant, V); }
+
+void RealisticSimulation::initialize(const FullState& Z0, const Input& u0, const RealisticPose& pose, double t0) {
+  impl_->simulator.initialize(Z0, u0, pose, t0);
+}
+
+RealisticRun RealisticSimulation::run(double t_end, const Rider& rider) { return impl_->simulator.run(t_end, rider); }
+
+double RealisticSimulation::time() const { return impl_->simulator.time(); }
+
+IntegratorStats RealisticSimulation::stats() const { return impl_->simulator.stats(); }
+
+RealisticPose RealisticSimulation::pose() const { return impl_->plant.get_pose(impl_->simulator.state()); }
+
+Eigen::VectorXd RealisticSimulation::measure(const State& X, const Input& u, const RealisticPose& pose,
+                                             const SensorSet& set) const {
+  return sim::measure(impl_->plant, impl_->plant.make_state(X, u, pose), set);
+}
+
+}  // namespace moto::sim
