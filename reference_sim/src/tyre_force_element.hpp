@@ -1,7 +1,7 @@
 // Tyre force element of the matched plant (docs/model.md sec. 8, profile `corrected`, contact
 // `exact`), private to reference_sim: thin-disc contact point, eq. (10) normal loads, the shared
 // slips, relaxation and Z states of RelaxedTyreElement (relaxed_tyre_element.hpp). Reported as
-// ContactSample (moto/reference_sim/tyre_force_element.hpp).
+// ContactSample (moto/simbody/tyre_force_element.hpp).
 #pragma once
 
 #include <array>

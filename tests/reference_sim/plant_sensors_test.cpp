@@ -1,5 +1,5 @@
 // Sensor signals synthesized from the Simbody plants' own kinematics (issue 5/6, spec 8;
-// reference_sim/include/moto/reference_sim/plant_sensors.hpp):
+// reference_sim/internal/moto/simbody/plant_sensors.hpp):
 //  (a) matched plant vs the independent Jourdain output map (moto::measure) at random states;
 //  (b) realistic plant at rest and at straight running (gravity projection with its pitch), and
 //      realistic vs matched IMU on the 100 km/h lane change, default data and the stiff-tyre
