@@ -1,7 +1,7 @@
 // Tyre force element of the matched plant (docs/model.md sec. 8, profile `corrected`, contact
 // `exact`), private to reference_sim: thin-disc contact point, eq. (10) normal loads, the shared
 // slips, relaxation and Z states of RelaxedTyreElement (relaxed_tyre_element.hpp). Reported as
-// ContactSample (moto/reference_sim/tyre_force_element.hpp).
+// ContactSample (moto/simbody/tyre_force_element.hpp).
 #pragma once
 
 #include <array>
@@ -9,7 +9,7 @@
 
 #include "moto/estimator/model_config.hpp"
 #include "moto/estimator/vehicle_params.hpp"
-#include "moto/reference_sim/tyre_force_element.hpp"  // ContactSample, PlantBodies, PlantStaticLoads
+#include "moto/simbody/tyre_force_element.hpp"  // ContactSample, PlantBodies, PlantStaticLoads
 #include "relaxed_tyre_element.hpp"
 
 namespace moto::sim {

@@ -1,5 +1,5 @@
 // Sensor signals synthesized from the Simbody plants' own kinematics (issue 5/6, spec 8;
-// reference_sim/include/moto/reference_sim/plant_sensors.hpp):
+// reference_sim/internal/moto/simbody/plant_sensors.hpp):
 //  (a) matched plant vs the independent Jourdain output map (moto::measure) at random states;
 //  (b) realistic plant at rest and at straight running (gravity projection with its pitch), and
 //      realistic vs matched IMU on the 100 km/h lane change, default data and the stiff-tyre
@@ -16,8 +16,8 @@
 #include "moto/runs/matched_plant.hpp"
 #include "moto/runs/realistic_plant.hpp"
 #include "moto/estimator/sensors.hpp"
-#include "moto/reference_sim/plant.hpp"
-#include "moto/reference_sim/plant_sensors.hpp"
+#include "moto/simbody/plant.hpp"
+#include "moto/simbody/plant_sensors.hpp"
 #include "moto/rider/scenario.hpp"
 #include "random_states.hpp"
 #include "realistic_test_support.hpp"
