@@ -30,7 +30,8 @@ void register_observers(CLI::App& app) {
                                                 runs::plant_names(runs::available_plant_kinds()))
       ->delimiter(',');
   cmd->add_option("--jobs", opt->jobs, "Parallel jobs (0: one per hardware thread)")->check(CLI::Range(0, 256));
-  cmd->add_option("--weights", opt->weights, "Design weights file (Luenberger gains and Kalman Q, R)")
+  cmd->add_option("--weights", opt->weights, "Design weights file of the Luenberger gains")->capture_default_str();
+  cmd->add_option("--kalman-weights", opt->kalman_weights, "Process and measurement noise (Q, R) of the EKF and UKF")
       ->capture_default_str();
   cmd->add_flag("--no-figures", (*flags)[1], "Do not draw the PNG figures (no gnuplot needed)");
   cmd->add_flag("--quiet", (*flags)[0], "No progress on stderr");

@@ -34,7 +34,9 @@ void register_paper(CLI::App& app) {
   cmd->add_option("--seed", a->opt.seed, "Base seed of the synthesized IMU noise")->capture_default_str();
   cmd->add_option("--sensors-paper", a->opt.paper_sensors, "Paper sensor-set file")->capture_default_str();
   cmd->add_option("--sensors-imu", a->opt.imu_sensors, "IMU sensor-set file")->capture_default_str();
-  cmd->add_option("--weights", a->opt.weights, "Design weights file")->capture_default_str();
+  cmd->add_option("--weights", a->opt.weights, "Design weights file of the Luenberger gains")->capture_default_str();
+  cmd->add_option("--kalman-weights", a->opt.kalman_weights, "Process and measurement noise (Q, R) of the EKF and UKF")
+      ->capture_default_str();
   cmd->add_flag("--no-figures", a->no_figures, "Do not draw the PNG figures (no gnuplot needed)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->callback([a] {

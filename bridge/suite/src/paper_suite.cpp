@@ -288,7 +288,8 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   load_scenarios(sh, find_input(opt.scenario_dir, "scenario directory"));
   load_sensors(sh);
   design_all(sh.scenarios, opt, sh.paper_set, sh.imu_set, io::load_weights(find_input(opt.weights, "weights file")),
-             sh.designs, [&](const std::string& line) { sh.say(line); });
+             io::load_weights(find_input(opt.kalman_weights, "Kalman weights file")), sh.designs,
+             [&](const std::string& line) { sh.say(line); });
 
   sh.out = fs::path(opt.out_dir);
   fs::create_directories(sh.out);

@@ -57,8 +57,8 @@ std::unique_ptr<obs::Observer> make_extended_imu(const ObserverInputs& in, std::
   return std::make_unique<obs::ExtendedObserver>(in.scenario.nominal_vehicle, ModelConfig{}, g);
 }
 const char* kKalmanText =
-    " on the Jourdain model (corrected profile), IMU sensors with noise and bias, Q = diag(q) of the weights file "
-    "as process-noise intensity, Rd = R f_s, P0 = diag(N^2) (docs/observer.md sec. 10)";
+    " on the Jourdain model (corrected profile), IMU sensors with noise and bias, Q = diag(q) of the Kalman weights file "
+    "(physical process-noise intensity), Rd = R f_s, P0 = diag(N^2) (docs/observer.md sec. 10)";
 std::unique_ptr<obs::Observer> make_ekf(const ObserverInputs& in, std::string& d) {
   d = std::string("extended Kalman filter") + kKalmanText;
   return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
@@ -100,7 +100,8 @@ const std::vector<Setting>& observer_settings() {
 }
 
 void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOptions& opt, const SensorSet& paper_set,
-                const SensorSet& imu_set, const obs::DesignWeights& w, std::map<std::string, VehicleDesigns>& out,
+                const SensorSet& imu_set, const obs::DesignWeights& w, const obs::DesignWeights& kalman_w,
+                std::map<std::string, VehicleDesigns>& out,
                 const std::function<void(const std::string&)>& say) {
   std::vector<double> grid;
   for (double v : opt.schedule_speeds_kph) grid.push_back(units::kph_to_mps(v));
@@ -112,7 +113,7 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
       say("moto paper: designing the gain schedules for " + s.vehicle_file);
       d.schedule_paper = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, paper_set, grid, w, dopt);
       d.schedule_imu = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, imu_set, grid, w, dopt);
-      d.kalman = std::make_shared<const obs::JourdainKalmanModel>(s.nominal_vehicle, ModelConfig{}, imu_set, w);
+      d.kalman = std::make_shared<const obs::JourdainKalmanModel>(s.nominal_vehicle, ModelConfig{}, imu_set, kalman_w);
       // One nominal excursion per state (observability_report.hpp: 0.1 rad, 0.1 m/s lateral, 1 m/s
       // forward, 100 N): the paper initial estimate's error (tyre forces at zero instead of the
       // drag and rolling loads, 40..100 N) at about one standard deviation (a tenth of it would

@@ -20,7 +20,7 @@ struct VehicleDesigns {
   std::map<long, obs::ObserverDesign> fixed_paper;  ///< paper sensors, paper profile; key: speed_key
   std::map<long, obs::ObserverDesign> fixed_imu;    ///< IMU sensors, corrected profile; key: speed_key
   obs::GainSchedule schedule_paper, schedule_imu;   ///< corrected profile
-  std::shared_ptr<const obs::JourdainKalmanModel> kalman;  ///< IMU set, corrected profile, the weights' Q, R
+  std::shared_ptr<const obs::JourdainKalmanModel> kalman;  ///< IMU set, corrected profile, the Kalman weights' Q, R
   Eigen::MatrixXd P0;  ///< 14 x 14 prior covariance of the Kalman filters [state units^2]
 };
 
@@ -46,9 +46,12 @@ struct SettingSpec {
 const SettingSpec& setting_spec(Setting s);
 
 /// Designs every setting may need for the scenarios' vehicle files (schedules once per vehicle,
-/// fixed gains once per design speed) and the Kalman model; progress through `say`.
+/// fixed gains once per design speed, from the Luenberger weights `w`) and the Kalman model (from
+/// `kalman_w`: the process and measurement noise of the filters, data/weights/kalman.toml by
+/// default, docs/observer.md sec. 10.7); progress through `say`.
 void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOptions& opt, const SensorSet& paper_set,
-                const SensorSet& imu_set, const obs::DesignWeights& w, std::map<std::string, VehicleDesigns>& out,
+                const SensorSet& imu_set, const obs::DesignWeights& w, const obs::DesignWeights& kalman_w,
+                std::map<std::string, VehicleDesigns>& out,
                 const std::function<void(const std::string&)>& say);
 
 }  // namespace moto::suite

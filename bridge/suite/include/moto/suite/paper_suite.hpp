@@ -47,7 +47,8 @@ struct SuiteOptions {
   std::string out_dir = "paper_out";
   std::string paper_sensors = "data/sensors/paper.toml";
   std::string imu_sensors = "data/sensors/imu.toml";
-  std::string weights = "data/weights/default.toml";
+  std::string weights = "data/weights/default.toml";         ///< Luenberger design weights (gains)
+  std::string kalman_weights = "data/weights/kalman.toml";  ///< Q, R of the settings ekf, ukf (docs/observer.md sec. 10.7)
   std::vector<double> schedule_speeds_kph{30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130};
   std::uint64_t seed = 20241010;  ///< base seed of the IMU noise (per run: seed_from_label)
   bool figures = true;            ///< gnuplot PNGs (gnuplot must be installed)
