@@ -18,6 +18,7 @@ void BM_PaperSuite(benchmark::State& st) {
   o.paper_sensors = src + "/data/sensors/paper.toml";
   o.imu_sensors = src + "/data/sensors/imu.toml";
   o.weights = src + "/data/weights/default.toml";
+  o.kalman_weights = src + "/data/weights/kalman.toml";
   o.figures = st.range(0) != 0;
   const fs::path out = fs::temp_directory_path() / ("moto_bench_paper_" + std::to_string(::getpid()));
   o.out_dir = out.string();

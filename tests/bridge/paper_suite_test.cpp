@@ -64,6 +64,7 @@ suite::SuiteOptions options(const fs::path& dir) {
   o.paper_sensors = test::source_path("data/sensors/paper.toml");
   o.imu_sensors = test::source_path("data/sensors/imu.toml");
   o.weights = test::source_path("data/weights/default.toml");
+  o.kalman_weights = test::source_path("data/weights/kalman.toml");
   o.schedule_speeds_kph = {30, 40, 50, 60, 70};
   o.plants = {runs::to_string(runs::default_plant_kinds().front())};  // matched with Simbody, else jourdain
   o.jobs = 2;
