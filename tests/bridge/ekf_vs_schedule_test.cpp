@@ -61,10 +61,13 @@ WindowMean window_mean(const bridge::EstimationResult& e, const std::vector<Stat
   return {m, std::sqrt(var / n_eff)};
 }
 
-/// Runs the schedule and the EKF of the suite on `matched` at the three design speeds with the IMU set
-/// `imu` (noise on, one seeded realisation for both) and checks the per-state criterion of the file's
-/// head on every state but psi and `skip`, and the scaled norm over all states but psi.
-void compare_at_design_speeds(const SensorSet& imu, const std::vector<int>& skip) {
+/// Runs the schedule and the EKF of the suite on `matched` at the three design speeds, both designed
+/// for the IMU set of data/sensors/imu.toml, fed the measurements synthesised with `stream` (that set
+/// with some noise densities or biases changed; one seeded realisation for both), and checks the
+/// per-state criterion of the file's head on every state but psi and `skip`, and the scaled norm
+/// over all states but psi.
+void compare_at_design_speeds(const SensorSet& stream, const std::vector<int>& skip) {
+  const SensorSet imu = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
   const obs::DesignWeights w = io::load_weights(test::source_path("data/weights/default.toml"));
   const obs::DesignWeights wk = io::load_weights(test::source_path("data/weights/kalman.toml"));
   obs::DesignOptions dopt;
@@ -89,7 +92,7 @@ void compare_at_design_speeds(const SensorSet& imu, const std::vector<int>& skip
     const State scale = nominal_scales(p, s.speed);
     const double window = std::min(s.estimation.final_window, rec.samples.back().t - rec.samples.front().t);
     ++seed;
-    bridge::SensorNoise noise_s(imu, s.sample_rate, seed), noise_e(imu, s.sample_rate, seed);  // one realisation
+    bridge::SensorNoise noise_s(stream, s.sample_rate, seed), noise_e(stream, s.sample_rate, seed);  // one realisation
     const auto y = runs::measurements(rec);
     const bridge::EstimationResult es = bridge::run_estimation(rec, y, sched, noise_s, X0, window, scale);
     const bridge::EstimationResult ee = bridge::run_estimation(rec, y, ekf, noise_e, X0, window, scale);
@@ -118,11 +121,20 @@ void compare_at_design_speeds(const SensorSet& imu, const std::vector<int>& skip
 // The suite's IMU stream (noise and bias). The longitudinal channel (v_x and the wheel spin rates,
 // tied by v_x ~ theta_dot R) is left out of the per-state check: its static error is the response to
 // the IMU biases that neither observer models, and it passes through each observer's own
-// longitudinal gain (the next case shows the difference vanishes without biases); it stays in the
+// longitudinal gain (the last case shows the difference vanishes without biases); it stays in the
 // norm.
 BOOST_AUTO_TEST_CASE(ekf_static_errors_no_worse_than_the_schedule_on_matched) {
   compare_at_design_speeds(io::load_sensor_set(test::source_path("data/sensors/imu.toml")),
                            {ix::v_x, ix::thf_dot, ix::thr_dot});
+}
+
+// The biases alone (white noise off): the static error is then the deterministic bias response and
+// the allowance only the window's residual ripple, so an EKF whose noisy estimate hides a larger
+// systematic error behind a large se on the suite's stream fails here.
+BOOST_AUTO_TEST_CASE(bias_response_no_worse_than_the_schedule) {
+  SensorSet imu = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  for (ChannelSpec& c : imu.channels) c.noise_density = 0.0;
+  compare_at_design_speeds(imu, {ix::v_x, ix::thf_dot, ix::thr_dot});
 }
 
 // The same IMU without its biases (noise only): every state, the longitudinal channel included.
