@@ -2,7 +2,8 @@
 // speeds of scenarios/paper (straight_50kph, straight_80kph, straight_100kph), the EKF of the suite
 // (data/weights/kalman.toml, prior P0 = diag(N^2), settings.cpp) has static errors no worse than the
 // scheduled Luenberger observer of the suite (IMU schedule over the suite's grid, default.toml),
-// both fed the same IMU stream (noise and bias on, one seeded realisation for both).
+// both fed the same IMU stream (one seeded realisation for both): the suite's (noise and bias),
+// the biases alone, the noise alone (the three cases below).
 //
 // Static error of state i: the mean of e_k = X_hat_k - X_k over the scenario's final window
 // (bridge::run_estimation). "No worse", per state (psi left out: undetectable, open loop in both):
