@@ -28,8 +28,9 @@ std::vector<std::string> channel_list(const SensorSet& s) {
   return out;
 }
 
-/// Runs an observer over the samples: u (N, 4) [N m], y (N, m); row k of the result (N, 14) is the
-/// estimate after sample k. Discrete: dt is the design's; continuous: dt [s] given.
+/// Runs an observer over the samples: u (N, 4) [N m], y (N, m), sample k at t_k = k dt with u_k
+/// applied from t_k on and y_k read with u_k in force; row k of the result (N, 14) is the
+/// estimate at t_k (docs/observer.md sec. 5). Discrete: dt is the design's; continuous: dt [s] given.
 Eigen::MatrixXd run_observer(const obs::ObserverDesign& d, const Eigen::MatrixXd& u, const Eigen::MatrixXd& y,
                              const std::optional<State>& X0, bool discrete, double dt) {
   if (u.cols() != iu::n || y.cols() != d.outputs() || u.rows() != y.rows()) {
@@ -44,12 +45,12 @@ Eigen::MatrixXd run_observer(const obs::ObserverDesign& d, const Eigen::MatrixXd
     if (!(dt > 0.0)) throw std::invalid_argument("estimate: the continuous observer needs dt > 0 [s]");
     o = std::make_unique<obs::LinearObserver>(d);
   }
-  o->set_estimate(X0 ? *X0 : d.X_star);
+  o->reset(X0 ? *X0 : d.X_star);
   Eigen::MatrixXd X_hat(u.rows(), ix::n);
   for (Eigen::Index k = 0; k < u.rows(); ++k) {
-    const Input uk = u.row(k).transpose();
-    const Eigen::VectorXd yk = y.row(k).transpose();
-    X_hat.row(k) = o->step(uk, yk, dt).transpose();
+    // Sample k (sample.hpp): t_k = k dt, u_k applied from t_k on, y_k read with u_k in force.
+    obs::SensorSample smp{static_cast<double>(k) * dt, u.row(k).transpose(), y.row(k).transpose()};
+    X_hat.row(k) = o->update(smp).transpose();
   }
   return X_hat;
 }

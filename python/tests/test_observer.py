@@ -52,13 +52,13 @@ def test_estimate_converges_on_simulated_measurements(vehicle, eq80):
     n = 1000  # 5 s at 200 Hz
     u = np.tile(eq80.u, (n + 1, 1))
     tr = moto.simulate(vehicle, eq80.X, u, duration=n * dt, sample_dt=dt)
-    # Sample k's input is the one held over the step ending there (u_k = u_{k-1} of the run).
-    y = np.array([moto.measure(vehicle, s, tr.Z[k, :14], tr.u[k - 1]) for k in range(1, n + 1)])
+    # Sample k (docs/observer.md sec. 5): t_k = k dt, u_k applied from t_k on, y_k read with u_k.
+    y = np.array([moto.measure(vehicle, s, tr.Z[k, :14], tr.u[k]) for k in range(n)])
     X0 = eq80.X.copy()
     X0[moto.state_index("v_x")] += 1.0  # 1 m/s initial speed error: the slowest mode
     X_hat = moto.estimate(d, tr.u[:n], y, X0=X0)
     assert X_hat.shape == (n, 14)
-    err = np.abs(X_hat[:, moto.state_index("v_x")] - tr.Z[1:, moto.state_index("v_x")])
+    err = np.abs(X_hat[:, moto.state_index("v_x")] - tr.Z[:n, moto.state_index("v_x")])
     # After the fast modes have died out (by 2 s the next discrete eigenvalue, |z| = 0.963, has
     # shrunk (0.963 / 0.997)^400 ~ 1e-6 relative to the slowest), the speed error decays exactly at
     # the slowest discrete observer eigenvalue's rate ln|z| / dt (about -0.585 1/s, the sampled

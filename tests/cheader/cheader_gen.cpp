@@ -46,7 +46,7 @@ int main(int argc, char** argv) {
   Lcg r;
   moto::State x0;  // initial deviation: 1 % of each state's equilibrium size, or 0.01 of its unit
   for (int i = 0; i < moto::ix::n; ++i) x0(i) = 0.01 * r.next() * std::max(1.0, std::abs(d.X_star(i)));
-  o->set_estimate(d.X_star + x0);
+  o->reset(d.X_star + x0);
   const int N = 400, m = d.outputs();  // 2 s at 200 Hz
   std::FILE* f = std::fopen((out + "/bike_reference.txt").c_str(), "w");
   if (!f) return 1;
@@ -58,7 +58,8 @@ int main(int argc, char** argv) {
     for (int j = 0; j < moto::iu::n; ++j) u(j) += 2.0 * r.next();  // +-2 N m
     Eigen::VectorXd y = d.y_star;
     for (int j = 0; j < m; ++j) y(j) += 0.05 * r.next() * std::max(1.0, std::abs(d.y_star(j)));
-    const moto::State& X_hat = o->step(u, y, d.discrete->dt);
+    // Sample k of the stream (sample.hpp): t_k = k dt, u_k, y_k read with u_k in force.
+    const moto::State& X_hat = o->update({k * d.discrete->dt, u, y});
     for (int j = 0; j < moto::iu::n; ++j) std::fprintf(f, "%.17g ", u(j));
     for (int j = 0; j < m; ++j) std::fprintf(f, "%.17g ", y(j));
     for (int i = 0; i < moto::ix::n; ++i) std::fprintf(f, "%.17g ", X_hat(i));

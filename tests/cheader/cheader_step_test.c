@@ -1,10 +1,10 @@
 /* C99 test of the step function in the generated observer header (bike_gain.h, prefix BIKE):
  * replays the C++ runtime's reference run (bike_reference.txt) and requires the C estimate to
  * match it to 1e-12 of max(1, |X_hat_i|) in every state at every step.
- * Tolerance: both sides sum the same NX + NU + NY = 26 products per state in a different order,
- * ~26 eps = 6e-15 of the summed magnitudes per step; the error dynamics contract by the largest
+ * Tolerance: both sides sum the same NX + 2 NU + NY = 30 products per state in a different order,
+ * ~30 eps = 7e-15 of the summed magnitudes per step; the error dynamics contract by the largest
  * discrete observer eigenvalue |z| = 0.965 (docs/observer.md sec. 4), so the accumulated
- * difference stays below 6e-15 / (1 - 0.965) ~ 2e-13 of the state's scale; 1e-12 leaves a factor 5. */
+ * difference stays below 7e-15 / (1 - 0.965) ~ 2e-13 of the state's scale; 1e-12 leaves a factor 5. */
 #include <math.h>
 #include <stdio.h>
 
@@ -13,7 +13,7 @@
 int main(int argc, char** argv) {
   FILE* f;
   int N, nx, nu, ny, k, i;
-  double x[BIKE_NX], u[BIKE_NU], y[BIKE_NY], X_ref[BIKE_NX], X_hat[BIKE_NX];
+  double x[BIKE_NX], u[BIKE_NU], u_prev[BIKE_NU], y[BIKE_NY], X_ref[BIKE_NX], X_hat[BIKE_NX];
   double worst = 0.0;
   if (argc != 2 || !(f = fopen(argv[1], "r"))) {
     fprintf(stderr, "usage: cheader_step_test bike_reference.txt\n");
@@ -33,7 +33,11 @@ int main(int argc, char** argv) {
       if (fscanf(f, "%lf", &y[i]) != 1) return 1;
     for (i = 0; i < BIKE_NX; ++i)
       if (fscanf(f, "%lf", &X_ref[i]) != 1) return 1;
-    BIKE_step(x, u, y, X_hat);
+    if (k == 0)
+      BIKE_start(x, u, y, X_hat); /* sample 0: the update of the prior */
+    else
+      BIKE_step(x, u_prev, u, y, X_hat);
+    for (i = 0; i < BIKE_NU; ++i) u_prev[i] = u[i];
     for (i = 0; i < BIKE_NX; ++i) {
       const double scale = fabs(X_ref[i]) > 1.0 ? fabs(X_ref[i]) : 1.0;
       const double e = fabs(X_hat[i] - X_ref[i]) / scale;

@@ -75,33 +75,92 @@ void emit_matrix(std::ostream& os, const std::string& name, const Eigen::MatrixX
   os << "};\n\n";
 }
 
-/// Self-contained C99 step of the discrete observer (current-estimate form), appended to the
-/// header when the design has a discrete part. Same arithmetic as obs::DiscreteObserver::step:
-/// x <- PHI x + GAMMA_U (u - U_STAR) + L (y - Y_STAR), X_hat = X_STAR + x.
+/// Self-contained C99 runtime of the discrete observer (current-estimate form), appended to the
+/// header when the design has a discrete part. Same arithmetic, in the same order, as
+/// obs::DiscreteObserver (observer.hpp; sample timing of docs/observer.md sec. 5):
+///   sample 0:  x <- ILC x + L dy_0 - LD du_0
+///   k >= 1:    x <- PHI x + GAMMA_U du_{k-1} + L dy_k - LD du_k,   X_hat = X_STAR + x.
 void emit_c_step(std::ostream& os, const std::string& P) {
-  os << "/* One observer step every " << P << "_DT seconds (C99, no allocation, no library calls).\n"
-     << " * x: deviation estimate x = X_hat - X_STAR [" << P << "_NX], updated in place; start with\n"
-     << " * x = 0 (X_hat = X_STAR) or with the deviation of any initial estimate.\n"
-     << " * u: inputs held over the step [" << P << "_NU] (N m); y: measurements at its end [" << P << "_NY]\n"
-     << " * (channel order and units of " << P << "_Y_STAR). X_hat: the estimate [" << P << "_NX], may be NULL. */\n"
-     << "static inline void " << P << "_step(double x[" << P << "_NX], const double u[" << P << "_NU],\n"
-     << "    const double y[" << P << "_NY], double X_hat[" << P << "_NX]) {\n"
-     << "  double du[" << P << "_NU], dy[" << P << "_NY], xn[" << P << "_NX];\n"
-     << "  int i, j;\n"
-     << "  for (j = 0; j < " << P << "_NU; ++j) du[j] = u[j] - " << P << "_U_STAR[j];\n"
-     << "  for (j = 0; j < " << P << "_NY; ++j) dy[j] = y[j] - " << P << "_Y_STAR[j];\n"
-     << "  for (i = 0; i < " << P << "_NX; ++i) {\n"
-     << "    double s = 0.0;\n"
-     << "    for (j = 0; j < " << P << "_NX; ++j) s += " << P << "_PHI[i][j] * x[j];\n"
-     << "    for (j = 0; j < " << P << "_NU; ++j) s += " << P << "_GAMMA_U[i][j] * du[j];\n"
-     << "    for (j = 0; j < " << P << "_NY; ++j) s += " << P << "_L[i][j] * dy[j];\n"
-     << "    xn[i] = s;\n"
-     << "  }\n"
-     << "  for (i = 0; i < " << P << "_NX; ++i) {\n"
-     << "    x[i] = xn[i];\n"
-     << "    if (X_hat) X_hat[i] = " << P << "_X_STAR[i] + xn[i];\n"
-     << "  }\n"
-     << "}\n\n";
+  const std::string NX = P + "_NX", NU = P + "_NU", NY = P + "_NY";
+  os << "/* Shared body of " << P << "_start and " << P << "_step: x <- M x [+ GAMMA_U du_prev] + L dy - LD du. */
+"
+     << "static inline void " << P << "_update_(const double M[" << NX << "][" << NX << "], double x[" << NX
+     << "],
+    const double* u_prev, const double u[" << NU << "], const double y[" << NY << "], double X_hat["
+     << NX << "]) {
+"
+     << "  double dup[" << NU << "], du[" << NU << "], dy[" << NY << "], xn[" << NX << "];
+"
+     << "  int i, j;
+"
+     << "  for (j = 0; j < " << NU << "; ++j) {
+"
+     << "    du[j] = u[j] - " << P << "_U_STAR[j];
+"
+     << "    dup[j] = u_prev ? u_prev[j] - " << P << "_U_STAR[j] : 0.0;
+"
+     << "  }
+"
+     << "  for (j = 0; j < " << NY << "; ++j) dy[j] = y[j] - " << P << "_Y_STAR[j];
+"
+     << "  for (i = 0; i < " << NX << "; ++i) {
+"
+     << "    double s = 0.0;
+"
+     << "    for (j = 0; j < " << NX << "; ++j) s += M[i][j] * x[j];
+"
+     << "    if (u_prev)
+"
+     << "      for (j = 0; j < " << NU << "; ++j) s += " << P << "_GAMMA_U[i][j] * dup[j];
+"
+     << "    for (j = 0; j < " << NY << "; ++j) s += " << P << "_L[i][j] * dy[j];
+"
+     << "    for (j = 0; j < " << NU << "; ++j) s -= " << P << "_LD[i][j] * du[j];
+"
+     << "    xn[i] = s;
+"
+     << "  }
+"
+     << "  for (i = 0; i < " << NX << "; ++i) {
+"
+     << "    x[i] = xn[i];
+"
+     << "    if (X_hat) X_hat[i] = " << P << "_X_STAR[i] + xn[i];
+"
+     << "  }
+"
+     << "}
+
+"
+     << "/* The observer's runtime, one call per sample every " << P << "_DT seconds (C99, no allocation, no
+"
+     << " * library calls). x: deviation estimate x = X_hat - X_STAR [" << NX << "], updated in place; set
+"
+     << " * it to the prior's deviation (0: X_hat = X_STAR) before sample 0. u: the inputs recorded with
+"
+     << " * the sample [" << NU << "] (N m), applied from this sample on; u_prev: those of the previous
+"
+     << " * sample; y: the measurements of the sample, read with u in force [" << NY << "] (channel order
+"
+     << " * and units of " << P << "_Y_STAR). X_hat: the estimate at the sample [" << NX << "], may be NULL. */
+"
+     << "static inline void " << P << "_start(double x[" << NX << "], const double u[" << NU
+     << "], const double y[" << NY << "],
+    double X_hat[" << NX << "]) {
+"
+     << "  " << P << "_update_(" << P << "_ILC, x, 0, u, y, X_hat);
+"
+     << "}
+"
+     << "static inline void " << P << "_step(double x[" << NX << "], const double u_prev[" << NU
+     << "], const double u[" << NU << "],
+    const double y[" << NY << "], double X_hat[" << NX << "]) {
+"
+     << "  " << P << "_update_(" << P << "_PHI, x, u_prev, u, y, X_hat);
+"
+     << "}
+
+";
 }
 
 }  // namespace
@@ -121,8 +180,10 @@ std::string gain_header(const obs::ObserverDesign& d, const std::string& P) {
      << " * Deviation coordinates: x = X - X_STAR, du = u - U_STAR, dy = y - Y_STAR.\n"
      << " * Continuous (eq. 50a): dx/dt = (A - G C) x + G dy + (B - G D) du.\n";
   if (d.discrete)
-    os << " * Discrete, current-estimate form, every DT seconds (u held over the step, y at its end):\n"
-       << " *   x = PHI x + GAMMA_U du + L dy,  PHI = (I - L C) AD,  GAMMA_U = (I - L C) BD - L D.\n";
+    os << " * Discrete, current-estimate form, every DT seconds (u_k applied from sample k on, y_k read\n"
+       << " * with u_k in force): x_0 = ILC x_prior + L dy_0 - LD du_0, then\n"
+       << " *   x_k = PHI x_{k-1} + GAMMA_U du_{k-1} + L dy_k - LD du_k,\n"
+       << " *   PHI = (I - L C) AD,  GAMMA_U = (I - L C) BD,  LD = L D,  ILC = I - L C.\n";
   os << " * Undetectable states (no gain, propagated open loop):";
   for (int s : d.undetectable_states) os << " " << kStateNames[static_cast<std::size_t>(s)];
   if (d.undetectable_states.empty()) os << " none";
@@ -153,7 +214,10 @@ std::string gain_header(const obs::ObserverDesign& d, const std::string& P) {
     emit_matrix(os, P + "_BD", dd.Bd, S, U, "BD: ZOH input matrix", "row unit per unit of column j");
     emit_matrix(os, P + "_L", dd.L, S, Y, "L: discrete current-estimate gain", "row unit per unit of column j");
     emit_matrix(os, P + "_PHI", ILC * dd.Ad, S, S, "PHI = (I - L C) AD", "row unit per unit of column j");
-    emit_matrix(os, P + "_GAMMA_U", ILC * dd.Bd - dd.L * d.D, S, U, "GAMMA_U = (I - L C) BD - L D",
+    emit_matrix(os, P + "_ILC", ILC, S, S, "ILC = I - L C (the update of sample 0)", "row unit per unit of column j");
+    emit_matrix(os, P + "_GAMMA_U", ILC * dd.Bd, S, U, "GAMMA_U = (I - L C) BD, applied to du_{k-1}",
+                "row unit per unit of column j");
+    emit_matrix(os, P + "_LD", dd.L * d.D, S, U, "LD = L D, applied to du_k (y_k is read with u_k in force)",
                 "row unit per unit of column j");
   }
   if (d.discrete) emit_c_step(os, P);
