@@ -32,7 +32,10 @@ Equilibrium straight_running_equilibrium(const VehicleParams& p, const ModelConf
   X(ix::v_x) = V;
   X(ix::thf_dot) = V / p.front_wheel.radius;
   X(ix::thr_dot) = V / p.rear_wheel.radius;
-  X(ix::F_rx) = drag;
+  // Rolling resistance acts at the contact points (docs/model.md sec. 8.1): each wheel's spin
+  // balance makes its slip force cancel it, F_x = f_r F_z, and the drive torque balances the drag.
+  X(ix::F_fx) = p.front_wheel.rolling_resistance * loads.F_fz;
+  X(ix::F_rx) = drag + p.rear_wheel.rolling_resistance * loads.F_rz;
   Input u = Input::Zero();
   u(iu::tau_D) = drag * p.rear_wheel.radius;
 

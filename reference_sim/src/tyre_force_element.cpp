@@ -49,7 +49,9 @@ ContactSample TyreForceElement::evaluate_one(const State& s, int k, const Vec4& 
   c.Fx_ss = ss.Fx;
   c.Fy_ss = ss.Fy;
   detail::relax(w, F, k, c);
-  c.force = c.Fx * c.t + c.Fy * c.n + c.Fz * z;
+  // Rolling resistance along t at P, the realistic plant's law (docs/model.md sec. 8.1).
+  const double F_roll = -w.rolling_resistance * c.Fz * std::tanh(c.V_cx / w.rolling_sign_speed);
+  c.force = (c.Fx + F_roll) * c.t + c.Fy * c.n + c.Fz * z;
   return c;
 }
 

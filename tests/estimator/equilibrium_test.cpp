@@ -27,6 +27,30 @@ BOOST_AUTO_TEST_CASE(reference_values_80_kph_spec_7) {
     MOTO_CHECK_CLOSE(eq.X(k), 0.0, Tol{0.0, 0.0}, std::string("lateral state ") + kStateNames[k]);
 }
 
+BOOST_AUTO_TEST_CASE(rolling_resistance_reference_values_80_kph) {
+  // docs/model.md sec. 8.1: the rolling resistance acts at the contact points, so each wheel's spin
+  // balance makes its slip force cancel it (F_fx = f_r F_fz, F_rx = drag + f_r F_rz) and the drive
+  // torque balances the drag alone: tau_D = R_r (F_rx - f_r F_rz). tanh(V / 0.1 m/s) = 1 in double
+  // at 22 m/s, so these are exact identities; bounds: Newton's scaled residual 1e-10 times the
+  // static load (the force rows' scale), and the spec 7 values without rolling resistance.
+  const VehicleParams& p = test::gsxr1000_rolling();
+  const StaticLoads loads = static_loads(p);
+  const double f_r = p.front_wheel.rolling_resistance;
+  BOOST_REQUIRE_EQUAL(f_r, 0.015);
+  const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, 80 / 3.6);
+  const Equilibrium eq0 = straight_running_equilibrium(test::gsxr1000(), ModelConfig{}, 80 / 3.6);
+  const double tol = 1e-10 * loads.F_rz;
+  MOTO_CHECK_CLOSE(eq.X(ix::F_fx), f_r * loads.F_fz, Tol{0.0, tol}, "F_fx = f_r F_fz");
+  MOTO_CHECK_CLOSE(eq.X(ix::F_rx), eq0.X(ix::F_rx) + f_r * loads.F_rz, Tol{0.0, tol}, "F_rx = drag + f_r F_rz");
+  MOTO_CHECK_CLOSE(eq.u(iu::tau_D), eq0.u(iu::tau_D), Tol{0.0, tol * p.rear_wheel.radius}, "tau_D = R_r drag");
+  MOTO_CHECK_CLOSE(eq.X(ix::F_fx), 22.41, Tol{0.0, 0.005}, "f_r F_fz = 0.015 * 1494.3 N");
+  MOTO_CHECK_CLOSE(eq.X(ix::F_rx), 92.91 + 22.17, Tol{0.0, 0.01}, "drag + 0.015 * 1478.1 N");
+  // The slip the extra force needs: the front wheel now turns faster than V / R_f.
+  BOOST_CHECK_GT(eq.X(ix::thf_dot), eq.speed / p.front_wheel.radius);
+  const State hX = h<double>(p, ModelConfig{}, eq.X, eq.u);
+  BOOST_CHECK_LT(hX.cwiseAbs().maxCoeff(), 1e-10 * loads.F_rz);
+}
+
 BOOST_AUTO_TEST_CASE(h_vanishes_at_equilibrium_all_speeds_and_profiles) {
   const VehicleParams& p = test::gsxr1000();
   for (ModelConfig cfg : {ModelConfig{}, ModelConfig::paper()}) {

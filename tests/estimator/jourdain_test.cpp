@@ -118,10 +118,13 @@ BOOST_AUTO_TEST_CASE(power_balance_all_profiles) {
   // Step 1e-6 s; terms are ~1e3..1e5 W; truncation ~(h * 1e3 1/s)^2 ~ 1e-6 relative at worst for the
   // fastest rates, round-off ~ eps * E / h ~ 1e-16 * 1e6 J / 1e-6 s = 1e-4 W. Bound: 1e-6 of the sum of
   // |power terms| + 1e-3 W.
+  // Run on the data set and with rolling resistance on (docs/model.md sec. 8.1): its force acts at P
+  // along t and so does power F_roll t.v_P, the slip velocity times F_roll.
   test::StateSampler s(13);
-  const VehicleParams& p = test::gsxr1000();
   const double ht = 1e-6;
+  for (const VehicleParams* pp : {&test::gsxr1000(), &test::gsxr1000_rolling()})
   for (const ModelConfig& cfg : all_configs()) {
+    const VehicleParams& p = *pp;
     for (int i = 0; i < 25; ++i) {
       const Sample x = sample(s);
       const auto e = evaluate_model<double>(p, cfg, x.q, x.v, x.F, x.u);
@@ -144,8 +147,12 @@ BOOST_AUTO_TEST_CASE(power_balance_all_profiles) {
         const int wb = w == kFront ? kFrontWheel : kRearWheel;
         const auto& ts = e.tyre[w];
         const double Fx = x.F(w == kFront ? 0 : 1), Fy = x.F(w == kFront ? 2 : 3);
-        const Eigen::Vector3d F = cfg.profile == ForceProfile::corrected ? Eigen::Vector3d(ts.t_O * Fx + ts.n_O * Fy + z * ts.Fz)
+        Eigen::Vector3d F = cfg.profile == ForceProfile::corrected ? Eigen::Vector3d(ts.t_O * Fx + ts.n_O * Fy + z * ts.Fz)
                                                                           : Eigen::Vector3d(x_V * Fx + y_V * Fy + z * ts.Fz);
+        // Rolling resistance recomputed from its law, not read from the model: -f_r Fz tanh(V_cx / v_s) t.
+        const WheelParams& wp = w == kFront ? p.front_wheel : p.rear_wheel;
+        const double F_roll = -wp.rolling_resistance * ts.Fz * std::tanh(ts.V_c_O.dot(ts.t_O) / wp.rolling_sign_speed);
+        F += ts.t_O * F_roll;
         const Eigen::Vector3d v_P = m.v[wb] + m.w[wb].cross(ts.p_OP_O - P.p_OBcm_O[wb]);
         add(F.dot(v_P));
       }
@@ -230,7 +237,9 @@ BOOST_AUTO_TEST_CASE(mirror_symmetry) {
   // The spec's MF-MC combined-slip weight cos(rcy1 atan(rby1 cos(atan(rby2 (beta - rby3))) kappa)) is
   // not even in beta when rby3 != 0 (a real tyre asymmetry, docs/model.md), so the exact mirror
   // test uses a copy of the data with rby3 = 0; the next case shows rby3 is the only asymmetry.
-  VehicleParams sym = test::gsxr1000();
+  // Also with rolling resistance on (docs/model.md sec. 8.1): it is even in the lateral motion.
+  for (const VehicleParams* pp : {&test::gsxr1000(), &test::gsxr1000_rolling()}) {
+  VehicleParams sym = *pp;
   sym.front_wheel.mfmc.rby3 = 0.0;
   sym.rear_wheel.mfmc.rby3 = 0.0;
   Eigen::Matrix<double, 14, 1> m;
@@ -249,6 +258,7 @@ BOOST_AUTO_TEST_CASE(mirror_symmetry) {
       for (int k = 0; k < ix::n; ++k)
         MOTO_CHECK_CLOSE(h2(k), Mx(k) * h1(k), Tol{0.0, 1e-12 * scale}, std::string("mirrored ") + kStateNames[k]);
     }
+  }
   }
 }
 

@@ -151,6 +151,9 @@ void check_common_table1(const moto::VehicleParams& p) {
   MOTO_CHECK_CLOSE(p.rear_wheel.sigma_x, 0.025, kExact, "sigma_rx");
   MOTO_CHECK_CLOSE(p.front_wheel.sigma_y, 0.200, kExact, "sigma_fy");
   MOTO_CHECK_CLOSE(p.rear_wheel.sigma_y, 0.200, kExact, "sigma_ry");
+  // The paper's data set has no rolling resistance (docs/model.md sec. 8.1).
+  BOOST_TEST(p.front_wheel.rolling_resistance == 0.0);
+  BOOST_TEST(p.rear_wheel.rolling_resistance == 0.0);
 
   MOTO_CHECK_CLOSE(p.C_d, 0.52, kExact, "C_d");
   MOTO_CHECK_CLOSE(p.A_v, 0.6, kExact, "A_v");
@@ -355,6 +358,19 @@ BOOST_AUTO_TEST_CASE(non_positive_relaxation_length) {
   expect_refusal(replace_once(good_text(), "sigma_x = 0.025  # m — Table 1 (sigma_fx)",
                               "sigma_x = 0  # m — Table 1 (sigma_fx)"),
                  "front_wheel.sigma_x", "(0, inf) m");
+}
+
+BOOST_AUTO_TEST_CASE(rolling_resistance_key) {
+  // Optional per wheel (docs/model.md sec. 8.1): read when present, refused outside [0, 0.2].
+  const std::string key = "rolling_resistance = 0.0  # — f_r, as the front";
+  const auto p = moto::io::load_vehicle_from_string(replace_once(good_text(), key, "rolling_resistance = 0.015\nrolling_sign_speed = 0.2"), "rr.toml");
+  BOOST_TEST(p.rear_wheel.rolling_resistance == 0.015);
+  BOOST_TEST(p.rear_wheel.rolling_sign_speed == 0.2);
+  BOOST_TEST(p.front_wheel.rolling_sign_speed == 0.1);  // absent: the realistic plant's 0.1 m/s
+  const auto q = moto::io::load_vehicle_from_string(replace_once(good_text(), key, ""), "absent.toml");
+  BOOST_TEST(q.rear_wheel.rolling_resistance == 0.0);
+  expect_refusal(replace_once(good_text(), key, "rolling_resistance = -0.01"), "rear_wheel.rolling_resistance", "[0, 0.2]");
+  expect_refusal(replace_once(good_text(), key, "rolling_sign_speed = 0"), "rear_wheel.rolling_sign_speed", "(0, inf) m/s");
 }
 
 BOOST_AUTO_TEST_CASE(negative_coefficients) {

@@ -25,6 +25,18 @@ BOOST_AUTO_TEST_CASE(jourdain_vs_simbody_200_random_states) {
   BOOST_TEST(r.passed());
 }
 
+// Same with rolling resistance on (docs/model.md sec. 8.1), same norms and bound: the matched plant
+// applies -f_r F_z tanh(V_cx / v_s) t at P as the Jourdain model does.
+BOOST_AUTO_TEST_CASE(rolling_resistance_on) {
+  const moto::VehicleParams& p = moto::test::gsxr1000_rolling();
+  const moto::sim::CrosscheckResult r = moto::sim::crosscheck_instant(p, 100, 20241011);
+  BOOST_TEST_MESSAGE(r.summary());
+  BOOST_TEST(r.passed());
+  // Not vacuous: the plant without rolling resistance against the model with it fails the bound.
+  const auto r_off = moto::sim::crosscheck_instant(p, moto::test::gsxr1000(), 20, 11, moto::ModelConfig{});
+  BOOST_TEST(r_off.tyre_rates.error + r_off.v_dot.error > 10 * r_off.bound);
+}
+
 // Same with the `linear` tyre law and combined slip off: the comparison must not depend on MF-MC.
 BOOST_AUTO_TEST_CASE(linear_law_no_combined_slip) {
   const moto::VehicleParams p = moto::test::gsxr1000();

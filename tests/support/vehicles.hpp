@@ -14,4 +14,15 @@ inline const VehicleParams& gsxr1000_paper() {
   static const VehicleParams p = io::load_vehicle(source_path("data/vehicles/gsxr1000_paper.toml"));
   return p;
 }
+/// The default data set with rolling resistance on: f_r = 0.015 per tyre, the realistic plant's
+/// value (data/vehicles/gsxr1000_realistic.toml), smoothing speed 0.1 m/s (docs/model.md sec. 8.1).
+inline const VehicleParams& gsxr1000_rolling() {
+  static const VehicleParams p = [] {
+    VehicleParams q = gsxr1000();
+    q.name += " + rolling resistance";
+    q.front_wheel.rolling_resistance = q.rear_wheel.rolling_resistance = 0.015;
+    return q;
+  }();
+  return p;
+}
 }  // namespace moto::test

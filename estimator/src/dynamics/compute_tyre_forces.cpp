@@ -1,6 +1,7 @@
 // Stage 5 of docs/model.md sec. 15: tyres (docs/model.md sec. 8). Contact point and frame, slips
 // of the contact point fixed in the carrier, steady-state force, relaxation rates of eq. (9) as
-// corrected, and the generalized force of the relaxed force applied at the wheel's material point.
+// corrected, rolling resistance (sec. 8.1), and the generalized force of the relaxed force and the
+// rolling resistance applied at the wheel's material point.
 #include "moto/estimator/dynamics/algorithms.hpp"
 
 #include <cmath>
@@ -24,7 +25,7 @@ Vec7<T> generalized_force(const BodyKinematics<T>& b, const Vec3<T>& r_CP, const
 
 /// Contact point, contact frame and slips of tyre w (writes d.tyre[w] but the forces).
 template <class T> void contact(const Model& m, Data<T>& d, int w) {
-  using std::abs; using std::asin; using std::sqrt;
+  using std::abs; using std::asin; using std::sqrt; using std::tanh;
   const TyreConstants& tc = m.tyre[w];
   const BodyKinematics<T>& wb = d.body[tc.wheel_body];
   const Vec3<T> z_O(T(0.0), T(0.0), T(1.0));
@@ -50,6 +51,8 @@ template <class T> void contact(const Model& m, Data<T>& d, int w) {
   ts.beta = -V_cy / ts.V_ref;
   ts.gamma = -asin(k_w(2));
   ts.Fz = T(tc.Fz);
+  // docs/model.md sec. 8.1: opposes V_cx, smooth sign through zero (the realistic plant's law).
+  ts.F_roll = -tc.wheel.rolling_resistance * ts.Fz * tanh(V_cx / tc.wheel.rolling_sign_speed);
 }
 
 }  // namespace
@@ -74,7 +77,8 @@ template <class T> void compute_tyre_forces(const Model& m, Data<T>& d, const Ty
     const Vec3<T>& r_CP = ts.p_CP_O;
     const Vec3<T>& e_x = corrected ? ts.t_O : d.x_V_O;  // directions of the relaxed forces
     const Vec3<T>& e_y = corrected ? ts.n_O : d.y_V_O;
-    d.Q_a += generalized_force(wb, r_CP, Vec3<T>(e_x * F(ix_) + e_y * F(iy_) + z_O * ts.Fz));
+    // Relaxed forces, rolling resistance along t (sec. 8.1, in both profiles) and the load at P.
+    d.Q_a += generalized_force(wb, r_CP, Vec3<T>(e_x * F(ix_) + e_y * F(iy_) + ts.t_O * ts.F_roll + z_O * ts.Fz));
     if (!d.want_force_directions) continue;
     d.G_F.col(ix_) = generalized_force(wb, r_CP, e_x);
     d.G_F.col(iy_) = generalized_force(wb, r_CP, e_y);

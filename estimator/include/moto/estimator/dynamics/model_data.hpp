@@ -37,6 +37,7 @@ template <class T> struct TyreState {
   T gamma;          ///< [rad] camber
   T Fz;             ///< [N] vertical load (static, eq. (10))
   T Fx_ss, Fy_ss;   ///< [N] steady-state forces
+  T F_roll;         ///< [N] rolling resistance along t_O, -f_r Fz tanh(V_cx / v_s) (docs/model.md sec. 8.1)
 };
 
 /// Column sparsity of the partial velocities: P_v is zero in the spin columns (wheel spins move no
