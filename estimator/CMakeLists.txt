@@ -34,3 +34,5 @@ target_sources(moto_estimator PRIVATE src/linear/care.cpp src/linear/dare.cpp sr
 target_sources(moto_estimator PRIVATE src/linear/riccati_core.cpp src/linear/riccati_checks.cpp src/linear/riccati_initial.cpp)
 # Extended and unscented Kalman filters on a generic sampled model (docs/observer.md "Kalman filters").
 target_sources(moto_estimator PRIVATE src/observer/kalman_model.cpp src/observer/ekf.cpp src/observer/ukf.cpp)
+# Augmented observers: disturbance states, their design and runtimes (docs/observer.md sec. 11).
+target_sources(moto_estimator PRIVATE src/observer/augmentation.cpp src/observer/augmented_design.cpp src/observer/augmented_observer.cpp src/observer/normal_loads.cpp)

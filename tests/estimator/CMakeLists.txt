@@ -20,3 +20,6 @@ moto_add_test(NAME kalman_model_test SOURCES observer/kalman_model_test.cpp LIBS
 
 moto_add_test(NAME model_data_test SOURCES model_data_test.cpp reference/jourdain_reference.cpp LIBS moto::estimator_io)
 moto_add_test(NAME jacobian_test SOURCES jacobian_test.cpp reference/jourdain_reference.cpp LIBS moto::estimator_io)
+# Augmented observers: detectability per sensor set, bias and resistance steps (docs/observer.md sec. 11).
+moto_add_test(NAME augmentation_test SOURCES observer/augmentation_test.cpp LIBS moto::estimator_io)
+moto_add_test(NAME normal_loads_test SOURCES observer/normal_loads_test.cpp LIBS moto::estimator_io)

@@ -1,0 +1,108 @@
+// Augmented observers (docs/observer.md sec. 11): disturbance states appended to the 14 states of
+// the linearized model for design and runtime. Each disturbance d_i is a random walk
+// (d_i' = w_i) or a first-order Gauss-Markov process (d_i' = -d_i / tau_i + w_i) with its own
+// process weight q_i = E[w_i^2] per second, and enters the model through a column e_i of the
+// state equation and a column f_i of the output equation:
+//
+//   [x; d]' = [A E; 0 A_d] [x; d] + [B; 0] du,      dy = [C F] [x; d] + D du.
+//
+// Kinds: longitudinal resistance force per axle (or one total split by the static loads), IMU
+// biases (gyro and accelerometer, per sensor axis) and wheel-speed scale factors.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "moto/estimator/observer/design.hpp"
+
+namespace moto::obs {
+
+enum class Disturbance {
+  resistance_front,   ///< [N] force -d along t at the front contact point (docs/model.md sec. 8.1)
+  resistance_rear,    ///< [N] the same at the rear contact point
+  resistance_total,   ///< [N] one force split between the contact points as the static loads
+  gyro_bias_x, gyro_bias_y, gyro_bias_z,     ///< [rad/s] added to w_x, w_y, w_z (paper set: phi_dot, -, psi_dot)
+  accel_bias_x, accel_bias_y, accel_bias_z,  ///< [m/s^2] added to f_x, f_y, f_z (paper set: v_x_dot, v_y_dot, -)
+  wheel_scale_front,  ///< [-] relative error s of the front wheel speed: y = (1 + s) theta_f_dot
+  wheel_scale_rear,   ///< [-] the same, rear
+};
+const char* to_string(Disturbance);
+const char* unit_of(Disturbance);
+/// Throws std::invalid_argument listing the allowed names.
+Disturbance parse_disturbance(const std::string& name);
+/// Nominal magnitude of a disturbance for the scaled observability report (100 N like the tyre
+/// forces; gyro 0.01 rad/s; accelerometer 0.1 m/s^2; scale factor 0.01).
+double nominal_scale(Disturbance);
+
+struct DisturbanceSpec {
+  Disturbance kind = Disturbance::resistance_total;
+  double time_constant = 0.0;   ///< [s] tau of the Gauss-Markov process; 0 = random walk
+  double process_weight = 0.0;  ///< [unit^2/s] q, intensity of w (> 0)
+};
+
+/// A selection of disturbance states (loaded from data/augmentation/*.toml, io/augmentation_loader.hpp).
+struct Augmentation {
+  std::string name;
+  std::vector<DisturbanceSpec> states;
+  int size() const { return static_cast<int>(states.size()); }
+};
+
+/// Columns of one design's augmentation. n = 14 + k.
+struct AugmentedModel {
+  Eigen::MatrixXd A;  ///< n x n [[A E]; [0 A_d]], A_d = diag(-1/tau_i or 0)
+  Eigen::MatrixXd B;  ///< n x 4, zero rows for d
+  Eigen::MatrixXd C;  ///< m x n [C F]
+  Eigen::MatrixXd D;  ///< m x 4
+  Eigen::MatrixXd Q;  ///< n x n blkdiag(Q, diag(q_i))
+  Eigen::VectorXd state_scale;  ///< n, nominal magnitudes (14 states then nominal_scale(d_i))
+};
+
+/// Builds the augmented pair from a design's exact linearization. The resistance columns are
+/// exact: the force enters the speed rows as the tyre-force column of A with opposite sign and no
+/// force-rate row, and the outputs through the output map's X_dot dependence (recomputed here by
+/// outputs_from_linearization). Throws std::invalid_argument if a bias or scale factor has no
+/// channel in the design's sensor set, or a weight or time constant is invalid.
+AugmentedModel augment(const VehicleParams& p, const ObserverDesign& d, const Augmentation& aug);
+
+/// Observability/detectability of the augmented pair (PBH and scaled Gramian, as for the base pair).
+struct AugmentedObservability {
+  bool detectable = false;            ///< (A_a, C_a) detectable with the decoupled states removed
+  std::vector<int> unobservable_disturbances;  ///< indices into Augmentation::states with a share >= 1 % of an unobservable mode
+  std::vector<int> decoupled;         ///< augmented-state indices removed (psi in `body`)
+  double gramian_lambda_min = 0.0;    ///< [s] scaled Gramian of the reduced pair, horizon 5 s
+  double gramian_condition = 0.0;
+  /// Gramian eigenvalue share of each disturbance: W~_ii of the scaled Gramian [s] (a small value
+  /// means the sensors see that disturbance weakly over the horizon).
+  Eigen::VectorXd disturbance_information;
+};
+AugmentedObservability analyze_augmented(const AugmentedModel& m, const Eigen::MatrixXd& R, int n_base = ix::n,
+                                         const ObservabilityOptions& opt = {});
+
+/// Design of an augmented observer at one speed: the base design and the augmented gains.
+struct AugmentedDesign {
+  ObserverDesign base;     ///< the 14-state design (operating point, linearization, weights)
+  Augmentation augmentation;
+  AugmentedModel model;    ///< n = 14 + k
+  AugmentedObservability observability;
+  Eigen::MatrixXd G;       ///< n x m continuous gain (CARE), zero rows on decoupled states
+  Eigen::VectorXcd observer_eigenvalues;  ///< of A_a - G C_a on the detectable part, slowest first
+  double riccati_residual = 0.0;
+  // Discrete form (exact ZOH + DARE, current-estimate gain), when base.discrete is set.
+  double dt = 0.0;          ///< [s]
+  Eigen::MatrixXd Ad, Bd;   ///< n x n, n x 4
+  Eigen::MatrixXd L;        ///< n x m filter gain
+  Eigen::VectorXcd discrete_eigenvalues;  ///< of (I - L C_a) A_d on the detectable part, largest |z| first
+  double discrete_riccati_residual = 0.0;
+
+  int states() const { return static_cast<int>(model.A.rows()); }
+  double slowest_pole() const;  ///< max Re of observer_eigenvalues [1/s]
+};
+
+/// Augments a finished base design and solves the CARE (and the DARE at base.discrete's rate).
+/// Throws std::runtime_error if the augmented pair is not detectable (naming the disturbances).
+AugmentedDesign design_augmented(const VehicleParams& p, const ObserverDesign& base, const Augmentation& aug,
+                                 const DesignOptions& opt = {});
+
+}  // namespace moto::obs

@@ -1,0 +1,23 @@
+// Augmentation files (data/augmentation/*.toml) -> moto::obs::Augmentation (docs/observer.md sec. 11).
+// Format, version 1:
+//   [augmentation]  version = 1 (required; other versions refused), name = "..." (required)
+//   [[disturbance]] kind = "<name of obs::Disturbance>" (required)
+//                   process_weight = q     [unit^2/s], > 0 (required)
+//                   time_constant = tau    [s], >= 0, 0 = random walk (optional, default 0)
+// Unknown keys, unknown kinds, a kind listed twice, bad values: moto::InputError naming file and key.
+#pragma once
+
+#include <string>
+
+#include "moto/estimator/observer/augmentation.hpp"
+#include "moto/io/input_error.hpp"
+
+namespace moto::io {
+
+/// The only format version this build reads.
+constexpr int kAugmentationVersion = 1;
+
+obs::Augmentation load_augmentation(const std::string& path);
+obs::Augmentation load_augmentation_from_string(const std::string& text, const std::string& source_name);
+
+}  // namespace moto::io

@@ -1,0 +1,22 @@
+// Gains JSON of an augmented observer (format "moto.augmented_gain", version 1; docs/observer.md
+// sec. 11): the base design's gain object under "base", the augmentation (kinds, units, time
+// constants, process weights), the augmented A, B, C, D, Q, the continuous gain G and, when
+// designed, the discrete Ad, Bd, L. Doubles in shortest round-trip form: load(write(d))
+// reproduces every matrix bit for bit, so the runtimes built from either are identical.
+#pragma once
+
+#include <string>
+
+#include "moto/estimator/observer/augmentation.hpp"
+#include "moto/io/input_error.hpp"
+
+namespace moto::io {
+
+std::string augmented_gain_json(const obs::AugmentedDesign& d);
+void write_augmented_gain_json(const std::string& path, const obs::AugmentedDesign& d);
+/// Throws moto::InputError naming file and key (format, version, shapes, unknown kinds).
+/// The observability summary is restored; the base design's full report is not (as load_gain_json).
+obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const std::string& source_name);
+obs::AugmentedDesign load_augmented_gain_json(const std::string& path);
+
+}  // namespace moto::io

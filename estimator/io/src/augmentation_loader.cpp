@@ -1,0 +1,41 @@
+// Augmentation file -> Augmentation (format: augmentation_loader.hpp, docs/observer.md sec. 11).
+#include "moto/io/augmentation_loader.hpp"
+
+#include <stdexcept>
+
+#include "moto/io/toml_reader.hpp"
+
+namespace moto::io {
+
+namespace {
+obs::Augmentation read(const TomlReader& root) {
+  obs::Augmentation a;
+  const TomlReader head = root.table("augmentation");
+  head.integer("version", kAugmentationVersion, kAugmentationVersion);
+  a.name = head.string("name");
+  for (const TomlReader& t : root.table_array("disturbance", 1)) {
+    obs::DisturbanceSpec s;
+    const std::string kind = t.string("kind");
+    try {
+      s.kind = obs::parse_disturbance(kind);
+    } catch (const std::invalid_argument& e) {
+      t.fail("kind", e.what());
+    }
+    for (const obs::DisturbanceSpec& o : a.states)
+      if (o.kind == s.kind) t.fail("kind", "'" + kind + "' is listed twice; allowed: each kind once");
+    const std::string unit = obs::unit_of(s.kind);
+    s.process_weight = t.number("process_weight", Range::positive(), unit + "^2/s");
+    s.time_constant = t.number_or("time_constant", 0.0, Range::non_negative(), "s");
+    a.states.push_back(s);
+  }
+  root.reject_unknown_keys();
+  return a;
+}
+}  // namespace
+
+obs::Augmentation load_augmentation(const std::string& path) { return read(TomlReader::from_file(path)); }
+obs::Augmentation load_augmentation_from_string(const std::string& text, const std::string& source_name) {
+  return read(TomlReader::from_string(text, source_name));
+}
+
+}  // namespace moto::io

@@ -1,0 +1,146 @@
+// Gains JSON of an augmented observer (augmented_gain_io.hpp, docs/observer.md sec. 11).
+#include "moto/io/augmented_gain_io.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <stdexcept>
+
+#include "json_reader.hpp"
+#include "moto/io/atomic_file.hpp"
+#include "moto/io/gain_io.hpp"
+
+namespace moto::io {
+
+namespace {
+
+using nlohmann::json;
+using detail::JsonReader;
+constexpr const char* kFormat = "moto.augmented_gain";
+constexpr int kVersion = 1;
+
+json mat(const Eigen::MatrixXd& M) {
+  json rows = json::array();
+  for (Eigen::Index i = 0; i < M.rows(); ++i) {
+    json r = json::array();
+    for (Eigen::Index c = 0; c < M.cols(); ++c) r.push_back(M(i, c));
+    rows.push_back(r);
+  }
+  return rows;
+}
+json vec(const Eigen::VectorXd& v) { return std::vector<double>(v.data(), v.data() + v.size()); }
+json cvec(const Eigen::VectorXcd& v) {
+  json a = json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(json::array({v(i).real(), v(i).imag()}));
+  return a;
+}
+
+json augmentation_object(const obs::Augmentation& a) {
+  json ds = json::array();
+  for (const obs::DisturbanceSpec& s : a.states)
+    ds.push_back({{"kind", obs::to_string(s.kind)}, {"unit", obs::unit_of(s.kind)},
+                  {"time_constant", s.time_constant}, {"process_weight", s.process_weight}});
+  return {{"name", a.name}, {"disturbances", ds}};
+}
+
+obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const std::string& path) {
+  obs::Augmentation a;
+  a.name = r.string(j, "name", path);
+  const json& ds = r.at(j, "disturbances", path);
+  if (!ds.is_array()) r.fail(path + "disturbances", "expected an array");
+  for (std::size_t i = 0; i < ds.size(); ++i) {
+    const std::string p = path + "disturbances[" + std::to_string(i) + "].";
+    obs::DisturbanceSpec s;
+    try {
+      s.kind = obs::parse_disturbance(r.string(ds[i], "kind", p));
+    } catch (const std::invalid_argument& e) {
+      r.fail(p + "kind", e.what());
+    }
+    s.time_constant = r.number(ds[i], "time_constant", p);
+    s.process_weight = r.number(ds[i], "process_weight", p);
+    a.states.push_back(s);
+  }
+  return a;
+}
+
+}  // namespace
+
+std::string augmented_gain_json(const obs::AugmentedDesign& d) {
+  json j;
+  j["format"] = kFormat;
+  j["version"] = kVersion;
+  j["base"] = json::parse(gain_json(d.base));
+  j["augmentation"] = augmentation_object(d.augmentation);
+  j["states"] = d.states();
+  j["A"] = mat(d.model.A);
+  j["B"] = mat(d.model.B);
+  j["C"] = mat(d.model.C);
+  j["D"] = mat(d.model.D);
+  j["Q"] = mat(d.model.Q);
+  j["state_scale"] = vec(d.model.state_scale);
+  j["G"] = mat(d.G);
+  j["observer_eigenvalues"] = cvec(d.observer_eigenvalues);
+  j["riccati_residual"] = d.riccati_residual;
+  std::vector<std::string> unobs;
+  for (int i : d.observability.unobservable_disturbances)
+    unobs.push_back(obs::to_string(d.augmentation.states[static_cast<std::size_t>(i)].kind));
+  std::vector<int> decoupled = d.observability.decoupled;
+  j["observability"] = {{"detectable", d.observability.detectable},
+                        {"unobservable_disturbances", unobs},
+                        {"decoupled_states", decoupled},
+                        {"gramian_lambda_min", d.observability.gramian_lambda_min},
+                        {"disturbance_information", vec(d.observability.disturbance_information)}};
+  if (d.L.size() > 0)
+    j["discrete"] = {{"dt", d.dt}, {"form", "current_estimate"}, {"Ad", mat(d.Ad)}, {"Bd", mat(d.Bd)},
+                     {"L", mat(d.L)}, {"eigenvalues", cvec(d.discrete_eigenvalues)},
+                     {"riccati_residual", d.discrete_riccati_residual}};
+  return j.dump(2) + "\n";
+}
+
+void write_augmented_gain_json(const std::string& path, const obs::AugmentedDesign& d) {
+  const std::string text = augmented_gain_json(d);
+  write_file_atomic(path, [&](std::ostream& os) { os << text; });
+}
+
+obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const std::string& source_name) {
+  const json j = detail::parse_json_text(text, source_name);
+  const JsonReader r{source_name};
+  const std::string fmt = r.string(j, "format");
+  if (fmt != kFormat) r.fail("format", "found '" + fmt + "'; allowed: '" + std::string(kFormat) + "'");
+  if (r.number(j, "version") != kVersion) r.fail("version", "allowed: 1");
+  obs::AugmentedDesign d;
+  d.base = parse_gain_json(r.at(j, "base", "").dump(), source_name + " (base)");
+  d.augmentation = augmentation_from(r, r.at(j, "augmentation", ""), "augmentation.");
+  const Eigen::Index n = ix::n + d.augmentation.size(), m = d.base.outputs();
+  if (r.number(j, "states") != static_cast<double>(n)) r.fail("states", "does not match 14 + the disturbances");
+  d.model.A = r.matrix(j, "A", n, n);
+  d.model.B = r.matrix(j, "B", n, iu::n);
+  d.model.C = r.matrix(j, "C", m, n);
+  d.model.D = r.matrix(j, "D", m, iu::n);
+  d.model.Q = r.matrix(j, "Q", n, n);
+  d.model.state_scale = r.vector(j, "state_scale", n);
+  d.G = r.matrix(j, "G", n, m);
+  d.observer_eigenvalues = r.complex_vector(j, "observer_eigenvalues");
+  d.riccati_residual = r.number(j, "riccati_residual");
+  const json& o = r.at(j, "observability", "");
+  d.observability.detectable = r.boolean(o, "detectable", "observability.");
+  d.observability.gramian_lambda_min = r.number(o, "gramian_lambda_min", "observability.");
+  d.observability.disturbance_information =
+      r.vector(o, "disturbance_information", d.augmentation.size(), "observability.");
+  if (j.contains("discrete")) {
+    const json& dj = j.at("discrete");
+    d.dt = r.number(dj, "dt", "discrete.");
+    if (!(d.dt > 0.0)) r.fail("discrete.dt", "expected a sample time > 0 s");
+    d.Ad = r.matrix(dj, "Ad", n, n, "discrete.");
+    d.Bd = r.matrix(dj, "Bd", n, iu::n, "discrete.");
+    d.L = r.matrix(dj, "L", n, m, "discrete.");
+    d.discrete_eigenvalues = r.complex_vector(dj, "eigenvalues", "discrete.");
+    d.discrete_riccati_residual = r.number(dj, "riccati_residual", "discrete.");
+  }
+  return d;
+}
+
+obs::AugmentedDesign load_augmented_gain_json(const std::string& path) {
+  return parse_augmented_gain_json(detail::read_text_file(path), path);
+}
+
+}  // namespace moto::io

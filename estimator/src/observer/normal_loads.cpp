@@ -1,0 +1,29 @@
+// Normal-load estimates (docs/observer.md sec. 12). See normal_loads.hpp.
+#include "moto/estimator/observer/normal_loads.hpp"
+
+#include <cmath>
+
+#include "moto/estimator/dynamics/model.hpp"
+
+namespace moto::obs {
+
+NormalLoads estimate_normal_loads(const VehicleParams& p, const State& X_hat, double resistance,
+                                  const AeroLoadParams& aero) {
+  const StaticLoads s = static_loads(p);  // m, l_m, h_m of eq. (10)
+  const double w = p.l_f + p.l_r;         // [m] wheelbase
+  const double v = X_hat(ix::v_x), c_phi = std::cos(X_hat(ix::phi));
+  const double q = 0.5 * p.rho_air * v * v;                  // [Pa] dynamic pressure
+  const double drag = q * p.C_d * p.A_v * (v < 0 ? -1.0 : 1.0);  // [N] backwards
+  const double lift = q * aero.lift_area;                    // [N] up
+  const double h_cp = aero.h_cp < 0.0 ? p.h : aero.h_cp;
+  const double rolling = p.front_wheel.rolling_resistance * s.F_fz + p.rear_wheel.rolling_resistance * s.F_rz;
+  // Longitudinal balance of the machine: ground forces (tyre states less the resistances) less drag.
+  NormalLoads L;
+  L.a_x = (X_hat(ix::F_fx) + X_hat(ix::F_rx) - resistance - rolling - drag) / s.m;
+  // Moments about the rear contact point (d'Alembert, no pitch); heights shrink by cos(phi) with lean.
+  L.F_fz = (s.m * p.g * (p.l_r + s.l_m) - lift * (p.l_r + aero.x_cp) - (drag * h_cp + s.m * L.a_x * s.h_m) * c_phi) / w;
+  L.F_rz = s.m * p.g - lift - L.F_fz;
+  return L;
+}
+
+}  // namespace moto::obs

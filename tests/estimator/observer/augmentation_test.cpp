@@ -1,0 +1,244 @@
+// Tests of estimator/src/observer/augmentation.cpp, augmented_design.cpp, augmented_observer.cpp:
+// the augmented pair's detectability per sensor set (docs/observer.md sec. 11), and bias and
+// resistance steps estimated within bounds derived from the design's slowest pole.
+#define BOOST_TEST_MODULE augmentation_test
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/LU>
+
+#include "moto/estimator/dynamics/model.hpp"
+#include "moto/estimator/observer/augmented_observer.hpp"
+#include "moto/io/augmentation_loader.hpp"
+#include "moto/io/sensor_loader.hpp"
+#include "test_paths.hpp"
+#include "vehicles.hpp"
+
+using namespace moto;
+using namespace moto::obs;
+
+namespace {
+
+SensorSet sensors(const std::string& name) {
+  return io::load_sensor_set(test::source_path("data/sensors/" + name + ".toml"));
+}
+
+Augmentation make(std::initializer_list<Disturbance> kinds, double q = 10.0) {
+  Augmentation a;
+  a.name = "test";
+  for (Disturbance k : kinds) a.states.push_back({k, 0.0, q});
+  return a;
+}
+
+std::string report(const AugmentedObservability& o, const Augmentation& a) {
+  std::string s = o.detectable ? "detectable" : "NOT detectable";
+  for (int i : o.unobservable_disturbances) s += std::string(" ") + to_string(a.states[static_cast<std::size_t>(i)].kind);
+  return s;
+}
+
+/// A constant truth z_true = [X - X*; d] seen through measurements y, for the continuous
+/// augmented observer. The observer's steady state is exact: with r_x = A_a z_true (what the
+/// linear model leaves of the nonlinear truth's h = 0) and r_y = dy - C_a z_true,
+///   0 = A_a z + G (dy - C_a z)  =>  e_ss = z - z_true = -(A_a - G C_a)^-1 (r_x + G r_y),
+/// on the states but psi (decoupled: no gain, it integrates the psi_dot error). The transient
+/// decays as the closed loop's modes: in scaled states S^-1, with F = A_a - G C_a = V Lambda V^-1,
+///   |S^-1 (e(t) - e_ss)| <= cond(S^-1 V) exp(Re lambda_slowest t) |S^-1 (e(0) - e_ss)|.
+struct StepCheck {
+  Eigen::VectorXd e_ss;   ///< predicted steady-state error (n, 0 at psi)
+  double transient = 0;   ///< bound on |S^-1 (e(T) - e_ss)| at T
+  Eigen::VectorXd error;  ///< z(T) - z_true (n, 0 at psi)
+  Eigen::VectorXd scale;  ///< S
+};
+
+/// Runs for T = ln(cond / fraction) / |Re lambda_slowest|: the time after which the transient bound
+/// is `fraction` of the initial error.
+StepCheck run_step(const AugmentedDesign& a, const Eigen::VectorXd& z_true, const Eigen::VectorXd& y, double fraction) {
+  const int n = a.states();
+  std::vector<int> keep;
+  for (int i = 0; i < n; ++i)
+    if (i != ix::psi) keep.push_back(i);
+  const int r = static_cast<int>(keep.size());
+  Eigen::MatrixXd F(r, r);
+  Eigen::VectorXd S(r), rhs(r);
+  const Eigen::MatrixXd Fa = a.model.A - a.G * a.model.C;
+  const Eigen::VectorXd dy = y - a.base.y_star;
+  const Eigen::VectorXd w = a.model.A * z_true + a.G * (dy - a.model.C * z_true);
+  for (int i = 0; i < r; ++i) {
+    S(i) = a.model.state_scale(keep[i]);
+    rhs(i) = w(keep[i]);
+    for (int j = 0; j < r; ++j) F(i, j) = Fa(keep[i], keep[j]);
+  }
+  const Eigen::VectorXd e_ss_r = -F.fullPivLu().solve(rhs);
+  Eigen::EigenSolver<Eigen::MatrixXd> es(S.cwiseInverse().asDiagonal() * F * S.asDiagonal());
+  const Eigen::MatrixXcd V = es.eigenvectors();
+  const double cond = V.norm() * V.inverse().norm();  // Frobenius: >= the 2-norm condition
+  double slow = -1e300;
+  for (int i = 0; i < r; ++i) slow = std::max(slow, es.eigenvalues()(i).real());
+  BOOST_REQUIRE_LT(slow, 0.0);
+  const double T = std::log(cond / fraction) / -slow;
+  // With u and y constant the continuous runtime's ZOH step is exact for any dt: 200 steps of T/200.
+  AugmentedLinearObserver ob(a);
+  for (int k = 0; k < 200; ++k) ob.step(a.base.u_star, y, T / 200);
+  Eigen::VectorXd z(n);
+  z << ob.estimate() - a.base.X_star, ob.disturbances();
+  StepCheck c;
+  c.e_ss = Eigen::VectorXd::Zero(n);
+  c.error = Eigen::VectorXd::Zero(n);
+  c.scale = a.model.state_scale;
+  Eigen::VectorXd e0(r);
+  for (int i = 0; i < r; ++i) {
+    c.e_ss(keep[i]) = e_ss_r(i);
+    c.error(keep[i]) = z(keep[i]) - z_true(keep[i]);
+    e0(i) = (-z_true(keep[i]) - e_ss_r(i)) / S(i);  // the observer starts at X*, d = 0
+  }
+  c.transient = cond * std::exp(slow * T) * e0.norm();
+  BOOST_TEST_MESSAGE("slowest pole " << slow << " 1/s, cond " << cond << ", |e0| " << e0.norm() << ", T " << T
+                                     << " s: transient bound " << c.transient);
+  return c;
+}
+
+void check_step(const StepCheck& c, const std::string& what) {
+  // Each state's error minus the predicted steady state, in units of its scale, within the bound.
+  for (Eigen::Index i = 0; i < c.error.size(); ++i)
+    BOOST_CHECK_MESSAGE(std::abs(c.error(i) - c.e_ss(i)) / c.scale(i) <= c.transient + 1e-9,
+                        what << ": state " << i << " error " << c.error(i) << " predicted " << c.e_ss(i));
+}
+
+}  // namespace
+
+using D = Disturbance;
+
+bool detectable(const VehicleParams& p, const ObserverDesign& d, const Augmentation& a, std::vector<int>* unobs = nullptr) {
+  const AugmentedObservability o = analyze_augmented(augment(p, d, a), d.R);
+  BOOST_TEST_MESSAGE(d.sensors.name << ": " << report(o, a) << ", information " << o.disturbance_information.transpose());
+  if (unobs) *unobs = o.unobservable_disturbances;
+  return o.detectable;
+}
+
+BOOST_AUTO_TEST_CASE(paper_sensors_cannot_see_the_resistance) {
+  // Paper set [v_x_dot, v_y_dot, psi_dot, phi_dot]: a resistance enters the measurements only as
+  // F_kx - d (it acts where the slip force acts), and without wheel speeds the slip that fixes F_kx
+  // is not measured: (d, F_kx, theta_dot_k) can move together at eigenvalue 0 unseen. So neither a
+  // per-axle nor a total random-walk resistance is detectable; a Gauss-Markov one is (stable), and
+  // the biases with a channel in the set are.
+  const VehicleParams& p = test::gsxr1000();
+  for (double kph : {50.0, 80.0, 100.0}) {
+    const ObserverDesign d = design_observer(p, ModelConfig{}, sensors("paper"), kph / 3.6);
+    std::vector<int> unobs;
+    BOOST_TEST(!detectable(p, d, make({D::resistance_front, D::resistance_rear}), &unobs));
+    BOOST_TEST(unobs == (std::vector<int>{0, 1}));
+    BOOST_TEST(!detectable(p, d, make({D::resistance_total})));
+    Augmentation gm = make({D::resistance_total});
+    gm.states[0].time_constant = 20.0;
+    BOOST_TEST(detectable(p, d, gm));
+    BOOST_TEST(detectable(p, d, make({D::gyro_bias_x, D::gyro_bias_z, D::accel_bias_x, D::accel_bias_y})));
+    BOOST_CHECK_THROW(augment(p, d, make({D::wheel_scale_front})), std::invalid_argument);  // no channel
+    BOOST_CHECK_THROW(augment(p, d, make({D::gyro_bias_y})), std::invalid_argument);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(imu_sensors_see_resistance_per_axle_and_the_lateral_biases) {
+  // IMU + wheel speeds: the resistance per axle with the roll- and yaw-gyro and lateral
+  // accelerometer biases is detectable at every speed of the schedule (the yaw-gyro bias through
+  // the wheel speeds). The longitudinal accelerometer bias is not, together with the resistances,
+  // at 30 and 50 km/h (it shifts the same longitudinal balance; at 80 km/h and above the pair is
+  // separable only with a pole near 0, measured -5e-6 1/s: useless). A wheel-speed scale factor is
+  // detectable with the biases, but not together with its axle's resistance: a scale error mimics
+  // the slip, and the slip force it implies is balanced by the same resistance (F_kx - d unchanged).
+  const VehicleParams& p = test::gsxr1000();
+  for (double kph : {30.0, 50.0, 80.0, 100.0, 130.0}) {
+    BOOST_TEST_MESSAGE(kph << " km/h");
+    const ObserverDesign d = design_observer(p, ModelConfig{}, sensors("imu"), kph / 3.6);
+    BOOST_TEST(detectable(p, d, make({D::resistance_front, D::resistance_rear, D::gyro_bias_x, D::gyro_bias_z, D::accel_bias_y})));
+    if (kph <= 50.0) {
+      std::vector<int> unobs;
+      BOOST_TEST(!detectable(p, d, make({D::resistance_front, D::resistance_rear, D::accel_bias_x}), &unobs));
+      BOOST_TEST(unobs == (std::vector<int>{0, 1}));
+    }
+    BOOST_TEST(detectable(p, d, make({D::gyro_bias_x, D::gyro_bias_y, D::gyro_bias_z, D::accel_bias_x, D::accel_bias_y,
+                                      D::accel_bias_z, D::wheel_scale_front, D::wheel_scale_rear})));
+    std::vector<int> unobs;
+    BOOST_TEST(!detectable(p, d, make({D::resistance_front, D::resistance_rear, D::wheel_scale_front}), &unobs));
+    BOOST_TEST(unobs == (std::vector<int>{0, 2}));
+    BOOST_TEST(!detectable(p, d, make({D::resistance_front, D::resistance_rear, D::wheel_scale_rear}), &unobs));
+    BOOST_TEST(unobs == (std::vector<int>{1, 2}));
+  }
+}
+
+BOOST_AUTO_TEST_CASE(data_files_are_detectable_and_designed) {
+  const VehicleParams& p = test::gsxr1000();
+  for (const char* set : {"paper", "imu"}) {
+    const Augmentation a = io::load_augmentation(test::source_path(std::string("data/augmentation/") + set + "_aug.toml"));
+    const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, sensors(set), 80 / 3.6), a);
+    BOOST_TEST(d.observability.detectable);
+    BOOST_TEST(d.riccati_residual <= 1e-9);           // the CARE's acceptance limit (design.hpp)
+    BOOST_TEST(d.discrete_riccati_residual <= 1e-9);  // and the DARE's
+    BOOST_TEST(d.slowest_pole() < 0.0);
+    BOOST_TEST(std::abs(d.discrete_eigenvalues(0)) < 1.0);
+    BOOST_TEST_MESSAGE(set << "+aug: " << d.states() << " states, slowest pole " << d.slowest_pole() << " 1/s");
+    for (double kph : {30.0, 130.0}) {  // the ends of the suite's schedule
+      const AugmentedDesign e = design_augmented(p, design_observer(p, ModelConfig{}, sensors(set), kph / 3.6), a);
+      BOOST_TEST(e.slowest_pole() < 0.0);
+      BOOST_TEST_MESSAGE("  " << kph << " km/h: slowest pole " << e.slowest_pole() << " 1/s");
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(gyro_and_accelerometer_bias_steps_are_estimated) {
+  // The plant stays at straight running X* (80 km/h), so the measurements are exactly y* + b: the
+  // linear observer's error dynamics are exact and the steady state is e_ss = 0 (r_x = r_y = 0).
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = sensors("imu");
+  const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, set, 80 / 3.6), a);
+  // The suite's biases (data/sensors/imu.toml) as the step, on all six channels at once.
+  Eigen::VectorXd y = d.base.y_star, z_true = Eigen::VectorXd::Zero(d.states());
+  for (int i = 0; i < a.size(); ++i) {
+    const D k = a.states[static_cast<std::size_t>(i)].kind;
+    if (k == D::resistance_front || k == D::resistance_rear) continue;
+    const int row = static_cast<int>(k) - static_cast<int>(D::gyro_bias_x) < 3
+                        ? 3 + static_cast<int>(k) - static_cast<int>(D::gyro_bias_x)   // w_x, w_y, w_z
+                        : static_cast<int>(k) - static_cast<int>(D::accel_bias_x);     // f_x, f_y, f_z
+    const double b = set.channels[static_cast<std::size_t>(row)].bias;
+    y(row) += b;
+    z_true(ix::n + i) = b;
+  }
+  // Run until the bound is 1 % of the initial error; then every state and bias is within it.
+  const StepCheck c = run_step(d, z_true, y, 0.01);
+  BOOST_TEST(c.e_ss.cwiseAbs().maxCoeff() <= 1e-9);  // exact linear case
+  check_step(c, "bias step");
+  for (int i = 0; i < a.size(); ++i)
+    if (z_true(ix::n + i) != 0.0) BOOST_TEST(std::abs(c.error(ix::n + i)) <= 0.01 * 100 * std::abs(z_true(ix::n + i)));
+}
+
+BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
+  // The plant: the Jourdain model with rolling resistance on (f_r = 0.015, tests/support/vehicles.hpp)
+  // at its own straight-running equilibrium, measured exactly; the observer is designed without it
+  // and must find d_f = f_r F_fz, d_r = f_r F_rz and the slip forces F_fx = d_f, F_rx = drag + d_r.
+  // The truth is exactly representable (the rolling force acts along the F_kx columns at upright),
+  // so only the model's curvature between X* and the truth remains: e_ss of run_step, computed from
+  // the residuals, not fitted.
+  const VehicleParams& p0 = test::gsxr1000();
+  const VehicleParams& p1 = test::gsxr1000_rolling();
+  const SensorSet set = sensors("imu");
+  const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  const AugmentedDesign d = design_augmented(p0, design_observer(p0, ModelConfig{}, set, 80 / 3.6), a);
+  const Equilibrium eq1 = straight_running_equilibrium(p1, ModelConfig{}, 80 / 3.6);
+  const Eigen::VectorXd y = measure(p1, ModelConfig{}, set, eq1.X, eq1.u);
+  const StaticLoads loads = static_loads(p1);
+  Eigen::VectorXd z_true = Eigen::VectorXd::Zero(d.states());
+  z_true.head<ix::n>() = eq1.X - d.base.X_star;
+  z_true(ix::n + 0) = 0.015 * loads.F_fz;  // imu_aug.toml: resistance_front, resistance_rear first
+  z_true(ix::n + 1) = 0.015 * loads.F_rz;
+  BOOST_REQUIRE((eq1.u - d.base.u_star).cwiseAbs().maxCoeff() < 1e-9);  // same drive torque
+  const StepCheck c = run_step(d, z_true, y, 0.01);
+  check_step(c, "resistance step");
+  // The curvature term is small against the 22 N step: the paper's 5 N would not even be needed.
+  BOOST_TEST_MESSAGE("predicted steady errors: F_fx " << c.e_ss(ix::F_fx) << " N, F_rx " << c.e_ss(ix::F_rx)
+                     << " N, d_f " << c.e_ss(ix::n) << " N, d_r " << c.e_ss(ix::n + 1) << " N; reached "
+                     << c.error(ix::F_fx) << ", " << c.error(ix::F_rx) << ", " << c.error(ix::n) << ", " << c.error(ix::n + 1));
+  BOOST_TEST(std::abs(c.error(ix::F_fx)) < 1.0);
+  BOOST_TEST(std::abs(c.error(ix::n)) < 1.0);
+}

@@ -1,0 +1,114 @@
+// Tests of estimator/io/src/augmentation_loader.cpp and augmented_gain_io.cpp: the versioned
+// augmentation file (unknown keys and kinds refused) and the augmented gains JSON round trip.
+#define BOOST_TEST_MODULE augmentation_io_test
+#include <boost/test/unit_test.hpp>
+
+#include <string>
+
+#include "moto/estimator/observer/augmented_observer.hpp"
+#include "moto/io/augmentation_loader.hpp"
+#include "moto/io/augmented_gain_io.hpp"
+#include "moto/io/sensor_loader.hpp"
+#include "test_paths.hpp"
+#include "vehicles.hpp"
+
+using namespace moto;
+
+namespace {
+
+const std::string kGood = R"(
+[augmentation]
+version = 1
+name = "t"
+[[disturbance]]
+kind = "resistance_total"
+process_weight = 10.0
+[[disturbance]]
+kind = "gyro_bias_z"
+process_weight = 1e-8
+time_constant = 100.0
+)";
+
+bool contains(const std::string& s, const std::string& part) { return s.find(part) != std::string::npos; }
+
+void expect_refusal(const std::string& text, const std::string& key) {
+  try {
+    (void)io::load_augmentation_from_string(text, "bad.toml");
+    BOOST_ERROR("accepted a bad augmentation file (expected a refusal naming " << key << ")");
+  } catch (const InputError& e) {
+    const std::string what = e.what();
+    BOOST_TEST_MESSAGE("refusal: " << what);
+    BOOST_CHECK_MESSAGE(contains(what, "bad.toml") && contains(what, key), "message lacks file or key: " << what);
+    BOOST_CHECK_MESSAGE(!contains(what, "\n"), "message is not one line: " << what);
+  }
+}
+
+std::string replace(std::string s, const std::string& from, const std::string& to) {
+  const auto pos = s.find(from);
+  BOOST_REQUIRE(pos != std::string::npos);
+  return s.replace(pos, from.size(), to);
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(loads_kinds_weights_and_time_constants) {
+  const obs::Augmentation a = io::load_augmentation_from_string(kGood, "good.toml");
+  BOOST_TEST(a.name == "t");
+  BOOST_REQUIRE(a.size() == 2);
+  BOOST_TEST(std::string(obs::to_string(a.states[0].kind)) == "resistance_total");
+  BOOST_TEST(a.states[0].time_constant == 0.0);  // absent: random walk
+  BOOST_TEST(a.states[0].process_weight == 10.0);
+  BOOST_TEST(std::string(obs::to_string(a.states[1].kind)) == "gyro_bias_z");
+  BOOST_TEST(a.states[1].time_constant == 100.0);
+}
+
+BOOST_AUTO_TEST_CASE(refuses_unknown_keys_kinds_versions_and_bad_values) {
+  expect_refusal(kGood + "colour = 1\n", "colour");
+  expect_refusal(replace(kGood, "time_constant = 100.0", "tau = 100.0"), "tau");
+  expect_refusal(replace(kGood, "version = 1", "version = 2"), "augmentation.version");
+  expect_refusal(replace(kGood, "\"gyro_bias_z\"", "\"gyro_bias_w\""), "kind");
+  expect_refusal(replace(kGood, "\"gyro_bias_z\"", "\"resistance_total\""), "kind");
+  expect_refusal(replace(kGood, "process_weight = 10.0", "process_weight = 0.0"), "process_weight");
+  expect_refusal(replace(kGood, "time_constant = 100.0", "time_constant = -1.0"), "time_constant");
+}
+
+BOOST_AUTO_TEST_CASE(every_data_file_loads) {
+  for (const char* f : {"paper_aug.toml", "imu_aug.toml"}) {
+    const obs::Augmentation a = io::load_augmentation(test::source_path(std::string("data/augmentation/") + f));
+    BOOST_TEST(a.size() > 0);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(gains_json_round_trip_is_bit_exact) {
+  // load(write(d)) must reproduce every matrix bit for bit (shortest round-trip doubles), so the
+  // discrete runtime built from the file steps exactly as the one built from the design.
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  const obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  const obs::AugmentedDesign d = obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, 80 / 3.6), aug);
+  const std::string text = io::augmented_gain_json(d);
+  const obs::AugmentedDesign r = io::parse_augmented_gain_json(text, "round.json");
+  // (The text is not compared: the base design's full observability report is not restored.)
+  BOOST_TEST((r.base.G.array() == d.base.G.array()).all());
+  BOOST_TEST((r.base.y_star.array() == d.base.y_star.array()).all());
+  BOOST_TEST((r.model.A.array() == d.model.A.array()).all());
+  BOOST_TEST((r.model.C.array() == d.model.C.array()).all());
+  BOOST_TEST((r.G.array() == d.G.array()).all());
+  BOOST_TEST((r.L.array() == d.L.array()).all());
+  BOOST_TEST((r.Ad.array() == d.Ad.array()).all());
+  BOOST_REQUIRE(r.augmentation.size() == aug.size());
+  for (int i = 0; i < aug.size(); ++i) BOOST_TEST(std::string(obs::to_string(r.augmentation.states[static_cast<std::size_t>(i)].kind)) == obs::to_string(aug.states[static_cast<std::size_t>(i)].kind));
+  obs::AugmentedDiscreteObserver a(d), b(r);
+  Eigen::VectorXd y = d.base.y_star;
+  y(0) += 0.1;
+  for (int k = 0; k < 10; ++k) {
+    const State& xa = a.step(d.base.u_star, y, d.dt);
+    const State& xb = b.step(d.base.u_star, y, d.dt);
+    BOOST_TEST((xa.array() == xb.array()).all());
+  }
+  BOOST_TEST((a.disturbances().array() == b.disturbances().array()).all());
+  // A wrong shape is refused naming the key.
+  std::string bad = text;
+  bad.replace(bad.find("\"format\": \"moto.augmented_gain\""), 31, "\"format\": \"moto.observer_gainX\"");
+  BOOST_CHECK_THROW(io::parse_augmented_gain_json(bad, "bad.json"), InputError);
+}
