@@ -6,6 +6,7 @@ add_library(moto_suite
   src/run_outputs.cpp
   src/report.cpp
   src/figures.cpp
+  src/normal_load_metrics.cpp
 )
 add_library(moto::suite ALIAS moto_suite)
 target_include_directories(moto_suite PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

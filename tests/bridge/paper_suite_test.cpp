@@ -93,7 +93,7 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
     const fs::path sd = out / name;
     const nlohmann::json all = nlohmann::json::parse(read_text(sd / "metrics.json"));
     BOOST_REQUIRE(all.is_array());
-    BOOST_CHECK_EQUAL(all.size(), 3u);  // one plant x three settings
+    BOOST_CHECK_EQUAL(all.size(), suite::kSettings.size());  // one plant x every setting
     for (const auto& m : all) {
       for (const char* key : {"scenario", "plant", "observer", "states"}) BOOST_CHECK_MESSAGE(m.contains(key), key);
       BOOST_CHECK_EQUAL(m["scenario"].get<std::string>(), name);

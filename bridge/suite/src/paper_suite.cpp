@@ -19,13 +19,16 @@
 #include "moto/estimator/observer/design.hpp"
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/observer/schedule.hpp"
+#include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/io/atomic_file.hpp"
+#include "moto/io/augmentation_loader.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/weights_loader.hpp"
 #include "moto/io/path_resolve.hpp"
 #include "moto/runs/plant.hpp"
 #include "moto/runs/truth_log.hpp"
+#include "normal_load_metrics.hpp"
 #include "run_outputs.hpp"
 #include "suite_internal.hpp"
 
@@ -37,6 +40,8 @@ const char* to_string(Setting s) {
   switch (s) {
     case Setting::paper: return "paper";
     case Setting::corrected: return "corrected";
+    case Setting::paper_aug: return "paper+aug";
+    case Setting::imu_aug: return "imu+aug";
     default: return "imu";
   }
 }
@@ -56,6 +61,7 @@ std::string find_input(const std::string& given, const char* what) {
 struct Designs {
   std::map<long, obs::ObserverDesign> fixed_paper;  ///< key: design speed in mm/s
   obs::GainSchedule schedule_paper, schedule_imu;
+  std::vector<obs::AugmentedDesign> aug_paper, aug_imu;  ///< settings paper+aug, imu+aug (discrete)
 };
 
 long speed_key(double V) { return std::lround(V * 1000.0); }
@@ -70,6 +76,7 @@ struct Shared {
   std::vector<rider::Scenario> scenarios;
   std::map<std::string, Designs> designs;  ///< key: vehicle file
   SensorSet paper_set, imu_set, merged;
+  obs::Augmentation paper_aug, imu_aug;
   fs::path out;
   std::ostream* progress = nullptr;
   std::mutex progress_mutex;
@@ -103,6 +110,14 @@ std::unique_ptr<obs::Observer> make_observer(const Shared& sh, const rider::Scen
                     " km/h (" + std::to_string(d.schedule_paper.designs.size()) +
                     " designs), corrected profile, paper sensors, linear scheduled observer (RK4)";
       return std::make_unique<obs::ScheduledObserver>(s.nominal_vehicle, ModelConfig{}, d.schedule_paper);
+    case Setting::paper_aug:
+    case Setting::imu_aug: {
+      const auto& ds = setting == Setting::paper_aug ? d.aug_paper : d.aug_imu;
+      description = "augmented gain schedule " + kph(ds.front().base.speed) + ".." + kph(ds.back().base.speed) +
+                    " km/h, " + ds.front().augmentation.name + " (" + std::to_string(ds.front().augmentation.size()) +
+                    " disturbance states), corrected profile, discrete at " + kph(1.0 / ds.front().dt / 3.6) + " Hz";
+      return std::make_unique<obs::AugmentedScheduledObserver>(ds);
+    }
     default:
       description = "gain schedule " + kph(d.schedule_imu.min_speed()) + ".." + kph(d.schedule_imu.max_speed()) +
                     " km/h, corrected profile, IMU sensors with noise and bias, linear scheduled observer (RK4)";
@@ -124,12 +139,14 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
   r.dir = (fs::path(s.name) / plant / to_string(setting)).string();
   const State X0 = obs::paper_initial_estimate(s.nominal_vehicle, s.speed);  // sec. 5
   std::unique_ptr<obs::Observer> ob = make_observer(sh, s, setting, r.observer);
-  const bool imu = setting == Setting::imu;
+  const bool imu = uses_imu(setting);
   // Sensors are sampled on the scenario's sample grid; paper and corrected are noise-free, as in the paper.
   bridge::SensorNoise noise(imu ? sh.imu_set : sh.paper_set, s.sample_rate,
                             bridge::seed_from_label(s.name + "/" + plant + "/" + to_string(setting), sh.opt->seed),
                             /*enabled=*/imu);
-  const bridge::EstimationResult e = bridge::run_estimation(rec, y_clean, *ob, noise, X0, r.final_window, r.scales);
+  DisturbanceTap tap(*ob);  // records the resistance estimates for the normal loads
+  const bridge::EstimationResult e = bridge::run_estimation(rec, y_clean, tap, noise, X0, r.final_window, r.scales);
+  normal_load_metrics(s, rec, e, tap, r);
   r.metrics = e.metrics;
   r.static_estimate = e.static_estimate;
   r.static_truth = e.static_truth;
@@ -164,7 +181,7 @@ std::vector<RunSummary> run_job(Shared& sh, const Job& job, std::string& figure)
   std::vector<RunSummary> out;
   std::vector<std::vector<State>> estimates(kSettings.size());  // X_hat per setting, for the figure
   for (std::size_t k = 0; k < kSettings.size(); ++k)
-    out.push_back(run_setting(sh, s, rec, job, kSettings[k], kSettings[k] == Setting::imu ? y_imu : y_paper,
+    out.push_back(run_setting(sh, s, rec, job, kSettings[k], uses_imu(kSettings[k]) ? y_imu : y_paper,
                               estimates[k]));
   if (sh.opt->figures) {
     std::vector<Curve> curves;
@@ -244,6 +261,16 @@ void load_sensors(Shared& sh) {
                              " Hz of sensor set '" + set->name + "'; allowed: the sensor rate (sensors are sampled on the scenario's grid)");
 }
 
+/// Augmented schedules (docs/observer.md sec. 11): discrete at the sensor rate on the grid.
+void design_augmented_schedules(const Shared& sh, const VehicleParams& p, const std::vector<double>& grid,
+                                const obs::DesignWeights& w, std::vector<obs::AugmentedDesign>& paper,
+                                std::vector<obs::AugmentedDesign>& imu) {
+  for (double V : grid) {
+    paper.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, sh.paper_set, V, w), sh.paper_aug));
+    imu.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, sh.imu_set, V, w), sh.imu_aug));
+  }
+}
+
 /// Gain schedules per vehicle file and the fixed paper gains per design speed.
 void design_observers(Shared& sh, const obs::DesignWeights& w) {
   std::vector<double> grid;
@@ -257,6 +284,7 @@ void design_observers(Shared& sh, const obs::DesignWeights& w) {
       d.schedule_paper = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, sh.paper_set, grid, w, dopt);
       d.schedule_imu = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, sh.imu_set, grid, w, dopt);
     }
+    if (d.aug_paper.empty()) design_augmented_schedules(sh, s.nominal_vehicle, grid, w, d.aug_paper, d.aug_imu);
     const long key = speed_key(s.estimation.design_speed);
     if (!d.fixed_paper.count(key))
       d.fixed_paper.emplace(key, obs::design_observer(s.nominal_vehicle, ModelConfig::paper(), sh.paper_set,
@@ -320,6 +348,8 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   const std::vector<runs::PlantKind> plants = suite_plants(opt);
   load_scenarios(sh, find_input(opt.scenario_dir, "scenario directory"));
   load_sensors(sh);
+  sh.paper_aug = io::load_augmentation(find_input(opt.paper_augmentation, "augmentation file"));
+  sh.imu_aug = io::load_augmentation(find_input(opt.imu_augmentation, "augmentation file"));
   design_observers(sh, io::load_weights(find_input(opt.weights, "weights file")));
 
   sh.out = fs::path(opt.out_dir);
@@ -333,7 +363,7 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   const int n_threads = std::max(1, std::min<int>(opt.jobs > 0 ? opt.jobs : static_cast<int>(std::thread::hardware_concurrency()),
                                                   static_cast<int>(jobs.size())));
   sh.say("moto paper: " + std::to_string(jobs.size()) + " plant runs (" + std::to_string(sh.scenarios.size()) +
-         " scenarios x " + std::to_string(plants.size()) + " plants) x 3 observer settings on " +
+         " scenarios x " + std::to_string(plants.size()) + " plants) x " + std::to_string(kSettings.size()) + " observer settings on " +
          std::to_string(n_threads) + " threads");
   std::vector<std::vector<RunSummary>> results;
   std::vector<std::string> figures;

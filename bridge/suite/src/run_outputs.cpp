@@ -1,6 +1,7 @@
 #include "run_outputs.hpp"
 
 #include <ostream>
+#include <vector>
 
 #include "moto/io/atomic_file.hpp"
 #include "moto/io/number_format.hpp"
@@ -46,6 +47,19 @@ nlohmann::json metrics_json(const RunSummary& s) {
                           {"static_truth", s.static_truth(i)}};
   }
   j["states"] = st;
+  // Normal loads (docs/observer.md sec. 12): estimate - plant truth; relative to the truth's static value.
+  nlohmann::json loads = nlohmann::json::object();
+  const char* load_names[2] = {"F_fz", "F_rz"};
+  for (int w = 0; w < 2; ++w)
+    loads[load_names[w]] = {{"unit", "N"},
+                            {"static_error", s.load_static_error(w)},
+                            {"static_truth", s.load_static_truth(w)},
+                            {"static_error_rel", s.load_static_truth(w) != 0.0 ? s.load_static_error(w) / s.load_static_truth(w) : 0.0},
+                            {"rmse", s.load_rmse(w)}};
+  j["normal_loads"] = loads;
+  if (s.static_disturbances.size() > 0)
+    j["static_disturbances"] = std::vector<double>(s.static_disturbances.data(),
+                                                   s.static_disturbances.data() + s.static_disturbances.size());
   return j;
 }
 

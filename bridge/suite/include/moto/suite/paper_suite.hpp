@@ -23,9 +23,15 @@ namespace moto::suite {
 ///    noise-free.
 ///  - imu: the IMU sensor set (data/sensors/imu.toml) with its noise and bias synthesized,
 ///    `corrected` profile, gain schedule.
-enum class Setting { paper, corrected, imu };
+///  - paper_aug (`paper+aug`), imu_aug (`imu+aug`): the paper or imu sensors with the disturbance
+///    states of data/augmentation/{paper,imu}_aug.toml (docs/observer.md sec. 11), `corrected`
+///    profile, scheduled discrete augmented observer at the sensor rate; imu+aug with noise and bias.
+enum class Setting { paper, corrected, imu, paper_aug, imu_aug };
 const char* to_string(Setting);
-constexpr std::array<Setting, 3> kSettings{Setting::paper, Setting::corrected, Setting::imu};
+constexpr std::array<Setting, 5> kSettings{Setting::paper, Setting::corrected, Setting::imu, Setting::paper_aug,
+                                           Setting::imu_aug};
+/// Whether a setting uses the IMU sensor set (with its noise and bias).
+inline bool uses_imu(Setting s) { return s == Setting::imu || s == Setting::imu_aug; }
 
 struct SuiteOptions {
   std::string scenario_dir = "scenarios/paper";  ///< every *.toml in it, sorted by file name
@@ -35,6 +41,8 @@ struct SuiteOptions {
   std::string paper_sensors = "data/sensors/paper.toml";
   std::string imu_sensors = "data/sensors/imu.toml";
   std::string weights = "data/weights/default.toml";
+  std::string paper_augmentation = "data/augmentation/paper_aug.toml";  ///< setting paper+aug
+  std::string imu_augmentation = "data/augmentation/imu_aug.toml";      ///< setting imu+aug
   std::vector<double> schedule_speeds_kph{30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130};
   std::uint64_t seed = 20241010;  ///< base seed of the IMU noise (per run: seed_from_label)
   bool figures = true;            ///< gnuplot PNGs (gnuplot must be installed)
@@ -49,6 +57,11 @@ struct RunSummary {
   std::array<bridge::ErrorMetrics, ix::n> metrics{};
   State static_estimate = State::Zero(), static_truth = State::Zero(), scales = State::Ones();
   double final_window = 0.0;  ///< [s]
+  /// Normal loads (docs/observer.md sec. 12) against the plant's [F_fz, F_rz] [N]: static error
+  /// (final window mean of estimate - truth), truth's static value, RMSE over the run.
+  Eigen::Vector2d load_static_error = Eigen::Vector2d::Zero(), load_static_truth = Eigen::Vector2d::Zero(),
+                  load_rmse = Eigen::Vector2d::Zero();
+  Eigen::VectorXd static_disturbances;  ///< final-window mean of the disturbance estimates (aug settings)
   std::string dir;            ///< output directory of the run, relative to out_dir
 };
 

@@ -1,0 +1,91 @@
+// Normal-load figures of one suite run (docs/observer.md sec. 12). See normal_load_metrics.hpp.
+#include "normal_load_metrics.hpp"
+
+#include <cmath>
+
+#include "moto/estimator/observer/augmented_observer.hpp"
+#include "moto/estimator/observer/normal_loads.hpp"
+#ifdef MOTO_HAVE_SIMBODY
+#include "moto/runs/realistic_plant.hpp"
+#endif
+
+namespace moto::suite {
+
+namespace {
+
+/// Sum of the resistance states in d (Augmentation order) [N].
+double resistance_sum(const obs::Augmentation& a, const Eigen::VectorXd& d) {
+  double sum = 0.0;
+  for (int i = 0; i < a.size(); ++i) {
+    const obs::Disturbance k = a.states[static_cast<std::size_t>(i)].kind;
+    if (k == obs::Disturbance::resistance_front || k == obs::Disturbance::resistance_rear ||
+        k == obs::Disturbance::resistance_total)
+      sum += d(i);
+  }
+  return sum;
+}
+
+/// Lift and centre of pressure of the vehicle the observer runs on: the realistic plant has them
+/// (its data file); the model's twins have none.
+obs::AeroLoadParams aero_of(const rider::Scenario& s, const runs::RunRecord& rec) {
+  obs::AeroLoadParams a;
+#ifdef MOTO_HAVE_SIMBODY
+  if (rec.plant == runs::PlantKind::realistic) {
+    const sim::RealisticParams p = runs::realistic_params_for(s);
+    a.lift_area = p.C_L * p.vehicle.A_v;
+    a.x_cp = p.p_GroCp_Gr(0);
+    a.h_cp = p.p_GroCp_Gr(2);
+  }
+#else
+  (void)s;
+  (void)rec;
+#endif
+  return a;
+}
+
+}  // namespace
+
+const State& DisturbanceTap::step(const Input& u, const Eigen::Ref<const Eigen::VectorXd>& y, double dt) {
+  const State& X = inner_.step(u, y, dt);
+  double sum = 0.0;
+  Eigen::VectorXd d;
+  if (const auto* a = dynamic_cast<const obs::AugmentedScheduledObserver*>(&inner_)) {
+    d = a->disturbances();
+    sum = resistance_sum(a->augmentation(), d);
+  }
+  resistance_.push_back(sum);
+  d_.push_back(d);
+  return X;
+}
+
+void normal_load_metrics(const rider::Scenario& s, const runs::RunRecord& rec, const bridge::EstimationResult& e,
+                         const DisturbanceTap& tap, RunSummary& r) {
+  const obs::AeroLoadParams aero = aero_of(s, rec);
+  const std::size_t n = e.X_hat.size(), n_steps = tap.resistance().size();
+  const double t_end = e.t.back();
+  Eigen::Vector2d sum_e = Eigen::Vector2d::Zero(), sum_t = Eigen::Vector2d::Zero(), sq = Eigen::Vector2d::Zero();
+  Eigen::VectorXd sum_d;
+  int n_window = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    // X_hat[k] follows step k - (n - n_steps) (the first rows are the initial estimate).
+    const std::size_t j = k + n_steps >= n ? k + n_steps - n : n_steps;
+    const double res = j < n_steps ? tap.resistance()[j] : 0.0;
+    const obs::NormalLoads L = obs::estimate_normal_loads(s.nominal_vehicle, e.X_hat[k], res, aero);
+    const Eigen::Vector2d est(L.F_fz, L.F_rz);
+    const Eigen::Vector2d truth(rec.samples[k].extras(runs::icontact::F_fz), rec.samples[k].extras(runs::icontact::F_rz));
+    sq += (est - truth).cwiseAbs2();
+    if (e.t[k] >= t_end - r.final_window - 1e-12) {
+      sum_e += est - truth;
+      sum_t += truth;
+      if (j < n_steps && tap.disturbances()[j].size() > 0)
+        sum_d = sum_d.size() ? Eigen::VectorXd(sum_d + tap.disturbances()[j]) : tap.disturbances()[j];
+      ++n_window;
+    }
+  }
+  r.load_rmse = (sq / static_cast<double>(n)).cwiseSqrt();
+  r.load_static_error = sum_e / n_window;
+  r.load_static_truth = sum_t / n_window;
+  if (sum_d.size()) r.static_disturbances = sum_d / n_window;
+}
+
+}  // namespace moto::suite

@@ -1,0 +1,39 @@
+// Normal-load figures of one suite run (docs/observer.md sec. 12): estimated F_fz, F_rz from the
+// observer's estimate and its resistance states against the plant's tyre loads.
+#pragma once
+
+#include <memory>
+#include <vector>
+
+#include "moto/bridge/estimation_run.hpp"
+#include "moto/estimator/observer/observer.hpp"
+#include "moto/suite/paper_suite.hpp"
+
+namespace moto::suite {
+
+/// Forwards to an observer and records, after every step, its total resistance estimate [N]
+/// (sum of the resistance states of an augmented observer, 0 for the others) and its disturbance
+/// estimates.
+class DisturbanceTap final : public obs::Observer {
+ public:
+  explicit DisturbanceTap(obs::Observer& inner) : inner_(inner) {}
+  const State& step(const Input& u, const Eigen::Ref<const Eigen::VectorXd>& y, double dt) override;
+  const State& estimate() const override { return inner_.estimate(); }
+  void set_estimate(const State& X_hat) override { inner_.set_estimate(X_hat); }
+  double gain_speed() const override { return inner_.gain_speed(); }
+  int outputs() const override { return inner_.outputs(); }
+  const std::vector<double>& resistance() const { return resistance_; }    ///< per step [N]
+  const std::vector<Eigen::VectorXd>& disturbances() const { return d_; }  ///< per step
+
+ private:
+  obs::Observer& inner_;
+  std::vector<double> resistance_;
+  std::vector<Eigen::VectorXd> d_;
+};
+
+/// Fills r.load_static_error, load_static_truth, load_rmse and r.static_disturbances from the
+/// estimate e (and the tap's per-step resistance) against rec's contact columns F_fz, F_rz.
+void normal_load_metrics(const rider::Scenario& s, const runs::RunRecord& rec, const bridge::EstimationResult& e,
+                         const DisturbanceTap& tap, RunSummary& r);
+
+}  // namespace moto::suite
