@@ -33,3 +33,7 @@ endforeach()
 add_test(NAME cli_version
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DEXPECTED=moto\ ${PROJECT_VERSION}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_version.cmake)
+if(MOTO_WITH_SIMBODY)
+  # The augmented settings' Musts on the realistic plant (one 15 s scenario).
+  moto_add_test(NAME aug_suite_test SOURCES aug_suite_test.cpp LIBS moto::suite)
+endif()
