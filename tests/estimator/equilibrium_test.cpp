@@ -32,7 +32,7 @@ BOOST_AUTO_TEST_CASE(rolling_resistance_reference_values_80_kph) {
   // balance makes its slip force cancel it (F_fx = f_r F_fz, F_rx = drag + f_r F_rz) and the drive
   // torque balances the drag alone: tau_D = R_r (F_rx - f_r F_rz). tanh(V / 0.1 m/s) = 1 in double
   // at 22 m/s, so these are exact identities; bounds: Newton's scaled residual 1e-10 times the
-  // static load (the force rows' scale), and the spec 7 values without rolling resistance.
+  // static load (the force rows' scale), and the 80 km/h reference values above (docs/model.md sec. 11).
   const VehicleParams& p = test::gsxr1000_rolling();
   const StaticLoads loads = static_loads(p);
   const double f_r = p.front_wheel.rolling_resistance;
