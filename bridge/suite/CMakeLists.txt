@@ -8,6 +8,7 @@ add_library(moto_suite
   src/figures.cpp
   src/settings.cpp
   src/observers_report.cpp
+  src/normal_load_metrics.cpp
 )
 add_library(moto::suite ALIAS moto_suite)
 target_include_directories(moto_suite PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

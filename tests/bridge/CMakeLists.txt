@@ -52,3 +52,7 @@ add_test(NAME cli_campaign_refused
           "-DARGS=campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad_campaign_out"
           "-DPREFIX=moto: error: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml: parameters.rolling_resistance.apply: plant 'jourdain' does not apply"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+if(MOTO_WITH_SIMBODY)
+  # The augmented settings' Musts on the realistic plant (one 15 s scenario).
+  moto_add_test(NAME aug_suite_test SOURCES aug_suite_test.cpp LIBS moto::suite)
+endif()

@@ -20,13 +20,16 @@
 #include "moto/estimator/observer/kalman_observer.hpp"
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/observer/schedule.hpp"
+#include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/io/atomic_file.hpp"
+#include "moto/io/augmentation_loader.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/weights_loader.hpp"
 #include "moto/io/path_resolve.hpp"
 #include "moto/runs/plant.hpp"
 #include "moto/runs/truth_log.hpp"
+#include "normal_load_metrics.hpp"
 #include "run_outputs.hpp"
 #include "settings.hpp"
 #include "suite_internal.hpp"
@@ -56,6 +59,7 @@ struct Shared {
   std::vector<rider::Scenario> scenarios;
   std::map<std::string, VehicleDesigns> designs;  ///< key: vehicle file
   SensorSet paper_set, imu_set, merged;
+  obs::Augmentation paper_aug, imu_aug;
   fs::path out;
   std::ostream* progress = nullptr;
   std::mutex progress_mutex;
@@ -113,7 +117,9 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
                             bridge::seed_from_label(s.name + "/" + plant + "/" + (spec.imu ? "imu" : to_string(setting)),
                                                     sh.opt->seed),
                             /*enabled=*/spec.imu);
-  const bridge::EstimationResult e = bridge::run_estimation(rec, y_clean, *ob, noise, X0, r.final_window, r.scales);
+  DisturbanceTap tap(*ob);  // records the resistance estimates for the normal loads
+  const bridge::EstimationResult e = bridge::run_estimation(rec, y_clean, tap, noise, X0, r.final_window, r.scales);
+  normal_load_metrics(s, rec, e, tap, r);
   summarize_nees(e, r);
   r.cpu_per_update = e.cpu_per_update;
   r.metrics = e.metrics;
@@ -287,8 +293,11 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   const std::vector<runs::PlantKind> plants = suite_plants(opt);
   load_scenarios(sh, find_input(opt.scenario_dir, "scenario directory"));
   load_sensors(sh);
-  design_all(sh.scenarios, opt, sh.paper_set, sh.imu_set, io::load_weights(find_input(opt.weights, "weights file")),
-             sh.designs, [&](const std::string& line) { sh.say(line); });
+  sh.paper_aug = io::load_augmentation(find_input(opt.paper_augmentation, "augmentation file"));
+  sh.imu_aug = io::load_augmentation(find_input(opt.imu_augmentation, "augmentation file"));
+  design_all(sh.scenarios, opt, sh.paper_set, sh.imu_set, sh.paper_aug, sh.imu_aug,
+             io::load_weights(find_input(opt.weights, "weights file")), sh.designs,
+             [&](const std::string& line) { sh.say(line); });
 
   sh.out = fs::path(opt.out_dir);
   fs::create_directories(sh.out);

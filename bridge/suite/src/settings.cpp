@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/estimator/observer/kalman_observer.hpp"
 #include "moto/estimator/observer/observability_report.hpp"
 #include "moto/estimator/units.hpp"
@@ -67,6 +68,22 @@ std::unique_ptr<obs::Observer> make_ukf(const ObserverInputs& in, std::string& d
   d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kKalmanText;
   return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
 }
+std::string augmented_text(const std::vector<obs::AugmentedDesign>& ds) {
+  std::ostringstream rate;
+  rate.precision(4);
+  rate << 1.0 / ds.front().dt;
+  return "augmented gain schedule " + kph(ds.front().base.speed) + ".." + kph(ds.back().base.speed) + " km/h, " +
+         ds.front().augmentation.name + " (" + std::to_string(ds.front().augmentation.size()) +
+         " disturbance states), corrected profile, discrete at " + rate.str() + " Hz";
+}
+std::unique_ptr<obs::Observer> make_paper_aug(const ObserverInputs& in, std::string& d) {
+  d = augmented_text(in.designs.aug_paper) + ", paper sensors";
+  return std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_paper);
+}
+std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::string& d) {
+  d = augmented_text(in.designs.aug_imu) + ", IMU sensors with noise and bias";
+  return std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_imu);
+}
 
 /// THE table: one row per Setting, in enum order.
 const SettingSpec kTable[] = {
@@ -77,6 +94,8 @@ const SettingSpec kTable[] = {
     {Setting::ukf, "ukf", true, make_ukf},
     {Setting::fixed_imu, "fixed", true, make_fixed_imu},
     {Setting::extended_imu, "extended", true, make_extended_imu},
+    {Setting::paper_aug, "paper+aug", false, make_paper_aug},
+    {Setting::imu_aug, "imu+aug", true, make_imu_aug},
 };
 
 }  // namespace
@@ -90,7 +109,8 @@ const SettingSpec& setting_spec(Setting s) {
 const char* to_string(Setting s) { return setting_spec(s).name; }
 
 const std::vector<Setting>& paper_settings() {
-  static const std::vector<Setting> s{Setting::paper, Setting::corrected, Setting::imu, Setting::ekf, Setting::ukf};
+  static const std::vector<Setting> s{Setting::paper,     Setting::corrected, Setting::imu,    Setting::ekf,
+                                      Setting::ukf,       Setting::paper_aug, Setting::imu_aug};
   return s;
 }
 const std::vector<Setting>& observer_settings() {
@@ -100,7 +120,8 @@ const std::vector<Setting>& observer_settings() {
 }
 
 void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOptions& opt, const SensorSet& paper_set,
-                const SensorSet& imu_set, const obs::DesignWeights& w, std::map<std::string, VehicleDesigns>& out,
+                const SensorSet& imu_set, const obs::Augmentation& paper_aug, const obs::Augmentation& imu_aug,
+                const obs::DesignWeights& w, std::map<std::string, VehicleDesigns>& out,
                 const std::function<void(const std::string&)>& say) {
   std::vector<double> grid;
   for (double v : opt.schedule_speeds_kph) grid.push_back(units::kph_to_mps(v));
@@ -118,6 +139,12 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
       // drag and rolling loads, 40..100 N) at about one standard deviation (a tenth of it would
       // make the filters 4..8 sigma sure of wrong forces at t_0; docs/observer.md sec. 10.7).
       d.P0 = obs::nominal_state_scale(s.nominal_vehicle).cwiseAbs2().asDiagonal();
+      // Augmented schedules: the base designs discrete at the sensor rate (DesignOptions default).
+      for (double V : grid) {
+        const VehicleParams& p = s.nominal_vehicle;
+        d.aug_paper.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, paper_set, V, w), paper_aug));
+        d.aug_imu.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, imu_set, V, w), imu_aug));
+      }
     }
     const long key = speed_key(s.estimation.design_speed);
     if (!d.fixed_paper.count(key))

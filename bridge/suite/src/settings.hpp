@@ -8,6 +8,7 @@
 #include <memory>
 #include <string>
 
+#include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/kalman_model.hpp"
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/observer/schedule.hpp"
@@ -22,6 +23,9 @@ struct VehicleDesigns {
   obs::GainSchedule schedule_paper, schedule_imu;   ///< corrected profile
   std::shared_ptr<const obs::JourdainKalmanModel> kalman;  ///< IMU set, corrected profile, the weights' Q, R
   Eigen::MatrixXd P0;  ///< 14 x 14 prior covariance of the Kalman filters [state units^2]
+  /// Settings paper+aug, imu+aug: discrete augmented designs at the sensor rate, one per schedule
+  /// speed, corrected profile (docs/observer.md sec. 11).
+  std::vector<obs::AugmentedDesign> aug_paper, aug_imu;
 };
 
 /// Design speed key: the speed in mm/s.
@@ -46,9 +50,11 @@ struct SettingSpec {
 const SettingSpec& setting_spec(Setting s);
 
 /// Designs every setting may need for the scenarios' vehicle files (schedules once per vehicle,
-/// fixed gains once per design speed) and the Kalman model; progress through `say`.
+/// fixed gains once per design speed), the Kalman model and the augmented schedules of the
+/// disturbance states paper_aug (paper set) and imu_aug (IMU set); progress through `say`.
 void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOptions& opt, const SensorSet& paper_set,
-                const SensorSet& imu_set, const obs::DesignWeights& w, std::map<std::string, VehicleDesigns>& out,
+                const SensorSet& imu_set, const obs::Augmentation& paper_aug, const obs::Augmentation& imu_aug,
+                const obs::DesignWeights& w, std::map<std::string, VehicleDesigns>& out,
                 const std::function<void(const std::string&)>& say);
 
 }  // namespace moto::suite
