@@ -37,3 +37,5 @@ target_sources(moto_estimator PRIVATE src/observer/kalman_model.cpp src/observer
                                       src/observer/ukf.cpp src/observer/kalman_observer.cpp)
 # Danger monitor: friction utilisation, grip deficit, roll divergence, warnings (docs/danger.md).
 target_sources(moto_estimator PRIVATE src/danger/monitor.cpp)
+# Augmented observers: disturbance states, their design and runtimes (docs/observer.md sec. 11).
+target_sources(moto_estimator PRIVATE src/observer/augmentation.cpp src/observer/augmented_design.cpp src/observer/augmented_observer.cpp src/observer/normal_loads.cpp)

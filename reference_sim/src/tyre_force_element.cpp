@@ -49,7 +49,9 @@ ContactSample TyreForceElement::evaluate_one(const State& s, int k, const Vec4& 
   c.Fx_ss = ss.Fx;
   c.Fy_ss = ss.Fy;
   detail::relax(w, F, k, c);
-  c.F_O = c.Fx * c.t_O + c.Fy * c.n_O + c.Fz * z;
+  // Rolling resistance along t at P, the realistic plant's law (docs/model.md sec. 8.1).
+  const double F_roll = -w.rolling_resistance * c.Fz * std::tanh(c.V_cx / w.rolling_sign_speed);
+  c.F_O = (c.Fx + F_roll) * c.t_O + c.Fy * c.n_O + c.Fz * z;
   return c;
 }
 

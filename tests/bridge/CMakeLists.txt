@@ -107,3 +107,7 @@ add_test(NAME cli_estimate_overflow_refused
           -DVEHICLE_OUT=${out}/overflow_log.csv -DOUT=${out}/overflow_est.csv -DMAX_SECONDS=30 -DEXPECT_RC=2
           "-DARGS=estimate|--vehicle|${veh}|--observer|${gain}|--log|@VEHICLE@|--out|${out}/overflow_est.csv"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
+if(MOTO_WITH_SIMBODY)
+  # The augmented settings' Musts on the realistic plant (one 15 s scenario).
+  moto_add_test(NAME aug_suite_test SOURCES aug_suite_test.cpp LIBS moto::suite)
+endif()

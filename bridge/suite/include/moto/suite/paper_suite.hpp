@@ -28,10 +28,13 @@ namespace moto::suite {
 ///    (docs/observer.md sec. 10.1), prior P0 = diag(N^2).
 ///  - fixed: IMU set with noise and bias, `corrected` profile, the scenario's fixed gain, LinearObserver.
 ///  - extended: the same fixed gain in the ExtendedObserver (nonlinear model and output map).
+///  - paper_aug (`paper+aug`), imu_aug (`imu+aug`): the paper or imu sensors with the disturbance
+///    states of data/augmentation/{paper,imu}_aug.toml (docs/observer.md sec. 11), `corrected`
+///    profile, scheduled discrete augmented observer at the sensor rate; imu+aug with noise and bias.
 /// Every IMU setting of a run sees the same noise realisation (seeded by scenario, plant and "imu").
-enum class Setting { paper, corrected, imu, ekf, ukf, fixed_imu, extended_imu };
+enum class Setting { paper, corrected, imu, ekf, ukf, fixed_imu, extended_imu, paper_aug, imu_aug };
 const char* to_string(Setting);
-/// `moto paper`: paper, corrected, imu, ekf, ukf.
+/// `moto paper`: paper, corrected, imu, ekf, ukf, paper+aug, imu+aug.
 const std::vector<Setting>& paper_settings();
 /// `moto observers`: fixed, imu (scheduled), extended, ekf, ukf: the observers side by side on the IMU set.
 const std::vector<Setting>& observer_settings();
@@ -49,6 +52,8 @@ struct SuiteOptions {
   std::string imu_sensors = "data/sensors/imu.toml";
   std::string weights = "data/weights/default.toml";         ///< Luenberger design weights (gains)
   std::string kalman_weights = "data/weights/kalman.toml";  ///< Q, R of the settings ekf, ukf (docs/observer.md sec. 10.7)
+  std::string paper_augmentation = "data/augmentation/paper_aug.toml";  ///< setting paper+aug
+  std::string imu_augmentation = "data/augmentation/imu_aug.toml";      ///< setting imu+aug
   std::vector<double> schedule_speeds_kph{30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130};
   std::uint64_t seed = 20241010;  ///< base seed of the IMU noise (per run: seed_from_label)
   bool figures = true;            ///< gnuplot PNGs (gnuplot must be installed)
@@ -65,6 +70,11 @@ struct RunSummary {
   std::array<bridge::ErrorMetrics, ix::n> metrics{};
   State static_estimate = State::Zero(), static_truth = State::Zero(), scales = State::Ones();
   double final_window = 0.0;  ///< [s]
+  /// Normal loads (docs/observer.md sec. 12) against the plant's [F_fz, F_rz] [N]: static error
+  /// (final window mean of estimate - truth), truth's static value, RMSE over the run.
+  Eigen::Vector2d load_static_error = Eigen::Vector2d::Zero(), load_static_truth = Eigen::Vector2d::Zero(),
+                  load_rmse = Eigen::Vector2d::Zero();
+  Eigen::VectorXd static_disturbances;  ///< final-window mean of the disturbance estimates (aug settings)
   std::string dir;            ///< output directory of the run, relative to out_dir
   bool has_nees = false;      ///< the observer carries a covariance (Kalman filters)
   double nees_inside = 0.0;   ///< fraction of samples with NEES inside the two-sided 95 % band (14 dof)
