@@ -1,7 +1,7 @@
 cmake_minimum_required(VERSION 3.25)
 project(moto VERSION 0.1.0 LANGUAGES CXX)
 
-# C++17: Simbody 3.7's headers do not compile as C++20 (spec section 9).
+# C++17: Simbody 3.7's headers do not compile as C++20 (docs/simbody.md).
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)

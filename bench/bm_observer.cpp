@@ -1,4 +1,4 @@
-// Cost of the observer (spec 8): one discrete observer step (14 states, paper sensors,
+// Cost of the observer (docs/model.md sec. 12): one discrete observer step (14 states, paper sensors,
 // fixed-size Eigen) through the Observer interface and through the fixed-size entry point; the
 // design of one gain (equilibrium + exact linearization + CARE); the full design chain (plus the
 // observability report and ZOH + DARE); one extended-observer step (nonlinear model, RK4).

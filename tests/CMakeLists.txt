@@ -7,7 +7,7 @@ target_compile_definitions(moto_test_support INTERFACE
   MOTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}" BOOST_TEST_DYN_LINK)
 target_link_libraries(moto_test_support INTERFACE Boost::unit_test_framework)
 
-# moto_add_test(NAME name SOURCES a.cpp ... LIBS lib ...): one Boost.Test executable, one ctest entry.
+# moto_add_test(NAME name SOURCES file.cpp ... LIBS lib ...): one Boost.Test executable, one ctest entry.
 function(moto_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
   add_executable(${T_NAME} ${T_SOURCES})

@@ -1,5 +1,5 @@
 // `moto design --vehicle FILE --speed-kph V --sensors FILE [--weights FILE] [--rate-hz F]
-//  --out gain.json [--header gain.h] [--schedule-kph V1,V2,... --schedule-out s.json] [--json]`: the observer design chain at one speed (spec 8):
+//  --out gain.json [--header gain.h] [--schedule-kph V1,V2,... --schedule-out s.json] [--json]`: the observer design chain at one speed (docs/observer.md sec. 2):
 // equilibrium, exact A, B, C, D, observability report, CARE gain on the detectable part, ZOH +
 // DARE gain at the sample rate; writes the gains JSON (and a C header) atomically.
 #include <iomanip>
@@ -106,7 +106,7 @@ void run_design(const DesignArgs& a) {
 
 void register_design(CLI::App& app) {
   auto args = std::make_shared<DesignArgs>();
-  CLI::App* cmd = app.add_subcommand("design", "Observer gain at a speed: CARE + ZOH/DARE, gains JSON and C header (spec 8)");
+  CLI::App* cmd = app.add_subcommand("design", "Observer gain at a speed: CARE + ZOH/DARE, gains JSON and C header (docs/observer.md sec. 2)");
   cmd->add_option("--vehicle", args->vehicle, "Vehicle file (TOML)")->required();
   cmd->add_option("--speed-kph", args->speed_kph, "Forward speed [km/h], 10..250")->required();
   cmd->add_option("--sensors", args->sensors, "Sensor-set file (TOML)")->required();

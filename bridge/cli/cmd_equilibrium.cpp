@@ -1,5 +1,5 @@
 // `moto equilibrium --vehicle FILE --speed-kph V [--json]`: straight-running equilibrium X*, u*
-// (paper sec. 4, spec 7) with the Newton residual and iteration count.
+// (paper sec. 4, docs/model.md sec. 11) with the Newton residual and iteration count.
 #include <iomanip>
 #include <iostream>
 #include <memory>

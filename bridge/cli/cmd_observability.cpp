@@ -1,5 +1,5 @@
 // `moto observability --vehicle FILE --speed-kph V --sensors FILE [--weights FILE] [--horizon S] [--json]`:
-// observability report of the linearized model at straight running (spec 8): PBH per eigenvalue,
+// observability report of the linearized model at straight running (docs/observer.md sec. 4): PBH per eigenvalue,
 // unobservable / weakly observable modes and states, decoupled states, scaled Gramian and its
 // condition number, detectability, and the reference slowest observer pole (identity process
 // weights) with the sensor set and with wheel-speed sensors added.
@@ -47,7 +47,7 @@ void run_observability(const ObservabilityArgs& a) {
   opt.rate_hz = 0.0;
   opt.observability.horizon = a.horizon;
   // The design runs the whole chain: equilibrium, A, C, R, the report, and the gain (whose
-  // slowest pole is the practical measure of weak observability, spec 8).
+  // slowest pole is the practical measure of weak observability, docs/observer.md sec. 4).
   const obs::ObserverDesign d = obs::design_observer(p, cfg, set, V, w, opt);
   const obs::ObservabilityReport& r = d.observability;
   const double ref = obs::reference_slowest_pole(p, cfg, set, V);
@@ -107,7 +107,7 @@ void run_observability(const ObservabilityArgs& a) {
 
 void register_observability(CLI::App& app) {
   auto args = std::make_shared<ObservabilityArgs>();
-  CLI::App* cmd = app.add_subcommand("observability", "Observability report of the linearized model at a speed (spec 8)");
+  CLI::App* cmd = app.add_subcommand("observability", "Observability report of the linearized model at a speed (docs/observer.md sec. 4)");
   cmd->add_option("--vehicle", args->vehicle, "Vehicle file (TOML)")->required();
   cmd->add_option("--speed-kph", args->speed_kph, "Forward speed [km/h], 10..250")->required();
   cmd->add_option("--sensors", args->sensors, "Sensor-set file (TOML), e.g. data/sensors/paper.toml")->required();

@@ -1,4 +1,4 @@
-// `moto vehicle FILE [--json]`: derived quantities of a vehicle file (spec 1, 4, 5).
+// `moto vehicle FILE [--json]`: derived quantities of a vehicle file (docs/model.md sec. 1, 7, 8).
 #include <iomanip>
 #include <iostream>
 #include <memory>

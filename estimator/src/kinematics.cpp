@@ -8,7 +8,7 @@ UprightGeometry upright_geometry(const VehicleParams& p) {
   UprightGeometry g;
   g.p_VCf_V = P.p_OBcm_O[kFrontWheel];
   g.p_VCr_V = P.p_OBcm_O[kRearWheel];
-  // Upright discs touch the ground straight below their centres (spec 5.1).
+  // Upright discs touch the ground straight below their centres (docs/model.md sec. 8.1).
   g.wheelbase = g.p_VCf_V.x() - g.p_VCr_V.x();
   // Steering axis through R2 [a, 0, 0] along (-sin eps, 0, cos eps) meets z = 0 at x = a / cos eps.
   g.trail = p.a / std::cos(p.eps) - g.p_VCf_V.x();

@@ -12,9 +12,9 @@ const char* to_string(TyreLaw l) { return l == TyreLaw::mfmc ? "mfmc" : "linear"
 
 void validate(const ModelConfig& cfg) {
   if (!(cfg.v_min > 0.0) || !std::isfinite(cfg.v_min))
-    throw std::invalid_argument("model config: v_min must be a finite speed > 0 m/s (it floors V_ref, spec 5.3)");
+    throw std::invalid_argument("model config: v_min must be a finite speed > 0 m/s (it floors V_ref, docs/model.md sec. 8.3)");
   if (!(cfg.brake_sign_speed > 0.0) || !std::isfinite(cfg.brake_sign_speed))
-    throw std::invalid_argument("model config: brake_sign_speed must be a finite spin rate > 0 rad/s (spec 3)");
+    throw std::invalid_argument("model config: brake_sign_speed must be a finite spin rate > 0 rad/s (docs/model.md sec. 6)");
 }
 
 Formulation parse_formulation(const std::string& s) {

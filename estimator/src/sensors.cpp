@@ -93,7 +93,7 @@ VecX<T> output_map(const VehicleParams& p, const ModelConfig& cfg, const SensorS
     const Vec7<T> v = X.template segment<7>(ix::v0);
     const Vec7<T> vd = X_dot.template segment<7>(ix::v0);
     Vec7<T> qd = v, qdd = vd;
-    if (cfg.formulation == Formulation::body) {  // x_dot = c v_x - s v_y, y_dot = s v_x + c v_y (spec 1)
+    if (cfg.formulation == Formulation::body) {  // x_dot = c v_x - s v_y, y_dot = s v_x + c v_y (docs/model.md sec. 2)
       const T c = cos(X(ix::psi)), s = sin(X(ix::psi)), r = v(iq::psi);
       qd(0) = c * v(0) - s * v(1);
       qd(1) = s * v(0) + c * v(1);

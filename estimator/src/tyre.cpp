@@ -5,7 +5,7 @@
 namespace moto {
 
 SlipStiffness mfmc_slip_stiffness(const MfmcCoeffs& p, double Fz) {
-  // Exact derivatives at zero slip by forward-mode AD (spec 2: no finite differences).
+  // Exact derivatives at zero slip by forward-mode AD (docs/model.md sec. 5: no finite differences).
   using D = Dual<double, 1>;
   const D k = D::variable(0.0, 0);
   const D b = D::variable(0.0, 0);

@@ -1,4 +1,4 @@
-// Rigid-body validity of inertia tensors (spec 6, 9). Eigen only: the loader (moto::estimator_io)
+// Rigid-body validity of inertia tensors (docs/model.md sec. 16, docs/simbody.md). Eigen only: the loader (moto::estimator_io)
 // checks symmetry and positive semi-definiteness; this stricter check is what a multibody plant
 // such as Simbody needs, and Table 1's wheel tensors diag(0, J, 0) fail it on purpose.
 #include "moto/estimator/vehicle_params.hpp"

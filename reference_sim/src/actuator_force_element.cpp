@@ -1,4 +1,4 @@
-// spec 3 `corrected`: torques as equal-and-opposite mobility forces, drag at G_r along x_V.
+// docs/model.md sec. 6 `corrected`: torques as equal-and-opposite mobility forces, drag at G_r along x_V.
 #include "actuator_force_element.hpp"
 
 #include <cmath>
@@ -38,7 +38,7 @@ void ActuatorForceElement::applyForces(const State& s, SimTK::Vector_<SimTK::Spa
   body(bodies_.front_assembly).applyOneMobilityForce(s, 0, a.steer_torque, mobility_forces);
   body(bodies_.rear_wheel).applyOneMobilityForce(s, 0, a.rear_torque, mobility_forces);
   body(bodies_.front_wheel).applyOneMobilityForce(s, 0, a.front_torque, mobility_forces);
-  // Drag at G_r = [0, 0, h] in the rear-body frame (spec 3).
+  // Drag at G_r = [0, 0, h] in the rear-body frame (docs/model.md sec. 6).
   body(bodies_.rear_body).applyForceToBodyPoint(s, Vec3(0, 0, h_), a.F_drag_O, body_forces);
 }
 

@@ -1,4 +1,4 @@
-// Issue 3 instantaneous cross-check: Jourdain model vs Simbody plant at random states.
+// Instantaneous cross-check: Jourdain model vs Simbody plant at random states.
 //
 // Why 1e-9 is the right bound (and not a tuned one). Both sides compute the same exact quantities
 // in double precision by different algorithms (AD of Table 0 + Cholesky vs Simbody's recursive

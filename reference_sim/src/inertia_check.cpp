@@ -1,4 +1,4 @@
-// spec 6, 9: refuse non-rigid-body inertias (the `paper` data set) before Simbody sees them.
+// docs/model.md sec. 16, docs/simbody.md: refuse non-rigid-body inertias (the `paper` data set) before Simbody sees them.
 #include "moto/reference_sim/inertia_check.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -64,7 +64,7 @@ void require_simbody_compatible(const VehicleParams& p) {
       os << "moto reference plant: vehicle '" << vehicle << "'" << from << ": body " << b.name << " ("
          << b.what << ") has inertia " << tensor_text(b.body->I_Bcm_B)
          << " kg m^2 about its centre of mass, which is not a rigid-body inertia: " << why
-         << ". Simbody only accepts physical inertias (spec 6, 9); Table 1's wheels diag(0, J, 0) are "
+         << ". Simbody only accepts physical inertias (docs/model.md sec. 16, docs/simbody.md); Table 1's wheels diag(0, J, 0) are "
             "accepted by the Jourdain model only. Use the default data set with thin-disc wheels "
             "diag(J/2, J, J/2).";
       throw std::runtime_error(os.str());

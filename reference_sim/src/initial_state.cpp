@@ -1,4 +1,4 @@
-// Straight-running start (spec 7) from the Jourdain equilibrium: the only use of the Jourdain code
+// Straight-running start (docs/model.md sec. 11) from the Jourdain equilibrium: the only use of the Jourdain code
 // by the plant library besides the cross-check, and only for initial conditions.
 #include "moto/reference_sim/initial_state.hpp"
 

@@ -1,5 +1,5 @@
-// Simbody model of the four-body motorcycle (spec 1, Table 0) and the maps between Simbody's
-// (q, u, z) and the project's X (spec 1). See plant.hpp for the topology and the speed map.
+// Simbody model of the four-body motorcycle (docs/model.md sec. 1, Table 0) and the maps between Simbody's
+// (q, u, z) and the project's X (docs/model.md sec. 1). See plant.hpp for the topology and the speed map.
 #include "moto/simbody/plant.hpp"
 
 #include <cmath>
@@ -27,9 +27,9 @@ SimTK::Body::Rigid rigid(const RigidBodyParams& b, const Vec3& p_BoBcm_B) {
 
 void check_config(const ModelConfig& cfg) {
   if (cfg.profile != ForceProfile::corrected)
-    throw std::invalid_argument("moto reference plant: only the `corrected` force profile is modelled (spec 3)");
+    throw std::invalid_argument("moto reference plant: only the `corrected` force profile is modelled (docs/model.md sec. 6)");
   if (cfg.contact != ContactGeometry::exact)
-    throw std::invalid_argument("moto reference plant: only the `exact` contact geometry is modelled (spec 5.1)");
+    throw std::invalid_argument("moto reference plant: only the `exact` contact geometry is modelled (docs/model.md sec. 8.1)");
   if (!(cfg.v_min > 0.0) || !(cfg.brake_sign_speed > 0.0))
     throw std::invalid_argument("moto reference plant: v_min and brake_sign_speed must be positive");
 }
@@ -53,11 +53,11 @@ struct Plant::Impl {
 
   Impl(const VehicleParams& params, const ModelConfig& config) : p(params), cfg(config) {
     const double eps = p.eps;
-    const Rotation R2(-eps, SimTK::YAxis);           // spec 1: about y by -eps
+    const Rotation R2(-eps, SimTK::YAxis);           // docs/model.md sec. 1: about y by -eps
     const Rotation x_to_z(SimTK::Pi / 2, SimTK::YAxis);  // Pin z along the parent's x (roll)
     const Rotation y_to_z(-SimTK::Pi / 2, SimTK::XAxis); // Pin z along the parent's y (axles)
 
-    // V: massless carriage, Planar (rotation about z, x, y in ground axes; spec 9).
+    // V: massless carriage, Planar (rotation about z, x, y in ground axes; docs/simbody.md).
     MobilizedBody::Planar carriage(matter.Ground(), Transform(), SimTK::Body::Massless(), Transform());
     // G_r: roll phi about x_V at ground level; R_Vr = R1(phi).
     MobilizedBody::Pin rear(carriage, Transform(x_to_z), rigid(p.rear_body, Vec3(0, 0, p.h)),
@@ -74,7 +74,7 @@ struct Plant::Impl {
     bodies = {carriage.getMobilizedBodyIndex(), rear.getMobilizedBodyIndex(), rear_wheel.getMobilizedBodyIndex(),
               front.getMobilizedBodyIndex(), front_wheel.getMobilizedBodyIndex()};
 
-    SimTK::Force::Gravity(forces, matter, -SimTK::ZAxis, p.g);  // spec 1: g along -z
+    SimTK::Force::Gravity(forces, matter, -SimTK::ZAxis, p.g);  // docs/model.md sec. 1: g along -z
     tyre = detail::add_force<TyreForceElement>(forces, forces, matter, bodies, p, cfg, loads);
     act = detail::add_force<ActuatorForceElement>(forces, forces, matter, bodies, p, cfg);
     model_state = sys.model_state();
@@ -100,7 +100,7 @@ struct Plant::Impl {
 };
 
 Plant::Plant(const VehicleParams& p, const ModelConfig& cfg) {
-  require_simbody_compatible(p);  // spec 6, 9: before Simbody sees the data
+  require_simbody_compatible(p);  // docs/model.md sec. 16, docs/simbody.md: before Simbody sees the data
   check_config(cfg);
   impl_ = std::make_unique<Impl>(p, cfg);
 }
@@ -133,7 +133,7 @@ void Plant::set_state(SimTK::State& s, const State& X, const PlantPose& pose) co
   q[qi[iq::delta]] = X[ix::delta];
   q[qi[iq::thf]] = pose.theta_f;
   q[qi[iq::thr]] = pose.theta_r;
-  // spec 1 `body`: (x_dot, y_dot) = R_OV (v_x, v_y).
+  // docs/model.md sec. 2 `body`: (x_dot, y_dot) = R_OV (v_x, v_y).
   const double c = std::cos(X[ix::psi]), sn = std::sin(X[ix::psi]);
   SimTK::Vector& u = s.updU();
   u[ui[iq::x]] = c * X[ix::v_x] - sn * X[ix::v_y];

@@ -26,7 +26,7 @@ Eigen::VectorXd assemble_measurement(const SensorSet& set, const SimTK::Mobilize
     if (need_f) {
       // S is a station of the rear body: Simbody's station acceleration contains the lever-arm
       // (alpha x r) and centripetal (w x (w x r)) terms exactly. Specific force = a_S - g_vec with
-      // g_vec = -g z (spec 1), as output_map: at rest upright f_z = +g.
+      // g_vec = -g z (docs/model.md sec. 1), as output_map: at rest upright f_z = +g.
       const SimTK::Vec3 p_GroS_Gr = p_GroGr_Gr + to_vec3(set.p_GrS_Gr);
       const SimTK::Vec3 a_S = rear.findStationAccelerationInGround(s, p_GroS_Gr);  // a_OS_O
       f_S = ~R_OS * (a_S + SimTK::Vec3(0, 0, g));

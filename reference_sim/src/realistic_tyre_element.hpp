@@ -33,7 +33,7 @@ class RealisticTyreElement : public detail::RelaxedTyreElement {
   RealisticContact evaluate_one(const SimTK::State& s, int k, const SimTK::Vec4& F) const;
   /// Contact point on the crown, penetration and its rate, normal load and spring energy of tyre k.
   void carcass_contact(const SimTK::State& s, const SimTK::MobilizedBody& w_body, int k, RealisticContact& c) const;
-  /// Steady-state slip forces of tyre k at the law's load (dynamic or eq. (10)), spec of the law in tyre.hpp.
+  /// Steady-state slip forces of tyre k at the law's load (dynamic or eq. (10)); the law is specified in tyre.hpp.
   void slip_forces(int k, RealisticContact& c) const;
 
   WheelParams wheel_params_[2];   ///< front, rear

@@ -1,8 +1,8 @@
 // The part of the two tyre force elements that is the same (private to reference_sim): the four
 // relaxed tyre forces [F_fx, F_rx, F_fy, F_ry] [N] (X order, docs/model.md sec. 1) as Z states of the force
 // subsystem (docs/reference_sim.md, Support layer: extra continuous states owned by a custom force, indexed through its
-// subsystem), their rates written at Dynamics stage (docs/model.md sec. 8), and the slip kinematics of spec
-// 5.3 at a given contact point. Each plant's element adds its contact geometry and normal load
+// subsystem), their rates written at Dynamics stage (docs/model.md sec. 8), and the slip kinematics of docs/model.md
+// sec. 8.3 at a given contact point. Each plant's element adds its contact geometry and normal load
 // (matched: thin disc, eq. (10) loads; realistic: toroidal compliant carcass).
 #pragma once
 

@@ -130,7 +130,7 @@ BOOST_AUTO_TEST_CASE(fixed_gain_estimate_converges_as_the_linear_error_theory_sa
   const EstimationResult e = run_estimation(r, channel_slice(y_all(), 0, 4), ob, none, X0, 2.0, scale);
   const Decay dec = decay_of(d, scale);
   BOOST_TEST_MESSAGE("kappa(V) = " << dec.kappa << ", lambda_min = " << dec.lambda << " 1/s");
-  BOOST_REQUIRE_GT(dec.lambda, 0.3);  // spec 8: ~0.6 1/s at 80 km/h
+  BOOST_REQUIRE_GT(dec.lambda, 0.3);  // docs/observer.md: ~0.6 1/s at 80 km/h
 
   const double z0 = scaled_norm(X0 - r.samples[0].X(), scale);
   BOOST_REQUIRE_GT(z0, 0.05);  // the paper's initial estimate is well off (tyre forces at zero)

@@ -179,7 +179,7 @@ BOOST_AUTO_TEST_CASE(observer_benchmark_report) {
 
 BOOST_AUTO_TEST_CASE(realistic_truth_log_has_the_extra_columns) {
   // The realistic plant's truth log in the suite: the 29 standard columns plus pitch, heave and
-  // suspension travel (issue 6). A build without Simbody must refuse the plant instead.
+  // suspension travel. A build without Simbody must refuse the plant instead.
   const fs::path dir = short_suite_dir();
   suite::SuiteOptions o = options(dir);
   o.plants = {"realistic"};

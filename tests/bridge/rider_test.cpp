@@ -1,4 +1,4 @@
-// moto::rider: paths, the sampled-data rider, and the acceptance runs of issue 3 on the Jourdain
+// moto::rider: paths, the sampled-data rider, and the rider acceptance runs on the Jourdain
 // model (moto::simulate as plant): lane change at 100 km/h, speed holding, steady turn, fall.
 #define BOOST_TEST_MODULE rider
 #include <boost/test/unit_test.hpp>
@@ -243,7 +243,7 @@ BOOST_AUTO_TEST_SUITE_END()
 // ---------------------------------------------------------------------------------------------
 BOOST_AUTO_TEST_SUITE(acceptance)
 
-// Issue 3: 3.5 m over 3 s at 100 km/h, 8 s, RMS lateral error < 0.25 m, no fall. The error is
+// Acceptance: 3.5 m over 3 s at 100 km/h, 8 s, RMS lateral error < 0.25 m, no fall. The error is
 // measured here independently of the rider's projection: y - y_ref(x) with the quintic written out.
 BOOST_AUTO_TEST_CASE(lane_change_100kph) {
   const Scenario s = load_scenario(test::source_path("scenarios/lane_change_100kph.toml"));

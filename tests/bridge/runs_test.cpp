@@ -1,5 +1,5 @@
 // Tests of the Simbody plants of bridge/runs (matched_plant.cpp, realistic_plant.cpp): the
-// trajectory cross-check of issue 3. The same
+// trajectory cross-check. The same
 // rider (one implementation) drives the 100 km/h, 3.5 m lane change closed loop on the Jourdain
 // model and on the Simbody plant from the same initial state; every state must agree within 1e-6
 // of its scale over the 8 s run. Then the Simbody run's recorded inputs are replayed open loop to
@@ -118,7 +118,7 @@ BOOST_AUTO_TEST_CASE(simbody_fall_ends_the_run_cleanly) {
   BOOST_CHECK(r.samples.back().u == u0);
 }
 
-// Issue 5/6: with RunOptions::sensors every sample carries the clean measurements y_k, taken at
+// With RunOptions::sensors every sample carries the clean measurements y_k, taken at
 // the sample's state with the input applied from t_k on (run_record.hpp).
 BOOST_AUTO_TEST_CASE(matched_run_returns_measurements_per_sample) {
   rider::Scenario s = lane_change();

@@ -203,7 +203,7 @@ BOOST_AUTO_TEST_CASE(replay_records_checked) {
   fs::remove_all(dir);
 }
 
-// --- [estimation] (issue 5: the paper suite) --------------------------------------------------
+// --- [estimation] (the paper suite) --------------------------------------------------
 
 namespace {
 std::string paper_text(const std::string& name) { return read_text(test::source_path("scenarios/paper/" + name + ".toml")); }

@@ -129,7 +129,7 @@ BOOST_AUTO_TEST_CASE(rows_round_trip_exactly) {
   BOOST_CHECK_EQUAL(d.entries(), 2u);  // the log and its status; no temporary left behind
 }
 
-// Slips and loads of the Jourdain rows at the 80 km/h equilibrium: spec 4 and 7 reference values.
+// Slips and loads of the Jourdain rows at the 80 km/h equilibrium: docs/model.md sec. 7 and 11 reference values.
 BOOST_AUTO_TEST_CASE(jourdain_row_at_equilibrium) {
   const VehicleParams& p = test::gsxr1000();
   const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, units::kph_to_mps(80));
@@ -137,14 +137,14 @@ BOOST_AUTO_TEST_CASE(jourdain_row_at_equilibrium) {
   Z.head<ix::n>() = eq.X;
   const Eigen::VectorXd c = jourdain_contacts(p, ModelConfig{}, Z, eq.u);
   BOOST_REQUIRE_EQUAL(c.size(), icontact::n);
-  MOTO_CHECK_CLOSE(c(icontact::F_fz), 1494.3, (Tol{0, 0.05}), "F_fz (spec 4)");
-  MOTO_CHECK_CLOSE(c(icontact::F_rz), 1478.1, (Tol{0, 0.05}), "F_rz (spec 4)");
-  MOTO_CHECK_CLOSE(c(icontact::kappa_r), 2.457e-3, (Tol{5e-4, 0}), "kappa_r (spec 7)");
+  MOTO_CHECK_CLOSE(c(icontact::F_fz), 1494.3, (Tol{0, 0.05}), "F_fz (docs/model.md sec. 7)");
+  MOTO_CHECK_CLOSE(c(icontact::F_rz), 1478.1, (Tol{0, 0.05}), "F_rz (docs/model.md sec. 7)");
+  MOTO_CHECK_CLOSE(c(icontact::kappa_r), 2.457e-3, (Tol{5e-4, 0}), "kappa_r (docs/model.md sec. 11)");
   // Front rolls freely (F_fx = 0): kappa_f = 0 up to the Newton residual.
   BOOST_CHECK_SMALL(c(icontact::kappa_f), 1e-9);
   BOOST_CHECK_SMALL(c(icontact::beta_f), 1e-12);
   BOOST_CHECK_SMALL(c(icontact::gamma_r), 1e-15);
-  // Leaning right (phi > 0): rear camber gamma_r = -phi (spec 5.3).
+  // Leaning right (phi > 0): rear camber gamma_r = -phi (docs/model.md sec. 8.3).
   Z(ix::phi) = 0.1;
   MOTO_CHECK_CLOSE(jourdain_contacts(p, ModelConfig{}, Z, eq.u)(icontact::gamma_r), -0.1, (Tol{1e-12, 0}), "gamma_r");
 }

@@ -1,4 +1,4 @@
-// Tests of estimator/src/equilibrium.cpp: spec 7 reference values, h = 0, refusals, A/B vs FD.
+// Tests of estimator/src/equilibrium.cpp: docs/model.md sec. 11 reference values, h = 0, refusals, A/B vs FD.
 #define BOOST_TEST_MODULE equilibrium_test
 #include <boost/test/unit_test.hpp>
 
@@ -16,7 +16,7 @@ using moto::test::Tol;
 BOOST_AUTO_TEST_CASE(reference_values_80_kph_spec_7) {
   const VehicleParams& p = test::gsxr1000();
   const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, 80 / 3.6);
-  // Half a unit of the last printed digit of spec 7.
+  // Half a unit of the last printed digit of docs/model.md sec. 11.
   MOTO_CHECK_CLOSE(eq.X(ix::F_rx), 92.91, Tol{0.0, 0.005}, "drag = F_rx");
   MOTO_CHECK_CLOSE(eq.X(ix::thr_dot), 75.006, Tol{0.0, 5e-4}, "theta_r_dot");
   MOTO_CHECK_CLOSE(eq.X(ix::thf_dot), 78.802, Tol{0.0, 5e-4}, "theta_f_dot");
@@ -24,7 +24,7 @@ BOOST_AUTO_TEST_CASE(reference_values_80_kph_spec_7) {
   MOTO_CHECK_CLOSE(eq.X(ix::F_fx), 0.0, Tol{0.0, 1e-9}, "front rolls freely");
   const double kappa_r = eq.X(ix::thr_dot) * p.rear_wheel.radius / eq.speed - 1.0;
   MOTO_CHECK_CLOSE(kappa_r, 2.457e-3, Tol{0.0, 5e-7}, "kappa_r");
-  // Closed forms of spec 7 hold to Newton's tolerance.
+  // Closed forms of docs/model.md sec. 11 hold to Newton's tolerance.
   MOTO_CHECK_CLOSE(eq.u(iu::tau_D), eq.X(ix::F_rx) * p.rear_wheel.radius, Tol{1e-12, 0.0}, "tau_D = F_rx R_r");
   MOTO_CHECK_CLOSE(eq.X(ix::thf_dot), eq.speed / p.front_wheel.radius, Tol{1e-12, 0.0}, "theta_f_dot = V/R_f");
   for (int k : {ix::psi, ix::phi, ix::delta, ix::v_y, ix::psi_dot, ix::phi_dot, ix::delta_dot, ix::F_fy, ix::F_ry})
@@ -85,7 +85,7 @@ BOOST_AUTO_TEST_CASE(refuses_speeds_outside_range) {
 }
 
 BOOST_AUTO_TEST_CASE(heading_is_decoupled_in_body_formulation) {
-  // In the body formulation nothing depends on psi: its column of A is exactly zero (spec 8).
+  // In the body formulation nothing depends on psi: its column of A is exactly zero (docs/model.md sec. 12).
   const VehicleParams& p = test::gsxr1000();
   const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, 80 / 3.6);
   const Linearization L = linearize(p, ModelConfig{}, eq.X, eq.u);

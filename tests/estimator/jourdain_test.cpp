@@ -61,7 +61,7 @@ Vec7<double> q_dot_of(const ModelConfig& cfg, const Vec7<double>& q, const Vec7<
 
 BOOST_AUTO_TEST_CASE(static_loads_spec_4) {
   const StaticLoads L = static_loads(test::gsxr1000());
-  // Spec 4 prints m to 0.1 kg, l_m to 0.1 mm and loads to 0.1 N: half a printed unit each.
+  // docs/model.md sec. 7 prints m to 0.1 kg, l_m to 0.1 mm and loads to 0.1 N: half a printed unit each.
   MOTO_CHECK_CLOSE(L.m, 303.0, Tol{0.0, 0.05}, "m");
   MOTO_CHECK_CLOSE(L.l_m, 0.0457, Tol{0.0, 5e-5}, "l_m");
   MOTO_CHECK_CLOSE(L.F_fz, 1494.3, Tol{0.0, 0.05}, "F_fz");
@@ -156,7 +156,7 @@ BOOST_AUTO_TEST_CASE(power_balance_all_profiles) {
         const Eigen::Vector3d v_P = m.v[wb] + m.w[wb].cross(ts.p_OP_O - P.p_OBcm_O[wb]);
         add(F.dot(v_P));
       }
-      const double v_fwd = qd(iq::x) * c + qd(iq::y) * sn;  // forward speed of V (spec 3)
+      const double v_fwd = qd(iq::x) * c + qd(iq::y) * sn;  // forward speed of V (docs/model.md sec. 6)
       add(-0.5 * p.rho_air * p.C_d * p.A_v * v_fwd * std::abs(v_fwd) * x_V.dot(m.v[kRearBody]));
       const double tau_s = x.u(iu::tau) - p.K_delta * x.v(iq::delta);
       if (cfg.profile == ForceProfile::corrected) {
@@ -234,7 +234,7 @@ BOOST_AUTO_TEST_CASE(formulations_give_the_same_accelerations) {
 
 BOOST_AUTO_TEST_CASE(mirror_symmetry) {
   // Mirroring in the x-z plane negates psi, phi, delta, v_y, the lateral rates, lateral forces and tau.
-  // The spec's MF-MC combined-slip weight cos(rcy1 atan(rby1 cos(atan(rby2 (beta - rby3))) kappa)) is
+  // The MF-MC combined-slip weight cos(rcy1 atan(rby1 cos(atan(rby2 (beta - rby3))) kappa)) is
   // not even in beta when rby3 != 0 (a real tyre asymmetry, docs/model.md), so the exact mirror
   // test uses a copy of the data with rby3 = 0; the next case shows rby3 is the only asymmetry.
   // Also with rolling resistance on (docs/model.md sec. 8.1): it is even in the lateral motion.

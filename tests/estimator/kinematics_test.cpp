@@ -1,4 +1,4 @@
-// Tests of estimator/include/moto/estimator/kinematics.hpp (Table 0, eq. (1); spec 1 consequences).
+// Tests of estimator/include/moto/estimator/kinematics.hpp (Table 0, eq. (1); docs/model.md sec. 1 consequences).
 #define BOOST_TEST_MODULE kinematics_test
 #include <boost/test/unit_test.hpp>
 
@@ -25,7 +25,7 @@ Vec7<double> q_of(double phi, double delta, double psi = 0.0) {
 BOOST_AUTO_TEST_CASE(front_wheel_centre_at_lf_Rf) {
   const VehicleParams& p = test::gsxr1000();
   const Vec3<double> C = body_poses<double>(p, q_of(0, 0)).p_OBcm_O[kFrontWheel];
-  // spec 1: (l_f, 0, R_f) to 1e-3 m with Table 1 data (Table 1 rounds to 0.1 mm).
+  // docs/model.md sec. 1: (l_f, 0, R_f) to 1e-3 m with Table 1 data (Table 1 rounds to 0.1 mm).
   MOTO_CHECK_CLOSE(C(0), p.l_f, Tol{0.0, 1e-3}, "x");
   MOTO_CHECK_CLOSE(C(1), 0.0, Tol{0.0, 1e-12}, "y");
   MOTO_CHECK_CLOSE(C(2), p.front_wheel.radius, Tol{0.0, 1e-3}, "z");
@@ -48,7 +48,7 @@ BOOST_AUTO_TEST_CASE(trail_from_the_rotation_fixed_points) {
   MOTO_CHECK_CLOSE(std::atan2(-k(0), k(2)), p.eps, Tol{0.0, 1e-12}, "axis leans back by the rake");
   const Eigen::Vector3d G = A - k * (A(2) / k(2));  // axis meets the ground
   const double x_contact = P0.p_OBcm_O[kFrontWheel](0);  // upright disc: contact below the centre
-  MOTO_CHECK_CLOSE(G(0) - x_contact, 0.0965, Tol{0.0, 5e-5}, "trail (spec 1, printed to 0.1 mm)");
+  MOTO_CHECK_CLOSE(G(0) - x_contact, 0.0965, Tol{0.0, 5e-5}, "trail (docs/model.md sec. 1, printed to 0.1 mm)");
   MOTO_CHECK_CLOSE(G(1), 0.0, Tol{0.0, 1e-12}, "axis in the symmetry plane");
 }
 

@@ -1,5 +1,5 @@
-// Tests of estimator/src/tyre.cpp and tyre.hpp: MF-MC reference values of spec 5.4 at the static
-// loads of spec 4, the linear law, combined slip, and exact slip stiffnesses against central FD.
+// Tests of estimator/src/tyre.cpp and tyre.hpp: MF-MC reference values of docs/model.md sec. 8.4 at the static
+// loads of docs/model.md sec. 7, the linear law, combined slip, and exact slip stiffnesses against central FD.
 #define BOOST_TEST_MODULE tyre_test
 #include <boost/test/unit_test.hpp>
 
@@ -15,7 +15,7 @@ using namespace moto;
 using moto::test::Tol;
 
 namespace {
-// Spec 5 prints 4-5 significant digits and asks for 1e-3 relative.
+// docs/model.md sec. 8 prints 4-5 significant digits and asks for 1e-3 relative.
 const Tol kSpecTol{1e-3, 0.0};
 double fy(const WheelParams& w, double Fz, double beta, double gamma) {
   return steady_state_force<double>(w, TyreLaw::mfmc, true, Fz, 0.0, beta, gamma).Fy;
@@ -50,10 +50,10 @@ BOOST_AUTO_TEST_CASE(signs_and_odd_symmetry) {
   for (bool combined : {false, true}) {
     const auto pos = steady_state_force<double>(p.rear_wheel, TyreLaw::mfmc, combined, Fz, 0.05, 0.03, 0.2);
     const auto neg = steady_state_force<double>(p.rear_wheel, TyreLaw::mfmc, combined, Fz, 0.05, -0.03, -0.2);
-    BOOST_CHECK_GT(pos.Fx, 0.0);  // positive kappa drives forward (spec 5.3)
+    BOOST_CHECK_GT(pos.Fx, 0.0);  // positive kappa drives forward (docs/model.md sec. 8.3)
     BOOST_CHECK_GT(pos.Fy, 0.0);  // positive beta and gamma push to +n
     // Fx is even in beta (its combined-slip weight is even). Fy is odd in (beta, gamma) together for
-    // pure slip; the combined weight's shift rby3 breaks that (spec 5.4 as published; docs/model.md).
+    // pure slip; the combined weight's shift rby3 breaks that (docs/model.md sec. 8.4 as published; docs/model.md).
     MOTO_CHECK_CLOSE(neg.Fx, pos.Fx, Tol{1e-14, 1e-12}, "Fx even in beta");
     if (!combined) MOTO_CHECK_CLOSE(neg.Fy, -pos.Fy, Tol{1e-14, 1e-12}, "Fy odd");
   }

@@ -1,4 +1,4 @@
-// is_rigid_body_inertia and VehicleParams::has_rigid_body_inertias (spec 6, 9).
+// is_rigid_body_inertia and VehicleParams::has_rigid_body_inertias (docs/model.md sec. 16, docs/simbody.md).
 #define BOOST_TEST_MODULE vehicle_params
 #include <boost/test/unit_test.hpp>
 
@@ -60,7 +60,7 @@ BOOST_AUTO_TEST_CASE(table1_body_tensors_are_rigid) {
 }
 
 BOOST_AUTO_TEST_CASE(table1_wheel_tensor_is_not_rigid) {
-  // Table 1's diag(0, J, 0): PSD but 0 + 0 < J (spec 6).
+  // Table 1's diag(0, J, 0): PSD but 0 + 0 < J (docs/model.md sec. 16).
   BOOST_TEST(!moto::is_rigid_body_inertia(diag(0.0, 0.484, 0.0)));
   BOOST_TEST(!moto::is_rigid_body_inertia(diag(0.0, 0.638, 0.0)));
 }

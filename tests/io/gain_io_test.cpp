@@ -94,7 +94,7 @@ BOOST_AUTO_TEST_CASE(json_round_trip_is_exact) {
   io::write_gain_json(f.string(), imu80());
   const obs::ObserverDesign back = io::load_gain_json(f.string());
   check_same(imu80(), back);
-  // Required keys (issue 4) are present with the documented shapes.
+  // Required keys are present with the documented shapes.
   const std::string text = slurp(f);
   for (const char* key : {"\"riccati_residual\"", "\"observer_eigenvalues\"", "\"undetectable_states\"", "\"G\"",
                           "\"X_star\"", "\"u_star\"", "\"y_star\"", "\"Ad\"", "\"Bd\"", "\"L\""})

@@ -1,4 +1,4 @@
-// Issue 3 instantaneous cross-check: the Jourdain model (moto::evaluate_model, ModelConfig default:
+// Instantaneous cross-check: the Jourdain model (moto::evaluate_model, ModelConfig default:
 // body, corrected, exact, mfmc, combined slip) and the Simbody plant at 200 random states must give
 // the same mass matrix, v_dot and tyre-force rates. Norms and the 1e-9 bound: crosscheck.hpp/.cpp.
 #define BOOST_TEST_MODULE crosscheck_test

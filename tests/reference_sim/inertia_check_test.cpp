@@ -1,4 +1,4 @@
-// spec 6, 9: the `paper` data set (Table 1's wheels diag(0, J, 0)) is refused by the plant with one
+// docs/model.md sec. 16, docs/simbody.md: the `paper` data set (Table 1's wheels diag(0, J, 0)) is refused by the plant with one
 // clear message naming the body and the reason, before Simbody sees it.
 #define BOOST_TEST_MODULE inertia_check_test
 #include <boost/test/unit_test.hpp>

@@ -1,4 +1,4 @@
-// Straight running (spec 7) on the Simbody plant: with the right slips and u = [0, F_rx R_r, 0, 0]
+// Straight running (docs/model.md sec. 11) on the Simbody plant: with the right slips and u = [0, F_rx R_r, 0, 0]
 // all accelerations and tyre-force rates vanish to round-off.
 #define BOOST_TEST_MODULE plant_equilibrium_test
 #include <boost/test/unit_test.hpp>
@@ -27,7 +27,7 @@ struct Trim {
   double drag, kappa_r, newton_residual;  // [N], [-], [N]
 };
 
-/// Independent trim (not the Jourdain solver): drag from spec 3, kappa_r from Fx_ss(kappa_r) = drag
+/// Independent trim (not the Jourdain solver): drag from docs/model.md sec. 6, kappa_r from Fx_ss(kappa_r) = drag
 /// by Newton on the shared tyre law with a central-difference slope (only the root matters).
 Trim trim(const moto::VehicleParams& p, const moto::ModelConfig& cfg, double F_rz, double V) {
   Trim t;
@@ -63,7 +63,7 @@ BOOST_AUTO_TEST_CASE(straight_running_80_kmh_is_an_equilibrium) {
   const double V = 80.0 / 3.6;
   const Trim t = trim(p, cfg, plant.static_loads().F_rz, V);
 
-  // spec 7 reference numbers (quoted to 4-5 digits).
+  // docs/model.md sec. 11 reference numbers (quoted to 4-5 digits).
   MOTO_CHECK_CLOSE(t.drag, 92.91, (Tol{0, 0.005}), "drag [N]");
   MOTO_CHECK_CLOSE(t.kappa_r, 2.457e-3, (Tol{0, 5e-7}), "kappa_r");
   MOTO_CHECK_CLOSE(t.X[ix::thr_dot], 75.006, (Tol{0, 5e-4}), "theta_r_dot [rad/s]");
@@ -101,7 +101,7 @@ BOOST_AUTO_TEST_CASE(straight_running_80_kmh_is_an_equilibrium) {
   }
 }
 
-// The Jourdain model's Newton equilibrium (spec 7) is an equilibrium of the plant as well, and it
+// The Jourdain model's Newton equilibrium (docs/model.md sec. 11) is an equilibrium of the plant as well, and it
 // matches the independent trim above.
 BOOST_AUTO_TEST_CASE(jourdain_equilibrium_is_plant_equilibrium) {
   const moto::VehicleParams& p = moto::test::gsxr1000();

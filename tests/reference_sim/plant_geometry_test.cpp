@@ -1,4 +1,4 @@
-// Geometry of the Simbody plant read back from Simbody body positions (spec 1, 4, Table 0, Table 1).
+// Geometry of the Simbody plant read back from Simbody body positions (docs/model.md sec. 1, 7, Table 0, Table 1).
 #define BOOST_TEST_MODULE plant_geometry_test
 #include <boost/test/unit_test.hpp>
 
@@ -37,8 +37,8 @@ struct Fixture {
 
 BOOST_FIXTURE_TEST_SUITE(geometry, Fixture)
 
-// spec 1: front wheel centre at delta = 0 is (l_f, 0, R_f) to 1e-3 m with Table 1 data (Table 1
-// rounds a, c, s to 0.1 mm, so the composed position agrees only to ~0.1 mm: 1e-3 m is the spec's bound).
+// docs/model.md sec. 1: front wheel centre at delta = 0 is (l_f, 0, R_f) to 1e-3 m with Table 1 data (Table 1
+// rounds a, c, s to 0.1 mm, so the composed position agrees only to ~0.1 mm: 1e-3 m is the bound of docs/model.md sec. 16).
 BOOST_AUTO_TEST_CASE(front_wheel_centre_upright) {
   const SimTK::State s = at(0, 0);
   const SimTK::Vec3 C = body(plant.bodies().front_wheel).getBodyOriginLocation(s);
@@ -51,7 +51,7 @@ BOOST_AUTO_TEST_CASE(front_wheel_centre_upright) {
   MOTO_CHECK_CLOSE(Cr[2], p.rear_wheel.radius, (Tol{0, 1e-15}), "rear wheel centre z");
 }
 
-// spec 1: the steering axis meets the ground 0.0965 m ahead of the front contact (trail).
+// docs/model.md sec. 1: the steering axis meets the ground 0.0965 m ahead of the front contact (trail).
 BOOST_AUTO_TEST_CASE(trail) {
   const SimTK::State s = at(0, 0);
   const SimTK::MobilizedBody& front = body(plant.bodies().front_assembly);
@@ -67,7 +67,7 @@ BOOST_AUTO_TEST_CASE(trail) {
   MOTO_CHECK_CLOSE(std::atan2(-k[0], k[2]), p.eps, (Tol{0, 1e-15}), "rake [rad]");
 }
 
-// spec 1: positive phi leans the machine to its right (CoM moves to -y).
+// docs/model.md sec. 1: positive phi leans the machine to its right (CoM moves to -y).
 BOOST_AUTO_TEST_CASE(roll_sign) {
   const SimTK::State s = at(0.2, 0);
   const SimTK::Vec3 G = plant.matter().calcSystemMassCenterLocationInGround(s);
@@ -76,7 +76,7 @@ BOOST_AUTO_TEST_CASE(roll_sign) {
   MOTO_CHECK_CLOSE(com(plant.bodies().rear_body, s)[2], p.h * std::cos(0.2), (Tol{0, 1e-15}), "G_r z");
 }
 
-// spec 1: positive delta turns the front wheel to the left (+y): its heading t gets a +y part.
+// docs/model.md sec. 1: positive delta turns the front wheel to the left (+y): its heading t gets a +y part.
 BOOST_AUTO_TEST_CASE(steer_sign) {
   const SimTK::State s = at(0, 0.2);
   const moto::sim::ContactSample c = plant.contacts(s)[0];
@@ -96,7 +96,7 @@ BOOST_AUTO_TEST_CASE(yaw_rotates_rigidly) {
   MOTO_CHECK_CLOSE(b[2], a[2], (Tol{0, 1e-15}), "z unchanged");
 }
 
-// Total mass 303.0 kg and the static loads of spec 4 (Table 1 values, quoted to 0.1 N / 0.1 mm).
+// Total mass 303.0 kg and the static loads of docs/model.md sec. 7 (Table 1 values, quoted to 0.1 N / 0.1 mm).
 BOOST_AUTO_TEST_CASE(mass_and_static_loads) {
   const SimTK::State s = at(0, 0);
   MOTO_CHECK_CLOSE(plant.matter().calcSystemMass(s), 303.0, (Tol{0, 1e-12}), "total mass [kg]");
@@ -113,7 +113,7 @@ BOOST_AUTO_TEST_CASE(mass_and_static_loads) {
   MOTO_CHECK_CLOSE(L.F_rz, J.F_rz, (Tol{1e-13, 0}), "F_rz vs moto::static_loads");
 }
 
-// Upright contact points lie below the wheel centres on the ground; gamma = -phi at the rear (spec 5.3).
+// Upright contact points lie below the wheel centres on the ground; gamma = -phi at the rear (docs/model.md sec. 8.3).
 BOOST_AUTO_TEST_CASE(contact_points_and_camber) {
   const SimTK::State s = at(0.3, 0.0);
   const auto c = plant.contacts(s);

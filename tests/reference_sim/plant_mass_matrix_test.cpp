@@ -1,4 +1,4 @@
-// Mass matrix of the plant in `body` speeds (spec 1) and mirror symmetry of its accelerations.
+// Mass matrix of the plant in `body` speeds (docs/model.md sec. 2) and mirror symmetry of its accelerations.
 #define BOOST_TEST_MODULE plant_mass_matrix_test
 #include <boost/test/unit_test.hpp>
 
@@ -46,7 +46,7 @@ moto::sim::RandomCase mirror(const moto::sim::RandomCase& c) {
 BOOST_FIXTURE_TEST_SUITE(mass_matrix, Fixture)
 
 // Symmetric, positive definite, 0.5 v^T M v equals Simbody's own kinetic energy, independent of
-// heading, position and wheel angles (spec 1: M depends on (phi, delta) only in `body` speeds).
+// heading, position and wheel angles (docs/model.md sec. 2: M depends on (phi, delta) only in `body` speeds).
 BOOST_AUTO_TEST_CASE(symmetric_positive_definite_energy_consistent) {
   for (int n = 0; n < 50; ++n) {
     const moto::sim::RandomCase c = draw();
@@ -98,7 +98,7 @@ BOOST_AUTO_TEST_CASE(speed_map_and_round_trip) {
 
 // Mirror symmetry (the machine is symmetric about its x-z plane: no I_xy, I_yz): mirrored state and
 // inputs give mirrored accelerations and tyre rates. The tyre data are not quite symmetric: the
-// combined-slip factor Gy of spec 5.4 has the horizontal shift rby3 = -0.05914 (beta - rby3), the
+// combined-slip factor Gy of docs/model.md sec. 8.4 has the horizontal shift rby3 = -0.05914 (beta - rby3), the
 // only odd term of the law, so the tyre-rate part uses a copy of the data with rby3 = 0 (the
 // accelerations use the relaxed forces, which are states, and are checked with the real data). Both evaluations run the same code on
 // sign-flipped data, so they differ by round-off only; measured in the mass metric of the

@@ -1,4 +1,4 @@
-// Sensor signals synthesized from the Simbody plants' own kinematics (issue 5/6, spec 8;
+// Sensor signals synthesized from the Simbody plants' own kinematics (docs/model.md sec. 12;
 // reference_sim/internal/moto/simbody/plant_sensors.hpp):
 //  (a) matched plant vs the independent Jourdain output map (moto::measure) at random states;
 //  (b) realistic plant at rest and at straight running (gravity projection with its pitch), and

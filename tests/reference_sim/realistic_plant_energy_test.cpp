@@ -1,4 +1,4 @@
-// Realistic plant (issue 6): with the tyres' slip forces, all damping and the aerodynamics off
+// Realistic plant: with the tyres' slip forces, all damping and the aerodynamics off
 // (a machine released with a lean on a frictionless floor), the total energy (kinetic,
 // gravitational, tyre and suspension springs) is conserved.
 //

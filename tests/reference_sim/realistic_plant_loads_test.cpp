@@ -1,5 +1,5 @@
-// Realistic plant (issue 6): data-file loader, tyre loads at rest and at steady straight running
-// against eq. (10) (spec 4), and the longitudinal load transfer under constant braking.
+// Realistic plant: data-file loader, tyre loads at rest and at steady straight running
+// against eq. (10) (docs/model.md sec. 7), and the longitudinal load transfer under constant braking.
 #define BOOST_TEST_MODULE realistic_plant_loads_test
 #include <boost/test/unit_test.hpp>
 
@@ -49,7 +49,7 @@ BOOST_AUTO_TEST_CASE(loader_refuses_unknown_keys_and_bad_values) {
 
 BOOST_AUTO_TEST_CASE(mass_split_keeps_table1_distribution) {
   RealisticPlant plant(moto::test::gsxr1000_realistic());
-  // spec 4 values (Table 1): the split into sprung and unsprung bodies must not move the mass centre.
+  // docs/model.md sec. 7 values (Table 1): the split into sprung and unsprung bodies must not move the mass centre.
   BOOST_TEST(plant.static_loads().m == 303.0, boost::test_tools::tolerance(1e-12));
   BOOST_TEST(plant.static_loads().F_fz == 1494.3, boost::test_tools::tolerance(1e-4));
   BOOST_TEST(plant.static_loads().F_rz == 1478.1, boost::test_tools::tolerance(1e-4));
@@ -59,7 +59,7 @@ BOOST_AUTO_TEST_CASE(mass_split_keeps_table1_distribution) {
 }
 
 // At rest and at steady straight running, with the suspension settled, the penetration loads
-// equal eq. (10). Tolerance 1 % (issue 6). Expected error: the settled pose pitches by
+// equal eq. (10). Tolerance 1 %. Expected error: the settled pose pitches by
 // (F_fz/k_f - F_rz/k_r)/wheelbase ~ 1e-3 rad, which moves the mass centre by ~0.6 mm relative to the
 // contacts, 0.04 % of the wheelbase; the remaining suspension/tyre oscillation after 4 s of damping
 // is far below that. So 1 % is loose, and a load error of a wrong lever arm (e.g. contact points at
@@ -130,7 +130,7 @@ BOOST_AUTO_TEST_CASE(loads_at_steady_running_match_eq10) {
   BOOST_TEST(std::abs(b.Fr / Fr_ref - 1) < 0.01);
 }
 
-// Constant braking: front load gain = m a h_G / wheelbase within 5 % (issue 6). Aerodynamics off,
+// Constant braking: front load gain = m a h_G / wheelbase within 5 %. Aerodynamics off,
 // so that every decelerating force acts at the ground. The gain is taken against the static load
 // of the current geometry, m g (x_G - x_r)/(x_f - x_r), with x_G, h_G the machine's mass centre and
 // x_f, x_r the contact points along the heading, all measured now: the fork dive (~30 mm) moves the

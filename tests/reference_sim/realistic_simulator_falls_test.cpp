@@ -1,4 +1,4 @@
-// Realistic plant (issue 6), large motions: a lowside (hard front braking while leaning, the front
+// Realistic plant, large motions: a lowside (hard front braking while leaning, the front
 // tyre saturates) and a highside (rear brake lock while leaning, then release) run until the
 // fall, which ends the run with status `fall`; the log is kept up to the fall.
 #define BOOST_TEST_MODULE realistic_simulator_falls_test

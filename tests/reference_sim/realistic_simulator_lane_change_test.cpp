@@ -1,4 +1,4 @@
-// Realistic plant (issue 6) on the 8 s lane change of scenarios/lane_change_100kph.toml with the
+// Realistic plant on the 8 s lane change of scenarios/lane_change_100kph.toml with the
 // closed-loop rider (moto::rider::Rider): speed against real time, truth log, and convergence to
 // the matched plant as the tyres are made rigid (suspension locked, crown radius 0).
 #define BOOST_TEST_MODULE realistic_simulator_lane_change_test

@@ -3,9 +3,10 @@
 # issue numbers. MOTO_REPO_TEXT_SCOPE lists what is checked (paths relative to the source root; a
 # directory means all its text files). Widen it as more files are cleaned.
 set(MOTO_REPO_TEXT_SCOPE
-  README.md CITATION.cff LICENSE data
-  docs/model.md docs/simbody.md docs/vehicle_file.md docs/modes.md docs/linear_algebra.md
-  docs/paper_suite.md docs/rider.md docs/scenario_file.md docs/benchmarks.md docs/python.md
+  README.md CITATION.cff LICENSE data docs scenarios campaigns estimator bridge reference_sim bench python scripts
+  tests/bridge tests/estimator tests/io tests/support tests/fuzz tests/cheader tests/repo
+  # tests/package and tests/reference_sim hold CMake scripts whose regexes and generated file names
+  # read as paths; their text is not user-facing.
 )
 find_program(MOTO_PYTHON3 NAMES python3)  # stdlib only; not FindPython3 (python/ chooses the interpreter with NumPy)
 if(MOTO_PYTHON3)

@@ -40,7 +40,7 @@ void check_options(const RiderOptions& o) {
   require(pos(o.steer_torque_limit), "steer_torque_limit must be > 0 N m");
   require(std::isfinite(o.preview_time) && o.preview_time >= 0.0, "preview_time must be >= 0 s");
   require(pos(o.schedule_step), "schedule_step must be > 0 m/s");
-  // The grid's linearizations need the straight-running equilibrium (spec 7), defined on this range.
+  // The grid's linearizations need the straight-running equilibrium (docs/model.md sec. 11), defined on this range.
   const double slack = 1e-9;
   require(o.schedule_min_speed >= kMinEquilibriumSpeed - slack && o.schedule_max_speed <= kMaxEquilibriumSpeed + slack &&
               o.schedule_min_speed < o.schedule_max_speed,
@@ -139,7 +139,7 @@ SteeringDesign SteeringSchedule::at(double v) const {
 Eigen::Vector2d body_speeds(const FullState& Z, Formulation f) {
   if (f == Formulation::body) return Eigen::Vector2d(Z(ix::v_x), Z(ix::v_y));
   const double c = std::cos(Z(ix::psi)), s = std::sin(Z(ix::psi));
-  // inertial: X holds x_dot, y_dot (spec 1); rotate into V axes.
+  // inertial: X holds x_dot, y_dot (docs/model.md sec. 2); rotate into V axes.
   return Eigen::Vector2d(c * Z(ix::v_x) + s * Z(ix::v_y), -s * Z(ix::v_x) + c * Z(ix::v_y));
 }
 
@@ -153,7 +153,7 @@ Rider::Rider(const VehicleParams& p, const ModelConfig& design_cfg, RiderTarget 
               std::to_string(std::lround(units::mps_to_kph(kMaxEquilibriumSpeed))) + " km/h");
   schedule_ = std::make_shared<const SteeringSchedule>(p, design_cfg, opt_);
   dt_ = 1.0 / opt_.sample_rate;
-  // Feed-forward: the drive torque that holds v_ref on a straight (spec 7).
+  // Feed-forward: the drive torque that holds v_ref on a straight (docs/model.md sec. 11).
   tau_D_ff_ = straight_running_equilibrium(p, body_config(design_cfg), target_.speed).u(iu::tau_D);
   // Longitudinal plant for the PI: v_x' = tau_D / (m_eff R_r), m_eff including the wheels' spin
   // inertias reflected to the road (J/R^2). Kp puts the crossover at speed_bandwidth.

@@ -22,7 +22,7 @@ using io::TomlReader;
 namespace {
 
 // Manoeuvres asking for more than this steady lean (point-mass estimate atan(a / g)) are refused:
-// past it the MF-MC tyres of spec 5.4 are near saturation and the 60 deg fall threshold is close.
+// past it the MF-MC tyres of docs/model.md sec. 8.4 are near saturation and the 60 deg fall threshold is close.
 constexpr double kMaxLean = 45.0 * units::kDeg;
 // Peak |S''(s)| of the lane-change shapes (path.hpp): quintic 10/sqrt(3) at s = 1/2 -+ 1/(2 sqrt 3),
 // cosine pi^2/2 at the ends.

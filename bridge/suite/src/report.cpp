@@ -117,7 +117,7 @@ std::string report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
         "A4 of the paper dropped), our counterpart of the paper's BikeSim. `jourdain`: the observer's own model "
         "as plant (no mismatch at all).\n"
      << "- **Settings.** `paper`: the paper's sensor set [v_x_dot, v_y_dot, psi_dot, phi_dot], the paper's force "
-        "profile (spec 3: the paper's literal, erroneous forces; so this observer HAS a model mismatch against "
+        "profile (docs/model.md sec. 6: the paper's literal, erroneous forces; so this observer HAS a model mismatch against "
         "every plant), the scenario's fixed gain, continuous observer, noise-free. `corrected`: paper sensors, "
         "corrected profile, gain schedule, noise-free. `imu`: a real 6-axis IMU plus wheel speeds with noise and "
         "bias (" << res.imu_noise_summary << "), corrected profile, gain schedule. `ekf`, `ukf`: the extended and square-root unscented Kalman "

@@ -171,7 +171,7 @@ std::string gain_header(const obs::ObserverDesign& d, const std::string& P) {
       throw std::invalid_argument("gain header: prefix '" + P + "' is not a C identifier");
   const Labels S = state_labels(), U = input_labels(), Y = output_labels(d.sensors);
   std::ostringstream os;
-  os << "/* Observer gain exported by moto (paper eq. (50a), spec 8). Generated file: do not edit.\n"
+  os << "/* Observer gain exported by moto (paper eq. (50a), docs/observer.md sec. 2). Generated file: do not edit.\n"
      << " * Vehicle '" << d.vehicle_name << "', straight running at " << num(d.speed) << " m/s ("
      << num(units::mps_to_kph(d.speed)) << " km/h); model " << to_string(d.cfg.formulation) << "/" << to_string(d.cfg.profile)
      << "/" << to_string(d.cfg.contact) << "/" << to_string(d.cfg.tyre_law) << ".\n"

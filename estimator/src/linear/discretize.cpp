@@ -52,7 +52,7 @@ VanLoanResult van_loan(const Eigen::MatrixXd& A, const Eigen::MatrixXd& Qc, doub
     return out;
   }
   // Short step h = T / 2^k with ||A||_1 h <= 1, so ||e^{-A h}|| <= e: the block exponential then
-  // involves no large intermediate quantities even for stiff A (||A|| ~ 1e3 1/s, spec 8).
+  // involves no large intermediate quantities even for stiff A (||A|| ~ 1e3 1/s, docs/observer.md sec. 4).
   const double a1 = A.cwiseAbs().colwise().sum().maxCoeff();
   int k = 0;
   if (a1 * T > 1.0) k = static_cast<int>(std::ceil(std::log2(a1 * T)));

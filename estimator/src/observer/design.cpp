@@ -1,4 +1,4 @@
-// Observer design chain (paper sec. 4, spec 8). See design.hpp and docs/observer.md.
+// Observer design chain (paper sec. 4, docs/observer.md sec. 2). See design.hpp and docs/observer.md.
 #include "moto/estimator/observer/design.hpp"
 
 #include <Eigen/Eigenvalues>
@@ -146,7 +146,7 @@ ObserverDesign design_observer_at(const VehicleParams& p, const ModelConfig& cfg
   d.Q = process_weights(weights);          // 14 x 14
   d.R = measurement_weights(weights, set);  // m x m, > 0 (validates the set)
 
-  // Exact linearization (spec 8): A = dh/dX, B = dh/du; y = g(X, h(X, u)) -> C, D.
+  // Exact linearization (docs/model.md sec. 12): A = dh/dX, B = dh/du; y = g(X, h(X, u)) -> C, D.
   const Linearization lin = linearize(p, cfg, eq.X, eq.u);
   const OutputLinearization out = linearize_outputs(p, cfg, set, eq.X, eq.u);
   d.A = lin.A;
@@ -157,7 +157,7 @@ ObserverDesign design_observer_at(const VehicleParams& p, const ModelConfig& cfg
 
   d.observability = analyze_observability(p, d.A, d.C, d.R, opt.observability);
 
-  // Decoupled (undetectable) states out of the design; they get no gain (spec 8).
+  // Decoupled (undetectable) states out of the design; they get no gain (docs/observer.md sec. 4).
   const linear::ReducedSystem red =
       linear::remove_decoupled_states(d.A, d.B, d.C, d.D, opt.observability.decoupled_tol,
                                       opt.observability.decoupled_rel_tol);

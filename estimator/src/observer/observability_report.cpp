@@ -1,4 +1,4 @@
-// Observability report (spec 8). See observability_report.hpp and docs/observer.md.
+// Observability report (docs/observer.md sec. 4). See observability_report.hpp and docs/observer.md.
 #include "moto/estimator/observer/observability_report.hpp"
 
 #include <Eigen/Eigenvalues>

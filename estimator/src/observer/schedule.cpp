@@ -1,4 +1,4 @@
-// Gain schedule over speed (spec 8). See schedule.hpp and docs/observer.md.
+// Gain schedule over speed (docs/observer.md sec. 2). See schedule.hpp and docs/observer.md.
 #include "moto/estimator/observer/schedule.hpp"
 
 #include <algorithm>

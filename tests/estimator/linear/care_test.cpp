@@ -103,7 +103,7 @@ BOOST_AUTO_TEST_CASE(scalar_closed_form) {
     MOTO_CHECK_CLOSE(res.closed_loop_eigenvalues(0).real(), -s,
                      (Tol{0.0, k.c * k.c / k.r * dp + 4 * kEps * std::max(std::abs(k.a), g * k.c)}),
                      what + " pole");
-    BOOST_CHECK_LE(res.residual, 1e-12);  // spec target on well-scaled problems
+    BOOST_CHECK_LE(res.residual, 1e-12);  // target on well-scaled problems (docs/linear_algebra.md)
     BOOST_TEST_MESSAGE(what << ": residual " << res.residual << ", sign iterations "
                             << res.iterations << ", refinements " << res.refinement_steps);
   }
@@ -223,7 +223,7 @@ BOOST_AUTO_TEST_CASE(random_10_state) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Stiff spectrum as in the motorcycle model (spec 8): eigenvalues from -1e-2 to -1e3 1/s plus an
+// Stiff spectrum as in the motorcycle model (docs/observer.md sec. 4): eigenvalues from -1e-2 to -1e3 1/s plus an
 // unstable real mode and a lightly damped pair, states of very different magnitudes.
 // ---------------------------------------------------------------------------------------------
 BOOST_AUTO_TEST_CASE(stiff_spread_spectrum) {
@@ -245,7 +245,7 @@ BOOST_AUTO_TEST_CASE(stiff_spread_spectrum) {
 
   const lin::RiccatiResult res = lin::solve_care(A, C, Q, R);
   check_structure(res, n, p, "stiff");
-  BOOST_CHECK_LE(res.residual, 1e-9);  // spec: required
+  BOOST_CHECK_LE(res.residual, 1e-9);  // required (docs/linear_algebra.md)
   lin::RiccatiOptions o;
   o.balance = false;
   o.residual_limit = 1.0;  // the comparison run only reports

@@ -216,7 +216,7 @@ BOOST_AUTO_TEST_CASE(near_unit_circle) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Sampled stiff system (the observer's use case, spec 8): continuous eigenvalues from -1e-2 to
+// Sampled stiff system (the observer's use case, docs/observer.md sec. 4): continuous eigenvalues from -1e-2 to
 // -1e3 1/s plus unstable ones, ZOH at 1 kHz and 100 Hz, Qd by Van Loan, R per sample.
 // ---------------------------------------------------------------------------------------------
 BOOST_AUTO_TEST_CASE(sampled_stiff_system) {
@@ -236,7 +236,7 @@ BOOST_AUTO_TEST_CASE(sampled_stiff_system) {
     const lin::DareResult res = lin::solve_dare(dm.Ad, C, dm.Qd, R);
     const std::string what = "sampled stiff dt=" + std::to_string(dt);
     check_structure(res, n, p, what);
-    BOOST_CHECK_LE(res.residual, 1e-9);  // spec: required
+    BOOST_CHECK_LE(res.residual, 1e-9);  // required (docs/linear_algebra.md)
     BOOST_TEST_MESSAGE(what << ": residual " << res.residual << ", " << res.algorithm << " "
                             << res.iterations << " iterations, refinements " << res.refinement_steps
                             << ", rho " << res.closed_loop_eigenvalues.cwiseAbs().maxCoeff());

@@ -1,5 +1,5 @@
 // Tests of the observer design chain (estimator/src/observer/design.cpp, observability_report.cpp,
-// weights.cpp; spec 8) at 80 km/h with the paper's and the IMU sensor sets: Hurwitz observer on the
+// weights.cpp; docs/observer.md sec. 3) at 80 km/h with the paper's and the IMU sensor sets: Hurwitz observer on the
 // detectable part, psi undetectable with an exactly zero gain row, Riccati residuals, the weak
 // forward-speed mode and its removal by wheel-speed sensors, the sampled (ZOH + DARE) design, and
 // the refusals (unknown channel, negative noise density, speed out of range, singular R).
@@ -108,7 +108,7 @@ BOOST_AUTO_TEST_CASE(heading_is_decoupled_at_every_speed_of_the_range) {
 BOOST_AUTO_TEST_CASE(riccati_residuals_and_gain_formula) {
   for (const obs::ObserverDesign* d : {&paper80(), &imu80()}) {
     BOOST_TEST_CONTEXT("sensor set " << d->sensors.name) {
-      BOOST_CHECK_LE(d->riccati_residual, 1e-9);  // spec 8 requirement
+      BOOST_CHECK_LE(d->riccati_residual, 1e-9);  // docs/observer.md sec. 2 requirement
       BOOST_REQUIRE(d->discrete);
       BOOST_CHECK_LE(d->discrete->riccati_residual, 1e-9);
       // Recompute the relative CARE residual on the detectable part independently of the solver:
@@ -130,7 +130,7 @@ BOOST_AUTO_TEST_CASE(riccati_residuals_and_gain_formula) {
       const Eigen::MatrixXd res = A * P + P * A.transpose() - P * S * P + Q;
       const double den = (A * P).norm() + (P * A.transpose()).norm() + (P * S * P).norm() + Q.norm();
       BOOST_CHECK_LE(res.norm() / den, 1e-9);
-      // G = P C^T R^-1 (spec 8), entry by entry; both sides carry rounding of a product of
+      // G = P C^T R^-1 (docs/observer.md sec. 2), entry by entry; both sides carry rounding of a product of
       // three matrices, ~ 10 eps relative to the largest entry.
       const Eigen::MatrixXd G = d->P * d->C.transpose() * d->R.inverse();
       const double scale = G.cwiseAbs().maxCoeff();
@@ -142,7 +142,7 @@ BOOST_AUTO_TEST_CASE(riccati_residuals_and_gain_formula) {
 BOOST_AUTO_TEST_CASE(slowest_pole_near_minus_0_6_with_paper_sensors_and_weak_speed) {
   const VehicleParams& p = test::gsxr1000();
   const obs::ObserverDesign& d = paper80();
-  // Spec 8: "with identity process weights the slowest observer pole stays near -0.6 1/s at
+  // docs/observer.md sec. 3: "with identity process weights the slowest observer pole stays near -0.6 1/s at
   // 80 km/h". Measured -0.5968; "near" taken as +-0.05 1/s (8 %).
   MOTO_CHECK_CLOSE(d.slowest_pole(), -0.6, Tol{0.0, 0.05}, "slowest observer pole, paper sensors, 80 km/h");
   // "... however small R is made": R / 1e4 speeds the fast poles up ~100x (sqrt(1e4)) but moves the

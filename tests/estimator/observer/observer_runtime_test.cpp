@@ -1,5 +1,5 @@
 // Tests of the runtime observers (estimator/src/observer/observer.cpp, schedule.cpp; eq. (50a),
-// spec 8) at 80 km/h with the paper's sensors: the continuous linear observer and the discrete
+// docs/model.md sec. 12) at 80 km/h with the paper's sensors: the continuous linear observer and the discrete
 // (ZOH + DARE) observer driven by the linear model, the extended observer on the nonlinear model
 // from the paper's initial estimate, and the gain schedule.
 //

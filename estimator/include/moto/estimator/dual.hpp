@@ -1,5 +1,5 @@
-// Forward-mode automatic differentiation types (spec 2: partial velocities and residual
-// accelerations by exact means; spec 8: A = dh/dX, B = dh/du exact).
+// Forward-mode automatic differentiation types (docs/model.md sec. 5: partial velocities and residual
+// accelerations by exact means; docs/model.md sec. 12: A = dh/dX, B = dh/du exact).
 //  - Dual<T, N>: value plus N first-order directional derivatives.
 //  - Jet<T>:     value, first and second derivative along one parameter (time), for residual
 //                accelerations a_R = d^2 r / dt^2 at v_dot = 0.

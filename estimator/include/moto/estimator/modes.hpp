@@ -26,7 +26,7 @@ extern const std::array<int, 5> kLongitudinalStates;  ///< v_x, thf_dot, thr_dot
 
 /// Scale of each state of X at forward speed V [m/s], 14x1, in the state's unit: angles 1 rad,
 /// v_x and v_y V, body rates (psi_dot, phi_dot, delta_dot) 1 rad/s, wheel spins V/R, tyre forces
-/// the static load of their wheel (spec 4). Eigenvectors are divided by these before comparing.
+/// the static load of their wheel (docs/model.md sec. 7). Eigenvectors are divided by these before comparing.
 State modal_state_scales(const VehicleParams& p, double V);
 
 /// Frequency [Hz] of an eigenvalue lambda [1/s]: |Im lambda| / (2 pi).

@@ -1,5 +1,5 @@
 // Scalar helpers shared by double and the forward-mode AD types of dual.hpp, so that model code
-// is written once as templates and differentiated exactly (spec 2: no finite differences in the model).
+// is written once as templates and differentiated exactly (docs/model.md sec. 5: no finite differences in the model).
 #pragma once
 
 #include <cmath>

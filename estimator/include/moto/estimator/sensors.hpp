@@ -1,4 +1,4 @@
-// Sensor sets and the nonlinear output map y = g(X, X_dot, u) with its exact linearization (spec 8).
+// Sensor sets and the nonlinear output map y = g(X, X_dot, u) with its exact linearization (docs/model.md sec. 12).
 //  - `paper` channels: v_x_dot, v_y_dot (derivatives of the generalized speeds) and psi_dot, phi_dot
 //    (sec. 4: C = [H A; F], D = [H B; 0]; the printed F selects psi_dot then phi_dot, kept).
 //  - `imu` channels: specific force and angular rate at a mount point S fixed in the rear body,

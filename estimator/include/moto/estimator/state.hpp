@@ -1,4 +1,4 @@
-// State, input and coordinate layouts (spec section 1, eq. (3e)). Index names are the only way
+// State, input and coordinate layouts (docs/model.md sec. 2, eq. (3e)). Index names are the only way
 // code addresses these vectors.
 #pragma once
 

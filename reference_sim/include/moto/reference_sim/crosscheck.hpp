@@ -1,4 +1,4 @@
-// Instantaneous cross-check: the Jourdain model (moto::evaluate_model, spec 2) and the
+// Instantaneous cross-check: the Jourdain model (moto::evaluate_model, docs/model.md sec. 4) and the
 // Simbody plant evaluated at the same random states must agree on the mass matrix (in `body`
 // speeds), the accelerations v_dot and the tyre-force derivatives to round-off.
 // Deliberately free of Simbody types so that a CLI can call it without Simbody headers.

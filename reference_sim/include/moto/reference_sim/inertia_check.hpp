@@ -1,5 +1,5 @@
 // Guard run before any data reaches Simbody: the four inertia tensors must be rigid-body inertias
-// (spec 6, 9). Table 1's literal wheels diag(0, J, 0) break the triangle inequality and would make
+// (docs/model.md sec. 16, docs/simbody.md). Table 1's literal wheels diag(0, J, 0) break the triangle inequality and would make
 // Simbody abort deep inside MassProperties; we refuse them here with a message naming the body.
 #pragma once
 
@@ -11,11 +11,11 @@
 namespace moto::sim {
 
 /// Why one inertia tensor (tensor elements about the CoM, body axes, [kg m^2]) is not a rigid-body
-/// inertia; empty when it is one (decision by moto::is_rigid_body_inertia, spec 9).
+/// inertia; empty when it is one (decision by moto::is_rigid_body_inertia, docs/simbody.md).
 std::string explain_inertia_defect(const Eigen::Matrix3d& I_Bcm_B);
 
 /// Throws std::runtime_error naming the first offending body (G_r, R_r, G_f, R_f), its tensor, the
-/// violated condition and the remedy (thin-disc wheels diag(J/2, J, J/2), spec 6), or a
+/// violated condition and the remedy (thin-disc wheels diag(J/2, J, J/2), docs/model.md sec. 16), or a
 /// non-positive mass. Called by the Plant constructor before Simbody sees the data.
 void require_simbody_compatible(const VehicleParams& p);
 

@@ -1,4 +1,4 @@
-// Initial conditions for plant runs: straight running at speed V (spec 7).
+// Initial conditions for plant runs: straight running at speed V (docs/model.md sec. 11).
 #pragma once
 
 #include "moto/estimator/model_config.hpp"
@@ -13,7 +13,7 @@ struct StartCondition {
 };
 
 /// Straight running at forward speed V [m/s]: phi = delta = psi = v_y = 0, rates 0, theta_f_dot
-/// = V/R_f, and theta_r_dot, F_rx, tau_D from the Jourdain equilibrium (spec 7, Newton on h = 0;
+/// = V/R_f, and theta_r_dot, F_rx, tau_D from the Jourdain equilibrium (docs/model.md sec. 11, Newton on h = 0;
 /// the plant agrees with it to round-off, see plant_equilibrium_test). Throws what
 /// moto::straight_running_equilibrium throws (V outside 10..250 km/h, no convergence).
 StartCondition straight_running_start(const VehicleParams& p, const ModelConfig& cfg, double V);

@@ -9,7 +9,7 @@ namespace moto::sim {
 
 /// Run-time switches of the realistic plant (not vehicle data). The defaults are the full model.
 struct RealisticConfig {
-  ModelConfig model;            ///< tyre_law, combined_slip, v_min, brake_sign_speed as in `matched` (spec 5)
+  ModelConfig model;            ///< tyre_law, combined_slip, v_min, brake_sign_speed as in `matched` (docs/model.md sec. 8)
   bool suspension = true;       ///< false: fork and swing arm welded at the nominal (static-sag) position
   bool slip_forces = true;      ///< false: frictionless floor (no longitudinal/lateral tyre forces)
   bool rolling_resistance = true;

@@ -1,7 +1,7 @@
-// The `matched` Simbody plant: the four-body motorcycle of spec 1 built from Simbody
-// mobilizers, with the `corrected` force profile and `exact` contact geometry (spec 3, 4, 5).
+// The `matched` Simbody plant: the four-body motorcycle of docs/model.md sec. 1 built from Simbody
+// mobilizers, with the `corrected` force profile and `exact` contact geometry (docs/model.md sec. 6, 7, 8).
 //
-// Topology (spec 1, Table 0):
+// Topology (docs/model.md sec. 1, Table 0):
 //   Ground -Planar(psi, x, y)-> V (massless carriage, origin on the ground below G_r)
 //          -Pin(phi about x_V)-> G_r (rear body; frame = V rolled by R1(phi), CoM [0, 0, h])
 //               -Pin(theta_r about y)-> R_r at [-l_r, 0, R_r]
@@ -12,7 +12,7 @@
 //
 // Speeds: Simbody's own mobilities are u_s = [psi_dot, x_dot, y_dot] (Planar, ground axes) plus
 // one per Pin. The project's `body` speeds are v = [v_x, v_y, psi_dot, phi_dot, delta_dot,
-// theta_f_dot, theta_r_dot] with (v_x, v_y) the velocity of V in V axes (spec 1). They are related
+// theta_f_dot, theta_r_dot] with (v_x, v_y) the velocity of V in V axes (docs/model.md sec. 2). They are related
 // by u_s = T(psi) v:
 //   x_dot = cos(psi) v_x - sin(psi) v_y,  y_dot = sin(psi) v_x + cos(psi) v_y,  others identity,
 // hence M_body = T^T M_s T (same kinetic energy) and, differentiating v = T^T u_s (T orthogonal),
@@ -36,7 +36,7 @@ namespace moto::sim {
 class Plant {
  public:
   /// Builds the Simbody system. Throws std::runtime_error (before Simbody sees the data) when an
-  /// inertia is not a rigid-body inertia (the `paper` data set, spec 6), and std::invalid_argument
+  /// inertia is not a rigid-body inertia (the `paper` data set, docs/model.md sec. 16), and std::invalid_argument
   /// when cfg asks for something the plant does not model (profile `paper` or contact `paper`).
   /// cfg.tyre_law, cfg.combined_slip, cfg.v_min and cfg.brake_sign_speed are honoured;
   /// cfg.formulation only concerns the Jourdain model (the plant reports `body` speeds).
@@ -49,12 +49,12 @@ class Plant {
 
   const VehicleParams& params() const;
   const ModelConfig& config() const;
-  const PlantStaticLoads& static_loads() const;  ///< eq. (10) from Simbody's mass centre (spec 4)
+  const PlantStaticLoads& static_loads() const;  ///< eq. (10) from Simbody's mass centre (docs/model.md sec. 7)
   const SimTK::MultibodySystem& system() const;
   const SimTK::SimbodyMatterSubsystem& matter() const;
   const PlantBodies& bodies() const;
 
-  // ---- state mapping (spec 1) -------------------------------------------------------------
+  // ---- state mapping (docs/model.md sec. 1) -------------------------------------------------------------
   /// A fresh Simbody state (realized to Model) holding X, the pose and the inputs u.
   SimTK::State make_state(const State& X, const Input& u = Input::Zero(), const PlantPose& pose = {}) const;
   /// Writes X (angles, body speeds, tyre forces) and the pose into s (s realized to Model).
@@ -63,12 +63,12 @@ class Plant {
   FullState get_full(const SimTK::State& s) const;  ///< [X; x; y]
   PlantPose get_pose(const SimTK::State& s) const;
   Vec7<double> get_q(const SimTK::State& s) const;       ///< [x, y, psi, phi, delta, theta_f, theta_r]
-  Vec7<double> get_v_body(const SimTK::State& s) const;  ///< `body` speeds v (spec 1)
+  Vec7<double> get_v_body(const SimTK::State& s) const;  ///< `body` speeds v (docs/model.md sec. 2)
   void set_inputs(SimTK::State& s, const Input& u) const;  ///< u = [tau, tau_D, tau_Bf, tau_Br] [N m]
   Input get_inputs(const SimTK::State& s) const;
 
   // ---- instantaneous quantities (each realizes s as far as it needs) ----------------------
-  /// T with u_s = T v: rows in Simbody mobility order, columns in project v order (spec 1).
+  /// T with u_s = T v: rows in Simbody mobility order, columns in project v order (docs/model.md sec. 2).
   Eigen::Matrix<double, 7, 7> speed_map(const SimTK::State& s) const;
   Eigen::Matrix<double, 7, 7> simbody_mass_matrix(const SimTK::State& s) const;  ///< M_s (calcM)
   Mat7<double> mass_matrix(const SimTK::State& s) const;  ///< M in `body` speeds: T^T M_s T

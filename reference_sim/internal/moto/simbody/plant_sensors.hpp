@@ -1,5 +1,5 @@
 // Clean (noise-free) sensor signals synthesized from a Simbody plant's OWN kinematics
-// (spec 8): the same channels as moto::output_map (estimator/src/sensors.cpp), but computed from
+// (docs/model.md sec. 12): the same channels as moto::output_map (estimator/src/sensors.cpp), but computed from
 // Simbody body states and accelerations, never from the Jourdain model, so that an observer run on
 // a plant measures what that plant does (pitch, heave and suspension included for the realistic
 // plant).
@@ -7,7 +7,7 @@
 // Conventions (identical to output_map, so the two are comparable channel by channel):
 //  - IMU point S is fixed in the rear body. Its position is p_GrS_Gr, measured from the rear body's
 //    reference point G_r in rear-body axes, and the sensor axes are R_GrS (sensor -> rear-body
-//    axes). G_r is the point [0, 0, h] of the rear-body frame (Table 0 / spec 1: the Table 1
+//    axes). G_r is the point [0, 0, h] of the rear-body frame (Table 0 / docs/model.md sec. 1: the Table 1
 //    rear-body mass centre above V).
 //  - specific force f = R_OS^T (a_S - g_vec), with g_vec = (0, 0, -g): at rest upright f_z = +g.
 //  - angular rate w = R_OS^T w_OB_O, the rear body's angular velocity in sensor axes.
@@ -19,7 +19,7 @@
 //
 // Where the rear-body frame is:
 //  - `matched` (Plant): the roll Pin's outboard body G_r; frame origin at V (on the ground below
-//    G_r), axes R_OV R1(phi) (spec 1). G_r = station [0, 0, h]; this is exactly the Jourdain
+//    G_r), axes R_OV R1(phi) (docs/model.md sec. 1). G_r = station [0, 0, h]; this is exactly the Jourdain
 //    model's rear-body pose (BodyPoses, kRearBody), so the two implementations measure the same.
 //  - `realistic` (RealisticPlant): the Free mobilizer's body; frame origin Gro (the matched V at
 //    the nominal pose, below G_r; docs/notation.md sec. 7), axes R_OGr = Rz(psi) Rx(phi) Ry(mu) (mu = pitch, + nose down).

@@ -3,7 +3,7 @@
 //   * drive tau_D: torque +tau_D k_r on the rear wheel and -tau_D k_r on the rear body (the chain
 //     reaction goes to the frame, not to the swing arm; k_r = rear axle unit vector);
 //   * rear brake: between rear wheel and swing arm (caliper on the arm), front brake: between
-//     front wheel and lower fork; magnitudes with the smooth sign tanh(Omega / w_s) of spec 3;
+//     front wheel and lower fork; magnitudes with the smooth sign tanh(Omega / w_s) of docs/model.md sec. 6;
 //   * drag -0.5 rho C_d A_v v_x |v_x| x_h and lift +0.5 rho C_L A_v v_x^2 z at the centre of
 //     pressure (a rear-body point), v_x = forward speed of V in heading axes x_h.
 // The force element that applies them (and owns the inputs u) is private to reference_sim

@@ -7,7 +7,7 @@
 
 namespace moto::sim {
 
-/// Straight running at speed V on the realistic plant: the matched spec 7 equilibrium (X, u) on
+/// Straight running at speed V on the realistic plant: the matched docs/model.md sec. 11 equilibrium (X, u) on
 /// the settled pose (tyres compressed by the eq. (10) loads, suspension at static sag). Not an
 /// exact equilibrium of the realistic plant (aero lift, rolling resistance, dynamic loads):
 /// engines::RealisticRunOptions::settle_time settles it. V <= 0: at rest, zero inputs.

@@ -1,8 +1,8 @@
 // Tyre contacts of the realistic plant at one state, as RealisticPlant::contacts reports them
 // (the force element is private to reference_sim: src/realistic_tyre_element.hpp).
 // Compliant toroidal tyre contact: contact point on the crown,
-// normal force from radial penetration (no tension), dynamic loads into the MF-MC law of spec 5.4,
-// relaxation as spec 5.5 (Z states, X order [F_fx, F_rx, F_fy, F_ry]), rolling resistance.
+// normal force from radial penetration (no tension), dynamic loads into the MF-MC law of docs/model.md sec. 8.4,
+// relaxation as docs/model.md sec. 8.5 (Z states, X order [F_fx, F_rx, F_fy, F_ry]), rolling resistance.
 //
 // Geometry per wheel (centre C, axle unit k_w, outer radius R, crown radius r_c, ground z = 0):
 //   d = unit(z - (z.k_w) k_w)          in the wheel plane, towards the ground
@@ -11,7 +11,7 @@
 //                                       sideways by r_c sin(camber) relative to the disc's lowest point
 //   pen = -P_z                          radial penetration (= vertical here, the torus normal at P is z)
 //   F_z = max(0, k pen + c pen_dot) if pen > 0, else 0
-// The slip quantities are those of spec 5.3 at P (V_c: P as a point of the carrier = lower fork or
+// The slip quantities are those of docs/model.md sec. 8.3 at P (V_c: P as a point of the carrier = lower fork or
 // swing arm; Omega = wheel spin relative to the carrier).
 #pragma once
 
@@ -28,11 +28,11 @@ struct RealisticContact {
   double Fz = 0;            ///< [N] normal load from the penetration (dynamic)
   SimTK::Vec3 V_c_O;        ///< [m/s] P as a point of the carrier, in O
   double V_cx = 0, V_cy = 0, Omega = 0, V_ref = 0;
-  double kappa = 0, beta = 0, gamma = 0;  ///< spec 5.3
+  double kappa = 0, beta = 0, gamma = 0;  ///< docs/model.md sec. 8.3
   double road_factor = 1.0;               ///< [-] road friction lambda_mu under P (road_friction.hpp)
-  double Fx_ss = 0, Fy_ss = 0;            ///< [N] spec 5.4 at F_z
+  double Fx_ss = 0, Fy_ss = 0;            ///< [N] docs/model.md sec. 8.4 at F_z
   double Fx = 0, Fy = 0;                  ///< [N] relaxed (Z states)
-  double Fx_dot = 0, Fy_dot = 0;          ///< [N/s] spec 5.5
+  double Fx_dot = 0, Fy_dot = 0;          ///< [N/s] docs/model.md sec. 8.5
   double F_roll = 0;                      ///< [N] rolling resistance along t
   SimTK::Vec3 F_O;                        ///< [N] applied to the wheel at P, in O
   double spring_energy = 0;               ///< [J] 0.5 k pen^2 (pen > 0)

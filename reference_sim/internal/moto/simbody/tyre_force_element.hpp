@@ -9,7 +9,7 @@
 
 namespace moto::sim {
 
-/// Eq. (10) loads measured on the Simbody model at upright (spec 4).
+/// Eq. (10) loads measured on the Simbody model at upright (docs/model.md sec. 7).
 struct PlantStaticLoads {
   double m = 0.0;     ///< [kg] total mass (Simbody calcSystemMass)
   double l_m = 0.0;   ///< [m] x in V of the machine's CoM at phi = delta = 0
@@ -18,7 +18,7 @@ struct PlantStaticLoads {
   double F_rz = 0.0;  ///< [N] m g (l_f - l_m)/(l_r + l_f)
 };
 
-/// Contact kinematics and forces of one tyre at one state, ground axes (spec 5.1-5.5).
+/// Contact kinematics and forces of one tyre at one state, ground axes (docs/model.md sec. 8.1-8.5).
 struct ContactSample {
   SimTK::Vec3 p_OP_O;     ///< [m] contact point P = C - R d, from O in O (docs/model.md sec. 8, contact point)
   SimTK::Vec3 k_w_O;      ///< [-] wheel axle unit vector, in O (points left when upright)
@@ -31,9 +31,9 @@ struct ContactSample {
   double beta = 0;        ///< [rad] -V_cy/V_ref
   double gamma = 0;       ///< [rad] -asin(k_w.z)
   double Fz = 0;          ///< [N] static vertical load, eq. (10)
-  double Fx_ss = 0, Fy_ss = 0;    ///< [N] steady-state forces (spec 5.4)
+  double Fx_ss = 0, Fy_ss = 0;    ///< [N] steady-state forces (docs/model.md sec. 8.4)
   double Fx = 0, Fy = 0;          ///< [N] relaxed forces (Z states)
-  double Fx_dot = 0, Fy_dot = 0;  ///< [N/s] (V_ref/sigma)(F_ss - F) (spec 5.5)
+  double Fx_dot = 0, Fy_dot = 0;  ///< [N/s] (V_ref/sigma)(F_ss - F) (docs/model.md sec. 8.5)
   SimTK::Vec3 F_O;        ///< [N] Fx t + Fy n + Fz z, applied to the wheel at P, in O
 };
 

@@ -1,4 +1,4 @@
-// Target paths of the rider (ground plane, frame O of spec 1: x forward at the start, y to the
+// Target paths of the rider (ground plane, frame O of docs/model.md sec. 1: x forward at the start, y to the
 // left, headings about z up). A path is a smooth plane curve c(sigma) of a scalar parameter sigma,
 // the "station" [m]; the rider projects the vehicle's point V onto it locally (Newton from the
 // previous station), so closed curves such as a full circle are followed lap after lap without

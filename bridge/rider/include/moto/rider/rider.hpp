@@ -1,12 +1,12 @@
 // The closed-loop rider: a sampled-data controller that reads the plant's true full state
-// Z = [X; x; y] (16, spec 1 conventions) and returns the inputs u = [tau, tau_D, tau_Bf, tau_Br] (4).
+// Z = [X; x; y] (16, docs/model.md sec. 1 conventions) and returns the inputs u = [tau, tau_D, tau_Bf, tau_Br] (4).
 // Engine-agnostic: the Jourdain model (moto::simulate) and the Simbody plant call it the same way.
 //
 //  * Speed: PI on the forward speed v_x with feed-forward of the straight-running drive torque
-//    tau_D*(v_ref) (spec 7), a reference prefilter cancelling the PI zero (no overshoot on a change
+//    tau_D*(v_ref) (docs/model.md sec. 11), a reference prefilter cancelling the PI zero (no overshoot on a change
 //    of target), conditional-integration anti-windup; a negative demand is applied as rear-brake
 //    torque magnitude tau_Br (tau_D never goes negative, tau_Bf stays 0).
-//  * Steering: gain-scheduled LQR on the lateral part of the exact linearization (spec 8) at the
+//  * Steering: gain-scheduled LQR on the lateral part of the exact linearization (docs/model.md sec. 12) at the
 //    current speed, in path-error coordinates (heading error, lateral error and its integral), with
 //    a steady-turn feed-forward of the path curvature read `preview_time` ahead.
 // Design and its reasoning: docs/rider.md.
@@ -42,7 +42,7 @@ using LatGain = Eigen::Matrix<double, 1, ilat::n>;  ///< [N m per unit of each l
 
 struct RiderOptions {
   double sample_rate = 100.0;  ///< [Hz] the rider recomputes u at t_k = k / sample_rate, holds it between
-  /// Convention of v_x, v_y in the Z handed to the rider (spec 1); converted to body axes inside.
+  /// Convention of v_x, v_y in the Z handed to the rider (docs/model.md sec. 2); converted to body axes inside.
   Formulation state_formulation = Formulation::body;
 
   // --- speed loop (tau_D / tau_Br) ---
@@ -164,7 +164,7 @@ class Rider {
 /// An InputPolicy (moto::simulate) that drives `rider`; the rider is shared, not copied.
 InputPolicy as_policy(std::shared_ptr<Rider> rider);
 
-/// Body-axes speeds (v_x, v_y) of V from Z given the convention of Z (spec 1) [m/s].
+/// Body-axes speeds (v_x, v_y) of V from Z given the convention of Z (docs/model.md sec. 2) [m/s].
 Eigen::Vector2d body_speeds(const FullState& Z, Formulation f);
 
 }  // namespace moto::rider

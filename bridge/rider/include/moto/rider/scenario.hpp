@@ -105,7 +105,7 @@ Scenario load_scenario(const std::string& path);
 Scenario load_scenario_from_string(const std::string& text, const std::string& source_name,
                                    const std::string& base_dir);
 
-/// Straight-running equilibrium at the scenario speed (spec 7), x = y = 0, in cfg's formulation.
+/// Straight-running equilibrium at the scenario speed (docs/model.md sec. 11), x = y = 0, in cfg's formulation.
 FullState initial_state(const Scenario& s, const ModelConfig& cfg);
 /// The rider's target for a closed-loop manoeuvre (throws std::invalid_argument for replay).
 RiderTarget rider_target(const Scenario& s);

@@ -1,4 +1,4 @@
-// Exact discretization of continuous LTI models for the sampled observer (spec 8):
+// Exact discretization of continuous LTI models for the sampled observer (docs/model.md sec. 12):
 // zero-order hold for (A, B) and Van Loan's block exponential for the noise covariance.
 // Dense, dynamic-size Eigen; intended for systems up to ~20 states. Algorithms and accuracy:
 // docs/linear_algebra.md, section "Discretization".

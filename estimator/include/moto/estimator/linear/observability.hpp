@@ -1,8 +1,8 @@
-// Observability diagnostics for the observer design (spec 8): the PBH rank test per eigenvalue,
+// Observability diagnostics for the observer design (docs/observer.md sec. 4): the PBH rank test per eigenvalue,
 // detectability, a scaled finite-horizon observability Gramian, and removal of structurally
 // decoupled states (heading psi in the `body` formulation). The Kalman rank test
 // rank [C; CA; ...; CA^{n-1}] is deliberately absent: with eigenvalues from 1e-2 to 1e3 1/s its
-// singular values span ~1e-43 and the rank is numerically meaningless (spec 8).
+// singular values span ~1e-43 and the rank is numerically meaningless (docs/observer.md sec. 4).
 // Algorithms, thresholds and references: docs/linear_algebra.md, section "Observability".
 #pragma once
 
@@ -89,7 +89,7 @@ GramianReport observability_gramian(const Eigen::MatrixXd& A, const Eigen::Matri
 /// be anything) and no output does (|C(:, j)| <= tol). Applied repeatedly until nothing changes,
 /// so a state that only feeds an already-decoupled state is decoupled too. Such states cannot be
 /// seen by the sensors and do not influence anything the sensors see: they are left out of the
-/// observer design and propagated open loop (heading psi in the `body` formulation, spec 8).
+/// observer design and propagated open loop (heading psi in the `body` formulation, docs/observer.md sec. 4).
 /// tol >= 0 is an absolute threshold (default 0: exact zeros, as produced by AD Jacobians);
 /// rel_tol >= 0 adds rel_tol times the largest |entry| of the same row of A (or of C): an entry
 /// is treated as zero when |A(i, j)| <= tol + rel_tol max_k |A(i, k)|. The relative part absorbs

@@ -1,4 +1,4 @@
-// Observer design at one straight-running speed (paper sec. 4, spec 8): equilibrium X*, u*,
+// Observer design at one straight-running speed (paper sec. 4, docs/observer.md sec. 2): equilibrium X*, u*,
 // exact A, B, C, D, observability report, gain G from the dual LQR CARE (steady-state Kalman
 // form) on the detectable part, and the sampled form (exact ZOH + DARE). A design is constant
 // data: the runtime observers (observer.hpp) only read it. Details: docs/observer.md.
@@ -23,7 +23,7 @@ struct DesignOptions {
   /// continuous observer only, > 0 that rate.
   double rate_hz = -1.0;
   ObservabilityOptions observability;
-  /// Passed to linear::solve_care / solve_dare (residual_limit 1e-9: spec 8).
+  /// Passed to linear::solve_care / solve_dare (residual_limit 1e-9: docs/observer.md sec. 2).
   linear::RiccatiOptions riccati;
 };
 
@@ -59,14 +59,14 @@ struct ObserverDesign {
   ModelConfig cfg;
   SensorSet sensors;
   std::string weights_name;
-  // --- operating point (spec 7): straight running at `speed` ---
+  // --- operating point (docs/model.md sec. 11): straight running at `speed` ---
   double speed = 0.0;        ///< [m/s] v_x*
   State X_star;              ///< X*
   Input u_star;              ///< u* [N m]
   Eigen::VectorXd y_star;    ///< y* = g(X*, h(X*, u*), u*), m entries, channel order of `sensors`
   double equilibrium_residual = 0.0;
   int equilibrium_iterations = 0;
-  // --- exact linearization (spec 8): x_dot = A x + B du, dy = C x + D du ---
+  // --- exact linearization (docs/model.md sec. 12): x_dot = A x + B du, dy = C x + D du ---
   Eigen::MatrixXd A;  ///< 14 x 14
   Eigen::MatrixXd B;  ///< 14 x 4
   Eigen::MatrixXd C;  ///< m x 14
@@ -109,10 +109,10 @@ ObserverDesign design_observer_at(const VehicleParams& p, const ModelConfig& cfg
                                   const DesignOptions& opt = {});
 
 /// `set` with wheel_speed_front and wheel_speed_rear channels added (noise density [rad/s/sqrt(Hz)])
-/// if it lacks them: the comparison of spec 8 ("wheel-speed sensors remove that weakness").
+/// if it lacks them: the comparison of docs/observer.md sec. 4 ("wheel-speed sensors remove that weakness").
 SensorSet with_wheel_speeds(const SensorSet& set, double noise_density = 0.01);
 
-/// The reference slowest observer pole of spec 8: identity process weights, R = diag(nd^2), continuous.
+/// The reference slowest observer pole of docs/observer.md sec. 3: identity process weights, R = diag(nd^2), continuous.
 double reference_slowest_pole(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set,
                               double speed);
 

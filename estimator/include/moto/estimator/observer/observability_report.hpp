@@ -1,4 +1,4 @@
-// Observability report of a linearized model (spec 8): PBH test per eigenvalue, modal information
+// Observability report of a linearized model (docs/observer.md sec. 4): PBH test per eigenvalue, modal information
 // rates (which modes the sensors see only weakly), structurally decoupled states, a scaled
 // finite-horizon observability Gramian with its condition number, and detectability. Built on
 // moto/estimator/linear/observability.hpp; definitions and thresholds: docs/observer.md.

@@ -1,5 +1,5 @@
 // Gain schedule: observer designs on a grid of straight-running speeds, interpolated at run time
-// by the estimated forward speed (spec 8). Constant data.
+// by the estimated forward speed (docs/observer.md sec. 2). Constant data.
 //
 // Interpolation: piecewise linear in speed, entry by entry, of G, X*, u*, y* and of A, B, C, D
 // (the linear scheduled observer needs its model at the same point); the speed is clamped to the

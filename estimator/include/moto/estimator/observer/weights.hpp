@@ -1,4 +1,4 @@
-// Design weights of the LQR observer (spec 8): process weights Q and measurement weights R of the
+// Design weights of the LQR observer (docs/observer.md sec. 3): process weights Q and measurement weights R of the
 // dual LQR / steady-state Kalman problem A P + P A^T - P C^T R^-1 C P + Q = 0, G = P C^T R^-1.
 // Constant data, loaded from a weights file (moto/io/weights_loader.hpp, data/weights/*.toml) or
 // built in code. Format and defaults: docs/observer.md, section "Weights".
@@ -18,7 +18,7 @@ struct DesignWeights {
   std::string name = "default";
   /// Diagonal of Q, one entry per state of X (eq. (3e) order), >= 0. Units: the intensity of a
   /// white process noise on that state's derivative [state unit^2 / s]. Default: identity, the
-  /// reference weighting of spec 8 (it is what fixes the slowest observer pole near -0.6 1/s at
+  /// reference weighting of docs/observer.md sec. 3 (it is what fixes the slowest observer pole near -0.6 1/s at
   /// 80 km/h with the paper's sensors).
   State q = State::Ones();
   /// Multiplies the default R_ii = noise_density_i^2 [unit^2 / Hz = unit^2 s]. > 0.

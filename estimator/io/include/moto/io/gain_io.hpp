@@ -1,4 +1,4 @@
-// Export and import of observer designs (spec 8):
+// Export and import of observer designs (docs/observer.md sec. 2):
 //  - gains JSON (format "moto.observer_gain", version 1; key list in docs/observer.md, "Gain file"):
 //    A, B, C, D, G, Q, R, P, X*, u*, y*, speed, sensor set (name, channels, noise, mount, rate),
 //    model configuration, riccati_residual, observer_eigenvalues as [re, im] pairs,

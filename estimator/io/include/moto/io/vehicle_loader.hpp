@@ -15,7 +15,7 @@ namespace moto::io {
 /// loaded is ever returned.
 ///
 /// The rigid-body triangle inequality is deliberately NOT checked here: Table 1's wheel tensors
-/// diag(0, J, 0) violate it and the Jourdain model accepts them (spec 6). Use
+/// diag(0, J, 0) violate it and the Jourdain model accepts them (docs/model.md sec. 16). Use
 /// VehicleParams::has_rigid_body_inertias() where a multibody plant needs it.
 VehicleParams load_vehicle(const std::string& path);
 

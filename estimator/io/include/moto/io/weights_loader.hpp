@@ -1,4 +1,4 @@
-// Observer design weights files (data/weights/*.toml) -> moto::obs::DesignWeights (spec 8).
+// Observer design weights files (data/weights/*.toml) -> moto::obs::DesignWeights (docs/observer.md sec. 3).
 // Format (docs/observer.md, "Weights"):
 //   [weights]      name = "default"            (required)
 //   [process]      default = 1.0               Q_ii for states not listed [state^2/s], >= 0
