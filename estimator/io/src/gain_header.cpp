@@ -82,85 +82,45 @@ void emit_matrix(std::ostream& os, const std::string& name, const Eigen::MatrixX
 ///   k >= 1:    x <- PHI x + GAMMA_U du_{k-1} + L dy_k - LD du_k,   X_hat = X_STAR + x.
 void emit_c_step(std::ostream& os, const std::string& P) {
   const std::string NX = P + "_NX", NU = P + "_NU", NY = P + "_NY";
-  os << "/* Shared body of " << P << "_start and " << P << "_step: x <- M x [+ GAMMA_U du_prev] + L dy - LD du. */
-"
+  os << "/* Shared body of " << P << "_start and " << P << "_step: x <- M x [+ GAMMA_U du_prev] + L dy - LD du. */\n"
      << "static inline void " << P << "_update_(const double M[" << NX << "][" << NX << "], double x[" << NX
-     << "],
-    const double* u_prev, const double u[" << NU << "], const double y[" << NY << "], double X_hat["
-     << NX << "]) {
-"
-     << "  double dup[" << NU << "], du[" << NU << "], dy[" << NY << "], xn[" << NX << "];
-"
-     << "  int i, j;
-"
-     << "  for (j = 0; j < " << NU << "; ++j) {
-"
-     << "    du[j] = u[j] - " << P << "_U_STAR[j];
-"
-     << "    dup[j] = u_prev ? u_prev[j] - " << P << "_U_STAR[j] : 0.0;
-"
-     << "  }
-"
-     << "  for (j = 0; j < " << NY << "; ++j) dy[j] = y[j] - " << P << "_Y_STAR[j];
-"
-     << "  for (i = 0; i < " << NX << "; ++i) {
-"
-     << "    double s = 0.0;
-"
-     << "    for (j = 0; j < " << NX << "; ++j) s += M[i][j] * x[j];
-"
-     << "    if (u_prev)
-"
-     << "      for (j = 0; j < " << NU << "; ++j) s += " << P << "_GAMMA_U[i][j] * dup[j];
-"
-     << "    for (j = 0; j < " << NY << "; ++j) s += " << P << "_L[i][j] * dy[j];
-"
-     << "    for (j = 0; j < " << NU << "; ++j) s -= " << P << "_LD[i][j] * du[j];
-"
-     << "    xn[i] = s;
-"
-     << "  }
-"
-     << "  for (i = 0; i < " << NX << "; ++i) {
-"
-     << "    x[i] = xn[i];
-"
-     << "    if (X_hat) X_hat[i] = " << P << "_X_STAR[i] + xn[i];
-"
-     << "  }
-"
-     << "}
-
-"
-     << "/* The observer's runtime, one call per sample every " << P << "_DT seconds (C99, no allocation, no
-"
-     << " * library calls). x: deviation estimate x = X_hat - X_STAR [" << NX << "], updated in place; set
-"
-     << " * it to the prior's deviation (0: X_hat = X_STAR) before sample 0. u: the inputs recorded with
-"
-     << " * the sample [" << NU << "] (N m), applied from this sample on; u_prev: those of the previous
-"
-     << " * sample; y: the measurements of the sample, read with u in force [" << NY << "] (channel order
-"
-     << " * and units of " << P << "_Y_STAR). X_hat: the estimate at the sample [" << NX << "], may be NULL. */
-"
+     << "],\n    const double* u_prev, const double u[" << NU << "], const double y[" << NY << "], double X_hat["
+     << NX << "]) {\n"
+     << "  double dup[" << NU << "], du[" << NU << "], dy[" << NY << "], xn[" << NX << "];\n"
+     << "  int i, j;\n"
+     << "  for (j = 0; j < " << NU << "; ++j) {\n"
+     << "    du[j] = u[j] - " << P << "_U_STAR[j];\n"
+     << "    dup[j] = u_prev ? u_prev[j] - " << P << "_U_STAR[j] : 0.0;\n"
+     << "  }\n"
+     << "  for (j = 0; j < " << NY << "; ++j) dy[j] = y[j] - " << P << "_Y_STAR[j];\n"
+     << "  for (i = 0; i < " << NX << "; ++i) {\n"
+     << "    double s = 0.0;\n"
+     << "    for (j = 0; j < " << NX << "; ++j) s += M[i][j] * x[j];\n"
+     << "    if (u_prev)\n"
+     << "      for (j = 0; j < " << NU << "; ++j) s += " << P << "_GAMMA_U[i][j] * dup[j];\n"
+     << "    for (j = 0; j < " << NY << "; ++j) s += " << P << "_L[i][j] * dy[j];\n"
+     << "    for (j = 0; j < " << NU << "; ++j) s -= " << P << "_LD[i][j] * du[j];\n"
+     << "    xn[i] = s;\n"
+     << "  }\n"
+     << "  for (i = 0; i < " << NX << "; ++i) {\n"
+     << "    x[i] = xn[i];\n"
+     << "    if (X_hat) X_hat[i] = " << P << "_X_STAR[i] + xn[i];\n"
+     << "  }\n"
+     << "}\n\n"
+     << "/* The observer's runtime, one call per sample every " << P << "_DT seconds (C99, no allocation, no\n"
+     << " * library calls). x: deviation estimate x = X_hat - X_STAR [" << NX << "], updated in place; set\n"
+     << " * it to the prior's deviation (0: X_hat = X_STAR) before sample 0. u: the inputs recorded with\n"
+     << " * the sample [" << NU << "] (N m), applied from this sample on; u_prev: those of the previous\n"
+     << " * sample; y: the measurements of the sample, read with u in force [" << NY << "] (channel order\n"
+     << " * and units of " << P << "_Y_STAR). X_hat: the estimate at the sample [" << NX << "], may be NULL. */\n"
      << "static inline void " << P << "_start(double x[" << NX << "], const double u[" << NU
-     << "], const double y[" << NY << "],
-    double X_hat[" << NX << "]) {
-"
-     << "  " << P << "_update_(" << P << "_ILC, x, 0, u, y, X_hat);
-"
-     << "}
-"
+     << "], const double y[" << NY << "],\n    double X_hat[" << NX << "]) {\n"
+     << "  " << P << "_update_(" << P << "_ILC, x, 0, u, y, X_hat);\n"
+     << "}\n"
      << "static inline void " << P << "_step(double x[" << NX << "], const double u_prev[" << NU
-     << "], const double u[" << NU << "],
-    const double y[" << NY << "], double X_hat[" << NX << "]) {
-"
-     << "  " << P << "_update_(" << P << "_PHI, x, u_prev, u, y, X_hat);
-"
-     << "}
-
-";
+     << "], const double u[" << NU << "],\n    const double y[" << NY << "], double X_hat[" << NX << "]) {\n"
+     << "  " << P << "_update_(" << P << "_PHI, x, u_prev, u, y, X_hat);\n"
+     << "}\n\n";
 }
 
 }  // namespace
