@@ -1,6 +1,7 @@
 # moto::rider — closed-loop rider (speed PI + gain-scheduled LQR path follower), manoeuvres,
-# scenario files, input replay. Plant-agnostic: depends on the Jourdain model only for its own
-# design linearizations; no Simbody here (the plants of moto::runs drive this rider).
+# scenario policies, input replay (scenario and record files are read by moto::estimator_io).
+# Plant-agnostic: depends on the Jourdain model only for its own design linearizations; no Simbody
+# here (the plants of moto::runs drive this rider).
 add_library(moto_rider
   src/path.cpp
   src/rider.cpp
@@ -8,7 +9,6 @@ add_library(moto_rider
   src/scenario.cpp
   src/road_spec.cpp
   src/input_events.cpp
-  src/danger_spec.cpp
 )
 add_library(moto::rider ALIAS moto_rider)
 target_include_directories(moto_rider PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

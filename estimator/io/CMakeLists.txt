@@ -1,5 +1,6 @@
-# moto::estimator_io — validated TOML input (vehicle files now; scenario and sensor-set loaders
-# reuse TomlReader and InputError). A separate target so that moto::estimator stays Eigen-only.
+# moto::estimator_io — validated file input and output (vehicle, sensor-set, scenario, campaign
+# files; CSV logs and input records; gains), all on TomlReader and InputError.
+# A separate target so that moto::estimator stays Eigen-only.
 add_library(moto_estimator_io
   src/toml_reader.cpp
   src/vehicle_loader.cpp
@@ -11,6 +12,9 @@ add_library(moto_estimator_io
   src/finite_output.cpp
   src/realistic_params_loader.cpp
   src/campaign_loader.cpp
+  src/input_record.cpp
+  src/scenario_loader.cpp
+  src/scenario_danger_keys.cpp
 )
 add_library(moto::estimator_io ALIAS moto_estimator_io)
 target_include_directories(moto_estimator_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -4,34 +4,10 @@
 #include <cmath>
 #include <limits>
 #include <memory>
-#include <string>
 
 #include "moto/estimator/state.hpp"
 
 namespace moto::rider {
-
-using io::Range;
-using io::TomlReader;
-
-std::vector<InputEvent> read_input_events(const TomlReader& root, double speed) {
-  std::vector<InputEvent> out;
-  const std::vector<std::string> names{"tau", "tau_D", "tau_Bf", "tau_Br"};  // iu order
-  for (const TomlReader& t : root.table_array("input")) {
-    InputEvent e;
-    const std::string name = t.choice("input", names);
-    for (int i = 0; i < iu::n; ++i)
-      if (name == names[i]) e.input = i;
-    e.station = speed * t.number("at_time", Range::non_negative(), "s");
-    e.duration = t.number("duration", Range::positive(), "s");
-    e.value = t.number("value", Range::closed(-5000.0, 5000.0), "N m");
-    e.ramp = t.number_or("ramp", 0.0, Range::non_negative(), "s");
-    e.add = t.choice_or("mode", "set", {"set", "add"}) == "add";
-    if ((e.input == iu::tau_Bf || e.input == iu::tau_Br || e.input == iu::tau_D) && !e.add && e.value < 0.0)
-      t.fail("value", "a brake or drive torque is >= 0; allowed: value >= 0 with mode = \"set\"");
-    out.push_back(e);
-  }
-  return out;
-}
 
 namespace {
 struct EventState {

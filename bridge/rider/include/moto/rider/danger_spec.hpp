@@ -1,22 +1,11 @@
-// Danger-library settings of a scenario (table `[danger]`, docs/danger.md): the event the plant's
-// truth is expected to show and the library split the scenario belongs to (thresholds are set on
-// the tuning set only; the held-out set judges them).
+// Danger-library settings of a scenario (table `[danger]`, docs/danger.md): plain data read by the
+// io layer (moto/io/scenario_spec.hpp, moto/io/scenario_loader.hpp), named here for the rider's users.
 #pragma once
 
-#include <string>
-
-#include "moto/io/toml_reader.hpp"
+#include "moto/io/scenario_spec.hpp"
 
 namespace moto::rider {
 
-struct DangerSpec {
-  bool present = false;       ///< the file has a [danger] table
-  std::string expect;         ///< "lowside", "highside", "fall" or "safe"
-  bool held_out = false;      ///< split = "held_out" (else "tuning")
-  std::string description;    ///< one line for the report
-};
-
-/// Reads the optional `[danger]` table (keys expect, split, description).
-DangerSpec read_danger(const io::TomlReader& root);
+using io::DangerSpec;
 
 }  // namespace moto::rider

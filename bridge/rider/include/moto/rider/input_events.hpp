@@ -8,22 +8,12 @@
 #include <vector>
 
 #include "moto/estimator/simulate.hpp"  // InputPolicy
-#include "moto/io/toml_reader.hpp"
+#include "moto/io/scenario_spec.hpp"
 
 namespace moto::rider {
 
-struct InputEvent {
-  int input = 0;          ///< iu index (tau, tau_D, tau_Bf, tau_Br)
-  double station = 0.0;   ///< [m] the action starts when the travelled station reaches this (v0 at_time)
-  double duration = 0.0;  ///< [s] how long it lasts from its start
-  double value = 0.0;     ///< [N m] the input's value (or increment with add)
-  double ramp = 0.0;      ///< [s] linear ramp from the rider's value to `value` (0: a step)
-  bool add = false;       ///< true: value is added to the rider's input
-};
-
-/// Reads the `[[input]]` tables (keys input, at_time [s], duration [s], value [N m], ramp [s],
-/// mode = "set" | "add"); speed [m/s] places them on the road. InputError naming the key.
-std::vector<InputEvent> read_input_events(const io::TomlReader& root, double speed);
+// Plain data on the io layer (moto/io/scenario_spec.hpp; read by moto/io/scenario_loader.hpp).
+using io::InputEvent;
 
 /// The policy with the events applied: the travelled station is x_0 + the path length of V's
 /// successive sample positions (x_0 the x of the first call), the event clock starts at the first

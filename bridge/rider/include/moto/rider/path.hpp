@@ -7,6 +7,8 @@
 
 #include <Eigen/Core>
 
+#include "moto/io/scenario_spec.hpp"
+
 #include <memory>
 #include <string>
 
@@ -64,11 +66,9 @@ double wrap_angle(double a);
 /// Straight line y = y0 along +x; station = x.
 std::shared_ptr<const Path> make_straight_path(double y0 = 0.0);
 
-/// Lateral-offset shapes S(s), s in [0, 1], S(0) = 0, S(1) = 1.
-enum class LaneChangeShape {
-  quintic,  ///< 10 s^3 - 15 s^4 + 6 s^5: slope and curvature continuous (default)
-  cosine    ///< (1 - cos(pi s))/2: slope continuous, curvature jumps at both ends
-};
+/// Lateral-offset shapes S(s), s in [0, 1], S(0) = 0, S(1) = 1 (a scenario-file value, so declared
+/// on the io layer: moto/io/scenario_spec.hpp).
+using io::LaneChangeShape;
 const char* to_string(LaneChangeShape);
 
 /// y(x) = y0 + offset S((x - x_start)/length), clamped to S(0) and S(1) outside; station = x.

@@ -6,24 +6,16 @@
 
 #include "moto/estimator/simulate.hpp"
 #include "moto/estimator/state.hpp"
+#include "moto/io/input_record.hpp"
 
 #include <string>
 #include <vector>
 
 namespace moto::rider {
 
-struct InputRecord {
-  std::string source;     ///< file it was read from (or a description)
-  std::vector<double> t;  ///< [s] strictly increasing sample times
-  std::vector<Input> u;   ///< [N m] input applied from t[k] until t[k+1]
-};
-
-/// Read the columns "time [s]", "tau [N m]", "tau_D [N m]", "tau_Bf [N m]", "tau_Br [N m]" of a CSV
-/// file with a header row, e.g. a truth log (moto/runs/truth_log.hpp); other columns are ignored, the unit in
-/// brackets may be omitted but if present must be the one above. Throws moto::InputError (file,
-/// "column" or "line N", message) on a missing column, a malformed or non-finite number, a row of the
-/// wrong length, no data rows, or times not strictly increasing.
-InputRecord read_input_record(const std::string& csv_path);
+// The record and its CSV reader live on the io layer (moto/io/input_record.hpp).
+using io::InputRecord;
+using io::read_input_record;
 
 /// The inputs of a trajectory as a record.
 InputRecord input_record(const Trajectory& tr, const std::string& source = "trajectory");

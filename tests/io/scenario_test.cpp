@@ -1,5 +1,6 @@
-// Scenario files: the shipped scenarios load with their values; each kind of bad input is refused
-// with one InputError naming the file and the key. Bad files are a good file's text with one edit.
+// Scenario files (moto/io/scenario_loader.hpp): the shipped scenarios load with their values; each
+// kind of bad input is refused with one InputError naming the file and the key. Bad files are a good
+// file's text with one edit. The rider's side (options, target paths) is scenario_rider_test.
 #define BOOST_TEST_MODULE scenario
 #include <boost/test/unit_test.hpp>
 
@@ -8,7 +9,7 @@
 
 #include "moto/estimator/units.hpp"
 #include "moto/io/input_error.hpp"
-#include "moto/rider/scenario.hpp"
+#include "moto/io/scenario_loader.hpp"
 
 #include <cmath>
 #include <filesystem>
@@ -19,7 +20,7 @@
 #include <unistd.h>
 
 using namespace moto;
-using namespace moto::rider;
+using namespace moto::io;
 using moto::test::Tol;
 namespace fs = std::filesystem;
 
@@ -44,8 +45,8 @@ std::string edit(std::string text, const std::string& from, const std::string& t
   return text.replace(pos, from.size(), to);
 }
 
-Scenario load_text(const std::string& text) {
-  return load_scenario_from_string(text, "edited.toml", test::source_path("scenarios"));
+ScenarioSpec load_text(const std::string& text) {
+  return load_scenario_spec_from_string(text, "edited.toml", test::source_path("scenarios"));
 }
 
 /// Loading must fail with exactly this key, file "edited.toml", and a message containing `hint`.
@@ -66,11 +67,10 @@ void expect_refusal(const std::string& text, const std::string& key, const std::
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(shipped_lane_change) {
-  const Scenario s = load_scenario(test::source_path("scenarios/lane_change_100kph.toml"));
+  const ScenarioSpec s = load_scenario_spec(test::source_path("scenarios/lane_change_100kph.toml"));
   MOTO_CHECK_CLOSE(s.speed, units::kph_to_mps(100.0), kExact, "speed [m/s]");
   MOTO_CHECK_CLOSE(s.duration, 8.0, kExact, "duration");
   MOTO_CHECK_CLOSE(s.sample_rate, 100.0, kExact, "sample rate");
-  MOTO_CHECK_CLOSE(s.rider.sample_rate, 100.0, kExact, "rider sample rate follows the scenario");
   MOTO_CHECK_CLOSE(s.rel_tol, 1e-8, kExact, "rel_tol");
   MOTO_CHECK_CLOSE(s.abs_tol, 1e-10, kExact, "abs_tol");
   MOTO_CHECK_CLOSE(s.fall_roll, 60.0 * units::kPi / 180.0, kExact, "default fall roll");
@@ -83,22 +83,17 @@ BOOST_AUTO_TEST_CASE(shipped_lane_change) {
   MOTO_CHECK_CLOSE(s.vehicle.l_f, 0.727, kExact, "vehicle loaded");
   const SimOptions o = s.sim_options();
   MOTO_CHECK_CLOSE(o.sample_dt, 0.01, kExact, "sample_dt");
-  // Path: the offset starts at x = v0 * 1 s and is complete at x = v0 * 4 s.
-  const RiderTarget t = rider_target(s);
-  MOTO_CHECK_CLOSE(evaluate(*t.path, s.speed * 1.0).c.y(), 0.0, (Tol{0, 1e-15}), "start of lane change");
-  MOTO_CHECK_CLOSE(evaluate(*t.path, s.speed * 4.0).c.y(), 3.5, (Tol{0, 1e-12}), "end of lane change");
+  BOOST_CHECK(!s.rider_tuning.present);
 }
 
 BOOST_AUTO_TEST_CASE(shipped_straight_and_turn) {
-  const Scenario a = load_scenario(test::source_path("scenarios/straight_80kph.toml"));
+  const ScenarioSpec a = load_scenario_spec(test::source_path("scenarios/straight_80kph.toml"));
   BOOST_CHECK(a.type == ManoeuvreType::straight);
   MOTO_CHECK_CLOSE(a.speed, units::kph_to_mps(80.0), kExact, "speed");
-  const Scenario b = load_scenario(test::source_path("scenarios/turn_50m.toml"));
+  const ScenarioSpec b = load_scenario_spec(test::source_path("scenarios/turn_50m.toml"));
   BOOST_CHECK(b.type == ManoeuvreType::turn);
   MOTO_CHECK_CLOSE(b.turn.radius, 50.0, kExact, "radius");
   BOOST_CHECK_EQUAL(b.turn.direction, 1);
-  MOTO_CHECK_CLOSE(evaluate(*rider_target(b).path, b.speed * 2.0).curvature, 1.0 / 50.0, (Tol{1e-12, 0}),
-                   "left turn: curvature > 0 after the entry");
 }
 
 // --- one refusal per kind --------------------------------------------------------------------
@@ -144,9 +139,11 @@ BOOST_AUTO_TEST_CASE(refuses_missing_vehicle_file) {
 }
 
 BOOST_AUTO_TEST_CASE(rider_table) {
-  const Scenario s = load_text(lane_change_text() + "\n[rider]\npreview_time = 0.25\nheading_error_scale_deg = 10.0\n");
-  MOTO_CHECK_CLOSE(s.rider.preview_time, 0.25, kExact, "preview");
-  MOTO_CHECK_CLOSE(s.rider.heading_error_scale, 10.0 * units::kPi / 180.0, kExact, "deg at the edge, rad inside");
+  const ScenarioSpec s = load_text(lane_change_text() + "\n[rider]\npreview_time = 0.25\nheading_error_scale_deg = 10.0\n");
+  BOOST_CHECK(s.rider_tuning.present);
+  BOOST_CHECK(s.rider_tuning.preview_time == 0.25);              // exact: a typed value, as given
+  BOOST_CHECK(s.rider_tuning.heading_error_scale_deg == 10.0);   // exact: kept in the file's deg
+  BOOST_CHECK(!s.rider_tuning.roll_error_scale_deg.has_value()); // absent key: the rider's default
   expect_refusal(lane_change_text() + "\n[rider]\npreview_time = 9.0\n", "rider.preview_time", "");
   expect_refusal(lane_change_text() + "\n[rider]\npreveiw_time = 0.2\n", "rider.preveiw_time", "unknown key");
 }
@@ -166,10 +163,10 @@ BOOST_AUTO_TEST_CASE(replay_records_checked) {
     std::ofstream(dir / "rec.csv") << "time [s],tau [N m],tau_D [N m],tau_Bf [N m],tau_Br [N m]\n" << body;
   };
   auto load_in_dir = [&](const std::string& text) {
-    return load_scenario_from_string(text, "edited.toml", dir.string());
+    return load_scenario_spec_from_string(text, "edited.toml", dir.string());
   };
   write_rec("0,0,27.6,0,0\n0.01,1,27.6,0,0\n0.02,0,27.6,0,0\n");
-  const Scenario s = load_in_dir(scenario(0.02));
+  const ScenarioSpec s = load_in_dir(scenario(0.02));
   BOOST_CHECK(s.type == ManoeuvreType::replay);
   BOOST_REQUIRE_EQUAL(s.replay.record.t.size(), 3u);
   MOTO_CHECK_CLOSE(s.replay.record.u[1](iu::tau), 1.0, kExact, "tau read");
@@ -203,14 +200,14 @@ BOOST_AUTO_TEST_CASE(replay_records_checked) {
   fs::remove_all(dir);
 }
 
-// --- [estimation] (issue 5: the paper suite) --------------------------------------------------
+// --- [estimation] (the paper suite, docs/scenario_file.md) --------------------------------------------------
 
 namespace {
 std::string paper_text(const std::string& name) { return read_text(test::source_path("scenarios/paper/" + name + ".toml")); }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(shipped_paper_suite_scenarios) {
-  const Scenario a = load_scenario(test::source_path("scenarios/paper/gain80_at_50kph.toml"));
+  const ScenarioSpec a = load_scenario_spec(test::source_path("scenarios/paper/gain80_at_50kph.toml"));
   BOOST_CHECK(a.estimation.present);
   MOTO_CHECK_CLOSE(a.speed, units::kph_to_mps(50.0), kExact, "plant speed");
   MOTO_CHECK_CLOSE(a.estimation.design_speed, units::kph_to_mps(80.0), kExact, "design speed");
@@ -219,16 +216,16 @@ BOOST_AUTO_TEST_CASE(shipped_paper_suite_scenarios) {
   MOTO_CHECK_CLOSE(a.vehicle.rear_body.mass, a.nominal_vehicle.rear_body.mass, kExact, "no mass change");
 
   // Rider mass +30 % of 75 kg: the PLANT's rear body gains 22.5 kg, the nominal vehicle does not.
-  const Scenario m = load_scenario(test::source_path("scenarios/paper/rider_mass_plus30_50kph.toml"));
+  const ScenarioSpec m = load_scenario_spec(test::source_path("scenarios/paper/rider_mass_plus30_50kph.toml"));
   BOOST_CHECK(m.estimation.claim == PaperClaim::rider_mass);
   BOOST_CHECK_EQUAL(m.estimation.reference, "straight_50kph");
   MOTO_CHECK_CLOSE(m.vehicle.rear_body.mass - m.nominal_vehicle.rear_body.mass, 0.3 * 75.0, (Tol{1e-12, 1e-12}),
                    "plant rear-body mass change [kg]");
   // Default design speed: the scenario's own speed (a scenario without the key).
-  const Scenario d = load_text(edit(paper_text("straight_80kph"), "design_speed_kph = 80.0", ""));
+  const ScenarioSpec d = load_text(edit(paper_text("straight_80kph"), "design_speed_kph = 80.0", ""));
   MOTO_CHECK_CLOSE(d.estimation.design_speed, d.speed, kExact, "design speed defaults to the scenario speed");
   // A scenario without [estimation] has none.
-  BOOST_CHECK(!load_scenario(test::source_path("scenarios/straight_80kph.toml")).estimation.present);
+  BOOST_CHECK(!load_scenario_spec(test::source_path("scenarios/straight_80kph.toml")).estimation.present);
 }
 
 BOOST_AUTO_TEST_CASE(refuses_bad_estimation_tables) {
@@ -243,4 +240,73 @@ BOOST_AUTO_TEST_CASE(refuses_bad_estimation_tables) {
                  "unknown key");
   expect_refusal(edit(paper_text("straight_80kph"), "design_speed_kph = 80.0", "design_speed_kph = 5.0"),
                  "estimation.design_speed_kph", "250");
+}
+
+// --- every shipped scenario (top level, paper/, danger/) -------------------------------------
+
+BOOST_AUTO_TEST_CASE(every_shipped_scenario_loads) {
+  int top = 0, paper = 0, danger = 0;  // files per directory; each directory must have some
+  for (const auto& e : fs::recursive_directory_iterator(test::source_path("scenarios"))) {
+    if (e.path().extension() != ".toml") continue;
+    const std::string dir = e.path().parent_path().filename().string();
+    const std::string stem = e.path().stem().string();
+    BOOST_TEST_CONTEXT(e.path().string()) {
+      const ScenarioSpec s = load_scenario_spec(e.path().string());
+      BOOST_CHECK(!s.name.empty());
+      BOOST_CHECK(fs::exists(s.vehicle_file));
+      BOOST_CHECK(s.duration * s.sample_rate >= 1.0);          // at least one sample (loader's refusal)
+      BOOST_CHECK(s.rider_tuning.present == false || s.type != ManoeuvreType::replay);
+      if (s.estimation.rider_mass_change == 0.0)                // plant vehicle = nominal, bitwise
+        BOOST_CHECK(s.vehicle.rear_body.mass == s.nominal_vehicle.rear_body.mass);
+      if (dir == "paper") {
+        ++paper;
+        BOOST_CHECK(s.estimation.present);
+      } else if (dir == "danger") {
+        ++danger;
+        // The library's files are named after the event they expect: <expect>_<what>_<speed>.
+        BOOST_CHECK(s.danger.present);
+        BOOST_CHECK_EQUAL(s.danger.expect, stem.substr(0, stem.find('_')));
+        // A friction patch in the name has patches in [road], disjoint and in order (loader's rule).
+        BOOST_CHECK_EQUAL(stem.find("patch") != std::string::npos, !s.road.patches.empty());
+        for (std::size_t k = 1; k < s.road.patches.size(); ++k)
+          BOOST_CHECK(s.road.patches[k].start >= s.road.patches[k - 1].end);
+      } else {
+        ++top;
+        BOOST_CHECK(!s.danger.present);
+        BOOST_CHECK(s.road.is_nominal());
+        BOOST_CHECK(s.input_events.empty());
+      }
+    }
+  }
+  BOOST_CHECK_GT(top, 0);
+  BOOST_CHECK_GT(paper, 0);
+  BOOST_CHECK_GT(danger, 0);
+}
+
+BOOST_AUTO_TEST_CASE(danger_keys_of_shipped_scenarios) {
+  // Typed values: exact (== ) except where the loader computes (station = v0 at_time, the same
+  // product here, so exact too).
+  const ScenarioSpec p = load_scenario_spec(test::source_path("scenarios/danger/lowside_patch_entry_60kph.toml"));
+  BOOST_CHECK_EQUAL(p.danger.expect, "lowside");
+  BOOST_CHECK(!p.danger.held_out);
+  BOOST_CHECK(p.road.friction == 1.0);
+  BOOST_CHECK(p.road.transition == 2.0);
+  BOOST_REQUIRE_EQUAL(p.road.patches.size(), 1u);
+  BOOST_CHECK(p.road.patches[0].start == 100.0);
+  BOOST_CHECK(p.road.patches[0].end == 200.0);
+  BOOST_CHECK(p.road.patches[0].friction == 0.35);
+  BOOST_CHECK(p.input_events.empty());
+
+  const ScenarioSpec b = load_scenario_spec(test::source_path("scenarios/danger/lowside_front_brake_72kph.toml"));
+  BOOST_CHECK(b.road.is_nominal());
+  BOOST_REQUIRE_EQUAL(b.input_events.size(), 2u);
+  const InputEvent& brake = b.input_events[0];
+  BOOST_CHECK_EQUAL(brake.input, static_cast<int>(iu::tau_Bf));
+  BOOST_CHECK(brake.station == units::kph_to_mps(72.0) * 6.0);
+  BOOST_CHECK(brake.duration == 3.0);
+  BOOST_CHECK(brake.value == 1500.0);
+  BOOST_CHECK(brake.ramp == 0.05);
+  BOOST_CHECK(!brake.add);
+  BOOST_CHECK_EQUAL(b.input_events[1].input, static_cast<int>(iu::tau_D));
+  BOOST_CHECK(b.input_events[1].value == 0.0);
 }
