@@ -70,29 +70,39 @@ const char* hint_for(int row) {
   throw std::runtime_error(os.str());
 }
 
+void check_speed(double V) {
+  if (!(V >= kMinEquilibriumSpeed * (1 - 1e-12) && V <= kMaxEquilibriumSpeed * (1 + 1e-12))) {
+    std::ostringstream os;
+    os << "equilibrium: speed " << units::mps_to_kph(V) << " km/h is outside the allowed range "
+       << units::mps_to_kph(kMinEquilibriumSpeed) << ".." << units::mps_to_kph(kMaxEquilibriumSpeed) << " km/h";
+    throw std::invalid_argument(os.str());
+  }
+}
+
+/// Initial guess: the closed forms of docs/model.md sec. 11 with kappa_r = 0. Rolling resistance
+/// acts at the contact points (docs/model.md sec. 8.1): each wheel's spin balance makes its slip
+/// force cancel it, F_x = f_r F_z, and the drive torque balances the drag.
+void initial_guess(const VehicleParams& p, const StaticLoads& loads, double V, State& X, Input& u) {
+  const double drag = 0.5 * p.rho_air * p.C_d * p.A_v * V * V;
+  X = State::Zero();
+  X(ix::v_x) = V;
+  X(ix::thf_dot) = V / p.front_wheel.radius;
+  X(ix::thr_dot) = V / p.rear_wheel.radius;
+  X(ix::F_fx) = p.front_wheel.rolling_resistance * loads.F_fz;
+  X(ix::F_rx) = drag + p.rear_wheel.rolling_resistance * loads.F_rz;
+  u = Input::Zero();
+  u(iu::tau_D) = drag * p.rear_wheel.radius;
+}
+
 }  // namespace
 
 Equilibrium straight_running_equilibrium(const VehicleParams& p, const ModelConfig& cfg, double V) {
   validate(cfg);
-  if (!(V >= kMinEquilibriumSpeed * (1 - 1e-12) && V <= kMaxEquilibriumSpeed * (1 + 1e-12))) {
-    std::ostringstream os;
-    os << "equilibrium: speed " << V * 3.6 << " km/h is outside the allowed range " << kMinEquilibriumSpeed * 3.6
-       << ".." << kMaxEquilibriumSpeed * 3.6 << " km/h";
-    throw std::invalid_argument(os.str());
-  }
+  check_speed(V);
   const StaticLoads loads = static_loads(p);
-  const double drag = 0.5 * p.rho_air * p.C_d * p.A_v * V * V;
-  // Initial guess: the closed forms of docs/model.md sec. 11 with kappa_r = 0.
-  State X = State::Zero();
-  X(ix::v_x) = V;
-  X(ix::thf_dot) = V / p.front_wheel.radius;
-  X(ix::thr_dot) = V / p.rear_wheel.radius;
-  // Rolling resistance acts at the contact points (docs/model.md sec. 8.1): each wheel's spin
-  // balance makes its slip force cancel it, F_x = f_r F_z, and the drive torque balances the drag.
-  X(ix::F_fx) = p.front_wheel.rolling_resistance * loads.F_fz;
-  X(ix::F_rx) = drag + p.rear_wheel.rolling_resistance * loads.F_rz;
-  Input u = Input::Zero();
-  u(iu::tau_D) = drag * p.rear_wheel.radius;
+  State X;
+  Input u;
+  initial_guess(p, loads, V, X, u);
 
   // Residual scales (Equilibrium::residual): accelerations against V per second, force rates against the static load per second.
   auto scale = [&](int row) { return row >= ix::F_fx ? loads.F_rz : (row == ix::v_x ? V : V / p.rear_wheel.radius); };
