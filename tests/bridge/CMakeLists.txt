@@ -68,7 +68,7 @@ add_test(NAME campaign_cli_test
 add_test(NAME cli_campaign_refused
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
           "-DARGS=campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad_campaign_out"
-          "-DPREFIX=moto: error: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml: parameters.rolling_resistance.apply: plant 'jourdain' does not apply"
+          "-DPREFIX=moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml: parameters.rolling_resistance.apply: plant 'jourdain' does not apply"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 if(MOTO_WITH_SIMBODY)  # moto crosscheck exists only with the Simbody plant
   add_test(NAME cli_usage_error_crosscheck_directory

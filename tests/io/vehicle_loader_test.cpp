@@ -437,7 +437,7 @@ BOOST_AUTO_TEST_CASE(unreadable_or_invalid_file) {
     BOOST_ERROR("loaded a missing file");
   } catch (const moto::InputError& e) {
     BOOST_TEST(contains(e.what(), missing));
-    BOOST_TEST(contains(e.what(), "cannot open"));
+    BOOST_TEST(contains(e.what(), "no such file"));
   }
   // Duplicate key: a TOML error, reported with its line.
   const std::string dup = replace_once(good_text(), "h = 0.5712", "h = 0.5712\nh = 0.6");
