@@ -28,7 +28,8 @@ target_compile_features(moto_estimator PUBLIC cxx_std_17)
 # moto::estimator_io — TOML loaders for vehicle data (toml++). Kept apart so the model stays Eigen-only.
 add_subdirectory(io)
 target_sources(moto_estimator PRIVATE src/modes.cpp src/mode_naming.cpp)
-target_sources(moto_estimator PRIVATE src/observer/weights.cpp src/observer/observability_report.cpp src/observer/design.cpp src/observer/schedule.cpp src/observer/observer.cpp)
+target_sources(moto_estimator PRIVATE src/observer/weights.cpp src/observer/observability_report.cpp src/observer/design.cpp src/observer/schedule.cpp src/observer/observer.cpp
+                                      src/observer/held_zoh_step.cpp)
 target_sources(moto_estimator PRIVATE src/linear/care.cpp src/linear/dare.cpp src/linear/discretize.cpp src/linear/observability.cpp)
 # One Riccati driver for both equations (docs/linear_algebra.md sec. 2, 3).
 target_sources(moto_estimator PRIVATE src/linear/riccati_core.cpp src/linear/riccati_checks.cpp src/linear/riccati_initial.cpp)

@@ -14,7 +14,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 
 namespace moto::io {
 
@@ -32,12 +31,7 @@ const double kCosinePeakS2 = units::kPi * units::kPi / 2.0;
 // Replay times must lie on the scenario's sample grid to this fraction of a period.
 constexpr double kGridSlack = 1e-6;
 
-std::string fmt(double x) {
-  std::ostringstream os;
-  os.precision(6);
-  os << x;
-  return os.str();
-}
+std::string fmt(double x) { return format_short(x, 6); }  // a value quoted in a message
 
 /// Relative paths: base_dir, then each parent in turn (find_upwards, path_resolve.hpp). Fails on the key
 /// with the places tried.

@@ -2,6 +2,7 @@
 #include "moto/io/toml_reader.hpp"
 
 #include "moto/io/input_file.hpp"
+#include "moto/io/number_format.hpp"
 
 #include <toml++/toml.h>
 
@@ -26,14 +27,7 @@ bool Range::contains(double x) const {
 
 namespace {
 
-std::string fmt(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  std::ostringstream os;
-  os.precision(10);
-  os << x;
-  return os.str();
-}
+std::string fmt(double x) { return format_short(x, 10); }  // a value quoted in a message
 
 std::string with_unit(std::string s, std::string_view unit) {
   if (!unit.empty()) {

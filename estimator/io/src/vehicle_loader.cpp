@@ -2,6 +2,7 @@
 // Everything is read into a local and returned only when the whole file has passed, so a caller
 // never sees a half-loaded vehicle.
 #include "moto/estimator/units.hpp"
+#include "moto/io/number_format.hpp"
 #include "moto/io/vehicle_loader.hpp"
 
 #include "moto/io/toml_reader.hpp"
@@ -9,7 +10,6 @@
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
-#include <sstream>
 
 namespace moto::io {
 
@@ -18,12 +18,7 @@ namespace {
 // Inertia checks are relative to the tensor's largest entry; typed data is symmetric exactly.
 constexpr double kInertiaRelTol = 1e-12;
 
-std::string fmt(double x) {
-  std::ostringstream os;
-  os.precision(10);
-  os << x;
-  return os.str();
-}
+std::string fmt(double x) { return format_short(x, 10); }  // a value quoted in a message
 
 // Symmetric and positive semi-definite (docs/model.md sec. 16: diag(0, J, 0) passes; the triangle inequality is
 // the plant's business). Returns the tensor symmetrised so that downstream code sees I = I^T exactly.

@@ -6,7 +6,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "moto/estimator/linear/discretize.hpp"
 
 namespace moto::obs {
 
@@ -80,26 +79,14 @@ void AugmentedDiscreteObserver::restart(const State& X_hat_0) {
 // ---------------------------------------------------------------- continuous
 
 AugmentedLinearObserver::AugmentedLinearObserver(const AugmentedDesign& d)
-    : speed_(d.base.speed), X_star_(d.base.X_star), u_star_(d.base.u_star), y_star_(d.base.y_star) {
-  const int n = d.states(), m = d.base.outputs();
-  F_ = d.model.A - d.G * d.model.C;
-  Bw_.resize(n, iu::n + m);
-  Bw_ << d.model.B - d.G * d.model.D, d.G;
-  z_ = Eigen::VectorXd::Zero(n);
-  w_.resize(iu::n + m);
+    : speed_(d.base.speed), X_star_(d.base.X_star), u_star_(d.base.u_star), y_star_(d.base.y_star),
+      step_(d.model.A, d.model.B, d.model.C, d.model.D, d.G) {
+  z_ = Eigen::VectorXd::Zero(d.states());
   X_hat_ = X_star_;
 }
 
 void AugmentedLinearObserver::advance(const SensorSample& prev, const SensorSample&, double dt) {
-  if (dt != dt_cached_) {
-    const linear::ZohResult z = linear::zoh(F_, Bw_, dt);  // exact for u, y held over the interval
-    Phi_ = z.Ad;
-    Gamma_ = z.Bd;
-    dt_cached_ = dt;
-  }
-  w_.head<iu::n>() = prev.u - u_star_;  // u_{k-1}, y_{k-1} held over [t_{k-1}, t_k]
-  w_.tail(y_star_.size()) = prev.y - y_star_;
-  z_ = (Phi_ * z_ + Gamma_ * w_).eval();
+  step_.advance(z_, prev.u - u_star_, prev.y - y_star_, dt);  // u_{k-1}, y_{k-1} held over [t_{k-1}, t_k]
   X_hat_ = X_star_ + z_.head<ix::n>();
 }
 

@@ -8,7 +8,6 @@
 #include <stdexcept>
 #include <string>
 
-#include "moto/estimator/linear/discretize.hpp"
 
 namespace moto::obs {
 
@@ -71,25 +70,13 @@ void Observer::reset(const State& X_hat_0) {
 // ---------------------------------------------------------------- LinearObserver (continuous)
 
 LinearObserver::LinearObserver(const ObserverDesign& d)
-    : speed_(d.speed), X_star_(d.X_star), u_star_(d.u_star), y_star_(d.y_star), X_hat_(d.X_star) {
-  const int m = d.outputs();
-  F_ = d.A - d.G * d.C;  // eq. (50a): A - G C
-  Bw_.resize(ix::n, iu::n + m);
-  Bw_ << d.B - d.G * d.D, d.G;  // eq. (50a): [B - G D, G]
-  w_.resize(iu::n + m);
-}
+    : speed_(d.speed), X_star_(d.X_star), u_star_(d.u_star), y_star_(d.y_star), step_(d.A, d.B, d.C, d.D, d.G),
+      X_hat_(d.X_star) {}
 
 void LinearObserver::advance(const SensorSample& prev, const SensorSample&, double dt) {
-  if (dt != dt_cached_) {
-    const linear::ZohResult z = linear::zoh(F_, Bw_, dt);  // exact for u, y held over the interval
-    Phi_ = z.Ad;
-    Gamma_ = z.Bd;
-    dt_cached_ = dt;
-  }
-  w_.head<iu::n>() = prev.u - u_star_;  // u_{k-1}, y_{k-1} held over [t_{k-1}, t_k]
-  w_.tail(y_star_.size()) = prev.y - y_star_;
-  const State x = X_hat_ - X_star_;
-  X_hat_ = X_star_ + Phi_ * x + Gamma_ * w_;
+  State x = X_hat_ - X_star_;
+  step_.advance(x, prev.u - u_star_, prev.y - y_star_, dt);  // u_{k-1}, y_{k-1} held over [t_{k-1}, t_k]
+  X_hat_ = X_star_ + x;
 }
 
 // ---------------------------------------------------------------- DiscreteObserver

@@ -70,10 +70,8 @@ class AugmentedLinearObserver final : public Observer {
   State X_star_;
   Input u_star_;
   Eigen::VectorXd y_star_;
-  Eigen::MatrixXd F_, Bw_;  ///< A_a - G C_a; [B_a - G D, G]
-  double dt_cached_ = 0.0;
-  Eigen::MatrixXd Phi_, Gamma_;
-  Eigen::VectorXd z_, w_;
+  HeldZohStep step_;  ///< F = A_a - G C_a, Bw = [B_a - G D, G] and the cached step map
+  Eigen::VectorXd z_;
   State X_hat_;
 };
 

@@ -30,6 +30,7 @@
 
 #include <Eigen/Core>
 
+#include "moto/estimator/observer/held_zoh_step.hpp"
 #include "moto/estimator/observer/sample.hpp"
 #include "moto/estimator/observer/schedule.hpp"
 
@@ -98,12 +99,7 @@ class LinearObserver final : public Observer {
   State X_star_;
   Input u_star_;
   Eigen::VectorXd y_star_;
-  Eigen::MatrixXd F_;      ///< 14 x 14, A - G C
-  Eigen::MatrixXd Bw_;     ///< 14 x (4 + m), [B - G D, G]
-  // cache of the step map
-  double dt_cached_ = 0.0;
-  Eigen::MatrixXd Phi_, Gamma_;
-  Eigen::VectorXd w_;
+  HeldZohStep step_;  ///< F = A - G C, Bw = [B - G D, G] and the cached step map
   // runtime state
   State X_hat_;
 };
