@@ -1,6 +1,6 @@
 // `moto danger [--out DIR]`: the danger benchmark (docs/danger.md): scenarios/danger on the
-// realistic plant with the IMU set and the scheduled observer, the danger monitor on the estimates
-// and on the truth, DIR/report.md with detections, lead times and false alarms. Progress on stderr.
+// realistic plant with the IMU set and the observers of --observers (default: the scheduled observer
+// imu, the EKF and the UKF), the danger monitor on each observer's estimates and on the truth, DIR/report.md with detections, lead times and false alarms. Progress on stderr.
 #include <iostream>
 #include <memory>
 
@@ -24,6 +24,12 @@ void register_danger(CLI::App& app) {
   cmd->add_option("--scenarios", a->opt.scenario_dir, "Directory of danger scenario files (*.toml with [danger])")
       ->capture_default_str();
   cmd->add_option("--only", a->opt.only, "Run only these scenarios (names)")->delimiter(',');
+  cmd->add_option("--observers", a->opt.observers,
+                  "Observer settings of the estimate columns (suite names: imu = linear scheduled observer, ekf, ukf = "
+                  "Kalman filters on the Jourdain model with the MF-MC tyre law, fixed, extended)")
+      ->delimiter(',')
+      ->capture_default_str();
+  cmd->add_option("--kalman-weights", a->opt.kalman_weights, "Q, R of the Kalman filters")->capture_default_str();
   cmd->add_option("--thresholds", a->opt.thresholds, "Monitor thresholds file")->capture_default_str();
   cmd->add_option("--jobs", a->opt.jobs, "Parallel runs (0: one per hardware thread)")->check(CLI::Range(0, 256));
   cmd->add_option("--seed", a->opt.seed, "Base seed of the synthesized IMU noise")->capture_default_str();

@@ -1,6 +1,7 @@
 // The danger benchmark (moto/danger/danger_bench.hpp): report with the summary table first,
-// summary.json keys, a PNG per dangerous run, monitor.csv per run, and determinism (two runs with
-// different thread counts write the same bytes).
+// summary.json keys, a PNG per dangerous run, monitor.csv per run, one estimate column per observer
+// (imu, ekf, ukf) produced and scored, and determinism (two runs with different thread counts
+// write the same bytes).
 #define BOOST_TEST_MODULE danger_bench_test
 #include <boost/test/unit_test.hpp>
 
@@ -27,6 +28,8 @@ moto::danger::DangerOptions options(const fs::path& out) {
   o.scenario_dir = moto::test::source_path("scenarios/danger");
   o.imu_sensors = moto::test::source_path("data/sensors/imu.toml");
   o.weights = moto::test::source_path("data/weights/default.toml");
+  o.kalman_weights = moto::test::source_path("data/weights/kalman.toml");
+  o.observers = {"imu", "ekf", "ukf"};
   o.thresholds = moto::test::source_path("data/danger/thresholds.toml");
   o.only = {"fall_capsize_10kph", "safe_patch_upright_80kph"};
   o.out_dir = out.string();
@@ -43,11 +46,38 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   const std::string md = bytes_of(dir / "a" / "report.md");
   BOOST_TEST(md.rfind("# moto danger\n\n## Summary\n", 0) == 0u);  // summary table first
   BOOST_TEST(md.find("## Musts") != std::string::npos);
+  for (const char* row : {"| imu | fall | tuning |", "| ekf | fall | tuning |", "| ukf | fall | tuning |",
+                          "| truth states | fall | tuning |", "- **ekf**: held-out", "- **ukf**: held-out"})
+    BOOST_TEST(md.find(row) != std::string::npos, row);
   const nlohmann::json j = nlohmann::json::parse(bytes_of(dir / "a" / "summary.json"));
   BOOST_REQUIRE(j.at("runs").size() == 2u);
-  for (const auto& x : j.at("runs"))
-    for (const char* k : {"scenario", "expect", "split", "label", "t_impact_s", "estimate", "truth_states"})
+  BOOST_REQUIRE(j.at("observers").size() == 3u);
+  BOOST_TEST(j.at("observers")[1].at("name").get<std::string>() == "ekf");
+  for (const auto& x : j.at("runs")) {
+    for (const char* k : {"scenario", "expect", "split", "label", "t_impact_s", "estimates", "truth_states"})
       BOOST_TEST(x.contains(k), k);
+    // Every estimate column is scored: a detection record per observer, judged against the truth
+    // (a detection has a lead in (0, t_impact]; a safe run has no lead).
+    for (const char* o : {"imu", "ekf", "ukf"}) {
+      BOOST_REQUIRE(x.at("estimates").contains(o));
+      const auto& d = x.at("estimates").at(o);
+      for (const char* k : {"detected", "lead_s", "first_warning_s", "first_class", "onsets", "t_failure_s"})
+        BOOST_TEST(d.contains(k), k);
+      if (d.at("detected").get<bool>()) {
+        BOOST_TEST(d.at("lead_s").get<double>() > 0.0);
+        BOOST_TEST(d.at("lead_s").get<double>() <= x.at("t_impact_s").get<double>());
+      }
+    }
+  }
+  // monitor.csv carries one block of columns per pass, the truth states last.
+  const std::string csv = bytes_of(dir / "a" / "safe_patch_upright_80kph" / "monitor.csv");
+  const std::string header = csv.substr(0, csv.find('\n'));
+  std::size_t at = 0;
+  for (const char* c : {"imu_u_f [-]", "ekf_u_f [-]", "ukf_u_f [-]", "truth_u_f [-]"}) {
+    const std::size_t p = header.find(c);
+    BOOST_TEST((p != std::string::npos && p >= at), c);
+    at = p == std::string::npos ? at : p;
+  }
   // The dangerous run has its figure (PNG signature), the safe one none.
   const std::string png = bytes_of(dir / "a" / "fall_capsize_10kph" / "danger.png");
   BOOST_TEST(png.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));

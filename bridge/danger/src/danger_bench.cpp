@@ -11,14 +11,10 @@
 #include <thread>
 
 #include "danger_internal.hpp"
-#include "moto/bridge/estimation_run.hpp"
 #include "moto/bridge/sensor_noise.hpp"
 #include "moto/danger/thresholds_loader.hpp"
 #include "moto/estimator/observer/design.hpp"
 #include "moto/estimator/observer/observer.hpp"
-#include "moto/estimator/observer/schedule.hpp"
-#include "moto/estimator/state_scales.hpp"
-#include "moto/estimator/units.hpp"
 #include "moto/io/atomic_file.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/io/path_resolve.hpp"
@@ -26,6 +22,7 @@
 #include "moto/io/weights_loader.hpp"
 #include "moto/runs/realistic_plant.hpp"
 #include "moto/runs/truth_log.hpp"
+#include "moto/suite/setting_observers.hpp"
 
 namespace moto::danger {
 
@@ -45,7 +42,8 @@ struct Shared {
   std::vector<rider::Scenario> scenarios;
   SensorSet imu;
   DangerThresholds thr;
-  obs::GainSchedule schedule;
+  std::vector<suite::Setting> settings;                    ///< the estimate columns
+  std::unique_ptr<suite::ImuSettingObservers> observers;  ///< the suite's designs of those settings
   fs::path out;
 };
 
@@ -72,7 +70,7 @@ std::vector<ImuSample> imu_samples(const SensorSet& set, const std::vector<Eigen
   return v;
 }
 
-/// One scenario: plant, truth, observer, the two monitor passes, files.
+/// One scenario: plant, truth, every observer, the monitor passes, files.
 DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
   DangerRun r;
   r.scenario = s;
@@ -87,22 +85,35 @@ DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
   const std::vector<double> t = runs::sample_times(rec);
   r.riding_time = (r.truth.label == EventClass::safe ? t.back() : r.truth.t_impact) - t.front();
   const std::vector<Eigen::VectorXd> y = runs::measurements(rec);
-  obs::ScheduledObserver ob(s.nominal_vehicle, ModelConfig{}, sh.schedule);
-  bridge::SensorNoise noise(sh.imu, s.sample_rate, bridge::seed_from_label(s.name, sh.opt->seed));
-  const bridge::EstimationResult e =
-      bridge::run_estimation(rec, y, ob, noise, obs::paper_initial_estimate(s.nominal_vehicle, s.speed),
-                             std::min(1.0, t.back() - t.front()), nominal_scales(s.nominal_vehicle, s.speed));
   const DangerModel m(s.nominal_vehicle, sh.thr, s.sample_rate);
-  const MonitorTrace est = monitor_pass(m, e.X_hat, imu_samples(sh.imu, e.y));
-  const MonitorTrace ideal = monitor_pass(m, runs::states(rec), imu_samples(sh.imu, y));
-  r.estimated = judge(est, t, r.truth, sh.opt->arm_time);
-  r.ideal = judge(ideal, t, r.truth, sh.opt->arm_time);
+  const State X0 = obs::paper_initial_estimate(s.nominal_vehicle, s.speed);
+  const std::size_t n_obs = sh.settings.size();
+  std::vector<EstimatePass> est(n_obs);
+  std::vector<MonitorTrace> traces(n_obs + 1);
+  for (std::size_t i = 0; i < n_obs; ++i) {
+    std::string description;
+    const std::unique_ptr<obs::Observer> ob = sh.observers->make(sh.settings[i], s, X0, description);
+    // Every observer sees the same noise realisation (one seed per scenario), as the suite's IMU settings.
+    bridge::SensorNoise noise(sh.imu, s.sample_rate, bridge::seed_from_label(s.name, sh.opt->seed));
+    est[i] = estimate_pass(rec, y, *ob, noise, X0);
+    traces[i] = monitor_pass(m, est[i].X_hat, imu_samples(sh.imu, est[i].y));
+    r.estimated.push_back(judge(traces[i], t, r.truth, sh.opt->arm_time));
+    r.t_failure.push_back(est[i].t_failure);
+    r.failure.push_back(est[i].failure);
+    r.cpu_seconds.push_back(est[i].cpu_seconds);
+  }
+  const std::vector<State> X_true = runs::states(rec);
+  traces[n_obs] = monitor_pass(m, X_true, imu_samples(sh.imu, y));
+  r.ideal = judge(traces[n_obs], t, r.truth, sh.opt->arm_time);
+  std::vector<NamedPass> passes;
+  for (std::size_t i = 0; i < n_obs; ++i) passes.push_back({suite::to_string(sh.settings[i]), &est[i].X_hat, &traces[i]});
+  passes.push_back({"truth", &X_true, &traces[n_obs]});
   const fs::path dir = sh.out / s.name;
   fs::create_directories(dir);
   runs::write_truth_log((dir / "truth.csv").string(), rec);
-  write_monitor_csv((dir / "monitor.csv").string(), t, est, ideal);
+  write_monitor_csv((dir / "monitor.csv").string(), t, passes);
   if (sh.opt->figures && r.truth.label != EventClass::safe) {
-    plot_run((dir / "danger.png").string(), s.name, t, runs::states(rec), e.X_hat, r.truth, est, ideal);
+    plot_run((dir / "danger.png").string(), s.name, t, r.truth, passes);
     r.figure = (fs::path(s.name) / "danger.png").string();
   }
   return r;
@@ -117,17 +128,33 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
   sh.scenarios = load_library(opt, find_input(opt.scenario_dir, "danger scenario directory"));
   sh.imu = io::load_sensor_set(find_input(opt.imu_sensors, "IMU sensor set"));
   sh.thr = load_thresholds(find_input(opt.thresholds, "danger thresholds file"));
-  std::vector<double> grid;
-  for (double v : opt.schedule_speeds_kph) grid.push_back(units::kph_to_mps(v));
-  obs::DesignOptions dopt;
-  dopt.rate_hz = 0.0;  // the continuous scheduled observer, as `moto paper`'s imu setting
-  sh.schedule = obs::design_schedule(sh.scenarios.front().nominal_vehicle, ModelConfig{}, sh.imu, grid,
-                                     io::load_weights(find_input(opt.weights, "weights file")), dopt);
+  for (const std::string& name : opt.observers) {
+    try {
+      sh.settings.push_back(suite::parse_setting(name));
+    } catch (const std::invalid_argument& e) {
+      throw InputError("--observers", name, e.what());
+    }
+  }
+  if (sh.settings.empty()) throw InputError("--observers", "", "empty; allowed: imu, ekf, ukf, fixed, extended");
+  try {
+    sh.observers = std::make_unique<suite::ImuSettingObservers>(
+        sh.scenarios, sh.imu, opt.schedule_speeds_kph, io::load_weights(find_input(opt.weights, "weights file")),
+        io::load_weights(find_input(opt.kalman_weights, "Kalman weights file")), sh.settings);
+  } catch (const std::invalid_argument& e) {
+    throw InputError("--observers", "", e.what());
+  }
+  DangerResult res;
+  for (suite::Setting st : sh.settings) {  // the descriptions, before any run
+    std::string d;
+    const rider::Scenario& s0 = sh.scenarios.front();
+    sh.observers->make(st, s0, obs::paper_initial_estimate(s0.nominal_vehicle, s0.speed), d);
+    res.observer_names.push_back(suite::to_string(st));
+    res.observers.push_back(d);
+  }
   sh.out = fs::path(opt.out_dir);
   fs::create_directories(sh.out);
   fs::remove(sh.out / "report.md");  // a failed run must not leave an old, complete-looking report
 
-  DangerResult res;
   res.runs.resize(sh.scenarios.size());
   std::vector<std::string> errors(sh.scenarios.size());
   std::atomic<std::size_t> next{0};
@@ -150,8 +177,6 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
   for (auto& th : pool) th.join();
   for (const auto& e : errors)
     if (!e.empty()) throw std::runtime_error("moto danger: " + e);
-  res.observer = "linear scheduled observer (RK4) on the IMU set with noise and bias, gain schedule " +
-                 std::to_string(opt.schedule_speeds_kph.size()) + " designs, corrected profile";
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_summary_json((sh.out / "summary.json").string(), res);
   const std::string md = danger_report(res, opt);

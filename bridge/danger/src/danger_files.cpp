@@ -1,5 +1,6 @@
 // Per-run files of the danger benchmark: monitor.csv and the figure danger.png (danger_internal.hpp),
 // drawn by the project's gnuplot driver (moto/bridge/gnuplot.hpp).
+#include <algorithm>
 #include <cstdio>
 #include <sstream>
 
@@ -27,54 +28,73 @@ std::string pass_header(const std::string& p) {
 }
 }  // namespace
 
-void write_monitor_csv(const std::string& path, const std::vector<double>& t, const MonitorTrace& est,
-                       const MonitorTrace& ideal) {
+void write_monitor_csv(const std::string& path, const std::vector<double>& t, const std::vector<NamedPass>& passes) {
   io::write_file_atomic(path, [&](std::ostream& os) {
-    os << "time [s]" << pass_header("est_") << pass_header("truth_") << "\n";
+    os << "time [s]";
+    for (const NamedPass& p : passes) os << pass_header(p.name + "_");
+    os << "\n";
     for (std::size_t k = 0; k < t.size(); ++k) {
       os << io::format_number(t[k]);
-      put_pass(os, est, k);
-      put_pass(os, ideal, k);
+      for (const NamedPass& p : passes) put_pass(os, *p.trace, k);
       os << "\n";
     }
   });
 }
 
-void plot_run(const std::string& png, const std::string& title, const std::vector<double>& t,
-              const std::vector<State>& X_true, const std::vector<State>& X_hat, const EventTruth& truth,
-              const MonitorTrace& est, const MonitorTrace& ideal) {
+namespace {
+/// The warning of pass `tr` at k as one level: 1 lowside, 2 highside, 3 fall, 0 none (one class at a time).
+int warning_level(const MonitorTrace& tr, std::size_t k) {
+  for (int w = 0; w < kNumWarnings; ++w)
+    if (tr.warnings[k][w]) return w + 1;
+  return 0;
+}
+const char* kColours[] = {"#d62728", "#1f77b4", "#2ca02c", "#ff7f0e", "#9467bd", "#8c564b"};
+}  // namespace
+
+void plot_run(const std::string& png, const std::string& title, const std::vector<double>& t, const EventTruth& truth,
+              const std::vector<NamedPass>& passes) {
+  // Columns: 1 t; per pass i (truth last) 2+4i phi [deg], 3+4i u_f, 4+4i u_r, 5+4i warning level + 0.08 i.
   std::ostringstream gp;
   gp << "$data << EOD\n";
-  char buf[256];
+  char buf[96];
   for (std::size_t k = 0; k < t.size(); ++k) {
-    const auto& we = est.warnings[k];
-    const auto& wi = ideal.warnings[k];
-    // 1 t, 2 phi truth, 3 phi est [deg], 4-5 u_f u_r est, 6-7 u_f u_r truth, 8-10 warnings est, 11-13 truth
-    std::snprintf(buf, sizeof buf, "%.7g %.5g %.5g %.4g %.4g %.4g %.4g %d %d %d %d %d %d\n", t[k],
-                  X_true[k](ix::phi) / units::kDeg, X_hat[k](ix::phi) / units::kDeg, est.indicators[k].utilisation[0],
-                  est.indicators[k].utilisation[1], truth.utilisation_f[k], truth.utilisation_r[k], we[0], we[1], we[2],
-                  wi[0], wi[1], wi[2]);
+    std::snprintf(buf, sizeof buf, "%.7g", t[k]);
     gp << buf;
+    for (std::size_t i = 0; i < passes.size(); ++i) {
+      const DangerIndicators& in = passes[i].trace->indicators[k];
+      std::snprintf(buf, sizeof buf, " %.5g %.4g %.4g %.3g", (*passes[i].X)[k](ix::phi) / units::kDeg,
+                    std::min(in.utilisation[0], 9.0), std::min(in.utilisation[1], 9.0),
+                    warning_level(*passes[i].trace, k) + 0.08 * static_cast<double>(i));
+      gp << buf;
+    }
+    gp << "\n";
   }
   gp << "EOD\nset terminal pngcairo size 1100,900 font ',9'\n";
-  const std::string setup = gp.str();
+  std::ostringstream lean, util, warn;
+  for (std::size_t i = 0; i < passes.size(); ++i) {
+    const bool is_truth = i + 1 == passes.size();
+    const std::string c = is_truth ? "black" : kColours[i % 6];
+    const std::string q = bridge::gnuplot_quote(passes[i].name);
+    const std::string sep = i ? ", " : "plot ";
+    const int col = 2 + 4 * static_cast<int>(i);
+    lean << sep << "$data u 1:" << col << " w l lw " << (is_truth ? 2 : 1) << " lc rgb '" << c << "' t " << q;
+    util << sep << "$data u 1:" << col + 1 << " w l lc rgb '" << c << "' t "
+         << bridge::gnuplot_quote(passes[i].name + " front") << ", $data u 1:" << col + 2 << " w l dt 2 lc rgb '" << c
+         << "' t " << bridge::gnuplot_quote(passes[i].name + " rear");
+    warn << sep << "$data u 1:" << col + 3 << " w steps lw 2 lc rgb '" << c << "' t " << q;
+  }
   std::ostringstream b;
   b << "set grid\nset xlabel 'time [s]'\nset key top left font ',8'\n";
   if (truth.t_impact >= 0.0) b << "set arrow from " << truth.t_impact << ", graph 0 to " << truth.t_impact
                                << ", graph 1 nohead lw 2 lc rgb 'red'\n";
   b << "set multiplot layout 3,1 title " << bridge::gnuplot_quote(title + " - " + to_string(truth.label) +
                                                                   " (red line: impact)") << " noenhanced\n"
-    << "set title 'lean [deg]'\nplot $data u 1:2 w l lw 2 lc rgb 'black' t 'truth', $data u 1:3 w l lc rgb '#d62728' t 'estimate'\n"
-    << "set title 'friction utilisation [-] (clipped at 2)'\nset yrange [0:2]\nplot $data u 1:4 w l lc rgb '#1f77b4' t 'front (estimate)', $data u 1:5 w l lc rgb "
-       "'#2ca02c' t 'rear (estimate)', $data u 1:6 w l dt 2 lc rgb '#1f77b4' t 'front (truth)', $data u 1:7 w l dt 2 lc rgb "
-       "'#2ca02c' t 'rear (truth)'\n"
-    << "set title 'warnings (estimate solid, truth states dashed; lowside 1, highside 2, fall 3)'\nset yrange [-0.2:3.8]\n"
-    << "plot $data u 1:($8*1) w steps lw 2 lc rgb '#1f77b4' t 'lowside', $data u 1:($9*2) w steps lw 2 lc rgb '#ff7f0e' t "
-       "'highside', $data u 1:($10*3) w steps lw 2 lc rgb '#9467bd' t 'fall', $data u 1:($11*1.1) w steps dt 2 lc rgb "
-       "'#1f77b4' notitle, $data u 1:($12*2.1) w steps dt 2 lc rgb '#ff7f0e' notitle, $data u 1:($13*3.1) w steps dt 2 "
-       "lc rgb '#9467bd' notitle\n"
-    << "unset multiplot\n";
-  bridge::draw_png(png, setup, b.str());
+    << "set title 'lean [deg] (truth black)'\n" << lean.str() << "\n"
+    << "set title 'friction utilisation [-] (front solid, rear dashed; clipped at 2)'\nset yrange [0:2]\n" << util.str()
+    << "\n"
+    << "set title 'warnings (0 none, 1 lowside, 2 highside, 3 fall; passes offset by 0.08)'\nset yrange [-0.2:3.8]\n"
+    << warn.str() << "\nunset multiplot\n";
+  bridge::draw_png(png, gp.str(), b.str());
 }
 
 }  // namespace moto::danger

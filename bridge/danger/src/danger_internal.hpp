@@ -4,19 +4,39 @@
 #include <string>
 #include <vector>
 
+#include "moto/bridge/sensor_noise.hpp"
 #include "moto/danger/danger_bench.hpp"
+#include "moto/estimator/observer/observer.hpp"
 
 namespace moto::danger {
 
-/// monitor.csv: time, per pass (est_, truth_) the utilisations, grip deficits, phi, phi_ss,
-/// roll imbalance, time to impact and the three warnings (0/1). Atomic.
-void write_monitor_csv(const std::string& path, const std::vector<double>& t, const MonitorTrace& est,
-                       const MonitorTrace& ideal);
+/// One observer over a run: the estimate at each sample and the measurements as fed.
+struct EstimatePass {
+  std::vector<State> X_hat;         ///< estimate at each t_k; held at its last finite value after a failure
+  std::vector<Eigen::VectorXd> y;   ///< measurements with noise and bias
+  double t_failure = -1.0;          ///< [s] sample at which the observer threw or went non-finite (< 0: never)
+  std::string failure;              ///< what failed
+  double cpu_seconds = 0.0;         ///< [s] thread CPU time of the update loop
+};
+/// Feeds rec's samples (y_clean through `noise`) to `ob` from the prior X_hat_0.
+EstimatePass estimate_pass(const runs::RunRecord& rec, const std::vector<Eigen::VectorXd>& y_clean, obs::Observer& ob,
+                           bridge::SensorNoise& noise, const State& X_hat_0);
 
-/// danger.png: lean (truth, estimate), utilisation of both tyres, warnings of both passes, impact.
-void plot_run(const std::string& png, const std::string& title, const std::vector<double>& t,
-              const std::vector<State>& X_true, const std::vector<State>& X_hat, const EventTruth& truth,
-              const MonitorTrace& est, const MonitorTrace& ideal);
+/// A named monitor pass (an observer's setting name, or "truth").
+struct NamedPass {
+  std::string name;
+  const std::vector<State>* X = nullptr;  ///< the states the monitor ran on
+  const MonitorTrace* trace = nullptr;
+};
+
+/// monitor.csv: time, per pass (prefix "<name>_") the utilisations, grip deficits, phi, phi_ss,
+/// roll imbalance, time to impact and the three warnings (0/1). Atomic.
+void write_monitor_csv(const std::string& path, const std::vector<double>& t, const std::vector<NamedPass>& passes);
+
+/// danger.png: lean, utilisation of both tyres (truth-state pass = the last of `passes`, dashed) and
+/// the warnings of every pass, impact. passes.back() is the truth-state pass.
+void plot_run(const std::string& png, const std::string& title, const std::vector<double>& t, const EventTruth& truth,
+              const std::vector<NamedPass>& passes);
 
 /// Statistics of one event class in one split for one pass (report and summary.json).
 struct ClassStats {
@@ -26,8 +46,10 @@ struct ClassStats {
   int runs_with_warning = 0;                   ///< safe runs: runs with at least one warning
   double hours = 0.0;                          ///< safe runs: riding time [h]
 };
-/// cls: EventClass; held_out: the split; ideal: the truth-state pass instead of the estimate's.
-ClassStats class_stats(const DangerResult& r, EventClass cls, bool held_out, bool ideal);
+/// cls: EventClass; held_out: the split; pass: the estimate column (index into DangerRun::estimated)
+/// or kTruthPass for the truth-state pass.
+constexpr int kTruthPass = -1;
+ClassStats class_stats(const DangerResult& r, EventClass cls, bool held_out, int pass);
 
 void write_summary_json(const std::string& path, const DangerResult& r);
 

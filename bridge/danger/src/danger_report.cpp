@@ -1,6 +1,8 @@
 // report.md of the danger benchmark (danger_bench.hpp): summary table first, then the musts,
 // every run, the figures.
+#include <algorithm>
 #include <sstream>
+#include <utility>
 
 #include "danger_internal.hpp"
 #include "moto/estimator/units.hpp"
@@ -25,61 +27,79 @@ std::string safe_cells(const ClassStats& s) {
   return os.str();
 }
 
+/// The passes of the report: every estimate column, then the truth states.
+std::vector<std::pair<int, std::string>> passes(const DangerResult& r) {
+  std::vector<std::pair<int, std::string>> p;
+  for (std::size_t i = 0; i < r.observer_names.size(); ++i) p.emplace_back(static_cast<int>(i), r.observer_names[i]);
+  p.emplace_back(kTruthPass, "truth states");
+  return p;
+}
+
 void summary(std::ostream& os, const DangerResult& r) {
   os << "## Summary\n\n"
-     << "Dangerous runs: detected with the correct class / runs, lead time (impact minus the first correct warning) "
-        "median / minimum [ms], runs with a wrong-class warning before the impact.\n\n"
-     << "| class | split | estimate: detected | lead med / min [ms] | wrong class | truth states: detected | lead med / "
-        "min [ms] | wrong class |\n|---|---|---|---|---|---|---|---|\n";
-  for (EventClass c : {EventClass::lowside, EventClass::highside, EventClass::fall})
-    for (bool h : {false, true})
-      os << "| " << to_string(c) << " | " << (h ? "held-out" : "tuning") << " | "
-         << class_cells(class_stats(r, c, h, false)) << " | " << class_cells(class_stats(r, c, h, true)) << " |\n";
+     << "Dangerous runs, per monitor pass (an observer's estimates, or the plant's truth states): detected with the "
+        "correct class / runs, lead time (impact minus the first correct warning) median / minimum [ms], runs with a "
+        "wrong-class warning before the impact.\n\n"
+     << "| pass | class | split | detected | lead med / min [ms] | wrong class |\n|---|---|---|---|---|---|\n";
+  for (const auto& [pass, name] : passes(r))
+    for (EventClass c : {EventClass::lowside, EventClass::highside, EventClass::fall})
+      for (bool h : {false, true})
+        os << "| " << name << " | " << to_string(c) << " | " << (h ? "held-out" : "tuning") << " | "
+           << class_cells(class_stats(r, c, h, pass)) << " |\n";
   os << "\nSafe runs: warnings raised (runs with one), false-alarm rate [1/h] and riding time [min].\n\n"
-     << "| split | estimate: false warnings | rate [1/h] | riding [min] | truth states: false warnings | rate [1/h] | "
-        "riding [min] |\n|---|---|---|---|---|---|---|\n";
-  for (bool h : {false, true})
-    os << "| " << (h ? "held-out" : "tuning") << " | " << safe_cells(class_stats(r, EventClass::safe, h, false)) << " | "
-       << safe_cells(class_stats(r, EventClass::safe, h, true)) << " |\n";
+     << "| pass | split | false warnings | rate [1/h] | riding [min] |\n|---|---|---|---|---|\n";
+  for (const auto& [pass, name] : passes(r))
+    for (bool h : {false, true})
+      os << "| " << name << " | " << (h ? "held-out" : "tuning") << " | "
+         << safe_cells(class_stats(r, EventClass::safe, h, pass)) << " |\n";
+}
+
+/// The musts of one estimate column on the held-out split.
+void musts_of(std::ostream& os, const DangerResult& r, int pass) {
+  bool all = true;
+  std::vector<double> leads;
+  for (EventClass c : {EventClass::lowside, EventClass::highside, EventClass::fall}) {
+    const ClassStats s = class_stats(r, c, true, pass);
+    all = all && s.detected == s.runs && s.wrong_class == 0;
+  }
+  for (const DangerRun& x : r.runs) {
+    const Detection& d = x.estimated[static_cast<std::size_t>(pass)];
+    if (x.scenario.danger.held_out && x.truth.label != EventClass::safe && d.detected) leads.push_back(d.lead);
+  }
+  std::sort(leads.begin(), leads.end());
+  const std::size_t n = leads.size();
+  const double med = n == 0 ? -1.0 : (n % 2 ? leads[n / 2] : 0.5 * (leads[n / 2 - 1] + leads[n / 2]));
+  int fw = 0;
+  for (const DangerRun& x : r.runs)
+    if (x.truth.label == EventClass::safe) fw += x.estimated[static_cast<std::size_t>(pass)].onsets;
+  os << "- **" << r.observer_names[static_cast<std::size_t>(pass)]
+     << "**: held-out dangerous runs all detected and correctly classed: " << (all ? "yes" : "NO")
+     << "; held-out lead time minimum " << ms(n ? leads.front() : -1.0) << " ms (must >= 150), median " << ms(med)
+     << " ms (must >= 300); false warnings on all safe runs: " << fw << " (must 0)\n";
 }
 
 void musts(std::ostream& os, const DangerResult& r) {
-  bool all = true;
-  double lmin = 1e9;
-  std::vector<double> leads;
-  for (EventClass c : {EventClass::lowside, EventClass::highside, EventClass::fall}) {
-    const ClassStats s = class_stats(r, c, true, false);
-    all = all && s.detected == s.runs && s.wrong_class == 0;
-  }
-  for (const DangerRun& x : r.runs)
-    if (x.scenario.danger.held_out && x.truth.label != EventClass::safe && x.estimated.detected) {
-      leads.push_back(x.estimated.lead);
-      lmin = std::min(lmin, x.estimated.lead);
-    }
-  std::sort(leads.begin(), leads.end());
-  const double med = leads.empty() ? -1.0 : (leads.size() % 2 ? leads[leads.size() / 2]
-                                                                : 0.5 * (leads[leads.size() / 2 - 1] + leads[leads.size() / 2]));
-  int fw = 0;
-  for (const DangerRun& x : r.runs)
-    if (x.truth.label == EventClass::safe) fw += x.estimated.onsets;
-  os << "\n## Musts (estimate column)\n\n"
-     << "- held-out dangerous runs all detected and correctly classed: " << (all ? "yes" : "NO") << "\n"
-     << "- held-out lead time: minimum " << ms(leads.empty() ? -1.0 : lmin) << " ms (must >= 150), median " << ms(med)
-     << " ms (must >= 300)\n"
-     << "- false warnings on all safe runs: " << fw << " (must 0)\n";
+  os << "\n## Musts (estimate columns)\n\n";
+  for (std::size_t i = 0; i < r.observer_names.size(); ++i) musts_of(os, r, static_cast<int>(i));
+}
+
+std::string detection_cell(const Detection& d) {
+  static const char* kNames[] = {"lowside", "highside", "fall"};
+  std::ostringstream c;
+  c.precision(4);
+  if (d.first_class < 0) return "none";
+  c << d.first_warning << " / " << kNames[d.first_class] << " / " << ms(d.lead) << (d.wrong_class ? " (wrong class)" : "");
+  return c.str();
 }
 
 void runs_table(std::ostream& os, const DangerResult& r) {
-  os << "\n## Runs\n\n| scenario | split | expected | truth label | impact [s] | saturation | estimate: first warning "
-        "[s] / class / lead [ms] | truth states: first warning [s] / class / lead [ms] |\n|---|---|---|---|---|---|---|---|\n";
-  static const char* kNames[] = {"lowside", "highside", "fall"};
-  auto cell = [](const Detection& d) {
-    std::ostringstream c;
-    c.precision(4);
-    if (d.first_class < 0) return std::string("none");
-    c << d.first_warning << " / " << kNames[d.first_class] << " / " << ms(d.lead) << (d.wrong_class ? " (wrong class)" : "");
-    return c.str();
-  };
+  os << "\n## Runs\n\nPer pass: first warning [s] / class / lead [ms]; an observer that failed (a filter's "
+        "factorization, a non-finite estimate) holds its last estimate from the stated time.\n\n"
+     << "| scenario | split | expected | truth label | impact [s] | saturation |";
+  for (const auto& pn : passes(r)) os << " " << pn.second << " |";
+  os << "\n|---|---|---|---|---|---|";
+  for (std::size_t i = 0; i < passes(r).size(); ++i) os << "---|";
+  os << "\n";
   for (const DangerRun& x : r.runs) {
     std::ostringstream sat;
     sat.precision(4);
@@ -87,8 +107,14 @@ void runs_table(std::ostream& os, const DangerResult& r) {
     else sat << "-";
     os << "| " << x.scenario.name << " | " << (x.scenario.danger.held_out ? "held-out" : "tuning") << " | "
        << x.scenario.danger.expect << " | " << to_string(x.truth.label) << " | "
-       << (x.truth.t_impact < 0.0 ? std::string("-") : std::to_string(x.truth.t_impact)) << " | " << sat.str() << " | "
-       << cell(x.estimated) << " | " << cell(x.ideal) << " |\n";
+       << (x.truth.t_impact < 0.0 ? std::string("-") : std::to_string(x.truth.t_impact)) << " | " << sat.str() << " |";
+    for (std::size_t i = 0; i < x.estimated.size(); ++i) {
+      std::ostringstream f;
+      f.precision(4);
+      if (x.t_failure[i] >= 0.0) f << " (failed at " << x.t_failure[i] << " s)";
+      os << " " << detection_cell(x.estimated[i]) << f.str() << " |";
+    }
+    os << " " << detection_cell(x.ideal) << " |\n";
   }
 }
 
@@ -99,7 +125,18 @@ std::string danger_report(const DangerResult& r, const DangerOptions& opt) {
   os << "# moto danger\n\n";
   summary(os, r);
   musts(os, r);
-  os << "\nEstimate column: " << r.observer << "; warnings before " << opt.arm_time
+  os << "\nEstimate columns:\n\n";
+  for (std::size_t i = 0; i < r.observer_names.size(); ++i) {
+    double cpu = 0.0, samples = 0.0;
+    for (const DangerRun& x : r.runs) {
+      cpu += x.cpu_seconds[i];
+      samples += static_cast<double>(x.truth.utilisation_f.size());
+    }
+    os.precision(4);
+    os << "- " << r.observer_names[i] << ": " << r.observers[i] << "; update loop " << cpu << " s CPU over all runs ("
+       << (samples > 0.0 ? 1e6 * cpu / samples : 0.0) << " us per sample)\n";
+  }
+  os << "\nWarnings before " << opt.arm_time
      << " s ignored (observer convergence from the paper's initial estimate). Truth-state column: the same monitor on "
         "the plant's truth states and the clean IMU (the best any estimator could do). Thresholds: "
      << opt.thresholds << "; event truth and monitor: docs/danger.md. " << r.runs.size() << " runs on " << r.jobs

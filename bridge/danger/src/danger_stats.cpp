@@ -8,12 +8,12 @@
 
 namespace moto::danger {
 
-ClassStats class_stats(const DangerResult& r, EventClass cls, bool held_out, bool ideal) {
+ClassStats class_stats(const DangerResult& r, EventClass cls, bool held_out, int pass) {
   ClassStats s;
   std::vector<double> leads;
   for (const DangerRun& x : r.runs) {
     if (x.truth.label != cls || x.scenario.danger.held_out != held_out) continue;
-    const Detection& d = ideal ? x.ideal : x.estimated;
+    const Detection& d = pass == kTruthPass ? x.ideal : x.estimated.at(static_cast<std::size_t>(pass));
     ++s.runs;
     if (cls == EventClass::safe) {
       s.false_warnings += d.onsets;
@@ -45,13 +45,22 @@ nlohmann::json detection_json(const Detection& d) {
 
 void write_summary_json(const std::string& path, const DangerResult& r) {
   nlohmann::json runs = nlohmann::json::array();
-  for (const DangerRun& x : r.runs)
+  for (const DangerRun& x : r.runs) {
+    nlohmann::json est = nlohmann::json::object();
+    for (std::size_t i = 0; i < r.observer_names.size(); ++i) {
+      nlohmann::json d = detection_json(x.estimated[i]);
+      d["t_failure_s"] = x.t_failure[i];  // when the observer threw or went non-finite (< 0: never)
+      est[r.observer_names[i]] = d;
+    }
     runs.push_back({{"scenario", x.scenario.name}, {"expect", x.scenario.danger.expect},
                     {"split", x.scenario.danger.held_out ? "held_out" : "tuning"},
                     {"label", to_string(x.truth.label)}, {"t_impact_s", x.truth.t_impact},
-                    {"riding_time_s", x.riding_time}, {"estimate", detection_json(x.estimated)},
-                    {"truth_states", detection_json(x.ideal)}});
-  const nlohmann::json j = {{"observer", r.observer}, {"runs", runs}};  // no timing: deterministic
+                    {"riding_time_s", x.riding_time}, {"estimates", est}, {"truth_states", detection_json(x.ideal)}});
+  }
+  nlohmann::json obs = nlohmann::json::array();
+  for (std::size_t i = 0; i < r.observer_names.size(); ++i)
+    obs.push_back({{"name", r.observer_names[i]}, {"description", r.observers[i]}});
+  const nlohmann::json j = {{"observers", obs}, {"runs", runs}};  // no timing: deterministic
   io::write_file_atomic(path, [&](std::ostream& os) { os << j.dump(2) << "\n"; });
 }
 

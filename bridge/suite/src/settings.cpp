@@ -1,6 +1,9 @@
 // The observer settings of the suite: the one table (settings.hpp).
 #include "settings.hpp"
 
+#include "moto/suite/setting_observers.hpp"
+
+#include <algorithm>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -85,6 +88,27 @@ std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::strin
   return std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_imu);
 }
 
+/// The IMU schedule, the Kalman model and P0 of one vehicle (settings imu, ekf, ukf).
+void design_imu(VehicleDesigns& d, const VehicleParams& p, const SensorSet& imu_set, const std::vector<double>& grid,
+                const obs::DesignWeights& w, const obs::DesignWeights& kalman_w, const obs::DesignOptions& dopt) {
+  d.schedule_imu = obs::design_schedule(p, ModelConfig{}, imu_set, grid, w, dopt);
+  d.kalman = std::make_shared<const obs::JourdainKalmanModel>(p, ModelConfig{}, imu_set, kalman_w);
+  // One nominal excursion per state (observability_report.hpp: 0.1 rad, 0.1 m/s lateral, 1 m/s
+  // forward, 100 N): the paper initial estimate's error (tyre forces at zero instead of the
+  // drag and rolling loads, 40..100 N) at about one standard deviation (a tenth of it would
+  // make the filters 4..8 sigma sure of wrong forces at t_0; docs/observer.md sec. 10.7).
+  d.P0 = obs::nominal_state_scale(p).cwiseAbs2().asDiagonal();
+}
+
+/// The fixed IMU gain at the scenario's design speed (settings fixed, extended), once per speed.
+void design_fixed_imu(VehicleDesigns& d, const rider::Scenario& s, const SensorSet& imu_set,
+                      const obs::DesignWeights& w, const obs::DesignOptions& dopt) {
+  const long key = speed_key(s.estimation.design_speed);
+  if (!d.fixed_imu.count(key))
+    d.fixed_imu.emplace(key, obs::design_observer(s.nominal_vehicle, ModelConfig{}, imu_set,
+                                                  s.estimation.design_speed, w, dopt));
+}
+
 /// THE table: one row per Setting, in enum order.
 const SettingSpec kTable[] = {
     {Setting::paper, "paper", false, make_paper},
@@ -133,13 +157,7 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
     if (d.schedule_paper.designs.empty()) {
       say("moto paper: designing the gain schedules for " + s.vehicle_file);
       d.schedule_paper = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, paper_set, grid, w, dopt);
-      d.schedule_imu = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, imu_set, grid, w, dopt);
-      d.kalman = std::make_shared<const obs::JourdainKalmanModel>(s.nominal_vehicle, ModelConfig{}, imu_set, kalman_w);
-      // One nominal excursion per state (observability_report.hpp: 0.1 rad, 0.1 m/s lateral, 1 m/s
-      // forward, 100 N): the paper initial estimate's error (tyre forces at zero instead of the
-      // drag and rolling loads, 40..100 N) at about one standard deviation (a tenth of it would
-      // make the filters 4..8 sigma sure of wrong forces at t_0; docs/observer.md sec. 10.7).
-      d.P0 = obs::nominal_state_scale(s.nominal_vehicle).cwiseAbs2().asDiagonal();
+      design_imu(d, s.nominal_vehicle, imu_set, grid, w, kalman_w, dopt);
       // Augmented schedules: the base designs discrete at the sensor rate (DesignOptions default).
       for (double V : grid) {
         const VehicleParams& p = s.nominal_vehicle;
@@ -151,10 +169,52 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
     if (!d.fixed_paper.count(key))
       d.fixed_paper.emplace(key, obs::design_observer(s.nominal_vehicle, ModelConfig::paper(), paper_set,
                                                       s.estimation.design_speed, w, dopt));
-    if (!d.fixed_imu.count(key))
-      d.fixed_imu.emplace(key, obs::design_observer(s.nominal_vehicle, ModelConfig{}, imu_set,
-                                                    s.estimation.design_speed, w, dopt));
+    design_fixed_imu(d, s, imu_set, w, dopt);
   }
+}
+
+Setting parse_setting(const std::string& name) {
+  std::string allowed;
+  for (const SettingSpec& r : kTable) {
+    if (name == r.name) return r.id;
+    allowed += (allowed.empty() ? "" : ", ") + std::string(r.name);
+  }
+  throw std::invalid_argument("unknown observer setting '" + name + "'; allowed: " + allowed);
+}
+
+ImuSettingObservers::ImuSettingObservers(const std::vector<rider::Scenario>& scenarios, const SensorSet& imu_set,
+                                         const std::vector<double>& schedule_kph, const obs::DesignWeights& w,
+                                         const obs::DesignWeights& kalman_w, const std::vector<Setting>& settings)
+    : settings_(settings) {
+  bool fixed_gain = false;
+  for (Setting s : settings) {
+    if (!setting_spec(s).imu || s == Setting::imu_aug)
+      throw std::invalid_argument(std::string("observer setting '") + to_string(s) +
+                                  "' is not an IMU setting without augmentation; allowed: imu, ekf, ukf, fixed, extended");
+    fixed_gain = fixed_gain || s == Setting::fixed_imu || s == Setting::extended_imu;
+  }
+  std::vector<double> grid;
+  for (double v : schedule_kph) grid.push_back(units::kph_to_mps(v));
+  obs::DesignOptions dopt;
+  dopt.rate_hz = 0.0;  // continuous Luenberger observers, as design_all's
+  std::map<std::string, VehicleDesigns> built;
+  for (const auto& s : scenarios) {
+    VehicleDesigns& d = built[s.vehicle_file];
+    if (d.schedule_imu.designs.empty()) design_imu(d, s.nominal_vehicle, imu_set, grid, w, kalman_w, dopt);
+    if (fixed_gain) design_fixed_imu(d, s, imu_set, w, dopt);
+  }
+  for (auto& kv : built) designs_.emplace(kv.first, std::make_shared<const VehicleDesigns>(std::move(kv.second)));
+}
+
+ImuSettingObservers::~ImuSettingObservers() = default;
+
+std::unique_ptr<obs::Observer> ImuSettingObservers::make(Setting s, const rider::Scenario& sc, const State& X0,
+                                                         std::string& description) const {
+  if (std::find(settings_.begin(), settings_.end(), s) == settings_.end())
+    throw std::invalid_argument(std::string("observer setting '") + to_string(s) + "' was not designed");
+  const auto it = designs_.find(sc.vehicle_file);
+  if (it == designs_.end()) throw std::invalid_argument("no observer designs for vehicle file " + sc.vehicle_file);
+  return setting_spec(s).make(ObserverInputs{*it->second, sc, X0}, description);
 }
 
 }  // namespace moto::suite

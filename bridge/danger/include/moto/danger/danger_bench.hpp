@@ -1,7 +1,8 @@
 // The danger benchmark (`moto danger`, docs/danger.md "Benchmark"): every scenario of
 // scenarios/danger on the realistic plant with the IMU sensor set (noise and bias synthesized),
-// the linear scheduled observer on the IMU set, the danger monitor on its estimates and, as the
-// bound any estimator could reach, on the plant's truth states with the clean IMU; the event truth
+// one or more observers of the suite's IMU settings (the linear scheduled observer `imu`, the
+// Kalman filters `ekf`, `ukf`; moto/suite/setting_observers.hpp), the danger monitor on each
+// observer's estimates and, as the bound any estimator could reach, on the plant's truth states with the clean IMU; the event truth
 // of each run, detections and lead times per class, false warnings on the safe runs, a report with
 // tuning and held-out columns and a figure per dangerous run.
 #pragma once
@@ -23,7 +24,10 @@ struct DangerOptions {
   std::vector<std::string> only;                   ///< scenario names to run (empty: all)
   std::string out_dir = "danger_out";
   std::string imu_sensors = "data/sensors/imu.toml";
-  std::string weights = "data/weights/default.toml";
+  std::string weights = "data/weights/default.toml";          ///< Luenberger weights (imu, fixed, extended)
+  std::string kalman_weights = "data/weights/kalman.toml";   ///< Q, R of the Kalman filters (ekf, ukf)
+  /// Observer settings of the estimate columns, in report order (suite names: imu, ekf, ukf, fixed, extended).
+  std::vector<std::string> observers{"imu", "ekf", "ukf"};
   std::string thresholds = "data/danger/thresholds.toml";
   std::vector<double> schedule_speeds_kph{10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160};
   std::uint64_t seed = 20241010;  ///< base seed of the IMU noise (per run: seed_from_label(name))
@@ -37,7 +41,10 @@ struct DangerRun {
   runs::RunStatus plant_status;
   EventTruth truth;
   double riding_time = 0.0;   ///< [s] logged duration (to the impact or the end)
-  Detection estimated;        ///< monitor on the observer's estimates and the noisy IMU
+  std::vector<Detection> estimated;  ///< per observer (DangerResult::observer_names): monitor on its estimates and the noisy IMU
+  std::vector<double> t_failure;       ///< [s] per observer: when it threw or went non-finite (< 0: never; the estimate is held after)
+  std::vector<std::string> failure;    ///< per observer: what failed (empty: nothing)
+  std::vector<double> cpu_seconds;     ///< [s] per observer: thread CPU time of its update loop
   Detection ideal;            ///< monitor on the plant's truth states and the clean IMU
   std::string figure;         ///< PNG relative to out_dir (dangerous runs with figures)
 };
@@ -46,7 +53,8 @@ struct DangerResult {
   std::vector<DangerRun> runs;  ///< in scenario order
   double wall_seconds = 0.0;
   int jobs = 0;
-  std::string observer;         ///< one line: which estimator the estimate column used
+  std::vector<std::string> observer_names;  ///< setting name of each estimate column
+  std::vector<std::string> observers;       ///< one line per estimate column: which estimator it used
 };
 
 /// Runs the benchmark and writes out_dir/report.md (last, atomically), out_dir/summary.json and
