@@ -28,7 +28,7 @@ moto::danger::DangerOptions options(const fs::path& out) {
   o.scenario_dir = moto::test::source_path("scenarios/danger");
   o.imu_sensors = moto::test::source_path("data/sensors/imu.toml");
   o.weights = moto::test::source_path("data/weights/default.toml");
-  o.kalman_weights = moto::test::source_path("data/weights/kalman.toml");
+  o.kalman_weights = moto::test::source_path("data/danger/kalman.toml");
   o.observers = {"imu", "ekf", "ukf"};
   o.thresholds = moto::test::source_path("data/danger/thresholds.toml");
   o.only = {"fall_capsize_10kph", "safe_patch_upright_80kph"};

@@ -25,7 +25,8 @@ struct DangerOptions {
   std::string out_dir = "danger_out";
   std::string imu_sensors = "data/sensors/imu.toml";
   std::string weights = "data/weights/default.toml";          ///< Luenberger weights (imu, fixed, extended)
-  std::string kalman_weights = "data/weights/kalman.toml";   ///< Q, R of the Kalman filters (ekf, ukf)
+  /// Q, R of the Kalman filters (ekf, ukf): kalman.toml with the tyre-force intensities set on the tuning split
+  std::string kalman_weights = "data/danger/kalman.toml";
   /// Observer settings of the estimate columns, in report order (suite names: imu, ekf, ukf, fixed, extended).
   std::vector<std::string> observers{"imu", "ekf", "ukf"};
   std::string thresholds = "data/danger/thresholds.toml";
