@@ -61,8 +61,10 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     for (const char* o : {"imu", "ekf", "ukf"}) {
       BOOST_REQUIRE(x.at("estimates").contains(o));
       const auto& d = x.at("estimates").at(o);
-      for (const char* k : {"detected", "lead_s", "first_warning_s", "first_class", "onsets", "t_failure_s"})
+      for (const char* k :
+           {"detected", "lead_s", "first_warning_s", "first_class", "onsets", "t_failure_s", "lean_error_max_deg"})
         BOOST_TEST(d.contains(k), k);
+      BOOST_TEST(d.at("lean_error_max_deg").get<double>() >= 0.0);
       if (d.at("detected").get<bool>()) {
         BOOST_TEST(d.at("lead_s").get<double>() > 0.0);
         BOOST_TEST(d.at("lead_s").get<double>() <= x.at("t_impact_s").get<double>());

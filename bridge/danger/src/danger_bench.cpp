@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <mutex>
 #include <ostream>
@@ -70,6 +71,15 @@ std::vector<ImuSample> imu_samples(const SensorSet& set, const std::vector<Eigen
   return v;
 }
 
+/// max |phi_hat - phi| [rad] over the samples in [arm_time, t_stop) (t_stop: the impact, or the end).
+double lean_error_max(const std::vector<State>& X_hat, const std::vector<State>& X, const std::vector<double>& t,
+                      double arm_time, double t_stop) {
+  double e = 0.0;
+  for (std::size_t k = 0; k < t.size() && t[k] < t_stop; ++k)
+    if (t[k] >= arm_time) e = std::max(e, std::abs(X_hat[k](ix::phi) - X[k](ix::phi)));
+  return e;
+}
+
 /// One scenario: plant, truth, every observer, the monitor passes, files.
 DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
   DangerRun r;
@@ -88,6 +98,8 @@ DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
   const DangerModel m(s.nominal_vehicle, sh.thr, s.sample_rate);
   const State X0 = obs::paper_initial_estimate(s.nominal_vehicle, s.speed);
   const std::size_t n_obs = sh.settings.size();
+  const std::vector<State> X_true = runs::states(rec);
+  const double t_stop = r.truth.label == EventClass::safe ? 1e300 : r.truth.t_impact;
   std::vector<EstimatePass> est(n_obs);
   std::vector<MonitorTrace> traces(n_obs + 1);
   for (std::size_t i = 0; i < n_obs; ++i) {
@@ -101,8 +113,8 @@ DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
     r.t_failure.push_back(est[i].t_failure);
     r.failure.push_back(est[i].failure);
     r.cpu_seconds.push_back(est[i].cpu_seconds);
+    r.lean_error_max.push_back(lean_error_max(est[i].X_hat, X_true, t, sh.opt->arm_time, t_stop));
   }
-  const std::vector<State> X_true = runs::states(rec);
   traces[n_obs] = monitor_pass(m, X_true, imu_samples(sh.imu, y));
   r.ideal = judge(traces[n_obs], t, r.truth, sh.opt->arm_time);
   std::vector<NamedPass> passes;

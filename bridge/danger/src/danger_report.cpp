@@ -1,6 +1,7 @@
 // report.md of the danger benchmark (danger_bench.hpp): summary table first, then the musts,
 // every run, the figures.
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 #include <utility>
 
@@ -93,7 +94,8 @@ std::string detection_cell(const Detection& d) {
 }
 
 void runs_table(std::ostream& os, const DangerResult& r) {
-  os << "\n## Runs\n\nPer pass: first warning [s] / class / lead [ms]; an observer that failed (a filter's "
+  os << "\n## Runs\n\nPer pass: first warning [s] / class / lead [ms]; per observer also the largest lean error "
+        "|phi_hat - phi| from the arm time to the impact (or the end); an observer that failed (a filter's "
         "factorization, a non-finite estimate) holds its last estimate from the stated time.\n\n"
      << "| scenario | split | expected | truth label | impact [s] | saturation |";
   for (const auto& pn : passes(r)) os << " " << pn.second << " |";
@@ -111,6 +113,7 @@ void runs_table(std::ostream& os, const DangerResult& r) {
     for (std::size_t i = 0; i < x.estimated.size(); ++i) {
       std::ostringstream f;
       f.precision(4);
+      f << "; lean error " << static_cast<long>(std::lround(x.lean_error_max[i] / units::kDeg)) << " deg";
       if (x.t_failure[i] >= 0.0) f << " (failed at " << x.t_failure[i] << " s)";
       os << " " << detection_cell(x.estimated[i]) << f.str() << " |";
     }

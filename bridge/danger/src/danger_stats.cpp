@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include "danger_internal.hpp"
+#include "moto/estimator/units.hpp"
 #include "moto/io/atomic_file.hpp"
 
 namespace moto::danger {
@@ -50,6 +51,7 @@ void write_summary_json(const std::string& path, const DangerResult& r) {
     for (std::size_t i = 0; i < r.observer_names.size(); ++i) {
       nlohmann::json d = detection_json(x.estimated[i]);
       d["t_failure_s"] = x.t_failure[i];  // when the observer threw or went non-finite (< 0: never)
+      d["lean_error_max_deg"] = x.lean_error_max[i] / units::kDeg;
       est[r.observer_names[i]] = d;
     }
     runs.push_back({{"scenario", x.scenario.name}, {"expect", x.scenario.danger.expect},

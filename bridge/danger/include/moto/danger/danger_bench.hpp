@@ -46,6 +46,9 @@ struct DangerRun {
   std::vector<double> t_failure;       ///< [s] per observer: when it threw or went non-finite (< 0: never; the estimate is held after)
   std::vector<std::string> failure;    ///< per observer: what failed (empty: nothing)
   std::vector<double> cpu_seconds;     ///< [s] per observer: thread CPU time of its update loop
+  /// [rad] per observer: max |phi_hat - phi| from the arm time to the impact (or the end): how far
+  /// the estimated lean, which every roll indicator and the lean gate read, strays from the truth
+  std::vector<double> lean_error_max;
   Detection ideal;            ///< monitor on the plant's truth states and the clean IMU
   std::string figure;         ///< PNG relative to out_dir (dangerous runs with figures)
 };
