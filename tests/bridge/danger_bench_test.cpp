@@ -8,11 +8,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <sstream>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
 #include "moto/danger/danger_bench.hpp"
+#include "moto/io/input_error.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -52,7 +55,12 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   const nlohmann::json j = nlohmann::json::parse(bytes_of(dir / "a" / "summary.json"));
   BOOST_REQUIRE(j.at("runs").size() == 2u);
   BOOST_REQUIRE(j.at("observers").size() == 3u);
+  // Each column is the estimator it names (the suite's table row), not a copy of another.
+  BOOST_TEST(j.at("observers")[0].at("description").get<std::string>().find("linear scheduled observer") !=
+             std::string::npos);
   BOOST_TEST(j.at("observers")[1].at("name").get<std::string>() == "ekf");
+  BOOST_TEST(j.at("observers")[1].at("description").get<std::string>().rfind("extended Kalman filter", 0) == 0u);
+  BOOST_TEST(j.at("observers")[2].at("description").get<std::string>().rfind("square-root unscented", 0) == 0u);
   for (const auto& x : j.at("runs")) {
     for (const char* k : {"scenario", "expect", "split", "label", "t_impact_s", "estimates", "truth_states"})
       BOOST_TEST(x.contains(k), k);
@@ -80,6 +88,20 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     BOOST_TEST((p != std::string::npos && p >= at), c);
     at = p == std::string::npos ? at : p;
   }
+  // The imu and ekf lean estimates differ (two estimators on the same noise): column 5 of a pass
+  // block is phi; blocks are 11 columns wide after the time column.
+  std::istringstream rows(csv);
+  std::string line;
+  std::getline(rows, line);
+  bool differ = false;
+  while (std::getline(rows, line) && !differ) {
+    std::vector<std::string> f;
+    std::istringstream ls(line);
+    for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+    BOOST_REQUIRE(f.size() == 1u + 4u * 11u);
+    differ = f[1 + 4] != f[1 + 11 + 4];
+  }
+  BOOST_TEST(differ);
   // The dangerous run has its figure (PNG signature), the safe one none.
   const std::string png = bytes_of(dir / "a" / "fall_capsize_10kph" / "danger.png");
   BOOST_TEST(png.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
@@ -92,5 +114,20 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   moto::danger::run_danger(b, nullptr);
   for (const char* f : {"fall_capsize_10kph/monitor.csv", "safe_patch_upright_80kph/monitor.csv", "summary.json"})
     BOOST_TEST(bytes_of(dir / "a" / f) == bytes_of(dir / "b" / f), f);
+  fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(observer_names_are_checked_before_any_run) {
+  // A setting the danger benchmark cannot build (paper sensors) and an unknown name: one-line
+  // InputError naming the option, before any plant run or file.
+  const fs::path dir = fs::temp_directory_path() / ("moto_danger_bench_bad_" + std::to_string(::getpid()));
+  for (const char* bad : {"paper", "nonsense"}) {
+    moto::danger::DangerOptions o = options(dir);
+    o.observers = {"imu", bad};
+    BOOST_CHECK_EXCEPTION(moto::danger::run_danger(o, nullptr), moto::InputError, [](const moto::InputError& e) {
+      return std::string(e.what()).find("--observers") != std::string::npos;
+    });
+  }
+  BOOST_TEST(!fs::exists(dir / "report.md"));
   fs::remove_all(dir);
 }
