@@ -1,6 +1,7 @@
 // `moto danger [--out DIR]`: the danger benchmark (docs/danger.md): scenarios/danger on the
 // realistic plant with the IMU set and the observers of --observers (default: the scheduled observer
-// imu, the EKF and the UKF), the danger monitor on each observer's estimates and on the truth, DIR/report.md with detections, lead times and false alarms. Progress on stderr.
+// imu, the EKF and the UKF), the danger monitor on each observer's estimates and on the truth,
+// DIR/report.md with detections, lead times and false alarms. Progress on stderr.
 #include <iostream>
 #include <memory>
 

@@ -139,7 +139,8 @@ std::string danger_report(const DangerResult& r, const DangerOptions& opt) {
     os << "- " << r.observer_names[i] << ": " << r.observers[i] << "; update loop " << cpu << " s CPU over all runs ("
        << (samples > 0.0 ? 1e6 * cpu / samples : 0.0) << " us per sample)\n";
   }
-  os << "\nWarnings before " << opt.arm_time
+  os << "\nWeights: Luenberger designs " << opt.weights << ", Kalman filters' Q and R " << opt.kalman_weights
+     << " (docs/danger.md, \"Kalman filters beyond the linear tyre range\"). Warnings before " << opt.arm_time
      << " s ignored (observer convergence from the paper's initial estimate). Truth-state column: the same monitor on "
         "the plant's truth states and the clean IMU (the best any estimator could do). Thresholds: "
      << opt.thresholds << "; event truth and monitor: docs/danger.md. " << r.runs.size() << " runs on " << r.jobs

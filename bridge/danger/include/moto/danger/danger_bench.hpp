@@ -2,9 +2,9 @@
 // scenarios/danger on the realistic plant with the IMU sensor set (noise and bias synthesized),
 // one or more observers of the suite's IMU settings (the linear scheduled observer `imu`, the
 // Kalman filters `ekf`, `ukf`; moto/suite/setting_observers.hpp), the danger monitor on each
-// observer's estimates and, as the bound any estimator could reach, on the plant's truth states with the clean IMU; the event truth
-// of each run, detections and lead times per class, false warnings on the safe runs, a report with
-// tuning and held-out columns and a figure per dangerous run.
+// observer's estimates and, as the bound any estimator could reach, on the plant's truth states
+// with the clean IMU; the event truth of each run, detections and lead times per class, false
+// warnings on the safe runs, a report with tuning and held-out columns and a figure per dangerous run.
 #pragma once
 
 #include <cstdint>
@@ -42,8 +42,10 @@ struct DangerRun {
   runs::RunStatus plant_status;
   EventTruth truth;
   double riding_time = 0.0;   ///< [s] logged duration (to the impact or the end)
-  std::vector<Detection> estimated;  ///< per observer (DangerResult::observer_names): monitor on its estimates and the noisy IMU
-  std::vector<double> t_failure;       ///< [s] per observer: when it threw or went non-finite (< 0: never; the estimate is held after)
+  /// per observer (DangerResult::observer_names): monitor on its estimates and the noisy IMU
+  std::vector<Detection> estimated;
+  /// [s] per observer: when it threw or went non-finite (< 0: never; the estimate is held after)
+  std::vector<double> t_failure;
   std::vector<std::string> failure;    ///< per observer: what failed (empty: nothing)
   std::vector<double> cpu_seconds;     ///< [s] per observer: thread CPU time of its update loop
   /// [rad] per observer: max |phi_hat - phi| from the arm time to the impact (or the end): how far
