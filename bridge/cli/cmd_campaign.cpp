@@ -44,7 +44,7 @@ void register_campaign(CLI::App& app) {
     std::cout << "moto campaign run: shard " << a->shard << ": " << t.computed << " draws computed, "
               << t.already_complete << " already complete, of " << t.shard_draws << " in " << t.wall_seconds << " s\n";
   });
-  CLI::App* rep = cmd->add_subcommand("report", "Merge result directories and write report.md with CDF and sensitivity figures");
+  CLI::App* rep = cmd->add_subcommand("report", "Merge result directories and write report.md (errors, danger warnings) with CDF, histogram and sensitivity figures");
   rep->add_option("dirs", a->dirs, "Result directories (moto campaign run --out); the first receives the report")->required();
   rep->add_option("--out", a->report_out, "Write the report here instead of the first directory");
   rep->add_flag("--allow-missing", a->allow_missing, "Report a partial campaign (missing draws listed) instead of refusing");

@@ -59,6 +59,12 @@ add_test(NAME cli_version
 moto_add_test(NAME campaign_sampling_test SOURCES campaign_sampling_test.cpp LIBS moto::campaign)
 moto_add_test(NAME campaign_run_test SOURCES campaign_run_test.cpp LIBS moto::campaign)
 moto_add_test(NAME campaign_perturb_test SOURCES campaign_perturb_test.cpp LIBS moto::campaign)
+# The suite's settings table in campaigns (it is internal to moto::suite: bridge/suite/src).
+moto_add_test(NAME campaign_settings_test SOURCES campaign_settings_test.cpp LIBS moto::campaign moto::suite)
+target_include_directories(campaign_settings_test PRIVATE ${PROJECT_SOURCE_DIR}/bridge/suite/src)
+if(MOTO_WITH_SIMBODY)  # danger scoring needs the realistic plant
+  moto_add_test(NAME campaign_danger_test SOURCES campaign_danger_test.cpp LIBS moto::campaign)
+endif()
 # moto campaign run as concurrent shard processes into one directory, and kill -9 then resume:
 # both must give the unsharded run's draw files and report byte for byte.
 add_test(NAME campaign_cli_test
@@ -69,6 +75,12 @@ add_test(NAME cli_campaign_refused
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
           "-DARGS=campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad_campaign_out"
           "-DPREFIX=moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml: parameters.rolling_resistance.apply: plant 'jourdain' does not apply"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+# A setting the suite's table does not know: exit 2, one line naming the file and the key.
+add_test(NAME cli_campaign_bad_setting
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+          "-DARGS=campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_setting_campaign.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad_setting_out"
+          "-DPREFIX=moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_setting_campaign.toml: campaign.settings: 'ekff' is not a setting of the suite"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 if(MOTO_WITH_SIMBODY)  # moto crosscheck exists only with the Simbody plant
   add_test(NAME cli_usage_error_crosscheck_directory

@@ -4,12 +4,16 @@
 //  - rider_mass absolute 95 kg adds 20 kg to the nominal 75 kg rider;
 //  - speed offsets are km/h; the nominal vehicle is never touched (the observers' one);
 //  - IMU mount offset, misalignment, noise factor and bias offset land on the right channels;
-//  - realistic-plant rolling resistance and spring rates (Simbody builds).
+//  - road friction scales the scenario's [road] (base and patches) exactly;
+//  - realistic-plant rolling resistance and spring rates (Simbody builds), and the drawn road
+//    friction reaches the realistic plant: its road_mu_f/r columns are the drawn factor and two
+//    draws of different friction give different truth.
 #define BOOST_TEST_MODULE campaign_perturb
 #include <boost/test/included/unit_test.hpp>
 
 #include <cmath>
 
+#include "moto/bridge/channel_sets.hpp"
 #include "moto/campaign/perturb.hpp"
 #include "moto/campaign/runner.hpp"
 #include "moto/estimator/units.hpp"
@@ -64,6 +68,22 @@ BOOST_AUTO_TEST_CASE(imu_mount_noise_bias) {
   }
 }
 
+BOOST_AUTO_TEST_CASE(road_friction_scales_the_road) {
+  const moto::rider::Scenario s =
+      moto::rider::load_scenario(moto::test::source_path("scenarios/danger/lowside_patch_entry_60kph.toml"));
+  BOOST_REQUIRE(s.road.patches.size() == 1u);  // base 1, one patch of 0.35
+  moto::io::RoadSpec r = s.road;
+  moto::campaign::perturb_road(campaign({{"road_friction", ApplyMode::factor}}), {0.8}, r);
+  BOOST_TEST(r.friction == s.road.friction * 0.8);
+  BOOST_TEST(r.patches[0].friction == s.road.patches[0].friction * 0.8);
+  BOOST_TEST(r.transition == s.road.transition);  // the geometry of the field is not drawn
+  r = s.road;
+  // absolute 0.5: the base becomes 0.5, the patch keeps its ratio to the base (x 0.5 / 1).
+  moto::campaign::perturb_road(campaign({{"road_friction", ApplyMode::absolute}}), {0.5}, r);
+  BOOST_TEST(r.friction == 0.5);
+  BOOST_TEST(r.patches[0].friction == s.road.patches[0].friction * (0.5 / s.road.friction));
+}
+
 #ifdef MOTO_HAVE_SIMBODY
 BOOST_AUTO_TEST_CASE(realistic_data) {
   const moto::rider::Scenario s = moto::rider::load_scenario(moto::test::source_path("scenarios/paper/straight_50kph.toml"));
@@ -96,5 +116,38 @@ BOOST_AUTO_TEST_CASE(realistic_draw_runs) {
   nominal.campaign.parameters.clear();
   const nlohmann::json n = moto::campaign::run_draw(nominal, 0);
   BOOST_TEST(n["runs"][0]["states"]["v_x"] != r["states"]["v_x"]);
+}
+#endif
+
+#ifdef MOTO_HAVE_SIMBODY
+// The drawn road friction reaches the realistic plant: on the straight 100 km/h road (no patches)
+// the plant's lambda_mu under each tyre is the drawn value exactly at every sample (the field is its
+// base there: docs/danger.md, "Road friction"), and a draw of 0.6 against 1.0 changes the truth
+// (the MF-MC peak factors D scale with lambda_mu and B = K/(C D) with them, so every nonzero slip
+// gives another force).
+BOOST_AUTO_TEST_CASE(road_friction_reaches_the_plant) {
+  moto::campaign::Setup su =
+      moto::campaign::make_setup(moto::test::source_path("tests/bridge/data/tiny_realistic_campaign.toml"));
+  su.campaign.parameters = {{0, "road_friction", ApplyMode::absolute, {}}};
+  const moto::SensorSet merged = moto::bridge::merged_sensor_set(su.paper_set, su.imu_set);
+  std::vector<moto::runs::RunRecord> recs;
+  for (double mu : {0.6, 1.0}) {
+    const moto::campaign::Draw d{0, 1, {mu}};
+    recs.push_back(moto::campaign::run_drawn_plant(su, moto::runs::PlantKind::realistic, su.scenarios[0], d, merged));
+    const moto::runs::RunRecord& rec = recs.back();
+    BOOST_REQUIRE(rec.samples.size() > 2u);
+    const std::size_t n = rec.extra_columns.size();
+    BOOST_REQUIRE(rec.extra_columns[n - 2].name == "road_mu_f");
+    BOOST_REQUIRE(rec.extra_columns[n - 1].name == "road_mu_r");
+    for (const auto& smp : rec.samples) {
+      BOOST_TEST(smp.extras(n - 2) == mu);
+      BOOST_TEST(smp.extras(n - 1) == mu);
+    }
+  }
+  BOOST_REQUIRE(recs[0].samples.size() == recs[1].samples.size());
+  double diff = 0.0;  // largest truth difference over the run [state units]
+  for (std::size_t k = 0; k < recs[0].samples.size(); ++k)
+    diff = std::max(diff, (recs[0].samples[k].Z.head<moto::ix::n>() - recs[1].samples[k].Z.head<moto::ix::n>()).cwiseAbs().maxCoeff());
+  BOOST_TEST(diff > 0.0);
 }
 #endif

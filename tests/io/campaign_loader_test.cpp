@@ -3,6 +3,7 @@
 #define BOOST_TEST_MODULE campaign_loader
 #include <boost/test/included/unit_test.hpp>
 
+#include <algorithm>
 #include <string>
 
 #include "moto/io/campaign_loader.hpp"
@@ -74,13 +75,14 @@ BOOST_AUTO_TEST_CASE(refusals) {
           "parameters.speed.min", "at least 1 %");
   refused(kHead + "[parameters.rolling_resistance]\n" + kUniform, "parameters.rolling_resistance.apply",
           "plant 'jourdain' does not apply");
-  refused(kHead + "[parameters.road_friction]\n" + kUniform, "parameters.road_friction.apply", "does not apply");
+  // Road friction is the realistic plant's only (docs/danger.md): the jourdain plant refuses it.
+  refused(kHead + "[parameters.road_friction]\n" + kUniform, "parameters.road_friction.apply",
+          "plant 'jourdain' does not apply");
 }
 
 BOOST_AUTO_TEST_CASE(header_refusals) {
-  std::string noimu = kHead;
-  noimu.replace(noimu.find("paper, imu"), 10, "paper");
-  refused(noimu + "[parameters.accel_noise]\n" + kUniform, "parameters.accel_noise.apply", "imu");
+  // Setting names and the IMU parameters' need of an IMU setting are checked against the suite's
+  // settings table by moto::campaign::make_setup (tests/bridge/campaign_settings_test.cpp).
   std::string plant = kHead;
   plant.replace(plant.find("\"jourdain\""), 10, "\"simbody\"");
   refused(plant, "campaign.plants", "allowed: jourdain, matched, realistic");
@@ -94,13 +96,26 @@ BOOST_AUTO_TEST_CASE(header_refusals) {
 }
 
 BOOST_AUTO_TEST_CASE(shipped_campaigns_load) {
-  // The paper-robustness campaign: the paper suite on the realistic plant, every setting, >= 500 draws.
-  for (const char* f : {"campaigns/paper_robustness.toml", "campaigns/overtaking_8s.toml"}) {
-    const auto c = moto::io::load_campaign(std::string(MOTO_SOURCE_DIR) + "/" + f);
-    BOOST_TEST(c.draws >= 500);
-    BOOST_TEST(c.plants == std::vector<std::string>{"realistic"});
-    BOOST_TEST(c.settings == moto::io::kCampaignSettings);
-    BOOST_TEST(c.parameters.size() >= 20u);
-  }
-  BOOST_TEST(moto::io::load_campaign(std::string(MOTO_SOURCE_DIR) + "/campaigns/paper_robustness.toml").scenarios.size() == 8u);
+  const auto load = [](const char* f) { return moto::io::load_campaign(std::string(MOTO_SOURCE_DIR) + "/" + f); };
+  // The paper-robustness campaign: the paper suite on the realistic plant, every setting of the
+  // suite's table (names checked in campaign_settings_test), >= 500 draws.
+  const auto p = load("campaigns/paper_robustness.toml");
+  BOOST_TEST(p.draws >= 500);
+  BOOST_TEST(p.plants == std::vector<std::string>{"realistic"});
+  BOOST_TEST(p.settings.size() == 9u);
+  BOOST_TEST(p.parameters.size() >= 20u);
+  BOOST_TEST(p.scenarios.size() == 8u);
+  // The timing campaign: 500 draws of an 8 s realistic run with one observer.
+  const auto o = load("campaigns/overtaking_8s.toml");
+  BOOST_TEST(o.draws == 500);
+  BOOST_TEST(o.plants == std::vector<std::string>{"realistic"});
+  BOOST_TEST(o.settings == std::vector<std::string>{"imu"});
+  BOOST_TEST(o.duration == 8.0);
+  BOOST_TEST(o.scenarios == std::vector<std::string>{"overtaking_100kph"});
+  // The danger campaign: the 15 scenarios of the danger library on the realistic plant, road friction drawn.
+  const auto d = load("campaigns/danger_robustness.toml");
+  BOOST_TEST(d.scenario_dir == "scenarios/danger");
+  BOOST_TEST(d.scenarios.size() == 15u);
+  BOOST_TEST(d.plants == std::vector<std::string>{"realistic"});
+  BOOST_TEST(std::any_of(d.parameters.begin(), d.parameters.end(), [](const auto& p) { return p.name == "road_friction"; }));
 }

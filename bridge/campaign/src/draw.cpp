@@ -1,5 +1,6 @@
 // One draw of a campaign: moto/campaign/runner.hpp, docs/campaigns.md "What a draw is".
 #include <cmath>
+#include <memory>
 
 #include "moto/bridge/channel_sets.hpp"
 #include "moto/bridge/estimation_run.hpp"
@@ -7,6 +8,7 @@
 #include "moto/campaign/perturb.hpp"
 #include "moto/campaign/runner.hpp"
 #include "moto/campaign/sampling.hpp"
+#include "danger_scoring.hpp"
 #include "moto/estimator/state_scales.hpp"
 #include "moto/runs/plant.hpp"
 #ifdef MOTO_HAVE_SIMBODY
@@ -15,12 +17,8 @@
 
 namespace moto::campaign {
 
-namespace {
-
-/// The plant run of a drawn scenario: the registry's plant, the realistic one on the drawn
-/// realistic data (settling as the registry's, kRealisticSettleTime).
-runs::RunRecord run_plant(const Setup& su, runs::PlantKind kind, const rider::Scenario& s, const Draw& d,
-                          const SensorSet& merged) {
+runs::RunRecord run_drawn_plant(const Setup& su, runs::PlantKind kind, const rider::Scenario& s, const Draw& d,
+                                const SensorSet& merged) {
   runs::RunOptions ro;
   ro.sensors = &merged;
 #ifdef MOTO_HAVE_SIMBODY
@@ -30,11 +28,15 @@ runs::RunRecord run_plant(const Setup& su, runs::PlantKind kind, const rider::Sc
     sim::RealisticParams p = runs::realistic_params_for(s, r);
     perturb_realistic(su.campaign, d.values, p);
     r.params = &p;
-    return runs::RealisticPlant(r).run(s, ro);
+    rider::Scenario on_road = s;  // the drawn road friction: only this plant models the road
+    perturb_road(su.campaign, d.values, on_road.road);
+    return runs::RealisticPlant(r).run(on_road, ro);
   }
 #endif
   return runs::make_plant(kind)->run(s, ro);
 }
+
+namespace {
 
 /// Per state [static error, RMSE, peak error] in the state's unit.
 nlohmann::json state_metrics(const bridge::EstimationResult& e) {
@@ -46,9 +48,14 @@ nlohmann::json state_metrics(const bridge::EstimationResult& e) {
   return st;
 }
 
-/// Every setting of the campaign over one plant record of scenario `nominal` drawn as `s`.
-void run_settings(const Setup& su, const rider::Scenario& nominal, const runs::RunRecord& rec, const Draw& d,
-                  const SensorSet& imu_true, nlohmann::json& run, nlohmann::json& out) {
+/// Every setting of the campaign over one plant record of scenario `nominal` drawn as `drawn`, as
+/// the paper suite runs a setting (bridge/suite/src/paper_suite.cpp, run_setting): the table's
+/// observer, the paper set noise-free, the IMU set with the drawn noise and biases, one noise
+/// realisation shared by every IMU setting of the run (label ".../imu"); on a danger scenario the
+/// run's event truth and each setting's warnings (danger_scoring.hpp).
+void run_settings(const Setup& su, const rider::Scenario& nominal, const rider::Scenario& drawn,
+                  const runs::RunRecord& rec, const Draw& d, const SensorSet& imu_true, nlohmann::json& run,
+                  nlohmann::json& out) {
   const std::vector<Eigen::VectorXd> y = runs::measurements(rec);
   const int m_paper = su.paper_set.size();
   const auto y_paper = bridge::channel_slice(y, 0, m_paper);
@@ -57,18 +64,23 @@ void run_settings(const Setup& su, const rider::Scenario& nominal, const runs::R
   const State X0 = obs::paper_initial_estimate(nominal.nominal_vehicle, nominal.speed);  // sec. 5
   const State scales = nominal_scales(nominal.nominal_vehicle, nominal.speed);
   const double window = std::min(nominal.estimation.final_window, rec.samples.back().t - rec.samples.front().t);
+  std::unique_ptr<detail::DangerScoring> danger;
+  if (nominal.danger.present) {
+    danger = std::make_unique<detail::DangerScoring>(su, nominal, drawn, rec);
+    run["danger"] = danger->truth();
+  }
   for (const std::string& setting : su.campaign.settings) {
-    const bool imu = setting == "imu";  // paper and corrected are noise-free, as in the paper suite
+    const bool imu = uses_imu(setting);
+    const std::string label = run["scenario"].get<std::string>() + "/" + run["plant"].get<std::string>() + "/" +
+                              (imu ? std::string("imu") : setting);
     bridge::SensorNoise noise(imu ? imu_true : su.paper_set, nominal.sample_rate,
-                              bridge::seed_from_label(run["scenario"].get<std::string>() + "/" +
-                                                          run["plant"].get<std::string>() + "/" + setting,
-                                                      d.noise_seed),
-                              imu);
-    auto ob = make_observer(su, nominal, setting);
+                              bridge::seed_from_label(label, d.noise_seed), /*enabled=*/imu);
+    auto ob = make_observer(su, nominal, setting, X0);
     const auto e = bridge::run_estimation(rec, imu ? y_imu : y_paper, *ob, noise, X0, window, scales);
     nlohmann::json r = run;
     r["setting"] = setting;
     r["states"] = state_metrics(e);
+    if (danger) r["detection"] = danger->detection(e);
     out.push_back(r);
   }
 }
@@ -95,11 +107,11 @@ nlohmann::json run_draw(const Setup& su, std::uint64_t index) {
         perturb_scenario(c, d.values, s);
         perturb_sensors(c, d.values, imu_true);
         const SensorSet merged = bridge::merged_sensor_set(su.paper_set, imu_true);
-        const runs::RunRecord rec = run_plant(su, kind, s, d, merged);
+        const runs::RunRecord rec = run_drawn_plant(su, kind, s, d, merged);
         if (rec.samples.size() < 2) throw std::runtime_error("the plant run has fewer than 2 samples (" + rec.status.message + ")");
         run["status"] = to_string(rec.status.status);
         run["t_end"] = rec.status.t_end;
-        run_settings(su, nominal, rec, d, imu_true, run, out);
+        run_settings(su, nominal, s, rec, d, imu_true, run, out);
       } catch (const std::exception& e) {
         run["error"] = e.what();
         out.push_back(run);

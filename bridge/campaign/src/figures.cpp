@@ -1,5 +1,6 @@
 // Campaign figures through the project's one gnuplot driver (moto/bridge/gnuplot.hpp):
-// CDF of the key states' RMSE per setting, and their Spearman sensitivities as bar charts.
+// CDF (and, histogram.cpp, histogram) of the key states' RMSE per setting, and their Spearman
+// sensitivities as bar charts.
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
@@ -96,6 +97,8 @@ std::vector<std::string> draw_figures(const Table& t, const std::string& out_dir
     const std::string name = sc + " on " + pl, stem = sc + "_" + pl + ".png";
     cdf((fs::path(out_dir) / ("cdf_" + stem)).string(), name, ss);
     files.push_back("cdf_" + stem);
+    histogram((fs::path(out_dir) / ("hist_" + stem)).string(), name, ss);
+    files.push_back("hist_" + stem);
     if (!t.parameters.empty()) {
       bars((fs::path(out_dir) / ("sensitivity_" + stem)).string(), name, t, ss);
       files.push_back("sensitivity_" + stem);

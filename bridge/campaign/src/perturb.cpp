@@ -127,6 +127,17 @@ void perturb_sensors(const io::Campaign& c, const std::vector<double>& values, S
                            Eigen::AngleAxisd(r(0), Eigen::Vector3d::UnitX())).toRotationMatrix();
 }
 
+void perturb_road(const io::Campaign& c, const std::vector<double>& values, io::RoadSpec& road) {
+  for (std::size_t i = 0; i < c.parameters.size(); ++i) {
+    const io::UncertainParameter& u = c.parameters[i];
+    if (u.name != "road_friction") continue;
+    const double f = u.mode == io::ApplyMode::factor ? values[i] : values[i] / road.friction;  // on lambda_mu
+    require_positive("road_friction", f);
+    road.friction *= f;
+    for (io::RoadPatchSpec& p : road.patches) p.friction *= f;
+  }
+}
+
 #ifdef MOTO_HAVE_SIMBODY
 void perturb_realistic(const io::Campaign& c, const std::vector<double>& values, sim::RealisticParams& p) {
   for (std::size_t i = 0; i < c.parameters.size(); ++i) {

@@ -117,8 +117,10 @@ ReportSummary write_report(const ReportOptions& opt) {
   summary(md, t, worst);
   worst_draws(md, t, worst);
   sensitivity(md, t);
+  detail::danger_section(md, m);
   if (opt.figures) {
-    md << "\n## Figures\n\nCDF of the RMSE of the key states per setting, and their Spearman sensitivities.\n\n";
+    md << "\n## Figures\n\nCDF and histogram of the RMSE of the key states per setting, and their Spearman "
+          "sensitivities.\n\n";
     for (const std::string& f : detail::draw_figures(t, opt.out_dir)) md << "![" << f << "](" << f << ")\n";
   }
   ReportSummary r;

@@ -4,6 +4,7 @@
 
 #include <array>
 #include <cstdint>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
@@ -35,7 +36,15 @@ std::vector<double> column(const Table& t, const Series& s, std::size_t p);
 /// The key states of the figures: v_x, v_y, F_fy, F_ry (speeds and lateral forces, paper sec. 5).
 extern const std::array<int, 4> kKeyStates;
 
-/// out_dir/cdf_<scenario>_<plant>.png and sensitivity_<scenario>_<plant>.png for each pair;
+/// out_dir/hist_<scenario>_<plant>.png (png): histogram of the key states' RMSE per setting, common
+/// bins per state (histogram.cpp).
+void histogram(const std::string& png, const std::string& name, const std::vector<const Series*>& ss);
+
+/// "## Danger warnings" of report.md when the campaign has danger scenarios (report_danger.cpp);
+/// nothing otherwise.
+void danger_section(std::ostream& md, const Merged& m);
+
+/// out_dir/cdf_<scenario>_<plant>.png, hist_<scenario>_<plant>.png and sensitivity_<scenario>_<plant>.png for each pair;
 /// returns the file names written (relative to out_dir).
 std::vector<std::string> draw_figures(const Table& t, const std::string& out_dir);
 

@@ -106,6 +106,18 @@ const SettingSpec& setting_spec(Setting s) {
   throw std::logic_error("suite: a setting without a table row");
 }
 
+const SettingSpec* find_setting(const std::string& name) {
+  for (const SettingSpec& r : kTable)
+    if (name == r.name) return &r;
+  return nullptr;
+}
+
+std::vector<std::string> setting_names() {
+  std::vector<std::string> v;
+  for (const SettingSpec& r : kTable) v.push_back(r.name);
+  return v;
+}
+
 const char* to_string(Setting s) { return setting_spec(s).name; }
 
 const std::vector<Setting>& paper_settings() {

@@ -7,6 +7,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/kalman_model.hpp"
@@ -48,6 +49,10 @@ struct SettingSpec {
 
 /// The table row of a setting.
 const SettingSpec& setting_spec(Setting s);
+/// The table row named `name` ("paper", ..., "imu+aug"), or nullptr.
+const SettingSpec* find_setting(const std::string& name);
+/// Every setting's name, in table order (for "allowed: ..." lists).
+std::vector<std::string> setting_names();
 
 /// Designs every setting may need for the scenarios' vehicle files (schedules once per vehicle,
 /// fixed gains once per design speed, from the Luenberger weights `w`), the Kalman model (from

@@ -16,12 +16,10 @@ constexpr unsigned kFactor = 1u << static_cast<int>(ApplyMode::factor);
 constexpr unsigned kAbsolute = 1u << static_cast<int>(ApplyMode::absolute);
 constexpr unsigned kOffset = 1u << static_cast<int>(ApplyMode::offset);
 constexpr unsigned kAllPlants = 7u;   // jourdain, matched, realistic: the vehicle data every plant reads
-constexpr unsigned kRealistic = 4u;   // realistic-plant data (docs/realistic_plant.md)
-constexpr unsigned kNone = 0u;        // no plant of this build models it
+constexpr unsigned kRealistic = 4u;   // realistic-plant data (docs/realistic_plant.md, docs/danger.md)
 }  // namespace
 
 const std::vector<std::string> kCampaignPlants{"jourdain", "matched", "realistic"};
-const std::vector<std::string> kCampaignSettings{"paper", "corrected", "imu"};
 
 const std::vector<ParameterInfo>& campaign_parameters() {
   // name, unit, modes, plants, imu, positive, what (docs/campaigns.md, "Parameters")
@@ -39,7 +37,7 @@ const std::vector<ParameterInfo>& campaign_parameters() {
       {"rolling_resistance", "-", kFactor | kAbsolute, kRealistic, false, true, "f_r of both tyres"},
       {"fork_stiffness", "N/m", kFactor | kAbsolute, kRealistic, false, true, "fork spring rate"},
       {"shock_stiffness", "N/m", kFactor | kAbsolute, kRealistic, false, true, "rear spring rate at the wheel"},
-      {"road_friction", "-", kFactor | kAbsolute, kNone, false, true, "tyre-road friction (no plant models it yet)"},
+      {"road_friction", "-", kFactor | kAbsolute, kRealistic, false, true, "road friction factor lambda_mu of the scenario's [road]"},
       {"imu_x", "m", kOffset, kAllPlants, true, false, "IMU mount point, rear-body x"},
       {"imu_y", "m", kOffset, kAllPlants, true, false, "IMU mount point, rear-body y"},
       {"imu_z", "m", kOffset, kAllPlants, true, false, "IMU mount point, rear-body z"},
@@ -156,8 +154,6 @@ UncertainParameter read_parameter(const TomlReader& t, std::size_t index, const 
       t.fail("apply", std::string("plant '") + plant + "' does not apply " + info.name + " (" + info.what +
                           "); allowed: drop the parameter or the plant (docs/campaigns.md, Parameters)");
   }
-  if (info.imu && std::find(c.settings.begin(), c.settings.end(), "imu") == c.settings.end())
-    t.fail("apply", std::string(info.name) + " acts on the IMU sensors only; allowed: with the `imu` setting in campaign.settings");
   p.dist = read_distribution(t, p.mode == ApplyMode::factor || (p.mode == ApplyMode::absolute && info.positive));
   return p;
 }
@@ -193,7 +189,7 @@ Campaign load_campaign_from_string(const std::string& text, const std::string& s
   c.scenarios = string_list(t, "scenarios", nullptr);
   c.scenario_dir = t.string_or("scenario_dir", c.scenario_dir);
   c.plants = string_list(t, "plants", &kCampaignPlants);
-  c.settings = string_list(t, "settings", &kCampaignSettings);
+  c.settings = string_list(t, "settings", nullptr);  // names checked against the suite's table (bridge/campaign)
   c.draws = t.integer("draws", 1, 100000000);
   c.seed = static_cast<std::uint64_t>(t.integer("seed", 0, std::numeric_limits<std::int64_t>::max()));
   c.duration = t.number_or("duration", 0.0, Range::positive(), "s");
@@ -201,6 +197,10 @@ Campaign load_campaign_from_string(const std::string& text, const std::string& s
     c.paper_sensors = in->string_or("paper_sensors", c.paper_sensors);
     c.imu_sensors = in->string_or("imu_sensors", c.imu_sensors);
     c.weights = in->string_or("weights", c.weights);
+    c.kalman_weights = in->string_or("kalman_weights", c.kalman_weights);
+    c.paper_augmentation = in->string_or("paper_augmentation", c.paper_augmentation);
+    c.imu_augmentation = in->string_or("imu_augmentation", c.imu_augmentation);
+    c.danger_thresholds = in->string_or("danger_thresholds", c.danger_thresholds);
   }
   if (const auto ps = root.optional_table("parameters")) {
     const auto& cat = campaign_parameters();

@@ -1,6 +1,6 @@
 // The plant side of one draw: the drawn parameters applied to a copy of the scenario's PLANT
 // vehicle and speed, to the true IMU sensor set (mount, noise, biases) and, for the realistic
-// plant, to its suspension and tyre-carcass data. The observers keep the nominal vehicle and
+// plant, to its suspension and tyre-carcass data and to the scenario's road friction. The observers keep the nominal vehicle and
 // sensor set (Scenario::nominal_vehicle, the loaded set): that is what a campaign measures.
 // Which parameter acts on what: docs/campaigns.md, "Parameters".
 #pragma once
@@ -34,6 +34,13 @@ void perturb_scenario(const io::Campaign& c, const std::vector<double>& values, 
 
 /// Applies the IMU parameters (mount offsets [m], misalignment [deg], noise factors, biases) to `set`.
 void perturb_sensors(const io::Campaign& c, const std::vector<double>& values, SensorSet& set);
+
+/// Applies road_friction to the scenario's [road] (docs/danger.md, "Road friction"), which the
+/// realistic plant turns into its friction field: a factor f scales lambda_mu of the base road and
+/// of every patch; an absolute value x sets the base to x and scales the patches by x / base (a
+/// wet patch stays as much slipperier than the road around it). Throws std::invalid_argument when
+/// a factor comes out <= 0.
+void perturb_road(const io::Campaign& c, const std::vector<double>& values, io::RoadSpec& road);
 
 #ifdef MOTO_HAVE_SIMBODY
 /// Applies the realistic-plant parameters (rolling resistance, spring rates) to `p`.

@@ -1,7 +1,8 @@
 // `moto campaign report`: merge the result directories of a campaign's shards (refusing mixed
 // campaigns, duplicate draws, and - unless allowed - missing draws), then report.md: the summary
 // table per scenario, plant, setting and state (median, 95th, 99th percentile, worst draw),
-// the worst draws' parameters, Spearman sensitivities, CDF and sensitivity figures.
+// the worst draws' parameters, Spearman sensitivities, for danger scenarios the detection rate,
+// lead times and false warnings per setting, CDF, histogram and sensitivity figures.
 #pragma once
 
 #include <cstdint>

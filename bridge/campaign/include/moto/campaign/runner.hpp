@@ -11,7 +11,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "moto/campaign/sampling.hpp"
 #include "moto/campaign/setup.hpp"
+#include "moto/runs/run_record.hpp"
 
 namespace moto::campaign {
 
@@ -21,6 +23,12 @@ struct Shard {
 };
 /// "i/N" -> Shard; throws std::invalid_argument naming the text unless 0 <= i < N.
 Shard parse_shard(const std::string& text);
+
+/// The plant run of draw d on `drawn` (a scenario with the draw's vehicle and speed applied) with
+/// `sensors` measured: the registry's plant, or the realistic plant on the drawn suspension, tyre
+/// carcass and road friction (settling as the registry's, runs::kRealisticSettleTime).
+runs::RunRecord run_drawn_plant(const Setup& su, runs::PlantKind kind, const rider::Scenario& drawn, const Draw& d,
+                                const SensorSet& sensors);
 
 /// One draw: the plant runs of every scenario x plant on the drawn parameters and every observer
 /// setting over each. A run that throws is recorded with its message (no metrics).

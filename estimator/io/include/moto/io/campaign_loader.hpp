@@ -36,14 +36,12 @@ struct ParameterInfo {
   const char* unit;    ///< unit of an absolute or offset value ("-" for dimensionless)
   unsigned modes;      ///< allowed ApplyModes, bit 1 << mode
   unsigned plants;     ///< plants that apply it, bit 1 << index in kCampaignPlants (0: none yet)
-  bool imu;            ///< acts on the IMU sensor set: needs the `imu` setting
+  bool imu;            ///< acts on the IMU sensor set: needs a setting on the IMU set (checked by bridge/campaign)
   bool positive;       ///< an absolute value must be > 0 (a factor always must)
   const char* what;    ///< one line for help and docs
 };
 /// "jourdain", "matched", "realistic": the plant names of the bit masks above.
 extern const std::vector<std::string> kCampaignPlants;
-/// "paper", "corrected", "imu": the observer settings of the paper suite.
-extern const std::vector<std::string> kCampaignSettings;
 /// Every parameter a campaign may name, in the order they are drawn and applied.
 const std::vector<ParameterInfo>& campaign_parameters();
 
@@ -61,13 +59,19 @@ struct Campaign {
   std::vector<std::string> scenarios;  ///< paper-suite scenario names or scenario file paths (*.toml)
   std::string scenario_dir = "scenarios/paper";  ///< where scenario names are looked up
   std::vector<std::string> plants;     ///< names of kCampaignPlants
-  std::vector<std::string> settings;   ///< names of kCampaignSettings
+  /// Observer settings by name, as given (no duplicates); the names are the suite's settings table
+  /// (bridge/suite, docs/paper_suite.md), checked when the campaign is set up (moto::campaign::make_setup).
+  std::vector<std::string> settings;
   std::int64_t draws = 0;              ///< [-] >= 1
   std::uint64_t seed = 0;              ///< master seed
   double duration = 0.0;               ///< [s] run length override (0: the scenario's)
   std::string paper_sensors = "data/sensors/paper.toml";
   std::string imu_sensors = "data/sensors/imu.toml";
-  std::string weights = "data/weights/default.toml";
+  std::string weights = "data/weights/default.toml";                     ///< Luenberger design weights
+  std::string kalman_weights = "data/weights/kalman.toml";               ///< Q, R of the settings ekf, ukf
+  std::string paper_augmentation = "data/augmentation/paper_aug.toml";   ///< setting paper+aug
+  std::string imu_augmentation = "data/augmentation/imu_aug.toml";       ///< setting imu+aug
+  std::string danger_thresholds = "data/danger/thresholds.toml";         ///< danger monitor (danger scenarios)
   std::vector<UncertainParameter> parameters;  ///< catalogue order
 };
 
