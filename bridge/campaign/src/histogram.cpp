@@ -43,8 +43,10 @@ Bins bins_of(const std::vector<const Series*>& ss, int state) {
 
 void histogram(const std::string& png, const std::string& name, const std::vector<const Series*>& ss) {
   std::ostringstream setup, body;
+  std::vector<Bins> bins;
   for (std::size_t i = 0; i < kKeyStates.size(); ++i) {
     const Bins b = bins_of(ss, kKeyStates[i]);
+    bins.push_back(b);
     for (std::size_t k = 0; k < ss.size(); ++k) {
       const std::vector<double>& v = ss[k]->rmse[kKeyStates[i]];
       std::vector<int> count(b.count, 0);
@@ -61,7 +63,8 @@ void histogram(const std::string& png, const std::string& name, const std::vecto
   for (std::size_t i = 0; i < kKeyStates.size(); ++i) {
     const int st = kKeyStates[i];
     body << "set xlabel " << bridge::gnuplot_quote(std::string("RMSE of ") + kStateNames[st] + " [" + kStateUnits[st] + "]")
-         << " noenhanced\nplot ";
+         << " noenhanced\nset xrange [" << num(bins[i].lo) << ":" << num(bins[i].lo + bins[i].count * bins[i].width)
+         << "]\nplot ";  // the bins' span: histeps draws each bin over its whole width
     for (std::size_t k = 0; k < ss.size(); ++k)
       body << (k ? ", " : "") << "$h" << k << "_" << i << " using 1:2 with histeps lw 2 title "
            << bridge::gnuplot_quote(ss[k]->setting);
