@@ -1,11 +1,12 @@
 // Danger campaigns (docs/campaigns.md, "Danger campaigns") on a tiny 2-draw campaign of the danger
-// library (tests/bridge/data/tiny_danger_campaign.toml: a planned low-speed capsize and a safe
-// lane change on the realistic plant, the `imu` setting, road friction drawn +-5 %):
+// library (tests/bridge/data/tiny_danger_campaign.toml: a planned throttle-on-a-patch lowside and a
+// safe lane change on the realistic plant, the `imu` and `ekf` settings, road friction drawn +-5 %):
 //  - each run carries its event truth (bridge/danger's event_truth) and each setting its judged
-//    warnings (judge); the capsize falls and the lane change is safe (the library's labels: a
-//    hands-off 10 km/h capsize is a gravity fall whatever the friction; the 100 km/h lane change
-//    uses about a quarter of the friction 0.95 x 1.3 of the driest draw);
-//  - a detection's lead lies between the arming time (1 s after the log's start) and the impact;
+//    warnings (judge); the lowside is a lowside and the lane change safe (the library's labels: the
+//    patch of friction 0.3-ish stays far below the turn's demand at +-5 %, and the 100 km/h lane
+//    change uses about a quarter of the friction 0.95 x 1.3 of the driest draw);
+//  - the Kalman filter runs on the lowside although the plant's log ends between two samples;
+//  - a detection's lead lies between the arming time (warnings count from 1 s) and the impact;
 //  - report.md's danger table gives, per setting, the counts of the draw files (detected of the
 //    dangerous runs, safe runs warned), and the report draws the histogram figure.
 #define BOOST_TEST_MODULE campaign_danger
@@ -43,31 +44,34 @@ BOOST_AUTO_TEST_CASE(danger_scoring_in_draws_and_report) {
   ro.threads = 2;
   moto::campaign::run_campaign(su, ro);
 
-  int dangerous = 0, detected = 0, safe = 0, safe_warned = 0;
+  // Counts of the imu setting (its report row is checked below) and leads of every setting.
+  int dangerous = 0, detected = 0, safe = 0, warned = 0;
   for (std::uint64_t k = 0; k < 2; ++k) {
     const nlohmann::json d = nlohmann::json::parse(slurp(moto::campaign::draw_path(dir.string(), k)));
-    BOOST_REQUIRE(d["runs"].size() == 2u);
+    BOOST_REQUIRE(d["runs"].size() == 4u);  // 2 scenarios x 2 settings
     for (const nlohmann::json& r : d["runs"]) {
-      BOOST_REQUIRE_MESSAGE(r.contains("detection"), r.dump());
+      BOOST_REQUIRE_MESSAGE(r.contains("detection"), r.dump());  // no error, every setting judged
       const nlohmann::json& tr = r["danger"];
-      BOOST_TEST(tr["label"] == tr["expect"], r["scenario"].get<std::string>());
       const nlohmann::json& det = r["detection"];
+      BOOST_TEST(tr["label"] == tr["expect"], r["scenario"].get<std::string>());
+      const bool imu = r["setting"] == "imu";
       if (tr["label"] == "safe") {
-        ++safe;
-        safe_warned += det["first_warning"].get<double>() >= 0.0;
+        safe += imu;
+        warned += imu && det["first_warning"].get<double>() >= 0.0;
         continue;
       }
-      ++dangerous;
+      dangerous += imu;
       if (!det["detected"].get<bool>()) continue;
-      ++detected;
-      // The log starts at t = 0 (after the settling); warnings count from the 1 s arming time.
+      detected += imu;
+      // Warnings count from the 1 s arming time (moto danger's), the impact ends the lead.
       const double lead = det["lead"], t_impact = tr["t_impact"];
       BOOST_TEST(lead > 0.0);
       BOOST_TEST(lead <= t_impact - 1.0);
     }
   }
-  BOOST_TEST(dangerous == 2);
+  BOOST_TEST(dangerous == 2);  // the lowside in both draws
   BOOST_TEST(safe == 2);
+  BOOST_TEST(detected > 0);    // the imu observer's warnings detect it (docs/danger.md, "Figures")
 
   moto::campaign::ReportOptions o;
   o.dirs = {dir.string()};
@@ -78,9 +82,10 @@ BOOST_AUTO_TEST_CASE(danger_scoring_in_draws_and_report) {
   const auto rate = [](int k, int n) { return std::to_string(k) + "/" + std::to_string(n) + " ("; };
   const std::string row = "| all | imu | " + rate(detected, dangerous);
   BOOST_TEST(md.find(row) != std::string::npos, row);
-  BOOST_TEST(md.find(" | " + rate(safe_warned, safe)) != std::string::npos);
+  BOOST_TEST(md.find(" | " + rate(warned, safe)) != std::string::npos);
+  BOOST_TEST(md.find("| all | ekf | ") != std::string::npos);
   if (o.figures) {
-    BOOST_TEST(fs::exists(dir / "hist_fall_capsize_10kph_realistic.png"));
+    BOOST_TEST(fs::exists(dir / "hist_lowside_throttle_patch_50kph_realistic.png"));
     BOOST_TEST(md.find("hist_safe_lane_change_100kph_realistic.png") != std::string::npos);
   }
 }

@@ -48,7 +48,7 @@ nlohmann::json DangerScoring::detection(const bridge::EstimationResult& e) const
   imu.reserve(e.y.size());
   for (const Eigen::VectorXd& row : e.y) imu.push_back(danger::imu_of(impl_->su->imu_set, row));
   const danger::DangerModel m(s.nominal_vehicle, *impl_->su->danger_thresholds, s.sample_rate);  // the observer's vehicle
-  const danger::Detection d = danger::judge(danger::monitor_pass(m, e.X_hat, imu), impl_->t, impl_->truth,
+  const danger::Detection d = danger::judge(danger::monitor_pass(m, e.X_hat, imu), e.t, impl_->truth,
                                             danger::DangerOptions{}.arm_time);  // the benchmark's arming
   return {{"detected", d.detected}, {"lead", d.lead}, {"first_warning", d.first_warning},
           {"wrong_class", d.wrong_class}, {"onsets", d.onsets}};

@@ -25,7 +25,8 @@ class DangerScoring {
   /// {"expect": the file's [danger] expect, "label": the truth's class, "t_impact" [s] (< 0: safe),
   ///  "riding_time" [s]: logged time to the impact or the end}.
   nlohmann::json truth() const;
-  /// The warnings of the monitor on e's estimates and IMU rows (e.y: the IMU set's channels),
+  /// The warnings of the monitor on e's estimates and IMU rows (e.y: the IMU set's channels) at
+  /// e.t (the record on the sample grid: a fall's off-grid last sample dropped),
   /// judged: {"detected", "lead" [s], "first_warning" [s], "wrong_class", "onsets"} (Detection).
   nlohmann::json detection(const bridge::EstimationResult& e) const;
 

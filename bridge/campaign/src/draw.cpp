@@ -9,6 +9,7 @@
 #include "moto/campaign/runner.hpp"
 #include "moto/campaign/sampling.hpp"
 #include "danger_scoring.hpp"
+#include "moto/estimator/observer/kalman_observer.hpp"
 #include "moto/estimator/state_scales.hpp"
 #include "moto/runs/plant.hpp"
 #ifdef MOTO_HAVE_SIMBODY
@@ -48,14 +49,27 @@ nlohmann::json state_metrics(const bridge::EstimationResult& e) {
   return st;
 }
 
+/// rec without its final samples off the sample grid: a fall ends the plant's log between two
+/// samples (run_record.hpp), and the discrete-time observers (Kalman filters, augmented ones)
+/// step on the grid only, to their own jitter bound (kalman_observer.hpp, kRelJitter).
+runs::RunRecord on_sample_grid(const runs::RunRecord& rec, double rate_hz) {
+  runs::RunRecord r = rec;
+  const double dt = 1.0 / rate_hz;  // [s]
+  while (r.samples.size() > 2 &&
+         !(std::abs(r.samples.back().t - r.samples[r.samples.size() - 2].t - dt) <= obs::EkfObserver::kRelJitter * dt))
+    r.samples.pop_back();
+  return r;
+}
+
 /// Every setting of the campaign over one plant record of scenario `nominal` drawn as `drawn`, as
 /// the paper suite runs a setting (bridge/suite/src/paper_suite.cpp, run_setting): the table's
 /// observer, the paper set noise-free, the IMU set with the drawn noise and biases, one noise
 /// realisation shared by every IMU setting of the run (label ".../imu"); on a danger scenario the
 /// run's event truth and each setting's warnings (danger_scoring.hpp).
 void run_settings(const Setup& su, const rider::Scenario& nominal, const rider::Scenario& drawn,
-                  const runs::RunRecord& rec, const Draw& d, const SensorSet& imu_true, nlohmann::json& run,
+                  const runs::RunRecord& plant_rec, const Draw& d, const SensorSet& imu_true, nlohmann::json& run,
                   nlohmann::json& out) {
+  const runs::RunRecord rec = on_sample_grid(plant_rec, nominal.sample_rate);
   const std::vector<Eigen::VectorXd> y = runs::measurements(rec);
   const int m_paper = su.paper_set.size();
   const auto y_paper = bridge::channel_slice(y, 0, m_paper);
@@ -66,7 +80,7 @@ void run_settings(const Setup& su, const rider::Scenario& nominal, const rider::
   const double window = std::min(nominal.estimation.final_window, rec.samples.back().t - rec.samples.front().t);
   std::unique_ptr<detail::DangerScoring> danger;
   if (nominal.danger.present) {
-    danger = std::make_unique<detail::DangerScoring>(su, nominal, drawn, rec);
+    danger = std::make_unique<detail::DangerScoring>(su, nominal, drawn, plant_rec);  // truth: the whole log
     run["danger"] = danger->truth();
   }
   for (const std::string& setting : su.campaign.settings) {

@@ -50,21 +50,22 @@ rider::Scenario find_scenario(const io::Campaign& c, const std::string& entry) {
 
 /// The settings of the campaign against the suite's table, and the IMU parameters against them.
 void check_settings(const io::Campaign& c) {
+  std::string all, on_imu;  // the table's names, and those of its settings on the IMU set
+  for (const std::string& n : suite::setting_names()) {
+    all += (all.empty() ? "" : ", ") + n;
+    if (suite::find_setting(n)->imu) on_imu += (on_imu.empty() ? "" : ", ") + n;
+  }
   bool any_imu = false;
   for (const std::string& name : c.settings) {
     const suite::SettingSpec* spec = suite::find_setting(name);
-    if (!spec) {
-      std::string names;
-      for (const std::string& n : suite::setting_names()) names += (names.empty() ? "" : ", ") + n;
-      throw InputError(c.file, "campaign.settings", "'" + name + "' is not a setting of the suite; allowed: " + names);
-    }
+    if (!spec) throw InputError(c.file, "campaign.settings", "'" + name + "' is not a setting of the suite; allowed: " + all);
     any_imu = any_imu || spec->imu;
   }
   for (const io::UncertainParameter& p : c.parameters)
     if (io::campaign_parameters()[p.index].imu && !any_imu)
       throw InputError(c.file, "parameters." + p.name + ".apply",
-                       p.name + " acts on the IMU sensors only; allowed: with a setting on the IMU set "
-                                "(imu, ekf, ukf, fixed, extended, imu+aug) in campaign.settings");
+                       p.name + " acts on the IMU sensors only; allowed: with a setting on the IMU set (" + on_imu +
+                           ") in campaign.settings");
 }
 
 /// The suite's designs (suite::design_all, on the suite's schedule speeds 30..130 km/h) for the
