@@ -33,6 +33,9 @@ runs::RunRecord run_drawn_plant(const Setup& su, runs::PlantKind kind, const rid
     perturb_road(su.campaign, d.values, on_road.road);
     return runs::RealisticPlant(r).run(on_road, ro);
   }
+#else
+  static_cast<void>(su);  // the drawn plant data act on the realistic plant only
+  static_cast<void>(d);
 #endif
   return runs::make_plant(kind)->run(s, ro);
 }
