@@ -98,6 +98,10 @@ BOOST_AUTO_TEST_CASE(shards_and_threads_give_the_same_bytes) {
   BOOST_TEST(j["runs"].size() == 3u);
   BOOST_TEST(j["parameters"].size() == 5u);
   BOOST_TEST(!j["runs"][0].contains("error"), j["runs"][0].dump());
+  // No danger scenario: no event truth, no judged warnings, no danger table.
+  BOOST_TEST(!j["runs"][0].contains("danger"));
+  BOOST_TEST(!j["runs"][0].contains("detection"));
+  BOOST_TEST(report_of(reference()).find("## Danger warnings") == std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(interrupted_run_resumes) {
