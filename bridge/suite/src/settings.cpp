@@ -186,11 +186,9 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
 }
 
 Setting parse_setting(const std::string& name) {
+  if (const SettingSpec* r = find_setting(name)) return r->id;
   std::string allowed;
-  for (const SettingSpec& r : kTable) {
-    if (name == r.name) return r.id;
-    allowed += (allowed.empty() ? "" : ", ") + std::string(r.name);
-  }
+  for (const std::string& n : setting_names()) allowed += (allowed.empty() ? "" : ", ") + n;
   throw std::invalid_argument("unknown observer setting '" + name + "'; allowed: " + allowed);
 }
 
