@@ -3,6 +3,8 @@
 
 #include <Eigen/Cholesky>
 
+#include "small_product.hpp"
+
 #include <stdexcept>
 #include <utility>
 
@@ -37,7 +39,11 @@ const Eigen::VectorXd& ExtendedKalmanFilter::step(const Eigen::VectorXd& u, cons
 void ExtendedKalmanFilter::predict() {
   model_->linearize(x_, clock_.u_prev, lin_);  // f, Phi, Qd (and C for the update) at (x_{k-1|k-1}, u_{k-1})
   x_ = lin_.x_next;                            // x_{k|k-1} = f(x_{k-1|k-1}, u_{k-1})
-  P_prior_ = detail::symmetric_pd(lin_.Phi * P_ * lin_.Phi.transpose() + lin_.Qd, kWho, "prediction");
+  detail::multiply(lin_.Phi, P_, work_);       // n x n, Phi P
+  workT_ = work_.transpose();                  // P Phi^T (P symmetric)
+  detail::multiply(lin_.Phi, workT_, P_prior_);
+  P_prior_ += lin_.Qd;                         // Phi P Phi^T + Qd
+  detail::symmetrize_checked(P_prior_, kWho, "prediction");  // PD checked on S and P_{k|k} (ekf.hpp)
   have_lin_ = true;
 }
 
@@ -53,14 +59,26 @@ void ExtendedKalmanFilter::update(const Eigen::VectorXd& u, const Eigen::VectorX
   }
   const Eigen::MatrixXd& C = lin_.C;
   const Eigen::MatrixXd& Rd = model_->measurement_covariance();
-  const Eigen::MatrixXd PCt = P_prior_ * C.transpose();                    // n x m
-  const Eigen::MatrixXd S = detail::symmetric_pd(C * PCt + Rd, kWho, "innovation covariance");
-  K_ = S.llt().solve(PCt.transpose()).transpose();                             // P C^T S^-1
-  x_ += K_ * nu_;
-  Eigen::MatrixXd IKC = -K_ * C;
-  IKC.diagonal().array() += 1.0;
-  const Eigen::MatrixXd P = IKC * P_prior_ * IKC.transpose() + K_ * Rd * K_.transpose();  // Joseph form
-  P_ = detail::symmetric_pd(P, kWho, "measurement update");
+  Ct_ = C.transpose();
+  detail::multiply(P_prior_, Ct_, PCt_);  // n x m, P_{k|k-1} C^T
+  detail::multiply(C, PCt_, S_);
+  S_ += Rd;  // m x m, C P C^T + Rd
+  detail::symmetrize_checked(S_, kWho, "innovation covariance");
+  detail::factor_pd(S_, llt_S_, kWho, "innovation covariance");  // the factor the gain needs
+  Kt_ = PCt_.transpose();
+  llt_S_.solveInPlace(Kt_);  // S^-1 C P (m x n)
+  K_ = Kt_.transpose();      // P C^T S^-1
+  x_.noalias() += K_ * nu_;
+  detail::multiply(K_, C, IKC_);
+  IKC_ = -IKC_;
+  IKC_.diagonal().array() += 1.0;  // I - K C
+  detail::multiply(IKC_, P_prior_, work_);
+  workT_ = IKC_.transpose();
+  detail::multiply(work_, workT_, P_);  // (I - K C) P_{k|k-1} (I - K C)^T
+  detail::multiply(K_, Rd, KR_);
+  detail::multiply(KR_, Kt_, P_, true);  // + K Rd K^T: Joseph form
+  detail::symmetrize_checked(P_, kWho, "measurement update");
+  detail::factor_pd(P_, llt_P_, kWho, "measurement update");
 }
 
 double nees(const Eigen::VectorXd& x_hat, const Eigen::VectorXd& x_true, const Eigen::MatrixXd& P) {

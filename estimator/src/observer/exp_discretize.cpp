@@ -1,6 +1,7 @@
 // Fixed-size Phi, Gamma, Qd of one sample (exp_discretize.hpp; docs/observer.md sec. 10.6).
 #include "exp_discretize.hpp"
 
+#include <algorithm>
 #include <cmath>
 
 namespace moto::obs::detail {
@@ -9,7 +10,13 @@ namespace {
 
 /// C = A B (14 x 14, column-major) with one column of C held in registers over the inner sum: the
 /// compiler vectorises the 14-row loop; ~25 % less CPU time than Eigen's lazyProduct at this size
-/// (measured 0.38 vs 0.49 us with SSE2).
+/// (measured 0.38 vs 0.49 us with SSE2). On x86-64 with GCC a second clone for AVX2 (4 doubles
+/// per register, selected at load time by the CPU) halves the instruction count; it has no FMA
+/// (target "avx2" alone does not enable contraction), so every product and sum is the same
+/// IEEE operation in the same order: both clones give bitwise the same C.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__linux__)
+__attribute__((target_clones("avx2", "default")))
+#endif
 void mul(const Mat14& A, const Mat14& B, Mat14& C) {
   for (int j = 0; j < ix::n; ++j) {
     double acc[ix::n] = {};
@@ -49,6 +56,8 @@ Vec14 balance(Mat14& M) {
   return d;
 }
 
+constexpr int kMaxPsBlock = 6;  ///< s <= 6 for N <= 30 (s ~ sqrt(N))
+
 /// Smallest order N with theta^{N+1} / (N+1)! e^theta 2^k <= tol (N <= 30).
 int series_order(double theta, int k, double tol) {
   double term = theta;
@@ -59,6 +68,43 @@ int series_order(double theta, int k, double tol) {
     term *= theta / (N + 1);  // theta^{N+1} / (N+1)!
   }
   return N;
+}
+
+/// Paterson-Stockmeyer block size s for a polynomial of degree N in a matrix X: s - 1 products for
+/// X^2..X^s and floor(N / s) for Horner in X^s; the s of least total (Paterson and Stockmeyer 1973).
+struct PsPlan {
+  int s = 1, products = 0;
+};
+PsPlan plan_ps(int N) {
+  PsPlan best{1, N};
+  for (int s = 2; s <= std::min(N, kMaxPsBlock); ++s)
+    if (s - 1 + N / s < best.products) best = {s, s - 1 + N / s};
+  return best;
+}
+
+/// E = sum_{j<=N} X^j / (j+1)! by Paterson-Stockmeyer: E = P_Q + ... with P_q = sum_{r<s} c_{qs+r} X^r,
+/// Horner in X^s from q = Q = floor(N / s) down (c_j = 1 / (j+1)!, terms past N left out).
+Mat14 exp_series_E(const Mat14& X, int N) {
+  const PsPlan ps = plan_ps(N);
+  const int s = ps.s, Q = N / s;
+  Mat14 pw[kMaxPsBlock + 1];  // X^0 .. X^s
+  pw[0].setIdentity();
+  pw[1] = X;
+  for (int r = 2; r <= s; ++r) mul(X, pw[r - 1], pw[r]);
+  double c[31];  // c_j = 1 / (j+1)!, j <= N <= 30
+  c[0] = 1.0;
+  for (int j = 1; j <= N; ++j) c[j] = c[j - 1] / (j + 1);
+  const auto block = [&](int q) {  // P_q
+    Mat14 P = Mat14::Zero();
+    for (int r = 0; r < s && q * s + r <= N; ++r) P += c[q * s + r] * pw[r];
+    return P;
+  };
+  Mat14 E = block(Q), T;
+  for (int q = Q - 1; q >= 0; --q) {
+    mul(E, pw[s], T);
+    E = T + block(q);
+  }
+  return E;
 }
 
 /// The doublings k and orders (N_E for theta, N_W for 2 theta) of least cost N_E + N_W + 1 + c k
@@ -74,7 +120,7 @@ SeriesPlan plan_series(double theta_dt, int per_doubling) {
   for (int k = k0; k <= k0 + 4; ++k) {
     const double theta = std::ldexp(theta_dt, -k);
     const SeriesPlan p{k, series_order(theta, k, kExpSeriesTolerance), series_order(2.0 * theta, k, kNoiseSeriesTolerance)};
-    const int cost = p.N_E + p.N_W + 1 + per_doubling * k;
+    const int cost = plan_ps(p.N_E).products + p.N_W + 1 + per_doubling * k;
     if (best_cost < 0 || cost < best_cost) best = p, best_cost = cost;
   }
   return best;
@@ -93,13 +139,9 @@ void exp_discretize(const Mat14& A, const Mat14& Q, double dt, const Vec14* c, E
   const Mat14 Bh = B * h;
   const Mat14 I = Mat14::Identity();
 
-  // E = sum_{j<=N} (B h)^j / (j+1)! = I + Bh/2 (I + Bh/3 (... (I + Bh/(N+1)))): Horner.
-  Mat14 E = I, T;
-  for (int i = plan.N_E + 1; i >= 2; --i) {
-    mul(Bh, E, T);
-    E = I + T / i;
-  }
-  Mat14 Phi;
+  // E = sum_{j<=N} (B h)^j / (j+1)!, Paterson-Stockmeyer (5 products instead of 10 at N = 10).
+  const Mat14 E = exp_series_E(Bh, plan.N_E);
+  Mat14 T, Phi;
   mul(Bh, E, Phi);
   Phi += I;  // e^{B h} = I + B h E
   Mat14 Gamma = h * E;                 // int_0^h e^{B s} ds

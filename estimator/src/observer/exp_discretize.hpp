@@ -40,14 +40,16 @@ constexpr double kNoiseSeriesTolerance = 1e-8;
 ///     point), which cuts ||A dt||_1 from ~1.6e4 to ~7 on the Jourdain Jacobian at 80 km/h;
 ///  2. h = dt / 2^k with theta = ||B h||_1 <= 1, the orders N the smallest with the bound above
 ///     (theta for E, 2 theta for W: ||L||_1 <= 2 ||B||_1), k of least total cost;
-///  3. on h, Horner forms of E = sum_{j<=N} (B h)^j / (j+1)! (Gamma_h = h E, Phi_h = I + B h E) and of
+///  3. on h, E = sum_{j<=N} (B h)^j / (j+1)! by Paterson-Stockmeyer (s - 1 + floor(N / s) products,
+///     s ~ sqrt(N); Gamma_h = h E, Phi_h = I + B h E) and the Horner form of
 ///     W_h = sum_{j<=N} h^{j+1} / (j+1)! L^j(Qb), L(X) = B X + X B^T, Qb = D^-1 Q D^-1 (the Taylor
 ///     series of the Van Loan integrand; Van Loan 1978 thm. 1 gives the same integral);
 ///  4. k doublings: W(2t) = W(t) + Phi(t) W(t) Phi(t)^T, Gamma(2t) = Gamma(t) + Phi(t) Gamma(t)
 ///     (on the vector Gamma c when c is given: the EKF needs only Gamma h(x)), Phi(2t) = Phi(t)^2
 ///     (sums of PSD terms for W: no cancellation);
 ///  5. back-scaling Phi = D Phi_b D^-1, Gamma = D Gamma_b D^-1, Qd = D W_b D.
-/// N_E + N_W + 1 + 3 k products of 14 x 14 matrices with c (4 k without): 32 at 80 km/h (k = 5).
+/// PS(N_E) + N_W + 1 + 3 k products of 14 x 14 matrices with c (4 k without): 30 at 80 km/h (k = 5,
+/// N_E = 10 in 5 products). The products run in an AVX2 clone where the CPU has it (exp_discretize.cpp).
 /// c: optional 14-vector (units of x per s), null for the Gamma matrix.
 void exp_discretize(const Mat14& A, const Mat14& Q, double dt, const Vec14* c, ExpDiscretization& out);
 

@@ -50,6 +50,11 @@ void KalmanModel::propagate_points(const Eigen::MatrixXd& X, const Eigen::Vector
   Qd = process_covariance(x, u);
 }
 
+void KalmanModel::measure_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& u, Eigen::MatrixXd& Z) const {
+  Z.resize(outputs(), X.cols());
+  for (Eigen::Index i = 0; i < X.cols(); ++i) Z.col(i) = measure(X.col(i), u);
+}
+
 // ---------------------------------------------------------------- LinearKalmanModel
 
 LinearKalmanModel::LinearKalmanModel(const Eigen::MatrixXd& A, const Eigen::MatrixXd& B, const Eigen::MatrixXd& C,
@@ -131,7 +136,9 @@ Eigen::VectorXd JourdainKalmanModel::flow(const Eigen::VectorXd& x, const Eigen:
 
 void JourdainKalmanModel::jacobian_pass(const State& x, const Input& u, Linearization& lin,
                                         OutputLinearization* out) const {
-  JacobianData jd;  // ~30 kB of fixed-size workspace on the stack: no heap, thread-safe
+  // ~30 kB of fixed-size workspace, one per thread (thread-safe, and not constructed per call: that
+  // was ~7k instructions of the ~390k of an EKF step, callgrind); compute_jacobians overwrites it.
+  thread_local JacobianData jd;
   compute_jacobians(model_, jd, x, u, lin);                                // A, B, h0: eq. (40c), exact AD
   if (out != nullptr) *out = outputs_from_linearization(p_, cfg_, set_, x, lin);  // y0, C, D of g(X, h(X, u))
 }
@@ -193,14 +200,26 @@ void JourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, const Eigen
   Qd = e.Qd;
 }
 
-Eigen::VectorXd JourdainKalmanModel::measure(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
-  const State X = x;
+namespace {
+/// g(X, h(X, u)) of `set` on the held model with the workspace d: X 14 [state units], u 4 [N m].
+Eigen::VectorXd measure_on(const Model& model, Data<double>& d, const VehicleParams& p, const ModelConfig& cfg,
+                           const SensorSet& set, const State& X, const Input& u) {
   State Xd = State::Zero();
-  if (set_.needs_state_derivative()) {
-    Data<double> d;
-    Xd = h<double>(model_, d, X, Input(u));  // X_dot = h(X, u) on the held model
-  }
-  return output_map<double>(p_, cfg_, set_, X, Xd);  // = moto::measure (sensors.hpp)
+  if (set.needs_state_derivative()) Xd = h<double>(model, d, X, u);  // X_dot = h(X, u) on the held model
+  return output_map<double>(p, cfg, set, X, Xd);                     // = moto::measure (sensors.hpp)
+}
+}  // namespace
+
+Eigen::VectorXd JourdainKalmanModel::measure(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
+  Data<double> d;
+  return measure_on(model_, d, p_, cfg_, set_, State(x), Input(u));
+}
+
+void JourdainKalmanModel::measure_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& u_, Eigen::MatrixXd& Z) const {
+  const Input u = u_;
+  Z.resize(set_.size(), X.cols());
+  Data<double> d;  // one workspace for every point
+  for (Eigen::Index i = 0; i < X.cols(); ++i) Z.col(i) = measure_on(model_, d, p_, cfg_, set_, State(X.col(i)), u);
 }
 
 KalmanOutput JourdainKalmanModel::output(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
@@ -213,13 +232,29 @@ KalmanOutput JourdainKalmanModel::output(const Eigen::VectorXd& x, const Eigen::
 }  // namespace moto::obs
 
 namespace moto::obs::detail {
+namespace {
+[[noreturn]] void throw_not_pd(const Eigen::MatrixXd& P, const char* filter, const char* step, const char* why) {
+  throw std::runtime_error(std::string(filter) + ": " + step + ": covariance is not positive definite (" + why +
+                           ", min diagonal " + std::to_string(P.diagonal().minCoeff()) + ")");
+}
+}  // namespace
 Eigen::MatrixXd symmetric_pd(const Eigen::MatrixXd& P, const char* filter, const char* step) {
-  const Eigen::MatrixXd S = 0.5 * (P + P.transpose());  // explicit symmetrisation
-  const Eigen::LLT<Eigen::MatrixXd> llt(S);
-  if (!S.allFinite() || llt.info() != Eigen::Success)
-    throw std::runtime_error(std::string(filter) + ": " + step + ": covariance is not positive definite (LLT failed, " +
-                             "min diagonal " + std::to_string(S.diagonal().minCoeff()) + ")");
+  Eigen::MatrixXd S = P;
+  symmetrize_checked(S, filter, step);
+  Eigen::LLT<Eigen::MatrixXd> llt(S.rows());
+  factor_pd(S, llt, filter, step);
   return S;
+}
+void symmetrize_checked(Eigen::MatrixXd& P, const char* filter, const char* step) {
+  const Eigen::Index r = P.rows();
+  for (Eigen::Index j = 0; j < r; ++j)
+    for (Eigen::Index i = j + 1; i < r; ++i) P(i, j) = P(j, i) = 0.5 * (P(i, j) + P(j, i));  // explicit symmetrisation
+  if (!P.allFinite()) throw_not_pd(P, filter, step, "non-finite entry");
+  if (r > 0 && !(P.diagonal().minCoeff() > 0.0)) throw_not_pd(P, filter, step, "non-positive diagonal");
+}
+void factor_pd(const Eigen::MatrixXd& P, Eigen::LLT<Eigen::MatrixXd>& llt, const char* filter, const char* step) {
+  llt.compute(P);
+  if (llt.info() != Eigen::Success) throw_not_pd(P, filter, step, "LLT failed");
 }
 void check_size(Eigen::Index got, Eigen::Index want, const char* filter, const char* what) {
   if (got != want)

@@ -132,8 +132,8 @@ void UnscentedKalmanFilter::predict() {
 
 void UnscentedKalmanFilter::update(const Eigen::VectorXd& u, const Eigen::VectorXd& y) {
   const Eigen::MatrixXd X = sigma_points(x_, S_prior_);
-  Eigen::MatrixXd Z(model_->outputs(), X.cols());
-  for (Eigen::Index i = 0; i < X.cols(); ++i) Z.col(i) = model_->measure(X.col(i), u);
+  Eigen::MatrixXd Z;
+  model_->measure_points(X, u, Z);  // Z_i = g(chi_i, u_k)
   const Eigen::VectorXd z = weighted_mean(Z);
   const Eigen::MatrixXd Sy = sqrt_sum(Z, z, sqrt_Rd_, "innovation covariance");
   const Eigen::MatrixXd dX = X.colwise() - x_, dZ = Z.colwise() - z;

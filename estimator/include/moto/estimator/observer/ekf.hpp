@@ -16,8 +16,11 @@
 //     x_{k|k}   = x_{k|k-1} + K nu
 //     P_{k|k}   = (I - K C) P_{k|k-1} (I - K C)^T + K Rd K^T          (Joseph form)
 //   At k = 0 the prior (x_{0|-1}, P_{0|-1}) is the initial estimate and there is no prediction.
-//   After each covariance step P is symmetrised ((P + P^T) / 2) and checked positive definite
-//   by LLT; a failure throws std::runtime_error naming the filter and the step.
+//   After each covariance step P is symmetrised ((P + P^T) / 2) and checked finite with a positive
+//   diagonal; S and P_{k|k} are checked positive definite by their LLT (that of S is the one the
+//   gain needs; P_{k|k-1} = Phi P_{k-1|k-1} Phi^T + Qd is PD whenever P_{k-1|k-1} is, e^{A dt}
+//   being invertible and Qd PSD). A failure throws std::runtime_error naming the filter and the step.
+//   Every workspace is a member sized at the first step: no allocation afterwards beyond the model's.
 //
 // Inputs of step(): u_k (p entries, model input units), y_k (m entries, output units).
 // Output: x_{k|k} (n entries); covariance(): P_{k|k}; prior_covariance(): P_{k|k-1}; gain(): K.
@@ -29,6 +32,7 @@
 
 #include <memory>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "moto/estimator/observer/kalman_model.hpp"
@@ -69,6 +73,15 @@ class ExtendedKalmanFilter {
   Eigen::VectorXd nu_;       ///< m
   detail::SampleClock clock_;  ///< u_{k-1}, sample count
   KalmanLinearization lin_;    ///< the last prediction's evaluation (its C serves the update)
+  Eigen::MatrixXd S_;          ///< m x m, innovation covariance C P C^T + Rd
+  Eigen::MatrixXd PCt_;        ///< n x m, P_{k|k-1} C^T
+  Eigen::MatrixXd Kt_;         ///< m x n, K^T
+  Eigen::MatrixXd IKC_;        ///< n x n, I - K C
+  Eigen::MatrixXd KR_;         ///< n x m, K Rd
+  Eigen::MatrixXd Ct_;         ///< n x m, C^T
+  Eigen::MatrixXd work_;       ///< n x n, Phi P or (I - K C) P_{k|k-1}
+  Eigen::MatrixXd workT_;      ///< n x n, (Phi P)^T or (I - K C)^T
+  Eigen::LLT<Eigen::MatrixXd> llt_S_, llt_P_;  ///< factors of S (gain) and of P_{k|k} (PD check)
   bool have_lin_ = false;      ///< lin_ is from a prediction of this estimate (not before the first)
 };
 

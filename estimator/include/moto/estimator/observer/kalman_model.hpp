@@ -15,6 +15,7 @@
 // JourdainKalmanModel (eq. (40c) with the sensor map y = g(X, h(X, u))) implement it.
 #pragma once
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "moto/estimator/dynamics/model.hpp"
@@ -75,6 +76,9 @@ class KalmanModel {
   /// use the linearization at x for every point (JourdainKalmanModel). Y and Qd are resized.
   virtual void propagate_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                                 Eigen::MatrixXd& Y, Eigen::MatrixXd& Qd) const;
+  /// Sigma-point measurement: Z.col(i) = g(X.col(i), u) for the columns of X (n x N); Z (m x N) is
+  /// resized. The default calls measure per column; JourdainKalmanModel shares one workspace.
+  virtual void measure_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& u, Eigen::MatrixXd& Z) const;
 };
 
 /// Rd = R / dt: covariance of the sample of a continuous white noise of spectral density R
@@ -134,8 +138,8 @@ Jacobians jacobians(const VehicleParams& p, const ModelConfig& cfg, bool state, 
 ///    tyres [1/s] (the fastest tyre-relaxation eigenvalue V/sigma, eq. (9) as corrected), at the
 ///    state propagated: the plant of the consistency tests and the yardstick of f;
 ///  - Q = process_weights(weights), R = measurement_weights(weights, set), Rd = R / dt.
-/// Every call evaluates on one Model held by the object with workspaces on the stack (const and
-/// thread-safe).
+/// Every call evaluates on one Model held by the object with workspaces on the stack, the Jacobian
+/// workspace one per thread (const and thread-safe).
 class JourdainKalmanModel final : public KalmanModel {
  public:
   /// h lambda_fast per substep: at z = h lambda = -0.5 RK4's amplification R(z) is within 2.8e-4
@@ -162,6 +166,8 @@ class JourdainKalmanModel final : public KalmanModel {
   /// One Jacobian evaluation at x and one h per column of X (n x N).
   void propagate_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                         Eigen::MatrixXd& Y, Eigen::MatrixXd& Qd) const override;
+  /// measure per column of X (n x N) on one Data workspace.
+  void measure_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& u, Eigen::MatrixXd& Z) const override;
   /// The reference flow of eq. (40c) over dt with u held (RK4, substeps(x) substeps), n [state units].
   Eigen::VectorXd flow(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const;
   /// RK4 substeps used by flow() at state x.
@@ -188,6 +194,12 @@ namespace moto::obs::detail {
 /// (P + P^T) / 2, checked positive definite by LLT. Throws std::runtime_error
 /// "<filter>: <step>: covariance is not positive definite (...)" otherwise, or on a non-finite entry.
 Eigen::MatrixXd symmetric_pd(const Eigen::MatrixXd& P, const char* filter, const char* step);
+/// P <- (P + P^T) / 2 in place (P: r x r); throws std::runtime_error "<filter>: <step>: covariance is
+/// not positive definite (...)" unless every entry is finite and the diagonal positive (necessary
+/// conditions of PD, O(r^2)).
+void symmetrize_checked(Eigen::MatrixXd& P, const char* filter, const char* step);
+/// llt <- LLT of the symmetric P (r x r); throws as symmetric_pd if it fails (P not PD).
+void factor_pd(const Eigen::MatrixXd& P, Eigen::LLT<Eigen::MatrixXd>& llt, const char* filter, const char* step);
 /// Checks the sizes of x0 (n), P0 (n x n), u (p) or y (m) against the model; throws std::invalid_argument.
 void check_size(Eigen::Index got, Eigen::Index want, const char* filter, const char* what);
 /// check_size of a prior x0 (n), P0 (n x n); returns P0 through symmetric_pd.
