@@ -24,6 +24,8 @@ target_compile_options(moto_simbody_headers INTERFACE -UNDEBUG)
 target_compile_features(moto_simbody_headers INTERFACE cxx_std_17)
 
 add_library(moto_reference_sim
+  src/run_budget.cpp
+  src/gravity_element.cpp
   src/sampled_loop.cpp
   src/relaxed_tyre_element.cpp
   src/inertia_check.cpp

@@ -48,7 +48,9 @@ void run_scenario(const SimulateArgs& a) {
   if (ec || !std::filesystem::is_directory(a.out))
     throw InputError("--out", "", a.out + ": cannot create the output directory" + (ec ? " (" + ec.message() + ")" : ""));
   const std::string log = (std::filesystem::path(a.out) / "truth.csv").string();
-  const runs::RunRecord r = runs::run_plant(plant, s);
+  runs::RunOptions ro;  // the budget options reach the Simbody plants too (docs/reliability.md sec. 2)
+  ro.budgets = {a.budgets.max_evaluations_per_second, a.budgets.max_evaluations, a.budgets.max_wall_seconds};
+  const runs::RunRecord r = runs::run_plant(plant, s, ro);
   runs::write_truth_log(log, r);
   const runs::RunStatus& status = r.status;
   std::cerr << "moto simulate: " << s.name << " on " << a.engine << ": " << to_string(status.status)

@@ -9,13 +9,16 @@
 
 #include <Simbody.h>
 
+#include "body_table.hpp"
+
 namespace moto::sim::detail {
 
 class InputActuatorElement : public SimTK::Force::Custom::Implementation {
  public:
-  /// `forces` and `matter` must outlive the element (members of the plant's system).
+  /// `forces` and `matter` must outlive the element (members of the plant's system); every body
+  /// of `matter` must exist (BodyTable).
   InputActuatorElement(const SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter)
-      : forces_(&forces), matter_(&matter) {}
+      : forces_(&forces), matter_(&matter), body_table_(matter) {}
 
   /// Allocates the input variable (zero inputs by default).
   void realizeTopology(SimTK::State& s) const override {
@@ -33,14 +36,16 @@ class InputActuatorElement : public SimTK::Force::Custom::Implementation {
     SimTK::Value<SimTK::Vec4>::updDowncast(forces_->updDiscreteVariable(s, input_ix_)) = u;
   }
   const SimTK::Vec4& getInputs(const SimTK::State& s) const {
-    return SimTK::Value<SimTK::Vec4>::downcast(forces_->getDiscreteVariable(s, input_ix_));
+    // static_cast: the variable is ours, allocated as Value<Vec4> (the checked downcast is a
+    // dynamic_cast without NDEBUG, once per realization).
+    return static_cast<const SimTK::Value<SimTK::Vec4>&>(forces_->getDiscreteVariable(s, input_ix_)).get();
   }
 
  protected:
   /// Adds the actuator torques and forces at state s (Velocity stage) to the Simbody force vectors.
   virtual void applyForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                            SimTK::Vector& mobility_forces) const = 0;
-  const SimTK::MobilizedBody& body(SimTK::MobilizedBodyIndex i) const { return matter_->getMobilizedBody(i); }
+  const SimTK::MobilizedBody& body(SimTK::MobilizedBodyIndex i) const { return body_table_[i]; }
   /// Generalized speed of a one-dof mobilizer (Pin: [rad/s]).
   double speed(const SimTK::State& s, SimTK::MobilizedBodyIndex i) const { return body(i).getOneU(s, 0); }
 
@@ -48,6 +53,7 @@ class InputActuatorElement : public SimTK::Force::Custom::Implementation {
   const SimTK::SimbodyMatterSubsystem* matter_;
 
  private:
+  BodyTable body_table_;
   mutable SimTK::DiscreteVariableIndex input_ix_;
 };
 

@@ -5,14 +5,12 @@
 #include "moto/simbody/plant.hpp"
 #include "moto/simbody/plant_sensors.hpp"
 #include "moto/simbody/simulator.hpp"
+#include "plant_with_simulator.hpp"
 
 namespace moto::sim {
 
-struct MatchedSimulation::Impl {
-  Plant plant;
-  Simulator simulator;  // refers to `plant`, which the Impl keeps at a fixed address
-  Impl(const VehicleParams& p, const ModelConfig& cfg, const SimulatorOptions& opt)
-      : plant(p, cfg), simulator(plant, opt) {}
+struct MatchedSimulation::Impl : detail::PlantWithSimulator<Plant, Simulator> {
+  using PlantWithSimulator::PlantWithSimulator;
 };
 
 MatchedSimulation::MatchedSimulation(const VehicleParams& p, const ModelConfig& cfg, const SimulatorOptions& opt)

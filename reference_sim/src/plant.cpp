@@ -8,6 +8,7 @@
 #include "actuator_force_element.hpp"
 #include "moto/reference_sim/inertia_check.hpp"
 #include "simtk_convert.hpp"
+#include "gravity_element.hpp"
 #include "simtk_support.hpp"
 #include "tyre_force_element.hpp"
 
@@ -74,7 +75,7 @@ struct Plant::Impl {
     bodies = {carriage.getMobilizedBodyIndex(), rear.getMobilizedBodyIndex(), rear_wheel.getMobilizedBodyIndex(),
               front.getMobilizedBodyIndex(), front_wheel.getMobilizedBodyIndex()};
 
-    SimTK::Force::Gravity(forces, matter, -SimTK::ZAxis, p.g);  // docs/model.md sec. 1: g along -z
+    detail::add_force<detail::GravityElement>(forces, matter, p.g);  // docs/model.md sec. 1: g along -z
     tyre = detail::add_force<TyreForceElement>(forces, forces, matter, bodies, p, cfg, loads);
     act = detail::add_force<ActuatorForceElement>(forces, forces, matter, bodies, p, cfg);
     model_state = sys.model_state();

@@ -12,6 +12,7 @@
 #include "realistic_suspension_element.hpp"
 #include "realistic_tyre_element.hpp"
 #include "simtk_convert.hpp"
+#include "gravity_element.hpp"
 #include "simtk_support.hpp"
 
 namespace moto::sim {
@@ -164,7 +165,7 @@ struct RealisticPlant::Impl {
     loads = detail::eq10_loads(sys.system, sys.matter, sys.system.getDefaultState(), p.vehicle);
     geo = static_sag(p, loads, layout.p_GroPivot_Gr);
 
-    SimTK::Force::Gravity(sys.forces, sys.matter, -SimTK::ZAxis, p.vehicle.g);
+    detail::add_force<detail::GravityElement>(sys.forces, sys.matter, p.vehicle.g);  // first, as Force::Gravity was
     tyre = detail::add_force<RealisticTyreElement>(sys.forces, sys.forces, sys.matter, bodies, p, cfg, loads.F_fz,
                                                    loads.F_rz);
     susp = detail::add_force<RealisticSuspensionElement>(sys.forces, sys.matter, bodies, p, cfg, geo);

@@ -6,14 +6,12 @@
 #include "moto/simbody/realistic_plant.hpp"
 #include "moto/simbody/realistic_simulator.hpp"
 #include "moto/simbody/realistic_start.hpp"
+#include "plant_with_simulator.hpp"
 
 namespace moto::sim {
 
-struct RealisticSimulation::Impl {
-  RealisticPlant plant;
-  RealisticSimulator simulator;  // refers to `plant`, which the Impl keeps at a fixed address
-  Impl(const RealisticParams& p, const RealisticConfig& cfg, const SimulatorOptions& opt)
-      : plant(p, cfg), simulator(plant, opt) {}
+struct RealisticSimulation::Impl : detail::PlantWithSimulator<RealisticPlant, RealisticSimulator> {
+  using PlantWithSimulator::PlantWithSimulator;
 };
 
 RealisticSimulation::RealisticSimulation(const RealisticParams& p, const RealisticConfig& cfg,

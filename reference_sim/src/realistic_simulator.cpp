@@ -135,6 +135,10 @@ RealisticRun RealisticSimulator::run(double t_end, const Rider& rider) {
                     SimTK::Integrator::getTerminationReasonString(integ.getTerminationReason());
     }
     m.ended = end != detail::LoopEnd::reached_t_end;
+  } catch (const detail::BudgetExceeded& e) {  // the message names the budget and its option
+    out.status = SimStatus::integrator_failure;
+    out.message = e.what();
+    m.ended = true;
   } catch (const std::exception& e) {
     out.status = SimStatus::integrator_failure;
     out.message = std::string("integrator failure at t = ") + std::to_string(integ.getTime()) + " s: " + e.what();

@@ -21,7 +21,7 @@ void spring(double x, double preload, double k, double travel, double k_stop, do
 RealisticSuspensionElement::RealisticSuspensionElement(const SimTK::SimbodyMatterSubsystem& matter,
                                                        const RealisticBodies& bodies, const RealisticParams& p,
                                                        const RealisticConfig& cfg, const SuspensionGeometry& geo)
-    : matter_(&matter), bodies_(bodies), fork_(p.fork), arm_(p.swing_arm), geo_(geo), active_(cfg.suspension),
+    : body_table_(matter), bodies_(bodies), fork_(p.fork), arm_(p.swing_arm), geo_(geo), active_(cfg.suspension),
       damping_(cfg.damping) {}
 
 SuspensionSample RealisticSuspensionElement::evaluate(const SimTK::State& s) const {
@@ -33,8 +33,8 @@ SuspensionSample RealisticSuspensionElement::evaluate(const SimTK::State& s) con
     r.arm_force = geo_.arm_static_force;
     return r;
   }
-  const SimTK::MobilizedBody& lower = matter_->getMobilizedBody(bodies_.lower_fork);
-  const SimTK::MobilizedBody& arm = matter_->getMobilizedBody(bodies_.swing_arm);
+  const SimTK::MobilizedBody& lower = body(bodies_.lower_fork);
+  const SimTK::MobilizedBody& arm = body(bodies_.swing_arm);
   r.fork_travel = lower.getOneQ(s, 0) + geo_.fork_sag;
   r.fork_rate = lower.getOneU(s, 0);
   r.arm_travel = arm_.length * arm.getOneQ(s, 0) + geo_.arm_sag;
@@ -54,8 +54,8 @@ void RealisticSuspensionElement::calcForce(const SimTK::State& s, SimTK::Vector_
                                            SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const {
   if (!active_) return;
   const SuspensionSample r = evaluate(s);
-  matter_->getMobilizedBody(bodies_.lower_fork).applyOneMobilityForce(s, 0, -r.fork_force, mobility_forces);
-  matter_->getMobilizedBody(bodies_.swing_arm)
+  body(bodies_.lower_fork).applyOneMobilityForce(s, 0, -r.fork_force, mobility_forces);
+  body(bodies_.swing_arm)
       .applyOneMobilityForce(s, 0, -r.arm_force * arm_.length, mobility_forces);
 }
 

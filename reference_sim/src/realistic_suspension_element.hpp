@@ -2,6 +2,7 @@
 // moto/reference_sim/realistic_suspension_element.hpp.
 #pragma once
 
+#include "body_table.hpp"
 #include "moto/simbody/realistic_bodies.hpp"
 #include "moto/reference_sim/realistic_params.hpp"
 #include "moto/simbody/realistic_suspension_element.hpp"  // SuspensionSample
@@ -19,7 +20,9 @@ class RealisticSuspensionElement : public SimTK::Force::Custom::Implementation {
   SuspensionSample evaluate(const SimTK::State& s) const;
 
  private:
-  const SimTK::SimbodyMatterSubsystem* matter_;
+  const SimTK::MobilizedBody& body(SimTK::MobilizedBodyIndex i) const { return body_table_[i]; }
+
+  detail::BodyTable body_table_;
   RealisticBodies bodies_;
   ForkParams fork_;
   SwingArmParams arm_;

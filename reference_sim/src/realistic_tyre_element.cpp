@@ -63,9 +63,13 @@ void RealisticTyreElement::slip_forces(int k, RealisticContact& c) const {
   c.Fy_ss = ss.Fy * scale;
 }
 
-RealisticContact RealisticTyreElement::evaluate_one(const State& s, int k, const Vec4& F) const {
+void RealisticTyreElement::realizeTopology(State& s) const {
+  RelaxedTyreElement::realizeTopology(s);
+  kinematics_.allocate(*forces_, s);
+}
+
+RealisticContact RealisticTyreElement::contact_kinematics(const State& s, int k) const {
   const WheelParams& w = wheel_params_[k];
-  const Vec3 z(0, 0, 1);
   const MobilizedBody& w_body = wheel(k);  // one lookup each: body look-ups are checked casts with -UNDEBUG
   RealisticContact c;
   detail::contact_frame(s, w_body, c);
@@ -73,18 +77,26 @@ RealisticContact RealisticTyreElement::evaluate_one(const State& s, int k, const
   detail::contact_slips(s, w_body, carrier(k), w.radius, cfg_.model.v_min, c);  // at P on the crown
   c.gamma = -std::asin(std::clamp(c.k_w_O[2], -1.0, 1.0));
   slip_forces(k, c);
-  detail::relax(w, F, k, c);
+  return c;
+}
+
+void RealisticTyreElement::apply_relaxed(const Vec4& F, int k, RealisticContact& c) const {
+  const Vec3 z(0, 0, 1);
+  detail::relax(wheel_params_[k], F, k, c);
   if (cfg_.slip_forces && cfg_.rolling_resistance)
     c.F_roll = -carcass_[k].rolling_resistance * c.Fz * std::tanh(c.V_cx / roll_sign_speed_);
   const double Fx_applied = cfg_.slip_forces ? c.Fx + c.F_roll : 0.0;
   const double Fy_applied = cfg_.slip_forces ? c.Fy : 0.0;
   c.F_O = Fx_applied * c.t_O + Fy_applied * c.n_O + c.Fz * z;
-  return c;
 }
 
 std::array<RealisticContact, 2> RealisticTyreElement::evaluate(const State& s) const {
-  const Vec4 F = getRelaxedForces(s);
-  return {evaluate_one(s, kFrontTyre, F), evaluate_one(s, kRearTyre, F)};
+  std::array<RealisticContact, 2> c = kinematics_.get(s, [&](std::array<RealisticContact, 2>& kin) {
+    kin = {contact_kinematics(s, kFrontTyre), contact_kinematics(s, kRearTyre)};
+  });
+  const Vec4 F = getRelaxedForces(s);  // Z states: Stage::Dynamics, so not in the cache
+  for (int k = 0; k < 2; ++k) apply_relaxed(F, k, c[k]);
+  return c;
 }
 
 Vec4 RealisticTyreElement::relaxedForceRatesOf(const State& s) const {

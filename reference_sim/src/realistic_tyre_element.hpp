@@ -11,6 +11,7 @@
 #include "moto/reference_sim/realistic_params.hpp"
 #include "moto/simbody/realistic_tyre_element.hpp"  // RealisticContact
 #include "relaxed_tyre_element.hpp"
+#include "velocity_cache.hpp"
 
 namespace moto::sim {
 
@@ -23,6 +24,7 @@ class RealisticTyreElement : public detail::RelaxedTyreElement {
                        double F_fz_static, double F_rz_static);
 
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;  ///< [J] tyre springs
+  void realizeTopology(SimTK::State& s) const override;  ///< the Z states and the kinematics cache
 
   std::array<RealisticContact, 2> evaluate(const SimTK::State& s) const;  ///< front, rear (Velocity stage)
 
@@ -30,7 +32,11 @@ class RealisticTyreElement : public detail::RelaxedTyreElement {
   SimTK::Vec4 relaxedForceRatesOf(const SimTK::State& s) const override;
   /// Each tyre's force at the wheel's material point on the road below P (centre of the patch).
   void applyContactForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const override;
-  RealisticContact evaluate_one(const SimTK::State& s, int k, const SimTK::Vec4& F) const;
+  /// The part of tyre k's record that depends on q and u only (geometry, load, slips, steady-state
+  /// forces), evaluated once per state through kinematics_.
+  RealisticContact contact_kinematics(const SimTK::State& s, int k) const;
+  /// Completes tyre k's record with the relaxed forces F [N] (X order): rates, rolling resistance, F_O.
+  void apply_relaxed(const SimTK::Vec4& F, int k, RealisticContact& c) const;
   /// Contact point on the crown, penetration and its rate, normal load and spring energy of tyre k.
   void carcass_contact(const SimTK::State& s, const SimTK::MobilizedBody& w_body, int k, RealisticContact& c) const;
   /// Steady-state slip forces of tyre k at the law's load (dynamic or eq. (10)); the law is specified in tyre.hpp.
@@ -41,6 +47,7 @@ class RealisticTyreElement : public detail::RelaxedTyreElement {
   double roll_sign_speed_;        ///< [m/s] smooth sign of V_cx in the rolling resistance
   double F_static_[2];            ///< [N] eq. (10) loads, used by the law when cfg.static_law_loads
   RealisticConfig cfg_;
+  mutable detail::VelocityCache<std::array<RealisticContact, 2>> kinematics_;  ///< front, rear
 };
 
 }  // namespace moto::sim

@@ -7,7 +7,7 @@ RelaxedTyreElement::RelaxedTyreElement(const SimTK::GeneralForceSubsystem& force
                                        const SimTK::SimbodyMatterSubsystem& matter,
                                        SimTK::MobilizedBodyIndex front_wheel, SimTK::MobilizedBodyIndex rear_wheel,
                                        SimTK::MobilizedBodyIndex front_carrier, SimTK::MobilizedBodyIndex rear_carrier)
-    : forces_(&forces), matter_(&matter), wheel_{front_wheel, rear_wheel}, carrier_{front_carrier, rear_carrier} {}
+    : forces_(&forces), matter_(&matter), body_table_(matter), wheel_{front_wheel, rear_wheel}, carrier_{front_carrier, rear_carrier} {}
 
 void RelaxedTyreElement::realizeTopology(SimTK::State& s) const { z0_ = forces_->allocateZ(s, SimTK::Vector(4, 0.0)); }
 

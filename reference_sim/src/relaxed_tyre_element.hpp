@@ -11,6 +11,8 @@
 
 #include <Simbody.h>
 
+#include "body_table.hpp"
+
 #include "moto/estimator/vehicle_params.hpp"  // WheelParams
 
 namespace moto::sim::detail {
@@ -22,7 +24,8 @@ constexpr int kFrontTyre = 0, kRearTyre = 1;
 class RelaxedTyreElement : public SimTK::Force::Custom::Implementation {
  public:
   /// `forces` and `matter` must outlive the element; wheels and carriers: mobilized bodies of
-  /// the front and rear wheel and of the bodies carrying their axles (slips use the carrier).
+  /// the front and rear wheel and of the bodies carrying their axles (slips use the carrier);
+  /// every body of `matter` must exist (BodyTable).
   RelaxedTyreElement(const SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter,
                      SimTK::MobilizedBodyIndex front_wheel, SimTK::MobilizedBodyIndex rear_wheel,
                      SimTK::MobilizedBodyIndex front_carrier, SimTK::MobilizedBodyIndex rear_carrier);
@@ -47,13 +50,14 @@ class RelaxedTyreElement : public SimTK::Force::Custom::Implementation {
   /// [N/s] d/dt [F_fx, F_rx, F_fy, F_ry] at state s (Velocity stage), docs/model.md sec. 8.
   virtual SimTK::Vec4 relaxedForceRatesOf(const SimTK::State& s) const = 0;
 
-  const SimTK::MobilizedBody& wheel(int k) const { return matter_->getMobilizedBody(wheel_[k]); }
-  const SimTK::MobilizedBody& carrier(int k) const { return matter_->getMobilizedBody(carrier_[k]); }
+  const SimTK::MobilizedBody& wheel(int k) const { return body_table_[wheel_[k]]; }
+  const SimTK::MobilizedBody& carrier(int k) const { return body_table_[carrier_[k]]; }
 
   const SimTK::GeneralForceSubsystem* forces_;
   const SimTK::SimbodyMatterSubsystem* matter_;
 
  private:
+  BodyTable body_table_;
   SimTK::MobilizedBodyIndex wheel_[2], carrier_[2];  ///< front, rear
   mutable SimTK::ZIndex z0_;                         ///< first of our 4 Z slots in the force subsystem
 };

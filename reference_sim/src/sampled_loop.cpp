@@ -40,8 +40,11 @@ IntegratorStats integrator_stats(const SimTK::Integrator& i, long reinitializati
 }
 
 SampledLoop::SampledLoop(const SimTK::MultibodySystem& system, const SimulatorOptions& opt, bool every_internal_step)
-    : opt_(opt), integ_(make_integrator(system, opt)) {
-  if (every_internal_step) integ_->setReturnEveryInternalStep(true);
+    : opt_(opt), integ_(make_integrator(system, opt)), budget_(opt) {
+  if (every_internal_step)
+    integ_->setReturnEveryInternalStep(true);
+  else
+    integ_->setInternalStepLimit(kStepsPerReturn);  // stepTo returns ReachedStepLimit: the loop goes on
 }
 
 void SampledLoop::initialize(const SimTK::State& s) {
@@ -49,6 +52,7 @@ void SampledLoop::initialize(const SimTK::State& s) {
   next_sample_ = next_control_ = reinits_ = 0;
   integ_->initialize(s);
   integ_->resetAllStatistics();
+  budget_.start();
 }
 
 void SampledLoop::skip_passed_instants(double t_start) {
@@ -78,6 +82,7 @@ LoopEnd SampledLoop::run(double t_end, const LoopHooks& hooks) {
     if ((ts <= t_end || same_time(ts, t_end)) && same_time(t, ts)) {
       hooks.sample(integ.getState());
       ++next_sample_;
+      budget_.next_interval(integ.getNumRealizations());
     }
     if (hooks.stop && hooks.stop(integ.getState())) return LoopEnd::stopped;
     if (t >= t_end || same_time(t, t_end)) return LoopEnd::reached_t_end;
@@ -87,6 +92,7 @@ LoopEnd SampledLoop::run(double t_end, const LoopHooks& hooks) {
     double scheduled = hooks.control ? std::min(control_time(next_control_), t_end) : t_end;
     scheduled = std::max(scheduled, t);
     const SimTK::Integrator::SuccessfulStepStatus status = integ.stepTo(report, scheduled);
+    budget_.check(integ.getTime(), integ.getNumRealizations());
     if (status == SimTK::Integrator::EndOfSimulation &&
         integ.getTerminationReason() != SimTK::Integrator::ReachedFinalTime)
       return LoopEnd::integrator_ended;

@@ -12,6 +12,7 @@
 #include <Simbody.h>
 
 #include "moto/simbody/simulator.hpp"  // SimulatorOptions, IntegratorStats
+#include "run_budget.hpp"
 
 namespace moto::sim::detail {
 
@@ -48,7 +49,14 @@ class SampledLoop {
   /// Integrates to t_end [s] (never beyond, so runs can be chained): the control hook at every
   /// control instant in [t_now, t_end), the sample hook at every sample instant in [t_now, t_end]
   /// not recorded yet. integrator_ended: the integrator reported the end of the simulation.
+  /// The budgets of opt (run_budget.hpp) are checked at every return of the integrator (every
+  /// internal step with every_internal_step, else at least every kStepsPerReturn steps and at every
+  /// sample and control instant); exceeding one throws BudgetExceeded.
   LoopEnd run(double t_end, const LoopHooks& hooks);
+
+  /// Internal steps after which the integrator returns to the loop at the latest (so that the
+  /// budgets are checked inside a long sample interval); a normal interval takes a few steps.
+  static constexpr int kStepsPerReturn = 1000;
 
   const SimTK::Integrator& integrator() const { return *integ_; }
   IntegratorStats stats() const { return integrator_stats(*integ_, reinits_); }
@@ -61,6 +69,7 @@ class SampledLoop {
 
   SimulatorOptions opt_;
   std::unique_ptr<SimTK::Integrator> integ_;
+  RunBudget budget_;
   double t0_ = 0.0;
   long next_sample_ = 0;   ///< index k of the next sample instant t0 + k Ts
   long next_control_ = 0;  ///< index k of the next control instant t0 + k Tc

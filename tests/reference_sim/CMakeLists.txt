@@ -28,6 +28,8 @@ moto_add_realistic_test(realistic_plant_turn_test moto::rider)
 moto_add_realistic_test(realistic_simulator_falls_test moto::runs moto::rider)
 # Sensor signals from the plants' own kinematics; drives both plants through moto::runs.
 moto_add_realistic_test(plant_sensors_test moto::runs)
+# Budgets of the Simbody runs and the status line of a stopped run's truth log.
+moto_add_realistic_test(sampled_loop_budget_test moto::runs moto::rider)
 
 # No header of estimator/, bridge/ or reference_sim/include includes a Simbody header (the NDEBUG
 # boundary of docs/architecture.md): a source scan, no build needed.

@@ -16,6 +16,7 @@
 
 #include "moto/reference_sim/sim_types.hpp"  // Rider, SimulatorOptions
 #include "moto/rider/scenario.hpp"
+#include "moto/runs/plant.hpp"  // RunBudgets
 #include "moto/runs/run_record.hpp"
 
 namespace moto::runs::detail {
@@ -69,10 +70,13 @@ class SampledRider {
   FullState Z_pending_ = FullState::Zero();
 };
 
-/// The simulator grids of a scenario: control and sample period 1 / f_s.
-inline sim::SimulatorOptions simulator_options(const rider::Scenario& s, double accuracy) {
+/// The simulator grids of a scenario (control and sample period 1 / f_s) and the run's budgets.
+inline sim::SimulatorOptions simulator_options(const rider::Scenario& s, double accuracy, const RunBudgets& b) {
   sim::SimulatorOptions so;
   so.accuracy = accuracy;
+  so.max_evaluations_per_second = b.max_evaluations_per_second;
+  so.max_evaluations = b.max_evaluations;
+  so.max_wall_seconds = b.max_wall_seconds;
   so.sample_period = 1.0 / s.sample_rate;
   so.control_period = 1.0 / s.sample_rate;
   return so;

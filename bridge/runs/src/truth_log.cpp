@@ -10,6 +10,14 @@ namespace moto::runs {
 
 namespace {
 
+/// s on one line: line breaks and tabs become spaces.
+std::string one_line(const std::string& s) {
+  std::string o = s;
+  for (char& c : o)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  return o;
+}
+
 std::string toml_escape(const std::string& s) {
   std::string o;
   for (char c : s) {
@@ -73,6 +81,13 @@ void write_truth_csv(std::ostream& os, const RunRecord& r) {
     put_row(line, s);
     os << line;
   }
+  // A failed or budget-stopped run says so in the file itself, as the Jourdain CSV of
+  // `moto simulate` does (docs/reliability.md sec. 4): one last line after the samples.
+  if (r.status.status == SimStatus::integrator_failure) os << status_line(r.status) << '\n';
+}
+
+std::string status_line(const RunStatus& s) {
+  return "# status: " + std::string(to_string(s.status)) + ": " + one_line(s.message);
 }
 
 void write_truth_log(const std::string& log_path, const RunRecord& r) {

@@ -23,6 +23,13 @@ struct SimulatorOptions {
   double sample_period = 0.01;   ///< [s] output sampling
   double control_period = 0.01;  ///< [s] rider period (100 Hz)
   double max_step = 0.0;         ///< [s] upper bound on internal steps; 0 = integrator default
+  // Budgets of a run (docs/reliability.md sec. 2, the same three as the Jourdain engine's
+  // SimOptions; an evaluation is one Simbody realization, Integrator::getNumRealizations): exceeding
+  // one stops the run with an error naming the budget and its `moto simulate` option.
+  /// Stiffness guard: realizations allowed in one sample interval, max(1000, this x sample_period).
+  double max_evaluations_per_second = 1e6;
+  long max_evaluations = 100'000'000;  ///< step budget: realizations since initialize()
+  double max_wall_seconds = 600.0;     ///< [s] wall-clock budget since initialize()
 };
 
 /// Integrator statistics since the last initialize() (Simbody's counters).

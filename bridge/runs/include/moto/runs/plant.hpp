@@ -18,11 +18,23 @@
 
 namespace moto::runs {
 
+/// The budgets of a run on a Simbody plant (docs/reliability.md sec. 2; the Jourdain engine's
+/// three, SimOptions, with an evaluation = one Simbody realization). Exceeding one ends the run as
+/// integrator_failure with a message naming the budget and its `moto simulate` option.
+struct RunBudgets {
+  double max_evaluations_per_second = 1e6;  ///< stiffness guard: max(1000, this x sample period) per sample interval
+  long max_evaluations = 100'000'000;       ///< step budget of the run (--max-evals)
+  double max_wall_seconds = 600.0;          ///< [s] wall-clock budget of the run (--max-wall-seconds)
+};
+
 /// What a consumer asks of one run (the plant's own settings live in the plant object).
 struct RunOptions {
   /// When set, every sample carries y_k, the clean measurements of this set at (X_k, u_k)
   /// (run_record.hpp), from the plant's own kinematics. Not owned; must outlive the call.
   const SensorSet* sensors = nullptr;
+  /// Budgets of the Simbody plants (matched, realistic); the Jourdain plant takes its budgets
+  /// from the scenario's integrator options (rider::Scenario::sim_options).
+  RunBudgets budgets;
 };
 
 class Plant {

@@ -26,8 +26,14 @@ std::vector<std::string> truth_log_columns(const RunRecord& r);
 /// Columns of a Jourdain or matched log (21 + 8 contact columns).
 constexpr std::size_t kTruthLogColumns = 1 + ix::n + 2 + iu::n + icontact::n;
 
-/// The CSV text of r's log (header and one row per sample) onto `os`.
+/// The CSV text of r's log (header and one row per sample) onto `os`; a run that ended as
+/// integrator_failure (a Simbody or Jourdain failure, or a budget exceeded) ends with one more
+/// line, status_line(r.status). A completed run or a fall is the plain table (a fall keeps every
+/// sample up to it and is readable as a log or replay; its status is in the sidecar).
 void write_truth_csv(std::ostream& os, const RunRecord& r);
+
+/// "# status: <status>: <message>" (the message on one line), the last line of a failed run's log.
+std::string status_line(const RunStatus& s);
 
 /// Writes the log to log_path and its status (r.status) to status_path(log_path), both atomically.
 /// Throws std::runtime_error naming the file on an I/O failure (the previous file stays).
