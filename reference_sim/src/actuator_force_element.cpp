@@ -35,9 +35,9 @@ void ActuatorForceElement::applyForces(const State& s, SimTK::Vector_<SimTK::Spa
                                        SimTK::Vector& mobility_forces) const {
   const ActuatorSample a = evaluate(s);
   // A Pin mobility force is a torque about the joint axis on the child and its reaction on the parent.
-  body(bodies_.front_assembly).applyOneMobilityForce(s, 0, a.steer_torque, mobility_forces);
-  body(bodies_.rear_wheel).applyOneMobilityForce(s, 0, a.rear_torque, mobility_forces);
-  body(bodies_.front_wheel).applyOneMobilityForce(s, 0, a.front_torque, mobility_forces);
+  add_mobility_force(bodies_.front_assembly, a.steer_torque, mobility_forces);
+  add_mobility_force(bodies_.rear_wheel, a.rear_torque, mobility_forces);
+  add_mobility_force(bodies_.front_wheel, a.front_torque, mobility_forces);
   // Drag at G_r = [0, 0, h] in the rear-body frame (docs/model.md sec. 6).
   body(bodies_.rear_body).applyForceToBodyPoint(s, Vec3(0, 0, h_), a.F_drag_O, body_forces);
 }

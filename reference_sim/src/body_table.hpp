@@ -23,8 +23,30 @@ class BodyTable {
   const SimTK::MobilizedBody& operator[](SimTK::MobilizedBodyIndex i) const { return *bodies_.at(i); }
   int size() const { return static_cast<int>(bodies_.size()); }  ///< bodies, Ground included
 
+  /// Reads every body's first Q and U index from s (Stage::Model realized for the matter
+  /// subsystem: call from the element's realizeModel). MobilizedBody::getOneQ / getOneU /
+  /// applyOneMobilityForce look them up (findMobilizerQs/Us, checked casts) on every call.
+  void index_coordinates(const SimTK::State& s) const {
+    q0_.clear();
+    u0_.clear();
+    for (const SimTK::MobilizedBody* b : bodies_) {
+      q0_.push_back(b->getFirstQIndex(s));
+      u0_.push_back(b->getFirstUIndex(s));
+    }
+  }
+  /// Coordinate, speed of body i's one-dof mobilizer (Pin [rad], [rad/s]; Slider [m], [m/s]), the
+  /// values MobilizedBody::getOneQ(s, 0) / getOneU(s, 0) return.
+  double q(const SimTK::State& s, SimTK::MobilizedBodyIndex i) const { return s.getQ()[q0_.at(i)]; }
+  double u(const SimTK::State& s, SimTK::MobilizedBodyIndex i) const { return s.getU()[u0_.at(i)]; }
+  /// Adds f to the one mobility of body i, as MobilizedBody::applyOneMobilityForce(s, 0, f, ...).
+  void add_mobility_force(SimTK::MobilizedBodyIndex i, double f, SimTK::Vector& mobility_forces) const {
+    mobility_forces[u0_.at(i)] += f;
+  }
+
  private:
   std::vector<const SimTK::MobilizedBody*> bodies_;  ///< by MobilizedBodyIndex, Ground first
+  mutable std::vector<SimTK::QIndex> q0_;            ///< first Q of each body (index_coordinates)
+  mutable std::vector<SimTK::UIndex> u0_;            ///< first U of each body
 };
 
 }  // namespace moto::sim::detail

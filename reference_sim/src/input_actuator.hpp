@@ -24,6 +24,7 @@ class InputActuatorElement : public SimTK::Force::Custom::Implementation {
   void realizeTopology(SimTK::State& s) const override {
     input_ix_ = forces_->allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<SimTK::Vec4>(SimTK::Vec4(0)));
   }
+  void realizeModel(SimTK::State& s) const override { body_table_.index_coordinates(s); }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
   /// Simbody's hook: the actuators apply body and mobility forces only (applyForces).
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<SimTK::Vec3>&,
@@ -47,7 +48,11 @@ class InputActuatorElement : public SimTK::Force::Custom::Implementation {
                            SimTK::Vector& mobility_forces) const = 0;
   const SimTK::MobilizedBody& body(SimTK::MobilizedBodyIndex i) const { return body_table_[i]; }
   /// Generalized speed of a one-dof mobilizer (Pin: [rad/s]).
-  double speed(const SimTK::State& s, SimTK::MobilizedBodyIndex i) const { return body(i).getOneU(s, 0); }
+  double speed(const SimTK::State& s, SimTK::MobilizedBodyIndex i) const { return body_table_.u(s, i); }
+  /// Torque or force f [N m or N] on the one mobility of body i (and its reaction on the parent).
+  void add_mobility_force(SimTK::MobilizedBodyIndex i, double f, SimTK::Vector& mobility_forces) const {
+    body_table_.add_mobility_force(i, f, mobility_forces);
+  }
 
   const SimTK::GeneralForceSubsystem* forces_;
   const SimTK::SimbodyMatterSubsystem* matter_;

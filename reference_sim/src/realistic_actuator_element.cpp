@@ -45,9 +45,9 @@ void RealisticActuatorElement::applyForces(const State& s, SimTK::Vector_<SimTK:
   const RealisticActuatorSample a = evaluate(s);
   const MobilizedBody& rear = body(bodies_.rear_body);
   const MobilizedBody& rw = body(bodies_.rear_wheel);
-  body(bodies_.front_assembly).applyOneMobilityForce(s, 0, a.steer_torque, mobility_forces);
-  body(bodies_.front_wheel).applyOneMobilityForce(s, 0, a.front_brake_torque, mobility_forces);
-  rw.applyOneMobilityForce(s, 0, a.rear_brake_torque, mobility_forces);
+  add_mobility_force(bodies_.front_assembly, a.steer_torque, mobility_forces);
+  add_mobility_force(bodies_.front_wheel, a.front_brake_torque, mobility_forces);
+  add_mobility_force(bodies_.rear_wheel, a.rear_brake_torque, mobility_forces);
   const Vec3 k_r(rw.getBodyRotation(s).y());
   rw.applyBodyTorque(s, a.drive_torque * k_r, body_forces);
   rear.applyBodyTorque(s, -a.drive_torque * k_r, body_forces);

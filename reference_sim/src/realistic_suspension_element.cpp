@@ -33,12 +33,10 @@ SuspensionSample RealisticSuspensionElement::evaluate(const SimTK::State& s) con
     r.arm_force = geo_.arm_static_force;
     return r;
   }
-  const SimTK::MobilizedBody& lower = body(bodies_.lower_fork);
-  const SimTK::MobilizedBody& arm = body(bodies_.swing_arm);
-  r.fork_travel = lower.getOneQ(s, 0) + geo_.fork_sag;
-  r.fork_rate = lower.getOneU(s, 0);
-  r.arm_travel = arm_.length * arm.getOneQ(s, 0) + geo_.arm_sag;
-  r.arm_rate = arm_.length * arm.getOneU(s, 0);
+  r.fork_travel = body_table_.q(s, bodies_.lower_fork) + geo_.fork_sag;
+  r.fork_rate = body_table_.u(s, bodies_.lower_fork);
+  r.arm_travel = arm_.length * body_table_.q(s, bodies_.swing_arm) + geo_.arm_sag;
+  r.arm_rate = arm_.length * body_table_.u(s, bodies_.swing_arm);
   double Ef = 0, Ea = 0;
   spring(r.fork_travel, fork_.preload, fork_.stiffness, fork_.travel, fork_.stop_stiffness, r.fork_force, Ef);
   spring(r.arm_travel, arm_.preload, arm_.stiffness, arm_.travel, arm_.stop_stiffness, r.arm_force, Ea);
@@ -54,9 +52,8 @@ void RealisticSuspensionElement::calcForce(const SimTK::State& s, SimTK::Vector_
                                            SimTK::Vector_<SimTK::Vec3>&, SimTK::Vector& mobility_forces) const {
   if (!active_) return;
   const SuspensionSample r = evaluate(s);
-  body(bodies_.lower_fork).applyOneMobilityForce(s, 0, -r.fork_force, mobility_forces);
-  body(bodies_.swing_arm)
-      .applyOneMobilityForce(s, 0, -r.arm_force * arm_.length, mobility_forces);
+  body_table_.add_mobility_force(bodies_.lower_fork, -r.fork_force, mobility_forces);
+  body_table_.add_mobility_force(bodies_.swing_arm, -r.arm_force * arm_.length, mobility_forces);
 }
 
 SimTK::Real RealisticSuspensionElement::calcPotentialEnergy(const SimTK::State& s) const {

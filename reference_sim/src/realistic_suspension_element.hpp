@@ -16,12 +16,11 @@ class RealisticSuspensionElement : public SimTK::Force::Custom::Implementation {
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+  void realizeModel(SimTK::State& s) const override { body_table_.index_coordinates(s); }
   /// At state s (Velocity stage). Zero travel/rates when the suspension is locked.
   SuspensionSample evaluate(const SimTK::State& s) const;
 
  private:
-  const SimTK::MobilizedBody& body(SimTK::MobilizedBodyIndex i) const { return body_table_[i]; }
-
   detail::BodyTable body_table_;
   RealisticBodies bodies_;
   ForkParams fork_;
