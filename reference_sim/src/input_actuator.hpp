@@ -9,18 +9,22 @@
 
 #include <Simbody.h>
 
+#include "body_table.hpp"
+
 namespace moto::sim::detail {
 
 class InputActuatorElement : public SimTK::Force::Custom::Implementation {
  public:
-  /// `forces` and `matter` must outlive the element (members of the plant's system).
+  /// `forces` and `matter` must outlive the element (members of the plant's system); every body
+  /// of `matter` must exist (BodyTable).
   InputActuatorElement(const SimTK::GeneralForceSubsystem& forces, const SimTK::SimbodyMatterSubsystem& matter)
-      : forces_(&forces), matter_(&matter) {}
+      : forces_(&forces), matter_(&matter), body_table_(matter) {}
 
   /// Allocates the input variable (zero inputs by default).
   void realizeTopology(SimTK::State& s) const override {
     input_ix_ = forces_->allocateDiscreteVariable(s, SimTK::Stage::Dynamics, new SimTK::Value<SimTK::Vec4>(SimTK::Vec4(0)));
   }
+  void realizeModel(SimTK::State& s) const override { body_table_.index_coordinates(s); }
   SimTK::Real calcPotentialEnergy(const SimTK::State&) const override { return 0.0; }
   /// Simbody's hook: the actuators apply body and mobility forces only (applyForces).
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<SimTK::Vec3>&,
@@ -33,21 +37,28 @@ class InputActuatorElement : public SimTK::Force::Custom::Implementation {
     SimTK::Value<SimTK::Vec4>::updDowncast(forces_->updDiscreteVariable(s, input_ix_)) = u;
   }
   const SimTK::Vec4& getInputs(const SimTK::State& s) const {
-    return SimTK::Value<SimTK::Vec4>::downcast(forces_->getDiscreteVariable(s, input_ix_));
+    // static_cast: the variable is ours, allocated as Value<Vec4> (the checked downcast is a
+    // dynamic_cast without NDEBUG, once per realization).
+    return static_cast<const SimTK::Value<SimTK::Vec4>&>(forces_->getDiscreteVariable(s, input_ix_)).get();
   }
 
  protected:
   /// Adds the actuator torques and forces at state s (Velocity stage) to the Simbody force vectors.
   virtual void applyForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                            SimTK::Vector& mobility_forces) const = 0;
-  const SimTK::MobilizedBody& body(SimTK::MobilizedBodyIndex i) const { return matter_->getMobilizedBody(i); }
+  const SimTK::MobilizedBody& body(SimTK::MobilizedBodyIndex i) const { return body_table_[i]; }
   /// Generalized speed of a one-dof mobilizer (Pin: [rad/s]).
-  double speed(const SimTK::State& s, SimTK::MobilizedBodyIndex i) const { return body(i).getOneU(s, 0); }
+  double speed(const SimTK::State& s, SimTK::MobilizedBodyIndex i) const { return body_table_.u(s, i); }
+  /// Torque or force f [N m or N] on the one mobility of body i (and its reaction on the parent).
+  void add_mobility_force(SimTK::MobilizedBodyIndex i, double f, SimTK::Vector& mobility_forces) const {
+    body_table_.add_mobility_force(i, f, mobility_forces);
+  }
 
   const SimTK::GeneralForceSubsystem* forces_;
   const SimTK::SimbodyMatterSubsystem* matter_;
 
  private:
+  BodyTable body_table_;
   mutable SimTK::DiscreteVariableIndex input_ix_;
 };
 

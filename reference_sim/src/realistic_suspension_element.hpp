@@ -2,6 +2,7 @@
 // moto/reference_sim/realistic_suspension_element.hpp.
 #pragma once
 
+#include "body_table.hpp"
 #include "moto/simbody/realistic_bodies.hpp"
 #include "moto/reference_sim/realistic_params.hpp"
 #include "moto/simbody/realistic_suspension_element.hpp"  // SuspensionSample
@@ -15,11 +16,12 @@ class RealisticSuspensionElement : public SimTK::Force::Custom::Implementation {
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                  SimTK::Vector_<SimTK::Vec3>& particle_forces, SimTK::Vector& mobility_forces) const override;
   SimTK::Real calcPotentialEnergy(const SimTK::State& s) const override;
+  void realizeModel(SimTK::State& s) const override { body_table_.index_coordinates(s); }
   /// At state s (Velocity stage). Zero travel/rates when the suspension is locked.
   SuspensionSample evaluate(const SimTK::State& s) const;
 
  private:
-  const SimTK::SimbodyMatterSubsystem* matter_;
+  detail::BodyTable body_table_;
   RealisticBodies bodies_;
   ForkParams fork_;
   SwingArmParams arm_;
