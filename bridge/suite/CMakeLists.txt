@@ -5,6 +5,7 @@ add_library(moto_suite
   src/paper_suite.cpp
   src/run_outputs.cpp
   src/report.cpp
+  src/report_claims.cpp
   src/figures.cpp
   src/settings.cpp
   src/observers_report.cpp

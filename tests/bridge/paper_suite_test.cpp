@@ -8,6 +8,8 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 #include <unistd.h>
@@ -71,6 +73,42 @@ suite::SuiteOptions options(const fs::path& dir) {
   return o;
 }
 
+/// The cells of a markdown table row "| a | b |" (trimmed).
+std::vector<std::string> cells(const std::string& row) {
+  std::vector<std::string> out;
+  std::istringstream in(row.substr(1));
+  for (std::string c; std::getline(in, c, '|');) out.push_back(c.substr(1, c.size() - 2));
+  return out;
+}
+
+/// The claims summary is report.md's first table: one row per claim (the two scenarios of the
+/// test, both with a claim), one column per plant / setting, and each cell's verdict is the
+/// claim result of that run's metrics.json.
+void check_claims_summary(const std::string& report, const fs::path& out, const std::string& plant) {
+  std::istringstream in(report);
+  std::vector<std::string> table;
+  std::string line;
+  while (std::getline(in, line) && line.rfind("|", 0) != 0) BOOST_REQUIRE(line.rfind("Generated", 0) != 0);
+  for (; in && line.rfind("|", 0) == 0; std::getline(in, line)) table.push_back(line);
+  BOOST_REQUIRE_EQUAL(table.size(), 2u + 2u);  // header, separator, two claims
+  const std::vector<std::string> head = cells(table[0]);
+  BOOST_REQUIRE_EQUAL(head.size(), 1u + suite::paper_settings().size());  // claim + one plant x settings
+  for (std::size_t row = 2; row < table.size(); ++row) {
+    const std::vector<std::string> c = cells(table[row]);
+    BOOST_REQUIRE_EQUAL(c.size(), head.size());
+    const std::string scenario = c[0].substr(1, c[0].find('`', 1) - 1);  // label "`name`: ..."
+    const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
+    for (std::size_t k = 1; k < c.size(); ++k) {
+      const auto m = std::find_if(all.begin(), all.end(), [&](const nlohmann::json& j) {
+        return plant + " / " + j["setting"].get<std::string>() == head[k];
+      });
+      BOOST_REQUIRE_MESSAGE(m != all.end(), head[k]);
+      BOOST_CHECK_EQUAL(c[k].rfind("met, ", 0) == 0, (*m)["claim"]["met"].get<bool>());
+      BOOST_CHECK_EQUAL(c[k].rfind("**not met**, ", 0) == 0, !(*m)["claim"]["met"].get<bool>());
+    }
+  }
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
@@ -89,6 +127,7 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
   BOOST_CHECK(report.find("## straight_50kph") != std::string::npos);
   BOOST_CHECK(report.find("| " + plant + " / corrected | F_fx ") != std::string::npos);
   BOOST_CHECK(report.find("estimates change") != std::string::npos);  // the rider-mass claim, computed
+  check_claims_summary(report, out, plant);
 
   for (const char* name : {"straight_50kph", "rider_mass_plus30_50kph"}) {
     const fs::path sd = out / name;
@@ -126,6 +165,8 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
         BOOST_CHECK_LT(std::abs(m["states"]["F_fx"]["static_error"].get<double>()), 5.0);
         BOOST_CHECK_LT(std::abs(m["states"]["F_rx"]["static_error"].get<double>()), 5.0);
         BOOST_CHECK_LT(std::abs(m["states"]["v_x"]["static_error_rel"].get<double>()), 1e-3);
+        // Hence the paper's claim on straight_50kph (the same 5 N bound) is met.
+        if (std::string(name) == "straight_50kph") BOOST_CHECK(m["claim"]["met"].get<bool>());
       }
     }
     BOOST_CHECK(fs::exists(sd / plant / "truth.csv"));

@@ -30,6 +30,7 @@
 #include "moto/runs/plant.hpp"
 #include "moto/runs/truth_log.hpp"
 #include "normal_load_metrics.hpp"
+#include "report_claims.hpp"
 #include "run_outputs.hpp"
 #include "settings.hpp"
 #include "suite_internal.hpp"
@@ -127,8 +128,7 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
   r.static_truth = e.static_truth;
   const fs::path rdir = sh.out / r.dir;
   fs::create_directories(rdir);
-  write_estimate_csv((rdir / "estimate.csv").string(), rec, e);
-  write_json((rdir / "metrics.json").string(), metrics_json(r));
+  write_estimate_csv((rdir / "estimate.csv").string(), rec, e);  // metrics.json: in collect (with the claim)
   X_hat = e.X_hat;
   return r;
 }
@@ -263,7 +263,8 @@ void run_jobs(Shared& sh, const std::vector<Job>& jobs, int n_threads, std::vect
   if (!failed.empty()) throw std::runtime_error("moto paper: " + failed);
 }
 
-/// Per scenario: its runs in job order, its figures, and <scenario>/metrics.json.
+/// Per scenario: its runs in job order and its figures; then the claims (report_claims.cpp) and
+/// the metrics.json of every run and scenario.
 void collect(const Shared& sh, const std::vector<Job>& jobs, std::vector<std::vector<RunSummary>>& results,
              const std::vector<std::string>& figures, SuiteResult& r) {
   for (std::size_t i = 0; i < sh.scenarios.size(); ++i) {
@@ -274,10 +275,16 @@ void collect(const Shared& sh, const std::vector<Job>& jobs, std::vector<std::ve
         for (auto& x : results[j]) so.runs.push_back(std::move(x));
         if (!figures[j].empty()) so.figures.push_back(figures[j]);
       }
-    nlohmann::json arr = nlohmann::json::array();
-    for (const auto& x : so.runs) arr.push_back(metrics_json(x));
-    write_json((sh.out / so.scenario.name / "metrics.json").string(), arr);
     r.scenarios.push_back(std::move(so));
+  }
+  evaluate_claims(r);
+  for (const ScenarioOutcome& so : r.scenarios) {
+    nlohmann::json arr = nlohmann::json::array();
+    for (const auto& x : so.runs) {
+      arr.push_back(metrics_json(x));
+      write_json((sh.out / x.dir / "metrics.json").string(), arr.back());
+    }
+    write_json((sh.out / so.scenario.name / "metrics.json").string(), arr);
   }
 }
 

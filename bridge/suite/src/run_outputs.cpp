@@ -64,6 +64,8 @@ nlohmann::json metrics_json(const RunSummary& s) {
   if (s.static_disturbances.size() > 0)
     j["static_disturbances"] = std::vector<double>(s.static_disturbances.data(),
                                                    s.static_disturbances.data() + s.static_disturbances.size());
+  if (s.claim.evaluated)  // the scenario's paper claim on this run (report_claims.cpp)
+    j["claim"] = {{"met", s.claim.met}, {"figure", s.claim.figure}, {"unit", s.claim.unit}, {"detail", s.claim.detail}};
   return j;
 }
 

@@ -62,6 +62,17 @@ struct SuiteOptions {
   Report report = Report::paper;
 };
 
+/// The scenario's paper claim evaluated on one run (bridge/suite/src/report_claims.cpp): the
+/// verdict, the measured figure in the unit a reader compares with the claim, and the report's
+/// sentence. evaluated == false: the scenario has no claim, or its reference run is missing.
+struct ClaimResult {
+  bool evaluated = false;
+  bool met = false;
+  double figure = 0.0;   ///< in `unit`: N (design_speed), % (off_design, rider_mass)
+  std::string unit;      ///< "N" or "%"
+  std::string detail;    ///< the report's per-scenario sentence
+};
+
 struct RunSummary {
   std::string scenario, plant;
   Setting setting = Setting::paper;
@@ -80,6 +91,7 @@ struct RunSummary {
   double nees_inside = 0.0;   ///< fraction of samples with NEES inside the two-sided 95 % band (14 dof)
   double nees_mean = 0.0;     ///< mean NEES over the run
   double cpu_per_update = 0.0;  ///< [s] thread CPU time per observer update
+  ClaimResult claim;          ///< filled after every run finished (it may compare with another scenario)
 };
 
 struct ScenarioOutcome {

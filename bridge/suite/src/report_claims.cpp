@@ -1,0 +1,143 @@
+// The paper's claims evaluated on the suite's runs, and the one-screen summary at the top of
+// report.md (docs/paper_suite.md, "Claims summary").
+#include "report_claims.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <ostream>
+
+#include "moto/estimator/state.hpp"
+#include "moto/estimator/units.hpp"
+#include "suite_internal.hpp"
+
+namespace moto::suite {
+
+namespace {
+
+const RunSummary* find_run(const std::vector<ScenarioOutcome>& all, const std::string& scenario,
+                           const std::string& plant, Setting setting) {
+  for (const auto& so : all)
+    if (so.scenario.name == scenario)
+      for (const auto& r : so.runs)
+        if (r.plant == plant && r.setting == setting) return &r;
+  return nullptr;
+}
+
+const char* within(bool met) { return met ? "within" : "NOT within"; }
+
+/// The rider-mass claim: the paper compares the estimates with changed and nominal mass. The
+/// plant's own steady state moves too (loads, tyre compression), so the change of the estimation
+/// error is given beside it: a small estimate change with a large truth change would be a failure
+/// to track. Figure: max over the states but psi of |change of the static estimate| / scale [%].
+ClaimResult rider_mass_claim(const rider::EstimationSpec& e, const RunSummary& r, const RunSummary& ref) {
+  double de = 0.0, dt = 0.0, derr = 0.0;
+  int worst = 0, worst_truth = 0;
+  for (int i = 0; i < ix::n; ++i) {
+    if (i == ix::psi) continue;  // heading: undetectable, open loop (reported in the per-state tables)
+    const double d = std::abs(r.static_estimate(i) - ref.static_estimate(i)) / r.scales(i);
+    if (d > de) de = d, worst = i;
+    const double d_truth = std::abs(r.static_truth(i) - ref.static_truth(i)) / r.scales(i);
+    if (d_truth > dt) dt = d_truth, worst_truth = i;
+    derr = std::max(derr, std::abs(r.metrics[i].static_error - ref.metrics[i].static_error) / r.scales(i));
+  }
+  ClaimResult c{true, de < e.claim_value, 100.0 * de, "%", ""};
+  c.detail = "estimates change " + pct(de) + " (" + kStateNames[worst] + "): " + within(c.met) + "; plant truth changes " +
+             pct(dt) + " (" + kStateNames[worst_truth] + ")" + ", static error changes " + pct(derr);
+  return c;
+}
+
+/// The scenario's claim on one run; evaluated == false without a claim or without the reference run.
+ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, const RunSummary& r) {
+  switch (e.claim) {
+    case rider::PaperClaim::design_speed: {  // |F_fx|, |F_rx| static error below claim_value [N]
+      const double a = std::abs(r.metrics[ix::F_fx].static_error), b = std::abs(r.metrics[ix::F_rx].static_error);
+      ClaimResult c{true, std::max(a, b) < e.claim_value, std::max(a, b), "N", ""};
+      c.detail = "F_fx " + num(a) + " N, F_rx " + num(b) + " N: " + within(c.met);
+      return c;
+    }
+    case rider::PaperClaim::off_design: {  // met: |v_x static error| no larger than the paper's
+      const double a = std::abs(r.metrics[ix::v_x].static_error_rel);
+      ClaimResult c{true, a <= e.claim_value, 100.0 * a, "%", ""};
+      c.detail = "v_x " + pct(a) + " (paper: " + pct(e.claim_value) + ")";
+      return c;
+    }
+    case rider::PaperClaim::rider_mass: {
+      const RunSummary* ref = find_run(res.scenarios, e.reference, r.plant, r.setting);
+      if (ref) return rider_mass_claim(e, r, *ref);
+      ClaimResult c;
+      c.detail = "reference `" + e.reference + "` not in this run";
+      return c;
+    }
+    default: return ClaimResult{false, false, 0.0, "", "—"};
+  }
+}
+
+/// Short row label of a claim (the full sentence is in the scenario's section).
+std::string claim_label(const rider::Scenario& s) {
+  const rider::EstimationSpec& e = s.estimation;
+  std::string label = "`" + s.name + "`: ";
+  switch (e.claim) {
+    case rider::PaperClaim::design_speed: return label + "F_fx, F_rx static error < " + num(e.claim_value) + " N";
+    case rider::PaperClaim::off_design:
+      return label + "v_x static error <= " + pct(e.claim_value) + " (gain at " + num(units::mps_to_kph(e.design_speed)) +
+             " km/h)";
+    case rider::PaperClaim::rider_mass: return label + "estimates change < " + pct(e.claim_value) + " vs `" + e.reference + "`";
+    default: return label + "none";
+  }
+}
+
+}  // namespace
+
+void evaluate_claims(SuiteResult& res) {
+  for (ScenarioOutcome& so : res.scenarios)
+    for (RunSummary& r : so.runs) r.claim = evaluate(res, so.scenario.estimation, r);
+}
+
+std::string claim_text(const rider::EstimationSpec& e) {
+  switch (e.claim) {
+    case rider::PaperClaim::design_speed:
+      return "longitudinal tyre forces reconstructed with an absolute static error below " + num(e.claim_value) + " N";
+    case rider::PaperClaim::off_design:
+      return num(100.0 * e.claim_value) + " % static error on the linear velocities (gain designed at " +
+             num(units::mps_to_kph(e.design_speed)) + " km/h)";
+    case rider::PaperClaim::rider_mass:
+      return "estimates change by less than " + pct(e.claim_value) + " against the nominal-mass run `" + e.reference +
+             "` (max over the states but psi of |change of the static estimate| / scale)";
+    default: return "none";
+  }
+}
+
+void claims_summary(std::ostream& md, const SuiteResult& res, const SuiteOptions& opt) {
+  std::vector<const ScenarioOutcome*> claimed;
+  for (const ScenarioOutcome& so : res.scenarios)
+    if (so.scenario.estimation.claim != rider::PaperClaim::none) claimed.push_back(&so);
+  if (claimed.empty()) return;
+  md << "**Verdict** (paper claims met, of claim x observer setting):";
+  for (std::size_t p = 0; p < res.plants.size(); ++p) {
+    int met = 0, all = 0;
+    for (const ScenarioOutcome* so : claimed)
+      for (const RunSummary& r : so->runs)
+        if (r.plant == res.plants[p] && r.claim.evaluated) met += r.claim.met ? 1 : 0, ++all;
+    md << (p ? "; " : " ") << "`" << res.plants[p] << "` " << met << " of " << all;
+  }
+  md << ".\n\n| claim |";
+  for (const std::string& plant : res.plants)
+    for (Setting s : opt.settings) md << ' ' << plant << " / " << to_string(s) << " |";
+  md << "\n|---|";
+  for (std::size_t k = 0; k < res.plants.size() * opt.settings.size(); ++k) md << "---|";
+  md << "\n";
+  for (const ScenarioOutcome* so : claimed) {
+    md << "| " << claim_label(so->scenario) << " |";
+    for (const std::string& plant : res.plants)
+      for (Setting s : opt.settings) {
+        const RunSummary* r = find_run(res.scenarios, so->scenario.name, plant, s);
+        if (!r || !r->claim.evaluated) md << " n/a |";
+        else md << ' ' << (r->claim.met ? "met" : "**not met**") << ", " << num(r->claim.figure) << ' ' << r->claim.unit << " |";
+      }
+    md << "\n";
+  }
+  md << "\nMet: below the paper's bound (off-design: a static v_x error no larger than the paper's). "
+        "Per-scenario details and the other states follow.\n\n";
+}
+
+}  // namespace moto::suite

@@ -1,0 +1,24 @@
+// The paper's claims of the suite (docs/paper_suite.md, "Claims summary"): evaluated once per run
+// after every run finished, then read by report.md (summary table and per-scenario rows) and by
+// metrics.json ("claim").
+#pragma once
+
+#include <iosfwd>
+#include <string>
+
+#include "moto/suite/paper_suite.hpp"
+
+namespace moto::suite {
+
+/// Fills RunSummary::claim of every run of `res` (the rider-mass claim compares a run with the run
+/// of the same plant and setting in the reference scenario, so all scenarios must be present).
+void evaluate_claims(SuiteResult& res);
+
+/// The paper's claim of a scenario in words (report's per-scenario "Paper claim" table).
+std::string claim_text(const rider::EstimationSpec& e);
+
+/// The one-line verdict (claims met per plant) and the table claim x (plant / setting) with
+/// "met" / "not met" and the measured figure per cell; nothing if no scenario has a claim.
+void claims_summary(std::ostream& md, const SuiteResult& res, const SuiteOptions& opt);
+
+}  // namespace moto::suite
