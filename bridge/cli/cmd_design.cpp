@@ -1,7 +1,10 @@
 // `moto design --vehicle FILE --speed-kph V --sensors FILE [--weights FILE] [--rate-hz F]
-//  --out gain.json [--header gain.h] [--schedule-kph V1,V2,... --schedule-out s.json] [--json]`: the observer design chain at one speed (docs/observer.md sec. 2):
+//  --out gain.json [--header gain.h] [--schedule-kph V1,V2,... --schedule-out s.json] [--json]
+//  [--augmentation FILE]`: the observer design chain at one speed (docs/observer.md sec. 2):
 // equilibrium, exact A, B, C, D, observability report, CARE gain on the detectable part, ZOH +
-// DARE gain at the sample rate; writes the gains JSON (and a C header) atomically.
+// DARE gain at the sample rate; writes the gains JSON (and a C header) atomically. With
+// --augmentation: the augmented design on top (docs/observer.md sec. 11), --out is then the
+// augmented gains JSON (moto/io/augmented_gain_io.hpp), read by `moto estimate` as well.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -10,7 +13,10 @@
 #include "commands.hpp"
 #include "moto/estimator/observer/design.hpp"
 #include "moto/estimator/units.hpp"
+#include "moto/estimator/observer/augmentation.hpp"
 #include "moto/io/atomic_file.hpp"
+#include "moto/io/augmentation_loader.hpp"
+#include "moto/io/augmented_gain_io.hpp"
 #include "moto/io/gain_io.hpp"
 #include "moto/io/input_file.hpp"
 #include "moto/io/sensor_loader.hpp"
@@ -22,16 +28,36 @@ namespace moto::cli {
 
 namespace {
 struct DesignArgs {
-  std::string vehicle, sensors, weights, out, header, schedule_out;
+  std::string vehicle, sensors, weights, out, header, schedule_out, augmentation;
   std::vector<double> schedule_kph;
   double speed_kph = 0.0;
   double rate_hz = -1.0;
   bool json = false;
 };
 
+/// --augmentation: the augmented design on the base design `d`, written to --out (alone: the
+/// header and the schedule are of the base observer and are refused with it).
+void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::ObserverDesign& d) {
+  if (!a.header.empty() || !a.schedule_kph.empty())
+    throw std::invalid_argument("--augmentation: --header and --schedule-kph are for the base observer; allowed: --out alone");
+  const obs::AugmentedDesign ad = obs::design_augmented(p, d, io::load_augmentation(a.augmentation));
+  const std::string text = io::augmented_gain_json(ad);
+  io::write_file_atomic(a.out, [&](std::ostream& os) { os << text; });
+  if (a.json) {
+    std::cout << text;
+    return;
+  }
+  std::cout << "augmented observer design '" << ad.augmentation.name << "' for " << p.name << " at " << a.speed_kph
+            << " km/h, sensor set '" << d.sensors.name << "': " << ad.states() << " states, slowest pole "
+            << std::setprecision(5) << ad.slowest_pole() << " 1/s";
+  if (ad.dt > 0.0) std::cout << ", discrete at " << 1.0 / ad.dt << " Hz";
+  std::cout << "\nwrote " << a.out << "\n";
+}
+
 void run_design(const DesignArgs& a) {
   io::check_outputs_distinct({{"--out", a.out}, {"--header", a.header}, {"--schedule-out", a.schedule_out}},
-                             {{"--vehicle", a.vehicle}, {"--sensors", a.sensors}, {"--weights", a.weights}});
+                             {{"--vehicle", a.vehicle}, {"--sensors", a.sensors}, {"--weights", a.weights},
+                              {"--augmentation", a.augmentation}});
   const VehicleParams p = io::load_vehicle(a.vehicle);
   const SensorSet set = io::load_sensor_set(a.sensors);
   const obs::DesignWeights w = a.weights.empty() ? obs::DesignWeights{} : io::load_weights(a.weights);
@@ -42,6 +68,7 @@ void run_design(const DesignArgs& a) {
   obs::DesignOptions opt;
   opt.rate_hz = a.rate_hz;  // -1: the sensor set's rate_hz
   const obs::ObserverDesign d = obs::design_observer(p, ModelConfig{}, set, V, w, opt);
+  if (!a.augmentation.empty()) return run_augmented(a, p, d);
   obs::GainSchedule schedule;
   if (!a.schedule_kph.empty()) {
     if (a.schedule_out.empty()) throw std::invalid_argument("--schedule-kph needs --schedule-out FILE");
@@ -117,6 +144,8 @@ void register_design(CLI::App& app) {
   cmd->add_option("--schedule-kph", args->schedule_kph, "Also design a gain schedule at these speeds [km/h], e.g. 50,80,100")
       ->delimiter(',');
   cmd->add_option("--schedule-out", args->schedule_out, "Gain-schedule JSON to write (with --schedule-kph)");
+  cmd->add_option("--augmentation", args->augmentation,
+                  "Augmentation file (TOML, e.g. data/augmentation/imu_aug.toml): --out is then the augmented gains JSON");
   cmd->add_flag("--json", args->json, "Print the gains JSON on stdout as well");
   cmd->callback([args] { run_design(*args); });
 }

@@ -55,6 +55,10 @@ endforeach()
 add_test(NAME cli_version
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DEXPECTED=moto\ ${PROJECT_VERSION}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_version.cmake)
+# moto design --augmentation and moto estimate on the augmented gains JSON.
+add_test(NAME cli_augmented_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_augmented_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_augmented_test)
 # Monte-Carlo campaigns (bridge/campaign): draws, statistics, runner, merge.
 moto_add_test(NAME campaign_sampling_test SOURCES campaign_sampling_test.cpp LIBS moto::campaign)
 moto_add_test(NAME campaign_run_test SOURCES campaign_run_test.cpp LIBS moto::campaign)

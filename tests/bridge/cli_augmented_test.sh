@@ -1,0 +1,44 @@
+#!/usr/bin/env bash
+# ctest: `moto design --augmentation` writes the augmented gains JSON (format
+# "moto.augmented_gain", moto/io/augmented_gain_io.hpp) and `moto estimate` recognises it:
+#  1. design imu+aug at 80 km/h, the file has the augmented format;
+#  2. estimate on the 200 Hz example log (data/logs/example_straight_80kph_imu.csv): the discrete
+#     augmented observer (every logged period is the design's 5 ms), one estimate row per log row
+#     with the header of the base estimate, the five disturbance estimates reported;
+#  3. --augmentation with --header is refused (exit 2, one line, nothing written).
+# Usage: cli_augmented_test.sh <moto> <source root> <work dir>
+set -euo pipefail
+moto=$1
+src=$2
+work=$3
+rm -rf "$work"
+mkdir -p "$work"
+veh=$src/data/vehicles/gsxr1000.toml
+imu=$src/data/sensors/imu.toml
+log=$src/data/logs/example_straight_80kph_imu.csv
+fail() { echo "FAIL: $*" >&2; exit 1; }
+
+"$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --weights "$src/data/weights/default.toml" \
+  --augmentation "$src/data/augmentation/imu_aug.toml" --out "$work/aug.json" > "$work/design.txt"
+grep -q '"format": "moto.augmented_gain"' "$work/aug.json" || fail "aug.json is not an augmented gains JSON"
+grep -q "19 states" "$work/design.txt" || fail "design summary: $(cat "$work/design.txt")"
+
+"$moto" estimate --vehicle "$veh" --observer "$work/aug.json" --log "$log" --out "$work/est.csv" > "$work/est.txt"
+grep -q "augmented 'imu+aug', every logged period is the design's dt; discrete" "$work/est.txt" ||
+  fail "form: $(cat "$work/est.txt")"
+grep -q "final disturbance estimates: resistance_front .* accel_bias_y .* m/s^2" "$work/est.txt" ||
+  fail "disturbances: $(cat "$work/est.txt")"
+[ "$(wc -l < "$work/est.csv")" -eq "$(wc -l < "$log")" ] || fail "estimate rows differ from log rows"
+"$moto" estimate --vehicle "$veh" --observer "$src/data/logs/example_gain_80kph_imu.json" --log "$log" \
+  --out "$work/base.csv" > /dev/null
+[ "$(head -1 "$work/est.csv")" = "$(head -1 "$work/base.csv")" ] || fail "estimate header differs from the base one"
+! grep -qi "nan\|inf" "$work/est.csv" || fail "non-finite estimate"
+
+rc=0
+"$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --augmentation "$src/data/augmentation/imu_aug.toml" \
+  --out "$work/refused.json" --header "$work/refused.h" 2> "$work/err.txt" || rc=$?
+[ "$rc" -eq 2 ] || fail "exit $rc for --augmentation with --header"
+[ "$(wc -l < "$work/err.txt")" -eq 1 ] && grep -q "^moto design: --augmentation: " "$work/err.txt" ||
+  fail "refusal: $(cat "$work/err.txt")"
+[ ! -e "$work/refused.json" ] && [ ! -e "$work/refused.h" ] || fail "a refused design wrote a file"
+echo "cli_augmented_test: ok"
