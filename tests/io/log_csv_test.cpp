@@ -69,6 +69,14 @@ BOOST_AUTO_TEST_CASE(jitter_beyond_bound) {
   expect_refusal("jitter_blank.csv", "time [s],tau [N m],f_x [m/s^2]\n0,1,2\n0.005,1,2\n\n0.010,1,2\n0.0160,1,2\n0.021,1,2\n",
                  "row 6, column 'time'");
 }
+// A truth log of a run stopped by a budget or an integrator failure ends with a status line:
+// refused as such, not as a row with the wrong number of cells.
+BOOST_AUTO_TEST_CASE(failed_run_status_line) {
+  expect_refusal("stopped.csv", "time [s],tau [N m],f_x [m/s^2]\n0,1,2\n0.005,1,2\n# status: integrator_failure: budget\n",
+                 "row 4");
+  expect_refusal("stopped2.csv", "time [s],tau [N m],f_x [m/s^2]\n0,1,2\n0.005,1,2\n# status: integrator_failure: budget\n",
+                 "stopped early");
+}
 BOOST_AUTO_TEST_CASE(ragged_row) {
   expect_refusal("ragged.csv", "time [s],tau [N m],f_x [m/s^2]\n0,1,2\n0.005,1\n", "row 3");
 }

@@ -91,6 +91,9 @@ LogTable parse_log_csv(const std::string& text, const std::string& path, const s
   while (std::getline(in, line)) {
     ++row;
     if (trim(line).empty()) continue;
+    if (trim(line).rfind("# status:", 0) == 0)  // the runs layer's mark of a failed run (docs/reliability.md)
+      fail(path, "row " + std::to_string(row),
+           "'" + trim(line) + "': the log is the record of a run that stopped early; allowed: a complete log");
     const std::vector<std::string> cells = split(line);
     if (cells.size() != header.size())
       fail(path, "row " + std::to_string(row), "has " + std::to_string(cells.size()) + " cells; the header has " + std::to_string(header.size()));
