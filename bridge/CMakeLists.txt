@@ -7,6 +7,12 @@ add_subdirectory(campaign)
 if(MOTO_WITH_SIMBODY)
   add_subdirectory(danger)  # the danger benchmark needs the realistic plant
 endif()
+# The CLI's error contract (exit codes 0 / 2 / 3, one line), a library of its own so that
+# tests/bridge/cli_error_contract_test can run it without the commands.
+add_library(moto_cli_errors STATIC cli/error_contract.cpp)
+add_library(moto::cli_errors ALIAS moto_cli_errors)
+target_include_directories(moto_cli_errors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(moto_cli_errors PUBLIC CLI11::CLI11 PRIVATE moto::warnings)
 # moto CLI: one file per command under cli/, registered in main.cpp.
 add_executable(moto
   cli/main.cpp
@@ -24,7 +30,7 @@ add_executable(moto
 )
 target_include_directories(moto PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_compile_definitions(moto PRIVATE MOTO_VERSION="${PROJECT_VERSION}")  # moto --version
-target_link_libraries(moto PRIVATE moto::estimator moto::estimator_io moto::rider moto::runs moto::bridge moto::suite moto::campaign
+target_link_libraries(moto PRIVATE moto::cli_errors moto::estimator moto::estimator_io moto::rider moto::runs moto::bridge moto::suite moto::campaign
   CLI11::CLI11 nlohmann_json::nlohmann_json moto::warnings)
 if(MOTO_WITH_SIMBODY)
   # The Simbody-backed command crosscheck; MOTO_HAVE_SIMBODY and -UNDEBUG come with moto::runs.

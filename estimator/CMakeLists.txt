@@ -7,6 +7,8 @@ add_library(moto_estimator
   src/kinematics.cpp
   src/jourdain.cpp
   src/simulate.cpp
+  src/simulate_rosenbrock.cpp
+  src/full_jacobian.cpp
   src/equilibrium.cpp
   src/sensors.cpp
   src/state_scales.cpp

@@ -1,5 +1,5 @@
 // `moto simulate --engine jourdain --vehicle FILE --speed-kph V --duration S [--steer-torque-step N_m]
-//  --out FILE.csv`: open-loop run of the Jourdain model from straight-running equilibrium.
+//  [--integrator rk45|rosenbrock] --out FILE.csv`: open-loop run of the Jourdain model from straight-running equilibrium.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -31,6 +31,7 @@ struct SimulateArgs {
   double step_time = 0.5;
   double sample_rate_hz = 100.0;
   double tol = 1e-8;
+  std::string integrator = "rk45";
   SimOptions budgets;  // max_evaluations_per_second, max_evaluations, max_wall_seconds (simulate.hpp defaults)
   std::string formulation = "body", profile = "corrected", contact = "exact", tyre_law = "mfmc";
   std::string out;
@@ -80,6 +81,7 @@ void run_simulate(const SimulateArgs& a) {
   opt.sample_dt = 1.0 / a.sample_rate_hz;
   opt.rel_tol = a.tol;
   opt.abs_tol = a.tol;
+  opt.integrator = parse_integrator(a.integrator);
   opt.max_evaluations_per_second = a.budgets.max_evaluations_per_second;
   opt.max_evaluations = a.budgets.max_evaluations;
   opt.max_wall_seconds = a.budgets.max_wall_seconds;
@@ -148,6 +150,10 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--step-time", a->step_time, "Time of the steering torque step [s]")->check(CLI::Range(0.0, 3600.0));
   cmd->add_option("--sample-rate-hz", a->sample_rate_hz, "Output and input-hold rate [Hz]")->check(CLI::Range(1.0, 1e5));
   cmd->add_option("--tol", a->tol, "Integrator relative and absolute tolerance")->check(CLI::Range(1e-14, 1e-2));
+  cmd->add_option("--integrator", a->integrator,
+                  "Jourdain integrator: rk45 (explicit Dormand-Prince 5(4), default) | rosenbrock (stiff: "
+                  "L-stable Rosenbrock 4(3) with the exact Jacobian, e.g. for a very stiff steering damper)")
+      ->check(CLI::IsMember({"rk45", "rosenbrock"}));
   cmd->add_option("--formulation", a->formulation, "body | inertial")->check(CLI::IsMember({"body", "inertial"}));
   cmd->add_option("--profile", a->profile, "corrected | paper")->check(CLI::IsMember({"corrected", "paper"}));
   cmd->add_option("--contact", a->contact, "exact | paper")->check(CLI::IsMember({"exact", "paper"}));

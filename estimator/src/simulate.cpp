@@ -1,58 +1,91 @@
 #include "moto/estimator/simulate.hpp"
 
 #include <algorithm>
-#include <array>
-#include <chrono>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 #include <boost/numeric/odeint.hpp>
+
+#include "simulate_interval.hpp"
 
 namespace moto {
 
-namespace {
-// Thrown from the right-hand side when a budget is exceeded, caught in simulate (never escapes).
-struct BudgetExceeded {
-  std::string message;
-};
+namespace detail {
 
-// Budget bookkeeping of one run (SimOptions, "Budgets").
-struct Budget {
-  const SimOptions& opt;
-  std::chrono::steady_clock::time_point start = std::chrono::steady_clock::now();
-  double last_progress = 0.0;  // [s] wall time of the last progress call
+long EvaluationCounter::interval_limit() const {
+  return std::max(kMinIntervalEvaluations, static_cast<long>(opt_.max_evaluations_per_second * opt_.sample_dt));
+}
 
-  double wall() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(); }
-  // Evaluations allowed in one sample interval.
-  long interval_limit() const {
-    return std::max(kMinIntervalEvaluations, static_cast<long>(opt.max_evaluations_per_second * opt.sample_dt));
-  }
-  // Checked at every model evaluation (the wall clock every 256 of them).
-  void check(long in_interval, long total, double t) {
-    // Cheap test first (every evaluation): the message is only composed when a budget is exceeded.
-    const bool stiff = in_interval > interval_limit(), steps = total > opt.max_evaluations;
-    const bool late = (total & 255) == 0 && wall() > opt.max_wall_seconds;
-    if (!stiff && !steps && !late) return;
-    std::ostringstream os;
-    if (stiff)
-      os << "stiff at t = " << t << " s: the integrator needed more than " << interval_limit()
-         << " model evaluations for one " << opt.sample_dt << " s sample interval (max_evaluations_per_second "
-         << opt.max_evaluations_per_second << "); the step size collapsed, e.g. a very large steering damper "
-         << "K_delta, input torque or a tiny wheel radius; raise the budget (--max-evals-per-second) to insist";
-    else if (steps)
-      os << "step budget exceeded at t = " << t << " s: " << total << " model evaluations (--max-evals " << opt.max_evaluations << ")";
+// Checked at every model evaluation (the wall clock every 256 of them).
+void EvaluationCounter::count(double t) {
+  ++total_;
+  // Cheap test first (every evaluation): the message is only composed when a budget is exceeded.
+  const bool stiff = total_ - interval_start_ > interval_limit(), steps = total_ > opt_.max_evaluations;
+  const bool late = (total_ & 255) == 0 && wall() > opt_.max_wall_seconds;
+  if (stiff || steps || late) exceeded(stiff, steps, t);
+}
+
+void EvaluationCounter::exceeded(bool stiff, bool steps, double t) const {
+  std::ostringstream os;
+  if (stiff) {
+    os << "stiff at t = " << t << " s: the integrator needed more than " << interval_limit()
+       << " model evaluations for one " << opt_.sample_dt << " s sample interval (max_evaluations_per_second "
+       << opt_.max_evaluations_per_second << "); the step size collapsed, e.g. a very large steering damper "
+       << "K_delta, input torque or a tiny wheel radius; ";
+    if (opt_.integrator == Integrator::rk45)
+      os << "integrate it with the stiff integrator (--integrator rosenbrock), or raise the budget "
+         << "(--max-evals-per-second) to insist";
     else
-      os << "wall-clock budget exceeded at t = " << t << " s: " << wall() << " s (--max-wall-seconds " << opt.max_wall_seconds << ")";
-    throw BudgetExceeded{os.str()};
+      os << "raise the budget (--max-evals-per-second) to insist";
+  } else if (steps) {
+    os << "step budget exceeded at t = " << t << " s: " << total_ << " model evaluations (--max-evals "
+       << opt_.max_evaluations << ")";
+  } else {
+    os << "wall-clock budget exceeded at t = " << t << " s: " << wall() << " s (--max-wall-seconds "
+       << opt_.max_wall_seconds << ")";
   }
-  void report(double t, long total) {
-    if (!opt.progress) return;
-    const double w = wall();
-    if (w - last_progress < opt.progress_interval) return;
-    last_progress = w;
-    opt.progress(t, total, w);
+  throw BudgetExceeded{os.str()};
+}
+
+void EvaluationCounter::report(double t) {
+  if (!opt_.progress) return;
+  const double w = wall();
+  if (w - last_progress_ < opt_.progress_interval) return;
+  last_progress_ = w;
+  opt_.progress(t, total_, w);
+}
+
+namespace {
+/// Dormand-Prince 5(4), Odeint's default error checker (max norm, atol + rtol (|z| + dt |z_dot|)).
+class Rk45 final : public IntervalIntegrator {
+ public:
+  Rk45(const VehicleParams& p, const ModelConfig& cfg, const SimOptions& opt, EvaluationCounter& counter)
+      : p_(p), cfg_(cfg), counter_(counter),
+        stepper_(boost::numeric::odeint::make_controlled<Dopri5>(opt.abs_tol, opt.rel_tol)) {}
+  void advance(SimArray& z, double t0, double t1, const Input& u) override {
+    auto rhs = [&](const SimArray& zz, SimArray& dz, double tt) {
+      counter_.count(tt);
+      const FullState dZ = full_derivative(p_, cfg_, Eigen::Map<const FullState>(zz.data()), u);
+      for (int i = 0; i < ifull::n; ++i) dz[i] = dZ(i);
+    };
+    boost::numeric::odeint::integrate_adaptive(stepper_, rhs, z, t0, t1, (t1 - t0) / 4.0);
   }
+
+ private:
+  using Dopri5 = boost::numeric::odeint::runge_kutta_dopri5<SimArray>;
+  const VehicleParams& p_;
+  const ModelConfig& cfg_;
+  EvaluationCounter& counter_;
+  decltype(boost::numeric::odeint::make_controlled<Dopri5>(1.0, 1.0)) stepper_;
 };
 }  // namespace
+
+std::unique_ptr<IntervalIntegrator> make_rk45(const VehicleParams& p, const ModelConfig& cfg, const SimOptions& opt,
+                                              EvaluationCounter& counter) {
+  return std::make_unique<Rk45>(p, cfg, opt, counter);
+}
+
+}  // namespace detail
 
 const char* to_string(SimStatus s) {
   switch (s) {
@@ -62,18 +95,25 @@ const char* to_string(SimStatus s) {
   }
 }
 
+const char* to_string(Integrator i) { return i == Integrator::rosenbrock ? "rosenbrock" : "rk45"; }
+
+Integrator parse_integrator(const std::string& name) {
+  if (name == "rk45") return Integrator::rk45;
+  if (name == "rosenbrock") return Integrator::rosenbrock;
+  throw std::invalid_argument("integrator '" + name + "': expected rk45 or rosenbrock");
+}
+
 Trajectory simulate(const VehicleParams& p, const ModelConfig& cfg, const FullState& Z0, const InputPolicy& input,
                     const SimOptions& opt) {
-  namespace odeint = boost::numeric::odeint;
-  using Arr = std::array<double, ifull::n>;
   validate(cfg);
   Trajectory tr;
-  Arr z;
+  detail::SimArray z;
   for (int i = 0; i < ifull::n; ++i) z[i] = Z0(i);
   const long n_steps = std::lround(opt.duration / opt.sample_dt);
-  auto stepper = odeint::make_controlled<odeint::runge_kutta_dopri5<Arr>>(opt.abs_tol, opt.rel_tol);
-  Budget budget{opt};
-
+  detail::EvaluationCounter counter(opt);
+  const std::unique_ptr<detail::IntervalIntegrator> integrator = opt.integrator == Integrator::rosenbrock
+                                                                     ? detail::make_rosenbrock(p, cfg, opt, counter)
+                                                                     : detail::make_rk45(p, cfg, opt, counter);
   for (long k = 0;; ++k) {
     const double t = k * opt.sample_dt;
     FullState Z = Eigen::Map<const FullState>(z.data());
@@ -92,17 +132,11 @@ Trajectory simulate(const VehicleParams& p, const ModelConfig& cfg, const FullSt
       break;
     }
     if (k >= n_steps) break;
-    budget.report(t, tr.rhs_evaluations);
-    const long at_interval_start = tr.rhs_evaluations;
-    auto rhs = [&](const Arr& zz, Arr& dz, double tt) {
-      ++tr.rhs_evaluations;
-      budget.check(tr.rhs_evaluations - at_interval_start, tr.rhs_evaluations, tt);
-      const FullState dZ = full_derivative(p, cfg, Eigen::Map<const FullState>(zz.data()), u);
-      for (int i = 0; i < ifull::n; ++i) dz[i] = dZ(i);
-    };
+    counter.report(t);
+    counter.start_interval();
     try {
-      odeint::integrate_adaptive(stepper, rhs, z, t, t + opt.sample_dt, opt.sample_dt / 4.0);
-    } catch (const BudgetExceeded& e) {
+      integrator->advance(z, t, t + opt.sample_dt, u);
+    } catch (const detail::BudgetExceeded& e) {
       tr.status = SimStatus::integrator_failure;
       tr.message = e.message;
       tr.budget_exceeded = true;
@@ -113,6 +147,8 @@ Trajectory simulate(const VehicleParams& p, const ModelConfig& cfg, const FullSt
       break;
     }
   }
+  tr.rhs_evaluations = counter.total();
+  tr.jacobian_evaluations = integrator->jacobians;
   return tr;
 }
 

@@ -17,6 +17,8 @@ endif()
 moto_add_test(NAME kalman_plant_consistency_test SOURCES kalman_plant_consistency_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME offline_estimate_test SOURCES offline_estimate_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME paper_suite_test SOURCES paper_suite_test.cpp LIBS moto::suite nlohmann_json::nlohmann_json)
+# The error contract itself (bridge/cli/error_contract.cpp): exit 2 / exit 3 mapping, one line.
+moto_add_test(NAME cli_error_contract_test SOURCES cli_error_contract_test.cpp LIBS moto::cli_errors moto::estimator_io)
 # CLI usage errors (bridge/cli/main.cpp): exit code 2 and one line "moto <command>: <option>: <message>".
 set(veh ${PROJECT_SOURCE_DIR}/data/vehicles/gsxr1000.toml)
 set(data ${PROJECT_SOURCE_DIR}/data)
@@ -107,6 +109,34 @@ add_test(NAME cli_estimate_overflow_refused
           -DVEHICLE_OUT=${out}/overflow_log.csv -DOUT=${out}/overflow_est.csv -DMAX_SECONDS=30 -DEXPECT_RC=2
           "-DARGS=estimate|--vehicle|${veh}|--observer|${gain}|--log|@VEHICLE@|--out|${out}/overflow_est.csv"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
+# Stiff integrator (estimator/src/simulate_rosenbrock.cpp): the stiff damper that the default
+# refuses (its message names the remedy) runs to the end with --integrator rosenbrock, exit 0.
+add_test(NAME cli_stiff_damper_refusal_names_rosenbrock
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC=${veh} "-DKEY_REGEX=K_delta = [0-9.]+" "-DREPLACEMENT=K_delta = 1e9"
+          -DVEHICLE_OUT=${out}/stiff_refused.toml -DOUT=${out}/stiff_refused.csv -DMAX_SECONDS=10 -DEXPECT_RC=2
+          "-DEXPECT_STDERR=stiff at t = .*--integrator rosenbrock"
+          "-DARGS=simulate|--vehicle|@VEHICLE@|--speed-kph|80|--duration|1|--steer-torque-step|2|--out|${out}/stiff_refused.csv"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
+add_test(NAME cli_stiff_damper_rosenbrock
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC=${veh} "-DKEY_REGEX=K_delta = [0-9.]+" "-DREPLACEMENT=K_delta = 1e9"
+          -DVEHICLE_OUT=${out}/stiff_rosenbrock.toml -DOUT=${out}/stiff_rosenbrock.csv -DMAX_SECONDS=10 -DEXPECT_RC=0
+          "-DEXPECT_STDERR=moto simulate: completed, 101 samples"
+          "-DARGS=simulate|--vehicle|@VEHICLE@|--speed-kph|80|--duration|1|--steer-torque-step|2|--integrator|rosenbrock|--out|${out}/stiff_rosenbrock.csv"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
+# Unclear messages of the audit (docs/reliability.md, "Messages"): a JSON number beyond the double
+# range in a gains file is one line naming the file, exit 2 (not the JSON library's message).
+add_test(NAME cli_estimate_gain_number_overflow
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC=${gain} "-DKEY_REGEX=\"riccati_residual\": [^,\n]+"
+          "-DREPLACEMENT=\"riccati_residual\": 1e400" -DVEHICLE_OUT=${out}/overflow_gain.json -DOUT=${out}/overflow_gain_est.csv
+          -DMAX_SECONDS=30 -DEXPECT_RC=2 "-DEXPECT_STDERR=moto estimate: [^\n]*overflow_gain.json[^\n]*JSON number out of range"
+          "-DARGS=estimate|--vehicle|${veh}|--observer|@VEHICLE@|--log|${log}|--out|${out}/overflow_gain_est.csv"
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
+# An option the user gave, not the internal function that checked it: `--horizon`, never
+# `analyze_observability`.
+add_test(NAME cli_usage_error_observability_horizon
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=observability|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--horizon|-1"
+          "-DPREFIX=moto observability: " -DCONTAINS=--horizon -DFORBID=analyze_observability
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 if(MOTO_WITH_SIMBODY)
   # The augmented settings' Musts on the realistic plant (one 15 s scenario).
   moto_add_test(NAME aug_suite_test SOURCES aug_suite_test.cpp LIBS moto::suite)

@@ -3,7 +3,8 @@
 # behind after a refusal must say so in its last line ("# status: ..."). The vehicle is SRC with
 # the regular expression KEY_REGEX replaced by REPLACEMENT, written to VEHICLE_OUT; @VEHICLE@ in
 # ARGS (separated by |) stands for it and OUT names the CSV the command writes. EXPECT_RC, when
-# given, is the one exit code allowed. (SRC may be any text input, e.g. a log.)
+# given, is the one exit code allowed; EXPECT_STDERR, when given, a regular expression stderr must
+# match. (SRC may be any text input, e.g. a log.)
 # Usage: cmake -DMOTO=... -DSRC=... -DKEY_REGEX=... -DREPLACEMENT=... -DVEHICLE_OUT=... -DOUT=...
 #              -DARGS=... -DMAX_SECONDS=10 -P cli_bounded_run.cmake
 file(READ "${SRC}" text)
@@ -36,5 +37,8 @@ if(rc STREQUAL "2")
       message(FATAL_ERROR "moto ${args}: failed run left ${OUT} without a status line (last line '${last}')")
     endif()
   endif()
+endif()
+if(DEFINED EXPECT_STDERR AND NOT err MATCHES "${EXPECT_STDERR}")
+  message(FATAL_ERROR "moto ${args}: stderr does not match '${EXPECT_STDERR}': ${err}")
 endif()
 message(STATUS "moto ${args}: exit ${rc} in ${elapsed} s; stderr: ${err}")

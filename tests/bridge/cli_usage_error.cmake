@@ -1,6 +1,7 @@
 # ctest script: runs the moto CLI with a bad command line and requires the usage-error contract of
 # bridge/cli/main.cpp: exit code 2 and exactly one line on stderr, beginning with PREFIX
 # ("moto <command>: <option>: "), nothing on stdout.
+# Optional: CONTAINS, a text the line must contain; FORBID, a text it must not contain.
 # Usage: cmake -DMOTO=<path of moto> -DARGS=<arguments separated by |> -DPREFIX=<text> -P cli_usage_error.cmake
 string(REPLACE "|" ";" args "${ARGS}")
 execute_process(COMMAND "${MOTO}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
@@ -15,6 +16,18 @@ endif()
 string(FIND "${err}" "${PREFIX}" at)
 if(NOT at EQUAL 0)
   message(FATAL_ERROR "moto ${args}: stderr '${err}' does not begin with '${PREFIX}'")
+endif()
+if(DEFINED CONTAINS)
+  string(FIND "${err}" "${CONTAINS}" at)
+  if(at EQUAL -1)
+    message(FATAL_ERROR "moto ${args}: stderr '${err}' does not contain '${CONTAINS}'")
+  endif()
+endif()
+if(DEFINED FORBID)
+  string(FIND "${err}" "${FORBID}" at)
+  if(NOT at EQUAL -1)
+    message(FATAL_ERROR "moto ${args}: stderr '${err}' contains '${FORBID}'")
+  endif()
 endif()
 if(NOT out STREQUAL "")
   message(FATAL_ERROR "moto ${args}: wrote to stdout: '${out}'")

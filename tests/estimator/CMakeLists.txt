@@ -5,6 +5,7 @@ moto_add_test(NAME kinematics_test SOURCES kinematics_test.cpp LIBS moto::estima
 moto_add_test(NAME jourdain_test SOURCES jourdain_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME equilibrium_test SOURCES equilibrium_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME simulate_test SOURCES simulate_test.cpp LIBS moto::estimator_io)
+moto_add_test(NAME simulate_rosenbrock_test SOURCES simulate_rosenbrock_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME sensors_test SOURCES sensors_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME modes_test SOURCES modes_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME observer_design_test SOURCES observer/observer_design_test.cpp LIBS moto::estimator_io)

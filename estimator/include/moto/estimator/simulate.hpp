@@ -1,5 +1,7 @@
 // Open/closed-loop simulation of the Jourdain model: full ODE [X; x; y] (16) integrated with
-// Boost.Odeint's adaptive Dormand-Prince 5(4) at a user-set tolerance. Inputs are sampled-data:
+// Boost.Odeint's adaptive Dormand-Prince 5(4) (default) or, for stiff vehicles, Odeint's
+// Rosenbrock 4(3) with the exact Jacobian (full_jacobian.hpp) at a user-set tolerance
+// (docs/reliability.md, "Bounded runs"). Inputs are sampled-data:
 // the input callback is called at each sample time and the input is held constant until the next,
 // so a recorded input series replays exactly and the integrator never steps across a jump.
 #pragma once
@@ -13,12 +15,25 @@
 
 namespace moto {
 
+/// Integration method of simulate (docs/reliability.md, "Stiff integrator").
+///  - rk45: explicit adaptive Dormand-Prince 5(4) (Odeint runge_kutta_dopri5, max-norm error
+///    control); cheap per step, but its step is bounded by the fastest eigenvalue.
+///  - rosenbrock: linearly implicit, L-stable Rosenbrock 4(3) (Odeint rosenbrock4, Shampine's
+///    coefficients, RMS-norm error control) with the exact Jacobian d(full_derivative)/dZ and
+///    d/dt = 0 (the input is held over a sample interval); its step follows the accuracy of the slow
+///    motion, not the stiff modes. Per step: 6 model evaluations, one Jacobian, one 16x16 LU.
+enum class Integrator { rk45, rosenbrock };
+const char* to_string(Integrator);
+/// "rk45" | "rosenbrock" (std::invalid_argument otherwise).
+Integrator parse_integrator(const std::string& name);
+
 struct SimOptions {
   double duration = 1.0;    ///< [s]
   double sample_dt = 0.01;  ///< [s] input hold and output sample period
   double rel_tol = 1e-8;    ///< [-] integrator relative tolerance
   double abs_tol = 1e-10;   ///< [state units] integrator absolute tolerance
   double fall_roll = 60.0 * units::kPi / 180.0;  ///< [rad] |phi| beyond this ends the run
+  Integrator integrator = Integrator::rk45;       ///< method (default: explicit Dormand-Prince)
 
   // Budgets (docs/reliability.md, "Bounded runs"): a run that exceeds one ends as
   // integrator_failure with a message saying which budget and why (never runs unbounded).
@@ -51,7 +66,8 @@ struct Trajectory {
   std::vector<Input> u;       ///< input applied from t (held)
   SimStatus status = SimStatus::completed;
   std::string message;        ///< why the run ended early, if it did
-  long rhs_evaluations = 0;   ///< calls of full_derivative
+  long rhs_evaluations = 0;   ///< model evaluations: calls of full_derivative plus (rosenbrock) Jacobians
+  long jacobian_evaluations = 0;  ///< of these, exact Jacobians (rosenbrock only; each counts as one)
   bool budget_exceeded = false;  ///< ended by a budget of SimOptions (status integrator_failure)
 };
 
