@@ -137,6 +137,12 @@ add_test(NAME cli_usage_error_observability_horizon
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=observability|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--horizon|-1"
           "-DPREFIX=moto observability: " -DCONTAINS=--horizon -DFORBID=analyze_observability
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+# A path the file system refuses (an output directory under a regular file): the path and the
+# system's reason, without the library's "filesystem error:" wording.
+add_test(NAME cli_usage_error_campaign_out_under_a_file
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+          "-DARGS=campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_campaign.toml|--out|${veh}/x"
+          "-DPREFIX=moto campaign: ${veh}/x" -DFORBID=filesystem -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 if(MOTO_WITH_SIMBODY)
   # The augmented settings' Musts on the realistic plant (one 15 s scenario).
   moto_add_test(NAME aug_suite_test SOURCES aug_suite_test.cpp LIBS moto::suite)
