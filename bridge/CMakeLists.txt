@@ -8,7 +8,7 @@ if(MOTO_WITH_SIMBODY)
   add_subdirectory(danger)  # the danger benchmark needs the realistic plant
 endif()
 # The CLI's error contract (exit codes 0 / 2 / 3, one line), a library of its own so that
-# tests/bridge/cli_error_contract_test can run it without the commands.
+# the ctest cli_error_contract_test (tests/bridge/cli_error_contract_test.cpp) runs it without the commands.
 add_library(moto_cli_errors STATIC cli/error_contract.cpp)
 add_library(moto::cli_errors ALIAS moto_cli_errors)
 target_include_directories(moto_cli_errors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
