@@ -62,13 +62,13 @@ class Rk45 final : public IntervalIntegrator {
   Rk45(const VehicleParams& p, const ModelConfig& cfg, const SimOptions& opt, EvaluationCounter& counter)
       : p_(p), cfg_(cfg), counter_(counter),
         stepper_(boost::numeric::odeint::make_controlled<Dopri5>(opt.abs_tol, opt.rel_tol)) {}
-  void advance(SimArray& z, double t0, double t1, const Input& u) override {
+  void advance(SimArray& z, double t0, double dt, const Input& u) override {
     auto rhs = [&](const SimArray& zz, SimArray& dz, double tt) {
       counter_.count(tt);
       const FullState dZ = full_derivative(p_, cfg_, Eigen::Map<const FullState>(zz.data()), u);
       for (int i = 0; i < ifull::n; ++i) dz[i] = dZ(i);
     };
-    boost::numeric::odeint::integrate_adaptive(stepper_, rhs, z, t0, t1, (t1 - t0) / 4.0);
+    boost::numeric::odeint::integrate_adaptive(stepper_, rhs, z, t0, t0 + dt, dt / 4.0);
   }
 
  private:
@@ -135,7 +135,7 @@ Trajectory simulate(const VehicleParams& p, const ModelConfig& cfg, const FullSt
     counter.report(t);
     counter.start_interval();
     try {
-      integrator->advance(z, t, t + opt.sample_dt, u);
+      integrator->advance(z, t, opt.sample_dt, u);
     } catch (const detail::BudgetExceeded& e) {
       tr.status = SimStatus::integrator_failure;
       tr.message = e.message;

@@ -40,12 +40,13 @@ class EvaluationCounter {
   long total_ = 0, interval_start_ = 0;
 };
 
-/// Advances Z over one sample interval [t0, t1] with the input u held (sampled data).
+/// Advances Z over one sample interval [t0, t0 + dt] with the input u held (sampled data).
 class IntervalIntegrator {
  public:
   virtual ~IntervalIntegrator() = default;
-  /// z (16) from t0 to t1 [s]; every model evaluation goes through the counter.
-  virtual void advance(SimArray& z, double t0, double t1, const Input& u) = 0;
+  /// z (16) from t0 to t0 + dt [s] (initial step guess dt / 4); every model evaluation goes
+  /// through the counter.
+  virtual void advance(SimArray& z, double t0, double dt, const Input& u) = 0;
   long jacobians = 0;  ///< exact Jacobians evaluated so far (rosenbrock)
 };
 

@@ -27,7 +27,7 @@ class Rosenbrock final : public IntervalIntegrator {
   Rosenbrock(const VehicleParams& p, const ModelConfig& cfg, const SimOptions& opt, EvaluationCounter& counter)
       : p_(p), model_(p, cfg), counter_(counter), controller_(opt.abs_tol, opt.rel_tol), x_(ifull::n) {}
 
-  void advance(SimArray& z, double t0, double t1, const Input& u) override {
+  void advance(SimArray& z, double t0, double dt, const Input& u) override {
     const ModelConfig& cfg = model_.cfg;
     auto rhs = [&](const UVector& zz, UVector& dz, double tt) {
       counter_.count(tt);
@@ -44,7 +44,7 @@ class Rosenbrock final : public IntervalIntegrator {
       }
     };
     for (int i = 0; i < ifull::n; ++i) x_[i] = z[i];
-    odeint::integrate_adaptive(controller_, std::make_pair(rhs, jacobian), x_, t0, t1, (t1 - t0) / 4.0);
+    odeint::integrate_adaptive(controller_, std::make_pair(rhs, jacobian), x_, t0, t0 + dt, dt / 4.0);
     for (int i = 0; i < ifull::n; ++i) z[i] = x_[i];
   }
 
