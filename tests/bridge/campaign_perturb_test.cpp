@@ -6,7 +6,7 @@
 //  - IMU mount offset, misalignment, noise factor and bias offset land on the right channels;
 //  - realistic-plant rolling resistance and spring rates (Simbody builds).
 #define BOOST_TEST_MODULE campaign_perturb
-#include <boost/test/included/unit_test.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <cmath>
 

@@ -6,7 +6,7 @@
 //  - merge refuses a duplicate draw, a result of another campaign file, and missing draws;
 //  - a rear-body shift (perturb.hpp) keeps both wheel centres and G_f where they were.
 #define BOOST_TEST_MODULE campaign_run
-#include <boost/test/included/unit_test.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <filesystem>
 #include <fstream>

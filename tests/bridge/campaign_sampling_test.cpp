@@ -6,7 +6,7 @@
 //  - a draw depends on (master seed, index) only;
 //  - quantile and Spearman on samples with known values.
 #define BOOST_TEST_MODULE campaign_sampling
-#include <boost/test/included/unit_test.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <cmath>
 #include <vector>

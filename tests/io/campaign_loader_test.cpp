@@ -1,7 +1,7 @@
 // Campaign files (moto/io/campaign_loader.hpp): a valid file reads back as written; every kind of
 // bad input is refused with one InputError naming the file and the dotted key.
 #define BOOST_TEST_MODULE campaign_loader
-#include <boost/test/included/unit_test.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <string>
 
