@@ -9,7 +9,7 @@
 //    friction reaches the realistic plant: its road_mu_f/r columns are the drawn factor and two
 //    draws of different friction give different truth.
 #define BOOST_TEST_MODULE campaign_perturb
-#include <boost/test/included/unit_test.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <cmath>
 
