@@ -51,25 +51,21 @@ bridge::EstimateSeries estimate_augmented(const EstimateArgs& a, const bridge::E
   io::check_output_not_input({"--out", a.out}, {{"--vehicle", a.vehicle}, {"--observer", a.observer}, {"--log", a.log}});
   const VehicleParams p = io::load_vehicle(a.vehicle);
   const obs::AugmentedDesign d = io::load_augmented_gain_json(a.observer);
-  if (d.base.vehicle_name != p.name)
-    throw InputError(a.observer, "base.vehicle", "designed for vehicle '" + d.base.vehicle_name + "', but " + a.vehicle +
-                                                     " is '" + p.name + "'; allowed: a gain designed for this vehicle");
+  bridge::check_gain_vehicle(a.observer, "base.vehicle", d.base.vehicle_name, a.vehicle, p);
   const bridge::SensorLog log = bridge::read_sensor_log(a.log, d.base.sensors);
   bool on_grid = d.dt > 0.0;
   for (std::size_t k = 1; k < log.t.size() && on_grid; ++k)
-    on_grid = std::abs(log.t[k] - log.t[k - 1] - d.dt) <= 1e-9 * d.dt;
+    on_grid = std::abs(log.t[k] - log.t[k - 1] - d.dt) <= 1e-9 * d.dt;  // the discrete runtime's own dt check
   bridge::EstimateSeries s;
   s.form = on_grid ? bridge::ObserverForm::discrete : bridge::ObserverForm::continuous;
   s.form_reason = on_grid ? "augmented '" + d.augmentation.name + "', every logged period is the design's dt; discrete"
                           : "augmented '" + d.augmentation.name + "', log not on the design's sample grid; continuous";
   s.step_dt = on_grid ? d.dt : 0.0;
-  s.initial_speed = opt.initial_speed > 0.0 ? opt.initial_speed : d.base.speed;
+  s.initial_speed = bridge::initial_speed(opt, d.base.speed);
   std::unique_ptr<obs::Observer> o;
   if (on_grid) o = std::make_unique<obs::AugmentedDiscreteObserver>(d);
   else o = std::make_unique<obs::AugmentedLinearObserver>(d);
-  o->reset(obs::paper_initial_estimate(p, s.initial_speed));  // paper sec. 5
-  s.t = log.t;
-  for (std::size_t k = 0; k < log.t.size(); ++k) s.X_hat.push_back(o->update({log.t[k], log.u[k], log.y[k]}));
+  bridge::step_over_log(*o, p, log, s);
   d_final = on_grid ? static_cast<obs::AugmentedDiscreteObserver&>(*o).disturbances()
                     : static_cast<obs::AugmentedLinearObserver&>(*o).disturbances();
   aug = d.augmentation;

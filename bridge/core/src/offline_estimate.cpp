@@ -51,10 +51,7 @@ EstimateSeries estimate_log(const VehicleParams& p, const obs::ObserverDesign& d
       throw std::invalid_argument("estimate_log: measurement of " + std::to_string(y.size()) + " entries; the gain's sensor set '" +
                                   d.sensors.name + "' has " + std::to_string(d.outputs()));
   EstimateSeries s;
-  s.initial_speed = opt.initial_speed > 0.0 ? opt.initial_speed : d.speed;
-  if (!std::isfinite(s.initial_speed) || s.initial_speed > kMaxEquilibriumSpeed)
-    throw std::invalid_argument("initial speed " + std::to_string(units::mps_to_kph(s.initial_speed)) +
-                                " km/h; allowed: (0, " + std::to_string(units::mps_to_kph(kMaxEquilibriumSpeed)) + "] km/h");
+  s.initial_speed = initial_speed(opt, d.speed);
   s.form = choose_form(d, log.dt, &s.form_reason);
   std::unique_ptr<obs::Observer> observer;
   if (s.form == ObserverForm::discrete) {
@@ -66,11 +63,34 @@ EstimateSeries estimate_log(const VehicleParams& p, const obs::ObserverDesign& d
   } else {
     observer = std::make_unique<obs::LinearObserver>(d);
   }
-  observer->reset(obs::paper_initial_estimate(p, s.initial_speed));  // sec. 5
-  s.t = log.t;
-  s.X_hat.reserve(n);
-  for (std::size_t k = 0; k < n; ++k) s.X_hat.push_back(observer->update({log.t[k], log.u[k], log.y[k]}));  // sample.hpp
+  step_over_log(*observer, p, log, s);
   return s;
+}
+
+double initial_speed(const EstimateOptions& opt, double design_speed) {
+  const double V = opt.initial_speed > 0.0 ? opt.initial_speed : design_speed;
+  if (!std::isfinite(V) || V > kMaxEquilibriumSpeed)
+    throw std::invalid_argument("initial speed " + std::to_string(units::mps_to_kph(V)) + " km/h; allowed: (0, " +
+                                std::to_string(units::mps_to_kph(kMaxEquilibriumSpeed)) + "] km/h");
+  return V;
+}
+
+void step_over_log(obs::Observer& observer, const VehicleParams& p, const SensorLog& log, EstimateSeries& s) {
+  observer.reset(obs::paper_initial_estimate(p, s.initial_speed));  // paper sec. 5
+  s.t = log.t;
+  s.X_hat.clear();
+  s.X_hat.reserve(log.t.size());
+  for (std::size_t k = 0; k < log.t.size(); ++k) s.X_hat.push_back(observer.update({log.t[k], log.u[k], log.y[k]}));
+}
+
+void check_gain_vehicle(const std::string& gain_file, const std::string& key, const std::string& designed_for,
+                        const std::string& vehicle_file, const VehicleParams& p) {
+  // The gain records the vehicle only by its [vehicle] name (design.cpp: vehicle_name = p.name);
+  // a gain designed for another machine would converge to the wrong equilibrium without a sign.
+  if (designed_for != p.name)
+    throw InputError(gain_file, key,
+                     "the gain was designed for vehicle '" + designed_for + "', but " + vehicle_file + " is '" + p.name +
+                         "'; allowed: a gain designed for this vehicle (moto design --vehicle " + vehicle_file + ")");
 }
 
 void write_estimate_csv(const std::string& path, const std::vector<double>& t, const std::vector<State>& X_hat) {
@@ -100,12 +120,7 @@ EstimateSeries estimate_files(const EstimateFiles& f, const EstimateOptions& opt
   io::check_output_not_input({"--out", f.out}, {{"--vehicle", f.vehicle}, {"--observer", f.gain}, {"--log", f.log}});
   const VehicleParams p = io::load_vehicle(f.vehicle);
   const obs::ObserverDesign d = io::load_gain_json(f.gain);
-  // The gain records the vehicle only by its [vehicle] name (design.cpp: vehicle_name = p.name);
-  // a gain designed for another machine would converge to the wrong equilibrium without a sign.
-  if (d.vehicle_name != p.name)
-    throw InputError(f.gain, "vehicle",
-                     "the gain was designed for vehicle '" + d.vehicle_name + "', but " + f.vehicle + " is '" + p.name +
-                         "'; allowed: a gain designed for this vehicle (moto design --vehicle " + f.vehicle + ")");
+  check_gain_vehicle(f.gain, "vehicle", d.vehicle_name, f.vehicle, p);
   const SensorLog log = read_sensor_log(f.log, d.sensors);
   EstimateSeries s = estimate_log(p, d, log, opt);
   write_estimate_csv(f.out, s.t, s.X_hat);  // last: every refusal above leaves nothing behind

@@ -30,6 +30,7 @@
 
 #include "moto/bridge/sensor_log.hpp"
 #include "moto/estimator/observer/design.hpp"
+#include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/vehicle_params.hpp"
 
 namespace moto::bridge {
@@ -60,6 +61,19 @@ ObserverForm choose_form(const obs::ObserverDesign& d, double log_dt, std::strin
 /// samples, or an initial speed that is not finite or above kMaxEquilibriumSpeed.
 EstimateSeries estimate_log(const VehicleParams& p, const obs::ObserverDesign& d, const SensorLog& log,
                             const EstimateOptions& opt = {});
+
+/// V of the initial estimate [m/s]: opt.initial_speed if > 0, else design_speed [m/s]. Throws
+/// std::invalid_argument when it is not finite or above kMaxEquilibriumSpeed.
+double initial_speed(const EstimateOptions& opt, double design_speed);
+
+/// Resets `observer` to the paper's initial estimate at s.initial_speed [m/s] and steps it over
+/// every sample of the log (sample.hpp); overwrites s.t and s.X_hat (one estimate per sample).
+void step_over_log(obs::Observer& observer, const VehicleParams& p, const SensorLog& log, EstimateSeries& s);
+
+/// Refuses a gain designed for another machine: moto::InputError "gain_file: key: ..." when
+/// designed_for (the [vehicle] name the gain records) differs from p.name (of vehicle_file).
+void check_gain_vehicle(const std::string& gain_file, const std::string& key, const std::string& designed_for,
+                        const std::string& vehicle_file, const VehicleParams& p);
 
 /// Estimate CSV: `time [s]` then the 14 states `name [unit]` (kStateNames, kStateUnits), one row
 /// per sample, 17 significant digits, written atomically. Throws std::invalid_argument when t and
