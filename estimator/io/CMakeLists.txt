@@ -26,6 +26,7 @@ target_link_libraries(moto_estimator_io
   PUBLIC moto::estimator
   PRIVATE tomlplusplus::tomlplusplus moto::warnings)
 target_compile_features(moto_estimator_io PUBLIC cxx_std_17)
-target_sources(moto_estimator_io PRIVATE src/weights_loader.cpp src/gain_io.cpp src/gain_header.cpp src/json_reader.cpp)
+target_sources(moto_estimator_io PRIVATE src/weights_loader.cpp src/gain_io.cpp src/gain_header.cpp src/json_reader.cpp
+  src/c_header_emit.cpp src/schedule_header.cpp)  # C headers (docs/observer.md sec. 7)
 target_sources(moto_estimator_io PRIVATE src/augmentation_loader.cpp src/augmented_gain_io.cpp)  # docs/observer.md sec. 11
 target_link_libraries(moto_estimator_io PRIVATE nlohmann_json::nlohmann_json)  # gain_io.cpp, json_reader.cpp (header-only)

@@ -1,55 +1,145 @@
-/* C99 test of the step function in the generated observer header (bike_gain.h, prefix BIKE):
- * replays the C++ runtime's reference run (bike_reference.txt) and requires the C estimate to
- * match it to 1e-12 of max(1, |X_hat_i|) in every state at every step.
- * Tolerance: both sides sum the same NX + 2 NU + NY = 30 products per state in a different order,
- * ~30 eps = 7e-15 of the summed magnitudes per step; the error dynamics contract by the largest
- * discrete observer eigenvalue |z| = 0.965 (docs/observer.md sec. 4), so the accumulated
- * difference stays below 7e-15 / (1 - 0.965) ~ 2e-13 of the state's scale; 1e-12 leaves a factor 5. */
+/* C99 test of the step functions in the generated observer headers (cheader_gen.cpp): replays a
+ * C++ runtime's reference run and requires every C output (X_hat, the disturbance estimates d
+ * and, scheduled, the gain speed) to match it to 1e-12 of max(1, |reference|) at every step.
+ * Usage: cheader_step_test MODE REFERENCE with MODE
+ *   fixed      bike_gain.h      BIKE_start / BIKE_step        vs obs::DiscreteObserver
+ *   aug        bike_aug.h       AUG_start / AUG_step          vs obs::AugmentedDiscreteObserver
+ *   sched      bike_sched.h     SCHED_start / SCHED_step      vs obs::AugmentedScheduledObserver (NA = 0)
+ *   aug_sched  bike_aug_sched.h ASCHED_start / ASCHED_step    vs obs::AugmentedScheduledObserver
+ * A scheduled run must also visit both clamps and every bracket of the grid (else it does not
+ * test the interpolation).
+ *
+ * Tolerance. The two sides evaluate the same products with the same operands (the header carries
+ * the C++ runtime's precomposed matrices bit for bit, %.17g, and the blend (1 - w) a + w b is the
+ * same expression), but Eigen sums each row in another order: per step a row sums
+ * n = NZ + 2 NU + NY = 30 (14 states, imu set) to 35 (19 states) products, a difference of at most
+ * ~n eps = 8e-15 of the summed magnitudes, and those magnitudes are of the order of the states
+ * themselves (|L dy|, |PHI z| ~ |z| <= |X|). The difference propagates through the recursion
+ * and is contracted by the observer: by |z|max = 0.965 per step for the 14-state observer
+ * (docs/observer.md sec. 4), 8e-15 / (1 - 0.965) = 2e-13. The augmented observer's slowest modes
+ * (|z| = 1 - 2.5e-8) do not contract within a run: there the bound is linear in the steps, but
+ * the disturbance components are weakly coupled (gains ~1e-3 on the lateral biases) and the
+ * per-step differences are unbiased (round to nearest), growing like sqrt(N) ~ 28 for N = 800:
+ * 28 x 8e-15 = 2e-13. A scheduled run adds the speed dependence of the blend: a difference
+ * dv in v_x moves every entry by (P[b] - P[a]) dv / (SPEEDS[b] - SPEEDS[a]), a relative change
+ * below dv / 5.5 m/s; with dv <= 1e-12 x 31 m/s that is a further < 1e-11 relative change of a
+ * step's increment only, which is small (the increment itself is <= 1 % of the state scale
+ * per step). 1e-12 leaves a factor >= 5 over these estimates; the measured worst differences are
+ * printed (docs/observer.md sec. 7). */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
+#include "bike_aug.h"
+#include "bike_aug_sched.h"
 #include "bike_gain.h"
+#include "bike_sched.h"
 
-int main(int argc, char** argv) {
-  FILE* f;
-  int N, nx, nu, ny, k, i;
-  double x[BIKE_NX], u[BIKE_NU], u_prev[BIKE_NU], y[BIKE_NY], X_ref[BIKE_NX], X_hat[BIKE_NX];
-  double worst = 0.0;
-  if (argc != 2 || !(f = fopen(argv[1], "r"))) {
-    fprintf(stderr, "usage: cheader_step_test bike_reference.txt\n");
-    return 2;
-  }
-  if (fscanf(f, "%d %d %d %d", &N, &nx, &nu, &ny) != 4 || nx != BIKE_NX || nu != BIKE_NU || ny != BIKE_NY ||
-      N < 1 || !BIKE_HAS_DISCRETE) {
+#define MAXN 64 /* any NZ, NU, NY, NE of the four headers */
+
+/* One sample: u_prev NULL at sample 0; writes the NE outputs compared with the reference. */
+typedef void (*StepFn)(double* state, const double* u_prev, const double* u, const double* y, double* out);
+
+static void fixed_step(double* z, const double* u_prev, const double* u, const double* y, double* out) {
+  if (u_prev)
+    BIKE_step(z, u_prev, u, y, out);
+  else
+    BIKE_start(z, u, y, out);
+}
+static void aug_step(double* z, const double* u_prev, const double* u, const double* y, double* out) {
+  int i;
+  if (u_prev)
+    AUG_step(z, u_prev, u, y, out);
+  else
+    AUG_start(z, u, y, out);
+  for (i = AUG_NX; i < AUG_NZ; ++i) out[i] = z[i]; /* d */
+}
+static void sched_step(double* xs, const double* u_prev, const double* u, const double* y, double* out) {
+  const double v = u_prev ? SCHED_step(xs, u_prev, u, y) : SCHED_start(xs, u, y);
+  memcpy(out, xs, sizeof(double) * SCHED_NZ);
+  out[SCHED_NZ] = v;
+}
+static void aug_sched_step(double* xs, const double* u_prev, const double* u, const double* y, double* out) {
+  const double v = u_prev ? ASCHED_step(xs, u_prev, u, y) : ASCHED_start(xs, u, y);
+  memcpy(out, xs, sizeof(double) * ASCHED_NZ);
+  out[ASCHED_NZ] = v;
+}
+
+static int read_doubles(FILE* f, double* v, int n) {
+  int i;
+  for (i = 0; i < n; ++i)
+    if (fscanf(f, "%lf", &v[i]) != 1) return 0;
+  return 1;
+}
+
+/* hits[0..ns]: steps whose gain speed was at the lower clamp, inside each bracket, at the upper clamp. */
+static int visits_every_bracket(const int* hits, int ns) {
+  int i;
+  for (i = 0; i <= ns; ++i)
+    if (hits[i] == 0) {
+      fprintf(stderr, "the scheduled run never used bracket %d of %d (0: lower clamp, %d: upper clamp)\n", i, ns, ns);
+      return 0;
+    }
+  return 1;
+}
+
+/* Replays the reference run through `step`; speeds (NS entries) for the scheduled forms, else NULL. */
+static int replay(FILE* f, int nz, int nu, int ny, int ne, StepFn step, const double* speeds, int ns) {
+  double state[MAXN], u[MAXN], u_prev[MAXN], y[MAXN], want[MAXN], got[MAXN], worst = 0.0;
+  int N, n_z, n_u, n_y, n_e, k, i, hits[MAXN] = {0};
+  if (fscanf(f, "%d %d %d %d %d", &N, &n_z, &n_u, &n_y, &n_e) != 5 || n_z != nz || n_u != nu || n_y != ny ||
+      n_e != ne || N < 1 || ne > MAXN || !read_doubles(f, state, nz)) {
     fprintf(stderr, "reference file does not match the header\n");
     return 1;
   }
-  for (i = 0; i < BIKE_NX; ++i)
-    if (fscanf(f, "%lf", &x[i]) != 1) return 1;
   for (k = 0; k < N; ++k) {
-    for (i = 0; i < BIKE_NU; ++i)
-      if (fscanf(f, "%lf", &u[i]) != 1) return 1;
-    for (i = 0; i < BIKE_NY; ++i)
-      if (fscanf(f, "%lf", &y[i]) != 1) return 1;
-    for (i = 0; i < BIKE_NX; ++i)
-      if (fscanf(f, "%lf", &X_ref[i]) != 1) return 1;
-    if (k == 0)
-      BIKE_start(x, u, y, X_hat); /* sample 0: the update of the prior */
-    else
-      BIKE_step(x, u_prev, u, y, X_hat);
-    for (i = 0; i < BIKE_NU; ++i) u_prev[i] = u[i];
-    for (i = 0; i < BIKE_NX; ++i) {
-      const double scale = fabs(X_ref[i]) > 1.0 ? fabs(X_ref[i]) : 1.0;
-      const double e = fabs(X_hat[i] - X_ref[i]) / scale;
+    if (!read_doubles(f, u, nu) || !read_doubles(f, y, ny) || !read_doubles(f, want, ne)) return 1;
+    step(state, k == 0 ? 0 : u_prev, u, y, got);
+    for (i = 0; i < nu; ++i) u_prev[i] = u[i];
+    for (i = 0; i < ne; ++i) {
+      const double scale = fabs(want[i]) > 1.0 ? fabs(want[i]) : 1.0;
+      const double e = fabs(got[i] - want[i]) / scale;
       if (e > worst) worst = e;
       if (!(e <= 1e-12)) {
-        fprintf(stderr, "step %d, state %d: C %.17g vs C++ %.17g (relative %.3g > 1e-12)\n", k, i, X_hat[i],
-                X_ref[i], e);
+        fprintf(stderr, "step %d, output %d: C %.17g vs C++ %.17g (relative %.3g > 1e-12)\n", k, i, got[i], want[i], e);
         return 1;
       }
     }
+    if (speeds) {
+      /* 0: at the lower clamp, b in 1 .. ns-1: in (SPEEDS[b-1], SPEEDS[b]], ns: at the upper clamp */
+      const double v = want[ne - 1];
+      int b = 1;
+      if (v <= speeds[0])
+        b = 0;
+      else if (v >= speeds[ns - 1])
+        b = ns;
+      else
+        while (v > speeds[b]) ++b;
+      ++hits[b];
+    }
   }
-  fclose(f);
+  if (speeds && !visits_every_bracket(hits, ns)) return 1;
   printf("C step matches the C++ observer over %d steps: worst relative difference %.3g\n", N, worst);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  FILE* f;
+  int rc = 2;
+  if (argc != 3 || !(f = fopen(argv[2], "r"))) {
+    fprintf(stderr, "usage: cheader_step_test fixed|aug|sched|aug_sched REFERENCE\n");
+    return 2;
+  }
+  if (!strcmp(argv[1], "fixed") && BIKE_HAS_DISCRETE)
+    rc = replay(f, BIKE_NZ, BIKE_NU, BIKE_NY, BIKE_NZ, fixed_step, 0, 0);
+  else if (!strcmp(argv[1], "aug") && AUG_HAS_DISCRETE)
+    rc = replay(f, AUG_NZ, AUG_NU, AUG_NY, AUG_NZ, aug_step, 0, 0);
+  else if (!strcmp(argv[1], "sched"))
+    rc = replay(f, SCHED_NZ, SCHED_NU, SCHED_NY, SCHED_NZ + 1, sched_step, SCHED_SPEEDS, SCHED_NS);
+  else if (!strcmp(argv[1], "aug_sched"))
+    rc = replay(f, ASCHED_NZ, ASCHED_NU, ASCHED_NY, ASCHED_NZ + 1, aug_sched_step, ASCHED_SPEEDS, ASCHED_NS);
+  else
+    fprintf(stderr, "unknown mode '%s'\n", argv[1]);
+  fclose(f);
+  return rc;
 }
