@@ -1,10 +1,12 @@
 // `moto design --vehicle FILE --speed-kph V --sensors FILE [--weights FILE] [--rate-hz F]
-//  --out gain.json [--header gain.h] [--schedule-kph V1,V2,... --schedule-out s.json] [--json]
-//  [--augmentation FILE]`: the observer design chain at one speed (docs/observer.md sec. 2):
-// equilibrium, exact A, B, C, D, observability report, CARE gain on the detectable part, ZOH +
-// DARE gain at the sample rate; writes the gains JSON (and a C header) atomically. With
-// --augmentation: the augmented design on top (docs/observer.md sec. 11), --out is then the
-// augmented gains JSON (moto/io/augmented_gain_io.hpp), read by `moto estimate` as well.
+//  --out gain.json [--header gain.h] [--schedule-kph V1,V2,... [--schedule-out s.json]
+//  [--schedule-header s.h]] [--json] [--augmentation FILE]`: the observer design chain at one
+// speed (docs/observer.md sec. 2): equilibrium, exact A, B, C, D, observability report, CARE gain
+// on the detectable part, ZOH + DARE gain at the sample rate; writes the gains JSON (and C
+// headers, docs/observer.md sec. 7) atomically. With --augmentation: the augmented design on top
+// (docs/observer.md sec. 11), --out is then the augmented gains JSON
+// (moto/io/augmented_gain_io.hpp), read by `moto estimate` as well, --header and
+// --schedule-header the augmented observer's C headers.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -17,6 +19,7 @@
 #include "moto/io/atomic_file.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/augmented_gain_io.hpp"
+#include "moto/io/gain_header.hpp"
 #include "moto/io/gain_io.hpp"
 #include "moto/io/input_file.hpp"
 #include "moto/io/sensor_loader.hpp"
@@ -29,20 +32,55 @@ namespace moto::cli {
 namespace {
 struct DesignArgs {
   std::string vehicle, sensors, weights, out, header, schedule_out, augmentation;
+  std::string schedule_header;  ///< scheduled observer's C header (docs/observer.md sec. 7)
   std::vector<double> schedule_kph;
   double speed_kph = 0.0;
   double rate_hz = -1.0;
   bool json = false;
 };
 
-/// --augmentation: the augmented design on the base design `d`, written to --out (alone: the
-/// header and the schedule are of the base observer and are refused with it).
-void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::ObserverDesign& d) {
-  if (!a.header.empty() || !a.schedule_kph.empty())
-    throw std::invalid_argument("--augmentation: --header and --schedule-kph are for the base observer; allowed: --out alone");
-  const obs::AugmentedDesign ad = obs::design_augmented(p, d, io::load_augmentation(a.augmentation));
+/// --schedule-kph as speeds [m/s], each checked; empty without the option. A schedule needs a
+/// file to go to: --schedule-out (14-state schedule JSON) or --schedule-header (C header).
+std::vector<double> schedule_speeds(const DesignArgs& a) {
+  if (a.schedule_kph.empty() && !(a.schedule_out.empty() && a.schedule_header.empty()))
+    throw std::invalid_argument("--schedule-out and --schedule-header need --schedule-kph V1,V2,...");
+  if (!a.schedule_kph.empty() && a.schedule_out.empty() && a.schedule_header.empty())
+    throw std::invalid_argument("--schedule-kph needs --schedule-out FILE or --schedule-header FILE");
+  std::vector<double> speeds;
+  for (double kph : a.schedule_kph) {
+    obs::check_design_speed(units::kph_to_mps(kph));
+    speeds.push_back(units::kph_to_mps(kph));
+  }
+  return speeds;
+}
+
+/// --augmentation: the augmented design on the base design `d`, written to --out, with --header
+/// its C header and with --schedule-kph the augmented designs at those speeds as a scheduled C
+/// header (--schedule-header; there is no augmented schedule JSON, so --schedule-out is refused).
+void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::ObserverDesign& d, const SensorSet& set,
+                   const obs::DesignWeights& w, const obs::DesignOptions& opt) {
+  if (!a.schedule_out.empty())
+    throw std::invalid_argument(
+        "--augmentation: --schedule-out is the 14-state schedule JSON; the augmented schedule is written as a C "
+        "header (--schedule-header)");
+  const std::vector<double> speeds = schedule_speeds(a);
+  const obs::Augmentation aug = io::load_augmentation(a.augmentation);
+  const obs::AugmentedDesign ad = obs::design_augmented(p, d, aug);
+  std::vector<obs::AugmentedDesign> schedule;
+  for (double v : speeds)
+    schedule.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, v, w, opt), aug));
   const std::string text = io::augmented_gain_json(ad);
-  io::write_file_atomic(a.out, [&](std::ostream& os) { os << text; });
+  io::StagedFiles files;  // all designed before anything is written (as run_design)
+  files.stage(a.out, [&](std::ostream& os) { os << text; });
+  if (!a.header.empty()) {
+    const std::string h = io::augmented_gain_header(ad, "MOTO_OBS", a.header);
+    files.stage(a.header, [&](std::ostream& os) { os << h; });
+  }
+  if (!schedule.empty()) {
+    const std::string h = io::schedule_gain_header(schedule, "MOTO_SCHED", a.schedule_header);
+    files.stage(a.schedule_header, [&](std::ostream& os) { os << h; });
+  }
+  files.commit();
   if (a.json) {
     std::cout << text;
     return;
@@ -51,11 +89,13 @@ void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::Obser
             << " km/h, sensor set '" << d.sensors.name << "': " << ad.states() << " states, slowest pole "
             << std::setprecision(5) << ad.slowest_pole() << " 1/s";
   if (ad.dt > 0.0) std::cout << ", discrete at " << 1.0 / ad.dt << " Hz";
-  std::cout << "\nwrote " << a.out << "\n";
+  std::cout << "\nwrote " << a.out << (a.header.empty() ? "" : ", " + a.header)
+            << (a.schedule_header.empty() ? "" : ", " + a.schedule_header) << "\n";
 }
 
 void run_design(const DesignArgs& a) {
-  io::check_outputs_distinct({{"--out", a.out}, {"--header", a.header}, {"--schedule-out", a.schedule_out}},
+  io::check_outputs_distinct({{"--out", a.out}, {"--header", a.header}, {"--schedule-out", a.schedule_out},
+                              {"--schedule-header", a.schedule_header}},
                              {{"--vehicle", a.vehicle}, {"--sensors", a.sensors}, {"--weights", a.weights},
                               {"--augmentation", a.augmentation}});
   const VehicleParams p = io::load_vehicle(a.vehicle);
@@ -68,19 +108,10 @@ void run_design(const DesignArgs& a) {
   obs::DesignOptions opt;
   opt.rate_hz = a.rate_hz;  // -1: the sensor set's rate_hz
   const obs::ObserverDesign d = obs::design_observer(p, ModelConfig{}, set, V, w, opt);
-  if (!a.augmentation.empty()) return run_augmented(a, p, d);
+  if (!a.augmentation.empty()) return run_augmented(a, p, d, set, w, opt);
   obs::GainSchedule schedule;
-  if (!a.schedule_kph.empty()) {
-    if (a.schedule_out.empty()) throw std::invalid_argument("--schedule-kph needs --schedule-out FILE");
-    std::vector<double> speeds;
-    for (double kph : a.schedule_kph) {
-      obs::check_design_speed(units::kph_to_mps(kph));
-      speeds.push_back(units::kph_to_mps(kph));
-    }
+  if (const std::vector<double> speeds = schedule_speeds(a); !speeds.empty())
     schedule = obs::design_schedule(p, ModelConfig{}, set, speeds, w, opt);
-  } else if (!a.schedule_out.empty()) {
-    throw std::invalid_argument("--schedule-out needs --schedule-kph V1,V2,...");
-  }
   // Everything is designed and checked finite before anything is written, and the files are
   // staged then renamed together (io::StagedFiles): a refusal or a failed write leaves none behind.
   io::require_finite_design(a.out, d);
@@ -93,9 +124,17 @@ void run_design(const DesignArgs& a) {
   }
   if (!schedule.designs.empty()) {
     for (std::size_t i = 0; i < schedule.designs.size(); ++i)
-      io::require_finite_design(a.schedule_out + ": designs[" + std::to_string(i) + "]", schedule.designs[i]);
-    const std::string schedule_text = io::schedule_json(schedule);
-    files.stage(a.schedule_out, [&](std::ostream& os) { os << schedule_text; });
+      io::require_finite_design((a.schedule_out.empty() ? a.schedule_header : a.schedule_out) + ": designs[" +
+                                    std::to_string(i) + "]",
+                                schedule.designs[i]);
+    if (!a.schedule_out.empty()) {
+      const std::string schedule_text = io::schedule_json(schedule);
+      files.stage(a.schedule_out, [&](std::ostream& os) { os << schedule_text; });
+    }
+    if (!a.schedule_header.empty()) {
+      const std::string h = io::schedule_gain_header(schedule, "MOTO_SCHED", a.schedule_header);
+      files.stage(a.schedule_header, [&](std::ostream& os) { os << h; });
+    }
   }
   files.commit();
 
@@ -127,7 +166,8 @@ void run_design(const DesignArgs& a) {
     std::cout << "\n";
   }
   std::cout << "wrote " << a.out << (a.header.empty() ? "" : ", " + a.header)
-            << (a.schedule_out.empty() ? "" : ", " + a.schedule_out) << "\n";
+            << (a.schedule_out.empty() ? "" : ", " + a.schedule_out)
+            << (a.schedule_header.empty() ? "" : ", " + a.schedule_header) << "\n";
 }
 }  // namespace
 
@@ -140,12 +180,15 @@ void register_design(CLI::App& app) {
   cmd->add_option("--weights", args->weights, "Weights file (TOML), e.g. data/weights/default.toml; default: Q = I, R = diag(noise_density^2)");
   cmd->add_option("--rate-hz", args->rate_hz, "Sample rate of the discrete gain [Hz]; default: the sensor set's rate_hz; 0: continuous only");
   cmd->add_option("--out", args->out, "Gains JSON to write")->required();
-  cmd->add_option("--header", args->header, "C header to write (static const double arrays)");
+  cmd->add_option("--header", args->header,
+                  "C99 header to write: the arrays and, for a sampled design, MOTO_OBS_start/MOTO_OBS_step (docs/observer.md sec. 7); with --augmentation the augmented observer's");
   cmd->add_option("--schedule-kph", args->schedule_kph, "Also design a gain schedule at these speeds [km/h], e.g. 50,80,100")
       ->delimiter(',');
   cmd->add_option("--schedule-out", args->schedule_out, "Gain-schedule JSON to write (with --schedule-kph)");
+  cmd->add_option("--schedule-header", args->schedule_header,
+                  "C99 header of the scheduled discrete observer to write (with --schedule-kph): the gains at every grid speed, blended at the estimated v_x by MOTO_SCHED_step");
   cmd->add_option("--augmentation", args->augmentation,
-                  "Augmentation file (TOML, e.g. data/augmentation/imu_aug.toml): --out is then the augmented gains JSON");
+                  "Augmentation file (TOML, e.g. data/augmentation/imu_aug.toml): --out is then the augmented gains JSON, --header and --schedule-header the augmented observer's");
   cmd->add_flag("--json", args->json, "Print the gains JSON on stdout as well");
   cmd->callback([args] { run_design(*args); });
 }

@@ -5,7 +5,8 @@
 #  2. estimate on the 200 Hz example log (data/logs/example_straight_80kph_imu.csv): the discrete
 #     augmented observer (every logged period is the design's 5 ms), one estimate row per log row
 #     with the header of the base estimate, the five disturbance estimates reported;
-#  3. --augmentation with --header is refused (exit 2, one line, nothing written).
+#  3. --augmentation with --schedule-out (the 14-state schedule JSON) is refused (exit 2, one line,
+#     nothing written); its C headers are tested in tests/cheader/cli_header_test.sh.
 # Usage: cli_augmented_test.sh <moto> <source root> <work dir>
 set -euo pipefail
 moto=$1
@@ -36,9 +37,11 @@ grep -q "final disturbance estimates: resistance_front .* accel_bias_y .* m/s^2"
 
 rc=0
 "$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --augmentation "$src/data/augmentation/imu_aug.toml" \
-  --out "$work/refused.json" --header "$work/refused.h" 2> "$work/err.txt" || rc=$?
-[ "$rc" -eq 2 ] || fail "exit $rc for --augmentation with --header"
+  --out "$work/refused.json" --header "$work/refused.h" --schedule-kph 50,80 --schedule-out "$work/refused_s.json" \
+  2> "$work/err.txt" || rc=$?
+[ "$rc" -eq 2 ] || fail "exit $rc for --augmentation with --schedule-out"
 [ "$(wc -l < "$work/err.txt")" -eq 1 ] && grep -q "^moto design: --augmentation: " "$work/err.txt" ||
   fail "refusal: $(cat "$work/err.txt")"
-[ ! -e "$work/refused.json" ] && [ ! -e "$work/refused.h" ] || fail "a refused design wrote a file"
+[ ! -e "$work/refused.json" ] && [ ! -e "$work/refused.h" ] && [ ! -e "$work/refused_s.json" ] ||
+  fail "a refused design wrote a file"
 echo "cli_augmented_test: ok"

@@ -30,3 +30,8 @@ add_test(NAME cheader_step_test COMMAND cheader_step_test fixed ${_moto_ch}/fixe
 foreach(_mode aug sched aug_sched)
   add_test(NAME cheader_${_mode}_test COMMAND cheader_step_test ${_mode} ${_moto_ch}/${_mode}_reference.txt)
 endforeach()
+# The headers `moto design --header / --schedule-header [--augmentation]` writes compile as C99 and
+# hold the equilibrium exactly (cli_header_test.sh).
+add_test(NAME cli_header_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_header_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_header_test ${CMAKE_C_COMPILER})
