@@ -35,3 +35,5 @@ endforeach()
 add_test(NAME cli_header_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_header_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_header_test ${CMAKE_C_COMPILER})
+# Refusals (non-finite entries, mixed sample times, continuous designs) and labels of the writers.
+moto_add_test(NAME cheader_writer_test SOURCES cheader_writer_test.cpp LIBS moto::estimator_io)

@@ -37,6 +37,7 @@ void write_schedule_json(const std::string& path, const obs::GainSchedule& s);
 obs::GainSchedule load_schedule_json(const std::string& path);
 
 /// C header text. `prefix` names every macro and array (default MOTO_OBS: MOTO_OBS_G, ...).
+/// The augmented and scheduled headers, and what every header holds: gain_header.hpp.
 /// Matrices are row-major `static const double NAME[rows][cols]`, rows and columns labelled
 /// with state/input/output names and units in comments.
 std::string gain_header(const obs::ObserverDesign& d, const std::string& prefix = "MOTO_OBS");
