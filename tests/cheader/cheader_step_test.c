@@ -11,21 +11,23 @@
  *
  * Tolerance. The two sides evaluate the same products with the same operands (the header carries
  * the C++ runtime's precomposed matrices bit for bit, %.17g, and the blend (1 - w) a + w b is the
- * same expression), but Eigen sums each row in another order: per step a row sums
+ * same expression on both sides), but may sum each row in another order: a row sums
  * n = NZ + 2 NU + NY = 30 (14 states, imu set) to 35 (19 states) products, a difference of at most
- * ~n eps = 8e-15 of the summed magnitudes, and those magnitudes are of the order of the states
- * themselves (|L dy|, |PHI z| ~ |z| <= |X|). The difference propagates through the recursion
- * and is contracted by the observer: by |z|max = 0.965 per step for the 14-state observer
- * (docs/observer.md sec. 4), 8e-15 / (1 - 0.965) = 2e-13. The augmented observer's slowest modes
- * (|z| = 1 - 2.5e-8) do not contract within a run: there the bound is linear in the steps, but
- * the disturbance components are weakly coupled (gains ~1e-3 on the lateral biases) and the
- * per-step differences are unbiased (round to nearest), growing like sqrt(N) ~ 28 for N = 800:
- * 28 x 8e-15 = 2e-13. A scheduled run adds the speed dependence of the blend: a difference
- * dv in v_x moves every entry by (P[b] - P[a]) dv / (SPEEDS[b] - SPEEDS[a]), a relative change
- * below dv / 5.5 m/s; with dv <= 1e-12 x 31 m/s that is a further < 1e-11 relative change of a
- * step's increment only, which is small (the increment itself is <= 1 % of the state scale
- * per step). 1e-12 leaves a factor >= 5 over these estimates; the measured worst differences are
- * printed (docs/observer.md sec. 7). */
+ * ~n eps = 8e-15 of the summed magnitudes per step, and those magnitudes are of the order of the
+ * states themselves (|PHI z|, |L dy| ~ |z| <= max(1, |X|)). Through the recursion:
+ *  - 14-state fixed: the error dynamics contract by |z|max = 0.965 per step (the design's largest
+ *    discrete eigenvalue, printed by `moto design`), so the accumulated difference stays below
+ *    8e-15 / (1 - 0.965) = 2.3e-13;
+ *  - augmented fixed: the slowest modes have |z| = 1 - 2.5e-8 (pole -4.9e-6 1/s, docs/observer.md
+ *    sec. 11) and do not contract within the run. Worst case (every rounding aligned) the
+ *    difference grows linearly, 400 x 8e-15 = 3e-12; rounding to nearest is unbiased, so it grows
+ *    like sqrt(N): 20 x 8e-15 = 1.6e-13 expected;
+ *  - scheduled (N = 800): the same per-step bound (augmented: sqrt(800) x 8e-15 = 2.3e-13); in addition v_x selects the blend, which is Lipschitz in
+ *    v_x (entries move by |P[b] - P[a]| dv / (SPEEDS[b] - SPEEDS[a]), grid spacing >= 5.6 m/s),
+ *    and X* enters both z = X_hat - X* and X_hat = X* + z, so a difference dv changes the next
+ *    estimate by O(dv): the difference is not amplified.
+ * 1e-12 is above these estimates by a factor 4 to 6 (the aligned worst case of the augmented run
+ * excepted); the measured worst differences are printed and quoted in docs/observer.md sec. 7. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
