@@ -22,9 +22,9 @@
  *    sec. 11) and do not contract within the run. Worst case (every rounding aligned) the
  *    difference grows linearly, 400 x 8e-15 = 3e-12; rounding to nearest is unbiased, so it grows
  *    like sqrt(N): 20 x 8e-15 = 1.6e-13 expected;
- *  - scheduled (N = 800): the same per-step bound (augmented: sqrt(800) x 8e-15 = 2.3e-13); in addition v_x selects the blend, which is Lipschitz in
- *    v_x (entries move by |P[b] - P[a]| dv / (SPEEDS[b] - SPEEDS[a]), grid spacing >= 5.6 m/s),
- *    and X* enters both z = X_hat - X* and X_hat = X* + z, so a difference dv changes the next
+ *  - scheduled (N = 800): the same per-step bound (augmented: sqrt(800) x 8e-15 = 2.3e-13); in
+ *    addition v_x selects the blend, which is Lipschitz in v_x (entries move by |P[b] - P[a]| dv /
+ *    (SPEEDS[b] - SPEEDS[a]), grid spacing >= 5.6 m/s), and X* enters both z = X_hat - X* and X_hat = X* + z, so a difference dv changes the next
  *    estimate by O(dv): the difference is not amplified.
  * 1e-12 is above these estimates by a factor 4 to 6 (the aligned worst case of the augmented run
  * excepted); the measured worst differences are printed and quoted in docs/observer.md sec. 7. */
