@@ -13,8 +13,10 @@
 // the grid (clamping and both brackets).
 // Usage: cheader_gen OUT_DIR  ->  OUT_DIR/<header>.h and OUT_DIR/<name>_reference.txt, each
 //   line 1 "N NZ NU NY NE", line 2 the initial observer state (NZ: the deviation z for the fixed
-//   forms, [X_hat; d] for the scheduled ones), then N lines u (NU) y (NY) expected (NE: X_hat
-//   (14), d (NA), and for the scheduled forms the gain speed [m/s]), all %.17g.
+//   forms, [X_hat; d] for the scheduled ones), line 3 the scale of each expected entry (NE: the
+//   nominal_scales of the states at 80 km/h, obs::nominal_scale of the disturbances, 80 km/h for
+//   the gain speed), then N lines u (NU) y (NY) expected (NE: X_hat (14), d (NA), and for the
+//   scheduled forms the gain speed [m/s]), all %.17g.
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -27,6 +29,7 @@
 #include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/estimator/observer/design.hpp"
 #include "moto/estimator/observer/observer.hpp"
+#include "moto/estimator/state_scales.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/gain_header.hpp"
@@ -90,14 +93,18 @@ Stream braking_stream(const obs::GainSchedule& s, double V0, double V1, int N, L
 
 /// Runs `o` (already reset) over the stream at dt and writes the reference file. `extra` gives the
 /// entries after X_hat (disturbances, gain speed).
-bool write_reference(const std::string& path, obs::Observer& o, const Eigen::VectorXd& initial, const Stream& s,
-                     double dt, int ne, const std::function<Eigen::VectorXd()>& extra) {
+bool write_reference(const std::string& path, obs::Observer& o, const Eigen::VectorXd& initial,
+                     const Eigen::VectorXd& scales, const Stream& s, double dt,
+                     const std::function<Eigen::VectorXd()>& extra) {
   std::FILE* f = std::fopen(path.c_str(), "w");
   if (!f) return false;
   const int N = static_cast<int>(s.u.size()), m = o.outputs();
-  std::fprintf(f, "%d %d %d %d %d\n", N, static_cast<int>(initial.size()), moto::iu::n, m, ne);
-  for (Eigen::Index i = 0; i < initial.size(); ++i) std::fprintf(f, "%.17g ", initial(i));
-  std::fprintf(f, "\n");
+  std::fprintf(f, "%d %d %d %d %d\n", N, static_cast<int>(initial.size()), moto::iu::n, m,
+               static_cast<int>(scales.size()));
+  for (const Eigen::VectorXd* v : {&initial, &scales}) {
+    for (Eigen::Index i = 0; i < v->size(); ++i) std::fprintf(f, "%.17g ", (*v)(i));
+    std::fprintf(f, "\n");
+  }
   for (int k = 0; k < N; ++k) {
     // Sample k of the stream (sample.hpp): t_k = k dt, u_k, y_k read with u_k in force.
     const moto::State X_hat = o.update({k * dt, s.u[k], s.y[k]});
@@ -121,6 +128,16 @@ obs::AugmentedDesign without_disturbances(const obs::ObserverDesign& d) {
   a.G = d.G;
   a.dt = d.discrete->dt, a.Ad = d.discrete->Ad, a.Bd = d.discrete->Bd, a.L = d.discrete->L;
   return a;
+}
+
+/// Scales of the expected entries: the 14 states at V, the disturbances of `aug`, then V for the
+/// gain speed if `with_speed`.
+Eigen::VectorXd scales(const moto::VehicleParams& p, double V, const obs::Augmentation& aug, bool with_speed) {
+  Eigen::VectorXd s(moto::ix::n + aug.size() + (with_speed ? 1 : 0));
+  s.head<moto::ix::n>() = moto::nominal_scales(p, V);
+  for (int i = 0; i < aug.size(); ++i) s(moto::ix::n + i) = obs::nominal_scale(aug.states[static_cast<std::size_t>(i)].kind);
+  if (with_speed) s(s.size() - 1) = V;
+  return s;
 }
 
 /// Prior deviation: 1 % of each state's equilibrium size, or 0.01 of its unit.
@@ -162,8 +179,8 @@ int main(int argc, char** argv) {
     auto o = obs::make_discrete_observer(d);
     const moto::State x0 = prior_deviation(d, r);
     o->reset(d.X_star + x0);
-    ok &= write_reference(out + "/fixed_reference.txt", *o, x0, random_stream(d, 400, r), dt, moto::ix::n,
-                          [] { return Eigen::VectorXd(); });
+    ok &= write_reference(out + "/fixed_reference.txt", *o, x0, scales(p, d.speed, {}, false), random_stream(d, 400, r),
+                          dt, [] { return Eigen::VectorXd(); });
   }
   {  // fixed augmented, disturbance prior d0 != 0
     obs::AugmentedDiscreteObserver o(augmented[1]);
@@ -171,8 +188,8 @@ int main(int argc, char** argv) {
     z0 << prior_deviation(d, r), Eigen::VectorXd::Constant(aug.size(), 0.01);
     o.set_disturbances(z0.tail(aug.size()));
     o.reset(d.X_star + z0.head<moto::ix::n>());
-    ok &= write_reference(out + "/aug_reference.txt", o, z0, random_stream(d, 400, r), dt, static_cast<int>(z0.size()),
-                          [&] { return o.disturbances(); });
+    ok &= write_reference(out + "/aug_reference.txt", o, z0, scales(p, d.speed, aug, false), random_stream(d, 400, r),
+                          dt, [&] { return o.disturbances(); });
   }
   // Scheduled: braking 110 -> 40 km/h in 4 s (4.9 m/s^2), prior X*(100 km/h) with v_x = 110 km/h.
   const Stream braking = braking_stream(sched, kph_to_mps(110.0), kph_to_mps(40.0), 800, r);
@@ -184,7 +201,7 @@ int main(int argc, char** argv) {
     xs0(moto::ix::v_x) = kph_to_mps(110.0);
     o.reset(xs0.head<moto::ix::n>());
     const std::string name = na == 0 ? "/sched_reference.txt" : "/aug_sched_reference.txt";
-    ok &= write_reference(out + name, o, xs0, braking, dt, moto::ix::n + na + 1, [&] {
+    ok &= write_reference(out + name, o, xs0, scales(p, d.speed, na == 0 ? obs::Augmentation{} : aug, true), braking, dt, [&] {
       Eigen::VectorXd e(na + 1);
       e << o.disturbances(), o.gain_speed();
       return e;

@@ -1,6 +1,9 @@
 /* C99 test of the step functions in the generated observer headers (cheader_gen.cpp): replays a
  * C++ runtime's reference run and requires every C output (X_hat, the disturbance estimates d
- * and, scheduled, the gain speed) to match it to 1e-12 of max(1, |reference|) at every step.
+ * and, scheduled, the gain speed) to match it to 1e-12 of max(|reference|, S) at every step, S the
+ * entry's nominal scale written in the reference file (moto::nominal_scales at 80 km/h: 1 rad,
+ * 22 m/s, 75-79 rad/s, the static loads 1.5 kN; obs::nominal_scale of each disturbance; 22 m/s
+ * for the gain speed): the unit of "relative" of every trajectory comparison in moto.
  * Usage: cheader_step_test MODE REFERENCE with MODE
  *   fixed      bike_gain.h      BIKE_start / BIKE_step        vs obs::DiscreteObserver
  *   aug        bike_aug.h       AUG_start / AUG_step          vs obs::AugmentedDiscreteObserver
@@ -11,23 +14,24 @@
  *
  * Tolerance. The two sides evaluate the same products with the same operands (the header carries
  * the C++ runtime's precomposed matrices bit for bit, %.17g, and the blend (1 - w) a + w b is the
- * same expression on both sides), but may sum each row in another order: a row sums
- * n = NZ + 2 NU + NY = 30 (14 states, imu set) to 35 (19 states) products, a difference of at most
- * ~n eps = 8e-15 of the summed magnitudes per step, and those magnitudes are of the order of the
- * states themselves (|PHI z|, |L dy| ~ |z| <= max(1, |X|)). Through the recursion:
+ * same expression on both sides), but may sum each row in another order (and, where a compiler
+ * contracts a * b + c, round the blend or a product once instead of twice): a row sums
+ * n = NZ + 2 NU + NY = 30 (14 states, imu set) to 35 (19 states) products whose magnitudes are of
+ * the order of that state's scale S (they are contributions to it), so a step differs by at most
+ * ~n u S = 35 x 1.1e-16 S = 4e-15 S (u = 2^-53). Through the recursion:
  *  - 14-state fixed: the error dynamics contract by |z|max = 0.965 per step (the design's largest
- *    discrete eigenvalue, printed by `moto design`), so the accumulated difference stays below
- *    8e-15 / (1 - 0.965) = 2.3e-13;
- *  - augmented fixed: the slowest modes have |z| = 1 - 2.5e-8 (pole -4.9e-6 1/s, docs/observer.md
- *    sec. 11) and do not contract within the run. Worst case (every rounding aligned) the
- *    difference grows linearly, 400 x 8e-15 = 3e-12; rounding to nearest is unbiased, so it grows
- *    like sqrt(N): 20 x 8e-15 = 1.6e-13 expected;
- *  - scheduled (N = 800): the same per-step bound (augmented: sqrt(800) x 8e-15 = 2.3e-13); in
- *    addition v_x selects the blend, which is Lipschitz in v_x (entries move by |P[b] - P[a]| dv /
- *    (SPEEDS[b] - SPEEDS[a]), grid spacing >= 5.6 m/s), and X* enters both z = X_hat - X* and X_hat = X* + z, so a difference dv changes the next
- *    estimate by O(dv): the difference is not amplified.
- * 1e-12 is above these estimates by a factor 4 to 6 (the aligned worst case of the augmented run
- * excepted); the measured worst differences are printed and quoted in docs/observer.md sec. 7. */
+ *    discrete eigenvalue, printed by `moto design`): at most 4e-15 / (1 - 0.965) = 1.1e-13 S;
+ *  - augmented and scheduled: the slowest augmented modes have |z| = 1 - 2.5e-8 (pole -4.9e-6
+ *    1/s, docs/observer.md sec. 11) and do not contract within a run; rounding to nearest is
+ *    unbiased, so the difference grows like sqrt(N) x 4e-15 S = 1.1e-13 S for N = 800 (the
+ *    all-aligned worst case, N x 4e-15 = 3e-12, is not reached by unbiased rounding). In a
+ *    scheduled run v_x also selects the blend, which is Lipschitz in v_x (entries move by
+ *    |P[b] - P[a]| dv / (SPEEDS[b] - SPEEDS[a]), grid spacing >= 5.6 m/s) and X* enters both
+ *    z = X_hat - X* and X_hat = X* + z, so a difference dv changes the next estimate by O(dv):
+ *    it is not amplified.
+ * 1e-12 is 9 times these estimates. Measured worst (docs/observer.md sec. 7): <= 7.6e-16 with
+ * GCC in ISO C mode (no contraction; both scheduled forms bit-identical), <= 3.8e-15 with
+ * -mfma -ffp-contract=fast. */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
@@ -87,10 +91,10 @@ static int visits_every_bracket(const int* hits, int ns) {
 
 /* Replays the reference run through `step`; speeds (NS entries) for the scheduled forms, else NULL. */
 static int replay(FILE* f, int nz, int nu, int ny, int ne, StepFn step, const double* speeds, int ns) {
-  double state[MAXN], u[MAXN], u_prev[MAXN], y[MAXN], want[MAXN], got[MAXN], worst = 0.0;
+  double state[MAXN], scale[MAXN], u[MAXN], u_prev[MAXN], y[MAXN], want[MAXN], got[MAXN], worst = 0.0;
   int N, n_z, n_u, n_y, n_e, k, i, hits[MAXN] = {0};
   if (fscanf(f, "%d %d %d %d %d", &N, &n_z, &n_u, &n_y, &n_e) != 5 || n_z != nz || n_u != nu || n_y != ny ||
-      n_e != ne || N < 1 || ne > MAXN || !read_doubles(f, state, nz)) {
+      n_e != ne || N < 1 || ne > MAXN || !read_doubles(f, state, nz) || !read_doubles(f, scale, ne)) {
     fprintf(stderr, "reference file does not match the header\n");
     return 1;
   }
@@ -99,8 +103,7 @@ static int replay(FILE* f, int nz, int nu, int ny, int ne, StepFn step, const do
     step(state, k == 0 ? 0 : u_prev, u, y, got);
     for (i = 0; i < nu; ++i) u_prev[i] = u[i];
     for (i = 0; i < ne; ++i) {
-      const double scale = fabs(want[i]) > 1.0 ? fabs(want[i]) : 1.0;
-      const double e = fabs(got[i] - want[i]) / scale;
+      const double e = fabs(got[i] - want[i]) / (fabs(want[i]) > scale[i] ? fabs(want[i]) : scale[i]);
       if (e > worst) worst = e;
       if (!(e <= 1e-12)) {
         fprintf(stderr, "step %d, output %d: C %.17g vs C++ %.17g (relative %.3g > 1e-12)\n", k, i, got[i], want[i], e);
