@@ -39,6 +39,6 @@ target_sources(moto_estimator PRIVATE src/linear/riccati_core.cpp src/linear/ric
 target_sources(moto_estimator PRIVATE src/observer/kalman_model.cpp src/observer/exp_discretize.cpp src/observer/small_product.cpp src/observer/ekf.cpp
                                       src/observer/ukf.cpp src/observer/kalman_observer.cpp)
 # Danger monitor: friction utilisation, grip deficit, roll divergence, warnings (docs/danger.md).
-target_sources(moto_estimator PRIVATE src/danger/monitor.cpp)
+target_sources(moto_estimator PRIVATE src/danger/monitor.cpp src/danger/tyre_peak.cpp)
 # Augmented observers: disturbance states, their design and runtimes (docs/observer.md sec. 11).
 target_sources(moto_estimator PRIVATE src/observer/augmentation.cpp src/observer/augmented_design.cpp src/observer/augmented_observer.cpp src/observer/normal_loads.cpp)

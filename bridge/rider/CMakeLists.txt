@@ -4,6 +4,8 @@
 # here (the plants of moto::runs drive this rider).
 add_library(moto_rider
   src/path.cpp
+  src/clothoid_turn_path.cpp
+  src/slalom_path.cpp
   src/rider.cpp
   src/replay.cpp
   src/scenario.cpp

@@ -4,6 +4,7 @@ moto_add_test(NAME sensor_noise_test SOURCES sensor_noise_test.cpp LIBS moto::br
 moto_add_test(NAME estimation_run_test SOURCES estimation_run_test.cpp LIBS moto::bridge)
 moto_add_test(NAME rider_test SOURCES rider_test.cpp LIBS moto::rider moto::runs)
 moto_add_test(NAME scenario_rider_test SOURCES scenario_rider_test.cpp LIBS moto::rider)
+moto_add_test(NAME danger_path_shapes_test SOURCES danger_path_shapes_test.cpp LIBS moto::rider)
 moto_add_test(NAME truth_log_test SOURCES truth_log_test.cpp LIBS moto::runs)
 moto_add_test(NAME run_record_test SOURCES run_record_test.cpp LIBS moto::runs)
 if(MOTO_WITH_SIMBODY)

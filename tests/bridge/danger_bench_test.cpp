@@ -89,7 +89,7 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     at = p == std::string::npos ? at : p;
   }
   // The imu and ekf lean estimates differ (two estimators on the same noise): column 5 of a pass
-  // block is phi; blocks are 11 columns wide after the time column.
+  // block is phi; blocks are 15 columns wide after the time column.
   std::istringstream rows(csv);
   std::string line;
   std::getline(rows, line);
@@ -98,8 +98,8 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     std::vector<std::string> f;
     std::istringstream ls(line);
     for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-    BOOST_REQUIRE(f.size() == 1u + 4u * 11u);
-    differ = f[1 + 4] != f[1 + 11 + 4];
+    BOOST_REQUIRE(f.size() == 1u + 4u * 15u);
+    differ = f[1 + 4] != f[1 + 15 + 4];
   }
   BOOST_TEST(differ);
   // The dangerous run has its figure (PNG signature), the safe one none.

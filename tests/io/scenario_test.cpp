@@ -117,7 +117,7 @@ BOOST_AUTO_TEST_CASE(refuses_out_of_range) {
 }
 
 BOOST_AUTO_TEST_CASE(refuses_bad_manoeuvre_type) {
-  expect_refusal(edit(lane_change_text(), "type = \"lane_change\"", "type = \"slalom\""), "manoeuvre.type",
+  expect_refusal(edit(lane_change_text(), "type = \"lane_change\"", "type = \"wheelie\""), "manoeuvre.type",
                  "lane_change");
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "moto/estimator/danger/tyre_peak.hpp"
 #include "moto/estimator/tyre.hpp"
 #include "moto/reference_sim/road_friction.hpp"
 
@@ -49,15 +50,7 @@ TyreCheck check_tyre(const WheelParams& w0, double mu, double Fz, double kappa, 
   const double dfz = (Fz - m.Fz0) / m.Fz0;
   const double Dx = (m.pdx1 + m.pdx2 * dfz) * Fz, Dy = m.pdy1 * Fz;  // peaks of tyre.hpp
   c.utilisation = std::hypot(Fx / Dx, Fy / Dy);                      // friction ellipse
-  // Peak test: |F_ss| does not grow when each slip grows by `step` in the direction of its force
-  // component (kappa along F_x, beta along F_y: positive slips push to +t, +n), camber fixed. A
-  // camber-loaded tyre whose slip angle opposes its camber thrust gains force this way: not saturated.
-  const TyreForce<double> a = steady_state_force<double>(w, TyreLaw::mfmc, true, Fz, kappa, beta, gamma);
-  const TyreForce<double> b = steady_state_force<double>(w, TyreLaw::mfmc, true, Fz, kappa + step * sign(a.Fx),
-                                                         beta + step * sign(a.Fy), gamma);
-  // Below a fifth of the peak no MF-MC curve is flat (the peak lies beyond 0.8 of it): not saturated.
-  const double na = std::hypot(a.Fx / Dx, a.Fy / Dy);
-  c.saturated = na > 0.2 && std::hypot(b.Fx / Dx, b.Fy / Dy) <= na;
+  c.saturated = past_peak(w, Fz, kappa, beta, gamma, step);  // docs/danger.md, "Event truth"
   return c;
 }
 

@@ -14,8 +14,13 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.mu_nominal = f.number("mu_nominal", Range::closed(0.05, 1.5));
   t.utilisation_sat = f.number("utilisation_sat", Range{0.0, 2.0, false, true});
   t.deficit_sat = f.number("deficit_sat", Range{0.0, 2.0, false, true});
+  t.deficit_max_lag = f.number("deficit_max_lag", Range::positive(), "s");
+  t.lift_fraction = f.number("lift_fraction", Range::closed(0.0, 1.0));
+  t.peak_slip_step = f.number("peak_slip_step", Range{0.0, 0.1, false, true});
   const io::TomlReader r = root.table("roll");
   t.lean_min = r.number("lean_min_deg", Range::closed(0.0, 60.0), "deg") * units::kDeg;
+  t.lean_filter_tau = r.number("lean_filter_tau", Range::positive(), "s");
+  t.lean_disagree = r.number("lean_disagree_deg", Range::open(0.0, 90.0), "deg") * units::kDeg;
   t.roll_imbalance = r.number("roll_imbalance_deg", Range::closed(0.0, 60.0), "deg") * units::kDeg;
   t.roll_rate = r.number("roll_rate_deg_s", Range::positive(), "deg/s") * units::kDeg;
   t.horizon = r.number("horizon", Range::positive(), "s");
@@ -23,6 +28,7 @@ DangerThresholds load_thresholds(const std::string& path) {
   const io::TomlReader m = root.table("timing");
   t.memory = m.number("memory", Range::non_negative(), "s");
   t.rear_slide_lowside = m.number("rear_slide_lowside", Range::non_negative(), "s");
+  t.common_slide = m.number("common_slide", Range::non_negative(), "s");
   t.latency = m.number("latency", Range::non_negative(), "s");
   t.fall_latency = m.number("fall_latency", Range::non_negative(), "s");
   t.release = m.number("release", Range::non_negative(), "s");

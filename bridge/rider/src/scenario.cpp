@@ -62,7 +62,13 @@ RiderTarget rider_target(const Scenario& s) {
       t.path = make_lane_change_path(s.speed * s.lane_change.start_time, s.speed * s.lane_change.duration,
                                      s.lane_change.offset, s.lane_change.shape);
       break;
-    case ManoeuvreType::turn: t.path = make_turn_path(s.speed * s.turn.entry_time, s.turn.radius, s.turn.direction); break;
+    case ManoeuvreType::turn:
+      t.path = make_clothoid_turn_path(s.speed * s.turn.entry_time, s.turn.radius, s.turn.direction,
+                                       s.speed * s.turn.entry_duration);
+      break;
+    case ManoeuvreType::slalom:
+      t.path = make_slalom_path(s.speed * s.slalom.start_time, s.speed * s.slalom.period, s.slalom.offset);
+      break;
     default: throw std::invalid_argument("moto::rider::rider_target: a replay scenario has no rider target");
   }
   return t;

@@ -1,11 +1,40 @@
 // The danger-library tables of a scenario file: [road], [[input]], [danger] (scenario_danger_keys.hpp).
 #include "scenario_danger_keys.hpp"
 
+#include <cmath>
 #include <string>
 
 #include "moto/estimator/state.hpp"
+#include "moto/estimator/units.hpp"
+#include "moto/io/number_format.hpp"
 
 namespace moto::io {
+
+double read_turn_entry_duration(const TomlReader& m, double speed, double radius) {
+  const double T = m.number_or("entry_duration", 0.0, Range::non_negative(), "s");
+  if (speed * T > 2.0 * radius)
+    m.fail("entry_duration", format_short(T, 6) + " s gives a clothoid of " + format_short(speed * T, 6) +
+                                 " m; allowed: at most 2 radius (" + format_short(2.0 * radius, 6) +
+                                 " m, a clothoid turning at most 1 rad)");
+  return T;
+}
+
+SlalomSpec read_slalom(const TomlReader& m, double max_lean) {
+  SlalomSpec sl;
+  sl.offset = m.number("offset", Range::closed(-20.0, 20.0), "m");
+  if (sl.offset == 0.0) m.fail("offset", "0 m; allowed: a nonzero offset in [-20, 20] m (> 0 first to the left)");
+  sl.start_time = m.number("start_time", Range::non_negative(), "s");
+  sl.period = m.number("period", Range::positive(), "s");
+  // Peak lateral acceleration: |offset| S''_max / (period / 2)^2, S''_max = 10 / sqrt 3 (quintic).
+  const double a = std::abs(sl.offset) * (10.0 / std::sqrt(3.0)) * 4.0 / (sl.period * sl.period);  // [m/s^2]
+  const double g = 9.81;
+  if (std::atan(a / g) > max_lean)
+    m.fail("period", format_short(sl.period, 6) + " s for " + format_short(sl.offset, 6) +
+                         " m needs a peak lateral acceleration of " + format_short(a, 6) + " m/s^2 (lean " +
+                         format_short(std::atan(a / g) / units::kDeg, 6) + " deg); allowed: a lean of at most " +
+                         format_short(max_lean / units::kDeg, 6) + " deg");
+  return sl;
+}
 
 RoadSpec read_road(const TomlReader& root) {
   RoadSpec r;

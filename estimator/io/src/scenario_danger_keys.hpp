@@ -17,6 +17,14 @@ RoadSpec read_road(const TomlReader& root);
 /// mode = "set" | "add"); speed [m/s] places them on the road. InputError naming the key.
 std::vector<InputEvent> read_input_events(const TomlReader& root, double speed);
 
+/// The turn's optional `entry_duration` [s] (default 0, a curvature step): the clothoid length
+/// v0 entry_duration must not exceed 2 radius (a clothoid turning at most 1 rad). InputError naming the key.
+double read_turn_entry_duration(const TomlReader& manoeuvre, double speed, double radius);
+
+/// The slalom's keys of `[manoeuvre]` (offset [m], start_time [s], period [s]). Refuses a
+/// peak lateral acceleration |offset| (10/sqrt 3) (2/period)^2 beyond g tan(max_lean). InputError naming the key.
+SlalomSpec read_slalom(const TomlReader& manoeuvre, double max_lean);
+
 /// Reads the optional `[danger]` table (keys expect, split, description).
 DangerSpec read_danger(const TomlReader& root);
 

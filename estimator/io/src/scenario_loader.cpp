@@ -64,7 +64,7 @@ RiderTuning read_rider_tuning(const TomlReader& r) {
 
 /// The [manoeuvre] table into s (type and its parameters, plausibility of the lean it needs).
 void read_manoeuvre(const TomlReader& m, ScenarioSpec& s, const fs::path& base_dir) {
-  const std::string type = m.choice("type", {"straight", "lane_change", "turn", "replay"});
+  const std::string type = m.choice("type", {"straight", "lane_change", "turn", "replay", "slalom"});
   const double g = 9.81;
   if (type == "straight") {
     s.type = ManoeuvreType::straight;
@@ -89,11 +89,15 @@ void read_manoeuvre(const TomlReader& m, ScenarioSpec& s, const fs::path& base_d
     tu.entry_time = m.number("entry_time", Range::non_negative(), "s");
     tu.radius = m.number("radius", Range::closed(1.0, 1e5), "m");
     tu.direction = m.choice("direction", {"left", "right"}) == "left" ? 1 : -1;
+    tu.entry_duration = read_turn_entry_duration(m, s.speed, tu.radius);  // docs/danger.md, scenario keys
     const double a = s.speed * s.speed / tu.radius;
     if (std::atan(a / g) > kMaxLean)
       m.fail("radius", fmt(tu.radius) + " m at " + fmt(units::mps_to_kph(s.speed)) + " km/h needs a lateral acceleration of " +
                            fmt(a) + " m/s^2 (lean " + fmt(std::atan(a / g) / units::kDeg) +
                            " deg); allowed: a lean of at most 45 deg");
+  } else if (type == "slalom") {
+    s.type = ManoeuvreType::slalom;
+    s.slalom = read_slalom(m, kMaxLean);  // docs/danger.md, scenario keys
   } else {
     s.type = ManoeuvreType::replay;
     s.replay.file = resolve(m, "file", m.string("file"), base_dir);
@@ -204,6 +208,7 @@ const char* to_string(ManoeuvreType t) {
     case ManoeuvreType::straight: return "straight";
     case ManoeuvreType::lane_change: return "lane_change";
     case ManoeuvreType::turn: return "turn";
+    case ManoeuvreType::slalom: return "slalom";
     default: return "replay";
   }
 }

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "moto/estimator/danger/tyre_peak.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
 #include "moto/estimator/tyre.hpp"
 
@@ -21,14 +22,40 @@ Eigen::Vector2d peaks(const MfmcCoeffs& c, double Fz, double mu) {
   return {mu * (c.pdx1 + c.pdx2 * dfz) * Fz, mu * c.pdy1 * Fz};
 }
 
+/// docs/danger.md, "Indicators", roll stability: the monitor's own lean from the IMU, the lean
+/// used (the estimate's, or the IMU's when they disagree), steady-turn lean, imbalance, time to impact.
+void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const ImuSample& imu) {
+  DangerIndicators& in = dd.ind;
+  const DangerThresholds& t = m.thr;
+  // Yaw rate from the gyros: the vertical rate psi_dot seen in the rolled rear-body axes is
+  // (0, psi_dot sin phi, psi_dot cos phi) at small pitch, so |psi_dot| = hypot(w_y, w_z), its sign
+  // that of w_z (|phi| < 90 deg): no estimated state enters.
+  const double psi_dot = std::copysign(std::hypot(imu.w_S.y(), imu.w_S.z()), imu.w_S.z());
+  in.phi_ss = std::atan(-X(ix::v_x) * psi_dot / m.g);  // tan(phi_ss) = -v psi_dot / g (phi > 0 leans right)
+  // Complementary lean: the gyro's roll rate, pulled towards the steady-turn lean with the time
+  // constant lean_filter_tau (explicit Euler at the sample period): phi_c' = w_x + (phi_ss - phi_c) / tau.
+  dd.phi_c += m.dt * (imu.w_S.x() + (in.phi_ss - dd.phi_c) / t.lean_filter_tau);
+  in.phi_imu = dd.phi_c;
+  in.lean_from_imu = std::abs(X(ix::phi) - in.phi_imu) > t.lean_disagree;
+  in.phi = in.lean_from_imu ? in.phi_imu : X(ix::phi);
+  in.phi_dot = imu.w_S.x();  // rear-body x rate = phi_dot at small pitch, without the observer's lag
+  const double dir = sgn(in.phi_dot);
+  in.roll_imbalance = (in.phi - in.phi_ss) * dir;
+  const double rate = std::abs(in.phi_dot);
+  in.time_to_impact = rate > 1e-9 ? std::max(0.0, t.impact_roll - in.phi * dir) / rate : 1e9;
+  in.rolling = rate >= t.roll_rate && in.time_to_impact <= t.horizon;
+  in.diverging = in.rolling && in.roll_imbalance >= t.roll_imbalance;
+}
+
 /// docs/danger.md, "Indicators": loads, utilisation, grip deficit, steady-turn lean, divergence.
 void indicators(const DangerModel& m, DangerData& dd, const State& X, const ImuSample& imu) {
   DangerIndicators& in = dd.ind;
   const DangerThresholds& t = m.thr;
+  roll_indicators(m, dd, X, imu);  // the lean first: the load factor needs it
   // Total load m f_v from the vertical specific force f_v = f_y sin(phi) + f_z cos(phi) (rear-body
   // axes rolled by phi, small pitch), shared as the eq. (10) loads, plus the longitudinal load
   // transfer m h a_x / L (a_x ~ f_x at small pitch).
-  const double phi = X(ix::phi);
+  const double phi = in.phi;
   const double n = std::clamp((imu.f_S.y() * std::sin(phi) + imu.f_S.z() * std::cos(phi)) / m.g, 0.0, 3.0);
   const double dF = m.model.loads.m * m.model.loads.h_m * imu.f_S.x() / m.wheelbase;
   in.Fz = {std::max(0.0, n * m.model.loads.F_fz - dF), std::max(0.0, n * m.model.loads.F_rz + dF)};
@@ -46,18 +73,18 @@ void indicators(const DangerModel& m, DangerData& dd, const State& X, const ImuS
                                                              ts.gamma);
     const Eigen::Vector2d D1 = peaks(m.wheel[k].mfmc, Fz, 1.0);  // the law's own road
     in.grip_deficit[k] = std::hypot(law.Fx / D1.x(), law.Fy / D1.y()) - std::hypot(Fx / D1.x(), Fy / D1.y());
-    in.saturated[k] = in.utilisation[k] >= t.utilisation_sat || in.grip_deficit[k] >= t.deficit_sat;
+    // The deficit compares the steady-state law with the relaxed force: it means lost grip only
+    // when the relaxation lag sigma_y / |v_x| is short against the motion (at walking pace a
+    // fast-growing camber force lags its law by a large part of it: docs/danger.md, "Indicators").
+    in.deficit_valid = m.wheel[k].sigma_y <= t.deficit_max_lag * std::abs(X(ix::v_x));
+    in.past_peak[k] = past_peak(m.wheel[k], Fz, ts.kappa, ts.beta, ts.gamma, t.peak_slip_step);
+    // A wheel below lift_fraction of its static load is lifting (a stoppie, a wheelie), not sliding:
+    // its force ratios divide by a vanishing load.
+    const double F_static = k == 0 ? m.model.loads.F_fz : m.model.loads.F_rz;
+    const bool loaded = in.Fz[k] >= t.lift_fraction * F_static;
+    in.saturated[k] = loaded && (in.utilisation[k] >= t.utilisation_sat ||
+                                 (in.deficit_valid && in.grip_deficit[k] >= t.deficit_sat) || in.past_peak[k]);
   }
-  // Roll: steady turn tan(phi_ss) = -v psi_dot / g (phi > 0 leans right, a left turn has psi_dot > 0).
-  in.phi = phi;
-  in.phi_dot = imu.w_S.x();  // rear-body x rate = phi_dot at small pitch, without the observer's lag
-  in.phi_ss = std::atan(-X(ix::v_x) * X(ix::psi_dot) / m.g);
-  const double dir = sgn(in.phi_dot);
-  in.roll_imbalance = (in.phi - in.phi_ss) * dir;
-  const double rate = std::abs(in.phi_dot);
-  in.time_to_impact = rate > 1e-9 ? std::max(0.0, t.impact_roll - in.phi * dir) / rate : 1e9;
-  in.rolling = rate >= t.roll_rate && in.time_to_impact <= t.horizon;
-  in.diverging = in.rolling && in.roll_imbalance >= t.roll_imbalance;
 }
 
 }  // namespace
@@ -79,6 +106,7 @@ void DangerData::reset(const DangerModel& m) {
   slide_time = {0.0, 0.0};
   rear_alone = false;
   saturation_side = 0;
+  phi_c = 0.0;
   warning = {};
   ind = DangerIndicators{};
 }
@@ -95,6 +123,10 @@ void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const
       // A rear slide of its own: the front neither saturated now nor within the memory.
       if (k == 1) dd.rear_alone = !in.saturated[0] && dd.since_saturation[0] > t.memory;
     }
+    // The front saturating within common_slide of a rear slide's onset: both tyres lost their grip
+    // together (the road did), the machine slides out (a lowside), not a rear slide that may regain
+    // grip; a front saturating later is the slide's consequence (docs/danger.md, "Warnings").
+    if (k == 0 && in.saturated[0] && in.saturated[1] && dd.slide_time[1] <= t.common_slide) dd.rear_alone = false;
     if (in.saturated[k]) dd.slide_time[k] += m.dt;
     dd.since_saturation[k] = in.saturated[k] ? 0.0 : dd.since_saturation[k] + m.dt;
   }
@@ -102,16 +134,18 @@ void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const
   const bool recent_f = dd.since_saturation[0] <= t.memory, recent_r = dd.since_saturation[1] <= t.memory;
   const int dir = static_cast<int>(sgn(in.phi_dot));
   const bool inward = dir != 0 && dir == dd.saturation_side, outward = dir != 0 && dir == -dd.saturation_side;
-  // docs/danger.md, "Warnings": outside the recovery of a short rear slide, a front tyre saturated
-  // in a lean, or a divergence to the side the machine leaned when the front saturated or the rear
-  // slid too long to recover, is a lowside;
-  // the rear regaining grip after a slide while the machine rolls to the other side is a highside;
-  // a divergence in a lean without saturation is a fall.
+  // docs/danger.md, "Warnings". A rear slide of its own (within the memory) ends in one of two
+  // ways: the rear regains grip while the machine rolls to the other side (a highside), or the
+  // machine, sliding for rear_slide_lowside or longer, diverges to the side it leaned (a lowside).
+  // Outside a rear slide a front tyre saturated in a lean, or a divergence to the side the machine
+  // leaned when the front saturated, is a lowside; a divergence without saturation is a fall.
+  const bool rear_slide = recent_r && dd.rear_alone;
   const bool long_rear_slide = recent_r && dd.slide_time[1] >= t.rear_slide_lowside;
-  const bool rear_recovering = recent_r && dd.rear_alone && !long_rear_slide;  // a short rear slide: its risk is a highside
-  const bool lowside =
-      leaning && !rear_recovering && (in.saturated[0] || (in.diverging && inward && (recent_f || long_rear_slide)));
-  const bool highside = rear_recovering && !in.saturated[1] && in.rolling && outward;
+  const bool lowside = leaning && ((!rear_slide && (in.saturated[0] || (in.diverging && inward && recent_f))) ||
+                                   (in.diverging && inward && long_rear_slide));
+  // The snap of a highside: after the rear slide the roll reverses to the outside; the rear is
+  // then at its lateral peak throwing the machine over, so its saturation is not asked.
+  const bool highside = rear_slide && in.rolling && outward;
   const bool fall = leaning && in.diverging && !recent_f && !recent_r;
   // The first class raised holds: while one warning is up, the others are not raised (one event).
   const bool cond[kNumWarnings] = {lowside && !highside, highside, fall};

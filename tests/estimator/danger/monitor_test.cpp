@@ -4,7 +4,10 @@
 #define BOOST_TEST_MODULE danger_monitor_test
 #include <boost/test/unit_test.hpp>
 
+#include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <new>
 
 #include "moto/estimator/danger/monitor.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
@@ -15,6 +18,16 @@
 
 using namespace moto;
 using namespace moto::danger;
+
+// Every heap allocation of this test program is counted (the monitor must not allocate per step).
+static std::atomic<long> g_allocations{0};
+void* operator new(std::size_t n) {
+  ++g_allocations;
+  if (void* p = std::malloc(n ? n : 1)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
 
 namespace {
 constexpr double kRate = 200.0;  // Hz, the IMU rate
@@ -89,10 +102,12 @@ BOOST_AUTO_TEST_CASE(grip_deficit_is_zero_on_the_law_and_scales_with_the_force) 
   }
   ImuSample level;  // vertical specific force g in the lean: load factor 1, the static loads
   level.f_S << 0.0, p.g * std::sin(-0.4), p.g * std::cos(-0.4);
+  dd.phi_c = -0.4;  // the IMU lean agrees with the estimate
   danger_step(m, dd, X, level);
   for (int k = 0; k < 2; ++k) BOOST_TEST(std::abs(dd.ind.grip_deficit[k]) < kTol);
   // Half the law's force (a road of half the friction, sliding): deficit = half the law's ellipse norm.
   X.segment<4>(ix::F_fx) *= 0.5;
+  dd.phi_c = -0.4;
   danger_step(m, dd, X, level);
   for (int k = 0; k < 2; ++k) {
     BOOST_TEST(law_norm[k] > 0.05);  // a real lateral force, not a trivial zero
@@ -102,16 +117,24 @@ BOOST_AUTO_TEST_CASE(grip_deficit_is_zero_on_the_law_and_scales_with_the_force) 
 
 BOOST_AUTO_TEST_CASE(roll_indicators_by_hand) {
   const VehicleParams& p = test::gsxr1000();
-  const DangerModel m(p, DangerThresholds{}, kRate);
+  const DangerThresholds thr;
+  const DangerModel m(p, thr, kRate);
   DangerData dd(m);
   State X = straight(20.0);
-  X(ix::psi_dot) = 0.3;  // left turn
   X(ix::phi) = -0.8;
   ImuSample imu;
   imu.w_S.x() = -1.2;  // rolling further left
+  // A left turn at 0.3 rad/s seen in the rolled axes: (0, psi_dot sin phi, psi_dot cos phi).
+  imu.w_S.y() = 0.3 * std::sin(-0.8);
+  imu.w_S.z() = 0.3 * std::cos(-0.8);
+  dd.phi_c = -0.8;  // the IMU lean has converged to the estimate's
   danger_step(m, dd, X, imu);
   const double phi_ss = std::atan(-20.0 * 0.3 / p.g);  // tan(phi_ss) = -v psi_dot / g
   BOOST_TEST(std::abs(dd.ind.phi_ss - phi_ss) < kTol);
+  // One Euler step of phi_c' = w_x + (phi_ss - phi_c) / tau.
+  BOOST_TEST(std::abs(dd.ind.phi_imu - (-0.8 + (-1.2 + (phi_ss + 0.8) / thr.lean_filter_tau) / kRate)) < kTol);
+  BOOST_TEST(!dd.ind.lean_from_imu);
+  BOOST_TEST(dd.ind.phi == -0.8);
   BOOST_TEST(std::abs(dd.ind.roll_imbalance - (-0.8 - phi_ss) * -1.0) < kTol);
   BOOST_TEST(std::abs(dd.ind.time_to_impact - (60.0 * units::kDeg - 0.8) / 1.2) < kTol);
   // 0.25 rad beyond the turn (> 0.17), 1.2 rad/s (> 0.35), impact in 0.21 s (< 1 s): diverging.
@@ -120,6 +143,76 @@ BOOST_AUTO_TEST_CASE(roll_indicators_by_hand) {
   imu.w_S.x() = 1.2;
   danger_step(m, dd, X, imu);
   BOOST_TEST(!dd.ind.diverging);
+}
+
+BOOST_AUTO_TEST_CASE(imu_lean_replaces_a_lost_estimate) {
+  // A steady left turn at 20 m/s, 0.3 rad/s, measured by the gyros; the estimate says upright (an
+  // observer that lost the lean). After 3 s = 6 tau the IMU lean is the steady-turn lean within
+  // e^-6 = 0.25 % of it; the estimate differs by 29 deg > 15: the indicators use the IMU's lean.
+  const VehicleParams& p = test::gsxr1000();
+  const DangerModel m(p, DangerThresholds{}, kRate);
+  DangerData dd(m);
+  const double phi_ss = std::atan(-20.0 * 0.3 / p.g);
+  ImuSample imu;
+  imu.w_S.y() = 0.3 * std::sin(phi_ss);
+  imu.w_S.z() = 0.3 * std::cos(phi_ss);
+  imu.f_S.z() = p.g / std::cos(phi_ss);
+  const State X = straight(20.0);
+  for (int k = 0; k < 3 * static_cast<int>(kRate); ++k) danger_step(m, dd, X, imu);
+  BOOST_TEST(std::abs(dd.ind.phi_imu - phi_ss) < 0.003 * std::abs(phi_ss));
+  BOOST_TEST(dd.ind.lean_from_imu);
+  BOOST_TEST(dd.ind.phi == dd.ind.phi_imu);
+}
+
+BOOST_AUTO_TEST_CASE(saturation_past_the_peak_lift_and_low_speed) {
+  const VehicleParams& p = test::gsxr1000();
+  const DangerThresholds thr;
+  const DangerModel m(p, thr, kRate);
+  ImuSample level;
+  level.f_S.z() = p.g;
+  // A locked rear wheel (kappa = -1) with its law's force: past the peak, saturated, though its
+  // utilisation is below the peak (a locked tyre gives less than the peak).
+  {
+    DangerData dd(m);
+    State X = straight(20.0);
+    X(ix::thr_dot) = 0.0;
+    X = settled_forces(m, X);
+    danger_step(m, dd, X, level);
+    BOOST_TEST(dd.ind.past_peak[1]);
+    BOOST_TEST(dd.ind.utilisation[1] < thr.utilisation_sat);
+    BOOST_TEST(dd.ind.saturated[1]);
+    BOOST_TEST(!dd.ind.past_peak[0]);  // the front rolls free
+  }
+  // The same wheel with 10 % of the static load on it (the load factor 0.1: a lifting machine)
+  // is lifting, not sliding.
+  {
+    DangerData dd(m);
+    State X = straight(20.0);
+    X(ix::thr_dot) = 0.0;
+    ImuSample light = level;
+    light.f_S.z() = 0.1 * p.g;
+    danger_step(m, dd, settled_forces(m, X), light);
+    BOOST_TEST(dd.ind.Fz[1] < thr.lift_fraction * m.model.loads.F_rz);
+    BOOST_TEST(!dd.ind.saturated[1]);
+  }
+  // Half the law's lateral force on both tyres at a lean: a grip deficit of half the law's norm,
+  // saturated at 20 m/s (lag 0.2 m / 20 m/s = 10 ms < 30 ms), not at 4 m/s (50 ms: the relaxed
+  // force lags the law without any loss of grip).
+  for (double V : {20.0, 4.0}) {
+    DangerData dd(m);
+    State X = straight(V);
+    X(ix::phi) = -0.6;
+    X(ix::v_y) = -0.05 * V;
+    X = settled_forces(m, X);
+    X.segment<4>(ix::F_fx) *= 0.3;
+    dd.phi_c = -0.6;
+    ImuSample lean;
+    lean.f_S << 0.0, p.g * std::sin(-0.6), p.g * std::cos(-0.6);
+    danger_step(m, dd, X, lean);
+    BOOST_TEST(dd.ind.grip_deficit[0] > thr.deficit_sat);
+    BOOST_TEST(dd.ind.deficit_valid == (V > 10.0));
+    BOOST_TEST(dd.ind.saturated[0] == (V > 10.0), "V = " << V);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(latch_latency_and_hysteresis) {
@@ -154,6 +247,7 @@ BOOST_AUTO_TEST_CASE(warnings_on_constructed_sequences) {
         X(ix::phi) = 0.2 + 0.005 * (k - 10);
         imu.w_S.x() = 1.0;
       }
+      dd.phi_c = X(ix::phi);  // the IMU lean agrees with the estimate (constructed samples)
       danger_step(m, dd, settled_forces(m, X), imu);
       if (dd.warning[kFall] && k_raise < 0) k_raise = k;
       BOOST_TEST(!dd.warning[kLowside]);
@@ -171,10 +265,63 @@ BOOST_AUTO_TEST_CASE(warnings_on_constructed_sequences) {
     ImuSample imu;
     imu.f_S.z() = p.g;
     for (int k = 0; k < on; ++k) {
+      dd.phi_c = X(ix::phi);  // the IMU lean agrees with the estimate (constructed samples)
       danger_step(m, dd, X, imu);
       n_on += dd.warning[kLowside];
     }
     BOOST_TEST(dd.ind.saturated[0]);
     BOOST_TEST(n_on == 1);  // raised exactly at the on-th sample
   }
+}
+
+BOOST_AUTO_TEST_CASE(no_allocation_per_step_and_deterministic) {
+  const VehicleParams& p = test::gsxr1000();
+  const DangerModel m(p, DangerThresholds{}, kRate);
+  DangerData a(m), b(m);
+  State X = straight(20.0);
+  X(ix::phi) = -0.5;
+  X(ix::v_y) = -0.4;
+  ImuSample imu;
+  imu.f_S << -3.0, 1.0, 9.0;
+  imu.w_S << -0.3, 0.1, 0.25;
+  const long before = g_allocations.load();
+  for (int k = 0; k < 400; ++k) {
+    imu.w_S.x() = -0.3 + 0.002 * k;  // a changing sample: lean, loads and latches move
+    danger_step(m, a, X, imu);
+  }
+  BOOST_TEST(g_allocations.load() == before);
+  // The same sequence on a fresh workspace gives bit-identical indicators and warnings.
+  for (int k = 0; k < 400; ++k) {
+    imu.w_S.x() = -0.3 + 0.002 * k;
+    danger_step(m, b, X, imu);
+  }
+  BOOST_TEST(a.ind.phi_imu == b.ind.phi_imu);
+  BOOST_TEST(a.ind.utilisation[0] == b.ind.utilisation[0]);
+  BOOST_TEST(a.ind.grip_deficit[1] == b.ind.grip_deficit[1]);
+  BOOST_TEST((a.warning == b.warning));
+}
+
+BOOST_AUTO_TEST_CASE(front_saturating_during_a_rear_slide_is_a_lowside_at_once) {
+  // A rear slide (a locked rear, past its peak) at 30 deg lean, then the front saturates 1 sample
+  // later: both tyres slide; the lowside comes after the latency, not after rear_slide_lowside.
+  const VehicleParams& p = test::gsxr1000();
+  const DangerThresholds thr;
+  const DangerModel m(p, thr, kRate);
+  DangerData dd(m);
+  const int on = static_cast<int>(std::lround(thr.latency * kRate));
+  ImuSample imu;
+  imu.f_S.z() = p.g;
+  int k_raise = -1;
+  for (int k = 0; k < 40 && k_raise < 0; ++k) {
+    State X = straight(20.0);
+    X(ix::phi) = -0.52;
+    X(ix::thr_dot) = 0.0;  // rear locked
+    X = settled_forces(m, X);
+    if (k >= 1) X(ix::F_fx) = -2.0 * m.model.loads.F_fz;  // front beyond its peak from the next sample
+    dd.phi_c = X(ix::phi);
+    danger_step(m, dd, X, imu);
+    BOOST_TEST(!dd.warning[kHighside]);
+    if (dd.warning[kLowside]) k_raise = k;
+  }
+  BOOST_TEST(k_raise == 1 + on - 1);  // raised at the on-th sample of the front's saturation
 }

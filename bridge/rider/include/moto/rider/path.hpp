@@ -81,4 +81,16 @@ std::shared_ptr<const Path> make_lane_change_path(double x_start, double length,
 /// turning left (+1) or right (-1), lap after lap; station = path length (= x before the entry).
 std::shared_ptr<const Path> make_turn_path(double x_entry, double radius, int direction, double y0 = 0.0);
 
+/// As make_turn_path, entered through a clothoid: from x_entry the curvature ramps linearly from 0
+/// to direction / radius over entry_length [m] in (0, 2 radius], then the tangent circle; entry_length
+/// 0 is the curvature step above. Station = path length (clothoid_turn_path.cpp).
+std::shared_ptr<const Path> make_clothoid_turn_path(double x_entry, double radius, int direction, double entry_length,
+                                                   double y0 = 0.0);
+
+/// Straight along +x at y = y0 up to x_start, then an endless slalom: quintic lane changes of
+/// offset [m] (> 0: first to the left) and back, each over half the wavelength [m] > 0; C2, the
+/// peak lateral acceleration at speed v is |offset| (10 / sqrt 3) (2 v / wavelength)^2. Station = x
+/// (slalom_path.cpp).
+std::shared_ptr<const Path> make_slalom_path(double x_start, double wavelength, double offset, double y0 = 0.0);
+
 }  // namespace moto::rider

@@ -43,10 +43,15 @@ struct DangerIndicators {
   std::array<double, 2> Fz{};            ///< [N] normal loads: eq. (10) times f_v / g plus the load transfer of f_x
   std::array<double, 2> utilisation{};   ///< [-] hypot(F_x/(mu D_x), F_y/(mu D_y)) of the estimated forces
   std::array<double, 2> grip_deficit{};  ///< [-] (|F_law(slips)| - |F_est|) / D, ellipse norms, law at the estimated slips
-  std::array<bool, 2> saturated{};       ///< utilisation >= utilisation_sat or grip_deficit >= deficit_sat
-  double phi = 0.0;                      ///< [rad] estimated lean
+  bool deficit_valid = false;            ///< the relaxation lag sigma_y / |v_x| is within deficit_max_lag (the deficit counts)
+  std::array<bool, 2> past_peak{};       ///< the law at the estimated slips is at or past its peak (tyre_peak.hpp)
+  /// utilisation >= utilisation_sat, or a valid grip_deficit >= deficit_sat, or past_peak
+  std::array<bool, 2> saturated{};
+  double phi_imu = 0.0;                  ///< [rad] the monitor's own lean: IMU roll rate pulled to phi_ss (complementary)
+  bool lean_from_imu = false;            ///< |phi_hat - phi_imu| > lean_disagree: phi is phi_imu
+  double phi = 0.0;                      ///< [rad] lean of the indicators: the estimate's, or phi_imu when they disagree
   double phi_dot = 0.0;                  ///< [rad/s] lean rate: the IMU's w_x
-  double phi_ss = 0.0;                   ///< [rad] steady-turn lean atan(-v_x psi_dot / g) of the estimate
+  double phi_ss = 0.0;                   ///< [rad] steady-turn lean atan(-v_x psi_dot / g), psi_dot from the gyros
   double roll_imbalance = 0.0;           ///< [rad] (phi - phi_ss) sgn(phi_dot)
   double time_to_impact = 1e9;           ///< [s] (impact_roll - phi sgn(phi_dot)) / |phi_dot| (1e9 when still)
   bool rolling = false;                  ///< roll rate beyond its threshold, impact lean within the horizon
@@ -60,6 +65,7 @@ struct DangerData {
   std::array<WarningLatch, kNumWarnings> latch;
   std::array<double, 2> since_saturation{{1e9, 1e9}};  ///< [s] time since each tyre was last saturated
   std::array<double, 2> slide_time{};    ///< [s] duration of each tyre's current (or last) saturation
+  double phi_c = 0.0;                    ///< [rad] state of the complementary lean filter
   int saturation_side = 0;               ///< sgn(phi) at the last saturation onset
   bool rear_alone = false;               ///< the last rear saturation began with the front unsaturated (a rear slide)
   std::array<bool, kNumWarnings> warning{};  ///< latched warnings after the last step

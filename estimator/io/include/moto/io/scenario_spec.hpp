@@ -14,7 +14,7 @@
 
 namespace moto::io {
 
-enum class ManoeuvreType { straight, lane_change, turn, replay };
+enum class ManoeuvreType { straight, lane_change, turn, replay, slalom };
 const char* to_string(ManoeuvreType);
 
 /// Lateral-offset shapes S(s), s in [0, 1], S(0) = 0, S(1) = 1 (moto/rider/path.hpp draws them).
@@ -37,6 +37,18 @@ struct TurnSpec {
   double entry_time = 0.0;  ///< [s]
   double radius = 0.0;      ///< [m]
   int direction = 1;        ///< +1 left, -1 right
+  /// [s] entry through a clothoid of length v0 entry_duration (curvature ramped linearly from 0 to
+  /// 1/radius; docs/danger.md, "Scenario keys"); 0: a curvature step at the entry
+  double entry_duration = 0.0;
+};
+
+/// An endless slalom from x_start = v0 start_time: quintic lane changes of `offset` to the left
+/// (offset > 0) and back, one full cycle (left and back) per `period` at the scenario speed, i.e. a
+/// wavelength v0 period (moto/rider/path.hpp make_slalom_path; docs/danger.md, "Scenario keys").
+struct SlalomSpec {
+  double offset = 0.0;      ///< [m] lateral swing, > 0 first to the left
+  double start_time = 0.0;  ///< [s]
+  double period = 0.0;      ///< [s] time of one cycle (two gates)
 };
 
 /// Open-loop replay of a recorded input series (moto/rider/replay.hpp).
@@ -138,6 +150,7 @@ struct ScenarioSpec {
   ManoeuvreType type = ManoeuvreType::straight;
   LaneChangeSpec lane_change;  ///< when type == lane_change
   TurnSpec turn;               ///< when type == turn
+  SlalomSpec slalom;           ///< when type == slalom
   ReplaySpec replay;           ///< when type == replay
   RiderTuning rider_tuning;    ///< [rider] as given
   /// The vehicle as loaded from vehicle_file. `vehicle` above is the PLANT's vehicle: the same,
