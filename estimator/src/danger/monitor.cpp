@@ -77,7 +77,7 @@ void indicators(const DangerModel& m, DangerData& dd, const State& X, const ImuS
     // when the relaxation lag sigma_y / |v_x| is short against the motion (at walking pace a
     // fast-growing camber force lags its law by a large part of it: docs/danger.md, "Indicators").
     in.deficit_valid = m.wheel[k].sigma_y <= t.deficit_max_lag * std::abs(X(ix::v_x));
-    in.past_peak[k] = past_peak(m.wheel[k], Fz, ts.kappa, ts.beta, ts.gamma, t.peak_slip_step);
+    in.past_peak[k] = past_peak(m.wheel[k], Fz, law, ts.kappa, ts.beta, ts.gamma, t.peak_slip_step);
     // A wheel below lift_fraction of its static load is lifting (a stoppie, a wheelie), not sliding:
     // its force ratios divide by a vanishing load.
     const double F_static = k == 0 ? m.model.loads.F_fz : m.model.loads.F_rz;
@@ -146,7 +146,10 @@ void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const
   // The snap of a highside: after the rear slide the roll reverses to the outside; the rear is
   // then at its lateral peak throwing the machine over, so its saturation is not asked.
   const bool highside = rear_slide && in.rolling && outward;
-  const bool fall = leaning && in.diverging && !recent_f && !recent_r;
+  // A fall is a growing lean: the roll away from upright (a lane change's counter-roll diverges from
+  // the steady-turn lean while rolling towards upright and through it).
+  const bool growing = in.phi * in.phi_dot > 0.0;
+  const bool fall = leaning && growing && in.diverging && !recent_f && !recent_r;
   // The first class raised holds: while one warning is up, the others are not raised (one event).
   const bool cond[kNumWarnings] = {lowside && !highside, highside, fall};
   const bool any = dd.warning[kLowside] || dd.warning[kHighside] || dd.warning[kFall];

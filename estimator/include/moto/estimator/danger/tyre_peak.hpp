@@ -4,6 +4,7 @@
 // friction applied to the wheel data) and the monitor (estimated slips, the nominal road).
 #pragma once
 
+#include "moto/estimator/tyre.hpp"
 #include "moto/estimator/vehicle_params.hpp"
 
 namespace moto::danger {
@@ -14,5 +15,10 @@ namespace moto::danger {
 /// there). w: the wheel's data (its mfmc coefficients, road friction already applied); Fz [N]
 /// normal load (<= 1 N: false, nothing to saturate); kappa [-], beta [rad], gamma [rad] the slips.
 bool past_peak(const WheelParams& w, double Fz, double kappa, double beta, double gamma, double step);
+
+/// As above with the law's force at the operating point already evaluated (F_ss: the MF-MC
+/// combined-slip force at Fz, kappa, beta, gamma): one law evaluation instead of two.
+bool past_peak(const WheelParams& w, double Fz, const TyreForce<double>& F_ss, double kappa, double beta,
+               double gamma, double step);
 
 }  // namespace moto::danger
