@@ -83,6 +83,9 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   const std::string csv = bytes_of(dir / "a" / "safe_patch_upright_80kph" / "monitor.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
   std::size_t at = 0;
+  // Every pass writes the monitor's own IMU lean, each tyre's saturation and the lean source.
+  for (const char* c : {"truth_phi_imu [rad]", "truth_saturated_f [-]", "truth_saturated_r [-]", "ekf_lean_from_imu [-]"})
+    BOOST_TEST(header.find(c) != std::string::npos, c);
   for (const char* c : {"imu_u_f [-]", "ekf_u_f [-]", "ukf_u_f [-]", "truth_u_f [-]"}) {
     const std::size_t p = header.find(c);
     BOOST_TEST((p != std::string::npos && p >= at), c);
