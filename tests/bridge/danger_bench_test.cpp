@@ -83,13 +83,16 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   const std::string csv = bytes_of(dir / "a" / "safe_patch_upright_80kph" / "monitor.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
   std::size_t at = 0;
+  // Every pass writes the monitor's own IMU lean, each tyre's saturation and the lean source.
+  for (const char* c : {"truth_phi_imu [rad]", "truth_saturated_f [-]", "truth_saturated_r [-]", "ekf_lean_from_imu [-]"})
+    BOOST_TEST(header.find(c) != std::string::npos, c);
   for (const char* c : {"imu_u_f [-]", "ekf_u_f [-]", "ukf_u_f [-]", "truth_u_f [-]"}) {
     const std::size_t p = header.find(c);
     BOOST_TEST((p != std::string::npos && p >= at), c);
     at = p == std::string::npos ? at : p;
   }
   // The imu and ekf lean estimates differ (two estimators on the same noise): column 5 of a pass
-  // block is phi; blocks are 11 columns wide after the time column.
+  // block is phi; blocks are 15 columns wide after the time column.
   std::istringstream rows(csv);
   std::string line;
   std::getline(rows, line);
@@ -98,8 +101,8 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     std::vector<std::string> f;
     std::istringstream ls(line);
     for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-    BOOST_REQUIRE(f.size() == 1u + 4u * 11u);
-    differ = f[1 + 4] != f[1 + 11 + 4];
+    BOOST_REQUIRE(f.size() == 1u + 4u * 15u);
+    differ = f[1 + 4] != f[1 + 15 + 4];
   }
   BOOST_TEST(differ);
   // The dangerous run has its figure (PNG signature), the safe one none.
