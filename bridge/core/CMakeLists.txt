@@ -9,6 +9,8 @@ add_library(moto_bridge
   src/channel_sets.cpp
   src/estimation_run.cpp
   src/gnuplot.cpp
+  src/figure_layout.cpp
+  src/display_units.cpp
 )
 add_library(moto::bridge ALIAS moto_bridge)
 target_include_directories(moto_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

@@ -7,6 +7,7 @@ add_library(moto_suite
   src/report.cpp
   src/report_claims.cpp
   src/figures.cpp
+  src/observer_figures.cpp
   src/settings.cpp
   src/observers_report.cpp
   src/normal_load_metrics.cpp

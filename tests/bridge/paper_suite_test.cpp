@@ -73,6 +73,19 @@ suite::SuiteOptions options(const fs::path& dir) {
   return o;
 }
 
+/// A figure of the suite: the PNG (its 8-byte signature) and the SVG beside it (XML prolog, one
+/// <svg> element closed at the end), both complete, i.e. more than a header.
+void check_figure(const fs::path& png) {
+  const std::string p = read_text(png);
+  BOOST_CHECK_MESSAGE(p.size() > 1000 && p.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0, png);
+  fs::path svg = png;
+  svg.replace_extension(".svg");
+  const std::string s = read_text(svg);
+  BOOST_CHECK_MESSAGE(s.size() > 1000 && s.rfind("<?xml", 0) == 0 && s.find("<svg") != std::string::npos &&
+                          s.find("</svg>") != std::string::npos && s.find("</svg>") + 8 >= s.size(),
+                      svg);
+}
+
 /// The cells of a markdown table row "| a | b |" (trimmed).
 std::vector<std::string> cells(const std::string& row) {
   std::vector<std::string> out;
@@ -171,8 +184,7 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
     }
     BOOST_CHECK(fs::exists(sd / plant / "truth.csv"));
     BOOST_CHECK(fs::exists(sd / plant / "truth.csv.status"));
-    const std::string png = read_text(sd / plant / "states.png");
-    BOOST_CHECK(png.size() > 1000 && png.compare(0, 8, "\x89PNG\r\n\x1a\n") == 0);
+    check_figure(sd / plant / "states.png");
   }
   // No temporary file is left anywhere in the output tree.
   for (const auto& e : fs::recursive_directory_iterator(out))
@@ -214,7 +226,10 @@ BOOST_AUTO_TEST_CASE(observer_benchmark_report) {
     BOOST_CHECK_GT(run.cpu_per_update, 0.0);
   }
   BOOST_CHECK(report.find("### Peak error over the run") != std::string::npos);
-  BOOST_CHECK(fs::exists(fs::path(o.out_dir) / "straight_50kph" / plant / "states.png"));
+  // One figure per scenario (every plant of the run in it), linked from the report.
+  check_figure(fs::path(o.out_dir) / "straight_50kph" / "observers.png");
+  BOOST_CHECK(!fs::exists(fs::path(o.out_dir) / "straight_50kph" / plant / "states.png"));
+  BOOST_CHECK(report.find("](straight_50kph/observers.png)") != std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -1,12 +1,20 @@
-// Figures like the paper's Fig. 10-13: one panel per state, plant truth against each observer
-// setting, drawn by the gnuplot driver (moto/bridge/gnuplot.hpp) from the run's data (the same
-// numbers as truth.csv and estimate.csv, to 7 digits).
+// State figures of the suite, in the style of the paper's Figs. 10-13 and 73: per state a value
+// panel (plant truth drawn on top of every estimate) over an error panel (estimate - truth), in
+// the units a reader uses (moto/bridge/display_units.hpp), one legend for the figure, PNG and SVG
+// from one gnuplot process (moto/bridge/gnuplot.hpp, moto/bridge/figure_layout.hpp). The numbers
+// are the run's (truth.csv, estimate.csv) to 7 significant digits, below a pixel.
+#include <algorithm>
+#include <cmath>
+#include <utility>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
 
+#include "moto/bridge/display_units.hpp"
+#include "moto/bridge/figure_layout.hpp"
 #include "moto/bridge/gnuplot.hpp"
 #include "moto/estimator/state.hpp"
+#include "settings.hpp"
 #include "suite_internal.hpp"
 
 namespace moto::suite {
@@ -15,63 +23,138 @@ namespace {
 
 using bridge::gnuplot_quote;
 
-/// The datablock $data: column 1 time, then 14 truth columns, then 14 per estimate; 7 significant
-/// digits are below a pixel.
-std::string datablock(const std::vector<double>& t, const std::vector<State>& truth,
-                      const std::vector<Curve>& estimates) {
+std::string block_name(std::size_t data, int state) { return "$d" + std::to_string(data) + "_" + std::to_string(state); }
+
+/// Datablock of one state of one column, display units: 1 time [s], 2 truth, 3.. the estimates,
+/// then their errors (estimate - truth, formed in double before rounding).
+std::string datablock(std::size_t data, int state, const FigureColumn& c) {
+  const double f = bridge::display_unit(state).factor;
   std::ostringstream gp;
-  gp << "$data << EOD\n";
+  gp << block_name(data, state) << " << EOD\n";
   char buf[32];
-  auto put = [&](const State& X) {
-    for (int i = 0; i < ix::n; ++i) {
-      std::snprintf(buf, sizeof buf, " %.7g", X(i));
+  for (std::size_t k = 0; k < c.t->size(); ++k) {
+    const double z = (*c.truth)[k](state);
+    std::snprintf(buf, sizeof buf, "%.7g %.7g", (*c.t)[k], f * z);
+    gp << buf;
+    for (const Curve& e : c.estimates) {
+      std::snprintf(buf, sizeof buf, " %.7g", f * (*e.X)[k](state));
       gp << buf;
     }
-  };
-  for (std::size_t k = 0; k < t.size(); ++k) {
-    std::snprintf(buf, sizeof buf, "%.7g", t[k]);
-    gp << buf;
-    put(truth[k]);
-    for (const Curve& c : estimates) put((*c.X)[k]);
+    for (const Curve& e : c.estimates) {
+      std::snprintf(buf, sizeof buf, " %.7g", f * ((*e.X)[k](state) - z));
+      gp << buf;
+    }
     gp << '\n';
   }
   gp << "EOD\n";
   return gp.str();
 }
 
+/// Estimates back to front: the settings with noisy IMU measurements first (settings table), so
+/// the noise-free curves and the truth (drawn last) stay visible over them.
+std::vector<std::size_t> drawing_order(const std::vector<Curve>& curves) {
+  std::vector<std::size_t> order;
+  for (int pass = 0; pass < 2; ++pass)
+    for (std::size_t e = 0; e < curves.size(); ++e) {
+      const SettingSpec* s = find_setting(curves[e].label);
+      if ((s && s->imu) == (pass == 0)) order.push_back(e);
+    }
+  return order;
+}
+
+/// [min, max] of the state (value panel: truth and estimates; error panel: the errors) in display units.
+std::pair<double, double> data_range(const FigureColumn& c, int state, bool errors) {
+  const double f = bridge::display_unit(state).factor;
+  double lo = HUGE_VAL, hi = -HUGE_VAL;
+  auto take = [&](double v) { lo = std::min(lo, f * v), hi = std::max(hi, f * v); };
+  for (std::size_t k = 0; k < c.t->size(); ++k) {
+    const double z = (*c.truth)[k](state);
+    if (!errors) take(z);
+    for (const Curve& e : c.estimates) take(errors ? (*e.X)[k](state) - z : (*e.X)[k](state));
+  }
+  return {lo, hi};
+}
+
+/// The value panel and, below it, the error panel of one state of one column.
+void state_panels(std::ostream& gp, const bridge::PanelGrid& grid, const PanelSpec& p, const FigureColumn& c) {
+  const bridge::DisplayUnit& u = bridge::display_unit(p.state);
+  const std::string block = block_name(p.data, p.state);
+  const std::size_t n = c.estimates.size();
+  const std::vector<std::size_t> order = drawing_order(c.estimates);
+  const std::string name = kStateNames[p.state];
+  gp << grid.place(2 * p.row, p.col) << "set title " << gnuplot_quote(c.heading + u.quantity + " " + name) << "\n"
+     << bridge::y_axis(data_range(c, p.state, false).first, data_range(c, p.state, false).second)
+     << "set ylabel " << gnuplot_quote(name + " [" + u.unit + "]") << "\nunset xlabel\nset format x ''\nplot ";
+  for (const std::size_t e : order)
+    gp << block << " using 1:" << 3 + e << " with lines " << bridge::series_style(e) << " notitle, ";
+  gp << block << " using 1:2 with lines " << bridge::truth_style() << " notitle\n";
+  const auto err = data_range(c, p.state, true);
+  gp << grid.place(2 * p.row + 1, p.col) << bridge::y_axis(err.first, err.second, 3) << "unset title\nset ylabel " << gnuplot_quote("error [" + std::string(u.unit) + "]")
+     << "\nset xlabel 'time [s]'\nset format x '%g'\nplot ";
+  for (const std::size_t e : order)
+    gp << block << " using 1:" << 3 + n + e << " with lines " << bridge::series_style(e) << " notitle, ";
+  gp << "0 with lines " << bridge::truth_style() << " notitle\n";  // the truth's place: zero error
+}
+
 }  // namespace
 
-void plot_states(const std::string& png, const std::string& title, const std::vector<double>& t,
-                 const std::vector<State>& truth, const std::vector<Curve>& estimates, const std::vector<int>& states) {
-  for (const Curve& c : estimates)
-    if (!c.X || c.X->size() != t.size()) throw std::invalid_argument("plot_states: curve '" + c.label + "' has a wrong length");
-  if (truth.size() != t.size()) throw std::invalid_argument("plot_states: truth has a wrong length");
-  const int cols = states.size() < 3 ? static_cast<int>(states.size()) : (states.size() == 4 ? 2 : 3);
-  const int rows = static_cast<int>((states.size() + cols - 1) / cols);
-  const std::string setup = datablock(t, truth, estimates) + "set terminal pngcairo size " + std::to_string(500 * cols) +
-                            "," + std::to_string(350 * rows) + " font ',9'\n";
-  std::ostringstream gp;
-  gp << "set key top right invert font ',8'\n"  // plotted back to front, listed front to back
-     << "set grid\n"
-     << "set xlabel 'time [s]'\n"
-     << "set multiplot layout " << rows << "," << cols << " title " << gnuplot_quote(title + " (black: plant truth)") << " noenhanced\n";
-  static const char* kColors[] = {"#d62728", "#1f77b4", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b"};
-  for (const int i : states) {
-    // Estimates first, the last setting at the back, so the noise-free settings and the truth
-    // (drawn last) stay visible over the noisy IMU curve.
-    gp << "set title " << gnuplot_quote(std::string(kStateNames[i]) + " [" + kStateUnits[i] + "]") << " noenhanced\n"
-       << "plot ";
-    for (std::size_t e = estimates.size(); e-- > 0;)
-      gp << "$data using 1:" << (2 + ix::n * (1 + e) + i) << " with lines dt " << (e + 2) << " lw 1.5 lc rgb '"
-         << kColors[e % 6] << "' title " << gnuplot_quote(estimates[e].label) << " noenhanced, ";
-    gp << "$data using 1:" << (2 + i) << " with lines lw 2 lc rgb 'black' title 'plant'\n";
+void draw_state_figure(const std::string& png, const std::string& title, const std::vector<FigureColumn>& data,
+                       const std::vector<PanelSpec>& panels, int rows, int cols) {
+  if (data.empty() || panels.empty()) throw std::invalid_argument("draw_state_figure: nothing to draw");
+  for (const FigureColumn& c : data) {
+    if (!c.t || !c.truth || c.truth->size() != c.t->size())
+      throw std::invalid_argument("draw_state_figure: truth has a wrong length");
+    for (const Curve& e : c.estimates)
+      if (!e.X || e.X->size() != c.t->size()) throw std::invalid_argument("draw_state_figure: curve '" + e.label + "' has a wrong length");
+    if (c.estimates.size() != data.front().estimates.size())
+      throw std::invalid_argument("draw_state_figure: every column needs the same estimates (one legend)");
   }
-  gp << "unset multiplot\n";
+  // Every state: a value panel (weight 2) over its error panel (weight 1.2), 110 px per weight.
+  std::vector<bridge::GridRow> grid_rows;
+  for (int r = 0; r < rows; ++r) {
+    grid_rows.push_back({2.0, 2.2, 0.4});
+    grid_rows.push_back({1.2, 0.4, 3.4});
+  }
+  std::vector<bridge::LegendEntry> legend{{"plant truth", bridge::truth_style()}};
+  for (std::size_t e = 0; e < data.front().estimates.size(); ++e)
+    legend.push_back({data.front().estimates[e].label, bridge::series_style(e)});
+  bridge::FigureCanvas canvas;
+  canvas.width = 440 * cols;
+  canvas.height = bridge::canvas_height(canvas.width, grid_rows, 110.0, legend.size());
+  const bridge::PanelGrid grid(canvas, grid_rows, cols, legend.size());
+
+  std::string blocks;
+  for (const PanelSpec& p : panels) blocks += datablock(p.data, p.state, data.at(p.data));
+  std::ostringstream gp;
+  gp << grid.begin(title + "   (error = estimate - plant truth)", legend);
+  for (const PanelSpec& p : panels) state_panels(gp, grid, p, data.at(p.data));
+  gp << bridge::PanelGrid::end();
   try {
-    bridge::draw_png(png, setup, gp.str());
+    bridge::draw_png_and_svg(png, canvas, blocks, gp.str());
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(std::string(e.what()) + ", or run with --no-figures");
   }
+}
+
+void plot_states(const std::string& png, const std::string& title, const std::vector<double>& t,
+                 const std::vector<State>& truth, const std::vector<Curve>& estimates, const std::vector<int>& states) {
+  // The paper's groups (Figs. 73): lateral angles; longitudinal dynamics; lateral rates; tyre
+  // forces; one row each, the requested states only.
+  static const std::vector<std::vector<int>> kGroups = {{ix::psi, ix::phi, ix::delta},
+                                                        {ix::v_x, ix::thf_dot, ix::thr_dot},
+                                                        {ix::v_y, ix::psi_dot, ix::phi_dot, ix::delta_dot},
+                                                        {ix::F_fx, ix::F_rx, ix::F_fy, ix::F_ry}};
+  std::vector<PanelSpec> panels;
+  int row = 0, cols = 1;
+  for (const std::vector<int>& g : kGroups) {
+    int col = 0;
+    for (const int i : g)
+      if (std::find(states.begin(), states.end(), i) != states.end()) panels.push_back({0, i, row, col++});
+    cols = std::max(cols, col);
+    row += col > 0 ? 1 : 0;
+  }
+  if (panels.size() != states.size()) throw std::invalid_argument("plot_states: a state index out of range or repeated");
+  draw_state_figure(png, title, {{"", &t, &truth, estimates}}, panels, row, cols);
 }
 
 }  // namespace moto::suite

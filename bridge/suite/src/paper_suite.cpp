@@ -159,7 +159,7 @@ std::vector<RunSummary> run_job(Shared& sh, const Job& job, std::string& figure)
   for (std::size_t k = 0; k < settings.size(); ++k)
     out.push_back(run_setting(sh, s, rec, job, settings[k], setting_spec(settings[k]).imu ? y_imu : y_paper,
                               estimates[k]));
-  if (sh.opt->figures) {
+  if (sh.opt->figures && sh.opt->report == Report::paper) {  // observers: one figure per scenario, after all runs
     std::vector<Curve> curves;
     for (std::size_t k = 0; k < settings.size(); ++k) curves.push_back({to_string(settings[k]), &estimates[k]});
     plot_states((dir / "states.png").string(), s.name + " - " + plant + " plant", runs::sample_times(rec),
@@ -329,6 +329,7 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   r.jobs = n_threads;
   r.imu_noise_summary = noise_summary(sh.imu_set, sh.scenarios.front().sample_rate);
   collect(sh, jobs, results, figures, r);
+  if (opt.figures && opt.report == Report::observers) draw_observer_figures(r, opt.out_dir);
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();
   const std::string md = opt.report == Report::paper ? report_markdown(r, opt) : observers_report_markdown(r, opt);
   io::write_file_atomic((sh.out / "report.md").string(), [&](std::ostream& os) { os << md; });

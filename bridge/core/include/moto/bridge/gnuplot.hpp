@@ -1,7 +1,8 @@
-// The one gnuplot driver of moto (figures of `moto paper`, `moto modes --plot`): a script is run
-// by gnuplot (Debian package gnuplot-nox) with its output going to a temporary PNG next to the
-// target, which is written to the target (moto::io::write_file_atomic) only when gnuplot
-// succeeded, so a figure on disk is complete.
+// The one gnuplot driver of moto (figures of `moto paper`, `moto observers`, `moto modes --plot`,
+// the danger and campaign benchmarks): a script is run by gnuplot (Debian package gnuplot-nox,
+// installed by scripts/setup.sh; its pngcairo and svg terminals are used) with each output going to
+// a temporary file next to its target, which is written to the target (moto::io::write_file_atomic)
+// only when gnuplot succeeded, so a figure on disk is complete.
 // Data travel inside the script as datablocks ($name << EOD ... EOD), parsed once by gnuplot.
 #pragma once
 
@@ -17,5 +18,21 @@ std::string gnuplot_quote(const std::string& s);
 /// gnuplot on it. Temporaries are removed on every path. Throws std::runtime_error naming png,
 /// gnuplot's exit status and its messages when gnuplot is missing or fails.
 void draw_png(const std::string& png, const std::string& setup, const std::string& body);
+
+/// Canvas of a figure: size [px] (the SVG's size in its own pixel units) and the base font size [pt].
+struct FigureCanvas {
+  int width = 1200, height = 800;
+  int font_pt = 11;
+};
+
+/// `png` with its extension replaced by ".svg" (the SVG drawn beside the PNG).
+std::string svg_path(const std::string& png);
+
+/// Draws the same `body` to `png` (pngcairo) and to svg_path(png) (svg) from ONE gnuplot process:
+/// `data` (datablocks) is parsed once, then per terminal: terminal, output, `body`, "set output".
+/// The body must not set the terminal. Both files are written atomically after gnuplot succeeded;
+/// errors as draw_png.
+void draw_png_and_svg(const std::string& png, const FigureCanvas& canvas, const std::string& data,
+                      const std::string& body);
 
 }  // namespace moto::bridge

@@ -1,0 +1,69 @@
+// Layout of the project's multi-panel figures (drawn by moto/bridge/gnuplot.hpp): a header strip
+// (title and one legend for the whole figure, so no legend covers data) above a grid of panels
+// placed at explicit screen fractions (set origin / set size) with fixed margins, so every panel
+// of a column has the same plot area whatever its tick labels; and the series styles (colour and
+// dash) shared by every figure.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "moto/bridge/gnuplot.hpp"
+
+namespace moto::bridge {
+
+/// Style of series k ("lw .. lc rgb '#..' dt .."): the colour-blind-safe Okabe-Ito palette (7
+/// colours, yellow left out: invisible on white) and dash patterns 2..5 cycling beside it, so two
+/// series of one figure differ in colour and in dash up to 7 x 4 series.
+std::string series_style(std::size_t k, double line_width = 2.0);
+/// The reference curve (plant truth): black, solid, thinner than the series, drawn last (on top),
+/// so an estimate on the truth shows as a coloured fringe around it.
+std::string truth_style();
+/// Colour of series k alone ("#rrggbb"), for points and markers.
+std::string series_colour(std::size_t k);
+
+/// One row of panels: relative height and the top / bottom margins [character heights] (e.g. a
+/// value panel with its title over an error panel with the time axis).
+struct GridRow {
+  double weight = 1.0;
+  double tmargin = 1.8, bmargin = 2.6;
+};
+
+/// One legend entry: its text and the series style it shows.
+struct LegendEntry {
+  std::string title, style;
+};
+
+/// The header strip and the panel grid of one figure on `canvas`.
+class PanelGrid {
+ public:
+  /// rows top to bottom, `cols` equal columns, `legend_entries` entries in the header (its height
+  /// follows from how many fit in a line of the canvas width).
+  PanelGrid(const FigureCanvas& canvas, std::vector<GridRow> rows, int cols, std::size_t legend_entries);
+  /// "set multiplot", then the header strip with `title` and the legend, then the panel defaults
+  /// (grid, x range = data range, y range = data range + 5 % each side, fixed left / right margins).
+  std::string begin(const std::string& title, const std::vector<LegendEntry>& legend) const;
+  /// Origin, size and margins of panel (row, col).
+  std::string place(int row, int col) const;
+  /// "unset multiplot".
+  static std::string end();
+
+ private:
+  FigureCanvas canvas_;
+  std::vector<GridRow> rows_;
+  int cols_;
+  double header_;  ///< screen fraction of the header strip
+};
+
+/// "set yrange [..]" and "set ytics .." for data in [lo, hi]: the range padded by 5 % each side
+/// (never widened to 0), a 1-2-2.5-5 tic step giving at most `max_tics` + 1 labels, so a short panel
+/// is not crowded. A degenerate range (hi - lo below 1e-12 of the magnitude, e.g. all zero) is
+/// widened to +-1e-3 of max(|lo|, 1) around its middle.
+std::string y_axis(double lo, double hi, int max_tics = 5);
+
+/// The smallest canvas height [px] giving each grid row `px_per_weight` pixels per unit weight,
+/// plus the header of `legend_entries` entries on a canvas `width` px wide.
+int canvas_height(int width, const std::vector<GridRow>& rows, double px_per_weight, std::size_t legend_entries);
+
+}  // namespace moto::bridge

@@ -1,0 +1,123 @@
+#include "moto/bridge/figure_layout.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <numeric>
+#include <sstream>
+#include <stdexcept>
+
+namespace moto::bridge {
+
+namespace {
+
+// Okabe & Ito (2008), "Color Universal Design": distinguishable with the common colour-vision
+// deficiencies; yellow (#F0E442) left out (too light on white).
+const char* const kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#7F7F7F"};
+constexpr std::size_t kColours = sizeof kPalette / sizeof kPalette[0];
+constexpr std::size_t kDashes = 4;  // gnuplot dash types 2..5 (1 is solid, kept for the truth)
+
+// Header geometry [px]: the title line and one legend line; entries per legend line.
+constexpr double kTitlePx = 40.0, kLegendLinePx = 22.0, kHeaderPadPx = 8.0, kEntryPx = 200.0;
+
+std::size_t legend_lines(int width, std::size_t entries) {
+  const std::size_t per_line = std::max<std::size_t>(1, static_cast<std::size_t>(width / kEntryPx));
+  return std::max<std::size_t>(1, (entries + per_line - 1) / per_line);
+}
+
+double header_px(int width, std::size_t entries) {
+  return kTitlePx + kLegendLinePx * static_cast<double>(legend_lines(width, entries)) + kHeaderPadPx;
+}
+
+std::string fixed(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.5f", v);
+  return buf;
+}
+
+}  // namespace
+
+std::string series_colour(std::size_t k) { return kPalette[k % kColours]; }
+
+std::string series_style(std::size_t k, double lw) {
+  std::ostringstream s;
+  s << "lw " << lw << " lc rgb '" << series_colour(k) << "' dt " << 2 + k % kDashes;
+  return s.str();
+}
+
+std::string truth_style() { return "lw 1.5 lc rgb 'black' dt 1"; }
+
+PanelGrid::PanelGrid(const FigureCanvas& canvas, std::vector<GridRow> rows, int cols, std::size_t legend_entries)
+    : canvas_(canvas), rows_(std::move(rows)), cols_(cols) {
+  if (rows_.empty() || cols_ < 1) throw std::invalid_argument("PanelGrid: no panels");
+  header_ = std::min(0.5, header_px(canvas.width, legend_entries) / canvas.height);
+}
+
+std::string PanelGrid::begin(const std::string& title, const std::vector<LegendEntry>& legend) const {
+  const std::size_t lines = legend_lines(canvas_.width, legend.size());
+  const std::size_t per_line = (legend.size() + lines - 1) / std::max<std::size_t>(1, lines);
+  std::ostringstream s;
+  // Header: an empty plot (no border, no tics) whose key is the figure's legend; every entry is
+  // the constant 2 on [0, 1]: outside the y range, so only its key sample is drawn.
+  s << "set termoption noenhanced\nset multiplot\n"
+    << "set origin 0," << fixed(1.0 - header_) << "\nset size 1," << fixed(header_) << "\n"
+    << "set lmargin 0\nset rmargin 0\nset bmargin 0\nset tmargin " << fixed(kTitlePx / (1.3 * canvas_.font_pt)) << "\n"
+    << "unset border\nunset tics\nunset grid\nset xrange [0:1]\nset yrange [0:1]\n"
+    << "set title " << gnuplot_quote(title) << " noenhanced font '," << canvas_.font_pt + 3 << "'\n"
+    << "set key inside center center horizontal maxcols " << std::max<std::size_t>(1, per_line)
+    << " samplen 5 spacing 1.2 noenhanced\n"
+    << "plot ";
+  for (std::size_t i = 0; i < legend.size(); ++i)
+    s << (i ? ", " : "") << "2 with lines " << legend[i].style << " title " << gnuplot_quote(legend[i].title);
+  if (legend.empty()) s << "2 notitle";
+  // Panel defaults: x = the data's range, y = the data's range and 5 % of it each side (never
+  // from 0 unless the data reach 0), no per-panel key.
+  s << "\nunset key\nset border\nset tics\nset grid\nset title font ',' noenhanced\n"
+    << "set xrange [*:*]\nset yrange [*:*]\nset autoscale xfix\nset autoscale yfix\nset offsets 0, 0, graph 0.05, graph 0.05\n"
+    << "set lmargin 11\nset rmargin 2\n";
+  return s.str();
+}
+
+std::string PanelGrid::place(int row, int col) const {
+  if (row < 0 || row >= static_cast<int>(rows_.size()) || col < 0 || col >= cols_)
+    throw std::invalid_argument("PanelGrid::place: no panel (" + std::to_string(row) + ", " + std::to_string(col) + ")");
+  const double total = std::accumulate(rows_.begin(), rows_.end(), 0.0, [](double a, const GridRow& r) { return a + r.weight; });
+  double above = 0.0;
+  for (int r = 0; r < row; ++r) above += rows_[r].weight;
+  const double body = 1.0 - header_;
+  const double h = body * rows_[row].weight / total, w = 1.0 / cols_;
+  const double y = body * (1.0 - (above + rows_[row].weight) / total);
+  std::ostringstream s;
+  s << "set origin " << fixed(w * col) << "," << fixed(y) << "\nset size " << fixed(w) << "," << fixed(h) << "\n"
+    << "set tmargin " << rows_[row].tmargin << "\nset bmargin " << rows_[row].bmargin << "\n";
+  return s.str();
+}
+
+std::string PanelGrid::end() { return "unset multiplot\n"; }
+
+std::string y_axis(double lo, double hi, int max_tics) {
+  if (!(lo <= hi)) lo = -1.0, hi = 1.0;  // no finite data: any range
+  const double mag = std::max({std::abs(lo), std::abs(hi), 1.0});
+  if (hi - lo <= 1e-12 * mag) {
+    const double mid = 0.5 * (lo + hi), half = 1e-3 * std::max(std::abs(mid), 1.0);
+    lo = mid - half, hi = mid + half;
+  } else {
+    const double pad = 0.05 * (hi - lo);
+    lo -= pad, hi += pad;
+  }
+  const double raw = (hi - lo) / std::max(1, max_tics);
+  const double p10 = std::pow(10.0, std::floor(std::log10(raw)));
+  const double norm = raw / p10;
+  const double step = (norm <= 1.0 ? 1.0 : norm <= 2.0 ? 2.0 : norm <= 2.5 ? 2.5 : norm <= 5.0 ? 5.0 : 10.0) * p10;
+  char buf[128];
+  std::snprintf(buf, sizeof buf, "set yrange [%.9g:%.9g]\nset ytics %.9g\n", lo, hi, step);
+  return buf;
+}
+
+int canvas_height(int width, const std::vector<GridRow>& rows, double px_per_weight, std::size_t legend_entries) {
+  double body = 0.0;
+  for (const GridRow& r : rows) body += r.weight * px_per_weight;
+  return static_cast<int>(body + header_px(width, legend_entries) + 0.5);
+}
+
+}  // namespace moto::bridge
