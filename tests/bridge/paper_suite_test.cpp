@@ -14,6 +14,8 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "moto/bridge/display_units.hpp"
+#include "moto/estimator/state.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/runs/plant_kind.hpp"
 #include "moto/suite/paper_suite.hpp"
@@ -122,6 +124,48 @@ void check_claims_summary(const std::string& report, const fs::path& out, const 
   }
 }
 
+/// The numerical floor (bridge/suite/src/suite_internal.hpp, docs/paper_suite.md "Numbers"): in the
+/// static-error table of `scenario`, a cell is "< 1e-9" exactly when |static error| < 1e-9 of the
+/// state's scale (metrics.json, SI), and every printed value is the metrics' value in the display
+/// unit (3 significant digits: within 5e-3 relative, the rounding of "%.3g" is at most 5e-3).
+/// Returns the number of floored cells.
+int check_floored_static_table(const std::string& report, const fs::path& out, const std::string& scenario) {
+  const auto sec = report.find("## " + scenario + "\n");
+  BOOST_REQUIRE(sec != std::string::npos);
+  const auto tab = report.find("### Static error", sec);
+  BOOST_REQUIRE(tab != std::string::npos);
+  std::istringstream in(report.substr(tab));
+  std::string line;
+  std::getline(in, line);  // title
+  std::getline(in, line);  // blank
+  std::getline(in, line);
+  const std::vector<std::string> head = cells(line);
+  std::getline(in, line);  // separator
+  const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
+  int floored = 0;
+  for (int i = 0; i < ix::n; ++i) {
+    BOOST_REQUIRE(std::getline(in, line));
+    const std::vector<std::string> c = cells(line);
+    BOOST_REQUIRE_EQUAL(c.size(), head.size());
+    BOOST_CHECK_EQUAL(c[0], kStateNames[i]);
+    const bridge::DisplayUnit& u = bridge::display_unit(i);
+    BOOST_CHECK_EQUAL(c[1], u.unit);
+    for (std::size_t k = 2; k < c.size(); ++k) {
+      const auto m = std::find_if(all.begin(), all.end(), [&](const nlohmann::json& j) {
+        return j["plant"].get<std::string>() + " / " + j["setting"].get<std::string>() == head[k];
+      });
+      BOOST_REQUIRE_MESSAGE(m != all.end(), head[k]);
+      const nlohmann::json& st = (*m)["states"][kStateNames[i]];
+      const double v = st["static_error"].get<double>(), scale = st["scale"].get<double>();
+      const bool below = std::abs(v) < 1e-9 * scale;
+      BOOST_CHECK_MESSAGE(below == (c[k] == "< 1e-9"), kStateNames[i] << " " << head[k] << ": " << c[k] << " vs " << v);
+      if (!below) BOOST_CHECK_CLOSE_FRACTION(std::stod(c[k]), v * u.factor, 5e-3);
+      floored += below ? 1 : 0;
+    }
+  }
+  return floored;
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
@@ -141,6 +185,13 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
   BOOST_CHECK(report.find("| " + plant + " / corrected | F_fx ") != std::string::npos);
   BOOST_CHECK(report.find("estimates change") != std::string::npos);  // the rider-mass claim, computed
   check_claims_summary(report, out, plant);
+  // The claims summary (header, verdict, table) is within the report's first 40 lines.
+  BOOST_CHECK_LT(std::count(report.begin(), report.begin() + report.find("\nMet: "), '\n'), 40);
+  BOOST_CHECK(report.find("Vehicle: **") < report.find("| claim |"));  // the vehicle name and file in the header
+  // The straight run's lateral states are zero in plant and noise-free observers alike (symmetry),
+  // so their static errors are rounding: the floor must catch them, and nothing else.
+  BOOST_CHECK_GT(check_floored_static_table(report, out, "straight_50kph"), 0);
+  check_floored_static_table(report, out, "rider_mass_plus30_50kph");
 
   for (const char* name : {"straight_50kph", "rider_mass_plus30_50kph"}) {
     const fs::path sd = out / name;

@@ -41,8 +41,9 @@ ClaimResult rider_mass_claim(const rider::EstimationSpec& e, const RunSummary& r
     derr = std::max(derr, std::abs(r.metrics[i].static_error - ref.metrics[i].static_error) / r.scales(i));
   }
   ClaimResult c{true, de < e.claim_value, 100.0 * de, "%", ""};
-  c.detail = "estimates change " + pct(de) + " (" + kStateNames[worst] + "): " + within(c.met) + "; plant truth changes " +
-             pct(dt) + " (" + kStateNames[worst_truth] + ")" + ", static error changes " + pct(derr);
+  c.detail = "estimates change " + pct_floored(de) + " (" + kStateNames[worst] + "): " + within(c.met) +
+             "; plant truth changes " + pct_floored(dt) + " (" + kStateNames[worst_truth] + ")" + ", static error changes " +
+             pct_floored(derr);
   return c;
 }
 
@@ -52,13 +53,14 @@ ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, con
     case rider::PaperClaim::design_speed: {  // |F_fx|, |F_rx| static error below claim_value [N]
       const double a = std::abs(r.metrics[ix::F_fx].static_error), b = std::abs(r.metrics[ix::F_rx].static_error);
       ClaimResult c{true, std::max(a, b) < e.claim_value, std::max(a, b), "N", ""};
-      c.detail = "F_fx " + num(a) + " N, F_rx " + num(b) + " N: " + within(c.met);
+      c.detail = "F_fx " + num_floored(a, r.scales(ix::F_fx)) + " N, F_rx " + num_floored(b, r.scales(ix::F_rx)) +
+                 " N: " + within(c.met);
       return c;
     }
     case rider::PaperClaim::off_design: {  // met: |v_x static error| no larger than the paper's
       const double a = std::abs(r.metrics[ix::v_x].static_error_rel);
       ClaimResult c{true, a <= e.claim_value, 100.0 * a, "%", ""};
-      c.detail = "v_x " + pct(a) + " (paper: " + pct(e.claim_value) + ")";
+      c.detail = "v_x " + pct_floored(a) + " (paper: " + pct(e.claim_value) + ")";
       return c;
     }
     case rider::PaperClaim::rider_mass: {
@@ -70,6 +72,15 @@ ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, con
     }
     default: return ClaimResult{false, false, 0.0, "", "—"};
   }
+}
+
+/// The claim's measured figure with its unit, or kBelowFloor: a force [N] against the floor of
+/// the longitudinal forces' scale, a per-cent figure as the relative figure it is.
+std::string claim_figure(const RunSummary& r) {
+  const double floor = r.claim.unit == "N" ? kNumericalFloor * std::min(r.scales(ix::F_fx), r.scales(ix::F_rx))
+                                           : 100.0 * kNumericalFloor;
+  if (std::abs(r.claim.figure) < floor) return kBelowFloor;
+  return num(r.claim.figure) + ' ' + r.claim.unit;
 }
 
 /// Short row label of a claim (the full sentence is in the scenario's section).
@@ -132,11 +143,12 @@ void claims_summary(std::ostream& md, const SuiteResult& res, const SuiteOptions
       for (Setting s : opt.settings) {
         const RunSummary* r = find_run(res.scenarios, so->scenario.name, plant, s);
         if (!r || !r->claim.evaluated) md << " n/a |";
-        else md << ' ' << (r->claim.met ? "met" : "**not met**") << ", " << num(r->claim.figure) << ' ' << r->claim.unit << " |";
+        else md << ' ' << (r->claim.met ? "met" : "**not met**") << ", " << claim_figure(*r) << " |";
       }
     md << "\n";
   }
-  md << "\nMet: below the paper's bound (off-design: a static v_x error no larger than the paper's). "
+  md << "\nMet: below the paper's bound (off-design: a static v_x error no larger than the paper's); `< 1e-9`: "
+        "below the numerical floor (1e-9 of the state's scale). "
         "Per-scenario details and the other states follow.\n\n";
 }
 

@@ -21,9 +21,28 @@ std::string observers_report_markdown(const SuiteResult& r, const SuiteOptions& 
 /// a relative figure in per cent.
 std::string num(double v, int digits = 3);
 std::string pct(double rel);
-/// "### title" and one row per state (name, unit, value(metrics) per run; columns "plant / setting").
+
+/// The numerical floor of a printed error figure, relative to the state's nominal scale (docs/paper_suite.md,
+/// "Numbers"): the plants integrate with a relative local error target of 1e-8 (Simbody accuracy
+/// of the matched plant, rel_tol of the Jourdain plant; the realistic plant 1e-6), so the truth is
+/// not known better than ~1e-8 of a state's scale; the floor sits one decade below that, so a
+/// figure at the tolerance still prints, and everything under it (integration error, rounding at
+/// 1e-16 of the magnitude, e.g. the lateral states of a straight run) prints as "< 1e-9".
+inline constexpr double kNumericalFloor = 1e-9;
+inline constexpr const char* kBelowFloor = "< 1e-9";
+/// num(v * factor), or kBelowFloor when |v| < kNumericalFloor * scale (v, scale in SI units).
+std::string num_floored(double v, double scale, double factor = 1.0);
+/// pct(rel), or kBelowFloor when |rel| < kNumericalFloor.
+std::string pct_floored(double rel);
+/// "value (relative %)" in display units, or kBelowFloor when |v| is below the floor.
+std::string value_and_rel(double v, double rel, double scale, double factor);
+/// "Vehicle: name (file)" for every distinct vehicle file of the scenarios, one line.
+std::string vehicles_line(const SuiteResult& r);
+
+/// "### title" and one row per state (name, display unit of moto/bridge/display_units.hpp,
+/// value(metrics, factor) per run, factor = display unit / SI unit; columns "plant / setting").
 void state_table(std::ostream& md, const char* title, const std::vector<RunSummary>& runs,
-                 const std::function<std::string(const bridge::ErrorMetrics&)>& value);
+                 const std::function<std::string(const bridge::ErrorMetrics&, double)>& value);
 
 /// One curve set of a figure: a label (a setting's name: settings with noisy IMU measurements are
 /// drawn first, at the back) and the 14 states at each sample time.
