@@ -22,6 +22,7 @@ add_executable(moto
   cli/cmd_observability.cpp
   cli/cmd_design.cpp
   cli/cmd_modes.cpp
+  cli/modes_plot.cpp
   cli/cmd_estimate.cpp
   cli/cmd_observers.cpp
   cli/cmd_paper.cpp

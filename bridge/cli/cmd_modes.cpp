@@ -1,6 +1,9 @@
-// `moto modes --vehicle FILE --speeds start:stop:step [--json] [--plot FILE.png] [--profile ...]
-//  [--contact ...] [--tyre-law ...]`: eigenvalues of straight running over a speed grid, tracked
-// and named (docs/modes.md).
+// `moto modes --vehicle FILE [--vehicle FILE2 ...] [--speeds start:stop:step | --speeds-kph
+//  start:stop:step] [--json] [--plot FILE.png] [--profile ...] [--contact ...] [--tyre-law ...]`:
+// eigenvalues of straight running over a speed grid, tracked and named (docs/modes.md); the plot
+// is modes_plot.cpp.
+#include <cmath>
+#include <filesystem>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -11,14 +14,16 @@
 #include "moto/bridge/gnuplot.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/vehicle_loader.hpp"
+#include "modes_plot.hpp"
 #include "output.hpp"
 
 namespace moto::cli {
 
 namespace {
 struct ModesArgs {
-  std::string vehicle;
+  std::vector<std::string> vehicles;
   std::string speeds = "5:69:1";
+  std::string speeds_kph;  ///< the grid in km/h; replaces `speeds` when given
   bool json = false;
   std::string plot;
   std::string profile = "corrected", contact = "exact", tyre_law = "mfmc";
@@ -30,8 +35,8 @@ nlohmann::ordered_json complex_list(const std::vector<std::complex<double>>& z) 
   return a;
 }
 
-void print_table(const ModalAnalysis& r, const VehicleParams& p, const ModesArgs& a) {
-  std::cout << "# moto modes: " << p.name << " (" << a.vehicle << "), profile " << a.profile << ", contact " << a.contact
+void print_table(const ModalAnalysis& r, const VehicleParams& p, const std::string& file, const ModesArgs& a) {
+  std::cout << "# moto modes: " << p.name << " (" << file << "), profile " << a.profile << ", contact " << a.contact
             << ", tyre law " << a.tyre_law << "; " << r.speeds.size() << " speeds\n";
   std::cout << "# one row per mode and speed; a two-root mode with complex roots is shown once (Im > 0),\n"
             << "# with real roots as two rows. freq = |Im|/2pi, damping = -Re/|lambda|\n";
@@ -51,10 +56,10 @@ void print_table(const ModalAnalysis& r, const VehicleParams& p, const ModesArgs
     }
 }
 
-void print_json(const ModalAnalysis& r, const VehicleParams& p, const ModesArgs& a) {
+nlohmann::ordered_json json_of(const ModalAnalysis& r, const VehicleParams& p, const std::string& file, const ModesArgs& a) {
   nlohmann::ordered_json j;
   j["vehicle"] = p.name;
-  j["file"] = a.vehicle;
+  j["file"] = file;
   j["config"] = {{"profile", a.profile}, {"contact", a.contact}, {"tyre_law", a.tyre_law}, {"formulation", "body"}};
   j["speeds"] = r.speeds;
   j["speed_unit"] = "m/s";
@@ -74,140 +79,84 @@ void print_json(const ModalAnalysis& r, const VehicleParams& p, const ModesArgs&
     e["labels"] = m.labels;
     j["modes"].push_back(e);
   }
-  std::cout << j.dump(2) << "\n";
+  return j;
 }
 
-using bridge::gnuplot_quote;
-
-// The lateral modes (heading excluded) of the analysis.
-std::vector<const TrackedMode*> lateral_modes(const ModalAnalysis& r) {
-  std::vector<const TrackedMode*> lat;
-  for (const TrackedMode& m : r.modes)
-    if (m.subsystem == Subsystem::lateral && m.name != "heading") lat.push_back(&m);
-  if (lat.empty()) throw std::runtime_error("--plot: no lateral modes to plot");
-  return lat;
-}
-
-// Datablock $modes: speed, then per mode re, freq, re2, freq2 (the partner root of a two-root mode).
-std::string modes_datablock(const ModalAnalysis& r, const std::vector<const TrackedMode*>& lat) {
-  std::ostringstream d;
-  d << std::setprecision(10);
-  d << "$modes << EOD\n";
-  d << "# speed";
-  for (const TrackedMode* m : lat) d << " | " << m->name << ": re freq re2 freq2";
-  d << "\n";
-  for (size_t k = 0; k < r.speeds.size(); ++k) {
-    d << r.speeds[k];
-    for (const TrackedMode* m : lat) {
-      const std::complex<double> z = m->eigenvalues[k], y = m->two_root() ? m->partner[k] : z;
-      d << " " << z.real() << " " << frequency_hz(z) << " " << y.real() << " " << frequency_hz(y);
+/// The speed grid [m/s]: --speeds (m/s, parse_speed_grid) or --speeds-kph (km/h, converted field
+/// by field, then the same grid rules and range check, the message naming both forms).
+std::vector<double> speed_grid(const ModesArgs& a) {
+  if (a.speeds_kph.empty()) return parse_speed_grid(a.speeds);
+  std::ostringstream mps;
+  mps << std::setprecision(17);
+  std::stringstream ss(a.speeds_kph);
+  std::string item;
+  for (int i = 0; std::getline(ss, item, ':'); ++i) {
+    std::size_t pos = 0;
+    double x = 0.0;
+    try {
+      x = std::stod(item, &pos);
+    } catch (const std::exception&) {
+      pos = 0;
     }
-    d << "\n";
+    if (item.empty() || pos != item.size() || !std::isfinite(x))
+      throw std::invalid_argument("--speeds-kph '" + a.speeds_kph + "': '" + item +
+                                  "' is not a number (expected start:stop:step in km/h, e.g. 20:240:5, or one speed)");
+    mps << (i ? ":" : "") << units::kph_to_mps(x);
   }
-  d << "EOD\n";
-  return d.str();
-}
-
-// Real-part axis: the fast tyre roots (-V/sigma, hundreds of 1/s) would flatten the slow modes,
-// so the axis reaches down to twice the most negative real part of the two-root (oscillatory)
-// modes, at least -5 1/s, and is marked as clipped when a root lies below it.
-struct ReAxis {
-  double lo = 0.0, hi = 0.0;
-  bool clipped = false;
-};
-ReAxis re_axis(const ModalAnalysis& r, const std::vector<const TrackedMode*>& lat) {
-  double re_min = 0.0, re_max = 0.0, osc_min = 0.0;
-  for (const TrackedMode* m : lat)
-    for (size_t k = 0; k < r.speeds.size(); ++k) {
-      for (auto z : {m->eigenvalues[k], m->two_root() ? m->partner[k] : m->eigenvalues[k]}) {
-        re_min = std::min(re_min, z.real());
-        re_max = std::max(re_max, z.real());
-        if (m->two_root()) osc_min = std::min(osc_min, z.real());
-      }
-    }
-  ReAxis a;
-  a.lo = std::max(re_min, std::min(-5.0, 2.0 * osc_min)) * 1.05;
-  a.hi = re_max + 0.05 * (re_max - a.lo) + 0.1;
-  a.clipped = re_min < a.lo;
-  return a;
-}
-
-// One panel's plot command: col_offset 0 real parts, 1 frequencies (only the modes that
-// oscillate at some speed of the grid).
-void plot_panel(std::ostream& s, const ModalAnalysis& r, const std::vector<const TrackedMode*>& lat, int col_offset) {
-  const char* style = r.speeds.size() == 1 ? "linespoints pt 7" : "lines";
-  auto oscillates = [&](const TrackedMode* m) {
-    for (size_t k = 0; k < r.speeds.size(); ++k)
-      if (m->eigenvalues[k].imag() != 0.0) return true;
-    return false;
-  };
-  s << "plot ";
-  bool first = true;
-  for (size_t i = 0; i < lat.size(); ++i) {
-    if (col_offset == 1 && !oscillates(lat[i])) continue;
-    const int c = 2 + 4 * static_cast<int>(i) + col_offset;
-    s << (first ? "" : ", \\\n     ") << "$modes using 1:" << c << " with " << style << " lw 2 lc " << i + 1
-      << " dt 1 title " << gnuplot_quote(lat[i]->name);
-    if (lat[i]->two_root()) s << ", $modes using 1:" << c + 2 << " with " << style << " lw 2 lc " << i + 1 << " dt 2 notitle";
-    first = false;
-  }
-  if (first) s << "0 with lines lc 0 title 'no oscillatory mode'";
-  s << "\n";
-}
-
-// Real part and frequency of the lateral modes against speed, drawn by the gnuplot driver.
-void write_plot(const ModalAnalysis& r, const VehicleParams& p, const ModesArgs& a) {
-  const std::vector<const TrackedMode*> lat = lateral_modes(r);
-  const ReAxis ax = re_axis(r, lat);
-  const std::string setup = modes_datablock(r, lat) +
-                            "if (strstrt(GPVAL_TERMINALS, 'pngcairo') > 0) { set terminal pngcairo size 1100,950 "
-                            "font ',10' } else { set terminal png size 1100,950 }\n";
-  std::ostringstream s;
-  s << std::setprecision(8);
-  std::ostringstream title;
-  title << "moto modes: " << p.name << " (profile " << a.profile << ", contact " << a.contact << ", tyre law "
-        << a.tyre_law << ")";
-  s << "set multiplot layout 2,1 title " << gnuplot_quote(title.str()) << "\n";
-  s << "set grid\nset key outside right top\nset xlabel 'speed [m/s]'\n";
-  s << "set xrange [" << r.speeds.front() << ":" << r.speeds.back() + (r.speeds.size() == 1 ? 1.0 : 0.0) << "]\n";
-  s << "set ylabel 'Re(lambda) [1/s]" << (ax.clipped ? " (axis clipped; faster roots off scale)" : "") << "'\n";
-  s << "set yrange [" << ax.lo << ":" << ax.hi << "]\n";
-  plot_panel(s, r, lat, 0);
-  s << "set ylabel 'frequency |Im(lambda)|/2pi [Hz]'\nset yrange [0:*]\n";
-  plot_panel(s, r, lat, 1);
-  s << "unset multiplot\n";
   try {
-    bridge::draw_png(a.plot, setup, s.str());
-  } catch (const std::runtime_error& e) {
-    throw std::runtime_error(std::string("--plot: ") + e.what());
+    return parse_speed_grid(mps.str());
+  } catch (const std::invalid_argument& e) {
+    throw std::invalid_argument("--speeds-kph '" + a.speeds_kph + "' (in m/s: " + e.what() + ")");
   }
 }
 
 void run_modes(const ModesArgs& a) {
-  const std::vector<double> speeds = parse_speed_grid(a.speeds);
-  const VehicleParams p = io::load_vehicle(a.vehicle);
+  const std::vector<double> speeds = speed_grid(a);
   ModelConfig cfg;
   cfg.profile = parse_force_profile(a.profile);
   cfg.contact = parse_contact_geometry(a.contact);
   cfg.tyre_law = parse_tyre_law(a.tyre_law);
   cfg.combined_slip = cfg.profile == ForceProfile::corrected;
-  const ModalAnalysis r = modal_analysis(p, cfg, speeds);
-  if (!a.plot.empty()) write_plot(r, p, a);
-  if (a.json) print_json(r, p, a);
-  else print_table(r, p, a);
-  if (!a.plot.empty()) std::cerr << "moto modes: plot -> " << a.plot << "\n";
+  std::vector<ModesPlotRun> runs;
+  std::vector<VehicleParams> params;
+  for (const std::string& file : a.vehicles) {
+    params.push_back(io::load_vehicle(file));
+    runs.push_back({std::filesystem::path(file).stem().string(), modal_analysis(params.back(), cfg, speeds)});
+  }
+  if (!a.plot.empty())
+    write_modes_plot(a.plot, runs, "profile " + a.profile + ", contact " + a.contact + ", tyre law " + a.tyre_law);
+  if (a.json && runs.size() == 1) {
+    std::cout << json_of(runs[0].analysis, params[0], a.vehicles[0], a).dump(2) << "\n";
+  } else if (a.json) {  // several vehicles: an array of the one-vehicle objects, in --vehicle order
+    nlohmann::ordered_json all = nlohmann::ordered_json::array();
+    for (std::size_t v = 0; v < runs.size(); ++v) all.push_back(json_of(runs[v].analysis, params[v], a.vehicles[v], a));
+    std::cout << all.dump(2) << "\n";
+  } else {
+    for (std::size_t v = 0; v < runs.size(); ++v) print_table(runs[v].analysis, params[v], a.vehicles[v], a);
+  }
+  if (!a.plot.empty())
+    std::cerr << "moto modes: plot -> " << a.plot << " and " << bridge::svg_path(a.plot) << "\n";
 }
 }  // namespace
 
 void register_modes(CLI::App& app) {
   auto a = std::make_shared<ModesArgs>();
   CLI::App* cmd = app.add_subcommand("modes", "Eigenvalues of straight running over a speed grid, tracked and named (capsize, weave, wobble, ...)");
-  cmd->add_option("--vehicle", a->vehicle, "Vehicle file (TOML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--speeds", a->speeds,
-                  "Speed grid start:stop:step [m/s], stop included, or one speed; inside 2.78..69.44 m/s (10..250 km/h)")
-      ->capture_default_str();
+  cmd->add_option("--vehicle", a->vehicles, "Vehicle file (TOML); repeat it to compare vehicles (one table each, overlaid in --plot)")
+      ->required()
+      ->check(CLI::ExistingFile)
+      ->take_all();
+  CLI::Option* mps = cmd->add_option("--speeds", a->speeds,
+                                     "Speed grid start:stop:step in m/s (the SI form), stop included, or one speed; inside "
+                                     "2.78..69.44 m/s (10..250 km/h)")
+                         ->capture_default_str();
+  cmd->add_option("--speeds-kph", a->speeds_kph,
+                  "Speed grid start:stop:step in km/h, stop included, or one speed; inside 10..250 km/h (e.g. 20:240:5)")
+      ->excludes(mps);
   cmd->add_flag("--json", a->json, "Machine-readable output");
-  cmd->add_option("--plot", a->plot, "Write a PNG of Re(lambda) and frequency against speed for the lateral modes (gnuplot)");
+  cmd->add_option("--plot", a->plot,
+                  "Write FILE.png and FILE.svg: Re(lambda) and frequency against speed [km/h] and the root locus of the "
+                  "lateral modes, every --vehicle overlaid (gnuplot)");
   cmd->add_option("--profile", a->profile, "corrected | paper")->check(CLI::IsMember({"corrected", "paper"}));
   cmd->add_option("--contact", a->contact, "exact | paper")->check(CLI::IsMember({"exact", "paper"}));
   cmd->add_option("--tyre-law", a->tyre_law, "mfmc | linear")->check(CLI::IsMember({"mfmc", "linear"}));

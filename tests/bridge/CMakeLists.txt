@@ -40,6 +40,7 @@ foreach(case
     "vehicle_directory|vehicle|${data}|moto vehicle: "
     "observability_sensors_directory|observability|--vehicle|${veh}|--speed-kph|80|--sensors|${data}|moto observability: "
     "modes_speed_out_of_range|modes|--vehicle|${veh}|--speeds|1:2:1|moto modes: "
+    "modes_speeds_kph_out_of_range|modes|--vehicle|${veh}|--speeds-kph|5:20:5|moto modes: --speeds-kph '5:20:5' (in m/s: "
     "paper_jobs_out_of_range|paper|--jobs|999|moto paper: --jobs: ")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
@@ -61,6 +62,10 @@ add_test(NAME cli_version
 add_test(NAME cli_augmented_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_augmented_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_augmented_test)
+# moto modes: --speeds-kph, several --vehicle, the PNG and SVG plot (docs/modes.md).
+add_test(NAME cli_modes_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_modes_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_modes_test)
 # Monte-Carlo campaigns (bridge/campaign): draws, statistics, runner, merge.
 moto_add_test(NAME campaign_sampling_test SOURCES campaign_sampling_test.cpp LIBS moto::campaign)
 moto_add_test(NAME campaign_run_test SOURCES campaign_run_test.cpp LIBS moto::campaign)

@@ -13,20 +13,28 @@ namespace {
 
 // Okabe & Ito (2008), "Color Universal Design": distinguishable with the common colour-vision
 // deficiencies; yellow (#F0E442) left out (too light on white).
-const char* const kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#E69F00", "#56B4E9", "#7F7F7F"};
+const char* const kPalette[] = {"#0072B2", "#D55E00", "#009E73", "#CC79A7", "#56B4E9", "#7F7F7F", "#E69F00"};
 constexpr std::size_t kColours = sizeof kPalette / sizeof kPalette[0];
 constexpr std::size_t kDashes = 4;  // gnuplot dash types 2..5 (1 is solid, kept for the truth)
 
-// Header geometry [px]: the title line and one legend line; entries per legend line.
-constexpr double kTitlePx = 40.0, kLegendLinePx = 22.0, kHeaderPadPx = 8.0, kEntryPx = 200.0;
+// Header geometry [px]: the title line, one legend line, padding; an entry is its sample and
+// gaps (kEntryPx) plus its text at ~0.6 em per character, at least kMinEntryPx.
+constexpr double kTitlePx = 40.0, kLegendLinePx = 22.0, kHeaderPadPx = 8.0, kEntryPx = 110.0, kMinEntryPx = 200.0;
 
-std::size_t legend_lines(int width, std::size_t entries) {
-  const std::size_t per_line = std::max<std::size_t>(1, static_cast<std::size_t>(width / kEntryPx));
-  return std::max<std::size_t>(1, (entries + per_line - 1) / per_line);
+std::size_t per_line(int width, int font_pt, const std::vector<LegendEntry>& legend) {
+  std::size_t chars = 0;
+  for (const LegendEntry& e : legend) chars = std::max(chars, e.title.size());
+  const double entry = std::max(kMinEntryPx, kEntryPx + 0.6 * (font_pt * 4.0 / 3.0) * static_cast<double>(chars));
+  return std::max<std::size_t>(1, static_cast<std::size_t>(width / entry));
 }
 
-double header_px(int width, std::size_t entries) {
-  return kTitlePx + kLegendLinePx * static_cast<double>(legend_lines(width, entries)) + kHeaderPadPx;
+std::size_t legend_lines(int width, int font_pt, const std::vector<LegendEntry>& legend) {
+  const std::size_t n = per_line(width, font_pt, legend);
+  return std::max<std::size_t>(1, (legend.size() + n - 1) / n);
+}
+
+double header_px(int width, int font_pt, const std::vector<LegendEntry>& legend) {
+  return kTitlePx + kLegendLinePx * static_cast<double>(legend_lines(width, font_pt, legend)) + kHeaderPadPx;
 }
 
 std::string fixed(double v) {
@@ -47,15 +55,15 @@ std::string series_style(std::size_t k, double lw) {
 
 std::string truth_style() { return "lw 1.5 lc rgb 'black' dt 1"; }
 
-PanelGrid::PanelGrid(const FigureCanvas& canvas, std::vector<GridRow> rows, int cols, std::size_t legend_entries)
-    : canvas_(canvas), rows_(std::move(rows)), cols_(cols) {
+PanelGrid::PanelGrid(const FigureCanvas& canvas, std::vector<GridRow> rows, int cols, std::vector<LegendEntry> legend)
+    : canvas_(canvas), rows_(std::move(rows)), cols_(cols), legend_(std::move(legend)) {
   if (rows_.empty() || cols_ < 1) throw std::invalid_argument("PanelGrid: no panels");
-  header_ = std::min(0.5, header_px(canvas.width, legend_entries) / canvas.height);
+  header_ = std::min(0.5, header_px(canvas.width, canvas.font_pt, legend_) / canvas.height);
 }
 
-std::string PanelGrid::begin(const std::string& title, const std::vector<LegendEntry>& legend) const {
-  const std::size_t lines = legend_lines(canvas_.width, legend.size());
-  const std::size_t per_line = (legend.size() + lines - 1) / std::max<std::size_t>(1, lines);
+std::string PanelGrid::begin(const std::string& title) const {
+  const std::vector<LegendEntry>& legend = legend_;
+  const std::size_t cols = per_line(canvas_.width, canvas_.font_pt, legend);
   std::ostringstream s;
   // Header: an empty plot (no border, no tics) whose key is the figure's legend; every entry is
   // the constant 2 on [0, 1]: outside the y range, so only its key sample is drawn.
@@ -64,7 +72,7 @@ std::string PanelGrid::begin(const std::string& title, const std::vector<LegendE
     << "set lmargin 0\nset rmargin 0\nset bmargin 0\nset tmargin " << fixed(kTitlePx / (1.3 * canvas_.font_pt)) << "\n"
     << "unset border\nunset tics\nunset grid\nset xrange [0:1]\nset yrange [0:1]\n"
     << "set title " << gnuplot_quote(title) << " noenhanced font '," << canvas_.font_pt + 3 << "'\n"
-    << "set key inside center center horizontal maxcols " << std::max<std::size_t>(1, per_line)
+    << "set key inside center center horizontal maxcols " << cols
     << " samplen 5 spacing 1.2 noenhanced\n"
     << "plot ";
   for (std::size_t i = 0; i < legend.size(); ++i)
@@ -114,10 +122,11 @@ std::string y_axis(double lo, double hi, int max_tics) {
   return buf;
 }
 
-int canvas_height(int width, const std::vector<GridRow>& rows, double px_per_weight, std::size_t legend_entries) {
+int canvas_height(int width, int font_pt, const std::vector<GridRow>& rows, double px_per_weight,
+                  const std::vector<LegendEntry>& legend) {
   double body = 0.0;
   for (const GridRow& r : rows) body += r.weight * px_per_weight;
-  return static_cast<int>(body + header_px(width, legend_entries) + 0.5);
+  return static_cast<int>(body + header_px(width, font_pt, legend) + 0.5);
 }
 
 }  // namespace moto::bridge

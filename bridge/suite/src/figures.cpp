@@ -119,14 +119,14 @@ void draw_state_figure(const std::string& png, const std::string& title, const s
   for (std::size_t e = 0; e < data.front().estimates.size(); ++e)
     legend.push_back({data.front().estimates[e].label, bridge::series_style(e)});
   bridge::FigureCanvas canvas;
-  canvas.width = 440 * cols;
-  canvas.height = bridge::canvas_height(canvas.width, grid_rows, 110.0, legend.size());
-  const bridge::PanelGrid grid(canvas, grid_rows, cols, legend.size());
+  canvas.width = std::max(440 * cols, 1000);  // a 2-column figure keeps its legend on one or two lines
+  canvas.height = bridge::canvas_height(canvas.width, canvas.font_pt, grid_rows, 110.0, legend);
+  const bridge::PanelGrid grid(canvas, grid_rows, cols, legend);
 
   std::string blocks;
   for (const PanelSpec& p : panels) blocks += datablock(p.data, p.state, data.at(p.data));
   std::ostringstream gp;
-  gp << grid.begin(title + "   (error = estimate - plant truth)", legend);
+  gp << grid.begin(title + "   (error = estimate - plant truth)");
   for (const PanelSpec& p : panels) state_panels(gp, grid, p, data.at(p.data));
   gp << bridge::PanelGrid::end();
   try {

@@ -38,12 +38,12 @@ struct LegendEntry {
 /// The header strip and the panel grid of one figure on `canvas`.
 class PanelGrid {
  public:
-  /// rows top to bottom, `cols` equal columns, `legend_entries` entries in the header (its height
-  /// follows from how many fit in a line of the canvas width).
-  PanelGrid(const FigureCanvas& canvas, std::vector<GridRow> rows, int cols, std::size_t legend_entries);
+  /// rows top to bottom, `cols` equal columns, `legend` in the header (its height follows from how
+  /// many entries of the longest text fit in a line of the canvas width).
+  PanelGrid(const FigureCanvas& canvas, std::vector<GridRow> rows, int cols, std::vector<LegendEntry> legend);
   /// "set multiplot", then the header strip with `title` and the legend, then the panel defaults
   /// (grid, x range = data range, y range = data range + 5 % each side, fixed left / right margins).
-  std::string begin(const std::string& title, const std::vector<LegendEntry>& legend) const;
+  std::string begin(const std::string& title) const;
   /// Origin, size and margins of panel (row, col).
   std::string place(int row, int col) const;
   /// "unset multiplot".
@@ -53,6 +53,7 @@ class PanelGrid {
   FigureCanvas canvas_;
   std::vector<GridRow> rows_;
   int cols_;
+  std::vector<LegendEntry> legend_;
   double header_;  ///< screen fraction of the header strip
 };
 
@@ -63,7 +64,8 @@ class PanelGrid {
 std::string y_axis(double lo, double hi, int max_tics = 5);
 
 /// The smallest canvas height [px] giving each grid row `px_per_weight` pixels per unit weight,
-/// plus the header of `legend_entries` entries on a canvas `width` px wide.
-int canvas_height(int width, const std::vector<GridRow>& rows, double px_per_weight, std::size_t legend_entries);
+/// plus the header with `legend` on a canvas `width` px wide with `font_pt` text.
+int canvas_height(int width, int font_pt, const std::vector<GridRow>& rows, double px_per_weight,
+                  const std::vector<LegendEntry>& legend);
 
 }  // namespace moto::bridge
