@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <ostream>
 #include <sstream>
 
@@ -38,7 +39,12 @@ std::string vehicles_line(const SuiteResult& res) {
   for (const ScenarioOutcome& so : res.scenarios) {
     const std::string& f = so.scenario.vehicle_file;
     if (std::find(files.begin(), files.end(), f) != files.end()) continue;
-    line += std::string(files.empty() ? " " : "; ") + "**" + so.scenario.nominal_vehicle.name + "** (`" + f + "`)";
+    // The resolved path, relative to the working directory when it lies below it (the report then
+    // reads the same on every checkout).
+    const std::string rel = std::filesystem::path(f).lexically_relative(std::filesystem::current_path()).string();
+    const bool below = !rel.empty() && rel.rfind("..", 0) != 0;
+    line += std::string(files.empty() ? " " : "; ") + "**" + so.scenario.nominal_vehicle.name + "** (`" +
+            (below ? rel : f) + "`)";
     files.push_back(f);
   }
   return line;
