@@ -23,30 +23,32 @@ namespace {
 
 using bridge::gnuplot_quote;
 
-std::string block_name(std::size_t data, int state) { return "$d" + std::to_string(data) + "_" + std::to_string(state); }
+/// Datablock of curve `curve` (0: the truth, 1 + j: estimate j) of a state of a data column.
+std::string block_name(std::size_t data, int state, std::size_t curve) {
+  return "$d" + std::to_string(data) + "_" + std::to_string(state) + "_" + std::to_string(curve);
+}
 
-/// Datablock of one state of one column, display units: 1 time [s], 2 truth, 3.. the estimates,
-/// then their errors (estimate - truth, formed in double before rounding).
-std::string datablock(std::size_t data, int state, const FigureColumn& c) {
+/// The datablocks of one state of one column, display units, one per curve so that every plot
+/// command parses only its own columns (a wide shared block costs gnuplot about three times the
+/// CPU): the truth "time [s], value", each estimate "time [s], value, error" (estimate - truth,
+/// formed in double before rounding).
+std::string datablocks(std::size_t data, int state, const FigureColumn& c) {
   const double f = bridge::display_unit(state).factor;
   std::ostringstream gp;
-  gp << block_name(data, state) << " << EOD\n";
-  char buf[32];
-  for (std::size_t k = 0; k < c.t->size(); ++k) {
-    const double z = (*c.truth)[k](state);
-    std::snprintf(buf, sizeof buf, "%.7g %.7g", (*c.t)[k], f * z);
-    gp << buf;
-    for (const Curve& e : c.estimates) {
-      std::snprintf(buf, sizeof buf, " %.7g", f * (*e.X)[k](state));
+  char buf[64];
+  for (std::size_t e = 0; e <= c.estimates.size(); ++e) {
+    gp << block_name(data, state, e) << " << EOD\n";
+    for (std::size_t k = 0; k < c.t->size(); ++k) {
+      const double z = (*c.truth)[k](state);
+      if (e == 0) std::snprintf(buf, sizeof buf, "%.7g %.7g\n", (*c.t)[k], f * z);
+      else {
+        const double x = (*c.estimates[e - 1].X)[k](state);
+        std::snprintf(buf, sizeof buf, "%.7g %.7g %.7g\n", (*c.t)[k], f * x, f * (x - z));
+      }
       gp << buf;
     }
-    for (const Curve& e : c.estimates) {
-      std::snprintf(buf, sizeof buf, " %.7g", f * ((*e.X)[k](state) - z));
-      gp << buf;
-    }
-    gp << '\n';
+    gp << "EOD\n";
   }
-  gp << "EOD\n";
   return gp.str();
 }
 
@@ -78,21 +80,19 @@ std::pair<double, double> data_range(const FigureColumn& c, int state, bool erro
 /// The value panel and, below it, the error panel of one state of one column.
 void state_panels(std::ostream& gp, const bridge::PanelGrid& grid, const PanelSpec& p, const FigureColumn& c) {
   const bridge::DisplayUnit& u = bridge::display_unit(p.state);
-  const std::string block = block_name(p.data, p.state);
-  const std::size_t n = c.estimates.size();
   const std::vector<std::size_t> order = drawing_order(c.estimates);
   const std::string name = kStateNames[p.state];
   gp << grid.place(2 * p.row, p.col) << "set title " << gnuplot_quote(c.heading + u.quantity + " " + name) << "\n"
      << bridge::y_axis(data_range(c, p.state, false).first, data_range(c, p.state, false).second)
      << "set ylabel " << gnuplot_quote(name + " [" + u.unit + "]") << "\nunset xlabel\nset format x ''\nplot ";
   for (const std::size_t e : order)
-    gp << block << " using 1:" << 3 + e << " with lines " << bridge::series_style(e) << " notitle, ";
-  gp << block << " using 1:2 with lines " << bridge::truth_style() << " notitle\n";
+    gp << block_name(p.data, p.state, 1 + e) << " using 1:2 with lines " << bridge::series_style(e) << " notitle, ";
+  gp << block_name(p.data, p.state, 0) << " using 1:2 with lines " << bridge::truth_style() << " notitle\n";
   const auto err = data_range(c, p.state, true);
   gp << grid.place(2 * p.row + 1, p.col) << bridge::y_axis(err.first, err.second, 3) << "unset title\nset ylabel " << gnuplot_quote("error [" + std::string(u.unit) + "]")
      << "\nset xlabel 'time [s]'\nset format x '%g'\nplot ";
   for (const std::size_t e : order)
-    gp << block << " using 1:" << 3 + n + e << " with lines " << bridge::series_style(e) << " notitle, ";
+    gp << block_name(p.data, p.state, 1 + e) << " using 1:3 with lines " << bridge::series_style(e) << " notitle, ";
   gp << "0 with lines " << bridge::truth_style() << " notitle\n";  // the truth's place: zero error
 }
 
@@ -124,7 +124,7 @@ void draw_state_figure(const std::string& png, const std::string& title, const s
   const bridge::PanelGrid grid(canvas, grid_rows, cols, legend);
 
   std::string blocks;
-  for (const PanelSpec& p : panels) blocks += datablock(p.data, p.state, data.at(p.data));
+  for (const PanelSpec& p : panels) blocks += datablocks(p.data, p.state, data.at(p.data));
   std::ostringstream gp;
   gp << grid.begin(title + "   (error = estimate - plant truth)");
   for (const PanelSpec& p : panels) state_panels(gp, grid, p, data.at(p.data));
