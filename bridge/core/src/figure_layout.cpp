@@ -47,9 +47,11 @@ std::string fixed(double v) {
 
 std::string series_colour(std::size_t k) { return kPalette[k % kColours]; }
 
-std::string series_style(std::size_t k, double lw) {
+std::string series_style(std::size_t k, double lw, bool translucent) {
   std::ostringstream s;
-  s << "lw " << lw << " lc rgb '" << series_colour(k) << "' dt " << 2 + k % kDashes;
+  // gnuplot's ARGB: alpha 0x8C = 140 of 255 transparent, i.e. 45 % opaque.
+  s << "lw " << lw << " lc rgb '" << (translucent ? "#8C" + series_colour(k).substr(1) : series_colour(k)) << "' dt "
+    << 2 + k % kDashes;
   return s.str();
 }
 

@@ -52,16 +52,25 @@ std::string datablocks(std::size_t data, int state, const FigureColumn& c) {
   return gp.str();
 }
 
-/// Estimates back to front: the settings with noisy IMU measurements first (settings table), so
-/// the noise-free curves and the truth (drawn last) stay visible over them.
+/// Whether the curve's setting has noisy IMU measurements (settings table).
+bool noisy(const Curve& c) {
+  const SettingSpec* s = find_setting(c.label);
+  return s && s->imu;
+}
+
+/// Estimates back to front: the noisy settings first, so the noise-free curves and the truth
+/// (drawn last) stay visible over them.
 std::vector<std::size_t> drawing_order(const std::vector<Curve>& curves) {
   std::vector<std::size_t> order;
   for (int pass = 0; pass < 2; ++pass)
-    for (std::size_t e = 0; e < curves.size(); ++e) {
-      const SettingSpec* s = find_setting(curves[e].label);
-      if ((s && s->imu) == (pass == 0)) order.push_back(e);
-    }
+    for (std::size_t e = 0; e < curves.size(); ++e)
+      if (noisy(curves[e]) == (pass == 0)) order.push_back(e);
   return order;
+}
+
+/// A curve's style: noisy ones thinner and translucent (several blend instead of hiding each other).
+std::string curve_style(const std::vector<Curve>& curves, std::size_t e) {
+  return noisy(curves[e]) ? bridge::series_style(e, 1.3, true) : bridge::series_style(e);
 }
 
 /// [min, max] of the state (value panel: truth and estimates; error panel: the errors) in display units.
@@ -86,13 +95,13 @@ void state_panels(std::ostream& gp, const bridge::PanelGrid& grid, const PanelSp
      << bridge::y_axis(data_range(c, p.state, false).first, data_range(c, p.state, false).second)
      << "set ylabel " << gnuplot_quote(name + " [" + u.unit + "]") << "\nunset xlabel\nset format x ''\nplot ";
   for (const std::size_t e : order)
-    gp << block_name(p.data, p.state, 1 + e) << " using 1:2 with lines " << bridge::series_style(e) << " notitle, ";
+    gp << block_name(p.data, p.state, 1 + e) << " using 1:2 with lines " << curve_style(c.estimates, e) << " notitle, ";
   gp << block_name(p.data, p.state, 0) << " using 1:2 with lines " << bridge::truth_style() << " notitle\n";
   const auto err = data_range(c, p.state, true);
   gp << grid.place(2 * p.row + 1, p.col) << bridge::y_axis(err.first, err.second, 3) << "unset title\nset ylabel " << gnuplot_quote("error [" + std::string(u.unit) + "]")
      << "\nset xlabel 'time [s]'\nset format x '%g'\nplot ";
   for (const std::size_t e : order)
-    gp << block_name(p.data, p.state, 1 + e) << " using 1:3 with lines " << bridge::series_style(e) << " notitle, ";
+    gp << block_name(p.data, p.state, 1 + e) << " using 1:3 with lines " << curve_style(c.estimates, e) << " notitle, ";
   gp << "0 with lines " << bridge::truth_style() << " notitle\n";  // the truth's place: zero error
 }
 

@@ -16,7 +16,9 @@ namespace moto::bridge {
 /// Style of series k ("lw .. lc rgb '#..' dt .."): the colour-blind-safe Okabe-Ito palette (7
 /// colours, yellow left out: invisible on white) and dash patterns 2..5 cycling beside it, so two
 /// series of one figure differ in colour and in dash up to 7 x 4 series.
-std::string series_style(std::size_t k, double line_width = 2.0);
+/// `translucent`: the colour at 45 % opacity (ARGB, pngcairo and svg), for noisy series, so that
+/// several noisy curves over each other blend instead of the last one hiding the others.
+std::string series_style(std::size_t k, double line_width = 2.0, bool translucent = false);
 /// The reference curve (plant truth): black, solid, thinner than the series, drawn last (on top),
 /// so an estimate on the truth shows as a coloured fringe around it.
 std::string truth_style();
