@@ -124,6 +124,28 @@ std::string y_axis(double lo, double hi, int max_tics) {
   return buf;
 }
 
+std::vector<std::size_t> envelope_samples(const std::vector<double>& y, std::size_t buckets) {
+  const std::size_t n = y.size();
+  std::vector<std::size_t> keep;
+  if (n <= 2 * std::max<std::size_t>(buckets, 1)) {
+    for (std::size_t k = 0; k < n; ++k) keep.push_back(k);
+    return keep;
+  }
+  keep.push_back(0);
+  for (std::size_t b = 0; b < buckets; ++b) {
+    const std::size_t lo = b * n / buckets, hi = (b + 1) * n / buckets;  // [lo, hi), nonempty: n > buckets
+    std::size_t i_min = lo, i_max = lo;
+    for (std::size_t k = lo; k < hi; ++k) {
+      if (y[k] < y[i_min]) i_min = k;
+      if (y[k] > y[i_max]) i_max = k;
+    }
+    for (const std::size_t k : {std::min(i_min, i_max), std::max(i_min, i_max)})
+      if (k > keep.back()) keep.push_back(k);
+  }
+  if (keep.back() != n - 1) keep.push_back(n - 1);
+  return keep;
+}
+
 int canvas_height(int width, int font_pt, const std::vector<GridRow>& rows, double px_per_weight,
                   const std::vector<LegendEntry>& legend) {
   double body = 0.0;

@@ -23,31 +23,42 @@ namespace {
 
 using bridge::gnuplot_quote;
 
-/// Datablock of curve `curve` (0: the truth, 1 + j: estimate j) of a state of a data column.
-std::string block_name(std::size_t data, int state, std::size_t curve) {
-  return "$d" + std::to_string(data) + "_" + std::to_string(state) + "_" + std::to_string(curve);
+/// Datablock `kind` (0: value, 1: error) of curve `curve` (0: the truth, 1 + j: estimate j) of a
+/// state of a data column.
+std::string block_name(std::size_t data, int state, std::size_t curve, int kind = 0) {
+  return "$d" + std::to_string(data) + "_" + std::to_string(state) + "_" + std::to_string(curve) + (kind ? "e" : "");
 }
 
-/// The datablocks of one state of one column, display units, one per curve so that every plot
-/// command parses only its own columns (a wide shared block costs gnuplot about three times the
-/// CPU): the truth "time [s], value", each estimate "time [s], value, error" (estimate - truth,
-/// formed in double before rounding).
-std::string datablocks(std::size_t data, int state, const FigureColumn& c) {
+/// One datablock "time [s] value" of the samples of y worth drawing `buckets` pixels wide
+/// (bridge::envelope_samples: the same raster, a fraction of the points; the SVG stays small).
+void put_block(std::ostream& gp, const std::string& name, const std::vector<double>& t, const std::vector<double>& y,
+               std::size_t buckets) {
+  char buf[64];
+  gp << name << " << EOD\n";
+  for (const std::size_t k : bridge::envelope_samples(y, buckets)) {
+    std::snprintf(buf, sizeof buf, "%.7g %.7g\n", t[k], y[k]);
+    gp << buf;
+  }
+  gp << "EOD\n";
+}
+
+/// The datablocks of one state of one column, display units, one per curve and kind so that
+/// every plot command parses only its own two columns (a wide shared block costs gnuplot about
+/// three times the CPU): the truth, each estimate and each error (estimate - truth, formed in
+/// double before rounding).
+std::string datablocks(std::size_t data, int state, const FigureColumn& c, std::size_t buckets) {
   const double f = bridge::display_unit(state).factor;
   std::ostringstream gp;
-  char buf[64];
-  for (std::size_t e = 0; e <= c.estimates.size(); ++e) {
-    gp << block_name(data, state, e) << " << EOD\n";
-    for (std::size_t k = 0; k < c.t->size(); ++k) {
-      const double z = (*c.truth)[k](state);
-      if (e == 0) std::snprintf(buf, sizeof buf, "%.7g %.7g\n", (*c.t)[k], f * z);
-      else {
-        const double x = (*c.estimates[e - 1].X)[k](state);
-        std::snprintf(buf, sizeof buf, "%.7g %.7g %.7g\n", (*c.t)[k], f * x, f * (x - z));
-      }
-      gp << buf;
+  std::vector<double> z(c.t->size()), x(c.t->size()), e(c.t->size());
+  for (std::size_t k = 0; k < z.size(); ++k) z[k] = f * (*c.truth)[k](state);
+  put_block(gp, block_name(data, state, 0), *c.t, z, buckets);
+  for (std::size_t j = 0; j < c.estimates.size(); ++j) {
+    for (std::size_t k = 0; k < z.size(); ++k) {
+      const double v = (*c.estimates[j].X)[k](state);
+      x[k] = f * v, e[k] = f * (v - (*c.truth)[k](state));
     }
-    gp << "EOD\n";
+    put_block(gp, block_name(data, state, 1 + j), *c.t, x, buckets);
+    put_block(gp, block_name(data, state, 1 + j, 1), *c.t, e, buckets);
   }
   return gp.str();
 }
@@ -101,7 +112,7 @@ void state_panels(std::ostream& gp, const bridge::PanelGrid& grid, const PanelSp
   gp << grid.place(2 * p.row + 1, p.col) << bridge::y_axis(err.first, err.second, 3) << "unset title\nset ylabel " << gnuplot_quote("error [" + std::string(u.unit) + "]")
      << "\nset xlabel 'time [s]'\nset format x '%g'\nplot ";
   for (const std::size_t e : order)
-    gp << block_name(p.data, p.state, 1 + e) << " using 1:3 with lines " << curve_style(c.estimates, e) << " notitle, ";
+    gp << block_name(p.data, p.state, 1 + e, 1) << " using 1:2 with lines " << curve_style(c.estimates, e) << " notitle, ";
   gp << "0 with lines " << bridge::truth_style() << " notitle\n";  // the truth's place: zero error
 }
 
@@ -133,7 +144,9 @@ void draw_state_figure(const std::string& png, const std::string& title, const s
   const bridge::PanelGrid grid(canvas, grid_rows, cols, legend);
 
   std::string blocks;
-  for (const PanelSpec& p : panels) blocks += datablocks(p.data, p.state, data.at(p.data));
+  // One envelope bucket per pixel column of a panel (the plot area is narrower still).
+  const std::size_t buckets = static_cast<std::size_t>(canvas.width / cols);
+  for (const PanelSpec& p : panels) blocks += datablocks(p.data, p.state, data.at(p.data), buckets);
   std::ostringstream gp;
   gp << grid.begin(title + "   (error = estimate - plant truth)");
   for (const PanelSpec& p : panels) state_panels(gp, grid, p, data.at(p.data));

@@ -65,6 +65,14 @@ class PanelGrid {
 /// widened to +-1e-3 of max(|lo|, 1) around its middle.
 std::string y_axis(double lo, double hi, int max_tics = 5);
 
+/// The samples of y worth drawing in a plot `buckets` pixel columns wide: the first, the last
+/// and, per bucket of consecutive samples (n / buckets of them), the one with the smallest and
+/// the one with the largest value, in increasing order. A line through them covers in every
+/// pixel column the vertical extent of the line through all samples (its envelope), so the
+/// raster image is the same, with 2 buckets' worth of points instead of n. All samples when
+/// n <= 2 buckets.
+std::vector<std::size_t> envelope_samples(const std::vector<double>& y, std::size_t buckets);
+
 /// The smallest canvas height [px] giving each grid row `px_per_weight` pixels per unit weight,
 /// plus the header with `legend` on a canvas `width` px wide with `font_pt` text.
 int canvas_height(int width, int font_pt, const std::vector<GridRow>& rows, double px_per_weight,
