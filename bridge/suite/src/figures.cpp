@@ -2,13 +2,14 @@
 // panel (plant truth drawn on top of every estimate) over an error panel (estimate - truth), in
 // the units a reader uses (moto/bridge/display_units.hpp), one legend for the figure, PNG and SVG
 // from one gnuplot process (moto/bridge/gnuplot.hpp, moto/bridge/figure_layout.hpp). The numbers
-// are the run's (truth.csv, estimate.csv) to 7 significant digits, below a pixel.
+// are the run's (truth.csv, estimate.csv) to 7 significant digits (below a pixel), each curve as
+// its per-pixel-column envelope (docs/paper_suite.md, "Figures").
 #include <algorithm>
 #include <cmath>
-#include <utility>
 #include <cstdio>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "moto/bridge/display_units.hpp"
 #include "moto/bridge/figure_layout.hpp"
@@ -102,15 +103,15 @@ void state_panels(std::ostream& gp, const bridge::PanelGrid& grid, const PanelSp
   const bridge::DisplayUnit& u = bridge::display_unit(p.state);
   const std::vector<std::size_t> order = drawing_order(c.estimates);
   const std::string name = kStateNames[p.state];
+  const auto val = data_range(c, p.state, false), err = data_range(c, p.state, true);
   gp << grid.place(2 * p.row, p.col) << "set title " << gnuplot_quote(c.heading + u.quantity + " " + name) << "\n"
-     << bridge::y_axis(data_range(c, p.state, false).first, data_range(c, p.state, false).second)
+     << bridge::y_axis(val.first, val.second)
      << "set ylabel " << gnuplot_quote(name + " [" + u.unit + "]") << "\nunset xlabel\nset format x ''\nplot ";
   for (const std::size_t e : order)
     gp << block_name(p.data, p.state, 1 + e) << " using 1:2 with lines " << curve_style(c.estimates, e) << " notitle, ";
   gp << block_name(p.data, p.state, 0) << " using 1:2 with lines " << bridge::truth_style() << " notitle\n";
-  const auto err = data_range(c, p.state, true);
-  gp << grid.place(2 * p.row + 1, p.col) << bridge::y_axis(err.first, err.second, 3) << "unset title\nset ylabel " << gnuplot_quote("error [" + std::string(u.unit) + "]")
-     << "\nset xlabel 'time [s]'\nset format x '%g'\nplot ";
+  gp << grid.place(2 * p.row + 1, p.col) << bridge::y_axis(err.first, err.second, 3) << "unset title\nset ylabel "
+     << gnuplot_quote("error [" + std::string(u.unit) + "]") << "\nset xlabel 'time [s]'\nset format x '%g'\nplot ";
   for (const std::size_t e : order)
     gp << block_name(p.data, p.state, 1 + e, 1) << " using 1:2 with lines " << curve_style(c.estimates, e) << " notitle, ";
   gp << "0 with lines " << bridge::truth_style() << " notitle\n";  // the truth's place: zero error
