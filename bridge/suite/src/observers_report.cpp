@@ -126,7 +126,7 @@ std::string observers_report_markdown(const SuiteResult& res, const SuiteOptions
                 [](const bridge::ErrorMetrics& m, double f) { return num_floored(m.rmse, m.scale, f); });
     state_table(md, "Peak error over the run", so.runs,
                 [](const bridge::ErrorMetrics& m, double f) { return num_floored(m.peak_error, m.scale, f); });
-    for (const auto& f : so.figures) md << "![" << f << "](" << f << ")\n\n";
+    for (const auto& f : so.figures) md << figure_link(f);
   }
   return md.str();
 }

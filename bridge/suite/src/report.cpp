@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "moto/bridge/display_units.hpp"
+#include "moto/bridge/gnuplot.hpp"
 #include "moto/estimator/state.hpp"
 #include "moto/estimator/units.hpp"
 #include "report_claims.hpp"
@@ -31,6 +32,10 @@ std::string pct_floored(double rel) { return std::abs(rel) < kNumericalFloor ? k
 std::string value_and_rel(double v, double rel, double scale, double factor) {
   if (std::abs(v) < kNumericalFloor * scale) return kBelowFloor;
   return num(v * factor) + " (" + pct(rel) + ")";
+}
+
+std::string figure_link(const std::string& png) {
+  return "![" + png + "](" + png + ")\n\n([SVG](" + bridge::svg_path(png) + "))\n\n";
 }
 
 std::string vehicles_line(const SuiteResult& res) {
@@ -134,7 +139,7 @@ std::string report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
                 [&](const bridge::ErrorMetrics& m, double f) { return value_and_rel(m.static_error, m.static_error_rel, m.scale, f); });
     state_table(md, "RMSE over the run (relative in brackets)", so.runs,
                 [&](const bridge::ErrorMetrics& m, double f) { return value_and_rel(m.rmse, m.rmse_rel, m.scale, f); });
-    for (const auto& f : so.figures) md << "![" << f << "](" << f << ")\n\n";
+    for (const auto& f : so.figures) md << figure_link(f);
   }
   md << "## Limitations\n\n"
      << "- The `realistic` plant runs with its own vehicle file (data/vehicles/gsxr1000_realistic.toml); the "

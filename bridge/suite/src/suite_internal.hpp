@@ -36,6 +36,8 @@ std::string num_floored(double v, double scale, double factor = 1.0);
 std::string pct_floored(double rel);
 /// "value (relative %)" in display units, or kBelowFloor when |v| is below the floor.
 std::string value_and_rel(double v, double rel, double scale, double factor);
+/// The report's image of a figure (PNG path relative to the report) and a link to its SVG.
+std::string figure_link(const std::string& png);
 /// "Vehicle: name (file)" for every distinct vehicle file of the scenarios, one line.
 std::string vehicles_line(const SuiteResult& r);
 
