@@ -18,6 +18,8 @@ endif()
 moto_add_test(NAME kalman_plant_consistency_test SOURCES kalman_plant_consistency_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME offline_estimate_test SOURCES offline_estimate_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME paper_suite_test SOURCES paper_suite_test.cpp LIBS moto::suite nlohmann_json::nlohmann_json)
+# The figure helpers: envelope decimation, y axes, styles, display units.
+moto_add_test(NAME figure_layout_test SOURCES figure_layout_test.cpp LIBS moto::bridge)
 # The error contract itself (bridge/cli/error_contract.cpp): exit 2 / exit 3 mapping, one line.
 moto_add_test(NAME cli_error_contract_test SOURCES cli_error_contract_test.cpp LIBS moto::cli_errors moto::estimator_io)
 # CLI usage errors (bridge/cli/main.cpp): exit code 2 and one line "moto <command>: <option>: <message>".
@@ -41,6 +43,7 @@ foreach(case
     "vehicle_directory|vehicle|${data}|moto vehicle: "
     "observability_sensors_directory|observability|--vehicle|${veh}|--speed-kph|80|--sensors|${data}|moto observability: "
     "modes_speed_out_of_range|modes|--vehicle|${veh}|--speeds|1:2:1|moto modes: "
+    "modes_speeds_kph_out_of_range|modes|--vehicle|${veh}|--speeds-kph|5:20:5|moto modes: --speeds-kph '5:20:5' (in m/s: "
     "paper_jobs_out_of_range|paper|--jobs|999|moto paper: --jobs: ")
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
@@ -62,6 +65,10 @@ add_test(NAME cli_version
 add_test(NAME cli_augmented_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_augmented_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_augmented_test)
+# moto modes: --speeds-kph, several --vehicle, the PNG and SVG plot (docs/modes.md).
+add_test(NAME cli_modes_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_modes_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_modes_test)
 # Monte-Carlo campaigns (bridge/campaign): draws, statistics, runner, merge.
 moto_add_test(NAME campaign_sampling_test SOURCES campaign_sampling_test.cpp LIBS moto::campaign)
 moto_add_test(NAME campaign_run_test SOURCES campaign_run_test.cpp LIBS moto::campaign)
