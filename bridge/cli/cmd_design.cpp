@@ -4,7 +4,9 @@
 // equilibrium, exact A, B, C, D, observability report, CARE gain on the detectable part, ZOH +
 // DARE gain at the sample rate; writes the gains JSON (and a C header) atomically. With
 // --augmentation: the augmented design on top (docs/observer.md sec. 11), --out is then the
-// augmented gains JSON (moto/io/augmented_gain_io.hpp), read by `moto estimate` as well.
+// augmented gains JSON (moto/io/augmented_gain_io.hpp), read by `moto estimate` as well. Every
+// gains file written carries the vehicle's content hash (moto/io/vehicle_hash.hpp, key
+// "vehicle_hash"), which `moto estimate` checks against its --vehicle.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -20,6 +22,7 @@
 #include "moto/io/gain_io.hpp"
 #include "moto/io/input_file.hpp"
 #include "moto/io/sensor_loader.hpp"
+#include "moto/io/vehicle_hash.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/io/weights_loader.hpp"
 #include "output.hpp"
@@ -41,7 +44,7 @@ void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::Obser
   if (!a.header.empty() || !a.schedule_kph.empty())
     throw std::invalid_argument("--augmentation: --header and --schedule-kph are for the base observer; allowed: --out alone");
   const obs::AugmentedDesign ad = obs::design_augmented(p, d, io::load_augmentation(a.augmentation));
-  const std::string text = io::augmented_gain_json(ad);
+  const std::string text = io::augmented_gain_json(ad, io::vehicle_hash(p));
   io::write_file_atomic(a.out, [&](std::ostream& os) { os << text; });
   if (a.json) {
     std::cout << text;
@@ -85,7 +88,8 @@ void run_design(const DesignArgs& a) {
   // staged then renamed together (io::StagedFiles): a refusal or a failed write leaves none behind.
   io::require_finite_design(a.out, d);
   io::StagedFiles files;
-  const std::string gain_text = io::gain_json(d);
+  const std::string hash = io::vehicle_hash(p);  // provenance of every file below (vehicle_hash.hpp)
+  const std::string gain_text = io::gain_json(d, hash);
   files.stage(a.out, [&](std::ostream& os) { os << gain_text; });
   if (!a.header.empty()) {
     const std::string header_text = io::gain_header(d);
@@ -94,13 +98,13 @@ void run_design(const DesignArgs& a) {
   if (!schedule.designs.empty()) {
     for (std::size_t i = 0; i < schedule.designs.size(); ++i)
       io::require_finite_design(a.schedule_out + ": designs[" + std::to_string(i) + "]", schedule.designs[i]);
-    const std::string schedule_text = io::schedule_json(schedule);
+    const std::string schedule_text = io::schedule_json(schedule, hash);
     files.stage(a.schedule_out, [&](std::ostream& os) { os << schedule_text; });
   }
   files.commit();
 
   if (a.json) {
-    std::cout << io::gain_json(d);
+    std::cout << gain_text;
     return;
   }
   std::cout << "observer design for " << p.name << " at " << a.speed_kph << " km/h, sensor set '" << set.name

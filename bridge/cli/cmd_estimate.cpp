@@ -1,79 +1,53 @@
-// `moto estimate --vehicle FILE --observer gain.json --log LOG.csv --out EST.csv [--initial-speed-kph V]`:
-// offline estimation from a recorded log. The work is bridge::estimate_files
-// (moto/bridge/offline_estimate.hpp, tested there); this file parses options and reports, and
-// recognises an augmented gains JSON (format "moto.augmented_gain", `moto design --augmentation`,
-// docs/observer.md sec. 11), which it runs here: the discrete AugmentedDiscreteObserver when every
-// logged period equals the design's dt (relative 1e-9, the observer's own check), else the
-// continuous AugmentedLinearObserver (exact ZOH per logged interval); same stepping convention,
-// initial estimate and estimate CSV as bridge::estimate_log.
-// Errors: one line `moto estimate: <file>: <column>: <message>` on stderr, exit code 2, and no
-// output file (everything is checked before the estimate is written atomically).
-#include <cmath>
-#include <fstream>
+// `moto estimate --vehicle FILE --observer GAIN --log LOG.csv --out EST.csv [--initial-speed-kph V]
+//  [--unmeasured-inputs tau,tau_D,...] [--resample-hz R] [--truth TRUTH.csv [--final-window-s W]
+//  [--no-figure]]`: offline estimation from a recorded log (README, "Offline estimation"). The work
+// is in bridge/core (offline_estimate.hpp: gains of every format through Observer::update, the
+// gain-vehicle hash check, unmeasured inputs held at u*; sensor_log.hpp: units, unmeasured input
+// columns, resampling; unmeasured_inputs.hpp: what they cost; truth_compare.hpp: metrics and the
+// error figure); this file parses options, writes the files and prints the summary.
+// Outputs, beside --out (EST = --out without its .csv): EST.csv, EST.report.md (always), and
+// with --truth EST.metrics.json and EST.errors.png.
+// Errors: one line `moto estimate: <file or option>: <column or key>: <message>` on stderr, exit
+// code 2, and no output file: everything is computed first, the figure is drawn before anything
+// else is written (a gnuplot failure leaves nothing), the text files are staged and renamed together.
 #include <iomanip>
 #include <iostream>
 #include <memory>
 #include <stdexcept>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "commands.hpp"
+#include "moto/bridge/estimate_report.hpp"
 #include "moto/bridge/offline_estimate.hpp"
+#include "moto/bridge/truth_compare.hpp"
+#include "moto/bridge/unmeasured_inputs.hpp"
 #include "moto/estimator/equilibrium.hpp"
-#include "moto/estimator/observer/augmented_observer.hpp"
+#include "moto/estimator/state_scales.hpp"
 #include "moto/estimator/units.hpp"
-#include "moto/io/augmented_gain_io.hpp"
+#include "moto/io/atomic_file.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/io/input_file.hpp"
-#include "moto/io/vehicle_loader.hpp"
 
 namespace moto::cli {
 
 namespace {
 struct EstimateArgs {
-  std::string vehicle, observer, log, out;
+  std::string vehicle, observer, log, out, unmeasured, truth;
   double initial_speed_kph = 0.0;
+  double resample_hz = 0.0;
+  double final_window = 1.0;
+  bool no_figure = false;
 };
 
-/// True if `path` is a JSON object with "format": "moto.augmented_gain" (anything else, also an
-/// unreadable file, goes to bridge::estimate_files, which names the problem).
-bool is_augmented_gain(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) return false;
-  const nlohmann::json j = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  return j.is_object() && j.contains("format") && j["format"].is_string() && j["format"] == "moto.augmented_gain";
+/// EST of the file comment: --out without a trailing ".csv".
+std::string stem_of(const std::string& out) {
+  const std::string ext = ".csv";
+  return out.size() > ext.size() && out.compare(out.size() - ext.size(), ext.size(), ext) == 0
+             ? out.substr(0, out.size() - ext.size())
+             : out;
 }
 
-/// The augmented observer of the file comment over the log; writes the estimate CSV last.
-bridge::EstimateSeries estimate_augmented(const EstimateArgs& a, const bridge::EstimateOptions& opt,
-                                          Eigen::VectorXd& d_final, obs::Augmentation& aug) {
-  io::check_output_not_input({"--out", a.out}, {{"--vehicle", a.vehicle}, {"--observer", a.observer}, {"--log", a.log}});
-  const VehicleParams p = io::load_vehicle(a.vehicle);
-  const obs::AugmentedDesign d = io::load_augmented_gain_json(a.observer);
-  bridge::check_gain_vehicle(a.observer, "base.vehicle", d.base.vehicle_name, a.vehicle, p);
-  const bridge::SensorLog log = bridge::read_sensor_log(a.log, d.base.sensors);
-  bool on_grid = d.dt > 0.0;
-  for (std::size_t k = 1; k < log.t.size() && on_grid; ++k)
-    on_grid = std::abs(log.t[k] - log.t[k - 1] - d.dt) <= 1e-9 * d.dt;  // the discrete runtime's own dt check
-  bridge::EstimateSeries s;
-  s.form = on_grid ? bridge::ObserverForm::discrete : bridge::ObserverForm::continuous;
-  s.form_reason = on_grid ? "augmented '" + d.augmentation.name + "', every logged period is the design's dt; discrete"
-                          : "augmented '" + d.augmentation.name + "', log not on the design's sample grid; continuous";
-  s.step_dt = on_grid ? d.dt : 0.0;
-  s.initial_speed = bridge::initial_speed(opt, d.base.speed);
-  std::unique_ptr<obs::Observer> o;
-  if (on_grid) o = std::make_unique<obs::AugmentedDiscreteObserver>(d);
-  else o = std::make_unique<obs::AugmentedLinearObserver>(d);
-  bridge::step_over_log(*o, p, log, s);
-  d_final = on_grid ? static_cast<obs::AugmentedDiscreteObserver&>(*o).disturbances()
-                    : static_cast<obs::AugmentedLinearObserver&>(*o).disturbances();
-  aug = d.augmentation;
-  bridge::write_estimate_csv(a.out, s.t, s.X_hat);  // last: every refusal above leaves nothing behind
-  return s;
-}
-
-void run_estimate(const EstimateArgs& a) {
+bridge::EstimateOptions estimate_options(const EstimateArgs& a) {
   bridge::EstimateOptions opt;
   if (a.initial_speed_kph != 0.0) {
     if (!(a.initial_speed_kph > 0.0 && a.initial_speed_kph <= units::mps_to_kph(kMaxEquilibriumSpeed)))
@@ -81,39 +55,93 @@ void run_estimate(const EstimateArgs& a) {
                                   std::to_string(units::mps_to_kph(kMaxEquilibriumSpeed)) + "] km/h");
     opt.initial_speed = units::kph_to_mps(a.initial_speed_kph);
   }
-  Eigen::VectorXd d;
-  obs::Augmentation aug;
-  const bool augmented = is_augmented_gain(a.observer);
-  const bridge::EstimateSeries s = augmented ? estimate_augmented(a, opt, d, aug)
-                                             : bridge::estimate_files({a.vehicle, a.observer, a.log, a.out}, opt);
+  return opt;
+}
+
+void print_summary(const EstimateArgs& a, const bridge::EstimateRun& r, const std::string& stem) {
+  const bridge::EstimateSeries& s = r.series;
   const State& X = s.X_hat.back();
   std::cout << "moto estimate: " << s.t.size() << " samples, " << s.t.front() << " to " << s.t.back() << " s; "
             << s.form_reason << "; initial estimate at " << units::mps_to_kph(s.initial_speed) << " km/h\n";
   std::cout << std::setprecision(6) << "final estimate: v_x " << X(ix::v_x) << " m/s, F_fx " << X(ix::F_fx) << " N, F_rx "
             << X(ix::F_rx) << " N, phi " << X(ix::phi) << " rad\n";
-  if (augmented) {
+  if (s.augmentation.size() > 0) {
     std::cout << "final disturbance estimates:";
-    for (int i = 0; i < aug.size(); ++i)
-      std::cout << " " << obs::to_string(aug.states[i].kind) << " " << d(i) << " " << obs::unit_of(aug.states[i].kind);
+    for (int i = 0; i < s.augmentation.size(); ++i)
+      std::cout << " " << obs::to_string(s.augmentation.states[static_cast<std::size_t>(i)].kind) << " "
+                << s.disturbances(i) << " " << obs::unit_of(s.augmentation.states[static_cast<std::size_t>(i)].kind);
     std::cout << "\n";
   }
-  std::cout << "wrote " << a.out << "\n";
+  std::cout << "wrote " << a.out << ", " << stem << ".report.md"
+            << (a.truth.empty() ? "" : ", " + stem + ".metrics.json" + (a.no_figure ? "" : ", " + stem + ".errors.png")) << "\n";
+}
+
+void run_estimate(const EstimateArgs& a) {
+  const std::string stem = stem_of(a.out);
+  const std::string report = stem + ".report.md", metrics = stem + ".metrics.json", png = stem + ".errors.png";
+  std::vector<io::PathOption> outs{{"--out", a.out}, {"--out (report)", report}};
+  if (!a.truth.empty()) {
+    outs.push_back({"--out (metrics)", metrics});
+    if (!a.no_figure) outs.push_back({"--out (figure)", png});
+  }
+  io::check_outputs_distinct(outs, {{"--vehicle", a.vehicle}, {"--observer", a.observer}, {"--log", a.log}, {"--truth", a.truth}});
+  if (!(a.resample_hz >= 0.0 && a.resample_hz <= 1e5))
+    throw std::invalid_argument("--resample-hz " + std::to_string(a.resample_hz) + ": allowed (0, 1e5] Hz");
+  if (!(a.final_window >= 0.0) || (a.final_window != 1.0 && a.truth.empty()))
+    throw std::invalid_argument("--final-window-s: allowed a window >= 0 s, with --truth");
+  bridge::EstimateFiles f{a.vehicle, a.observer, a.log, a.out};
+  if (!a.unmeasured.empty()) f.log_options.unmeasured = bridge::parse_input_list("--unmeasured-inputs", a.unmeasured);
+  f.log_options.resample_hz = a.resample_hz;
+  const bridge::EstimateRun r = bridge::run_estimate_files(f, estimate_options(a));
+  const auto unmeasured = bridge::analyze_unmeasured_inputs(r.p, r.gain.design, f.log_options.unmeasured);
+  std::unique_ptr<bridge::TruthComparison> cmp;
+  if (!a.truth.empty()) {
+    const bridge::TruthSeries truth = bridge::read_truth_csv(a.truth);
+    cmp = std::make_unique<bridge::TruthComparison>(bridge::compare_with_truth(
+        a.truth, truth, r.series, a.final_window, nominal_scales(r.p, r.series.initial_speed)));
+    if (!a.no_figure) bridge::draw_error_figure(png, *cmp, a.log);  // first: a failure leaves nothing else
+  }
+  io::StagedFiles files;
+  files.stage(a.out, [&](std::ostream& os) { bridge::write_estimate_rows(os, a.out, r.series.t, r.series.X_hat); });
+  const std::string md = bridge::estimate_report_markdown(f, r, unmeasured, cmp.get(), a.truth);
+  files.stage(report, [&](std::ostream& os) { os << md; });
+  if (cmp) {
+    const std::string j = bridge::truth_metrics_json(*cmp, a.out, a.truth);
+    files.stage(metrics, [&](std::ostream& os) { os << j; });
+  }
+  files.commit();
+  if (!r.vehicle_warning.empty()) std::cerr << "moto estimate: warning: " << r.vehicle_warning << "\n";
+  print_summary(a, r, stem);
 }
 }  // namespace
 
 void register_estimate(CLI::App& app) {
   auto args = std::make_shared<EstimateArgs>();
   CLI::App* cmd = app.add_subcommand(
-      "estimate", "Run an observer (moto design gains JSON) over a recorded sensor log and write the estimate");
-  cmd->add_option("--vehicle", args->vehicle, "Vehicle file (TOML); must be the vehicle the gain was designed for")->required();
-  cmd->add_option("--observer", args->observer, "Gains JSON written by `moto design` (also with --augmentation: the augmented gains JSON)")->required();
+      "estimate", "Run an observer (moto design gains, schedule or augmented JSON) over a recorded sensor log and write the estimate");
+  cmd->add_option("--vehicle", args->vehicle, "Vehicle file (TOML); its parameters must hash as the gain's vehicle_hash")->required();
+  cmd->add_option("--observer", args->observer,
+                  "Gains JSON of `moto design`: --out (plain or --augmentation) or --schedule-out (gain schedule)")
+      ->required();
   cmd->add_option("--log", args->log,
                   "Sensor log CSV: `time [s]`, one `channel [unit]` column per channel of the gain's sensor set, "
-                  "`tau [N m]`, `tau_D [N m]`, `tau_Bf [N m]`, `tau_Br [N m]` (README, Offline estimation)")
+                  "`tau [N m]`, `tau_D [N m]`, `tau_Bf [N m]`, `tau_Br [N m]`; units deg, deg/s, km/h, g converted "
+                  "(README, Offline estimation)")
       ->required();
-  cmd->add_option("--out", args->out, "Estimate CSV to write: `time [s]` and the 14 states `name [unit]`")->required();
+  cmd->add_option("--out", args->out, "Estimate CSV to write: `time [s]` and the 14 states `name [unit]`; EST.report.md beside it")
+      ->required();
   cmd->add_option("--initial-speed-kph", args->initial_speed_kph,
-                  "Speed V [km/h] of the paper's initial estimate (no slip, v_x = V, all else 0); default: the design speed");
+                  "Speed V [km/h] of the paper's initial estimate (no slip, v_x = V, all else 0); default: the design "
+                  "speed; required with a gain schedule");
+  cmd->add_option("--unmeasured-inputs", args->unmeasured,
+                  "Inputs the log does not measure, comma separated (tau, tau_D, tau_Bf, tau_Br): held at the gain's u*; "
+                  "a missing input column must be listed here");
+  cmd->add_option("--resample-hz", args->resample_hz,
+                  "Resample a jittered log onto R Hz (measurements linear, inputs zero-order hold; gaps over 3 periods refused)");
+  cmd->add_option("--truth", args->truth,
+                  "Truth CSV of a simulated run (`time [s]` and the 14 states): writes EST.metrics.json and EST.errors.png");
+  cmd->add_option("--final-window-s", args->final_window, "With --truth: static-error window [s] at the end of the run (default 1)");
+  cmd->add_flag("--no-figure", args->no_figure, "With --truth: no EST.errors.png (no gnuplot needed)");
   cmd->callback([args] {
     try {
       run_estimate(*args);

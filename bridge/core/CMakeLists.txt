@@ -9,7 +9,11 @@ add_library(moto_bridge
   src/channel_sets.cpp
   src/estimation_run.cpp
   src/gnuplot.cpp
+  src/unmeasured_inputs.cpp
+  src/truth_compare.cpp
+  src/estimate_report.cpp
 )
 add_library(moto::bridge ALIAS moto_bridge)
 target_include_directories(moto_bridge PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(moto_bridge PUBLIC moto::estimator moto::estimator_io moto::runs PRIVATE moto::warnings)
+target_link_libraries(moto_bridge PRIVATE nlohmann_json::nlohmann_json)  # truth_compare.cpp: metrics JSON (header-only)

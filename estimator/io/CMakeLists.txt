@@ -15,6 +15,7 @@ add_library(moto_estimator_io
   src/input_record.cpp
   src/scenario_loader.cpp
   src/scenario_danger_keys.cpp
+  src/vehicle_hash.cpp  # gains-file provenance (vehicle_hash.hpp): Boost.CRC, header-only
 )
 add_library(moto::estimator_io ALIAS moto_estimator_io)
 target_include_directories(moto_estimator_io PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

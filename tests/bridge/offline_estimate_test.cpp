@@ -485,8 +485,9 @@ BOOST_AUTO_TEST_CASE(refuses_jitter_beyond_the_bound) {
 }
 
 BOOST_AUTO_TEST_CASE(refuses_unit_mismatch) {
+  // [g] converts (sensor_log.hpp); [deg] is not a unit of an acceleration.
   LogText lt = example_log_text();
-  lt.header[column_of(lt, "f_x [m/s^2]")] = "f_x [g]";
+  lt.header[column_of(lt, "f_x [m/s^2]")] = "f_x [deg]";
   refuse_log("units", csv(lt.header, lt.rows), "column 'f_x'");
 }
 

@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "check_close.hpp"
+#include "moto/estimator/units.hpp"
 #include "moto/io/log_csv.hpp"
 #include "moto/io/input_error.hpp"
 
@@ -50,7 +51,45 @@ BOOST_AUTO_TEST_CASE(missing_column) {
   expect_refusal("missing.csv", "time [s],tau [N m]\n0,1\n0.005,1\n", "f_x");
 }
 BOOST_AUTO_TEST_CASE(unit_mismatch) {
-  expect_refusal("units.csv", "time [s],tau [N m],f_x [g]\n0,1,2\n0.005,1,2\n", "[m/s^2]");
+  // A known unit of another quantity, and an unknown unit: both name the units allowed.
+  expect_refusal("units.csv", "time [s],tau [N m],f_x [deg]\n0,1,2\n0.005,1,2\n", "is not a unit of [m/s^2]; allowed: [m/s^2], [g]");
+  expect_refusal("units2.csv", "time [s],tau [N m],f_x [ft/s^2]\n0,1,2\n0.005,1,2\n", "column 'f_x'");
+  expect_refusal("units3.csv", "time [s],tau [N m],f_x [ft/s^2]\n0,1,2\n0.005,1,2\n", "[ft/s^2] in the header is unknown");
+  expect_refusal("units4.csv", "time [ms],tau [N m],f_x [m/s^2]\n0,1,2\n5,1,2\n", "allowed: [s]");
+}
+// Each known unit converts with the factor of moto/estimator/units.hpp: one multiplication, so the
+// value is exactly factor * the decimal read (compared bit for bit).
+BOOST_AUTO_TEST_CASE(known_units_convert) {
+  const std::vector<ColumnSpec> cols = {{"w", "rad/s"}, {"a", "rad"}, {"v", "m/s"}, {"f", "m/s^2"}, {"tau", "N m"}};
+  const LogTable t = read_log_csv(
+      write("convert.csv", "time [s],w [deg/s],a [deg],v [km/h],f [g],tau [N m]\n0,90,-45,72,1.5,3\n0.01,0,0,0,0,0\n"), cols);
+  BOOST_CHECK_EQUAL(t.columns[0][0], 90.0 * moto::units::kDeg);
+  BOOST_CHECK_EQUAL(t.columns[1][0], -45.0 * moto::units::kDeg);
+  BOOST_CHECK_EQUAL(t.columns[2][0], 72.0 * moto::units::kKphToMps);
+  BOOST_CHECK_EQUAL(t.columns[3][0], 1.5 * 9.80665);
+  BOOST_CHECK_EQUAL(t.columns[4][0], 3.0);
+  BOOST_CHECK_EQUAL(t.file_units[3], "g");
+  BOOST_CHECK_EQUAL(log_unit_factor("m/s", "m/s"), 1.0);
+  BOOST_CHECK_EQUAL(log_unit_factor("deg", "m/s"), 0.0);
+  BOOST_CHECK_EQUAL(allowed_log_units("rad/s"), "[rad/s], [deg/s]");
+}
+BOOST_AUTO_TEST_CASE(optional_column_may_be_absent) {
+  std::vector<ColumnSpec> cols = kCols;
+  cols.push_back({"tau_D", "N m", /*optional=*/true});
+  const LogTable t = read_log_csv(write("optional.csv", kGood), cols);
+  BOOST_REQUIRE_EQUAL(t.present.size(), 3u);
+  BOOST_CHECK(t.present[0] && t.present[1] && !t.present[2]);
+  BOOST_CHECK(t.columns[2].empty());
+}
+// Without the uniformity requirement a jittered log is returned with its jitter figures: the
+// periods are 5, 5, 6, 5 ms (median 5 ms), so the largest deviation is 1 ms / 5 ms = 20 %.
+BOOST_AUTO_TEST_CASE(jitter_accepted_when_not_required) {
+  LogReadOptions ro;
+  ro.require_uniform = false;
+  const LogTable t = read_log_csv(write("jitter_ok.csv", "time [s],tau [N m],f_x [m/s^2]\n0,1,2\n0.005,1,2\n0.010,1,2\n0.016,1,2\n0.021,1,2\n"),
+                                  kCols, ro);
+  MOTO_CHECK_CLOSE(t.max_relative_jitter, 0.2, Tol{1e-9, 0.0}, "jitter");  // decimal times: rounding 1e-16 s of 1e-3 s
+  MOTO_CHECK_CLOSE(t.max_period, 0.006, Tol{1e-12, 0.0}, "max period");
 }
 BOOST_AUTO_TEST_CASE(non_monotonic_time) {
   expect_refusal("backwards.csv", "time [s],tau [N m],f_x [m/s^2]\n0,1,2\n0.010,1,2\n0.005,1,2\n", "strictly increasing");

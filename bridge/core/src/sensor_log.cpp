@@ -1,9 +1,12 @@
 #include "moto/bridge/sensor_log.hpp"
 
+#include <cmath>
 #include <iomanip>
+#include <sstream>
 #include <stdexcept>
 
 #include "moto/io/atomic_file.hpp"
+#include "moto/io/input_error.hpp"
 
 namespace moto::bridge {
 
@@ -40,20 +43,90 @@ void write_sensor_log(const std::string& path, const SensorSet& set, const std::
   });
 }
 
-SensorLog read_sensor_log(const std::string& path, const SensorSet& set) {
-  const io::LogTable table = io::read_log_csv(path, sensor_log_columns(set));
-  const std::size_t n = table.time.size();
+std::array<bool, iu::n> parse_input_list(const std::string& option, const std::string& list) {
+  std::array<bool, iu::n> flags{};
+  std::stringstream ss(list);
+  std::string name;
+  std::string allowed;
+  for (const char* n : kInputNames) allowed += (allowed.empty() ? "" : ", ") + std::string(n);
+  while (std::getline(ss, name, ',')) {
+    int found = -1;
+    for (int i = 0; i < iu::n; ++i)
+      if (name == kInputNames[static_cast<std::size_t>(i)]) found = i;
+    if (found < 0) throw InputError(option, "", "'" + name + "' is not an input; allowed: " + allowed + " (comma separated)");
+    flags[static_cast<std::size_t>(found)] = true;
+  }
+  return flags;
+}
+
+SensorLog read_sensor_log(const std::string& path, const SensorSet& set, const SensorLogOptions& opt) {
+  std::vector<io::ColumnSpec> cols = sensor_log_columns(set);
   const int m = set.size();
+  for (int i = 0; i < iu::n; ++i) cols[static_cast<std::size_t>(m + i)].optional = true;  // absence checked below
+  io::LogReadOptions ro;
+  ro.require_uniform = !(opt.resample_hz > 0.0);
+  ro.resample_hint = "moto estimate --resample-hz R";
+  const io::LogTable table = io::read_log_csv(path, cols, ro);
+  const std::size_t n = table.time.size();
   SensorLog log;
+  for (int i = 0; i < iu::n; ++i) {
+    const auto ii = static_cast<std::size_t>(i);
+    const std::string name = kInputNames[ii];
+    if (!table.present[static_cast<std::size_t>(m + i)] && !opt.unmeasured[ii])
+      throw InputError(path, "column '" + name + "'",
+                       "missing; allowed: a `" + name + " [N m]` column, or the input declared unmeasured "
+                       "(moto estimate --unmeasured-inputs " + name + ": held at the gain's u*)");
+    log.input_measured[ii] = !opt.unmeasured[ii];
+    log.input_column_ignored[ii] = opt.unmeasured[ii] && table.present[static_cast<std::size_t>(m + i)];
+  }
+  for (std::size_t c = 0; c < cols.size(); ++c)
+    if (table.present[c] && table.file_units[c] != cols[c].unit)
+      log.conversions.push_back(cols[c].name + " [" + table.file_units[c] + "] -> [" + cols[c].unit + "]");
   log.t = table.time;
   log.dt = table.dt;
+  log.raw_samples = n;
+  log.raw_dt = table.dt;
+  log.raw_max_relative_jitter = table.max_relative_jitter;
   log.y.assign(n, Eigen::VectorXd(m));
   log.u.assign(n, Input::Zero());
   for (std::size_t k = 0; k < n; ++k) {
     for (int i = 0; i < m; ++i) log.y[k](i) = table.columns[static_cast<std::size_t>(i)][k];
-    for (int i = 0; i < iu::n; ++i) log.u[k](i) = table.columns[static_cast<std::size_t>(m + i)][k];
+    for (int i = 0; i < iu::n; ++i)
+      if (log.input_measured[static_cast<std::size_t>(i)]) log.u[k](i) = table.columns[static_cast<std::size_t>(m + i)][k];
   }
-  return log;
+  return opt.resample_hz > 0.0 ? resample_sensor_log(log, opt.resample_hz, path) : log;
+}
+
+SensorLog resample_sensor_log(const SensorLog& raw, double rate_hz, const std::string& path) {
+  if (!(rate_hz > 0.0) || !std::isfinite(rate_hz))
+    throw InputError("--resample-hz", "", std::to_string(rate_hz) + ": allowed a rate > 0 Hz");
+  for (std::size_t k = 1; k < raw.t.size(); ++k)
+    if (raw.t[k] - raw.t[k - 1] > kMaxResampleGap * raw.raw_dt) {
+      std::ostringstream os;
+      os << std::setprecision(6) << "gap of " << raw.t[k] - raw.t[k - 1] << " s before t = " << raw.t[k]
+         << " s; allowed when resampling: periods up to " << kMaxResampleGap << " x the median " << raw.raw_dt
+         << " s (split the log at the gap)";
+      throw InputError(path, "column 'time'", os.str());
+    }
+  SensorLog out = raw;
+  out.t.clear();
+  out.y.clear();
+  out.u.clear();
+  out.resample_hz = rate_hz;
+  out.dt = 1.0 / rate_hz;
+  const double t0 = raw.t.front();
+  const auto n = static_cast<std::size_t>(std::floor((raw.t.back() - t0) * rate_hz * (1.0 + 1e-12))) + 1;
+  std::size_t k = 0;  // raw interval [t_k, t_k+1] holding t_j
+  for (std::size_t j = 0; j < n; ++j) {
+    const double t = std::min(t0 + static_cast<double>(j) / rate_hz, raw.t.back());
+    while (k + 2 < raw.t.size() && raw.t[k + 1] <= t) ++k;
+    const double w = (t - raw.t[k]) / (raw.t[k + 1] - raw.t[k]);  // in [0, 1]
+    out.t.push_back(t);
+    // Exactly the logged value at a logged time (w = 0, or w = 1 at the last sample).
+    out.y.push_back(w == 0.0 ? raw.y[k] : w >= 1.0 ? raw.y[k + 1] : Eigen::VectorXd(raw.y[k] + w * (raw.y[k + 1] - raw.y[k])));
+    out.u.push_back(w >= 1.0 ? raw.u[k + 1] : raw.u[k]);  // zero-order hold; the last sample at t_end
+  }
+  return out;
 }
 
 }  // namespace moto::bridge

@@ -64,10 +64,11 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
 
 }  // namespace
 
-std::string augmented_gain_json(const obs::AugmentedDesign& d) {
+std::string augmented_gain_json(const obs::AugmentedDesign& d, const std::string& vehicle_hash) {
   json j;
   j["format"] = kFormat;
   j["version"] = kVersion;
+  if (!vehicle_hash.empty()) j["vehicle_hash"] = vehicle_hash;  // gain_io.hpp, "Provenance"
   j["base"] = json::parse(gain_json(d.base));
   j["augmentation"] = augmentation_object(d.augmentation);
   j["states"] = d.states();
@@ -96,8 +97,8 @@ std::string augmented_gain_json(const obs::AugmentedDesign& d) {
   return j.dump(2) + "\n";
 }
 
-void write_augmented_gain_json(const std::string& path, const obs::AugmentedDesign& d) {
-  const std::string text = augmented_gain_json(d);
+void write_augmented_gain_json(const std::string& path, const obs::AugmentedDesign& d, const std::string& vehicle_hash) {
+  const std::string text = augmented_gain_json(d, vehicle_hash);
   write_file_atomic(path, [&](std::ostream& os) { os << text; });
 }
 

@@ -282,7 +282,16 @@ obs::ObserverDesign design_from(const json& j, const std::string& file, const st
 
 std::string observability_json(const obs::ObservabilityReport& r) { return observability_object(r).dump(2); }
 
-std::string gain_json(const obs::ObserverDesign& d) { return design_object(d).dump(2) + "\n"; }
+namespace {
+json with_hash(json j, const std::string& vehicle_hash) {
+  if (!vehicle_hash.empty()) j["vehicle_hash"] = vehicle_hash;
+  return j;
+}
+}  // namespace
+
+std::string gain_json(const obs::ObserverDesign& d, const std::string& vehicle_hash) {
+  return with_hash(design_object(d), vehicle_hash).dump(2) + "\n";
+}
 
 void require_finite_design(const std::string& file, const obs::ObserverDesign& d) {
   const std::pair<const char*, const Eigen::MatrixXd*> keys[] = {{"A", &d.A}, {"B", &d.B}, {"C", &d.C}, {"D", &d.D},
@@ -299,9 +308,9 @@ void require_finite_design(const std::string& file, const obs::ObserverDesign& d
   for (const auto& [key, M] : dkeys) require_finite_matrix(file, key, *M);
 }
 
-void write_gain_json(const std::string& path, const obs::ObserverDesign& d) {
+void write_gain_json(const std::string& path, const obs::ObserverDesign& d, const std::string& vehicle_hash) {
   require_finite_design(path, d);
-  const std::string text = gain_json(d);
+  const std::string text = gain_json(d, vehicle_hash);
   write_file_atomic(path, [&](std::ostream& os) { os << text; });
 }
 
@@ -311,19 +320,19 @@ obs::ObserverDesign parse_gain_json(const std::string& text, const std::string& 
 
 obs::ObserverDesign load_gain_json(const std::string& path) { return parse_gain_json(detail::read_text_file(path), path); }
 
-std::string schedule_json(const obs::GainSchedule& s) {
+std::string schedule_json(const obs::GainSchedule& s, const std::string& vehicle_hash) {
   s.validate();
   json j;
   j["format"] = kScheduleFormat;
   j["version"] = kVersion;
   j["designs"] = json::array();
   for (const obs::ObserverDesign& d : s.designs) j["designs"].push_back(design_object(d));
-  return j.dump(2) + "\n";
+  return with_hash(j, vehicle_hash).dump(2) + "\n";
 }
 
-void write_schedule_json(const std::string& path, const obs::GainSchedule& s) {
+void write_schedule_json(const std::string& path, const obs::GainSchedule& s, const std::string& vehicle_hash) {
   for (std::size_t i = 0; i < s.designs.size(); ++i) require_finite_design(path + ": designs[" + std::to_string(i) + "]", s.designs[i]);
-  const std::string text = schedule_json(s);
+  const std::string text = schedule_json(s, vehicle_hash);
   write_file_atomic(path, [&](std::ostream& os) { os << text; });
 }
 
@@ -344,6 +353,16 @@ obs::GainSchedule load_schedule_json(const std::string& path) {
     r.fail("designs", e.what());
   }
   return s;
+}
+
+GainFileHeader read_gain_file_header(const std::string& path) {
+  const json j = detail::parse_json_text(detail::read_text_file(path), path);
+  const JsonReader r{path};
+  if (!j.is_object()) r.fail("format", "the file is not a JSON object; allowed: a gains JSON of `moto design`");
+  GainFileHeader h;
+  h.format = r.string(j, "format");
+  if (j.contains("vehicle_hash")) h.vehicle_hash = r.string(j, "vehicle_hash");
+  return h;
 }
 
 }  // namespace moto::io

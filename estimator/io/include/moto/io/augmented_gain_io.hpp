@@ -12,8 +12,9 @@
 
 namespace moto::io {
 
-std::string augmented_gain_json(const obs::AugmentedDesign& d);
-void write_augmented_gain_json(const std::string& path, const obs::AugmentedDesign& d);
+/// vehicle_hash: the top-level "vehicle_hash" key (moto/io/vehicle_hash.hpp; gain_io.hpp, "Provenance").
+std::string augmented_gain_json(const obs::AugmentedDesign& d, const std::string& vehicle_hash = "");
+void write_augmented_gain_json(const std::string& path, const obs::AugmentedDesign& d, const std::string& vehicle_hash = "");
 /// Throws moto::InputError naming file and key (format, version, shapes, unknown kinds).
 /// The observability summary is restored; the base design's full report is not (as load_gain_json).
 obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const std::string& source_name);

@@ -8,6 +8,10 @@
 //  - gain schedule JSON ("moto.gain_schedule"): {"designs": [gain objects]}.
 //  - C header: static const double arrays with dimensions and units in comments, for embedded use.
 // Files are written atomically (moto/io/atomic_file.hpp).
+// Provenance: every writer takes the content hash of the vehicle the gain was designed on
+// (moto/io/vehicle_hash.hpp, written by `moto design`) as the top-level key "vehicle_hash" of the
+// file (plain, schedule, augmented); an empty hash leaves the key out (files of older versions
+// have none; gain_vehicle_hash reads "" for them).
 #pragma once
 
 #include <string>
@@ -18,12 +22,12 @@
 namespace moto::io {
 
 /// JSON text of one design (pretty-printed, 2-space indent).
-std::string gain_json(const obs::ObserverDesign& d);
+std::string gain_json(const obs::ObserverDesign& d, const std::string& vehicle_hash = "");
 /// InputError(file, "<key>[i][j]", ...) for the first non-finite entry of the matrices and vectors
 /// a gains file or header carries (X*, u*, y*, A, B, C, D, Q, R, G, P and the discrete part).
 /// Every writer below calls it before writing: no NaN reaches a gains file.
 void require_finite_design(const std::string& file, const obs::ObserverDesign& d);
-void write_gain_json(const std::string& path, const obs::ObserverDesign& d);
+void write_gain_json(const std::string& path, const obs::ObserverDesign& d, const std::string& vehicle_hash = "");
 
 /// Reads a gains JSON. Throws moto::InputError("file: key: message") for unreadable files, JSON
 /// syntax errors, a wrong format tag or version, missing keys and matrices of the wrong shape.
@@ -32,9 +36,18 @@ void write_gain_json(const std::string& path, const obs::ObserverDesign& d);
 obs::ObserverDesign load_gain_json(const std::string& path);
 obs::ObserverDesign parse_gain_json(const std::string& text, const std::string& source_name);
 
-std::string schedule_json(const obs::GainSchedule& s);
-void write_schedule_json(const std::string& path, const obs::GainSchedule& s);
+std::string schedule_json(const obs::GainSchedule& s, const std::string& vehicle_hash = "");
+void write_schedule_json(const std::string& path, const obs::GainSchedule& s, const std::string& vehicle_hash = "");
 obs::GainSchedule load_schedule_json(const std::string& path);
+
+/// The "format" of a JSON gains file ("moto.observer_gain", "moto.gain_schedule",
+/// "moto.augmented_gain", ...) and its "vehicle_hash" ("" when absent). Throws moto::InputError
+/// for an unreadable file, a JSON syntax error, a non-object, or a non-string format or hash.
+struct GainFileHeader {
+  std::string format;
+  std::string vehicle_hash;
+};
+GainFileHeader read_gain_file_header(const std::string& path);
 
 /// C header text. `prefix` names every macro and array (default MOTO_OBS: MOTO_OBS_G, ...).
 /// Matrices are row-major `static const double NAME[rows][cols]`, rows and columns labelled
