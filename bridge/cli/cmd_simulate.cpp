@@ -1,10 +1,19 @@
 // `moto simulate --engine jourdain --vehicle FILE --speed-kph V --duration S [--steer-torque-step N_m]
 //  [--integrator rk45|rosenbrock] --out FILE.csv`: open-loop run of the Jourdain model from straight-running equilibrium.
+// `moto simulate --scenario FILE --engine PLANT --out DIR [--sensors SET.toml [--noise] [--seed N]]`:
+// a scenario on any plant; DIR/truth.csv (runs::write_truth_log, read by `moto estimate --truth`)
+// and, with --sensors, the synthetic sensor log DIR/sensors.csv in exactly the `moto estimate`
+// schema (bridge::write_sensor_log): the plant's measurements of the set at (X_k, u_k), with
+// --noise corrupted by bridge::SensorNoise seeded as the paper suite seeds that run's IMU noise
+// (bridge::run_noise_seed; --seed default: the suite's base seed), so the log is the stream
+// `moto paper` feeds its IMU observers for the same scenario and plant.
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
+#include "moto/bridge/sensor_log.hpp"
+#include "moto/bridge/sensor_noise.hpp"
 #include "moto/estimator/equilibrium.hpp"
 #include "moto/estimator/simulate.hpp"
 #include "moto/estimator/units.hpp"
@@ -12,6 +21,7 @@
 #include "moto/io/finite_output.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/io/input_file.hpp"
+#include "moto/io/sensor_loader.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "output.hpp"
 #include "moto/rider/scenario.hpp"
@@ -36,6 +46,9 @@ struct SimulateArgs {
   std::string formulation = "body", profile = "corrected", contact = "exact", tyre_law = "mfmc";
   std::string out;
   std::string scenario;
+  std::string sensors;  ///< --sensors: sensor-set file of the synthetic sensor log
+  bool noise = false;   ///< --noise: noise and bias of the set (bridge::SensorNoise)
+  std::uint64_t seed = bridge::kSuiteNoiseSeed;
 };
 
 /// Scenario runs on a plant of the runs layer: truth log DIR/truth.csv plus its status sidecar.
@@ -43,7 +56,9 @@ struct SimulateArgs {
 void run_scenario(const SimulateArgs& a) {
   const rider::Scenario s = rider::load_scenario(a.scenario);
   const runs::PlantKind plant = a.engine == "simbody" ? runs::PlantKind::matched : runs::parse_plant_kind(a.engine);
-  io::check_output_not_input({"--out", a.out}, {{"--scenario", a.scenario}});
+  io::check_output_not_input({"--out", a.out}, {{"--scenario", a.scenario}, {"--sensors", a.sensors}});
+  if (a.noise && a.sensors.empty()) throw std::invalid_argument("--noise: needs --sensors SET.toml (the set whose noise is added)");
+  const SensorSet set = a.sensors.empty() ? SensorSet{} : io::load_sensor_set(a.sensors);  // refused before any output
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);
   if (ec || !std::filesystem::is_directory(a.out))
@@ -51,8 +66,18 @@ void run_scenario(const SimulateArgs& a) {
   const std::string log = (std::filesystem::path(a.out) / "truth.csv").string();
   runs::RunOptions ro;  // the budget options reach the Simbody plants too (docs/reliability.md sec. 2)
   ro.budgets = {a.budgets.max_evaluations_per_second, a.budgets.max_evaluations, a.budgets.max_wall_seconds};
+  if (!a.sensors.empty()) ro.sensors = &set;
   const runs::RunRecord r = runs::run_plant(plant, s, ro);
   runs::write_truth_log(log, r);
+  if (!a.sensors.empty()) {
+    const std::string plant_name = runs::to_string(plant);
+    bridge::SensorNoise noise(set, s.sample_rate, bridge::run_noise_seed(s.name, plant_name, a.seed), a.noise);
+    const bridge::SensorLog sl = bridge::sensor_log_of_run(r, noise);
+    const std::string path = (std::filesystem::path(a.out) / "sensors.csv").string();
+    bridge::write_sensor_log(path, set, sl.t, sl.y, sl.u);
+    std::cerr << "moto simulate: sensor log of '" << set.name << "' (" << (a.noise ? "noise and bias, seed " + std::to_string(a.seed) : std::string("noise-free"))
+              << ") -> " << path << "\n";
+  }
   const runs::RunStatus& status = r.status;
   std::cerr << "moto simulate: " << s.name << " on " << a.engine << ": " << to_string(status.status)
             << (status.message.empty() ? "" : " (" + status.message + ")") << ", " << r.samples.size() << " samples -> " << log << "\n";
@@ -61,6 +86,8 @@ void run_scenario(const SimulateArgs& a) {
 
 void run_simulate(const SimulateArgs& a) {
   if (!a.scenario.empty()) return run_scenario(a);
+  if (!a.sensors.empty() || a.noise)
+    throw std::invalid_argument("--sensors/--noise: the synthetic sensor log is written for --scenario runs; allowed: --scenario FILE");
   if (a.engine != "jourdain")
     throw std::invalid_argument("--engine " + a.engine + ": open-loop runs from --speed-kph support the jourdain engine; "
                                 "use --scenario for the other plants");
@@ -160,6 +187,11 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--profile", a->profile, "corrected | paper")->check(CLI::IsMember({"corrected", "paper"}));
   cmd->add_option("--contact", a->contact, "exact | paper")->check(CLI::IsMember({"exact", "paper"}));
   cmd->add_option("--tyre-law", a->tyre_law, "mfmc | linear")->check(CLI::IsMember({"mfmc", "linear"}));
+  cmd->add_option("--sensors", a->sensors,
+                  "With --scenario: sensor-set file (TOML); also writes DIR/sensors.csv, the `moto estimate` log schema");
+  cmd->add_flag("--noise", a->noise, "With --sensors: add the set's noise and bias (as moto paper's IMU settings)");
+  cmd->add_option("--seed", a->seed, "With --noise: base seed (default: moto paper's), per run as the suite seeds it")
+      ->capture_default_str();
   cmd->add_option("--out", a->out, "Output CSV file (open loop) or directory (--scenario)")->required();
   cmd->callback([a] { run_simulate(*a); });
 }

@@ -61,6 +61,14 @@ add_test(NAME cli_version
 add_test(NAME cli_augmented_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_augmented_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_augmented_test)
+# moto estimate on real-log shapes (schedule, unmeasured inputs, units, resampling, vehicle hash,
+# --truth) and moto simulate --sensors; the round trip against the paper suite's imu setting.
+add_test(NAME cli_estimate_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_estimate_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_estimate_test)
+add_test(NAME cli_estimate_roundtrip_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_estimate_roundtrip_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_estimate_roundtrip_test)
 # Monte-Carlo campaigns (bridge/campaign): draws, statistics, runner, merge.
 moto_add_test(NAME campaign_sampling_test SOURCES campaign_sampling_test.cpp LIBS moto::campaign)
 moto_add_test(NAME campaign_run_test SOURCES campaign_run_test.cpp LIBS moto::campaign)

@@ -59,6 +59,20 @@ std::array<bool, iu::n> parse_input_list(const std::string& option, const std::s
   return flags;
 }
 
+SensorLog sensor_log_of_run(const runs::RunRecord& run, SensorNoise& noise) {
+  SensorLog log;
+  for (const runs::Sample& smp : run.samples) {
+    if (smp.y.size() != noise.sigma().size())
+      throw std::invalid_argument("sensor_log_of_run: the run has " + std::to_string(smp.y.size()) +
+                                  " measurements per sample, the sensor set " + std::to_string(noise.sigma().size()));
+    log.t.push_back(smp.t);
+    log.y.push_back(noise.apply(smp.y));  // y_k read at t_k with u_k (sample.hpp)
+    log.u.push_back(smp.u);
+  }
+  log.raw_samples = log.t.size();
+  return log;
+}
+
 SensorLog read_sensor_log(const std::string& path, const SensorSet& set, const SensorLogOptions& opt) {
   std::vector<io::ColumnSpec> cols = sensor_log_columns(set);
   const int m = set.size();

@@ -50,4 +50,8 @@ std::uint64_t seed_from_label(const std::string& label, std::uint64_t base_seed)
   return h;
 }
 
+std::uint64_t run_noise_seed(const std::string& scenario, const std::string& plant, std::uint64_t base_seed) {
+  return seed_from_label(scenario + "/" + plant + "/imu", base_seed);
+}
+
 }  // namespace moto::bridge

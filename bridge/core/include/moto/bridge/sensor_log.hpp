@@ -29,7 +29,9 @@
 
 #include <Eigen/Core>
 
+#include "moto/bridge/sensor_noise.hpp"
 #include "moto/io/log_csv.hpp"
+#include "moto/runs/run_record.hpp"
 #include "moto/estimator/sensors.hpp"
 #include "moto/estimator/state.hpp"
 
@@ -72,6 +74,12 @@ std::vector<io::ColumnSpec> sensor_log_columns(const SensorSet& set);
 /// std::invalid_argument on a size mismatch, std::runtime_error naming the file on I/O failure.
 void write_sensor_log(const std::string& path, const SensorSet& set, const std::vector<double>& t,
                       const std::vector<Eigen::VectorXd>& y, const std::vector<Input>& u);
+
+/// The sensor log of a plant run (`moto simulate --sensors`): rows t_k, y_k = the run's clean
+/// measurements (RunRecord::sensors, read at (X_k, u_k) as sample.hpp states) through `noise`
+/// (applied in sample order, as bridge::run_estimation does), u_k the run's inputs. Throws
+/// std::invalid_argument when the run has no measurements of noise's set size.
+SensorLog sensor_log_of_run(const runs::RunRecord& run, SensorNoise& noise);
 
 /// Reads and validates a log for `set` (every refusal of read_log_csv: missing column, unknown or
 /// foreign unit, NaN/inf, non-monotonic or duplicate time, jitter beyond kMaxRelativeJitter unless

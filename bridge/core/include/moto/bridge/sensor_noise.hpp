@@ -11,6 +11,7 @@
 
 #include <cstdint>
 #include <random>
+#include <string>
 
 #include <Eigen/Core>
 
@@ -44,5 +45,13 @@ class SensorNoise {
 /// A stable 64-bit seed from a label (FNV-1a), so each (scenario, plant, setting) run gets its own
 /// reproducible noise sequence independent of the order in which parallel jobs run.
 std::uint64_t seed_from_label(const std::string& label, std::uint64_t base_seed);
+
+/// The seed of the IMU noise of one (scenario, plant) run: seed_from_label("<scenario>/<plant>/imu",
+/// base_seed), the label the paper suite gives every IMU setting of a run (moto paper, default
+/// base seed kSuiteNoiseSeed), so `moto simulate --sensors --noise` with the same base seed
+/// synthesizes the suite's noise realisation of that run sample for sample.
+std::uint64_t run_noise_seed(const std::string& scenario, const std::string& plant, std::uint64_t base_seed);
+/// The paper suite's default base seed (SuiteOptions::seed).
+constexpr std::uint64_t kSuiteNoiseSeed = 20241010;
 
 }  // namespace moto::bridge
