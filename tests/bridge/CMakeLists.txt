@@ -16,6 +16,7 @@ if(MOTO_WITH_SIMBODY)
 endif()
 moto_add_test(NAME kalman_plant_consistency_test SOURCES kalman_plant_consistency_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME offline_estimate_test SOURCES offline_estimate_test.cpp LIBS moto::bridge moto::estimator_io)
+moto_add_test(NAME offline_estimate_inputs_test SOURCES offline_estimate_inputs_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME paper_suite_test SOURCES paper_suite_test.cpp LIBS moto::suite nlohmann_json::nlohmann_json)
 # The error contract itself (bridge/cli/error_contract.cpp): exit 2 / exit 3 mapping, one line.
 moto_add_test(NAME cli_error_contract_test SOURCES cli_error_contract_test.cpp LIBS moto::cli_errors moto::estimator_io)

@@ -6,6 +6,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -18,6 +20,7 @@
 #include "moto/estimator/units.hpp"
 #include "moto/io/gain_io.hpp"
 #include "moto/io/sensor_loader.hpp"
+#include "moto/io/vehicle_hash.hpp"
 #include "vehicles.hpp"
 
 using namespace moto;
@@ -217,4 +220,61 @@ BOOST_AUTO_TEST_CASE(c_header_holds_the_arrays_with_units) {
   io::write_gain_header(f.string(), d);
   BOOST_CHECK(slurp(f).find("MOTO_OBS_G[14][8]") != std::string::npos);
   fs::remove_all(f.parent_path());
+}
+
+// ------------------------------------------------------------------ vehicle hash (vehicle_hash.hpp)
+
+// CRC-64/XZ's published check value (the catalogue's "check" for the ASCII string "123456789"):
+// the Boost.CRC parameters are those of the header, not a neighbour (CRC-64/ECMA-182 gives 0x6C40DF5F0B497347).
+BOOST_AUTO_TEST_CASE(crc64_xz_check_value) {
+  BOOST_CHECK_EQUAL(io::crc64_xz("123456789"), 0x995DC9BBDF1939FAULL);
+}
+
+// One line per numeric field: 9 geometry + 2 bodies x 10 + 2 wheels x (10 + 5 + 32 + 3) + 5 =
+// 134 (the static_asserts of vehicle_hash.cpp tie this count to sizeof(VehicleParams)).
+BOOST_AUTO_TEST_CASE(canonical_text_lists_every_field) {
+  const std::string t = io::vehicle_canonical_text(test::gsxr1000());
+  BOOST_CHECK_EQUAL(std::count(t.begin(), t.end(), '\n'), 134);
+  BOOST_CHECK(t.find("rear_body.mass = 257.06\n") != std::string::npos);
+  BOOST_CHECK(t.find("rear_wheel.mfmc.rcy1 = ") != std::string::npos);
+  BOOST_CHECK(t.find("K_delta = ") != std::string::npos);
+}
+
+// The content decides: another mass (or one ulp of an MF-MC coefficient) changes the hash; the
+// name and the file path do not.
+BOOST_AUTO_TEST_CASE(hash_follows_content_not_name) {
+  const VehicleParams p = test::gsxr1000();
+  const std::string h = io::vehicle_hash(p);
+  BOOST_CHECK(std::regex_match(h, std::regex("crc64-xz:[0-9a-f]{16}")));
+  VehicleParams q = p;
+  q.rear_body.mass = 400.0;
+  BOOST_CHECK(io::vehicle_hash(q) != h);
+  q = p;
+  q.front_wheel.mfmc.pky3 = std::nextafter(p.front_wheel.mfmc.pky3, 1e300);
+  BOOST_CHECK(io::vehicle_hash(q) != h);
+  q = p;
+  q.name = "another name";
+  q.source_file = "/elsewhere/vehicle.toml";
+  BOOST_CHECK_EQUAL(io::vehicle_hash(q), h);
+}
+
+// Written by all three writers as the top-level key, read back by read_gain_file_header; a file
+// written without it reads "" (an older file).
+BOOST_AUTO_TEST_CASE(hash_in_every_gains_format) {
+  const fs::path dir = temp_dir();
+  const std::string h = io::vehicle_hash(test::gsxr1000());
+  io::write_gain_json((dir / "h_gain.json").string(), imu80(), h);
+  obs::GainSchedule s;
+  s.designs.push_back(imu80());
+  io::write_schedule_json((dir / "h_schedule.json").string(), s, h);
+  io::write_gain_json((dir / "h_old.json").string(), imu80());
+  const io::GainFileHeader g = io::read_gain_file_header((dir / "h_gain.json").string());
+  BOOST_CHECK_EQUAL(g.format, "moto.observer_gain");
+  BOOST_CHECK_EQUAL(g.vehicle_hash, h);
+  const io::GainFileHeader sc = io::read_gain_file_header((dir / "h_schedule.json").string());
+  BOOST_CHECK_EQUAL(sc.format, "moto.gain_schedule");
+  BOOST_CHECK_EQUAL(sc.vehicle_hash, h);
+  BOOST_CHECK_EQUAL(io::read_gain_file_header((dir / "h_old.json").string()).vehicle_hash, "");
+  // The hash does not disturb the design: the file with it loads to the same matrices.
+  check_same(io::load_gain_json((dir / "h_gain.json").string()), imu80());
 }

@@ -48,8 +48,17 @@ void static_error(const VehicleParams& p, const obs::ObserverDesign& d, int i, I
     br(a) = b(r[a]);
     for (Eigen::Index k = 0; k < nr; ++k) Frr(a, k) = F(r[a], r[k]);
   }
-  const Eigen::VectorXd er = Frr.partialPivLu().solve(br);  // e_ss,r = F_rr^-1 b_r per 1 N m
+  // e_ss,r = F_rr^-1 b_r per 1 N m, solved in nominal-scale coordinates (F~ = N^-1 F N: angles
+  // 0.1 rad next to forces 100 N make F_rr badly scaled) by full-pivot LU, one refinement step.
   const State N = obs::nominal_state_scale(p);
+  Eigen::VectorXd n(nr);
+  for (Eigen::Index a = 0; a < nr; ++a) n(a) = N(r[a]);
+  const Eigen::MatrixXd Fs = n.cwiseInverse().asDiagonal() * Frr * n.asDiagonal();
+  const Eigen::VectorXd bs = n.cwiseInverse().asDiagonal() * br;
+  const Eigen::FullPivLU<Eigen::MatrixXd> lu(Fs);
+  Eigen::VectorXd zs = lu.solve(bs);
+  zs += lu.solve(bs - Fs * zs);
+  const Eigen::VectorXd er = n.asDiagonal() * zs;
   for (Eigen::Index a = 0; a < nr; ++a) {
     c.static_error(r[a]) = er(a);
     if (std::abs(er(a)) > 0.01 * N(r[a])) c.degraded.push_back(r[a]);  // 1 % of the nominal magnitude
