@@ -59,7 +59,13 @@ std::string estimate_report_markdown(const EstimateFiles& files, const EstimateR
   os.precision(4);
   os << "# moto estimate\n\n";
   inputs_section(os, files, run);
-  if (!unmeasured.empty()) os << "\n" << unmeasured_inputs_markdown(run.p, unmeasured, run.gain.design);
+  if (!unmeasured.empty()) {
+    os << "\n" << unmeasured_inputs_markdown(run.p, unmeasured, run.gain.design);
+    if (run.gain.kind == GainFile::Kind::augmented)
+      os << "\nThe figures above are of the augmented file's base design (its 14-state gain), not of the augmented gain.\n";
+    if (run.gain.kind == GainFile::Kind::schedule)
+      os << "\nThe figures above are of the schedule's design nearest the initial speed.\n";
+  }
   if (truth) truth_section(os, *truth, truth_file);
   return os.str();
 }
