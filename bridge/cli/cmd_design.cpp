@@ -6,7 +6,9 @@
 // headers, docs/observer.md sec. 7) atomically. With --augmentation: the augmented design on top
 // (docs/observer.md sec. 11), --out is then the augmented gains JSON
 // (moto/io/augmented_gain_io.hpp), read by `moto estimate` as well, --header and
-// --schedule-header the augmented observer's C headers.
+// --schedule-header the augmented observer's C headers. Every gains file written carries the vehicle's
+// content hash (moto/io/vehicle_hash.hpp, key "vehicle_hash"), which `moto estimate` checks
+// against its --vehicle.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -23,6 +25,7 @@
 #include "moto/io/gain_io.hpp"
 #include "moto/io/input_file.hpp"
 #include "moto/io/sensor_loader.hpp"
+#include "moto/io/vehicle_hash.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/io/weights_loader.hpp"
 #include "output.hpp"
@@ -69,7 +72,7 @@ void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::Obser
   std::vector<obs::AugmentedDesign> schedule;
   for (double v : speeds)
     schedule.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, v, w, opt), aug));
-  const std::string text = io::augmented_gain_json(ad);
+  const std::string text = io::augmented_gain_json(ad, io::vehicle_hash(p));
   io::StagedFiles files;  // all designed before anything is written (as run_design)
   files.stage(a.out, [&](std::ostream& os) { os << text; });
   if (!a.header.empty()) {
@@ -116,7 +119,8 @@ void run_design(const DesignArgs& a) {
   // staged then renamed together (io::StagedFiles): a refusal or a failed write leaves none behind.
   io::require_finite_design(a.out, d);
   io::StagedFiles files;
-  const std::string gain_text = io::gain_json(d);
+  const std::string hash = io::vehicle_hash(p);  // provenance of every file below (vehicle_hash.hpp)
+  const std::string gain_text = io::gain_json(d, hash);
   files.stage(a.out, [&](std::ostream& os) { os << gain_text; });
   if (!a.header.empty()) {
     const std::string header_text = io::gain_header(d);
@@ -128,7 +132,7 @@ void run_design(const DesignArgs& a) {
                                     std::to_string(i) + "]",
                                 schedule.designs[i]);
     if (!a.schedule_out.empty()) {
-      const std::string schedule_text = io::schedule_json(schedule);
+      const std::string schedule_text = io::schedule_json(schedule, hash);
       files.stage(a.schedule_out, [&](std::ostream& os) { os << schedule_text; });
     }
     if (!a.schedule_header.empty()) {
@@ -139,7 +143,7 @@ void run_design(const DesignArgs& a) {
   files.commit();
 
   if (a.json) {
-    std::cout << io::gain_json(d);
+    std::cout << gain_text;
     return;
   }
   std::cout << "observer design for " << p.name << " at " << a.speed_kph << " km/h, sensor set '" << set.name

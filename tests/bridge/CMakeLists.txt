@@ -17,6 +17,7 @@ if(MOTO_WITH_SIMBODY)
 endif()
 moto_add_test(NAME kalman_plant_consistency_test SOURCES kalman_plant_consistency_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME offline_estimate_test SOURCES offline_estimate_test.cpp LIBS moto::bridge moto::estimator_io)
+moto_add_test(NAME offline_estimate_inputs_test SOURCES offline_estimate_inputs_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME paper_suite_test SOURCES paper_suite_test.cpp LIBS moto::suite nlohmann_json::nlohmann_json)
 # The figure helpers: envelope decimation, y axes, styles, display units.
 moto_add_test(NAME figure_layout_test SOURCES figure_layout_test.cpp LIBS moto::bridge)
@@ -69,6 +70,14 @@ add_test(NAME cli_augmented_test
 add_test(NAME cli_modes_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_modes_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_modes_test)
+# moto estimate on real-log shapes (schedule, unmeasured inputs, units, resampling, vehicle hash,
+# --truth) and moto simulate --sensors; the round trip against the paper suite's imu setting.
+add_test(NAME cli_estimate_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_estimate_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_estimate_test)
+add_test(NAME cli_estimate_roundtrip_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_estimate_roundtrip_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_estimate_roundtrip_test)
 # Monte-Carlo campaigns (bridge/campaign): draws, statistics, runner, merge.
 moto_add_test(NAME campaign_sampling_test SOURCES campaign_sampling_test.cpp LIBS moto::campaign)
 moto_add_test(NAME campaign_run_test SOURCES campaign_run_test.cpp LIBS moto::campaign)

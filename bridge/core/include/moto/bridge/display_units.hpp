@@ -4,6 +4,8 @@
 // value_display = value_SI * factor (moto/estimator/units.hpp).
 #pragma once
 
+#include "moto/estimator/units.hpp"
+
 namespace moto::bridge {
 
 struct DisplayUnit {
@@ -14,5 +16,23 @@ struct DisplayUnit {
 
 /// The display unit of state i (0 <= i < ix::n); throws std::out_of_range otherwise.
 const DisplayUnit& display_unit(int state);
+
+/// Factor and unit of state i as a pair: value_display = value * value_SI (the estimate report's
+/// and the truth comparison's form of display_unit).
+struct DisplayValue {
+  double value = 0.0;
+  const char* unit = "";
+};
+inline DisplayValue display_scale(int i) {
+  const DisplayUnit& u = display_unit(i);
+  return {u.factor, u.unit};
+}
+/// x [SI unit of state i] in display units.
+inline DisplayValue to_display(int i, double x) {
+  const DisplayUnit& u = display_unit(i);
+  return {u.factor * x, u.unit};
+}
+/// [km/h] of V [m/s].
+inline double display_speed(double V) { return units::mps_to_kph(V); }
 
 }  // namespace moto::bridge
