@@ -75,7 +75,8 @@ BOOST_AUTO_TEST_CASE(paper_robustness_names_every_setting) {
 
 BOOST_AUTO_TEST_CASE(refusals) {
   refused(moto::test::source_path("tests/bridge/data/bad_setting_campaign.toml"), "campaign.settings",
-          "'ekff' is not a setting of the suite; allowed: paper, corrected, imu, ekf, ukf, fixed, extended, paper+aug, imu+aug");
+          "'ekff' is not a setting of the suite; allowed: paper, corrected, imu, ekf, ukf, fixed, extended, paper+aug, imu+aug, "
+          "ekf+aug, ukf+aug");
   // The jourdain plant: these refusals come before any plant check (and in builds without Simbody).
   const std::string head = "[campaign]\nname = \"t\"\nplants = \"jourdain\"\ndraws = 1\nseed = 1\n";
   refused(temp_campaign("noimu", head + "scenarios = \"straight_50kph\"\nsettings = \"paper, paper+aug\"\n"

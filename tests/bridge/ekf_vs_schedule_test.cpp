@@ -3,7 +3,11 @@
 // (data/weights/kalman.toml, prior P0 = diag(N^2), settings.cpp) has static errors no worse than the
 // scheduled Luenberger observer of the suite (IMU schedule over the suite's grid, default.toml),
 // both fed the same IMU stream (one seeded realisation for both): the suite's (noise and bias),
-// the biases alone, the noise alone (the three cases below).
+// the biases alone, the noise alone (the first three cases below: the plain EKF, whose
+// longitudinal channel is left out on streams with biases). Then the must itself: the EKF with the
+// IMU-bias states of data/augmentation/kalman_imu_bias.toml (the suite's ekf+aug) on every state,
+// the longitudinal channel included, against the schedule (suite's stream, biases alone) and,
+// like for like, against the augmented Luenberger schedule imu+aug (docs/observer.md sec. 10.8).
 //
 // Static error of state i: the mean of e_k = X_hat_k - X_k over the scenario's final window
 // (bridge::run_estimation). "No worse", per state (psi left out: undetectable, open loop in both):
@@ -22,13 +26,18 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
+#include <map>
 #include <memory>
 
 #include "moto/bridge/estimation_run.hpp"
 #include "moto/bridge/sensor_noise.hpp"
+#include "moto/estimator/observer/augmented_observer.hpp"
+#include "moto/estimator/observer/kalman_augmented_model.hpp"
 #include "moto/estimator/observer/kalman_observer.hpp"
 #include "moto/estimator/observer/observability_report.hpp"
 #include "moto/estimator/units.hpp"
+#include "moto/io/augmentation_loader.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/weights_loader.hpp"
 #include "moto/runs/plant.hpp"
@@ -62,59 +71,115 @@ WindowMean window_mean(const bridge::EstimationResult& e, const std::vector<Stat
   return {m, std::sqrt(var / n_eff)};
 }
 
-/// Runs the schedule and the EKF of the suite on `matched` at the three design speeds, both designed
-/// for the IMU set of data/sensors/imu.toml, fed the measurements synthesised with `stream` (that set
-/// with some noise densities or biases changed; one seeded realisation for both), and checks the
-/// per-state criterion of the file's head on every state but psi and `skip`, and the scaled norm
-/// over all states but psi.
-void compare_at_design_speeds(const SensorSet& stream, const std::vector<int>& skip) {
-  const SensorSet imu = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
-  const obs::DesignWeights w = io::load_weights(test::source_path("data/weights/default.toml"));
-  const obs::DesignWeights wk = io::load_weights(test::source_path("data/weights/kalman.toml"));
-  obs::DesignOptions dopt;
-  dopt.rate_hz = 0.0;  // the suite's continuous Luenberger observers
+/// Observers of one scenario's vehicle (nominal parameters p), built fresh per run.
+using Maker = std::function<std::unique_ptr<obs::Observer>(const VehicleParams& p, const State& X0)>;
+
+const SensorSet& imu_set() {
+  static const SensorSet s = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  return s;
+}
+const obs::DesignWeights& default_weights() {
+  static const obs::DesignWeights w = io::load_weights(test::source_path("data/weights/default.toml"));
+  return w;
+}
+const obs::DesignWeights& kalman_weights() {
+  static const obs::DesignWeights w = io::load_weights(test::source_path("data/weights/kalman.toml"));
+  return w;
+}
+std::vector<double> suite_grid() {
   std::vector<double> grid;
   for (double v : suite::SuiteOptions{}.schedule_speeds_kph) grid.push_back(units::kph_to_mps(v));
+  return grid;
+}
+
+/// The suite's scheduled Luenberger observer `imu` (continuous, default.toml, the suite's grid).
+std::unique_ptr<obs::Observer> make_schedule(const VehicleParams& p, const State&) {
+  obs::DesignOptions dopt;
+  dopt.rate_hz = 0.0;  // the suite's continuous Luenberger observers
+  return std::make_unique<obs::ScheduledObserver>(
+      p, ModelConfig{}, obs::design_schedule(p, ModelConfig{}, imu_set(), suite_grid(), default_weights(), dopt));
+}
+/// The suite's `imu+aug`: the augmented schedule of imu_aug.toml, discrete at the sensor rate.
+std::unique_ptr<obs::Observer> make_imu_aug(const VehicleParams& p, const State&) {
+  const obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  std::vector<obs::AugmentedDesign> ds;
+  for (double V : suite_grid())
+    ds.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, imu_set(), V, default_weights()), aug));
+  return std::make_unique<obs::AugmentedScheduledObserver>(ds);
+}
+/// The suite's `ekf` (kalman.toml, P0 = diag(N^2)).
+std::unique_ptr<obs::Observer> make_ekf(const VehicleParams& p, const State& X0) {
+  const auto model = std::make_shared<const obs::JourdainKalmanModel>(p, ModelConfig{}, imu_set(), kalman_weights());
+  const Eigen::MatrixXd P0 = obs::nominal_state_scale(p).cwiseAbs2().asDiagonal();  // the suite's prior
+  return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(model, X0, P0));
+}
+/// The suite's `ekf+aug`: the same plus the IMU biases of kalman_imu_bias.toml, prior diag(N^2, b^2).
+std::unique_ptr<obs::Observer> make_ekf_aug(const VehicleParams& p, const State& X0) {
+  const obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/kalman_imu_bias.toml"));
+  const auto model = std::make_shared<const obs::AugmentedJourdainKalmanModel>(p, ModelConfig{}, imu_set(), kalman_weights(), aug);
+  const Eigen::MatrixXd P0 = obs::augmented_prior_scale(p, aug).cwiseAbs2().asDiagonal();
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(model->states());
+  x0.head<ix::n>() = X0;
+  return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(model, x0, P0));
+}
+
+/// The plant run of a design-speed scenario on `matched` (deterministic: computed once per test program).
+const runs::RunRecord& matched_run(const rider::Scenario& s) {
+  static std::map<std::string, runs::RunRecord> cache;
+  auto it = cache.find(s.name);
+  if (it == cache.end()) {
+    runs::RunOptions ro;
+    ro.sensors = &imu_set();
+    it = cache.emplace(s.name, runs::run_plant(runs::PlantKind::matched, s, ro)).first;
+  }
+  return it->second;
+}
+
+/// Static errors of the reference and the candidate observer at the three design speeds on `matched`
+/// (the suite's observers for the IMU set of data/sensors/imu.toml), fed the measurements
+/// synthesised with `stream` (that set with some noise densities or biases changed; one seeded
+/// realisation for both). Checks the per-state criterion of the file's head on every state but psi
+/// and `skip`, and the scaled norm over all states but psi, unless `norm` is false.
+void compare_at_design_speeds(const SensorSet& stream, const Maker& reference, const Maker& candidate,
+                              const char* labels, const std::vector<int>& skip, bool norm = true) {
   std::uint64_t seed = 20241010;
   for (const char* name : {"straight_50kph", "straight_80kph", "straight_100kph"}) {
     const rider::Scenario s =
         rider::load_scenario(test::source_path(std::string("scenarios/paper/") + name + ".toml"));
-    runs::RunOptions ro;
-    ro.sensors = &imu;
-    const runs::RunRecord rec = runs::run_plant(runs::PlantKind::matched, s, ro);
+    const runs::RunRecord& rec = matched_run(s);
     BOOST_REQUIRE(rec.status.status == SimStatus::completed);
     const std::vector<State> X = runs::states(rec);
     const VehicleParams& p = s.nominal_vehicle;
-    obs::ScheduledObserver sched(p, ModelConfig{}, obs::design_schedule(p, ModelConfig{}, imu, grid, w, dopt));
-    const auto model = std::make_shared<const obs::JourdainKalmanModel>(p, ModelConfig{}, imu, wk);
     const State X0 = obs::paper_initial_estimate(p, s.speed);
-    const Eigen::MatrixXd P0 = obs::nominal_state_scale(p).cwiseAbs2().asDiagonal();  // the suite's prior
-    obs::EkfObserver ekf(obs::ExtendedKalmanFilter(model, X0, P0));
+    const std::unique_ptr<obs::Observer> ref = reference(p, X0), cand = candidate(p, X0);
     const State scale = nominal_scales(p, s.speed);
     const double window = std::min(s.estimation.final_window, rec.samples.back().t - rec.samples.front().t);
     ++seed;
     bridge::SensorNoise noise_s(stream, s.sample_rate, seed), noise_e(stream, s.sample_rate, seed);  // one realisation
     const auto y = runs::measurements(rec);
-    const bridge::EstimationResult es = bridge::run_estimation(rec, y, sched, noise_s, X0, window, scale);
-    const bridge::EstimationResult ee = bridge::run_estimation(rec, y, ekf, noise_e, X0, window, scale);
+    const bridge::EstimationResult es = bridge::run_estimation(rec, y, *ref, noise_s, X0, window, scale);
+    const bridge::EstimationResult ee = bridge::run_estimation(rec, y, *cand, noise_e, X0, window, scale);
     double norm_s = 0.0, norm_e = 0.0, var_norm = 0.0;  // ||W s||^2 of each, variance of their difference
     for (int i = 0; i < ix::n; ++i) {
       if (i == ix::psi) continue;
       const WindowMean a = window_mean(es, X, i), b = window_mean(ee, X, i);
       const double allowance = 3.0 * std::hypot(a.se, b.se);
-      BOOST_TEST_MESSAGE(name << " " << kStateNames[i] << " [" << kStateUnits[i] << "]: schedule " << a.mean
-                              << " (se " << a.se << "), EKF " << b.mean << " (se " << b.se << ")");
+      BOOST_TEST_MESSAGE(labels << " " << name << " " << kStateNames[i] << " [" << kStateUnits[i] << "]: " << a.mean
+                                << " (se " << a.se << ") / " << b.mean << " (se " << b.se << ")");
       if (std::find(skip.begin(), skip.end(), i) == skip.end())
         BOOST_CHECK_MESSAGE(std::abs(b.mean) <= std::abs(a.mean) + allowance,
-                            name << " " << kStateNames[i] << ": EKF static error " << b.mean << " vs schedule "
-                                 << a.mean << " + " << allowance);
+                            labels << " " << name << " " << kStateNames[i] << ": static error " << b.mean << " vs "
+                                   << a.mean << " + " << allowance);
       norm_s += std::pow(a.mean / scale(i), 2);
       norm_e += std::pow(b.mean / scale(i), 2);
       var_norm += std::pow(a.se / scale(i), 2) + std::pow(b.se / scale(i), 2);
     }
-    BOOST_TEST_MESSAGE(name << ": ||W s|| schedule " << std::sqrt(norm_s) << ", EKF " << std::sqrt(norm_e));
-    BOOST_CHECK_LE(std::sqrt(norm_e), std::sqrt(norm_s) + 3.0 * std::sqrt(var_norm));
+    BOOST_TEST_MESSAGE(labels << " " << name << ": ||W s|| " << std::sqrt(norm_s) << " / " << std::sqrt(norm_e));
+    if (norm) BOOST_CHECK_LE(std::sqrt(norm_e), std::sqrt(norm_s) + 3.0 * std::sqrt(var_norm));
   }
+}
+void compare_at_design_speeds(const SensorSet& stream, const std::vector<int>& skip) {
+  compare_at_design_speeds(stream, make_schedule, make_ekf, "schedule / EKF", skip);
 }
 
 }  // namespace
@@ -143,4 +208,25 @@ BOOST_AUTO_TEST_CASE(without_biases_every_state_is_no_worse) {
   SensorSet imu = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
   for (ChannelSpec& c : imu.channels) c.bias = 0.0;
   compare_at_design_speeds(imu, {});
+}
+
+// The must itself: the EKF with the IMU-bias states (the suite's ekf+aug) against the scheduled
+// observer on the suite's stream (noise and bias): every state but psi, the longitudinal channel
+// included, and the norm.
+BOOST_AUTO_TEST_CASE(ekf_with_bias_states_no_worse_than_the_schedule_on_matched) {
+  compare_at_design_speeds(imu_set(), make_schedule, make_ekf_aug, "schedule / EKF+aug", {});
+}
+
+// The same with the biases alone (white noise off): the deterministic bias response, allowance
+// only the window's ripple.
+BOOST_AUTO_TEST_CASE(ekf_with_bias_states_bias_response_no_worse_than_the_schedule) {
+  SensorSet imu = imu_set();
+  for (ChannelSpec& c : imu.channels) c.noise_density = 0.0;
+  compare_at_design_speeds(imu, make_schedule, make_ekf_aug, "schedule / EKF+aug (bias only)", {});
+}
+
+// Like for like: the EKF with bias states against the augmented scheduled Luenberger observer
+// imu+aug on the suite's stream.
+BOOST_AUTO_TEST_CASE(ekf_with_bias_states_against_the_augmented_schedule) {
+  compare_at_design_speeds(imu_set(), make_imu_aug, make_ekf_aug, "imu+aug / EKF+aug", {});
 }

@@ -143,7 +143,7 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
           BOOST_CHECK_MESSAGE(v.contains(key) && v[key].is_number(), state << "." << key);
       const std::string setting = m["setting"].get<std::string>();
       // The Kalman filters report their NEES (a fraction and a positive mean); the others none.
-      const bool kalman = setting == "ekf" || setting == "ukf";
+      const bool kalman = setting == "ekf" || setting == "ukf" || setting == "ekf+aug" || setting == "ukf+aug";
       BOOST_CHECK_EQUAL(m.contains("nees_inside_95"), kalman);
       if (kalman) {
         BOOST_CHECK_GE(m["nees_inside_95"].get<double>(), 0.0);
@@ -200,7 +200,7 @@ BOOST_AUTO_TEST_CASE(observer_benchmark_report) {
   o.report = suite::Report::observers;
   const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
   BOOST_REQUIRE_EQUAL(r.scenarios.size(), 1u);
-  BOOST_REQUIRE_EQUAL(r.scenarios[0].runs.size(), 5u);
+  BOOST_REQUIRE_EQUAL(r.scenarios[0].runs.size(), suite::observer_settings().size());
   const std::string report = read_text(fs::path(o.out_dir) / "report.md");
   const auto summary = report.find("## Summary"), first = report.find("## straight_50kph");
   BOOST_REQUIRE(summary != std::string::npos && first != std::string::npos);
@@ -210,7 +210,8 @@ BOOST_AUTO_TEST_CASE(observer_benchmark_report) {
   for (const char* name : {"fixed", "imu", "extended", "ekf", "ukf"})
     BOOST_CHECK_MESSAGE(report.find("| " + plant + " | " + name + " |") != std::string::npos, name);
   for (const auto& run : r.scenarios[0].runs) {
-    BOOST_CHECK_EQUAL(run.has_nees, run.setting == suite::Setting::ekf || run.setting == suite::Setting::ukf);
+    BOOST_CHECK_EQUAL(run.has_nees, run.setting == suite::Setting::ekf || run.setting == suite::Setting::ukf ||
+                                        run.setting == suite::Setting::ekf_aug || run.setting == suite::Setting::ukf_aug);
     BOOST_CHECK_GT(run.cpu_per_update, 0.0);
   }
   BOOST_CHECK(report.find("### Peak error over the run") != std::string::npos);

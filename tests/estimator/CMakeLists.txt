@@ -19,6 +19,7 @@ moto_add_test(NAME state_scales_test SOURCES state_scales_test.cpp LIBS moto::es
 moto_add_test(NAME ekf_test SOURCES observer/ekf_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME ukf_test SOURCES observer/ukf_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME kalman_model_test SOURCES observer/kalman_model_test.cpp LIBS moto::estimator_io)
+moto_add_test(NAME kalman_augmented_test SOURCES observer/kalman_augmented_test.cpp LIBS moto::estimator_io)
 
 moto_add_test(NAME model_data_test SOURCES model_data_test.cpp reference/jourdain_reference.cpp LIBS moto::estimator_io)
 moto_add_test(NAME jacobian_test SOURCES jacobian_test.cpp reference/jourdain_reference.cpp LIBS moto::estimator_io)

@@ -12,6 +12,9 @@
 #include "moto/estimator/observer/kalman_observer.hpp"
 #include "moto/estimator/observer/observability_report.hpp"
 #include "moto/estimator/units.hpp"
+#include "moto/io/augmentation_loader.hpp"
+#include "moto/io/input_error.hpp"
+#include "moto/io/path_resolve.hpp"
 
 namespace moto::suite {
 
@@ -71,6 +74,19 @@ std::unique_ptr<obs::Observer> make_ukf(const ObserverInputs& in, std::string& d
   d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kKalmanText;
   return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
 }
+const char* kKalmanAugText =
+    ", plus the IMU biases as random-walk states (data/augmentation/kalman_imu_bias.toml: q = B^2 / T_B from the "
+    "parts' bias instability, prior sigma the zero-offset bound; docs/observer.md sec. 10.8)";
+std::unique_ptr<obs::Observer> make_ekf_aug(const ObserverInputs& in, std::string& d) {
+  d = std::string("extended Kalman filter") + kKalmanText + kKalmanAugText;
+  const Eigen::VectorXd x0 = (Eigen::VectorXd(in.designs.P0_aug.rows()) << in.X0, Eigen::VectorXd::Zero(in.designs.P0_aug.rows() - ix::n)).finished();
+  return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(in.designs.kalman_aug, x0, in.designs.P0_aug));
+}
+std::unique_ptr<obs::Observer> make_ukf_aug(const ObserverInputs& in, std::string& d) {
+  d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kKalmanText + kKalmanAugText;
+  const Eigen::VectorXd x0 = (Eigen::VectorXd(in.designs.P0_aug.rows()) << in.X0, Eigen::VectorXd::Zero(in.designs.P0_aug.rows() - ix::n)).finished();
+  return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman_aug, x0, in.designs.P0_aug));
+}
 std::string augmented_text(const std::vector<obs::AugmentedDesign>& ds) {
   std::ostringstream rate;
   rate.precision(4);
@@ -98,6 +114,14 @@ void design_imu(VehicleDesigns& d, const VehicleParams& p, const SensorSet& imu_
   // drag and rolling loads, 40..100 N) at about one standard deviation (a tenth of it would
   // make the filters 4..8 sigma sure of wrong forces at t_0; docs/observer.md sec. 10.7).
   d.P0 = obs::nominal_state_scale(p).cwiseAbs2().asDiagonal();
+  // ekf+aug, ukf+aug: the same model and noise plus the IMU biases, and the same prior rule with
+  // each bias's zero-offset bound as its standard deviation (docs/observer.md sec. 10.8).
+  const io::PathLookup file = io::find_upwards_from_cwd(kalman_bias_augmentation_file);
+  if (!file.found)
+    throw InputError(kalman_bias_augmentation_file, "", "Kalman bias augmentation not found in the working directory or any parent");
+  const obs::Augmentation aug = io::load_augmentation(*file.found);
+  d.kalman_aug = std::make_shared<const obs::AugmentedJourdainKalmanModel>(p, ModelConfig{}, imu_set, kalman_w, aug);
+  d.P0_aug = obs::augmented_prior_scale(p, aug).cwiseAbs2().asDiagonal();
 }
 
 /// The fixed IMU gain at the scenario's design speed (settings fixed, extended), once per speed.
@@ -120,6 +144,8 @@ const SettingSpec kTable[] = {
     {Setting::extended_imu, "extended", true, make_extended_imu},
     {Setting::paper_aug, "paper+aug", false, make_paper_aug},
     {Setting::imu_aug, "imu+aug", true, make_imu_aug},
+    {Setting::ekf_aug, "ekf+aug", true, make_ekf_aug},
+    {Setting::ukf_aug, "ukf+aug", true, make_ukf_aug},
 };
 
 }  // namespace
@@ -146,12 +172,13 @@ const char* to_string(Setting s) { return setting_spec(s).name; }
 
 const std::vector<Setting>& paper_settings() {
   static const std::vector<Setting> s{Setting::paper,     Setting::corrected, Setting::imu,    Setting::ekf,
-                                      Setting::ukf,       Setting::paper_aug, Setting::imu_aug};
+                                      Setting::ukf,       Setting::paper_aug, Setting::imu_aug, Setting::ekf_aug,
+                                      Setting::ukf_aug};
   return s;
 }
 const std::vector<Setting>& observer_settings() {
-  static const std::vector<Setting> s{Setting::fixed_imu, Setting::imu, Setting::extended_imu, Setting::ekf,
-                                      Setting::ukf};
+  static const std::vector<Setting> s{Setting::fixed_imu, Setting::imu,     Setting::extended_imu, Setting::ekf,
+                                      Setting::ukf,       Setting::ekf_aug, Setting::ukf_aug};
   return s;
 }
 
@@ -200,7 +227,8 @@ ImuSettingObservers::ImuSettingObservers(const std::vector<rider::Scenario>& sce
   for (Setting s : settings) {
     if (!setting_spec(s).imu || s == Setting::imu_aug)
       throw std::invalid_argument(std::string("observer setting '") + to_string(s) +
-                                  "' is not an IMU setting without augmentation; allowed: imu, ekf, ukf, fixed, extended");
+                                  "' is not an IMU setting without an augmented Luenberger design; allowed: imu, ekf, ukf, fixed, extended, "
+                                  "ekf+aug, ukf+aug");
     fixed_gain = fixed_gain || s == Setting::fixed_imu || s == Setting::extended_imu;
   }
   std::vector<double> grid;

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "moto/estimator/observer/augmentation.hpp"
+#include "moto/estimator/observer/kalman_augmented_model.hpp"
 #include "moto/estimator/observer/kalman_model.hpp"
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/observer/schedule.hpp"
@@ -24,10 +25,18 @@ struct VehicleDesigns {
   obs::GainSchedule schedule_paper, schedule_imu;   ///< corrected profile
   std::shared_ptr<const obs::JourdainKalmanModel> kalman;  ///< IMU set, corrected profile, the Kalman weights' Q, R
   Eigen::MatrixXd P0;  ///< 14 x 14 prior covariance of the Kalman filters [state units^2]
+  /// Settings ekf+aug, ukf+aug: the Kalman model with the IMU-bias states of
+  /// data/augmentation/kalman_imu_bias.toml and its (14 + k) x (14 + k) prior, diag(N^2, b_max^2)
+  /// (augmented_prior_scale, docs/observer.md sec. 10.8).
+  std::shared_ptr<const obs::AugmentedJourdainKalmanModel> kalman_aug;
+  Eigen::MatrixXd P0_aug;
   /// Settings paper+aug, imu+aug: discrete augmented designs at the sensor rate, one per schedule
   /// speed, corrected profile (docs/observer.md sec. 11).
   std::vector<obs::AugmentedDesign> aug_paper, aug_imu;
 };
+
+/// The augmentation of the settings ekf+aug, ukf+aug (the filters' physical bias model).
+constexpr const char* kalman_bias_augmentation_file = "data/augmentation/kalman_imu_bias.toml";
 
 /// Design speed key: the speed in mm/s.
 long speed_key(double V);
@@ -49,7 +58,7 @@ struct SettingSpec {
 
 /// The table row of a setting.
 const SettingSpec& setting_spec(Setting s);
-/// The table row named `name` ("paper", ..., "imu+aug"), or nullptr.
+/// The table row named `name` ("paper", ..., "ukf+aug"), or nullptr.
 const SettingSpec* find_setting(const std::string& name);
 /// Every setting's name, in table order (for "allowed: ..." lists).
 std::vector<std::string> setting_names();
@@ -58,7 +67,8 @@ std::vector<std::string> setting_names();
 /// fixed gains once per design speed, from the Luenberger weights `w`), the Kalman model (from
 /// `kalman_w`: the process and measurement noise of the filters, data/weights/kalman.toml by
 /// default, docs/observer.md sec. 10.7) and the augmented schedules of the disturbance states
-/// paper_aug (paper set) and imu_aug (IMU set); progress through `say`.
+/// paper_aug (paper set) and imu_aug (IMU set), and the Kalman model with the IMU-bias states
+/// (kalman_bias_augmentation_file, found upwards from the working directory); progress through `say`.
 void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOptions& opt, const SensorSet& paper_set,
                 const SensorSet& imu_set, const obs::Augmentation& paper_aug, const obs::Augmentation& imu_aug,
                 const obs::DesignWeights& w, const obs::DesignWeights& kalman_w,

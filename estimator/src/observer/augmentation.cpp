@@ -37,8 +37,59 @@ const KindInfo& info(Disturbance k) {
   throw std::invalid_argument("unknown disturbance kind");
 }
 
-/// Output row of the channel a bias or scale factor acts on, -1 if the set has none.
-int channel_row(const SensorSet& set, Disturbance k) {
+/// Force state F_kx and weight of each share of a unit resistance: one tyre, or both split as the
+/// static loads of eq. (10).
+struct Share {
+  int j;
+  double w;
+};
+int resistance_shares(const VehicleParams& p, Disturbance k, Share out[2]) {
+  if (k == Disturbance::resistance_front || k == Disturbance::resistance_rear) {
+    out[0] = {k == Disturbance::resistance_front ? ix::F_fx : ix::F_rx, 1.0};
+    return 1;
+  }
+  const StaticLoads loads = static_loads(p);
+  const double wf = loads.F_fz / (loads.F_fz + loads.F_rz), wr = 1.0 - wf;
+  out[0] = {ix::F_fx, wf};
+  out[1] = {ix::F_rx, wr};
+  return 2;
+}
+
+/// State column of a unit resistance force at tyre F_x state j (F_fx or F_rx): -A(:, j) on the
+/// speed rows (the force acts where F_j acts, along t, in both profiles at straight running), none
+/// on the force-rate rows.
+State resistance_state_column(const Eigen::Matrix<double, ix::n, ix::n>& A, int j) {
+  State e = -A.col(j);
+  e.segment<4>(ix::F_fx).setZero();
+  return e;
+}
+
+/// Output column f = dg/dX_dot e of that state column e, exact through the output map at X.
+Eigen::VectorXd resistance_output_column(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set,
+                                         const State& X, int j, const State& e) {
+  Linearization with, without;
+  with.A.setZero();
+  with.A.col(j) = e;
+  with.B.setZero();
+  with.h0.setZero();
+  without = with;
+  without.A.setZero();
+  const OutputLinearization a = outputs_from_linearization(p, cfg, set, X, with);
+  const OutputLinearization b = outputs_from_linearization(p, cfg, set, X, without);
+  return a.C.col(j) - b.C.col(j);
+}
+
+}  // namespace
+
+const char* to_string(Disturbance k) { return info(k).name; }
+const char* unit_of(Disturbance k) { return info(k).unit; }
+double nominal_scale(Disturbance k) { return info(k).scale; }
+
+bool is_resistance(Disturbance k) {
+  return k == Disturbance::resistance_front || k == Disturbance::resistance_rear || k == Disturbance::resistance_total;
+}
+
+int disturbance_channel(const SensorSet& set, Disturbance k) {
   auto find = [&](Channel a, Channel b) {
     for (int i = 0; i < set.size(); ++i)
       if (set.channels[static_cast<std::size_t>(i)].channel == a || set.channels[static_cast<std::size_t>(i)].channel == b)
@@ -58,30 +109,35 @@ int channel_row(const SensorSet& set, Disturbance k) {
   }
 }
 
-/// State column e and output column f of a unit resistance force at tyre F_x state j (F_fx or
-/// F_rx): -A(:, j) on the speed rows (the force acts where F_j acts, along t, in both profiles at
-/// straight running), none on the force-rate rows; f = dg/dX_dot e, exact through the output map.
-void resistance_columns(const VehicleParams& p, const ObserverDesign& d, int j, Eigen::VectorXd& e,
-                        Eigen::VectorXd& f) {
-  e = -d.A.col(j);
-  e.segment<4>(ix::F_fx).setZero();
-  Linearization with, without;
-  with.A.setZero();
-  with.A.col(j) = e;
-  with.B.setZero();
-  with.h0.setZero();
-  without = with;
-  without.A.setZero();
-  const OutputLinearization a = outputs_from_linearization(p, d.cfg, d.sensors, d.X_star, with);
-  const OutputLinearization b = outputs_from_linearization(p, d.cfg, d.sensors, d.X_star, without);
-  f = a.C.col(j) - b.C.col(j);
+Eigen::Matrix<double, ix::n, 1> disturbance_state_column(const VehicleParams& p, Disturbance kind,
+                                                         const Eigen::Matrix<double, ix::n, ix::n>& A) {
+  if (!is_resistance(kind)) return State::Zero();
+  Share sh[2] = {{ix::F_fx, 0.0}, {ix::F_rx, 0.0}};
+  const int n = resistance_shares(p, kind, sh);
+  State e = sh[0].w * resistance_state_column(A, sh[0].j);
+  if (n == 2) e += sh[1].w * resistance_state_column(A, sh[1].j);
+  return e;
 }
 
-}  // namespace
-
-const char* to_string(Disturbance k) { return info(k).name; }
-const char* unit_of(Disturbance k) { return info(k).unit; }
-double nominal_scale(Disturbance k) { return info(k).scale; }
+Eigen::VectorXd disturbance_output_column(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set,
+                                          const State& X, Disturbance kind, const Eigen::Matrix<double, ix::n, ix::n>& A,
+                                          const Eigen::VectorXd& y) {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(set.size());
+  if (is_resistance(kind)) {  // dg/dX_dot e of each share
+    Share sh[2] = {{ix::F_fx, 0.0}, {ix::F_rx, 0.0}};
+    const int n = resistance_shares(p, kind, sh);
+    f = sh[0].w * resistance_output_column(p, cfg, set, X, sh[0].j, resistance_state_column(A, sh[0].j));
+    if (n == 2) f += sh[1].w * resistance_output_column(p, cfg, set, X, sh[1].j, resistance_state_column(A, sh[1].j));
+    return f;
+  }
+  const int row = disturbance_channel(set, kind);
+  if (row < 0)
+    throw std::invalid_argument(std::string("augmentation: ") + to_string(kind) + " has no channel in sensor set '" +
+                                set.name + "'");
+  const bool scale = kind == Disturbance::wheel_scale_front || kind == Disturbance::wheel_scale_rear;
+  f(row) = scale ? y(row) : 1.0;  // y = (1 + s) y_i, or y + b
+  return f;
+}
 
 Disturbance parse_disturbance(const std::string& name) {
   std::string all;
@@ -106,7 +162,6 @@ AugmentedModel augment(const VehicleParams& p, const ObserverDesign& d, const Au
   a.Q.topLeftCorner(n0, n0) = d.Q;
   a.state_scale.resize(n);
   a.state_scale.head(n0) = nominal_state_scale(p);
-  const StaticLoads loads = static_loads(p);
   for (int i = 0; i < k; ++i) {
     const DisturbanceSpec& s = aug.states[static_cast<std::size_t>(i)];
     const int c = n0 + i;
@@ -117,24 +172,8 @@ AugmentedModel augment(const VehicleParams& p, const ObserverDesign& d, const Au
     a.A(c, c) = s.time_constant > 0.0 ? -1.0 / s.time_constant : 0.0;  // Gauss-Markov or random walk
     a.Q(c, c) = s.process_weight;
     a.state_scale(c) = nominal_scale(s.kind);
-    Eigen::VectorXd e = Eigen::VectorXd::Zero(n0), f = Eigen::VectorXd::Zero(m);
-    if (s.kind == Disturbance::resistance_front || s.kind == Disturbance::resistance_rear) {
-      resistance_columns(p, d, s.kind == Disturbance::resistance_front ? ix::F_fx : ix::F_rx, e, f);
-    } else if (s.kind == Disturbance::resistance_total) {  // split as the static loads, eq. (10)
-      Eigen::VectorXd ef, ff, er, fr;
-      resistance_columns(p, d, ix::F_fx, ef, ff);
-      resistance_columns(p, d, ix::F_rx, er, fr);
-      const double wf = loads.F_fz / (loads.F_fz + loads.F_rz), wr = 1.0 - wf;
-      e = wf * ef + wr * er;
-      f = wf * ff + wr * fr;
-    } else {
-      const int row = channel_row(d.sensors, s.kind);
-      if (row < 0)
-        throw std::invalid_argument(std::string("augmentation: ") + to_string(s.kind) + " has no channel in sensor set '" +
-                                    d.sensors.name + "'");
-      const bool scale = s.kind == Disturbance::wheel_scale_front || s.kind == Disturbance::wheel_scale_rear;
-      f(row) = scale ? d.y_star(row) : 1.0;  // y = (1 + s) y* linearized, or y + b
-    }
+    const State e = disturbance_state_column(p, s.kind, d.A);  // docs/observer.md sec. 11, table
+    const Eigen::VectorXd f = disturbance_output_column(p, d.cfg, d.sensors, d.X_star, s.kind, d.A, d.y_star);
     a.A.block(0, c, n0, 1) = e;
     a.C.col(c) = f;
   }

@@ -12,19 +12,21 @@ template <class Filter>
 KalmanObserver<Filter>::KalmanObserver(Filter filter)
     : filter_(std::move(filter)), P0_(filter_.covariance()), dt_(filter_.model().dt()),
       outputs_(filter_.model().outputs()) {
-  if (filter_.model().states() != ix::n || filter_.model().inputs() != iu::n)
+  if (filter_.model().states() < ix::n || filter_.model().inputs() != iu::n)
     throw std::invalid_argument("Kalman observer: the model has " + std::to_string(filter_.model().states()) +
                                 " states and " + std::to_string(filter_.model().inputs()) +
-                                " inputs; a runtime observer needs 14 and 4");
-  X_hat_ = filter_.estimate();
-  P_ = P0_;
+                                " inputs; a runtime observer needs 14 (plus augmentation states) and 4");
+  d0_ = filter_.estimate().tail(filter_.model().states() - ix::n);
+  X_hat_ = filter_.estimate().head(ix::n);
+  P_ = P0_.topLeftCorner(ix::n, ix::n);
 }
 
 template <class Filter>
 void KalmanObserver<Filter>::step(const SensorSample& s) {
   const Eigen::VectorXd u = s.u;
-  X_hat_ = filter_.step(u, s.y);  // prediction with the u_{k-1} the filter holds (k >= 1), update with y_k, u_k
-  P_ = filter_.covariance();
+  const Eigen::VectorXd& x = filter_.step(u, s.y);  // prediction with the u_{k-1} the filter holds (k >= 1), update with y_k, u_k
+  X_hat_ = x.head(ix::n);
+  P_ = filter_.covariance().topLeftCorner(ix::n, ix::n);
 }
 
 template <class Filter>
@@ -37,9 +39,11 @@ void KalmanObserver<Filter>::advance(const SensorSample&, const SensorSample& s,
 
 template <class Filter>
 void KalmanObserver<Filter>::restart(const State& X_hat_0) {
-  filter_.reset(X_hat_0, P0_);  // no prediction before the next update
+  Eigen::VectorXd x0(P0_.rows());
+  x0 << X_hat_0, d0_;
+  filter_.reset(x0, P0_);  // no prediction before the next update
   X_hat_ = X_hat_0;
-  P_ = P0_;
+  P_ = P0_.topLeftCorner(ix::n, ix::n);
 }
 
 template class KalmanObserver<ExtendedKalmanFilter>;

@@ -32,11 +32,11 @@ namespace moto::suite {
 ///    states of data/augmentation/{paper,imu}_aug.toml (docs/observer.md sec. 11), `corrected`
 ///    profile, scheduled discrete augmented observer at the sensor rate; imu+aug with noise and bias.
 /// Every IMU setting of a run sees the same noise realisation (seeded by scenario, plant and "imu").
-enum class Setting { paper, corrected, imu, ekf, ukf, fixed_imu, extended_imu, paper_aug, imu_aug };
+enum class Setting { paper, corrected, imu, ekf, ukf, fixed_imu, extended_imu, paper_aug, imu_aug, ekf_aug, ukf_aug };
 const char* to_string(Setting);
-/// `moto paper`: paper, corrected, imu, ekf, ukf, paper+aug, imu+aug.
+/// `moto paper`: paper, corrected, imu, ekf, ukf, paper+aug, imu+aug, ekf+aug, ukf+aug.
 const std::vector<Setting>& paper_settings();
-/// `moto observers`: fixed, imu (scheduled), extended, ekf, ukf: the observers side by side on the IMU set.
+/// `moto observers`: fixed, imu (scheduled), extended, ekf, ukf, ekf+aug, ukf+aug: the observers side by side on the IMU set.
 const std::vector<Setting>& observer_settings();
 
 /// Which report the suite writes: the paper's (claims, per-state tables, all states) or the

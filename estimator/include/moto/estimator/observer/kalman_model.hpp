@@ -184,6 +184,8 @@ class JourdainKalmanModel final : public KalmanModel {
   Model model_;       ///< the model constants of (p_, cfg_), derived once for every evaluation of h and its Jacobian
   Eigen::MatrixXd Q_, Rd_;
 
+  friend class AugmentedJourdainKalmanModel;  // evaluates h, its Jacobian and Q on this model (kalman_augmented_model.hpp)
+
   /// A, B, h0 at (x, u) on model_; with `out`, also y0, C, D of the sensor set.
   void jacobian_pass(const State& x, const Input& u, Linearization& lin, OutputLinearization* out) const;
 };

@@ -2,13 +2,15 @@
 // and clock as every other observer, so the suite and the CLI run them through one interface.
 // docs/observer.md sec. 5 and 10.
 //
-// Equation: the filter's own recursion on its KalmanModel (ekf.hpp / ukf.hpp), 14 states of
-// eq. (3e), 4 inputs [N m]:
+// Equation: the filter's own recursion on its KalmanModel (ekf.hpp / ukf.hpp), the 14 states of
+// eq. (3e) followed by k >= 0 augmentation states (kalman_augmented_model.hpp), 4 inputs [N m]:
 //   k = 0:   x_{0|0} = update of the prior (X_hat_0, P0) with y_0 (modelled with u_0)
 //   k >= 1:  prediction over [t_{k-1}, t_k) with u_{k-1}, update with y_k modelled with u_k
 // Inputs: SensorSample (t_k, u_k, y_k); t_k - t_{k-1} must equal the model's dt to kRelJitter.
-// Outputs: estimate() = x_{k|k}; covariance() = P_{k|k} [state units^2]; gain_speed() = the
-//   estimated v_x [m/s] (the filter is relinearized at its estimate every sample).
+// Outputs: estimate() = the 14 states of x_{k|k}; covariance() = their 14 x 14 block of P_{k|k}
+//   [state units^2] (the run loop's NEES has 14 dof for every filter); disturbances() = the k
+//   augmentation states; gain_speed() = the estimated v_x [m/s] (relinearized every sample).
+// reset(X_hat_0): the prior [X_hat_0; d_0] with the construction's P0 and disturbance prior d_0.
 // Timing: SampleUse::current (observer.hpp).
 // Copy semantics: the filter shares its constant model (shared_ptr); a copy forks the estimate,
 //   the covariance and the clock.
@@ -28,8 +30,8 @@ class KalmanObserver final : public Observer {
   /// Accepted |t_k - t_{k-1} - dt| / dt: the grid of a synthetic or recorded stream at the model's rate.
   static constexpr double kRelJitter = 1e-9;
 
-  /// filter: constructed with its prior (x0 = X_hat_0, P0); P0 is kept for reset(). The model must
-  /// have 14 states and 4 inputs. Throws std::invalid_argument otherwise.
+  /// filter: constructed with its prior (x0 = [X_hat_0; d_0], P0); P0 and d_0 are kept for reset().
+  /// The model must have 14 + k states (k >= 0) and 4 inputs. Throws std::invalid_argument otherwise.
   explicit KalmanObserver(Filter filter);
   const State& estimate() const override { return X_hat_; }
   double gain_speed() const override { return X_hat_(ix::v_x); }
@@ -37,6 +39,8 @@ class KalmanObserver final : public Observer {
   SampleUse sample_use() const override { return SampleUse::current; }
   const Eigen::MatrixXd* covariance() const override { return &P_; }
   const Filter& filter() const { return filter_; }
+  /// Augmentation-state estimates (k entries, units of the model's augmentation; empty for k = 0).
+  Eigen::VectorXd disturbances() const { return filter_.estimate().tail(filter_.model().states() - ix::n); }
 
  private:
   void start(const SensorSample& s) override { step(s); }
@@ -45,11 +49,12 @@ class KalmanObserver final : public Observer {
   void step(const SensorSample& s);
 
   Filter filter_;
-  Eigen::MatrixXd P0_;  ///< prior covariance, 14 x 14
+  Eigen::MatrixXd P0_;  ///< prior covariance, n x n (n = 14 + k)
+  Eigen::VectorXd d0_;  ///< prior of the k augmentation states
   double dt_;           ///< [s] the model's sample time
   int outputs_;
   State X_hat_;
-  Eigen::MatrixXd P_;   ///< P_{k|k}, 14 x 14
+  Eigen::MatrixXd P_;   ///< 14 x 14 block of P_{k|k}
 };
 
 extern template class KalmanObserver<ExtendedKalmanFilter>;
