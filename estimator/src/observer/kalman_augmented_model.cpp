@@ -75,6 +75,8 @@ void AugmentedJourdainKalmanModel::discretize(const Point& pt, const Eigen::Vect
   out.x_next.resize(n);
   if (!coupled_) {  // exact block decoupling (header): the base model's step, scalar steps for d
     detail::ExpDiscretization e;
+    // With the Gamma matrix asked for (sigma points) the vector Gamma h is not formed: x_next is then
+    // not the step (propagate_points forms it per point).
     detail::exp_discretize(pt.lin.A, detail::Mat14(base_.Q_), base_.dt(), gamma_matrix ? nullptr : &pt.lin.h0, e);
     out.x_next.head<ix::n>() = x.head<ix::n>() + e.Gamma_c;
     out.x_next.tail(k) = phi_.cwiseProduct(d);
@@ -121,13 +123,14 @@ void AugmentedJourdainKalmanModel::add_output_disturbances(const Eigen::VectorXd
 }
 
 void AugmentedJourdainKalmanModel::outputs_at(const Point& pt, const Eigen::VectorXd& x, Eigen::VectorXd& y,
-                                              Eigen::MatrixXd* C) const {
+                                              Eigen::MatrixXd* C, Eigen::MatrixXd* D) const {
   const int k = aug_.size();
   const State X = x.head<ix::n>();
   Linearization lin = pt.lin;
   lin.h0 = pt.Xd;  // g(X, h + E d): a resistance acts through X_dot
   const OutputLinearization o = outputs_from_linearization(p_, cfg_, set_, X, lin);
   y = o.y0;
+  if (D != nullptr) *D = o.D;  // dg/du through X_dot (the disturbances do not change it)
   if (C != nullptr) {
     C->resize(set_.size(), ix::n + k);
     C->leftCols(ix::n) = o.C;
@@ -145,8 +148,7 @@ void AugmentedJourdainKalmanModel::linearize(const Eigen::VectorXd& x, const Eig
   const Point pt = evaluate(x, u);  // one Jacobian evaluation for f, Phi, Qd and C
   discretize(pt, x, out, false, nullptr);
   Eigen::VectorXd y;
-  outputs_at(pt, x, y, &out.C);
-  out.D = Eigen::MatrixXd::Zero(set_.size(), iu::n);  // informational (kalman_model.hpp); u enters through y0
+  outputs_at(pt, x, y, &out.C, &out.D);
 }
 
 Eigen::VectorXd AugmentedJourdainKalmanModel::propagate(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
@@ -169,7 +171,7 @@ Eigen::MatrixXd AugmentedJourdainKalmanModel::process_covariance(const Eigen::Ve
 Eigen::VectorXd AugmentedJourdainKalmanModel::measure(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   Eigen::VectorXd y;
   if (coupled_) {
-    outputs_at(evaluate(x, u), x, y, nullptr);  // E(X) needs the Jacobian at X
+    outputs_at(evaluate(x, u), x, y, nullptr, nullptr);  // E(X) needs the Jacobian at X
     return y;
   }
   y = base_.measure(x.head<ix::n>(), u);
@@ -179,8 +181,7 @@ Eigen::VectorXd AugmentedJourdainKalmanModel::measure(const Eigen::VectorXd& x, 
 
 KalmanOutput AugmentedJourdainKalmanModel::output(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   KalmanOutput o;
-  outputs_at(evaluate(x, u), x, o.y0, &o.C);
-  o.D = Eigen::MatrixXd::Zero(set_.size(), iu::n);
+  outputs_at(evaluate(x, u), x, o.y0, &o.C, &o.D);
   return o;
 }
 
@@ -236,7 +237,7 @@ void AugmentedJourdainKalmanModel::continuous(const Eigen::VectorXd& x, const Ei
     A_a.block(0, ix::n + i, ix::n, 1) = disturbance_state_column(p_, aug_.states[static_cast<std::size_t>(i)].kind, pt.lin.A);
   A_a.bottomRightCorner(k, k) = lambda_.asDiagonal();
   Eigen::VectorXd y;
-  outputs_at(pt, x, y, &C_a);
+  outputs_at(pt, x, y, &C_a, nullptr);
 }
 
 Eigen::VectorXd augmented_prior_scale(const VehicleParams& p, const Augmentation& aug) {

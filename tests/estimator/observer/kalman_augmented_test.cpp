@@ -72,6 +72,9 @@ BOOST_AUTO_TEST_CASE(augmented_model_linearizes_to_the_augmented_pair) {
     BOOST_CHECK_LE(rel(A_a, am.A), 1e-12);
     BOOST_CHECK_LE(rel(C_a, am.C), 1e-12);
     BOOST_CHECK_EQUAL(m->coupled(), a == &imu_aug());
+    const obs::KalmanOutput o = m->output(x, d.u_star);  // C and the input Jacobian D of the same pair
+    BOOST_CHECK_LE(rel(o.C, am.C), 1e-12);
+    BOOST_CHECK_LE(rel(o.D, am.D), 1e-12);
     Eigen::MatrixXd Q_a = Eigen::MatrixXd::Zero(m->states(), m->states());
     Q_a.topLeftCorner(ix::n, ix::n) = obs::process_weights(kalman_weights());
     for (int i = 0; i < a->size(); ++i) Q_a(ix::n + i, ix::n + i) = a->states[static_cast<std::size_t>(i)].process_weight;

@@ -69,7 +69,8 @@ class AugmentedJourdainKalmanModel final : public KalmanModel {
   Point evaluate(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const;
   void discretize(const Point& pt, const Eigen::VectorXd& x, KalmanLinearization& out, bool gamma_matrix,
                   Eigen::MatrixXd* Gamma) const;
-  void outputs_at(const Point& pt, const Eigen::VectorXd& x, Eigen::VectorXd& y, Eigen::MatrixXd* C) const;
+  void outputs_at(const Point& pt, const Eigen::VectorXd& x, Eigen::VectorXd& y, Eigen::MatrixXd* C,
+                  Eigen::MatrixXd* D) const;
   void add_output_disturbances(const Eigen::VectorXd& d, Eigen::VectorXd& y) const;
 
   JourdainKalmanModel base_;
