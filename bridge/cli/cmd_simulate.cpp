@@ -43,14 +43,18 @@ struct SimulateArgs {
 void run_scenario(const SimulateArgs& a) {
   const rider::Scenario s = rider::load_scenario(a.scenario);
   const runs::PlantKind plant = a.engine == "simbody" ? runs::PlantKind::matched : runs::parse_plant_kind(a.engine);
+  if (a.integrator != "rk45" && plant != runs::PlantKind::jourdain)  // RunOptions::integrator
+    throw std::invalid_argument("--integrator " + a.integrator + ": scenario runs have an integrator choice on --engine "
+                                "jourdain only (the Simbody plants integrate with Simbody's own method)");
   io::check_output_not_input({"--out", a.out}, {{"--scenario", a.scenario}});
   std::error_code ec;
   std::filesystem::create_directories(a.out, ec);
   if (ec || !std::filesystem::is_directory(a.out))
     throw InputError("--out", "", a.out + ": cannot create the output directory" + (ec ? " (" + ec.message() + ")" : ""));
   const std::string log = (std::filesystem::path(a.out) / "truth.csv").string();
-  runs::RunOptions ro;  // the budget options reach the Simbody plants too (docs/reliability.md sec. 2)
+  runs::RunOptions ro;  // the budget options reach every plant (docs/reliability.md sec. 2)
   ro.budgets = {a.budgets.max_evaluations_per_second, a.budgets.max_evaluations, a.budgets.max_wall_seconds};
+  ro.integrator = parse_integrator(a.integrator);
   const runs::RunRecord r = runs::run_plant(plant, s, ro);
   runs::write_truth_log(log, r);
   const runs::RunStatus& status = r.status;

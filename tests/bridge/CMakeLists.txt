@@ -6,6 +6,8 @@ moto_add_test(NAME rider_test SOURCES rider_test.cpp LIBS moto::rider moto::runs
 moto_add_test(NAME scenario_rider_test SOURCES scenario_rider_test.cpp LIBS moto::rider)
 moto_add_test(NAME truth_log_test SOURCES truth_log_test.cpp LIBS moto::runs)
 moto_add_test(NAME run_record_test SOURCES run_record_test.cpp LIBS moto::runs)
+# The jourdain plant's run options: budgets from RunOptions, the integrator choice.
+moto_add_test(NAME jourdain_plant_options_test SOURCES jourdain_plant_options_test.cpp LIBS moto::runs)
 if(MOTO_WITH_SIMBODY)
   # runs_test also recomputes measurements on sim::Plant itself (Simbody headers, -UNDEBUG).
   moto_add_test(NAME runs_test SOURCES runs_test.cpp LIBS moto::runs moto::reference_sim_internal)
@@ -89,6 +91,14 @@ add_test(NAME cli_campaign_bad_setting
           "-DPREFIX=moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_setting_campaign.toml: campaign.settings: 'ekff' is not a setting of the suite"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 if(MOTO_WITH_SIMBODY)  # moto crosscheck exists only with the Simbody plant
+  # Scenario runs: the integrator choice (RunOptions::integrator) is the jourdain plant's only.
+  foreach(engine matched realistic)
+    add_test(NAME cli_simulate_integrator_refused_${engine}
+      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+              "-DARGS=simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--engine|${engine}|--integrator|rosenbrock|--out|${out}/integrator_refused_${engine}"
+              "-DPREFIX=moto simulate: --integrator rosenbrock: " "-DCONTAINS=--engine jourdain"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  endforeach()
   add_test(NAME cli_usage_error_crosscheck_directory
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=crosscheck|--vehicle|${data}"
             "-DPREFIX=moto crosscheck: --vehicle: " -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
@@ -125,6 +135,11 @@ add_test(NAME cli_estimate_overflow_refused
           -DVEHICLE_OUT=${out}/overflow_log.csv -DOUT=${out}/overflow_est.csv -DMAX_SECONDS=30 -DEXPECT_RC=2
           "-DARGS=estimate|--vehicle|${veh}|--observer|${gain}|--log|@VEHICLE@|--out|${out}/overflow_est.csv"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
+# A scenario run on the jourdain plant with the stiff integrator: exit 0 (the integrators'
+# agreement: jourdain_plant_options_test).
+add_test(NAME cli_simulate_scenario_rosenbrock
+  COMMAND moto simulate --scenario ${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml --engine jourdain
+          --integrator rosenbrock --out ${out}/scenario_rosenbrock)
 # Stiff integrator (estimator/src/simulate_rosenbrock.cpp): the stiff damper that the default
 # refuses (its message names the remedy) runs to the end with --integrator rosenbrock, exit 0.
 add_test(NAME cli_stiff_damper_refusal_names_rosenbrock

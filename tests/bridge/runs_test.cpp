@@ -201,3 +201,15 @@ BOOST_AUTO_TEST_CASE(realistic_run_settles_before_the_log) {
   o.settle_time = 3.0;
   BOOST_CHECK_THROW(runs::RealisticPlant(o).run(replay, {}), std::invalid_argument);
 }
+
+// RunOptions::integrator is the jourdain plant's choice: the Simbody plants refuse another one
+// before they run (std::invalid_argument naming the integrator).
+BOOST_AUTO_TEST_CASE(simbody_plants_refuse_an_integrator_choice) {
+  const rider::Scenario s = lane_change();
+  runs::RunOptions o;
+  o.integrator = Integrator::rosenbrock;
+  for (runs::PlantKind k : {runs::PlantKind::matched, runs::PlantKind::realistic})
+    BOOST_CHECK_EXCEPTION(runs::run_plant(k, s, o), std::invalid_argument, [](const std::invalid_argument& e) {
+      return std::string(e.what()).find("integrator rosenbrock") != std::string::npos;
+    });
+}

@@ -19,10 +19,20 @@ Eigen::VectorXd jourdain_contacts(const VehicleParams& p, const ModelConfig& cfg
   return c;
 }
 
+SimOptions detail::jourdain_sim_options(const rider::Scenario& s, const RunOptions& opt) {
+  SimOptions so = s.sim_options();
+  so.integrator = opt.integrator;
+  so.max_evaluations_per_second = opt.budgets.max_evaluations_per_second;
+  so.max_evaluations = opt.budgets.max_evaluations;
+  so.max_wall_seconds = opt.budgets.max_wall_seconds;
+  return so;
+}
+
 RunRecord JourdainPlant::run(const rider::Scenario& s, const RunOptions& opt) const {
-  const Trajectory tr = noise_.enabled() ? detail::simulate_with_process_noise(s, cfg_, noise_)
+  const SimOptions so = detail::jourdain_sim_options(s, opt);
+  const Trajectory tr = noise_.enabled() ? detail::simulate_with_process_noise(s, cfg_, noise_, so)
                                          : simulate(s.vehicle, cfg_, rider::initial_state(s, cfg_),
-                                                    rider::make_policy(s, cfg_), s.sim_options());
+                                                    rider::make_policy(s, cfg_), so);
   RunRecord r;
   r.plant = PlantKind::jourdain;
   if (opt.sensors) r.sensors = *opt.sensors;

@@ -1,8 +1,10 @@
 // The jourdain plant with seeded process noise (jourdain_plant.hpp, JourdainProcessNoise): the
 // consistency run of the Kalman filters (docs/observer.md sec. 10.7).
+#include <chrono>
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <sstream>
 #include <string>
 
 #include "moto/estimator/equilibrium.hpp"
@@ -27,11 +29,25 @@ Eigen::VectorXd standard_normal(std::mt19937_64& rng, int n) {
   }
   return xi;
 }
+
+/// The run's step and wall budgets (each interval's own simulate call checks them per interval
+/// only): "" while within them, else the message of moto::simulate's budgets at time t [s].
+std::string run_budget_exceeded(const SimOptions& so, long evaluations, std::chrono::steady_clock::time_point start,
+                                double t) {
+  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();  // [s]
+  std::ostringstream os;
+  if (evaluations > so.max_evaluations)
+    os << "step budget exceeded at t = " << t << " s: " << evaluations << " model evaluations (--max-evals "
+       << so.max_evaluations << ")";
+  else if (wall > so.max_wall_seconds)
+    os << "wall-clock budget exceeded at t = " << t << " s: " << wall << " s (--max-wall-seconds "
+       << so.max_wall_seconds << ")";
+  return os.str();
+}
 }  // namespace
 
 Trajectory simulate_with_process_noise(const rider::Scenario& s, const ModelConfig& cfg,
-                                       const JourdainProcessNoise& noise) {
-  const SimOptions so = s.sim_options();
+                                       const JourdainProcessNoise& noise, const SimOptions& so) {
   const double dt = so.sample_dt;  // [s] 1 / f_s
   const long N = std::lround(so.duration / dt);
   SimOptions one = so;
@@ -41,6 +57,7 @@ Trajectory simulate_with_process_noise(const rider::Scenario& s, const ModelConf
   std::mt19937_64 rng(noise.seed);
   Trajectory tr;
   FullState Z = rider::initial_state(s, cfg);
+  const auto start = std::chrono::steady_clock::now();
   for (long k = 0;; ++k) {
     const double t = static_cast<double>(k) * dt;
     const Input u = policy(t, Z);
@@ -50,9 +67,12 @@ Trajectory simulate_with_process_noise(const rider::Scenario& s, const ModelConf
     if (k == N) break;
     const Trajectory step = simulate(s.vehicle, cfg, Z, [&u](double, const FullState&) { return u; }, one);
     tr.rhs_evaluations += step.rhs_evaluations;
-    if (step.status != SimStatus::completed) {
-      tr.status = step.status;
-      tr.message = step.message + " (after t = " + std::to_string(t) + " s)";
+    std::string message = step.status == SimStatus::completed ? run_budget_exceeded(so, tr.rhs_evaluations, start, t + dt)
+                                                              : step.message + " (after t = " + std::to_string(t) + " s)";
+    if (!message.empty()) {
+      tr.status = step.status == SimStatus::completed ? SimStatus::integrator_failure : step.status;
+      tr.budget_exceeded = step.budget_exceeded || step.status == SimStatus::completed;
+      tr.message = std::move(message);
       break;
     }
     // w_k ~ N(0, Qd(X_k, u_k)), Qd = int_0^dt e^{A s} Q e^{A^T s} ds at A = dh/dX (X_k, u_k): the

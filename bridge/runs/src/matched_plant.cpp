@@ -50,7 +50,7 @@ bool ended(const rider::Scenario& s, const Sample& last, RunStatus& st) {
 
 RunRecord MatchedPlant::run(const rider::Scenario& s, const RunOptions& opt) const {
   const ModelConfig cfg;  // the matched plant: corrected profile, exact contact, body speeds
-  sim::MatchedSimulation simulator(s.vehicle, cfg, detail::simulator_options(s, settings_.accuracy, opt.budgets));
+  sim::MatchedSimulation simulator(s.vehicle, cfg, detail::simulator_options(s, settings_.accuracy, opt));
   RunRecord r;
   r.plant = PlantKind::matched;
   if (opt.sensors) r.sensors = *opt.sensors;

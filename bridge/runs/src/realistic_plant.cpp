@@ -90,7 +90,7 @@ RunRecord RealisticPlant::run(const rider::Scenario& s, const RunOptions& opt) c
   p.fall_roll = s.fall_roll;
   sim::RealisticConfig cfg = settings_.config;
   cfg.road = road_friction_for(s);
-  sim::RealisticSimulation simulator(p, cfg, detail::simulator_options(s, settings_.accuracy, opt.budgets));
+  sim::RealisticSimulation simulator(p, cfg, detail::simulator_options(s, settings_.accuracy, opt));
   const long n_settle = settle_samples(s, settings_.settle_time);  // samples run before the log
   const double t_settle = static_cast<double>(n_settle) / s.sample_rate;  // on the sample grid
   sim::RealisticStart start = simulator.straight_start(s.speed);

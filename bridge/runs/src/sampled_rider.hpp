@@ -16,7 +16,7 @@
 
 #include "moto/reference_sim/sim_types.hpp"  // Rider, SimulatorOptions
 #include "moto/rider/scenario.hpp"
-#include "moto/runs/plant.hpp"  // RunBudgets
+#include "moto/runs/plant.hpp"  // RunOptions
 #include "moto/runs/run_record.hpp"
 
 namespace moto::runs::detail {
@@ -71,7 +71,12 @@ class SampledRider {
 };
 
 /// The simulator grids of a scenario (control and sample period 1 / f_s) and the run's budgets.
-inline sim::SimulatorOptions simulator_options(const rider::Scenario& s, double accuracy, const RunBudgets& b) {
+/// Throws std::invalid_argument for an integrator choice (RunOptions::integrator: jourdain only).
+inline sim::SimulatorOptions simulator_options(const rider::Scenario& s, double accuracy, const RunOptions& opt) {
+  if (opt.integrator != Integrator::rk45)
+    throw std::invalid_argument(std::string("integrator ") + to_string(opt.integrator) +
+                                ": a choice of the jourdain plant only (the Simbody plants use Simbody's)");
+  const RunBudgets& b = opt.budgets;
   sim::SimulatorOptions so;
   so.accuracy = accuracy;
   so.max_evaluations_per_second = b.max_evaluations_per_second;

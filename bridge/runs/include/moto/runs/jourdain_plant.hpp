@@ -1,5 +1,5 @@
-// The `jourdain` plant: the scenario on the Jourdain model itself (moto::simulate, Odeint dopri5
-// at the scenario's tolerances), measured with moto::measure (y_k = g(X_k, h(X_k, u_k))). No
+// The `jourdain` plant: the scenario on the Jourdain model itself (moto::simulate at the
+// scenario's tolerances with RunOptions' integrator, default Odeint dopri5, and budgets), measured with moto::measure (y_k = g(X_k, h(X_k, u_k))). No
 // Simbody needed. Its ModelConfig is also the rider's design model. Optionally with seeded
 // process noise (JourdainProcessNoise): the consistency run of the Kalman filters.
 #pragma once
@@ -27,9 +27,13 @@ struct JourdainProcessNoise {
 };
 
 namespace detail {
-/// The scenario's trajectory with process noise (noise.enabled()), sampled as moto::simulate.
+/// The integrator options of a jourdain-plant run: the scenario's grid, duration, tolerances and
+/// fall bound (rider::Scenario::sim_options), opt's budgets and integrator.
+SimOptions jourdain_sim_options(const rider::Scenario& s, const RunOptions& opt);
+/// The scenario's trajectory with process noise (noise.enabled()), sampled as moto::simulate, with
+/// the options `so` (jourdain_sim_options); the step and wall budgets hold for the whole run.
 Trajectory simulate_with_process_noise(const rider::Scenario& s, const ModelConfig& cfg,
-                                       const JourdainProcessNoise& noise);
+                                       const JourdainProcessNoise& noise, const SimOptions& so);
 }  // namespace detail
 
 class JourdainPlant final : public Plant {

@@ -12,15 +12,17 @@
 #include <memory>
 
 #include "moto/estimator/sensors.hpp"
+#include "moto/estimator/simulate.hpp"
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/plant_kind.hpp"
 #include "moto/runs/run_record.hpp"
 
 namespace moto::runs {
 
-/// The budgets of a run on a Simbody plant (docs/reliability.md sec. 2; the Jourdain engine's
-/// three, SimOptions, with an evaluation = one Simbody realization). Exceeding one ends the run as
-/// integrator_failure with a message naming the budget and its `moto simulate` option.
+/// The budgets of a run on any plant (docs/reliability.md sec. 2): the Jourdain engine's three,
+/// SimOptions, with an evaluation = one model evaluation on the jourdain plant and one Simbody
+/// realization on the Simbody plants. Exceeding one ends the run as integrator_failure with a
+/// message naming the budget and its `moto simulate` option.
 struct RunBudgets {
   double max_evaluations_per_second = 1e6;  ///< stiffness guard: max(1000, this x sample period) per sample interval
   long max_evaluations = 100'000'000;       ///< step budget of the run (--max-evals)
@@ -32,9 +34,12 @@ struct RunOptions {
   /// When set, every sample carries y_k, the clean measurements of this set at (X_k, u_k)
   /// (run_record.hpp), from the plant's own kinematics. Not owned; must outlive the call.
   const SensorSet* sensors = nullptr;
-  /// Budgets of the Simbody plants (matched, realistic); the Jourdain plant takes its budgets
-  /// from the scenario's integrator options (rider::Scenario::sim_options).
+  /// Budgets of the run, on every plant (the scenario file sets none; defaults as SimOptions).
   RunBudgets budgets;
+  /// Integrator of the jourdain plant (simulate.hpp; default: Dormand-Prince, as open-loop
+  /// `moto simulate`). The Simbody plants integrate with Simbody's own method and refuse any
+  /// other choice than the default (std::invalid_argument).
+  Integrator integrator = Integrator::rk45;
 };
 
 class Plant {
