@@ -1,7 +1,8 @@
 // The `jourdain` plant: the scenario on the Jourdain model itself (moto::simulate at the
-// scenario's tolerances with RunOptions' integrator, default Odeint dopri5, and budgets), measured with moto::measure (y_k = g(X_k, h(X_k, u_k))). No
-// Simbody needed. Its ModelConfig is also the rider's design model. Optionally with seeded
-// process noise (JourdainProcessNoise): the consistency run of the Kalman filters.
+// scenario's tolerances, with RunOptions' integrator, default Odeint dopri5, and budgets), measured
+// with moto::measure (y_k = g(X_k, h(X_k, u_k))). No Simbody needed. Its ModelConfig is also the
+// rider's design model. Optionally with seeded process noise (JourdainProcessNoise): the
+// consistency run of the Kalman filters.
 #pragma once
 
 #include <cstdint>
