@@ -27,6 +27,7 @@ add_executable(moto
   cli/cmd_paper.cpp
   cli/cmd_campaign.cpp
   cli/output.cpp
+  cli/model_options.cpp
 )
 target_include_directories(moto PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_compile_definitions(moto PRIVATE MOTO_VERSION="${PROJECT_VERSION}")  # moto --version

@@ -1,10 +1,13 @@
-// `moto crosscheck --vehicle FILE [--scenario FILE] [--json]`: the Jourdain model against the
-// Simbody plant: instantaneous (random states) and trajectory (same rider, both engines).
+// `moto crosscheck --vehicle FILE [--scenario FILE] [--json] [--profile corrected] [--contact exact]
+//  [--tyre-law mfmc]`: the Jourdain model against the Simbody plant: instantaneous (random states)
+// and trajectory (same rider, both engines). The model options are the shared ones; the Simbody
+// plant models only their defaults, and other values are refused.
 #include <iomanip>
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
+#include "model_options.hpp"
 #include "output.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/reference_sim/crosscheck.hpp"
@@ -21,6 +24,7 @@ struct CrosscheckArgs {
   std::string scenario = "scenarios/lane_change_100kph.toml";
   int states = 200;
   bool json = false;
+  ModelConfig model;  // --profile, --contact, --tyre-law (model_options.hpp)
 };
 
 // Bounds: instantaneous 1e-9 (round-off through M^-1, cond(M) < 1e3, see
@@ -30,8 +34,9 @@ struct CrosscheckArgs {
 constexpr double kTrajectoryBound = 1e-6;
 
 void run_crosscheck(const CrosscheckArgs& a) {
+  require_plant_model(a.model, "crosscheck");
   const VehicleParams p = io::load_vehicle(a.vehicle);
-  const sim::CrosscheckResult inst = sim::crosscheck_instant(p, a.states);
+  const sim::CrosscheckResult inst = sim::crosscheck_instant(p, a.states);  // the plant's model: a.model, checked above
 
   rider::Scenario s = rider::load_scenario(a.scenario);
   s.vehicle = p;
@@ -92,6 +97,7 @@ void register_crosscheck(CLI::App& app) {
   cmd->add_option("--vehicle", a->vehicle, "Vehicle file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--scenario", a->scenario, "Closed-loop scenario for the trajectory check")->check(CLI::ExistingFile);
   cmd->add_option("--states", a->states, "Number of random states of the instantaneous check")->check(CLI::Range(1, 100000));
+  add_model_options(*cmd, a->model);
   cmd->add_flag("--json", a->json, "Machine-readable output");
   cmd->callback([a] { run_crosscheck(*a); });
 }

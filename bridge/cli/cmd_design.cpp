@@ -1,6 +1,6 @@
 // `moto design --vehicle FILE --speed-kph V --sensors FILE [--weights FILE] [--rate-hz F]
 //  --out gain.json [--header gain.h] [--schedule-kph V1,V2,... --schedule-out s.json] [--json]
-//  [--augmentation FILE]`: the observer design chain at one speed (docs/observer.md sec. 2):
+//  [--augmentation FILE] [--profile ...] [--contact ...] [--tyre-law ...]`: the observer design chain at one speed (docs/observer.md sec. 2):
 // equilibrium, exact A, B, C, D, observability report, CARE gain on the detectable part, ZOH +
 // DARE gain at the sample rate; writes the gains JSON (and a C header) atomically. With
 // --augmentation: the augmented design on top (docs/observer.md sec. 11), --out is then the
@@ -22,6 +22,7 @@
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/io/weights_loader.hpp"
+#include "model_options.hpp"
 #include "output.hpp"
 
 namespace moto::cli {
@@ -33,6 +34,7 @@ struct DesignArgs {
   double speed_kph = 0.0;
   double rate_hz = -1.0;
   bool json = false;
+  ModelConfig model;  // --profile, --contact, --tyre-law (model_options.hpp); recorded in the gains JSON
 };
 
 /// --augmentation: the augmented design on the base design `d`, written to --out (alone: the
@@ -67,7 +69,7 @@ void run_design(const DesignArgs& a) {
     throw std::invalid_argument("--rate-hz " + std::to_string(a.rate_hz) + ": allowed 0 (continuous only) or (0, 1e5] Hz");
   obs::DesignOptions opt;
   opt.rate_hz = a.rate_hz;  // -1: the sensor set's rate_hz
-  const obs::ObserverDesign d = obs::design_observer(p, ModelConfig{}, set, V, w, opt);
+  const obs::ObserverDesign d = obs::design_observer(p, a.model, set, V, w, opt);
   if (!a.augmentation.empty()) return run_augmented(a, p, d);
   obs::GainSchedule schedule;
   if (!a.schedule_kph.empty()) {
@@ -77,7 +79,7 @@ void run_design(const DesignArgs& a) {
       obs::check_design_speed(units::kph_to_mps(kph));
       speeds.push_back(units::kph_to_mps(kph));
     }
-    schedule = obs::design_schedule(p, ModelConfig{}, set, speeds, w, opt);
+    schedule = obs::design_schedule(p, a.model, set, speeds, w, opt);
   } else if (!a.schedule_out.empty()) {
     throw std::invalid_argument("--schedule-out needs --schedule-kph V1,V2,...");
   }
@@ -138,7 +140,8 @@ void register_design(CLI::App& app) {
   cmd->add_option("--speed-kph", args->speed_kph, "Forward speed [km/h], 10..250")->required();
   cmd->add_option("--sensors", args->sensors, "Sensor-set file (TOML)")->required();
   cmd->add_option("--weights", args->weights, "Weights file (TOML), e.g. data/weights/default.toml; default: Q = I, R = diag(noise_density^2)");
-  cmd->add_option("--rate-hz", args->rate_hz, "Sample rate of the discrete gain [Hz]; default: the sensor set's rate_hz; 0: continuous only");
+  cmd->add_option("--rate-hz", args->rate_hz, "Sample rate of the discrete gain [Hz]; 0: continuous only")
+      ->default_str("the sensor set's rate_hz");
   cmd->add_option("--out", args->out, "Gains JSON to write")->required();
   cmd->add_option("--header", args->header, "C header to write (static const double arrays)");
   cmd->add_option("--schedule-kph", args->schedule_kph, "Also design a gain schedule at these speeds [km/h], e.g. 50,80,100")
@@ -146,6 +149,7 @@ void register_design(CLI::App& app) {
   cmd->add_option("--schedule-out", args->schedule_out, "Gain-schedule JSON to write (with --schedule-kph)");
   cmd->add_option("--augmentation", args->augmentation,
                   "Augmentation file (TOML, e.g. data/augmentation/imu_aug.toml): --out is then the augmented gains JSON");
+  add_model_options(*cmd, args->model);
   cmd->add_flag("--json", args->json, "Print the gains JSON on stdout as well");
   cmd->callback([args] { run_design(*args); });
 }

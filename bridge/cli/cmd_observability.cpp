@@ -1,4 +1,5 @@
-// `moto observability --vehicle FILE --speed-kph V --sensors FILE [--weights FILE] [--horizon S] [--json]`:
+// `moto observability --vehicle FILE --speed-kph V --sensors FILE [--weights FILE] [--horizon S] [--json]
+//  [--profile ...] [--contact ...] [--tyre-law ...]`:
 // observability report of the linearized model at straight running (docs/observer.md sec. 4): PBH per eigenvalue,
 // unobservable / weakly observable modes and states, decoupled states, scaled Gramian and its
 // condition number, detectability, and the reference slowest observer pole (identity process
@@ -17,6 +18,7 @@
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/io/weights_loader.hpp"
+#include "model_options.hpp"
 #include "output.hpp"
 
 namespace moto::cli {
@@ -27,6 +29,7 @@ struct ObservabilityArgs {
   double speed_kph = 0.0;
   double horizon = 5.0;
   bool json = false;
+  ModelConfig model;  // --profile, --contact, --tyre-law (model_options.hpp)
 };
 
 std::string complex_text(std::complex<double> z) {
@@ -42,7 +45,7 @@ void run_observability(const ObservabilityArgs& a) {
   const obs::DesignWeights w = a.weights.empty() ? obs::DesignWeights{} : io::load_weights(a.weights);
   const double V = units::kph_to_mps(a.speed_kph);
   obs::check_design_speed(V);
-  const ModelConfig cfg;
+  const ModelConfig& cfg = a.model;
   obs::DesignOptions opt;
   opt.rate_hz = 0.0;
   opt.observability.horizon = a.horizon;
@@ -58,6 +61,7 @@ void run_observability(const ObservabilityArgs& a) {
   if (a.json) {
     nlohmann::json j = nlohmann::json::parse(io::observability_json(r));
     j["vehicle"] = p.name;
+    j["model"] = model_summary(cfg);
     j["speed"] = V;
     j["speed_kph"] = a.speed_kph;
     j["sensor_set"] = set.name;
@@ -70,7 +74,7 @@ void run_observability(const ObservabilityArgs& a) {
     return;
   }
   std::cout << "observability of " << p.name << " at " << a.speed_kph << " km/h, sensor set '" << set.name << "' ("
-            << to_string(cfg.formulation) << " formulation)\n";
+            << to_string(cfg.formulation) << " formulation, " << model_summary(cfg) << ")\n";
   std::cout << "states scaled by nominal magnitudes, outputs by sqrt(R_ii); PBH threshold " << r.pbh_threshold
             << ", weak if information rate < " << r.weak_information_rate << " 1/s\n";
   std::cout << std::left << std::setw(24) << "  eigenvalue [1/s]" << std::setw(12) << "PBH sigma" << std::setw(12)
@@ -112,7 +116,8 @@ void register_observability(CLI::App& app) {
   cmd->add_option("--speed-kph", args->speed_kph, "Forward speed [km/h], 10..250")->required();
   cmd->add_option("--sensors", args->sensors, "Sensor-set file (TOML), e.g. data/sensors/paper.toml")->required();
   cmd->add_option("--weights", args->weights, "Weights file (TOML); default: Q = I, R = diag(noise_density^2)");
-  cmd->add_option("--horizon", args->horizon, "Gramian horizon [s] (default 5)");
+  cmd->add_option("--horizon", args->horizon, "Gramian horizon [s]");
+  add_model_options(*cmd, args->model);
   cmd->add_flag("--json", args->json, "Machine-readable output");
   cmd->callback([args] { run_observability(*args); });
 }

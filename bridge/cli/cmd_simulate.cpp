@@ -1,5 +1,5 @@
 // `moto simulate --engine jourdain --vehicle FILE --speed-kph V --duration S [--steer-torque-step N_m]
-//  [--integrator rk45|rosenbrock] --out FILE.csv`: open-loop run of the Jourdain model from straight-running equilibrium.
+//  [--rate-hz F] [--integrator rk45|rosenbrock] [--profile ...] [--contact ...] [--tyre-law ...] --out FILE.csv`: open-loop run of the Jourdain model from straight-running equilibrium.
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -13,6 +13,7 @@
 #include "moto/io/input_error.hpp"
 #include "moto/io/input_file.hpp"
 #include "moto/io/vehicle_loader.hpp"
+#include "model_options.hpp"
 #include "output.hpp"
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/plant.hpp"
@@ -33,7 +34,8 @@ struct SimulateArgs {
   double tol = 1e-8;
   std::string integrator = "rk45";
   SimOptions budgets;  // max_evaluations_per_second, max_evaluations, max_wall_seconds (simulate.hpp defaults)
-  std::string formulation = "body", profile = "corrected", contact = "exact", tyre_law = "mfmc";
+  std::string formulation = "body";
+  ModelConfig model;  // --profile, --contact, --tyre-law (model_options.hpp)
   std::string out;
   std::string scenario;
 };
@@ -68,12 +70,8 @@ void run_simulate(const SimulateArgs& a) {
   if (a.vehicle.empty()) throw std::invalid_argument("--vehicle: required for open-loop runs (or give --scenario)");
   io::check_output_not_input({"--out", a.out}, {{"--vehicle", a.vehicle}});
   const VehicleParams p = io::load_vehicle(a.vehicle);
-  ModelConfig cfg;
+  ModelConfig cfg = a.model;
   cfg.formulation = parse_formulation(a.formulation);
-  cfg.profile = parse_force_profile(a.profile);
-  cfg.contact = parse_contact_geometry(a.contact);
-  cfg.tyre_law = parse_tyre_law(a.tyre_law);
-  cfg.combined_slip = cfg.profile == ForceProfile::corrected;
   const Equilibrium eq = straight_running_equilibrium(p, cfg, units::kph_to_mps(a.speed_kph));
 
   FullState Z0 = FullState::Zero();
@@ -150,18 +148,22 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--max-wall-seconds", a->budgets.max_wall_seconds, "Wall-clock budget of the run [s] (default 600)")
       ->check(CLI::Range(0.1, 1e6));
   cmd->add_option("--step-time", a->step_time, "Time of the steering torque step [s]")->check(CLI::Range(0.0, 3600.0));
-  cmd->add_option("--sample-rate-hz", a->sample_rate_hz, "Output and input-hold rate [Hz]")->check(CLI::Range(1.0, 1e5));
+  cmd->add_option("--rate-hz", a->sample_rate_hz, "Output and input-hold rate [Hz]")->check(CLI::Range(1.0, 1e5));
+  // The older name, kept as a hidden alias (README, "The CLI"); not together with --rate-hz.
+  cmd->add_option("--sample-rate-hz", a->sample_rate_hz, "Older name of --rate-hz")->check(CLI::Range(1.0, 1e5))->group("");
   cmd->add_option("--tol", a->tol, "Integrator relative and absolute tolerance")->check(CLI::Range(1e-14, 1e-2));
   cmd->add_option("--integrator", a->integrator,
                   "Jourdain integrator: rk45 (explicit Dormand-Prince 5(4), default) | rosenbrock (stiff: "
                   "L-stable Rosenbrock 4(3) with the exact Jacobian, e.g. for a very stiff steering damper)")
       ->check(CLI::IsMember({"rk45", "rosenbrock"}));
   cmd->add_option("--formulation", a->formulation, "body | inertial")->check(CLI::IsMember({"body", "inertial"}));
-  cmd->add_option("--profile", a->profile, "corrected | paper")->check(CLI::IsMember({"corrected", "paper"}));
-  cmd->add_option("--contact", a->contact, "exact | paper")->check(CLI::IsMember({"exact", "paper"}));
-  cmd->add_option("--tyre-law", a->tyre_law, "mfmc | linear")->check(CLI::IsMember({"mfmc", "linear"}));
+  add_model_options(*cmd, a->model);
   cmd->add_option("--out", a->out, "Output CSV file (open loop) or directory (--scenario)")->required();
-  cmd->callback([a] { run_simulate(*a); });
+  cmd->callback([a, cmd] {
+    if (cmd->count("--rate-hz") && cmd->count("--sample-rate-hz"))
+      throw std::invalid_argument("--sample-rate-hz: the older name of --rate-hz; allowed: one of the two");
+    run_simulate(*a);
+  });
 }
 
 }  // namespace moto::cli

@@ -1,13 +1,20 @@
-// `moto vehicle FILE [--json]`: derived quantities of a vehicle file (docs/model.md sec. 1, 7, 8).
+// `moto vehicle --vehicle FILE [--json] [--derive]`: derived quantities of a vehicle file (docs/model.md
+// sec. 1, 7, 8); with --derive its geometry as both vehicle-file tables, [geometry] (Table 0
+// offsets) and [geometry_from] (measured; docs/vehicle_file.md). `moto vehicle FILE` still works.
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "commands.hpp"
 #include "moto/estimator/jourdain.hpp"
 #include "moto/estimator/kinematics.hpp"
 #include "moto/estimator/tyre.hpp"
 #include "moto/estimator/units.hpp"
+#include "moto/io/number_format.hpp"
+#include "moto/io/vehicle_geometry.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "output.hpp"
 
@@ -15,12 +22,41 @@ namespace moto::cli {
 
 namespace {
 struct VehicleArgs {
-  std::string file;
-  bool json = false;
+  std::string file, positional;
+  bool json = false, derive = false;
 };
 
-void run_vehicle(const VehicleArgs& a) {
+/// --derive: the two geometry tables of `p`, as TOML to paste into a vehicle file (or as JSON).
+void print_geometry_tables(const VehicleParams& p, bool json) {
+  const io::MeasuredGeometry m = io::measured_geometry(p);
+  const std::vector<std::pair<std::string, double>> table0{
+      {"l_f", p.l_f}, {"l_r", p.l_r}, {"h", p.h}, {"a", p.a}, {"c", p.c}, {"s", p.s}, {"e", p.e}, {"f", p.f},
+      {"eps_deg", p.eps * units::kRadToDeg}};
+  const std::vector<std::pair<std::string, double>> measured{
+      {"wheelbase", m.wheelbase}, {"trail", m.trail}, {"rake_deg", m.eps * units::kRadToDeg},
+      {"rear_body_com_x", m.rear_com_x}, {"rear_body_com_height", m.rear_com_height},
+      {"front_assembly_com_x", m.front_com_x}, {"front_assembly_com_height", m.front_com_height}};
+  if (json) {
+    nlohmann::ordered_json j;
+    for (const auto& [k, v] : table0) j["geometry"][k] = v;
+    for (const auto& [k, v] : measured) j["geometry_from"][k] = v;
+    std::cout << j.dump(2) << "\n";
+    return;
+  }
+  std::cout << "# " << p.name << " (" << p.source_file << "): its geometry as either table (use one; "
+            << "docs/vehicle_file.md). Lengths in m.\n[geometry]\n";
+  for (const auto& [k, v] : table0) std::cout << k << " = " << io::format_number(v) << "\n";
+  std::cout << "\n[geometry_from]   # measured at upright, steering straight; from the rear contact point\n";
+  for (const auto& [k, v] : measured) std::cout << k << " = " << io::format_number(v) << "\n";
+}
+
+void run_vehicle(VehicleArgs a) {
+  if (!a.positional.empty() && !a.file.empty() && a.positional != a.file)
+    throw std::invalid_argument("--vehicle " + a.file + " and FILE " + a.positional + ": allowed: one vehicle file");
+  if (a.file.empty()) a.file = a.positional;
+  if (a.file.empty()) throw std::invalid_argument("--vehicle: a vehicle file is required");
   const VehicleParams p = io::load_vehicle(a.file);
+  if (a.derive) return print_geometry_tables(p, a.json);
   const StaticLoads L = static_loads(p);
   const UprightGeometry g = upright_geometry(p);
   const ModelConfig cfg;  // body formulation: M depends on (phi, delta) only
@@ -74,7 +110,9 @@ void run_vehicle(const VehicleArgs& a) {
 void register_vehicle(CLI::App& app) {
   auto args = std::make_shared<VehicleArgs>();
   CLI::App* cmd = app.add_subcommand("vehicle", "Print derived quantities of a vehicle file (loads, geometry, mass matrix)");
-  cmd->add_option("file", args->file, "Vehicle file (TOML), e.g. data/vehicles/gsxr1000.toml")->required();
+  cmd->add_option("--vehicle", args->file, "Vehicle file (TOML), e.g. data/vehicles/gsxr1000.toml (required)");
+  cmd->add_option("file", args->positional, "Older positional form of --vehicle")->group("");  // hidden
+  cmd->add_flag("--derive", args->derive, "Print the geometry as [geometry] and [geometry_from] tables (docs/vehicle_file.md)");
   cmd->add_flag("--json", args->json, "Machine-readable output");
   cmd->callback([args] { run_vehicle(*args); });
 }

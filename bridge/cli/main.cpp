@@ -10,6 +10,8 @@ int main(int argc, char** argv) {
   CLI::App app{"moto — four-body motorcycle model (Jourdain), LQR observer and Simbody reference plant"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("moto ") + MOTO_VERSION);  // project(moto VERSION ...)
+  // Every option's default is shown in --help (the commands below inherit this setting).
+  app.option_defaults()->always_capture_default();
   moto::cli::register_vehicle(app);
   moto::cli::register_simulate(app);
   moto::cli::register_equilibrium(app);

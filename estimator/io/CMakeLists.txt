@@ -4,6 +4,7 @@
 add_library(moto_estimator_io
   src/toml_reader.cpp
   src/vehicle_loader.cpp
+  src/vehicle_geometry.cpp
   src/atomic_file.cpp
   src/sensor_loader.cpp
   src/path_resolve.cpp

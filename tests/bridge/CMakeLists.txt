@@ -57,6 +57,75 @@ endforeach()
 add_test(NAME cli_version
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DEXPECTED=moto\ ${PROJECT_VERSION}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_version.cmake)
+# One CLI convention (README, "The CLI"): per command a happy path and a refusal; --vehicle,
+# --rate-hz, the shared model options (bridge/cli/model_options.hpp), defaults in --help, --json.
+set(cli_run ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)
+foreach(case
+    "vehicle_json|0|vehicle|--vehicle|${veh}|--json|JSON=1"
+    "vehicle_positional|0|vehicle|${veh}|STDOUT_REGEX=trail +0.0965 m"
+    "vehicle_derive|0|vehicle|--vehicle|${veh}|--derive|STDOUT_REGEX=.geometry_from.*trail = 0.0965"
+    "vehicle_help|0|vehicle|--help|STDOUT_REGEX=--vehicle"
+    "vehicle_two_files|2|vehicle|--vehicle|${veh}|${data}/vehicles/gsxr1000_paper.toml|PREFIX=moto vehicle: --vehicle "
+    "equilibrium_linear|0|equilibrium|--vehicle|${veh}|--speed-kph|80|--tyre-law|linear|--json|JSON=1|STDOUT_REGEX=tyre law linear"
+    "equilibrium_bad_law|2|equilibrium|--vehicle|${veh}|--speed-kph|80|--tyre-law|magic|PREFIX=moto equilibrium: --tyre-law: "
+    "observability_profile|0|observability|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--profile|corrected|--json|JSON=1"
+    "observability_bad_profile|2|observability|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--profile|exact|PREFIX=moto observability: --profile: "
+    "design_contact|0|design|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--out|${out}/contact_gain.json|--contact|paper|--json|JSON=1|STDOUT_REGEX=\"contact\": \"paper\""
+    "design_help_defaults|0|design|--help|STDOUT_REGEX=--tyre-law TEXT:{mfmc,linear}=mfmc"
+    "design_bad_contact|2|design|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--out|${out}/bad.json|--contact|round|PREFIX=moto design: --contact: "
+    "simulate_rate_hz|0|simulate|--vehicle|${veh}|--duration|0.1|--rate-hz|50|--profile|paper|--out|${out}/rate.csv"
+    "simulate_old_rate_name|0|simulate|--vehicle|${veh}|--duration|0.1|--sample-rate-hz|50|--out|${out}/rate_old.csv"
+    "simulate_help|0|simulate|--help|STDOUT_REGEX=--rate-hz FLOAT:[^=]*=100\n"
+    "simulate_both_rates|2|simulate|--vehicle|${veh}|--rate-hz|50|--sample-rate-hz|50|--out|${out}/both.csv|PREFIX=moto simulate: --"
+    "simulate_rate_out_of_range|2|simulate|--vehicle|${veh}|--rate-hz|0.5|--out|${out}/slow.csv|PREFIX=moto simulate: --rate-hz: ")
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 rc)
+  set(args "")
+  set(defs "")
+  list(SUBLIST parts 2 -1 rest)
+  foreach(p IN LISTS rest)
+    if(p MATCHES "^(JSON|STDOUT_REGEX|PREFIX|CONTAINS)=")
+      list(APPEND defs "-D${p}")
+    else()
+      list(APPEND args "${p}")
+    endif()
+  endforeach()
+  string(REPLACE ";" "|" args "${args}")
+  add_test(NAME cli_${name} COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args}" -DEXPECT_RC=${rc} ${defs}
+                                    -P ${cli_run})
+endforeach()
+# A vehicle file with [geometry_from] (the GSX-R's measured quantities) gives the same report as
+# gsxr1000.toml: mass, centre of mass, static loads, wheelbase, trail, tyre stiffnesses (lines
+# 2-10; the header names the file, and the upright mass matrix moves in its 4th decimal because
+# the shipped c, s are rounded: vehicle_geometry_test bounds that difference).
+add_test(NAME cli_vehicle_derived
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${veh} "-DREGEX1=\\[geometry\\]\n[^[]*"
+          -DREPL_FILE1=${PROJECT_SOURCE_DIR}/tests/io/data/gsxr1000_geometry_from.toml -DIN1=${out}/gsxr1000_derived.toml
+          "-DARGS=vehicle|--vehicle|@IN1@" -DEXPECT_RC=0 "-DSAME_AS=vehicle|--vehicle|${veh}" -DSKIP_LINES=1
+          -DCOMPARE_LINES=9 -P ${cli_run})
+# A physically impossible vehicle: one line naming the file, the key, both numbers and the bound.
+add_test(NAME cli_vehicle_inconsistent
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${veh} "-DREGEX1=radius = 0.282" "-DREPL1=radius = 0.31"
+          -DIN1=${out}/big_front_wheel.toml "-DARGS=vehicle|--vehicle|@IN1@" -DEXPECT_RC=2
+          "-DPREFIX=moto vehicle: ${out}/big_front_wheel.toml: front_wheel.radius: front wheel radius 0.31 m but"
+          "-DCONTAINS=refused beyond 0.01 m" -P ${cli_run})
+if(MOTO_WITH_SIMBODY)
+  add_test(NAME cli_crosscheck_few_states WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}  # its default --scenario
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=crosscheck|--vehicle|${veh}|--states|3|--tyre-law|mfmc|--json"
+            -DEXPECT_RC=0 -DJSON=1 "-DSTDOUT_REGEX=\"passed\": true" -P ${cli_run})
+  add_test(NAME cli_crosscheck_paper_profile
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=crosscheck|--vehicle|${veh}|--profile|paper" -DEXPECT_RC=2
+            "-DPREFIX=moto crosscheck: " "-DCONTAINS=the Simbody plant models only corrected" -P ${cli_run})
+  # The realistic plant on a vehicle without [realistic]: refused, naming the vehicle file and the key.
+  add_test(NAME cli_realistic_needs_companion
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+            -DSRC1=${veh} "-DREGEX1=\\[realistic\\][^[]*\\[geometry\\]" "-DREPL1=[geometry]" -DIN1=${out}/no_companion.toml
+            -DSRC2=${PROJECT_SOURCE_DIR}/scenarios/lane_change_100kph.toml "-DREGEX2=vehicle = \"[^\"]*\"" "-DREPL2=vehicle = \"@IN1@\""
+            -DIN2=${out}/no_companion_scenario.toml
+            "-DARGS=simulate|--engine|realistic|--scenario|@IN2@|--out|${out}/no_companion_run" -DEXPECT_RC=2
+            "-DPREFIX=moto simulate: ${out}/no_companion.toml: realistic.file: missing" -P ${cli_run})
+endif()
 # moto design --augmentation and moto estimate on the augmented gains JSON.
 add_test(NAME cli_augmented_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_augmented_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}

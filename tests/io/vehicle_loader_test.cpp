@@ -4,6 +4,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include "check_close.hpp"
+#include "text_edit.hpp"
 #include "test_paths.hpp"
 
 #include "moto/estimator/units.hpp"
@@ -28,25 +29,11 @@ namespace {
 
 const Tol kExact{1e-15, 0.0};  // values typed in the file: only parsing round-off
 
-std::string read_text(const std::string& path) {
-  std::ifstream in(path);
-  BOOST_REQUIRE_MESSAGE(in, "cannot read " << path);
-  std::ostringstream os;
-  os << in.rdbuf();
-  return os.str();
-}
+using moto::test::read_text;
 
 std::string good_text() { return read_text(moto::test::source_path("data/vehicles/gsxr1000.toml")); }
 
-// `from` must occur exactly once, so that an edit can never silently miss after the data file changes.
-std::string replace_once(const std::string& text, const std::string& from, const std::string& to) {
-  const auto pos = text.find(from);
-  BOOST_REQUIRE_MESSAGE(pos != std::string::npos, "edit target not found: " << from);
-  BOOST_REQUIRE_MESSAGE(text.find(from, pos + 1) == std::string::npos, "edit target not unique: " << from);
-  std::string out = text;
-  out.replace(pos, from.size(), to);
-  return out;
-}
+using moto::test::replace_once;
 
 // First occurrence of `from` after the unique `anchor` (a table header, say): edits one of two
 // identical lines, e.g. a rear-tyre coefficient that equals the front one.
@@ -338,8 +325,13 @@ BOOST_AUTO_TEST_CASE(non_positive_lengths) {
 }
 
 BOOST_AUTO_TEST_CASE(signed_offsets_are_accepted) {
-  // s, c, e, f may have either sign: a file with all four negated loads.
+  // s, c, e, f may have either sign: a file with all four negated loads. a, l_f and R_f move with
+  // them so that the front wheel still touches the ground below (l_f, R_f) (a + c = 0.7788 as in
+  // Table 1; centre then at (0.69597, 0.35157) m), else the consistency checks refuse it.
   std::string t = good_text();
+  t = replace_once(t, "a = 0.7523", "a = 0.8053");
+  t = replace_once(t, "l_f = 0.727", "l_f = 0.6960");
+  t = replace_once(t, "radius = 0.282", "radius = 0.3516");
   t = replace_once(t, "c = 0.0265", "c = -0.0265");
   t = replace_once(t, "s = 0.0381", "s = -0.0381");
   t = replace_once(t, "e = 0.1548", "e = -0.1548");

@@ -8,6 +8,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "moto/io/input_error.hpp"
 #include "moto/io/path_resolve.hpp"
 #include "moto/io/realistic_params_loader.hpp"  // sim::load_realistic_params
 #include "moto/reference_sim/realistic_simulation.hpp"
@@ -77,8 +78,20 @@ const std::vector<Column>& realistic_columns() {
 sim::RealisticParams realistic_params_for(const rider::Scenario& s, const RealisticSettings& settings) {
   namespace fs = std::filesystem;
   std::string file = settings.realistic_params_file;
+  if (file.empty()) {
+    // The vehicle's own companion ([realistic] file, resolved by the loader against the vehicle
+    // file's directory); never another vehicle's data.
+    const std::string vehicle_file = s.vehicle_file.empty() ? s.vehicle.source_file : s.vehicle_file;
+    if (s.vehicle.realistic_file.empty())
+      throw InputError(vehicle_file, "realistic.file",
+                       "missing; the realistic plant needs this vehicle's suspension and tyre-carcass data: add "
+                       "[realistic] file = \"<name>_realistic.toml\" (docs/vehicle_file.md, docs/realistic_plant.md)");
+    if (!fs::exists(s.vehicle.realistic_file))
+      throw InputError(vehicle_file, "realistic.file", s.vehicle.realistic_file + ": no such file");
+    return sim::load_realistic_params(s.vehicle.realistic_file, s.vehicle);
+  }
   if (fs::path(file).is_relative() && !fs::exists(file) && !s.vehicle_file.empty()) {
-    // Not found from the working directory: from the vehicle file's directory upwards.
+    // An explicit override not found from the working directory: from the vehicle file's directory upwards.
     const io::PathLookup l = io::find_upwards(file, fs::absolute(s.vehicle_file).parent_path().string());
     if (l.found) file = *l.found;
   }

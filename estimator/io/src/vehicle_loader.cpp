@@ -6,10 +6,14 @@
 #include "moto/io/vehicle_loader.hpp"
 
 #include "moto/io/toml_reader.hpp"
+#include "moto/io/vehicle_geometry.hpp"
 
 #include <Eigen/Eigenvalues>
 
 #include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <optional>
 
 namespace moto::io {
 
@@ -120,18 +124,14 @@ WheelParams read_wheel(const TomlReader& t) {
   return w;
 }
 
-VehicleParams read_vehicle(const TomlReader& root) {
-  VehicleParams p;
-  p.name = root.table("vehicle").string("name");
-  p.source_file = root.file();
-
-  const TomlReader geo = root.table("geometry");
+/// [geometry]: the Table 0 offsets as given (docs/vehicle_file.md).
+void read_table0(const TomlReader& geo, VehicleParams& p) {
   // l_f and l_r are first read as any finite number so that a non-positive wheelbase gets its
   // own message; each is then required > 0 (V lies between the axles, Table 0).
   p.l_f = geo.number("l_f", Range::any(), "m");
   p.l_r = geo.number("l_r", Range::any(), "m");
   if (!(p.l_f + p.l_r > 0.0))
-    throw InputError(root.file(), geo.key_path("l_f") + " + " + geo.key_path("l_r"),
+    throw InputError(geo.file(), geo.key_path("l_f") + " + " + geo.key_path("l_r"),
                      "wheelbase l_f + l_r = " + fmt(p.l_f + p.l_r) + " m; allowed: a finite number in (0, inf) m");
   if (!(p.l_f > 0.0)) geo.fail("l_f", "got " + fmt(p.l_f) + "; allowed: " + Range::positive().describe("m"));
   if (!(p.l_r > 0.0)) geo.fail("l_r", "got " + fmt(p.l_r) + "; allowed: " + Range::positive().describe("m"));
@@ -141,7 +141,54 @@ VehicleParams read_vehicle(const TomlReader& root) {
   p.s = geo.number("s", Range::any(), "m");
   p.e = geo.number("e", Range::any(), "m");
   p.f = geo.number("f", Range::any(), "m");
-  p.eps = geo.number("eps_deg", Range::open(0.0, 90.0), "deg") * units::kPi / 180.0;
+  p.eps = geo.number("eps_deg", Range::open(0.0, 90.0), "deg") * units::kPi / 180.0;  // as written since the first loader (bit-identical eps)
+}
+
+/// [geometry_from]: measured quantities (docs/vehicle_file.md, "Deriving [geometry]"); the trail is
+/// given directly or as the fork offset (then converted with the front radius R_f [m], eq. (G2)).
+MeasuredGeometry read_measured(const TomlReader& t, double R_f) {
+  MeasuredGeometry m;
+  m.wheelbase = t.number("wheelbase", Range::positive(), "m");
+  m.eps = t.number("rake_deg", Range::open(0.0, 90.0), "deg") * units::kPi / 180.0;  // as written since the first loader (bit-identical eps)
+  // V lies between the contacts (l_r > 0, l_f > 0).
+  m.rear_com_x = t.number("rear_body_com_x", Range::open(0.0, m.wheelbase), "m");
+  m.rear_com_height = t.number("rear_body_com_height", Range::positive(), "m");
+  m.front_com_x = t.number("front_assembly_com_x", Range::any(), "m");
+  m.front_com_height = t.number("front_assembly_com_height", Range::positive(), "m");
+  if (t.has("trail") == t.has("fork_offset"))
+    throw InputError(t.file(), t.key_path("trail"),
+                     std::string(t.has("trail") ? "given together with fork_offset" : "missing") +
+                         "; allowed: exactly one of trail, fork_offset (m)");
+  const Range trail_range{kMinTrail, Range{}.hi, true, false};  // refused below kMinTrail (check_geometry)
+  m.trail = t.has("trail") ? t.number("trail", trail_range, "m")
+                           : trail_from_fork_offset(t.number("fork_offset", Range::any(), "m"), R_f, m.eps);
+  if (m.trail < kMinTrail)
+    t.fail("fork_offset", "gives trail " + fmt(m.trail) + " m; allowed: a fork offset giving trail >= " + fmt(kMinTrail) + " m");
+  return m;
+}
+
+/// [realistic] file = "...": the realistic-plant companion, resolved against the vehicle file's
+/// directory (never the working directory); "" when the table is absent.
+std::string read_realistic(const TomlReader& root) {
+  const std::optional<TomlReader> t = root.optional_table("realistic");
+  if (!t) return "";
+  const std::filesystem::path f = t->string("file");
+  return f.is_absolute() ? f.string() : (std::filesystem::path(root.file()).parent_path() / f).lexically_normal().string();
+}
+
+VehicleParams read_vehicle(const TomlReader& root) {
+  VehicleParams p;
+  p.name = root.table("vehicle").string("name");
+  p.source_file = root.file();
+
+  // Exactly one of [geometry] (Table 0) and [geometry_from] (measured; derived once R_f is read).
+  const bool from_measured = root.has("geometry_from");
+  if (from_measured == root.has("geometry"))
+    throw InputError(root.file(), "geometry",
+                     from_measured ? "given together with [geometry_from]; allowed: exactly one of the two tables"
+                                   : "missing required table; allowed: [geometry] (Table 0 offsets) or [geometry_from] "
+                                     "(measured wheelbase, trail, rake, centres of mass; docs/vehicle_file.md)");
+  if (!from_measured) read_table0(root.table("geometry"), p);
 
   p.rear_body = read_body(root.table("rear_body"));
   p.front_assembly = read_body(root.table("front_assembly"));
@@ -155,8 +202,13 @@ VehicleParams read_vehicle(const TomlReader& root) {
 
   p.K_delta = root.table("steering").number("K_delta", Range::non_negative(), "N m s/rad");
   p.g = root.table("environment").number("g", Range::positive(), "m/s^2");
+  if (from_measured) derive_table0(read_measured(root.table("geometry_from"), p.front_wheel.radius), p.front_wheel.radius, p);
+  p.realistic_file = read_realistic(root);
 
   root.reject_unknown_keys();
+  // Consistency of the placed geometry (docs/vehicle_file.md): refusals throw, warnings go to stderr.
+  p.load_warnings = check_geometry(p, root.file(), from_measured ? "geometry_from.trail" : "geometry.a");
+  for (const std::string& w : p.load_warnings) std::cerr << w << "\n";
   return p;
 }
 

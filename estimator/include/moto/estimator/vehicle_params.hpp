@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 namespace moto {
 
@@ -48,6 +49,11 @@ struct WheelParams {
 struct VehicleParams {
   std::string name;         ///< human-readable name
   std::string source_file;  ///< file it was loaded from (empty if built in code)
+  /// Realistic-plant companion file ([realistic] file, resolved against the vehicle file's
+  /// directory; docs/vehicle_file.md); empty when the vehicle file names none.
+  std::string realistic_file;
+  /// Geometry consistency warnings of the loader, one line each (also printed on stderr).
+  std::vector<std::string> load_warnings;
 
   // Geometry, Table 1 / Table 0 [m]; offsets s, c, e, f may have either sign.
   double l_f = 0.0;  ///< [m] front wheel centre ahead of V

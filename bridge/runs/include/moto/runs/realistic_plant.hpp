@@ -22,10 +22,13 @@ constexpr double kRealisticSettleTime = 3.0;
 
 struct RealisticSettings {
   double accuracy = 1e-6;  ///< [-] Simbody integrator accuracy (RK-Merson); 1e-6 vs 1e-8 moves a lane change by ~1e-10 m (docs/realistic_plant.md)
-  /// Realistic data completing the scenario's vehicle (load_realistic_params). A relative path
-  /// that does not exist from the working directory is looked up from the scenario's vehicle file
-  /// directory upwards (moto::io::find_upwards).
-  std::string realistic_params_file = "data/vehicles/gsxr1000_realistic.toml";
+  /// Realistic data completing the scenario's vehicle (load_realistic_params). Empty (default):
+  /// the vehicle file's own companion, its [realistic] file key (VehicleParams::realistic_file);
+  /// a vehicle without one is refused (moto::InputError naming the vehicle file and the key).
+  /// Non-empty: this file instead (an override for studies and tests); a relative path that does
+  /// not exist from the working directory is looked up from the scenario's vehicle file directory
+  /// upwards (moto::io::find_upwards).
+  std::string realistic_params_file;
   /// When set, used instead of the file (studies and tests that change the data, e.g. the stiff-
   /// tyre convergence configuration); its fall_roll is replaced by the scenario's. Not owned.
   const sim::RealisticParams* params = nullptr;
@@ -55,8 +58,9 @@ class RealisticPlant final : public Plant {
   RealisticSettings settings_;
 };
 
-/// The realistic parameters of a run: settings.realistic_params_file (resolved as documented
-/// above) merged with the scenario's vehicle. Throws moto::InputError when not found or invalid.
+/// The realistic parameters of a run: the vehicle's [realistic] companion, or
+/// settings.realistic_params_file when set (resolved as documented above), merged with the
+/// scenario's vehicle. Throws moto::InputError when missing, not found or invalid.
 sim::RealisticParams realistic_params_for(const rider::Scenario& s, const RealisticSettings& settings = {});
 
 /// The road friction field of the scenario's [road] (docs/danger.md): stations by projection onto
