@@ -26,6 +26,9 @@ int main(int argc, char** argv) {
   moto::cli::register_crosscheck(app);
   moto::cli::register_danger(app);
 #endif
+  // A required option has no default to show (its initial value is a placeholder).
+  for (CLI::App* cmd : app.get_subcommands([](CLI::App*) { return true; }))
+    for (CLI::Option* o : cmd->get_options([](CLI::Option* opt) { return opt->get_required(); })) o->default_str("");
   // The error contract (README, "Errors and exit codes"; error_contract.hpp): exit 0, 2 or 3.
   return moto::cli::run_with_error_contract(app, [&] { app.parse(argc, argv); }, MOTO_VERSION, std::cout, std::cerr);
 }
