@@ -33,7 +33,9 @@ install(DIRECTORY ${PROJECT_SOURCE_DIR}/estimator/include/moto ${PROJECT_SOURCE_
 # realistic_params_loader.hpp (moto::io) includes this Eigen-only header of the realistic plant.
 install(FILES ${PROJECT_SOURCE_DIR}/reference_sim/include/moto/reference_sim/realistic_params.hpp
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/moto/reference_sim)
+# gsxr1000.toml names gsxr1000_realistic.toml as its [realistic] companion (docs/vehicle_file.md).
 install(FILES ${PROJECT_SOURCE_DIR}/data/vehicles/gsxr1000.toml ${PROJECT_SOURCE_DIR}/data/vehicles/gsxr1000_paper.toml
+              ${PROJECT_SOURCE_DIR}/data/vehicles/gsxr1000_realistic.toml
         DESTINATION ${CMAKE_INSTALL_DATADIR}/moto/vehicles)
 install(EXPORT motoTargets NAMESPACE moto:: DESTINATION ${MOTO_INSTALL_CMAKEDIR})
 
