@@ -1,6 +1,7 @@
 // `moto design --vehicle FILE --speed-kph V --sensors FILE [--weights FILE] [--rate-hz F]
 //  --out gain.json [--header gain.h] [--schedule-kph V1,V2,... [--schedule-out s.json]
-//  [--schedule-header s.h]] [--json] [--augmentation FILE]`: the observer design chain at one
+//  [--schedule-header s.h]] [--json] [--augmentation FILE]
+//  [--profile ...] [--contact ...] [--tyre-law ...]`: the observer design chain at one
 // speed (docs/observer.md sec. 2): equilibrium, exact A, B, C, D, observability report, CARE gain
 // on the detectable part, ZOH + DARE gain at the sample rate; writes the gains JSON (and C
 // headers, docs/observer.md sec. 7) atomically. With --augmentation: the augmented design on top
@@ -28,6 +29,7 @@
 #include "moto/io/vehicle_hash.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/io/weights_loader.hpp"
+#include "model_options.hpp"
 #include "output.hpp"
 
 namespace moto::cli {
@@ -40,6 +42,7 @@ struct DesignArgs {
   double speed_kph = 0.0;
   double rate_hz = -1.0;
   bool json = false;
+  ModelConfig model;  // --profile, --contact, --tyre-law (model_options.hpp); recorded in the gains JSON
 };
 
 /// --schedule-kph as speeds [m/s], each checked; empty without the option. A schedule needs a
@@ -71,7 +74,7 @@ void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::Obser
   const obs::AugmentedDesign ad = obs::design_augmented(p, d, aug);
   std::vector<obs::AugmentedDesign> schedule;
   for (double v : speeds)
-    schedule.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, v, w, opt), aug));
+    schedule.push_back(obs::design_augmented(p, obs::design_observer(p, a.model, set, v, w, opt), aug));
   const std::string text = io::augmented_gain_json(ad, io::vehicle_hash(p));
   io::StagedFiles files;  // all designed before anything is written (as run_design)
   files.stage(a.out, [&](std::ostream& os) { os << text; });
@@ -110,11 +113,11 @@ void run_design(const DesignArgs& a) {
     throw std::invalid_argument("--rate-hz " + std::to_string(a.rate_hz) + ": allowed 0 (continuous only) or (0, 1e5] Hz");
   obs::DesignOptions opt;
   opt.rate_hz = a.rate_hz;  // -1: the sensor set's rate_hz
-  const obs::ObserverDesign d = obs::design_observer(p, ModelConfig{}, set, V, w, opt);
+  const obs::ObserverDesign d = obs::design_observer(p, a.model, set, V, w, opt);
   if (!a.augmentation.empty()) return run_augmented(a, p, d, set, w, opt);
   obs::GainSchedule schedule;
   if (const std::vector<double> speeds = schedule_speeds(a); !speeds.empty())
-    schedule = obs::design_schedule(p, ModelConfig{}, set, speeds, w, opt);
+    schedule = obs::design_schedule(p, a.model, set, speeds, w, opt);
   // Everything is designed and checked finite before anything is written, and the files are
   // staged then renamed together (io::StagedFiles): a refusal or a failed write leaves none behind.
   io::require_finite_design(a.out, d);
@@ -182,7 +185,8 @@ void register_design(CLI::App& app) {
   cmd->add_option("--speed-kph", args->speed_kph, "Forward speed [km/h], 10..250")->required();
   cmd->add_option("--sensors", args->sensors, "Sensor-set file (TOML)")->required();
   cmd->add_option("--weights", args->weights, "Weights file (TOML), e.g. data/weights/default.toml; default: Q = I, R = diag(noise_density^2)");
-  cmd->add_option("--rate-hz", args->rate_hz, "Sample rate of the discrete gain [Hz]; default: the sensor set's rate_hz; 0: continuous only");
+  cmd->add_option("--rate-hz", args->rate_hz, "Sample rate of the discrete gain [Hz]; 0: continuous only")
+      ->default_str("the sensor set's rate_hz");
   cmd->add_option("--out", args->out, "Gains JSON to write")->required();
   cmd->add_option("--header", args->header,
                   "C99 header to write: the arrays and, for a sampled design, MOTO_OBS_start/MOTO_OBS_step (docs/observer.md sec. 7); with --augmentation the augmented observer's");
@@ -193,6 +197,7 @@ void register_design(CLI::App& app) {
                   "C99 header of the scheduled discrete observer to write (with --schedule-kph): the gains at every grid speed, blended at the estimated v_x by MOTO_SCHED_step");
   cmd->add_option("--augmentation", args->augmentation,
                   "Augmentation file (TOML, e.g. data/augmentation/imu_aug.toml): --out is then the augmented gains JSON, --header and --schedule-header the augmented observer's");
+  add_model_options(*cmd, args->model);
   cmd->add_flag("--json", args->json, "Print the gains JSON on stdout as well");
   cmd->callback([args] { run_design(*args); });
 }

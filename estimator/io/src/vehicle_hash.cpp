@@ -5,19 +5,22 @@
 
 #include <cstdio>
 #include <string>
+#include <vector>
 
 namespace moto::io {
 
 namespace {
 
 // Guard: a field added to VehicleParams (or to one of its parts) changes the size; the canonical
-// text below must then list it (and this count be updated). 2 strings, then the doubles:
+// text below must then list it (and this count be updated). 3 strings (name, source_file,
+// realistic_file) and the loader's warnings, none of them content, then the doubles:
 // 9 geometry, 2 bodies x 10, 2 wheels x (10 body + 5 + MF-MC 32 + linear 3), 5 aero/damper/g.
 constexpr std::size_t kWheelDoubles = 10 + 5 + 32 + 3;
 constexpr std::size_t kVehicleDoubles = 9 + 2 * 10 + 2 * kWheelDoubles + 5;
 static_assert(sizeof(MfmcCoeffs) == 32 * sizeof(double), "MfmcCoeffs changed: update vehicle_canonical_text");
 static_assert(sizeof(WheelParams) == kWheelDoubles * sizeof(double), "WheelParams changed: update vehicle_canonical_text");
-static_assert(sizeof(VehicleParams) == 2 * sizeof(std::string) + kVehicleDoubles * sizeof(double),
+static_assert(sizeof(VehicleParams) ==
+                  3 * sizeof(std::string) + sizeof(std::vector<std::string>) + kVehicleDoubles * sizeof(double),
               "VehicleParams changed: update vehicle_canonical_text");
 
 struct Text {

@@ -7,7 +7,8 @@
 // `front_wheel.mfmc.pkx1`), values printed with printf "%.17g" (every double distinct in text;
 // -0 prints as "-0"). `name` and `source_file` are NOT content: a renamed copy of the same
 // machine hashes the same (the name is compared separately and only warned about), and a file
-// moved to another path is the same vehicle.
+// moved to another path is the same vehicle. Nor are `realistic_file` (the realistic plant's
+// companion data, which no gain is designed on) and the loader's `load_warnings`.
 //
 // Hash: CRC-64/XZ (ECMA-182 polynomial 0x42F0E1EBA9EA3693, reflected, init and xorout all ones;
 // check value 0x995DC9BBDF1939FA for "123456789") of the canonical text, by Boost.CRC
