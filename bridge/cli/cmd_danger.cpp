@@ -27,7 +27,8 @@ void register_danger(CLI::App& app) {
   cmd->add_option("--only", a->opt.only, "Run only these scenarios (names)")->delimiter(',');
   cmd->add_option("--observers", a->opt.observers,
                   "Observer settings of the estimate columns (suite names: imu = linear scheduled observer, ekf, ukf = "
-                  "Kalman filters on the Jourdain model with the MF-MC tyre law, fixed, extended)")
+                  "Kalman filters on the Jourdain model with the MF-MC tyre law, ekf+aug, ukf+aug = the same with IMU-bias "
+                  "states, fixed, extended)")
       ->delimiter(',')
       ->capture_default_str();
   cmd->add_option("--kalman-weights", a->opt.kalman_weights, "Q, R of the Kalman filters")->capture_default_str();

@@ -13,6 +13,7 @@
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <utility>
 #include <vector>
 
 #include "commands.hpp"
@@ -23,6 +24,7 @@
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/augmented_gain_io.hpp"
 #include "moto/io/gain_header.hpp"
+#include "moto/io/finite_output.hpp"
 #include "moto/io/gain_io.hpp"
 #include "moto/io/input_file.hpp"
 #include "moto/io/sensor_loader.hpp"
@@ -75,6 +77,13 @@ void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::Obser
   std::vector<obs::AugmentedDesign> schedule;
   for (double v : speeds)
     schedule.push_back(obs::design_augmented(p, obs::design_observer(p, a.model, set, v, w, opt), aug));
+  // Every matrix a runtime reads is checked finite before anything is staged (as run_design's
+  // require_finite_design): a NaN would otherwise be written as JSON null.
+  io::require_finite_design(a.out + ": base", ad.base);
+  for (const auto& [key, M] : {std::pair<const char*, const Eigen::MatrixXd*>{"A", &ad.model.A}, {"B", &ad.model.B},
+                               {"C", &ad.model.C}, {"D", &ad.model.D}, {"G", &ad.G}, {"Ad", &ad.Ad}, {"Bd", &ad.Bd},
+                               {"L", &ad.L}})
+    io::require_finite_matrix(a.out, key, *M);
   const std::string text = io::augmented_gain_json(ad, io::vehicle_hash(p));
   io::StagedFiles files;  // all designed before anything is written (as run_design)
   files.stage(a.out, [&](std::ostream& os) { os << text; });

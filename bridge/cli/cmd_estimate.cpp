@@ -14,6 +14,7 @@
 #include <iostream>
 #include <memory>
 #include <stdexcept>
+#include <sstream>
 #include <string>
 
 #include "commands.hpp"
@@ -94,6 +95,10 @@ void run_estimate(const EstimateArgs& a) {
   f.log_options.resample_hz = a.resample_hz;
   const bridge::EstimateRun r = bridge::run_estimate_files(f, estimate_options(a));
   const auto unmeasured = bridge::analyze_unmeasured_inputs(r.p, r.gain.design, f.log_options.unmeasured);
+  // The estimate rows are formatted (and refused if not finite) before the figure is drawn, so a
+  // refusal leaves no file behind.
+  std::ostringstream rows;
+  bridge::write_estimate_rows(rows, a.out, r.series.t, r.series.X_hat);
   std::unique_ptr<bridge::TruthComparison> cmp;
   if (!a.truth.empty()) {
     const bridge::TruthSeries truth = bridge::read_truth_csv(a.truth);
@@ -102,7 +107,7 @@ void run_estimate(const EstimateArgs& a) {
     if (!a.no_figure) bridge::draw_error_figure(png, *cmp, a.log);  // first: a failure leaves nothing else
   }
   io::StagedFiles files;
-  files.stage(a.out, [&](std::ostream& os) { bridge::write_estimate_rows(os, a.out, r.series.t, r.series.X_hat); });
+  files.stage(a.out, [&](std::ostream& os) { os << rows.str(); });
   const std::string md = bridge::estimate_report_markdown(f, r, unmeasured, cmp.get(), a.truth);
   files.stage(report, [&](std::ostream& os) { os << md; });
   if (cmp) {

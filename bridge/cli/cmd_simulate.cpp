@@ -75,7 +75,9 @@ void run_scenario(const SimulateArgs& a) {
   ro.integrator = parse_integrator(a.integrator);
   const runs::RunRecord r = runs::run_plant(plant, s, ro);
   runs::write_truth_log(log, r);
-  if (!a.sensors.empty()) {
+  // A failed run's truth log ends with its `# status:` line (refused by the log reader); its
+  // sensor log would carry no such mark, so none is written.
+  if (!a.sensors.empty() && r.status.status != SimStatus::integrator_failure) {
     const std::string plant_name = runs::to_string(plant);
     bridge::SensorNoise noise(set, s.sample_rate, bridge::run_noise_seed(s.name, plant_name, a.seed), a.noise);
     const bridge::SensorLog sl = bridge::sensor_log_of_run(r, noise);
@@ -198,6 +200,17 @@ void register_simulate(CLI::App& app) {
   cmd->callback([a, cmd] {
     if (cmd->count("--rate-hz") && cmd->count("--sample-rate-hz"))
       throw std::invalid_argument("--sample-rate-hz: the older name of --rate-hz; allowed: one of the two");
+    // A scenario file sets its own vehicle, speed, duration, rate, tolerances and model (the
+    // runs-layer plants): these open-loop options would be ignored there, so they are refused.
+    if (!a->scenario.empty())
+      for (const char* o : {"--vehicle", "--speed-kph", "--duration", "--steer-torque-step", "--step-time", "--rate-hz",
+                            "--sample-rate-hz", "--tol", "--formulation", "--profile", "--contact", "--tyre-law"})
+        if (cmd->count(o))
+          throw std::invalid_argument(std::string(o) + ": an open-loop option; a --scenario run takes it from the scenario "
+                                      "file (allowed with --scenario: --engine, --out, --sensors, --noise, --seed, "
+                                      "--integrator and the budgets)");
+    if (cmd->count("--seed") && !a->noise)
+      throw std::invalid_argument("--seed: seeds the noise of --noise; allowed: with --noise");
     run_simulate(*a);
   });
 }

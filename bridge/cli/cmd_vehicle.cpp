@@ -45,9 +45,11 @@ void print_geometry_tables(const VehicleParams& p, bool json) {
   }
   std::cout << "# " << p.name << " (" << p.source_file << "): its geometry as either table (use one; "
             << "docs/vehicle_file.md). Lengths in m.\n[geometry]\n";
-  // 12 significant digits: below 1e-11 m on a metre, far below any measurement, and short to read.
-  for (const auto& [k, v] : table0) std::cout << k << " = " << io::format_short(v, 12) << "\n";
+  // [geometry] round trip exact (%.17g): pasted, it is the same vehicle to the content hash
+  // (moto/io/vehicle_hash.hpp), so gains designed on this file still match it.
+  for (const auto& [k, v] : table0) std::cout << k << " = " << io::format_number(v) << "\n";
   std::cout << "\n[geometry_from]   # measured at upright, steering straight; from the rear contact point\n";
+  // 12 significant digits: below 1e-11 m on a metre, far below any measurement, and short to read.
   for (const auto& [k, v] : measured) std::cout << k << " = " << io::format_short(v, 12) << "\n";
 }
 

@@ -221,6 +221,20 @@ add_test(NAME cli_estimate_overflow_refused
           -DVEHICLE_OUT=${out}/overflow_log.csv -DOUT=${out}/overflow_est.csv -DMAX_SECONDS=30 -DEXPECT_RC=2
           "-DARGS=estimate|--vehicle|${veh}|--observer|${gain}|--log|@VEHICLE@|--out|${out}/overflow_est.csv"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
+# A scenario file sets its own model, rate and tolerances: the open-loop options are refused on a
+# --scenario run (exit 2, one line naming the option), as is --seed without --noise.
+foreach(opt profile|paper tol|1e-9 rate-hz|100)
+  string(REPLACE "|" ";" _o "${opt}")
+  list(GET _o 0 _name)
+  add_test(NAME cli_simulate_scenario_refuses_${_name}
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+            "-DARGS=simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--engine|jourdain|--${opt}|--out|${out}/scenario_refuses_${_name}"
+            "-DPREFIX=moto simulate: --${_name}: an open-loop option" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+endforeach()
+add_test(NAME cli_simulate_seed_needs_noise
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+          "-DARGS=simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--engine|jourdain|--sensors|${PROJECT_SOURCE_DIR}/data/sensors/imu.toml|--seed|7|--out|${out}/seed_needs_noise"
+          "-DPREFIX=moto simulate: --seed: seeds the noise of --noise" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 # A scenario run on the jourdain plant with the stiff integrator: exit 0 (the integrators'
 # agreement: jourdain_plant_options_test).
 add_test(NAME cli_simulate_scenario_rosenbrock

@@ -124,6 +124,7 @@ s = j["states"]
 assert j["format"] == "moto.estimate_metrics" and j["final_window_s"] == 1.0, j
 assert s["phi"]["unit"] == "deg" and s["v_x"]["unit"] == "km/h" and s["F_fy"]["unit"] == "N", s["phi"]
 assert s["v_x"]["rmse"] == s["v_x"]["rmse_si"] * 3.6 and s["v_x"]["rmse"] > 0
+assert s["v_y"]["unit"] == "m/s" and s["v_y"]["rmse"] == s["v_y"]["rmse_si"], s["v_y"]
 PY
 [ -n "$figure" ] || [ -s "$work/truth.errors.png" ] || fail "no error figure"
 head -100 "$truth" > "$work/short_truth.log"

@@ -102,7 +102,7 @@ BOOST_AUTO_TEST_CASE(shipped_campaigns_load) {
   const auto p = load("campaigns/paper_robustness.toml");
   BOOST_TEST(p.draws >= 500);
   BOOST_TEST(p.plants == std::vector<std::string>{"realistic"});
-  BOOST_TEST(p.settings.size() == 9u);
+  BOOST_TEST(p.settings.size() == 11u);  // the whole table: 9 + ekf+aug, ukf+aug
   BOOST_TEST(p.parameters.size() >= 20u);
   BOOST_TEST(p.scenarios.size() == 8u);
   // The timing campaign: 500 draws of an 8 s realistic run with one observer.

@@ -6,6 +6,8 @@
 #include <algorithm>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
+#include <string>
 
 #include "moto/bridge/display_units.hpp"
 #include "moto/bridge/gnuplot.hpp"
@@ -93,14 +95,17 @@ std::string truth_metrics_json(const TruthComparison& c, const std::string& esti
 }
 
 void draw_error_figure(const std::string& png, const TruthComparison& c, const std::string& title) {
+  // One panel per quantity; its axis unit is the display unit of its states (display_units.hpp),
+  // which every state of a panel shares (v_x in km/h and v_y in m/s get a panel each).
   struct Panel {
-    const char* ylabel;
+    const char* quantity;
     std::vector<int> states;
   };
-  const Panel panels[] = {{"angle error [deg]", {ix::phi, ix::delta}},
-                          {"speed error [km/h]", {ix::v_x, ix::v_y}},
-                          {"rate error [deg/s]", {ix::psi_dot, ix::phi_dot, ix::delta_dot}},
-                          {"tyre force error [N]", {ix::F_fx, ix::F_rx, ix::F_fy, ix::F_ry}}};
+  const Panel panels[] = {{"angle error", {ix::phi, ix::delta}},
+                          {"forward speed error", {ix::v_x}},
+                          {"lateral speed error", {ix::v_y}},
+                          {"rate error", {ix::psi_dot, ix::phi_dot, ix::delta_dot}},
+                          {"tyre force error", {ix::F_fx, ix::F_rx, ix::F_fy, ix::F_ry}}};
   std::ostringstream setup, body;
   setup << "$e << EOD\n";  // columns: t, then the 14 errors in display units
   for (std::size_t k = 0; k < c.t.size(); ++k) {
@@ -108,11 +113,14 @@ void draw_error_figure(const std::string& png, const TruthComparison& c, const s
     for (int i = 0; i < ix::n; ++i) setup << " " << io::format_number(to_display(i, c.error[k](i)).value);
     setup << "\n";
   }
-  setup << "EOD\nset terminal pngcairo size 1200,900 font ',9'\n";
+  setup << "EOD\nset terminal pngcairo size 1200,1200 font ',9'\n";
   body << "set grid\nset key top right noenhanced\nset xlabel 'time [s]'\n"
-       << "set multiplot layout 2,2 title " << gnuplot_quote(title + ": estimate - truth") << " noenhanced\n";
+       << "set multiplot layout 3,2 title " << gnuplot_quote(title + ": estimate - truth") << " noenhanced\n";
   for (const Panel& p : panels) {
-    body << "set ylabel " << gnuplot_quote(p.ylabel) << "\nplot ";
+    const char* unit = display_unit(p.states.front()).unit;
+    for (int i : p.states)
+      if (std::string(display_unit(i).unit) != unit) throw std::logic_error("draw_error_figure: mixed units in a panel");
+    body << "set ylabel " << gnuplot_quote(std::string(p.quantity) + " [" + unit + "]") << "\nplot ";
     for (std::size_t s = 0; s < p.states.size(); ++s)
       body << (s ? ", " : "") << "$e using 1:" << (p.states[s] + 2) << " with lines lw 1.5 title "
            << gnuplot_quote(kStateNames[static_cast<std::size_t>(p.states[s])]);

@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "c_header_emit.hpp"
+#include "moto/estimator/model_config.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/atomic_file.hpp"
 #include "moto/io/gain_header.hpp"
@@ -166,7 +167,8 @@ std::string grid_intro(const std::string& what, const obs::ObserverDesign& d0, c
      << " * Vehicle '" << d0.vehicle_name << "', sensor set '" << d0.sensors.name << "', weights '" << d0.weights_name
      << "'; designs at";
   for (double v : speeds) os << " " << cheader::num(units::mps_to_kph(v)) << " km/h";
-  os << ".\n";
+  os << "; model " << to_string(d0.cfg.formulation) << "/" << to_string(d0.cfg.profile) << "/"
+     << to_string(d0.cfg.contact) << "/" << to_string(d0.cfg.tyre_law) << " (as the fixed header's).\n";
   return os.str();
 }
 

@@ -149,8 +149,11 @@ BOOST_AUTO_TEST_CASE(imu_lean_replaces_a_lost_estimate) {
   // A steady left turn at 20 m/s, 0.3 rad/s, measured by the gyros; the estimate says upright (an
   // observer that lost the lean). After 3 s = 6 tau the IMU lean is the steady-turn lean within
   // e^-6 = 0.25 % of it; the estimate differs by 29 deg > 15: the indicators use the IMU's lean.
+  // The shipped file switches the replacement off (89 deg); this tests the mechanism at 15 deg.
   const VehicleParams& p = test::gsxr1000();
-  const DangerModel m(p, DangerThresholds{}, kRate);
+  DangerThresholds thr;
+  thr.lean_disagree = 15.0 * units::kDeg;
+  const DangerModel m(p, thr, kRate);
   DangerData dd(m);
   const double phi_ss = std::atan(-20.0 * 0.3 / p.g);
   ImuSample imu;

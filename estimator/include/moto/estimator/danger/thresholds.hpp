@@ -14,7 +14,7 @@ struct DangerThresholds {
   double peak_slip_step = 1e-3;   ///< [-, rad] slip increase of the peak test (tyre_peak.hpp), as the event truth's
   double lean_min = 0.17;        ///< [rad] lean below which a saturated tyre is not a lowside threat (upright braking)
   double lean_filter_tau = 0.5;  ///< [s] time constant pulling the gyro-integrated lean to the steady-turn lean
-  double lean_disagree = 0.26;   ///< [rad] the estimate's lean is replaced by the IMU's when they differ by more
+  double lean_disagree = 1.5533430342749535;  ///< [rad] the estimate's lean is replaced by the IMU's when they differ by more (89 deg: never, as the data file)
   double roll_imbalance = 0.17;  ///< [rad] |phi - phi_ss| in the direction of the roll rate: lean not carried by the turn
   double roll_rate = 0.35;       ///< [rad/s] roll rate away from the steady turn that counts as diverging
   double horizon = 1.0;          ///< [s] warn when the roll at this rate reaches the impact lean within this time
