@@ -15,6 +15,7 @@
 #include "moto/estimator/units.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "modes_plot.hpp"
+#include "model_options.hpp"
 #include "output.hpp"
 
 namespace moto::cli {
@@ -26,7 +27,7 @@ struct ModesArgs {
   std::string speeds_kph;  ///< the grid in km/h; replaces `speeds` when given
   bool json = false;
   std::string plot;
-  std::string profile = "corrected", contact = "exact", tyre_law = "mfmc";
+  ModelConfig model;  ///< --profile, --contact, --tyre-law (model_options.hpp)
 };
 
 nlohmann::ordered_json complex_list(const std::vector<std::complex<double>>& z) {
@@ -36,8 +37,8 @@ nlohmann::ordered_json complex_list(const std::vector<std::complex<double>>& z) 
 }
 
 void print_table(const ModalAnalysis& r, const VehicleParams& p, const std::string& file, const ModesArgs& a) {
-  std::cout << "# moto modes: " << p.name << " (" << file << "), profile " << a.profile << ", contact " << a.contact
-            << ", tyre law " << a.tyre_law << "; " << r.speeds.size() << " speeds\n";
+  std::cout << "# moto modes: " << p.name << " (" << file << "), " << model_summary(a.model) << "; " << r.speeds.size()
+            << " speeds\n";
   std::cout << "# one row per mode and speed; a two-root mode with complex roots is shown once (Im > 0),\n"
             << "# with real roots as two rows. freq = |Im|/2pi, damping = -Re/|lambda|\n";
   std::cout << std::setw(9) << "speed_m/s" << std::setw(10) << "speed_kph" << "  " << std::left << std::setw(13)
@@ -60,7 +61,8 @@ nlohmann::ordered_json json_of(const ModalAnalysis& r, const VehicleParams& p, c
   nlohmann::ordered_json j;
   j["vehicle"] = p.name;
   j["file"] = file;
-  j["config"] = {{"profile", a.profile}, {"contact", a.contact}, {"tyre_law", a.tyre_law}, {"formulation", "body"}};
+  j["config"] = {{"profile", to_string(a.model.profile)}, {"contact", to_string(a.model.contact)},
+                 {"tyre_law", to_string(a.model.tyre_law)}, {"formulation", "body"}};
   j["speeds"] = r.speeds;
   j["speed_unit"] = "m/s";
   j["eigenvalue_unit"] = "1/s";
@@ -112,11 +114,7 @@ std::vector<double> speed_grid(const ModesArgs& a) {
 
 void run_modes(const ModesArgs& a) {
   const std::vector<double> speeds = speed_grid(a);
-  ModelConfig cfg;
-  cfg.profile = parse_force_profile(a.profile);
-  cfg.contact = parse_contact_geometry(a.contact);
-  cfg.tyre_law = parse_tyre_law(a.tyre_law);
-  cfg.combined_slip = cfg.profile == ForceProfile::corrected;
+  const ModelConfig& cfg = a.model;
   std::vector<ModesPlotRun> runs;
   std::vector<VehicleParams> params;
   for (const std::string& file : a.vehicles) {
@@ -124,7 +122,7 @@ void run_modes(const ModesArgs& a) {
     runs.push_back({std::filesystem::path(file).stem().string(), modal_analysis(params.back(), cfg, speeds)});
   }
   if (!a.plot.empty())
-    write_modes_plot(a.plot, runs, "profile " + a.profile + ", contact " + a.contact + ", tyre law " + a.tyre_law);
+    write_modes_plot(a.plot, runs, model_summary(cfg));
   if (a.json && runs.size() == 1) {
     std::cout << json_of(runs[0].analysis, params[0], a.vehicles[0], a).dump(2) << "\n";
   } else if (a.json) {  // several vehicles: an array of the one-vehicle objects, in --vehicle order
@@ -157,9 +155,7 @@ void register_modes(CLI::App& app) {
   cmd->add_option("--plot", a->plot,
                   "Write FILE.png and FILE.svg: Re(lambda) and frequency against speed [km/h] and the root locus of the "
                   "lateral modes, every --vehicle overlaid (gnuplot)");
-  cmd->add_option("--profile", a->profile, "corrected | paper")->check(CLI::IsMember({"corrected", "paper"}));
-  cmd->add_option("--contact", a->contact, "exact | paper")->check(CLI::IsMember({"exact", "paper"}));
-  cmd->add_option("--tyre-law", a->tyre_law, "mfmc | linear")->check(CLI::IsMember({"mfmc", "linear"}));
+  add_model_options(*cmd, a->model);
   cmd->callback([a] { run_modes(*a); });
 }
 
