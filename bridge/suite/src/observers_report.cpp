@@ -121,11 +121,15 @@ std::string observers_report_markdown(const SuiteResult& res, const SuiteOptions
          << " | " << (r.has_nees ? num(r.nees_mean) : "—") << " | " << num(1e6 * r.cpu_per_update) << " |\n";
     md << "\n";
     state_table(md, "Static error (estimate - truth, final window; relative in brackets)", so.runs,
-                [](const bridge::ErrorMetrics& m, double f) { return value_and_rel(m.static_error, m.static_error_rel, m.scale, f); });
+                [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
+                  return value_and_rel(m.static_error, m.static_error_rel, m.scale, u);
+                });
     state_table(md, "RMSE over the run", so.runs,
-                [](const bridge::ErrorMetrics& m, double f) { return num_floored(m.rmse, m.scale, f); });
+                [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) { return num_floored(m.rmse, m.scale, u.factor); });
     state_table(md, "Peak error over the run", so.runs,
-                [](const bridge::ErrorMetrics& m, double f) { return num_floored(m.peak_error, m.scale, f); });
+                [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
+                  return num_floored(m.peak_error, m.scale, u.factor);
+                });
     for (const auto& f : so.figures) md << figure_link(f);
   }
   return md.str();

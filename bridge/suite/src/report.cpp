@@ -29,9 +29,11 @@ std::string num_floored(double v, double scale, double factor) {
   return std::abs(v) < kNumericalFloor * scale ? kBelowFloor : num(v * factor);
 }
 std::string pct_floored(double rel) { return std::abs(rel) < kNumericalFloor ? kBelowFloor : pct(rel); }
-std::string value_and_rel(double v, double rel, double scale, double factor) {
+std::string value_and_rel(double v, double rel, double scale, const bridge::DisplayUnit& u) {
   if (std::abs(v) < kNumericalFloor * scale) return kBelowFloor;
-  return num(v * factor) + " (" + pct(rel) + ")";
+  const std::string unit = u.unit;
+  if (unit == "deg" || unit == "deg/s") return num(v * u.factor);  // scale 1 rad or V / 1 m: no reference
+  return num(v * u.factor) + " (" + pct(rel) + ")";
 }
 
 std::string figure_link(const std::string& png) {
@@ -56,7 +58,7 @@ std::string vehicles_line(const SuiteResult& res) {
 }
 
 void state_table(std::ostream& md, const char* title, const std::vector<RunSummary>& runs,
-                 const std::function<std::string(const bridge::ErrorMetrics&, double)>& value) {
+                 const std::function<std::string(const bridge::ErrorMetrics&, const bridge::DisplayUnit&)>& value) {
   md << "### " << title << "\n\n| state | unit |";
   for (const auto& r : runs) md << ' ' << r.plant << " / " << to_string(r.setting) << " |";
   md << "\n|---|---|";
@@ -65,7 +67,7 @@ void state_table(std::ostream& md, const char* title, const std::vector<RunSumma
   for (int i = 0; i < ix::n; ++i) {
     const bridge::DisplayUnit& u = bridge::display_unit(i);
     md << "| " << kStateNames[i] << " | " << u.unit << " |";
-    for (const auto& r : runs) md << ' ' << value(r.metrics[i], u.factor) << " |";
+    for (const auto& r : runs) md << ' ' << value(r.metrics[i], u) << " |";
     md << "\n";
   }
   md << "\n";
@@ -107,8 +109,9 @@ std::string report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
         "scenario's speed, all other states zero (tyre forces included). The plant starts at its own "
         "straight-running steady state.\n"
      << "- **Metrics.** error = estimate - truth. Static error: mean over the final window (per scenario); "
-        "RMSE and peak over the whole run; relative figures divide by the state's nominal scale (1 rad, V, "
-        "V / 1 m, V / R, static load). **Units**: angles in deg, angular rates in deg/s (wheel spins in rad/s), "
+        "RMSE and peak over the whole run; relative figures (speeds, wheel spins, forces) divide by the state's nominal "
+        "scale (V, V / R, static load); angles and angular rates have none (their scales, 1 rad and V / 1 m, are no "
+        "reference). **Units**: angles in deg, angular rates in deg/s (wheel spins in rad/s), "
         "v_x in km/h, v_y in m/s, forces in N; `metrics.json` keeps SI. **`< 1e-9`**: below the numerical floor, "
         "1e-9 of the state's nominal scale (the plants integrate to a relative 1e-8; docs/paper_suite.md, "
         "\"Numbers\"). Heading psi is undetectable with every set (docs/observer.md) and is "
@@ -139,9 +142,13 @@ std::string report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
     md << "\n";
 
     state_table(md, "Static error (estimate - truth, final window; relative in brackets)", so.runs,
-                [&](const bridge::ErrorMetrics& m, double f) { return value_and_rel(m.static_error, m.static_error_rel, m.scale, f); });
+                [&](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
+                  return value_and_rel(m.static_error, m.static_error_rel, m.scale, u);
+                });
     state_table(md, "RMSE over the run (relative in brackets)", so.runs,
-                [&](const bridge::ErrorMetrics& m, double f) { return value_and_rel(m.rmse, m.rmse_rel, m.scale, f); });
+                [&](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
+                  return value_and_rel(m.rmse, m.rmse_rel, m.scale, u);
+                });
     for (const auto& f : so.figures) md << figure_link(f);
   }
   md << "## Limitations\n\n"
