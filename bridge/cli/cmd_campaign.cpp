@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "commands.hpp"
+#include "output.hpp"
 #include "moto/campaign/report.hpp"
 #include "moto/campaign/runner.hpp"
 
@@ -16,7 +17,7 @@ namespace {
 struct CampaignArgs {
   std::string file, out, shard = "0/1";
   int threads = 1;
-  bool quiet = false;
+  bool quiet = false, json = false;
   std::vector<std::string> dirs;
   std::string report_out;
   bool allow_missing = false, no_figures = false;
@@ -33,6 +34,7 @@ void register_campaign(CLI::App& app) {
   run->add_option("--shard", a->shard, "This process's share i/N: the draws k with k mod N == i")->capture_default_str();
   run->add_option("--threads", a->threads, "Draws computed in parallel")->check(CLI::Range(1, 256))->capture_default_str();
   run->add_flag("--quiet", a->quiet, "No progress on stderr");
+  run->add_flag("--json", a->json, "Machine-readable summary on stdout (one JSON object)");
   run->callback([a] {
     campaign::RunOptions o;
     o.out_dir = a->out;
@@ -41,6 +43,10 @@ void register_campaign(CLI::App& app) {
     o.progress = a->quiet ? nullptr : &std::cerr;
     const campaign::Setup su = campaign::make_setup(a->file);
     const campaign::RunTotals t = campaign::run_campaign(su, o);
+    if (a->json)
+      return print_json({{"command", "campaign run"}, {"shard", a->shard}, {"computed", t.computed},
+                         {"already_complete", t.already_complete}, {"shard_draws", t.shard_draws},
+                         {"wall_seconds", t.wall_seconds}, {"out", a->out}});
     std::cout << "moto campaign run: shard " << a->shard << ": " << t.computed << " draws computed, "
               << t.already_complete << " already complete, of " << t.shard_draws << " in " << t.wall_seconds << " s\n";
   });
@@ -49,6 +55,7 @@ void register_campaign(CLI::App& app) {
   rep->add_option("--out", a->report_out, "Write the report here instead of the first directory");
   rep->add_flag("--allow-missing", a->allow_missing, "Report a partial campaign (missing draws listed) instead of refusing");
   rep->add_flag("--no-figures", a->no_figures, "Do not draw the PNG figures (no gnuplot needed)");
+  rep->add_flag("--json", a->json, "Machine-readable summary on stdout (one JSON object)");
   rep->callback([a] {
     campaign::ReportOptions o;
     o.dirs = a->dirs;
@@ -56,6 +63,7 @@ void register_campaign(CLI::App& app) {
     o.allow_missing = a->allow_missing;
     o.figures = !a->no_figures;
     const campaign::ReportSummary s = campaign::write_report(o);
+    if (a->json) return print_json({{"command", "campaign report"}, {"draws", s.draws}, {"report", s.report}});
     std::cout << "moto campaign report: " << s.draws << " draws merged; report: " << s.report << "\n";
   });
 }

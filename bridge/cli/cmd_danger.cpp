@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "output.hpp"
 #include "moto/danger/danger_bench.hpp"
 
 namespace moto::cli {
@@ -15,6 +16,7 @@ struct DangerArgs {
   danger::DangerOptions opt;
   bool no_figures = false;
   bool quiet = false;
+  bool json = false;
 };
 }  // namespace
 
@@ -37,10 +39,22 @@ void register_danger(CLI::App& app) {
   cmd->add_option("--seed", a->opt.seed, "Base seed of the synthesized IMU noise")->capture_default_str();
   cmd->add_flag("--no-figures", a->no_figures, "Do not draw the PNG figures (no gnuplot needed)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->add_flag("--json", a->json, "Machine-readable summary on stdout (one JSON object)");
   cmd->callback([a] {
     danger::DangerOptions o = a->opt;
     o.figures = !a->no_figures;
     const danger::DangerResult r = danger::run_danger(o, a->quiet ? nullptr : &std::cerr);
+    if (a->json) {
+      nlohmann::ordered_json j;
+      j["command"] = "danger";
+      j["runs"] = r.runs.size();
+      j["observers"] = r.observer_names;
+      j["wall_seconds"] = r.wall_seconds;
+      j["jobs"] = r.jobs;
+      j["report"] = o.out_dir + "/report.md";
+      j["summary"] = o.out_dir + "/summary.json";
+      return print_json(j);
+    }
     std::cout << "moto danger: " << r.runs.size() << " runs in " << r.wall_seconds << " s; report: " << o.out_dir
               << "/report.md\n";
   });

@@ -18,6 +18,7 @@
 #include <string>
 
 #include "commands.hpp"
+#include "output.hpp"
 #include "moto/bridge/estimate_report.hpp"
 #include "moto/bridge/offline_estimate.hpp"
 #include "moto/bridge/truth_compare.hpp"
@@ -38,6 +39,7 @@ struct EstimateArgs {
   double resample_hz = 0.0;
   double final_window = 1.0;
   bool no_figure = false;
+  bool json = false;
 };
 
 /// EST of the file comment: --out without a trailing ".csv".
@@ -75,6 +77,34 @@ void print_summary(const EstimateArgs& a, const bridge::EstimateRun& r, const st
   }
   std::cout << "wrote " << a.out << ", " << stem << ".report.md"
             << (a.truth.empty() ? "" : ", " + stem + ".metrics.json" + (a.no_figure ? "" : ", " + stem + ".errors.png")) << "\n";
+}
+
+/// --json of the summary: the same figures as print_summary, values with their units.
+nlohmann::ordered_json summary_json(const EstimateArgs& a, const bridge::EstimateRun& r, const std::string& stem) {
+  const bridge::EstimateSeries& s = r.series;
+  const State& X = s.X_hat.back();
+  nlohmann::ordered_json j;
+  j["command"] = "estimate";
+  j["samples"] = s.t.size();
+  j["t_start"] = s.t.front();  // [s]
+  j["t_end"] = s.t.back();     // [s]
+  j["form"] = s.form_reason;
+  j["initial_speed_kph"] = units::mps_to_kph(s.initial_speed);
+  nlohmann::ordered_json fin;
+  for (int i : {ix::v_x, ix::F_fx, ix::F_rx, ix::phi}) fin[kStateNames[i]] = {{"value", X(i)}, {"unit", kStateUnits[i]}};
+  j["final_estimate"] = fin;
+  nlohmann::ordered_json dist = nlohmann::ordered_json::array();
+  for (int i = 0; i < s.augmentation.size(); ++i) {
+    const auto kind = s.augmentation.states[static_cast<std::size_t>(i)].kind;
+    dist.push_back({{"name", obs::to_string(kind)}, {"value", s.disturbances(i)}, {"unit", obs::unit_of(kind)}});
+  }
+  j["final_disturbances"] = dist;
+  std::vector<std::string> files{a.out, stem + ".report.md"};
+  if (!a.truth.empty()) files.push_back(stem + ".metrics.json");
+  if (!a.truth.empty() && !a.no_figure) files.push_back(stem + ".errors.png");
+  j["files"] = files;
+  if (!r.vehicle_warning.empty()) j["warning"] = r.vehicle_warning;
+  return j;
 }
 
 void run_estimate(const EstimateArgs& a) {
@@ -116,6 +146,7 @@ void run_estimate(const EstimateArgs& a) {
   }
   files.commit();
   if (!r.vehicle_warning.empty()) std::cerr << "moto estimate: warning: " << r.vehicle_warning << "\n";
+  if (a.json) return print_json(summary_json(a, r, stem));
   print_summary(a, r, stem);
 }
 }  // namespace
@@ -147,6 +178,7 @@ void register_estimate(CLI::App& app) {
                   "Truth CSV of a simulated run (`time [s]` and the 14 states): writes EST.metrics.json and EST.errors.png");
   cmd->add_option("--final-window-s", args->final_window, "With --truth: static-error window [s] at the end of the run (default 1)");
   cmd->add_flag("--no-figure", args->no_figure, "With --truth: no EST.errors.png (no gnuplot needed)");
+  cmd->add_flag("--json", args->json, "Machine-readable summary on stdout (one JSON object)");
   cmd->callback([args] {
     try {
       run_estimate(*args);

@@ -8,15 +8,16 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "output.hpp"
 #include "moto/runs/plant_kind.hpp"
 #include "moto/suite/paper_suite.hpp"
 
 namespace moto::cli {
 
 void register_observers(CLI::App& app) {
-  // The suite's options with the observer benchmark's settings and report; flags: quiet, no figures.
+  // The suite's options with the observer benchmark's settings and report; flags: quiet, no figures, json.
   const auto opt = std::make_shared<suite::SuiteOptions>();
-  const auto flags = std::make_shared<std::array<bool, 2>>(std::array<bool, 2>{false, false});
+  const auto flags = std::make_shared<std::array<bool, 3>>(std::array<bool, 3>{false, false, false});
   opt->out_dir = "observers_out";
   opt->settings = suite::observer_settings();
   opt->report = suite::Report::observers;
@@ -35,10 +36,12 @@ void register_observers(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-figures", (*flags)[1], "Do not draw the PNG figures (no gnuplot needed)");
   cmd->add_flag("--quiet", (*flags)[0], "No progress on stderr");
+  cmd->add_flag("--json", (*flags)[2], "Machine-readable summary on stdout (one JSON object)");
   cmd->callback([opt, flags] {
     suite::SuiteOptions o = *opt;
     o.figures = !(*flags)[1];
     const suite::SuiteResult r = suite::run_paper_suite(o, (*flags)[0] ? nullptr : &std::cerr);
+    if ((*flags)[2]) return print_json(suite_json("observers", o, r));
     std::cout << "moto observers: " << r.scenarios.size() << " scenarios on " << r.plants.size() << " plants in "
               << r.wall_seconds << " s; report: " << o.out_dir << "/report.md\n";
   });

@@ -5,6 +5,7 @@
 #include <memory>
 
 #include "commands.hpp"
+#include "output.hpp"
 #include "moto/runs/plant_kind.hpp"
 #include "moto/suite/paper_suite.hpp"
 
@@ -15,6 +16,7 @@ struct PaperArgs {
   suite::SuiteOptions opt;
   bool quiet = false;
   bool no_figures = false;
+  bool json = false;
 };
 }  // namespace
 
@@ -39,10 +41,12 @@ void register_paper(CLI::App& app) {
       ->capture_default_str();
   cmd->add_flag("--no-figures", a->no_figures, "Do not draw the PNG figures (no gnuplot needed)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
+  cmd->add_flag("--json", a->json, "Machine-readable summary on stdout (one JSON object)");
   cmd->callback([a] {
     suite::SuiteOptions o = a->opt;
     o.figures = !a->no_figures;
     const suite::SuiteResult r = suite::run_paper_suite(o, a->quiet ? nullptr : &std::cerr);
+    if (a->json) return print_json(suite_json("paper", o, r));
     std::cout << "moto paper: " << r.scenarios.size() << " scenarios on " << r.plants.size() << " plants in "
               << r.wall_seconds << " s; report: " << o.out_dir << "/report.md\n";
   });

@@ -51,6 +51,7 @@ struct SimulateArgs {
   std::string sensors;  ///< --sensors: sensor-set file of the synthetic sensor log
   bool noise = false;   ///< --noise: noise and bias of the set (bridge::SensorNoise)
   std::uint64_t seed = bridge::kSuiteNoiseSeed;
+  bool json = false;  ///< --json: the status line's figures as one JSON object on stdout
 };
 
 /// Scenario runs on a plant of the runs layer: truth log DIR/truth.csv plus its status sidecar.
@@ -75,6 +76,7 @@ void run_scenario(const SimulateArgs& a) {
   ro.integrator = parse_integrator(a.integrator);
   const runs::RunRecord r = runs::run_plant(plant, s, ro);
   runs::write_truth_log(log, r);
+  std::vector<std::string> files{log};
   // A failed run's truth log ends with its `# status:` line (refused by the log reader); its
   // sensor log would carry no such mark, so none is written.
   if (!a.sensors.empty() && r.status.status != SimStatus::integrator_failure) {
@@ -83,6 +85,7 @@ void run_scenario(const SimulateArgs& a) {
     const bridge::SensorLog sl = bridge::sensor_log_of_run(r, noise);
     const std::string path = (std::filesystem::path(a.out) / "sensors.csv").string();
     bridge::write_sensor_log(path, set, sl.t, sl.y, sl.u);
+    files.push_back(path);
     std::cerr << "moto simulate: sensor log of '" << set.name << "' (" << (a.noise ? "noise and bias, seed " + std::to_string(a.seed) : std::string("noise-free"))
               << ") -> " << path << "\n";
   }
@@ -90,6 +93,9 @@ void run_scenario(const SimulateArgs& a) {
   std::cerr << "moto simulate: " << s.name << " on " << a.engine << ": " << to_string(status.status)
             << (status.message.empty() ? "" : " (" + status.message + ")") << ", " << r.samples.size() << " samples -> " << log << "\n";
   if (status.status == SimStatus::integrator_failure) throw std::runtime_error("integrator failure: " + status.message);
+  if (a.json)
+    print_json({{"command", "simulate"}, {"scenario", s.name}, {"engine", a.engine}, {"status", to_string(status.status)},
+                {"message", status.message}, {"samples", r.samples.size()}, {"files", files}});
 }
 
 void run_simulate(const SimulateArgs& a) {
@@ -154,6 +160,9 @@ void run_simulate(const SimulateArgs& a) {
                              " samples written, last line `# status: ...`)");
   std::cerr << "moto simulate: " << to_string(tr.status) << (tr.message.empty() ? "" : " (" + tr.message + ")") << ", "
             << tr.t.size() << " samples, " << tr.rhs_evaluations << " model evaluations -> " << a.out << "\n";
+  if (a.json)
+    print_json({{"command", "simulate"}, {"engine", a.engine}, {"status", to_string(tr.status)}, {"message", tr.message},
+                {"samples", tr.t.size()}, {"model_evaluations", tr.rhs_evaluations}, {"files", std::vector<std::string>{a.out}}});
 }
 }  // namespace
 
@@ -197,6 +206,7 @@ void register_simulate(CLI::App& app) {
   cmd->add_option("--seed", a->seed, "With --noise: base seed (default: moto paper's), per run as the suite seeds it")
       ->capture_default_str();
   cmd->add_option("--out", a->out, "Output CSV file (open loop) or directory (--scenario)")->required();
+  cmd->add_flag("--json", a->json, "Status, samples and files written as one JSON object on stdout");
   cmd->callback([a, cmd] {
     if (cmd->count("--rate-hz") && cmd->count("--sample-rate-hz"))
       throw std::invalid_argument("--sample-rate-hz: the older name of --rate-hz; allowed: one of the two");

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iostream>
+
+#include "moto/suite/paper_suite.hpp"
 
 namespace moto::cli {
 
@@ -28,6 +31,34 @@ CLI::Validator finite_number() {
         return std::isfinite(v) ? std::string() : "'" + text + "' is not a finite number";
       },
       "FINITE");
+}
+
+void print_json(const nlohmann::ordered_json& j) { std::cout << j.dump(2) << "\n"; }
+
+nlohmann::ordered_json suite_json(const std::string& command, const suite::SuiteOptions& o, const suite::SuiteResult& r) {
+  nlohmann::ordered_json j;
+  j["command"] = command;
+  std::vector<std::string> scenarios, settings;
+  std::size_t runs = 0, evaluated = 0, met = 0;
+  for (const suite::ScenarioOutcome& s : r.scenarios) {
+    scenarios.push_back(s.scenario.name);
+    for (const suite::RunSummary& run : s.runs) {
+      ++runs;
+      evaluated += run.claim.evaluated ? 1 : 0;
+      met += run.claim.evaluated && run.claim.met ? 1 : 0;
+    }
+  }
+  for (suite::Setting s : o.settings) settings.push_back(suite::to_string(s));
+  j["scenarios"] = scenarios;
+  j["plants"] = r.plants;
+  j["settings"] = settings;
+  j["runs"] = runs;
+  j["wall_seconds"] = r.wall_seconds;
+  j["jobs"] = r.jobs;
+  // ClaimResult of every run: evaluated (the scenario has a claim and its reference run), met or not.
+  j["claims"] = {{"evaluated", evaluated}, {"met", met}, {"not_met", evaluated - met}};
+  j["report"] = o.out_dir + "/report.md";
+  return j;
 }
 
 }  // namespace moto::cli

@@ -8,7 +8,19 @@
 #include <string>
 #include <vector>
 
+namespace moto::suite {
+struct SuiteOptions;
+struct SuiteResult;
+}  // namespace moto::suite
+
 namespace moto::cli {
+
+/// --json of every command (README, "The CLI"): `j` as the one JSON object on stdout.
+void print_json(const nlohmann::ordered_json& j);
+
+/// --json of `moto paper` and `moto observers`: scenarios, plants, settings, runs, wall time [s],
+/// jobs, the paper claims' verdict counts over the runs and the report path (o.out_dir/report.md).
+nlohmann::ordered_json suite_json(const std::string& command, const suite::SuiteOptions& o, const suite::SuiteResult& r);
 
 /// Row-major nested array of a matrix.
 nlohmann::json to_json(const Eigen::MatrixXd& M);

@@ -102,6 +102,36 @@ foreach(case
   add_test(NAME cli_${name} COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args}" -DEXPECT_RC=${rc} ${defs}
                                     -P ${cli_run})
 endforeach()
+# --json of the commands that write files (README, "The CLI"): stdout is one JSON object with the
+# run's figures and the files written; run in the source tree (the suites' default data paths).
+# The regexes check identities of the inputs: runs = scenarios x plants x settings (1 x 1 x 9 for
+# paper, 1 x 1 x 7 for observers), samples = duration x rate + 1, draws = the campaign's `draws`.
+function(moto_cli_json name args regex)
+  add_test(NAME cli_${name}_json WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args}" -DEXPECT_RC=0 -DJSON=1 "-DSTDOUT_REGEX=${regex}"
+            -P ${cli_run})
+endfunction()
+moto_cli_json(paper "paper|--only|straight_50kph|--plant|jourdain|--no-figures|--quiet|--json|--out|${out}/json_paper"
+              "\"runs\": 9,.*\"claims\".*\"report\": \"[^\"]*json_paper/report.md\"")
+moto_cli_json(observers "observers|--only|straight_50kph|--plant|jourdain|--no-figures|--quiet|--json|--out|${out}/json_obs"
+              "\"runs\": 7,.*\"report\": \"[^\"]*json_obs/report.md\"")
+moto_cli_json(estimate "estimate|--vehicle|${veh}|--observer|${gain}|--log|${log}|--out|${out}/json_est.csv|--json"
+              "\"samples\": 501,.*\"v_x\": {[^}]*\"unit\": \"m/s\".*\"files\": .*json_est.report.md\"")
+moto_cli_json(simulate "simulate|--engine|jourdain|--vehicle|${veh}|--speed-kph|80|--duration|0.1|--json|--out|${out}/json_sim.csv"
+              "\"status\": \"completed\",.*\"samples\": 11,.*json_sim.csv\"")
+# campaign run from an empty directory (computed = draws), then report on it.
+add_test(NAME cli_campaign_json_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${out}/json_campaign)
+set_tests_properties(cli_campaign_json_clean PROPERTIES FIXTURES_SETUP json_campaign_clean)
+moto_cli_json(campaign_run "campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_campaign.toml|--out|${out}/json_campaign|--quiet|--json"
+              "\"computed\": 6,\n  \"already_complete\": 0,\n  \"shard_draws\": 6,")
+set_tests_properties(cli_campaign_run_json PROPERTIES FIXTURES_REQUIRED json_campaign_clean FIXTURES_SETUP json_campaign_run)
+moto_cli_json(campaign_report "campaign|report|${out}/json_campaign|--no-figures|--json"
+              "\"draws\": 6,\n  \"report\": \"[^\"]*json_campaign/report.md\"")
+set_tests_properties(cli_campaign_report_json PROPERTIES FIXTURES_REQUIRED json_campaign_run)
+if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
+  moto_cli_json(danger "danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--json|--out|${out}/json_danger"
+                "\"runs\": 1,.*\"report\": \"[^\"]*json_danger/report.md\"")
+endif()
 # A vehicle file with [geometry_from] (the GSX-R's measured quantities) gives the same report as
 # gsxr1000.toml: mass, centre of mass, static loads, wheelbase, trail, tyre stiffnesses (lines
 # 2-10; the header names the file, and the upright mass matrix moves in its 4th decimal because
