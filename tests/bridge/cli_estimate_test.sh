@@ -109,8 +109,16 @@ sed 's/^name = .*/name = "renamed copy"/' "$veh" > "$work/renamed.toml"
 "$moto" estimate --vehicle "$work/renamed.toml" --observer "$work/gain.json" --log "$log" --out "$work/renamed.csv" \
   > /dev/null 2> "$work/renamed.txt"
 grep -q "warning: .*the parameters are the same" "$work/renamed.txt" || fail "renamed: $(cat "$work/renamed.txt")"
-"$moto" estimate --vehicle "$veh" --observer "$src/data/logs/example_gain_80kph_imu.json" --log "$log" \
+# A gains file written before vehicle_hash existed: the shipped example without that key.
+python3 -c 'import json, sys; g = json.load(open(sys.argv[1])); del g["vehicle_hash"]; json.dump(g, open(sys.argv[2], "w"))' \
+  "$src/data/logs/example_gain_80kph_imu.json" "$work/old_gain.json" || fail "old gain not written"
+"$moto" estimate --vehicle "$veh" --observer "$work/old_gain.json" --log "$log" \
   --out "$work/old.csv" > /dev/null 2> "$work/old.txt" || fail "old gain refused"
+grep -q "warning: .*no vehicle_hash" "$work/old.txt" || fail "old gain: no warning: $(cat "$work/old.txt")"
+# The shipped example carries the hash: the README's command runs without a warning.
+"$moto" estimate --vehicle "$veh" --observer "$src/data/logs/example_gain_80kph_imu.json" --log "$log" \
+  --out "$work/example.csv" > /dev/null 2> "$work/example.txt" || fail "shipped example gain refused"
+! grep -q "warning" "$work/example.txt" || fail "shipped example gain warns: $(cat "$work/example.txt")"
 
 # 7. truth
 figure=""
