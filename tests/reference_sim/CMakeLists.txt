@@ -23,6 +23,8 @@ function(moto_add_realistic_test name)
 endfunction()
 moto_add_realistic_test(realistic_plant_loads_test)
 moto_add_realistic_test(realistic_plant_energy_test)
+# Which radius the compliant tyre uses in the slips and as the lever arm (docs/observer.md sec. 12).
+moto_add_realistic_test(realistic_tyre_radius_test)
 moto_add_realistic_test(realistic_simulator_lane_change_test moto::runs moto::rider)
 moto_add_realistic_test(realistic_plant_turn_test moto::rider)
 moto_add_realistic_test(realistic_simulator_falls_test moto::runs moto::rider)
