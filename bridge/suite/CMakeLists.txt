@@ -6,6 +6,7 @@ add_library(moto_suite
   src/run_outputs.cpp
   src/report.cpp
   src/report_claims.cpp
+  src/report_tables.cpp
   src/figures.cpp
   src/observer_figures.cpp
   src/settings.cpp

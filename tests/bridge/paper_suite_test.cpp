@@ -5,6 +5,8 @@
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
@@ -19,9 +21,11 @@
 #include "moto/io/input_error.hpp"
 #include "moto/runs/plant_kind.hpp"
 #include "moto/suite/paper_suite.hpp"
+#include "suite_report_checks.hpp"
 #include "test_paths.hpp"
 
 using namespace moto;
+using namespace moto::test;
 namespace fs = std::filesystem;
 
 namespace {
@@ -88,14 +92,6 @@ void check_figure(const fs::path& png) {
                       svg);
 }
 
-/// The cells of a markdown table row "| a | b |" (trimmed).
-std::vector<std::string> cells(const std::string& row) {
-  std::vector<std::string> out;
-  std::istringstream in(row.substr(1));
-  for (std::string c; std::getline(in, c, '|');) out.push_back(c.substr(1, c.size() - 2));
-  return out;
-}
-
 /// The claims summary is report.md's first table: one row per claim (the two scenarios of the
 /// test, both with a claim), one column per plant / setting, and each cell's verdict is the
 /// claim result of that run's metrics.json.
@@ -124,46 +120,84 @@ void check_claims_summary(const std::string& report, const fs::path& out, const 
   }
 }
 
-/// The numerical floor (bridge/suite/src/suite_internal.hpp, docs/paper_suite.md "Numbers"): in the
-/// static-error table of `scenario`, a cell is "< 1e-9" exactly when |static error| < 1e-9 of the
-/// state's scale (metrics.json, SI), and every printed value is the metrics' value in the display
-/// unit (3 significant digits: within 5e-3 relative, the rounding of "%.3g" is at most 5e-3).
+/// The per-scenario table of the paper report: rows plant / setting, a claim column whose verdict
+/// is metrics.json's, and the static error and RMSE of exactly `claimed` (eq. (3e) order), which
+/// metrics.json `claim.states` also names; the section points to the scenario's metrics.json.
 /// Returns the number of floored cells.
-int check_floored_static_table(const std::string& report, const fs::path& out, const std::string& scenario) {
-  const auto sec = report.find("## " + scenario + "\n");
-  BOOST_REQUIRE(sec != std::string::npos);
-  const auto tab = report.find("### Static error", sec);
-  BOOST_REQUIRE(tab != std::string::npos);
-  std::istringstream in(report.substr(tab));
-  std::string line;
-  std::getline(in, line);  // title
-  std::getline(in, line);  // blank
-  std::getline(in, line);
-  const std::vector<std::string> head = cells(line);
-  std::getline(in, line);  // separator
+int check_claimed_table(const std::string& report, const fs::path& out, const std::string& scenario,
+                        const std::vector<std::string>& claimed) {
+  const std::string sec = section(report, scenario);
+  BOOST_CHECK(sec.find("`" + scenario + "/metrics.json`") != std::string::npos);
   const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
-  int floored = 0;
-  for (int i = 0; i < ix::n; ++i) {
-    BOOST_REQUIRE(std::getline(in, line));
-    const std::vector<std::string> c = cells(line);
-    BOOST_REQUIRE_EQUAL(c.size(), head.size());
-    BOOST_CHECK_EQUAL(c[0], kStateNames[i]);
-    const bridge::DisplayUnit& u = bridge::display_unit(i);
-    BOOST_CHECK_EQUAL(c[1], u.unit);
-    for (std::size_t k = 2; k < c.size(); ++k) {
-      const auto m = std::find_if(all.begin(), all.end(), [&](const nlohmann::json& j) {
-        return j["plant"].get<std::string>() + " / " + j["setting"].get<std::string>() == head[k];
-      });
-      BOOST_REQUIRE_MESSAGE(m != all.end(), head[k]);
-      const nlohmann::json& st = (*m)["states"][kStateNames[i]];
-      const double v = st["static_error"].get<double>(), scale = st["scale"].get<double>();
-      const bool below = std::abs(v) < 1e-9 * scale;
-      BOOST_CHECK_MESSAGE(below == (c[k] == "< 1e-9"), kStateNames[i] << " " << head[k] << ": " << c[k] << " vs " << v);
-      if (!below) BOOST_CHECK_CLOSE_FRACTION(std::stod(c[k]), v * u.factor, 5e-3);
-      floored += below ? 1 : 0;
+  const auto table = table_of(sec, "| plant | setting | claim |");
+  BOOST_CHECK(table_states(table.front(), {"static", "RMSE"}) == claimed);
+  BOOST_CHECK_EQUAL(table.front().size(), 3 + 2 * claimed.size());
+  for (std::size_t row = 1; row < table.size(); ++row) {
+    const nlohmann::json& claim = run_of(all, table[row][0], table[row][1])["claim"];
+    BOOST_CHECK_EQUAL(table[row][2].rfind("met, ", 0) == 0, claim["met"].get<bool>());
+    BOOST_CHECK_EQUAL(table[row][2].rfind("**not met**, ", 0) == 0, !claim["met"].get<bool>());
+    for (const auto& st : claim["states"])
+      BOOST_CHECK(std::find(claimed.begin(), claimed.end(), st.get<std::string>()) != claimed.end());
+  }
+  return check_state_cells(table, all, {"static", "RMSE"});
+}
+
+/// The rider-mass claim's states computed from the two scenarios' metrics.json (independently of
+/// report_claims.cpp): per run, the state (but psi) of the largest |change of the static estimate|
+/// / scale against the reference run and that of the largest change of the static truth, each
+/// where the change is above the numerical floor (1e-9); their union in eq. (3e) order.
+std::vector<std::string> rider_mass_states(const fs::path& out, const std::string& scenario, const std::string& ref) {
+  const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
+  const nlohmann::json refs = nlohmann::json::parse(read_text(out / ref / "metrics.json"));
+  std::vector<bool> in(ix::n, false);
+  for (const auto& m : all) {
+    const nlohmann::json& r = run_of(refs, m["plant"].get<std::string>(), m["setting"].get<std::string>());
+    for (const char* key : {"static_estimate", "static_truth"}) {
+      double worst = 0.0;
+      int at = -1;
+      for (int i = 0; i < ix::n; ++i) {
+        if (i == ix::psi) continue;
+        const nlohmann::json &a = m["states"][kStateNames[i]], &b = r["states"][kStateNames[i]];
+        const double d = std::abs(a[key].get<double>() - b[key].get<double>()) / a["scale"].get<double>();
+        if (d > worst) worst = d, at = i;
+      }
+      if (at >= 0 && worst >= 1e-9) in[at] = true;
     }
   }
-  return floored;
+  std::vector<std::string> out_states;
+  for (int i = 0; i < ix::n; ++i)
+    if (in[i]) out_states.push_back(kStateNames[i]);
+  return out_states;
+}
+
+/// A state the scenario's table does not show: none of its run cells is in the scenario's section
+/// (another scenario may show the same number: the matched plant's F_fx does not depend on the
+/// rider mass), and its figures are all in metrics.json. Checks every run's non-claimed speed,
+/// wheel spin and force whose static error is above the floor (their cell "x (y %)" is specific
+/// enough not to appear by chance; km/h: "x (y m/s, z %)"). Returns the number of cells checked.
+int check_unclaimed_absent(const std::string& report, const fs::path& out, const std::string& scenario,
+                           const std::vector<std::string>& claimed) {
+  const std::string sec = section(report, scenario);
+  const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
+  int checked = 0;
+  for (const auto& m : all)
+    for (int i = 0; i < ix::n; ++i) {
+      const std::string name = kStateNames[i];
+      if (std::find(claimed.begin(), claimed.end(), name) != claimed.end()) continue;
+      const nlohmann::json& st = m["states"][name];
+      for (const char* key : {"static_error", "rmse", "peak_error", "static_error_rel", "rmse_rel", "peak_error_rel",
+                              "scale", "static_estimate", "static_truth"})
+        BOOST_CHECK_MESSAGE(st.contains(key) && st[key].is_number(), name << "." << key);
+      const bridge::DisplayUnit& u = bridge::display_unit(i);
+      const double v = st["static_error"].get<double>();
+      if (std::string(u.unit) == "deg" || std::string(u.unit) == "deg/s" || std::abs(v) < 1e-9 * st["scale"].get<double>())
+        continue;
+      const std::string rel = g3(100.0 * st["static_error_rel"].get<double>()) + " %)";
+      const std::string cell = g3(v * u.factor) + (std::string(u.unit) == "km/h" ? " (" + g3(v) + " m/s, " : " (") + rel;
+      BOOST_CHECK_MESSAGE(sec.find(cell) == std::string::npos, name << " " << m["setting"] << ": " << cell);
+      ++checked;
+    }
+  return checked;
 }
 
 }  // namespace
@@ -182,16 +216,36 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
   const std::string report = read_text(out / "report.md");
   BOOST_CHECK(report.find("has no model mismatch") != std::string::npos);
   BOOST_CHECK(report.find("## straight_50kph") != std::string::npos);
-  BOOST_CHECK(report.find("| " + plant + " / corrected | F_fx ") != std::string::npos);
+  BOOST_CHECK(report.find("| " + plant + " | corrected | met, ") != std::string::npos);
   BOOST_CHECK(report.find("estimates change") != std::string::npos);  // the rider-mass claim, computed
   check_claims_summary(report, out, plant);
-  // The claims summary (header, verdict, table) is within the report's first 40 lines.
-  BOOST_CHECK_LT(std::count(report.begin(), report.begin() + report.find("\nMet: "), '\n'), 40);
+  // The claims summary (header, verdict, table, the "Met:" line after it) is within the report's
+  // first 40 lines: the "Met:" line is line (newlines before it) + 1.
+  BOOST_CHECK_LE(std::count(report.begin(), report.begin() + report.find("\nMet: ") + 1, '\n') + 1, 40);
   BOOST_CHECK(report.find("Vehicle: **") < report.find("| claim |"));  // the vehicle name and file in the header
-  // The straight run's lateral states are zero in plant and noise-free observers alike (symmetry),
-  // so their static errors are rounding: the floor must catch them, and nothing else.
-  BOOST_CHECK_GT(check_floored_static_table(report, out, "straight_50kph"), 0);
-  check_floored_static_table(report, out, "rider_mass_plus30_50kph");
+  BOOST_CHECK(report.find("**`< 1e-9`**: below the numerical floor") != std::string::npos);  // the floor, stated
+  // Per scenario one table of the claimed states only: the design-speed claim is about F_fx and
+  // F_rx; the rider-mass claim about the states its sentence names (computed here from metrics.json).
+  const std::vector<std::string> forces{"F_fx", "F_rx"};
+  const std::vector<std::string> mass = rider_mass_states(out, "rider_mass_plus30_50kph", "straight_50kph");
+  for (const std::string& st : mass) BOOST_TEST_MESSAGE("rider-mass claim state: " << st);
+  BOOST_CHECK(!mass.empty() && mass.size() < 6u);  // at most two per plant: a compact table
+  int floored = check_claimed_table(report, out, "straight_50kph", forces);
+  floored += check_claimed_table(report, out, "rider_mass_plus30_50kph", mass);
+  BOOST_TEST_MESSAGE("floored cells in the claimed tables: " << floored);
+  // The other states: not in the report, in metrics.json.
+  BOOST_CHECK_GT(check_unclaimed_absent(report, out, "straight_50kph", forces), 0);
+  BOOST_CHECK_GT(check_unclaimed_absent(report, out, "rider_mass_plus30_50kph", mass), 0);
+  for (const char* name : kStateNames)  // no table with a row per state (the full tables of before)
+    BOOST_CHECK_MESSAGE(report.find(std::string("\n| ") + name + " |") == std::string::npos, name);
+  // The paper setting sees nothing of the rider mass on a plant without mismatch (its sensors,
+  // the accelerations and rates of straight running, read zero either way): its estimate change
+  // is rounding, and the summary's cell must show the floor.
+  const auto summary = table_of(report, "| claim |");
+  const auto col = std::find(summary[0].begin(), summary[0].end(), plant + " / paper") - summary[0].begin();
+  BOOST_REQUIRE_LT(static_cast<std::size_t>(col), summary[0].size());
+  for (const auto& row : summary)
+    if (row[0].rfind("`rider_mass_plus30_50kph`", 0) == 0) BOOST_CHECK_EQUAL(row[col], "met, < 1e-9");
 
   for (const char* name : {"straight_50kph", "rider_mass_plus30_50kph"}) {
     const fs::path sd = out / name;
@@ -205,6 +259,11 @@ BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
       for (const auto& [state, v] : m["states"].items())
         for (const char* key : {"static_error", "rmse", "peak_error", "static_error_rel"})
           BOOST_CHECK_MESSAGE(v.contains(key) && v[key].is_number(), state << "." << key);
+      for (const char* load : {"F_fz", "F_rz"})  // the normal loads, in metrics.json only
+        for (const char* key : {"static_error", "static_truth", "static_error_rel", "rmse"})
+          BOOST_CHECK_MESSAGE(m["normal_loads"][load][key].is_number(), load << "." << key);
+      // The augmented Luenberger settings' disturbance estimates, in metrics.json only.
+      BOOST_CHECK_EQUAL(m.contains("static_disturbances"), m["setting"] == "paper+aug" || m["setting"] == "imu+aug");
       const std::string setting = m["setting"].get<std::string>();
       // The Kalman filters report their NEES (a fraction and a positive mean); the others none.
       const bool kalman = setting == "ekf" || setting == "ukf" || setting == "ekf+aug" || setting == "ukf+aug";
@@ -277,7 +336,17 @@ BOOST_AUTO_TEST_CASE(observer_benchmark_report) {
                                         run.setting == suite::Setting::ekf_aug || run.setting == suite::Setting::ukf_aug);
     BOOST_CHECK_GT(run.cpu_per_update, 0.0);
   }
-  BOOST_CHECK(report.find("### Peak error over the run") != std::string::npos);
+  // Per scenario one table: a row per run, NEES, CPU, and static error, RMSE and peak of exactly
+  // the plotted states v_x, phi, F_fy, F_ry; no other state in the report, all in metrics.json.
+  const std::string sec = section(report, "straight_50kph");
+  BOOST_CHECK(sec.find("`straight_50kph/metrics.json`") != std::string::npos);
+  const auto table = table_of(sec, "| plant | observer |");
+  BOOST_CHECK(table_states(table.front(), {"static", "RMSE", "peak"}) ==
+              std::vector<std::string>({"v_x", "phi", "F_fy", "F_ry"}));
+  BOOST_CHECK_EQUAL(table.front().size(), 2u + 3u + 4u * 3u);
+  const nlohmann::json all = nlohmann::json::parse(read_text(fs::path(o.out_dir) / "straight_50kph" / "metrics.json"));
+  check_state_cells(table, all, {"static"});
+  BOOST_CHECK_GT(check_unclaimed_absent(report, o.out_dir, "straight_50kph", {"v_x", "phi", "F_fy", "F_ry"}), 0);
   // One figure per scenario (every plant of the run in it), linked from the report.
   check_figure(fs::path(o.out_dir) / "straight_50kph" / "observers.png");
   BOOST_CHECK(!fs::exists(fs::path(o.out_dir) / "straight_50kph" / plant / "states.png"));

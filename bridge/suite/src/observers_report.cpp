@@ -1,8 +1,9 @@
 // report.md of the observer benchmark (`moto observers`, Report::observers): one summary table at
 // the top (per plant and observer: worst static error and RMSE over the scenarios on v_x, phi,
 // F_fy, F_ry, NEES of the Kalman filters against the two-sided 95 % chi-square band, CPU time per
-// update), how to read it, then per scenario the static error, RMSE and peak error of every state,
-// the NEES and CPU rows and the figure.
+// update), how to read it, then per scenario one table (a row per plant and observer: NEES, CPU
+// time, static error, RMSE and peak error of the plotted states v_x, phi, F_fy, F_ry), the line
+// naming where every other number is in metrics.json, and the figure.
 #include <algorithm>
 #include <cmath>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "moto/estimator/observer/kalman_observer.hpp"
 #include "moto/estimator/state.hpp"
 #include "moto/estimator/units.hpp"
+#include "report_tables.hpp"
 #include "suite_internal.hpp"
 
 namespace moto::suite {
@@ -95,6 +97,25 @@ void how_to_read(std::ostringstream& md, const SuiteResult& res) {
         "its jobs on parallel threads; other load on the machine inflates it).\n\n";
 }
 
+/// The per-scenario table's columns: NEES, CPU time, then static error, RMSE and peak error of the
+/// plotted states kHeadline.
+std::vector<RunColumn> scenario_columns() {
+  std::vector<RunColumn> c{
+      {"NEES inside 95 % band", [](const RunSummary& r) { return r.has_nees ? pct(r.nees_inside) : std::string("—"); }},
+      {"mean NEES", [](const RunSummary& r) { return r.has_nees ? num(r.nees_mean) : std::string("—"); }},
+      {"CPU per update [us]", [](const RunSummary& r) { return num(1e6 * r.cpu_per_update); }}};
+  const std::vector<StateFigure> figures{
+      {"static", [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
+         return value_and_rel(m.static_error, m.static_error_rel, m.scale, u);
+       }},
+      {"RMSE", [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) { return num_floored(m.rmse, m.scale, u.factor); }},
+      {"peak", [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
+         return num_floored(m.peak_error, m.scale, u.factor);
+       }}};
+  for (RunColumn& x : state_columns({std::begin(kHeadline), std::end(kHeadline)}, figures)) c.push_back(std::move(x));
+  return c;
+}
+
 }  // namespace
 
 std::string observers_report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
@@ -115,21 +136,10 @@ std::string observers_report_markdown(const SuiteResult& res, const SuiteOptions
       if (r.plant_status.status != SimStatus::completed && r.setting == opt.settings.front())
         md << "**" << r.plant << " plant run ended early: " << to_string(r.plant_status.status) << " — "
            << r.plant_status.message << "**\n\n";
-    md << "| | NEES inside 95 % band | mean NEES | CPU per update [us] |\n|---|---|---|---|\n";
-    for (const auto& r : so.runs)
-      md << "| " << r.plant << " / " << to_string(r.setting) << " | " << (r.has_nees ? pct(r.nees_inside) : "—")
-         << " | " << (r.has_nees ? num(r.nees_mean) : "—") << " | " << num(1e6 * r.cpu_per_update) << " |\n";
-    md << "\n";
-    state_table(md, "Static error (estimate - truth, final window; relative in brackets)", so.runs,
-                [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
-                  return value_and_rel(m.static_error, m.static_error_rel, m.scale, u);
-                });
-    state_table(md, "RMSE over the run", so.runs,
-                [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) { return num_floored(m.rmse, m.scale, u.factor); });
-    state_table(md, "Peak error over the run", so.runs,
-                [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
-                  return num_floored(m.peak_error, m.scale, u.factor);
-                });
+    metrics_pointer(md, s.name, "The table: per plant and observer the NEES, the CPU time (in the report only) and the "
+                                "static error (relative in brackets), RMSE and peak error of the plotted states v_x, phi, "
+                                "F_fy and F_ry.");
+    run_table(md, so.runs, "observer", scenario_columns());
     for (const auto& f : so.figures) md << figure_link(f);
   }
   return md.str();

@@ -1,6 +1,8 @@
 // report.md of the paper suite: the claims summary (report_claims.cpp), what ran, the statements
-// a reader needs to interpret it (model mismatch or not, noise), then per scenario the paper's claim next to ours for every plant and
-// observer setting, the per-state static errors and RMSE, and the figures.
+// a reader needs to interpret it (model mismatch or not, noise), then per scenario the paper's
+// claim, one table of ours (a row per plant and observer setting: the claim's verdict, the static
+// error and RMSE of the states the claim is about), the line naming where every other number is in
+// metrics.json, and the figures (docs/paper_suite.md, "Outputs").
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -13,6 +15,7 @@
 #include "moto/estimator/state.hpp"
 #include "moto/estimator/units.hpp"
 #include "report_claims.hpp"
+#include "report_tables.hpp"
 #include "suite_internal.hpp"
 
 namespace moto::suite {
@@ -33,6 +36,7 @@ std::string value_and_rel(double v, double rel, double scale, const bridge::Disp
   if (std::abs(v) < kNumericalFloor * scale) return kBelowFloor;
   const std::string unit = u.unit;
   if (unit == "deg" || unit == "deg/s") return num(v * u.factor);  // scale 1 rad or V / 1 m: no reference
+  if (unit == "km/h") return num(v * u.factor) + " (" + num(v) + " m/s, " + pct(rel) + ")";  // v in SI: m/s
   return num(v * u.factor) + " (" + pct(rel) + ")";
 }
 
@@ -57,25 +61,61 @@ std::string vehicles_line(const SuiteResult& res) {
   return line;
 }
 
-void state_table(std::ostream& md, const char* title, const std::vector<RunSummary>& runs,
-                 const std::function<std::string(const bridge::ErrorMetrics&, const bridge::DisplayUnit&)>& value) {
-  md << "### " << title << "\n\n| state | unit |";
-  for (const auto& r : runs) md << ' ' << r.plant << " / " << to_string(r.setting) << " |";
-  md << "\n|---|---|";
-  for (std::size_t k = 0; k < runs.size(); ++k) md << "---|";
-  md << "\n";
-  for (int i = 0; i < ix::n; ++i) {
-    const bridge::DisplayUnit& u = bridge::display_unit(i);
-    md << "| " << kStateNames[i] << " | " << u.unit << " |";
-    for (const auto& r : runs) md << ' ' << value(r.metrics[i], u) << " |";
-    md << "\n";
-  }
-  md << "\n";
-}
-
 namespace {
 
-std::string column_name(const RunSummary& r) { return r.plant + " / " + to_string(r.setting); }
+/// The state figures of the per-scenario table: static error and RMSE, relative in brackets.
+const std::vector<StateFigure>& static_and_rmse() {
+  static const std::vector<StateFigure> f{
+      {"static", [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
+         return value_and_rel(m.static_error, m.static_error_rel, m.scale, u);
+       }},
+      {"RMSE", [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
+         return value_and_rel(m.rmse, m.rmse_rel, m.scale, u);
+       }}};
+  return f;
+}
+
+/// "a, b and c" of the state names.
+std::string state_list(const std::vector<int>& states) {
+  std::string out;
+  for (std::size_t k = 0; k < states.size(); ++k)
+    out += std::string(k == 0 ? "" : k + 1 == states.size() ? " and " : ", ") + kStateNames[states[k]];
+  return out;
+}
+
+/// One scenario: what ran, the paper's claim, the table of the claimed states (rows plant /
+/// setting, columns our claim verdict and each claimed state's static error and RMSE), the line
+/// pointing to metrics.json for everything else, the figures.
+void scenario_section(std::ostream& md, const ScenarioOutcome& so) {
+  const rider::Scenario& s = so.scenario;
+  const rider::EstimationSpec& e = s.estimation;
+  md << "## " << s.name << "\n\n";
+  if (!e.description.empty()) md << e.description << "\n\n";
+  md << "Manoeuvre `" << rider::to_string(s.type) << "` at " << num(units::mps_to_kph(s.speed), 4) << " km/h ("
+     << num(s.speed, 4) << " m/s) for " << num(s.duration) << " s, samples at " << num(s.sample_rate)
+     << " Hz; fixed gain (setting `paper`) at " << num(units::mps_to_kph(e.design_speed), 4) << " km/h";
+  if (e.rider_mass_change != 0.0)
+    md << "; rider mass changed by " << pct(e.rider_mass_change) << " of " << num(e.rider_mass) << " kg in the plant only";
+  md << "; static window: last " << num(e.final_window) << " s.\n\n";
+  for (const auto& r : so.runs)
+    if (r.plant_status.status != SimStatus::completed && r.setting == Setting::paper)
+      md << "**" << r.plant << " plant run ended early: " << to_string(r.plant_status.status) << " — "
+         << r.plant_status.message << "** (metrics cover the samples up to there)\n\n";
+  md << "**Paper claim** (BikeSim): " << claim_text(e) << ".\n\n";
+  if (e.claim == rider::PaperClaim::none) {
+    metrics_pointer(md, s.name, "No table: the paper shows this scenario in figures only (below, all " +
+                                    std::to_string(ix::n) + " states).");
+  } else {
+    const std::vector<int> states = claimed_states(so);
+    metrics_pointer(md, s.name, "The table: per plant and setting our claim verdict, and the static error and RMSE "
+                                "(estimate - truth; relative in brackets) of the states the claim is about, " +
+                                    (states.empty() ? std::string("none") : state_list(states)) + ".");
+    std::vector<RunColumn> columns{{"claim", [&e](const RunSummary& r) { return claim_cell(e, r); }}};
+    for (RunColumn& c : state_columns(states, static_and_rmse())) columns.push_back(std::move(c));
+    run_table(md, so.runs, "setting", columns);
+  }
+  for (const auto& f : so.figures) md << figure_link(f);
+}
 
 }  // namespace
 
@@ -114,43 +154,13 @@ std::string report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
         "reference). **Units**: angles in deg, angular rates in deg/s (wheel spins in rad/s), "
         "v_x in km/h, v_y in m/s, forces in N; `metrics.json` keeps SI. **`< 1e-9`**: below the numerical floor, "
         "1e-9 of the state's nominal scale (the plants integrate to a relative 1e-8; docs/paper_suite.md, "
-        "\"Numbers\"). Heading psi is undetectable with every set (docs/observer.md) and is "
+        "\"Numbers\"). Per scenario, the table shows only the states the paper's claim is about; all states "
+        "are in the scenario's `metrics.json`. Heading psi is undetectable with every set (docs/observer.md) and is "
         "propagated open loop.\n"
      << "- **Paper claims** are BikeSim-based; the paper attributes its errors to A3 and A4, which only the "
         "`realistic` plant reproduces.\n\n";
 
-  for (const ScenarioOutcome& so : res.scenarios) {
-    const rider::Scenario& s = so.scenario;
-    const rider::EstimationSpec& e = s.estimation;
-    md << "## " << s.name << "\n\n";
-    if (!e.description.empty()) md << e.description << "\n\n";
-    md << "Manoeuvre `" << rider::to_string(s.type) << "` at " << num(units::mps_to_kph(s.speed), 4) << " km/h ("
-       << num(s.speed, 4) << " m/s) for "
-       << num(s.duration) << " s, samples at " << num(s.sample_rate) << " Hz; fixed gain (setting `paper`) at "
-       << num(units::mps_to_kph(e.design_speed), 4) << " km/h";
-    if (e.rider_mass_change != 0.0)
-      md << "; rider mass changed by " << pct(e.rider_mass_change) << " of " << num(e.rider_mass) << " kg in the plant only";
-    md << "; static window: last " << num(e.final_window) << " s.\n\n";
-    for (const auto& r : so.runs)
-      if (r.plant_status.status != SimStatus::completed && r.setting == Setting::paper)
-        md << "**" << r.plant << " plant run ended early: " << to_string(r.plant_status.status) << " — "
-           << r.plant_status.message << "** (metrics cover the samples up to there)\n\n";
-
-    md << "### Paper claim\n\n| | claim |\n|---|---|\n| paper (BikeSim) | " << claim_text(e) << " |\n";
-    if (e.claim != rider::PaperClaim::none)
-      for (const auto& r : so.runs) md << "| " << column_name(r) << " | " << r.claim.detail << " |\n";
-    md << "\n";
-
-    state_table(md, "Static error (estimate - truth, final window; relative in brackets)", so.runs,
-                [&](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
-                  return value_and_rel(m.static_error, m.static_error_rel, m.scale, u);
-                });
-    state_table(md, "RMSE over the run (relative in brackets)", so.runs,
-                [&](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
-                  return value_and_rel(m.rmse, m.rmse_rel, m.scale, u);
-                });
-    for (const auto& f : so.figures) md << figure_link(f);
-  }
+  for (const ScenarioOutcome& so : res.scenarios) scenario_section(md, so);
   md << "## Limitations\n\n"
      << "- The `realistic` plant runs with its own vehicle file (data/vehicles/gsxr1000_realistic.toml); the "
         "observers are designed on the scenario's vehicle file.\n"

@@ -40,10 +40,15 @@ ClaimResult rider_mass_claim(const rider::EstimationSpec& e, const RunSummary& r
     if (d_truth > dt) dt = d_truth, worst_truth = i;
     derr = std::max(derr, std::abs(r.metrics[i].static_error - ref.metrics[i].static_error) / r.scales(i));
   }
-  ClaimResult c{true, de < e.claim_value, 100.0 * de, "%", ""};
-  c.detail = "estimates change " + pct_floored(de) + " (" + kStateNames[worst] + "): " + within(c.met) +
-             "; plant truth changes " + pct_floored(dt) + " (" + kStateNames[worst_truth] + ")" + ", static error changes " +
-             pct_floored(derr);
+  ClaimResult c{true, de < e.claim_value, 100.0 * de, "%", "", {}};
+  // The states named in the sentence, where their change is a result (above the numerical floor).
+  if (de >= kNumericalFloor) c.states.push_back(worst);
+  if (dt >= kNumericalFloor && worst_truth != worst) c.states.push_back(worst_truth);
+  std::sort(c.states.begin(), c.states.end());
+  // A state is named only where its change is a result (above the floor).
+  const auto named = [](double d, int i) { return pct_floored(d) + (d >= kNumericalFloor ? std::string(" (") + kStateNames[i] + ")" : ""); };
+  c.detail = "estimates change " + named(de, worst) + ": " + within(c.met) + "; plant truth changes " +
+             named(dt, worst_truth) + ", static error changes " + pct_floored(derr);
   return c;
 }
 
@@ -52,14 +57,14 @@ ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, con
   switch (e.claim) {
     case rider::PaperClaim::design_speed: {  // |F_fx|, |F_rx| static error below claim_value [N]
       const double a = std::abs(r.metrics[ix::F_fx].static_error), b = std::abs(r.metrics[ix::F_rx].static_error);
-      ClaimResult c{true, std::max(a, b) < e.claim_value, std::max(a, b), "N", ""};
+      ClaimResult c{true, std::max(a, b) < e.claim_value, std::max(a, b), "N", "", {ix::F_fx, ix::F_rx}};
       c.detail = "F_fx " + num_floored(a, r.scales(ix::F_fx)) + " N, F_rx " + num_floored(b, r.scales(ix::F_rx)) +
                  " N: " + within(c.met);
       return c;
     }
     case rider::PaperClaim::off_design: {  // met: |v_x static error| no larger than the paper's
       const double a = std::abs(r.metrics[ix::v_x].static_error_rel);
-      ClaimResult c{true, a <= e.claim_value, 100.0 * a, "%", ""};
+      ClaimResult c{true, a <= e.claim_value, 100.0 * a, "%", "", {ix::v_x}};
       c.detail = "v_x " + pct_floored(a) + " (paper: " + pct(e.claim_value) + ")";
       return c;
     }
@@ -70,7 +75,7 @@ ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, con
       c.detail = "reference `" + e.reference + "` not in this run";
       return c;
     }
-    default: return ClaimResult{false, false, 0.0, "", "—"};
+    default: return ClaimResult{false, false, 0.0, "", "—", {}};
   }
 }
 
@@ -102,6 +107,21 @@ std::string claim_label(const rider::Scenario& s) {
 void evaluate_claims(SuiteResult& res) {
   for (ScenarioOutcome& so : res.scenarios)
     for (RunSummary& r : so.runs) r.claim = evaluate(res, so.scenario.estimation, r);
+}
+
+std::vector<int> claimed_states(const ScenarioOutcome& so) {
+  std::vector<int> out;
+  for (const RunSummary& r : so.runs) out.insert(out.end(), r.claim.states.begin(), r.claim.states.end());
+  std::sort(out.begin(), out.end());
+  out.erase(std::unique(out.begin(), out.end()), out.end());
+  return out;
+}
+
+std::string claim_cell(const rider::EstimationSpec& e, const RunSummary& r) {
+  if (!r.claim.evaluated) return "n/a: " + r.claim.detail;
+  const std::string verdict = r.claim.met ? "met" : "**not met**";
+  // The rider-mass sentence names the worst states and the plant's own change: more than the figure.
+  return verdict + ", " + (e.claim == rider::PaperClaim::rider_mass ? r.claim.detail : claim_figure(r));
 }
 
 std::string claim_text(const rider::EstimationSpec& e) {
@@ -149,7 +169,8 @@ void claims_summary(std::ostream& md, const SuiteResult& res, const SuiteOptions
   }
   md << "\nMet: below the paper's bound (off-design: a static v_x error no larger than the paper's); `< 1e-9`: "
         "below the numerical floor (1e-9 of the state's scale). "
-        "Per-scenario details and the other states follow.\n\n";
+        "Per scenario below: the claimed states' static error and RMSE per plant and setting; every "
+        "other number in the scenario's `metrics.json`.\n\n";
 }
 
 }  // namespace moto::suite

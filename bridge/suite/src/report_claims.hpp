@@ -5,6 +5,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <vector>
 
 #include "moto/suite/paper_suite.hpp"
 
@@ -13,6 +14,14 @@ namespace moto::suite {
 /// Fills RunSummary::claim of every run of `res` (the rider-mass claim compares a run with the run
 /// of the same plant and setting in the reference scenario, so all scenarios must be present).
 void evaluate_claims(SuiteResult& res);
+
+/// The states the scenario's claim is about (union of RunSummary::claim.states over its runs,
+/// ascending eq. (3e) order): the columns of the report's per-scenario table. Empty without a claim.
+std::vector<int> claimed_states(const ScenarioOutcome& so);
+
+/// The per-scenario table's claim cell of one run: "met" / "**not met**" with the measured figure
+/// (rider mass: the whole sentence, which names the worst states), or "n/a: why".
+std::string claim_cell(const rider::EstimationSpec& e, const RunSummary& r);
 
 /// The paper's claim of a scenario in words (report's per-scenario "Paper claim" table).
 std::string claim_text(const rider::EstimationSpec& e);

@@ -64,8 +64,12 @@ nlohmann::json metrics_json(const RunSummary& s) {
   if (s.static_disturbances.size() > 0)
     j["static_disturbances"] = std::vector<double>(s.static_disturbances.data(),
                                                    s.static_disturbances.data() + s.static_disturbances.size());
-  if (s.claim.evaluated)  // the scenario's paper claim on this run (report_claims.cpp)
-    j["claim"] = {{"met", s.claim.met}, {"figure", s.claim.figure}, {"unit", s.claim.unit}, {"detail", s.claim.detail}};
+  if (s.claim.evaluated) {  // the scenario's paper claim on this run (report_claims.cpp)
+    std::vector<std::string> states;
+    for (const int i : s.claim.states) states.push_back(kStateNames[i]);
+    j["claim"] = {{"met", s.claim.met},       {"figure", s.claim.figure}, {"unit", s.claim.unit},
+                  {"detail", s.claim.detail}, {"states", states}};
+  }
   return j;
 }
 

@@ -37,17 +37,13 @@ std::string num_floored(double v, double scale, double factor = 1.0);
 std::string pct_floored(double rel);
 /// "value (relative %)" in display unit u, or kBelowFloor when |v| is below the floor. The relative
 /// figure only where the nominal scale is a physical reference (V, V / R, the static load: speeds,
-/// wheel spins, forces); angles and angular rates (scales 1 rad, V / 1 m) get the value alone.
+/// wheel spins, forces); angles and angular rates (scales 1 rad, V / 1 m) get the value alone; a
+/// speed in km/h also gets its value in m/s: "value (value_SI m/s, relative %)".
 std::string value_and_rel(double v, double rel, double scale, const bridge::DisplayUnit& u);
 /// The report's image of a figure (PNG path relative to the report) and a link to its SVG.
 std::string figure_link(const std::string& png);
 /// "Vehicle: name (file)" for every distinct vehicle file of the scenarios, one line.
 std::string vehicles_line(const SuiteResult& r);
-
-/// "### title" and one row per state (name, display unit of moto/bridge/display_units.hpp,
-/// value(metrics, unit) per run, unit.factor = display unit / SI unit; columns "plant / setting").
-void state_table(std::ostream& md, const char* title, const std::vector<RunSummary>& runs,
-                 const std::function<std::string(const bridge::ErrorMetrics&, const bridge::DisplayUnit&)>& value);
 
 /// One curve set of a figure: a label (a setting's name: settings with noisy IMU measurements are
 /// drawn first, at the back) and the 14 states at each sample time.

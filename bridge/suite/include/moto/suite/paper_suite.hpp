@@ -71,6 +71,7 @@ struct ClaimResult {
   double figure = 0.0;   ///< in `unit`: N (design_speed), % (off_design, rider_mass)
   std::string unit;      ///< "N" or "%"
   std::string detail;    ///< the report's per-scenario sentence
+  std::vector<int> states;  ///< the states the figure is about (eq. (3e) indices, ascending): the report's per-scenario table
 };
 
 struct RunSummary {
