@@ -85,7 +85,7 @@ void how_to_read(std::ostringstream& md, const SuiteResult& res) {
         "(--kalman-weights; docs/observer.md sec. 10.7), prior P0 = diag(N^2).\n"
      << "- **Metrics**: error = estimate - truth; static error: mean over the final window; RMSE and peak over the "
         "run; relative figures divide by the state's nominal scale. Units: angles in deg, angular rates in deg/s "
-        "(wheel spins in rad/s), v_x in km/h, v_y in m/s, forces in N (`metrics.json` keeps SI); `< 1e-9`: below the "
+        "(wheel spins in rad/s), v_x in km/h (its errors also in m/s), v_y in m/s, forces in N (`metrics.json` keeps SI); `< 1e-9`: below the "
         "numerical floor, 1e-9 of the state's scale (docs/paper_suite.md, \"Numbers\"). The IMU biases are not estimated by any "
         "observer, so they show as static errors.\n"
      << "- **NEES** = e^T P^-1 e over the 14 states, P the filter's P_{k|k}; for a consistent filter it is "

@@ -152,7 +152,7 @@ std::string report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
         "RMSE and peak over the whole run; relative figures (speeds, wheel spins, forces) divide by the state's nominal "
         "scale (V, V / R, static load); angles and angular rates have none (their scales, 1 rad and V / 1 m, are no "
         "reference). **Units**: angles in deg, angular rates in deg/s (wheel spins in rad/s), "
-        "v_x in km/h, v_y in m/s, forces in N; `metrics.json` keeps SI. **`< 1e-9`**: below the numerical floor, "
+        "v_x in km/h (its errors also in m/s), v_y in m/s, forces in N; `metrics.json` keeps SI. **`< 1e-9`**: below the numerical floor, "
         "1e-9 of the state's nominal scale (the plants integrate to a relative 1e-8; docs/paper_suite.md, "
         "\"Numbers\"). Per scenario, the table shows only the states the paper's claim is about; all states "
         "are in the scenario's `metrics.json`. Heading psi is undetectable with every set (docs/observer.md) and is "

@@ -41,12 +41,14 @@ ClaimResult rider_mass_claim(const rider::EstimationSpec& e, const RunSummary& r
     derr = std::max(derr, std::abs(r.metrics[i].static_error - ref.metrics[i].static_error) / r.scales(i));
   }
   ClaimResult c{true, de < e.claim_value, 100.0 * de, "%", "", {}};
-  // The states named in the sentence, where their change is a result (above the numerical floor).
+  // A state is named (in the sentence and in c.states, the report's table) only where its change
+  // is a result, i.e. above the numerical floor; below it the worst state is rounding's choice.
   if (de >= kNumericalFloor) c.states.push_back(worst);
   if (dt >= kNumericalFloor && worst_truth != worst) c.states.push_back(worst_truth);
   std::sort(c.states.begin(), c.states.end());
-  // A state is named only where its change is a result (above the floor).
-  const auto named = [](double d, int i) { return pct_floored(d) + (d >= kNumericalFloor ? std::string(" (") + kStateNames[i] + ")" : ""); };
+  const auto named = [](double d, int i) {
+    return pct_floored(d) + (d >= kNumericalFloor ? std::string(" (") + kStateNames[i] + ")" : "");
+  };
   c.detail = "estimates change " + named(de, worst) + ": " + within(c.met) + "; plant truth changes " +
              named(dt, worst_truth) + ", static error changes " + pct_floored(derr);
   return c;
