@@ -13,6 +13,7 @@ add_library(moto_campaign
   src/report.cpp
   src/figures.cpp
   src/histogram.cpp
+  src/sensitivity.cpp
   src/report_danger.cpp
   src/danger_scoring.cpp
 )

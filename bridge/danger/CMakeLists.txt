@@ -9,6 +9,7 @@ add_library(moto_danger_bench
   src/danger_bench.cpp
   src/danger_stats.cpp
   src/danger_files.cpp
+  src/danger_figure.cpp
   src/danger_report.cpp
 )
 add_library(moto::danger_bench ALIAS moto_danger_bench)

@@ -8,10 +8,12 @@
 //  - the Kalman filter runs on the lowside although the plant's log ends between two samples;
 //  - a detection's lead lies between the arming time (warnings count from 1 s) and the impact;
 //  - report.md's danger table gives, per setting, the counts of the draw files (detected of the
-//    dangerous runs, safe runs warned), and the report draws the histogram figure.
+//    dangerous runs, safe runs warned), and the report draws per scenario a CDF figure per key
+//    state and the sensitivity chart to the drawn road friction, PNG and SVG.
 #define BOOST_TEST_MODULE campaign_danger
 #include <boost/test/included/unit_test.hpp>
 
+#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -19,6 +21,7 @@
 
 #include "moto/campaign/report.hpp"
 #include "moto/campaign/runner.hpp"
+#include "figure_files.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -85,7 +88,22 @@ BOOST_AUTO_TEST_CASE(danger_scoring_in_draws_and_report) {
   BOOST_TEST(md.find(" | " + rate(warned, safe)) != std::string::npos);
   BOOST_TEST(md.find("| all | ekf | ") != std::string::npos);
   if (o.figures) {
-    BOOST_TEST(fs::exists(dir / "hist_lowside_throttle_patch_50kph_realistic.png"));
-    BOOST_TEST(md.find("hist_safe_lane_change_100kph_realistic.png") != std::string::npos);
+    std::vector<std::string> expected;
+    for (const char* sc : {"lowside_throttle_patch_50kph", "safe_lane_change_100kph"}) {
+      for (const char* st : {"F_fy", "F_ry", "v_x", "v_y"})
+        expected.push_back(std::string("cdf_") + sc + "_realistic_" + st);
+      expected.push_back(std::string("sensitivity_") + sc + "_realistic");
+    }
+    std::sort(expected.begin(), expected.end());
+    for (const char* ext : {".png", ".svg"}) {
+      std::vector<std::string> files = moto::test::files_ending(dir, ext);
+      for (std::string& f : files) {
+        const std::string bytes = slurp(dir / f);
+        BOOST_TEST((std::string(ext) == ".png" ? moto::test::is_png(bytes) : moto::test::is_svg(bytes)), f);
+        f = fs::path(f).replace_extension().string();
+      }
+      BOOST_TEST(files == expected, boost::test_tools::per_element());
+    }
+    BOOST_TEST(md.find("](sensitivity_safe_lane_change_100kph_realistic.png)") != std::string::npos);
   }
 }

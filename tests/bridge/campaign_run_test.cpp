@@ -4,6 +4,9 @@
 //    2 threads each, and the merged reports are identical;
 //  - an interrupted run (stopped after 2 draws) resumes, computing only the rest, same bytes;
 //  - merge refuses a duplicate draw, a result of another campaign file, and missing draws;
+//  - the report's figures: per (scenario, plant) a CDF figure per key state and the sensitivity
+//    chart, each as PNG and SVG, named in report.md, byte-identical when drawn again; none with
+//    figures off;
 //  - a rear-body shift (perturb.hpp) keeps both wheel centres and G_f where they were.
 #define BOOST_TEST_MODULE campaign_run
 #include <boost/test/unit_test.hpp>
@@ -18,6 +21,7 @@
 #include "moto/estimator/kinematics.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/io/vehicle_loader.hpp"
+#include "figure_files.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -102,6 +106,50 @@ BOOST_AUTO_TEST_CASE(shards_and_threads_give_the_same_bytes) {
   BOOST_TEST(!j["runs"][0].contains("danger"));
   BOOST_TEST(!j["runs"][0].contains("detection"));
   BOOST_TEST(report_of(reference()).find("## Danger warnings") == std::string::npos);
+}
+
+BOOST_AUTO_TEST_CASE(report_figures) {
+  // Reports of the reference draws into two directories, with figures (drawn by gnuplot).
+  const fs::path a = fresh("figures_a"), b = fresh("figures_b");
+  std::vector<std::string> md;
+  for (const fs::path& d : {a, b}) {
+    ReportOptions o;
+    o.dirs = {reference().string()};
+    o.out_dir = d.string();
+    md.push_back(slurp(write_report(o).report));
+  }
+  // The one (scenario, plant) of the tiny campaign: a CDF per key state (v_x, v_y, F_fy, F_ry)
+  // and, with its 5 uncertain parameters, the sensitivity chart.
+  std::vector<std::string> expected;
+  for (const char* st : {"F_fy", "F_ry", "v_x", "v_y"}) expected.push_back(std::string("cdf_straight_50kph_jourdain_") + st);
+  expected.push_back("sensitivity_straight_50kph_jourdain");
+  for (const char* ext : {".png", ".svg"}) {
+    std::vector<std::string> files = moto::test::files_ending(a, ext);
+    for (std::string& f : files) {
+      const std::string bytes = slurp(a / f);
+      BOOST_TEST((std::string(ext) == ".png" ? moto::test::is_png(bytes) : moto::test::is_svg(bytes)), f);
+      BOOST_TEST(bytes == slurp(b / f), f);  // deterministic
+      if (std::string(ext) == ".png") BOOST_TEST(md[0].find("](" + f + ")") != std::string::npos, f);
+      f = fs::path(f).replace_extension().string();
+    }
+    BOOST_TEST(files == expected, boost::test_tools::per_element());
+  }
+  BOOST_TEST(md[0] == md[1]);
+  // The CDF marks each setting's 95th and 99th percentile; the chart labels each parameter with its unit.
+  const std::string cdf = slurp(a / "cdf_straight_50kph_jourdain_v_x.svg"), sens = slurp(a / "sensitivity_straight_50kph_jourdain.svg");
+  for (const char* text : {"95th percentile", "99th percentile", "RMSE of forward speed v_x [km/h]"})
+    BOOST_TEST(cdf.find(text) != std::string::npos, text);
+  for (const char* text : {"rider_mass [-]", "imu_roll [deg]", "speed [km/h]", "Spearman rank correlation rho [-]"})
+    BOOST_TEST(sens.find(text) != std::string::npos, text);
+  // Figures off (--no-figures): report.md only.
+  const fs::path off = fresh("figures_off");
+  ReportOptions o;
+  o.dirs = {reference().string()};
+  o.out_dir = off.string();
+  o.figures = false;
+  BOOST_TEST(slurp(write_report(o).report).find("## Figures") == std::string::npos);
+  BOOST_TEST(moto::test::files_ending(off, ".png").empty());
+  BOOST_TEST(moto::test::files_ending(off, ".svg").empty());
 }
 
 BOOST_AUTO_TEST_CASE(interrupted_run_resumes) {

@@ -1,10 +1,14 @@
 // The danger benchmark (moto/danger/danger_bench.hpp): report with the summary table first,
-// summary.json keys, a PNG per dangerous run, monitor.csv per run, one estimate column per observer
-// (imu, ekf, ukf) produced and scored, and determinism (two runs with different thread counts
-// write the same bytes).
+// summary.json keys, monitor.csv per run, one estimate column per observer (imu, ekf, ukf)
+// produced and scored; a figure (PNG and SVG) per dangerous run and per safe run on which a pass
+// warned, none for a safe run without a warning, each pass's verdict in its title; determinism
+// (two runs with different thread counts write the same bytes, figures included); --no-figures
+// writes no figure.
 #define BOOST_TEST_MODULE danger_bench_test
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iterator>
@@ -15,17 +19,15 @@
 #include <unistd.h>
 
 #include "moto/danger/danger_bench.hpp"
+#include "figure_files.hpp"
 #include "moto/io/input_error.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
 
 namespace {
-/// The bytes of a file (empty when it cannot be read: every comparison below then fails).
-std::string bytes_of(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
-}
+using moto::test::file_bytes;
+std::string bytes_of(const fs::path& p) { return file_bytes(p); }
 moto::danger::DangerOptions options(const fs::path& out) {
   moto::danger::DangerOptions o;
   o.scenario_dir = moto::test::source_path("scenarios/danger");
@@ -34,10 +36,55 @@ moto::danger::DangerOptions options(const fs::path& out) {
   o.kalman_weights = moto::test::source_path("data/danger/kalman.toml");
   o.observers = {"imu", "ekf", "ukf"};
   o.thresholds = moto::test::source_path("data/danger/thresholds.toml");
-  o.only = {"fall_capsize_10kph", "safe_patch_upright_80kph"};
+  // A fall, a safe run the Kalman filters warn on (the 0.9 g braking: lean lost under the brake
+  // step, docs/danger.md) and a safe run without any warning: every branch of the figure set.
+  o.only = {"fall_capsize_10kph", "safe_brake_09g_100kph", "safe_patch_upright_80kph"};
   o.out_dir = out.string();
   return o;
 }
+/// "<name>: <class>, lead <ms> ms" of a detection, as the figure's title states it (summary.json's lead_s).
+std::string lead_text(const std::string& name, const nlohmann::json& d, const std::string& label) {
+  return name + ": " + label + ", lead " + std::to_string(std::lround(d.at("lead_s").get<double>() * 1000.0)) + " ms";
+}
+
+/// The figure set of run directory `out`: danger.png and danger.svg (valid signatures) exactly for
+/// the dangerous runs and the safe runs on which a pass warned, named in the report; the title of
+/// each states every detecting pass's lead, a safe run's title its false warnings.
+void check_figures(const fs::path& out, const moto::danger::DangerResult& r, const nlohmann::json& j, const std::string& md) {
+  std::vector<std::string> expected;
+  int warned_safe = 0, quiet_safe = 0;
+  for (std::size_t i = 0; i < r.runs.size(); ++i) {
+    const nlohmann::json& x = j.at("runs")[i];
+    const std::string name = x.at("scenario"), label = x.at("label");
+    std::vector<std::pair<std::string, nlohmann::json>> passes{{"truth states", x.at("truth_states")}};
+    for (const auto& [o, d] : x.at("estimates").items()) passes.emplace_back(o, d);
+    bool warned = false;
+    for (const auto& p : passes) warned = warned || p.second.at("first_class").get<int>() >= 0;
+    if (label == "safe") (warned ? warned_safe : quiet_safe) += 1;
+    const bool figure = label != "safe" || warned;
+    BOOST_TEST(r.runs[i].figure == (figure ? name + "/danger.png" : std::string()), name);
+    BOOST_TEST((md.find("](" + name + "/danger.png)") != std::string::npos) == figure, name);
+    if (!figure) continue;
+    expected.push_back(name + "/danger");
+    const std::string svg = bytes_of(out / name / "danger.svg");
+    BOOST_TEST(moto::test::is_png(bytes_of(out / name / "danger.png")), name);
+    BOOST_TEST(moto::test::is_svg(svg), name);
+    for (const auto& [pass, d] : passes) {
+      if (d.at("detected").get<bool>()) BOOST_TEST(svg.find(lead_text(pass, d, label)) != std::string::npos, name + " " + pass);
+      if (label == "safe" && d.at("first_class").get<int>() >= 0) BOOST_TEST(svg.find(pass + ": FALSE ") != std::string::npos, pass);
+    }
+  }
+  // Both kinds of safe run are in the sample (else choose other scenarios in options()).
+  BOOST_TEST(warned_safe >= 1);
+  BOOST_TEST(quiet_safe >= 1);
+  std::vector<std::string> png = moto::test::files_ending(out, ".png"), svg = moto::test::files_ending(out, ".svg");
+  for (std::vector<std::string>* v : {&png, &svg})
+    for (std::string& f : *v) f = fs::path(f).replace_extension().generic_string();
+  std::sort(expected.begin(), expected.end());
+  BOOST_TEST(png == expected, boost::test_tools::per_element());
+  BOOST_TEST(svg == expected, boost::test_tools::per_element());
+}
+
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
@@ -45,7 +92,7 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   moto::danger::DangerOptions a = options(dir / "a");
   a.jobs = 2;
   const moto::danger::DangerResult r = moto::danger::run_danger(a, nullptr);
-  BOOST_REQUIRE(r.runs.size() == 2u);
+  BOOST_REQUIRE(r.runs.size() == 3u);
   const std::string md = bytes_of(dir / "a" / "report.md");
   BOOST_TEST(md.rfind("# moto danger\n\n## Summary\n", 0) == 0u);  // summary table first
   BOOST_TEST(md.find("## Musts") != std::string::npos);
@@ -53,7 +100,7 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
                           "| truth states | fall | tuning |", "- **ekf**: held-out", "- **ukf**: held-out"})
     BOOST_TEST(md.find(row) != std::string::npos, row);
   const nlohmann::json j = nlohmann::json::parse(bytes_of(dir / "a" / "summary.json"));
-  BOOST_REQUIRE(j.at("runs").size() == 2u);
+  BOOST_REQUIRE(j.at("runs").size() == 3u);
   BOOST_REQUIRE(j.at("observers").size() == 3u);
   // Each column is the estimator it names (the suite's table row), not a copy of another.
   BOOST_TEST(j.at("observers")[0].at("description").get<std::string>().find("linear scheduled observer") !=
@@ -105,18 +152,25 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     differ = f[1 + 4] != f[1 + 15 + 4];
   }
   BOOST_TEST(differ);
-  // The dangerous run has its figure (PNG signature), the safe one none.
-  const std::string png = bytes_of(dir / "a" / "fall_capsize_10kph" / "danger.png");
-  BOOST_TEST(png.substr(0, 8) == std::string("\x89PNG\r\n\x1a\n", 8));
-  BOOST_TEST(!fs::exists(dir / "a" / "safe_patch_upright_80kph" / "danger.png"));
-  BOOST_TEST(fs::exists(dir / "a" / "safe_patch_upright_80kph" / "monitor.csv"));
-  // Determinism: one thread, no figures; the same numbers.
+  check_figures(dir / "a", r, j, md);
+  // Determinism: one thread instead of two; the same numbers and figures, byte for byte.
   moto::danger::DangerOptions b = options(dir / "b");
   b.jobs = 1;
-  b.figures = false;
+  b.only = {"fall_capsize_10kph", "safe_brake_09g_100kph"};
   moto::danger::run_danger(b, nullptr);
-  for (const char* f : {"fall_capsize_10kph/monitor.csv", "safe_patch_upright_80kph/monitor.csv", "summary.json"})
+  for (const char* f : {"fall_capsize_10kph/monitor.csv", "safe_brake_09g_100kph/monitor.csv", "fall_capsize_10kph/danger.png",
+                        "fall_capsize_10kph/danger.svg", "safe_brake_09g_100kph/danger.png", "safe_brake_09g_100kph/danger.svg"})
     BOOST_TEST(bytes_of(dir / "a" / f) == bytes_of(dir / "b" / f), f);
+  // --no-figures: the same run, no figure file and none in the report.
+  moto::danger::DangerOptions c = options(dir / "c");
+  c.only = {"fall_capsize_10kph"};
+  c.observers = {"imu"};
+  c.figures = false;
+  const moto::danger::DangerResult rc = moto::danger::run_danger(c, nullptr);
+  BOOST_TEST(moto::test::files_ending(dir / "c", ".png").empty());
+  BOOST_TEST(moto::test::files_ending(dir / "c", ".svg").empty());
+  BOOST_TEST(rc.runs.at(0).figure.empty());
+  BOOST_TEST(bytes_of(dir / "c" / "report.md").find("](") == std::string::npos);
   fs::remove_all(dir);
 }
 

@@ -20,6 +20,10 @@ constexpr std::size_t kDashes = 4;  // gnuplot dash types 2..5 (1 is solid, kept
 // Header geometry [px]: the title line, one legend line, padding; an entry is its sample and
 // gaps (kEntryPx) plus its text at ~0.6 em per character, at least kMinEntryPx.
 constexpr double kTitlePx = 40.0, kLegendLinePx = 22.0, kHeaderPadPx = 8.0, kEntryPx = 110.0, kMinEntryPx = 200.0;
+// Each further title line: the title font (font_pt + 3, i.e. ~19 px at 11 pt) at 1.2 line spacing.
+constexpr double kTitleLinePx = 22.0;
+
+double title_px(int title_lines) { return kTitlePx + kTitleLinePx * std::max(0, title_lines - 1); }
 
 std::size_t per_line(int width, int font_pt, const std::vector<LegendEntry>& legend) {
   std::size_t chars = 0;
@@ -33,8 +37,17 @@ std::size_t legend_lines(int width, int font_pt, const std::vector<LegendEntry>&
   return std::max<std::size_t>(1, (legend.size() + n - 1) / n);
 }
 
-double header_px(int width, int font_pt, const std::vector<LegendEntry>& legend) {
-  return kTitlePx + kLegendLinePx * static_cast<double>(legend_lines(width, font_pt, legend)) + kHeaderPadPx;
+double header_px(int width, int font_pt, const std::vector<LegendEntry>& legend, int title_lines) {
+  return title_px(title_lines) + kLegendLinePx * static_cast<double>(legend_lines(width, font_pt, legend)) + kHeaderPadPx;
+}
+
+/// A title of several lines as one gnuplot string expression: 'line 1'."\n".'line 2'.
+std::string quote_lines(const std::string& title) {
+  std::string q;
+  std::size_t from = 0;
+  for (std::size_t nl; (nl = title.find('\n', from)) != std::string::npos; from = nl + 1)
+    q += gnuplot_quote(title.substr(from, nl - from)) + ".\"\\n\".";
+  return q + gnuplot_quote(title.substr(from));
 }
 
 std::string fixed(double v) {
@@ -57,10 +70,32 @@ std::string series_style(std::size_t k, double lw, bool translucent) {
 
 std::string truth_style() { return "lw 1.5 lc rgb 'black' dt 1"; }
 
-PanelGrid::PanelGrid(const FigureCanvas& canvas, std::vector<GridRow> rows, int cols, std::vector<LegendEntry> legend)
-    : canvas_(canvas), rows_(std::move(rows)), cols_(cols), legend_(std::move(legend)) {
+std::string estimate_style(std::size_t k, bool noisy) { return noisy ? series_style(k, 1.3, true) : series_style(k); }
+
+std::string plot_number(double x) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.7g", x);
+  return buf;
+}
+
+std::string envelope_block(const std::string& name, const std::vector<double>& x, const std::vector<double>& y,
+                           std::size_t buckets) {
+  if (x.size() != y.size()) throw std::invalid_argument("envelope_block " + name + ": x and y differ in length");
+  std::string b = name + " << EOD\n";
+  for (const std::size_t k : envelope_samples(y, buckets)) b += plot_number(x[k]) + " " + plot_number(y[k]) + "\n";
+  return b + "EOD\n";
+}
+
+std::string vertical_line(double x, const std::string& style) {
+  return "set arrow from first " + plot_number(x) + ", graph 0 to first " + plot_number(x) + ", graph 1 nohead front " +
+         style + "\n";
+}
+
+PanelGrid::PanelGrid(const FigureCanvas& canvas, std::vector<GridRow> rows, int cols, std::vector<LegendEntry> legend,
+                     int title_lines)
+    : canvas_(canvas), rows_(std::move(rows)), cols_(cols), legend_(std::move(legend)), title_lines_(title_lines) {
   if (rows_.empty() || cols_ < 1) throw std::invalid_argument("PanelGrid: no panels");
-  header_ = std::min(0.5, header_px(canvas.width, canvas.font_pt, legend_) / canvas.height);
+  header_ = std::min(0.5, header_px(canvas.width, canvas.font_pt, legend_, title_lines_) / canvas.height);
 }
 
 std::string PanelGrid::begin(const std::string& title) const {
@@ -71,14 +106,14 @@ std::string PanelGrid::begin(const std::string& title) const {
   // the constant 2 on [0, 1]: outside the y range, so only its key sample is drawn.
   s << "set termoption noenhanced\nset multiplot\n"
     << "set origin 0," << fixed(1.0 - header_) << "\nset size 1," << fixed(header_) << "\n"
-    << "set lmargin 0\nset rmargin 0\nset bmargin 0\nset tmargin " << fixed(kTitlePx / (1.3 * canvas_.font_pt)) << "\n"
+    << "set lmargin 0\nset rmargin 0\nset bmargin 0\nset tmargin " << fixed(title_px(title_lines_) / (1.3 * canvas_.font_pt)) << "\n"
     << "unset border\nunset tics\nunset grid\nset xrange [0:1]\nset yrange [0:1]\n"
-    << "set title " << gnuplot_quote(title) << " noenhanced font '," << canvas_.font_pt + 3 << "'\n"
+    << "set title " << quote_lines(title) << " noenhanced font '," << canvas_.font_pt + 3 << "'\n"
     << "set key inside center center horizontal maxcols " << cols
     << " samplen 5 spacing 1.2 noenhanced\n"
     << "plot ";
   for (std::size_t i = 0; i < legend.size(); ++i)
-    s << (i ? ", " : "") << "2 with lines " << legend[i].style << " title " << gnuplot_quote(legend[i].title);
+    s << (i ? ", " : "") << "2 with " << legend[i].with << " " << legend[i].style << " title " << gnuplot_quote(legend[i].title);
   if (legend.empty()) s << "2 notitle";
   // Panel defaults: x = the data's range, y = the data's range and 5 % of it each side (never
   // from 0 unless the data reach 0), no per-panel key.
@@ -147,10 +182,10 @@ std::vector<std::size_t> envelope_samples(const std::vector<double>& y, std::siz
 }
 
 int canvas_height(int width, int font_pt, const std::vector<GridRow>& rows, double px_per_weight,
-                  const std::vector<LegendEntry>& legend) {
+                  const std::vector<LegendEntry>& legend, int title_lines) {
   double body = 0.0;
   for (const GridRow& r : rows) body += r.weight * px_per_weight;
-  return static_cast<int>(body + header_px(width, font_pt, legend) + 0.5);
+  return static_cast<int>(body + header_px(width, font_pt, legend, title_lines) + 0.5);
 }
 
 }  // namespace moto::bridge

@@ -124,8 +124,8 @@ DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
   fs::create_directories(dir);
   runs::write_truth_log((dir / "truth.csv").string(), rec);
   write_monitor_csv((dir / "monitor.csv").string(), t, passes);
-  if (sh.opt->figures && r.truth.label != EventClass::safe) {
-    plot_run((dir / "danger.png").string(), s.name, t, r.truth, passes);
+  if (sh.opt->figures && needs_figure(r)) {
+    plot_run((dir / "danger.png").string(), r, t, passes, sh.opt->arm_time);
     r.figure = (fs::path(s.name) / "danger.png").string();
   }
   return r;

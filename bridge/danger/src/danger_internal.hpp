@@ -33,10 +33,15 @@ struct NamedPass {
 /// roll imbalance, time to impact and the three warnings (0/1). Atomic.
 void write_monitor_csv(const std::string& path, const std::vector<double>& t, const std::vector<NamedPass>& passes);
 
-/// danger.png: lean, utilisation of both tyres (truth-state pass = the last of `passes`, dashed) and
-/// the warnings of every pass, impact. passes.back() is the truth-state pass.
-void plot_run(const std::string& png, const std::string& title, const std::vector<double>& t, const EventTruth& truth,
-              const std::vector<NamedPass>& passes);
+/// Whether run r gets a figure: every dangerous run, and a safe run on which any pass warned (a
+/// false warning, what an engineer must look at).
+bool needs_figure(const DangerRun& r);
+/// danger.png and danger.svg (danger_figure.cpp, docs/danger.md "Figures") of run r: lean [deg] and
+/// lean error of each estimate, both tyres' utilisation, the warnings of every pass, the impact
+/// and the first correct warnings; t: sample times [s]; passes: the estimate passes in the order
+/// of r.estimated, then the truth-state pass (last); arm_time [s]: warnings before it ignored.
+void plot_run(const std::string& png, const DangerRun& r, const std::vector<double>& t, const std::vector<NamedPass>& passes,
+              double arm_time);
 
 /// Statistics of one event class in one split for one pass (report and summary.json).
 struct ClassStats {

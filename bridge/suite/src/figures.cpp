@@ -6,7 +6,6 @@
 // its per-pixel-column envelope (docs/paper_suite.md, "Figures").
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <sstream>
 #include <stdexcept>
 #include <utility>
@@ -30,19 +29,6 @@ std::string block_name(std::size_t data, int state, std::size_t curve, int kind 
   return "$d" + std::to_string(data) + "_" + std::to_string(state) + "_" + std::to_string(curve) + (kind ? "e" : "");
 }
 
-/// One datablock "time [s] value" of the samples of y worth drawing `buckets` pixels wide
-/// (bridge::envelope_samples: the same raster, a fraction of the points; the SVG stays small).
-void put_block(std::ostream& gp, const std::string& name, const std::vector<double>& t, const std::vector<double>& y,
-               std::size_t buckets) {
-  char buf[64];
-  gp << name << " << EOD\n";
-  for (const std::size_t k : bridge::envelope_samples(y, buckets)) {
-    std::snprintf(buf, sizeof buf, "%.7g %.7g\n", t[k], y[k]);
-    gp << buf;
-  }
-  gp << "EOD\n";
-}
-
 /// The datablocks of one state of one column, display units, one per curve and kind so that
 /// every plot command parses only its own two columns (a wide shared block costs gnuplot about
 /// three times the CPU): the truth, each estimate and each error (estimate - truth, formed in
@@ -52,14 +38,14 @@ std::string datablocks(std::size_t data, int state, const FigureColumn& c, std::
   std::ostringstream gp;
   std::vector<double> z(c.t->size()), x(c.t->size()), e(c.t->size());
   for (std::size_t k = 0; k < z.size(); ++k) z[k] = f * (*c.truth)[k](state);
-  put_block(gp, block_name(data, state, 0), *c.t, z, buckets);
+  gp << bridge::envelope_block(block_name(data, state, 0), *c.t, z, buckets);
   for (std::size_t j = 0; j < c.estimates.size(); ++j) {
     for (std::size_t k = 0; k < z.size(); ++k) {
       const double v = (*c.estimates[j].X)[k](state);
       x[k] = f * v, e[k] = f * (v - (*c.truth)[k](state));
     }
-    put_block(gp, block_name(data, state, 1 + j), *c.t, x, buckets);
-    put_block(gp, block_name(data, state, 1 + j, 1), *c.t, e, buckets);
+    gp << bridge::envelope_block(block_name(data, state, 1 + j), *c.t, x, buckets)
+       << bridge::envelope_block(block_name(data, state, 1 + j, 1), *c.t, e, buckets);
   }
   return gp.str();
 }
@@ -81,9 +67,7 @@ std::vector<std::size_t> drawing_order(const std::vector<Curve>& curves) {
 }
 
 /// A curve's style: noisy ones thinner and translucent (several blend instead of hiding each other).
-std::string curve_style(const std::vector<Curve>& curves, std::size_t e) {
-  return noisy(curves[e]) ? bridge::series_style(e, 1.3, true) : bridge::series_style(e);
-}
+std::string curve_style(const std::vector<Curve>& curves, std::size_t e) { return bridge::estimate_style(e, noisy(curves[e])); }
 
 /// [min, max] of the state (value panel: truth and estimates; error panel: the errors) in display units.
 std::pair<double, double> data_range(const FigureColumn& c, int state, bool errors) {

@@ -24,6 +24,19 @@ std::string series_style(std::size_t k, double line_width = 2.0, bool translucen
 std::string truth_style();
 /// Colour of series k alone ("#rrggbb"), for points and markers.
 std::string series_colour(std::size_t k);
+/// Style of estimate k: series_style(k); from noisy measurements (IMU noise and bias) thinner (lw
+/// 1.3) and translucent, to be drawn first (at the back) so the clean ones and the truth stay visible.
+std::string estimate_style(std::size_t k, bool noisy);
+
+/// x with 7 significant digits ("%.7g": below a pixel of any figure), the number format of datablocks.
+std::string plot_number(double x);
+/// Datablock `name` ("$..") with the rows "x y" of the samples of y worth drawing `buckets` pixel
+/// columns wide (envelope_samples: the same raster, a fraction of the points). x, y: same length.
+std::string envelope_block(const std::string& name, const std::vector<double>& x, const std::vector<double>& y,
+                           std::size_t buckets);
+/// A vertical line at x [the panel's x unit] over the whole height of every following panel, in
+/// front of the data, in line style `style` ("set arrow"; "unset arrow" ends all of them).
+std::string vertical_line(double x, const std::string& style);
 
 /// One row of panels: relative height and the top / bottom margins [character heights] (e.g. a
 /// value panel with its title over an error panel with the time axis).
@@ -32,18 +45,21 @@ struct GridRow {
   double tmargin = 1.8, bmargin = 2.6;
 };
 
-/// One legend entry: its text and the series style it shows.
+/// One legend entry: its text and the series style it shows, drawn `with` lines (or points, for
+/// a marker: style "pt .. ps .. lc rgb ..").
 struct LegendEntry {
   std::string title, style;
+  std::string with = "lines";
 };
 
 /// The header strip and the panel grid of one figure on `canvas`.
 class PanelGrid {
  public:
   /// rows top to bottom, `cols` equal columns, `legend` in the header (its height follows from how
-  /// many entries of the longest text fit in a line of the canvas width).
-  PanelGrid(const FigureCanvas& canvas, std::vector<GridRow> rows, int cols, std::vector<LegendEntry> legend);
-  /// "set multiplot", then the header strip with `title` and the legend, then the panel defaults
+  /// many entries of the longest text fit in a line of the canvas width), a title of `title_lines` lines.
+  PanelGrid(const FigureCanvas& canvas, std::vector<GridRow> rows, int cols, std::vector<LegendEntry> legend,
+            int title_lines = 1);
+  /// "set multiplot", then the header strip with `title` (its lines separated by '\n') and the legend, then the panel defaults
   /// (grid, x range = data range, y range = data range + 5 % each side, fixed left / right margins).
   std::string begin(const std::string& title) const;
   /// Origin, size and margins of panel (row, col).
@@ -56,6 +72,7 @@ class PanelGrid {
   std::vector<GridRow> rows_;
   int cols_;
   std::vector<LegendEntry> legend_;
+  int title_lines_;
   double header_;  ///< screen fraction of the header strip
 };
 
@@ -74,8 +91,9 @@ std::string y_axis(double lo, double hi, int max_tics = 5);
 std::vector<std::size_t> envelope_samples(const std::vector<double>& y, std::size_t buckets);
 
 /// The smallest canvas height [px] giving each grid row `px_per_weight` pixels per unit weight,
-/// plus the header with `legend` on a canvas `width` px wide with `font_pt` text.
+/// plus the header with `legend` and a title of `title_lines` lines on a canvas `width` px wide
+/// with `font_pt` text.
 int canvas_height(int width, int font_pt, const std::vector<GridRow>& rows, double px_per_weight,
-                  const std::vector<LegendEntry>& legend);
+                  const std::vector<LegendEntry>& legend, int title_lines = 1);
 
 }  // namespace moto::bridge
