@@ -1,6 +1,7 @@
 // Tests of the figure helpers (bridge/core/include/moto/bridge/figure_layout.hpp): the envelope
 // decimation keeps every bucket's extremes exactly, y axes pad the data's range by 5 % each side
-// and never reach to 0 on their own, series styles differ pairwise.
+// and never reach to 0 on their own, series styles differ pairwise; datablocks, multi-line titles
+// and legend markers of the header.
 #define BOOST_TEST_MODULE figure_layout_test
 #include <boost/test/unit_test.hpp>
 
@@ -9,6 +10,7 @@
 #include <cstdio>
 #include <random>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -70,4 +72,31 @@ BOOST_AUTO_TEST_CASE(styles_and_units) {
   BOOST_CHECK_EQUAL(bridge::display_unit(ix::v_x).factor, 3.6);
   BOOST_CHECK_EQUAL(std::string(bridge::display_unit(ix::F_ry).unit), "N");
   BOOST_CHECK_THROW(bridge::display_unit(ix::n), std::out_of_range);
+}
+
+BOOST_AUTO_TEST_CASE(datablocks_titles_and_markers) {
+  // envelope_block: the rows "x y" of envelope_samples at 7 significant digits, between the
+  // datablock's delimiters.
+  std::vector<double> x, y;
+  for (int k = 0; k < 1000; ++k) x.push_back(0.005 * k), y.push_back(std::sin(0.05 * k));
+  const std::vector<std::size_t> keep = bridge::envelope_samples(y, 100);
+  std::string expect = "$b << EOD\n";
+  for (const std::size_t k : keep) expect += bridge::plot_number(x[k]) + " " + bridge::plot_number(y[k]) + "\n";
+  BOOST_CHECK_EQUAL(bridge::envelope_block("$b", x, y, 100), expect + "EOD\n");
+  BOOST_CHECK_EQUAL(bridge::plot_number(1.0 / 3.0), "0.3333333");
+  BOOST_CHECK_THROW(bridge::envelope_block("$b", x, {1.0}, 100), std::invalid_argument);
+  // A title of two lines: one gnuplot string expression joined by a newline, and a header one
+  // title line (22 px) taller; a marker entry drawn with points.
+  const bridge::FigureCanvas canvas;
+  const std::vector<bridge::GridRow> rows{{1.0, 2.0, 3.0}};
+  const std::vector<bridge::LegendEntry> legend{{"a", bridge::truth_style()}, {"m", "pt 7 lc rgb 'black'", "points"}};
+  const std::string head = bridge::PanelGrid(canvas, rows, 1, legend, 2).begin("one\ntwo");
+  BOOST_CHECK(head.find("set title 'one'.\"\\n\".'two'") != std::string::npos);
+  BOOST_CHECK(head.find("2 with points pt 7 lc rgb 'black' title 'm'") != std::string::npos);
+  BOOST_CHECK(head.find("2 with lines " + bridge::truth_style() + " title 'a'") != std::string::npos);
+  BOOST_CHECK_EQUAL(bridge::canvas_height(1200, 11, rows, 100.0, legend, 2) - bridge::canvas_height(1200, 11, rows, 100.0, legend), 22);
+  // Estimates from noisy measurements: translucent and thinner; clean ones the series style.
+  BOOST_CHECK_EQUAL(bridge::estimate_style(1, false), bridge::series_style(1));
+  BOOST_CHECK_EQUAL(bridge::estimate_style(1, true), bridge::series_style(1, 1.3, true));
+  BOOST_CHECK_EQUAL(bridge::vertical_line(2.5, "lw 1"), "set arrow from first 2.5, graph 0 to first 2.5, graph 1 nohead front lw 1\n");
 }

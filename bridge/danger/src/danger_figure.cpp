@@ -196,7 +196,9 @@ void plot_run(const std::string& png, const DangerRun& r, const std::vector<doub
   const bridge::PanelGrid grid(canvas, rows, 1, legend, title_lines);
   const Blocks b = datablocks(t, r.truth, passes, static_cast<std::size_t>(canvas.width));
   std::ostringstream gp;
-  gp << grid.begin(title) << "set xrange [" << plot_number(t.front()) << ":" << plot_number(t.back()) << "]\n" << marks(r, passes);
+  // One left margin for every panel (one plot area width): the lane label "truth states" fits.
+  gp << grid.begin(title) << "set lmargin 14\nset xrange [" << plot_number(t.front()) << ":" << plot_number(t.back()) << "]\n"
+     << marks(r, passes);
   gp << grid.place(0, 0) << "set title 'lean phi (plant truth on top of each estimate)'\n" << bridge::y_axis(b.phi_lo, b.phi_hi)
      << "set ylabel 'phi [deg]'\nset format x ''\nplot ";
   for (std::size_t i = 0; i < n_est; ++i) gp << "$phi_" << i << " using 1:2 with lines " << pass_style(i, np) << " notitle, ";

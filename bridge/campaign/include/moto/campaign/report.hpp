@@ -31,14 +31,14 @@ struct ReportOptions {
   std::vector<std::string> dirs;
   std::string out_dir;
   bool allow_missing = false;  ///< report a partial campaign instead of refusing
-  bool figures = true;         ///< gnuplot PNGs
+  bool figures = true;         ///< gnuplot figures (PNG and SVG)
 };
 struct ReportSummary {
   std::size_t draws = 0;
   std::string report;  ///< path of report.md
 };
 
-/// Merges and writes out_dir/report.md (atomically) and, with figures, its PNGs. Throws
+/// Merges and writes out_dir/report.md (atomically) and, with figures, its PNGs and SVGs. Throws
 /// moto::InputError for merge refusals, std::runtime_error listing the missing draws (unless
 /// allow_missing) or when gnuplot fails.
 ReportSummary write_report(const ReportOptions& opt);

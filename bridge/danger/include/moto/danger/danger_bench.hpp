@@ -4,7 +4,8 @@
 // Kalman filters `ekf`, `ukf`; moto/suite/setting_observers.hpp), the danger monitor on each
 // observer's estimates and, as the bound any estimator could reach, on the plant's truth states
 // with the clean IMU; the event truth of each run, detections and lead times per class, false
-// warnings on the safe runs, a report with tuning and held-out columns and a figure per dangerous run.
+// warnings on the safe runs, a report with tuning and held-out columns and a figure per dangerous run
+// and per falsely-warned safe run.
 #pragma once
 
 #include <cstdint>
@@ -33,7 +34,7 @@ struct DangerOptions {
   std::vector<double> schedule_speeds_kph{10, 20, 30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130, 140, 150, 160};
   std::uint64_t seed = 20241010;  ///< base seed of the IMU noise (per run: seed_from_label(name))
   double arm_time = 1.0;          ///< [s] warnings before this are ignored (the observer starts from the paper's estimate)
-  bool figures = true;            ///< gnuplot PNGs
+  bool figures = true;            ///< gnuplot figures (PNG and SVG)
   int jobs = 0;                   ///< parallel runs (0: hardware threads)
 };
 
@@ -52,7 +53,7 @@ struct DangerRun {
   /// the estimated lean, which every roll indicator and the lean gate read, strays from the truth
   std::vector<double> lean_error_max;
   Detection ideal;            ///< monitor on the plant's truth states and the clean IMU
-  std::string figure;         ///< PNG relative to out_dir (dangerous runs with figures)
+  std::string figure;         ///< PNG relative to out_dir, the SVG beside it (runs with a figure; empty: none)
 };
 
 struct DangerResult {
@@ -64,7 +65,8 @@ struct DangerResult {
 };
 
 /// Runs the benchmark and writes out_dir/report.md (last, atomically), out_dir/summary.json and
-/// out_dir/<scenario>/{truth.csv, monitor.csv, danger.png}. Throws moto::InputError for bad input
+/// out_dir/<scenario>/{truth.csv, monitor.csv} and, for a dangerous run or a safe run on which a pass
+/// warned, danger.png and danger.svg. Throws moto::InputError for bad input
 /// files (before any run) and std::runtime_error naming a failed run.
 DangerResult run_danger(const DangerOptions& opt, std::ostream* progress);
 
