@@ -59,8 +59,9 @@ class PanelGrid {
   /// many entries of the longest text fit in a line of the canvas width), a title of `title_lines` lines.
   PanelGrid(const FigureCanvas& canvas, std::vector<GridRow> rows, int cols, std::vector<LegendEntry> legend,
             int title_lines = 1);
-  /// "set multiplot", then the header strip with `title` (its lines separated by '\n') and the legend, then the panel defaults
-  /// (grid, x range = data range, y range = data range + 5 % each side, fixed left / right margins).
+  /// "set multiplot", then the header strip with `title` (its lines separated by '\n') and the
+  /// legend, then the panel defaults (grid, x range = data range, y range = data range + 5 % each
+  /// side, fixed left / right margins).
   std::string begin(const std::string& title) const;
   /// Origin, size and margins of panel (row, col).
   std::string place(int row, int col) const;
