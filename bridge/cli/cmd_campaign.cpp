@@ -54,7 +54,7 @@ void register_campaign(CLI::App& app) {
   rep->add_option("dirs", a->dirs, "Result directories (moto campaign run --out); the first receives the report")->required();
   rep->add_option("--out", a->report_out, "Write the report here instead of the first directory");
   rep->add_flag("--allow-missing", a->allow_missing, "Report a partial campaign (missing draws listed) instead of refusing");
-  rep->add_flag("--no-figures", a->no_figures, "Do not draw the PNG figures (no gnuplot needed)");
+  rep->add_flag("--no-figures", a->no_figures, "Do not draw the figures (PNG and SVG; no gnuplot needed)");
   rep->add_flag("--json", a->json, "Machine-readable summary on stdout (one JSON object)");
   rep->callback([a] {
     campaign::ReportOptions o;

@@ -37,7 +37,7 @@ void register_danger(CLI::App& app) {
   cmd->add_option("--thresholds", a->opt.thresholds, "Monitor thresholds file")->capture_default_str();
   cmd->add_option("--jobs", a->opt.jobs, "Parallel runs (0: one per hardware thread)")->check(CLI::Range(0, 256));
   cmd->add_option("--seed", a->opt.seed, "Base seed of the synthesized IMU noise")->capture_default_str();
-  cmd->add_flag("--no-figures", a->no_figures, "Do not draw the PNG figures (no gnuplot needed)");
+  cmd->add_flag("--no-figures", a->no_figures, "Do not draw the figures (PNG and SVG; no gnuplot needed)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("--json", a->json, "Machine-readable summary on stdout (one JSON object)");
   cmd->callback([a] {

@@ -34,7 +34,7 @@ void register_observers(CLI::App& app) {
   cmd->add_option("--weights", opt->weights, "Design weights file of the Luenberger gains")->capture_default_str();
   cmd->add_option("--kalman-weights", opt->kalman_weights, "Process and measurement noise (Q, R) of the EKF and UKF")
       ->capture_default_str();
-  cmd->add_flag("--no-figures", (*flags)[1], "Do not draw the PNG figures (no gnuplot needed)");
+  cmd->add_flag("--no-figures", (*flags)[1], "Do not draw the figures (PNG and SVG; no gnuplot needed)");
   cmd->add_flag("--quiet", (*flags)[0], "No progress on stderr");
   cmd->add_flag("--json", (*flags)[2], "Machine-readable summary on stdout (one JSON object)");
   cmd->callback([opt, flags] {

@@ -39,7 +39,7 @@ void register_paper(CLI::App& app) {
   cmd->add_option("--weights", a->opt.weights, "Design weights file of the Luenberger gains")->capture_default_str();
   cmd->add_option("--kalman-weights", a->opt.kalman_weights, "Process and measurement noise (Q, R) of the EKF and UKF")
       ->capture_default_str();
-  cmd->add_flag("--no-figures", a->no_figures, "Do not draw the PNG figures (no gnuplot needed)");
+  cmd->add_flag("--no-figures", a->no_figures, "Do not draw the figures (PNG and SVG; no gnuplot needed)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("--json", a->json, "Machine-readable summary on stdout (one JSON object)");
   cmd->callback([a] {
