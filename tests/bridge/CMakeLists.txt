@@ -21,6 +21,7 @@ moto_add_test(NAME kalman_plant_consistency_test SOURCES kalman_plant_consistenc
 moto_add_test(NAME offline_estimate_test SOURCES offline_estimate_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME offline_estimate_inputs_test SOURCES offline_estimate_inputs_test.cpp LIBS moto::bridge moto::estimator_io)
 moto_add_test(NAME paper_suite_test SOURCES paper_suite_test.cpp LIBS moto::suite nlohmann_json::nlohmann_json)
+target_include_directories(paper_suite_test PRIVATE ${PROJECT_SOURCE_DIR}/bridge/suite/src)  # report_claims.hpp
 # The figure helpers: envelope decimation, y axes, styles, display units.
 moto_add_test(NAME figure_layout_test SOURCES figure_layout_test.cpp LIBS moto::bridge)
 # The error contract itself (bridge/cli/error_contract.cpp): exit 2 / exit 3 mapping, one line.

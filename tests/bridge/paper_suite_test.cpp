@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -21,6 +22,7 @@
 #include "moto/io/input_error.hpp"
 #include "moto/runs/plant_kind.hpp"
 #include "moto/suite/paper_suite.hpp"
+#include "report_claims.hpp"  // bridge/suite/src: the claims on hand-built runs
 #include "suite_report_checks.hpp"
 #include "test_paths.hpp"
 
@@ -50,9 +52,10 @@ std::string replace(std::string t, const std::string& from, const std::string& t
 }
 
 /// A scenario directory with shortened copies (8 s, 2 s window) of two suite scenarios and the
-/// vehicle path made absolute (the directory is outside the source tree).
-fs::path short_suite_dir() {
-  const fs::path dir = fs::temp_directory_path() / ("moto_suite_test_" + std::to_string(::getpid()));
+/// vehicle path made absolute (the directory is outside the source tree); `tag` keeps the
+/// directories of test cases apart.
+fs::path short_suite_dir(const std::string& tag = "") {
+  const fs::path dir = fs::temp_directory_path() / ("moto_suite_test_" + tag + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir / "scenarios");
   for (const char* name : {"straight_50kph", "rider_mass_plus30_50kph"}) {
@@ -120,38 +123,19 @@ void check_claims_summary(const std::string& report, const fs::path& out, const 
   }
 }
 
-/// The per-scenario table of the paper report: rows plant / setting, a claim column whose verdict
-/// is metrics.json's, and the static error and RMSE of exactly `claimed` (eq. (3e) order), which
-/// metrics.json `claim.states` also names; the section points to the scenario's metrics.json.
-/// Returns the number of floored cells.
-int check_claimed_table(const std::string& report, const fs::path& out, const std::string& scenario,
-                        const std::vector<std::string>& claimed) {
-  const std::string sec = section(report, scenario);
-  BOOST_CHECK(sec.find("`" + scenario + "/metrics.json`") != std::string::npos);
-  const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
-  const auto table = table_of(sec, "| plant | setting | claim |");
-  BOOST_CHECK(table_states(table.front(), {"static", "RMSE"}) == claimed);
-  BOOST_CHECK_EQUAL(table.front().size(), 3 + 2 * claimed.size());
-  for (std::size_t row = 1; row < table.size(); ++row) {
-    const nlohmann::json& claim = run_of(all, table[row][0], table[row][1])["claim"];
-    BOOST_CHECK_EQUAL(table[row][2].rfind("met, ", 0) == 0, claim["met"].get<bool>());
-    BOOST_CHECK_EQUAL(table[row][2].rfind("**not met**, ", 0) == 0, !claim["met"].get<bool>());
-    for (const auto& st : claim["states"])
-      BOOST_CHECK(std::find(claimed.begin(), claimed.end(), st.get<std::string>()) != claimed.end());
-  }
-  return check_state_cells(table, all, {"static", "RMSE"});
-}
-
-/// The rider-mass claim's states computed from the two scenarios' metrics.json (independently of
-/// report_claims.cpp): per run, the state (but psi) of the largest |change of the static estimate|
-/// / scale against the reference run and that of the largest change of the static truth, each
-/// where the change is above the numerical floor (1e-9); their union in eq. (3e) order.
-std::vector<std::string> rider_mass_states(const fs::path& out, const std::string& scenario, const std::string& ref) {
+/// The rider-mass claim's states of each run, computed from the two scenarios' metrics.json
+/// (independently of report_claims.cpp): the state (but psi) of the largest |change of the static
+/// estimate| / scale against the reference run and that of the largest change of the static
+/// truth, each where the change is above the numerical floor (1e-9), once, in eq. (3e) order.
+/// Key: "plant / setting".
+using RunStates = std::map<std::string, std::vector<std::string>>;
+RunStates rider_mass_states(const fs::path& out, const std::string& scenario, const std::string& ref) {
   const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
   const nlohmann::json refs = nlohmann::json::parse(read_text(out / ref / "metrics.json"));
-  std::vector<bool> in(ix::n, false);
+  RunStates states;
   for (const auto& m : all) {
     const nlohmann::json& r = run_of(refs, m["plant"].get<std::string>(), m["setting"].get<std::string>());
+    std::vector<bool> in(ix::n, false);
     for (const char* key : {"static_estimate", "static_truth"}) {
       double worst = 0.0;
       int at = -1;
@@ -163,11 +147,82 @@ std::vector<std::string> rider_mass_states(const fs::path& out, const std::strin
       }
       if (at >= 0 && worst >= 1e-9) in[at] = true;
     }
+    std::vector<std::string>& run = states[m["plant"].get<std::string>() + " / " + m["setting"].get<std::string>()];
+    for (int i = 0; i < ix::n; ++i)
+      if (in[i]) run.push_back(kStateNames[i]);
   }
-  std::vector<std::string> out_states;
-  for (int i = 0; i < ix::n; ++i)
-    if (in[i]) out_states.push_back(kStateNames[i]);
-  return out_states;
+  return states;
+}
+
+/// The union of the runs' states, eq. (3e) order: the columns of the scenario's table.
+std::vector<std::string> union_of(const RunStates& runs) {
+  std::vector<std::string> out;
+  for (const char* name : kStateNames)
+    for (const auto& [run, states] : runs)
+      if (std::find(states.begin(), states.end(), name) != states.end() &&
+          std::find(out.begin(), out.end(), name) == out.end())
+        out.push_back(name);
+  return out;
+}
+
+/// The per-scenario table of the paper report: rows plant / setting, a claim column whose verdict
+/// is metrics.json's, and the static error and RMSE of exactly `claimed` (eq. (3e) order, the
+/// union of the runs' states); each run's metrics.json `claim.states` is `per_run` of that run;
+/// the section points to the scenario's metrics.json with the keys its runs have. Returns the
+/// number of floored cells.
+int check_claimed_table(const std::string& report, const fs::path& out, const std::string& scenario,
+                        const std::vector<std::string>& claimed, const RunStates& per_run, bool change_columns) {
+  const std::string sec = section(report, scenario);
+  const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
+  check_metrics_pointer(sec, scenario, all);
+  const auto table = table_of(sec, "| plant | setting | claim |");
+  BOOST_CHECK(table_states(table.front(), {"static", "RMSE"}) == claimed);
+  BOOST_CHECK_EQUAL(table.front().size(), 3 + (change_columns ? 3 : 2) * claimed.size());
+  for (std::size_t row = 1; row < table.size(); ++row) {
+    const nlohmann::json& claim = run_of(all, table[row][0], table[row][1])["claim"];
+    BOOST_CHECK_EQUAL(table[row][2].rfind("met, ", 0) == 0, claim["met"].get<bool>());
+    BOOST_CHECK_EQUAL(table[row][2].rfind("**not met**, ", 0) == 0, !claim["met"].get<bool>());
+    std::vector<std::string> named;
+    for (const auto& st : claim["states"]) named.push_back(st.get<std::string>());
+    const std::string run = table[row][0] + " / " + table[row][1];
+    BOOST_CHECK_MESSAGE(per_run.count(run) && named == per_run.at(run), run << ": claim.states " << claim["states"]);
+  }
+  return check_state_cells(table, all, {"static", "RMSE"});
+}
+
+/// The rider-mass table's "<state> change [%]" columns: per run |change of the static estimate| /
+/// scale against the reference run from the two metrics.json (3 significant digits, or "< 1e-9"
+/// below the floor), and the claim's sentence quotes the cell of the state it names ("estimates
+/// change <cell> % (<state>)"; "estimates change < 1e-9" when every cell is floored). Returns the
+/// number of cells checked.
+int check_change_columns(const std::string& report, const fs::path& out, const std::string& scenario,
+                         const std::string& ref) {
+  const auto table = table_of(section(report, scenario), "| plant | setting | claim |");
+  const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
+  const nlohmann::json refs = nlohmann::json::parse(read_text(out / ref / "metrics.json"));
+  int checked = 0;
+  for (std::size_t row = 1; row < table.size(); ++row) {
+    const nlohmann::json &m = run_of(all, table[row][0], table[row][1]), &r = run_of(refs, table[row][0], table[row][1]);
+    const std::string detail = m["claim"]["detail"].get<std::string>();
+    bool all_floored = true, quoted = false;
+    for (std::size_t k = 3; k < table[row].size(); ++k) {
+      const std::string& h = table.front()[k];
+      if (h.find(" change [%]") == std::string::npos) continue;
+      const std::string name = h.substr(0, h.find(' '));
+      const double d = std::abs(m["states"][name]["static_estimate"].get<double>() -
+                                r["states"][name]["static_estimate"].get<double>()) /
+                       m["states"][name]["scale"].get<double>();
+      const std::string& cell = table[row][k];
+      BOOST_CHECK_EQUAL(cell, d < 1e-9 ? std::string("< 1e-9") : g3(100.0 * d));
+      all_floored = all_floored && cell == "< 1e-9";
+      quoted = quoted || detail.rfind("estimates change " + cell + " % (" + name + ")", 0) == 0;
+      ++checked;
+    }
+    BOOST_CHECK_MESSAGE(all_floored ? detail.rfind("estimates change < 1e-9", 0) == 0 : quoted, detail);
+    if (!all_floored)
+      BOOST_CHECK_MESSAGE(detail.rfind("estimates change " + g3(m["claim"]["figure"].get<double>()) + " % (", 0) == 0, detail);
+  }
+  return checked;
 }
 
 /// A state the scenario's table does not show: none of its run cells is in the scenario's section
@@ -200,115 +255,188 @@ int check_unclaimed_absent(const std::string& report, const fs::path& out, const
   return checked;
 }
 
+/// The two-scenario suite of the tests below, run once (in its own directory, removed at exit).
+struct TwoScenarios {
+  fs::path dir = short_suite_dir("two_");
+  suite::SuiteOptions o = options(dir);
+  std::string plant = o.plants.front(), progress;
+  suite::SuiteResult r;
+  fs::path out = o.out_dir;
+  std::string report;
+  TwoScenarios() {
+    std::ostringstream p;
+    r = suite::run_paper_suite(o, &p);
+    progress = p.str();
+    report = read_text(out / "report.md");
+  }
+  ~TwoScenarios() { fs::remove_all(dir); }
+};
+const TwoScenarios& two_scenarios() {
+  static const TwoScenarios run;
+  return run;
+}
+
+/// One scenario's metrics.json entry of the two-scenario suite: the keys, the 14 states' figures,
+/// the normal loads, the setting-specific entries, and the per-run copy and estimate.csv.
+void check_metrics_entry(const nlohmann::json& m, const std::string& name, const fs::path& run_dir) {
+  for (const char* key : {"scenario", "plant", "observer", "states"}) BOOST_CHECK_MESSAGE(m.contains(key), key);
+  BOOST_CHECK_EQUAL(m["scenario"].get<std::string>(), name);
+  BOOST_REQUIRE_EQUAL(m["states"].size(), 14u);
+  for (const auto& [state, v] : m["states"].items())
+    for (const char* key : {"static_error", "rmse", "peak_error", "static_error_rel"})
+      BOOST_CHECK_MESSAGE(v.contains(key) && v[key].is_number(), state << "." << key);
+  for (const char* load : {"F_fz", "F_rz"})  // the normal loads, in metrics.json only
+    for (const char* key : {"static_error", "static_truth", "static_error_rel", "rmse"})
+      BOOST_CHECK_MESSAGE(m["normal_loads"][load][key].is_number(), load << "." << key);
+  // The augmented Luenberger settings' disturbance estimates, in metrics.json only.
+  BOOST_CHECK_EQUAL(m.contains("static_disturbances"), m["setting"] == "paper+aug" || m["setting"] == "imu+aug");
+  const std::string setting = m["setting"].get<std::string>();
+  // The Kalman filters report their NEES (a fraction and a positive mean); the others none.
+  const bool kalman = setting == "ekf" || setting == "ukf" || setting == "ekf+aug" || setting == "ukf+aug";
+  BOOST_CHECK_EQUAL(m.contains("nees_inside_95"), kalman);
+  if (kalman) {
+    BOOST_CHECK_GE(m["nees_inside_95"].get<double>(), 0.0);
+    BOOST_CHECK_LE(m["nees_inside_95"].get<double>(), 1.0);
+    BOOST_CHECK_GT(m["nees_mean"].get<double>(), 0.0);
+  }
+  BOOST_CHECK(nlohmann::json::parse(read_text(run_dir / "metrics.json")) == m);  // per-run copy
+  const std::string est = read_text(run_dir / "estimate.csv");
+  BOOST_CHECK(est.rfind("time [s],psi [rad],", 0) == 0);
+  BOOST_CHECK(est.find(",e_F_ry [N]\n") != std::string::npos);
+  BOOST_CHECK_EQUAL(std::count(est.begin(), est.end(), '\n'), 1602);  // 8 s at 200 Hz: header + 1601 rows
+  // `corrected` against a plant without model mismatch converges. The bounds are loose on
+  // purpose (the suite passes numbers through; the convergence itself is bounded by the linear
+  // error theory in estimation_run_test, ||z|| 0.063 -> 2e-5 after 8 s): the paper's 5 N on
+  // the longitudinal forces, and 1e-3 of V on the forward speed.
+  if (setting == "corrected") {
+    BOOST_CHECK_LT(std::abs(m["states"]["F_fx"]["static_error"].get<double>()), 5.0);
+    BOOST_CHECK_LT(std::abs(m["states"]["F_rx"]["static_error"].get<double>()), 5.0);
+    BOOST_CHECK_LT(std::abs(m["states"]["v_x"]["static_error_rel"].get<double>()), 1e-3);
+    // Hence the paper's claim on straight_50kph (the same 5 N bound) is met.
+    if (name == "straight_50kph") BOOST_CHECK(m["claim"]["met"].get<bool>());
+  }
+}
+
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(two_scenarios_end_to_end) {
-  const fs::path dir = short_suite_dir();
-  const suite::SuiteOptions o = options(dir);
-  const std::string plant = o.plants.front();
-  std::ostringstream progress;
-  const suite::SuiteResult r = suite::run_paper_suite(o, &progress);
-  BOOST_TEST_MESSAGE(progress.str());
-  BOOST_REQUIRE_EQUAL(r.scenarios.size(), 2u);
-  BOOST_CHECK(progress.str().find("straight_50kph on " + plant) != std::string::npos);
-
-  const fs::path out = o.out_dir;
-  const std::string report = read_text(out / "report.md");
+BOOST_AUTO_TEST_CASE(two_scenarios_report_header) {
+  const TwoScenarios& t = two_scenarios();
+  BOOST_TEST_MESSAGE(t.progress);
+  BOOST_REQUIRE_EQUAL(t.r.scenarios.size(), 2u);
+  BOOST_CHECK(t.progress.find("straight_50kph on " + t.plant) != std::string::npos);
+  const std::string& report = t.report;
   BOOST_CHECK(report.find("has no model mismatch") != std::string::npos);
   BOOST_CHECK(report.find("## straight_50kph") != std::string::npos);
-  BOOST_CHECK(report.find("| " + plant + " | corrected | met, ") != std::string::npos);
+  BOOST_CHECK(report.find("| " + t.plant + " | corrected | met, ") != std::string::npos);
   BOOST_CHECK(report.find("estimates change") != std::string::npos);  // the rider-mass claim, computed
-  check_claims_summary(report, out, plant);
+  check_claims_summary(report, t.out, t.plant);
   // The claims summary (header, verdict, table, the "Met:" line after it) is within the report's
   // first 40 lines: the "Met:" line is line (newlines before it) + 1.
   BOOST_CHECK_LE(std::count(report.begin(), report.begin() + report.find("\nMet: ") + 1, '\n') + 1, 40);
   BOOST_CHECK(report.find("Vehicle: **") < report.find("| claim |"));  // the vehicle name and file in the header
   BOOST_CHECK(report.find("**`< 1e-9`**: below the numerical floor") != std::string::npos);  // the floor, stated
-  // Per scenario one table of the claimed states only: the design-speed claim is about F_fx and
-  // F_rx; the rider-mass claim about the states its sentence names (computed here from metrics.json).
-  const std::vector<std::string> forces{"F_fx", "F_rx"};
-  const std::vector<std::string> mass = rider_mass_states(out, "rider_mass_plus30_50kph", "straight_50kph");
-  for (const std::string& st : mass) BOOST_TEST_MESSAGE("rider-mass claim state: " << st);
-  BOOST_CHECK(!mass.empty() && mass.size() < 6u);  // at most two per plant: a compact table
-  int floored = check_claimed_table(report, out, "straight_50kph", forces);
-  floored += check_claimed_table(report, out, "rider_mass_plus30_50kph", mass);
-  BOOST_TEST_MESSAGE("floored cells in the claimed tables: " << floored);
-  // The other states: not in the report, in metrics.json.
-  BOOST_CHECK_GT(check_unclaimed_absent(report, out, "straight_50kph", forces), 0);
-  BOOST_CHECK_GT(check_unclaimed_absent(report, out, "rider_mass_plus30_50kph", mass), 0);
-  for (const char* name : kStateNames)  // no table with a row per state (the full tables of before)
-    BOOST_CHECK_MESSAGE(report.find(std::string("\n| ") + name + " |") == std::string::npos, name);
   // The paper setting sees nothing of the rider mass on a plant without mismatch (its sensors,
   // the accelerations and rates of straight running, read zero either way): its estimate change
   // is rounding, and the summary's cell must show the floor.
   const auto summary = table_of(report, "| claim |");
-  const auto col = std::find(summary[0].begin(), summary[0].end(), plant + " / paper") - summary[0].begin();
+  const auto col = std::find(summary[0].begin(), summary[0].end(), t.plant + " / paper") - summary[0].begin();
   BOOST_REQUIRE_LT(static_cast<std::size_t>(col), summary[0].size());
   for (const auto& row : summary)
     if (row[0].rfind("`rider_mass_plus30_50kph`", 0) == 0) BOOST_CHECK_EQUAL(row[col], "met, < 1e-9");
+}
 
+BOOST_AUTO_TEST_CASE(two_scenarios_claimed_tables) {
+  // Per scenario one table of the claimed states only: the design-speed claim is about F_fx and
+  // F_rx in every run; the rider-mass claim about the states its sentence names, per run
+  // (computed here from metrics.json), with the claim's own figure per state beside them.
+  const TwoScenarios& t = two_scenarios();
+  const std::vector<std::string> forces{"F_fx", "F_rx"};
+  RunStates design;
+  for (const auto& m : nlohmann::json::parse(read_text(t.out / "straight_50kph" / "metrics.json")))
+    design[t.plant + " / " + m["setting"].get<std::string>()] = forces;
+  const RunStates per_run = rider_mass_states(t.out, "rider_mass_plus30_50kph", "straight_50kph");
+  const std::vector<std::string> mass = union_of(per_run);
+  for (const std::string& st : mass) BOOST_TEST_MESSAGE("rider-mass claim state: " << st);
+  BOOST_CHECK(!mass.empty());  // the imu settings' estimates do change with the mass (noise, biases)
+  int floored = check_claimed_table(t.report, t.out, "straight_50kph", forces, design, false);
+  floored += check_claimed_table(t.report, t.out, "rider_mass_plus30_50kph", mass, per_run, true);
+  BOOST_TEST_MESSAGE("floored cells in the claimed tables: " << floored);
+  BOOST_CHECK_EQUAL(check_change_columns(t.report, t.out, "rider_mass_plus30_50kph", "straight_50kph"),
+                    static_cast<int>(mass.size() * per_run.size()));
+  // The other states: not in the report, in metrics.json.
+  BOOST_CHECK_GT(check_unclaimed_absent(t.report, t.out, "straight_50kph", forces), 0);
+  BOOST_CHECK_GT(check_unclaimed_absent(t.report, t.out, "rider_mass_plus30_50kph", mass), 0);
+  for (const char* name : kStateNames)  // no table with a row per state (the full tables of before)
+    BOOST_CHECK_MESSAGE(t.report.find(std::string("\n| ") + name + " |") == std::string::npos, name);
+}
+
+BOOST_AUTO_TEST_CASE(two_scenarios_output_files) {
+  const TwoScenarios& t = two_scenarios();
   for (const char* name : {"straight_50kph", "rider_mass_plus30_50kph"}) {
-    const fs::path sd = out / name;
+    const fs::path sd = t.out / name;
     const nlohmann::json all = nlohmann::json::parse(read_text(sd / "metrics.json"));
     BOOST_REQUIRE(all.is_array());
     BOOST_CHECK_EQUAL(all.size(), suite::paper_settings().size());  // one plant x the paper settings
-    for (const auto& m : all) {
-      for (const char* key : {"scenario", "plant", "observer", "states"}) BOOST_CHECK_MESSAGE(m.contains(key), key);
-      BOOST_CHECK_EQUAL(m["scenario"].get<std::string>(), name);
-      BOOST_REQUIRE_EQUAL(m["states"].size(), 14u);
-      for (const auto& [state, v] : m["states"].items())
-        for (const char* key : {"static_error", "rmse", "peak_error", "static_error_rel"})
-          BOOST_CHECK_MESSAGE(v.contains(key) && v[key].is_number(), state << "." << key);
-      for (const char* load : {"F_fz", "F_rz"})  // the normal loads, in metrics.json only
-        for (const char* key : {"static_error", "static_truth", "static_error_rel", "rmse"})
-          BOOST_CHECK_MESSAGE(m["normal_loads"][load][key].is_number(), load << "." << key);
-      // The augmented Luenberger settings' disturbance estimates, in metrics.json only.
-      BOOST_CHECK_EQUAL(m.contains("static_disturbances"), m["setting"] == "paper+aug" || m["setting"] == "imu+aug");
-      const std::string setting = m["setting"].get<std::string>();
-      // The Kalman filters report their NEES (a fraction and a positive mean); the others none.
-      const bool kalman = setting == "ekf" || setting == "ukf" || setting == "ekf+aug" || setting == "ukf+aug";
-      BOOST_CHECK_EQUAL(m.contains("nees_inside_95"), kalman);
-      if (kalman) {
-        BOOST_CHECK_GE(m["nees_inside_95"].get<double>(), 0.0);
-        BOOST_CHECK_LE(m["nees_inside_95"].get<double>(), 1.0);
-        BOOST_CHECK_GT(m["nees_mean"].get<double>(), 0.0);
-      }
-      const fs::path rd = sd / plant / setting;
-      BOOST_CHECK(nlohmann::json::parse(read_text(rd / "metrics.json")) == m);  // per-run copy
-      const std::string est = read_text(rd / "estimate.csv");
-      BOOST_CHECK(est.rfind("time [s],psi [rad],", 0) == 0);
-      BOOST_CHECK(est.find(",e_F_ry [N]\n") != std::string::npos);
-      // 8 s at 200 Hz: header + 1601 rows.
-      BOOST_CHECK_EQUAL(std::count(est.begin(), est.end(), '\n'), 1602);
-      // `corrected` against a plant without model mismatch converges. The bounds are loose on
-      // purpose (the suite passes numbers through; the convergence itself is bounded by the linear
-      // error theory in estimation_run_test, ||z|| 0.063 -> 2e-5 after 8 s): the paper's 5 N on
-      // the longitudinal forces, and 1e-3 of V on the forward speed.
-      if (setting == "corrected") {
-        BOOST_CHECK_LT(std::abs(m["states"]["F_fx"]["static_error"].get<double>()), 5.0);
-        BOOST_CHECK_LT(std::abs(m["states"]["F_rx"]["static_error"].get<double>()), 5.0);
-        BOOST_CHECK_LT(std::abs(m["states"]["v_x"]["static_error_rel"].get<double>()), 1e-3);
-        // Hence the paper's claim on straight_50kph (the same 5 N bound) is met.
-        if (std::string(name) == "straight_50kph") BOOST_CHECK(m["claim"]["met"].get<bool>());
-      }
-    }
-    BOOST_CHECK(fs::exists(sd / plant / "truth.csv"));
-    BOOST_CHECK(fs::exists(sd / plant / "truth.csv.status"));
-    check_figure(sd / plant / "states.png");
+    for (const auto& m : all) check_metrics_entry(m, name, sd / t.plant / m["setting"].get<std::string>());
+    BOOST_CHECK(fs::exists(sd / t.plant / "truth.csv"));
+    BOOST_CHECK(fs::exists(sd / t.plant / "truth.csv.status"));
+    check_figure(sd / t.plant / "states.png");
   }
   // No temporary file is left anywhere in the output tree.
-  for (const auto& e : fs::recursive_directory_iterator(out))
+  for (const auto& e : fs::recursive_directory_iterator(t.out))
     BOOST_CHECK_MESSAGE(e.path().string().find(".tmp.") == std::string::npos, "left over: " << e.path());
+}
 
-  // Deterministic: a second run writes the same numbers (IMU noise seeded per run label).
-  suite::SuiteOptions o2 = o;
-  o2.out_dir = (dir / "out2").string();
+BOOST_AUTO_TEST_CASE(two_scenarios_deterministic) {
+  // A second run writes the same numbers (IMU noise seeded per run label).
+  const TwoScenarios& t = two_scenarios();
+  suite::SuiteOptions o2 = t.o;
+  o2.out_dir = (t.dir / "out2").string();
   o2.figures = false;
   o2.jobs = 1;
   suite::run_paper_suite(o2, nullptr);
-  BOOST_CHECK(read_text(out / "straight_50kph" / "metrics.json") ==
+  BOOST_CHECK(read_text(t.out / "straight_50kph" / "metrics.json") ==
               read_text(fs::path(o2.out_dir) / "straight_50kph" / "metrics.json"));
-  fs::remove_all(dir);
+}
+
+BOOST_AUTO_TEST_CASE(rider_mass_claim_names_the_truth_state_below_the_floor) {
+  // Two runs built by hand (report_claims.cpp on its own): the estimate changes by 1e-12 of the
+  // scale (below the 1e-9 floor) at theta_r_dot, the truth by 1e-3 at theta_r_dot too. The claim
+  // names no estimate state (rounding's choice) but must name the truth's: claim.states =
+  // {theta_r_dot}, and the figure is the estimate change, 1e-10 %.
+  suite::SuiteResult res;
+  for (const char* name : {"ref", "heavy"}) {
+    suite::ScenarioOutcome so;
+    so.scenario.name = name;
+    suite::RunSummary r;
+    r.plant = "matched";
+    r.setting = suite::Setting::corrected;
+    so.runs.push_back(r);
+    res.scenarios.push_back(so);
+  }
+  rider::EstimationSpec& e = res.scenarios[1].scenario.estimation;
+  e.claim = rider::PaperClaim::rider_mass;
+  e.claim_value = 1e-3;
+  e.reference = "ref";
+  suite::RunSummary& heavy = res.scenarios[1].runs[0];
+  heavy.static_estimate(ix::thr_dot) = 1e-12;  // scales 1
+  heavy.static_truth(ix::thr_dot) = 1e-3;
+  suite::evaluate_claims(res);
+  BOOST_REQUIRE(heavy.claim.evaluated);
+  BOOST_CHECK(heavy.claim.states == std::vector<int>{ix::thr_dot});
+  BOOST_CHECK_CLOSE_FRACTION(heavy.claim.figure, 1e-10, 1e-12);
+  BOOST_CHECK(heavy.claim.met);
+  BOOST_TEST_MESSAGE(heavy.claim.detail);
+  BOOST_CHECK(heavy.claim.detail.find("plant truth changes 0.1 % (theta_r_dot)") != std::string::npos);
+  // Both above the floor at the same state: named once.
+  heavy.static_estimate(ix::thr_dot) = 1e-4;
+  suite::evaluate_claims(res);
+  BOOST_CHECK(heavy.claim.states == std::vector<int>{ix::thr_dot});
+  // Above the floor at different states: both, ascending.
+  heavy.static_truth(ix::thr_dot) = 0.0;
+  heavy.static_truth(ix::v_x) = 1e-3;
+  suite::evaluate_claims(res);
+  BOOST_CHECK(heavy.claim.states == (std::vector<int>{ix::v_x, ix::thr_dot}));
 }
 
 BOOST_AUTO_TEST_CASE(observer_benchmark_report) {
@@ -339,12 +467,12 @@ BOOST_AUTO_TEST_CASE(observer_benchmark_report) {
   // Per scenario one table: a row per run, NEES, CPU, and static error, RMSE and peak of exactly
   // the plotted states v_x, phi, F_fy, F_ry; no other state in the report, all in metrics.json.
   const std::string sec = section(report, "straight_50kph");
-  BOOST_CHECK(sec.find("`straight_50kph/metrics.json`") != std::string::npos);
+  const nlohmann::json all = nlohmann::json::parse(read_text(fs::path(o.out_dir) / "straight_50kph" / "metrics.json"));
+  check_metrics_pointer(sec, "straight_50kph", all);
   const auto table = table_of(sec, "| plant | observer |");
   BOOST_CHECK(table_states(table.front(), {"static", "RMSE", "peak"}) ==
               std::vector<std::string>({"v_x", "phi", "F_fy", "F_ry"}));
   BOOST_CHECK_EQUAL(table.front().size(), 2u + 3u + 4u * 3u);
-  const nlohmann::json all = nlohmann::json::parse(read_text(fs::path(o.out_dir) / "straight_50kph" / "metrics.json"));
   check_state_cells(table, all, {"static"});
   BOOST_CHECK_GT(check_unclaimed_absent(report, o.out_dir, "straight_50kph", {"v_x", "phi", "F_fy", "F_ry"}), 0);
   // One figure per scenario (every plant of the run in it), linked from the report.

@@ -69,7 +69,8 @@ inline std::vector<std::string> table_states(const std::vector<std::string>& hea
   std::vector<std::string> states;
   for (const std::string& h : head)
     for (int i = 0; i < ix::n; ++i)
-      if (h.rfind(std::string(kStateNames[i]) + ' ', 0) == 0) {
+      if (h.rfind(std::string(kStateNames[i]) + ' ', 0) == 0 && h.find(" change [%]") == std::string::npos) {
+        // (the rider-mass tables' "<state> change [%]" columns repeat the states: not error figures)
         BOOST_CHECK_MESSAGE(h.substr(h.find('[')) == std::string("[") + bridge::display_unit(i).unit + "]", h);
         if (states.empty() || states.back() != kStateNames[i]) states.push_back(kStateNames[i]);
       }
@@ -84,7 +85,7 @@ inline std::vector<std::string> table_states(const std::vector<std::string>& hea
 /// The state cells of a per-scenario table against metrics.json (SI): a cell is "< 1e-9" exactly
 /// when |figure| < 1e-9 of the state's scale (the numerical floor, bridge/suite/src/suite_internal.hpp,
 /// docs/paper_suite.md "Numbers"); otherwise its leading number is the figure in the display unit,
-/// a speed in km/h also carries its value in m/s, and the figures of `rel_figures` carry the
+/// a speed in km/h also carries its value in m/s (every figure), and the figures of `rel_figures` carry the
 /// relative figure in per cent exactly for speeds, wheel spins and forces (not angles and angular
 /// rates). Values within 5e-3 relative: the rounding of "%.3g" is at most 5e-3. Returns the
 /// number of floored cells.
@@ -100,7 +101,7 @@ inline int check_state_cells(const std::vector<std::vector<std::string>>& table,
     for (std::size_t k = 2; k < c.size(); ++k)
       for (int i = 0; i < ix::n; ++i) {
         const std::string name = kStateNames[i];
-        if (head[k].rfind(name + ' ', 0) != 0) continue;
+        if (head[k].rfind(name + ' ', 0) != 0 || head[k].find(" change [%]") != std::string::npos) continue;
         const std::string figure = head[k].substr(name.size() + 1, head[k].find(" [") - name.size() - 1);
         const std::string key = figure == "static" ? "static_error" : figure == "RMSE" ? "rmse" : "peak_error";
         const nlohmann::json& st = m["states"][name];
@@ -118,13 +119,80 @@ inline int check_state_cells(const std::vector<std::vector<std::string>>& table,
           const auto p = c[k].find_last_of("(,");  // "x (z %)" or "x (y m/s, z %)"
           BOOST_CHECK_CLOSE_FRACTION(std::stod(c[k].substr(p + 1)), 100.0 * st[key + "_rel"].get<double>(), 5e-3);
         }
-        if (std::string(u.unit) == "km/h" && rel) {  // "x (y m/s, z %)": y is v in SI
-          BOOST_REQUIRE(c[k].find(" m/s, ") != std::string::npos);
+        if (std::string(u.unit) == "km/h") {  // "x (y m/s, z %)" or "x (y m/s)": y is v in SI
+          BOOST_REQUIRE_MESSAGE(c[k].find(rel ? " m/s, " : " m/s)") != std::string::npos, name << " " << figure << ": " << c[k]);
           BOOST_CHECK_CLOSE_FRACTION(std::stod(c[k].substr(c[k].find('(') + 1)), v, 5e-3);
         }
       }
   }
   return floored;
+}
+
+/// The names of a key path segment of the metrics pointer line: "{a, b}" -> a, b; "name" -> name.
+inline std::vector<std::string> segment_names(const std::string& seg) {
+  if (seg.empty() || seg.front() != '{') return {seg};
+  std::vector<std::string> out;
+  std::istringstream in(seg.substr(1, seg.size() - 2));
+  for (std::string n; std::getline(in, n, ',');) out.push_back(n.substr(n.find_first_not_of(' ')));
+  return out;
+}
+
+/// Whether key path `segs` (from position k) names exactly what `v` holds: a "{a, b}" segment the
+/// object's whole key set, "<state>" every one of the 14 states, a name an existing key.
+inline bool path_holds(const nlohmann::json& v, const std::vector<std::string>& segs, std::size_t k) {
+  if (k == segs.size()) return !v.is_object();
+  if (!v.is_object()) return false;
+  std::vector<std::string> names = segment_names(segs[k]), keys;
+  for (const auto& [key, x] : v.items()) keys.push_back(key);
+  if (segs[k] == "<state>") names = keys;
+  if (segs[k] == "<state>" && keys.size() != static_cast<std::size_t>(ix::n)) return false;
+  if (segs[k].front() == '{' || segs[k] == "<state>") {
+    std::vector<std::string> a = names, b = keys;
+    std::sort(a.begin(), a.end());
+    std::sort(b.begin(), b.end());
+    if (a != b) return false;
+  }
+  for (const std::string& n : names)
+    if (!v.contains(n) || !path_holds(v[n], segs, k + 1)) return false;
+  return true;
+}
+
+/// The line of a scenario's section that points to its metrics.json names exactly the keys its
+/// runs have (docs/paper_suite.md, "Outputs"): each `key.path` exists in the runs it is said to be
+/// in ("(settings a, b only)", "(runs p / s only)", else every run) with exactly the sub-keys it
+/// lists, is absent from the others, and every top-level key of every run is named.
+inline void check_metrics_pointer(const std::string& sec, const std::string& scenario, const nlohmann::json& all) {
+  const std::string lead = "All numbers of this scenario: `" + scenario + "/metrics.json`";
+  const auto at = sec.find(lead);
+  BOOST_REQUIRE_MESSAGE(at != std::string::npos, "no metrics.json line in " << scenario);
+  const std::string line = sec.substr(at + lead.size(), sec.find('\n', at) - at - lead.size());
+  std::vector<std::string> named;
+  for (auto b = line.find('`'); b != std::string::npos; b = line.find('`', line.find('`', b + 1) + 1)) {
+    const auto e = line.find('`', b + 1);
+    const std::string path = line.substr(b + 1, e - b - 1);
+    const std::string after = line.substr(e + 1, line.find('`', e + 1) - e - 1);  // qualifier up to the next key
+    std::vector<std::string> segs;
+    for (std::size_t p = 0, depth = 0, s0 = 0; p <= path.size(); ++p) {
+      if (p < path.size() && path[p] == '{') ++depth;
+      if (p < path.size() && path[p] == '}') --depth;
+      if (p == path.size() || (path[p] == '.' && depth == 0)) segs.push_back(path.substr(s0, p - s0)), s0 = p + 1;
+    }
+    named.push_back(segs.front());
+    const auto q = after.find(" only)");
+    const std::string only = q == std::string::npos ? "" : after.substr(after.find('(') + 1, q - after.find('(') - 1);
+    for (const auto& m : all) {
+      const std::string setting = m["setting"].get<std::string>(), run = m["plant"].get<std::string>() + " / " + setting;
+      const bool said = only.empty() || (only.rfind("settings ", 0) == 0 && (", " + only.substr(9) + ",").find(" " + setting + ",") != std::string::npos) ||
+                        (only.rfind("runs ", 0) == 0 && (", " + only.substr(5) + ",").find(" " + run + ",") != std::string::npos);
+      BOOST_CHECK_MESSAGE(m.contains(segs.front()) == said, scenario << " " << run << ": `" << path << "`" << after);
+      if (said && m.contains(segs.front()))
+        BOOST_CHECK_MESSAGE(path_holds(m, segs, 0) || (segs.size() == 1 && !m[segs.front()].is_object()),
+                            scenario << " " << run << ": `" << path << "`");
+    }
+  }
+  for (const auto& m : all)
+    for (const auto& [key, v] : m.items())
+      BOOST_CHECK_MESSAGE(std::find(named.begin(), named.end(), key) != named.end(), scenario << ": `" << key << "` not named");
 }
 
 }  // namespace moto::test

@@ -108,9 +108,9 @@ std::vector<RunColumn> scenario_columns() {
       {"static", [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
          return value_and_rel(m.static_error, m.static_error_rel, m.scale, u);
        }},
-      {"RMSE", [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) { return num_floored(m.rmse, m.scale, u.factor); }},
+      {"RMSE", [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) { return value_with_si(m.rmse, m.scale, u); }},
       {"peak", [](const bridge::ErrorMetrics& m, const bridge::DisplayUnit& u) {
-         return num_floored(m.peak_error, m.scale, u.factor);
+         return value_with_si(m.peak_error, m.scale, u);
        }}};
   for (RunColumn& x : state_columns({std::begin(kHeadline), std::end(kHeadline)}, figures)) c.push_back(std::move(x));
   return c;
@@ -136,7 +136,7 @@ std::string observers_report_markdown(const SuiteResult& res, const SuiteOptions
       if (r.plant_status.status != SimStatus::completed && r.setting == opt.settings.front())
         md << "**" << r.plant << " plant run ended early: " << to_string(r.plant_status.status) << " — "
            << r.plant_status.message << "**\n\n";
-    metrics_pointer(md, s.name, "The table: per plant and observer the NEES, the CPU time (in the report only) and the "
+    metrics_pointer(md, so, "The table: per plant and observer the NEES, the CPU time (in the report only) and the "
                                 "static error (relative in brackets), RMSE and peak error of the plotted states v_x, phi, "
                                 "F_fy and F_ry.");
     run_table(md, so.runs, "observer", scenario_columns());

@@ -83,10 +83,26 @@ std::string state_list(const std::vector<int>& states) {
   return out;
 }
 
+/// The rider-mass claim's own figure per claimed state, "<state> change [%]": |change of the
+/// static estimate| / scale against the reference run (estimate_change, the number the claim
+/// maximises and its sentence quotes), or "n/a" without the reference run.
+std::vector<RunColumn> change_columns(const SuiteResult& res, const rider::EstimationSpec& e,
+                                      const std::vector<int>& states) {
+  std::vector<RunColumn> out;
+  for (const int i : states)
+    out.push_back({std::string(kStateNames[i]) + " change [%]", [&res, &e, i](const RunSummary& r) {
+                     const RunSummary* ref = reference_run(res, e, r);
+                     if (!ref) return std::string("n/a");
+                     const double d = estimate_change(r, *ref, i);
+                     return d < kNumericalFloor ? std::string(kBelowFloor) : num(100.0 * d);
+                   }});
+  return out;
+}
+
 /// One scenario: what ran, the paper's claim, the table of the claimed states (rows plant /
 /// setting, columns our claim verdict and each claimed state's static error and RMSE), the line
 /// pointing to metrics.json for everything else, the figures.
-void scenario_section(std::ostream& md, const ScenarioOutcome& so) {
+void scenario_section(std::ostream& md, const SuiteResult& res, const ScenarioOutcome& so) {
   const rider::Scenario& s = so.scenario;
   const rider::EstimationSpec& e = s.estimation;
   md << "## " << s.name << "\n\n";
@@ -103,15 +119,21 @@ void scenario_section(std::ostream& md, const ScenarioOutcome& so) {
          << r.plant_status.message << "** (metrics cover the samples up to there)\n\n";
   md << "**Paper claim** (BikeSim): " << claim_text(e) << ".\n\n";
   if (e.claim == rider::PaperClaim::none) {
-    metrics_pointer(md, s.name, "No table: the paper shows this scenario in figures only (below, all " +
+    metrics_pointer(md, so, "No table: the paper shows this scenario in figures only (below, all " +
                                     std::to_string(ix::n) + " states).");
   } else {
     const std::vector<int> states = claimed_states(so);
-    metrics_pointer(md, s.name, "The table: per plant and setting our claim verdict, and the static error and RMSE "
+    metrics_pointer(md, so, "The table: per plant and setting our claim verdict, and the static error and RMSE "
                                 "(estimate - truth; relative in brackets) of the states the claim is about, " +
-                                    (states.empty() ? std::string("none") : state_list(states)) + ".");
+                                    (states.empty() ? std::string("none") : state_list(states)) +
+                                    (e.claim == rider::PaperClaim::rider_mass
+                                         ? ", and each one's change of the static estimate against `" + e.reference +
+                                               "` (|change| / scale, the claim's figure)."
+                                         : std::string(".")));
     std::vector<RunColumn> columns{{"claim", [&e](const RunSummary& r) { return claim_cell(e, r); }}};
     for (RunColumn& c : state_columns(states, static_and_rmse())) columns.push_back(std::move(c));
+    if (e.claim == rider::PaperClaim::rider_mass)
+      for (RunColumn& c : change_columns(res, e, states)) columns.push_back(std::move(c));
     run_table(md, so.runs, "setting", columns);
   }
   for (const auto& f : so.figures) md << figure_link(f);
@@ -160,7 +182,7 @@ std::string report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
      << "- **Paper claims** are BikeSim-based; the paper attributes its errors to A3 and A4, which only the "
         "`realistic` plant reproduces.\n\n";
 
-  for (const ScenarioOutcome& so : res.scenarios) scenario_section(md, so);
+  for (const ScenarioOutcome& so : res.scenarios) scenario_section(md, res, so);
   md << "## Limitations\n\n"
      << "- The `realistic` plant runs with its own vehicle file (data/vehicles/gsxr1000_realistic.toml); the "
         "observers are designed on the scenario's vehicle file.\n"

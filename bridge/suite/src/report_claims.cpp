@@ -25,6 +25,18 @@ const RunSummary* find_run(const std::vector<ScenarioOutcome>& all, const std::s
 
 const char* within(bool met) { return met ? "within" : "NOT within"; }
 
+}  // namespace
+
+double estimate_change(const RunSummary& r, const RunSummary& ref, int i) {
+  return std::abs(r.static_estimate(i) - ref.static_estimate(i)) / r.scales(i);
+}
+
+const RunSummary* reference_run(const SuiteResult& res, const rider::EstimationSpec& e, const RunSummary& r) {
+  return e.claim == rider::PaperClaim::rider_mass ? find_run(res.scenarios, e.reference, r.plant, r.setting) : nullptr;
+}
+
+namespace {
+
 /// The rider-mass claim: the paper compares the estimates with changed and nominal mass. The
 /// plant's own steady state moves too (loads, tyre compression), so the change of the estimation
 /// error is given beside it: a small estimate change with a large truth change would be a failure
@@ -34,7 +46,7 @@ ClaimResult rider_mass_claim(const rider::EstimationSpec& e, const RunSummary& r
   int worst = 0, worst_truth = 0;
   for (int i = 0; i < ix::n; ++i) {
     if (i == ix::psi) continue;  // heading: undetectable, open loop (reported in the per-state tables)
-    const double d = std::abs(r.static_estimate(i) - ref.static_estimate(i)) / r.scales(i);
+    const double d = estimate_change(r, ref, i);
     if (d > de) de = d, worst = i;
     const double d_truth = std::abs(r.static_truth(i) - ref.static_truth(i)) / r.scales(i);
     if (d_truth > dt) dt = d_truth, worst_truth = i;
@@ -44,7 +56,8 @@ ClaimResult rider_mass_claim(const rider::EstimationSpec& e, const RunSummary& r
   // A state is named (in the sentence and in c.states, the report's table) only where its change
   // is a result, i.e. above the numerical floor; below it the worst state is rounding's choice.
   if (de >= kNumericalFloor) c.states.push_back(worst);
-  if (dt >= kNumericalFloor && worst_truth != worst) c.states.push_back(worst_truth);
+  // The truth's worst state is named too, unless it is the estimate's, already named.
+  if (dt >= kNumericalFloor && (de < kNumericalFloor || worst_truth != worst)) c.states.push_back(worst_truth);
   std::sort(c.states.begin(), c.states.end());
   const auto named = [](double d, int i) {
     return pct_floored(d) + (d >= kNumericalFloor ? std::string(" (") + kStateNames[i] + ")" : "");
@@ -71,7 +84,7 @@ ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, con
       return c;
     }
     case rider::PaperClaim::rider_mass: {
-      const RunSummary* ref = find_run(res.scenarios, e.reference, r.plant, r.setting);
+      const RunSummary* ref = reference_run(res, e, r);
       if (ref) return rider_mass_claim(e, r, *ref);
       ClaimResult c;
       c.detail = "reference `" + e.reference + "` not in this run";

@@ -15,6 +15,14 @@ namespace moto::suite {
 /// of the same plant and setting in the reference scenario, so all scenarios must be present).
 void evaluate_claims(SuiteResult& res);
 
+/// The rider-mass claim's figure of state i: |static estimate of r - that of ref| / scale of r
+/// (fraction; the claim's figure is its maximum over the states but psi, in per cent).
+double estimate_change(const RunSummary& r, const RunSummary& ref, int i);
+
+/// The run of the same plant and setting in the reference scenario of a rider-mass claim, or
+/// nullptr (no rider-mass claim, or the reference run is not in `res`).
+const RunSummary* reference_run(const SuiteResult& res, const rider::EstimationSpec& e, const RunSummary& r);
+
 /// The states the scenario's claim is about (union of RunSummary::claim.states over its runs,
 /// ascending eq. (3e) order): the columns of the report's per-scenario table. Empty without a claim.
 std::vector<int> claimed_states(const ScenarioOutcome& so);

@@ -35,8 +35,14 @@ std::vector<RunColumn> state_columns(const std::vector<int>& states, const std::
 void run_table(std::ostream& md, const std::vector<RunSummary>& runs, const char* setting_header,
                const std::vector<RunColumn>& columns);
 
+/// A figure cell of a state without its relative figure: num_floored(v, scale, u.factor) (v,
+/// scale in SI), a speed in km/h also with its value in m/s: "value (value_SI m/s)".
+std::string value_with_si(double v, double scale, const bridge::DisplayUnit& u);
+
 /// One line: `lead` (a sentence saying what the scenario's table shows), then where every number
-/// of the scenario is: `<scenario>/metrics.json`, its key paths, SI units.
-void metrics_pointer(std::ostream& md, const std::string& scenario, const std::string& lead);
+/// of the scenario is: `<scenario>/metrics.json` (SI) and the key paths its runs' entries have
+/// (metrics_json of each run: the keys present, each qualified by the settings, or the runs, that
+/// have it when not every run does).
+void metrics_pointer(std::ostream& md, const ScenarioOutcome& so, const std::string& lead);
 
 }  // namespace moto::suite
