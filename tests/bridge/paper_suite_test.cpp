@@ -9,7 +9,6 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -123,48 +122,6 @@ void check_claims_summary(const std::string& report, const fs::path& out, const 
   }
 }
 
-/// The rider-mass claim's states of each run, computed from the two scenarios' metrics.json
-/// (independently of report_claims.cpp): the state (but psi) of the largest |change of the static
-/// estimate| / scale against the reference run and that of the largest change of the static
-/// truth, each where the change is above the numerical floor (1e-9), once, in eq. (3e) order.
-/// Key: "plant / setting".
-using RunStates = std::map<std::string, std::vector<std::string>>;
-RunStates rider_mass_states(const fs::path& out, const std::string& scenario, const std::string& ref) {
-  const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
-  const nlohmann::json refs = nlohmann::json::parse(read_text(out / ref / "metrics.json"));
-  RunStates states;
-  for (const auto& m : all) {
-    const nlohmann::json& r = run_of(refs, m["plant"].get<std::string>(), m["setting"].get<std::string>());
-    std::vector<bool> in(ix::n, false);
-    for (const char* key : {"static_estimate", "static_truth"}) {
-      double worst = 0.0;
-      int at = -1;
-      for (int i = 0; i < ix::n; ++i) {
-        if (i == ix::psi) continue;
-        const nlohmann::json &a = m["states"][kStateNames[i]], &b = r["states"][kStateNames[i]];
-        const double d = std::abs(a[key].get<double>() - b[key].get<double>()) / a["scale"].get<double>();
-        if (d > worst) worst = d, at = i;
-      }
-      if (at >= 0 && worst >= 1e-9) in[at] = true;
-    }
-    std::vector<std::string>& run = states[m["plant"].get<std::string>() + " / " + m["setting"].get<std::string>()];
-    for (int i = 0; i < ix::n; ++i)
-      if (in[i]) run.push_back(kStateNames[i]);
-  }
-  return states;
-}
-
-/// The union of the runs' states, eq. (3e) order: the columns of the scenario's table.
-std::vector<std::string> union_of(const RunStates& runs) {
-  std::vector<std::string> out;
-  for (const char* name : kStateNames)
-    for (const auto& [run, states] : runs)
-      if (std::find(states.begin(), states.end(), name) != states.end() &&
-          std::find(out.begin(), out.end(), name) == out.end())
-        out.push_back(name);
-  return out;
-}
-
 /// The per-scenario table of the paper report: rows plant / setting, a claim column whose verdict
 /// is metrics.json's, and the static error and RMSE of exactly `claimed` (eq. (3e) order, the
 /// union of the runs' states); each run's metrics.json `claim.states` is `per_run` of that run;
@@ -188,41 +145,6 @@ int check_claimed_table(const std::string& report, const fs::path& out, const st
     BOOST_CHECK_MESSAGE(per_run.count(run) && named == per_run.at(run), run << ": claim.states " << claim["states"]);
   }
   return check_state_cells(table, all, {"static", "RMSE"});
-}
-
-/// The rider-mass table's "<state> change [%]" columns: per run |change of the static estimate| /
-/// scale against the reference run from the two metrics.json (3 significant digits, or "< 1e-9"
-/// below the floor), and the claim's sentence quotes the cell of the state it names ("estimates
-/// change <cell> % (<state>)"; "estimates change < 1e-9" when every cell is floored). Returns the
-/// number of cells checked.
-int check_change_columns(const std::string& report, const fs::path& out, const std::string& scenario,
-                         const std::string& ref) {
-  const auto table = table_of(section(report, scenario), "| plant | setting | claim |");
-  const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
-  const nlohmann::json refs = nlohmann::json::parse(read_text(out / ref / "metrics.json"));
-  int checked = 0;
-  for (std::size_t row = 1; row < table.size(); ++row) {
-    const nlohmann::json &m = run_of(all, table[row][0], table[row][1]), &r = run_of(refs, table[row][0], table[row][1]);
-    const std::string detail = m["claim"]["detail"].get<std::string>();
-    bool all_floored = true, quoted = false;
-    for (std::size_t k = 3; k < table[row].size(); ++k) {
-      const std::string& h = table.front()[k];
-      if (h.find(" change [%]") == std::string::npos) continue;
-      const std::string name = h.substr(0, h.find(' '));
-      const double d = std::abs(m["states"][name]["static_estimate"].get<double>() -
-                                r["states"][name]["static_estimate"].get<double>()) /
-                       m["states"][name]["scale"].get<double>();
-      const std::string& cell = table[row][k];
-      BOOST_CHECK_EQUAL(cell, d < 1e-9 ? std::string("< 1e-9") : g3(100.0 * d));
-      all_floored = all_floored && cell == "< 1e-9";
-      quoted = quoted || detail.rfind("estimates change " + cell + " % (" + name + ")", 0) == 0;
-      ++checked;
-    }
-    BOOST_CHECK_MESSAGE(all_floored ? detail.rfind("estimates change < 1e-9", 0) == 0 : quoted, detail);
-    if (!all_floored)
-      BOOST_CHECK_MESSAGE(detail.rfind("estimates change " + g3(m["claim"]["figure"].get<double>()) + " % (", 0) == 0, detail);
-  }
-  return checked;
 }
 
 /// A state the scenario's table does not show: none of its run cells is in the scenario's section
@@ -351,17 +273,18 @@ BOOST_AUTO_TEST_CASE(two_scenarios_claimed_tables) {
   // (computed here from metrics.json), with the claim's own figure per state beside them.
   const TwoScenarios& t = two_scenarios();
   const std::vector<std::string> forces{"F_fx", "F_rx"};
+  const nlohmann::json mass_runs = nlohmann::json::parse(read_text(t.out / "rider_mass_plus30_50kph" / "metrics.json"));
+  const nlohmann::json refs = nlohmann::json::parse(read_text(t.out / "straight_50kph" / "metrics.json"));
   RunStates design;
-  for (const auto& m : nlohmann::json::parse(read_text(t.out / "straight_50kph" / "metrics.json")))
-    design[t.plant + " / " + m["setting"].get<std::string>()] = forces;
-  const RunStates per_run = rider_mass_states(t.out, "rider_mass_plus30_50kph", "straight_50kph");
+  for (const auto& m : refs) design[t.plant + " / " + m["setting"].get<std::string>()] = forces;
+  const RunStates per_run = rider_mass_states(mass_runs, refs);
   const std::vector<std::string> mass = union_of(per_run);
   for (const std::string& st : mass) BOOST_TEST_MESSAGE("rider-mass claim state: " << st);
-  BOOST_CHECK(!mass.empty());  // the imu settings' estimates do change with the mass (noise, biases)
+  BOOST_CHECK(!mass.empty());  // the plant's steady state moves with the mass: its truth change is a result
   int floored = check_claimed_table(t.report, t.out, "straight_50kph", forces, design, false);
   floored += check_claimed_table(t.report, t.out, "rider_mass_plus30_50kph", mass, per_run, true);
   BOOST_TEST_MESSAGE("floored cells in the claimed tables: " << floored);
-  BOOST_CHECK_EQUAL(check_change_columns(t.report, t.out, "rider_mass_plus30_50kph", "straight_50kph"),
+  BOOST_CHECK_EQUAL(check_change_columns(t.report, "rider_mass_plus30_50kph", mass_runs, refs),
                     static_cast<int>(mass.size() * per_run.size()));
   // The other states: not in the report, in metrics.json.
   BOOST_CHECK_GT(check_unclaimed_absent(t.report, t.out, "straight_50kph", forces), 0);

@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -193,6 +194,79 @@ inline void check_metrics_pointer(const std::string& sec, const std::string& sce
   for (const auto& m : all)
     for (const auto& [key, v] : m.items())
       BOOST_CHECK_MESSAGE(std::find(named.begin(), named.end(), key) != named.end(), scenario << ": `" << key << "` not named");
+}
+
+/// The rider-mass claim's states of each run, computed from the two scenarios' metrics.json
+/// (all: the scenario's, refs: the reference's; independently of report_claims.cpp): the state (but psi) of the largest |change of the static
+/// estimate| / scale against the reference run and that of the largest change of the static
+/// truth, each where the change is above the numerical floor (1e-9), once, in eq. (3e) order.
+/// Key: "plant / setting".
+using RunStates = std::map<std::string, std::vector<std::string>>;
+inline RunStates rider_mass_states(const nlohmann::json& all, const nlohmann::json& refs) {
+  RunStates states;
+  for (const auto& m : all) {
+    const nlohmann::json& r = run_of(refs, m["plant"].get<std::string>(), m["setting"].get<std::string>());
+    std::vector<bool> in(ix::n, false);
+    for (const char* key : {"static_estimate", "static_truth"}) {
+      double worst = 0.0;
+      int at = -1;
+      for (int i = 0; i < ix::n; ++i) {
+        if (i == ix::psi) continue;
+        const nlohmann::json &a = m["states"][kStateNames[i]], &b = r["states"][kStateNames[i]];
+        const double d = std::abs(a[key].get<double>() - b[key].get<double>()) / a["scale"].get<double>();
+        if (d > worst) worst = d, at = i;
+      }
+      if (at >= 0 && worst >= 1e-9) in[at] = true;
+    }
+    std::vector<std::string>& run = states[m["plant"].get<std::string>() + " / " + m["setting"].get<std::string>()];
+    for (int i = 0; i < ix::n; ++i)
+      if (in[i]) run.push_back(kStateNames[i]);
+  }
+  return states;
+}
+
+/// The union of the runs' states, eq. (3e) order: the columns of the scenario's table.
+inline std::vector<std::string> union_of(const RunStates& runs) {
+  std::vector<std::string> out;
+  for (const char* name : kStateNames)
+    for (const auto& [run, states] : runs)
+      if (std::find(states.begin(), states.end(), name) != states.end() &&
+          std::find(out.begin(), out.end(), name) == out.end())
+        out.push_back(name);
+  return out;
+}
+
+/// The rider-mass table's "<state> change [%]" columns: per run |change of the static estimate| /
+/// scale against the reference run from the two metrics.json (3 significant digits, or "< 1e-9"
+/// below the floor), and the claim's sentence quotes the cell of the state it names ("estimates
+/// change <cell> % (<state>)"; "estimates change < 1e-9" when every cell is floored). Returns the
+/// number of cells checked.
+inline int check_change_columns(const std::string& report, const std::string& scenario, const nlohmann::json& all,
+                                const nlohmann::json& refs) {
+  const auto table = table_of(section(report, scenario), "| plant | setting | claim |");
+  int checked = 0;
+  for (std::size_t row = 1; row < table.size(); ++row) {
+    const nlohmann::json &m = run_of(all, table[row][0], table[row][1]), &r = run_of(refs, table[row][0], table[row][1]);
+    const std::string detail = m["claim"]["detail"].get<std::string>();
+    bool all_floored = true, quoted = false;
+    for (std::size_t k = 3; k < table[row].size(); ++k) {
+      const std::string& h = table.front()[k];
+      if (h.find(" change [%]") == std::string::npos) continue;
+      const std::string name = h.substr(0, h.find(' '));
+      const double d = std::abs(m["states"][name]["static_estimate"].get<double>() -
+                                r["states"][name]["static_estimate"].get<double>()) /
+                       m["states"][name]["scale"].get<double>();
+      const std::string& cell = table[row][k];
+      BOOST_CHECK_EQUAL(cell, d < 1e-9 ? std::string("< 1e-9") : g3(100.0 * d));
+      all_floored = all_floored && cell == "< 1e-9";
+      quoted = quoted || detail.rfind("estimates change " + cell + " % (" + name + ")", 0) == 0;
+      ++checked;
+    }
+    BOOST_CHECK_MESSAGE(all_floored ? detail.rfind("estimates change < 1e-9", 0) == 0 : quoted, detail);
+    if (!all_floored)
+      BOOST_CHECK_MESSAGE(detail.rfind("estimates change " + g3(m["claim"]["figure"].get<double>()) + " % (", 0) == 0, detail);
+  }
+  return checked;
 }
 
 }  // namespace moto::test

@@ -87,10 +87,12 @@ BOOST_AUTO_TEST_CASE(slip_kinematics_roll_on_the_unloaded_radius) {
 // -sum_k (F_kx + F_roll,k) Omega_k pen_k (the front's net force is zero: free wheel). P_tyre
 // includes the rolling resistance: it is a contact force, so it dissipates only through the slip
 // (on the free front wheel nothing). Measured at 80 km/h: P_drive 2016.3 W, P_drag 2065.6 W,
-// P_tyre 6.2 W, imbalance -55.5 W (-2.69 % of P_drag, = -pen_r / R_r (1 + kappa_r) (1 + ...)). Bound: each balance
+// P_tyre 6.2 W, imbalance -55.5 W: -2.69 % of P_drag = -(1 + kappa_r) pen_r / R_r (the rear net
+// force is the drag, Omega_r R_r = (1 + kappa_r) V). Bound: each balance
 // used (wheel spin, longitudinal force) holds to 1e-6 of its terms at this steady state (the other
 // test case's tau_D check), so the measured imbalance equals the prediction to 1e-6 of P_drag
-// (2 mW), while the defect is 2.7e-2 of P_drag.
+// (2 mW), while the defect is 2.7e-2 of P_drag. With the force applied at P instead (tried, not
+// shipped) the imbalance is 1.1e-6 W: the balance itself is exact, so both checks then fail.
 BOOST_AUTO_TEST_CASE(known_defect_slip_at_crown_force_at_road_level_creates_power) {
   const auto& p = moto::test::gsxr1000_realistic();
   const Steady& st = shipped_steady();
