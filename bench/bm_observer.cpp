@@ -126,10 +126,13 @@ const moto::Equilibrium& eq80() {
   static const moto::Equilibrium e = moto::straight_running_equilibrium(vehicle(), moto::ModelConfig{}, 80.0 / 3.6);
   return e;
 }
-std::shared_ptr<const moto::obs::JourdainKalmanModel> jourdain_model() {
+/// load_transfer: ModelConfig::load_transfer (docs/observer.md sec. 12.1, as the danger filters run).
+std::shared_ptr<const moto::obs::JourdainKalmanModel> jourdain_model(bool load_transfer = false) {
   moto::obs::DesignWeights w;
   w.q = (0.1 * moto::obs::nominal_state_scale(vehicle())).cwiseAbs2();
-  return std::make_shared<const moto::obs::JourdainKalmanModel>(vehicle(), moto::ModelConfig{}, imu_set(), w);
+  moto::ModelConfig cfg;
+  cfg.load_transfer = load_transfer;
+  return std::make_shared<const moto::obs::JourdainKalmanModel>(vehicle(), cfg, imu_set(), w);
 }
 Eigen::MatrixXd prior() { return (0.1 * moto::obs::nominal_state_scale(vehicle())).cwiseAbs2().asDiagonal(); }
 
@@ -151,6 +154,10 @@ void BM_EkfStep(benchmark::State& st) { run_filter<moto::obs::ExtendedKalmanFilt
 BENCHMARK(BM_EkfStep)->Unit(benchmark::kMicrosecond);
 void BM_UkfStep(benchmark::State& st) { run_filter<moto::obs::UnscentedKalmanFilter>(st, jourdain_model()); }
 BENCHMARK(BM_UkfStep)->Unit(benchmark::kMicrosecond);
+void BM_EkfStepLoadTransfer(benchmark::State& st) { run_filter<moto::obs::ExtendedKalmanFilter>(st, jourdain_model(true)); }
+BENCHMARK(BM_EkfStepLoadTransfer)->Unit(benchmark::kMicrosecond);
+void BM_UkfStepLoadTransfer(benchmark::State& st) { run_filter<moto::obs::UnscentedKalmanFilter>(st, jourdain_model(true)); }
+BENCHMARK(BM_UkfStepLoadTransfer)->Unit(benchmark::kMicrosecond);
 
 /// The Jacobians of one EKF step through detail::jacobians: arg 0 = A, B (prediction), arg 1 =
 /// C, D of the IMU set (update).

@@ -66,12 +66,16 @@ std::unique_ptr<obs::Observer> make_extended_imu(const ObserverInputs& in, std::
 const char* kKalmanText =
     " on the Jourdain model (corrected profile), IMU sensors with noise and bias, Q = diag(q) of the Kalman weights file "
     "(physical process-noise intensity), Rd = R f_s, P0 = diag(N^2) (docs/observer.md sec. 10)";
+/// kKalmanText, naming the load transfer when the model has it.
+std::string kalman_text(const obs::JourdainKalmanModel& m) {
+  return std::string(kKalmanText) + (m.config().load_transfer ? ", tyre loads with quasi-static load transfer" : "");
+}
 std::unique_ptr<obs::Observer> make_ekf(const ObserverInputs& in, std::string& d) {
-  d = std::string("extended Kalman filter") + kKalmanText;
+  d = std::string("extended Kalman filter") + kalman_text(*in.designs.kalman);
   return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
 }
 std::unique_ptr<obs::Observer> make_ukf(const ObserverInputs& in, std::string& d) {
-  d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kKalmanText;
+  d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kalman_text(*in.designs.kalman);
   return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
 }
 const char* kKalmanAugText =
@@ -108,7 +112,9 @@ std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::strin
 void design_imu(VehicleDesigns& d, const VehicleParams& p, const SensorSet& imu_set, const std::vector<double>& grid,
                 const obs::DesignWeights& w, const obs::DesignWeights& kalman_w, const obs::DesignOptions& dopt) {
   d.schedule_imu = obs::design_schedule(p, ModelConfig{}, imu_set, grid, w, dopt);
-  d.kalman = std::make_shared<const obs::JourdainKalmanModel>(p, ModelConfig{}, imu_set, kalman_w);
+  ModelConfig kalman_cfg;
+  kalman_cfg.load_transfer = kalman_w.load_transfer;  // the Kalman weights file's [model] table
+  d.kalman = std::make_shared<const obs::JourdainKalmanModel>(p, kalman_cfg, imu_set, kalman_w);
   // One nominal excursion per state (observability_report.hpp: 0.1 rad, 0.1 m/s lateral, 1 m/s
   // forward, 100 N): the paper initial estimate's error (tyre forces at zero instead of the
   // drag and rolling loads, 40..100 N) at about one standard deviation (a tenth of it would
@@ -120,7 +126,7 @@ void design_imu(VehicleDesigns& d, const VehicleParams& p, const SensorSet& imu_
   if (!file.found)
     throw InputError(kalman_bias_augmentation_file, "", "Kalman bias augmentation not found in the working directory or any parent");
   const obs::Augmentation aug = io::load_augmentation(*file.found);
-  d.kalman_aug = std::make_shared<const obs::AugmentedJourdainKalmanModel>(p, ModelConfig{}, imu_set, kalman_w, aug);
+  d.kalman_aug = std::make_shared<const obs::AugmentedJourdainKalmanModel>(p, kalman_cfg, imu_set, kalman_w, aug);
   d.P0_aug = obs::augmented_prior_scale(p, aug).cwiseAbs2().asDiagonal();
 }
 

@@ -26,6 +26,7 @@ obs::DesignWeights read(const TomlReader& root) {
       if (const auto r = meas->optional_number(to_string(ch), Range::positive(), std::string(unit_of(ch)) + "^2 s"))
         w.r_override.emplace_back(ch, *r);
   }
+  if (const auto model = root.optional_table("model")) w.load_transfer = model->boolean_or("load_transfer", false);
   root.reject_unknown_keys();
   return w;
 }

@@ -44,6 +44,7 @@ template <class T> void compute_applied_forces(const Model& m, Data<T>& d, const
   // Drag at G_r along x_V, from the forward speed of V (docs/model.md sec. 6).
   const T v_fwd = m.cfg.formulation == Formulation::body ? d.v(0) : T(d.x_V_O(0) * d.v(0) + d.x_V_O(1) * d.v(1));
   const T drag = -m.drag_coefficient * v_fwd * abs(v_fwd);
+  d.F_drag = drag;
   add_transpose_times(d.body[kRearBody].P_v, 0, kPvCols, Vec3<T>(d.x_V_O * drag), d.Q_a);
   input_directions(m, d);
   const T tau_steer = u(iu::tau) - m.K_delta * d.v(iq::delta);  // rider torque and damper

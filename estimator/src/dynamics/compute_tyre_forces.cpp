@@ -5,8 +5,10 @@
 #include "moto/estimator/dynamics/algorithms.hpp"
 
 #include <cmath>
+#include <type_traits>
 
 #include "moto/estimator/dynamics/cross.hpp"
+#include "moto/estimator/dynamics/load_transfer.hpp"
 #include "moto/estimator/tyre.hpp"
 
 namespace moto {
@@ -55,12 +57,54 @@ template <class T> void contact(const Model& m, Data<T>& d, int w) {
   ts.F_roll = -tc.wheel.rolling_resistance * ts.Fz * tanh(V_cx / tc.wheel.rolling_sign_speed);
 }
 
+/// Whether this pass writes the load-transfer terms of the fast Jacobian (model_data.hpp): the double
+/// pass that writes G_F; the AD passes differentiate through the loads themselves.
+template <class T> bool load_chain(const Model& m, const Data<T>& d) {
+  return std::is_same<T, double>::value && m.cfg.load_transfer && d.want_force_directions;
+}
+
+/// cfg.load_transfer (docs/observer.md sec. 12.1): the loads of both tyres from the state's
+/// longitudinal balance (load_transfer.hpp), replacing eq. (10)'s that contact() wrote, with the
+/// rolling resistance, linear in F_z, scaled to them. The ground forces along the road are the
+/// relaxed forces F_fx + F_rx, the rolling resistance at eq. (10)'s loads (the transfer moves load
+/// between two tyres of the same coefficient: second order) and the drag at G_r (height h).
+template <class T> void transfer_loads(const Model& m, Data<T>& d, const TyreForces4<T>& F) {
+  using std::cos;
+  const T a_x = (F(0) + F(1) + d.tyre[kFront].F_roll + d.tyre[kRear].F_roll + d.F_drag) / m.loads.m;
+  const TransferredLoads<T> L = transferred_loads<T>(m.loads, m.g, m.l_r, m.wheelbase, a_x, T(cos(d.q(iq::phi))),
+                                                     T(-d.F_drag), m.geometry.h);
+  for (int w = 0; w < 2; ++w) {
+    TyreState<T>& ts = d.tyre[w];
+    ts.F_roll = ts.F_roll * (L.F_z[w] / m.tyre[w].Fz);  // -f_r F_z tanh(V_cx / v_s) at the new load
+    ts.Fz = L.F_z[w];
+  }
+  if (!load_chain(m, d)) return;
+  d.dFz_dFx(kFront) = L.dFf_dax / m.loads.m;  // a_x = (F_fx + F_rx + ...) / m
+  d.dFz_dFx(kRear) = -d.dFz_dFx(kFront);
+}
+
+/// The fast Jacobian's terms of tyre w at its load (load_chain): d Q_a / d F_z (the load z_O F_z and
+/// the rolling resistance t_O F_roll at P, both linear in F_z) and d F_dot / d F_z (the tyre law's
+/// load derivative by one forward-mode direction).
+template <class T> void load_derivatives(const Model& m, Data<T>& d, int w) {
+  using D1 = Dual<double, 1>;
+  const TyreConstants& tc = m.tyre[w];
+  const TyreState<T>& ts = d.tyre[w];
+  const Vec3<T> z_O(T(0.0), T(0.0), T(1.0));
+  d.G_Fz.col(w) = generalized_force(d.body[tc.wheel_body], ts.p_CP_O, Vec3<T>(z_O + ts.t_O * (ts.F_roll / ts.Fz)));
+  const TyreForce<D1> ss = steady_state_force<D1>(tc.wheel, m.cfg.tyre_law, m.cfg.combined_slip, D1::variable(value_of(ts.Fz), 0),
+                                                  D1(value_of(ts.kappa)), D1(value_of(ts.beta)), D1(value_of(ts.gamma)));
+  d.dFdot_dFz(w) = d.relax(w) * ss.Fx.d[0];
+  d.dFdot_dFz(2 + w) = d.relax(2 + w) * ss.Fy.d[0];
+}
+
 }  // namespace
 
 template <class T> void compute_tyre_forces(const Model& m, Data<T>& d, const TyreForces4<T>& F) {
   const Vec3<T> z_O(T(0.0), T(0.0), T(1.0));
+  for (int w = 0; w < 2; ++w) contact(m, d, w);
+  if (m.cfg.load_transfer) transfer_loads(m, d, F);
   for (int w = 0; w < 2; ++w) {
-    contact(m, d, w);
     const TyreConstants& tc = m.tyre[w];
     TyreState<T>& ts = d.tyre[w];
     const TyreForce<T> ss = steady_state_force<T>(tc.wheel, m.cfg.tyre_law, m.cfg.combined_slip, ts.Fz, ts.kappa,
@@ -70,6 +114,7 @@ template <class T> void compute_tyre_forces(const Model& m, Data<T>& d, const Ty
     const int ix_ = w, iy_ = 2 + w;  // F_fx, F_rx, F_fy, F_ry
     d.relax(ix_) = ts.V_ref / tc.wheel.sigma_x;  // eq. (9) as corrected
     d.relax(iy_) = ts.V_ref / tc.wheel.sigma_y;
+    if (load_chain(m, d)) load_derivatives(m, d, w);
     d.F_dot(ix_) = d.relax(ix_) * (ss.Fx - F(ix_));
     d.F_dot(iy_) = d.relax(iy_) * (ss.Fy - F(iy_));
     const bool corrected = m.cfg.profile == ForceProfile::corrected;  // paper (Table 01): V axes

@@ -9,7 +9,8 @@ namespace {
 constexpr int kAffineColumns = 2 * iu::n;  // 4 tyre forces and 4 inputs
 static_assert(ix::F_fx == kJacDirections, "the JacScalar directions are X's first entries");
 
-/// Seed the tangent pass: (psi, phi, delta) and the speeds are directions 0..9, F and u constants.
+/// Seed the tangent pass: (psi, phi, delta) and the speeds are directions 0..9, F and u constants
+/// (with cfg.load_transfer F_fx, F_rx enter the loads too: compute_jacobians adds that chain).
 /// The `body` formulation is heading-invariant (docs/model.md sec. 2): h does not depend on psi,
 /// so psi is not seeded there and its column is exactly zero.
 void tangent_pass(const Model& m, Data<JacScalar>& d, const State& X, const Input& u) {
@@ -55,6 +56,11 @@ void compute_jacobians(const Model& m, JacobianData& jd, const State& X, const I
     for (int k = 0; k < kJacDirections; ++k) rhs(i, k) = r(i).d[k];
   rhs.middleCols<iu::n>(kJacDirections) = d0.G_F;
   rhs.rightCols<iu::n>() = d0.G_u;
+  if (m.cfg.load_transfer) {  // F_fx, F_rx also move the loads (load_transfer.hpp): d Q_a / d F_z d F_z / d F_x
+    const Vec7<double> through_loads = d0.G_Fz * d0.dFz_dFx;
+    rhs.col(kJacDirections + 0) += through_loads;  // F_fx
+    rhs.col(kJacDirections + 1) += through_loads;  // F_rx
+  }
   solve_with_factor(d0.L, rhs);  // M^-1 [dr, G_F, G_u]
 
   out.A.setZero();
@@ -66,6 +72,9 @@ void compute_jacobians(const Model& m, JacobianData& jd, const State& X, const I
     for (int i = 0; i < 4; ++i) out.A(ix::F_fx + i, k) = dt.F_dot(i).d[k];
   }
   for (int i = 0; i < 4; ++i) out.A(ix::F_fx + i, ix::F_fx + i) = -d0.relax(i);  // eq. (9): d F_dot / d F
+  if (!m.cfg.load_transfer) return;
+  for (int i = 0; i < 4; ++i)  // relax (F_ss(F_z) - F): the law at the tyre's load (i % 2: front, rear)
+    for (int j = 0; j < 2; ++j) out.A(ix::F_fx + i, ix::F_fx + j) += d0.dFdot_dFz(i) * d0.dFz_dFx(i % 2);
 }
 
 }  // namespace moto

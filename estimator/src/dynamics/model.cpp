@@ -50,6 +50,8 @@ Model::Model(const VehicleParams& p, const ModelConfig& config) : cfg(config), l
   g = p.g;
   K_delta = p.K_delta;
   drag_coefficient = 0.5 * p.rho_air * p.C_d * p.A_v;
+  l_r = p.l_r;
+  wheelbase = p.l_r + p.l_f;  // as static_loads (eq. (10))
 }
 
 }  // namespace moto

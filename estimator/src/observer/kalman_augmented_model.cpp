@@ -196,6 +196,7 @@ void AugmentedJourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, co
   discretize(pt, x, l, true, &Gamma);
   Y.resize(X.rows(), X.cols());
   Data<double> d;
+  d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   Eigen::VectorXd a(ix::n + k);
   for (Eigen::Index i = 0; i < X.cols(); ++i) {
     const State chi = X.col(i).head<ix::n>();
@@ -217,6 +218,7 @@ void AugmentedJourdainKalmanModel::measure_points(const Eigen::MatrixXd& X, cons
   Eigen::Matrix<double, ix::n, Eigen::Dynamic> E = Eigen::Matrix<double, ix::n, Eigen::Dynamic>::Zero(ix::n, k);
   if (coupled_) E = evaluate(X.col(0), u).E;  // E of the centre point (header)
   Data<double> d;
+  d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   for (Eigen::Index i = 0; i < X.cols(); ++i) {
     const State chi = X.col(i).head<ix::n>();
     State Xd = State::Zero();

@@ -124,6 +124,7 @@ Eigen::VectorXd JourdainKalmanModel::flow(const Eigen::VectorXd& x, const Eigen:
   const double hs = dt_ / n;
   State X = x;
   Data<double> d;  // workspace of the Model/Data core, reused by the 4 n evaluations below
+  d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   for (int i = 0; i < n; ++i) {  // classical RK4, u held
     const State k1 = h<double>(model_, d, X, u);
     const State k2 = h<double>(model_, d, State(X + 0.5 * hs * k1), u);
@@ -192,6 +193,7 @@ void JourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, const Eigen
   const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, nullptr);
   Y.resize(X.rows(), X.cols());
   Data<double> d;
+  d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   for (Eigen::Index i = 0; i < X.cols(); ++i) {
     const State chi = X.col(i);
     const bool centre = (X.col(i) - x).isZero(0.0);  // the mean itself: h(x, u) is lin.h0
@@ -212,6 +214,7 @@ Eigen::VectorXd measure_on(const Model& model, Data<double>& d, const VehiclePar
 
 Eigen::VectorXd JourdainKalmanModel::measure(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   Data<double> d;
+  d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   return measure_on(model_, d, p_, cfg_, set_, State(x), Input(u));
 }
 
@@ -219,6 +222,7 @@ void JourdainKalmanModel::measure_points(const Eigen::MatrixXd& X, const Eigen::
   const Input u = u_;
   Z.resize(set_.size(), X.cols());
   Data<double> d;  // one workspace for every point
+  d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   for (Eigen::Index i = 0; i < X.cols(); ++i) Z.col(i) = measure_on(model_, d, p_, cfg_, set_, State(X.col(i)), u);
 }
 

@@ -3,7 +3,7 @@
 
 #include <cmath>
 
-#include "moto/estimator/dynamics/model.hpp"
+#include "moto/estimator/dynamics/load_transfer.hpp"
 
 namespace moto::obs {
 
@@ -20,8 +20,8 @@ NormalLoads estimate_normal_loads(const VehicleParams& p, const State& X_hat, do
   // Longitudinal balance of the machine: ground forces (tyre states less the resistances) less drag.
   NormalLoads L;
   L.a_x = (X_hat(ix::F_fx) + X_hat(ix::F_rx) - resistance - rolling - drag) / s.m;
-  // Moments about the rear contact point (d'Alembert, no pitch); heights shrink by cos(phi) with lean.
-  L.F_fz = (s.m * p.g * (p.l_r + s.l_m) - lift * (p.l_r + aero.x_cp) - (drag * h_cp + s.m * L.a_x * s.h_m) * c_phi) / w;
+  // Moments about the rear contact point (d'Alembert, no pitch; load_transfer.hpp); heights shrink by cos(phi) with lean.
+  L.F_fz = quasi_static_front_load<double>(s, p.g, p.l_r, w, L.a_x, c_phi, drag, h_cp, lift, aero.x_cp);
   L.F_rz = s.m * p.g - lift - L.F_fz;
   return L;
 }

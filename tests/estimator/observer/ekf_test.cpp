@@ -5,6 +5,7 @@
 #define BOOST_TEST_MODULE ekf_test
 #include <boost/test/unit_test.hpp>
 
+#include "kalman_braking_case.hpp"
 #include "kalman_consistency_cases.hpp"
 #include "kalman_linear_cases.hpp"
 
@@ -64,4 +65,8 @@ BOOST_AUTO_TEST_CASE(ekf_refuses_bad_sizes_and_an_indefinite_prior) {
   } catch (const std::runtime_error& e) {
     BOOST_CHECK(std::string(e.what()).find("initial covariance") != std::string::npos);
   }
+}
+
+BOOST_AUTO_TEST_CASE(ekf_keeps_the_lean_under_a_hard_brake_step_with_load_transfer) {
+  test::check_braking_lean<Ekf>(41);
 }

@@ -5,6 +5,7 @@
 #define BOOST_TEST_MODULE ukf_test
 #include <boost/test/unit_test.hpp>
 
+#include "kalman_braking_case.hpp"
 #include "kalman_consistency_cases.hpp"
 #include "kalman_linear_cases.hpp"
 
@@ -58,4 +59,8 @@ BOOST_AUTO_TEST_CASE(ukf_default_scaling) {
   BOOST_CHECK_THROW(Ukf(m, Eigen::VectorXd::Zero(3), -Eigen::MatrixXd::Identity(3, 3)), std::runtime_error);
   BOOST_CHECK_THROW(Ukf(m, Eigen::VectorXd::Zero(3), Eigen::MatrixXd::Identity(3, 3), obs::UkfOptions{1.0, 2.0, -3.0}),
                     std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(ukf_keeps_the_lean_under_a_hard_brake_step_with_load_transfer) {
+  test::check_braking_lean<Ukf>(42);
 }

@@ -22,6 +22,9 @@ struct ModelConfig {
   bool combined_slip = true;   ///< docs/model.md sec. 8.4 combined-slip switch; independent of the profile here (paper() turns it off)
   double v_min = 1.0;          ///< [m/s] floor of V_ref in slips and relaxation rates (docs/model.md sec. 8.3)
   double brake_sign_speed = 0.1;  ///< [rad/s] spin rate scale of the smooth sign of brake torques (docs/model.md sec. 6)
+  /// Tyre loads from the state's longitudinal balance (quasi-static load transfer, docs/observer.md
+  /// sec. 12.1) instead of the static eq. (10) loads. Off: the paper's model.
+  bool load_transfer = false;
 
   /// The paper's literal settings (Table 01): paper profile, paper contact, no combined slip.
   static ModelConfig paper() {

@@ -57,6 +57,8 @@ struct Model {
   double g = 0.0;                                   ///< [m/s^2] gravity along -z_O
   double K_delta = 0.0;                             ///< [N m s/rad] steering damper
   double drag_coefficient = 0.0;                    ///< [kg/m] 0.5 rho C_d A_v: drag = -this v|v|
+  double l_r = 0.0;                                 ///< [m] rear contact point to V (load transfer, load_transfer.hpp)
+  double wheelbase = 0.0;                           ///< [m] l_f + l_r (load transfer)
 
   /// Derive the constants from the vehicle data and the configuration (one pose evaluation).
   Model(const VehicleParams& p, const ModelConfig& cfg);

@@ -35,7 +35,7 @@ template <class T> struct TyreState {
   T kappa;          ///< [-] longitudinal slip
   T beta;           ///< [rad] lateral slip
   T gamma;          ///< [rad] camber
-  T Fz;             ///< [N] vertical load (static, eq. (10))
+  T Fz;             ///< [N] vertical load (static, eq. (10); with cfg.load_transfer load_transfer.hpp)
   T Fx_ss, Fy_ss;   ///< [N] steady-state forces
   T F_roll;         ///< [N] rolling resistance along t_O, -f_r Fz tanh(V_cx / v_s) (docs/model.md sec. 8.1)
 };
@@ -79,6 +79,12 @@ template <class T> struct Data {
   Vec7<T> Q_a;                  ///< eq. (5b) [N, N m]
   Mat74<T> G_u;                 ///< d Q_a / d u, 7x4 [N m per N m = -, or N per N m = 1/m]
   Mat74<T> G_F;                 ///< d Q_a / d F, 7x4, F in X order [-, m]
+  T F_drag;                     ///< [N] aerodynamic drag along x_V (negative when moving forward), compute_applied_forces
+  // compute_tyre_forces with cfg.load_transfer, T = double and want_force_directions (the fast
+  // Jacobian's chain rule through the loads, dynamics/jacobian.hpp); untouched otherwise
+  Eigen::Matrix<T, 7, 2> G_Fz;       ///< d Q_a / d F_z per tyre [-, m]: the load at P and its rolling resistance
+  Eigen::Matrix<T, 4, 1> dFdot_dFz;  ///< [1/s] d F_dot / d F_z of each force's own tyre, X order
+  Eigen::Matrix<T, 2, 1> dFz_dFx;    ///< [-] d F_z / d F_fx (= d F_z / d F_rx) per tyre
   std::array<TyreState<T>, 2> tyre;  ///< TyreIndex order
   Eigen::Matrix<T, 4, 1> relax;      ///< [1/s] V_ref / sigma per force in X order (eq. (9) as corrected)
   Eigen::Matrix<T, 4, 1> F_dot;      ///< [N/s] relax (F_ss - F)

@@ -174,6 +174,7 @@ class JourdainKalmanModel final : public KalmanModel {
   int substeps(const Eigen::VectorXd& x) const;
   const Eigen::MatrixXd& Q() const { return Q_; }
   const SensorSet& sensors() const { return set_; }
+  const ModelConfig& config() const { return cfg_; }
 
  private:
   VehicleParams p_;

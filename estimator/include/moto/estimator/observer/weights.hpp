@@ -25,6 +25,10 @@ struct DesignWeights {
   double r_scale = 1.0;
   /// Per-channel R_ii overrides [unit^2 s], > 0; replace r_scale * noise_density^2 for that channel.
   std::vector<std::pair<Channel, double>> r_override;
+  /// The Kalman filters' process model (ModelConfig::load_transfer of the filters built from this
+  /// file, docs/observer.md sec. 12.1): tyre loads with quasi-static load transfer. Read by the
+  /// builders of the Kalman models only; the Luenberger designs ignore it.
+  bool load_transfer = false;
 };
 
 /// Q, 14 x 14 diagonal [state^2/s]. Throws std::invalid_argument on a negative or non-finite entry.

@@ -5,6 +5,7 @@
 //                  <state name> = q            e.g. v_x = 10.0 (names of moto::kStateNames)
 //   [measurement]  scale = 1.0                 R_ii = scale * noise_density^2 for channels not listed, > 0
 //                  <channel name> = r          e.g. psi_dot = 1e-6 [unit^2 s], > 0
+//   [model]        load_transfer = false       Kalman filters only: tyre loads with load transfer (docs/observer.md sec. 12.1)
 // Unknown keys, unknown state or channel names, negative values: moto::InputError naming file and key.
 #pragma once
 
