@@ -1,12 +1,14 @@
 // Stepping loop of the realistic plant: the shared loop of sampled_loop.hpp (control instants are
 // scheduled events, samples are report times), returning after every internal step so that the
-// fall / failure end conditions are checked after each one.
+// fall / failure end conditions are checked after each one; the internal step capped at a third
+// of the control period (moto/reference_sim/realistic_integration.hpp).
 #include "moto/simbody/realistic_simulator.hpp"
 
 #include <cmath>
 #include <stdexcept>
 
 #include "moto/estimator/units.hpp"
+#include "moto/reference_sim/realistic_integration.hpp"
 #include "contact_summary.hpp"
 #include "sampled_loop.hpp"
 
@@ -18,7 +20,8 @@ struct RealisticSimulator::Impl {
   bool initialized = false, ended = false, fall_checks = true;
   double psi_last = 0.0, psi_offset = 0.0;  // [rad] unwrapping of psi
 
-  Impl(const RealisticPlant& p, const SimulatorOptions& o) : plant(&p), loop(p.system(), o, true) {}
+  Impl(const RealisticPlant& p, const SimulatorOptions& o)
+      : plant(&p), loop(p.system(), realistic_integrator_options(o), true) {}
 
   /// Unwrapped full state (psi continuous across +-pi).
   FullState full(const SimTK::State& s) {

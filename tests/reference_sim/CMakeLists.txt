@@ -24,6 +24,8 @@ endfunction()
 moto_add_realistic_test(realistic_plant_loads_test)
 moto_add_realistic_test(realistic_plant_energy_test)
 moto_add_realistic_test(realistic_simulator_lane_change_test moto::runs moto::rider)
+# Integrator settings of the realistic plant: step cap, slip bound of the default accuracy.
+moto_add_realistic_test(realistic_integration_test moto::runs moto::rider)
 moto_add_realistic_test(realistic_plant_turn_test moto::rider)
 moto_add_realistic_test(realistic_simulator_falls_test moto::runs moto::rider)
 # Sensor signals from the plants' own kinematics; drives both plants through moto::runs.

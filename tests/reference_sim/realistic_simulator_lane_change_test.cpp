@@ -10,7 +10,9 @@
 #include <fstream>
 #include <memory>
 
+#include "moto/estimator/units.hpp"
 #include "moto/simbody/plant.hpp"
+#include "moto/reference_sim/realistic_integration.hpp"
 #include "moto/runs/realistic_plant.hpp"
 #include "moto/runs/truth_log.hpp"
 #include "moto/simbody/simulator.hpp"
@@ -55,7 +57,8 @@ double thread_cpu_seconds() {
 }
 
 moto::sim::RealisticRun run_realistic(const moto::sim::RealisticParams& p, const RealisticConfig& cfg,
-                                      double accuracy, double* cpu = nullptr) {
+                                      double accuracy, double* cpu = nullptr,
+                                      moto::sim::IntegratorStats* stats = nullptr) {
   RealisticPlant plant(p, cfg);
   const auto st = moto::sim::realistic_straight_start(plant, scenario().speed);
   auto o = options();
@@ -65,36 +68,56 @@ moto::sim::RealisticRun run_realistic(const moto::sim::RealisticParams& p, const
   const double t0 = thread_cpu_seconds();
   auto run = sim.run(scenario().duration, rider_callback());
   if (cpu) *cpu = thread_cpu_seconds() - t0;
+  if (stats) *stats = sim.stats();
   return run;
 }
 
 }  // namespace
 
-// Must: >= 2x faster than real time (thread CPU time); goal >= 20x (reported). Accuracy 1e-6 (relative local error):
-// the rider samples at 100 Hz, and 1e-6 vs 1e-8 changes the trajectory by far less than the
-// rider's own resolution (checked below).
+// Must: >= 2x faster than real time (thread CPU time); goal >= 20x (reported). The plant's own
+// integration (sim::kRealisticAccuracy, step <= control period / 3) against accuracy 1e-8: the
+// integration error must stay below the bound of moto/reference_sim/realistic_integration.hpp,
+// 1 % of the smallest figure judged on: 0.05 N on the tyre forces (1 % of the 5 N design-speed
+// claim), 1e-3 deg on lean and steer. The 1e-8 run is itself within ~1e-6 N of accuracy 1e-10
+// (docs/benchmarks.md, "Realistic plant: fewer realizations"), far below that bound. Measured:
+// 6.0e-4 N, 1.7e-8 deg (80x and 6e4x inside).
 BOOST_AUTO_TEST_CASE(lane_change_runs_faster_than_real_time_and_logs) {
   double cpu = 0, cpu8 = 0;
-  const auto run = run_realistic(moto::test::gsxr1000_realistic(), RealisticConfig{}, 1e-6, &cpu);
+  moto::sim::IntegratorStats stats;
+  const double accuracy = moto::sim::kRealisticAccuracy;
+  const auto run = run_realistic(moto::test::gsxr1000_realistic(), RealisticConfig{}, accuracy, &cpu, &stats);
   const auto run8 = run_realistic(moto::test::gsxr1000_realistic(), RealisticConfig{}, 1e-8, &cpu8);
   BOOST_REQUIRE(run.status == moto::SimStatus::completed);
   BOOST_REQUIRE(run8.status == moto::SimStatus::completed);
+  BOOST_REQUIRE(run.samples.size() == run8.samples.size());
   const double factor = scenario().duration / cpu, factor8 = scenario().duration / cpu8;
-  double dy = 0, dphi = 0, ymax = 0, phimax = 0;
-  for (std::size_t i = 0; i < std::min(run.samples.size(), run8.samples.size()); ++i) {
-    dy = std::max(dy, std::abs(run.samples[i].Z[moto::ifull::y] - run8.samples[i].Z[moto::ifull::y]));
-    dphi = std::max(dphi, std::abs(run.samples[i].Z[ix::phi] - run8.samples[i].Z[ix::phi]));
-    ymax = std::max(ymax, std::abs(run.samples[i].Z[moto::ifull::y]));
-    phimax = std::max(phimax, std::abs(run.samples[i].Z[ix::phi]));
+  double dy = 0, dphi = 0, ddelta = 0, dF = 0, ymax = 0, phimax = 0;
+  for (std::size_t i = 0; i < run.samples.size(); ++i) {
+    const moto::FullState& a = run.samples[i].Z;
+    const moto::FullState& b = run8.samples[i].Z;
+    dy = std::max(dy, std::abs(a[moto::ifull::y] - b[moto::ifull::y]));
+    dphi = std::max(dphi, std::abs(a[ix::phi] - b[ix::phi]));
+    ddelta = std::max(ddelta, std::abs(a[ix::delta] - b[ix::delta]));
+    for (int k : {ix::F_fx, ix::F_rx, ix::F_fy, ix::F_ry}) dF = std::max(dF, std::abs(a[k] - b[k]));
+    for (int w = 0; w < 2; ++w)  // dynamic normal loads
+      dF = std::max(dF, std::abs(run.samples[i].contact[w].Fz - run8.samples[i].contact[w].Fz));
+    ymax = std::max(ymax, std::abs(a[moto::ifull::y]));
+    phimax = std::max(phimax, std::abs(a[ix::phi]));
   }
-  BOOST_TEST_MESSAGE("lane change 8 s: CPU " << cpu << " s (" << factor << "x real time) at accuracy 1e-6, " << cpu8
-                                             << " s (" << factor8 << "x) at 1e-8; 1e-6 vs 1e-8: max |dy| " << dy
-                                             << " m, max |dphi| " << dphi << " rad; final y "
-                                             << run.samples.back().Z[moto::ifull::y] << " m, max |phi| "
-                                             << phimax / moto::units::kDeg << " deg");
+  BOOST_TEST_MESSAGE("lane change 8 s: CPU " << cpu << " s (" << factor << "x real time) at accuracy " << accuracy
+                                             << ", " << stats.realizations << " realizations, " << stats.steps_taken
+                                             << " steps, " << stats.error_test_failures << " rejected; " << cpu8
+                                             << " s (" << factor8 << "x) at 1e-8; against 1e-8: max |dy| " << dy
+                                             << " m, max |dphi| " << dphi / moto::units::kDeg << " deg, max |ddelta| "
+                                             << ddelta / moto::units::kDeg << " deg, max |dF| " << dF
+                                             << " N; final y " << run.samples.back().Z[moto::ifull::y]
+                                             << " m, max |phi| " << phimax / moto::units::kDeg << " deg");
   BOOST_TEST(factor >= 2.0);
   BOOST_TEST(std::abs(run.samples.back().Z[moto::ifull::y] - 3.5) < 0.3);  // the rider completed the manoeuvre
-  BOOST_TEST(dy < 1e-3);
+  BOOST_TEST(dF < 0.05);                         // [N] 1 % of the 5 N claim
+  BOOST_TEST(dphi < 1e-3 * moto::units::kDeg);   // [rad] 1e-3 deg
+  BOOST_TEST(ddelta < 1e-3 * moto::units::kDeg);
+  BOOST_TEST(dy < 1e-3);                         // [m] 1 mm on the 3.5 m offset
   // Truth log: 29 standard columns + 7 extras, one row per sample, status sidecar.
   const std::string log = (std::filesystem::temp_directory_path() / "moto_realistic_lane_change.csv").string();
   moto::runs::write_truth_log(log, moto::runs::realistic_record(run));
@@ -106,6 +129,19 @@ BOOST_AUTO_TEST_CASE(lane_change_runs_faster_than_real_time_and_logs) {
   std::size_t rows = 0;
   for (std::string line; std::getline(in, line);) ++rows;
   BOOST_TEST(rows == run.samples.size());
+}
+
+// The step cap of the realistic simulator (sim::realistic_integrator_options): no internal step
+// longer than a third of the control period, so at least three accepted steps per control
+// interval. At accuracy 1e-2 the error control alone takes longer steps (2,746 steps for the
+// 11 s registry run, 2.5 per interval; capped: 3,303), so the count shows whether the cap acts.
+BOOST_AUTO_TEST_CASE(step_is_capped_at_a_third_of_the_control_period) {
+  moto::sim::IntegratorStats stats;
+  const auto run = run_realistic(moto::test::gsxr1000_realistic(), RealisticConfig{}, 1e-2, nullptr, &stats);
+  BOOST_REQUIRE(run.status == moto::SimStatus::completed);
+  const long intervals = std::lround(scenario().duration * scenario().sample_rate);  // control period 1 / f_s
+  BOOST_TEST_MESSAGE("accuracy 1e-2: " << stats.steps_taken << " steps for " << intervals << " control intervals");
+  BOOST_TEST(stats.steps_taken >= moto::sim::kRealisticStepsPerControlPeriod * intervals);
 }
 
 // Convergence: suspension locked, crown radius 0, no rolling resistance or lift, drag at G_r (the

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "moto/reference_sim/realistic_config.hpp"
+#include "moto/reference_sim/realistic_integration.hpp"  // kRealisticAccuracy
 #include "moto/reference_sim/realistic_params.hpp"
 #include "moto/reference_sim/realistic_types.hpp"  // RealisticRun
 #include "moto/runs/plant.hpp"
@@ -21,7 +22,9 @@ namespace moto::runs {
 constexpr double kRealisticSettleTime = 3.0;
 
 struct RealisticSettings {
-  double accuracy = 1e-6;  ///< [-] Simbody integrator accuracy (RK-Merson); 1e-6 vs 1e-8 moves a lane change by ~1e-10 m (docs/realistic_plant.md)
+  /// [-] Simbody integrator accuracy (RK-Merson, step <= control period / 3): the bound of
+  /// moto/reference_sim/realistic_integration.hpp.
+  double accuracy = sim::kRealisticAccuracy;
   /// Realistic data completing the scenario's vehicle (load_realistic_params). Empty (default):
   /// the vehicle file's own companion, its [realistic] file key (VehicleParams::realistic_file);
   /// a vehicle without one is refused (moto::InputError naming the vehicle file and the key).
