@@ -25,7 +25,7 @@ std::string pct(double rel);
 
 /// The numerical floor of a printed error figure, relative to the state's nominal scale (docs/paper_suite.md,
 /// "Numbers"): the plants integrate with a relative local error target of 1e-8 (Simbody accuracy
-/// of the matched plant, rel_tol of the Jourdain plant; the realistic plant 1e-6), so the truth is
+/// of the matched plant, rel_tol of the Jourdain plant; the realistic plant 5e-6, realistic_integration.hpp), so the truth is
 /// not known better than ~1e-8 of a state's scale; the floor sits one decade below that, so a
 /// figure at the tolerance still prints, and everything under it (integration error, rounding at
 /// 1e-16 of the magnitude, e.g. the lateral states of a straight run) prints as "< 1e-9".
