@@ -52,6 +52,14 @@ BOOST_AUTO_TEST_CASE(weights_file_overrides_and_refusals) {
   refuse("[weights]\nname = \"x\"\n[process]\nphi = -1.0\n", "process.phi");
   refuse("[weights]\nname = \"x\"\n[measurement]\nyaw_acc = 1.0\n", "measurement.yaw_acc");
   refuse("[weights]\nname = \"x\"\n[measurement]\npsi_dot = 0.0\n", "measurement.psi_dot");
+  // [model] load_transfer: default off, true read, a wrong type and an unknown key refused.
+  BOOST_TEST(!w.load_transfer);
+  BOOST_TEST(io::load_weights_from_string("[weights]\nname = \"x\"\n[model]\nload_transfer = true\n", "w.toml")
+                 .load_transfer);
+  BOOST_TEST(!io::load_weights(test::source_path("data/weights/kalman.toml")).load_transfer);
+  BOOST_TEST(io::load_weights(test::source_path("data/danger/kalman.toml")).load_transfer);
+  refuse("[weights]\nname = \"x\"\n[model]\nload_transfer = 1\n", "model.load_transfer");
+  refuse("[weights]\nname = \"x\"\n[model]\nload_transfr = true\n", "model.load_transfr");
   // An override for a channel the set does not have is refused by the design.
   obs::DesignWeights wf;
   wf.r_override.emplace_back(Channel::f_z, 1.0);

@@ -74,13 +74,14 @@ moto::sim::RealisticRun run_realistic(const moto::sim::RealisticParams& p, const
 
 }  // namespace
 
-// Must: >= 2x faster than real time (thread CPU time); goal >= 20x (reported). The plant's own
+// Floor: >= 2x faster than real time (thread CPU time), low enough for a loaded CI machine; the
+// 20x must is BM_RealisticLaneChange on a quiet machine (docs/benchmarks.md). The plant's own
 // integration (sim::kRealisticAccuracy, step <= control period / 3) against accuracy 1e-8: the
 // integration error must stay below the bound of moto/reference_sim/realistic_integration.hpp,
 // 1 % of the smallest figure judged on: 0.05 N on the tyre forces (1 % of the 5 N design-speed
-// claim), 1e-3 deg on lean and steer. The 1e-8 run is itself within ~1e-6 N of accuracy 1e-10
+// claim), 1e-4 deg on lean and steer (1 % of the 0.01 deg static-lean goal). The 1e-8 run is itself within ~1e-6 N of accuracy 1e-10
 // (docs/benchmarks.md, "Realistic plant: fewer realizations"), far below that bound. Measured:
-// 6.0e-4 N, 1.7e-8 deg (80x and 6e4x inside).
+// 6.0e-4 N, 1.7e-8 deg (80x and 6e3x inside).
 BOOST_AUTO_TEST_CASE(lane_change_runs_faster_than_real_time_and_logs) {
   double cpu = 0, cpu8 = 0;
   moto::sim::IntegratorStats stats;
@@ -115,8 +116,8 @@ BOOST_AUTO_TEST_CASE(lane_change_runs_faster_than_real_time_and_logs) {
   BOOST_TEST(factor >= 2.0);
   BOOST_TEST(std::abs(run.samples.back().Z[moto::ifull::y] - 3.5) < 0.3);  // the rider completed the manoeuvre
   BOOST_TEST(dF < 0.05);                         // [N] 1 % of the 5 N claim
-  BOOST_TEST(dphi < 1e-3 * moto::units::kDeg);   // [rad] 1e-3 deg
-  BOOST_TEST(ddelta < 1e-3 * moto::units::kDeg);
+  BOOST_TEST(dphi < 1e-4 * moto::units::kDeg);   // [rad] 1e-4 deg
+  BOOST_TEST(ddelta < 1e-4 * moto::units::kDeg);
   BOOST_TEST(dy < 1e-3);                         // [m] 1 mm on the 3.5 m offset
   // Truth log: 29 standard columns + 7 extras, one row per sample, status sidecar.
   const std::string log = (std::filesystem::temp_directory_path() / "moto_realistic_lane_change.csv").string();

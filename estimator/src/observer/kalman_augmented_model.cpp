@@ -46,6 +46,8 @@ AugmentedJourdainKalmanModel::AugmentedJourdainKalmanModel(const VehicleParams& 
       throw std::invalid_argument(who + " time_constant must be >= 0");
     if (!is_resistance(s.kind) && disturbance_channel(set, s.kind) < 0)
       throw std::invalid_argument(who + " has no channel in sensor set '" + set.name + "'");
+    if (is_resistance(s.kind) && cfg.load_transfer)  // the resistance's load chain is not modelled
+      throw std::invalid_argument(who + " with load transfer is not supported (docs/observer.md sec. 12.1)");
     coupled_ = coupled_ || is_resistance(s.kind);
     const double l = s.time_constant > 0.0 ? -1.0 / s.time_constant : 0.0;  // Gauss-Markov or random walk
     lambda_(i) = l;

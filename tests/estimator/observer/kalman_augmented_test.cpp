@@ -350,4 +350,12 @@ BOOST_AUTO_TEST_CASE(kalman_observer_exposes_the_14_states_and_the_disturbances)
   const obs::Augmentation bad{"bad", {{obs::Disturbance::accel_bias_x, -1.0, 1.0}}};
   BOOST_CHECK_THROW(obs::AugmentedJourdainKalmanModel(test::gsxr1000(), ModelConfig{}, test::imu_set(), kalman_weights(), bad),
                     std::invalid_argument);  // negative time constant
+  // A resistance state with load transfer: its load chain is not modelled, so refused; a bias is fine.
+  ModelConfig transfer;
+  transfer.load_transfer = true;
+  const obs::Augmentation res{"res", {{obs::Disturbance::resistance_rear, 0.0, 10.0}}};
+  BOOST_CHECK_THROW(obs::AugmentedJourdainKalmanModel(test::gsxr1000(), transfer, test::imu_set(), kalman_weights(), res),
+                    std::invalid_argument);
+  BOOST_CHECK_NO_THROW(obs::AugmentedJourdainKalmanModel(test::gsxr1000(), transfer, test::imu_set(), kalman_weights(),
+                                                         bias_aug()));
 }

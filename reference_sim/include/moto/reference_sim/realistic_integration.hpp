@@ -12,18 +12,22 @@
 // the growth after a rejection (its AbstractIntegratorRep::adjustStepSize constants are fixed),
 // and its initial step size applies at initialize() only, not after reinitialize().
 //
-// The bound that chooses the accuracy: the integration error of the truth must stay below 1 % of
-// the smallest figure the suite and the danger benchmark judge on:
+// The budget the accuracy was chosen against, by measurement on the runs named below (not an a
+// priori derivation): the integration error of the truth must stay below 1 % of the smallest
+// figure the suite and the danger benchmark judge on:
 //   - tyre forces of the paper suite: 1 % of the 5 N design-speed claim (docs/paper_suite.md,
 //     "Claims summary"): 0.05 N;
 //   - tyre slips of the danger truth: 1 % of the 0.001 slip increment of the saturation test
 //     (docs/danger.md, "Event truth"): 1e-5;
-//   - lean: 1e-3 deg;
-//   - impact and lead times of the danger benchmark: within one sample (5 ms at 200 Hz).
+//   - lean: 1e-4 deg, 1 % of the 0.01 deg static-lean goal of the imu+aug setting (docs/observer.md
+//     sec. 12);
+//   - impact and lead times of the danger benchmark: 1.5 ms, 1 % of the 150 ms minimum-lead must
+//     (docs/danger.md, "Benchmark").
 // Measured against RK-Merson at accuracy 1e-10 (lane change) and 1e-9 (danger scenarios), max
 // over the run of |delta| (docs/benchmarks.md, "Realistic plant: fewer realizations"): at 5e-6 with
 // the cap, lane change F_rx 9.9e-4 N, lean 2.2e-8 deg; danger slips <= 6.8e-6 (safe_brake_09g);
-// impact times <= 1 ms. Looser settings break the slip bound on the 0.9 g braking run (1e-5:
+// danger lean <= 1.9e-5 deg; impact times <= 0.85 ms (the impact and lead times are measured, not
+// re-checked by a test). Looser settings break the slip bound on the 0.9 g braking run (1e-5:
 // 2.9e-5, 1e-4: 2.0e-4). Cost: 22,998 realizations for the 11 s lane change instead of 29,681.
 #pragma once
 

@@ -28,13 +28,16 @@ template <class T, class A> Vec7<T> inverse_dynamics(const Model& m, const Data<
 template <class T> void compute_velocity_terms(const Model& m, Data<T>& d);
 
 /// eq. (5b) without the tyres: gravity, drag, steering damper and the four input torques
-/// u (4) [N m] (docs/model.md sec. 6). Overwrites d.Q_a and d.G_u (d Q_a / d u, 7x4).
+/// u (4) [N m] (docs/model.md sec. 6). Overwrites d.Q_a, d.G_u (d Q_a / d u, 7x4) and d.F_drag
+/// [N] (read by compute_tyre_forces when the model has load transfer).
 template <class T> void compute_applied_forces(const Model& m, Data<T>& d, const InputT<T>& u);
 
 /// Tyres (docs/model.md sec. 8): contact points, slips, steady-state forces, relaxation rates of
 /// the relaxed forces F (4, X order) [N], and their generalized forces. Overwrites d.tyre,
 /// d.relax, d.F_dot and, if d.want_force_directions, d.G_F (d Q_a / d F, 7x4); adds the tyre
-/// forces to d.Q_a.
+/// forces to d.Q_a. With load transfer (ModelConfig::load_transfer, docs/observer.md sec. 12.1)
+/// it reads d.F_drag, so compute_applied_forces must have run first, and also overwrites d.G_Fz,
+/// d.dFdot_dFz and d.dFz_dFx (the load chain of the exact Jacobian).
 template <class T> void compute_tyre_forces(const Model& m, Data<T>& d, const TyreForces4<T>& F);
 
 /// eq. (5): d.v_dot = M^-1 (Q_a - Q_r) by Cholesky. Overwrites d.L, d.v_dot, d.kinetic_energy.
