@@ -20,22 +20,8 @@ using namespace moto;
 using moto::test::Tol;
 using moto::test::all_configs;
 using moto::test::name_of;
-
-namespace {
-
-/// Typical variation of each of the 18 variables (X then u), in their units.
-Eigen::Matrix<double, 18, 1> variable_scales() {
-  Eigen::Matrix<double, 18, 1> s;
-  s << 1, 1, 1, 30, 1, 1, 1, 1, 100, 100, 1000, 1000, 1000, 1000, 30, 300, 300, 300;
-  return s;
-}
-
-/// Row scale of [A B] in the units of h_i: max_j |J_ij s_j| + |h_i|.
-double row_scale(const Eigen::Matrix<double, 14, 18>& J, const State& h0, int r) {
-  return J.row(r).transpose().cwiseProduct(variable_scales()).cwiseAbs().maxCoeff() + std::abs(h0(r));
-}
-
-}  // namespace
+using moto::test::row_scale;
+using moto::test::variable_scales;
 
 BOOST_AUTO_TEST_CASE(fast_jacobian_matches_the_reference_linearization) {
   // Same derivatives in exact arithmetic; the fast path differentiates the closed-form kinematics

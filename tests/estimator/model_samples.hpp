@@ -1,7 +1,9 @@
-// Shared by the model tests (jourdain_test, model_data_test, jacobian_test): the configurations to
-// sweep, random model arguments (q, v, F, u) in physical ranges, and the body table lookup.
+// Shared by the model tests (jourdain_test, model_data_test, jacobian_test, normal_load_transfer_test):
+// the scales of the 18 linearization variables and of a Jacobian row, the configurations to sweep,
+// random model arguments (q, v, F, u) in physical ranges, and the body table lookup.
 #pragma once
 
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -9,6 +11,18 @@
 #include "random_states.hpp"
 
 namespace moto::test {
+
+/// Typical variation of each of the 18 variables (X then u), in their units.
+inline Eigen::Matrix<double, 18, 1> variable_scales() {
+  Eigen::Matrix<double, 18, 1> s;
+  s << 1, 1, 1, 30, 1, 1, 1, 1, 100, 100, 1000, 1000, 1000, 1000, 30, 300, 300, 300;
+  return s;
+}
+
+/// Row scale of [A B] in the units of h_i: max_j |J_ij s_j| + |h_i|.
+inline double row_scale(const Eigen::Matrix<double, 14, 18>& J, const State& h0, int r) {
+  return J.row(r).transpose().cwiseProduct(variable_scales()).cwiseAbs().maxCoeff() + std::abs(h0(r));
+}
 
 /// The 8 combinations of formulation x profile x contact; with `both_tyre_laws`, 16 (x MF-MC/linear).
 inline std::vector<ModelConfig> all_configs(bool both_tyre_laws = false) {

@@ -21,6 +21,8 @@ using namespace moto;
 using moto::test::Tol;
 using moto::test::all_configs;
 using moto::test::name_of;
+using moto::test::row_scale;
+using moto::test::variable_scales;
 
 namespace {
 
@@ -29,18 +31,6 @@ constexpr double kEps = std::numeric_limits<double>::epsilon();
 ModelConfig with_transfer(ModelConfig c = {}) {
   c.load_transfer = true;
   return c;
-}
-
-/// Typical variation of each of the 18 variables (X then u), in their units (as jacobian_test).
-Eigen::Matrix<double, 18, 1> variable_scales() {
-  Eigen::Matrix<double, 18, 1> s;
-  s << 1, 1, 1, 30, 1, 1, 1, 1, 100, 100, 1000, 1000, 1000, 1000, 30, 300, 300, 300;
-  return s;
-}
-
-/// Row scale of [A B] in the units of h_i: max_j |J_ij s_j| + |h_i|.
-double row_scale(const Eigen::Matrix<double, 14, 18>& J, const State& h0, int r) {
-  return J.row(r).transpose().cwiseProduct(variable_scales()).cwiseAbs().maxCoeff() + std::abs(h0(r));
 }
 
 /// The tyre loads h uses at (X, u) [N], front and rear.
