@@ -79,19 +79,23 @@ void check_speed(double V) {
   }
 }
 
-/// Initial guess: the closed forms of docs/model.md sec. 11 with kappa_r = 0. Rolling resistance
-/// acts at the contact points (docs/model.md sec. 8.1): each wheel's spin balance makes its slip
-/// force cancel it, F_x = f_r F_z, and the drive torque balances the drag.
+/// Initial guess: the closed forms of docs/model.md sec. 11 with kappa_r = 0. Rolling resistance is
+/// a moment -f_r F_z R on each wheel (docs/model.md sec. 8.1): the free front wheel's spin balance
+/// F_fx R_f = M_f gives F_fx = -f_r,f F_fz (backwards); the machine's F_fx + F_rx = D gives
+/// F_rx = D + f_r,f F_fz; the rear spin balance tau_D = F_rx R_r - M_r gives
+/// tau_D = R_r (D + f_r,f F_fz + f_r,r F_rz).
 void initial_guess(const VehicleParams& p, const StaticLoads& loads, double V, State& X, Input& u) {
   const double drag = 0.5 * p.rho_air * p.C_d * p.A_v * V * V;
+  const double R_f = p.front_wheel.rolling_resistance * loads.F_fz;  // [N] f_r,f F_fz
+  const double R_r = p.rear_wheel.rolling_resistance * loads.F_rz;   // [N] f_r,r F_rz
   X = State::Zero();
   X(ix::v_x) = V;
   X(ix::thf_dot) = V / p.front_wheel.radius;
   X(ix::thr_dot) = V / p.rear_wheel.radius;
-  X(ix::F_fx) = p.front_wheel.rolling_resistance * loads.F_fz;
-  X(ix::F_rx) = drag + p.rear_wheel.rolling_resistance * loads.F_rz;
+  X(ix::F_fx) = -R_f;
+  X(ix::F_rx) = drag + R_f;
   u = Input::Zero();
-  u(iu::tau_D) = drag * p.rear_wheel.radius;
+  u(iu::tau_D) = (drag + R_f + R_r) * p.rear_wheel.radius;
 }
 
 }  // namespace

@@ -37,6 +37,8 @@ void RealisticTyreElement::carcass_contact(const State& s, const MobilizedBody& 
   const double R_c = wheel_params_[k].radius - tc.crown_radius;  // carcass centre-circle radius
   const Vec3 Q = C - R_c * d;
   c.p_OP_O = Q - tc.crown_radius * z;
+  // Lever of P about the axle: k_w x d = t and k_w x z = dz t, so k_w x (P - C) = -(R_c + r_c dz) t.
+  c.rolling_radius = R_c + tc.crown_radius * dz;
   c.penetration = -c.p_OP_O[2];
   // d/dt P_z = C_z' - R_c d/dt(dz), dz = sqrt(1 - kz^2), kz' = z.(omega x k_w).
   const double kz_dot = SimTK::cross(w_OW_O, c.k_w_O)[2];
@@ -74,7 +76,8 @@ RealisticContact RealisticTyreElement::contact_kinematics(const State& s, int k)
   RealisticContact c;
   detail::contact_frame(s, w_body, c);
   carcass_contact(s, w_body, k, c);
-  detail::contact_slips(s, w_body, carrier(k), w.radius, cfg_.model.v_min, c);  // at P on the crown
+  // At P on the crown with its own lever: the slip velocity of the material point the force acts at.
+  detail::contact_slips(s, w_body, carrier(k), c.rolling_radius, cfg_.model.v_min, c);
   c.gamma = -std::asin(std::clamp(c.k_w_O[2], -1.0, 1.0));
   slip_forces(k, c);
   return c;
@@ -83,9 +86,11 @@ RealisticContact RealisticTyreElement::contact_kinematics(const State& s, int k)
 void RealisticTyreElement::apply_relaxed(const Vec4& F, int k, RealisticContact& c) const {
   const Vec3 z(0, 0, 1);
   detail::relax(wheel_params_[k], F, k, c);
+  // docs/model.md sec. 8.1: a moment about the axle on P's lever, reaction on the ground.
   if (cfg_.slip_forces && cfg_.rolling_resistance)
-    c.F_roll = -carcass_[k].rolling_resistance * c.Fz * std::tanh(c.V_cx / roll_sign_speed_);
-  const double Fx_applied = cfg_.slip_forces ? c.Fx + c.F_roll : 0.0;
+    c.M_roll = -carcass_[k].rolling_resistance * c.Fz * c.rolling_radius *
+               std::tanh(c.Omega * c.rolling_radius / roll_sign_speed_);
+  const double Fx_applied = cfg_.slip_forces ? c.Fx : 0.0;
   const double Fy_applied = cfg_.slip_forces ? c.Fy : 0.0;
   c.F_O = Fx_applied * c.t_O + Fy_applied * c.n_O + c.Fz * z;
 }
@@ -107,12 +112,11 @@ Vec4 RealisticTyreElement::relaxedForceRatesOf(const State& s) const {
 void RealisticTyreElement::applyContactForces(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
   const std::array<RealisticContact, 2> c = evaluate(s);
   for (int k = 0; k < 2; ++k) {
-    // At the wheel's material point on the road surface below P (the centre of the contact patch):
-    // the normal force is along z, so moving its point along z changes nothing; the slip forces act
-    // at road level, as in a real tyre, not at the penetrated crown point P.
-    const Vec3 P_road(c[k].p_OP_O[0], c[k].p_OP_O[1], 0.0);
+    // At the wheel's material point P on the crown, the point whose velocity the slips are
+    // (docs/realistic_plant.md, "Tyre contact point"): the contact force does the slip's work and no more.
     const MobilizedBody& w_body = wheel(k);
-    w_body.applyForceToBodyPoint(s, w_body.findStationAtGroundPoint(s, P_road), c[k].F_O, body_forces);
+    w_body.applyForceToBodyPoint(s, w_body.findStationAtGroundPoint(s, c[k].p_OP_O), c[k].F_O, body_forces);
+    w_body.applyBodyTorque(s, c[k].M_roll * c[k].k_w_O, body_forces);  // rolling resistance, reaction on the ground
   }
 }
 

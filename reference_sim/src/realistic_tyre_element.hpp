@@ -1,6 +1,6 @@
 // Tyre force element of the realistic plant, private to reference_sim: the toroidal compliant
-// carcass (contact point on the crown, normal load from the radial penetration, rolling
-// resistance; geometry in moto/reference_sim/realistic_tyre_element.hpp) on the shared slips,
+// carcass (contact point on the crown, normal load from the radial penetration, rolling-resistance
+// moment; geometry in moto/simbody/realistic_tyre_element.hpp) on the shared slips,
 // relaxation and Z states of RelaxedTyreElement (relaxed_tyre_element.hpp).
 #pragma once
 
@@ -30,12 +30,12 @@ class RealisticTyreElement : public detail::RelaxedTyreElement {
 
  private:
   SimTK::Vec4 relaxedForceRatesOf(const SimTK::State& s) const override;
-  /// Each tyre's force at the wheel's material point on the road below P (centre of the patch).
+  /// Each tyre's force at the wheel's material point at P, its rolling-resistance moment on the wheel.
   void applyContactForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const override;
   /// The part of tyre k's record that depends on q and u only (geometry, load, slips, steady-state
   /// forces), evaluated once per state through kinematics_.
   RealisticContact contact_kinematics(const SimTK::State& s, int k) const;
-  /// Completes tyre k's record with the relaxed forces F [N] (X order): rates, rolling resistance, F_O.
+  /// Completes tyre k's record with the relaxed forces F [N] (X order): rates, rolling-resistance moment, F_O.
   void apply_relaxed(const SimTK::Vec4& F, int k, RealisticContact& c) const;
   /// Contact point on the crown, penetration and its rate, normal load and spring energy of tyre k.
   void carcass_contact(const SimTK::State& s, const SimTK::MobilizedBody& w_body, int k, RealisticContact& c) const;
@@ -44,7 +44,7 @@ class RealisticTyreElement : public detail::RelaxedTyreElement {
 
   WheelParams wheel_params_[2];   ///< front, rear
   TyreCarcassParams carcass_[2];  ///< front, rear
-  double roll_sign_speed_;        ///< [m/s] smooth sign of V_cx in the rolling resistance
+  double roll_sign_speed_;        ///< [m/s] smooth sign of Omega R_P in the rolling resistance
   double F_static_[2];            ///< [N] eq. (10) loads, used by the law when cfg.static_law_loads
   RealisticConfig cfg_;
   mutable detail::VelocityCache<std::array<RealisticContact, 2>> kinematics_;  ///< front, rear

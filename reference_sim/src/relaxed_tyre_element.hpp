@@ -76,7 +76,9 @@ void contact_frame(const SimTK::State& s, const SimTK::MobilizedBody& wheel, Con
 /// Slips of docs/model.md sec. 8 at the contact point c.p_OP_O [m] (ground) of a record whose contact frame is set:
 /// P as a point fixed in the carrier gives V_c [m/s] and its components V_cx = V_c.t, V_cy = V_c.n;
 /// Omega [rad/s] is the wheel Pin's speed (spin relative to the carrier, about +y); V_ref =
-/// max(|V_cx|, v_min); kappa = (Omega R - V_cx)/V_ref, beta = -V_cy/V_ref. R [m] wheel radius.
+/// max(|V_cx|, v_min); kappa = (Omega R - V_cx)/V_ref, beta = -V_cy/V_ref. R [m] the rolling radius,
+/// P's lever about the axle (k_w x (P - C) = -R t): Omega R - V_cx is then minus the forward slip velocity
+/// of the wheel's material point at P, where the force must act (the disc: R; the torus: R_P).
 template <class Contact>
 void contact_slips(const SimTK::State& s, const SimTK::MobilizedBody& wheel, const SimTK::MobilizedBody& carrier,
                    double R, double v_min, Contact& c) {

@@ -49,9 +49,9 @@ ContactSample TyreForceElement::evaluate_one(const State& s, int k, const Vec4& 
   c.Fx_ss = ss.Fx;
   c.Fy_ss = ss.Fy;
   detail::relax(w, F, k, c);
-  // Rolling resistance along t at P, the realistic plant's law (docs/model.md sec. 8.1).
-  const double F_roll = -w.rolling_resistance * c.Fz * std::tanh(c.V_cx / w.rolling_sign_speed);
-  c.F_O = (c.Fx + F_roll) * c.t_O + c.Fy * c.n_O + c.Fz * z;
+  c.F_O = c.Fx * c.t_O + c.Fy * c.n_O + c.Fz * z;
+  // Rolling resistance: a moment about the axle, lever R (docs/model.md sec. 8.1), the model's law.
+  c.M_roll = -w.rolling_resistance * c.Fz * w.radius * std::tanh(c.Omega * w.radius / w.rolling_sign_speed);
   return c;
 }
 
@@ -70,6 +70,7 @@ void TyreForceElement::applyContactForces(const State& s, SimTK::Vector_<SimTK::
   for (int k = 0; k < 2; ++k) {
     const MobilizedBody& w_body = wheel(k);
     w_body.applyForceToBodyPoint(s, w_body.findStationAtGroundPoint(s, c[k].p_OP_O), c[k].F_O, body_forces);
+    w_body.applyBodyTorque(s, c[k].M_roll * c[k].k_w_O, body_forces);  // reaction on the ground
   }
 }
 

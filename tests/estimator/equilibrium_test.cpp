@@ -32,27 +32,59 @@ BOOST_AUTO_TEST_CASE(reference_values_80_kph_spec_7) {
 }
 
 BOOST_AUTO_TEST_CASE(rolling_resistance_reference_values_80_kph) {
-  // docs/model.md sec. 8.1: the rolling resistance acts at the contact points, so each wheel's spin
-  // balance makes its slip force cancel it (F_fx = f_r F_fz, F_rx = drag + f_r F_rz) and the drive
-  // torque balances the drag alone: tau_D = R_r (F_rx - f_r F_rz). tanh(V / 0.1 m/s) = 1 in double
-  // at 22 m/s, so these are exact identities; bounds: Newton's scaled residual 1e-10 times the
-  // static load (the force rows' scale), and the 80 km/h reference values above (docs/model.md sec. 11).
+  // docs/model.md sec. 8.1: the rolling resistance is a moment M_k = -f_r F_kz R_k on each wheel
+  // (reaction on the ground). Free front wheel, spin balance F_fx R_f = M_f: F_fx = -f_r F_fz
+  // (backwards); the machine's longitudinal balance F_fx + F_rx = drag: F_rx = drag + f_r F_fz; the
+  // rear spin balance tau_D = F_rx R_r - M_r: tau_D = R_r (drag + f_r (F_fz + F_rz)). tanh(Omega R /
+  // 0.1 m/s) = 1 in double at 22 m/s, so these are exact identities; bounds: Newton's scaled residual
+  // 1e-10 times the static load (the force rows' scale), and the 80 km/h reference values above
+  // (docs/model.md sec. 11; drag = 92.91 N, F_fz = 1494.3 N, F_rz = 1478.1 N, R_r = 0.297 m).
   const VehicleParams& p = test::gsxr1000_rolling();
   const StaticLoads loads = static_loads(p);
   const double f_r = p.front_wheel.rolling_resistance;
   BOOST_REQUIRE_EQUAL(f_r, 0.015);
+  BOOST_REQUIRE_EQUAL(p.rear_wheel.rolling_resistance, f_r);
   const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, 80 / 3.6);
   const Equilibrium eq0 = straight_running_equilibrium(test::gsxr1000(), ModelConfig{}, 80 / 3.6);
-  const double tol = 1e-10 * loads.F_rz;
-  MOTO_CHECK_CLOSE(eq.X(ix::F_fx), f_r * loads.F_fz, Tol{0.0, tol}, "F_fx = f_r F_fz");
-  MOTO_CHECK_CLOSE(eq.X(ix::F_rx), eq0.X(ix::F_rx) + f_r * loads.F_rz, Tol{0.0, tol}, "F_rx = drag + f_r F_rz");
-  MOTO_CHECK_CLOSE(eq.u(iu::tau_D), eq0.u(iu::tau_D), Tol{0.0, tol * p.rear_wheel.radius}, "tau_D = R_r drag");
-  MOTO_CHECK_CLOSE(eq.X(ix::F_fx), 22.41, Tol{0.0, 0.005}, "f_r F_fz = 0.015 * 1494.3 N");
-  MOTO_CHECK_CLOSE(eq.X(ix::F_rx), 92.91 + 22.17, Tol{0.0, 0.01}, "drag + 0.015 * 1478.1 N");
-  // The slip the extra force needs: the front wheel now turns faster than V / R_f.
-  BOOST_CHECK_GT(eq.X(ix::thf_dot), eq.speed / p.front_wheel.radius);
+  const double tol = 1e-10 * loads.F_rz, drag = eq0.X(ix::F_rx);
+  MOTO_CHECK_CLOSE(eq.X(ix::F_fx), -f_r * loads.F_fz, Tol{0.0, tol}, "F_fx = -f_r F_fz");
+  MOTO_CHECK_CLOSE(eq.X(ix::F_rx), drag + f_r * loads.F_fz, Tol{0.0, tol}, "F_rx = drag + f_r F_fz");
+  MOTO_CHECK_CLOSE(eq.u(iu::tau_D), p.rear_wheel.radius * (drag + f_r * (loads.F_fz + loads.F_rz)),
+                   Tol{0.0, tol * p.rear_wheel.radius}, "tau_D = R_r (drag + f_r (F_fz + F_rz))");
+  // Hand values: 0.015 x 1494.3 N = 22.41 N; 92.91 + 22.41 = 115.32 N;
+  // 0.297 m x (92.91 + 22.41 + 22.17) N = 40.84 N m (half a unit of the last digit, plus the inputs' rounding).
+  MOTO_CHECK_CLOSE(eq.X(ix::F_fx), -22.41, Tol{0.0, 0.005}, "-f_r F_fz = -0.015 * 1494.3 N");
+  MOTO_CHECK_CLOSE(eq.X(ix::F_rx), 115.32, Tol{0.0, 0.01}, "drag + 0.015 * 1494.3 N");
+  MOTO_CHECK_CLOSE(eq.u(iu::tau_D), 40.84, Tol{0.0, 0.01}, "0.297 m x 137.49 N");
+  // The slip the braking force needs: the front wheel now turns slower than V / R_f.
+  BOOST_CHECK_LT(eq.X(ix::thf_dot), eq.speed / p.front_wheel.radius);
   const State hX = h<double>(p, ModelConfig{}, eq.X, eq.u);
   BOOST_CHECK_LT(hX.cwiseAbs().maxCoeff(), 1e-10 * loads.F_rz);
+}
+
+BOOST_AUTO_TEST_CASE(rolling_resistance_dissipates_f_r_F_z_V) {
+  // Power balance of steady straight running with f_r = 0.015 at 80 km/h (docs/model.md sec. 8.1): the
+  // drive power tau_D Omega_r goes into the drag D V, the slip power sum_k F_kx (Omega_k R_k - V) and
+  // the rolling-resistance moments' -M_k Omega_k = f_r F_kz R_k Omega_k, which is f_r (F_fz + F_rz) V
+  // to the slips' relative size (|kappa| < 1e-2 here): a real dissipation, unlike a force at the
+  // contact point. The balance is the sum of the three equilibrium rows (front and rear spin, v_x),
+  // each times its speed, so it holds to Newton's residual (1e-10 of the static load per row) times
+  // the speeds: bound 1e-10 F_rz (V + Omega_f R_f + Omega_r R_r) ~ 1e-5 W.
+  const VehicleParams& p = test::gsxr1000_rolling();
+  const StaticLoads loads = static_loads(p);
+  const double f_r = p.front_wheel.rolling_resistance, R_f = p.front_wheel.radius, R_r = p.rear_wheel.radius;
+  const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, 80 / 3.6);
+  const double V = eq.speed, W_f = eq.X(ix::thf_dot), W_r = eq.X(ix::thr_dot);
+  const double P_drive = eq.u(iu::tau_D) * W_r;
+  const double P_drag = 0.5 * p.rho_air * p.C_d * p.A_v * V * V * V;
+  const double P_slip = eq.X(ix::F_fx) * (W_f * R_f - V) + eq.X(ix::F_rx) * (W_r * R_r - V);
+  const double P_roll = f_r * (loads.F_fz * R_f * W_f + loads.F_rz * R_r * W_r);
+  BOOST_TEST_MESSAGE("P_drive " << P_drive << " W = P_drag " << P_drag << " + P_slip " << P_slip << " + P_roll "
+                                << P_roll << " W; f_r (F_fz + F_rz) V = " << f_r * (loads.F_fz + loads.F_rz) * V << " W");
+  MOTO_CHECK_CLOSE(P_drive, P_drag + P_slip + P_roll, Tol{0.0, 1e-10 * loads.F_rz * (V + W_f * R_f + W_r * R_r)},
+                   "power balance");
+  MOTO_CHECK_CLOSE(P_roll, f_r * (loads.F_fz + loads.F_rz) * V, Tol{1e-2, 0.0}, "P_roll = f_r F_z V");
+  BOOST_CHECK_GT(P_roll, 0.9 * f_r * (loads.F_fz + loads.F_rz) * V);  // ~990 W, half the drive power
 }
 
 BOOST_AUTO_TEST_CASE(h_vanishes_at_equilibrium_all_speeds_and_profiles) {

@@ -118,8 +118,9 @@ BOOST_AUTO_TEST_CASE(power_balance_all_profiles) {
   // Step 1e-6 s; terms are ~1e3..1e5 W; truncation ~(h * 1e3 1/s)^2 ~ 1e-6 relative at worst for the
   // fastest rates, round-off ~ eps * E / h ~ 1e-16 * 1e6 J / 1e-6 s = 1e-4 W. Bound: 1e-6 of the sum of
   // |power terms| + 1e-3 W.
-  // Run on the data set and with rolling resistance on (docs/model.md sec. 8.1): its force acts at P
-  // along t and so does power F_roll t.v_P, the slip velocity times F_roll.
+  // Run on the data set and with rolling resistance on (docs/model.md sec. 8.1): a moment M k_w on the
+  // wheel with its reaction on the ground, power M k_w.w_wheel (the wheel's absolute angular velocity),
+  // which is -f_r F_z R |Omega| (1 + O(w_carrier / Omega)) < 0: it dissipates.
   test::StateSampler s(13);
   const double ht = 1e-6;
   for (const VehicleParams* pp : {&test::gsxr1000(), &test::gsxr1000_rolling()})
@@ -149,12 +150,14 @@ BOOST_AUTO_TEST_CASE(power_balance_all_profiles) {
         const double Fx = x.F(w == kFront ? 0 : 1), Fy = x.F(w == kFront ? 2 : 3);
         Eigen::Vector3d F = cfg.profile == ForceProfile::corrected ? Eigen::Vector3d(ts.t_O * Fx + ts.n_O * Fy + z * ts.Fz)
                                                                           : Eigen::Vector3d(x_V * Fx + y_V * Fy + z * ts.Fz);
-        // Rolling resistance recomputed from its law, not read from the model: -f_r Fz tanh(V_cx / v_s) t.
-        const WheelParams& wp = w == kFront ? p.front_wheel : p.rear_wheel;
-        const double F_roll = -wp.rolling_resistance * ts.Fz * std::tanh(ts.V_c_O.dot(ts.t_O) / wp.rolling_sign_speed);
-        F += ts.t_O * F_roll;
         const Eigen::Vector3d v_P = m.v[wb] + m.w[wb].cross(ts.p_OP_O - P.p_OBcm_O[wb]);
         add(F.dot(v_P));
+        // Rolling resistance recomputed from its law, not read from the model: -f_r Fz R tanh(Omega R / v_s)
+        // about the axle k_w (the wheel body's y axis), Omega the spin speed of the state.
+        const WheelParams& wp = w == kFront ? p.front_wheel : p.rear_wheel;
+        const double Omega = x.v(w == kFront ? iq::thf : iq::thr), R = wp.radius;
+        const double M_roll = -wp.rolling_resistance * ts.Fz * R * std::tanh(Omega * R / wp.rolling_sign_speed);
+        add(M_roll * P.R_OB[wb].col(1).dot(m.w[wb]));
       }
       const double v_fwd = qd(iq::x) * c + qd(iq::y) * sn;  // forward speed of V (docs/model.md sec. 6)
       add(-0.5 * p.rho_air * p.C_d * p.A_v * v_fwd * std::abs(v_fwd) * x_V.dot(m.v[kRearBody]));

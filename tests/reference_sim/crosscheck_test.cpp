@@ -26,7 +26,7 @@ BOOST_AUTO_TEST_CASE(jourdain_vs_simbody_200_random_states) {
 }
 
 // Same with rolling resistance on (docs/model.md sec. 8.1), same norms and bound: the matched plant
-// applies -f_r F_z tanh(V_cx / v_s) t at P as the Jourdain model does.
+// applies the moment -f_r F_z R tanh(Omega R / v_s) about the axle to the wheel as the Jourdain model does.
 BOOST_AUTO_TEST_CASE(rolling_resistance_on) {
   const moto::VehicleParams& p = moto::test::gsxr1000_rolling();
   const moto::sim::CrosscheckResult r = moto::sim::crosscheck_instant(p, 100, 20241011);

@@ -1,9 +1,12 @@
 // Power balance of the plant: d/dt (KE + PE) equals the power of the non-gravity applied forces
-// (tyre forces at the contact points' material velocities on the wheels, drag at G_r, the three
-// joint torques times their relative rates). Ideal joints and the massless carriage do no work.
+// (tyre forces at the contact points' material velocities on the wheels, the rolling-resistance
+// moments times the wheels' angular velocities about their axles, drag at G_r, the three joint
+// torques times their relative rates). Ideal joints and the massless carriage do no work. On the
+// data set (f_r = 0) and with f_r = 0.015 (docs/model.md sec. 8.1, rolling resistance).
 // The left side is built from Simbody's body accelerations, independently of the force elements'
 // bookkeeping, so this checks where and how the forces are applied.
 #define BOOST_TEST_MODULE plant_energy_test
+#include <boost/test/data/test_case.hpp>
 #include <boost/test/unit_test.hpp>
 
 #include <Eigen/Eigenvalues>
@@ -18,9 +21,9 @@
 
 namespace ix = moto::ix;
 
-BOOST_AUTO_TEST_CASE(power_balance_at_random_states) {
+BOOST_DATA_TEST_CASE(power_balance_at_random_states, boost::unit_test::data::make({false, true}), rolling) {
   constexpr double kEps = std::numeric_limits<double>::epsilon();
-  const moto::VehicleParams& p = moto::test::gsxr1000();
+  const moto::VehicleParams& p = rolling ? moto::test::gsxr1000_rolling() : moto::test::gsxr1000();
   const moto::sim::Plant plant(p);
   const SimTK::SimbodyMatterSubsystem& matter = plant.matter();
   const moto::sim::PlantBodies& B = plant.bodies();
@@ -50,7 +53,7 @@ BOOST_AUTO_TEST_CASE(power_balance_at_random_states) {
     }
 
     // Power of the applied non-gravity forces.
-    double P = 0.0, P_scale = 0.0, P_wrong = 0.0;
+    double P = 0.0, P_scale = 0.0, P_wrong = 0.0, P_roll = 0.0;
     const auto contacts = plant.contacts(s);
     const SimTK::MobilizedBodyIndex wheels[2] = {B.front_wheel, B.rear_wheel};
     for (int k = 0; k < 2; ++k) {
@@ -60,7 +63,16 @@ BOOST_AUTO_TEST_CASE(power_balance_at_random_states) {
       P += pk;
       P_scale += contacts[k].F_O.norm() * v_P.norm();
       P_wrong += SimTK::dot(contacts[k].F_O, contacts[k].V_c_O);  // at the carrier's point: wrong
-
+      // Rolling resistance recomputed from its law (not read from the element): -f_r F_z R tanh(Omega R / v_s)
+      // about k_w, times the wheel's absolute angular velocity about k_w.
+      const moto::WheelParams& wp = k == 0 ? p.front_wheel : p.rear_wheel;
+      const double M = -wp.rolling_resistance * contacts[k].Fz * wp.radius *
+                       std::tanh(contacts[k].Omega * wp.radius / wp.rolling_sign_speed);
+      const double pm = M * SimTK::dot(contacts[k].k_w_O, w.getBodyAngularVelocity(s));
+      P += pm;
+      P_roll += pm;
+      P_wrong += pm;
+      P_scale += std::abs(pm);
     }
     const moto::sim::ActuatorSample act = plant.actuators(s);
     const SimTK::MobilizedBody& rb = matter.getMobilizedBody(B.rear_body);
@@ -83,6 +95,9 @@ BOOST_AUTO_TEST_CASE(power_balance_at_random_states) {
     // Negative control: forces applied at the carrier's material point would miss the slip power
     // F_x (Omega R - V_cx) of each tyre, which is far above the bound for these slips.
     BOOST_TEST(std::abs(dE - P_wrong) > 10 * bound);
+    // With f_r on, the moments do work far above the bound (f_r F_z |Omega R| ~ 1e2..1e3 W): leaving them
+    // out (the former contact-force convention dissipates only through the slip) would fail the balance.
+    if (rolling) BOOST_TEST(std::abs(P_roll) > 10 * bound);
   }
   BOOST_TEST_MESSAGE("worst |dE/dt - P| / bound = " << worst_ratio);
 }

@@ -1,7 +1,7 @@
 // Stage 5 of docs/model.md sec. 15: tyres (docs/model.md sec. 8). Contact point and frame, slips
 // of the contact point fixed in the carrier, steady-state force, relaxation rates of eq. (9) as
-// corrected, rolling resistance (sec. 8.1), and the generalized force of the relaxed force and the
-// rolling resistance applied at the wheel's material point.
+// corrected, the generalized force of the relaxed force applied at the wheel's material point and
+// of the rolling-resistance moment on the wheel (sec. 8.1, rolling resistance).
 #include "moto/estimator/dynamics/algorithms.hpp"
 
 #include <cmath>
@@ -22,6 +22,14 @@ Vec7<T> generalized_force(const BodyKinematics<T>& b, const Vec3<T>& r_CP, const
   Vec7<T> Q = Vec7<T>::Zero();
   add_transpose_times(b.P_v, 0, kPvCols, f_O, Q);
   add_transpose_times(b.P_w, kPwFirst, kPwCols, cross(r_CP, f_O), Q);
+  return Q;
+}
+
+/// Generalized force of a moment M_O [N m] (O axes) on a body with partial angular velocities
+/// P_w, its reaction on the ground: P_w^T M (7).
+template <class T> Vec7<T> generalized_moment(const BodyKinematics<T>& b, const Vec3<T>& M_O) {
+  Vec7<T> Q = Vec7<T>::Zero();
+  add_transpose_times(b.P_w, kPwFirst, kPwCols, M_O, Q);
   return Q;
 }
 
@@ -53,8 +61,9 @@ template <class T> void contact(const Model& m, Data<T>& d, int w) {
   ts.beta = -V_cy / ts.V_ref;
   ts.gamma = -asin(k_w(2));
   ts.Fz = T(tc.Fz);
-  // docs/model.md sec. 8.1: opposes V_cx, smooth sign through zero (the realistic plant's law).
-  ts.F_roll = -tc.wheel.rolling_resistance * ts.Fz * tanh(V_cx / tc.wheel.rolling_sign_speed);
+  // docs/model.md sec. 8.1, rolling resistance: a moment about k_w opposing the spin, lever R (the
+  // rolling radius of kappa), smooth sign through zero; the three models' law.
+  ts.M_roll = -tc.wheel.rolling_resistance * ts.Fz * R * tanh(ts.Omega * R / tc.wheel.rolling_sign_speed);
 }
 
 /// Whether this pass writes the load-transfer terms of the fast Jacobian (model_data.hpp): the double
@@ -65,17 +74,19 @@ template <class T> bool load_chain(const Model& m, const Data<T>& d) {
 
 /// cfg.load_transfer (docs/observer.md sec. 12.1): the loads of both tyres from the state's
 /// longitudinal balance (load_transfer.hpp), replacing eq. (10)'s that contact() wrote, with the
-/// rolling resistance, linear in F_z, scaled to them. The ground forces along the road are the
-/// relaxed forces F_fx + F_rx, the rolling resistance at eq. (10)'s loads (the transfer moves load
-/// between two tyres of the same coefficient: second order) and the drag at G_r (height h).
+/// rolling-resistance moment, linear in F_z, scaled to them. The ground forces along the road are the
+/// relaxed forces F_fx + F_rx and the drag at G_r (height h); the rolling-resistance moments are a
+/// couple on the machine, taken at eq. (10)'s loads (the transfer moves load between two tyres of the
+/// same coefficient: second order).
 template <class T> void transfer_loads(const Model& m, Data<T>& d, const TyreForces4<T>& F) {
   using std::cos;
-  const T a_x = (F(0) + F(1) + d.tyre[kFront].F_roll + d.tyre[kRear].F_roll + d.F_drag) / m.loads.m;
+  const T a_x = (F(0) + F(1) + d.F_drag) / m.loads.m;
+  const T couple = d.tyre[kFront].M_roll + d.tyre[kRear].M_roll;  // [N m] about k_w (upright: +y_V)
   const TransferredLoads<T> L = transferred_loads<T>(m.loads, m.g, m.l_r, m.wheelbase, a_x, T(cos(d.q(iq::phi))),
-                                                     T(-d.F_drag), m.geometry.h);
+                                                     T(-d.F_drag), m.geometry.h, couple);
   for (int w = 0; w < 2; ++w) {
     TyreState<T>& ts = d.tyre[w];
-    ts.F_roll = ts.F_roll * (L.F_z[w] / m.tyre[w].Fz);  // -f_r F_z tanh(V_cx / v_s) at the new load
+    ts.M_roll = ts.M_roll * (L.F_z[w] / m.tyre[w].Fz);  // -f_r F_z R tanh(Omega R / v_s) at the new load
     ts.Fz = L.F_z[w];
   }
   if (!load_chain(m, d)) return;
@@ -83,15 +94,16 @@ template <class T> void transfer_loads(const Model& m, Data<T>& d, const TyreFor
   d.dFz_dFx(kRear) = -d.dFz_dFx(kFront);
 }
 
-/// The fast Jacobian's terms of tyre w at its load (load_chain): d Q_a / d F_z (the load z_O F_z and
-/// the rolling resistance t_O F_roll at P, both linear in F_z) and d F_dot / d F_z (the tyre law's
-/// load derivative by one forward-mode direction).
+/// The fast Jacobian's terms of tyre w at its load (load_chain): d Q_a / d F_z (the load z_O F_z at P
+/// and the rolling-resistance moment k_w M_roll on the wheel, both linear in F_z) and d F_dot / d F_z
+/// (the tyre law's load derivative by one forward-mode direction).
 template <class T> void load_derivatives(const Model& m, Data<T>& d, int w) {
   using D1 = Dual<double, 1>;
   const TyreConstants& tc = m.tyre[w];
   const TyreState<T>& ts = d.tyre[w];
   const Vec3<T> z_O(T(0.0), T(0.0), T(1.0));
-  d.G_Fz.col(w) = generalized_force(d.body[tc.wheel_body], ts.p_CP_O, Vec3<T>(z_O + ts.t_O * (ts.F_roll / ts.Fz)));
+  const BodyKinematics<T>& wb = d.body[tc.wheel_body];
+  d.G_Fz.col(w) = generalized_force(wb, ts.p_CP_O, z_O) + generalized_moment(wb, Vec3<T>(wb.R_OB.col(1) * (ts.M_roll / ts.Fz)));
   const TyreForce<D1> ss = steady_state_force<D1>(tc.wheel, m.cfg.tyre_law, m.cfg.combined_slip, D1::variable(value_of(ts.Fz), 0),
                                                   D1(value_of(ts.kappa)), D1(value_of(ts.beta)), D1(value_of(ts.gamma)));
   d.dFdot_dFz(w) = d.relax(w) * ss.Fx.d[0];
@@ -122,11 +134,15 @@ template <class T> void compute_tyre_forces(const Model& m, Data<T>& d, const Ty
     const Vec3<T>& r_CP = ts.p_CP_O;
     const Vec3<T>& e_x = corrected ? ts.t_O : d.x_V_O;  // directions of the relaxed forces
     const Vec3<T>& e_y = corrected ? ts.n_O : d.y_V_O;
-    // Relaxed forces, rolling resistance along t (sec. 8.1, in both profiles) and the load at P.
-    d.Q_a += generalized_force(wb, r_CP, Vec3<T>(e_x * F(ix_) + e_y * F(iy_) + ts.t_O * ts.F_roll + z_O * ts.Fz));
+    // Relaxed forces and the load at P; rolling-resistance moment about the axle k_w (sec. 8.1, in
+    // both profiles), its reaction on the ground.
+    d.Q_a += generalized_force(wb, r_CP, Vec3<T>(e_x * F(ix_) + e_y * F(iy_) + z_O * ts.Fz));
+    const Vec7<T> G_M = generalized_moment(wb, Vec3<T>(wb.R_OB.col(1)));
+    d.Q_a += G_M * ts.M_roll;
     if (!d.want_force_directions) continue;
     d.G_F.col(ix_) = generalized_force(wb, r_CP, e_x);
     d.G_F.col(iy_) = generalized_force(wb, r_CP, e_y);
+    d.G_M.col(w) = G_M;
   }
 }
 

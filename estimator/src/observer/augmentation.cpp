@@ -4,7 +4,9 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "moto/estimator/dynamics/algorithms.hpp"
 #include "moto/estimator/dynamics/model.hpp"
+#include "moto/estimator/dynamics/spd_solve.hpp"
 #include "moto/estimator/dynamics/output_jacobian.hpp"
 
 namespace moto::obs {
@@ -55,13 +57,22 @@ int resistance_shares(const VehicleParams& p, Disturbance k, Share out[2]) {
   return 2;
 }
 
-/// State column of a unit resistance force at tyre F_x state j (F_fx or F_rx): -A(:, j) on the
-/// speed rows (the force acts where F_j acts, along t, in both profiles at straight running), none
-/// on the force-rate rows.
-State resistance_state_column(const Eigen::Matrix<double, ix::n, ix::n>& A, int j) {
-  State e = -A.col(j);
-  e.segment<4>(ix::F_fx).setZero();
+/// State column of a unit resistance d = 1 N at the tyre of F_x state j (F_fx or F_rx): the
+/// rolling-resistance-like moment -R_k d on wheel k about its axle, reaction on the ground
+/// (docs/model.md sec. 8.1, rolling resistance): M^-1 G_M(:, k) (-R_k) on the speed rows, none on
+/// the angle and force-rate rows (h is affine in the moment with M, G_M functions of q only).
+State resistance_state_column(const Model& m, const Data<double>& d, int j) {
+  const int k = j == ix::F_fx ? kFront : kRear;
+  State e = State::Zero();
+  e.segment<7>(ix::v0) = cholesky_solve(d.L, Vec7<double>(d.G_M.col(k))) * -m.tyre[k].wheel.radius;
   return e;
+}
+
+/// The model pass the resistance columns read at X (M's factor and G_M; u does not enter them).
+Data<double> resistance_pass(const Model& m, const State& X) {
+  Data<double> d;
+  h<double>(m, d, X, Input::Zero());
+  return d;
 }
 
 /// Output column f = dg/dX_dot e of that state column e, exact through the output map at X.
@@ -109,13 +120,15 @@ int disturbance_channel(const SensorSet& set, Disturbance k) {
   }
 }
 
-Eigen::Matrix<double, ix::n, 1> disturbance_state_column(const VehicleParams& p, Disturbance kind,
-                                                         const Eigen::Matrix<double, ix::n, ix::n>& A) {
+Eigen::Matrix<double, ix::n, 1> disturbance_state_column(const VehicleParams& p, const ModelConfig& cfg,
+                                                         Disturbance kind, const State& X) {
   if (!is_resistance(kind)) return State::Zero();
   Share sh[2] = {{ix::F_fx, 0.0}, {ix::F_rx, 0.0}};
   const int n = resistance_shares(p, kind, sh);
-  State e = sh[0].w * resistance_state_column(A, sh[0].j);
-  if (n == 2) e += sh[1].w * resistance_state_column(A, sh[1].j);
+  const Model m(p, cfg);
+  const Data<double> d = resistance_pass(m, X);
+  State e = sh[0].w * resistance_state_column(m, d, sh[0].j);
+  if (n == 2) e += sh[1].w * resistance_state_column(m, d, sh[1].j);
   return e;
 }
 
@@ -123,13 +136,8 @@ Eigen::VectorXd disturbance_output_column(const VehicleParams& p, const ModelCon
                                           const State& X, Disturbance kind, const Eigen::Matrix<double, ix::n, ix::n>& A,
                                           const Eigen::VectorXd& y) {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(set.size());
-  if (is_resistance(kind)) {  // dg/dX_dot e of each share
-    Share sh[2] = {{ix::F_fx, 0.0}, {ix::F_rx, 0.0}};
-    const int n = resistance_shares(p, kind, sh);
-    f = sh[0].w * resistance_output_column(p, cfg, set, X, sh[0].j, resistance_state_column(A, sh[0].j));
-    if (n == 2) f += sh[1].w * resistance_output_column(p, cfg, set, X, sh[1].j, resistance_state_column(A, sh[1].j));
-    return f;
-  }
+  if (is_resistance(kind))  // dg/dX_dot e: g is affine in X_dot, so of the column e itself
+    return resistance_output_column(p, cfg, set, X, ix::F_fx, disturbance_state_column(p, cfg, kind, X));
   const int row = disturbance_channel(set, kind);
   if (row < 0)
     throw std::invalid_argument(std::string("augmentation: ") + to_string(kind) + " has no channel in sensor set '" +
@@ -172,7 +180,7 @@ AugmentedModel augment(const VehicleParams& p, const ObserverDesign& d, const Au
     a.A(c, c) = s.time_constant > 0.0 ? -1.0 / s.time_constant : 0.0;  // Gauss-Markov or random walk
     a.Q(c, c) = s.process_weight;
     a.state_scale(c) = nominal_scale(s.kind);
-    const State e = disturbance_state_column(p, s.kind, d.A);  // docs/observer.md sec. 11, table
+    const State e = disturbance_state_column(p, d.cfg, s.kind, d.X_star);  // docs/observer.md sec. 11, table
     const Eigen::VectorXd f = disturbance_output_column(p, d.cfg, d.sensors, d.X_star, s.kind, d.A, d.y_star);
     a.A.block(0, c, n0, 1) = e;
     a.C.col(c) = f;

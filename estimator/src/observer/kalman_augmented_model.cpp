@@ -65,7 +65,7 @@ AugmentedJourdainKalmanModel::Point AugmentedJourdainKalmanModel::evaluate(const
   pt.Xd = pt.lin.h0;
   if (!coupled_) return pt;
   for (int i = 0; i < aug_.size(); ++i)  // e_i(X) of the one definition (augmentation.hpp)
-    pt.E.col(i) = disturbance_state_column(p_, aug_.states[static_cast<std::size_t>(i)].kind, pt.lin.A);
+    pt.E.col(i) = disturbance_state_column(p_, cfg_, aug_.states[static_cast<std::size_t>(i)].kind, State(x.head<ix::n>()));
   pt.Xd += pt.E * x.tail(aug_.size());  // X_dot = h(X, u) + E(X) d
   return pt;
 }
@@ -238,7 +238,7 @@ void AugmentedJourdainKalmanModel::continuous(const Eigen::VectorXd& x, const Ei
   A_a = Eigen::MatrixXd::Zero(n, n);
   A_a.topLeftCorner(ix::n, ix::n) = pt.lin.A;
   for (int i = 0; i < k; ++i)  // e_i even where the sampling needs none (E = 0 without a resistance)
-    A_a.block(0, ix::n + i, ix::n, 1) = disturbance_state_column(p_, aug_.states[static_cast<std::size_t>(i)].kind, pt.lin.A);
+    A_a.block(0, ix::n + i, ix::n, 1) = pt.E.col(i);
   A_a.bottomRightCorner(k, k) = lambda_.asDiagonal();
   Eigen::VectorXd y;
   outputs_at(pt, x, y, &C_a, nullptr);

@@ -16,12 +16,21 @@ NormalLoads estimate_normal_loads(const VehicleParams& p, const State& X_hat, do
   const double drag = q * p.C_d * p.A_v * (v < 0 ? -1.0 : 1.0);  // [N] backwards
   const double lift = q * aero.lift_area;                    // [N] up
   const double h_cp = aero.h_cp < 0.0 ? p.h : aero.h_cp;
-  const double rolling = p.front_wheel.rolling_resistance * s.F_fz + p.rear_wheel.rolling_resistance * s.F_rz;
-  // Longitudinal balance of the machine: ground forces (tyre states less the resistances) less drag.
+  // The rolling-resistance moments at the static loads (docs/model.md sec. 8.1, rolling resistance)
+  // and those of the resistance states, d on the lever of the mean wheel radius (only their sum is
+  // given; the two radii differ by 5 %, so the couple by at most 2.5 % of d R): a couple on the machine.
+  const WheelParams& wf = p.front_wheel;
+  const WheelParams& wr = p.rear_wheel;
+  const double couple =
+      -wf.rolling_resistance * s.F_fz * wf.radius * std::tanh(X_hat(ix::thf_dot) * wf.radius / wf.rolling_sign_speed) -
+      wr.rolling_resistance * s.F_rz * wr.radius * std::tanh(X_hat(ix::thr_dot) * wr.radius / wr.rolling_sign_speed) -
+      resistance * 0.5 * (wf.radius + wr.radius);  // [N m]
+  // Longitudinal balance of the machine: the ground forces are the tyre states (the resistances are
+  // moments on the wheels, whose slip forces they load), less the drag.
   NormalLoads L;
-  L.a_x = (X_hat(ix::F_fx) + X_hat(ix::F_rx) - resistance - rolling - drag) / s.m;
+  L.a_x = (X_hat(ix::F_fx) + X_hat(ix::F_rx) - drag) / s.m;
   // Moments about the rear contact point (d'Alembert, no pitch; load_transfer.hpp); heights shrink by cos(phi) with lean.
-  L.F_fz = quasi_static_front_load<double>(s, p.g, p.l_r, w, L.a_x, c_phi, drag, h_cp, lift, aero.x_cp);
+  L.F_fz = quasi_static_front_load<double>(s, p.g, p.l_r, w, L.a_x, c_phi, drag, h_cp, lift, aero.x_cp, couple);
   L.F_rz = s.m * p.g - lift - L.F_fz;
   return L;
 }

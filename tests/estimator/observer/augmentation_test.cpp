@@ -38,10 +38,11 @@ std::string report(const AugmentedObservability& o, const Augmentation& a) {
   return s;
 }
 
-/// A constant truth z_true = [X - X*; d] seen through measurements y, for the continuous
-/// augmented observer. The observer's steady state is exact: with r_x = A_a z_true (what the
-/// linear model leaves of the nonlinear truth's h = 0) and r_y = dy - C_a z_true,
-///   0 = A_a z + G (dy - C_a z)  =>  e_ss = z - z_true = -(A_a - G C_a)^-1 (r_x + G r_y),
+/// A constant truth z_true = [X - X*; d] at the input u seen through measurements y, for the
+/// continuous augmented observer fed u. The observer's steady state is exact: with du = u - u*,
+/// r_x = A_a z_true + B_a du (what the linear model leaves of the nonlinear truth's h = 0) and
+/// r_y = dy - C_a z_true - D du,
+///   0 = A_a z + B_a du + G (dy - C_a z - D du)  =>  e_ss = z - z_true = -(A_a - G C_a)^-1 (r_x + G r_y),
 /// on the states but psi (decoupled: no gain, it integrates the psi_dot error). The transient
 /// decays as the closed loop's modes: in scaled states S^-1, with F = A_a - G C_a = V Lambda V^-1,
 ///   |S^-1 (e(t) - e_ss)| <= cond(S^-1 V) exp(Re lambda_slowest t) |S^-1 (e(0) - e_ss)|.
@@ -54,7 +55,8 @@ struct StepCheck {
 
 /// Runs for T = ln(cond / fraction) / |Re lambda_slowest|: the time after which the transient bound
 /// is `fraction` of the initial error.
-StepCheck run_step(const AugmentedDesign& a, const Eigen::VectorXd& z_true, const Eigen::VectorXd& y, double fraction) {
+StepCheck run_step(const AugmentedDesign& a, const Eigen::VectorXd& z_true, const Input& u, const Eigen::VectorXd& y,
+                   double fraction) {
   const int n = a.states();
   std::vector<int> keep;
   for (int i = 0; i < n; ++i)
@@ -64,7 +66,8 @@ StepCheck run_step(const AugmentedDesign& a, const Eigen::VectorXd& z_true, cons
   Eigen::VectorXd S(r), rhs(r);
   const Eigen::MatrixXd Fa = a.model.A - a.G * a.model.C;
   const Eigen::VectorXd dy = y - a.base.y_star;
-  const Eigen::VectorXd w = a.model.A * z_true + a.G * (dy - a.model.C * z_true);
+  const Eigen::VectorXd du = u - a.base.u_star;
+  const Eigen::VectorXd w = a.model.A * z_true + a.model.B * du + a.G * (dy - a.model.C * z_true - a.model.D * du);
   for (int i = 0; i < r; ++i) {
     S(i) = a.model.state_scale(keep[i]);
     rhs(i) = w(keep[i]);
@@ -82,7 +85,7 @@ StepCheck run_step(const AugmentedDesign& a, const Eigen::VectorXd& z_true, cons
   // t_k = k T / 200, k = 0..200 (held form: sample 0 starts the clock, 200 intervals reach T).
   AugmentedLinearObserver ob(a);
   ob.reset(a.base.X_star);
-  for (int k = 0; k <= 200; ++k) ob.update({k * (T / 200), a.base.u_star, y});
+  for (int k = 0; k <= 200; ++k) ob.update({k * (T / 200), u, y});
   Eigen::VectorXd z(n);
   z << ob.estimate() - a.base.X_star, ob.disturbances();
   StepCheck c;
@@ -208,7 +211,7 @@ BOOST_AUTO_TEST_CASE(gyro_and_accelerometer_bias_steps_are_estimated) {
     z_true(ix::n + i) = b;
   }
   // Run until the bound is 1 % of the initial error; then every state and bias is within it.
-  const StepCheck c = run_step(d, z_true, y, 0.01);
+  const StepCheck c = run_step(d, z_true, d.base.u_star, y, 0.01);
   BOOST_TEST(c.e_ss.cwiseAbs().maxCoeff() <= 1e-9);  // exact linear case
   check_step(c, "bias step");
   for (int i = 0; i < a.size(); ++i)
@@ -217,11 +220,12 @@ BOOST_AUTO_TEST_CASE(gyro_and_accelerometer_bias_steps_are_estimated) {
 
 BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
   // The plant: the Jourdain model with rolling resistance on (f_r = 0.015, tests/support/vehicles.hpp)
-  // at its own straight-running equilibrium, measured exactly; the observer is designed without it
-  // and must find d_f = f_r F_fz, d_r = f_r F_rz and the slip forces F_fx = d_f, F_rx = drag + d_r.
-  // The truth is exactly representable (the rolling force acts along the F_kx columns at upright),
-  // so only the model's curvature between X* and the truth remains: e_ss of run_step, computed from
-  // the residuals, not fitted.
+  // at its own straight-running equilibrium (its drive torque, fed to the observer), measured
+  // exactly; the observer is designed without it and must find d_f = f_r F_fz, d_r = f_r F_rz and
+  // the slip forces F_fx = -d_f, F_rx = drag + d_f (docs/model.md sec. 8.1). The truth is exactly
+  // representable (a resistance is the moment -d R_k on the wheel, the rolling resistance's
+  // -f_r F_z R_k at tanh = 1), so only the model's curvature between X* and the truth remains: e_ss of
+  // run_step, computed from the residuals, not fitted.
   const VehicleParams& p0 = test::gsxr1000();
   const VehicleParams& p1 = test::gsxr1000_rolling();
   const SensorSet set = sensors("imu");
@@ -234,8 +238,7 @@ BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
   z_true.head<ix::n>() = eq1.X - d.base.X_star;
   z_true(ix::n + 0) = 0.015 * loads.F_fz;  // imu_aug.toml: resistance_front, resistance_rear first
   z_true(ix::n + 1) = 0.015 * loads.F_rz;
-  BOOST_REQUIRE((eq1.u - d.base.u_star).cwiseAbs().maxCoeff() < 1e-9);  // same drive torque
-  const StepCheck c = run_step(d, z_true, y, 0.01);
+  const StepCheck c = run_step(d, z_true, eq1.u, y, 0.01);
   check_step(c, "resistance step");
   // The curvature term is small against the 22 N step: the paper's 5 N would not even be needed.
   BOOST_TEST_MESSAGE("predicted steady errors: F_fx " << c.e_ss(ix::F_fx) << " N, F_rx " << c.e_ss(ix::F_rx)
@@ -243,4 +246,5 @@ BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
                      << c.error(ix::F_fx) << ", " << c.error(ix::F_rx) << ", " << c.error(ix::n) << ", " << c.error(ix::n + 1));
   BOOST_TEST(std::abs(c.error(ix::F_fx)) < 1.0);
   BOOST_TEST(std::abs(c.error(ix::n)) < 1.0);
+  BOOST_TEST(std::abs(c.error(ix::n + 1)) < 1.0);
 }

@@ -46,7 +46,7 @@ BOOST_AUTO_TEST_CASE(no_longitudinal_force_gives_the_static_loads_bitwise) {
   const VehicleParams& p = test::gsxr1000();
   const Model on(p, with_transfer()), off(p, ModelConfig{});
   // The formula: a_x = 0, no drag: the operations of eq. (10), so the same bits.
-  const TransferredLoads<double> L = transferred_loads<double>(on.loads, on.g, on.l_r, on.wheelbase, 0.0, 1.0, 0.0, p.h);
+  const TransferredLoads<double> L = transferred_loads<double>(on.loads, on.g, on.l_r, on.wheelbase, 0.0, 1.0, 0.0, p.h, 0.0);
   BOOST_CHECK_EQUAL(L.F_z[0], on.loads.F_fz);
   BOOST_CHECK_EQUAL(L.F_z[1], on.loads.F_rz);
   // The model at rest (every speed and force zero: no drag, rolling resistance tanh(0) = 0), leaned
@@ -98,9 +98,9 @@ BOOST_AUTO_TEST_CASE(sum_and_braking_transfer_and_lift_floors) {
 }
 
 BOOST_AUTO_TEST_CASE(model_loads_follow_the_state_balance_with_drag_and_rolling_resistance) {
-  // At speed: a_x = (F_fx + F_rx + F_roll,f + F_roll,r + F_drag) / m with the model's own drag and
-  // rolling resistance at eq. (10)'s loads (written by the pass with the option off), and the
-  // drag at G_r (height h): F_fz = F_fz^s - (D h + m a_x h_m) cos(phi) / w, D = -F_drag.
+  // At speed: a_x = (F_fx + F_rx + F_drag) / m with the model's own drag at G_r (height h) and the
+  // couple M_y = M_roll,f + M_roll,r of the rolling-resistance moments at eq. (10)'s loads (written by
+  // the pass with the option off): F_fz = F_fz^s - (D h + m a_x h_m - M_y) cos(phi) / w, D = -F_drag.
   const VehicleParams& p = test::gsxr1000_rolling();
   const Model on(p, with_transfer()), off(p, ModelConfig{});
   test::StateSampler smp(301);
@@ -110,8 +110,10 @@ BOOST_AUTO_TEST_CASE(model_loads_follow_the_state_balance_with_drag_and_rolling_
     const Input u = smp.input();
     Data<double> d;
     h<double>(off, d, X, u);
-    const double a_x = (X(ix::F_fx) + X(ix::F_rx) + d.tyre[0].F_roll + d.tyre[1].F_roll + d.F_drag) / on.loads.m;
-    const double raw = on.loads.F_fz - (-d.F_drag * p.h + on.loads.m * a_x * on.loads.h_m) * std::cos(X(ix::phi)) / w;
+    const double a_x = (X(ix::F_fx) + X(ix::F_rx) + d.F_drag) / on.loads.m;
+    const double M_y = d.tyre[0].M_roll + d.tyre[1].M_roll;
+    const double raw =
+        on.loads.F_fz - (-d.F_drag * p.h + on.loads.m * a_x * on.loads.h_m - M_y) * std::cos(X(ix::phi)) / w;
     const Eigen::Vector2d L = loads_at(on, X, u);
     const double lo = kLoadFloorFraction * on.loads.F_fz, hi = on.loads.F_fz + (1 - kLoadFloorFraction) * on.loads.F_rz;
     BOOST_CHECK_SMALL(L(0) - std::min(std::max(raw, lo), hi), 16 * kEps * on.loads.m * p.g);

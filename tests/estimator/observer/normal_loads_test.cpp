@@ -32,9 +32,12 @@ BOOST_AUTO_TEST_CASE(static_drag_braking_and_lift) {
   X(ix::F_fx) -= 1000.0;
   const obs::NormalLoads B = obs::estimate_normal_loads(p, X, 0.0);
   BOOST_CHECK_SMALL(B.F_fz - L.F_fz - s.h_m * 1000.0 / w, tol);
-  // An estimated resistance of 1000 N acts as the same braking force.
+  // An estimated resistance of 1000 N is a moment -d R on the wheels (its slip forces are in the tyre
+  // states): a couple of -1000 N x the mean radius, moving that over w to the rear.
   const obs::NormalLoads R = obs::estimate_normal_loads(p, eq.X, 1000.0);
-  BOOST_CHECK_SMALL(R.F_fz - B.F_fz, tol);
+  const double R_mean = 0.5 * (p.front_wheel.radius + p.rear_wheel.radius);
+  BOOST_CHECK_SMALL(R.a_x - L.a_x, 1e-12);
+  BOOST_CHECK_SMALL(R.F_fz - (L.F_fz - 1000.0 * R_mean / w), tol);
   // Lift 0.09 m^2 at x_cp = 0.1 m: total load less the lift, front less lift (l_r + x_cp) / w.
   obs::AeroLoadParams a;
   a.lift_area = 0.09;
@@ -44,4 +47,22 @@ BOOST_AUTO_TEST_CASE(static_drag_braking_and_lift) {
   const double lift = 0.5 * p.rho_air * 0.09 * eq.speed * eq.speed;
   BOOST_CHECK_SMALL(A.F_fz + A.F_rz - (s.m * p.g - lift), tol);
   BOOST_CHECK_SMALL(A.F_fz - (L.F_fz - lift * (p.l_r + 0.1) / w), tol);
+}
+
+BOOST_AUTO_TEST_CASE(rolling_resistance_is_a_couple) {
+  // f_r = 0.015 at 80 km/h (docs/model.md sec. 8.1, rolling resistance): at the model's equilibrium the
+  // tyre states carry the resistance (F_fx + F_rx = D), so a_x = 0, and the moments -f_r F_z R of both
+  // wheels (tanh(Omega R / v_s) = 1 to 1e-16 at Omega R / v_s = 222) move
+  // (f_r,f F_fz R_f + f_r,r F_rz R_r) / w to the rear on top of the drag's h D / w.
+  const VehicleParams& p = test::gsxr1000_rolling();
+  const StaticLoads s = static_loads(p);
+  const double w = p.l_f + p.l_r, tol = 1e-9 * s.m * p.g;  // round-off of sums of ~3e3 N terms
+  const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, 80 / 3.6);
+  const obs::NormalLoads L = obs::estimate_normal_loads(p, eq.X, 0.0);
+  const double D = 0.5 * p.rho_air * p.C_d * p.A_v * eq.speed * eq.speed;
+  const double M = p.front_wheel.rolling_resistance * s.F_fz * p.front_wheel.radius +
+                   p.rear_wheel.rolling_resistance * s.F_rz * p.rear_wheel.radius;  // [N m]
+  BOOST_CHECK_SMALL(L.a_x, 1e-9);  // the equilibrium's residual (its Newton tolerance) over m
+  BOOST_CHECK_SMALL(L.F_fz - (s.F_fz - (p.h * D + M) / w), tol);
+  BOOST_CHECK_SMALL(L.F_fz + L.F_rz - s.m * p.g, tol);
 }

@@ -12,7 +12,12 @@
 //   pen = -P_z                          radial penetration (= vertical here, the torus normal at P is z)
 //   F_z = max(0, k pen + c pen_dot) if pen > 0, else 0
 // The slip quantities are those of docs/model.md sec. 8.3 at P (V_c: P as a point of the carrier = lower fork or
-// swing arm; Omega = wheel spin relative to the carrier).
+// swing arm; Omega = wheel spin relative to the carrier) with the rolling radius
+//   R_P = (R - r_c) + r_c cos(camber)   the lever of P about the axle: k_w x (P - C) = -R_P t,
+// so Omega R_P - V_cx is minus the forward slip velocity of the wheel's material point at P, where the
+// contact force is applied: slip and force at one point (docs/realistic_plant.md, "Tyre contact point").
+// R_P = R upright. The rolling resistance is the moment -f_r F_z R_P tanh(Omega R_P / v_s) about k_w
+// (docs/model.md sec. 8.1), its reaction on the ground.
 #pragma once
 
 #include "Simbody.h"
@@ -28,13 +33,14 @@ struct RealisticContact {
   double Fz = 0;            ///< [N] normal load from the penetration (dynamic)
   SimTK::Vec3 V_c_O;        ///< [m/s] P as a point of the carrier, in O
   double V_cx = 0, V_cy = 0, Omega = 0, V_ref = 0;
+  double rolling_radius = 0;              ///< [m] R_P, the lever of P about the axle (kappa's radius)
   double kappa = 0, beta = 0, gamma = 0;  ///< docs/model.md sec. 8.3
   double road_factor = 1.0;               ///< [-] road friction lambda_mu under P (road_friction.hpp)
   double Fx_ss = 0, Fy_ss = 0;            ///< [N] docs/model.md sec. 8.4 at F_z
   double Fx = 0, Fy = 0;                  ///< [N] relaxed (Z states)
   double Fx_dot = 0, Fy_dot = 0;          ///< [N/s] docs/model.md sec. 8.5
-  double F_roll = 0;                      ///< [N] rolling resistance along t
-  SimTK::Vec3 F_O;                        ///< [N] applied to the wheel at P, in O
+  double M_roll = 0;                      ///< [N m] rolling-resistance moment on the wheel about k_w
+  SimTK::Vec3 F_O;                        ///< [N] applied to the wheel's material point at P, in O
   double spring_energy = 0;               ///< [J] 0.5 k pen^2 (pen > 0)
 };
 

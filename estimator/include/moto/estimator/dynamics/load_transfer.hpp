@@ -7,12 +7,15 @@
 // The machine is one rigid body of mass m with its centre of mass at (l_m, h_m) of eq. (10),
 // pitch-free (no suspension travel, no pitch angle): the sum of moments about the rear contact
 // point with the d'Alembert force -m a_x at the centre of mass, gravity, the drag D at height
-// h_D and a lift L at x_L ahead of V gives
+// h_D, a lift L at x_L ahead of V and a couple M_y of the ground on the wheels about their axles
+// (the rolling-resistance moments, docs/model.md sec. 8.1; positive about the left axle y, i.e.
+// nose down) gives
 //
-//   F_fz w = m g (l_r + l_m) - L (l_r + x_L) - (D h_D + m a_x h_m) cos(phi),
+//   F_fz w = m g (l_r + l_m) - L (l_r + x_L) - (D h_D + m a_x h_m - M_y) cos(phi),
 //
-// w = l_f + l_r; the heights shrink by cos(phi) when the machine leans (they are measured along
-// the machine's plane). At a_x = 0, D = 0, L = 0 this is eq. (10) bitwise (the same operations).
+// w = l_f + l_r; the heights and the axles' lateral component shrink by cos(phi) when the machine
+// leans (they are measured in the machine's plane). At a_x = 0, D = 0, L = 0, M_y = 0 this is
+// eq. (10) bitwise (the same operations; x - 0 = x exactly).
 #pragma once
 
 #include "moto/estimator/dynamics/model.hpp"
@@ -22,11 +25,13 @@ namespace moto {
 
 /// Front normal load [N] of the balance above. s: eq. (10)'s m [kg], l_m, h_m [m]; g [m/s^2];
 /// l_r, wheelbase [m]; a_x [m/s^2] longitudinal acceleration; c_phi = cos(phi) [-]; drag [N]
-/// (backwards positive) acting at h_drag [m]; lift [N] (up positive) acting at x_lift [m] ahead of V.
+/// (backwards positive) acting at h_drag [m]; lift [N] (up positive) acting at x_lift [m] ahead of V;
+/// couple [N m] the ground's moment on the wheels about their axles (M_y above; negative for rolling resistance).
 template <class T>
 T quasi_static_front_load(const StaticLoads& s, double g, double l_r, double wheelbase, const T& a_x, const T& c_phi,
-                          const T& drag, double h_drag, double lift, double x_lift) {
-  return (s.m * g * (l_r + s.l_m) - lift * (l_r + x_lift) - (drag * h_drag + s.m * a_x * s.h_m) * c_phi) / wheelbase;
+                          const T& drag, double h_drag, double lift, double x_lift, const T& couple) {
+  return (s.m * g * (l_r + s.l_m) - lift * (l_r + x_lift) - (drag * h_drag + s.m * a_x * s.h_m - couple) * c_phi) /
+         wheelbase;
 }
 
 /// Floor of a tyre's load in the model [N], as a fraction of its static eq. (10) load. The MF-MC law
@@ -40,15 +45,15 @@ constexpr double kLoadFloorFraction = 0.01;
 /// the transfer dF = F_fz^s - F_fz of the balance above (no lift in the model), the front clamped
 /// to [floor_f, F_fz^s + F_rz^s - floor_r] so that neither load falls below its floor and their
 /// sum stays the weight (a wheel lifts: the other carries m g). s: eq. (10); a_x [m/s^2]; c_phi [-];
-/// drag [N] (backwards positive) at h_drag [m].
+/// drag [N] (backwards positive) at h_drag [m]; couple [N m] the rolling-resistance moments (M_y above).
 template <class T> struct TransferredLoads {
   T F_z[2];            ///< [N] front, rear
   T dFf_dax;           ///< [kg] d F_fz / d a_x at the point (the rear's is its negative; 0 when clamped)
 };
 template <class T>
 TransferredLoads<T> transferred_loads(const StaticLoads& s, double g, double l_r, double wheelbase, const T& a_x,
-                                      const T& c_phi, const T& drag, double h_drag) {
-  const T raw = quasi_static_front_load<T>(s, g, l_r, wheelbase, a_x, c_phi, drag, h_drag, 0.0, 0.0);
+                                      const T& c_phi, const T& drag, double h_drag, const T& couple) {
+  const T raw = quasi_static_front_load<T>(s, g, l_r, wheelbase, a_x, c_phi, drag, h_drag, 0.0, 0.0, couple);
   const T lo(kLoadFloorFraction * s.F_fz), hi((1.0 - kLoadFloorFraction) * s.F_rz + s.F_fz);
   TransferredLoads<T> L;
   L.F_z[0] = min_of(max_of(raw, lo), hi);

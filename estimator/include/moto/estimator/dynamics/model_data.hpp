@@ -37,7 +37,8 @@ template <class T> struct TyreState {
   T gamma;          ///< [rad] camber
   T Fz;             ///< [N] vertical load (static, eq. (10); with cfg.load_transfer load_transfer.hpp)
   T Fx_ss, Fy_ss;   ///< [N] steady-state forces
-  T F_roll;         ///< [N] rolling resistance along t_O, -f_r Fz tanh(V_cx / v_s) (docs/model.md sec. 8.1)
+  T M_roll;         ///< [N m] rolling-resistance moment on the wheel about k_w (reaction on the ground),
+                    ///< -f_r Fz R tanh(Omega R / v_s) (docs/model.md sec. 8.1, rolling resistance)
 };
 
 /// Column sparsity of the partial velocities: P_v is zero in the spin columns (wheel spins move no
@@ -79,10 +80,12 @@ template <class T> struct Data {
   Vec7<T> Q_a;                  ///< eq. (5b) [N, N m]
   Mat74<T> G_u;                 ///< d Q_a / d u, 7x4 [N m per N m = -, or N per N m = 1/m]
   Mat74<T> G_F;                 ///< d Q_a / d F, 7x4, F in X order [-, m]
+  Eigen::Matrix<T, 7, 2> G_M;   ///< d Q_a / d M per wheel (TyreIndex order) [-, 1/m]: a moment M [N m] on the
+                                ///< wheel about k_w with its reaction on the ground (written with G_F)
   T F_drag;                     ///< [N] aerodynamic drag along x_V (negative when moving forward), compute_applied_forces
   // compute_tyre_forces with cfg.load_transfer, T = double and want_force_directions (the fast
   // Jacobian's chain rule through the loads, dynamics/jacobian.hpp); untouched otherwise
-  Eigen::Matrix<T, 7, 2> G_Fz;       ///< d Q_a / d F_z per tyre [-, m]: the load at P and its rolling resistance
+  Eigen::Matrix<T, 7, 2> G_Fz;       ///< d Q_a / d F_z per tyre [-, m]: the load at P and its rolling-resistance moment
   Eigen::Matrix<T, 4, 1> dFdot_dFz;  ///< [1/s] d F_dot / d F_z of each force's own tyre, X order
   Eigen::Matrix<T, 2, 1> dFz_dFx;    ///< [-] d F_z / d F_fx (= d F_z / d F_rx) per tyre
   std::array<TyreState<T>, 2> tyre;  ///< TyreIndex order

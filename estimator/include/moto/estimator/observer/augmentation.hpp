@@ -59,22 +59,24 @@ struct AugmentedModel {
   Eigen::VectorXd state_scale;  ///< n, nominal magnitudes (14 states then nominal_scale(d_i))
 };
 
-/// The effect of one unit of a disturbance on the model, at any point (X, X_dot = h(X, u)) with its
-/// Jacobian A = dh/dX there: THE definition of what each kind does (table of docs/observer.md
-/// sec. 11), used by augment() at the design's equilibrium and by the augmented Kalman model
-/// (kalman_augmented_model.hpp) at every estimate.
-///  - disturbance_state_column: e (14) with X_dot = h(X, u) + e d. Resistance at tyre k: -A(:, F_kx)
-///    on the speed rows and 0 on the force-rate rows (the force -d acts along t where the slip force
-///    F_kx acts: the speed rows of h are affine in F_kx, so this is exact for any d; the total one
-///    split as the static loads, eq. (10)); every other kind 0.
+/// The effect of one unit of a disturbance on the model, at any point (X, X_dot = h(X, u)):
+/// THE definition of what each kind does (table of docs/observer.md sec. 11), used by augment() at
+/// the design's equilibrium and by the augmented Kalman model (kalman_augmented_model.hpp) at every
+/// estimate.
+///  - disturbance_state_column: e (14) with X_dot = h(X, u) + e d. Resistance d at tyre k: the moment
+///    -R_k d on wheel k about its axle with its reaction on the ground, as the rolling resistance of
+///    docs/model.md sec. 8.1 (a force at the contact point would be cancelled by the free wheel's slip
+///    force and retard nothing): M^-1 G_M(:, k) (-R_k) on the speed rows, 0 on the angle and force-rate
+///    rows (h is affine in the moment, so this is exact for any d; the total one split as the static
+///    loads, eq. (10)); every other kind 0. cfg: the model's configuration (its mass matrix at X).
 ///  - disturbance_output_column: f (m) of the output channels. Resistance: dg/dX_dot e through the
 ///    output map at X (outputs_from_linearization, X_dot entering as X_dot* + e d: g is affine in
 ///    X_dot); bias: 1 on its channel (y + b); wheel-speed scale factor: y_i on its channel, with
 ///    y the channel values at the point (y = (1 + s) y_i, exact in s). Throws std::invalid_argument
 ///    if a bias or scale factor has no channel in `set`.
 /// A: 14 x 14 [1/s]; X: 14 [state units]; y: m [output units]; e: 14 [state unit/s per unit d].
-Eigen::Matrix<double, ix::n, 1> disturbance_state_column(const VehicleParams& p, Disturbance kind,
-                                                         const Eigen::Matrix<double, ix::n, ix::n>& A);
+Eigen::Matrix<double, ix::n, 1> disturbance_state_column(const VehicleParams& p, const ModelConfig& cfg,
+                                                         Disturbance kind, const State& X);
 Eigen::VectorXd disturbance_output_column(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set,
                                           const State& X, Disturbance kind, const Eigen::Matrix<double, ix::n, ix::n>& A,
                                           const Eigen::VectorXd& y);
@@ -85,7 +87,7 @@ int disturbance_channel(const SensorSet& set, Disturbance kind);
 bool is_resistance(Disturbance kind);
 
 /// Builds the augmented pair from a design's exact linearization. The resistance columns are
-/// exact: the force enters the speed rows as the tyre-force column of A with opposite sign and no
+/// exact: the wheel moment enters the speed rows through the mass matrix at the design point and no
 /// force-rate row, and the outputs through the output map's X_dot dependence (recomputed here by
 /// outputs_from_linearization). Throws std::invalid_argument if a bias or scale factor has no
 /// channel in the design's sensor set, or a weight or time constant is invalid.

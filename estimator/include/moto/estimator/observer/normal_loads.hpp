@@ -25,8 +25,9 @@ struct NormalLoads {
 };
 
 /// X_hat: 14 states (eq. (3e) order); resistance [N]: the estimated total longitudinal
-/// resistance at the contact points (sum of the augmented resistance states, 0 without them);
-/// the vehicle file's own rolling resistance f_r F_z (static loads) is added to it.
+/// resistance (sum of the augmented resistance states, each a moment -d R on its wheel, 0 without
+/// them); it and the vehicle file's own rolling-resistance moments -f_r F_z R (static loads) enter
+/// as a couple on the machine, the ground forces being the tyre states (docs/observer.md sec. 12).
 NormalLoads estimate_normal_loads(const VehicleParams& p, const State& X_hat, double resistance,
                                   const AeroLoadParams& aero = {});
 
