@@ -36,50 +36,57 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
   o.jobs = 1;
   const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
   BOOST_REQUIRE_EQUAL(r.scenarios.size(), 1u);
+  const VehicleParams& v = test::gsxr1000();
+  const sim::RealisticParams p = sim::load_realistic_params(test::source_path("data/vehicles/gsxr1000_realistic.toml"), v);
+  BOOST_TEST(v.front_wheel.rolling_resistance == 0.0);  // the paper's data set: the model has none
   for (const suite::RunSummary& s : r.scenarios.front().runs) {
     const auto& m = s.metrics;
+    const double F_fz = s.load_static_truth(0), F_rz = s.load_static_truth(1);  // [N] the plant's loads
     BOOST_TEST_MESSAGE(suite::to_string(s.setting)
                        << ": F_fx " << m[ix::F_fx].static_error << " N, F_rx " << m[ix::F_rx].static_error
                        << " N, v_x " << 100 * m[ix::v_x].static_error_rel << " %, phi "
                        << m[ix::phi].static_error / units::kDeg << " deg, F_fy " << m[ix::F_fy].static_error
-                       << " N, F_ry " << m[ix::F_ry].static_error << " N, F_fz "
-                       << 100 * s.load_static_error(0) / s.load_static_truth(0) << " %, F_rz "
-                       << 100 * s.load_static_error(1) / s.load_static_truth(1) << " %");
-    // Met: normal loads within 1 % of the static load (measured 0.15..0.21 % in every setting).
-    BOOST_TEST(std::abs(s.load_static_error(0) / s.load_static_truth(0)) < 0.01);
-    BOOST_TEST(std::abs(s.load_static_error(1) / s.load_static_truth(1)) < 0.01);
-  }
-  // Not met, and why (docs/observer.md sec. 11, 12; measured figures there).
-  const VehicleParams& v = test::gsxr1000();
-  const sim::RealisticParams p = sim::load_realistic_params(test::source_path("data/vehicles/gsxr1000_realistic.toml"), v);
-  for (const suite::RunSummary& s : r.scenarios.front().runs) {
-    const auto& m = s.metrics;
+                       << " N, F_ry " << m[ix::F_ry].static_error << " N, F_fz " << 100 * s.load_static_error(0) / F_fz
+                       << " %, F_rz " << 100 * s.load_static_error(1) / F_rz << " %");
+    // The plant's rolling resistance is a wheel moment (docs/model.md sec. 8.1): its free front wheel
+    // brakes with F_fx = -f_r F_fz (realistic_tyre_radius_test). Bound 1 % of f_r F_fz (~0.2 N): the
+    // steady state of a speed-held run is exact far below that (measured within 3e-3 N).
+    const double fr_Fzf = p.front_tyre.rolling_resistance * F_fz, fr_Fz = fr_Fzf + p.rear_tyre.rolling_resistance * F_rz;
+    BOOST_TEST(std::abs(s.static_truth[ix::F_fx] + fr_Fzf) < 0.01 * fr_Fzf);
+    if (s.setting == suite::Setting::paper) continue;  // the paper's profile: the counterpart of `corrected` only
+    const bool aug = s.setting == suite::Setting::paper_aug || s.setting == suite::Setting::imu_aug;
+    const double d_hat = aug ? s.static_disturbances.head(s.setting == suite::Setting::imu_aug ? 2 : 1).sum() : 0.0;
     if (s.setting == suite::Setting::corrected || s.setting == suite::Setting::paper_aug) {
-      // Paper sensors. F_fx: the plant's free front wheel balances its rolling resistance by an equal
-      // slip force (realistic_tyre_radius_test), so the truth is f_r F_fz; the model's vehicle file
-      // has f_r = 0 and, without wheel speeds, the resistance state is not detectable (its estimate
-      // stays ~0), so the estimate stays at the model's free-wheel 0 and the error is -f_r F_fz.
-      // Bounds: 1 % of f_r F_fz (~0.2 N): the steady state of a speed-held run is exact far below
-      // that (truth measured within 1e-5 N of f_r F_fz, estimate 1e-3 N).
-      const double fr_Fz = p.front_tyre.rolling_resistance * s.load_static_truth(0);  // [N]
-      BOOST_TEST(v.front_wheel.rolling_resistance == 0.0);
-      BOOST_TEST(std::abs(s.static_truth[ix::F_fx] - fr_Fz) < 0.01 * fr_Fz);
-      BOOST_TEST(std::abs(s.static_estimate[ix::F_fx]) < 0.01 * fr_Fz);
-      BOOST_TEST(std::abs(m[ix::F_fx].static_error) > 5.0);
-      if (s.setting == suite::Setting::paper_aug) BOOST_TEST(std::abs(s.static_disturbances(0)) < 0.01 * fr_Fz);
-      // v_x: the plant's drive force acts on the loaded radius R_r - pen_r, the model's on R_r; the
-      // observer closes the model's drag balance tau_D/R_r = D(v) at a lower speed, v_hat/v - 1 =
-      // sqrt(1 - pen_r/R_r) - 1 = -1.35 % (pen_r = 8 mm); measured -1.43 %, and -0.03 % when the
-      // plant's tyres are made 50 times stiffer (docs/observer.md sec. 12). Far outside 0.2 %.
-      BOOST_TEST(m[ix::v_x].static_error_rel < -0.01);
-    }
-    // imu+aug: with the wheel speeds measured the F_kx errors are the slip stiffness times the v_x
-    // error (F_hat - F ~ -C_kappa F_z (v_hat - v)/v): an under-estimated speed reads as more slip.
-    // The per-axle resistances absorb the extra force, so the v_x error is pinned only weakly.
-    if (s.setting == suite::Setting::imu_aug) {
-      BOOST_TEST(m[ix::v_x].static_error_rel < 0.0);
+      // Paper sensors (no speed, no wheel speeds; docs/observer.md sec. 12). The model (f_r = 0) closes its
+      // balance tau_D / R_r = D(v_hat) + d_hat with the plant's tau_D = R_r (D(v) + f_r (F_fz + F_rz)):
+      // v_hat / v = sqrt(1 + (f_r (F_fz + F_rz) - d_hat) / D(v)), +21 % at 80 km/h. Bound 0.01 on v_hat / v:
+      // the balance neglects the estimate's F_fx (|F_fx_hat| < 1.4 N) and the difference of the model's and
+      // the plant's drag at v_hat (0.4 N), 2 N of D(v_hat) ~ 137 N: 1.5 % of D, 0.75 % of v. Measured
+      // within 0.002.
+      const double V = s.static_truth[ix::v_x];
+      const double D = 0.5 * v.rho_air * v.C_d * v.A_v * V * V;
+      const double predicted = std::sqrt(1.0 + (fr_Fz - d_hat) / D);
+      BOOST_TEST(std::abs(1.0 + m[ix::v_x].static_error_rel - predicted) < 0.01);
+      BOOST_TEST(m[ix::v_x].static_error_rel > 0.1);  // far outside 0.2 %: not met
+      // The model's free front wheel carries no force: F_fx_hat ~ 0, error +f_r F_fz (not met, > 5 N).
+      BOOST_TEST(std::abs(s.static_estimate[ix::F_fx]) < 0.1 * fr_Fzf);
       BOOST_TEST(m[ix::F_fx].static_error > 5.0);
-      BOOST_TEST(m[ix::F_rx].static_error > 5.0);
+      // The speed error's drag moves load to the rear in the estimate: the front load is not met either.
+      BOOST_TEST(s.load_static_error(0) / F_fz < -0.01);
+    } else {
+      // IMU sensors (imu, imu+aug): the wheel speeds pin the speed: v_x within 0.2 % (met), loads within 1 %.
+      BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3);
+      BOOST_TEST(std::abs(s.load_static_error(0) / F_fz) < 0.01);
+      BOOST_TEST(std::abs(s.load_static_error(1) / F_rz) < 0.01);
+    }
+    // imu+aug: the per-axle resistances estimate part of the plant's f_r F_kz (measured 13.7 of 21.4 N
+    // front, 18.3 of 22.8 N rear); they are the same wheel moments, so they take the right sign.
+    if (s.setting == suite::Setting::imu_aug) {
+      for (int k = 0; k < 2; ++k) {
+        const double truth = (k == 0 ? p.front_tyre : p.rear_tyre).rolling_resistance * s.load_static_truth(k);
+        BOOST_TEST(s.static_disturbances(k) > 0.3 * truth);
+        BOOST_TEST(s.static_disturbances(k) < 1.1 * truth);
+      }
     }
   }
   fs::remove_all(o.out_dir);

@@ -123,11 +123,12 @@ bool detectable(const VehicleParams& p, const ObserverDesign& d, const Augmentat
 }
 
 BOOST_AUTO_TEST_CASE(paper_sensors_cannot_see_the_resistance) {
-  // Paper set [v_x_dot, v_y_dot, psi_dot, phi_dot]: a resistance enters the measurements only as
-  // F_kx - d (it acts where the slip force acts), and without wheel speeds the slip that fixes F_kx
-  // is not measured: (d, F_kx, theta_dot_k) can move together at eigenvalue 0 unseen. So neither a
-  // per-axle nor a total random-walk resistance is detectable; a Gauss-Markov one is (stable), and
-  // the biases with a channel in the set are.
+  // Paper set [v_x_dot, v_y_dot, psi_dot, phi_dot]: neither speed nor wheel speeds are measured. A
+  // resistance (a moment -d R on its wheel, docs/model.md sec. 8.1) retards the machine like drag, so a
+  // constant d and a lower speed (D(v) less by d, the slips and F_kx following) are a family of
+  // equilibria the measurements cannot tell apart: eigenvalue 0 unseen. So neither a per-axle nor a
+  // total random-walk resistance is detectable; a Gauss-Markov one is (stable), and the biases with a
+  // channel in the set are.
   const VehicleParams& p = test::gsxr1000();
   for (double kph : {50.0, 80.0, 100.0}) {
     const ObserverDesign d = design_observer(p, ModelConfig{}, sensors("paper"), kph / 3.6);
@@ -147,28 +148,25 @@ BOOST_AUTO_TEST_CASE(paper_sensors_cannot_see_the_resistance) {
 BOOST_AUTO_TEST_CASE(imu_sensors_see_resistance_per_axle_and_the_lateral_biases) {
   // IMU + wheel speeds: the resistance per axle with the roll- and yaw-gyro and lateral
   // accelerometer biases is detectable at every speed of the schedule (the yaw-gyro bias through
-  // the wheel speeds). The longitudinal accelerometer bias is not, together with the resistances,
-  // at 30 and 50 km/h (it shifts the same longitudinal balance; at 80 km/h and above the pair is
-  // separable only with a pole near 0, measured -5e-6 1/s: useless). A wheel-speed scale factor is
-  // detectable with the biases, but not together with its axle's resistance: a scale error mimics
-  // the slip, and the slip force it implies is balanced by the same resistance (F_kx - d unchanged).
+  // the wheel speeds). A resistance is a moment on its wheel (docs/model.md sec. 8.1): it retards the
+  // machine, which the wheel speeds see against the drag, so the longitudinal accelerometer bias is
+  // detectable together with both resistances at every speed too (it was not at 30 and 50 km/h while a
+  // resistance was a contact force cancelled by the slip force). A wheel-speed scale factor is
+  // detectable with the biases, but not together with the resistances: a scale error mimics a slip,
+  // and the slip forces it implies on both axles are balanced by the two resistances.
   const VehicleParams& p = test::gsxr1000();
   for (double kph : {30.0, 50.0, 80.0, 100.0, 130.0}) {
     BOOST_TEST_MESSAGE(kph << " km/h");
     const ObserverDesign d = design_observer(p, ModelConfig{}, sensors("imu"), kph / 3.6);
     BOOST_TEST(detectable(p, d, make({D::resistance_front, D::resistance_rear, D::gyro_bias_x, D::gyro_bias_z, D::accel_bias_y})));
-    if (kph <= 50.0) {
-      std::vector<int> unobs;
-      BOOST_TEST(!detectable(p, d, make({D::resistance_front, D::resistance_rear, D::accel_bias_x}), &unobs));
-      BOOST_TEST(unobs == (std::vector<int>{0, 1}));
-    }
+    BOOST_TEST(detectable(p, d, make({D::resistance_front, D::resistance_rear, D::accel_bias_x})));
     BOOST_TEST(detectable(p, d, make({D::gyro_bias_x, D::gyro_bias_y, D::gyro_bias_z, D::accel_bias_x, D::accel_bias_y,
                                       D::accel_bias_z, D::wheel_scale_front, D::wheel_scale_rear})));
     std::vector<int> unobs;
     BOOST_TEST(!detectable(p, d, make({D::resistance_front, D::resistance_rear, D::wheel_scale_front}), &unobs));
-    BOOST_TEST(unobs == (std::vector<int>{0, 2}));
+    BOOST_TEST(unobs == (std::vector<int>{0, 1, 2}));
     BOOST_TEST(!detectable(p, d, make({D::resistance_front, D::resistance_rear, D::wheel_scale_rear}), &unobs));
-    BOOST_TEST(unobs == (std::vector<int>{1, 2}));
+    BOOST_TEST(unobs == (std::vector<int>{0, 1, 2}));
   }
 }
 
