@@ -1,6 +1,7 @@
 // Realistic plant: with the tyres' slip forces, all damping and the aerodynamics off
 // (a machine released with a lean on a frictionless floor), the total energy (kinetic,
-// gravitational, tyre and suspension springs) is conserved.
+// gravitational, tyre and suspension springs) is conserved; and the rolling resistance, a wheel
+// moment (docs/model.md sec. 8.1), dissipates f_r F_z V of it when the machine coasts.
 //
 // Initial state: lean 5 deg, at rest, suspension 10 mm off its static sag at both ends, wheels
 // spinning at 400 rad/s. The spin makes the machine a gyroscope (sum of wheel spin momenta
@@ -12,6 +13,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "realistic_test_support.hpp"
 
@@ -98,4 +100,56 @@ BOOST_AUTO_TEST_CASE(damping_dissipates_beyond_the_bound) {
   const EnergyRun r = release(c, 1e-10);
   BOOST_TEST_MESSAGE("same release with damping: max |E - E0| " << r.max_drift << " J");
   BOOST_TEST(r.max_drift > 1.0);
+}
+
+namespace {
+
+/// Energy lost [J] in 0.5 s of upright coasting (no drive torque, aero off) from the 80 km/h straight
+/// start, and the integral of f_r (F_fz + F_rz) v_x over it [J] (trapezoid on 10 ms samples).
+std::pair<double, double> coast(bool rolling) {
+  RealisticConfig cfg;
+  cfg.aero = false;
+  cfg.rolling_resistance = rolling;
+  RealisticPlant plant(moto::test::gsxr1000_realistic(), cfg);
+  const auto st = moto::sim::realistic_straight_start(plant, moto::units::kph_to_mps(80.0));
+  moto::Input u = st.u;
+  u[moto::iu::tau_D] = 0.0;
+  RealisticSimulator sim(plant);
+  sim.initialize(st.Z, u, st.pose);
+  auto energy = [&](const SimTK::State& s) { return plant.kinetic_energy(s) + plant.potential_energy(s); };
+  const double f_r = plant.params().front_tyre.rolling_resistance;
+  BOOST_REQUIRE_EQUAL(plant.params().rear_tyre.rolling_resistance, f_r);
+  auto p_roll = [&](const SimTK::State& s) {
+    plant.system().realize(s, SimTK::Stage::Dynamics);
+    const auto c = plant.contacts(s);
+    return f_r * (c[0].Fz + c[1].Fz) * plant.get_X(s)[ix::v_x];
+  };
+  const double E0 = energy(sim.state());
+  double W = 0.0, p_prev = p_roll(sim.state());
+  for (int k = 1; k <= 50; ++k) {
+    BOOST_REQUIRE(sim.run(0.01 * k).status == moto::SimStatus::completed);
+    const double p = p_roll(sim.state());
+    W += 0.5 * (p_prev + p) * 0.01;
+    p_prev = p;
+  }
+  return {E0 - energy(sim.state()), W};
+}
+
+}  // namespace
+
+// Coasting upright at 80 km/h for 0.5 s with and without rolling resistance (f_r = 0.015): the extra
+// energy lost is the moments' dissipation, f_r (F_fz + F_rz) V per second (~980 W: ~490 J), where a
+// contact force (the former convention) lost only its slip power. Bound 2 % of it: the moments'
+// power is f_r F_z R_P Omega = f_r F_z V (1 + kappa), |kappa| ~ f_r / (K_x / F_z) = 5e-4; the braking
+// slip of the free wheels adds F kappa V ~ 0.5 W (1e-3); the two runs differ in speed by ~0.3 %, so
+// in their other losses (tyre and suspension damping of the same start transient) by a fraction of
+// those; the trapezoid on 10 ms samples of a smooth power is exact to ~1e-6.
+BOOST_AUTO_TEST_CASE(rolling_resistance_dissipates_f_r_F_z_V_when_coasting) {
+  const auto on = coast(true), off = coast(false);
+  const double extra = on.first - off.first;  // [J]
+  BOOST_TEST_MESSAGE("coast 0.5 s: lost " << on.first << " J with rolling resistance, " << off.first
+                                          << " J without; extra " << extra << " J, integral of f_r F_z v_x "
+                                          << on.second << " J");
+  BOOST_TEST(std::abs(extra / on.second - 1) < 0.02);
+  BOOST_TEST(on.second > 400.0);  // ~490 J: a real dissipation
 }
