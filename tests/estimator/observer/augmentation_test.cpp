@@ -38,10 +38,11 @@ std::string report(const AugmentedObservability& o, const Augmentation& a) {
   return s;
 }
 
-/// A constant truth z_true = [X - X*; d] seen through measurements y, for the continuous
-/// augmented observer. The observer's steady state is exact: with r_x = A_a z_true (what the
-/// linear model leaves of the nonlinear truth's h = 0) and r_y = dy - C_a z_true,
-///   0 = A_a z + G (dy - C_a z)  =>  e_ss = z - z_true = -(A_a - G C_a)^-1 (r_x + G r_y),
+/// A constant truth z_true = [X - X*; d] at the input u seen through measurements y, for the
+/// continuous augmented observer fed u. The observer's steady state is exact: with du = u - u*,
+/// r_x = A_a z_true + B_a du (what the linear model leaves of the nonlinear truth's h = 0) and
+/// r_y = dy - C_a z_true - D du,
+///   0 = A_a z + B_a du + G (dy - C_a z - D du)  =>  e_ss = z - z_true = -(A_a - G C_a)^-1 (r_x + G r_y),
 /// on the states but psi (decoupled: no gain, it integrates the psi_dot error). The transient
 /// decays as the closed loop's modes: in scaled states S^-1, with F = A_a - G C_a = V Lambda V^-1,
 ///   |S^-1 (e(t) - e_ss)| <= cond(S^-1 V) exp(Re lambda_slowest t) |S^-1 (e(0) - e_ss)|.
@@ -54,7 +55,8 @@ struct StepCheck {
 
 /// Runs for T = ln(cond / fraction) / |Re lambda_slowest|: the time after which the transient bound
 /// is `fraction` of the initial error.
-StepCheck run_step(const AugmentedDesign& a, const Eigen::VectorXd& z_true, const Eigen::VectorXd& y, double fraction) {
+StepCheck run_step(const AugmentedDesign& a, const Eigen::VectorXd& z_true, const Input& u, const Eigen::VectorXd& y,
+                   double fraction) {
   const int n = a.states();
   std::vector<int> keep;
   for (int i = 0; i < n; ++i)
@@ -64,7 +66,8 @@ StepCheck run_step(const AugmentedDesign& a, const Eigen::VectorXd& z_true, cons
   Eigen::VectorXd S(r), rhs(r);
   const Eigen::MatrixXd Fa = a.model.A - a.G * a.model.C;
   const Eigen::VectorXd dy = y - a.base.y_star;
-  const Eigen::VectorXd w = a.model.A * z_true + a.G * (dy - a.model.C * z_true);
+  const Eigen::VectorXd du = u - a.base.u_star;
+  const Eigen::VectorXd w = a.model.A * z_true + a.model.B * du + a.G * (dy - a.model.C * z_true - a.model.D * du);
   for (int i = 0; i < r; ++i) {
     S(i) = a.model.state_scale(keep[i]);
     rhs(i) = w(keep[i]);
@@ -82,7 +85,7 @@ StepCheck run_step(const AugmentedDesign& a, const Eigen::VectorXd& z_true, cons
   // t_k = k T / 200, k = 0..200 (held form: sample 0 starts the clock, 200 intervals reach T).
   AugmentedLinearObserver ob(a);
   ob.reset(a.base.X_star);
-  for (int k = 0; k <= 200; ++k) ob.update({k * (T / 200), a.base.u_star, y});
+  for (int k = 0; k <= 200; ++k) ob.update({k * (T / 200), u, y});
   Eigen::VectorXd z(n);
   z << ob.estimate() - a.base.X_star, ob.disturbances();
   StepCheck c;
@@ -120,11 +123,12 @@ bool detectable(const VehicleParams& p, const ObserverDesign& d, const Augmentat
 }
 
 BOOST_AUTO_TEST_CASE(paper_sensors_cannot_see_the_resistance) {
-  // Paper set [v_x_dot, v_y_dot, psi_dot, phi_dot]: a resistance enters the measurements only as
-  // F_kx - d (it acts where the slip force acts), and without wheel speeds the slip that fixes F_kx
-  // is not measured: (d, F_kx, theta_dot_k) can move together at eigenvalue 0 unseen. So neither a
-  // per-axle nor a total random-walk resistance is detectable; a Gauss-Markov one is (stable), and
-  // the biases with a channel in the set are.
+  // Paper set [v_x_dot, v_y_dot, psi_dot, phi_dot]: neither speed nor wheel speeds are measured. A
+  // resistance (a moment -d R on its wheel, docs/model.md sec. 8.1) retards the machine like drag, so a
+  // constant d and a lower speed (D(v) less by d, the slips and F_kx following) are a family of
+  // equilibria the measurements cannot tell apart: eigenvalue 0 unseen. So neither a per-axle nor a
+  // total random-walk resistance is detectable; a Gauss-Markov one is (stable), and the biases with a
+  // channel in the set are.
   const VehicleParams& p = test::gsxr1000();
   for (double kph : {50.0, 80.0, 100.0}) {
     const ObserverDesign d = design_observer(p, ModelConfig{}, sensors("paper"), kph / 3.6);
@@ -144,28 +148,25 @@ BOOST_AUTO_TEST_CASE(paper_sensors_cannot_see_the_resistance) {
 BOOST_AUTO_TEST_CASE(imu_sensors_see_resistance_per_axle_and_the_lateral_biases) {
   // IMU + wheel speeds: the resistance per axle with the roll- and yaw-gyro and lateral
   // accelerometer biases is detectable at every speed of the schedule (the yaw-gyro bias through
-  // the wheel speeds). The longitudinal accelerometer bias is not, together with the resistances,
-  // at 30 and 50 km/h (it shifts the same longitudinal balance; at 80 km/h and above the pair is
-  // separable only with a pole near 0, measured -5e-6 1/s: useless). A wheel-speed scale factor is
-  // detectable with the biases, but not together with its axle's resistance: a scale error mimics
-  // the slip, and the slip force it implies is balanced by the same resistance (F_kx - d unchanged).
+  // the wheel speeds). A resistance is a moment on its wheel (docs/model.md sec. 8.1): it retards the
+  // machine, which the wheel speeds see against the drag, so the longitudinal accelerometer bias is
+  // detectable together with both resistances at every speed too (it was not at 30 and 50 km/h while a
+  // resistance was a contact force cancelled by the slip force). A wheel-speed scale factor is
+  // detectable with the biases, but not together with the resistances: a scale error mimics a slip,
+  // and the slip forces it implies on both axles are balanced by the two resistances.
   const VehicleParams& p = test::gsxr1000();
   for (double kph : {30.0, 50.0, 80.0, 100.0, 130.0}) {
     BOOST_TEST_MESSAGE(kph << " km/h");
     const ObserverDesign d = design_observer(p, ModelConfig{}, sensors("imu"), kph / 3.6);
     BOOST_TEST(detectable(p, d, make({D::resistance_front, D::resistance_rear, D::gyro_bias_x, D::gyro_bias_z, D::accel_bias_y})));
-    if (kph <= 50.0) {
-      std::vector<int> unobs;
-      BOOST_TEST(!detectable(p, d, make({D::resistance_front, D::resistance_rear, D::accel_bias_x}), &unobs));
-      BOOST_TEST(unobs == (std::vector<int>{0, 1}));
-    }
+    BOOST_TEST(detectable(p, d, make({D::resistance_front, D::resistance_rear, D::accel_bias_x})));
     BOOST_TEST(detectable(p, d, make({D::gyro_bias_x, D::gyro_bias_y, D::gyro_bias_z, D::accel_bias_x, D::accel_bias_y,
                                       D::accel_bias_z, D::wheel_scale_front, D::wheel_scale_rear})));
     std::vector<int> unobs;
     BOOST_TEST(!detectable(p, d, make({D::resistance_front, D::resistance_rear, D::wheel_scale_front}), &unobs));
-    BOOST_TEST(unobs == (std::vector<int>{0, 2}));
+    BOOST_TEST(unobs == (std::vector<int>{0, 1, 2}));
     BOOST_TEST(!detectable(p, d, make({D::resistance_front, D::resistance_rear, D::wheel_scale_rear}), &unobs));
-    BOOST_TEST(unobs == (std::vector<int>{1, 2}));
+    BOOST_TEST(unobs == (std::vector<int>{0, 1, 2}));
   }
 }
 
@@ -208,7 +209,7 @@ BOOST_AUTO_TEST_CASE(gyro_and_accelerometer_bias_steps_are_estimated) {
     z_true(ix::n + i) = b;
   }
   // Run until the bound is 1 % of the initial error; then every state and bias is within it.
-  const StepCheck c = run_step(d, z_true, y, 0.01);
+  const StepCheck c = run_step(d, z_true, d.base.u_star, y, 0.01);
   BOOST_TEST(c.e_ss.cwiseAbs().maxCoeff() <= 1e-9);  // exact linear case
   check_step(c, "bias step");
   for (int i = 0; i < a.size(); ++i)
@@ -217,11 +218,12 @@ BOOST_AUTO_TEST_CASE(gyro_and_accelerometer_bias_steps_are_estimated) {
 
 BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
   // The plant: the Jourdain model with rolling resistance on (f_r = 0.015, tests/support/vehicles.hpp)
-  // at its own straight-running equilibrium, measured exactly; the observer is designed without it
-  // and must find d_f = f_r F_fz, d_r = f_r F_rz and the slip forces F_fx = d_f, F_rx = drag + d_r.
-  // The truth is exactly representable (the rolling force acts along the F_kx columns at upright),
-  // so only the model's curvature between X* and the truth remains: e_ss of run_step, computed from
-  // the residuals, not fitted.
+  // at its own straight-running equilibrium (its drive torque, fed to the observer), measured
+  // exactly; the observer is designed without it and must find d_f = f_r F_fz, d_r = f_r F_rz and
+  // the slip forces F_fx = -d_f, F_rx = drag + d_f (docs/model.md sec. 8.1). The truth is exactly
+  // representable (a resistance is the moment -d R_k on the wheel, the rolling resistance's
+  // -f_r F_z R_k at tanh = 1), so only the model's curvature between X* and the truth remains: e_ss of
+  // run_step, computed from the residuals, not fitted.
   const VehicleParams& p0 = test::gsxr1000();
   const VehicleParams& p1 = test::gsxr1000_rolling();
   const SensorSet set = sensors("imu");
@@ -234,8 +236,7 @@ BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
   z_true.head<ix::n>() = eq1.X - d.base.X_star;
   z_true(ix::n + 0) = 0.015 * loads.F_fz;  // imu_aug.toml: resistance_front, resistance_rear first
   z_true(ix::n + 1) = 0.015 * loads.F_rz;
-  BOOST_REQUIRE((eq1.u - d.base.u_star).cwiseAbs().maxCoeff() < 1e-9);  // same drive torque
-  const StepCheck c = run_step(d, z_true, y, 0.01);
+  const StepCheck c = run_step(d, z_true, eq1.u, y, 0.01);
   check_step(c, "resistance step");
   // The curvature term is small against the 22 N step: the paper's 5 N would not even be needed.
   BOOST_TEST_MESSAGE("predicted steady errors: F_fx " << c.e_ss(ix::F_fx) << " N, F_rx " << c.e_ss(ix::F_rx)
@@ -243,4 +244,5 @@ BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
                      << c.error(ix::F_fx) << ", " << c.error(ix::F_rx) << ", " << c.error(ix::n) << ", " << c.error(ix::n + 1));
   BOOST_TEST(std::abs(c.error(ix::F_fx)) < 1.0);
   BOOST_TEST(std::abs(c.error(ix::n)) < 1.0);
+  BOOST_TEST(std::abs(c.error(ix::n + 1)) < 1.0);
 }
