@@ -11,6 +11,7 @@ add_library(moto_estimator
   src/full_jacobian.cpp
   src/equilibrium.cpp
   src/sensors.cpp
+  src/suspension_pitch.cpp
   src/state_scales.cpp
   src/dynamics/model.cpp
   src/dynamics/compute_kinematics.cpp

@@ -15,6 +15,8 @@ void validate(const ModelConfig& cfg) {
     throw std::invalid_argument("model config: v_min must be a finite speed > 0 m/s (it floors V_ref, docs/model.md sec. 8.3)");
   if (!(cfg.brake_sign_speed > 0.0) || !std::isfinite(cfg.brake_sign_speed))
     throw std::invalid_argument("model config: brake_sign_speed must be a finite spin rate > 0 rad/s (docs/model.md sec. 6)");
+  if (!(cfg.pitch_compliance >= 0.0) || !std::isfinite(cfg.pitch_compliance))
+    throw std::invalid_argument("model config: pitch_compliance must be a finite compliance >= 0 rad/N (docs/observer.md sec. 12.2)");
 }
 
 Formulation parse_formulation(const std::string& s) {

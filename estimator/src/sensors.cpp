@@ -6,6 +6,7 @@
 #include "moto/estimator/dual.hpp"
 #include "moto/estimator/dynamics/output_jacobian.hpp"
 #include "moto/estimator/kinematics.hpp"
+#include "moto/estimator/suspension_pitch.hpp"
 
 namespace moto {
 
@@ -38,6 +39,60 @@ template <class S> void rear_body_pose(const VehicleParams& p, const Vec7<S>& q,
 
 template <class T> Vec3<T> vee(const Mat3<T>& W) {
   return Vec3<T>(T(0.5) * (W(2, 1) - W(1, 2)), T(0.5) * (W(0, 2) - W(2, 0)), T(0.5) * (W(1, 0) - W(0, 1)));
+}
+
+/// Specific force f_S [m/s^2] and angular rate w_S [rad/s] (sensor axes, 3 each) of the set's IMU at
+/// (X, X_dot) (14 each): a second-order jet of the rear body's pose along the actual motion
+/// (q, q_dot, q_ddot), so a_S includes the v_dot-dependent part, not only the residual one. With
+/// cfg.pitch_compliance the rear body is pitched by theta about its y axis, R_OGr Ry(theta), and
+/// turns at theta_dot more (docs/observer.md sec. 12.2).
+template <class T>
+void imu_kinematics(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set, const StateT<T>& X,
+                    const StateT<T>& X_dot, Vec3<T>& f_S, Vec3<T>& w_S) {
+  using std::cos; using std::sin;
+  const Vec7<T> v = X.template segment<7>(ix::v0);
+  const Vec7<T> vd = X_dot.template segment<7>(ix::v0);
+  Vec7<T> qd = v, qdd = vd;
+  if (cfg.formulation == Formulation::body) {  // x_dot = c v_x - s v_y, y_dot = s v_x + c v_y (docs/model.md sec. 2)
+    const T c = cos(X(ix::psi)), s = sin(X(ix::psi)), r = v(iq::psi);
+    qd(0) = c * v(0) - s * v(1);
+    qd(1) = s * v(0) + c * v(1);
+    qdd(0) = c * vd(0) - s * vd(1) - r * (s * v(0) + c * v(1));
+    qdd(1) = s * vd(0) + c * vd(1) + r * (c * v(0) - s * v(1));
+  }
+  const Vec7<T> q = coordinates_of<T>(X, T(0.0), T(0.0));
+  Vec7<Jet<T>> qj;
+  for (int j = 0; j < 7; ++j) qj(j) = Jet<T>(q(j), qd(j), qdd(j));
+  Mat3<Jet<T>> R_OGr;
+  Vec3<Jet<T>> p_OGr_O;
+  rear_body_pose(p, qj, R_OGr, p_OGr_O);  // only the rear body: a quarter of body_poses' work
+  Mat3<T> R, R1d, R2d;
+  Vec3<T> a_G;
+  for (int r = 0; r < 3; ++r) {
+    a_G(r) = p_OGr_O(r).f2;
+    for (int c = 0; c < 3; ++c) {
+      R(r, c) = R_OGr(r, c).f;
+      R1d(r, c) = R_OGr(r, c).f1;
+      R2d(r, c) = R_OGr(r, c).f2;
+    }
+  }
+  const Vec3<T> a_S = a_G + R2d * set.p_GrS_Gr.template cast<T>();  // d2/dt2 (R p_GrS), lever arm and centripetal
+  const Mat3<T> R_GrS = set.R_GrS.template cast<T>();
+  Mat3<T> R_OS = R * R_GrS;
+  const bool pitched = cfg.pitch_compliance != 0.0;
+  Vec3<T> w_pitch;  // [rad/s] pitch rate theta_dot y_Gr in sensor axes (pitched only)
+  if (pitched) {  // docs/observer.md sec. 12.2: R_OGr Ry(theta), quasi-static
+    const SuspensionPitch<T> sp = suspension_pitch<T>(p, cfg, X, X_dot);
+    const T c = cos(sp.theta), s = sin(sp.theta);
+    Mat3<T> Ry;
+    Ry << c, T(0.0), s, T(0.0), T(1.0), T(0.0), -s, T(0.0), c;  // positive nose down (x towards -z)
+    R_OS = R * Ry * R_GrS;
+    w_pitch = R_GrS.transpose() * Vec3<T>(T(0.0), sp.theta_dot, T(0.0));
+  }
+  const Vec3<T> g_up(T(0.0), T(0.0), T(p.g));
+  f_S = R_OS.transpose() * (a_S + g_up);            // specific force = a - gravity, gravity = -g z
+  w_S = R_OS.transpose() * vee<T>(R1d * R.transpose());  // angular rate in sensor axes
+  if (pitched) w_S += w_pitch;  // Ry^T w_Gr + theta_dot y_Gr: the pitched body's rate
 }
 }  // namespace
 
@@ -82,46 +137,11 @@ SensorSet paper_sensor_set(double accel_noise, double rate_noise) {
 template <class T>
 VecX<T> output_map(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set, const StateT<T>& X,
                    const StateT<T>& X_dot) {
-  using std::cos; using std::sin;
   VecX<T> y(set.size());
-  // IMU kinematics on demand: a second-order jet of the rear body's pose along the actual motion
-  // (q, q_dot, q_ddot), so a_S includes the v_dot-dependent part, not only the residual one.
   bool need_imu = false;
   for (const auto& c : set.channels) need_imu |= (c.channel >= Channel::f_x && c.channel <= Channel::w_z);
   Vec3<T> f_S = Vec3<T>::Zero(), w_S = Vec3<T>::Zero();  // set below when the set has IMU channels
-  if (need_imu) {
-    const Vec7<T> v = X.template segment<7>(ix::v0);
-    const Vec7<T> vd = X_dot.template segment<7>(ix::v0);
-    Vec7<T> qd = v, qdd = vd;
-    if (cfg.formulation == Formulation::body) {  // x_dot = c v_x - s v_y, y_dot = s v_x + c v_y (docs/model.md sec. 2)
-      const T c = cos(X(ix::psi)), s = sin(X(ix::psi)), r = v(iq::psi);
-      qd(0) = c * v(0) - s * v(1);
-      qd(1) = s * v(0) + c * v(1);
-      qdd(0) = c * vd(0) - s * vd(1) - r * (s * v(0) + c * v(1));
-      qdd(1) = s * vd(0) + c * vd(1) + r * (c * v(0) - s * v(1));
-    }
-    const Vec7<T> q = coordinates_of<T>(X, T(0.0), T(0.0));
-    Vec7<Jet<T>> qj;
-    for (int j = 0; j < 7; ++j) qj(j) = Jet<T>(q(j), qd(j), qdd(j));
-    Mat3<Jet<T>> R_OGr;
-    Vec3<Jet<T>> p_OGr_O;
-    rear_body_pose(p, qj, R_OGr, p_OGr_O);  // only the rear body: a quarter of body_poses' work
-    Mat3<T> R, R1d, R2d;
-    Vec3<T> a_G;
-    for (int r = 0; r < 3; ++r) {
-      a_G(r) = p_OGr_O(r).f2;
-      for (int c = 0; c < 3; ++c) {
-        R(r, c) = R_OGr(r, c).f;
-        R1d(r, c) = R_OGr(r, c).f1;
-        R2d(r, c) = R_OGr(r, c).f2;
-      }
-    }
-    const Vec3<T> a_S = a_G + R2d * set.p_GrS_Gr.template cast<T>();  // d2/dt2 (R p_GrS), lever arm and centripetal
-    const Mat3<T> R_OS = R * set.R_GrS.template cast<T>();
-    const Vec3<T> g_up(T(0.0), T(0.0), T(p.g));
-    f_S = R_OS.transpose() * (a_S + g_up);            // specific force = a - gravity, gravity = -g z
-    w_S = R_OS.transpose() * vee<T>(R1d * R.transpose());  // angular rate in sensor axes
-  }
+  if (need_imu) imu_kinematics<T>(p, cfg, set, X, X_dot, f_S, w_S);
   for (int i = 0; i < set.size(); ++i) {
     switch (set.channels[i].channel) {
       case Channel::v_x_dot: y(i) = X_dot(ix::v_x); break;

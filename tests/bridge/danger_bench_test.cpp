@@ -108,10 +108,13 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   BOOST_TEST(j.at("observers")[1].at("name").get<std::string>() == "ekf");
   BOOST_TEST(j.at("observers")[1].at("description").get<std::string>().rfind("extended Kalman filter", 0) == 0u);
   BOOST_TEST(j.at("observers")[2].at("description").get<std::string>().rfind("square-root unscented", 0) == 0u);
-  // data/danger/kalman.toml sets [model] load_transfer = true: both filters must run with it.
-  for (int k : {1, 2})
-    BOOST_TEST(j.at("observers")[k].at("description").get<std::string>().find("quasi-static load transfer") !=
-               std::string::npos);
+  // data/danger/kalman.toml sets [model] load_transfer = true and pitch_compliance > 0: both
+  // filters must run with them.
+  for (int k : {1, 2}) {
+    const std::string d = j.at("observers")[k].at("description").get<std::string>();
+    BOOST_TEST(d.find("quasi-static load transfer") != std::string::npos);
+    BOOST_TEST(d.find("quasi-static suspension pitch") != std::string::npos);
+  }
   for (const auto& x : j.at("runs")) {
     for (const char* k : {"scenario", "expect", "split", "label", "t_impact_s", "estimates", "truth_states"})
       BOOST_TEST(x.contains(k), k);

@@ -7,6 +7,7 @@ moto_add_test(NAME equilibrium_test SOURCES equilibrium_test.cpp LIBS moto::esti
 moto_add_test(NAME simulate_test SOURCES simulate_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME simulate_rosenbrock_test SOURCES simulate_rosenbrock_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME sensors_test SOURCES sensors_test.cpp LIBS moto::estimator_io)
+moto_add_test(NAME suspension_pitch_test SOURCES suspension_pitch_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME modes_test SOURCES modes_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME observer_design_test SOURCES observer/observer_design_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME observer_runtime_test SOURCES observer/observer_runtime_test.cpp LIBS moto::estimator_io)

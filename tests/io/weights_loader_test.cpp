@@ -60,6 +60,16 @@ BOOST_AUTO_TEST_CASE(weights_file_overrides_and_refusals) {
   BOOST_TEST(io::load_weights(test::source_path("data/danger/kalman.toml")).load_transfer);
   refuse("[weights]\nname = \"x\"\n[model]\nload_transfer = 1\n", "model.load_transfer");
   refuse("[weights]\nname = \"x\"\n[model]\nload_transfr = true\n", "model.load_transfr");
+  // [model] pitch_compliance [rad/N]: default 0 (off), a value read, out of [0, 1e-3] refused by key.
+  BOOST_CHECK_EQUAL(w.pitch_compliance, 0.0);
+  BOOST_CHECK_EQUAL(io::load_weights(test::source_path("data/weights/kalman.toml")).pitch_compliance, 0.0);
+  BOOST_CHECK_EQUAL(
+      io::load_weights_from_string("[weights]\nname = \"x\"\n[model]\npitch_compliance = 8.5e-5\n", "w.toml")
+          .pitch_compliance,
+      8.5e-5);
+  refuse("[weights]\nname = \"x\"\n[model]\npitch_compliance = -1e-5\n", "model.pitch_compliance");
+  refuse("[weights]\nname = \"x\"\n[model]\npitch_compliance = 0.01\n", "model.pitch_compliance");
+  refuse("[weights]\nname = \"x\"\n[model]\npitch_compliance = true\n", "model.pitch_compliance");
   // An override for a channel the set does not have is refused by the design.
   obs::DesignWeights wf;
   wf.r_override.emplace_back(Channel::f_z, 1.0);

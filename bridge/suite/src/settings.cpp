@@ -66,9 +66,10 @@ std::unique_ptr<obs::Observer> make_extended_imu(const ObserverInputs& in, std::
 const char* kKalmanText =
     " on the Jourdain model (corrected profile), IMU sensors with noise and bias, Q = diag(q) of the Kalman weights file "
     "(physical process-noise intensity), Rd = R f_s, P0 = diag(N^2) (docs/observer.md sec. 10)";
-/// kKalmanText, naming the load transfer when the model has it.
+/// kKalmanText, naming the load transfer and the IMU's suspension pitch when the model has them.
 std::string kalman_text(const obs::JourdainKalmanModel& m) {
-  return std::string(kKalmanText) + (m.config().load_transfer ? ", tyre loads with quasi-static load transfer" : "");
+  return std::string(kKalmanText) + (m.config().load_transfer ? ", tyre loads with quasi-static load transfer" : "") +
+         (m.config().pitch_compliance != 0.0 ? ", IMU on the quasi-static suspension pitch" : "");
 }
 std::unique_ptr<obs::Observer> make_ekf(const ObserverInputs& in, std::string& d) {
   d = std::string("extended Kalman filter") + kalman_text(*in.designs.kalman);
@@ -114,6 +115,7 @@ void design_imu(VehicleDesigns& d, const VehicleParams& p, const SensorSet& imu_
   d.schedule_imu = obs::design_schedule(p, ModelConfig{}, imu_set, grid, w, dopt);
   ModelConfig kalman_cfg;
   kalman_cfg.load_transfer = kalman_w.load_transfer;  // the Kalman weights file's [model] table
+  kalman_cfg.pitch_compliance = kalman_w.pitch_compliance;
   d.kalman = std::make_shared<const obs::JourdainKalmanModel>(p, kalman_cfg, imu_set, kalman_w);
   // One nominal excursion per state (observability_report.hpp: 0.1 rad, 0.1 m/s lateral, 1 m/s
   // forward, 100 N): the paper initial estimate's error (tyre forces at zero instead of the

@@ -26,7 +26,11 @@ obs::DesignWeights read(const TomlReader& root) {
       if (const auto r = meas->optional_number(to_string(ch), Range::positive(), std::string(unit_of(ch)) + "^2 s"))
         w.r_override.emplace_back(ch, *r);
   }
-  if (const auto model = root.optional_table("model")) w.load_transfer = model->boolean_or("load_transfer", false);
+  if (const auto model = root.optional_table("model")) {
+    w.load_transfer = model->boolean_or("load_transfer", false);
+    // c_theta [rad/N]; 1e-3 rad/N is 57 deg of pitch per kN of transfer, beyond any suspension.
+    w.pitch_compliance = model->number_or("pitch_compliance", 0.0, Range::closed(0.0, 1e-3), "rad/N");
+  }
   root.reject_unknown_keys();
   return w;
 }

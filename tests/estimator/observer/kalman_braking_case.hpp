@@ -17,19 +17,11 @@ struct BrakingLean {
   double max_decel = 0.0;   ///< [m/s^2] largest plant deceleration -v_x_dot
 };
 
-/// Plant: the Jourdain model with load transfer (flow(): RK4), from straight running at 100 km/h,
-/// without process noise; the steer doublet (1..2 s, +-2 N m) excites the lateral states and a front
-/// brake torque of 650 N m from 1.2 s to 2.5 s decelerates at up to 0.79 g (beyond the static-load
-/// front tyre's peak, 0.66 g); IMU samples with the noise Rd. Filter: the suite's noise model
-/// (data/weights/kalman.toml) with load transfer `matched` or not, started at the plant's state
-/// with P0 = (0.1 N)^2 (kalman_fixtures.hpp), 3 s at 200 Hz.
+/// A braking run (as braking_lean below) with the plant's model `on` (its IMU output map included),
+/// the filter's model `cfg` and the front brake torque `brake` [N m] from 1.2 s to 2.5 s.
 template <class Filter>
-BrakingLean braking_lean(bool matched, std::uint64_t seed) {
+BrakingLean braking_lean_with(const ModelConfig& on, const ModelConfig& cfg, double brake, std::uint64_t seed) {
   const obs::DesignWeights w = io::load_weights(source_path("data/weights/kalman.toml"));
-  ModelConfig on;
-  on.load_transfer = true;
-  ModelConfig cfg;
-  cfg.load_transfer = matched;
   const VehicleParams& p = gsxr1000();
   const auto plant = std::make_shared<const obs::JourdainKalmanModel>(p, on, imu_set(), w);
   const auto model = std::make_shared<const obs::JourdainKalmanModel>(p, cfg, imu_set(), w);
@@ -44,7 +36,7 @@ BrakingLean braking_lean(bool matched, std::uint64_t seed) {
     const double t = k * plant->dt();
     Eigen::VectorXd u = eq.u;
     u(iu::tau) = steer_doublet(t);
-    if (t >= 1.2 && t < 2.5) u(iu::tau_Bf) = 650.0;
+    if (t >= 1.2 && t < 2.5) u(iu::tau_Bf) = brake;
     f.step(u, plant->measure(X, u) + rng.draw(sqrt_Rd));
     const double e = std::abs(f.estimate()(ix::phi) - X(ix::phi));
     r.max_abs = std::max(r.max_abs, e);
@@ -55,6 +47,19 @@ BrakingLean braking_lean(bool matched, std::uint64_t seed) {
   }
   r.min_v_x = X(ix::v_x);
   return r;
+}
+/// Plant: the Jourdain model with load transfer (flow(): RK4), from straight running at 100 km/h,
+/// without process noise; the steer doublet (1..2 s, +-2 N m) excites the lateral states and a front
+/// brake torque of 650 N m from 1.2 s to 2.5 s decelerates at up to 0.79 g (beyond the static-load
+/// front tyre's peak, 0.66 g); IMU samples with the noise Rd. Filter: the suite's noise model
+/// (data/weights/kalman.toml) with load transfer `matched` or not, started at the plant's state
+/// with P0 = (0.1 N)^2 (kalman_fixtures.hpp), 3 s at 200 Hz.
+template <class Filter>
+BrakingLean braking_lean(bool matched, std::uint64_t seed) {
+  ModelConfig on, cfg;
+  on.load_transfer = true;
+  cfg.load_transfer = matched;
+  return braking_lean_with<Filter>(on, cfg, 650.0, seed);
 }
 
 /// The matched filter's lean error stays inside its own covariance: for a filter whose model is the

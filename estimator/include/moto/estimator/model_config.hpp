@@ -25,6 +25,10 @@ struct ModelConfig {
   /// Tyre loads from the state's longitudinal balance (quasi-static load transfer, docs/observer.md
   /// sec. 12.1) instead of the static eq. (10) loads. Off: the paper's model.
   bool load_transfer = false;
+  /// c_theta [rad/N], >= 0: the IMU measurement model (sensors.hpp) sees the rear body pitched by the
+  /// quasi-static suspension pitch theta = c_theta dF_z of the longitudinal load transfer
+  /// (suspension_pitch.hpp, docs/observer.md sec. 12.2). 0 (default): no pitch, the paper's model.
+  double pitch_compliance = 0.0;
 
   /// The paper's literal settings (Table 01): paper profile, paper contact, no combined slip.
   static ModelConfig paper() {
@@ -36,7 +40,8 @@ struct ModelConfig {
   }
 };
 
-/// Throws std::invalid_argument unless v_min > 0 and brake_sign_speed > 0 (both divide).
+/// Throws std::invalid_argument unless v_min > 0 and brake_sign_speed > 0 (both divide) and
+/// pitch_compliance is finite and >= 0.
 void validate(const ModelConfig& cfg);
 
 const char* to_string(Formulation);

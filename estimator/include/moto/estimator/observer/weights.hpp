@@ -29,6 +29,9 @@ struct DesignWeights {
   /// file, docs/observer.md sec. 12.1): tyre loads with quasi-static load transfer. Read by the
   /// builders of the Kalman models only; the Luenberger designs ignore it.
   bool load_transfer = false;
+  /// The Kalman filters' IMU measurement model (ModelConfig::pitch_compliance, docs/observer.md
+  /// sec. 12.2): c_theta [rad/N] of the quasi-static suspension pitch theta = c_theta dF_z; 0: none.
+  double pitch_compliance = 0.0;
 };
 
 /// Q, 14 x 14 diagonal [state^2/s]. Throws std::invalid_argument on a negative or non-finite entry.

@@ -6,6 +6,7 @@
 //   [measurement]  scale = 1.0                 R_ii = scale * noise_density^2 for channels not listed, > 0
 //                  <channel name> = r          e.g. psi_dot = 1e-6 [unit^2 s], > 0
 //   [model]        load_transfer = false       Kalman filters only: tyre loads with load transfer (docs/observer.md sec. 12.1)
+//                  pitch_compliance = 0.0      Kalman filters only: c_theta [rad/N] of the IMU's quasi-static pitch, [0, 1e-3] (sec. 12.2)
 // Unknown keys, unknown state or channel names, negative values: moto::InputError naming file and key.
 #pragma once
 
