@@ -139,17 +139,18 @@ std::pair<double, double> coast(bool rolling) {
 
 // Coasting upright at 80 km/h for 0.5 s with and without rolling resistance (f_r = 0.015): the extra
 // energy lost is the moments' dissipation, f_r (F_fz + F_rz) V per second (~980 W: ~490 J), where a
-// contact force (the former convention) lost only its slip power. Bound 2 % of it: the moments'
-// power is f_r F_z R_P Omega = f_r F_z V (1 + kappa), |kappa| ~ f_r / (K_x / F_z) = 5e-4; the braking
-// slip of the free wheels adds F kappa V ~ 0.5 W (1e-3); the two runs differ in speed by ~0.3 %, so
-// in their other losses (tyre and suspension damping of the same start transient) by a fraction of
-// those; the trapezoid on 10 ms samples of a smooth power is exact to ~1e-6.
+// contact force (the former convention) lost only its slip power. Bound 0.5 % of it, three times the
+// sum of the neglected terms: the moments' power is f_r F_z R_P Omega = f_r F_z V (1 + kappa),
+// |kappa| ~ f_r / (K_x / F_z) = 5e-4; the braking slip of the free wheels adds F kappa V ~ 0.5 W
+// (1e-3); the run without loses ~0.01 J in all (damping of the start transient), so the two runs'
+// other losses differ by far less; the trapezoid on 10 ms samples of a smooth power is exact to ~1e-6.
+// Measured: 2e-6.
 BOOST_AUTO_TEST_CASE(rolling_resistance_dissipates_f_r_F_z_V_when_coasting) {
   const auto on = coast(true), off = coast(false);
   const double extra = on.first - off.first;  // [J]
   BOOST_TEST_MESSAGE("coast 0.5 s: lost " << on.first << " J with rolling resistance, " << off.first
                                           << " J without; extra " << extra << " J, integral of f_r F_z v_x "
                                           << on.second << " J");
-  BOOST_TEST(std::abs(extra / on.second - 1) < 0.02);
+  BOOST_TEST(std::abs(extra / on.second - 1) < 5e-3);
   BOOST_TEST(on.second > 400.0);  // ~490 J: a real dissipation
 }
