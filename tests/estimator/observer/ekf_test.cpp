@@ -72,22 +72,5 @@ BOOST_AUTO_TEST_CASE(ekf_keeps_the_lean_under_a_hard_brake_step_with_load_transf
 }
 
 BOOST_AUTO_TEST_CASE(ekf_keeps_the_lean_under_a_09g_stop_with_suspension_pitch) {
-  // The plant's IMU sits on the quasi-static suspension pitch (docs/observer.md sec. 12.2, c_theta
-  // 8.5e-5 rad/N of data/danger/kalman.toml: ~5.5 deg at 0.9 g); 780 N m of front brake (the 0.9 g
-  // stop of scenarios/danger). The filter whose output map has the pitch is the plant's model: its
-  // lean error stays inside 5 sigma of its own covariance (kalman_braking_case.hpp: probability
-  // <= 3.4e-4 over the run). The same samples through the pitch-free map leave it: w_y and the
-  // g sin(theta) of f_x are read as lean.
-  ModelConfig plant, off;
-  plant.load_transfer = off.load_transfer = true;
-  plant.pitch_compliance = 8.5e-5;
-  const test::BrakingLean on = test::braking_lean_with<Ekf>(plant, plant, 780.0, 43);
-  const test::BrakingLean no = test::braking_lean_with<Ekf>(plant, off, 780.0, 43);
-  BOOST_TEST_MESSAGE("0.9 g stop: decel max " << on.max_decel << " m/s^2; lean error with pitch " << on.max_abs
-                     << " rad (" << on.max_sigmas << " sigma), without " << no.max_abs << " rad (" << no.max_sigmas
-                     << " sigma)");
-  BOOST_CHECK_GT(on.max_decel, 0.85 * 9.81);  // the case is a 0.9 g stop
-  BOOST_CHECK_LT(on.max_sigmas, 5.0);
-  BOOST_CHECK_GT(no.max_sigmas, 5.0);
-  BOOST_CHECK_LT(on.max_abs, no.max_abs);
+  test::check_pitch_stop_lean<Ekf>(43);
 }

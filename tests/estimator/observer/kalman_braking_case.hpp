@@ -84,4 +84,26 @@ void check_braking_lean(std::uint64_t seed) {
   BOOST_CHECK_GT(off.max_sigmas, 5.0);
 }
 
+/// The 0.9 g stop with suspension pitch (docs/observer.md sec. 12.2): the plant's IMU sits on the
+/// quasi-static pitch (c_theta 8.5e-5 rad/N of data/danger/kalman.toml: ~5.5 deg at 0.9 g), 780 N m
+/// of front brake (the stop of scenarios/danger/safe_brake_09g_100kph). The filter whose output map
+/// has the pitch is the plant's model: its lean error stays inside 5 sigma of its covariance
+/// (check_braking_lean's bound). The same samples through the pitch-free map leave it: w_y and the
+/// g sin(theta) of f_x are read as lean.
+template <class Filter>
+void check_pitch_stop_lean(std::uint64_t seed) {
+  ModelConfig plant, off;
+  plant.load_transfer = off.load_transfer = true;
+  plant.pitch_compliance = 8.5e-5;
+  const BrakingLean on = braking_lean_with<Filter>(plant, plant, 780.0, seed);
+  const BrakingLean no = braking_lean_with<Filter>(plant, off, 780.0, seed);
+  BOOST_TEST_MESSAGE("0.9 g stop: decel max " << on.max_decel << " m/s^2; lean error with pitch " << on.max_abs
+                     << " rad (" << on.max_sigmas << " sigma), without " << no.max_abs << " rad (" << no.max_sigmas
+                     << " sigma)");
+  BOOST_CHECK_GT(on.max_decel, 0.85 * 9.81);  // the case is a 0.9 g stop
+  BOOST_CHECK_LT(on.max_sigmas, 5.0);
+  BOOST_CHECK_GT(no.max_sigmas, 5.0);
+  BOOST_CHECK_LT(on.max_abs, no.max_abs);
+}
+
 }  // namespace moto::test

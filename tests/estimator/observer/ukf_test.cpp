@@ -64,3 +64,7 @@ BOOST_AUTO_TEST_CASE(ukf_default_scaling) {
 BOOST_AUTO_TEST_CASE(ukf_keeps_the_lean_under_a_hard_brake_step_with_load_transfer) {
   test::check_braking_lean<Ukf>(42);
 }
+
+BOOST_AUTO_TEST_CASE(ukf_keeps_the_lean_under_a_09g_stop_with_suspension_pitch) {
+  test::check_pitch_stop_lean<Ukf>(44);
+}
