@@ -86,16 +86,16 @@ void check_speed(double V) {
 /// tau_D = R_r (D + f_r,f F_fz + f_r,r F_rz).
 void initial_guess(const VehicleParams& p, const StaticLoads& loads, double V, State& X, Input& u) {
   const double drag = 0.5 * p.rho_air * p.C_d * p.A_v * V * V;
-  const double R_f = p.front_wheel.rolling_resistance * loads.F_fz;  // [N] f_r,f F_fz
-  const double R_r = p.rear_wheel.rolling_resistance * loads.F_rz;   // [N] f_r,r F_rz
+  const double Rr_f = p.front_wheel.rolling_resistance * loads.F_fz;  // [N] f_r,f F_fz, the front moment over R_f
+  const double Rr_r = p.rear_wheel.rolling_resistance * loads.F_rz;   // [N] f_r,r F_rz, the rear moment over R_r
   X = State::Zero();
   X(ix::v_x) = V;
   X(ix::thf_dot) = V / p.front_wheel.radius;
   X(ix::thr_dot) = V / p.rear_wheel.radius;
-  X(ix::F_fx) = -R_f;
-  X(ix::F_rx) = drag + R_f;
+  X(ix::F_fx) = -Rr_f;
+  X(ix::F_rx) = drag + Rr_f;
   u = Input::Zero();
-  u(iu::tau_D) = (drag + R_f + R_r) * p.rear_wheel.radius;
+  u(iu::tau_D) = (drag + Rr_f + Rr_r) * p.rear_wheel.radius;
 }
 
 }  // namespace

@@ -50,7 +50,7 @@ struct TyreCarcassParams {
   double crown_radius = 0.0;     ///< [m] r_c; the carcass centre circle has radius R - r_c
   double radial_stiffness = 0.0; ///< [N/m]
   double radial_damping = 0.0;   ///< [N s/m]
-  double rolling_resistance = 0.0;  ///< [-] f_r: F = -f_r F_z along t
+  double rolling_resistance = 0.0;  ///< [-] f_r: moment -f_r F_z R_P tanh(Omega R_P / v_s) on the wheel about its axle (docs/model.md sec. 8.1)
 };
 
 /// A point of the rear body that ends the run ("fall") when it reaches the ground.
@@ -67,7 +67,7 @@ struct RealisticParams {
   TyreCarcassParams front_tyre, rear_tyre;
   double C_L = 0.0;            ///< [-] lift coefficient on the frontal area A_v (+ = up)
   Eigen::Vector3d p_GroCp_Gr = Eigen::Vector3d::Zero();  ///< [m] centre of pressure (drag and lift)
-  double rolling_sign_speed = 0.1;  ///< [m/s] smooth sign of V_cx in the rolling resistance
+  double rolling_sign_speed = 0.1;  ///< [m/s] rim-speed (Omega R_P) scale of the rolling resistance's smooth sign
   double fall_roll = 60.0 * 3.14159265358979323846 / 180.0;  ///< [rad] |phi| beyond this is a fall
   std::vector<GroundTouchPoint> touch_points;
 };
