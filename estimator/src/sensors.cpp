@@ -117,11 +117,19 @@ Channel parse_channel(const std::string& name) {
   throw std::invalid_argument("unknown sensor channel '" + name + "'; allowed: " + channel_names());
 }
 
-bool SensorSet::needs_state_derivative() const {
+bool SensorSet::has_acceleration_channels() const {
   for (const auto& c : channels)
     if (c.channel == Channel::v_x_dot || c.channel == Channel::v_y_dot ||
         (c.channel >= Channel::f_x && c.channel <= Channel::f_z))
       return true;
+  return false;
+}
+
+bool SensorSet::needs_state_derivative(const ModelConfig& cfg) const {
+  if (has_acceleration_channels()) return true;
+  if (cfg.pitch_compliance == 0.0) return false;  // as imu_kinematics' `pitched`
+  for (const auto& c : channels)
+    if (c.channel >= Channel::w_x && c.channel <= Channel::w_z) return true;  // w_S += theta_dot y_Gr
   return false;
 }
 
@@ -164,14 +172,14 @@ VecX<T> output_map(const VehicleParams& p, const ModelConfig& cfg, const SensorS
 
 Eigen::VectorXd measure(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set, const State& X,
                         const Input& u) {
-  const State Xd = set.needs_state_derivative() ? h<double>(p, cfg, X, u) : State::Zero().eval();
+  const State Xd = set.needs_state_derivative(cfg) ? h<double>(p, cfg, X, u) : State::Zero().eval();
   return output_map<double>(p, cfg, set, X, Xd);
 }
 
 OutputLinearization linearize_outputs(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set,
                                       const State& X, const Input& u) {
   Linearization lin;  // A, B, h0: read only when the set needs X_dot (dynamics/output_jacobian.hpp)
-  if (set.needs_state_derivative()) lin = linearize(p, cfg, X, u);
+  if (set.needs_state_derivative(cfg)) lin = linearize(p, cfg, X, u);
   return outputs_from_linearization(p, cfg, set, X, lin);
 }
 

@@ -24,19 +24,22 @@ template <class T> void forward_speed(const ModelConfig& cfg, const StateT<T>& X
   v_dot = c * Xd(ix::v_x) + s * Xd(ix::v_y) + X(ix::psi_dot) * (c * X(ix::v_y) - s * X(ix::v_x));
 }
 
-/// Rolling resistance of both tyres at the eq. (10) loads with V_cx = v [N] and its slope d/dv [N s/m]
-/// (docs/model.md sec. 8.1: -f_r F_z tanh(V_cx / v_s) per tyre).
-template <class T> void rolling(const VehicleParams& p, const StaticLoads& s, const T& v, T& F, T& dF_dv) {
+/// M_y of load_transfer.hpp at X [N m] (static_rolling_couple: the model's couple, eq. (10) loads,
+/// Omega = thf_dot, thr_dot) and its rate along X_dot [N m/s]: per wheel
+/// dM/dOmega = -f_r F_z^s R (R / v_s) (1 - tanh^2(Omega R / v_s)) times Omega'.
+template <class T>
+void rolling_couple(const VehicleParams& p, const StaticLoads& s, const StateT<T>& X, const StateT<T>& Xd, T& M, T& M_dot) {
   using std::tanh;
-  F = T(0.0);
-  dF_dv = T(0.0);
+  M = static_rolling_couple<T>(p, s, X(ix::thf_dot), X(ix::thr_dot));
+  M_dot = T(0.0);
   const double Fz[2] = {s.F_fz, s.F_rz};
   const WheelParams* wheel[2] = {&p.front_wheel, &p.rear_wheel};
+  const int spin[2] = {ix::thf_dot, ix::thr_dot};
   for (int w = 0; w < 2; ++w) {
-    const double c = wheel[w]->rolling_resistance * Fz[w], vs = wheel[w]->rolling_sign_speed;
-    const T t = tanh(v / vs);
-    F = F - c * t;
-    dF_dv = dF_dv - (c / vs) * (T(1.0) - t * t);
+    const WheelParams& wp = *wheel[w];
+    const double k = wp.radius / wp.rolling_sign_speed;  // [s] d(Omega R / v_s)/dOmega
+    const T t = tanh(X(spin[w]) * k);
+    M_dot = M_dot - (wp.rolling_resistance * Fz[w] * wp.radius * k) * (T(1.0) - t * t) * Xd(spin[w]);
   }
 }
 }  // namespace
@@ -48,24 +51,27 @@ SuspensionPitch<T> suspension_pitch(const VehicleParams& p, const ModelConfig& c
   const StaticLoads s = static_loads(p);  // m, h_m, F_fz^s, F_rz^s of eq. (10)
   const double w = p.l_f + p.l_r;         // [m] wheelbase, as static_loads
   const double c_d = 0.5 * p.rho_air * p.C_d * p.A_v;  // [kg/m] drag coefficient, as the model's
-  const double c_theta = cfg.pitch_compliance;
-  T v, v_dot, F_roll, dFroll_dv;
+  T v, v_dot, M, M_dot;
   forward_speed(cfg, X, X_dot, v, v_dot);
-  rolling(p, s, v, F_roll, dFroll_dv);
+  rolling_couple(p, s, X, X_dot, M, M_dot);
   const T F_drag = -c_d * v * abs(v), dFdrag_dv = -2.0 * c_d * abs(v);  // docs/model.md sec. 6, backwards < 0
-  // Moment of the header about the rear contact point: N = (F_fx + F_rx + F_roll) h_m + F_drag (h_m - h).
-  const T N = (X(ix::F_fx) + X(ix::F_rx) + F_roll) * s.h_m + F_drag * (s.h_m - p.h);
-  const T N_dot = (X_dot(ix::F_fx) + X_dot(ix::F_rx) + dFroll_dv * v_dot) * s.h_m + dFdrag_dv * v_dot * (s.h_m - p.h);
-  const T c_phi = cos(X(ix::phi)), s_phi = sin(X(ix::phi));
-  const T raw = -N * c_phi / w;                                      // dF_z, load_transfer.hpp
-  const T raw_dot = -(N_dot * c_phi - N * s_phi * X(ix::phi_dot)) / w;
-  // The model's clamp (transferred_loads): F_fz^s + dF_z in [floor_f, F_fz^s + F_rz^s - floor_r].
-  const double lo = (kLoadFloorFraction - 1.0) * s.F_fz, hi = (1.0 - kLoadFloorFraction) * s.F_rz;
-  const bool free = value_of(raw) > lo && value_of(raw) < hi;
+  // The model's balance (compute_tyre_forces' transfer_loads): m a_x = F_fx + F_rx + F_drag, the drag
+  // at G_r (height h), the couple M_y; its loads clamped as the model's (transferred_loads).
+  const T a_x = (X(ix::F_fx) + X(ix::F_rx) + F_drag) / s.m;
+  const T a_x_dot = (X_dot(ix::F_fx) + X_dot(ix::F_rx) + dFdrag_dv * v_dot) / s.m;
+  const T c_phi = cos(X(ix::phi)), c_phi_dot = -sin(X(ix::phi)) * X(ix::phi_dot);
+  const TransferredLoads<T> L = transferred_loads<T>(s, p.g, p.l_r, w, a_x, c_phi, T(-F_drag), p.h, M);
+  // Rate of the unclamped front load: quasi_static_front_load is m g (l_r + l_m) / w (constant) less
+  // B c_phi / w, B linear in (a_x, drag, couple); so its rate is the same function at g = 0 (no
+  // constant) with the rates of (a_x, drag, couple) at c_phi, plus it with c_phi' at (a_x, drag, couple).
+  const T raw_dot =
+      quasi_static_front_load<T>(s, 0.0, p.l_r, w, a_x_dot, c_phi, T(-dFdrag_dv * v_dot), p.h, 0.0, 0.0, M_dot) +
+      quasi_static_front_load<T>(s, 0.0, p.l_r, w, a_x, c_phi_dot, T(-F_drag), p.h, 0.0, 0.0, M);
+  const bool free = value_of(L.dFf_dax) != 0.0;  // transferred_loads: 0 on a clamp
   SuspensionPitch<T> r;
-  r.dF_z = min_of(max_of(raw, T(lo)), T(hi));
-  r.theta = c_theta * r.dF_z;
-  r.theta_dot = free ? T(c_theta * raw_dot) : T(0.0);
+  r.dF_z = L.F_z[0] - s.F_fz;
+  r.theta = cfg.pitch_compliance * r.dF_z;
+  r.theta_dot = free ? T(cfg.pitch_compliance * raw_dot) : T(0.0);
   return r;
 }
 

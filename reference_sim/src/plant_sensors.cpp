@@ -57,7 +57,7 @@ Eigen::VectorXd assemble_measurement(const SensorSet& set, const SimTK::Mobilize
 }  // namespace detail
 
 Eigen::VectorXd measure(const Plant& plant, const SimTK::State& s, const SensorSet& set) {
-  const bool accel = set.needs_state_derivative();
+  const bool accel = set.has_acceleration_channels();
   plant.system().realize(s, accel ? SimTK::Stage::Acceleration : SimTK::Stage::Velocity);
   const State X = plant.get_X(s);
   // Paper channels: the plant's own derivative of its `body` speeds (Plant::v_dot, plant.hpp:

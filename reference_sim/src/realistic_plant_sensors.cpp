@@ -11,7 +11,7 @@
 namespace moto::sim {
 
 Eigen::VectorXd measure(const RealisticPlant& plant, const SimTK::State& s, const SensorSet& set) {
-  const bool accel = set.needs_state_derivative();
+  const bool accel = set.has_acceleration_channels();
   plant.system().realize(s, accel ? SimTK::Stage::Acceleration : SimTK::Stage::Velocity);
   const State X = plant.get_X(s);
   const SimTK::MobilizedBody& rear = plant.matter().getMobilizedBody(plant.bodies().rear_body);

@@ -13,18 +13,6 @@ namespace moto::suite {
 
 namespace {
 
-/// Sum of the resistance states in d (Augmentation order) [N].
-double resistance_sum(const obs::Augmentation& a, const Eigen::VectorXd& d) {
-  double sum = 0.0;
-  for (int i = 0; i < a.size(); ++i) {
-    const obs::Disturbance k = a.states[static_cast<std::size_t>(i)].kind;
-    if (k == obs::Disturbance::resistance_front || k == obs::Disturbance::resistance_rear ||
-        k == obs::Disturbance::resistance_total)
-      sum += d(i);
-  }
-  return sum;
-}
-
 /// Lift and centre of pressure of the vehicle the observer runs on: the realistic plant has them
 /// (its data file); the model's twins have none.
 obs::AeroLoadParams aero_of(const rider::Scenario& s, const runs::RunRecord& rec) {
@@ -57,7 +45,7 @@ void DisturbanceTap::forward(const obs::SensorSample& s) {
   Eigen::VectorXd d;
   if (const auto* a = dynamic_cast<const obs::AugmentedScheduledObserver*>(&inner_)) {
     d = a->disturbances();
-    sum = resistance_sum(a->augmentation(), d);
+    sum = obs::resistance_moment(p_, a->augmentation(), d);
   }
   resistance_.push_back(sum);
   d_.push_back(d);
@@ -66,7 +54,7 @@ void DisturbanceTap::forward(const obs::SensorSample& s) {
 void normal_load_metrics(const rider::Scenario& s, const runs::RunRecord& rec, const bridge::EstimationResult& e,
                          const DisturbanceTap& tap, RunSummary& r) {
   const obs::AeroLoadParams aero = aero_of(s, rec);
-  const std::size_t n = e.X_hat.size(), n_steps = tap.resistance().size();
+  const std::size_t n = e.X_hat.size(), n_steps = tap.resistance_moment().size();
   const double t_end = e.t.back();
   Eigen::Vector2d sum_e = Eigen::Vector2d::Zero(), sum_t = Eigen::Vector2d::Zero(), sq = Eigen::Vector2d::Zero();
   Eigen::VectorXd sum_d;
@@ -74,7 +62,7 @@ void normal_load_metrics(const rider::Scenario& s, const runs::RunRecord& rec, c
   for (std::size_t k = 0; k < n; ++k) {
     // X_hat[k] is the estimate of sample k, the tap's entry k (one update per sample).
     const std::size_t j = k;
-    const double res = j < n_steps ? tap.resistance()[j] : 0.0;
+    const double res = j < n_steps ? tap.resistance_moment()[j] : 0.0;
     const obs::NormalLoads L = obs::estimate_normal_loads(s.nominal_vehicle, e.X_hat[k], res, aero);
     const Eigen::Vector2d est(L.F_fz, L.F_rz);
     const Eigen::Vector2d truth(rec.samples[k].extras(runs::icontact::F_fz), rec.samples[k].extras(runs::icontact::F_rz));

@@ -12,18 +12,19 @@
 namespace moto::suite {
 
 /// Forwards every sample to an observer (its own update(), so the timing is the inner observer's:
-/// sample_use, covariance and clock are its) and records, after every update, its total resistance
-/// estimate [N] (sum of the resistance states of an augmented observer, 0 for the others) and its
-/// disturbance estimates: entry k belongs to the estimate of sample k.
+/// sample_use, covariance and clock are its) and records, after every update, the moment of its
+/// resistance estimates [N m] (obs::resistance_moment of an augmented observer's states on the
+/// vehicle p, 0 for the others) and its disturbance estimates: entry k belongs to the estimate of
+/// sample k.
 class DisturbanceTap final : public obs::Observer {
  public:
-  explicit DisturbanceTap(obs::Observer& inner) : inner_(inner) {}
+  DisturbanceTap(obs::Observer& inner, const VehicleParams& p) : inner_(inner), p_(p) {}
   const State& estimate() const override { return inner_.estimate(); }
   double gain_speed() const override { return inner_.gain_speed(); }
   int outputs() const override { return inner_.outputs(); }
   obs::SampleUse sample_use() const override { return inner_.sample_use(); }
   const Eigen::MatrixXd* covariance() const override { return inner_.covariance(); }
-  const std::vector<double>& resistance() const { return resistance_; }    ///< per sample [N]
+  const std::vector<double>& resistance_moment() const { return resistance_; }  ///< per sample [N m]
   const std::vector<Eigen::VectorXd>& disturbances() const { return d_; }  ///< per sample
 
  private:
@@ -32,12 +33,13 @@ class DisturbanceTap final : public obs::Observer {
   void restart(const State& X_hat_0) override;
   void forward(const obs::SensorSample& s);
   obs::Observer& inner_;
+  const VehicleParams& p_;  ///< the observer's vehicle (wheel radii and static loads of the shares)
   std::vector<double> resistance_;
   std::vector<Eigen::VectorXd> d_;
 };
 
 /// Fills r.load_static_error, load_static_truth, load_rmse and r.static_disturbances from the
-/// estimate e (and the tap's per-step resistance) against rec's contact columns F_fz, F_rz.
+/// estimate e (and the tap's per-step resistance moment) against rec's contact columns F_fz, F_rz.
 void normal_load_metrics(const rider::Scenario& s, const runs::RunRecord& rec, const bridge::EstimationResult& e,
                          const DisturbanceTap& tap, RunSummary& r);
 

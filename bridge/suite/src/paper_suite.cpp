@@ -118,7 +118,7 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
                             bridge::seed_from_label(s.name + "/" + plant + "/" + (spec.imu ? "imu" : to_string(setting)),
                                                     sh.opt->seed),
                             /*enabled=*/spec.imu);
-  DisturbanceTap tap(*ob);  // records the resistance estimates for the normal loads
+  DisturbanceTap tap(*ob, s.nominal_vehicle);  // records the resistance estimates for the normal loads
   const bridge::EstimationResult e = bridge::run_estimation(rec, y_clean, tap, noise, X0, r.final_window, r.scales);
   normal_load_metrics(s, rec, e, tap, r);
   summarize_nees(e, r);

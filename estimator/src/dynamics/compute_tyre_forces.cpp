@@ -35,7 +35,7 @@ template <class T> Vec7<T> generalized_moment(const BodyKinematics<T>& b, const 
 
 /// Contact point, contact frame and slips of tyre w (writes d.tyre[w] but the forces).
 template <class T> void contact(const Model& m, Data<T>& d, int w) {
-  using std::abs; using std::asin; using std::sqrt; using std::tanh;
+  using std::abs; using std::asin; using std::sqrt;
   const TyreConstants& tc = m.tyre[w];
   const BodyKinematics<T>& wb = d.body[tc.wheel_body];
   const Vec3<T> z_O(T(0.0), T(0.0), T(1.0));
@@ -63,7 +63,7 @@ template <class T> void contact(const Model& m, Data<T>& d, int w) {
   ts.Fz = T(tc.Fz);
   // docs/model.md sec. 8.1, rolling resistance: a moment about k_w opposing the spin, lever R (the
   // rolling radius of kappa), smooth sign through zero; the three models' law.
-  ts.M_roll = -tc.wheel.rolling_resistance * ts.Fz * R * tanh(ts.Omega * R / tc.wheel.rolling_sign_speed);
+  ts.M_roll = rolling_resistance_moment<T>(tc.wheel, ts.Fz, ts.Omega);
 }
 
 /// Whether this pass writes the load-transfer terms of the fast Jacobian (model_data.hpp): the double

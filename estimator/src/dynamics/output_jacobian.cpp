@@ -7,7 +7,7 @@ OutputLinearization outputs_from_linearization(const VehicleParams& p, const Mod
                                                const State& X, const Linearization& lin) {
   StateT<LinScalar> Xd, hd;
   for (int i = 0; i < ix::n; ++i) Xd(i) = LinScalar::variable(X(i), i);
-  const bool needs_rates = set.needs_state_derivative();
+  const bool needs_rates = set.needs_state_derivative(cfg);
   for (int r = 0; r < ix::n; ++r) {
     hd(r) = LinScalar(needs_rates ? lin.h0(r) : 0.0);
     if (!needs_rates) continue;

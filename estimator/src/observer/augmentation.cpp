@@ -100,6 +100,19 @@ bool is_resistance(Disturbance k) {
   return k == Disturbance::resistance_front || k == Disturbance::resistance_rear || k == Disturbance::resistance_total;
 }
 
+double resistance_moment(const VehicleParams& p, const Augmentation& a, const Eigen::VectorXd& d) {
+  double sum = 0.0;  // [N m]
+  for (int i = 0; i < a.size(); ++i) {
+    const Disturbance k = a.states[static_cast<std::size_t>(i)].kind;
+    if (!is_resistance(k)) continue;
+    Share sh[2] = {{ix::F_fx, 0.0}, {ix::F_rx, 0.0}};
+    const int n = resistance_shares(p, k, sh);
+    for (int s = 0; s < n; ++s)
+      sum += d(i) * sh[s].w * (sh[s].j == ix::F_fx ? p.front_wheel.radius : p.rear_wheel.radius);  // R_k of the share's wheel
+  }
+  return sum;
+}
+
 int disturbance_channel(const SensorSet& set, Disturbance k) {
   auto find = [&](Channel a, Channel b) {
     for (int i = 0; i < set.size(); ++i)
@@ -120,16 +133,34 @@ int disturbance_channel(const SensorSet& set, Disturbance k) {
   }
 }
 
-Eigen::Matrix<double, ix::n, 1> disturbance_state_column(const VehicleParams& p, const ModelConfig& cfg,
-                                                         Disturbance kind, const State& X) {
+namespace {
+/// Column e of `kind` from the pass d at X on m (zero for a bias or scale factor).
+State state_column_of(const VehicleParams& p, const Model& m, const Data<double>& d, Disturbance kind) {
   if (!is_resistance(kind)) return State::Zero();
   Share sh[2] = {{ix::F_fx, 0.0}, {ix::F_rx, 0.0}};
   const int n = resistance_shares(p, kind, sh);
-  const Model m(p, cfg);
-  const Data<double> d = resistance_pass(m, X);
   State e = sh[0].w * resistance_state_column(m, d, sh[0].j);
   if (n == 2) e += sh[1].w * resistance_state_column(m, d, sh[1].j);
   return e;
+}
+}  // namespace
+
+Eigen::Matrix<double, ix::n, 1> disturbance_state_column(const VehicleParams& p, const ModelConfig& cfg,
+                                                         Disturbance kind, const State& X) {
+  if (!is_resistance(kind)) return State::Zero();
+  const Model m(p, cfg);
+  return state_column_of(p, m, resistance_pass(m, X), kind);
+}
+
+Eigen::Matrix<double, ix::n, Eigen::Dynamic> disturbance_state_columns(const VehicleParams& p, const Model& m,
+                                                                       const Augmentation& aug, const State& X) {
+  Eigen::Matrix<double, ix::n, Eigen::Dynamic> E = Eigen::Matrix<double, ix::n, Eigen::Dynamic>::Zero(ix::n, aug.size());
+  bool any = false;
+  for (const DisturbanceSpec& s : aug.states) any = any || is_resistance(s.kind);
+  if (!any) return E;
+  const Data<double> d = resistance_pass(m, X);  // one pass for every column
+  for (int i = 0; i < aug.size(); ++i) E.col(i) = state_column_of(p, m, d, aug.states[static_cast<std::size_t>(i)].kind);
+  return E;
 }
 
 Eigen::VectorXd disturbance_output_column(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set,

@@ -64,8 +64,7 @@ AugmentedJourdainKalmanModel::Point AugmentedJourdainKalmanModel::evaluate(const
   pt.E = Eigen::Matrix<double, ix::n, Eigen::Dynamic>::Zero(ix::n, aug_.size());
   pt.Xd = pt.lin.h0;
   if (!coupled_) return pt;
-  for (int i = 0; i < aug_.size(); ++i)  // e_i(X) of the one definition (augmentation.hpp)
-    pt.E.col(i) = disturbance_state_column(p_, cfg_, aug_.states[static_cast<std::size_t>(i)].kind, State(x.head<ix::n>()));
+  pt.E = disturbance_state_columns(p_, base_.model_, aug_, State(x.head<ix::n>()));  // e_i(X) of the one definition (augmentation.hpp)
   pt.Xd += pt.E * x.tail(aug_.size());  // X_dot = h(X, u) + E(X) d
   return pt;
 }
@@ -218,13 +217,13 @@ void AugmentedJourdainKalmanModel::measure_points(const Eigen::MatrixXd& X, cons
   const int k = aug_.size();
   Z.resize(set_.size(), X.cols());
   Eigen::Matrix<double, ix::n, Eigen::Dynamic> E = Eigen::Matrix<double, ix::n, Eigen::Dynamic>::Zero(ix::n, k);
-  if (coupled_) E = evaluate(X.col(0), u).E;  // E of the centre point (header)
+  if (coupled_) E = disturbance_state_columns(p_, base_.model_, aug_, State(X.col(0).head<ix::n>()));  // E of the centre point (header)
   Data<double> d;
   d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   for (Eigen::Index i = 0; i < X.cols(); ++i) {
     const State chi = X.col(i).head<ix::n>();
     State Xd = State::Zero();
-    if (set_.needs_state_derivative() || coupled_) Xd = h<double>(base_.model_, d, chi, u) + E * X.col(i).tail(k);
+    if (set_.needs_state_derivative(cfg_) || coupled_) Xd = h<double>(base_.model_, d, chi, u) + E * X.col(i).tail(k);
     Eigen::VectorXd y = output_map<double>(p_, cfg_, set_, chi, Xd);  // = moto::measure with X_dot + E d
     add_output_disturbances(X.col(i).tail(k), y);
     Z.col(i) = y;

@@ -207,7 +207,7 @@ namespace {
 Eigen::VectorXd measure_on(const Model& model, Data<double>& d, const VehicleParams& p, const ModelConfig& cfg,
                            const SensorSet& set, const State& X, const Input& u) {
   State Xd = State::Zero();
-  if (set.needs_state_derivative()) Xd = h<double>(model, d, X, u);  // X_dot = h(X, u) on the held model
+  if (set.needs_state_derivative(cfg)) Xd = h<double>(model, d, X, u);  // X_dot = h(X, u) on the held model
   return output_map<double>(p, cfg, set, X, Xd);                     // = moto::measure (sensors.hpp)
 }
 }  // namespace

@@ -7,7 +7,7 @@
 
 namespace moto::obs {
 
-NormalLoads estimate_normal_loads(const VehicleParams& p, const State& X_hat, double resistance,
+NormalLoads estimate_normal_loads(const VehicleParams& p, const State& X_hat, double resistance_moment,
                                   const AeroLoadParams& aero) {
   const StaticLoads s = static_loads(p);  // m, l_m, h_m of eq. (10)
   const double w = p.l_f + p.l_r;         // [m] wheelbase
@@ -17,14 +17,9 @@ NormalLoads estimate_normal_loads(const VehicleParams& p, const State& X_hat, do
   const double lift = q * aero.lift_area;                    // [N] up
   const double h_cp = aero.h_cp < 0.0 ? p.h : aero.h_cp;
   // The rolling-resistance moments at the static loads (docs/model.md sec. 8.1, rolling resistance)
-  // and those of the resistance states, d on the lever of the mean wheel radius (only their sum is
-  // given; the two radii differ by 5 %, so the couple by at most 2.5 % of d R): a couple on the machine.
-  const WheelParams& wf = p.front_wheel;
-  const WheelParams& wr = p.rear_wheel;
+  // and those of the resistance states, -d_k R_k on each wheel: a couple on the machine.
   const double couple =
-      -wf.rolling_resistance * s.F_fz * wf.radius * std::tanh(X_hat(ix::thf_dot) * wf.radius / wf.rolling_sign_speed) -
-      wr.rolling_resistance * s.F_rz * wr.radius * std::tanh(X_hat(ix::thr_dot) * wr.radius / wr.rolling_sign_speed) -
-      resistance * 0.5 * (wf.radius + wr.radius);  // [N m]
+      static_rolling_couple<double>(p, s, X_hat(ix::thf_dot), X_hat(ix::thr_dot)) - resistance_moment;  // [N m]
   // Longitudinal balance of the machine: the ground forces are the tyre states (the resistances are
   // moments on the wheels, whose slip forces they load), less the drag.
   NormalLoads L;

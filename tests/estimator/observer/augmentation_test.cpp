@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE augmentation_test
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 
 #include <Eigen/Eigenvalues>
@@ -242,7 +243,14 @@ BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
   BOOST_TEST_MESSAGE("predicted steady errors: F_fx " << c.e_ss(ix::F_fx) << " N, F_rx " << c.e_ss(ix::F_rx)
                      << " N, d_f " << c.e_ss(ix::n) << " N, d_r " << c.e_ss(ix::n + 1) << " N; reached "
                      << c.error(ix::F_fx) << ", " << c.error(ix::F_rx) << ", " << c.error(ix::n) << ", " << c.error(ix::n + 1));
-  BOOST_TEST(std::abs(c.error(ix::F_fx)) < 1.0);
-  BOOST_TEST(std::abs(c.error(ix::n)) < 1.0);
-  BOOST_TEST(std::abs(c.error(ix::n + 1)) < 1.0);
+  // "Estimated": e_ss is the linearization's error over the step, second order in it. The forces it
+  // moves (f_r F_z ~ 22 N per tyre) against the tyres' force scale (their loads F_z, below the peak
+  // mu F_z) give a relative error of the order step / F_z, so |e_ss| <= (step / F_z) step = 0.34 N
+  // (measured 6e-3 N); the reached error adds check_step's transient S_i (0.45 N on d, scale 100 N).
+  const double step = std::max(z_true(ix::n), z_true(ix::n + 1));                 // [N] 22.41
+  const double curvature = step / std::min(loads.F_fz, loads.F_rz) * step;        // [N]
+  for (const int i : {ix::F_fx, ix::n, ix::n + 1}) {
+    BOOST_CHECK_MESSAGE(std::abs(c.e_ss(i)) <= curvature, "state " << i << " e_ss " << c.e_ss(i));
+    BOOST_CHECK_MESSAGE(std::abs(c.error(i)) <= curvature + c.transient * c.scale(i), "state " << i << " error " << c.error(i));
+  }
 }

@@ -7,6 +7,7 @@
 
 #include "moto/estimator/dynamics/model.hpp"
 #include "moto/estimator/equilibrium.hpp"
+#include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/normal_loads.hpp"
 #include "vehicles.hpp"
 
@@ -32,12 +33,12 @@ BOOST_AUTO_TEST_CASE(static_drag_braking_and_lift) {
   X(ix::F_fx) -= 1000.0;
   const obs::NormalLoads B = obs::estimate_normal_loads(p, X, 0.0);
   BOOST_CHECK_SMALL(B.F_fz - L.F_fz - s.h_m * 1000.0 / w, tol);
-  // An estimated resistance of 1000 N is a moment -d R on the wheels (its slip forces are in the tyre
-  // states): a couple of -1000 N x the mean radius, moving that over w to the rear.
-  const obs::NormalLoads R = obs::estimate_normal_loads(p, eq.X, 1000.0);
-  const double R_mean = 0.5 * (p.front_wheel.radius + p.rear_wheel.radius);
+  // An estimated resistance moment sum d_k R_k = 282 N m (1000 N on the front wheel, R_f = 0.282 m)
+  // is a couple of -282 N m on the machine (its slip forces are in the tyre states), moving
+  // 282 N m / w to the rear.
+  const obs::NormalLoads R = obs::estimate_normal_loads(p, eq.X, 282.0);
   BOOST_CHECK_SMALL(R.a_x - L.a_x, 1e-12);
-  BOOST_CHECK_SMALL(R.F_fz - (L.F_fz - 1000.0 * R_mean / w), tol);
+  BOOST_CHECK_SMALL(R.F_fz - (L.F_fz - 282.0 / w), tol);
   // Lift 0.09 m^2 at x_cp = 0.1 m: total load less the lift, front less lift (l_r + x_cp) / w.
   obs::AeroLoadParams a;
   a.lift_area = 0.09;
@@ -65,4 +66,27 @@ BOOST_AUTO_TEST_CASE(rolling_resistance_is_a_couple) {
   BOOST_CHECK_SMALL(L.a_x, 1e-9);  // the equilibrium's residual (its Newton tolerance) over m
   BOOST_CHECK_SMALL(L.F_fz - (s.F_fz - (p.h * D + M) / w), tol);
   BOOST_CHECK_SMALL(L.F_fz + L.F_rz - s.m * p.g, tol);
+}
+
+BOOST_AUTO_TEST_CASE(resistance_moment_on_each_wheels_own_lever) {
+  // obs::resistance_moment: each resistance state d on the radius of its own wheel (Table 1: R_f =
+  // 0.282 m, R_r = 0.297 m, different), a total split as the static loads w_f = F_fz^s / (m g).
+  // Hand values: 1000 N front -> 282 N m, 1000 N rear -> 297 N m, 1000 N total -> 1000 (w_f 0.282 +
+  // (1 - w_f) 0.297) N m; the bias states contribute nothing. Exact to the round-off of 4 products.
+  const VehicleParams& p = test::gsxr1000();
+  BOOST_TEST_REQUIRE(p.front_wheel.radius == 0.282);
+  BOOST_TEST_REQUIRE(p.rear_wheel.radius == 0.297);
+  const StaticLoads s = static_loads(p);
+  const double w_f = s.F_fz / (s.F_fz + s.F_rz), tol = 1e-12;  // [N m], 4 eps x 300 N m
+  using D = obs::Disturbance;
+  obs::Augmentation a;
+  a.states = {{D::resistance_front, 0.0, 1.0}, {D::gyro_bias_x, 0.0, 1.0}, {D::resistance_rear, 0.0, 1.0},
+              {D::resistance_total, 0.0, 1.0}};
+  const auto at = [&](double f, double b, double r, double t) {
+    return obs::resistance_moment(p, a, Eigen::Vector4d(f, b, r, t));
+  };
+  BOOST_CHECK_SMALL(at(1000.0, 0.0, 0.0, 0.0) - 282.0, tol);
+  BOOST_CHECK_SMALL(at(0.0, 0.0, 1000.0, 0.0) - 297.0, tol);
+  BOOST_CHECK_SMALL(at(0.0, 0.0, 0.0, 1000.0) - 1000.0 * (w_f * 0.282 + (1.0 - w_f) * 0.297), tol);
+  BOOST_CHECK_EQUAL(at(0.0, 5.0, 0.0, 0.0), 0.0);
 }

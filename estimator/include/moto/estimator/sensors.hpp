@@ -42,8 +42,13 @@ struct SensorSet {
   double rate_hz = 200.0;                                ///< [Hz] sample rate of the sensor stream
 
   int size() const { return static_cast<int>(channels.size()); }
-  /// True when the set contains a channel that needs X_dot (accelerations).
-  bool needs_state_derivative() const;
+  /// True when the set contains an acceleration channel (v_x_dot, v_y_dot, f_x, f_y, f_z): what a
+  /// plant must realize its accelerations for (the plants' gyros read velocities only).
+  bool has_acceleration_channels() const;
+  /// True when the model's output map g(X, X_dot) of this set depends on X_dot under cfg: an
+  /// acceleration channel, or a gyro channel (w_x, w_y, w_z) with cfg.pitch_compliance != 0 (the
+  /// pitch rate theta_dot reads the force and speed rates, suspension_pitch.hpp).
+  bool needs_state_derivative(const ModelConfig& cfg) const;
 };
 
 /// The paper's sensor set (sec. 4): [v_x_dot, v_y_dot, psi_dot, phi_dot], noise densities given.

@@ -5,17 +5,19 @@
 // under braking and squats under drive, and the IMU on it sees the pitch rate in w_y and gravity
 // g sin(theta) in f_x. This file gives that pitch as a function of the state:
 //
-//   N        = (F_fx + F_rx + F_roll) h_m + F_drag (h_m - h)                        [N m]
-//   dF_z     = -N cos(phi) / w       (= -(D h + m a_x h_m) cos(phi) / w, load_transfer.hpp, with
-//                                      m a_x = F_fx + F_rx + F_roll + F_drag and D = -F_drag)
+//   m a_x    = F_fx + F_rx + F_drag,   M_y = -sum_w f_r,w F_z,w^s R_w tanh(Omega_w R_w / v_s,w)
+//   dF_z     = F_fz(a_x, cos(phi), D, M_y) - F_fz^s    (quasi_static_front_load, load_transfer.hpp:
+//              = -(D h + m a_x h_m - M_y) cos(phi) / w, i.e. -N cos(phi) / w with the moment about the
+//              rear contact point N = (F_fx + F_rx) h_m + F_drag (h_m - h) - M_y, D = -F_drag)
 //   theta    = c_theta dF_z          (positive nose down, about the rear body's y axis)
 //   theta'   = c_theta dF_z',  dF_z' = -(N' cos(phi) - N sin(phi) phi') / w,
-//   N'       = (F_fx' + F_rx' + F_roll'(v) v') h_m + F_drag'(v) v' (h_m - h)
+//   N'       = (F_fx' + F_rx') h_m + F_drag'(v) v' (h_m - h) - M_y'(Omega) Omega'
 //
-// F_roll = -sum_w f_r,w F_z,w^s tanh(v / v_s,w) the rolling resistance at the eq. (10) loads (as
-// the load transfer's a_x), with the forward speed v of V standing for each contact point's V_cx;
-// F_drag = -c_d v |v| at G_r (height h). The transfer is clamped as the model's loads are
-// (transferred_loads: neither load below 1 % of its static value), theta' = 0 on a clamp. The
+// This is the Jourdain model's own transfer with ModelConfig::load_transfer (compute_tyre_forces,
+// docs/observer.md sec. 12.1), evaluated by the same functions (transferred_loads, its clamp: neither
+// load below 1 % of its static value, theta' = 0 on a clamp; static_rolling_couple: the
+// rolling-resistance moments about the axles at the eq. (10) loads, Omega = thf_dot, thr_dot).
+// F_drag = -c_d v |v| at G_r (height h), v the forward speed of V. The
 // derivatives F_fx', F_rx', v', phi' are the state derivative X_dot = h(X, u) the output map gets:
 // the relaxed force states' own rates (eq. (9) as corrected), so theta' is exact for this theta(X).
 #pragma once

@@ -43,7 +43,7 @@ class RealisticPlant;
 /// Clean measurements of `set` (size set.size(), channel order and units of the set, see
 /// sensors.hpp) at the matched plant's state s (inputs = those stored in s). v_x_dot, v_y_dot are
 /// Plant::v_dot's (plant.hpp: derivative of the `body` speeds via the speed map). Realizes s to
-/// Acceleration only when the set needs accelerations (SensorSet::needs_state_derivative), else
+/// Acceleration only when the set needs accelerations (SensorSet::has_acceleration_channels), else
 /// to Velocity.
 Eigen::VectorXd measure(const Plant& plant, const SimTK::State& s, const SensorSet& set);
 
@@ -60,7 +60,7 @@ namespace detail {
 /// Shared assembly of both overloads: fills the channels of `set` from the rear body's Simbody
 /// kinematics (station G_r = p_GroGr_Gr of `rear`: from the rear-body frame origin Gro, rear-body axes) and the plant's X and paper
 /// derivatives (vx_dot, vy_dot, read only when the set has those channels). s must be realized
-/// to Acceleration when set.needs_state_derivative(), else to Velocity.
+/// to Acceleration when set.has_acceleration_channels(), else to Velocity.
 Eigen::VectorXd assemble_measurement(const SensorSet& set, const SimTK::MobilizedBody& rear, const SimTK::State& s,
                                      const SimTK::Vec3& p_GroGr_Gr, double g, const State& X, double vx_dot,
                                      double vy_dot);

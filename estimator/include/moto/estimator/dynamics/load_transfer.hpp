@@ -18,6 +18,8 @@
 // eq. (10) bitwise (the same operations; x - 0 = x exactly).
 #pragma once
 
+#include <cmath>
+
 #include "moto/estimator/dynamics/model.hpp"
 #include "moto/estimator/scalar.hpp"
 
@@ -32,6 +34,22 @@ T quasi_static_front_load(const StaticLoads& s, double g, double l_r, double whe
                           const T& drag, double h_drag, double lift, double x_lift, const T& couple) {
   return (s.m * g * (l_r + s.l_m) - lift * (l_r + x_lift) - (drag * h_drag + s.m * a_x * s.h_m - couple) * c_phi) /
          wheelbase;
+}
+
+/// Rolling-resistance moment of one wheel about its axle [N m] (docs/model.md sec. 8.1, rolling
+/// resistance): -f_r F_z R tanh(Omega R / v_s), F_z [N] its load, Omega [rad/s] its spin rate. The
+/// Jourdain model's law (compute_tyre_forces) and the couple M_y above.
+template <class T> T rolling_resistance_moment(const WheelParams& wheel, const T& F_z, const T& Omega) {
+  using std::tanh;
+  return -wheel.rolling_resistance * F_z * wheel.radius * tanh(Omega * wheel.radius / wheel.rolling_sign_speed);
+}
+
+/// M_y above of the model [N m]: both wheels' rolling-resistance moments at eq. (10)'s loads s.F_fz,
+/// s.F_rz (as compute_tyre_forces' transfer), Omega_f, Omega_r [rad/s] the spin rates (thf_dot, thr_dot).
+template <class T>
+T static_rolling_couple(const VehicleParams& p, const StaticLoads& s, const T& Omega_f, const T& Omega_r) {
+  return rolling_resistance_moment<T>(p.front_wheel, T(s.F_fz), Omega_f) +
+         rolling_resistance_moment<T>(p.rear_wheel, T(s.F_rz), Omega_r);
 }
 
 /// Floor of a tyre's load in the model [N], as a fraction of its static eq. (10) load. The MF-MC law

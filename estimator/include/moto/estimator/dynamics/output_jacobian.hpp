@@ -9,7 +9,7 @@
 namespace moto {
 
 /// y0, C (m x 14), D (m x 4) at X for the sensor set; `lin` (A, B, h0 at (X, u)) is read only when
-/// set.needs_state_derivative().
+/// set.needs_state_derivative(cfg).
 OutputLinearization outputs_from_linearization(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set,
                                                const State& X, const Linearization& lin);
 

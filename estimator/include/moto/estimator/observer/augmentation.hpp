@@ -6,8 +6,9 @@
 //
 //   [x; d]' = [A E; 0 A_d] [x; d] + [B; 0] du,      dy = [C F] [x; d] + D du.
 //
-// Kinds: longitudinal resistance force per axle (or one total split by the static loads), IMU
-// biases (gyro and accelerometer, per sensor axis) and wheel-speed scale factors.
+// Kinds: longitudinal resistance per wheel, a moment -d R_k about its axle (or one total split by
+// the static loads), IMU biases (gyro and accelerometer, per sensor axis) and wheel-speed scale
+// factors.
 #pragma once
 
 #include <string>
@@ -17,12 +18,16 @@
 
 #include "moto/estimator/observer/design.hpp"
 
+namespace moto {
+struct Model;  // dynamics/model.hpp
+}  // namespace moto
+
 namespace moto::obs {
 
 enum class Disturbance {
-  resistance_front,   ///< [N] force -d along t at the front contact point (docs/model.md sec. 8.1)
-  resistance_rear,    ///< [N] the same at the rear contact point
-  resistance_total,   ///< [N] one force split between the contact points as the static loads
+  resistance_front,   ///< [N] d: a moment -d R_f on the front wheel about its axle, reaction on the ground (docs/model.md sec. 8.1)
+  resistance_rear,    ///< [N] the same on the rear wheel, -d R_r
+  resistance_total,   ///< [N] one d split between the wheels as the static loads: -w_k d R_k on each
   gyro_bias_x, gyro_bias_y, gyro_bias_z,     ///< [rad/s] added to w_x, w_y, w_z (paper set: phi_dot, -, psi_dot)
   accel_bias_x, accel_bias_y, accel_bias_z,  ///< [m/s^2] added to f_x, f_y, f_z (paper set: v_x_dot, v_y_dot, -)
   wheel_scale_front,  ///< [-] relative error s of the front wheel speed: y = (1 + s) theta_f_dot
@@ -77,6 +82,10 @@ struct AugmentedModel {
 /// A: 14 x 14 [1/s]; X: 14 [state units]; y: m [output units]; e: 14 [state unit/s per unit d].
 Eigen::Matrix<double, ix::n, 1> disturbance_state_column(const VehicleParams& p, const ModelConfig& cfg,
                                                          Disturbance kind, const State& X);
+/// The columns e_i of every state of `aug` at X (14 x aug.size(), zero for biases and scale
+/// factors) on a held Model m of (p, cfg): disturbance_state_column's, from one model pass.
+Eigen::Matrix<double, ix::n, Eigen::Dynamic> disturbance_state_columns(const VehicleParams& p, const Model& m,
+                                                                       const Augmentation& aug, const State& X);
 Eigen::VectorXd disturbance_output_column(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set,
                                           const State& X, Disturbance kind, const Eigen::Matrix<double, ix::n, ix::n>& A,
                                           const Eigen::VectorXd& y);
@@ -85,6 +94,11 @@ Eigen::VectorXd disturbance_output_column(const VehicleParams& p, const ModelCon
 int disturbance_channel(const SensorSet& set, Disturbance kind);
 /// True for resistance_front, resistance_rear, resistance_total (a state column e != 0).
 bool is_resistance(Disturbance kind);
+/// sum_i d_i sum_k w_ik R_k [N m] over the resistance states of d (a.size() [their units],
+/// Augmentation order; w_ik the state's shares, 1 on one wheel or the static-load split, R_k the
+/// wheel radii): the resistances' moments on the wheels, -d_i w_ik R_k, total its negative. The
+/// couple they put on the machine (obs::estimate_normal_loads).
+double resistance_moment(const VehicleParams& p, const Augmentation& a, const Eigen::VectorXd& d);
 
 /// Builds the augmented pair from a design's exact linearization. The resistance columns are
 /// exact: the wheel moment enters the speed rows through the mass matrix at the design point and no

@@ -5,14 +5,15 @@
 // Continuous model, x = [X; d], u the 4 inputs [N m], with the ONE definition of each disturbance's
 // effect (disturbance_state_column / disturbance_output_column of augmentation.hpp, the same the
 // Luenberger design linearizes at X*):
-//   X' = h(X, u) + E(X) d + w_X,    E(X) = [e_1(X) .. e_k(X)], e_i = disturbance_state_column(A(X))
+//   X' = h(X, u) + E(X) d + w_X,    E(X) = [e_1(X) .. e_k(X)], e_i = disturbance_state_column(X)
 //   d_i' = lambda_i d_i + w_i,      lambda_i = -1 / tau_i (Gauss-Markov) or 0 (random walk)
 //   y = g(X, h(X, u) + E(X) d) + sum_{i not resistance} f_i(X) d_i + v
 // with f_i = 1 on a bias's channel and y_i(X) on a scale factor's (y_i (1 + s), exact), w ~ white of
 // intensity blkdiag(Q, diag(q_i)) (Q of the Kalman weights, q_i = the augmentation's
 // process_weight: for the filters a physical intensity, data/augmentation/kalman_imu_bias.toml),
-// v as the base model. A resistance is exact in the state equation (the speed rows of h are affine
-// in the slip force it opposes) and enters y through X_dot.
+// v as the base model. A resistance (a moment -d R_k on wheel k about its axle) is exact in the
+// state equation (the speed rows of h are affine in a wheel moment, with M and the moment's
+// generalized direction G_M functions of q only) and enters y through X_dot.
 // Sampling (dt, u held):
 //  - no resistance state (E = 0): the blocks decouple exactly: the base model's exact-ZOH step,
 //    Phi and Qd for X (JourdainKalmanModel, sec. 10.6), and per d_i the scalar exact step
@@ -21,8 +22,8 @@
 //  - with a resistance state: the augmented linearization A_a = [[A, E], [0, diag(lambda)]] at x,
 //    f(x) = x + Gamma_a a(x) (the exact ZOH step of the linearization, as the base model), Phi_a =
 //    e^{A_a dt}, Qd_a by Van Loan, on dense (14 + k)-size matrices (linear/discretize.hpp).
-//    Its Jacobian Phi_a omits the term d dE/dX (second order: the change of a force's lever with
-//    the state times the resistance).
+//    Its Jacobian Phi_a omits the term d dE/dX (second order: the change of the wheel moment's
+//    generalized direction and of M^-1 with the state, times the resistance).
 // Output Jacobian C_a = [dg/dX (scale rows times 1 + s), F], F_i = f_i or dg/dX_dot e_i for a
 // resistance (omitting d dE/dX as above). At X*, u*, d = 0 the linearization (A_a, C_a) is exactly
 // augment()'s pair (kalman_augmented_model_test).

@@ -24,11 +24,12 @@ struct NormalLoads {
   double a_x = 0.0;   ///< [m/s^2] longitudinal acceleration of the machine used
 };
 
-/// X_hat: 14 states (eq. (3e) order); resistance [N]: the estimated total longitudinal
-/// resistance (sum of the augmented resistance states, each a moment -d R on its wheel, 0 without
-/// them); it and the vehicle file's own rolling-resistance moments -f_r F_z R (static loads) enter
-/// as a couple on the machine, the ground forces being the tyre states (docs/observer.md sec. 12).
-NormalLoads estimate_normal_loads(const VehicleParams& p, const State& X_hat, double resistance,
+/// X_hat: 14 states (eq. (3e) order); resistance_moment [N m]: sum d_k R_k of the augmented
+/// resistance states, each a moment -d_k R_k on its wheel (obs::resistance_moment, augmentation.hpp;
+/// 0 without them); their moments and the vehicle file's own rolling-resistance moments
+/// (static_rolling_couple, load_transfer.hpp) enter as a couple on the machine, the ground forces
+/// being the tyre states (docs/observer.md sec. 12).
+NormalLoads estimate_normal_loads(const VehicleParams& p, const State& X_hat, double resistance_moment,
                                   const AeroLoadParams& aero = {});
 
 }  // namespace moto::obs
