@@ -3,6 +3,7 @@
 
 #include <cmath>
 
+#include "moto/estimator/dual.hpp"
 #include "moto/estimator/dynamics/load_transfer.hpp"
 #include "moto/estimator/dynamics/model.hpp"
 #include "moto/estimator/dynamics/model_data.hpp"
@@ -25,22 +26,17 @@ template <class T> void forward_speed(const ModelConfig& cfg, const StateT<T>& X
 }
 
 /// M_y of load_transfer.hpp at X [N m] (static_rolling_couple: the model's couple, eq. (10) loads,
-/// Omega = thf_dot, thr_dot) and its rate along X_dot [N m/s]: per wheel
-/// dM/dOmega = -f_r F_z^s R (R / v_s) (1 - tanh^2(Omega R / v_s)) times Omega'.
+/// Omega = thf_dot, thr_dot) and its rate along X_dot [N m/s]: the same law differentiated in one
+/// forward-mode direction (Omega_f', Omega_r'), so the rate cannot drift from the law.
 template <class T>
 void rolling_couple(const VehicleParams& p, const StaticLoads& s, const StateT<T>& X, const StateT<T>& Xd, T& M, T& M_dot) {
-  using std::tanh;
-  M = static_rolling_couple<T>(p, s, X(ix::thf_dot), X(ix::thr_dot));
-  M_dot = T(0.0);
-  const double Fz[2] = {s.F_fz, s.F_rz};
-  const WheelParams* wheel[2] = {&p.front_wheel, &p.rear_wheel};
-  const int spin[2] = {ix::thf_dot, ix::thr_dot};
-  for (int w = 0; w < 2; ++w) {
-    const WheelParams& wp = *wheel[w];
-    const double k = wp.radius / wp.rolling_sign_speed;  // [s] d(Omega R / v_s)/dOmega
-    const T t = tanh(X(spin[w]) * k);
-    M_dot = M_dot - (wp.rolling_resistance * Fz[w] * wp.radius * k) * (T(1.0) - t * t) * Xd(spin[w]);
-  }
+  using D = Dual<T, 1>;
+  D Omega_f(X(ix::thf_dot)), Omega_r(X(ix::thr_dot));
+  Omega_f.d[0] = Xd(ix::thf_dot);
+  Omega_r.d[0] = Xd(ix::thr_dot);
+  const D couple = static_rolling_couple<D>(p, s, Omega_f, Omega_r);
+  M = couple.v;
+  M_dot = couple.d[0];
 }
 }  // namespace
 

@@ -150,8 +150,12 @@ BOOST_AUTO_TEST_CASE(theta_dot_is_the_rate_of_theta_along_the_state_derivative) 
   for (const Formulation f : {Formulation::body, Formulation::inertial}) {
     ModelConfig cfg = pitched();
     cfg.formulation = f;
-    for (int i = 0; i < 20; ++i) {
-      const State X = smp.state();
+    for (int i = 0; i < 21; ++i) {
+      State X = smp.state();
+      if (i == 20) {  // slow rolling, Omega R = 0.5 v_s: the couple's rate (tanh' = 0.79) counts
+        X(ix::thf_dot) = 0.5 * p.front_wheel.rolling_sign_speed / p.front_wheel.radius;
+        X(ix::thr_dot) = 0.5 * p.rear_wheel.rolling_sign_speed / p.rear_wheel.radius;
+      }
       const State Xd = h<double>(p, cfg, X, smp.input());
       const double e = 1e-5;
       const auto theta_at = [&](double t) { return suspension_pitch<double>(p, cfg, State(X + t * Xd), Xd).theta; };
