@@ -47,6 +47,17 @@ message(STATUS "moto Python module: ${MOTO_PYTHON_DIR} (PYTHONPATH=${PROJECT_BIN
 
 if(MOTO_BUILD_TESTS)
   set(_moto_py_env "PYTHONPATH=${PROJECT_BINARY_DIR}/python" "MOTO_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  # Sanitizer builds (CMakePresets.json "sanitize"): the interpreter is not instrumented, so the
+  # ASan runtime must be loaded before it, with libstdc++ (ASan intercepts __cxa_throw and finds
+  # the real one only if libstdc++ is already loaded). CPython does not free all of its memory at
+  # exit, so leak checking stays with the C++ tests.
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so OUTPUT_VARIABLE _moto_asan
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE _moto_stdcxx
+                    OUTPUT_STRIP_TRAILING_WHITESPACE)
+    list(APPEND _moto_py_env "LD_PRELOAD=${_moto_asan} ${_moto_stdcxx}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
+  endif()
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE _moto_pytest OUTPUT_QUIET ERROR_QUIET)
   if(_moto_pytest EQUAL 0)
     add_test(NAME python_module

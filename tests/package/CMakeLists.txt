@@ -5,6 +5,8 @@ add_test(NAME package_consumer
                  -DCONSUMER_DIR=${CMAKE_CURRENT_SOURCE_DIR}/consumer
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
                  -DCXX_LAUNCHER=${CMAKE_CXX_COMPILER_LAUNCHER}
+                 "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+                 "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_package_test.cmake)
 # Installing needs the libraries built (ctest runs after the build). Serial: it compiles a
 # project of its own; about 15 s on one core.

@@ -1,6 +1,7 @@
 # cmake -P script behind the `package_consumer` test: install the build tree into a fresh temporary
 # prefix, then configure, build and run tests/package/consumer against that prefix only.
-# Inputs (-D): MOTO_BUILD_DIR, CONSUMER_DIR, WORK_DIR, [CXX_LAUNCHER].
+# Inputs (-D): MOTO_BUILD_DIR, CONSUMER_DIR, WORK_DIR, [CXX_LAUNCHER], [CONSUMER_CXX_FLAGS],
+# [CONSUMER_LINKER_FLAGS] (the build's own: a consumer of a sanitizer build must link the runtimes).
 foreach(v MOTO_BUILD_DIR CONSUMER_DIR WORK_DIR)
   if(NOT DEFINED ${v})
     message(FATAL_ERROR "run_package_test.cmake: -D${v}=... is required")
@@ -34,6 +35,7 @@ if(CXX_LAUNCHER)
 endif()
 # CMAKE_PREFIX_PATH names only the temporary prefix (the system keeps Eigen, Boost, toml++, json).
 run("configure consumer" ${CMAKE_COMMAND} -S ${CONSUMER_DIR} -B ${WORK_DIR}/build -DCMAKE_BUILD_TYPE=Release
-    -DCMAKE_PREFIX_PATH=${prefix} -Dmoto_DIR=${config_dir} ${launcher})
+    -DCMAKE_PREFIX_PATH=${prefix} -Dmoto_DIR=${config_dir} ${launcher}
+    "-DCMAKE_CXX_FLAGS=${CONSUMER_CXX_FLAGS}" "-DCMAKE_EXE_LINKER_FLAGS=${CONSUMER_LINKER_FLAGS}")
 run("build consumer" ${CMAKE_COMMAND} --build ${WORK_DIR}/build)
 run("run consumer" ${WORK_DIR}/build/consumer)

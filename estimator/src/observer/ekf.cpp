@@ -19,6 +19,12 @@ ExtendedKalmanFilter::ExtendedKalmanFilter(std::shared_ptr<const KalmanModel> mo
     : model_(std::move(model)) {
   if (!model_) throw std::invalid_argument("ExtendedKalmanFilter: null model");
   reset(x0, P0);
+  // Eigen's LLT leaves its status word unset until the first compute(), and copying or moving a
+  // filter copies it (undefined: UBSan reports an invalid enum load). Factor identities once so
+  // both factors are defined, and sized, from construction on.
+  const Eigen::Index n = x_.size(), m = model_->measurement_covariance().rows();
+  llt_S_.compute(Eigen::MatrixXd::Identity(m, m));
+  llt_P_.compute(Eigen::MatrixXd::Identity(n, n));
 }
 
 void ExtendedKalmanFilter::reset(const Eigen::VectorXd& x0, const Eigen::MatrixXd& P0) {

@@ -25,6 +25,27 @@ BOOST_AUTO_TEST_CASE(ekf_is_the_kalman_filter_on_the_jourdain_linearization) {
   test::check_linear_case<Ekf>(test::jourdain_linear_model(true), 2000, true, 13);
 }
 
+BOOST_AUTO_TEST_CASE(ekf_copied_or_moved_before_its_first_step_is_the_same_filter) {
+  // The runtimes move a freshly built filter into its observer (kalman_observer.cpp); a copy or a
+  // move must carry every member defined (the sanitizer build checks the factors' status words)
+  // and give the very same estimates: same operations on the same numbers, so bit-identical.
+  const auto model = std::make_shared<const obs::LinearKalmanModel>(test::small_linear_model());
+  const Eigen::VectorXd x0 = Eigen::VectorXd::Zero(3);
+  const Eigen::MatrixXd P0 = Eigen::MatrixXd::Identity(3, 3);
+  Ekf original(model, x0, P0);
+  Ekf copied(original);
+  Ekf moved(std::move(copied));
+  Ekf fresh(model, x0, P0);
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::VectorXd u = Eigen::VectorXd::Constant(1, std::sin(0.7 * k));
+    const Eigen::VectorXd y = Eigen::Vector2d(std::cos(0.3 * k), 0.5 * std::sin(0.2 * k));
+    moved.step(u, y);
+    fresh.step(u, y);
+  }
+  BOOST_CHECK(moved.estimate() == fresh.estimate());
+  BOOST_CHECK(moved.covariance() == fresh.covariance());
+}
+
 BOOST_AUTO_TEST_CASE(ekf_covariance_spd_over_a_long_noisy_run) { test::check_long_run<Ekf>(21); }
 
 BOOST_AUTO_TEST_CASE(ekf_consistent_in_straight_running) { test::check_straight_running<Ekf>(31); }
