@@ -115,7 +115,10 @@ DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
     r.cpu_seconds.push_back(est[i].cpu_seconds);
     r.lean_error_max.push_back(lean_error_max(est[i].X_hat, X_true, t, sh.opt->arm_time, t_stop));
   }
-  traces[n_obs] = monitor_pass(m, X_true, imu_samples(sh.imu, y));
+  // The truth-state column: the plant's states, clean IMU and the plant's own tyre loads, slips
+  // and camber (a perfect estimator's), not the thin-disc model's reading of the truth states.
+  const std::vector<TyreReading> tyres = plant_tyres(rec);
+  traces[n_obs] = monitor_pass(m, X_true, imu_samples(sh.imu, y), &tyres);
   r.ideal = judge(traces[n_obs], t, r.truth, sh.opt->arm_time);
   std::vector<NamedPass> passes;
   for (std::size_t i = 0; i < n_obs; ++i) passes.push_back({suite::to_string(sh.settings[i]), &est[i].X_hat, &traces[i]});

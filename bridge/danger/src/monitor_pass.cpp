@@ -21,18 +21,41 @@ ImuSample imu_of(const SensorSet& set, const Eigen::VectorXd& y) {
   return s;
 }
 
-MonitorTrace monitor_pass(const DangerModel& m, const std::vector<State>& X, const std::vector<ImuSample>& imu) {
-  if (X.size() != imu.size()) throw std::invalid_argument("monitor_pass: state and IMU sequences differ in length");
+MonitorTrace monitor_pass(const DangerModel& m, const std::vector<State>& X, const std::vector<ImuSample>& imu,
+                          const std::vector<TyreReading>* tyres) {
+  if (X.size() != imu.size() || (tyres && tyres->size() != X.size()))
+    throw std::invalid_argument("monitor_pass: state, IMU and tyre sequences differ in length");
   DangerData dd(m);
   MonitorTrace tr;
   tr.indicators.reserve(X.size());
   tr.warnings.reserve(X.size());
   for (std::size_t k = 0; k < X.size(); ++k) {
-    danger_step(m, dd, X[k], imu[k]);
+    if (tyres)
+      danger_step(m, dd, X[k], imu[k], (*tyres)[k]);
+    else
+      danger_step(m, dd, X[k], imu[k]);
     tr.indicators.push_back(dd.ind);
     tr.warnings.push_back(dd.warning);
   }
   return tr;
+}
+
+std::vector<TyreReading> plant_tyres(const runs::RunRecord& rec) {
+  std::vector<TyreReading> v;
+  v.reserve(rec.samples.size());
+  for (const runs::Sample& s : rec.samples) {
+    if (s.extras.size() < runs::icontact::n)
+      throw std::invalid_argument("plant_tyres: the record has no contact columns");
+    TyreReading r;
+    for (int w = 0; w < 2; ++w) {  // front, rear
+      r.Fz[w] = s.extras(runs::icontact::F_fz + w);
+      r.kappa[w] = s.extras(runs::icontact::kappa_f + w);
+      r.beta[w] = s.extras(runs::icontact::beta_f + w);
+      r.gamma[w] = s.extras(runs::icontact::gamma_f + w);
+    }
+    v.push_back(r);
+  }
+  return v;
 }
 
 namespace {

@@ -47,37 +47,50 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   in.diverging = in.rolling && in.roll_imbalance >= t.roll_imbalance;
 }
 
-/// docs/danger.md, "Indicators": loads, utilisation, grip deficit, steady-turn lean, divergence.
-void indicators(const DangerModel& m, DangerData& dd, const State& X, const ImuSample& imu) {
-  DangerIndicators& in = dd.ind;
-  const DangerThresholds& t = m.thr;
-  roll_indicators(m, dd, X, imu);  // the lean first: the load factor needs it
+/// docs/danger.md, "Indicators": the monitor's own reading of the tyres at an estimate — loads
+/// from the IMU's vertical specific force and longitudinal load transfer, slips from the
+/// estimator's contact kinematics (docs/model.md sec. 8). roll_indicators must have run (the lean).
+TyreReading estimated_tyres(const DangerModel& m, DangerData& dd, const State& X, const ImuSample& imu) {
+  TyreReading r;
   // Total load m f_v from the vertical specific force f_v = f_y sin(phi) + f_z cos(phi) (rear-body
   // axes rolled by phi, small pitch), shared as the eq. (10) loads, plus the longitudinal load
   // transfer m h a_x / L (a_x ~ f_x at small pitch).
-  const double phi = in.phi;
+  const double phi = dd.ind.phi;
   const double n = std::clamp((imu.f_S.y() * std::sin(phi) + imu.f_S.z() * std::cos(phi)) / m.g, 0.0, 3.0);
   const double dF = m.model.loads.m * m.model.loads.h_m * imu.f_S.x() / m.wheelbase;
-  in.Fz = {std::max(0.0, n * m.model.loads.F_fz - dF), std::max(0.0, n * m.model.loads.F_rz + dF)};
-  // Slips at the estimate: kinematics and tyre stage of the estimator's model (docs/model.md sec. 8).
+  r.Fz = {std::max(0.0, n * m.model.loads.F_fz - dF), std::max(0.0, n * m.model.loads.F_rz + dF)};
   dd.d.Q_a.setZero();
   compute_kinematics<double>(m.model, dd.d, coordinates_of<double>(X, 0.0, 0.0), X.segment<7>(ix::v0));
   compute_tyre_forces<double>(m.model, dd.d, X.segment<4>(ix::F_fx));
+  for (int k = 0; k < 2; ++k) {
+    const TyreState<double>& ts = dd.d.tyre[k];
+    r.kappa[k] = ts.kappa;
+    r.beta[k] = ts.beta;
+    r.gamma[k] = ts.gamma;
+  }
+  return r;
+}
+
+/// docs/danger.md, "Indicators": utilisation, grip deficit, past the peak and saturation of each
+/// tyre from its reading and X's relaxed forces.
+void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const TyreReading& r) {
+  DangerIndicators& in = dd.ind;
+  const DangerThresholds& t = m.thr;
+  in.Fz = r.Fz;
   for (int k = 0; k < 2; ++k) {
     const double Fz = std::max(in.Fz[k], 1.0);  // [N] floor: the ratios stay finite when a wheel lifts
     const Eigen::Vector2d D = peaks(m.wheel[k].mfmc, Fz, t.mu_nominal);
     const double Fx = X(ix::F_fx + k), Fy = X(ix::F_fy + k);
     in.utilisation[k] = std::hypot(Fx / D.x(), Fy / D.y());
-    const TyreState<double>& ts = dd.d.tyre[k];
-    const TyreForce<double> law = steady_state_force<double>(m.wheel[k], TyreLaw::mfmc, true, Fz, ts.kappa, ts.beta,
-                                                             ts.gamma);
+    const TyreForce<double> law =
+        steady_state_force<double>(m.wheel[k], TyreLaw::mfmc, true, Fz, r.kappa[k], r.beta[k], r.gamma[k]);
     const Eigen::Vector2d D1 = peaks(m.wheel[k].mfmc, Fz, 1.0);  // the law's own road
     in.grip_deficit[k] = std::hypot(law.Fx / D1.x(), law.Fy / D1.y()) - std::hypot(Fx / D1.x(), Fy / D1.y());
     // The deficit compares the steady-state law with the relaxed force: it means lost grip only
     // when the relaxation lag sigma_y / |v_x| is short against the motion (at walking pace a
     // fast-growing camber force lags its law by a large part of it: docs/danger.md, "Indicators").
     in.deficit_valid = m.wheel[k].sigma_y <= t.deficit_max_lag * std::abs(X(ix::v_x));
-    in.past_peak[k] = past_peak(m.wheel[k], Fz, law, ts.kappa, ts.beta, ts.gamma, t.peak_slip_step);
+    in.past_peak[k] = past_peak(m.wheel[k], Fz, law, r.kappa[k], r.beta[k], r.gamma[k], t.peak_slip_step);
     // A wheel below lift_fraction of its static load is lifting (a stoppie, a wheelie), not sliding:
     // its force ratios divide by a vanishing load.
     const double F_static = k == 0 ? m.model.loads.F_fz : m.model.loads.F_rz;
@@ -87,32 +100,8 @@ void indicators(const DangerModel& m, DangerData& dd, const State& X, const ImuS
   }
 }
 
-}  // namespace
-
-DangerModel::DangerModel(const VehicleParams& p, const DangerThresholds& thr_, double sample_rate_hz)
-    : model(p, ModelConfig{}), wheel{{p.front_wheel, p.rear_wheel}}, thr(thr_), dt(1.0 / sample_rate_hz),
-      wheelbase(p.l_f + p.l_r), g(p.g) {}
-
-DangerData::DangerData(const DangerModel& m) { reset(m); }
-
-void DangerData::reset(const DangerModel& m) {
-  d.want_force_directions = false;  // the monitor reads slips and forces only
-  for (WarningLatch& l : latch) {
-    l.on_samples = samples_of(&l == &latch[kFall] ? m.thr.fall_latency : m.thr.latency, m.dt);
-    l.off_samples = samples_of(m.thr.release, m.dt);
-    l.reset();
-  }
-  since_saturation = {1e9, 1e9};
-  slide_time = {0.0, 0.0};
-  rear_alone = false;
-  saturation_side = 0;
-  phi_c = 0.0;
-  warning = {};
-  ind = DangerIndicators{};
-}
-
-void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu) {
-  indicators(m, dd, X_hat, imu);
+/// docs/danger.md, "Warnings": saturation memory, the three conditions and their latches.
+void warnings(const DangerModel& m, DangerData& dd) {
   const DangerIndicators& in = dd.ind;
   const DangerThresholds& t = m.thr;
   for (int k = 0; k < 2; ++k) {
@@ -154,6 +143,43 @@ void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const
   const bool cond[kNumWarnings] = {lowside && !highside, highside, fall};
   const bool any = dd.warning[kLowside] || dd.warning[kHighside] || dd.warning[kFall];
   for (int w = 0; w < kNumWarnings; ++w) dd.warning[w] = dd.latch[w].update(cond[w] && (!any || dd.warning[w]));
+}
+
+}  // namespace
+
+DangerModel::DangerModel(const VehicleParams& p, const DangerThresholds& thr_, double sample_rate_hz)
+    : model(p, ModelConfig{}), wheel{{p.front_wheel, p.rear_wheel}}, thr(thr_), dt(1.0 / sample_rate_hz),
+      wheelbase(p.l_f + p.l_r), g(p.g) {}
+
+DangerData::DangerData(const DangerModel& m) { reset(m); }
+
+void DangerData::reset(const DangerModel& m) {
+  d.want_force_directions = false;  // the monitor reads slips and forces only
+  for (WarningLatch& l : latch) {
+    l.on_samples = samples_of(&l == &latch[kFall] ? m.thr.fall_latency : m.thr.latency, m.dt);
+    l.off_samples = samples_of(m.thr.release, m.dt);
+    l.reset();
+  }
+  since_saturation = {1e9, 1e9};
+  slide_time = {0.0, 0.0};
+  rear_alone = false;
+  saturation_side = 0;
+  phi_c = 0.0;
+  warning = {};
+  ind = DangerIndicators{};
+}
+
+void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu) {
+  roll_indicators(m, dd, X_hat, imu);  // the lean first: the load factor needs it
+  tyre_indicators(m, dd, X_hat, estimated_tyres(m, dd, X_hat, imu));
+  warnings(m, dd);
+}
+
+void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu,
+                 const TyreReading& tyres) {
+  roll_indicators(m, dd, X_hat, imu);
+  tyre_indicators(m, dd, X_hat, tyres);
+  warnings(m, dd);
 }
 
 }  // namespace moto::danger

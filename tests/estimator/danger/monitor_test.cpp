@@ -115,6 +115,53 @@ BOOST_AUTO_TEST_CASE(grip_deficit_is_zero_on_the_law_and_scales_with_the_force) 
   }
 }
 
+BOOST_AUTO_TEST_CASE(given_tyre_reading_replaces_the_monitors_own) {
+  // danger_step with a TyreReading (the truth-state column: the plant's loads, slips and camber)
+  // judges those instead of the IMU loads and the model's slips: given its own reading it is the
+  // same step; given other loads and slips, utilisation and deficit follow them by hand.
+  const VehicleParams& p = test::gsxr1000();
+  const DangerModel m(p, DangerThresholds{}, kRate);
+  State X = straight(25.0);
+  X(ix::phi) = -0.4;
+  X(ix::v_y) = -0.3;
+  X(ix::F_fy) = -900.0;  // N: lateral forces, a drive force on the rear
+  X(ix::F_ry) = -700.0;
+  X(ix::F_rx) = 300.0;
+  ImuSample imu;
+  imu.f_S << 1.0, p.g * std::sin(-0.4), p.g * std::cos(-0.4) + 2.0;  // m/s^2: load factor > 1, transfer
+  DangerData own(m), given(m);
+  own.phi_c = given.phi_c = -0.4;
+  danger_step(m, own, X, imu);
+  TyreReading r;
+  r.Fz = own.ind.Fz;
+  for (int k = 0; k < 2; ++k) {
+    r.kappa[k] = own.d.tyre[k].kappa;
+    r.beta[k] = own.d.tyre[k].beta;
+    r.gamma[k] = own.d.tyre[k].gamma;
+  }
+  danger_step(m, given, X, imu, r);
+  for (int k = 0; k < 2; ++k) {
+    BOOST_TEST(given.ind.utilisation[k] == own.ind.utilisation[k]);  // the same operations: bit-identical
+    BOOST_TEST(given.ind.grip_deficit[k] == own.ind.grip_deficit[k]);
+  }
+  // Other loads and slips (a drive slip of 0.1 on the rear, a camber of 0.5 rad): by hand.
+  r.Fz = {1500.0, 1800.0};
+  r.kappa[1] = 0.1;
+  r.gamma = {-0.5, -0.5};
+  danger_step(m, given, X, imu, r);
+  for (int k = 0; k < 2; ++k) {
+    const WheelParams& w = k == 0 ? p.front_wheel : p.rear_wheel;
+    const double Dx = peak_x(w.mfmc, r.Fz[k]), Dy = peak_y(w.mfmc, r.Fz[k]);
+    const TyreForce<double> f =
+        steady_state_force<double>(w, TyreLaw::mfmc, true, r.Fz[k], r.kappa[k], r.beta[k], r.gamma[k]);
+    const double Fx = X(ix::F_fx + k), Fy = X(ix::F_fy + k);
+    BOOST_TEST(given.ind.Fz[k] == r.Fz[k]);
+    BOOST_TEST(std::abs(given.ind.utilisation[k] - std::hypot(Fx / Dx, Fy / Dy)) < kTol);
+    BOOST_TEST(std::abs(given.ind.grip_deficit[k] - (std::hypot(f.Fx / Dx, f.Fy / Dy) - std::hypot(Fx / Dx, Fy / Dy))) <
+               kTol);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(roll_indicators_by_hand) {
   const VehicleParams& p = test::gsxr1000();
   const DangerThresholds thr;

@@ -11,6 +11,7 @@
 #include "moto/danger/event_truth.hpp"
 #include "moto/estimator/danger/monitor.hpp"
 #include "moto/estimator/sensors.hpp"
+#include "moto/runs/run_record.hpp"
 
 namespace moto::danger {
 
@@ -33,8 +34,14 @@ struct Detection {
 /// The IMU part of a measurement row of `set` (channels f_x..w_z by name; absent ones stay zero).
 ImuSample imu_of(const SensorSet& set, const Eigen::VectorXd& y);
 
-/// Steps a fresh monitor over X[k], imu[k] (same length as t) and judges it against `truth`.
-MonitorTrace monitor_pass(const DangerModel& m, const std::vector<State>& X, const std::vector<ImuSample>& imu);
+/// Steps a fresh monitor over X[k], imu[k] (same length as t); with `tyres` (same length), each
+/// sample's tyre loads, slips and camber are tyres[k] instead of the monitor's own reading.
+MonitorTrace monitor_pass(const DangerModel& m, const std::vector<State>& X, const std::vector<ImuSample>& imu,
+                          const std::vector<TyreReading>* tyres = nullptr);
+/// The plant's own tyre quantities of each sample of a record with the contact columns
+/// (runs::icontact: loads, slips, camber; run_record.hpp): what a perfect estimator would give.
+std::vector<TyreReading> plant_tyres(const runs::RunRecord& rec);
+/// Judges a pass against `truth` (t: the sample times [s]).
 Detection judge(const MonitorTrace& tr, const std::vector<double>& t, const EventTruth& truth, double arm_time);
 
 }  // namespace moto::danger

@@ -24,6 +24,17 @@ struct ImuSample {
   Eigen::Vector3d w_S = Eigen::Vector3d::Zero();  ///< [rad/s] angular rate
 };
 
+/// The tyre quantities the monitor judges, per tyre (front 0, rear 1). From an estimate they are
+/// the monitor's own (normal loads from the IMU, slips from the estimator's contact kinematics);
+/// a perfect estimator would give the plant's own (the truth log's loads, slips and camber:
+/// docs/danger.md, "Benchmark", the truth-state column).
+struct TyreReading {
+  std::array<double, 2> Fz{};     ///< [N] normal loads
+  std::array<double, 2> kappa{};  ///< [-] longitudinal slips
+  std::array<double, 2> beta{};   ///< [rad] lateral slips
+  std::array<double, 2> gamma{};  ///< [rad] cambers
+};
+
 enum Warning : int { kLowside = 0, kHighside = 1, kFall = 2, kNumWarnings = 3 };
 
 /// Constants of the monitor (built once).
@@ -74,7 +85,12 @@ struct DangerData {
   void reset(const DangerModel& m);
 };
 
-/// One sample: indicators (docs/danger.md, "Indicators"), conditions and latches ("Warnings").
+/// One sample: indicators (docs/danger.md, "Indicators"), conditions and latches ("Warnings"). The
+/// tyres' loads come from the IMU and their slips from the estimator's kinematics at X_hat.
 void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu);
+/// The same with the tyres' loads, slips and camber given (`tyres`, e.g. the plant's truth); the
+/// forces are X_hat's relaxed forces F_fx..F_ry, the lean and speed X_hat's.
+void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu,
+                 const TyreReading& tyres);
 
 }  // namespace moto::danger
