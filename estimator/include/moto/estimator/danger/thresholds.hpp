@@ -7,7 +7,7 @@ namespace moto::danger {
 
 struct DangerThresholds {
   double mu_nominal = 1.0;       ///< [-] road friction factor the utilisation is judged against (1: the tyre data's road)
-  double utilisation_sat = 1.1;  ///< [-] combined friction utilisation at which a tyre counts as saturated (1 + load-estimate error)
+  double utilisation_sat = 1.25;  ///< [-] combined friction utilisation at which a tyre counts as saturated (1 + load-estimate error)
   double deficit_sat = 0.25;     ///< [-] grip deficit (law force at the estimated slips minus the estimate, / peak) of a sliding tyre
   double deficit_max_lag = 0.03;  ///< [s] the grip deficit counts only while the relaxation lag sigma_y / |v_x| is within this
   double lift_fraction = 0.15;    ///< [-] a wheel below this fraction of its static load is lifting, never saturated
@@ -23,7 +23,7 @@ struct DangerThresholds {
   double rear_slide_lowside = 0.3;  ///< [s] a rear slide this long no longer recovers into a highside: its inward roll is a lowside
   double common_slide = 0.1;     ///< [s] a front saturating this soon after a rear slide's onset makes both tyres slide: a lowside
   double latency = 0.02;         ///< [s] a saturation condition must hold this long before its warning is raised
-  double fall_latency = 0.1;     ///< [s] a divergence without saturation must hold this long (counter-steer transients are shorter)
+  double fall_latency = 0.15;    ///< [s] a divergence without saturation must hold this long (counter-steer transients are shorter)
   double release = 0.5;          ///< [s] a raised warning stays until its condition has been false this long
 };
 
