@@ -36,8 +36,9 @@ moto::danger::DangerOptions options(const fs::path& out) {
   o.kalman_weights = moto::test::source_path("data/danger/kalman.toml");
   o.observers = {"imu", "ekf", "ukf"};
   o.thresholds = moto::test::source_path("data/danger/thresholds.toml");
-  // A fall, a safe run the Kalman filters warn on (the 0.9 g braking: lean lost under the brake
-  // step, docs/danger.md) and a safe run without any warning: every branch of the figure set.
+  // A fall, a safe run a pass warns on (the 0.9 g braking: the UKF at the brake release, its lean
+  // lost under the brake step, docs/danger.md "Thresholds on the corrected plant") and a safe run
+  // without any warning: every branch of the figure set.
   o.only = {"fall_capsize_10kph", "safe_brake_09g_100kph", "safe_patch_upright_80kph"};
   o.out_dir = out.string();
   return o;
