@@ -59,3 +59,40 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
     }
   }
 }
+
+BOOST_AUTO_TEST_CASE(patch_highside_slides_the_rear_on_the_patch_and_regrips_on_dry_road) {
+  // highside_patch_rear_brake_60kph (docs/danger.md, "Scenario library"): a light rear brake locks
+  // the rear on a 2 m patch of lambda_mu 0.2; on the dry road beyond it the rear regains its grip
+  // with a large slip angle and the machine falls to the outside.
+  const rider::Scenario s =
+      rider::load_scenario(test::source_path("scenarios/danger/highside_patch_rear_brake_60kph.toml"));
+  runs::RealisticSettings st;
+  st.settle_time = runs::kRealisticSettleTime;
+  const runs::RunRecord rec = runs::RealisticPlant(st).run(s, {});
+  const danger::EventTruth e = danger::event_truth(rec, s.vehicle);
+  BOOST_REQUIRE(e.label == danger::EventClass::highside);
+  int c_mu_r = -1;
+  for (std::size_t i = 0; i < rec.extra_columns.size(); ++i)
+    if (rec.extra_columns[i].name == "road_mu_r") c_mu_r = static_cast<int>(i);
+  BOOST_REQUIRE(c_mu_r >= 0);
+  const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;  // lateral peak factor of the dry road
+  const double mu_patch = s.road.patches.at(0).friction;
+  bool on_patch = false, rear_slid_on_patch = false, left_patch = false;
+  double regrip = 0.0;  // largest |F_ry| / (mu_patch pdy1 F_rz) beyond the patch
+  for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
+    const runs::Sample& x = rec.samples[k];
+    const double mu = x.extras(c_mu_r), Fz = x.extras(runs::icontact::F_rz);
+    if (mu < 1.0) on_patch = true;
+    if (mu <= mu_patch + 1e-9) rear_slid_on_patch = rear_slid_on_patch || e.saturated_r[k];
+    left_patch = left_patch || (on_patch && mu == 1.0);
+    // Loaded samples only (F_rz above 500 N, 40 % of the rear's 1.27 kN in the turn): near a lift-off the
+    // relaxed force over a vanishing load is no measure of grip.
+    if (left_patch && Fz > 500.0) regrip = std::max(regrip, std::abs(x.Z[ix::F_ry]) / (mu_patch * pdy1 * Fz));
+  }
+  BOOST_TEST(rear_slid_on_patch);  // the rear at or past its peak on the patch
+  // Grip regained on the dry road: beyond the patch the rear carries more lateral force than the
+  // patch's friction could at the same load (the patch's peak mu_patch pdy1 F_rz) — by a factor of
+  // 2 at least, clear of the relaxation and the transition.
+  BOOST_TEST_MESSAGE("rear lateral force beyond the patch: up to " << regrip << " times the patch's peak");
+  BOOST_TEST(regrip > 2.0);
+}
