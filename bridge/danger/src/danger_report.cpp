@@ -142,7 +142,8 @@ std::string danger_report(const DangerResult& r, const DangerOptions& opt) {
   os << "\nWeights: Luenberger designs " << opt.weights << ", Kalman filters' Q and R " << opt.kalman_weights
      << " (docs/danger.md, \"Kalman filters beyond the linear tyre range\"). Warnings before " << opt.arm_time
      << " s ignored (observer convergence from the paper's initial estimate). Truth-state column: the same monitor on "
-        "the plant's truth states and the clean IMU (the best any estimator could do). Thresholds: "
+        "the plant's truth states, the clean IMU and the plant's own tyre loads, slips and camber (the best any "
+        "estimator could do). Thresholds: "
      << opt.thresholds << "; event truth and monitor: docs/danger.md. " << r.runs.size() << " runs on " << r.jobs
      << " threads in " << r.wall_seconds << " s.\n";
   runs_table(os, r);
