@@ -9,12 +9,22 @@
 //  - the thin-disc reading of the same truth states (the estimator's contact kinematics and the
 //    IMU loads) does not meet that bound: the round tyre's smaller rolling radius in a lean reads
 //    as drive slip there (the reason the column takes the plant's slips).
+//  - `moto danger`'s truth-state column (monitor.csv) is that pass, number for number.
 // The run is the tuning split's 35 deg turn (a held-out run is never looked at to build the monitor).
 #define BOOST_TEST_MODULE danger_truth_column_test
 #include <algorithm>
+#include <array>
 #include <boost/test/unit_test.hpp>
 #include <cmath>
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+#include <unistd.h>
+
+#include "moto/danger/danger_bench.hpp"
 #include "moto/danger/event_truth.hpp"
 #include "moto/danger/monitor_pass.hpp"
 #include "moto/danger/thresholds_loader.hpp"
@@ -28,6 +38,14 @@ using namespace moto;
 namespace {
 double peak_x(const MfmcCoeffs& c, double Fz) { return (c.pdx1 + c.pdx2 * (Fz - c.Fz0) / c.Fz0) * Fz; }
 double peak_y(const MfmcCoeffs& c, double Fz) { return c.pdy1 * Fz; }
+
+/// Splits one CSV line at commas.
+std::vector<std::string> fields(const std::string& line) {
+  std::vector<std::string> f;
+  std::istringstream ls(line);
+  for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
+  return f;
+}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(truth_column_reads_the_plant_tyres) {
@@ -91,4 +109,42 @@ BOOST_AUTO_TEST_CASE(truth_column_reads_the_plant_tyres) {
   // The thin-disc reading breaks the bound by a large part of the peak (it would fail the test
   // above): the column must not go back to it.
   BOOST_TEST(excess_thin > 0.1);
+
+  // The benchmark's truth-state column is this pass: its monitor.csv numbers (17 significant digits,
+  // io::format_number, read back exactly) equal the pass's indicators bit for bit.
+  namespace fs = std::filesystem;
+  const fs::path out = fs::temp_directory_path() / ("moto_danger_truth_column_" + std::to_string(::getpid()));
+  danger::DangerOptions o;
+  o.scenario_dir = test::source_path("scenarios/danger");
+  o.imu_sensors = test::source_path("data/sensors/imu.toml");
+  o.weights = test::source_path("data/weights/default.toml");
+  o.kalman_weights = test::source_path("data/danger/kalman.toml");
+  o.thresholds = test::source_path("data/danger/thresholds.toml");
+  o.observers = {"imu"};
+  o.only = {s.name};
+  o.figures = false;
+  o.jobs = 1;
+  o.out_dir = out.string();
+  danger::run_danger(o, nullptr);
+  std::ifstream csv(out / s.name / "monitor.csv");
+  std::string line;
+  std::getline(csv, line);
+  const std::vector<std::string> head = fields(line);
+  std::array<int, 4> col{};  // truth_u_f, truth_u_r, truth_deficit_f, truth_deficit_r
+  const char* names[4] = {"truth_u_f [-]", "truth_u_r [-]", "truth_deficit_f [-]", "truth_deficit_r [-]"};
+  for (int c = 0; c < 4; ++c) {
+    col[c] = static_cast<int>(std::find(head.begin(), head.end(), names[c]) - head.begin());
+    BOOST_REQUIRE_MESSAGE(col[c] < static_cast<int>(head.size()), names[c]);
+  }
+  std::size_t k = 0, differ = 0;
+  for (; std::getline(csv, line); ++k) {
+    BOOST_REQUIRE(k < plant.indicators.size());
+    const std::vector<std::string> f = fields(line);
+    const danger::DangerIndicators& in = plant.indicators[k];
+    const double want[4] = {in.utilisation[0], in.utilisation[1], in.grip_deficit[0], in.grip_deficit[1]};
+    for (int c = 0; c < 4; ++c) differ += std::stod(f[col[c]]) != want[c];
+  }
+  BOOST_TEST(k == plant.indicators.size());
+  BOOST_TEST(differ == 0u);
+  fs::remove_all(out);
 }
