@@ -12,17 +12,18 @@
 //  - `moto danger`'s truth-state column (monitor.csv) is that pass, number for number.
 // The run is the tuning split's 35 deg turn (a held-out run is never looked at to build the monitor).
 #define BOOST_TEST_MODULE danger_truth_column_test
+#include <boost/test/unit_test.hpp>
+
+#include <unistd.h>
+
 #include <algorithm>
 #include <array>
-#include <boost/test/unit_test.hpp>
 #include <cmath>
-
 #include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
-#include <unistd.h>
 
 #include "moto/danger/danger_bench.hpp"
 #include "moto/danger/event_truth.hpp"
