@@ -15,6 +15,7 @@
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/io/path_resolve.hpp"
+#include "moto/io/weights_loader.hpp"
 
 namespace moto::suite {
 
@@ -109,6 +110,14 @@ std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::strin
   return std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_imu);
 }
 
+/// `name` (relative to the repository root) found upwards from the working directory; InputError
+/// naming it and `what` if it is nowhere.
+std::string find_data_file(const char* name, const std::string& what) {
+  const io::PathLookup file = io::find_upwards_from_cwd(name);
+  if (!file.found) throw InputError(name, "", what + " not found in the working directory or any parent");
+  return *file.found;
+}
+
 /// The IMU schedule, the Kalman model and P0 of one vehicle (settings imu, ekf, ukf).
 void design_imu(VehicleDesigns& d, const VehicleParams& p, const SensorSet& imu_set, const std::vector<double>& grid,
                 const obs::DesignWeights& w, const obs::DesignWeights& kalman_w, const obs::DesignOptions& dopt) {
@@ -124,10 +133,7 @@ void design_imu(VehicleDesigns& d, const VehicleParams& p, const SensorSet& imu_
   d.P0 = obs::nominal_state_scale(p).cwiseAbs2().asDiagonal();
   // ekf+aug, ukf+aug: the same model and noise plus the IMU biases, and the same prior rule with
   // each bias's zero-offset bound as its standard deviation (docs/observer.md sec. 10.8).
-  const io::PathLookup file = io::find_upwards_from_cwd(kalman_bias_augmentation_file);
-  if (!file.found)
-    throw InputError(kalman_bias_augmentation_file, "", "Kalman bias augmentation not found in the working directory or any parent");
-  const obs::Augmentation aug = io::load_augmentation(*file.found);
+  const obs::Augmentation aug = io::load_augmentation(find_data_file(kalman_bias_augmentation_file, "Kalman bias augmentation"));
   d.kalman_aug = std::make_shared<const obs::AugmentedJourdainKalmanModel>(p, kalman_cfg, imu_set, kalman_w, aug);
   d.P0_aug = obs::augmented_prior_scale(p, aug).cwiseAbs2().asDiagonal();
 }
@@ -199,6 +205,7 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
   for (double v : opt.schedule_speeds_kph) grid.push_back(units::kph_to_mps(v));
   obs::DesignOptions dopt;
   dopt.rate_hz = 0.0;  // the suite runs the continuous Luenberger observers
+  const obs::DesignWeights w_imu_aug = io::load_weights(find_data_file(imu_aug_weights_file, "imu+aug design weights"));
   for (const auto& s : scenarios) {
     VehicleDesigns& d = out[s.vehicle_file];
     if (d.schedule_paper.designs.empty()) {
@@ -209,7 +216,7 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
       for (double V : grid) {
         const VehicleParams& p = s.nominal_vehicle;
         d.aug_paper.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, paper_set, V, w), paper_aug));
-        d.aug_imu.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, imu_set, V, w), imu_aug));
+        d.aug_imu.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, imu_set, V, w_imu_aug), imu_aug));
       }
     }
     const long key = speed_key(s.estimation.design_speed);
