@@ -5,16 +5,47 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
 #include <unistd.h>
 
 #include "moto/estimator/units.hpp"
 #include "moto/io/realistic_params_loader.hpp"
+#include "moto/io/sensor_loader.hpp"
 #include "moto/suite/paper_suite.hpp"
 #include "test_paths.hpp"
 #include "vehicles.hpp"
 
 using namespace moto;
 namespace fs = std::filesystem;
+
+namespace {
+/// Mean of a truth-log column over the final `window` [s] of the realistic run of straight_80kph.
+double final_window_mean(const std::string& out_dir, const std::string& column, double window) {
+  std::ifstream f(fs::path(out_dir) / "straight_80kph" / "realistic" / "truth.csv");
+  std::string line, cell;
+  BOOST_REQUIRE(std::getline(f, line));
+  int col = -1, i = 0;
+  for (std::stringstream h(line); std::getline(h, cell, ','); ++i)
+    if (cell == column) col = i;
+  BOOST_REQUIRE(col >= 0);
+  std::vector<std::pair<double, double>> rows;  // (t [s], value)
+  while (std::getline(f, line)) {
+    std::stringstream r(line);
+    std::vector<double> v;
+    while (std::getline(r, cell, ',')) v.push_back(std::stod(cell));
+    rows.emplace_back(v.at(0), v.at(static_cast<std::size_t>(col)));
+  }
+  BOOST_REQUIRE(!rows.empty());
+  double sum = 0.0;
+  int n = 0;
+  for (const auto& tv : rows)
+    if (tv.first >= rows.back().first - window) sum += tv.second, ++n;
+  return sum / n;
+}
+}  // namespace
 
 BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
   suite::SuiteOptions o;
@@ -38,6 +69,8 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
   BOOST_REQUIRE_EQUAL(r.scenarios.size(), 1u);
   const VehicleParams& v = test::gsxr1000();
   const sim::RealisticParams p = sim::load_realistic_params(test::source_path("data/vehicles/gsxr1000_realistic.toml"), v);
+  const SensorSet imu = io::load_sensor_set(o.imu_sensors);
+  BOOST_REQUIRE(imu.channels.at(0).channel == Channel::f_x);  // the f_x bias read below
   BOOST_TEST(v.front_wheel.rolling_resistance == 0.0);  // the paper's data set: the model has none
   for (const suite::RunSummary& s : r.scenarios.front().runs) {
     const auto& m = s.metrics;
@@ -79,14 +112,30 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
       BOOST_TEST(std::abs(s.load_static_error(0) / F_fz) < 0.01);
       BOOST_TEST(std::abs(s.load_static_error(1) / F_rz) < 0.01);
     }
-    // imu+aug: the per-axle resistances estimate part of the plant's f_r F_kz (measured 13.7 of 21.4 N
-    // front, 18.3 of 22.8 N rear); they are the same wheel moments, so they take the right sign.
+    // imu+aug: the per-axle resistances are the same wheel moments as the plant's rolling resistance,
+    // so they take its sign and size (measured 19.9 of 21.3 N front, 24.0 of 22.8 N rear; their split
+    // follows the slips read at the model's static loads, below).
     if (s.setting == suite::Setting::imu_aug) {
       for (int k = 0; k < 2; ++k) {
         const double truth = (k == 0 ? p.front_tyre : p.rear_tyre).rolling_resistance * s.load_static_truth(k);
         BOOST_TEST(s.static_disturbances(k) > 0.3 * truth);
-        BOOST_TEST(s.static_disturbances(k) < 1.1 * truth);
+        BOOST_TEST(s.static_disturbances(k) < 1.3 * truth);
       }
+      // The longitudinal specific-force offset (imu_aug.toml's last state) is the accelerometer's
+      // f_x bias plus g sin(pitch) of the plant's rear body (nose up under the drag moment and lift,
+      // 2.0 mrad here). Bound: 5 % of the offset (e^-3 of the b_x-resistance mode left at the centre
+      // of the final window, data/weights/imu_aug.toml) plus 3 sigma of the Cramer-Rao bound of b_x
+      // from 15 s of the imu set's noise (5.3e-4 m/s^2, a perfect model): 3.6e-3 m/s^2 at this
+      // offset (0.0397 m/s^2). Measured 0.0392.
+      const double b_x = imu.channels[0].bias + v.g * std::sin(-final_window_mean(o.out_dir, "pitch [rad]", s.final_window));
+      const double b_hat = s.static_disturbances(s.static_disturbances.size() - 1);
+      BOOST_TEST_MESSAGE("imu+aug: b_x " << b_hat << " m/s^2, f_x bias + g sin(pitch) " << b_x);
+      BOOST_TEST(std::abs(b_hat - b_x) < 0.05 * std::abs(b_x) + 3 * 5.3e-4);
+      // Must: |static error| of F_fx and F_rx < 5 N (measured +1.46 / -1.39 N): with b_x estimated
+      // the sum F_fx + F_rx is exact to the noise; what is left is the split, read from the slips at the
+      // model's static loads while the plant's front carries 72 N less (docs/observer.md sec. 12).
+      BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0);
+      BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0);
     }
   }
   fs::remove_all(o.out_dir);

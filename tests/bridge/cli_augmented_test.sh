@@ -22,7 +22,7 @@ fail() { echo "FAIL: $*" >&2; exit 1; }
 "$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --weights "$src/data/weights/default.toml" \
   --augmentation "$src/data/augmentation/imu_aug.toml" --out "$work/aug.json" > "$work/design.txt"
 grep -q '"format": "moto.augmented_gain"' "$work/aug.json" || fail "aug.json is not an augmented gains JSON"
-grep -q "19 states" "$work/design.txt" || fail "design summary: $(cat "$work/design.txt")"
+grep -q "20 states" "$work/design.txt" || fail "design summary: $(cat "$work/design.txt")"
 
 "$moto" estimate --vehicle "$veh" --observer "$work/aug.json" --log "$log" --out "$work/est.csv" > "$work/est.txt"
 grep -q "augmented 'imu+aug', every logged period is the design's dt; discrete" "$work/est.txt" ||

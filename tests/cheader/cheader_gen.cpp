@@ -3,7 +3,7 @@
 // write_schedule_gain_header) with, for each, a reference run of the C++ runtime on the same
 // sample stream:
 //   bike_gain.h       BIKE   fixed 14-state discrete observer at 80 km/h (obs::DiscreteObserver)
-//   bike_aug.h        AUG    augmented (data/augmentation/imu_aug.toml, 19 states) at 80 km/h
+//   bike_aug.h        AUG    augmented (data/augmentation/imu_aug.toml, 20 states) at 80 km/h
 //                            (obs::AugmentedDiscreteObserver)
 //   bike_sched.h      SCHED  14-state schedule at 50, 80, 100 km/h (obs::AugmentedScheduledObserver,
 //                            the C++ scheduled discrete runtime, on the designs without disturbances)

@@ -16,9 +16,9 @@
  * the C++ runtime's precomposed matrices bit for bit, %.17g, and the blend (1 - w) a + w b is the
  * same expression on both sides), but may sum each row in another order (and, where a compiler
  * contracts a * b + c, round the blend or a product once instead of twice): a row sums
- * n = NZ + 2 NU + NY = 30 (14 states, imu set) to 35 (19 states) products whose magnitudes are of
+ * n = NZ + 2 NU + NY = 30 (14 states, imu set) to 36 (20 states) products whose magnitudes are of
  * the order of that state's scale S (they are contributions to it), so a step differs by at most
- * ~n u S = 35 x 1.1e-16 S = 4e-15 S (u = 2^-53). Through the recursion:
+ * ~n u S = 36 x 1.1e-16 S = 4e-15 S (u = 2^-53). Through the recursion:
  *  - 14-state fixed: the error dynamics contract by |z|max = 0.965 per step (the design's largest
  *    discrete eigenvalue, printed by `moto design`): at most 4e-15 / (1 - 0.965) = 1.1e-13 S;
  *  - augmented and scheduled: the slowest augmented modes have |z| = 1 - 2.5e-8 (pole -4.9e-6

@@ -56,10 +56,10 @@ template <class F> InputError input_error(F f) {
 
 BOOST_AUTO_TEST_CASE(augmented_header_labels_the_disturbance_states) {
   const std::string h = io::augmented_gain_header(augmented80(), "AUG");
-  for (const char* s : {"#define AUG_NX 14", "#define AUG_NA 5", "#define AUG_NZ 19", "#define AUG_NY 8",
-                        "static const double AUG_PHI[19][19]", "static const double AUG_L[19][8]",
+  for (const char* s : {"#define AUG_NX 14", "#define AUG_NA 6", "#define AUG_NZ 20", "#define AUG_NY 8",
+                        "static const double AUG_PHI[20][20]", "static const double AUG_L[20][8]",
                         "static const double AUG_X_STAR[14]", "/* d_resistance_front [N] */",
-                        "/* d_accel_bias_y [m/s^2] */", "18096 bytes", "665 multiply-adds"})
+                        "/* d_accel_bias_y [m/s^2] */", "19664 bytes", "720 multiply-adds"})
     BOOST_CHECK_MESSAGE(h.find(s) != std::string::npos, "header lacks '" << s << "'");
 }
 
@@ -69,11 +69,11 @@ BOOST_AUTO_TEST_CASE(schedule_header_holds_every_grid_speed) {
                         "static const double S_X_STAR[3][14]", "static const double S_PHI[3][14][14]",
                         "static const double S_LD[3][14][4]", "/* [2] 100 km/h */", "15432 bytes, all read by the step"})
     BOOST_CHECK_MESSAGE(h.find(s) != std::string::npos, "header lacks '" << s << "'");
-  // The augmented schedule: 19 states at the same grid.
+  // The augmented schedule: 20 states at the same grid.
   std::vector<obs::AugmentedDesign> aug;
   const obs::Augmentation a = augmented80().augmentation;
   for (const obs::ObserverDesign& d : schedule().designs) aug.push_back(obs::design_augmented(test::gsxr1000(), d, a));
-  BOOST_CHECK(io::schedule_gain_header(aug, "S").find("static const double S_PHI[3][19][19]") != std::string::npos);
+  BOOST_CHECK(io::schedule_gain_header(aug, "S").find("static const double S_PHI[3][20][20]") != std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(schedule_header_refuses_designs_it_cannot_step) {

@@ -4,7 +4,7 @@
 # for bit, and at a grid speed the blend weights are exactly 0 and 1):
 #  1. --header and --schedule-kph 50,80,100 --schedule-header: the 14-state fixed and scheduled
 #     headers (MOTO_OBS_NZ 14; MOTO_SCHED_NS 3);
-#  2. --augmentation imu_aug.toml with both: the augmented headers (19 states, NA 5);
+#  2. --augmentation imu_aug.toml with both: the augmented headers (20 states, NA 6);
 #  3. --schedule-header without --schedule-kph is refused (exit 2, one line, nothing written).
 # The step arithmetic itself is checked against the C++ runtimes by cheader_step_test.
 # Usage: cli_header_test.sh <moto> <source root> <work dir> <C compiler>
@@ -23,7 +23,7 @@ common=(design --vehicle "$src/data/vehicles/gsxr1000.toml" --speed-kph 80 --sen
 "$moto" "${common[@]}" --augmentation "$src/data/augmentation/imu_aug.toml" --out "$work/a.json" \
   --header "$work/a.h" --schedule-header "$work/as.h" > /dev/null
 for want in "g.h:#define MOTO_OBS_NZ 14" "s.h:#define MOTO_SCHED_NS 3" "s.h:#define MOTO_SCHED_NZ 14" \
-            "a.h:#define MOTO_OBS_NZ 19" "a.h:#define MOTO_OBS_NA 5" "as.h:#define MOTO_SCHED_NZ 19" \
+            "a.h:#define MOTO_OBS_NZ 20" "a.h:#define MOTO_OBS_NA 6" "as.h:#define MOTO_SCHED_NZ 20" \
             "g.h: \* Memory: constant arrays" "as.h: \* Cost per step"; do
   grep -q "${want#*:}" "$work/${want%%:*}" || fail "${want%%:*} lacks '${want#*:}'"
 done

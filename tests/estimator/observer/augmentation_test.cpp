@@ -14,6 +14,7 @@
 #include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/sensor_loader.hpp"
+#include "moto/io/weights_loader.hpp"
 #include "test_paths.hpp"
 #include "vehicles.hpp"
 
@@ -253,4 +254,55 @@ BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
     BOOST_CHECK_MESSAGE(std::abs(c.e_ss(i)) <= curvature, "state " << i << " e_ss " << c.e_ss(i));
     BOOST_CHECK_MESSAGE(std::abs(c.error(i)) <= curvature + c.transient * c.scale(i), "state " << i << " error " << c.error(i));
   }
+}
+
+namespace {
+/// Largest real part over the closed-loop modes A_a - G C_a (psi removed: decoupled) in which the
+/// longitudinal offset b_x (the augmentation's accel_bias_x state) takes part: its scaled eigenvector
+/// component at least 10 % of the mode's largest scaled component.
+double slowest_offset_mode(const AugmentedDesign& d) {
+  int ib = -1;
+  for (int i = 0; i < d.augmentation.size(); ++i)
+    if (d.augmentation.states[static_cast<std::size_t>(i)].kind == Disturbance::accel_bias_x) ib = ix::n + i;
+  BOOST_REQUIRE(ib >= 0);
+  std::vector<int> keep;
+  for (int i = 0; i < d.states(); ++i)
+    if (i != ix::psi) keep.push_back(i);
+  const int r = static_cast<int>(keep.size());
+  const Eigen::MatrixXd F = d.model.A - d.G * d.model.C;
+  Eigen::MatrixXd Fs(r, r);  // scaled: S^-1 F S
+  for (int i = 0; i < r; ++i)
+    for (int j = 0; j < r; ++j)
+      Fs(i, j) = F(keep[i], keep[j]) * d.model.state_scale(keep[j]) / d.model.state_scale(keep[i]);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(Fs);
+  const int jb = static_cast<int>(std::find(keep.begin(), keep.end(), ib) - keep.begin());
+  double slowest = -1e300;
+  for (int k = 0; k < r; ++k) {
+    const Eigen::VectorXd mag = es.eigenvectors().col(k).cwiseAbs();
+    if (mag(jb) >= 0.1 * mag.maxCoeff()) slowest = std::max(slowest, es.eigenvalues()(k).real());
+  }
+  return slowest;
+}
+}  // namespace
+
+// imu+aug's longitudinal offset b_x (f_x bias plus g times a static pitch) must settle before the
+// suite's final window: data/weights/imu_aug.toml derives its v_x weight from tau <= 4.5 s
+// (Re lambda <= -3 / 13.5 s = -0.222 1/s: e^-3 of the paper initial estimate's force error left at
+// the centre of the final window 12..15 s) for every mode b_x takes part in, at every schedule speed. With the reference weights
+// (default.toml, v_x 1 (m/s)^2/s) the b_x-resistance mode is two orders slower (-0.0086 1/s at
+// 80 km/h): the observer explains the f_x offset as process noise on v_x, and the suite's F_fx + F_rx
+// carried m b_x (docs/observer.md sec. 11, "Longitudinal offset").
+BOOST_AUTO_TEST_CASE(imu_aug_weights_settle_the_longitudinal_offset_within_the_run) {
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = sensors("imu");
+  const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  const DesignWeights w = io::load_weights(test::source_path("data/weights/imu_aug.toml"));
+  for (double kph : {30.0, 50.0, 80.0, 100.0, 130.0}) {  // the suite's schedule speeds
+    const double lam = slowest_offset_mode(design_augmented(p, design_observer(p, ModelConfig{}, set, kph / 3.6, w), a));
+    BOOST_TEST_MESSAGE("  " << kph << " km/h: slowest b_x mode " << lam << " 1/s");
+    BOOST_TEST(lam <= -3.0 / 13.5);
+  }
+  const double lam_ref = slowest_offset_mode(design_augmented(p, design_observer(p, ModelConfig{}, set, 80 / 3.6), a));
+  BOOST_TEST_MESSAGE("  reference weights, 80 km/h: " << lam_ref << " 1/s");
+  BOOST_TEST(lam_ref > -0.05);  // the cause: the reference v_x weight leaves the offset to a 100 s mode
 }
