@@ -11,6 +11,7 @@
 #include <Eigen/LU>
 
 #include "moto/estimator/dynamics/model.hpp"
+#include "moto/estimator/units.hpp"
 #include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/sensor_loader.hpp"
@@ -305,4 +306,50 @@ BOOST_AUTO_TEST_CASE(imu_aug_weights_settle_the_longitudinal_offset_within_the_r
   const double lam_ref = slowest_offset_mode(design_augmented(p, design_observer(p, ModelConfig{}, set, 80 / 3.6), a));
   BOOST_TEST_MESSAGE("  reference weights, 80 km/h: " << lam_ref << " 1/s");
   BOOST_TEST(lam_ref > -0.05);  // the cause: the reference v_x weight leaves the offset to a 100 s mode
+}
+
+// The lean and lateral-force musts of imu+aug (|phi| < 0.05 deg, |F_fy|, |F_ry| < 2 N, static, on
+// the straights) are out of reach within the suite's 15 s run at 80 km/h: a yaw-gyro bias reads as a
+// steady turn and the lateral accelerometer bias as a lean, separable only through the wheels'
+// gyroscopic share of the lean (docs/observer.md sec. 12, item 6). Proof by the Cramer-Rao bound of
+// the final state from the run's samples: the linear augmented pair (the design's Ad, C_a, psi
+// removed: decoupled) with a perfect model, no process noise, no prior, and white measurement noise
+// of the imu set's density at the sensor rate (variance ND^2 / dt per sample, as the suite
+// synthesizes it): P_T = Phi_N W^-1 Phi_N^T, W = sum_k (C Phi_k)^T R^-1 C Phi_k. Any unbiased
+// estimator has at least that covariance, an observer on a mismatched plant more. Measured sigma:
+// phi 0.0557 deg, F_fy 1.38 N, F_ry 1.44 N; the checks are that one sigma of lean and two sigma of
+// each lateral force exceed the musts (W is solved in scaled states, condition ~1e9: its relative
+// error ~1e-7 is far below the margins, 11 % and 38 %).
+BOOST_AUTO_TEST_CASE(imu_set_cannot_resolve_lean_and_lateral_forces_within_a_run_at_80kph) {
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = sensors("imu");
+  const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  const DesignWeights w = io::load_weights(test::source_path("data/weights/imu_aug.toml"));
+  const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, set, 80 / 3.6, w), a);
+  std::vector<int> keep;  // every augmented state but psi
+  for (int i = 0; i < d.states(); ++i)
+    if (i != ix::psi) keep.push_back(i);
+  const int r = static_cast<int>(keep.size()), m = static_cast<int>(d.model.C.rows());
+  Eigen::MatrixXd Ad(r, r), C(m, r);
+  Eigen::VectorXd S(r), r_inv(m);
+  for (int j = 0; j < r; ++j) {
+    S(j) = d.model.state_scale(keep[j]);
+    for (int i = 0; i < r; ++i) Ad(i, j) = d.Ad(keep[i], keep[j]) * S(j);  // columns scaled: x = S x_s
+    C.col(j) = d.model.C.col(keep[j]) * S(j);
+  }
+  for (int i = 0; i < r; ++i) Ad.row(i) /= S(i);
+  for (int i = 0; i < m; ++i) r_inv(i) = d.dt / std::pow(set.channels[static_cast<std::size_t>(i)].noise_density, 2);
+  const int N = static_cast<int>(std::lround(15.0 / d.dt));  // the suite's run, 15 s at 200 Hz
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(r, r), Phi = Eigen::MatrixXd::Identity(r, r);
+  for (int k = 0; k < N; ++k, Phi = Ad * Phi) W += (C * Phi).transpose() * r_inv.asDiagonal() * (C * Phi);
+  const Eigen::MatrixXd P = Phi * W.ldlt().solve(Eigen::MatrixXd::Identity(r, r)) * Phi.transpose();
+  const auto sigma = [&](int state) {  // [state unit]
+    const int j = static_cast<int>(std::find(keep.begin(), keep.end(), state) - keep.begin());
+    return std::sqrt(P(j, j)) * S(j);
+  };
+  BOOST_TEST_MESSAGE("Cramer-Rao sigma after 15 s at 80 km/h: phi " << sigma(ix::phi) / units::kDeg << " deg, F_fy "
+                     << sigma(ix::F_fy) << " N, F_ry " << sigma(ix::F_ry) << " N");
+  BOOST_TEST(sigma(ix::phi) > 0.05 * units::kDeg);
+  BOOST_TEST(2 * sigma(ix::F_fy) > 2.0);
+  BOOST_TEST(2 * sigma(ix::F_ry) > 2.0);
 }
