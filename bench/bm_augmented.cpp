@@ -1,5 +1,5 @@
 // Cost of the augmented observers (docs/observer.md sec. 11) on the largest augmentation of the
-// suite, imu+aug (data/augmentation/imu_aug.toml on data/sensors/imu.toml: 14 + 5 states, 8
+// suite, imu+aug (data/augmentation/imu_aug.toml on data/sensors/imu.toml: 14 + 6 states, 8
 // outputs): one discrete step through the Observer interface (fixed gain at 80 km/h), one step of
 // the scheduled form the suite runs (30..130 km/h every 10 km/h), and the design of the augmented
 // gain (CARE + ZOH + DARE on the augmented pair), alone and with its base design.
