@@ -1,5 +1,6 @@
 // The Musts of the augmented settings (docs/observer.md sec. 11, 12) measured by `moto paper` on the
-// realistic plant: straight running at 80 km/h (the full 15 s scenario, final window 3 s).
+// realistic plant: straight running at 80 km/h (all settings of the must), and imu+aug at 50 and
+// 100 km/h (the full 15 s scenarios, final window 3 s).
 #define BOOST_TEST_MODULE aug_suite_test
 #include <boost/test/unit_test.hpp>
 
@@ -22,9 +23,10 @@ using namespace moto;
 namespace fs = std::filesystem;
 
 namespace {
-/// Mean of a truth-log column over the final `window` [s] of the realistic run of straight_80kph.
-double final_window_mean(const std::string& out_dir, const std::string& column, double window) {
-  std::ifstream f(fs::path(out_dir) / "straight_80kph" / "realistic" / "truth.csv");
+/// Mean of a truth-log column over the final `window` [s] of the realistic run of `scenario`.
+double final_window_mean(const std::string& out_dir, const std::string& scenario, const std::string& column,
+                         double window) {
+  std::ifstream f(fs::path(out_dir) / scenario / "realistic" / "truth.csv");
   std::string line, cell;
   BOOST_REQUIRE(std::getline(f, line));
   int col = -1, i = 0;
@@ -45,26 +47,32 @@ double final_window_mean(const std::string& out_dir, const std::string& column, 
     if (tv.first >= rows.back().first - window) sum += tv.second, ++n;
   return sum / n;
 }
-}  // namespace
 
-BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
+/// The suite's options for `scenarios` on the realistic plant with the shipped inputs.
+suite::SuiteOptions realistic_options(const std::vector<std::string>& scenarios, const char* tag) {
   suite::SuiteOptions o;
   o.scenario_dir = test::source_path("scenarios/paper");
-  o.only = {"straight_80kph"};
+  o.only = scenarios;
   o.plants = {"realistic"};
-  o.out_dir = (fs::temp_directory_path() / ("moto_aug_suite_" + std::to_string(::getpid()))).string();
+  o.out_dir = (fs::temp_directory_path() / ("moto_aug_suite_" + std::string(tag) + std::to_string(::getpid()))).string();
   o.paper_sensors = test::source_path("data/sensors/paper.toml");
   o.imu_sensors = test::source_path("data/sensors/imu.toml");
   o.weights = test::source_path("data/weights/default.toml");
   o.paper_augmentation = test::source_path("data/augmentation/paper_aug.toml");
   o.imu_augmentation = test::source_path("data/augmentation/imu_aug.toml");
+  o.figures = false;
+  o.jobs = 1;
+  return o;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
+  suite::SuiteOptions o = realistic_options({"straight_80kph"}, "80_");
   // The settings this Must is about: the augmented ones and their non-augmented counterparts (the
   // Kalman filters of paper_settings() run from the shipped weights, which are not tuned for them
   // on this plant, docs/observer.md sec. 10.7; their figures are not the augmentation's).
   o.settings = {suite::Setting::paper, suite::Setting::corrected, suite::Setting::imu, suite::Setting::paper_aug,
                 suite::Setting::imu_aug};
-  o.figures = false;
-  o.jobs = 1;
   const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
   BOOST_REQUIRE_EQUAL(r.scenarios.size(), 1u);
   const VehicleParams& v = test::gsxr1000();
@@ -127,7 +135,7 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
       // of the final window, data/weights/imu_aug.toml) plus 3 sigma of the Cramer-Rao bound of b_x
       // from 15 s of the imu set's noise (5.3e-4 m/s^2, a perfect model): 3.6e-3 m/s^2 at this
       // offset (0.0397 m/s^2). Measured 0.0392.
-      const double b_x = imu.channels[0].bias + v.g * std::sin(-final_window_mean(o.out_dir, "pitch [rad]", s.final_window));
+      const double b_x = imu.channels[0].bias + v.g * std::sin(-final_window_mean(o.out_dir, "straight_80kph", "pitch [rad]", s.final_window));
       const double b_hat = s.static_disturbances(s.static_disturbances.size() - 1);
       BOOST_TEST_MESSAGE("imu+aug: b_x " << b_hat << " m/s^2, f_x bias + g sin(pitch) " << b_x);
       BOOST_TEST(std::abs(b_hat - b_x) < 0.05 * std::abs(b_x) + 3 * 5.3e-4);
@@ -137,6 +145,38 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
       BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0);
       BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0);
     }
+  }
+  fs::remove_all(o.out_dir);
+}
+
+// The imu+aug musts at the other straight speeds (realistic plant, final window 3 s): |F_fx|,
+// |F_rx| < 5 N (measured +0.28 / -0.16 N at 50 km/h, +3.19 / -2.85 N at 100 km/h: the split read from
+// the slips at the model's static loads grows with the aerodynamic load transfer, docs/observer.md
+// sec. 12, item 5), v_x < 0.2 %, normal loads < 1 %, and the offset state at the f_x bias plus
+// g sin(pitch) (0.0221 and 0.0558 m/s^2; bound as at 80 km/h: 5 % of it plus 3 sigma of its
+// Cramer-Rao bound, 5.3e-4 m/s^2 at every speed).
+BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
+  suite::SuiteOptions o = realistic_options({"straight_50kph", "straight_100kph"}, "50_100_");
+  o.settings = {suite::Setting::imu_aug};
+  const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
+  BOOST_REQUIRE_EQUAL(r.scenarios.size(), 2u);
+  const SensorSet imu = io::load_sensor_set(o.imu_sensors);
+  BOOST_REQUIRE(imu.channels.at(0).channel == Channel::f_x);
+  for (const suite::ScenarioOutcome& so : r.scenarios) {
+    BOOST_REQUIRE_EQUAL(so.runs.size(), 1u);
+    const suite::RunSummary& s = so.runs.front();
+    const auto& m = s.metrics;
+    const double b_x = imu.channels[0].bias +
+                       test::gsxr1000().g * std::sin(-final_window_mean(o.out_dir, so.scenario.name, "pitch [rad]", s.final_window));
+    const double b_hat = s.static_disturbances(s.static_disturbances.size() - 1);
+    BOOST_TEST_MESSAGE(so.scenario.name << " imu+aug: F_fx " << m[ix::F_fx].static_error << " N, F_rx " << m[ix::F_rx].static_error
+                       << " N, v_x " << 100 * m[ix::v_x].static_error_rel << " %, b_x " << b_hat << " (" << b_x << ") m/s^2");
+    BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0);
+    BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0);
+    BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3);
+    BOOST_TEST(std::abs(s.load_static_error(0) / s.load_static_truth(0)) < 0.01);
+    BOOST_TEST(std::abs(s.load_static_error(1) / s.load_static_truth(1)) < 0.01);
+    BOOST_TEST(std::abs(b_hat - b_x) < 0.05 * std::abs(b_x) + 3 * 5.3e-4);
   }
   fs::remove_all(o.out_dir);
 }
