@@ -56,6 +56,12 @@ if(MOTO_BUILD_TESTS)
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
     execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so OUTPUT_VARIABLE _moto_stdcxx
                     OUTPUT_STRIP_TRAILING_WHITESPACE)
+    if(NOT IS_ABSOLUTE "${_moto_asan}" OR NOT EXISTS "${_moto_asan}" OR NOT EXISTS "${_moto_stdcxx}")
+      # -print-file-name echoes the bare name when it finds nothing (e.g. clang's runtime is named
+      # libclang_rt.asan-*): refuse rather than run the Python tests with a useless preload.
+      message(FATAL_ERROR "sanitizer build: ${CMAKE_CXX_COMPILER} -print-file-name found no libasan.so/libstdc++.so "
+                          "to preload for the Python tests ('${_moto_asan}', '${_moto_stdcxx}'); use GCC or -DMOTO_BUILD_PYTHON=OFF")
+    endif()
     list(APPEND _moto_py_env "LD_PRELOAD=${_moto_asan} ${_moto_stdcxx}" "ASAN_OPTIONS=detect_leaks=0:abort_on_error=1")
   endif()
   execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest" RESULT_VARIABLE _moto_pytest OUTPUT_QUIET ERROR_QUIET)

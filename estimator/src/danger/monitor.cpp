@@ -89,14 +89,14 @@ void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const
     // The deficit compares the steady-state law with the relaxed force: it means lost grip only
     // when the relaxation lag sigma_y / |v_x| is short against the motion (at walking pace a
     // fast-growing camber force lags its law by a large part of it: docs/danger.md, "Indicators").
-    in.deficit_valid = m.wheel[k].sigma_y <= t.deficit_max_lag * std::abs(X(ix::v_x));
+    in.deficit_valid[k] = m.wheel[k].sigma_y <= t.deficit_max_lag * std::abs(X(ix::v_x));
     in.past_peak[k] = past_peak(m.wheel[k], Fz, law, r.kappa[k], r.beta[k], r.gamma[k], t.peak_slip_step);
     // A wheel below lift_fraction of its static load is lifting (a stoppie, a wheelie), not sliding:
     // its force ratios divide by a vanishing load.
     const double F_static = k == 0 ? m.model.loads.F_fz : m.model.loads.F_rz;
     const bool loaded = in.Fz[k] >= t.lift_fraction * F_static;
     in.saturated[k] = loaded && (in.utilisation[k] >= t.utilisation_sat ||
-                                 (in.deficit_valid && in.grip_deficit[k] >= t.deficit_sat) || in.past_peak[k]);
+                                 (in.deficit_valid[k] && in.grip_deficit[k] >= t.deficit_sat) || in.past_peak[k]);
   }
 }
 

@@ -260,7 +260,8 @@ BOOST_AUTO_TEST_CASE(saturation_past_the_peak_lift_and_low_speed) {
     lean.f_S << 0.0, p.g * std::sin(-0.6), p.g * std::cos(-0.6);
     danger_step(m, dd, X, lean);
     BOOST_TEST(dd.ind.grip_deficit[0] > thr.deficit_sat);
-    BOOST_TEST(dd.ind.deficit_valid == (V > 10.0));
+    BOOST_TEST(dd.ind.deficit_valid[0] == (V > 10.0));  // per wheel: sigma_y of each tyre
+    BOOST_TEST(dd.ind.deficit_valid[1] == (m.wheel[1].sigma_y <= thr.deficit_max_lag * V));
     BOOST_TEST(dd.ind.saturated[0] == (V > 10.0), "V = " << V);
   }
 }

@@ -54,7 +54,7 @@ struct DangerIndicators {
   std::array<double, 2> Fz{};            ///< [N] normal loads: eq. (10) times f_v / g plus the load transfer of f_x
   std::array<double, 2> utilisation{};   ///< [-] hypot(F_x/(mu D_x), F_y/(mu D_y)) of the estimated forces
   std::array<double, 2> grip_deficit{};  ///< [-] (|F_law(slips)| - |F_est|) / D, ellipse norms, law at the estimated slips
-  bool deficit_valid = false;            ///< the relaxation lag sigma_y / |v_x| is within deficit_max_lag (the deficit counts)
+  std::array<bool, 2> deficit_valid{};   ///< the wheel's relaxation lag sigma_y / |v_x| is within deficit_max_lag (its deficit counts)
   std::array<bool, 2> past_peak{};       ///< the law at the estimated slips is at or past its peak (tyre_peak.hpp)
   /// utilisation >= utilisation_sat, or a valid grip_deficit >= deficit_sat, or past_peak
   std::array<bool, 2> saturated{};
