@@ -36,10 +36,10 @@ moto::danger::DangerOptions options(const fs::path& out) {
   o.kalman_weights = moto::test::source_path("data/danger/kalman.toml");
   o.observers = {"imu", "ekf", "ukf"};
   o.thresholds = moto::test::source_path("data/danger/thresholds.toml");
-  // A fall, a safe run a pass warns on (the 0.9 g braking: the UKF at the brake release, its lean
-  // lost under the brake step, docs/danger.md "Thresholds on the corrected plant") and a safe run
-  // without any warning: every branch of the figure set.
-  o.only = {"fall_capsize_10kph", "safe_brake_09g_100kph", "safe_patch_upright_80kph"};
+  // A fall, a safe run a pass warns on (the 35 deg turn: every pass at its curvature-step entry, the
+  // truth states on a real front saturation, docs/danger.md "Thresholds on the corrected plant" and
+  // "Lean in a steady turn") and a safe run without any warning: every branch of the figure set.
+  o.only = {"fall_capsize_10kph", "safe_turn_35deg_72kph", "safe_patch_upright_80kph"};
   o.out_dir = out.string();
   return o;
 }
@@ -164,10 +164,10 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   // Determinism: one thread instead of two; the same numbers and figures, byte for byte.
   moto::danger::DangerOptions b = options(dir / "b");
   b.jobs = 1;
-  b.only = {"fall_capsize_10kph", "safe_brake_09g_100kph"};
+  b.only = {"fall_capsize_10kph", "safe_turn_35deg_72kph"};
   moto::danger::run_danger(b, nullptr);
-  for (const char* f : {"fall_capsize_10kph/monitor.csv", "safe_brake_09g_100kph/monitor.csv", "fall_capsize_10kph/danger.png",
-                        "fall_capsize_10kph/danger.svg", "safe_brake_09g_100kph/danger.png", "safe_brake_09g_100kph/danger.svg"})
+  for (const char* f : {"fall_capsize_10kph/monitor.csv", "safe_turn_35deg_72kph/monitor.csv", "fall_capsize_10kph/danger.png",
+                        "fall_capsize_10kph/danger.svg", "safe_turn_35deg_72kph/danger.png", "safe_turn_35deg_72kph/danger.svg"})
     BOOST_TEST(bytes_of(dir / "a" / f) == bytes_of(dir / "b" / f), f);
   // --no-figures: the same run, no figure file and none in the report.
   moto::danger::DangerOptions c = options(dir / "c");
