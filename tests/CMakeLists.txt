@@ -10,6 +10,16 @@ target_link_libraries(moto_test_support INTERFACE Boost::unit_test_framework)
 # moto_add_test(NAME name SOURCES file.cpp ... LIBS lib ...): one Boost.Test executable, one ctest entry.
 function(moto_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
+  # Every test links Boost.Test's shared library (moto_test_support); a test that also includes
+  # its header-only implementation has two copies of its statics, destroyed twice at exit (ASan:
+  # double-free in the sanitizer builds), so refuse it here rather than in a sanitizer run.
+  foreach(src IN LISTS T_SOURCES)
+    file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${src} _moto_included REGEX "boost/test/included/")
+    if(_moto_included)
+      message(FATAL_ERROR "${src}: includes boost/test/included/... while linking Boost.Test's shared library; "
+                          "include <boost/test/unit_test.hpp>")
+    endif()
+  endforeach()
   add_executable(${T_NAME} ${T_SOURCES})
   target_link_libraries(${T_NAME} PRIVATE moto_test_support moto::warnings ${T_LIBS})
   set_target_properties(${T_NAME} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/tests)

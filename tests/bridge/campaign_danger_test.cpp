@@ -11,7 +11,7 @@
 //    dangerous runs, safe runs warned), and the report draws per scenario a CDF figure per key
 //    state and the sensitivity chart to the drawn road friction, PNG and SVG.
 #define BOOST_TEST_MODULE campaign_danger
-#include <boost/test/included/unit_test.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <algorithm>
 #include <cstdlib>

@@ -6,7 +6,7 @@
 //  - a name that is not in the table, an IMU parameter without an IMU setting, and a paper-set
 //    setting on a danger scenario are refused with one line naming the file and the key.
 #define BOOST_TEST_MODULE campaign_settings
-#include <boost/test/included/unit_test.hpp>
+#include <boost/test/unit_test.hpp>
 
 #include <cmath>
 #include <filesystem>
