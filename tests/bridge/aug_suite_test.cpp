@@ -12,7 +12,14 @@
 #include <vector>
 #include <unistd.h>
 
+#include <Eigen/Dense>
+
+#include "moto/estimator/observer/augmentation.hpp"
+#include "moto/estimator/observer/design.hpp"
 #include "moto/estimator/units.hpp"
+#include "moto/io/augmentation_loader.hpp"
+#include "moto/io/input_error.hpp"
+#include "moto/io/weights_loader.hpp"
 #include "moto/io/realistic_params_loader.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/suite/paper_suite.hpp"
@@ -46,6 +53,46 @@ double final_window_mean(const std::string& out_dir, const std::string& scenario
   for (const auto& tv : rows)
     if (tv.first >= rows.back().first - window) sum += tv.second, ++n;
   return sum / n;
+}
+
+/// Standard deviation [m/s^2] of the final-window mean of imu+aug's offset estimate b_x from the
+/// imu set's white noise, from the design's own error covariance: the discrete design the suite runs
+/// at `kph` (a schedule speed, so the scheduled gain is that design's), filter form
+/// e_k = F e_k-1 - L v_k, F = (I - L C_a) A_d (augmented_observer.cpp; psi removed: decoupled),
+/// v_k white with the suite's per-sample variance R = ND^2 / dt. Stationary covariance
+/// P = F P F^T + L R L^T (Smith doubling), lag covariance Cov(e_k+j, e_k) = F^j P, and the mean of
+/// N samples: Var = (N P_bb + 2 sum_j=1..N-1 (N - j) (F^j P)_bb) / N^2. No process noise and no
+/// model error: the spread of the estimate about its settled value (~7.8e-4 m/s^2).
+double offset_window_sigma(double kph, double window) {
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  const obs::Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  const obs::DesignWeights w = io::load_weights(test::source_path("data/weights/imu_aug.toml"));
+  const obs::AugmentedDesign d =
+      obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, units::kph_to_mps(kph), w), a);
+  BOOST_REQUIRE(a.states.back().kind == obs::Disturbance::accel_bias_x);  // imu_aug.toml: b_x last
+  std::vector<int> keep;  // every augmented state but psi
+  for (int i = 0; i < d.states(); ++i)
+    if (i != ix::psi) keep.push_back(i);
+  const int r = static_cast<int>(keep.size()), m = static_cast<int>(d.model.C.rows()), b = r - 1;
+  const Eigen::MatrixXd Fn = (Eigen::MatrixXd::Identity(d.states(), d.states()) - d.L * d.model.C) * d.Ad;
+  Eigen::MatrixXd F(r, r), L(r, m);  // r x r [-]; r x m [state unit / channel unit]
+  for (int i = 0; i < r; ++i) {
+    L.row(i) = d.L.row(keep[i]);
+    for (int j = 0; j < r; ++j) F(i, j) = Fn(keep[i], keep[j]);
+  }
+  Eigen::VectorXd R(m);  // m [channel unit^2]: per-sample noise variance
+  for (int i = 0; i < m; ++i) R(i) = std::pow(set.channels[static_cast<std::size_t>(i)].noise_density, 2) / d.dt;
+  Eigen::MatrixXd P = L * R.asDiagonal() * L.transpose(), Ak = F;  // r x r [state units^2]; r x r [-]
+  for (int k = 0; k < 40; ++k, Ak = Ak * Ak) P += Ak * P * Ak.transpose();  // sum over 2^40 samples
+  const int N = static_cast<int>(std::lround(window / d.dt));
+  double var = N * P(b, b);
+  Eigen::RowVectorXd row = Eigen::RowVectorXd::Unit(r, b);  // e_b^T F^j
+  for (int j = 1; j < N; ++j) {
+    row = row * F;
+    var += 2.0 * (N - j) * row.dot(P.col(b));
+  }
+  return std::sqrt(var) / N;
 }
 
 /// The suite's options for `scenarios` on the realistic plant with the shipped inputs.
@@ -122,23 +169,25 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
     }
     // imu+aug: the per-axle resistances are the same wheel moments as the plant's rolling resistance,
     // so they take its sign and size (measured 19.9 of 21.3 N front, 24.0 of 22.8 N rear; their split
-    // follows the slips read at the model's static loads, below).
+    // follows the slips read at the model's static loads, below). Bounds 0.3..1.1 x truth, the test's
+    // bounds before the offset state (which does not loosen them: measured 0.93 and 1.05 x truth).
     if (s.setting == suite::Setting::imu_aug) {
       for (int k = 0; k < 2; ++k) {
         const double truth = (k == 0 ? p.front_tyre : p.rear_tyre).rolling_resistance * s.load_static_truth(k);
         BOOST_TEST(s.static_disturbances(k) > 0.3 * truth);
-        BOOST_TEST(s.static_disturbances(k) < 1.3 * truth);
+        BOOST_TEST(s.static_disturbances(k) < 1.1 * truth);
       }
       // The longitudinal specific-force offset (imu_aug.toml's last state) is the accelerometer's
       // f_x bias plus g sin(pitch) of the plant's rear body (nose up under the drag moment and lift,
       // 2.0 mrad here). Bound: 5 % of the offset (e^-3 of the b_x-resistance mode left at the centre
-      // of the final window, data/weights/imu_aug.toml) plus 3 sigma of the Cramer-Rao bound of b_x
-      // from 15 s of the imu set's noise (5.3e-4 m/s^2, a perfect model): 3.6e-3 m/s^2 at this
-      // offset (0.0397 m/s^2). Measured 0.0392.
+      // of the final window, data/weights/imu_aug.toml) plus 3 sigma of the final-window mean's
+      // spread from the imu set's noise through the design (offset_window_sigma): 3 x 7.8e-4 m/s^2.
+      // Measured 0.0392 at an offset of 0.0397 m/s^2.
       const double b_x = imu.channels[0].bias + v.g * std::sin(-final_window_mean(o.out_dir, "straight_80kph", "pitch [rad]", s.final_window));
       const double b_hat = s.static_disturbances(s.static_disturbances.size() - 1);
-      BOOST_TEST_MESSAGE("imu+aug: b_x " << b_hat << " m/s^2, f_x bias + g sin(pitch) " << b_x);
-      BOOST_TEST(std::abs(b_hat - b_x) < 0.05 * std::abs(b_x) + 3 * 5.3e-4);
+      const double sigma_b = offset_window_sigma(80.0, s.final_window);
+      BOOST_TEST_MESSAGE("imu+aug: b_x " << b_hat << " m/s^2, f_x bias + g sin(pitch) " << b_x << ", window-mean sigma " << sigma_b);
+      BOOST_TEST(std::abs(b_hat - b_x) < 0.05 * std::abs(b_x) + 3 * sigma_b);
       // Must: |static error| of F_fx and F_rx < 5 N (measured +1.46 / -1.39 N): with b_x estimated
       // the sum F_fx + F_rx is exact to the noise; what is left is the split, read from the slips at the
       // model's static loads while the plant's front carries 72 N less (docs/observer.md sec. 12).
@@ -153,8 +202,8 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
 // |F_rx| < 5 N (measured +0.28 / -0.16 N at 50 km/h, +3.19 / -2.85 N at 100 km/h: the split read from
 // the slips at the model's static loads grows with the aerodynamic load transfer, docs/observer.md
 // sec. 12, item 5), v_x < 0.2 %, normal loads < 1 %, and the offset state at the f_x bias plus
-// g sin(pitch) (0.0221 and 0.0558 m/s^2; bound as at 80 km/h: 5 % of it plus 3 sigma of its
-// Cramer-Rao bound, 5.3e-4 m/s^2 at every speed).
+// g sin(pitch) (0.0221 and 0.0558 m/s^2; bound as at 80 km/h: 5 % of it plus 3 sigma of the
+// final-window mean's noise spread through the design at that speed, offset_window_sigma).
 BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
   suite::SuiteOptions o = realistic_options({"straight_50kph", "straight_100kph"}, "50_100_");
   o.settings = {suite::Setting::imu_aug};
@@ -176,7 +225,29 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
     BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3);
     BOOST_TEST(std::abs(s.load_static_error(0) / s.load_static_truth(0)) < 0.01);
     BOOST_TEST(std::abs(s.load_static_error(1) / s.load_static_truth(1)) < 0.01);
-    BOOST_TEST(std::abs(b_hat - b_x) < 0.05 * std::abs(b_x) + 3 * 5.3e-4);
+    const double sigma_b = offset_window_sigma(so.scenario.name == "straight_50kph" ? 50.0 : 100.0, s.final_window);
+    BOOST_TEST_MESSAGE("  window-mean sigma of b_x " << sigma_b << " m/s^2");
+    BOOST_TEST(std::abs(b_hat - b_x) < 0.05 * std::abs(b_x) + 3 * sigma_b);
   }
+  fs::remove_all(o.out_dir);
+}
+
+// imu+aug's design weights (SuiteOptions::imu_aug_weights) are read only when that setting runs: a
+// missing file is one InputError naming it when imu+aug is selected, and is not looked at otherwise
+// (one short run on the Jourdain plant with the paper setting).
+BOOST_AUTO_TEST_CASE(imu_aug_weights_are_read_only_for_imu_aug) {
+  suite::SuiteOptions o = realistic_options({"straight_50kph"}, "weights_");
+  o.plants = {"jourdain"};
+  o.imu_aug_weights = (fs::temp_directory_path() / "moto_no_such_imu_aug_weights.toml").string();
+  o.settings = {suite::Setting::imu_aug};
+  try {
+    suite::run_paper_suite(o, nullptr);
+    BOOST_ERROR("a missing imu+aug weights file must throw");
+  } catch (const InputError& e) {
+    BOOST_TEST_MESSAGE(e.what());
+    BOOST_TEST(std::string(e.what()).find("moto_no_such_imu_aug_weights.toml") != std::string::npos);
+  }
+  o.settings = {suite::Setting::paper};
+  BOOST_CHECK_NO_THROW(suite::run_paper_suite(o, nullptr));
   fs::remove_all(o.out_dir);
 }

@@ -112,7 +112,7 @@ std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::strin
 
 /// `name` (relative to the repository root) found upwards from the working directory; InputError
 /// naming it and `what` if it is nowhere.
-std::string find_data_file(const char* name, const std::string& what) {
+std::string find_data_file(const std::string& name, const std::string& what) {
   const io::PathLookup file = io::find_upwards_from_cwd(name);
   if (!file.found) throw InputError(name, "", what + " not found in the working directory or any parent");
   return *file.found;
@@ -205,7 +205,10 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
   for (double v : opt.schedule_speeds_kph) grid.push_back(units::kph_to_mps(v));
   obs::DesignOptions dopt;
   dopt.rate_hz = 0.0;  // the suite runs the continuous Luenberger observers
-  const obs::DesignWeights w_imu_aug = io::load_weights(find_data_file(imu_aug_weights_file, "imu+aug design weights"));
+  // imu+aug's own weights (docs/observer.md sec. 11), read only when that setting runs.
+  const bool imu_aug_on = std::find(opt.settings.begin(), opt.settings.end(), Setting::imu_aug) != opt.settings.end();
+  const obs::DesignWeights w_imu_aug =
+      imu_aug_on ? io::load_weights(find_data_file(opt.imu_aug_weights, "imu+aug design weights")) : obs::DesignWeights{};
   for (const auto& s : scenarios) {
     VehicleDesigns& d = out[s.vehicle_file];
     if (d.schedule_paper.designs.empty()) {
@@ -216,7 +219,8 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
       for (double V : grid) {
         const VehicleParams& p = s.nominal_vehicle;
         d.aug_paper.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, paper_set, V, w), paper_aug));
-        d.aug_imu.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, imu_set, V, w_imu_aug), imu_aug));
+        if (imu_aug_on)
+          d.aug_imu.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, imu_set, V, w_imu_aug), imu_aug));
       }
     }
     const long key = speed_key(s.estimation.design_speed);

@@ -37,9 +37,6 @@ struct VehicleDesigns {
 
 /// The augmentation of the settings ekf+aug, ukf+aug (the filters' physical bias model).
 constexpr const char* kalman_bias_augmentation_file = "data/augmentation/kalman_imu_bias.toml";
-/// The design weights of the setting imu+aug (its v_x weight, derived in the file; docs/observer.md
-/// sec. 11, "Longitudinal offset"), found upwards from the working directory.
-constexpr const char* imu_aug_weights_file = "data/weights/imu_aug.toml";
 
 /// Design speed key: the speed in mm/s.
 long speed_key(double V);
@@ -70,7 +67,8 @@ std::vector<std::string> setting_names();
 /// fixed gains once per design speed, from the Luenberger weights `w`), the Kalman model (from
 /// `kalman_w`: the process and measurement noise of the filters, data/weights/kalman.toml by
 /// default, docs/observer.md sec. 10.7) and the augmented schedules of the disturbance states
-/// paper_aug (paper set, weights `w`) and imu_aug (IMU set, imu_aug_weights_file), and the Kalman model with the IMU-bias states
+/// paper_aug (paper set, weights `w`) and, when imu+aug is in opt.settings, imu_aug (IMU set,
+/// opt.imu_aug_weights; InputError if missing), and the Kalman model with the IMU-bias states
 /// (kalman_bias_augmentation_file, found upwards from the working directory); progress through `say`.
 void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOptions& opt, const SensorSet& paper_set,
                 const SensorSet& imu_set, const obs::Augmentation& paper_aug, const obs::Augmentation& imu_aug,

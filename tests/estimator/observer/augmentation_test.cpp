@@ -134,7 +134,7 @@ BOOST_AUTO_TEST_CASE(paper_sensors_cannot_see_the_resistance) {
   // channel in the set are.
   const VehicleParams& p = test::gsxr1000();
   for (double kph : {50.0, 80.0, 100.0}) {
-    const ObserverDesign d = design_observer(p, ModelConfig{}, sensors("paper"), kph / 3.6);
+    const ObserverDesign d = design_observer(p, ModelConfig{}, sensors("paper"), units::kph_to_mps(kph));
     std::vector<int> unobs;
     BOOST_TEST(!detectable(p, d, make({D::resistance_front, D::resistance_rear}), &unobs));
     BOOST_TEST(unobs == (std::vector<int>{0, 1}));
@@ -160,7 +160,7 @@ BOOST_AUTO_TEST_CASE(imu_sensors_see_resistance_per_axle_and_the_lateral_biases)
   const VehicleParams& p = test::gsxr1000();
   for (double kph : {30.0, 50.0, 80.0, 100.0, 130.0}) {
     BOOST_TEST_MESSAGE(kph << " km/h");
-    const ObserverDesign d = design_observer(p, ModelConfig{}, sensors("imu"), kph / 3.6);
+    const ObserverDesign d = design_observer(p, ModelConfig{}, sensors("imu"), units::kph_to_mps(kph));
     BOOST_TEST(detectable(p, d, make({D::resistance_front, D::resistance_rear, D::gyro_bias_x, D::gyro_bias_z, D::accel_bias_y})));
     BOOST_TEST(detectable(p, d, make({D::resistance_front, D::resistance_rear, D::accel_bias_x})));
     BOOST_TEST(detectable(p, d, make({D::gyro_bias_x, D::gyro_bias_y, D::gyro_bias_z, D::accel_bias_x, D::accel_bias_y,
@@ -177,15 +177,17 @@ BOOST_AUTO_TEST_CASE(data_files_are_detectable_and_designed) {
   const VehicleParams& p = test::gsxr1000();
   for (const char* set : {"paper", "imu"}) {
     const Augmentation a = io::load_augmentation(test::source_path(std::string("data/augmentation/") + set + "_aug.toml"));
-    const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, sensors(set), 80 / 3.6), a);
+    const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, sensors(set), units::kph_to_mps(80.0)), a);
     BOOST_TEST(d.observability.detectable);
     BOOST_TEST(d.riccati_residual <= 1e-9);           // the CARE's acceptance limit (design.hpp)
     BOOST_TEST(d.discrete_riccati_residual <= 1e-9);  // and the DARE's
     BOOST_TEST(d.slowest_pole() < 0.0);
     BOOST_TEST(std::abs(d.discrete_eigenvalues(0)) < 1.0);
     BOOST_TEST_MESSAGE(set << "+aug: " << d.states() << " states, slowest pole " << d.slowest_pole() << " 1/s");
-    for (double kph : {30.0, 130.0}) {  // the ends of the suite's schedule
-      const AugmentedDesign e = design_augmented(p, design_observer(p, ModelConfig{}, sensors(set), kph / 3.6), a);
+    // Every state of the file detectable together at the suite's other schedule speeds too.
+    for (double kph : {30.0, 40.0, 50.0, 60.0, 70.0, 90.0, 100.0, 110.0, 120.0, 130.0}) {
+      const AugmentedDesign e = design_augmented(p, design_observer(p, ModelConfig{}, sensors(set), units::kph_to_mps(kph)), a);
+      BOOST_TEST(e.observability.detectable);
       BOOST_TEST(e.slowest_pole() < 0.0);
       BOOST_TEST_MESSAGE("  " << kph << " km/h: slowest pole " << e.slowest_pole() << " 1/s");
     }
@@ -198,7 +200,7 @@ BOOST_AUTO_TEST_CASE(gyro_and_accelerometer_bias_steps_are_estimated) {
   const VehicleParams& p = test::gsxr1000();
   const SensorSet set = sensors("imu");
   const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
-  const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, set, 80 / 3.6), a);
+  const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(80.0)), a);
   // The suite's biases (data/sensors/imu.toml) as the step, on all six channels at once.
   Eigen::VectorXd y = d.base.y_star, z_true = Eigen::VectorXd::Zero(d.states());
   for (int i = 0; i < a.size(); ++i) {
@@ -231,8 +233,8 @@ BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
   const VehicleParams& p1 = test::gsxr1000_rolling();
   const SensorSet set = sensors("imu");
   const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
-  const AugmentedDesign d = design_augmented(p0, design_observer(p0, ModelConfig{}, set, 80 / 3.6), a);
-  const Equilibrium eq1 = straight_running_equilibrium(p1, ModelConfig{}, 80 / 3.6);
+  const AugmentedDesign d = design_augmented(p0, design_observer(p0, ModelConfig{}, set, units::kph_to_mps(80.0)), a);
+  const Equilibrium eq1 = straight_running_equilibrium(p1, ModelConfig{}, units::kph_to_mps(80.0));
   const Eigen::VectorXd y = measure(p1, ModelConfig{}, set, eq1.X, eq1.u);
   const StaticLoads loads = static_loads(p1);
   Eigen::VectorXd z_true = Eigen::VectorXd::Zero(d.states());
@@ -258,29 +260,37 @@ BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
 }
 
 namespace {
-/// Largest real part over the closed-loop modes A_a - G C_a (psi removed: decoupled) in which the
-/// longitudinal offset b_x (the augmentation's accel_bias_x state) takes part: its scaled eigenvector
-/// component at least 10 % of the mode's largest scaled component.
+/// The augmented states but psi (decoupled: no gain, it integrates the psi_dot error), in order.
+std::vector<int> states_but_psi(const AugmentedDesign& d) {
+  std::vector<int> keep;
+  for (int i = 0; i < d.states(); ++i)
+    if (i != ix::psi) keep.push_back(i);
+  return keep;
+}
+
+/// Slowest rate [1/s] over the modes of the discrete closed loop the suite runs (the filter form
+/// z_k|k = (I - L C_a) A_d z_k-1|k-1 + ..., augmented_observer.cpp, at the sensor rate 1 / dt; psi
+/// removed) in which the longitudinal offset b_x (the augmentation's accel_bias_x state) takes part:
+/// its scaled eigenvector component at least 10 % of the mode's largest scaled component. A mode z
+/// of (I - L C_a) A_d decays as |z|^(t / dt): rate ln|z| / dt.
 double slowest_offset_mode(const AugmentedDesign& d) {
   int ib = -1;
   for (int i = 0; i < d.augmentation.size(); ++i)
     if (d.augmentation.states[static_cast<std::size_t>(i)].kind == Disturbance::accel_bias_x) ib = ix::n + i;
   BOOST_REQUIRE(ib >= 0);
-  std::vector<int> keep;
-  for (int i = 0; i < d.states(); ++i)
-    if (i != ix::psi) keep.push_back(i);
+  const std::vector<int> keep = states_but_psi(d);
   const int r = static_cast<int>(keep.size());
-  const Eigen::MatrixXd F = d.model.A - d.G * d.model.C;
-  Eigen::MatrixXd Fs(r, r);  // scaled: S^-1 F S
+  const Eigen::MatrixXd M = (Eigen::MatrixXd::Identity(d.states(), d.states()) - d.L * d.model.C) * d.Ad;  // n x n [-]
+  Eigen::MatrixXd Ms(r, r);  // r x r [-], scaled: S^-1 M S
   for (int i = 0; i < r; ++i)
     for (int j = 0; j < r; ++j)
-      Fs(i, j) = F(keep[i], keep[j]) * d.model.state_scale(keep[j]) / d.model.state_scale(keep[i]);
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(Fs);
+      Ms(i, j) = M(keep[i], keep[j]) * d.model.state_scale(keep[j]) / d.model.state_scale(keep[i]);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(Ms);
   const int jb = static_cast<int>(std::find(keep.begin(), keep.end(), ib) - keep.begin());
   double slowest = -1e300;
   for (int k = 0; k < r; ++k) {
     const Eigen::VectorXd mag = es.eigenvectors().col(k).cwiseAbs();
-    if (mag(jb) >= 0.1 * mag.maxCoeff()) slowest = std::max(slowest, es.eigenvalues()(k).real());
+    if (mag(jb) >= 0.1 * mag.maxCoeff()) slowest = std::max(slowest, std::log(std::abs(es.eigenvalues()(k))) / d.dt);
   }
   return slowest;
 }
@@ -288,68 +298,121 @@ double slowest_offset_mode(const AugmentedDesign& d) {
 
 // imu+aug's longitudinal offset b_x (f_x bias plus g times a static pitch) must settle before the
 // suite's final window: data/weights/imu_aug.toml derives its v_x weight from tau <= 4.5 s
-// (Re lambda <= -3 / 13.5 s = -0.222 1/s: e^-3 of the paper initial estimate's force error left at
-// the centre of the final window 12..15 s) for every mode b_x takes part in, at every schedule speed. With the reference weights
-// (default.toml, v_x 1 (m/s)^2/s) the b_x-resistance mode is two orders slower (-0.0086 1/s at
-// 80 km/h): the observer explains the f_x offset as process noise on v_x, and the suite's F_fx + F_rx
-// carried m b_x (docs/observer.md sec. 11, "Longitudinal offset").
+// (rate <= -3 / 13.5 s = -0.222 1/s: e^-3 of the paper initial estimate's force error left at the
+// centre of the final window 12..15 s) for every mode b_x takes part in, at every schedule speed,
+// in the discrete 200 Hz design the suite runs (measured -0.2255 1/s at 30 km/h, the slowest). With
+// the reference weights (default.toml, v_x 1 (m/s)^2/s) the b_x-resistance mode is two orders slower
+// (-0.0086 1/s at 80 km/h): the observer explains the f_x offset as process noise on v_x, and the
+// suite's F_fx + F_rx carried m b_x (docs/observer.md sec. 11, "Longitudinal offset").
 BOOST_AUTO_TEST_CASE(imu_aug_weights_settle_the_longitudinal_offset_within_the_run) {
   const VehicleParams& p = test::gsxr1000();
   const SensorSet set = sensors("imu");
   const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
   const DesignWeights w = io::load_weights(test::source_path("data/weights/imu_aug.toml"));
   for (double kph : {30.0, 50.0, 80.0, 100.0, 130.0}) {  // the suite's schedule speeds
-    const double lam = slowest_offset_mode(design_augmented(p, design_observer(p, ModelConfig{}, set, kph / 3.6, w), a));
+    const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(kph), w), a);
+    BOOST_REQUIRE_GT(d.dt, 0.0);  // discrete at the sensor rate, as the suite's (DesignOptions default)
+    const double lam = slowest_offset_mode(d);
     BOOST_TEST_MESSAGE("  " << kph << " km/h: slowest b_x mode " << lam << " 1/s");
     BOOST_TEST(lam <= -3.0 / 13.5);
   }
-  const double lam_ref = slowest_offset_mode(design_augmented(p, design_observer(p, ModelConfig{}, set, 80 / 3.6), a));
+  const double lam_ref =
+      slowest_offset_mode(design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(80.0)), a));
   BOOST_TEST_MESSAGE("  reference weights, 80 km/h: " << lam_ref << " 1/s");
   BOOST_TEST(lam_ref > -0.05);  // the cause: the reference v_x weight leaves the offset to a 100 s mode
+  // The law behind the weight: the b_x mode's rate scales as 1 / sqrt(q_vx) (a 100x smaller weight,
+  // a 10x faster mode; 1 / q_vx would give 100x). Bound [8, 12]: between the two laws by far, and
+  // loose for the other modes' share in the mode (measured ratio 10.0 at 80 km/h).
+  DesignWeights w_low;  // the reference weights but v_x 0.01 (m/s)^2/s
+  w_low.q(ix::v_x) = 0.01;
+  const double lam_low =
+      slowest_offset_mode(design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(80.0), w_low), a));
+  BOOST_TEST_MESSAGE("  v_x weight 0.01, 80 km/h: " << lam_low << " 1/s, ratio " << lam_low / lam_ref);
+  BOOST_TEST(lam_low / lam_ref >= 8.0);
+  BOOST_TEST(lam_low / lam_ref <= 12.0);
+  // The requirement bounds the weight: q_vx <= ~1.45e-3 (30 km/h, the slowest speed); 1.5e-3 misses it.
+  DesignWeights w_hi = w;
+  w_hi.q(ix::v_x) = 1.5e-3;
+  const double lam_hi =
+      slowest_offset_mode(design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(30.0), w_hi), a));
+  BOOST_TEST_MESSAGE("  v_x weight 1.5e-3, 30 km/h: " << lam_hi << " 1/s");
+  BOOST_TEST(lam_hi > -3.0 / 13.5);
 }
 
-// The lean and lateral-force musts of imu+aug (|phi| < 0.05 deg, |F_fy|, |F_ry| < 2 N, static, on
-// the straights) are out of reach within the suite's 15 s run at 80 km/h: a yaw-gyro bias reads as a
-// steady turn and the lateral accelerometer bias as a lean, separable only through the wheels'
-// gyroscopic share of the lean (docs/observer.md sec. 12, item 6). Proof by the Cramer-Rao bound of
-// the final state from the run's samples: the linear augmented pair (the design's Ad, C_a, psi
-// removed: decoupled) with a perfect model, no process noise, no prior, and white measurement noise
-// of the imu set's density at the sensor rate (variance ND^2 / dt per sample, as the suite
-// synthesizes it): P_T = Phi_N W^-1 Phi_N^T, W = sum_k (C Phi_k)^T R^-1 C Phi_k. Any unbiased
-// estimator has at least that covariance, an observer on a mismatched plant more. Measured sigma:
-// phi 0.0557 deg, F_fy 1.38 N, F_ry 1.44 N; the checks are that one sigma of lean and two sigma of
-// each lateral force exceed the musts (W is solved in scaled states, condition ~1e9: its relative
-// error ~1e-7 is far below the margins, 11 % and 38 %).
-BOOST_AUTO_TEST_CASE(imu_set_cannot_resolve_lean_and_lateral_forces_within_a_run_at_80kph) {
-  const VehicleParams& p = test::gsxr1000();
-  const SensorSet set = sensors("imu");
-  const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
-  const DesignWeights w = io::load_weights(test::source_path("data/weights/imu_aug.toml"));
-  const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, set, 80 / 3.6, w), a);
-  std::vector<int> keep;  // every augmented state but psi
-  for (int i = 0; i < d.states(); ++i)
-    if (i != ix::psi) keep.push_back(i);
+namespace {
+/// Cramer-Rao standard deviations of the final state of a run (lean and lateral forces).
+struct CramerRao {
+  double phi = 0;   ///< [rad]
+  double F_fy = 0;  ///< [N]
+  double F_ry = 0;  ///< [N]
+};
+
+/// The Cramer-Rao bound of the final state after `T` [s] of samples of the imu set on the linear
+/// augmented pair of `d` (its A_d, C_a; psi removed: decoupled) with a perfect model, no process
+/// noise, no prior, and white measurement noise of the set's density at the sensor rate (variance
+/// ND^2 / dt per sample, as the suite synthesizes it): the information of the initial state
+/// W = sum_k (C Phi_k)^T R^-1 C Phi_k, P_T = Phi_N W^-1 Phi_N^T. Solved in scaled states x = S x_s
+/// (W's condition ~1e9: relative error ~1e-7).
+CramerRao cramer_rao(const AugmentedDesign& d, const SensorSet& set, double T) {
+  const std::vector<int> keep = states_but_psi(d);
   const int r = static_cast<int>(keep.size()), m = static_cast<int>(d.model.C.rows());
-  Eigen::MatrixXd Ad(r, r), C(m, r);
-  Eigen::VectorXd S(r), r_inv(m);
+  Eigen::MatrixXd Ad(r, r);  // r x r [-]: S^-1 A_d S, scaled transition over one sample
+  Eigen::MatrixXd C(m, r);   // m x r [channel unit per scaled unit]: C_a S
+  Eigen::VectorXd S(r);      // r [state unit]: the states' nominal scales
+  Eigen::VectorXd r_inv(m);  // m [1 / channel unit^2]: R^-1 per sample, dt / ND^2 (ND [unit s^0.5])
   for (int j = 0; j < r; ++j) {
     S(j) = d.model.state_scale(keep[j]);
-    for (int i = 0; i < r; ++i) Ad(i, j) = d.Ad(keep[i], keep[j]) * S(j);  // columns scaled: x = S x_s
+    for (int i = 0; i < r; ++i) Ad(i, j) = d.Ad(keep[i], keep[j]) * S(j);
     C.col(j) = d.model.C.col(keep[j]) * S(j);
   }
   for (int i = 0; i < r; ++i) Ad.row(i) /= S(i);
   for (int i = 0; i < m; ++i) r_inv(i) = d.dt / std::pow(set.channels[static_cast<std::size_t>(i)].noise_density, 2);
-  const int N = static_cast<int>(std::lround(15.0 / d.dt));  // the suite's run, 15 s at 200 Hz
-  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(r, r), Phi = Eigen::MatrixXd::Identity(r, r);
+  const int N = static_cast<int>(std::lround(T / d.dt));
+  Eigen::MatrixXd W = Eigen::MatrixXd::Zero(r, r);      // r x r [-]: information of the scaled initial state
+  Eigen::MatrixXd Phi = Eigen::MatrixXd::Identity(r, r);  // r x r [-]: scaled transition to sample k
   for (int k = 0; k < N; ++k, Phi = Ad * Phi) W += (C * Phi).transpose() * r_inv.asDiagonal() * (C * Phi);
+  // r x r [-]: covariance of the scaled final state (times S_i S_j in state units)
   const Eigen::MatrixXd P = Phi * W.ldlt().solve(Eigen::MatrixXd::Identity(r, r)) * Phi.transpose();
   const auto sigma = [&](int state) {  // [state unit]
     const int j = static_cast<int>(std::find(keep.begin(), keep.end(), state) - keep.begin());
     return std::sqrt(P(j, j)) * S(j);
   };
-  BOOST_TEST_MESSAGE("Cramer-Rao sigma after 15 s at 80 km/h: phi " << sigma(ix::phi) / units::kDeg << " deg, F_fy "
-                     << sigma(ix::F_fy) << " N, F_ry " << sigma(ix::F_ry) << " N");
-  BOOST_TEST(sigma(ix::phi) > 0.05 * units::kDeg);
-  BOOST_TEST(2 * sigma(ix::F_fy) > 2.0);
-  BOOST_TEST(2 * sigma(ix::F_ry) > 2.0);
+  return {sigma(ix::phi), sigma(ix::F_fy), sigma(ix::F_ry)};
+}
+}  // namespace
+
+// What the imu set allows for the lean and lateral-force musts of imu+aug (|phi| < 0.05 deg,
+// |F_fy|, |F_ry| < 2 N, static, on the straights) within the suite's 15 s run. A yaw-gyro bias reads
+// as a steady turn and the lateral accelerometer bias as a lean, separable only through the wheels'
+// gyroscopic share of the lean (docs/observer.md sec. 12, item 6). The Cramer-Rao bound (cramer_rao)
+// is the smallest spread of any unbiased estimator of the final state from the run's samples; it says
+// nothing about a biased one. One confidence level for every check: 95 %, two-sided, |e| <= 1.96
+// sigma for a normal error. A must is reachable with 95 % confidence in principle iff
+// 1.96 sigma <= must; otherwise even an efficient unbiased estimator misses it in more than 5 % of
+// the runs. Measured sigma (phi [deg], F_fy, F_ry [N]): 50 km/h 0.010, 0.25, 0.26; 80 km/h 0.0557, 1.38,
+// 1.44; 100 km/h 0.030, 0.74, 0.80. So at 80 km/h none of the three musts is reachable with 95 %
+// confidence (lean met in 63 % of runs, forces in 85 / 83 %), at 50 km/h all are, and at 100 km/h the
+// forces are but the lean is not (0.05 deg = 1.64 sigma: 90 %). The suite's imu+aug errors (lean
+// 0.28..0.39 deg, F_fy 5.2..7.6 N) are 5..30 times these sigma: the design's bias handling, not the
+// sensors. The tightest margin of a verdict below is 19 % (100 km/h lean, 1.96 sigma against
+// 0.05 deg), far above W's ~1e-7 relative error.
+BOOST_AUTO_TEST_CASE(imu_set_lean_and_lateral_force_bounds_at_50_80_100kph) {
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = sensors("imu");
+  const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  const DesignWeights w = io::load_weights(test::source_path("data/weights/imu_aug.toml"));
+  constexpr double z95 = 1.96;  // two-sided 95 % quantile of the standard normal
+  struct Expect {
+    double kph;
+    bool lean, forces;  // reachable with 95 % confidence
+  };
+  for (const Expect e : {Expect{50.0, true, true}, Expect{80.0, false, false}, Expect{100.0, false, true}}) {
+    const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(e.kph), w), a);
+    const CramerRao cr = cramer_rao(d, set, 15.0);  // the suite's run, 15 s at the sensor rate
+    BOOST_TEST_MESSAGE("Cramer-Rao sigma after 15 s at " << e.kph << " km/h: phi " << cr.phi / units::kDeg << " deg, F_fy "
+                       << cr.F_fy << " N, F_ry " << cr.F_ry << " N");
+    BOOST_TEST((z95 * cr.phi <= 0.05 * units::kDeg) == e.lean);
+    BOOST_TEST((z95 * cr.F_fy <= 2.0) == e.forces);
+    BOOST_TEST((z95 * cr.F_ry <= 2.0) == e.forces);
+  }
 }

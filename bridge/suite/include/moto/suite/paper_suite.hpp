@@ -54,6 +54,9 @@ struct SuiteOptions {
   std::string kalman_weights = "data/weights/kalman.toml";  ///< Q, R of the settings ekf, ukf (docs/observer.md sec. 10.7)
   std::string paper_augmentation = "data/augmentation/paper_aug.toml";  ///< setting paper+aug
   std::string imu_augmentation = "data/augmentation/imu_aug.toml";      ///< setting imu+aug
+  /// Design weights of setting imu+aug (its v_x weight, docs/observer.md sec. 11); read only when
+  /// imu+aug is in `settings`, a relative path found upwards from the working directory.
+  std::string imu_aug_weights = "data/weights/imu_aug.toml";
   std::vector<double> schedule_speeds_kph{30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130};
   std::uint64_t seed = 20241010;  ///< base seed of the IMU noise (per run: seed_from_label)
   bool figures = true;            ///< gnuplot PNGs (gnuplot must be installed)
