@@ -12,9 +12,11 @@ function(moto_add_test)
   cmake_parse_arguments(T "" "NAME" "SOURCES;LIBS" ${ARGN})
   # Every test links Boost.Test's shared library (moto_test_support); a test that also includes
   # its header-only implementation has two copies of its statics, destroyed twice at exit (ASan:
-  # double-free in the sanitizer builds), so refuse it here rather than in a sanitizer run.
+  # double-free in the sanitizer builds), so refuse it here rather than in a sanitizer run. Checked
+  # when CMake configures (a fresh clone's CI always does), on #include lines only.
   foreach(src IN LISTS T_SOURCES)
-    file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/${src} _moto_included REGEX "boost/test/included/")
+    file(STRINGS "${CMAKE_CURRENT_SOURCE_DIR}/${src}" _moto_included
+         REGEX "^[ \t]*#[ \t]*include[ \t]*[<\"]boost/test/included/")
     if(_moto_included)
       message(FATAL_ERROR "${src}: includes boost/test/included/... while linking Boost.Test's shared library; "
                           "include <boost/test/unit_test.hpp>")

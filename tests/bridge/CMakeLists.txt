@@ -70,6 +70,14 @@ add_test(NAME cli_version
 # One CLI convention (README, "The CLI"): per command a happy path and a refusal; --vehicle,
 # --rate-hz, the shared model options (bridge/cli/model_options.hpp), defaults in --help, --json.
 set(cli_run ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)
+# Bound of each `moto` command of these tests: 120 s (the slowest, one `moto paper` straight, takes
+# ~3 s in Release); a sanitizer build runs it more than 40x slower, so it gets 1500 s. An integer
+# MOTO_CLI_TIMEOUT in the test's environment overrides either (cli_run.cmake).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(cli_timeout -DTIMEOUT=1500)
+else()
+  set(cli_timeout -DTIMEOUT=120)
+endif()
 foreach(case
     "vehicle_json|0|vehicle|--vehicle|${veh}|--json|JSON=1"
     "vehicle_positional|0|vehicle|${veh}|STDOUT_REGEX=trail +0.0965 m"
@@ -103,7 +111,7 @@ foreach(case
   endforeach()
   string(REPLACE ";" "|" args "${args}")
   add_test(NAME cli_${name} COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args}" -DEXPECT_RC=${rc} ${defs}
-                                    -P ${cli_run})
+                                    ${cli_timeout} -P ${cli_run})
 endforeach()
 # --json of the commands that write files (README, "The CLI"): stdout is one JSON object with the
 # run's figures and the files written; run in the source tree (the suites' default data paths).
@@ -112,7 +120,7 @@ endforeach()
 function(moto_cli_json name args regex)
   add_test(NAME cli_${name}_json WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args}" -DEXPECT_RC=0 -DJSON=1 "-DSTDOUT_REGEX=${regex}"
-            -P ${cli_run})
+            ${cli_timeout} -P ${cli_run})
 endfunction()
 moto_cli_json(paper "paper|--only|straight_50kph|--plant|jourdain|--no-figures|--quiet|--json|--out|${out}/json_paper"
               "\"runs\": 9,.*\"claims\".*\"report\": \"[^\"]*json_paper/report.md\"")
@@ -143,20 +151,20 @@ add_test(NAME cli_vehicle_derived
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${veh} "-DREGEX1=\\[geometry\\]\n[^[]*"
           -DREPL_FILE1=${PROJECT_SOURCE_DIR}/tests/io/data/gsxr1000_geometry_from.toml -DIN1=${out}/gsxr1000_derived.toml
           "-DARGS=vehicle|--vehicle|@IN1@" -DEXPECT_RC=0 "-DSAME_AS=vehicle|--vehicle|${veh}" -DSKIP_LINES=1
-          -DCOMPARE_LINES=9 -P ${cli_run})
+          -DCOMPARE_LINES=9 ${cli_timeout} -P ${cli_run})
 # A physically impossible vehicle: one line naming the file, the key, both numbers and the bound.
 add_test(NAME cli_vehicle_inconsistent
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${veh} "-DREGEX1=radius = 0.282" "-DREPL1=radius = 0.31"
           -DIN1=${out}/big_front_wheel.toml "-DARGS=vehicle|--vehicle|@IN1@" -DEXPECT_RC=2
           "-DPREFIX=moto vehicle: ${out}/big_front_wheel.toml: front_wheel.radius: front wheel radius 0.31 m but"
-          "-DCONTAINS=refused beyond 0.01 m" -P ${cli_run})
+          "-DCONTAINS=refused beyond 0.01 m" ${cli_timeout} -P ${cli_run})
 if(MOTO_WITH_SIMBODY)
   add_test(NAME cli_crosscheck_few_states WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}  # its default --scenario
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=crosscheck|--vehicle|${veh}|--states|3|--tyre-law|mfmc|--json"
-            -DEXPECT_RC=0 -DJSON=1 "-DSTDOUT_REGEX=\"passed\": true" -P ${cli_run})
+            -DEXPECT_RC=0 -DJSON=1 "-DSTDOUT_REGEX=\"passed\": true" ${cli_timeout} -P ${cli_run})
   add_test(NAME cli_crosscheck_paper_profile
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=crosscheck|--vehicle|${veh}|--profile|paper" -DEXPECT_RC=2
-            "-DPREFIX=moto crosscheck: " "-DCONTAINS=the Simbody plant models only corrected" -P ${cli_run})
+            "-DPREFIX=moto crosscheck: " "-DCONTAINS=the Simbody plant models only corrected" ${cli_timeout} -P ${cli_run})
   # The realistic plant on a vehicle without [realistic]: refused, naming the vehicle file and the key.
   add_test(NAME cli_realistic_needs_companion
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
@@ -164,7 +172,7 @@ if(MOTO_WITH_SIMBODY)
             -DSRC2=${PROJECT_SOURCE_DIR}/scenarios/lane_change_100kph.toml "-DREGEX2=vehicle = \"[^\"]*\"" "-DREPL2=vehicle = \"@IN1@\""
             -DIN2=${out}/no_companion_scenario.toml
             "-DARGS=simulate|--engine|realistic|--scenario|@IN2@|--out|${out}/no_companion_run" -DEXPECT_RC=2
-            "-DPREFIX=moto simulate: ${out}/no_companion.toml: realistic.file: missing" -P ${cli_run})
+            "-DPREFIX=moto simulate: ${out}/no_companion.toml: realistic.file: missing" ${cli_timeout} -P ${cli_run})
 endif()
 # moto design --augmentation and moto estimate on the augmented gains JSON.
 add_test(NAME cli_augmented_test

@@ -75,7 +75,7 @@ double offset_window_sigma(double kph, double window) {
   for (int i = 0; i < d.states(); ++i)
     if (i != ix::psi) keep.push_back(i);
   const int r = static_cast<int>(keep.size()), m = static_cast<int>(d.model.C.rows()), b = r - 1;
-  const Eigen::MatrixXd Fn = (Eigen::MatrixXd::Identity(d.states(), d.states()) - d.L * d.model.C) * d.Ad;
+  const Eigen::MatrixXd Fn = (Eigen::MatrixXd::Identity(d.states(), d.states()) - d.L * d.model.C) * d.Ad;  // n x n [-]
   Eigen::MatrixXd F(r, r), L(r, m);  // r x r [-]; r x m [state unit / channel unit]
   for (int i = 0; i < r; ++i) {
     L.row(i) = d.L.row(keep[i]);

@@ -6,6 +6,7 @@
 #   SRC1, REGEX1, REPL1, IN1 (and ...2): an input written as SRC with REGEX replaced by REPL
 #                (REPL2 may name @IN1@, e.g. a scenario naming an edited vehicle); REPL_FILE1
 #                instead of REPL1: the replacement is that file's text
+#   TIMEOUT      seconds the command may take (default 120; MOTO_CLI_TIMEOUT overrides)
 #   SAME_AS      arguments of a second command whose stdout must equal this one's from line
 #                SKIP_LINES + 1 on, COMPARE_LINES lines of it (default: to the end)
 cmake_minimum_required(VERSION 3.19)  # new policies: "@IN1@" is text, not a variable; string(JSON)
@@ -27,13 +28,15 @@ function(moto_args out_var list_text)
   set(${out_var} "${a}" PARENT_SCOPE)
 endfunction()
 moto_args(args "${ARGS}")
-# 120 s bounds a Release run (the slowest case, one `moto paper` straight, takes ~3 s); a sanitizer
-# build runs it more than 40x slower, so its test preset raises the bound through MOTO_CLI_TIMEOUT.
-set(timeout 120)
-if(DEFINED ENV{MOTO_CLI_TIMEOUT})
-  set(timeout $ENV{MOTO_CLI_TIMEOUT})
+# TIMEOUT [s]: the bound of the command (tests/bridge/CMakeLists.txt: 120, sanitizer builds 1500);
+# an integer MOTO_CLI_TIMEOUT in the environment overrides it.
+if(NOT DEFINED TIMEOUT)
+  set(TIMEOUT 120)
 endif()
-execute_process(COMMAND "${MOTO}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT ${timeout})
+if("$ENV{MOTO_CLI_TIMEOUT}" MATCHES "^[0-9]+$")
+  set(TIMEOUT $ENV{MOTO_CLI_TIMEOUT})
+endif()
+execute_process(COMMAND "${MOTO}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT ${TIMEOUT})
 if(NOT rc STREQUAL "${EXPECT_RC}")
   message(FATAL_ERROR "moto ${args}: exit '${rc}', expected ${EXPECT_RC}; stderr: ${err}")
 endif()

@@ -38,8 +38,9 @@ moto::danger::DangerOptions options(const fs::path& out) {
   o.thresholds = moto::test::source_path("data/danger/thresholds.toml");
   // A fall, a safe run a pass warns on (the 35 deg turn: every pass at its curvature-step entry, the
   // truth states on a real front saturation, docs/danger.md "Thresholds on the corrected plant" and
-  // "Lean in a steady turn") and a safe run without any warning: every branch of the figure set.
-  o.only = {"fall_capsize_10kph", "safe_turn_35deg_72kph", "safe_patch_upright_80kph"};
+  // "Lean in a steady turn") and a safe run without any warning (a tuning run, so that no held-out
+  // outcome is a premise of this test): every branch of the figure set.
+  o.only = {"fall_capsize_10kph", "safe_turn_35deg_72kph", "safe_lane_change_100kph"};
   o.out_dir = out.string();
   return o;
 }
@@ -135,7 +136,7 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     }
   }
   // monitor.csv carries one block of columns per pass, the truth states last.
-  const std::string csv = bytes_of(dir / "a" / "safe_patch_upright_80kph" / "monitor.csv");
+  const std::string csv = bytes_of(dir / "a" / "safe_lane_change_100kph" / "monitor.csv");
   const std::string header = csv.substr(0, csv.find('\n'));
   std::size_t at = 0;
   // Every pass writes the monitor's own IMU lean, each tyre's saturation and the lean source.

@@ -2,8 +2,8 @@
 // tuning split's 35 deg turn (realistic plant, 0.7 g, plant lean 41.2 deg, IMU with noise and bias)
 // the filter with data/danger/kalman.toml holds the lean within 2 deg of the plant's through the
 // steady turn. With the wheel-speed channels weighted by their sensor noise alone (R = n^2), the
-// thin-disc model reads the round tyres' smaller rolling radius in a lean (5.5 % front, 8.0 % rear
-// at 41 deg) as drive slip and the lean settles 8.1 deg over the plant's (measured): this test then
+// thin-disc model reads the round tyres' smaller rolling radius in a lean (5.6 % front, 8.1 % rear
+// at 41.2 deg) as drive slip and the lean settles 8.1 deg over the plant's (measured): this test then
 // fails. The run is a tuning-split scenario (a held-out run is never looked at to set the filter).
 #define BOOST_TEST_MODULE danger_steady_lean_test
 #include <boost/test/unit_test.hpp>

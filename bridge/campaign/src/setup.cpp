@@ -73,7 +73,13 @@ void check_settings(const io::Campaign& c) {
 /// not detectable at 10 km/h (the resistance states), and one grid serves every setting.
 void design_observers(Setup& su) {
   const io::Campaign& c = su.campaign;
-  const suite::SuiteOptions opt;
+  // The campaign's own settings (checked in check_settings), so that imu+aug's design weights are
+  // read only when that setting runs, found like the campaign's other inputs.
+  suite::SuiteOptions opt;
+  opt.settings.clear();
+  for (const std::string& name : c.settings) opt.settings.push_back(suite::find_setting(name)->id);
+  if (std::find(opt.settings.begin(), opt.settings.end(), suite::Setting::imu_aug) != opt.settings.end())
+    opt.imu_aug_weights = find_input(c, opt.imu_aug_weights, "campaign.settings");
   const obs::Augmentation paper_aug = io::load_augmentation(find_input(c, c.paper_augmentation, "inputs.paper_augmentation"));
   const obs::Augmentation imu_aug = io::load_augmentation(find_input(c, c.imu_augmentation, "inputs.imu_augmentation"));
   auto d = std::make_shared<std::map<std::string, suite::VehicleDesigns>>();

@@ -330,7 +330,7 @@ BOOST_AUTO_TEST_CASE(imu_aug_weights_settle_the_longitudinal_offset_within_the_r
   BOOST_TEST_MESSAGE("  v_x weight 0.01, 80 km/h: " << lam_low << " 1/s, ratio " << lam_low / lam_ref);
   BOOST_TEST(lam_low / lam_ref >= 8.0);
   BOOST_TEST(lam_low / lam_ref <= 12.0);
-  // The requirement bounds the weight: q_vx <= ~1.45e-3 (30 km/h, the slowest speed); 1.5e-3 misses it.
+  // The requirement bounds the weight: q_vx <= ~1.44e-3 at 30 km/h, the slowest speed; 1.5e-3 misses it.
   DesignWeights w_hi = w;
   w_hi.q(ix::v_x) = 1.5e-3;
   const double lam_hi =
@@ -389,11 +389,11 @@ CramerRao cramer_rao(const AugmentedDesign& d, const SensorSet& set, double T) {
 // nothing about a biased one. One confidence level for every check: 95 %, two-sided, |e| <= 1.96
 // sigma for a normal error. A must is reachable with 95 % confidence in principle iff
 // 1.96 sigma <= must; otherwise even an efficient unbiased estimator misses it in more than 5 % of
-// the runs. Measured sigma (phi [deg], F_fy, F_ry [N]): 50 km/h 0.010, 0.25, 0.26; 80 km/h 0.0557, 1.38,
-// 1.44; 100 km/h 0.030, 0.74, 0.80. So at 80 km/h none of the three musts is reachable with 95 %
+// the runs. Measured sigma (phi [deg], F_fy, F_ry [N]): 50 km/h 0.010, 0.255, 0.257; 80 km/h 0.0557, 1.38,
+// 1.44; 100 km/h 0.030, 0.745, 0.80. So at 80 km/h none of the three musts is reachable with 95 %
 // confidence (lean met in 63 % of runs, forces in 85 / 83 %), at 50 km/h all are, and at 100 km/h the
 // forces are but the lean is not (0.05 deg = 1.64 sigma: 90 %). The suite's imu+aug errors (lean
-// 0.28..0.39 deg, F_fy 5.2..7.6 N) are 5..30 times these sigma: the design's bias handling, not the
+// 0.28..0.39 deg, F_fy 5.2..7.6 N) are 4..30 times these sigma: the design's bias handling, not the
 // sensors. The tightest margin of a verdict below is 19 % (100 km/h lean, 1.96 sigma against
 // 0.05 deg), far above W's ~1e-7 relative error.
 BOOST_AUTO_TEST_CASE(imu_set_lean_and_lateral_force_bounds_at_50_80_100kph) {
