@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "danger_options.hpp"
 #include "moto/danger/danger_bench.hpp"
 #include "figure_files.hpp"
 #include "moto/io/input_error.hpp"
@@ -29,19 +30,13 @@ namespace {
 using moto::test::file_bytes;
 std::string bytes_of(const fs::path& p) { return file_bytes(p); }
 moto::danger::DangerOptions options(const fs::path& out) {
-  moto::danger::DangerOptions o;
-  o.scenario_dir = moto::test::source_path("scenarios/danger");
-  o.imu_sensors = moto::test::source_path("data/sensors/imu.toml");
-  o.weights = moto::test::source_path("data/weights/default.toml");
-  o.kalman_weights = moto::test::source_path("data/danger/kalman.toml");
+  moto::danger::DangerOptions o = moto::test::shipped_danger_options(out.string());
   o.observers = {"imu", "ekf", "ukf"};
-  o.thresholds = moto::test::source_path("data/danger/thresholds.toml");
   // A fall, a safe run a pass warns on (the 35 deg turn: every pass at its curvature-step entry, the
   // truth states on a real front saturation, docs/danger.md "Thresholds on the corrected plant" and
   // "Lean in a steady turn") and a safe run without any warning (a tuning run, so that no held-out
   // outcome is a premise of this test): every branch of the figure set.
   o.only = {"fall_capsize_10kph", "safe_turn_35deg_72kph", "safe_lane_change_100kph"};
-  o.out_dir = out.string();
   return o;
 }
 /// "<name>: <class>, lead <ms> ms" of a detection, as the figure's title states it (summary.json's lead_s).

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "danger_options.hpp"
 #include "moto/danger/danger_bench.hpp"
 #include "moto/estimator/units.hpp"
 #include "test_paths.hpp"
@@ -43,17 +44,11 @@ std::size_t column(const std::vector<std::string>& head, const std::string& name
 
 BOOST_AUTO_TEST_CASE(ekf_holds_the_lean_in_the_steady_35deg_turn) {
   const fs::path out = fs::temp_directory_path() / ("moto_danger_steady_lean_" + std::to_string(::getpid()));
-  danger::DangerOptions o;
-  o.scenario_dir = test::source_path("scenarios/danger");
-  o.imu_sensors = test::source_path("data/sensors/imu.toml");
-  o.weights = test::source_path("data/weights/default.toml");
-  o.kalman_weights = test::source_path("data/danger/kalman.toml");
-  o.thresholds = test::source_path("data/danger/thresholds.toml");
+  danger::DangerOptions o = test::shipped_danger_options(out.string());
   o.observers = {"ekf"};
   o.only = {"safe_turn_35deg_72kph"};
   o.figures = false;
   o.jobs = 1;
-  o.out_dir = out.string();
   danger::run_danger(o, nullptr);
   std::ifstream csv(out / "safe_turn_35deg_72kph" / "monitor.csv");
   std::string line;

@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "danger_options.hpp"
 #include "moto/danger/danger_bench.hpp"
 #include "moto/danger/event_truth.hpp"
 #include "moto/danger/monitor_pass.hpp"
@@ -115,17 +116,11 @@ BOOST_AUTO_TEST_CASE(truth_column_reads_the_plant_tyres) {
   // io::format_number, read back exactly) equal the pass's indicators bit for bit.
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("moto_danger_truth_column_" + std::to_string(::getpid()));
-  danger::DangerOptions o;
-  o.scenario_dir = test::source_path("scenarios/danger");
-  o.imu_sensors = test::source_path("data/sensors/imu.toml");
-  o.weights = test::source_path("data/weights/default.toml");
-  o.kalman_weights = test::source_path("data/danger/kalman.toml");
-  o.thresholds = test::source_path("data/danger/thresholds.toml");
+  danger::DangerOptions o = test::shipped_danger_options(out.string());
   o.observers = {"imu"};
   o.only = {s.name};
   o.figures = false;
   o.jobs = 1;
-  o.out_dir = out.string();
   danger::run_danger(o, nullptr);
   std::ifstream csv(out / s.name / "monitor.csv");
   std::string line;
