@@ -13,34 +13,16 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
-#include <vector>
 
 #include "danger_options.hpp"
 #include "moto/danger/danger_bench.hpp"
 #include "moto/estimator/units.hpp"
+#include "moto/io/log_csv.hpp"
 #include "test_paths.hpp"
 
 using namespace moto;
 namespace fs = std::filesystem;
-
-namespace {
-/// Splits one CSV line at commas.
-std::vector<std::string> fields(const std::string& line) {
-  std::vector<std::string> f;
-  std::istringstream ls(line);
-  for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-  return f;
-}
-/// Index of column `name` in `head` (fails the test when absent).
-std::size_t column(const std::vector<std::string>& head, const std::string& name) {
-  const auto it = std::find(head.begin(), head.end(), name);
-  BOOST_REQUIRE_MESSAGE(it != head.end(), name);
-  return static_cast<std::size_t>(it - head.begin());
-}
-}  // namespace
 
 BOOST_AUTO_TEST_CASE(ekf_holds_the_lean_in_the_steady_35deg_turn) {
   const fs::path out = fs::temp_directory_path() / ("moto_danger_steady_lean_" + std::to_string(::getpid()));
@@ -50,22 +32,19 @@ BOOST_AUTO_TEST_CASE(ekf_holds_the_lean_in_the_steady_35deg_turn) {
   o.figures = false;
   o.jobs = 1;
   danger::run_danger(o, nullptr);
-  std::ifstream csv(out / "safe_turn_35deg_72kph" / "monitor.csv");
-  std::string line;
-  std::getline(csv, line);
-  const std::vector<std::string> head = fields(line);
-  const std::size_t i_est = column(head, "ekf_phi [rad]"), i_true = column(head, "truth_phi [rad]");
+  // monitor.csv: columns ekf_phi [rad] (the filter's lean) and truth_phi [rad] (the plant's).
+  const io::LogTable log = io::read_log_csv((out / "safe_turn_35deg_72kph" / "monitor.csv").string(),
+                                            {{"ekf_phi", "rad"}, {"truth_phi", "rad"}});
   // The steady turn: 3 s after the curvature step at 2 s (the entry's overshoot has decayed) to the end.
   const double t_steady = 5.0;
   double sum = 0.0, worst = 0.0, lean_sum = 0.0;
   int n = 0;
-  while (std::getline(csv, line)) {
-    const std::vector<std::string> f = fields(line);
-    if (std::stod(f[0]) < t_steady) continue;
-    const double e = std::stod(f[i_est]) - std::stod(f[i_true]);  // [rad] phi_hat - phi
+  for (std::size_t k = 0; k < log.time.size(); ++k) {
+    if (log.time[k] < t_steady) continue;
+    const double e = log.columns[0][k] - log.columns[1][k];  // [rad] phi_hat - phi
     sum += e;
     worst = std::max(worst, std::abs(e));
-    lean_sum += std::stod(f[i_true]);
+    lean_sum += log.columns[1][k];
     ++n;
   }
   fs::remove_all(out);

@@ -17,11 +17,8 @@
 #include <unistd.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -30,6 +27,7 @@
 #include "moto/danger/event_truth.hpp"
 #include "moto/danger/monitor_pass.hpp"
 #include "moto/danger/thresholds_loader.hpp"
+#include "moto/io/log_csv.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/realistic_plant.hpp"
@@ -41,13 +39,6 @@ namespace {
 double peak_x(const MfmcCoeffs& c, double Fz) { return (c.pdx1 + c.pdx2 * (Fz - c.Fz0) / c.Fz0) * Fz; }
 double peak_y(const MfmcCoeffs& c, double Fz) { return c.pdy1 * Fz; }
 
-/// Splits one CSV line at commas.
-std::vector<std::string> fields(const std::string& line) {
-  std::vector<std::string> f;
-  std::istringstream ls(line);
-  for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-  return f;
-}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(truth_column_reads_the_plant_tyres) {
@@ -122,25 +113,17 @@ BOOST_AUTO_TEST_CASE(truth_column_reads_the_plant_tyres) {
   o.figures = false;
   o.jobs = 1;
   danger::run_danger(o, nullptr);
-  std::ifstream csv(out / s.name / "monitor.csv");
-  std::string line;
-  std::getline(csv, line);
-  const std::vector<std::string> head = fields(line);
-  std::array<int, 4> col{};  // truth_u_f, truth_u_r, truth_deficit_f, truth_deficit_r
-  const char* names[4] = {"truth_u_f [-]", "truth_u_r [-]", "truth_deficit_f [-]", "truth_deficit_r [-]"};
-  for (int c = 0; c < 4; ++c) {
-    col[c] = static_cast<int>(std::find(head.begin(), head.end(), names[c]) - head.begin());
-    BOOST_REQUIRE_MESSAGE(col[c] < static_cast<int>(head.size()), names[c]);
-  }
-  std::size_t k = 0, differ = 0;
-  for (; std::getline(csv, line); ++k) {
-    BOOST_REQUIRE(k < plant.indicators.size());
-    const std::vector<std::string> f = fields(line);
+  // The truth-state columns of monitor.csv [-]: utilisation and grip deficit, front and rear.
+  const io::LogTable log = io::read_log_csv((out / s.name / "monitor.csv").string(),
+                                            {{"truth_u_f", "-"}, {"truth_u_r", "-"}, {"truth_deficit_f", "-"},
+                                             {"truth_deficit_r", "-"}});
+  BOOST_REQUIRE(log.time.size() == plant.indicators.size());
+  std::size_t differ = 0;
+  for (std::size_t k = 0; k < log.time.size(); ++k) {
     const danger::DangerIndicators& in = plant.indicators[k];
     const double want[4] = {in.utilisation[0], in.utilisation[1], in.grip_deficit[0], in.grip_deficit[1]};
-    for (int c = 0; c < 4; ++c) differ += std::stod(f[col[c]]) != want[c];
+    for (int c = 0; c < 4; ++c) differ += log.columns[static_cast<std::size_t>(c)][k] != want[c];
   }
-  BOOST_TEST(k == plant.indicators.size());
   BOOST_TEST(differ == 0u);
   fs::remove_all(out);
 }
