@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "moto/estimator/observer/augmented_observer.hpp"
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/estimator/observer/normal_loads.hpp"
 #ifdef MOTO_HAVE_SIMBODY
 #include "moto/runs/realistic_plant.hpp"
@@ -46,6 +47,9 @@ void DisturbanceTap::forward(const obs::SensorSample& s) {
   if (const auto* a = dynamic_cast<const obs::AugmentedScheduledObserver*>(&inner_)) {
     d = a->disturbances();
     sum = obs::resistance_moment(p_, a->augmentation(), d);
+  } else if (const auto* t = dynamic_cast<const obs::AugmentedTimeVaryingObserver*>(&inner_)) {
+    d = t->disturbances();
+    sum = obs::resistance_moment(p_, t->augmentation(), d);
   }
   resistance_.push_back(sum);
   d_.push_back(d);

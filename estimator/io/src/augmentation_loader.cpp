@@ -26,6 +26,9 @@ obs::Augmentation read(const TomlReader& root) {
     const std::string unit = obs::unit_of(s.kind);
     s.process_weight = t.number("process_weight", Range::positive(), unit + "^2/s");
     s.time_constant = t.number_or("time_constant", 0.0, Range::non_negative(), "s");
+    s.prior_std = t.number_or("prior_std", 0.0, Range::positive(), unit);
+    if ((s.prior_std > 0.0) != (a.states.empty() ? s.prior_std > 0.0 : a.states.front().prior_std > 0.0))
+      t.fail("prior_std", "given for some disturbances only; allowed: on every [[disturbance]] or on none");
     a.states.push_back(s);
   }
   root.reject_unknown_keys();

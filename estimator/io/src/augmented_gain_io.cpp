@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cmath>
 #include <stdexcept>
 
 #include "json_reader.hpp"
@@ -38,7 +39,8 @@ json augmentation_object(const obs::Augmentation& a) {
   json ds = json::array();
   for (const obs::DisturbanceSpec& s : a.states)
     ds.push_back({{"kind", obs::to_string(s.kind)}, {"unit", obs::unit_of(s.kind)},
-                  {"time_constant", s.time_constant}, {"process_weight", s.process_weight}});
+                  {"time_constant", s.time_constant}, {"process_weight", s.process_weight},
+                  {"prior_std", s.prior_std}});
   return {{"name", a.name}, {"disturbances", ds}};
 }
 
@@ -57,6 +59,8 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
     }
     s.time_constant = r.number(ds[i], "time_constant", p);
     s.process_weight = r.number(ds[i], "process_weight", p);
+    if (ds[i].contains("prior_std")) s.prior_std = r.number(ds[i], "prior_std", p);  // absent in older files: 0
+    if (!(s.prior_std >= 0.0)) r.fail(p + "prior_std", "expected a standard deviation >= 0 (0: not given)");
     a.states.push_back(s);
   }
   return a;
@@ -93,7 +97,10 @@ std::string augmented_gain_json(const obs::AugmentedDesign& d, const std::string
   if (d.L.size() > 0)
     j["discrete"] = {{"dt", d.dt}, {"form", "current_estimate"}, {"Ad", mat(d.Ad)}, {"Bd", mat(d.Bd)},
                      {"L", mat(d.L)}, {"eigenvalues", cvec(d.discrete_eigenvalues)},
-                     {"riccati_residual", d.discrete_riccati_residual}};
+                     {"riccati_residual", d.discrete_riccati_residual},
+                     // The time-varying runtime's data (augmented_tv_observer.hpp): the DARE's Qd, Rd
+                     // and steady a-priori P; its prior is state_scale and the prior_std values.
+                     {"Qd", mat(d.Qd)}, {"Rd", mat(d.Rd)}, {"P", mat(d.P)}};
   return j.dump(2) + "\n";
 }
 
@@ -127,6 +134,14 @@ obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const st
   d.observability.gramian_lambda_min = r.number(o, "gramian_lambda_min", "observability.");
   d.observability.disturbance_information =
       r.vector(o, "disturbance_information", d.augmentation.size(), "observability.");
+  if (o.contains("decoupled_states")) {
+    const Eigen::VectorXd dec = r.vector(o, "decoupled_states", static_cast<Eigen::Index>(o.at("decoupled_states").size()), "observability.");
+    for (Eigen::Index i = 0; i < dec.size(); ++i) {
+      if (!(dec(i) >= 0.0 && dec(i) < static_cast<double>(n) && dec(i) == std::floor(dec(i))))
+        r.fail("observability.decoupled_states", "expected state indices in [0, " + std::to_string(n) + ")");
+      d.observability.decoupled.push_back(static_cast<int>(dec(i)));
+    }
+  }
   if (j.contains("discrete")) {
     const json& dj = j.at("discrete");
     d.dt = r.number(dj, "dt", "discrete.");
@@ -136,6 +151,11 @@ obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const st
     d.L = r.matrix(dj, "L", n, m, "discrete.");
     d.discrete_eigenvalues = r.complex_vector(dj, "eigenvalues", "discrete.");
     d.discrete_riccati_residual = r.number(dj, "riccati_residual", "discrete.");
+    if (dj.contains("Qd")) {  // absent in files written before the time-varying runtime
+      d.Qd = r.matrix(dj, "Qd", n, n, "discrete.");
+      d.Rd = r.matrix(dj, "Rd", m, m, "discrete.");
+      d.P = r.matrix(dj, "P", n, n, "discrete.");
+    }
   }
   return d;
 }

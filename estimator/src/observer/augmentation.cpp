@@ -96,6 +96,13 @@ const char* to_string(Disturbance k) { return info(k).name; }
 const char* unit_of(Disturbance k) { return info(k).unit; }
 double nominal_scale(Disturbance k) { return info(k).scale; }
 
+bool Augmentation::has_prior() const {
+  if (states.empty()) return false;
+  for (const DisturbanceSpec& s : states)
+    if (!(s.prior_std > 0.0)) return false;
+  return true;
+}
+
 bool is_resistance(Disturbance k) {
   return k == Disturbance::resistance_front || k == Disturbance::resistance_rear || k == Disturbance::resistance_total;
 }

@@ -25,6 +25,14 @@ Eigen::MatrixXd kept_block(const Eigen::MatrixXd& M, const std::vector<Eigen::In
   return S;
 }
 
+/// S (r x r on the kept states) expanded to n x n, zero rows and columns on the removed states.
+Eigen::MatrixXd expand_kept(const Eigen::MatrixXd& S, const std::vector<Eigen::Index>& kept, Eigen::Index n) {
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, n);
+  for (std::size_t i = 0; i < kept.size(); ++i)
+    for (std::size_t j = 0; j < kept.size(); ++j) F(kept[i], kept[j]) = S(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+  return F;
+}
+
 Eigen::VectorXd kept_entries(const Eigen::VectorXd& v, const std::vector<Eigen::Index>& kept) {
   Eigen::VectorXd r(static_cast<Eigen::Index>(kept.size()));
   for (std::size_t i = 0; i < kept.size(); ++i) r(static_cast<Eigen::Index>(i)) = v(kept[i]);
@@ -113,9 +121,11 @@ AugmentedDesign design_augmented(const VehicleParams& p, const ObserverDesign& b
     a.Ad = z.Ad;
     a.Bd = z.Bd;
     const Eigen::MatrixXd Qdr = linear::discrete_noise_covariance(red.A, Qr, a.dt);
-    const linear::DareResult dare =
-        linear::solve_dare(kept_block(z.Ad, red.kept), red.C, Qdr, base.R / a.dt, opt.riccati);  // Rd = R / dt
+    a.Rd = base.R / a.dt;  // sampled continuous white noise of intensity R
+    const linear::DareResult dare = linear::solve_dare(kept_block(z.Ad, red.kept), red.C, Qdr, a.Rd, opt.riccati);
     a.L = linear::expand_rows(red, dare.G, 0.0);
+    a.Qd = expand_kept(Qdr, red.kept, a.states());
+    a.P = expand_kept(dare.P, red.kept, a.states());
     a.discrete_riccati_residual = dare.residual;
     a.discrete_eigenvalues = sorted_desc(dare.closed_loop_eigenvalues, [](const std::complex<double>& z) { return std::abs(z); });
   }

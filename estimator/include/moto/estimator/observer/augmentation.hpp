@@ -45,6 +45,9 @@ struct DisturbanceSpec {
   Disturbance kind = Disturbance::resistance_total;
   double time_constant = 0.0;   ///< [s] tau of the Gauss-Markov process; 0 = random walk
   double process_weight = 0.0;  ///< [unit^2/s] q, intensity of w (> 0)
+  /// [unit] standard deviation of d at the first sample for the time-varying (Kalman) runtime
+  /// (augmented_tv_observer.hpp); 0 = not given: the steady-state gain (docs/observer.md sec. 11.9).
+  double prior_std = 0.0;
 };
 
 /// A selection of disturbance states (loaded from data/augmentation/*.toml, io/augmentation_loader.hpp).
@@ -52,6 +55,9 @@ struct Augmentation {
   std::string name;
   std::vector<DisturbanceSpec> states;
   int size() const { return static_cast<int>(states.size()); }
+  /// True when every state has a prior_std > 0: the file asks for the time-varying gain (the loader
+  /// refuses a partial set).
+  bool has_prior() const;
 };
 
 /// Columns of one design's augmentation. n = 14 + k.
@@ -134,6 +140,12 @@ struct AugmentedDesign {
   double dt = 0.0;          ///< [s]
   Eigen::MatrixXd Ad, Bd;   ///< n x n, n x 4
   Eigen::MatrixXd L;        ///< n x m filter gain
+  /// The DARE's data and solution, expanded to n with zero rows and columns on the decoupled states
+  /// (observability.decoupled): Qd = int_0^dt e^{A_a s} Q_a e^{A_a^T s} ds (Van Loan) on the kept
+  /// states, Rd = R / dt, P the steady a-priori covariance P_{k|k-1} (L = P C_a^T (C_a P C_a^T + Rd)^-1).
+  Eigen::MatrixXd Qd;       ///< n x n [state unit^2]
+  Eigen::MatrixXd Rd;       ///< m x m [output unit^2]
+  Eigen::MatrixXd P;        ///< n x n [state unit^2]
   Eigen::VectorXcd discrete_eigenvalues;  ///< of (I - L C_a) A_d on the detectable part, largest |z| first
   double discrete_riccati_residual = 0.0;
 

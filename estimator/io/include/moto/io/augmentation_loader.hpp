@@ -4,6 +4,9 @@
 //   [[disturbance]] kind = "<name of obs::Disturbance>" (required)
 //                   process_weight = q     [unit^2/s], > 0 (required)
 //                   time_constant = tau    [s], >= 0, 0 = random walk (optional, default 0)
+//                   prior_std = sigma_0    [unit], > 0 (optional; on every disturbance or on none):
+//                                          the time-varying Kalman gain from this prior
+//                                          (obs::AugmentedTimeVaryingObserver); absent: the steady gain
 // Unknown keys, unknown kinds, a kind listed twice, bad values: moto::InputError naming file and key.
 #pragma once
 

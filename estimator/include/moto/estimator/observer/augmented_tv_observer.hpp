@@ -1,0 +1,106 @@
+// Time-varying (Riccati-recursion) runtime of the discrete augmented observer (docs/observer.md
+// sec. 11.9): the Kalman filter of the design's own discrete augmented pair, whose gain K_k starts
+// from a prior covariance P_0 and converges to the steady DARE gain L of AugmentedDiscreteObserver.
+//
+// Model (deviations z = [X - X*; d], n = 14 + k states, m outputs; AugmentedDesign at one speed,
+// or Ad, Bd, C_a, D, Qd, Rd, X*, u*, y* interpolated at the estimated speed as
+// AugmentedScheduledObserver interpolates):
+//   z_{k+1} = Ad z_k + Bd du_k + w_k,  cov(w) = Qd = int_0^dt e^{A_a s} Q_a e^{A_a^T s} ds (Van Loan),
+//   dy_k    = C_a z_k + D du_k + v_k,  cov(v) = Rd = R / dt,
+// the pair whose DARE design_augmented solves. Recursion, current-estimate timing (SampleUse::current,
+// as AugmentedDiscreteObserver; observer.hpp):
+//   k >= 1:  z_{k|k-1} = Ad z_{k-1|k-1} + Bd du_{k-1},        P_{k|k-1} = Ad P_{k-1|k-1} Ad^T + Qd
+//   k >= 0:  S_k = C_a P_{k|k-1} C_a^T + Rd,                  K_k = P_{k|k-1} C_a^T S_k^-1
+//            z_{k|k} = z_{k|k-1} + K_k (dy_k - C_a z_{k|k-1} - D du_k)
+//            P_{k|k} = (I - K_k C_a) P_{k|k-1} (I - K_k C_a)^T + K_k Rd K_k^T   (Joseph form), symmetrized
+// with P_{0|-1} = P_0 and z_{0|-1} = [X_hat_0 - X*; d_0]. The covariance runs on the kept states
+// (the decoupled ones, psi in `body`, removed as in the design: their gain rows are 0, open loop).
+// For a fixed design and any P_0 >= 0, P_{k|k-1} -> the DARE's P and K_k -> L (the pair is detectable
+// and Qd > 0 on the kept states); P_0 = the DARE's P gives K_k = L at every k.
+//
+// Prior P_0 (prior()): diag(state_scale_i^2) on the 14 base states (the design's nominal magnitudes,
+// 0.1 rad, 0.1 m/s lateral, 1 m/s forward, 100 N: the paper initial estimate's force error at about one
+// standard deviation, as the EKF's prior, docs/observer.md sec. 10.7) and diag(prior_std_i^2) on the
+// disturbances (the augmentation file's prior_std; required: Augmentation::has_prior()).
+//
+// reset(X_hat_0) sets the base prior and restarts P at P_0; the disturbance estimate d is 0 at
+// construction (or set_disturbances) and is kept by reset, as the steady runtimes. t_k - t_{k-1} must
+// equal the designs' dt (relative 1e-9). Copy semantics: a value (copies the designs' data); a copy forks
+// the estimate, the covariance and the clock.
+// Cost per step, r = kept states, m outputs: the interpolation (~6 n^2 + 2 m^2 flops, skipped for one
+// design), Ad P Ad^T (4 r^3), S and C P (2 m r^2 + 2 m^2 r), Cholesky of S and its solve (m^3/3 + 2 m^2 r),
+// Joseph form (6 r^3 + 4 m r^2): ~10 r^3 ~ 7e4 flops at r = 19, m = 8. No allocation in update().
+#pragma once
+
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "moto/estimator/observer/augmentation.hpp"
+#include "moto/estimator/observer/observer.hpp"
+
+namespace moto::obs {
+
+/// P_0 of the recursion, n x n [state unit^2] (header): diag(state_scale(0..13)^2, prior_std_i^2).
+/// Throws std::invalid_argument if the augmentation has no prior_std (Augmentation::has_prior()).
+Eigen::MatrixXd time_varying_prior(const AugmentedDesign& d);
+
+class AugmentedTimeVaryingObserver final : public Observer {
+ public:
+  /// designs: one or more discrete augmented designs at ascending speeds with one sample time, one
+  /// augmentation with prior_std (has_prior()), the same decoupled states and their Qd, Rd (designed
+  /// or read from a gains file that carries them). Throws std::invalid_argument otherwise.
+  explicit AugmentedTimeVaryingObserver(const std::vector<AugmentedDesign>& designs);
+  const State& estimate() const override { return X_hat_; }
+  double gain_speed() const override { return speed_; }
+  int outputs() const override { return static_cast<int>(y_star_.size()); }
+  SampleUse sample_use() const override { return SampleUse::current; }
+  /// Replaces P_0 (n x n symmetric PSD [state unit^2]; its kept block is used) and restarts P at it
+  /// (e.g. the DARE's P: then K_k = L at every k).
+  void set_prior(const Eigen::MatrixXd& P0);
+  /// The 14 x 14 base block of P_{k|k} [state units^2] (zero on decoupled states).
+  const Eigen::MatrixXd* covariance() const override { return &P_base_; }
+  /// P_{k|k} on all n states [state unit^2] (zero on the decoupled states; allocates: tests, export).
+  Eigen::MatrixXd full_covariance() const;
+  /// K_k of the last update, n x m (zero rows on the decoupled states).
+  const Eigen::MatrixXd& gain() const { return K_; }
+  /// Disturbance estimates d (k entries, units of unit_of(kind)).
+  Eigen::VectorXd disturbances() const { return d_; }
+  void set_disturbances(const Eigen::VectorXd& d) { d_ = d; }
+  const Augmentation& augmentation() const { return aug_; }
+  double dt() const { return dt_; }
+
+ private:
+  struct Point {
+    double speed;
+    State X_star;
+    Input u_star;
+    Eigen::VectorXd y_star;
+    Eigen::MatrixXd Ad, Bd, C, D;  ///< n x n, n x 4, m x n, m x 4
+    Eigen::MatrixXd Adr, Cr, Qdr, Rd;  ///< the kept-state blocks: r x r, m x r, r x r, m x m
+  };
+  void start(const SensorSample& s) override;
+  void advance(const SensorSample& prev, const SensorSample& s, double dt) override;
+  void restart(const State& X_hat_0) override;
+  void interpolate();  ///< the work matrices at the speed of X_hat_ (clamped to the grid)
+  void step(const SensorSample* prev, const SensorSample& s);
+  void covariance_update();  ///< S, K_k and the Joseph form from Pp_ into P_
+  std::vector<Point> points_;
+  std::vector<Eigen::Index> kept_;  ///< kept[i] = full index of kept state i
+  Augmentation aug_;
+  double dt_, speed_;
+  Eigen::MatrixXd P0_;              ///< r x r prior on the kept states
+  // Interpolated data of the step (preallocated).
+  State X_star_;
+  Input u_star_;
+  Eigen::VectorXd y_star_;
+  Eigen::MatrixXd Ad_, Bd_, C_, D_, Adr_, Cr_, Qdr_, Rd_;
+  // Recursion state and buffers (preallocated).
+  Eigen::MatrixXd P_, Pp_, T_, CP_, S_, Kr_, IKC_, K_, P_base_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  Eigen::VectorXd z_, zp_, innov_, d_;
+  State X_hat_;
+};
+
+}  // namespace moto::obs

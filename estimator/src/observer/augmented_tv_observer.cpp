@@ -1,0 +1,190 @@
+// Time-varying (Riccati-recursion) augmented observer (docs/observer.md sec. 11.9). See
+// augmented_tv_observer.hpp.
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace moto::obs {
+
+namespace {
+
+/// Kept (not decoupled) state indices of a design, ascending.
+std::vector<Eigen::Index> kept_states(const AugmentedDesign& d) {
+  std::vector<Eigen::Index> kept;
+  for (Eigen::Index i = 0; i < d.states(); ++i)
+    if (std::find(d.observability.decoupled.begin(), d.observability.decoupled.end(), static_cast<int>(i)) ==
+        d.observability.decoupled.end())
+      kept.push_back(i);
+  return kept;
+}
+
+/// S(kept, kept) (rows_kept) or S(:, kept) (all rows).
+Eigen::MatrixXd block_of(const Eigen::MatrixXd& S, const std::vector<Eigen::Index>& kept, bool rows_kept) {
+  const Eigen::Index r = static_cast<Eigen::Index>(kept.size());
+  Eigen::MatrixXd B(rows_kept ? r : S.rows(), r);
+  for (Eigen::Index i = 0; i < B.rows(); ++i)
+    for (Eigen::Index j = 0; j < r; ++j)
+      B(i, j) = S(rows_kept ? kept[static_cast<std::size_t>(i)] : i, kept[static_cast<std::size_t>(j)]);
+  return B;
+}
+
+}  // namespace
+
+Eigen::MatrixXd time_varying_prior(const AugmentedDesign& d) {
+  if (!d.augmentation.has_prior())
+    throw std::invalid_argument("time-varying augmented observer: augmentation '" + d.augmentation.name +
+                                "' gives no prior_std (the steady gain only)");
+  Eigen::VectorXd sigma = d.model.state_scale;  // header: the base states' nominal magnitudes
+  for (int i = 0; i < d.augmentation.size(); ++i)
+    sigma(ix::n + i) = d.augmentation.states[static_cast<std::size_t>(i)].prior_std;
+  return sigma.cwiseAbs2().asDiagonal();
+}
+
+AugmentedTimeVaryingObserver::AugmentedTimeVaryingObserver(const std::vector<AugmentedDesign>& designs) {
+  if (designs.empty()) throw std::invalid_argument("time-varying augmented observer: no designs");
+  const AugmentedDesign& f = designs.front();
+  dt_ = f.dt;
+  aug_ = f.augmentation;
+  kept_ = kept_states(f);
+  P0_ = block_of(time_varying_prior(f), kept_, true);
+  for (const AugmentedDesign& d : designs) {
+    if (d.L.size() == 0 || d.Qd.rows() != d.states() || d.Rd.rows() != d.L.cols())
+      throw std::invalid_argument("time-varying augmented observer: a design lacks its discrete part or Qd, Rd");
+    if (std::abs(d.dt - dt_) > 1e-12 * dt_ || d.states() != f.states() || d.L.cols() != f.L.cols() ||
+        kept_states(d) != kept_)
+      throw std::invalid_argument("time-varying augmented observer: all designs need the same sample time, states, "
+                                  "outputs and decoupled states");
+    if (!points_.empty() && !(d.base.speed > points_.back().speed))
+      throw std::invalid_argument("time-varying augmented observer: speeds must ascend");
+    points_.push_back(Point{d.base.speed, d.base.X_star, d.base.u_star, d.base.y_star, d.Ad, d.Bd, d.model.C,
+                            d.model.D, block_of(d.Ad, kept_, true), block_of(d.model.C, kept_, false),
+                            block_of(d.Qd, kept_, true), d.Rd});
+  }
+  const Eigen::Index n = f.states(), m = f.L.cols(), r = static_cast<Eigen::Index>(kept_.size());
+  const Point& a = points_.front();
+  X_star_ = a.X_star;
+  u_star_ = a.u_star;
+  y_star_ = a.y_star;
+  Ad_ = a.Ad; Bd_ = a.Bd; C_ = a.C; D_ = a.D; Adr_ = a.Adr; Cr_ = a.Cr; Qdr_ = a.Qdr; Rd_ = a.Rd;
+  P_ = P0_;
+  Pp_ = T_ = IKC_ = Eigen::MatrixXd::Zero(r, r);
+  CP_ = Eigen::MatrixXd::Zero(m, r);
+  S_ = Eigen::MatrixXd::Zero(m, m);
+  Kr_ = Eigen::MatrixXd::Zero(r, m);
+  K_ = Eigen::MatrixXd::Zero(n, m);
+  P_base_ = Eigen::MatrixXd::Zero(ix::n, ix::n);
+  llt_ = Eigen::LLT<Eigen::MatrixXd>(m);
+  z_ = zp_ = Eigen::VectorXd::Zero(n);
+  innov_ = Eigen::VectorXd::Zero(m);
+  d_ = Eigen::VectorXd::Zero(n - ix::n);
+  X_hat_ = a.X_star;
+  speed_ = a.speed;
+}
+
+void AugmentedTimeVaryingObserver::restart(const State& X_hat_0) {
+  X_hat_ = X_hat_0;
+  P_ = P0_;
+}
+
+void AugmentedTimeVaryingObserver::set_prior(const Eigen::MatrixXd& P0) {
+  if (P0.rows() != z_.size() || P0.cols() != z_.size())
+    throw std::invalid_argument("time-varying augmented observer: the prior must be n x n");
+  P0_ = block_of(P0, kept_, true);
+  P_ = P0_;
+}
+
+void AugmentedTimeVaryingObserver::start(const SensorSample& s) { step(nullptr, s); }
+
+void AugmentedTimeVaryingObserver::advance(const SensorSample& prev, const SensorSample& s, double dt) {
+  if (!(std::abs(dt - dt_) <= 1e-9 * dt_))
+    throw std::invalid_argument("time-varying augmented observer update: t_k - t_{k-1} = " + std::to_string(dt) +
+                                " s, the design's sample time is " + std::to_string(dt_) + " s");
+  step(&prev, s);
+}
+
+void AugmentedTimeVaryingObserver::interpolate() {
+  // Bracket of the estimated forward speed of X_hat_{k-1}, clamped to the grid, weight w of the
+  // upper point: AugmentedScheduledObserver::step's rule.
+  speed_ = std::clamp(X_hat_(ix::v_x), points_.front().speed, points_.back().speed);
+  if (points_.size() == 1) return;  // the constructor's copies
+  std::size_t i = 0;
+  while (i + 2 < points_.size() && speed_ > points_[i + 1].speed) ++i;
+  const Point& a = points_[i];
+  const Point& b = points_[i + 1];
+  const double w = (speed_ - a.speed) / (b.speed - a.speed), v = 1.0 - w;
+  X_star_ = v * a.X_star + w * b.X_star;
+  u_star_ = v * a.u_star + w * b.u_star;
+  y_star_ = v * a.y_star + w * b.y_star;
+  Ad_ = v * a.Ad + w * b.Ad;
+  Bd_ = v * a.Bd + w * b.Bd;
+  C_ = v * a.C + w * b.C;
+  D_ = v * a.D + w * b.D;
+  Adr_ = v * a.Adr + w * b.Adr;
+  Cr_ = v * a.Cr + w * b.Cr;
+  Qdr_ = v * a.Qdr + w * b.Qdr;
+  Rd_ = v * a.Rd + w * b.Rd;
+}
+
+void AugmentedTimeVaryingObserver::covariance_update() {
+  // S = C P C^T + Rd, K = P C^T S^-1 (as (S^-1 C P)^T: S and P symmetric).
+  CP_.noalias() = Cr_ * Pp_;
+  S_.noalias() = CP_ * Cr_.transpose();
+  S_ += Rd_;
+  llt_.compute(S_);
+  if (llt_.info() != Eigen::Success)
+    throw std::runtime_error("time-varying augmented observer: innovation covariance not positive definite");
+  llt_.solveInPlace(CP_);
+  Kr_ = CP_.transpose();
+  // Joseph form: P = (I - K C) Pp (I - K C)^T + K Rd K^T, then symmetrized.
+  IKC_.setIdentity();
+  IKC_.noalias() -= Kr_ * Cr_;
+  T_.noalias() = IKC_ * Pp_;
+  P_.noalias() = T_ * IKC_.transpose();
+  CP_.noalias() = Rd_ * Kr_.transpose();
+  P_.noalias() += Kr_ * CP_;
+  T_ = P_.transpose();
+  P_ += T_;
+  P_ *= 0.5;
+}
+
+void AugmentedTimeVaryingObserver::step(const SensorSample* prev, const SensorSample& s) {
+  interpolate();
+  z_.head<ix::n>() = X_hat_ - X_star_;
+  z_.tail(d_.size()) = d_;
+  if (prev) {  // z_{k|k-1} = Ad z + Bd du_{k-1}, P_{k|k-1} = Ad P Ad^T + Qd
+    zp_.noalias() = Ad_ * z_;
+    zp_.noalias() += Bd_ * (prev->u - u_star_);
+    T_.noalias() = Adr_ * P_;
+    Pp_.noalias() = T_ * Adr_.transpose();
+    Pp_ += Qdr_;
+  } else {  // sample 0: the prior
+    zp_ = z_;
+    Pp_ = P_;
+  }
+  covariance_update();
+  for (std::size_t i = 0; i < kept_.size(); ++i) K_.row(kept_[i]) = Kr_.row(static_cast<Eigen::Index>(i));
+  innov_ = s.y - y_star_;  // dy_k - C z_{k|k-1} - D du_k
+  innov_.noalias() -= C_ * zp_;
+  innov_.noalias() -= D_ * (s.u - u_star_);
+  z_ = zp_;
+  z_.noalias() += K_ * innov_;
+  X_hat_ = X_star_ + z_.head<ix::n>();
+  d_ = z_.tail(d_.size());
+  for (std::size_t i = 0; i < kept_.size() && kept_[i] < ix::n; ++i)
+    for (std::size_t j = 0; j < kept_.size() && kept_[j] < ix::n; ++j)
+      P_base_(kept_[i], kept_[j]) = P_(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+}
+
+Eigen::MatrixXd AugmentedTimeVaryingObserver::full_covariance() const {
+  const Eigen::Index n = z_.size();
+  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, n);
+  for (std::size_t i = 0; i < kept_.size(); ++i)
+    for (std::size_t j = 0; j < kept_.size(); ++j)
+      F(kept_[i], kept_[j]) = P_(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
+  return F;
+}
+
+}  // namespace moto::obs
