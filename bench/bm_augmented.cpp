@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "moto/estimator/observer/augmented_observer.hpp"
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/estimator/observer/design.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/augmentation_loader.hpp"
@@ -72,6 +73,22 @@ void BM_AugmentedScheduledStep(benchmark::State& st) {
   run_steps(st, o, ds[5]);  // 80 km/h
 }
 BENCHMARK(BM_AugmentedScheduledStep);
+
+/// BM_AugmentedTimeVaryingStep/0: AugmentedTimeVaryingObserver::update at the 80 km/h design (the
+/// Riccati recursion on 19 kept states, 8 outputs: ~7e4 flops, augmented_tv_observer.hpp);
+/// /1: its scheduled form, the suite's imu+aug with prior_std (11 points, interpolation every step).
+void BM_AugmentedTimeVaryingStep(benchmark::State& st) {
+  std::vector<moto::obs::AugmentedDesign> ds;
+  if (st.range(0) == 0) {
+    ds.push_back(design80());
+  } else {
+    for (double v = 30.0; v <= 130.0; v += 10.0)
+      ds.push_back(moto::obs::design_augmented(inputs().p, base_design(moto::units::kph_to_mps(v)), inputs().aug));
+  }
+  moto::obs::AugmentedTimeVaryingObserver o(ds);
+  run_steps(st, o, st.range(0) == 0 ? ds.front() : ds[5]);  // 80 km/h
+}
+BENCHMARK(BM_AugmentedTimeVaryingStep)->Arg(0)->Arg(1);
 
 /// BM_AugmentedDesign/0: design_augmented on a finished base design at 80 km/h (augmentation,
 /// detectability report, CARE, ZOH, DARE); requirement <= 20 ms. /1: with the base design.

@@ -232,6 +232,71 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
   fs::remove_all(o.out_dir);
 }
 
+namespace {
+/// imu_aug.toml without its prior_std lines (the steady gain, as before the time-varying runtime),
+/// written to `dir`; returns its path.
+std::string steady_imu_augmentation(const std::string& dir) {
+  std::ifstream in(test::source_path("data/augmentation/imu_aug.toml"));
+  fs::create_directories(dir);
+  const std::string path = (fs::path(dir) / "imu_aug_steady.toml").string();
+  std::ofstream out(path);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("prior_std", 0) != 0) out << line << "\n";
+  return path;
+}
+}  // namespace
+
+// imu+aug with the time-varying gain (imu_aug.toml's prior_std, docs/observer.md sec. 11.1) against
+// the steady gain (the same file without prior_std) on the realistic straights, same seed, so the
+// same IMU stream: the lateral musts (|phi| < 0.05 deg, |F_fy|, |F_ry| < 2 N) are not met by either
+// (measured time-varying -0.196 / -0.240 / -0.328 deg, F_fy 4.31 / 5.20 / 7.36 N, F_ry 5.11 / 6.30 /
+// 8.71 N at 50 / 80 / 100 km/h; steady -0.280 / -0.318 / -0.387 deg, 5.23 / 5.89 / 7.64 N, 7.22 /
+// 8.19 / 10.09 N). The cause is the design's own process weights, not the plant: under Q (1 per
+// state, data/weights/imu_aug.toml) the filter's own sigma of the lean after 15 s is ~16 deg and the
+// lateral bias barely leaves its prior (augmented_tv_observer_test: on the model itself, noise free,
+// the same biases leave -0.171 / -0.254 / -0.312 deg). Asserted: both miss the lateral musts (by 4x
+// and more: no tolerance question), the time-varying gain's lean and lateral-force errors are
+// smaller than the steady gain's at every speed (deterministic: one stream), and it keeps the
+// longitudinal musts of the cases above.
+BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_on_the_realistic_straights) {
+  suite::SuiteOptions o = realistic_options({"straight_50kph", "straight_80kph", "straight_100kph"}, "tv_");
+  o.settings = {suite::Setting::imu_aug};
+  const suite::SuiteResult tv = suite::run_paper_suite(o, nullptr);
+  suite::SuiteOptions os = realistic_options({"straight_50kph", "straight_80kph", "straight_100kph"}, "steady_");
+  os.settings = {suite::Setting::imu_aug};
+  os.imu_augmentation = steady_imu_augmentation(os.out_dir + "_in");
+  const suite::SuiteResult ss = suite::run_paper_suite(os, nullptr);
+  BOOST_REQUIRE_EQUAL(tv.scenarios.size(), 3u);
+  BOOST_REQUIRE_EQUAL(ss.scenarios.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) {
+    const suite::RunSummary& a = tv.scenarios[i].runs.front();
+    const suite::RunSummary& b = ss.scenarios[i].runs.front();
+    BOOST_REQUIRE(a.observer.find("time-varying") != std::string::npos);
+    BOOST_REQUIRE(b.observer.find("time-varying") == std::string::npos);
+    const auto& m = a.metrics;
+    const auto& n = b.metrics;
+    BOOST_TEST_MESSAGE(tv.scenarios[i].scenario.name << " imu+aug time-varying (steady): phi " << m[ix::phi].static_error / units::kDeg
+                       << " (" << n[ix::phi].static_error / units::kDeg << ") deg, F_fy " << m[ix::F_fy].static_error << " ("
+                       << n[ix::F_fy].static_error << ") N, F_ry " << m[ix::F_ry].static_error << " (" << n[ix::F_ry].static_error
+                       << ") N, F_fx " << m[ix::F_fx].static_error << " (" << n[ix::F_fx].static_error << ") N, F_rx "
+                       << m[ix::F_rx].static_error << " (" << n[ix::F_rx].static_error << ") N");
+    for (const int s : {int(ix::phi), int(ix::F_fy), int(ix::F_ry)}) {
+      BOOST_TEST(std::abs(m[s].static_error) < std::abs(n[s].static_error), "state " << s);
+    }
+    BOOST_TEST(std::abs(m[ix::phi].static_error) > 0.05 * units::kDeg);  // lateral musts not met
+    BOOST_TEST(std::abs(m[ix::F_fy].static_error) > 2.0);
+    BOOST_TEST(std::abs(m[ix::F_ry].static_error) > 2.0);
+    BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0);  // longitudinal musts kept
+    BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0);
+    BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3);
+    BOOST_TEST(std::abs(a.load_static_error(0) / a.load_static_truth(0)) < 0.01);
+    BOOST_TEST(std::abs(a.load_static_error(1) / a.load_static_truth(1)) < 0.01);
+  }
+  fs::remove_all(o.out_dir);
+  fs::remove_all(os.out_dir);
+  fs::remove_all(os.out_dir + "_in");
+}
+
 // imu+aug's design weights (SuiteOptions::imu_aug_weights) are read only when that setting runs: a
 // missing file is one InputError naming it when imu+aug is selected, and is not looked at otherwise
 // (one short run on the Jourdain plant with the paper setting).

@@ -27,7 +27,7 @@ moto_add_test(NAME jacobian_test SOURCES jacobian_test.cpp reference/jourdain_re
 moto_add_test(NAME observability_scaling_test SOURCES observer/observability_scaling_test.cpp LIBS moto::estimator_io)
 # Augmented observers: detectability per sensor set, bias and resistance steps (docs/observer.md sec. 11).
 moto_add_test(NAME augmentation_test SOURCES observer/augmentation_test.cpp LIBS moto::estimator_io)
-# Time-varying (Riccati) augmented observer: gain identity, Monte Carlo covariance, bias steps (sec. 11.9).
+# Time-varying (Riccati) augmented observer: gain identity, Monte Carlo covariance, bias steps (sec. 11.1).
 moto_add_test(NAME augmented_tv_observer_test SOURCES observer/augmented_tv_observer_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME normal_loads_test SOURCES observer/normal_loads_test.cpp LIBS moto::estimator_io)
 # Quasi-static load transfer in the model (ModelConfig::load_transfer, docs/observer.md sec. 12.1).

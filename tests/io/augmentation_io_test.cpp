@@ -6,6 +6,7 @@
 #include <string>
 
 #include "moto/estimator/observer/augmented_observer.hpp"
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/augmented_gain_io.hpp"
 #include "moto/io/sensor_loader.hpp"
@@ -70,6 +71,22 @@ BOOST_AUTO_TEST_CASE(refuses_unknown_keys_kinds_versions_and_bad_values) {
   expect_refusal(replace(kGood, "\"gyro_bias_z\"", "\"resistance_total\""), "kind");
   expect_refusal(replace(kGood, "process_weight = 10.0", "process_weight = 0.0"), "process_weight");
   expect_refusal(replace(kGood, "time_constant = 100.0", "time_constant = -1.0"), "time_constant");
+  // prior_std: > 0, and on every disturbance or on none.
+  expect_refusal(replace(kGood, "time_constant = 100.0", "prior_std = 0.01"), "prior_std");
+  expect_refusal(replace(replace(kGood, "process_weight = 10.0", "process_weight = 10.0\nprior_std = 0.0"),
+                         "time_constant = 100.0", "prior_std = 0.01"), "prior_std");
+}
+
+BOOST_AUTO_TEST_CASE(prior_std_is_read_on_every_disturbance) {
+  const obs::Augmentation none = io::load_augmentation_from_string(kGood, "good.toml");
+  BOOST_TEST(!none.has_prior());  // absent: the steady gain
+  const obs::Augmentation a = io::load_augmentation_from_string(
+      replace(replace(kGood, "process_weight = 10.0", "process_weight = 10.0\nprior_std = 30.0"), "time_constant = 100.0",
+              "prior_std = 0.01"),
+      "prior.toml");
+  BOOST_TEST(a.has_prior());
+  BOOST_TEST(a.states[0].prior_std == 30.0);
+  BOOST_TEST(a.states[1].prior_std == 0.01);
 }
 
 BOOST_AUTO_TEST_CASE(every_data_file_loads) {
@@ -96,6 +113,14 @@ BOOST_AUTO_TEST_CASE(gains_json_round_trip_is_bit_exact) {
   BOOST_TEST((r.G.array() == d.G.array()).all());
   BOOST_TEST((r.L.array() == d.L.array()).all());
   BOOST_TEST((r.Ad.array() == d.Ad.array()).all());
+  // The time-varying runtime's data (augmented_tv_observer.hpp): Qd, Rd, P, the decoupled states, prior_std.
+  BOOST_TEST((r.Qd.array() == d.Qd.array()).all());
+  BOOST_TEST((r.Rd.array() == d.Rd.array()).all());
+  BOOST_TEST((r.P.array() == d.P.array()).all());
+  BOOST_TEST(r.observability.decoupled == d.observability.decoupled);
+  BOOST_TEST(r.augmentation.has_prior());  // imu_aug.toml gives prior_std
+  for (int i = 0; i < aug.size(); ++i)
+    BOOST_TEST(r.augmentation.states[static_cast<std::size_t>(i)].prior_std == aug.states[static_cast<std::size_t>(i)].prior_std);
   BOOST_REQUIRE(r.augmentation.size() == aug.size());
   for (int i = 0; i < aug.size(); ++i) BOOST_TEST(std::string(obs::to_string(r.augmentation.states[static_cast<std::size_t>(i)].kind)) == obs::to_string(aug.states[static_cast<std::size_t>(i)].kind));
   obs::AugmentedDiscreteObserver a(d), b(r);
@@ -110,6 +135,16 @@ BOOST_AUTO_TEST_CASE(gains_json_round_trip_is_bit_exact) {
     BOOST_TEST((xa.array() == xb.array()).all());
   }
   BOOST_TEST((a.disturbances().array() == b.disturbances().array()).all());
+  obs::AugmentedTimeVaryingObserver ta({d}), tb({r});  // the time-varying runtime from the file
+  ta.reset(d.base.X_star);
+  tb.reset(r.base.X_star);
+  for (int k = 0; k < 10; ++k) {
+    const obs::SensorSample smp{k * d.dt, d.base.u_star, y};
+    const State& xa = ta.update(smp);
+    const State& xb = tb.update(smp);
+    BOOST_TEST((xa.array() == xb.array()).all());
+  }
+  BOOST_TEST((ta.gain().array() == tb.gain().array()).all());
   // A wrong shape is refused naming the key.
   std::string bad = text;
   bad.replace(bad.find("\"format\": \"moto.augmented_gain\""), 31, "\"format\": \"moto.observer_gainX\"");

@@ -9,6 +9,7 @@
 
 #include "moto/estimator/equilibrium.hpp"
 #include "moto/estimator/observer/augmented_observer.hpp"
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/atomic_file.hpp"
@@ -213,7 +214,14 @@ EstimateSeries estimate_augmented(const VehicleParams& p, const GainFile& g, con
   s.initial_speed = initial_speed(opt, d.base.speed);
   const Input u_star = d.base.u_star;
   const HeldInput held = [&](double) { return u_star; };
-  if (on_grid) {
+  // The file's prior_std with the DARE's data (Qd, Rd): the time-varying gain (docs/observer.md sec. 11.1).
+  const bool time_varying = on_grid && d.augmentation.has_prior() && d.Qd.size() > 0;
+  if (time_varying) {
+    s.form_reason += ", time-varying (Riccati) gain from the file's prior_std";
+    obs::AugmentedTimeVaryingObserver o({d});
+    step_over_log(o, p, log, s, held);
+    s.disturbances = o.disturbances();
+  } else if (on_grid) {
     obs::AugmentedDiscreteObserver o(d);
     step_over_log(o, p, log, s, held);
     s.disturbances = o.disturbances();

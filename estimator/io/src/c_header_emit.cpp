@@ -37,6 +37,12 @@ Labels augmented_state_labels(const obs::Augmentation& a) {
   return l;
 }
 
+std::string steady_gain_note(const obs::Augmentation& a) {
+  return a.has_prior() ? " * Steady gain L only: the time-varying (Riccati) start from the augmentation's prior_std"
+                         " (docs/observer.md sec. 11.1) is not representable in this header.\n"
+                       : "";
+}
+
 Labels input_labels() {
   Labels l;
   for (int i = 0; i < iu::n; ++i) {

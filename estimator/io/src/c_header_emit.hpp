@@ -23,6 +23,9 @@ struct Labels {
 };
 Labels state_labels();                                     ///< the 14 states
 Labels augmented_state_labels(const obs::Augmentation& a);  ///< 14 states, then the disturbances
+/// One comment line when the augmentation asks for the time-varying gain (prior_std, docs/observer.md
+/// sec. 11.1), which a header does not carry: it runs the steady gain L. Empty otherwise.
+std::string steady_gain_note(const obs::Augmentation& a);
 Labels input_labels();
 Labels output_labels(const SensorSet& s);
 Labels speed_labels(const std::vector<double>& speeds, const std::string& unit);  ///< "80 km/h [unit]" per grid speed [m/s]

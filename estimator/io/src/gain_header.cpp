@@ -178,7 +178,8 @@ std::string augmented_gain_header(const obs::AugmentedDesign& d, const std::stri
   for (const obs::DisturbanceSpec& s : d.augmentation.states)
     intro << "\n *   " << obs::to_string(s.kind) << " [" << obs::unit_of(s.kind) << "]"
           << (s.time_constant > 0.0 ? ", tau " + cheader::num(s.time_constant) + " s" : ", random walk");
-  intro << ".\n * Augmented slowest observer pole " << cheader::num(d.slowest_pole()) << " 1/s.\n";
+  intro << ".\n * Augmented slowest observer pole " << cheader::num(d.slowest_pole()) << " 1/s.\n"
+        << cheader::steady_gain_note(d.augmentation);
   v.intro = intro.str();
   v.S = cheader::augmented_state_labels(d.augmentation);
   v.U = cheader::input_labels();

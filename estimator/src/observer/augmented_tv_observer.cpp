@@ -1,4 +1,4 @@
-// Time-varying (Riccati-recursion) augmented observer (docs/observer.md sec. 11.9). See
+// Time-varying (Riccati-recursion) augmented observer (docs/observer.md sec. 11.1). See
 // augmented_tv_observer.hpp.
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 
@@ -75,7 +75,6 @@ AugmentedTimeVaryingObserver::AugmentedTimeVaryingObserver(const std::vector<Aug
   S_ = Eigen::MatrixXd::Zero(m, m);
   Kr_ = Eigen::MatrixXd::Zero(r, m);
   K_ = Eigen::MatrixXd::Zero(n, m);
-  P_base_ = Eigen::MatrixXd::Zero(ix::n, ix::n);
   llt_ = Eigen::LLT<Eigen::MatrixXd>(m);
   z_ = zp_ = Eigen::VectorXd::Zero(n);
   innov_ = Eigen::VectorXd::Zero(m);
@@ -173,9 +172,6 @@ void AugmentedTimeVaryingObserver::step(const SensorSample* prev, const SensorSa
   z_.noalias() += K_ * innov_;
   X_hat_ = X_star_ + z_.head<ix::n>();
   d_ = z_.tail(d_.size());
-  for (std::size_t i = 0; i < kept_.size() && kept_[i] < ix::n; ++i)
-    for (std::size_t j = 0; j < kept_.size() && kept_[j] < ix::n; ++j)
-      P_base_(kept_[i], kept_[j]) = P_(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
 }
 
 Eigen::MatrixXd AugmentedTimeVaryingObserver::full_covariance() const {

@@ -1,5 +1,5 @@
 // Tests of estimator/src/observer/augmented_tv_observer.cpp: the time-varying (Riccati-recursion)
-// augmented observer of docs/observer.md sec. 11.9 on the imu+aug design (data/augmentation/imu_aug.toml,
+// augmented observer of docs/observer.md sec. 11.1 on the imu+aug design (data/augmentation/imu_aug.toml,
 // data/weights/imu_aug.toml): its gain is the steady DARE gain L at the DARE's P and converges to L from
 // the file's prior; its covariance is the error covariance of the linear-Gaussian model it assumes
 // (Monte Carlo); a constant bias is estimated within its own covariance bound, sooner than by L.
@@ -194,7 +194,7 @@ BOOST_AUTO_TEST_CASE(monte_carlo_error_covariance_matches_p_k) {
 // same start), and b_y within 25 % of the bias (a third of the steady's error at least).
 BOOST_AUTO_TEST_CASE(lateral_biases_are_estimated_within_p_k_and_sooner_than_by_l) {
   const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
-  for (const double kph : {50.0, 80.0}) {
+  for (const double kph : {50.0, 80.0, 100.0}) {
     const AugmentedDesign d = imu_aug_design(kph);
     const Augmentation& a = d.augmentation;
     const std::vector<int> kp = kept(d);
@@ -235,11 +235,14 @@ BOOST_AUTO_TEST_CASE(lateral_biases_are_estimated_within_p_k_and_sooner_than_by_
                        << -e0(i_by) << ", 1 sigma " << std::sqrt(P(i_by, i_by)) << ") m/s^2; b_wz error " << e_tv(i_bz)
                        << " (steady " << e_ss(i_bz) << ", bias " << -e0(i_bz) << ", 1 sigma " << std::sqrt(P(i_bz, i_bz))
                        << ") rad/s; lean error "
-                       << e_tv(ix::phi) / units::kDeg << " (steady " << e_ss(ix::phi) / units::kDeg << ") deg; max e^2/(P chi) " << worst);
+                       << e_tv(ix::phi) / units::kDeg << " (steady " << e_ss(ix::phi) / units::kDeg << ") deg; max e^2/(P chi) " << worst
+                       << "; 1 sigma phi " << std::sqrt(P(ix::phi, ix::phi)) / units::kDeg << " deg, F_fy "
+                       << std::sqrt(P(ix::F_fy, ix::F_fy)) << " N, F_ry " << std::sqrt(P(ix::F_ry, ix::F_ry)) << " N (steady DARE: phi " << std::sqrt(d.P(ix::phi, ix::phi)) / units::kDeg
+                       << " deg, b_y " << std::sqrt(d.P(i_by, i_by)) << " m/s^2)");
     BOOST_TEST(worst <= 1.0 + 1e-9);
     BOOST_TEST(std::abs(e_tv(i_by)) < std::abs(e_ss(i_by)));
     // The yaw-gyro bias is not resolved in 15 s by either gain under the design's process weights
-    // (docs/observer.md sec. 11.9): its sigma stays at the prior's (measured 0.0099 of 0.01 rad/s),
+    // (docs/observer.md sec. 11.1): its sigma stays at the prior's (measured 0.0099 of 0.01 rad/s),
     // so both errors stay at the bias; asserted as such, so that a change in either shows.
     BOOST_TEST(std::abs(e_tv(i_bz)) > 0.9 * std::abs(e0(i_bz)));
     BOOST_TEST(std::abs(e_ss(i_bz)) > 0.9 * std::abs(e0(i_bz)));

@@ -46,7 +46,7 @@ struct DisturbanceSpec {
   double time_constant = 0.0;   ///< [s] tau of the Gauss-Markov process; 0 = random walk
   double process_weight = 0.0;  ///< [unit^2/s] q, intensity of w (> 0)
   /// [unit] standard deviation of d at the first sample for the time-varying (Kalman) runtime
-  /// (augmented_tv_observer.hpp); 0 = not given: the steady-state gain (docs/observer.md sec. 11.9).
+  /// (augmented_tv_observer.hpp); 0 = not given: the steady-state gain (docs/observer.md sec. 11.1).
   double prior_std = 0.0;
 };
 

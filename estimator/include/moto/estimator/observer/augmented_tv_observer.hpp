@@ -1,5 +1,5 @@
 // Time-varying (Riccati-recursion) runtime of the discrete augmented observer (docs/observer.md
-// sec. 11.9): the Kalman filter of the design's own discrete augmented pair, whose gain K_k starts
+// sec. 11.1): the Kalman filter of the design's own discrete augmented pair, whose gain K_k starts
 // from a prior covariance P_0 and converges to the steady DARE gain L of AugmentedDiscreteObserver.
 //
 // Model (deviations z = [X - X*; d], n = 14 + k states, m outputs; AugmentedDesign at one speed,
@@ -59,8 +59,8 @@ class AugmentedTimeVaryingObserver final : public Observer {
   /// Replaces P_0 (n x n symmetric PSD [state unit^2]; its kept block is used) and restarts P at it
   /// (e.g. the DARE's P: then K_k = L at every k).
   void set_prior(const Eigen::MatrixXd& P0);
-  /// The 14 x 14 base block of P_{k|k} [state units^2] (zero on decoupled states).
-  const Eigen::MatrixXd* covariance() const override { return &P_base_; }
+  // covariance() stays null (Observer): P_{k|k} has no entry for the decoupled psi, whose error the
+  // design leaves open loop, so it is not a 14-state covariance for a NEES.
   /// P_{k|k} on all n states [state unit^2] (zero on the decoupled states; allocates: tests, export).
   Eigen::MatrixXd full_covariance() const;
   /// K_k of the last update, n x m (zero rows on the decoupled states).
@@ -97,7 +97,7 @@ class AugmentedTimeVaryingObserver final : public Observer {
   Eigen::VectorXd y_star_;
   Eigen::MatrixXd Ad_, Bd_, C_, D_, Adr_, Cr_, Qdr_, Rd_;
   // Recursion state and buffers (preallocated).
-  Eigen::MatrixXd P_, Pp_, T_, CP_, S_, Kr_, IKC_, K_, P_base_;
+  Eigen::MatrixXd P_, Pp_, T_, CP_, S_, Kr_, IKC_, K_;
   Eigen::LLT<Eigen::MatrixXd> llt_;
   Eigen::VectorXd z_, zp_, innov_, d_;
   State X_hat_;
