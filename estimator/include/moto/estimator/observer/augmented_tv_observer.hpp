@@ -18,7 +18,7 @@
 // For a fixed design and any P_0 >= 0, P_{k|k-1} -> the DARE's P and K_k -> L (the pair is detectable
 // and Qd > 0 on the kept states); P_0 = the DARE's P gives K_k = L at every k.
 //
-// Prior P_0 (prior()): diag(state_scale_i^2) on the 14 base states (the design's nominal magnitudes,
+// Prior P_0 (time_varying_prior(), or set_prior()): diag(state_scale_i^2) on the 14 base states (the design's nominal magnitudes,
 // 0.1 rad, 0.1 m/s lateral, 1 m/s forward, 100 N: the paper initial estimate's force error at about one
 // standard deviation, as the EKF's prior, docs/observer.md sec. 10.7) and diag(prior_std_i^2) on the
 // disturbances (the augmentation file's prior_std; required: Augmentation::has_prior()).
@@ -29,7 +29,9 @@
 // the estimate, the covariance and the clock.
 // Cost per step, r = kept states, m outputs: the interpolation (~6 n^2 + 2 m^2 flops, skipped for one
 // design), Ad P Ad^T (4 r^3), S and C P (2 m r^2 + 2 m^2 r), Cholesky of S and its solve (m^3/3 + 2 m^2 r),
-// Joseph form (6 r^3 + 4 m r^2): ~10 r^3 ~ 7e4 flops at r = 19, m = 8. No allocation in update().
+// Joseph form (6 r^3 + 4 m r^2): ~10 r^3 ~ 7e4 flops at r = 19, m = 8; measured ~10 us (one design)
+// and ~13 us (11-point schedule) CPU, 57x the steady step, 0.24x the EKF's (docs/benchmarks.md).
+// No allocation in update() (buffers and the LLT sized at construction; augmented_tv_observer_test).
 #pragma once
 
 #include <vector>
