@@ -6,8 +6,11 @@
 #define BOOST_TEST_MODULE augmented_tv_observer_test
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <random>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 
@@ -22,6 +25,26 @@
 
 using namespace moto;
 using namespace moto::obs;
+
+// Heap allocations of this program counted while g_count is set (glibc: malloc interposed over
+// __libc_malloc, which also serves operator new and Eigen). Not under a sanitizer, which owns malloc.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || !defined(__GLIBC__)
+#define MOTO_NO_MALLOC_COUNT
+#endif
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || __has_feature(thread_sanitizer)
+#define MOTO_NO_MALLOC_COUNT
+#endif
+#endif
+#ifndef MOTO_NO_MALLOC_COUNT
+static long g_mallocs = 0;
+static bool g_count = false;
+extern "C" void* __libc_malloc(std::size_t n);
+extern "C" void* malloc(std::size_t n) {
+  if (g_count) ++g_mallocs;
+  return __libc_malloc(n);
+}
+#endif
 
 namespace {
 
@@ -248,4 +271,39 @@ BOOST_AUTO_TEST_CASE(lateral_biases_are_estimated_within_p_k_and_sooner_than_by_
     BOOST_TEST(std::abs(e_ss(i_bz)) > 0.9 * std::abs(e0(i_bz)));
     BOOST_TEST(std::abs(e_tv(ix::phi)) < std::abs(e_ss(ix::phi)));
   }
+}
+
+// No allocation in update(): the fixed and the scheduled form (three points, so the interpolation
+// runs), 200 steps after the first, with the samples built beforehand. Zero is exact.
+BOOST_AUTO_TEST_CASE(update_does_not_allocate) {
+#ifdef MOTO_NO_MALLOC_COUNT
+  BOOST_TEST_MESSAGE("allocation count not available in this build (sanitizer or not glibc)");
+#else
+  const std::vector<AugmentedDesign> ds{imu_aug_design(50.0), imu_aug_design(80.0), imu_aug_design(100.0)};
+  for (const bool scheduled : {false, true}) {
+    AugmentedTimeVaryingObserver o(scheduled ? ds : std::vector<AugmentedDesign>{ds[1]});
+    o.reset(ds[1].base.X_star);
+    std::vector<SensorSample> samples;
+    Eigen::VectorXd dy = Eigen::VectorXd::Zero(ds[1].base.y_star.size());
+    for (int k = 0; k < 201; ++k) {
+      dy(1) = 1e-3 * k;  // a changing lateral specific force
+      samples.push_back(sample(ds[1], k, dy));
+    }
+    o.update(samples[0]);
+    g_mallocs = 0;
+    g_count = true;
+    for (int k = 1; k < 201; ++k) o.update(samples[static_cast<std::size_t>(k)]);
+    g_count = false;
+    BOOST_TEST(g_mallocs == 0, (scheduled ? "scheduled" : "fixed") << " form allocated " << g_mallocs << " times");
+  }
+  // The counter sees Eigen's heap (so a zero above means something): one dynamic vector counts.
+  g_mallocs = 0;
+  g_count = true;
+  {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(64 + g_mallocs);
+    BOOST_TEST(v.size() == 64);
+  }
+  g_count = false;
+  BOOST_TEST(g_mallocs >= 1);
+#endif
 }
