@@ -34,7 +34,8 @@ template <class S> void rear_body_pose(const VehicleParams& p, const Vec7<S>& q,
   const S cpsi = cos(q(iq::psi)), spsi = sin(q(iq::psi));
   const S cphi = cos(q(iq::phi)), sphi = sin(q(iq::phi));
   R_OGr = detail::rot_z_times(cpsi, spsi, detail::rot_x_times_const(cphi, sphi, Eigen::Matrix3d::Identity()));
-  p_OGr_O = Vec3<S>(q(iq::x), q(iq::y), S(0.0)) + detail::times_xz(R_OGr, 0.0, p.h);
+  const double z_K = p.rear_wheel.crown_radius;  // roll point K = p_OV + z_K z_O (docs/model.md sec. 3)
+  p_OGr_O = Vec3<S>(q(iq::x), q(iq::y), S(z_K)) + detail::times_xz(R_OGr, 0.0, p.h - z_K);
 }
 
 template <class T> Vec3<T> vee(const Mat3<T>& W) {

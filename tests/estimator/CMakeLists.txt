@@ -2,6 +2,7 @@
 moto_add_test(NAME vehicle_params_test SOURCES vehicle_params_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME tyre_test SOURCES tyre_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME kinematics_test SOURCES kinematics_test.cpp LIBS moto::estimator_io)
+moto_add_test(NAME crown_tyre_test SOURCES crown_tyre_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME jourdain_test SOURCES jourdain_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME equilibrium_test SOURCES equilibrium_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME simulate_test SOURCES simulate_test.cpp LIBS moto::estimator_io)

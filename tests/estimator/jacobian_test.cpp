@@ -31,7 +31,7 @@ BOOST_AUTO_TEST_CASE(fast_jacobian_matches_the_reference_linearization) {
   // v_dot rows: bound 1e-12 of the row scale.
   test::StateSampler s(201);
   double worst = 0.0;
-  for (const VehicleParams* p : {&test::gsxr1000(), &test::gsxr1000_paper()}) {
+  for (const VehicleParams* p : {&test::gsxr1000(), &test::gsxr1000_paper(), &test::gsxr1000_round()}) {
     for (const ModelConfig& cfg : all_configs(true)) {
       const Model model(*p, cfg);
       JacobianData jd;

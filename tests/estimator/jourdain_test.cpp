@@ -120,10 +120,11 @@ BOOST_AUTO_TEST_CASE(power_balance_all_profiles) {
   // |power terms| + 1e-3 W.
   // Run on the data set and with rolling resistance on (docs/model.md sec. 8.1): a moment M k_w on the
   // wheel with its reaction on the ground, power M k_w.w_wheel (the wheel's absolute angular velocity),
-  // which is -f_r F_z R |Omega| (1 + O(w_carrier / Omega)) < 0: it dissipates.
+  // which is -f_r F_z R |Omega| (1 + O(w_carrier / Omega)) < 0: it dissipates. And with toroidal
+  // tyres (docs/model.md sec. 8.1): the forces act at the crown contact P, v_P its material velocity.
   test::StateSampler s(13);
   const double ht = 1e-6;
-  for (const VehicleParams* pp : {&test::gsxr1000(), &test::gsxr1000_rolling()})
+  for (const VehicleParams* pp : {&test::gsxr1000(), &test::gsxr1000_rolling(), &test::gsxr1000_round()})
   for (const ModelConfig& cfg : all_configs()) {
     const VehicleParams& p = *pp;
     for (int i = 0; i < 25; ++i) {
@@ -240,8 +241,9 @@ BOOST_AUTO_TEST_CASE(mirror_symmetry) {
   // The MF-MC combined-slip weight cos(rcy1 atan(rby1 cos(atan(rby2 (beta - rby3))) kappa)) is
   // not even in beta when rby3 != 0 (a real tyre asymmetry, docs/model.md), so the exact mirror
   // test uses a copy of the data with rby3 = 0; the next case shows rby3 is the only asymmetry.
-  // Also with rolling resistance on (docs/model.md sec. 8.1): it is even in the lateral motion.
-  for (const VehicleParams* pp : {&test::gsxr1000(), &test::gsxr1000_rolling()}) {
+  // Also with rolling resistance on (docs/model.md sec. 8.1): it is even in the lateral motion; and
+  // with toroidal tyres (docs/model.md sec. 3): the roll line and the crowns lie in the x-z plane.
+  for (const VehicleParams* pp : {&test::gsxr1000(), &test::gsxr1000_rolling(), &test::gsxr1000_round()}) {
   VehicleParams sym = *pp;
   sym.front_wheel.mfmc.rby3 = 0.0;
   sym.rear_wheel.mfmc.rby3 = 0.0;
@@ -324,12 +326,14 @@ BOOST_AUTO_TEST_CASE(slip_signs_spec_5_3) {
 BOOST_AUTO_TEST_CASE(ad_jacobians_match_central_differences) {
   // A = dh/dX, B = dh/du by AD against central FD with steps 1e-6 of each variable's scale s_j.
   // Compared as A_ij s_j (change of h_i over a typical variation of X_j): truncation ~1e-12 of that,
-  // round-off ~ eps |h_i| / 1e-6 = 2e-10 |h_i|. Bound 1e-7 (row scale + |h_i|).
+  // round-off ~ eps |h_i| / 1e-6 = 2e-10 |h_i|. Bound 1e-7 (row scale + |h_i|). Thin discs and
+  // toroidal tyres (docs/model.md sec. 3, 8.1: the roll line and the crown contact enter every row).
   test::StateSampler s(16);
-  const VehicleParams& p = test::gsxr1000();
   Eigen::Matrix<double, 18, 1> scale;
   scale << 1, 1, 1, 30, 1, 1, 1, 1, 100, 100, 1000, 1000, 1000, 1000, 30, 300, 300, 300;
+  for (const VehicleParams* pp : {&test::gsxr1000(), &test::gsxr1000_round()})
   for (const ModelConfig& cfg : all_configs()) {
+    const VehicleParams& p = *pp;
     for (int i = 0; i < 5; ++i) {
       const State X = s.state();
       const Input u = s.input();

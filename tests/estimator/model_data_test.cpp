@@ -74,7 +74,7 @@ BOOST_AUTO_TEST_CASE(split_evaluation_matches_the_reference_at_100_states) {
   // pkx1 = 25.9) times that: bound 5e-13 Fz.
   test::StateSampler s(101);
   double worst_M = 0, worst_Q = 0, worst_vdot = 0;
-  for (const VehicleParams* p : {&test::gsxr1000(), &test::gsxr1000_paper()}) {
+  for (const VehicleParams* p : {&test::gsxr1000(), &test::gsxr1000_paper(), &test::gsxr1000_round()}) {
     for (const ModelConfig& cfg : all_configs()) {
       const Model model(*p, cfg);
       Data<double> d;
@@ -137,9 +137,11 @@ BOOST_AUTO_TEST_CASE(kinematics_stage_matches_jets_of_the_poses) {
   // positions and orientations are the same operations in the same order (bitwise); velocities
   // and residual accelerations come from the closed forms vs. the jet's product rule, same terms in
   // another order: bound 1e-14 of each vector's scale (|v| ~ 70 m/s, |a| ~ |w|^2 r).
+  // Also with toroidal tyres (docs/model.md sec. 3): the roll about the rear crown line, K for V.
   test::StateSampler s(103);
-  const VehicleParams& p = test::gsxr1000();
+  for (const VehicleParams* pp : {&test::gsxr1000(), &test::gsxr1000_round()})
   for (const ModelConfig& cfg : all_configs()) {
+    const VehicleParams& p = *pp;
     const Model model(p, cfg);
     Data<double> d;
     for (int i = 0; i < 25; ++i) {

@@ -250,6 +250,17 @@ BOOST_AUTO_TEST_CASE(default_set_is_consistent_with_spec_1_and_4) {
   MOTO_CHECK_CLOSE(F_rz, 1478.1, (Tol{0.0, 0.05}), "F_rz (docs/model.md sec. 7)");
 }
 
+BOOST_AUTO_TEST_CASE(crown_radius_is_optional_per_wheel) {
+  // Absent: the thin disc (0). Given: read per wheel (docs/vehicle_file.md, docs/model.md sec. 8.1).
+  const auto thin = moto::io::load_vehicle_from_string(good_text(), "inline.toml");
+  BOOST_TEST(thin.front_wheel.crown_radius == 0.0);
+  BOOST_TEST(thin.rear_wheel.crown_radius == 0.0);
+  const auto round = moto::io::load_vehicle_from_string(
+      replace_once(good_text(), "radius = 0.297", "radius = 0.297\ncrown_radius = 0.09"), "inline.toml");
+  BOOST_TEST(round.rear_wheel.crown_radius == 0.09);
+  BOOST_TEST(round.front_wheel.crown_radius == 0.0);
+}
+
 BOOST_AUTO_TEST_CASE(string_loader_matches_file_loader) {
   const auto a = moto::io::load_vehicle(moto::test::source_path("data/vehicles/gsxr1000.toml"));
   const auto b = moto::io::load_vehicle_from_string(good_text(), "inline.toml");
@@ -446,4 +457,12 @@ BOOST_AUTO_TEST_CASE(non_axisymmetric_wheel) {
   t = replace_once(t, "[0.242, 0.0, 0.0],", "[0.242, 0.0, 0.01],");
   t = replace_once(t, "[0.0, 0.0, 0.242]", "[0.01, 0.0, 0.242]");
   expect_refusal(t, "front_wheel.inertia", "products of inertia");
+}
+
+BOOST_AUTO_TEST_CASE(crown_radius_out_of_range) {
+  // 0 <= r_c < R (docs/model.md sec. 8.1): negative and not below the wheel radius are refused.
+  expect_refusal(replace_once(good_text(), "radius = 0.297", "radius = 0.297\ncrown_radius = -0.01"),
+                 "rear_wheel.crown_radius");
+  expect_refusal(replace_once(good_text(), "radius = 0.297", "radius = 0.297\ncrown_radius = 0.297"),
+                 "rear_wheel.crown_radius", "smaller than the wheel radius");
 }

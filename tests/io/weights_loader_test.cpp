@@ -6,6 +6,7 @@
 #include "check_close.hpp"
 #include "moto/estimator/observer/weights.hpp"
 #include "moto/io/sensor_loader.hpp"
+#include "moto/io/vehicle_loader.hpp"
 #include "moto/io/weights_loader.hpp"
 #include "test_paths.hpp"
 
@@ -74,4 +75,29 @@ BOOST_AUTO_TEST_CASE(weights_file_overrides_and_refusals) {
   obs::DesignWeights wf;
   wf.r_override.emplace_back(Channel::f_z, 1.0);
   BOOST_CHECK_THROW(obs::measurement_weights(wf, paper), std::invalid_argument);
+}
+
+BOOST_AUTO_TEST_CASE(kalman_crown_radii) {
+  // [model] crown_radius_front / _rear [m] (docs/danger.md "Round tyres in the filters"): absent
+  // (< 0) keeps the vehicle's own, a value replaces it, a negative value is refused by key, one not
+  // below the wheel radius is refused where the vehicle is known (obs::kalman_vehicle).
+  auto refuse = [](const std::string& text, const std::string& key) {
+    try {
+      io::load_weights_from_string(text, "w.toml");
+      BOOST_ERROR("accepted " << key);
+    } catch (const InputError& e) {
+      BOOST_CHECK_MESSAGE(std::string(e.what()).find(key) != std::string::npos, e.what());
+    }
+  };
+  const VehicleParams p = io::load_vehicle(test::source_path("data/vehicles/gsxr1000.toml"));
+  const obs::DesignWeights none = io::load_weights(test::source_path("data/weights/kalman.toml"));
+  BOOST_TEST(obs::kalman_vehicle(p, none).rear_wheel.crown_radius == 0.0);
+  const obs::DesignWeights w = io::load_weights_from_string(
+      "[weights]\nname = \"x\"\n[model]\ncrown_radius_rear = 0.09\n", "w.toml");
+  BOOST_TEST(obs::kalman_vehicle(p, w).rear_wheel.crown_radius == 0.09);
+  BOOST_TEST(obs::kalman_vehicle(p, w).front_wheel.crown_radius == 0.0);
+  refuse("[weights]\nname = \"x\"\n[model]\ncrown_radius_front = -0.01\n", "model.crown_radius_front");
+  obs::DesignWeights big = w;
+  big.crown_radius_rear = p.rear_wheel.radius;
+  BOOST_CHECK_THROW(obs::kalman_vehicle(p, big), std::invalid_argument);
 }

@@ -25,4 +25,16 @@ inline const VehicleParams& gsxr1000_rolling() {
   }();
   return p;
 }
+/// The default data set with toroidal tyres (docs/model.md sec. 3, 8.1): the realistic plant's crown
+/// radii, 0.06 m front and 0.09 m rear (data/vehicles/gsxr1000_realistic.toml).
+inline const VehicleParams& gsxr1000_round() {
+  static const VehicleParams p = [] {
+    VehicleParams q = gsxr1000();
+    q.name += " + round tyres";
+    q.front_wheel.crown_radius = 0.06;
+    q.rear_wheel.crown_radius = 0.09;
+    return q;
+  }();
+  return p;
+}
 }  // namespace moto::test

@@ -14,8 +14,9 @@ namespace {
 // Guard: a field added to VehicleParams (or to one of its parts) changes the size; the canonical
 // text below must then list it (and this count be updated). 3 strings (name, source_file,
 // realistic_file) and the loader's warnings, none of them content, then the doubles:
-// 9 geometry, 2 bodies x 10, 2 wheels x (10 body + 5 + MF-MC 32 + linear 3), 5 aero/damper/g.
-constexpr std::size_t kWheelDoubles = 10 + 5 + 32 + 3;
+// 9 geometry, 2 bodies x 10, 2 wheels x (10 body + 6 + MF-MC 32 + linear 3), 5 aero/damper/g.
+// The crown radius enters the text only when non-zero, so thin-disc vehicles keep their hashes.
+constexpr std::size_t kWheelDoubles = 10 + 6 + 32 + 3;
 constexpr std::size_t kVehicleDoubles = 9 + 2 * 10 + 2 * kWheelDoubles + 5;
 static_assert(sizeof(MfmcCoeffs) == 32 * sizeof(double), "MfmcCoeffs changed: update vehicle_canonical_text");
 static_assert(sizeof(WheelParams) == kWheelDoubles * sizeof(double), "WheelParams changed: update vehicle_canonical_text");
@@ -49,6 +50,7 @@ struct Text {
   void wheel(const std::string& k, const WheelParams& w) {
     body(k + ".body", w.body);
     add(k + ".radius", w.radius);
+    if (w.crown_radius != 0.0) add(k + ".crown_radius", w.crown_radius);  // thin discs keep their hash
     add(k + ".sigma_x", w.sigma_x);
     add(k + ".sigma_y", w.sigma_y);
     add(k + ".rolling_resistance", w.rolling_resistance);

@@ -114,6 +114,10 @@ WheelParams read_wheel(const TomlReader& t) {
                       "inertia (got I_xx = " + fmt(I(0, 0)) + ", I_zz = " + fmt(I(2, 2)) + ", I_xy = " + fmt(I(0, 1)) +
                       ", I_xz = " + fmt(I(0, 2)) + ", I_yz = " + fmt(I(1, 2)) + " kg m^2)");
   w.radius = t.number("radius", Range::positive(), "m");
+  // Toroidal tyre (docs/model.md sec. 3, 8.1): optional, absent = the paper's thin disc.
+  w.crown_radius = t.optional_number("crown_radius", Range::non_negative(), "m").value_or(0.0);
+  if (!(w.crown_radius < w.radius))
+    t.fail("crown_radius", "must be smaller than the wheel radius " + fmt(w.radius) + " m (got " + fmt(w.crown_radius) + " m)");
   w.sigma_x = t.number("sigma_x", Range::positive(), "m");
   w.sigma_y = t.number("sigma_y", Range::positive(), "m");
   // Rolling resistance (docs/model.md sec. 8.1): optional, absent = none (the paper has none).

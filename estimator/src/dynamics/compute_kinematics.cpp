@@ -1,7 +1,10 @@
 // Stage 1 of docs/model.md sec. 15: poses (Table 0, eq. (1)), partial velocities, velocities and
 // residual accelerations of the four bodies, in closed form. The chain is V (x, y, psi) -> rear
-// body (phi about x_V through V) -> front assembly (delta about k_s through H) -> wheel spins, so
-//   d p / d psi = z_O x (p - p_OV),  d p / d phi = x_V x (p - p_OV),  d p / d delta = k_s x (p - p_OH)
+// body (phi about x_V through the roll point K = p_OV + r_c,r z_O, docs/model.md sec. 3; K = V for
+// thin discs) -> front assembly (delta about k_s through H) -> wheel spins, so
+//   d p / d psi = z_O x (p - p_OK),  d p / d phi = x_V x (p - p_OK),  d p / d delta = k_s x (p - p_OH)
+// (z_O x (p - p_OK) = z_O x (p - p_OV): K is above V). The Data fields p_VBcm_O, p_VH_O hold p - p_OK;
+// K moves as V does (its height is constant), so a_V below is K's acceleration too.
 // and the partial angular velocities are the joint axes (docs/model.md sec. 15.2). Residual
 // accelerations follow from a point fixed in a body: a = a_o + alpha x r + w x (w x r).
 #include "moto/estimator/dynamics/algorithms.hpp"
@@ -51,20 +54,20 @@ template <class T> void poses(const Model& m, Data<T>& d, const Vec7<T>& q) {
   const Mat3<T> R_Or = rot_z_times(cpsi, spsi, rot_x_times_const(cphi, sphi, Eigen::Matrix3d::Identity()));
   const Mat3<T> R_OH = rot_z_times(cpsi, spsi, R_VH);
   const Mat3<T> R_Of = rot_z_times(cpsi, spsi, times_rot_z(R_VH, cdel, sdel));
-  const Vec3<T> p_OV_O(q(iq::x), q(iq::y), T(0.0));
+  const Vec3<T> p_OK_O(q(iq::x), q(iq::y), T(g.z_K));  // roll point K = p_OV + z_K z_O (docs/model.md sec. 3)
   d.x_V_O = Vec3<T>(cpsi, spsi, T(0.0));
   d.y_V_O = Vec3<T>(-spsi, cpsi, T(0.0));
-  d.p_VH_O = times_xz(R_OH, g.a, 0.0);
-  d.p_OH_O = p_OV_O + d.p_VH_O;
+  d.p_VH_O = head_from_roll_point(R_OH, R_Or, g.a, g.z_K);
+  d.p_OH_O = p_OK_O + d.p_VH_O;
   d.k_s_O = R_OH.col(2);
   auto& b = d.body;
-  b[kRearBody].p_VBcm_O = times_xz(R_Or, 0.0, g.h);
-  b[kRearWheel].p_VBcm_O = times_xz(R_Or, g.x_Cr, g.z_Cr);
+  b[kRearBody].p_VBcm_O = times_xz(R_Or, 0.0, g.h - g.z_K);
+  b[kRearWheel].p_VBcm_O = times_xz(R_Or, g.x_Cr, g.z_Cr - g.z_K);
   const Vec3<T> p_HGf_O = times_xz(R_Of, g.e, g.f), p_HCf_O = times_xz(R_Of, g.c, -g.s);
   b[kFrontAssembly].p_VBcm_O = d.p_VH_O + p_HGf_O;
   b[kFrontWheel].p_VBcm_O = d.p_VH_O + p_HCf_O;
-  b[kRearBody].p_OBcm_O = p_OV_O + b[kRearBody].p_VBcm_O;
-  b[kRearWheel].p_OBcm_O = p_OV_O + b[kRearWheel].p_VBcm_O;
+  b[kRearBody].p_OBcm_O = p_OK_O + b[kRearBody].p_VBcm_O;
+  b[kRearWheel].p_OBcm_O = p_OK_O + b[kRearWheel].p_VBcm_O;
   b[kFrontAssembly].p_OBcm_O = d.p_OH_O + p_HGf_O;
   b[kFrontWheel].p_OBcm_O = d.p_OH_O + p_HCf_O;
   b[kRearBody].R_OB = R_Or;

@@ -1,5 +1,6 @@
-// Stage 5 of docs/model.md sec. 15: tyres (docs/model.md sec. 8). Contact point and frame, slips
-// of the contact point fixed in the carrier, steady-state force, relaxation rates of eq. (9) as
+// Stage 5 of docs/model.md sec. 15: tyres (docs/model.md sec. 8). Contact point (thin disc or
+// toroidal tyre of crown radius r_c, sec. 8.1) and frame, slips of the contact point fixed in the
+// carrier (lever R_P), steady-state force, relaxation rates of eq. (9) as
 // corrected, the generalized force of the relaxed force applied at the wheel's material point and
 // of the rolling-resistance moment on the wheel (sec. 8.1, rolling resistance).
 #include "moto/estimator/dynamics/algorithms.hpp"
@@ -39,15 +40,29 @@ template <class T> void contact(const Model& m, Data<T>& d, int w) {
   const TyreConstants& tc = m.tyre[w];
   const BodyKinematics<T>& wb = d.body[tc.wheel_body];
   const Vec3<T> z_O(T(0.0), T(0.0), T(1.0));
-  const double R = tc.wheel.radius;
+  const double R = tc.wheel.radius, r_c = tc.wheel.crown_radius;
   TyreState<T>& ts = d.tyre[w];
   const Vec3<T>& C = wb.p_OBcm_O;
   const Vec3<T> k_w = wb.R_OB.col(1);
-  if (m.cfg.contact == ContactGeometry::exact) {  // lowest point of the disc
+  if (m.cfg.contact == ContactGeometry::exact) {  // lowest point of the disc (of the torus)
     const Vec3<T> d_raw = z_O - k_w * k_w(2);
-    ts.p_CP_O = -d_raw * T(R / sqrt(d_raw.squaredNorm()));
+    const T n_d = sqrt(d_raw.squaredNorm());  // [-] cos(gamma)
+    if (r_c == 0.0) {
+      ts.p_CP_O = -d_raw * T(R / n_d);
+      ts.R_P = T(R);
+    } else {  // P = C - (R - r_c) d - r_c z_O, lever (R - r_c) + r_c cos(gamma) (docs/model.md sec. 8.1)
+      ts.p_CP_O = -d_raw * T((R - r_c) / n_d) - z_O * r_c;
+      ts.R_P = (R - r_c) + r_c * n_d;
+    }
   } else {  // `paper`: R_OV R1(phi) [R3(delta)] (0, 0, -R); R3 leaves z fixed, so both use R_Or z
-    ts.p_CP_O = -d.body[kRearBody].R_OB.col(2) * R;
+    const Vec3<T> d_r = d.body[kRearBody].R_OB.col(2);
+    if (r_c == 0.0) {
+      ts.p_CP_O = -d_r * R;
+      ts.R_P = T(R);
+    } else {  // the same torus rule with d = R_Or z, its lever the normal component to k_w
+      ts.p_CP_O = -d_r * (R - r_c) - z_O * r_c;
+      ts.R_P = sqrt(T(ts.p_CP_O.squaredNorm()) - ts.p_CP_O.dot(k_w) * ts.p_CP_O.dot(k_w));
+    }
   }
   ts.p_OP_O = C + ts.p_CP_O;
   const Vec3<T> t_raw(k_w(1), -k_w(0), T(0.0));  // k_w x z_O
@@ -57,7 +72,8 @@ template <class T> void contact(const Model& m, Data<T>& d, int w) {
   ts.Omega = d.v(tc.spin);
   const T V_cx = ts.V_c_O.dot(ts.t_O), V_cy = ts.V_c_O.dot(ts.n_O);
   ts.V_ref = max_of(T(abs(V_cx)), T(m.cfg.v_min));
-  ts.kappa = (ts.Omega * R - V_cx) / ts.V_ref;
+  ts.kappa = (r_c == 0.0 ? T(ts.Omega * R) : T(ts.Omega * ts.R_P)) - V_cx;  // R_P = R for thin discs
+  ts.kappa = ts.kappa / ts.V_ref;
   ts.beta = -V_cy / ts.V_ref;
   ts.gamma = -asin(k_w(2));
   ts.Fz = T(tc.Fz);

@@ -1,6 +1,8 @@
 // Model construction (docs/model.md sec. 15) and the static loads of eq. (10).
 #include "moto/estimator/dynamics/model.hpp"
 
+#include <stdexcept>
+
 namespace moto {
 
 namespace {
@@ -32,11 +34,15 @@ StaticLoads static_loads(const VehicleParams& p) {
 }
 
 Model::Model(const VehicleParams& p, const ModelConfig& config) : cfg(config), loads(static_loads(p)) {
+  for (const WheelParams* w : {&p.front_wheel, &p.rear_wheel})  // docs/model.md sec. 8.1: 0 <= r_c < R
+    if (!(w->crown_radius >= 0.0 && w->crown_radius < w->radius))
+      throw std::invalid_argument("Model: a wheel's crown radius must be in [0, radius) m (docs/model.md sec. 8.1)");
   geometry.R_VH0 = R2(p.eps);
   geometry.a = p.a;
   geometry.h = p.h;
   geometry.x_Cr = -p.l_r;
   geometry.z_Cr = p.rear_wheel.radius;
+  geometry.z_K = p.rear_wheel.crown_radius;  // the rear roll line (docs/model.md sec. 3)
   geometry.e = p.e;
   geometry.f = p.f;
   geometry.c = p.c;

@@ -103,7 +103,7 @@ Jacobians jacobians(const VehicleParams& p, const ModelConfig& cfg, bool state, 
 
 JourdainKalmanModel::JourdainKalmanModel(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set,
                                          const DesignWeights& weights, double dt)
-    : p_(p), cfg_(cfg), set_(set), dt_(dt > 0.0 ? dt : 1.0 / set.rate_hz), model_(p, cfg) {
+    : p_(kalman_vehicle(p, weights)), cfg_(cfg), set_(set), dt_(dt > 0.0 ? dt : 1.0 / set.rate_hz), model_(p_, cfg) {
   validate(cfg);
   validate_sensor_set(set);
   check_dt(dt_, "JourdainKalmanModel");

@@ -74,4 +74,17 @@ Eigen::MatrixXd measurement_weights(const DesignWeights& w, const SensorSet& set
   return Eigen::MatrixXd(r.asDiagonal());
 }
 
+VehicleParams kalman_vehicle(const VehicleParams& p, const DesignWeights& w) {
+  VehicleParams k = p;
+  const std::pair<double, WheelParams*> wheels[] = {{w.crown_radius_front, &k.front_wheel}, {w.crown_radius_rear, &k.rear_wheel}};
+  for (const auto& [r_c, wheel] : wheels) {
+    if (!(r_c >= 0.0)) continue;  // < 0: the vehicle file's own
+    if (!(r_c < wheel->radius))
+      throw std::invalid_argument("weights '" + w.name + "': crown radius " + fmt(r_c) +
+                                  " m must be smaller than the wheel radius " + fmt(wheel->radius) + " m");
+    wheel->crown_radius = r_c;
+  }
+  return k;
+}
+
 }  // namespace moto::obs

@@ -229,14 +229,18 @@ ModelEval<T> evaluate_model(const VehicleParams& p, const ModelConfig& cfg, cons
 
     const Vec3<T>& C = bm[wb].p_OBcm_O;
     const Vec3<T> k_w = bm[wb].R_OB.col(1);
+    // Toroidal tyre (docs/model.md sec. 8.1): the crown-centre circle of radius R - r_c, then r_c
+    // straight down; r_c = 0 is the thin disc.
+    const double r_c = wp.crown_radius;
     if (cfg.contact == ContactGeometry::exact) {  // lowest point of the disc
       const Vec3<T> d_raw = z_O - k_w * k_w.dot(z_O);
-      ts.p_OP_O = C - d_raw * T(wp.radius / sqrt(d_raw.squaredNorm()));
+      ts.p_OP_O = C - d_raw * T((wp.radius - r_c) / sqrt(d_raw.squaredNorm()));
     } else {  // `paper` contact
       Mat3<T> R_down = R1(q(iq::phi));
       if (front) R_down = R_down * R3(q(iq::delta));
-      ts.p_OP_O = C + R_OV * R_down * Vec3<T>(T(0.0), T(0.0), T(-wp.radius));
+      ts.p_OP_O = C + R_OV * R_down * Vec3<T>(T(0.0), T(0.0), T(-(wp.radius - r_c)));
     }
+    if (r_c != 0.0) ts.p_OP_O -= z_O * r_c;
     const Vec3<T> t_raw = k_w.cross(z_O);
     ts.t_O = t_raw / sqrt(t_raw.squaredNorm());
     ts.n_O = z_O.cross(ts.t_O);
@@ -245,7 +249,9 @@ ModelEval<T> evaluate_model(const VehicleParams& p, const ModelConfig& cfg, cons
     ts.Omega = v(front ? iq::thf : iq::thr);
     const T V_cx = ts.V_c_O.dot(ts.t_O), V_cy = ts.V_c_O.dot(ts.n_O);
     ts.V_ref = max_of(T(abs(V_cx)), T(cfg.v_min));
-    ts.kappa = (ts.Omega * wp.radius - V_cx) / ts.V_ref;
+    // Slip lever: the part of r_CP normal to the axle (R for the thin disc).
+    const T R_P = r_c == 0.0 ? T(wp.radius) : T(sqrt(T(r_CP.squaredNorm() - r_CP.dot(k_w) * r_CP.dot(k_w))));
+    ts.kappa = (ts.Omega * R_P - V_cx) / ts.V_ref;
     ts.beta = -V_cy / ts.V_ref;
     ts.gamma = -asin(k_w.dot(z_O));
     ts.Fz = T(front ? loads.F_fz : loads.F_rz);

@@ -99,6 +99,13 @@ template <class S> Mat3<S> rot_x_times_const(const S& c, const S& s, const Eigen
 template <class S> Vec3<S> times_xz(const Mat3<S>& M, double x, double z) {
   return Vec3<S>(M(0, 0) * x + M(0, 2) * z, M(1, 0) * x + M(1, 2) * z, M(2, 0) * x + M(2, 2) * z);
 }
+/// Head point H from the roll point K [m, O axes]: R_OH (a, 0, 0) - z_K R_Or e_z (docs/model.md
+/// sec. 3); the subtraction is skipped at z_K = 0 so that thin discs keep their exact operations.
+template <class S> Vec3<S> head_from_roll_point(const Mat3<S>& R_OH, const Mat3<S>& R_Or, double a, double z_K) {
+  Vec3<S> r = times_xz(R_OH, a, 0.0);
+  if (z_K != 0.0) r -= Vec3<S>(R_Or.col(2)) * S(z_K);
+  return r;
+}
 }  // namespace detail
 
 /// Table 0 + eq. (1). q = [x, y, psi, phi, delta, theta_f, theta_r] [m, m, rad x5].
@@ -114,13 +121,16 @@ template <class S> BodyPoses<S> body_poses(const VehicleParams& p, const Vec7<S>
   const Mat3<S> R_Or = rot_z_times(cpsi, spsi, R_Vr);                                // R_OV R_Vi, eq. (1)
   const Mat3<S> R_OH = rot_z_times(cpsi, spsi, R_VH);
   const Mat3<S> R_Of = rot_z_times(cpsi, spsi, R_Vf);
-  const Vec3<S> p_OV_O(q(iq::x), q(iq::y), S(0.0));
+  // The rear body rolls about its roll line through K = p_OV + z_K z_O (z_K = r_c,r; K = V for thin
+  // discs): a rear-body point r (in V at upright) is at p_OK + R_Or (r - z_K e_z), docs/model.md sec. 3.
+  const double z_K = p.rear_wheel.crown_radius;
+  const Vec3<S> p_OK_O(q(iq::x), q(iq::y), S(z_K));
 
   // Table 0, r_Vi^V; the steering axis passes through the head point H = R1 R2 [a, 0, 0].
-  const Vec3<S> p_OH_O = p_OV_O + times_xz(R_OH, p.a, 0.0);
+  const Vec3<S> p_OH_O = p_OK_O + head_from_roll_point(R_OH, R_Or, p.a, z_K);
   BodyPoses<S> out;
-  out.p_OBcm_O[kRearBody] = p_OV_O + times_xz(R_Or, 0.0, p.h);
-  out.p_OBcm_O[kRearWheel] = p_OV_O + times_xz(R_Or, -p.l_r, p.rear_wheel.radius);
+  out.p_OBcm_O[kRearBody] = p_OK_O + times_xz(R_Or, 0.0, p.h - z_K);
+  out.p_OBcm_O[kRearWheel] = p_OK_O + times_xz(R_Or, -p.l_r, p.rear_wheel.radius - z_K);
   out.p_OBcm_O[kFrontAssembly] = p_OH_O + times_xz(R_Of, p.e, p.f);
   out.p_OBcm_O[kFrontWheel] = p_OH_O + times_xz(R_Of, p.c, -p.s);
   out.R_OB[kRearBody] = R_Or;

@@ -37,7 +37,11 @@ struct LinearTyreCoeffs {
 /// One wheel with its tyre.
 struct WheelParams {
   RigidBodyParams body;      ///< wheel as a rigid body (spin axis = body y)
-  double radius = 0.0;       ///< [m] R_f or R_r (Table 1)
+  double radius = 0.0;       ///< [m] R_f or R_r (Table 1): the wheel centre's height above the ground upright
+  /// [m] r_c, crown radius of a toroidal tyre (docs/model.md sec. 3, 8.1), 0 <= r_c < radius; 0: the
+  /// paper's thin disc. The tread is the circle of radius r_c about the crown-centre circle of radius
+  /// radius - r_c in the wheel plane.
+  double crown_radius = 0.0;
   double sigma_x = 0.0;      ///< [m] longitudinal relaxation length (Table 1)
   double sigma_y = 0.0;      ///< [m] lateral relaxation length (Table 1)
   double rolling_resistance = 0.0;   ///< [-] f_r: moment -f_r F_z R tanh(Omega R / v_s) on the wheel about its axle (docs/model.md sec. 8.1)

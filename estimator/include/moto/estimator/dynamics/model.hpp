@@ -30,9 +30,13 @@ enum TyreIndex : int { kFront = 0, kRear = 1 };
 struct ModelGeometry {
   Eigen::Matrix3d R_VH0 = Eigen::Matrix3d::Identity();  ///< [-] R2(eps): steering-head axes in rear-body axes
   double a = 0.0;          ///< [m] head point H = p_OV + R_OH (a, 0, 0)
-  double h = 0.0;          ///< [m] G_r = p_OV + R_Or (0, 0, h)
-  double x_Cr = 0.0;       ///< [m] rear wheel centre = p_OV + R_Or (x_Cr, 0, z_Cr): x_Cr = -l_r
+  double h = 0.0;          ///< [m] G_r = p_OK + R_Or (0, 0, h - z_K)
+  double x_Cr = 0.0;       ///< [m] rear wheel centre = p_OK + R_Or (x_Cr, 0, z_Cr - z_K): x_Cr = -l_r
   double z_Cr = 0.0;       ///< [m] z_Cr = R_r
+  /// [m] height of the rear body's roll line (the rear crown-centre line) above the ground:
+  /// z_K = r_c,r, the rear crown radius; K = p_OV + z_K z_O, and every rear-body point r (in V at
+  /// upright) is at p_OK + R_Or (r - z_K e_z) (docs/model.md sec. 3). 0: the thin disc, K = V.
+  double z_K = 0.0;
   double e = 0.0, f = 0.0;  ///< [m] G_f = H + R_Of (e, 0, f)
   double c = 0.0, s = 0.0;  ///< [m] front wheel centre = H + R_Of (c, 0, -s)
 };

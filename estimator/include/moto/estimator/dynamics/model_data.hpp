@@ -32,6 +32,7 @@ template <class T> struct TyreState {
   Vec3<T> V_c_O;    ///< [m/s] velocity of P as a point fixed in the wheel's carrier
   T Omega;          ///< [rad/s] wheel spin relative to carrier
   T V_ref;          ///< [m/s] max(|V_cx|, v_min)
+  T R_P;            ///< [m] slip lever: r_CP's component normal to the axle, (R - r_c) + r_c cos(gamma) (docs/model.md sec. 8.1)
   T kappa;          ///< [-] longitudinal slip
   T beta;           ///< [rad] lateral slip
   T gamma;          ///< [rad] camber
@@ -50,7 +51,7 @@ constexpr int kPwFirst = 2;    ///< first P_w column (iq::psi)
 /// Motion of one body at (q, v), written by compute_kinematics.
 template <class T> struct BodyKinematics {
   Vec3<T> p_OBcm_O;  ///< [m] centre of mass
-  Vec3<T> p_VBcm_O;  ///< [m] centre of mass from V (formed without subtracting p_OV: no cancellation far from O)
+  Vec3<T> p_VBcm_O;  ///< [m] centre of mass from the roll point K (= V for thin discs; docs/model.md sec. 3), formed without subtracting p_OK: no cancellation far from O
   Mat3<T> R_OB;      ///< [-] material axes to O (wheels include their spin angle)
   Mat3<T> J_O;       ///< [kg m^2] central inertia in O axes, R_OB I_Bcm_B R_OB^T (J~_i of eq. (5))
   Mat37<T> P_v;      ///< [-, m] partial velocities d v_OBcm_O / d v, 3x7
@@ -69,7 +70,7 @@ template <class T> struct Data {
   Vec7<T> q_dot;                ///< dq/dt = Tq(psi) v
   Vec3<T> x_V_O, y_V_O;         ///< [-] heading axes of V
   Vec3<T> p_OH_O;               ///< [m] steering-head point H
-  Vec3<T> p_VH_O;               ///< [m] H from V
+  Vec3<T> p_VH_O;               ///< [m] H from the roll point K (= V for thin discs)
   Vec3<T> k_s_O;                ///< [-] steering axis (z of H and of G_f)
   std::array<BodyKinematics<T>, kNumBodies> body;  ///< BodyIndex order
   // compute_mass_matrix

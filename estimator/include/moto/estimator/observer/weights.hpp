@@ -32,7 +32,16 @@ struct DesignWeights {
   /// The Kalman filters' IMU measurement model (ModelConfig::pitch_compliance, docs/observer.md
   /// sec. 12.2): c_theta [rad/N] of the quasi-static suspension pitch theta = c_theta dF_z; 0: none.
   double pitch_compliance = 0.0;
+  /// The Kalman filters' tyre shape (docs/danger.md "Round tyres in the filters"): the crown radii r_c [m] (front,
+  /// rear; WheelParams::crown_radius) of the toroidal tyres of the filters' Jourdain model; a value
+  /// < 0 keeps the vehicle file's own. Read by the builders of the Kalman models only.
+  double crown_radius_front = -1.0;
+  double crown_radius_rear = -1.0;
 };
+
+/// The vehicle of the Kalman filters built from w: p with w's crown radii (those >= 0) on its
+/// wheels. Throws std::invalid_argument when a crown radius is not below its wheel's radius.
+VehicleParams kalman_vehicle(const VehicleParams& p, const DesignWeights& w);
 
 /// Q, 14 x 14 diagonal [state^2/s]. Throws std::invalid_argument on a negative or non-finite entry.
 Eigen::MatrixXd process_weights(const DesignWeights& w);
