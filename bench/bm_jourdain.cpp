@@ -37,6 +37,21 @@ void BM_Derivative(benchmark::State& st) {
 }
 BENCHMARK(BM_Derivative);
 
+void BM_DerivativeRound(benchmark::State& st) {  // toroidal tyres, r_c 0.06 / 0.09 m (docs/model.md sec. 8.1)
+  moto::VehicleParams p = vehicle();
+  p.front_wheel.crown_radius = 0.06;
+  p.rear_wheel.crown_radius = 0.09;
+  const moto::Model model(p, moto::ModelConfig{});
+  moto::Data<double> data;
+  moto::State X = generic_state();
+  for (auto _ : st) {
+    benchmark::DoNotOptimize(X);
+    const moto::State& dX = moto::h<double>(model, data, X, kInput);
+    benchmark::DoNotOptimize(dX);
+  }
+}
+BENCHMARK(BM_DerivativeRound);
+
 void BM_DerivativeWrapper(benchmark::State& st) {  // builds the Model on every call
   const moto::ModelConfig cfg;
   moto::State X = generic_state();

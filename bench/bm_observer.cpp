@@ -126,10 +126,15 @@ const moto::Equilibrium& eq80() {
   static const moto::Equilibrium e = moto::straight_running_equilibrium(vehicle(), moto::ModelConfig{}, 80.0 / 3.6);
   return e;
 }
-/// load_transfer: ModelConfig::load_transfer (docs/observer.md sec. 12.1, as the danger filters run).
-std::shared_ptr<const moto::obs::JourdainKalmanModel> jourdain_model(bool load_transfer = false) {
+/// load_transfer: ModelConfig::load_transfer (docs/observer.md sec. 12.1, as the danger filters run);
+/// round: toroidal tyres of r_c 0.06 / 0.09 m (docs/model.md sec. 8.1, as the danger filters run).
+std::shared_ptr<const moto::obs::JourdainKalmanModel> jourdain_model(bool load_transfer = false, bool round = false) {
   moto::obs::DesignWeights w;
   w.q = (0.1 * moto::obs::nominal_state_scale(vehicle())).cwiseAbs2();
+  if (round) {
+    w.crown_radius_front = 0.06;
+    w.crown_radius_rear = 0.09;
+  }
   moto::ModelConfig cfg;
   cfg.load_transfer = load_transfer;
   return std::make_shared<const moto::obs::JourdainKalmanModel>(vehicle(), cfg, imu_set(), w);
@@ -158,6 +163,10 @@ void BM_EkfStepLoadTransfer(benchmark::State& st) { run_filter<moto::obs::Extend
 BENCHMARK(BM_EkfStepLoadTransfer)->Unit(benchmark::kMicrosecond);
 void BM_UkfStepLoadTransfer(benchmark::State& st) { run_filter<moto::obs::UnscentedKalmanFilter>(st, jourdain_model(true)); }
 BENCHMARK(BM_UkfStepLoadTransfer)->Unit(benchmark::kMicrosecond);
+void BM_EkfStepRound(benchmark::State& st) { run_filter<moto::obs::ExtendedKalmanFilter>(st, jourdain_model(true, true)); }
+BENCHMARK(BM_EkfStepRound)->Unit(benchmark::kMicrosecond);
+void BM_UkfStepRound(benchmark::State& st) { run_filter<moto::obs::UnscentedKalmanFilter>(st, jourdain_model(true, true)); }
+BENCHMARK(BM_UkfStepRound)->Unit(benchmark::kMicrosecond);
 
 /// The Jacobians of one EKF step through detail::jacobians: arg 0 = A, B (prediction), arg 1 =
 /// C, D of the IMU set (update).

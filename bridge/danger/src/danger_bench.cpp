@@ -45,6 +45,7 @@ struct Shared {
   DangerThresholds thr;
   std::vector<suite::Setting> settings;                    ///< the estimate columns
   std::unique_ptr<suite::ImuSettingObservers> observers;  ///< the suite's designs of those settings
+  obs::DesignWeights kalman_w;                            ///< the Kalman filters' weights file (its [model] tyres)
   fs::path out;
 };
 
@@ -80,6 +81,12 @@ double lean_error_max(const std::vector<State>& X_hat, const std::vector<State>&
   return e;
 }
 
+/// Whether the setting is one of the Kalman filters, whose model is kalman_vehicle's (weights.hpp).
+bool is_kalman(suite::Setting st) {
+  return st == suite::Setting::ekf || st == suite::Setting::ukf || st == suite::Setting::ekf_aug ||
+         st == suite::Setting::ukf_aug;
+}
+
 /// One scenario: plant, truth, every observer, the monitor passes, files.
 DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
   DangerRun r;
@@ -95,7 +102,11 @@ DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
   const std::vector<double> t = runs::sample_times(rec);
   r.riding_time = (r.truth.label == EventClass::safe ? t.back() : r.truth.t_impact) - t.front();
   const std::vector<Eigen::VectorXd> y = runs::measurements(rec);
+  // The monitor reads each pass's states with that observer's own vehicle: the Kalman filters' with
+  // their tyres (round with crown radii, docs/danger.md "Round tyres in the filters"), the others'
+  // the nominal one; a thin-disc reading of a round-tyre estimate sees its spins as drive slip.
   const DangerModel m(s.nominal_vehicle, sh.thr, s.sample_rate);
+  const DangerModel m_kalman(obs::kalman_vehicle(s.nominal_vehicle, sh.kalman_w), sh.thr, s.sample_rate);
   const State X0 = obs::paper_initial_estimate(s.nominal_vehicle, s.speed);
   const std::size_t n_obs = sh.settings.size();
   const std::vector<State> X_true = runs::states(rec);
@@ -108,7 +119,7 @@ DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
     // Every observer sees the same noise realisation (one seed per scenario), as the suite's IMU settings.
     bridge::SensorNoise noise(sh.imu, s.sample_rate, bridge::seed_from_label(s.name, sh.opt->seed));
     est[i] = estimate_pass(rec, y, *ob, noise, X0);
-    traces[i] = monitor_pass(m, est[i].X_hat, imu_samples(sh.imu, est[i].y));
+    traces[i] = monitor_pass(is_kalman(sh.settings[i]) ? m_kalman : m, est[i].X_hat, imu_samples(sh.imu, est[i].y));
     r.estimated.push_back(judge(traces[i], t, r.truth, sh.opt->arm_time));
     r.t_failure.push_back(est[i].t_failure);
     r.failure.push_back(est[i].failure);
@@ -151,10 +162,11 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
     }
   }
   if (sh.settings.empty()) throw InputError("--observers", "", "empty; allowed: imu, ekf, ukf, fixed, extended");
+  sh.kalman_w = io::load_weights(find_input(opt.kalman_weights, "Kalman weights file"));
   try {
     sh.observers = std::make_unique<suite::ImuSettingObservers>(
         sh.scenarios, sh.imu, opt.schedule_speeds_kph, io::load_weights(find_input(opt.weights, "weights file")),
-        io::load_weights(find_input(opt.kalman_weights, "Kalman weights file")), sh.settings);
+        sh.kalman_w, sh.settings);
   } catch (const std::invalid_argument& e) {
     throw InputError("--observers", "", e.what());
   }

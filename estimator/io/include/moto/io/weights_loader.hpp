@@ -7,6 +7,8 @@
 //                  <channel name> = r          e.g. psi_dot = 1e-6 [unit^2 s], > 0
 //   [model]        load_transfer = false       Kalman filters only: tyre loads with load transfer (docs/observer.md sec. 12.1)
 //                  pitch_compliance = 0.0      Kalman filters only: c_theta [rad/N] of the IMU's quasi-static pitch, [0, 1e-3] (sec. 12.2)
+//                  crown_radius_front = r_c    Kalman filters only: the model's toroidal tyres [m], >= 0 (absent: the vehicle's own;
+//                  crown_radius_rear = r_c     below the wheel radius, checked by obs::kalman_vehicle; docs/model.md sec. 8.1)
 // Unknown keys, unknown state or channel names, negative values: moto::InputError naming file and key.
 #pragma once
 
