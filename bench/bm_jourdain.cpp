@@ -25,8 +25,9 @@ moto::State generic_state() {
 }
 const moto::Input kInput(1.0, 30.0, 0.0, 0.0);
 
-void BM_Derivative(benchmark::State& st) {
-  const moto::Model model(vehicle(), moto::ModelConfig{});  // body, corrected, exact, mfmc, combined slip
+/// h(X, u) through the Model/Data pipeline of p's model, workspace reused.
+void run_derivative(benchmark::State& st, const moto::VehicleParams& p) {
+  const moto::Model model(p, moto::ModelConfig{});  // body, corrected, exact, mfmc, combined slip
   moto::Data<double> data;
   moto::State X = generic_state();
   for (auto _ : st) {
@@ -35,20 +36,15 @@ void BM_Derivative(benchmark::State& st) {
     benchmark::DoNotOptimize(dX);
   }
 }
+
+void BM_Derivative(benchmark::State& st) { run_derivative(st, vehicle()); }
 BENCHMARK(BM_Derivative);
 
 void BM_DerivativeRound(benchmark::State& st) {  // toroidal tyres, r_c 0.06 / 0.09 m (docs/model.md sec. 8.1)
   moto::VehicleParams p = vehicle();
   p.front_wheel.crown_radius = 0.06;
   p.rear_wheel.crown_radius = 0.09;
-  const moto::Model model(p, moto::ModelConfig{});
-  moto::Data<double> data;
-  moto::State X = generic_state();
-  for (auto _ : st) {
-    benchmark::DoNotOptimize(X);
-    const moto::State& dX = moto::h<double>(model, data, X, kInput);
-    benchmark::DoNotOptimize(dX);
-  }
+  run_derivative(st, p);
 }
 BENCHMARK(BM_DerivativeRound);
 

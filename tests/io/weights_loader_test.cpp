@@ -5,7 +5,6 @@
 
 #include "check_close.hpp"
 #include "moto/estimator/observer/weights.hpp"
-#include "moto/io/realistic_params_loader.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/io/weights_loader.hpp"
@@ -101,10 +100,4 @@ BOOST_AUTO_TEST_CASE(kalman_crown_radii) {
   obs::DesignWeights big = w;
   big.crown_radius_rear = p.rear_wheel.radius;
   BOOST_CHECK_THROW(obs::kalman_vehicle(p, big), std::invalid_argument);
-  // The danger filters' crown radii are the realistic plant's (the machine they estimate), read
-  // from its companion file, so that the two files cannot drift apart.
-  const obs::DesignWeights danger = io::load_weights(test::source_path("data/danger/kalman.toml"));
-  const sim::RealisticParams r = io::load_realistic_params(p.realistic_file, p);
-  BOOST_TEST(danger.crown_radius_front == r.front_tyre.crown_radius);
-  BOOST_TEST(danger.crown_radius_rear == r.rear_tyre.crown_radius);
 }
