@@ -70,6 +70,22 @@ void require_simbody_compatible(const VehicleParams& p) {
       throw std::runtime_error(os.str());
     }
   }
+  // Both plants build their wheels from the vehicle's radius alone: the matched plant's are thin discs
+  // and the realistic plant takes its toroidal crown from its own file, so a crown here would be
+  // silently dropped and the plant would no longer be the model it is compared with.
+  const struct {
+    const char* key;
+    double r_c;
+  } crowns[] = {{"front_wheel.crown_radius", p.front_wheel.crown_radius}, {"rear_wheel.crown_radius", p.rear_wheel.crown_radius}};
+  for (const auto& c : crowns) {
+    if (c.r_c != 0.0) {
+      std::ostringstream os;
+      os << "moto reference plant: vehicle '" << vehicle << "'" << from << ": " << c.key << " = " << c.r_c
+         << " m, but the Simbody plants model thin-disc wheels (matched) or their own toroidal tyres from the realistic file "
+            "(docs/realistic_plant.md); only the Jourdain model reads this key (docs/model.md sec. 8.1): leave it out (0)";
+      throw std::runtime_error(os.str());
+    }
+  }
 }
 
 }  // namespace moto::sim

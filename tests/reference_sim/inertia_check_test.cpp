@@ -59,6 +59,19 @@ BOOST_AUTO_TEST_CASE(default_data_set_accepted) {
   BOOST_CHECK_NO_THROW(moto::sim::Plant{moto::test::gsxr1000()});
 }
 
+// A crown radius is the Jourdain model's alone: a plant that dropped it silently would no longer be the
+// model's twin, so each wheel's key is refused by name, in one line.
+BOOST_AUTO_TEST_CASE(crown_radius_refused_naming_the_wheel) {
+  for (const bool front : {true, false}) {
+    moto::VehicleParams p = moto::test::gsxr1000();
+    (front ? p.front_wheel : p.rear_wheel).crown_radius = 0.06;
+    const std::string msg = message_of(p);
+    BOOST_TEST_MESSAGE("message: " << msg);
+    BOOST_TEST(contains(msg, front ? "front_wheel.crown_radius = 0.06 m" : "rear_wheel.crown_radius = 0.06 m"));
+    BOOST_TEST(msg.find('\n') == std::string::npos);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(unsupported_profiles_refused) {
   BOOST_CHECK_THROW(moto::sim::Plant(moto::test::gsxr1000(), moto::ModelConfig::paper()), std::invalid_argument);
 }

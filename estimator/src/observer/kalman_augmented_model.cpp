@@ -29,7 +29,7 @@ bool is_scale(Disturbance k) { return k == Disturbance::wheel_scale_front || k =
 AugmentedJourdainKalmanModel::AugmentedJourdainKalmanModel(const VehicleParams& p, const ModelConfig& cfg,
                                                            const SensorSet& set, const DesignWeights& weights,
                                                            const Augmentation& aug, double dt)
-    : base_(p, cfg, set, weights, dt), aug_(aug), p_(p), cfg_(cfg), set_(set) {
+    : base_(p, cfg, set, weights, dt), aug_(aug), p_(kalman_vehicle(p, weights)), cfg_(cfg), set_(set) {
   const int k = aug.size(), n = ix::n + k;
   lambda_.resize(k);
   phi_.resize(k);

@@ -165,6 +165,33 @@ void check_dare_fixed_point(const AugmentedLinearCase& c) {
 
 }  // namespace
 
+// With round tyres in the filters' weights (the danger filters' [model] crown radii), the augmented
+// model's output map must use the same round-tyre vehicle as its base model: with zero disturbances
+// the two evaluate one function of one vehicle by two paths (the output map of the held linearization
+// against the base's direct one), so they agree to rounding, ~1e-15 of the channels' size; 1e-12
+// leaves three orders. A leaning, turning state is taken, where a thin-disc IMU position (roll about
+// the ground line instead of the crown line, ~r_c,r sin(phi) = 0.045 m away) changes the lever-arm
+// accelerations by ~|w|^2 0.045 m ~ 1e-2 m/s^2, 1e-3 of the channels' size.
+BOOST_AUTO_TEST_CASE(augmented_output_uses_the_filters_round_tyre_vehicle) {
+  obs::DesignWeights w = kalman_weights();
+  w.crown_radius_front = 0.06;  // m, the realistic machine's (data/danger/kalman.toml)
+  w.crown_radius_rear = 0.09;
+  const auto m = model(bias_aug(), w);
+  State X = State::Zero();
+  X(ix::v_x) = units::kph_to_mps(60.0);
+  X(ix::phi) = 30.0 * units::kDeg;
+  X(ix::delta) = 0.02;
+  X(ix::psi_dot) = 0.3;
+  X(ix::phi_dot) = 0.4;
+  X(ix::theta_f_dot) = X(ix::v_x) / test::gsxr1000().front_wheel.radius;
+  X(ix::theta_r_dot) = X(ix::v_x) / test::gsxr1000().rear_wheel.radius;
+  const Eigen::VectorXd u = Eigen::VectorXd::Zero(iu::n);
+  const Eigen::VectorXd y_aug = m->measure(with_zero_disturbances(X, bias_aug().size()), u);
+  const Eigen::VectorXd y_base = m->base().measure(X, u);
+  BOOST_TEST_MESSAGE("max |y_aug - y_base| = " << (y_aug - y_base).cwiseAbs().maxCoeff());
+  BOOST_CHECK_LE((y_aug - y_base).cwiseAbs().maxCoeff(), 1e-12 * y_base.cwiseAbs().maxCoeff());
+}
+
 BOOST_AUTO_TEST_CASE(augmented_filters_are_the_augmented_discrete_kalman_filter) {
   const AugmentedLinearCase c = augmented_linear_case();
   // The DARE gain is the augmented Luenberger design's discrete gain on the same noise model
