@@ -169,27 +169,32 @@ void check_dare_fixed_point(const AugmentedLinearCase& c) {
 // model's output map must use the same round-tyre vehicle as its base model: with zero disturbances
 // the two evaluate one function of one vehicle by two paths (the output map of the held linearization
 // against the base's direct one), so they agree to rounding, ~1e-15 of the channels' size; 1e-12
-// leaves three orders. A leaning, turning state is taken, where a thin-disc IMU position (roll about
-// the ground line instead of the crown line, ~r_c,r sin(phi) = 0.045 m away) changes the lever-arm
-// accelerations by ~|w|^2 0.045 m ~ 1e-2 m/s^2, 1e-3 of the channels' size.
+// leaves three orders. A leaning, turning state is taken, where the thin-disc output map (the IMU
+// rolling about the ground line instead of the crown line, ~r_c,r sin(phi) = 0.045 m away, and the
+// thin disc's slips) differs by 1.54 in the largest channel (measured with the defect planted), for
+// the decoupled (biases) and the dense (resistances) paths alike.
 BOOST_AUTO_TEST_CASE(augmented_output_uses_the_filters_round_tyre_vehicle) {
   obs::DesignWeights w = kalman_weights();
   w.crown_radius_front = 0.06;  // m, the realistic machine's (data/danger/kalman.toml)
   w.crown_radius_rear = 0.09;
-  const auto m = model(bias_aug(), w);
   State X = State::Zero();
   X(ix::v_x) = units::kph_to_mps(60.0);
   X(ix::phi) = 30.0 * units::kDeg;
   X(ix::delta) = 0.02;
   X(ix::psi_dot) = 0.3;
   X(ix::phi_dot) = 0.4;
-  X(ix::theta_f_dot) = X(ix::v_x) / test::gsxr1000().front_wheel.radius;
-  X(ix::theta_r_dot) = X(ix::v_x) / test::gsxr1000().rear_wheel.radius;
+  X(ix::thf_dot) = X(ix::v_x) / test::gsxr1000().front_wheel.radius;
+  X(ix::thr_dot) = X(ix::v_x) / test::gsxr1000().rear_wheel.radius;
   const Eigen::VectorXd u = Eigen::VectorXd::Zero(iu::n);
-  const Eigen::VectorXd y_aug = m->measure(with_zero_disturbances(X, bias_aug().size()), u);
-  const Eigen::VectorXd y_base = m->base().measure(X, u);
-  BOOST_TEST_MESSAGE("max |y_aug - y_base| = " << (y_aug - y_base).cwiseAbs().maxCoeff());
-  BOOST_CHECK_LE((y_aug - y_base).cwiseAbs().maxCoeff(), 1e-12 * y_base.cwiseAbs().maxCoeff());
+  for (const obs::Augmentation* a : {&bias_aug(), &imu_aug()}) {  // decoupled and dense paths
+    const auto m = model(*a, w);
+    const Eigen::VectorXd x = with_zero_disturbances(X, a->size());
+    const Eigen::VectorXd y_base = m->base().output(X, u).y0;
+    for (const Eigen::VectorXd& y : {Eigen::VectorXd(m->output(x, u).y0), m->measure(x, u)}) {
+      BOOST_TEST_MESSAGE(a->name << ": max |y_aug - y_base| = " << (y - y_base).cwiseAbs().maxCoeff());
+      BOOST_CHECK_LE((y - y_base).cwiseAbs().maxCoeff(), 1e-12 * y_base.cwiseAbs().maxCoeff());
+    }
+  }
 }
 
 BOOST_AUTO_TEST_CASE(augmented_filters_are_the_augmented_discrete_kalman_filter) {
