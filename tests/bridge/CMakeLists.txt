@@ -142,6 +142,13 @@ set_tests_properties(cli_campaign_report_json PROPERTIES FIXTURES_REQUIRED json_
 if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
   moto_cli_json(danger "danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--json|--out|${out}/json_danger"
                 "\"runs\": 1,.*\"report\": \"[^\"]*json_danger/report.md\"")
+  # A Kalman crown radius not below its wheel's radius: exit 2 before any run, one line naming the
+  # weights file and the key with its allowed range (not the --observers option).
+  add_test(NAME cli_danger_kalman_crown_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|ekf|--no-figures|--quiet|--kalman-weights|${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_too_big.toml|--out|${out}/crown_refused"
+            "-DPREFIX=moto danger: ${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_too_big.toml: weights 'crown_too_big': model.crown_radius_rear = 0.5 m; allowed: 0 <= model.crown_radius_rear < "
+            -DFORBID=--observers -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 endif()
 # A vehicle file with [geometry_from] (the GSX-R's measured quantities) gives the same report as
 # gsxr1000.toml: mass, centre of mass, static loads, wheelbase, trail, tyre stiffnesses (lines

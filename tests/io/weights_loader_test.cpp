@@ -99,5 +99,13 @@ BOOST_AUTO_TEST_CASE(kalman_crown_radii) {
   refuse("[weights]\nname = \"x\"\n[model]\ncrown_radius_front = -0.01\n", "model.crown_radius_front");
   obs::DesignWeights big = w;
   big.crown_radius_rear = p.rear_wheel.radius;
-  BOOST_CHECK_THROW(obs::kalman_vehicle(p, big), std::invalid_argument);
+  try {  // one line naming the key and its allowed range (the wheel's radius as the bound)
+    (void)obs::kalman_vehicle(p, big);
+    BOOST_ERROR("accepted a crown radius equal to the wheel radius");
+  } catch (const std::invalid_argument& e) {
+    const std::string msg = e.what();
+    BOOST_CHECK_MESSAGE(msg.find("weights 'x': model.crown_radius_rear = ") == 0, msg);
+    BOOST_CHECK_MESSAGE(msg.find("allowed: 0 <= model.crown_radius_rear < ") != std::string::npos, msg);
+    BOOST_CHECK_MESSAGE(msg.find('\n') == std::string::npos, msg);
+  }
 }

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <mutex>
+#include <optional>
 #include <ostream>
 #include <stdexcept>
 #include <thread>
@@ -87,6 +88,20 @@ bool is_kalman(suite::Setting st) {
          st == suite::Setting::ukf_aug;
 }
 
+/// The Kalman weights' crown radii against every scenario's vehicle (obs::kalman_vehicle), before any
+/// run: a radius not below its wheel's is an input error naming the file and the key, not an
+/// exception inside a run's job thread.
+void check_kalman_tyres(const Shared& sh, const std::string& file) {
+  for (const rider::Scenario& s : sh.scenarios) {
+    try {
+      (void)obs::kalman_vehicle(s.nominal_vehicle, sh.kalman_w);
+    } catch (const std::invalid_argument& e) {
+      // e names the key (model.crown_radius_front / _rear) and its allowed range.
+      throw InputError(file, "", std::string(e.what()) + " (vehicle of scenario '" + s.name + "')");
+    }
+  }
+}
+
 /// One scenario: plant, truth, every observer, the monitor passes, files.
 DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
   DangerRun r;
@@ -106,7 +121,9 @@ DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
   // their tyres (round with crown radii, docs/danger.md "Round tyres in the filters"), the others'
   // the nominal one; a thin-disc reading of a round-tyre estimate sees its spins as drive slip.
   const DangerModel m(s.nominal_vehicle, sh.thr, s.sample_rate);
-  const DangerModel m_kalman(obs::kalman_vehicle(s.nominal_vehicle, sh.kalman_w), sh.thr, s.sample_rate);
+  std::optional<DangerModel> m_kalman;  // only with a Kalman column (its tyres checked by check_kalman_tyres)
+  if (std::any_of(sh.settings.begin(), sh.settings.end(), is_kalman))
+    m_kalman.emplace(obs::kalman_vehicle(s.nominal_vehicle, sh.kalman_w), sh.thr, s.sample_rate);
   const State X0 = obs::paper_initial_estimate(s.nominal_vehicle, s.speed);
   const std::size_t n_obs = sh.settings.size();
   const std::vector<State> X_true = runs::states(rec);
@@ -119,7 +136,7 @@ DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
     // Every observer sees the same noise realisation (one seed per scenario), as the suite's IMU settings.
     bridge::SensorNoise noise(sh.imu, s.sample_rate, bridge::seed_from_label(s.name, sh.opt->seed));
     est[i] = estimate_pass(rec, y, *ob, noise, X0);
-    traces[i] = monitor_pass(is_kalman(sh.settings[i]) ? m_kalman : m, est[i].X_hat, imu_samples(sh.imu, est[i].y));
+    traces[i] = monitor_pass(is_kalman(sh.settings[i]) ? *m_kalman : m, est[i].X_hat, imu_samples(sh.imu, est[i].y));
     r.estimated.push_back(judge(traces[i], t, r.truth, sh.opt->arm_time));
     r.t_failure.push_back(est[i].t_failure);
     r.failure.push_back(est[i].failure);
@@ -162,7 +179,9 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
     }
   }
   if (sh.settings.empty()) throw InputError("--observers", "", "empty; allowed: imu, ekf, ukf, fixed, extended");
-  sh.kalman_w = io::load_weights(find_input(opt.kalman_weights, "Kalman weights file"));
+  const std::string kalman_file = find_input(opt.kalman_weights, "Kalman weights file");
+  sh.kalman_w = io::load_weights(kalman_file);
+  check_kalman_tyres(sh, kalman_file);
   try {
     sh.observers = std::make_unique<suite::ImuSettingObservers>(
         sh.scenarios, sh.imu, opt.schedule_speeds_kph, io::load_weights(find_input(opt.weights, "weights file")),

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <stdexcept>
 #include <string>
+#include <tuple>
 
 namespace moto::obs {
 
@@ -76,12 +77,14 @@ Eigen::MatrixXd measurement_weights(const DesignWeights& w, const SensorSet& set
 
 VehicleParams kalman_vehicle(const VehicleParams& p, const DesignWeights& w) {
   VehicleParams k = p;
-  const std::pair<double, WheelParams*> wheels[] = {{w.crown_radius_front, &k.front_wheel}, {w.crown_radius_rear, &k.rear_wheel}};
-  for (const auto& [r_c, wheel] : wheels) {
+  const std::tuple<double, WheelParams*, const char*> wheels[] = {
+      {w.crown_radius_front, &k.front_wheel, "model.crown_radius_front"},
+      {w.crown_radius_rear, &k.rear_wheel, "model.crown_radius_rear"}};
+  for (const auto& [r_c, wheel, key] : wheels) {
     if (!(r_c >= 0.0)) continue;  // < 0: the vehicle file's own
     if (!(r_c < wheel->radius))
-      throw std::invalid_argument("weights '" + w.name + "': crown radius " + fmt(r_c) +
-                                  " m must be smaller than the wheel radius " + fmt(wheel->radius) + " m");
+      throw std::invalid_argument("weights '" + w.name + "': " + key + " = " + fmt(r_c) + " m; allowed: 0 <= " + key +
+                                  " < " + fmt(wheel->radius) + " m (the wheel's radius)");
     wheel->crown_radius = r_c;
   }
   return k;
