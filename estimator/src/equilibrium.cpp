@@ -80,7 +80,7 @@ void check_speed(double V) {
 }
 
 /// Initial guess: the closed forms of docs/model.md sec. 11 with kappa_r = 0. Rolling resistance is
-/// a moment -f_r F_z R on each wheel (docs/model.md sec. 8.1): the free front wheel's spin balance
+/// a moment -f_r F_z R on each wheel (docs/model.md sec. 8.6): the free front wheel's spin balance
 /// F_fx R_f = M_f gives F_fx = -f_r,f F_fz (backwards); the machine's F_fx + F_rx = D gives
 /// F_rx = D + f_r,f F_fz; the rear spin balance tau_D = F_rx R_r - M_r gives
 /// tau_D = R_r (D + f_r,f F_fz + f_r,r F_rz).

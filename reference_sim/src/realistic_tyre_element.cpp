@@ -86,7 +86,7 @@ RealisticContact RealisticTyreElement::contact_kinematics(const State& s, int k)
 void RealisticTyreElement::apply_relaxed(const Vec4& F, int k, RealisticContact& c) const {
   const Vec3 z(0, 0, 1);
   detail::relax(wheel_params_[k], F, k, c);
-  // docs/model.md sec. 8.1: a moment about the axle on P's lever, reaction on the ground.
+  // docs/model.md sec. 8.6: a moment about the axle on P's lever, reaction on the ground.
   if (cfg_.slip_forces && cfg_.rolling_resistance)
     c.M_roll = -carcass_[k].rolling_resistance * c.Fz * c.rolling_radius *
                std::tanh(c.Omega * c.rolling_radius / roll_sign_speed_);

@@ -50,7 +50,7 @@ ContactSample TyreForceElement::evaluate_one(const State& s, int k, const Vec4& 
   c.Fy_ss = ss.Fy;
   detail::relax(w, F, k, c);
   c.F_O = c.Fx * c.t_O + c.Fy * c.n_O + c.Fz * z;
-  // Rolling resistance: a moment about the axle, lever R (docs/model.md sec. 8.1), the model's law.
+  // Rolling resistance: a moment about the axle, lever R (docs/model.md sec. 8.6), the model's law.
   c.M_roll = -w.rolling_resistance * c.Fz * w.radius * std::tanh(c.Omega * w.radius / w.rolling_sign_speed);
   return c;
 }

@@ -105,12 +105,13 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   BOOST_TEST(j.at("observers")[1].at("name").get<std::string>() == "ekf");
   BOOST_TEST(j.at("observers")[1].at("description").get<std::string>().rfind("extended Kalman filter", 0) == 0u);
   BOOST_TEST(j.at("observers")[2].at("description").get<std::string>().rfind("square-root unscented", 0) == 0u);
-  // data/danger/kalman.toml sets [model] load_transfer = true and pitch_compliance > 0: both
-  // filters must run with them.
+  // data/danger/kalman.toml sets [model] load_transfer = true, pitch_compliance > 0 and the crown
+  // radii 0.06 / 0.09 m: both filters must run with them, and their descriptions say so.
   for (int k : {1, 2}) {
     const std::string d = j.at("observers")[k].at("description").get<std::string>();
     BOOST_TEST(d.find("quasi-static load transfer") != std::string::npos);
     BOOST_TEST(d.find("quasi-static suspension pitch") != std::string::npos);
+    BOOST_TEST(d.find("toroidal tyres of crown radius 0.06 / 0.09 m") != std::string::npos, d);
   }
   for (const auto& x : j.at("runs")) {
     for (const char* k : {"scenario", "expect", "split", "label", "t_impact_s", "estimates", "truth_states"})

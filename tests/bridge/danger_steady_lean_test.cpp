@@ -59,11 +59,16 @@ BOOST_AUTO_TEST_CASE(kalman_filters_hold_the_lean_in_the_steady_35deg_turn) {
     // The plant leans about 41 deg, beyond the 35 deg of the turn's 0.7 g (round tyres): the test is
     // in the hard-lean regime where the rolling-radius error is largest.
     BOOST_REQUIRE(std::abs(lean_sum / n / units::kDeg) > 38.0);
-    // 0.6 deg mean and 1 deg largest: below the nearest failure mode above (thin disc with the
-    // de-weighted wheel speeds, 0.73 / 1.07 deg), so the test fails if the filters lose the round
-    // tyres; measured 0.25 / 0.47 deg for both filters.
-    BOOST_TEST(std::abs(mean_deg) < 0.6, f);
-    BOOST_TEST(worst_deg < 1.0, f);
+    // Bounds halfway between the measured values and the nearest failure mode (the thin-disc EKF with
+    // the de-weighted wheel speeds, 0.73 / 1.07 deg; the thin-disc UKF 5.8 / 6.1 deg): measured
+    // -0.246 / 0.465 (EKF) and -0.247 / 0.466 deg (UKF). Mean: (0.25 + 0.73) / 2 = 0.49 -> 0.5 deg;
+    // the error's own noise over the window is sd 0.062 deg with ~0.3 s correlation, ~16 independent
+    // samples in 5 s, so the mean moves by ~0.016 deg with another noise realisation, 15 times less
+    // than the 0.25 deg margin on either side. Largest: (0.47 + 1.07) / 2 = 0.77 -> 0.75 deg; the
+    // largest excursion (mean + 3.5 sd) moves by about one sd (0.062 deg) between realisations,
+    // 4.5 times less than its 0.28 deg margin, and the failure lies 0.32 deg above the bound.
+    BOOST_TEST(std::abs(mean_deg) < 0.5, f);
+    BOOST_TEST(worst_deg < 0.75, f);
   }
   fs::remove_all(out);
 }

@@ -8,6 +8,9 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <fstream>
+#include <sstream>
+#include <string>
 
 #include "check_close.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
@@ -16,6 +19,7 @@
 #include "moto/estimator/jourdain.hpp"
 #include "moto/estimator/kinematics.hpp"
 #include "moto/estimator/units.hpp"
+#include "moto/io/vehicle_loader.hpp"
 #include "vehicles.hpp"
 
 using namespace moto;
@@ -84,9 +88,36 @@ BOOST_AUTO_TEST_CASE(rear_contact_stays_on_the_ground_at_any_roll) {
     MOTO_CHECK_CLOSE(e.tyre[kFront].p_OP_O(2), dr * (1.0 - std::cos(phi)) + e_0 * std::cos(phi), Tol{0.0, 1e-15},
                      "front contact height at phi " + std::to_string(phi));
   }
-  const double float_40 = dr * (1.0 - std::cos(40.0 * units::kDeg));
+  // The documented float (docs/model.md sec. 14, "Toroidal tyres of unequal crowns"): 7.0 mm at
+  // 40 deg above the upright offset's e_0 cos(phi), read from the model's contact point. The
+  // figure is quoted to 0.1 mm: bound half of that, 5e-5 m (the model's value is 7.02 mm).
+  const double phi_40 = 40.0 * units::kDeg;
+  const double float_40 = eval(p, q_of(phi_40, 0.0, -0.6), Vec7<double>::Zero()).tyre[kFront].p_OP_O(2) - e_0 * std::cos(phi_40);
   BOOST_TEST_MESSAGE("front contact float at 40 deg (r_c 0.06 / 0.09 m): " << float_40 * 1e3 << " mm");
-  MOTO_CHECK_CLOSE(float_40, 0.03 * (1.0 - std::cos(40.0 * units::kDeg)), Tol{0.0, 1e-15}, "documented figure");
+  MOTO_CHECK_CLOSE(float_40, 7.0e-3, Tol{0.0, 5e-5}, "documented figure");
+}
+
+BOOST_AUTO_TEST_CASE(explicit_zero_crown_is_the_thin_disc_bit_for_bit) {
+  // docs/model.md sec. 3: crown_radius = 0 is the paper's thin disc. A vehicle file that states
+  // crown_radius = 0.0 on both wheels and the same file without the key give the same h(X, u),
+  // bit for bit (exact ==, no tolerance: the same operations), at a leaning, steering state.
+  std::ifstream in(test::source_path("data/vehicles/gsxr1000.toml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string with_key = text.str();
+  for (const char* r : {"\nradius = 0.282", "\nradius = 0.297"}) {
+    const std::size_t at = with_key.find(r);
+    BOOST_REQUIRE(at != std::string::npos);
+    with_key.insert(at + 1, "crown_radius = 0.0\n");
+  }
+  const VehicleParams zero = io::load_vehicle_from_string(with_key, "gsxr1000_zero_crown.toml");
+  BOOST_REQUIRE(zero.front_wheel.crown_radius == 0.0 && zero.rear_wheel.crown_radius == 0.0);
+  State X;
+  X << 0.3, 0.6, 0.05, 22.0, 0.4, -0.35, 0.1, 0.2, 80.0, 76.0, -40.0, 150.0, 900.0, 1300.0;
+  Input u;
+  u << 3.0, 20.0, 0.0, 0.0;
+  const State h_zero = h<double>(zero, ModelConfig{}, X, u), h_none = h<double>(test::gsxr1000(), ModelConfig{}, X, u);
+  for (int i = 0; i < ix::n; ++i) BOOST_TEST(h_zero(i) == h_none(i), "state " << i);
 }
 
 BOOST_AUTO_TEST_CASE(free_rolling_wheel_at_lean_turns_at_V_over_R_P) {
@@ -169,6 +200,33 @@ double model_steady_lean(const VehicleParams& p, double V, double a_y) {
 }
 }  // namespace
 
+namespace {
+/// Lean [rad] of the rigid machine's steady turn at lateral acceleration a_y [m/s^2] by the balance
+/// of roll moments about the rear contact's line on the ground (the machine rolls about the rear
+/// crown line at height r_c,r; every term below is a moment increasing the lean):
+///   m g (h_m - r_c,r) sin(phi)                          gravity at the CoM
+///   + F_fz dr sin(phi) + F_fy dr (1 - cos(phi))         front load and lateral force at the front contact,
+///                                                        dr (sin, 1 - cos) outward and up (dr = r_c,r - r_c,f)
+///   = m a_y (r_c,r + (h_m - r_c,r) cos(phi))            the d'Alembert force at the CoM,
+/// F_fy = F_fz a_y / g (the split of model_steady_lean). Equal crowns: the closed form below.
+/// Bisection on (0, 1.4) rad to 1e-13 rad.
+double relation_lean(const VehicleParams& p, double a_y) {
+  const StaticLoads s = static_loads(p);
+  const double r_c = p.rear_wheel.crown_radius, dr = r_c - p.front_wheel.crown_radius, g = p.g;
+  auto f = [&](double phi) {
+    return s.m * g * (s.h_m - r_c) * std::sin(phi) + s.F_fz * dr * (std::sin(phi) + a_y / g * (1.0 - std::cos(phi))) -
+           s.m * a_y * (r_c + (s.h_m - r_c) * std::cos(phi));
+  };
+  double lo = 0.0, hi = 1.4;
+  BOOST_REQUIRE(f(lo) < 0.0 && f(hi) > 0.0);
+  while (hi - lo > 1e-13) {
+    const double mid = 0.5 * (lo + hi);
+    (f(mid) < 0.0 ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(round_tyres_need_more_lean_in_a_steady_turn) {
   // Rigid machine of mass m, CoM at height h_m upright, rolling about the crown line at height r_c
   // with both contacts on the ground below it (equal crowns). Moments about the contact line of
@@ -176,6 +234,11 @@ BOOST_AUTO_TEST_CASE(round_tyres_need_more_lean_in_a_steady_turn) {
   // r_c + (h_m - r_c) cos phi):
   //   g (h_m - r_c) sin(phi) = a_y (r_c + (h_m - r_c) cos(phi)),
   //   phi = atan(a_y / g) + asin(a_y r_c / ((h_m - r_c) sqrt(g^2 + a_y^2)))   (r_c = 0: tan phi = a_y / g).
+  // Unequal crowns (0.06 front / 0.09 rear, the realistic plant's): the front contact sits dr sin(phi)
+  // outward and dr (1 - cos phi) up, and its load and lateral force add the moments of relation_lean
+  // (docs/model.md sec. 14, "Toroidal tyres of unequal crowns"); the case checks the model against that
+  // relation with the same bound, and that the shift is resolved: the relation's lean differs from
+  // the equal-crown 0.09 m one by more than the two bounds together.
   // Neglected by it and present in the model, as fractions eps of the gravity moment: the CoM's
   // smaller turn radius, (h_m - r_c) sin(phi) / rho (rho = V^2 / a_y), at most h_m / rho; the bodies'
   // own rotation at psi_dot, |w x J w| <= psi_dot^2 sum_i tr(J_i) against m g (h_m - r_c) sin(phi);
@@ -187,12 +250,15 @@ BOOST_AUTO_TEST_CASE(round_tyres_need_more_lean_in_a_steady_turn) {
   const double e_0 = std::abs(eval(test::gsxr1000(), q_of(0, 0), Vec7<double>::Zero()).tyre[kFront].p_OP_O(2));
   for (double a_g : {0.3, 0.7}) {
     const double a_y = a_g * g, rho = V * V / a_y, psi_dot = a_y / V;
-    double lean[2];
+    double lean[3], relation[3], bound[3];
     int k = 0;
-    for (double r_c : {0.0, 0.09}) {
-      const VehicleParams p = equal_crowns(r_c);
+    for (const VehicleParams& p : {equal_crowns(0.0), equal_crowns(0.09), test::gsxr1000_round()}) {
+      const double r_c = p.rear_wheel.crown_radius;
       const StaticLoads s = static_loads(p);
-      const double phi = std::atan(a_y / g) + std::asin(a_y * r_c / ((s.h_m - r_c) * std::hypot(g, a_y)));
+      const double phi = relation_lean(p, a_y);
+      if (p.front_wheel.crown_radius == r_c)  // the closed form; 1e-12 rad: the bisection's 1e-13 and the asin's round-off
+        MOTO_CHECK_CLOSE(phi, std::atan(a_y / g) + std::asin(a_y * r_c / ((s.h_m - r_c) * std::hypot(g, a_y))),
+                         Tol{0.0, 1e-12}, "closed form at r_c " + std::to_string(r_c));
       double trJ = 0.0;
       for (const Eigen::Matrix3d* J : {&p.rear_body.I_Bcm_B, &p.front_assembly.I_Bcm_B, &p.front_wheel.body.I_Bcm_B,
                                        &p.rear_wheel.body.I_Bcm_B})
@@ -201,12 +267,18 @@ BOOST_AUTO_TEST_CASE(round_tyres_need_more_lean_in_a_steady_turn) {
       const double eps = s.h_m / rho + psi_dot * psi_dot * trJ / grav + 2.0 * s.F_fz * e_0 / grav;
       const double tol = eps * std::sin(phi) / std::cos(phi - std::atan(a_y / g));
       lean[k] = model_steady_lean(p, V, a_y);
-      MOTO_CHECK_CLOSE(lean[k], phi, Tol{0.0, tol}, "steady lean at " + std::to_string(a_g) + " g, r_c " + std::to_string(r_c));
-      BOOST_TEST_MESSAGE(a_g << " g, r_c " << r_c << " m: model " << lean[k] / units::kDeg << " deg, relation "
-                             << phi / units::kDeg << " deg (bound " << tol / units::kDeg << " deg)");
+      relation[k] = phi;
+      bound[k] = tol;
+      const std::string which = std::to_string(a_g) + " g, r_c " + std::to_string(p.front_wheel.crown_radius) + " / " +
+                                std::to_string(r_c) + " m";
+      MOTO_CHECK_CLOSE(lean[k], phi, Tol{0.0, tol}, "steady lean at " + which);
+      BOOST_TEST_MESSAGE(which << ": model " << lean[k] / units::kDeg << " deg, relation " << phi / units::kDeg
+                               << " deg (bound " << tol / units::kDeg << " deg)");
       ++k;
     }
     BOOST_CHECK_GT(lean[1], lean[0]);
-    BOOST_TEST_MESSAGE(a_g << " g: round minus thin " << (lean[1] - lean[0]) / units::kDeg << " deg");
+    BOOST_CHECK_GT(std::abs(relation[2] - relation[1]), bound[1] + bound[2]);  // the shift is resolved
+    BOOST_TEST_MESSAGE(a_g << " g: round minus thin " << (lean[1] - lean[0]) / units::kDeg << " deg; unequal (0.06 / 0.09) minus equal 0.09: "
+                           << (lean[2] - lean[1]) / units::kDeg << " deg");
   }
 }

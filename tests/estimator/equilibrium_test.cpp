@@ -32,7 +32,7 @@ BOOST_AUTO_TEST_CASE(reference_values_80_kph_spec_7) {
 }
 
 BOOST_AUTO_TEST_CASE(rolling_resistance_reference_values_80_kph) {
-  // docs/model.md sec. 8.1: the rolling resistance is a moment M_k = -f_r F_kz R_k on each wheel
+  // docs/model.md sec. 8.6: the rolling resistance is a moment M_k = -f_r F_kz R_k on each wheel
   // (reaction on the ground). Free front wheel, spin balance F_fx R_f = M_f: F_fx = -f_r F_fz
   // (backwards); the machine's longitudinal balance F_fx + F_rx = drag: F_rx = drag + f_r F_fz; the
   // rear spin balance tau_D = F_rx R_r - M_r: tau_D = R_r (drag + f_r (F_fz + F_rz)). tanh(Omega R /
@@ -63,7 +63,7 @@ BOOST_AUTO_TEST_CASE(rolling_resistance_reference_values_80_kph) {
 }
 
 BOOST_AUTO_TEST_CASE(rolling_resistance_dissipates_f_r_F_z_V) {
-  // Power balance of steady straight running with f_r = 0.015 at 80 km/h (docs/model.md sec. 8.1): the
+  // Power balance of steady straight running with f_r = 0.015 at 80 km/h (docs/model.md sec. 8.6): the
   // drive power tau_D Omega_r goes into the drag D V, the slip power sum_k F_kx (Omega_k R_k - V) and
   // the rolling-resistance moments' -M_k Omega_k = f_r F_kz R_k Omega_k, which is f_r (F_fz + F_rz) V
   // to the slips' relative size (|kappa| < 1e-2 here): a real dissipation, unlike a force at the

@@ -63,7 +63,7 @@ BOOST_AUTO_TEST_CASE(fast_jacobian_matches_central_differences) {
   // curves at low V_ref give third derivatives up to ~6e4 row / s_j^3 (measured: at 1e-5 s_j the
   // truncation reached 1e-6 of the row), so <= 1e-8 row at 1e-6 s_j; round-off eps |h_i| / 1e-6
   // = 2e-10 |h_i|. Bound 1e-7 of the row scale.
-  // Also with rolling resistance on (docs/model.md sec. 8.1): its tanh(V_cx / v_s) is saturated at
+  // Also with rolling resistance on (docs/model.md sec. 8.6): its tanh(V_cx / v_s) is saturated at
   // the sampled speeds, so the same truncation bound holds.
   test::StateSampler s(202);
   const Eigen::Matrix<double, 18, 1> sc = variable_scales();

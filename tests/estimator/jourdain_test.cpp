@@ -118,7 +118,7 @@ BOOST_AUTO_TEST_CASE(power_balance_all_profiles) {
   // Step 1e-6 s; terms are ~1e3..1e5 W; truncation ~(h * 1e3 1/s)^2 ~ 1e-6 relative at worst for the
   // fastest rates, round-off ~ eps * E / h ~ 1e-16 * 1e6 J / 1e-6 s = 1e-4 W. Bound: 1e-6 of the sum of
   // |power terms| + 1e-3 W.
-  // Run on the data set and with rolling resistance on (docs/model.md sec. 8.1): a moment M k_w on the
+  // Run on the data set and with rolling resistance on (docs/model.md sec. 8.6): a moment M k_w on the
   // wheel with its reaction on the ground, power M k_w.w_wheel (the wheel's absolute angular velocity),
   // which is -f_r F_z R |Omega| (1 + O(w_carrier / Omega)) < 0: it dissipates. And with toroidal
   // tyres (docs/model.md sec. 8.1): the forces act at the crown contact P, v_P its material velocity.
@@ -241,7 +241,7 @@ BOOST_AUTO_TEST_CASE(mirror_symmetry) {
   // The MF-MC combined-slip weight cos(rcy1 atan(rby1 cos(atan(rby2 (beta - rby3))) kappa)) is
   // not even in beta when rby3 != 0 (a real tyre asymmetry, docs/model.md), so the exact mirror
   // test uses a copy of the data with rby3 = 0; the next case shows rby3 is the only asymmetry.
-  // Also with rolling resistance on (docs/model.md sec. 8.1): it is even in the lateral motion; and
+  // Also with rolling resistance on (docs/model.md sec. 8.6): it is even in the lateral motion; and
   // with toroidal tyres (docs/model.md sec. 3): the roll line and the crowns lie in the x-z plane.
   for (const VehicleParams* pp : {&test::gsxr1000(), &test::gsxr1000_rolling(), &test::gsxr1000_round()}) {
   VehicleParams sym = *pp;

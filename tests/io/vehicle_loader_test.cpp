@@ -138,7 +138,7 @@ void check_common_table1(const moto::VehicleParams& p) {
   MOTO_CHECK_CLOSE(p.rear_wheel.sigma_x, 0.025, kExact, "sigma_rx");
   MOTO_CHECK_CLOSE(p.front_wheel.sigma_y, 0.200, kExact, "sigma_fy");
   MOTO_CHECK_CLOSE(p.rear_wheel.sigma_y, 0.200, kExact, "sigma_ry");
-  // The paper's data set has no rolling resistance (docs/model.md sec. 8.1).
+  // The paper's data set has no rolling resistance (docs/model.md sec. 8.6).
   BOOST_TEST(p.front_wheel.rolling_resistance == 0.0);
   BOOST_TEST(p.rear_wheel.rolling_resistance == 0.0);
 
@@ -364,7 +364,7 @@ BOOST_AUTO_TEST_CASE(non_positive_relaxation_length) {
 }
 
 BOOST_AUTO_TEST_CASE(rolling_resistance_key) {
-  // Optional per wheel (docs/model.md sec. 8.1): read when present, refused outside [0, 0.2].
+  // Optional per wheel (docs/model.md sec. 8.6): read when present, refused outside [0, 0.2].
   const std::string key = "rolling_resistance = 0.0  # — f_r, as the front";
   const auto p = moto::io::load_vehicle_from_string(replace_once(good_text(), key, "rolling_resistance = 0.015\nrolling_sign_speed = 0.2"), "rr.toml");
   BOOST_TEST(p.rear_wheel.rolling_resistance == 0.015);

@@ -25,7 +25,7 @@ BOOST_AUTO_TEST_CASE(jourdain_vs_simbody_200_random_states) {
   BOOST_TEST(r.passed());
 }
 
-// Same with rolling resistance on (docs/model.md sec. 8.1), same norms and bound: the matched plant
+// Same with rolling resistance on (docs/model.md sec. 8.6), same norms and bound: the matched plant
 // applies the moment -f_r F_z R tanh(Omega R / v_s) about the axle to the wheel as the Jourdain model does.
 BOOST_AUTO_TEST_CASE(rolling_resistance_on) {
   const moto::VehicleParams& p = moto::test::gsxr1000_rolling();

@@ -2,7 +2,7 @@
 // (tyre forces at the contact points' material velocities on the wheels, the rolling-resistance
 // moments times the wheels' angular velocities about their axles, drag at G_r, the three joint
 // torques times their relative rates). Ideal joints and the massless carriage do no work. On the
-// data set (f_r = 0) and with f_r = 0.015 (docs/model.md sec. 8.1, rolling resistance).
+// data set (f_r = 0) and with f_r = 0.015 (docs/model.md sec. 8.6, rolling resistance).
 // The left side is built from Simbody's body accelerations, independently of the force elements'
 // bookkeeping, so this checks where and how the forces are applied.
 #define BOOST_TEST_MODULE plant_energy_test

@@ -1,7 +1,7 @@
 // Realistic plant: with the tyres' slip forces, all damping and the aerodynamics off
 // (a machine released with a lean on a frictionless floor), the total energy (kinetic,
 // gravitational, tyre and suspension springs) is conserved; and the rolling resistance, a wheel
-// moment (docs/model.md sec. 8.1), dissipates f_r F_z V of it when the machine coasts.
+// moment (docs/model.md sec. 8.6), dissipates f_r F_z V of it when the machine coasts.
 //
 // Initial state: lean 5 deg, at rest, suspension 10 mm off its static sag at both ends, wheels
 // spinning at 400 rad/s. The spin makes the machine a gyroscope (sum of wheel spin momenta

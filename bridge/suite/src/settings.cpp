@@ -68,17 +68,22 @@ std::unique_ptr<obs::Observer> make_extended_imu(const ObserverInputs& in, std::
 const char* kKalmanText =
     " on the Jourdain model (corrected profile), IMU sensors with noise and bias, Q = diag(q) of the Kalman weights file "
     "(physical process-noise intensity), Rd = R f_s, P0 = diag(N^2) (docs/observer.md sec. 10)";
-/// kKalmanText, naming the load transfer and the IMU's suspension pitch when the model has them.
-std::string kalman_text(const obs::JourdainKalmanModel& m) {
+/// kKalmanText, naming the load transfer, the IMU's suspension pitch and the round tyres (docs/model.md
+/// sec. 3, 8.1) when the model has them.
+std::string kalman_text(const VehicleDesigns& d) {
+  const obs::JourdainKalmanModel& m = *d.kalman;
+  const double r_cf = d.kalman_vehicle.front_wheel.crown_radius, r_cr = d.kalman_vehicle.rear_wheel.crown_radius;  // [m]
+  std::ostringstream tyres;
+  if (r_cf > 0.0 || r_cr > 0.0) tyres << ", toroidal tyres of crown radius " << r_cf << " / " << r_cr << " m (front / rear)";
   return std::string(kKalmanText) + (m.config().load_transfer ? ", tyre loads with quasi-static load transfer" : "") +
-         (m.config().pitch_compliance != 0.0 ? ", IMU on the quasi-static suspension pitch" : "");
+         (m.config().pitch_compliance != 0.0 ? ", IMU on the quasi-static suspension pitch" : "") + tyres.str();
 }
 std::unique_ptr<obs::Observer> make_ekf(const ObserverInputs& in, std::string& d) {
-  d = std::string("extended Kalman filter") + kalman_text(*in.designs.kalman);
+  d = std::string("extended Kalman filter") + kalman_text(in.designs);
   return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
 }
 std::unique_ptr<obs::Observer> make_ukf(const ObserverInputs& in, std::string& d) {
-  d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kalman_text(*in.designs.kalman);
+  d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kalman_text(in.designs);
   return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
 }
 const char* kKalmanAugText =
@@ -131,6 +136,7 @@ void design_imu(VehicleDesigns& d, const VehicleParams& p, const SensorSet& imu_
   kalman_cfg.load_transfer = kalman_w.load_transfer;  // the Kalman weights file's [model] table
   kalman_cfg.pitch_compliance = kalman_w.pitch_compliance;
   d.kalman = std::make_shared<const obs::JourdainKalmanModel>(p, kalman_cfg, imu_set, kalman_w);
+  d.kalman_vehicle = obs::kalman_vehicle(p, kalman_w);
   // One nominal excursion per state (observability_report.hpp: 0.1 rad, 0.1 m/s lateral, 1 m/s
   // forward, 100 N): the paper initial estimate's error (tyre forces at zero instead of the
   // drag and rolling loads, 40..100 N) at about one standard deviation (a tenth of it would

@@ -24,6 +24,8 @@ struct VehicleDesigns {
   std::map<long, obs::ObserverDesign> fixed_imu;    ///< IMU sensors, corrected profile; key: speed_key
   obs::GainSchedule schedule_paper, schedule_imu;   ///< corrected profile
   std::shared_ptr<const obs::JourdainKalmanModel> kalman;  ///< IMU set, corrected profile, the Kalman weights' Q, R
+  /// The Kalman models' vehicle, obs::kalman_vehicle(p, kalman_w): their tyres (crown radii), for the descriptions.
+  VehicleParams kalman_vehicle;
   Eigen::MatrixXd P0;  ///< 14 x 14 prior covariance of the Kalman filters [state units^2]
   /// Settings ekf+aug, ukf+aug: the Kalman model with the IMU-bias states of
   /// data/augmentation/kalman_imu_bias.toml and its (14 + k) x (14 + k) prior, diag(N^2, b_max^2)

@@ -120,7 +120,7 @@ WheelParams read_wheel(const TomlReader& t) {
     t.fail("crown_radius", "must be smaller than the wheel radius " + fmt(w.radius) + " m (got " + fmt(w.crown_radius) + " m)");
   w.sigma_x = t.number("sigma_x", Range::positive(), "m");
   w.sigma_y = t.number("sigma_y", Range::positive(), "m");
-  // Rolling resistance (docs/model.md sec. 8.1): optional, absent = none (the paper has none).
+  // Rolling resistance (docs/model.md sec. 8.6): optional, absent = none (the paper has none).
   w.rolling_resistance = t.optional_number("rolling_resistance", Range::closed(0.0, 0.2)).value_or(0.0);
   w.rolling_sign_speed = t.optional_number("rolling_sign_speed", Range::positive(), "m/s").value_or(w.rolling_sign_speed);
   w.mfmc = read_mfmc(t.table("mfmc"));

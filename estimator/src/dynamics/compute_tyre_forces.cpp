@@ -2,7 +2,7 @@
 // toroidal tyre of crown radius r_c, sec. 8.1) and frame, slips of the contact point fixed in the
 // carrier (lever R_P), steady-state force, relaxation rates of eq. (9) as
 // corrected, the generalized force of the relaxed force applied at the wheel's material point and
-// of the rolling-resistance moment on the wheel (sec. 8.1, rolling resistance).
+// of the rolling-resistance moment on the wheel (sec. 8.6, rolling resistance).
 #include "moto/estimator/dynamics/algorithms.hpp"
 
 #include <cmath>
@@ -77,8 +77,9 @@ template <class T> void contact(const Model& m, Data<T>& d, int w) {
   ts.beta = -V_cy / ts.V_ref;
   ts.gamma = -asin(k_w(2));
   ts.Fz = T(tc.Fz);
-  // docs/model.md sec. 8.1, rolling resistance: a moment about k_w opposing the spin, lever R (the
-  // rolling radius of kappa), smooth sign through zero; the three models' law.
+  // docs/model.md sec. 8.6, rolling resistance: a moment about k_w opposing the spin, lever R (the
+  // wheel's radius; kappa's rolling radius is R_P, equal to R for a thin disc only, sec. 14), smooth
+  // sign through zero; the three models' law.
   ts.M_roll = rolling_resistance_moment<T>(tc.wheel, ts.Fz, ts.Omega);
 }
 
@@ -150,7 +151,7 @@ template <class T> void compute_tyre_forces(const Model& m, Data<T>& d, const Ty
     const Vec3<T>& r_CP = ts.p_CP_O;
     const Vec3<T>& e_x = corrected ? ts.t_O : d.x_V_O;  // directions of the relaxed forces
     const Vec3<T>& e_y = corrected ? ts.n_O : d.y_V_O;
-    // Relaxed forces and the load at P; rolling-resistance moment about the axle k_w (sec. 8.1, in
+    // Relaxed forces and the load at P; rolling-resistance moment about the axle k_w (sec. 8.6, in
     // both profiles), its reaction on the ground.
     d.Q_a += generalized_force(wb, r_CP, Vec3<T>(e_x * F(ix_) + e_y * F(iy_) + z_O * ts.Fz));
     const Vec7<T> G_M = generalized_moment(wb, Vec3<T>(wb.R_OB.col(1)));

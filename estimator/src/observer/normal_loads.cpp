@@ -16,7 +16,7 @@ NormalLoads estimate_normal_loads(const VehicleParams& p, const State& X_hat, do
   const double drag = q * p.C_d * p.A_v * (v < 0 ? -1.0 : 1.0);  // [N] backwards
   const double lift = q * aero.lift_area;                    // [N] up
   const double h_cp = aero.h_cp < 0.0 ? p.h : aero.h_cp;
-  // The rolling-resistance moments at the static loads (docs/model.md sec. 8.1, rolling resistance)
+  // The rolling-resistance moments at the static loads (docs/model.md sec. 8.6, rolling resistance)
   // and those of the resistance states, -d_k R_k on each wheel: a couple on the machine.
   const double couple =
       static_rolling_couple<double>(p, s, X_hat(ix::thf_dot), X_hat(ix::thr_dot)) - resistance_moment;  // [N m]

@@ -51,7 +51,7 @@ BOOST_AUTO_TEST_CASE(static_drag_braking_and_lift) {
 }
 
 BOOST_AUTO_TEST_CASE(rolling_resistance_is_a_couple) {
-  // f_r = 0.015 at 80 km/h (docs/model.md sec. 8.1, rolling resistance): at the model's equilibrium the
+  // f_r = 0.015 at 80 km/h (docs/model.md sec. 8.6, rolling resistance): at the model's equilibrium the
   // tyre states carry the resistance (F_fx + F_rx = D), so a_x = 0, and the moments -f_r F_z R of both
   // wheels (tanh(Omega R / v_s) = 1 to 1e-16 at Omega R / v_s = 222) move
   // (f_r,f F_fz R_f + f_r,r F_rz R_r) / w to the rear on top of the drag's h D / w.
