@@ -113,8 +113,27 @@ suite::SuiteOptions realistic_options(const std::vector<std::string>& scenarios,
 }
 }  // namespace
 
+namespace {
+/// imu_aug.toml without its prior_std lines (the steady gain, as before the time-varying runtime),
+/// written to `dir`; returns its path.
+std::string steady_imu_augmentation(const std::string& dir) {
+  std::ifstream in(test::source_path("data/augmentation/imu_aug.toml"));
+  fs::create_directories(dir);
+  const std::string path = (fs::path(dir) / "imu_aug_steady.toml").string();
+  std::ofstream out(path);
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("prior_std", 0) != 0) out << line << "\n";
+  return path;
+}
+}  // namespace
+
+// The figures and bounds of this case (and of the 50 / 100 km/h case below) are the steady gain's
+// (AugmentedDiscreteObserver): the b_x bound is derived from the steady closed-loop mode and
+// offset_window_sigma through L, so imu+aug is pinned to it (imu_aug.toml without prior_std); the
+// time-varying gain the suite runs by default is compared with it in the last realistic case.
 BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
   suite::SuiteOptions o = realistic_options({"straight_80kph"}, "80_");
+  o.imu_augmentation = steady_imu_augmentation(o.out_dir + "_in");
   // The settings this Must is about: the augmented ones and their non-augmented counterparts (the
   // Kalman filters of paper_settings() run from the shipped weights, which are not tuned for them
   // on this plant, docs/observer.md sec. 10.7; their figures are not the augmentation's).
@@ -172,6 +191,7 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
     // follows the slips read at the model's static loads, below). Bounds 0.3..1.1 x truth, the test's
     // bounds before the offset state (which does not loosen them: measured 0.93 and 1.05 x truth).
     if (s.setting == suite::Setting::imu_aug) {
+      BOOST_REQUIRE(s.observer.find("time-varying") == std::string::npos);  // pinned to the steady gain
       for (int k = 0; k < 2; ++k) {
         const double truth = (k == 0 ? p.front_tyre : p.rear_tyre).rolling_resistance * s.load_static_truth(k);
         BOOST_TEST(s.static_disturbances(k) > 0.3 * truth);
@@ -196,6 +216,7 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
     }
   }
   fs::remove_all(o.out_dir);
+  fs::remove_all(o.out_dir + "_in");
 }
 
 // The imu+aug musts at the other straight speeds (realistic plant, final window 3 s): |F_fx|,
@@ -206,6 +227,7 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
 // final-window mean's noise spread through the design at that speed, offset_window_sigma).
 BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
   suite::SuiteOptions o = realistic_options({"straight_50kph", "straight_100kph"}, "50_100_");
+  o.imu_augmentation = steady_imu_augmentation(o.out_dir + "_in");  // the steady gain (see above)
   o.settings = {suite::Setting::imu_aug};
   const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
   BOOST_REQUIRE_EQUAL(r.scenarios.size(), 2u);
@@ -215,6 +237,7 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
     BOOST_REQUIRE_EQUAL(so.runs.size(), 1u);
     const suite::RunSummary& s = so.runs.front();
     const auto& m = s.metrics;
+    BOOST_REQUIRE(s.observer.find("time-varying") == std::string::npos);  // pinned to the steady gain
     const double b_x = imu.channels[0].bias +
                        test::gsxr1000().g * std::sin(-final_window_mean(o.out_dir, so.scenario.name, "pitch [rad]", s.final_window));
     const double b_hat = s.static_disturbances(s.static_disturbances.size() - 1);
@@ -230,21 +253,8 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
     BOOST_TEST(std::abs(b_hat - b_x) < 0.05 * std::abs(b_x) + 3 * sigma_b);
   }
   fs::remove_all(o.out_dir);
+  fs::remove_all(o.out_dir + "_in");
 }
-
-namespace {
-/// imu_aug.toml without its prior_std lines (the steady gain, as before the time-varying runtime),
-/// written to `dir`; returns its path.
-std::string steady_imu_augmentation(const std::string& dir) {
-  std::ifstream in(test::source_path("data/augmentation/imu_aug.toml"));
-  fs::create_directories(dir);
-  const std::string path = (fs::path(dir) / "imu_aug_steady.toml").string();
-  std::ofstream out(path);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("prior_std", 0) != 0) out << line << "\n";
-  return path;
-}
-}  // namespace
 
 // imu+aug with the time-varying gain (imu_aug.toml's prior_std, docs/observer.md sec. 11.1) against
 // the steady gain (the same file without prior_std) on the realistic straights, same seed, so the
@@ -252,10 +262,12 @@ std::string steady_imu_augmentation(const std::string& dir) {
 // (measured time-varying -0.196 / -0.240 / -0.328 deg, F_fy 4.31 / 5.20 / 7.36 N, F_ry 5.11 / 6.30 /
 // 8.71 N at 50 / 80 / 100 km/h; steady -0.280 / -0.318 / -0.387 deg, 5.23 / 5.89 / 7.64 N, 7.22 /
 // 8.19 / 10.09 N). The cause is the design's own process weights, not the plant: under Q (1 per
-// state, data/weights/imu_aug.toml) the filter's own sigma of the lean after 15 s is ~16 deg and the
-// lateral bias barely leaves its prior (augmented_tv_observer_test: on the model itself, noise free,
-// the same biases leave -0.171 / -0.254 / -0.312 deg). Asserted: both miss the lateral musts (by 4x
-// and more: no tolerance question), the time-varying gain's lean and lateral-force errors are
+// base state but v_x, whose weight is 1e-3, data/weights/imu_aug.toml) the filter's own a-posteriori
+// sigma of the lean after 15 s is ~16 deg and the lateral bias barely leaves its prior
+// (augmented_tv_observer_test: on the model itself, noise free, the same biases leave -0.171 / -0.254
+// / -0.312 deg). Asserted: both gains miss the lateral musts (the smallest miss, 4.31 N against 2 N,
+// is 2.2x the bound, 0.196 deg 3.9x: far outside any noise spread of the final-window mean, no
+// tolerance question), the time-varying gain's lean and lateral-force errors are
 // smaller than the steady gain's at every speed (deterministic: one stream), and it keeps the
 // longitudinal musts of the cases above.
 BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_on_the_realistic_straights) {
@@ -286,6 +298,9 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_on_the_re
     BOOST_TEST(std::abs(m[ix::phi].static_error) > 0.05 * units::kDeg);  // lateral musts not met
     BOOST_TEST(std::abs(m[ix::F_fy].static_error) > 2.0);
     BOOST_TEST(std::abs(m[ix::F_ry].static_error) > 2.0);
+    BOOST_TEST(std::abs(n[ix::phi].static_error) > 0.05 * units::kDeg);  // and not by the steady gain
+    BOOST_TEST(std::abs(n[ix::F_fy].static_error) > 2.0);
+    BOOST_TEST(std::abs(n[ix::F_ry].static_error) > 2.0);
     BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0);  // longitudinal musts kept
     BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0);
     BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3);

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <random>
 #include <vector>
 
@@ -67,23 +68,35 @@ SensorSample sample(const AugmentedDesign& d, int k, const Eigen::VectorXd& dy) 
   return SensorSample{k * d.dt, d.base.u_star, d.base.y_star + dy};
 }
 
+/// Condition number of the innovation covariance S = C_a P C_a^T + Rd (m x m) at covariance P (n x n).
+double innovation_cond(const AugmentedDesign& d, const Eigen::MatrixXd& P) {
+  const Eigen::MatrixXd S = d.model.C * P * d.model.C.transpose() + d.Rd;
+  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(S);
+  return es.eigenvalues().maxCoeff() / es.eigenvalues().minCoeff();
+}
+
 }  // namespace
 
 // The defining identity: at P_0 = the DARE's steady a-priori P, P is a fixed point of the recursion
 // and K_k = L at every sample. Tolerance: the DARE is solved to a relative residual rho (design's
-// discrete_riccati_residual, <= 1e-9 by the solver's limit); a residual dP of relative size rho
-// moves K by ~ cond(S) rho relative and propagates through the stable closed loop (contracting, the
-// error of a fixed point does not grow), so 1e3 rho bounds it with the condition number of S of a
-// few (S = C P C^T + Rd is dominated by Rd, diagonal) times margin; floor 1e-9 for the products' rounding.
+// discrete_riccati_residual), and each step's products add a relative rounding of ~ r eps (r kept
+// states, sums of r terms). Each step thus injects a relative dP of (rho + r eps); the closed loop
+// contracts it only by |z|^2 per step, and the bias modes have |z| ~ 1 - 2.5e-8, so over k = 2000
+// steps nothing decays and the injections add: |dP| / |P| <= k (rho + r eps). A relative dP moves
+// K = P C^T S^-1 by at most cond(S) times as much (the S^-1 factor); so tol = k cond(S) (rho + r eps),
+// cond(S) evaluated at the DARE's P. A wrong recursion or a gain other than L is O(1) off.
 BOOST_AUTO_TEST_CASE(gain_is_the_dare_gain_at_the_dare_covariance) {
   const AugmentedDesign d = imu_aug_design(80.0);
   AugmentedTimeVaryingObserver o({d});
   o.set_prior(d.P);
   o.reset(d.base.X_star);
   const Eigen::VectorXd dy = Eigen::VectorXd::Zero(d.base.y_star.size());
-  const double tol = std::max(1e3 * d.discrete_riccati_residual, 1e-9);
+  const int K = 2000, r = d.states() - static_cast<int>(d.observability.decoupled.size());
+  const double eps = std::numeric_limits<double>::epsilon();
+  const double tol = K * innovation_cond(d, d.P) * (d.discrete_riccati_residual + r * eps);
+  BOOST_TEST_MESSAGE("tolerance " << tol << " (cond(S) " << innovation_cond(d, d.P) << ")");
   double worst = 0.0;
-  for (int k = 0; k < 2000; ++k) {
+  for (int k = 0; k < K; ++k) {
     o.update(sample(d, k, dy));
     worst = std::max(worst, gain_error(o, d));
   }
@@ -96,7 +109,10 @@ BOOST_AUTO_TEST_CASE(gain_is_the_dare_gain_at_the_dare_covariance) {
 // transition squared, |z|^{2k}, on modes whose information accumulates; the bias modes of straight
 // running are slow (slowest discrete pole ~ -4.9e-6 1/s at 80 km/h: docs/observer.md sec. 11), so
 // over a run the gain's distance from L falls from O(1) but not to zero. Asserted: monotone
-// decrease at a few checkpoints, and after 60 s below 10 % of its value after the first sample.
+// decrease at a few checkpoints, and that after 60 s the gain is nearer L than half the distance
+// between L and the limit of the same recursion with Rd doubled (the nearest wrong fixed point of a
+// plausible defect, a noise model off by a factor 2, measured after the same 60 s): a recursion that
+// converges to anything but L's fixed point fails it.
 BOOST_AUTO_TEST_CASE(gain_converges_to_the_dare_gain_from_the_prior) {
   const AugmentedDesign d = imu_aug_design(80.0);
   AugmentedTimeVaryingObserver o({d});
@@ -112,7 +128,14 @@ BOOST_AUTO_TEST_CASE(gain_converges_to_the_dare_gain_from_the_prior) {
     }
   }
   for (std::size_t i = 1; i < err.size(); ++i) BOOST_TEST(err[i] < err[i - 1]);
-  BOOST_TEST(err.back() <= 0.1 * err.front());
+  AugmentedDesign d2 = d;  // the same design with Rd doubled: its recursion's limit is not L
+  d2.Rd *= 2.0;
+  AugmentedTimeVaryingObserver o2({d2});
+  o2.reset(d.base.X_star);
+  for (int k = 0; k < N; ++k) o2.update(sample(d, k, dy));
+  const double wrong = gain_error(o2, d);
+  BOOST_TEST_MESSAGE("|K_k - L| / |L| after 60 s with Rd doubled: " << wrong);
+  BOOST_TEST(err.back() < 0.5 * wrong);
 }
 
 namespace {
@@ -146,7 +169,7 @@ double chi2_quantile(double nu, double z) {
 // covariance, at each checked sample the sum over runs of e_i^2 / P_ii is chi-square with N degrees
 // of freedom per state i, and of the NEES e^T P^-1 e chi-square with N r (kept states r). Bounds:
 // two-sided, Bonferroni over the 4 checkpoints x (r + 1) statistics at a family-wise 1e-3, z = 4.4
-// (per-state ratio within ~[0.57, 1.57], NEES within ~+-14 %). A wrong gain (e.g. L instead of K_k)
+// (Wilson-Hilferty: per-state ratio within [0.62, 1.50], NEES / (N r) within [0.90, 1.10]). A wrong gain (e.g. L instead of K_k)
 // or a wrong covariance update breaks the NEES at the early checkpoints by far more.
 BOOST_AUTO_TEST_CASE(monte_carlo_error_covariance_matches_p_k) {
   const AugmentedDesign d = imu_aug_design(80.0);
@@ -207,14 +230,14 @@ BOOST_AUTO_TEST_CASE(monte_carlo_error_covariance_matches_p_k) {
 }
 
 // A constant lateral accelerometer bias and yaw-gyro bias (with the other biases of data/sensors/imu.toml)
-// on the Jourdain plant at straight running X* (80 km/h and 50 km/h): the measurements are exactly
+// on the Jourdain plant at straight running X* (50, 80 and 100 km/h): the measurements are exactly
 // y* + b, noise free, so the linear error dynamics are exact. The filter's error is e_k = Phi_k e_0
 // (Phi_k the product of its (I - K_j C_a) Ad) with e_0 = [0; -b] on the kept states, and its covariance
 // is P_k = Phi_k P_0 Phi_k^T + (noise terms, PSD) >= Phi_k P_0 Phi_k^T; Cauchy-Schwarz gives, for each
 // state i, e_k,i^2 <= (Phi_k P_0 Phi_k^T)_ii e_0^T P_0^-1 e_0 <= P_k,ii e_0^T P_0^-1 e_0: the bound the
 // test asserts at every sample (relative margin 1e-9 for rounding). And sooner than the steady gain:
-// after the suite's 15 s the error of b_y, b_wz and the lean is below the steady runtime's (from the
-// same start), and b_y within 25 % of the bias (a third of the steady's error at least).
+// after the suite's 15 s the error of b_y and the lean is below the steady runtime's (from the same
+// start, same stream: deterministic); b_wz is left at its bias by both (below).
 BOOST_AUTO_TEST_CASE(lateral_biases_are_estimated_within_p_k_and_sooner_than_by_l) {
   const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
   for (const double kph : {50.0, 80.0, 100.0}) {
@@ -271,6 +294,80 @@ BOOST_AUTO_TEST_CASE(lateral_biases_are_estimated_within_p_k_and_sooner_than_by_
     BOOST_TEST(std::abs(e_ss(i_bz)) > 0.9 * std::abs(e0(i_bz)));
     BOOST_TEST(std::abs(e_tv(ix::phi)) < std::abs(e_ss(ix::phi)));
   }
+}
+
+// The scheduled form's bracket at the grid's ends: a schedule of copies of one design (relabelled
+// speeds, ascending) whose speeds all lie above (below) the estimate clamps to the first (last)
+// point with weight w = 0 (1) exactly, and v a + w b is then a exactly (1 a + 0 b, 0 a + 1 b in
+// IEEE arithmetic), so the schedule steps bit for bit like the single design: estimate,
+// disturbances, gain and covariance compared with ==, over a stream with a changing lateral
+// specific force and yaw rate (the estimate's speed moves, the bracket rule runs every step).
+BOOST_AUTO_TEST_CASE(schedule_of_copies_steps_bit_for_bit_like_the_single_design) {
+  const AugmentedDesign d = imu_aug_design(80.0);
+  for (const double shift : {+1.0, -1.0}) {  // copies above (clamp to the first), below (to the last)
+    for (const int copies : {2, 3}) {
+      std::vector<AugmentedDesign> ds(static_cast<std::size_t>(copies), d);
+      for (int j = 0; j < copies; ++j) ds[static_cast<std::size_t>(j)].base.speed = d.base.speed + shift * (shift > 0 ? j + 1 : copies - j);
+      AugmentedTimeVaryingObserver one({d}), sch(ds);
+      one.reset(d.base.X_star);
+      sch.reset(d.base.X_star);
+      Eigen::VectorXd dy = Eigen::VectorXd::Zero(d.base.y_star.size());
+      bool same = true;
+      for (int k = 0; k < 400; ++k) {
+        dy(1) = 1e-3 * std::sin(0.05 * k);  // lateral specific force [m/s^2]
+        dy(5) = 1e-4 * std::cos(0.03 * k);  // a gyro channel [rad/s]
+        const SensorSample s = sample(d, k, dy);
+        one.update(s);
+        sch.update(s);
+        same = same && one.estimate() == sch.estimate() && one.disturbances() == sch.disturbances() &&
+               one.gain() == sch.gain() && one.full_covariance() == sch.full_covariance();
+      }
+      BOOST_TEST(same, copies << " copies, shift " << shift);
+    }
+  }
+}
+
+// Between grid points: a schedule of the 50 and 100 km/h designs, run at 80 km/h, against one
+// design whose matrices (Ad, Bd, C_a, D, Qd, Rd, X*, u*, y*) are interpolated by hand at w = 0.6.
+// The stream is that design's own straight running (y*(80), u*(80), X_hat_0 = X*(80)), so the
+// innovation is zero and the estimate's speed stays at 80 km/h to rounding: the two differ only by
+// the rounding of w (a few eps) and of the products, which the recursion accumulates as in the
+// first case: tol = k cond(S) (r + 2) eps relative (k = 400 steps, S at the prior, where it is
+// largest; 2 eps for w and the blend). A wrong bracket or weight (e.g. w and 1 - w swapped, w = 0.4)
+// moves the matrices by 20 % of the 50..100 km/h difference, far outside it.
+BOOST_AUTO_TEST_CASE(schedule_between_grid_points_runs_the_interpolated_design) {
+  const AugmentedDesign a = imu_aug_design(50.0), b = imu_aug_design(100.0);
+  const double s = units::kph_to_mps(80.0), w = (s - a.base.speed) / (b.base.speed - a.base.speed), v = 1.0 - w;
+  AugmentedDesign m = a;
+  m.base.speed = s;
+  m.base.X_star = v * a.base.X_star + w * b.base.X_star;
+  m.base.u_star = v * a.base.u_star + w * b.base.u_star;
+  m.base.y_star = v * a.base.y_star + w * b.base.y_star;
+  m.Ad = v * a.Ad + w * b.Ad;
+  m.Bd = v * a.Bd + w * b.Bd;
+  m.model.C = v * a.model.C + w * b.model.C;
+  m.model.D = v * a.model.D + w * b.model.D;
+  m.Qd = v * a.Qd + w * b.Qd;
+  m.Rd = v * a.Rd + w * b.Rd;
+  AugmentedTimeVaryingObserver ref({m}), sch({a, b});
+  ref.reset(m.base.X_star);
+  sch.reset(m.base.X_star);
+  const int K = 400, r = m.states() - static_cast<int>(m.observability.decoupled.size());
+  const double tol = K * innovation_cond(m, time_varying_prior(m)) * (r + 2) * std::numeric_limits<double>::epsilon();
+  const Eigen::VectorXd dy = Eigen::VectorXd::Zero(m.base.y_star.size());
+  double worst_K = 0.0, worst_X = 0.0;
+  for (int k = 0; k < K; ++k) {
+    const SensorSample smp = sample(m, k, dy);
+    ref.update(smp);
+    sch.update(smp);
+    worst_K = std::max(worst_K, (sch.gain() - ref.gain()).norm() / ref.gain().norm());
+    worst_X = std::max(worst_X, ((sch.estimate() - ref.estimate()).cwiseQuotient(m.model.state_scale.head<ix::n>())).cwiseAbs().maxCoeff());
+  }
+  BOOST_TEST_MESSAGE("scheduled vs interpolated design at 80 km/h: max gain difference " << worst_K << ", estimate "
+                     << worst_X << " of the state scales (tolerance " << tol << ", speed " << sch.gain_speed() << " m/s)");
+  BOOST_TEST(std::abs(sch.gain_speed() - s) <= 1e-12 * s);
+  BOOST_TEST(worst_K <= tol);
+  BOOST_TEST(worst_X <= tol);
 }
 
 // No allocation in update(): the fixed and the scheduled form (three points, so the interpolation
