@@ -5,7 +5,8 @@
 #  2. estimate on the 200 Hz example log (data/logs/example_straight_80kph_imu.csv): the discrete
 #     augmented observer (every logged period is the design's 5 ms), one estimate row per log row
 #     with the header of the base estimate, the five disturbance estimates reported; the file's
-#     prior_std (imu_aug.toml) runs the time-varying gain from the carried Qd, Rd;
+#     prior_std (imu_aug.toml) runs the time-varying gain from the carried Qd, Rd; a copy of
+#     imu_aug.toml without prior_std runs the steady discrete gain;
 #  3. --augmentation with --schedule-out (the 14-state schedule JSON) is refused (exit 2, one line,
 #     nothing written); its C headers are tested in tests/cheader/cli_header_test.sh.
 # Usage: cli_augmented_test.sh <moto> <source root> <work dir>
@@ -38,6 +39,20 @@ grep -q "final disturbance estimates: resistance_front .* accel_bias_y .* m/s^2"
   --out "$work/base.csv" > /dev/null
 [ "$(head -1 "$work/est.csv")" = "$(head -1 "$work/base.csv")" ] || fail "estimate header differs from the base one"
 ! grep -qi "nan\|inf" "$work/est.csv" || fail "non-finite estimate"
+
+# The steady on-grid path end to end: imu_aug.toml without its prior_std lines (a scratch copy here)
+# designs a file with no prior, and estimate runs the steady discrete gain (no time-varying note).
+grep -v '^prior_std' "$src/data/augmentation/imu_aug.toml" > "$work/imu_aug_steady.toml"
+"$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --weights "$src/data/weights/default.toml" \
+  --augmentation "$work/imu_aug_steady.toml" --out "$work/aug_steady.json" > /dev/null
+"$moto" estimate --vehicle "$veh" --observer "$work/aug_steady.json" --log "$log" --out "$work/est_steady.csv" \
+  > "$work/est_steady.txt"
+grep -q "augmented 'imu+aug', every logged period is the design's dt; discrete" "$work/est_steady.txt" ||
+  fail "steady form: $(cat "$work/est_steady.txt")"
+! grep -q "time-varying" "$work/est_steady.txt" || fail "a prior-free file ran the time-varying gain"
+[ "$(wc -l < "$work/est_steady.csv")" -eq "$(wc -l < "$log")" ] || fail "steady estimate rows differ from log rows"
+! grep -qi "nan\|inf" "$work/est_steady.csv" || fail "non-finite steady estimate"
+! cmp -s "$work/est.csv" "$work/est_steady.csv" || fail "the steady and time-varying estimates are identical"
 
 rc=0
 "$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --augmentation "$src/data/augmentation/imu_aug.toml" \

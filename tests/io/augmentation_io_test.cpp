@@ -3,7 +3,10 @@
 #define BOOST_TEST_MODULE augmentation_io_test
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
@@ -149,4 +152,59 @@ BOOST_AUTO_TEST_CASE(gains_json_round_trip_is_bit_exact) {
   std::string bad = text;
   bad.replace(bad.find("\"format\": \"moto.augmented_gain\""), 31, "\"format\": \"moto.observer_gainX\"");
   BOOST_CHECK_THROW(io::parse_augmented_gain_json(bad, "bad.json"), InputError);
+}
+
+// Files written before the time-varying runtime carry no prior_std, Qd, Rd, P or decoupled_states:
+// such a file (a gains JSON with those keys removed) still loads, has no prior, and its discrete
+// runtime AugmentedDiscreteObserver steps bit for bit as the one built from the design (it uses only
+// Ad, Bd, C_a, D, L and the operating point, all kept). With prior_std left in but Qd removed the
+// file is refused naming discrete.Qd (no silent fall-back to the steady gain), and a prior_std on
+// one disturbance only is refused naming it (all or none, as the augmentation file).
+BOOST_AUTO_TEST_CASE(gains_json_without_the_time_varying_data_runs_the_steady_gain_bit_for_bit) {
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  const obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  const obs::AugmentedDesign d = obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, 80 / 3.6), aug);
+  BOOST_REQUIRE(d.augmentation.has_prior());
+  const nlohmann::json full = nlohmann::json::parse(io::augmented_gain_json(d));
+  nlohmann::json old = full;
+  for (auto& ds : old["augmentation"]["disturbances"]) ds.erase("prior_std");
+  for (const char* k : {"Qd", "Rd", "P"}) old["discrete"].erase(k);
+  old["observability"].erase("decoupled_states");
+  const obs::AugmentedDesign r = io::parse_augmented_gain_json(old.dump(2), "old.json");
+  BOOST_TEST(!r.augmentation.has_prior());
+  BOOST_TEST(r.Qd.size() == 0);
+  obs::AugmentedDiscreteObserver a(d), b(r);
+  Eigen::VectorXd y = d.base.y_star;
+  a.reset(d.base.X_star);
+  b.reset(r.base.X_star);
+  bool same = true;
+  for (int k = 0; k < 200; ++k) {
+    y(0) = d.base.y_star(0) + 0.1 * std::sin(0.1 * k);  // a moving longitudinal specific force [m/s^2]
+    const obs::SensorSample smp{k * d.dt, d.base.u_star, y};
+    same = same && (a.update(smp).array() == b.update(smp).array()).all() &&
+           (a.disturbances().array() == b.disturbances().array()).all();
+  }
+  BOOST_TEST(same);
+  BOOST_CHECK_THROW(obs::AugmentedTimeVaryingObserver({r}), std::invalid_argument);  // no prior: steady only
+  nlohmann::json no_qd = full;
+  for (const char* k : {"Qd", "Rd", "P"}) no_qd["discrete"].erase(k);
+  try {
+    (void)io::parse_augmented_gain_json(no_qd.dump(2), "no_qd.json");
+    BOOST_ERROR("a file with prior_std but no Qd must be refused");
+  } catch (const InputError& e) {
+    BOOST_TEST_MESSAGE("refusal: " << e.what());
+    BOOST_TEST(contains(e.what(), "no_qd.json"));
+    BOOST_TEST(contains(e.what(), "discrete.Qd"));
+  }
+  nlohmann::json some = full;
+  some["augmentation"]["disturbances"][1].erase("prior_std");
+  try {
+    (void)io::parse_augmented_gain_json(some.dump(2), "some.json");
+    BOOST_ERROR("prior_std on some disturbances only must be refused");
+  } catch (const InputError& e) {
+    BOOST_TEST_MESSAGE("refusal: " << e.what());
+    BOOST_TEST(contains(e.what(), "some.json"));
+    BOOST_TEST(contains(e.what(), "augmentation.disturbances[1].prior_std"));
+  }
 }

@@ -214,8 +214,9 @@ EstimateSeries estimate_augmented(const VehicleParams& p, const GainFile& g, con
   s.initial_speed = initial_speed(opt, d.base.speed);
   const Input u_star = d.base.u_star;
   const HeldInput held = [&](double) { return u_star; };
-  // The file's prior_std with the DARE's data (Qd, Rd): the time-varying gain (docs/observer.md sec. 11.1).
-  const bool time_varying = on_grid && d.augmentation.has_prior() && d.Qd.size() > 0;
+  // The file's prior_std: the time-varying gain (docs/observer.md sec. 11.1) on the DARE's Qd, Rd, which
+  // the gains loader requires with prior_std (no silent fall-back to the steady gain).
+  const bool time_varying = on_grid && d.augmentation.has_prior();
   if (time_varying) {
     s.form_reason += ", time-varying (Riccati) gain from the file's prior_std";
     obs::AugmentedTimeVaryingObserver o({d});

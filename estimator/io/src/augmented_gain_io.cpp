@@ -61,6 +61,9 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
     s.process_weight = r.number(ds[i], "process_weight", p);
     if (ds[i].contains("prior_std")) s.prior_std = r.number(ds[i], "prior_std", p);  // absent in older files: 0
     if (!(s.prior_std >= 0.0)) r.fail(p + "prior_std", "expected a standard deviation >= 0 (0: not given)");
+    // All or none, as the augmentation file (augmentation_loader.cpp): the time-varying gain needs every one.
+    if (!a.states.empty() && (s.prior_std > 0.0) != (a.states.front().prior_std > 0.0))
+      r.fail(p + "prior_std", "given for some disturbances only; allowed: > 0 on every disturbance or on none");
     a.states.push_back(s);
   }
   return a;
@@ -155,6 +158,8 @@ obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const st
       d.Qd = r.matrix(dj, "Qd", n, n, "discrete.");
       d.Rd = r.matrix(dj, "Rd", m, m, "discrete.");
       d.P = r.matrix(dj, "P", n, n, "discrete.");
+    } else if (d.augmentation.has_prior()) {  // the time-varying gain would have no Qd, Rd to run on
+      r.fail("discrete.Qd", "missing; required with the augmentation's prior_std (the time-varying gain)");
     }
   }
   return d;

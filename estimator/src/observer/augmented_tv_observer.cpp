@@ -95,6 +95,13 @@ void AugmentedTimeVaryingObserver::set_prior(const Eigen::MatrixXd& P0) {
   P_ = P0_;
 }
 
+void AugmentedTimeVaryingObserver::set_disturbances(const Eigen::VectorXd& d) {
+  if (d.size() != d_.size())
+    throw std::invalid_argument("time-varying augmented observer: set_disturbances needs " + std::to_string(d_.size()) +
+                                " entries, got " + std::to_string(d.size()));
+  d_.noalias() = d;  // same size: copies into the existing storage
+}
+
 void AugmentedTimeVaryingObserver::start(const SensorSample& s) { step(nullptr, s); }
 
 void AugmentedTimeVaryingObserver::advance(const SensorSample& prev, const SensorSample& s, double dt) {

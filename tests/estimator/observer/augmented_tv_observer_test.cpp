@@ -370,6 +370,18 @@ BOOST_AUTO_TEST_CASE(schedule_between_grid_points_runs_the_interpolated_design) 
   BOOST_TEST(worst_X <= tol);
 }
 
+// set_disturbances takes exactly k entries (into the fixed storage) and refuses any other size.
+BOOST_AUTO_TEST_CASE(set_disturbances_checks_the_size) {
+  const AugmentedDesign d = imu_aug_design(80.0);
+  AugmentedTimeVaryingObserver o({d});
+  const Eigen::VectorXd good = Eigen::VectorXd::LinSpaced(d.augmentation.size(), 0.1, 0.5);
+  o.set_disturbances(good);
+  BOOST_TEST((o.disturbances().array() == good.array()).all());
+  BOOST_CHECK_THROW(o.set_disturbances(Eigen::VectorXd::Zero(d.augmentation.size() + 1)), std::invalid_argument);
+  BOOST_CHECK_THROW(o.set_disturbances(Eigen::VectorXd::Zero(0)), std::invalid_argument);
+  BOOST_TEST((o.disturbances().array() == good.array()).all());  // a refused call leaves d as it was
+}
+
 // No allocation in update(): the fixed and the scheduled form (three points, so the interpolation
 // runs), 200 steps after the first, with the samples built beforehand. Zero is exact.
 BOOST_AUTO_TEST_CASE(update_does_not_allocate) {

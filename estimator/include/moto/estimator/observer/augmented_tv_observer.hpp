@@ -29,7 +29,9 @@
 // the estimate, the covariance and the clock.
 // Cost per step, r = kept states, m outputs: the interpolation (~6 n^2 + 2 m^2 flops, skipped for one
 // design), Ad P Ad^T (4 r^3), S and C P (2 m r^2 + 2 m^2 r), Cholesky of S and its solve (m^3/3 + 2 m^2 r),
-// Joseph form (6 r^3 + 4 m r^2): ~10 r^3 ~ 7e4 flops at r = 19, m = 8; measured ~10 us (one design)
+// Joseph form ((I - K C): 2 m r^2; its two products with P: 4 r^3; K Rd K^T: 2 m^2 r + 2 m r^2):
+// 4 r^3 + 4 m r^2 + 2 m^2 r; total ~ 8 r^3 + 6 m r^2 + 6 m^2 r ~ 7.9e4 flops at r = 19, m = 8
+// (5.5e4 + 1.7e4 + 7.3e3; the m^3/3 term, 171, aside); measured ~10 us (one design)
 // and ~13 us (11-point schedule) CPU, 57x the steady step, 0.24x the EKF's (docs/benchmarks.md).
 // No allocation in update() (buffers and the LLT sized at construction; augmented_tv_observer_test).
 #pragma once
@@ -69,7 +71,9 @@ class AugmentedTimeVaryingObserver final : public Observer {
   const Eigen::MatrixXd& gain() const { return K_; }
   /// Disturbance estimates d (k entries, units of unit_of(kind)).
   Eigen::VectorXd disturbances() const { return d_; }
-  void set_disturbances(const Eigen::VectorXd& d) { d_ = d; }
+  /// Sets d (k entries, units of unit_of(kind)) into the fixed storage; throws std::invalid_argument
+  /// if d has not k entries (a resize would reallocate and break the z = [X - X*; d] layout).
+  void set_disturbances(const Eigen::VectorXd& d);
   const Augmentation& augmentation() const { return aug_; }
   double dt() const { return dt_; }
 
@@ -88,21 +92,30 @@ class AugmentedTimeVaryingObserver final : public Observer {
   void interpolate();  ///< the work matrices at the speed of X_hat_ (clamped to the grid)
   void step(const SensorSample* prev, const SensorSample& s);
   void covariance_update();  ///< S, K_k and the Joseph form from Pp_ into P_
-  std::vector<Point> points_;
-  std::vector<Eigen::Index> kept_;  ///< kept[i] = full index of kept state i
+  std::vector<Point> points_;       ///< the designs, ascending speed [m/s]
+  std::vector<Eigen::Index> kept_;  ///< kept[i] = full index of kept state i (r entries)
   Augmentation aug_;
-  double dt_, speed_;
-  Eigen::MatrixXd P0_;              ///< r x r prior on the kept states
-  // Interpolated data of the step (preallocated).
-  State X_star_;
-  Input u_star_;
-  Eigen::VectorXd y_star_;
-  Eigen::MatrixXd Ad_, Bd_, C_, D_, Adr_, Cr_, Qdr_, Rd_;
+  double dt_;                       ///< [s] the designs' sample time
+  double speed_;                    ///< [m/s] speed of the last interpolation (clamped to the grid)
+  Eigen::MatrixXd P0_;              ///< r x r prior on the kept states [state unit^2]
+  // Interpolated data of the step (preallocated; n = 14 + k states, m outputs, r kept states).
+  State X_star_;                    ///< 14 operating point [state units]
+  Input u_star_;                    ///< 4 operating input [input units]
+  Eigen::VectorXd y_star_;          ///< m operating outputs [output units]
+  Eigen::MatrixXd Ad_, Bd_, C_, D_;  ///< n x n [-], n x 4, m x n, m x 4 [output unit / state or input unit]
+  Eigen::MatrixXd Adr_, Cr_;        ///< r x r, m x r: Ad, C_a on the kept states
+  Eigen::MatrixXd Qdr_, Rd_;        ///< r x r [state unit^2], m x m [output unit^2]: Qd kept block, Rd
   // Recursion state and buffers (preallocated).
-  Eigen::MatrixXd P_, Pp_, T_, CP_, S_, Kr_, IKC_, K_;
-  Eigen::LLT<Eigen::MatrixXd> llt_;
-  Eigen::VectorXd z_, zp_, innov_, d_;
-  State X_hat_;
+  Eigen::MatrixXd P_, Pp_;          ///< r x r [state unit^2]: P_{k|k}, P_{k|k-1}
+  Eigen::MatrixXd T_, IKC_;         ///< r x r work: products, I - K C_a
+  Eigen::MatrixXd CP_;              ///< m x r work: C_a P, then S^-1 C_a P, then Rd K^T
+  Eigen::MatrixXd S_;               ///< m x m [output unit^2] innovation covariance
+  Eigen::MatrixXd Kr_, K_;          ///< r x m, n x m [state unit / output unit]: K_k kept rows, full (0 on decoupled)
+  Eigen::LLT<Eigen::MatrixXd> llt_;  ///< Cholesky of S (m x m)
+  Eigen::VectorXd z_, zp_;          ///< n [state units]: z_{k|k} (and z_{k-1|k-1} before the step), z_{k|k-1}
+  Eigen::VectorXd innov_;           ///< m [output units] innovation
+  Eigen::VectorXd d_;               ///< k disturbance estimates [unit_of(kind)]
+  State X_hat_;                     ///< 14 estimate [state units]
 };
 
 }  // namespace moto::obs
