@@ -75,7 +75,7 @@ void BM_AugmentedScheduledStep(benchmark::State& st) {
 BENCHMARK(BM_AugmentedScheduledStep);
 
 /// BM_AugmentedTimeVaryingStep/0: AugmentedTimeVaryingObserver::update at the 80 km/h design (the
-/// Riccati recursion on 19 kept states, 8 outputs: ~7e4 flops, augmented_tv_observer.hpp);
+/// Riccati recursion on 19 kept states, 8 outputs: ~7.9e4 flops, augmented_tv_observer.hpp);
 /// /1: its scheduled form, the suite's imu+aug with prior_std (11 points, interpolation every step).
 void BM_AugmentedTimeVaryingStep(benchmark::State& st) {
   std::vector<moto::obs::AugmentedDesign> ds;

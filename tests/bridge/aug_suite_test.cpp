@@ -263,7 +263,7 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
 // 8.71 N at 50 / 80 / 100 km/h; steady -0.280 / -0.318 / -0.387 deg, 5.23 / 5.89 / 7.64 N, 7.22 /
 // 8.19 / 10.09 N). The cause is the design's own process weights, not the plant: under Q (1 per
 // base state but v_x, whose weight is 1e-3, data/weights/imu_aug.toml) the filter's own a-posteriori
-// sigma of the lean after 15 s is ~16 deg and the lateral bias barely leaves its prior
+// sigma of the lean after 15 s is 16..17 deg and the lateral bias barely leaves its prior
 // (augmented_tv_observer_test: on the model itself, noise free, the same biases leave -0.171 / -0.254
 // / -0.312 deg). Asserted: both gains miss the lateral musts (the smallest miss, 4.31 N against 2 N,
 // is 2.2x the bound, 0.196 deg 3.9x: far outside any noise spread of the final-window mean, no

@@ -283,7 +283,8 @@ BOOST_AUTO_TEST_CASE(lateral_biases_are_estimated_within_p_k_and_sooner_than_by_
                        << ") rad/s; lean error "
                        << e_tv(ix::phi) / units::kDeg << " (steady " << e_ss(ix::phi) / units::kDeg << ") deg; max e^2/(P chi) " << worst
                        << "; 1 sigma phi " << std::sqrt(P(ix::phi, ix::phi)) / units::kDeg << " deg, F_fy "
-                       << std::sqrt(P(ix::F_fy, ix::F_fy)) << " N, F_ry " << std::sqrt(P(ix::F_ry, ix::F_ry)) << " N (steady DARE: phi " << std::sqrt(d.P(ix::phi, ix::phi)) / units::kDeg
+                       << std::sqrt(P(ix::F_fy, ix::F_fy)) << " N, F_ry " << std::sqrt(P(ix::F_ry, ix::F_ry)) << " N (steady DARE, a posteriori (I - L C_a) P: phi " << std::sqrt(((d.P - d.L * d.model.C * d.P))(ix::phi, ix::phi)) / units::kDeg
+                       << " deg; a priori P: phi " << std::sqrt(d.P(ix::phi, ix::phi)) / units::kDeg
                        << " deg, b_y " << std::sqrt(d.P(i_by, i_by)) << " m/s^2)");
     BOOST_TEST(worst <= 1.0 + 1e-9);
     BOOST_TEST(std::abs(e_tv(i_by)) < std::abs(e_ss(i_by)));
