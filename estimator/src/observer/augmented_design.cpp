@@ -12,26 +12,14 @@
 #include "moto/estimator/linear/discretize.hpp"
 #include "moto/estimator/linear/observability.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
+#include "kept_states.hpp"
 
 namespace moto::obs {
 
 namespace {
 
-Eigen::MatrixXd kept_block(const Eigen::MatrixXd& M, const std::vector<Eigen::Index>& kept) {
-  const Eigen::Index r = static_cast<Eigen::Index>(kept.size());
-  Eigen::MatrixXd S(r, r);
-  for (Eigen::Index i = 0; i < r; ++i)
-    for (Eigen::Index j = 0; j < r; ++j) S(i, j) = M(kept[static_cast<std::size_t>(i)], kept[static_cast<std::size_t>(j)]);
-  return S;
-}
-
-/// S (r x r on the kept states) expanded to n x n, zero rows and columns on the removed states.
-Eigen::MatrixXd expand_kept(const Eigen::MatrixXd& S, const std::vector<Eigen::Index>& kept, Eigen::Index n) {
-  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, n);
-  for (std::size_t i = 0; i < kept.size(); ++i)
-    for (std::size_t j = 0; j < kept.size(); ++j) F(kept[i], kept[j]) = S(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-  return F;
-}
+using detail::expand_kept;
+using detail::kept_block;
 
 Eigen::VectorXd kept_entries(const Eigen::VectorXd& v, const std::vector<Eigen::Index>& kept) {
   Eigen::VectorXd r(static_cast<Eigen::Index>(kept.size()));

@@ -7,31 +7,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "kept_states.hpp"
+
 namespace moto::obs {
 
-namespace {
-
-/// Kept (not decoupled) state indices of a design, ascending.
 std::vector<Eigen::Index> kept_states(const AugmentedDesign& d) {
-  std::vector<Eigen::Index> kept;
-  for (Eigen::Index i = 0; i < d.states(); ++i)
-    if (std::find(d.observability.decoupled.begin(), d.observability.decoupled.end(), static_cast<int>(i)) ==
-        d.observability.decoupled.end())
-      kept.push_back(i);
-  return kept;
+  return detail::kept_indices(d.states(), d.observability.decoupled);
 }
-
-/// S(kept, kept) (rows_kept) or S(:, kept) (all rows).
-Eigen::MatrixXd block_of(const Eigen::MatrixXd& S, const std::vector<Eigen::Index>& kept, bool rows_kept) {
-  const Eigen::Index r = static_cast<Eigen::Index>(kept.size());
-  Eigen::MatrixXd B(rows_kept ? r : S.rows(), r);
-  for (Eigen::Index i = 0; i < B.rows(); ++i)
-    for (Eigen::Index j = 0; j < r; ++j)
-      B(i, j) = S(rows_kept ? kept[static_cast<std::size_t>(i)] : i, kept[static_cast<std::size_t>(j)]);
-  return B;
-}
-
-}  // namespace
 
 Eigen::MatrixXd time_varying_prior(const AugmentedDesign& d) {
   if (!d.augmentation.has_prior())
@@ -49,7 +31,7 @@ AugmentedTimeVaryingObserver::AugmentedTimeVaryingObserver(const std::vector<Aug
   dt_ = f.dt;
   aug_ = f.augmentation;
   kept_ = kept_states(f);
-  P0_ = block_of(time_varying_prior(f), kept_, true);
+  P0_ = detail::kept_block(time_varying_prior(f), kept_);
   for (const AugmentedDesign& d : designs) {
     if (d.L.size() == 0 || d.Qd.rows() != d.states() || d.Rd.rows() != d.L.cols())
       throw std::invalid_argument("time-varying augmented observer: a design lacks its discrete part or Qd, Rd");
@@ -60,8 +42,8 @@ AugmentedTimeVaryingObserver::AugmentedTimeVaryingObserver(const std::vector<Aug
     if (!points_.empty() && !(d.base.speed > points_.back().speed))
       throw std::invalid_argument("time-varying augmented observer: speeds must ascend");
     points_.push_back(Point{d.base.speed, d.base.X_star, d.base.u_star, d.base.y_star, d.Ad, d.Bd, d.model.C,
-                            d.model.D, block_of(d.Ad, kept_, true), block_of(d.model.C, kept_, false),
-                            block_of(d.Qd, kept_, true), d.Rd});
+                            d.model.D, detail::kept_block(d.Ad, kept_), detail::kept_columns(d.model.C, kept_),
+                            detail::kept_block(d.Qd, kept_), d.Rd});
   }
   const Eigen::Index n = f.states(), m = f.L.cols(), r = static_cast<Eigen::Index>(kept_.size());
   const Point& a = points_.front();
@@ -91,7 +73,7 @@ void AugmentedTimeVaryingObserver::restart(const State& X_hat_0) {
 void AugmentedTimeVaryingObserver::set_prior(const Eigen::MatrixXd& P0) {
   if (P0.rows() != z_.size() || P0.cols() != z_.size())
     throw std::invalid_argument("time-varying augmented observer: the prior must be n x n");
-  P0_ = block_of(P0, kept_, true);
+  P0_ = detail::kept_block(P0, kept_);
   P_ = P0_;
 }
 
@@ -182,12 +164,7 @@ void AugmentedTimeVaryingObserver::step(const SensorSample* prev, const SensorSa
 }
 
 Eigen::MatrixXd AugmentedTimeVaryingObserver::full_covariance() const {
-  const Eigen::Index n = z_.size();
-  Eigen::MatrixXd F = Eigen::MatrixXd::Zero(n, n);
-  for (std::size_t i = 0; i < kept_.size(); ++i)
-    for (std::size_t j = 0; j < kept_.size(); ++j)
-      F(kept_[i], kept_[j]) = P_(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(j));
-  return F;
+  return detail::expand_kept(P_, kept_, z_.size());
 }
 
 }  // namespace moto::obs

@@ -140,15 +140,6 @@ BOOST_AUTO_TEST_CASE(gain_converges_to_the_dare_gain_from_the_prior) {
 
 namespace {
 
-/// Kept (not decoupled) state indices of d.
-std::vector<int> kept(const AugmentedDesign& d) {
-  std::vector<int> k;
-  for (int i = 0; i < d.states(); ++i)
-    if (std::find(d.observability.decoupled.begin(), d.observability.decoupled.end(), i) == d.observability.decoupled.end())
-      k.push_back(i);
-  return k;
-}
-
 /// A square root S (S S^T = M) of a symmetric PSD M (n x n), negative rounding eigenvalues clipped.
 Eigen::MatrixXd psd_sqrt(const Eigen::MatrixXd& M) {
   const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> es(0.5 * (M + M.transpose()));
@@ -173,7 +164,7 @@ double chi2_quantile(double nu, double z) {
 // or a wrong covariance update breaks the NEES at the early checkpoints by far more.
 BOOST_AUTO_TEST_CASE(monte_carlo_error_covariance_matches_p_k) {
   const AugmentedDesign d = imu_aug_design(80.0);
-  const std::vector<int> kp = kept(d);
+  const std::vector<Eigen::Index> kp = kept_states(d);
   const int n = d.states(), r = static_cast<int>(kp.size()), N = 200, K = 1000;
   const std::vector<int> checks{0, 10, 100, K - 1};
   const Eigen::MatrixXd P0 = time_varying_prior(d);
@@ -243,7 +234,7 @@ BOOST_AUTO_TEST_CASE(lateral_biases_are_estimated_within_p_k_and_sooner_than_by_
   for (const double kph : {50.0, 80.0, 100.0}) {
     const AugmentedDesign d = imu_aug_design(kph);
     const Augmentation& a = d.augmentation;
-    const std::vector<int> kp = kept(d);
+    const std::vector<Eigen::Index> kp = kept_states(d);
     Eigen::VectorXd dy = Eigen::VectorXd::Zero(d.base.y_star.size()), e0 = Eigen::VectorXd::Zero(d.states());
     int i_by = -1, i_bz = -1;
     for (int i = 0; i < a.size(); ++i) {
@@ -274,7 +265,7 @@ BOOST_AUTO_TEST_CASE(lateral_biases_are_estimated_within_p_k_and_sooner_than_by_
       e_tv = (Eigen::VectorXd(d.states()) << tv.estimate() - d.base.X_star, tv.disturbances()).finished() + e0;
       e_ss = (Eigen::VectorXd(d.states()) << ss.estimate() - d.base.X_star, ss.disturbances()).finished() + e0;
       const Eigen::MatrixXd P = tv.full_covariance();
-      for (int i : kp) worst = std::max(worst, e_tv(i) * e_tv(i) / (P(i, i) * chi));
+      for (const Eigen::Index i : kp) worst = std::max(worst, e_tv(i) * e_tv(i) / (P(i, i) * chi));
     }
     const Eigen::MatrixXd P = tv.full_covariance();
     BOOST_TEST_MESSAGE(kph << " km/h after 15 s: b_y error " << e_tv(i_by) << " (steady " << e_ss(i_by) << ", bias "

@@ -50,6 +50,10 @@ namespace moto::obs {
 /// Throws std::invalid_argument if the augmentation has no prior_std (Augmentation::has_prior()).
 Eigen::MatrixXd time_varying_prior(const AugmentedDesign& d);
 
+/// Kept (not decoupled, d.observability.decoupled) state indices of d, ascending: r entries in [0, n),
+/// the states the recursion's covariance runs on.
+std::vector<Eigen::Index> kept_states(const AugmentedDesign& d);
+
 class AugmentedTimeVaryingObserver final : public Observer {
  public:
   /// designs: one or more discrete augmented designs at ascending speeds with one sample time, one
