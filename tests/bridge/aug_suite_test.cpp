@@ -155,7 +155,7 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
                        << m[ix::phi].static_error / units::kDeg << " deg, F_fy " << m[ix::F_fy].static_error
                        << " N, F_ry " << m[ix::F_ry].static_error << " N, F_fz " << 100 * s.load_static_error(0) / F_fz
                        << " %, F_rz " << 100 * s.load_static_error(1) / F_rz << " %");
-    // The plant's rolling resistance is a wheel moment (docs/model.md sec. 8.1): its free front wheel
+    // The plant's rolling resistance is a wheel moment (docs/model.md sec. 8.6): its free front wheel
     // brakes with F_fx = -f_r F_fz (realistic_tyre_radius_test). Bound 1 % of f_r F_fz (~0.2 N): the
     // steady state of a speed-held run is exact far below that (measured within 3e-3 N).
     const double fr_Fzf = p.front_tyre.rolling_resistance * F_fz, fr_Fz = fr_Fzf + p.rear_tyre.rolling_resistance * F_rz;

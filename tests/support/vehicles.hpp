@@ -15,7 +15,7 @@ inline const VehicleParams& gsxr1000_paper() {
   return p;
 }
 /// The default data set with rolling resistance on: f_r = 0.015 per tyre, the realistic plant's
-/// value (data/vehicles/gsxr1000_realistic.toml), smoothing speed 0.1 m/s (docs/model.md sec. 8.1).
+/// value (data/vehicles/gsxr1000_realistic.toml), smoothing speed 0.1 m/s (docs/model.md sec. 8.6).
 inline const VehicleParams& gsxr1000_rolling() {
   static const VehicleParams p = [] {
     VehicleParams q = gsxr1000();

@@ -59,7 +59,7 @@ int resistance_shares(const VehicleParams& p, Disturbance k, Share out[2]) {
 
 /// State column of a unit resistance d = 1 N at the tyre of F_x state j (F_fx or F_rx): the
 /// rolling-resistance-like moment -R_k d on wheel k about its axle, reaction on the ground
-/// (docs/model.md sec. 8.1, rolling resistance): M^-1 G_M(:, k) (-R_k) on the speed rows, none on
+/// (docs/model.md sec. 8.6, rolling resistance): M^-1 G_M(:, k) (-R_k) on the speed rows, none on
 /// the angle and force-rate rows (h is affine in the moment with M, G_M functions of q only).
 State resistance_state_column(const Model& m, const Data<double>& d, int j) {
   const int k = j == ix::F_fx ? kFront : kRear;

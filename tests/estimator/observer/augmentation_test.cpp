@@ -127,7 +127,7 @@ bool detectable(const VehicleParams& p, const ObserverDesign& d, const Augmentat
 
 BOOST_AUTO_TEST_CASE(paper_sensors_cannot_see_the_resistance) {
   // Paper set [v_x_dot, v_y_dot, psi_dot, phi_dot]: neither speed nor wheel speeds are measured. A
-  // resistance (a moment -d R on its wheel, docs/model.md sec. 8.1) retards the machine like drag, so a
+  // resistance (a moment -d R on its wheel, docs/model.md sec. 8.6) retards the machine like drag, so a
   // constant d and a lower speed (D(v) less by d, the slips and F_kx following) are a family of
   // equilibria the measurements cannot tell apart: eigenvalue 0 unseen. So neither a per-axle nor a
   // total random-walk resistance is detectable; a Gauss-Markov one is (stable), and the biases with a
@@ -151,7 +151,7 @@ BOOST_AUTO_TEST_CASE(paper_sensors_cannot_see_the_resistance) {
 BOOST_AUTO_TEST_CASE(imu_sensors_see_resistance_per_axle_and_the_lateral_biases) {
   // IMU + wheel speeds: the resistance per axle with the roll- and yaw-gyro and lateral
   // accelerometer biases is detectable at every speed of the schedule (the yaw-gyro bias through
-  // the wheel speeds). A resistance is a moment on its wheel (docs/model.md sec. 8.1): it retards the
+  // the wheel speeds). A resistance is a moment on its wheel (docs/model.md sec. 8.6): it retards the
   // machine, which the wheel speeds see against the drag, so the longitudinal accelerometer bias is
   // detectable together with both resistances at every speed too (it was not at 30 and 50 km/h while a
   // resistance was a contact force cancelled by the slip force). A wheel-speed scale factor is
@@ -225,7 +225,7 @@ BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
   // The plant: the Jourdain model with rolling resistance on (f_r = 0.015, tests/support/vehicles.hpp)
   // at its own straight-running equilibrium (its drive torque, fed to the observer), measured
   // exactly; the observer is designed without it and must find d_f = f_r F_fz, d_r = f_r F_rz and
-  // the slip forces F_fx = -d_f, F_rx = drag + d_f (docs/model.md sec. 8.1). The truth is exactly
+  // the slip forces F_fx = -d_f, F_rx = drag + d_f (docs/model.md sec. 8.6). The truth is exactly
   // representable (a resistance is the moment -d R_k on the wheel, the rolling resistance's
   // -f_r F_z R_k at tanh = 1), so only the model's curvature between X* and the truth remains: e_ss of
   // run_step, computed from the residuals, not fitted.

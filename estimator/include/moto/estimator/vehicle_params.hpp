@@ -44,7 +44,7 @@ struct WheelParams {
   double crown_radius = 0.0;
   double sigma_x = 0.0;      ///< [m] longitudinal relaxation length (Table 1)
   double sigma_y = 0.0;      ///< [m] lateral relaxation length (Table 1)
-  double rolling_resistance = 0.0;   ///< [-] f_r: moment -f_r F_z R tanh(Omega R / v_s) on the wheel about its axle (docs/model.md sec. 8.1)
+  double rolling_resistance = 0.0;   ///< [-] f_r: moment -f_r F_z R tanh(Omega R / v_s) on the wheel about its axle (docs/model.md sec. 8.6)
   double rolling_sign_speed = 0.1;   ///< [m/s] v_s, rim-speed (Omega R) scale of that smooth sign (the realistic plant's value)
   MfmcCoeffs mfmc;           ///< docs/model.md sec. 8.4
   LinearTyreCoeffs linear;   ///< docs/model.md sec. 8.4 `linear`

@@ -50,7 +50,7 @@ struct TyreCarcassParams {
   double crown_radius = 0.0;     ///< [m] r_c; the carcass centre circle has radius R - r_c
   double radial_stiffness = 0.0; ///< [N/m]
   double radial_damping = 0.0;   ///< [N s/m]
-  double rolling_resistance = 0.0;  ///< [-] f_r: moment -f_r F_z R_P tanh(Omega R_P / v_s) on the wheel about its axle (docs/model.md sec. 8.1)
+  double rolling_resistance = 0.0;  ///< [-] f_r: moment -f_r F_z R_P tanh(Omega R_P / v_s) on the wheel about its axle (docs/model.md sec. 8.6)
 };
 
 /// A point of the rear body that ends the run ("fall") when it reaches the ground.

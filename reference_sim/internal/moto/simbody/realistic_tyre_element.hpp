@@ -17,7 +17,7 @@
 // so Omega R_P - V_cx is minus the forward slip velocity of the wheel's material point at P, where the
 // contact force is applied: slip and force at one point (docs/realistic_plant.md, "Tyre contact point").
 // R_P = R upright. The rolling resistance is the moment -f_r F_z R_P tanh(Omega R_P / v_s) about k_w
-// (docs/model.md sec. 8.1), its reaction on the ground.
+// (docs/model.md sec. 8.6), its reaction on the ground.
 #pragma once
 
 #include "Simbody.h"

@@ -36,7 +36,7 @@ struct ContactSample {
   double Fx_dot = 0, Fy_dot = 0;  ///< [N/s] (V_ref/sigma)(F_ss - F) (docs/model.md sec. 8.5)
   SimTK::Vec3 F_O;        ///< [N] Fx t + Fy n + Fz z, applied to the wheel at P, in O
   double M_roll = 0;      ///< [N m] rolling-resistance moment on the wheel about k_w, reaction on the ground:
-                          ///< -f_r Fz R tanh(Omega R / v_s) (docs/model.md sec. 8.1, rolling resistance)
+                          ///< -f_r Fz R tanh(Omega R / v_s) (docs/model.md sec. 8.6, rolling resistance)
 };
 
 /// Mobilized-body indices the force elements act on.

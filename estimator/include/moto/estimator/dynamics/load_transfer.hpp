@@ -8,7 +8,7 @@
 // pitch-free (no suspension travel, no pitch angle): the sum of moments about the rear contact
 // point with the d'Alembert force -m a_x at the centre of mass, gravity, the drag D at height
 // h_D, a lift L at x_L ahead of V and a couple M_y of the ground on the wheels about their axles
-// (the rolling-resistance moments, docs/model.md sec. 8.1; positive about the left axle y, i.e.
+// (the rolling-resistance moments, docs/model.md sec. 8.6; positive about the left axle y, i.e.
 // nose down) gives
 //
 //   F_fz w = m g (l_r + l_m) - L (l_r + x_L) - (D h_D + m a_x h_m - M_y) cos(phi),
@@ -36,7 +36,7 @@ T quasi_static_front_load(const StaticLoads& s, double g, double l_r, double whe
          wheelbase;
 }
 
-/// Rolling-resistance moment of one wheel about its axle [N m] (docs/model.md sec. 8.1, rolling
+/// Rolling-resistance moment of one wheel about its axle [N m] (docs/model.md sec. 8.6, rolling
 /// resistance): -f_r F_z R tanh(Omega R / v_s), F_z [N] its load, Omega [rad/s] its spin rate. The
 /// Jourdain model's law (compute_tyre_forces) and the couple M_y above.
 template <class T> T rolling_resistance_moment(const WheelParams& wheel, const T& F_z, const T& Omega) {

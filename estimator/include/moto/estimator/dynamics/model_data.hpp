@@ -39,7 +39,7 @@ template <class T> struct TyreState {
   T Fz;             ///< [N] vertical load (static, eq. (10); with cfg.load_transfer load_transfer.hpp)
   T Fx_ss, Fy_ss;   ///< [N] steady-state forces
   T M_roll;         ///< [N m] rolling-resistance moment on the wheel about k_w (reaction on the ground),
-                    ///< -f_r Fz R tanh(Omega R / v_s) (docs/model.md sec. 8.1, rolling resistance)
+                    ///< -f_r Fz R tanh(Omega R / v_s) (docs/model.md sec. 8.6, rolling resistance)
 };
 
 /// Column sparsity of the partial velocities: P_v is zero in the spin columns (wheel spins move no

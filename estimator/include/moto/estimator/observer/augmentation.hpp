@@ -25,7 +25,7 @@ struct Model;  // dynamics/model.hpp
 namespace moto::obs {
 
 enum class Disturbance {
-  resistance_front,   ///< [N] d: a moment -d R_f on the front wheel about its axle, reaction on the ground (docs/model.md sec. 8.1)
+  resistance_front,   ///< [N] d: a moment -d R_f on the front wheel about its axle, reaction on the ground (docs/model.md sec. 8.6)
   resistance_rear,    ///< [N] the same on the rear wheel, -d R_r
   resistance_total,   ///< [N] one d split between the wheels as the static loads: -w_k d R_k on each
   gyro_bias_x, gyro_bias_y, gyro_bias_z,     ///< [rad/s] added to w_x, w_y, w_z (paper set: phi_dot, -, psi_dot)
