@@ -7,7 +7,7 @@
 // longitudinal channel is left out on streams with biases). Then the must itself: the EKF with the
 // IMU-bias states of data/augmentation/kalman_imu_bias.toml (the suite's ekf+aug) on every state,
 // the longitudinal channel included, against the schedule (suite's stream, biases alone) and,
-// like for like, against the augmented Luenberger schedule imu+aug (docs/observer.md sec. 10.8).
+// like for like, against the steady augmented Luenberger schedule (docs/observer.md sec. 10.8).
 //
 // Static error of state i: the mean of e_k = X_hat_k - X_k over the scenario's final window
 // (bridge::run_estimation). "No worse", per state (psi left out: undetectable, open loop in both):
@@ -99,7 +99,8 @@ std::unique_ptr<obs::Observer> make_schedule(const VehicleParams& p, const State
   return std::make_unique<obs::ScheduledObserver>(
       p, ModelConfig{}, obs::design_schedule(p, ModelConfig{}, imu_set(), suite_grid(), default_weights(), dopt));
 }
-/// The suite's `imu+aug`: the augmented schedule of imu_aug.toml, discrete at the sensor rate.
+/// The steady augmented schedule of imu_aug.toml on default.toml, discrete at the sensor rate (the
+/// suite's imu+aug runs its own weights and the time-varying gain, docs/observer.md sec. 11.1).
 std::unique_ptr<obs::Observer> make_imu_aug(const VehicleParams& p, const State&) {
   const obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
   std::vector<obs::AugmentedDesign> ds;
@@ -226,7 +227,7 @@ BOOST_AUTO_TEST_CASE(ekf_with_bias_states_bias_response_no_worse_than_the_schedu
 }
 
 // Like for like: the EKF with bias states against the augmented scheduled Luenberger observer
-// imu+aug on the suite's stream.
+// (the steady one of imu_aug.toml on default.toml) on the suite's stream.
 BOOST_AUTO_TEST_CASE(ekf_with_bias_states_against_the_augmented_schedule) {
-  compare_at_design_speeds(imu_set(), make_imu_aug, make_ekf_aug, "imu+aug / EKF+aug", {});
+  compare_at_design_speeds(imu_set(), make_imu_aug, make_ekf_aug, "steady aug schedule / EKF+aug", {});
 }
