@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <map>
 #include <set>
 
 #include "moto/danger/event_truth.hpp"
@@ -44,6 +45,58 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   BOOST_TEST(std::any_of(speeds_held.begin(), speeds_held.end(), [&](double v) { return !speeds_tuning.count(v); }));
 }
 
+BOOST_AUTO_TEST_CASE(the_fresh_held_out_set_differs_from_every_other_run) {
+  // docs/danger.md, "A fresh held-out set": frozen, with its plant-truth labels, before any monitor
+  // change and before any monitor ran on it. At least 2 lowsides, 2 highsides, 1 fall and 5 safe
+  // runs, all held-out; none of their speeds and none of their friction values other than the dry
+  // road's 1 (base road or patch) occurs in any other run of the library.
+  const std::set<std::string> fresh = {
+      "lowside_throttle_slide_40kph",
+      "lowside_front_brake_wet_110kph_right",
+      "lowside_rear_brake_held_65kph_right",
+      "highside_rear_lock_55kph",
+      "highside_rear_lock_75kph",
+      "fall_steer_forced_15kph",
+      "fall_capsize_14kph",
+      "safe_brake_wet_120kph",
+      "safe_turn_06g_110kph_right",
+      "safe_slalom_65kph",
+      "safe_patch_in_turn_40kph",
+      "safe_trail_brake_85kph_right",
+      "safe_lane_change_wet_120kph",
+      "safe_throttle_exit_wet_45kph",
+      "safe_patch_rear_brake_65kph",
+  };
+  std::map<std::string, int> count;
+  std::set<double> speeds_other, mu_other;
+  std::vector<rider::Scenario> fresh_runs;
+  const auto frictions = [](const rider::Scenario& s) {
+    std::set<double> mu{s.road.friction};
+    for (const auto& p : s.road.patches) mu.insert(p.friction);
+    mu.erase(1.0);
+    return mu;
+  };
+  for (const auto& s : library()) {
+    if (!fresh.count(s.name)) {
+      speeds_other.insert(s.speed);
+      for (double m : frictions(s)) mu_other.insert(m);
+      continue;
+    }
+    BOOST_TEST(s.danger.held_out, s.name);
+    count[s.danger.expect] += 1;
+    fresh_runs.push_back(s);
+  }
+  BOOST_REQUIRE(fresh_runs.size() == fresh.size());  // every frozen file is there
+  BOOST_TEST(count["lowside"] >= 2);
+  BOOST_TEST(count["highside"] >= 2);
+  BOOST_TEST(count["fall"] >= 1);
+  BOOST_TEST(count["safe"] >= 5);
+  for (const auto& s : fresh_runs) {
+    BOOST_TEST(!speeds_other.count(s.speed), s.name << ": a speed of another run");
+    for (double m : frictions(s)) BOOST_TEST(!mu_other.count(m), s.name << ": a friction of another run, " << m);
+  }
+}
+
 BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
   runs::RealisticSettings st;
   st.settle_time = runs::kRealisticSettleTime;  // as `moto danger` runs them
@@ -53,6 +106,12 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
     BOOST_TEST_MESSAGE(s.name << ": " << danger::to_string(e.label) << ", impact " << e.t_impact << " s, saturation "
                               << e.saturated_tyre << " at " << e.t_saturation << " s, " << rec.status.message);
     BOOST_TEST(danger::to_string(e.label) == s.danger.expect, s.name);
+    if (s.name == "safe_patch_rear_brake_65kph") {
+      // The hard safe run of the fresh held-out set: both tyres past their peak on the patch, and
+      // the machine recovers (docs/danger.md, "A fresh held-out set").
+      BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) > 0);
+      BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) > 0);
+    }
     if (e.label != danger::EventClass::safe) {
       BOOST_TEST(e.t_impact > 0.0);
       BOOST_TEST(e.t_impact <= rec.samples.back().t);
