@@ -48,7 +48,7 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
 BOOST_AUTO_TEST_CASE(the_fresh_held_out_set_differs_from_every_other_run) {
   // docs/danger.md, "A fresh held-out set": frozen, with its plant-truth labels, before any monitor
   // change and before any monitor ran on it. At least 2 lowsides, 2 highsides, 1 fall and 5 safe
-  // runs, all held-out; none of their speeds and none of their friction values other than the dry
+  // runs, all held-out and the only held-out runs; none of their speeds and none of their friction values other than the dry
   // road's 1 (base road or patch) occurs in any other run of the library.
   const std::set<std::string> fresh = {
       "lowside_throttle_slide_40kph",
@@ -78,6 +78,7 @@ BOOST_AUTO_TEST_CASE(the_fresh_held_out_set_differs_from_every_other_run) {
   };
   for (const auto& s : library()) {
     if (!fresh.count(s.name)) {
+      BOOST_TEST(!s.danger.held_out, s.name << ": the held-out split is the fresh set (the old one was seen)");
       speeds_other.insert(s.speed);
       for (double m : frictions(s)) mu_other.insert(m);
       continue;
