@@ -3,6 +3,7 @@
 # and on the truth, report and figures. Needs the realistic plant (MOTO_WITH_SIMBODY).
 add_library(moto_danger_bench
   src/event_truth.cpp
+  src/cause_onset.cpp
   src/thresholds_loader.cpp
   src/monitor_pass.cpp
   src/estimate_pass.cpp

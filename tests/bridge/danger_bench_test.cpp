@@ -131,6 +131,39 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
       }
     }
   }
+  // The physical lead bound (docs/danger.md, "Physical lead bound"): the capsize's cause is its
+  // hands-off push (tau set to 2 N m, no ramp) at the road station v0 * 1.0 s; t_cause_s must be the
+  // first sample of truth.csv at which the applied tau is the push's (the settling run is slower
+  // than v0, so that is 1.125 s, not 1.0 s); the bound is impact minus that instant and no pass
+  // beats it; the safe runs have none. The summary table carries the bound's column.
+  BOOST_TEST(md.find("| physical bound med / min [ms] |") != std::string::npos);
+  for (const auto& x : j.at("runs")) {
+    const double t_c = x.at("t_cause_s").get<double>(), bound = x.at("lead_bound_s").get<double>();
+    if (x.at("scenario") != "fall_capsize_10kph") {
+      BOOST_TEST(bound == -1.0, x.at("scenario").get<std::string>());  // safe runs
+      continue;
+    }
+    BOOST_TEST(bound == x.at("t_impact_s").get<double>() - t_c);
+    for (const char* o : {"imu", "ekf", "ukf"})
+      if (x.at("estimates").at(o).at("detected").get<bool>())
+        BOOST_TEST(x.at("estimates").at(o).at("lead_s").get<double>() <= bound, o);
+    if (x.at("truth_states").at("detected").get<bool>())
+      BOOST_TEST(x.at("truth_states").at("lead_s").get<double>() <= bound);
+    std::istringstream truth(bytes_of(dir / "a" / "fall_capsize_10kph" / "truth.csv"));
+    std::string row;
+    std::getline(truth, row);
+    std::vector<std::string> head;
+    for (std::istringstream hs(row); std::getline(hs, row, ',');) head.push_back(row);
+    const std::size_t c_tau = std::find(head.begin(), head.end(), "tau [N m]") - head.begin();
+    BOOST_REQUIRE(c_tau < head.size());
+    double first_push = -1.0;  // [s] first sample with the push's tau
+    while (first_push < 0.0 && std::getline(truth, row)) {
+      std::vector<double> f;
+      for (std::istringstream rs(row); std::getline(rs, row, ',');) f.push_back(std::stod(row));
+      if (f.at(c_tau) == 2.0) first_push = f.at(0);
+    }
+    BOOST_TEST(t_c == first_push, boost::test_tools::tolerance(1e-9));  // the log's time column, 17 digits
+  }
   // monitor.csv carries one block of columns per pass, the truth states last.
   const std::string csv = bytes_of(dir / "a" / "safe_lane_change_100kph" / "monitor.csv");
   const std::string header = csv.substr(0, csv.find('\n'));

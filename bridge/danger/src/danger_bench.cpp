@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "danger_internal.hpp"
+#include "moto/danger/cause_onset.hpp"
 #include "moto/bridge/sensor_noise.hpp"
 #include "moto/danger/thresholds_loader.hpp"
 #include "moto/estimator/observer/design.hpp"
@@ -116,6 +117,8 @@ DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
   r.truth = event_truth(rec, s.vehicle);
   const std::vector<double> t = runs::sample_times(rec);
   r.riding_time = (r.truth.label == EventClass::safe ? t.back() : r.truth.t_impact) - t.front();
+  r.t_cause = cause_onset(rec, s);
+  if (r.truth.label != EventClass::safe && r.t_cause >= 0.0) r.lead_bound = r.truth.t_impact - r.t_cause;
   const std::vector<Eigen::VectorXd> y = runs::measurements(rec);
   // The monitor reads each pass's states with that observer's own vehicle: the Kalman filters' with
   // their tyres (round with crown radii, docs/danger.md "Round tyres in the filters"), the others'

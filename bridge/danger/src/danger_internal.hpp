@@ -47,6 +47,8 @@ void plot_run(const std::string& png, const DangerRun& r, const std::vector<doub
 struct ClassStats {
   int runs = 0, detected = 0, wrong_class = 0;
   double lead_median = -1.0, lead_min = -1.0;  ///< [s] over the detected runs (< 0: none)
+  /// [s] physical lead bound (DangerRun::lead_bound) over the runs that have one, detected or not (< 0: none)
+  double bound_median = -1.0, bound_min = -1.0;
   int false_warnings = 0;                      ///< safe runs: warnings raised
   int runs_with_warning = 0;                   ///< safe runs: runs with at least one warning
   double hours = 0.0;                          ///< safe runs: riding time [h]
@@ -54,6 +56,8 @@ struct ClassStats {
 /// cls: EventClass; held_out: the split; pass: the estimate column (index into DangerRun::estimated)
 /// or kTruthPass for the truth-state pass.
 constexpr int kTruthPass = -1;
+/// Median of v (the mean of the two middle values for an even count); -1 for an empty v.
+double median_of(std::vector<double> v);
 ClassStats class_stats(const DangerResult& r, EventClass cls, bool held_out, int pass);
 
 void write_summary_json(const std::string& path, const DangerResult& r);

@@ -16,7 +16,8 @@ std::string ms(double s) { return s < 0.0 ? "-" : std::to_string(static_cast<lon
 
 std::string class_cells(const ClassStats& s) {
   std::ostringstream os;
-  os << s.detected << "/" << s.runs << " | " << ms(s.lead_median) << " / " << ms(s.lead_min) << " | " << s.wrong_class;
+  os << s.detected << "/" << s.runs << " | " << ms(s.lead_median) << " / " << ms(s.lead_min) << " | " << s.wrong_class
+     << " | " << ms(s.bound_median) << " / " << ms(s.bound_min);
   return os.str();
 }
 
@@ -40,8 +41,11 @@ void summary(std::ostream& os, const DangerResult& r) {
   os << "## Summary\n\n"
      << "Dangerous runs, per monitor pass (an observer's estimates, or the plant's truth states): detected with the "
         "correct class / runs, lead time (impact minus the first correct warning) median / minimum [ms], runs with a "
-        "wrong-class warning before the impact.\n\n"
-     << "| pass | class | split | detected | lead med / min [ms] | wrong class |\n|---|---|---|---|---|---|\n";
+        "wrong-class warning before the impact, physical lead bound (impact minus the onset of the cause: an input "
+        "action starting or a tyre reaching a patch; no causal estimator can beat it) median / minimum [ms] over "
+        "the runs of the class and split that have a cause onset.\n\n"
+     << "| pass | class | split | detected | lead med / min [ms] | wrong class | physical bound med / min [ms] |\n"
+        "|---|---|---|---|---|---|---|\n";
   for (const auto& [pass, name] : passes(r))
     for (EventClass c : {EventClass::lowside, EventClass::highside, EventClass::fall})
       for (bool h : {false, true})
@@ -58,25 +62,27 @@ void summary(std::ostream& os, const DangerResult& r) {
 /// The musts of one estimate column on the held-out split.
 void musts_of(std::ostream& os, const DangerResult& r, int pass) {
   bool all = true;
-  std::vector<double> leads;
+  std::vector<double> leads, bounds;
   for (EventClass c : {EventClass::lowside, EventClass::highside, EventClass::fall}) {
     const ClassStats s = class_stats(r, c, true, pass);
     all = all && s.detected == s.runs && s.wrong_class == 0;
   }
   for (const DangerRun& x : r.runs) {
     const Detection& d = x.estimated[static_cast<std::size_t>(pass)];
-    if (x.scenario.danger.held_out && x.truth.label != EventClass::safe && d.detected) leads.push_back(d.lead);
+    if (!x.scenario.danger.held_out || x.truth.label == EventClass::safe) continue;
+    if (d.detected) leads.push_back(d.lead);
+    if (x.lead_bound >= 0.0) bounds.push_back(x.lead_bound);
   }
-  std::sort(leads.begin(), leads.end());
-  const std::size_t n = leads.size();
-  const double med = n == 0 ? -1.0 : (n % 2 ? leads[n / 2] : 0.5 * (leads[n / 2 - 1] + leads[n / 2]));
+  const double med = median_of(leads), bound_med = median_of(bounds);
+  const double lead_min = leads.empty() ? -1.0 : *std::min_element(leads.begin(), leads.end());
   int fw = 0;
   for (const DangerRun& x : r.runs)
     if (x.truth.label == EventClass::safe) fw += x.estimated[static_cast<std::size_t>(pass)].onsets;
   os << "- **" << r.observer_names[static_cast<std::size_t>(pass)]
      << "**: held-out dangerous runs all detected and correctly classed: " << (all ? "yes" : "NO")
-     << "; held-out lead time minimum " << ms(n ? leads.front() : -1.0) << " ms (must >= 150), median " << ms(med)
-     << " ms (must >= 300); false warnings on all safe runs: " << fw << " (must 0)\n";
+     << "; held-out lead time minimum " << ms(lead_min) << " ms (must >= 150), median " << ms(med)
+     << " ms (must >= 300; the held-out physical lead bound's median " << ms(bound_med)
+     << " ms); false warnings on all safe runs: " << fw << " (must 0)\n";
 }
 
 void musts(std::ostream& os, const DangerResult& r) {
@@ -97,9 +103,9 @@ void runs_table(std::ostream& os, const DangerResult& r) {
   os << "\n## Runs\n\nPer pass: first warning [s] / class / lead [ms]; per observer also the largest lean error "
         "|phi_hat - phi| from the arm time to the impact (or the end); an observer that failed (a filter's "
         "factorization, a non-finite estimate) holds its last estimate from the stated time.\n\n"
-     << "| scenario | split | expected | truth label | impact [s] | saturation |";
+     << "| scenario | split | expected | truth label | impact [s] | saturation | cause [s] / bound [ms] |";
   for (const auto& pn : passes(r)) os << " " << pn.second << " |";
-  os << "\n|---|---|---|---|---|---|";
+  os << "\n|---|---|---|---|---|---|---|";
   for (std::size_t i = 0; i < passes(r).size(); ++i) os << "---|";
   os << "\n";
   for (const DangerRun& x : r.runs) {
@@ -109,7 +115,8 @@ void runs_table(std::ostream& os, const DangerResult& r) {
     else sat << "-";
     os << "| " << x.scenario.name << " | " << (x.scenario.danger.held_out ? "held-out" : "tuning") << " | "
        << x.scenario.danger.expect << " | " << to_string(x.truth.label) << " | "
-       << (x.truth.t_impact < 0.0 ? std::string("-") : std::to_string(x.truth.t_impact)) << " | " << sat.str() << " |";
+       << (x.truth.t_impact < 0.0 ? std::string("-") : std::to_string(x.truth.t_impact)) << " | " << sat.str() << " | "
+       << (x.t_cause < 0.0 ? std::string("-") : std::to_string(x.t_cause)) << " / " << ms(x.lead_bound) << " |";
     for (std::size_t i = 0; i < x.estimated.size(); ++i) {
       std::ostringstream f;
       f.precision(4);

@@ -9,9 +9,16 @@
 
 namespace moto::danger {
 
+double median_of(std::vector<double> v) {
+  if (v.empty()) return -1.0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
 ClassStats class_stats(const DangerResult& r, EventClass cls, bool held_out, int pass) {
   ClassStats s;
-  std::vector<double> leads;
+  std::vector<double> leads, bounds;
   for (const DangerRun& x : r.runs) {
     if (x.truth.label != cls || x.scenario.danger.held_out != held_out) continue;
     const Detection& d = pass == kTruthPass ? x.ideal : x.estimated.at(static_cast<std::size_t>(pass));
@@ -22,18 +29,17 @@ ClassStats class_stats(const DangerResult& r, EventClass cls, bool held_out, int
       s.hours += x.riding_time / 3600.0;
       continue;
     }
+    if (x.lead_bound >= 0.0) bounds.push_back(x.lead_bound);
     if (d.detected) {
       ++s.detected;
       leads.push_back(d.lead);
     }
     s.wrong_class += d.wrong_class;
   }
-  if (!leads.empty()) {
-    std::sort(leads.begin(), leads.end());
-    const std::size_t n = leads.size();
-    s.lead_median = n % 2 ? leads[n / 2] : 0.5 * (leads[n / 2 - 1] + leads[n / 2]);
-    s.lead_min = leads.front();
-  }
+  s.lead_median = median_of(leads);
+  s.lead_min = leads.empty() ? -1.0 : *std::min_element(leads.begin(), leads.end());
+  s.bound_median = median_of(bounds);
+  s.bound_min = bounds.empty() ? -1.0 : *std::min_element(bounds.begin(), bounds.end());
   return s;
 }
 
@@ -57,6 +63,7 @@ void write_summary_json(const std::string& path, const DangerResult& r) {
     runs.push_back({{"scenario", x.scenario.name}, {"expect", x.scenario.danger.expect},
                     {"split", x.scenario.danger.held_out ? "held_out" : "tuning"},
                     {"label", to_string(x.truth.label)}, {"t_impact_s", x.truth.t_impact},
+                    {"t_cause_s", x.t_cause}, {"lead_bound_s", x.lead_bound},
                     {"riding_time_s", x.riding_time}, {"estimates", est}, {"truth_states", detection_json(x.ideal)}});
   }
   nlohmann::json obs = nlohmann::json::array();

@@ -43,6 +43,10 @@ struct DangerRun {
   runs::RunStatus plant_status;
   EventTruth truth;
   double riding_time = 0.0;   ///< [s] logged duration (to the impact or the end)
+  /// [s] when the danger's cause begins (cause_onset.hpp; < 0: no input action and no patch)
+  double t_cause = -1.0;
+  /// [s] physical lead bound t_impact - t_cause of a dangerous run with a cause onset (< 0: none)
+  double lead_bound = -1.0;
   /// per observer (DangerResult::observer_names): monitor on its estimates and the noisy IMU
   std::vector<Detection> estimated;
   /// [s] per observer: when it threw or went non-finite (< 0: never; the estimate is held after)

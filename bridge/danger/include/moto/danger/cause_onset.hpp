@@ -1,0 +1,28 @@
+// When a danger's cause begins in a run (docs/danger.md, "Physical lead bound"): the first sample
+// at which an input action of the scenario starts (`[[input]]`: a brake grabbed, the throttle
+// opened, the bars let go or forced) or a tyre reaches a patch of other friction (`[[road.patch]]`),
+// whichever comes first. Impact minus this instant is the physical lead bound: no causal estimator
+// can warn of a danger before its cause exists.
+#pragma once
+
+#include "moto/io/scenario_spec.hpp"
+#include "moto/runs/run_record.hpp"
+
+namespace moto::danger {
+
+/// Returns the cause onset t_c [s] of a realistic-plant record, or -1 when the scenario has neither
+/// an input action nor a patch (a danger of the manoeuvre itself, with no instant to name).
+///   rec: the run (samples Z with the ground position x, y [m]; extras with the columns road_mu_f,
+///        road_mu_r [-] when s has patches, as the realistic truth log has them);
+///   s:   its scenario (input_events: the road station [m] each action starts at; road: base friction
+///        and patches).
+/// An action starts at the first sample whose travelled station, x_0 + the path length of the
+/// samples' ground positions (x_0 the first sample's x: the settling run before t_0 is straight at
+/// v0, so its station at t_0 is x_0), reaches the action's station: the rule of
+/// rider::with_input_events on the same sample grid. A tyre reaches a patch at the first sample at
+/// which road_mu_f or road_mu_r differs from the base friction (the smoothstep transition begins
+/// exactly at the patch's start). Throws std::invalid_argument when s has patches and rec lacks the
+/// road columns.
+double cause_onset(const runs::RunRecord& rec, const io::ScenarioSpec& s);
+
+}  // namespace moto::danger
