@@ -31,7 +31,11 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   // (0, psi_dot sin phi, psi_dot cos phi) at small pitch, so |psi_dot| = hypot(w_y, w_z), its sign
   // that of w_z (|phi| < 90 deg): no estimated state enters.
   const double psi_dot = std::copysign(std::hypot(imu.w_S.y(), imu.w_S.z()), imu.w_S.z());
-  in.phi_ss = std::atan(-X(ix::v_x) * psi_dot / m.g);  // tan(phi_ss) = -v psi_dot / g (phi > 0 leans right)
+  // docs/danger.md, "Indicators": the steady-turn lean of a machine on round tyres at the lateral
+  // acceleration a = -v_x psi_dot (phi > 0 leans right), rolling about its crown line:
+  // phi_ss = atan(a / g) + asin(a r_c / ((h_m - r_c) sqrt(g^2 + a^2))); r_c = 0: tan(phi_ss) = a / g.
+  const double a = -X(ix::v_x) * psi_dot;
+  in.phi_ss = std::atan(a / m.g) + std::asin(std::clamp(a * m.crown_ss / ((m.h_m - m.crown_ss) * std::hypot(m.g, a)), -1.0, 1.0));
   // Complementary lean: the gyro's roll rate, pulled towards the steady-turn lean with the time
   // constant lean_filter_tau (explicit Euler at the sample period): phi_c' = w_x + (phi_ss - phi_c) / tau.
   dd.phi_c += m.dt * (imu.w_S.x() + (in.phi_ss - dd.phi_c) / t.lean_filter_tau);
@@ -149,7 +153,12 @@ void warnings(const DangerModel& m, DangerData& dd) {
 
 DangerModel::DangerModel(const VehicleParams& p, const DangerThresholds& thr_, double sample_rate_hz)
     : model(p, ModelConfig{}), wheel{{p.front_wheel, p.rear_wheel}}, thr(thr_), dt(1.0 / sample_rate_hz),
-      wheelbase(p.l_f + p.l_r), g(p.g) {}
+      wheelbase(p.l_f + p.l_r), g(p.g),
+      // The contact line's lateral offset at the CoM's station: the crowns interpolated by the CoM's
+      // position between the wheels, i.e. weighted by the static loads (docs/danger.md, "Indicators").
+      crown_ss((model.loads.F_fz * p.front_wheel.crown_radius + model.loads.F_rz * p.rear_wheel.crown_radius) /
+               (model.loads.F_fz + model.loads.F_rz)),
+      h_m(model.loads.h_m) {}
 
 DangerData::DangerData(const DangerModel& m) { reset(m); }
 

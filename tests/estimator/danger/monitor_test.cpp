@@ -192,6 +192,47 @@ BOOST_AUTO_TEST_CASE(roll_indicators_by_hand) {
   BOOST_TEST(!dd.ind.diverging);
 }
 
+BOOST_AUTO_TEST_CASE(steady_turn_lean_of_round_tyres_by_hand) {
+  // docs/danger.md, "Indicators": phi_ss = atan(a / g) + asin(a r_c / ((h_m - r_c) sqrt(g^2 + a^2)))
+  // at a = -v_x psi_dot, r_c the crowns weighted by the static loads (the realistic plant's 0.06 /
+  // 0.09 m). The same fixed state as roll_indicators_by_hand: v_x 20 m/s, a left turn at 0.3 rad/s
+  // (a = -6 m/s^2, 0.61 g).
+  const VehicleParams& p = test::gsxr1000_round();
+  const DangerModel m(p, DangerThresholds{}, kRate);
+  const StaticLoads& s = m.model.loads;
+  const double r_c = (s.F_fz * 0.06 + s.F_rz * 0.09) / (s.F_fz + s.F_rz);
+  BOOST_TEST(p.front_wheel.crown_radius == 0.06);
+  BOOST_TEST(p.rear_wheel.crown_radius == 0.09);
+  BOOST_TEST(m.crown_ss == r_c, boost::test_tools::tolerance(1e-15));
+  BOOST_TEST(m.h_m == s.h_m);
+  DangerData dd(m);
+  State X = straight(20.0);
+  X(ix::phi) = -0.8;
+  ImuSample imu;
+  imu.w_S.y() = 0.3 * std::sin(-0.8);
+  imu.w_S.z() = 0.3 * std::cos(-0.8);
+  danger_step(m, dd, X, imu);
+  const double a = -20.0 * 0.3;
+  const double thin = std::atan(a / p.g);
+  const double phi_ss = thin + std::asin(a * r_c / ((s.h_m - r_c) * std::hypot(p.g, a)));
+  BOOST_TEST(std::abs(dd.ind.phi_ss - phi_ss) < kTol);
+  // More lean than the thin disc's, to the same side (the contact line moves inwards by
+  // r_c sin(phi)), and between what equal crowns of 0.06 m and of 0.09 m would give (the weighted
+  // crown lies between the two): 4.73 deg here, within 3.67..5.87 deg.
+  const auto extra = [&](double r) { return -std::asin(a * r / ((s.h_m - r) * std::hypot(p.g, a))); };
+  BOOST_TEST_MESSAGE("round-tyre phi_ss " << dd.ind.phi_ss / units::kDeg << " deg, thin disc " << thin / units::kDeg
+                                          << " deg, r_c " << r_c << " m, h_m " << s.h_m << " m");
+  BOOST_TEST(dd.ind.phi_ss < thin);
+  BOOST_TEST(thin - dd.ind.phi_ss > extra(0.06));
+  BOOST_TEST(thin - dd.ind.phi_ss < extra(0.09));
+  // The thin disc (crowns 0) is the old indicator bit for bit.
+  const DangerModel m0(test::gsxr1000(), DangerThresholds{}, kRate);
+  DangerData d0(m0);
+  danger_step(m0, d0, X, imu);
+  BOOST_TEST(m0.crown_ss == 0.0);
+  BOOST_TEST(d0.ind.phi_ss == std::atan(-X(ix::v_x) * std::copysign(std::hypot(imu.w_S.y(), imu.w_S.z()), imu.w_S.z()) / p.g));
+}
+
 BOOST_AUTO_TEST_CASE(imu_lean_replaces_a_lost_estimate) {
   // A steady left turn at 20 m/s, 0.3 rad/s, measured by the gyros; the estimate says upright (an
   // observer that lost the lean). After 3 s = 6 tau the IMU lean is the steady-turn lean within

@@ -45,6 +45,9 @@ struct DangerModel {
   double dt = 0.005;             ///< [s] sample period
   double wheelbase = 0.0;        ///< [m] l_f + l_r
   double g = 9.81;               ///< [m/s^2]
+  /// [m] crown radius of the steady-turn lean phi_ss (docs/danger.md, "Indicators"): the wheels'
+  /// crown radii weighted by the static loads (0: thin disc), and the CoM height h_m [m] it rolls about
+  double crown_ss = 0.0, h_m = 0.0;
 
   DangerModel(const VehicleParams& p, const DangerThresholds& thr, double sample_rate_hz);
 };
@@ -62,7 +65,7 @@ struct DangerIndicators {
   bool lean_from_imu = false;            ///< |phi_hat - phi_imu| > lean_disagree: phi is phi_imu
   double phi = 0.0;                      ///< [rad] lean of the indicators: the estimate's, or phi_imu when they disagree
   double phi_dot = 0.0;                  ///< [rad/s] lean rate: the IMU's w_x
-  double phi_ss = 0.0;                   ///< [rad] steady-turn lean atan(-v_x psi_dot / g), psi_dot from the gyros
+  double phi_ss = 0.0;                   ///< [rad] steady-turn lean of round tyres at a = -v_x psi_dot, psi_dot from the gyros
   double roll_imbalance = 0.0;           ///< [rad] (phi - phi_ss) sgn(phi_dot)
   double time_to_impact = 1e9;           ///< [s] (impact_roll - phi sgn(phi_dot)) / |phi_dot| (1e9 when still)
   bool rolling = false;                  ///< roll rate beyond its threshold, impact lean within the horizon
