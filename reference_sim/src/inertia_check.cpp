@@ -16,6 +16,12 @@ std::string tensor_text(const Eigen::Matrix3d& I) {
   return os.str();
 }
 
+/// "vehicle 'name' from file" (or "(unnamed)", without the file when it has none), for the messages.
+std::string vehicle_label(const VehicleParams& p) {
+  return "vehicle '" + (p.name.empty() ? std::string("(unnamed)") : p.name) + "'" +
+         (p.source_file.empty() ? std::string() : " from " + p.source_file);
+}
+
 }  // namespace
 
 std::string explain_inertia_defect(const Eigen::Matrix3d& I) {
@@ -49,19 +55,17 @@ void require_simbody_compatible(const VehicleParams& p) {
                           {"R_r", "rear wheel", &p.rear_wheel.body},
                           {"G_f", "front assembly", &p.front_assembly},
                           {"R_f", "front wheel", &p.front_wheel.body}};
-  const std::string vehicle = p.name.empty() ? std::string("(unnamed)") : p.name;
-  const std::string from = p.source_file.empty() ? std::string() : " from " + p.source_file;
   for (const Named& b : bodies) {
     if (!(b.body->mass > 0.0)) {
       std::ostringstream os;
-      os << "moto reference plant: vehicle '" << vehicle << "'" << from << ": body " << b.name << " ("
+      os << "moto reference plant: " << vehicle_label(p) << ": body " << b.name << " ("
          << b.what << ") has non-positive mass " << b.body->mass << " kg";
       throw std::runtime_error(os.str());
     }
     const std::string why = explain_inertia_defect(b.body->I_Bcm_B);
     if (!why.empty()) {
       std::ostringstream os;
-      os << "moto reference plant: vehicle '" << vehicle << "'" << from << ": body " << b.name << " ("
+      os << "moto reference plant: " << vehicle_label(p) << ": body " << b.name << " ("
          << b.what << ") has inertia " << tensor_text(b.body->I_Bcm_B)
          << " kg m^2 about its centre of mass, which is not a rigid-body inertia: " << why
          << ". Simbody only accepts physical inertias (docs/model.md sec. 16, docs/simbody.md); Table 1's wheels diag(0, J, 0) are "
@@ -70,9 +74,12 @@ void require_simbody_compatible(const VehicleParams& p) {
       throw std::runtime_error(os.str());
     }
   }
-  // Both plants build their wheels from the vehicle's radius alone: the matched plant's are thin discs
-  // and the realistic plant takes its toroidal crown from its own file, so a crown here would be
-  // silently dropped and the plant would no longer be the model it is compared with.
+}
+
+void require_no_vehicle_crown(const VehicleParams& p) {
+  // The realistic plant builds its toroidal tyres from its own file (front_tyre / rear_tyre.crown_radius,
+  // docs/realistic_plant.md), so a crown on its Jourdain vehicle would be silently dropped and the plant
+  // would no longer be the vehicle it was given. The matched plant honours the key (docs/reference_sim.md).
   const struct {
     const char* key;
     double r_c;
@@ -80,9 +87,10 @@ void require_simbody_compatible(const VehicleParams& p) {
   for (const auto& c : crowns) {
     if (c.r_c != 0.0) {
       std::ostringstream os;
-      os << "moto reference plant: vehicle '" << vehicle << "'" << from << ": " << c.key << " = " << c.r_c
-         << " m, but the Simbody plants model thin-disc wheels (matched) or their own toroidal tyres from the realistic file "
-            "(docs/realistic_plant.md); only the Jourdain model reads this key (docs/model.md sec. 8.1): leave it out (0)";
+      os << "moto realistic plant: " << vehicle_label(p) << ": " << c.key << " = " << c.r_c
+         << " m, but the realistic plant takes its toroidal tyres from its own file (front_tyre.crown_radius, "
+            "rear_tyre.crown_radius; docs/realistic_plant.md); only the Jourdain model and the matched plant read this key "
+            "(docs/model.md sec. 8.1): leave it out (0)";
       throw std::runtime_error(os.str());
     }
   }

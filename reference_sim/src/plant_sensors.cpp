@@ -69,7 +69,7 @@ Eigen::VectorXd measure(const Plant& plant, const SimTK::State& s, const SensorS
     vy_dot = vd[iq::y];
   }
   const SimTK::MobilizedBody& rear = plant.matter().getMobilizedBody(plant.bodies().rear_body);
-  // G_r = [0, 0, h] in the rear-body frame (origin Gro = V, plant.hpp topology).
+  // G_r = [0, 0, h] in the rear-body frame (origin Gro = V upright; it rolls about K, plant.hpp topology).
   return detail::assemble_measurement(set, rear, s, SimTK::Vec3(0, 0, plant.params().h), plant.params().g, X,
                                       vx_dot, vy_dot);
 }

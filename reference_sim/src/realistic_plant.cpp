@@ -178,6 +178,7 @@ struct RealisticPlant::Impl {
 
 RealisticPlant::RealisticPlant(const RealisticParams& p, const RealisticConfig& cfg) {
   require_simbody_compatible(p.vehicle);
+  require_no_vehicle_crown(p.vehicle);  // its crowns are those of its own file
   check_config(cfg);
   impl_ = std::make_unique<Impl>(p, cfg);
 }

@@ -32,15 +32,25 @@ ContactSample TyreForceElement::evaluate_one(const State& s, int k, const Vec4& 
   const Vec3 z(0, 0, 1);  // ground up
 
   ContactSample c;
-  // Contact point `exact` (docs/model.md sec. 8): lowest point of a thin disc, centre C (wheel
-  // body origin), axle k_w (body y), in the contact frame t, n, z.
+  // Contact point `exact` (docs/model.md sec. 8.1): lowest point of the wheel, centre C (wheel body
+  // origin), axle k_w (body y), in the contact frame t, n, z. Thin disc: P = C - R d, lever R. Toroidal
+  // tyre of crown radius r_c: P = C - (R - r_c) d - r_c z on the crown, lever R_P = (R - r_c) + r_c
+  // cos(gamma) (|d_raw| = cos(gamma)), the slip's rolling radius at the wheel's material point at P.
   detail::contact_frame(s, w_body, c);
   const Vec3& C = w_body.getBodyOriginLocation(s);
   const double kz = SimTK::dot(z, c.k_w_O);
   const Vec3 d_raw = z - kz * c.k_w_O;
-  const Vec3 d = d_raw / d_raw.norm();
-  c.p_OP_O = C - w.radius * d;
-  detail::contact_slips(s, w_body, carrier(k), w.radius, cfg_.v_min, c);
+  const double cos_gamma = d_raw.norm();
+  const Vec3 d = d_raw / cos_gamma;
+  const double r_c = w.crown_radius;
+  if (r_c == 0.0) {
+    c.p_OP_O = C - w.radius * d;
+    c.R_P = w.radius;
+  } else {
+    c.p_OP_O = C - (w.radius - r_c) * d - r_c * z;
+    c.R_P = (w.radius - r_c) + r_c * cos_gamma;
+  }
+  detail::contact_slips(s, w_body, carrier(k), c.R_P, cfg_.v_min, c);
   c.gamma = -std::asin(kz);
   // eq. (10) static load, then the shared steady-state law (tyre.hpp).
   c.Fz = k == kFrontTyre ? loads_->F_fz : loads_->F_rz;
@@ -50,7 +60,7 @@ ContactSample TyreForceElement::evaluate_one(const State& s, int k, const Vec4& 
   c.Fy_ss = ss.Fy;
   detail::relax(w, F, k, c);
   c.F_O = c.Fx * c.t_O + c.Fy * c.n_O + c.Fz * z;
-  // Rolling resistance: a moment about the axle, lever R (docs/model.md sec. 8.6), the model's law.
+  // Rolling resistance: a moment about the axle, lever R (not R_P; docs/model.md sec. 8.6), the model's law.
   c.M_roll = -w.rolling_resistance * c.Fz * w.radius * std::tanh(c.Omega * w.radius / w.rolling_sign_speed);
   return c;
 }

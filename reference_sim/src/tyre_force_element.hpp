@@ -1,5 +1,5 @@
 // Tyre force element of the matched plant (docs/model.md sec. 8, profile `corrected`, contact
-// `exact`), private to reference_sim: thin-disc contact point, eq. (10) normal loads, the shared
+// `exact`), private to reference_sim: thin-disc or crown contact point, eq. (10) normal loads, the shared
 // slips, relaxation and Z states of RelaxedTyreElement (relaxed_tyre_element.hpp). Reported as
 // ContactSample (moto/simbody/tyre_force_element.hpp).
 #pragma once
@@ -14,8 +14,9 @@
 
 namespace moto::sim {
 
-/// Thin disc on a rigid road: contact point at the disc's lowest point, normal loads fixed at
-/// the eq. (10) values of `loads`, forces applied at the wheel's material point at P.
+/// Rigid thin disc or torus (WheelParams::crown_radius, docs/model.md sec. 8.1) on a rigid road:
+/// contact point at the wheel's lowest point, slips with its lever R_P, normal loads fixed at the
+/// eq. (10) values of `loads`, forces applied at the wheel's material point at P.
 class TyreForceElement : public detail::RelaxedTyreElement {
  public:
   /// `forces` and `matter` must outlive the element (they are members of the Plant's system).

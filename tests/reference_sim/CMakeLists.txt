@@ -16,6 +16,8 @@ moto_add_sim_test(plant_equilibrium_test)
 moto_add_sim_test(plant_mass_matrix_test)
 moto_add_sim_test(plant_energy_test)
 moto_add_sim_test(simulator_test)
+# Round (toroidal) tyres on the matched plant; r_c = 0 bit for bit the thin-disc plant.
+moto_add_sim_test(plant_crown_test)
 
 # Realistic plant.
 function(moto_add_realistic_test name)

@@ -37,6 +37,35 @@ BOOST_AUTO_TEST_CASE(rolling_resistance_on) {
   BOOST_TEST(r_off.tyre_rates.error + r_off.v_dot.error > 10 * r_off.bound);
 }
 
+// Same with round tyres (docs/model.md sec. 3, 8.1; the realistic plant's crowns, 0.06 m front and 0.09 m
+// rear), same norms and the same bound: both sides compute the same exact quantities in double by
+// different algorithms (crosscheck.cpp); the crown adds a few products per contact point and the
+// roll line's offset, which changes neither the round-off nor cond(M) by orders of magnitude.
+BOOST_AUTO_TEST_CASE(round_tyres) {
+  const moto::VehicleParams& p = moto::test::gsxr1000_round();
+  const moto::sim::CrosscheckResult r = moto::sim::crosscheck_instant(p, 200, 20241012);
+  BOOST_TEST_MESSAGE(r.summary());
+  BOOST_TEST(r.passed());
+  // Not vacuous: the thin-disc model against the round-tyre plant fails by orders of magnitude, and
+  // so does a 1e-6 relative change of the rear crown on the plant side (1e-7 m of roll line and
+  // contact point; the front crown only moves the front contact).
+  const moto::ModelConfig cfg;
+  const auto r_thin = moto::sim::crosscheck_instant(moto::test::gsxr1000(), p, 20, 11, cfg);
+  BOOST_TEST(r_thin.v_dot.error > 1e3 * r_thin.bound);
+  moto::VehicleParams q = p;
+  q.rear_wheel.crown_radius *= 1.0 + 1e-6;
+  const auto r_cr = moto::sim::crosscheck_instant(p, q, 20, 11, cfg);
+  BOOST_TEST(r_cr.v_dot.error + r_cr.mass_matrix.error > 10 * r_cr.bound);
+  q = p;
+  q.front_wheel.crown_radius *= 1.0 + 1e-6;
+  const auto r_cf = moto::sim::crosscheck_instant(p, q, 20, 11, cfg);
+  BOOST_TEST(r_cf.v_dot.error + r_cf.tyre_rates.error > 10 * r_cf.bound);
+  BOOST_TEST_MESSAGE("thin-disc model against the round-tyre plant: v_dot " << r_thin.v_dot.error << ", rates "
+                     << r_thin.tyre_rates.error << "; 1e-6 relative change of r_c,r: M " << r_cr.mass_matrix.error
+                     << ", v_dot " << r_cr.v_dot.error << ", rates " << r_cr.tyre_rates.error << "; of r_c,f: v_dot "
+                     << r_cf.v_dot.error << ", rates " << r_cf.tyre_rates.error);
+}
+
 // Same with the `linear` tyre law and combined slip off: the comparison must not depend on MF-MC.
 BOOST_AUTO_TEST_CASE(linear_law_no_combined_slip) {
   const moto::VehicleParams p = moto::test::gsxr1000();

@@ -59,17 +59,34 @@ BOOST_AUTO_TEST_CASE(default_data_set_accepted) {
   BOOST_CHECK_NO_THROW(moto::sim::Plant{moto::test::gsxr1000()});
 }
 
-// A crown radius is the Jourdain model's alone: a plant that dropped it silently would no longer be the
-// model's twin, so each wheel's key is refused by name, in one line.
-BOOST_AUTO_TEST_CASE(crown_radius_refused_naming_the_wheel) {
+// The matched plant honours a crown radius (docs/reference_sim.md, "Round tyres") and refuses one
+// outside [0, R) naming the key. The realistic plant takes its tyres from its own file: a crown on its
+// vehicle would be silently dropped, so each wheel's key is refused by name, in one line.
+BOOST_AUTO_TEST_CASE(crown_radius_matched_honours_realistic_refuses_naming_the_wheel) {
+  BOOST_CHECK_NO_THROW(moto::sim::Plant{moto::test::gsxr1000_round()});
   for (const bool front : {true, false}) {
     moto::VehicleParams p = moto::test::gsxr1000();
     (front ? p.front_wheel : p.rear_wheel).crown_radius = 0.06;
-    const std::string msg = message_of(p);
+    std::string msg;
+    try {
+      moto::sim::require_no_vehicle_crown(p);
+    } catch (const std::runtime_error& e) {
+      msg = e.what();
+    }
     BOOST_TEST_MESSAGE("message: " << msg);
     BOOST_TEST(contains(msg, front ? "front_wheel.crown_radius = 0.06 m" : "rear_wheel.crown_radius = 0.06 m"));
+    BOOST_TEST(contains(msg, "realistic plant"));
     BOOST_TEST(msg.find('\n') == std::string::npos);
+    (front ? p.front_wheel : p.rear_wheel).crown_radius = 0.3;  // not below the wheel's radius
+    try {
+      moto::sim::Plant plant(p);
+      BOOST_FAIL("crown radius 0.3 m accepted");
+    } catch (const std::invalid_argument& e) {
+      BOOST_TEST_MESSAGE("message: " << e.what());
+      BOOST_TEST(contains(e.what(), front ? "front_wheel.crown_radius = 0.3 m" : "rear_wheel.crown_radius = 0.3 m"));
+    }
   }
+  BOOST_CHECK_NO_THROW(moto::sim::require_no_vehicle_crown(moto::test::gsxr1000()));
 }
 
 BOOST_AUTO_TEST_CASE(unsupported_profiles_refused) {

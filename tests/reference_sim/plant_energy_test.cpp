@@ -2,7 +2,9 @@
 // (tyre forces at the contact points' material velocities on the wheels, the rolling-resistance
 // moments times the wheels' angular velocities about their axles, drag at G_r, the three joint
 // torques times their relative rates). Ideal joints and the massless carriage do no work. On the
-// data set (f_r = 0) and with f_r = 0.015 (docs/model.md sec. 8.6, rolling resistance).
+// data set (f_r = 0), with f_r = 0.015 (docs/model.md sec. 8.6, rolling resistance) and with round tyres
+// (crowns 0.06 / 0.09 m, docs/model.md sec. 3, 8.1: the forces at the crown contact point, the rear body
+// rolling about the rear crown line).
 // The left side is built from Simbody's body accelerations, independently of the force elements'
 // bookkeeping, so this checks where and how the forces are applied.
 #define BOOST_TEST_MODULE plant_energy_test
@@ -21,9 +23,12 @@
 
 namespace ix = moto::ix;
 
-BOOST_DATA_TEST_CASE(power_balance_at_random_states, boost::unit_test::data::make({false, true}), rolling) {
+BOOST_DATA_TEST_CASE(power_balance_at_random_states, boost::unit_test::data::make({0, 1, 2}), vehicle) {
   constexpr double kEps = std::numeric_limits<double>::epsilon();
-  const moto::VehicleParams& p = rolling ? moto::test::gsxr1000_rolling() : moto::test::gsxr1000();
+  const bool rolling = vehicle == 1;
+  const moto::VehicleParams& p = vehicle == 0   ? moto::test::gsxr1000()
+                                 : vehicle == 1 ? moto::test::gsxr1000_rolling()
+                                                : moto::test::gsxr1000_round();
   const moto::sim::Plant plant(p);
   const SimTK::SimbodyMatterSubsystem& matter = plant.matter();
   const moto::sim::PlantBodies& B = plant.bodies();
@@ -93,7 +98,7 @@ BOOST_DATA_TEST_CASE(power_balance_at_random_states, boost::unit_test::data::mak
                                                   << dE - P << " > bound " << bound);
     worst_ratio = std::max(worst_ratio, std::abs(dE - P) / bound);
     // Negative control: forces applied at the carrier's material point would miss the slip power
-    // F_x (Omega R - V_cx) of each tyre, which is far above the bound for these slips.
+    // F_x (Omega R_P - V_cx) of each tyre, which is far above the bound for these slips.
     BOOST_TEST(std::abs(dE - P_wrong) > 10 * bound);
     // With f_r on, the moments do work far above the bound (f_r F_z |Omega R| ~ 1e2..1e3 W): leaving them
     // out (the former contact-force convention dissipates only through the slip) would fail the balance.

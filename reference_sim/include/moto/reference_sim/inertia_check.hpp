@@ -16,8 +16,13 @@ std::string explain_inertia_defect(const Eigen::Matrix3d& I_Bcm_B);
 
 /// Throws std::runtime_error naming the first offending body (G_r, R_r, G_f, R_f), its tensor, the
 /// violated condition and the remedy (thin-disc wheels diag(J/2, J, J/2), docs/model.md sec. 16), or a
-/// non-positive mass, or a non-zero crown_radius (the plants' wheels are thin discs or the realistic
-/// file's own tyres). Called by both plants' constructors before Simbody sees the data.
+/// non-positive mass. Called by both plants' constructors before Simbody sees the data.
 void require_simbody_compatible(const VehicleParams& p);
+
+/// Throws std::runtime_error, one line naming the vehicle, its file, the key (front_wheel. or
+/// rear_wheel.crown_radius) and its value, when a wheel of p has a non-zero crown radius: the
+/// realistic plant's tyres come from its own file (docs/realistic_plant.md) and would silently drop
+/// it. Called by the realistic plant's constructor; the matched plant honours crowns.
+void require_no_vehicle_crown(const VehicleParams& p);
 
 }  // namespace moto::sim

@@ -3,7 +3,8 @@
 //
 // Topology (docs/model.md sec. 1, Table 0):
 //   Ground -Planar(psi, x, y)-> V (massless carriage, origin on the ground below G_r)
-//          -Pin(phi about x_V)-> G_r (rear body; frame = V rolled by R1(phi), CoM [0, 0, h])
+//          -Pin(phi about x_V through K = [0, 0, r_c,r], the rear crown line; K = V for thin discs)-> G_r
+//               (rear body; frame = V rolled by R1(phi) about that line, CoM [0, 0, h]; docs/model.md sec. 3)
 //               -Pin(theta_r about y)-> R_r at [-l_r, 0, R_r]
 //               -Pin(delta about the steering axis)-> G_f, joint frame at R2(eps)[a, 0, 0] with
 //                    orientation R2(eps); G_f frame = R2(eps) R3(delta); CoM [e, 0, f]
@@ -35,7 +36,8 @@ namespace moto::sim {
 
 class Plant {
  public:
-  /// Builds the Simbody system. Throws std::runtime_error (before Simbody sees the data) when an
+  /// Builds the Simbody system; the wheels' crown radii are honoured (docs/model.md sec. 3, 8.1; 0: thin
+  /// discs). Throws std::runtime_error (before Simbody sees the data) when an
   /// inertia is not a rigid-body inertia (the `paper` data set, docs/model.md sec. 16), and std::invalid_argument
   /// when cfg asks for something the plant does not model (profile `paper` or contact `paper`).
   /// cfg.tyre_law, cfg.combined_slip, cfg.v_min and cfg.brake_sign_speed are honoured;

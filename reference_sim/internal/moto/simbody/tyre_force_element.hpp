@@ -20,14 +20,16 @@ struct PlantStaticLoads {
 
 /// Contact kinematics and forces of one tyre at one state, ground axes (docs/model.md sec. 8.1-8.5).
 struct ContactSample {
-  SimTK::Vec3 p_OP_O;     ///< [m] contact point P = C - R d, from O in O (docs/model.md sec. 8, contact point)
+  SimTK::Vec3 p_OP_O;     ///< [m] contact point P = C - R d (thin disc) or C - (R - r_c) d - r_c z (crown radius
+                          ///< r_c > 0), from O in O (docs/model.md sec. 8.1)
+  double R_P = 0;         ///< [m] lever of P about the axle, the slip's rolling radius: R, or (R - r_c) + r_c cos(gamma)
   SimTK::Vec3 k_w_O;      ///< [-] wheel axle unit vector, in O (points left when upright)
   SimTK::Vec3 t_O, n_O;   ///< [-] contact frame in O: t = unit(k_w x z) forward, n = z x t left (docs/model.md sec. 8)
   SimTK::Vec3 V_c_O;      ///< [m/s] velocity of P as a point fixed in the wheel's carrier, in O (docs/model.md sec. 8)
   double V_cx = 0, V_cy = 0;  ///< [m/s] V_c.t, V_c.n
   double Omega = 0;       ///< [rad/s] wheel spin relative to its carrier
   double V_ref = 0;       ///< [m/s] max(|V_cx|, v_min)
-  double kappa = 0;       ///< [-] (Omega R - V_cx)/V_ref
+  double kappa = 0;       ///< [-] (Omega R_P - V_cx)/V_ref
   double beta = 0;        ///< [rad] -V_cy/V_ref
   double gamma = 0;       ///< [rad] -asin(k_w.z)
   double Fz = 0;          ///< [N] static vertical load, eq. (10)
