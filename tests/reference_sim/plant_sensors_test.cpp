@@ -5,6 +5,7 @@
 //      realistic vs matched IMU on the 100 km/h lane change, default data and the stiff-tyre
 //      convergence configuration of realistic_simulator_lane_change_test.cpp.
 #define BOOST_TEST_MODULE plant_sensors_test
+#include <boost/test/data/test_case.hpp>
 #include <boost/test/unit_test.hpp>
 
 #include <chrono>
@@ -73,9 +74,11 @@ const moto::rider::Scenario& lane_change() {
 // scale a_ref = g + max over the case's |v_dot| entries x (1 m + |p_VS|) (angular entries times a
 // lever arm). Rate and copy channels involve no dynamics: the two sides form R_OS^T w from the same
 // angles with a few 3x3 products, each with relative round-off <= 3 eps, so 16 eps x (sum of the
-// rates' magnitudes + the channel's magnitude) bounds them.
-BOOST_AUTO_TEST_CASE(matched_plant_measurements_equal_jourdain_output_map) {
-  const moto::VehicleParams& p = moto::test::gsxr1000();
+// rates' magnitudes + the channel's magnitude) bounds them. Thin discs and round tyres (crowns 0.06 /
+// 0.09 m: the IMU, a rear-body point, rolls about the rear crown line on both sides, docs/model.md sec. 3).
+BOOST_DATA_TEST_CASE(matched_plant_measurements_equal_jourdain_output_map, boost::unit_test::data::make({false, true}),
+                     round) {
+  const moto::VehicleParams& p = round ? moto::test::gsxr1000_round() : moto::test::gsxr1000();
   const moto::ModelConfig cfg;
   const moto::sim::Plant plant(p, cfg);
   const moto::SensorSet set = full_set();
