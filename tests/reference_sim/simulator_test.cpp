@@ -119,7 +119,9 @@ BOOST_AUTO_TEST_CASE(options) {
 
 // Trajectory cross-check: a 5 N m steering pulse at 80 km/h, 1 s, inputs held at 100 Hz, the
 // Simbody plant (RK-Merson, and CPodes) against moto::simulate (Dormand-Prince on the Jourdain
-// model). The instantaneous models agree to 1e-13 (crosscheck_test), so the trajectories
+// model), thin discs and round tyres (crowns 0.06 / 0.09 m: the roll about the rear crown line
+// changes the roll dynamics at first order in phi). The instantaneous models agree to 1e-13
+// (crosscheck_test, both vehicles), so the trajectories
 // differ by the integrators' global errors only: local tolerances 1e-11 accumulated over <= 1e4
 // steps give <= 1e-7 relative, and the bound keeps a factor 10 over that estimate; each state is compared relative to its own amplitude over the run (floors
 // 1e-6 rad, 1e-6 m/s, 1e-3 N for states the pulse leaves near zero), bound 1e-6.
@@ -129,41 +131,51 @@ BOOST_AUTO_TEST_CASE(trajectory_matches_jourdain_simulator) {
   jo.sample_dt = 0.01;
   jo.rel_tol = 1e-11;
   jo.abs_tol = 1e-11;
-  const moto::Input u_star = eq.u;
-  const moto::Trajectory tj =
-      moto::simulate(p, cfg, Z0(), [&](double t, const moto::FullState&) { return pulse(t, u_star); }, jo);
-  BOOST_REQUIRE_MESSAGE(tj.status == moto::SimStatus::completed, tj.message);
-  BOOST_REQUIRE_EQUAL(tj.Z.size(), 101u);
+  const moto::Input u_star = eq.u;  // upright the crown changes nothing: the same equilibrium
+  double phi_end[2] = {0.0, 0.0};
+  for (const bool round : {false, true}) {
+    const moto::VehicleParams& pv = round ? moto::test::gsxr1000_round() : p;
+    const moto::sim::Plant plant_v(pv, cfg);
+    const moto::Trajectory tj =
+        moto::simulate(pv, cfg, Z0(), [&](double t, const moto::FullState&) { return pulse(t, u_star); }, jo);
+    BOOST_REQUIRE_MESSAGE(tj.status == moto::SimStatus::completed, tj.message);
+    BOOST_REQUIRE_EQUAL(tj.Z.size(), 101u);
+    phi_end[round] = tj.Z.back()[ix::phi];
 
-  for (moto::sim::IntegratorKind kind : {moto::sim::IntegratorKind::runge_kutta_merson, moto::sim::IntegratorKind::cpodes}) {
-    moto::sim::SimulatorOptions opt;
-    opt.integrator = kind;
-    opt.accuracy = 1e-11;
-    moto::sim::Simulator sim(plant, opt);
-    sim.initialize(Z0(), u_star);
-    const auto out =
-        sim.run(1.0, [&](double t, const moto::FullState&, const moto::Input&) { return pulse(t, u_star); });
-    BOOST_REQUIRE_EQUAL(out.size(), tj.Z.size());
-    double worst = 0.0;
-    int wi = -1;
-    std::size_t wk = 0;
-    // Each state is measured against its own amplitude over the run (plus the floor).
-    moto::FullState amp = moto::FullState::Zero();
-    for (const auto& Z : tj.Z) amp = amp.cwiseMax(Z.cwiseAbs());
-    for (std::size_t k = 0; k < out.size(); ++k) {
-      for (int i = 0; i < moto::ifull::n; ++i) {
-        const double floor = (i >= ix::F_fx && i < ix::n) ? 1e-3 : 1e-6;
-        const double scale = amp[i] + floor;
-        const double e = std::abs(out[k].X[i] - tj.Z[k][i]) / scale;
-        if (e > worst) { worst = e; wi = i; wk = k; }
+    for (moto::sim::IntegratorKind kind : {moto::sim::IntegratorKind::runge_kutta_merson, moto::sim::IntegratorKind::cpodes}) {
+      moto::sim::SimulatorOptions opt;
+      opt.integrator = kind;
+      opt.accuracy = 1e-11;
+      moto::sim::Simulator sim(plant_v, opt);
+      sim.initialize(Z0(), u_star);
+      const auto out =
+          sim.run(1.0, [&](double t, const moto::FullState&, const moto::Input&) { return pulse(t, u_star); });
+      BOOST_REQUIRE_EQUAL(out.size(), tj.Z.size());
+      double worst = 0.0;
+      int wi = -1;
+      std::size_t wk = 0;
+      // Each state is measured against its own amplitude over the run (plus the floor).
+      moto::FullState amp = moto::FullState::Zero();
+      for (const auto& Z : tj.Z) amp = amp.cwiseMax(Z.cwiseAbs());
+      for (std::size_t k = 0; k < out.size(); ++k) {
+        for (int i = 0; i < moto::ifull::n; ++i) {
+          const double floor = (i >= ix::F_fx && i < ix::n) ? 1e-3 : 1e-6;
+          const double scale = amp[i] + floor;
+          const double e = std::abs(out[k].X[i] - tj.Z[k][i]) / scale;
+          if (e > worst) { worst = e; wi = i; wk = k; }
+        }
       }
+      BOOST_TEST_MESSAGE((round ? "round tyres, " : "thin discs, ") << "worst at sample " << wk << " state " << wi << ": "
+                                                                    << out[wk].X[wi] << " vs " << tj.Z[wk][wi]);
+      BOOST_TEST_MESSAGE(moto::sim::to_string(kind) << ": worst scaled trajectory difference " << worst << ", "
+                                                    << sim.stats().steps_taken << " steps");
+      BOOST_TEST(worst <= 1e-6);
+      BOOST_TEST(std::abs(tj.Z.back()[ix::phi]) > 1e-4);  // the pulse did something
     }
-    BOOST_TEST_MESSAGE("worst at sample " << wk << " state " << wi << ": " << out[wk].X[wi] << " vs " << tj.Z[wk][wi]);
-    BOOST_TEST_MESSAGE(moto::sim::to_string(kind) << ": worst scaled trajectory difference " << worst << ", "
-                                                  << sim.stats().steps_taken << " steps");
-    BOOST_TEST(worst <= 1e-6);
-    BOOST_TEST(std::abs(tj.Z.back()[ix::phi]) > 1e-4);  // the pulse did something
   }
+  // Not vacuous for the crowns: the two vehicles' roll angles at 1 s differ far beyond the bound.
+  BOOST_TEST_MESSAGE("phi(1 s): thin discs " << phi_end[0] << " rad, round tyres " << phi_end[1] << " rad");
+  BOOST_TEST(std::abs(phi_end[1] - phi_end[0]) > 1e-3 * std::abs(phi_end[0]));
 }
 
 // A run without rider followed by one with a rider picks up the control grid at the current time,
