@@ -1,5 +1,5 @@
 // fingerprint() of plant_crown_test.cpp on the thin-disc plant of commit 28efd0f (before round tyres),
-// printed with %a (g++ 12, x86-64, Debian's Simbody 3.7). 4 x 46 instantaneous values, then 16 + 2 of the run.
+// printed with %a (g++ 12, x86-64, Debian's Simbody 3.7). 4 x 38 instantaneous values, then 16 + 2 of the run.
 -0x1.a2d21d606078p-6, 0x1.006191f07f2c8p-2, 0x1.541a04b4a268p+1, -0x1.5665df5df7522p+2,
 0x1.322f416a8dbcp+4, 0x1.1816cca6037aep+3, 0x1.bc6da5e637c1p+4, -0x1.d524d6b40e6a9p+6,
 -0x1.77186566af72bp+10, -0x1.ef2f632ac49dfp+9, 0x1.9e8d0ace8959ep+17, -0x1.fa74391e0ac9cp+16,
