@@ -74,21 +74,38 @@ void BM_AugmentedScheduledStep(benchmark::State& st) {
 }
 BENCHMARK(BM_AugmentedScheduledStep);
 
+/// The time-varying observer on `aug`'s disturbances: the 80 km/h design (scheduled false) or the
+/// 11-point schedule 30..130 km/h, stepped at 80 km/h.
+void run_time_varying(benchmark::State& st, const moto::obs::Augmentation& aug, bool scheduled) {
+  std::vector<moto::obs::AugmentedDesign> ds;
+  for (double v = scheduled ? 30.0 : 80.0; v <= (scheduled ? 130.0 : 80.0); v += 10.0)
+    ds.push_back(moto::obs::design_augmented(inputs().p, base_design(moto::units::kph_to_mps(v)), aug));
+  moto::obs::AugmentedTimeVaryingObserver o(ds);
+  run_steps(st, o, ds[scheduled ? 5 : 0]);  // 80 km/h
+}
+
 /// BM_AugmentedTimeVaryingStep/0: AugmentedTimeVaryingObserver::update at the 80 km/h design (the
 /// Riccati recursion on 19 kept states, 8 outputs: ~7.9e4 flops, augmented_tv_observer.hpp);
 /// /1: its scheduled form, the suite's imu+aug with prior_std (11 points, interpolation every step).
+/// The fixed Qd: the file's [adaptation], if any, switched off.
 void BM_AugmentedTimeVaryingStep(benchmark::State& st) {
-  std::vector<moto::obs::AugmentedDesign> ds;
-  if (st.range(0) == 0) {
-    ds.push_back(design80());
-  } else {
-    for (double v = 30.0; v <= 130.0; v += 10.0)
-      ds.push_back(moto::obs::design_augmented(inputs().p, base_design(moto::units::kph_to_mps(v)), inputs().aug));
-  }
-  moto::obs::AugmentedTimeVaryingObserver o(ds);
-  run_steps(st, o, st.range(0) == 0 ? ds.front() : ds[5]);  // 80 km/h
+  moto::obs::Augmentation aug = inputs().aug;
+  aug.adaptation = {};
+  run_time_varying(st, aug, st.range(0) != 0);
 }
 BENCHMARK(BM_AugmentedTimeVaryingStep)->Arg(0)->Arg(1);
+
+/// BM_AugmentedAdaptiveStep/0, /1: the same with the adaptive process noise of imu_aug.toml's
+/// [adaptation] (docs/observer.md sec. 11.2: the NIS, its window sum, the scaled Qd); the ratio to
+/// BM_AugmentedTimeVaryingStep of the same run is docs/benchmarks.md's figure.
+void BM_AugmentedAdaptiveStep(benchmark::State& st) {
+  if (!inputs().aug.adaptation.on()) {
+    st.SkipWithError("data/augmentation/imu_aug.toml has no [adaptation]");
+    return;
+  }
+  run_time_varying(st, inputs().aug, st.range(0) != 0);
+}
+BENCHMARK(BM_AugmentedAdaptiveStep)->Arg(0)->Arg(1);
 
 /// BM_AugmentedDesign/0: design_augmented on a finished base design at 80 km/h (augmentation,
 /// detectability report, CARE, ZOH, DARE); requirement <= 20 ms. /1: with the base design.

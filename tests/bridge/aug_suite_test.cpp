@@ -114,17 +114,22 @@ suite::SuiteOptions realistic_options(const std::vector<std::string>& scenarios,
 }  // namespace
 
 namespace {
-/// imu_aug.toml without its prior_std lines (the steady gain, as before the time-varying runtime),
-/// written to `dir`; returns its path.
-std::string steady_imu_augmentation(const std::string& dir) {
+/// imu_aug.toml without its [adaptation] table (docs/observer.md sec. 11.2: the time-varying gain on
+/// the design's fixed Qd) and, unless keep_prior, without its prior_std lines (the steady gain, as
+/// before the time-varying runtime), written to `dir`; returns its path.
+std::string imu_augmentation_variant(const std::string& dir, bool keep_prior) {
   std::ifstream in(test::source_path("data/augmentation/imu_aug.toml"));
   fs::create_directories(dir);
-  const std::string path = (fs::path(dir) / "imu_aug_steady.toml").string();
+  const std::string path = (fs::path(dir) / (keep_prior ? "imu_aug_fixed_q.toml" : "imu_aug_steady.toml")).string();
   std::ofstream out(path);
-  for (std::string line; std::getline(in, line);)
-    if (line.rfind("prior_std", 0) != 0) out << line << "\n";
+  bool adaptation = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '[') adaptation = line.rfind("[adaptation]", 0) == 0;
+    if (!adaptation && (keep_prior || line.rfind("prior_std", 0) != 0)) out << line << "\n";
+  }
   return path;
 }
+std::string steady_imu_augmentation(const std::string& dir) { return imu_augmentation_variant(dir, false); }
 }  // namespace
 
 // The figures and bounds of this case (and of the 50 / 100 km/h case below) are the steady gain's

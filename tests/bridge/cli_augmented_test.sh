@@ -42,7 +42,8 @@ grep -q "final disturbance estimates: resistance_front .* accel_bias_y .* m/s^2"
 
 # The steady on-grid path end to end: imu_aug.toml without its prior_std lines (a scratch copy here)
 # designs a file with no prior, and estimate runs the steady discrete gain (no time-varying note).
-grep -v '^prior_std' "$src/data/augmentation/imu_aug.toml" > "$work/imu_aug_steady.toml"
+# ([adaptation], docs/observer.md sec. 11.2, needs prior_std: cut as well.)
+grep -v '^prior_std' "$src/data/augmentation/imu_aug.toml" | sed '/^\[adaptation\]/,$d' > "$work/imu_aug_steady.toml"
 "$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --weights "$src/data/weights/default.toml" \
   --augmentation "$work/imu_aug_steady.toml" --out "$work/aug_steady.json" > /dev/null
 "$moto" estimate --vehicle "$veh" --observer "$work/aug_steady.json" --log "$log" --out "$work/est_steady.csv" \
@@ -63,4 +64,14 @@ rc=0
   fail "refusal: $(cat "$work/err.txt")"
 [ ! -e "$work/refused.json" ] && [ ! -e "$work/refused.h" ] && [ ! -e "$work/refused_s.json" ] ||
   fail "a refused design wrote a file"
+# A malformed [adaptation] (floor outside (0, 1)) is refused: exit 2, one line naming file and key.
+sed '/^\[adaptation\]/,$d' "$src/data/augmentation/imu_aug.toml" > "$work/bad_adaptation.toml"
+printf '[adaptation]\nfloor = 2.0\nwindow = 1.0\nfall_time = 1.0\n' >> "$work/bad_adaptation.toml"
+rc=0
+"$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --augmentation "$work/bad_adaptation.toml" \
+  --out "$work/refused_a.json" 2> "$work/err_a.txt" || rc=$?
+[ "$rc" -eq 2 ] || fail "exit $rc for a bad [adaptation]"
+[ "$(wc -l < "$work/err_a.txt")" -eq 1 ] && grep -q "bad_adaptation.toml.*adaptation.floor" "$work/err_a.txt" ||
+  fail "adaptation refusal: $(cat "$work/err_a.txt")"
+[ ! -e "$work/refused_a.json" ] || fail "a refused design wrote a file"
 echo "cli_augmented_test: ok"

@@ -5,6 +5,8 @@
 
 #include <cmath>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -169,6 +171,7 @@ BOOST_AUTO_TEST_CASE(gains_json_without_the_time_varying_data_runs_the_steady_ga
   const nlohmann::json full = nlohmann::json::parse(io::augmented_gain_json(d));
   nlohmann::json old = full;
   for (auto& ds : old["augmentation"]["disturbances"]) ds.erase("prior_std");
+  old["augmentation"].erase("adaptation");  // needs prior_std (and is newer than the time-varying data)
   for (const char* k : {"Qd", "Rd", "P"}) old["discrete"].erase(k);
   old["observability"].erase("decoupled_states");
   const obs::AugmentedDesign r = io::parse_augmented_gain_json(old.dump(2), "old.json");
@@ -206,5 +209,83 @@ BOOST_AUTO_TEST_CASE(gains_json_without_the_time_varying_data_runs_the_steady_ga
     BOOST_TEST_MESSAGE("refusal: " << e.what());
     BOOST_TEST(contains(e.what(), "some.json"));
     BOOST_TEST(contains(e.what(), "augmentation.disturbances[1].prior_std"));
+  }
+}
+
+namespace {
+/// kGood with prior_std on both disturbances (the time-varying gain, which [adaptation] needs).
+std::string with_prior() {
+  return replace(replace(kGood, "process_weight = 10.0", "process_weight = 10.0\nprior_std = 30.0"), "time_constant = 100.0",
+                 "prior_std = 0.01");
+}
+const std::string kAdaptation = "\n[adaptation]\nfloor = 0.01\nwindow = 0.5\nfall_time = 2.0\n";
+}  // namespace
+
+// [adaptation] (the adaptive process noise, docs/observer.md sec. 11.2): read with prior_std, off
+// when absent; refused without prior_std, with a floor outside (0, 1), a window or fall time <= 0, a
+// key missing or unknown, each in one line naming the file and the key.
+BOOST_AUTO_TEST_CASE(adaptation_is_read_and_bad_values_are_refused) {
+  const obs::Augmentation a = io::load_augmentation_from_string(with_prior() + kAdaptation, "good.toml");
+  BOOST_TEST(a.adaptation.on());
+  BOOST_TEST(a.adaptation.floor == 0.01);
+  BOOST_TEST(a.adaptation.window == 0.5);
+  BOOST_TEST(a.adaptation.fall_time == 2.0);
+  BOOST_TEST(!io::load_augmentation_from_string(with_prior(), "good.toml").adaptation.on());
+  expect_refusal(kGood + kAdaptation, "adaptation.floor");  // no prior_std: the steady gain has no Q_k
+  for (const char* floor : {"floor = 1.0", "floor = 0.0", "floor = -0.1", "floor = \"low\""})
+    expect_refusal(replace(with_prior() + kAdaptation, "floor = 0.01", floor), "adaptation.floor");
+  expect_refusal(replace(with_prior() + kAdaptation, "window = 0.5", "window = 0.0"), "adaptation.window");
+  expect_refusal(replace(with_prior() + kAdaptation, "fall_time = 2.0", "fall_time = -1.0"), "adaptation.fall_time");
+  expect_refusal(replace(with_prior() + kAdaptation, "fall_time = 2.0\n", ""), "adaptation.fall_time");
+  expect_refusal(with_prior() + kAdaptation + "rise_time = 1.0\n", "adaptation.rise_time");
+}
+
+// The gains JSON carries the adaptation, so `moto estimate` runs the same filter from a file: the
+// runtime from the file steps bit for bit as the one from the design (estimate and s_k), on a stream
+// that moves s off 1 (so the adaptation ran); a file without the key (older, or the option off) runs
+// the fixed Qd, bit for bit as the design without the option; a malformed one is refused naming the key.
+BOOST_AUTO_TEST_CASE(gains_json_carries_the_adaptation) {
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  aug.adaptation = {0.01, 0.5, 1.0};
+  const obs::AugmentedDesign d = obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, 80 / 3.6), aug);
+  obs::AugmentedDesign off = d;
+  off.augmentation.adaptation = {};
+  const std::string text = io::augmented_gain_json(d);
+  const obs::AugmentedDesign r = io::parse_augmented_gain_json(text, "adaptive.json");
+  BOOST_TEST(r.augmentation.adaptation.floor == 0.01);
+  BOOST_TEST(r.augmentation.adaptation.window == 0.5);
+  BOOST_TEST(r.augmentation.adaptation.fall_time == 1.0);
+  nlohmann::json j = nlohmann::json::parse(text);
+  j["augmentation"].erase("adaptation");
+  const obs::AugmentedDesign r_off = io::parse_augmented_gain_json(j.dump(2), "fixed.json");
+  BOOST_TEST(!r_off.augmentation.adaptation.on());
+  obs::AugmentedTimeVaryingObserver ta({d}), tb({r}), fa({off}), fb({r_off});
+  for (obs::AugmentedTimeVaryingObserver* o : {&ta, &tb, &fa, &fb}) o->reset(d.base.X_star);
+  bool same = true, same_off = true;
+  double s_min = 1.0;
+  for (int k = 0; k < 400; ++k) {
+    Eigen::VectorXd y = d.base.y_star;
+    y(0) += 0.01 * std::sin(0.05 * k);  // a moving longitudinal specific force [m/s^2]
+    const obs::SensorSample smp{k * d.dt, d.base.u_star, y};
+    same = same && (ta.update(smp).array() == tb.update(smp).array()).all() && ta.noise_scale() == tb.noise_scale();
+    same_off = same_off && (fa.update(smp).array() == fb.update(smp).array()).all() && fb.noise_scale() == 1.0;
+    s_min = std::min(s_min, ta.noise_scale());
+  }
+  BOOST_TEST(same);
+  BOOST_TEST(same_off);
+  BOOST_TEST(s_min < 1.0);
+  for (const auto& [value, key] : std::vector<std::pair<double, std::string>>{{1.0, "floor"}, {0.0, "window"}, {-1.0, "fall_time"}}) {
+    nlohmann::json bad = nlohmann::json::parse(text);
+    bad["augmentation"]["adaptation"][key] = value;
+    try {
+      (void)io::parse_augmented_gain_json(bad.dump(2), "bad.json");
+      BOOST_ERROR("a bad adaptation." << key << " must be refused");
+    } catch (const InputError& e) {
+      BOOST_TEST_MESSAGE("refusal: " << e.what());
+      BOOST_TEST(contains(e.what(), "bad.json"));
+      BOOST_TEST(contains(e.what(), "augmentation.adaptation." + key));
+    }
   }
 }

@@ -219,6 +219,7 @@ EstimateSeries estimate_augmented(const VehicleParams& p, const GainFile& g, con
   const bool time_varying = on_grid && d.augmentation.has_prior();
   if (time_varying) {
     s.form_reason += ", time-varying (Riccati) gain from the file's prior_std";
+    if (d.augmentation.adaptation.on()) s.form_reason += ", adaptive process noise (docs/observer.md sec. 11.2)";
     obs::AugmentedTimeVaryingObserver o({d});
     step_over_log(o, p, log, s, held);
     s.disturbances = o.disturbances();

@@ -115,6 +115,8 @@ std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::strin
   d = augmented_text(in.designs.aug_imu) + ", IMU sensors with noise and bias";
   if (in.designs.aug_imu.front().augmentation.has_prior()) {  // the file's prior_std: the Kalman gain from P_0
     d += ", time-varying gain (Riccati recursion from the prior_std of the augmentation file, docs/observer.md sec. 11.1)";
+    if (in.designs.aug_imu.front().augmentation.adaptation.on())
+      d += ", adaptive process noise (NIS window, docs/observer.md sec. 11.2)";
     return std::make_unique<obs::AugmentedTimeVaryingObserver>(in.designs.aug_imu);
   }
   return std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_imu);

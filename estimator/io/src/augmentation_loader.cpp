@@ -1,6 +1,7 @@
 // Augmentation file -> Augmentation (format: augmentation_loader.hpp, docs/observer.md sec. 11).
 #include "moto/io/augmentation_loader.hpp"
 
+#include <optional>
 #include <stdexcept>
 
 #include "moto/io/toml_reader.hpp"
@@ -30,6 +31,13 @@ obs::Augmentation read(const TomlReader& root) {
     if ((s.prior_std > 0.0) != (a.states.empty() ? s.prior_std > 0.0 : a.states.front().prior_std > 0.0))
       t.fail("prior_std", "given for some disturbances only; allowed: on every [[disturbance]] or on none");
     a.states.push_back(s);
+  }
+  if (const std::optional<TomlReader> t = root.optional_table("adaptation")) {  // augmented_tv_observer.hpp
+    if (!a.has_prior())
+      t->fail("floor", "the adaptation runs on the time-varying gain; allowed only with prior_std on every [[disturbance]]");
+    a.adaptation.floor = t->number("floor", Range::open(0.0, 1.0));
+    a.adaptation.window = t->number("window", Range::positive(), "s");
+    a.adaptation.fall_time = t->number("fall_time", Range::positive(), "s");
   }
   root.reject_unknown_keys();
   return a;

@@ -41,7 +41,11 @@ json augmentation_object(const obs::Augmentation& a) {
     ds.push_back({{"kind", obs::to_string(s.kind)}, {"unit", obs::unit_of(s.kind)},
                   {"time_constant", s.time_constant}, {"process_weight", s.process_weight},
                   {"prior_std", s.prior_std}});
-  return {{"name", a.name}, {"disturbances", ds}};
+  json o = {{"name", a.name}, {"disturbances", ds}};
+  if (a.adaptation.on())  // absent when off: files without it run the fixed Qd (docs/observer.md sec. 11.2)
+    o["adaptation"] = {{"floor", a.adaptation.floor}, {"window", a.adaptation.window},
+                       {"fall_time", a.adaptation.fall_time}};
+  return o;
 }
 
 obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const std::string& path) {
@@ -65,6 +69,18 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
     if (!a.states.empty() && (s.prior_std > 0.0) != (a.states.front().prior_std > 0.0))
       r.fail(p + "prior_std", "given for some disturbances only; allowed: > 0 on every disturbance or on none");
     a.states.push_back(s);
+  }
+  if (j.contains("adaptation")) {  // absent in older files and when off: the fixed Qd
+    const std::string p = path + "adaptation.";
+    const json& t = j["adaptation"];
+    if (!t.is_object()) r.fail(path + "adaptation", "expected an object with floor, window, fall_time");
+    if (!a.has_prior()) r.fail(path + "adaptation", "allowed only with prior_std on every disturbance (the time-varying gain)");
+    a.adaptation.floor = r.number(t, "floor", p);
+    a.adaptation.window = r.number(t, "window", p);
+    a.adaptation.fall_time = r.number(t, "fall_time", p);
+    if (!(a.adaptation.floor > 0.0 && a.adaptation.floor < 1.0)) r.fail(p + "floor", "allowed: 0 < floor < 1");
+    if (!(a.adaptation.window > 0.0)) r.fail(p + "window", "allowed: a window > 0 s");
+    if (!(a.adaptation.fall_time > 0.0)) r.fail(p + "fall_time", "allowed: a fall time > 0 s");
   }
   return a;
 }

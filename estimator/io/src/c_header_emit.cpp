@@ -38,9 +38,11 @@ Labels augmented_state_labels(const obs::Augmentation& a) {
 }
 
 std::string steady_gain_note(const obs::Augmentation& a) {
-  return a.has_prior() ? " * Steady gain L only: the time-varying (Riccati) start from the augmentation's prior_std"
-                         " (docs/observer.md sec. 11.1) is not representable in this header.\n"
-                       : "";
+  if (!a.has_prior()) return "";
+  return std::string(" * Steady gain L only: the time-varying (Riccati) start from the augmentation's prior_std"
+                     " (docs/observer.md sec. 11.1)") +
+         (a.adaptation.on() ? " and its adaptive process-noise scale (sec. 11.2) are" : " is") +
+         " not representable in this header.\n";
 }
 
 Labels input_labels() {

@@ -25,6 +25,12 @@ Eigen::MatrixXd time_varying_prior(const AugmentedDesign& d) {
   return sigma.cwiseAbs2().asDiagonal();
 }
 
+double chi_square_upper(double dof, double z) {
+  if (!(dof > 0.0)) throw std::invalid_argument("chi_square_upper: degrees of freedom must be > 0");
+  const double a = 2.0 / (9.0 * dof);  // Wilson-Hilferty (header)
+  return dof * std::pow(1.0 - a + z * std::sqrt(a), 3);
+}
+
 AugmentedTimeVaryingObserver::AugmentedTimeVaryingObserver(const std::vector<AugmentedDesign>& designs) {
   if (designs.empty()) throw std::invalid_argument("time-varying augmented observer: no designs");
   const AugmentedDesign& f = designs.front();
@@ -63,11 +69,26 @@ AugmentedTimeVaryingObserver::AugmentedTimeVaryingObserver(const std::vector<Aug
   d_ = Eigen::VectorXd::Zero(n - ix::n);
   X_hat_ = a.X_star;
   speed_ = a.speed;
+  w_ = Eigen::VectorXd::Zero(m);
+  if (aug_.adaptation.on()) {  // header, "Adaptive process noise"
+    const NoiseAdaptation& ad = aug_.adaptation;
+    if (!(ad.floor > 0.0 && ad.floor < 1.0 && ad.window > 0.0 && ad.fall_time > 0.0))
+      throw std::invalid_argument("time-varying augmented observer: adaptation needs 0 < floor < 1, window > 0, fall_time > 0");
+    const Eigen::Index N = std::max<Eigen::Index>(1, std::lround(ad.window / dt_));
+    const double z = 3.090232306167813;  // standard-normal quantile of 1 - kNisFalseAlarm
+    nis_buf_ = Eigen::VectorXd::Zero(N);
+    nis_bound_.resize(N);
+    for (Eigen::Index c = 1; c <= N; ++c) nis_bound_(c - 1) = chi_square_upper(static_cast<double>(c * m), z);
+    fall_ = std::exp(-dt_ / ad.fall_time);
+  }
 }
 
 void AugmentedTimeVaryingObserver::restart(const State& X_hat_0) {
   X_hat_ = X_hat_0;
   P_ = P0_;
+  s_ = s_used_ = 1.0;  // the adaptation restarts too (header)
+  nis_head_ = nis_count_ = 0;
+  nis_sum_ = 0.0;
 }
 
 void AugmentedTimeVaryingObserver::set_prior(const Eigen::MatrixXd& P0) {
@@ -147,7 +168,11 @@ void AugmentedTimeVaryingObserver::step(const SensorSample* prev, const SensorSa
     zp_.noalias() += Bd_ * (prev->u - u_star_);
     T_.noalias() = Adr_ * P_;
     Pp_.noalias() = T_ * Adr_.transpose();
-    Pp_ += Qdr_;
+    s_used_ = s_;
+    if (nis_buf_.size() > 0)
+      Pp_.noalias() += s_ * Qdr_;  // Q_k = s_k Qd (header, "Adaptive process noise")
+    else
+      Pp_ += Qdr_;  // the fixed Qd, bit for bit as without the option
   } else {  // sample 0: the prior
     zp_ = z_;
     Pp_ = P_;
@@ -161,6 +186,23 @@ void AugmentedTimeVaryingObserver::step(const SensorSample* prev, const SensorSa
   z_.noalias() += K_ * innov_;
   X_hat_ = X_star_ + z_.head<ix::n>();
   d_ = z_.tail(d_.size());
+  w_ = innov_;  // e_k = nu^T S^-1 nu = |L^-1 nu|^2 with the Cholesky factor of S from covariance_update()
+  llt_.matrixL().solveInPlace(w_);
+  nis_ = w_.squaredNorm();
+  if (nis_buf_.size() > 0) adapt();
+}
+
+void AugmentedTimeVaryingObserver::adapt() {
+  // header, "Adaptive process noise": the last min(k + 1, N) values, their sum against chi2_{1-alpha}(c m).
+  const int N = static_cast<int>(nis_buf_.size());
+  nis_buf_(nis_head_) = nis_;
+  nis_head_ = (nis_head_ + 1) % N;
+  nis_count_ = std::min(nis_count_ + 1, N);
+  nis_sum_ = nis_buf_.head(nis_count_).sum();  // the ring fills from slot 0, so its held values lead
+  if (nis_sum_ > nis_bound_(nis_count_ - 1))
+    s_ = 1.0;
+  else
+    s_ = std::max(aug_.adaptation.floor, s_ * fall_);
 }
 
 Eigen::MatrixXd AugmentedTimeVaryingObserver::full_covariance() const {

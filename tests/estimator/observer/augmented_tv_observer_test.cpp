@@ -8,9 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 #include <limits>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include <Eigen/Eigenvalues>
@@ -381,8 +383,12 @@ BOOST_AUTO_TEST_CASE(update_does_not_allocate) {
   BOOST_TEST_MESSAGE("allocation count not available in this build (sanitizer or not glibc)");
 #else
   const std::vector<AugmentedDesign> ds{imu_aug_design(50.0), imu_aug_design(80.0), imu_aug_design(100.0)};
-  for (const bool scheduled : {false, true}) {
-    AugmentedTimeVaryingObserver o(scheduled ? ds : std::vector<AugmentedDesign>{ds[1]});
+  std::vector<AugmentedDesign> da = ds;  // with the adaptive process noise (window 0.5 s: 100 samples)
+  for (AugmentedDesign& d : da) d.augmentation.adaptation = {0.01, 0.5, 0.2};
+  for (const int form : {0, 1, 2, 3}) {  // fixed, scheduled; the same adaptive
+    const bool scheduled = form % 2 == 1;
+    const std::vector<AugmentedDesign>& src = form < 2 ? ds : da;
+    AugmentedTimeVaryingObserver o(scheduled ? src : std::vector<AugmentedDesign>{src[1]});
     o.reset(ds[1].base.X_star);
     std::vector<SensorSample> samples;
     Eigen::VectorXd dy = Eigen::VectorXd::Zero(ds[1].base.y_star.size());
@@ -395,7 +401,8 @@ BOOST_AUTO_TEST_CASE(update_does_not_allocate) {
     g_count = true;
     for (int k = 1; k < 201; ++k) o.update(samples[static_cast<std::size_t>(k)]);
     g_count = false;
-    BOOST_TEST(g_mallocs == 0, (scheduled ? "scheduled" : "fixed") << " form allocated " << g_mallocs << " times");
+    BOOST_TEST(g_mallocs == 0, (scheduled ? "scheduled" : "fixed") << (form < 2 ? "" : " adaptive") << " form allocated "
+                                                                    << g_mallocs << " times");
   }
   // The counter sees Eigen's heap (so a zero above means something): one dynamic vector counts.
   g_mallocs = 0;
@@ -407,4 +414,271 @@ BOOST_AUTO_TEST_CASE(update_does_not_allocate) {
   g_count = false;
   BOOST_TEST(g_mallocs >= 1);
 #endif
+}
+
+// ---------------------------------------------------------------------------------------------
+// Adaptive process noise (augmented_tv_observer.hpp, docs/observer.md sec. 11.2).
+
+namespace {
+
+/// The 80 km/h imu+aug design with the adaptation {floor, window [s], fall_time [s]}.
+AugmentedDesign adaptive_design(double floor, double window, double fall_time) {
+  AugmentedDesign d = imu_aug_design(80.0);
+  d.augmentation.adaptation = {floor, window, fall_time};
+  return d;
+}
+
+/// z of the observer's estimate: [X_hat - X*; d_hat] (n).
+Eigen::VectorXd deviation(const AugmentedTimeVaryingObserver& o, const AugmentedDesign& d) {
+  Eigen::VectorXd z(d.states());
+  z << o.estimate() - d.base.X_star, o.disturbances();
+  return z;
+}
+
+/// e = nu^T S^-1 nu with S = C_a Pp C_a^T + Rd (full n x n Pp, zero on the decoupled states, whose
+/// C_a columns are zero), by an LDLT independent of the runtime's Cholesky.
+double hand_nis(const AugmentedDesign& d, const Eigen::MatrixXd& Pp, const Eigen::VectorXd& nu) {
+  const Eigen::MatrixXd S = d.model.C * Pp * d.model.C.transpose() + d.Rd;
+  return nu.dot(S.ldlt().solve(nu));
+}
+
+constexpr double kZ = 3.090232306167813;  // standard-normal quantile of 1 - kNisFalseAlarm
+
+}  // namespace
+
+// The chi-square bound: Wilson-Hilferty against tabulated 99.9 % quantiles (8, 24, 100 degrees of
+// freedom: 26.124, 51.179, 149.449). Its error is O(1/dof); the bound asserted, 1 %, is what the
+// test needs (a 1 % shift of the threshold moves the false-alarm rate by less than a factor 1.3 at
+// dof 8 and far less at the windows' dof >= 800); measured 0.74 / 0.22 / 0.04 %.
+BOOST_AUTO_TEST_CASE(chi_square_bound_matches_the_tables) {
+  for (const auto& [dof, q] : std::vector<std::pair<double, double>>{{8, 26.124}, {24, 51.179}, {100, 149.449}}) {
+    const double w = chi_square_upper(dof, kZ);
+    BOOST_TEST_MESSAGE("chi2_0.999(" << dof << "): Wilson-Hilferty " << w << ", table " << q);
+    BOOST_TEST(std::abs(w / q - 1.0) < 0.01);
+  }
+  BOOST_CHECK_THROW(chi_square_upper(0.0, kZ), std::invalid_argument);
+}
+
+// The NIS, its window sum and the rule for s against a hand computation on the first steps (window
+// 3 samples, floor 0.01, fall time 0.1 s). k = 0: Pp = P_0 (the prior), nu = dy_0 (the estimate
+// starts at X*, d = 0, u = u*); the sum is e_0 < chi2(m) (a small dy), so s_1 = exp(-dt / T_f). k = 1:
+// Pp = Ad P_{0|0} Ad^T + s_1 Qd, nu = dy_1 - C_a Ad z_{0|0}; sum e_0 + e_1. k = 2: a step on
+// the yaw rate w_z sized from the hand S_2 (Pp = Ad P_{1|1} Ad^T + s_2 Qd, s_2 = s_1^2): delta^2
+// (S_2^-1)_zz = 4 B, B = chi2(3 m), so e_2 >= (2 sqrt(B) - |rest of nu|_S)^2 > B (the rest: the
+// small dy of k = 0, 1, e ~ 1e-3), the sum exceeds the bound and s_3 = 1.
+// Tolerance of the NIS: both solves are backward stable, relative error <= c m cond(S) eps; c m = 8 m;
+// at k = 2, where P_{1|1} carries two Joseph forms' rounding on cond(S) ~ 1e6, 1e-9.
+BOOST_AUTO_TEST_CASE(nis_and_scale_rule_against_a_hand_computation) {
+  const AugmentedDesign d = adaptive_design(0.01, 0.015, 0.1);
+  const int m = static_cast<int>(d.Rd.rows());
+  AugmentedTimeVaryingObserver o({d});
+  BOOST_REQUIRE_EQUAL(o.nis_window(), 3);
+  o.reset(d.base.X_star);
+  Eigen::VectorXd dy0 = Eigen::VectorXd::Zero(m), dy1 = Eigen::VectorXd::Zero(m), dy2 = Eigen::VectorXd::Zero(m);
+  dy0(0) = 0.01, dy0(1) = -0.02, dy1(0) = 0.015, dy1(5) = 1e-3;  // f_x, f_y [m/s^2]; a gyro [rad/s]
+  const int wz = 5;  // the yaw-rate channel
+  const Eigen::MatrixXd P0 = time_varying_prior(d);
+  const double tol0 = 8.0 * m * std::numeric_limits<double>::epsilon() * innovation_cond(d, P0);
+  o.update(sample(d, 0, dy0));
+  const double e0 = hand_nis(d, P0, dy0);
+  BOOST_TEST_MESSAGE("e_0 " << o.nis() << " (hand " << e0 << ", bound chi2(m) " << chi_square_upper(m, kZ) << ")");
+  BOOST_TEST(std::abs(o.nis() - e0) <= tol0 * e0);
+  BOOST_TEST(o.nis_window_sum() == o.nis());
+  BOOST_TEST(o.nis_window_bound() == chi_square_upper(m, kZ));
+  BOOST_REQUIRE(e0 < chi_square_upper(m, kZ));
+  BOOST_TEST(o.noise_scale() == 1.0);  // s_0
+  const Eigen::MatrixXd P00 = o.full_covariance();
+  const Eigen::VectorXd z00 = deviation(o, d);
+  o.update(sample(d, 1, dy1));
+  const double s1 = std::exp(-d.dt / 0.1);
+  BOOST_TEST(o.noise_scale() == s1);
+  const Eigen::MatrixXd Pp1 = d.Ad * P00 * d.Ad.transpose() + s1 * d.Qd;
+  const double e1 = hand_nis(d, Pp1, dy1 - d.model.C * (d.Ad * z00));
+  const double tol1 = 8.0 * m * std::numeric_limits<double>::epsilon() * innovation_cond(d, Pp1);
+  BOOST_TEST_MESSAGE("e_1 " << o.nis() << " (hand " << e1 << "), s_1 " << o.noise_scale());
+  BOOST_TEST(std::abs(o.nis() - e1) <= (tol1 + 1e-12) * e1);  // 1e-12: P_{0|0} carries the Joseph form's rounding
+  BOOST_TEST(std::abs(o.nis_window_sum() - (e0 + e1)) <= 1e-12 * (e0 + e1) + std::abs(o.nis() - e1));
+  BOOST_TEST(o.nis_window_bound() == chi_square_upper(2 * m, kZ));
+  const Eigen::MatrixXd P11 = o.full_covariance();
+  const Eigen::VectorXd z11 = deviation(o, d);
+  const Eigen::MatrixXd Pp2 = d.Ad * P11 * d.Ad.transpose() + s1 * s1 * d.Qd;
+  const double B = chi_square_upper(3 * m, kZ);
+  dy2(wz) = 2.0 * std::sqrt(B / (d.model.C * Pp2 * d.model.C.transpose() + d.Rd).inverse()(wz, wz));
+  o.update(sample(d, 2, dy2));
+  const double e2 = hand_nis(d, Pp2, dy2 - d.model.C * (d.Ad * z11));
+  BOOST_TEST_MESSAGE("e_2 " << o.nis() << " (hand " << e2 << ", w_z step " << dy2(wz) << " rad/s), sum "
+                     << o.nis_window_sum() << ", bound " << o.nis_window_bound());
+  BOOST_TEST(std::abs(o.nis() - e2) <= 1e-9 * e2);
+  BOOST_TEST(o.nis_window_sum() > o.nis_window_bound());
+  BOOST_TEST(o.noise_scale() == s1 * s1);  // s_2: the sum at k = 1 was below its bound
+  o.update(sample(d, 3, dy2));
+  BOOST_TEST(o.noise_scale() == 1.0);  // s_3: back to 1 after the alarm at k = 2
+  BOOST_TEST(o.nis_window_bound() == chi_square_upper(3 * m, kZ));  // the window is full
+}
+
+namespace {
+
+/// Truth of the design's own pair with process noise `q_scale` Qd: z_{k+1} = Ad z_k + w_k,
+/// w ~ N(0, q_scale Qd), dy_k = C_a z_k + v_k, v ~ N(0, Rd), z_0 ~ N(0, P_0); one sample per call.
+struct PairTruth {
+  const AugmentedDesign& d;
+  Eigen::MatrixXd SQ, SR;  ///< n x n, m x m square roots of q_scale Qd, Rd
+  std::mt19937& rng;
+  std::normal_distribution<double> g;
+  Eigen::VectorXd z;  ///< n truth deviation
+  int k = 0;
+  PairTruth(const AugmentedDesign& design, double q_scale, std::mt19937& r)
+      : d(design), SQ(psd_sqrt(q_scale * design.Qd)), SR(psd_sqrt(design.Rd)), rng(r) {
+    z = psd_sqrt(time_varying_prior(d)) * gauss(d.states());
+  }
+  Eigen::VectorXd gauss(Eigen::Index n) {
+    Eigen::VectorXd x(n);
+    for (Eigen::Index i = 0; i < n; ++i) x(i) = g(rng);
+    return x;
+  }
+  /// dy_k, then advances the truth to k + 1.
+  Eigen::VectorXd next() {
+    const Eigen::VectorXd dy = d.model.C * z + SR * gauss(d.Rd.rows());
+    z = (d.Ad * z + SQ * gauss(d.states())).eval();
+    ++k;
+    return dy;
+  }
+};
+
+}  // namespace
+
+// On the design's own pair whose process noise is the floor's, floor Qd (the model explains the data
+// and the truth is steadier than Qd says: straight running), N = 100 runs of 5 s, fixed seed; floor
+// 0.01, window 0.1 s (N_w = 20), fall time 0.2 s. From s_0 = 1 the filter over-estimates Q, its NIS
+// is below chi2(m) on average and s falls to the floor in M = ceil(T_f ln(1/floor) / dt) = 185 steps.
+// Once there, the filter is the truth's Kalman filter from a larger covariance (P_k >= the exact one,
+// the Riccati recursion being monotone in Q and P), so its NIS is at most chi-square and each window
+// test alarms with probability <= alpha = 1e-3. s_K > floor needs an alarm in the last M steps:
+// probability <= M alpha = 0.185 per run (union bound); over 100 runs at 4.4 binomial sigma
+// (sqrt(0.185 0.815 / 100) = 0.039) the fraction of runs at the floor at the end is >= 0.64.
+// Consistency: the error is not larger than P_k says: NEES / (N r) at the last sample below the
+// Wilson-Hilferty chi2(N r) quantile at z = 4.4 (the Monte Carlo case above; the lower bound is not
+// asserted: a filter conservative by construction may sit below it). And what the adaptation is for:
+// the mean a-posteriori variance of the lean at the end is below that of the fixed Qd (same runs).
+BOOST_AUTO_TEST_CASE(adaptation_falls_to_the_floor_on_the_designs_own_pair_and_stays_consistent) {
+  const AugmentedDesign d = adaptive_design(0.01, 0.1, 0.2);
+  AugmentedDesign fixed = d;
+  fixed.augmentation.adaptation = {};
+  const std::vector<Eigen::Index> kp = kept_states(d);
+  const int r = static_cast<int>(kp.size()), N = 100, K = 1000;
+  std::mt19937 rng(20261217);
+  int at_floor = 0;
+  double nees = 0.0, var_phi = 0.0, var_phi_fixed = 0.0;
+  for (int run = 0; run < N; ++run) {
+    PairTruth truth(d, d.augmentation.adaptation.floor, rng);
+    AugmentedTimeVaryingObserver o({d}), f({fixed});
+    o.reset(d.base.X_star);
+    f.reset(d.base.X_star);
+    Eigen::VectorXd z_k;
+    for (int k = 0; k < K; ++k) {
+      z_k = truth.z;
+      const SensorSample smp = sample(d, k, truth.next());
+      o.update(smp);
+      f.update(smp);
+    }
+    at_floor += o.noise_scale() == d.augmentation.adaptation.floor ? 1 : 0;
+    const Eigen::VectorXd e_full = deviation(o, d) - z_k;
+    const Eigen::MatrixXd Pf = o.full_covariance();
+    Eigen::VectorXd e(r);
+    Eigen::MatrixXd P(r, r);
+    for (int i = 0; i < r; ++i) {
+      e(i) = e_full(kp[i]);
+      for (int j = 0; j < r; ++j) P(i, j) = Pf(kp[i], kp[j]);
+    }
+    const Eigen::VectorXd sd = P.diagonal().cwiseSqrt();  // correlation form, as above
+    const Eigen::MatrixXd Rho = sd.cwiseInverse().asDiagonal() * P * sd.cwiseInverse().asDiagonal();
+    const Eigen::VectorXd es = e.cwiseQuotient(sd);
+    nees += es.dot(Rho.ldlt().solve(es));
+    var_phi += Pf(ix::phi, ix::phi) / N;
+    var_phi_fixed += f.full_covariance()(ix::phi, ix::phi) / N;
+  }
+  const double hi = chi2_quantile(N * r, 4.4) / (N * r);
+  BOOST_TEST_MESSAGE("runs at the floor after 5 s: " << at_floor << " of " << N << "; NEES / (N r) " << nees / (N * r)
+                     << " (upper bound " << hi << "); sigma phi " << std::sqrt(var_phi) / units::kDeg << " deg (fixed Qd "
+                     << std::sqrt(var_phi_fixed) / units::kDeg << " deg)");
+  BOOST_TEST(at_floor >= 64);
+  BOOST_TEST(nees / (N * r) < hi);
+  BOOST_TEST(var_phi < var_phi_fixed);
+}
+
+// An injected model mismatch: the same pair and adaptation, one run (fixed seed) for 3 s, then from
+// sample k_i = 600 a constant offset delta on the yaw-rate channel w_z that the model does not have.
+// delta is sized from the runtime's own S at k_i (S = C_a (Ad P_{k|k} Ad^T + s Qd) C_a^T + Rd): with
+// delta^2 (S^-1)_zz = 4 B, B = chi2_{1-alpha}(N_w m) the full window's bound, the sample's NIS is
+// >= (2 sqrt(B) - |v|_S)^2 > B whenever |v|_S^2 < B (the noise's NIS, chi2(m) = 8 dof, below
+// B = 215 with probability 1 - 1e-30 or so), so the window alarms at k_i and s_{k_i + 1} = 1.
+// The reference run (same stream, no offset) stays at the floor; a second adaptive observer on the
+// offset stream steps bit for bit as the first (determinism).
+BOOST_AUTO_TEST_CASE(adaptation_returns_to_one_on_an_injected_mismatch) {
+  const AugmentedDesign d = adaptive_design(0.01, 0.1, 0.2);
+  const int m = static_cast<int>(d.Rd.rows()), ki = 600, wz = 5;
+  std::mt19937 rng(20261218);
+  PairTruth truth(d, d.augmentation.adaptation.floor, rng);
+  AugmentedTimeVaryingObserver o({d}), twin({d}), ref({d});
+  for (AugmentedTimeVaryingObserver* x : {&o, &twin, &ref}) x->reset(d.base.X_star);
+  double delta = 0.0;
+  bool same = true;
+  for (int k = 0; k < ki + 50; ++k) {
+    if (k == ki) {  // size delta from the runtime's S at k_i (header: decoupled columns of C_a are 0)
+      BOOST_REQUIRE(o.noise_scale() == d.augmentation.adaptation.floor);
+      const Eigen::MatrixXd Pp = d.Ad * o.full_covariance() * d.Ad.transpose() + o.noise_scale() * d.Qd;
+      const Eigen::MatrixXd S = d.model.C * Pp * d.model.C.transpose() + d.Rd;
+      const double B = chi_square_upper(static_cast<double>(o.nis_window() * m), kZ);
+      delta = 2.0 * std::sqrt(B / S.inverse()(wz, wz));
+      BOOST_TEST_MESSAGE("w_z offset " << delta << " rad/s (sigma of w_z's innovation " << std::sqrt(S(wz, wz))
+                         << " rad/s), window bound " << B);
+    }
+    const Eigen::VectorXd dy = truth.next();
+    Eigen::VectorXd dy_off = dy;
+    if (k >= ki) dy_off(wz) += delta;
+    o.update(sample(d, k, dy_off));
+    twin.update(sample(d, k, dy_off));
+    ref.update(sample(d, k, dy));
+    same = same && o.estimate() == twin.estimate() && o.disturbances() == twin.disturbances() &&
+           o.noise_scale() == twin.noise_scale() && o.nis() == twin.nis();
+    if (k == ki + 1) {
+      BOOST_TEST(o.noise_scale() == 1.0);
+      BOOST_TEST(ref.noise_scale() == d.augmentation.adaptation.floor);
+    }
+  }
+  BOOST_TEST(same);
+}
+
+// Without [adaptation] the filter is the one before the option, bit for bit: FNV-1a digest of the
+// bytes of X_hat, d and K over 400 steps of a moving stream (specific forces, yaw rate) on the
+// 80 km/h design and on the 50/80/100 km/h schedule, against the digests printed by this same case
+// on the runtime before the option was added (commit 28efd0f, this build's compiler and flags: a
+// different compiler or flags may change the rounding, and then the constants, not the filter).
+BOOST_AUTO_TEST_CASE(option_absent_is_the_filter_before_the_option_bit_for_bit) {
+  const std::vector<AugmentedDesign> ds{imu_aug_design(50.0), imu_aug_design(80.0), imu_aug_design(100.0)};
+  for (const bool scheduled : {false, true}) {
+    std::vector<AugmentedDesign> src = scheduled ? ds : std::vector<AugmentedDesign>{ds[1]};
+    for (AugmentedDesign& d : src) d.augmentation.adaptation = {};  // the option absent
+    AugmentedTimeVaryingObserver o(src);
+    o.reset(ds[1].base.X_star);
+    std::uint64_t h = 1469598103934665603ull;
+    auto mix = [&h](const double* p, Eigen::Index n) {
+      const auto* b = reinterpret_cast<const unsigned char*>(p);
+      for (std::size_t i = 0; i < static_cast<std::size_t>(n) * sizeof(double); ++i) h = (h ^ b[i]) * 1099511628211ull;
+    };
+    Eigen::VectorXd dy = Eigen::VectorXd::Zero(ds[1].base.y_star.size());
+    for (int k = 0; k < 400; ++k) {
+      dy(1) = 0.05 * std::sin(0.05 * k);  // lateral specific force [m/s^2]
+      dy(5) = 2e-3 * std::cos(0.03 * k);  // yaw rate [rad/s]
+      dy(0) = 0.02 * std::sin(0.07 * k);  // longitudinal specific force [m/s^2]: moves v_x, so the bracket
+      o.update(sample(ds[1], k, dy));
+      const Eigen::VectorXd dist = o.disturbances();
+      mix(o.estimate().data(), o.estimate().size());
+      mix(dist.data(), dist.size());
+      mix(o.gain().data(), o.gain().size());
+    }
+    BOOST_TEST_MESSAGE((scheduled ? "scheduled" : "fixed") << " digest 0x" << std::hex << h);
+    const std::uint64_t before = scheduled ? 0x057f3c6df143cadbull : 0x7a39a8854aecb655ull;  // printed by the runtime before the option
+    BOOST_TEST(h == before, (scheduled ? "scheduled" : "fixed") << " digest 0x" << std::hex << h);
+  }
 }

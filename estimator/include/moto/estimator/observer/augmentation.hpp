@@ -50,10 +50,21 @@ struct DisturbanceSpec {
   double prior_std = 0.0;
 };
 
+/// Adaptive process-noise scale of the time-varying runtime (augmented_tv_observer.hpp,
+/// docs/observer.md sec. 11.2): Q_k = s_k Qd, s_k in [floor, 1], s back to 1 when the windowed NIS
+/// exceeds its chi-square bound, else falling towards the floor. floor = 0: off (the fixed Qd).
+struct NoiseAdaptation {
+  double floor = 0.0;      ///< [-] s_min in (0, 1); 0 = off
+  double window = 0.0;     ///< [s] length of the NIS window (> 0 when on)
+  double fall_time = 0.0;  ///< [s] time constant of the fall of s towards the floor (> 0 when on)
+  bool on() const { return floor > 0.0; }
+};
+
 /// A selection of disturbance states (loaded from data/augmentation/*.toml, io/augmentation_loader.hpp).
 struct Augmentation {
   std::string name;
   std::vector<DisturbanceSpec> states;
+  NoiseAdaptation adaptation;  ///< the file's [adaptation] (needs prior_std); off by default
   int size() const { return static_cast<int>(states.size()); }
   /// True when every state has a prior_std > 0: the file asks for the time-varying gain (the loader
   /// refuses a partial set).

@@ -34,6 +34,19 @@
 // (5.5e4 + 1.7e4 + 7.3e3; the m^3/3 term, 171, aside); measured ~10 us (one design)
 // and ~13 us (11-point schedule) CPU, 57x the steady step, 0.24x the EKF's (docs/benchmarks.md).
 // No allocation in update() (buffers and the LLT sized at construction; augmented_tv_observer_test).
+//
+// Adaptive process noise (optional: the augmentation's [adaptation], NoiseAdaptation; docs/observer.md
+// sec. 11.2). The prediction uses Q_k = s_k Qd with s_k in [s_min, 1], s_0 = 1, driven by the normalised
+// innovation squared e_k = nu_k^T S_k^-1 nu_k (nu_k the innovation, S_k = C_a P_{k|k-1} C_a^T + Rd; chi-square
+// with m degrees of freedom for a consistent filter, independent over k):
+//   E_k = sum of the last c = min(k + 1, N) values e_j, N = round(T_w / dt) (the window),
+//   E_k > chi2_{1-alpha}(c m)  =>  s_{k+1} = 1   (the model does not explain the data),
+//   otherwise                      s_{k+1} = max(s_min, s_k exp(-dt / T_f)),
+// with alpha = 1e-3 fixed (kNisFalseAlarm) and the quantile by Wilson-Hilferty (chi_square_upper). The
+// NIS is computed at every step (nis()); without the option s_k = 1 and the filter is the one above
+// bit for bit. The window buffer and the bounds are sized at construction (no allocation); reset
+// restarts s at 1 and empties the window. Cost: the NIS, a triangular solve (m^2 flops), and the
+// window sum (N adds).
 #pragma once
 
 #include <vector>
@@ -53,6 +66,13 @@ Eigen::MatrixXd time_varying_prior(const AugmentedDesign& d);
 /// Kept (not decoupled, d.observability.decoupled) state indices of d, ascending: r entries in [0, n),
 /// the states the recursion's covariance runs on.
 std::vector<Eigen::Index> kept_states(const AugmentedDesign& d);
+
+/// One-sided false-alarm probability of the NIS window test (header): the project's family-wise level.
+inline constexpr double kNisFalseAlarm = 1e-3;
+/// Upper quantile chi2_p(dof) of a chi-square variable with dof > 0 degrees of freedom at the
+/// standard-normal quantile z of p (Wilson-Hilferty, as chi_square_band_95:
+/// dof (1 - a + z sqrt(a))^3, a = 2 / (9 dof); relative error < 1e-3 for dof >= 8 at z = 3.09).
+double chi_square_upper(double dof, double z);
 
 class AugmentedTimeVaryingObserver final : public Observer {
  public:
@@ -80,6 +100,15 @@ class AugmentedTimeVaryingObserver final : public Observer {
   void set_disturbances(const Eigen::VectorXd& d);
   const Augmentation& augmentation() const { return aug_; }
   double dt() const { return dt_; }
+  /// s_k [-] of the last update's prediction (1 without the adaptation; header).
+  double noise_scale() const { return s_used_; }
+  /// e_k = nu_k^T S_k^-1 nu_k [-] of the last update.
+  double nis() const { return nis_; }
+  /// Window sum E_k and its bound chi2_{1-alpha}(c m) of the last update (0, 0 without the adaptation).
+  double nis_window_sum() const { return nis_sum_; }
+  double nis_window_bound() const { return nis_count_ > 0 ? nis_bound_(nis_count_ - 1) : 0.0; }
+  /// N [samples] of the window (0 without the adaptation).
+  int nis_window() const { return static_cast<int>(nis_buf_.size()); }
 
  private:
   struct Point {
@@ -120,6 +149,16 @@ class AugmentedTimeVaryingObserver final : public Observer {
   Eigen::VectorXd innov_;           ///< m [output units] innovation
   Eigen::VectorXd d_;               ///< k disturbance estimates [unit_of(kind)]
   State X_hat_;                     ///< 14 estimate [state units]
+  // Adaptive process noise (header; sizes fixed at construction).
+  void adapt();                     ///< the NIS window and s_{k+1} from nis_
+  Eigen::VectorXd w_;               ///< m work: L^-1 nu (S = L L^T)
+  double nis_ = 0.0;                ///< e_k [-]
+  double s_ = 1.0, s_used_ = 1.0;   ///< [-] s_{k+1} (next prediction), s_k (last one)
+  double fall_ = 1.0;               ///< [-] exp(-dt / T_f)
+  Eigen::VectorXd nis_buf_;         ///< N last e_j (ring), empty without the adaptation
+  Eigen::VectorXd nis_bound_;       ///< N bounds chi2_{1-alpha}(c m), c = 1..N
+  int nis_head_ = 0, nis_count_ = 0;  ///< next ring slot; values held (<= N)
+  double nis_sum_ = 0.0;            ///< E_k [-]
 };
 
 }  // namespace moto::obs

@@ -7,6 +7,10 @@
 //                   prior_std = sigma_0    [unit], > 0 (optional; on every disturbance or on none):
 //                                          the time-varying Kalman gain from this prior
 //                                          (obs::AugmentedTimeVaryingObserver); absent: the steady gain
+//   [adaptation]    (optional; only with prior_std) the adaptive process-noise scale of the
+//                   time-varying gain (obs::NoiseAdaptation, docs/observer.md sec. 11.2):
+//                   floor = s_min in (0, 1), window = T_w [s] > 0, fall_time = T_f [s] > 0 (all required);
+//                   absent: the fixed Qd
 // Unknown keys, unknown kinds, a kind listed twice, bad values: moto::InputError naming file and key.
 #pragma once
 
