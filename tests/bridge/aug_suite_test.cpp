@@ -261,49 +261,74 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
   fs::remove_all(o.out_dir + "_in");
 }
 
-// imu+aug with the time-varying gain (imu_aug.toml's prior_std, docs/observer.md sec. 11.1) against
-// the steady gain (the same file without prior_std) on the realistic straights, same seed, so the
-// same IMU stream: the lateral musts (|phi| < 0.05 deg, |F_fy|, |F_ry| < 2 N) are not met by either
-// (measured time-varying -0.196 / -0.240 / -0.328 deg, F_fy 4.31 / 5.20 / 7.36 N, F_ry 5.11 / 6.30 /
-// 8.71 N at 50 / 80 / 100 km/h; steady -0.280 / -0.318 / -0.387 deg, 5.23 / 5.89 / 7.64 N, 7.22 /
-// 8.19 / 10.09 N). The cause is the design's own process weights, not the plant: under Q (1 per
-// base state but v_x, whose weight is 1e-3, data/weights/imu_aug.toml) the filter's own a-posteriori
-// sigma of the lean after 15 s is 16..17 deg and the lateral bias barely leaves its prior
-// (augmented_tv_observer_test: on the model itself, noise free, the same biases leave -0.171 / -0.254
-// / -0.312 deg). Asserted: both gains miss the lateral musts (the smallest miss, 4.31 N against 2 N,
-// is 2.2x the bound, 0.196 deg 3.9x: far outside any noise spread of the final-window mean, no
-// tolerance question), the time-varying gain's lean and lateral-force errors are
-// smaller than the steady gain's at every speed (deterministic: one stream), and it keeps the
-// longitudinal musts of the cases above.
-BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_on_the_realistic_straights) {
-  suite::SuiteOptions o = realistic_options({"straight_50kph", "straight_80kph", "straight_100kph"}, "tv_");
+// imu+aug as the suite runs it, the time-varying gain with the adaptive process noise of imu_aug.toml's
+// [adaptation] (docs/observer.md sec. 11.2), against the same gain on the design's fixed Qd (the
+// file without [adaptation], sec. 11.1) and the steady gain (without prior_std either), on the
+// realistic straights and the overtaking, same seed, so the same IMU stream (deterministic: the
+// comparisons are exact, no noise spread between the three). Measured (claim runs, after the
+// adaptation's values were fixed on scenarios/tuning): lean -0.000 / -0.095 / -0.250 deg, F_fy
+// +0.03 / +2.36 / +6.33 N, F_ry +0.00 / +2.48 / +6.63 N at 50 / 80 / 100 km/h (fixed Qd -0.196 /
+// -0.240 / -0.328 deg, 4.31 / 5.20 / 7.36 N, 5.11 / 6.30 / 8.71 N; steady -0.280 / -0.318 / -0.387 deg,
+// 5.23 / 5.89 / 7.64 N, 7.22 / 8.19 / 10.09 N). Asserted: the adaptive gain's lean and lateral-force
+// errors are below the fixed Qd's at every straight, which are below the steady gain's (a broken
+// adaptation, s stuck at 1, gives the fixed Qd's figures and fails the first); the lateral musts
+// (|phi| < 0.05 deg, |F_fy|, |F_ry| < 2 N) met at 50 km/h and missed at 80 and 100 km/h (the smallest
+// margin, F_fy 2.36 N against 2 N at 80 km/h, is a verdict of this one stream, not a tolerance); the
+// longitudinal musts kept. The overtaking: the adaptive gain's lean RMSE is above 1.2 times the fixed
+// Qd's (0.676 against 0.49 deg, 1.38x: the tuning criterion, met on the tuning manoeuvres, is missed on
+// this claim manoeuvre; docs/observer.md sec. 11.2), asserted so that a change of it shows.
+BOOST_AUTO_TEST_CASE(imu_aug_adaptive_noise_against_the_fixed_qd_and_the_steady_gain_on_the_realistic_plant) {
+  const std::vector<std::string> sc{"straight_50kph", "straight_80kph", "straight_100kph", "overtaking_100kph"};
+  suite::SuiteOptions o = realistic_options(sc, "ad_");
   o.settings = {suite::Setting::imu_aug};
-  const suite::SuiteResult tv = suite::run_paper_suite(o, nullptr);
-  suite::SuiteOptions os = realistic_options({"straight_50kph", "straight_80kph", "straight_100kph"}, "steady_");
+  const suite::SuiteResult ad = suite::run_paper_suite(o, nullptr);
+  suite::SuiteOptions of = realistic_options(sc, "fixed_");
+  of.settings = {suite::Setting::imu_aug};
+  of.imu_augmentation = imu_augmentation_variant(of.out_dir + "_in", true);
+  const suite::SuiteResult tv = suite::run_paper_suite(of, nullptr);
+  suite::SuiteOptions os = realistic_options({sc[0], sc[1], sc[2]}, "steady_");
   os.settings = {suite::Setting::imu_aug};
   os.imu_augmentation = steady_imu_augmentation(os.out_dir + "_in");
   const suite::SuiteResult ss = suite::run_paper_suite(os, nullptr);
-  BOOST_REQUIRE_EQUAL(tv.scenarios.size(), 3u);
+  BOOST_REQUIRE_EQUAL(ad.scenarios.size(), 4u);
+  BOOST_REQUIRE_EQUAL(tv.scenarios.size(), 4u);
   BOOST_REQUIRE_EQUAL(ss.scenarios.size(), 3u);
-  for (std::size_t i = 0; i < 3; ++i) {
-    const suite::RunSummary& a = tv.scenarios[i].runs.front();
-    const suite::RunSummary& b = ss.scenarios[i].runs.front();
-    BOOST_REQUIRE(a.observer.find("time-varying") != std::string::npos);
-    BOOST_REQUIRE(b.observer.find("time-varying") == std::string::npos);
+  // Scenario order is by file name: overtaking_100kph, straight_100kph, straight_50kph, straight_80kph.
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::string& name = ad.scenarios[i].scenario.name;
+    const suite::RunSummary& a = ad.scenarios[i].runs.front();
+    const suite::RunSummary& f = tv.scenarios[i].runs.front();
+    BOOST_REQUIRE(a.observer.find("adaptive process noise") != std::string::npos);
+    BOOST_REQUIRE(f.observer.find("time-varying") != std::string::npos);
+    BOOST_REQUIRE(f.observer.find("adaptive") == std::string::npos);
     const auto& m = a.metrics;
-    const auto& n = b.metrics;
-    BOOST_TEST_MESSAGE(tv.scenarios[i].scenario.name << " imu+aug time-varying (steady): phi " << m[ix::phi].static_error / units::kDeg
-                       << " (" << n[ix::phi].static_error / units::kDeg << ") deg, F_fy " << m[ix::F_fy].static_error << " ("
-                       << n[ix::F_fy].static_error << ") N, F_ry " << m[ix::F_ry].static_error << " (" << n[ix::F_ry].static_error
-                       << ") N, F_fx " << m[ix::F_fx].static_error << " (" << n[ix::F_fx].static_error << ") N, F_rx "
-                       << m[ix::F_rx].static_error << " (" << n[ix::F_rx].static_error << ") N");
-    for (const int s : {int(ix::phi), int(ix::F_fy), int(ix::F_ry)}) {
-      BOOST_TEST(std::abs(m[s].static_error) < std::abs(n[s].static_error), "state " << s);
+    const auto& n = f.metrics;
+    if (name == "overtaking_100kph") {
+      BOOST_TEST_MESSAGE(name << " imu+aug RMSE adaptive (fixed Qd): phi " << m[ix::phi].rmse / units::kDeg << " ("
+                         << n[ix::phi].rmse / units::kDeg << ") deg, F_fy " << m[ix::F_fy].rmse << " (" << n[ix::F_fy].rmse
+                         << ") N, F_ry " << m[ix::F_ry].rmse << " (" << n[ix::F_ry].rmse << ") N");
+      BOOST_TEST(m[ix::phi].rmse > 1.2 * n[ix::phi].rmse);
+      continue;
     }
-    BOOST_TEST(std::abs(m[ix::phi].static_error) > 0.05 * units::kDeg);  // lateral musts not met
-    BOOST_TEST(std::abs(m[ix::F_fy].static_error) > 2.0);
-    BOOST_TEST(std::abs(m[ix::F_ry].static_error) > 2.0);
-    BOOST_TEST(std::abs(n[ix::phi].static_error) > 0.05 * units::kDeg);  // and not by the steady gain
+    std::size_t j = 0;  // the steady run of the same scenario
+    while (ss.scenarios[j].scenario.name != name) ++j;
+    const auto& q = ss.scenarios[j].runs.front().metrics;
+    BOOST_REQUIRE(ss.scenarios[j].runs.front().observer.find("time-varying") == std::string::npos);
+    BOOST_TEST_MESSAGE(name << " imu+aug adaptive (fixed Qd, steady): phi " << m[ix::phi].static_error / units::kDeg << " ("
+                       << n[ix::phi].static_error / units::kDeg << ", " << q[ix::phi].static_error / units::kDeg << ") deg, F_fy "
+                       << m[ix::F_fy].static_error << " (" << n[ix::F_fy].static_error << ", " << q[ix::F_fy].static_error
+                       << ") N, F_ry " << m[ix::F_ry].static_error << " (" << n[ix::F_ry].static_error << ", "
+                       << q[ix::F_ry].static_error << ") N, F_fx " << m[ix::F_fx].static_error << " N, F_rx "
+                       << m[ix::F_rx].static_error << " N");
+    for (const int st : {int(ix::phi), int(ix::F_fy), int(ix::F_ry)}) {
+      BOOST_TEST(std::abs(m[st].static_error) < std::abs(n[st].static_error), name << " state " << st);
+      BOOST_TEST(std::abs(n[st].static_error) < std::abs(q[st].static_error), name << " state " << st);
+    }
+    const bool met = name == "straight_50kph";  // the lateral musts, as measured
+    BOOST_TEST((std::abs(m[ix::phi].static_error) < 0.05 * units::kDeg) == met, name);
+    BOOST_TEST((std::abs(m[ix::F_fy].static_error) < 2.0) == met, name);
+    BOOST_TEST((std::abs(m[ix::F_ry].static_error) < 2.0) == met, name);
+    BOOST_TEST(std::abs(n[ix::phi].static_error) > 0.05 * units::kDeg);  // the fixed Qd meets none
     BOOST_TEST(std::abs(n[ix::F_fy].static_error) > 2.0);
     BOOST_TEST(std::abs(n[ix::F_ry].static_error) > 2.0);
     BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0);  // longitudinal musts kept
@@ -312,8 +337,8 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_on_the_re
     BOOST_TEST(std::abs(a.load_static_error(0) / a.load_static_truth(0)) < 0.01);
     BOOST_TEST(std::abs(a.load_static_error(1) / a.load_static_truth(1)) < 0.01);
   }
-  fs::remove_all(o.out_dir);
-  fs::remove_all(os.out_dir);
+  for (const suite::SuiteOptions* x : {&o, &of, &os}) fs::remove_all(x->out_dir);
+  fs::remove_all(of.out_dir + "_in");
   fs::remove_all(os.out_dir + "_in");
 }
 
