@@ -51,11 +51,13 @@ extern "C" void* malloc(std::size_t n) {
 
 namespace {
 
-/// The imu+aug design at `kph` (the suite's setting: imu set, imu_aug augmentation and weights).
+/// The imu+aug design at `kph` (the suite's setting: imu set, imu_aug augmentation and weights), on
+/// the fixed Qd (the file's [adaptation] switched off: the cases of sec. 11.1; sec. 11.2's set their own).
 AugmentedDesign imu_aug_design(double kph) {
   const VehicleParams& p = test::gsxr1000();
   const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
-  const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  a.adaptation = {};
   const DesignWeights w = io::load_weights(test::source_path("data/weights/imu_aug.toml"));
   return design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(kph), w), a);
 }
