@@ -5,7 +5,8 @@
 #  2. estimate on the 200 Hz example log (data/logs/example_straight_80kph_imu.csv): the discrete
 #     augmented observer (every logged period is the design's 5 ms), one estimate row per log row
 #     with the header of the base estimate, the five disturbance estimates reported; the file's
-#     prior_std (imu_aug.toml) runs the time-varying gain from the carried Qd, Rd; a copy of
+#     prior_std (imu_aug.toml) runs the time-varying gain from the carried Qd, Rd (with the file's
+#     adaptive process noise); a bad [adaptation] is refused (exit 2); a copy of
 #     imu_aug.toml without prior_std runs the steady discrete gain;
 #  3. --augmentation with --schedule-out (the 14-state schedule JSON) is refused (exit 2, one line,
 #     nothing written); its C headers are tested in tests/cheader/cli_header_test.sh.
@@ -32,6 +33,9 @@ grep -q "augmented 'imu+aug', every logged period is the design's dt; discrete" 
 # imu_aug.toml gives prior_std: the file carries Qd, Rd, P and estimate runs the time-varying gain.
 grep -q "time-varying (Riccati) gain from the file's prior_std" "$work/est.txt" || fail "time-varying: $(cat "$work/est.txt")"
 grep -q '"prior_std": 30.0' "$work/aug.json" && grep -q '"Qd": ' "$work/aug.json" || fail "aug.json lacks prior_std or Qd"
+# and its [adaptation] (docs/observer.md sec. 11.2): carried by the file, run by estimate.
+grep -q '"adaptation": {' "$work/aug.json" || fail "aug.json lacks the adaptation"
+grep -q "adaptive process noise" "$work/est.txt" || fail "adaptive: $(cat "$work/est.txt")"
 grep -q "final disturbance estimates: resistance_front .* accel_bias_y .* m/s^2" "$work/est.txt" ||
   fail "disturbances: $(cat "$work/est.txt")"
 [ "$(wc -l < "$work/est.csv")" -eq "$(wc -l < "$log")" ] || fail "estimate rows differ from log rows"

@@ -150,6 +150,27 @@ Eigen::MatrixXd psd_sqrt(const Eigen::MatrixXd& M) {
   return es.eigenvectors() * es.eigenvalues().cwiseMax(0.0).cwiseSqrt().asDiagonal();
 }
 
+/// NEES of an error on the kept states kp (e_full n [state units], Pf n x n [state unit^2]), in
+/// correlation form (P's scales span ~1e-8..1e4): es = e / sqrt(diag P), nees = es^T Rho^-1 es.
+struct KeptNees {
+  double nees;
+  Eigen::VectorXd es;  ///< r normalised errors
+  Eigen::MatrixXd P;   ///< r x r kept block of Pf
+};
+KeptNees kept_nees(const Eigen::VectorXd& e_full, const Eigen::MatrixXd& Pf, const std::vector<Eigen::Index>& kp) {
+  const int r = static_cast<int>(kp.size());
+  Eigen::VectorXd e(r);
+  Eigen::MatrixXd P(r, r);
+  for (int i = 0; i < r; ++i) {
+    e(i) = e_full(kp[i]);
+    for (int j = 0; j < r; ++j) P(i, j) = Pf(kp[i], kp[j]);
+  }
+  const Eigen::VectorXd s = P.diagonal().cwiseSqrt();
+  const Eigen::MatrixXd Rho = s.cwiseInverse().asDiagonal() * P * s.cwiseInverse().asDiagonal();
+  const Eigen::VectorXd es = e.cwiseQuotient(s);
+  return {es.dot(Rho.ldlt().solve(es)), es, P};
+}
+
 /// Wilson-Hilferty quantile of chi-square with nu degrees of freedom at standard-normal quantile z.
 double chi2_quantile(double nu, double z) {
   const double a = 2.0 / (9.0 * nu);
@@ -192,19 +213,10 @@ BOOST_AUTO_TEST_CASE(monte_carlo_error_covariance_matches_p_k) {
         Eigen::VectorXd e_full(n);
         e_full << o.estimate() - d.base.X_star, o.disturbances();
         e_full -= z;
-        const Eigen::MatrixXd Pf = o.full_covariance();
-        Eigen::VectorXd e(r);
-        Eigen::MatrixXd P(r, r);
-        for (int i = 0; i < r; ++i) {
-          e(i) = e_full(kp[i]);
-          for (int j = 0; j < r; ++j) P(i, j) = Pf(kp[i], kp[j]);
-        }
-        const Eigen::VectorXd s = P.diagonal().cwiseSqrt();  // NEES in correlation form (P's scales ~1e-8..1e4)
-        const Eigen::MatrixXd Rho = s.cwiseInverse().asDiagonal() * P * s.cwiseInverse().asDiagonal();
-        const Eigen::VectorXd es = e.cwiseQuotient(s);
-        nees[c] += es.dot(Rho.ldlt().solve(es));
-        ratio[c] += es.cwiseAbs2();
-        P_at[c] = P;
+        const KeptNees kn = kept_nees(e_full, o.full_covariance(), kp);
+        nees[c] += kn.nees;
+        ratio[c] += kn.es.cwiseAbs2();
+        P_at[c] = kn.P;
         ++c;
       }
     }
@@ -584,18 +596,8 @@ BOOST_AUTO_TEST_CASE(adaptation_falls_to_the_floor_on_the_designs_own_pair_and_s
       f.update(smp);
     }
     at_floor += o.noise_scale() == d.augmentation.adaptation.floor ? 1 : 0;
-    const Eigen::VectorXd e_full = deviation(o, d) - z_k;
     const Eigen::MatrixXd Pf = o.full_covariance();
-    Eigen::VectorXd e(r);
-    Eigen::MatrixXd P(r, r);
-    for (int i = 0; i < r; ++i) {
-      e(i) = e_full(kp[i]);
-      for (int j = 0; j < r; ++j) P(i, j) = Pf(kp[i], kp[j]);
-    }
-    const Eigen::VectorXd sd = P.diagonal().cwiseSqrt();  // correlation form, as above
-    const Eigen::MatrixXd Rho = sd.cwiseInverse().asDiagonal() * P * sd.cwiseInverse().asDiagonal();
-    const Eigen::VectorXd es = e.cwiseQuotient(sd);
-    nees += es.dot(Rho.ldlt().solve(es));
+    nees += kept_nees(deviation(o, d) - z_k, Pf, kp).nees;
     var_phi += Pf(ix::phi, ix::phi) / N;
     var_phi_fixed += f.full_covariance()(ix::phi, ix::phi) / N;
   }
