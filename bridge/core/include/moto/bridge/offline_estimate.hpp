@@ -5,7 +5,8 @@
 // interpolated at the estimated v_x, continuous, RK4) or an augmented gains JSON (discrete
 // AugmentedDiscreteObserver when every logged period equals the design's dt to 1e-9, or on that
 // grid AugmentedTimeVaryingObserver when the file gives prior_std and carries Qd, Rd, docs/observer.md
-// sec. 11.1; else the continuous AugmentedLinearObserver). All run through the one interface Observer::update.
+// sec. 11.1, with its adaptive process noise if it carries one, sec. 11.2; else the continuous
+// AugmentedLinearObserver). All run through the one interface Observer::update.
 //
 // Unmeasured inputs (sensor_log.hpp, SensorLog::input_measured false): the entry of u_k fed to the
 // observer is the gain's equilibrium input u*_i (the schedule's u* interpolated at the latest speed

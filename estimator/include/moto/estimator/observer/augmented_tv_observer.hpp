@@ -46,7 +46,8 @@
 // NIS is computed at every step (nis()); without the option s_k = 1 and the filter is the one above
 // bit for bit. The window buffer and the bounds are sized at construction (no allocation); reset
 // restarts s at 1 and empties the window. Cost: the NIS, a triangular solve (m^2 flops), and the
-// window sum (N adds).
+// window sum (N adds): measured 1.00..1.06x the fixed-Qd step (docs/benchmarks.md). The C headers
+// (gain_header.hpp) carry the steady gain L only, neither the recursion nor this adaptation.
 #pragma once
 
 #include <vector>

@@ -1,6 +1,7 @@
 // Gains JSON of an augmented observer (format "moto.augmented_gain", version 1; docs/observer.md
 // sec. 11): the base design's gain object under "base", the augmentation (kinds, units, time
-// constants, process weights), the augmented A, B, C, D, Q, the continuous gain G and, when
+// constants, process weights, prior_std; "adaptation" {floor, window, fall_time} when on, sec. 11.2,
+// absent in older files: the fixed Qd), the augmented A, B, C, D, Q, the continuous gain G and, when
 // designed, the discrete Ad, Bd, L. Doubles in shortest round-trip form: load(write(d))
 // reproduces every matrix bit for bit, so the runtimes built from either are identical.
 #pragma once
