@@ -1,16 +1,26 @@
 // Cost of the danger monitor (docs/danger.md "Monitor"): one danger_step (indicators, conditions,
-// latches) at a leaning state with IMU sample; requirement <= 2 us per sample, no allocation.
+// latches) at a leaning state with IMU sample; requirement <= 2 us per sample, no allocation. Two
+// vehicles: the nominal one (thin-disc tyres, crown_ss = 0: the steady-turn lean's asin term is
+// asin(0)) and the Kalman filters' (data/danger/kalman.toml: crowns 0.06 / 0.09 m, the round-tyre
+// steady-turn lean the benchmark's Kalman columns run, docs/danger.md "Indicators").
 #include <benchmark/benchmark.h>
+
+#include <string>
 
 #include "moto/estimator/danger/monitor.hpp"
 #include "moto/estimator/equilibrium.hpp"
+#include "moto/estimator/observer/weights.hpp"
 #include "moto/io/vehicle_loader.hpp"
+#include "moto/io/weights_loader.hpp"
 
 namespace {
 
-/// BM_DangerMonitor: one sample at 25 m/s, 0.4 rad lean with side slip and tyre forces.
-void BM_DangerMonitor(benchmark::State& st) {
-  const moto::VehicleParams p = moto::io::load_vehicle(std::string(MOTO_SOURCE_DIR) + "/data/vehicles/gsxr1000.toml");
+moto::VehicleParams nominal() {
+  return moto::io::load_vehicle(std::string(MOTO_SOURCE_DIR) + "/data/vehicles/gsxr1000.toml");
+}
+
+/// One sample at 25 m/s, 0.4 rad lean with side slip and tyre forces, on the monitor of vehicle p.
+void danger_monitor_on(benchmark::State& st, const moto::VehicleParams& p) {
   const moto::danger::DangerModel m(p, moto::danger::DangerThresholds{}, 200.0);
   moto::danger::DangerData dd(m);
   moto::State X = moto::straight_running_equilibrium(p, moto::ModelConfig{}, 25.0).X;
@@ -29,6 +39,16 @@ void BM_DangerMonitor(benchmark::State& st) {
     benchmark::DoNotOptimize(dd.ind.utilisation.data());
   }
 }
+
+/// BM_DangerMonitor: the nominal vehicle (thin discs).
+void BM_DangerMonitor(benchmark::State& st) { danger_monitor_on(st, nominal()); }
 BENCHMARK(BM_DangerMonitor);
+
+/// BM_DangerMonitorKalman: the Kalman filters' vehicle (round tyres, crown_ss = 0.075 m).
+void BM_DangerMonitorKalman(benchmark::State& st) {
+  danger_monitor_on(st, moto::obs::kalman_vehicle(nominal(), moto::io::load_weights(std::string(MOTO_SOURCE_DIR) +
+                                                                                      "/data/danger/kalman.toml")));
+}
+BENCHMARK(BM_DangerMonitorKalman);
 
 }  // namespace

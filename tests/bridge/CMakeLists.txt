@@ -150,6 +150,13 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|ekf|--no-figures|--quiet|--kalman-weights|${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_too_big.toml|--out|${out}/crown_refused"
             "-DPREFIX=moto danger: ${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_too_big.toml: weights 'crown_too_big': model.crown_radius_rear = 0.5 m; allowed: 0 <= model.crown_radius_rear < "
             -DFORBID=--observers -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
+  # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.
+  add_test(NAME cli_danger_kalman_crown_over_half_height
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|ekf|--no-figures|--quiet|--kalman-weights|${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_over_half_height.toml|--out|${out}/crown_half_height"
+            "-DPREFIX=moto danger: ${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_over_half_height.toml: model.crown_radius_front / model.crown_radius_rear: DangerModel: the load-weighted crown radius 0.27"
+            -DFORBID=--observers -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 endif()
 # A vehicle file with [geometry_from] (the GSX-R's measured quantities) gives the same report as
 # gsxr1000.toml: mass, centre of mass, static loads, wheelbase, trail, tyre stiffnesses (lines

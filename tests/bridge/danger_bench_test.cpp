@@ -134,21 +134,28 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   // The physical lead bound (docs/danger.md, "Physical lead bound"): the capsize's cause is its
   // hands-off push (tau set to 2 N m, no ramp) at the road station v0 * 1.0 s; t_cause_s must be the
   // first sample of truth.csv at which the applied tau is the push's (the settling run is slower
-  // than v0, so that is 1.125 s, not 1.0 s); the bound is impact minus that instant and no pass
-  // beats it; the safe runs have none. The summary table carries the bound's column.
+  // than v0, so that is 1.125 s, not 1.0 s); the bound is impact minus that instant; the safe runs
+  // have none (null). No pass beats the bound of any run that has one (a warning before the cause
+  // onset is a false warning, not a detection). The summary table carries the bound's column.
   BOOST_TEST(md.find("| physical bound med / min [ms] |") != std::string::npos);
   for (const auto& x : j.at("runs")) {
-    const double t_c = x.at("t_cause_s").get<double>(), bound = x.at("lead_bound_s").get<double>();
-    if (x.at("scenario") != "fall_capsize_10kph") {
-      BOOST_TEST(bound == -1.0, x.at("scenario").get<std::string>());  // safe runs
+    const std::string name = x.at("scenario").get<std::string>();
+    BOOST_TEST(x.at("cause_after_impact").get<bool>() == false, name);
+    if (!x.at("lead_bound_s").is_null()) {
+      const double bound = x.at("lead_bound_s").get<double>();
+      for (const char* o : {"imu", "ekf", "ukf"})
+        if (x.at("estimates").at(o).at("detected").get<bool>())
+          BOOST_TEST(x.at("estimates").at(o).at("lead_s").get<double>() <= bound, name << " " << o);
+      if (x.at("truth_states").at("detected").get<bool>())
+        BOOST_TEST(x.at("truth_states").at("lead_s").get<double>() <= bound, name);
+    }
+    if (name != "fall_capsize_10kph") {
+      BOOST_TEST(x.at("lead_bound_s").is_null(), name);  // safe runs
       continue;
     }
+    BOOST_REQUIRE(!x.at("lead_bound_s").is_null());
+    const double t_c = x.at("t_cause_s").get<double>(), bound = x.at("lead_bound_s").get<double>();
     BOOST_TEST(bound == x.at("t_impact_s").get<double>() - t_c);
-    for (const char* o : {"imu", "ekf", "ukf"})
-      if (x.at("estimates").at(o).at("detected").get<bool>())
-        BOOST_TEST(x.at("estimates").at(o).at("lead_s").get<double>() <= bound, o);
-    if (x.at("truth_states").at("detected").get<bool>())
-      BOOST_TEST(x.at("truth_states").at("lead_s").get<double>() <= bound);
     std::istringstream truth(bytes_of(dir / "a" / "fall_capsize_10kph" / "truth.csv"));
     std::string row;
     std::getline(truth, row);

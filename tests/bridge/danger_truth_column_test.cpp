@@ -9,7 +9,9 @@
 //  - the thin-disc reading of the same truth states (the estimator's contact kinematics and the
 //    IMU loads) does not meet that bound: the round tyre's smaller rolling radius in a lean reads
 //    as drive slip there (the reason the column takes the plant's slips).
-//  - `moto danger`'s truth-state column (monitor.csv) is that pass, number for number.
+//  - `moto danger`'s truth-state column (monitor.csv) is that pass, number for number, on a monitor
+//    model with the plant's own crown radii;
+//  - so its steady-turn lean phi_ss is the round tyre's, the plant's lean in the steady turn.
 // The run is the tuning split's 35 deg turn (a held-out run is never looked at to build the monitor).
 #define BOOST_TEST_MODULE danger_truth_column_test
 #include <boost/test/unit_test.hpp>
@@ -27,6 +29,7 @@
 #include "moto/danger/event_truth.hpp"
 #include "moto/danger/monitor_pass.hpp"
 #include "moto/danger/thresholds_loader.hpp"
+#include "moto/estimator/units.hpp"
 #include "moto/io/log_csv.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/rider/scenario.hpp"
@@ -103,8 +106,14 @@ BOOST_AUTO_TEST_CASE(truth_column_reads_the_plant_tyres) {
   // above): the column must not go back to it.
   BOOST_TEST(excess_thin > 0.1);
 
-  // The benchmark's truth-state column is this pass: its monitor.csv numbers (17 significant digits,
-  // io::format_number, read back exactly) equal the pass's indicators bit for bit.
+  // The benchmark's truth-state column is this pass on the plant's crowns: its monitor.csv numbers
+  // (17 significant digits, io::format_number, read back exactly) equal the pass's indicators bit for bit.
+  const sim::RealisticParams rp = runs::realistic_params_for(s, st);
+  VehicleParams crowned = s.nominal_vehicle;
+  crowned.front_wheel.crown_radius = rp.front_tyre.crown_radius;
+  crowned.rear_wheel.crown_radius = rp.rear_tyre.crown_radius;
+  BOOST_REQUIRE(crowned.rear_wheel.crown_radius > 0.0);
+  const danger::MonitorTrace round = danger::monitor_pass(danger::DangerModel(crowned, m.thr, s.sample_rate), X, imu, &tyres);
   namespace fs = std::filesystem;
   const fs::path out = fs::temp_directory_path() / ("moto_danger_truth_column_" + std::to_string(::getpid()));
   danger::DangerOptions o = test::shipped_danger_options(out.string());
@@ -116,14 +125,30 @@ BOOST_AUTO_TEST_CASE(truth_column_reads_the_plant_tyres) {
   // The truth-state columns of monitor.csv [-]: utilisation and grip deficit, front and rear.
   const io::LogTable log = io::read_log_csv((out / s.name / "monitor.csv").string(),
                                             {{"truth_u_f", "-"}, {"truth_u_r", "-"}, {"truth_deficit_f", "-"},
-                                             {"truth_deficit_r", "-"}});
-  BOOST_REQUIRE(log.time.size() == plant.indicators.size());
+                                             {"truth_deficit_r", "-"}, {"truth_phi_ss", "rad"}, {"truth_phi", "rad"}});
+  BOOST_REQUIRE(log.time.size() == round.indicators.size());
   std::size_t differ = 0;
+  double lean_gap = 0.0, lean_gap_thin = 0.0;  // [rad] sums of phi_ss - phi over the steady turn
+  int n_gap = 0;
   for (std::size_t k = 0; k < log.time.size(); ++k) {
-    const danger::DangerIndicators& in = plant.indicators[k];
-    const double want[4] = {in.utilisation[0], in.utilisation[1], in.grip_deficit[0], in.grip_deficit[1]};
-    for (int c = 0; c < 4; ++c) differ += log.columns[static_cast<std::size_t>(c)][k] != want[c];
+    const danger::DangerIndicators& in = round.indicators[k];
+    const double want[5] = {in.utilisation[0], in.utilisation[1], in.grip_deficit[0], in.grip_deficit[1], in.phi_ss};
+    for (int c = 0; c < 5; ++c) differ += log.columns[static_cast<std::size_t>(c)][k] != want[c];
+    if (log.time[k] < t_steady) continue;
+    lean_gap += log.columns[4][k] - log.columns[5][k];
+    lean_gap_thin += plant.indicators[k].phi_ss - log.columns[5][k];
+    ++n_gap;
   }
   BOOST_TEST(differ == 0u);
+  // In the steady turn the plant leans its round tyres' steady lean: the column's phi_ss must be the
+  // plant's lean within what phi_ss neglects (the wheels' gyroscopic moment, 2.3 % of tan(phi),
+  // about 0.6 deg at 0.7 g; the front contact's rise, below 0.1 deg: docs/danger.md "Indicators"),
+  // not the thin disc's, which is short by the crown's 5.2 deg. Bound halfway between the two,
+  // (0.6 + 5.2) / 2 = 2.9 deg.
+  const double gap_deg = lean_gap / n_gap / units::kDeg, gap_thin_deg = lean_gap_thin / n_gap / units::kDeg;
+  BOOST_TEST_MESSAGE("steady turn: truth column phi_ss - phi " << gap_deg << " deg (thin-disc phi_ss "
+                                                              << gap_thin_deg << " deg) over " << n_gap << " samples");
+  BOOST_TEST(std::abs(gap_deg) < 2.9);
+  BOOST_TEST(std::abs(gap_thin_deg) > 2.9);  // the failure it guards against
   fs::remove_all(out);
 }

@@ -100,7 +100,23 @@ void check_kalman_tyres(const Shared& sh, const std::string& file) {
       // e names the key (model.crown_radius_front / _rear) and its allowed range.
       throw InputError(file, "", std::string(e.what()) + " (vehicle of scenario '" + s.name + "')");
     }
+    try {  // the monitor's steady-turn lean on those crowns (DangerModel: below half the CoM height)
+      (void)DangerModel(obs::kalman_vehicle(s.nominal_vehicle, sh.kalman_w), sh.thr, s.sample_rate);
+    } catch (const std::invalid_argument& e) {
+      throw InputError(file, "model.crown_radius_front / model.crown_radius_rear",
+                       std::string(e.what()) + " (vehicle of scenario '" + s.name + "')");
+    }
   }
+}
+
+/// The scenario's nominal vehicle with the realistic plant's own tyre crown radii (its companion
+/// file, runs::realistic_params_for): the machine the truth-state column's monitor reads.
+VehicleParams plant_crowns(const rider::Scenario& s, const runs::RealisticSettings& st) {
+  const sim::RealisticParams rp = runs::realistic_params_for(s, st);
+  VehicleParams p = s.nominal_vehicle;
+  p.front_wheel.crown_radius = rp.front_tyre.crown_radius;
+  p.rear_wheel.crown_radius = rp.rear_tyre.crown_radius;
+  return p;
 }
 
 /// One scenario: plant, truth, every observer, the monitor passes, files.
@@ -118,7 +134,12 @@ DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
   const std::vector<double> t = runs::sample_times(rec);
   r.riding_time = (r.truth.label == EventClass::safe ? t.back() : r.truth.t_impact) - t.front();
   r.t_cause = cause_onset(rec, s);
-  if (r.truth.label != EventClass::safe && r.t_cause >= 0.0) r.lead_bound = r.truth.t_impact - r.t_cause;
+  if (r.truth.label != EventClass::safe && r.t_cause >= 0.0) {
+    r.cause_after_impact = r.t_cause > r.truth.t_impact;
+    if (!r.cause_after_impact) r.lead_bound = r.truth.t_impact - r.t_cause;
+  }
+  // The cause onset the warnings are judged against (monitor_pass.hpp, Detection): none after the impact.
+  const double t_judge = r.cause_after_impact ? -1.0 : r.t_cause;
   const std::vector<Eigen::VectorXd> y = runs::measurements(rec);
   // The monitor reads each pass's states with that observer's own vehicle: the Kalman filters' with
   // their tyres (round with crown radii, docs/danger.md "Round tyres in the filters"), the others'
@@ -140,17 +161,19 @@ DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
     bridge::SensorNoise noise(sh.imu, s.sample_rate, bridge::seed_from_label(s.name, sh.opt->seed));
     est[i] = estimate_pass(rec, y, *ob, noise, X0);
     traces[i] = monitor_pass(is_kalman(sh.settings[i]) ? *m_kalman : m, est[i].X_hat, imu_samples(sh.imu, est[i].y));
-    r.estimated.push_back(judge(traces[i], t, r.truth, sh.opt->arm_time));
+    r.estimated.push_back(judge(traces[i], t, r.truth, sh.opt->arm_time, t_judge));
     r.t_failure.push_back(est[i].t_failure);
     r.failure.push_back(est[i].failure);
     r.cpu_seconds.push_back(est[i].cpu_seconds);
     r.lean_error_max.push_back(lean_error_max(est[i].X_hat, X_true, t, sh.opt->arm_time, t_stop));
   }
   // The truth-state column: the plant's states, clean IMU and the plant's own tyre loads, slips
-  // and camber (a perfect estimator's), not the thin-disc model's reading of the truth states.
+  // and camber (a perfect estimator's), not the thin-disc model's reading of the truth states; its
+  // steady-turn lean that of the plant's own crown radii (docs/danger.md, "Indicators").
   const std::vector<TyreReading> tyres = plant_tyres(rec);
-  traces[n_obs] = monitor_pass(m, X_true, imu_samples(sh.imu, y), &tyres);
-  r.ideal = judge(traces[n_obs], t, r.truth, sh.opt->arm_time);
+  traces[n_obs] = monitor_pass(DangerModel(plant_crowns(s, st), sh.thr, s.sample_rate), X_true,
+                               imu_samples(sh.imu, y), &tyres);
+  r.ideal = judge(traces[n_obs], t, r.truth, sh.opt->arm_time, t_judge);
   std::vector<NamedPass> passes;
   for (std::size_t i = 0; i < n_obs; ++i) passes.push_back({suite::to_string(sh.settings[i]), &est[i].X_hat, &traces[i]});
   passes.push_back({"truth", &X_true, &traces[n_obs]});

@@ -13,6 +13,11 @@ namespace moto::danger {
 namespace {
 
 std::string ms(double s) { return s < 0.0 ? "-" : std::to_string(static_cast<long>(s * 1000.0 + 0.5)); }
+/// The cause onset [s] and physical lead bound [ms] of a run ("-": none).
+std::string cause_cell(const DangerRun& x) {
+  if (x.t_cause < 0.0) return "- / -";
+  return std::to_string(x.t_cause) + " / " + (x.cause_after_impact ? std::string("after impact") : ms(x.lead_bound));
+}
 
 std::string class_cells(const ClassStats& s) {
   std::ostringstream os;
@@ -41,7 +46,8 @@ void summary(std::ostream& os, const DangerResult& r) {
   os << "## Summary\n\n"
      << "Dangerous runs, per monitor pass (an observer's estimates, or the plant's truth states): detected with the "
         "correct class / runs, lead time (impact minus the first correct warning) median / minimum [ms], runs with a "
-        "wrong-class warning before the impact, physical lead bound (impact minus the onset of the cause: an input "
+        "wrong-class warning before the impact (a warning raised before the run's cause onset is a false warning, "
+        "never a detection nor a class error), physical lead bound (impact minus the onset of the cause: an input "
         "action starting or a tyre reaching a patch; no causal estimator can beat it) median / minimum [ms] over "
         "the runs of the class and split that have a cause onset.\n\n"
      << "| pass | class | split | detected | lead med / min [ms] | wrong class | physical bound med / min [ms] |\n"
@@ -51,6 +57,11 @@ void summary(std::ostream& os, const DangerResult& r) {
       for (bool h : {false, true})
         os << "| " << name << " | " << to_string(c) << " | " << (h ? "held-out" : "tuning") << " | "
            << class_cells(class_stats(r, c, h, pass)) << " |\n";
+  int after = 0;
+  for (const DangerRun& x : r.runs) after += x.cause_after_impact;
+  os << "\nDangerous runs whose cause onset comes after the impact (no physical bound; judged as runs without a "
+        "cause onset): "
+     << after << "\n";
   os << "\nSafe runs: warnings raised (runs with one), false-alarm rate [1/h] and riding time [min].\n\n"
      << "| pass | split | false warnings | rate [1/h] | riding [min] |\n|---|---|---|---|---|\n";
   for (const auto& [pass, name] : passes(r))
@@ -75,14 +86,18 @@ void musts_of(std::ostream& os, const DangerResult& r, int pass) {
   }
   const double med = median_of(leads), bound_med = median_of(bounds);
   const double lead_min = leads.empty() ? -1.0 : *std::min_element(leads.begin(), leads.end());
-  int fw = 0;
-  for (const DangerRun& x : r.runs)
-    if (x.truth.label == EventClass::safe) fw += x.estimated[static_cast<std::size_t>(pass)].onsets;
+  int fw = 0, early = 0;  // false warnings: every one on a safe run, and those before the cause on a dangerous run
+  for (const DangerRun& x : r.runs) {
+    const Detection& d = x.estimated[static_cast<std::size_t>(pass)];
+    if (x.truth.label == EventClass::safe) fw += d.onsets;
+    else early += d.early;
+  }
   os << "- **" << r.observer_names[static_cast<std::size_t>(pass)]
      << "**: held-out dangerous runs all detected and correctly classed: " << (all ? "yes" : "NO")
      << "; held-out lead time minimum " << ms(lead_min) << " ms (must >= 150), median " << ms(med)
-     << " ms (must >= 300; the held-out physical lead bound's median " << ms(bound_med)
-     << " ms); false warnings on all safe runs: " << fw << " (must 0)\n";
+     << " ms (must >= 300; the held-out physical lead bound's median "
+     << (bound_med < 0.0 ? std::string("none") : ms(bound_med) + " ms") << "); false warnings on all safe runs: " << fw
+     << " (must 0); on dangerous runs before the cause onset: " << early << "\n";
 }
 
 void musts(std::ostream& os, const DangerResult& r) {
@@ -94,8 +109,10 @@ std::string detection_cell(const Detection& d) {
   static const char* kNames[] = {"lowside", "highside", "fall"};
   std::ostringstream c;
   c.precision(4);
-  if (d.first_class < 0) return "none";
-  c << d.first_warning << " / " << kNames[d.first_class] << " / " << ms(d.lead) << (d.wrong_class ? " (wrong class)" : "");
+  if (d.first_class < 0 && d.early == 0) return "none";
+  if (d.first_class < 0) c << "none";
+  else c << d.first_warning << " / " << kNames[d.first_class] << " / " << ms(d.lead) << (d.wrong_class ? " (wrong class)" : "");
+  if (d.early > 0) c << "; " << d.early << " false before the cause (first at " << d.first_early << " s)";
   return c.str();
 }
 
@@ -116,7 +133,7 @@ void runs_table(std::ostream& os, const DangerResult& r) {
     os << "| " << x.scenario.name << " | " << (x.scenario.danger.held_out ? "held-out" : "tuning") << " | "
        << x.scenario.danger.expect << " | " << to_string(x.truth.label) << " | "
        << (x.truth.t_impact < 0.0 ? std::string("-") : std::to_string(x.truth.t_impact)) << " | " << sat.str() << " | "
-       << (x.t_cause < 0.0 ? std::string("-") : std::to_string(x.t_cause)) << " / " << ms(x.lead_bound) << " |";
+       << cause_cell(x) << " |";
     for (std::size_t i = 0; i < x.estimated.size(); ++i) {
       std::ostringstream f;
       f.precision(4);
@@ -149,8 +166,8 @@ std::string danger_report(const DangerResult& r, const DangerOptions& opt) {
   os << "\nWeights: Luenberger designs " << opt.weights << ", Kalman filters' Q and R " << opt.kalman_weights
      << " (docs/danger.md, \"Kalman filters beyond the linear tyre range\"). Warnings before " << opt.arm_time
      << " s ignored (observer convergence from the paper's initial estimate). Truth-state column: the same monitor on "
-        "the plant's truth states, the clean IMU and the plant's own tyre loads, slips and camber (the best any "
-        "estimator could do). Thresholds: "
+        "the plant's truth states, the clean IMU and the plant's own tyre loads, slips and camber, its steady-turn "
+        "lean on the plant's crown radii (the best any estimator could do). Thresholds: "
      << opt.thresholds << "; event truth and monitor: docs/danger.md. " << r.runs.size() << " runs on " << r.jobs
      << " threads in " << r.wall_seconds << " s.\n";
   runs_table(os, r);

@@ -1,5 +1,7 @@
 // Per-class statistics and summary.json of the danger benchmark (danger_internal.hpp).
 #include <algorithm>
+#include <stdexcept>
+#include <string>
 
 #include <nlohmann/json.hpp>
 
@@ -45,14 +47,26 @@ ClassStats class_stats(const DangerResult& r, EventClass cls, bool held_out, int
 
 namespace {
 nlohmann::json detection_json(const Detection& d) {
-  return {{"detected", d.detected}, {"lead_s", d.lead}, {"first_warning_s", d.first_warning},
-          {"first_class", d.first_class}, {"wrong_class", d.wrong_class}, {"onsets", d.onsets}};
+  return {{"detected", d.detected},       {"lead_s", d.lead},   {"first_warning_s", d.first_warning},
+          {"first_class", d.first_class}, {"wrong_class", d.wrong_class}, {"onsets", d.onsets},
+          {"early", d.early},             {"first_early_s", d.first_early}};
+}
+/// A time [s] that is absent when negative: null in the JSON.
+nlohmann::json or_null(double s) { return s < 0.0 ? nlohmann::json(nullptr) : nlohmann::json(s); }
+
+/// No detection beats the physical lead bound (monitor_pass.hpp, Detection: judged from the cause onset).
+void check_bound(const DangerRun& x, const Detection& d, const std::string& pass) {
+  if (x.lead_bound >= 0.0 && d.detected && d.lead > x.lead_bound)
+    throw std::logic_error("danger summary: " + x.scenario.name + ", pass " + pass + ": lead " + std::to_string(d.lead) +
+                           " s beyond the physical lead bound " + std::to_string(x.lead_bound) + " s");
 }
 }  // namespace
 
 void write_summary_json(const std::string& path, const DangerResult& r) {
   nlohmann::json runs = nlohmann::json::array();
   for (const DangerRun& x : r.runs) {
+    for (std::size_t i = 0; i < r.observer_names.size(); ++i) check_bound(x, x.estimated[i], r.observer_names[i]);
+    check_bound(x, x.ideal, "truth");
     nlohmann::json est = nlohmann::json::object();
     for (std::size_t i = 0; i < r.observer_names.size(); ++i) {
       nlohmann::json d = detection_json(x.estimated[i]);
@@ -63,7 +77,8 @@ void write_summary_json(const std::string& path, const DangerResult& r) {
     runs.push_back({{"scenario", x.scenario.name}, {"expect", x.scenario.danger.expect},
                     {"split", x.scenario.danger.held_out ? "held_out" : "tuning"},
                     {"label", to_string(x.truth.label)}, {"t_impact_s", x.truth.t_impact},
-                    {"t_cause_s", x.t_cause}, {"lead_bound_s", x.lead_bound},
+                    {"t_cause_s", or_null(x.t_cause)}, {"lead_bound_s", or_null(x.lead_bound)},
+                    {"cause_after_impact", x.cause_after_impact},
                     {"riding_time_s", x.riding_time}, {"estimates", est}, {"truth_states", detection_json(x.ideal)}});
   }
   nlohmann::json obs = nlohmann::json::array();

@@ -7,6 +7,7 @@
 #include "moto/estimator/danger/tyre_peak.hpp"
 #include "moto/estimator/tyre.hpp"
 #include "moto/reference_sim/road_friction.hpp"
+#include "record_column.hpp"
 
 namespace moto::danger {
 
@@ -27,11 +28,7 @@ EventClass parse_event_class(const std::string& name) {
 
 namespace {
 
-int column(const runs::RunRecord& rec, const std::string& name) {
-  for (std::size_t i = 0; i < rec.extra_columns.size(); ++i)
-    if (rec.extra_columns[i].name == name) return static_cast<int>(i);
-  throw std::invalid_argument("event truth: the record has no column '" + name + "' (a realistic-plant record is needed)");
-}
+int column(const runs::RunRecord& rec, const std::string& name) { return record_column(rec, name, "event truth"); }
 
 double sign(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 

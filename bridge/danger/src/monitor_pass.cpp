@@ -69,25 +69,32 @@ int true_warning(EventClass c) {
 }
 }  // namespace
 
-Detection judge(const MonitorTrace& tr, const std::vector<double>& t, const EventTruth& truth, double arm_time) {
+Detection judge(const MonitorTrace& tr, const std::vector<double>& t, const EventTruth& truth, double arm_time,
+                double t_cause) {
   Detection d;
   const int want = true_warning(truth.label);
-  const double t_stop = truth.label == EventClass::safe ? 1e300 : truth.t_impact;
+  const bool safe = truth.label == EventClass::safe;
+  const double t_stop = safe ? 1e300 : truth.t_impact;
+  const double t_c = safe ? -1e300 : t_cause;  // a safe run's every warning is false anyway
   std::array<bool, kNumWarnings> prev{};
   for (std::size_t k = 0; k < t.size() && t[k] < t_stop; ++k) {
     for (int w = 0; w < kNumWarnings; ++w) {
       const bool on = tr.warnings[k][w] && t[k] >= arm_time;
       if (on && !prev[w]) {
         ++d.onsets;
-        if (d.first_class < 0) {
-          d.first_class = w;
-          d.first_warning = t[k];
+        if (t[k] < t_c) {  // before the cause exists: a false warning (monitor_pass.hpp)
+          if (d.early++ == 0) d.first_early = t[k];
+        } else {
+          if (d.first_class < 0) {
+            d.first_class = w;
+            d.first_warning = t[k];
+          }
+          if (w == want && !d.detected) {
+            d.detected = true;
+            d.lead = truth.t_impact - t[k];
+          }
+          if (w != want) d.wrong_class = true;
         }
-        if (w == want && !d.detected) {
-          d.detected = true;
-          d.lead = truth.t_impact - t[k];
-        }
-        if (w != want) d.wrong_class = true;
       }
       prev[w] = on;
     }

@@ -6,14 +6,13 @@
 #include <memory>
 
 #include "moto/estimator/state.hpp"
+#include "moto/rider/travelled_station.hpp"
 
 namespace moto::rider {
 
 namespace {
 struct EventState {
-  bool started = false;
-  double x = 0.0, y = 0.0;  ///< [m] V at the previous call
-  double station = 0.0;     ///< [m] travelled station
+  TravelledStation station;  ///< of V's successive positions
   long k_last = -1;
   std::vector<double> t_start;  ///< [s] per event, NaN until it starts
 };
@@ -25,18 +24,10 @@ InputPolicy with_input_events(InputPolicy rider, const std::vector<InputEvent>& 
   st->t_start.assign(events.size(), std::numeric_limits<double>::quiet_NaN());
   return [rider = std::move(rider), events, st](double t, const FullState& Z) {
     Input u = rider(t, Z);
-    const double x = Z[ifull::x], y = Z[ifull::y];
-    if (!st->started) {
-      st->started = true;
-      st->station = x;
-    } else {
-      st->station += std::hypot(x - st->x, y - st->y);
-    }
-    st->x = x;
-    st->y = y;
+    const double station = st->station.add(Z[ifull::x], Z[ifull::y]);
     for (std::size_t i = 0; i < events.size(); ++i) {
       const InputEvent& e = events[i];
-      if (std::isnan(st->t_start[i]) && st->station >= e.station) st->t_start[i] = t;
+      if (std::isnan(st->t_start[i]) && station >= e.station) st->t_start[i] = t;
       const double age = t - st->t_start[i];  // NaN before the start: every comparison false
       if (!(age >= 0.0 && age < e.duration - 1e-9)) continue;
       const double w = e.ramp > 0.0 ? std::min(1.0, (age + 1e-9) / e.ramp) : 1.0;  // ramp fraction

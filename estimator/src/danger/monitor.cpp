@@ -3,6 +3,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "moto/estimator/danger/tyre_peak.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
@@ -158,7 +160,14 @@ DangerModel::DangerModel(const VehicleParams& p, const DangerThresholds& thr_, d
       // position between the wheels, i.e. weighted by the static loads (docs/danger.md, "Indicators").
       crown_ss((model.loads.F_fz * p.front_wheel.crown_radius + model.loads.F_rz * p.rear_wheel.crown_radius) /
                (model.loads.F_fz + model.loads.F_rz)),
-      h_m(model.loads.h_m) {}
+      h_m(model.loads.h_m) {
+  // phi_ss's asin argument is below r_c / (h_m - r_c) in magnitude for every a, so below 1 for
+  // every lateral acceleration if and only if r_c < h_m / 2 (docs/danger.md, "Indicators").
+  if (!(crown_ss >= 0.0 && crown_ss < 0.5 * h_m))
+    throw std::invalid_argument("DangerModel: the load-weighted crown radius " + std::to_string(crown_ss) +
+                                " m of the steady-turn lean must be in [0, h_m / 2) = [0, " +
+                                std::to_string(0.5 * h_m) + ") m (docs/danger.md, \"Indicators\")");
+}
 
 DangerData::DangerData(const DangerModel& m) { reset(m); }
 

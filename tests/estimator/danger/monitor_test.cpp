@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdlib>
 #include <new>
+#include <stdexcept>
 
 #include "moto/estimator/danger/monitor.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
@@ -231,6 +232,73 @@ BOOST_AUTO_TEST_CASE(steady_turn_lean_of_round_tyres_by_hand) {
   danger_step(m0, d0, X, imu);
   BOOST_TEST(m0.crown_ss == 0.0);
   BOOST_TEST(d0.ind.phi_ss == std::atan(-X(ix::v_x) * std::copysign(std::hypot(imu.w_S.y(), imu.w_S.z()), imu.w_S.z()) / p.g));
+}
+
+namespace {
+/// phi_ss of one monitor step at v_x 20 m/s on a steady turn at yaw rate psi_dot [rad/s] (> 0 left),
+/// the gyros reading it in the rear-body axes rolled by the lean phi [rad] (roll_indicators_by_hand).
+double phi_ss_at(const DangerModel& m, double psi_dot, double phi) {
+  DangerData dd(m);
+  State X = straight(20.0);
+  X(ix::phi) = phi;
+  ImuSample imu;
+  imu.w_S.y() = psi_dot * std::sin(phi);
+  imu.w_S.z() = psi_dot * std::cos(phi);
+  danger_step(m, dd, X, imu);
+  return dd.ind.phi_ss;
+}
+/// The roll-moment balance about the contact of a machine on crowns r_c [m] with its CoM h_m [m]
+/// up, leaning phi [rad] at the lateral acceleration a [m/s^2] (docs/danger.md, "Indicators"):
+/// g (h_m - r_c) sin(phi) - a (r_c + (h_m - r_c) cos(phi)) [m^2/s^2], zero in the steady turn.
+double roll_balance(double g, double h_m, double r_c, double phi, double a) {
+  return g * (h_m - r_c) * std::sin(phi) - a * (r_c + (h_m - r_c) * std::cos(phi));
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(steady_turn_lean_of_round_tyres_balances_the_roll_moment_both_ways) {
+  // Not the closed form again: phi_ss must zero the moment balance it solves, on left and right
+  // turns from 0.03 g to beyond 2 g (a = -v_x psi_dot, v_x 20 m/s). The balance's terms are
+  // g h_m ~ 5.4 m^2/s^2 times O(1): round-off of a few operations, ~1e-15 of that; 1e-12 m^2/s^2
+  // leaves libm's asin/atan last-bit differences room. A formula right on a left turn only (e.g.
+  // atan(a/g) - asin(|..|)) leaves a residual of order a r_c here on the right turns.
+  const VehicleParams& p = test::gsxr1000_round();
+  const DangerModel m(p, DangerThresholds{}, kRate);
+  for (double psi_dot : {0.015, 0.1, 0.3, 0.6, 1.2}) {
+    const double left = phi_ss_at(m, psi_dot, -0.8), right = phi_ss_at(m, -psi_dot, 0.8);
+    for (double w : {psi_dot, -psi_dot}) {
+      const double phi_ss = w > 0.0 ? left : right;
+      BOOST_TEST(std::abs(roll_balance(m.g, m.h_m, m.crown_ss, phi_ss, -20.0 * w)) < 1e-12, "psi_dot " << w);
+    }
+    // The mirrored turn (w_z < 0, the same |psi_dot|): exactly minus the left turn's lean (every
+    // operation of phi_ss is odd in a, or even and exact).
+    BOOST_TEST(right == -left, "psi_dot " << psi_dot);
+    BOOST_TEST(left < 0.0);  // a left turn leans left (phi > 0 right)
+  }
+  // Straight running (a = 0): upright, and finite (no 0/0).
+  const double straight_on = phi_ss_at(m, 0.0, 0.0);
+  BOOST_TEST(std::isfinite(straight_on));
+  BOOST_TEST(straight_on == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(steady_turn_crown_is_below_half_the_com_height) {
+  // |asin argument| < r_c / (h_m - r_c), below 1 at every a if and only if r_c < h_m / 2
+  // (docs/danger.md, "Indicators"). Crowns below the wheels' radii (0.282 / 0.297 m) but weighted
+  // to about 0.278 m, beyond h_m / 2 = 0.274 m: the monitor refuses the vehicle.
+  VehicleParams p = test::gsxr1000_round();
+  p.front_wheel.crown_radius = 0.275;
+  p.rear_wheel.crown_radius = 0.28;
+  BOOST_CHECK_THROW(DangerModel(p, DangerThresholds{}, kRate), std::invalid_argument);
+  // Just below h_m / 2 (equal crowns 0.27 m against 0.2744 m): accepted, and at 1000 m/s^2 (|v_x
+  // psi_dot| = 20 x 50) the lean is finite and balances the roll moment (no clamp needed).
+  p.front_wheel.crown_radius = p.rear_wheel.crown_radius = 0.27;
+  const DangerModel m(p, DangerThresholds{}, kRate);
+  BOOST_TEST(m.crown_ss < 0.5 * m.h_m);
+  for (double w : {50.0, -50.0}) {
+    const double phi_ss = phi_ss_at(m, w, 0.0);
+    BOOST_TEST(std::isfinite(phi_ss));
+    // The terms are now a h_m ~ 550 m^2/s^2: round-off ~1e-13, bound 1e-10 m^2/s^2.
+    BOOST_TEST(std::abs(roll_balance(m.g, m.h_m, m.crown_ss, phi_ss, -20.0 * w)) < 1e-10, "psi_dot " << w);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(imu_lean_replaces_a_lost_estimate) {

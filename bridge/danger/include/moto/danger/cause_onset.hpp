@@ -16,10 +16,14 @@ namespace moto::danger {
 ///        road_mu_r [-] when s has patches, as the realistic truth log has them);
 ///   s:   its scenario (input_events: the road station [m] each action starts at; road: base friction
 ///        and patches).
-/// An action starts at the first sample whose travelled station, x_0 + the path length of the
-/// samples' ground positions (x_0 the first sample's x: the settling run before t_0 is straight at
-/// v0, so its station at t_0 is x_0), reaches the action's station: the rule of
-/// rider::with_input_events on the same sample grid. A tyre reaches a patch at the first sample at
+/// An action starts at the first sample whose travelled station (rider::TravelledStation: x_0 + the
+/// path length of the samples' ground positions, x_0 the first sample's x) reaches the action's
+/// station: the rule of rider::with_input_events on the same sample grid. The rider's own station
+/// starts earlier, at the settling run's start (x = -v0 t_settle, realistic_plant.cpp), and reaches
+/// x_0 at t_0 exactly when the settling path is straight, whatever its speed: the settling run
+/// rides upright along the x axis, so its lateral drift y is what moves the two apart (by
+/// sum dy^2 / (2 dx) over its samples, second order in the drift). An action that adds 0 to its
+/// input changes nothing and is no cause. A tyre reaches a patch at the first sample at
 /// which road_mu_f or road_mu_r differs from the base friction (the smoothstep transition begins
 /// exactly at the patch's start). Throws std::invalid_argument when s has patches and rec lacks the
 /// road columns.

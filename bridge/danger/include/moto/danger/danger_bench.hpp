@@ -45,8 +45,12 @@ struct DangerRun {
   double riding_time = 0.0;   ///< [s] logged duration (to the impact or the end)
   /// [s] when the danger's cause begins (cause_onset.hpp; < 0: no input action and no patch)
   double t_cause = -1.0;
-  /// [s] physical lead bound t_impact - t_cause of a dangerous run with a cause onset (< 0: none)
+  /// [s] physical lead bound t_impact - t_cause of a dangerous run with a cause onset at or before
+  /// its impact (< 0: none; see cause_after_impact)
   double lead_bound = -1.0;
+  /// a dangerous run whose cause onset comes after its impact (the manoeuvre itself fell before the
+  /// scheduled action): no bound, and its warnings are judged as those of a run without a cause onset
+  bool cause_after_impact = false;
   /// per observer (DangerResult::observer_names): monitor on its estimates and the noisy IMU
   std::vector<Detection> estimated;
   /// [s] per observer: when it threw or went non-finite (< 0: never; the estimate is held after)

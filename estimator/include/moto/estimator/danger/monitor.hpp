@@ -46,9 +46,12 @@ struct DangerModel {
   double wheelbase = 0.0;        ///< [m] l_f + l_r
   double g = 9.81;               ///< [m/s^2]
   /// [m] crown radius of the steady-turn lean phi_ss (docs/danger.md, "Indicators"): the wheels'
-  /// crown radii weighted by the static loads (0: thin disc), and the CoM height h_m [m] it rolls about
+  /// crown radii weighted by the static loads (0: thin disc), and the CoM height h_m [m] above the
+  /// ground, upright (the machine rolls about its crown line)
   double crown_ss = 0.0, h_m = 0.0;
 
+  /// Throws std::invalid_argument unless 0 <= crown_ss < h_m / 2 (phi_ss defined at every lateral
+  /// acceleration); p: the vehicle, thr: thresholds, sample_rate_hz [Hz].
   DangerModel(const VehicleParams& p, const DangerThresholds& thr, double sample_rate_hz);
 };
 
