@@ -144,7 +144,8 @@ BOOST_AUTO_TEST_CASE(truth_column_reads_the_plant_tyres) {
   // plant's lean within what phi_ss neglects (the wheels' gyroscopic moment, 2.3 % of tan(phi),
   // about 0.6 deg at 0.7 g; the front contact's rise, below 0.1 deg: docs/danger.md "Indicators"),
   // not the thin disc's, which is short by the crown's 5.2 deg. Bound halfway between the two,
-  // (0.6 + 5.2) / 2 = 2.9 deg.
+  // (0.6 + 5.2) / 2 = 2.9 deg. Measured: 0.88 deg (round) and 6.10 deg (thin disc) short of the
+  // plant's lean on average over the steady turn.
   const double gap_deg = lean_gap / n_gap / units::kDeg, gap_thin_deg = lean_gap_thin / n_gap / units::kDeg;
   BOOST_TEST_MESSAGE("steady turn: truth column phi_ss - phi " << gap_deg << " deg (thin-disc phi_ss "
                                                               << gap_thin_deg << " deg) over " << n_gap << " samples");
