@@ -76,10 +76,26 @@ void require_simbody_compatible(const VehicleParams& p) {
   }
 }
 
+void require_crowns_in_range(const VehicleParams& p) {
+  // docs/model.md sec. 8.1: the torus needs 0 <= r_c < R, as the Jourdain model requires (the vehicle
+  // loader refuses the same range first; this guards plants built from code).
+  const struct {
+    const char* key;
+    const WheelParams* w;
+  } wheels[] = {{"front_wheel.crown_radius", &p.front_wheel}, {"rear_wheel.crown_radius", &p.rear_wheel}};
+  for (const auto& k : wheels)
+    if (!(k.w->crown_radius >= 0.0 && k.w->crown_radius < k.w->radius)) {
+      std::ostringstream os;
+      os << "moto reference plant: " << vehicle_label(p) << ": " << k.key << " = " << k.w->crown_radius
+         << " m; allowed: [0, radius = " << k.w->radius << " m) (docs/model.md sec. 8.1)";
+      throw std::invalid_argument(os.str());
+    }
+}
+
 void require_no_vehicle_crown(const VehicleParams& p) {
   // The realistic plant builds its toroidal tyres from its own file (front_tyre / rear_tyre.crown_radius,
   // docs/realistic_plant.md), so a crown on its Jourdain vehicle would be silently dropped and the plant
-  // would no longer be the vehicle it was given. The matched plant honours the key (docs/reference_sim.md).
+  // would no longer be the vehicle it was given. The matched plant honours the key (docs/reference_sim.md "Round tyres").
   const struct {
     const char* key;
     double r_c;

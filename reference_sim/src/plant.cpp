@@ -36,21 +36,6 @@ void check_config(const ModelConfig& cfg) {
     throw std::invalid_argument("moto reference plant: v_min and brake_sign_speed must be positive");
 }
 
-/// A wheel's crown radius must be in [0, R) (docs/model.md sec. 8.1), as the Jourdain model requires.
-void check_crowns(const VehicleParams& p) {
-  const struct {
-    const char* key;
-    const WheelParams* w;
-  } wheels[] = {{"front_wheel.crown_radius", &p.front_wheel}, {"rear_wheel.crown_radius", &p.rear_wheel}};
-  for (const auto& k : wheels)
-    if (!(k.w->crown_radius >= 0.0 && k.w->crown_radius < k.w->radius)) {
-      std::ostringstream os;
-      os << "moto reference plant: " << k.key << " = " << k.w->crown_radius << " m; allowed: [0, radius = "
-         << k.w->radius << " m) (docs/model.md sec. 8.1)";
-      throw std::invalid_argument(os.str());
-    }
-}
-
 }  // namespace
 
 struct Plant::Impl {
@@ -79,9 +64,9 @@ struct Plant::Impl {
     // G_r: roll phi about x_V through the rear crown line K = V + r_c,r z (docs/model.md sec. 3; thin
     // disc r_c,r = 0: at ground level); R_Vr = R1(phi). Both joint frames sit at K, so the rear-body
     // frame is V upright and its points keep their Table 0 places ([0, 0, h], [-l_r, 0, R_r], R2 [a, 0, 0]).
-    const Vec3 p_VK(0, 0, p.rear_wheel.crown_radius);
-    MobilizedBody::Pin rear(carriage, Transform(x_to_z, p_VK), rigid(p.rear_body, Vec3(0, 0, p.h)),
-                            Transform(x_to_z, p_VK));
+    const Vec3 p_VK_V(0, 0, p.rear_wheel.crown_radius);
+    MobilizedBody::Pin rear(carriage, Transform(x_to_z, p_VK_V), rigid(p.rear_body, Vec3(0, 0, p.h)),
+                            Transform(x_to_z, p_VK_V));
     // R_r: spin theta_r about the rear axle (body y) at [-l_r, 0, R_r].
     MobilizedBody::Pin rear_wheel(rear, Transform(y_to_z, Vec3(-p.l_r, 0, p.rear_wheel.radius)),
                                   rigid(p.rear_wheel.body, Vec3(0)), Transform(y_to_z));
@@ -121,7 +106,7 @@ struct Plant::Impl {
 
 Plant::Plant(const VehicleParams& p, const ModelConfig& cfg) {
   require_simbody_compatible(p);  // docs/model.md sec. 16, docs/simbody.md: before Simbody sees the data
-  check_crowns(p);
+  require_crowns_in_range(p);  // docs/model.md sec. 8.1
   check_config(cfg);
   impl_ = std::make_unique<Impl>(p, cfg);
 }

@@ -3,7 +3,7 @@
 // subsystem (docs/reference_sim.md, Support layer: extra continuous states owned by a custom force, indexed through its
 // subsystem), their rates written at Dynamics stage (docs/model.md sec. 8), and the slip kinematics of docs/model.md
 // sec. 8.3 at a given contact point. Each plant's element adds its contact geometry and normal load
-// (matched: thin disc, eq. (10) loads; realistic: toroidal compliant carcass).
+// (matched: thin disc or torus, eq. (10) loads; realistic: toroidal compliant carcass).
 #pragma once
 
 #include <algorithm>

@@ -179,8 +179,28 @@ if(MOTO_WITH_SIMBODY)
             -DSRC1=${veh} "-DREGEX1=\\[realistic\\][^[]*\\[geometry\\]" "-DREPL1=[geometry]" -DIN1=${out}/no_companion.toml
             -DSRC2=${PROJECT_SOURCE_DIR}/scenarios/lane_change_100kph.toml "-DREGEX2=vehicle = \"[^\"]*\"" "-DREPL2=vehicle = \"@IN1@\""
             -DIN2=${out}/no_companion_scenario.toml
-            "-DARGS=simulate|--engine|realistic|--scenario|@IN2@|--out|${out}/no_companion_run" -DEXPECT_RC=2
-            "-DPREFIX=moto simulate: ${out}/no_companion.toml: realistic.file: missing" ${cli_timeout} -P ${cli_run})
+            "-DARGS=simulate|--engine|realistic|--scenario|@IN2@|--out|${out}/no_companion_run/run" -DEXPECT_RC=2
+            "-DPREFIX=moto simulate: ${out}/no_companion.toml: realistic.file: missing"
+            -DABSENT=${out}/no_companion_run ${cli_timeout} -P ${cli_run})
+  # The realistic plant on a vehicle with a crown radius (its tyres come from its companion file):
+  # refused before any run, naming the vehicle file and the key; the --out directory is not left behind.
+  add_test(NAME cli_realistic_vehicle_crown_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+            -DSRC1=${veh} "-DREGEX1=radius = 0.282" "-DREPL1=crown_radius = 0.06\nradius = 0.282" -DIN1=${out}/crowned_realistic.toml
+            -DSRC2=${PROJECT_SOURCE_DIR}/scenarios/lane_change_100kph.toml "-DREGEX2=vehicle = \"[^\"]*\"" "-DREPL2=vehicle = \"@IN1@\""
+            -DIN2=${out}/crowned_realistic_scenario.toml
+            "-DARGS=simulate|--engine|realistic|--scenario|@IN2@|--out|${out}/crowned_realistic_run" -DEXPECT_RC=2
+            "-DPREFIX=moto simulate: ${out}/crowned_realistic.toml: front_wheel.crown_radius: 0.06 m; "
+            -DABSENT=${out}/crowned_realistic_run ${cli_timeout} -P ${cli_run})
+  # The matched plant on a vehicle file with round tyres (crowns 0.06 m front, 0.09 m rear, inserted
+  # before each wheel's radius): the cross-check and the trajectory pass (docs/reference_sim.md "Round tyres").
+  add_test(NAME cli_crosscheck_round_tyres WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}  # its default --scenario
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+            -DSRC1=${veh} "-DREGEX1=radius = 0.282" "-DREPL1=crown_radius = 0.06\nradius = 0.282" -DIN1=${out}/round_front.toml
+            -DSRC2=${out}/round_front.toml "-DREGEX2=radius = 0.297" "-DREPL2=crown_radius = 0.09\nradius = 0.297"
+            -DIN2=${out}/round_tyres.toml
+            "-DARGS=crosscheck|--vehicle|@IN2@|--states|3|--json" -DEXPECT_RC=0 -DJSON=1
+            "-DSTDOUT_REGEX=\"passed\": true" ${cli_timeout} -P ${cli_run})
 endif()
 # moto design --augmentation and moto estimate on the augmented gains JSON.
 add_test(NAME cli_augmented_test

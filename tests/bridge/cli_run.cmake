@@ -6,6 +6,7 @@
 #   SRC1, REGEX1, REPL1, IN1 (and ...2): an input written as SRC with REGEX replaced by REPL
 #                (REPL2 may name @IN1@, e.g. a scenario naming an edited vehicle); REPL_FILE1
 #                instead of REPL1: the replacement is that file's text
+#   ABSENT       (rc 2) a path the refused command must not leave behind (removed before the run)
 #   TIMEOUT      seconds the command may take (default 120; MOTO_CLI_TIMEOUT overrides)
 #   SAME_AS      arguments of a second command whose stdout must equal this one's from line
 #                SKIP_LINES + 1 on, COMPARE_LINES lines of it (default: to the end)
@@ -35,6 +36,9 @@ if(NOT DEFINED TIMEOUT)
 endif()
 if("$ENV{MOTO_CLI_TIMEOUT}" MATCHES "^[0-9]+$")
   set(TIMEOUT $ENV{MOTO_CLI_TIMEOUT})
+endif()
+if(DEFINED ABSENT)
+  file(REMOVE_RECURSE "${ABSENT}")
 endif()
 execute_process(COMMAND "${MOTO}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT ${TIMEOUT})
 if(NOT rc STREQUAL "${EXPECT_RC}")
@@ -72,6 +76,9 @@ else()
   string(FIND "${err}" "${PREFIX}" at)
   if(NOT n EQUAL 1 OR NOT at EQUAL 0 OR NOT out STREQUAL "")
     message(FATAL_ERROR "moto ${args}: expected one stderr line beginning with '${PREFIX}' and no stdout; got stderr '${err}', stdout '${out}'")
+  endif()
+  if(DEFINED ABSENT AND EXISTS "${ABSENT}")
+    message(FATAL_ERROR "moto ${args}: refused, but left ${ABSENT} behind (a refused command writes nothing)")
   endif()
   if(DEFINED CONTAINS)
     string(FIND "${err}" "${CONTAINS}" at)

@@ -46,6 +46,7 @@ BOOST_AUTO_TEST_CASE(round_tyres) {
   const moto::sim::CrosscheckResult r = moto::sim::crosscheck_instant(p, 200, 20241012);
   BOOST_TEST_MESSAGE(r.summary());
   BOOST_TEST(r.passed());
+  BOOST_TEST(r.max_condition_M < 1e4);  // the premise of the 1e-9 bound (crosscheck.cpp: kappa(M) < 1e4)
   // Not vacuous: the thin-disc model against the round-tyre plant fails by orders of magnitude, and
   // so does a 1e-6 relative change of the rear crown on the plant side (1e-7 m of roll line and
   // contact point; the front crown only moves the front contact).
@@ -64,6 +65,22 @@ BOOST_AUTO_TEST_CASE(round_tyres) {
                      << r_thin.tyre_rates.error << "; 1e-6 relative change of r_c,r: M " << r_cr.mass_matrix.error
                      << ", v_dot " << r_cr.v_dot.error << ", rates " << r_cr.tyre_rates.error << "; of r_c,f: v_dot "
                      << r_cf.v_dot.error << ", rates " << r_cf.tyre_rates.error);
+}
+
+// Round tyres with rolling resistance on (f_r = 0.015, docs/model.md sec. 8.6): the moment
+// -f_r F_z R tanh(Omega R / v_s) keeps the lever R, not the contact lever R_P = (R - r_c) + r_c cos(gamma),
+// on both sides. Same norms and bound as round_tyres (the moment adds one product per wheel to Q). A lever
+// R_P on one side changes the moment by f_r F_z (R - R_P) ~ 0.015 * 1.5 kN * 8 mm ~ 0.2 N m at 40 deg,
+// orders of magnitude above the bound's 1e-9 of Q.
+BOOST_AUTO_TEST_CASE(round_tyres_rolling_resistance_on) {
+  const moto::VehicleParams& p = moto::test::gsxr1000_round_rolling();
+  const moto::sim::CrosscheckResult r = moto::sim::crosscheck_instant(p, 200, 20241013);
+  BOOST_TEST_MESSAGE(r.summary());
+  BOOST_TEST(r.passed());
+  BOOST_TEST(r.max_condition_M < 1e4);  // the premise of the bound (crosscheck.cpp)
+  // Not vacuous: the round-tyre plant without rolling resistance against the model with it fails.
+  const auto r_off = moto::sim::crosscheck_instant(p, moto::test::gsxr1000_round(), 20, 11, moto::ModelConfig{});
+  BOOST_TEST(r_off.tyre_rates.error + r_off.v_dot.error > 10 * r_off.bound);
 }
 
 // Same with the `linear` tyre law and combined slip off: the comparison must not depend on MF-MC.

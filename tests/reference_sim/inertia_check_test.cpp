@@ -3,11 +3,14 @@
 #define BOOST_TEST_MODULE inertia_check_test
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
 #include <stdexcept>
 #include <string>
 
+#include "moto/io/realistic_params_loader.hpp"
 #include "moto/reference_sim/inertia_check.hpp"
 #include "moto/simbody/plant.hpp"
+#include "moto/simbody/realistic_plant.hpp"
 #include "vehicles.hpp"
 
 namespace {
@@ -77,16 +80,42 @@ BOOST_AUTO_TEST_CASE(crown_radius_matched_honours_realistic_refuses_naming_the_w
     BOOST_TEST(contains(msg, front ? "front_wheel.crown_radius = 0.06 m" : "rear_wheel.crown_radius = 0.06 m"));
     BOOST_TEST(contains(msg, "realistic plant"));
     BOOST_TEST(msg.find('\n') == std::string::npos);
-    (front ? p.front_wheel : p.rear_wheel).crown_radius = 0.3;  // not below the wheel's radius
-    try {
-      moto::sim::Plant plant(p);
-      BOOST_FAIL("crown radius 0.3 m accepted");
-    } catch (const std::invalid_argument& e) {
-      BOOST_TEST_MESSAGE("message: " << e.what());
-      BOOST_TEST(contains(e.what(), front ? "front_wheel.crown_radius = 0.3 m" : "rear_wheel.crown_radius = 0.3 m"));
+    // Outside [0, R): not below the wheel's radius, negative, NaN. One line naming the vehicle, the key,
+    // the value and the allowed range.
+    for (const double r_c : {0.3, -0.01, std::nan("")}) {
+      (front ? p.front_wheel : p.rear_wheel).crown_radius = r_c;
+      const std::string key = front ? "front_wheel.crown_radius = " : "rear_wheel.crown_radius = ";
+      try {
+        moto::sim::Plant plant(p);
+        BOOST_FAIL("crown radius " << r_c << " m accepted");
+      } catch (const std::invalid_argument& e) {
+        const std::string m = e.what();
+        BOOST_TEST_MESSAGE("message: " << m);
+        BOOST_TEST(contains(m, (key + (r_c == 0.3 ? "0.3 m" : r_c < 0.0 ? "-0.01 m" : "nan m")).c_str()));
+        BOOST_TEST(contains(m, "; allowed: [0, radius = "));
+        BOOST_TEST(contains(m, ("vehicle '" + p.name + "'").c_str()));
+        BOOST_TEST(m.find('\n') == std::string::npos);
+      }
     }
   }
   BOOST_CHECK_NO_THROW(moto::sim::require_no_vehicle_crown(moto::test::gsxr1000()));
+}
+
+// Where the refusal is wired: a RealisticPlant built from a crowned vehicle (its companion file loaded
+// as the realistic runs load it) refuses in one line naming the wheel's key and value; the same vehicle
+// without crowns builds.
+BOOST_AUTO_TEST_CASE(realistic_plant_refuses_a_crowned_vehicle) {
+  const std::string companion = moto::test::source_path("data/vehicles/gsxr1000_realistic.toml");
+  BOOST_CHECK_NO_THROW(moto::sim::RealisticPlant{moto::sim::load_realistic_params(companion, moto::test::gsxr1000())});
+  std::string msg;
+  try {
+    moto::sim::RealisticPlant plant(moto::sim::load_realistic_params(companion, moto::test::gsxr1000_round()));
+  } catch (const std::runtime_error& e) {
+    msg = e.what();
+  }
+  BOOST_TEST_MESSAGE("message: " << msg);
+  BOOST_TEST(contains(msg, "front_wheel.crown_radius = 0.06 m"));
+  BOOST_TEST(msg.find('\n') == std::string::npos);
 }
 
 BOOST_AUTO_TEST_CASE(unsupported_profiles_refused) {

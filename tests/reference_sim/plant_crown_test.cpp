@@ -9,18 +9,24 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "check_close.hpp"
 #include "moto/estimator/dynamics/model.hpp"  // static_loads
-#include "moto/estimator/equilibrium.hpp"
 #include "moto/estimator/jourdain.hpp"
+#include "moto/io/vehicle_loader.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/reference_sim/crosscheck.hpp"
 #include "moto/simbody/simulator.hpp"
+#include "plant_crown_fingerprint.hpp"
 #include "vehicles.hpp"
 
 using moto::test::Tol;
@@ -31,44 +37,6 @@ namespace iu = moto::iu;
 namespace {
 
 constexpr double kEps = std::numeric_limits<double>::epsilon();
-
-/// What the thin-disc plant computes, flattened: at 4 random cross-check cases (seed 4242) x_dot (14),
-/// per tyre the contact point (3), kappa, beta, gamma, F_x,ss, F_y,ss (16), the diagonal of M (7) and
-/// KE + PE; then the full state and wheel angles after a 0.5 s run from straight running at
-/// 80 km/h with a 5 N m steering pulse over [0.1, 0.3) s (RK-Merson, accuracy 1e-8).
-std::vector<double> fingerprint(const moto::VehicleParams& p) {
-  const moto::sim::Plant plant(p);
-  std::vector<double> out;
-  std::mt19937_64 rng(4242);
-  for (int n = 0; n < 4; ++n) {
-    const moto::sim::RandomCase c = moto::sim::random_case(rng, p, plant.static_loads().F_fz, plant.static_loads().F_rz);
-    const SimTK::State s = plant.make_state(c.X, c.u, moto::sim::PlantPose{c.x, c.y, c.theta_f, c.theta_r});
-    const moto::State Xd = plant.x_dot(s);
-    out.insert(out.end(), Xd.data(), Xd.data() + ix::n);
-    for (const moto::sim::ContactSample& k : plant.contacts(s)) {
-      for (int a = 0; a < 3; ++a) out.push_back(k.p_OP_O[a]);
-      out.insert(out.end(), {k.kappa, k.beta, k.gamma, k.Fx_ss, k.Fy_ss});
-    }
-    const moto::Mat7<double> M = plant.mass_matrix(s);
-    for (int a = 0; a < 7; ++a) out.push_back(M(a, a));
-    out.push_back(plant.kinetic_energy(s) + plant.potential_energy(s));
-  }
-  const moto::Equilibrium eq = moto::straight_running_equilibrium(p, moto::ModelConfig{}, 80.0 / 3.6);
-  moto::FullState Z0 = moto::FullState::Zero();
-  Z0.head<ix::n>() = eq.X;
-  moto::sim::Simulator sim(plant);
-  sim.initialize(Z0, eq.u);
-  const auto samples = sim.run(0.5, [&](double t, const moto::FullState&, const moto::Input&) {
-    moto::Input v = eq.u;
-    const long k = std::lround(t / 0.01);
-    if (k >= 10 && k < 30) v[iu::tau] = 5.0;
-    return v;
-  });
-  const moto::sim::Sample& last = samples.back();
-  out.insert(out.end(), last.X.data(), last.X.data() + moto::ifull::n);
-  out.insert(out.end(), {last.pose.theta_f, last.pose.theta_r});
-  return out;
-}
 
 /// Both wheels with crown radius r_c [m] on the default data set.
 moto::VehicleParams equal_crowns(double r_c) {
@@ -144,27 +112,70 @@ double lean_root(F f) {
 
 }  // namespace
 
-// r_c = 0 (the default data set, and the key set explicitly to 0) gives the thin-disc plant of before
-// round tyres bit for bit: kThinDiscPlant is fingerprint() computed on the plant before the crown
-// was added (this toolchain: g++ 12, x86-64, Debian's Simbody 3.7; another compiler may round
-// differently and would need the table regenerated from that commit). Compared with ==.
+namespace {
+
+/// The default vehicle file with `crown_radius = 0.0` written before each wheel's radius, through the
+/// loader (as crown_tyre_test/explicit_zero_crown_is_the_thin_disc_bit_for_bit does for the model).
+moto::VehicleParams zero_crowns_from_the_file() {
+  std::ifstream in(moto::test::source_path("data/vehicles/gsxr1000.toml"));
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string with_key = text.str();
+  for (const char* r : {"\nradius = 0.282", "\nradius = 0.297"}) {
+    const std::size_t at = with_key.find(r);
+    BOOST_REQUIRE(at != std::string::npos);
+    with_key.insert(at + 1, "crown_radius = 0.0\n");
+  }
+  return moto::io::load_vehicle_from_string(with_key, "gsxr1000_zero_crown.toml");
+}
+
+/// The bit pattern of x: distinguishes -0.0 from +0.0 (and would NaNs), unlike ==.
+std::uint64_t bits(double x) {
+  std::uint64_t b;
+  std::memcpy(&b, &x, sizeof b);
+  return b;
+}
+
+}  // namespace
+
+// r_c = 0 gives the thin-disc plant of before round tyres bit for bit: kThinDiscPlant is fingerprint()
+// (plant_crown_fingerprint.hpp) computed on the plant of commit 28efd0f, compared by bit pattern. Three
+// ways to r_c = 0: the data set without the key, the key written as 0.0 in the file (the loader's path),
+// and -0.0 (passes the range check [0, R) and the r_c == 0 branch, whose sign must not reach any result).
+// The values belong to this toolchain (g++ 12, x86-64, Debian's Simbody 3.7, glibc's libm, which picks
+// FMA variants of some functions from the CPU at run time): another toolchain or a CPU without FMA may
+// round differently, and then the table is regenerated from commit 28efd0f (steps in the .inc header).
+// After a deliberate change to the thin-disc plant it is regenerated from the new commit instead:
+// MOTO_PRINT_FINGERPRINT=<file> writes this tree's table to <file> in the .inc's format.
 BOOST_AUTO_TEST_CASE(zero_crown_is_the_thin_disc_plant_bit_for_bit) {
   static const double kThinDiscPlant[] = {
 #include "plant_crown_test_thin_disc.inc"
   };
   const std::size_t n = sizeof(kThinDiscPlant) / sizeof(kThinDiscPlant[0]);
-  moto::VehicleParams explicit_zero = moto::test::gsxr1000();
-  explicit_zero.front_wheel.crown_radius = explicit_zero.rear_wheel.crown_radius = 0.0;
-  for (const moto::VehicleParams* p : {&moto::test::gsxr1000(), static_cast<const moto::VehicleParams*>(&explicit_zero)}) {
-    const std::vector<double> f = fingerprint(*p);
+  if (moto::test::print_fingerprint_if_asked()) {
+    BOOST_TEST_MESSAGE("fingerprint written to " << std::getenv("MOTO_PRINT_FINGERPRINT") << "; nothing compared");
+    return;
+  }
+  const moto::VehicleParams from_file = zero_crowns_from_the_file();
+  BOOST_REQUIRE(from_file.front_wheel.crown_radius == 0.0 && from_file.rear_wheel.crown_radius == 0.0);
+  moto::VehicleParams minus_zero = moto::test::gsxr1000();
+  minus_zero.front_wheel.crown_radius = minus_zero.rear_wheel.crown_radius = -0.0;
+  BOOST_REQUIRE(std::signbit(minus_zero.rear_wheel.crown_radius));
+  const struct {
+    const char* what;
+    const moto::VehicleParams* p;
+  } zeros[] = {{"no key", &moto::test::gsxr1000()}, {"crown_radius = 0.0 in the file", &from_file}, {"-0.0", &minus_zero}};
+  for (const auto& z : zeros) {
+    const std::vector<double> f = moto::test::fingerprint(*z.p);
     BOOST_REQUIRE_EQUAL(f.size(), n);
     for (std::size_t i = 0; i < n; ++i)
-      BOOST_TEST(f[i] == kThinDiscPlant[i], "entry " << i << ": " << std::hexfloat << f[i] << " != " << kThinDiscPlant[i]);
+      BOOST_TEST(bits(f[i]) == bits(kThinDiscPlant[i]),
+                 z.what << ", entry " << i << ": " << std::hexfloat << f[i] << " != " << kThinDiscPlant[i]);
   }
   // Not vacuous: the round tyres change it.
-  const std::vector<double> round = fingerprint(moto::test::gsxr1000_round());
+  const std::vector<double> round = moto::test::fingerprint(moto::test::gsxr1000_round());
   std::size_t differ = 0;
-  for (std::size_t i = 0; i < n; ++i) differ += round[i] != kThinDiscPlant[i];
+  for (std::size_t i = 0; i < n; ++i) differ += bits(round[i]) != bits(kThinDiscPlant[i]);
   BOOST_TEST(differ > n / 2);
 }
 
@@ -182,7 +193,7 @@ BOOST_AUTO_TEST_CASE(rear_body_rolls_about_the_crown_line_and_the_rear_contact_s
   const double e_0 = (p.a + p.c) * std::sin(p.eps) - p.s * std::cos(p.eps) - p.front_wheel.radius;
   const double x = 3.0, y = -2.0, tol = 1e-14;
   const SimTK::MobilizedBody& rear = plant.matter().getMobilizedBody(plant.bodies().rear_body);
-  double front_float_40 = 0.0;
+  double front_float_45 = 0.0;
   for (double psi : {0.0, 0.7}) {
     const double cp = std::cos(psi), sp = std::sin(psi);
     // V axes -> ground: p_OV + R_OV r
@@ -202,14 +213,14 @@ BOOST_AUTO_TEST_CASE(rear_body_rolls_about_the_crown_line_and_the_rear_contact_s
         MOTO_CHECK_CLOSE(c[1].gamma, -phi, (Tol{0, 1e-15}), "rear camber" + at);
         MOTO_CHECK_CLOSE(c[1].R_P, lever(p.rear_wheel, phi), (Tol{0, 1e-15}), "rear lever R_P" + at);
         if (delta_deg != 0.0) continue;
-        const double y_V = -sp * (c[0].p_OP_O[0] - x) + cp * (c[0].p_OP_O[1] - y);  // front contact, y in V
+        const double y_P_V = -sp * (c[0].p_OP_O[0] - x) + cp * (c[0].p_OP_O[1] - y);  // front contact, y in V
         MOTO_CHECK_CLOSE(c[0].p_OP_O[2], e_0 * std::cos(phi) + dr * (1.0 - std::cos(phi)), (Tol{0, tol}), "front height" + at);
-        MOTO_CHECK_CLOSE(y_V, (dr - e_0) * std::sin(phi), (Tol{0, tol}), "front lateral offset" + at);
-        if (i == 3) front_float_40 = c[0].p_OP_O[2];
+        MOTO_CHECK_CLOSE(y_P_V, (dr - e_0) * std::sin(phi), (Tol{0, tol}), "front lateral offset" + at);
+        if (i == 3) front_float_45 = c[0].p_OP_O[2];
       }
     }
   }
-  BOOST_TEST_MESSAGE("front contact at 45 deg, delta 0: " << front_float_40 * 1e3 << " mm above the ground");
+  BOOST_TEST_MESSAGE("front contact at 45 deg, delta 0: " << front_float_45 * 1e3 << " mm above the ground");
 }
 
 // docs/model.md sec. 8.3: a free-rolling wheel at camber gamma spins at V / R_P. Rolling straight at lean
@@ -264,14 +275,14 @@ BOOST_AUTO_TEST_CASE(material_velocity_at_the_crown_contact_is_the_slip_velocity
     const auto c = plant.contacts(s);
     for (int k = 0; k < 2; ++k) {
       const SimTK::MobilizedBody& w = plant.matter().getMobilizedBody(k == 0 ? B.front_wheel : B.rear_wheel);
-      const SimTK::Vec3 v_P = w.findStationVelocityInGround(s, w.findStationAtGroundPoint(s, c[k].p_OP_O));
+      const SimTK::Vec3 v_OP_O = w.findStationVelocityInGround(s, w.findStationAtGroundPoint(s, c[k].p_OP_O));
       const std::string at = (k == 0 ? " front, case " : " rear, case ") + std::to_string(n);
       BOOST_REQUIRE(std::abs(c[k].V_cx) > 1.0);
       const double tol = 1e-12 + 4 * kEps * (std::abs(rc.x) + std::abs(rc.y) + 2.0) * (std::abs(c[k].Omega) + 5.0);
-      MOTO_CHECK_CLOSE(SimTK::dot(v_P, c[k].t_O), -c[k].kappa * c[k].V_ref, (Tol{0, tol}), "along t" + at);
-      MOTO_CHECK_CLOSE(SimTK::dot(v_P, c[k].n_O), -c[k].beta * c[k].V_ref, (Tol{0, tol}), "along n" + at);
-      if (k == 1) MOTO_CHECK_CLOSE(v_P[2], 0.0, (Tol{0, tol}), "vertical" + at);
-      worst = std::max(worst, std::abs(SimTK::dot(v_P, c[k].t_O) + c[k].kappa * c[k].V_ref) / tol);
+      MOTO_CHECK_CLOSE(SimTK::dot(v_OP_O, c[k].t_O), -c[k].kappa * c[k].V_ref, (Tol{0, tol}), "along t" + at);
+      MOTO_CHECK_CLOSE(SimTK::dot(v_OP_O, c[k].n_O), -c[k].beta * c[k].V_ref, (Tol{0, tol}), "along n" + at);
+      if (k == 1) MOTO_CHECK_CLOSE(v_OP_O[2], 0.0, (Tol{0, tol}), "vertical" + at);
+      worst = std::max(worst, std::abs(SimTK::dot(v_OP_O, c[k].t_O) + c[k].kappa * c[k].V_ref) / tol);
     }
   }
   BOOST_TEST_MESSAGE("material velocity along t against -kappa V_ref: worst " << worst << " of the bound");

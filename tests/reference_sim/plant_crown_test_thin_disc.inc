@@ -1,5 +1,17 @@
-// fingerprint() of plant_crown_test.cpp on the thin-disc plant of commit 28efd0f (before round tyres),
-// printed with %a (g++ 12, x86-64, Debian's Simbody 3.7). 4 x 38 instantaneous values, then 16 + 2 of the run.
+// fingerprint() of plant_crown_fingerprint.hpp on the thin-disc plant of commit 28efd0f (before round
+// tyres), default data set, printed with %a (g++ 12, x86-64, Debian's Simbody 3.7). 4 x 38 instantaneous
+// values, then 16 + 2 of the run. Regenerate from an unmodified checkout of 28efd0f, from this tree's root
+// (W: a scratch worktree; T: the one-case test that prints):
+//   W=scratch/fp_28efd0f T=tests/reference_sim/plant_crown_fingerprint_print.cpp; git worktree add $W 28efd0f
+//   cp tests/reference_sim/plant_crown_fingerprint.hpp tests/reference_sim/plant_crown_test_thin_disc.inc $W/tests/reference_sim/
+//   printf '%s\n' '#define BOOST_TEST_MODULE plant_crown_fingerprint_print' '#include <boost/test/unit_test.hpp>' '#include "plant_crown_fingerprint.hpp"' 'BOOST_AUTO_TEST_CASE(print) { BOOST_TEST(moto::test::print_fingerprint_if_asked()); }' > $W/$T
+//   echo 'moto_add_sim_test(plant_crown_fingerprint_print)' >> $W/tests/reference_sim/CMakeLists.txt
+//   cmake -S $W -B $W/build -DCMAKE_BUILD_TYPE=Release && cmake --build $W/build --target plant_crown_fingerprint_print
+//   MOTO_PRINT_FINGERPRINT=$PWD/tests/reference_sim/plant_crown_test_thin_disc.inc $W/build/tests/plant_crown_fingerprint_print
+//   git worktree remove --force $W
+// After a deliberate change to the thin-disc plant, regenerate from the new commit instead (this tree):
+//   MOTO_PRINT_FINGERPRINT=$PWD/fp.inc build/tests/plant_crown_test --run_test=zero_crown_is_the_thin_disc_plant_bit_for_bit
+//   (then move fp.inc over tests/reference_sim/plant_crown_test_thin_disc.inc)
 -0x1.a2d21d606078p-6, 0x1.006191f07f2c8p-2, 0x1.541a04b4a268p+1, -0x1.5665df5df7522p+2,
 0x1.322f416a8dbcp+4, 0x1.1816cca6037aep+3, 0x1.bc6da5e637c1p+4, -0x1.d524d6b40e6a9p+6,
 -0x1.77186566af72bp+10, -0x1.ef2f632ac49dfp+9, 0x1.9e8d0ace8959ep+17, -0x1.fa74391e0ac9cp+16,
@@ -42,4 +54,4 @@
 0x1.5e8cea4d0c4f4p-5, -0x1.18d9eeaedbfa4p-4, -0x1.12d0ab7ea702fp-5, 0x1.79771121207c8p-5,
 0x1.3b39d4ed21346p+6, 0x1.2c0ad252e9f6p+6, 0x1.b6be37f255e4fp-5, 0x1.73e0cadf2399bp+6,
 -0x1.d76a09cf4d04bp+5, -0x1.a57a1a2890839p+6, 0x1.638f059d4ead9p+3, 0x1.20d9e2e2c7fc7p-6,
-0x1.3b367751c2166p+5, 0x1.2c0745ba0704p+5, 
+0x1.3b367751c2166p+5, 0x1.2c0745ba0704p+5,

@@ -2,9 +2,9 @@
 // (tyre forces at the contact points' material velocities on the wheels, the rolling-resistance
 // moments times the wheels' angular velocities about their axles, drag at G_r, the three joint
 // torques times their relative rates). Ideal joints and the massless carriage do no work. On the
-// data set (f_r = 0), with f_r = 0.015 (docs/model.md sec. 8.6, rolling resistance) and with round tyres
+// data set (f_r = 0), with f_r = 0.015 (docs/model.md sec. 8.6, rolling resistance), with round tyres
 // (crowns 0.06 / 0.09 m, docs/model.md sec. 3, 8.1: the forces at the crown contact point, the rear body
-// rolling about the rear crown line).
+// rolling about the rear crown line) and with both (the moments' lever R where R_P != R).
 // The left side is built from Simbody's body accelerations, independently of the force elements'
 // bookkeeping, so this checks where and how the forces are applied.
 #define BOOST_TEST_MODULE plant_energy_test
@@ -23,12 +23,13 @@
 
 namespace ix = moto::ix;
 
-BOOST_DATA_TEST_CASE(power_balance_at_random_states, boost::unit_test::data::make({0, 1, 2}), vehicle) {
+BOOST_DATA_TEST_CASE(power_balance_at_random_states, boost::unit_test::data::make({0, 1, 2, 3}), vehicle) {
   constexpr double kEps = std::numeric_limits<double>::epsilon();
-  const bool rolling = vehicle == 1;
+  const bool rolling = vehicle == 1 || vehicle == 3;
   const moto::VehicleParams& p = vehicle == 0   ? moto::test::gsxr1000()
                                  : vehicle == 1 ? moto::test::gsxr1000_rolling()
-                                                : moto::test::gsxr1000_round();
+                                 : vehicle == 2 ? moto::test::gsxr1000_round()
+                                                : moto::test::gsxr1000_round_rolling();
   const moto::sim::Plant plant(p);
   const SimTK::SimbodyMatterSubsystem& matter = plant.matter();
   const moto::sim::PlantBodies& B = plant.bodies();

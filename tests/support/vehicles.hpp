@@ -37,4 +37,16 @@ inline const VehicleParams& gsxr1000_round() {
   }();
   return p;
 }
+/// Round tyres and rolling resistance together: gsxr1000_round()'s crowns (0.06 / 0.09 m) with
+/// gsxr1000_rolling()'s f_r = 0.015 per tyre, so the rolling-resistance moment's lever (R, not R_P:
+/// docs/model.md sec. 8.6) is exercised where R_P != R.
+inline const VehicleParams& gsxr1000_round_rolling() {
+  static const VehicleParams p = [] {
+    VehicleParams q = gsxr1000_round();
+    q.name += " + rolling resistance";
+    q.front_wheel.rolling_resistance = q.rear_wheel.rolling_resistance = gsxr1000_rolling().front_wheel.rolling_resistance;
+    return q;
+  }();
+  return p;
+}
 }  // namespace moto::test

@@ -5,8 +5,10 @@
 
 #include <cmath>
 #include <filesystem>
+#include <sstream>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "moto/io/input_error.hpp"
 #include "moto/io/path_resolve.hpp"
@@ -77,11 +79,22 @@ const std::vector<Column>& realistic_columns() {
 
 sim::RealisticParams realistic_params_for(const rider::Scenario& s, const RealisticSettings& settings) {
   namespace fs = std::filesystem;
+  const std::string vehicle_file = s.vehicle_file.empty() ? s.vehicle.source_file : s.vehicle_file;
+  // The realistic plant's toroidal tyres come from its companion file; a crown on the vehicle would be
+  // dropped (sim::require_no_vehicle_crown is the library's backstop): refused as an input error.
+  for (const auto& [key, w] : {std::pair<const char*, const WheelParams*>{"front_wheel.crown_radius", &s.vehicle.front_wheel},
+                               std::pair<const char*, const WheelParams*>{"rear_wheel.crown_radius", &s.vehicle.rear_wheel}}) {
+    if (w->crown_radius == 0.0) continue;
+    std::ostringstream os;
+    os << w->crown_radius
+       << " m; the realistic plant takes its tyres from its companion file (front_tyre / rear_tyre.crown_radius, "
+          "docs/realistic_plant.md): leave it out (0)";
+    throw InputError(vehicle_file, key, os.str());
+  }
   std::string file = settings.realistic_params_file;
   if (file.empty()) {
     // The vehicle's own companion ([realistic] file, resolved by the loader against the vehicle
     // file's directory); never another vehicle's data.
-    const std::string vehicle_file = s.vehicle_file.empty() ? s.vehicle.source_file : s.vehicle_file;
     if (s.vehicle.realistic_file.empty())
       throw InputError(vehicle_file, "realistic.file",
                        "missing; the realistic plant needs this vehicle's suspension and tyre-carcass data: add "

@@ -19,6 +19,11 @@ std::string explain_inertia_defect(const Eigen::Matrix3d& I_Bcm_B);
 /// non-positive mass. Called by both plants' constructors before Simbody sees the data.
 void require_simbody_compatible(const VehicleParams& p);
 
+/// Throws std::invalid_argument, one line naming the vehicle, its file, the key (front_wheel. or
+/// rear_wheel.crown_radius), its value and the allowed range [0, radius), when a wheel's crown radius
+/// r_c [m] is outside it (NaN included; docs/model.md sec. 8.1). Called by the matched plant's constructor.
+void require_crowns_in_range(const VehicleParams& p);
+
 /// Throws std::runtime_error, one line naming the vehicle, its file, the key (front_wheel. or
 /// rear_wheel.crown_radius) and its value, when a wheel of p has a non-zero crown radius: the
 /// realistic plant's tyres come from its own file (docs/realistic_plant.md) and would silently drop

@@ -39,7 +39,7 @@ class Plant {
   /// Builds the Simbody system; the wheels' crown radii are honoured (docs/model.md sec. 3, 8.1; 0: thin
   /// discs). Throws std::runtime_error (before Simbody sees the data) when an
   /// inertia is not a rigid-body inertia (the `paper` data set, docs/model.md sec. 16), and std::invalid_argument
-  /// when cfg asks for something the plant does not model (profile `paper` or contact `paper`).
+  /// when cfg asks for something the plant does not model (profile `paper` or contact `paper`) or a crown radius is outside [0, R).
   /// cfg.tyre_law, cfg.combined_slip, cfg.v_min and cfg.brake_sign_speed are honoured;
   /// cfg.formulation only concerns the Jourdain model (the plant reports `body` speeds).
   explicit Plant(const VehicleParams& p, const ModelConfig& cfg = ModelConfig{});

@@ -42,7 +42,7 @@ namespace moto::sim {
 class RealisticPlant {
  public:
   /// Throws std::runtime_error for non-rigid-body inertias (docs/model.md sec. 16, docs/simbody.md, also after the mass split)
-  /// and std::invalid_argument for an unsupported ModelConfig or a static sag outside the stroke.
+  /// or a crown radius on p.vehicle (its tyres come from p), and std::invalid_argument for an unsupported ModelConfig or a static sag outside the stroke.
   explicit RealisticPlant(const RealisticParams& p, const RealisticConfig& cfg = RealisticConfig{});
   ~RealisticPlant();
   RealisticPlant(RealisticPlant&&) noexcept;
