@@ -63,7 +63,7 @@ class RealisticPlant final : public Plant {
 
 /// The realistic parameters of a run: the vehicle's [realistic] companion, or
 /// settings.realistic_params_file when set (resolved as documented above), merged with the
-/// scenario's vehicle. Throws moto::InputError when missing, not found or invalid.
+/// scenario's vehicle. Throws moto::InputError when missing, not found or invalid, or when the vehicle has a crown radius (key and value).
 sim::RealisticParams realistic_params_for(const rider::Scenario& s, const RealisticSettings& settings = {});
 
 /// The road friction field of the scenario's [road] (docs/danger.md): stations by projection onto
