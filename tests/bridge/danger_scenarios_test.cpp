@@ -47,8 +47,8 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
 
 BOOST_AUTO_TEST_CASE(the_fresh_held_out_set_differs_from_every_other_run) {
   // docs/danger.md, "A fresh held-out set": frozen, with its plant-truth labels, before any monitor
-  // change and before any monitor ran on it. At least 2 lowsides, 2 highsides, 1 fall and 5 safe
-  // runs, all held-out and the only held-out runs; none of their speeds and none of their friction values other than the dry
+  // change and before any monitor ran on it. 3 lowsides, 2 highsides, 2 falls and 8 safe runs,
+  // all held-out and the only held-out runs; none of their speeds and none of their friction values other than the dry
   // road's 1 (base road or patch) occurs in any other run of the library.
   const std::set<std::string> fresh = {
       "lowside_throttle_slide_40kph",
@@ -88,10 +88,19 @@ BOOST_AUTO_TEST_CASE(the_fresh_held_out_set_differs_from_every_other_run) {
     fresh_runs.push_back(s);
   }
   BOOST_REQUIRE(fresh_runs.size() == fresh.size());  // every frozen file is there
-  BOOST_TEST(count["lowside"] >= 2);
-  BOOST_TEST(count["highside"] >= 2);
-  BOOST_TEST(count["fall"] >= 1);
-  BOOST_TEST(count["safe"] >= 5);
+  // Pinned (docs/danger.md, "A fresh held-out set"): 3 lowsides, 2 highsides, 2 falls, 8 safe.
+  BOOST_TEST(count["lowside"] == 3);
+  BOOST_TEST(count["highside"] == 2);
+  BOOST_TEST(count["fall"] == 2);
+  BOOST_TEST(count["safe"] == 8);
+  // A lowside mechanism no tuning lowside has: a wet base road (friction below 1 everywhere). The
+  // highsides (the tuning rear lock at other speeds) and the falls (forced steer, capsize) have no
+  // new mechanism: recorded as an exemption in docs/danger.md, "Scenario library".
+  bool wet_lowside_fresh = false, wet_lowside_tuning = false;
+  for (const auto& s : library())
+    if (s.danger.expect == "lowside" && s.road.friction < 1.0) (fresh.count(s.name) ? wet_lowside_fresh : wet_lowside_tuning) = true;
+  BOOST_TEST(wet_lowside_fresh);
+  BOOST_TEST(!wet_lowside_tuning);
   for (const auto& s : fresh_runs) {
     BOOST_TEST(!speeds_other.count(s.speed), s.name << ": a speed of another run");
     for (double m : frictions(s)) BOOST_TEST(!mu_other.count(m), s.name << ": a friction of another run, " << m);
