@@ -87,7 +87,7 @@ void run_time_varying(benchmark::State& st, const moto::obs::Augmentation& aug, 
 /// BM_AugmentedTimeVaryingStep/0: AugmentedTimeVaryingObserver::update at the 80 km/h design (the
 /// Riccati recursion on 19 kept states, 8 outputs: ~7.9e4 flops, augmented_tv_observer.hpp);
 /// /1: its scheduled form, the suite's imu+aug with prior_std (11 points, interpolation every step).
-/// The fixed Qd: the file's [adaptation], if any, switched off.
+/// The fixed Qd (imu_aug.toml has no [adaptation]; switched off in case a file has one).
 void BM_AugmentedTimeVaryingStep(benchmark::State& st) {
   moto::obs::Augmentation aug = inputs().aug;
   aug.adaptation = {};
@@ -95,15 +95,18 @@ void BM_AugmentedTimeVaryingStep(benchmark::State& st) {
 }
 BENCHMARK(BM_AugmentedTimeVaryingStep)->Arg(0)->Arg(1);
 
-/// BM_AugmentedAdaptiveStep/0, /1: the same with the adaptive process noise of imu_aug.toml's
-/// [adaptation] (docs/observer.md sec. 11.2: the NIS, its window sum, the scaled Qd); the ratio to
-/// BM_AugmentedTimeVaryingStep of the same run is docs/benchmarks.md's figure.
+/// BM_AugmentedAdaptiveStep/0, /1: the same with the opt-in adaptive process noise of
+/// data/augmentation/imu_aug_adaptive.toml's [adaptation] (docs/observer.md sec. 11.2: the NIS, its
+/// window sum, the scaled Qd); the ratio to BM_AugmentedTimeVaryingStep of the same run is
+/// docs/benchmarks.md's figure.
 void BM_AugmentedAdaptiveStep(benchmark::State& st) {
-  if (!inputs().aug.adaptation.on()) {
-    st.SkipWithError("data/augmentation/imu_aug.toml has no [adaptation]");
+  moto::obs::Augmentation aug = inputs().aug;
+  aug.adaptation = moto::io::load_augmentation(source("data/augmentation/imu_aug_adaptive.toml")).adaptation;
+  if (!aug.adaptation.on()) {
+    st.SkipWithError("data/augmentation/imu_aug_adaptive.toml has no [adaptation]");
     return;
   }
-  run_time_varying(st, inputs().aug, st.range(0) != 0);
+  run_time_varying(st, aug, st.range(0) != 0);
 }
 BENCHMARK(BM_AugmentedAdaptiveStep)->Arg(0)->Arg(1);
 

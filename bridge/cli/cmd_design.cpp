@@ -74,6 +74,7 @@ void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::Obser
   const std::vector<double> speeds = schedule_speeds(a);
   const obs::Augmentation aug = io::load_augmentation(a.augmentation);
   const obs::AugmentedDesign ad = obs::design_augmented(p, d, aug);
+  if (ad.L.size() > 0) io::require_adaptation_window(aug, ad.dt, a.augmentation);  // the runtime needs window >= dt
   std::vector<obs::AugmentedDesign> schedule;
   for (double v : speeds)
     schedule.push_back(obs::design_augmented(p, obs::design_observer(p, a.model, set, v, w, opt), aug));

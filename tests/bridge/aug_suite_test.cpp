@@ -114,22 +114,17 @@ suite::SuiteOptions realistic_options(const std::vector<std::string>& scenarios,
 }  // namespace
 
 namespace {
-/// imu_aug.toml without its [adaptation] table (docs/observer.md sec. 11.2: the time-varying gain on
-/// the design's fixed Qd) and, unless keep_prior, without its prior_std lines (the steady gain, as
-/// before the time-varying runtime), written to `dir`; returns its path.
-std::string imu_augmentation_variant(const std::string& dir, bool keep_prior) {
+/// imu_aug.toml without its prior_std lines (the steady gain, as before the time-varying runtime),
+/// written to `dir`; returns its path.
+std::string steady_imu_augmentation(const std::string& dir) {
   std::ifstream in(test::source_path("data/augmentation/imu_aug.toml"));
   fs::create_directories(dir);
-  const std::string path = (fs::path(dir) / (keep_prior ? "imu_aug_fixed_q.toml" : "imu_aug_steady.toml")).string();
+  const std::string path = (fs::path(dir) / "imu_aug_steady.toml").string();
   std::ofstream out(path);
-  bool adaptation = false;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] == '[') adaptation = line.rfind("[adaptation]", 0) == 0;
-    if (!adaptation && (keep_prior || line.rfind("prior_std", 0) != 0)) out << line << "\n";
-  }
+  for (std::string line; std::getline(in, line);)
+    if (line.rfind("prior_std", 0) != 0) out << line << "\n";
   return path;
 }
-std::string steady_imu_augmentation(const std::string& dir) { return imu_augmentation_variant(dir, false); }
 }  // namespace
 
 // The figures and bounds of this case (and of the 50 / 100 km/h case below) are the steady gain's
@@ -261,84 +256,115 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
   fs::remove_all(o.out_dir + "_in");
 }
 
-// imu+aug as the suite runs it, the time-varying gain with the adaptive process noise of imu_aug.toml's
-// [adaptation] (docs/observer.md sec. 11.2), against the same gain on the design's fixed Qd (the
-// file without [adaptation], sec. 11.1) and the steady gain (without prior_std either), on the
-// realistic straights and the overtaking, same seed, so the same IMU stream (deterministic: the
-// comparisons are exact, no noise spread between the three). Measured (claim runs, after the
-// adaptation's values were fixed on scenarios/tuning): lean -0.000 / -0.095 / -0.250 deg, F_fy
-// +0.03 / +2.36 / +6.33 N, F_ry +0.00 / +2.48 / +6.63 N at 50 / 80 / 100 km/h (fixed Qd -0.196 /
-// -0.240 / -0.328 deg, 4.31 / 5.20 / 7.36 N, 5.11 / 6.30 / 8.71 N; steady -0.280 / -0.318 / -0.387 deg,
-// 5.23 / 5.89 / 7.64 N, 7.22 / 8.19 / 10.09 N). Asserted: the adaptive gain's lean and lateral-force
-// errors are below the fixed Qd's at every straight, which are below the steady gain's (a broken
-// adaptation, s stuck at 1, gives the fixed Qd's figures and fails the first); the lateral musts
-// (|phi| < 0.05 deg, |F_fy|, |F_ry| < 2 N) met at 50 km/h and missed at 80 and 100 km/h (the smallest
-// margin, F_fy 2.36 N against 2 N at 80 km/h, is a verdict of this one stream, not a tolerance); the
-// longitudinal musts kept. The overtaking: the adaptive gain's lean RMSE is above 1.2 times the fixed
-// Qd's (0.676 against 0.49 deg, 1.38x: the tuning criterion, met on the tuning manoeuvres, is missed on
-// this claim manoeuvre; docs/observer.md sec. 11.2), asserted so that a change of it shows.
-BOOST_AUTO_TEST_CASE(imu_aug_adaptive_noise_against_the_fixed_qd_and_the_steady_gain_on_the_realistic_plant) {
+// imu+aug as the suite runs it, the time-varying gain on the design's fixed Qd (imu_aug.toml's
+// prior_std, docs/observer.md sec. 11.1), against the steady gain (the same file without prior_std),
+// and the opt-in adaptive process noise (data/augmentation/imu_aug_adaptive.toml, sec. 11.2) against
+// the fixed Qd, on the realistic straights and (fixed Qd and adaptive) the overtaking, same seed, so
+// the same IMU stream: every comparison is between runs of one stream, exact, no noise spread.
+// Fixed Qd against steady, measured: time-varying -0.196 / -0.240 / -0.328 deg, F_fy 4.31 / 5.20 /
+// 7.36 N, F_ry 5.11 / 6.30 / 8.71 N at 50 / 80 / 100 km/h; steady -0.280 / -0.318 / -0.387 deg,
+// 5.23 / 5.89 / 7.64 N, 7.22 / 8.19 / 10.09 N. The cause is the design's own process weights, not the
+// plant: under Q (1 per base state but v_x, whose weight is 1e-3, data/weights/imu_aug.toml) the
+// filter's own a-posteriori sigma of the lean after 15 s is 16..17 deg and the lateral bias barely
+// leaves its prior (augmented_tv_observer_test: on the model itself, noise free, the same biases
+// leave -0.171 / -0.254 / -0.312 deg). Asserted: both gains miss the lateral musts (the smallest
+// miss, 4.31 N against 2 N, is 2.2x the bound, 0.196 deg 3.9x: far outside any noise spread of the
+// final-window mean, no tolerance question), the time-varying gain's lean and lateral-force errors
+// are smaller than the steady gain's at every speed, and it keeps the longitudinal musts.
+// The opt-in adaptation (its values fixed on scenarios/tuning, these are claim runs), measured: lean
+// -0.000 / -0.095 / -0.250 deg, F_fy +0.03 / +2.36 / +6.33 N, F_ry +0.00 / +2.48 / +6.63 N. Asserted:
+// the file's disturbances are imu_aug.toml's (only [adaptation] differs); its lean and lateral-force
+// errors are below the fixed Qd's at every straight (a broken adaptation, s stuck at 1, gives the
+// fixed Qd's figures and fails); the lateral musts met at 50 km/h only (the smallest margin, F_fy
+// 2.36 N against 2 N at 80 km/h, is a verdict of this one stream); the longitudinal musts kept. The
+// overtaking loses: lean RMSE 0.676 against 0.492 deg, 1.37x (F_fy 15.1 against 9.8 N, F_ry 22.7
+// against 19.2 N). The ratio is bracketed in (1.2, 1.5): above 1.2 is the statement that the tuning
+// criterion (<= 1.2x, met on the tuning manoeuvres) is missed on this claim manoeuvre, so a fix
+// fails the test on purpose and must update sec. 11.2; below 1.5 catches a further loss (the run is
+// deterministic, so any move of 0.13 in the ratio is a change of the code, not noise; 1.5 stays below
+// the matched plant's 1.62x, the larger loss documented).
+BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_opt_in_adaptation) {
   const std::vector<std::string> sc{"straight_50kph", "straight_80kph", "straight_100kph", "overtaking_100kph"};
-  suite::SuiteOptions o = realistic_options(sc, "ad_");
+  suite::SuiteOptions o = realistic_options(sc, "tv_");
   o.settings = {suite::Setting::imu_aug};
-  const suite::SuiteResult ad = suite::run_paper_suite(o, nullptr);
-  suite::SuiteOptions of = realistic_options(sc, "fixed_");
-  of.settings = {suite::Setting::imu_aug};
-  of.imu_augmentation = imu_augmentation_variant(of.out_dir + "_in", true);
-  const suite::SuiteResult tv = suite::run_paper_suite(of, nullptr);
+  const suite::SuiteResult tv = suite::run_paper_suite(o, nullptr);
+  suite::SuiteOptions oa = realistic_options(sc, "adaptive_");
+  oa.settings = {suite::Setting::imu_aug};
+  oa.imu_augmentation = test::source_path("data/augmentation/imu_aug_adaptive.toml");
+  const suite::SuiteResult ad = suite::run_paper_suite(oa, nullptr);
   suite::SuiteOptions os = realistic_options({sc[0], sc[1], sc[2]}, "steady_");
   os.settings = {suite::Setting::imu_aug};
   os.imu_augmentation = steady_imu_augmentation(os.out_dir + "_in");
   const suite::SuiteResult ss = suite::run_paper_suite(os, nullptr);
-  BOOST_REQUIRE_EQUAL(ad.scenarios.size(), 4u);
+  {  // the opt-in file is imu_aug.toml plus [adaptation]
+    const obs::Augmentation f = io::load_augmentation(o.imu_augmentation), g = io::load_augmentation(oa.imu_augmentation);
+    BOOST_TEST(!f.adaptation.on());
+    BOOST_TEST(g.adaptation.on());
+    BOOST_REQUIRE_EQUAL(f.size(), g.size());
+    for (int k = 0; k < f.size(); ++k) {
+      const obs::DisturbanceSpec &x = f.states[static_cast<std::size_t>(k)], &y = g.states[static_cast<std::size_t>(k)];
+      BOOST_TEST((x.kind == y.kind && x.time_constant == y.time_constant && x.process_weight == y.process_weight &&
+                  x.prior_std == y.prior_std), "disturbance " << k);
+    }
+  }
   BOOST_REQUIRE_EQUAL(tv.scenarios.size(), 4u);
+  BOOST_REQUIRE_EQUAL(ad.scenarios.size(), 4u);
   BOOST_REQUIRE_EQUAL(ss.scenarios.size(), 3u);
   // Scenario order is by file name: overtaking_100kph, straight_100kph, straight_50kph, straight_80kph.
   for (std::size_t i = 0; i < 4; ++i) {
-    const std::string& name = ad.scenarios[i].scenario.name;
-    const suite::RunSummary& a = ad.scenarios[i].runs.front();
+    const std::string& name = tv.scenarios[i].scenario.name;
+    BOOST_REQUIRE(ad.scenarios[i].scenario.name == name);
     const suite::RunSummary& f = tv.scenarios[i].runs.front();
-    BOOST_REQUIRE(a.observer.find("adaptive process noise") != std::string::npos);
+    const suite::RunSummary& a = ad.scenarios[i].runs.front();
     BOOST_REQUIRE(f.observer.find("time-varying") != std::string::npos);
-    BOOST_REQUIRE(f.observer.find("adaptive") == std::string::npos);
-    const auto& m = a.metrics;
-    const auto& n = f.metrics;
+    BOOST_REQUIRE(f.observer.find("adaptive") == std::string::npos);  // the suite's default: the fixed Qd
+    BOOST_REQUIRE(a.observer.find("adaptive process noise") != std::string::npos);
+    const auto& m = f.metrics;
+    const auto& am = a.metrics;
     if (name == "overtaking_100kph") {
-      BOOST_TEST_MESSAGE(name << " imu+aug RMSE adaptive (fixed Qd): phi " << m[ix::phi].rmse / units::kDeg << " ("
-                         << n[ix::phi].rmse / units::kDeg << ") deg, F_fy " << m[ix::F_fy].rmse << " (" << n[ix::F_fy].rmse
-                         << ") N, F_ry " << m[ix::F_ry].rmse << " (" << n[ix::F_ry].rmse << ") N");
-      BOOST_TEST(m[ix::phi].rmse > 1.2 * n[ix::phi].rmse);
+      const double ratio = am[ix::phi].rmse / m[ix::phi].rmse;
+      BOOST_TEST_MESSAGE(name << " imu+aug RMSE fixed Qd (adaptive): phi " << m[ix::phi].rmse / units::kDeg << " ("
+                         << am[ix::phi].rmse / units::kDeg << ") deg, ratio " << ratio << ", F_fy " << m[ix::F_fy].rmse << " ("
+                         << am[ix::F_fy].rmse << ") N, F_ry " << m[ix::F_ry].rmse << " (" << am[ix::F_ry].rmse << ") N");
+      BOOST_TEST(ratio > 1.2);
+      BOOST_TEST(ratio < 1.5);
       continue;
     }
     std::size_t j = 0;  // the steady run of the same scenario
     while (ss.scenarios[j].scenario.name != name) ++j;
-    const auto& q = ss.scenarios[j].runs.front().metrics;
-    BOOST_REQUIRE(ss.scenarios[j].runs.front().observer.find("time-varying") == std::string::npos);
-    BOOST_TEST_MESSAGE(name << " imu+aug adaptive (fixed Qd, steady): phi " << m[ix::phi].static_error / units::kDeg << " ("
-                       << n[ix::phi].static_error / units::kDeg << ", " << q[ix::phi].static_error / units::kDeg << ") deg, F_fy "
-                       << m[ix::F_fy].static_error << " (" << n[ix::F_fy].static_error << ", " << q[ix::F_fy].static_error
-                       << ") N, F_ry " << m[ix::F_ry].static_error << " (" << n[ix::F_ry].static_error << ", "
-                       << q[ix::F_ry].static_error << ") N, F_fx " << m[ix::F_fx].static_error << " N, F_rx "
-                       << m[ix::F_rx].static_error << " N");
+    const suite::RunSummary& b = ss.scenarios[j].runs.front();
+    const auto& n = b.metrics;
+    BOOST_REQUIRE(b.observer.find("time-varying") == std::string::npos);
+    BOOST_TEST_MESSAGE(name << " imu+aug time-varying (steady; adaptive): phi " << m[ix::phi].static_error / units::kDeg
+                       << " (" << n[ix::phi].static_error / units::kDeg << "; " << am[ix::phi].static_error / units::kDeg
+                       << ") deg, F_fy " << m[ix::F_fy].static_error << " (" << n[ix::F_fy].static_error << "; "
+                       << am[ix::F_fy].static_error << ") N, F_ry " << m[ix::F_ry].static_error << " (" << n[ix::F_ry].static_error
+                       << "; " << am[ix::F_ry].static_error << ") N, F_fx " << m[ix::F_fx].static_error << " ("
+                       << n[ix::F_fx].static_error << "; " << am[ix::F_fx].static_error << ") N, F_rx " << m[ix::F_rx].static_error
+                       << " (" << n[ix::F_rx].static_error << "; " << am[ix::F_rx].static_error << ") N");
     for (const int st : {int(ix::phi), int(ix::F_fy), int(ix::F_ry)}) {
       BOOST_TEST(std::abs(m[st].static_error) < std::abs(n[st].static_error), name << " state " << st);
-      BOOST_TEST(std::abs(n[st].static_error) < std::abs(q[st].static_error), name << " state " << st);
+      BOOST_TEST(std::abs(am[st].static_error) < std::abs(m[st].static_error), name << " state " << st << " (adaptive)");
     }
-    const bool met = name == "straight_50kph";  // the lateral musts, as measured
-    BOOST_TEST((std::abs(m[ix::phi].static_error) < 0.05 * units::kDeg) == met, name);
-    BOOST_TEST((std::abs(m[ix::F_fy].static_error) < 2.0) == met, name);
-    BOOST_TEST((std::abs(m[ix::F_ry].static_error) < 2.0) == met, name);
-    BOOST_TEST(std::abs(n[ix::phi].static_error) > 0.05 * units::kDeg);  // the fixed Qd meets none
+    BOOST_TEST(std::abs(m[ix::phi].static_error) > 0.05 * units::kDeg);  // lateral musts not met
+    BOOST_TEST(std::abs(m[ix::F_fy].static_error) > 2.0);
+    BOOST_TEST(std::abs(m[ix::F_ry].static_error) > 2.0);
+    BOOST_TEST(std::abs(n[ix::phi].static_error) > 0.05 * units::kDeg);  // and not by the steady gain
     BOOST_TEST(std::abs(n[ix::F_fy].static_error) > 2.0);
     BOOST_TEST(std::abs(n[ix::F_ry].static_error) > 2.0);
-    BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0);  // longitudinal musts kept
-    BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0);
-    BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3);
-    BOOST_TEST(std::abs(a.load_static_error(0) / a.load_static_truth(0)) < 0.01);
-    BOOST_TEST(std::abs(a.load_static_error(1) / a.load_static_truth(1)) < 0.01);
+    const bool met = name == "straight_50kph";  // the adaptive gain's lateral musts, as measured
+    BOOST_TEST((std::abs(am[ix::phi].static_error) < 0.05 * units::kDeg) == met, name);
+    BOOST_TEST((std::abs(am[ix::F_fy].static_error) < 2.0) == met, name);
+    BOOST_TEST((std::abs(am[ix::F_ry].static_error) < 2.0) == met, name);
+    for (const suite::RunSummary* x : {&f, &a}) {  // longitudinal musts kept by both
+      BOOST_TEST(std::abs(x->metrics[ix::F_fx].static_error) < 5.0);
+      BOOST_TEST(std::abs(x->metrics[ix::F_rx].static_error) < 5.0);
+      BOOST_TEST(std::abs(x->metrics[ix::v_x].static_error_rel) < 2e-3);
+      BOOST_TEST(std::abs(x->load_static_error(0) / x->load_static_truth(0)) < 0.01);
+      BOOST_TEST(std::abs(x->load_static_error(1) / x->load_static_truth(1)) < 0.01);
+    }
   }
-  for (const suite::SuiteOptions* x : {&o, &of, &os}) fs::remove_all(x->out_dir);
-  fs::remove_all(of.out_dir + "_in");
+  for (const suite::SuiteOptions* x : {&o, &oa, &os}) fs::remove_all(x->out_dir);
   fs::remove_all(os.out_dir + "_in");
 }
 

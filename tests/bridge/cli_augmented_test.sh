@@ -5,9 +5,11 @@
 #  2. estimate on the 200 Hz example log (data/logs/example_straight_80kph_imu.csv): the discrete
 #     augmented observer (every logged period is the design's 5 ms), one estimate row per log row
 #     with the header of the base estimate, the five disturbance estimates reported; the file's
-#     prior_std (imu_aug.toml) runs the time-varying gain from the carried Qd, Rd (with the file's
-#     adaptive process noise); a bad [adaptation] is refused (exit 2); a copy of
-#     imu_aug.toml without prior_std runs the steady discrete gain;
+#     prior_std (imu_aug.toml) runs the time-varying gain from the carried Qd, Rd on the fixed Qd
+#     (format version 1); the opt-in imu_aug_adaptive.toml writes version 2 with its adaptation and
+#     estimate runs it; a bad [adaptation] (floor outside (0, 1), window beyond 60 s or below the
+#     design's dt) and a gains JSON with a bad or non-finite window are refused (exit 2, one line
+#     naming file and key); a copy of imu_aug.toml without prior_std runs the steady discrete gain;
 #  3. --augmentation with --schedule-out (the 14-state schedule JSON) is refused (exit 2, one line,
 #     nothing written); its C headers are tested in tests/cheader/cli_header_test.sh.
 # Usage: cli_augmented_test.sh <moto> <source root> <work dir>
@@ -33,9 +35,23 @@ grep -q "augmented 'imu+aug', every logged period is the design's dt; discrete" 
 # imu_aug.toml gives prior_std: the file carries Qd, Rd, P and estimate runs the time-varying gain.
 grep -q "time-varying (Riccati) gain from the file's prior_std" "$work/est.txt" || fail "time-varying: $(cat "$work/est.txt")"
 grep -q '"prior_std": 30.0' "$work/aug.json" && grep -q '"Qd": ' "$work/aug.json" || fail "aug.json lacks prior_std or Qd"
-# and its [adaptation] (docs/observer.md sec. 11.2): carried by the file, run by estimate.
-grep -q '"adaptation": {' "$work/aug.json" || fail "aug.json lacks the adaptation"
-grep -q "adaptive process noise" "$work/est.txt" || fail "adaptive: $(cat "$work/est.txt")"
+# The shipped file has no [adaptation]: the fixed Qd, format version 1.
+! grep -q '"adaptation"' "$work/aug.json" && grep -q '"version": 1' "$work/aug.json" || fail "imu_aug.toml: adaptation or version"
+! grep -q "adaptive" "$work/est.txt" || fail "the shipped file ran the adaptation: $(cat "$work/est.txt")"
+# The opt-in file (docs/observer.md sec. 11.2): version 2 carrying the adaptation, run by estimate.
+"$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --weights "$src/data/weights/default.toml" \
+  --augmentation "$src/data/augmentation/imu_aug_adaptive.toml" --out "$work/aug_ad.json" > /dev/null
+grep -q '"adaptation": {' "$work/aug_ad.json" && grep -q '"version": 2' "$work/aug_ad.json" ||
+  fail "aug_ad.json lacks the adaptation or version 2"
+"$moto" estimate --vehicle "$veh" --observer "$work/aug_ad.json" --log "$log" --out "$work/est_ad.csv" > "$work/est_ad.txt"
+grep -q "adaptive process noise" "$work/est_ad.txt" || fail "adaptive: $(cat "$work/est_ad.txt")"
+! cmp -s "$work/est.csv" "$work/est_ad.csv" || fail "the adaptive and fixed-Qd estimates are identical"
+# Off the design's grid (every other row: 10 ms) the continuous form runs and says what it drops.
+awk 'NR == 1 || NR % 2 == 0' "$log" > "$work/log_10ms.csv"
+"$moto" estimate --vehicle "$veh" --observer "$work/aug_ad.json" --log "$work/log_10ms.csv" --out "$work/est_10ms.csv" \
+  > "$work/est_10ms.txt"
+grep -q "continuous; prior_std and adaptation not used (continuous form)" "$work/est_10ms.txt" ||
+  fail "off-grid: $(cat "$work/est_10ms.txt")"
 grep -q "final disturbance estimates: resistance_front .* accel_bias_y .* m/s^2" "$work/est.txt" ||
   fail "disturbances: $(cat "$work/est.txt")"
 [ "$(wc -l < "$work/est.csv")" -eq "$(wc -l < "$log")" ] || fail "estimate rows differ from log rows"
@@ -46,8 +62,7 @@ grep -q "final disturbance estimates: resistance_front .* accel_bias_y .* m/s^2"
 
 # The steady on-grid path end to end: imu_aug.toml without its prior_std lines (a scratch copy here)
 # designs a file with no prior, and estimate runs the steady discrete gain (no time-varying note).
-# ([adaptation], docs/observer.md sec. 11.2, needs prior_std: cut as well.)
-grep -v '^prior_std' "$src/data/augmentation/imu_aug.toml" | sed '/^\[adaptation\]/,$d' > "$work/imu_aug_steady.toml"
+grep -v '^prior_std' "$src/data/augmentation/imu_aug.toml" > "$work/imu_aug_steady.toml"
 "$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --weights "$src/data/weights/default.toml" \
   --augmentation "$work/imu_aug_steady.toml" --out "$work/aug_steady.json" > /dev/null
 "$moto" estimate --vehicle "$veh" --observer "$work/aug_steady.json" --log "$log" --out "$work/est_steady.csv" \
@@ -69,13 +84,32 @@ rc=0
 [ ! -e "$work/refused.json" ] && [ ! -e "$work/refused.h" ] && [ ! -e "$work/refused_s.json" ] ||
   fail "a refused design wrote a file"
 # A malformed [adaptation] (floor outside (0, 1)) is refused: exit 2, one line naming file and key.
-sed '/^\[adaptation\]/,$d' "$src/data/augmentation/imu_aug.toml" > "$work/bad_adaptation.toml"
-printf '[adaptation]\nfloor = 2.0\nwindow = 1.0\nfall_time = 1.0\n' >> "$work/bad_adaptation.toml"
-rc=0
-"$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --augmentation "$work/bad_adaptation.toml" \
-  --out "$work/refused_a.json" 2> "$work/err_a.txt" || rc=$?
-[ "$rc" -eq 2 ] || fail "exit $rc for a bad [adaptation]"
-[ "$(wc -l < "$work/err_a.txt")" -eq 1 ] && grep -q "bad_adaptation.toml.*adaptation.floor" "$work/err_a.txt" ||
-  fail "adaptation refusal: $(cat "$work/err_a.txt")"
-[ ! -e "$work/refused_a.json" ] || fail "a refused design wrote a file"
+# The same for a window beyond the 60 s cap (1e300 would overflow N = window / dt) and one below the
+# design's dt = 5 ms (N = 0 samples).
+for bad in "floor = 2.0|window = 1.0|adaptation.floor" "floor = 0.01|window = 1e300|adaptation.window" \
+           "floor = 0.01|window = 0.001|adaptation.window"; do
+  IFS='|' read -r fl wi key <<< "$bad"
+  cp "$src/data/augmentation/imu_aug.toml" "$work/bad_adaptation.toml"
+  printf '\n[adaptation]\n%s\n%s\nfall_time = 1.0\n' "$fl" "$wi" >> "$work/bad_adaptation.toml"
+  rc=0
+  "$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --augmentation "$work/bad_adaptation.toml" \
+    --out "$work/refused_a.json" 2> "$work/err_a.txt" || rc=$?
+  [ "$rc" -eq 2 ] || fail "exit $rc for a bad [adaptation] ($wi)"
+  [ "$(wc -l < "$work/err_a.txt")" -eq 1 ] && grep -q "bad_adaptation.toml.*$key" "$work/err_a.txt" ||
+    fail "adaptation refusal ($wi): $(cat "$work/err_a.txt")"
+  [ ! -e "$work/refused_a.json" ] || fail "a refused design wrote a file"
+done
+# A gains JSON with a window of 1e300 s (finite: the cap names the key) or 1e999 (beyond the double
+# range: refused at parsing, naming the file): exit 2, one line.
+for w in 1e300 1e999; do
+  sed "s/\"window\": 0.5/\"window\": $w/" "$work/aug_ad.json" > "$work/bad_window.json"
+  grep -q "\"window\": $w" "$work/bad_window.json" || fail "sed did not set the window"
+  rc=0
+  "$moto" estimate --vehicle "$veh" --observer "$work/bad_window.json" --log "$log" --out "$work/refused.csv" \
+    2> "$work/err_w.txt" > /dev/null || rc=$?
+  [ "$rc" -eq 2 ] || fail "exit $rc for a gains JSON window $w"
+  [ "$(wc -l < "$work/err_w.txt")" -eq 1 ] && grep -q "bad_window.json" "$work/err_w.txt" || fail "window $w: $(cat "$work/err_w.txt")"
+  [ "$w" = 1e999 ] || grep -q "augmentation.adaptation.window" "$work/err_w.txt" || fail "window $w: $(cat "$work/err_w.txt")"
+  [ ! -e "$work/refused.csv" ] || fail "a refused estimate wrote a file"
+done
 echo "cli_augmented_test: ok"

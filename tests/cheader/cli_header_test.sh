@@ -4,7 +4,8 @@
 # for bit, and at a grid speed the blend weights are exactly 0 and 1):
 #  1. --header and --schedule-kph 50,80,100 --schedule-header: the 14-state fixed and scheduled
 #     headers (MOTO_OBS_NZ 14; MOTO_SCHED_NS 3);
-#  2. --augmentation imu_aug.toml with both: the augmented headers (20 states, NA 6);
+#  2. --augmentation imu_aug.toml with both: the augmented headers (20 states, NA 6), with the note
+#     that the prior_std start (and, for imu_aug_adaptive.toml, the adaptation) is not in the header;
 #  3. --schedule-header without --schedule-kph is refused (exit 2, one line, nothing written).
 # The step arithmetic itself is checked against the C++ runtimes by cheader_step_test.
 # Usage: cli_header_test.sh <moto> <source root> <work dir> <C compiler>
@@ -27,6 +28,15 @@ for want in "g.h:#define MOTO_OBS_NZ 14" "s.h:#define MOTO_SCHED_NS 3" "s.h:#def
             "g.h: \* Memory: constant arrays" "as.h: \* Cost per step"; do
   grep -q "${want#*:}" "$work/${want%%:*}" || fail "${want%%:*} lacks '${want#*:}'"
 done
+# The header's note on what it cannot carry (c_header_emit.cpp, steady_gain_note): imu_aug.toml's
+# prior_std (the time-varying start), and with the opt-in imu_aug_adaptive.toml its adaptation too.
+grep -q "Steady gain L only: the time-varying (Riccati) start from the augmentation's prior_std .* is not representable" \
+  "$work/a.h" || fail "a.h lacks the prior_std note"
+! grep -q "adaptive process-noise" "$work/a.h" || fail "a.h names an adaptation imu_aug.toml does not have"
+"$moto" "${common[@]}" --augmentation "$src/data/augmentation/imu_aug_adaptive.toml" --out "$work/ad.json" \
+  --header "$work/ad.h" --schedule-header "$work/ads.h" > /dev/null
+grep -q "prior_std (docs/observer.md sec. 11.1) and its adaptive process-noise scale (sec. 11.2) are not representable" \
+  "$work/ad.h" || fail "ad.h lacks the adaptation note"
 
 # Fixed form: prior X* (z = 0), u = U_STAR, y = Y_STAR for 10 samples: X_hat == X_STAR exactly.
 cat > "$work/fixed.c" <<'C'

@@ -95,7 +95,7 @@ BOOST_AUTO_TEST_CASE(prior_std_is_read_on_every_disturbance) {
 }
 
 BOOST_AUTO_TEST_CASE(every_data_file_loads) {
-  for (const char* f : {"paper_aug.toml", "imu_aug.toml"}) {
+  for (const char* f : {"paper_aug.toml", "imu_aug.toml", "imu_aug_adaptive.toml"}) {
     const obs::Augmentation a = io::load_augmentation(test::source_path(std::string("data/augmentation/") + f));
     BOOST_TEST(a.size() > 0);
   }
@@ -222,8 +222,11 @@ const std::string kAdaptation = "\n[adaptation]\nfloor = 0.01\nwindow = 0.5\nfal
 }  // namespace
 
 // [adaptation] (the adaptive process noise, docs/observer.md sec. 11.2): read with prior_std, off
-// when absent; refused without prior_std, with a floor outside (0, 1), a window or fall time <= 0, a
-// key missing or unknown, each in one line naming the file and the key.
+// when absent; refused without prior_std (naming the table, `adaptation`), with a floor outside
+// (0, 1), a window <= 0 or beyond kMaxNisWindow = 60 s (1e300 would overflow the runtime's
+// N = window / dt), a fall time <= 0, a key missing or unknown, each in one line naming the file and
+// the key; a window below the design's dt is refused once dt is known (require_adaptation_window).
+// The shipped imu_aug.toml has none (the suite's fixed Qd); the opt-in imu_aug_adaptive.toml has one.
 BOOST_AUTO_TEST_CASE(adaptation_is_read_and_bad_values_are_refused) {
   const obs::Augmentation a = io::load_augmentation_from_string(with_prior() + kAdaptation, "good.toml");
   BOOST_TEST(a.adaptation.on());
@@ -231,10 +234,28 @@ BOOST_AUTO_TEST_CASE(adaptation_is_read_and_bad_values_are_refused) {
   BOOST_TEST(a.adaptation.window == 0.5);
   BOOST_TEST(a.adaptation.fall_time == 2.0);
   BOOST_TEST(!io::load_augmentation_from_string(with_prior(), "good.toml").adaptation.on());
-  expect_refusal(kGood + kAdaptation, "adaptation.floor");  // no prior_std: the steady gain has no Q_k
+  expect_refusal(kGood + kAdaptation, "bad.toml: adaptation: ");  // no prior_std: the steady gain has no Q_k
   for (const char* floor : {"floor = 1.0", "floor = 0.0", "floor = -0.1", "floor = \"low\""})
     expect_refusal(replace(with_prior() + kAdaptation, "floor = 0.01", floor), "adaptation.floor");
-  expect_refusal(replace(with_prior() + kAdaptation, "window = 0.5", "window = 0.0"), "adaptation.window");
+  for (const char* window : {"window = 0.0", "window = 1e300", "window = 60.001"})
+    expect_refusal(replace(with_prior() + kAdaptation, "window = 0.5", window), "adaptation.window");
+  BOOST_TEST(io::load_augmentation_from_string(replace(with_prior() + kAdaptation, "window = 0.5", "window = 60.0"), "cap.toml")
+                 .adaptation.window == obs::kMaxNisWindow);  // the cap itself is allowed
+  const obs::Augmentation shipped = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  const obs::Augmentation opt_in = io::load_augmentation(test::source_path("data/augmentation/imu_aug_adaptive.toml"));
+  BOOST_TEST(!shipped.adaptation.on());
+  BOOST_TEST(opt_in.adaptation.on());
+  // window >= dt once the design's dt is known (moto design): 5 ms refused below 5 ms, one line.
+  BOOST_CHECK_NO_THROW(io::require_adaptation_window(opt_in, 0.005, "opt_in.toml"));
+  BOOST_CHECK_NO_THROW(io::require_adaptation_window(shipped, 1.0, "shipped.toml"));  // off: nothing to check
+  obs::Augmentation short_window = opt_in;
+  short_window.adaptation.window = 0.004;
+  try {
+    io::require_adaptation_window(short_window, 0.005, "short.toml");
+    BOOST_ERROR("a window below dt must be refused");
+  } catch (const InputError& e) {
+    BOOST_TEST(contains(e.what(), "short.toml: adaptation.window: "));
+  }
   expect_refusal(replace(with_prior() + kAdaptation, "fall_time = 2.0", "fall_time = -1.0"), "adaptation.fall_time");
   expect_refusal(replace(with_prior() + kAdaptation, "fall_time = 2.0\n", ""), "adaptation.fall_time");
   expect_refusal(with_prior() + kAdaptation + "rise_time = 1.0\n", "adaptation.rise_time");
@@ -276,16 +297,52 @@ BOOST_AUTO_TEST_CASE(gains_json_carries_the_adaptation) {
   BOOST_TEST(same);
   BOOST_TEST(same_off);
   BOOST_TEST(s_min < 1.0);
-  for (const auto& [value, key] : std::vector<std::pair<double, std::string>>{{1.0, "floor"}, {0.0, "window"}, {-1.0, "fall_time"}}) {
-    nlohmann::json bad = nlohmann::json::parse(text);
-    bad["augmentation"]["adaptation"][key] = value;
+  // Version 2 when the file carries the adaptation (a reader of version 1 refuses it instead of
+  // running the fixed Qd), 1 without; both read, any other refused.
+  BOOST_TEST(nlohmann::json::parse(text)["version"] == 2);
+  BOOST_TEST(nlohmann::json::parse(io::augmented_gain_json(off))["version"] == 1);
+  const auto refuses = [](const nlohmann::json& bad, const std::string& key) {
     try {
       (void)io::parse_augmented_gain_json(bad.dump(2), "bad.json");
-      BOOST_ERROR("a bad adaptation." << key << " must be refused");
+      BOOST_ERROR("a bad " << key << " must be refused");
     } catch (const InputError& e) {
       BOOST_TEST_MESSAGE("refusal: " << e.what());
-      BOOST_TEST(contains(e.what(), "bad.json"));
-      BOOST_TEST(contains(e.what(), "augmentation.adaptation." + key));
+      BOOST_TEST(contains(e.what(), "bad.json: " + key + ": "), e.what());
+      BOOST_TEST(!contains(e.what(), "\n"));
     }
+  };
+  // window 1e300 (finite, beyond the 60 s cap) and 0.004 s (below discrete.dt = 5 ms: N = 0).
+  for (const auto& [value, key] : std::vector<std::pair<double, std::string>>{
+           {1.0, "floor"}, {0.0, "window"}, {1e300, "window"}, {0.004, "window"}, {-1.0, "fall_time"}}) {
+    nlohmann::json bad = nlohmann::json::parse(text);
+    bad["augmentation"]["adaptation"][key] = value;
+    refuses(bad, "augmentation.adaptation." + key);
+  }
+  nlohmann::json bad = nlohmann::json::parse(text);
+  bad["version"] = 3;
+  refuses(bad, "version");
+  bad = nlohmann::json::parse(text);
+  bad["augmentation"]["adaptation"] = 0.5;  // not an object
+  refuses(bad, "augmentation.adaptation");
+  bad = nlohmann::json::parse(text);
+  bad["augmentation"]["adaptation"].erase("fall_time");  // a key missing
+  refuses(bad, "augmentation.adaptation.fall_time");
+  bad = nlohmann::json::parse(text);
+  bad["augmentation"]["adaptation"]["rise_time"] = 1.0;  // unknown keys refused, as in the TOML
+  refuses(bad, "augmentation.adaptation.rise_time");
+  bad = nlohmann::json::parse(text);
+  for (auto& ds : bad["augmentation"]["disturbances"]) ds["prior_std"] = 0.0;  // no prior_std: no time-varying gain
+  refuses(bad, "augmentation.adaptation");
+  // 1e999 is beyond the double range: refused when the text is parsed, one line naming the file
+  // (nlohmann has no infinite or NaN literal, so no non-finite number reaches a key's check).
+  std::string huge = text;
+  const std::size_t at = huge.find("\"window\": 0.5");
+  BOOST_REQUIRE(at != std::string::npos);
+  huge.replace(at, std::string("\"window\": 0.5").size(), "\"window\": 1e999");
+  try {
+    (void)io::parse_augmented_gain_json(huge, "huge.json");
+    BOOST_ERROR("window 1e999 must be refused");
+  } catch (const InputError& e) {
+    BOOST_TEST(contains(e.what(), "huge.json: "), e.what());
   }
 }

@@ -228,6 +228,9 @@ EstimateSeries estimate_augmented(const VehicleParams& p, const GainFile& g, con
     step_over_log(o, p, log, s, held);
     s.disturbances = o.disturbances();
   } else {
+    if (!on_grid && d.augmentation.has_prior())  // said, not dropped silently (the continuous form has neither)
+      s.form_reason += d.augmentation.adaptation.on() ? "; prior_std and adaptation not used (continuous form)"
+                                                      : "; prior_std not used (continuous form)";
     obs::AugmentedLinearObserver o(d);
     step_over_log(o, p, log, s, held);
     s.disturbances = o.disturbances();

@@ -4,6 +4,7 @@
 #include <optional>
 #include <stdexcept>
 
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/io/toml_reader.hpp"
 
 namespace moto::io {
@@ -34,9 +35,10 @@ obs::Augmentation read(const TomlReader& root) {
   }
   if (const std::optional<TomlReader> t = root.optional_table("adaptation")) {  // augmented_tv_observer.hpp
     if (!a.has_prior())
-      t->fail("floor", "the adaptation runs on the time-varying gain; allowed only with prior_std on every [[disturbance]]");
+      root.fail("adaptation", "the adaptation runs on the time-varying gain; allowed only with prior_std on every [[disturbance]]");
     a.adaptation.floor = t->number("floor", Range::open(0.0, 1.0));
-    a.adaptation.window = t->number("window", Range::positive(), "s");
+    // (0, kMaxNisWindow]: the runtime sizes its buffer by window / dt (augmented_tv_observer.hpp).
+    a.adaptation.window = t->number("window", Range{0.0, obs::kMaxNisWindow, false, true}, "s");
     a.adaptation.fall_time = t->number("fall_time", Range::positive(), "s");
   }
   root.reject_unknown_keys();
@@ -45,6 +47,12 @@ obs::Augmentation read(const TomlReader& root) {
 }  // namespace
 
 obs::Augmentation load_augmentation(const std::string& path) { return read(TomlReader::from_file(path)); }
+void require_adaptation_window(const obs::Augmentation& a, double dt, const std::string& file) {
+  if (a.adaptation.on() && !(a.adaptation.window >= dt))
+    throw InputError(file, "adaptation.window",
+                     "found " + std::to_string(a.adaptation.window) + " s; allowed: at least the design's sample time " +
+                         std::to_string(dt) + " s (one NIS sample)");
+}
 obs::Augmentation load_augmentation_from_string(const std::string& text, const std::string& source_name) {
   return read(TomlReader::from_string(text, source_name));
 }

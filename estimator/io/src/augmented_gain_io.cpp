@@ -7,6 +7,7 @@
 #include <stdexcept>
 
 #include "json_reader.hpp"
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/io/atomic_file.hpp"
 #include "moto/io/gain_io.hpp"
 
@@ -17,7 +18,10 @@ namespace {
 using nlohmann::json;
 using detail::JsonReader;
 constexpr const char* kFormat = "moto.augmented_gain";
-constexpr int kVersion = 1;
+// Version 1: the fixed Qd. Version 2: the file carries augmentation.adaptation (written only then),
+// so a reader that knows version 1 only refuses it instead of running the fixed Qd without a word.
+// Both are read; a version-1 file with the key (written before version 2) runs its adaptation.
+constexpr int kVersion = 1, kVersionAdaptive = 2;
 
 json mat(const Eigen::MatrixXd& M) {
   json rows = json::array();
@@ -75,11 +79,15 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
     const json& t = j["adaptation"];
     if (!t.is_object()) r.fail(path + "adaptation", "expected an object with floor, window, fall_time");
     if (!a.has_prior()) r.fail(path + "adaptation", "allowed only with prior_std on every disturbance (the time-varying gain)");
+    for (const auto& [key, value] : t.items())  // as the augmentation file: unknown keys refused
+      if (key != "floor" && key != "window" && key != "fall_time") r.fail(p + key, "unknown key; allowed: floor, window, fall_time");
     a.adaptation.floor = r.number(t, "floor", p);
     a.adaptation.window = r.number(t, "window", p);
     a.adaptation.fall_time = r.number(t, "fall_time", p);
     if (!(a.adaptation.floor > 0.0 && a.adaptation.floor < 1.0)) r.fail(p + "floor", "allowed: 0 < floor < 1");
-    if (!(a.adaptation.window > 0.0)) r.fail(p + "window", "allowed: a window > 0 s");
+    if (!(a.adaptation.window > 0.0 && a.adaptation.window <= obs::kMaxNisWindow))  // augmented_tv_observer.hpp
+      r.fail(p + "window", "found " + json(a.adaptation.window).dump() + "; allowed: a window in (0, " +
+                               json(obs::kMaxNisWindow).dump() + "] s");
     if (!(a.adaptation.fall_time > 0.0)) r.fail(p + "fall_time", "allowed: a fall time > 0 s");
   }
   return a;
@@ -90,7 +98,7 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
 std::string augmented_gain_json(const obs::AugmentedDesign& d, const std::string& vehicle_hash) {
   json j;
   j["format"] = kFormat;
-  j["version"] = kVersion;
+  j["version"] = d.augmentation.adaptation.on() ? kVersionAdaptive : kVersion;
   if (!vehicle_hash.empty()) j["vehicle_hash"] = vehicle_hash;  // gain_io.hpp, "Provenance"
   j["base"] = json::parse(gain_json(d.base));
   j["augmentation"] = augmentation_object(d.augmentation);
@@ -133,7 +141,8 @@ obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const st
   const JsonReader r{source_name};
   const std::string fmt = r.string(j, "format");
   if (fmt != kFormat) r.fail("format", "found '" + fmt + "'; allowed: '" + std::string(kFormat) + "'");
-  if (r.number(j, "version") != kVersion) r.fail("version", "allowed: 1");
+  const double version = r.number(j, "version");
+  if (version != kVersion && version != kVersionAdaptive) r.fail("version", "allowed: 1 or 2");
   obs::AugmentedDesign d;
   d.base = parse_gain_json(r.at(j, "base", "").dump(), source_name + " (base)");
   d.augmentation = augmentation_from(r, r.at(j, "augmentation", ""), "augmentation.");
@@ -177,6 +186,9 @@ obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const st
     } else if (d.augmentation.has_prior()) {  // the time-varying gain would have no Qd, Rd to run on
       r.fail("discrete.Qd", "missing; required with the augmentation's prior_std (the time-varying gain)");
     }
+    if (d.augmentation.adaptation.on() && d.augmentation.adaptation.window < d.dt)  // N = window / dt >= 1
+      r.fail("augmentation.adaptation.window", "found " + json(d.augmentation.adaptation.window).dump() +
+                                                   " s; allowed: at least the sample time discrete.dt = " + json(d.dt).dump() + " s");
   }
   return d;
 }

@@ -72,13 +72,15 @@ AugmentedTimeVaryingObserver::AugmentedTimeVaryingObserver(const std::vector<Aug
   w_ = Eigen::VectorXd::Zero(m);
   if (aug_.adaptation.on()) {  // header, "Adaptive process noise"
     const NoiseAdaptation& ad = aug_.adaptation;
-    if (!(ad.floor > 0.0 && ad.floor < 1.0 && ad.window > 0.0 && ad.fall_time > 0.0))
-      throw std::invalid_argument("time-varying augmented observer: adaptation needs 0 < floor < 1, window > 0, fall_time > 0");
-    const Eigen::Index N = std::max<Eigen::Index>(1, std::lround(ad.window / dt_));
-    const double z = 3.090232306167813;  // standard-normal quantile of 1 - kNisFalseAlarm
+    // Checked before the cast: window / dt is then in [1, kMaxNisWindow / dt] (no overflowing lround).
+    if (!(ad.floor > 0.0 && ad.floor <= 1.0 && ad.window >= dt_ && ad.window <= kMaxNisWindow && ad.fall_time > 0.0))
+      throw std::invalid_argument("time-varying augmented observer: adaptation needs 0 < floor <= 1, dt = " +
+                                  std::to_string(dt_) + " s <= window <= " + std::to_string(kMaxNisWindow) +
+                                  " s, fall_time > 0");
+    const Eigen::Index N = std::lround(ad.window / dt_);
     nis_buf_ = Eigen::VectorXd::Zero(N);
     nis_bound_.resize(N);
-    for (Eigen::Index c = 1; c <= N; ++c) nis_bound_(c - 1) = chi_square_upper(static_cast<double>(c * m), z);
+    for (Eigen::Index c = 1; c <= N; ++c) nis_bound_(c - 1) = chi_square_upper(static_cast<double>(c * m), kNisFalseAlarmZ);
     fall_ = std::exp(-dt_ / ad.fall_time);
   }
 }

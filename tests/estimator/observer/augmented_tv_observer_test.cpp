@@ -12,6 +12,7 @@
 #include <cstdlib>
 #include <limits>
 #include <random>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -52,7 +53,8 @@ extern "C" void* malloc(std::size_t n) {
 namespace {
 
 /// The imu+aug design at `kph` (the suite's setting: imu set, imu_aug augmentation and weights), on
-/// the fixed Qd (the file's [adaptation] switched off: the cases of sec. 11.1; sec. 11.2's set their own).
+/// the fixed Qd (imu_aug.toml has no [adaptation]; cleared in case: the cases of sec. 11.1; sec. 11.2's
+/// set their own).
 AugmentedDesign imu_aug_design(double kph) {
   const VehicleParams& p = test::gsxr1000();
   const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
@@ -456,7 +458,7 @@ double hand_nis(const AugmentedDesign& d, const Eigen::MatrixXd& Pp, const Eigen
   return nu.dot(S.ldlt().solve(nu));
 }
 
-constexpr double kZ = 3.090232306167813;  // standard-normal quantile of 1 - kNisFalseAlarm
+constexpr double kZ = kNisFalseAlarmZ;  // the runtime's z (header), checked below against alpha and the tables
 
 }  // namespace
 
@@ -471,6 +473,27 @@ BOOST_AUTO_TEST_CASE(chi_square_bound_matches_the_tables) {
     BOOST_TEST(std::abs(w / q - 1.0) < 0.01);
   }
   BOOST_CHECK_THROW(chi_square_upper(0.0, kZ), std::invalid_argument);
+  // z is the standard-normal quantile of 1 - alpha: Q(z) = erfc(z / sqrt 2) / 2 = alpha (to 1e-9
+  // relative: z is given to 16 digits, dQ/dz / Q = z + 1/z ~ 3.4, so 1e-15 in z is ~3e-15 in Q).
+  BOOST_TEST(std::abs(0.5 * std::erfc(kNisFalseAlarmZ / std::sqrt(2.0)) / kNisFalseAlarm - 1.0) < 1e-9);
+}
+
+// The adaptation's allowed values at construction (header): 0 < floor <= 1, dt <= window <=
+// kMaxNisWindow, fall_time > 0; anything else std::invalid_argument (the files refuse with the key,
+// augmentation_io_test). window < dt would give N = 0 samples; window = 1e300 overflowed N = window / dt.
+BOOST_AUTO_TEST_CASE(adaptation_values_are_checked_at_construction) {
+  const AugmentedDesign d = imu_aug_design(80.0);
+  const auto build = [&d](double floor, double window, double fall_time) {
+    AugmentedDesign a = d;
+    a.augmentation.adaptation = {floor, window, fall_time};
+    return AugmentedTimeVaryingObserver({a});
+  };
+  BOOST_TEST(build(1.0, d.dt, 0.25).nis_window() == 1);                         // the smallest window: one sample
+  BOOST_TEST(build(1e-6, kMaxNisWindow, 0.25).nis_window() == std::lround(kMaxNisWindow / d.dt));  // the cap
+  for (const auto& [floor, window, fall] : std::vector<std::tuple<double, double, double>>{
+           {1.1, 0.5, 0.25}, {1e-6, 0.5 * d.dt, 0.25}, {1e-6, kMaxNisWindow * 1.001, 0.25}, {1e-6, 1e300, 0.25},
+           {1e-6, std::numeric_limits<double>::quiet_NaN(), 0.25}, {1e-6, 0.5, 0.0}})
+    BOOST_CHECK_THROW(build(floor, window, fall), std::invalid_argument);
 }
 
 // The NIS, its window sum and the rule for s against a hand computation on the first steps (window
@@ -563,17 +586,22 @@ struct PairTruth {
 
 // On the design's own pair whose process noise is the floor's, floor Qd (the model explains the data
 // and the truth is steadier than Qd says: straight running), N = 100 runs of 5 s, fixed seed; floor
-// 0.01, window 0.1 s (N_w = 20), fall time 0.2 s. From s_0 = 1 the filter over-estimates Q, its NIS
-// is below chi2(m) on average and s falls to the floor in M = ceil(T_f ln(1/floor) / dt) = 185 steps.
-// Once there, the filter is the truth's Kalman filter from a larger covariance (P_k >= the exact one,
-// the Riccati recursion being monotone in Q and P), so its NIS is at most chi-square and each window
-// test alarms with probability <= alpha = 1e-3. s_K > floor needs an alarm in the last M steps:
-// probability <= M alpha = 0.185 per run (union bound); over 100 runs at 4.4 binomial sigma
-// (sqrt(0.185 0.815 / 100) = 0.039) the fraction of runs at the floor at the end is >= 0.64.
+// 0.01, window 0.1 s (N_w = 20), fall time 0.2 s (not the opt-in file's values: those are the next
+// case). From s_0 = 1 the filter over-estimates Q, its NIS is below chi2(m) on average and s falls to
+// the floor in M = ceil(T_f ln(1/floor) / dt) = 185 steps. The bound on the runs at the floor is a
+// HEURISTIC, not a derivation: if the window sum were dominated by chi2(N_w m) each window test would
+// alarm with probability <= alpha = 1e-3, and s_K > floor needs an alarm in the last M steps, so
+// <= M alpha = 0.185 per run (union bound) and, at 4.4 binomial sigma (sqrt(0.185 0.815 / 100) =
+// 0.039), >= 64 of 100 runs at the floor at the end. The premise does not follow: s and so P depend
+// on the data, and for a filter conservative in P the innovations are correlated over the window, so
+// the block-diagonal sum is not dominated by chi2(N_w m). Asserted as a regression check of that size.
 // Consistency: the error is not larger than P_k says: NEES / (N r) at the last sample below the
-// Wilson-Hilferty chi2(N r) quantile at z = 4.4 (the Monte Carlo case above; the lower bound is not
-// asserted: a filter conservative by construction may sit below it). And what the adaptation is for:
-// the mean a-posteriori variance of the lean at the end is below that of the fixed Qd (same runs).
+// Wilson-Hilferty chi2(N r) quantile at z = 4.4 (the lower bound is not asserted: a filter
+// conservative by construction may sit below it). Caveat (docs/observer.md sec. 11.2): the truth's
+// process noise here is floor Qd, so this consistency holds by construction; it says nothing about P
+// at the floor on the plants. And what the adaptation is for, in a check that can fail: the lean's
+// a-posteriori sigma at the end is below half the fixed Qd's (an s that stays near 1 gives a ratio
+// near 1; s <= 1 alone only gives <= 1, which the Riccati map's monotonicity makes true for any s).
 BOOST_AUTO_TEST_CASE(adaptation_falls_to_the_floor_on_the_designs_own_pair_and_stays_consistent) {
   const AugmentedDesign d = adaptive_design(0.01, 0.1, 0.2);
   AugmentedDesign fixed = d;
@@ -607,7 +635,42 @@ BOOST_AUTO_TEST_CASE(adaptation_falls_to_the_floor_on_the_designs_own_pair_and_s
                      << std::sqrt(var_phi_fixed) / units::kDeg << " deg)");
   BOOST_TEST(at_floor >= 64);
   BOOST_TEST(nees / (N * r) < hi);
-  BOOST_TEST(var_phi < var_phi_fixed);
+  BOOST_TEST(std::sqrt(var_phi) < 0.5 * std::sqrt(var_phi_fixed));
+}
+
+// The false resets at the opt-in file's values (data/augmentation/imu_aug_adaptive.toml: floor 1e-6,
+// window 0.5 s, fall time 0.25 s) on the design's own pair with truth noise floor Qd (the model right,
+// so every reset of s to 1 is a false one): one run of 10 minutes (120 000 samples), fixed seed; the
+// episodes counted are the steps where s goes back to 1 from below (an alarm that starts a reset).
+// Bound: each episode starts with an alarm, and under the heuristic of the case above each test
+// alarms with probability <= alpha, so the expected number of episodes is <= alpha K = 120 (12 per
+// minute); asserted below 120 + 4.4 sqrt(120) = 168 (Poisson, 4.4 sigma). A broken rule (alarming on
+// a consistent filter, e.g. a bound too low by a factor 2) resets at nearly every step and fails. The
+// measured rate is the figure docs/observer.md sec. 11.2 gives.
+BOOST_AUTO_TEST_CASE(false_resets_at_the_opt_in_files_values) {
+  const Augmentation file = io::load_augmentation(test::source_path("data/augmentation/imu_aug_adaptive.toml"));
+  BOOST_REQUIRE(file.adaptation.on());
+  const NoiseAdaptation& a = file.adaptation;
+  const AugmentedDesign d = adaptive_design(a.floor, a.window, a.fall_time);
+  const int K = static_cast<int>(std::lround(600.0 / d.dt));
+  std::mt19937 rng(20261219);
+  PairTruth truth(d, a.floor, rng);
+  AugmentedTimeVaryingObserver o({d});
+  o.reset(d.base.X_star);
+  int episodes = 0, above_floor = 0;
+  double s_prev = 1.0;
+  for (int k = 0; k < K; ++k) {
+    o.update(sample(d, k, truth.next()));
+    const double s = o.noise_scale();
+    if (s == 1.0 && s_prev < 1.0) ++episodes;
+    if (k * d.dt > 10.0) above_floor += s > a.floor ? 1 : 0;  // after the first fall (4 s)
+    s_prev = s;
+  }
+  const double minutes = K * d.dt / 60.0, bound = kNisFalseAlarm * K + 4.4 * std::sqrt(kNisFalseAlarm * K);
+  BOOST_TEST_MESSAGE("false resets of s to 1: " << episodes << " in " << minutes << " min (" << episodes / minutes
+                     << " per minute; bound " << bound << "); s above the floor " << 100.0 * above_floor / (K - 10.0 / d.dt)
+                     << " % of the time after 10 s");
+  BOOST_TEST(episodes < bound);
 }
 
 // An injected model mismatch: the same pair and adaptation, one run (fixed seed) for 3 s, then from
@@ -617,7 +680,8 @@ BOOST_AUTO_TEST_CASE(adaptation_falls_to_the_floor_on_the_designs_own_pair_and_s
 // >= (2 sqrt(B) - |v|_S)^2 > B whenever |v|_S^2 < B (the noise's NIS, chi2(m) = 8 dof, below
 // B = 215 with probability 1 - 1e-30 or so), so the window alarms at k_i and s_{k_i + 1} = 1.
 // The reference run (same stream, no offset) stays at the floor; a second adaptive observer on the
-// offset stream steps bit for bit as the first (determinism).
+// offset stream steps bit for bit as the first (no state shared between objects; this is not a
+// check across runs or builds, which the suite's byte-identical outputs cover).
 BOOST_AUTO_TEST_CASE(adaptation_returns_to_one_on_an_injected_mismatch) {
   const AugmentedDesign d = adaptive_design(0.01, 0.1, 0.2);
   const int m = static_cast<int>(d.Rd.rows()), ki = 600, wz = 5;
@@ -653,36 +717,73 @@ BOOST_AUTO_TEST_CASE(adaptation_returns_to_one_on_an_injected_mismatch) {
   BOOST_TEST(same);
 }
 
-// Without [adaptation] the filter is the one before the option, bit for bit: FNV-1a digest of the
-// bytes of X_hat, d and K over 400 steps of a moving stream (specific forces, yaw rate) on the
-// 80 km/h design and on the 50/80/100 km/h schedule, against the digests printed by this same case
-// on the runtime before the option was added (commit 28efd0f, this build's compiler and flags: a
-// different compiler or flags may change the rounding, and then the constants, not the filter).
-BOOST_AUTO_TEST_CASE(option_absent_is_the_filter_before_the_option_bit_for_bit) {
+// The adaptation with floor = 1 (s stays exactly 1: max(1, s e^(-dt/T_f)) = 1, and an alarm sets 1)
+// runs the adaptive branch, Q_k = s_k Qd with s_k = 1.0, the window and its bound, and must step bit
+// for bit as the option absent (Pp += Qd): 1.0 x q is q exactly in IEEE arithmetic, and a fused
+// multiply-add of 1.0 x q + p rounds once, as p + q. Compared over 400 steps of a moving stream
+// (specific forces, yaw rate) on the 80 km/h design and the 50/80/100 km/h schedule: X_hat, d, the
+// gain and the covariance. What this proves: the option changes the filter only through s (the NIS
+// it adds is computed in both forms from the same Cholesky factor and feeds nothing else); that the
+// option absent is the filter before the option was added is not re-proved here (the time-varying
+// figures of sec. 11.1 were reproduced to the digit by the suite after the change). A floor of 0.5
+// on the same stream must differ (the comparison can fail).
+BOOST_AUTO_TEST_CASE(floor_one_is_the_option_absent_bit_for_bit) {
   const std::vector<AugmentedDesign> ds{imu_aug_design(50.0), imu_aug_design(80.0), imu_aug_design(100.0)};
   for (const bool scheduled : {false, true}) {
-    std::vector<AugmentedDesign> src = scheduled ? ds : std::vector<AugmentedDesign>{ds[1]};
-    for (AugmentedDesign& d : src) d.augmentation.adaptation = {};  // the option absent
-    AugmentedTimeVaryingObserver o(src);
-    o.reset(ds[1].base.X_star);
-    std::uint64_t h = 1469598103934665603ull;
-    auto mix = [&h](const double* p, Eigen::Index n) {
-      const auto* b = reinterpret_cast<const unsigned char*>(p);
-      for (std::size_t i = 0; i < static_cast<std::size_t>(n) * sizeof(double); ++i) h = (h ^ b[i]) * 1099511628211ull;
-    };
+    std::vector<AugmentedDesign> off = scheduled ? ds : std::vector<AugmentedDesign>{ds[1]};
+    std::vector<AugmentedDesign> one = off, half = off;
+    for (AugmentedDesign& d : one) d.augmentation.adaptation = {1.0, 0.5, 0.25};
+    for (AugmentedDesign& d : half) d.augmentation.adaptation = {0.5, 0.5, 0.25};
+    AugmentedTimeVaryingObserver o(off), u(one), h(half);
+    BOOST_REQUIRE(o.nis_window() == 0 && u.nis_window() == 100);  // u runs the adaptive branch
+    for (AugmentedTimeVaryingObserver* x : {&o, &u, &h}) x->reset(ds[1].base.X_star);
     Eigen::VectorXd dy = Eigen::VectorXd::Zero(ds[1].base.y_star.size());
+    bool same = true, half_differs = false;
     for (int k = 0; k < 400; ++k) {
       dy(1) = 0.05 * std::sin(0.05 * k);  // lateral specific force [m/s^2]
       dy(5) = 2e-3 * std::cos(0.03 * k);  // yaw rate [rad/s]
       dy(0) = 0.02 * std::sin(0.07 * k);  // longitudinal specific force [m/s^2]: moves v_x, so the bracket
-      o.update(sample(ds[1], k, dy));
-      const Eigen::VectorXd dist = o.disturbances();
-      mix(o.estimate().data(), o.estimate().size());
-      mix(dist.data(), dist.size());
-      mix(o.gain().data(), o.gain().size());
+      const SensorSample smp = sample(ds[1], k, dy);
+      o.update(smp);
+      u.update(smp);
+      h.update(smp);
+      same = same && (o.estimate().array() == u.estimate().array()).all() &&
+             (o.disturbances().array() == u.disturbances().array()).all() && (o.gain().array() == u.gain().array()).all() &&
+             (o.full_covariance().array() == u.full_covariance().array()).all() && u.noise_scale() == 1.0;
+      half_differs = half_differs || (o.full_covariance().array() != h.full_covariance().array()).any();
     }
-    BOOST_TEST_MESSAGE((scheduled ? "scheduled" : "fixed") << " digest 0x" << std::hex << h);
-    const std::uint64_t before = scheduled ? 0x057f3c6df143cadbull : 0x7a39a8854aecb655ull;  // printed by the runtime before the option
-    BOOST_TEST(h == before, (scheduled ? "scheduled" : "fixed") << " digest 0x" << std::hex << h);
+    BOOST_TEST(same, (scheduled ? "scheduled" : "fixed"));
+    BOOST_TEST(half_differs, (scheduled ? "scheduled" : "fixed"));
   }
+}
+
+// restart (reset) restarts the adaptation too (header): s back to 1 and the window emptied. An
+// observer that ran 400 steps of a stream (s off 1, the window full), then reset, steps bit for bit
+// as a fresh one on the same stream (given the same disturbance estimate, which reset keeps).
+BOOST_AUTO_TEST_CASE(reset_restarts_the_adaptation) {
+  const AugmentedDesign d = adaptive_design(0.01, 0.1, 0.2);
+  AugmentedTimeVaryingObserver used({d}), fresh({d});
+  used.reset(d.base.X_star);
+  Eigen::VectorXd dy = Eigen::VectorXd::Zero(d.base.y_star.size());
+  const auto stream = [&dy, &d](int k) {
+    dy(0) = 0.02 * std::sin(0.07 * k);  // longitudinal specific force [m/s^2]
+    return sample(d, k, dy);
+  };
+  for (int k = 0; k < 400; ++k) used.update(stream(k));
+  BOOST_REQUIRE(used.noise_scale() < 1.0);
+  BOOST_REQUIRE(used.nis_window_sum() > 0.0);
+  used.reset(d.base.X_star);
+  BOOST_TEST(used.noise_scale() == 1.0);
+  BOOST_TEST(used.nis_window_sum() == 0.0);
+  fresh.set_disturbances(used.disturbances());
+  fresh.reset(d.base.X_star);
+  bool same = true;
+  for (int k = 0; k < 100; ++k) {
+    const SensorSample smp = stream(k);
+    used.update(smp);
+    fresh.update(smp);
+    same = same && (used.estimate().array() == fresh.estimate().array()).all() && used.noise_scale() == fresh.noise_scale() &&
+           used.nis_window_sum() == fresh.nis_window_sum();
+  }
+  BOOST_TEST(same);
 }

@@ -16,7 +16,9 @@
 // with P_{0|-1} = P_0 and z_{0|-1} = [X_hat_0 - X*; d_0]. The covariance runs on the kept states
 // (the decoupled ones, psi in `body`, removed as in the design: their gain rows are 0, open loop).
 // For a fixed design and any P_0 >= 0, P_{k|k-1} -> the DARE's P and K_k -> L (the pair is detectable
-// and Qd > 0 on the kept states); P_0 = the DARE's P gives K_k = L at every k.
+// and Qd > 0 on the kept states); P_0 = the DARE's P gives K_k = L at every k. With the adaptive
+// process noise below this holds only while s_k = 1: with s_k held at s_min, K_k tends to the DARE
+// gain of the pair with s_min Qd, not L (the scale moves with the data, so in general no limit).
 //
 // Prior P_0 (time_varying_prior(), or set_prior()): diag(state_scale_i^2) on the 14 base states (the design's nominal magnitudes,
 // 0.1 rad, 0.1 m/s lateral, 1 m/s forward, 100 N: the paper initial estimate's force error at about one
@@ -42,10 +44,15 @@
 //   E_k = sum of the last c = min(k + 1, N) values e_j, N = round(T_w / dt) (the window),
 //   E_k > chi2_{1-alpha}(c m)  =>  s_{k+1} = 1   (the model does not explain the data),
 //   otherwise                      s_{k+1} = max(s_min, s_k exp(-dt / T_f)),
-// with alpha = 1e-3 fixed (kNisFalseAlarm) and the quantile by Wilson-Hilferty (chi_square_upper). The
-// NIS is computed at every step (nis()); without the option s_k = 1 and the filter is the one above
-// bit for bit. The window buffer and the bounds are sized at construction (no allocation); reset
-// restarts s at 1 and empties the window. Cost: the NIS, a triangular solve (m^2 flops), and the
+// with alpha = 1e-3 fixed (kNisFalseAlarm) and the quantile by Wilson-Hilferty (chi_square_upper).
+// alpha is a per-test level: the window is tested at every sample, so under a consistent filter the
+// false resets of s to 1 come at a rate per unit time, not once per run (docs/observer.md sec. 11.2
+// gives the rate at the opt-in file's values). The NIS is computed at every step (nis()); without the
+// option s_k = 1 and the filter is the one above bit for bit (with floor = 1, s_k stays 1 and the
+// adaptive branch multiplies Qd by exactly 1.0: the same filter bit for bit, augmented_tv_observer_test).
+// Allowed: 0 < floor <= 1, dt <= window <= kMaxNisWindow, fall_time > 0 (std::invalid_argument
+// otherwise; the files refuse floor = 1 and name the key). The window buffer and the bounds are sized
+// at construction (no allocation); reset restarts s at 1 and empties the window. Cost: the NIS, a triangular solve (m^2 flops), and the
 // window sum (N adds): measured 1.00..1.06x the fixed-Qd step (docs/benchmarks.md). The C headers
 // (gain_header.hpp) carry the steady gain L only, neither the recursion nor this adaptation.
 #pragma once
@@ -68,11 +75,19 @@ Eigen::MatrixXd time_varying_prior(const AugmentedDesign& d);
 /// the states the recursion's covariance runs on.
 std::vector<Eigen::Index> kept_states(const AugmentedDesign& d);
 
-/// One-sided false-alarm probability of the NIS window test (header): the project's family-wise level.
+/// One-sided false-alarm probability of each NIS window test (header): a per-test (per-sample) level.
 inline constexpr double kNisFalseAlarm = 1e-3;
+/// The standard-normal quantile z of 1 - kNisFalseAlarm [-] (the Wilson-Hilferty input of the bound).
+inline constexpr double kNisFalseAlarmZ = 3.090232306167813;
+/// Longest NIS window [s] (the files refuse more): the window is the horizon over which the model is
+/// taken as right, far beyond any manoeuvre at 60 s, and N = window / dt stays bounded (12000 samples,
+/// 96 kB, at 200 Hz) so the buffer and the bound loop cannot blow up on a bad value.
+inline constexpr double kMaxNisWindow = 60.0;
 /// Upper quantile chi2_p(dof) of a chi-square variable with dof > 0 degrees of freedom at the
 /// standard-normal quantile z of p (Wilson-Hilferty, as chi_square_band_95:
-/// dof (1 - a + z sqrt(a))^3, a = 2 / (9 dof); relative error < 1e-3 for dof >= 8 at z = 3.09).
+/// dof (1 - a + z sqrt(a))^3, a = 2 / (9 dof); at z = 3.09 against the exact quantile the relative
+/// error is < 1 % for dof >= 8 (0.74 % at 8, 0.22 % at 24) and < 1e-3 only from dof >= 48; it lies
+/// above the exact quantile, so the test is conservative).
 double chi_square_upper(double dof, double z);
 
 class AugmentedTimeVaryingObserver final : public Observer {

@@ -26,5 +26,9 @@ constexpr int kAugmentationVersion = 1;
 
 obs::Augmentation load_augmentation(const std::string& path);
 obs::Augmentation load_augmentation_from_string(const std::string& text, const std::string& source_name);
+/// The [adaptation] window against the design's sample time dt [s] (the loader does not know dt):
+/// window >= dt (N = window / dt >= 1 samples), else InputError(file, "adaptation.window", ...).
+/// Nothing to check when the adaptation is off.
+void require_adaptation_window(const obs::Augmentation& a, double dt, const std::string& file);
 
 }  // namespace moto::io

@@ -1,4 +1,5 @@
-// Gains JSON of an augmented observer (format "moto.augmented_gain", version 1; docs/observer.md
+// Gains JSON of an augmented observer (format "moto.augmented_gain", version 1, or 2 when it carries
+// the adaptation, so that readers of version 1 only refuse it; both read; docs/observer.md
 // sec. 11): the base design's gain object under "base", the augmentation (kinds, units, time
 // constants, process weights, prior_std; "adaptation" {floor, window, fall_time} when on, sec. 11.2,
 // absent in older files: the fixed Qd), the augmented A, B, C, D, Q, the continuous gain G and, when
