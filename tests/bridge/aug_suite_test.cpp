@@ -282,7 +282,10 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
 // criterion (<= 1.2x, met on the tuning manoeuvres) is missed on this claim manoeuvre, so a fix
 // fails the test on purpose and must update sec. 11.2; below 1.5 catches a further loss (the run is
 // deterministic, so any move of 0.13 in the ratio is a change of the code, not noise; 1.5 stays below
-// the matched plant's 1.62x, the larger loss documented).
+// the matched plant's 1.62x, the larger loss documented). The adaptation's record (RunSummary::adaptation,
+// metrics.json "adaptation"), measured: overtaking 691 alarms (2 resets), the last at 8.705 s, s at
+// the floor 0 % of the final window; straight 100 km/h 4 alarms, the last at 10.635 s, floor 30 % of
+// the final window; 50 and 80 km/h no alarm, floor 100 %. Asserted as measured (one stream).
 BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_opt_in_adaptation) {
   const std::vector<std::string> sc{"straight_50kph", "straight_80kph", "straight_100kph", "overtaking_100kph"};
   suite::SuiteOptions o = realistic_options(sc, "tv_");
@@ -321,6 +324,11 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
     BOOST_REQUIRE(a.observer.find("adaptive process noise") != std::string::npos);
     const auto& m = f.metrics;
     const auto& am = a.metrics;
+    // The adaptation's record (metrics.json "adaptation"): present for the opt-in run only.
+    BOOST_TEST(f.adaptation.alarms == -1);
+    BOOST_REQUIRE(a.adaptation.alarms >= 0);
+    BOOST_TEST_MESSAGE(name << " adaptive: " << a.adaptation.alarms << " alarms, " << a.adaptation.resets << " resets, last alarm at "
+                       << a.adaptation.last_alarm << " s, final window at the floor " << 100 * a.adaptation.final_window_at_floor << " %");
     if (name == "overtaking_100kph") {
       const double ratio = am[ix::phi].rmse / m[ix::phi].rmse;
       BOOST_TEST_MESSAGE(name << " imu+aug RMSE fixed Qd (adaptive): phi " << m[ix::phi].rmse / units::kDeg << " ("
@@ -328,6 +336,12 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
                          << am[ix::F_fy].rmse << ") N, F_ry " << m[ix::F_ry].rmse << " (" << am[ix::F_ry].rmse << ") N");
       BOOST_TEST(ratio > 1.2);
       BOOST_TEST(ratio < 1.5);
+      // s held at 1 by the lane change (5..8 s), the last alarm before the final window (10..12 s),
+      // and s not yet at the floor in it (the fall takes T_w + T_f ln(1/s_min) = 4 s): measured.
+      BOOST_TEST(a.adaptation.alarms > 0);
+      BOOST_TEST(a.adaptation.last_alarm > 5.0);
+      BOOST_TEST(a.adaptation.last_alarm < 12.0 - a.final_window);
+      BOOST_TEST(a.adaptation.final_window_at_floor < 1.0);
       continue;
     }
     std::size_t j = 0;  // the steady run of the same scenario
@@ -352,6 +366,11 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
     BOOST_TEST(std::abs(n[ix::phi].static_error) > 0.05 * units::kDeg);  // and not by the steady gain
     BOOST_TEST(std::abs(n[ix::F_fy].static_error) > 2.0);
     BOOST_TEST(std::abs(n[ix::F_ry].static_error) > 2.0);
+    // The adaptation's alarms on the straights, as measured on this stream: none at 50 and 80 km/h
+    // (s at the floor over the whole final window), an alarm at 100 km/h inside the last 4 s.
+    const bool alarms = name == "straight_100kph";
+    BOOST_TEST((a.adaptation.alarms > 0) == alarms, name);
+    BOOST_TEST((a.adaptation.final_window_at_floor == 1.0) == !alarms, name);
     const bool met = name == "straight_50kph";  // the adaptive gain's lateral musts, as measured
     BOOST_TEST((std::abs(am[ix::phi].static_error) < 0.05 * units::kDeg) == met, name);
     BOOST_TEST((std::abs(am[ix::F_fy].static_error) < 2.0) == met, name);
@@ -363,6 +382,19 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
       BOOST_TEST(std::abs(x->load_static_error(0) / x->load_static_truth(0)) < 0.01);
       BOOST_TEST(std::abs(x->load_static_error(1) / x->load_static_truth(1)) < 0.01);
     }
+  }
+  // metrics.json carries the record for the opt-in run only (run_outputs.cpp): the key and its alarm count.
+  for (const suite::ScenarioOutcome& so : ad.scenarios) {
+    const auto text = [&so](const suite::SuiteOptions& x) {
+      std::ifstream f(fs::path(x.out_dir) / so.scenario.name / "metrics.json");
+      std::stringstream ss;
+      ss << f.rdbuf();
+      return ss.str();
+    };
+    const std::string adaptive = text(oa), fixed = text(o);
+    BOOST_TEST(adaptive.find("\"adaptation\": {") != std::string::npos, so.scenario.name);
+    BOOST_TEST(adaptive.find("\"alarms\": " + std::to_string(so.runs.front().adaptation.alarms)) != std::string::npos, so.scenario.name);
+    BOOST_TEST(fixed.find("\"adaptation\"") == std::string::npos, so.scenario.name);
   }
   for (const suite::SuiteOptions* x : {&o, &oa, &os}) fs::remove_all(x->out_dir);
   fs::remove_all(os.out_dir + "_in");

@@ -38,6 +38,8 @@ void DisturbanceTap::restart(const State& X_hat_0) {
   inner_.reset(X_hat_0);
   resistance_.clear();
   d_.clear();
+  s_.clear();
+  alarm_.clear();
 }
 
 void DisturbanceTap::forward(const obs::SensorSample& s) {
@@ -50,6 +52,11 @@ void DisturbanceTap::forward(const obs::SensorSample& s) {
   } else if (const auto* t = dynamic_cast<const obs::AugmentedTimeVaryingObserver*>(&inner_)) {
     d = t->disturbances();
     sum = obs::resistance_moment(p_, t->augmentation(), d);
+    if (t->nis_window() > 0) {  // the adaptive process noise (docs/observer.md sec. 11.2)
+      floor_ = t->augmentation().adaptation.floor;
+      s_.push_back(t->noise_scale());
+      alarm_.push_back(t->nis_window_sum() > t->nis_window_bound() ? 1 : 0);
+    }
   }
   resistance_.push_back(sum);
   d_.push_back(d);
@@ -83,6 +90,17 @@ void normal_load_metrics(const rider::Scenario& s, const runs::RunRecord& rec, c
   r.load_static_error = sum_e / n_window;
   r.load_static_truth = sum_t / n_window;
   if (sum_d.size()) r.static_disturbances = sum_d / n_window;
+  if (!tap.noise_scale().empty()) {  // RunSummary::adaptation; sample k is the tap's entry k
+    RunSummary::Adaptation& a = r.adaptation;
+    a = {0, 0, -1.0, 0.0};
+    int in_window = 0, at_floor = 0;
+    for (std::size_t k = 0; k < n && k < tap.noise_scale().size(); ++k) {
+      if (tap.nis_alarm()[k]) ++a.alarms, a.last_alarm = e.t[k];
+      if (k > 0 && tap.noise_scale()[k] == 1.0 && tap.noise_scale()[k - 1] < 1.0) ++a.resets;
+      if (e.t[k] >= t_end - r.final_window - 1e-12) ++in_window, at_floor += tap.noise_scale()[k] == tap.noise_floor() ? 1 : 0;
+    }
+    a.final_window_at_floor = in_window > 0 ? static_cast<double>(at_floor) / in_window : 0.0;
+  }
 }
 
 }  // namespace moto::suite

@@ -26,6 +26,11 @@ class DisturbanceTap final : public obs::Observer {
   const Eigen::MatrixXd* covariance() const override { return inner_.covariance(); }
   const std::vector<double>& resistance_moment() const { return resistance_; }  ///< per sample [N m]
   const std::vector<Eigen::VectorXd>& disturbances() const { return d_; }  ///< per sample
+  /// The adaptive process noise per sample (empty without it, docs/observer.md sec. 11.2): s_k [-] of
+  /// the sample's prediction, and whether its NIS window sum exceeded the bound; the floor s_min [-].
+  const std::vector<double>& noise_scale() const { return s_; }
+  const std::vector<char>& nis_alarm() const { return alarm_; }
+  double noise_floor() const { return floor_; }
 
  private:
   void start(const obs::SensorSample& s) override { forward(s); }
@@ -36,10 +41,14 @@ class DisturbanceTap final : public obs::Observer {
   const VehicleParams& p_;  ///< the observer's vehicle (wheel radii and static loads of the shares)
   std::vector<double> resistance_;
   std::vector<Eigen::VectorXd> d_;
+  std::vector<double> s_;
+  std::vector<char> alarm_;
+  double floor_ = 0.0;
 };
 
 /// Fills r.load_static_error, load_static_truth, load_rmse and r.static_disturbances from the
-/// estimate e (and the tap's per-step resistance moment) against rec's contact columns F_fz, F_rz.
+/// estimate e (and the tap's per-step resistance moment) against rec's contact columns F_fz, F_rz,
+/// and r.adaptation from the tap's adaptive-noise record (when there is one).
 void normal_load_metrics(const rider::Scenario& s, const runs::RunRecord& rec, const bridge::EstimationResult& e,
                          const DisturbanceTap& tap, RunSummary& r);
 

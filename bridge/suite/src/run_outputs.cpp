@@ -64,6 +64,11 @@ nlohmann::json metrics_json(const RunSummary& s) {
   if (s.static_disturbances.size() > 0)
     j["static_disturbances"] = std::vector<double>(s.static_disturbances.data(),
                                                    s.static_disturbances.data() + s.static_disturbances.size());
+  if (s.adaptation.alarms >= 0)  // the opt-in adaptive process noise (docs/observer.md sec. 11.2)
+    j["adaptation"] = {{"alarms", s.adaptation.alarms},
+                       {"resets", s.adaptation.resets},
+                       {"last_alarm_s", s.adaptation.last_alarm},
+                       {"final_window_at_floor", s.adaptation.final_window_at_floor}};
   if (s.claim.evaluated) {  // the scenario's paper claim on this run (report_claims.cpp)
     std::vector<std::string> states;
     for (const int i : s.claim.states) states.push_back(kStateNames[i]);

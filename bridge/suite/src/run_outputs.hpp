@@ -19,7 +19,8 @@ void write_estimate_csv(const std::string& path, const runs::RunRecord& rec, con
 /// "nees_mean": Kalman filters only], "states": {name:
 /// {static_error, rmse, peak_error, static_error_rel, rmse_rel, peak_error_rel, scale, unit,
 /// static_estimate, static_truth}}, "normal_loads": {F_fz, F_rz: {unit, static_error, static_truth,
-/// static_error_rel, rmse}}, ["static_disturbances": augmented settings], ["claim": {met, figure,
+/// static_error_rel, rmse}}, ["static_disturbances": augmented settings], ["adaptation": {alarms,
+/// resets, last_alarm_s, final_window_at_floor}: the opt-in adaptive process noise], ["claim": {met, figure,
 /// unit, detail, states}: the scenario's paper claim, when evaluated]}. Deterministic (no timing: the CPU time per update is in the
 /// report only).
 nlohmann::json metrics_json(const RunSummary& s);
