@@ -21,6 +21,11 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.lean_min = r.number("lean_min_deg", Range::closed(0.0, 60.0), "deg") * units::kDeg;
   t.lean_filter_tau = r.number("lean_filter_tau", Range::positive(), "s");
   t.lean_disagree = r.number("lean_disagree_deg", Range::open(0.0, 90.0), "deg") * units::kDeg;
+  const std::string ref = r.choice("turn_reference", {"yaw_rate", "course_rate", "tyre_forces"});
+  t.turn_reference = ref == "course_rate"   ? TurnReference::course_rate
+                     : ref == "tyre_forces" ? TurnReference::tyre_forces
+                                            : TurnReference::yaw_rate;
+  t.sideslip_rate_tau = r.number("sideslip_rate_tau", Range::non_negative(), "s");
   t.roll_imbalance = r.number("roll_imbalance_deg", Range::closed(0.0, 60.0), "deg") * units::kDeg;
   t.roll_rate = r.number("roll_rate_deg_s", Range::positive(), "deg/s") * units::kDeg;
   t.horizon = r.number("horizon", Range::positive(), "s");

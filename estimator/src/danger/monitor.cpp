@@ -31,10 +31,27 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   // (0, psi_dot sin phi, psi_dot cos phi) at small pitch, so |psi_dot| = hypot(w_y, w_z), its sign
   // that of w_z (|phi| < 90 deg): no estimated state enters.
   const double psi_dot = std::copysign(std::hypot(imu.w_S.y(), imu.w_S.z()), imu.w_S.z());
+  // docs/danger.md, "A rear-slide steady-turn reference": the sideslip rate dv_y/dt of the
+  // estimate (v_y of point V in V axes, docs/model.md sec. 2), the sample difference low-passed with
+  // the time constant sideslip_rate_tau (backward Euler: r += dt / (tau + dt) (dv_y / dt - r)); 0 at
+  // the first sample after a reset.
+  const double dv_y = dd.have_v_y ? X(ix::v_y) - dd.v_y_prev : 0.0;
+  in.v_y_rate += (dv_y / m.dt - in.v_y_rate) * m.dt / (t.sideslip_rate_tau + m.dt);
+  dd.v_y_prev = X(ix::v_y);
+  dd.have_v_y = true;
   // docs/danger.md, "Indicators": the steady-turn lean of a machine on round tyres at the lateral
-  // acceleration a = -v_x psi_dot (phi > 0 leans right), rolling about its crown line:
+  // acceleration a (phi > 0 leans right), rolling about its crown line:
   // phi_ss = atan(a / g) + asin(a r_c / ((h_m - r_c) sqrt(g^2 + a^2))); r_c = 0: tan(phi_ss) = a / g.
-  const double a = -X(ix::v_x) * psi_dot;
+  // a (docs/danger.md, "A rear-slide steady-turn reference"): yaw_rate -v_x psi_dot; course_rate
+  // the path's centripetal acceleration -(v_x psi_dot + dv_y/dt) (the lateral acceleration of V in
+  // V axes, v times the course rate psi_dot + d(beta)/dt); tyre_forces -(F_fy + F_ry) / m, the
+  // lateral acceleration of the centre of mass by Newton's law (the ground's lateral forces are the
+  // only lateral forces; the front force's steer angle at the ground, a few degrees, neglected).
+  const double a_yaw = -X(ix::v_x) * psi_dot;
+  const double a = t.turn_reference == TurnReference::course_rate ? a_yaw - in.v_y_rate
+                   : t.turn_reference == TurnReference::tyre_forces
+                       ? -(X(ix::F_fy) + X(ix::F_ry)) / m.model.loads.m
+                       : a_yaw;
   in.phi_ss = std::atan(a / m.g) + std::asin(std::clamp(a * m.crown_ss / ((m.h_m - m.crown_ss) * std::hypot(m.g, a)), -1.0, 1.0));
   // Complementary lean: the gyro's roll rate, pulled towards the steady-turn lean with the time
   // constant lean_filter_tau (explicit Euler at the sample period): phi_c' = w_x + (phi_ss - phi_c) / tau.
@@ -174,6 +191,8 @@ void DangerData::reset(const DangerModel& m) {
   rear_alone = false;
   saturation_side = 0;
   phi_c = 0.0;
+  v_y_prev = 0.0;
+  have_v_y = false;
   warning = {};
   ind = DangerIndicators{};
 }

@@ -233,6 +233,114 @@ BOOST_AUTO_TEST_CASE(steady_turn_lean_of_round_tyres_by_hand) {
   BOOST_TEST(d0.ind.phi_ss == std::atan(-X(ix::v_x) * std::copysign(std::hypot(imu.w_S.y(), imu.w_S.z()), imu.w_S.z()) / p.g));
 }
 
+BOOST_AUTO_TEST_CASE(steady_turn_lean_at_the_course_rate_by_hand) {
+  // docs/danger.md, "A rear-slide steady-turn reference": with turn_reference course_rate, phi_ss is taken at the
+  // path's centripetal acceleration a = -(v_x psi_dot + r), r the sample difference of v_y
+  // low-passed by backward Euler, r_k = r_{k-1} + dt / (tau + dt) ((v_y,k - v_y,k-1) / dt - r_{k-1}).
+  // Thin discs (the closed form tan(phi_ss) = a / g), the fixed state of roll_indicators_by_hand:
+  // v_x 20 m/s, a left turn at 0.3 rad/s (psi_dot > 0, a = -6 m/s^2).
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.turn_reference = TurnReference::course_rate;
+  thr.sideslip_rate_tau = 0.05;
+  DangerThresholds yaw = thr;
+  yaw.turn_reference = TurnReference::yaw_rate;  // a = -v_x psi_dot
+  const DangerModel m(p, thr, kRate), m_yaw(p, yaw, kRate);
+  DangerData dd(m), d_yaw(m_yaw);
+  State X = straight(20.0);
+  X(ix::phi) = -0.8;
+  X(ix::v_y) = -0.2;  // a sideslip, constant at first: its rate is zero
+  ImuSample imu;
+  imu.w_S.x() = -1.2;
+  imu.w_S.y() = 0.3 * std::sin(-0.8);
+  imu.w_S.z() = 0.3 * std::cos(-0.8);
+  // Zero sideslip rate (the first sample after a reset, then a constant v_y): the yaw-rate
+  // reference bit for bit, and so every indicator and warning.
+  for (int k = 0; k < 5; ++k) {
+    danger_step(m, dd, X, imu);
+    danger_step(m_yaw, d_yaw, X, imu);
+    BOOST_TEST(dd.ind.v_y_rate == 0.0);
+    BOOST_TEST(dd.ind.phi_ss == d_yaw.ind.phi_ss);
+    BOOST_TEST(dd.ind.roll_imbalance == d_yaw.ind.roll_imbalance);
+    BOOST_TEST(dd.ind.phi_imu == d_yaw.ind.phi_imu);
+  }
+  BOOST_TEST(d_yaw.ind.phi_ss == std::atan(-20.0 * 0.3 / p.g));
+  // The rear sliding out of the left turn: V (below the rear body) moves to the right, v_y falls by
+  // 0.05 m/s in one sample (10 m/s^2 raw). r = 0.05 / (tau + dt) = 0.909 m/s^2 to the right; the
+  // path turns at (6 - 0.909) / 20 rad/s, slower than the machine yaws.
+  X(ix::v_y) = -0.25;
+  danger_step(m, dd, X, imu);
+  danger_step(m_yaw, d_yaw, X, imu);
+  const double r = -0.05 / (0.05 + 1.0 / kRate);
+  BOOST_TEST(std::abs(dd.ind.v_y_rate - r) < kTol);
+  const double phi_ss = std::atan(-(20.0 * 0.3 + r) / p.g);  // -31.45 deg yaw-rate, -27.42 deg course rate
+  BOOST_TEST_MESSAGE("course-rate phi_ss " << dd.ind.phi_ss / units::kDeg << " deg, yaw-rate "
+                                           << d_yaw.ind.phi_ss / units::kDeg << " deg");
+  BOOST_TEST(std::abs(dd.ind.phi_ss - phi_ss) < kTol);
+  BOOST_TEST(std::abs(dd.ind.phi_ss) < std::abs(d_yaw.ind.phi_ss));  // a slide carries less lean than its yaw rate says
+  BOOST_TEST(std::abs(dd.ind.roll_imbalance - (-0.8 - phi_ss) * -1.0) < kTol);
+  // A steady sideslip rate c (v_y a ramp) is passed with gain 1: after n samples of it the filter
+  // holds c (1 - (tau / (tau + dt))^n) + r (tau / (tau + dt))^n; 200 samples (1 s = 20 tau) leave
+  // (1/1.1)^200 = 5e-9 of the start.
+  const double c = 0.8;  // [m/s^2]
+  for (int k = 0; k < 200; ++k) {
+    X(ix::v_y) += c / kRate;
+    danger_step(m, dd, X, imu);
+  }
+  const double q = std::pow(0.05 / (0.05 + 1.0 / kRate), 200);
+  // The v_y ramp's sums round at 4e-16 m/s (half an ulp at |v_y| < 4 m/s); differenced over dt that
+  // is 1e-13 m/s^2 per sample, passed with gain 1: far below kTol.
+  BOOST_TEST(std::abs(dd.ind.v_y_rate - (c * (1.0 - q) + r * q)) < kTol);
+  BOOST_TEST(std::abs(dd.ind.phi_ss - std::atan(-(20.0 * 0.3 + dd.ind.v_y_rate) / p.g)) < kTol);
+  // reset() forgets the previous v_y: the first rate is zero again.
+  dd.reset(m);
+  X(ix::v_y) = 3.0;
+  danger_step(m, dd, X, imu);
+  BOOST_TEST(dd.ind.v_y_rate == 0.0);
+}
+
+BOOST_AUTO_TEST_CASE(steady_turn_lean_at_the_tyre_forces_by_hand) {
+  // docs/danger.md, "A rear-slide steady-turn reference": with turn_reference tyre_forces, phi_ss is
+  // taken at the centre of mass's lateral acceleration a = -(F_fy + F_ry) / m (Newton's law, the
+  // ground's lateral forces the only lateral forces), whatever the gyros say. Thin discs, the fixed
+  // state of roll_indicators_by_hand (v_x 20 m/s, a left turn at 0.3 rad/s, a = -6 m/s^2 by the yaw
+  // rate); the forces are those of a steady turn at that acceleration, then of a rear that slid out.
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.turn_reference = TurnReference::tyre_forces;
+  DangerThresholds yaw = thr;
+  yaw.turn_reference = TurnReference::yaw_rate;
+  const DangerModel m(p, thr, kRate), m_yaw(p, yaw, kRate);
+  const double mass = m.model.loads.m;
+  DangerData dd(m), d_yaw(m_yaw);
+  State X = straight(20.0);
+  X(ix::phi) = -0.8;
+  ImuSample imu;
+  imu.w_S.x() = -1.2;
+  imu.w_S.y() = 0.3 * std::sin(-0.8);
+  imu.w_S.z() = 0.3 * std::cos(-0.8);
+  // Steady turn: the lateral forces (to the left, +y) carry m 6 m/s^2, shared as the static loads.
+  const StaticLoads& s = m.model.loads;
+  X(ix::F_fy) = mass * 6.0 * s.F_fz / (s.F_fz + s.F_rz);
+  X(ix::F_ry) = mass * 6.0 * s.F_rz / (s.F_fz + s.F_rz);
+  danger_step(m, dd, X, imu);
+  danger_step(m_yaw, d_yaw, X, imu);
+  // The same acceleration by both references: the same lean to round-off (one division and a sum).
+  BOOST_TEST(std::abs(dd.ind.phi_ss - d_yaw.ind.phi_ss) < kTol);
+  BOOST_TEST(std::abs(dd.ind.phi_ss - std::atan(-6.0 / p.g)) < kTol);
+  // The rear slid out: its lateral force down to a tenth; the gyros still see the same yaw rate.
+  X(ix::F_ry) *= 0.1;
+  danger_step(m, dd, X, imu);
+  danger_step(m_yaw, d_yaw, X, imu);
+  const double phi_ss = std::atan(-(X(ix::F_fy) + X(ix::F_ry)) / (mass * p.g));
+  BOOST_TEST_MESSAGE("tyre-force phi_ss " << dd.ind.phi_ss / units::kDeg << " deg, yaw-rate "
+                                          << d_yaw.ind.phi_ss / units::kDeg << " deg, m " << mass << " kg");
+  BOOST_TEST(std::abs(dd.ind.phi_ss - phi_ss) < kTol);
+  BOOST_TEST(d_yaw.ind.phi_ss == std::atan(-20.0 * 0.3 / p.g));  // the yaw rate does not see the slide
+  BOOST_TEST(std::abs(dd.ind.phi_ss) < std::abs(d_yaw.ind.phi_ss));
+  BOOST_TEST(std::abs(dd.ind.roll_imbalance - (-0.8 - phi_ss) * -1.0) < kTol);
+}
+
 BOOST_AUTO_TEST_CASE(imu_lean_replaces_a_lost_estimate) {
   // A steady left turn at 20 m/s, 0.3 rad/s, measured by the gyros; the estimate says upright (an
   // observer that lost the lean). After 3 s = 6 tau the IMU lean is the steady-turn lean within

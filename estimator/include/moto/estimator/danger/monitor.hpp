@@ -65,7 +65,11 @@ struct DangerIndicators {
   bool lean_from_imu = false;            ///< |phi_hat - phi_imu| > lean_disagree: phi is phi_imu
   double phi = 0.0;                      ///< [rad] lean of the indicators: the estimate's, or phi_imu when they disagree
   double phi_dot = 0.0;                  ///< [rad/s] lean rate: the IMU's w_x
-  double phi_ss = 0.0;                   ///< [rad] steady-turn lean of round tyres at a = -v_x psi_dot, psi_dot from the gyros
+  /// [m/s^2] the estimate's sideslip rate dv_y/dt (v_y of point V in V axes), low-passed with sideslip_rate_tau
+  double v_y_rate = 0.0;
+  /// [rad] steady-turn lean of round tyres at the lateral acceleration of thr.turn_reference: -v_x psi_dot
+  /// (psi_dot from the gyros), -(v_x psi_dot + v_y_rate) or -(F_fy + F_ry) / m
+  double phi_ss = 0.0;
   double roll_imbalance = 0.0;           ///< [rad] (phi - phi_ss) sgn(phi_dot)
   double time_to_impact = 1e9;           ///< [s] (impact_roll - phi sgn(phi_dot)) / |phi_dot| (1e9 when still)
   bool rolling = false;                  ///< roll rate beyond its threshold, impact lean within the horizon
@@ -80,6 +84,8 @@ struct DangerData {
   std::array<double, 2> since_saturation{{1e9, 1e9}};  ///< [s] time since each tyre was last saturated
   std::array<double, 2> slide_time{};    ///< [s] duration of each tyre's current (or last) saturation
   double phi_c = 0.0;                    ///< [rad] state of the complementary lean filter
+  double v_y_prev = 0.0;                 ///< [m/s] the previous sample's v_y (the sideslip rate's difference)
+  bool have_v_y = false;                 ///< v_y_prev holds a sample (false after reset: the first rate is 0)
   int saturation_side = 0;               ///< sgn(phi) at the last saturation onset
   bool rear_alone = false;               ///< the last rear saturation began with the front unsaturated (a rear slide)
   std::array<bool, kNumWarnings> warning{};  ///< latched warnings after the last step

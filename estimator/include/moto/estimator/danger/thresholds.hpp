@@ -5,6 +5,11 @@
 
 namespace moto::danger {
 
+/// The lateral acceleration a the steady-turn lean phi_ss is taken at (docs/danger.md, "A rear-slide
+/// steady-turn reference"): the yaw rate's v_x psi_dot, the path's v_x psi_dot + dv_y/dt (the
+/// course rate), or the estimate's lateral tyre forces (F_fy + F_ry) / m.
+enum class TurnReference { yaw_rate, course_rate, tyre_forces };
+
 struct DangerThresholds {
   double mu_nominal = 1.0;       ///< [-] road friction factor the utilisation is judged against (1: the tyre data's road)
   double utilisation_sat = 1.25;  ///< [-] combined friction utilisation at which a tyre counts as saturated (1 + load-estimate error)
@@ -15,6 +20,8 @@ struct DangerThresholds {
   double lean_min = 0.17;        ///< [rad] lean below which a saturated tyre is not a lowside threat (upright braking)
   double lean_filter_tau = 0.5;  ///< [s] time constant pulling the gyro-integrated lean to the steady-turn lean
   double lean_disagree = 1.5533430342749535;  ///< [rad] the estimate's lean is replaced by the IMU's when they differ by more (89 deg: never, as the data file)
+  TurnReference turn_reference = TurnReference::course_rate;  ///< the lateral acceleration of phi_ss (the data file's)
+  double sideslip_rate_tau = 0.05;  ///< [s] low-pass time constant of the estimate's sideslip rate dv_y/dt (course_rate)
   double roll_imbalance = 0.17;  ///< [rad] |phi - phi_ss| in the direction of the roll rate: lean not carried by the turn
   double roll_rate = 0.35;       ///< [rad/s] roll rate away from the steady turn that counts as diverging
   double horizon = 1.0;          ///< [s] warn when the roll at this rate reaches the impact lean within this time
