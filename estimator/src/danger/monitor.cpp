@@ -80,9 +80,9 @@ TyreReading estimated_tyres(const DangerModel& m, DangerData& dd, const State& X
   const double n = std::clamp((imu.f_S.y() * std::sin(phi) + imu.f_S.z() * std::cos(phi)) / m.g, 0.0, 3.0);
   const double dF = m.model.loads.m * m.model.loads.h_m * imu.f_S.x() / m.wheelbase;
   r.Fz = {std::max(0.0, n * m.model.loads.F_fz - dF), std::max(0.0, n * m.model.loads.F_rz + dF)};
-  dd.d.Q_a.setZero();
+  // The slips only (compute_contacts): the model's own forces at its static loads are not read.
   compute_kinematics<double>(m.model, dd.d, coordinates_of<double>(X, 0.0, 0.0), X.segment<7>(ix::v0));
-  compute_tyre_forces<double>(m.model, dd.d, X.segment<4>(ix::F_fx));
+  compute_contacts<double>(m.model, dd.d);
   for (int k = 0; k < 2; ++k) {
     const TyreState<double>& ts = dd.d.tyre[k];
     r.kappa[k] = ts.kappa;

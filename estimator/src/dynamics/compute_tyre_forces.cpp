@@ -129,9 +129,13 @@ template <class T> void load_derivatives(const Model& m, Data<T>& d, int w) {
 
 }  // namespace
 
+template <class T> void compute_contacts(const Model& m, Data<T>& d) {
+  for (int w = 0; w < 2; ++w) contact(m, d, w);
+}
+
 template <class T> void compute_tyre_forces(const Model& m, Data<T>& d, const TyreForces4<T>& F) {
   const Vec3<T> z_O(T(0.0), T(0.0), T(1.0));
-  for (int w = 0; w < 2; ++w) contact(m, d, w);
+  compute_contacts(m, d);
   if (m.cfg.load_transfer) transfer_loads(m, d, F);
   for (int w = 0; w < 2; ++w) {
     const TyreConstants& tc = m.tyre[w];
@@ -164,6 +168,7 @@ template <class T> void compute_tyre_forces(const Model& m, Data<T>& d, const Ty
 }
 
 template void compute_tyre_forces<double>(const Model&, Data<double>&, const TyreForces4<double>&);
+template void compute_contacts<double>(const Model&, Data<double>&);
 template void compute_tyre_forces<LinScalar>(const Model&, Data<LinScalar>&, const TyreForces4<LinScalar>&);
 template void compute_tyre_forces<JacScalar>(const Model&, Data<JacScalar>&, const TyreForces4<JacScalar>&);
 

@@ -40,6 +40,12 @@ template <class T> void compute_applied_forces(const Model& m, Data<T>& d, const
 /// d.dFdot_dFz and d.dFz_dFx (the load chain of the exact Jacobian).
 template <class T> void compute_tyre_forces(const Model& m, Data<T>& d, const TyreForces4<T>& F);
 
+/// The first step of compute_tyre_forces alone (docs/model.md sec. 8): each tyre's contact point and
+/// frame and its slips kappa [-], beta, gamma [rad] at eq. (10)'s loads, from the kinematics
+/// compute_kinematics wrote; no force, no load transfer. Overwrites d.tyre (but its forces). For
+/// readers of the slips only (the danger monitor, docs/danger.md "Indicators"). double only.
+template <class T> void compute_contacts(const Model& m, Data<T>& d);
+
 /// eq. (5): d.v_dot = M^-1 (Q_a - Q_r) by Cholesky. Overwrites d.L, d.v_dot, d.kinetic_energy.
 /// Throws std::domain_error if M is not positive definite (spd_solve.hpp).
 template <class T> void solve_accelerations(const Model& m, Data<T>& d);
