@@ -13,6 +13,7 @@
 #include <string>
 
 #include "check_close.hpp"
+#include "lean_root.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
 #include "moto/estimator/dynamics/model.hpp"
 #include "moto/estimator/dynamics/model_data.hpp"
@@ -189,14 +190,7 @@ double model_steady_lean(const VehicleParams& p, double V, double a_y) {
     const ModelEval<double> e = eval(p, q_of(phi, 0.0), v, F);
     return e.Q_a(iq::phi) - e.Q_r(iq::phi);
   };
-  double lo = 1e-3, hi = 1.4;
-  const double f_lo = roll(lo);
-  BOOST_REQUIRE(f_lo * roll(hi) < 0.0);
-  while (hi - lo > 1e-13) {
-    const double mid = 0.5 * (lo + hi);
-    ((roll(mid) > 0.0) == (f_lo > 0.0) ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
+  return test::lean_root(roll);
 }
 }  // namespace
 

@@ -20,6 +20,7 @@
 #include <vector>
 
 #include "check_close.hpp"
+#include "lean_root.hpp"
 #include "moto/estimator/dynamics/model.hpp"  // static_loads
 #include "moto/estimator/jourdain.hpp"
 #include "moto/io/vehicle_loader.hpp"
@@ -95,19 +96,6 @@ double model_roll_residual(const moto::VehicleParams& p, const moto::State& X) {
       moto::evaluate_model<double>(p, moto::ModelConfig{}, moto::coordinates_of<double>(X, 0.0, 0.0),
                                    X.segment<7>(ix::v0), X.segment<4>(ix::F_fx), moto::Input::Zero().eval());
   return e.Q_a(iq::phi) - e.Q_r(iq::phi);
-}
-
-/// Root of a roll residual f on (1e-3, 1.4) rad by bisection to 1e-13 rad (f changes sign once there).
-template <class F>
-double lean_root(F f) {
-  double lo = 1e-3, hi = 1.4;
-  const double f_lo = f(lo);
-  BOOST_REQUIRE(f_lo * f(hi) < 0.0);
-  while (hi - lo > 1e-13) {
-    const double mid = 0.5 * (lo + hi);
-    ((f(mid) > 0.0) == (f_lo > 0.0) ? lo : hi) = mid;
-  }
-  return 0.5 * (lo + hi);
 }
 
 }  // namespace
@@ -303,8 +291,8 @@ BOOST_AUTO_TEST_CASE(steady_turn_leans_as_the_model_with_round_tyres) {
     for (const moto::VehicleParams& p : {equal_crowns(0.0), equal_crowns(0.09), moto::test::gsxr1000_round()}) {
       const double a_y = a_g * p.g;
       const moto::sim::Plant plant(p);
-      const double phi_sim = lean_root([&](double phi) { return plant_roll_residual(plant, turn_state(p, phi, V, a_y)); });
-      const double phi_jou = lean_root([&](double phi) { return model_roll_residual(p, turn_state(p, phi, V, a_y)); });
+      const double phi_sim = moto::test::lean_root([&](double phi) { return plant_roll_residual(plant, turn_state(p, phi, V, a_y)); });
+      const double phi_jou = moto::test::lean_root([&](double phi) { return model_roll_residual(p, turn_state(p, phi, V, a_y)); });
       const double h = 1e-6;
       const double slope = (plant_roll_residual(plant, turn_state(p, phi_sim + h, V, a_y)) -
                             plant_roll_residual(plant, turn_state(p, phi_sim - h, V, a_y))) / (2 * h);
