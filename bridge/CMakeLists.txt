@@ -7,12 +7,13 @@ add_subdirectory(campaign)
 if(MOTO_WITH_SIMBODY)
   add_subdirectory(danger)  # the danger benchmark needs the realistic plant
 endif()
-# The CLI's error contract (exit codes 0 / 2 / 3, one line), a library of its own so that
-# the ctest cli_error_contract_test (tests/bridge/cli_error_contract_test.cpp) runs it without the commands.
-add_library(moto_cli_errors STATIC cli/error_contract.cpp)
+# The CLI's error contract (exit codes 0 / 2 / 3, one line; a refused command leaves no output
+# directory), a library of its own so that the ctests cli_error_contract_test and
+# cli_output_directory_test (tests/bridge) run it without the commands.
+add_library(moto_cli_errors STATIC cli/error_contract.cpp cli/output_directory.cpp)
 add_library(moto::cli_errors ALIAS moto_cli_errors)
 target_include_directories(moto_cli_errors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(moto_cli_errors PUBLIC CLI11::CLI11 PRIVATE moto::warnings)
+target_link_libraries(moto_cli_errors PUBLIC CLI11::CLI11 PRIVATE moto::estimator_io moto::warnings)  # InputError
 # moto CLI: one file per command under cli/, registered in main.cpp.
 add_executable(moto
   cli/main.cpp
@@ -28,6 +29,7 @@ add_executable(moto
   cli/cmd_paper.cpp
   cli/cmd_campaign.cpp
   cli/output.cpp
+  cli/suite_options.cpp
   cli/model_options.cpp
 )
 target_include_directories(moto PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/cli)

@@ -42,6 +42,8 @@ void register_campaign(CLI::App& app) {
     o.threads = a->threads;
     o.progress = a->quiet ? nullptr : &std::cerr;
     const campaign::Setup su = campaign::make_setup(a->file);
+    // Shared by concurrent shards and resumable: only a directory still empty is removed on failure.
+    const OutputDirectory out("--out", a->out, OutputDirectory::Cleanup::empty_only);
     const campaign::RunTotals t = campaign::run_campaign(su, o);
     if (a->json)
       return print_json({{"command", "campaign run"}, {"shard", a->shard}, {"computed", t.computed},
@@ -62,6 +64,7 @@ void register_campaign(CLI::App& app) {
     o.out_dir = a->report_out.empty() ? a->dirs.front() : a->report_out;
     o.allow_missing = a->allow_missing;
     o.figures = !a->no_figures;
+    const OutputDirectory out("--out", o.out_dir);  // the first result directory when no --out: it exists
     const campaign::ReportSummary s = campaign::write_report(o);
     if (a->json) return print_json({{"command", "campaign report"}, {"draws", s.draws}, {"report", s.report}});
     std::cout << "moto campaign report: " << s.draws << " draws merged; report: " << s.report << "\n";

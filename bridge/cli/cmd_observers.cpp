@@ -9,10 +9,16 @@
 
 #include "commands.hpp"
 #include "output.hpp"
+#include "suite_options.hpp"
 #include "moto/runs/plant_kind.hpp"
 #include "moto/suite/paper_suite.hpp"
 
 namespace moto::cli {
+
+namespace {
+// The input files given on the command line (the others: the suite's defaults, checked by the suite).
+const std::vector<SuiteInput> kInputs{SuiteInput::weights, SuiteInput::kalman_weights};
+}  // namespace
 
 void register_observers(CLI::App& app) {
   // The suite's options with the observer benchmark's settings and report; flags: quiet, no figures, json.
@@ -31,15 +37,15 @@ void register_observers(CLI::App& app) {
                                                 runs::plant_names(runs::available_plant_kinds()))
       ->delimiter(',');
   cmd->add_option("--jobs", opt->jobs, "Parallel jobs (0: one per hardware thread)")->check(CLI::Range(0, 256));
-  cmd->add_option("--weights", opt->weights, "Design weights file of the Luenberger gains")->capture_default_str();
-  cmd->add_option("--kalman-weights", opt->kalman_weights, "Process and measurement noise (Q, R) of the EKF and UKF")
-      ->capture_default_str();
+  add_suite_input_options(*cmd, *opt, kInputs);
   cmd->add_flag("--no-figures", (*flags)[1], "Do not draw the figures (PNG and SVG; no gnuplot needed)");
   cmd->add_flag("--quiet", (*flags)[0], "No progress on stderr");
   cmd->add_flag("--json", (*flags)[2], "Machine-readable summary on stdout (one JSON object)");
   cmd->callback([opt, flags] {
     suite::SuiteOptions o = *opt;
     o.figures = !(*flags)[1];
+    check_suite_inputs(o, kInputs);
+    const OutputDirectory out("--out", o.out_dir);  // removed again if the suite fails
     const suite::SuiteResult r = suite::run_paper_suite(o, (*flags)[0] ? nullptr : &std::cerr);
     if ((*flags)[2]) return print_json(suite_json("observers", o, r));
     std::cout << "moto observers: " << r.scenarios.size() << " scenarios on " << r.plants.size() << " plants in "

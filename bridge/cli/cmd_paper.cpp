@@ -1,17 +1,27 @@
-// `moto paper [--out DIR] [--quiet]`: the paper's experiment suite (sec. 5), the project's
-// main job: scenarios/paper/*.toml on each plant in the three observer settings, with truth,
-// estimates, metrics.json, gnuplot figures and DIR/report.md. Progress on stderr.
+// `moto paper [--out DIR] [--quiet] [--imu-augmentation FILE] ...`: the paper's experiment suite
+// (sec. 5), the project's main job: scenarios/paper/*.toml on each plant in the observer settings,
+// with truth, estimates, metrics.json, gnuplot figures and DIR/report.md. Progress on stderr. The
+// input files (sensor sets, weights, augmentations: suite_options.hpp) are checked before anything
+// runs; each run's metrics.json names those its observer was built from. A failed run leaves no
+// --out directory of its own (OutputDirectory).
 #include <iostream>
 #include <memory>
 
 #include "commands.hpp"
 #include "output.hpp"
+#include "suite_options.hpp"
 #include "moto/runs/plant_kind.hpp"
 #include "moto/suite/paper_suite.hpp"
 
 namespace moto::cli {
 
 namespace {
+// Every input file of the suite (moto paper runs every setting, imu+aug included).
+const std::vector<SuiteInput> kPaperInputs{SuiteInput::paper_sensors,      SuiteInput::imu_sensors,
+                                           SuiteInput::weights,            SuiteInput::kalman_weights,
+                                           SuiteInput::paper_augmentation, SuiteInput::imu_augmentation,
+                                           SuiteInput::imu_aug_weights};
+
 struct PaperArgs {
   suite::SuiteOptions opt;
   bool quiet = false;
@@ -34,17 +44,15 @@ void register_paper(CLI::App& app) {
   cmd->add_option("--plant", a->opt.plants, plants_help)->delimiter(',');
   cmd->add_option("--jobs", a->opt.jobs, "Parallel jobs (0: one per hardware thread)")->check(CLI::Range(0, 256));
   cmd->add_option("--seed", a->opt.seed, "Base seed of the synthesized IMU noise")->capture_default_str();
-  cmd->add_option("--sensors-paper", a->opt.paper_sensors, "Paper sensor-set file")->capture_default_str();
-  cmd->add_option("--sensors-imu", a->opt.imu_sensors, "IMU sensor-set file")->capture_default_str();
-  cmd->add_option("--weights", a->opt.weights, "Design weights file of the Luenberger gains")->capture_default_str();
-  cmd->add_option("--kalman-weights", a->opt.kalman_weights, "Process and measurement noise (Q, R) of the EKF and UKF")
-      ->capture_default_str();
+  add_suite_input_options(*cmd, a->opt, kPaperInputs);
   cmd->add_flag("--no-figures", a->no_figures, "Do not draw the figures (PNG and SVG; no gnuplot needed)");
   cmd->add_flag("--quiet", a->quiet, "No progress on stderr");
   cmd->add_flag("--json", a->json, "Machine-readable summary on stdout (one JSON object)");
   cmd->callback([a] {
     suite::SuiteOptions o = a->opt;
     o.figures = !a->no_figures;
+    check_suite_inputs(o, kPaperInputs);
+    const OutputDirectory out("--out", o.out_dir);  // removed again if the suite fails
     const suite::SuiteResult r = suite::run_paper_suite(o, a->quiet ? nullptr : &std::cerr);
     if (a->json) return print_json(suite_json("paper", o, r));
     std::cout << "moto paper: " << r.scenarios.size() << " scenarios on " << r.plants.size() << " plants in "

@@ -66,30 +66,18 @@ void run_scenario(const SimulateArgs& a) {
   io::check_output_not_input({"--out", a.out}, {{"--scenario", a.scenario}, {"--sensors", a.sensors}});
   if (a.noise && a.sensors.empty()) throw std::invalid_argument("--noise: needs --sensors SET.toml (the set whose noise is added)");
   const SensorSet set = a.sensors.empty() ? SensorSet{} : io::load_sensor_set(a.sensors);  // refused before any output
-  // The directories this command creates, innermost first: removed again (when still empty) if the
-  // plant refuses the scenario, so a refused command writes nothing (README, "The CLI").
-  namespace fs = std::filesystem;
-  std::vector<fs::path> created;
-  for (fs::path d = fs::absolute(a.out); !d.empty() && !fs::exists(d) && d != d.parent_path(); d = d.parent_path())
-    created.push_back(d);
-  std::error_code ec;
-  fs::create_directories(a.out, ec);
-  if (ec || !fs::is_directory(a.out))
-    throw InputError("--out", "", a.out + ": cannot create the output directory" + (ec ? " (" + ec.message() + ")" : ""));
-  const std::string log = (fs::path(a.out) / "truth.csv").string();
+  // Removed again if the plant refuses the scenario, so a refused command writes nothing (README,
+  // "The CLI"); kept once the run has a record (a failed run's truth log ends with its status line).
+  OutputDirectory out("--out", a.out);
+  out.create();
+  const std::string log = (std::filesystem::path(a.out) / "truth.csv").string();
   runs::RunOptions ro;  // the budget options reach every plant (docs/reliability.md sec. 2)
   ro.budgets = {a.budgets.max_evaluations_per_second, a.budgets.max_evaluations, a.budgets.max_wall_seconds};
   if (!a.sensors.empty()) ro.sensors = &set;
   ro.integrator = parse_integrator(a.integrator);
-  const runs::RunRecord r = [&] {
-    try {
-      return runs::run_plant(plant, s, ro);
-    } catch (...) {
-      for (const fs::path& d : created) fs::remove(d, ec);  // only empty directories; errors ignored
-      throw;
-    }
-  }();
+  const runs::RunRecord r = runs::run_plant(plant, s, ro);
   runs::write_truth_log(log, r);
+  out.keep();
   std::vector<std::string> files{log};
   // A failed run's truth log ends with its `# status:` line (refused by the log reader); its
   // sensor log would carry no such mark, so none is written.

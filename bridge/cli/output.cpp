@@ -57,6 +57,9 @@ nlohmann::ordered_json suite_json(const std::string& command, const suite::Suite
   j["jobs"] = r.jobs;
   // ClaimResult of every run: evaluated (the scenario has a claim and its reference run), met or not.
   j["claims"] = {{"evaluated", evaluated}, {"met", met}, {"not_met", evaluated - met}};
+  nlohmann::ordered_json inputs = nlohmann::ordered_json::object();  // SuiteResult::inputs
+  for (const suite::InputFile& f : r.inputs) inputs[f.key] = {{"file", f.file}, {"fnv1a64", f.fnv1a64}};
+  j["inputs"] = inputs;
   j["report"] = o.out_dir + "/report.md";
   return j;
 }

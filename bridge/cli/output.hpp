@@ -1,4 +1,5 @@
-// Small output helpers shared by the commands: JSON of Eigen matrices, CSV headers with units.
+// Small output helpers shared by the commands: JSON of Eigen matrices, CSV headers with units; and
+// (output_directory.hpp) the output directory that a refused or failed command does not leave behind.
 #pragma once
 
 #include <CLI/CLI.hpp>
@@ -7,6 +8,8 @@
 #include <ostream>
 #include <string>
 #include <vector>
+
+#include "output_directory.hpp"
 
 namespace moto::suite {
 struct SuiteOptions;

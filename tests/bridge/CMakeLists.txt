@@ -29,6 +29,8 @@ target_include_directories(paper_suite_test PRIVATE ${PROJECT_SOURCE_DIR}/bridge
 moto_add_test(NAME figure_layout_test SOURCES figure_layout_test.cpp LIBS moto::bridge)
 # The error contract itself (bridge/cli/error_contract.cpp): exit 2 / exit 3 mapping, one line.
 moto_add_test(NAME cli_error_contract_test SOURCES cli_error_contract_test.cpp LIBS moto::cli_errors moto::estimator_io)
+# The output directory a refused or failed command does not leave behind (bridge/cli/output_directory.cpp).
+moto_add_test(NAME cli_output_directory_test SOURCES cli_output_directory_test.cpp LIBS moto::cli_errors moto::estimator_io)
 # CLI usage errors (bridge/cli/main.cpp): exit code 2 and one line "moto <command>: <option>: <message>".
 set(veh ${PROJECT_SOURCE_DIR}/data/vehicles/gsxr1000.toml)
 set(data ${PROJECT_SOURCE_DIR}/data)

@@ -23,6 +23,8 @@
 #include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/io/atomic_file.hpp"
 #include "moto/io/augmentation_loader.hpp"
+#include "moto/io/campaign_loader.hpp"  // io::content_hash
+#include "moto/io/input_file.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/weights_loader.hpp"
@@ -61,6 +63,7 @@ struct Shared {
   std::map<std::string, VehicleDesigns> designs;  ///< key: vehicle file
   SensorSet paper_set, imu_set, merged;
   obs::Augmentation paper_aug, imu_aug;
+  std::vector<InputFile> inputs;  ///< SuiteResult::inputs
   fs::path out;
   std::ostream* progress = nullptr;
   std::mutex progress_mutex;
@@ -71,6 +74,14 @@ struct Shared {
     *progress << line << std::endl;
   }
 };
+
+/// find_input of the input file `key` (its SuiteOptions field), recorded in sh.inputs: the path as
+/// given and the hash of its bytes (InputFile).
+std::string read_input(Shared& sh, const char* key, const std::string& given, const char* what) {
+  const std::string found = find_input(given, what);
+  sh.inputs.push_back({key, given, io::content_hash(io::read_input_file(found))});
+  return found;
+}
 
 /// NEES statistics of a run with a covariance: fraction inside the two-sided 95 % chi-square band
 /// of 14 degrees of freedom (obs::chi_square_band_95) and the mean.
@@ -111,6 +122,9 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
   r.dir = (fs::path(s.name) / plant / to_string(setting)).string();
   const State X0 = obs::paper_initial_estimate(s.nominal_vehicle, s.speed);  // sec. 5
   const SettingSpec& spec = setting_spec(setting);
+  for (const InputFile& f : sh.inputs)  // the files of the setting's inputs column (settings.cpp)
+    for (unsigned bit = 1; bit <= in_kalman_bias_augmentation; bit <<= 1)
+      if ((spec.inputs & bit) && f.key == input_key(static_cast<InputFlag>(bit))) r.inputs.push_back(f);
   std::unique_ptr<obs::Observer> ob = spec.make({sh.designs.at(s.vehicle_file), s, X0}, r.observer);
   // Sensors are sampled on the scenario's sample grid; the paper-set settings are noise-free, as in
   // the paper. Every IMU setting of the run gets the same noise realisation (label ".../imu").
@@ -226,8 +240,8 @@ void load_scenarios(Shared& sh, const std::string& dir) {
 
 /// The two sensor sets and their merge; their rates must be every scenario's sample grid.
 void load_sensors(Shared& sh) {
-  sh.paper_set = io::load_sensor_set(find_input(sh.opt->paper_sensors, "paper sensor set"));
-  sh.imu_set = io::load_sensor_set(find_input(sh.opt->imu_sensors, "IMU sensor set"));
+  sh.paper_set = io::load_sensor_set(read_input(sh, "paper_sensors", sh.opt->paper_sensors, "paper sensor set"));
+  sh.imu_set = io::load_sensor_set(read_input(sh, "imu_sensors", sh.opt->imu_sensors, "IMU sensor set"));
   sh.merged = bridge::merged_sensor_set(sh.paper_set, sh.imu_set);
   for (const auto& s : sh.scenarios)
     for (const SensorSet* set : {&sh.paper_set, &sh.imu_set})
@@ -300,11 +314,15 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   const std::vector<runs::PlantKind> plants = suite_plants(opt);
   load_scenarios(sh, find_input(opt.scenario_dir, "scenario directory"));
   load_sensors(sh);
-  sh.paper_aug = io::load_augmentation(find_input(opt.paper_augmentation, "augmentation file"));
-  sh.imu_aug = io::load_augmentation(find_input(opt.imu_augmentation, "augmentation file"));
-  design_all(sh.scenarios, opt, sh.paper_set, sh.imu_set, sh.paper_aug, sh.imu_aug,
-             io::load_weights(find_input(opt.weights, "weights file")),
-             io::load_weights(find_input(opt.kalman_weights, "Kalman weights file")), sh.designs,
+  sh.paper_aug = io::load_augmentation(read_input(sh, "paper_augmentation", opt.paper_augmentation, "augmentation file"));
+  sh.imu_aug = io::load_augmentation(read_input(sh, "imu_augmentation", opt.imu_augmentation, "augmentation file"));
+  const obs::DesignWeights w = io::load_weights(read_input(sh, "weights", opt.weights, "weights file"));
+  const obs::DesignWeights kalman_w = io::load_weights(read_input(sh, "kalman_weights", opt.kalman_weights, "Kalman weights file"));
+  // Recorded only: design_all reads these two itself (imu+aug's weights only when that setting runs).
+  if (std::find(opt.settings.begin(), opt.settings.end(), Setting::imu_aug) != opt.settings.end())
+    read_input(sh, "imu_aug_weights", opt.imu_aug_weights, "imu+aug design weights");
+  read_input(sh, "kalman_bias_augmentation", kalman_bias_augmentation_file, "Kalman bias augmentation");
+  design_all(sh.scenarios, opt, sh.paper_set, sh.imu_set, sh.paper_aug, sh.imu_aug, w, kalman_w, sh.designs,
              [&](const std::string& line) { sh.say(line); });
 
   sh.out = fs::path(opt.out_dir);
@@ -328,6 +346,7 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   for (runs::PlantKind p : plants) r.plants.push_back(runs::to_string(p));
   r.jobs = n_threads;
   r.imu_noise_summary = noise_summary(sh.imu_set, sh.scenarios.front().sample_rate);
+  r.inputs = sh.inputs;
   collect(sh, jobs, results, figures, r);
   if (opt.figures && opt.report == Report::observers) draw_observer_figures(r, opt.out_dir);
   r.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_start).count();

@@ -69,6 +69,9 @@ nlohmann::json metrics_json(const RunSummary& s) {
                        {"resets", s.adaptation.resets},
                        {"last_alarm_s", s.adaptation.last_alarm},
                        {"final_window_at_floor", s.adaptation.final_window_at_floor}};
+  nlohmann::json inputs = nlohmann::json::object();  // which file each input of the run's observer was (InputFile)
+  for (const InputFile& f : s.inputs) inputs[f.key] = {{"file", f.file}, {"fnv1a64", f.fnv1a64}};
+  j["inputs"] = inputs;
   if (s.claim.evaluated) {  // the scenario's paper claim on this run (report_claims.cpp)
     std::vector<std::string> states;
     for (const int i : s.claim.states) states.push_back(kStateNames[i]);

@@ -21,7 +21,8 @@ void write_estimate_csv(const std::string& path, const runs::RunRecord& rec, con
 /// static_estimate, static_truth}}, "normal_loads": {F_fz, F_rz: {unit, static_error, static_truth,
 /// static_error_rel, rmse}}, ["static_disturbances": augmented settings], ["adaptation": {alarms,
 /// resets, last_alarm_s, final_window_at_floor}: the opt-in adaptive process noise], ["claim": {met, figure,
-/// unit, detail, states}: the scenario's paper claim, when evaluated]}. Deterministic (no timing: the CPU time per update is in the
+/// unit, detail, states}: the scenario's paper claim, when evaluated], "inputs": {key: {file, fnv1a64}}: the
+/// input files of the run's observer (RunSummary::inputs)}. Deterministic (no timing: the CPU time per update is in the
 /// report only).
 nlohmann::json metrics_json(const RunSummary& s);
 

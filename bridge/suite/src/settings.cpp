@@ -161,21 +161,39 @@ void design_fixed_imu(VehicleDesigns& d, const rider::Scenario& s, const SensorS
 }
 
 /// THE table: one row per Setting, in enum order.
+/// The inputs column: what design_all builds each observer from (the Luenberger designs from the
+/// weights file, imu+aug's base designs from its own weights, the Kalman models from the Kalman weights).
+constexpr unsigned kPaperLuenberger = in_paper_sensors | in_weights, kImuLuenberger = in_imu_sensors | in_weights,
+                   kKalman = in_imu_sensors | in_kalman_weights;
 const SettingSpec kTable[] = {
-    {Setting::paper, "paper", false, make_paper},
-    {Setting::corrected, "corrected", false, make_corrected},
-    {Setting::imu, "imu", true, make_imu},
-    {Setting::ekf, "ekf", true, make_ekf},
-    {Setting::ukf, "ukf", true, make_ukf},
-    {Setting::fixed_imu, "fixed", true, make_fixed_imu},
-    {Setting::extended_imu, "extended", true, make_extended_imu},
-    {Setting::paper_aug, "paper+aug", false, make_paper_aug},
-    {Setting::imu_aug, "imu+aug", true, make_imu_aug},
-    {Setting::ekf_aug, "ekf+aug", true, make_ekf_aug},
-    {Setting::ukf_aug, "ukf+aug", true, make_ukf_aug},
+    {Setting::paper, "paper", false, make_paper, kPaperLuenberger},
+    {Setting::corrected, "corrected", false, make_corrected, kPaperLuenberger},
+    {Setting::imu, "imu", true, make_imu, kImuLuenberger},
+    {Setting::ekf, "ekf", true, make_ekf, kKalman},
+    {Setting::ukf, "ukf", true, make_ukf, kKalman},
+    {Setting::fixed_imu, "fixed", true, make_fixed_imu, kImuLuenberger},
+    {Setting::extended_imu, "extended", true, make_extended_imu, kImuLuenberger},
+    {Setting::paper_aug, "paper+aug", false, make_paper_aug, kPaperLuenberger | in_paper_augmentation},
+    {Setting::imu_aug, "imu+aug", true, make_imu_aug, in_imu_sensors | in_imu_aug_weights | in_imu_augmentation},
+    {Setting::ekf_aug, "ekf+aug", true, make_ekf_aug, kKalman | in_kalman_bias_augmentation},
+    {Setting::ukf_aug, "ukf+aug", true, make_ukf_aug, kKalman | in_kalman_bias_augmentation},
 };
 
 }  // namespace
+
+const char* input_key(InputFlag f) {
+  switch (f) {
+    case in_paper_sensors: return "paper_sensors";
+    case in_imu_sensors: return "imu_sensors";
+    case in_weights: return "weights";
+    case in_kalman_weights: return "kalman_weights";
+    case in_paper_augmentation: return "paper_augmentation";
+    case in_imu_augmentation: return "imu_augmentation";
+    case in_imu_aug_weights: return "imu_aug_weights";
+    case in_kalman_bias_augmentation: return "kalman_bias_augmentation";
+  }
+  throw std::logic_error("suite: an input flag without a key");
+}
 
 const SettingSpec& setting_spec(Setting s) {
   for (const SettingSpec& r : kTable)

@@ -50,12 +50,29 @@ struct ObserverInputs {
   const State& X0;  ///< the prior (paper initial estimate)
 };
 
+/// The input files of the suite a setting's observer is built from (bit flags of
+/// SettingSpec::inputs; RunSummary::inputs, metrics.json "inputs"), named by their SuiteOptions
+/// field (input_key).
+enum InputFlag : unsigned {
+  in_paper_sensors = 1u << 0,
+  in_imu_sensors = 1u << 1,
+  in_weights = 1u << 2,
+  in_kalman_weights = 1u << 3,
+  in_paper_augmentation = 1u << 4,
+  in_imu_augmentation = 1u << 5,
+  in_imu_aug_weights = 1u << 6,
+  in_kalman_bias_augmentation = 1u << 7,  ///< kalman_bias_augmentation_file (not an option)
+};
+/// The key of one flag: "paper_sensors", ..., "imu_aug_weights", "kalman_bias_augmentation".
+const char* input_key(InputFlag f);
+
 struct SettingSpec {
   Setting id;
   const char* name;
   bool imu;  ///< IMU set with its noise and bias synthesized; else the paper set, noise-free
   /// The observer and its one-line description.
   std::unique_ptr<obs::Observer> (*make)(const ObserverInputs& in, std::string& description);
+  unsigned inputs;  ///< InputFlag bits: the files the observer is built from
 };
 
 /// The table row of a setting.

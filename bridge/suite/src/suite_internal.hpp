@@ -44,6 +44,10 @@ std::string value_and_rel(double v, double rel, double scale, const bridge::Disp
 std::string figure_link(const std::string& png);
 /// "Vehicle: name (file)" for every distinct vehicle file of the scenarios, one line.
 std::string vehicles_line(const SuiteResult& r);
+/// "Input files ...": every SuiteResult::inputs entry, key, path as given and hash, one line.
+std::string inputs_line(const SuiteResult& r);
+/// The path as given of the input `key` of SuiteResult::inputs, "(not read)" when the suite did not read it.
+std::string input_file(const SuiteResult& r, const std::string& key);
 
 /// One curve set of a figure: a label (a setting's name: settings with noisy IMU measurements are
 /// drawn first, at the back) and the 14 states at each sample time.

@@ -77,6 +77,15 @@ struct ClaimResult {
   std::vector<int> states;  ///< the states the figure is about (eq. (3e) indices, ascending): the report's per-scenario table
 };
 
+/// An input file the suite read (SuiteResult::inputs, RunSummary::inputs; metrics.json "inputs",
+/// report.md): `key` the SuiteOptions field that selects it (the campaign's inputs key), or
+/// "kalman_bias_augmentation" for the fixed bias model of ekf+aug, ukf+aug; `file` the path as
+/// given; `fnv1a64` the FNV-1a 64 hash of its bytes (io::content_hash, 16 hex digits), so that a
+/// reader can tell which content a figure came from.
+struct InputFile {
+  std::string key, file, fnv1a64;
+};
+
 struct RunSummary {
   std::string scenario, plant;
   Setting setting = Setting::paper;
@@ -101,6 +110,7 @@ struct RunSummary {
   double nees_mean = 0.0;     ///< mean NEES over the run
   double cpu_per_update = 0.0;  ///< [s] thread CPU time per observer update
   ClaimResult claim;          ///< filled after every run finished (it may compare with another scenario)
+  std::vector<InputFile> inputs;  ///< the files this run's observer was built from (SettingSpec::inputs)
 };
 
 struct ScenarioOutcome {
@@ -115,6 +125,7 @@ struct SuiteResult {
   double wall_seconds = 0.0;
   int jobs = 0;
   std::string imu_noise_summary;  ///< for the report
+  std::vector<InputFile> inputs;  ///< every input file of SuiteOptions the suite read, in reading order
 };
 
 /// Runs the suite and writes out_dir/report.md last (atomically; a stale report is removed first,
