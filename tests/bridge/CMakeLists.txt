@@ -352,6 +352,52 @@ add_test(NAME cli_usage_error_campaign_out_under_a_file
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
           "-DARGS=campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_campaign.toml|--out|${veh}/x"
           "-DPREFIX=moto campaign: ${veh}/x" -DFORBID=filesystem -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+# moto paper's input files (bridge/cli/suite_options.cpp): a non-default --imu-augmentation reaches
+# imu+aug and metrics.json / --json record which file each setting used.
+add_test(NAME cli_paper_inputs WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}  # the other inputs: the suite's defaults
+  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DOUT=${out}/paper_inputs
+          -DAUG=${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug_adaptive.toml ${cli_timeout}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_paper_inputs.cmake)
+# A refused command leaves no --out directory (bridge/cli/output_directory.hpp, README "The CLI"):
+# per command family a refusal (a missing or bad input file, a bad option value), once with --out a
+# fresh path two levels deep (nothing may be left: ABSENT) and once with --out the user's
+# directory holding one file (left exactly as it was: USER_DIR). @OUT@ stands for the --out path.
+set(bad_aug ${out}/bad_imu_aug.toml)  # imu_aug.toml with a disturbance kind the loader does not know
+set(no_file ${out}/no_such_input.toml)
+set(out_cases
+    "paper_missing_augmentation|paper|--imu-augmentation|${no_file}|--out|@OUT@|moto paper: --imu-augmentation: ${no_file}: not found"
+    "paper_bad_augmentation|paper|--imu-augmentation|@IN1@|--out|@OUT@|moto paper: --imu-augmentation: ${bad_aug}: disturbance"
+    "paper_bad_plant|paper|--plant|bogus|--out|@OUT@|moto paper: --plant bogus: "
+    "observers_missing_weights|observers|--kalman-weights|${no_file}|--out|@OUT@|moto observers: --kalman-weights: ${no_file}: not found"
+    "simulate_missing_sensors|simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--sensors|${no_file}|--out|@OUT@|moto simulate: ${no_file}: "
+    "campaign_run_bad_file|campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml|--out|@OUT@|moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml: "
+    "campaign_report_no_results|campaign|report|${out}/no_such_results|--out|@OUT@|moto campaign: ${out}/no_such_results/campaign.json: missing")
+if(MOTO_WITH_SIMBODY)
+  list(APPEND out_cases "danger_bad_observer|danger|--observers|bogus|--out|@OUT@|moto danger: --observers: bogus: ")
+endif()
+foreach(case IN LISTS out_cases)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts -1 prefix)
+  list(SUBLIST parts 1 -1 rest)
+  list(REMOVE_AT rest -1)
+  string(REPLACE ";" "|" args "${rest}")
+  string(REPLACE "@OUT@" "${out}/${name}_fresh/out" args_fresh "${args}")
+  string(REPLACE "@OUT@" "${out}/${name}_user" args_user "${args}")
+  foreach(kind fresh user)
+    if(kind STREQUAL "fresh")
+      set(check "-DABSENT=${out}/${name}_fresh")
+      set(test_name cli_${name}_leaves_no_out)
+    else()
+      set(check "-DUSER_DIR=${out}/${name}_user")
+      set(test_name cli_${name}_keeps_user_dir)
+    endif()
+    add_test(NAME ${test_name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}  # the suites' default inputs
+      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args_${kind}}" -DEXPECT_RC=2 "-DPREFIX=${prefix}" ${check}
+              -DSRC1=${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml "-DREGEX1=gyro_bias_x" "-DREPL1=gyro_bias_q"
+              -DIN1=${bad_aug} ${cli_timeout} -P ${cli_run})
+  endforeach()
+endforeach()
 if(MOTO_WITH_SIMBODY)
   # The augmented settings' Musts on the realistic plant (one 15 s scenario).
   moto_add_test(NAME aug_suite_test SOURCES aug_suite_test.cpp LIBS moto::suite)
