@@ -373,8 +373,16 @@ set(out_cases
     "campaign_run_bad_file|campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml|--out|@OUT@|moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml: "
     "campaign_report_no_results|campaign|report|${out}/no_such_results|--out|@OUT@|moto campaign: ${out}/no_such_results/campaign.json: missing")
 if(MOTO_WITH_SIMBODY)
-  list(APPEND out_cases "danger_bad_observer|danger|--observers|bogus|--out|@OUT@|moto danger: --observers: bogus: ")
+  list(APPEND out_cases "danger_bad_observer|danger|--observers|bogus|--out|@OUT@|moto danger: --observers: bogus: "
+       # A refusal after the suite made its directory: the realistic plant refuses the job's
+       # vehicle (its [realistic] companion file does not exist), so the directory must go again.
+       "paper_job_refused|paper|--scenarios|${out}/job_refused_scenarios|--plant|realistic|--no-figures|--quiet|--out|@OUT@|moto paper: straight_50kph on realistic: ${out}/no_companion_paper.toml: realistic.file: ")
 endif()
+set(inputs_paper_bad_augmentation -DSRC1=${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml "-DREGEX1=gyro_bias_x"
+    "-DREPL1=gyro_bias_q" -DIN1=${bad_aug})
+set(inputs_paper_job_refused -DSRC1=${veh} "-DREGEX1=file = \"gsxr1000_realistic.toml\"" "-DREPL1=file = \"no_such_realistic.toml\""
+    -DIN1=${out}/no_companion_paper.toml -DSRC2=${PROJECT_SOURCE_DIR}/scenarios/paper/straight_50kph.toml
+    "-DREGEX2=vehicle = \"[^\"]*\"" "-DREPL2=vehicle = \"@IN1@\"" -DIN2=${out}/job_refused_scenarios/straight_50kph.toml)
 foreach(case IN LISTS out_cases)
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
@@ -394,8 +402,7 @@ foreach(case IN LISTS out_cases)
     endif()
     add_test(NAME ${test_name} WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}  # the suites' default inputs
       COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args_${kind}}" -DEXPECT_RC=2 "-DPREFIX=${prefix}" ${check}
-              -DSRC1=${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml "-DREGEX1=gyro_bias_x" "-DREPL1=gyro_bias_q"
-              -DIN1=${bad_aug} ${cli_timeout} -P ${cli_run})
+              ${inputs_${name}} ${cli_timeout} -P ${cli_run})
   endforeach()
 endforeach()
 if(MOTO_WITH_SIMBODY)

@@ -139,12 +139,16 @@ inline std::vector<std::string> segment_names(const std::string& seg) {
 }
 
 /// Whether key path `segs` (from position k) names exactly what `v` holds: a "{a, b}" segment the
-/// object's whole key set, "<state>" every one of the 14 states, a name an existing key.
+/// object's whole key set, "<state>" every one of the 14 states, "<input>" every key of a
+/// non-empty object (the input files of the run's observer), a name an existing key.
 inline bool path_holds(const nlohmann::json& v, const std::vector<std::string>& segs, std::size_t k) {
   if (k == segs.size()) return !v.is_object();
   if (!v.is_object()) return false;
   std::vector<std::string> names = segment_names(segs[k]), keys;
   for (const auto& [key, x] : v.items()) keys.push_back(key);
+  if (segs[k] == "<input>") return !keys.empty() && std::all_of(keys.begin(), keys.end(), [&](const std::string& n) {
+    return path_holds(v[n], segs, k + 1);
+  });
   if (segs[k] == "<state>") names = keys;
   if (segs[k] == "<state>" && keys.size() != static_cast<std::size_t>(ix::n)) return false;
   if (segs[k].front() == '{' || segs[k] == "<state>") {

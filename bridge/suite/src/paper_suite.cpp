@@ -274,7 +274,7 @@ void run_jobs(Shared& sh, const std::vector<Job>& jobs, int n_threads, std::vect
   std::string failed;
   for (const auto& e : errors)
     if (!e.empty()) failed += (failed.empty() ? "" : "; ") + e;
-  if (!failed.empty()) throw std::runtime_error("moto paper: " + failed);
+  if (!failed.empty()) throw std::runtime_error(failed);  // the command's name: the caller's (the CLI prefixes it)
 }
 
 /// Per scenario: its runs in job order and its figures; then the claims (report_claims.cpp) and

@@ -55,7 +55,9 @@ std::string key_path(const std::string& key, const nlohmann::json& v) {
   };
   if (!v.is_object() || v.empty()) return key;
   if (!v.begin()->is_object()) return key + "." + names(v);
-  return key + "." + (key == "states" ? std::string("<state>") : names(v)) + "." + names(*v.begin());
+  // The states: all 14 in every run; the inputs: the keys of the run's observer's files (settings.cpp).
+  const std::string each = key == "states" ? "<state>" : key == "inputs" ? "<input>" : names(v);
+  return key + "." + each + "." + names(*v.begin());
 }
 
 /// " (plant / setting, ...)" of the runs whose entry has `key`, by setting when every run of those
