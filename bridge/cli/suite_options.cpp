@@ -53,7 +53,7 @@ void add_suite_input_options(CLI::App& cmd, suite::SuiteOptions& opt, const std:
   for (SuiteInput id : inputs) {
     const InputOption& o = row(id);
     cmd.add_option(o.option, opt.*o.field,
-                   std::string(o.selects) + " (relative: found from the working directory upwards)")
+                   std::string(o.selects) + "; a relative path is found from the working directory upwards")
         ->capture_default_str();
   }
 }
