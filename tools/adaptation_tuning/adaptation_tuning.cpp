@@ -1,22 +1,47 @@
-// Tuning runs of imu+aug's adaptive process noise (docs/observer.md sec. 11.2). Not part of ctest.
+// Tuning runs of imu+aug's adaptive process noise and its input-activity trigger (docs/observer.md
+// sec. 11.2, 11.3). Not part of ctest.
 //
-// Runs the suite's imu+aug setting (realistic plant, the shipped sensors, weights and seed) on
-// scenarios/tuning (straights at 60 and 90 km/h, a lane change at 70 km/h, a slalom at 90 km/h: none
-// of them a claim run of scenarios/paper) once with data/augmentation/imu_aug.toml's disturbances
-// and no [adaptation] (the design Q) and once per grid point (floor, window, fall_time), each from a
-// copy of that file's [augmentation] and [[disturbance]] tables with the grid point's [adaptation].
-// Prints one markdown row per run and the selection, by the criterion fixed here before any run:
-//   1. admissible: on each tuning manoeuvre the lean, F_fy and F_ry RMSE are each <= 1.2 times the
-//      design Q's on the same run (the overtaking must not lose what the design Q gives it);
-//   2. among the admissible: the smallest worst must ratio over the two tuning straights,
-//      max(|phi static| / 0.05 deg, |F_fy static| / 2 N, |F_ry static| / 2 N).
+// Runs the suite's imu+aug setting (the shipped weights and data/augmentation/imu_aug.toml's
+// disturbances) on scenarios/tuning (straights at 60, 90 and 100 km/h, lane changes at 70 and
+// 100 km/h, a slalom at 90 km/h, the rider mass +-30 % at 60 km/h; none of them a claim run of
+// scenarios/paper) on both plants (matched, realistic), once with the fixed Qd (no [adaptation]) and
+// once per point, each from a copy of imu_aug.toml's [augmentation] and [[disturbance]] tables with
+// the point's [adaptation].
+//
+// Variants of the measurement stream (fixed before any run): A, the suite's seed 20241010 and
+// data/sensors/imu.toml's biases; B and C, seeds 20261216 and 20261217 with new bias draws: each of
+// the six IMU biases uniform in [-0.03, 0.03] m/s^2 (f_x, f_y, f_z) or [-0.003, 0.003] rad/s (w_x,
+// w_y, w_z), 1.5x the largest bias of imu.toml of its kind, from std::mt19937_64 seeded with the
+// variant's seed (the top 53 bits of each output as a uniform in [0, 1): portable, no
+// std::uniform_real_distribution).
+//
+// Selection on variant A (criterion written before the runs, docs/observer.md sec. 11.3): grid of
+// input_threshold x input_hold with the NIS part at imu_aug_adaptive.toml's values (floor 1e-6, window
+// 0.5 s, fall_time 0.25 s), and that file without the trigger as one more point. Admissible if R2 and
+// R3 (below) hold on variant A, both plants; among the admissible the smallest R4 sum; scores within 5 %
+// of the best tie, broken towards the largest threshold, then the shortest hold.
+//
+// SHIP RULE (written before any tuning run of the trigger; docs/observer.md sec. 11.3). The chosen
+// point becomes the suite's default only if on both variants B and C, both plants, against the fixed
+// Qd on the same runs:
+//   R1 every straight's |phi|, |F_fy|, |F_ry| static error <= the fixed Qd's + 0.01 deg / 0.25 N / 0.25 N
+//      (the Cramer-Rao spread at 50 km/h, the smallest any estimator has on one 15 s run);
+//   R2 each manoeuvre's lean, F_fy and F_ry RMSE <= 1.2 x the fixed Qd's;
+//   R3 each rider-mass figure <= max(1.2 x the fixed Qd's, the fixed Qd's + 0.02 percentage points);
+//   R4 the worst must ratio max(|phi| / 0.05 deg, |F_fy| / 2 N, |F_ry| / 2 N) summed over the straights
+//      and both plants <= 0.75 x the fixed Qd's sum.
+// Otherwise the trigger ships opt-in only (imu_aug_adaptive.toml).
 //
 // Usage (from the repository root): moto_adaptation_tuning OUT_DIR
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -30,16 +55,63 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kSource = MOTO_SOURCE_DIR;
+constexpr double kLeanMust = 0.05, kForceMust = 2.0;             // [deg], [N] (docs/paper_suite.md)
+constexpr double kTiePhi = 0.01, kTieForce = 0.25;               // R1 margins [deg], [N]
+constexpr double kManoeuvreRatio = 1.2;                          // R2, R3 [-]
+constexpr double kRiderMassTie = 0.02;                           // R3 [percentage points]
+constexpr double kGainRatio = 0.75;                              // R4 [-]
+constexpr double kScoreTie = 0.05;                               // selection tie [-], relative
 
 struct Point {
-  double floor = 0.0, window = 0.0, fall_time = 0.0;  ///< [-], [s], [s]; floor 0: the design Q
+  double floor = 0.0, window = 0.0, fall_time = 0.0;  ///< [-], [s], [s]; floor 0: the fixed Qd
+  double threshold = 0.0, hold = 0.0;                 ///< [N m], [s]; threshold 0: no input trigger
 };
 
-struct Figures {
-  std::vector<std::string> names;
-  std::vector<double> phi, F_fy, F_ry;           ///< static errors [deg], [N], [N]
-  std::vector<double> phi_rms, F_fy_rms, F_ry_rms;  ///< RMSE [deg], [N], [N]
+struct Variant {
+  std::string name;
+  std::uint64_t seed;
+  bool draw;  ///< false: imu.toml's biases
 };
+
+/// One run's figures per (plant, scenario), in the order the suite returns them.
+struct Row {
+  std::string plant, scenario;
+  double phi = 0, F_fy = 0, F_ry = 0;           ///< static errors [deg], [N], [N]
+  double phi_rms = 0, F_fy_rms = 0, F_ry_rms = 0;  ///< RMSE [deg], [N], [N]
+  double claim = -1;                            ///< rider-mass figure [%] (-1: none)
+  int alarms = -1;
+};
+
+bool is_straight(const std::string& n) { return n.rfind("straight_", 0) == 0; }
+bool is_rider_mass(const std::string& n) { return n.rfind("rider_mass_", 0) == 0; }
+
+/// imu.toml with the six biases replaced by the variant's draw (header), written to dir.
+std::string sensor_file(const fs::path& dir, const Variant& v, std::vector<double>& biases) {
+  const std::string src = kSource + "/data/sensors/imu.toml";
+  biases.clear();
+  if (!v.draw) return src;
+  std::mt19937_64 g(v.seed);
+  for (int i = 0; i < 6; ++i) {
+    const double u = static_cast<double>(g() >> 11) * 0x1.0p-53;  // [0, 1)
+    const double b = i < 3 ? 0.03 : 0.003;                        // [m/s^2], [rad/s]
+    biases.push_back(b * (2.0 * u - 1.0));
+  }
+  std::ifstream in(src);
+  const fs::path path = dir / ("imu_" + v.name + ".toml");
+  std::ofstream out(path);
+  std::size_t next = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("bias = ", 0) == 0 && next < biases.size()) {
+      std::ostringstream s;
+      s.precision(17);
+      s << "bias = " << biases[next++];
+      line = s.str();
+    }
+    out << line << "\n";
+  }
+  if (next != biases.size()) throw std::runtime_error("imu.toml: expected six 'bias = ' lines");
+  return path.string();
+}
 
 /// imu_aug.toml with its [adaptation] replaced by the point's (none for floor 0), written to dir.
 std::string augmentation_file(const fs::path& dir, const Point& p, int index) {
@@ -51,36 +123,98 @@ std::string augmentation_file(const fs::path& dir, const Point& p, int index) {
     if (!line.empty() && line[0] == '[') skip = line.rfind("[adaptation]", 0) == 0;
     if (!skip) out << line << "\n";
   }
-  if (p.floor > 0.0) out << "[adaptation]\nfloor = " << p.floor << "\nwindow = " << p.window << "\nfall_time = " << p.fall_time << "\n";
+  if (p.floor > 0.0) {
+    out << "[adaptation]\nfloor = " << p.floor << "\nwindow = " << p.window << "\nfall_time = " << p.fall_time << "\n";
+    if (p.threshold > 0.0) out << "input_threshold = " << p.threshold << "\ninput_hold = " << p.hold << "\n";
+  }
   return path.string();
 }
 
-Figures run(const fs::path& out, const Point& p, int index) {
+std::vector<Row> run(const fs::path& out, const Point& p, int index, const Variant& v, const std::string& sensors) {
   suite::SuiteOptions o;
   o.scenario_dir = kSource + "/scenarios/tuning";
-  o.plants = {"realistic"};
+  o.plants = {"matched", "realistic"};
   o.settings = {suite::Setting::imu_aug};
-  o.out_dir = (out / ("run_" + std::to_string(index))).string();
+  o.out_dir = (out / ("run_" + v.name + "_" + std::to_string(index))).string();
   o.imu_augmentation = augmentation_file(out, p, index);
+  o.imu_sensors = sensors;
+  o.seed = v.seed;
   o.figures = false;
   o.jobs = 1;
   const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
-  Figures f;
-  for (const suite::ScenarioOutcome& s : r.scenarios) {
-    const auto& m = s.runs.front().metrics;
-    f.names.push_back(s.scenario.name);
-    f.phi.push_back(m[ix::phi].static_error / units::kDeg);
-    f.F_fy.push_back(m[ix::F_fy].static_error);
-    f.F_ry.push_back(m[ix::F_ry].static_error);
-    f.phi_rms.push_back(m[ix::phi].rmse / units::kDeg);
-    f.F_fy_rms.push_back(m[ix::F_fy].rmse);
-    f.F_ry_rms.push_back(m[ix::F_ry].rmse);
-  }
+  std::vector<Row> rows;
+  for (const suite::ScenarioOutcome& s : r.scenarios)
+    for (const suite::RunSummary& u : s.runs) {
+      const auto& m = u.metrics;
+      Row w{u.plant, s.scenario.name,
+            m[ix::phi].static_error / units::kDeg, m[ix::F_fy].static_error, m[ix::F_ry].static_error,
+            m[ix::phi].rmse / units::kDeg, m[ix::F_fy].rmse, m[ix::F_ry].rmse,
+            u.claim.evaluated ? u.claim.figure : -1.0, u.adaptation.alarms};
+      rows.push_back(w);
+    }
   fs::remove_all(o.out_dir);
-  return f;
+  return rows;
 }
 
-bool is_straight(const std::string& name) { return name.rfind("straight_", 0) == 0; }
+double must_ratio(const Row& r) {
+  return std::max({std::abs(r.phi) / kLeanMust, std::abs(r.F_fy) / kForceMust, std::abs(r.F_ry) / kForceMust});
+}
+
+/// R4's sum over the straights and both plants.
+double score(const std::vector<Row>& f) {
+  double s = 0.0;
+  for (const Row& r : f)
+    if (is_straight(r.scenario)) s += must_ratio(r);
+  return s;
+}
+
+bool r1(const Row& a, const Row& b) {
+  return std::abs(a.phi) <= std::abs(b.phi) + kTiePhi && std::abs(a.F_fy) <= std::abs(b.F_fy) + kTieForce &&
+         std::abs(a.F_ry) <= std::abs(b.F_ry) + kTieForce;
+}
+bool r2(const Row& a, const Row& b) {
+  return a.phi_rms <= kManoeuvreRatio * b.phi_rms && a.F_fy_rms <= kManoeuvreRatio * b.F_fy_rms &&
+         a.F_ry_rms <= kManoeuvreRatio * b.F_ry_rms;
+}
+bool r3(const Row& a, const Row& b) {
+  return a.claim <= std::max(kManoeuvreRatio * b.claim, b.claim + kRiderMassTie);
+}
+
+struct Verdict {
+  bool R1 = true, R2 = true, R3 = true, R4 = true;
+  double score = 0.0, base_score = 0.0;
+};
+
+Verdict judge(const std::vector<Row>& f, const std::vector<Row>& base) {
+  Verdict v;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    if (is_straight(f[i].scenario)) v.R1 = v.R1 && r1(f[i], base[i]);
+    else if (is_rider_mass(f[i].scenario)) v.R3 = v.R3 && r3(f[i], base[i]);
+    else v.R2 = v.R2 && r2(f[i], base[i]);
+  }
+  v.score = score(f);
+  v.base_score = score(base);
+  v.R4 = v.score <= kGainRatio * v.base_score;
+  return v;
+}
+
+std::string label(const Point& p) {
+  char b[128];
+  if (p.floor == 0.0) return "fixed Qd";
+  if (p.threshold == 0.0) std::snprintf(b, sizeof b, "NIS only (%g / %g / %g)", p.floor, p.window, p.fall_time);
+  else std::snprintf(b, sizeof b, "%g N m, hold %g s", p.threshold, p.hold);
+  return b;
+}
+
+void print_table(const std::string& variant, const std::vector<Point>& pts, const std::vector<std::vector<Row>>& res) {
+  std::printf("\n### variant %s\n\n| point | plant | scenario | phi [deg] | F_fy [N] | F_ry [N] | RMSE phi [deg] | F_fy | F_ry | rider mass [%%] | alarms |\n|---|---|---|---|---|---|---|---|---|---|---|\n",
+              variant.c_str());
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    for (const Row& r : res[i])
+      std::printf("| %s | %s | %s | %+.3f | %+.2f | %+.2f | %.3f | %.2f | %.2f | %s | %d |\n", label(pts[i]).c_str(),
+                  r.plant.c_str(), r.scenario.c_str(), r.phi, r.F_fy, r.F_ry, r.phi_rms, r.F_fy_rms, r.F_ry_rms,
+                  r.claim >= 0 ? (std::to_string(r.claim).substr(0, 5)).c_str() : "-", r.alarms);
+}
 
 }  // namespace
 
@@ -91,45 +225,63 @@ int main(int argc, char** argv) {
   }
   const fs::path out = argv[1];
   fs::create_directories(out);
-  std::vector<Point> grid{{}};  // the design Q first
-  // The grid, fixed before any run: floors over six decades below the design Q (the design's base
-  // weights, 1 per state, are 1e4..1e5 times kalman.toml's angle and rate intensities), windows of
-  // 0.5 and 2 s (100 and 400 samples), fall times 0.25 and 1 s (1e-7 reached after 4.0 and 16 s).
-  for (const double floor : {1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-7})
-    for (const double window : {0.5, 2.0})
-      for (const double fall : {0.25, 1.0}) grid.push_back({floor, window, fall});
-  std::vector<Figures> res;
-  for (std::size_t i = 0; i < grid.size(); ++i) res.push_back(run(out, grid[i], static_cast<int>(i)));
-  const Figures& base = res.front();
-  std::printf("| floor | window [s] | fall_time [s] |");
-  for (const std::string& n : base.names)
-    std::printf(is_straight(n) ? " %s phi [deg] / F_fy / F_ry [N] |" : " %s RMSE phi [deg] / F_fy / F_ry [N] |", n.c_str());
-  std::printf(" worst must ratio | admissible |\n|---|---|---|");
-  for (std::size_t j = 0; j < base.names.size(); ++j) std::printf("---|");
-  std::printf("---|---|\n");
-  int best = -1;
-  double best_ratio = 0.0;
-  for (std::size_t i = 0; i < grid.size(); ++i) {
-    const Figures& f = res[i];
-    bool ok = true;
-    double ratio = 0.0;
-    if (grid[i].floor > 0.0) std::printf("| %g | %g | %g |", grid[i].floor, grid[i].window, grid[i].fall_time);
-    else std::printf("| design Q | - | - |");
-    for (std::size_t j = 0; j < f.names.size(); ++j) {
-      if (is_straight(f.names[j])) {
-        std::printf(" %+.3f / %.2f / %.2f |", f.phi[j], f.F_fy[j], f.F_ry[j]);
-        ratio = std::max({ratio, std::abs(f.phi[j]) / 0.05, std::abs(f.F_fy[j]) / 2.0, std::abs(f.F_ry[j]) / 2.0});
-      } else {
-        std::printf(" %.3f / %.2f / %.2f |", f.phi_rms[j], f.F_fy_rms[j], f.F_ry_rms[j]);
-        ok = ok && f.phi_rms[j] <= 1.2 * base.phi_rms[j] && f.F_fy_rms[j] <= 1.2 * base.F_fy_rms[j] &&
-             f.F_ry_rms[j] <= 1.2 * base.F_ry_rms[j];
-      }
-    }
-    std::printf(" %.2f | %s |\n", ratio, grid[i].floor > 0.0 ? (ok ? "yes" : "no") : "(reference)");
-    if (grid[i].floor > 0.0 && ok && (best < 0 || ratio < best_ratio)) best = static_cast<int>(i), best_ratio = ratio;
+  const Point nis{1e-6, 0.5, 0.25};  // imu_aug_adaptive.toml's NIS part (sec. 11.2)
+  std::vector<Point> grid{{}, nis};  // the fixed Qd first, then the NIS rule alone
+  // The grid, fixed before any run: thresholds whose model lean response to a steering-torque step,
+  // T_w = 0.5 s after it at 100 km/h (0.53 deg per N m; docs/observer.md sec. 11.3), is about 1, 3
+  // and 10 times the lean must; holds of 0.5, 2 and 4 s after the last trigger.
+  for (const double th : {0.1, 0.3, 1.0})
+    for (const double hold : {0.5, 2.0, 4.0}) grid.push_back({nis.floor, nis.window, nis.fall_time, th, hold});
+  const std::vector<Variant> variants{{"A", 20241010, false}, {"B", 20261216, true}, {"C", 20261217, true}};
+  // Variant A: every point; the selection.
+  std::vector<double> bias;
+  const std::string sensors_a = sensor_file(out, variants[0], bias);
+  std::vector<std::vector<Row>> res;
+  for (std::size_t i = 0; i < grid.size(); ++i) res.push_back(run(out, grid[i], static_cast<int>(i), variants[0], sensors_a));
+  print_table("A (selection)", grid, res);
+  std::printf("\n| point | R2 | R3 | R4 sum (fixed Qd %.2f) | admissible |\n|---|---|---|---|---|\n", score(res[0]));
+  double best = -1.0;
+  for (std::size_t i = 1; i < grid.size(); ++i) {
+    const Verdict v = judge(res[i], res[0]);
+    std::printf("| %s | %s | %s | %.2f | %s |\n", label(grid[i]).c_str(), v.R2 ? "yes" : "no", v.R3 ? "yes" : "no",
+                v.score, v.R2 && v.R3 ? "yes" : "no");
+    if (v.R2 && v.R3 && (best < 0.0 || v.score < best)) best = v.score;
   }
-  if (best < 0) std::printf("\nselected: none admissible\n");
-  else std::printf("\nselected: floor %g, window %g s, fall_time %g s (worst must ratio %.2f)\n", grid[best].floor,
-                   grid[best].window, grid[best].fall_time, best_ratio);
+  if (best < 0.0) {
+    std::printf("\nselected: none admissible; the ship rule is not applied\n");
+    return 0;
+  }
+  // Ties within kScoreTie of the best: the largest threshold, then the shortest hold (the NIS-only
+  // point counts as an infinite threshold: no departure from sec. 11.2 at all).
+  int chosen = -1;
+  for (std::size_t i = 1; i < grid.size(); ++i) {
+    const Verdict v = judge(res[i], res[0]);
+    if (!(v.R2 && v.R3) || v.score > (1.0 + kScoreTie) * best) continue;
+    auto key = [](const Point& p) { return p.threshold == 0.0 ? 1e300 : p.threshold; };
+    if (chosen < 0 || key(grid[i]) > key(grid[chosen]) ||
+        (key(grid[i]) == key(grid[chosen]) && grid[i].hold < grid[chosen].hold))
+      chosen = static_cast<int>(i);
+  }
+  std::printf("\nselected: %s (R4 sum %.2f)\n", label(grid[chosen]).c_str(), judge(res[chosen], res[0]).score);
+  // Variants B and C: the fixed Qd and the chosen point; the ship rule.
+  bool ship = true;
+  for (std::size_t k = 1; k < variants.size(); ++k) {
+    const std::string sensors = sensor_file(out, variants[k], bias);
+    std::printf("\nvariant %s: seed %llu, biases f_x f_y f_z [m/s^2] w_x w_y w_z [rad/s] =", variants[k].name.c_str(),
+                static_cast<unsigned long long>(variants[k].seed));
+    for (const double b : bias) std::printf(" %+.5f", b);
+    std::printf("\n");
+    const std::vector<Point> pts{grid[0], grid[static_cast<std::size_t>(chosen)]};
+    std::vector<std::vector<Row>> r2s;
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      r2s.push_back(run(out, pts[i], static_cast<int>(100 * k + i), variants[k], sensors));
+    print_table(variants[k].name + " (ship rule)", pts, r2s);
+    const Verdict v = judge(r2s[1], r2s[0]);
+    std::printf("\nship rule, variant %s: R1 %s, R2 %s, R3 %s, R4 %s (sum %.2f against 0.75 x %.2f = %.2f)\n",
+                variants[k].name.c_str(), v.R1 ? "pass" : "FAIL", v.R2 ? "pass" : "FAIL", v.R3 ? "pass" : "FAIL",
+                v.R4 ? "pass" : "FAIL", v.score, v.base_score, kGainRatio * v.base_score);
+    ship = ship && v.R1 && v.R2 && v.R3 && v.R4;
+  }
+  std::printf("\nship rule: %s\n", ship ? "PASSED (make it the default)" : "FAILED (opt-in only)");
   return 0;
 }
