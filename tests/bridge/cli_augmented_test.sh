@@ -8,7 +8,7 @@
 #     prior_std (imu_aug.toml) runs the time-varying gain from the carried Qd, Rd on the fixed Qd
 #     (format version 1); the opt-in imu_aug_adaptive.toml writes version 2 with its adaptation and
 #     estimate runs it; a bad [adaptation] (floor outside (0, 1), window beyond 60 s or below the
-#     design's dt) and a gains JSON with a bad or non-finite window are refused (exit 2, one line
+#     design's dt, an input trigger without its hold or with a negative one) and a gains JSON with a bad or non-finite window are refused (exit 2, one line
 #     naming file and key); a copy of imu_aug.toml without prior_std runs the steady discrete gain;
 #  3. --augmentation with --schedule-out (the 14-state schedule JSON) is refused (exit 2, one line,
 #     nothing written); its C headers are tested in tests/cheader/cli_header_test.sh.
@@ -37,7 +37,7 @@ grep -q "time-varying (Riccati) gain from the file's prior_std" "$work/est.txt" 
 grep -q '"prior_std": 30.0' "$work/aug.json" && grep -q '"Qd": ' "$work/aug.json" || fail "aug.json lacks prior_std or Qd"
 # The shipped file has no [adaptation]: the fixed Qd, format version 1.
 ! grep -q '"adaptation"' "$work/aug.json" && grep -q '"version": 1' "$work/aug.json" || fail "imu_aug.toml: adaptation or version"
-! grep -q "adaptive" "$work/est.txt" || fail "the shipped file ran the adaptation: $(cat "$work/est.txt")"
+! grep -q "adaptive process noise" "$work/est.txt" || fail "the shipped file ran the adaptation: $(cat "$work/est.txt")"
 # The opt-in file (docs/observer.md sec. 11.2): version 2 carrying the adaptation, run by estimate.
 "$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --weights "$src/data/weights/default.toml" \
   --augmentation "$src/data/augmentation/imu_aug_adaptive.toml" --out "$work/aug_ad.json" > /dev/null
@@ -86,11 +86,14 @@ rc=0
 # A malformed [adaptation] (floor outside (0, 1)) is refused: exit 2, one line naming file and key.
 # The same for a window beyond the 60 s cap (1e300 would overflow N = window / dt) and one below the
 # design's dt = 5 ms (N = 0 samples).
+# The input trigger (sec. 11.3): input_threshold without input_hold, and a negative hold, likewise.
 for bad in "floor = 2.0|window = 1.0|adaptation.floor" "floor = 0.01|window = 1e300|adaptation.window" \
-           "floor = 0.01|window = 0.001|adaptation.window"; do
+           "floor = 0.01|window = 0.001|adaptation.window" \
+           "floor = 0.01|window = 0.5\ninput_threshold = 0.3|adaptation.input_hold" \
+           "floor = 0.01|window = 0.5\ninput_threshold = 0.3\ninput_hold = -1.0|adaptation.input_hold"; do
   IFS='|' read -r fl wi key <<< "$bad"
   cp "$src/data/augmentation/imu_aug.toml" "$work/bad_adaptation.toml"
-  printf '\n[adaptation]\n%s\n%s\nfall_time = 1.0\n' "$fl" "$wi" >> "$work/bad_adaptation.toml"
+  printf '\n[adaptation]\n%s\n%b\nfall_time = 1.0\n' "$fl" "$wi" >> "$work/bad_adaptation.toml"
   rc=0
   "$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --augmentation "$work/bad_adaptation.toml" \
     --out "$work/refused_a.json" 2> "$work/err_a.txt" || rc=$?

@@ -259,6 +259,22 @@ BOOST_AUTO_TEST_CASE(adaptation_is_read_and_bad_values_are_refused) {
   expect_refusal(replace(with_prior() + kAdaptation, "fall_time = 2.0", "fall_time = -1.0"), "adaptation.fall_time");
   expect_refusal(replace(with_prior() + kAdaptation, "fall_time = 2.0\n", ""), "adaptation.fall_time");
   expect_refusal(with_prior() + kAdaptation + "rise_time = 1.0\n", "adaptation.rise_time");
+  // The input trigger (docs/observer.md sec. 11.3): off without its keys, read with both, refused
+  // with one of the two, a threshold <= 0 N m, or a hold outside [0, kMaxNisWindow] s.
+  BOOST_TEST(!a.adaptation.input_trigger());
+  const std::string trig = "input_threshold = 0.3\ninput_hold = 2.0\n";
+  const obs::Augmentation t = io::load_augmentation_from_string(with_prior() + kAdaptation + trig, "good.toml");
+  BOOST_TEST(t.adaptation.input_trigger());
+  BOOST_TEST(t.adaptation.input_threshold == 0.3);
+  BOOST_TEST(t.adaptation.input_hold == 2.0);
+  BOOST_TEST(io::load_augmentation_from_string(with_prior() + kAdaptation + "input_threshold = 0.3\ninput_hold = 0\n",
+                                               "good.toml").adaptation.input_hold == 0.0);  // no hold: allowed
+  expect_refusal(with_prior() + kAdaptation + "input_threshold = 0.3\n", "adaptation.input_hold");
+  expect_refusal(with_prior() + kAdaptation + "input_hold = 2.0\n", "adaptation.input_threshold");
+  for (const char* th : {"input_threshold = 0.0", "input_threshold = -0.3", "input_threshold = nan"})
+    expect_refusal(replace(with_prior() + kAdaptation + trig, "input_threshold = 0.3", th), "adaptation.input_threshold");
+  for (const char* hold : {"input_hold = -1.0", "input_hold = 60.5"})
+    expect_refusal(replace(with_prior() + kAdaptation + trig, "input_hold = 2.0", hold), "adaptation.input_hold");
 }
 
 // The gains JSON carries the adaptation, so `moto estimate` runs the same filter from a file: the
@@ -319,7 +335,7 @@ BOOST_AUTO_TEST_CASE(gains_json_carries_the_adaptation) {
     refuses(bad, "augmentation.adaptation." + key);
   }
   nlohmann::json bad = nlohmann::json::parse(text);
-  bad["version"] = 3;
+  bad["version"] = 4;
   refuses(bad, "version");
   bad = nlohmann::json::parse(text);
   bad["augmentation"]["adaptation"] = 0.5;  // not an object
@@ -345,4 +361,58 @@ BOOST_AUTO_TEST_CASE(gains_json_carries_the_adaptation) {
   } catch (const InputError& e) {
     BOOST_TEST(contains(e.what(), "huge.json: "), e.what());
   }
+}
+
+// The input trigger in the gains JSON (docs/observer.md sec. 11.3): format version 3, the two keys
+// under augmentation.adaptation; the runtime from the file steps bit for bit as the one from the
+// design on a stream whose steering torque steps (so the trigger fired, and s fell before it);
+// version 2 with the keys, a key missing or a bad value refused naming it, one line.
+BOOST_AUTO_TEST_CASE(gains_json_carries_the_input_trigger) {
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  aug.adaptation = {0.01, 0.5, 0.1, 0.3, 0.25};
+  const obs::AugmentedDesign d = obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, 80 / 3.6), aug);
+  const std::string text = io::augmented_gain_json(d);
+  BOOST_TEST(nlohmann::json::parse(text)["version"] == 3);
+  const obs::AugmentedDesign r = io::parse_augmented_gain_json(text, "trigger.json");
+  BOOST_TEST(r.augmentation.adaptation.input_threshold == 0.3);
+  BOOST_TEST(r.augmentation.adaptation.input_hold == 0.25);
+  obs::AugmentedTimeVaryingObserver ta({d}), tb({r});
+  for (obs::AugmentedTimeVaryingObserver* o : {&ta, &tb}) o->reset(d.base.X_star);
+  bool same = true, fired = false;
+  double s_min = 1.0;
+  for (int k = 0; k < 400; ++k) {
+    Input u = d.base.u_star;
+    if (k >= 200) u(iu::tau) += 1.0;  // a 1 N m steering-torque step at sample 200
+    const obs::SensorSample smp{k * d.dt, u, d.base.y_star};
+    same = same && (ta.update(smp).array() == tb.update(smp).array()).all() && ta.noise_scale() == tb.noise_scale() &&
+           ta.input_triggered() == tb.input_triggered();
+    fired = fired || ta.input_triggered();
+    s_min = std::min(s_min, ta.noise_scale());
+  }
+  BOOST_TEST(same);
+  BOOST_TEST(fired);
+  BOOST_TEST(s_min < 1.0);
+  const auto refuses = [](const nlohmann::json& bad, const std::string& key) {
+    try {
+      (void)io::parse_augmented_gain_json(bad.dump(2), "bad.json");
+      BOOST_ERROR("a bad " << key << " must be refused");
+    } catch (const InputError& e) {
+      BOOST_TEST(contains(e.what(), "bad.json: " + key + ": "), e.what());
+      BOOST_TEST(!contains(e.what(), "\n"));
+    }
+  };
+  nlohmann::json bad = nlohmann::json::parse(text);
+  bad["version"] = 2;  // a version-2 file cannot carry the trigger
+  refuses(bad, "version");
+  for (const auto& [value, key] : std::vector<std::pair<double, std::string>>{
+           {0.0, "input_threshold"}, {-0.3, "input_threshold"}, {-1.0, "input_hold"}, {61.0, "input_hold"}}) {
+    bad = nlohmann::json::parse(text);
+    bad["augmentation"]["adaptation"][key] = value;
+    refuses(bad, "augmentation.adaptation." + key);
+  }
+  bad = nlohmann::json::parse(text);
+  bad["augmentation"]["adaptation"].erase("input_hold");
+  refuses(bad, "augmentation.adaptation.input_hold");
 }

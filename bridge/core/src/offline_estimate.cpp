@@ -220,6 +220,7 @@ EstimateSeries estimate_augmented(const VehicleParams& p, const GainFile& g, con
   if (time_varying) {
     s.form_reason += ", time-varying (Riccati) gain from the file's prior_std";
     if (d.augmentation.adaptation.on()) s.form_reason += ", adaptive process noise (docs/observer.md sec. 11.2)";
+    if (d.augmentation.adaptation.input_trigger()) s.form_reason += ", steering-torque trigger (sec. 11.3)";
     obs::AugmentedTimeVaryingObserver o({d});
     step_over_log(o, p, log, s, held);
     s.disturbances = o.disturbances();

@@ -117,6 +117,8 @@ std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::strin
     d += ", time-varying gain (Riccati recursion from the prior_std of the augmentation file, docs/observer.md sec. 11.1)";
     if (in.designs.aug_imu.front().augmentation.adaptation.on())
       d += ", adaptive process noise (NIS window, docs/observer.md sec. 11.2)";
+    if (in.designs.aug_imu.front().augmentation.adaptation.input_trigger())
+      d += ", steering-torque trigger (sec. 11.3)";
     return std::make_unique<obs::AugmentedTimeVaryingObserver>(in.designs.aug_imu);
   }
   return std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_imu);

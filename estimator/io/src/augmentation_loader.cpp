@@ -40,6 +40,13 @@ obs::Augmentation read(const TomlReader& root) {
     // (0, kMaxNisWindow]: the runtime sizes its buffer by window / dt (augmented_tv_observer.hpp).
     a.adaptation.window = t->number("window", Range{0.0, obs::kMaxNisWindow, false, true}, "s");
     a.adaptation.fall_time = t->number("fall_time", Range::positive(), "s");
+    // The input-activity trigger (docs/observer.md sec. 11.3): both keys or neither.
+    const std::optional<double> th = t->optional_number("input_threshold", Range::positive(), "N m");
+    const std::optional<double> hold = t->optional_number("input_hold", Range::closed(0.0, obs::kMaxNisWindow), "s");
+    if (th.has_value() != hold.has_value())
+      t->fail(th ? "input_hold" : "input_threshold",
+              "missing; allowed: input_threshold and input_hold together (the input trigger) or neither");
+    if (th) a.adaptation.input_threshold = *th, a.adaptation.input_hold = *hold;
   }
   root.reject_unknown_keys();
   return a;

@@ -21,7 +21,9 @@ constexpr const char* kFormat = "moto.augmented_gain";
 // Version 1: the fixed Qd. Version 2: the file carries augmentation.adaptation (written only then),
 // so a reader that knows version 1 only refuses it instead of running the fixed Qd without a word.
 // Both are read; a version-1 file with the key (written before version 2) runs its adaptation.
-constexpr int kVersion = 1, kVersionAdaptive = 2;
+// Version 3: the adaptation carries the input trigger (input_threshold, input_hold; written only
+// then, docs/observer.md sec. 11.3), so a version-2 reader refuses it; versions 1..3 are read.
+constexpr int kVersion = 1, kVersionAdaptive = 2, kVersionInputTrigger = 3;
 
 json mat(const Eigen::MatrixXd& M) {
   json rows = json::array();
@@ -49,6 +51,10 @@ json augmentation_object(const obs::Augmentation& a) {
   if (a.adaptation.on())  // absent when off: files without it run the fixed Qd (docs/observer.md sec. 11.2)
     o["adaptation"] = {{"floor", a.adaptation.floor}, {"window", a.adaptation.window},
                        {"fall_time", a.adaptation.fall_time}};
+  if (a.adaptation.on() && a.adaptation.input_trigger()) {  // version 3
+    o["adaptation"]["input_threshold"] = a.adaptation.input_threshold;
+    o["adaptation"]["input_hold"] = a.adaptation.input_hold;
+  }
   return o;
 }
 
@@ -80,7 +86,8 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
     if (!t.is_object()) r.fail(path + "adaptation", "expected an object with floor, window, fall_time");
     if (!a.has_prior()) r.fail(path + "adaptation", "allowed only with prior_std on every disturbance (the time-varying gain)");
     for (const auto& [key, value] : t.items())  // as the augmentation file: unknown keys refused
-      if (key != "floor" && key != "window" && key != "fall_time") r.fail(p + key, "unknown key; allowed: floor, window, fall_time");
+      if (key != "floor" && key != "window" && key != "fall_time" && key != "input_threshold" && key != "input_hold")
+        r.fail(p + key, "unknown key; allowed: floor, window, fall_time, input_threshold, input_hold");
     a.adaptation.floor = r.number(t, "floor", p);
     a.adaptation.window = r.number(t, "window", p);
     a.adaptation.fall_time = r.number(t, "fall_time", p);
@@ -89,6 +96,18 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
       r.fail(p + "window", "found " + json(a.adaptation.window).dump() + "; allowed: a window in (0, " +
                                json(obs::kMaxNisWindow).dump() + "] s");
     if (!(a.adaptation.fall_time > 0.0)) r.fail(p + "fall_time", "allowed: a fall time > 0 s");
+    if (t.contains("input_threshold") != t.contains("input_hold"))  // docs/observer.md sec. 11.3
+      r.fail(p + (t.contains("input_threshold") ? "input_hold" : "input_threshold"),
+             "missing; allowed: input_threshold and input_hold together (the input trigger) or neither");
+    if (t.contains("input_threshold")) {
+      a.adaptation.input_threshold = r.number(t, "input_threshold", p);
+      a.adaptation.input_hold = r.number(t, "input_hold", p);
+      if (!(a.adaptation.input_threshold > 0.0 && std::isfinite(a.adaptation.input_threshold)))
+        r.fail(p + "input_threshold", "allowed: a steering-torque threshold > 0 N m");
+      if (!(a.adaptation.input_hold >= 0.0 && a.adaptation.input_hold <= obs::kMaxNisWindow))
+        r.fail(p + "input_hold", "found " + json(a.adaptation.input_hold).dump() + "; allowed: a hold in [0, " +
+                                     json(obs::kMaxNisWindow).dump() + "] s");
+    }
   }
   return a;
 }
@@ -98,7 +117,8 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
 std::string augmented_gain_json(const obs::AugmentedDesign& d, const std::string& vehicle_hash) {
   json j;
   j["format"] = kFormat;
-  j["version"] = d.augmentation.adaptation.on() ? kVersionAdaptive : kVersion;
+  const obs::NoiseAdaptation& ad = d.augmentation.adaptation;
+  j["version"] = !ad.on() ? kVersion : ad.input_trigger() ? kVersionInputTrigger : kVersionAdaptive;
   if (!vehicle_hash.empty()) j["vehicle_hash"] = vehicle_hash;  // gain_io.hpp, "Provenance"
   j["base"] = json::parse(gain_json(d.base));
   j["augmentation"] = augmentation_object(d.augmentation);
@@ -142,7 +162,11 @@ obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const st
   const std::string fmt = r.string(j, "format");
   if (fmt != kFormat) r.fail("format", "found '" + fmt + "'; allowed: '" + std::string(kFormat) + "'");
   const double version = r.number(j, "version");
-  if (version != kVersion && version != kVersionAdaptive) r.fail("version", "allowed: 1 or 2");
+  if (version != kVersion && version != kVersionAdaptive && version != kVersionInputTrigger)
+    r.fail("version", "allowed: 1, 2 or 3");
+  if (version != kVersionInputTrigger && r.at(j, "augmentation", "").contains("adaptation") &&
+      r.at(j, "augmentation", "")["adaptation"].contains("input_threshold"))
+    r.fail("version", "found " + json(version).dump() + " with augmentation.adaptation.input_threshold; allowed: 3");
   obs::AugmentedDesign d;
   d.base = parse_gain_json(r.at(j, "base", "").dump(), source_name + " (base)");
   d.augmentation = augmentation_from(r, r.at(j, "augmentation", ""), "augmentation.");

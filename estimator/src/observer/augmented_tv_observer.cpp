@@ -82,6 +82,14 @@ AugmentedTimeVaryingObserver::AugmentedTimeVaryingObserver(const std::vector<Aug
     nis_bound_.resize(N);
     for (Eigen::Index c = 1; c <= N; ++c) nis_bound_(c - 1) = chi_square_upper(static_cast<double>(c * m), kNisFalseAlarmZ);
     fall_ = std::exp(-dt_ / ad.fall_time);
+    if (ad.input_threshold != 0.0 || ad.input_hold != 0.0) {  // header, "Input-activity trigger"
+      if (!(ad.input_threshold > 0.0 && std::isfinite(ad.input_threshold) && ad.input_hold >= 0.0 &&
+            ad.input_hold <= kMaxNisWindow))
+        throw std::invalid_argument("time-varying augmented observer: the input trigger needs input_threshold > 0 "
+                                    "(finite) and 0 <= input_hold <= " + std::to_string(kMaxNisWindow) + " s");
+      level_gain_ = 1.0 - std::exp(-dt_ / ad.window);
+      hold_n_ = static_cast<int>(std::lround(ad.input_hold / dt_));
+    }
   }
 }
 
@@ -91,6 +99,9 @@ void AugmentedTimeVaryingObserver::restart(const State& X_hat_0) {
   s_ = s_used_ = 1.0;  // the adaptation restarts too (header)
   nis_head_ = nis_count_ = 0;
   nis_sum_ = 0.0;
+  u_level_ = 0.0;
+  level_set_ = triggered_ = false;
+  hold_left_ = 0;
 }
 
 void AugmentedTimeVaryingObserver::set_prior(const Eigen::MatrixXd& P0) {
@@ -191,17 +202,33 @@ void AugmentedTimeVaryingObserver::step(const SensorSample* prev, const SensorSa
   w_ = innov_;  // e_k = nu^T S^-1 nu = |L^-1 nu|^2 with the Cholesky factor of S from covariance_update()
   llt_.matrixL().solveInPlace(w_);
   nis_ = w_.squaredNorm();
-  if (nis_buf_.size() > 0) adapt();
+  if (nis_buf_.size() > 0) adapt(s.u(iu::tau));
 }
 
-void AugmentedTimeVaryingObserver::adapt() {
+void AugmentedTimeVaryingObserver::adapt(double tau) {
   // header, "Adaptive process noise": the last min(k + 1, N) values, their sum against chi2_{1-alpha}(c m).
   const int N = static_cast<int>(nis_buf_.size());
   nis_buf_(nis_head_) = nis_;
   nis_head_ = (nis_head_ + 1) % N;
   nis_count_ = std::min(nis_count_ + 1, N);
   nis_sum_ = nis_buf_.head(nis_count_).sum();  // the ring fills from slot 0, so its held values lead
-  if (nis_sum_ > nis_bound_(nis_count_ - 1))
+  const bool alarm = nis_sum_ > nis_bound_(nis_count_ - 1);
+  if (aug_.adaptation.input_trigger()) {  // header, "Input-activity trigger"
+    if (!level_set_) u_level_ = tau, level_set_ = true;  // l_{-1} = tau_0
+    triggered_ = std::abs(tau - u_level_) > aug_.adaptation.input_threshold;
+    u_level_ += level_gain_ * (tau - u_level_);
+    if (triggered_) {
+      hold_left_ = hold_n_;
+      s_ = 1.0;
+      return;
+    }
+    if (hold_left_ > 0) {
+      --hold_left_;
+      s_ = 1.0;
+      return;
+    }
+  }
+  if (alarm)
     s_ = 1.0;
   else
     s_ = std::max(aug_.adaptation.floor, s_ * fall_);

@@ -399,11 +399,12 @@ BOOST_AUTO_TEST_CASE(update_does_not_allocate) {
   BOOST_TEST_MESSAGE("allocation count not available in this build (sanitizer or not glibc)");
 #else
   const std::vector<AugmentedDesign> ds{imu_aug_design(50.0), imu_aug_design(80.0), imu_aug_design(100.0)};
-  std::vector<AugmentedDesign> da = ds;  // with the adaptive process noise (window 0.5 s: 100 samples)
+  std::vector<AugmentedDesign> da = ds, dt = ds;  // with the adaptive process noise (window 0.5 s: 100 samples)
   for (AugmentedDesign& d : da) d.augmentation.adaptation = {0.01, 0.5, 0.2};
-  for (const int form : {0, 1, 2, 3}) {  // fixed, scheduled; the same adaptive
+  for (AugmentedDesign& d : dt) d.augmentation.adaptation = {0.01, 0.5, 0.2, 0.3, 0.1};  // and the input trigger
+  for (const int form : {0, 1, 2, 3, 4, 5}) {  // fixed, scheduled; the same adaptive; with the trigger
     const bool scheduled = form % 2 == 1;
-    const std::vector<AugmentedDesign>& src = form < 2 ? ds : da;
+    const std::vector<AugmentedDesign>& src = form < 2 ? ds : form < 4 ? da : dt;
     AugmentedTimeVaryingObserver o(scheduled ? src : std::vector<AugmentedDesign>{src[1]});
     o.reset(ds[1].base.X_star);
     std::vector<SensorSample> samples;
@@ -411,13 +412,15 @@ BOOST_AUTO_TEST_CASE(update_does_not_allocate) {
     for (int k = 0; k < 201; ++k) {
       dy(1) = 1e-3 * k;  // a changing lateral specific force
       samples.push_back(sample(ds[1], k, dy));
+      samples.back().u(iu::tau) += k % 40 < 20 ? 0.0 : 1.0;  // a steering-torque square wave: the trigger fires
     }
     o.update(samples[0]);
     g_mallocs = 0;
     g_count = true;
     for (int k = 1; k < 201; ++k) o.update(samples[static_cast<std::size_t>(k)]);
     g_count = false;
-    BOOST_TEST(g_mallocs == 0, (scheduled ? "scheduled" : "fixed") << (form < 2 ? "" : " adaptive") << " form allocated "
+    BOOST_TEST(g_mallocs == 0, (scheduled ? "scheduled" : "fixed") << (form < 2 ? "" : form < 4 ? " adaptive" : " triggered")
+                                                                    << " form allocated "
                                                                     << g_mallocs << " times");
   }
   // The counter sees Eigen's heap (so a zero above means something): one dynamic vector counts.
@@ -786,4 +789,146 @@ BOOST_AUTO_TEST_CASE(reset_restarts_the_adaptation) {
            used.nis_window_sum() == fresh.nis_window_sum();
   }
   BOOST_TEST(same);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Input-activity trigger (augmented_tv_observer.hpp, docs/observer.md sec. 11.3).
+
+namespace {
+
+/// The 80 km/h imu+aug design with the adaptation {floor 0.01, window 0.5 s, fall time 0.1 s} and the
+/// trigger {threshold [N m], hold [s]}.
+AugmentedDesign trigger_design(double threshold, double hold) {
+  AugmentedDesign d = imu_aug_design(80.0);
+  d.augmentation.adaptation = {0.01, 0.5, 0.1, threshold, hold};
+  return d;
+}
+
+/// Sample k at the outputs y* + dy with the steering torque tau* + dtau [N m].
+SensorSample torque_sample(const AugmentedDesign& d, int k, const Eigen::VectorXd& dy, double dtau) {
+  SensorSample s = sample(d, k, dy);
+  s.u(iu::tau) += dtau;
+  return s;
+}
+
+}  // namespace
+
+// The rule by hand on a stream at y*, u* (so nu = 0 and the NIS sum is 0: no alarm), threshold 0.5 N m,
+// hold 0.02 s (H = 4 samples), f = exp(-dt / T_f):
+//  - a constant torque (k = 0..9): no trigger, s_k = f^k (above the floor: f^9 = 0.64);
+//  - a one-sample pulse of 0.6 N m at k = 10: |tau_10 - l_9| = 0.6 > 0.5 fires, so s_11 = 1 (the prediction
+//    carrying B_d du_10), h = 4; at k = 11 the torque is back, |tau_11 - l_10| = 0.6 (1 - exp(-dt / T_w)) =
+//    0.006 < 0.5: no trigger; the hold keeps s_12..s_15 = 1 (h 4 -> 0 at k = 11..14); at k = 15 the NIS rule
+//    again (its sum required below the bound), s_16 = f;
+//  - a step of 0.6 N m held from k = 30: the pulse left l_29 = tau* + r, r = 0.6 g (1 - g)^19 = 4.93e-3 N m
+//    (g = 1 - exp(-dt / T_w), -ln(1 - g) = dt / T_w = 0.01), and l approaches the step, so
+//    |tau - l_{k-1}| = (0.6 - r) (1 - g)^(k - 30) > 0.5 while k - 30 < ln((0.6 - r) / 0.5) T_w / dt = 17.41:
+//    it fires at k = 30..47 (18 samples; 17.41 is 0.4 from an integer, far from rounding) and not at 48;
+//    s = 1 through s_52 (the hold), s_53 = f.
+// s is compared exactly: the runtime forms f^k by the same repeated products as the test.
+BOOST_AUTO_TEST_CASE(input_trigger_against_a_hand_computation) {
+  const AugmentedDesign d = trigger_design(0.5, 0.02);
+  AugmentedTimeVaryingObserver o({d});
+  o.reset(d.base.X_star);
+  const Eigen::VectorXd dy = Eigen::VectorXd::Zero(d.base.y_star.size());
+  const double f = std::exp(-d.dt / 0.1);
+  double s = 1.0;
+  for (int k = 0; k < 10; ++k) {
+    o.update(torque_sample(d, k, dy, 0.0));
+    BOOST_TEST(o.noise_scale() == s, "k = " << k);
+    BOOST_TEST(!o.input_triggered(), "k = " << k);
+    BOOST_TEST(o.nis_window_sum() == 0.0);
+    s *= f;
+  }
+  o.update(torque_sample(d, 10, dy, 0.6));
+  BOOST_TEST(o.noise_scale() == s);  // s_10: the pulse's own prediction ran before it was seen
+  BOOST_TEST(o.input_triggered());
+  BOOST_TEST(o.input_hold_left() == 4);
+  for (int k = 11; k <= 15; ++k) {
+    o.update(torque_sample(d, k, dy, 0.0));
+    BOOST_TEST(o.noise_scale() == 1.0, "k = " << k);
+    BOOST_TEST(!o.input_triggered(), "k = " << k);
+    BOOST_TEST(o.input_hold_left() == std::max(0, 14 - k), "k = " << k);
+  }
+  BOOST_REQUIRE(o.nis_window_sum() < o.nis_window_bound());  // k = 15: the NIS rule decides s_16
+  o.update(torque_sample(d, 16, dy, 0.0));
+  BOOST_TEST(o.noise_scale() == f);
+  // The step. Before it (k = 17..29) the torque is constant again: no trigger.
+  for (int k = 17; k < 30; ++k) {
+    o.update(torque_sample(d, k, dy, 0.0));
+    BOOST_TEST(!o.input_triggered(), "k = " << k);
+  }
+  int fired = 0, last = -1;
+  for (int k = 30; k < 60; ++k) {
+    o.update(torque_sample(d, k, dy, 0.6));
+    if (o.input_triggered()) ++fired, last = k;
+    if (k >= 31 && k <= 52) BOOST_TEST(o.noise_scale() == 1.0, "k = " << k);
+    if (k == 52) BOOST_REQUIRE(o.nis_window_sum() < o.nis_window_bound());
+    if (k == 53) BOOST_TEST(o.noise_scale() == f);
+  }
+  BOOST_TEST(fired == 18);
+  BOOST_TEST(last == 47);
+  // reset restarts the trigger: no hold, the level taken afresh (a new constant torque does not fire).
+  o.reset(d.base.X_star);
+  BOOST_TEST(o.input_hold_left() == 0);
+  for (int k = 0; k < 5; ++k) {
+    o.update(torque_sample(d, k, dy, 3.0));
+    BOOST_TEST(!o.input_triggered(), "after reset, k = " << k);
+  }
+  BOOST_TEST(o.input_level() == d.base.u_star(iu::tau) + 3.0);
+}
+
+// A trigger that never fires leaves the filter bit for bit as the same adaptation without it: a constant
+// steering torque 5 N m off u* (the level is tau_0 exactly, so |tau - l| = 0) on a stream that moves s
+// (NIS alarms and falls), fixed and scheduled: estimate, d, K, P and s equal over 400 steps. So the trigger
+// changes the filter only by firing. The same stream with a torque ramp must differ (the comparison can fail).
+BOOST_AUTO_TEST_CASE(input_trigger_that_never_fires_is_the_trigger_absent_bit_for_bit) {
+  const std::vector<AugmentedDesign> ds{imu_aug_design(50.0), imu_aug_design(80.0), imu_aug_design(100.0)};
+  for (const bool scheduled : {false, true}) {
+    std::vector<AugmentedDesign> plain = scheduled ? ds : std::vector<AugmentedDesign>{ds[1]};
+    std::vector<AugmentedDesign> trig = plain;
+    for (AugmentedDesign& d : plain) d.augmentation.adaptation = {1e-3, 0.1, 0.1};
+    for (AugmentedDesign& d : trig) d.augmentation.adaptation = {1e-3, 0.1, 0.1, 0.3, 1.0};
+    AugmentedTimeVaryingObserver a(plain), b(trig), c(trig);
+    for (AugmentedTimeVaryingObserver* x : {&a, &b, &c}) x->reset(ds[1].base.X_star);
+    Eigen::VectorXd dy = Eigen::VectorXd::Zero(ds[1].base.y_star.size());
+    bool same = true, fired = false, ramp_fired = false, ramp_differs = false;
+    double s_min = 1.0, s_max_late = 0.0;
+    for (int k = 0; k < 400; ++k) {
+      dy(1) = 0.05 * std::sin(0.05 * k);  // lateral specific force [m/s^2]
+      dy(5) = 2e-3 * std::cos(0.03 * k);  // yaw rate [rad/s]
+      dy(0) = 0.02 * std::sin(0.07 * k);  // longitudinal specific force [m/s^2]
+      a.update(torque_sample(ds[1], k, dy, 5.0));
+      b.update(torque_sample(ds[1], k, dy, 5.0));
+      c.update(torque_sample(ds[1], k, dy, 5.0 + 0.05 * k));  // 10 N m/s: 0.05 N m a sample
+      same = same && (a.estimate().array() == b.estimate().array()).all() &&
+             (a.disturbances().array() == b.disturbances().array()).all() && (a.gain().array() == b.gain().array()).all() &&
+             (a.full_covariance().array() == b.full_covariance().array()).all() && a.noise_scale() == b.noise_scale();
+      fired = fired || b.input_triggered();
+      ramp_fired = ramp_fired || c.input_triggered();
+      ramp_differs = ramp_differs || (a.full_covariance().array() != c.full_covariance().array()).any();
+      s_min = std::min(s_min, a.noise_scale());
+      if (k > 200) s_max_late = std::max(s_max_late, a.noise_scale());
+    }
+    BOOST_TEST(same, (scheduled ? "scheduled" : "fixed"));
+    BOOST_TEST(!fired);
+    BOOST_TEST(s_min < 1.0);  // the adaptation ran (s fell)
+    BOOST_TEST(ramp_fired);   // a ramp's departure from its level reaches 0.05 T_w / dt = 1 N m > 0.3
+    BOOST_TEST(ramp_differs, (scheduled ? "scheduled" : "fixed"));
+    BOOST_TEST_MESSAGE((scheduled ? "scheduled" : "fixed") << ": s min " << s_min << ", max after k = 200 " << s_max_late);
+  }
+}
+
+// The trigger's allowed values at construction (header): threshold 0 (off, with hold 0) or > 0 and finite,
+// hold in [0, kMaxNisWindow]; anything else std::invalid_argument (the files name the key,
+// augmentation_io_test).
+BOOST_AUTO_TEST_CASE(input_trigger_values_are_checked_at_construction) {
+  const auto build = [](double threshold, double hold) { return AugmentedTimeVaryingObserver({trigger_design(threshold, hold)}); };
+  BOOST_CHECK_NO_THROW(build(0.3, 0.0));
+  BOOST_CHECK_NO_THROW(build(0.3, kMaxNisWindow));
+  BOOST_CHECK_NO_THROW(build(0.0, 0.0));  // off
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  for (const auto& [th, hold] : std::vector<std::pair<double, double>>{
+           {-0.3, 1.0}, {nan, 1.0}, {inf, 1.0}, {0.3, -1.0}, {0.3, kMaxNisWindow * 1.001}, {0.3, nan}, {0.0, 1.0}, {-0.3, 0.0}})
+    BOOST_CHECK_THROW(build(th, hold), std::invalid_argument);
 }

@@ -50,11 +50,23 @@
 // gives the rate at the opt-in file's values). The NIS is computed at every step (nis()); without the
 // option s_k = 1 and the filter is the one above bit for bit (with floor = 1, s_k stays 1 and the
 // adaptive branch multiplies Qd by exactly 1.0: the same filter bit for bit, augmented_tv_observer_test).
-// Allowed: 0 < floor <= 1, dt <= window <= kMaxNisWindow, fall_time > 0 (std::invalid_argument
+// Allowed: 0 < floor <= 1, dt <= window <= kMaxNisWindow, fall_time > 0, input_threshold 0 (off) or > 0 and
+// finite with 0 <= input_hold <= kMaxNisWindow (std::invalid_argument
 // otherwise; the files refuse floor = 1 and name the key). The window buffer and the bounds are sized
 // at construction (no allocation); reset restarts s at 1 and empties the window. Cost: the NIS, a triangular solve (m^2 flops), and the
 // window sum (N adds): measured 1.00..1.06x the fixed-Qd step (docs/benchmarks.md). The C headers
 // (gain_header.hpp) carry the steady gain L only, neither the recursion nor this adaptation.
+//
+// Input-activity trigger (optional: NoiseAdaptation::input_threshold, input_hold; docs/observer.md
+// sec. 11.3). The rider's steering torque tau_k = u_k(iu::tau) is known to the observer; its recent
+// level is the exponential mean with the window's time constant T_w,
+//   l_{-1} = tau_0,   l_k = l_{k-1} + (1 - exp(-dt / T_w)) (tau_k - l_{k-1}),
+// and the trigger fires at sample k when |tau_k - l_{k-1}| > tau_th (input_threshold [N m]). Then
+//   s_{k+1} = 1 and h_{k+1} = H = round(T_h / dt) (input_hold T_h [s]);
+// otherwise, if h_k > 0: s_{k+1} = 1, h_{k+1} = h_k - 1 (the hold, whatever the NIS); otherwise the NIS rule
+// above. So s_{k+1} = 1 for the prediction that carries the departed input B_d du_k, and stays 1
+// for H more samples after the last trigger before it falls. A constant torque never fires (l stays
+// tau_0 exactly). Without the trigger h stays 0 and the rule is the one above bit for bit.
 #pragma once
 
 #include <vector>
@@ -125,6 +137,12 @@ class AugmentedTimeVaryingObserver final : public Observer {
   double nis_window_bound() const { return nis_count_ > 0 ? nis_bound_(nis_count_ - 1) : 0.0; }
   /// N [samples] of the window (0 without the adaptation).
   int nis_window() const { return static_cast<int>(nis_buf_.size()); }
+  /// True when the last update's steering torque fired the input trigger (header; false without it).
+  bool input_triggered() const { return triggered_; }
+  /// l_k [N m], the steering torque's recent level after the last update (0 before the first, or without the trigger).
+  double input_level() const { return u_level_; }
+  /// h [samples] of the hold left after the last update (H = round(input_hold / dt) after a trigger).
+  int input_hold_left() const { return hold_left_; }
 
  private:
   struct Point {
@@ -166,7 +184,7 @@ class AugmentedTimeVaryingObserver final : public Observer {
   Eigen::VectorXd d_;               ///< k disturbance estimates [unit_of(kind)]
   State X_hat_;                     ///< 14 estimate [state units]
   // Adaptive process noise (header; sizes fixed at construction).
-  void adapt();                     ///< the NIS window and s_{k+1} from nis_
+  void adapt(double tau);           ///< the NIS window, the input trigger (tau [N m], u_k(iu::tau)) and s_{k+1}
   Eigen::VectorXd w_;               ///< m work: L^-1 nu (S = L L^T)
   double nis_ = 0.0;                ///< e_k [-]
   double s_ = 1.0, s_used_ = 1.0;   ///< [-] s_{k+1} (next prediction), s_k (last one)
@@ -175,6 +193,11 @@ class AugmentedTimeVaryingObserver final : public Observer {
   Eigen::VectorXd nis_bound_;       ///< N bounds chi2_{1-alpha}(c m), c = 1..N
   int nis_head_ = 0, nis_count_ = 0;  ///< next ring slot; values held (<= N)
   double nis_sum_ = 0.0;            ///< E_k [-]
+  double level_gain_ = 0.0;         ///< [-] 1 - exp(-dt / T_w) (input trigger)
+  double u_level_ = 0.0;            ///< [N m] l_k
+  bool level_set_ = false;          ///< l_{-1} = tau_0 taken at the first update
+  bool triggered_ = false;          ///< the last update fired the input trigger
+  int hold_n_ = 0, hold_left_ = 0;  ///< H and h [samples]
 };
 
 }  // namespace moto::obs
