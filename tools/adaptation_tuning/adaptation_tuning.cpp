@@ -248,7 +248,27 @@ int main(int argc, char** argv) {
     if (v.R2 && v.R3 && (best < 0.0 || v.score < best)) best = v.score;
   }
   if (best < 0.0) {
-    std::printf("\nselected: none admissible; the ship rule is not applied\n");
+    std::printf("\nselected: none admissible; the ship rule is not applied (the trigger stays opt-in)\n");
+    // Added after variant A had run with nothing admissible (docs/observer.md sec. 11.3; exploratory,
+    // no ship decision): variants B and C on the fixed Qd, the NIS rule alone and the grid's middle
+    // point, to see whether the straights' gain and the manoeuvres' loss hold on new seeds and biases.
+    for (std::size_t k = 1; k < variants.size(); ++k) {
+      const std::string sensors = sensor_file(out, variants[k], bias);
+      std::printf("\nvariant %s (exploratory): seed %llu, biases f_x f_y f_z [m/s^2] w_x w_y w_z [rad/s] =",
+                  variants[k].name.c_str(), static_cast<unsigned long long>(variants[k].seed));
+      for (const double b : bias) std::printf(" %+.5f", b);
+      std::printf("\n");
+      const std::vector<Point> pts{grid[0], grid[1], grid[6]};
+      std::vector<std::vector<Row>> rs;
+      for (std::size_t i = 0; i < pts.size(); ++i) rs.push_back(run(out, pts[i], static_cast<int>(100 * k + i), variants[k], sensors));
+      print_table(variants[k].name + " (exploratory)", pts, rs);
+      for (std::size_t i = 1; i < pts.size(); ++i) {
+        const Verdict v = judge(rs[i], rs[0]);
+        std::printf("\n%s, variant %s: R1 %s, R2 %s, R3 %s, R4 %s (sum %.2f against 0.75 x %.2f)\n", label(pts[i]).c_str(),
+                    variants[k].name.c_str(), v.R1 ? "pass" : "FAIL", v.R2 ? "pass" : "FAIL", v.R3 ? "pass" : "FAIL",
+                    v.R4 ? "pass" : "FAIL", v.score, v.base_score);
+      }
+    }
     return 0;
   }
   // Ties within kScoreTie of the best: the largest threshold, then the shortest hold (the NIS-only
