@@ -32,11 +32,11 @@ std::string bytes_of(const fs::path& p) { return file_bytes(p); }
 moto::danger::DangerOptions options(const fs::path& out) {
   moto::danger::DangerOptions o = moto::test::shipped_danger_options(out.string());
   o.observers = {"imu", "ekf", "ukf"};
-  // A fall, a safe run a pass warns on (the 35 deg turn: every pass at its curvature-step entry, the
-  // truth states on a real front saturation, docs/danger.md "Thresholds on the corrected plant" and
-  // "Lean in a steady turn") and a safe run without any warning (a tuning run, so that no held-out
-  // outcome is a premise of this test): every branch of the figure set.
-  o.only = {"fall_capsize_10kph", "safe_turn_35deg_72kph", "safe_lane_change_100kph"};
+  // A fall, a safe run a pass warns on (the 2 m patch with the rear brake: both plant tyres past
+  // their peak; the imu pass warns a lowside there, docs/danger.md "Leads and false warnings on the
+  // 35 tuning runs", where every run is a tuning run; the 35 deg turn no longer warns) and a safe run
+  // without any warning: every branch of the figure set.
+  o.only = {"fall_capsize_10kph", "safe_patch_rear_brake_65kph", "safe_lane_change_100kph"};
   return o;
 }
 /// "<name>: <class>, lead <ms> ms" of a detection, as the figure's title states it (summary.json's lead_s).
@@ -184,7 +184,7 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     at = p == std::string::npos ? at : p;
   }
   // The imu and ekf lean estimates differ (two estimators on the same noise): column 5 of a pass
-  // block is phi; blocks are 15 columns wide after the time column.
+  // block is phi; blocks are 17 columns wide after the time column.
   std::istringstream rows(csv);
   std::string line;
   std::getline(rows, line);
@@ -193,18 +193,18 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     std::vector<std::string> f;
     std::istringstream ls(line);
     for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-    BOOST_REQUIRE(f.size() == 1u + 4u * 15u);
-    differ = f[1 + 4] != f[1 + 15 + 4];
+    BOOST_REQUIRE(f.size() == 1u + 4u * 17u);
+    differ = f[1 + 4] != f[1 + 17 + 4];
   }
   BOOST_TEST(differ);
   check_figures(dir / "a", r, j, md);
   // Determinism: one thread instead of two; the same numbers and figures, byte for byte.
   moto::danger::DangerOptions b = options(dir / "b");
   b.jobs = 1;
-  b.only = {"fall_capsize_10kph", "safe_turn_35deg_72kph"};
+  b.only = {"fall_capsize_10kph", "safe_patch_rear_brake_65kph"};
   moto::danger::run_danger(b, nullptr);
-  for (const char* f : {"fall_capsize_10kph/monitor.csv", "safe_turn_35deg_72kph/monitor.csv", "fall_capsize_10kph/danger.png",
-                        "fall_capsize_10kph/danger.svg", "safe_turn_35deg_72kph/danger.png", "safe_turn_35deg_72kph/danger.svg"})
+  for (const char* f : {"fall_capsize_10kph/monitor.csv", "safe_patch_rear_brake_65kph/monitor.csv", "fall_capsize_10kph/danger.png",
+                        "fall_capsize_10kph/danger.svg", "safe_patch_rear_brake_65kph/danger.png", "safe_patch_rear_brake_65kph/danger.svg"})
     BOOST_TEST(bytes_of(dir / "a" / f) == bytes_of(dir / "b" / f), f);
   // --no-figures: the same run, no figure file and none in the report.
   moto::danger::DangerOptions c = options(dir / "c");

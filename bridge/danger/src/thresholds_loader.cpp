@@ -21,18 +21,23 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.lean_min = r.number("lean_min_deg", Range::closed(0.0, 60.0), "deg") * units::kDeg;
   t.lean_filter_tau = r.number("lean_filter_tau", Range::positive(), "s");
   t.lean_disagree = r.number("lean_disagree_deg", Range::open(0.0, 90.0), "deg") * units::kDeg;
-  const std::string ref = r.choice("turn_reference", {"yaw_rate", "course_rate", "tyre_forces"});
-  t.turn_reference = ref == "course_rate"   ? TurnReference::course_rate
-                     : ref == "tyre_forces" ? TurnReference::tyre_forces
-                                            : TurnReference::yaw_rate;
+  const std::string ref = r.choice("turn_reference", {"yaw_rate", "course_rate", "tyre_forces", "specific_force"});
+  t.turn_reference = ref == "course_rate"      ? TurnReference::course_rate
+                     : ref == "tyre_forces"    ? TurnReference::tyre_forces
+                     : ref == "specific_force" ? TurnReference::specific_force
+                                               : TurnReference::yaw_rate;
   t.sideslip_rate_tau = r.number("sideslip_rate_tau", Range::non_negative(), "s");
   t.roll_imbalance = r.number("roll_imbalance_deg", Range::closed(0.0, 60.0), "deg") * units::kDeg;
+  t.front_force_imbalance = r.number("front_force_imbalance_deg", Range::closed(-90.0, 90.0), "deg") * units::kDeg;
   t.roll_rate = r.number("roll_rate_deg_s", Range::positive(), "deg/s") * units::kDeg;
   t.horizon = r.number("horizon", Range::positive(), "s");
   t.impact_roll = r.number("impact_roll_deg", Range::open(0.0, 90.0), "deg") * units::kDeg;
+  t.kappa_lock = f.number("kappa_lock", Range::positive());
+  t.kappa_spin = f.number("kappa_spin", Range::positive());
   const io::TomlReader m = root.table("timing");
   t.memory = m.number("memory", Range::non_negative(), "s");
   t.rear_slide_lowside = m.number("rear_slide_lowside", Range::non_negative(), "s");
+  t.rear_lock_lowside = m.number("rear_lock_lowside", Range::non_negative(), "s");
   t.common_slide = m.number("common_slide", Range::non_negative(), "s");
   t.latency = m.number("latency", Range::non_negative(), "s");
   t.fall_latency = m.number("fall_latency", Range::non_negative(), "s");

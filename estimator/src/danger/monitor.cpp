@@ -24,6 +24,27 @@ Eigen::Vector2d peaks(const MfmcCoeffs& c, double Fz, double mu) {
   return {mu * (c.pdx1 + c.pdx2 * dfz) * Fz, mu * c.pdy1 * Fz};
 }
 
+/// docs/danger.md, "Indicators": the steady-turn lean [rad] of a machine on round tyres rolling
+/// about its crown line at the lateral acceleration a [m/s^2] (phi > 0 leans right) with the vertical
+/// specific force g_v [m/s^2] (g in a level turn): the ground force through the contact line passes
+/// through the CoM, g_v (h_m - r_c) sin(phi) = a (r_c + (h_m - r_c) cos(phi)), i.e.
+/// phi_ss = atan(a / g_v) + asin(a r_c / ((h_m - r_c) sqrt(g_v^2 + a^2))); r_c = 0: tan(phi_ss) = a / g_v.
+double steady_lean(const DangerModel& m, double a, double g_v) {
+  return std::atan(a / g_v) + std::asin(std::clamp(a * m.crown_ss / ((m.h_m - m.crown_ss) * std::hypot(g_v, a)), -1.0, 1.0));
+}
+
+/// docs/danger.md, "Leads and false warnings on the 35 tuning runs": the lean [rad] the ground's
+/// force carries. The specific force f_S is the ground's force on the machine per unit mass; rotated
+/// by the lean phi [rad] into the horizontal (V axes) it is a = f_z sin(phi) - f_y cos(phi) across
+/// and f_v = f_y sin(phi) + f_z cos(phi) up, and steady_lean at (a, f_v) is the lean at which that
+/// force passes through the CoM. On thin discs phi minus it is atan(f_y / f_z): phi drops out. The
+/// IMU's lever arm from the CoM is neglected.
+double force_lean(const DangerModel& m, double phi, const ImuSample& imu) {
+  const double s = std::sin(phi), c = std::cos(phi);
+  const double g_v = std::max(imu.f_S.y() * s + imu.f_S.z() * c, 0.1 * m.g);  // [m/s^2] floor: airborne, no balance
+  return steady_lean(m, imu.f_S.z() * s - imu.f_S.y() * c, g_v);
+}
+
 /// docs/danger.md, "Indicators", roll stability: the monitor's own lean from the IMU, the lean
 /// used (the estimate's, or the IMU's when they disagree), steady-turn lean, imbalance, time to impact.
 void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const ImuSample& imu) {
@@ -50,11 +71,15 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   // lateral acceleration of the centre of mass by Newton's law (the ground's lateral forces are the
   // only lateral forces; the front force's steer angle at the ground, a few degrees, neglected).
   const double a_yaw = -X(ix::v_x) * psi_dot;
-  const double a = t.turn_reference == TurnReference::course_rate ? a_yaw - in.v_y_rate
-                   : t.turn_reference == TurnReference::tyre_forces
-                       ? -(X(ix::F_fy) + X(ix::F_ry)) / m.model.loads.m
-                       : a_yaw;
-  in.phi_ss = std::atan(a / m.g) + std::asin(std::clamp(a * m.crown_ss / ((m.h_m - m.crown_ss) * std::hypot(m.g, a)), -1.0, 1.0));
+  if (t.turn_reference == TurnReference::specific_force) {
+    in.phi_ss = force_lean(m, X(ix::phi), imu);
+  } else {
+    const double a = t.turn_reference == TurnReference::course_rate ? a_yaw - in.v_y_rate
+                     : t.turn_reference == TurnReference::tyre_forces
+                         ? -(X(ix::F_fy) + X(ix::F_ry)) / m.model.loads.m
+                         : a_yaw;
+    in.phi_ss = steady_lean(m, a, m.g);
+  }
   // Complementary lean: the gyro's roll rate, pulled towards the steady-turn lean with the time
   // constant lean_filter_tau (explicit Euler at the sample period): phi_c' = w_x + (phi_ss - phi_c) / tau.
   dd.phi_c += m.dt * (imu.w_S.x() + (in.phi_ss - dd.phi_c) / t.lean_filter_tau);
@@ -64,6 +89,7 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   in.phi_dot = imu.w_S.x();  // rear-body x rate = phi_dot at small pitch, without the observer's lag
   const double dir = sgn(in.phi_dot);
   in.roll_imbalance = (in.phi - in.phi_ss) * dir;
+  in.force_imbalance = in.phi - force_lean(m, in.phi, imu);
   const double rate = std::abs(in.phi_dot);
   in.time_to_impact = rate > 1e-9 ? std::max(0.0, t.impact_roll - in.phi * dir) / rate : 1e9;
   in.rolling = rate >= t.roll_rate && in.time_to_impact <= t.horizon;
@@ -120,6 +146,11 @@ void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const
     const bool loaded = in.Fz[k] >= t.lift_fraction * F_static;
     in.saturated[k] = loaded && (in.utilisation[k] >= t.utilisation_sat ||
                                  (in.deficit_valid[k] && in.grip_deficit[k] >= t.deficit_sat) || in.past_peak[k]);
+    if (k == 1) {  // docs/danger.md, "Warnings": a rear wheel locked by its brake or spun by the drive
+      in.kappa_r = r.kappa[1];
+      in.rear_locked = loaded && r.kappa[1] <= -t.kappa_lock;
+      in.rear_spinning = loaded && r.kappa[1] >= t.kappa_spin;
+    }
   }
 }
 
@@ -142,6 +173,7 @@ void warnings(const DangerModel& m, DangerData& dd) {
     if (in.saturated[k]) dd.slide_time[k] += m.dt;
     dd.since_saturation[k] = in.saturated[k] ? 0.0 : dd.since_saturation[k] + m.dt;
   }
+  dd.lock_samples = in.rear_locked ? dd.lock_samples + 1 : 0;
   const bool leaning = std::abs(in.phi) >= t.lean_min;
   const bool recent_f = dd.since_saturation[0] <= t.memory, recent_r = dd.since_saturation[1] <= t.memory;
   const int dir = static_cast<int>(sgn(in.phi_dot));
@@ -153,8 +185,16 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // leaned when the front saturated, is a lowside; a divergence without saturation is a fall.
   const bool rear_slide = recent_r && dd.rear_alone;
   const bool long_rear_slide = recent_r && dd.slide_time[1] >= t.rear_slide_lowside;
-  const bool lowside = leaning && ((!rear_slide && (in.saturated[0] || (in.diverging && inward && recent_f))) ||
-                                   (in.diverging && inward && long_rear_slide));
+  // A front saturation is a lowside only while the ground's force leaves the lean uncarried by
+  // front_force_imbalance to the side leaned at the onset (docs/danger.md, "Leads and false warnings
+  // on the 35 tuning runs": a short patch saturates the front and the machine recovers).
+  const bool uncarried = in.force_imbalance * dd.saturation_side >= t.front_force_imbalance;
+  // A rear wheel spinning under the drive, or locked longer than rear_lock_lowside, cannot regain
+  // its lateral grip while the drive or the brake acts (the highside's snap needs that grip): the
+  // machine rolling in towards the impact lean is a lowside (docs/danger.md, "Warnings").
+  const bool rear_held = in.rear_spinning || dd.lock_samples >= samples_of(t.rear_lock_lowside, m.dt);
+  const bool lowside = leaning && ((!rear_slide && uncarried && (in.saturated[0] || (in.diverging && inward && recent_f))) ||
+                                   (in.diverging && inward && long_rear_slide) || (in.rolling && inward && rear_held));
   // The snap of a highside: after the rear slide the roll reverses to the outside; the rear is
   // then at its lateral peak throwing the machine over, so its saturation is not asked.
   const bool highside = rear_slide && in.rolling && outward;
@@ -197,6 +237,7 @@ void DangerData::reset(const DangerModel& m) {
   }
   since_saturation = {1e9, 1e9};
   slide_time = {0.0, 0.0};
+  lock_samples = 0;
   rear_alone = false;
   saturation_side = 0;
   phi_c = 0.0;

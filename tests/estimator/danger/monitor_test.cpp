@@ -593,3 +593,167 @@ BOOST_AUTO_TEST_CASE(front_saturating_during_a_rear_slide_is_a_lowside_at_once) 
   }
   BOOST_TEST(k_raise == 1 + on - 1);  // raised at the on-th sample of the front's saturation
 }
+
+// docs/danger.md, "Leads and false warnings on the 35 tuning runs": the force imbalance, the lean
+// beyond what the ground's force carries. The specific force (0, f_y, f_z) in the rolled rear-body
+// axes points atan(f_y / f_z) away from the body's vertical; on thin discs the ground force passes
+// through the CoM when it lies along the body's vertical, so the imbalance is atan(f_y / f_z) at
+// every lean (the estimate's lean drops out).
+BOOST_AUTO_TEST_CASE(force_imbalance_of_thin_discs_is_the_specific_force_angle_at_any_lean) {
+  const VehicleParams& p = test::gsxr1000();
+  const DangerModel m(p, DangerThresholds{}, kRate);
+  BOOST_TEST(m.crown_ss == 0.0);
+  ImuSample imu;
+  imu.f_S << 0.0, 1.5, 9.0;  // tilted 9.46 deg to the left of the body's vertical
+  for (double phi : {-0.6, 0.0, 0.4}) {
+    DangerData dd(m);
+    State X = straight(20.0);
+    X(ix::phi) = phi;
+    danger_step(m, dd, X, imu);
+    BOOST_TEST(std::abs(dd.ind.force_imbalance - std::atan(1.5 / 9.0)) < kTol, "phi = " << phi);
+  }
+}
+
+// Round tyres: the machine rolls about its crown line, and the ground force through the contact
+// point carries the lean when it passes through the CoM: at lean phi the CoM sits r_c up (the
+// world's vertical) and (h_m - r_c) along the body's vertical from the contact point. A specific
+// force along that line gives no imbalance at either lean (mirrored), one along the body's vertical
+// about the angle between the two lines, atan(r_c sin(phi) / (h_m - r_c + r_c cos(phi))).
+BOOST_AUTO_TEST_CASE(force_imbalance_of_round_tyres_vanishes_through_the_com) {
+  const VehicleParams& p = test::gsxr1000_round();
+  const DangerModel m(p, DangerThresholds{}, kRate);
+  const double r = m.crown_ss, h = m.h_m;
+  BOOST_TEST(r > 0.07);  // 0.075 m for the 0.06 / 0.09 m crowns
+  double body_vertical[2] = {0.0, 0.0};  // [rad] imbalance of a force along the body's vertical, left / right
+  for (double phi : {-0.7, 0.7}) {
+    // The contact-to-CoM line in the rolled axes (y left, z up): the world's up is (sin phi, cos phi)
+    // there for a lean phi > 0 to the right, so the CoM is at (r sin phi, r cos phi + h - r).
+    const double y = r * std::sin(phi), z = r * std::cos(phi) + h - r;
+    const double along = std::atan(y / z);  // its angle from the body's vertical
+    DangerData dd(m);
+    State X = straight(20.0);
+    X(ix::phi) = phi;
+    ImuSample imu;
+    imu.f_S << 0.0, 10.0 * std::sin(along), 10.0 * std::cos(along);
+    danger_step(m, dd, X, imu);
+    BOOST_TEST(std::abs(dd.ind.force_imbalance) < kTol, "phi = " << phi);
+    imu.f_S << 0.0, 0.0, 10.0;
+    danger_step(m, dd, X, imu);
+    // Along the body's vertical the force leans phi in the world; it carries the lean phi' whose
+    // line to the CoM leans as much: atan((h_m - r_c) sin(phi') / (r_c + (h_m - r_c) cos(phi'))) = phi,
+    // phi' = phi - imbalance, beyond phi (the line to the CoM leans less than the body).
+    const double carried = phi - dd.ind.force_imbalance;
+    BOOST_TEST(std::abs(std::atan((h - r) * std::sin(carried) / (r + (h - r) * std::cos(carried))) - phi) < kTol,
+               "phi = " << phi);
+    BOOST_TEST(dd.ind.force_imbalance * phi < 0.0);
+    body_vertical[phi > 0.0] = dd.ind.force_imbalance;
+  }
+  BOOST_TEST(std::abs(body_vertical[0] + body_vertical[1]) < kTol);
+}
+
+// docs/danger.md, "Warnings": a saturated front at 30 deg lean (the fixed state of
+// warnings_on_constructed_sequences) is a lowside only while the ground's force leaves the lean
+// uncarried by front_force_imbalance to the side leaned (left: the force's lean right of the body's).
+BOOST_AUTO_TEST_CASE(front_saturation_is_a_lowside_only_while_the_lean_is_uncarried) {
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.front_force_imbalance = 25.0 * units::kDeg;
+  const int on = static_cast<int>(std::lround(thr.latency * kRate));
+  State X = straight(20.0);
+  X(ix::phi) = -0.52;
+  X(ix::F_fx) = -2.0 * DangerModel(p, thr, kRate).model.loads.F_fz;  // beyond mu = 1.3 of the data
+  // tilt [deg] of the specific force to the right of the body's vertical: force imbalance -tilt
+  for (double tilt : {0.0, 20.0, 30.0}) {
+    for (bool gate : {true, false}) {
+      DangerThresholds t = thr;
+      if (!gate) t.front_force_imbalance = DangerThresholds{}.front_force_imbalance;  // -90 deg: always
+      const DangerModel m(p, t, kRate);
+      DangerData dd(m);
+      ImuSample imu;
+      imu.f_S << 0.0, -p.g * std::sin(tilt * units::kDeg), p.g * std::cos(tilt * units::kDeg);
+      int k_raise = -1;
+      for (int k = 0; k < 40; ++k) {
+        dd.phi_c = X(ix::phi);
+        danger_step(m, dd, X, imu);
+        BOOST_TEST(dd.ind.saturated[0]);
+        if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+      }
+      BOOST_TEST(std::abs(dd.ind.force_imbalance + tilt * units::kDeg) < kTol);
+      // uncarried by 30 deg >= 25: the latency; by 0 or 20 deg: never; without the gate: always
+      const bool want = !gate || tilt >= 25.0;
+      BOOST_TEST(k_raise == (want ? on - 1 : -1), "tilt " << tilt << " gate " << gate);
+    }
+  }
+}
+
+// docs/danger.md, "Warnings": a rear wheel locked (kappa_r = -1: the wheel stopped) at 34 deg lean
+// while the machine rolls in at 1 rad/s (impact lean in 0.45 s): a lowside once the lock has lasted
+// rear_lock_lowside (50 samples at 200 Hz), after the latency; a lock released at 0.2 s (a rear-lock
+// highside's) never is, nor is a held lock without the rule (kappa_lock 2: the monitor before).
+BOOST_AUTO_TEST_CASE(a_held_rear_lock_rolling_in_is_a_lowside_a_released_one_is_not) {
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.kappa_lock = 0.7;
+  thr.rear_lock_lowside = 0.25;
+  thr.rear_slide_lowside = 10.0;  // the slide-and-divergence path out of the way
+  const int on = static_cast<int>(std::lround(thr.latency * kRate));
+  const int n_lock = static_cast<int>(std::lround(thr.rear_lock_lowside * kRate));
+  ImuSample imu;
+  imu.f_S << 0.0, p.g * std::sin(-0.6), p.g * std::cos(-0.6);  // load factor 1
+  imu.w_S.x() = -1.0;  // rolling further left, in
+  const State rolling = straight(20.0);
+  for (int release : {1000, 40}) {
+    for (bool rule : {true, false}) {
+      DangerThresholds t = thr;
+      if (!rule) t.kappa_lock = DangerThresholds{}.kappa_lock;
+      const DangerModel m(p, t, kRate);
+      DangerData dd(m);
+      int k_raise = -1;
+      for (int k = 0; k < 100; ++k) {
+        State X = rolling;
+        X(ix::phi) = -0.6;
+        if (k < release) X(ix::thr_dot) = 0.0;  // locked
+        X = settled_forces(m, X);
+        dd.phi_c = X(ix::phi);
+        danger_step(m, dd, X, imu);
+        BOOST_TEST(dd.ind.rear_locked == (rule && k < release));
+        BOOST_TEST(dd.ind.rolling);
+        BOOST_TEST(!dd.ind.saturated[0]);
+        BOOST_TEST(!dd.warning[kHighside]);
+        if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+      }
+      const bool want = rule && release > n_lock;
+      BOOST_TEST(k_raise == (want ? n_lock - 1 + on - 1 : -1), "release " << release << " rule " << rule);
+    }
+  }
+}
+
+// A rear wheel spinning at kappa_r = 0.6 (turning 1.6 times the free-rolling speed) while the
+// machine rolls in: a lowside after the latency; rolling out (towards upright) it is none.
+BOOST_AUTO_TEST_CASE(a_spinning_rear_rolling_in_is_a_lowside) {
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.kappa_spin = 0.5;
+  thr.rear_slide_lowside = 10.0;
+  const DangerModel m(p, thr, kRate);
+  const int on = static_cast<int>(std::lround(thr.latency * kRate));
+  for (double w_x : {-1.0, 1.0}) {
+    DangerData dd(m);
+    ImuSample imu;
+    imu.f_S << 0.0, p.g * std::sin(-0.6), p.g * std::cos(-0.6);
+    imu.w_S.x() = w_x;
+    int k_raise = -1;
+    for (int k = 0; k < 40; ++k) {
+      State X = straight(20.0);
+      X(ix::phi) = -0.6;
+      X(ix::thr_dot) *= 1.6;
+      X = settled_forces(m, X);
+      dd.phi_c = X(ix::phi);
+      danger_step(m, dd, X, imu);
+      BOOST_TEST(std::abs(dd.ind.kappa_r - 0.6) < 0.01);  // free rolling has a rolling-resistance slip of order 1e-3
+      BOOST_TEST(dd.ind.rear_spinning);
+      if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+    }
+    BOOST_TEST(k_raise == (w_x < 0.0 ? on - 1 : -1), "w_x " << w_x);
+  }
+}

@@ -64,6 +64,9 @@ struct DangerIndicators {
   std::array<bool, 2> past_peak{};       ///< the law at the estimated slips is at or past its peak (tyre_peak.hpp)
   /// utilisation >= utilisation_sat, or a valid grip_deficit >= deficit_sat, or past_peak
   std::array<bool, 2> saturated{};
+  double kappa_r = 0.0;                  ///< [-] the rear tyre's longitudinal slip read (the reading's kappa[1])
+  bool rear_locked = false;              ///< the rear wheel is loaded and kappa_r <= -kappa_lock
+  bool rear_spinning = false;            ///< the rear wheel is loaded and kappa_r >= kappa_spin
   double phi_imu = 0.0;                  ///< [rad] the monitor's own lean: IMU roll rate pulled to phi_ss (complementary)
   bool lean_from_imu = false;            ///< |phi_hat - phi_imu| > lean_disagree: phi is phi_imu
   double phi = 0.0;                      ///< [rad] lean of the indicators: the estimate's, or phi_imu when they disagree
@@ -74,6 +77,9 @@ struct DangerIndicators {
   /// (psi_dot from the gyros), -(v_x psi_dot + v_y_rate) or -(F_fy + F_ry) / m
   double phi_ss = 0.0;
   double roll_imbalance = 0.0;           ///< [rad] (phi - phi_ss) sgn(phi_dot)
+  /// [rad] the lean beyond what the ground's force carries: phi minus the steady lean at the
+  /// specific force rotated by phi (docs/danger.md, "Leads and false warnings on the 35 tuning runs")
+  double force_imbalance = 0.0;
   double time_to_impact = 1e9;           ///< [s] (impact_roll - phi sgn(phi_dot)) / |phi_dot| (1e9 when still)
   bool rolling = false;                  ///< roll rate beyond its threshold, impact lean within the horizon
   bool diverging = false;                ///< rolling, and the roll imbalance beyond its threshold
@@ -86,6 +92,7 @@ struct DangerData {
   std::array<WarningLatch, kNumWarnings> latch;
   std::array<double, 2> since_saturation{{1e9, 1e9}};  ///< [s] time since each tyre was last saturated
   std::array<double, 2> slide_time{};    ///< [s] duration of each tyre's current (or last) saturation
+  int lock_samples = 0;                  ///< samples the rear wheel has been locked in a row (0 while it is not)
   double phi_c = 0.0;                    ///< [rad] state of the complementary lean filter
   double v_y_prev = 0.0;                 ///< [m/s] the previous sample's v_y (the sideslip rate's difference)
   bool have_v_y = false;                 ///< v_y_prev holds a sample (false after reset: the first rate is 0)

@@ -7,8 +7,9 @@ namespace moto::danger {
 
 /// The lateral acceleration a the steady-turn lean phi_ss is taken at (docs/danger.md, "A rear-slide
 /// steady-turn reference"): the yaw rate's v_x psi_dot, the path's v_x psi_dot + dv_y/dt (the
-/// course rate), or the estimate's lateral tyre forces (F_fy + F_ry) / m.
-enum class TurnReference { yaw_rate, course_rate, tyre_forces };
+/// course rate), the estimate's lateral tyre forces (F_fy + F_ry) / m, or the accelerometer's specific
+/// force rotated into the horizontal (docs/danger.md, "Leads and false warnings on the 35 tuning runs").
+enum class TurnReference { yaw_rate, course_rate, tyre_forces, specific_force };
 
 struct DangerThresholds {
   double mu_nominal = 1.0;       ///< [-] road friction factor the utilisation is judged against (1: the tyre data's road)
@@ -23,11 +24,18 @@ struct DangerThresholds {
   TurnReference turn_reference = TurnReference::course_rate;  ///< the lateral acceleration of phi_ss (the data file's)
   double sideslip_rate_tau = 0.05;  ///< [s] low-pass time constant of the estimate's sideslip rate dv_y/dt (course_rate)
   double roll_imbalance = 0.17;  ///< [rad] |phi - phi_ss| in the direction of the roll rate: lean not carried by the turn
+  /// [rad] a front saturation is a lowside only while the lean exceeds what the ground's force carries
+  /// by this, to the side leaned at the onset (-pi/2: always, the monitor before the 35-run section)
+  double front_force_imbalance = -1.5707963267948966;
   double roll_rate = 0.35;       ///< [rad/s] roll rate away from the steady turn that counts as diverging
   double horizon = 1.0;          ///< [s] warn when the roll at this rate reaches the impact lean within this time
   double impact_roll = 1.0471975511965976;  ///< [rad] lean of the impact (60 deg)
+  /// [-] a loaded rear wheel with kappa <= -kappa_lock is locked (2: never, the monitor before the
+  /// 35-run section), with kappa >= kappa_spin spinning (1e9: never); docs/danger.md, "Warnings"
+  double kappa_lock = 2.0, kappa_spin = 1e9;
   double memory = 1.5;           ///< [s] a saturation is remembered this long (a slide's consequence follows within it)
   double rear_slide_lowside = 0.3;  ///< [s] a rear slide this long no longer recovers into a highside: its inward roll is a lowside
+  double rear_lock_lowside = 0.25;  ///< [s] a rear wheel locked this long is not released into a highside: its inward roll is a lowside
   double common_slide = 0.1;     ///< [s] a front saturating this soon after a rear slide's onset makes both tyres slide: a lowside
   double latency = 0.02;         ///< [s] a saturation condition must hold this long before its warning is raised
   double fall_latency = 0.15;    ///< [s] a divergence without saturation must hold this long (counter-steer transients are shorter)
