@@ -29,8 +29,9 @@ struct NamedPass {
   const MonitorTrace* trace = nullptr;
 };
 
-/// monitor.csv: time, per pass (prefix "<name>_") the utilisations, grip deficits, phi, phi_ss,
-/// roll imbalance, time to impact and the three warnings (0/1). Atomic.
+/// monitor.csv: time, per pass (prefix "<name>_") the utilisations, grip deficits, phi, the IMU lean,
+/// phi_ss, roll imbalance, time to impact, force imbalance, the rear's kappa, the saturations, the
+/// lean source and the three warnings (0/1). Atomic.
 void write_monitor_csv(const std::string& path, const std::vector<double>& t, const std::vector<NamedPass>& passes);
 
 /// Whether run r gets a figure: every dangerous run, and a safe run on which any pass warned (a
