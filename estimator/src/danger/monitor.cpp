@@ -9,6 +9,7 @@
 #include "moto/estimator/danger/tyre_peak.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
 #include "moto/estimator/tyre.hpp"
+#include "moto/estimator/units.hpp"
 
 namespace moto::danger {
 
@@ -188,7 +189,9 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // A front saturation is a lowside only while the ground's force leaves the lean uncarried by
   // front_force_imbalance to the side leaned at the onset (docs/danger.md, "Leads and false warnings
   // on the 35 tuning runs": a short patch saturates the front and the machine recovers).
-  const bool uncarried = in.force_imbalance * dd.saturation_side >= t.front_force_imbalance;
+  // At -90 deg (or below) the gate is off: every saturation counts, as before the gate.
+  const bool uncarried = t.front_force_imbalance <= -90.0 * units::kDeg ||
+                         in.force_imbalance * dd.saturation_side >= t.front_force_imbalance;
   // A rear wheel spinning under the drive, or locked longer than rear_lock_lowside, cannot regain
   // its lateral grip while the drive or the brake acts (the highside's snap needs that grip): the
   // machine rolling in towards the impact lean is a lowside (docs/danger.md, "Warnings").

@@ -25,7 +25,7 @@ struct DangerThresholds {
   double sideslip_rate_tau = 0.05;  ///< [s] low-pass time constant of the estimate's sideslip rate dv_y/dt (course_rate)
   double roll_imbalance = 0.17;  ///< [rad] |phi - phi_ss| in the direction of the roll rate: lean not carried by the turn
   /// [rad] a front saturation is a lowside only while the lean exceeds what the ground's force carries
-  /// by this, to the side leaned at the onset (-pi/2: always, the monitor before the 35-run section)
+  /// by this, to the side leaned at the onset (-pi/2 or below: always, the monitor before the 35-run section)
   double front_force_imbalance = -1.5707963267948966;
   double roll_rate = 0.35;       ///< [rad/s] roll rate away from the steady turn that counts as diverging
   double horizon = 1.0;          ///< [s] warn when the roll at this rate reaches the impact lean within this time
