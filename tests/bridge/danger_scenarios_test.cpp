@@ -2,6 +2,7 @@
 // scenario's event truth on the realistic plant is the label its [danger] table expects, and the
 // held-out split holds at least a third of the dangerous and of the safe runs.
 #define BOOST_TEST_MODULE danger_scenarios_test
+#include <boost/test/data/test_case.hpp>
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
@@ -45,65 +46,106 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   BOOST_TEST(std::any_of(speeds_held.begin(), speeds_held.end(), [&](double v) { return !speeds_tuning.count(v); }));
 }
 
-BOOST_AUTO_TEST_CASE(the_fresh_held_out_set_differs_from_every_other_run) {
-  // docs/danger.md, "A fresh held-out set": frozen, with its plant-truth labels, before any monitor
-  // change and before any monitor ran on it. 3 lowsides, 2 highsides, 2 falls and 8 safe runs,
-  // all held-out and the only held-out runs; none of their speeds and none of their friction values other than the dry
-  // road's 1 (base road or patch) occurs in any other run of the library.
-  const std::set<std::string> fresh = {
-      "lowside_throttle_slide_40kph",
-      "lowside_front_brake_wet_110kph_right",
-      "lowside_rear_brake_held_65kph_right",
-      "highside_rear_lock_55kph",
-      "highside_rear_lock_75kph",
-      "fall_steer_forced_15kph",
-      "fall_capsize_14kph",
-      "safe_brake_wet_120kph",
-      "safe_turn_06g_110kph_right",
-      "safe_slalom_65kph",
-      "safe_patch_in_turn_40kph",
-      "safe_trail_brake_85kph_right",
-      "safe_lane_change_wet_120kph",
-      "safe_throttle_exit_wet_45kph",
-      "safe_patch_rear_brake_65kph",
-  };
+namespace {
+// The second fresh held-out set (docs/danger.md, "A second fresh held-out set (2026-12-16)"):
+// frozen, with its plant-truth labels, before any monitor ran on it.
+const std::set<std::string> kSecondFresh = {
+    "lowside_front_brake_95kph",
+    "lowside_patch_entry_88kph_right",
+    "lowside_throttle_patch_42kph",
+    "lowside_rear_brake_held_wet_76kph",
+    "highside_rear_lock_68kph",
+    "highside_rear_lock_62kph_right",
+    "highside_patch_rear_brake_58kph",
+    "fall_capsize_11kph",
+    "fall_steer_forced_18kph",
+    "safe_brake_front_rear_130kph",
+    "safe_turn_44deg_105kph",
+    "safe_slalom_78kph",
+    "safe_lane_change_135kph",
+    "safe_throttle_out_of_turn_52kph_right",
+    "safe_patch_upright_115kph",
+    "safe_patch_in_turn_48kph_right",
+    "safe_mixed_30s_92kph_right",
+    "safe_rear_lock_short_82kph",
+    "safe_turn_wet_38kph_right",
+};
+// The first fresh held-out set (docs/danger.md, "A fresh held-out set"): seen at the first and
+// second looks, tuning runs from 2026-12-16 on.
+const std::set<std::string> kFirstFresh = {
+    "lowside_throttle_slide_40kph",
+    "lowside_front_brake_wet_110kph_right",
+    "lowside_rear_brake_held_65kph_right",
+    "highside_rear_lock_55kph",
+    "highside_rear_lock_75kph",
+    "fall_steer_forced_15kph",
+    "fall_capsize_14kph",
+    "safe_brake_wet_120kph",
+    "safe_turn_06g_110kph_right",
+    "safe_slalom_65kph",
+    "safe_patch_in_turn_40kph",
+    "safe_trail_brake_85kph_right",
+    "safe_lane_change_wet_120kph",
+    "safe_throttle_exit_wet_45kph",
+    "safe_patch_rear_brake_65kph",
+};
+// The tyre whose saturation the truth names as each held-out danger's cause (0 front, 1 rear): the
+// mechanism each file states, pinned so that a changed plant or file cannot swap it unnoticed.
+const std::map<std::string, int> kSecondFreshCauseTyre = {
+    {"lowside_front_brake_95kph", 0},     {"lowside_patch_entry_88kph_right", 0},
+    {"lowside_throttle_patch_42kph", 1},  {"lowside_rear_brake_held_wet_76kph", 1},
+    {"highside_rear_lock_68kph", 1},      {"highside_rear_lock_62kph_right", 1},
+    {"highside_patch_rear_brake_58kph", 0},
+};
+// Friction values of a run's road other than the dry road's 1 (base road and patches).
+std::set<double> frictions(const rider::Scenario& s) {
+  std::set<double> mu{s.road.friction};
+  for (const auto& p : s.road.patches) mu.insert(p.friction);
+  mu.erase(1.0);
+  return mu;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_second_fresh_held_out_set_differs_from_every_tuning_run) {
+  // docs/danger.md, "A second fresh held-out set (2026-12-16)": the held-out split is exactly the
+  // 19 new runs, 4 lowsides, 3 highsides, 2 falls and 10 safe runs; none of their speeds and none of
+  // their friction values other than the dry road's 1 occurs in a tuning run; the first fresh set
+  // is all tuning now.
   std::map<std::string, int> count;
-  std::set<double> speeds_other, mu_other;
-  std::vector<rider::Scenario> fresh_runs;
-  const auto frictions = [](const rider::Scenario& s) {
-    std::set<double> mu{s.road.friction};
-    for (const auto& p : s.road.patches) mu.insert(p.friction);
-    mu.erase(1.0);
-    return mu;
-  };
+  std::set<std::string> held_names, first_tuning;
+  std::set<double> speeds_tuning, mu_tuning;
+  std::vector<rider::Scenario> held;
+  int danger_all = 0, safe_all = 0;
   for (const auto& s : library()) {
-    if (!fresh.count(s.name)) {
-      BOOST_TEST(!s.danger.held_out, s.name << ": the held-out split is the fresh set (the old one was seen)");
-      speeds_other.insert(s.speed);
-      for (double m : frictions(s)) mu_other.insert(m);
+    (s.danger.expect == "safe" ? safe_all : danger_all) += 1;
+    if (kFirstFresh.count(s.name) && !s.danger.held_out) first_tuning.insert(s.name);
+    if (!s.danger.held_out) {
+      BOOST_TEST(!kSecondFresh.count(s.name), s.name << ": a run of the second fresh set in the tuning split");
+      speeds_tuning.insert(s.speed);
+      for (double m : frictions(s)) mu_tuning.insert(m);
       continue;
     }
-    BOOST_TEST(s.danger.held_out, s.name);
+    held_names.insert(s.name);
     count[s.danger.expect] += 1;
-    fresh_runs.push_back(s);
+    held.push_back(s);
   }
-  BOOST_REQUIRE(fresh_runs.size() == fresh.size());  // every frozen file is there
-  // Pinned (docs/danger.md, "A fresh held-out set"): 3 lowsides, 2 highsides, 2 falls, 8 safe.
-  BOOST_TEST(count["lowside"] == 3);
-  BOOST_TEST(count["highside"] == 2);
+  BOOST_TEST((held_names == kSecondFresh));          // the held-out split is the second fresh set, every file there
+  BOOST_TEST((first_tuning == kFirstFresh));         // the first fresh set: all present, all tuning
+  // Pinned: 4 lowsides, 3 highsides, 2 falls, 10 safe. With the tuning split's 18 dangerous and 17
+  // safe runs of 2026-12-16 that is 9 of 27 and 10 of 27; the library's totals are not pinned (tuning
+  // runs may be added), the share is: at least a third of the dangerous and of the safe runs.
+  BOOST_TEST(count["lowside"] == 4);
+  BOOST_TEST(count["highside"] == 3);
   BOOST_TEST(count["fall"] == 2);
-  BOOST_TEST(count["safe"] == 8);
-  // A lowside mechanism no tuning lowside has: a wet base road (friction below 1 everywhere). The
-  // highsides (the tuning rear lock at other speeds) and the falls (forced steer, capsize) have no
-  // new mechanism: recorded as an exemption in docs/danger.md, "Scenario library".
-  bool wet_lowside_fresh = false, wet_lowside_tuning = false;
-  for (const auto& s : library())
-    if (s.danger.expect == "lowside" && s.road.friction < 1.0) (fresh.count(s.name) ? wet_lowside_fresh : wet_lowside_tuning) = true;
-  BOOST_TEST(wet_lowside_fresh);
-  BOOST_TEST(!wet_lowside_tuning);
-  for (const auto& s : fresh_runs) {
-    BOOST_TEST(!speeds_other.count(s.speed), s.name << ": a speed of another run");
-    for (double m : frictions(s)) BOOST_TEST(!mu_other.count(m), s.name << ": a friction of another run, " << m);
+  BOOST_TEST(count["safe"] == 10);
+  BOOST_TEST_MESSAGE("held-out " << count["safe"] << " of " << safe_all << " safe runs");
+  const int danger_held = count["lowside"] + count["highside"] + count["fall"];
+  BOOST_TEST_MESSAGE("held-out " << danger_held << " of " << danger_all << " dangerous runs");
+  BOOST_TEST(3 * danger_held >= danger_all);
+  BOOST_TEST(3 * count["safe"] >= safe_all);
+  for (const auto& s : held) {
+    BOOST_TEST(!speeds_tuning.count(s.speed), s.name << ": a speed of a tuning run, " << s.speed << " m/s");
+    for (double m : frictions(s)) BOOST_TEST(!mu_tuning.count(m), s.name << ": a friction of a tuning run, " << m);
   }
 }
 
@@ -117,10 +159,24 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
                               << e.saturated_tyre << " at " << e.t_saturation << " s, " << rec.status.message);
     BOOST_TEST(danger::to_string(e.label) == s.danger.expect, s.name);
     if (s.name == "safe_patch_rear_brake_65kph") {
-      // The hard safe run of the fresh held-out set: both tyres past their peak on the patch, and
+      // The hard safe run of the first fresh set: both tyres past their peak on the patch, and
       // the machine recovers (docs/danger.md, "A fresh held-out set").
       BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) > 0);
       BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) > 0);
+    }
+    if (s.name == "safe_rear_lock_short_82kph") {
+      // The hard safe run of the second fresh set: the rear past its peak during the short lock,
+      // the front never, and the machine recovers (docs/danger.md, "A second fresh held-out set").
+      BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) > 0);
+      BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) == 0);
+    }
+    if (const auto c = kSecondFreshCauseTyre.find(s.name); c != kSecondFreshCauseTyre.end())
+      BOOST_TEST(e.saturated_tyre == c->second, s.name << ": the cause's tyre");
+    if (s.name == "highside_rear_lock_62kph_right") {
+      // The library's one right-turn highside: leaning right (phi > 0) at the rear's saturation,
+      // thrown over to the left (docs/danger.md, "A second fresh held-out set").
+      BOOST_TEST(e.lean_side == 1);
+      BOOST_TEST(e.fall_side == -1);
     }
     if (e.label != danger::EventClass::safe) {
       BOOST_TEST(e.t_impact > 0.0);
@@ -129,12 +185,16 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(patch_highside_slides_the_rear_on_the_patch_and_regrips_on_dry_road) {
-  // highside_patch_rear_brake_60kph (docs/danger.md, "Scenario library"): a light rear brake locks
-  // the rear on a 2 m patch of lambda_mu 0.2; on the dry road beyond it the rear regains its grip
-  // with a large slip angle and the machine falls to the outside.
+namespace bdata = boost::unit_test::data;
+
+BOOST_DATA_TEST_CASE(patch_highside_slides_the_rear_on_the_patch_and_regrips_on_dry_road,
+                     bdata::make({"highside_patch_rear_brake_60kph", "highside_patch_rear_brake_58kph"}), name) {
+  // highside_patch_rear_brake_60kph (tuning, docs/danger.md "Scenario library") and
+  // highside_patch_rear_brake_58kph (second fresh held-out set): a light rear brake takes the rear
+  // past its peak on a 2 m patch (lambda_mu 0.2 and 0.19); on the dry road beyond it the rear regains
+  // its grip with a large slip angle and the machine falls to the outside.
   const rider::Scenario s =
-      rider::load_scenario(test::source_path("scenarios/danger/highside_patch_rear_brake_60kph.toml"));
+      rider::load_scenario(test::source_path(std::string("scenarios/danger/") + name + ".toml"));
   runs::RealisticSettings st;
   st.settle_time = runs::kRealisticSettleTime;
   const runs::RunRecord rec = runs::RealisticPlant(st).run(s, {});
