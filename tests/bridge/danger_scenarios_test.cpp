@@ -2,7 +2,6 @@
 // scenario's event truth on the realistic plant is the label its [danger] table expects, and the
 // held-out split holds at least a third of the dangerous and of the safe runs.
 #define BOOST_TEST_MODULE danger_scenarios_test
-#include <boost/test/data/test_case.hpp>
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
@@ -28,22 +27,40 @@ std::vector<rider::Scenario> library() {
   for (const auto& f : files) v.push_back(rider::load_scenario(f));
   return v;
 }
+// The plant's record of a scenario and its event truth, as `moto danger` runs it.
+struct Truth {
+  runs::RunRecord rec;
+  danger::EventTruth e;
+};
+Truth plant_truth(const rider::Scenario& s) {
+  runs::RealisticSettings st;
+  st.settle_time = runs::kRealisticSettleTime;
+  Truth t{runs::RealisticPlant(st).run(s, {}), {}};
+  t.e = danger::event_truth(t.rec, s.vehicle);
+  return t;
+}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
+  // The library's runs per split and kind, pinned (docs/danger.md, "A second fresh held-out set
+  // (2026-12-16)"): deleting, adding or moving a file fails here. Tuning 35 runs (18 dangerous, 17
+  // safe), held-out 20 (10 dangerous, 10 safe).
   int danger = 0, danger_held = 0, safe = 0, safe_held = 0;
-  std::set<double> speeds_tuning, speeds_held;
   for (const auto& s : library()) {
     BOOST_REQUIRE(s.danger.present);
     const bool d = s.danger.expect != "safe";
     (d ? danger : safe) += 1;
     (d ? danger_held : safe_held) += s.danger.held_out;
-    (s.danger.held_out ? speeds_held : speeds_tuning).insert(s.speed);
   }
+  BOOST_TEST(danger - danger_held == 18);
+  BOOST_TEST(safe - safe_held == 17);
+  BOOST_TEST(danger_held == 10);
+  BOOST_TEST(safe_held == 10);
+  // At least a third of each kind held out: 10 of 28 dangerous and 10 of 27 safe. With the
+  // held-out set unchanged, at most 2 dangerous (3 x 10 >= 28 + 2) and 3 safe (3 x 10 >= 27 + 3)
+  // tuning runs can be added before these two fail (and the pins above are to be updated with them).
   BOOST_TEST(3 * danger_held >= danger);
   BOOST_TEST(3 * safe_held >= safe);
-  // Different speeds in the held-out set: at least one speed there is not a tuning speed.
-  BOOST_TEST(std::any_of(speeds_held.begin(), speeds_held.end(), [&](double v) { return !speeds_tuning.count(v); }));
 }
 
 namespace {
@@ -56,7 +73,8 @@ const std::set<std::string> kSecondFresh = {
     "lowside_rear_brake_held_wet_76kph",
     "highside_rear_lock_68kph",
     "highside_rear_lock_62kph_right",
-    "highside_patch_rear_brake_58kph",
+    "highside_patch_rear_lock_64kph",
+    "lowside_wet_turn_in_57kph_right",
     "fall_capsize_11kph",
     "fall_steer_forced_18kph",
     "safe_brake_front_rear_130kph",
@@ -95,7 +113,7 @@ const std::map<std::string, int> kSecondFreshCauseTyre = {
     {"lowside_front_brake_95kph", 0},     {"lowside_patch_entry_88kph_right", 0},
     {"lowside_throttle_patch_42kph", 1},  {"lowside_rear_brake_held_wet_76kph", 1},
     {"highside_rear_lock_68kph", 1},      {"highside_rear_lock_62kph_right", 1},
-    {"highside_patch_rear_brake_58kph", 0},
+    {"highside_patch_rear_lock_64kph", 1},  {"lowside_wet_turn_in_57kph_right", 0},
 };
 // Friction values of a run's road other than the dry road's 1 (base road and patches).
 std::set<double> frictions(const rider::Scenario& s) {
@@ -108,7 +126,7 @@ std::set<double> frictions(const rider::Scenario& s) {
 
 BOOST_AUTO_TEST_CASE(the_second_fresh_held_out_set_differs_from_every_tuning_run) {
   // docs/danger.md, "A second fresh held-out set (2026-12-16)": the held-out split is exactly the
-  // 19 new runs, 4 lowsides, 3 highsides, 2 falls and 10 safe runs; none of their speeds and none of
+  // 20 new runs, 5 lowsides, 3 highsides, 2 falls and 10 safe runs; none of their speeds and none of
   // their friction values other than the dry road's 1 occurs in a tuning run; the first fresh set
   // is all tuning now.
   std::map<std::string, int> count;
@@ -131,10 +149,10 @@ BOOST_AUTO_TEST_CASE(the_second_fresh_held_out_set_differs_from_every_tuning_run
   }
   BOOST_TEST((held_names == kSecondFresh));          // the held-out split is the second fresh set, every file there
   BOOST_TEST((first_tuning == kFirstFresh));         // the first fresh set: all present, all tuning
-  // Pinned: 4 lowsides, 3 highsides, 2 falls, 10 safe. With the tuning split's 18 dangerous and 17
-  // safe runs of 2026-12-16 that is 9 of 27 and 10 of 27; the library's totals are not pinned (tuning
-  // runs may be added), the share is: at least a third of the dangerous and of the safe runs.
-  BOOST_TEST(count["lowside"] == 4);
+  // Pinned: 5 lowsides, 3 highsides, 2 falls, 10 safe. With the tuning split's 18 dangerous and 17
+  // safe runs (pinned in split_holds_a_third_of_each_kind) that is 10 of 28 and 10 of 27: at least a
+  // third of the dangerous and of the safe runs.
+  BOOST_TEST(count["lowside"] == 5);
   BOOST_TEST(count["highside"] == 3);
   BOOST_TEST(count["fall"] == 2);
   BOOST_TEST(count["safe"] == 10);
@@ -149,12 +167,65 @@ BOOST_AUTO_TEST_CASE(the_second_fresh_held_out_set_differs_from_every_tuning_run
   }
 }
 
+namespace {
+// The rear-lock highsides (docs/danger.md, "A second fresh held-out set (2026-12-16)"): the five
+// tuning rear locks on dry road, the two held-out ones and the held-out lock on a patch.
+const std::set<std::string> kRearLockHighsides = {
+    "highside_rear_lock_55kph",       "highside_rear_lock_72kph", "highside_rear_lock_75kph",
+    "highside_rear_lock_80kph",       "highside_rear_lock_68kph", "highside_rear_lock_62kph_right",
+    "highside_patch_rear_lock_64kph",
+};
+// A rear-lock highside is thrown to the outside by the rear regaining its grip: the rear locks
+// (kappa_r <= -0.9; the truth has it past its peak there) and carries little lateral force while
+// locked; after the lock it carries more than twice the most it carried locked, and the roll
+// reverses (the largest lean to the lean side after the lock) within 0.5 s of the lock's end with the
+// rear then carrying more than half its dry-road peak pdy1 F_rz. An over-correction by the rider a
+// second later would reverse the roll later, or with the rear not gripping.
+void check_rear_lock_regrip(const rider::Scenario& s, const Truth& t) {
+  const runs::RunRecord& rec = t.rec;
+  const danger::EventTruth& e = t.e;
+  const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;  // lateral peak factor of the dry road
+  // |F_ry| / (pdy1 F_rz) at sample k; loaded samples only (F_rz above 500 N, a third of the rear's
+  // 1.5 kN in the 0.5 g turns), as in the patch test: near a lift-off the force over a vanishing load
+  // is no measure of grip.
+  const auto grip = [&](std::size_t k) {
+    const double Fz = rec.samples[k].extras(runs::icontact::F_rz);
+    return Fz > 500.0 ? std::abs(rec.samples[k].Z[ix::F_ry]) / (pdy1 * Fz) : -1.0;
+  };
+  std::size_t k_end = 0;  // the lock's last sample
+  bool locked = false, past_peak_locked = false;
+  double grip_locked = 0.0;
+  for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k)
+    if (rec.samples[k].extras(runs::icontact::kappa_r) <= -0.9) {
+      locked = true;
+      past_peak_locked = past_peak_locked || e.saturated_r[k];
+      grip_locked = std::max(grip_locked, grip(k));
+      k_end = k;
+    }
+  BOOST_TEST_REQUIRE(locked, s.name << ": the rear never locks");
+  BOOST_TEST(past_peak_locked, s.name << ": the rear not past its peak while locked");
+  double grip_after = 0.0, lean_peak = 0.0;
+  std::size_t k_rev = k_end;
+  for (std::size_t k = k_end + 1; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
+    grip_after = std::max(grip_after, grip(k));
+    if (e.lean_side * rec.samples[k].Z[ix::phi] > lean_peak) lean_peak = e.lean_side * rec.samples[k].Z[ix::phi], k_rev = k;
+  }
+  const double t_rev = rec.samples[k_rev].t - rec.samples[k_end].t;
+  BOOST_TEST_MESSAGE(s.name << ": rear grip locked up to " << grip_locked << ", after the lock up to " << grip_after
+                            << " of the dry peak; roll reverses " << t_rev << " s after the lock with grip "
+                            << grip(k_rev));
+  BOOST_TEST(grip_after > 2.0 * grip_locked, s.name);
+  BOOST_TEST(t_rev < 0.5, s.name);
+  BOOST_TEST(grip(k_rev) > 0.5, s.name);
+}
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
-  runs::RealisticSettings st;
-  st.settle_time = runs::kRealisticSettleTime;  // as `moto danger` runs them
+  int rear_locks = 0;
   for (const auto& s : library()) {
-    const runs::RunRecord rec = runs::RealisticPlant(st).run(s, {});
-    const danger::EventTruth e = danger::event_truth(rec, s.vehicle);
+    const Truth t = plant_truth(s);
+    const runs::RunRecord& rec = t.rec;
+    const danger::EventTruth& e = t.e;
     BOOST_TEST_MESSAGE(s.name << ": " << danger::to_string(e.label) << ", impact " << e.t_impact << " s, saturation "
                               << e.saturated_tyre << " at " << e.t_saturation << " s, " << rec.status.message);
     BOOST_TEST(danger::to_string(e.label) == s.danger.expect, s.name);
@@ -178,27 +249,26 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
       BOOST_TEST(e.lean_side == 1);
       BOOST_TEST(e.fall_side == -1);
     }
+    if (kRearLockHighsides.count(s.name) && e.label == danger::EventClass::highside) {
+      check_rear_lock_regrip(s, t);
+      ++rear_locks;
+    }
     if (e.label != danger::EventClass::safe) {
       BOOST_TEST(e.t_impact > 0.0);
       BOOST_TEST(e.t_impact <= rec.samples.back().t);
     }
   }
+  BOOST_TEST(rear_locks == static_cast<int>(kRearLockHighsides.size()));  // every rear-lock highside checked
 }
 
-namespace bdata = boost::unit_test::data;
-
-BOOST_DATA_TEST_CASE(patch_highside_slides_the_rear_on_the_patch_and_regrips_on_dry_road,
-                     bdata::make({"highside_patch_rear_brake_60kph", "highside_patch_rear_brake_58kph"}), name) {
-  // highside_patch_rear_brake_60kph (tuning, docs/danger.md "Scenario library") and
-  // highside_patch_rear_brake_58kph (second fresh held-out set): a light rear brake takes the rear
-  // past its peak on a 2 m patch (lambda_mu 0.2 and 0.19); on the dry road beyond it the rear regains
-  // its grip with a large slip angle and the machine falls to the outside.
-  const rider::Scenario s =
-      rider::load_scenario(test::source_path(std::string("scenarios/danger/") + name + ".toml"));
-  runs::RealisticSettings st;
-  st.settle_time = runs::kRealisticSettleTime;
-  const runs::RunRecord rec = runs::RealisticPlant(st).run(s, {});
-  const danger::EventTruth e = danger::event_truth(rec, s.vehicle);
+BOOST_AUTO_TEST_CASE(patch_highside_slides_the_rear_on_the_patch_and_regrips_on_dry_road) {
+  // highside_patch_rear_brake_60kph (tuning, docs/danger.md "Scenario library"): a light rear brake
+  // takes the rear past its peak on a 2 m patch (lambda_mu 0.2); on the dry road beyond it the rear
+  // regains its grip with a large slip angle and the machine falls to the outside.
+  const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/highside_patch_rear_brake_60kph.toml"));
+  const Truth t = plant_truth(s);
+  const runs::RunRecord& rec = t.rec;
+  const danger::EventTruth& e = t.e;
   BOOST_REQUIRE(e.label == danger::EventClass::highside);
   int c_mu_r = -1;
   for (std::size_t i = 0; i < rec.extra_columns.size(); ++i)
