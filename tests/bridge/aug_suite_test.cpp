@@ -275,7 +275,9 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
 // -0.000 / -0.095 / -0.250 deg, F_fy +0.03 / +2.36 / +6.33 N, F_ry +0.00 / +2.48 / +6.63 N. Asserted:
 // the file's disturbances are imu_aug.toml's (only [adaptation] differs); its lean and lateral-force
 // errors are below the fixed Qd's at every straight (a broken adaptation, s stuck at 1, gives the
-// fixed Qd's figures and fails); the lateral musts met at 50 km/h only (the smallest margin, F_fy
+// fixed Qd's figures and fails; this holds for data/sensors/imu.toml's w_y and f_z biases, which the
+// augmentation does not estimate: with new bias draws the adaptation lost 8 of 12 tuning straights,
+// docs/observer.md sec. 11.3); the lateral musts met at 50 km/h only (the smallest margin, F_fy
 // 2.36 N against 2 N at 80 km/h, is a verdict of this one stream); the longitudinal musts kept. The
 // overtaking loses: lean RMSE 0.676 against 0.492 deg, 1.37x (F_fy 15.1 against 9.8 N, F_ry 22.7
 // against 19.2 N). The ratio is bracketed in (1.2, 1.5): above 1.2 is the statement that the tuning
