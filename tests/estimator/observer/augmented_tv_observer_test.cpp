@@ -415,10 +415,15 @@ BOOST_AUTO_TEST_CASE(update_does_not_allocate) {
       samples.back().u(iu::tau) += k % 40 < 20 ? 0.0 : 1.0;  // a steering-torque square wave: the trigger fires
     }
     o.update(samples[0]);
+    bool fired = false;  // the trigger fired in the counted steps (a plain bool: allocates nothing)
     g_mallocs = 0;
     g_count = true;
-    for (int k = 1; k < 201; ++k) o.update(samples[static_cast<std::size_t>(k)]);
+    for (int k = 1; k < 201; ++k) {
+      o.update(samples[static_cast<std::size_t>(k)]);
+      fired = fired || o.input_triggered();
+    }
     g_count = false;
+    BOOST_TEST((form < 4 || fired), "the triggered form's trigger fired");  // the square wave's 1 N m edges > 0.3 N m
     BOOST_TEST(g_mallocs == 0, (scheduled ? "scheduled" : "fixed") << (form < 2 ? "" : form < 4 ? " adaptive" : " triggered")
                                                                     << " form allocated "
                                                                     << g_mallocs << " times");
@@ -844,13 +849,15 @@ BOOST_AUTO_TEST_CASE(input_trigger_against_a_hand_computation) {
   BOOST_TEST(o.noise_scale() == s);  // s_10: the pulse's own prediction ran before it was seen
   BOOST_TEST(o.input_triggered());
   BOOST_TEST(o.input_hold_left() == 4);
+  // No NIS alarm at any sample whose decision is s_11..s_16, so s = 1 there is the trigger's and the hold's.
+  BOOST_REQUIRE(o.nis_window_sum() < o.nis_window_bound());
   for (int k = 11; k <= 15; ++k) {
     o.update(torque_sample(d, k, dy, 0.0));
     BOOST_TEST(o.noise_scale() == 1.0, "k = " << k);
     BOOST_TEST(!o.input_triggered(), "k = " << k);
     BOOST_TEST(o.input_hold_left() == std::max(0, 14 - k), "k = " << k);
+    BOOST_REQUIRE_MESSAGE(o.nis_window_sum() < o.nis_window_bound(), "k = " << k);  // k = 15: the NIS rule decides s_16
   }
-  BOOST_REQUIRE(o.nis_window_sum() < o.nis_window_bound());  // k = 15: the NIS rule decides s_16
   o.update(torque_sample(d, 16, dy, 0.0));
   BOOST_TEST(o.noise_scale() == f);
   // The step. Before it (k = 17..29) the torque is constant again: no trigger.
@@ -863,7 +870,8 @@ BOOST_AUTO_TEST_CASE(input_trigger_against_a_hand_computation) {
     o.update(torque_sample(d, k, dy, 0.6));
     if (o.input_triggered()) ++fired, last = k;
     if (k >= 31 && k <= 52) BOOST_TEST(o.noise_scale() == 1.0, "k = " << k);
-    if (k == 52) BOOST_REQUIRE(o.nis_window_sum() < o.nis_window_bound());
+    // no NIS alarm while firing and holding (s_31..s_53 are decided at k = 30..52): s = 1 is the trigger's
+    if (k <= 52) BOOST_REQUIRE_MESSAGE(o.nis_window_sum() < o.nis_window_bound(), "k = " << k);
     if (k == 53) BOOST_TEST(o.noise_scale() == f);
   }
   BOOST_TEST(fired == 18);
@@ -876,12 +884,35 @@ BOOST_AUTO_TEST_CASE(input_trigger_against_a_hand_computation) {
     BOOST_TEST(!o.input_triggered(), "after reset, k = " << k);
   }
   BOOST_TEST(o.input_level() == d.base.u_star(iu::tau) + 3.0);
+  // reset in the middle of a hold: a fresh observer fires on a pulse at k = 5 (h = 4), holds at k = 6, 7
+  // (h = 3, 2), is reset with two hold samples left; after it s must fall at once, s_0 = 1, s_1 = f,
+  // s_2 = f^2 (a hold kept over the reset would give s_1 = s_2 = 1). No alarm anywhere (required).
+  AugmentedTimeVaryingObserver m({d});
+  m.reset(d.base.X_star);
+  for (int k = 0; k < 8; ++k) {
+    m.update(torque_sample(d, k, dy, k == 5 ? 0.6 : 0.0));
+    BOOST_REQUIRE_MESSAGE(m.nis_window_sum() < m.nis_window_bound(), "before the reset, k = " << k);
+  }
+  BOOST_REQUIRE(m.input_hold_left() == 2);
+  BOOST_REQUIRE(m.noise_scale() == 1.0);
+  m.reset(d.base.X_star);
+  BOOST_TEST(m.input_hold_left() == 0);
+  double sr = 1.0;
+  for (int k = 0; k < 3; ++k) {
+    m.update(torque_sample(d, k, dy, 0.0));
+    BOOST_TEST(m.noise_scale() == sr, "after the reset in the hold, k = " << k);
+    BOOST_TEST(!m.input_triggered(), "after the reset in the hold, k = " << k);
+    BOOST_REQUIRE_MESSAGE(m.nis_window_sum() < m.nis_window_bound(), "after the reset in the hold, k = " << k);
+    sr *= f;
+  }
 }
 
 // A trigger that never fires leaves the filter bit for bit as the same adaptation without it: a constant
 // steering torque 5 N m off u* (the level is tau_0 exactly, so |tau - l| = 0) on a stream that moves s
 // (NIS alarms and falls), fixed and scheduled: estimate, d, K, P and s equal over 400 steps. So the trigger
-// changes the filter only by firing. The same stream with a torque ramp must differ (the comparison can fail).
+// changes the filter only by firing. On the same stream with a torque ramp, the trigger must fire and the
+// filter with it must differ from the same adaptation without the trigger on that ramp (the comparison
+// can fail, and it isolates the trigger: both see the same torque).
 BOOST_AUTO_TEST_CASE(input_trigger_that_never_fires_is_the_trigger_absent_bit_for_bit) {
   const std::vector<AugmentedDesign> ds{imu_aug_design(50.0), imu_aug_design(80.0), imu_aug_design(100.0)};
   for (const bool scheduled : {false, true}) {
@@ -889,8 +920,8 @@ BOOST_AUTO_TEST_CASE(input_trigger_that_never_fires_is_the_trigger_absent_bit_fo
     std::vector<AugmentedDesign> trig = plain;
     for (AugmentedDesign& d : plain) d.augmentation.adaptation = {1e-3, 0.1, 0.1};
     for (AugmentedDesign& d : trig) d.augmentation.adaptation = {1e-3, 0.1, 0.1, 0.3, 1.0};
-    AugmentedTimeVaryingObserver a(plain), b(trig), c(trig);
-    for (AugmentedTimeVaryingObserver* x : {&a, &b, &c}) x->reset(ds[1].base.X_star);
+    AugmentedTimeVaryingObserver a(plain), b(trig), c(trig), p(plain);  // c, p: the ramp with and without
+    for (AugmentedTimeVaryingObserver* x : {&a, &b, &c, &p}) x->reset(ds[1].base.X_star);
     Eigen::VectorXd dy = Eigen::VectorXd::Zero(ds[1].base.y_star.size());
     bool same = true, fired = false, ramp_fired = false, ramp_differs = false;
     double s_min = 1.0, s_max_late = 0.0;
@@ -901,12 +932,13 @@ BOOST_AUTO_TEST_CASE(input_trigger_that_never_fires_is_the_trigger_absent_bit_fo
       a.update(torque_sample(ds[1], k, dy, 5.0));
       b.update(torque_sample(ds[1], k, dy, 5.0));
       c.update(torque_sample(ds[1], k, dy, 5.0 + 0.05 * k));  // 10 N m/s: 0.05 N m a sample
+      p.update(torque_sample(ds[1], k, dy, 5.0 + 0.05 * k));
       same = same && (a.estimate().array() == b.estimate().array()).all() &&
              (a.disturbances().array() == b.disturbances().array()).all() && (a.gain().array() == b.gain().array()).all() &&
              (a.full_covariance().array() == b.full_covariance().array()).all() && a.noise_scale() == b.noise_scale();
       fired = fired || b.input_triggered();
       ramp_fired = ramp_fired || c.input_triggered();
-      ramp_differs = ramp_differs || (a.full_covariance().array() != c.full_covariance().array()).any();
+      ramp_differs = ramp_differs || (p.full_covariance().array() != c.full_covariance().array()).any();
       s_min = std::min(s_min, a.noise_scale());
       if (k > 200) s_max_late = std::max(s_max_late, a.noise_scale());
     }
