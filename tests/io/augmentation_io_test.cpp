@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -46,6 +47,20 @@ void expect_refusal(const std::string& text, const std::string& key) {
     BOOST_TEST_MESSAGE("refusal: " << what);
     BOOST_CHECK_MESSAGE(contains(what, "bad.toml") && contains(what, key), "message lacks file or key: " << what);
     BOOST_CHECK_MESSAGE(!contains(what, "\n"), "message is not one line: " << what);
+  }
+}
+
+/// The gains JSON `bad` (serialized) must be refused as "bad.json: <key>: ..." on one line; with
+/// `found` non-empty, the message must also print the value found ("found <found>").
+void expect_gain_refusal(const nlohmann::json& bad, const std::string& key, const std::string& found = "") {
+  try {
+    (void)io::parse_augmented_gain_json(bad.dump(2), "bad.json");
+    BOOST_ERROR("a bad " << key << " must be refused");
+  } catch (const InputError& e) {
+    BOOST_TEST_MESSAGE("refusal: " << e.what());
+    BOOST_TEST(contains(e.what(), "bad.json: " + key + ": "), e.what());
+    BOOST_TEST(!contains(e.what(), "\n"));
+    if (!found.empty()) BOOST_TEST(contains(e.what(), "found " + found), e.what());
   }
 }
 
@@ -317,38 +332,28 @@ BOOST_AUTO_TEST_CASE(gains_json_carries_the_adaptation) {
   // running the fixed Qd), 1 without; both read, any other refused.
   BOOST_TEST(nlohmann::json::parse(text)["version"] == 2);
   BOOST_TEST(nlohmann::json::parse(io::augmented_gain_json(off))["version"] == 1);
-  const auto refuses = [](const nlohmann::json& bad, const std::string& key) {
-    try {
-      (void)io::parse_augmented_gain_json(bad.dump(2), "bad.json");
-      BOOST_ERROR("a bad " << key << " must be refused");
-    } catch (const InputError& e) {
-      BOOST_TEST_MESSAGE("refusal: " << e.what());
-      BOOST_TEST(contains(e.what(), "bad.json: " + key + ": "), e.what());
-      BOOST_TEST(!contains(e.what(), "\n"));
-    }
-  };
   // window 1e300 (finite, beyond the 60 s cap) and 0.004 s (below discrete.dt = 5 ms: N = 0).
   for (const auto& [value, key] : std::vector<std::pair<double, std::string>>{
            {1.0, "floor"}, {0.0, "window"}, {1e300, "window"}, {0.004, "window"}, {-1.0, "fall_time"}}) {
     nlohmann::json bad = nlohmann::json::parse(text);
     bad["augmentation"]["adaptation"][key] = value;
-    refuses(bad, "augmentation.adaptation." + key);
+    expect_gain_refusal(bad, "augmentation.adaptation." + key);
   }
   nlohmann::json bad = nlohmann::json::parse(text);
   bad["version"] = 4;
-  refuses(bad, "version");
+  expect_gain_refusal(bad, "version");
   bad = nlohmann::json::parse(text);
   bad["augmentation"]["adaptation"] = 0.5;  // not an object
-  refuses(bad, "augmentation.adaptation");
+  expect_gain_refusal(bad, "augmentation.adaptation");
   bad = nlohmann::json::parse(text);
   bad["augmentation"]["adaptation"].erase("fall_time");  // a key missing
-  refuses(bad, "augmentation.adaptation.fall_time");
+  expect_gain_refusal(bad, "augmentation.adaptation.fall_time");
   bad = nlohmann::json::parse(text);
   bad["augmentation"]["adaptation"]["rise_time"] = 1.0;  // unknown keys refused, as in the TOML
-  refuses(bad, "augmentation.adaptation.rise_time");
+  expect_gain_refusal(bad, "augmentation.adaptation.rise_time");
   bad = nlohmann::json::parse(text);
   for (auto& ds : bad["augmentation"]["disturbances"]) ds["prior_std"] = 0.0;  // no prior_std: no time-varying gain
-  refuses(bad, "augmentation.adaptation");
+  expect_gain_refusal(bad, "augmentation.adaptation");
   // 1e999 is beyond the double range: refused when the text is parsed, one line naming the file
   // (nlohmann has no infinite or NaN literal, so no non-finite number reaches a key's check).
   std::string huge = text;
@@ -366,7 +371,8 @@ BOOST_AUTO_TEST_CASE(gains_json_carries_the_adaptation) {
 // The input trigger in the gains JSON (docs/observer.md sec. 11.3): format version 3, the two keys
 // under augmentation.adaptation; the runtime from the file steps bit for bit as the one from the
 // design on a stream whose steering torque steps (so the trigger fired, and s fell before it);
-// version 2 with the keys, a key missing or a bad value refused naming it, one line.
+// version 1 or 2 with the keys, version 3 without them, a key missing or a bad value refused naming
+// it (the value printed), one line.
 BOOST_AUTO_TEST_CASE(gains_json_carries_the_input_trigger) {
   const VehicleParams& p = test::gsxr1000();
   const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
@@ -394,25 +400,27 @@ BOOST_AUTO_TEST_CASE(gains_json_carries_the_input_trigger) {
   BOOST_TEST(same);
   BOOST_TEST(fired);
   BOOST_TEST(s_min < 1.0);
-  const auto refuses = [](const nlohmann::json& bad, const std::string& key) {
-    try {
-      (void)io::parse_augmented_gain_json(bad.dump(2), "bad.json");
-      BOOST_ERROR("a bad " << key << " must be refused");
-    } catch (const InputError& e) {
-      BOOST_TEST(contains(e.what(), "bad.json: " + key + ": "), e.what());
-      BOOST_TEST(!contains(e.what(), "\n"));
-    }
-  };
   nlohmann::json bad = nlohmann::json::parse(text);
-  bad["version"] = 2;  // a version-2 file cannot carry the trigger
-  refuses(bad, "version");
-  for (const auto& [value, key] : std::vector<std::pair<double, std::string>>{
-           {0.0, "input_threshold"}, {-0.3, "input_threshold"}, {-1.0, "input_hold"}, {61.0, "input_hold"}}) {
+  for (const int v : {1, 2}) {  // a version-1 or -2 file cannot carry the trigger
+    bad["version"] = v;
+    expect_gain_refusal(bad, "version", std::to_string(v));
+  }
+  // Version 3 goes with the trigger: without its keys (or without the adaptation) it is refused too.
+  bad = nlohmann::json::parse(text);
+  bad["augmentation"]["adaptation"].erase("input_threshold");
+  bad["augmentation"]["adaptation"].erase("input_hold");
+  expect_gain_refusal(bad, "version", "3");
+  bad["augmentation"].erase("adaptation");
+  expect_gain_refusal(bad, "version", "3");
+  // Each refused value is printed (as json's dump gives it: shortest round trip).
+  for (const auto& [value, key, found] : std::vector<std::tuple<double, std::string, std::string>>{
+           {0.0, "input_threshold", "0.0"}, {-0.3, "input_threshold", "-0.3"}, {-1.0, "input_hold", "-1.0"},
+           {61.0, "input_hold", "61.0"}}) {
     bad = nlohmann::json::parse(text);
     bad["augmentation"]["adaptation"][key] = value;
-    refuses(bad, "augmentation.adaptation." + key);
+    expect_gain_refusal(bad, "augmentation.adaptation." + key, found);
   }
   bad = nlohmann::json::parse(text);
   bad["augmentation"]["adaptation"].erase("input_hold");
-  refuses(bad, "augmentation.adaptation.input_hold");
+  expect_gain_refusal(bad, "augmentation.adaptation.input_hold");
 }

@@ -22,7 +22,9 @@ constexpr const char* kFormat = "moto.augmented_gain";
 // so a reader that knows version 1 only refuses it instead of running the fixed Qd without a word.
 // Both are read; a version-1 file with the key (written before version 2) runs its adaptation.
 // Version 3: the adaptation carries the input trigger (input_threshold, input_hold; written only
-// then, docs/observer.md sec. 11.3), so a version-2 reader refuses it; versions 1..3 are read.
+// then, docs/observer.md sec. 11.3), so a version-2 reader refuses it; versions 1..3 are read. The
+// version and the trigger go together: a version-1 or -2 file with input_threshold, and a version-3
+// file without it, are refused (the writer never produces either).
 constexpr int kVersion = 1, kVersionAdaptive = 2, kVersionInputTrigger = 3;
 
 json mat(const Eigen::MatrixXd& M) {
@@ -103,7 +105,8 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
       a.adaptation.input_threshold = r.number(t, "input_threshold", p);
       a.adaptation.input_hold = r.number(t, "input_hold", p);
       if (!(a.adaptation.input_threshold > 0.0 && std::isfinite(a.adaptation.input_threshold)))
-        r.fail(p + "input_threshold", "allowed: a steering-torque threshold > 0 N m");
+        r.fail(p + "input_threshold", "found " + json(a.adaptation.input_threshold).dump() +
+                                          "; allowed: a steering-torque threshold > 0 N m");
       if (!(a.adaptation.input_hold >= 0.0 && a.adaptation.input_hold <= obs::kMaxNisWindow))
         r.fail(p + "input_hold", "found " + json(a.adaptation.input_hold).dump() + "; allowed: a hold in [0, " +
                                      json(obs::kMaxNisWindow).dump() + "] s");
@@ -167,6 +170,9 @@ obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const st
   if (version != kVersionInputTrigger && r.at(j, "augmentation", "").contains("adaptation") &&
       r.at(j, "augmentation", "")["adaptation"].contains("input_threshold"))
     r.fail("version", "found " + json(version).dump() + " with augmentation.adaptation.input_threshold; allowed: 3");
+  if (version == kVersionInputTrigger && !(r.at(j, "augmentation", "").contains("adaptation") &&
+                                           r.at(j, "augmentation", "")["adaptation"].contains("input_threshold")))
+    r.fail("version", "found 3 without augmentation.adaptation.input_threshold; allowed: 1 or 2 (3 only with the input trigger)");
   obs::AugmentedDesign d;
   d.base = parse_gain_json(r.at(j, "base", "").dump(), source_name + " (base)");
   d.augmentation = augmentation_from(r, r.at(j, "augmentation", ""), "augmentation.");

@@ -10,7 +10,9 @@
 //   [adaptation]    (optional; only with prior_std) the adaptive process-noise scale of the
 //                   time-varying gain (obs::NoiseAdaptation, docs/observer.md sec. 11.2):
 //                   floor = s_min in (0, 1), window = T_w [s] > 0, fall_time = T_f [s] > 0 (all required);
-//                   absent: the fixed Qd
+//                   input_threshold = tau_th [N m] > 0, input_hold = T_h [s] in [0, 60] (optional, both or
+//                   neither): the steering-torque trigger (docs/observer.md sec. 11.3); absent: none;
+//                   [adaptation] absent: the fixed Qd
 // Unknown keys, unknown kinds, a kind listed twice, bad values: moto::InputError naming file and key.
 #pragma once
 

@@ -1,8 +1,11 @@
-// Gains JSON of an augmented observer (format "moto.augmented_gain", version 1, or 2 when it carries
-// the adaptation, so that readers of version 1 only refuse it; both read; docs/observer.md
-// sec. 11): the base design's gain object under "base", the augmentation (kinds, units, time
-// constants, process weights, prior_std; "adaptation" {floor, window, fall_time} when on, sec. 11.2,
-// absent in older files: the fixed Qd), the augmented A, B, C, D, Q, the continuous gain G and, when
+// Gains JSON of an augmented observer (format "moto.augmented_gain", version 1; 2 when it carries
+// the adaptation, so that readers of version 1 only refuse it; 3 when the adaptation carries the
+// input trigger, so that readers of version 2 refuse it; all three read; a version-3 file without the
+// trigger and a version-1 or -2 file with it refused; docs/observer.md sec. 11): the base design's
+// gain object under "base", the augmentation (kinds, units, time constants, process weights,
+// prior_std; "adaptation" {floor, window, fall_time} when on, sec. 11.2, absent in older files: the
+// fixed Qd; with input_threshold [N m], input_hold [s] in version 3, sec. 11.3), the augmented A, B,
+// C, D, Q, the continuous gain G and, when
 // designed, the discrete Ad, Bd, L. Doubles in shortest round-trip form: load(write(d))
 // reproduces every matrix bit for bit, so the runtimes built from either are identical.
 #pragma once
