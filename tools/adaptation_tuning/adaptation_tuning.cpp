@@ -216,6 +216,23 @@ void print_table(const std::string& variant, const std::vector<Point>& pts, cons
                   r.claim >= 0 ? (std::to_string(r.claim).substr(0, 5)).c_str() : "-", r.alarms);
 }
 
+/// Variant k (B or C) on the points pts: its sensor file (the bias draw printed), one run per point
+/// (output index 100 k + i) and its table. head_tag follows "variant X" in the draw's line,
+/// table_tag in the table's title.
+std::vector<std::vector<Row>> run_variant(const fs::path& out, std::size_t k, const Variant& v, const std::vector<Point>& pts,
+                                          const std::string& head_tag, const std::string& table_tag) {
+  std::vector<double> bias;
+  const std::string sensors = sensor_file(out, v, bias);
+  std::printf("\nvariant %s%s: seed %llu, biases f_x f_y f_z [m/s^2] w_x w_y w_z [rad/s] =", v.name.c_str(),
+              head_tag.c_str(), static_cast<unsigned long long>(v.seed));
+  for (const double b : bias) std::printf(" %+.5f", b);
+  std::printf("\n");
+  std::vector<std::vector<Row>> rs;
+  for (std::size_t i = 0; i < pts.size(); ++i) rs.push_back(run(out, pts[i], static_cast<int>(100 * k + i), v, sensors));
+  print_table(v.name + table_tag, pts, rs);
+  return rs;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -253,15 +270,8 @@ int main(int argc, char** argv) {
     // no ship decision): variants B and C on the fixed Qd, the NIS rule alone and the grid's middle
     // point, to see whether the straights' gain and the manoeuvres' loss hold on new seeds and biases.
     for (std::size_t k = 1; k < variants.size(); ++k) {
-      const std::string sensors = sensor_file(out, variants[k], bias);
-      std::printf("\nvariant %s (exploratory): seed %llu, biases f_x f_y f_z [m/s^2] w_x w_y w_z [rad/s] =",
-                  variants[k].name.c_str(), static_cast<unsigned long long>(variants[k].seed));
-      for (const double b : bias) std::printf(" %+.5f", b);
-      std::printf("\n");
       const std::vector<Point> pts{grid[0], grid[1], grid[6]};
-      std::vector<std::vector<Row>> rs;
-      for (std::size_t i = 0; i < pts.size(); ++i) rs.push_back(run(out, pts[i], static_cast<int>(100 * k + i), variants[k], sensors));
-      print_table(variants[k].name + " (exploratory)", pts, rs);
+      const std::vector<std::vector<Row>> rs = run_variant(out, k, variants[k], pts, " (exploratory)", " (exploratory)");
       for (std::size_t i = 1; i < pts.size(); ++i) {
         const Verdict v = judge(rs[i], rs[0]);
         std::printf("\n%s, variant %s: R1 %s, R2 %s, R3 %s, R4 %s (sum %.2f against 0.75 x %.2f)\n", label(pts[i]).c_str(),
@@ -286,16 +296,8 @@ int main(int argc, char** argv) {
   // Variants B and C: the fixed Qd and the chosen point; the ship rule.
   bool ship = true;
   for (std::size_t k = 1; k < variants.size(); ++k) {
-    const std::string sensors = sensor_file(out, variants[k], bias);
-    std::printf("\nvariant %s: seed %llu, biases f_x f_y f_z [m/s^2] w_x w_y w_z [rad/s] =", variants[k].name.c_str(),
-                static_cast<unsigned long long>(variants[k].seed));
-    for (const double b : bias) std::printf(" %+.5f", b);
-    std::printf("\n");
     const std::vector<Point> pts{grid[0], grid[static_cast<std::size_t>(chosen)]};
-    std::vector<std::vector<Row>> r2s;
-    for (std::size_t i = 0; i < pts.size(); ++i)
-      r2s.push_back(run(out, pts[i], static_cast<int>(100 * k + i), variants[k], sensors));
-    print_table(variants[k].name + " (ship rule)", pts, r2s);
+    const std::vector<std::vector<Row>> r2s = run_variant(out, k, variants[k], pts, "", " (ship rule)");
     const Verdict v = judge(r2s[1], r2s[0]);
     std::printf("\nship rule, variant %s: R1 %s, R2 %s, R3 %s, R4 %s (sum %.2f against 0.75 x %.2f = %.2f)\n",
                 variants[k].name.c_str(), v.R1 ? "pass" : "FAIL", v.R2 ? "pass" : "FAIL", v.R3 ? "pass" : "FAIL",

@@ -466,6 +466,22 @@ double hand_nis(const AugmentedDesign& d, const Eigen::MatrixXd& Pp, const Eigen
   return nu.dot(S.ldlt().solve(nu));
 }
 
+/// The moving stream of the bit-for-bit tests at sample k: dy's lateral specific force (0.05 m/s^2
+/// amplitude), yaw rate (2e-3 rad/s) and longitudinal specific force (0.02 m/s^2: moves v_x, so a
+/// schedule's bracket moves).
+void moving_stream(Eigen::VectorXd& dy, int k) {
+  dy(1) = 0.05 * std::sin(0.05 * k);  // lateral specific force [m/s^2]
+  dy(5) = 2e-3 * std::cos(0.03 * k);  // yaw rate [rad/s]
+  dy(0) = 0.02 * std::sin(0.07 * k);  // longitudinal specific force [m/s^2]
+}
+
+/// a and b bit for bit: estimate, disturbances, gain, full covariance and the noise scale s.
+bool same_filter(const AugmentedTimeVaryingObserver& a, const AugmentedTimeVaryingObserver& b) {
+  return (a.estimate().array() == b.estimate().array()).all() && (a.disturbances().array() == b.disturbances().array()).all() &&
+         (a.gain().array() == b.gain().array()).all() && (a.full_covariance().array() == b.full_covariance().array()).all() &&
+         a.noise_scale() == b.noise_scale();
+}
+
 constexpr double kZ = kNisFalseAlarmZ;  // the runtime's z (header), checked below against alpha and the tables
 
 }  // namespace
@@ -748,16 +764,12 @@ BOOST_AUTO_TEST_CASE(floor_one_is_the_option_absent_bit_for_bit) {
     Eigen::VectorXd dy = Eigen::VectorXd::Zero(ds[1].base.y_star.size());
     bool same = true, half_differs = false;
     for (int k = 0; k < 400; ++k) {
-      dy(1) = 0.05 * std::sin(0.05 * k);  // lateral specific force [m/s^2]
-      dy(5) = 2e-3 * std::cos(0.03 * k);  // yaw rate [rad/s]
-      dy(0) = 0.02 * std::sin(0.07 * k);  // longitudinal specific force [m/s^2]: moves v_x, so the bracket
+      moving_stream(dy, k);
       const SensorSample smp = sample(ds[1], k, dy);
       o.update(smp);
       u.update(smp);
       h.update(smp);
-      same = same && (o.estimate().array() == u.estimate().array()).all() &&
-             (o.disturbances().array() == u.disturbances().array()).all() && (o.gain().array() == u.gain().array()).all() &&
-             (o.full_covariance().array() == u.full_covariance().array()).all() && u.noise_scale() == 1.0;
+      same = same && same_filter(o, u) && u.noise_scale() == 1.0;  // o's s is 1 (no adaptation)
       half_differs = half_differs || (o.full_covariance().array() != h.full_covariance().array()).any();
     }
     BOOST_TEST(same, (scheduled ? "scheduled" : "fixed"));
@@ -926,16 +938,12 @@ BOOST_AUTO_TEST_CASE(input_trigger_that_never_fires_is_the_trigger_absent_bit_fo
     bool same = true, fired = false, ramp_fired = false, ramp_differs = false;
     double s_min = 1.0, s_max_late = 0.0;
     for (int k = 0; k < 400; ++k) {
-      dy(1) = 0.05 * std::sin(0.05 * k);  // lateral specific force [m/s^2]
-      dy(5) = 2e-3 * std::cos(0.03 * k);  // yaw rate [rad/s]
-      dy(0) = 0.02 * std::sin(0.07 * k);  // longitudinal specific force [m/s^2]
+      moving_stream(dy, k);
       a.update(torque_sample(ds[1], k, dy, 5.0));
       b.update(torque_sample(ds[1], k, dy, 5.0));
       c.update(torque_sample(ds[1], k, dy, 5.0 + 0.05 * k));  // 10 N m/s: 0.05 N m a sample
       p.update(torque_sample(ds[1], k, dy, 5.0 + 0.05 * k));
-      same = same && (a.estimate().array() == b.estimate().array()).all() &&
-             (a.disturbances().array() == b.disturbances().array()).all() && (a.gain().array() == b.gain().array()).all() &&
-             (a.full_covariance().array() == b.full_covariance().array()).all() && a.noise_scale() == b.noise_scale();
+      same = same && same_filter(a, b);
       fired = fired || b.input_triggered();
       ramp_fired = ramp_fired || c.input_triggered();
       ramp_differs = ramp_differs || (p.full_covariance().array() != c.full_covariance().array()).any();
