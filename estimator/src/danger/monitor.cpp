@@ -175,6 +175,10 @@ void warnings(const DangerModel& m, DangerData& dd) {
     dd.since_saturation[k] = in.saturated[k] ? 0.0 : dd.since_saturation[k] + m.dt;
   }
   dd.lock_samples = in.rear_locked ? dd.lock_samples + 1 : 0;
+  dd.spin_samples = in.rear_spinning ? dd.spin_samples + 1 : 0;
+  // The side the machine leaned when the rear let go (its lock's or spin's onset): the side it rolls
+  // in to, whatever tyre saturated last and when (docs/danger.md, "Warnings").
+  if (dd.lock_samples == 1 || dd.spin_samples == 1) dd.rear_side = static_cast<int>(sgn(in.phi));
   const bool leaning = std::abs(in.phi) >= t.lean_min;
   const bool recent_f = dd.since_saturation[0] <= t.memory, recent_r = dd.since_saturation[1] <= t.memory;
   const int dir = static_cast<int>(sgn(in.phi_dot));
@@ -194,10 +198,12 @@ void warnings(const DangerModel& m, DangerData& dd) {
                          in.force_imbalance * dd.saturation_side >= t.front_force_imbalance;
   // A rear wheel spinning under the drive, or locked longer than rear_lock_lowside, cannot regain
   // its lateral grip while the drive or the brake acts (the highside's snap needs that grip): the
-  // machine rolling in towards the impact lean is a lowside (docs/danger.md, "Warnings").
+  // machine rolling in towards the impact lean, to the side it leaned when the rear let go, is a
+  // lowside (docs/danger.md, "Warnings").
   const bool rear_held = in.rear_spinning || dd.lock_samples >= samples_of(t.rear_lock_lowside, m.dt);
+  const bool rear_inward = dir != 0 && dir == dd.rear_side;
   const bool lowside = leaning && ((!rear_slide && uncarried && (in.saturated[0] || (in.diverging && inward && recent_f))) ||
-                                   (in.diverging && inward && long_rear_slide) || (in.rolling && inward && rear_held));
+                                   (in.diverging && inward && long_rear_slide) || (in.rolling && rear_inward && rear_held));
   // The snap of a highside: after the rear slide the roll reverses to the outside; the rear is
   // then at its lateral peak throwing the machine over, so its saturation is not asked.
   const bool highside = rear_slide && in.rolling && outward;
@@ -241,6 +247,8 @@ void DangerData::reset(const DangerModel& m) {
   since_saturation = {1e9, 1e9};
   slide_time = {0.0, 0.0};
   lock_samples = 0;
+  spin_samples = 0;
+  rear_side = 0;
   rear_alone = false;
   saturation_side = 0;
   phi_c = 0.0;

@@ -654,42 +654,53 @@ BOOST_AUTO_TEST_CASE(force_imbalance_of_round_tyres_vanishes_through_the_com) {
 // docs/danger.md, "Warnings": a saturated front at 30 deg lean (the fixed state of
 // warnings_on_constructed_sequences) is a lowside only while the ground's force leaves the lean
 // uncarried by front_force_imbalance to the side leaned (left: the force's lean right of the body's).
+// The same imbalance to the other side (the force leaning further in than the body, -30 deg) keeps
+// the gate shut: the gate is directional, not on |imbalance|. The right lean is the exact mirror
+// (phi, f_y -> -phi, -f_y): the same imbalances negated, the same warning samples.
 BOOST_AUTO_TEST_CASE(front_saturation_is_a_lowside_only_while_the_lean_is_uncarried) {
   const VehicleParams& p = test::gsxr1000();
   DangerThresholds thr;
   thr.front_force_imbalance = 25.0 * units::kDeg;
   const int on = static_cast<int>(std::lround(thr.latency * kRate));
-  State X = straight(20.0);
-  X(ix::phi) = -0.52;
-  X(ix::F_fx) = -2.0 * DangerModel(p, thr, kRate).model.loads.F_fz;  // beyond mu = 1.3 of the data
-  // tilt [deg] of the specific force to the right of the body's vertical: force imbalance -tilt
-  for (double tilt : {0.0, 20.0, 30.0}) {
-    for (bool gate : {true, false}) {
-      DangerThresholds t = thr;
-      if (!gate) t.front_force_imbalance = DangerThresholds{}.front_force_imbalance;  // -90 deg: always
-      const DangerModel m(p, t, kRate);
-      DangerData dd(m);
-      ImuSample imu;
-      imu.f_S << 0.0, -p.g * std::sin(tilt * units::kDeg), p.g * std::cos(tilt * units::kDeg);
-      int k_raise = -1;
-      for (int k = 0; k < 40; ++k) {
-        dd.phi_c = X(ix::phi);
-        danger_step(m, dd, X, imu);
-        BOOST_TEST(dd.ind.saturated[0]);
-        if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+  for (double side : {-1.0, 1.0}) {  // sgn of the lean: left, right
+    State X = straight(20.0);
+    X(ix::phi) = 0.52 * side;
+    X(ix::F_fx) = -2.0 * DangerModel(p, thr, kRate).model.loads.F_fz;  // beyond mu = 1.3 of the data
+    // tilt [deg] of the specific force away from the lean (to the right of the body's vertical in a
+    // left lean): force imbalance tilt * side, i.e. tilt towards the side leaned
+    for (double tilt : {-30.0, 0.0, 20.0, 30.0}) {
+      for (bool gate : {true, false}) {
+        DangerThresholds t = thr;
+        if (!gate) t.front_force_imbalance = DangerThresholds{}.front_force_imbalance;  // -90 deg: always
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        ImuSample imu;
+        imu.f_S << 0.0, side * p.g * std::sin(tilt * units::kDeg), p.g * std::cos(tilt * units::kDeg);
+        int k_raise = -1;
+        for (int k = 0; k < 40; ++k) {
+          dd.phi_c = X(ix::phi);
+          danger_step(m, dd, X, imu);
+          BOOST_TEST(dd.ind.saturated[0]);
+          BOOST_TEST(dd.saturation_side == static_cast<int>(side));
+          if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+        }
+        BOOST_TEST(std::abs(dd.ind.force_imbalance - side * tilt * units::kDeg) < kTol, "side " << side);
+        // uncarried by 30 deg >= 25: the latency; by 0 or 20 deg, or 30 deg to the other side: never;
+        // without the gate: always
+        const bool want = !gate || tilt >= 25.0;
+        BOOST_TEST(k_raise == (want ? on - 1 : -1), "side " << side << " tilt " << tilt << " gate " << gate);
       }
-      BOOST_TEST(std::abs(dd.ind.force_imbalance + tilt * units::kDeg) < kTol);
-      // uncarried by 30 deg >= 25: the latency; by 0 or 20 deg: never; without the gate: always
-      const bool want = !gate || tilt >= 25.0;
-      BOOST_TEST(k_raise == (want ? on - 1 : -1), "tilt " << tilt << " gate " << gate);
     }
   }
 }
 
 // docs/danger.md, "Warnings": a rear wheel locked (kappa_r = -1: the wheel stopped) at 34 deg lean
 // while the machine rolls in at 1 rad/s (impact lean in 0.45 s): a lowside once the lock has lasted
-// rear_lock_lowside (50 samples at 200 Hz), after the latency; a lock released at 0.2 s (a rear-lock
-// highside's) never is, nor is a held lock without the rule (kappa_lock 2: the monitor before).
+// rear_lock_lowside (50 samples at 200 Hz) in a row, after the latency; a lock released at 0.2 s (a
+// rear-lock highside's) never is, nor is a held lock without the rule (kappa_lock 2: the monitor
+// before). A lock released for one sample at 0.2 s and held again counts afresh from its new onset
+// (50 more samples): the rule asks for one unbroken lock, not 50 locked samples in all. The right
+// lean (phi, f_y, w_x -> -phi, -f_y, -w_x) warns at the same samples.
 BOOST_AUTO_TEST_CASE(a_held_rear_lock_rolling_in_is_a_lowside_a_released_one_is_not) {
   const VehicleParams& p = test::gsxr1000();
   DangerThresholds thr;
@@ -698,38 +709,89 @@ BOOST_AUTO_TEST_CASE(a_held_rear_lock_rolling_in_is_a_lowside_a_released_one_is_
   thr.rear_slide_lowside = 10.0;  // the slide-and-divergence path out of the way
   const int on = static_cast<int>(std::lround(thr.latency * kRate));
   const int n_lock = static_cast<int>(std::lround(thr.rear_lock_lowside * kRate));
-  ImuSample imu;
-  imu.f_S << 0.0, p.g * std::sin(-0.6), p.g * std::cos(-0.6);  // load factor 1
-  imu.w_S.x() = -1.0;  // rolling further left, in
-  const State rolling = straight(20.0);
-  for (int release : {1000, 40}) {
-    for (bool rule : {true, false}) {
-      DangerThresholds t = thr;
-      if (!rule) t.kappa_lock = DangerThresholds{}.kappa_lock;
-      const DangerModel m(p, t, kRate);
-      DangerData dd(m);
-      int k_raise = -1;
-      for (int k = 0; k < 100; ++k) {
-        State X = rolling;
-        X(ix::phi) = -0.6;
-        if (k < release) X(ix::thr_dot) = 0.0;  // locked
-        X = settled_forces(m, X);
-        dd.phi_c = X(ix::phi);
-        danger_step(m, dd, X, imu);
-        BOOST_TEST(dd.ind.rear_locked == (rule && k < release));
-        BOOST_TEST(dd.ind.rolling);
-        BOOST_TEST(!dd.ind.saturated[0]);
-        BOOST_TEST(!dd.warning[kHighside]);
-        if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+  enum Lock { held, released, blip };
+  for (double side : {-1.0, 1.0}) {  // sgn of the lean: left, right
+    ImuSample imu;
+    imu.f_S << 0.0, p.g * std::sin(0.6 * side), p.g * std::cos(0.6 * side);  // load factor 1
+    imu.w_S.x() = side;  // rolling further to the side leaned, in
+    for (Lock lock : {held, released, blip}) {
+      for (bool rule : {true, false}) {
+        DangerThresholds t = thr;
+        if (!rule) t.kappa_lock = DangerThresholds{}.kappa_lock;
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        int k_raise = -1;
+        for (int k = 0; k < 100; ++k) {
+          State X = straight(20.0);
+          X(ix::phi) = 0.6 * side;
+          const bool locked = lock == held || (lock == released && k < 40) || (lock == blip && k != 40);
+          if (locked) X(ix::thr_dot) = 0.0;
+          X = settled_forces(m, X);
+          dd.phi_c = X(ix::phi);
+          danger_step(m, dd, X, imu);
+          BOOST_TEST(dd.ind.rear_locked == (rule && locked));
+          BOOST_TEST(dd.ind.rolling);
+          BOOST_TEST(!dd.ind.saturated[0]);
+          BOOST_TEST(!dd.warning[kHighside]);
+          if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+        }
+        // the lock's 50th sample in a row: 49 (held), 41 + 49 = 90 (after the blip), none (released)
+        const int k_held = lock == held ? n_lock - 1 : lock == blip ? 41 + n_lock - 1 : -1;
+        const bool want = rule && k_held >= 0;
+        BOOST_TEST(k_raise == (want ? k_held + on - 1 : -1), "side " << side << " lock " << lock << " rule " << rule);
       }
-      const bool want = rule && release > n_lock;
-      BOOST_TEST(k_raise == (want ? n_lock - 1 + on - 1 : -1), "release " << release << " rule " << rule);
     }
   }
 }
 
+// docs/danger.md, "Warnings": the lock rule's inward side is the lean's at the lock's onset, not the
+// lean's at the last saturation onset. Samples 0..1: the front and the rear saturate (forces at twice
+// the load) at 17 deg to the right, the machine not rolling (too short for the latency: no warning),
+// the front then released; from sample 2 the rear, still saturated (no new saturation onset), is
+// locked at 34 deg to the left while the machine rolls left, in. The right-lean saturation is stale:
+// the lock rolling in is a lowside at its 50th sample in a row plus the latency. Mirrored, the same.
+BOOST_AUTO_TEST_CASE(a_rear_lock_rolls_in_to_its_own_lean_not_a_stale_saturations) {
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.kappa_lock = 0.7;
+  thr.rear_lock_lowside = 0.25;
+  thr.rear_slide_lowside = 10.0;  // the slide-and-divergence path out of the way
+  const DangerModel m(p, thr, kRate);
+  const int on = static_cast<int>(std::lround(thr.latency * kRate));
+  const int n_lock = static_cast<int>(std::lround(thr.rear_lock_lowside * kRate));
+  for (double side : {-1.0, 1.0}) {  // sgn of the lock's lean
+    DangerData dd(m);
+    int k_raise = -1;
+    for (int k = 0; k < 100; ++k) {
+      const bool stale = k < 2;
+      ImuSample imu;
+      const double phi = stale ? -0.3 * side : 0.6 * side;
+      imu.f_S << 0.0, p.g * std::sin(phi), p.g * std::cos(phi);
+      imu.w_S.x() = stale ? 0.0 : side;
+      State X = straight(20.0);
+      X(ix::phi) = phi;
+      if (!stale) X(ix::thr_dot) = 0.0;  // locked
+      X = settled_forces(m, X);
+      if (stale) X(ix::F_fx) = -2.0 * m.model.loads.F_fz;
+      X(ix::F_rx) = -2.0 * m.model.loads.F_rz;  // the rear saturated throughout
+      dd.phi_c = X(ix::phi);
+      danger_step(m, dd, X, imu);
+      BOOST_TEST(dd.ind.saturated[0] == stale);
+      BOOST_TEST(dd.ind.saturated[1]);
+      BOOST_TEST(dd.ind.rear_locked == !stale);
+      BOOST_TEST(dd.saturation_side == -static_cast<int>(side));  // the stale side, never renewed
+      BOOST_TEST(!dd.warning[kHighside]);
+      BOOST_TEST(!dd.warning[kFall]);
+      if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+    }
+    BOOST_TEST(dd.rear_side == static_cast<int>(side));
+    BOOST_TEST(k_raise == 2 + n_lock - 1 + on - 1, "side " << side);
+  }
+}
+
 // A rear wheel spinning at kappa_r = 0.6 (turning 1.6 times the free-rolling speed) while the
-// machine rolls in: a lowside after the latency; rolling out (towards upright) it is none.
+// machine rolls in: a lowside after the latency; rolling out (towards upright) it is none. The right
+// lean (phi, f_y, w_x -> -phi, -f_y, -w_x) warns at the same samples.
 BOOST_AUTO_TEST_CASE(a_spinning_rear_rolling_in_is_a_lowside) {
   const VehicleParams& p = test::gsxr1000();
   DangerThresholds thr;
@@ -737,23 +799,26 @@ BOOST_AUTO_TEST_CASE(a_spinning_rear_rolling_in_is_a_lowside) {
   thr.rear_slide_lowside = 10.0;
   const DangerModel m(p, thr, kRate);
   const int on = static_cast<int>(std::lround(thr.latency * kRate));
-  for (double w_x : {-1.0, 1.0}) {
-    DangerData dd(m);
-    ImuSample imu;
-    imu.f_S << 0.0, p.g * std::sin(-0.6), p.g * std::cos(-0.6);
-    imu.w_S.x() = w_x;
-    int k_raise = -1;
-    for (int k = 0; k < 40; ++k) {
-      State X = straight(20.0);
-      X(ix::phi) = -0.6;
-      X(ix::thr_dot) *= 1.6;
-      X = settled_forces(m, X);
-      dd.phi_c = X(ix::phi);
-      danger_step(m, dd, X, imu);
-      BOOST_TEST(std::abs(dd.ind.kappa_r - 0.6) < 0.01);  // free rolling has a rolling-resistance slip of order 1e-3
-      BOOST_TEST(dd.ind.rear_spinning);
-      if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+  for (double side : {-1.0, 1.0}) {  // sgn of the lean: left, right
+    for (double w_x : {side, -side}) {  // rolling in, out
+      DangerData dd(m);
+      ImuSample imu;
+      imu.f_S << 0.0, p.g * std::sin(0.6 * side), p.g * std::cos(0.6 * side);
+      imu.w_S.x() = w_x;
+      int k_raise = -1;
+      for (int k = 0; k < 40; ++k) {
+        State X = straight(20.0);
+        X(ix::phi) = 0.6 * side;
+        X(ix::thr_dot) *= 1.6;
+        X = settled_forces(m, X);
+        dd.phi_c = X(ix::phi);
+        danger_step(m, dd, X, imu);
+        BOOST_TEST(std::abs(dd.ind.kappa_r - 0.6) < 0.01);  // free rolling has a rolling-resistance slip of order 1e-3
+        BOOST_TEST(dd.ind.rear_spinning);
+        if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+      }
+      BOOST_TEST(dd.rear_side == static_cast<int>(side));
+      BOOST_TEST(k_raise == (w_x == side ? on - 1 : -1), "side " << side << " w_x " << w_x);
     }
-    BOOST_TEST(k_raise == (w_x < 0.0 ? on - 1 : -1), "w_x " << w_x);
   }
 }
