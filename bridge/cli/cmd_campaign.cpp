@@ -42,8 +42,11 @@ void register_campaign(CLI::App& app) {
     o.threads = a->threads;
     o.progress = a->quiet ? nullptr : &std::cerr;
     const campaign::Setup su = campaign::make_setup(a->file);
-    // Shared by concurrent shards and resumable: only a directory still empty is removed on failure.
-    const OutputDirectory out("--out", a->out, OutputDirectory::Cleanup::empty_only);
+    // Resumable and shared by concurrent shards: a failure once the draws have begun keeps the
+    // manifest and the completed draws (a rerun resumes); before that, only what this process made goes.
+    OutputDirectory out("moto campaign run", "--out", a->out, std::cerr);
+    out.create();
+    o.on_start = [&out] { out.started(); };
     const campaign::RunTotals t = campaign::run_campaign(su, o);
     if (a->json)
       return print_json({{"command", "campaign run"}, {"shard", a->shard}, {"computed", t.computed},
@@ -64,7 +67,10 @@ void register_campaign(CLI::App& app) {
     o.out_dir = a->report_out.empty() ? a->dirs.front() : a->report_out;
     o.allow_missing = a->allow_missing;
     o.figures = !a->no_figures;
-    const OutputDirectory out("--out", o.out_dir);  // the first result directory when no --out: it exists
+    // A derived product: a failure after the merge removes what this process made (the report
+    // directory when --out names a new one; the first result directory is never made here).
+    OutputDirectory out("moto campaign report", "--out", o.out_dir, std::cerr);
+    o.commit_out_dir = [&out] { out.create(); };
     const campaign::ReportSummary s = campaign::write_report(o);
     if (a->json) return print_json({{"command", "campaign report"}, {"draws", s.draws}, {"report", s.report}});
     std::cout << "moto campaign report: " << s.draws << " draws merged; report: " << s.report << "\n";

@@ -43,7 +43,8 @@ void register_danger(CLI::App& app) {
   cmd->callback([a] {
     danger::DangerOptions o = a->opt;
     o.figures = !a->no_figures;
-    const OutputDirectory out("--out", o.out_dir);  // removed again if the benchmark fails
+    OutputDirectory out("moto danger", "--out", o.out_dir, std::cerr);
+    o.commit_out_dir = [&out] { out.create(), out.started(); };  // after the benchmark's validation
     const danger::DangerResult r = danger::run_danger(o, a->quiet ? nullptr : &std::cerr);
     if (a->json) {
       nlohmann::ordered_json j;

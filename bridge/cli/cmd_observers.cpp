@@ -45,7 +45,8 @@ void register_observers(CLI::App& app) {
     suite::SuiteOptions o = *opt;
     o.figures = !(*flags)[1];
     check_suite_inputs(o, kInputs);
-    const OutputDirectory out("--out", o.out_dir);  // removed again if the suite fails
+    OutputDirectory out("moto observers", "--out", o.out_dir, std::cerr);
+    o.commit_out_dir = [&out] { out.create(), out.started(); };  // after the suite's validation
     const suite::SuiteResult r = suite::run_paper_suite(o, (*flags)[0] ? nullptr : &std::cerr);
     if ((*flags)[2]) return print_json(suite_json("observers", o, r));
     std::cout << "moto observers: " << r.scenarios.size() << " scenarios on " << r.plants.size() << " plants in "

@@ -3,7 +3,7 @@
 // with truth, estimates, metrics.json, gnuplot figures and DIR/report.md. Progress on stderr. The
 // input files (sensor sets, weights, augmentations: suite_options.hpp) are checked before anything
 // runs; each run's metrics.json names those its observer was built from. A failed run leaves no
-// --out directory of its own (OutputDirectory).
+// --out directory of its own; a failed run keeps what it wrote, without report.md (OutputDirectory).
 #include <iostream>
 #include <memory>
 
@@ -52,7 +52,8 @@ void register_paper(CLI::App& app) {
     suite::SuiteOptions o = a->opt;
     o.figures = !a->no_figures;
     check_suite_inputs(o, kPaperInputs);
-    const OutputDirectory out("--out", o.out_dir);  // removed again if the suite fails
+    OutputDirectory out("moto paper", "--out", o.out_dir, std::cerr);
+    o.commit_out_dir = [&out] { out.create(), out.started(); };  // after the suite's validation
     const suite::SuiteResult r = suite::run_paper_suite(o, a->quiet ? nullptr : &std::cerr);
     if (a->json) return print_json(suite_json("paper", o, r));
     std::cout << "moto paper: " << r.scenarios.size() << " scenarios on " << r.plants.size() << " plants in "

@@ -68,7 +68,7 @@ void run_scenario(const SimulateArgs& a) {
   const SensorSet set = a.sensors.empty() ? SensorSet{} : io::load_sensor_set(a.sensors);  // refused before any output
   // Removed again if the plant refuses the scenario, so a refused command writes nothing (README,
   // "The CLI"); kept once the run has a record (a failed run's truth log ends with its status line).
-  OutputDirectory out("--out", a.out);
+  OutputDirectory out("moto simulate", "--out", a.out, std::cerr);
   out.create();
   const std::string log = (std::filesystem::path(a.out) / "truth.csv").string();
   runs::RunOptions ro;  // the budget options reach every plant (docs/reliability.md sec. 2)

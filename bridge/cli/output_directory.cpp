@@ -2,6 +2,7 @@
 #include "output_directory.hpp"
 
 #include <exception>
+#include <ostream>
 #include <system_error>
 #include <utility>
 
@@ -11,33 +12,45 @@ namespace moto::cli {
 
 namespace fs = std::filesystem;
 
-OutputDirectory::OutputDirectory(std::string option, const std::string& path, Cleanup cleanup)
-    : option_(std::move(option)), path_(path), cleanup_(cleanup), uncaught_(std::uncaught_exceptions()) {
-  std::error_code ec;
-  for (fs::path d = fs::absolute(path, ec).lexically_normal(); !ec && !d.empty() && d.has_relative_path();
-       d = d.parent_path()) {
-    if (d.filename().empty()) continue;  // "dir/" normalizes to a trailing empty name
-    std::error_code missing;  // set for a path that does not exist: not an error here
-    if (fs::exists(fs::symlink_status(d, missing))) break;
-    missing_.push_back(d);
-  }
-}
+OutputDirectory::OutputDirectory(std::string command, std::string option, std::string path, std::ostream& note)
+    : command_(std::move(command)), option_(std::move(option)), path_(std::move(path)), note_(&note),
+      uncaught_(std::uncaught_exceptions()) {}
 
 OutputDirectory::~OutputDirectory() {
-  if (kept_ || missing_.empty() || std::uncaught_exceptions() <= uncaught_) return;  // success, or nothing created
-  std::error_code ec;  // errors ignored: the exception in flight is what the user sees
-  if (cleanup_ == Cleanup::all) {
-    fs::remove_all(missing_.back(), ec);
+  if (kept_ || std::uncaught_exceptions() <= uncaught_) return;  // success, or a result to keep
+  if (started_) {
+    *note_ << command_ << ": " << option_ << " " << path_ << ": partial results of the failed run kept (no report)\n";
     return;
   }
-  for (const fs::path& d : missing_) fs::remove(d, ec);  // fails on a directory that is not empty
+  remove_made();
 }
 
-void OutputDirectory::create() const {
-  std::error_code ec;
-  fs::create_directories(path_, ec);
-  if (ec || !fs::is_directory(path_))
-    throw InputError(option_, "", path_ + ": cannot create the output directory" + (ec ? " (" + ec.message() + ")" : ""));
+void OutputDirectory::remove_made() noexcept {
+  std::error_code ec;  // errors ignored: the exception in flight is what the user sees
+  for (auto d = made_.rbegin(); d != made_.rend(); ++d) {
+    if (d == made_.rbegin() && leaf_made_) fs::remove_all(*d, ec);  // the --out leaf: this process's, contents and all
+    else fs::remove(*d, ec);  // a parent: only while empty (a sibling's output keeps it)
+  }
+  made_.clear();
+}
+
+void OutputDirectory::create() {
+  // Component by component as given ("a/../b", "./x", "x/" and symbolic links resolved by the
+  // kernel, as the command's own writes will be); create_directory is false for what exists.
+  fs::path prefix;
+  bool last_made = false;
+  for (const fs::path& part : fs::path(path_)) {
+    prefix /= part;
+    if (part.empty()) continue;  // the trailing "" of "dir/": the same directory
+    std::error_code ec;
+    last_made = fs::create_directory(prefix, ec);
+    if (ec) {
+      remove_made();
+      throw InputError(option_, "", path_ + ": cannot create the output directory (" + prefix.string() + ": " + ec.message() + ")");
+    }
+    if (last_made) made_.push_back(prefix);
+  }
+  leaf_made_ = last_made;
 }
 
 }  // namespace moto::cli

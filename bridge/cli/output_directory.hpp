@@ -1,47 +1,60 @@
 // The output directory of a command that writes one, and what a refused or failed command leaves
-// of it: nothing of its own (README, "The CLI"). In the library of the CLI's error contract
+// of it (README, "The CLI", Output directories). In the library of the CLI's error contract
 // (moto::cli_errors) so that its unit test (tests/bridge/cli_output_directory_test.cpp) runs it
 // without the commands.
 #pragma once
 
 #include <filesystem>
+#include <iosfwd>
 #include <string>
 #include <vector>
 
 namespace moto::cli {
 
 /// The output directory of a command (--out of moto paper, observers, danger, campaign run and
-/// report, simulate --scenario): a command refused or failed leaves no directory of its own behind
-/// (README, "The CLI"). Constructed before the command writes anything, it notes which directories
-/// of `path` do not exist yet (a dangling symbolic link counts as existing); if the command then
-/// ends by an exception before keep(), the destructor removes them again:
-///  - Cleanup::all: the outermost of them, with everything the command wrote in it;
-///  - Cleanup::empty_only: those still empty, innermost first (a campaign directory: shared by
-///    concurrent shards and resumable, its completed draws are kept for the rerun).
-/// A directory that existed before is never removed, nor is anything in it. The command validates
-/// its inputs before it writes, so a refusal usually leaves nothing to remove; this covers the
-/// failures after that (a plant run refused, a job failed, a figure not drawn).
+/// report, simulate --scenario). Policy (README, "The CLI"; docs/campaigns.md):
+///  - a refusal (every validation error, raised before create()) leaves nothing: no directory exists yet;
+///  - create() is called where the command commits to writing, after all validation. It makes each
+///    missing component of the path itself (std::filesystem::create_directory, whose `true` is
+///    proof that this process made it) and records only those. A failure between create() and
+///    started() removes exactly them: the --out leaf with its contents if this process made it,
+///    each made parent only while empty. A directory made by anyone else (a sibling run, a user, a
+///    concurrent shard) is never removed, nor is anything in it;
+///  - started(): runs have begun. A failure from here keeps what was written (every file is
+///    written atomically; the command writes its report.md / summary last, so nothing looks
+///    complete) and the destructor says on `note` in one line which directory holds the partial
+///    results: "<command>: <option> <path>: partial results of the failed run kept (no report)";
+///  - keep(): from here a failure leaves the directory silently: what was written is the
+///    command's result (moto simulate --scenario: a failed run's truth log ends with its status).
+/// The assumption left: nothing else writes into a directory this process made.
 class OutputDirectory {
  public:
-  enum class Cleanup { all, empty_only };
-  /// option: the command-line option naming the directory ("--out"), for the messages; path: as given.
-  OutputDirectory(std::string option, const std::string& path, Cleanup cleanup = Cleanup::all);
+  /// command: "moto paper", for the note; option: the option naming the directory ("--out");
+  /// path: as given (not normalised: the components are created as the kernel resolves them);
+  /// note: where the partial-results line goes (std::cerr by the commands).
+  OutputDirectory(std::string command, std::string option, std::string path, std::ostream& note);
   ~OutputDirectory();
   OutputDirectory(const OutputDirectory&) = delete;
   OutputDirectory& operator=(const OutputDirectory&) = delete;
-  /// Creates the directory and its missing parents; InputError(option, "", "<path>: cannot create
-  /// the output directory (<reason>)") when the file system refuses.
-  void create() const;
-  /// From here on a failure leaves the directory: what the command wrote is its result (moto
-  /// simulate --scenario: a failed run's truth log, ending with its `# status:` line).
+  /// Makes the missing components of the path one at a time; InputError(option, "", "<path>:
+  /// cannot create the output directory (<reason>)") when the file system refuses one (what it
+  /// had made is removed first).
+  void create();
+  /// Runs have started: a failure keeps the directory and writes the partial-results line.
+  void started() { started_ = true; }
+  /// A failure keeps the directory without a note (see above).
   void keep() { kept_ = true; }
+  /// The directories this process made, outermost first (for tests).
+  const std::vector<std::filesystem::path>& made() const { return made_; }
 
  private:
-  std::string option_, path_;
-  Cleanup cleanup_;
-  std::vector<std::filesystem::path> missing_;  ///< the directories not there at construction, innermost first
-  int uncaught_;                                 ///< std::uncaught_exceptions() at construction
-  bool kept_ = false;
+  void remove_made() noexcept;
+  std::string command_, option_, path_;
+  std::ostream* note_;
+  std::vector<std::filesystem::path> made_;  ///< made by create(), outermost first
+  bool leaf_made_ = false;                   ///< the last component of the path is made_.back()
+  int uncaught_;                             ///< std::uncaught_exceptions() at construction
+  bool started_ = false, kept_ = false;
 };
 
 }  // namespace moto::cli

@@ -2,7 +2,10 @@
 #include "suite_options.hpp"
 
 #include <filesystem>
+#include <iterator>
 #include <string>
+
+#include <nlohmann/json.hpp>
 
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/input_error.hpp"
@@ -27,7 +30,7 @@ void read_weights(const std::string& f) { io::load_weights(f); }
 void read_augmentation(const std::string& f) { io::load_augmentation(f); }
 
 /// THE table, in SuiteInput order (the settings each file serves: bridge/suite/src/settings.cpp).
-const InputOption kOptions[] = {
+constexpr InputOption kOptions[] = {
     {SuiteInput::paper_sensors, "--sensors-paper", &suite::SuiteOptions::paper_sensors,
      "Sensor-set file of the paper-set settings (paper, corrected, paper+aug)", read_sensors},
     {SuiteInput::imu_sensors, "--sensors-imu", &suite::SuiteOptions::imu_sensors,
@@ -45,7 +48,27 @@ const InputOption kOptions[] = {
      "Design weights file of setting imu+aug's base gains (docs/observer.md sec. 11)", read_weights},
 };
 
+// row() indexes kOptions by the enum's value: one row per SuiteInput, in its order.
+constexpr bool rows_in_enum_order() {
+  for (std::size_t i = 0; i < std::size(kOptions); ++i)
+    if (static_cast<std::size_t>(kOptions[i].id) != i) return false;
+  return true;
+}
+static_assert(std::size(kOptions) == static_cast<std::size_t>(SuiteInput::imu_aug_weights) + 1 && rows_in_enum_order(),
+              "kOptions: one row per SuiteInput, in the enum's order");
+
 const InputOption& row(SuiteInput id) { return kOptions[static_cast<int>(id)]; }
+
+/// metrics.json and --json record the path as given: a path that is not UTF-8 cannot be written
+/// there, so it is refused up front (the JSON writer's own check; shown with U+FFFD for the bytes).
+void require_utf8(const char* option, const std::string& given) {
+  try {
+    (void)nlohmann::json(given).dump();
+  } catch (const nlohmann::json::type_error&) {
+    throw InputError(option, "", nlohmann::json(given).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) +
+                                     ": not valid UTF-8; allowed: a path in UTF-8 (metrics.json records it as given)");
+  }
+}
 
 }  // namespace
 
@@ -53,7 +76,7 @@ void add_suite_input_options(CLI::App& cmd, suite::SuiteOptions& opt, const std:
   for (SuiteInput id : inputs) {
     const InputOption& o = row(id);
     cmd.add_option(o.option, opt.*o.field,
-                   std::string(o.selects) + "; a relative path is found from the working directory upwards")
+                   std::string(o.selects) + "; a relative path is found from the working directory upwards; UTF-8 only")
         ->capture_default_str();
   }
 }
@@ -62,6 +85,7 @@ void check_suite_inputs(const suite::SuiteOptions& opt, const std::vector<SuiteI
   for (SuiteInput id : inputs) {
     const InputOption& o = row(id);
     const std::string& given = opt.*o.field;
+    require_utf8(o.option, given);
     const io::PathLookup l = io::find_upwards_from_cwd(given);
     if (!l.found)
       throw InputError(o.option, "", given + ": not found" +

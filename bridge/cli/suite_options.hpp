@@ -23,6 +23,7 @@ void add_suite_input_options(CLI::App& cmd, suite::SuiteOptions& opt, const std:
 /// Every file of `inputs` in `opt`, found as the suite finds it (a relative path from the working
 /// directory, then each parent) and read by its loader; throws moto::InputError(option, "",
 /// "<file>: <what is wrong>"), one line naming the option, the file and what is wrong (exit 2).
+/// A path that is not UTF-8 is refused too (metrics.json records the path as given).
 void check_suite_inputs(const suite::SuiteOptions& opt, const std::vector<SuiteInput>& inputs);
 
 }  // namespace moto::cli

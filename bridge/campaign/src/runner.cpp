@@ -140,6 +140,7 @@ RunTotals run_campaign(const Setup& su, const RunOptions& opt) {
     else todo.push_back(k);
   }
   if (opt.max_new_draws > 0 && todo.size() > opt.max_new_draws) todo.resize(opt.max_new_draws);
+  if (opt.on_start) opt.on_start();  // the directory is claimed and checked: draws begin
   Progress pr;
   pr.os = opt.progress;
   pr.todo = todo.size();
@@ -165,7 +166,7 @@ RunTotals run_campaign(const Setup& su, const RunOptions& opt) {
   const int n = std::max(1, std::min<int>(opt.threads, static_cast<int>(std::max<std::size_t>(todo.size(), 1))));
   for (int i = 0; i < n; ++i) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
-  if (!error.empty()) throw std::runtime_error("moto campaign run: " + error);
+  if (!error.empty()) throw std::runtime_error(error);  // the command's name: the CLI's prefix
   pr.tick(true);
   tot.computed = todo.size();
   tot.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -224,8 +224,10 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
     res.observers.push_back(d);
   }
   sh.out = fs::path(opt.out_dir);
-  fs::create_directories(sh.out);
-  fs::remove(sh.out / "report.md");  // a failed run must not leave an old, complete-looking report
+  if (opt.commit_out_dir) opt.commit_out_dir();
+  else fs::create_directories(sh.out);
+  for (const char* last : {"report.md", "summary.json"})  // a failed run must not leave an old, complete-looking report
+    fs::remove(sh.out / last);
 
   res.runs.resize(sh.scenarios.size());
   std::vector<std::string> errors(sh.scenarios.size());
@@ -248,7 +250,7 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
   for (int i = 0; i < res.jobs; ++i) pool.emplace_back(worker);
   for (auto& th : pool) th.join();
   for (const auto& e : errors)
-    if (!e.empty()) throw std::runtime_error("moto danger: " + e);
+    if (!e.empty()) throw std::runtime_error(e);  // the command's name: the CLI's prefix
   res.wall_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   write_summary_json((sh.out / "summary.json").string(), res);
   const std::string md = danger_report(res, opt);

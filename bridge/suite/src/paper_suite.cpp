@@ -30,6 +30,9 @@
 #include "moto/io/weights_loader.hpp"
 #include "moto/io/path_resolve.hpp"
 #include "moto/runs/plant.hpp"
+#ifdef MOTO_HAVE_SIMBODY
+#include "moto/runs/realistic_plant.hpp"  // realistic_params_for
+#endif
 #include "moto/runs/truth_log.hpp"
 #include "normal_load_metrics.hpp"
 #include "report_claims.hpp"
@@ -313,6 +316,12 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   // --- everything is loaded and validated before anything runs or is written ---
   const std::vector<runs::PlantKind> plants = suite_plants(opt);
   load_scenarios(sh, find_input(opt.scenario_dir, "scenario directory"));
+#ifdef MOTO_HAVE_SIMBODY
+  // The realistic plant's companion data of every scenario's vehicle (its [realistic] file),
+  // refused here rather than by a job after others have written their runs.
+  if (std::find(plants.begin(), plants.end(), runs::PlantKind::realistic) != plants.end())
+    for (const rider::Scenario& s : sh.scenarios) (void)runs::realistic_params_for(s);
+#endif
   load_sensors(sh);
   sh.paper_aug = io::load_augmentation(read_input(sh, "paper_augmentation", opt.paper_augmentation, "augmentation file"));
   sh.imu_aug = io::load_augmentation(read_input(sh, "imu_augmentation", opt.imu_augmentation, "augmentation file"));
@@ -326,7 +335,8 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
              [&](const std::string& line) { sh.say(line); });
 
   sh.out = fs::path(opt.out_dir);
-  fs::create_directories(sh.out);
+  if (opt.commit_out_dir) opt.commit_out_dir();
+  else fs::create_directories(sh.out);
   fs::remove(sh.out / "report.md");  // a failed run must not leave an old, complete-looking report
 
   // --- jobs: one per scenario and plant, run by a small pool of threads ---

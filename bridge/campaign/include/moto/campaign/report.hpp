@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ struct ReportOptions {
   std::string out_dir;
   bool allow_missing = false;  ///< report a partial campaign instead of refusing
   bool figures = true;         ///< gnuplot figures (PNG and SVG)
+  /// Called once the results are merged and checked, before out_dir is first written (the CLI's
+  /// OutputDirectory::create). Empty: out_dir is made with create_directories.
+  std::function<void()> commit_out_dir;
 };
 struct ReportSummary {
   std::size_t draws = 0;

@@ -6,6 +6,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
 
@@ -47,6 +48,9 @@ struct RunOptions {
   /// Stop after this many newly computed draws (0: no limit); tests of resume use it to
   /// interrupt a run at a known point.
   std::uint64_t max_new_draws = 0;
+  /// Called once the directory is claimed and its result files checked, before the first draw (the
+  /// CLI's OutputDirectory::started: a later failure keeps the completed draws). Empty: nothing.
+  std::function<void()> on_start;
 };
 
 struct RunTotals {

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -24,6 +25,9 @@ struct DangerOptions {
   std::string scenario_dir = "scenarios/danger";   ///< every *.toml with a [danger] table, sorted by name
   std::vector<std::string> only;                   ///< scenario names to run (empty: all)
   std::string out_dir = "danger_out";
+  /// Called once everything is loaded and validated, just before out_dir is first written (the
+  /// CLI's OutputDirectory). Empty: the benchmark makes out_dir itself (create_directories).
+  std::function<void()> commit_out_dir;
   std::string imu_sensors = "data/sensors/imu.toml";
   std::string weights = "data/weights/default.toml";          ///< Luenberger weights (imu, fixed, extended)
   /// Q, R of the Kalman filters (ekf, ukf): kalman.toml with the tyre-force intensities set on the tuning split

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <cstdint>
+#include <functional>
 #include <iosfwd>
 #include <string>
 #include <vector>
@@ -48,6 +49,10 @@ struct SuiteOptions {
   std::vector<std::string> only;                 ///< scenario names to run (empty: all)
   std::vector<std::string> plants;               ///< plant names (runs::parse_plant_kind; empty: runs::default_plant_kinds())
   std::string out_dir = "paper_out";
+  /// Called once everything is loaded and validated, just before out_dir is first written (the
+  /// CLI's OutputDirectory: makes the directory and marks the runs started). Empty: the suite
+  /// makes out_dir itself (std::filesystem::create_directories).
+  std::function<void()> commit_out_dir;
   std::string paper_sensors = "data/sensors/paper.toml";
   std::string imu_sensors = "data/sensors/imu.toml";
   std::string weights = "data/weights/default.toml";         ///< Luenberger design weights (gains)
@@ -130,8 +135,9 @@ struct SuiteResult {
 
 /// Runs the suite and writes out_dir/report.md last (atomically; a stale report is removed first,
 /// so a failed run never leaves a complete-looking report). Progress lines go to `progress` when
-/// non-null. Throws moto::InputError for bad scenario/sensor/weights files (before any run) and
-/// std::runtime_error if a job fails (the message names the scenario and plant).
+/// non-null. Throws moto::InputError for bad scenario/sensor/weights files and for a vehicle the
+/// realistic plant refuses (before any run or directory) and std::runtime_error if a job fails
+/// (the message names the scenario and plant; what the other jobs wrote stays, report.md absent).
 SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress);
 
 }  // namespace moto::suite
