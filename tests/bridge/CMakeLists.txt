@@ -373,10 +373,10 @@ set(out_cases
     "campaign_run_bad_file|campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml|--out|@OUT@|moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml: "
     "campaign_report_no_results|campaign|report|${out}/no_such_results|--out|@OUT@|moto campaign: ${out}/no_such_results/campaign.json: missing")
 if(MOTO_WITH_SIMBODY)
-  list(APPEND out_cases "danger_bad_observer|danger|--observers|bogus|--out|@OUT@|moto danger: --observers: bogus: "
-       # A refusal after the suite made its directory: the realistic plant refuses the job's
-       # vehicle (its [realistic] companion file does not exist), so the directory must go again.
-       "paper_job_refused|paper|--scenarios|${out}/job_refused_scenarios|--plant|realistic|--no-figures|--quiet|--out|@OUT@|moto paper: straight_50kph on realistic: ${out}/no_companion_paper.toml: realistic.file: ")
+  list(APPEND out_cases "danger_bad_observer|danger|--only|fall_capsize_10kph|--observers|bogus|--out|@OUT@|moto danger: --observers: bogus: "
+       # The realistic plant refuses the scenario's vehicle (its [realistic] companion file does not
+       # exist): refused with the other inputs, before any job or directory.
+       "paper_job_refused|paper|--scenarios|${out}/job_refused_scenarios|--plant|realistic|--no-figures|--quiet|--out|@OUT@|moto paper: ${out}/no_companion_paper.toml: realistic.file: ")
 endif()
 set(inputs_paper_bad_augmentation -DSRC1=${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml "-DREGEX1=gyro_bias_x"
     "-DREPL1=gyro_bias_q" -DIN1=${bad_aug})
@@ -404,6 +404,32 @@ foreach(case IN LISTS out_cases)
       COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args_${kind}}" -DEXPECT_RC=2 "-DPREFIX=${prefix}" ${check}
               ${inputs_${name}} ${cli_timeout} -P ${cli_run})
   endforeach()
+endforeach()
+# A failure after the runs began (README "The CLI", Output directories): the user's --out holds a
+# regular file where a run wants its directory, so that run fails after the directory was made and
+# others may have written; what was written stays, no report.md / summary.json, and one stderr line
+# names the directory holding the partial results (a helper that did nothing prints no such line).
+set(partial_cases
+    "paper|paper|--only|straight_50kph|--plant|jourdain|--no-figures|--quiet|straight_50kph|moto paper: straight_50kph on jourdain: "
+    "observers|observers|--only|straight_50kph|--plant|jourdain|--no-figures|--quiet|straight_50kph|moto observers: straight_50kph on jourdain: ")
+if(MOTO_WITH_SIMBODY)
+  list(APPEND partial_cases "danger|danger|--only|fall_capsize_10kph|--no-figures|--quiet|fall_capsize_10kph|moto danger: fall_capsize_10kph: ")
+endif()
+foreach(case IN LISTS partial_cases)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 command)
+  list(GET parts -1 prefix)
+  list(GET parts -2 blocker)
+  list(SUBLIST parts 1 -1 rest)
+  list(REMOVE_AT rest -1 -2)
+  string(REPLACE ";" "|" args "${rest}")
+  set(dir ${out}/${name}_partial)
+  add_test(NAME cli_${name}_keeps_partial WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args}|--out|${dir}" -DEXPECT_RC=2 "-DPREFIX=${prefix}"
+            -DUSER_DIR=${dir} -DBLOCKER=${blocker}
+            "-DPARTIAL_NOTE=moto ${command}: --out ${dir}: partial results of the failed run kept (no report)"
+            ${cli_timeout} -P ${cli_run})
 endforeach()
 if(MOTO_WITH_SIMBODY)
   # The augmented settings' Musts on the realistic plant (one 15 s scenario).

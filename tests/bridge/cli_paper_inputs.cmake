@@ -6,18 +6,27 @@
 #     opt-in [adaptation], docs/observer.md sec. 11.2): imu+aug's metrics.json names AUG with a
 #     16-hex-digit hash differing from the default's, carries the adaptation record only that file
 #     gives, and its F_fx static error differs from the default's (a different observer ran);
-#     the imu setting (no augmentation) names no augmentation file, and --json names AUG too.
+#     the imu setting (no augmentation) names no augmentation file, and --json names AUG too;
+#  3. --imu-augmentation a byte copy of the default file under another name: the copy's path
+#     with the default's hash (a hash of the content, not of the path).
+# And in run 1, each setting's inputs are exactly the files its observer is built from (the
+# settings table's inputs column, bridge/suite/src/settings.cpp).
 # Usage: cmake -DMOTO=<moto> -DOUT=<scratch dir> -DAUG=<augmentation file> [-DTIMEOUT=s] -P cli_paper_inputs.cmake
 if(NOT DEFINED TIMEOUT)
   set(TIMEOUT 120)
 endif()
 set(run paper --only straight_50kph --plant jourdain --no-figures --quiet --json)
 set(m straight_50kph/jourdain)
-foreach(case default given)
+set(copy_path "${OUT}/copy_of_imu_aug.toml")
+file(MAKE_DIRECTORY "${OUT}")
+file(COPY_FILE "${CMAKE_CURRENT_LIST_DIR}/../../data/augmentation/imu_aug.toml" "${copy_path}")
+foreach(case default given copy)
   file(REMOVE_RECURSE "${OUT}/${case}")
   set(extra "")
   if(case STREQUAL "given")
     set(extra --imu-augmentation "${AUG}")
+  elseif(case STREQUAL "copy")
+    set(extra --imu-augmentation "${copy_path}")
   endif()
   execute_process(COMMAND "${MOTO}" ${run} ${extra} --out "${OUT}/${case}" RESULT_VARIABLE rc OUTPUT_VARIABLE json_${case}
                   ERROR_VARIABLE err TIMEOUT ${TIMEOUT})
@@ -49,6 +58,33 @@ endif()
 if(ffx_given STREQUAL ffx_default)
   message(FATAL_ERROR "--imu-augmentation ${AUG}: the F_fx static error ${ffx_given} N equals the default's: the file did not reach the observer")
 endif()
+if(NOT file_copy STREQUAL "${copy_path}" OR NOT hash_copy STREQUAL hash_default)
+  message(FATAL_ERROR "a copy of the default file: imu+aug names '${file_copy}' with hash ${hash_copy}; expected ${copy_path} with the default's ${hash_default}")
+endif()
+# Each setting's inputs (run 1): the keys, sorted.
+set(expect_paper "paper_sensors;weights")
+set(expect_corrected "paper_sensors;weights")
+set(expect_paper+aug "paper_augmentation;paper_sensors;weights")
+set(expect_imu "imu_sensors;weights")
+set(expect_imu+aug "imu_aug_weights;imu_augmentation;imu_sensors")
+set(expect_ekf "imu_sensors;kalman_weights")
+set(expect_ukf "imu_sensors;kalman_weights")
+set(expect_ekf+aug "imu_sensors;kalman_bias_augmentation;kalman_weights")
+set(expect_ukf+aug "imu_sensors;kalman_bias_augmentation;kalman_weights")
+foreach(setting paper corrected paper+aug imu imu+aug ekf ukf ekf+aug ukf+aug)
+  file(READ "${OUT}/default/${m}/${setting}/metrics.json" j)
+  string(JSON n LENGTH "${j}" inputs)
+  set(keys "")
+  math(EXPR last "${n} - 1")
+  foreach(i RANGE ${last})
+    string(JSON k MEMBER "${j}" inputs ${i})
+    list(APPEND keys "${k}")
+  endforeach()
+  list(SORT keys)
+  if(NOT keys STREQUAL "${expect_${setting}}")
+    message(FATAL_ERROR "${setting}: inputs '${keys}', expected '${expect_${setting}}'")
+  endif()
+endforeach()
 string(JSON json_file GET "${json_given}" inputs imu_augmentation file)
 if(NOT json_file STREQUAL "${AUG}")
   message(FATAL_ERROR "--json: inputs.imu_augmentation.file '${json_file}', expected ${AUG}")
