@@ -367,6 +367,8 @@ set(no_file ${out}/no_such_input.toml)
 set(out_cases
     "paper_missing_augmentation|paper|--imu-augmentation|${no_file}|--out|@OUT@|moto paper: --imu-augmentation: ${no_file}: not found"
     "paper_bad_augmentation|paper|--imu-augmentation|@IN1@|--out|@OUT@|moto paper: --imu-augmentation: ${bad_aug}: disturbance"
+    # metrics.json records the path as given: one that is not UTF-8 is refused up front
+    "paper_non_utf8_path|paper|--imu-augmentation|@IN1@|--out|@OUT@|moto paper: --imu-augmentation: \"${out}/aug_"
     "paper_bad_plant|paper|--plant|bogus|--out|@OUT@|moto paper: --plant bogus: "
     "observers_missing_weights|observers|--kalman-weights|${no_file}|--out|@OUT@|moto observers: --kalman-weights: ${no_file}: not found"
     "simulate_missing_sensors|simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--sensors|${no_file}|--out|@OUT@|moto simulate: ${no_file}: "
@@ -380,6 +382,8 @@ if(MOTO_WITH_SIMBODY)
 endif()
 set(inputs_paper_bad_augmentation -DSRC1=${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml "-DREGEX1=gyro_bias_x"
     "-DREPL1=gyro_bias_q" -DIN1=${bad_aug})
+set(inputs_paper_non_utf8_path -DSRC1=${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml "-DREGEX1=gyro_bias_x" "-DREPL1=gyro_bias_x"
+    -DIN1=${out}/aug_@E9@.toml)
 set(inputs_paper_job_refused -DSRC1=${veh} "-DREGEX1=file = \"gsxr1000_realistic.toml\"" "-DREPL1=file = \"no_such_realistic.toml\""
     -DIN1=${out}/no_companion_paper.toml -DSRC2=${PROJECT_SOURCE_DIR}/scenarios/paper/straight_50kph.toml
     "-DREGEX2=vehicle = \"[^\"]*\"" "-DREPL2=vehicle = \"@IN1@\"" -DIN2=${out}/job_refused_scenarios/straight_50kph.toml)

@@ -6,6 +6,7 @@
 #   SRC1, REGEX1, REPL1, IN1 (and ...2): an input written as SRC with REGEX replaced by REPL
 #                (REPL2 may name @IN1@, e.g. a scenario naming an edited vehicle); REPL_FILE1
 #                instead of REPL1: the replacement is that file's text
+#                @E9@ in ARGS and IN1, IN2 stands for the byte 0xE9 (a path that is not UTF-8)
 #   ABSENT       (rc 2) a path the refused command must not leave behind (removed before the run)
 #   USER_DIR     (rc 2) a directory made before the run holding one file, user_file.txt: the refused
 #                command must leave it as it was (that one file, its text unchanged)
@@ -18,6 +19,12 @@
 #   SAME_AS      arguments of a second command whose stdout must equal this one's from line
 #                SKIP_LINES + 1 on, COMPARE_LINES lines of it (default: to the end)
 cmake_minimum_required(VERSION 3.19)  # new policies: "@IN1@" is text, not a variable; string(JSON)
+string(ASCII 233 byte_e9)  # Latin-1 e-acute: not UTF-8 on its own
+foreach(i 1 2)
+  if(DEFINED IN${i})
+    string(REPLACE "@E9@" "${byte_e9}" IN${i} "${IN${i}}")
+  endif()
+endforeach()
 foreach(i 1 2)
   if(DEFINED SRC${i})
     file(READ "${SRC${i}}" text)
@@ -33,6 +40,7 @@ function(moto_args out_var list_text)
   string(REPLACE "|" ";" a "${list_text}")
   string(REPLACE "@IN1@" "${IN1}" a "${a}")
   string(REPLACE "@IN2@" "${IN2}" a "${a}")
+  string(REPLACE "@E9@" "${byte_e9}" a "${a}")
   set(${out_var} "${a}" PARENT_SCOPE)
 endfunction()
 moto_args(args "${ARGS}")

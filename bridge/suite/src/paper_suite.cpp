@@ -243,8 +243,8 @@ void load_scenarios(Shared& sh, const std::string& dir) {
 
 /// The two sensor sets and their merge; their rates must be every scenario's sample grid.
 void load_sensors(Shared& sh) {
-  sh.paper_set = io::load_sensor_set(read_input(sh, "paper_sensors", sh.opt->paper_sensors, "paper sensor set"));
-  sh.imu_set = io::load_sensor_set(read_input(sh, "imu_sensors", sh.opt->imu_sensors, "IMU sensor set"));
+  sh.paper_set = io::load_sensor_set(read_input(sh, input_key(in_paper_sensors), sh.opt->paper_sensors, "paper sensor set"));
+  sh.imu_set = io::load_sensor_set(read_input(sh, input_key(in_imu_sensors), sh.opt->imu_sensors, "IMU sensor set"));
   sh.merged = bridge::merged_sensor_set(sh.paper_set, sh.imu_set);
   for (const auto& s : sh.scenarios)
     for (const SensorSet* set : {&sh.paper_set, &sh.imu_set})
@@ -323,14 +323,14 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
     for (const rider::Scenario& s : sh.scenarios) (void)runs::realistic_params_for(s);
 #endif
   load_sensors(sh);
-  sh.paper_aug = io::load_augmentation(read_input(sh, "paper_augmentation", opt.paper_augmentation, "augmentation file"));
-  sh.imu_aug = io::load_augmentation(read_input(sh, "imu_augmentation", opt.imu_augmentation, "augmentation file"));
-  const obs::DesignWeights w = io::load_weights(read_input(sh, "weights", opt.weights, "weights file"));
-  const obs::DesignWeights kalman_w = io::load_weights(read_input(sh, "kalman_weights", opt.kalman_weights, "Kalman weights file"));
+  sh.paper_aug = io::load_augmentation(read_input(sh, input_key(in_paper_augmentation), opt.paper_augmentation, "augmentation file"));
+  sh.imu_aug = io::load_augmentation(read_input(sh, input_key(in_imu_augmentation), opt.imu_augmentation, "augmentation file"));
+  const obs::DesignWeights w = io::load_weights(read_input(sh, input_key(in_weights), opt.weights, "weights file"));
+  const obs::DesignWeights kalman_w = io::load_weights(read_input(sh, input_key(in_kalman_weights), opt.kalman_weights, "Kalman weights file"));
   // Recorded only: design_all reads these two itself (imu+aug's weights only when that setting runs).
   if (std::find(opt.settings.begin(), opt.settings.end(), Setting::imu_aug) != opt.settings.end())
-    read_input(sh, "imu_aug_weights", opt.imu_aug_weights, "imu+aug design weights");
-  read_input(sh, "kalman_bias_augmentation", kalman_bias_augmentation_file, "Kalman bias augmentation");
+    read_input(sh, input_key(in_imu_aug_weights), opt.imu_aug_weights, "imu+aug design weights");
+  read_input(sh, input_key(in_kalman_bias_augmentation), kalman_bias_augmentation_file, "Kalman bias augmentation");
   design_all(sh.scenarios, opt, sh.paper_set, sh.imu_set, sh.paper_aug, sh.imu_aug, w, kalman_w, sh.designs,
              [&](const std::string& line) { sh.say(line); });
 

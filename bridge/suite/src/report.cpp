@@ -16,6 +16,7 @@
 #include "moto/estimator/units.hpp"
 #include "report_claims.hpp"
 #include "report_tables.hpp"
+#include "settings.hpp"  // input_key
 #include "suite_internal.hpp"
 
 namespace moto::suite {
@@ -177,12 +178,13 @@ std::string report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
         "bias (" << res.imu_noise_summary << "), corrected profile, gain schedule. `ekf`, `ukf`: the extended and square-root unscented Kalman "
         "filters on the Jourdain model (corrected profile) with the same IMU stream, Q and R from the Kalman weights file "
         "(--kalman-weights; docs/observer.md sec. 10.7); they estimate no bias, so IMU biases show as static errors. "
-        "`paper+aug`: the corrected observer with the disturbance states of `" << input_file(res, "paper_augmentation")
-     << "` (by default a total resistance state); `imu+aug`: the imu observer with those of `" << input_file(res, "imu_augmentation")
+        "`paper+aug`: the corrected observer with the disturbance states of `" << input_file(res, input_key(in_paper_augmentation))
+     << "` (by default a total resistance state); `imu+aug`: the imu observer with those of `" << input_file(res, input_key(in_imu_augmentation))
      << "` (by default front and rear resistances, the w_x, w_z, f_y biases and the longitudinal specific-force offset, "
-        "f_x bias plus g times a static pitch), designed with `" << input_file(res, "imu_aug_weights")
+        "f_x bias plus g times a static pitch), designed with `" << input_file(res, input_key(in_imu_aug_weights))
      << "` (docs/observer.md sec. 11). `ekf+aug`, `ukf+aug`: the filters with three "
-        "IMU-bias states, f_x, f_z and w_y (data/augmentation/kalman_imu_bias.toml; docs/observer.md sec. 10.8).\n"
+        "IMU-bias states, f_x, f_z and w_y (" << input_file(res, input_key(in_kalman_bias_augmentation))
+     << "; docs/observer.md sec. 10.8).\n"
      << "- **Initial estimate** (paper sec. 5): no slip, v_x = V = theta_f_dot R_f = theta_r_dot R_r at the "
         "scenario's speed, all other states zero (tyre forces included). The plant starts at its own "
         "straight-running steady state.\n"

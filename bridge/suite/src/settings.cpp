@@ -86,9 +86,10 @@ std::unique_ptr<obs::Observer> make_ukf(const ObserverInputs& in, std::string& d
   d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kalman_text(in.designs);
   return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
 }
-const char* kKalmanAugText =
-    ", plus the IMU biases as random-walk states (data/augmentation/kalman_imu_bias.toml: q = B^2 / T_B from the "
-    "parts' bias instability, prior sigma the zero-offset bound; docs/observer.md sec. 10.8)";
+const std::string kKalmanAugText = std::string(", plus the IMU biases as random-walk states (") +
+                                   kalman_bias_augmentation_file +
+                                   ": q = B^2 / T_B from the parts' bias instability, prior sigma the zero-offset bound; "
+                                   "docs/observer.md sec. 10.8)";
 std::unique_ptr<obs::Observer> make_ekf_aug(const ObserverInputs& in, std::string& d) {
   d = std::string("extended Kalman filter") + kKalmanText + kKalmanAugText;
   const Eigen::VectorXd x0 = (Eigen::VectorXd(in.designs.P0_aug.rows()) << in.X0, Eigen::VectorXd::Zero(in.designs.P0_aug.rows() - ix::n)).finished();
