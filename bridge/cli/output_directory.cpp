@@ -46,7 +46,10 @@ void OutputDirectory::create() {
     last_made = fs::create_directory(prefix, ec);
     if (ec) {
       remove_made();
-      throw InputError(option_, "", path_ + ": cannot create the output directory (" + prefix.string() + ": " + ec.message() + ")");
+      std::error_code st;  // a regular file in the way: say so (mkdir's own reason is "File exists")
+      const bool file = fs::exists(prefix, st) && !fs::is_directory(prefix, st);
+      throw InputError(option_, "", path_ + ": cannot create the output directory (" + prefix.string() + ": " +
+                                        (file ? std::string("not a directory") : ec.message()) + ")");
     }
     if (last_made) made_.push_back(prefix);
   }

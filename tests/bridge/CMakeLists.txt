@@ -347,11 +347,11 @@ add_test(NAME cli_usage_error_observability_horizon
           "-DPREFIX=moto observability: " -DCONTAINS=--horizon -DFORBID=analyze_observability
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 # A path the file system refuses (an output directory under a regular file): the path and the
-# system's reason, without the library's "filesystem error:" wording.
+# system's reason, without the library's "filesystem error:" wording (OutputDirectory::create).
 add_test(NAME cli_usage_error_campaign_out_under_a_file
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
           "-DARGS=campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_campaign.toml|--out|${veh}/x"
-          "-DPREFIX=moto campaign: ${veh}/x" -DFORBID=filesystem -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+          "-DPREFIX=moto campaign: --out: ${veh}/x: cannot create the output directory (${veh}: not a directory)" -DFORBID=filesystem -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 # moto paper's input files (bridge/cli/suite_options.cpp): a non-default --imu-augmentation reaches
 # imu+aug and metrics.json / --json record which file each setting used.
 add_test(NAME cli_paper_inputs WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}  # the other inputs: the suite's defaults
