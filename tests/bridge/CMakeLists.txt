@@ -347,11 +347,11 @@ add_test(NAME cli_usage_error_observability_horizon
           "-DPREFIX=moto observability: " -DCONTAINS=--horizon -DFORBID=analyze_observability
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 # A path the file system refuses (an output directory under a regular file): the path and the
-# system's reason, without the library's "filesystem error:" wording.
+# system's reason, without the library's "filesystem error:" wording (OutputDirectory::create).
 add_test(NAME cli_usage_error_campaign_out_under_a_file
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
           "-DARGS=campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_campaign.toml|--out|${veh}/x"
-          "-DPREFIX=moto campaign: ${veh}/x" -DFORBID=filesystem -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+          "-DPREFIX=moto campaign: --out: ${veh}/x: cannot create the output directory (${veh}: not a directory)" -DFORBID=filesystem -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 # moto paper's input files (bridge/cli/suite_options.cpp): a non-default --imu-augmentation reaches
 # imu+aug and metrics.json / --json record which file each setting used.
 add_test(NAME cli_paper_inputs WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}  # the other inputs: the suite's defaults
@@ -367,19 +367,23 @@ set(no_file ${out}/no_such_input.toml)
 set(out_cases
     "paper_missing_augmentation|paper|--imu-augmentation|${no_file}|--out|@OUT@|moto paper: --imu-augmentation: ${no_file}: not found"
     "paper_bad_augmentation|paper|--imu-augmentation|@IN1@|--out|@OUT@|moto paper: --imu-augmentation: ${bad_aug}: disturbance"
+    # metrics.json records the path as given: one that is not UTF-8 is refused up front
+    "paper_non_utf8_path|paper|--imu-augmentation|@IN1@|--out|@OUT@|moto paper: --imu-augmentation: \"${out}/aug_"
     "paper_bad_plant|paper|--plant|bogus|--out|@OUT@|moto paper: --plant bogus: "
     "observers_missing_weights|observers|--kalman-weights|${no_file}|--out|@OUT@|moto observers: --kalman-weights: ${no_file}: not found"
     "simulate_missing_sensors|simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--sensors|${no_file}|--out|@OUT@|moto simulate: ${no_file}: "
     "campaign_run_bad_file|campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml|--out|@OUT@|moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml: "
     "campaign_report_no_results|campaign|report|${out}/no_such_results|--out|@OUT@|moto campaign: ${out}/no_such_results/campaign.json: missing")
 if(MOTO_WITH_SIMBODY)
-  list(APPEND out_cases "danger_bad_observer|danger|--observers|bogus|--out|@OUT@|moto danger: --observers: bogus: "
-       # A refusal after the suite made its directory: the realistic plant refuses the job's
-       # vehicle (its [realistic] companion file does not exist), so the directory must go again.
-       "paper_job_refused|paper|--scenarios|${out}/job_refused_scenarios|--plant|realistic|--no-figures|--quiet|--out|@OUT@|moto paper: straight_50kph on realistic: ${out}/no_companion_paper.toml: realistic.file: ")
+  list(APPEND out_cases "danger_bad_observer|danger|--only|fall_capsize_10kph|--observers|bogus|--out|@OUT@|moto danger: --observers: bogus: "
+       # The realistic plant refuses the scenario's vehicle (its [realistic] companion file does not
+       # exist): refused with the other inputs, before any job or directory.
+       "paper_job_refused|paper|--scenarios|${out}/job_refused_scenarios|--plant|realistic|--no-figures|--quiet|--out|@OUT@|moto paper: ${out}/no_companion_paper.toml: realistic.file: ")
 endif()
 set(inputs_paper_bad_augmentation -DSRC1=${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml "-DREGEX1=gyro_bias_x"
     "-DREPL1=gyro_bias_q" -DIN1=${bad_aug})
+set(inputs_paper_non_utf8_path -DSRC1=${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml "-DREGEX1=gyro_bias_x" "-DREPL1=gyro_bias_x"
+    -DIN1=${out}/aug_@E9@.toml)
 set(inputs_paper_job_refused -DSRC1=${veh} "-DREGEX1=file = \"gsxr1000_realistic.toml\"" "-DREPL1=file = \"no_such_realistic.toml\""
     -DIN1=${out}/no_companion_paper.toml -DSRC2=${PROJECT_SOURCE_DIR}/scenarios/paper/straight_50kph.toml
     "-DREGEX2=vehicle = \"[^\"]*\"" "-DREPL2=vehicle = \"@IN1@\"" -DIN2=${out}/job_refused_scenarios/straight_50kph.toml)
@@ -404,6 +408,32 @@ foreach(case IN LISTS out_cases)
       COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args_${kind}}" -DEXPECT_RC=2 "-DPREFIX=${prefix}" ${check}
               ${inputs_${name}} ${cli_timeout} -P ${cli_run})
   endforeach()
+endforeach()
+# A failure after the runs began (README "The CLI", Output directories): the user's --out holds a
+# regular file where a run wants its directory, so that run fails after the directory was made and
+# others may have written; what was written stays, no report.md / summary.json, and one stderr line
+# names the directory holding the partial results (a helper that did nothing prints no such line).
+set(partial_cases
+    "paper|paper|--only|straight_50kph|--plant|jourdain|--no-figures|--quiet|straight_50kph|moto paper: straight_50kph on jourdain: "
+    "observers|observers|--only|straight_50kph|--plant|jourdain|--no-figures|--quiet|straight_50kph|moto observers: straight_50kph on jourdain: ")
+if(MOTO_WITH_SIMBODY)
+  list(APPEND partial_cases "danger|danger|--only|fall_capsize_10kph|--no-figures|--quiet|fall_capsize_10kph|moto danger: fall_capsize_10kph: ")
+endif()
+foreach(case IN LISTS partial_cases)
+  string(REPLACE "|" ";" parts "${case}")
+  list(GET parts 0 name)
+  list(GET parts 1 command)
+  list(GET parts -1 prefix)
+  list(GET parts -2 blocker)
+  list(SUBLIST parts 1 -1 rest)
+  list(REMOVE_AT rest -1 -2)
+  string(REPLACE ";" "|" args "${rest}")
+  set(dir ${out}/${name}_partial)
+  add_test(NAME cli_${name}_keeps_partial WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args}|--out|${dir}" -DEXPECT_RC=2 "-DPREFIX=${prefix}"
+            -DUSER_DIR=${dir} -DBLOCKER=${blocker}
+            "-DPARTIAL_NOTE=moto ${command}: --out ${dir}: partial results of the failed run kept (no report)"
+            ${cli_timeout} -P ${cli_run})
 endforeach()
 if(MOTO_WITH_SIMBODY)
   # The augmented settings' Musts on the realistic plant (one 15 s scenario).
