@@ -32,7 +32,18 @@
 //      and both plants <= 0.75 x the fixed Qd's sum.
 // Otherwise the trigger ships opt-in only (imu_aug_adaptive.toml).
 //
-// Usage (from the repository root): moto_adaptation_tuning OUT_DIR
+// STATES STUDY (docs/observer.md sec. 11.4; exploratory, no ship decision; written before any of its
+// runs): `moto_adaptation_tuning OUT_DIR --states FILE [VARIANTS]` runs, instead of the above, four
+// points on the variants named in VARIANTS (letters of ABCDE, default all five; D and E are seeds
+// 20261218 and 20261219 with their own bias draws, as B and C): F0 the fixed Qd of imu_aug.toml (the
+// reference of R1..R4), N2 FILE's disturbances with imu_aug_adaptive.toml's NIS rule (the candidate),
+// F2 FILE's disturbances with the fixed Qd, N0 imu_aug.toml's with the NIS rule (sec. 11.2's file).
+// FILE is an augmentation file with the pitch-rate gyro bias and the vertical accelerometer bias
+// added (data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml); its [adaptation] is ignored.
+// Question: does N2 meet R1 on every straight and R2 on every manoeuvre of every variant, both
+// plants, against F0 ("robust")? R3 and R4 are printed, not part of the answer.
+//
+// Usage (from the repository root): moto_adaptation_tuning OUT_DIR [--states FILE [VARIANTS]]
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -113,9 +124,11 @@ std::string sensor_file(const fs::path& dir, const Variant& v, std::vector<doubl
   return path.string();
 }
 
-/// imu_aug.toml with its [adaptation] replaced by the point's (none for floor 0), written to dir.
-std::string augmentation_file(const fs::path& dir, const Point& p, int index) {
-  std::ifstream in(kSource + "/data/augmentation/imu_aug.toml");
+/// base (default imu_aug.toml) with its [adaptation] replaced by the point's (none for floor 0),
+/// written to dir.
+std::string augmentation_file(const fs::path& dir, const Point& p, int index,
+                              const std::string& base = kSource + "/data/augmentation/imu_aug.toml") {
+  std::ifstream in(base);
   const fs::path path = dir / ("imu_aug_" + std::to_string(index) + ".toml");
   std::ofstream out(path);
   bool skip = false;
@@ -130,13 +143,14 @@ std::string augmentation_file(const fs::path& dir, const Point& p, int index) {
   return path.string();
 }
 
-std::vector<Row> run(const fs::path& out, const Point& p, int index, const Variant& v, const std::string& sensors) {
+std::vector<Row> run(const fs::path& out, const Point& p, int index, const Variant& v, const std::string& sensors,
+                     const std::string& base = kSource + "/data/augmentation/imu_aug.toml") {
   suite::SuiteOptions o;
   o.scenario_dir = kSource + "/scenarios/tuning";
   o.plants = {"matched", "realistic"};
   o.settings = {suite::Setting::imu_aug};
   o.out_dir = (out / ("run_" + v.name + "_" + std::to_string(index))).string();
-  o.imu_augmentation = augmentation_file(out, p, index);
+  o.imu_augmentation = augmentation_file(out, p, index, base);
   o.imu_sensors = sensors;
   o.seed = v.seed;
   o.figures = false;
@@ -233,16 +247,70 @@ std::vector<std::vector<Row>> run_variant(const fs::path& out, std::size_t k, co
   return rs;
 }
 
+void print_verdict(const std::string& what, const std::string& variant, const Verdict& v) {
+  std::printf("\n%s, variant %s: R1 %s, R2 %s, R3 %s, R4 %s (sum %.2f against 0.75 x %.2f)\n", what.c_str(),
+              variant.c_str(), v.R1 ? "pass" : "FAIL", v.R2 ? "pass" : "FAIL", v.R3 ? "pass" : "FAIL",
+              v.R4 ? "pass" : "FAIL", v.score, v.base_score);
+  std::fflush(stdout);
+}
+
+/// The states study (header, docs/observer.md sec. 11.4) on the variants named in letters.
+int states_study(const fs::path& out, const std::string& file, const std::string& letters, const Point& nis) {
+  const std::vector<Variant> all{{"A", 20241010, false}, {"B", 20261216, true}, {"C", 20261217, true},
+                                 {"D", 20261218, true}, {"E", 20261219, true}};
+  const std::string base0 = kSource + "/data/augmentation/imu_aug.toml";
+  struct Named { std::string name; Point p; std::string base; };
+  const std::vector<Named> pts{{"F0 fixed Qd, imu_aug.toml", {}, base0}, {"N2 NIS rule, + w_y, f_z", nis, file},
+                               {"F2 fixed Qd, + w_y, f_z", {}, file}, {"N0 NIS rule, imu_aug.toml", nis, base0}};
+  bool robust = true;
+  for (const char c : letters) {
+    const Variant& v = all[static_cast<std::size_t>(c - 'A')];
+    std::vector<double> bias;
+    const std::string sensors = sensor_file(out, v, bias);
+    std::printf("\nvariant %s (states study): seed %llu, biases f_x f_y f_z [m/s^2] w_x w_y w_z [rad/s] =", v.name.c_str(),
+                static_cast<unsigned long long>(v.seed));
+    for (const double b : bias) std::printf(" %+.5f", b);
+    std::printf("\n");
+    std::vector<std::vector<Row>> rs;
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      rs.push_back(run(out, pts[i].p, static_cast<int>(500 + 10 * (c - 'A') + i), v, sensors, pts[i].base));
+      std::printf("\n#### %s", pts[i].name.c_str());
+      print_table(v.name, {pts[i].p}, {rs.back()});
+      if (i == 0) continue;
+      const Verdict w = judge(rs.back(), rs[0]);
+      print_verdict(pts[i].name + " against F0", v.name, w);
+      if (i == 1) robust = robust && w.R1 && w.R2;
+      if (i == 3) print_verdict("N2 against F2", v.name, judge(rs[1], rs[2]));
+    }
+  }
+  std::printf("\nstates study on %s: N2 %s (R1 and R2 against F0 on every variant run)\n", letters.c_str(),
+              robust ? "ROBUST" : "NOT robust");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
+  const Point nis{1e-6, 0.5, 0.25};  // imu_aug_adaptive.toml's NIS part (sec. 11.2)
+  if (argc >= 4 && argc <= 5 && std::string(argv[2]) == "--states") {
+    const std::string letters = argc == 5 ? argv[4] : "ABCDE";
+    if (letters.empty() || letters.find_first_not_of("ABCDE") != std::string::npos) {
+      std::fprintf(stderr, "moto_adaptation_tuning: VARIANTS '%s': letters of ABCDE only\n", letters.c_str());
+      return 2;
+    }
+    if (!std::ifstream(argv[3])) {
+      std::fprintf(stderr, "moto_adaptation_tuning: --states: cannot read '%s'\n", argv[3]);
+      return 2;
+    }
+    fs::create_directories(argv[1]);
+    return states_study(argv[1], fs::absolute(argv[3]).string(), letters, nis);
+  }
   if (argc != 2) {
-    std::fprintf(stderr, "usage: moto_adaptation_tuning OUT_DIR\n");
+    std::fprintf(stderr, "usage: moto_adaptation_tuning OUT_DIR [--states FILE [VARIANTS]]\n");
     return 2;
   }
   const fs::path out = argv[1];
   fs::create_directories(out);
-  const Point nis{1e-6, 0.5, 0.25};  // imu_aug_adaptive.toml's NIS part (sec. 11.2)
   std::vector<Point> grid{{}, nis};  // the fixed Qd first, then the NIS rule alone
   // The grid, fixed before any run: thresholds whose model lean response to a steering-torque step,
   // T_w = 0.5 s after it at 100 km/h (0.53 deg per N m; docs/observer.md sec. 11.3), is about 1, 3
@@ -274,9 +342,7 @@ int main(int argc, char** argv) {
       const std::vector<std::vector<Row>> rs = run_variant(out, k, variants[k], pts, " (exploratory)", " (exploratory)");
       for (std::size_t i = 1; i < pts.size(); ++i) {
         const Verdict v = judge(rs[i], rs[0]);
-        std::printf("\n%s, variant %s: R1 %s, R2 %s, R3 %s, R4 %s (sum %.2f against 0.75 x %.2f)\n", label(pts[i]).c_str(),
-                    variants[k].name.c_str(), v.R1 ? "pass" : "FAIL", v.R2 ? "pass" : "FAIL", v.R3 ? "pass" : "FAIL",
-                    v.R4 ? "pass" : "FAIL", v.score, v.base_score);
+        print_verdict(label(pts[i]), variants[k].name, v);
       }
     }
     return 0;
