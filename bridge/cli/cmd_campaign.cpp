@@ -48,6 +48,7 @@ void register_campaign(CLI::App& app) {
     out.create();
     o.on_start = [&out] { out.started(); };
     const campaign::RunTotals t = campaign::run_campaign(su, o);
+    out.keep();  // the work succeeded: a failure from here (printing) is not a failed run
     if (a->json)
       return print_json({{"command", "campaign run"}, {"shard", a->shard}, {"computed", t.computed},
                          {"already_complete", t.already_complete}, {"shard_draws", t.shard_draws},
@@ -72,6 +73,7 @@ void register_campaign(CLI::App& app) {
     OutputDirectory out("moto campaign report", "--out", o.out_dir, std::cerr);
     o.commit_out_dir = [&out] { out.create(); };
     const campaign::ReportSummary s = campaign::write_report(o);
+    out.keep();  // the work succeeded: a failure from here (printing) is not a failed run
     if (a->json) return print_json({{"command", "campaign report"}, {"draws", s.draws}, {"report", s.report}});
     std::cout << "moto campaign report: " << s.draws << " draws merged; report: " << s.report << "\n";
   });

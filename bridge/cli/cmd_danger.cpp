@@ -46,6 +46,7 @@ void register_danger(CLI::App& app) {
     OutputDirectory out("moto danger", "--out", o.out_dir, std::cerr);
     o.commit_out_dir = [&out] { out.create(), out.started(); };  // after the benchmark's validation
     const danger::DangerResult r = danger::run_danger(o, a->quiet ? nullptr : &std::cerr);
+    out.keep();  // the work succeeded: a failure from here (printing) is not a failed run
     if (a->json) {
       nlohmann::ordered_json j;
       j["command"] = "danger";

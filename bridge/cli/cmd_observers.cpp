@@ -48,6 +48,7 @@ void register_observers(CLI::App& app) {
     OutputDirectory out("moto observers", "--out", o.out_dir, std::cerr);
     o.commit_out_dir = [&out] { out.create(), out.started(); };  // after the suite's validation
     const suite::SuiteResult r = suite::run_paper_suite(o, (*flags)[0] ? nullptr : &std::cerr);
+    out.keep();  // the work succeeded: a failure from here (printing) is not a failed run
     if ((*flags)[2]) return print_json(suite_json("observers", o, r));
     std::cout << "moto observers: " << r.scenarios.size() << " scenarios on " << r.plants.size() << " plants in "
               << r.wall_seconds << " s; report: " << o.out_dir << "/report.md\n";

@@ -55,6 +55,7 @@ void register_paper(CLI::App& app) {
     OutputDirectory out("moto paper", "--out", o.out_dir, std::cerr);
     o.commit_out_dir = [&out] { out.create(), out.started(); };  // after the suite's validation
     const suite::SuiteResult r = suite::run_paper_suite(o, a->quiet ? nullptr : &std::cerr);
+    out.keep();  // the work succeeded: a failure from here (printing) is not a failed run
     if (a->json) return print_json(suite_json("paper", o, r));
     std::cout << "moto paper: " << r.scenarios.size() << " scenarios on " << r.plants.size() << " plants in "
               << r.wall_seconds << " s; report: " << o.out_dir << "/report.md\n";
