@@ -142,6 +142,15 @@ set_tests_properties(cli_campaign_run_json PROPERTIES FIXTURES_REQUIRED json_cam
 moto_cli_json(campaign_report "campaign|report|${out}/json_campaign|--no-figures|--json"
               "\"draws\": 6,\n  \"report\": \"[^\"]*json_campaign/report.md\"")
 set_tests_properties(cli_campaign_report_json PROPERTIES FIXTURES_REQUIRED json_campaign_run)
+# A failed rerun of campaign report into a directory holding an earlier report: the figures fail
+# after the directory was committed (no gnuplot on an empty PATH), and the stale report.md must be
+# gone (one error line; the user's directory keeps only its own file).
+add_test(NAME cli_campaign_report_failed_rerun
+  COMMAND ${CMAKE_COMMAND} -E env PATH=${out}/no_such_bin_dir ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+          "-DARGS=campaign|report|${out}/json_campaign|--out|${out}/report_rerun" -DEXPECT_RC=2
+          "-DPREFIX=moto campaign: gnuplot failed (status " -DUSER_DIR=${out}/report_rerun -DSTALE=report.md ${cli_timeout}
+          -P ${cli_run})
+set_tests_properties(cli_campaign_report_failed_rerun PROPERTIES FIXTURES_REQUIRED json_campaign_run)
 if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
   moto_cli_json(danger "danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--json|--out|${out}/json_danger"
                 "\"runs\": 1,.*\"report\": \"[^\"]*json_danger/report.md\"")
@@ -411,27 +420,34 @@ foreach(case IN LISTS out_cases)
 endforeach()
 # A failure after the runs began (README "The CLI", Output directories): the user's --out holds a
 # regular file where a run wants its directory, so that run fails after the directory was made and
-# others may have written; what was written stays, no report.md / summary.json, and one stderr line
-# names the directory holding the partial results (a helper that did nothing prints no such line).
+# after an earlier run (paper, observers: --jobs 1, the blocked scenario second) wrote its results;
+# what was written stays, the stale report.md (and danger's summary.json) planted beside it is
+# gone, and one stderr line names the directory holding the partial results (a helper that did
+# nothing prints no such line). Fields: name, the command's arguments, the blocker, the path kept.
 set(partial_cases
-    "paper|paper|--only|straight_50kph|--plant|jourdain|--no-figures|--quiet|straight_50kph|moto paper: straight_50kph on jourdain: "
-    "observers|observers|--only|straight_50kph|--plant|jourdain|--no-figures|--quiet|straight_50kph|moto observers: straight_50kph on jourdain: ")
+    "paper|paper|--only|straight_50kph,straight_80kph|--plant|jourdain|--jobs|1|--no-figures|--quiet|straight_80kph|straight_50kph/jourdain|moto paper: straight_80kph on jourdain: "
+    "observers|observers|--only|straight_50kph,straight_80kph|--plant|jourdain|--jobs|1|--no-figures|--quiet|straight_80kph|straight_50kph/jourdain|moto observers: straight_80kph on jourdain: ")
 if(MOTO_WITH_SIMBODY)
-  list(APPEND partial_cases "danger|danger|--only|fall_capsize_10kph|--no-figures|--quiet|fall_capsize_10kph|moto danger: fall_capsize_10kph: ")
+  list(APPEND partial_cases "danger|danger|--only|fall_capsize_10kph|--no-figures|--quiet|fall_capsize_10kph|.|moto danger: fall_capsize_10kph: ")
 endif()
 foreach(case IN LISTS partial_cases)
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
   list(GET parts 1 command)
   list(GET parts -1 prefix)
-  list(GET parts -2 blocker)
+  list(GET parts -2 kept)
+  list(GET parts -3 blocker)
   list(SUBLIST parts 1 -1 rest)
-  list(REMOVE_AT rest -1 -2)
+  list(REMOVE_AT rest -1 -2 -3)
   string(REPLACE ";" "|" args "${rest}")
   set(dir ${out}/${name}_partial)
+  set(stale report.md)
+  if(command STREQUAL "danger")
+    set(stale "report.md|summary.json")
+  endif()
   add_test(NAME cli_${name}_keeps_partial WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args}|--out|${dir}" -DEXPECT_RC=2 "-DPREFIX=${prefix}"
-            -DUSER_DIR=${dir} -DBLOCKER=${blocker}
+            -DUSER_DIR=${dir} -DBLOCKER=${blocker} "-DSTALE=${stale}" -DKEPT=${dir}/${kept}
             "-DPARTIAL_NOTE=moto ${command}: --out ${dir}: partial results of the failed run kept (no report)"
             ${cli_timeout} -P ${cli_run})
 endforeach()

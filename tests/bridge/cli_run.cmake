@@ -12,6 +12,11 @@
 #                command must leave it as it was (that one file, its text unchanged)
 #   BLOCKER      (with USER_DIR) a regular file of that name made in it too, where the command
 #                will want a directory: its runs start, then one fails (a late failure)
+#   STALE        (with USER_DIR) names, separated by |, of stale report files (report.md,
+#                summary.json) planted in it too: a failed command must have removed them (an
+#                old report must not look like this run's)
+#   KEPT         (with PARTIAL_NOTE) a path an earlier, successful run of the command wrote, which
+#                the late failure must keep
 #   PARTIAL_NOTE (rc 2, a late failure) the stderr line before the error line that names the
 #                directory holding the partial results; USER_DIR then must keep user_file.txt and
 #                hold no report.md and no summary.json (nothing looks complete)
@@ -62,6 +67,10 @@ if(DEFINED USER_DIR)
   if(DEFINED BLOCKER)
     file(WRITE "${USER_DIR}/${BLOCKER}" "not a directory")
   endif()
+  string(REPLACE "|" ";" stale "${STALE}")
+  foreach(f IN LISTS stale)
+    file(WRITE "${USER_DIR}/${f}" "a stale report of an earlier run")
+  endforeach()
 endif()
 execute_process(COMMAND "${MOTO}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT ${TIMEOUT})
 if(NOT rc STREQUAL "${EXPECT_RC}")
@@ -105,6 +114,9 @@ elseif(DEFINED PARTIAL_NOTE)
   file(READ "${USER_DIR}/user_file.txt" text)
   if(NOT text STREQUAL user_text OR EXISTS "${USER_DIR}/report.md" OR EXISTS "${USER_DIR}/summary.json")
     message(FATAL_ERROR "moto ${args}: failed late, but changed the user's file or left a report in ${USER_DIR}")
+  endif()
+  if(DEFINED KEPT AND NOT EXISTS "${KEPT}")
+    message(FATAL_ERROR "moto ${args}: failed late, but did not keep ${KEPT}, written by a run that succeeded")
   endif()
 else()
   string(REGEX MATCHALL "\n" newlines "${err}")

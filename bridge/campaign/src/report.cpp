@@ -106,12 +106,13 @@ std::string header(const Merged& m, const Table& t) {
 ReportSummary write_report(const ReportOptions& opt) {
   const Merged m = merge_results(opt.dirs);
   if (!m.missing.empty() && !opt.allow_missing)
-    throw std::runtime_error("" + std::to_string(m.missing.size()) + " draws missing: " +
+    throw std::runtime_error(std::to_string(m.missing.size()) + " draws missing: " +
                              index_ranges(m.missing) + " (a shard not run or not finished; rerun it, or --allow-missing)");
   if (m.draws.empty()) throw std::runtime_error("no complete draw to report");
   const Table t = detail::tabulate(m);
   if (opt.commit_out_dir) opt.commit_out_dir();
   else fs::create_directories(opt.out_dir);
+  fs::remove(fs::path(opt.out_dir) / "report.md");  // a failed rerun must not leave an old, complete-looking report
   std::ostringstream md;
   md << header(m, t) << "\n";
   std::vector<std::uint64_t> worst;
