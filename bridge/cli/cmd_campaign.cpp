@@ -3,6 +3,7 @@
 // progress on stderr; report merges result directories and writes DIR/report.md with its figures.
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,7 +20,7 @@ struct CampaignArgs {
   int threads = 1;
   bool quiet = false, json = false;
   std::vector<std::string> dirs;
-  std::string report_out;
+  std::optional<std::string> report_out;  // unset: the first result directory; "" is refused
   bool allow_missing = false, no_figures = false;
 };
 }  // namespace
@@ -43,8 +44,10 @@ void register_campaign(CLI::App& app) {
     o.progress = a->quiet ? nullptr : &std::cerr;
     const campaign::Setup su = campaign::make_setup(a->file);
     // Resumable and shared by concurrent shards: a failure once the draws have begun keeps the
-    // manifest and the completed draws (a rerun resumes); before that, only what this process made goes.
-    OutputDirectory out("moto campaign run", "--out", a->out, std::cerr);
+    // manifest and the completed draws (a rerun resumes); before that, only the directories this
+    // process made go, and only while empty.
+    OutputDirectory out("moto campaign", "--out", a->out, std::cerr);
+    out.leaf_only_while_empty("draws");  // a concurrent shard may already be drawing into it
     out.create();
     o.on_start = [&out] { out.started(); };
     const campaign::RunTotals t = campaign::run_campaign(su, o);
@@ -65,12 +68,12 @@ void register_campaign(CLI::App& app) {
   rep->callback([a] {
     campaign::ReportOptions o;
     o.dirs = a->dirs;
-    o.out_dir = a->report_out.empty() ? a->dirs.front() : a->report_out;
+    o.out_dir = a->report_out ? *a->report_out : a->dirs.front();
     o.allow_missing = a->allow_missing;
     o.figures = !a->no_figures;
     // A derived product: a failure after the merge removes what this process made (the report
     // directory when --out names a new one; the first result directory is never made here).
-    OutputDirectory out("moto campaign report", "--out", o.out_dir, std::cerr);
+    OutputDirectory out("moto campaign", "--out", o.out_dir, std::cerr);
     o.commit_out_dir = [&out] { out.create(); };
     const campaign::ReportSummary s = campaign::write_report(o);
     out.keep();  // the work succeeded: a failure from here (printing) is not a failed run

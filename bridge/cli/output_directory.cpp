@@ -28,8 +28,14 @@ OutputDirectory::~OutputDirectory() {
 void OutputDirectory::remove_made() noexcept {
   std::error_code ec;  // errors ignored: the exception in flight is what the user sees
   for (auto d = made_.rbegin(); d != made_.rend(); ++d) {
-    if (d == made_.rbegin() && leaf_made_) fs::remove_all(*d, ec);  // the --out leaf: this process's, contents and all
-    else fs::remove(*d, ec);  // a parent: only while empty (a sibling's output keeps it)
+    if (d == made_.rbegin() && leaf_made_) {  // the --out leaf
+      if (!leaf_empty_only_) {
+        fs::remove_all(*d, ec);  // this process's, contents and all
+        continue;
+      }
+      if (!leaf_subdir_.empty()) fs::remove(*d / leaf_subdir_, ec);  // shared: only while empty
+    }
+    fs::remove(*d, ec);  // a parent (or a shared leaf): only while empty (a sibling's output keeps it)
   }
   made_.clear();
 }
@@ -37,6 +43,7 @@ void OutputDirectory::remove_made() noexcept {
 void OutputDirectory::create() {
   // Component by component as given ("a/../b", "./x", "x/" and symbolic links resolved by the
   // kernel, as the command's own writes will be); create_directory is false for what exists.
+  if (path_.empty()) throw InputError(option_, "", "empty; allowed: a directory path");  // not the working directory
   fs::path prefix;
   bool last_made = false;
   for (const fs::path& part : fs::path(path_)) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace moto::cli {
@@ -17,8 +18,8 @@ namespace moto::cli {
 ///  - create() is called where the command commits to writing, after all validation. It makes each
 ///    missing component of the path itself (std::filesystem::create_directory, whose `true` is
 ///    proof that this process made it) and records only those. A failure between create() and
-///    started() removes exactly them: the --out leaf with its contents if this process made it,
-///    each made parent only while empty. A directory made by anyone else (a sibling run, a user, a
+///    started() removes exactly them: the --out leaf with its contents if this process made it
+///    (only while empty after leaf_only_while_empty()), each made parent only while empty. A directory made by anyone else (a sibling run, a user, a
 ///    concurrent shard) is never removed, nor is anything in it;
 ///  - started(): runs have begun. A failure from here keeps what was written (every file is
 ///    written atomically; the command writes its report.md / summary last, so nothing looks
@@ -38,8 +39,12 @@ class OutputDirectory {
   OutputDirectory& operator=(const OutputDirectory&) = delete;
   /// Makes the missing components of the path one at a time; InputError(option, "", "<path>:
   /// cannot create the output directory (<reason>)") when the file system refuses one (what it
-  /// had made is removed first).
+  /// had made is removed first); InputError(option, "", "empty; ...") for an empty path.
   void create();
+  /// For a directory shared by concurrent processes (moto campaign run): the --out leaf, too, is
+  /// removed only while empty, after its subdirectory `subdir` (only while empty), never with its
+  /// contents, which may be another process's. Call before create().
+  void leaf_only_while_empty(std::string subdir) { leaf_subdir_ = std::move(subdir), leaf_empty_only_ = true; }
   /// Runs have started: a failure keeps the directory and writes the partial-results line.
   void started() { started_ = true; }
   /// A failure keeps the directory without a note (see above).
@@ -55,6 +60,8 @@ class OutputDirectory {
   bool leaf_made_ = false;                   ///< the last component of the path is made_.back()
   int uncaught_;                             ///< std::uncaught_exceptions() at construction
   bool started_ = false, kept_ = false;
+  bool leaf_empty_only_ = false;             ///< leaf_only_while_empty() was called
+  std::string leaf_subdir_;                  ///< its subdirectory, removed (while empty) before it
 };
 
 }  // namespace moto::cli

@@ -200,7 +200,7 @@ BOOST_AUTO_TEST_CASE(a_directory_under_a_file_is_one_input_error_naming_the_opti
     BOOST_TEST(std::string(e.what()).rfind("--out: " + out + ": cannot create the output directory", 0) == 0);
   }
   BOOST_TEST(read(root / "new" / "file") == "x");
-  // A parent it made before the refused component is removed again.
+  // A parent that existed before the refused component stays, and so does the file in the way.
   const std::string out2 = (root / "made" / "file2" / "sub").string();
   OutputDirectory d2("moto test", "--out", out2, note);
   fs::create_directories(root / "made");  // exists: not d2's
@@ -208,4 +208,47 @@ BOOST_AUTO_TEST_CASE(a_directory_under_a_file_is_one_input_error_naming_the_opti
   BOOST_CHECK_THROW(d2.create(), moto::InputError);
   BOOST_TEST(d2.made().empty());
   BOOST_TEST(read(root / "made" / "file2") == "y");
+  // A parent it made before the refused component is removed again: a component of 300 bytes is
+  // over every Linux file system's NAME_MAX of 255 (ENAMETOOLONG), refused after made_here was made.
+  const std::string out3 = (root / "made_here" / std::string(300, 'a')).string();
+  OutputDirectory d3("moto test", "--out", out3, note);
+  BOOST_CHECK_THROW(d3.create(), moto::InputError);
+  BOOST_TEST(d3.made().empty());
+  BOOST_TEST(!fs::exists(root / "made_here"));
+  BOOST_TEST(fs::is_directory(root));
+}
+
+BOOST_AUTO_TEST_CASE(an_empty_path_is_refused_not_taken_for_the_working_directory) {
+  std::ostringstream note;
+  OutputDirectory d("moto test", "--out", "", note);
+  try {
+    d.create();
+    BOOST_FAIL("an empty --out was accepted");
+  } catch (const moto::InputError& e) {
+    BOOST_TEST(std::string(e.what()) == "--out: empty; allowed: a directory path");
+  }
+  BOOST_TEST(d.made().empty());
+}
+
+BOOST_AUTO_TEST_CASE(a_shared_leaf_is_removed_only_while_empty) {
+  // moto campaign run: a concurrent shard may be drawing into the DIR this process made; a failure
+  // before the start removes DIR/draws and DIR only while empty, never another process's files.
+  const fs::path root = scratch("shared");
+  for (bool foreign : {false, true}) {
+    const fs::path out = root / (foreign ? "busy" : "idle") / "dir";
+    std::ostringstream note;
+    try {
+      OutputDirectory d("moto test", "--out", out.string(), note);
+      d.leaf_only_while_empty("draws");
+      d.create();
+      BOOST_TEST(d.made().size() == 2u);  // busy|idle, dir
+      fs::create_directories(out / "draws");  // the runner's claim
+      if (foreign) write(out / "draws" / "draw_00000000.json", "{}");  // another shard's draw
+      throw std::runtime_error("refused before the start");
+    } catch (const std::runtime_error&) {
+    }
+    BOOST_TEST(note.str().empty());
+    if (foreign) BOOST_TEST(read(out / "draws" / "draw_00000000.json") == "{}");  // kept, and its directories
+    else BOOST_TEST(!fs::exists(root / "idle"));  // empty: all that was made is gone
+  }
 }
