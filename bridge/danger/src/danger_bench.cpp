@@ -223,6 +223,9 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
     res.observer_names.push_back(suite::to_string(st));
     res.observers.push_back(d);
   }
+  // The realistic plant's companion data of every scenario's vehicle (its [realistic] file),
+  // refused here, before the directory, rather than by a job after others have written their runs.
+  for (const rider::Scenario& s : sh.scenarios) (void)runs::realistic_params_for(s);
   sh.out = fs::path(opt.out_dir);
   if (opt.commit_out_dir) opt.commit_out_dir();
   else fs::create_directories(sh.out);
