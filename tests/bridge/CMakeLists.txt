@@ -387,7 +387,8 @@ if(MOTO_WITH_SIMBODY)
   list(APPEND out_cases "danger_bad_observer|danger|--only|fall_capsize_10kph|--observers|bogus|--out|@OUT@|moto danger: --observers: bogus: "
        # The realistic plant refuses the scenario's vehicle (its [realistic] companion file does not
        # exist): refused with the other inputs, before any job or directory.
-       "paper_job_refused|paper|--scenarios|${out}/job_refused_scenarios|--plant|realistic|--no-figures|--quiet|--out|@OUT@|moto paper: ${out}/no_companion_paper.toml: realistic.file: ")
+       "paper_job_refused|paper|--scenarios|${out}/job_refused_scenarios|--plant|realistic|--no-figures|--quiet|--out|@OUT@|moto paper: ${out}/no_companion_paper.toml: realistic.file: "
+       "danger_job_refused|danger|--scenarios|${out}/danger_job_refused_scenarios|--only|fall_capsize_10kph|--no-figures|--quiet|--out|@OUT@|moto danger: ${out}/no_companion_danger.toml: realistic.file: ")
 endif()
 set(inputs_paper_bad_augmentation -DSRC1=${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml "-DREGEX1=gyro_bias_x"
     "-DREPL1=gyro_bias_q" -DIN1=${bad_aug})
@@ -396,6 +397,9 @@ set(inputs_paper_non_utf8_path -DSRC1=${PROJECT_SOURCE_DIR}/data/augmentation/im
 set(inputs_paper_job_refused -DSRC1=${veh} "-DREGEX1=file = \"gsxr1000_realistic.toml\"" "-DREPL1=file = \"no_such_realistic.toml\""
     -DIN1=${out}/no_companion_paper.toml -DSRC2=${PROJECT_SOURCE_DIR}/scenarios/paper/straight_50kph.toml
     "-DREGEX2=vehicle = \"[^\"]*\"" "-DREPL2=vehicle = \"@IN1@\"" -DIN2=${out}/job_refused_scenarios/straight_50kph.toml)
+set(inputs_danger_job_refused -DSRC1=${veh} "-DREGEX1=file = \"gsxr1000_realistic.toml\"" "-DREPL1=file = \"no_such_realistic.toml\""
+    -DIN1=${out}/no_companion_danger.toml -DSRC2=${PROJECT_SOURCE_DIR}/scenarios/danger/fall_capsize_10kph.toml
+    "-DREGEX2=vehicle = \"[^\"]*\"" "-DREPL2=vehicle = \"@IN1@\"" -DIN2=${out}/danger_job_refused_scenarios/fall_capsize_10kph.toml)
 foreach(case IN LISTS out_cases)
   string(REPLACE "|" ";" parts "${case}")
   list(GET parts 0 name)
