@@ -33,7 +33,7 @@ grep -q "20 states" "$work/design.txt" || fail "design summary: $(cat "$work/des
 grep -q "augmented 'imu+aug', every logged period is the design's dt; discrete" "$work/est.txt" ||
   fail "form: $(cat "$work/est.txt")"
 # imu_aug.toml gives prior_std: the file carries Qd, Rd, P and estimate runs the time-varying gain.
-grep -q "time-varying (Riccati) gain from the file's prior_std" "$work/est.txt" || fail "time-varying: $(cat "$work/est.txt")"
+grep -q "time-varying gain (Riccati recursion from the prior_std of the augmentation file" "$work/est.txt" || fail "time-varying: $(cat "$work/est.txt")"
 grep -q '"prior_std": 30.0' "$work/aug.json" && grep -q '"Qd": ' "$work/aug.json" || fail "aug.json lacks prior_std or Qd"
 # The shipped file has no [adaptation]: the fixed Qd, format version 1.
 ! grep -q '"adaptation"' "$work/aug.json" && grep -q '"version": 1' "$work/aug.json" || fail "imu_aug.toml: adaptation or version"

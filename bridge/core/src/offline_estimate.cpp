@@ -9,6 +9,7 @@
 
 #include "moto/estimator/equilibrium.hpp"
 #include "moto/estimator/observer/augmented_observer.hpp"
+#include "moto/estimator/observer/augmentation_text.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/units.hpp"
@@ -217,10 +218,9 @@ EstimateSeries estimate_augmented(const VehicleParams& p, const GainFile& g, con
   // The file's prior_std: the time-varying gain (docs/observer.md sec. 11.1) on the DARE's Qd, Rd, which
   // the gains loader requires with prior_std (no silent fall-back to the steady gain).
   const bool time_varying = on_grid && d.augmentation.has_prior();
+  const obs::AugmentationText text = obs::describe(d.augmentation);  // the file's own states and runtime
   if (time_varying) {
-    s.form_reason += ", time-varying (Riccati) gain from the file's prior_std";
-    if (d.augmentation.adaptation.on()) s.form_reason += ", adaptive process noise (docs/observer.md sec. 11.2)";
-    if (d.augmentation.adaptation.input_trigger()) s.form_reason += ", steering-torque trigger (sec. 11.3)";
+    s.form_reason += text.runtime;
     obs::AugmentedTimeVaryingObserver o({d});
     step_over_log(o, p, log, s, held);
     s.disturbances = o.disturbances();
@@ -236,6 +236,7 @@ EstimateSeries estimate_augmented(const VehicleParams& p, const GainFile& g, con
     step_over_log(o, p, log, s, held);
     s.disturbances = o.disturbances();
   }
+  s.form_reason += "; disturbance states: " + text.states;
   s.augmentation = d.augmentation;
   return s;
 }

@@ -17,6 +17,7 @@
 #include "moto/bridge/estimation_run.hpp"
 #include "moto/bridge/sensor_noise.hpp"
 #include "moto/estimator/observer/design.hpp"
+#include "moto/estimator/observer/augmentation_text.hpp"
 #include "moto/estimator/observer/kalman_observer.hpp"
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/observer/schedule.hpp"
@@ -356,6 +357,10 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   for (runs::PlantKind p : plants) r.plants.push_back(runs::to_string(p));
   r.jobs = n_threads;
   r.imu_noise_summary = noise_summary(sh.imu_set, sh.scenarios.front().sample_rate);
+  r.paper_aug_states = obs::describe(sh.paper_aug).states;  // the files loaded, not the defaults
+  const obs::AugmentationText imu_aug_text = obs::describe(sh.imu_aug);
+  r.imu_aug_states = imu_aug_text.states;
+  r.imu_aug_runtime = imu_aug_text.runtime;
   r.inputs = sh.inputs;
   collect(sh, jobs, results, figures, r);
   if (opt.figures && opt.report == Report::observers) draw_observer_figures(r, opt.out_dir);

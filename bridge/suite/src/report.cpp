@@ -179,9 +179,8 @@ std::string report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
         "filters on the Jourdain model (corrected profile) with the same IMU stream, Q and R from the Kalman weights file "
         "(--kalman-weights; docs/observer.md sec. 10.7); they estimate no bias, so IMU biases show as static errors. "
         "`paper+aug`: the corrected observer with the disturbance states of `" << input_file(res, input_key(in_paper_augmentation))
-     << "` (by default a total resistance state); `imu+aug`: the imu observer with those of `" << input_file(res, input_key(in_imu_augmentation))
-     << "` (by default front and rear resistances, the w_x, w_z, f_y biases and the longitudinal specific-force offset, "
-        "f_x bias plus g times a static pitch), designed with `" << input_file(res, input_key(in_imu_aug_weights))
+     << "` (" << res.paper_aug_states << "); `imu+aug`: the imu observer with those of `" << input_file(res, input_key(in_imu_augmentation))
+     << "` (" << res.imu_aug_states << ")" << res.imu_aug_runtime << ", designed with `" << input_file(res, input_key(in_imu_aug_weights))
      << "` (docs/observer.md sec. 11). `ekf+aug`, `ukf+aug`: the filters with three "
         "IMU-bias states, f_x, f_z and w_y (" << input_file(res, input_key(in_kalman_bias_augmentation))
      << "; docs/observer.md sec. 10.8).\n"

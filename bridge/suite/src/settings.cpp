@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "moto/estimator/observer/augmented_observer.hpp"
+#include "moto/estimator/observer/augmentation_text.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/estimator/observer/kalman_observer.hpp"
 #include "moto/estimator/observer/observability_report.hpp"
@@ -115,11 +116,7 @@ std::unique_ptr<obs::Observer> make_paper_aug(const ObserverInputs& in, std::str
 std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::string& d) {
   d = augmented_text(in.designs.aug_imu) + ", IMU sensors with noise and bias";
   if (in.designs.aug_imu.front().augmentation.has_prior()) {  // the file's prior_std: the Kalman gain from P_0
-    d += ", time-varying gain (Riccati recursion from the prior_std of the augmentation file, docs/observer.md sec. 11.1)";
-    if (in.designs.aug_imu.front().augmentation.adaptation.on())
-      d += ", adaptive process noise (NIS window, docs/observer.md sec. 11.2)";
-    if (in.designs.aug_imu.front().augmentation.adaptation.input_trigger())
-      d += ", steering-torque trigger (sec. 11.3)";
+    d += obs::describe(in.designs.aug_imu.front().augmentation).runtime;
     return std::make_unique<obs::AugmentedTimeVaryingObserver>(in.designs.aug_imu);
   }
   return std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_imu);

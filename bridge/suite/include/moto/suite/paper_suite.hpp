@@ -130,6 +130,8 @@ struct SuiteResult {
   double wall_seconds = 0.0;
   int jobs = 0;
   std::string imu_noise_summary;  ///< for the report
+  /// The loaded paper+aug and imu+aug augmentations' states and runtime (obs::describe), for the report.
+  std::string paper_aug_states, imu_aug_states, imu_aug_runtime;
   std::vector<InputFile> inputs;  ///< every input file of SuiteOptions the suite read, in reading order
 };
 
