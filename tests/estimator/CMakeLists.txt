@@ -30,6 +30,7 @@ moto_add_test(NAME observability_scaling_test SOURCES observer/observability_sca
 moto_add_test(NAME augmentation_test SOURCES observer/augmentation_test.cpp LIBS moto::estimator_io)
 # Time-varying (Riccati) augmented observer: gain identity, Monte Carlo covariance, bias steps (sec. 11.1).
 moto_add_test(NAME augmented_tv_observer_test SOURCES observer/augmented_tv_observer_test.cpp LIBS moto::estimator_io)
+moto_add_test(NAME augmentation_text_test SOURCES observer/augmentation_text_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME normal_loads_test SOURCES observer/normal_loads_test.cpp LIBS moto::estimator_io)
 # Quasi-static load transfer in the model (ModelConfig::load_transfer, docs/observer.md sec. 12.1).
 moto_add_test(NAME normal_load_transfer_test SOURCES observer/normal_load_transfer_test.cpp LIBS moto::estimator_io)
