@@ -369,7 +369,8 @@ add_test(NAME cli_paper_inputs WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}  # the ot
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_paper_inputs.cmake)
 add_test(NAME cli_paper_report_text WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}  # report.md describes the loaded augmentation
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DOUT=${out}/paper_report_text
-          -DAUG=data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml ${cli_timeout}
+          -DAUG=data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml
+          -DPAPER_AUG=tests/bridge/data/paper_aug_yaw_bias.toml ${cli_timeout}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_paper_report_text.cmake)
 # A refused command leaves no --out directory (bridge/cli/output_directory.hpp, README "The CLI"):
 # per command family a refusal (a missing or bad input file, a bad option value), once with --out a

@@ -33,7 +33,10 @@ grep -q "20 states" "$work/design.txt" || fail "design summary: $(cat "$work/des
 grep -q "augmented 'imu+aug', every logged period is the design's dt; discrete" "$work/est.txt" ||
   fail "form: $(cat "$work/est.txt")"
 # imu_aug.toml gives prior_std: the file carries Qd, Rd, P and estimate runs the time-varying gain.
-grep -q "time-varying gain (Riccati recursion from the prior_std of the augmentation file" "$work/est.txt" || fail "time-varying: $(cat "$work/est.txt")"
+grep -q "time-varying gain (Riccati recursion from the augmentation's prior_std" "$work/est.txt" || fail "time-varying: $(cat "$work/est.txt")"
+# The form line lists imu_aug.toml's states by the IMU set's channels (obs::describe).
+grep -qF "; disturbance states: front and rear resistances, the w_x, w_z, f_y biases and the longitudinal specific-force offset, f_x bias plus g times a static pitch" "$work/est.txt" ||
+  fail "disturbance states: $(cat "$work/est.txt")"
 grep -q '"prior_std": 30.0' "$work/aug.json" && grep -q '"Qd": ' "$work/aug.json" || fail "aug.json lacks prior_std or Qd"
 # The shipped file has no [adaptation]: the fixed Qd, format version 1.
 ! grep -q '"adaptation"' "$work/aug.json" && grep -q '"version": 1' "$work/aug.json" || fail "imu_aug.toml: adaptation or version"

@@ -1,26 +1,35 @@
 # ctest script: report.md describes the augmentation files actually loaded (obs::describe,
 # estimator/include/moto/estimator/observer/augmentation_text.hpp), not the defaults.
-# One short scenario on the jourdain plant, run twice from the source tree:
+# One short scenario on the jourdain plant, run three times from the source tree:
 #  1. defaults: the imu+aug sentence names data/augmentation/imu_aug.toml's states (w_x, w_z, f_y
 #     biases, no w_y, no f_z), its time-varying gain (the file gives prior_std) and no adaptation;
 #  2. --imu-augmentation AUG (data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml: the same
 #     states plus gyro_bias_y and accel_bias_z, with [adaptation]): the sentence names AUG, the
-#     biases w_x, w_y, w_z, f_y, f_z, and the adaptive process noise; paper+aug's is unchanged.
-# Usage: cmake -DMOTO=<moto> -DOUT=<scratch dir> -DAUG=<augmentation file> [-DTIMEOUT=s] -P cli_paper_report_text.cmake
+#     biases w_x, w_y, w_z, f_y, f_z, and the adaptive process noise; paper+aug's is unchanged;
+#  3. --paper-augmentation PAPER_AUG (tests/bridge/data/paper_aug_yaw_bias.toml: resistance_total plus
+#     gyro_bias_z, with prior_std): paper+aug's sentence names PAPER_AUG, the psi_dot bias (the paper
+#     set's channel, no w_z) and that prior_std is not used (steady gain); imu+aug's is the default.
+# Usage: cmake -DMOTO=<moto> -DOUT=<scratch dir> -DAUG=<augmentation file> -DPAPER_AUG=<paper-set
+#        augmentation file> [-DTIMEOUT=s] -P cli_paper_report_text.cmake
 if(NOT DEFINED TIMEOUT)
   set(TIMEOUT 120)
 endif()
 set(run paper --only straight_50kph --plant jourdain --no-figures --quiet)
-set(paper_aug "`paper+aug`: the corrected observer with the disturbance states of `data/augmentation/paper_aug.toml` (a total resistance state);")
-set(tail "and the longitudinal specific-force offset, f_x bias plus g times a static pitch), time-varying gain (Riccati recursion from the prior_std of the augmentation file, docs/observer.md sec. 11.1)")
+set(paper_aug_default "`paper+aug`: the corrected observer with the disturbance states of `data/augmentation/paper_aug.toml` (a total resistance state);")
+set(paper_aug_given "${paper_aug_default}")
+set(paper_aug_paper "`paper+aug`: the corrected observer with the disturbance states of `${PAPER_AUG}` (a total resistance state and the psi_dot bias; prior_std not used (steady gain));")
+set(tail "and the longitudinal specific-force offset, f_x bias plus g times a static pitch), time-varying gain (Riccati recursion from the augmentation's prior_std, docs/observer.md sec. 11.1)")
 set(expect_default "those of `data/augmentation/imu_aug.toml` (front and rear resistances, the w_x, w_z, f_y biases ${tail}, designed with")
 set(expect_given "those of `${AUG}` (front and rear resistances, the w_x, w_y, w_z, f_y, f_z biases ${tail}, adaptive process noise (NIS window, docs/observer.md sec. 11.2), designed with")
+set(expect_paper "${expect_default}")
 set(adaptive "adaptive process noise")
-foreach(case default given)
+foreach(case default given paper)
   file(REMOVE_RECURSE "${OUT}/${case}")
   set(extra "")
   if(case STREQUAL "given")
     set(extra --imu-augmentation "${AUG}")
+  elseif(case STREQUAL "paper")
+    set(extra --paper-augmentation "${PAPER_AUG}")
   endif()
   execute_process(COMMAND "${MOTO}" ${run} ${extra} --out "${OUT}/${case}" RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT ${TIMEOUT})
   if(NOT rc STREQUAL "0")
@@ -28,12 +37,12 @@ foreach(case default given)
   endif()
   file(READ "${OUT}/${case}/report.md" md)
   string(FIND "${md}" "${expect_${case}}" at)
-  string(FIND "${md}" "${paper_aug}" at_paper)
+  string(FIND "${md}" "${paper_aug_${case}}" at_paper)
   if(at EQUAL -1 OR at_paper EQUAL -1)
-    message(FATAL_ERROR "${case}: report.md lacks '${expect_${case}}' or '${paper_aug}'")
+    message(FATAL_ERROR "${case}: report.md lacks '${expect_${case}}' or '${paper_aug_${case}}'")
   endif()
   string(FIND "${md}" "${adaptive}" at_adaptive)
-  if(case STREQUAL "default" AND NOT at_adaptive EQUAL -1)
-    message(FATAL_ERROR "default: report.md names an adaptation imu_aug.toml does not have")
+  if(NOT case STREQUAL "given" AND NOT at_adaptive EQUAL -1)
+    message(FATAL_ERROR "${case}: report.md names an adaptation imu_aug.toml does not have")
   endif()
 endforeach()

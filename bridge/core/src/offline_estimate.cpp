@@ -218,7 +218,7 @@ EstimateSeries estimate_augmented(const VehicleParams& p, const GainFile& g, con
   // The file's prior_std: the time-varying gain (docs/observer.md sec. 11.1) on the DARE's Qd, Rd, which
   // the gains loader requires with prior_std (no silent fall-back to the steady gain).
   const bool time_varying = on_grid && d.augmentation.has_prior();
-  const obs::AugmentationText text = obs::describe(d.augmentation);  // the file's own states and runtime
+  const obs::AugmentationText text = obs::describe(d.augmentation, d.base.sensors);  // the file's own states and runtime
   if (time_varying) {
     s.form_reason += text.runtime;
     obs::AugmentedTimeVaryingObserver o({d});
@@ -229,9 +229,7 @@ EstimateSeries estimate_augmented(const VehicleParams& p, const GainFile& g, con
     step_over_log(o, p, log, s, held);
     s.disturbances = o.disturbances();
   } else {
-    if (!on_grid && d.augmentation.has_prior())  // said, not dropped silently (the continuous form has neither)
-      s.form_reason += d.augmentation.adaptation.on() ? "; prior_std and adaptation not used (continuous form)"
-                                                      : "; prior_std not used (continuous form)";
+    s.form_reason += obs::unused_text(d.augmentation, "continuous form");  // said, not dropped silently
     obs::AugmentedLinearObserver o(d);
     step_over_log(o, p, log, s, held);
     s.disturbances = o.disturbances();

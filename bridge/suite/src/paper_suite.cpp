@@ -357,8 +357,10 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   for (runs::PlantKind p : plants) r.plants.push_back(runs::to_string(p));
   r.jobs = n_threads;
   r.imu_noise_summary = noise_summary(sh.imu_set, sh.scenarios.front().sample_rate);
-  r.paper_aug_states = obs::describe(sh.paper_aug).states;  // the files loaded, not the defaults
-  const obs::AugmentationText imu_aug_text = obs::describe(sh.imu_aug);
+  // The files loaded, not the defaults, on the sets they run on; paper+aug always runs the steady
+  // gain (settings.cpp make_paper_aug), so a paper file's prior_std / [adaptation] is said unused.
+  r.paper_aug_states = obs::describe(sh.paper_aug, sh.paper_set).states + obs::unused_text(sh.paper_aug, "steady gain");
+  const obs::AugmentationText imu_aug_text = obs::describe(sh.imu_aug, sh.imu_set);
   r.imu_aug_states = imu_aug_text.states;
   r.imu_aug_runtime = imu_aug_text.runtime;
   r.inputs = sh.inputs;

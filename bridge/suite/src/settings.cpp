@@ -116,7 +116,7 @@ std::unique_ptr<obs::Observer> make_paper_aug(const ObserverInputs& in, std::str
 std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::string& d) {
   d = augmented_text(in.designs.aug_imu) + ", IMU sensors with noise and bias";
   if (in.designs.aug_imu.front().augmentation.has_prior()) {  // the file's prior_std: the Kalman gain from P_0
-    d += obs::describe(in.designs.aug_imu.front().augmentation).runtime;
+    d += obs::describe(in.designs.aug_imu.front().augmentation, in.designs.aug_imu.front().base.sensors).runtime;
     return std::make_unique<obs::AugmentedTimeVaryingObserver>(in.designs.aug_imu);
   }
   return std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_imu);

@@ -28,27 +28,32 @@ std::string pair_text(bool front, bool rear, const std::string& what) {
 
 }  // namespace
 
-AugmentationText describe(const Augmentation& a) {
+AugmentationText describe(const Augmentation& a, const SensorSet& set) {
   // docs/observer.md sec. 11, table of kinds.
   std::vector<std::string> parts;
   const std::string res = pair_text(has(a, Disturbance::resistance_front), has(a, Disturbance::resistance_rear), "resistance");
   if (!res.empty()) parts.push_back(res);
   if (has(a, Disturbance::resistance_total)) parts.push_back("a total resistance state");
-  // Biases on the sensor channels (w: gyroscope, f: accelerometer); f_x apart below.
-  const std::pair<Disturbance, const char*> biases[] = {
-      {Disturbance::gyro_bias_x, "w_x"},  {Disturbance::gyro_bias_y, "w_y"},  {Disturbance::gyro_bias_z, "w_z"},
-      {Disturbance::accel_bias_y, "f_y"}, {Disturbance::accel_bias_z, "f_z"}};
+  // Each bias named by the channel it acts on in `set` (disturbance_channel: w_x or phi_dot, f_x or
+  // v_x_dot, ...); an f_x bias apart below. A kind without a channel in the set keeps its own name.
+  const auto channel_of = [&set](Disturbance k) -> std::string {
+    const int i = disturbance_channel(set, k);
+    return i < 0 ? to_string(k) : to_string(set.channels[static_cast<std::size_t>(i)].channel);
+  };
+  const bool fx_offset = has(a, Disturbance::accel_bias_x) && channel_of(Disturbance::accel_bias_x) == "f_x";
+  const Disturbance biases[] = {Disturbance::gyro_bias_x,  Disturbance::gyro_bias_y,  Disturbance::gyro_bias_z,
+                                Disturbance::accel_bias_x, Disturbance::accel_bias_y, Disturbance::accel_bias_z};
   std::vector<std::string> names;
-  for (const auto& b : biases)
-    if (has(a, b.first)) names.push_back(b.second);
+  for (Disturbance b : biases)
+    if (has(a, b) && !(b == Disturbance::accel_bias_x && fx_offset)) names.push_back(channel_of(b));
   if (!names.empty()) {
     std::string list;
     for (std::size_t i = 0; i < names.size(); ++i) list += (i == 0 ? "" : ", ") + names[i];
     parts.push_back("the " + list + (names.size() == 1 ? " bias" : " biases"));
   }
-  // An f_x bias state also takes up g sin(theta_s) of a static pitch theta_s (docs/observer.md sec. 11).
-  if (has(a, Disturbance::accel_bias_x))
-    parts.push_back("the longitudinal specific-force offset, f_x bias plus g times a static pitch");
+  // An f_x bias state also takes up g sin(theta_s) of a static pitch theta_s (docs/observer.md sec. 11);
+  // the paper set's v_x_dot has no gravity term (docs/model.md sec. 12), so there it is a plain bias.
+  if (fx_offset) parts.push_back("the longitudinal specific-force offset, f_x bias plus g times a static pitch");
   const std::string scale =
       pair_text(has(a, Disturbance::wheel_scale_front), has(a, Disturbance::wheel_scale_rear), "wheel-speed scale factor");
   if (!scale.empty()) parts.push_back(scale);
@@ -56,11 +61,16 @@ AugmentationText describe(const Augmentation& a) {
   AugmentationText t;
   t.states = join_and(parts);
   if (a.has_prior()) {  // the file's prior_std: the Kalman gain from P_0 (augmented_tv_observer.hpp)
-    t.runtime = ", time-varying gain (Riccati recursion from the prior_std of the augmentation file, docs/observer.md sec. 11.1)";
+    t.runtime = ", time-varying gain (Riccati recursion from the augmentation's prior_std, docs/observer.md sec. 11.1)";
     if (a.adaptation.on()) t.runtime += ", adaptive process noise (NIS window, docs/observer.md sec. 11.2)";
     if (a.adaptation.input_trigger()) t.runtime += ", steering-torque trigger (sec. 11.3)";
   }
   return t;
+}
+
+std::string unused_text(const Augmentation& a, const std::string& form) {
+  if (!a.has_prior()) return "";
+  return (a.adaptation.on() ? "; prior_std and adaptation not used (" : "; prior_std not used (") + form + ")";
 }
 
 }  // namespace moto::obs

@@ -1,14 +1,27 @@
 // Tests of estimator/src/observer/augmentation_text.cpp: obs::describe names exactly the kinds and
 // runtime options an augmentation has (the report's and estimate's words, docs/paper_suite.md
-// "Input files"), independent of the order of the file's states.
+// "Input files"), independent of the order of the file's states, each bias named by the channel it
+// acts on in the sensor set (disturbance_channel).
 #define BOOST_TEST_MODULE augmentation_text_test
 #include <boost/test/unit_test.hpp>
 
 #include "moto/estimator/observer/augmentation_text.hpp"
 
 using namespace moto::obs;
+using moto::Channel;
 
 namespace {
+/// The channels of data/sensors/imu.toml (noise and mount do not enter the text).
+moto::SensorSet imu_set() {
+  moto::SensorSet s;
+  s.name = "imu";
+  for (Channel c : {Channel::f_x, Channel::f_y, Channel::f_z, Channel::w_x, Channel::w_y, Channel::w_z,
+                    Channel::wheel_speed_front, Channel::wheel_speed_rear})
+    s.channels.push_back({c});
+  return s;
+}
+const moto::SensorSet imu = imu_set();
+const moto::SensorSet paper = moto::paper_sensor_set();
 Augmentation of(std::initializer_list<Disturbance> kinds, double prior_std = 0.0) {
   Augmentation a;
   for (Disturbance k : kinds) a.states.push_back({k, 0.0, 1.0, prior_std});
@@ -22,25 +35,49 @@ BOOST_AUTO_TEST_CASE(kinds_listed_in_fixed_order) {
   const std::string expect = "front and rear resistances, the w_x, w_z, f_y biases and the longitudinal "
                              "specific-force offset, f_x bias plus g times a static pitch";
   BOOST_TEST(describe(of({D::resistance_front, D::resistance_rear, D::gyro_bias_x, D::gyro_bias_z, D::accel_bias_y,
-                          D::accel_bias_x})).states == expect);
+                          D::accel_bias_x}), imu).states == expect);
   BOOST_TEST(describe(of({D::accel_bias_x, D::accel_bias_y, D::gyro_bias_z, D::gyro_bias_x, D::resistance_rear,
-                          D::resistance_front})).states == expect);
-  BOOST_TEST(describe(of({D::resistance_total})).states == "a total resistance state");
-  BOOST_TEST(describe(of({D::resistance_rear, D::gyro_bias_y})).states == "a rear resistance and the w_y bias");
-  BOOST_TEST(describe(of({D::accel_bias_z, D::wheel_scale_front})).states == "the f_z bias and a front wheel-speed scale factor");
-  BOOST_TEST(describe(of({D::wheel_scale_rear, D::wheel_scale_front})).states == "front and rear wheel-speed scale factors");
-  BOOST_TEST(describe(Augmentation{}).states == "");
+                          D::resistance_front}), imu).states == expect);
+  BOOST_TEST(describe(of({D::resistance_total}), imu).states == "a total resistance state");
+  BOOST_TEST(describe(of({D::resistance_rear, D::gyro_bias_y}), imu).states == "a rear resistance and the w_y bias");
+  BOOST_TEST(describe(of({D::accel_bias_z, D::wheel_scale_front}), imu).states == "the f_z bias and a front wheel-speed scale factor");
+  BOOST_TEST(describe(of({D::wheel_scale_rear, D::wheel_scale_front}), imu).states == "front and rear wheel-speed scale factors");
+  BOOST_TEST(describe(Augmentation{}, imu).states == "");
 }
 
 BOOST_AUTO_TEST_CASE(runtime_follows_prior_and_adaptation) {
   using D = Disturbance;
-  BOOST_TEST(describe(of({D::resistance_total})).runtime == "");  // no prior_std: the steady gain, nothing said
+  BOOST_TEST(describe(of({D::resistance_total}), imu).runtime == "");  // no prior_std: the steady gain, nothing said
   Augmentation a = of({D::resistance_total}, 30.0);
-  const std::string tv = ", time-varying gain (Riccati recursion from the prior_std of the augmentation file, docs/observer.md sec. 11.1)";
-  BOOST_TEST(describe(a).runtime == tv);
+  const std::string tv = ", time-varying gain (Riccati recursion from the augmentation's prior_std, docs/observer.md sec. 11.1)";
+  BOOST_TEST(describe(a, imu).runtime == tv);
   a.adaptation.floor = 1e-6;
-  BOOST_TEST(describe(a).runtime == tv + ", adaptive process noise (NIS window, docs/observer.md sec. 11.2)");
+  BOOST_TEST(describe(a, imu).runtime == tv + ", adaptive process noise (NIS window, docs/observer.md sec. 11.2)");
   a.adaptation.input_threshold = 2.0;
-  BOOST_TEST(describe(a).runtime ==
+  BOOST_TEST(describe(a, imu).runtime ==
              tv + ", adaptive process noise (NIS window, docs/observer.md sec. 11.2), steering-torque trigger (sec. 11.3)");
+}
+
+BOOST_AUTO_TEST_CASE(paper_set_names_its_own_channels) {
+  using D = Disturbance;
+  // On the paper set gyro_bias_x acts on phi_dot, gyro_bias_z on psi_dot, accel_bias_x on v_x_dot,
+  // accel_bias_y on v_y_dot (docs/observer.md sec. 11); v_x_dot has no gravity term, so no static pitch.
+  const std::string t = describe(of({D::accel_bias_x, D::resistance_total, D::gyro_bias_x}), paper).states;
+  BOOST_TEST(t == "a total resistance state and the phi_dot, v_x_dot biases");
+  for (const char* imu_word : {"w_x", "f_x", "static pitch", "specific-force"}) BOOST_TEST(t.find(imu_word) == std::string::npos);
+  BOOST_TEST(describe(of({D::gyro_bias_z, D::accel_bias_y, D::accel_bias_x, D::gyro_bias_x}), paper).states ==
+             "the phi_dot, psi_dot, v_x_dot, v_y_dot biases");
+  BOOST_TEST(describe(of({D::resistance_total, D::gyro_bias_z}), paper).states == "a total resistance state and the psi_dot bias");
+  // The same accel_bias_x on the IMU set is the f_x offset with the static pitch.
+  BOOST_TEST(describe(of({D::accel_bias_x}), imu).states ==
+             "the longitudinal specific-force offset, f_x bias plus g times a static pitch");
+}
+
+BOOST_AUTO_TEST_CASE(unused_text_names_what_a_runtime_drops) {
+  using D = Disturbance;
+  BOOST_TEST(unused_text(of({D::resistance_total}), "steady gain") == "");  // nothing to drop
+  Augmentation a = of({D::resistance_total}, 30.0);
+  BOOST_TEST(unused_text(a, "steady gain") == "; prior_std not used (steady gain)");
+  a.adaptation.floor = 1e-6;
+  BOOST_TEST(unused_text(a, "continuous form") == "; prior_std and adaptation not used (continuous form)");
 }

@@ -12,9 +12,10 @@ namespace moto::obs {
 
 struct AugmentationText {
   /// The disturbance kinds, resistances first, then the biases in Disturbance order, then the
-  /// longitudinal specific-force offset, then the wheel-speed scale factors, e.g. "front and rear
-  /// resistances, the w_x, w_z, f_y biases and the longitudinal specific-force offset, f_x bias
-  /// plus g times a static pitch" (data/augmentation/imu_aug.toml); "" for no state.
+  /// longitudinal specific-force offset (IMU set only), then the wheel-speed scale factors, e.g.
+  /// "front and rear resistances, the w_x, w_z, f_y biases and the longitudinal specific-force
+  /// offset, f_x bias plus g times a static pitch" (data/augmentation/imu_aug.toml on the IMU set);
+  /// "" for no state.
   std::string states;
   /// "" without prior_std (the steady-state gain); else ", time-varying gain (...)" followed by
   /// ", adaptive process noise (...)" when adaptation.on() and ", steering-torque trigger (...)"
@@ -22,7 +23,15 @@ struct AugmentationText {
   std::string runtime;
 };
 
-/// The description of `a` (any file the loader accepts; the states in any order give the same text).
-AugmentationText describe(const Augmentation& a);
+/// The description of `a` on the sensor set `set` it is designed for (any file the loader accepts;
+/// the states in any order give the same text). Each bias is named by the channel of `set` it acts
+/// on (disturbance_channel: paper set phi_dot, psi_dot, v_x_dot, v_y_dot; IMU set w_x, ..., f_z), and
+/// the static-pitch sentence is said only when accel_bias_x acts on the IMU's f_x.
+AugmentationText describe(const Augmentation& a, const SensorSet& set);
+
+/// What a runtime that uses neither prior_std nor [adaptation] drops of `a`: "" without prior_std,
+/// else "; prior_std not used (<form>)" or "; prior_std and adaptation not used (<form>)" when
+/// adaptation.on(); `form` names that runtime, e.g. "continuous form", "steady gain".
+std::string unused_text(const Augmentation& a, const std::string& form);
 
 }  // namespace moto::obs
