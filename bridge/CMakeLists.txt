@@ -13,7 +13,7 @@ endif()
 add_library(moto_cli_errors STATIC cli/error_contract.cpp cli/output_directory.cpp)
 add_library(moto::cli_errors ALIAS moto_cli_errors)
 target_include_directories(moto_cli_errors PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
-target_link_libraries(moto_cli_errors PUBLIC CLI11::CLI11 PRIVATE moto::estimator_io moto::warnings)  # InputError
+target_link_libraries(moto_cli_errors PUBLIC CLI11::CLI11 PRIVATE moto::estimator_io nlohmann_json::nlohmann_json moto::warnings)  # InputError; the UTF-8 check
 # moto CLI: one file per command under cli/, registered in main.cpp.
 add_executable(moto
   cli/main.cpp

@@ -6,15 +6,28 @@
 #include <system_error>
 #include <utility>
 
+#include <nlohmann/json.hpp>
+
 #include "moto/io/input_error.hpp"
 
 namespace moto::cli {
 
 namespace fs = std::filesystem;
 
+void require_utf8_path(const std::string& option, const std::string& given) {
+  try {
+    (void)nlohmann::json(given).dump();
+  } catch (const nlohmann::json::type_error&) {
+    throw InputError(option, "", nlohmann::json(given).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) +
+                                     ": not valid UTF-8; allowed: a path in UTF-8 (metrics.json and --json record it as given)");
+  }
+}
+
 OutputDirectory::OutputDirectory(std::string command, std::string option, std::string path, std::ostream& note)
     : command_(std::move(command)), option_(std::move(option)), path_(std::move(path)), note_(&note),
-      uncaught_(std::uncaught_exceptions()) {}
+      uncaught_(std::uncaught_exceptions()) {
+  require_utf8_path(option_, path_);  // up front, before the command's own validation and work
+}
 
 OutputDirectory::~OutputDirectory() {
   if (kept_ || std::uncaught_exceptions() <= uncaught_) return;  // success, or a result to keep

@@ -32,7 +32,9 @@ class OutputDirectory {
  public:
   /// command: "moto paper", for the note; option: the option naming the directory ("--out");
   /// path: as given (not normalised: the components are created as the kernel resolves them);
-  /// note: where the partial-results line goes (std::cerr by the commands).
+  /// note: where the partial-results line goes (std::cerr by the commands). A path that is not
+  /// UTF-8 is refused here, up front (require_utf8_path): InputError(option, "", "\"<path>\": not
+  /// valid UTF-8; ...").
   OutputDirectory(std::string command, std::string option, std::string path, std::ostream& note);
   ~OutputDirectory();
   OutputDirectory(const OutputDirectory&) = delete;
@@ -63,5 +65,11 @@ class OutputDirectory {
   bool leaf_empty_only_ = false;             ///< leaf_only_while_empty() was called
   std::string leaf_subdir_;                  ///< its subdirectory, removed (while empty) before it
 };
+
+/// Refuses a path option that is not UTF-8: metrics.json and --json record paths as given, and a
+/// path that is not UTF-8 cannot be written there (the JSON writer's own check). Throws
+/// InputError(option, "", "\"<path>\": not valid UTF-8; allowed: ..."), the path shown with U+FFFD
+/// for the bad bytes. Used by the constructor (--out) and by the input-file options (suite_options.cpp).
+void require_utf8_path(const std::string& option, const std::string& given);
 
 }  // namespace moto::cli

@@ -5,13 +5,12 @@
 #include <iterator>
 #include <string>
 
-#include <nlohmann/json.hpp>
-
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/io/path_resolve.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/weights_loader.hpp"
+#include "output_directory.hpp"
 
 namespace moto::cli {
 
@@ -59,17 +58,6 @@ static_assert(std::size(kOptions) == static_cast<std::size_t>(SuiteInput::imu_au
 
 const InputOption& row(SuiteInput id) { return kOptions[static_cast<int>(id)]; }
 
-/// metrics.json and --json record the path as given: a path that is not UTF-8 cannot be written
-/// there, so it is refused up front (the JSON writer's own check; shown with U+FFFD for the bytes).
-void require_utf8(const char* option, const std::string& given) {
-  try {
-    (void)nlohmann::json(given).dump();
-  } catch (const nlohmann::json::type_error&) {
-    throw InputError(option, "", nlohmann::json(given).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace) +
-                                     ": not valid UTF-8; allowed: a path in UTF-8 (metrics.json records it as given)");
-  }
-}
-
 }  // namespace
 
 void add_suite_input_options(CLI::App& cmd, suite::SuiteOptions& opt, const std::vector<SuiteInput>& inputs) {
@@ -85,7 +73,7 @@ void check_suite_inputs(const suite::SuiteOptions& opt, const std::vector<SuiteI
   for (SuiteInput id : inputs) {
     const InputOption& o = row(id);
     const std::string& given = opt.*o.field;
-    require_utf8(o.option, given);
+    require_utf8_path(o.option, given);  // output_directory.hpp
     const io::PathLookup l = io::find_upwards_from_cwd(given);
     if (!l.found)
       throw InputError(o.option, "", given + ": not found" +

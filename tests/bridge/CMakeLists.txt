@@ -383,6 +383,9 @@ set(out_cases
     "paper_bad_augmentation|paper|--imu-augmentation|@IN1@|--out|@OUT@|moto paper: --imu-augmentation: ${bad_aug}: disturbance"
     # metrics.json records the path as given: one that is not UTF-8 is refused up front
     "paper_non_utf8_path|paper|--imu-augmentation|@IN1@|--out|@OUT@|moto paper: --imu-augmentation: \"${out}/aug_"
+    # ... and so is an --out that is not UTF-8 (the --json summary records it), by OutputDirectory
+    "paper_non_utf8_out|paper|--json|--quiet|--out|@OUT@/sub@E9@|moto paper: --out: \"${out}/paper_non_utf8_out_"
+    "simulate_non_utf8_out|simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--json|--out|@OUT@/sub@E9@|moto simulate: --out: \"${out}/simulate_non_utf8_out_"
     "paper_bad_plant|paper|--plant|bogus|--out|@OUT@|moto paper: --plant bogus: "
     "observers_missing_weights|observers|--kalman-weights|${no_file}|--out|@OUT@|moto observers: --kalman-weights: ${no_file}: not found"
     "simulate_missing_sensors|simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--sensors|${no_file}|--out|@OUT@|moto simulate: ${no_file}: "

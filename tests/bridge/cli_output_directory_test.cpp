@@ -230,6 +230,24 @@ BOOST_AUTO_TEST_CASE(an_empty_path_is_refused_not_taken_for_the_working_director
   BOOST_TEST(d.made().empty());
 }
 
+// A path that is not UTF-8 (byte 0xE9) is refused at construction, one line naming the option and
+// the path (the byte shown as U+FFFD), before anything is made.
+BOOST_AUTO_TEST_CASE(a_non_utf8_path_is_refused_up_front) {
+  const fs::path root = scratch("non_utf8");
+  const std::string bad = (root / "out").string() + "\xE9";
+  std::ostringstream note;
+  try {
+    OutputDirectory d("moto test", "--out", bad, note);
+    BOOST_FAIL("a non-UTF-8 --out was accepted");
+  } catch (const moto::InputError& e) {
+    const std::string what = e.what();
+    BOOST_TEST(what == "--out: \"" + (root / "out").string() + "\xEF\xBF\xBD\": not valid UTF-8; allowed: a path in UTF-8 "
+                           "(metrics.json and --json record it as given)", what);
+  }
+  BOOST_TEST(!fs::exists(bad));
+  BOOST_TEST(note.str().empty());
+}
+
 BOOST_AUTO_TEST_CASE(a_shared_leaf_is_removed_only_while_empty) {
   // moto campaign run: a concurrent shard may be drawing into the DIR this process made; a failure
   // before the start removes DIR/draws and DIR only while empty, never another process's files.

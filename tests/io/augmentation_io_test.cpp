@@ -171,6 +171,29 @@ BOOST_AUTO_TEST_CASE(gains_json_round_trip_is_bit_exact) {
   BOOST_CHECK_THROW(io::parse_augmented_gain_json(bad, "bad.json"), InputError);
 }
 
+// The gains JSON refuses what the augmentation file refuses (augmentation_loader.cpp): an empty
+// disturbance list and a kind listed twice, each naming the file and the key.
+BOOST_AUTO_TEST_CASE(gains_json_refuses_empty_and_repeated_disturbances) {
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  const obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  BOOST_REQUIRE(aug.size() >= 2);  // a second disturbance to overwrite with the first
+  const obs::AugmentedDesign d = obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, 80 / 3.6), aug);
+  const nlohmann::json good = nlohmann::json::parse(io::augmented_gain_json(d));
+  BOOST_REQUIRE_NO_THROW((void)io::parse_augmented_gain_json(good.dump(2), "good.json"));  // only the edit is refused
+  nlohmann::json bad = good;
+  bad["augmentation"]["disturbances"] = nlohmann::json::array();
+  expect_gain_refusal(bad, "augmentation.disturbances");
+  bad = good;
+  bad["augmentation"]["disturbances"][1] = bad["augmentation"]["disturbances"][0];
+  expect_gain_refusal(bad, "augmentation.disturbances[1].kind");
+  try {
+    (void)io::parse_augmented_gain_json(bad.dump(2), "bad.json");
+  } catch (const InputError& e) {
+    BOOST_TEST(contains(e.what(), "listed twice; allowed: each kind once"), e.what());
+  }
+}
+
 // Files written before the time-varying runtime carry no prior_std, Qd, Rd, P or decoupled_states:
 // such a file (a gains JSON with those keys removed) still loads, has no prior, and its discrete
 // runtime AugmentedDiscreteObserver steps bit for bit as the one built from the design (it uses only

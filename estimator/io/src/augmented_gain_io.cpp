@@ -65,14 +65,19 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
   a.name = r.string(j, "name", path);
   const json& ds = r.at(j, "disturbances", path);
   if (!ds.is_array()) r.fail(path + "disturbances", "expected an array");
+  // As the augmentation file (augmentation_loader.cpp): at least one disturbance, each kind once.
+  if (ds.empty()) r.fail(path + "disturbances", "empty; allowed: at least one disturbance, each kind once");
   for (std::size_t i = 0; i < ds.size(); ++i) {
     const std::string p = path + "disturbances[" + std::to_string(i) + "].";
     obs::DisturbanceSpec s;
+    const std::string kind = r.string(ds[i], "kind", p);
     try {
-      s.kind = obs::parse_disturbance(r.string(ds[i], "kind", p));
+      s.kind = obs::parse_disturbance(kind);
     } catch (const std::invalid_argument& e) {
       r.fail(p + "kind", e.what());
     }
+    for (const obs::DisturbanceSpec& o : a.states)
+      if (o.kind == s.kind) r.fail(p + "kind", "'" + kind + "' is listed twice; allowed: each kind once");
     s.time_constant = r.number(ds[i], "time_constant", p);
     s.process_weight = r.number(ds[i], "process_weight", p);
     if (ds[i].contains("prior_std")) s.prior_std = r.number(ds[i], "prior_std", p);  // absent in older files: 0
