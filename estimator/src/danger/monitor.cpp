@@ -200,7 +200,7 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // its lateral grip while the drive or the brake acts (the highside's snap needs that grip): the
   // machine rolling in towards the impact lean, to the side it leaned when the rear let go, is a
   // lowside (docs/danger.md, "Warnings").
-  const bool rear_held = in.rear_spinning || dd.lock_samples >= samples_of(t.rear_lock_lowside, m.dt);
+  const bool rear_held = in.rear_spinning || dd.lock_samples >= dd.lock_needed;
   const bool rear_inward = dir != 0 && dir == dd.rear_side;
   const bool lowside = leaning && ((!rear_slide && uncarried && (in.saturated[0] || (in.diverging && inward && recent_f))) ||
                                    (in.diverging && inward && long_rear_slide) || (in.rolling && rear_inward && rear_held));
@@ -247,6 +247,7 @@ void DangerData::reset(const DangerModel& m) {
   since_saturation = {1e9, 1e9};
   slide_time = {0.0, 0.0};
   lock_samples = 0;
+  lock_needed = samples_of(m.thr.rear_lock_lowside, m.dt);
   spin_samples = 0;
   rear_side = 0;
   rear_alone = false;

@@ -93,6 +93,7 @@ struct DangerData {
   std::array<double, 2> since_saturation{{1e9, 1e9}};  ///< [s] time since each tyre was last saturated
   std::array<double, 2> slide_time{};    ///< [s] duration of each tyre's current (or last) saturation
   int lock_samples = 0;                  ///< samples the rear wheel has been locked in a row (0 while it is not)
+  int lock_needed = 1;                   ///< samples of rear_lock_lowside at the model's dt (set by reset, as the latches' counts)
   int spin_samples = 0;                  ///< samples the rear wheel has been spinning in a row (0 while it is not)
   int rear_side = 0;                     ///< sgn(phi) at the onset of the rear's last lock or spin (the side it rolls in to)
   double phi_c = 0.0;                    ///< [rad] state of the complementary lean filter
