@@ -43,12 +43,34 @@
 // Question: does N2 meet R1 on every straight and R2 on every manoeuvre of every variant, both
 // plants, against F0 ("robust")? R3 and R4 are printed, not part of the answer.
 //
-// Usage (from the repository root): moto_adaptation_tuning OUT_DIR [--states FILE [VARIANTS]]
+// LOCK-IN STUDY AND SHIP RULE (docs/observer.md sec. 11.5; written and committed before any of its runs).
+// Candidates: FILE's disturbances (the w_y and f_z states of sec. 11.4 included,
+// data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml) with the NIS rule of sec. 11.2 (window
+// 0.5 s) and a SLOW FALL: the fall of s from 1 to its floor takes T_f ln(1 / s_min) = T_settle,
+// T_settle = 3 / 0.2255 s = 13.3 s, the e^-3 settling time of the slowest closed-loop mode the
+// resistances and b_x take part in at s = 1 (sec. 11, "Longitudinal offset"; the w_y, f_z poles
+// -0.5 1/s settle in 6 s, the lateral biases not at all within a run), so T_f = T_settle / ln(1 / s_min):
+// s may not leave the design's Q faster than the bias states it carries settle. Grid (fixed now):
+// s_min = 1e-6, 1e-4, 1e-3, 1e-2 (T_f 0.96, 1.44, 1.93, 2.89 s).
+//   --select FILE   runs the fixed Qd F0 (imu_aug.toml) and the four candidates on the SEEN variants A..E,
+//                   both plants. Admissible: R1..R4 (above) against F0 on every one of A..E. Selected: the
+//                   admissible point with the smallest R4 sum over A..E; sums within 5 % of the smallest tie,
+//                   broken towards the higher floor (closer to the fixed Qd). If none is admissible, the
+//                   point with the fewest failing (variant, rule) pairs (ties: the smallest R4 sum) is
+//                   named for the record, and it cannot ship.
+//   --judge FILE S_MIN  runs F0 and the candidate of floor S_MIN on the NEW variants F, G, H (seeds
+//                   20261220, 20261221, 20261222, bias draws from the generator of B..E), once. SHIP RULE:
+//                   the candidate becomes imu_aug.toml only if it was admissible on A..E and R1..R4 hold
+//                   against F0 on each of F, G and H, both plants.
+//
+// Usage (from the repository root): moto_adaptation_tuning OUT_DIR [--states FILE [VARIANTS] | --select FILE |
+// --judge FILE S_MIN]
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -72,6 +94,7 @@ constexpr double kManoeuvreRatio = 1.2;                          // R2, R3 [-]
 constexpr double kRiderMassTie = 0.02;                           // R3 [percentage points]
 constexpr double kGainRatio = 0.75;                              // R4 [-]
 constexpr double kScoreTie = 0.05;                               // selection tie [-], relative
+constexpr double kSettle = 3.0 / 0.2255;                         // [s] T_settle of the lock-in study (header)
 
 struct Point {
   double floor = 0.0, window = 0.0, fall_time = 0.0;  ///< [-], [s], [s]; floor 0: the fixed Qd
@@ -92,6 +115,15 @@ struct Row {
   double claim = -1;                            ///< rider-mass figure [%] (-1: none)
   int alarms = -1;
 };
+
+/// Every variant of the measurement stream (header): A the suite's; B..E seen (sec. 11.3, 11.4); F, G, H
+/// new for the ship rule of sec. 11.5, drawn as B..E.
+const std::vector<Variant>& all_variants() {
+  static const std::vector<Variant> v{{"A", 20241010, false}, {"B", 20261216, true}, {"C", 20261217, true},
+                                      {"D", 20261218, true},  {"E", 20261219, true}, {"F", 20261220, true},
+                                      {"G", 20261221, true},  {"H", 20261222, true}};
+  return v;
+}
 
 bool is_straight(const std::string& n) { return n.rfind("straight_", 0) == 0; }
 bool is_rider_mass(const std::string& n) { return n.rfind("rider_mass_", 0) == 0; }
@@ -144,7 +176,7 @@ std::string augmentation_file(const fs::path& dir, const Point& p, int index,
 }
 
 std::vector<Row> run(const fs::path& out, const Point& p, int index, const Variant& v, const std::string& sensors,
-                     const std::string& base = kSource + "/data/augmentation/imu_aug.toml") {
+                     const std::string& base = kSource + "/data/augmentation/imu_aug.toml", int jobs = 1) {
   suite::SuiteOptions o;
   o.scenario_dir = kSource + "/scenarios/tuning";
   o.plants = {"matched", "realistic"};
@@ -154,7 +186,7 @@ std::vector<Row> run(const fs::path& out, const Point& p, int index, const Varia
   o.imu_sensors = sensors;
   o.seed = v.seed;
   o.figures = false;
-  o.jobs = 1;
+  o.jobs = jobs;  // the suite's jobs own their plant and files: the figures do not depend on it
   const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
   std::vector<Row> rows;
   for (const suite::ScenarioOutcome& s : r.scenarios)
@@ -230,17 +262,24 @@ void print_table(const std::string& variant, const std::vector<Point>& pts, cons
                   r.claim >= 0 ? (std::to_string(r.claim).substr(0, 5)).c_str() : "-", r.alarms);
 }
 
+/// The variant's sensor file (sensor_file), its seed and bias draw printed after "variant X" + tag.
+std::string variant_sensors(const fs::path& out, const Variant& v, const std::string& tag) {
+  std::vector<double> bias;
+  const std::string sensors = sensor_file(out, v, bias);
+  std::printf("\nvariant %s%s: seed %llu, biases f_x f_y f_z [m/s^2] w_x w_y w_z [rad/s] =", v.name.c_str(), tag.c_str(),
+              static_cast<unsigned long long>(v.seed));
+  for (const double b : bias) std::printf(" %+.5f", b);
+  std::printf("\n");
+  std::fflush(stdout);
+  return sensors;
+}
+
 /// Variant k (B or C) on the points pts: its sensor file (the bias draw printed), one run per point
 /// (output index 100 k + i) and its table. head_tag follows "variant X" in the draw's line,
 /// table_tag in the table's title.
 std::vector<std::vector<Row>> run_variant(const fs::path& out, std::size_t k, const Variant& v, const std::vector<Point>& pts,
                                           const std::string& head_tag, const std::string& table_tag) {
-  std::vector<double> bias;
-  const std::string sensors = sensor_file(out, v, bias);
-  std::printf("\nvariant %s%s: seed %llu, biases f_x f_y f_z [m/s^2] w_x w_y w_z [rad/s] =", v.name.c_str(),
-              head_tag.c_str(), static_cast<unsigned long long>(v.seed));
-  for (const double b : bias) std::printf(" %+.5f", b);
-  std::printf("\n");
+  const std::string sensors = variant_sensors(out, v, head_tag);
   std::vector<std::vector<Row>> rs;
   for (std::size_t i = 0; i < pts.size(); ++i) rs.push_back(run(out, pts[i], static_cast<int>(100 * k + i), v, sensors));
   print_table(v.name + table_tag, pts, rs);
@@ -256,8 +295,7 @@ void print_verdict(const std::string& what, const std::string& variant, const Ve
 
 /// The states study (header, docs/observer.md sec. 11.4) on the variants named in letters.
 int states_study(const fs::path& out, const std::string& file, const std::string& letters, const Point& nis) {
-  const std::vector<Variant> all{{"A", 20241010, false}, {"B", 20261216, true}, {"C", 20261217, true},
-                                 {"D", 20261218, true}, {"E", 20261219, true}};
+  const std::vector<Variant>& all = all_variants();
   const std::string base0 = kSource + "/data/augmentation/imu_aug.toml";
   struct Named { std::string name; Point p; std::string base; };
   const std::vector<Named> pts{{"F0 fixed Qd, imu_aug.toml", {}, base0}, {"N2 NIS rule, + w_y, f_z", nis, file},
@@ -265,12 +303,7 @@ int states_study(const fs::path& out, const std::string& file, const std::string
   bool robust = true;
   for (const char c : letters) {
     const Variant& v = all[static_cast<std::size_t>(c - 'A')];
-    std::vector<double> bias;
-    const std::string sensors = sensor_file(out, v, bias);
-    std::printf("\nvariant %s (states study): seed %llu, biases f_x f_y f_z [m/s^2] w_x w_y w_z [rad/s] =", v.name.c_str(),
-                static_cast<unsigned long long>(v.seed));
-    for (const double b : bias) std::printf(" %+.5f", b);
-    std::printf("\n");
+    const std::string sensors = variant_sensors(out, v, " (states study)");
     std::vector<std::vector<Row>> rs;
     for (std::size_t i = 0; i < pts.size(); ++i) {
       rs.push_back(run(out, pts[i].p, static_cast<int>(500 + 10 * (c - 'A') + i), v, sensors, pts[i].base));
@@ -288,6 +321,85 @@ int states_study(const fs::path& out, const std::string& file, const std::string
   return 0;
 }
 
+/// The lock-in study's candidate of floor s_min (header): window 0.5 s, fall T_settle / ln(1 / s_min).
+Point slow_fall(double floor) { return {floor, 0.5, kSettle / std::log(1.0 / floor)}; }
+
+/// The lock-in study's grid (header), fixed before its runs.
+std::vector<Point> lockin_grid() { return {slow_fall(1e-6), slow_fall(1e-4), slow_fall(1e-3), slow_fall(1e-2)}; }
+
+/// F0 and the points pts (FILE's disturbances) on variant v, two suite jobs; each point's verdict
+/// against F0 printed and returned.
+std::vector<Verdict> lockin_variant(const fs::path& out, std::size_t k, const Variant& v, const std::string& file,
+                                    const std::vector<Point>& pts) {
+  const std::string sensors = variant_sensors(out, v, " (lock-in study)");
+  const std::string base0 = kSource + "/data/augmentation/imu_aug.toml";
+  const int index0 = 800 + 10 * static_cast<int>(k);
+  const std::vector<Row> f0 = run(out, {}, index0, v, sensors, base0, 2);
+  print_table(v.name + " (F0, imu_aug.toml)", {Point{}}, {f0});
+  std::vector<Verdict> vs;
+  for (std::size_t i = 0; i < pts.size(); ++i) {
+    const std::vector<Row> r = run(out, pts[i], index0 + 1 + static_cast<int>(i), v, sensors, file, 2);
+    print_table(v.name + " (" + label(pts[i]) + ", + w_y, f_z)", {pts[i]}, {r});
+    vs.push_back(judge(r, f0));
+    print_verdict(label(pts[i]) + " against F0", v.name, vs.back());
+  }
+  return vs;
+}
+
+/// --select (header): the grid on A..E and the selection.
+int lockin_select(const fs::path& out, const std::string& file) {
+  const std::vector<Point> pts = lockin_grid();
+  std::vector<int> fails(pts.size(), 0);
+  std::vector<double> sums(pts.size(), 0.0);
+  for (std::size_t k = 0; k < 5; ++k) {
+    const std::vector<Verdict> vs = lockin_variant(out, k, all_variants()[k], file, pts);
+    for (std::size_t i = 0; i < pts.size(); ++i) {
+      fails[i] += !vs[i].R1 + !vs[i].R2 + !vs[i].R3 + !vs[i].R4;
+      sums[i] += vs[i].score;
+    }
+  }
+  std::printf("\n| point | failing (variant, rule) pairs on A..E | R4 sum over A..E |\n|---|---|---|\n");
+  for (std::size_t i = 0; i < pts.size(); ++i) std::printf("| %s | %d | %.2f |\n", label(pts[i]).c_str(), fails[i], sums[i]);
+  double best = -1.0;
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (fails[i] == 0 && (best < 0.0 || sums[i] < best)) best = sums[i];
+  int chosen = -1;
+  if (best >= 0.0) {  // ties within kScoreTie: the higher floor
+    for (std::size_t i = 0; i < pts.size(); ++i)
+      if (fails[i] == 0 && sums[i] <= (1.0 + kScoreTie) * best && (chosen < 0 || pts[i].floor > pts[chosen].floor))
+        chosen = static_cast<int>(i);
+    std::printf("\nselected (admissible): %s\n", label(pts[chosen]).c_str());
+    return 0;
+  }
+  for (std::size_t i = 0; i < pts.size(); ++i)
+    if (chosen < 0 || fails[i] < fails[chosen] || (fails[i] == fails[chosen] && sums[i] < sums[chosen]))
+      chosen = static_cast<int>(i);
+  std::printf("\nnone admissible; named for the record (cannot ship): %s\n", label(pts[chosen]).c_str());
+  return 0;
+}
+
+/// --judge (header): F0 and the candidate of floor s_min on F, G, H; the ship rule's R1..R4.
+int lockin_judge(const fs::path& out, const std::string& file, double floor) {
+  const std::vector<Point> pts{slow_fall(floor)};
+  bool pass = true;
+  for (std::size_t k = 5; k < 8; ++k) {
+    const Verdict v = lockin_variant(out, k, all_variants()[k], file, pts).front();
+    pass = pass && v.R1 && v.R2 && v.R3 && v.R4;
+  }
+  std::printf("\nship rule on F, G, H: R1..R4 %s (it ships only if also admissible on A..E, --select)\n",
+              pass ? "PASS on all three" : "FAIL");
+  return 0;
+}
+
+/// Path given to option: a regular file that opens (a directory opens as an ifstream on Linux and
+/// only fails when read). Prints one line naming the option and the path when not.
+bool readable_file(const char* option, const char* path) {
+  std::error_code ec;
+  if (fs::is_regular_file(path, ec) && std::ifstream(path)) return true;
+  std::fprintf(stderr, "moto_adaptation_tuning: %s: '%s' is not a readable file\n", option, path);
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -298,15 +410,31 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "moto_adaptation_tuning: VARIANTS '%s': letters of ABCDE only\n", letters.c_str());
       return 2;
     }
-    if (!std::ifstream(argv[3])) {
-      std::fprintf(stderr, "moto_adaptation_tuning: --states: cannot read '%s'\n", argv[3]);
-      return 2;
-    }
+    if (!readable_file("--states", argv[3])) return 2;
     fs::create_directories(argv[1]);
     return states_study(argv[1], fs::absolute(argv[3]).string(), letters, nis);
   }
+  if (argc == 4 && std::string(argv[2]) == "--select") {
+    if (!readable_file("--select", argv[3])) return 2;
+    fs::create_directories(argv[1]);
+    return lockin_select(argv[1], fs::absolute(argv[3]).string());
+  }
+  if (argc == 5 && std::string(argv[2]) == "--judge") {
+    if (!readable_file("--judge", argv[3])) return 2;
+    const std::vector<Point> grid = lockin_grid();
+    char* end = nullptr;
+    const double floor = std::strtod(argv[4], &end);
+    if (end == argv[4] || *end != '\0' ||
+        std::none_of(grid.begin(), grid.end(), [&](const Point& p) { return p.floor == floor; })) {
+      std::fprintf(stderr, "moto_adaptation_tuning: --judge: S_MIN '%s': one of the grid's floors 1e-6, 1e-4, 1e-3, 1e-2\n",
+                   argv[4]);
+      return 2;
+    }
+    fs::create_directories(argv[1]);
+    return lockin_judge(argv[1], fs::absolute(argv[3]).string(), floor);
+  }
   if (argc != 2) {
-    std::fprintf(stderr, "usage: moto_adaptation_tuning OUT_DIR [--states FILE [VARIANTS]]\n");
+    std::fprintf(stderr, "usage: moto_adaptation_tuning OUT_DIR [--states FILE [VARIANTS] | --select FILE | --judge FILE S_MIN]\n");
     return 2;
   }
   const fs::path out = argv[1];
