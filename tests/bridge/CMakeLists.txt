@@ -467,3 +467,24 @@ if(MOTO_WITH_SIMBODY)
   # The augmented settings' Musts on the realistic plant (one 15 s scenario).
   moto_add_test(NAME aug_suite_test SOURCES aug_suite_test.cpp LIBS moto::suite)
 endif()
+# The developer tool moto_adaptation_tuning (tools/adaptation_tuning, built with MOTO_BUILD_TOOLS):
+# a directory given for an input file is refused before any run, one line naming the option and
+# the path, exit 2 (a directory opens as an ifstream, so the former check passed it and the run
+# threw later); a floor outside the lock-in grid (docs/observer.md sec. 11.5) likewise.
+if(TARGET moto_adaptation_tuning)
+  foreach(opt states select judge)
+    set(_args "${out}/tuning_refused|--${opt}|${PROJECT_SOURCE_DIR}/data")
+    if(opt STREQUAL "judge")
+      string(APPEND _args "|1e-6")
+    endif()
+    add_test(NAME tool_adaptation_tuning_${opt}_directory
+      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning> "-DARGS=${_args}"
+              "-DPREFIX=moto_adaptation_tuning: --${opt}: '${PROJECT_SOURCE_DIR}/data' is not a readable file"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  endforeach()
+  add_test(NAME tool_adaptation_tuning_judge_floor_off_grid
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
+            "-DARGS=${out}/tuning_refused|--judge|${PROJECT_SOURCE_DIR}/data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml|1e-5"
+            "-DPREFIX=moto_adaptation_tuning: --judge: S_MIN '1e-5': one of the grid's floors"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+endif()
