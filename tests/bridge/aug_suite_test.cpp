@@ -329,6 +329,9 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
     // The adaptation's record (metrics.json "adaptation"): present for the opt-in run only.
     BOOST_TEST(f.adaptation.alarms == -1);
     BOOST_REQUIRE(a.adaptation.alarms >= 0);
+    // The opt-in file has no input trigger: every reset of s is an NIS alarm's (the suite checks that
+    // the observer's counts by cause sum to the record's resets, paper_suite.cpp).
+    BOOST_TEST(a.adaptation.input_resets == 0);
     BOOST_TEST_MESSAGE(name << " adaptive: " << a.adaptation.alarms << " alarms, " << a.adaptation.resets << " resets, last alarm at "
                        << a.adaptation.last_alarm << " s, final window at the floor " << 100 * a.adaptation.final_window_at_floor << " %");
     if (name == "overtaking_100kph") {

@@ -66,7 +66,9 @@ nlohmann::json metrics_json(const RunSummary& s) {
                                                    s.static_disturbances.data() + s.static_disturbances.size());
   if (s.adaptation.alarms >= 0)  // the opt-in adaptive process noise (docs/observer.md sec. 11.2)
     j["adaptation"] = {{"alarms", s.adaptation.alarms},
-                       {"resets", s.adaptation.resets},
+                       {"resets", s.adaptation.resets},  // all; by cause below (RunSummary::Adaptation)
+                       {"nis_resets", s.adaptation.resets - s.adaptation.input_resets},
+                       {"input_resets", s.adaptation.input_resets},
                        {"last_alarm_s", s.adaptation.last_alarm},
                        {"final_window_at_floor", s.adaptation.final_window_at_floor}};
   nlohmann::json inputs = nlohmann::json::object();  // which file each input of the run's observer was (InputFile)

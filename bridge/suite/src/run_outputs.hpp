@@ -20,7 +20,9 @@ void write_estimate_csv(const std::string& path, const runs::RunRecord& rec, con
 /// {static_error, rmse, peak_error, static_error_rel, rmse_rel, peak_error_rel, scale, unit,
 /// static_estimate, static_truth}}, "normal_loads": {F_fz, F_rz: {unit, static_error, static_truth,
 /// static_error_rel, rmse}}, ["static_disturbances": augmented settings], ["adaptation": {alarms,
-/// resets, last_alarm_s, final_window_at_floor}: the opt-in adaptive process noise], ["claim": {met, figure,
+/// resets, nis_resets, input_resets, last_alarm_s, final_window_at_floor}: the opt-in adaptive process noise; resets
+/// = nis_resets + input_resets, the last two added without a version change (readers of the others unaffected)],
+/// ["claim": {met, figure,
 /// unit, detail, states}: the scenario's paper claim, when evaluated], "inputs": {key: {file, fnv1a64}}: the
 /// input files of the run's observer (RunSummary::inputs)}. Deterministic (no timing: the CPU time per update is in the
 /// report only).

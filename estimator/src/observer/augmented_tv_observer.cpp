@@ -100,8 +100,8 @@ void AugmentedTimeVaryingObserver::restart(const State& X_hat_0) {
   nis_head_ = nis_count_ = 0;
   nis_sum_ = 0.0;
   u_level_ = 0.0;
-  level_set_ = triggered_ = false;
-  hold_left_ = 0;
+  level_set_ = triggered_ = s_from_input_ = false;
+  hold_left_ = nis_resets_ = input_resets_ = 0;
 }
 
 void AugmentedTimeVaryingObserver::set_prior(const Eigen::MatrixXd& P0) {
@@ -181,6 +181,7 @@ void AugmentedTimeVaryingObserver::step(const SensorSample* prev, const SensorSa
     zp_.noalias() += Bd_ * (prev->u - u_star_);
     T_.noalias() = Adr_ * P_;
     Pp_.noalias() = T_ * Adr_.transpose();
+    if (s_ == 1.0 && s_used_ < 1.0) ++(s_from_input_ ? input_resets_ : nis_resets_);  // nis_resets() (header)
     s_used_ = s_;
     if (nis_buf_.size() > 0)
       Pp_.noalias() += s_ * Qdr_;  // Q_k = s_k Qd (header, "Adaptive process noise")
@@ -217,17 +218,14 @@ void AugmentedTimeVaryingObserver::adapt(double tau) {
     if (!level_set_) u_level_ = tau, level_set_ = true;  // l_{-1} = tau_0
     triggered_ = std::abs(tau - u_level_) > aug_.adaptation.input_threshold;
     u_level_ += level_gain_ * (tau - u_level_);
-    if (triggered_) {
-      hold_left_ = hold_n_;
+    if (triggered_ || hold_left_ > 0) {
+      hold_left_ = triggered_ ? hold_n_ : hold_left_ - 1;
       s_ = 1.0;
-      return;
-    }
-    if (hold_left_ > 0) {
-      --hold_left_;
-      s_ = 1.0;
+      s_from_input_ = true;
       return;
     }
   }
+  s_from_input_ = false;
   if (alarm)
     s_ = 1.0;
   else

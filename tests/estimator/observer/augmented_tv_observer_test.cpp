@@ -715,9 +715,11 @@ BOOST_AUTO_TEST_CASE(adaptation_returns_to_one_on_an_injected_mismatch) {
   for (AugmentedTimeVaryingObserver* x : {&o, &twin, &ref}) x->reset(d.base.X_star);
   double delta = 0.0;
   bool same = true;
+  int resets_before = -1;  // o.nis_resets() before k_i
   for (int k = 0; k < ki + 50; ++k) {
     if (k == ki) {  // size delta from the runtime's S at k_i (header: decoupled columns of C_a are 0)
       BOOST_REQUIRE(o.noise_scale() == d.augmentation.adaptation.floor);
+      resets_before = o.nis_resets();
       const Eigen::MatrixXd Pp = d.Ad * o.full_covariance() * d.Ad.transpose() + o.noise_scale() * d.Qd;
       const Eigen::MatrixXd S = d.model.C * Pp * d.model.C.transpose() + d.Rd;
       const double B = chi_square_upper(static_cast<double>(o.nis_window() * m), kZ);
@@ -736,6 +738,9 @@ BOOST_AUTO_TEST_CASE(adaptation_returns_to_one_on_an_injected_mismatch) {
     if (k == ki + 1) {
       BOOST_TEST(o.noise_scale() == 1.0);
       BOOST_TEST(ref.noise_scale() == d.augmentation.adaptation.floor);
+      // The reset is counted as the NIS alarm's (no input trigger here), at the update that used s = 1.
+      BOOST_TEST(o.nis_resets() == resets_before + 1);
+      BOOST_TEST(o.input_resets() == 0);
     }
   }
   BOOST_TEST(same);
@@ -861,10 +866,14 @@ BOOST_AUTO_TEST_CASE(input_trigger_against_a_hand_computation) {
   BOOST_TEST(o.noise_scale() == s);  // s_10: the pulse's own prediction ran before it was seen
   BOOST_TEST(o.input_triggered());
   BOOST_TEST(o.input_hold_left() == 4);
+  BOOST_TEST(o.input_resets() == 0);  // counted at the update whose prediction used s = 1 (k = 11)
   // No NIS alarm at any sample whose decision is s_11..s_16, so s = 1 there is the trigger's and the hold's.
   BOOST_REQUIRE(o.nis_window_sum() < o.nis_window_bound());
   for (int k = 11; k <= 15; ++k) {
     o.update(torque_sample(d, k, dy, 0.0));
+    // one reset from below (s_10 = f^10 < 1 to s_11 = 1), the input trigger's; the hold adds none
+    BOOST_TEST(o.input_resets() == 1, "k = " << k);
+    BOOST_TEST(o.nis_resets() == 0, "k = " << k);
     BOOST_TEST(o.noise_scale() == 1.0, "k = " << k);
     BOOST_TEST(!o.input_triggered(), "k = " << k);
     BOOST_TEST(o.input_hold_left() == std::max(0, 14 - k), "k = " << k);
@@ -888,9 +897,15 @@ BOOST_AUTO_TEST_CASE(input_trigger_against_a_hand_computation) {
   }
   BOOST_TEST(fired == 18);
   BOOST_TEST(last == 47);
+  // The step's 18 firings and the hold are one reset from below (s_30 = f^14 to s_31 = 1), the
+  // trigger's; no NIS alarm ran (required above), so none is counted as the NIS's.
+  BOOST_TEST(o.input_resets() == 2);
+  BOOST_TEST(o.nis_resets() == 0);
   // reset restarts the trigger: no hold, the level taken afresh (a new constant torque does not fire).
   o.reset(d.base.X_star);
   BOOST_TEST(o.input_hold_left() == 0);
+  BOOST_TEST(o.input_resets() == 0);  // and the counts
+  BOOST_TEST(o.nis_resets() == 0);
   for (int k = 0; k < 5; ++k) {
     o.update(torque_sample(d, k, dy, 3.0));
     BOOST_TEST(!o.input_triggered(), "after reset, k = " << k);

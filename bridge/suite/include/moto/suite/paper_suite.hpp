@@ -106,9 +106,10 @@ struct RunSummary {
   Eigen::VectorXd static_disturbances;  ///< final-window mean of the disturbance estimates (aug settings)
   /// The opt-in adaptive process noise (docs/observer.md sec. 11.2; imu+aug with [adaptation] only):
   /// samples whose NIS window sum exceeded its bound (alarms; -1: no adaptation), resets of s to 1
-  /// from below, the time of the last alarm [s] (-1: none), the fraction of the final window with s
-  /// at the floor [-].
-  struct Adaptation { int alarms = -1, resets = 0; double last_alarm = -1.0, final_window_at_floor = 0.0; } adaptation;
+  /// from below (all of them; input_resets of them set by the steering-torque trigger of sec. 11.3,
+  /// the others by an NIS alarm), the time of the last alarm [s] (-1: none), the fraction of the final
+  /// window with s at the floor [-].
+  struct Adaptation { int alarms = -1, resets = 0; double last_alarm = -1.0, final_window_at_floor = 0.0; int input_resets = 0; } adaptation;
   std::string dir;            ///< output directory of the run, relative to out_dir
   bool has_nees = false;      ///< the observer carries a covariance (Kalman filters)
   double nees_inside = 0.0;   ///< fraction of samples with NEES inside the two-sided 95 % band (14 dof)

@@ -143,6 +143,11 @@ class AugmentedTimeVaryingObserver final : public Observer {
   double input_level() const { return u_level_; }
   /// h [samples] of the hold left after the last update (H = round(input_hold / dt) after a trigger).
   int input_hold_left() const { return hold_left_; }
+  /// Resets of s to 1 from below since construction or reset(), by cause: counted at update k >= 1
+  /// when s_k = 1 and s_{k-1} < 1 (the scales noise_scale() returned), as an NIS alarm's
+  /// (nis_resets) or as the input trigger's (input_resets; the trigger or its hold set s_k).
+  int nis_resets() const { return nis_resets_; }
+  int input_resets() const { return input_resets_; }
 
  private:
   struct Point {
@@ -198,6 +203,8 @@ class AugmentedTimeVaryingObserver final : public Observer {
   bool level_set_ = false;          ///< l_{-1} = tau_0 taken at the first update
   bool triggered_ = false;          ///< the last update fired the input trigger
   int hold_n_ = 0, hold_left_ = 0;  ///< H and h [samples]
+  bool s_from_input_ = false;       ///< s_{k+1} = 1 was set by the input trigger or its hold
+  int nis_resets_ = 0, input_resets_ = 0;  ///< resets of s to 1 from below, by cause (nis_resets())
 };
 
 }  // namespace moto::obs
