@@ -78,6 +78,7 @@ void write_summary_json(const std::string& path, const DangerResult& r) {
                     {"split", x.scenario.danger.held_out ? "held_out" : "tuning"},
                     {"label", to_string(x.truth.label)}, {"t_impact_s", x.truth.t_impact},
                     {"t_cause_s", or_null(x.t_cause)}, {"lead_bound_s", or_null(x.lead_bound)},
+                    {"t_saturation_s", or_null(x.truth.t_saturation)}, {"saturated_tyre", x.truth.saturated_tyre},
                     {"cause_after_impact", x.cause_after_impact},
                     {"riding_time_s", x.riding_time}, {"estimates", est}, {"truth_states", detection_json(x.ideal)}});
   }
