@@ -205,8 +205,10 @@ void warnings(const DangerModel& m, DangerData& dd) {
   const bool lowside = leaning && ((!rear_slide && uncarried && (in.saturated[0] || (in.diverging && inward && recent_f))) ||
                                    (in.diverging && inward && long_rear_slide) || (in.rolling && rear_inward && rear_held));
   // The snap of a highside: after the rear slide the roll reverses to the outside; the rear is
-  // then at its lateral peak throwing the machine over, so its saturation is not asked.
-  const bool highside = rear_slide && in.rolling && outward;
+  // then at its lateral peak throwing the machine over, so its saturation is not asked. The throw
+  // rolls the machine out at highside_roll_rate or faster; a regrip the rider survives stands the
+  // machine up more slowly (docs/danger.md, "Monitor rules chosen on 55 runs").
+  const bool highside = rear_slide && in.rolling && outward && std::abs(in.phi_dot) >= t.highside_roll_rate;
   // A fall is a growing lean: the roll away from upright (a lane change's counter-roll diverges from
   // the steady-turn lean while rolling towards upright and through it).
   const bool growing = in.phi * in.phi_dot > 0.0;

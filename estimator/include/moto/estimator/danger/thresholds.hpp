@@ -28,6 +28,9 @@ struct DangerThresholds {
   /// by this, to the side leaned at the onset (-pi/2 or below: always, the monitor before the 35-run section)
   double front_force_imbalance = -1.5707963267948966;
   double roll_rate = 0.35;       ///< [rad/s] roll rate away from the steady turn that counts as diverging
+  /// [rad/s] outward roll rate of a highside's snap: a rear slide's outward roll counts as a highside
+  /// only at this rate or faster (0: any rate, the monitor before "Monitor rules chosen on 55 runs")
+  double highside_roll_rate = 0.0;
   double horizon = 1.0;          ///< [s] warn when the roll at this rate reaches the impact lean within this time
   double impact_roll = 1.0471975511965976;  ///< [rad] lean of the impact (60 deg)
   /// [-] a loaded rear wheel with kappa <= -kappa_lock is locked (2: never, the monitor before the
