@@ -30,6 +30,8 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.roll_imbalance = r.number("roll_imbalance_deg", Range::closed(0.0, 60.0), "deg") * units::kDeg;
   t.front_force_imbalance = r.number("front_force_imbalance_deg", Range::closed(-90.0, 90.0), "deg") * units::kDeg;
   t.roll_rate = r.number("roll_rate_deg_s", Range::positive(), "deg/s") * units::kDeg;
+  t.front_slide_roll_rate = r.number("front_slide_roll_rate_deg_s", Range::closed(0.0, 1000.0), "deg/s") * units::kDeg;
+  t.roll_accel_tau = r.number("roll_accel_tau", Range::non_negative(), "s");
   t.highside_roll_rate = r.number("highside_roll_rate_deg_s", Range::closed(0.0, 1000.0), "deg/s") * units::kDeg;
   t.horizon = r.number("horizon", Range::positive(), "s");
   t.impact_roll = r.number("impact_roll_deg", Range::open(0.0, 90.0), "deg") * units::kDeg;

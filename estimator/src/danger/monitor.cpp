@@ -61,7 +61,12 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   // the first sample after a reset.
   const double dv_y = dd.have_v_y ? X(ix::v_y) - dd.v_y_prev : 0.0;
   in.v_y_rate += (dv_y / m.dt - in.v_y_rate) * m.dt / (t.sideslip_rate_tau + m.dt);
+  // docs/danger.md, "Monitor rules chosen on 55 runs": the roll acceleration, the gyro's w_x
+  // differenced and low-passed the same way with roll_accel_tau; 0 at the first sample after a reset.
+  const double dw_x = dd.have_v_y ? imu.w_S.x() - dd.w_x_prev : 0.0;
+  in.roll_accel += (dw_x / m.dt - in.roll_accel) * m.dt / (t.roll_accel_tau + m.dt);
   dd.v_y_prev = X(ix::v_y);
+  dd.w_x_prev = imu.w_S.x();
   dd.have_v_y = true;
   // docs/danger.md, "Indicators": the steady-turn lean of a machine on round tyres at the lateral
   // acceleration a (phi > 0 leans right), rolling about its crown line:
@@ -94,6 +99,11 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   const double rate = std::abs(in.phi_dot);
   in.time_to_impact = rate > 1e-9 ? std::max(0.0, t.impact_roll - in.phi * dir) / rate : 1e9;
   in.rolling = rate >= t.roll_rate && in.time_to_impact <= t.horizon;
+  // Constant deceleration a = -roll_accel sgn(phi_dot) stops the roll after phi_dot^2 / (2 a) more
+  // lean: at or beyond the impact lean when phi_dot^2 >= 2 a (impact_roll - phi sgn(phi_dot)); a roll
+  // that does not slow (a <= 0) never stops (docs/danger.md, "Monitor rules chosen on 55 runs").
+  const double decel = -in.roll_accel * dir;
+  in.stops_beyond_impact = rate * rate >= 2.0 * std::max(decel, 0.0) * (t.impact_roll - in.phi * dir);
   in.diverging = in.rolling && in.roll_imbalance >= t.roll_imbalance;
 }
 
@@ -202,7 +212,12 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // lowside (docs/danger.md, "Warnings").
   const bool rear_held = in.rear_spinning || dd.lock_samples >= dd.lock_needed;
   const bool rear_inward = dir != 0 && dir == dd.rear_side;
-  const bool lowside = leaning && ((!rear_slide && uncarried && (in.saturated[0] || (in.diverging && inward && recent_f))) ||
+  // A front slide below the gate's lean (docs/danger.md, "Monitor rules chosen on 55 runs"): the
+  // saturated front has no lateral force left to arrest a fast inward roll, and the roll, slowing
+  // as it does now, would not stop before the impact lean. Off at front_slide_roll_rate 0.
+  const bool front_slide = t.front_slide_roll_rate > 0.0 && in.saturated[0] && inward && in.rolling &&
+                           std::abs(in.phi_dot) >= t.front_slide_roll_rate && in.stops_beyond_impact;
+  const bool lowside = leaning && ((!rear_slide && ((uncarried && (in.saturated[0] || (in.diverging && inward && recent_f))) || front_slide)) ||
                                    (in.diverging && inward && long_rear_slide) || (in.rolling && rear_inward && rear_held));
   // The snap of a highside: after the rear slide the roll reverses to the outside; the rear is
   // then at its lateral peak throwing the machine over, so its saturation is not asked. The throw
@@ -256,6 +271,7 @@ void DangerData::reset(const DangerModel& m) {
   saturation_side = 0;
   phi_c = 0.0;
   v_y_prev = 0.0;
+  w_x_prev = 0.0;
   have_v_y = false;
   warning = {};
   ind = DangerIndicators{};

@@ -71,6 +71,11 @@ struct DangerIndicators {
   bool lean_from_imu = false;            ///< |phi_hat - phi_imu| > lean_disagree: phi is phi_imu
   double phi = 0.0;                      ///< [rad] lean of the indicators: the estimate's, or phi_imu when they disagree
   double phi_dot = 0.0;                  ///< [rad/s] lean rate: the IMU's w_x
+  /// [rad/s^2] roll acceleration: the sample difference of w_x low-passed with roll_accel_tau (0 at the first sample)
+  double roll_accel = 0.0;
+  /// the roll, slowing at its present deceleration -roll_accel sgn(phi_dot), stops at or beyond the
+  /// impact lean: phi_dot^2 >= 2 max(0, deceleration) (impact_roll - phi sgn(phi_dot)); true when it does not slow
+  bool stops_beyond_impact = false;
   /// [m/s^2] the estimate's sideslip rate dv_y/dt (v_y of point V in V axes), low-passed with sideslip_rate_tau
   double v_y_rate = 0.0;
   /// [rad] steady-turn lean of round tyres at the lateral acceleration of thr.turn_reference: -v_x psi_dot
@@ -98,7 +103,8 @@ struct DangerData {
   int rear_side = 0;                     ///< sgn(phi) at the onset of the rear's last lock or spin (the side it rolls in to)
   double phi_c = 0.0;                    ///< [rad] state of the complementary lean filter
   double v_y_prev = 0.0;                 ///< [m/s] the previous sample's v_y (the sideslip rate's difference)
-  bool have_v_y = false;                 ///< v_y_prev holds a sample (false after reset: the first rate is 0)
+  double w_x_prev = 0.0;                 ///< [rad/s] the previous sample's w_x (the roll acceleration's difference)
+  bool have_v_y = false;                 ///< v_y_prev and w_x_prev hold a sample (false after reset: the first rates are 0)
   int saturation_side = 0;               ///< sgn(phi) at the last saturation onset
   bool rear_alone = false;               ///< the last rear saturation began with the front unsaturated (a rear slide)
   std::array<bool, kNumWarnings> warning{};  ///< latched warnings after the last step

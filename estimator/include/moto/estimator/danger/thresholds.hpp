@@ -28,6 +28,12 @@ struct DangerThresholds {
   /// by this, to the side leaned at the onset (-pi/2 or below: always, the monitor before the 35-run section)
   double front_force_imbalance = -1.5707963267948966;
   double roll_rate = 0.35;       ///< [rad/s] roll rate away from the steady turn that counts as diverging
+  /// [rad/s] inward roll rate of a front slide: a saturated front while the machine rolls in this fast
+  /// (to the side leaned at the onset), and the roll, slowing at its present rate, would stop beyond
+  /// the impact lean, is a lowside whatever the force imbalance (0: off, the monitor before "Monitor
+  /// rules chosen on 55 runs")
+  double front_slide_roll_rate = 0.0;
+  double roll_accel_tau = 0.02;  ///< [s] low-pass time constant of the roll acceleration (the gyro's w_x differenced)
   /// [rad/s] outward roll rate of a highside's snap: a rear slide's outward roll counts as a highside
   /// only at this rate or faster (0: any rate, the monitor before "Monitor rules chosen on 55 runs")
   double highside_roll_rate = 0.0;
