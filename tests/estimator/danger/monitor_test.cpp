@@ -822,3 +822,132 @@ BOOST_AUTO_TEST_CASE(a_spinning_rear_rolling_in_is_a_lowside) {
     }
   }
 }
+
+// docs/danger.md, "Monitor rules chosen on 55 runs": the roll acceleration is the sample difference
+// of w_x low-passed by backward Euler with roll_accel_tau, r_k = r_{k-1} + (dw_x / dt - r_{k-1}) a,
+// a = dt / (tau + dt), 0 at the first sample; for w_x growing at c from k = 1 on, r_k = c (1 - (1 -
+// a)^k). The stopping test is phi_dot^2 >= 2 max(0, decel) (impact_roll - phi sgn(phi_dot)) with
+// decel = -roll_accel sgn(phi_dot). Both leans (the mirror negates w_x, c and phi): the same flags.
+BOOST_AUTO_TEST_CASE(roll_acceleration_and_stopping_lean_by_hand) {
+  const VehicleParams& p = test::gsxr1000();
+  const DangerThresholds thr;
+  const DangerModel m(p, thr, kRate);
+  const double a = m.dt / (thr.roll_accel_tau + m.dt);
+  for (double side : {-1.0, 1.0}) {
+    for (double c : {0.0, -1.0, -4.0, 3.0}) {  // [rad/s^2] along the roll: 0 steady, < 0 slowing, > 0 speeding up
+      DangerData dd(m);
+      const State X = [&] {
+        State s = straight(20.0);
+        s(ix::phi) = 0.26 * side;  // 15 deg
+        return s;
+      }();
+      for (int k = 0; k < 30; ++k) {
+        ImuSample imu;
+        imu.f_S.z() = p.g;
+        imu.w_S.x() = side * (2.1 + c * m.dt * k);
+        dd.phi_c = X(ix::phi);
+        danger_step(m, dd, X, imu);
+        const double r = side * c * (1.0 - std::pow(1.0 - a, k));  // closed form above; k = 0: 0
+        BOOST_TEST(std::abs(dd.ind.roll_accel - r) < 1e-9 * (1.0 + std::abs(c)), "k " << k << " c " << c);
+        const double w = std::abs(imu.w_S.x()), decel = std::max(0.0, -r * side);
+        const bool stops_beyond = w * w >= 2.0 * decel * (thr.impact_roll - 0.26);
+        BOOST_TEST(dd.ind.stops_beyond_impact == stops_beyond, "k " << k << " c " << c);
+      }
+      // settled (0.8^29 = 0.0015 of c left): at 2.1 rad/s with 45 deg to the impact lean, a roll
+      // slowing at 4 rad/s^2 stops before it (2 * 4 * 0.785 = 6.3 > 2.1^2 = 4.4), at 1 beyond it
+      BOOST_TEST(dd.ind.stops_beyond_impact == (c > -2.8), "c " << c);
+    }
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 55 runs": a front saturated at 15 deg of lean with the
+// ground's force along the body's vertical (force imbalance 0: the 25 deg gate shut) is a lowside
+// after the latency when the machine rolls in at front_slide_roll_rate or faster and the roll would
+// not stop before the impact lean (steady, or slowing at 1 rad/s^2); not when it slows at 4 rad/s^2
+// (it stops at 15 + 2.2^2 / 8 rad = 50 deg), not rolling in at 1.5 rad/s, not rolling out, and never
+// with the rule off. For 20 samples before the front saturates the machine rolls already (the roll
+// acceleration settled; a fall's latency, 30 samples, not reached). Left and right: the same samples.
+BOOST_AUTO_TEST_CASE(a_saturated_front_rolling_in_fast_is_a_lowside_below_the_gate) {
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.front_force_imbalance = 25.0 * units::kDeg;
+  thr.front_slide_roll_rate = 110.0 * units::kDeg;
+  const int on = static_cast<int>(std::lround(thr.latency * kRate));
+  constexpr int k_sat = 20;
+  struct Case {
+    double w0, c;  // [rad/s] inward roll rate at sample k_sat, [rad/s^2] its rate of change (< 0 slowing)
+    bool want;
+  };
+  const Case cases[] = {{2.2, 0.0, true}, {2.2, -1.0, true}, {2.2, -4.0, false}, {1.5, 0.0, false}, {-2.2, 0.0, false}};
+  for (double side : {-1.0, 1.0}) {
+    for (const Case& cs : cases) {
+      for (bool rule : {true, false}) {
+        DangerThresholds t = thr;
+        if (!rule) t.front_slide_roll_rate = 0.0;
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        int k_raise = -1;
+        for (int k = 0; k < 40; ++k) {
+          State X = straight(20.0);
+          X(ix::phi) = 0.26 * side;
+          X = settled_forces(m, X);
+          if (k >= k_sat) X(ix::F_fx) = -2.0 * m.model.loads.F_fz;  // beyond mu = 1.3 of the data
+          ImuSample imu;
+          imu.f_S << 0.0, 0.0, p.g;  // along the body's vertical (rear-body axes)
+          imu.w_S.x() = side * (cs.w0 + cs.c * m.dt * (k - k_sat));
+          dd.phi_c = X(ix::phi);
+          danger_step(m, dd, X, imu);
+          BOOST_TEST(dd.ind.saturated[0] == (k >= k_sat));
+          BOOST_TEST(!dd.ind.saturated[1]);
+          BOOST_TEST(std::abs(dd.ind.force_imbalance) < 1.0 * units::kDeg);  // the gate shut
+          BOOST_TEST(!dd.warning[kHighside]);
+          BOOST_TEST(!dd.warning[kFall]);
+          if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+        }
+        BOOST_TEST(k_raise == (rule && cs.want ? k_sat + on - 1 : -1),
+                   "side " << side << " w0 " << cs.w0 << " c " << cs.c << " rule " << rule);
+      }
+    }
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 55 runs": a rear slide of its own (the rear locked, past
+// its peak, for 5 samples at 30 deg of lean, the front gripping), then the rear released and the
+// machine rolling out (to the other side) at w: a highside after the latency only at w >=
+// highside_roll_rate (215 deg/s, 3.75 rad/s): at 4 rad/s, not at 3 rad/s (a regrip the rider
+// survives); with the rule off at both. Left and right lean: the same samples.
+BOOST_AUTO_TEST_CASE(a_highside_needs_the_snaps_roll_rate) {
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.highside_roll_rate = 215.0 * units::kDeg;
+  const int on = static_cast<int>(std::lround(thr.latency * kRate));
+  constexpr int k_out = 5;
+  for (double side : {-1.0, 1.0}) {
+    for (double w : {3.0, 4.0}) {
+      for (bool rule : {true, false}) {
+        DangerThresholds t = thr;
+        if (!rule) t.highside_roll_rate = 0.0;
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        int k_raise = -1;
+        for (int k = 0; k < 30; ++k) {
+          State X = straight(20.0);
+          X(ix::phi) = 0.52 * side;
+          if (k < k_out) X(ix::thr_dot) = 0.0;  // rear locked
+          X = settled_forces(m, X);
+          ImuSample imu;
+          imu.f_S << 0.0, p.g * std::sin(0.52 * side), p.g * std::cos(0.52 * side);
+          imu.w_S.x() = k < k_out ? 0.0 : -side * w;  // rolling out after the release
+          dd.phi_c = X(ix::phi);
+          danger_step(m, dd, X, imu);
+          if (k < k_out) BOOST_TEST(dd.ind.saturated[1]);
+          BOOST_TEST(!dd.ind.saturated[0]);
+          BOOST_TEST(!dd.warning[kLowside]);
+          if (dd.warning[kHighside] && k_raise < 0) k_raise = k;
+        }
+        const bool want = !rule || w >= 3.75;
+        BOOST_TEST(k_raise == (want ? k_out + on - 1 : -1), "side " << side << " w " << w << " rule " << rule);
+      }
+    }
+  }
+}
