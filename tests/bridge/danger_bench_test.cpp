@@ -141,6 +141,10 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   for (const auto& x : j.at("runs")) {
     const std::string name = x.at("scenario").get<std::string>();
     BOOST_TEST(x.at("cause_after_impact").get<bool>() == false, name);
+    // The event truth's cause saturation (docs/danger.md, "Event truth"): a capsize and a safe run
+    // have none (null, tyre -1).
+    BOOST_TEST(x.at("t_saturation_s").is_null(), name);
+    BOOST_TEST(x.at("saturated_tyre").get<int>() == -1, name);
     if (!x.at("lead_bound_s").is_null()) {
       const double bound = x.at("lead_bound_s").get<double>();
       for (const char* o : {"imu", "ekf", "ukf"})
