@@ -566,6 +566,8 @@ BOOST_AUTO_TEST_CASE(no_allocation_per_step_and_deterministic) {
   BOOST_TEST(a.ind.phi_imu == b.ind.phi_imu);
   BOOST_TEST(a.ind.utilisation[0] == b.ind.utilisation[0]);
   BOOST_TEST(a.ind.grip_deficit[1] == b.ind.grip_deficit[1]);
+  BOOST_TEST(a.ind.roll_accel == b.ind.roll_accel);  // the w_x difference's state (reset with the workspace)
+  BOOST_TEST(a.ind.roll_accel != 0.0);               // w_x changes every sample: 0.002 rad/s per 5 ms
   BOOST_TEST((a.warning == b.warning));
 }
 
