@@ -90,10 +90,13 @@ rc=0
 # The same for a window beyond the 60 s cap (1e300 would overflow N = window / dt) and one below the
 # design's dt = 5 ms (N = 0 samples).
 # The input trigger (sec. 11.3): input_threshold without input_hold, and a negative hold, likewise.
+# The fall after an alarm (sec. 11.6): alarm_fall_time 0 or negative, likewise.
 for bad in "floor = 2.0|window = 1.0|adaptation.floor" "floor = 0.01|window = 1e300|adaptation.window" \
            "floor = 0.01|window = 0.001|adaptation.window" \
            "floor = 0.01|window = 0.5\ninput_threshold = 0.3|adaptation.input_hold" \
-           "floor = 0.01|window = 0.5\ninput_threshold = 0.3\ninput_hold = -1.0|adaptation.input_hold"; do
+           "floor = 0.01|window = 0.5\ninput_threshold = 0.3\ninput_hold = -1.0|adaptation.input_hold" \
+           "floor = 0.01|window = 0.5\nalarm_fall_time = 0.0|adaptation.alarm_fall_time" \
+           "floor = 0.01|window = 0.5\nalarm_fall_time = -2.0|adaptation.alarm_fall_time"; do
   IFS='|' read -r fl wi key <<< "$bad"
   cp "$src/data/augmentation/imu_aug.toml" "$work/bad_adaptation.toml"
   printf '\n[adaptation]\n%s\n%b\nfall_time = 1.0\n' "$fl" "$wi" >> "$work/bad_adaptation.toml"

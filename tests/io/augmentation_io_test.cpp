@@ -313,6 +313,15 @@ BOOST_AUTO_TEST_CASE(adaptation_is_read_and_bad_values_are_refused) {
     expect_refusal(replace(with_prior() + kAdaptation + trig, "input_threshold = 0.3", th), "adaptation.input_threshold");
   for (const char* hold : {"input_hold = -1.0", "input_hold = 60.5"})
     expect_refusal(replace(with_prior() + kAdaptation + trig, "input_hold = 2.0", hold), "adaptation.input_hold");
+  // The fall after an alarm (docs/observer.md sec. 11.6): absent = 0 (fall_time throughout), read when
+  // given (with or without the trigger), refused unless > 0 s.
+  BOOST_TEST(a.adaptation.alarm_fall_time == 0.0);
+  BOOST_TEST(io::load_augmentation_from_string(with_prior() + kAdaptation + "alarm_fall_time = 1.93\n", "good.toml")
+                 .adaptation.alarm_fall_time == 1.93);
+  BOOST_TEST(io::load_augmentation_from_string(with_prior() + kAdaptation + trig + "alarm_fall_time = 3\n", "good.toml")
+                 .adaptation.alarm_fall_time == 3.0);
+  for (const char* t : {"alarm_fall_time = 0.0", "alarm_fall_time = -1.0", "alarm_fall_time = nan", "alarm_fall_time = \"slow\""})
+    expect_refusal(with_prior() + kAdaptation + t + "\n", "adaptation.alarm_fall_time");
 }
 
 // The gains JSON carries the adaptation, so `moto estimate` runs the same filter from a file: the
@@ -363,7 +372,7 @@ BOOST_AUTO_TEST_CASE(gains_json_carries_the_adaptation) {
     expect_gain_refusal(bad, "augmentation.adaptation." + key);
   }
   nlohmann::json bad = nlohmann::json::parse(text);
-  bad["version"] = 4;
+  bad["version"] = 5;
   expect_gain_refusal(bad, "version");
   bad = nlohmann::json::parse(text);
   bad["augmentation"]["adaptation"] = 0.5;  // not an object
@@ -446,4 +455,54 @@ BOOST_AUTO_TEST_CASE(gains_json_carries_the_input_trigger) {
   bad = nlohmann::json::parse(text);
   bad["augmentation"]["adaptation"].erase("input_hold");
   expect_gain_refusal(bad, "augmentation.adaptation.input_hold");
+}
+
+// alarm_fall_time in the gains JSON (docs/observer.md sec. 11.6): format version 4 (with or without the
+// trigger); the runtime from the file steps bit for bit as the one from the design on a stream with a
+// yaw-rate offset that alarms (so the slow fall after it ran); version 1..3 with the key, version 4
+// without it, and a bad value refused naming the key (the value printed), one line.
+BOOST_AUTO_TEST_CASE(gains_json_carries_the_alarm_fall_time) {
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  aug.adaptation = {1e-6, 0.5, 0.25, 0.0, 0.0, 0.963};
+  const obs::AugmentedDesign d = obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, 80 / 3.6), aug);
+  const std::string text = io::augmented_gain_json(d);
+  BOOST_TEST(nlohmann::json::parse(text)["version"] == 4);
+  const obs::AugmentedDesign r = io::parse_augmented_gain_json(text, "alarm_fall.json");
+  BOOST_TEST(r.augmentation.adaptation.alarm_fall_time == 0.963);
+  BOOST_TEST(!r.augmentation.adaptation.input_trigger());
+  obs::AugmentedTimeVaryingObserver ta({d}), tb({r});
+  for (obs::AugmentedTimeVaryingObserver* o : {&ta, &tb}) o->reset(d.base.X_star);
+  bool same = true;
+  for (int k = 0; k < 600; ++k) {
+    Eigen::VectorXd y = d.base.y_star;
+    if (k >= 200 && k < 210) y(5) += 0.05;  // a yaw-rate offset [rad/s] the model does not have: alarms
+    const obs::SensorSample smp{k * d.dt, d.base.u_star, y};
+    same = same && (ta.update(smp).array() == tb.update(smp).array()).all() && ta.noise_scale() == tb.noise_scale();
+  }
+  BOOST_TEST(same);
+  BOOST_TEST(ta.alarmed());
+  BOOST_TEST(tb.alarmed());
+  BOOST_TEST(ta.nis_resets() >= 1);
+  // With the trigger too: still version 4, both read back.
+  obs::AugmentedDesign dt = d;
+  dt.augmentation.adaptation = {1e-6, 0.5, 0.25, 0.3, 2.0, 0.963};
+  const std::string text_t = io::augmented_gain_json(dt);
+  BOOST_TEST(nlohmann::json::parse(text_t)["version"] == 4);
+  const obs::NoiseAdaptation rt = io::parse_augmented_gain_json(text_t, "both.json").augmentation.adaptation;
+  BOOST_TEST((rt.input_threshold == 0.3 && rt.input_hold == 2.0 && rt.alarm_fall_time == 0.963));
+  nlohmann::json bad = nlohmann::json::parse(text);
+  for (const int v : {1, 2, 3}) {  // an older version cannot carry the key
+    bad["version"] = v;
+    expect_gain_refusal(bad, "version", std::to_string(v));
+  }
+  bad = nlohmann::json::parse(text);
+  bad["augmentation"]["adaptation"].erase("alarm_fall_time");  // version 4 goes with the key
+  expect_gain_refusal(bad, "version", "4");
+  for (const auto& [value, found] : std::vector<std::pair<double, std::string>>{{0.0, "0.0"}, {-1.0, "-1.0"}}) {
+    bad = nlohmann::json::parse(text);
+    bad["augmentation"]["adaptation"]["alarm_fall_time"] = value;
+    expect_gain_refusal(bad, "augmentation.adaptation.alarm_fall_time", found);
+  }
 }

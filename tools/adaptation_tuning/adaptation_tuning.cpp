@@ -63,8 +63,18 @@
 //                   the candidate becomes imu_aug.toml only if it was admissible on A..E and R1..R4 hold
 //                   against F0 on each of F, G and H, both plants.
 //
+// FAST-THEN-SLOW FALL AND SHIP RULE (docs/observer.md sec. 11.6; written and committed before any of its runs).
+// Candidates: FILE's disturbances with the NIS rule (window 0.5 s), fall_time T_f = 0.25 s (N2's) until the
+// run's first NIS alarm and alarm_fall_time T_a = T_settle / ln(1 / s_min) after it. Grid (fixed now):
+// s_min = 1e-6, 1e-3, 1e-2 (T_a 0.963, 1.93, 2.89 s). Rule: R1, R2, R4 as above; R3 RESTATED (chosen after
+// seeing A..E, disclosed): R3' each rider-mass figure <= F0's + sigma_0 = 0.14 percentage points (the pooled
+// standard deviation of F0's own figure over A..E, 0.1411, 16 degrees of freedom).
+//   --select2 FILE  F0 and the three candidates on A..E; admissible and selected as for --select (R3' for R3).
+//   --judge2 FILE S_MIN  F0 and the candidate of floor S_MIN on F, G, H, once; it ships only if admissible on
+//                   A..E and R1, R2, R3', R4 hold on each of F, G and H, both plants.
+//
 // Usage (from the repository root): moto_adaptation_tuning OUT_DIR [--states FILE [VARIANTS] | --select FILE |
-// --judge FILE S_MIN]
+// --judge FILE S_MIN | --select2 FILE | --judge2 FILE S_MIN]
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -95,10 +105,13 @@ constexpr double kRiderMassTie = 0.02;                           // R3 [percenta
 constexpr double kGainRatio = 0.75;                              // R4 [-]
 constexpr double kScoreTie = 0.05;                               // selection tie [-], relative
 constexpr double kSettle = 3.0 / 0.2255;                         // [s] T_settle of the lock-in study (header)
+constexpr double kRiderMassSigma = 0.14;  // R3' margin [percentage points] (header, sec. 11.6; pooled sd 0.1411)
+constexpr double kFastFall = 0.25;        // [s] T_f before the first alarm (sec. 11.6: N2's, sec. 11.2)
 
 struct Point {
   double floor = 0.0, window = 0.0, fall_time = 0.0;  ///< [-], [s], [s]; floor 0: the fixed Qd
   double threshold = 0.0, hold = 0.0;                 ///< [N m], [s]; threshold 0: no input trigger
+  double alarm_fall = 0.0;                            ///< [s] alarm_fall_time (sec. 11.6); 0: absent
 };
 
 struct Variant {
@@ -171,6 +184,7 @@ std::string augmentation_file(const fs::path& dir, const Point& p, int index,
   if (p.floor > 0.0) {
     out << "[adaptation]\nfloor = " << p.floor << "\nwindow = " << p.window << "\nfall_time = " << p.fall_time << "\n";
     if (p.threshold > 0.0) out << "input_threshold = " << p.threshold << "\ninput_hold = " << p.hold << "\n";
+    if (p.alarm_fall > 0.0) out << "alarm_fall_time = " << p.alarm_fall << "\n";
   }
   return path.string();
 }
@@ -222,7 +236,9 @@ bool r2(const Row& a, const Row& b) {
   return a.phi_rms <= kManoeuvreRatio * b.phi_rms && a.F_fy_rms <= kManoeuvreRatio * b.F_fy_rms &&
          a.F_ry_rms <= kManoeuvreRatio * b.F_ry_rms;
 }
-bool r3(const Row& a, const Row& b) {
+/// R3 of sec. 11.3, or (restated) R3' of sec. 11.6.
+bool r3(const Row& a, const Row& b, bool restated) {
+  if (restated) return a.claim <= b.claim + kRiderMassSigma;
   return a.claim <= std::max(kManoeuvreRatio * b.claim, b.claim + kRiderMassTie);
 }
 
@@ -231,11 +247,11 @@ struct Verdict {
   double score = 0.0, base_score = 0.0;
 };
 
-Verdict judge(const std::vector<Row>& f, const std::vector<Row>& base) {
+Verdict judge(const std::vector<Row>& f, const std::vector<Row>& base, bool restated_r3 = false) {
   Verdict v;
   for (std::size_t i = 0; i < f.size(); ++i) {
     if (is_straight(f[i].scenario)) v.R1 = v.R1 && r1(f[i], base[i]);
-    else if (is_rider_mass(f[i].scenario)) v.R3 = v.R3 && r3(f[i], base[i]);
+    else if (is_rider_mass(f[i].scenario)) v.R3 = v.R3 && r3(f[i], base[i], restated_r3);
     else v.R2 = v.R2 && r2(f[i], base[i]);
   }
   v.score = score(f);
@@ -247,7 +263,10 @@ Verdict judge(const std::vector<Row>& f, const std::vector<Row>& base) {
 std::string label(const Point& p) {
   char b[128];
   if (p.floor == 0.0) return "fixed Qd";
-  if (p.threshold == 0.0) std::snprintf(b, sizeof b, "NIS only (%g / %g / %g)", p.floor, p.window, p.fall_time);
+  if (p.alarm_fall > 0.0)
+    std::snprintf(b, sizeof b, "fast-then-slow (%g / %g / %g, after an alarm %.3g)", p.floor, p.window, p.fall_time,
+                  p.alarm_fall);
+  else if (p.threshold == 0.0) std::snprintf(b, sizeof b, "NIS only (%g / %g / %g)", p.floor, p.window, p.fall_time);
   else std::snprintf(b, sizeof b, "%g N m, hold %g s", p.threshold, p.hold);
   return b;
 }
@@ -327,10 +346,24 @@ Point slow_fall(double floor) { return {floor, 0.5, kSettle / std::log(1.0 / flo
 /// The lock-in study's grid (header), fixed before its runs.
 std::vector<Point> lockin_grid() { return {slow_fall(1e-6), slow_fall(1e-4), slow_fall(1e-3), slow_fall(1e-2)}; }
 
+/// The fast-then-slow candidate of floor s_min (header, sec. 11.6): T_f 0.25 s, T_a = T_settle / ln(1 / s_min).
+Point fast_then_slow(double floor) {
+  Point p = slow_fall(floor);
+  p.alarm_fall = p.fall_time;
+  p.fall_time = kFastFall;
+  return p;
+}
+
+/// The grid of --select (sec. 11.5) or --select2 (sec. 11.6), fixed before its runs.
+std::vector<Point> grid_of(bool second) {
+  if (!second) return lockin_grid();
+  return {fast_then_slow(1e-6), fast_then_slow(1e-3), fast_then_slow(1e-2)};
+}
+
 /// F0 and the points pts (FILE's disturbances) on variant v, two suite jobs; each point's verdict
-/// against F0 printed and returned.
+/// against F0 (R3' of sec. 11.6 when restated_r3) printed and returned.
 std::vector<Verdict> lockin_variant(const fs::path& out, std::size_t k, const Variant& v, const std::string& file,
-                                    const std::vector<Point>& pts) {
+                                    const std::vector<Point>& pts, bool restated_r3) {
   const std::string sensors = variant_sensors(out, v, " (lock-in study)");
   const std::string base0 = kSource + "/data/augmentation/imu_aug.toml";
   const int index0 = 800 + 10 * static_cast<int>(k);
@@ -340,19 +373,19 @@ std::vector<Verdict> lockin_variant(const fs::path& out, std::size_t k, const Va
   for (std::size_t i = 0; i < pts.size(); ++i) {
     const std::vector<Row> r = run(out, pts[i], index0 + 1 + static_cast<int>(i), v, sensors, file, 2);
     print_table(v.name + " (" + label(pts[i]) + ", + w_y, f_z)", {pts[i]}, {r});
-    vs.push_back(judge(r, f0));
+    vs.push_back(judge(r, f0, restated_r3));
     print_verdict(label(pts[i]) + " against F0", v.name, vs.back());
   }
   return vs;
 }
 
-/// --select (header): the grid on A..E and the selection.
-int lockin_select(const fs::path& out, const std::string& file) {
-  const std::vector<Point> pts = lockin_grid();
+/// --select / --select2 (header): the grid on A..E and the selection.
+int lockin_select(const fs::path& out, const std::string& file, bool second) {
+  const std::vector<Point> pts = grid_of(second);
   std::vector<int> fails(pts.size(), 0);
   std::vector<double> sums(pts.size(), 0.0);
   for (std::size_t k = 0; k < 5; ++k) {
-    const std::vector<Verdict> vs = lockin_variant(out, k, all_variants()[k], file, pts);
+    const std::vector<Verdict> vs = lockin_variant(out, k, all_variants()[k], file, pts, second);
     for (std::size_t i = 0; i < pts.size(); ++i) {
       fails[i] += !vs[i].R1 + !vs[i].R2 + !vs[i].R3 + !vs[i].R4;
       sums[i] += vs[i].score;
@@ -378,12 +411,13 @@ int lockin_select(const fs::path& out, const std::string& file) {
   return 0;
 }
 
-/// --judge (header): F0 and the candidate of floor s_min on F, G, H; the ship rule's R1..R4.
-int lockin_judge(const fs::path& out, const std::string& file, double floor) {
-  const std::vector<Point> pts{slow_fall(floor)};
+/// --judge / --judge2 (header): F0 and the candidate of floor s_min on F, G, H; the ship rule's R1..R4
+/// (R3' for --judge2).
+int lockin_judge(const fs::path& out, const std::string& file, double floor, bool second) {
+  const std::vector<Point> pts{second ? fast_then_slow(floor) : slow_fall(floor)};
   bool pass = true;
   for (std::size_t k = 5; k < 8; ++k) {
-    const Verdict v = lockin_variant(out, k, all_variants()[k], file, pts).front();
+    const Verdict v = lockin_variant(out, k, all_variants()[k], file, pts, second).front();
     pass = pass && v.R1 && v.R2 && v.R3 && v.R4;
   }
   std::printf("\nship rule on F, G, H: R1..R4 %s (it ships only if also admissible on A..E, --select)\n",
@@ -414,27 +448,30 @@ int main(int argc, char** argv) {
     fs::create_directories(argv[1]);
     return states_study(argv[1], fs::absolute(argv[3]).string(), letters, nis);
   }
-  if (argc == 4 && std::string(argv[2]) == "--select") {
-    if (!readable_file("--select", argv[3])) return 2;
+  const std::string mode = argc >= 3 ? argv[2] : "";
+  if (argc == 4 && (mode == "--select" || mode == "--select2")) {
+    if (!readable_file(mode.c_str(), argv[3])) return 2;
     fs::create_directories(argv[1]);
-    return lockin_select(argv[1], fs::absolute(argv[3]).string());
+    return lockin_select(argv[1], fs::absolute(argv[3]).string(), mode == "--select2");
   }
-  if (argc == 5 && std::string(argv[2]) == "--judge") {
-    if (!readable_file("--judge", argv[3])) return 2;
-    const std::vector<Point> grid = lockin_grid();
+  if (argc == 5 && (mode == "--judge" || mode == "--judge2")) {
+    if (!readable_file(mode.c_str(), argv[3])) return 2;
+    const bool second = mode == "--judge2";
+    const std::vector<Point> grid = grid_of(second);
     char* end = nullptr;
     const double floor = std::strtod(argv[4], &end);
     if (end == argv[4] || *end != '\0' ||
         std::none_of(grid.begin(), grid.end(), [&](const Point& p) { return p.floor == floor; })) {
-      std::fprintf(stderr, "moto_adaptation_tuning: --judge: S_MIN '%s': one of the grid's floors 1e-6, 1e-4, 1e-3, 1e-2\n",
-                   argv[4]);
+      std::fprintf(stderr, "moto_adaptation_tuning: %s: S_MIN '%s': one of the grid's floors %s\n", mode.c_str(), argv[4],
+                   second ? "1e-6, 1e-3, 1e-2" : "1e-6, 1e-4, 1e-3, 1e-2");
       return 2;
     }
     fs::create_directories(argv[1]);
-    return lockin_judge(argv[1], fs::absolute(argv[3]).string(), floor);
+    return lockin_judge(argv[1], fs::absolute(argv[3]).string(), floor, second);
   }
   if (argc != 2) {
-    std::fprintf(stderr, "usage: moto_adaptation_tuning OUT_DIR [--states FILE [VARIANTS] | --select FILE | --judge FILE S_MIN]\n");
+    std::fprintf(stderr, "usage: moto_adaptation_tuning OUT_DIR [--states FILE [VARIANTS] | --select FILE | --judge FILE S_MIN"
+                         " | --select2 FILE | --judge2 FILE S_MIN]\n");
     return 2;
   }
   const fs::path out = argv[1];

@@ -47,6 +47,8 @@ obs::Augmentation read(const TomlReader& root) {
       t->fail(th ? "input_hold" : "input_threshold",
               "missing; allowed: input_threshold and input_hold together (the input trigger) or neither");
     if (th) a.adaptation.input_threshold = *th, a.adaptation.input_hold = *hold;
+    // The fall after an alarm (docs/observer.md sec. 11.6): optional; absent = fall_time throughout.
+    a.adaptation.alarm_fall_time = t->number_or("alarm_fall_time", 0.0, Range::positive(), "s");
   }
   root.reject_unknown_keys();
   return a;

@@ -25,7 +25,15 @@ constexpr const char* kFormat = "moto.augmented_gain";
 // then, docs/observer.md sec. 11.3), so a version-2 reader refuses it; versions 1..3 are read. The
 // version and the trigger go together: a version-1 or -2 file with input_threshold, and a version-3
 // file without it, are refused (the writer never produces either).
-constexpr int kVersion = 1, kVersionAdaptive = 2, kVersionInputTrigger = 3;
+// Version 4: the adaptation carries alarm_fall_time (written only then, with or without the trigger;
+// docs/observer.md sec. 11.6), so a version-3 reader refuses it; versions 1..4 are read. The version
+// and the key go together as for version 3: a version 1..3 file with it, a version-4 file without it,
+// are refused.
+constexpr int kVersion = 1, kVersionAdaptive = 2, kVersionInputTrigger = 3, kVersionAlarmFall = 4;
+bool has_adaptation_key(const JsonReader& r, const json& j, const char* key) {
+  const json& a = r.at(j, "augmentation", "");
+  return a.contains("adaptation") && a["adaptation"].is_object() && a["adaptation"].contains(key);
+}
 
 json mat(const Eigen::MatrixXd& M) {
   json rows = json::array();
@@ -57,6 +65,8 @@ json augmentation_object(const obs::Augmentation& a) {
     o["adaptation"]["input_threshold"] = a.adaptation.input_threshold;
     o["adaptation"]["input_hold"] = a.adaptation.input_hold;
   }
+  if (a.adaptation.on() && a.adaptation.alarm_fall_time > 0.0)  // version 4
+    o["adaptation"]["alarm_fall_time"] = a.adaptation.alarm_fall_time;
   return o;
 }
 
@@ -93,8 +103,9 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
     if (!t.is_object()) r.fail(path + "adaptation", "expected an object with floor, window, fall_time");
     if (!a.has_prior()) r.fail(path + "adaptation", "allowed only with prior_std on every disturbance (the time-varying gain)");
     for (const auto& [key, value] : t.items())  // as the augmentation file: unknown keys refused
-      if (key != "floor" && key != "window" && key != "fall_time" && key != "input_threshold" && key != "input_hold")
-        r.fail(p + key, "unknown key; allowed: floor, window, fall_time, input_threshold, input_hold");
+      if (key != "floor" && key != "window" && key != "fall_time" && key != "input_threshold" && key != "input_hold" &&
+          key != "alarm_fall_time")
+        r.fail(p + key, "unknown key; allowed: floor, window, fall_time, input_threshold, input_hold, alarm_fall_time");
     a.adaptation.floor = r.number(t, "floor", p);
     a.adaptation.window = r.number(t, "window", p);
     a.adaptation.fall_time = r.number(t, "fall_time", p);
@@ -116,6 +127,12 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
         r.fail(p + "input_hold", "found " + json(a.adaptation.input_hold).dump() + "; allowed: a hold in [0, " +
                                      json(obs::kMaxNisWindow).dump() + "] s");
     }
+    if (t.contains("alarm_fall_time")) {  // docs/observer.md sec. 11.6
+      a.adaptation.alarm_fall_time = r.number(t, "alarm_fall_time", p);
+      if (!(a.adaptation.alarm_fall_time > 0.0 && std::isfinite(a.adaptation.alarm_fall_time)))
+        r.fail(p + "alarm_fall_time", "found " + json(a.adaptation.alarm_fall_time).dump() +
+                                          "; allowed: a fall time after an alarm > 0 s");
+    }
   }
   return a;
 }
@@ -126,7 +143,10 @@ std::string augmented_gain_json(const obs::AugmentedDesign& d, const std::string
   json j;
   j["format"] = kFormat;
   const obs::NoiseAdaptation& ad = d.augmentation.adaptation;
-  j["version"] = !ad.on() ? kVersion : ad.input_trigger() ? kVersionInputTrigger : kVersionAdaptive;
+  j["version"] = !ad.on()                    ? kVersion
+                 : ad.alarm_fall_time > 0.0 ? kVersionAlarmFall
+                 : ad.input_trigger()       ? kVersionInputTrigger
+                                            : kVersionAdaptive;
   if (!vehicle_hash.empty()) j["vehicle_hash"] = vehicle_hash;  // gain_io.hpp, "Provenance"
   j["base"] = json::parse(gain_json(d.base));
   j["augmentation"] = augmentation_object(d.augmentation);
@@ -170,14 +190,16 @@ obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const st
   const std::string fmt = r.string(j, "format");
   if (fmt != kFormat) r.fail("format", "found '" + fmt + "'; allowed: '" + std::string(kFormat) + "'");
   const double version = r.number(j, "version");
-  if (version != kVersion && version != kVersionAdaptive && version != kVersionInputTrigger)
-    r.fail("version", "allowed: 1, 2 or 3");
-  if (version != kVersionInputTrigger && r.at(j, "augmentation", "").contains("adaptation") &&
-      r.at(j, "augmentation", "")["adaptation"].contains("input_threshold"))
-    r.fail("version", "found " + json(version).dump() + " with augmentation.adaptation.input_threshold; allowed: 3");
-  if (version == kVersionInputTrigger && !(r.at(j, "augmentation", "").contains("adaptation") &&
-                                           r.at(j, "augmentation", "")["adaptation"].contains("input_threshold")))
+  if (version != kVersion && version != kVersionAdaptive && version != kVersionInputTrigger && version != kVersionAlarmFall)
+    r.fail("version", "allowed: 1, 2, 3 or 4");
+  const bool trigger = has_adaptation_key(r, j, "input_threshold"), alarm_fall = has_adaptation_key(r, j, "alarm_fall_time");
+  if (version != kVersionInputTrigger && version != kVersionAlarmFall && trigger)
+    r.fail("version", "found " + json(version).dump() + " with augmentation.adaptation.input_threshold; allowed: 3 or 4");
+  if (version == kVersionInputTrigger && !trigger)
     r.fail("version", "found 3 without augmentation.adaptation.input_threshold; allowed: 1 or 2 (3 only with the input trigger)");
+  if ((version == kVersionAlarmFall) != alarm_fall)
+    r.fail("version", "found " + json(version).dump() + (alarm_fall ? " with" : " without") +
+                          " augmentation.adaptation.alarm_fall_time; allowed: 4 exactly when the key is there");
   obs::AugmentedDesign d;
   d.base = parse_gain_json(r.at(j, "base", "").dump(), source_name + " (base)");
   d.augmentation = augmentation_from(r, r.at(j, "augmentation", ""), "augmentation.");

@@ -82,6 +82,12 @@ AugmentedTimeVaryingObserver::AugmentedTimeVaryingObserver(const std::vector<Aug
     nis_bound_.resize(N);
     for (Eigen::Index c = 1; c <= N; ++c) nis_bound_(c - 1) = chi_square_upper(static_cast<double>(c * m), kNisFalseAlarmZ);
     fall_ = std::exp(-dt_ / ad.fall_time);
+    alarm_fall_ = fall_;  // header, "Fall after an alarm": without the key the same double
+    if (ad.alarm_fall_time != 0.0) {
+      if (!(ad.alarm_fall_time > 0.0 && std::isfinite(ad.alarm_fall_time)))
+        throw std::invalid_argument("time-varying augmented observer: alarm_fall_time must be > 0 (finite) or 0 (off)");
+      alarm_fall_ = std::exp(-dt_ / ad.alarm_fall_time);
+    }
     if (ad.input_threshold != 0.0 || ad.input_hold != 0.0) {  // header, "Input-activity trigger"
       if (!(ad.input_threshold > 0.0 && std::isfinite(ad.input_threshold) && ad.input_hold >= 0.0 &&
             ad.input_hold <= kMaxNisWindow))
@@ -100,7 +106,7 @@ void AugmentedTimeVaryingObserver::restart(const State& X_hat_0) {
   nis_head_ = nis_count_ = 0;
   nis_sum_ = 0.0;
   u_level_ = 0.0;
-  level_set_ = triggered_ = s_from_input_ = false;
+  level_set_ = triggered_ = s_from_input_ = alarmed_ = false;
   hold_left_ = nis_resets_ = input_resets_ = 0;
 }
 
@@ -214,6 +220,7 @@ void AugmentedTimeVaryingObserver::adapt(double tau) {
   nis_count_ = std::min(nis_count_ + 1, N);
   nis_sum_ = nis_buf_.head(nis_count_).sum();  // the ring fills from slot 0, so its held values lead
   const bool alarm = nis_sum_ > nis_bound_(nis_count_ - 1);
+  alarmed_ = alarmed_ || alarm;  // a_k (header, "Fall after an alarm"), also inside a trigger's hold
   if (aug_.adaptation.input_trigger()) {  // header, "Input-activity trigger"
     if (!level_set_) u_level_ = tau, level_set_ = true;  // l_{-1} = tau_0
     triggered_ = std::abs(tau - u_level_) > aug_.adaptation.input_threshold;
@@ -229,7 +236,7 @@ void AugmentedTimeVaryingObserver::adapt(double tau) {
   if (alarm)
     s_ = 1.0;
   else
-    s_ = std::max(aug_.adaptation.floor, s_ * fall_);
+    s_ = std::max(aug_.adaptation.floor, s_ * (alarmed_ ? alarm_fall_ : fall_));
 }
 
 Eigen::MatrixXd AugmentedTimeVaryingObserver::full_covariance() const {

@@ -814,6 +814,119 @@ BOOST_AUTO_TEST_CASE(reset_restarts_the_adaptation) {
 }
 
 // ---------------------------------------------------------------------------------------------
+// Fall after an alarm (augmented_tv_observer.hpp, "Fall after an alarm"; docs/observer.md sec. 11.6).
+
+namespace {
+/// s_k (noise_scale() after update k) and alarm_k (the window sum above its bound after update k) of
+/// an observer over a stream at y*, u* (nu = 0 before the offset) with, at sample ka, a one-sample
+/// yaw-rate offset sized from the runtime's own S as in adaptation_returns_to_one_on_an_injected_mismatch
+/// (delta^2 (S^-1)_zz = 4 B, B the full window's bound: that sample's NIS alone exceeds B).
+struct FallRun {
+  std::vector<double> s;
+  std::vector<bool> alarm, alarmed;
+};
+FallRun fall_run(AugmentedTimeVaryingObserver& o, const AugmentedDesign& d, int ka, int K) {
+  const int m = static_cast<int>(d.Rd.rows()), wz = 5;
+  FallRun r;
+  for (int k = 0; k < K; ++k) {
+    Eigen::VectorXd dy = Eigen::VectorXd::Zero(m);
+    if (k == ka) {
+      const Eigen::MatrixXd Pp = d.Ad * o.full_covariance() * d.Ad.transpose() + o.noise_scale() * d.Qd;
+      const Eigen::MatrixXd S = d.model.C * Pp * d.model.C.transpose() + d.Rd;
+      dy(wz) = 2.0 * std::sqrt(chi_square_upper(static_cast<double>(o.nis_window() * m), kZ) / S.inverse()(wz, wz));
+    }
+    o.update(sample(d, k, dy));
+    r.s.push_back(o.noise_scale());
+    r.alarm.push_back(o.nis_window_sum() > o.nis_window_bound());
+    r.alarmed.push_back(o.alarmed());
+  }
+  return r;
+}
+}  // namespace
+
+// The rule by hand (floor 1e-6, window 0.1 s = 20 samples, T_f 0.1 s, T_a = alarm_fall_time 1 s;
+// f = exp(-dt / T_f) = 0.951, g = exp(-dt / T_a) = 0.995 at dt = 5 ms), on 400 samples at y*, u* with a
+// one-sample yaw-rate offset at k_a = 20:
+//  - before it (k <= 20) nu = 0, no alarm, s_k = f^k: the fast fall, alarmed() false;
+//  - at k_a the sample's NIS alone exceeds the window bound: alarm, s_21 = 1, alarmed() from k_a on;
+//  - after it the rule s_{k+1} = 1 on an alarm at k, else max(s_min, s_k g) (an alarm has fired), checked at
+//    every k against the alarms read from the window sum and its bound (the rule's only input); the run
+//    must end with at least 100 samples without an alarm, over which s_k = g^j exactly (j samples after
+//    the last alarm's s = 1), where the same observer without the key falls as f^j after its own last
+//    alarm (so the test fails if the key does nothing);
+//  - alarm_fall_time = fall_time steps bit for bit as the key absent (the key acts only through the
+//    fall factor, the same double);
+//  - reset() clears the latch: s_k = f^k again, alarmed() false.
+// s is compared exactly: the runtime forms the products in the same order as the test.
+BOOST_AUTO_TEST_CASE(alarm_fall_against_a_hand_computation) {
+  AugmentedDesign d = imu_aug_design(80.0), d0 = d, deq = d;
+  d.augmentation.adaptation = {1e-6, 0.1, 0.1, 0.0, 0.0, 1.0};
+  d0.augmentation.adaptation = {1e-6, 0.1, 0.1};
+  deq.augmentation.adaptation = {1e-6, 0.1, 0.1, 0.0, 0.0, 0.1};
+  const double f = std::exp(-d.dt / 0.1), g = std::exp(-d.dt / 1.0), floor = 1e-6;
+  const int ka = 20, K = 400;
+  AugmentedTimeVaryingObserver o({d}), o0({d0}), oeq({deq});
+  for (AugmentedTimeVaryingObserver* x : {&o, &o0, &oeq}) x->reset(d.base.X_star);
+  BOOST_REQUIRE_EQUAL(o.nis_window(), 20);
+  const FallRun r = fall_run(o, d, ka, K);
+  double hand = 1.0;
+  for (int k = 0; k <= ka; ++k) {
+    BOOST_TEST(r.s[k] == hand, "k = " << k);  // s_k = f^k
+    BOOST_TEST(r.alarmed[k] == (k == ka), "k = " << k);
+    BOOST_TEST(r.alarm[k] == (k == ka), "k = " << k);
+    hand *= f;
+  }
+  bool rule = true, alarmed_after = true;
+  int last = ka;
+  for (int k = ka; k + 1 < K; ++k) {
+    if (r.alarm[k]) last = k;
+    rule = rule && r.s[k + 1] == (r.alarm[k] ? 1.0 : std::max(floor, r.s[k] * g));
+    alarmed_after = alarmed_after && r.alarmed[k];
+  }
+  BOOST_TEST(rule);
+  BOOST_TEST(alarmed_after);
+  BOOST_TEST_MESSAGE("alarms after the offset end at k = " << last);
+  BOOST_REQUIRE(K - last >= 100);
+  hand = 1.0;
+  for (int k = last + 1; k < K; ++k, hand *= g) BOOST_TEST(r.s[k] == hand, "k = " << k);  // g^j
+  const FallRun r0 = fall_run(o0, d0, ka, K);
+  int last0 = ka;
+  for (int k = ka; k < K; ++k)
+    if (r0.alarm[k]) last0 = k;
+  BOOST_REQUIRE(K - last0 >= 100);
+  BOOST_TEST(r0.alarmed.back());  // the latch is set without the key too; it is not used (fall factor f)
+  hand = 1.0;
+  for (int k = last0 + 1; k < K; ++k, hand *= f) BOOST_TEST(r0.s[k] == hand, "without the key, k = " << k);  // f^j
+  BOOST_TEST(r.s[last + 100] > 50.0 * r0.s[last0 + 100]);  // g^99 = 0.61 against f^99 = 7.1e-3
+  // alarm_fall_time = fall_time: bit for bit the key absent (a second key-absent observer on the same stream).
+  AugmentedTimeVaryingObserver o0b({d0});
+  o0b.reset(d.base.X_star);
+  const FallRun req = fall_run(oeq, deq, ka, K), r0b = fall_run(o0b, d0, ka, K);
+  BOOST_TEST((req.s == r0b.s && req.alarm == r0b.alarm));
+  BOOST_TEST(same_filter(oeq, o0b));
+  // reset() clears the latch: the fast fall again.
+  o.reset(d.base.X_star);
+  BOOST_TEST(!o.alarmed());
+  const FallRun rr = fall_run(o, d, K, 20);  // no offset within the 20 samples
+  hand = 1.0;
+  for (int k = 0; k < 20; ++k, hand *= f) {
+    BOOST_TEST(rr.s[k] == hand, "after reset, k = " << k);
+    BOOST_TEST(!rr.alarmed[k], "after reset, k = " << k);
+  }
+}
+
+// alarm_fall_time's allowed values at construction (header): 0 (off) or > 0 and finite.
+BOOST_AUTO_TEST_CASE(alarm_fall_values_are_checked_at_construction) {
+  AugmentedDesign d = imu_aug_design(80.0);
+  for (const double t : {-1.0, std::numeric_limits<double>::quiet_NaN(), std::numeric_limits<double>::infinity()}) {
+    d.augmentation.adaptation = {1e-6, 0.5, 0.25, 0.0, 0.0, t};
+    BOOST_CHECK_THROW(AugmentedTimeVaryingObserver({d}), std::invalid_argument);
+  }
+  d.augmentation.adaptation = {1e-6, 0.5, 0.25, 0.0, 0.0, 0.0};
+  BOOST_TEST(!AugmentedTimeVaryingObserver({d}).alarmed());
+}
+
+// ---------------------------------------------------------------------------------------------
 // Input-activity trigger (augmented_tv_observer.hpp, docs/observer.md sec. 11.3).
 
 namespace {

@@ -53,13 +53,15 @@ struct DisturbanceSpec {
 /// Adaptive process-noise scale of the time-varying runtime (augmented_tv_observer.hpp,
 /// docs/observer.md sec. 11.2, 11.3): Q_k = s_k Qd, s_k in [floor, 1], s back to 1 when the windowed NIS
 /// exceeds its chi-square bound or the steering torque departs from its recent level by more than
-/// input_threshold (then held at 1 for input_hold), else falling towards the floor. floor = 0: off.
+/// input_threshold (then held at 1 for input_hold), else falling towards the floor (with fall_time, or with
+/// alarm_fall_time once an NIS alarm has fired, sec. 11.6). floor = 0: off.
 struct NoiseAdaptation {
   double floor = 0.0;      ///< [-] s_min in (0, 1); 0 = off
   double window = 0.0;     ///< [s] length of the NIS window (> 0 when on)
   double fall_time = 0.0;  ///< [s] time constant of the fall of s towards the floor (> 0 when on)
   double input_threshold = 0.0;  ///< [N m] steering-torque departure that sets s to 1 (sec. 11.3); 0 = no trigger
   double input_hold = 0.0;       ///< [s] s held at 1 after the last input trigger (>= 0; with input_threshold)
+  double alarm_fall_time = 0.0;  ///< [s] T_f once an NIS alarm has fired (sec. 11.6, > 0); 0 = fall_time throughout
   bool on() const { return floor > 0.0; }
   bool input_trigger() const { return input_threshold > 0.0; }
 };

@@ -51,7 +51,7 @@
 // option s_k = 1 and the filter is the one above bit for bit (with floor = 1, s_k stays 1 and the
 // adaptive branch multiplies Qd by exactly 1.0: the same filter bit for bit, augmented_tv_observer_test).
 // Allowed: 0 < floor <= 1, dt <= window <= kMaxNisWindow, fall_time > 0, input_threshold 0 (off) or > 0 and
-// finite with 0 <= input_hold <= kMaxNisWindow (std::invalid_argument
+// finite with 0 <= input_hold <= kMaxNisWindow, alarm_fall_time 0 (off) or > 0 and finite (std::invalid_argument
 // otherwise; the files refuse floor = 1 and name the key). The window buffer and the bounds are sized
 // at construction (no allocation); reset restarts s at 1 and empties the window. Cost: the NIS, a triangular solve (m^2 flops), and the
 // window sum (N adds): measured 1.00..1.06x the fixed-Qd step (docs/benchmarks.md). The C headers
@@ -67,6 +67,13 @@
 // above. So s_{k+1} = 1 for the prediction that carries the departed input B_d du_k, and stays 1
 // for H more samples after the last trigger before it falls. A constant torque never fires (l stays
 // tau_0 exactly). Without the trigger h stays 0 and the rule is the one above bit for bit.
+//
+// Fall after an alarm (optional: NoiseAdaptation::alarm_fall_time T_a [s] > 0; docs/observer.md sec. 11.6).
+// a_k = 1 once E_j > chi2_{1-alpha}(c m) at some update j <= k since construction or reset (an NIS
+// alarm; the input trigger does not set it), else 0; the fall of the rule above becomes
+//   s_{k+1} = max(s_min, s_k f_k),   f_k = exp(-dt / T_f) while a_k = 0,   exp(-dt / T_a) once a_k = 1,
+// so s falls at fall_time from the run's start and at alarm_fall_time after the first alarm. Without the
+// key f_k = exp(-dt / T_f) at every k (the same double): the rule above bit for bit. reset clears a.
 #pragma once
 
 #include <vector>
@@ -148,6 +155,8 @@ class AugmentedTimeVaryingObserver final : public Observer {
   /// (nis_resets) or as the input trigger's (input_resets; the trigger or its hold set s_k).
   int nis_resets() const { return nis_resets_; }
   int input_resets() const { return input_resets_; }
+  /// a_k (header, "Fall after an alarm"): an NIS alarm has fired since construction or reset().
+  bool alarmed() const { return alarmed_; }
 
  private:
   struct Point {
@@ -194,6 +203,8 @@ class AugmentedTimeVaryingObserver final : public Observer {
   double nis_ = 0.0;                ///< e_k [-]
   double s_ = 1.0, s_used_ = 1.0;   ///< [-] s_{k+1} (next prediction), s_k (last one)
   double fall_ = 1.0;               ///< [-] exp(-dt / T_f)
+  double alarm_fall_ = 1.0;         ///< [-] exp(-dt / T_a) (fall_ without alarm_fall_time)
+  bool alarmed_ = false;            ///< a_k: an NIS alarm has fired (header, "Fall after an alarm")
   Eigen::VectorXd nis_buf_;         ///< N last e_j (ring), empty without the adaptation
   Eigen::VectorXd nis_bound_;       ///< N bounds chi2_{1-alpha}(c m), c = 1..N
   int nis_head_ = 0, nis_count_ = 0;  ///< next ring slot; values held (<= N)

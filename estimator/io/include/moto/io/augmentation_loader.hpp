@@ -12,6 +12,8 @@
 //                   floor = s_min in (0, 1), window = T_w [s] > 0, fall_time = T_f [s] > 0 (all required);
 //                   input_threshold = tau_th [N m] > 0, input_hold = T_h [s] in [0, 60] (optional, both or
 //                   neither): the steering-torque trigger (docs/observer.md sec. 11.3); absent: none;
+//                   alarm_fall_time = T_a [s] > 0 (optional): the fall's time constant once an NIS
+//                   alarm has fired (docs/observer.md sec. 11.6); absent: fall_time throughout;
 //                   [adaptation] absent: the fixed Qd
 // Unknown keys, unknown kinds, a kind listed twice, bad values: moto::InputError naming file and key.
 #pragma once
