@@ -470,11 +470,12 @@ endif()
 # The developer tool moto_adaptation_tuning (tools/adaptation_tuning, built with MOTO_BUILD_TOOLS):
 # a directory given for an input file is refused before any run, one line naming the option and
 # the path, exit 2 (a directory opens as an ifstream, so the former check passed it and the run
-# threw later); a floor outside the lock-in grid (docs/observer.md sec. 11.5) likewise.
+# threw later); a floor outside the lock-in grid (docs/observer.md sec. 11.5) likewise, and for
+# --select2 / --judge2 (sec. 11.6) a floor outside their own grid (1e-4 is on sec. 11.5's, not on it).
 if(TARGET moto_adaptation_tuning)
-  foreach(opt states select judge)
+  foreach(opt states select judge select2 judge2)
     set(_args "${out}/tuning_refused|--${opt}|${PROJECT_SOURCE_DIR}/data")
-    if(opt STREQUAL "judge")
+    if(opt STREQUAL "judge" OR opt STREQUAL "judge2")
       string(APPEND _args "|1e-6")
     endif()
     add_test(NAME tool_adaptation_tuning_${opt}_directory
@@ -486,5 +487,10 @@ if(TARGET moto_adaptation_tuning)
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
             "-DARGS=${out}/tuning_refused|--judge|${PROJECT_SOURCE_DIR}/data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml|1e-5"
             "-DPREFIX=moto_adaptation_tuning: --judge: S_MIN '1e-5': one of the grid's floors"
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  add_test(NAME tool_adaptation_tuning_judge2_floor_off_grid
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
+            "-DARGS=${out}/tuning_refused|--judge2|${PROJECT_SOURCE_DIR}/data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml|1e-4"
+            "-DPREFIX=moto_adaptation_tuning: --judge2: S_MIN '1e-4': one of the grid's floors 1e-6, 1e-3, 1e-2"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
 endif()

@@ -477,7 +477,7 @@ BOOST_AUTO_TEST_CASE(gains_json_carries_the_alarm_fall_time) {
   bool same = true;
   for (int k = 0; k < 600; ++k) {
     Eigen::VectorXd y = d.base.y_star;
-    if (k >= 200 && k < 210) y(5) += 0.05;  // a yaw-rate offset [rad/s] the model does not have: alarms
+    if (k >= 200 && k < 210) y(5) += 1.0;  // a yaw-rate offset [rad/s] the model does not have: alarms
     const obs::SensorSample smp{k * d.dt, d.base.u_star, y};
     same = same && (ta.update(smp).array() == tb.update(smp).array()).all() && ta.noise_scale() == tb.noise_scale();
   }

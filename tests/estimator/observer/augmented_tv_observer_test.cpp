@@ -852,8 +852,8 @@ FallRun fall_run(AugmentedTimeVaryingObserver& o, const AugmentedDesign& d, int 
 //  - after it the rule s_{k+1} = 1 on an alarm at k, else max(s_min, s_k g) (an alarm has fired), checked at
 //    every k against the alarms read from the window sum and its bound (the rule's only input); the run
 //    must end with at least 100 samples without an alarm, over which s_k = g^j exactly (j samples after
-//    the last alarm's s = 1), where the same observer without the key falls as f^j after its own last
-//    alarm (so the test fails if the key does nothing);
+//    the last alarm's s = 1), where the same observer without the key falls as max(s_min, f^j) after its
+//    own last alarm (so the test fails if the key does nothing);
 //  - alarm_fall_time = fall_time steps bit for bit as the key absent (the key acts only through the
 //    fall factor, the same double);
 //  - reset() clears the latch: s_k = f^k again, alarmed() false.
@@ -896,7 +896,8 @@ BOOST_AUTO_TEST_CASE(alarm_fall_against_a_hand_computation) {
   BOOST_REQUIRE(K - last0 >= 100);
   BOOST_TEST(r0.alarmed.back());  // the latch is set without the key too; it is not used (fall factor f)
   hand = 1.0;
-  for (int k = last0 + 1; k < K; ++k, hand *= f) BOOST_TEST(r0.s[k] == hand, "without the key, k = " << k);  // f^j
+  for (int k = last0 + 1; k < K; ++k, hand = std::max(floor, hand * f))  // max(s_min, f^j): the floor after 276 samples
+    BOOST_TEST(r0.s[k] == hand, "without the key, k = " << k);
   BOOST_TEST(r.s[last + 100] > 50.0 * r0.s[last0 + 100]);  // g^99 = 0.61 against f^99 = 7.1e-3
   // alarm_fall_time = fall_time: bit for bit the key absent (a second key-absent observer on the same stream).
   AugmentedTimeVaryingObserver o0b({d0});
