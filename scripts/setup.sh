@@ -18,5 +18,7 @@ if [ ${#missing[@]} -gt 0 ]; then
   apt-get install -y -qq --no-install-recommends "${missing[@]}"
 fi
 
-cmake -S . -B build -DCMAKE_BUILD_TYPE=Release
+# The developer tools too: moto_adaptation_tuning carries the ship rules of docs/observer.md sec. 11.3..11.6,
+# and its refusals are ctests (tool_adaptation_tuning_*; none of them runs a tuning variant).
+cmake -S . -B build -DCMAKE_BUILD_TYPE=Release -DMOTO_BUILD_TOOLS=ON
 cmake --build build -j"$(nproc)"

@@ -1,4 +1,5 @@
-# Developer tools (option MOTO_BUILD_TOOLS, default OFF; not part of ctest).
+# Developer tools (option MOTO_BUILD_TOOLS, default OFF). Their runs are not part of ctest; the
+# refusals of moto_adaptation_tuning are (tool_adaptation_tuning_*, tests/bridge/CMakeLists.txt).
 # moto_make_example_log: regenerates data/logs/example_straight_80kph_imu{,_truth}.csv (README,
 # "Offline estimation").
 add_executable(moto_make_example_log make_example_log.cpp)

@@ -470,27 +470,34 @@ endif()
 # The developer tool moto_adaptation_tuning (tools/adaptation_tuning, built with MOTO_BUILD_TOOLS):
 # a directory given for an input file is refused before any run, one line naming the option and
 # the path, exit 2 (a directory opens as an ifstream, so the former check passed it and the run
-# threw later); a floor outside the lock-in grid (docs/observer.md sec. 11.5) likewise, and for
-# --select2 / --judge2 (sec. 11.6) a floor outside their own grid (1e-4 is on sec. 11.5's, not on it).
+# threw later). The judges of sec. 11.5 and 11.6 (docs/observer.md) are closed, since neither
+# selection found an admissible point: --judge and --judge2 refuse before reading anything, so the
+# held-out variants F, G, H stay unseen. An OUT_DIR that cannot be created (an existing file) is
+# refused in one line, exit 2 (it used to abort on create_directories' exception). Every case passes
+# an OUT_DIR that cannot be created (under a file) and a 10 s timeout, so a regressed check aborts
+# before any run instead of running tuning variants inside ctest.
 if(TARGET moto_adaptation_tuning)
-  foreach(opt states select judge select2 judge2)
-    set(_args "${out}/tuning_refused|--${opt}|${PROJECT_SOURCE_DIR}/data")
-    if(opt STREQUAL "judge" OR opt STREQUAL "judge2")
-      string(APPEND _args "|1e-6")
-    endif()
+  set(_tool_out "${PROJECT_SOURCE_DIR}/README.md/x")
+  foreach(opt states select select2)
     add_test(NAME tool_adaptation_tuning_${opt}_directory
-      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning> "-DARGS=${_args}"
+      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
+              "-DARGS=${_tool_out}|--${opt}|${PROJECT_SOURCE_DIR}/data"
               "-DPREFIX=moto_adaptation_tuning: --${opt}: '${PROJECT_SOURCE_DIR}/data' is not a readable file"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+    set_tests_properties(tool_adaptation_tuning_${opt}_directory PROPERTIES TIMEOUT 10)
   endforeach()
-  add_test(NAME tool_adaptation_tuning_judge_floor_off_grid
+  foreach(opt judge judge2)
+    add_test(NAME tool_adaptation_tuning_${opt}_closed
+      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
+              "-DARGS=${_tool_out}|--${opt}|${PROJECT_SOURCE_DIR}/data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml|1e-6"
+              "-DPREFIX=moto_adaptation_tuning: --${opt}: no point of its grid was admissible on A..E"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+    set_tests_properties(tool_adaptation_tuning_${opt}_closed PROPERTIES TIMEOUT 10)
+  endforeach()
+  add_test(NAME tool_adaptation_tuning_out_is_a_file
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
-            "-DARGS=${out}/tuning_refused|--judge|${PROJECT_SOURCE_DIR}/data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml|1e-5"
-            "-DPREFIX=moto_adaptation_tuning: --judge: S_MIN '1e-5': one of the grid's floors"
+            "-DARGS=${PROJECT_SOURCE_DIR}/README.md|--select2|${PROJECT_SOURCE_DIR}/data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml"
+            "-DPREFIX=moto_adaptation_tuning: OUT_DIR '${PROJECT_SOURCE_DIR}/README.md': cannot be created"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
-  add_test(NAME tool_adaptation_tuning_judge2_floor_off_grid
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
-            "-DARGS=${out}/tuning_refused|--judge2|${PROJECT_SOURCE_DIR}/data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml|1e-4"
-            "-DPREFIX=moto_adaptation_tuning: --judge2: S_MIN '1e-4': one of the grid's floors 1e-6, 1e-3, 1e-2"
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  set_tests_properties(tool_adaptation_tuning_out_is_a_file PROPERTIES TIMEOUT 10)
 endif()

@@ -5,7 +5,7 @@
 #  2. --imu-augmentation AUG (data/augmentation/imu_aug_adaptive.toml: the same states plus the
 #     opt-in [adaptation], docs/observer.md sec. 11.2): imu+aug's metrics.json names AUG with a
 #     16-hex-digit hash differing from the default's, carries the adaptation record only that file
-#     gives, and its F_fx static error differs from the default's (a different observer ran);
+#     gives (its resets by cause: input_resets 0, nis_resets + input_resets = resets), and its F_fx static error differs from the default's (a different observer ran);
 #     the imu setting (no augmentation) names no augmentation file, and --json names AUG too;
 #  3. --imu-augmentation a byte copy of the default file under another name: the copy's path
 #     with the default's hash (a hash of the content, not of the path).
@@ -54,6 +54,15 @@ if(NOT file_default STREQUAL "data/augmentation/imu_aug.toml" OR NOT no_adapt_de
 endif()
 if(NOT file_given STREQUAL "${AUG}" OR hash_given STREQUAL hash_default OR no_adapt_given)
   message(FATAL_ERROR "--imu-augmentation ${AUG}: imu+aug names '${file_given}' (${hash_given}; default ${hash_default}), adaptation: '${adapt_given}'")
+endif()
+# The adaptation record's resets by cause (docs/observer.md sec. 11.3): the opt-in file has no input
+# trigger, so input_resets = 0 and nis_resets = resets (the suite refuses a run whose two do not sum).
+string(JSON resets_given GET "${adapt_given}" resets)
+string(JSON nis_resets_given GET "${adapt_given}" nis_resets)
+string(JSON input_resets_given GET "${adapt_given}" input_resets)
+math(EXPR resets_sum "${nis_resets_given} + ${input_resets_given}")
+if(NOT input_resets_given EQUAL 0 OR NOT resets_sum EQUAL resets_given)
+  message(FATAL_ERROR "--imu-augmentation ${AUG}: adaptation resets ${resets_given}, nis_resets ${nis_resets_given}, input_resets ${input_resets_given} (expected input 0, nis + input = resets)")
 endif()
 if(ffx_given STREQUAL ffx_default)
   message(FATAL_ERROR "--imu-augmentation ${AUG}: the F_fx static error ${ffx_given} N equals the default's: the file did not reach the observer")

@@ -1,5 +1,6 @@
 // Tuning runs of imu+aug's adaptive process noise and its input-activity trigger (docs/observer.md
-// sec. 11.2, 11.3). Not part of ctest.
+// sec. 11.2, 11.3). Its runs are not part of ctest; its refusals are (tool_adaptation_tuning_*,
+// tests/bridge/CMakeLists.txt).
 //
 // Runs the suite's imu+aug setting (the shipped weights and data/augmentation/imu_aug.toml's
 // disturbances) on scenarios/tuning (straights at 60, 90 and 100 km/h, lane changes at 70 and
@@ -50,7 +51,8 @@
 // T_settle = 3 / 0.2255 s = 13.3 s, the e^-3 settling time of the slowest closed-loop mode the
 // resistances and b_x take part in at s = 1 (sec. 11, "Longitudinal offset"; the w_y, f_z poles
 // -0.5 1/s settle in 6 s, the lateral biases not at all within a run), so T_f = T_settle / ln(1 / s_min):
-// s may not leave the design's Q faster than the bias states it carries settle. Grid (fixed now):
+// meant: s may not leave the design's Q faster than the bias states it carries settle (it fixes only the
+// time to the floor: s leaves 1 at the rate ln(1 / s_min) / T_settle, above the mode's; sec. 11.5). Grid (fixed now):
 // s_min = 1e-6, 1e-4, 1e-3, 1e-2 (T_f 0.96, 1.44, 1.93, 2.89 s).
 //   --select FILE   runs the fixed Qd F0 (imu_aug.toml) and the four candidates on the SEEN variants A..E,
 //                   both plants. Admissible: R1..R4 (above) against F0 on every one of A..E. Selected: the
@@ -72,6 +74,10 @@
 //   --select2 FILE  F0 and the three candidates on A..E; admissible and selected as for --select (R3' for R3).
 //   --judge2 FILE S_MIN  F0 and the candidate of floor S_MIN on F, G, H, once; it ships only if admissible on
 //                   A..E and R1, R2, R3', R4 hold on each of F, G and H, both plants.
+// CLOSED JUDGES: neither --select nor --select2 found an admissible point on A..E (sec. 11.5, 11.6), so by
+// both rules F, G, H are not run; --judge and --judge2 refuse (one line, exit 2) before reading anything,
+// so that no command, and no regressed test, can spend the held-out variants on a rule that cannot ship
+// (kJudgeOpen). A later rule that selects an admissible point opens its own judge.
 //
 // Usage (from the repository root): moto_adaptation_tuning OUT_DIR [--states FILE [VARIANTS] | --select FILE |
 // --judge FILE S_MIN | --select2 FILE | --judge2 FILE S_MIN]
@@ -104,9 +110,16 @@ constexpr double kManoeuvreRatio = 1.2;                          // R2, R3 [-]
 constexpr double kRiderMassTie = 0.02;                           // R3 [percentage points]
 constexpr double kGainRatio = 0.75;                              // R4 [-]
 constexpr double kScoreTie = 0.05;                               // selection tie [-], relative
-constexpr double kSettle = 3.0 / 0.2255;                         // [s] T_settle of the lock-in study (header)
+// [s] T_settle of the lock-in study (header): e^-3 of the slowest mode b_x takes part in, -0.2255 1/s at
+// 30 km/h (docs/observer.md sec. 11, "Longitudinal offset"; bounded by augmentation_test
+// imu_aug_weights_settle_the_longitudinal_offset_within_the_run). It fixes the time to the floor, not
+// the rate at which s leaves 1 (sec. 11.5).
+constexpr double kSettle = 3.0 / 0.2255;
 constexpr double kRiderMassSigma = 0.14;  // R3' margin [percentage points] (header, sec. 11.6; pooled sd 0.1411)
 constexpr double kFastFall = 0.25;        // [s] T_f before the first alarm (sec. 11.6: N2's, sec. 11.2)
+// Whether --judge (sec. 11.5) / --judge2 (sec. 11.6) may run F, G, H: only after its selection found an
+// admissible point (header, "CLOSED JUDGES"). Both selections found none.
+constexpr bool kJudgeOpen[2] = {false, false};
 
 struct Point {
   double floor = 0.0, window = 0.0, fall_time = 0.0;  ///< [-], [s], [s]; floor 0: the fixed Qd
@@ -340,7 +353,7 @@ int states_study(const fs::path& out, const std::string& file, const std::string
   return 0;
 }
 
-/// The lock-in study's candidate of floor s_min (header): window 0.5 s, fall T_settle / ln(1 / s_min).
+/// The lock-in study's candidate of floor s_min [-] (header): window 0.5 s, fall T_settle / ln(1 / s_min).
 Point slow_fall(double floor) { return {floor, 0.5, kSettle / std::log(1.0 / floor)}; }
 
 /// The lock-in study's grid (header), fixed before its runs.
@@ -360,8 +373,9 @@ std::vector<Point> grid_of(bool second) {
   return {fast_then_slow(1e-6), fast_then_slow(1e-3), fast_then_slow(1e-2)};
 }
 
-/// F0 and the points pts (FILE's disturbances) on variant v, two suite jobs; each point's verdict
-/// against F0 (R3' of sec. 11.6 when restated_r3) printed and returned.
+/// F0 and the points pts (FILE's disturbances) on variant v = all_variants()[k] (k its index there, which
+/// numbers the output files 800 + 10 k + i), two suite jobs; each point's verdict against F0 (R3' of
+/// sec. 11.6 when restated_r3) printed and returned.
 std::vector<Verdict> lockin_variant(const fs::path& out, std::size_t k, const Variant& v, const std::string& file,
                                     const std::vector<Point>& pts, bool restated_r3) {
   const std::string sensors = variant_sensors(out, v, " (lock-in study)");
@@ -425,6 +439,15 @@ int lockin_judge(const fs::path& out, const std::string& file, double floor, boo
   return 0;
 }
 
+/// Creates OUT_DIR; false (one line naming it, the caller exits 2) when it cannot (e.g. an existing file).
+bool make_out(const char* path) {
+  std::error_code ec;
+  fs::create_directories(path, ec);
+  if (!ec) return true;
+  std::fprintf(stderr, "moto_adaptation_tuning: OUT_DIR '%s': cannot be created (%s)\n", path, ec.message().c_str());
+  return false;
+}
+
 /// Path given to option: a regular file that opens (a directory opens as an ifstream on Linux and
 /// only fails when read). Prints one line naming the option and the path when not.
 bool readable_file(const char* option, const char* path) {
@@ -444,19 +467,22 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "moto_adaptation_tuning: VARIANTS '%s': letters of ABCDE only\n", letters.c_str());
       return 2;
     }
-    if (!readable_file("--states", argv[3])) return 2;
-    fs::create_directories(argv[1]);
+    if (!readable_file("--states", argv[3]) || !make_out(argv[1])) return 2;
     return states_study(argv[1], fs::absolute(argv[3]).string(), letters, nis);
   }
   const std::string mode = argc >= 3 ? argv[2] : "";
   if (argc == 4 && (mode == "--select" || mode == "--select2")) {
-    if (!readable_file(mode.c_str(), argv[3])) return 2;
-    fs::create_directories(argv[1]);
+    if (!readable_file(mode.c_str(), argv[3]) || !make_out(argv[1])) return 2;
     return lockin_select(argv[1], fs::absolute(argv[3]).string(), mode == "--select2");
   }
   if (argc == 5 && (mode == "--judge" || mode == "--judge2")) {
-    if (!readable_file(mode.c_str(), argv[3])) return 2;
     const bool second = mode == "--judge2";
+    if (!kJudgeOpen[second]) {  // header, "CLOSED JUDGES": before anything is read or printed
+      std::fprintf(stderr, "moto_adaptation_tuning: %s: no point of its grid was admissible on A..E (docs/observer.md sec. %s); "
+                           "F, G, H stay unseen\n", mode.c_str(), second ? "11.6" : "11.5");
+      return 2;
+    }
+    if (!readable_file(mode.c_str(), argv[3])) return 2;
     const std::vector<Point> grid = grid_of(second);
     char* end = nullptr;
     const double floor = std::strtod(argv[4], &end);
@@ -466,7 +492,7 @@ int main(int argc, char** argv) {
                    second ? "1e-6, 1e-3, 1e-2" : "1e-6, 1e-4, 1e-3, 1e-2");
       return 2;
     }
-    fs::create_directories(argv[1]);
+    if (!make_out(argv[1])) return 2;
     return lockin_judge(argv[1], fs::absolute(argv[3]).string(), floor, second);
   }
   if (argc != 2) {
@@ -475,14 +501,14 @@ int main(int argc, char** argv) {
     return 2;
   }
   const fs::path out = argv[1];
-  fs::create_directories(out);
+  if (!make_out(argv[1])) return 2;
   std::vector<Point> grid{{}, nis};  // the fixed Qd first, then the NIS rule alone
   // The grid, fixed before any run: thresholds whose model lean response to a steering-torque step,
   // T_w = 0.5 s after it at 100 km/h (0.53 deg per N m; docs/observer.md sec. 11.3), is about 1, 3
   // and 10 times the lean must; holds of 0.5, 2 and 4 s after the last trigger.
   for (const double th : {0.1, 0.3, 1.0})
     for (const double hold : {0.5, 2.0, 4.0}) grid.push_back({nis.floor, nis.window, nis.fall_time, th, hold});
-  const std::vector<Variant> variants{{"A", 20241010, false}, {"B", 20261216, true}, {"C", 20261217, true}};
+  const std::vector<Variant> variants(all_variants().begin(), all_variants().begin() + 3);  // A, B, C (sec. 11.3)
   // Variant A: every point; the selection.
   std::vector<double> bias;
   const std::string sensors_a = sensor_file(out, variants[0], bias);

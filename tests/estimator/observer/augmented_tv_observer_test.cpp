@@ -1048,6 +1048,30 @@ BOOST_AUTO_TEST_CASE(input_trigger_against_a_hand_computation) {
   }
 }
 
+// The same-step priority (header, nis_resets()): a torque pulse that fires the trigger and a yaw-rate
+// offset that alarms the NIS window at the same update k = 10 (the offset sized from the runtime's S as
+// in adaptation_returns_to_one_on_an_injected_mismatch, so that sample's NIS alone exceeds the bound):
+// s_11 = 1 is counted once, as the input trigger's (input_resets 1, nis_resets 0).
+BOOST_AUTO_TEST_CASE(trigger_and_alarm_at_one_update_count_as_the_input) {
+  const AugmentedDesign d = trigger_design(0.5, 0.02);
+  const int m = static_cast<int>(d.Rd.rows()), wz = 5;
+  AugmentedTimeVaryingObserver o({d});
+  o.reset(d.base.X_star);
+  Eigen::VectorXd dy = Eigen::VectorXd::Zero(m);
+  for (int k = 0; k < 10; ++k) o.update(torque_sample(d, k, dy, 0.0));
+  BOOST_REQUIRE(o.noise_scale() < 1.0);
+  const Eigen::MatrixXd Pp = d.Ad * o.full_covariance() * d.Ad.transpose() + o.noise_scale() * d.Qd;
+  const Eigen::MatrixXd S = d.model.C * Pp * d.model.C.transpose() + d.Rd;
+  dy(wz) = 2.0 * std::sqrt(chi_square_upper(static_cast<double>(o.nis_window() * m), kZ) / S.inverse()(wz, wz));
+  o.update(torque_sample(d, 10, dy, 0.6));
+  BOOST_REQUIRE(o.input_triggered());
+  BOOST_REQUIRE(o.nis_window_sum() > o.nis_window_bound());  // both causes at k = 10
+  o.update(torque_sample(d, 11, Eigen::VectorXd::Zero(m), 0.0));
+  BOOST_TEST(o.noise_scale() == 1.0);
+  BOOST_TEST(o.input_resets() == 1);
+  BOOST_TEST(o.nis_resets() == 0);
+}
+
 // A trigger that never fires leaves the filter bit for bit as the same adaptation without it: a constant
 // steering torque 5 N m off u* (the level is tau_0 exactly, so |tau - l| = 0) on a stream that moves s
 // (NIS alarms and falls), fixed and scheduled: estimate, d, K, P and s equal over 400 steps. So the trigger

@@ -152,7 +152,8 @@ class AugmentedTimeVaryingObserver final : public Observer {
   int input_hold_left() const { return hold_left_; }
   /// Resets of s to 1 from below since construction or reset(), by cause: counted at update k >= 1
   /// when s_k = 1 and s_{k-1} < 1 (the scales noise_scale() returned), as an NIS alarm's
-  /// (nis_resets) or as the input trigger's (input_resets; the trigger or its hold set s_k).
+  /// (nis_resets) or as the input trigger's (input_resets; the trigger or its hold set s_k, also when an
+  /// NIS alarm fired at the same update).
   int nis_resets() const { return nis_resets_; }
   int input_resets() const { return input_resets_; }
   /// a_k (header, "Fall after an alarm"): an NIS alarm has fired since construction or reset().
