@@ -21,7 +21,9 @@
 #include "danger_options.hpp"
 #include "moto/danger/danger_bench.hpp"
 #include "figure_files.hpp"
+#include "moto/io/campaign_loader.hpp"  // io::content_hash
 #include "moto/io/input_error.hpp"
+#include "moto/io/input_file.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -114,8 +116,20 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     BOOST_TEST(d.find("toroidal tyres of crown radius 0.06 / 0.09 m") != std::string::npos, d);
   }
   for (const auto& x : j.at("runs")) {
-    for (const char* k : {"scenario", "expect", "split", "label", "t_impact_s", "estimates", "truth_states"})
+    for (const char* k : {"scenario", "expect", "split", "label", "t_impact_s", "estimates", "truth_states", "inputs"})
       BOOST_TEST(x.contains(k), k);
+    // The run's own files (suite::scenario_inputs on the realistic plant): exactly the scenario, its
+    // vehicle and that vehicle's [realistic] companion, each with the hash of the bytes at the path named.
+    const auto& in = x.at("inputs");
+    BOOST_TEST(in.size() == 3u);
+    for (const char* k : {"scenario", "vehicle", "vehicle_realistic"}) {
+      BOOST_REQUIRE(in.contains(k));
+      const std::string f = in.at(k).at("file").get<std::string>();
+      BOOST_TEST(in.at(k).at("fnv1a64").get<std::string>() == moto::io::content_hash(moto::io::read_input_file(f)), f);
+    }
+    BOOST_TEST(fs::path(in.at("scenario").at("file").get<std::string>()).stem().string() == x.at("scenario").get<std::string>());
+    BOOST_TEST(fs::path(in.at("vehicle_realistic").at("file").get<std::string>()).filename().string() ==
+               fs::path(in.at("vehicle").at("file").get<std::string>()).stem().string() + "_realistic.toml");
     // Every estimate column is scored: a detection record per observer, judged against the truth
     // (a detection has a lead in (0, t_impact]; a safe run has no lead).
     for (const char* o : {"imu", "ekf", "ukf"}) {

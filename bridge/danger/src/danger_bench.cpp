@@ -123,6 +123,7 @@ VehicleParams plant_crowns(const rider::Scenario& s, const runs::RealisticSettin
 DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
   DangerRun r;
   r.scenario = s;
+  r.inputs = suite::scenario_inputs(s, /*realistic_plant=*/true);
   runs::RealisticSettings st;
   st.settle_time = runs::kRealisticSettleTime;
   runs::RunOptions ro;

@@ -74,12 +74,15 @@ void write_summary_json(const std::string& path, const DangerResult& r) {
       d["lean_error_max_deg"] = x.lean_error_max[i] / units::kDeg;
       est[r.observer_names[i]] = d;
     }
+    nlohmann::json inputs = nlohmann::json::object();  // which file the scenario and vehicle were (suite::InputFile)
+    for (const suite::InputFile& f : x.inputs) inputs[f.key] = {{"file", f.file}, {"fnv1a64", f.fnv1a64}};
     runs.push_back({{"scenario", x.scenario.name}, {"expect", x.scenario.danger.expect},
                     {"split", x.scenario.danger.held_out ? "held_out" : "tuning"},
                     {"label", to_string(x.truth.label)}, {"t_impact_s", x.truth.t_impact},
                     {"t_cause_s", or_null(x.t_cause)}, {"lead_bound_s", or_null(x.lead_bound)},
                     {"cause_after_impact", x.cause_after_impact},
-                    {"riding_time_s", x.riding_time}, {"estimates", est}, {"truth_states", detection_json(x.ideal)}});
+                    {"riding_time_s", x.riding_time}, {"estimates", est}, {"truth_states", detection_json(x.ideal)},
+                    {"inputs", inputs}});
   }
   nlohmann::json obs = nlohmann::json::array();
   for (std::size_t i = 0; i < r.observer_names.size(); ++i)

@@ -79,11 +79,16 @@ struct Shared {
   }
 };
 
+/// The record of one input file: `key`, the path `recorded` and the hash of the bytes at `found` (InputFile).
+InputFile input_file(const std::string& key, const std::string& recorded, const std::string& found) {
+  return {key, recorded, io::content_hash(io::read_input_file(found))};
+}
+
 /// find_input of the input file `key` (its SuiteOptions field), recorded in sh.inputs: the path as
 /// given and the hash of its bytes (InputFile).
 std::string read_input(Shared& sh, const char* key, const std::string& given, const char* what) {
   const std::string found = find_input(given, what);
-  sh.inputs.push_back({key, given, io::content_hash(io::read_input_file(found))});
+  sh.inputs.push_back(input_file(key, given, found));
   return found;
 }
 
@@ -129,6 +134,7 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
   for (const InputFile& f : sh.inputs)  // the files of the setting's inputs column (settings.cpp)
     for (unsigned bit = 1; bit <= in_kalman_bias_augmentation; bit <<= 1)
       if ((spec.inputs & bit) && f.key == input_key(static_cast<InputFlag>(bit))) r.inputs.push_back(f);
+  for (InputFile& f : scenario_inputs(s, job.plant == runs::PlantKind::realistic)) r.inputs.push_back(std::move(f));
   std::unique_ptr<obs::Observer> ob = spec.make({sh.designs.at(s.vehicle_file), s, X0}, r.observer);
   // Sensors are sampled on the scenario's sample grid; the paper-set settings are noise-free, as in
   // the paper. Every IMU setting of the run gets the same noise realisation (label ".../imu").
@@ -288,6 +294,9 @@ void collect(const Shared& sh, const std::vector<Job>& jobs, std::vector<std::ve
   for (std::size_t i = 0; i < sh.scenarios.size(); ++i) {
     ScenarioOutcome so;
     so.scenario = sh.scenarios[i];
+    bool realistic = false;
+    for (const Job& job : jobs) realistic = realistic || (job.scenario == i && job.plant == runs::PlantKind::realistic);
+    so.inputs = scenario_inputs(so.scenario, realistic);
     for (std::size_t j = 0; j < jobs.size(); ++j)
       if (jobs[j].scenario == i) {
         for (auto& x : results[j]) so.runs.push_back(std::move(x));
@@ -307,6 +316,20 @@ void collect(const Shared& sh, const std::vector<Job>& jobs, std::vector<std::ve
 }
 
 }  // namespace
+
+std::string reported_path(const std::string& resolved) {
+  const std::string rel = fs::path(resolved).lexically_relative(fs::current_path()).string();
+  const bool below = !rel.empty() && rel.rfind("..", 0) != 0;
+  return below ? rel : resolved;
+}
+
+std::vector<InputFile> scenario_inputs(const rider::Scenario& s, bool realistic_plant) {
+  std::vector<InputFile> v{input_file("scenario", reported_path(s.file), s.file),
+                           input_file("vehicle", reported_path(s.vehicle_file), s.vehicle_file)};
+  if (realistic_plant)  // realistic_params_for's default: the vehicle's [realistic] file, resolved by its loader
+    v.push_back(input_file("vehicle_realistic", reported_path(s.vehicle.realistic_file), s.vehicle.realistic_file));
+  return v;
+}
 
 SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   const auto t_start = std::chrono::steady_clock::now();

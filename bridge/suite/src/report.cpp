@@ -46,9 +46,14 @@ std::string figure_link(const std::string& png) {
 }
 
 std::string inputs_line(const SuiteResult& res) {
-  std::string line = "Input files (path as given, FNV-1a 64 of the bytes; each run's `metrics.json` names those of its observer under `inputs`):";
-  for (std::size_t i = 0; i < res.inputs.size(); ++i)
-    line += std::string(i ? "; " : " ") + res.inputs[i].key + " `" + res.inputs[i].file + "` (" + res.inputs[i].fnv1a64 + ")";
+  std::string line = "Input files (path as given, FNV-1a 64 of the bytes; each run's `metrics.json` names those of its "
+                     "observer, its scenario and vehicle under `inputs`):";
+  const auto item = [](const InputFile& f) { return f.key + " `" + f.file + "` (" + f.fnv1a64 + ")"; };
+  for (std::size_t i = 0; i < res.inputs.size(); ++i) line += std::string(i ? "; " : " ") + item(res.inputs[i]);
+  for (const ScenarioOutcome& so : res.scenarios) {  // ScenarioOutcome::inputs (scenario_inputs)
+    line += "; scenario " + so.scenario.name + ":";
+    for (std::size_t i = 0; i < so.inputs.size(); ++i) line += std::string(i ? ", " : " ") + item(so.inputs[i]);
+  }
   return line + ".";
 }
 
@@ -64,12 +69,8 @@ std::string vehicles_line(const SuiteResult& res) {
   for (const ScenarioOutcome& so : res.scenarios) {
     const std::string& f = so.scenario.vehicle_file;
     if (std::find(files.begin(), files.end(), f) != files.end()) continue;
-    // The resolved path, relative to the working directory when it lies below it (the report then
-    // reads the same on every checkout).
-    const std::string rel = std::filesystem::path(f).lexically_relative(std::filesystem::current_path()).string();
-    const bool below = !rel.empty() && rel.rfind("..", 0) != 0;
     line += std::string(files.empty() ? " " : "; ") + "**" + so.scenario.nominal_vehicle.name + "** (`" +
-            (below ? rel : f) + "`)";
+            reported_path(f) + "`)";
     files.push_back(f);
   }
   return line;

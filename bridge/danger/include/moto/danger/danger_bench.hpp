@@ -18,6 +18,7 @@
 #include "moto/danger/monitor_pass.hpp"
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/run_record.hpp"
+#include "moto/suite/paper_suite.hpp"  // suite::InputFile
 
 namespace moto::danger {
 
@@ -66,6 +67,7 @@ struct DangerRun {
   std::vector<double> lean_error_max;
   Detection ideal;            ///< monitor on the plant's truth states and the clean IMU
   std::string figure;         ///< PNG relative to out_dir, the SVG beside it (runs with a figure; empty: none)
+  std::vector<suite::InputFile> inputs;  ///< the run's scenario and vehicle files (suite::scenario_inputs, realistic plant)
 };
 
 struct DangerResult {

@@ -91,6 +91,17 @@ struct InputFile {
   std::string key, file, fnv1a64;
 };
 
+/// The run's own files as InputFile, after its observer's (RunSummary::inputs; `moto danger`'s
+/// summary.json): "scenario" (Scenario::file), "vehicle" (Scenario::vehicle_file) and, when
+/// `realistic_plant`, "vehicle_realistic" (the vehicle's [realistic] companion the realistic plant
+/// reads, runs::realistic_params_for). `file` is reported_path of the resolved path. Throws
+/// moto::InputError when a file cannot be read.
+std::vector<InputFile> scenario_inputs(const rider::Scenario& s, bool realistic_plant);
+
+/// A resolved path relative to the working directory when it lies below it, else as is (so that
+/// metrics.json and report.md read the same on every checkout).
+std::string reported_path(const std::string& resolved);
+
 struct RunSummary {
   std::string scenario, plant;
   Setting setting = Setting::paper;
@@ -115,13 +126,16 @@ struct RunSummary {
   double nees_mean = 0.0;     ///< mean NEES over the run
   double cpu_per_update = 0.0;  ///< [s] thread CPU time per observer update
   ClaimResult claim;          ///< filled after every run finished (it may compare with another scenario)
-  std::vector<InputFile> inputs;  ///< the files this run's observer was built from (SettingSpec::inputs)
+  /// the files this run's observer was built from (SettingSpec::inputs), then the run's scenario
+  /// and vehicle file(s) (scenario_inputs)
+  std::vector<InputFile> inputs;
 };
 
 struct ScenarioOutcome {
   rider::Scenario scenario;
   std::vector<RunSummary> runs;      ///< plants x settings, plant-major in options order
   std::vector<std::string> figures;  ///< PNG paths relative to out_dir, one per plant
+  std::vector<InputFile> inputs;     ///< scenario_inputs of its runs (vehicle_realistic when a realistic plant ran)
 };
 
 struct SuiteResult {
