@@ -7,6 +7,7 @@ moto_add_test(NAME jourdain_test SOURCES jourdain_test.cpp LIBS moto::estimator_
 moto_add_test(NAME equilibrium_test SOURCES equilibrium_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME simulate_test SOURCES simulate_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME simulate_rosenbrock_test SOURCES simulate_rosenbrock_test.cpp LIBS moto::estimator_io)
+moto_time_scaled(simulate_rosenbrock_test)  # its wall-clock assert
 moto_add_test(NAME sensors_test SOURCES sensors_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME suspension_pitch_test SOURCES suspension_pitch_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME modes_test SOURCES modes_test.cpp LIBS moto::estimator_io)
@@ -30,6 +31,7 @@ moto_add_test(NAME observability_scaling_test SOURCES observer/observability_sca
 moto_add_test(NAME augmentation_test SOURCES observer/augmentation_test.cpp LIBS moto::estimator_io)
 # Time-varying (Riccati) augmented observer: gain identity, Monte Carlo covariance, bias steps (sec. 11.1).
 moto_add_test(NAME augmented_tv_observer_test SOURCES observer/augmented_tv_observer_test.cpp LIBS moto::estimator_io)
+moto_add_test(NAME disturbance_states_test SOURCES observer/disturbance_states_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME augmentation_text_test SOURCES observer/augmentation_text_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME normal_loads_test SOURCES observer/normal_loads_test.cpp LIBS moto::estimator_io)
 # Quasi-static load transfer in the model (ModelConfig::load_transfer, docs/observer.md sec. 12.1).

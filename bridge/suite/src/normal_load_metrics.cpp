@@ -3,8 +3,7 @@
 
 #include <cmath>
 
-#include "moto/estimator/observer/augmented_observer.hpp"
-#include "moto/estimator/observer/augmented_tv_observer.hpp"
+#include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/normal_loads.hpp"
 #ifdef MOTO_HAVE_SIMBODY
 #include "moto/runs/realistic_plant.hpp"
@@ -46,16 +45,13 @@ void DisturbanceTap::forward(const obs::SensorSample& s) {
   inner_.update(s);
   double sum = 0.0;
   Eigen::VectorXd d;
-  if (const auto* a = dynamic_cast<const obs::AugmentedScheduledObserver*>(&inner_)) {
+  if (const obs::DisturbanceStates* a = inner_.disturbance_states()) {  // the augmented Luenberger forms
     d = a->disturbances();
     sum = obs::resistance_moment(p_, a->augmentation(), d);
-  } else if (const auto* t = dynamic_cast<const obs::AugmentedTimeVaryingObserver*>(&inner_)) {
-    d = t->disturbances();
-    sum = obs::resistance_moment(p_, t->augmentation(), d);
-    if (t->nis_window() > 0) {  // the adaptive process noise (docs/observer.md sec. 11.2)
-      floor_ = t->augmentation().adaptation.floor;
-      s_.push_back(t->noise_scale());
-      alarm_.push_back(t->nis_window_sum() > t->nis_window_bound() ? 1 : 0);
+    if (a->nis_window() > 0) {  // the adaptive process noise (docs/observer.md sec. 11.2)
+      floor_ = a->augmentation().adaptation.floor;
+      s_.push_back(a->noise_scale());
+      alarm_.push_back(a->nis_window_sum() > a->nis_window_bound() ? 1 : 0);
     }
   }
   resistance_.push_back(sum);

@@ -80,15 +80,16 @@ class AugmentedLinearObserver final : public Observer {
 /// y* interpolated linearly at the estimated v_x of X_hat_{k-1} (the prior for sample 0), clamped
 /// to the grid, and held for the step (as ScheduledObserver). The disturbance part of z is common
 /// to all points. SampleUse::current; t_k - t_{k-1} must equal the designs' dt (relative 1e-9).
-class AugmentedScheduledObserver final : public Observer {
+class AugmentedScheduledObserver final : public Observer, public DisturbanceStates {
  public:
   explicit AugmentedScheduledObserver(const std::vector<AugmentedDesign>& designs);
   const State& estimate() const override { return X_hat_; }
   double gain_speed() const override { return speed_; }
   int outputs() const override { return static_cast<int>(points_.front().y_star.size()); }
   SampleUse sample_use() const override { return SampleUse::current; }
-  Eigen::VectorXd disturbances() const { return d_; }
-  const Augmentation& augmentation() const { return aug_; }
+  const DisturbanceStates* disturbance_states() const override { return this; }
+  Eigen::VectorXd disturbances() const override { return d_; }
+  const Augmentation& augmentation() const override { return aug_; }
 
  private:
   struct Point {

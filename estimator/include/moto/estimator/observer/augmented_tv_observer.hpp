@@ -102,7 +102,7 @@ inline constexpr double kMaxNisWindow = 60.0;
 /// above the exact quantile, so the test is conservative).
 double chi_square_upper(double dof, double z);
 
-class AugmentedTimeVaryingObserver final : public Observer {
+class AugmentedTimeVaryingObserver final : public Observer, public DisturbanceStates {
  public:
   /// designs: one or more discrete augmented designs at ascending speeds with one sample time, one
   /// augmentation with prior_std (has_prior()), the same decoupled states and their Qd, Rd (designed
@@ -112,6 +112,7 @@ class AugmentedTimeVaryingObserver final : public Observer {
   double gain_speed() const override { return speed_; }
   int outputs() const override { return static_cast<int>(y_star_.size()); }
   SampleUse sample_use() const override { return SampleUse::current; }
+  const DisturbanceStates* disturbance_states() const override { return this; }
   /// Replaces P_0 (n x n symmetric PSD [state unit^2]; its kept block is used) and restarts P at it
   /// (e.g. the DARE's P: then K_k = L at every k).
   void set_prior(const Eigen::MatrixXd& P0);
@@ -122,21 +123,21 @@ class AugmentedTimeVaryingObserver final : public Observer {
   /// K_k of the last update, n x m (zero rows on the decoupled states).
   const Eigen::MatrixXd& gain() const { return K_; }
   /// Disturbance estimates d (k entries, units of unit_of(kind)).
-  Eigen::VectorXd disturbances() const { return d_; }
+  Eigen::VectorXd disturbances() const override { return d_; }
   /// Sets d (k entries, units of unit_of(kind)) into the fixed storage; throws std::invalid_argument
   /// if d has not k entries (a resize would reallocate and break the z = [X - X*; d] layout).
   void set_disturbances(const Eigen::VectorXd& d);
-  const Augmentation& augmentation() const { return aug_; }
+  const Augmentation& augmentation() const override { return aug_; }
   double dt() const { return dt_; }
   /// s_k [-] of the last update's prediction (1 without the adaptation; header).
-  double noise_scale() const { return s_used_; }
+  double noise_scale() const override { return s_used_; }
   /// e_k = nu_k^T S_k^-1 nu_k [-] of the last update.
   double nis() const { return nis_; }
   /// Window sum E_k and its bound chi2_{1-alpha}(c m) of the last update (0, 0 without the adaptation).
-  double nis_window_sum() const { return nis_sum_; }
-  double nis_window_bound() const { return nis_count_ > 0 ? nis_bound_(nis_count_ - 1) : 0.0; }
+  double nis_window_sum() const override { return nis_sum_; }
+  double nis_window_bound() const override { return nis_count_ > 0 ? nis_bound_(nis_count_ - 1) : 0.0; }
   /// N [samples] of the window (0 without the adaptation).
-  int nis_window() const { return static_cast<int>(nis_buf_.size()); }
+  int nis_window() const override { return static_cast<int>(nis_buf_.size()); }
   /// True when the last update's steering torque fired the input trigger (header; false without it).
   bool input_triggered() const { return triggered_; }
   /// l_k [N m], the steering torque's recent level after the last update (0 before the first, or without the trigger).

@@ -43,6 +43,26 @@ enum class SampleUse {
 };
 const char* to_string(SampleUse);
 
+struct Augmentation;  // augmentation.hpp
+
+/// The disturbance states of a scheduled augmented Luenberger form (docs/observer.md sec. 11:
+/// AugmentedScheduledObserver, AugmentedTimeVaryingObserver), read after an update through
+/// Observer::disturbance_states(): the augmentation, d_hat_k (k entries, units of unit_of(kind)) and
+/// the opt-in adaptive process noise of sec. 11.2: its window N [samples] (0 without it), s_k [-] of
+/// the last prediction, the window sum E_k and its bound [-] of the last update (0, 0 without it).
+class DisturbanceStates {
+ public:
+  virtual Eigen::VectorXd disturbances() const = 0;
+  virtual const Augmentation& augmentation() const = 0;
+  virtual int nis_window() const { return 0; }
+  virtual double noise_scale() const { return 1.0; }
+  virtual double nis_window_sum() const { return 0.0; }
+  virtual double nis_window_bound() const { return 0.0; }
+
+ protected:
+  ~DisturbanceStates() = default;
+};
+
 class Observer {
  public:
   virtual ~Observer() = default;
@@ -63,6 +83,9 @@ class Observer {
   virtual SampleUse sample_use() const = 0;
   /// P_{k|k} [state units^2], 14 x 14, for the filters that carry a covariance (Kalman); null otherwise.
   virtual const Eigen::MatrixXd* covariance() const { return nullptr; }
+  /// The disturbance states of the scheduled augmented forms (DisturbanceStates); null otherwise
+  /// (the Kalman filters' bias states are their model's, kalman_augmented_model.hpp).
+  virtual const DisturbanceStates* disturbance_states() const { return nullptr; }
 
  protected:
   /// Sample 0 after a reset (the prior is already set).
