@@ -7,13 +7,16 @@
 //  - the report's figures: per (scenario, plant) a CDF figure per key state and the sensitivity
 //    chart, each as PNG and SVG, named in report.md, byte-identical when drawn again; none with
 //    figures off;
+//  - of two claimers of one directory at once exactly one wins (claim_directory);
 //  - a rear-body shift (perturb.hpp) keeps both wheel centres and G_f where they were.
 #define BOOST_TEST_MODULE campaign_run
 #include <boost/test/unit_test.hpp>
 
+#include <atomic>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <thread>
 
 #include "moto/campaign/perturb.hpp"
 #include "moto/campaign/report.hpp"
@@ -190,6 +193,39 @@ BOOST_AUTO_TEST_CASE(merge_refusals) {
   refused_with([&] { merge_results({part.string()}); }, "another campaign's");
   // And the runner refuses to mix them in one directory.
   refused_with([&] { run(ro.out_dir, {0, 1}, 1); }, "another campaign");
+}
+
+// Two claimers of one fresh directory, of different campaigns, at once (two threads released
+// together): exactly one may claim it, whichever; the other is refused, and the manifest is the
+// winner's, complete. Repeated over fresh directories so that both orders and the tight race occur;
+// a check-then-write claim lets both through whenever both checks precede both writes.
+BOOST_AUTO_TEST_CASE(two_claimers_exactly_one_wins) {
+  Setup other = tiny();
+  other.campaign.hash = "0000000000000000";  // another campaign's manifest
+  const Setup* setups[2] = {&tiny(), &other};
+  for (int round = 0; round < 200; ++round) {
+    const fs::path dir = fresh("claim_" + std::to_string(round));
+    std::atomic<int> ready{0};
+    bool won[2] = {false, false};
+    std::thread t[2];
+    for (int i = 0; i < 2; ++i)
+      t[i] = std::thread([&, i] {
+        ++ready;
+        while (ready.load() < 2) {}  // both start together
+        try {
+          claim_directory(*setups[i], dir.string());
+          won[i] = true;
+        } catch (const moto::InputError&) {
+        }
+      });
+    for (auto& th : t) th.join();
+    BOOST_REQUIRE_MESSAGE(won[0] != won[1], "round " << round << ": winners " << won[0] << ", " << won[1]);
+    const std::string text = slurp(dir / "campaign.json");
+    BOOST_TEST(text == manifest(*setups[won[0] ? 0 : 1]).dump(2) + "\n", "round " << round);
+    std::size_t files = 0;  // no temporary left beside it
+    for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file() ? 1 : 0;
+    BOOST_TEST(files == 1u);
+  }
 }
 
 BOOST_AUTO_TEST_CASE(rear_body_shift_keeps_the_wheels_in_place) {

@@ -92,3 +92,21 @@ BOOST_AUTO_TEST_CASE(output_equal_to_an_input_is_refused) {
   BOOST_CHECK_NO_THROW(io::check_output_not_input({"--out", (d / "y.csv").string()}, {{"--log", log}}));
   BOOST_CHECK_THROW(io::check_outputs_distinct({{"--out", "g.json"}, {"--header", "g.json"}}, {}), InputError);
 }
+
+// create_file_exclusive: the first creator wins; a file that appears while the content is being
+// written (another creator finishing first, the race of a check-then-write) is not overwritten.
+BOOST_AUTO_TEST_CASE(exclusive_create_never_overwrites) {
+  const fs::path d = fresh_dir("exclusive");
+  const std::string path = (d / "m.json").string();
+  BOOST_TEST(io::create_file_exclusive(path, [](std::ostream& os) { os << "first"; }));
+  BOOST_TEST(!io::create_file_exclusive(path, [](std::ostream& os) { os << "second"; }));
+  BOOST_TEST(io::read_input_file(path) == "first");
+  const std::string raced = (d / "r.json").string();
+  const bool created = io::create_file_exclusive(raced, [&](std::ostream& os) {
+    std::ofstream(raced) << "winner";  // another creator completes while this one writes
+    os << "loser";
+  });
+  BOOST_TEST(!created);
+  BOOST_TEST(io::read_input_file(raced) == "winner");
+  BOOST_CHECK_EQUAL(entries(d), 2u);  // no temporary left
+}

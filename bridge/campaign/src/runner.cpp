@@ -88,20 +88,23 @@ bool draw_done(const Setup& su, const std::string& path) {
   return true;
 }
 
-/// Writes or checks the manifest: a directory holds one campaign.
+}  // namespace
+
 void claim_directory(const Setup& su, const std::string& dir) {
   fs::create_directories(fs::path(dir) / "draws");
   const std::string path = (fs::path(dir) / "campaign.json").string();
   const std::string text = manifest(su).dump(2) + "\n";
-  if (fs::exists(path)) {  // the same bytes under another file name are the same campaign
-    const nlohmann::json old = nlohmann::json::parse(read_text(path), nullptr, /*allow_exceptions=*/false);
-    if (old.is_discarded() || old.value("campaign_hash", std::string()) != su.campaign.hash)
-      throw InputError(path, "campaign_hash", "the directory holds another campaign (or another version of the file " +
-                                                  su.campaign.file + "); allowed: one campaign per output directory");
-    return;
-  }
-  io::write_file_atomic(path, [&](std::ostream& os) { os << text; });  // identical from every shard
+  // Exclusive and atomic: of concurrent claimers exactly one creates the manifest; every other one
+  // (a later shard, or a claimer that lost the race) reads the complete winner's file and checks it.
+  if (io::create_file_exclusive(path, [&](std::ostream& os) { os << text; })) return;
+  // The same bytes under another file name are the same campaign.
+  const nlohmann::json old = nlohmann::json::parse(read_text(path), nullptr, /*allow_exceptions=*/false);
+  if (old.is_discarded() || old.value("campaign_hash", std::string()) != su.campaign.hash)
+    throw InputError(path, "campaign_hash", "the directory holds another campaign (or another version of the file " +
+                                                su.campaign.file + "); allowed: one campaign per output directory");
 }
+
+namespace {
 
 struct Progress {
   std::ostream* os = nullptr;

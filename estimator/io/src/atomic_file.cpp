@@ -1,6 +1,9 @@
 #include "moto/io/atomic_file.hpp"
 
+#include <atomic>
+#include <cerrno>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
@@ -9,6 +12,29 @@
 namespace moto::io {
 
 namespace fs = std::filesystem;
+
+namespace {
+/// Temporaries of one process never share a name, whichever thread or StagedFiles stages them.
+std::atomic<unsigned long> g_temporaries{0};
+
+/// A fresh temporary name next to `path`: "<name>.tmp.<pid>.<index>", the index process-wide (it
+/// keeps two temporaries of one directory apart even when their targets' names coincide).
+std::string temporary_for(const std::string& path) {
+  const fs::path target(path);
+  return (target.parent_path() / (target.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
+                                  std::to_string(g_temporaries++)))
+      .string();
+}
+
+/// write(os) into the file `tmp` (std::runtime_error naming `path` on failure; `tmp` may remain).
+void write_temporary(const std::string& tmp, const std::string& path, const std::function<void(std::ostream&)>& write) {
+  std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
+  if (!os) throw std::runtime_error(path + ": cannot open for writing");
+  write(os);
+  os.flush();
+  if (!os) throw std::runtime_error(path + ": write failed");
+}
+}  // namespace
 
 StagedFiles::~StagedFiles() { discard(); }
 
@@ -21,17 +47,9 @@ void StagedFiles::discard() noexcept {
 }
 
 void StagedFiles::stage(const std::string& path, const std::function<void(std::ostream&)>& write) {
-  const fs::path target(path);
-  // The index keeps two staged files of one directory apart even when their names coincide.
-  const fs::path tmp = target.parent_path() / (target.filename().string() + ".tmp." + std::to_string(::getpid()) + "." +
-                                               std::to_string(staged_.size()));
-  staged_.push_back({path, tmp.string()});
+  staged_.push_back({path, temporary_for(path)});
   try {
-    std::ofstream os(tmp, std::ios::binary | std::ios::trunc);
-    if (!os) throw std::runtime_error(path + ": cannot open for writing");
-    write(os);
-    os.flush();
-    if (!os) throw std::runtime_error(path + ": write failed");
+    write_temporary(staged_.back().tmp, path, write);
   } catch (...) {
     discard();
     throw;
@@ -56,6 +74,21 @@ void write_file_atomic(const std::string& path, const std::function<void(std::os
   StagedFiles files;
   files.stage(path, write);
   files.commit();
+}
+
+bool create_file_exclusive(const std::string& path, const std::function<void(std::ostream&)>& write) {
+  const std::string tmp = temporary_for(path);
+  struct Remove {  // the temporary goes in every case: linked, refused or failed
+    const std::string& f;
+    ~Remove() {
+      std::error_code ec;
+      fs::remove(f, ec);
+    }
+  } remove{tmp};
+  write_temporary(tmp, path, write);
+  if (::link(tmp.c_str(), path.c_str()) == 0) return true;
+  if (errno == EEXIST) return false;
+  throw std::runtime_error(path + ": cannot create (" + std::strerror(errno) + ")");
 }
 
 }  // namespace moto::io

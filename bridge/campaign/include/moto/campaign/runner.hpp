@@ -39,6 +39,11 @@ nlohmann::json run_draw(const Setup& su, std::uint64_t index);
 std::string draw_path(const std::string& dir, std::uint64_t index);
 /// The manifest "<dir>/campaign.json": name, hash, draws, parameters, settings, plants, scenarios.
 nlohmann::json manifest(const Setup& su);
+/// Claims `dir` for the campaign (run_campaign's first step): makes dir/draws and creates the
+/// manifest dir/campaign.json exclusively and atomically (io::create_file_exclusive: of concurrent
+/// claimers exactly one writes it, the others read the complete file), or checks the one there.
+/// Refuses (moto::InputError naming the file and campaign_hash) a manifest of another campaign.
+void claim_directory(const Setup& su, const std::string& dir);
 
 struct RunOptions {
   std::string out_dir;

@@ -17,6 +17,14 @@ namespace moto::io {
 /// (std::runtime_error naming the path).
 void write_file_atomic(const std::string& path, const std::function<void(std::ostream&)>& write);
 
+/// Creates `path` with the content write(os) only if no file of that name exists, atomically: the
+/// content goes to a temporary next to `path`, which is then hard-linked to `path` (link(2) fails
+/// when `path` exists, so of concurrent creators, threads or processes, exactly one wins, and a
+/// reader never sees a partial file). Returns true when this call created `path`, false when it
+/// already existed (left untouched); the temporary is removed either way. std::runtime_error naming
+/// the path on any other failure (write, or a file system without hard links).
+bool create_file_exclusive(const std::string& path, const std::function<void(std::ostream&)>& write);
+
 /// All-or-nothing writing of several files: stage() writes each one completely into its own
 /// temporary next to its target (an exception there removes every temporary staged so far);
 /// commit() renames them all into place, in staging order. Temporaries not committed are removed
