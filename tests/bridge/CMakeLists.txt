@@ -73,14 +73,14 @@ add_test(NAME cli_version
 # One CLI convention (README, "The CLI"): per command a happy path and a refusal; --vehicle,
 # --rate-hz, the shared model options (bridge/cli/model_options.hpp), defaults in --help, --json.
 set(cli_run ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)
-# Bound of each `moto` command of these tests: 120 s (the slowest, one `moto paper` straight, takes
-# ~3 s in Release); a sanitizer build runs it more than 40x slower, so it gets 1500 s. An integer
-# MOTO_CLI_TIMEOUT in the test's environment overrides either (cli_run.cmake).
-if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
-  set(cli_timeout -DTIMEOUT=1500)
-else()
-  set(cli_timeout -DTIMEOUT=120)
-endif()
+# Bound of each `moto` command of these tests: 120 s in Release (the slowest, one `moto paper`
+# straight, takes ~3 s there) times MOTO_TEST_TIME_SCALE (tests/CMakeLists.txt: 15 in the sanitize
+# presets, 1800 s). An integer MOTO_CLI_TIMEOUT in the test's environment overrides it (cli_run.cmake).
+moto_time_budget(cli_seconds 120)
+set(cli_timeout -DTIMEOUT=${cli_seconds})
+# A bounded run's MAX_SECONDS (cli_bounded_run.cmake): 10 s and 30 s in Release, scaled alike.
+moto_time_budget(bounded_10 10)
+moto_time_budget(bounded_30 30)
 foreach(case
     "vehicle_json|0|vehicle|--vehicle|${veh}|--json|JSON=1"
     "vehicle_positional|0|vehicle|${veh}|STDOUT_REGEX=trail +0.0965 m"
@@ -297,7 +297,7 @@ foreach(case
   string(REPLACE ";" "|" extra "${extra}")
   add_test(NAME cli_bounded_run_${name}
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC=${veh} "-DKEY_REGEX=${regex}" "-DREPLACEMENT=${replacement}"
-            -DVEHICLE_OUT=${out}/bounded_${name}.toml -DOUT=${out}/bounded_${name}.csv -DMAX_SECONDS=10
+            -DVEHICLE_OUT=${out}/bounded_${name}.toml -DOUT=${out}/bounded_${name}.csv -DMAX_SECONDS=${bounded_10}
             "-DARGS=simulate|--engine|jourdain|--vehicle|@VEHICLE@|--speed-kph|80|--out|${out}/bounded_${name}.csv|${extra}"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
 endforeach()
@@ -305,7 +305,7 @@ endforeach()
 # non-finite result is refused with the first bad row and column, and no estimate is written.
 add_test(NAME cli_estimate_overflow_refused
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC=${log} "-DKEY_REGEX=\n0.005[0-9]*,[^,]+," "-DREPLACEMENT=\n0.005,1e308,"
-          -DVEHICLE_OUT=${out}/overflow_log.csv -DOUT=${out}/overflow_est.csv -DMAX_SECONDS=30 -DEXPECT_RC=2
+          -DVEHICLE_OUT=${out}/overflow_log.csv -DOUT=${out}/overflow_est.csv -DMAX_SECONDS=${bounded_30} -DEXPECT_RC=2
           "-DARGS=estimate|--vehicle|${veh}|--observer|${gain}|--log|@VEHICLE@|--out|${out}/overflow_est.csv"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
 # A scenario file sets its own model, rate and tolerances: the open-loop options are refused on a
@@ -331,13 +331,13 @@ add_test(NAME cli_simulate_scenario_rosenbrock
 # refuses (its message names the remedy) runs to the end with --integrator rosenbrock, exit 0.
 add_test(NAME cli_stiff_damper_refusal_names_rosenbrock
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC=${veh} "-DKEY_REGEX=K_delta = [0-9.]+" "-DREPLACEMENT=K_delta = 1e9"
-          -DVEHICLE_OUT=${out}/stiff_refused.toml -DOUT=${out}/stiff_refused.csv -DMAX_SECONDS=10 -DEXPECT_RC=2
+          -DVEHICLE_OUT=${out}/stiff_refused.toml -DOUT=${out}/stiff_refused.csv -DMAX_SECONDS=${bounded_10} -DEXPECT_RC=2
           "-DEXPECT_STDERR=stiff at t = .*--integrator rosenbrock"
           "-DARGS=simulate|--vehicle|@VEHICLE@|--speed-kph|80|--duration|1|--steer-torque-step|2|--out|${out}/stiff_refused.csv"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
 add_test(NAME cli_stiff_damper_rosenbrock
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC=${veh} "-DKEY_REGEX=K_delta = [0-9.]+" "-DREPLACEMENT=K_delta = 1e9"
-          -DVEHICLE_OUT=${out}/stiff_rosenbrock.toml -DOUT=${out}/stiff_rosenbrock.csv -DMAX_SECONDS=10 -DEXPECT_RC=0
+          -DVEHICLE_OUT=${out}/stiff_rosenbrock.toml -DOUT=${out}/stiff_rosenbrock.csv -DMAX_SECONDS=${bounded_10} -DEXPECT_RC=0
           "-DEXPECT_STDERR=moto simulate: completed, 101 samples"
           "-DARGS=simulate|--vehicle|@VEHICLE@|--speed-kph|80|--duration|1|--steer-torque-step|2|--integrator|rosenbrock|--out|${out}/stiff_rosenbrock.csv"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
@@ -346,7 +346,7 @@ add_test(NAME cli_stiff_damper_rosenbrock
 add_test(NAME cli_estimate_gain_number_overflow
   COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC=${gain} "-DKEY_REGEX=\"riccati_residual\": [^,\n]+"
           "-DREPLACEMENT=\"riccati_residual\": 1e400" -DVEHICLE_OUT=${out}/overflow_gain.json -DOUT=${out}/overflow_gain_est.csv
-          -DMAX_SECONDS=30 -DEXPECT_RC=2 "-DEXPECT_STDERR=moto estimate: [^\n]*overflow_gain.json[^\n]*JSON number out of range"
+          -DMAX_SECONDS=${bounded_30} -DEXPECT_RC=2 "-DEXPECT_STDERR=moto estimate: [^\n]*overflow_gain.json[^\n]*JSON number out of range"
           "-DARGS=estimate|--vehicle|${veh}|--observer|@VEHICLE@|--log|${log}|--out|${out}/overflow_gain_est.csv"
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
 # An option the user gave, not the internal function that checked it: `--horizon`, never

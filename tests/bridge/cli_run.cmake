@@ -49,7 +49,7 @@ function(moto_args out_var list_text)
   set(${out_var} "${a}" PARENT_SCOPE)
 endfunction()
 moto_args(args "${ARGS}")
-# TIMEOUT [s]: the bound of the command (tests/bridge/CMakeLists.txt: 120, sanitizer builds 1500);
+# TIMEOUT [s]: the bound of the command (tests/bridge/CMakeLists.txt: 120 x MOTO_TEST_TIME_SCALE);
 # an integer MOTO_CLI_TIMEOUT in the environment overrides it.
 if(NOT DEFINED TIMEOUT)
   set(TIMEOUT 120)

@@ -162,7 +162,10 @@ BOOST_AUTO_TEST_CASE(stiff_damper_integrates_within_the_budget) {
   BOOST_CHECK_EQUAL(tr.t.size(), 101u);
   // Far inside the stiffness guard: the whole run uses less than one interval's budget (1e4).
   BOOST_CHECK_LT(tr.rhs_evaluations, 10000);
-  BOOST_CHECK_LT(wall, 10.0);  // the audit's limit; ~0.01 s in Release
+  // The audit's limit, 10 s in Release (~0.01 s there), times the build's budget factor
+  // (MOTO_TEST_TIME_SCALE, tests/CMakeLists.txt: 15 under the sanitizers).
+  BOOST_TEST_MESSAGE("wall-clock budget " << 10.0 * MOTO_TEST_TIME_SCALE << " s");
+  BOOST_CHECK_LT(wall, 10.0 * MOTO_TEST_TIME_SCALE);
   for (size_t k = 1; k < tr.t.size(); ++k) {
     const FullState& Z = tr.Z[k];
     BOOST_CHECK_LE(std::abs(Z(ix::delta) - eq.X(ix::delta)), 1e-7);

@@ -9,5 +9,6 @@ add_test(NAME package_consumer
                  "-DCONSUMER_LINKER_FLAGS=${CMAKE_EXE_LINKER_FLAGS}"
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/run_package_test.cmake)
 # Installing needs the libraries built (ctest runs after the build). Serial: it compiles a
-# project of its own; about 15 s on one core.
-set_tests_properties(package_consumer PROPERTIES RUN_SERIAL TRUE TIMEOUT 300)
+# project of its own; about 15 s on one core (bound: 300 s x MOTO_TEST_TIME_SCALE, tests/CMakeLists.txt).
+moto_time_budget(package_seconds 300)
+set_tests_properties(package_consumer PROPERTIES RUN_SERIAL TRUE TIMEOUT ${package_seconds})

@@ -28,6 +28,7 @@ moto_add_realistic_test(realistic_plant_energy_test)
 # Which radius the compliant tyre uses in the slips and as the lever arm (docs/observer.md sec. 12).
 moto_add_realistic_test(realistic_tyre_radius_test)
 moto_add_realistic_test(realistic_simulator_lane_change_test moto::runs moto::rider)
+moto_time_scaled(realistic_simulator_lane_change_test)  # its real-time assert
 # Integrator settings of the realistic plant: step cap, slip bound of the default accuracy.
 moto_add_realistic_test(realistic_integration_test moto::runs moto::rider)
 moto_add_realistic_test(realistic_plant_turn_test moto::rider)

@@ -113,7 +113,9 @@ BOOST_AUTO_TEST_CASE(lane_change_runs_faster_than_real_time_and_logs) {
                                              << ddelta / moto::units::kDeg << " deg, max |dF| " << dF
                                              << " N; final y " << run.samples.back().Z[moto::ifull::y]
                                              << " m, max |phi| " << phimax / moto::units::kDeg << " deg");
-  BOOST_TEST(factor >= 2.0);
+  // Twice real time in Release; a build whose budgets are scaled (MOTO_TEST_TIME_SCALE,
+  // tests/CMakeLists.txt: the sanitizers') may take that factor longer.
+  BOOST_TEST(factor >= 2.0 / MOTO_TEST_TIME_SCALE);
   BOOST_TEST(std::abs(run.samples.back().Z[moto::ifull::y] - 3.5) < 0.3);  // the rider completed the manoeuvre
   BOOST_TEST(dF < 0.05);                         // [N] 1 % of the 5 N claim
   BOOST_TEST(dphi < 1e-4 * moto::units::kDeg);   // [rad] 1e-4 deg
