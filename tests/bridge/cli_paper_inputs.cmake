@@ -14,27 +14,16 @@
 # files (suite::scenario_inputs: the jourdain plant reads no [realistic] companion), the latter
 # named by their paths below the working directory, one hash each in every setting and report.md.
 # Usage: cmake -DMOTO=<moto> -DOUT=<scratch dir> -DAUG=<augmentation file> [-DTIMEOUT=s] -P cli_paper_inputs.cmake
-if(NOT DEFINED TIMEOUT)
-  set(TIMEOUT 120)
-endif()
-set(run paper --only straight_50kph --plant jourdain --no-figures --quiet --json)
+include(${CMAKE_CURRENT_LIST_DIR}/cli_paper_cases.cmake)  # moto_paper_case, TIMEOUT
 set(m straight_50kph/jourdain)
 set(copy_path "${OUT}/copy_of_imu_aug.toml")
 file(MAKE_DIRECTORY "${OUT}")
 file(COPY_FILE "${CMAKE_CURRENT_LIST_DIR}/../../data/augmentation/imu_aug.toml" "${copy_path}")
+set(extra_default "")
+set(extra_given --imu-augmentation "${AUG}")
+set(extra_copy --imu-augmentation "${copy_path}")
 foreach(case default given copy)
-  file(REMOVE_RECURSE "${OUT}/${case}")
-  set(extra "")
-  if(case STREQUAL "given")
-    set(extra --imu-augmentation "${AUG}")
-  elseif(case STREQUAL "copy")
-    set(extra --imu-augmentation "${copy_path}")
-  endif()
-  execute_process(COMMAND "${MOTO}" ${run} ${extra} --out "${OUT}/${case}" RESULT_VARIABLE rc OUTPUT_VARIABLE json_${case}
-                  ERROR_VARIABLE err TIMEOUT ${TIMEOUT})
-  if(NOT rc STREQUAL "0")
-    message(FATAL_ERROR "moto ${run} ${extra}: exit ${rc}: ${err}")
-  endif()
+  moto_paper_case(${case} json_${case} --json ${extra_${case}})
   file(READ "${OUT}/${case}/${m}/imu+aug/metrics.json" aug_${case})
   file(READ "${OUT}/${case}/${m}/imu/metrics.json" imu_${case})
   string(JSON file_${case} GET "${aug_${case}}" inputs imu_augmentation file)
