@@ -9,6 +9,10 @@
 #  3. --paper-augmentation PAPER_AUG (tests/bridge/data/paper_aug_yaw_bias.toml: resistance_total plus
 #     gyro_bias_z, with prior_std): paper+aug's sentence names PAPER_AUG, the psi_dot bias (the paper
 #     set's channel, no w_z) and that prior_std is not used (steady gain); imu+aug's is the default.
+# In every case, ekf+aug's and ukf+aug's observer strings (metrics.json) and report.md's sentence on
+# them name the IMU channel of each disturbance kind data/augmentation/kalman_imu_bias.toml lists
+# (read from the file here: accel_bias_<a> acts on f_<a>, gyro_bias_<a> on w_<a>), by obs::describe
+# of the augmentation the filters' model loaded.
 # Usage: cmake -DMOTO=<moto> -DOUT=<scratch dir> -DAUG=<augmentation file> -DPAPER_AUG=<paper-set
 #        augmentation file> [-DTIMEOUT=s] -P cli_paper_report_text.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/cli_paper_cases.cmake)  # moto_paper_case, TIMEOUT
@@ -20,6 +24,22 @@ set(expect_default "those of `data/augmentation/imu_aug.toml` (front and rear re
 set(expect_given "those of `${AUG}` (front and rear resistances, the w_x, w_y, w_z, f_y, f_z biases ${tail}, adaptive process noise (NIS window, docs/observer.md sec. 11.2), designed with")
 set(expect_paper "${expect_default}")
 set(adaptive "adaptive process noise")
+# The channels of the Kalman bias file's kinds, "the <channels> biases" in describe's words.
+file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/../../data/augmentation/kalman_imu_bias.toml" kinds REGEX "^kind *= *\"")
+set(kalman_channels "")
+foreach(line IN LISTS kinds)
+  string(REGEX REPLACE "^kind *= *\"([a-z]+)_bias_([xyz])\".*" "\\1 \\2" kind "${line}")
+  string(REPLACE "accel " "f_" kind "${kind}")
+  string(REPLACE "gyro " "w_" kind "${kind}")
+  if(NOT kind MATCHES "^[fw]_[xyz]$")
+    message(FATAL_ERROR "kalman_imu_bias.toml: '${line}' is not an IMU bias kind this test reads")
+  endif()
+  list(APPEND kalman_channels "${kind}")
+endforeach()
+list(LENGTH kalman_channels n_kalman)
+if(n_kalman LESS 1)
+  message(FATAL_ERROR "kalman_imu_bias.toml: no disturbance kind read")
+endif()
 set(extra_default "")
 set(extra_given --imu-augmentation "${AUG}")
 set(extra_paper --paper-augmentation "${PAPER_AUG}")
@@ -31,6 +51,19 @@ foreach(case default given paper)
   if(at EQUAL -1 OR at_paper EQUAL -1)
     message(FATAL_ERROR "${case}: report.md lacks '${expect_${case}}' or '${paper_aug_${case}}'")
   endif()
+  string(REGEX MATCH "`ekf\\+aug`, `ukf\\+aug`: the filters with random-walk states for [^(]*" kalman_md "${md}")
+  foreach(setting ekf+aug ukf+aug)
+    file(READ "${OUT}/${case}/straight_50kph/jourdain/${setting}/metrics.json" j)
+    string(JSON text_${setting} GET "${j}" observer)
+  endforeach()
+  foreach(text "${kalman_md}" "${text_ekf+aug}" "${text_ukf+aug}")
+    foreach(ch IN LISTS kalman_channels)
+      string(FIND "${text}" "${ch}" at_ch)
+      if(at_ch EQUAL -1 OR text STREQUAL "")
+        message(FATAL_ERROR "${case}: the Kalman bias text '${text}' does not name ${ch} (a kind of kalman_imu_bias.toml)")
+      endif()
+    endforeach()
+  endforeach()
   string(FIND "${md}" "${adaptive}" at_adaptive)
   if(NOT case STREQUAL "given" AND NOT at_adaptive EQUAL -1)
     message(FATAL_ERROR "${case}: report.md names an adaptation imu_aug.toml does not have")

@@ -17,8 +17,11 @@
 #include <unistd.h>
 
 #include "moto/bridge/display_units.hpp"
+#include "moto/estimator/observer/augmentation_text.hpp"
 #include "moto/estimator/state.hpp"
+#include "moto/io/augmentation_loader.hpp"
 #include "moto/io/input_error.hpp"
+#include "moto/io/sensor_loader.hpp"
 #include "moto/runs/plant_kind.hpp"
 #include "moto/suite/paper_suite.hpp"
 #include "report_claims.hpp"  // bridge/suite/src: the claims on hand-built runs
@@ -382,6 +385,20 @@ BOOST_AUTO_TEST_CASE(observer_benchmark_report) {
   const std::string plant = o.plants.front();
   for (const char* name : {"fixed", "imu", "extended", "ekf", "ukf"})
     BOOST_CHECK_MESSAGE(report.find("| " + plant + " | " + name + " |") != std::string::npos, name);
+  // ekf+aug, ukf+aug are described by obs::describe of the bias file their model loaded: the same
+  // words as describing that file, loaded here on its own, on the IMU set; the report and each
+  // run's observer string carry them.
+  const std::string bias_states =
+      moto::obs::describe(moto::io::load_augmentation(moto::test::source_path("data/augmentation/kalman_imu_bias.toml")),
+                          moto::io::load_sensor_set(moto::test::source_path("data/sensors/imu.toml")))
+          .states;
+  BOOST_TEST(r.kalman_aug_states == bias_states);
+  for (const char* ch : {"w_y", "f_z", "f_x"}) BOOST_TEST(bias_states.find(ch) != std::string::npos, ch);
+  BOOST_TEST(report.find("`ekf+aug`, `ukf+aug`: those filters with random-walk states for " + bias_states + " (") !=
+             std::string::npos);
+  for (const auto& run : r.scenarios[0].runs)
+    if (run.setting == suite::Setting::ekf_aug || run.setting == suite::Setting::ukf_aug)
+      BOOST_TEST(run.observer.find("random-walk states for " + bias_states + " (") != std::string::npos, run.observer);
   for (const auto& run : r.scenarios[0].runs) {
     BOOST_CHECK_EQUAL(run.has_nees, run.setting == suite::Setting::ekf || run.setting == suite::Setting::ukf ||
                                         run.setting == suite::Setting::ekf_aug || run.setting == suite::Setting::ukf_aug);

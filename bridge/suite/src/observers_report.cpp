@@ -12,6 +12,7 @@
 #include "moto/estimator/state.hpp"
 #include "moto/estimator/units.hpp"
 #include "report_tables.hpp"
+#include "settings.hpp"  // input_key
 #include "suite_internal.hpp"
 
 namespace moto::suite {
@@ -82,12 +83,14 @@ void how_to_read(std::ostringstream& md, const SuiteResult& res) {
         "design_speed_kph, corrected profile), continuous linear observer; `imu`: the gain schedule, linear "
         "scheduled observer; `extended`: the fixed gain with the nonlinear model and output map (RK4); `ekf`, `ukf`: "
         "the extended and square-root unscented Kalman filters on the Jourdain model, Q and R from the Kalman weights file "
-        "(--kalman-weights; docs/observer.md sec. 10.7), prior P0 = diag(N^2).\n"
+        "(--kalman-weights; docs/observer.md sec. 10.7), prior P0 = diag(N^2); `ekf+aug`, `ukf+aug`: those filters with "
+        "random-walk states for " << res.kalman_aug_states << " (`" << input_file(res, input_key(in_kalman_bias_augmentation))
+     << "`; docs/observer.md sec. 10.8).\n"
      << "- **Metrics**: error = estimate - truth; static error: mean over the final window; RMSE and peak over the "
         "run; relative figures divide by the state's nominal scale. Units: angles in deg, angular rates in deg/s "
         "(wheel spins in rad/s), v_x in km/h (its errors also in m/s), v_y in m/s, forces in N (`metrics.json` keeps SI); `< 1e-9`: below the "
-        "numerical floor, 1e-9 of the state's scale (docs/paper_suite.md, \"Numbers\"). The IMU biases are not estimated by any "
-        "observer, so they show as static errors.\n"
+        "numerical floor, 1e-9 of the state's scale (docs/paper_suite.md, \"Numbers\"). The IMU biases are estimated by "
+        "ekf+aug and ukf+aug only (those of their states), so they show as static errors in the others.\n"
      << "- **NEES** = e^T P^-1 e over the 14 states, P the filter's P_{k|k}; for a consistent filter it is "
         "chi-square with 14 degrees of freedom: inside [" << num(band.lo, 4) << ", " << num(band.hi, 4)
      << "] on 95 % of the samples. On the Simbody plants there is no process noise: the filters' Q is an allowance "

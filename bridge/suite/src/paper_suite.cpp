@@ -386,6 +386,7 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   const obs::AugmentationText imu_aug_text = obs::describe(sh.imu_aug, sh.imu_set);
   r.imu_aug_states = imu_aug_text.states;
   r.imu_aug_runtime = imu_aug_text.runtime;
+  r.kalman_aug_states = kalman_aug_states(sh.designs.begin()->second);  // every vehicle's model loads the one file
   r.inputs = sh.inputs;
   collect(sh, jobs, results, figures, r);
   if (opt.figures && opt.report == Report::observers) draw_observer_figures(r, opt.out_dir);

@@ -182,9 +182,9 @@ std::string report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
         "`paper+aug`: the corrected observer with the disturbance states of `" << input_file(res, input_key(in_paper_augmentation))
      << "` (" << res.paper_aug_states << "); `imu+aug`: the imu observer with those of `" << input_file(res, input_key(in_imu_augmentation))
      << "` (" << res.imu_aug_states << ")" << res.imu_aug_runtime << ", designed with `" << input_file(res, input_key(in_imu_aug_weights))
-     << "` (docs/observer.md sec. 11). `ekf+aug`, `ukf+aug`: the filters with three "
-        "IMU-bias states, f_x, f_z and w_y (" << input_file(res, input_key(in_kalman_bias_augmentation))
-     << "; docs/observer.md sec. 10.8).\n"
+     << "` (docs/observer.md sec. 11). `ekf+aug`, `ukf+aug`: the filters with random-walk states for "
+     << res.kalman_aug_states << " (`" << input_file(res, input_key(in_kalman_bias_augmentation))
+     << "`; docs/observer.md sec. 10.8).\n"
      << "- **Initial estimate** (paper sec. 5): no slip, v_x = V = theta_f_dot R_f = theta_r_dot R_r at the "
         "scenario's speed, all other states zero (tyre forces included). The plant starts at its own "
         "straight-running steady state.\n"

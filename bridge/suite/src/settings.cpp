@@ -87,17 +87,18 @@ std::unique_ptr<obs::Observer> make_ukf(const ObserverInputs& in, std::string& d
   d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kalman_text(in.designs);
   return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
 }
-const std::string kKalmanAugText = std::string(", plus the IMU biases as random-walk states (") +
-                                   kalman_bias_augmentation_file +
-                                   ": q = B^2 / T_B from the parts' bias instability, prior sigma the zero-offset bound; "
-                                   "docs/observer.md sec. 10.8)";
+/// The bias states of ekf+aug, ukf+aug, named from the augmentation loaded (kalman_aug_states).
+std::string kalman_aug_text(const VehicleDesigns& d) {
+  return ", plus random-walk states for " + kalman_aug_states(d) + " (" + kalman_bias_augmentation_file +
+         ": q = B^2 / T_B from the parts' bias instability, prior sigma the zero-offset bound; docs/observer.md sec. 10.8)";
+}
 std::unique_ptr<obs::Observer> make_ekf_aug(const ObserverInputs& in, std::string& d) {
-  d = std::string("extended Kalman filter") + kKalmanText + kKalmanAugText;
+  d = std::string("extended Kalman filter") + kKalmanText + kalman_aug_text(in.designs);
   const Eigen::VectorXd x0 = (Eigen::VectorXd(in.designs.P0_aug.rows()) << in.X0, Eigen::VectorXd::Zero(in.designs.P0_aug.rows() - ix::n)).finished();
   return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(in.designs.kalman_aug, x0, in.designs.P0_aug));
 }
 std::unique_ptr<obs::Observer> make_ukf_aug(const ObserverInputs& in, std::string& d) {
-  d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kKalmanText + kKalmanAugText;
+  d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kKalmanText + kalman_aug_text(in.designs);
   const Eigen::VectorXd x0 = (Eigen::VectorXd(in.designs.P0_aug.rows()) << in.X0, Eigen::VectorXd::Zero(in.designs.P0_aug.rows() - ix::n)).finished();
   return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman_aug, x0, in.designs.P0_aug));
 }
@@ -121,6 +122,14 @@ std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::strin
   }
   return std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_imu);
 }
+
+}  // namespace
+
+std::string kalman_aug_states(const VehicleDesigns& d) {
+  return obs::describe(d.kalman_aug->augmentation(), d.kalman_aug->base().sensors()).states;
+}
+
+namespace {
 
 /// `name` (relative to the repository root) found upwards from the working directory; InputError
 /// naming it and `what` if it is nowhere.

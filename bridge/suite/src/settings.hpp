@@ -40,6 +40,11 @@ struct VehicleDesigns {
 /// The augmentation of the settings ekf+aug, ukf+aug (the filters' physical bias model).
 constexpr const char* kalman_bias_augmentation_file = "data/augmentation/kalman_imu_bias.toml";
 
+/// The states of ekf+aug, ukf+aug in words: obs::describe of the bias augmentation the Kalman
+/// model loaded (VehicleDesigns::kalman_aug) on its sensor set, e.g. "the w_y, f_z biases and the
+/// longitudinal specific-force offset, f_x bias plus g times a static pitch".
+std::string kalman_aug_states(const VehicleDesigns& d);
+
 /// Design speed key: the speed in mm/s.
 long speed_key(double V);
 

@@ -146,6 +146,8 @@ struct SuiteResult {
   std::string imu_noise_summary;  ///< for the report
   /// The loaded paper+aug and imu+aug augmentations' states and runtime (obs::describe), for the report.
   std::string paper_aug_states, imu_aug_states, imu_aug_runtime;
+  /// The bias states of ekf+aug, ukf+aug (obs::describe of the augmentation their model loaded).
+  std::string kalman_aug_states;
   std::vector<InputFile> inputs;  ///< every input file of SuiteOptions the suite read, in reading order
 };
 
