@@ -22,7 +22,6 @@
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/observer/schedule.hpp"
 #include "moto/estimator/observer/augmented_observer.hpp"
-#include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/io/atomic_file.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/campaign_loader.hpp"  // io::content_hash
@@ -146,7 +145,7 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
   DisturbanceTap tap(*ob, s.nominal_vehicle);  // records the resistance estimates for the normal loads
   const bridge::EstimationResult e = bridge::run_estimation(rec, y_clean, tap, noise, X0, r.final_window, r.scales);
   normal_load_metrics(s, rec, e, tap, r);
-  if (const auto* t = dynamic_cast<const obs::AugmentedTimeVaryingObserver*>(ob.get()); t && r.adaptation.alarms >= 0) {
+  if (const obs::DisturbanceStates* t = ob->disturbance_states(); t && r.adaptation.alarms >= 0) {
     // The resets by cause, from the observer (RunSummary::Adaptation); the record's count of all
     // resets, read from the scales the run used, must be their sum.
     r.adaptation.input_resets = t->input_resets();

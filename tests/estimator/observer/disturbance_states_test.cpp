@@ -76,6 +76,8 @@ BOOST_AUTO_TEST_CASE(adaptive_noise_is_read_through_the_base) {
   BOOST_TEST(s->nis_window_sum() == tv.nis_window_sum());
   BOOST_TEST(s->nis_window_bound() == tv.nis_window_bound());
   BOOST_TEST(s->nis_window_bound() > 0.0);
+  BOOST_TEST(s->nis_resets() == tv.nis_resets());
+  BOOST_TEST(s->input_resets() == tv.input_resets());
 }
 
 BOOST_AUTO_TEST_CASE(other_forms_expose_none) {

@@ -147,8 +147,8 @@ class AugmentedTimeVaryingObserver final : public Observer, public DisturbanceSt
   /// Resets of s to 1 from below since construction or reset(), by cause: counted at update k >= 1
   /// when s_k = 1 and s_{k-1} < 1 (the scales noise_scale() returned), as an NIS alarm's
   /// (nis_resets) or as the input trigger's (input_resets; the trigger or its hold set s_k).
-  int nis_resets() const { return nis_resets_; }
-  int input_resets() const { return input_resets_; }
+  int nis_resets() const override { return nis_resets_; }
+  int input_resets() const override { return input_resets_; }
 
  private:
   struct Point {

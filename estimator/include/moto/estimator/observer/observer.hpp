@@ -49,7 +49,9 @@ struct Augmentation;  // augmentation.hpp
 /// AugmentedScheduledObserver, AugmentedTimeVaryingObserver), read after an update through
 /// Observer::disturbance_states(): the augmentation, d_hat_k (k entries, units of unit_of(kind)) and
 /// the opt-in adaptive process noise of sec. 11.2: its window N [samples] (0 without it), s_k [-] of
-/// the last prediction, the window sum E_k and its bound [-] of the last update (0, 0 without it).
+/// the last prediction, the window sum E_k and its bound [-] of the last update (0, 0 without it),
+/// and the resets of s to 1 since the reset by cause (an NIS alarm's, the input trigger's of sec.
+/// 11.3; 0, 0 without the adaptation).
 class DisturbanceStates {
  public:
   virtual Eigen::VectorXd disturbances() const = 0;
@@ -58,6 +60,8 @@ class DisturbanceStates {
   virtual double noise_scale() const { return 1.0; }
   virtual double nis_window_sum() const { return 0.0; }
   virtual double nis_window_bound() const { return 0.0; }
+  virtual int nis_resets() const { return 0; }
+  virtual int input_resets() const { return 0; }
 
  protected:
   ~DisturbanceStates() = default;
