@@ -46,9 +46,14 @@ std::string figure_link(const std::string& png) {
 }
 
 std::string inputs_line(const SuiteResult& res) {
-  std::string line = "Input files (path as given, FNV-1a 64 of the bytes; each run's `metrics.json` names those of its observer under `inputs`):";
-  for (std::size_t i = 0; i < res.inputs.size(); ++i)
-    line += std::string(i ? "; " : " ") + res.inputs[i].key + " `" + res.inputs[i].file + "` (" + res.inputs[i].fnv1a64 + ")";
+  std::string line = "Input files (path as given, FNV-1a 64 of the bytes; each run's `metrics.json` names those of its "
+                     "observer, its scenario and vehicle under `inputs`):";
+  const auto item = [](const InputFile& f) { return f.key + " `" + f.file + "` (" + f.fnv1a64 + ")"; };
+  for (std::size_t i = 0; i < res.inputs.size(); ++i) line += std::string(i ? "; " : " ") + item(res.inputs[i]);
+  for (const ScenarioOutcome& so : res.scenarios) {  // ScenarioOutcome::inputs (scenario_inputs)
+    line += "; scenario " + so.scenario.name + ":";
+    for (std::size_t i = 0; i < so.inputs.size(); ++i) line += std::string(i ? ", " : " ") + item(so.inputs[i]);
+  }
   return line + ".";
 }
 
@@ -64,12 +69,8 @@ std::string vehicles_line(const SuiteResult& res) {
   for (const ScenarioOutcome& so : res.scenarios) {
     const std::string& f = so.scenario.vehicle_file;
     if (std::find(files.begin(), files.end(), f) != files.end()) continue;
-    // The resolved path, relative to the working directory when it lies below it (the report then
-    // reads the same on every checkout).
-    const std::string rel = std::filesystem::path(f).lexically_relative(std::filesystem::current_path()).string();
-    const bool below = !rel.empty() && rel.rfind("..", 0) != 0;
     line += std::string(files.empty() ? " " : "; ") + "**" + so.scenario.nominal_vehicle.name + "** (`" +
-            (below ? rel : f) + "`)";
+            reported_path(f) + "`)";
     files.push_back(f);
   }
   return line;
@@ -181,9 +182,9 @@ std::string report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
         "`paper+aug`: the corrected observer with the disturbance states of `" << input_file(res, input_key(in_paper_augmentation))
      << "` (" << res.paper_aug_states << "); `imu+aug`: the imu observer with those of `" << input_file(res, input_key(in_imu_augmentation))
      << "` (" << res.imu_aug_states << ")" << res.imu_aug_runtime << ", designed with `" << input_file(res, input_key(in_imu_aug_weights))
-     << "` (docs/observer.md sec. 11). `ekf+aug`, `ukf+aug`: the filters with three "
-        "IMU-bias states, f_x, f_z and w_y (" << input_file(res, input_key(in_kalman_bias_augmentation))
-     << "; docs/observer.md sec. 10.8).\n"
+     << "` (docs/observer.md sec. 11). `ekf+aug`, `ukf+aug`: the filters with random-walk states for "
+     << res.kalman_aug_states << " (`" << input_file(res, input_key(in_kalman_bias_augmentation))
+     << "`; docs/observer.md sec. 10.8).\n"
      << "- **Initial estimate** (paper sec. 5): no slip, v_x = V = theta_f_dot R_f = theta_r_dot R_r at the "
         "scenario's speed, all other states zero (tyre forces included). The plant starts at its own "
         "straight-running steady state.\n"
