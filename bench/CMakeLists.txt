@@ -12,6 +12,9 @@ target_compile_definitions(moto_bench PRIVATE MOTO_SOURCE_DIR="${PROJECT_SOURCE_
 target_link_libraries(moto_bench PRIVATE moto::estimator moto::estimator_io moto::runs moto::suite benchmark::benchmark_main moto::warnings)
 if(MOTO_WITH_SIMBODY)
   target_sources(moto_bench PRIVATE bm_realistic.cpp)  # the realistic plant through moto::runs
+  # bm_danger.cpp's shipped-threshold benchmarks read data/danger/thresholds.toml (moto::danger_bench's loader)
+  target_compile_definitions(moto_bench PRIVATE MOTO_BENCH_DANGER_FILE=1)
+  target_link_libraries(moto_bench PRIVATE moto::danger_bench)
   # bm_simbody.cpp drives sim::Plant directly: Simbody headers and -UNDEBUG for that source only
   # (the other benchmarks compile with NDEBUG like the libraries they measure).
   add_library(moto_bench_simbody OBJECT bm_simbody.cpp)

@@ -2,7 +2,11 @@
 // latches) at a leaning state with IMU sample; requirement <= 2 us per sample, no allocation. Two
 // vehicles: the nominal one (thin-disc tyres, crown_ss = 0: the steady-turn lean's asin term is
 // asin(0)) and the Kalman filters' (data/danger/kalman.toml: crowns 0.06 / 0.09 m, the round-tyre
-// steady-turn lean the benchmark's Kalman columns run, docs/danger.md "Indicators").
+// steady-turn lean the benchmark's Kalman columns run, docs/danger.md "Indicators"). Built with the
+// realistic plant (MOTO_BENCH_DANGER_FILE), three more run the shipped data/danger/thresholds.toml
+// (every rule on): the leaning state above, a saturated front rolling in at 2.3 rad/s (the
+// front-slide rule's branch and its stopping-lean test decide the lowside) and a rear sliding alone
+// while the machine rolls out at 4 rad/s (the highside's snap-rate branch decides).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -12,6 +16,9 @@
 #include "moto/estimator/observer/weights.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/io/weights_loader.hpp"
+#ifdef MOTO_BENCH_DANGER_FILE
+#include "moto/danger/thresholds_loader.hpp"
+#endif
 
 namespace {
 
@@ -19,25 +26,45 @@ moto::VehicleParams nominal() {
   return moto::io::load_vehicle(std::string(MOTO_SOURCE_DIR) + "/data/vehicles/gsxr1000.toml");
 }
 
-/// One sample at 25 m/s, 0.4 rad lean with side slip and tyre forces, on the monitor of vehicle p.
-void danger_monitor_on(benchmark::State& st, const moto::VehicleParams& p) {
-  const moto::danger::DangerModel m(p, moto::danger::DangerThresholds{}, 200.0);
-  moto::danger::DangerData dd(m);
+/// The benchmark's leaning state: 25 m/s, phi = -0.4 rad (leaning left) with side slip and tyre forces.
+moto::State leaning_state(const moto::VehicleParams& p) {
   moto::State X = moto::straight_running_equilibrium(p, moto::ModelConfig{}, 25.0).X;
   X(moto::ix::phi) = -0.4;
   X(moto::ix::v_y) = -0.2;
   X(moto::ix::psi_dot) = 0.2;
   X(moto::ix::F_fy) = -900.0;
   X(moto::ix::F_ry) = -1100.0;
+  return X;
+}
+
+/// One danger_step per iteration at state X [docs/model.md state] and roll rate w_x [rad/s] on the
+/// monitor of vehicle p with thresholds thr; expect >= 0: the warning (kLowside, kHighside) that must
+/// be up after the loop, else the benchmark reports an error (its state did not drive that branch).
+void danger_monitor_on(benchmark::State& st, const moto::VehicleParams& p, const moto::danger::DangerThresholds& thr,
+                       const moto::State& X, double w_x, int expect) {
+  const bool pin_lean = expect >= 0;
+  const moto::danger::DangerModel m(p, thr, 200.0);
+  moto::danger::DangerData dd(m);
   moto::danger::ImuSample imu;
   imu.f_S << -1.0, 0.3, 9.5;
-  imu.w_S << -0.1, 0.05, 0.2;
+  imu.w_S << w_x, 0.05, 0.2;
+  // Past the latency before the timed loop (the library's first call may run one iteration only).
+  for (int k = 0; k < (pin_lean ? 10 : 0); ++k) {
+    dd.phi_c = X(moto::ix::phi);
+    moto::danger::danger_step(m, dd, X, imu);
+  }
   for (auto _ : st) {
     imu.w_S.x() += 1e-12;  // a changing sample
+    if (pin_lean) dd.phi_c = X(moto::ix::phi);  // the IMU lean held at the estimate's (a steady w_x winds it up)
     moto::danger::danger_step(m, dd, X, imu);
     benchmark::DoNotOptimize(dd.warning.data());
     benchmark::DoNotOptimize(dd.ind.utilisation.data());
   }
+  if (expect >= 0 && !dd.warning[expect]) st.SkipWithError("the state did not raise the expected warning");
+}
+
+void danger_monitor_on(benchmark::State& st, const moto::VehicleParams& p) {
+  danger_monitor_on(st, p, moto::danger::DangerThresholds{}, leaning_state(p), -0.1, -1);
 }
 
 /// BM_DangerMonitor: the nominal vehicle (thin discs).
@@ -50,5 +77,41 @@ void BM_DangerMonitorKalman(benchmark::State& st) {
                                                                                       "/data/danger/kalman.toml")));
 }
 BENCHMARK(BM_DangerMonitorKalman);
+
+#ifdef MOTO_BENCH_DANGER_FILE
+moto::danger::DangerThresholds shipped() {
+  return moto::danger::load_thresholds(std::string(MOTO_SOURCE_DIR) + "/data/danger/thresholds.toml");
+}
+
+/// BM_DangerMonitorShipped: the leaning state on the shipped thresholds (no warning raised).
+void BM_DangerMonitorShipped(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  danger_monitor_on(st, p, shipped(), leaning_state(p), -0.1, -1);
+}
+BENCHMARK(BM_DangerMonitorShipped);
+
+/// BM_DangerMonitorFrontSlide: the front saturated (F_fx = -2 F_fz, utilisation 2) while the machine
+/// rolls in to the left at 2.3 rad/s, above front_slide_roll_rate (1.92 rad/s), the roll not slowing:
+/// the front-slide rule latches the lowside (docs/danger.md, "Monitor rules chosen on 55 runs").
+void BM_DangerMonitorFrontSlide(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  const moto::danger::DangerThresholds thr = shipped();
+  moto::State X = leaning_state(p);
+  X(moto::ix::F_fx) = -2.0 * moto::danger::DangerModel(p, thr, 200.0).model.loads.F_fz;
+  danger_monitor_on(st, p, thr, X, -2.3, moto::danger::kLowside);
+}
+BENCHMARK(BM_DangerMonitorFrontSlide);
+
+/// BM_DangerMonitorSnap: the rear saturated alone (F_rx = -2 F_rz) while the machine, leaning left,
+/// rolls out at 4 rad/s, above highside_roll_rate (3.75 rad/s): the snap-rate branch latches the highside.
+void BM_DangerMonitorSnap(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  const moto::danger::DangerThresholds thr = shipped();
+  moto::State X = leaning_state(p);
+  X(moto::ix::F_rx) = -2.0 * moto::danger::DangerModel(p, thr, 200.0).model.loads.F_rz;
+  danger_monitor_on(st, p, thr, X, 4.0, moto::danger::kHighside);
+}
+BENCHMARK(BM_DangerMonitorSnap);
+#endif
 
 }  // namespace
