@@ -59,15 +59,15 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   // estimate (v_y of point V in V axes, docs/model.md sec. 2), the sample difference low-passed with
   // the time constant sideslip_rate_tau (backward Euler: r += dt / (tau + dt) (dv_y / dt - r)); 0 at
   // the first sample after a reset.
-  const double dv_y = dd.have_v_y ? X(ix::v_y) - dd.v_y_prev : 0.0;
+  const double dv_y = dd.have_prev ? X(ix::v_y) - dd.v_y_prev : 0.0;
   in.v_y_rate += (dv_y / m.dt - in.v_y_rate) * m.dt / (t.sideslip_rate_tau + m.dt);
   // docs/danger.md, "Monitor rules chosen on 55 runs": the roll acceleration, the gyro's w_x
   // differenced and low-passed the same way with roll_accel_tau; 0 at the first sample after a reset.
-  const double dw_x = dd.have_v_y ? imu.w_S.x() - dd.w_x_prev : 0.0;
+  const double dw_x = dd.have_prev ? imu.w_S.x() - dd.w_x_prev : 0.0;
   in.roll_accel += (dw_x / m.dt - in.roll_accel) * m.dt / (t.roll_accel_tau + m.dt);
   dd.v_y_prev = X(ix::v_y);
   dd.w_x_prev = imu.w_S.x();
-  dd.have_v_y = true;
+  dd.have_prev = true;
   // docs/danger.md, "Indicators": the steady-turn lean of a machine on round tyres at the lateral
   // acceleration a (phi > 0 leans right), rolling about its crown line:
   // phi_ss = atan(a / g) + asin(a r_c / ((h_m - r_c) sqrt(g^2 + a^2))); r_c = 0: tan(phi_ss) = a / g.
@@ -272,7 +272,7 @@ void DangerData::reset(const DangerModel& m) {
   phi_c = 0.0;
   v_y_prev = 0.0;
   w_x_prev = 0.0;
-  have_v_y = false;
+  have_prev = false;
   warning = {};
   ind = DangerIndicators{};
 }

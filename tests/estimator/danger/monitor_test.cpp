@@ -569,6 +569,18 @@ BOOST_AUTO_TEST_CASE(no_allocation_per_step_and_deterministic) {
   BOOST_TEST(a.ind.roll_accel == b.ind.roll_accel);  // the w_x difference's state (reset with the workspace)
   BOOST_TEST(a.ind.roll_accel != 0.0);               // w_x changes every sample: 0.002 rad/s per 5 ms
   BOOST_TEST((a.warning == b.warning));
+  // reset() of the used workspace: the sequence again gives b's figures bit for bit (the filters'
+  // and differences' states, have_prev included, back to a fresh workspace's).
+  a.reset(m);
+  for (int k = 0; k < 400; ++k) {
+    imu.w_S.x() = -0.3 + 0.002 * k;
+    danger_step(m, a, X, imu);
+  }
+  BOOST_TEST(a.ind.phi_imu == b.ind.phi_imu);
+  BOOST_TEST(a.ind.v_y_rate == b.ind.v_y_rate);
+  BOOST_TEST(a.ind.roll_accel == b.ind.roll_accel);
+  BOOST_TEST(a.ind.stops_beyond_impact == b.ind.stops_beyond_impact);
+  BOOST_TEST((a.warning == b.warning));
 }
 
 BOOST_AUTO_TEST_CASE(front_saturating_during_a_rear_slide_is_a_lowside_at_once) {
@@ -836,7 +848,9 @@ BOOST_AUTO_TEST_CASE(roll_acceleration_and_stopping_lean_by_hand) {
   const DangerModel m(p, thr, kRate);
   const double a = m.dt / (thr.roll_accel_tau + m.dt);
   for (double side : {-1.0, 1.0}) {
-    for (double c : {0.0, -1.0, -4.0, 3.0}) {  // [rad/s^2] along the roll: 0 steady, < 0 slowing, > 0 speeding up
+    // [rad/s^2] along the roll: 0 steady, < 0 slowing, > 0 speeding up; -1.9 / -2.3 bracket the
+    // boundary at the last sample (below)
+    for (double c : {0.0, -1.0, -1.9, -2.3, -4.0, 3.0}) {
       DangerData dd(m);
       const State X = [&] {
         State s = straight(20.0);
@@ -850,14 +864,19 @@ BOOST_AUTO_TEST_CASE(roll_acceleration_and_stopping_lean_by_hand) {
         dd.phi_c = X(ix::phi);
         danger_step(m, dd, X, imu);
         const double r = side * c * (1.0 - std::pow(1.0 - a, k));  // closed form above; k = 0: 0
-        BOOST_TEST(std::abs(dd.ind.roll_accel - r) < 1e-9 * (1.0 + std::abs(c)), "k " << k << " c " << c);
+        // w_x (|w_x| <= 3 rad/s) is rounded to 2.2e-16 relative, 6.7e-16 rad/s; its difference over
+        // dt = 5 ms carries 2 x 6.7e-16 / 0.005 = 2.7e-13 rad/s^2, and the filter's gains a (1 - a)^j sum
+        // to <= 1, so r_k is off the closed form by <= 2.7e-13, plus each step's own rounding (30 steps x
+        // 4 rad/s^2 x 2.2e-16 = 2.6e-14) and the pow's few ulps of |c| <= 4
+        BOOST_TEST(std::abs(dd.ind.roll_accel - r) < 1e-12, "k " << k << " c " << c);
         const double w = std::abs(imu.w_S.x()), decel = std::max(0.0, -r * side);
         const bool stops_beyond = w * w >= 2.0 * decel * (thr.impact_roll - 0.26);
         BOOST_TEST(dd.ind.stops_beyond_impact == stops_beyond, "k " << k << " c " << c);
       }
-      // settled (0.8^29 = 0.0015 of c left): at 2.1 rad/s with 45 deg to the impact lean, a roll
-      // slowing at 4 rad/s^2 stops before it (2 * 4 * 0.785 = 6.3 > 2.1^2 = 4.4), at 1 beyond it
-      BOOST_TEST(dd.ind.stops_beyond_impact == (c > -2.8), "c " << c);
+      // At the last sample (k = 29) r = 0.9985 c (0.8^29 = 0.0015 of c left) and the rate is w =
+      // 2.1 + 0.145 c with 0.787 rad (45 deg) to the impact lean: the roll stops beyond it while
+      // (2.1 + 0.145 c)^2 >= -2 x 0.9985 c x 0.787, i.e. for c >= -2.063 rad/s^2 (w = 1.80 rad/s there)
+      BOOST_TEST(dd.ind.stops_beyond_impact == (c > -2.063), "c " << c);
     }
   }
 }
@@ -909,6 +928,57 @@ BOOST_AUTO_TEST_CASE(a_saturated_front_rolling_in_fast_is_a_lowside_below_the_ga
         BOOST_TEST(k_raise == (rule && cs.want ? k_sat + on - 1 : -1),
                    "side " << side << " w0 " << cs.w0 << " c " << cs.c << " rule " << rule);
       }
+    }
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 55 runs": the front-slide rule's guards. With the gate
+// shut (force imbalance 0), a front saturated from sample 25 on while the machine rolls in at 2.2
+// rad/s (steady: the roll would not stop before the impact lean) is no lowside (1) during a rear
+// slide of its own (the rear locked, past its peak, from sample 0, the front gripping for 25 samples,
+// longer than common_slide's 20: the highside's case, whose front the rolling, yawing machine
+// loads) and (2) at 8 deg of lean, below lean_min (9.7 deg); the same run at 15 deg without the
+// rear slide warns after the latency (the control). Left and right: the same samples.
+BOOST_AUTO_TEST_CASE(the_front_slide_rule_is_off_in_a_rear_slide_and_below_lean_min) {
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.front_force_imbalance = 25.0 * units::kDeg;
+  thr.front_slide_roll_rate = 110.0 * units::kDeg;
+  thr.rear_slide_lowside = 10.0;  // the slide-and-divergence path out of the way
+  const int on = static_cast<int>(std::lround(thr.latency * kRate));
+  constexpr int k_sat = 25;
+  BOOST_TEST(k_sat * (1.0 / kRate) > thr.common_slide);  // the front saturates as the slide's consequence
+  BOOST_TEST(8.0 * units::kDeg < thr.lean_min);
+  struct Case {
+    double lean;  // [rad]
+    bool rear_locked, want;
+  };
+  const Case cases[] = {{0.26, false, true}, {0.26, true, false}, {8.0 * units::kDeg, false, false}};
+  const DangerModel m(p, thr, kRate);
+  for (double side : {-1.0, 1.0}) {
+    for (const Case& cs : cases) {
+      DangerData dd(m);
+      int k_raise = -1;
+      for (int k = 0; k < 45; ++k) {
+        State X = straight(20.0);
+        X(ix::phi) = cs.lean * side;
+        if (cs.rear_locked) X(ix::thr_dot) = 0.0;
+        X = settled_forces(m, X);
+        if (k >= k_sat) X(ix::F_fx) = -2.0 * m.model.loads.F_fz;
+        ImuSample imu;
+        imu.f_S << 0.0, 0.0, p.g;  // along the body's vertical: the gate shut
+        imu.w_S.x() = side * 2.2;  // rolling in, steady
+        dd.phi_c = X(ix::phi);
+        danger_step(m, dd, X, imu);
+        BOOST_TEST(dd.ind.saturated[0] == (k >= k_sat));
+        BOOST_TEST(dd.ind.saturated[1] == cs.rear_locked);
+        if (k >= k_sat) BOOST_TEST((dd.ind.rolling && dd.ind.stops_beyond_impact));  // the rule's roll holds
+        BOOST_TEST(!dd.warning[kHighside]);
+        BOOST_TEST(!dd.warning[kFall]);
+        if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+      }
+      BOOST_TEST(k_raise == (cs.want ? k_sat + on - 1 : -1),
+                 "side " << side << " lean " << cs.lean << " rear locked " << cs.rear_locked);
     }
   }
 }

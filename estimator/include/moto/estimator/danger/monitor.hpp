@@ -75,6 +75,7 @@ struct DangerIndicators {
   double roll_accel = 0.0;
   /// the roll, slowing at its present deceleration -roll_accel sgn(phi_dot), stops at or beyond the
   /// impact lean: phi_dot^2 >= 2 max(0, deceleration) (impact_roll - phi sgn(phi_dot)); true when it does not slow
+  /// and at phi_dot = 0 (no roll to stop; the rule that reads it asks front_slide_roll_rate first)
   bool stops_beyond_impact = false;
   /// [m/s^2] the estimate's sideslip rate dv_y/dt (v_y of point V in V axes), low-passed with sideslip_rate_tau
   double v_y_rate = 0.0;
@@ -104,7 +105,7 @@ struct DangerData {
   double phi_c = 0.0;                    ///< [rad] state of the complementary lean filter
   double v_y_prev = 0.0;                 ///< [m/s] the previous sample's v_y (the sideslip rate's difference)
   double w_x_prev = 0.0;                 ///< [rad/s] the previous sample's w_x (the roll acceleration's difference)
-  bool have_v_y = false;                 ///< v_y_prev and w_x_prev hold a sample (false after reset: the first rates are 0)
+  bool have_prev = false;                 ///< v_y_prev and w_x_prev hold a sample (false after reset: the first rates are 0)
   int saturation_side = 0;               ///< sgn(phi) at the last saturation onset
   bool rear_alone = false;               ///< the last rear saturation began with the front unsaturated (a rear slide)
   std::array<bool, kNumWarnings> warning{};  ///< latched warnings after the last step

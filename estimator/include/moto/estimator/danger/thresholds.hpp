@@ -1,6 +1,6 @@
 // Thresholds of the danger monitor (docs/danger.md, "Monitor"), read from data/danger/thresholds.toml
 // by moto::danger::load_thresholds (bridge/danger). Every value states its physical meaning; all
-// were set on the tuning half of scenarios/danger only.
+// were set on tuning runs of scenarios/danger (which runs for each key: the data file's header).
 #pragma once
 
 namespace moto::danger {
@@ -47,7 +47,7 @@ struct DangerThresholds {
   double rear_lock_lowside = 0.25;  ///< [s] a rear wheel locked this long is not released into a highside: its inward roll is a lowside
   double common_slide = 0.1;     ///< [s] a front saturating this soon after a rear slide's onset makes both tyres slide: a lowside
   double latency = 0.02;         ///< [s] a saturation condition must hold this long before its warning is raised
-  double fall_latency = 0.15;    ///< [s] a divergence without saturation must hold this long (counter-steer transients are shorter)
+  double fall_latency = 0.15;    ///< [s] a divergence without saturation must hold this long (counter-steer transients are shorter; the data file's value)
   double release = 0.5;          ///< [s] a raised warning stays until its condition has been false this long
 };
 
