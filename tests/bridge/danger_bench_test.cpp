@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 #include <unistd.h>
 
+#include "danger_internal.hpp"  // write_summary_json (bridge/danger/src)
 #include "danger_options.hpp"
 #include "moto/danger/danger_bench.hpp"
 #include "figure_files.hpp"
@@ -236,4 +237,38 @@ BOOST_AUTO_TEST_CASE(observer_names_are_checked_before_any_run) {
   }
   BOOST_TEST(!fs::exists(dir / "report.md"));
   fs::remove_all(dir);
+}
+
+// summary.json's event-truth saturation (docs/danger.md, "Event truth"): a run whose truth saturated
+// a tyre carries its time and tyre, not null. A constructed result (a front saturating at 5.1 s of a
+// lowside whose impact is at 5.5 s; no pass detected), written by write_summary_json: the field is
+// the truth's time, the tyre 0 (front), the saturation before the impact; then the rear (tyre 1).
+BOOST_AUTO_TEST_CASE(summary_json_carries_the_truths_saturation) {
+  namespace fs = std::filesystem;
+  const fs::path path = fs::temp_directory_path() / ("moto_danger_summary_" + std::to_string(::getpid()) + ".json");
+  for (int tyre : {0, 1}) {
+    moto::danger::DangerResult r;
+    r.observer_names = {"ekf"};
+    r.observers = {"ekf: constructed"};
+    moto::danger::DangerRun x;
+    x.scenario.name = "lowside_constructed";
+    x.scenario.danger.expect = "lowside";
+    x.truth.label = moto::danger::EventClass::lowside;
+    x.truth.t_impact = 5.5;
+    x.truth.t_saturation = 5.1;
+    x.truth.saturated_tyre = tyre;
+    x.estimated = {moto::danger::Detection{}};
+    x.t_failure = {-1.0};
+    x.lean_error_max = {0.0};
+    r.runs.push_back(x);
+    moto::danger::write_summary_json(path.string(), r);
+    std::ifstream in(path);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    const auto& run = j.at("runs").at(0);
+    BOOST_REQUIRE(!run.at("t_saturation_s").is_null());
+    BOOST_TEST(run.at("t_saturation_s").get<double>() == 5.1);  // written as the double it is (JSON round trip)
+    BOOST_TEST(run.at("saturated_tyre").get<int>() == tyre);
+    BOOST_TEST(run.at("t_saturation_s").get<double>() <= run.at("t_impact_s").get<double>());
+  }
+  fs::remove(path);
 }
