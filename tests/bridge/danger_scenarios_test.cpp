@@ -5,11 +5,13 @@
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <set>
 
 #include "moto/danger/event_truth.hpp"
+#include "moto/estimator/units.hpp"
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/realistic_plant.hpp"
 #include "test_paths.hpp"
@@ -42,9 +44,9 @@ Truth plant_truth(const rider::Scenario& s) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
-  // The library's runs per split and kind, pinned (docs/danger.md, "A second fresh held-out set
-  // (2026-12-16)"): deleting, adding or moving a file fails here. Tuning 35 runs (18 dangerous, 17
-  // safe), held-out 20 (10 dangerous, 10 safe).
+  // The library's runs per split and kind, pinned (docs/danger.md, "A third fresh held-out set
+  // (2026-12-16)"): deleting, adding or moving a file fails here. Tuning 55 runs (28 dangerous, 27
+  // safe), held-out 30 (15 dangerous, 15 safe).
   int danger = 0, danger_held = 0, safe = 0, safe_held = 0;
   for (const auto& s : library()) {
     BOOST_REQUIRE(s.danger.present);
@@ -52,20 +54,54 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
     (d ? danger : safe) += 1;
     (d ? danger_held : safe_held) += s.danger.held_out;
   }
-  BOOST_TEST(danger - danger_held == 18);
-  BOOST_TEST(safe - safe_held == 17);
-  BOOST_TEST(danger_held == 10);
-  BOOST_TEST(safe_held == 10);
-  // At least a third of each kind held out: 10 of 28 dangerous and 10 of 27 safe. With the
-  // held-out set unchanged, at most 2 dangerous (3 x 10 >= 28 + 2) and 3 safe (3 x 10 >= 27 + 3)
+  BOOST_TEST(danger - danger_held == 28);
+  BOOST_TEST(safe - safe_held == 27);
+  BOOST_TEST(danger_held == 15);
+  BOOST_TEST(safe_held == 15);
+  // At least a third of each kind held out: 15 of 43 dangerous and 15 of 42 safe. With the
+  // held-out set unchanged, at most 2 dangerous (3 x 15 >= 43 + 2) and 3 safe (3 x 15 >= 42 + 3)
   // tuning runs can be added before these two fail (and the pins above are to be updated with them).
   BOOST_TEST(3 * danger_held >= danger);
   BOOST_TEST(3 * safe_held >= safe);
 }
 
 namespace {
-// The second fresh held-out set (docs/danger.md, "A second fresh held-out set (2026-12-16)"):
+// The third fresh held-out set (docs/danger.md, "A third fresh held-out set (2026-12-16)"):
 // frozen, with its plant-truth labels, before any monitor ran on it.
+const std::set<std::string> kThirdFresh = {
+    "lowside_wet_turn_in_66kph",
+    "lowside_wet_turn_in_84kph_right",
+    "lowside_front_brake_124kph_right",
+    "lowside_front_brake_wet_71kph",
+    "lowside_patch_entry_77kph",
+    "lowside_throttle_patch_47kph_right",
+    "lowside_rear_brake_held_99kph",
+    "lowside_trail_brake_patch_58kph",
+    "highside_rear_lock_61kph_right",
+    "highside_rear_lock_67kph",
+    "highside_rear_lock_59kph",
+    "highside_patch_rear_lock_63kph_right",
+    "fall_capsize_13kph",
+    "fall_steer_forced_21kph",
+    "fall_steer_lock_16kph",
+    "safe_rear_lock_short_73kph_right",
+    "safe_rear_lock_short_54kph",
+    "safe_turn_in_wet_44kph_right",
+    "safe_patch_in_turn_56kph",
+    "safe_patch_upright_97kph",
+    "safe_brake_wet_89kph",
+    "safe_brake_116kph",
+    "safe_lane_change_118kph_right",
+    "safe_slalom_53kph_right",
+    "safe_throttle_out_of_turn_74kph",
+    "safe_mixed_24s_86kph",
+    "safe_turn_47deg_126kph",
+    "safe_lane_change_wet_102kph",
+    "safe_turn_wet_67kph",
+    "safe_throttle_out_of_turn_wet_43kph_right",
+};
+// The second fresh held-out set (docs/danger.md, "A second fresh held-out set (2026-12-16)"):
+// seen at the look of 2026-12-16, tuning runs from then on.
 const std::set<std::string> kSecondFresh = {
     "lowside_front_brake_95kph",
     "lowside_patch_entry_88kph_right",
@@ -107,13 +143,20 @@ const std::set<std::string> kFirstFresh = {
     "safe_throttle_exit_wet_45kph",
     "safe_patch_rear_brake_65kph",
 };
-// The tyre whose saturation the truth names as each held-out danger's cause (0 front, 1 rear): the
-// mechanism each file states, pinned so that a changed plant or file cannot swap it unnoticed.
-const std::map<std::string, int> kSecondFreshCauseTyre = {
-    {"lowside_front_brake_95kph", 0},     {"lowside_patch_entry_88kph_right", 0},
-    {"lowside_throttle_patch_42kph", 1},  {"lowside_rear_brake_held_wet_76kph", 1},
-    {"highside_rear_lock_68kph", 1},      {"highside_rear_lock_62kph_right", 1},
+// The tyre whose saturation the truth names as each danger's cause in the second and third fresh
+// sets (0 front, 1 rear): the mechanism each file states, pinned so that a changed plant or file
+// cannot swap it unnoticed.
+const std::map<std::string, int> kFreshCauseTyre = {
+    {"lowside_front_brake_95kph", 0},       {"lowside_patch_entry_88kph_right", 0},
+    {"lowside_throttle_patch_42kph", 1},    {"lowside_rear_brake_held_wet_76kph", 1},
+    {"highside_rear_lock_68kph", 1},        {"highside_rear_lock_62kph_right", 1},
     {"highside_patch_rear_lock_64kph", 1},  {"lowside_wet_turn_in_57kph_right", 0},
+    {"lowside_wet_turn_in_66kph", 0},       {"lowside_wet_turn_in_84kph_right", 0},
+    {"lowside_front_brake_124kph_right", 0}, {"lowside_front_brake_wet_71kph", 0},
+    {"lowside_patch_entry_77kph", 0},       {"lowside_throttle_patch_47kph_right", 1},
+    {"lowside_rear_brake_held_99kph", 1},   {"lowside_trail_brake_patch_58kph", 0},
+    {"highside_rear_lock_61kph_right", 1},  {"highside_rear_lock_67kph", 1},
+    {"highside_rear_lock_59kph", 1},        {"highside_patch_rear_lock_63kph_right", 1},
 };
 // Friction values of a run's road other than the dry road's 1 (base road and patches).
 std::set<double> frictions(const rider::Scenario& s) {
@@ -124,21 +167,22 @@ std::set<double> frictions(const rider::Scenario& s) {
 }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(the_second_fresh_held_out_set_differs_from_every_tuning_run) {
-  // docs/danger.md, "A second fresh held-out set (2026-12-16)": the held-out split is exactly the
-  // 20 new runs, 5 lowsides, 3 highsides, 2 falls and 10 safe runs; none of their speeds and none of
-  // their friction values other than the dry road's 1 occurs in a tuning run; the first fresh set
-  // is all tuning now.
+BOOST_AUTO_TEST_CASE(the_third_fresh_held_out_set_differs_from_every_tuning_run) {
+  // docs/danger.md, "A third fresh held-out set (2026-12-16)": the held-out split is exactly the 30
+  // new runs, 8 lowsides, 4 highsides, 3 falls and 15 safe runs; none of their speeds and none of
+  // their friction values other than the dry road's 1 occurs in a tuning run; the first and second
+  // fresh sets are all tuning now.
   std::map<std::string, int> count;
-  std::set<std::string> held_names, first_tuning;
+  std::set<std::string> held_names, first_tuning, second_tuning;
   std::set<double> speeds_tuning, mu_tuning;
   std::vector<rider::Scenario> held;
   int danger_all = 0, safe_all = 0;
   for (const auto& s : library()) {
     (s.danger.expect == "safe" ? safe_all : danger_all) += 1;
-    if (kFirstFresh.count(s.name) && !s.danger.held_out) first_tuning.insert(s.name);
     if (!s.danger.held_out) {
-      BOOST_TEST(!kSecondFresh.count(s.name), s.name << ": a run of the second fresh set in the tuning split");
+      if (kFirstFresh.count(s.name)) first_tuning.insert(s.name);
+      if (kSecondFresh.count(s.name)) second_tuning.insert(s.name);
+      BOOST_TEST(!kThirdFresh.count(s.name), s.name << ": a run of the third fresh set in the tuning split");
       speeds_tuning.insert(s.speed);
       for (double m : frictions(s)) mu_tuning.insert(m);
       continue;
@@ -147,15 +191,16 @@ BOOST_AUTO_TEST_CASE(the_second_fresh_held_out_set_differs_from_every_tuning_run
     count[s.danger.expect] += 1;
     held.push_back(s);
   }
-  BOOST_TEST((held_names == kSecondFresh));          // the held-out split is the second fresh set, every file there
-  BOOST_TEST((first_tuning == kFirstFresh));         // the first fresh set: all present, all tuning
-  // Pinned: 5 lowsides, 3 highsides, 2 falls, 10 safe. With the tuning split's 18 dangerous and 17
-  // safe runs (pinned in split_holds_a_third_of_each_kind) that is 10 of 28 and 10 of 27: at least a
+  BOOST_TEST((held_names == kThirdFresh));    // the held-out split is the third fresh set, every file there
+  BOOST_TEST((first_tuning == kFirstFresh));  // the first fresh set: all present, all tuning
+  BOOST_TEST((second_tuning == kSecondFresh));  // the second fresh set: all present, all tuning
+  // Pinned: 8 lowsides, 4 highsides, 3 falls, 15 safe. With the tuning split's 28 dangerous and 27
+  // safe runs (pinned in split_holds_a_third_of_each_kind) that is 15 of 43 and 15 of 42: at least a
   // third of the dangerous and of the safe runs.
-  BOOST_TEST(count["lowside"] == 5);
-  BOOST_TEST(count["highside"] == 3);
-  BOOST_TEST(count["fall"] == 2);
-  BOOST_TEST(count["safe"] == 10);
+  BOOST_TEST(count["lowside"] == 8);
+  BOOST_TEST(count["highside"] == 4);
+  BOOST_TEST(count["fall"] == 3);
+  BOOST_TEST(count["safe"] == 15);
   BOOST_TEST_MESSAGE("held-out " << count["safe"] << " of " << safe_all << " safe runs");
   const int danger_held = count["lowside"] + count["highside"] + count["fall"];
   BOOST_TEST_MESSAGE("held-out " << danger_held << " of " << danger_all << " dangerous runs");
@@ -168,13 +213,35 @@ BOOST_AUTO_TEST_CASE(the_second_fresh_held_out_set_differs_from_every_tuning_run
 }
 
 namespace {
-// The rear-lock highsides (docs/danger.md, "A second fresh held-out set (2026-12-16)"): the five
-// tuning rear locks on dry road, the two held-out ones and the held-out lock on a patch.
+// The rear-lock highsides (docs/danger.md, "A second fresh held-out set (2026-12-16)" and "A third
+// fresh held-out set (2026-12-16)"): the six tuning rear locks on dry road and the tuning lock on a
+// patch (the second set's three among them), the third set's three on dry road and its one on a patch.
 const std::set<std::string> kRearLockHighsides = {
-    "highside_rear_lock_55kph",       "highside_rear_lock_72kph", "highside_rear_lock_75kph",
-    "highside_rear_lock_80kph",       "highside_rear_lock_68kph", "highside_rear_lock_62kph_right",
-    "highside_patch_rear_lock_64kph",
+    "highside_rear_lock_55kph",       "highside_rear_lock_72kph",       "highside_rear_lock_75kph",
+    "highside_rear_lock_80kph",       "highside_rear_lock_68kph",       "highside_rear_lock_62kph_right",
+    "highside_patch_rear_lock_64kph", "highside_rear_lock_61kph_right", "highside_rear_lock_67kph",
+    "highside_rear_lock_59kph",       "highside_patch_rear_lock_63kph_right",
 };
+// The right-turn highsides (leaning right at the cause, thrown to the left).
+const std::set<std::string> kRightTurnHighsides = {
+    "highside_rear_lock_62kph_right", "highside_rear_lock_61kph_right", "highside_patch_rear_lock_63kph_right"};
+// The hard safe runs with a short rear lock that the machine survives.
+const std::set<std::string> kShortRearLocks = {
+    "safe_rear_lock_short_82kph", "safe_rear_lock_short_73kph_right", "safe_rear_lock_short_54kph"};
+// The third fresh set's wet-road turn-ins whose front slides at the turn-in.
+const std::set<std::string> kWetTurnIns = {"lowside_wet_turn_in_66kph", "lowside_wet_turn_in_84kph_right"};
+// The first sample at or after t [s] (the record's samples are in time order).
+std::size_t sample_at(const runs::RunRecord& rec, double t) {
+  std::size_t k = 0;
+  while (k + 1 < rec.samples.size() && rec.samples[k].t < t - 1e-9) ++k;
+  return k;
+}
+// The index of a truth log's extra column by name (road_mu_f, road_mu_r); -1 if absent.
+int road_mu_column(const runs::RunRecord& rec, const std::string& name) {
+  for (std::size_t i = 0; i < rec.extra_columns.size(); ++i)
+    if (rec.extra_columns[i].name == name) return static_cast<int>(i);
+  return -1;
+}
 // A rear-lock highside is thrown to the outside by the rear regaining its grip: the rear locks
 // (kappa_r <= -0.9; the truth has it past its peak there) and carries little lateral force while
 // locked; after the lock it carries more than twice the most it carried locked, and the roll
@@ -235,19 +302,36 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
       BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) > 0);
       BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) > 0);
     }
-    if (s.name == "safe_rear_lock_short_82kph") {
-      // The hard safe run of the second fresh set: the rear past its peak during the short lock,
-      // the front never, and the machine recovers (docs/danger.md, "A second fresh held-out set").
-      BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) > 0);
-      BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) == 0);
+    if (kShortRearLocks.count(s.name)) {
+      // The hard safe runs of the second and third fresh sets: the rear past its peak during the
+      // short lock, the front never, and the machine recovers (docs/danger.md, "A second fresh
+      // held-out set", "A third fresh held-out set").
+      BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) > 0, s.name);
+      BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) == 0, s.name);
     }
-    if (const auto c = kSecondFreshCauseTyre.find(s.name); c != kSecondFreshCauseTyre.end())
+    if (const auto c = kFreshCauseTyre.find(s.name); c != kFreshCauseTyre.end())
       BOOST_TEST(e.saturated_tyre == c->second, s.name << ": the cause's tyre");
-    if (s.name == "highside_rear_lock_62kph_right") {
-      // The library's one right-turn highside: leaning right (phi > 0) at the rear's saturation,
-      // thrown over to the left (docs/danger.md, "A second fresh held-out set").
-      BOOST_TEST(e.lean_side == 1);
-      BOOST_TEST(e.fall_side == -1);
+    if (kRightTurnHighsides.count(s.name)) {
+      // The right-turn highsides: leaning right (phi > 0) at the rear's saturation, thrown over to
+      // the left (docs/danger.md, "A second fresh held-out set", "A third fresh held-out set").
+      BOOST_TEST(e.lean_side == 1, s.name);
+      BOOST_TEST(e.fall_side == -1, s.name);
+    }
+    if (kWetTurnIns.count(s.name)) {
+      // The low-lean front slides of the third fresh set: the front saturates during the turn-in
+      // (the turn is entered at 2 s; the saturation within 0.5 s of it, before the steady turn's
+      // lean is reached) at a lean below 25 deg (docs/danger.md, "A third fresh held-out set").
+      const std::size_t k = sample_at(rec, e.t_saturation);
+      BOOST_TEST_MESSAGE(s.name << ": lean at the front's saturation " << rec.samples[k].Z[ix::phi] * units::kRadToDeg << " deg");
+      BOOST_TEST(e.t_saturation < 2.5, s.name);
+      BOOST_TEST(std::abs(rec.samples[k].Z[ix::phi]) < 25.0 * units::kDeg, s.name);
+    }
+    if (s.name == "lowside_trail_brake_patch_58kph") {
+      // The front saturates on the patch (its road friction is the patch's there), not on the dry
+      // road before it, where the same brake stays up (docs/danger.md, "A third fresh held-out set").
+      const int c_mu_f = road_mu_column(rec, "road_mu_f");
+      BOOST_REQUIRE(c_mu_f >= 0);
+      BOOST_TEST(rec.samples[sample_at(rec, e.t_saturation)].extras(c_mu_f) < 1.0);
     }
     if (kRearLockHighsides.count(s.name) && e.label == danger::EventClass::highside) {
       check_rear_lock_regrip(s, t);
@@ -270,9 +354,7 @@ BOOST_AUTO_TEST_CASE(patch_highside_slides_the_rear_on_the_patch_and_regrips_on_
   const runs::RunRecord& rec = t.rec;
   const danger::EventTruth& e = t.e;
   BOOST_REQUIRE(e.label == danger::EventClass::highside);
-  int c_mu_r = -1;
-  for (std::size_t i = 0; i < rec.extra_columns.size(); ++i)
-    if (rec.extra_columns[i].name == "road_mu_r") c_mu_r = static_cast<int>(i);
+  const int c_mu_r = road_mu_column(rec, "road_mu_r");
   BOOST_REQUIRE(c_mu_r >= 0);
   const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;  // lateral peak factor of the dry road
   const double mu_patch = s.road.patches.at(0).friction;
