@@ -81,9 +81,9 @@ const std::set<std::string> kThirdFresh = {
     "highside_rear_lock_67kph",
     "highside_rear_lock_59kph",
     "highside_patch_rear_lock_63kph_right",
-    "fall_capsize_13kph",
+    "fall_hands_off_turn_23kph_right",
     "fall_steer_forced_21kph",
-    "fall_steer_lock_16kph",
+    "fall_steer_forced_27kph_right",
     "safe_rear_lock_short_73kph_right",
     "safe_rear_lock_short_54kph",
     "safe_turn_in_wet_44kph_right",
@@ -228,6 +228,9 @@ const std::set<std::string> kRightTurnHighsides = {
 // The hard safe runs with a short rear lock that the machine survives.
 const std::set<std::string> kShortRearLocks = {
     "safe_rear_lock_short_82kph", "safe_rear_lock_short_73kph_right", "safe_rear_lock_short_54kph"};
+// The third fresh set's falls to the right (fall_side +1): the hands let go in a right turn, the bars
+// forced to the right.
+const std::set<std::string> kRightFalls = {"fall_hands_off_turn_23kph_right", "fall_steer_forced_27kph_right"};
 // The third fresh set's wet-road turn-ins whose front slides at the turn-in.
 const std::set<std::string> kWetTurnIns = {"lowside_wet_turn_in_66kph", "lowside_wet_turn_in_84kph_right"};
 // The first sample at or after t [s] (the record's samples are in time order).
@@ -317,14 +320,30 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
       BOOST_TEST(e.lean_side == 1, s.name);
       BOOST_TEST(e.fall_side == -1, s.name);
     }
+    if (kRightFalls.count(s.name)) {
+      // Thrown to the right, as the file's name says (docs/danger.md, "A third fresh held-out set").
+      BOOST_TEST(e.fall_side == 1, s.name);
+    }
     if (kWetTurnIns.count(s.name)) {
-      // The low-lean front slides of the third fresh set: the front saturates during the turn-in
-      // (the turn is entered at 2 s; the saturation within 0.5 s of it, before the steady turn's
-      // lean is reached) at a lean below 25 deg (docs/danger.md, "A third fresh held-out set").
+      // The low-lean front slides of the third fresh set (docs/danger.md, "A third fresh held-out
+      // set"): the front saturates during the turn-in, before the steady turn's lean is reached.
+      // The steady turn's lean is the run's own, atan(v0^2 / (g R)) from its speed and radius (21.8
+      // deg at 66 km/h on 85.7 m, 20.8 deg at 84 km/h on 146 m); the lean at the cause must be below
+      // it (measured 19.2 and 18.1 deg, 2.6 and 2.7 deg below it; a slide in the steady turn would
+      // come at or above it, the machine's lean exceeding the point-mass lean by the tyres' width).
+      // The turn-in is the time around the entry in which the rider's feed-forward reads the
+      // circle's curvature step: it sees the step preview_time before the entry (so a saturation can come
+      // before it: measured 1.980 s at 84 km/h, entry 2.0 s), and a saturation more than
+      // preview_time after the entry is one of the turn, not of the turn-in (measured -0.020 and
+      // +0.005 s from the entry).
+      BOOST_REQUIRE(s.type == io::ManoeuvreType::turn);
+      const double lean_steady = std::atan(s.speed * s.speed / (s.vehicle.g * s.turn.radius));
       const std::size_t k = sample_at(rec, e.t_saturation);
-      BOOST_TEST_MESSAGE(s.name << ": lean at the front's saturation " << rec.samples[k].Z[ix::phi] * units::kRadToDeg << " deg");
-      BOOST_TEST(e.t_saturation < 2.5, s.name);
-      BOOST_TEST(std::abs(rec.samples[k].Z[ix::phi]) < 25.0 * units::kDeg, s.name);
+      BOOST_TEST_MESSAGE(s.name << ": lean at the front's saturation " << rec.samples[k].Z[ix::phi] * units::kRadToDeg
+                                << " deg, steady turn's " << lean_steady * units::kRadToDeg << " deg, "
+                                << e.t_saturation - s.turn.entry_time << " s from the entry");
+      BOOST_TEST(std::abs(e.t_saturation - s.turn.entry_time) < s.rider.preview_time, s.name);
+      BOOST_TEST(std::abs(rec.samples[k].Z[ix::phi]) < lean_steady, s.name);
     }
     if (s.name == "lowside_trail_brake_patch_58kph") {
       // The front saturates on the patch (its road friction is the patch's there), not on the dry
