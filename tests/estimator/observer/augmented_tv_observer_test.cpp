@@ -399,18 +399,20 @@ BOOST_AUTO_TEST_CASE(update_does_not_allocate) {
   BOOST_TEST_MESSAGE("allocation count not available in this build (sanitizer or not glibc)");
 #else
   const std::vector<AugmentedDesign> ds{imu_aug_design(50.0), imu_aug_design(80.0), imu_aug_design(100.0)};
-  std::vector<AugmentedDesign> da = ds, dt = ds;  // with the adaptive process noise (window 0.5 s: 100 samples)
+  std::vector<AugmentedDesign> da = ds, dt = ds, dl = ds;  // with the adaptive process noise (window 0.5 s: 100 samples)
   for (AugmentedDesign& d : da) d.augmentation.adaptation = {0.01, 0.5, 0.2};
   for (AugmentedDesign& d : dt) d.augmentation.adaptation = {0.01, 0.5, 0.2, 0.3, 0.1};  // and the input trigger
-  for (const int form : {0, 1, 2, 3, 4, 5}) {  // fixed, scheduled; the same adaptive; with the trigger
+  for (AugmentedDesign& d : dl) d.augmentation.adaptation = {0.01, 0.5, 0.2, 0.0, 0.0, 1.0};  // alarm_fall_time 1 s
+  for (const int form : {0, 1, 2, 3, 4, 5, 6, 7}) {  // fixed, scheduled; the same adaptive; with the trigger; the slow fall
     const bool scheduled = form % 2 == 1;
-    const std::vector<AugmentedDesign>& src = form < 2 ? ds : form < 4 ? da : dt;
+    const std::vector<AugmentedDesign>& src = form < 2 ? ds : form < 4 ? da : form < 6 ? dt : dl;
     AugmentedTimeVaryingObserver o(scheduled ? src : std::vector<AugmentedDesign>{src[1]});
     o.reset(ds[1].base.X_star);
     std::vector<SensorSample> samples;
     Eigen::VectorXd dy = Eigen::VectorXd::Zero(ds[1].base.y_star.size());
     for (int k = 0; k < 201; ++k) {
       dy(1) = 1e-3 * k;  // a changing lateral specific force
+      dy(5) = form >= 6 && k >= 50 && k < 60 ? 1.0 : 0.0;  // the slow-fall form: a yaw-rate offset [rad/s] that alarms
       samples.push_back(sample(ds[1], k, dy));
       samples.back().u(iu::tau) += k % 40 < 20 ? 0.0 : 1.0;  // a steering-torque square wave: the trigger fires
     }
@@ -423,10 +425,11 @@ BOOST_AUTO_TEST_CASE(update_does_not_allocate) {
       fired = fired || o.input_triggered();
     }
     g_count = false;
-    BOOST_TEST((form < 4 || fired), "the triggered form's trigger fired");  // the square wave's 1 N m edges > 0.3 N m
-    BOOST_TEST(g_mallocs == 0, (scheduled ? "scheduled" : "fixed") << (form < 2 ? "" : form < 4 ? " adaptive" : " triggered")
-                                                                    << " form allocated "
-                                                                    << g_mallocs << " times");
+    BOOST_TEST((form < 4 || form > 5 || fired), "the triggered form's trigger fired");  // the square wave's 1 N m edges > 0.3 N m
+    BOOST_TEST((form < 6 || o.alarmed()), "the slow-fall form's latch is set");  // the offset alarmed: the latched fall is stepped
+    BOOST_TEST(g_mallocs == 0, (scheduled ? "scheduled" : "fixed")
+                                   << (form < 2 ? "" : form < 4 ? " adaptive" : form < 6 ? " triggered" : " slow-fall")
+                                   << " form allocated " << g_mallocs << " times");
   }
   // The counter sees Eigen's heap (so a zero above means something): one dynamic vector counts.
   g_mallocs = 0;
@@ -817,15 +820,18 @@ BOOST_AUTO_TEST_CASE(reset_restarts_the_adaptation) {
 // Fall after an alarm (augmented_tv_observer.hpp, "Fall after an alarm"; docs/observer.md sec. 11.6).
 
 namespace {
-/// s_k (noise_scale() after update k) and alarm_k (the window sum above its bound after update k) of
-/// an observer over a stream at y*, u* (nu = 0 before the offset) with, at sample ka, a one-sample
+/// s_k (noise_scale() after update k), alarm_k (the window sum above its bound after update k), the
+/// latch alarmed() and the hold left h (input_hold_left()) after update k of an observer over K samples
+/// (k = 0..K-1) of a stream at y*, u* (nu = 0 before the offset) with, at sample ka, a one-sample
 /// yaw-rate offset sized from the runtime's own S as in adaptation_returns_to_one_on_an_injected_mismatch
-/// (delta^2 (S^-1)_zz = 4 B, B the full window's bound: that sample's NIS alone exceeds B).
+/// (delta^2 (S^-1)_zz = 4 B, B the full window's bound: that sample's NIS alone exceeds B), and, at
+/// sample kp, a one-sample steering-torque pulse of tau_p [N m] on tau* (kp < 0: none).
 struct FallRun {
   std::vector<double> s;
   std::vector<bool> alarm, alarmed;
+  std::vector<int> hold;
 };
-FallRun fall_run(AugmentedTimeVaryingObserver& o, const AugmentedDesign& d, int ka, int K) {
+FallRun fall_run(AugmentedTimeVaryingObserver& o, const AugmentedDesign& d, int ka, int K, int kp = -1, double tau_p = 0.0) {
   const int m = static_cast<int>(d.Rd.rows()), wz = 5;
   FallRun r;
   for (int k = 0; k < K; ++k) {
@@ -835,10 +841,13 @@ FallRun fall_run(AugmentedTimeVaryingObserver& o, const AugmentedDesign& d, int 
       const Eigen::MatrixXd S = d.model.C * Pp * d.model.C.transpose() + d.Rd;
       dy(wz) = 2.0 * std::sqrt(chi_square_upper(static_cast<double>(o.nis_window() * m), kZ) / S.inverse()(wz, wz));
     }
-    o.update(sample(d, k, dy));
+    SensorSample smp = sample(d, k, dy);
+    if (k == kp) smp.u(iu::tau) += tau_p;
+    o.update(smp);
     r.s.push_back(o.noise_scale());
     r.alarm.push_back(o.nis_window_sum() > o.nis_window_bound());
     r.alarmed.push_back(o.alarmed());
+    r.hold.push_back(o.input_hold_left());
   }
   return r;
 }
@@ -1070,6 +1079,58 @@ BOOST_AUTO_TEST_CASE(trigger_and_alarm_at_one_update_count_as_the_input) {
   BOOST_TEST(o.noise_scale() == 1.0);
   BOOST_TEST(o.input_resets() == 1);
   BOOST_TEST(o.nis_resets() == 0);
+}
+
+// The latch and the trigger (header, "Fall after an alarm": the trigger does not set a_k; an NIS alarm inside
+// a trigger's hold does), on trigger_design(0.5 N m, hold 1 s: H = 200 samples) with alarm_fall_time 1 s
+// (floor 0.01, window 0.5 s = 100 samples, f = exp(-dt / 0.1) = 0.951, g = exp(-dt / 1) = 0.995), a
+// one-sample torque pulse of 0.6 N m at k_p = 10 (it fires: |0.6| > 0.5; h_10 = H, so s_11..s_{kh} = 1 with
+// kh = k_p + H + 1 = 211, the last value the hold sets, and the NIS rule decides s from s_{kh+1} on):
+//  (a) the pulse alone (nu = 0: no alarm anywhere): alarmed() false throughout, and after the hold the fast
+//      fall, s_{kh+j} = max(s_min, f^j) (the floor after 92 samples); a latch set by the trigger or its hold
+//      would fall as g^j (s_{kh+1} = g against f);
+//  (b) with fall_run's yaw-rate offset at k_a = 12, inside the hold (h_12 = H - 2): an alarm at k_a,
+//      alarmed() false before k_a and true from k_a on, every alarm within the hold (required: after its
+//      last one the window is at most 100 samples from k_a, far inside H = 200), and after the hold the
+//      slow fall s_{kh+j} = g^j exactly (the floor only after ln(100) / 0.005 = 921 samples); an alarm
+//      inside the hold left unlatched would fall as f^j.
+// The stream runs 150 samples past kh. s is compared exactly: the runtime forms the same products.
+BOOST_AUTO_TEST_CASE(alarm_inside_a_trigger_hold_sets_the_latch_and_the_trigger_does_not) {
+  AugmentedDesign d = trigger_design(0.5, 1.0);
+  d.augmentation.adaptation.alarm_fall_time = 1.0;
+  const double f = std::exp(-d.dt / 0.1), g = std::exp(-d.dt / 1.0), floor = d.augmentation.adaptation.floor;
+  const int kp = 10, ka = kp + 2, H = static_cast<int>(std::lround(1.0 / d.dt)), kh = kp + H + 1, K = kh + 150;
+  BOOST_REQUIRE_EQUAL(H, 200);
+  for (const bool with_alarm : {false, true}) {
+    const char* which = with_alarm ? "(b) alarm inside the hold" : "(a) pulse alone";
+    AugmentedTimeVaryingObserver o({d});
+    o.reset(d.base.X_star);
+    const FallRun r = fall_run(o, d, with_alarm ? ka : K, K, kp, 0.6);
+    BOOST_REQUIRE_MESSAGE(r.hold[kp] == H, which);  // the pulse fired
+    BOOST_REQUIRE_MESSAGE(r.hold[ka] == H - 2, which);
+    int last = -1;
+    for (int k = 0; k < K; ++k)
+      if (r.alarm[k]) last = k;
+    BOOST_TEST_MESSAGE(which << ": last alarm at k = " << last);
+    if (with_alarm) {
+      BOOST_REQUIRE(r.alarm[ka]);
+      BOOST_REQUIRE(last < kh);  // every alarm inside the hold: s from kh + 1 on is the fall's
+    } else {
+      BOOST_REQUIRE(last == -1);
+    }
+    bool latch = true, held = true;
+    for (int k = 0; k < K; ++k) latch = latch && r.alarmed[k] == (with_alarm && k >= ka);
+    for (int k = kp + 1; k <= kh; ++k) held = held && r.s[k] == 1.0;
+    BOOST_TEST(latch, which);
+    BOOST_TEST(held, which);
+    double hand = 1.0;
+    for (int k = kh; k < K; ++k) {
+      BOOST_TEST(r.s[k] == hand, which << ", k = " << k);
+      hand = with_alarm ? hand * g : std::max(floor, hand * f);
+    }
+    BOOST_TEST(o.input_resets() == 1, which);
+    BOOST_TEST(o.nis_resets() == 0, which);
+  }
 }
 
 // A trigger that never fires leaves the filter bit for bit as the same adaptation without it: a constant
