@@ -486,6 +486,16 @@ if(TARGET moto_adaptation_tuning)
               -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
     set_tests_properties(tool_adaptation_tuning_${opt}_directory PROPERTIES TIMEOUT 10)
   endforeach()
+  # FILE without the w_y, f_z states (imu_aug.toml) is refused after it is parsed, before any run; the
+  # judges, once opened, run the same check before F's bias draw (adaptation_tuning.cpp, wy_fz_file).
+  foreach(opt states select select2)
+    add_test(NAME tool_adaptation_tuning_${opt}_without_wy_fz
+      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
+              "-DARGS=${_tool_out}|--${opt}|${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml"
+              "-DPREFIX=moto_adaptation_tuning: --${opt}: '${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml': [[disturbance]] kind: needs both"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+    set_tests_properties(tool_adaptation_tuning_${opt}_without_wy_fz PROPERTIES TIMEOUT 10)
+  endforeach()
   foreach(opt judge judge2)
     add_test(NAME tool_adaptation_tuning_${opt}_closed
       COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>

@@ -77,7 +77,10 @@
 // CLOSED JUDGES: neither --select nor --select2 found an admissible point on A..E (sec. 11.5, 11.6), so by
 // both rules F, G, H are not run; --judge and --judge2 refuse (one line, exit 2) before reading anything,
 // so that no command, and no regressed test, can spend the held-out variants on a rule that cannot ship
-// (kJudgeOpen). A later rule that selects an admissible point opens its own judge.
+// (kJudgeOpen). A later rule that selects an admissible point opens its own judge. Every FILE (--states,
+// --select, --select2 and an opened judge) is loaded as an augmentation file and must carry the gyro_bias_y
+// and accel_bias_z states before anything is printed or run (wy_fz_file; one line, exit 2), so that an opened
+// judge cannot print F's bias draw or run F0 on a FILE it would then refuse.
 //
 // Usage (from the repository root): moto_adaptation_tuning OUT_DIR [--states FILE [VARIANTS] | --select FILE |
 // --judge FILE S_MIN | --select2 FILE | --judge2 FILE S_MIN]
@@ -87,6 +90,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <exception>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -94,8 +98,10 @@
 #include <string>
 #include <vector>
 
+#include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/state.hpp"
 #include "moto/estimator/units.hpp"
+#include "moto/io/augmentation_loader.hpp"
 #include "moto/suite/paper_suite.hpp"
 
 using namespace moto;
@@ -183,7 +189,9 @@ std::string sensor_file(const fs::path& dir, const Variant& v, std::vector<doubl
 }
 
 /// base (default imu_aug.toml) with its [adaptation] replaced by the point's (none for floor 0),
-/// written to dir.
+/// written to dir. The point's values are written to 6 significant digits (the stream's default, now
+/// explicit): the runs of sec. 11.5 and 11.6 used T_f, T_a so rounded (e.g. T_a 0.962959, 1.92592,
+/// 2.88888 s, 1e-6 relative from T_settle / ln(1 / s_min)), and a rerun must reproduce them.
 std::string augmentation_file(const fs::path& dir, const Point& p, int index,
                               const std::string& base = kSource + "/data/augmentation/imu_aug.toml") {
   std::ifstream in(base);
@@ -195,6 +203,7 @@ std::string augmentation_file(const fs::path& dir, const Point& p, int index,
     if (!skip) out << line << "\n";
   }
   if (p.floor > 0.0) {
+    out.precision(6);
     out << "[adaptation]\nfloor = " << p.floor << "\nwindow = " << p.window << "\nfall_time = " << p.fall_time << "\n";
     if (p.threshold > 0.0) out << "input_threshold = " << p.threshold << "\ninput_hold = " << p.hold << "\n";
     if (p.alarm_fall > 0.0) out << "alarm_fall_time = " << p.alarm_fall << "\n";
@@ -359,7 +368,7 @@ Point slow_fall(double floor) { return {floor, 0.5, kSettle / std::log(1.0 / flo
 /// The lock-in study's grid (header), fixed before its runs.
 std::vector<Point> lockin_grid() { return {slow_fall(1e-6), slow_fall(1e-4), slow_fall(1e-3), slow_fall(1e-2)}; }
 
-/// The fast-then-slow candidate of floor s_min (header, sec. 11.6): T_f 0.25 s, T_a = T_settle / ln(1 / s_min).
+/// The fast-then-slow candidate of floor s_min [-] (header, sec. 11.6): T_f 0.25 s, T_a = T_settle / ln(1 / s_min).
 Point fast_then_slow(double floor) {
   Point p = slow_fall(floor);
   p.alarm_fall = p.fall_time;
@@ -425,8 +434,8 @@ int lockin_select(const fs::path& out, const std::string& file, bool second) {
   return 0;
 }
 
-/// --judge / --judge2 (header): F0 and the candidate of floor s_min on F, G, H; the ship rule's R1..R4
-/// (R3' for --judge2).
+/// --judge / --judge2 (header): F0 and the candidate of floor s_min [-] (one of the grid's) on F, G, H; the
+/// ship rule's R1..R4 (R3' for --judge2).
 int lockin_judge(const fs::path& out, const std::string& file, double floor, bool second) {
   const std::vector<Point> pts{second ? fast_then_slow(floor) : slow_fall(floor)};
   bool pass = true;
@@ -457,6 +466,29 @@ bool readable_file(const char* option, const char* path) {
   return false;
 }
 
+/// FILE of --states, --select, --select2 and the judges (header): a readable augmentation file that
+/// io::load_augmentation accepts and whose [[disturbance]] states include gyro_bias_y and accel_bias_z
+/// (the w_y, f_z states of sec. 11.4). Checked before anything is printed or run; prints one line
+/// naming the option, the file and what is allowed when not (the caller exits 2).
+bool wy_fz_file(const char* option, const char* path) {
+  if (!readable_file(option, path)) return false;
+  obs::Augmentation a;
+  try {
+    a = io::load_augmentation(path);
+  } catch (const std::exception& e) {  // the loader's one line names the file and the key
+    std::fprintf(stderr, "moto_adaptation_tuning: %s: %s\n", option, e.what());
+    return false;
+  }
+  const auto has = [&a](obs::Disturbance kind) {
+    return std::any_of(a.states.begin(), a.states.end(), [kind](const obs::DisturbanceSpec& d) { return d.kind == kind; });
+  };
+  if (has(obs::Disturbance::gyro_bias_y) && has(obs::Disturbance::accel_bias_z)) return true;
+  std::fprintf(stderr,
+               "moto_adaptation_tuning: %s: '%s': [[disturbance]] kind: needs both \"gyro_bias_y\" and \"accel_bias_z\" "
+               "(the w_y, f_z states of docs/observer.md sec. 11.4)\n", option, path);
+  return false;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -467,12 +499,12 @@ int main(int argc, char** argv) {
       std::fprintf(stderr, "moto_adaptation_tuning: VARIANTS '%s': letters of ABCDE only\n", letters.c_str());
       return 2;
     }
-    if (!readable_file("--states", argv[3]) || !make_out(argv[1])) return 2;
+    if (!wy_fz_file("--states", argv[3]) || !make_out(argv[1])) return 2;
     return states_study(argv[1], fs::absolute(argv[3]).string(), letters, nis);
   }
   const std::string mode = argc >= 3 ? argv[2] : "";
   if (argc == 4 && (mode == "--select" || mode == "--select2")) {
-    if (!readable_file(mode.c_str(), argv[3]) || !make_out(argv[1])) return 2;
+    if (!wy_fz_file(mode.c_str(), argv[3]) || !make_out(argv[1])) return 2;
     return lockin_select(argv[1], fs::absolute(argv[3]).string(), mode == "--select2");
   }
   if (argc == 5 && (mode == "--judge" || mode == "--judge2")) {
@@ -482,7 +514,7 @@ int main(int argc, char** argv) {
                            "F, G, H stay unseen\n", mode.c_str(), second ? "11.6" : "11.5");
       return 2;
     }
-    if (!readable_file(mode.c_str(), argv[3])) return 2;
+    if (!wy_fz_file(mode.c_str(), argv[3])) return 2;  // FILE parsed before F's bias draw is printed or run
     const std::vector<Point> grid = grid_of(second);
     char* end = nullptr;
     const double floor = std::strtod(argv[4], &end);
