@@ -435,15 +435,15 @@ BOOST_AUTO_TEST_CASE(gains_json_carries_the_input_trigger) {
   nlohmann::json bad = nlohmann::json::parse(text);
   for (const int v : {1, 2}) {  // a version-1 or -2 file cannot carry the trigger
     bad["version"] = v;
-    expect_gain_refusal(bad, "version", std::to_string(v));
+    expect_gain_refusal(bad, "version", std::to_string(v) + " with augmentation.adaptation.input_threshold; allowed: 3");
   }
   // Version 3 goes with the trigger: without its keys (or without the adaptation) it is refused too.
   bad = nlohmann::json::parse(text);
   bad["augmentation"]["adaptation"].erase("input_threshold");
   bad["augmentation"]["adaptation"].erase("input_hold");
-  expect_gain_refusal(bad, "version", "3");
+  expect_gain_refusal(bad, "version", "3 without augmentation.adaptation.input_threshold; allowed: 1 or 2");
   bad["augmentation"].erase("adaptation");
-  expect_gain_refusal(bad, "version", "3");
+  expect_gain_refusal(bad, "version", "3 without augmentation.adaptation.input_threshold; allowed: 1 or 2");
   // Each refused value is printed (as json's dump gives it: shortest round trip).
   for (const auto& [value, key, found] : std::vector<std::tuple<double, std::string, std::string>>{
            {0.0, "input_threshold", "0.0"}, {-0.3, "input_threshold", "-0.3"}, {-1.0, "input_hold", "-1.0"},
@@ -493,13 +493,19 @@ BOOST_AUTO_TEST_CASE(gains_json_carries_the_alarm_fall_time) {
   const obs::NoiseAdaptation rt = io::parse_augmented_gain_json(text_t, "both.json").augmentation.adaptation;
   BOOST_TEST((rt.input_threshold == 0.3 && rt.input_hold == 2.0 && rt.alarm_fall_time == 0.963));
   nlohmann::json bad = nlohmann::json::parse(text);
-  for (const int v : {1, 2, 3}) {  // an older version cannot carry the key
+  for (const int v : {1, 2, 3}) {  // an older version cannot carry the key: the refusal names 4
     bad["version"] = v;
-    expect_gain_refusal(bad, "version", std::to_string(v));
+    expect_gain_refusal(bad, "version", std::to_string(v) + " with augmentation.adaptation.alarm_fall_time; allowed: 4");
   }
+  nlohmann::json bad_t = nlohmann::json::parse(text_t);  // the same with the trigger: 3 is refused, 4 named
+  bad_t["version"] = 3;
+  expect_gain_refusal(bad_t, "version", "3 with augmentation.adaptation.alarm_fall_time; allowed: 4");
+  bad_t = nlohmann::json::parse(text_t);  // version 4 without the key names what the remaining keys allow
+  bad_t["augmentation"]["adaptation"].erase("alarm_fall_time");
+  expect_gain_refusal(bad_t, "version", "4 without augmentation.adaptation.alarm_fall_time; allowed: 3");
   bad = nlohmann::json::parse(text);
   bad["augmentation"]["adaptation"].erase("alarm_fall_time");  // version 4 goes with the key
-  expect_gain_refusal(bad, "version", "4");
+  expect_gain_refusal(bad, "version", "4 without augmentation.adaptation.alarm_fall_time; allowed: 1 or 2");
   for (const auto& [value, found] : std::vector<std::pair<double, std::string>>{{0.0, "0.0"}, {-1.0, "-1.0"}}) {
     bad = nlohmann::json::parse(text);
     bad["augmentation"]["adaptation"]["alarm_fall_time"] = value;

@@ -30,6 +30,8 @@ constexpr const char* kFormat = "moto.augmented_gain";
 // and the key go together as for version 3: a version 1..3 file with it, a version-4 file without it,
 // are refused.
 constexpr int kVersion = 1, kVersionAdaptive = 2, kVersionInputTrigger = 3, kVersionAlarmFall = 4;
+/// Whether the gains JSON j has augmentation.adaptation.<key> (r names the file when "augmentation" is
+/// missing): the keys that fix the version (above).
 bool has_adaptation_key(const JsonReader& r, const json& j, const char* key) {
   const json& a = r.at(j, "augmentation", "");
   return a.contains("adaptation") && a["adaptation"].is_object() && a["adaptation"].contains(key);
@@ -192,14 +194,19 @@ obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const st
   const double version = r.number(j, "version");
   if (version != kVersion && version != kVersionAdaptive && version != kVersionInputTrigger && version != kVersionAlarmFall)
     r.fail("version", "allowed: 1, 2, 3 or 4");
+  // The version the keys allow (the writer's choice above): 4 with alarm_fall_time (with or without the
+  // trigger), else 3 with input_threshold, else 1 or 2; each refusal names the version the file's keys allow.
   const bool trigger = has_adaptation_key(r, j, "input_threshold"), alarm_fall = has_adaptation_key(r, j, "alarm_fall_time");
-  if (version != kVersionInputTrigger && version != kVersionAlarmFall && trigger)
-    r.fail("version", "found " + json(version).dump() + " with augmentation.adaptation.input_threshold; allowed: 3 or 4");
-  if (version == kVersionInputTrigger && !trigger)
-    r.fail("version", "found 3 without augmentation.adaptation.input_threshold; allowed: 1 or 2 (3 only with the input trigger)");
-  if ((version == kVersionAlarmFall) != alarm_fall)
-    r.fail("version", "found " + json(version).dump() + (alarm_fall ? " with" : " without") +
-                          " augmentation.adaptation.alarm_fall_time; allowed: 4 exactly when the key is there");
+  const std::string found = "found " + std::to_string(static_cast<int>(version));  // one of 1..4 (checked above)
+  if (alarm_fall && version != kVersionAlarmFall)
+    r.fail("version", found + " with augmentation.adaptation.alarm_fall_time; allowed: 4");
+  if (!alarm_fall && version == kVersionAlarmFall)
+    r.fail("version", found + " without augmentation.adaptation.alarm_fall_time; allowed: " +
+                          (trigger ? "3 (with input_threshold)" : "1 or 2"));
+  if (!alarm_fall && trigger && version != kVersionInputTrigger)
+    r.fail("version", found + " with augmentation.adaptation.input_threshold; allowed: 3 (4 with alarm_fall_time)");
+  if (!alarm_fall && !trigger && version == kVersionInputTrigger)
+    r.fail("version", found + " without augmentation.adaptation.input_threshold; allowed: 1 or 2");
   obs::AugmentedDesign d;
   d.base = parse_gain_json(r.at(j, "base", "").dump(), source_name + " (base)");
   d.augmentation = augmentation_from(r, r.at(j, "augmentation", ""), "augmentation.");

@@ -1,6 +1,6 @@
 // Gains JSON of an augmented observer (format "moto.augmented_gain", version 1; 2 when it carries
 // the adaptation, so that readers of version 1 only refuse it; 3 when the adaptation carries the
-// input trigger, so that readers of version 2 refuse it; all three read; a version-3 file without the
+// input trigger, so that readers of version 2 refuse it; a version-3 file without the
 // trigger and a version-1 or -2 file with it refused; 4 when it carries alarm_fall_time [s],
 // sec. 11.6, with or without the trigger, a version 1..3 file with it and a version-4 file without it
 // refused; versions 1..4 read; docs/observer.md sec. 11): the base design's
