@@ -64,6 +64,7 @@ AugmentationText describe(const Augmentation& a, const SensorSet& set) {
     t.runtime = ", time-varying gain (Riccati recursion from the augmentation's prior_std, docs/observer.md sec. 11.1)";
     if (a.adaptation.on()) t.runtime += ", adaptive process noise (NIS window, docs/observer.md sec. 11.2)";
     if (a.adaptation.input_trigger()) t.runtime += ", steering-torque trigger (sec. 11.3)";
+    if (a.adaptation.alarm_fall_time > 0.0) t.runtime += ", a slower fall after the first NIS alarm (sec. 11.6)";
   }
   return t;
 }

@@ -56,6 +56,12 @@ BOOST_AUTO_TEST_CASE(runtime_follows_prior_and_adaptation) {
   a.adaptation.input_threshold = 2.0;
   BOOST_TEST(describe(a, imu).runtime ==
              tv + ", adaptive process noise (NIS window, docs/observer.md sec. 11.2), steering-torque trigger (sec. 11.3)");
+  a.adaptation.alarm_fall_time = 1.0;  // the fall after an alarm (sec. 11.6) is named too
+  BOOST_TEST(describe(a, imu).runtime == tv + ", adaptive process noise (NIS window, docs/observer.md sec. 11.2), steering-torque "
+                                              "trigger (sec. 11.3), a slower fall after the first NIS alarm (sec. 11.6)");
+  a.adaptation.input_threshold = 0.0;
+  BOOST_TEST(describe(a, imu).runtime ==
+             tv + ", adaptive process noise (NIS window, docs/observer.md sec. 11.2), a slower fall after the first NIS alarm (sec. 11.6)");
 }
 
 BOOST_AUTO_TEST_CASE(paper_set_names_its_own_channels) {
