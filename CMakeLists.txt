@@ -12,7 +12,7 @@ endif()
 option(MOTO_BUILD_TESTS "Build the Boost.Test suite under ctest" ON)
 option(MOTO_WITH_SIMBODY "Build the Simbody reference plant (reference_sim/)" ON)
 option(MOTO_BUILD_BENCH "Build moto_bench (Google Benchmark)" ON)
-option(MOTO_BUILD_TOOLS "Build developer tools (tools/: example-log generator)" OFF)
+option(MOTO_BUILD_TOOLS "Build developer tools (tools/: example-log generator, floor study, adaptation tuning; scripts/setup.sh sets it)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 

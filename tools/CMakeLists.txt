@@ -1,4 +1,4 @@
-# Developer tools (option MOTO_BUILD_TOOLS, default OFF). Their runs are not part of ctest; the
+# Developer tools (option MOTO_BUILD_TOOLS, default OFF; scripts/setup.sh sets it). Their runs are not part of ctest; the
 # refusals of moto_adaptation_tuning are (tool_adaptation_tuning_*, tests/bridge/CMakeLists.txt).
 # moto_make_example_log: regenerates data/logs/example_straight_80kph_imu{,_truth}.csv (README,
 # "Offline estimation").

@@ -1090,8 +1090,9 @@ BOOST_AUTO_TEST_CASE(trigger_and_alarm_at_one_update_count_as_the_input) {
 //      fall, s_{kh+j} = max(s_min, f^j) (the floor after 92 samples); a latch set by the trigger or its hold
 //      would fall as g^j (s_{kh+1} = g against f);
 //  (b) with fall_run's yaw-rate offset at k_a = 12, inside the hold (h_12 = H - 2): an alarm at k_a,
-//      alarmed() false before k_a and true from k_a on, every alarm within the hold (required: after its
-//      last one the window is at most 100 samples from k_a, far inside H = 200), and after the hold the
+//      alarmed() false before k_a and true from k_a on, every alarm within the hold (required; the offset's
+//      sample stays in the 100-sample window through k = 111, measured last alarm k = 112, the hold's last
+//      update k = 210), and after the hold the
 //      slow fall s_{kh+j} = g^j exactly (the floor only after ln(100) / 0.005 = 921 samples); an alarm
 //      inside the hold left unlatched would fall as f^j.
 // The stream runs 150 samples past kh. s is compared exactly: the runtime forms the same products.

@@ -61,7 +61,7 @@ struct NoiseAdaptation {
   double fall_time = 0.0;  ///< [s] time constant of the fall of s towards the floor (> 0 when on)
   double input_threshold = 0.0;  ///< [N m] steering-torque departure that sets s to 1 (sec. 11.3); 0 = no trigger
   double input_hold = 0.0;       ///< [s] s held at 1 after the last input trigger (>= 0; with input_threshold)
-  double alarm_fall_time = 0.0;  ///< [s] T_f once an NIS alarm has fired (sec. 11.6, > 0); 0 = fall_time throughout
+  double alarm_fall_time = 0.0;  ///< [s] T_a, the fall time once an NIS alarm has fired (sec. 11.6, > 0); 0 = fall_time throughout
   bool on() const { return floor > 0.0; }
   bool input_trigger() const { return input_threshold > 0.0; }
 };
