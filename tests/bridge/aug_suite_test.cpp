@@ -405,6 +405,44 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
   fs::remove_all(os.out_dir + "_in");
 }
 
+// The input trigger through the suite (docs/observer.md sec. 11.3; the adaptation record's resets by
+// cause, metrics.json "adaptation"): imu_aug_adaptive.toml with input_threshold 0.3 N m and input_hold
+// 0.5 s appended to its [adaptation] (its last table; a point of sec. 11.3's grid) on the realistic
+// overtaking, whose lane change (5..8 s) moves the rider's steering torque off its level. Required: the
+// observer text names the trigger; the record counts at least one reset of s as the trigger's
+// (input_resets >= 1, the observer's count at the update that used s = 1; a trigger that never fired, or
+// whose resets were counted as the NIS's, gives 0), at most all resets; metrics.json carries
+// input_resets and nis_resets = resets - input_resets (the suite itself refuses a run whose observer
+// counts do not sum to resets, paper_suite.cpp).
+BOOST_AUTO_TEST_CASE(input_trigger_resets_reach_the_suite_record) {
+  suite::SuiteOptions o = realistic_options({"overtaking_100kph"}, "trigger_");
+  o.settings = {suite::Setting::imu_aug};
+  fs::create_directories(o.out_dir + "_in");
+  o.imu_augmentation = (fs::path(o.out_dir + "_in") / "imu_aug_trigger.toml").string();
+  {
+    std::ifstream in(test::source_path("data/augmentation/imu_aug_adaptive.toml"));
+    std::ofstream out(o.imu_augmentation);
+    out << in.rdbuf() << "input_threshold = 0.3\ninput_hold = 0.5\n";
+  }
+  BOOST_REQUIRE(io::load_augmentation(o.imu_augmentation).adaptation.input_trigger());
+  const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
+  BOOST_REQUIRE_EQUAL(r.scenarios.size(), 1u);
+  const suite::RunSummary& a = r.scenarios.front().runs.front();
+  BOOST_TEST(a.observer.find("steering-torque trigger") != std::string::npos, a.observer);
+  BOOST_TEST_MESSAGE("overtaking with the trigger: " << a.adaptation.alarms << " alarms, " << a.adaptation.resets << " resets, "
+                     << a.adaptation.input_resets << " of them the input trigger's");
+  BOOST_TEST(a.adaptation.input_resets >= 1);
+  BOOST_TEST(a.adaptation.input_resets <= a.adaptation.resets);
+  std::ifstream f(fs::path(o.out_dir) / r.scenarios.front().scenario.name / "metrics.json");
+  std::stringstream ss;
+  ss << f.rdbuf();
+  const std::string text = ss.str();
+  BOOST_TEST(text.find("\"input_resets\": " + std::to_string(a.adaptation.input_resets)) != std::string::npos);
+  BOOST_TEST(text.find("\"nis_resets\": " + std::to_string(a.adaptation.resets - a.adaptation.input_resets)) != std::string::npos);
+  fs::remove_all(o.out_dir);
+  fs::remove_all(o.out_dir + "_in");
+}
+
 // imu+aug's design weights (SuiteOptions::imu_aug_weights) are read only when that setting runs: a
 // missing file is one InputError naming it when imu+aug is selected, and is not looked at otherwise
 // (one short run on the Jourdain plant with the paper setting).
