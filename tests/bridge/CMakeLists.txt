@@ -75,12 +75,15 @@ add_test(NAME cli_version
 set(cli_run ${CMAKE_CURRENT_SOURCE_DIR}/cli_run.cmake)
 # Bound of each `moto` command of these tests: 120 s in Release (the slowest, one `moto paper`
 # straight, takes ~3 s there) times MOTO_TEST_TIME_SCALE (tests/CMakeLists.txt: 15 in the sanitize
-# presets, 1800 s). An integer MOTO_CLI_TIMEOUT in the test's environment overrides it (cli_run.cmake).
+# presets, 1800 s). An integer MOTO_CLI_TIMEOUT in the test's environment overrides it, in every
+# script that runs `moto` (cli_timeout.cmake).
 moto_time_budget(cli_seconds 120)
 set(cli_timeout -DTIMEOUT=${cli_seconds})
 # A bounded run's MAX_SECONDS (cli_bounded_run.cmake): 10 s and 30 s in Release, scaled alike.
 moto_time_budget(bounded_10 10)
 moto_time_budget(bounded_30 30)
+# The moto_adaptation_tuning refusal tests' TIMEOUT (below): 10 s in Release, scaled alike.
+moto_time_budget(tool_seconds 10)
 foreach(case
     "vehicle_json|0|vehicle|--vehicle|${veh}|--json|JSON=1"
     "vehicle_positional|0|vehicle|${veh}|STDOUT_REGEX=trail +0.0965 m"
@@ -484,7 +487,7 @@ if(TARGET moto_adaptation_tuning)
               "-DARGS=${_tool_out}|--${opt}|${PROJECT_SOURCE_DIR}/data"
               "-DPREFIX=moto_adaptation_tuning: --${opt}: '${PROJECT_SOURCE_DIR}/data' is not a readable file"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
-    set_tests_properties(tool_adaptation_tuning_${opt}_directory PROPERTIES TIMEOUT 10)
+    set_tests_properties(tool_adaptation_tuning_${opt}_directory PROPERTIES TIMEOUT ${tool_seconds})
   endforeach()
   foreach(opt judge judge2)
     add_test(NAME tool_adaptation_tuning_${opt}_closed
@@ -492,12 +495,12 @@ if(TARGET moto_adaptation_tuning)
               "-DARGS=${_tool_out}|--${opt}|${PROJECT_SOURCE_DIR}/data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml|1e-6"
               "-DPREFIX=moto_adaptation_tuning: --${opt}: no point of its grid was admissible on A..E"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
-    set_tests_properties(tool_adaptation_tuning_${opt}_closed PROPERTIES TIMEOUT 10)
+    set_tests_properties(tool_adaptation_tuning_${opt}_closed PROPERTIES TIMEOUT ${tool_seconds})
   endforeach()
   add_test(NAME tool_adaptation_tuning_out_is_a_file
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
             "-DARGS=${PROJECT_SOURCE_DIR}/README.md|--select2|${PROJECT_SOURCE_DIR}/data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml"
             "-DPREFIX=moto_adaptation_tuning: OUT_DIR '${PROJECT_SOURCE_DIR}/README.md': cannot be created"
             -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
-  set_tests_properties(tool_adaptation_tuning_out_is_a_file PROPERTIES TIMEOUT 10)
+  set_tests_properties(tool_adaptation_tuning_out_is_a_file PROPERTIES TIMEOUT ${tool_seconds})
 endif()

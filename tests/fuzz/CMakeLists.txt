@@ -18,8 +18,10 @@ file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/log_seed.csv "${log_text}\n")
 set(seeds_log ${CMAKE_CURRENT_BINARY_DIR}/log_seed.csv)
 # Executions per parser in ctest: 2000 keeps each target under ~5 s on a loaded core (measured
 # 0.3..4 s at load 16 on 2 cores; the slowest, gains, parses a ~100 kB JSON per run);
-# --max-seconds 30 caps a pathological slow-down.
+# --max-seconds 30 (Release; times MOTO_TEST_TIME_SCALE, tests/CMakeLists.txt, so 450 s under the
+# sanitize presets, below sanitize-fast's 600 s per-test timeout) caps a pathological slow-down.
+moto_time_budget(fuzz_seconds 30)
 foreach(target vehicle scenario sensor weights gains log)
   add_test(NAME fuzz_${target}
-    COMMAND moto_fuzz --target ${target} --runs 2000 --seed 1 --max-seconds 30 ${seeds_${target}})
+    COMMAND moto_fuzz --target ${target} --runs 2000 --seed 1 --max-seconds ${fuzz_seconds} ${seeds_${target}})
 endforeach()
