@@ -9,12 +9,22 @@ target_link_libraries(moto_test_support INTERFACE Boost::unit_test_framework)
 
 # Wall-clock budgets of the tests (docs/reliability.md sec. 6): every bound set for a Release build
 # (a `moto` command's TIMEOUT in the CLI scripts, a bounded run's MAX_SECONDS, a test's TIMEOUT
-# property, an in-test wall-clock or real-time assert) is its Release value times this integer
-# factor. The sanitize presets (CMakePresets.json) set 15: ASan + UBSan at -O1 run a `moto paper`
-# straight (~3 s in Release, bound 120 s) more than 40x slower, and 15 x 120 s = 1800 s keeps the
-# CLI bound near the 1500 s the whole-suite sanitizer run of 2026-12-15 passed with. moto_time_budget(<var> <seconds>) sets <var> to seconds x the factor; a C++ test with such an
-# assert gets it as the compile definition MOTO_TEST_TIME_SCALE (moto_time_scaled).
-set(MOTO_TEST_TIME_SCALE 1 CACHE STRING "Factor (a positive integer) on the tests' wall-clock budgets; the sanitize presets set 15")
+# property, the fuzz targets' --max-seconds, an in-test wall-clock or real-time assert) is its
+# Release value times this integer factor. The sanitize presets (CMakePresets.json) set 15: ASan +
+# UBSan at -O1 run a `moto paper` straight (~3 s in Release, bound 120 s) more than 40x slower, and
+# 15 x 120 s = 1800 s keeps the CLI bound near the 1500 s the whole-suite sanitizer run of
+# 2026-12-15 passed with. A build configured without the presets whose CMAKE_CXX_FLAGS contain
+# -fsanitize= gets 15 as well, unless the factor is given (the default applies when the cache
+# variable is first created). moto_time_budget(<var> <seconds>) sets <var> to seconds x the factor;
+# a C++ test with such an assert gets it as the compile definition MOTO_TEST_TIME_SCALE
+# (moto_time_scaled).
+if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=")
+  set(_moto_time_scale_default 15)
+else()
+  set(_moto_time_scale_default 1)
+endif()
+set(MOTO_TEST_TIME_SCALE ${_moto_time_scale_default} CACHE STRING
+    "Factor (a positive integer) on the tests' wall-clock budgets; the sanitize presets and -fsanitize= builds default to 15")
 if(NOT MOTO_TEST_TIME_SCALE MATCHES "^[1-9][0-9]*$")
   message(FATAL_ERROR "MOTO_TEST_TIME_SCALE=${MOTO_TEST_TIME_SCALE}: allowed: a positive integer (1 for Release)")
 endif()
