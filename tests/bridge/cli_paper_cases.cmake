@@ -1,10 +1,8 @@
 # Included by the ctest scripts that run `moto paper` on one short scenario (straight_50kph, jourdain
 # plant, no figures) in several cases, each into its own directory: cli_paper_inputs.cmake,
-# cli_paper_report_text.cmake. Needs MOTO and OUT; TIMEOUT [s] defaults to 120 (tests/bridge/
-# CMakeLists.txt passes the scaled bound, MOTO_TEST_TIME_SCALE).
-if(NOT DEFINED TIMEOUT)
-  set(TIMEOUT 120)
-endif()
+# cli_paper_report_text.cmake. Needs MOTO and OUT; TIMEOUT [s] and MOTO_CLI_TIMEOUT as in
+# cli_timeout.cmake.
+include(${CMAKE_CURRENT_LIST_DIR}/cli_timeout.cmake)
 set(paper_run paper --only straight_50kph --plant jourdain --no-figures --quiet)
 
 # moto_paper_case(<case> <stdout var> [argument...]): `moto paper` with the extra arguments into a

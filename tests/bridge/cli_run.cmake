@@ -20,7 +20,7 @@
 #   PARTIAL_NOTE (rc 2, a late failure) the stderr line before the error line that names the
 #                directory holding the partial results; USER_DIR then must keep user_file.txt and
 #                hold no report.md and no summary.json (nothing looks complete)
-#   TIMEOUT      seconds the command may take (default 120; MOTO_CLI_TIMEOUT overrides)
+#   TIMEOUT      seconds the command may take (cli_timeout.cmake: default 120; MOTO_CLI_TIMEOUT overrides)
 #   SAME_AS      arguments of a second command whose stdout must equal this one's from line
 #                SKIP_LINES + 1 on, COMPARE_LINES lines of it (default: to the end)
 cmake_minimum_required(VERSION 3.19)  # new policies: "@IN1@" is text, not a variable; string(JSON)
@@ -49,14 +49,7 @@ function(moto_args out_var list_text)
   set(${out_var} "${a}" PARENT_SCOPE)
 endfunction()
 moto_args(args "${ARGS}")
-# TIMEOUT [s]: the bound of the command (tests/bridge/CMakeLists.txt: 120 x MOTO_TEST_TIME_SCALE);
-# an integer MOTO_CLI_TIMEOUT in the environment overrides it.
-if(NOT DEFINED TIMEOUT)
-  set(TIMEOUT 120)
-endif()
-if("$ENV{MOTO_CLI_TIMEOUT}" MATCHES "^[0-9]+$")
-  set(TIMEOUT $ENV{MOTO_CLI_TIMEOUT})
-endif()
+include(${CMAKE_CURRENT_LIST_DIR}/cli_timeout.cmake)  # TIMEOUT [s], MOTO_CLI_TIMEOUT
 if(DEFINED ABSENT)
   file(REMOVE_RECURSE "${ABSENT}")
 endif()
