@@ -422,6 +422,35 @@ BOOST_AUTO_TEST_CASE(observer_benchmark_report) {
   fs::remove_all(dir);
 }
 
+BOOST_AUTO_TEST_CASE(kalman_aug_text_names_the_kalman_model_options) {
+  // ekf+aug, ukf+aug run the Kalman model of ekf, ukf (same weights file, same [model] options)
+  // with bias states added: their description is ekf's / ukf's, then the bias states. The danger
+  // benchmark's weights file turns on the model options (load transfer, IMU on the suspension
+  // pitch, toroidal tyres), so the shared text names them; the plain text would not.
+  const fs::path dir = short_suite_dir();
+  suite::SuiteOptions o = options(dir);
+  o.only = {"straight_50kph"};
+  o.plants = {"jourdain"};
+  o.kalman_weights = test::source_path("data/danger/kalman.toml");
+  o.settings = {suite::Setting::ekf, suite::Setting::ukf, suite::Setting::ekf_aug, suite::Setting::ukf_aug};
+  o.report = suite::Report::observers;
+  o.figures = false;
+  const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
+  BOOST_REQUIRE_EQUAL(r.scenarios.size(), 1u);
+  const auto& runs = r.scenarios[0].runs;
+  BOOST_REQUIRE_EQUAL(runs.size(), 4u);
+  for (int k = 0; k < 2; ++k) {
+    const std::string& base = runs[k].observer;
+    const std::string& aug = runs[k + 2].observer;
+    for (const char* option : {"quasi-static load transfer", "IMU on the quasi-static suspension pitch",
+                               "toroidal tyres of crown radius"})
+      BOOST_TEST(base.find(option) != std::string::npos, option << " in " << base);
+    BOOST_TEST(aug.rfind(base, 0) == 0, aug << " does not start with " << base);
+    BOOST_TEST(aug.find(", plus random-walk states for ", base.size()) == base.size(), aug);
+  }
+  fs::remove_all(dir);
+}
+
 BOOST_AUTO_TEST_CASE(realistic_truth_log_has_the_extra_columns) {
   // The realistic plant's truth log in the suite: the 29 standard columns plus pitch, heave and
   // suspension travel. A build without Simbody must refuse the plant instead.

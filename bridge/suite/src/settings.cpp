@@ -93,12 +93,13 @@ std::string kalman_aug_text(const VehicleDesigns& d) {
          ": q = B^2 / T_B from the parts' bias instability, prior sigma the zero-offset bound; docs/observer.md sec. 10.8)";
 }
 std::unique_ptr<obs::Observer> make_ekf_aug(const ObserverInputs& in, std::string& d) {
-  d = std::string("extended Kalman filter") + kKalmanText + kalman_aug_text(in.designs);
+  d = std::string("extended Kalman filter") + kalman_text(in.designs) + kalman_aug_text(in.designs);
   const Eigen::VectorXd x0 = (Eigen::VectorXd(in.designs.P0_aug.rows()) << in.X0, Eigen::VectorXd::Zero(in.designs.P0_aug.rows() - ix::n)).finished();
   return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(in.designs.kalman_aug, x0, in.designs.P0_aug));
 }
 std::unique_ptr<obs::Observer> make_ukf_aug(const ObserverInputs& in, std::string& d) {
-  d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kKalmanText + kalman_aug_text(in.designs);
+  d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kalman_text(in.designs) +
+      kalman_aug_text(in.designs);
   const Eigen::VectorXd x0 = (Eigen::VectorXd(in.designs.P0_aug.rows()) << in.X0, Eigen::VectorXd::Zero(in.designs.P0_aug.rows() - ix::n)).finished();
   return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman_aug, x0, in.designs.P0_aug));
 }
