@@ -11,6 +11,7 @@ add_library(moto_runs
   src/jourdain_plant.cpp
   src/jourdain_plant_noise.cpp
   src/trajectory_check.cpp
+  src/realistic_params_path.cpp
 )
 add_library(moto::runs ALIAS moto_runs)
 target_include_directories(moto_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)

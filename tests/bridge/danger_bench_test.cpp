@@ -24,6 +24,7 @@
 #include "moto/io/campaign_loader.hpp"  // io::content_hash
 #include "moto/io/input_error.hpp"
 #include "moto/io/input_file.hpp"
+#include "moto/io/vehicle_loader.hpp"
 #include "test_paths.hpp"
 
 namespace fs = std::filesystem;
@@ -128,8 +129,10 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
       BOOST_TEST(in.at(k).at("fnv1a64").get<std::string>() == moto::io::content_hash(moto::io::read_input_file(f)), f);
     }
     BOOST_TEST(fs::path(in.at("scenario").at("file").get<std::string>()).stem().string() == x.at("scenario").get<std::string>());
-    BOOST_TEST(fs::path(in.at("vehicle_realistic").at("file").get<std::string>()).filename().string() ==
-               fs::path(in.at("vehicle").at("file").get<std::string>()).stem().string() + "_realistic.toml");
+    // The companion is the file the vehicle loader resolves from the recorded vehicle's [realistic]
+    // key (the rule the realistic plant loads by), not a name built from the vehicle's.
+    BOOST_TEST(fs::equivalent(moto::io::load_vehicle(in.at("vehicle").at("file").get<std::string>()).realistic_file,
+                              in.at("vehicle_realistic").at("file").get<std::string>()));
     // Every estimate column is scored: a detection record per observer, judged against the truth
     // (a detection has a lead in (0, t_impact]; a safe run has no lead).
     for (const char* o : {"imu", "ekf", "ukf"}) {

@@ -48,6 +48,8 @@ struct Shared {
   std::vector<suite::Setting> settings;                    ///< the estimate columns
   std::unique_ptr<suite::ImuSettingObservers> observers;  ///< the suite's designs of those settings
   obs::DesignWeights kalman_w;                            ///< the Kalman filters' weights file (its [model] tyres)
+  /// per scenario (index as `scenarios`): suite::scenario_inputs, hashed once right after loading
+  std::vector<std::vector<suite::InputFile>> inputs;
   fs::path out;
 };
 
@@ -120,10 +122,11 @@ VehicleParams plant_crowns(const rider::Scenario& s, const runs::RealisticSettin
 }
 
 /// One scenario: plant, truth, every observer, the monitor passes, files.
-DangerRun run_one(const Shared& sh, const rider::Scenario& s) {
+DangerRun run_one(const Shared& sh, std::size_t i) {
+  const rider::Scenario& s = sh.scenarios[i];
   DangerRun r;
   r.scenario = s;
-  r.inputs = suite::scenario_inputs(s, /*realistic_plant=*/true);
+  r.inputs = sh.inputs[i];
   runs::RealisticSettings st;
   st.settle_time = runs::kRealisticSettleTime;
   runs::RunOptions ro;
@@ -227,6 +230,9 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
   // The realistic plant's companion data of every scenario's vehicle (its [realistic] file),
   // refused here, before the directory, rather than by a job after others have written their runs.
   for (const rider::Scenario& s : sh.scenarios) (void)runs::realistic_params_for(s);
+  // The scenario and vehicle files of every run (danger always runs the realistic plant), hashed
+  // once here, right after loading and checking them.
+  for (const rider::Scenario& s : sh.scenarios) sh.inputs.push_back(suite::scenario_inputs(s, /*realistic_plant=*/true));
   sh.out = fs::path(opt.out_dir);
   if (opt.commit_out_dir) opt.commit_out_dir();
   else fs::create_directories(sh.out);
@@ -240,7 +246,7 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
   auto worker = [&] {
     for (std::size_t i = next++; i < sh.scenarios.size(); i = next++) {
       try {
-        res.runs[i] = run_one(sh, sh.scenarios[i]);
+        res.runs[i] = run_one(sh, i);
         std::lock_guard<std::mutex> lock(say);
         if (progress) *progress << "moto danger: " << sh.scenarios[i].name << ": " << to_string(res.runs[i].truth.label) << std::endl;
       } catch (const std::exception& e) {

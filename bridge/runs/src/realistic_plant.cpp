@@ -4,15 +4,14 @@
 #include "moto/runs/realistic_plant.hpp"
 
 #include <cmath>
-#include <filesystem>
 #include <sstream>
 #include <stdexcept>
 #include <string>
 #include <utility>
 
 #include "moto/io/input_error.hpp"
-#include "moto/io/path_resolve.hpp"
 #include "moto/io/realistic_params_loader.hpp"  // sim::load_realistic_params
+#include "moto/runs/realistic_params_path.hpp"
 #include "moto/reference_sim/realistic_simulation.hpp"
 #include "sampled_rider.hpp"
 
@@ -78,7 +77,6 @@ const std::vector<Column>& realistic_columns() {
 }
 
 sim::RealisticParams realistic_params_for(const rider::Scenario& s, const RealisticSettings& settings) {
-  namespace fs = std::filesystem;
   const std::string vehicle_file = s.vehicle_file.empty() ? s.vehicle.source_file : s.vehicle_file;
   // The realistic plant's toroidal tyres come from its companion file; a crown on the vehicle would be
   // dropped (sim::require_no_vehicle_crown is the library's backstop): refused as an input error.
@@ -91,24 +89,7 @@ sim::RealisticParams realistic_params_for(const rider::Scenario& s, const Realis
           "docs/realistic_plant.md): leave it out (0)";
     throw InputError(vehicle_file, key, os.str());
   }
-  std::string file = settings.realistic_params_file;
-  if (file.empty()) {
-    // The vehicle's own companion ([realistic] file, resolved by the loader against the vehicle
-    // file's directory); never another vehicle's data.
-    if (s.vehicle.realistic_file.empty())
-      throw InputError(vehicle_file, "realistic.file",
-                       "missing; the realistic plant needs this vehicle's suspension and tyre-carcass data: add "
-                       "[realistic] file = \"<name>_realistic.toml\" (docs/vehicle_file.md, docs/realistic_plant.md)");
-    if (!fs::exists(s.vehicle.realistic_file))
-      throw InputError(vehicle_file, "realistic.file", s.vehicle.realistic_file + ": no such file");
-    return sim::load_realistic_params(s.vehicle.realistic_file, s.vehicle);
-  }
-  if (fs::path(file).is_relative() && !fs::exists(file) && !s.vehicle_file.empty()) {
-    // An explicit override not found from the working directory: from the vehicle file's directory upwards.
-    const io::PathLookup l = io::find_upwards(file, fs::absolute(s.vehicle_file).parent_path().string());
-    if (l.found) file = *l.found;
-  }
-  return sim::load_realistic_params(file, s.vehicle);
+  return sim::load_realistic_params(realistic_params_path(s, settings.realistic_params_file), s.vehicle);
 }
 
 RunRecord RealisticPlant::run(const rider::Scenario& s, const RunOptions& opt) const {

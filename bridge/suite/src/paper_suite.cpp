@@ -31,6 +31,7 @@
 #include "moto/io/weights_loader.hpp"
 #include "moto/io/path_resolve.hpp"
 #include "moto/runs/plant.hpp"
+#include "moto/runs/realistic_params_path.hpp"
 #ifdef MOTO_HAVE_SIMBODY
 #include "moto/runs/realistic_plant.hpp"  // realistic_params_for
 #endif
@@ -68,6 +69,9 @@ struct Shared {
   SensorSet paper_set, imu_set, merged;
   obs::Augmentation paper_aug, imu_aug;
   std::vector<InputFile> inputs;  ///< SuiteResult::inputs
+  /// per scenario (index as `scenarios`): scenario_inputs, hashed once right after loading;
+  /// vehicle_realistic only when a realistic plant runs
+  std::vector<std::vector<InputFile>> scenario_files;
   fs::path out;
   std::ostream* progress = nullptr;
   std::mutex progress_mutex;
@@ -117,6 +121,15 @@ std::vector<int> figure_states(Report report) {
   return all;
 }
 
+/// The scenario's recorded files (Shared::scenario_files) of a run: all of them on a realistic
+/// plant, else without vehicle_realistic.
+std::vector<InputFile> plant_inputs(const std::vector<InputFile>& files, bool realistic_plant) {
+  std::vector<InputFile> v;
+  for (const InputFile& f : files)
+    if (realistic_plant || f.key != "vehicle_realistic") v.push_back(f);
+  return v;
+}
+
 /// One observer setting over the job's record: observer, noise, estimation, files.
 RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::RunRecord& rec, const Job& job,
                        Setting setting, const std::vector<Eigen::VectorXd>& y_clean, std::vector<State>& X_hat) {
@@ -134,7 +147,8 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
   for (const InputFile& f : sh.inputs)  // the files of the setting's inputs column (settings.cpp)
     for (unsigned bit = 1; bit <= in_kalman_bias_augmentation; bit <<= 1)
       if ((spec.inputs & bit) && f.key == input_key(static_cast<InputFlag>(bit))) r.inputs.push_back(f);
-  for (InputFile& f : scenario_inputs(s, job.plant == runs::PlantKind::realistic)) r.inputs.push_back(std::move(f));
+  for (const InputFile& f : plant_inputs(sh.scenario_files.at(job.scenario), job.plant == runs::PlantKind::realistic))
+    r.inputs.push_back(f);
   std::unique_ptr<obs::Observer> ob = spec.make({sh.designs.at(s.vehicle_file), s, X0}, r.observer);
   // Sensors are sampled on the scenario's sample grid; the paper-set settings are noise-free, as in
   // the paper. Every IMU setting of the run gets the same noise realisation (label ".../imu").
@@ -304,7 +318,7 @@ void collect(const Shared& sh, const std::vector<Job>& jobs, std::vector<std::ve
     so.scenario = sh.scenarios[i];
     bool realistic = false;
     for (const Job& job : jobs) realistic = realistic || (job.scenario == i && job.plant == runs::PlantKind::realistic);
-    so.inputs = scenario_inputs(so.scenario, realistic);
+    so.inputs = plant_inputs(sh.scenario_files[i], realistic);
     for (std::size_t j = 0; j < jobs.size(); ++j)
       if (jobs[j].scenario == i) {
         for (auto& x : results[j]) so.runs.push_back(std::move(x));
@@ -327,15 +341,17 @@ void collect(const Shared& sh, const std::vector<Job>& jobs, std::vector<std::ve
 
 std::string reported_path(const std::string& resolved) {
   const std::string rel = fs::path(resolved).lexically_relative(fs::current_path()).string();
-  const bool below = !rel.empty() && rel.rfind("..", 0) != 0;
+  const bool below = !rel.empty() && *fs::path(rel).begin() != "..";  // first component, not a "..x" name
   return below ? rel : resolved;
 }
 
 std::vector<InputFile> scenario_inputs(const rider::Scenario& s, bool realistic_plant) {
   std::vector<InputFile> v{input_file("scenario", reported_path(s.file), s.file),
                            input_file("vehicle", reported_path(s.vehicle_file), s.vehicle_file)};
-  if (realistic_plant)  // realistic_params_for's default: the vehicle's [realistic] file, resolved by its loader
-    v.push_back(input_file("vehicle_realistic", reported_path(s.vehicle.realistic_file), s.vehicle.realistic_file));
+  if (realistic_plant) {  // the file realistic_params_for reads with the default RealisticSettings
+    const std::string companion = runs::realistic_params_path(s);
+    v.push_back(input_file("vehicle_realistic", reported_path(companion), companion));
+  }
   return v;
 }
 
@@ -354,6 +370,10 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   if (std::find(plants.begin(), plants.end(), runs::PlantKind::realistic) != plants.end())
     for (const rider::Scenario& s : sh.scenarios) (void)runs::realistic_params_for(s);
 #endif
+  // The scenario and vehicle files of every run, hashed once here, right after loading (not again
+  // per setting and for the report, which a file edited during the run could make disagree).
+  const bool realistic = std::find(plants.begin(), plants.end(), runs::PlantKind::realistic) != plants.end();
+  for (const rider::Scenario& s : sh.scenarios) sh.scenario_files.push_back(scenario_inputs(s, realistic));
   load_sensors(sh);
   sh.paper_aug = io::load_augmentation(read_input(sh, input_key(in_paper_augmentation), opt.paper_augmentation, "augmentation file"));
   sh.imu_aug = io::load_augmentation(read_input(sh, input_key(in_imu_augmentation), opt.imu_augmentation, "augmentation file"));
