@@ -11,6 +11,7 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -20,8 +21,11 @@
 #include "moto/estimator/observer/augmentation_text.hpp"
 #include "moto/estimator/state.hpp"
 #include "moto/io/augmentation_loader.hpp"
+#include "moto/io/campaign_loader.hpp"  // io::content_hash
 #include "moto/io/input_error.hpp"
+#include "moto/io/input_file.hpp"
 #include "moto/io/sensor_loader.hpp"
+#include "moto/io/vehicle_loader.hpp"
 #include "moto/runs/plant_kind.hpp"
 #include "moto/suite/paper_suite.hpp"
 #include "report_claims.hpp"  // bridge/suite/src: the claims on hand-built runs
@@ -422,6 +426,18 @@ BOOST_AUTO_TEST_CASE(observer_benchmark_report) {
   fs::remove_all(dir);
 }
 
+BOOST_AUTO_TEST_CASE(reported_path_is_relative_only_below_the_working_directory) {
+  // Below the working directory: relative to it, also when a component's name starts with ".."
+  // (a name, not the parent); outside it (a parent, a sibling): the resolved path as is.
+  const fs::path cwd = fs::current_path();
+  BOOST_TEST(suite::reported_path((cwd / "data" / "v.toml").string()) == (fs::path("data") / "v.toml").string());
+  BOOST_TEST(suite::reported_path((cwd / "..data" / "v.toml").string()) == (fs::path("..data") / "v.toml").string());
+  const std::string sibling = (cwd.parent_path() / "other" / "v.toml").string();
+  BOOST_TEST(suite::reported_path(sibling) == sibling);
+  const std::string parent = (cwd.parent_path() / "v.toml").string();
+  BOOST_TEST(suite::reported_path(parent) == parent);
+}
+
 BOOST_AUTO_TEST_CASE(kalman_aug_text_names_the_kalman_model_options) {
   // ekf+aug, ukf+aug run the Kalman model of ekf, ukf (same weights file, same [model] options)
   // with bias states added: their description is ekf's / ukf's, then the bias states. The danger
@@ -471,6 +487,27 @@ BOOST_AUTO_TEST_CASE(realistic_truth_log_has_the_extra_columns) {
     BOOST_CHECK_EQUAL(std::count(header.begin(), header.end(), ',') + 1, 36);  // + road_mu_f, road_mu_r
     BOOST_CHECK(header.find("pitch [rad]") != std::string::npos);
     BOOST_CHECK(fs::exists(fs::path(o.out_dir) / "straight_50kph" / "realistic" / "truth.csv.status"));
+    // A realistic run records the vehicle's [realistic] companion beside the scenario and the
+    // vehicle: each named file is the one loaded (the companion as the vehicle loader resolves it)
+    // and its hash is FNV-1a 64 of that file's bytes; report.md lists the same three.
+    const std::string vehicle = test::source_path("data/vehicles/gsxr1000.toml");
+    const std::string scenario = (dir / "scenarios" / "straight_50kph.toml").string();
+    const std::string companion = moto::io::load_vehicle(vehicle).realistic_file;
+    const nlohmann::json all = nlohmann::json::parse(read_text(fs::path(o.out_dir) / "straight_50kph" / "metrics.json"));
+    const std::string report = read_text(fs::path(o.out_dir) / "report.md");
+    BOOST_REQUIRE(!all.empty());
+    for (const auto& m : all) {
+      const auto& in = m.at("inputs");
+      for (const auto& [key, file] : {std::pair<const char*, std::string>{"scenario", scenario}, {"vehicle", vehicle},
+                                      {"vehicle_realistic", companion}}) {
+        BOOST_REQUIRE_MESSAGE(in.contains(key), key);
+        const std::string recorded = in.at(key).at("file").get<std::string>();
+        const std::string hash = in.at(key).at("fnv1a64").get<std::string>();
+        BOOST_TEST(fs::equivalent(recorded, file), key << ": " << recorded);
+        BOOST_TEST(hash == moto::io::content_hash(moto::io::read_input_file(file)), key);
+        BOOST_TEST(report.find(std::string(key) + " `" + recorded + "` (" + hash + ")") != std::string::npos, key);
+      }
+    }
   }
   fs::remove_all(dir);
 }
