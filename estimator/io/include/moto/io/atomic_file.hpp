@@ -1,8 +1,8 @@
-// Atomic output: content is written to a temporary file in the target's directory and renamed
-// over the target only when complete, so a failed or interrupted run never leaves a file that
-// looks finished (rename within one file system is atomic on POSIX). A command that writes
-// several files stages all of them first and renames them only when every one is complete
-// (StagedFiles): a refusal or failure while producing any of them leaves none behind.
+// Atomic output: content is written to a temporary file in the target's directory and published
+// only when complete, renamed over the target (write_file_atomic; StagedFiles stages several files
+// and renames them only when every one is complete, so a failure leaves none behind) or hard-linked
+// to it (create_file_exclusive: only if no such file exists, so of concurrent creators exactly one
+// wins). One set of temporary-file helpers for all three; rename and link are atomic on POSIX.
 #pragma once
 
 #include <functional>
