@@ -24,6 +24,8 @@ class DisturbanceTap final : public obs::Observer {
   int outputs() const override { return inner_.outputs(); }
   obs::SampleUse sample_use() const override { return inner_.sample_use(); }
   const Eigen::MatrixXd* covariance() const override { return inner_.covariance(); }
+  /// the wrapped observer's (the tap is transparent to a caller holding it as an obs::Observer)
+  const obs::DisturbanceStates* disturbance_states() const override { return inner_.disturbance_states(); }
   const std::vector<double>& resistance_moment() const { return resistance_; }  ///< per sample [N m]
   const std::vector<Eigen::VectorXd>& disturbances() const { return d_; }  ///< per sample
   /// The adaptive process noise per sample (empty without it, docs/observer.md sec. 11.2): s_k [-] of
