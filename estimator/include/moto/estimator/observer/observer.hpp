@@ -87,8 +87,8 @@ class Observer {
   virtual SampleUse sample_use() const = 0;
   /// P_{k|k} [state units^2], 14 x 14, for the filters that carry a covariance (Kalman); null otherwise.
   virtual const Eigen::MatrixXd* covariance() const { return nullptr; }
-  /// The disturbance states of the scheduled augmented forms (DisturbanceStates); null otherwise
-  /// (the Kalman filters' bias states are their model's, kalman_augmented_model.hpp).
+  /// The disturbance states of the scheduled augmented forms (the observer itself: valid while it
+  /// lives, values of its last update); null otherwise (Kalman bias states: kalman_augmented_model.hpp).
   virtual const DisturbanceStates* disturbance_states() const { return nullptr; }
 
  protected:
