@@ -16,7 +16,10 @@
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+#include <string>
 #include <thread>
+
+#include <unistd.h>  // getpid
 
 #include "moto/campaign/perturb.hpp"
 #include "moto/campaign/report.hpp"
@@ -44,8 +47,10 @@ const Setup& tiny() {
   return su;
 }
 
+// A scratch directory of this process (its pid in the name: ctest runs of other worktrees on the
+// same machine use the same /tmp).
 fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("moto_campaign_test_" + name);
+  const fs::path d = fs::temp_directory_path() / ("moto_campaign_test_" + std::to_string(::getpid()) + "_" + name);
   fs::remove_all(d);
   return d;
 }
@@ -207,6 +212,7 @@ BOOST_AUTO_TEST_CASE(two_claimers_exactly_one_wins) {
     const fs::path dir = fresh("claim_" + std::to_string(round));
     std::atomic<int> ready{0};
     bool won[2] = {false, false};
+    std::string unexpected[2];  // an error other than the refusal, reported below, not std::terminate
     std::thread t[2];
     for (int i = 0; i < 2; ++i)
       t[i] = std::thread([&, i] {
@@ -216,15 +222,20 @@ BOOST_AUTO_TEST_CASE(two_claimers_exactly_one_wins) {
           claim_directory(*setups[i], dir.string());
           won[i] = true;
         } catch (const moto::InputError&) {
+        } catch (const std::exception& e) {
+          unexpected[i] = e.what();
         }
       });
     for (auto& th : t) th.join();
+    for (int i = 0; i < 2; ++i)
+      BOOST_REQUIRE_MESSAGE(unexpected[i].empty(), "round " << round << ", claimer " << i << ": " << unexpected[i]);
     BOOST_REQUIRE_MESSAGE(won[0] != won[1], "round " << round << ": winners " << won[0] << ", " << won[1]);
     const std::string text = slurp(dir / "campaign.json");
     BOOST_TEST(text == manifest(*setups[won[0] ? 0 : 1]).dump(2) + "\n", "round " << round);
     std::size_t files = 0;  // no temporary left beside it
     for (const auto& e : fs::directory_iterator(dir)) files += e.is_regular_file() ? 1 : 0;
     BOOST_TEST(files == 1u);
+    fs::remove_all(dir);
   }
 }
 
