@@ -48,12 +48,20 @@ const Setup& tiny() {
 }
 
 // A scratch directory of this process (its pid in the name: ctest runs of other worktrees on the
-// same machine use the same /tmp).
+// same machine use the same /tmp); all of them are removed when the test module ends (RemoveScratch).
+std::string scratch_prefix() { return "moto_campaign_test_" + std::to_string(::getpid()) + "_"; }
 fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("moto_campaign_test_" + std::to_string(::getpid()) + "_" + name);
+  const fs::path d = fs::temp_directory_path() / (scratch_prefix() + name);
   fs::remove_all(d);
   return d;
 }
+struct RemoveScratch {
+  ~RemoveScratch() {
+    std::error_code ec;
+    for (const auto& e : fs::directory_iterator(fs::temp_directory_path(), ec))
+      if (e.path().filename().string().rfind(scratch_prefix(), 0) == 0) fs::remove_all(e.path(), ec);
+  }
+};
 
 RunTotals run(const fs::path& dir, Shard sh, int threads, std::uint64_t max_new = 0) {
   RunOptions o;
@@ -93,6 +101,8 @@ template <class F> void refused_with(F f, const std::string& needle) {
 }
 
 }  // namespace
+
+BOOST_TEST_GLOBAL_FIXTURE(RemoveScratch);
 
 BOOST_AUTO_TEST_CASE(shards_and_threads_give_the_same_bytes) {
   const fs::path sharded = fresh("sharded");
