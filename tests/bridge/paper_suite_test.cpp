@@ -493,8 +493,9 @@ BOOST_AUTO_TEST_CASE(realistic_truth_log_has_the_extra_columns) {
     const std::string vehicle = test::source_path("data/vehicles/gsxr1000.toml");
     const std::string scenario = (dir / "scenarios" / "straight_50kph.toml").string();
     const std::string companion = moto::io::load_vehicle(vehicle).realistic_file;
-    const nlohmann::json all = nlohmann::json::parse(read_text(fs::path(o.out_dir) / "straight_50kph" / "metrics.json"));
-    const std::string report = read_text(fs::path(o.out_dir) / "report.md");
+    const fs::path out = o.out_dir;
+    const nlohmann::json all = nlohmann::json::parse(read_text(out / "straight_50kph" / "metrics.json"));
+    const std::string report = read_text(out / "report.md");
     BOOST_REQUIRE(!all.empty());
     for (const auto& m : all) {
       const auto& in = m.at("inputs");

@@ -232,7 +232,8 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
   for (const rider::Scenario& s : sh.scenarios) (void)runs::realistic_params_for(s);
   // The scenario and vehicle files of every run (danger always runs the realistic plant), hashed
   // once here, right after loading and checking them.
-  for (const rider::Scenario& s : sh.scenarios) sh.inputs.push_back(suite::scenario_inputs(s, /*realistic_plant=*/true));
+  for (const rider::Scenario& s : sh.scenarios)
+    sh.inputs.push_back(suite::scenario_inputs(s, /*realistic_plant=*/true));
   sh.out = fs::path(opt.out_dir);
   if (opt.commit_out_dir) opt.commit_out_dir();
   else fs::create_directories(sh.out);
