@@ -498,7 +498,7 @@ if(TARGET moto_adaptation_tuning)
               "-DARGS=${_tool_out}|--${opt}|${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml"
               "-DPREFIX=moto_adaptation_tuning: --${opt}: '${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml': [[disturbance]] kind: needs both"
               -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
-    set_tests_properties(tool_adaptation_tuning_${opt}_without_wy_fz PROPERTIES TIMEOUT 10)
+    set_tests_properties(tool_adaptation_tuning_${opt}_without_wy_fz PROPERTIES TIMEOUT ${tool_seconds})
   endforeach()
   foreach(opt judge judge2)
     add_test(NAME tool_adaptation_tuning_${opt}_closed
