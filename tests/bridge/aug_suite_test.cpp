@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -437,8 +438,13 @@ BOOST_AUTO_TEST_CASE(input_trigger_resets_reach_the_suite_record) {
   std::stringstream ss;
   ss << f.rdbuf();
   const std::string text = ss.str();
-  BOOST_TEST(text.find("\"input_resets\": " + std::to_string(a.adaptation.input_resets)) != std::string::npos);
-  BOOST_TEST(text.find("\"nis_resets\": " + std::to_string(a.adaptation.resets - a.adaptation.input_resets)) != std::string::npos);
+  // The count followed by its JSON delimiter (',' or '}' after optional spaces), so that a recorded 12
+  // cannot pass an expected 1.
+  const auto has_count = [&text](const std::string& key, int n) {
+    return std::regex_search(text, std::regex("\"" + key + "\": " + std::to_string(n) + "\\s*[,}]"));
+  };
+  BOOST_TEST(has_count("input_resets", a.adaptation.input_resets));
+  BOOST_TEST(has_count("nis_resets", a.adaptation.resets - a.adaptation.input_resets));
   fs::remove_all(o.out_dir);
   fs::remove_all(o.out_dir + "_in");
 }

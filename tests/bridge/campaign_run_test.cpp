@@ -58,8 +58,9 @@ fs::path fresh(const std::string& name) {
 struct RemoveScratch {
   ~RemoveScratch() {
     std::error_code ec;
-    for (const auto& e : fs::directory_iterator(fs::temp_directory_path(), ec))
-      if (e.path().filename().string().rfind(scratch_prefix(), 0) == 0) fs::remove_all(e.path(), ec);
+    // advanced with increment(ec): a destructor must not throw while listing /tmp
+    for (fs::directory_iterator it(fs::temp_directory_path(), ec), end; !ec && it != end; it.increment(ec))
+      if (it->path().filename().string().rfind(scratch_prefix(), 0) == 0) fs::remove_all(it->path(), ec);
   }
 };
 

@@ -436,6 +436,9 @@ BOOST_AUTO_TEST_CASE(reported_path_is_relative_only_below_the_working_directory)
   BOOST_TEST(suite::reported_path(sibling) == sibling);
   const std::string parent = (cwd.parent_path() / "v.toml").string();
   BOOST_TEST(suite::reported_path(parent) == parent);
+  // A path that climbs out through ".." after a component below: outside, so as given, not "a/../../x".
+  const std::string climbs = (cwd / "a" / ".." / ".." / "x.toml").string();
+  BOOST_TEST(suite::reported_path(climbs) == climbs);
 }
 
 BOOST_AUTO_TEST_CASE(kalman_aug_text_names_the_kalman_model_options) {

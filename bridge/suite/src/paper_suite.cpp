@@ -340,7 +340,8 @@ void collect(const Shared& sh, const std::vector<Job>& jobs, std::vector<std::ve
 }  // namespace
 
 std::string reported_path(const std::string& resolved) {
-  const std::string rel = fs::path(resolved).lexically_relative(fs::current_path()).string();
+  // normalised first: "a/../../x" must not read as a path below the working directory
+  const std::string rel = fs::path(resolved).lexically_normal().lexically_relative(fs::current_path()).string();
   const bool below = !rel.empty() && *fs::path(rel).begin() != "..";  // first component, not a "..x" name
   return below ? rel : resolved;
 }

@@ -46,8 +46,8 @@ std::string figure_link(const std::string& png) {
 }
 
 std::string inputs_line(const SuiteResult& res) {
-  std::string line = "Input files (option files: path as given; scenario and vehicle files: relative to the working "
-                     "directory when below it; FNV-1a 64 of the bytes; each run's `metrics.json` names those of its "
+  std::string line = "Input files (option files: path as given; scenario, vehicle and realistic-companion files: "
+                     "relative to the working directory when below it; FNV-1a 64 of the bytes; each run's `metrics.json` names those of its "
                      "observer, its scenario and vehicle under `inputs`):";
   const auto item = [](const InputFile& f) { return f.key + " `" + f.file + "` (" + f.fnv1a64 + ")"; };
   for (std::size_t i = 0; i < res.inputs.size(); ++i) line += std::string(i ? "; " : " ") + item(res.inputs[i]);
