@@ -63,7 +63,9 @@ AugmentedTimeVaryingObserver::AugmentedTimeVaryingObserver(const std::vector<Aug
   S_ = Eigen::MatrixXd::Zero(m, m);
   Kr_ = Eigen::MatrixXd::Zero(r, m);
   K_ = Eigen::MatrixXd::Zero(n, m);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(m);
+  // Sized by factorizing I (m x m), not by moving a sized LLT in: a sized LLT leaves its info
+  // uninitialized, and moving it copies that (UBSan: invalid ComputationInfo).
+  llt_.compute(Eigen::MatrixXd::Identity(m, m));
   z_ = zp_ = Eigen::VectorXd::Zero(n);
   innov_ = Eigen::VectorXd::Zero(m);
   d_ = Eigen::VectorXd::Zero(n - ix::n);
