@@ -481,37 +481,27 @@ endif()
 # an OUT_DIR that cannot be created (under a file) and a 10 s timeout, so a regressed check aborts
 # before any run instead of running tuning variants inside ctest.
 if(TARGET moto_adaptation_tuning)
+  # One refusal case: the tool run with ARGS ('|'-separated) must print one line starting PREFIX, exit 2.
+  function(moto_tool_refusal name args prefix)
+    add_test(NAME tool_adaptation_tuning_${name}
+      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning> "-DARGS=${args}" "-DPREFIX=${prefix}"
+              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+    set_tests_properties(tool_adaptation_tuning_${name} PROPERTIES TIMEOUT ${tool_seconds})
+  endfunction()
   set(_tool_out "${PROJECT_SOURCE_DIR}/README.md/x")
+  set(_wy_fz "${PROJECT_SOURCE_DIR}/data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml")
   foreach(opt states select select2)
-    add_test(NAME tool_adaptation_tuning_${opt}_directory
-      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
-              "-DARGS=${_tool_out}|--${opt}|${PROJECT_SOURCE_DIR}/data"
-              "-DPREFIX=moto_adaptation_tuning: --${opt}: '${PROJECT_SOURCE_DIR}/data' is not a readable file"
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
-    set_tests_properties(tool_adaptation_tuning_${opt}_directory PROPERTIES TIMEOUT ${tool_seconds})
-  endforeach()
-  # FILE without the w_y, f_z states (imu_aug.toml) is refused after it is parsed, before any run; the
-  # judges, once opened, run the same check before F's bias draw (adaptation_tuning.cpp, wy_fz_file).
-  foreach(opt states select select2)
-    add_test(NAME tool_adaptation_tuning_${opt}_without_wy_fz
-      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
-              "-DARGS=${_tool_out}|--${opt}|${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml"
-              "-DPREFIX=moto_adaptation_tuning: --${opt}: '${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml': [[disturbance]] kind: needs both"
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
-    set_tests_properties(tool_adaptation_tuning_${opt}_without_wy_fz PROPERTIES TIMEOUT ${tool_seconds})
+    moto_tool_refusal(${opt}_directory "${_tool_out}|--${opt}|${PROJECT_SOURCE_DIR}/data"
+      "moto_adaptation_tuning: --${opt}: '${PROJECT_SOURCE_DIR}/data' is not a readable file")
+    # FILE without the w_y, f_z states (imu_aug.toml) is refused after it is parsed, before any run; the
+    # judges, once opened, run the same check before F's bias draw (adaptation_tuning.cpp, wy_fz_file).
+    moto_tool_refusal(${opt}_without_wy_fz "${_tool_out}|--${opt}|${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml"
+      "moto_adaptation_tuning: --${opt}: '${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug.toml': [[disturbance]] kind: needs both")
   endforeach()
   foreach(opt judge judge2)
-    add_test(NAME tool_adaptation_tuning_${opt}_closed
-      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
-              "-DARGS=${_tool_out}|--${opt}|${PROJECT_SOURCE_DIR}/data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml|1e-6"
-              "-DPREFIX=moto_adaptation_tuning: --${opt}: no point of its grid was admissible on A..E"
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
-    set_tests_properties(tool_adaptation_tuning_${opt}_closed PROPERTIES TIMEOUT ${tool_seconds})
+    moto_tool_refusal(${opt}_closed "${_tool_out}|--${opt}|${_wy_fz}|1e-6"
+      "moto_adaptation_tuning: --${opt}: no point of its grid was admissible on A..E")
   endforeach()
-  add_test(NAME tool_adaptation_tuning_out_is_a_file
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning>
-            "-DARGS=${PROJECT_SOURCE_DIR}/README.md|--select2|${PROJECT_SOURCE_DIR}/data/augmentation/exploratory/imu_aug_adaptive_wy_fz.toml"
-            "-DPREFIX=moto_adaptation_tuning: OUT_DIR '${PROJECT_SOURCE_DIR}/README.md': cannot be created"
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
-  set_tests_properties(tool_adaptation_tuning_out_is_a_file PROPERTIES TIMEOUT ${tool_seconds})
+  moto_tool_refusal(out_is_a_file "${PROJECT_SOURCE_DIR}/README.md|--select2|${_wy_fz}"
+    "moto_adaptation_tuning: OUT_DIR '${PROJECT_SOURCE_DIR}/README.md': cannot be created")
 endif()
