@@ -469,7 +469,7 @@ foreach(case IN LISTS partial_cases)
 endforeach()
 if(MOTO_WITH_SIMBODY)
   # The augmented settings' Musts on the realistic plant (one 15 s scenario).
-  moto_add_test(NAME aug_suite_test SOURCES aug_suite_test.cpp LIBS moto::suite)
+  moto_add_test(NAME aug_suite_test SOURCES aug_suite_test.cpp LIBS moto::suite nlohmann_json::nlohmann_json)
 endif()
 # The developer tool moto_adaptation_tuning (tools/adaptation_tuning, built with MOTO_BUILD_TOOLS):
 # a directory given for an input file is refused before any run, one line naming the option and

@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE aug_suite_test
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -14,11 +15,14 @@
 #include <unistd.h>
 
 #include <Eigen/Dense>
+#include <nlohmann/json.hpp>
 
+#include "moto/estimator/dynamics/model.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/design.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/augmentation_loader.hpp"
+#include "moto/io/vehicle_loader.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/io/weights_loader.hpp"
 #include "moto/io/realistic_params_loader.hpp"
@@ -31,9 +35,9 @@ using namespace moto;
 namespace fs = std::filesystem;
 
 namespace {
-/// Mean of a truth-log column over the final `window` [s] of the realistic run of `scenario`.
-double final_window_mean(const std::string& out_dir, const std::string& scenario, const std::string& column,
-                         double window) {
+/// A truth-log column of the realistic run of `scenario`: (t [s], value) per sample.
+std::vector<std::pair<double, double>> truth_column(const std::string& out_dir, const std::string& scenario,
+                                                    const std::string& column) {
   std::ifstream f(fs::path(out_dir) / scenario / "realistic" / "truth.csv");
   std::string line, cell;
   BOOST_REQUIRE(std::getline(f, line));
@@ -49,11 +53,31 @@ double final_window_mean(const std::string& out_dir, const std::string& scenario
     rows.emplace_back(v.at(0), v.at(static_cast<std::size_t>(col)));
   }
   BOOST_REQUIRE(!rows.empty());
+  return rows;
+}
+
+/// Mean of a truth-log column over the final `window` [s] of the realistic run of `scenario`.
+double final_window_mean(const std::string& out_dir, const std::string& scenario, const std::string& column,
+                         double window) {
+  const std::vector<std::pair<double, double>> rows = truth_column(out_dir, scenario, column);
   double sum = 0.0;
   int n = 0;
   for (const auto& tv : rows)
     if (tv.first >= rows.back().first - window) sum += tv.second, ++n;
   return sum / n;
+}
+
+/// The entry of `plant` / `setting` in `<out_dir>/<scenario>/metrics.json` (docs/paper_suite.md,
+/// "Outputs"): the figures a must is judged on, read as the suite wrote them.
+nlohmann::json metrics_entry(const std::string& out_dir, const std::string& scenario, const std::string& plant,
+                             suite::Setting setting) {
+  std::ifstream f(fs::path(out_dir) / scenario / "metrics.json");
+  BOOST_REQUIRE_MESSAGE(f, "no metrics.json for " << scenario);
+  const nlohmann::json all = nlohmann::json::parse(f);
+  for (const nlohmann::json& j : all)
+    if (j.at("plant") == plant && j.at("setting") == suite::to_string(setting)) return j;
+  BOOST_FAIL("metrics.json of " << scenario << " has no run " << plant << " / " << suite::to_string(setting));
+  return {};
 }
 
 /// Standard deviation [m/s^2] of the final-window mean of imu+aug's offset estimate b_x from the
@@ -94,6 +118,15 @@ double offset_window_sigma(double kph, double window) {
     var += 2.0 * (N - j) * row.dot(P.col(b));
   }
   return std::sqrt(var) / N;
+}
+
+/// v_hat / v [-] of an observer with the paper sensors on the realistic plant (docs/observer.md sec. 12,
+/// item 2): without speed or wheel speeds it closes its balance tau_D / R_r = D(v_hat) + d_hat, while
+/// the plant's drive torque is R_r (D(v) + f_r (F_fz + F_rz)): sqrt(1 + (fr_Fz - d_hat) / D(v)), at the
+/// truth speed `V` [m/s], the plant's resistance `fr_Fz` [N] and the estimated one `d_hat` [N].
+double paper_sensor_speed_ratio(const VehicleParams& v, double V, double fr_Fz, double d_hat) {
+  const double D = 0.5 * v.rho_air * v.C_d * v.A_v * V * V;  // [N] the model's drag at the truth speed
+  return std::sqrt(1.0 + (fr_Fz - d_hat) / D);
 }
 
 /// The suite's options for `scenarios` on the realistic plant with the shipped inputs.
@@ -171,10 +204,7 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
       // the balance neglects the estimate's F_fx (|F_fx_hat| < 1.4 N) and the difference of the model's and
       // the plant's drag at v_hat (0.4 N), 2 N of D(v_hat) ~ 137 N: 1.5 % of D, 0.75 % of v. Measured
       // within 0.002.
-      const double V = s.static_truth[ix::v_x];
-      const double D = 0.5 * v.rho_air * v.C_d * v.A_v * V * V;
-      const double predicted = std::sqrt(1.0 + (fr_Fz - d_hat) / D);
-      BOOST_TEST(std::abs(1.0 + m[ix::v_x].static_error_rel - predicted) < 0.01);
+      BOOST_TEST(std::abs(1.0 + m[ix::v_x].static_error_rel - paper_sensor_speed_ratio(v, s.static_truth[ix::v_x], fr_Fz, d_hat)) < 0.01);
       BOOST_TEST(m[ix::v_x].static_error_rel > 0.1);  // far outside 0.2 %: not met
       // The model's free front wheel carries no force: F_fx_hat ~ 0, error +f_r F_fz (not met, > 5 N).
       BOOST_TEST(std::abs(s.static_estimate[ix::F_fx]) < 0.1 * fr_Fzf);
@@ -348,6 +378,24 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
       BOOST_TEST(a.adaptation.last_alarm > 5.0);
       BOOST_TEST(a.adaptation.last_alarm < 12.0 - a.final_window);
       BOOST_TEST(a.adaptation.final_window_at_floor < 1.0);
+      // Must (normal loads): the RMSE over the overtaking is reported, metrics.json
+      // normal_loads.F_fz / F_rz .rmse of the suite's imu+aug (docs/observer.md sec. 12). Read from the
+      // file and required below the RMSE of an estimate that does not follow the loads at all, the
+      // model's static loads of eq. (10), against the same truth (truth.csv): the plant's loads leave
+      // those by the drag's and lift's transfer at 100 km/h and the lane change's, which a working
+      // estimate follows (an estimate stuck at the static loads scores exactly the comparator and fails).
+      // Measured 11.6 / 10.6 N against 106 / 64 N.
+      const nlohmann::json ml = metrics_entry(o.out_dir, name, "realistic", suite::Setting::imu_aug).at("normal_loads");
+      const StaticLoads sl = static_loads(test::gsxr1000());
+      for (const auto& [key, static_load] : {std::pair<std::string, double>{"F_fz", sl.F_fz}, {"F_rz", sl.F_rz}}) {
+        double sum = 0.0;
+        const auto col = truth_column(o.out_dir, name, key + " [N]");
+        for (const auto& tv : col) sum += (tv.second - static_load) * (tv.second - static_load);
+        const double rmse = ml.at(key).at("rmse").get<double>(), static_rmse = std::sqrt(sum / static_cast<double>(col.size()));
+        BOOST_TEST_MESSAGE(name << " imu+aug " << key << " RMSE " << rmse << " N (static loads " << static_rmse << " N)");
+        BOOST_TEST(rmse > 0.0);
+        BOOST_TEST(rmse < static_rmse, key);
+      }
       continue;
     }
     std::size_t j = 0;  // the steady run of the same scenario
@@ -447,6 +495,197 @@ BOOST_AUTO_TEST_CASE(input_trigger_resets_reach_the_suite_record) {
   BOOST_TEST(has_count("nis_resets", a.adaptation.resets - a.adaptation.input_resets));
   fs::remove_all(o.out_dir);
   fs::remove_all(o.out_dir + "_in");
+}
+
+namespace {
+/// Reads a whole text file.
+std::string read_text(const fs::path& path) {
+  std::ifstream f(path);
+  BOOST_REQUIRE_MESSAGE(f, "cannot read " << path);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
+
+/// `text` with every occurrence of `from` replaced by `to`; requires `count` occurrences.
+std::string replace_all(std::string text, const std::string& from, const std::string& to, int count) {
+  int n = 0;
+  for (auto pos = text.find(from); pos != std::string::npos; pos = text.find(from, pos + to.size()), ++n)
+    text.replace(pos, from.size(), to);
+  BOOST_REQUIRE_MESSAGE(n == count, "'" << from << "' found " << n << " times, expected " << count);
+  return text;
+}
+
+/// Max over the states but psi of |a - b| / scale [-], a and b static figures of two runs, the scale
+/// the reference run's (the rider-mass claim's measure, docs/paper_suite.md "Claims summary").
+double max_change_but_psi(const State& a, const State& b, const State& scale) {
+  double worst = 0.0;
+  for (int i = 0; i < ix::n; ++i)
+    if (i != ix::psi) worst = std::max(worst, std::abs(a(i) - b(i)) / scale(i));
+  return worst;
+}
+}  // namespace
+
+// Must (model mismatch, matched plant): with rolling resistance on, the augmented settings stay as
+// exact as the corrected setting. The matched plant is the observers' own model, so "on" is the
+// vehicle file's f_r = 0.015 per tyre (the realistic plant's) in both: the model's equilibrium then
+// carries the resistance (docs/model.md sec. 8.6) and the resistance states, whose column is the same
+// wheel moment (docs/observer.md sec. 11), have nothing left to take. straight_80kph with the shipped
+// vehicle (f_r = 0) and with that copy, same run label, so the same IMU noise and biases: the one
+// difference between the two runs of a setting is f_r. Required, per setting, for F_fx, F_rx, v_x and
+// the resistance estimates: |figure(on) - figure(off)| <= 1 % of the resistance a model without f_r
+// would miss, f_r F_fz = 21.4 N (the matched plant's truth is exact to ~1e-8 of the 1.5 kN force scale,
+// 1.5e-5 N, so what the bound admits is the change of the linearization by f_r, O(f_r) of the
+// transient's own ~1e-3 N in the noise-free settings, not a missed resistance); and corrected's and
+// paper+aug's F_x errors within today's corrected figure plus that bound (the noise-free settings;
+// imu+aug carries its noise and biases, today ~1.2 N, the same with f_r on by the first check). The
+// other reading, an observer without f_r on a plant with it, is the realistic plant's straights above
+// and augmentation_test/resistance_step_from_rolling_resistance_is_estimated (the Jourdain plant: d
+// reaches f_r F_z), out of reach with the paper sensors (augmentation_test/paper_sensors_cannot_see_the_resistance).
+BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_settings_exact) {
+  const fs::path dir = fs::temp_directory_path() / ("moto_aug_suite_rolling_" + std::to_string(::getpid()));
+  fs::remove_all(dir);
+  const std::string shipped = test::source_path("data/vehicles/gsxr1000.toml");
+  const fs::path rolling = dir / "gsxr1000_rolling.toml";
+  fs::create_directories(dir);
+  {
+    std::ofstream(rolling) << replace_all(read_text(shipped), "rolling_resistance = 0.0 ", "rolling_resistance = 0.015 ", 2);
+  }
+  const std::string scenario = read_text(test::source_path("scenarios/paper/straight_80kph.toml"));
+  std::vector<suite::SuiteResult> r;
+  std::vector<std::string> out;
+  for (const std::string tag : {"off", "on"}) {
+    fs::create_directories(dir / tag);
+    std::ofstream(dir / tag / "straight_80kph.toml")
+        << replace_all(scenario, "\"data/vehicles/gsxr1000.toml\"", "\"" + (tag == "on" ? rolling.string() : shipped) + "\"", 1);
+    suite::SuiteOptions o = realistic_options({"straight_80kph"}, ("rolling_" + tag + "_").c_str());
+    o.scenario_dir = (dir / tag).string();
+    o.plants = {"matched"};
+    o.settings = {suite::Setting::corrected, suite::Setting::paper_aug, suite::Setting::imu_aug};
+    r.push_back(suite::run_paper_suite(o, nullptr));
+    out.push_back(o.out_dir);
+  }
+  const VehicleParams p = io::load_vehicle(rolling.string());
+  BOOST_REQUIRE(p.front_wheel.rolling_resistance == 0.015 && p.rear_wheel.rolling_resistance == 0.015);
+  const double bound = 0.01 * p.front_wheel.rolling_resistance * static_loads(p).F_fz;  // [N]
+  const nlohmann::json corrected_off = metrics_entry(out[0], "straight_80kph", "matched", suite::Setting::corrected);
+  for (const suite::Setting s : {suite::Setting::corrected, suite::Setting::paper_aug, suite::Setting::imu_aug}) {
+    const nlohmann::json off = metrics_entry(out[0], "straight_80kph", "matched", s);
+    const nlohmann::json on = metrics_entry(out[1], "straight_80kph", "matched", s);
+    for (const char* key : {"F_fx", "F_rx", "v_x"}) {
+      const double a = on.at("states").at(key).at("static_error").get<double>(), b = off.at("states").at(key).at("static_error").get<double>();
+      BOOST_TEST_MESSAGE(suite::to_string(s) << " " << key << " static error: f_r on " << a << ", off " << b);
+      BOOST_TEST(std::abs(a - b) <= (key == std::string("v_x") ? bound / 100.0 : bound), suite::to_string(s) << " " << key);
+      if (s != suite::Setting::imu_aug && key != std::string("v_x"))
+        BOOST_TEST(std::abs(a) <= std::abs(corrected_off.at("states").at(key).at("static_error").get<double>()) + bound,
+                   suite::to_string(s) << " " << key);
+    }
+    if (s == suite::Setting::corrected) continue;
+    const int n_res = s == suite::Setting::imu_aug ? 2 : 1;  // imu_aug.toml: front, rear first; paper_aug.toml: total
+    for (int k = 0; k < n_res; ++k) {
+      const double a = on.at("static_disturbances").at(k).get<double>(), b = off.at("static_disturbances").at(k).get<double>();
+      BOOST_TEST_MESSAGE(suite::to_string(s) << " resistance " << k << ": f_r on " << a << " N, off " << b << " N");
+      BOOST_TEST(std::abs(a - b) <= bound, suite::to_string(s) << " resistance " << k);
+    }
+  }
+  for (const std::string& d : out) fs::remove_all(d);
+  fs::remove_all(dir);
+}
+
+// Musts on the other straights of the suite (realistic plant, final window 3 s): v_x < 0.2 % with the
+// schedule in the off-design scenarios gain80_at_50kph / gain80_at_100kph, the normal loads < 1 % on
+// them and on the rider-mass straights, and the rider-mass claim (estimates change < 0.1 % against
+// straight_50kph, max over the states but psi). Read from metrics.json. What is asserted, and why:
+// - imu+aug v_x: met (the wheel speeds fix the speed; measured -0.000 / -0.016 %).
+// - paper+aug v_x: not met, by the undetectable resistance read as drag (augmentation_test/
+//   paper_sensors_cannot_see_the_resistance): v_hat / v = sqrt(1 + (f_r (F_fz + F_rz) - d_hat) / D(v)),
+//   bound 0.01 as at 80 km/h (measured +46.4 / +13.8 %); on straight_50kph and straight_100kph (80 km/h:
+//   the first case) also F_fx > 5 N and the front load below -1 % (measured +20.6 / +20.4 N, -1.16 /
+//   -1.03 %): the undetected resistance read as drag at the drag's height (docs/observer.md sec. 12).
+// - rider mass, the truth itself: the plant's rolling resistance is proportional to the load, so its
+//   F_fx = -f_r F_fz moves by -f_r dF_fz (bound 2 % of f_r F_fz: the 1 % of the 80 km/h case, twice);
+//   an exact estimator's estimates change as the truth does, and that change exceeds 0.1 % of the
+//   scale at +-30 % (measured 0.103 / 0.105 %): the literal must is out of an exact estimator's reach.
+//   Asserted: the truth's change > 0.1 %. The change an engineer would hold the observer to, the change
+//   of the error, is printed and asserted as it stands (imu+aug 0.21 / 0.24 %: not met; no proof
+//   that it is out of reach exists).
+// - rider mass, the loads: the model's mass is fixed and f_z = g for any mass, so the load estimates
+//   barely move (|dF_z_hat| < 10 % of the truth's ~100 N change: the estimated forces move by ~3 N,
+//   their transfer h_m dF / w ~ 1 N) and their error is the truth's change, ~7 % of the load: not met.
+BOOST_AUTO_TEST_CASE(off_design_and_rider_mass_straights_on_the_realistic_plant) {
+  const std::vector<std::string> sc{"gain80_at_50kph", "gain80_at_100kph", "rider_mass_minus30_50kph", "rider_mass_plus30_50kph",
+                                    "straight_100kph", "straight_50kph"};
+  suite::SuiteOptions o = realistic_options(sc, "others_");
+  o.settings = {suite::Setting::paper_aug, suite::Setting::imu_aug};
+  const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
+  BOOST_REQUIRE_EQUAL(r.scenarios.size(), sc.size());
+  const VehicleParams& v = test::gsxr1000();
+  const sim::RealisticParams rp = sim::load_realistic_params(test::source_path("data/vehicles/gsxr1000_realistic.toml"), v);
+  const double f_r = rp.front_tyre.rolling_resistance;
+  BOOST_REQUIRE(rp.rear_tyre.rolling_resistance == f_r);
+  for (const suite::Setting setting : {suite::Setting::paper_aug, suite::Setting::imu_aug}) {
+    const std::string name = suite::to_string(setting);
+    const nlohmann::json ref = metrics_entry(o.out_dir, "straight_50kph", "realistic", setting);
+    const auto static_state = [](const nlohmann::json& j, const char* what) {
+      State x;
+      for (int i = 0; i < ix::n; ++i) x(i) = j.at("states").at(std::string(kStateNames[static_cast<std::size_t>(i)])).at(what).get<double>();
+      return x;
+    };
+    const auto scale = [](const nlohmann::json& j, int i) { return j.at("states").at(std::string(kStateNames[static_cast<std::size_t>(i)])).at("scale").get<double>(); };
+    State scales;
+    for (int i = 0; i < ix::n; ++i) scales(i) = scale(ref, i);
+    for (const std::string& s : sc) {
+      if (s == "straight_50kph" && setting == suite::Setting::imu_aug) continue;  // the reference; its musts: above
+      const nlohmann::json m = metrics_entry(o.out_dir, s, "realistic", setting);
+      const double vx = m.at("states").at("v_x").at("static_error_rel").get<double>();
+      double load[2], dload_hat[2], dload_truth[2];
+      for (int k = 0; k < 2; ++k) {
+        const nlohmann::json& a = m.at("normal_loads").at(k == 0 ? "F_fz" : "F_rz");
+        const nlohmann::json& b = ref.at("normal_loads").at(k == 0 ? "F_fz" : "F_rz");
+        load[k] = a.at("static_error_rel").get<double>();
+        dload_truth[k] = a.at("static_truth").get<double>() - b.at("static_truth").get<double>();
+        dload_hat[k] = dload_truth[k] + a.at("static_error").get<double>() - b.at("static_error").get<double>();
+      }
+      BOOST_TEST_MESSAGE(s << " " << name << ": v_x " << 100 * vx << " %, F_fz " << 100 * load[0] << " %, F_rz " << 100 * load[1] << " %");
+      if (s.rfind("rider_mass", 0) != 0) {
+        if (setting == suite::Setting::imu_aug) {
+          BOOST_TEST(std::abs(vx) < 2e-3, s);
+          for (int k = 0; k < 2; ++k) BOOST_TEST(std::abs(load[k]) < 0.01, s << " load " << k);
+        } else {
+          const double fr_Fz = f_r * (m.at("normal_loads").at("F_fz").at("static_truth").get<double>() +
+                                      m.at("normal_loads").at("F_rz").at("static_truth").get<double>());
+          const double ratio = paper_sensor_speed_ratio(v, m.at("states").at("v_x").at("static_truth").get<double>(), fr_Fz,
+                                                        m.at("static_disturbances").at(0).get<double>());
+          BOOST_TEST(std::abs(1.0 + vx - ratio) < 0.01, s);
+          BOOST_TEST(vx > 0.1, s);
+          if (s.rfind("straight", 0) == 0) {  // the design-speed must and the front load, not met (sec. 12, item 2)
+            BOOST_TEST(m.at("states").at("F_fx").at("static_error").get<double>() > 5.0, s);
+            BOOST_TEST(load[0] < -0.01, s);
+          }
+        }
+        continue;
+      }
+      // rider mass
+      const State truth = static_state(m, "static_truth"), truth_ref = static_state(ref, "static_truth");
+      const double truth_change = max_change_but_psi(truth, truth_ref, scales);
+      const double error_change = max_change_but_psi(static_state(m, "static_error"), static_state(ref, "static_error"), scales);
+      const double estimate_change = m.at("claim").at("figure").get<double>() / 100.0;  // the claim's figure [%]
+      BOOST_TEST_MESSAGE(s << " " << name << ": estimates change " << 100 * estimate_change << " % (claim), truth "
+                         << 100 * truth_change << " %, errors " << 100 * error_change << " %; loads: estimate moves "
+                         << dload_hat[0] << " / " << dload_hat[1] << " N, truth " << dload_truth[0] << " / " << dload_truth[1] << " N");
+      const double fr_Fzf = f_r * ref.at("normal_loads").at("F_fz").at("static_truth").get<double>();
+      BOOST_TEST(std::abs(truth(ix::F_fx) - truth_ref(ix::F_fx) + f_r * dload_truth[0]) < 0.02 * fr_Fzf, s);
+      BOOST_TEST(truth_change > 1e-3, s);  // an exact estimator misses the literal must
+      BOOST_TEST(!m.at("claim").at("met").get<bool>(), s);
+      BOOST_TEST(estimate_change > 1e-3, s);
+      if (setting == suite::Setting::imu_aug) BOOST_TEST(error_change > 1e-3, s);  // and the engineer's reading: not met
+      for (int k = 0; k < 2; ++k) {
+        BOOST_TEST(std::abs(dload_hat[k]) < 0.1 * std::abs(dload_truth[k]), s << " load " << k);
+        BOOST_TEST(std::abs(load[k]) > 0.01, s << " load " << k);  // not met: the loads are the model's mass
+      }
+    }
+  }
+  fs::remove_all(o.out_dir);
 }
 
 // imu+aug's design weights (SuiteOptions::imu_aug_weights) are read only when that setting runs: a

@@ -13,6 +13,7 @@
 #include "moto/estimator/dynamics/model.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/estimator/observer/augmented_observer.hpp"
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/weights_loader.hpp"
@@ -352,8 +353,10 @@ struct CramerRao {
 /// noise, no prior, and white measurement noise of the set's density at the sensor rate (variance
 /// ND^2 / dt per sample, as the suite synthesizes it): the information of the initial state
 /// W = sum_k (C Phi_k)^T R^-1 C Phi_k, P_T = Phi_N W^-1 Phi_N^T. Solved in scaled states x = S x_s
-/// (W's condition ~1e9: relative error ~1e-7).
-CramerRao cramer_rao(const AugmentedDesign& d, const SensorSet& set, double T) {
+/// (W's condition ~1e9: relative error ~1e-7). With `prior` (n x n, diagonal, the augmented states'
+/// prior covariance in state units^2) its information P_0^-1 is added to W: the Bayesian bound, the
+/// posterior covariance of the linear-Gaussian model, P_T = Phi_N (W + P_0^-1)^-1 Phi_N^T.
+CramerRao cramer_rao(const AugmentedDesign& d, const SensorSet& set, double T, const Eigen::MatrixXd* prior = nullptr) {
   const std::vector<int> keep = states_but_psi(d);
   const int r = static_cast<int>(keep.size()), m = static_cast<int>(d.model.C.rows());
   Eigen::MatrixXd Ad(r, r);  // r x r [-]: S^-1 A_d S, scaled transition over one sample
@@ -371,6 +374,8 @@ CramerRao cramer_rao(const AugmentedDesign& d, const SensorSet& set, double T) {
   Eigen::MatrixXd W = Eigen::MatrixXd::Zero(r, r);      // r x r [-]: information of the scaled initial state
   Eigen::MatrixXd Phi = Eigen::MatrixXd::Identity(r, r);  // r x r [-]: scaled transition to sample k
   for (int k = 0; k < N; ++k, Phi = Ad * Phi) W += (C * Phi).transpose() * r_inv.asDiagonal() * (C * Phi);
+  if (prior)  // the prior's information on the scaled initial state: S_j^2 / P_0,jj (P_0 diagonal)
+    for (int j = 0; j < r; ++j) W(j, j) += S(j) * S(j) / (*prior)(keep[j], keep[j]);
   // r x r [-]: covariance of the scaled final state (times S_i S_j in state units)
   const Eigen::MatrixXd P = Phi * W.ldlt().solve(Eigen::MatrixXd::Identity(r, r)) * Phi.transpose();
   const auto sigma = [&](int state) {  // [state unit]
@@ -414,5 +419,41 @@ BOOST_AUTO_TEST_CASE(imu_set_lean_and_lateral_force_bounds_at_50_80_100kph) {
     BOOST_TEST((z95 * cr.phi <= 0.05 * units::kDeg) == e.lean);
     BOOST_TEST((z95 * cr.F_fy <= 2.0) == e.forces);
     BOOST_TEST((z95 * cr.F_ry <= 2.0) == e.forces);
+  }
+}
+
+// The bound above is the unbiased one: it says nothing about an estimator that uses prior knowledge,
+// and the suite's imu+aug (the time-varying gain, docs/observer.md sec. 11.1) starts from a prior. With
+// that prior (time_varying_prior: the 14 states at their nominal magnitudes, the disturbances at
+// imu_aug.toml's physical prior_std, 0.01 rad/s on the gyro biases, 0.1 m/s^2 on f_y) the Bayesian
+// bound, the posterior covariance of the same linear-Gaussian model without process noise, bounds the
+// mean-square error of any estimator, biased or not, that knows no more than that prior and the run's
+// samples of this model. Same 95 % reading (1.96 sigma against the must). Measured sigma (phi [deg],
+// F_fy, F_ry [N]): printed; the verdicts are those of the unbiased bound: the prior (5.7 deg on the
+// lean, 10 mrad/s on b_z against the data's 0.2..0.5 mrad/s) adds almost nothing, so the 80 km/h lean
+// and lateral-force musts and the 100 km/h lean must stay out of reach at 95 % for a prior-using
+// estimator too; at 50 km/h all three and at 100 km/h the forces stay reachable in principle.
+BOOST_AUTO_TEST_CASE(imu_set_bounds_with_the_time_varying_filters_prior) {
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = sensors("imu");
+  const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  const DesignWeights w = io::load_weights(test::source_path("data/weights/imu_aug.toml"));
+  BOOST_REQUIRE(a.has_prior());
+  constexpr double z95 = 1.96;  // two-sided 95 % quantile of the standard normal
+  struct Expect {
+    double kph;
+    bool lean, forces;  // reachable with 95 % confidence
+  };
+  for (const Expect e : {Expect{50.0, true, true}, Expect{80.0, false, false}, Expect{100.0, false, true}}) {
+    const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(e.kph), w), a);
+    const Eigen::MatrixXd P0 = time_varying_prior(d);
+    const CramerRao unbiased = cramer_rao(d, set, 15.0), bayes = cramer_rao(d, set, 15.0, &P0);
+    BOOST_TEST_MESSAGE("Bayesian bound after 15 s at " << e.kph << " km/h: phi " << bayes.phi / units::kDeg << " deg (unbiased "
+                       << unbiased.phi / units::kDeg << "), F_fy " << bayes.F_fy << " N (" << unbiased.F_fy << "), F_ry "
+                       << bayes.F_ry << " N (" << unbiased.F_ry << ")");
+    BOOST_TEST(bayes.phi <= unbiased.phi * (1.0 + 1e-6));  // information only added (W's ~1e-7 relative error)
+    BOOST_TEST((z95 * bayes.phi <= 0.05 * units::kDeg) == e.lean);
+    BOOST_TEST((z95 * bayes.F_fy <= 2.0) == e.forces);
+    BOOST_TEST((z95 * bayes.F_ry <= 2.0) == e.forces);
   }
 }
