@@ -20,6 +20,7 @@
 #include "moto/estimator/dynamics/model.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/design.hpp"
+#include "moto/estimator/observer/normal_loads.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/vehicle_loader.hpp"
@@ -686,6 +687,52 @@ BOOST_AUTO_TEST_CASE(off_design_and_rider_mass_straights_on_the_realistic_plant)
     }
   }
   fs::remove_all(o.out_dir);
+}
+
+// What the paper sensors' undetectable resistance (augmentation_test/paper_sensors_cannot_see_the_resistance)
+// proves about the normal-load must (< 1 % of the static load), by the suite's own load formula
+// (obs::estimate_normal_loads with the realistic plant's lift and centre of pressure, as the suite's
+// metrics use it, docs/observer.md sec. 12). In steady straight running two states are indistinguishable
+// with the paper set (every channel reads 0) under the same drive torque: (A) resistances d_f = f_r F_fz,
+// d_r = f_r F_rz at speed V, F_fx = -d_f, F_rx = D(V) + d_f; (B) no resistance at the speed V_B with
+// D(V_B) = D(V) + d_f + d_r, F_fx = 0, F_rx = D(V_B), as paper+aug reads the realistic plant. Any estimator
+// returns one load for both. The formula is linear in d once D(V) = tau_D / R_r - d is substituted (drag
+// and lift both scale with V^2), so the estimate of the state halfway between is off by half the
+// spread |F_fz(A) - F_fz(B)| from either end. Asserted at 50 / 80 / 100 km/h: half the spread is below
+// 1 % of F_fz (the must is within reach of an estimator that assumes half the realistic resistance,
+// f_r = 0.0075, for every truth between none and f_r = 0.015: the undetectability does not put it out
+// of reach), and the whole spread is above 1 % (the end paper+aug sits at, d_hat ~ 0, misses it: measured
+// -1.16 / -1.11 / -1.03 %). The speed is the opposite case: sqrt(1 + d / D(V)) - 1 >> 0.2 % for any d of
+// more than 0.4 % of the drag (asserted: the halfway state's speed error above 0.2 % too).
+BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resistance) {
+  const VehicleParams& v = test::gsxr1000();
+  const sim::RealisticParams rp = sim::load_realistic_params(test::source_path("data/vehicles/gsxr1000_realistic.toml"), v);
+  obs::AeroLoadParams aero;  // the suite's (normal_load_metrics.cpp): the realistic plant's lift and centre of pressure
+  aero.lift_area = rp.C_L * rp.vehicle.A_v;
+  aero.x_cp = rp.p_GroCp_Gr(0);
+  aero.h_cp = rp.p_GroCp_Gr(2);
+  const StaticLoads sl = static_loads(v);
+  const double d_f = rp.front_tyre.rolling_resistance * sl.F_fz, d_r = rp.rear_tyre.rolling_resistance * sl.F_rz;  // [N]
+  const auto drag = [&v](double V) { return 0.5 * v.rho_air * v.C_d * v.A_v * V * V; };  // [N]
+  const auto steady = [&v](double V, double F_fx, double F_rx) {
+    State X = State::Zero();
+    X(ix::v_x) = V, X(ix::thf_dot) = V / v.front_wheel.radius, X(ix::thr_dot) = V / v.rear_wheel.radius;
+    X(ix::F_fx) = F_fx, X(ix::F_rx) = F_rx;
+    return X;
+  };
+  for (const double kph : {50.0, 80.0, 100.0}) {
+    const double V = units::kph_to_mps(kph), V_B = V * std::sqrt(1.0 + (d_f + d_r) / drag(V));
+    const obs::NormalLoads A = obs::estimate_normal_loads(v, steady(V, -d_f, drag(V) + d_f), d_f * v.front_wheel.radius + d_r * v.rear_wheel.radius, aero);
+    const obs::NormalLoads B = obs::estimate_normal_loads(v, steady(V_B, 0.0, drag(V_B)), 0.0, aero);
+    BOOST_REQUIRE(std::abs(A.a_x) < 1e-9 && std::abs(B.a_x) < 1e-9);  // both steady
+    const double spread = std::abs(A.F_fz - B.F_fz) / A.F_fz;  // [-]
+    const double halfway_speed = std::sqrt(1.0 + 0.5 * (d_f + d_r) / drag(V)) - 1.0;  // [-] the halfway state's v_x error
+    BOOST_TEST_MESSAGE(kph << " km/h: front load " << A.F_fz << " N with the resistance, " << B.F_fz << " N without: spread "
+                       << 100 * spread << " %; halfway speed error " << 100 * halfway_speed << " %");
+    BOOST_TEST(0.5 * spread < 0.01);
+    BOOST_TEST(spread > 0.01);
+    BOOST_TEST(halfway_speed > 2e-3);
+  }
 }
 
 // imu+aug's design weights (SuiteOptions::imu_aug_weights) are read only when that setting runs: a
