@@ -389,51 +389,32 @@ CramerRao cramer_rao(const AugmentedDesign& d, const SensorSet& set, double T, c
 // What the imu set allows for the lean and lateral-force musts of imu+aug (|phi| < 0.05 deg,
 // |F_fy|, |F_ry| < 2 N, static, on the straights) within the suite's 15 s run. A yaw-gyro bias reads
 // as a steady turn and the lateral accelerometer bias as a lean, separable only through the wheels'
-// gyroscopic share of the lean (docs/observer.md sec. 12, item 6). The Cramer-Rao bound (cramer_rao)
-// is the smallest spread of any unbiased estimator of the final state from the run's samples; it says
-// nothing about a biased one. One confidence level for every check: 95 %, two-sided, |e| <= 1.96
-// sigma for a normal error. A must is reachable with 95 % confidence in principle iff
-// 1.96 sigma <= must; otherwise even an efficient unbiased estimator misses it in more than 5 % of
-// the runs. Measured sigma (phi [deg], F_fy, F_ry [N]): 50 km/h 0.010, 0.255, 0.257; 80 km/h 0.0557, 1.38,
-// 1.44; 100 km/h 0.030, 0.745, 0.80. So at 80 km/h none of the three musts is reachable with 95 %
+// gyroscopic share of the lean (docs/observer.md sec. 12, item 6). Two bounds of the final state from
+// the run's samples (cramer_rao), both of the linear model with a perfect model and no process noise:
+// - the Cramer-Rao bound: the smallest error variance of any unbiased estimator (it says nothing
+//   about a biased one: a constant estimator has no spread);
+// - the Bayesian bound, with the suite's time-varying filter's prior added as information
+//   (time_varying_prior: the 14 states at their nominal magnitudes, the disturbances at imu_aug.toml's
+//   physical prior_std, 0.01 rad/s on the gyro biases, 0.1 m/s^2 on f_y): the smallest mean-square
+//   error, averaged over truths drawn from that prior, of any estimator that knows that prior and the
+//   run's samples. At one fixed truth (the suite's biases are fixed values of data/sensors/imu.toml,
+//   not draws from the prior) an estimator that happens to shrink toward it can do better.
+// One confidence level for every check: 95 %, two-sided, |e| <= 1.96 sigma for a normal error. A must
+// is reachable with 95 % confidence in principle iff 1.96 sigma <= must; otherwise an efficient
+// unbiased estimator, or any estimator averaged over the prior's truths (the Gaussian posterior mean
+// maximises P(|e| < c) for every c), misses it in more than 5 % of the runs. Measured Cramer-Rao
+// sigma (phi [deg], F_fy, F_ry [N]): 50 km/h 0.010, 0.255, 0.257; 80 km/h 0.0557, 1.38, 1.44;
+// 100 km/h 0.030, 0.745, 0.80. So at 80 km/h none of the three musts is reachable with 95 %
 // confidence (lean met in 63 % of runs, forces in 85 / 83 %), at 50 km/h all are, and at 100 km/h the
-// forces are but the lean is not (0.05 deg = 1.64 sigma: 90 %). The suite's imu+aug errors (lean
-// 0.28..0.39 deg, F_fy 5.2..7.6 N) are 4..30 times these sigma: the design's bias handling, not the
-// sensors. The tightest margin of a verdict below is 19 % (100 km/h lean, 1.96 sigma against
-// 0.05 deg), far above W's ~1e-7 relative error.
+// forces are but the lean is not (0.05 deg = 1.64 sigma: 90 %). The suite's imu+aug errors (the
+// time-varying gain: lean 0.20..0.33 deg, F_fy 4.3..7.4 N, F_ry 5.1..8.7 N) are 3.8..20 times these
+// sigma: the design's bias handling, not the sensors. The tightest margin of a verdict below is 19 % (100 km/h lean, 1.96 sigma against
+// 0.05 deg), far above W's ~1e-7 relative error. The prior (5.7 deg on the lean, 10 mrad/s on b_z
+// against the data's 0.2..0.5 mrad/s) moves the verdicts of neither bound, but it must lower every
+// sigma: by about (sigma_data / sigma_prior)^2 on b_z, 4e-4..2.5e-3 relative (measured 2.6e-4 and up).
+// Asserted: bayes < unbiased x (1 - 1e-5), 100 times W's relative error and 26 times below the
+// smallest measured reduction, so a prior that went missing (the two equal) fails.
 BOOST_AUTO_TEST_CASE(imu_set_lean_and_lateral_force_bounds_at_50_80_100kph) {
-  const VehicleParams& p = test::gsxr1000();
-  const SensorSet set = sensors("imu");
-  const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
-  const DesignWeights w = io::load_weights(test::source_path("data/weights/imu_aug.toml"));
-  constexpr double z95 = 1.96;  // two-sided 95 % quantile of the standard normal
-  struct Expect {
-    double kph;
-    bool lean, forces;  // reachable with 95 % confidence
-  };
-  for (const Expect e : {Expect{50.0, true, true}, Expect{80.0, false, false}, Expect{100.0, false, true}}) {
-    const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(e.kph), w), a);
-    const CramerRao cr = cramer_rao(d, set, 15.0);  // the suite's run, 15 s at the sensor rate
-    BOOST_TEST_MESSAGE("Cramer-Rao sigma after 15 s at " << e.kph << " km/h: phi " << cr.phi / units::kDeg << " deg, F_fy "
-                       << cr.F_fy << " N, F_ry " << cr.F_ry << " N");
-    BOOST_TEST((z95 * cr.phi <= 0.05 * units::kDeg) == e.lean);
-    BOOST_TEST((z95 * cr.F_fy <= 2.0) == e.forces);
-    BOOST_TEST((z95 * cr.F_ry <= 2.0) == e.forces);
-  }
-}
-
-// The bound above is the unbiased one: it says nothing about an estimator that uses prior knowledge,
-// and the suite's imu+aug (the time-varying gain, docs/observer.md sec. 11.1) starts from a prior. With
-// that prior (time_varying_prior: the 14 states at their nominal magnitudes, the disturbances at
-// imu_aug.toml's physical prior_std, 0.01 rad/s on the gyro biases, 0.1 m/s^2 on f_y) the Bayesian
-// bound, the posterior covariance of the same linear-Gaussian model without process noise, bounds the
-// mean-square error of any estimator, biased or not, that knows no more than that prior and the run's
-// samples of this model. Same 95 % reading (1.96 sigma against the must). Measured sigma (phi [deg],
-// F_fy, F_ry [N]): printed; the verdicts are those of the unbiased bound: the prior (5.7 deg on the
-// lean, 10 mrad/s on b_z against the data's 0.2..0.5 mrad/s) adds almost nothing, so the 80 km/h lean
-// and lateral-force musts and the 100 km/h lean must stay out of reach at 95 % for a prior-using
-// estimator too; at 50 km/h all three and at 100 km/h the forces stay reachable in principle.
-BOOST_AUTO_TEST_CASE(imu_set_bounds_with_the_time_varying_filters_prior) {
   const VehicleParams& p = test::gsxr1000();
   const SensorSet set = sensors("imu");
   const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
@@ -447,13 +428,19 @@ BOOST_AUTO_TEST_CASE(imu_set_bounds_with_the_time_varying_filters_prior) {
   for (const Expect e : {Expect{50.0, true, true}, Expect{80.0, false, false}, Expect{100.0, false, true}}) {
     const AugmentedDesign d = design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(e.kph), w), a);
     const Eigen::MatrixXd P0 = time_varying_prior(d);
+    // the suite's run, 15 s at the sensor rate: the unbiased bound and the Bayesian one
     const CramerRao unbiased = cramer_rao(d, set, 15.0), bayes = cramer_rao(d, set, 15.0, &P0);
-    BOOST_TEST_MESSAGE("Bayesian bound after 15 s at " << e.kph << " km/h: phi " << bayes.phi / units::kDeg << " deg (unbiased "
-                       << unbiased.phi / units::kDeg << "), F_fy " << bayes.F_fy << " N (" << unbiased.F_fy << "), F_ry "
-                       << bayes.F_ry << " N (" << unbiased.F_ry << ")");
-    BOOST_TEST(bayes.phi <= unbiased.phi * (1.0 + 1e-6));  // information only added (W's ~1e-7 relative error)
-    BOOST_TEST((z95 * bayes.phi <= 0.05 * units::kDeg) == e.lean);
-    BOOST_TEST((z95 * bayes.F_fy <= 2.0) == e.forces);
-    BOOST_TEST((z95 * bayes.F_ry <= 2.0) == e.forces);
+    BOOST_TEST_MESSAGE("after 15 s at " << e.kph << " km/h: phi " << unbiased.phi / units::kDeg << " deg (Bayesian "
+                       << bayes.phi / units::kDeg << "), F_fy " << unbiased.F_fy << " N (" << bayes.F_fy << "), F_ry "
+                       << unbiased.F_ry << " N (" << bayes.F_ry << "); reductions " << 1.0 - bayes.phi / unbiased.phi << ", "
+                       << 1.0 - bayes.F_fy / unbiased.F_fy << ", " << 1.0 - bayes.F_ry / unbiased.F_ry);
+    BOOST_TEST(bayes.phi < unbiased.phi * (1.0 - 1e-5));
+    BOOST_TEST(bayes.F_fy < unbiased.F_fy * (1.0 - 1e-5));
+    BOOST_TEST(bayes.F_ry < unbiased.F_ry * (1.0 - 1e-5));
+    for (const CramerRao& cr : {unbiased, bayes}) {
+      BOOST_TEST((z95 * cr.phi <= 0.05 * units::kDeg) == e.lean);
+      BOOST_TEST((z95 * cr.F_fy <= 2.0) == e.forces);
+      BOOST_TEST((z95 * cr.F_ry <= 2.0) == e.forces);
+    }
   }
 }
