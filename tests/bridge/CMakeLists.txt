@@ -468,7 +468,7 @@ foreach(case IN LISTS partial_cases)
             ${cli_timeout} -P ${cli_run})
 endforeach()
 if(MOTO_WITH_SIMBODY)
-  # The augmented settings' Musts on the realistic plant (one 15 s scenario).
+  # The augmented settings' Musts (about 14 runs of 15 s scenarios on the realistic and matched plants).
   moto_add_test(NAME aug_suite_test SOURCES aug_suite_test.cpp LIBS moto::suite nlohmann_json::nlohmann_json)
 endif()
 # The developer tool moto_adaptation_tuning (tools/adaptation_tuning, built with MOTO_BUILD_TOOLS):

@@ -1,6 +1,8 @@
-// The Musts of the augmented settings (docs/observer.md sec. 11, 12) measured by `moto paper` on the
-// realistic plant: straight running at 80 km/h (all settings of the must), and imu+aug at 50 and
-// 100 km/h (the full 15 s scenarios, final window 3 s).
+// The Musts of the augmented settings (docs/observer.md sec. 11, 12; docs/paper_suite.md, "Where each
+// mismatch must stands") measured by `moto paper` (the full 15 s scenarios, final window 3 s): on the
+// realistic plant the straights at 50 / 80 / 100 km/h, the off-design and rider-mass straights and the
+// overtaking; on the matched plant straight_80kph with and without rolling resistance; and, with no
+// suite run, the paper sensors' spread over the undetectable resistance (the bound behind "out of reach").
 #define BOOST_TEST_MODULE aug_suite_test
 #include <boost/test/unit_test.hpp>
 
@@ -30,6 +32,7 @@
 #include "moto/io/sensor_loader.hpp"
 #include "moto/suite/paper_suite.hpp"
 #include "test_paths.hpp"
+#include "text_edit.hpp"
 #include "vehicles.hpp"
 
 using namespace moto;
@@ -130,6 +133,16 @@ double paper_sensor_speed_ratio(const VehicleParams& v, double V, double fr_Fz, 
   return std::sqrt(1.0 + (fr_Fz - d_hat) / D);
 }
 
+/// Tolerance [-] on v_hat / v of paper_sensor_speed_ratio, derived per run: the balance neglects a
+/// force E [N] (the estimate's own F_fx, `F_fx_hat` [N], and the difference of the model's and the
+/// plant's drag at v_hat, measured 0.4 N at 80 km/h, 0.6 N taken for v_hat up to 115 km/h as it grows
+/// with v_hat^2), and an error E in D(v_hat) moves v_hat / v by ratio E / (2 D(v_hat)), at the truth
+/// speed `V` [m/s] and the formula's `ratio` [-]. Measured 0.018 / 0.0032 at 50 / 100 km/h (paper+aug).
+double paper_sensor_speed_tolerance(const VehicleParams& v, double V, double ratio, double F_fx_hat) {
+  const double V_hat = ratio * V, D_hat = 0.5 * v.rho_air * v.C_d * v.A_v * V_hat * V_hat;  // [m/s], [N]
+  return ratio * (std::abs(F_fx_hat) + 0.6) / (2.0 * D_hat);
+}
+
 /// The suite's options for `scenarios` on the realistic plant with the shipped inputs.
 suite::SuiteOptions realistic_options(const std::vector<std::string>& scenarios, const char* tag) {
   suite::SuiteOptions o;
@@ -201,11 +214,12 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
     if (s.setting == suite::Setting::corrected || s.setting == suite::Setting::paper_aug) {
       // Paper sensors (no speed, no wheel speeds; docs/observer.md sec. 12). The model (f_r = 0) closes its
       // balance tau_D / R_r = D(v_hat) + d_hat with the plant's tau_D = R_r (D(v) + f_r (F_fz + F_rz)):
-      // v_hat / v = sqrt(1 + (f_r (F_fz + F_rz) - d_hat) / D(v)), +21 % at 80 km/h. Bound 0.01 on v_hat / v:
-      // the balance neglects the estimate's F_fx (|F_fx_hat| < 1.4 N) and the difference of the model's and
-      // the plant's drag at v_hat (0.4 N), 2 N of D(v_hat) ~ 137 N: 1.5 % of D, 0.75 % of v. Measured
-      // within 0.002.
-      BOOST_TEST(std::abs(1.0 + m[ix::v_x].static_error_rel - paper_sensor_speed_ratio(v, s.static_truth[ix::v_x], fr_Fz, d_hat)) < 0.01);
+      // v_hat / v = sqrt(1 + (f_r (F_fz + F_rz) - d_hat) / D(v)), +21 % at 80 km/h. Bound on v_hat / v:
+      // paper_sensor_speed_tolerance, the neglected |F_fx_hat| + 0.6 N in D(v_hat) ~ 137 N (below 0.01).
+      // Measured within 0.002.
+      const double ratio = paper_sensor_speed_ratio(v, s.static_truth[ix::v_x], fr_Fz, d_hat);
+      BOOST_TEST(std::abs(1.0 + m[ix::v_x].static_error_rel - ratio) <
+                 paper_sensor_speed_tolerance(v, s.static_truth[ix::v_x], ratio, s.static_estimate[ix::F_fx]));
       BOOST_TEST(m[ix::v_x].static_error_rel > 0.1);  // far outside 0.2 %: not met
       // The model's free front wheel carries no force: F_fx_hat ~ 0, error +f_r F_fz (not met, > 5 N).
       BOOST_TEST(std::abs(s.static_estimate[ix::F_fx]) < 0.1 * fr_Fzf);
@@ -441,10 +455,7 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
   // metrics.json carries the record for the opt-in run only (run_outputs.cpp): the key and its alarm count.
   for (const suite::ScenarioOutcome& so : ad.scenarios) {
     const auto text = [&so](const suite::SuiteOptions& x) {
-      std::ifstream f(fs::path(x.out_dir) / so.scenario.name / "metrics.json");
-      std::stringstream ss;
-      ss << f.rdbuf();
-      return ss.str();
+      return test::read_text((fs::path(x.out_dir) / so.scenario.name / "metrics.json").string());
     };
     const std::string adaptive = text(oa), fixed = text(o);
     BOOST_TEST(adaptive.find("\"adaptation\": {") != std::string::npos, so.scenario.name);
@@ -483,10 +494,7 @@ BOOST_AUTO_TEST_CASE(input_trigger_resets_reach_the_suite_record) {
                      << a.adaptation.input_resets << " of them the input trigger's");
   BOOST_TEST(a.adaptation.input_resets >= 1);
   BOOST_TEST(a.adaptation.input_resets <= a.adaptation.resets);
-  std::ifstream f(fs::path(o.out_dir) / r.scenarios.front().scenario.name / "metrics.json");
-  std::stringstream ss;
-  ss << f.rdbuf();
-  const std::string text = ss.str();
+  const std::string text = test::read_text((fs::path(o.out_dir) / r.scenarios.front().scenario.name / "metrics.json").string());
   // The count followed by its JSON delimiter (',' or '}' after optional spaces), so that a recorded 12
   // cannot pass an expected 1.
   const auto has_count = [&text](const std::string& key, int n) {
@@ -499,24 +507,6 @@ BOOST_AUTO_TEST_CASE(input_trigger_resets_reach_the_suite_record) {
 }
 
 namespace {
-/// Reads a whole text file.
-std::string read_text(const fs::path& path) {
-  std::ifstream f(path);
-  BOOST_REQUIRE_MESSAGE(f, "cannot read " << path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
-
-/// `text` with every occurrence of `from` replaced by `to`; requires `count` occurrences.
-std::string replace_all(std::string text, const std::string& from, const std::string& to, int count) {
-  int n = 0;
-  for (auto pos = text.find(from); pos != std::string::npos; pos = text.find(from, pos + to.size()), ++n)
-    text.replace(pos, from.size(), to);
-  BOOST_REQUIRE_MESSAGE(n == count, "'" << from << "' found " << n << " times, expected " << count);
-  return text;
-}
-
 /// Max over the states but psi of |a - b| / scale [-], a and b static figures of two runs, the scale
 /// the reference run's (the rider-mass claim's measure, docs/paper_suite.md "Claims summary").
 double max_change_but_psi(const State& a, const State& b, const State& scale) {
@@ -528,8 +518,10 @@ double max_change_but_psi(const State& a, const State& b, const State& scale) {
 }  // namespace
 
 // Must (model mismatch, matched plant): with rolling resistance on, the augmented settings stay as
-// exact as the corrected setting. The matched plant is the observers' own model, so "on" is the
-// vehicle file's f_r = 0.015 per tyre (the realistic plant's) in both: the model's equilibrium then
+// exact as the corrected setting. Read here as "f_r in plant and model": the matched plant is the
+// observers' own model, so "on" is the vehicle file's f_r = 0.015 per tyre (the realistic plant's) in
+// both (required: the "on" run's true F_fx is -f_r F_fz within 1 %, the free front wheel's rolling
+// resistance, and the "off" run's is 0 within 1e-3 N, so a plant that ignored the file fails): the model's equilibrium then
 // carries the resistance (docs/model.md sec. 8.6) and the resistance states, whose column is the same
 // wheel moment (docs/observer.md sec. 11), have nothing left to take. straight_80kph with the shipped
 // vehicle (f_r = 0) and with that copy, same run label, so the same IMU noise and biases: the one
@@ -538,8 +530,11 @@ double max_change_but_psi(const State& a, const State& b, const State& scale) {
 // would miss, f_r F_fz = 21.4 N (the matched plant's truth is exact to ~1e-8 of the 1.5 kN force scale,
 // 1.5e-5 N, so what the bound admits is the change of the linearization by f_r, O(f_r) of the
 // transient's own ~1e-3 N in the noise-free settings, not a missed resistance); and corrected's and
-// paper+aug's F_x errors within today's corrected figure plus that bound (the noise-free settings;
-// imu+aug carries its noise and biases, today ~1.2 N, the same with f_r on by the first check). The
+// paper+aug's F_x errors within today's corrected figure plus that bound (the noise-free settings).
+// imu+aug carries its sensors' noise and biases (F_x errors -1.22 / +0.89 N against corrected's 5e-5 N),
+// so "as exact as corrected" is read for it as "f_r changes nothing" (the first check) and "as exact as
+// the imu setting on the same IMU stream": |F_x error| <= imu's + the bound, f_r on. v_x's bound is a
+// speed: 1 % of the v_x must, 0.01 x 2e-3 x v (4.4e-4 m/s). The
 // other reading, an observer without f_r on a plant with it, is the realistic plant's straights above
 // and augmentation_test/resistance_step_from_rolling_resistance_is_estimated (the Jourdain plant: d
 // reaches f_r F_z), out of reach with the paper sensors (augmentation_test/paper_sensors_cannot_see_the_resistance).
@@ -550,19 +545,19 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
   const fs::path rolling = dir / "gsxr1000_rolling.toml";
   fs::create_directories(dir);
   {
-    std::ofstream(rolling) << replace_all(read_text(shipped), "rolling_resistance = 0.0 ", "rolling_resistance = 0.015 ", 2);
+    std::ofstream(rolling) << test::replace_n(test::read_text(shipped), "rolling_resistance = 0.0 ", "rolling_resistance = 0.015 ", 2);
   }
-  const std::string scenario = read_text(test::source_path("scenarios/paper/straight_80kph.toml"));
+  const std::string scenario = test::read_text(test::source_path("scenarios/paper/straight_80kph.toml"));
   std::vector<suite::SuiteResult> r;
   std::vector<std::string> out;
   for (const std::string tag : {"off", "on"}) {
     fs::create_directories(dir / tag);
     std::ofstream(dir / tag / "straight_80kph.toml")
-        << replace_all(scenario, "\"data/vehicles/gsxr1000.toml\"", "\"" + (tag == "on" ? rolling.string() : shipped) + "\"", 1);
+        << test::replace_once(scenario, "\"data/vehicles/gsxr1000.toml\"", "\"" + (tag == "on" ? rolling.string() : shipped) + "\"");
     suite::SuiteOptions o = realistic_options({"straight_80kph"}, ("rolling_" + tag + "_").c_str());
     o.scenario_dir = (dir / tag).string();
     o.plants = {"matched"};
-    o.settings = {suite::Setting::corrected, suite::Setting::paper_aug, suite::Setting::imu_aug};
+    o.settings = {suite::Setting::corrected, suite::Setting::imu, suite::Setting::paper_aug, suite::Setting::imu_aug};
     r.push_back(suite::run_paper_suite(o, nullptr));
     out.push_back(o.out_dir);
   }
@@ -570,16 +565,30 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
   BOOST_REQUIRE(p.front_wheel.rolling_resistance == 0.015 && p.rear_wheel.rolling_resistance == 0.015);
   const double bound = 0.01 * p.front_wheel.rolling_resistance * static_loads(p).F_fz;  // [N]
   const nlohmann::json corrected_off = metrics_entry(out[0], "straight_80kph", "matched", suite::Setting::corrected);
+  const nlohmann::json imu_on = metrics_entry(out[1], "straight_80kph", "matched", suite::Setting::imu);
+  const auto error = [](const nlohmann::json& j, const char* key) { return j.at("states").at(key).at("static_error").get<double>(); };
+  {  // the plant carried f_r when, and only when, the file said so
+    const nlohmann::json on = imu_on, off = metrics_entry(out[0], "straight_80kph", "matched", suite::Setting::imu);
+    const double F_fx_on = on.at("states").at("F_fx").at("static_truth").get<double>();
+    const double fr_Fzf = p.front_wheel.rolling_resistance * on.at("normal_loads").at("F_fz").at("static_truth").get<double>();
+    BOOST_TEST_MESSAGE("matched plant's F_fx: f_r on " << F_fx_on << " N (-f_r F_fz " << -fr_Fzf << " N), off "
+                       << off.at("states").at("F_fx").at("static_truth").get<double>() << " N");
+    BOOST_TEST(std::abs(F_fx_on + fr_Fzf) < 0.01 * fr_Fzf);
+    BOOST_TEST(std::abs(off.at("states").at("F_fx").at("static_truth").get<double>()) < 1e-3);
+  }
+  const double v_bound = 0.01 * 2e-3 * imu_on.at("states").at("v_x").at("static_truth").get<double>();  // [m/s]
   for (const suite::Setting s : {suite::Setting::corrected, suite::Setting::paper_aug, suite::Setting::imu_aug}) {
     const nlohmann::json off = metrics_entry(out[0], "straight_80kph", "matched", s);
     const nlohmann::json on = metrics_entry(out[1], "straight_80kph", "matched", s);
     for (const char* key : {"F_fx", "F_rx", "v_x"}) {
-      const double a = on.at("states").at(key).at("static_error").get<double>(), b = off.at("states").at(key).at("static_error").get<double>();
-      BOOST_TEST_MESSAGE(suite::to_string(s) << " " << key << " static error: f_r on " << a << ", off " << b);
-      BOOST_TEST(std::abs(a - b) <= (key == std::string("v_x") ? bound / 100.0 : bound), suite::to_string(s) << " " << key);
-      if (s != suite::Setting::imu_aug && key != std::string("v_x"))
-        BOOST_TEST(std::abs(a) <= std::abs(corrected_off.at("states").at(key).at("static_error").get<double>()) + bound,
-                   suite::to_string(s) << " " << key);
+      const double a = error(on, key), b = error(off, key);
+      const bool speed = key == std::string("v_x");
+      BOOST_TEST_MESSAGE(suite::to_string(s) << " " << key << " static error: f_r on " << a << ", off " << b
+                         << (s == suite::Setting::imu_aug ? ", imu on " + std::to_string(error(imu_on, key)) : std::string()));
+      BOOST_TEST(std::abs(a - b) <= (speed ? v_bound : bound), suite::to_string(s) << " " << key);
+      if (speed) continue;
+      const double ref = s == suite::Setting::imu_aug ? error(imu_on, key) : error(corrected_off, key);
+      BOOST_TEST(std::abs(a) <= std::abs(ref) + bound, suite::to_string(s) << " " << key);
     }
     if (s == suite::Setting::corrected) continue;
     const int n_res = s == suite::Setting::imu_aug ? 2 : 1;  // imu_aug.toml: front, rear first; paper_aug.toml: total
@@ -600,19 +609,23 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
 // - imu+aug v_x: met (the wheel speeds fix the speed; measured -0.000 / -0.016 %).
 // - paper+aug v_x: not met, by the undetectable resistance read as drag (augmentation_test/
 //   paper_sensors_cannot_see_the_resistance): v_hat / v = sqrt(1 + (f_r (F_fz + F_rz) - d_hat) / D(v)),
-//   bound 0.01 as at 80 km/h (measured +46.4 / +13.8 %); on straight_50kph and straight_100kph (80 km/h:
+//   bound paper_sensor_speed_tolerance of each run (0.018 at 50 km/h, 0.0032 at 100; measured residuals
+//   -0.0053 / -0.0012), also on the rider-mass straights, where the undetectable resistance grows with the
+//   load (measured +46.4 / +13.8 %; the aug settings carry no fixed gain, so gain80_at_* are the straights
+//   again for paper+aug and imu+aug's on another noise draw); on straight_50kph and straight_100kph (80 km/h:
 //   the first case) also F_fx > 5 N and the front load below -1 % (measured +20.6 / +20.4 N, -1.16 /
 //   -1.03 %): the undetected resistance read as drag at the drag's height (docs/observer.md sec. 12).
 // - rider mass, the truth itself: the plant's rolling resistance is proportional to the load, so its
 //   F_fx = -f_r F_fz moves by -f_r dF_fz (bound 2 % of f_r F_fz: the 1 % of the 80 km/h case, twice);
 //   an exact estimator's estimates change as the truth does, and that change exceeds 0.1 % of the
-//   scale at +-30 % (measured 0.103 / 0.105 %): the literal must is out of an exact estimator's reach.
+//   scale at +-30 % (measured 0.1048 / 0.1048 %): the literal must is out of an exact estimator's reach.
 //   Asserted: the truth's change > 0.1 %. The change an engineer would hold the observer to, the change
 //   of the error, is printed and asserted as it stands (imu+aug 0.21 / 0.24 %: not met; no proof
 //   that it is out of reach exists).
 // - rider mass, the loads: the model's mass is fixed and f_z = g for any mass, so the load estimates
-//   barely move (|dF_z_hat| < 10 % of the truth's ~100 N change: the estimated forces move by ~3 N,
-//   their transfer h_m dF / w ~ 1 N) and their error is the truth's change, ~7 % of the load: not met.
+//   barely move (|dF_z_hat| < 10 % of the truth's ~100 N change, measured 0.7 N: the estimated forces
+//   move by ~3 N, their transfer h_m dF / w ~ 1 N) and their error is the truth's change, ~7 % of the
+//   load: not met.
 BOOST_AUTO_TEST_CASE(off_design_and_rider_mass_straights_on_the_realistic_plant) {
   const std::vector<std::string> sc{"gain80_at_50kph", "gain80_at_100kph", "rider_mass_minus30_50kph", "rider_mass_plus30_50kph",
                                     "straight_100kph", "straight_50kph"};
@@ -648,17 +661,22 @@ BOOST_AUTO_TEST_CASE(off_design_and_rider_mass_straights_on_the_realistic_plant)
         dload_hat[k] = dload_truth[k] + a.at("static_error").get<double>() - b.at("static_error").get<double>();
       }
       BOOST_TEST_MESSAGE(s << " " << name << ": v_x " << 100 * vx << " %, F_fz " << 100 * load[0] << " %, F_rz " << 100 * load[1] << " %");
+      if (setting == suite::Setting::paper_aug) {  // the speed-ratio formula, on every straight
+        const double fr_Fz = f_r * (m.at("normal_loads").at("F_fz").at("static_truth").get<double>() +
+                                    m.at("normal_loads").at("F_rz").at("static_truth").get<double>());
+        const double V = m.at("states").at("v_x").at("static_truth").get<double>();
+        const double F_fx_hat = m.at("states").at("F_fx").at("static_truth").get<double>() + m.at("states").at("F_fx").at("static_error").get<double>();
+        const double ratio = paper_sensor_speed_ratio(v, V, fr_Fz, m.at("static_disturbances").at(0).get<double>());
+        const double tol = paper_sensor_speed_tolerance(v, V, ratio, F_fx_hat);
+        BOOST_TEST_MESSAGE("  speed ratio " << 1.0 + vx << ", formula " << ratio << " (tolerance " << tol << ")");
+        BOOST_TEST(std::abs(1.0 + vx - ratio) < tol, s);
+        BOOST_TEST(vx > 0.1, s);
+      }
       if (s.rfind("rider_mass", 0) != 0) {
         if (setting == suite::Setting::imu_aug) {
           BOOST_TEST(std::abs(vx) < 2e-3, s);
           for (int k = 0; k < 2; ++k) BOOST_TEST(std::abs(load[k]) < 0.01, s << " load " << k);
         } else {
-          const double fr_Fz = f_r * (m.at("normal_loads").at("F_fz").at("static_truth").get<double>() +
-                                      m.at("normal_loads").at("F_rz").at("static_truth").get<double>());
-          const double ratio = paper_sensor_speed_ratio(v, m.at("states").at("v_x").at("static_truth").get<double>(), fr_Fz,
-                                                        m.at("static_disturbances").at(0).get<double>());
-          BOOST_TEST(std::abs(1.0 + vx - ratio) < 0.01, s);
-          BOOST_TEST(vx > 0.1, s);
           if (s.rfind("straight", 0) == 0) {  // the design-speed must and the front load, not met (sec. 12, item 2)
             BOOST_TEST(m.at("states").at("F_fx").at("static_error").get<double>() > 5.0, s);
             BOOST_TEST(load[0] < -0.01, s);
@@ -702,8 +720,15 @@ BOOST_AUTO_TEST_CASE(off_design_and_rider_mass_straights_on_the_realistic_plant)
 // 1 % of F_fz (the must is within reach of an estimator that assumes half the realistic resistance,
 // f_r = 0.0075, for every truth between none and f_r = 0.015: the undetectability does not put it out
 // of reach), and the whole spread is above 1 % (the end paper+aug sits at, d_hat ~ 0, misses it: measured
-// -1.16 / -1.11 / -1.03 %). The speed is the opposite case: sqrt(1 + d / D(V)) - 1 >> 0.2 % for any d of
-// more than 0.4 % of the drag (asserted: the halfway state's speed error above 0.2 % too).
+// -1.16 / -1.11 / -1.03 %). The spread itself is asserted against its closed form, A - B =
+// [(L(V_B) - L(V)) (l_r + x_cp) + (d_f + d_r) h_cp - (d_f R_f + d_r R_r)] / w (load_transfer.hpp; lift
+// L, the resistances' couple last), to 1e-9 relative, so a formula that dropped the lift, the drag or
+// the couple fails. The speed is the opposite case, a bound: any estimator returns one v_hat for A and
+// B, so its worse relative error over the two is at least (V_B - V) / (V_B + V) (v_hat = 2 V V_B /
+// (V + V_B) equalises them), measured 19.8 / 9.8 / 6.7 %, asserted > 0.2 %: no estimator meets v_x at
+// both ends while f_r is unknown within 0..0.015 (the halfway state's 27 / 11 / 7.4 % is one estimator,
+// an illustration). Likewise the truth's F_fx is -d_f or 0: the worst case of any estimator is at
+// least d_f / 2 = 10.7 N, above the 5 N must (asserted).
 BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resistance) {
   const VehicleParams& v = test::gsxr1000();
   const sim::RealisticParams rp = sim::load_realistic_params(test::source_path("data/vehicles/gsxr1000_realistic.toml"), v);
@@ -720,17 +745,25 @@ BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resist
     X(ix::F_fx) = F_fx, X(ix::F_rx) = F_rx;
     return X;
   };
+  BOOST_TEST(0.5 * d_f > 5.0);  // F_fx: no estimator meets the 5 N must at both ends (10.7 N)
   for (const double kph : {50.0, 80.0, 100.0}) {
     const double V = units::kph_to_mps(kph), V_B = V * std::sqrt(1.0 + (d_f + d_r) / drag(V));
     const obs::NormalLoads A = obs::estimate_normal_loads(v, steady(V, -d_f, drag(V) + d_f), d_f * v.front_wheel.radius + d_r * v.rear_wheel.radius, aero);
     const obs::NormalLoads B = obs::estimate_normal_loads(v, steady(V_B, 0.0, drag(V_B)), 0.0, aero);
     BOOST_REQUIRE(std::abs(A.a_x) < 1e-9 && std::abs(B.a_x) < 1e-9);  // both steady
     const double spread = std::abs(A.F_fz - B.F_fz) / A.F_fz;  // [-]
+    const double w = v.l_f + v.l_r, dL = 0.5 * v.rho_air * aero.lift_area * (V_B * V_B - V * V);  // [m], [N]
+    const double closed = (dL * (v.l_r + aero.x_cp) + (d_f + d_r) * aero.h_cp -
+                           (d_f * v.front_wheel.radius + d_r * v.rear_wheel.radius)) / w;  // [N] A - B
     const double halfway_speed = std::sqrt(1.0 + 0.5 * (d_f + d_r) / drag(V)) - 1.0;  // [-] the halfway state's v_x error
+    const double minimax_speed = (V_B - V) / (V_B + V);  // [-] least worst-case v_x error of any estimator
     BOOST_TEST_MESSAGE(kph << " km/h: front load " << A.F_fz << " N with the resistance, " << B.F_fz << " N without: spread "
-                       << 100 * spread << " %; halfway speed error " << 100 * halfway_speed << " %");
+                       << 100 * spread << " % (" << A.F_fz - B.F_fz << " N, closed form " << closed << " N); least worst-case speed error "
+                       << 100 * minimax_speed << " % (halfway state " << 100 * halfway_speed << " %)");
+    BOOST_TEST(std::abs(A.F_fz - B.F_fz - closed) < 1e-9 * A.F_fz);
     BOOST_TEST(0.5 * spread < 0.01);
     BOOST_TEST(spread > 0.01);
+    BOOST_TEST(minimax_speed > 2e-3);  // no estimator meets v_x at both ends
     BOOST_TEST(halfway_speed > 2e-3);
   }
 }

@@ -29,4 +29,14 @@ inline std::string replace_once(const std::string& text, const std::string& from
   return out;
 }
 
+/// `text` with every occurrence of `from` replaced by `to`; `from` must occur exactly `count` times,
+/// for the same reason as replace_once.
+inline std::string replace_n(std::string text, const std::string& from, const std::string& to, int count) {
+  int n = 0;
+  for (auto pos = text.find(from); pos != std::string::npos; pos = text.find(from, pos + to.size()), ++n)
+    text.replace(pos, from.size(), to);
+  BOOST_REQUIRE_MESSAGE(n == count, "edit target '" << from << "' found " << n << " times, expected " << count);
+  return text;
+}
+
 }  // namespace moto::test
