@@ -289,3 +289,33 @@ BOOST_AUTO_TEST_CASE(summary_json_carries_the_truths_saturation) {
   }
   fs::remove(path);
 }
+
+// summary.json's health record (docs/danger.md "Filter health and the roll-reversal divergence"): a
+// Kalman column carries its flagged-sample count and first flagged time; a column without a health
+// record (has_health false, or a constructed run without one) carries neither key.
+BOOST_AUTO_TEST_CASE(summary_json_carries_the_filters_health) {
+  namespace fs = std::filesystem;
+  const fs::path path = fs::temp_directory_path() / ("moto_danger_health_" + std::to_string(::getpid()) + ".json");
+  moto::danger::DangerResult r;
+  r.observer_names = {"ekf", "imu"};
+  r.observers = {"ekf: constructed", "imu: constructed"};
+  moto::danger::DangerRun x;
+  x.scenario.name = "safe_constructed";
+  x.scenario.danger.expect = "safe";
+  x.truth.label = moto::danger::EventClass::safe;
+  x.estimated = {moto::danger::Detection{}, moto::danger::Detection{}};
+  x.t_failure = {-1.0, -1.0};
+  x.lean_error_max = {0.0, 0.0};
+  x.unhealthy_samples = {7, 0};
+  x.t_unhealthy = {2.5, -1.0};
+  x.has_health = {true, false};
+  r.runs.push_back(x);
+  moto::danger::write_summary_json(path.string(), r);
+  std::ifstream in(path);
+  const nlohmann::json j = nlohmann::json::parse(in);
+  const auto& est = j.at("runs").at(0).at("estimates");
+  BOOST_TEST(est.at("ekf").at("unhealthy_samples").get<int>() == 7);
+  BOOST_TEST(est.at("ekf").at("t_unhealthy_s").get<double>() == 2.5);
+  BOOST_TEST(!est.at("imu").contains("unhealthy_samples"));
+  fs::remove(path);
+}

@@ -21,6 +21,7 @@ moto_add_test(NAME observability_test SOURCES linear/observability_test.cpp LIBS
 moto_add_test(NAME state_scales_test SOURCES state_scales_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME ekf_test SOURCES observer/ekf_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME ukf_test SOURCES observer/ukf_test.cpp LIBS moto::estimator_io)
+moto_add_test(NAME nis_health_test SOURCES observer/nis_health_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME kalman_model_test SOURCES observer/kalman_model_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME kalman_augmented_test SOURCES observer/kalman_augmented_test.cpp LIBS moto::estimator_io)
 

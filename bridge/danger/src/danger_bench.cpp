@@ -85,6 +85,19 @@ double lean_error_max(const std::vector<State>& X_hat, const std::vector<State>&
   return e;
 }
 
+/// The health flag's count over the samples in [arm_time, t_stop) and its first time [s] (< 0: none).
+void count_unhealthy(const EstimatePass& e, const std::vector<double>& t, double arm_time, double t_stop, DangerRun& r) {
+  int n = 0;
+  double first = -1.0;
+  for (std::size_t k = 0; k < e.unhealthy.size() && t[k] < t_stop; ++k)
+    if (t[k] >= arm_time && e.unhealthy[k]) {
+      if (n++ == 0) first = t[k];
+    }
+  r.unhealthy_samples.push_back(n);
+  r.t_unhealthy.push_back(first);
+  r.has_health.push_back(!e.unhealthy.empty());
+}
+
 /// Whether the setting is one of the Kalman filters, whose model is kalman_vehicle's (weights.hpp).
 bool is_kalman(suite::Setting st) {
   return st == suite::Setting::ekf || st == suite::Setting::ukf || st == suite::Setting::ekf_aug ||
@@ -170,6 +183,7 @@ DangerRun run_one(const Shared& sh, std::size_t i) {
     r.failure.push_back(est[i].failure);
     r.cpu_seconds.push_back(est[i].cpu_seconds);
     r.lean_error_max.push_back(lean_error_max(est[i].X_hat, X_true, t, sh.opt->arm_time, t_stop));
+    count_unhealthy(est[i], t, sh.opt->arm_time, t_stop, r);
   }
   // The truth-state column: the plant's states, clean IMU and the plant's own tyre loads, slips
   // and camber (a perfect estimator's), not the thin-disc model's reading of the truth states; its
@@ -185,6 +199,11 @@ DangerRun run_one(const Shared& sh, std::size_t i) {
   fs::create_directories(dir);
   runs::write_truth_log((dir / "truth.csv").string(), rec);
   write_monitor_csv((dir / "monitor.csv").string(), t, passes);
+  std::vector<std::string> health_names;
+  std::vector<const EstimatePass*> health_est;
+  for (std::size_t i = 0; i < n_obs; ++i)
+    if (!est[i].unhealthy.empty()) health_names.push_back(passes[i].name), health_est.push_back(&est[i]);
+  if (!health_est.empty()) write_health_csv((dir / "health.csv").string(), t, health_names, health_est);
   if (sh.opt->figures && needs_figure(r)) {
     plot_run((dir / "danger.png").string(), r, t, passes, sh.opt->arm_time);
     r.figure = (fs::path(s.name) / "danger.png").string();

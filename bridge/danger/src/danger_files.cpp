@@ -38,4 +38,20 @@ void write_monitor_csv(const std::string& path, const std::vector<double>& t, co
   });
 }
 
+void write_health_csv(const std::string& path, const std::vector<double>& t, const std::vector<std::string>& names,
+                      const std::vector<const EstimatePass*>& est) {
+  io::write_file_atomic(path, [&](std::ostream& os) {
+    os << "time [s]";
+    for (const std::string& p : names) os << "," << p << "_nis [-]," << p << "_nis_window [-]," << p << "_nis_bound [-]," << p << "_unhealthy [-]";
+    os << "\n";
+    for (std::size_t k = 0; k < t.size(); ++k) {
+      os << io::format_number(t[k]);
+      for (const EstimatePass* e : est)
+        os << ',' << io::format_number(e->nis[k]) << ',' << io::format_number(e->nis_window[k]) << ','
+           << io::format_number(e->nis_bound[k]) << ',' << (e->unhealthy[k] ? 1 : 0);
+      os << "\n";
+    }
+  });
+}
+
 }  // namespace moto::danger

@@ -17,6 +17,10 @@ struct EstimatePass {
   double t_failure = -1.0;          ///< [s] sample at which the observer threw or went non-finite (< 0: never)
   std::string failure;              ///< what failed
   double cpu_seconds = 0.0;         ///< [s] thread CPU time of the update loop
+  /// A Kalman observer's health (nis_health.hpp) at each t_k: e_k, the window sum E_k, its bound and
+  /// the flag (all empty for another observer; 0 / not flagged at a held sample after a failure).
+  std::vector<double> nis, nis_window, nis_bound;
+  std::vector<char> unhealthy;
 };
 /// Feeds rec's samples (y_clean through `noise`) to `ob` from the prior X_hat_0.
 EstimatePass estimate_pass(const runs::RunRecord& rec, const std::vector<Eigen::VectorXd>& y_clean, obs::Observer& ob,
@@ -33,6 +37,12 @@ struct NamedPass {
 /// phi_ss, roll imbalance, time to impact, force imbalance, the rear's kappa, the saturations, the
 /// lean source and the three warnings (0/1). Atomic.
 void write_monitor_csv(const std::string& path, const std::vector<double>& t, const std::vector<NamedPass>& passes);
+
+/// health.csv: time, per Kalman pass (prefix "<name>_") e_k, the window sum E_k, its chi-square
+/// bound and the unhealthy flag (0/1) of nis_health.hpp. names/est: the passes with a health record
+/// (EstimatePass::unhealthy not empty), in column order. Atomic.
+void write_health_csv(const std::string& path, const std::vector<double>& t, const std::vector<std::string>& names,
+                      const std::vector<const EstimatePass*>& est);
 
 /// Whether run r gets a figure: every dangerous run, and a safe run on which any pass warned (a
 /// false warning, what an engineer must look at).

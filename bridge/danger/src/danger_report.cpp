@@ -119,7 +119,9 @@ std::string detection_cell(const Detection& d) {
 void runs_table(std::ostream& os, const DangerResult& r) {
   os << "\n## Runs\n\nPer pass: first warning [s] / class / lead [ms]; per observer also the largest lean error "
         "|phi_hat - phi| from the arm time to the impact (or the end); an observer that failed (a filter's "
-        "factorization, a non-finite estimate) holds its last estimate from the stated time.\n\n"
+        "factorization, a non-finite estimate) holds its last estimate from the stated time; a Kalman filter whose "
+        "health flag was up (its windowed normalised innovation squared above the chi-square bound, health.csv) "
+        "is marked unhealthy with the flagged samples and the first one.\n\n"
      << "| scenario | split | expected | truth label | impact [s] | saturation | cause [s] / bound [ms] |";
   for (const auto& pn : passes(r)) os << " " << pn.second << " |";
   os << "\n|---|---|---|---|---|---|---|";
@@ -139,6 +141,8 @@ void runs_table(std::ostream& os, const DangerResult& r) {
       f.precision(4);
       f << "; lean error " << static_cast<long>(std::lround(x.lean_error_max[i] / units::kDeg)) << " deg";
       if (x.t_failure[i] >= 0.0) f << " (failed at " << x.t_failure[i] << " s)";
+      if (i < x.unhealthy_samples.size() && x.unhealthy_samples[i] > 0)
+        f << "; **unhealthy** " << x.unhealthy_samples[i] << " samples from " << x.t_unhealthy[i] << " s";
       os << " " << detection_cell(x.estimated[i]) << f.str() << " |";
     }
     os << " " << detection_cell(x.ideal) << " |\n";
@@ -161,7 +165,19 @@ std::string danger_report(const DangerResult& r, const DangerOptions& opt) {
     }
     os.precision(4);
     os << "- " << r.observer_names[i] << ": " << r.observers[i] << "; update loop " << cpu << " s CPU over all runs ("
-       << (samples > 0.0 ? 1e6 * cpu / samples : 0.0) << " us per sample)\n";
+       << (samples > 0.0 ? 1e6 * cpu / samples : 0.0) << " us per sample)";
+    if (!r.runs.empty() && i < r.runs.front().has_health.size() && r.runs.front().has_health[i]) {
+      int flagged = 0, flagged_safe = 0, safe = 0;
+      for (const DangerRun& x : r.runs) {
+        const bool is_safe = x.truth.label == EventClass::safe;
+        safe += is_safe ? 1 : 0;
+        if (i < x.unhealthy_samples.size() && x.unhealthy_samples[i] > 0) ++flagged, flagged_safe += is_safe ? 1 : 0;
+      }
+      os << "; health flag (windowed NIS, docs/danger.md \"Filter health and the roll-reversal divergence\") up "
+            "after the arm time in "
+         << flagged << " of " << r.runs.size() << " runs (" << flagged_safe << " of " << safe << " safe runs)";
+    }
+    os << "\n";
   }
   os << "\nWeights: Luenberger designs " << opt.weights << ", Kalman filters' Q and R " << opt.kalman_weights
      << " (docs/danger.md, \"Kalman filters beyond the linear tyre range\"). Warnings before " << opt.arm_time

@@ -72,6 +72,10 @@ void write_summary_json(const std::string& path, const DangerResult& r) {
       nlohmann::json d = detection_json(x.estimated[i]);
       d["t_failure_s"] = x.t_failure[i];  // when the observer threw or went non-finite (< 0: never)
       d["lean_error_max_deg"] = x.lean_error_max[i] / units::kDeg;
+      if (i < x.has_health.size() && x.has_health[i]) {  // Kalman filters: the health flag after the arm time (nis_health.hpp)
+        d["unhealthy_samples"] = x.unhealthy_samples[i];
+        d["t_unhealthy_s"] = x.t_unhealthy[i];
+      }
       est[r.observer_names[i]] = d;
     }
     nlohmann::json inputs = nlohmann::json::object();  // which file the scenario and vehicle were (suite::InputFile)

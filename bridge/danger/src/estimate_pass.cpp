@@ -7,6 +7,7 @@
 #include <time.h>
 
 #include "danger_internal.hpp"
+#include "moto/estimator/observer/kalman_observer.hpp"
 
 namespace moto::danger {
 
@@ -25,6 +26,13 @@ EstimatePass estimate_pass(const runs::RunRecord& rec, const std::vector<Eigen::
   EstimatePass r;
   r.X_hat.resize(n);
   r.y.resize(n);
+  const obs::NisHealth* health = obs::kalman_health(ob);  // Kalman observers only (nullptr otherwise)
+  if (health) {
+    r.nis.assign(n, 0.0);
+    r.nis_window.assign(n, 0.0);
+    r.nis_bound.assign(n, 0.0);
+    r.unhealthy.assign(n, 0);
+  }
   ob.reset(X_hat_0);
   State held = X_hat_0;
   const double cpu0 = thread_cpu();
@@ -45,6 +53,12 @@ EstimatePass estimate_pass(const runs::RunRecord& rec, const std::vector<Eigen::
         r.failure = e.what();
       }
       if (r.t_failure >= 0.0 && r.failure.empty()) r.failure = "non-finite estimate";
+      if (health && r.t_failure < 0.0) {
+        r.nis[k] = health->nis();
+        r.nis_window[k] = health->window_sum();
+        r.nis_bound[k] = health->bound();
+        r.unhealthy[k] = health->unhealthy() ? 1 : 0;
+      }
     }
     r.X_hat[k] = held;
   }

@@ -74,6 +74,9 @@ void ExtendedKalmanFilter::update(const Eigen::VectorXd& u, const Eigen::VectorX
   Kt_ = PCt_.transpose();
   llt_S_.solveInPlace(Kt_);  // S^-1 C P (m x n)
   K_ = Kt_.transpose();      // P C^T S^-1
+  w_ = nu_;
+  llt_S_.matrixL().solveInPlace(w_);
+  nis_ = w_.squaredNorm();  // e_k = nu^T S^-1 nu (ekf.hpp)
   x_.noalias() += K_ * nu_;
   detail::multiply(K_, C, IKC_);
   IKC_ = -IKC_;

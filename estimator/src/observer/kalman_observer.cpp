@@ -11,7 +11,7 @@ namespace moto::obs {
 template <class Filter>
 KalmanObserver<Filter>::KalmanObserver(Filter filter)
     : filter_(std::move(filter)), P0_(filter_.covariance()), dt_(filter_.model().dt()),
-      outputs_(filter_.model().outputs()) {
+      outputs_(filter_.model().outputs()), health_(filter_.model().outputs(), filter_.model().dt()) {
   if (filter_.model().states() < ix::n || filter_.model().inputs() != iu::n)
     throw std::invalid_argument("Kalman observer: the model has " + std::to_string(filter_.model().states()) +
                                 " states and " + std::to_string(filter_.model().inputs()) +
@@ -27,6 +27,7 @@ void KalmanObserver<Filter>::step(const SensorSample& s) {
   const Eigen::VectorXd& x = filter_.step(u, s.y);  // prediction with the u_{k-1} the filter holds (k >= 1), update with y_k, u_k
   X_hat_ = x.head(ix::n);
   P_ = filter_.covariance().topLeftCorner(ix::n, ix::n);
+  health_.push(filter_.nis());  // reads the innovation only (header)
 }
 
 template <class Filter>
@@ -42,12 +43,19 @@ void KalmanObserver<Filter>::restart(const State& X_hat_0) {
   Eigen::VectorXd x0(P0_.rows());
   x0 << X_hat_0, d0_;
   filter_.reset(x0, P0_);  // no prediction before the next update
+  health_.reset();
   X_hat_ = X_hat_0;
   P_ = P0_.topLeftCorner(ix::n, ix::n);
 }
 
 template class KalmanObserver<ExtendedKalmanFilter>;
 template class KalmanObserver<UnscentedKalmanFilter>;
+
+const NisHealth* kalman_health(const Observer& ob) {
+  if (const auto* e = dynamic_cast<const EkfObserver*>(&ob)) return &e->health();
+  if (const auto* u = dynamic_cast<const UkfObserver*>(&ob)) return &u->health();
+  return nullptr;
+}
 
 ChiSquareBand chi_square_band_95(int k) {
   if (k < 1) throw std::invalid_argument("chi_square_band_95: degrees of freedom must be >= 1");

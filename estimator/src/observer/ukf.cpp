@@ -144,6 +144,7 @@ void UnscentedKalmanFilter::update(const Eigen::VectorXd& u, const Eigen::Vector
   const Eigen::MatrixXd Kt = Sy.transpose().triangularView<Eigen::Upper>().solve(
       Sy.triangularView<Eigen::Lower>().solve(Pxz.transpose()));
   K_ = Kt.transpose();
+  nis_ = Sy.triangularView<Eigen::Lower>().solve(y - z).squaredNorm();  // e_k = |S_y^-1 nu|^2 (ukf.hpp)
   x_ += K_ * (y - z);
   S_ = S_prior_;
   const Eigen::MatrixXd U = K_ * Sy;  // P_{k|k} = P_{k|k-1} - U U^T

@@ -65,6 +65,12 @@ struct DangerRun {
   /// [rad] per observer: max |phi_hat - phi| from the arm time to the impact (or the end): how far
   /// the estimated lean, which every roll indicator and the lean gate read, strays from the truth
   std::vector<double> lean_error_max;
+  /// per observer: samples from the arm time to the impact (or the end) at which a Kalman filter's
+  /// health flag is up (nis_health.hpp; 0 for another observer or a filter that is never flagged),
+  /// and the first such sample's time [s] (< 0: none)
+  std::vector<int> unhealthy_samples;
+  std::vector<double> t_unhealthy;
+  std::vector<bool> has_health;  ///< per observer: a Kalman filter with a health flag (shorter or empty: none)
   Detection ideal;            ///< monitor on the plant's truth states and the clean IMU
   std::string figure;         ///< PNG relative to out_dir, the SVG beside it (runs with a figure; empty: none)
   std::vector<suite::InputFile> inputs;  ///< the run's scenario and vehicle files (suite::scenario_inputs, realistic plant)

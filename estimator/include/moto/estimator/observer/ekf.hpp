@@ -58,6 +58,8 @@ class ExtendedKalmanFilter {
   const Eigen::MatrixXd& prior_covariance() const { return P_prior_; }  ///< P_{k|k-1}
   const Eigen::MatrixXd& gain() const { return K_; }                 ///< K_k, n x m
   const Eigen::VectorXd& innovation() const { return nu_; }          ///< nu_k, m
+  /// e_k = nu_k^T S_k^-1 nu_k [-] of the last update (nis_health.hpp; 0 before the first)
+  double nis() const { return nis_; }
   long samples() const { return clock_.k; }                                ///< updates done
   const KalmanModel& model() const { return *model_; }
 
@@ -83,6 +85,8 @@ class ExtendedKalmanFilter {
   Eigen::MatrixXd workT_;      ///< n x n, (Phi P)^T or (I - K C)^T
   Eigen::LLT<Eigen::MatrixXd> llt_S_, llt_P_;  ///< factors of S (gain) and of P_{k|k} (PD check)
   bool have_lin_ = false;      ///< lin_ is from a prediction of this estimate (not before the first)
+  Eigen::VectorXd w_;          ///< m, L^-1 nu with S = L L^T
+  double nis_ = 0.0;           ///< e_k
 };
 
 /// Normalised estimation error squared e^T P^-1 e, e = x_hat - x_true (n), P n x n PD.

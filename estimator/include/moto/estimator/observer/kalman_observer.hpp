@@ -10,7 +10,11 @@
 // Outputs: estimate() = the 14 states of x_{k|k}; covariance() = their 14 x 14 block of P_{k|k}
 //   [state units^2] (the run loop's NEES has 14 dof for every filter); disturbances() = the k
 //   augmentation states; gain_speed() = the estimated v_x [m/s] (relinearized every sample).
-// reset(X_hat_0): the prior [X_hat_0; d_0] with the construction's P0 and disturbance prior d_0.
+// health(): the filter-consistency flag of the last update (nis_health.hpp): the filter's e_k = nu^T
+//   S^-1 nu summed over the last kHealthWindow against its chi-square bound; it reads only the
+//   filter's innovation and changes nothing in the estimate.
+// reset(X_hat_0): the prior [X_hat_0; d_0] with the construction's P0 and disturbance prior d_0, and
+//   an empty health window.
 // Timing: SampleUse::current (observer.hpp).
 // Copy semantics: the filter shares its constant model (shared_ptr); a copy forks the estimate,
 //   the covariance and the clock.
@@ -19,6 +23,7 @@
 #include <memory>
 
 #include "moto/estimator/observer/ekf.hpp"
+#include "moto/estimator/observer/nis_health.hpp"
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/estimator/observer/ukf.hpp"
 
@@ -39,6 +44,7 @@ class KalmanObserver final : public Observer {
   SampleUse sample_use() const override { return SampleUse::current; }
   const Eigen::MatrixXd* covariance() const override { return &P_; }
   const Filter& filter() const { return filter_; }
+  const NisHealth& health() const { return health_; }  ///< of the last update (header)
   /// Augmentation-state estimates (k entries, units of the model's augmentation; empty for k = 0).
   Eigen::VectorXd disturbances() const { return filter_.estimate().tail(filter_.model().states() - ix::n); }
 
@@ -55,6 +61,7 @@ class KalmanObserver final : public Observer {
   int outputs_;
   State X_hat_;
   Eigen::MatrixXd P_;   ///< 14 x 14 block of P_{k|k}
+  NisHealth health_;    ///< the window of the filter's e_k (m outputs, dt)
 };
 
 extern template class KalmanObserver<ExtendedKalmanFilter>;
@@ -62,6 +69,9 @@ extern template class KalmanObserver<UnscentedKalmanFilter>;
 
 using EkfObserver = KalmanObserver<ExtendedKalmanFilter>;
 using UkfObserver = KalmanObserver<UnscentedKalmanFilter>;
+
+/// The health window of ob when it is a Kalman observer (EkfObserver, UkfObserver), else nullptr.
+const NisHealth* kalman_health(const Observer& ob);
 
 /// Two-sided 95 % band [lo, hi] of a chi-square variable with k degrees of freedom (the NEES of a
 /// consistent filter with k states), by the Wilson-Hilferty approximation

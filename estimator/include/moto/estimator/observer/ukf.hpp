@@ -64,6 +64,8 @@ class UnscentedKalmanFilter {
   Eigen::MatrixXd prior_covariance() const { return detail::gram(S_prior_); }  ///< P_{k|k-1}
   const Eigen::MatrixXd& sqrt_covariance() const { return S_; }  ///< S_{k|k}, lower
   const Eigen::MatrixXd& gain() const { return K_; }             ///< n x m
+  /// e_k = nu_k^T (S_y S_y^T)^-1 nu_k [-] of the last update, nu_k = y_k - z_k (nis_health.hpp; 0 before the first)
+  double nis() const { return nis_; }
   double gamma() const { return gamma_; }
   long samples() const { return clock_.k; }
   const KalmanModel& model() const { return *model_; }
@@ -83,6 +85,7 @@ class UnscentedKalmanFilter {
   Eigen::MatrixXd S_, S_prior_;    ///< n x n lower
   Eigen::MatrixXd K_;              ///< n x m
   detail::SampleClock clock_;      ///< u_{k-1}, sample count
+  double nis_ = 0.0;               ///< e_k
 };
 
 namespace detail {

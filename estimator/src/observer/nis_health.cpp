@@ -1,0 +1,42 @@
+// Filter health by the windowed normalised innovation squared (nis_health.hpp).
+#include "moto/estimator/observer/nis_health.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "moto/estimator/observer/augmented_tv_observer.hpp"  // chi_square_upper, kNisFalseAlarm(Z)
+
+namespace moto::obs {
+
+NisHealth::NisHealth(int m, double dt, double window) : m_(m) {
+  if (m < 1) throw std::invalid_argument("NisHealth: the filter must have at least one output");
+  if (!(dt > 0.0) || !std::isfinite(dt)) throw std::invalid_argument("NisHealth: dt must be finite and > 0");
+  if (!(window > 0.0) || !(window <= kMaxNisWindow))
+    throw std::invalid_argument("NisHealth: the window must be > 0 and at most kMaxNisWindow s");
+  const int N = std::max(1, static_cast<int>(std::lround(window / dt)));  // N = round(T_w / dt) (header)
+  buf_ = Eigen::VectorXd::Zero(N);
+  bound_.resize(N);
+  for (int c = 1; c <= N; ++c) bound_(c - 1) = chi_square_upper(static_cast<double>(c) * m, kNisFalseAlarmZ);
+}
+
+bool NisHealth::push(double e) {
+  const int N = window();
+  if (N == 0) throw std::logic_error("NisHealth::push on an empty health window");
+  nis_ = e;
+  buf_(head_) = e;
+  head_ = (head_ + 1) % N;
+  count_ = std::min(count_ + 1, N);
+  sum_ = buf_.head(count_).sum();  // the ring fills from slot 0, so its held values lead
+  unhealthy_ = !(sum_ <= bound_(count_ - 1));  // a NaN sum flags (header)
+  return unhealthy_;
+}
+
+void NisHealth::reset() {
+  buf_.setZero();
+  head_ = count_ = 0;
+  nis_ = sum_ = 0.0;
+  unhealthy_ = false;
+}
+
+}  // namespace moto::obs
