@@ -232,6 +232,7 @@ BOOST_AUTO_TEST_CASE(scheduled_observer_follows_the_estimated_speed) {
   obs::GainSchedule s = obs::design_schedule(p, ModelConfig{}, paper_set(), {units::kph_to_mps(70.0), units::kph_to_mps(80.0), units::kph_to_mps(90.0)}, {}, o);
   for (const auto model : {obs::ScheduledObserver::Model::linear, obs::ScheduledObserver::Model::extended}) {
     obs::ScheduledObserver so(p, ModelConfig{}, s, model);
+    BOOST_CHECK(obs::kalman_health(so) == nullptr);  // no innovation covariance: no health record
     const obs::ObserverDesign& d80 = s.designs[1];
     const Eigen::VectorXd y = measure(p, ModelConfig{}, d80.sensors, d80.X_star, d80.u_star);
     // Start from the paper's estimate at 75 km/h while the truth runs at 80 km/h.
@@ -272,12 +273,18 @@ BOOST_AUTO_TEST_CASE(kalman_observer_is_its_filter_on_the_sample_stream) {
     const State& x_ob = ob.update({k * dt, u, y});
     BOOST_CHECK(x_ob == State(x_raw));
     BOOST_CHECK(*ob.covariance() == raw.covariance());
+    // The health window reads the filter's e_k (nis_health.hpp), the one of this update.
+    BOOST_CHECK_EQUAL(ob.health().nis(), raw.nis());
+    BOOST_CHECK_GT(raw.nis(), 0.0);
+    BOOST_CHECK_EQUAL(ob.health().window(), 20);  // 0.1 s at the IMU set's 200 Hz
   }
+  BOOST_CHECK(obs::kalman_health(ob) == &ob.health());
   BOOST_CHECK_THROW(ob.update({6.5 * dt, eq.u, model->measure(eq.X, eq.u)}), std::invalid_argument);  // dt off
   ob.reset(X0);  // back to the prior: no prediction before the next update
   raw.reset(X0, P0);
   const Eigen::VectorXd y = model->measure(eq.X, eq.u);
   BOOST_CHECK(ob.update({10.0, eq.u, y}) == State(raw.step(eq.u, y)));
+  BOOST_CHECK_EQUAL(ob.health().window_sum(), raw.nis());  // reset emptied the window: one value held
   // The NEES band: the exact chi-square 2.5 % and 97.5 % quantiles for 14 dof are 5.6287 and
   // 26.1189; Wilson-Hilferty is within 0.4 % of both (kalman_observer.hpp).
   const obs::ChiSquareBand b = obs::chi_square_band_95(14);
