@@ -42,7 +42,8 @@ void write_health_csv(const std::string& path, const std::vector<double>& t, con
                       const std::vector<const EstimatePass*>& est) {
   io::write_file_atomic(path, [&](std::ostream& os) {
     os << "time [s]";
-    for (const std::string& p : names) os << "," << p << "_nis [-]," << p << "_nis_window [-]," << p << "_nis_bound [-]," << p << "_unhealthy [-]";
+    for (const std::string& p : names)
+      os << "," << p << "_nis [-]," << p << "_nis_window [-]," << p << "_nis_bound [-]," << p << "_unhealthy [-]";
     os << "\n";
     for (std::size_t k = 0; k < t.size(); ++k) {
       os << io::format_number(t[k]);
