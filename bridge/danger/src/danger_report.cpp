@@ -120,8 +120,10 @@ void runs_table(std::ostream& os, const DangerResult& r) {
   os << "\n## Runs\n\nPer pass: first warning [s] / class / lead [ms]; per observer also the largest lean error "
         "|phi_hat - phi| from the arm time to the impact (or the end); an observer that failed (a filter's "
         "factorization, a non-finite estimate) holds its last estimate from the stated time; a Kalman filter whose "
-        "health flag was up (its windowed normalised innovation squared above the chi-square bound, health.csv) "
-        "is marked unhealthy with the flagged samples and the first one.\n\n"
+        "windowed normalised innovation squared was above its chi-square bound (health.csv) is marked \"NIS over "
+        "bound\" with the flagged samples and the first one: a diagnostic, not yet a health verdict (on the "
+        "realistic plant it is up on every run, docs/danger.md \"Filter health and the roll-reversal divergence\")"
+        ".\n\n"
      << "| scenario | split | expected | truth label | impact [s] | saturation | cause [s] / bound [ms] |";
   for (const auto& pn : passes(r)) os << " " << pn.second << " |";
   os << "\n|---|---|---|---|---|---|---|";
@@ -142,7 +144,7 @@ void runs_table(std::ostream& os, const DangerResult& r) {
       f << "; lean error " << static_cast<long>(std::lround(x.lean_error_max[i] / units::kDeg)) << " deg";
       if (x.t_failure[i] >= 0.0) f << " (failed at " << x.t_failure[i] << " s)";
       if (i < x.unhealthy_samples.size() && x.unhealthy_samples[i] > 0)
-        f << "; **unhealthy** " << x.unhealthy_samples[i] << " samples from " << x.t_unhealthy[i] << " s";
+        f << "; NIS over bound " << x.unhealthy_samples[i] << " samples from " << x.t_unhealthy[i] << " s";
       os << " " << detection_cell(x.estimated[i]) << f.str() << " |";
     }
     os << " " << detection_cell(x.ideal) << " |\n";
