@@ -165,6 +165,14 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|ekf|--no-figures|--quiet|--kalman-weights|${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_too_big.toml|--out|${out}/crown_refused"
             "-DPREFIX=moto danger: ${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_too_big.toml: weights 'crown_too_big': model.crown_radius_rear = 0.5 m; allowed: 0 <= model.crown_radius_rear < "
             -DFORBID=--observers -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  # A thresholds file with a key of "Monitor rules chosen on 85 runs" out of range (a negative
+  # rear_slide_min): exit 2 before any run, one line naming the file, the key and its allowed range.
+  add_test(NAME cli_danger_thresholds_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\\[timing\\]\n" "-DREPL1=[timing]\nrear_slide_min = -0.1\n" -DIN1=${out}/thresholds_bad.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad.toml: timing.rear_slide_min: got -0.1; allowed: a finite number in [0, 1] s"
+            ${cli_timeout} -P ${cli_run})
   # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
   # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.
   add_test(NAME cli_danger_kalman_crown_over_half_height

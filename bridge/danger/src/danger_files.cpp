@@ -12,15 +12,16 @@ namespace {
 void put_pass(std::ostream& os, const MonitorTrace& tr, std::size_t k) {
   const DangerIndicators& in = tr.indicators[k];
   for (double v : {in.utilisation[0], in.utilisation[1], in.grip_deficit[0], in.grip_deficit[1], in.phi, in.phi_imu, in.phi_ss,
-                   in.roll_imbalance, std::min(in.time_to_impact, 99.0), in.force_imbalance, in.kappa_r})
+                   in.roll_imbalance, std::min(in.time_to_impact, 99.0), in.force_imbalance, in.kappa_r, in.phi_dot, in.roll_accel})
     os << ',' << io::format_number(v);
-  os << ',' << (in.saturated[0] ? 1 : 0) << ',' << (in.saturated[1] ? 1 : 0) << ',' << (in.lean_from_imu ? 1 : 0);
+  os << ',' << (in.saturated[0] ? 1 : 0) << ',' << (in.saturated[1] ? 1 : 0) << ',' << (in.lean_from_imu ? 1 : 0)
+     << ',' << (in.stops_beyond_impact ? 1 : 0);
   for (int w = 0; w < kNumWarnings; ++w) os << ',' << (tr.warnings[k][w] ? 1 : 0);
 }
 std::string pass_header(const std::string& p) {
   return "," + p + "u_f [-]," + p + "u_r [-]," + p + "deficit_f [-]," + p + "deficit_r [-]," + p + "phi [rad]," + p + "phi_imu [rad]," + p +
-         "phi_ss [rad]," + p + "roll_imbalance [rad]," + p + "time_to_impact [s]," + p + "force_imbalance [rad]," + p + "kappa_r [-]," + p + "saturated_f [-]," + p + "saturated_r [-]," + p +
-         "lean_from_imu [-]," + p + "warn_lowside [-]," + p +
+         "phi_ss [rad]," + p + "roll_imbalance [rad]," + p + "time_to_impact [s]," + p + "force_imbalance [rad]," + p + "kappa_r [-]," + p + "phi_dot [rad/s]," + p + "roll_accel [rad/s^2]," + p + "saturated_f [-]," + p + "saturated_r [-]," + p +
+         "lean_from_imu [-]," + p + "stops_beyond_impact [-]," + p + "warn_lowside [-]," + p +
          "warn_highside [-]," + p + "warn_fall [-]";
 }
 }  // namespace

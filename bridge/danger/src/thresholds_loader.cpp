@@ -33,17 +33,22 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.front_slide_roll_rate = r.number("front_slide_roll_rate_deg_s", Range::closed(0.0, 1000.0), "deg/s") * units::kDeg;
   t.roll_accel_tau = r.number("roll_accel_tau", Range::non_negative(), "s");
   t.highside_roll_rate = r.number("highside_roll_rate_deg_s", Range::closed(0.0, 1000.0), "deg/s") * units::kDeg;
+  // Keys of "Monitor rules chosen on 85 runs": optional, absent = 0 = off (an older file keeps its monitor).
+  t.fall_stop_imbalance = r.number_or("fall_stop_imbalance_deg", 0.0, Range::closed(0.0, 60.0), "deg") * units::kDeg;
   t.horizon = r.number("horizon", Range::positive(), "s");
   t.impact_roll = r.number("impact_roll_deg", Range::open(0.0, 90.0), "deg") * units::kDeg;
   t.kappa_lock = f.number("kappa_lock", Range::positive());
   t.kappa_spin = f.number("kappa_spin", Range::positive());
   const io::TomlReader m = root.table("timing");
   t.memory = m.number("memory", Range::non_negative(), "s");
+  t.rear_slide_min = m.number_or("rear_slide_min", 0.0, Range::closed(0.0, 1.0), "s");
+  t.rear_slide_lowside_memory = m.number_or("rear_slide_lowside_memory", 0.0, Range::closed(0.0, 10.0), "s");
   t.rear_slide_lowside = m.number("rear_slide_lowside", Range::non_negative(), "s");
   t.rear_lock_lowside = m.number("rear_lock_lowside", Range::non_negative(), "s");
   t.common_slide = m.number("common_slide", Range::non_negative(), "s");
   t.latency = m.number("latency", Range::non_negative(), "s");
   t.fall_latency = m.number("fall_latency", Range::non_negative(), "s");
+  t.fall_turn_latency = m.number_or("fall_turn_latency", 0.0, Range::closed(0.0, 2.0), "s");
   t.release = m.number("release", Range::non_negative(), "s");
   root.reject_unknown_keys();
   return t;

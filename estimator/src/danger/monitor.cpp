@@ -57,17 +57,24 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   const double psi_dot = std::copysign(std::hypot(imu.w_S.y(), imu.w_S.z()), imu.w_S.z());
   // docs/danger.md, "A rear-slide steady-turn reference": the sideslip rate dv_y/dt of the
   // estimate (v_y of point V in V axes, docs/model.md sec. 2), the sample difference low-passed with
-  // the time constant sideslip_rate_tau (backward Euler: r += dt / (tau + dt) (dv_y / dt - r)); 0 at
-  // the first sample after a reset.
-  const double dv_y = dd.have_prev ? X(ix::v_y) - dd.v_y_prev : 0.0;
-  in.v_y_rate += (dv_y / m.dt - in.v_y_rate) * m.dt / (t.sideslip_rate_tau + m.dt);
-  // docs/danger.md, "Monitor rules chosen on 55 runs": the roll acceleration, the gyro's w_x
-  // differenced and low-passed the same way with roll_accel_tau; 0 at the first sample after a reset.
-  const double dw_x = dd.have_prev ? imu.w_S.x() - dd.w_x_prev : 0.0;
-  in.roll_accel += (dw_x / m.dt - in.roll_accel) * m.dt / (t.roll_accel_tau + m.dt);
-  dd.v_y_prev = X(ix::v_y);
-  dd.w_x_prev = imu.w_S.x();
-  dd.have_prev = true;
+  // the time constant sideslip_rate_tau (backward Euler: r += dt / (tau + dt) (dv_y / dt - r), the
+  // gain set by reset); 0 at the first sample after a reset. docs/danger.md, "Monitor rules chosen
+  // on 55 runs": the roll acceleration, the gyro's w_x differenced and low-passed the same way with
+  // roll_accel_tau. A non-finite input leaves its filter as it was and the next difference 0
+  // ("Monitor rules chosen on 85 runs": one bad sample must not disable the rules that read it).
+  const double v_y = X(ix::v_y), w_x = imu.w_S.x();
+  if (std::isfinite(v_y)) {
+    const double dv_y = dd.have_v_y ? v_y - dd.v_y_prev : 0.0;
+    in.v_y_rate += (dv_y / m.dt - in.v_y_rate) * dd.gain_v_y_rate;
+    dd.v_y_prev = v_y;
+  }
+  dd.have_v_y = std::isfinite(v_y);
+  if (std::isfinite(w_x)) {
+    const double dw_x = dd.have_w_x ? w_x - dd.w_x_prev : 0.0;
+    in.roll_accel += (dw_x / m.dt - in.roll_accel) * dd.gain_roll_accel;
+    dd.w_x_prev = w_x;
+  }
+  dd.have_w_x = std::isfinite(w_x);
   // docs/danger.md, "Indicators": the steady-turn lean of a machine on round tyres at the lateral
   // acceleration a (phi > 0 leans right), rolling about its crown line:
   // phi_ss = atan(a / g) + asin(a r_c / ((h_m - r_c) sqrt(g^2 + a^2))); r_c = 0: tan(phi_ss) = a / g.
@@ -88,7 +95,9 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   }
   // Complementary lean: the gyro's roll rate, pulled towards the steady-turn lean with the time
   // constant lean_filter_tau (explicit Euler at the sample period): phi_c' = w_x + (phi_ss - phi_c) / tau.
-  dd.phi_c += m.dt * (imu.w_S.x() + (in.phi_ss - dd.phi_c) / t.lean_filter_tau);
+  // A non-finite step (gyro or estimate) is skipped: the filter holds its lean.
+  const double dphi_c = m.dt * (imu.w_S.x() + (in.phi_ss - dd.phi_c) / t.lean_filter_tau);
+  if (std::isfinite(dphi_c)) dd.phi_c += dphi_c;
   in.phi_imu = dd.phi_c;
   in.lean_from_imu = std::abs(X(ix::phi) - in.phi_imu) > t.lean_disagree;
   in.phi = in.lean_from_imu ? in.phi_imu : X(ix::phi);
@@ -198,8 +207,13 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // machine, sliding for rear_slide_lowside or longer, diverges to the side it leaned (a lowside).
   // Outside a rear slide a front tyre saturated in a lean, or a divergence to the side the machine
   // leaned when the front saturated, is a lowside; a divergence without saturation is a fall.
-  const bool rear_slide = recent_r && dd.rear_alone;
-  const bool long_rear_slide = recent_r && dd.slide_time[1] >= t.rear_slide_lowside;
+  // A rear saturation shorter than rear_slide_min is no slide of its own (docs/danger.md, "Monitor
+  // rules chosen on 85 runs": the rear unloading under a hard front brake crosses the filters'
+  // saturation for a sample or two; 0: every one is). The long slide's inward divergence follows
+  // the slide within rear_slide_lowside_memory (0: within memory).
+  const bool rear_slide = recent_r && dd.rear_alone && dd.slide_time[1] >= t.rear_slide_min;
+  const bool long_rear_slide = recent_r && dd.slide_time[1] >= t.rear_slide_lowside &&
+                               (t.rear_slide_lowside_memory <= 0.0 || dd.since_saturation[1] <= t.rear_slide_lowside_memory);
   // A front saturation is a lowside only while the ground's force leaves the lean uncarried by
   // front_force_imbalance to the side leaned at the onset (docs/danger.md, "Leads and false warnings
   // on the 35 tuning runs": a short patch saturates the front and the machine recovers).
@@ -227,7 +241,14 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // A fall is a growing lean: the roll away from upright (a lane change's counter-roll diverges from
   // the steady-turn lean while rolling towards upright and through it).
   const bool growing = in.phi * in.phi_dot > 0.0;
-  const bool fall = leaning && growing && in.diverging && !recent_f && !recent_r;
+  // A capsize out of a steady turn (docs/danger.md, "Monitor rules chosen on 85 runs"): the turn's
+  // steady lean follows the lean a few degrees behind, so the roll imbalance stays below its
+  // threshold; the roll growing, away from upright, that would not stop before the impact lean
+  // (stops_beyond_impact), beyond fall_stop_imbalance for fall_turn_latency, is a fall. Off at 0.
+  const bool capsize = t.fall_stop_imbalance > 0.0 && leaning && growing && in.rolling && in.stops_beyond_impact &&
+                       in.roll_imbalance >= t.fall_stop_imbalance && !recent_f && !recent_r;
+  dd.capsize_samples = capsize ? dd.capsize_samples + 1 : 0;
+  const bool fall = leaning && growing && !recent_f && !recent_r && (in.diverging || dd.capsize_samples >= dd.capsize_needed);
   // The first class raised holds: while one warning is up, the others are not raised (one event).
   const bool cond[kNumWarnings] = {lowside && !highside, highside, fall};
   const bool any = dd.warning[kLowside] || dd.warning[kHighside] || dd.warning[kFall];
@@ -265,6 +286,12 @@ void DangerData::reset(const DangerModel& m) {
   slide_time = {0.0, 0.0};
   lock_samples = 0;
   lock_needed = samples_of(m.thr.rear_lock_lowside, m.dt);
+  // The capsize condition raises the fall condition after capsize_needed samples, and the fall latch
+  // after its own on_samples more, counted from the same first sample: fall_turn_latency in all.
+  capsize_samples = 0;
+  capsize_needed = std::max(1, samples_of(m.thr.fall_turn_latency, m.dt) - latch[kFall].on_samples + 1);
+  gain_v_y_rate = m.dt / (m.thr.sideslip_rate_tau + m.dt);
+  gain_roll_accel = m.dt / (m.thr.roll_accel_tau + m.dt);
   spin_samples = 0;
   rear_side = 0;
   rear_alone = false;
@@ -272,7 +299,7 @@ void DangerData::reset(const DangerModel& m) {
   phi_c = 0.0;
   v_y_prev = 0.0;
   w_x_prev = 0.0;
-  have_prev = false;
+  have_v_y = have_w_x = false;
   warning = {};
   ind = DangerIndicators{};
 }

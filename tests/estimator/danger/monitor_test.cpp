@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <new>
 #include <stdexcept>
 
@@ -570,7 +571,7 @@ BOOST_AUTO_TEST_CASE(no_allocation_per_step_and_deterministic) {
   BOOST_TEST(a.ind.roll_accel != 0.0);               // w_x changes every sample: 0.002 rad/s per 5 ms
   BOOST_TEST((a.warning == b.warning));
   // reset() of the used workspace: the sequence again gives b's figures bit for bit (the filters'
-  // and differences' states, have_prev included, back to a fresh workspace's).
+  // and differences' states, have_v_y and have_w_x included, back to a fresh workspace's).
   a.reset(m);
   for (int k = 0; k < 400; ++k) {
     imu.w_S.x() = -0.3 + 0.002 * k;
@@ -1021,5 +1022,198 @@ BOOST_AUTO_TEST_CASE(a_highside_needs_the_snaps_roll_rate) {
         BOOST_TEST(k_raise == (want ? k_out + on - 1 : -1), "side " << side << " w " << w << " rule " << rule);
       }
     }
+  }
+}
+
+namespace {
+/// The yaw rate psi_dot [rad/s] at which one monitor step at v_x 20 m/s and lean phi [rad] reads the
+/// steady-turn lean phi_ss = phi - below [rad] (secant on phi_ss_at, from the thin-disc guess).
+double yaw_rate_for(const DangerModel& m, double phi, double below) {
+  const double target = phi - std::copysign(below, phi);
+  double x0 = -std::tan(target) * m.g / 20.0, x1 = 1.05 * x0;
+  double f0 = phi_ss_at(m, x0, phi) - target, f1 = phi_ss_at(m, x1, phi) - target;
+  for (int i = 0; i < 20 && std::abs(f1) > 1e-12; ++i) {
+    const double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+    x0 = x1, f0 = f1, x1 = x2, f1 = phi_ss_at(m, x1, phi) - target;
+  }
+  return x1;
+}
+}  // namespace
+
+// docs/danger.md, "Monitor rules chosen on 85 runs", H: a machine at 30 deg of lean in a steady turn
+// whose steady lean follows 4 deg behind (roll imbalance 4 deg: below roll_imbalance's 10, the old
+// fall rule shut), rolling on into the turn at 1 rad/s (the impact lean 0.53 s away), tyres gripping:
+// a fall after fall_turn_latency (0.2 s, 40 samples: raised at sample 39) when the roll does not
+// slow; not when it slows at 2 rad/s^2 (it would stop after 1 / 4 rad = 14 deg more, at 44 deg,
+// once the filter has settled), not at 1 deg of imbalance (below fall_stop_imbalance 2 deg), not
+// rolling towards upright, never with the rule off; with fall_turn_latency below fall_latency at the
+// fall latency (30 samples: sample 29). Left and right: the same samples.
+BOOST_AUTO_TEST_CASE(a_capsize_out_of_a_steady_turn_is_a_fall) {
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.fall_stop_imbalance = 2.0 * units::kDeg;
+  thr.fall_turn_latency = 0.2;
+  const int n_turn = static_cast<int>(std::lround(thr.fall_turn_latency * kRate));
+  const int n_fall = static_cast<int>(std::lround(thr.fall_latency * kRate));
+  struct Case {
+    double below, w0, c, turn_latency;  // [rad] phi - phi_ss; [rad/s] roll rate into the turn; [rad/s^2]; [s]
+    bool rule;
+    int want;  // sample of the fall warning, -1: none
+  };
+  const double d4 = 4.0 * units::kDeg, d1 = 1.0 * units::kDeg;
+  const Case cases[] = {{d4, 1.0, 0.0, 0.2, true, n_turn - 1}, {d4, 1.0, -2.0, 0.2, true, -1},
+                        {d1, 1.0, 0.0, 0.2, true, -1},          {d4, -1.0, 0.0, 0.2, true, -1},
+                        {d4, 1.0, 0.0, 0.2, false, -1},         {d4, 1.0, 0.0, 0.1, true, n_fall - 1}};
+  for (double side : {-1.0, 1.0}) {
+    for (const Case& cs : cases) {
+      DangerThresholds t = thr;
+      t.fall_turn_latency = cs.turn_latency;
+      if (!cs.rule) t.fall_stop_imbalance = 0.0;
+      const DangerModel m(p, t, kRate);
+      const double phi = 0.52 * side;
+      const double psi_dot = yaw_rate_for(m, phi, cs.below);
+      DangerData dd(m);
+      int k_raise = -1;
+      for (int k = 0; k < 60; ++k) {
+        State X = straight(20.0);
+        X(ix::phi) = phi;
+        X = settled_forces(m, X);
+        ImuSample imu;
+        imu.f_S << 0.0, p.g * std::sin(phi), p.g * std::cos(phi);
+        imu.w_S << side * (cs.w0 + cs.c * m.dt * k), psi_dot * std::sin(phi), psi_dot * std::cos(phi);
+        dd.phi_c = X(ix::phi);
+        danger_step(m, dd, X, imu);
+        BOOST_TEST(!dd.ind.saturated[0]);
+        BOOST_TEST(!dd.ind.saturated[1]);
+        BOOST_TEST(!dd.ind.diverging);  // the old fall rule stays shut
+        if (cs.w0 > 0.0) BOOST_TEST(std::abs(dd.ind.roll_imbalance - cs.below) < 1e-9);
+        BOOST_TEST(!dd.warning[kLowside]);
+        BOOST_TEST(!dd.warning[kHighside]);
+        if (dd.warning[kFall] && k_raise < 0) k_raise = k;
+      }
+      BOOST_TEST(k_raise == cs.want, "side " << side << " below " << cs.below << " w0 " << cs.w0 << " c " << cs.c
+                                             << " latency " << cs.turn_latency << " rule " << cs.rule);
+    }
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 85 runs", W: at 30 deg of lean the rear saturates (locked,
+// past its peak) for n_r samples with the front gripping, then grips; the front saturates at sample
+// 12 (outside common_slide's escape, the rear no longer saturated then). With rear_slide_min 0.03 s
+// (6 samples) a 2-sample rear saturation is no rear slide: the front's lowside after the latency
+// (sample 12 + 4 - 1 = 15); a 10-sample one is a rear slide of its own and blocks it, as without the
+// rule both do. Left and right: the same samples.
+BOOST_AUTO_TEST_CASE(a_brief_rear_saturation_does_not_block_the_front) {
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.rear_slide_min = 0.03;
+  const int on = static_cast<int>(std::lround(thr.latency * kRate));
+  constexpr int k_front = 12;
+  for (double side : {-1.0, 1.0}) {
+    for (int n_r : {2, 10}) {
+      for (bool rule : {true, false}) {
+        DangerThresholds t = thr;
+        if (!rule) t.rear_slide_min = 0.0;
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        int k_raise = -1;
+        for (int k = 0; k < 40; ++k) {
+          State X = straight(20.0);
+          X(ix::phi) = 0.52 * side;
+          if (k < n_r) X(ix::thr_dot) = 0.0;  // rear locked
+          X = settled_forces(m, X);
+          if (k >= k_front) X(ix::F_fx) = -2.0 * m.model.loads.F_fz;
+          ImuSample imu;
+          imu.f_S << 0.0, p.g * std::sin(0.52 * side), p.g * std::cos(0.52 * side);
+          dd.phi_c = X(ix::phi);
+          danger_step(m, dd, X, imu);
+          BOOST_TEST(dd.ind.saturated[1] == (k < n_r));
+          BOOST_TEST(dd.ind.saturated[0] == (k >= k_front));
+          BOOST_TEST(!dd.warning[kHighside]);
+          BOOST_TEST(!dd.warning[kFall]);
+          if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+        }
+        const bool want = rule && n_r * (1.0 / kRate) < t.rear_slide_min;
+        BOOST_TEST(k_raise == (want ? k_front + on - 1 : -1), "side " << side << " n_r " << n_r << " rule " << rule);
+      }
+    }
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 85 runs", Q: a rear slide of its own 0.35 s long (locked,
+// past its peak, beyond rear_slide_lowside 0.3 s) at 30 deg of lean on a straight path (phi_ss 0),
+// the rear gripping again, and n_wait samples later the machine rolling in at 1 rad/s (diverging,
+// the roll imbalance 30 deg): a lowside after the latency while the roll starts within
+// rear_slide_lowside_memory (0.3 s, 60 samples) of the rear's last saturated sample: at 20 samples,
+// not at 100; without the rule (the full memory, 1.5 s) at both. Left and right: the same samples.
+BOOST_AUTO_TEST_CASE(a_long_rear_slides_lowside_follows_the_slide) {
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.rear_slide_lowside_memory = 0.3;
+  const int on = static_cast<int>(std::lround(thr.latency * kRate));
+  constexpr int n_slide = 70;
+  for (double side : {-1.0, 1.0}) {
+    for (int n_wait : {20, 100}) {
+      for (bool rule : {true, false}) {
+        DangerThresholds t = thr;
+        if (!rule) t.rear_slide_lowside_memory = 0.0;
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        const int k_roll = n_slide + n_wait;
+        int k_raise = -1;
+        for (int k = 0; k < k_roll + 20; ++k) {
+          State X = straight(20.0);
+          X(ix::phi) = 0.52 * side;
+          if (k < n_slide) X(ix::thr_dot) = 0.0;  // rear locked
+          X = settled_forces(m, X);
+          ImuSample imu;
+          imu.f_S << 0.0, p.g * std::sin(0.52 * side), p.g * std::cos(0.52 * side);
+          imu.w_S.x() = k >= k_roll ? side * 1.0 : 0.0;
+          dd.phi_c = X(ix::phi);
+          danger_step(m, dd, X, imu);
+          BOOST_TEST(dd.ind.saturated[1] == (k < n_slide));
+          BOOST_TEST(!dd.ind.saturated[0]);
+          if (k >= k_roll) BOOST_TEST(dd.ind.diverging);
+          BOOST_TEST(!dd.warning[kHighside]);
+          if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+        }
+        const bool want = !rule || n_wait * (1.0 / kRate) <= t.rear_slide_lowside_memory;
+        BOOST_TEST(k_raise == (want ? k_roll + on - 1 : -1), "side " << side << " wait " << n_wait << " rule " << rule);
+      }
+    }
+  }
+}
+
+// "Monitor rules chosen on 85 runs", hygiene: a non-finite gyro or sideslip sample leaves the
+// roll-acceleration, sideslip-rate and complementary-lean filters as they were (before, one NaN
+// w_x made roll_accel NaN until reset, which shut the front-slide rule for good); the next finite
+// sample's difference is 0 and the filters run on. A workspace fed one NaN sample at k = 20 in a
+// steady roll at 2.2 rad/s equals, from k = 22 on, one fed the same sample finite, to the filters'
+// decay: roll_accel exactly 0 in both (w_x steady), the lean filter finite.
+BOOST_AUTO_TEST_CASE(a_non_finite_sample_does_not_poison_the_filters) {
+  const VehicleParams& p = test::gsxr1000();
+  const DangerModel m(p, DangerThresholds{}, kRate);
+  for (bool bad_gyro : {true, false}) {
+    DangerData dd(m);
+    for (int k = 0; k < 40; ++k) {
+      State X = straight(20.0);
+      X(ix::phi) = 0.26;
+      ImuSample imu;
+      imu.f_S.z() = p.g;
+      imu.w_S.x() = 2.2;
+      if (k == 20) {
+        if (bad_gyro) imu.w_S.x() = std::numeric_limits<double>::quiet_NaN();
+        else X(ix::v_y) = std::numeric_limits<double>::infinity();
+      }
+      danger_step(m, dd, X, imu);
+      if (k != 20) {
+        BOOST_TEST(std::isfinite(dd.ind.roll_accel), "k " << k);
+        BOOST_TEST(std::isfinite(dd.ind.v_y_rate), "k " << k);
+        BOOST_TEST(std::isfinite(dd.ind.phi_imu), "k " << k);
+      }
+      if (k > 20) BOOST_TEST(dd.ind.roll_accel == 0.0);  // steady w_x, the restarted difference 0
+      if (k > 20) BOOST_TEST(dd.ind.v_y_rate == 0.0);    // v_y steady
+    }
+    BOOST_TEST(dd.ind.stops_beyond_impact);  // the rule that reads roll_accel still sees the roll
   }
 }

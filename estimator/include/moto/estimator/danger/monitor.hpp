@@ -102,10 +102,15 @@ struct DangerData {
   int lock_needed = 1;                   ///< samples of rear_lock_lowside at the model's dt (set by reset, as the latches' counts)
   int spin_samples = 0;                  ///< samples the rear wheel has been spinning in a row (0 while it is not)
   int rear_side = 0;                     ///< sgn(phi) at the onset of the rear's last lock or spin (the side it rolls in to)
+  int capsize_samples = 0;               ///< samples the capsize condition (fall_stop_imbalance) has held in a row
+  int capsize_needed = 1;                ///< samples of it that raise the fall condition (set by reset from fall_turn_latency)
+  /// [-] backward-Euler gains dt / (tau + dt) of the sideslip-rate and roll-acceleration low-passes (set by reset)
+  double gain_v_y_rate = 1.0, gain_roll_accel = 1.0;
   double phi_c = 0.0;                    ///< [rad] state of the complementary lean filter
   double v_y_prev = 0.0;                 ///< [m/s] the previous sample's v_y (the sideslip rate's difference)
   double w_x_prev = 0.0;                 ///< [rad/s] the previous sample's w_x (the roll acceleration's difference)
-  bool have_prev = false;                 ///< v_y_prev and w_x_prev hold a sample (false after reset: the first rates are 0)
+  /// v_y_prev, w_x_prev hold a finite sample (false after reset or a non-finite input: the next rate's difference is 0)
+  bool have_v_y = false, have_w_x = false;
   int saturation_side = 0;               ///< sgn(phi) at the last saturation onset
   bool rear_alone = false;               ///< the last rear saturation began with the front unsaturated (a rear slide)
   std::array<bool, kNumWarnings> warning{};  ///< latched warnings after the last step

@@ -37,17 +37,30 @@ struct DangerThresholds {
   /// [rad/s] outward roll rate of a highside's snap: a rear slide's outward roll counts as a highside
   /// only at this rate or faster (0: any rate, the monitor before "Monitor rules chosen on 55 runs")
   double highside_roll_rate = 0.0;
+  /// [rad] capsize out of a steady turn: a growing lean, rolling without saturation, whose roll would
+  /// stop only at or beyond the impact lean (stops_beyond_impact), is a fall once its roll imbalance
+  /// reaches this and the condition has held fall_turn_latency (0: off, the monitor before "Monitor
+  /// rules chosen on 85 runs")
+  double fall_stop_imbalance = 0.0;
   double horizon = 1.0;          ///< [s] warn when the roll at this rate reaches the impact lean within this time
   double impact_roll = 1.0471975511965976;  ///< [rad] lean of the impact (60 deg)
   /// [-] a loaded rear wheel with kappa <= -kappa_lock is locked (2: never, the monitor before the
   /// 35-run section), with kappa >= kappa_spin spinning (1e9: never); docs/danger.md, "Warnings"
   double kappa_lock = 2.0, kappa_spin = 1e9;
   double memory = 1.5;           ///< [s] a saturation is remembered this long (a slide's consequence follows within it)
+  /// [s] a rear saturation shorter than this is no rear slide of its own: it does not block the front
+  /// branches nor lead to a highside (0: every one is, the monitor before "Monitor rules chosen on 85 runs")
+  double rear_slide_min = 0.0;
+  /// [s] the long rear slide's inward divergence is a lowside only within this time of the rear's last
+  /// saturated sample (0: within memory, the monitor before "Monitor rules chosen on 85 runs")
+  double rear_slide_lowside_memory = 0.0;
   double rear_slide_lowside = 0.3;  ///< [s] a rear slide this long no longer recovers into a highside: its inward roll is a lowside
   double rear_lock_lowside = 0.25;  ///< [s] a rear wheel locked this long is not released into a highside: its inward roll is a lowside
   double common_slide = 0.1;     ///< [s] a front saturating this soon after a rear slide's onset makes both tyres slide: a lowside
   double latency = 0.02;         ///< [s] a saturation condition must hold this long before its warning is raised
   double fall_latency = 0.15;    ///< [s] a divergence without saturation must hold this long (counter-steer transients are shorter; the data file's value)
+  /// [s] the capsize condition (fall_stop_imbalance) must hold this long; below fall_latency it holds fall_latency
+  double fall_turn_latency = 0.0;
   double release = 0.5;          ///< [s] a raised warning stays until its condition has been false this long
 };
 
