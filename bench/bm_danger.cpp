@@ -6,7 +6,9 @@
 // realistic plant (MOTO_BENCH_DANGER_FILE), three more run the shipped data/danger/thresholds.toml
 // (every rule on): the leaning state above, a saturated front rolling in at 2.3 rad/s (the
 // front-slide rule's branch and its stopping-lean test decide the lowside) and a rear sliding alone
-// while the machine rolls out at 4 rad/s (the highside's snap-rate branch decides).
+// while the machine rolls out at 4 rad/s (the highside's snap-rate branch decides); and a capsize out
+// of a steady turn (no tyre saturated, the roll imbalance 7 deg: the capsize branch of "Monitor rules
+// chosen on 85 runs" decides the fall).
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -49,7 +51,7 @@ void danger_monitor_on(benchmark::State& st, const moto::VehicleParams& p, const
   imu.f_S << -1.0, 0.3, 9.5;
   imu.w_S << w_x, 0.05, 0.2;
   // Past the latency before the timed loop (the library's first call may run one iteration only).
-  for (int k = 0; k < (pin_lean ? 10 : 0); ++k) {
+  for (int k = 0; k < (pin_lean ? 60 : 0); ++k) {  // 60 samples: past the capsize's 0.2 s too
     dd.phi_c = X(moto::ix::phi);
     moto::danger::danger_step(m, dd, X, imu);
   }
@@ -112,6 +114,17 @@ void BM_DangerMonitorSnap(benchmark::State& st) {
   danger_monitor_on(st, p, thr, X, 4.0, moto::danger::kHighside);
 }
 BENCHMARK(BM_DangerMonitorSnap);
+
+/// BM_DangerMonitorCapsize: the leaning state at 34 deg (phi = -0.6 rad; the gyros' yaw rate reads a
+/// steady lean of about 27 deg) rolling on into the turn at 1 rad/s, no tyre saturated: the capsize
+/// branch (fall_stop_imbalance, fall_turn_latency) latches the fall.
+void BM_DangerMonitorCapsize(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  moto::State X = leaning_state(p);
+  X(moto::ix::phi) = -0.6;
+  danger_monitor_on(st, p, shipped(), X, -1.0, moto::danger::kFall);
+}
+BENCHMARK(BM_DangerMonitorCapsize);
 #endif
 
 }  // namespace
