@@ -169,7 +169,7 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
   # rear_slide_min): exit 2 before any run, one line naming the file, the key and its allowed range.
   add_test(NAME cli_danger_thresholds_refused
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\\[timing\\]\n" "-DREPL1=[timing]\nrear_slide_min = -0.1\n" -DIN1=${out}/thresholds_bad.toml
+            "-DREGEX1=\nrear_slide_min = [0-9.]+" "-DREPL1=\nrear_slide_min = -0.1" -DIN1=${out}/thresholds_bad.toml
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused"
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad.toml: timing.rear_slide_min: got -0.1; allowed: a finite number in [0, 1] s"
             ${cli_timeout} -P ${cli_run})
