@@ -198,7 +198,10 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   const std::string header = csv.substr(0, csv.find('\n'));
   std::size_t at = 0;
   // Every pass writes the monitor's own IMU lean, each tyre's saturation and the lean source.
-  for (const char* c : {"truth_phi_imu [rad]", "truth_saturated_f [-]", "truth_saturated_r [-]", "ekf_lean_from_imu [-]"})
+  // And the indicators of "Monitor rules chosen on 85 runs" (docs/danger.md): roll rate, roll
+  // acceleration, the stopping-lean test.
+  for (const char* c : {"truth_phi_imu [rad]", "truth_saturated_f [-]", "truth_saturated_r [-]", "ekf_lean_from_imu [-]",
+                        "ukf_phi_dot [rad/s]", "ekf_roll_accel [rad/s^2]", "truth_stops_beyond_impact [-]"})
     BOOST_TEST(header.find(c) != std::string::npos, c);
   for (const char* c : {"imu_u_f [-]", "ekf_u_f [-]", "ukf_u_f [-]", "truth_u_f [-]"}) {
     const std::size_t p = header.find(c);
@@ -206,7 +209,7 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     at = p == std::string::npos ? at : p;
   }
   // The imu and ekf lean estimates differ (two estimators on the same noise): column 5 of a pass
-  // block is phi; blocks are 17 columns wide after the time column.
+  // block is phi; blocks are 20 columns wide after the time column.
   std::istringstream rows(csv);
   std::string line;
   std::getline(rows, line);
@@ -215,8 +218,8 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     std::vector<std::string> f;
     std::istringstream ls(line);
     for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-    BOOST_REQUIRE(f.size() == 1u + 4u * 17u);
-    differ = f[1 + 4] != f[1 + 17 + 4];
+    BOOST_REQUIRE(f.size() == 1u + 4u * 20u);
+    differ = f[1 + 4] != f[1 + 20 + 4];
   }
   BOOST_TEST(differ);
   check_figures(dir / "a", r, j, md);
