@@ -1217,3 +1217,43 @@ BOOST_AUTO_TEST_CASE(a_non_finite_sample_does_not_poison_the_filters) {
     BOOST_TEST(dd.ind.stops_beyond_impact);  // the rule that reads roll_accel still sees the roll
   }
 }
+
+// "Monitor rules chosen on 85 runs", H: the capsize's fall is held by the fall latch's hysteresis.
+// The capsize of a_capsize_out_of_a_steady_turn_is_a_fall for 50 samples (raised at sample 39),
+// then the roll stops (w_x 0: not rolling, the condition false from sample 50): the fall stays up
+// for release (0.5 s, 100 samples) less one and is released at the 100th false sample, 149; a
+// capsize condition broken for one sample restarts its count (raised 40 samples after the break).
+BOOST_AUTO_TEST_CASE(a_capsize_fall_is_released_after_the_release_time) {
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr;
+  thr.fall_stop_imbalance = 2.0 * units::kDeg;
+  thr.fall_turn_latency = 0.2;
+  const DangerModel m(p, thr, kRate);
+  const int n_turn = static_cast<int>(std::lround(thr.fall_turn_latency * kRate));
+  const int n_off = static_cast<int>(std::lround(thr.release * kRate));
+  for (double side : {-1.0, 1.0}) {
+    const double phi = 0.52 * side;
+    const double psi_dot = yaw_rate_for(m, phi, 4.0 * units::kDeg);
+    for (int k_break : {-1, 20}) {  // -1: no break; 20: w_x 0 at sample 20 only
+      DangerData dd(m);
+      int k_raise = -1, k_release = -1;
+      for (int k = 0; k < 200; ++k) {
+        State X = straight(20.0);
+        X(ix::phi) = phi;
+        X = settled_forces(m, X);
+        ImuSample imu;
+        imu.f_S << 0.0, p.g * std::sin(phi), p.g * std::cos(phi);
+        const bool rolling = k < 50 + (k_break < 0 ? 0 : n_turn) && k != k_break;
+        imu.w_S << (rolling ? side : 0.0), psi_dot * std::sin(phi), psi_dot * std::cos(phi);
+        dd.phi_c = X(ix::phi);
+        danger_step(m, dd, X, imu);
+        if (dd.warning[kFall] && k_raise < 0) k_raise = k;
+        if (k_raise >= 0 && !dd.warning[kFall] && k_release < 0) k_release = k;
+      }
+      const int k0 = k_break < 0 ? 0 : k_break + 1;      // the condition's first sample of the raising run
+      const int k_off = k_break < 0 ? 50 : 50 + n_turn;  // its first false sample after it
+      BOOST_TEST(k_raise == k0 + n_turn - 1, "side " << side << " break " << k_break);
+      BOOST_TEST(k_release == k_off + n_off - 1, "side " << side << " break " << k_break);
+    }
+  }
+}
