@@ -185,12 +185,17 @@ void warnings(const DangerModel& m, DangerData& dd) {
       dd.slide_time[k] = 0.0;
       // A rear slide of its own: the front neither saturated now nor within the memory.
       if (k == 1) dd.rear_alone = !in.saturated[0] && dd.since_saturation[0] > t.memory;
+      // A rear re-saturation within memory of its last saturated sample continues that slide: the
+      // slide stays "recent" (recent_r) over a gap of up to memory, so its rear_slide_min, once
+      // reached, holds over the re-saturation too (docs/danger.md, "Monitor rules chosen on 85 runs").
+      if (k == 1 && dd.since_saturation[1] > t.memory) dd.rear_slide_held = false;
     }
     // The front saturating within common_slide of a rear slide's onset: both tyres lost their grip
     // together (the road did), the machine slides out (a lowside), not a rear slide that may regain
     // grip; a front saturating later is the slide's consequence (docs/danger.md, "Warnings").
     if (k == 0 && in.saturated[0] && in.saturated[1] && dd.slide_time[1] <= t.common_slide) dd.rear_alone = false;
     if (in.saturated[k]) dd.slide_time[k] += m.dt;
+    if (k == 1 && in.saturated[1] && dd.slide_time[1] >= t.rear_slide_min) dd.rear_slide_held = true;
     dd.since_saturation[k] = in.saturated[k] ? 0.0 : dd.since_saturation[k] + m.dt;
   }
   dd.lock_samples = in.rear_locked ? dd.lock_samples + 1 : 0;
@@ -209,9 +214,10 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // leaned when the front saturated, is a lowside; a divergence without saturation is a fall.
   // A rear saturation shorter than rear_slide_min is no slide of its own (docs/danger.md, "Monitor
   // rules chosen on 85 runs": the rear unloading under a hard front brake crosses the filters'
-  // saturation for a sample or two; 0: every one is). The long slide's inward divergence follows
-  // the slide within rear_slide_lowside_memory (0: within memory).
-  const bool rear_slide = recent_r && dd.rear_alone && dd.slide_time[1] >= t.rear_slide_min;
+  // saturation for a sample or two; 0: every one is). One unbroken saturation of the slide, its
+  // re-saturations within memory included, must have lasted it (rear_slide_held). The long slide's
+  // inward divergence follows the slide within rear_slide_lowside_memory (0: within memory).
+  const bool rear_slide = recent_r && dd.rear_alone && dd.rear_slide_held;
   const bool long_rear_slide = recent_r && dd.slide_time[1] >= t.rear_slide_lowside &&
                                (t.rear_slide_lowside_memory <= 0.0 || dd.since_saturation[1] <= t.rear_slide_lowside_memory);
   // A front saturation is a lowside only while the ground's force leaves the lean uncarried by
@@ -295,6 +301,7 @@ void DangerData::reset(const DangerModel& m) {
   spin_samples = 0;
   rear_side = 0;
   rear_alone = false;
+  rear_slide_held = false;
   saturation_side = 0;
   phi_c = 0.0;
   v_y_prev = 0.0;
@@ -304,8 +311,18 @@ void DangerData::reset(const DangerModel& m) {
   ind = DangerIndicators{};
 }
 
+namespace {
+/// docs/danger.md, "Monitor rules chosen on 85 runs": a sample with a non-finite estimate or IMU
+/// reading carries no evidence for the rules; it updates none (counters, saturation times and latches
+/// hold, as if it had not come) and writes only its roll indicators.
+bool finite_sample(const State& X, const ImuSample& imu) {
+  return X.allFinite() && imu.w_S.allFinite() && imu.f_S.allFinite();
+}
+}  // namespace
+
 void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu) {
   roll_indicators(m, dd, X_hat, imu);  // the lean first: the load factor needs it
+  if (!finite_sample(X_hat, imu)) return;
   tyre_indicators(m, dd, X_hat, estimated_tyres(m, dd, X_hat, imu));
   warnings(m, dd);
 }
@@ -313,6 +330,7 @@ void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const
 void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu,
                  const TyreReading& tyres) {
   roll_indicators(m, dd, X_hat, imu);
+  if (!finite_sample(X_hat, imu)) return;
   tyre_indicators(m, dd, X_hat, tyres);
   warnings(m, dd);
 }

@@ -4,12 +4,14 @@
 #define BOOST_TEST_MODULE danger_monitor_test
 #include <boost/test/unit_test.hpp>
 
+#include <array>
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
 #include <new>
 #include <stdexcept>
+#include <vector>
 
 #include "moto/estimator/danger/monitor.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
@@ -52,6 +54,21 @@ State settled_forces(const DangerModel& m, State X) {
     X(ix::F_fy + k) = f.Fy;
   }
   return X;
+}
+
+/// The rules the shipped data/danger/thresholds.toml switches on (docs/danger.md, "Monitor rules
+/// chosen on 55 runs" and "on 85 runs"), on the defaults of the others; the loader lives in the
+/// bridge, so the values are repeated here.
+DangerThresholds shipped_rules() {
+  DangerThresholds t;
+  t.front_force_imbalance = 25.0 * units::kDeg;
+  t.highside_roll_rate = 215.0 * units::kDeg;
+  t.front_slide_roll_rate = 110.0 * units::kDeg;
+  t.fall_stop_imbalance = 2.0 * units::kDeg;
+  t.fall_turn_latency = 0.2;
+  t.rear_slide_min = 0.03;
+  t.rear_slide_lowside_memory = 0.2;
+  return t;
 }
 
 double peak_x(const MfmcCoeffs& c, double Fz) { return (c.pdx1 + c.pdx2 * (Fz - c.Fz0) / c.Fz0) * Fz; }
@@ -543,9 +560,11 @@ BOOST_AUTO_TEST_CASE(warnings_on_constructed_sequences) {
   }
 }
 
+// Both with every rule off (the defaults) and with the shipped rules on (shipped_rules).
 BOOST_AUTO_TEST_CASE(no_allocation_per_step_and_deterministic) {
   const VehicleParams& p = test::gsxr1000();
-  const DangerModel m(p, DangerThresholds{}, kRate);
+  for (bool rules : {false, true}) {
+  const DangerModel m(p, rules ? shipped_rules() : DangerThresholds{}, kRate);
   DangerData a(m), b(m);
   State X = straight(20.0);
   X(ix::phi) = -0.5;
@@ -582,6 +601,7 @@ BOOST_AUTO_TEST_CASE(no_allocation_per_step_and_deterministic) {
   BOOST_TEST(a.ind.roll_accel == b.ind.roll_accel);
   BOOST_TEST(a.ind.stops_beyond_impact == b.ind.stops_beyond_impact);
   BOOST_TEST((a.warning == b.warning));
+  }
 }
 
 BOOST_AUTO_TEST_CASE(front_saturating_during_a_rear_slide_is_a_lowside_at_once) {
@@ -1086,7 +1106,9 @@ BOOST_AUTO_TEST_CASE(a_capsize_out_of_a_steady_turn_is_a_fall) {
         BOOST_TEST(!dd.ind.saturated[0]);
         BOOST_TEST(!dd.ind.saturated[1]);
         BOOST_TEST(!dd.ind.diverging);  // the old fall rule stays shut
-        if (cs.w0 > 0.0) BOOST_TEST(std::abs(dd.ind.roll_imbalance - cs.below) < 1e-9);
+        // yaw_rate_for's secant stops at |phi_ss - target| <= 1e-12 rad, and the monitor evaluates
+        // phi_ss by the same closed form (a few ulps of 0.5 rad); 1e-9 rad is kTol's room for libm.
+        if (cs.w0 > 0.0) BOOST_TEST(std::abs(dd.ind.roll_imbalance - cs.below) < kTol);
         BOOST_TEST(!dd.warning[kLowside]);
         BOOST_TEST(!dd.warning[kHighside]);
         if (dd.warning[kFall] && k_raise < 0) k_raise = k;
@@ -1187,9 +1209,10 @@ BOOST_AUTO_TEST_CASE(a_long_rear_slides_lowside_follows_the_slide) {
 // "Monitor rules chosen on 85 runs", hygiene: a non-finite gyro or sideslip sample leaves the
 // roll-acceleration, sideslip-rate and complementary-lean filters as they were (before, one NaN
 // w_x made roll_accel NaN until reset, which shut the front-slide rule for good); the next finite
-// sample's difference is 0 and the filters run on. A workspace fed one NaN sample at k = 20 in a
-// steady roll at 2.2 rad/s equals, from k = 22 on, one fed the same sample finite, to the filters'
-// decay: roll_accel exactly 0 in both (w_x steady), the lean filter finite.
+// sample's difference is 0 and the filters run on. One NaN (or infinite) sample at k = 20 in a
+// steady roll at 2.2 rad/s: every other sample's filters are finite, roll_accel and v_y_rate exactly
+// 0 after it (w_x and v_y steady, the restarted difference 0). The rules' state through such a
+// sample: a_non_finite_sample_holds_the_rules_state.
 BOOST_AUTO_TEST_CASE(a_non_finite_sample_does_not_poison_the_filters) {
   const VehicleParams& p = test::gsxr1000();
   const DangerModel m(p, DangerThresholds{}, kRate);
@@ -1254,6 +1277,146 @@ BOOST_AUTO_TEST_CASE(a_capsize_fall_is_released_after_the_release_time) {
       const int k_off = k_break < 0 ? 50 : 50 + n_turn;  // its first false sample after it
       BOOST_TEST(k_raise == k0 + n_turn - 1, "side " << side << " break " << k_break);
       BOOST_TEST(k_release == k_off + n_off - 1, "side " << side << " break " << k_break);
+    }
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 85 runs", W: the rear locked for 50 samples at 30 deg of
+// lean (a rear slide of its own, 0.25 s >= rear_slide_min 0.03 s), gripping for n_gap samples, locked
+// again for 3 (0.015 s, below rear_slide_min), then gripping while the machine snaps out at 4 rad/s
+// (above highside_roll_rate 3.75): the re-saturation continues the slide while the gap is within
+// memory (1.5 s, 300 samples: gaps of 1 and 299), so the snap is a highside after the latency (sample
+// k_out + 4 - 1); after a gap of 301 samples the 3 samples are a new saturation shorter than
+// rear_slide_min and no highside. Without the rule (rear_slide_min 0) a highside in every case.
+// Before rear_slide_held, only the 3-sample saturation counted: no highside at any gap.
+BOOST_AUTO_TEST_CASE(a_re_saturation_within_memory_continues_the_rear_slide) {
+  const VehicleParams& p = test::gsxr1000();
+  const DangerThresholds thr = shipped_rules();
+  const int on = static_cast<int>(std::lround(thr.latency * kRate));
+  const int n_memory = static_cast<int>(std::lround(thr.memory * kRate));
+  constexpr int n_slide = 50, n_again = 3;
+  for (double side : {-1.0, 1.0}) {
+    for (int n_gap : {1, n_memory - 1, n_memory + 1}) {
+      for (bool rule : {true, false}) {
+        DangerThresholds t = thr;
+        if (!rule) t.rear_slide_min = 0.0;
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        const int k_again = n_slide + n_gap, k_out = k_again + n_again;
+        int k_raise = -1;
+        for (int k = 0; k < k_out + 20; ++k) {
+          const bool locked = k < n_slide || (k >= k_again && k < k_out);
+          State X = straight(20.0);
+          X(ix::phi) = 0.52 * side;
+          if (locked) X(ix::thr_dot) = 0.0;
+          X = settled_forces(m, X);
+          ImuSample imu;
+          imu.f_S << 0.0, p.g * std::sin(0.52 * side), p.g * std::cos(0.52 * side);
+          imu.w_S.x() = k < k_out ? 0.0 : -side * 4.0;
+          dd.phi_c = X(ix::phi);
+          danger_step(m, dd, X, imu);
+          BOOST_TEST(dd.ind.saturated[1] == locked);
+          BOOST_TEST(!dd.ind.saturated[0]);
+          BOOST_TEST(!dd.warning[kLowside]);
+          BOOST_TEST(!dd.warning[kFall]);
+          if (dd.warning[kHighside] && k_raise < 0) k_raise = k;
+        }
+        const bool want = !rule || n_gap <= n_memory - 1;
+        BOOST_TEST(k_raise == (want ? k_out + on - 1 : -1), "side " << side << " gap " << n_gap << " rule " << rule);
+      }
+    }
+  }
+}
+
+namespace {
+/// The rules' state of a workspace (what a skipped sample must leave as it was).
+struct RuleState {
+  std::array<double, 2> since_saturation, slide_time;
+  std::array<bool, 2> saturated;
+  int capsize_samples, lock_samples;
+  bool rear_alone, rear_slide_held;
+  std::array<int, kNumWarnings> run;
+  std::array<bool, kNumWarnings> warning;
+  bool operator==(const RuleState& o) const {
+    return since_saturation == o.since_saturation && slide_time == o.slide_time && saturated == o.saturated &&
+           capsize_samples == o.capsize_samples && lock_samples == o.lock_samples && rear_alone == o.rear_alone &&
+           rear_slide_held == o.rear_slide_held && run == o.run && warning == o.warning;
+  }
+};
+RuleState rule_state(const DangerData& dd) {
+  RuleState r{dd.since_saturation, dd.slide_time, dd.ind.saturated, dd.capsize_samples, dd.lock_samples,
+              dd.rear_alone, dd.rear_slide_held, {}, dd.warning};
+  for (int w = 0; w < kNumWarnings; ++w) r.run[w] = dd.latch[w].run;
+  return r;
+}
+}  // namespace
+
+// docs/danger.md, "Monitor rules chosen on 85 runs", hygiene: a non-finite sample updates no rule.
+// Shipped rules on, two sequences with a varying gyro: (capsize) the steady-turn capsize of
+// a_capsize_out_of_a_steady_turn_is_a_fall with its roll accelerating, w_x = 1 + 2 t rad/s (fall at
+// sample 39 when every sample is finite); (highside) the rear locked for 30 samples, the gyro
+// drifting 0..0.05 rad/s (not rolling), then snapping out at 4 rad/s (highside at sample 33). One
+// sample, k_bad = 20 (inside the capsize's 40-sample latency, inside the lock), is made non-finite in
+// w_x or in v_y. The rules' state after the bad sample is the one before it, and after every later
+// sample k exactly that of a reference workspace fed the same samples without k_bad, after its k:
+// the capsize count and the slide's time run on where they were, the capsize's fall comes one
+// sample later (40, as the reference's), the highside at 33. Before the skip the NaN gyro restarted
+// the capsize count (fall at 21 + 39 = 60) and every bad sample counted as a sample of the lock.
+BOOST_AUTO_TEST_CASE(a_non_finite_sample_holds_the_rules_state) {
+  const VehicleParams& p = test::gsxr1000();
+  const DangerModel m(p, shipped_rules(), kRate);
+  constexpr int k_bad = 20, n_steps = 80, n_lock = 30;
+  for (double side : {-1.0, 1.0}) {
+    const double phi = 0.52 * side;
+    const double psi_dot = yaw_rate_for(m, phi, 4.0 * units::kDeg);
+    for (bool capsize : {true, false}) {
+      auto sample = [&](int k, State& X, ImuSample& imu) {
+        X = straight(20.0);
+        X(ix::phi) = phi;
+        if (!capsize && k < n_lock) X(ix::thr_dot) = 0.0;  // rear locked
+        X = settled_forces(m, X);
+        imu = ImuSample{};
+        imu.f_S << 0.0, p.g * std::sin(phi), p.g * std::cos(phi);
+        if (capsize) imu.w_S << side * (1.0 + 2.0 * m.dt * k), psi_dot * std::sin(phi), psi_dot * std::cos(phi);
+        else imu.w_S.x() = k < n_lock ? side * 0.05 * k / n_lock : -side * 4.0;
+      };
+      const int want = capsize ? 40 : n_lock + 3;  // the warning's sample without k_bad
+      const int w_want = capsize ? kFall : kHighside;
+      for (bool bad_gyro : {true, false}) {
+        DangerData dd(m), ref(m);
+        std::vector<RuleState> ref_states;
+        int k_ref = -1, k_raise = -1;
+        for (int k = 0; k < n_steps; ++k) {
+          if (k == k_bad) continue;
+          State X;
+          ImuSample imu;
+          sample(k, X, imu);
+          ref.phi_c = X(ix::phi);
+          danger_step(m, ref, X, imu);
+          ref_states.push_back(rule_state(ref));
+          if (ref.warning[w_want] && k_ref < 0) k_ref = k;
+        }
+        BOOST_TEST(k_ref == want);
+        for (int k = 0; k < n_steps; ++k) {
+          State X;
+          ImuSample imu;
+          sample(k, X, imu);
+          if (k == k_bad) {
+            if (bad_gyro) imu.w_S.x() = std::numeric_limits<double>::quiet_NaN();
+            else X(ix::v_y) = std::numeric_limits<double>::infinity();
+          }
+          dd.phi_c = X(ix::phi);
+          const RuleState before = rule_state(dd);
+          danger_step(m, dd, X, imu);
+          if (k == k_bad) BOOST_TEST((rule_state(dd) == before), "k " << k);
+          else BOOST_TEST((rule_state(dd) == ref_states[k < k_bad ? k : k - 1]), "k " << k << " side " << side
+                                                                                  << " capsize " << capsize);
+          if (dd.warning[w_want] && k_raise < 0) k_raise = k;
+        }
+        BOOST_TEST(k_raise == want, "side " << side << " capsize " << capsize << " gyro " << bad_gyro);
+        for (int w = 0; w < kNumWarnings; ++w)
+          if (w != w_want) BOOST_TEST(!dd.warning[w]);
+      }
     }
   }
 }

@@ -113,6 +113,10 @@ struct DangerData {
   bool have_v_y = false, have_w_x = false;
   int saturation_side = 0;               ///< sgn(phi) at the last saturation onset
   bool rear_alone = false;               ///< the last rear saturation began with the front unsaturated (a rear slide)
+  /// one unbroken rear saturation of the present rear slide lasted rear_slide_min; the slide is the
+  /// rear's saturations with gaps of at most memory between them (docs/danger.md, "Monitor rules
+  /// chosen on 85 runs"): a re-saturation within memory of a long slide is still that slide
+  bool rear_slide_held = false;
   std::array<bool, kNumWarnings> warning{};  ///< latched warnings after the last step
 
   explicit DangerData(const DangerModel& m);
@@ -121,6 +125,10 @@ struct DangerData {
 
 /// One sample: indicators (docs/danger.md, "Indicators"), conditions and latches ("Warnings"). The
 /// tyres' loads come from the IMU and their slips from the estimator's kinematics at X_hat.
+/// A sample with a non-finite X_hat or IMU reading updates no rule: the filters hold (see
+/// roll_indicators), the tyre indicators, saturation times, counters and latches keep the last finite
+/// sample's values, only the roll indicators of this sample are written (docs/danger.md, "Monitor
+/// rules chosen on 85 runs").
 void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu);
 /// The same with the tyres' loads, slips and camber given (`tyres`, e.g. the plant's truth); the
 /// forces are X_hat's relaxed forces F_fx..F_ry, the lean and speed X_hat's.
