@@ -1,0 +1,187 @@
+#!/usr/bin/env python3
+"""Margins of criterion (3) of docs/danger.md, "Monitor rules chosen on 85 runs", re-derived from a
+`moto danger` output directory (its summary.json and every run's monitor.csv).
+
+Usage (from the repository root, on a run with the new keys absent, i.e. every rule of that
+section off, so that each rule's condition is counted as the unchanged monitor saw it):
+
+    python3 tools/danger_margins.py <moto danger --out directory> [--thresholds data/danger/thresholds.toml]
+        [--columns ekf,ukf]
+
+The thresholds file gives the rules' values (gate, latencies, memory); the monitor's own state
+(time since each tyre's last saturation, the rear slide's onset and time, the side of the last
+saturation onset) is rebuilt from monitor.csv's saturation flags the way estimator/src/danger/
+monitor.cpp's `warnings` does. Python standard library only. Prints, per column:
+
+H2 (capsize, fall_stop_imbalance_deg and fall_turn_latency): the capsize condition without its
+gate (leaning, the lean growing, rolling, stops_beyond_impact, no tyre saturated within memory)
+and with it; the longest unbroken run of the gated condition on each safe run and on each lowside
+and highside before its first warning when that warning is of the run's class (else to the end);
+the safe samples of the ungated condition whose roll_imbalance lies within 20 % of the gate.
+
+W (rear_slide_min): the rear saturation episodes begun with the front neither saturated nor
+saturated within memory (a rear slide of its own), their lengths in samples on the safe runs.
+
+Q (rear_slide_lowside_memory): the long rear slide's lowside branch without the new gate (leaning,
+diverging, rolling in to the side of the last saturation onset, the rear's slide at least
+rear_slide_lowside long and the rear saturated within memory); the time since the rear's last
+saturated sample: on the safe runs at the first sample of each stretch of it, the smallest per run;
+on the dangerous runs at every sample it holds (the whole log, to the impact), the largest per run.
+"""
+import argparse
+import csv
+import json
+import math
+import os
+import sys
+import tomllib
+
+DEG = math.pi / 180.0
+CLASS_OF = {"lowside": 0, "highside": 1, "fall": 2}
+
+
+def load_thresholds(path):
+    with open(path, "rb") as f:
+        t = tomllib.load(f)
+    r, tm = t["roll"], t["timing"]
+    return {
+        "lean_min": r["lean_min_deg"] * DEG,
+        "roll_rate": r["roll_rate_deg_s"] * DEG,
+        "horizon": r["horizon"],
+        "roll_imbalance": r["roll_imbalance_deg"] * DEG,
+        "gate": r.get("fall_stop_imbalance_deg", 0.0) * DEG,
+        "memory": tm["memory"],
+        "rear_slide_min": tm.get("rear_slide_min", 0.0),
+        "rear_slide_lowside": tm["rear_slide_lowside"],
+        "fall_turn_latency": tm.get("fall_turn_latency", 0.0),
+    }
+
+
+def sgn(x):
+    return (x > 0) - (x < 0)
+
+
+def read_column(path, col):
+    """monitor.csv's rows of one column as dicts of floats (keys without the column prefix and unit)."""
+    with open(path, newline="") as f:
+        rows = list(csv.reader(f))
+    head = [h.split(" [")[0] for h in rows[0]]
+    pre = col + "_"
+    idx = {h[len(pre):]: i for i, h in enumerate(head) if h.startswith(pre)}
+    t_i = head.index("time")
+    return [dict({k: float(r[i]) for k, i in idx.items()}, time=float(r[t_i])) for r in rows[1:]]
+
+
+def walk(rows, thr):
+    """Per sample: the monitor's saturation memory rebuilt and the rules' conditions (no latency)."""
+    dt = rows[1]["time"] - rows[0]["time"]
+    since = [1e9, 1e9]
+    slide_r = 0.0
+    side = 0
+    episode = None  # [start index, length, rear alone]
+    out = []
+    for i, s in enumerate(rows):
+        sat = [s["saturated_f"] > 0.5, s["saturated_r"] > 0.5]
+        rear_alone_onset = None
+        for k in (0, 1):
+            if sat[k] and since[k] > 0.0:  # onset
+                side = sgn(s["phi"])
+                if k == 1:
+                    slide_r = 0.0
+                    rear_alone_onset = not sat[0] and since[0] > thr["memory"]
+            if k == 1 and sat[1]:
+                slide_r += dt
+            since[k] = 0.0 if sat[k] else since[k] + dt
+        if rear_alone_onset is not None:
+            episode = [i, 0, rear_alone_onset]
+        ended = None
+        if sat[1] and episode is not None:
+            episode[1] += 1
+        elif episode is not None:
+            ended, episode = episode, None
+        phi, rate = s["phi"], s["phi_dot"]
+        leaning = abs(phi) >= thr["lean_min"]
+        rolling = abs(rate) >= thr["roll_rate"] and s["time_to_impact"] <= thr["horizon"]
+        recent = [since[0] <= thr["memory"], since[1] <= thr["memory"]]
+        capsize_base = (leaning and phi * rate > 0.0 and rolling and s["stops_beyond_impact"] > 0.5
+                        and not recent[0] and not recent[1])
+        diverging = rolling and s["roll_imbalance"] >= thr["roll_imbalance"]
+        inward = sgn(rate) != 0 and sgn(rate) == side
+        long_branch = leaning and diverging and inward and recent[1] and slide_r >= thr["rear_slide_lowside"]
+        out.append({"time": s["time"], "capsize_base": capsize_base, "imbalance": s["roll_imbalance"],
+                    "long_branch": long_branch, "since_r": since[1], "ended": ended})
+    if episode is not None:
+        out[-1]["ended"] = episode
+    return out, dt
+
+
+def longest(flags):
+    best = cur = 0
+    for f in flags:
+        cur = cur + 1 if f else 0
+        best = max(best, cur)
+    return best
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("out", help="a moto danger --out directory (summary.json, <run>/monitor.csv)")
+    ap.add_argument("--thresholds", default="data/danger/thresholds.toml")
+    ap.add_argument("--columns", default="ekf,ukf")
+    a = ap.parse_args()
+    thr = load_thresholds(a.thresholds)
+    with open(os.path.join(a.out, "summary.json")) as f:
+        runs = sorted(json.load(f)["runs"], key=lambda r: r["scenario"])
+    gate = thr["gate"]
+    for col in a.columns.split(","):
+        near, base_n, near_runs = 0, 0, set()
+        cap_safe, cap_danger, episodes, q_safe, q_danger = [], [], [], [], []
+        for run in runs:
+            name, label = run["scenario"], run["label"]
+            est = run["estimates"][col] if col in run["estimates"] else run["truth_states"]
+            rows = read_column(os.path.join(a.out, name, "monitor.csv"), col)
+            w, dt = walk(rows, thr)
+            own = label != "safe" and est["detected"] and est["first_class"] == CLASS_OF[label]
+            t_end = est["first_warning_s"] if own else math.inf
+            before = [x for x in w if x["time"] < t_end - 0.5 * dt]
+            gated = [x["capsize_base"] and x["imbalance"] >= gate for x in before]
+            if label == "safe":
+                cap_safe.append((longest(gated), name))
+                for x in w:
+                    if x["capsize_base"]:
+                        base_n += 1
+                        if abs(x["imbalance"] - gate) <= 0.2 * gate:
+                            near += 1
+                            near_runs.add(name)
+                    if x["ended"] is not None and x["ended"][2]:
+                        episodes.append((x["ended"][1], name, rows[x["ended"][0]]["time"]))
+            elif label in ("lowside", "highside"):
+                cap_danger.append((longest(gated), name))
+            if label == "safe":
+                starts = [x["since_r"] for j, x in enumerate(w) if x["long_branch"] and (j == 0 or not w[j - 1]["long_branch"])]
+                if starts:
+                    q_safe.append((min(starts), name))
+            else:
+                held = [x["since_r"] for x in w if x["long_branch"]]
+                if held:
+                    q_danger.append((max(held), name))
+        n_lat = round(thr["fall_turn_latency"] / dt)
+        print(f"[{col}] H2: gate {gate / DEG:g} deg, fall_turn_latency {n_lat} samples")
+        print(f"  longest capsize condition, safe runs: " +
+              ", ".join(f"{n} {r}" for n, r in sorted(cap_safe, reverse=True)[:3]))
+        print(f"  longest before the first correct warning, lowsides and highsides: " +
+              ", ".join(f"{n} {r}" for n, r in sorted(cap_danger, reverse=True)[:3]))
+        print(f"  safe samples of the ungated condition: {base_n}; roll_imbalance within 20 % of the gate: "
+              f"{near} on {len(near_runs)} runs")
+        n_min = round(thr["rear_slide_min"] / dt)
+        short = sorted(episodes)[:12]
+        print(f"[{col}] W: rear_slide_min {n_min} samples; shortest rear-alone episodes on safe runs: " +
+              ", ".join(f"{n} ({r} {t:.3f} s)" for n, r, t in short))
+        print(f"[{col}] Q: long-slide branch starts, time since the rear's last saturation [s]: safe (min per run) " +
+              ", ".join(f"{s:.3f} {r}" for s, r in sorted(q_safe)[:4]) + "; dangerous (max per run, of the runs it holds on) " +
+              ", ".join(f"{s:.3f} {r}" for s, r in sorted(q_danger, reverse=True)[:4]))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
