@@ -40,7 +40,7 @@ moto::State leaning_state(const moto::VehicleParams& p) {
 }
 
 /// One danger_step per iteration at state X [docs/model.md state] and roll rate w_x [rad/s] on the
-/// monitor of vehicle p with thresholds thr; expect >= 0: the warning (kLowside, kHighside) that must
+/// monitor of vehicle p with thresholds thr; expect >= 0: the warning (kLowside, kHighside, kFall) that must
 /// be up after the loop, else the benchmark reports an error (its state did not drive that branch).
 void danger_monitor_on(benchmark::State& st, const moto::VehicleParams& p, const moto::danger::DangerThresholds& thr,
                        const moto::State& X, double w_x, int expect) {

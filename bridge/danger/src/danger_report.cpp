@@ -175,8 +175,8 @@ std::string danger_report(const DangerResult& r, const DangerOptions& opt) {
         safe += is_safe ? 1 : 0;
         if (i < x.unhealthy_samples.size() && x.unhealthy_samples[i] > 0) ++flagged, flagged_safe += is_safe ? 1 : 0;
       }
-      os << "; health flag (windowed NIS, docs/danger.md \"Filter health and the roll-reversal divergence\") up "
-            "after the arm time in "
+      os << "; NIS over its bound (windowed, a diagnostic: docs/danger.md \"Filter health and the roll-reversal "
+            "divergence\") after the arm time in "
          << flagged << " of " << r.runs.size() << " runs (" << flagged_safe << " of " << safe << " safe runs)";
     }
     os << "\n";

@@ -66,7 +66,7 @@ struct DangerRun {
   /// the estimated lean, which every roll indicator and the lean gate read, strays from the truth
   std::vector<double> lean_error_max;
   /// per observer: samples from the arm time to the impact (or the end) at which a Kalman filter's
-  /// health flag is up (nis_health.hpp; 0 for another observer or a filter that is never flagged),
+  /// NIS is over its bound (nis_health.hpp; 0 for another observer or a filter never over it),
   /// and the first such sample's time [s] (< 0: none)
   std::vector<int> unhealthy_samples;
   std::vector<double> t_unhealthy;
