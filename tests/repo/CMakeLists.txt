@@ -15,6 +15,10 @@ if(MOTO_PYTHON3)
   add_test(NAME repo_text
            COMMAND ${MOTO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_repo_text.py
                    --root ${PROJECT_SOURCE_DIR} ${MOTO_REPO_TEXT_SCOPE})
+  # tools/danger_margins.py (docs/danger.md, "Monitor rules chosen on 85 runs") on a constructed
+  # moto danger output with hand-counted margins.
+  add_test(NAME danger_margins_test
+           COMMAND ${MOTO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/danger_margins_test.py --root ${PROJECT_SOURCE_DIR})
 else()
   message(STATUS "python3 not found: repo_text tests skipped")
 endif()

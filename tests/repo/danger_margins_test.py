@@ -1,0 +1,124 @@
+#!/usr/bin/env python3
+"""Test of tools/danger_margins.py (docs/danger.md, "Monitor rules chosen on 85 runs", "How the
+variants were run") on a constructed moto danger output directory whose counts are known by hand,
+with the shipped thresholds (data/danger/thresholds.toml: lean_min 10 deg, roll_rate 20 deg/s,
+horizon 1 s, roll_imbalance 10 deg, fall_stop_imbalance 2 deg, memory 1.5 s, rear_slide_min 0.03 s,
+rear_slide_lowside 0.3 s, fall_turn_latency 0.2 s; 200 Hz).
+
+- safe_fixture (4 s): rear saturations with the front gripping at samples 10..13 (4) and 20..28
+  (9); then, more than memory later, the capsize condition (lean 0.5 rad, rolling on at 1 rad/s,
+  the impact 0.2 s away, the roll not stopping) at 400..424 with a roll imbalance of 3 deg (25
+  samples, the longest), 430..434 at 2.2 deg (5, gated, within 20 % of 2 deg) and 440..442 at 1.7
+  deg (3, ungated, within 20 %): 33 samples of the ungated condition, 8 within 20 % on 1 run.
+- safe_lock (4 s): the rear saturated at 100..169 (70 samples, 0.35 s >= rear_slide_lowside) at
+  lean -0.5 rad, then from 226 (57 samples after its last saturated sample, 0.285 s) the machine
+  rolling in at -1 rad/s with a roll imbalance of 0.3 rad, not stopping: Q's branch starts at 0.285
+  s; the capsize condition is shut there (the rear saturated within memory): its longest is 0.
+- lowside_fixture (EKF and UKF classed lowside, first warning at 1.5 s, sample 300): the capsize
+  condition at 100..111 (12 samples) before it and at 320..359 (40) after it: 12 counted.
+Both filter columns carry the same data, so both print the same figures.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+
+DT = 0.005
+FIELDS = ["saturated_f", "saturated_r", "phi", "phi_dot", "roll_imbalance", "time_to_impact", "stops_beyond_impact"]
+DEG = 3.141592653589793 / 180.0
+
+
+def quiet():
+    return {"saturated_f": 0, "saturated_r": 0, "phi": 0.5, "phi_dot": 0.0, "roll_imbalance": 0.0,
+            "time_to_impact": 1e9, "stops_beyond_impact": 0}
+
+
+def capsize(imbalance_deg):
+    return dict(quiet(), phi_dot=1.0, roll_imbalance=imbalance_deg * DEG, time_to_impact=0.2, stops_beyond_impact=1)
+
+
+def safe_fixture(k):
+    if 10 <= k <= 13 or 20 <= k <= 28:
+        return dict(quiet(), saturated_r=1)
+    if 400 <= k <= 424:
+        return capsize(3.0)
+    if 430 <= k <= 434:
+        return capsize(2.2)
+    if 440 <= k <= 442:
+        return capsize(1.7)
+    return quiet()
+
+
+def safe_lock(k):
+    s = dict(quiet(), phi=-0.5)
+    if 100 <= k <= 169:
+        s["saturated_r"] = 1
+    if 226 <= k <= 240:
+        s.update(phi_dot=-1.0, roll_imbalance=0.3, time_to_impact=0.2, stops_beyond_impact=1)
+    return s
+
+
+def lowside_fixture(k):
+    return capsize(3.0) if 100 <= k <= 111 or 320 <= k <= 359 else quiet()
+
+
+def write_run(out, name, fn, n):
+    os.makedirs(os.path.join(out, name))
+    cols = ["time [s]"] + [f"{c}_{f} [-]" for c in ("ekf", "ukf") for f in FIELDS]
+    with open(os.path.join(out, name, "monitor.csv"), "w") as f:
+        f.write(",".join(cols) + "\n")
+        for k in range(n):
+            s = fn(k)
+            f.write(",".join([repr(k * DT)] + [repr(float(s[x])) for _ in (0, 1) for x in FIELDS]) + "\n")
+
+
+def main():
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--root", required=True, help="the repository root")
+    a = ap.parse_args()
+    with tempfile.TemporaryDirectory() as out:
+        write_run(out, "safe_fixture", safe_fixture, 800)
+        write_run(out, "safe_lock", safe_lock, 800)
+        write_run(out, "lowside_fixture", lowside_fixture, 400)
+        est_safe = {"detected": False, "first_class": -1, "first_warning_s": -1.0}
+        est_low = {"detected": True, "first_class": 0, "first_warning_s": 300 * DT}
+        runs = [{"scenario": "safe_fixture", "label": "safe", "estimates": {"ekf": est_safe, "ukf": est_safe}},
+                {"scenario": "safe_lock", "label": "safe", "estimates": {"ekf": est_safe, "ukf": est_safe}},
+                {"scenario": "lowside_fixture", "label": "lowside", "estimates": {"ekf": est_low, "ukf": est_low}}]
+        with open(os.path.join(out, "summary.json"), "w") as f:
+            json.dump({"observers": ["ekf", "ukf"], "runs": runs}, f)
+        r = subprocess.run([sys.executable, os.path.join(a.root, "tools", "danger_margins.py"), out, "--thresholds",
+                            os.path.join(a.root, "data", "danger", "thresholds.toml")],
+                           capture_output=True, text=True)
+    if r.returncode != 0:
+        print(r.stdout, r.stderr)
+        return 1
+    want = []
+    for col in ("ekf", "ukf"):
+        want += [
+            f"[{col}] H2: gate 2 deg, fall_turn_latency 40 samples",
+            "  longest capsize condition, safe runs: 25 safe_fixture, 0 safe_lock",
+            "  longest before the first correct warning, lowsides and highsides: 12 lowside_fixture",
+            "  safe samples of the ungated condition: 33; roll_imbalance within 20 % of the gate: 8 on 1 runs",
+            f"[{col}] W: rear_slide_min 6 samples; shortest rear-alone episodes on safe runs: "
+            "4 (safe_fixture 0.050 s), 9 (safe_fixture 0.100 s), 70 (safe_lock 0.500 s)",
+            f"[{col}] Q: long-slide branch starts, time since the rear's last saturation [s]: safe (min per run) "
+            "0.285 safe_lock; dangerous (max per run, of the runs it holds on) ",
+        ]
+    got = r.stdout.split("\n")[:-1]
+    bad = [(w, g) for w, g in zip(want, got) if w != g]
+    if len(got) != len(want) or bad:
+        print("danger_margins_test: output differs from the hand counts")
+        for w, g in bad:
+            print(f"  want: {w}\n  got:  {g}")
+        if len(got) != len(want):
+            print(f"  {len(got)} lines, want {len(want)}:\n" + r.stdout)
+        return 1
+    print("danger_margins_test: every count as derived by hand")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
