@@ -44,9 +44,13 @@ Truth plant_truth(const rider::Scenario& s) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
-  // The library's runs per split and kind, pinned (docs/danger.md, "A third fresh held-out set
-  // (2026-12-16)"): deleting, adding or moving a file fails here. Tuning 55 runs (28 dangerous, 27
-  // safe), held-out 30 (15 dangerous, 15 safe).
+  // The library's runs per split and kind, pinned (docs/danger.md, "A fourth fresh held-out set
+  // (2026-12-16)"): deleting, adding or moving a file fails here. The fourth fresh set comes in two
+  // halves made apart, its 21 safe runs and its 22 dangerous runs; this branch holds the safe half, so
+  // the held-out split has no dangerous run yet. When the dangerous half merges only kHeldDangerous
+  // changes, 0 -> 22; the final counts are tuning 85 runs (43 dangerous, 42 safe), held-out 43 (22
+  // dangerous, 21 safe).
+  constexpr int kTuningDangerous = 43, kTuningSafe = 42, kHeldDangerous = 0, kHeldSafe = 21;
   int danger = 0, danger_held = 0, safe = 0, safe_held = 0;
   for (const auto& s : library()) {
     BOOST_REQUIRE(s.danger.present);
@@ -54,20 +58,47 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
     (d ? danger : safe) += 1;
     (d ? danger_held : safe_held) += s.danger.held_out;
   }
-  BOOST_TEST(danger - danger_held == 28);
-  BOOST_TEST(safe - safe_held == 27);
-  BOOST_TEST(danger_held == 15);
-  BOOST_TEST(safe_held == 15);
-  // At least a third of each kind held out: 15 of 43 dangerous and 15 of 42 safe. With the
-  // held-out set unchanged, at most 2 dangerous (3 x 15 >= 43 + 2) and 3 safe (3 x 15 >= 42 + 3)
-  // tuning runs can be added before these two fail (and the pins above are to be updated with them).
-  BOOST_TEST(3 * danger_held >= danger);
+  BOOST_TEST(danger - danger_held == kTuningDangerous);
+  BOOST_TEST(safe - safe_held == kTuningSafe);
+  BOOST_TEST(danger_held == kHeldDangerous);
+  BOOST_TEST(safe_held == kHeldSafe);
+  // At least a third of each kind held out: 21 of 63 safe runs (3 x 21 >= 63, no room for another safe
+  // tuning run), and after the merge 22 of 65 dangerous runs (3 x 22 >= 65, room for one more dangerous
+  // tuning run). Until the dangerous half merges the held-out split has no dangerous run by design, so
+  // the dangerous third is asserted from then on (kHeldDangerous > 0), not before.
   BOOST_TEST(3 * safe_held >= safe);
+  if (kHeldDangerous > 0) BOOST_TEST(3 * danger_held >= danger);
 }
 
 namespace {
+// The fourth fresh held-out set (docs/danger.md, "A fourth fresh held-out set (2026-12-16)"): frozen,
+// with its plant-truth labels, before any monitor ran on it. Its 21 safe runs; the 22 dangerous runs of
+// its other half are added here when they merge.
+const std::set<std::string> kFourthFresh = {
+    "safe_brake_09g_145kph",
+    "safe_turn_45deg_142kph_right",
+    "safe_turn_tight_33kph",
+    "safe_slalom_112kph",
+    "safe_slalom_31kph_right",
+    "safe_lane_change_108kph",
+    "safe_lane_change_wet_139kph_right",
+    "safe_throttle_out_of_turn_36kph_right",
+    "safe_patch_upright_132kph",
+    "safe_rear_lock_short_46kph_right",
+    "safe_rear_lock_short_107kph",
+    "safe_turn_in_wet_94kph",
+    "safe_turn_in_wet_29kph_right",
+    "safe_turn_tight_20kph",
+    "safe_u_turn_25kph_right",
+    "safe_slow_push_13kph",
+    "safe_trail_brake_into_turn_69kph",
+    "safe_patch_in_turn_101kph_right",
+    "safe_throttle_exit_wet_81kph",
+    "safe_brake_in_turn_79kph",
+    "safe_mixed_30s_113kph_right",
+};
 // The third fresh held-out set (docs/danger.md, "A third fresh held-out set (2026-12-16)"):
-// frozen, with its plant-truth labels, before any monitor ran on it.
+// seen at the look of 2026-12-16, tuning runs from then on.
 const std::set<std::string> kThirdFresh = {
     "lowside_wet_turn_in_66kph",
     "lowside_wet_turn_in_84kph_right",
@@ -167,22 +198,23 @@ std::set<double> frictions(const rider::Scenario& s) {
 }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(the_third_fresh_held_out_set_differs_from_every_tuning_run) {
-  // docs/danger.md, "A third fresh held-out set (2026-12-16)": the held-out split is exactly the 30
-  // new runs, 8 lowsides, 4 highsides, 3 falls and 15 safe runs; none of their speeds and none of
-  // their friction values other than the dry road's 1 occurs in a tuning run; the first and second
-  // fresh sets are all tuning now.
+BOOST_AUTO_TEST_CASE(the_fourth_fresh_held_out_set_differs_from_every_tuning_run) {
+  // docs/danger.md, "A fourth fresh held-out set (2026-12-16)": the held-out split is exactly the
+  // fourth fresh set's runs (pinned per kind: on this branch its 21 safe runs; the lead sets the three
+  // dangerous counts, and adds the names, when the dangerous half merges); none of their speeds and
+  // none of their friction values other than the dry road's 1 occurs in a tuning run; the first,
+  // second and third fresh sets are all present and all tuning now.
+  constexpr int kHeldLowsides = 0, kHeldHighsides = 0, kHeldFalls = 0, kHeldSafe = 21;
   std::map<std::string, int> count;
-  std::set<std::string> held_names, first_tuning, second_tuning;
+  std::set<std::string> held_names, first_tuning, second_tuning, third_tuning;
   std::set<double> speeds_tuning, mu_tuning;
   std::vector<rider::Scenario> held;
-  int danger_all = 0, safe_all = 0;
   for (const auto& s : library()) {
-    (s.danger.expect == "safe" ? safe_all : danger_all) += 1;
     if (!s.danger.held_out) {
       if (kFirstFresh.count(s.name)) first_tuning.insert(s.name);
       if (kSecondFresh.count(s.name)) second_tuning.insert(s.name);
-      BOOST_TEST(!kThirdFresh.count(s.name), s.name << ": a run of the third fresh set in the tuning split");
+      if (kThirdFresh.count(s.name)) third_tuning.insert(s.name);
+      BOOST_TEST(!kFourthFresh.count(s.name), s.name << ": a run of the fourth fresh set in the tuning split");
       speeds_tuning.insert(s.speed);
       for (double m : frictions(s)) mu_tuning.insert(m);
       continue;
@@ -191,21 +223,14 @@ BOOST_AUTO_TEST_CASE(the_third_fresh_held_out_set_differs_from_every_tuning_run)
     count[s.danger.expect] += 1;
     held.push_back(s);
   }
-  BOOST_TEST((held_names == kThirdFresh));    // the held-out split is the third fresh set, every file there
+  BOOST_TEST((held_names == kFourthFresh));   // the held-out split is the fourth fresh set, every file there
   BOOST_TEST((first_tuning == kFirstFresh));  // the first fresh set: all present, all tuning
   BOOST_TEST((second_tuning == kSecondFresh));  // the second fresh set: all present, all tuning
-  // Pinned: 8 lowsides, 4 highsides, 3 falls, 15 safe. With the tuning split's 28 dangerous and 27
-  // safe runs (pinned in split_holds_a_third_of_each_kind) that is 15 of 43 and 15 of 42: at least a
-  // third of the dangerous and of the safe runs.
-  BOOST_TEST(count["lowside"] == 8);
-  BOOST_TEST(count["highside"] == 4);
-  BOOST_TEST(count["fall"] == 3);
-  BOOST_TEST(count["safe"] == 15);
-  BOOST_TEST_MESSAGE("held-out " << count["safe"] << " of " << safe_all << " safe runs");
-  const int danger_held = count["lowside"] + count["highside"] + count["fall"];
-  BOOST_TEST_MESSAGE("held-out " << danger_held << " of " << danger_all << " dangerous runs");
-  BOOST_TEST(3 * danger_held >= danger_all);
-  BOOST_TEST(3 * count["safe"] >= safe_all);
+  BOOST_TEST((third_tuning == kThirdFresh));    // the third fresh set: all present, all tuning
+  BOOST_TEST(count["lowside"] == kHeldLowsides);
+  BOOST_TEST(count["highside"] == kHeldHighsides);
+  BOOST_TEST(count["fall"] == kHeldFalls);
+  BOOST_TEST(count["safe"] == kHeldSafe);
   for (const auto& s : held) {
     BOOST_TEST(!speeds_tuning.count(s.speed), s.name << ": a speed of a tuning run, " << s.speed << " m/s");
     for (double m : frictions(s)) BOOST_TEST(!mu_tuning.count(m), s.name << ": a friction of a tuning run, " << m);
@@ -227,7 +252,8 @@ const std::set<std::string> kRightTurnHighsides = {
     "highside_rear_lock_62kph_right", "highside_rear_lock_61kph_right", "highside_patch_rear_lock_63kph_right"};
 // The hard safe runs with a short rear lock that the machine survives.
 const std::set<std::string> kShortRearLocks = {
-    "safe_rear_lock_short_82kph", "safe_rear_lock_short_73kph_right", "safe_rear_lock_short_54kph"};
+    "safe_rear_lock_short_82kph",       "safe_rear_lock_short_73kph_right", "safe_rear_lock_short_54kph",
+    "safe_rear_lock_short_46kph_right", "safe_rear_lock_short_107kph"};
 // The third fresh set's falls to the right (fall_side +1): the hands let go in a right turn, the bars
 // forced to the right.
 const std::set<std::string> kRightFalls = {"fall_hands_off_turn_23kph_right", "fall_steer_forced_27kph_right"};
@@ -306,11 +332,55 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
       BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) > 0);
     }
     if (kShortRearLocks.count(s.name)) {
-      // The hard safe runs of the second and third fresh sets: the rear past its peak during the
-      // short lock, the front never, and the machine recovers (docs/danger.md, "A second fresh
-      // held-out set", "A third fresh held-out set").
+      // The hard safe runs of the second, third and fourth fresh sets: the rear past its peak during
+      // the short lock, the front never, and the machine recovers (docs/danger.md, "A second fresh
+      // held-out set", "A third fresh held-out set", "A fourth fresh held-out set").
       BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) > 0, s.name);
       BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) == 0, s.name);
+    }
+    if (kFourthFresh.count(s.name) && s.danger.expect == "safe" && !kShortRearLocks.count(s.name)) {
+      // The fourth fresh set's safe runs other than the short rear locks hold no event that was not
+      // designed (docs/danger.md, "A fourth fresh held-out set"): neither tyre is ever at or past its
+      // peak (no burnout after a stop, no slide at a brake's release).
+      BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) == 0, s.name);
+      BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) == 0, s.name);
+    }
+    if (s.name == "safe_turn_45deg_142kph_right") {
+      // A steady turn at about 45 deg lean (docs/danger.md, "A fourth fresh held-out set"): over the last
+      // 2 s (from 8 s, once the overshoot at the clothoid's end, 46.7 deg, and the dip after it, 41.2 deg,
+      // have settled) the lean stays within 1 deg of 45 deg (measured 44.8..45.5 deg). The steady lean
+      // grows by about 0.42 deg per 0.01 g of lateral demand (0.72 g: 43.2 deg, 0.78 g: 45.7 deg,
+      // measured), so a radius changed by more than about 0.025 g fails here.
+      double lo = 90.0, hi = 0.0;
+      for (std::size_t k = sample_at(rec, 8.0); k < rec.samples.size(); ++k) {
+        lo = std::min(lo, rec.samples[k].Z[ix::phi] * units::kRadToDeg);
+        hi = std::max(hi, rec.samples[k].Z[ix::phi] * units::kRadToDeg);
+      }
+      BOOST_TEST_MESSAGE(s.name << ": lean " << lo << " .. " << hi << " deg from 8 s");
+      BOOST_TEST(lo > 44.0);
+      BOOST_TEST(hi < 46.0);
+    }
+    if (s.name == "safe_brake_09g_145kph") {
+      // 0.9 g straight-line braking (docs/danger.md, "A fourth fresh held-out set"): the mean
+      // deceleration over the samples with the front brake applied (its ramp included) is at least
+      // 0.9 g, the kind of run the benchmark asks for (measured 0.912 g; 740 N m gives 0.88 g, so a
+      // brake 30 N m weaker fails here).
+      std::vector<std::size_t> braking;
+      for (std::size_t k = 0; k < rec.samples.size(); ++k)
+        if (rec.samples[k].u[iu::tau_Bf] > 0.0) braking.push_back(k);
+      BOOST_REQUIRE(braking.size() > 1);
+      const std::size_t k0 = braking.front(), k1 = braking.back();
+      const double a = (rec.samples[k0].Z[ix::v_x] - rec.samples[k1].Z[ix::v_x]) / (rec.samples[k1].t - rec.samples[k0].t);
+      BOOST_TEST_MESSAGE(s.name << ": mean deceleration " << a / s.vehicle.g << " g over " << rec.samples[k1].t - rec.samples[k0].t << " s");
+      BOOST_TEST(a >= 0.9 * s.vehicle.g);
+    }
+    if (s.name == "safe_throttle_out_of_turn_36kph_right") {
+      // The lean grows with the speed out of the turn but stays below atan(mu_y) = 52.4 deg, the lean
+      // beyond which no steady turn exists (docs/danger.md, "Event truth"; measured 48.9 deg; +300 N m
+      // reaches 53.3 deg and still stays up, +350 N m falls).
+      double hi = 0.0;
+      for (const auto& x : rec.samples) hi = std::max(hi, std::abs(x.Z[ix::phi]));
+      BOOST_TEST(hi < std::atan(1.3));
     }
     if (const auto c = kFreshCauseTyre.find(s.name); c != kFreshCauseTyre.end())
       BOOST_TEST(e.saturated_tyre == c->second, s.name << ": the cause's tyre");
