@@ -202,7 +202,8 @@ BOOST_AUTO_TEST_CASE(the_fourth_fresh_held_out_set_differs_from_every_tuning_run
   // docs/danger.md, "A fourth fresh held-out set (2026-12-16)": the held-out split is exactly the
   // fourth fresh set's runs (pinned per kind: on this branch its 21 safe runs; the lead sets the three
   // dangerous counts, and adds the names, when the dangerous half merges); none of their speeds and
-  // none of their friction values other than the dry road's 1 occurs in a tuning run; the first,
+  // none of their friction values other than the dry road's 1 occurs in a tuning run, and no two of
+  // them share a speed (one speed per run); the first,
   // second and third fresh sets are all present and all tuning now.
   constexpr int kHeldLowsides = 0, kHeldHighsides = 0, kHeldFalls = 0, kHeldSafe = 21;
   std::map<std::string, int> count;
@@ -231,8 +232,10 @@ BOOST_AUTO_TEST_CASE(the_fourth_fresh_held_out_set_differs_from_every_tuning_run
   BOOST_TEST(count["highside"] == kHeldHighsides);
   BOOST_TEST(count["fall"] == kHeldFalls);
   BOOST_TEST(count["safe"] == kHeldSafe);
+  std::set<double> speeds_held;
   for (const auto& s : held) {
     BOOST_TEST(!speeds_tuning.count(s.speed), s.name << ": a speed of a tuning run, " << s.speed << " m/s");
+    BOOST_TEST(speeds_held.insert(s.speed).second, s.name << ": a speed of another held-out run, " << s.speed << " m/s");
     for (double m : frictions(s)) BOOST_TEST(!mu_tuning.count(m), s.name << ": a friction of a tuning run, " << m);
   }
 }
@@ -350,7 +353,8 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
       // 2 s (from 8 s, once the overshoot at the clothoid's end, 46.7 deg, and the dip after it, 41.2 deg,
       // have settled) the lean stays within 1 deg of 45 deg (measured 44.8..45.5 deg). The steady lean
       // grows by about 0.42 deg per 0.01 g of lateral demand (0.72 g: 43.2 deg, 0.78 g: 45.7 deg,
-      // measured), so a radius changed by more than about 0.025 g fails here.
+      // measured): with the measured band inside the [44, 46] deg window, a change of about 0.01 g
+      // upwards (the top reaching 46 deg) or about 0.02 g downwards (the bottom reaching 44 deg) fails.
       double lo = 90.0, hi = 0.0;
       for (std::size_t k = sample_at(rec, 8.0); k < rec.samples.size(); ++k) {
         lo = std::min(lo, rec.samples[k].Z[ix::phi] * units::kRadToDeg);
@@ -380,7 +384,9 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
       // reaches 53.3 deg and still stays up, +350 N m falls).
       double hi = 0.0;
       for (const auto& x : rec.samples) hi = std::max(hi, std::abs(x.Z[ix::phi]));
-      BOOST_TEST(hi < std::atan(1.3));
+      // mu_y: the lower of the two tyres' lateral peak factors pdy1 (1.3 each on the gsxr1000)
+      const double mu_y = std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
+      BOOST_TEST(hi < std::atan(mu_y));
     }
     if (const auto c = kFreshCauseTyre.find(s.name); c != kFreshCauseTyre.end())
       BOOST_TEST(e.saturated_tyre == c->second, s.name << ": the cause's tyre");
