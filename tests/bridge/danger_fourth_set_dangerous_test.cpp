@@ -1,0 +1,147 @@
+// The dangerous half of the fourth fresh held-out set (docs/danger.md, "A fourth fresh held-out set
+// (2026-12-16): dangerous runs"): the facts each file states about its plant truth, beyond the label
+// that danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto
+// danger` runs it, and event_truth); no monitor, no estimator. 22 plant runs: 10..15 s of CPU, 14..40 s
+// wall at loads of 6..7 on the 2 cores.
+#define BOOST_TEST_MODULE danger_fourth_set_dangerous_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+
+#include "moto/danger/event_truth.hpp"
+#include "moto/rider/scenario.hpp"
+#include "moto/runs/realistic_plant.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+// What each run's file states: its class, the tyre whose saturation is the cause (0 front, 1 rear,
+// -1 none: a fall), the side it leans to at the cause (+1 right, -1 left, 0 none) and the side it
+// falls to.
+struct Expected {
+  danger::EventClass label;
+  int tyre, lean_side, fall_side;
+};
+using C = danger::EventClass;
+const std::map<std::string, Expected> kRuns = {
+    {"lowside_slalom_wet_35kph", {C::lowside, 0, -1, -1}},
+    {"lowside_lane_change_wet_46kph", {C::lowside, 0, -1, -1}},
+    {"lowside_turn_in_dry_81kph", {C::lowside, 0, -1, -1}},
+    {"lowside_engine_brake_wet_96kph", {C::lowside, 1, -1, -1}},
+    {"lowside_front_brake_lane_change_93kph", {C::lowside, 0, -1, -1}},
+    {"lowside_throttle_wet_31kph_right", {C::lowside, 1, 1, 1}},
+    {"lowside_rear_brake_wet_87kph_right", {C::lowside, 1, 1, 1}},
+    {"lowside_lane_change_patch_113kph", {C::lowside, 0, 1, 1}},
+    {"lowside_u_turn_front_brake_16kph_right", {C::lowside, 0, 1, 1}},
+    {"highside_lane_change_rear_lock_79kph", {C::highside, 1, -1, 1}},
+    {"highside_lane_change_rear_lock_107kph_right", {C::highside, 1, 1, -1}},
+    {"highside_lane_change_rear_lock_wet_69kph", {C::highside, 1, -1, 1}},
+    {"highside_lane_change_rear_lock_41kph", {C::highside, 1, -1, 1}},
+    {"highside_slalom_rear_lock_51kph", {C::highside, 1, -1, 1}},
+    {"highside_slalom_rear_lock_128kph_right", {C::highside, 1, 1, -1}},
+    {"fall_stall_turn_17kph", {C::fall, -1, 0, -1}},
+    {"fall_hands_off_slalom_20kph", {C::fall, -1, 0, 1}},
+    {"fall_steer_forced_out_of_turn_25kph", {C::fall, -1, 0, 1}},
+    {"fall_hands_off_lane_change_19kph", {C::fall, -1, 0, 1}},
+    {"fall_hands_off_turn_30kph", {C::fall, -1, 0, -1}},
+    {"fall_steer_forced_into_turn_34kph", {C::fall, -1, 0, -1}},
+    {"fall_u_turn_22kph", {C::fall, -1, 0, -1}},
+};
+int column(const runs::RunRecord& rec, const std::string& name) {
+  for (std::size_t i = 0; i < rec.extra_columns.size(); ++i)
+    if (rec.extra_columns[i].name == name) return static_cast<int>(i);
+  return -1;
+}
+// The rear-lock highsides of the set (the rear brake locks the rear in a lane change or a slalom and
+// is released): at the lock's last sample (kappa_r <= -0.9) the rear slides, past its peak, and
+// carries less than kGrip of its road's lateral peak (lambda_mu pdy1 F_rz, the friction under it
+// from the truth log): a locked tyre's lateral force is its sliding direction's share, about
+// sin(beta_r) or less (measured 0.40..0.59 at slip angles of 0.44..0.64 rad, sin 0.43..0.59).
+// Within 0.5 s of the lock's end it rolls again and carries more than kGrip (measured 0.80..0.97:
+// the rear's lateral curve, C = pcy1 = 0.9, tends to sin(0.9 pi/2) = 0.99 of its peak at large slip
+// angles) while the machine rolls towards the side it is thrown to. kGrip = 0.75 lies between the
+// two (the 51 km/h slalom's 0.59 and 0.80 are the nearest to it). 0.5 s: a regrip throw, not the
+// rider's over-correction a second later (the bound of danger_scenarios_test's rear-lock check).
+void check_regrip(const rider::Scenario& s, const runs::RunRecord& rec, const danger::EventTruth& e) {
+  constexpr double kGrip = 0.75;
+  const int c_mu = column(rec, "road_mu_r");
+  BOOST_REQUIRE(c_mu >= 0);
+  const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;
+  // |F_ry| over its road's peak at sample k; loaded samples only (F_rz above 500 N, a third of the
+  // rear's static 1.5 kN): near a lift-off the force over a vanishing load is no measure of grip.
+  const auto grip = [&](std::size_t k) {
+    const double Fz = rec.samples[k].extras(runs::icontact::F_rz);
+    return Fz > 500.0 ? std::abs(rec.samples[k].Z[ix::F_ry]) / (rec.samples[k].extras(c_mu) * pdy1 * Fz) : -1.0;
+  };
+  std::size_t k_end = 0;
+  bool locked = false, past_peak = false;
+  for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k)
+    if (rec.samples[k].extras(runs::icontact::kappa_r) <= -0.9) {
+      locked = true;
+      past_peak = past_peak || e.saturated_r[k];
+      k_end = k;
+    }
+  BOOST_TEST_REQUIRE(locked, s.name << ": the rear never locks");
+  BOOST_TEST(past_peak, s.name << ": the rear not past its peak while locked");
+  double t_thrown = -1.0, grip_after = 0.0;  // the first sample gripping and rolling to the fall side
+  for (std::size_t k = k_end + 1; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
+    if (rec.samples[k].t - rec.samples[k_end].t >= 0.5) break;
+    grip_after = std::max(grip_after, grip(k));
+    if (t_thrown < 0.0 && grip(k) > kGrip && e.fall_side * rec.samples[k].Z[ix::phi_dot] > 0.0)
+      t_thrown = rec.samples[k].t - rec.samples[k_end].t;
+  }
+  BOOST_TEST_MESSAGE(s.name << ": rear grip " << grip(k_end) << " of its peak at the lock's end, up to " << grip_after
+                            << " within 0.5 s after it; gripping and thrown " << t_thrown << " s after the lock's end");
+  BOOST_TEST(grip(k_end) >= 0.0, s.name << ": the rear unloaded at the lock's end");
+  BOOST_TEST(grip(k_end) < kGrip, s.name);
+  BOOST_TEST(t_thrown >= 0.0, s.name << ": no regrip throw within 0.5 s of the lock's end");
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
+  const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
+  for (const auto& [name, x] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    BOOST_TEST(s.danger.held_out, name);
+    runs::RealisticSettings st;
+    st.settle_time = runs::kRealisticSettleTime;
+    const runs::RunRecord rec = runs::RealisticPlant(st).run(s, {});
+    const danger::EventTruth e = danger::event_truth(rec, s.vehicle);
+    BOOST_TEST_MESSAGE(name << ": " << danger::to_string(e.label) << ", impact " << e.t_impact << " s, cause tyre "
+                            << e.saturated_tyre << " at " << e.t_saturation << " s");
+    BOOST_TEST((e.label == x.label), name);
+    BOOST_TEST(e.saturated_tyre == x.tyre, name << ": the cause's tyre");
+    BOOST_TEST(e.lean_side == x.lean_side, name << ": the side leaned to at the cause");
+    BOOST_TEST(e.fall_side == x.fall_side, name << ": the side fallen to");
+    if (x.label == C::highside) check_regrip(s, rec, e);
+    if (x.label == C::fall) {
+      // A fall has no cause: no tyre past its peak below the cause's lean bound before the impact
+      // (the front of the set's falls is past its peak only from 53.6..58.6 deg, measured).
+      for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k)
+        if (e.saturated_f[k] || e.saturated_r[k])
+          BOOST_TEST(std::abs(rec.samples[k].Z[ix::phi]) >= max_cause_roll, name << " at " << rec.samples[k].t << " s");
+    }
+    if (name == "fall_stall_turn_17kph") {
+      // A stall: the speed has decayed below a walking pace's 1 m/s before the machine falls (measured
+      // down to -0.17 m/s, the machine rolling back a little as it topples), and neither tyre is ever
+      // past its peak.
+      double v_min = 1e9;
+      for (const auto& smp : rec.samples) v_min = std::min(v_min, smp.Z[ix::v_x]);
+      BOOST_TEST(v_min < 1.0);
+      BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) == 0);
+      BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) == 0);
+    }
+    if (name == "lowside_lane_change_patch_113kph") {
+      // The front saturates on the patch (its road friction the patch's there), not on the dry road.
+      const int c_mu_f = column(rec, "road_mu_f");
+      BOOST_REQUIRE(c_mu_f >= 0);
+      std::size_t k = 0;
+      while (k + 1 < rec.samples.size() && rec.samples[k].t < e.t_saturation - 1e-9) ++k;
+      BOOST_TEST(rec.samples[k].extras(c_mu_f) < 1.0);
+    }
+  }
+}
