@@ -45,12 +45,10 @@ Truth plant_truth(const rider::Scenario& s) {
 
 BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   // The library's runs per split and kind, pinned (docs/danger.md, "A fourth fresh held-out set
-  // (2026-12-16)"): deleting, adding or moving a file fails here. The fourth fresh set comes in two
-  // halves made apart, its 21 safe runs and its 22 dangerous runs; this branch holds the safe half, so
-  // the held-out split has no dangerous run yet. When the dangerous half merges only kHeldDangerous
-  // changes, 0 -> 22; the final counts are tuning 85 runs (43 dangerous, 42 safe), held-out 43 (22
-  // dangerous, 21 safe).
-  constexpr int kTuningDangerous = 43, kTuningSafe = 42, kHeldDangerous = 0, kHeldSafe = 21;
+  // (2026-12-16)"): deleting, adding or moving a file fails here. The fourth fresh set was made in two
+  // halves apart, its 21 safe runs and its 22 dangerous runs: tuning 85 runs (43 dangerous, 42 safe),
+  // held-out 43 (22 dangerous, 21 safe).
+  constexpr int kTuningDangerous = 43, kTuningSafe = 42, kHeldDangerous = 22, kHeldSafe = 21;
   int danger = 0, danger_held = 0, safe = 0, safe_held = 0;
   for (const auto& s : library()) {
     BOOST_REQUIRE(s.danger.present);
@@ -63,18 +61,38 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   BOOST_TEST(danger_held == kHeldDangerous);
   BOOST_TEST(safe_held == kHeldSafe);
   // At least a third of each kind held out: 21 of 63 safe runs (3 x 21 >= 63, no room for another safe
-  // tuning run), and after the merge 22 of 65 dangerous runs (3 x 22 >= 65, room for one more dangerous
-  // tuning run). Until the dangerous half merges the held-out split has no dangerous run by design, so
-  // the dangerous third is asserted from then on (kHeldDangerous > 0), not before.
+  // tuning run) and 22 of 65 dangerous runs (3 x 22 >= 65, room for one more dangerous tuning run).
   BOOST_TEST(3 * safe_held >= safe);
-  if (kHeldDangerous > 0) BOOST_TEST(3 * danger_held >= danger);
+  BOOST_TEST(3 * danger_held >= danger);
 }
 
 namespace {
 // The fourth fresh held-out set (docs/danger.md, "A fourth fresh held-out set (2026-12-16)"): frozen,
-// with its plant-truth labels, before any monitor ran on it. Its 21 safe runs; the 22 dangerous runs of
-// its other half are added here when they merge.
+// with its plant-truth labels, before any monitor ran on it: its 22 dangerous runs ("A fourth fresh
+// held-out set (2026-12-16): dangerous runs") and its 21 safe runs.
 const std::set<std::string> kFourthFresh = {
+    "lowside_slalom_wet_35kph",
+    "lowside_lane_change_wet_46kph",
+    "lowside_turn_in_dry_81kph",
+    "lowside_engine_brake_wet_96kph",
+    "lowside_front_brake_lane_change_93kph",
+    "lowside_throttle_wet_31kph_right",
+    "lowside_rear_brake_wet_87kph_right",
+    "lowside_lane_change_patch_113kph",
+    "lowside_u_turn_front_brake_16kph_right",
+    "highside_lane_change_rear_lock_79kph",
+    "highside_lane_change_rear_lock_107kph_right",
+    "highside_lane_change_rear_lock_wet_69kph",
+    "highside_lane_change_rear_lock_41kph",
+    "highside_slalom_rear_lock_51kph",
+    "highside_slalom_rear_lock_128kph_right",
+    "fall_stall_turn_17kph",
+    "fall_hands_off_slalom_20kph",
+    "fall_steer_forced_out_of_turn_25kph",
+    "fall_hands_off_lane_change_19kph",
+    "fall_hands_off_turn_30kph",
+    "fall_steer_forced_into_turn_34kph",
+    "fall_u_turn_22kph",
     "safe_brake_09g_145kph",
     "safe_turn_45deg_142kph_right",
     "safe_turn_tight_33kph",
@@ -200,12 +218,11 @@ std::set<double> frictions(const rider::Scenario& s) {
 
 BOOST_AUTO_TEST_CASE(the_fourth_fresh_held_out_set_differs_from_every_tuning_run) {
   // docs/danger.md, "A fourth fresh held-out set (2026-12-16)": the held-out split is exactly the
-  // fourth fresh set's runs (pinned per kind: on this branch its 21 safe runs; the lead sets the three
-  // dangerous counts, and adds the names, when the dangerous half merges); none of their speeds and
-  // none of their friction values other than the dry road's 1 occurs in a tuning run, and no two of
-  // them share a speed (one speed per run); the first,
-  // second and third fresh sets are all present and all tuning now.
-  constexpr int kHeldLowsides = 0, kHeldHighsides = 0, kHeldFalls = 0, kHeldSafe = 21;
+  // fourth fresh set's runs (pinned per kind); none of their speeds and none of their friction values
+  // other than the dry road's 1 occurs in a tuning run; within each half no two runs share a speed
+  // (a dangerous and a safe held-out run may: the split asks only that held-out speeds be new against
+  // the tuning runs); the first, second and third fresh sets are all present and all tuning now.
+  constexpr int kHeldLowsides = 9, kHeldHighsides = 6, kHeldFalls = 7, kHeldSafe = 21;
   std::map<std::string, int> count;
   std::set<std::string> held_names, first_tuning, second_tuning, third_tuning;
   std::set<double> speeds_tuning, mu_tuning;
@@ -232,10 +249,11 @@ BOOST_AUTO_TEST_CASE(the_fourth_fresh_held_out_set_differs_from_every_tuning_run
   BOOST_TEST(count["highside"] == kHeldHighsides);
   BOOST_TEST(count["fall"] == kHeldFalls);
   BOOST_TEST(count["safe"] == kHeldSafe);
-  std::set<double> speeds_held;
+  std::set<double> speeds_held_danger, speeds_held_safe;
   for (const auto& s : held) {
     BOOST_TEST(!speeds_tuning.count(s.speed), s.name << ": a speed of a tuning run, " << s.speed << " m/s");
-    BOOST_TEST(speeds_held.insert(s.speed).second, s.name << ": a speed of another held-out run, " << s.speed << " m/s");
+    auto& half = s.danger.expect == "safe" ? speeds_held_safe : speeds_held_danger;
+    BOOST_TEST(half.insert(s.speed).second, s.name << ": a speed of another held-out run of its half, " << s.speed << " m/s");
     for (double m : frictions(s)) BOOST_TEST(!mu_tuning.count(m), s.name << ": a friction of a tuning run, " << m);
   }
 }
