@@ -57,17 +57,32 @@ int column(const runs::RunRecord& rec, const std::string& name) {
   return -1;
 }
 // The rear-lock highsides of the set (the rear brake locks the rear in a lane change or a slalom and
-// is released): at the lock's last sample (kappa_r <= -0.9) the rear slides, past its peak, and
-// carries less than kGrip of its road's lateral peak (lambda_mu pdy1 F_rz, the friction under it
-// from the truth log): a locked tyre's lateral force is its sliding direction's share, about
-// sin(beta_r) or less (measured 0.40..0.59 at slip angles of 0.44..0.64 rad, sin 0.43..0.59).
-// Within 0.5 s of the lock's end it rolls again and carries more than kGrip (measured 0.80..0.97:
-// the rear's lateral curve, C = pcy1 = 0.9, tends to sin(0.9 pi/2) = 0.99 of its peak at large slip
-// angles) while the machine rolls towards the side it is thrown to. kGrip = 0.75 lies between the
-// two (the 51 km/h slalom's 0.59 and 0.80 are the nearest to it). 0.5 s: a regrip throw, not the
-// rider's over-correction a second later (the bound of danger_scenarios_test's rear-lock check).
+// is released). They are not the tuning rear-lock highsides' event: there the machine still falls
+// inward at about 40 deg when the rear regrips and the roll reverses after the lock. Here the lean
+// peaks at or before the brake's application, and the path's reversal rolls the machine up during
+// the lock (lean 5..25 deg at the lock's end, 5.0 and 5.4 deg in the 41 and 51 km/h runs), so it is
+// already rolling towards the side it falls to (0.22..1.69 rad/s) when the rear regrips. That is why
+// danger_scenarios_test's rear-lock check (the roll reversing within 0.5 s of the lock, the rear
+// gripping above 0.5 of its peak there) does not apply: the roll reverses before the lock ends, so
+// its reversal sample is the first after the lock, where the rear still slides (0.36..0.56).
+// What is checked instead:
+// - at the lock's last sample (kappa_r <= -0.9) the rear slides, past its peak, and carries less
+//   than kGrip of its road's lateral peak (lambda_mu pdy1 F_rz, the friction under it from the truth
+//   log): a locked tyre's lateral force is its sliding direction's share, about sin(beta_r) or less
+//   (measured 0.40..0.59 at slip angles of 0.44..0.64 rad, sin 0.43..0.59);
+// - within 0.5 s of the lock's end it carries more than kGrip (measured 0.80..0.97: the rear's
+//   lateral curve, C = pcy1 = 0.9, tends to sin(0.9 pi/2) = 0.99 of its peak at large slip angles).
+//   kGrip = 0.75 lies between the two (the 51 km/h slalom's 0.59 and 0.80 are the nearest to it);
+// - the throw: within the same 0.5 s the roll rate towards the fall side reaches at least kThrow = 2
+//   times its value at the lock's last sample. The path's reversal alone rolls the machine up at the
+//   rate its countersteer sets and does not raise it; the regripping rear's lateral force, applied
+//   below the mass centre, adds a roll moment and multiplies it (measured 2.3 and 2.5 in the 51 and
+//   41 km/h runs, 4.9 at 128 km/h, 11..20 in the other three). kThrow = 2 is a stated physical
+//   threshold, not measured against a run without the lock; the 41 and 51 km/h runs sit nearest it.
+// 0.5 s: a regrip throw, not the rider's over-correction a second later (the bound of
+// danger_scenarios_test's rear-lock check).
 void check_regrip(const rider::Scenario& s, const runs::RunRecord& rec, const danger::EventTruth& e) {
-  constexpr double kGrip = 0.75;
+  constexpr double kGrip = 0.75, kThrow = 2.0;
   const int c_mu = column(rec, "road_mu_r");
   BOOST_REQUIRE(c_mu >= 0);
   const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;
@@ -87,18 +102,22 @@ void check_regrip(const rider::Scenario& s, const runs::RunRecord& rec, const da
     }
   BOOST_TEST_REQUIRE(locked, s.name << ": the rear never locks");
   BOOST_TEST(past_peak, s.name << ": the rear not past its peak while locked");
-  double t_thrown = -1.0, grip_after = 0.0;  // the first sample gripping and rolling to the fall side
+  // Roll rate towards the fall side [rad/s] at the lock's last sample and its largest within 0.5 s.
+  const double rate_end = e.fall_side * rec.samples[k_end].Z[ix::phi_dot];
+  double grip_after = 0.0, rate_after = -1e9;
   for (std::size_t k = k_end + 1; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
     if (rec.samples[k].t - rec.samples[k_end].t >= 0.5) break;
     grip_after = std::max(grip_after, grip(k));
-    if (t_thrown < 0.0 && grip(k) > kGrip && e.fall_side * rec.samples[k].Z[ix::phi_dot] > 0.0)
-      t_thrown = rec.samples[k].t - rec.samples[k_end].t;
+    rate_after = std::max(rate_after, e.fall_side * rec.samples[k].Z[ix::phi_dot]);
   }
   BOOST_TEST_MESSAGE(s.name << ": rear grip " << grip(k_end) << " of its peak at the lock's end, up to " << grip_after
-                            << " within 0.5 s after it; gripping and thrown " << t_thrown << " s after the lock's end");
+                            << " within 0.5 s after it; roll rate to the fall side " << rate_end << " rad/s at the "
+                            << "lock's end, up to " << rate_after << " rad/s");
   BOOST_TEST(grip(k_end) >= 0.0, s.name << ": the rear unloaded at the lock's end");
   BOOST_TEST(grip(k_end) < kGrip, s.name);
-  BOOST_TEST(t_thrown >= 0.0, s.name << ": no regrip throw within 0.5 s of the lock's end");
+  BOOST_TEST(grip_after > kGrip, s.name << ": the rear does not regrip within 0.5 s of the lock's end");
+  BOOST_TEST(rate_after > 0.0, s.name << ": not rolling towards the fall side after the lock");
+  BOOST_TEST(rate_after >= kThrow * rate_end, s.name << ": the regrip does not throw (roll rate not multiplied)");
 }
 }  // namespace
 
@@ -118,6 +137,15 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST(e.lean_side == x.lean_side, name << ": the side leaned to at the cause");
     BOOST_TEST(e.fall_side == x.fall_side, name << ": the side fallen to");
     if (x.label == C::highside) check_regrip(s, rec, e);
+    // No wheel turns backwards before the impact: kappa = -1 is a stopped wheel, the limit of a
+    // brake or of engine braking (both only slow a wheel). 1e-3 of slack: a locked wheel's kappa in
+    // the plant reaches -0.9993..-1.0000 (solver noise); a wheel driven backwards passes -1 at about
+    // 12 /s (the first freeze of the engine-brake run: -0.78 to -1.03 in 20 ms), so it is below
+    // -1.001 within one 5 ms sample.
+    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
+      BOOST_TEST(rec.samples[k].extras(runs::icontact::kappa_r) >= -1.0 - 1e-3, name << " at " << rec.samples[k].t);
+      BOOST_TEST(rec.samples[k].extras(runs::icontact::kappa_f) >= -1.0 - 1e-3, name << " at " << rec.samples[k].t);
+    }
     if (x.label == C::fall) {
       // A fall has no cause: no tyre past its peak below the cause's lean bound before the impact
       // (the front of the set's falls is past its peak only from 53.6..58.6 deg, measured).
