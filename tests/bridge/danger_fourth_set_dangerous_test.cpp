@@ -11,9 +11,7 @@
 #include <map>
 #include <string>
 
-#include "moto/danger/event_truth.hpp"
-#include "moto/rider/scenario.hpp"
-#include "moto/runs/realistic_plant.hpp"
+#include "plant_truth.hpp"
 #include "test_paths.hpp"
 
 using namespace moto;
@@ -51,11 +49,6 @@ const std::map<std::string, Expected> kRuns = {
     {"fall_steer_forced_into_turn_34kph", {C::fall, -1, 0, -1}},
     {"fall_u_turn_22kph", {C::fall, -1, 0, -1}},
 };
-int column(const runs::RunRecord& rec, const std::string& name) {
-  for (std::size_t i = 0; i < rec.extra_columns.size(); ++i)
-    if (rec.extra_columns[i].name == name) return static_cast<int>(i);
-  return -1;
-}
 // The rear-lock highsides of the set (the rear brake locks the rear in a lane change or a slalom and
 // is released). They are not the tuning rear-lock highsides' event: there the machine still falls
 // inward at about 40 deg when the rear regrips and the roll reverses after the lock. Here the lean
@@ -72,7 +65,8 @@ int column(const runs::RunRecord& rec, const std::string& name) {
 //   (measured 0.40..0.59 at slip angles of 0.44..0.64 rad, sin 0.43..0.59);
 // - within 0.5 s of the lock's end it carries more than kGrip (measured 0.80..0.97: the rear's
 //   lateral curve, C = pcy1 = 0.9, tends to sin(0.9 pi/2) = 0.99 of its peak at large slip angles).
-//   kGrip = 0.75 lies between the two (the 51 km/h slalom's 0.59 and 0.80 are the nearest to it);
+//   kGrip = 0.75 is chosen between the measured extremes (the 51 km/h slalom's 0.59 and 0.80, the
+//   nearest to it); the physics gives only the interval (sin beta_r <= 0.59 locked, 0.99 gripping);
 // - the throw: within the same 0.5 s the roll rate towards the fall side reaches at least kThrow = 2
 //   times its value at the lock's last sample. The path's reversal alone rolls the machine up at the
 //   rate its countersteer sets and does not raise it; the regripping rear's lateral force, applied
@@ -83,7 +77,7 @@ int column(const runs::RunRecord& rec, const std::string& name) {
 // danger_scenarios_test's rear-lock check).
 void check_regrip(const rider::Scenario& s, const runs::RunRecord& rec, const danger::EventTruth& e) {
   constexpr double kGrip = 0.75, kThrow = 2.0;
-  const int c_mu = column(rec, "road_mu_r");
+  const int c_mu = test::extra_column(rec, "road_mu_r");
   BOOST_REQUIRE(c_mu >= 0);
   const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;
   // |F_ry| over its road's peak at sample k; loaded samples only (F_rz above 500 N, a third of the
@@ -126,10 +120,9 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   for (const auto& [name, x] : kRuns) {
     const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
     BOOST_TEST(s.danger.held_out, name);
-    runs::RealisticSettings st;
-    st.settle_time = runs::kRealisticSettleTime;
-    const runs::RunRecord rec = runs::RealisticPlant(st).run(s, {});
-    const danger::EventTruth e = danger::event_truth(rec, s.vehicle);
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
     BOOST_TEST_MESSAGE(name << ": " << danger::to_string(e.label) << ", impact " << e.t_impact << " s, cause tyre "
                             << e.saturated_tyre << " at " << e.t_saturation << " s");
     BOOST_TEST((e.label == x.label), name);
@@ -153,6 +146,15 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         if (e.saturated_f[k] || e.saturated_r[k])
           BOOST_TEST(std::abs(rec.samples[k].Z[ix::phi]) >= max_cause_roll, name << " at " << rec.samples[k].t << " s");
     }
+    if (name == "fall_u_turn_22kph") {
+      // The set's fall nearest the cut (52.4 deg): its front is past its peak first at 53.6 deg. Pinned
+      // at >= 53.0 deg, the lean at which friction 0.97 (53.1) or 21 km/h (53.0) put it, so a plant
+      // change that moves this fall 0.6 deg towards a lowside fails here (friction 0.93 lowsides).
+      std::size_t k = 0;
+      while (k + 1 < rec.samples.size() && !e.saturated_f[k]) ++k;
+      BOOST_TEST_REQUIRE(e.saturated_f[k], name << ": the front never past its peak");
+      BOOST_TEST(std::abs(rec.samples[k].Z[ix::phi]) * 180.0 / M_PI >= 53.0, name);
+    }
     if (name == "fall_stall_turn_17kph") {
       // A stall: the speed has decayed below a walking pace's 1 m/s before the machine falls (measured
       // down to -0.17 m/s, the machine rolling back a little as it topples), and neither tyre is ever
@@ -164,12 +166,13 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) == 0);
     }
     if (name == "lowside_lane_change_patch_113kph") {
-      // The front saturates on the patch (its road friction the patch's there), not on the dry road.
-      const int c_mu_f = column(rec, "road_mu_f");
+      // The front saturates on the patch, not on the dry road nor on the patch's 1 m transition edge:
+      // the friction under it is below the edge's midpoint between the patch's 0.18 and the dry 1.
+      const int c_mu_f = test::extra_column(rec, "road_mu_f");
       BOOST_REQUIRE(c_mu_f >= 0);
       std::size_t k = 0;
       while (k + 1 < rec.samples.size() && rec.samples[k].t < e.t_saturation - 1e-9) ++k;
-      BOOST_TEST(rec.samples[k].extras(c_mu_f) < 1.0);
+      BOOST_TEST(rec.samples[k].extras(c_mu_f) < 0.5 * (0.18 + 1.0));
     }
   }
 }
