@@ -3,7 +3,9 @@
 // produced and scored; a figure (PNG and SVG) per dangerous run and per safe run on which a pass
 // warned, none for a safe run without a warning, each pass's verdict in its title; determinism
 // (two runs with different thread counts write the same bytes, figures included); --no-figures
-// writes no figure.
+// writes no figure; the filters' NIS record: health.csv's columns and values, the over-bound count
+// from the arm time to the stop (count_unhealthy, against health.csv on the real runs) and the
+// report's "NIS over bound" cells and count line.
 #define BOOST_TEST_MODULE danger_bench_test
 #include <boost/test/unit_test.hpp>
 
@@ -222,6 +224,50 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     differ = f[1 + 4] != f[1 + 20 + 4];
   }
   BOOST_TEST(differ);
+  // health.csv (the Kalman columns only, in column order) and summary.json's count read from it:
+  // per run, the ekf / ukf rows flagged with t in [arm time, impact) (a safe run: to the end) are
+  // unhealthy_samples, the first of them t_unhealthy_s (docs/danger.md "Filter health and the
+  // roll-reversal divergence"); the bound column is the window's chi-square bound, > 0 at every
+  // sample the filter updated on (from the first); the only sample without an update, the
+  // off-grid last one at a fall's impact (estimate_pass.cpp), records zeros and no flag.
+  for (const auto& x : j.at("runs")) {
+    const std::string name = x.at("scenario").get<std::string>();
+    std::istringstream hc(bytes_of(dir / "a" / name / "health.csv"));
+    std::string row;
+    std::getline(hc, row);
+    BOOST_TEST(row == "time [s],ekf_nis [-],ekf_nis_window [-],ekf_nis_bound [-],ekf_unhealthy [-],ukf_nis [-],"
+                      "ukf_nis_window [-],ukf_nis_bound [-],ukf_unhealthy [-]", name);
+    const double t_stop = x.at("label").get<std::string>() == "safe" ? 1e300 : x.at("t_impact_s").get<double>();
+    int n[2] = {0, 0}, rows_read = 0, held[2] = {0, 0};
+    double t_held = -1.0, t_last = -1.0;  // [s] a sample without an update; the last sample
+    double first[2] = {-1.0, -1.0};
+    while (std::getline(hc, row)) {
+      std::vector<double> f;
+      for (std::istringstream rs(row); std::getline(rs, row, ',');) f.push_back(std::stod(row));
+      BOOST_REQUIRE(f.size() == 9u);
+      ++rows_read;
+      t_last = f[0];
+      for (int c = 0; c < 2; ++c) {
+        if (f[3 + 4 * c] == 0.0) {  // no update at this sample: nothing recorded
+          ++held[c];
+          t_held = f[0];
+          BOOST_TEST((f[1 + 4 * c] == 0.0 && f[2 + 4 * c] == 0.0 && f[4 + 4 * c] == 0.0), name << " t = " << f[0]);
+        }
+        if (f[4 + 4 * c] == 1.0 && f[0] >= a.arm_time && f[0] < t_stop && n[c]++ == 0) first[c] = f[0];
+      }
+    }
+    BOOST_TEST(rows_read > 0, name);
+    BOOST_TEST(held[0] == held[1], name);
+    BOOST_TEST(held[0] <= 1, name);
+    if (held[0] == 1) BOOST_TEST((x.at("label").get<std::string>() != "safe" && t_held == t_last), name);
+    for (int c = 0; c < 2; ++c) {
+      const auto& d = x.at("estimates").at(c == 0 ? "ekf" : "ukf");
+      BOOST_TEST(d.at("unhealthy_samples").get<int>() == n[c], name << " " << c);
+      // Exact: the csv's time (io::format_number) and the json's double both round-trip.
+      BOOST_TEST(d.at("t_unhealthy_s").get<double>() == first[c], name << " " << c);
+    }
+    BOOST_TEST(!x.at("estimates").at("imu").contains("unhealthy_samples"), name);
+  }
   check_figures(dir / "a", r, j, md);
   // Determinism: one thread instead of two; the same numbers and figures, byte for byte.
   moto::danger::DangerOptions b = options(dir / "b");
@@ -321,4 +367,123 @@ BOOST_AUTO_TEST_CASE(summary_json_carries_the_filters_health) {
   BOOST_TEST(est.at("ekf").at("t_unhealthy_s").get<double>() == 2.5);
   BOOST_TEST(!est.at("imu").contains("unhealthy_samples"));
   fs::remove(path);
+}
+
+// count_unhealthy (danger_internal.hpp): the flagged samples of a pass from the arm time (included)
+// to the stop (the impact, excluded; a safe run: the end) and the first one. Times 0.25 k s, exact
+// in binary, so every comparison with the arm time 0.75 s and the stop 1.75 s is exact: flags at
+// 0.25 (before the arm time), 0.75 (the arm time), 1.25, 1.75 (the stop), 2.25 (after).
+BOOST_AUTO_TEST_CASE(count_unhealthy_counts_from_the_arm_time_to_the_stop) {
+  std::vector<double> t;
+  for (int k = 0; k < 10; ++k) t.push_back(0.25 * k);
+  moto::danger::EstimatePass e;
+  e.unhealthy.assign(10, 0);
+  for (int k : {1, 3, 5, 7, 9}) e.unhealthy[static_cast<std::size_t>(k)] = 1;
+  moto::danger::EstimatePass late = e, none;  // late: flagged only outside the window; none: no health record
+  late.unhealthy.assign(10, 0);
+  late.unhealthy[1] = late.unhealthy[7] = 1;
+  moto::danger::DangerRun r;
+  moto::danger::count_unhealthy(e, t, 0.75, 1.75, r);     // a dangerous run: to its impact
+  moto::danger::count_unhealthy(e, t, 0.75, 1e300, r);    // a safe run: to the end
+  moto::danger::count_unhealthy(late, t, 0.75, 1.75, r);
+  moto::danger::count_unhealthy(none, t, 0.75, 1.75, r);
+  BOOST_REQUIRE(r.unhealthy_samples.size() == 4u);
+  BOOST_TEST(r.unhealthy_samples[0] == 2);  // 0.75 and 1.25
+  BOOST_TEST(r.t_unhealthy[0] == 0.75);
+  BOOST_TEST(r.unhealthy_samples[1] == 4);  // 0.75, 1.25, 1.75, 2.25
+  BOOST_TEST(r.t_unhealthy[1] == 0.75);
+  BOOST_TEST(r.unhealthy_samples[2] == 0);
+  BOOST_TEST(r.t_unhealthy[2] == -1.0);
+  BOOST_TEST(r.unhealthy_samples[3] == 0);
+  BOOST_TEST(r.t_unhealthy[3] == -1.0);
+  BOOST_TEST((r.has_health == std::vector<bool>{true, true, true, false}), boost::test_tools::per_element());
+}
+
+// health.csv (write_health_csv): the time column, then per Kalman pass e_k, the window sum, its
+// bound and the flag (0/1), in the given order; each value the double written (17 significant
+// digits, io::format_number, read back exactly).
+BOOST_AUTO_TEST_CASE(health_csv_columns_and_values) {
+  const fs::path path = fs::temp_directory_path() / ("moto_danger_health_" + std::to_string(::getpid()) + ".csv");
+  moto::danger::EstimatePass a, b;
+  a.nis = {1.5, 0.1};
+  a.nis_window = {1.5, 1.6};
+  a.nis_bound = {13.815510557964274, 18.467};
+  a.unhealthy = {0, 0};
+  b.nis = {30.25, 2.0 / 3.0};
+  b.nis_window = {30.25, 30.25 + 2.0 / 3.0};
+  b.nis_bound = {13.815510557964274, 18.467};
+  b.unhealthy = {1, 1};
+  const std::vector<double> t{1.0, 1.005};
+  moto::danger::write_health_csv(path.string(), t, {"ekf", "ukf"}, {&a, &b});
+  std::istringstream in(bytes_of(path));
+  std::string line;
+  std::getline(in, line);
+  BOOST_TEST(line == "time [s],ekf_nis [-],ekf_nis_window [-],ekf_nis_bound [-],ekf_unhealthy [-],ukf_nis [-],"
+                     "ukf_nis_window [-],ukf_nis_bound [-],ukf_unhealthy [-]");
+  for (std::size_t k = 0; k < t.size(); ++k) {
+    BOOST_REQUIRE(std::getline(in, line));
+    std::vector<double> f;
+    for (std::istringstream ls(line); std::getline(ls, line, ',');) f.push_back(std::stod(line));
+    BOOST_REQUIRE(f.size() == 9u);
+    const std::vector<double> want{t[k], a.nis[k], a.nis_window[k], a.nis_bound[k], 0.0,
+                                   b.nis[k], b.nis_window[k], b.nis_bound[k], 1.0};
+    BOOST_TEST(f == want, boost::test_tools::per_element());
+  }
+  BOOST_TEST(!std::getline(in, line));  // one row per sample, nothing after
+  fs::remove(path);
+}
+
+// report.md's health text (danger_report): a Kalman column's cell in the runs table states "NIS
+// over bound <n> samples from <t> s" when n > 0 and nothing when 0; its estimate-columns line counts
+// the runs with n > 0 and the safe ones among them; a column without a health record has neither.
+// Three constructed runs, ekf and imu: a safe run flagged 7 samples from 2.5 s, a safe run never
+// flagged, a lowside flagged 3 samples from 4.125 s: "2 of 3 runs (1 of 2 safe runs)".
+BOOST_AUTO_TEST_CASE(report_states_the_nis_over_bound_counts) {
+  moto::danger::DangerResult r;
+  r.observer_names = {"ekf", "imu"};
+  r.observers = {"ekf: constructed", "imu: constructed"};
+  const struct {
+    const char* name;
+    moto::danger::EventClass label;
+    int n;
+    double first;
+  } cases[] = {{"safe_flagged", moto::danger::EventClass::safe, 7, 2.5},
+               {"safe_quiet", moto::danger::EventClass::safe, 0, -1.0},
+               {"lowside_flagged", moto::danger::EventClass::lowside, 3, 4.125}};
+  for (const auto& c : cases) {
+    moto::danger::DangerRun x;
+    x.scenario.name = c.name;
+    x.scenario.danger.expect = moto::danger::to_string(c.label);
+    x.truth.label = c.label;
+    x.truth.t_impact = c.label == moto::danger::EventClass::safe ? -1.0 : 5.5;
+    x.riding_time = 5.0;
+    x.estimated = {moto::danger::Detection{}, moto::danger::Detection{}};
+    x.t_failure = {-1.0, -1.0};
+    x.lean_error_max = {0.0, 0.0};
+    x.cpu_seconds = {0.0, 0.0};
+    x.unhealthy_samples = {c.n, 0};
+    x.t_unhealthy = {c.first, -1.0};
+    x.has_health = {true, false};
+    r.runs.push_back(x);
+  }
+  const std::string md = moto::danger::danger_report(r, moto::danger::DangerOptions{});
+  /// The runs-table row of scenario `name` and the estimate-columns line of observer `o`.
+  const auto line_from = [&](const std::string& start) {
+    const std::size_t p = md.find(start);
+    return p == std::string::npos ? std::string() : md.substr(p, md.find('\n', p) - p);
+  };
+  const std::string flagged = line_from("| safe_flagged |"), quiet = line_from("| safe_quiet |"),
+                    lowside = line_from("| lowside_flagged |");
+  BOOST_TEST(flagged.find("; NIS over bound 7 samples from 2.5 s |") != std::string::npos, flagged);
+  BOOST_TEST(lowside.find("; NIS over bound 3 samples from 4.125 s |") != std::string::npos, lowside);
+  BOOST_TEST(quiet.find("NIS over bound") == std::string::npos, quiet);
+  std::size_t cells = 0;  // one cell per flagged run (the ekf column's), none for imu
+  for (std::size_t p = md.find("; NIS over bound "); p != std::string::npos; p = md.find("; NIS over bound ", p + 1)) ++cells;
+  BOOST_TEST(cells == 2u);
+  const std::string ekf = line_from("- ekf: ekf: constructed;"), imu = line_from("- imu: imu: constructed;");
+  BOOST_TEST(ekf.find("; NIS over its bound (windowed, a diagnostic") != std::string::npos, ekf);
+  BOOST_TEST(ekf.size() > 0u);
+  BOOST_TEST(ekf.find("after the arm time in 2 of 3 runs (1 of 2 safe runs)") != std::string::npos, ekf);
+  BOOST_TEST(imu.size() > 0u);
+  BOOST_TEST(imu.find("NIS") == std::string::npos, imu);
 }

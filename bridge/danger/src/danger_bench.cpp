@@ -85,7 +85,9 @@ double lean_error_max(const std::vector<State>& X_hat, const std::vector<State>&
   return e;
 }
 
-/// The health flag's count over the samples in [arm_time, t_stop) and its first time [s] (< 0: none).
+}  // namespace
+
+// The over-bound count from the arm time to the stop (danger_internal.hpp).
 void count_unhealthy(const EstimatePass& e, const std::vector<double>& t, double arm_time, double t_stop, DangerRun& r) {
   int n = 0;
   double first = -1.0;
@@ -97,6 +99,8 @@ void count_unhealthy(const EstimatePass& e, const std::vector<double>& t, double
   r.t_unhealthy.push_back(first);
   r.has_health.push_back(!e.unhealthy.empty());
 }
+
+namespace {
 
 /// Whether the setting is one of the Kalman filters, whose model is kalman_vehicle's (weights.hpp).
 bool is_kalman(suite::Setting st) {

@@ -26,6 +26,12 @@ struct EstimatePass {
 EstimatePass estimate_pass(const runs::RunRecord& rec, const std::vector<Eigen::VectorXd>& y_clean, obs::Observer& ob,
                            bridge::SensorNoise& noise, const State& X_hat_0);
 
+/// Appends to r the over-bound count of pass e (EstimatePass::unhealthy) over the samples t_k in
+/// [arm_time, t_stop) (t_stop: the impact, or the end), the first such t_k [s] (< 0: none) and
+/// whether e has a health record; t: sample times [s] (at least e.unhealthy's length), arm_time,
+/// t_stop [s] (danger_bench.hpp, DangerRun::unhealthy_samples).
+void count_unhealthy(const EstimatePass& e, const std::vector<double>& t, double arm_time, double t_stop, DangerRun& r);
+
 /// A named monitor pass (an observer's setting name, or "truth").
 struct NamedPass {
   std::string name;

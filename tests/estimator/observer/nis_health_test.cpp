@@ -1,6 +1,7 @@
 // Tests of the filter-health flag (estimator/src/observer/nis_health.cpp, ekf.cpp, ukf.cpp;
 // docs/danger.md "Filter health and the roll-reversal divergence"): the filters' e_k is the
-// innovation's quadratic form, a consistent filter is flagged at the design rate, a mis-modelled one
+// innovation's quadratic form, a consistent filter is flagged at the design rate and its window sum
+// is chi-square distributed (median and 90 % quantile), a mis-modelled one
 // nearly always, one outlier does not flag, and the flag is deterministic.
 #define BOOST_TEST_MODULE nis_health_test
 #include <boost/test/unit_test.hpp>
@@ -9,6 +10,7 @@
 
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/estimator/observer/nis_health.hpp"
@@ -19,14 +21,26 @@ namespace {
 
 /// Per-step statistics of a filter on the small linear plant (kalman_fixtures.hpp) whose measurement
 /// noise is r_scale times the standard deviation the filter assumes: mean e_k, the fraction of
-/// flagged samples and the number of flagged runs (maximal runs of consecutive flagged samples),
-/// over `steps` samples after a 100-sample start (P converges within ~20 samples: the closed-loop
-/// spectral radius is ~0.8 at 20 Hz).
+/// flagged samples, the number of flagged runs (maximal runs of consecutive flagged samples) and
+/// the window sums E_k of disjoint full windows (k + 1 a multiple of N: E_k covers samples k - N + 1
+/// .. k, no sample in two of them), over `steps` samples after a 100-sample start (P converges
+/// within ~20 samples: the closed-loop spectral radius is ~0.8 at 20 Hz).
 struct HealthStats {
   double mean_e = 0.0, flagged = 0.0;
   int runs = 0;
   std::vector<char> flags;
+  std::vector<double> disjoint_sums;
 };
+
+/// P(X > x) for X chi-square with 2 j degrees of freedom (even), exact: exp(-x/2) sum_{i<j} (x/2)^i / i!.
+double chi_square_tail_even(int j, double x) {
+  double term = std::exp(-0.5 * x), sum = 0.0;
+  for (int i = 0; i < j; ++i) {
+    sum += term;
+    term *= 0.5 * x / (i + 1);
+  }
+  return sum;
+}
 template <class Filter>
 HealthStats run_health(double r_scale, int steps, double window, std::uint64_t seed) {
   const obs::LinearKalmanModel m = test::small_linear_model();
@@ -49,6 +63,7 @@ HealthStats run_health(double r_scale, int steps, double window, std::uint64_t s
       s.flagged += flag ? 1.0 : 0.0;
       if (flag && !prev) ++s.runs;
       s.flags.push_back(flag ? 1 : 0);
+      if ((k + 1) % h.window() == 0) s.disjoint_sums.push_back(h.window_sum());
     }
     prev = flag;
     x = m.propagate(x, u) + rng.draw(sqrt_Qd);
@@ -97,20 +112,36 @@ BOOST_AUTO_TEST_CASE(a_consistent_filter_is_flagged_at_the_design_rate) {
   // nis_health.hpp). Mean e_k: chi-square with m = 2 dof, sd of the mean sqrt(2 m / K) = 4.5e-3 (the
   // e_k are independent for the optimal filter): |mean - 2| < 5 sd = 0.022. Flagged samples come in
   // runs (overlapping windows); the runs are rare events, about Poisson: with the measured mean run
-  // length L the expected number of runs is alpha K / L; the count is checked within 5 Poisson sd
-  // of that and the flagged fraction within alpha (1 +- 5 / sqrt(alpha K / L)).
+  // length L there are about alpha K / L independent runs, and the flagged fraction is checked
+  // within alpha (1 +- 5 / sqrt(alpha K / L)).
+  // The window sum's distribution, apart from the tail the flag reads: the K / N = 10000 sums of
+  // disjoint full windows are independent chi-square(c m = 40) variables, so the fraction above
+  // the Wilson-Hilferty quantile q_p = chi_square_upper(40, z_p) (the bound's own formula) is its
+  // exact tail P(chi2(40) > q_p) (closed form for even dof, chi_square_tail_even), within 5
+  // binomial sd sqrt(P (1 - P) / 10000) (0.025 at P = 0.5, 0.015 at P = 0.1): at z = 0 (the
+  // median) and z = 1.2816 (the 90 % quantile). A window sum of the wrong length, scale or
+  // correlation moves the fraction: a 10 % scale error shifts it by ~0.2 at the median.
   const int K = 200000;
   const double alpha = 0.978e-3;
   for (int filter = 0; filter < 2; ++filter) {
     const HealthStats s = filter == 0 ? run_health<obs::ExtendedKalmanFilter>(1.0, K, 1.0, 21)
                                       : run_health<obs::UnscentedKalmanFilter>(1.0, K, 1.0, 21);
     const double L = s.runs > 0 ? s.flagged * K / s.runs : 1.0;
-    const double runs_expected = alpha * K / L;
+    const double runs_expected = alpha * K / L;  // the independent flagged runs behind the fraction's sd
     BOOST_TEST_MESSAGE((filter == 0 ? "EKF" : "UKF") << ": mean e " << s.mean_e << ", flagged fraction " << s.flagged
                                                       << " (alpha " << alpha << "), " << s.runs << " runs of mean length " << L);
     BOOST_CHECK_LE(std::abs(s.mean_e - 2.0), 5.0 * std::sqrt(2.0 * 2.0 / K));
-    BOOST_CHECK_LE(std::abs(s.runs - runs_expected), 5.0 * std::sqrt(runs_expected));
     BOOST_CHECK_LE(std::abs(s.flagged - alpha), 5.0 * alpha / std::sqrt(runs_expected));
+    BOOST_REQUIRE_EQUAL(s.disjoint_sums.size(), static_cast<std::size_t>(K / 20));
+    const double n_sums = static_cast<double>(s.disjoint_sums.size());
+    for (double z : {0.0, 1.2816}) {
+      const double q = obs::chi_square_upper(40.0, z), P = chi_square_tail_even(20, q);
+      double above = 0.0;
+      for (double E : s.disjoint_sums) above += E > q ? 1.0 : 0.0;
+      above /= n_sums;
+      BOOST_TEST_MESSAGE("  window sums above q(z = " << z << ") = " << q << ": " << above << " (exact tail " << P << ")");
+      BOOST_CHECK_LE(std::abs(above - P), 5.0 * std::sqrt(P * (1.0 - P) / n_sums));
+    }
   }
 }
 
