@@ -8,6 +8,7 @@
 #include <string>
 
 #include "kept_states.hpp"
+#include "nis_window.hpp"
 
 namespace moto::obs {
 
@@ -81,8 +82,7 @@ AugmentedTimeVaryingObserver::AugmentedTimeVaryingObserver(const std::vector<Aug
                                   " s, fall_time > 0");
     const Eigen::Index N = std::lround(ad.window / dt_);
     nis_buf_ = Eigen::VectorXd::Zero(N);
-    nis_bound_.resize(N);
-    for (Eigen::Index c = 1; c <= N; ++c) nis_bound_(c - 1) = chi_square_upper(static_cast<double>(c * m), kNisFalseAlarmZ);
+    nis_bound_ = detail::nis_bounds(static_cast<int>(N), static_cast<int>(m));  // N <= kMaxNisWindow / dt
     fall_ = std::exp(-dt_ / ad.fall_time);
     alarm_fall_ = fall_;  // header, "Fall after an alarm": without the key the same double
     if (ad.alarm_fall_time != 0.0) {
@@ -216,12 +216,8 @@ void AugmentedTimeVaryingObserver::step(const SensorSample* prev, const SensorSa
 
 void AugmentedTimeVaryingObserver::adapt(double tau) {
   // header, "Adaptive process noise": the last min(k + 1, N) values, their sum against chi2_{1-alpha}(c m).
-  const int N = static_cast<int>(nis_buf_.size());
-  nis_buf_(nis_head_) = nis_;
-  nis_head_ = (nis_head_ + 1) % N;
-  nis_count_ = std::min(nis_count_ + 1, N);
-  nis_sum_ = nis_buf_.head(nis_count_).sum();  // the ring fills from slot 0, so its held values lead
-  const bool alarm = nis_sum_ > nis_bound_(nis_count_ - 1);
+  nis_sum_ = detail::nis_ring_push(nis_buf_, nis_head_, nis_count_, nis_);
+  const bool alarm = nis_sum_ > nis_bound_(nis_count_ - 1);  // a NaN does not alarm (NisHealth's flag does: nis_window.hpp)
   alarmed_ = alarmed_ || alarm;  // a_k (header, "Fall after an alarm"), also inside a trigger's hold
   if (aug_.adaptation.input_trigger()) {  // header, "Input-activity trigger"
     if (!level_set_) u_level_ = tau, level_set_ = true;  // l_{-1} = tau_0

@@ -5,7 +5,8 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "moto/estimator/observer/augmented_tv_observer.hpp"  // chi_square_upper, kNisFalseAlarm(Z)
+#include "moto/estimator/observer/augmented_tv_observer.hpp"  // kMaxNisWindow
+#include "nis_window.hpp"
 
 namespace moto::obs {
 
@@ -16,19 +17,15 @@ NisHealth::NisHealth(int m, double dt, double window) : m_(m) {
     throw std::invalid_argument("NisHealth: the window must be > 0 and at most kMaxNisWindow s");
   const int N = std::max(1, static_cast<int>(std::lround(window / dt)));  // N = round(T_w / dt) (header)
   buf_ = Eigen::VectorXd::Zero(N);
-  bound_.resize(N);
-  for (int c = 1; c <= N; ++c) bound_(c - 1) = chi_square_upper(static_cast<double>(c) * m, kNisFalseAlarmZ);
+  bound_ = detail::nis_bounds(N, m);
 }
 
 bool NisHealth::push(double e) {
   const int N = window();
   if (N == 0) throw std::logic_error("NisHealth::push on an empty health window");
   nis_ = e;
-  buf_(head_) = e;
-  head_ = (head_ + 1) % N;
-  count_ = std::min(count_ + 1, N);
-  sum_ = buf_.head(count_).sum();  // the ring fills from slot 0, so its held values lead
-  unhealthy_ = !(sum_ <= bound_(count_ - 1));  // a NaN sum flags (header)
+  sum_ = detail::nis_ring_push(buf_, head_, count_, e);
+  unhealthy_ = !(sum_ <= bound_(count_ - 1));  // a NaN sum flags (header; the adaptation's alarm does not, nis_window.hpp)
   return unhealthy_;
 }
 
