@@ -1,5 +1,5 @@
-// The windowed normalised innovation squared's ring and bounds (docs/observer.md sec. "Filter
-// health" and sec. 11.2): E_k = sum of the last c = min(k + 1, N) values e_j against
+// The windowed normalised innovation squared's ring and bounds (docs/observer.md sec. 10.9 and
+// sec. 11.2): E_k = sum of the last c = min(k + 1, N) values e_j against
 // chi2_{1-alpha}(c m). One arithmetic for both of its users, the Kalman filters' health window
 // (NisHealth, nis_health.cpp) and the time-varying augmented observer's noise adaptation
 // (augmented_tv_observer.cpp). Each keeps its own decision on E_k, which differ on a NaN on
