@@ -467,7 +467,7 @@ BOOST_AUTO_TEST_CASE(report_states_the_nis_over_bound_counts) {
     r.runs.push_back(x);
   }
   const std::string md = moto::danger::danger_report(r, moto::danger::DangerOptions{});
-  /// The runs-table row of scenario `name` and the estimate-columns line of observer `o`.
+  // The line of md that begins with `start` (a runs-table row, an estimate-columns line; empty: none).
   const auto line_from = [&](const std::string& start) {
     const std::size_t p = md.find(start);
     return p == std::string::npos ? std::string() : md.substr(p, md.find('\n', p) - p);
@@ -481,8 +481,8 @@ BOOST_AUTO_TEST_CASE(report_states_the_nis_over_bound_counts) {
   for (std::size_t p = md.find("; NIS over bound "); p != std::string::npos; p = md.find("; NIS over bound ", p + 1)) ++cells;
   BOOST_TEST(cells == 2u);
   const std::string ekf = line_from("- ekf: ekf: constructed;"), imu = line_from("- imu: imu: constructed;");
-  BOOST_TEST(ekf.find("; NIS over its bound (windowed, a diagnostic") != std::string::npos, ekf);
   BOOST_TEST(ekf.size() > 0u);
+  BOOST_TEST(ekf.find("; NIS over its bound (windowed, a diagnostic") != std::string::npos, ekf);
   BOOST_TEST(ekf.find("after the arm time in 2 of 3 runs (1 of 2 safe runs)") != std::string::npos, ekf);
   BOOST_TEST(imu.size() > 0u);
   BOOST_TEST(imu.find("NIS") == std::string::npos, imu);
