@@ -19,6 +19,7 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
+#include "moto/bridge/channel_sets.hpp"
 #include "moto/estimator/dynamics/model.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/design.hpp"
@@ -30,6 +31,9 @@
 #include "moto/io/weights_loader.hpp"
 #include "moto/io/realistic_params_loader.hpp"
 #include "moto/io/sensor_loader.hpp"
+#include "moto/rider/scenario.hpp"
+#include "moto/runs/plant.hpp"
+#include "moto/runs/run_record.hpp"
 #include "moto/suite/paper_suite.hpp"
 #include "test_paths.hpp"
 #include "text_edit.hpp"
@@ -765,6 +769,98 @@ BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resist
     BOOST_TEST(spread > 0.01);
     BOOST_TEST(minimax_speed > 2e-3);  // no estimator meets v_x at both ends
     BOOST_TEST(halfway_speed > 2e-3);
+  }
+}
+
+// The rider-mass straights' normal-load must (< 1 % of the static load, docs/paper_suite.md "Where
+// each mismatch must stands"): the sensors cannot tell the rider masses apart well enough, so no
+// estimator meets it. Measured on the realistic plant, since that is what the observers' sensors see
+// (runs::measurements: its own Simbody kinematics; the Jourdain model's equilibrium would make every
+// kinematic channel exactly mass-free and hide the one channel that does move, the rear wheel's slip).
+// The clean channels of both sets (data/sensors/paper.toml, imu.toml) at the end of
+// rider_mass_minus30_50kph, straight_50kph, rider_mass_plus30_50kph (final-window means, T = 3 s):
+// - kinematic channels (v_x_dot, v_y_dot, psi_dot, phi_dot, f, w): at steady straight running the rear
+//   body does not accelerate or rotate, and the plant sets its suspension's static sag for the loads
+//   of its own mass (docs/realistic_plant.md, "Static sag"), so the mass leaves them unchanged; what is
+//   left is the speed loop's unsettled remainder. Asserted: each change below 1 % of the noise
+//   sigma_T = ND / sqrt(T) of a T-second mean of that channel (white noise of density ND; the biases
+//   are the same in every run and cancel); measured at most 0.14 % (w_y).
+// - wheel speeds: the rear slip kappa_r = F_rx / (C_kappa F_rz) moves with the load (the drive force
+//   by the resistance f_r dF_z, the load by dF_rz), and with it Omega_r = V (1 + kappa_r) / R_r.
+//   Asserted: the change of Omega_r is the change of the truth's kappa_r times V / R_r (to 2 %: the
+//   speed's own change, 1e-6 relative, and the window's unsettled remainder); reported in sigma_T.
+// - the loads: the truth's front load moves by the static split of the mass change (static_loads of
+//   with_rider_mass_change) and the change of the resistances' couple f_r (dF_fz R_f + dF_rz R_r) / w
+//   (paper_sensor_front_load_spread_over_the_undetectable_resistance), asserted to 1 N.
+// The bound: two neighbouring truths A, B (-30 / 0 %, 0 / +30 %) whose channels differ by the whitened
+// distance d = |(y_A - y_B) / sigma| (the T-second means are sufficient for a constant shift in white
+// noise), and whose front loads differ by more than twice 1 % of the static load, so that the two
+// must regions are disjoint: any estimator's chances of missing the must in A and in B sum to at
+// least 1 - TV = 2 Phi(-d / 2) (the best test between two Gaussians of distance d). Evaluated with
+// T = 3 s and, generous to the estimator, T = 15 s (the whole run at steady state). Asserted: the
+// summed miss chance > 0.5 at 3 s and > 0.2 at 15 s (measured 0.67 / 0.34 and 0.71 / 0.41), and half the
+// load spread, the miss of an estimator that ignores the wheel-speed difference, above 1 %.
+BOOST_AUTO_TEST_CASE(rider_mass_straights_look_alike_to_the_sensors_at_steady_running) {
+  const VehicleParams& v = test::gsxr1000();
+  const sim::RealisticParams rp = sim::load_realistic_params(test::source_path("data/vehicles/gsxr1000_realistic.toml"), v);
+  const SensorSet merged = bridge::merged_sensor_set(io::load_sensor_set(test::source_path("data/sensors/paper.toml")),
+                                                     io::load_sensor_set(test::source_path("data/sensors/imu.toml")));
+  runs::RunOptions ro;
+  ro.sensors = &merged;
+  struct Steady {
+    Eigen::VectorXd y;  // final-window means of the clean channels, merged order [channel units]
+    double F_fz = 0.0, F_rz = 0.0, kappa_r = 0.0, V = 0.0, rider = 0.0, window = 0.0;  // [N], [N], [-], [m/s], [kg], [s]
+  };
+  std::vector<Steady> st;
+  for (const char* name : {"rider_mass_minus30_50kph", "straight_50kph", "rider_mass_plus30_50kph"}) {
+    const rider::Scenario s = rider::load_scenario(test::source_path(std::string("scenarios/paper/") + name + ".toml"));
+    const runs::RunRecord rec = runs::run_plant(runs::PlantKind::realistic, s, ro);
+    BOOST_REQUIRE(rec.status.status == SimStatus::completed);
+    Steady m;
+    m.y = Eigen::VectorXd::Zero(merged.size());
+    m.rider = s.estimation.rider_mass_change * s.estimation.rider_mass, m.window = s.estimation.final_window;
+    int n = 0;
+    for (const runs::Sample& k : rec.samples)
+      if (k.t >= rec.samples.back().t - m.window) {
+        m.y += k.y, m.V += k.Z(ix::v_x), ++n;
+        m.F_fz += k.extras(runs::icontact::F_fz), m.F_rz += k.extras(runs::icontact::F_rz), m.kappa_r += k.extras(runs::icontact::kappa_r);
+      }
+    m.y /= n, m.V /= n, m.F_fz /= n, m.F_rz /= n, m.kappa_r /= n;
+    st.push_back(m);
+  }
+  const double T = st[1].window, T_run = 15.0;  // [s] the final window; the whole run (the scenarios' duration)
+  const double F_fz0 = static_loads(v).F_fz, f_r = rp.front_tyre.rolling_resistance, w = v.l_f + v.l_r;  // [N], [-], [m]
+  BOOST_REQUIRE(rp.rear_tyre.rolling_resistance == f_r);
+  const auto Phi = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };  // standard normal CDF
+  for (const int a : {0, 2}) {  // the pair (a, 1): -30 / 0 % and +30 / 0 %
+    const Steady &A = st[static_cast<std::size_t>(a)], &B = st[1];
+    double d2 = 0.0;  // [-] squared whitened distance at T
+    for (int i = 0; i < merged.size(); ++i) {
+      const Channel c = merged.channels[static_cast<std::size_t>(i)].channel;
+      const double sigma = merged.channels[static_cast<std::size_t>(i)].noise_density / std::sqrt(T);  // [channel unit]
+      const double dy = A.y(i) - B.y(i);
+      d2 += std::pow(dy / sigma, 2);
+      BOOST_TEST_MESSAGE(to_string(c) << ": " << A.y(i) << " against " << B.y(i) << ", change " << dy << " = " << dy / sigma << " sigma_T");
+      if (c == Channel::wheel_speed_rear) {
+        const double slip = (A.kappa_r - B.kappa_r) * B.V / v.rear_wheel.radius;  // [rad/s]
+        BOOST_TEST_MESSAGE("  rear slip change times V / R_r: " << slip << " rad/s");
+        BOOST_TEST(std::abs(dy - slip) < 0.02 * std::abs(slip));
+      } else if (c != Channel::wheel_speed_front) {
+        BOOST_TEST(std::abs(dy) < 0.01 * sigma, to_string(c));
+      }
+    }
+    const double d = std::sqrt(d2), d_run = d * std::sqrt(T_run / T);  // [-]
+    const VehicleParams vm = with_rider_mass_change(v, A.rider - B.rider, 0.45);
+    const double dF = A.F_fz - B.F_fz, dF_rz = A.F_rz - B.F_rz;  // [N]
+    const double closed = static_loads(vm).F_fz - F_fz0 - f_r * (dF * v.front_wheel.radius + dF_rz * v.rear_wheel.radius) / w;  // [N]
+    BOOST_TEST_MESSAGE("rider " << A.rider << " kg against none: front load " << A.F_fz << " against " << B.F_fz << " N, change " << dF
+                       << " N (closed form " << closed << " N); half of it " << 0.5 * std::abs(dF) << " N = " << 50 * std::abs(dF) / F_fz0
+                       << " % of the static load; whitened distance " << d << " at " << T << " s, " << d_run << " at " << T_run
+                       << " s: summed miss chance >= " << 2 * Phi(-d / 2) << " / " << 2 * Phi(-d_run / 2));
+    BOOST_TEST(std::abs(dF - closed) < 1.0);
+    BOOST_TEST(0.5 * std::abs(dF) > 0.01 * F_fz0);  // the two must regions are disjoint
+    BOOST_TEST(2 * Phi(-d / 2) > 0.5);
+    BOOST_TEST(2 * Phi(-d_run / 2) > 0.2);
   }
 }
 
