@@ -629,7 +629,7 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
 // - rider mass, the loads: the model's mass is fixed and f_z = g for any mass, so the load estimates
 //   barely move (|dF_z_hat| < 10 % of the truth's ~100 N change, measured 0.7 N: the estimated forces
 //   move by ~3 N, their transfer h_m dF / w ~ 1 N) and their error is the truth's change, ~7 % of the
-//   load: not met.
+//   load: not met (and out of any estimator's reach: rider_mass_straights_look_alike_to_the_sensors_at_steady_running).
 BOOST_AUTO_TEST_CASE(off_design_and_rider_mass_straights_on_the_realistic_plant) {
   const std::vector<std::string> sc{"gain80_at_50kph", "gain80_at_100kph", "rider_mass_minus30_50kph", "rider_mass_plus30_50kph",
                                     "straight_100kph", "straight_50kph"};
@@ -781,14 +781,17 @@ BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resist
 // rider_mass_minus30_50kph, straight_50kph, rider_mass_plus30_50kph (final-window means, T = 3 s):
 // - kinematic channels (v_x_dot, v_y_dot, psi_dot, phi_dot, f, w): at steady straight running the rear
 //   body does not accelerate or rotate, and the plant sets its suspension's static sag for the loads
-//   of its own mass (docs/realistic_plant.md, "Static sag"), so the mass leaves them unchanged; what is
+//   of its own mass (docs/realistic_plant.md, "Static sag"; the truth's pitch moves by 7e-8 rad), so
+//   the mass leaves them unchanged; what is
 //   left is the speed loop's unsettled remainder. Asserted: each change below 1 % of the noise
 //   sigma_T = ND / sqrt(T) of a T-second mean of that channel (white noise of density ND; the biases
 //   are the same in every run and cancel); measured at most 0.14 % (w_y).
 // - wheel speeds: the rear slip kappa_r = F_rx / (C_kappa F_rz) moves with the load (the drive force
-//   by the resistance f_r dF_z, the load by dF_rz), and with it Omega_r = V (1 + kappa_r) / R_r.
-//   Asserted: the change of Omega_r is the change of the truth's kappa_r times V / R_r (to 2 %: the
-//   speed's own change, 1e-6 relative, and the window's unsettled remainder); reported in sigma_T.
+//   by the front resistance's f_r dF_fz, 1.55 N, the load by dF_rz, 118 N), and with it Omega_r = V (1 + kappa_r) / R_r.
+//   Asserted: the change of Omega_r is the change of the truth's V (1 + kappa_r) / R_r (to 1e-3: the
+//   window mean of the product against the product of the means, V and kappa_r being constant there
+//   to ~1e-5, and kappa's reference and contact speeds taken as v_x, off by the 2e-4 rad pitch's
+//   cosine; measured 4e-5); reported in sigma_T.
 // - the loads: the truth's front load moves by the static split of the mass change (static_loads of
 //   with_rider_mass_change) and the change of the resistances' couple f_r (dF_fz R_f + dF_rz R_r) / w
 //   (paper_sensor_front_load_spread_over_the_undetectable_resistance), asserted to 1 N.
@@ -842,9 +845,9 @@ BOOST_AUTO_TEST_CASE(rider_mass_straights_look_alike_to_the_sensors_at_steady_ru
       d2 += std::pow(dy / sigma, 2);
       BOOST_TEST_MESSAGE(to_string(c) << ": " << A.y(i) << " against " << B.y(i) << ", change " << dy << " = " << dy / sigma << " sigma_T");
       if (c == Channel::wheel_speed_rear) {
-        const double slip = (A.kappa_r - B.kappa_r) * B.V / v.rear_wheel.radius;  // [rad/s]
-        BOOST_TEST_MESSAGE("  rear slip change times V / R_r: " << slip << " rad/s");
-        BOOST_TEST(std::abs(dy - slip) < 0.02 * std::abs(slip));
+        const double slip = (A.V * (1.0 + A.kappa_r) - B.V * (1.0 + B.kappa_r)) / v.rear_wheel.radius;  // [rad/s]
+        BOOST_TEST_MESSAGE("  change of V (1 + kappa_r) / R_r: " << slip << " rad/s");
+        BOOST_TEST(std::abs(dy - slip) < 1e-3 * std::abs(slip));
       } else if (c != Channel::wheel_speed_front) {
         BOOST_TEST(std::abs(dy) < 0.01 * sigma, to_string(c));
       }
