@@ -794,7 +794,9 @@ BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resist
 //   cosine; measured 4e-5); reported in sigma_T.
 // - the loads: the truth's front load moves by the static split of the mass change (static_loads of
 //   with_rider_mass_change) and the change of the resistances' couple f_r (dF_fz R_f + dF_rz R_r) / w
-//   (paper_sensor_front_load_spread_over_the_undetectable_resistance), asserted to 1 N.
+//   (paper_sensor_front_load_spread_over_the_undetectable_resistance), asserted to 0.25 N, a third of
+//   the couple's 0.72 N so that a form without it fails (what the form leaves out is the levers'
+//   sub-millimetre change with the tyre deflections and the pitch; measured 0.05 N).
 // The bound: two neighbouring truths A, B (-30 / 0 %, 0 / +30 %) whose channels differ by the whitened
 // distance d = |(y_A - y_B) / sigma| (the T-second means are sufficient for a constant shift in white
 // noise), and whose front loads differ by more than twice 1 % of the static load, so that the two
@@ -812,7 +814,8 @@ BOOST_AUTO_TEST_CASE(rider_mass_straights_look_alike_to_the_sensors_at_steady_ru
   ro.sensors = &merged;
   struct Steady {
     Eigen::VectorXd y;  // final-window means of the clean channels, merged order [channel units]
-    double F_fz = 0.0, F_rz = 0.0, kappa_r = 0.0, V = 0.0, rider = 0.0, window = 0.0;  // [N], [N], [-], [m/s], [kg], [s]
+    double F_fz = 0.0, F_rz = 0.0, kappa_r = 0.0, V = 0.0;  // [N], [N], [-], [m/s]
+    double rider = 0.0, height = 0.0, window = 0.0, duration = 0.0;  // [kg] mass change, [m] its height above G_r, [s], [s]
   };
   std::vector<Steady> st;
   for (const char* name : {"rider_mass_minus30_50kph", "straight_50kph", "rider_mass_plus30_50kph"}) {
@@ -821,7 +824,8 @@ BOOST_AUTO_TEST_CASE(rider_mass_straights_look_alike_to_the_sensors_at_steady_ru
     BOOST_REQUIRE(rec.status.status == SimStatus::completed);
     Steady m;
     m.y = Eigen::VectorXd::Zero(merged.size());
-    m.rider = s.estimation.rider_mass_change * s.estimation.rider_mass, m.window = s.estimation.final_window;
+    m.rider = s.estimation.rider_mass_change * s.estimation.rider_mass, m.height = s.estimation.rider_height;
+    m.window = s.estimation.final_window, m.duration = s.duration;
     int n = 0;
     for (const runs::Sample& k : rec.samples)
       if (k.t >= rec.samples.back().t - m.window) {
@@ -831,7 +835,7 @@ BOOST_AUTO_TEST_CASE(rider_mass_straights_look_alike_to_the_sensors_at_steady_ru
     m.y /= n, m.V /= n, m.F_fz /= n, m.F_rz /= n, m.kappa_r /= n;
     st.push_back(m);
   }
-  const double T = st[1].window, T_run = 15.0;  // [s] the final window; the whole run (the scenarios' duration)
+  const double T = st[1].window, T_run = st[1].duration;  // [s] the final window; the whole run
   const double F_fz0 = static_loads(v).F_fz, f_r = rp.front_tyre.rolling_resistance, w = v.l_f + v.l_r;  // [N], [-], [m]
   BOOST_REQUIRE(rp.rear_tyre.rolling_resistance == f_r);
   const auto Phi = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };  // standard normal CDF
@@ -853,14 +857,14 @@ BOOST_AUTO_TEST_CASE(rider_mass_straights_look_alike_to_the_sensors_at_steady_ru
       }
     }
     const double d = std::sqrt(d2), d_run = d * std::sqrt(T_run / T);  // [-]
-    const VehicleParams vm = with_rider_mass_change(v, A.rider - B.rider, 0.45);
+    const VehicleParams vm = with_rider_mass_change(v, A.rider - B.rider, A.height);
     const double dF = A.F_fz - B.F_fz, dF_rz = A.F_rz - B.F_rz;  // [N]
     const double closed = static_loads(vm).F_fz - F_fz0 - f_r * (dF * v.front_wheel.radius + dF_rz * v.rear_wheel.radius) / w;  // [N]
     BOOST_TEST_MESSAGE("rider " << A.rider << " kg against none: front load " << A.F_fz << " against " << B.F_fz << " N, change " << dF
                        << " N (closed form " << closed << " N); half of it " << 0.5 * std::abs(dF) << " N = " << 50 * std::abs(dF) / F_fz0
                        << " % of the static load; whitened distance " << d << " at " << T << " s, " << d_run << " at " << T_run
                        << " s: summed miss chance >= " << 2 * Phi(-d / 2) << " / " << 2 * Phi(-d_run / 2));
-    BOOST_TEST(std::abs(dF - closed) < 1.0);
+    BOOST_TEST(std::abs(dF - closed) < 0.25);
     BOOST_TEST(0.5 * std::abs(dF) > 0.01 * F_fz0);  // the two must regions are disjoint
     BOOST_TEST(2 * Phi(-d / 2) > 0.5);
     BOOST_TEST(2 * Phi(-d_run / 2) > 0.2);
