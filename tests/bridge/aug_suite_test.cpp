@@ -782,12 +782,12 @@ BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resist
 // - kinematic channels (v_x_dot, v_y_dot, psi_dot, phi_dot, f, w): at steady straight running the rear
 //   body does not accelerate or rotate, and the plant sets its suspension's static sag for the loads
 //   of its own mass (docs/realistic_plant.md, "Static sag"; the truth's pitch moves by 7e-8 rad), so
-//   the mass leaves them unchanged; what is
-//   left is the speed loop's unsettled remainder. Asserted: each change below 1 % of the noise
+//   the mass leaves them unchanged; what is left is the speed loop's unsettled remainder. Asserted: each change below 1 % of the noise
 //   sigma_T = ND / sqrt(T) of a T-second mean of that channel (white noise of density ND; the biases
 //   are the same in every run and cancel); measured at most 0.14 % (w_y).
 // - wheel speeds: the rear slip kappa_r = F_rx / (C_kappa F_rz) moves with the load (the drive force
-//   by the front resistance's f_r dF_fz, 1.55 N, the load by dF_rz, 118 N), and with it Omega_r = V (1 + kappa_r) / R_r.
+//   by the front resistance's f_r dF_fz, 1.55 N, the load by dF_rz, 118 N), and with it
+//   Omega_r = V (1 + kappa_r) / R_r.
 //   Asserted: the change of Omega_r is the change of the truth's V (1 + kappa_r) / R_r (to 1e-3: the
 //   window mean of the product against the product of the means, V and kappa_r being constant there
 //   to ~1e-5, and kappa's reference and contact speeds taken as v_x, off by the 2e-4 rad pitch's
@@ -802,9 +802,11 @@ BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resist
 // noise), and whose front loads differ by more than twice 1 % of the static load, so that the two
 // must regions are disjoint: any estimator's chances of missing the must in A and in B sum to at
 // least 1 - TV = 2 Phi(-d / 2) (the best test between two Gaussians of distance d). Evaluated with
-// T = 3 s and, generous to the estimator, T = 15 s (the whole run at steady state). Asserted: the
-// summed miss chance > 0.5 at 3 s and > 0.2 at 15 s (measured 0.67 / 0.34 and 0.71 / 0.41), and half the
-// load spread, the miss of an estimator that ignores the wheel-speed difference, above 1 %.
+// T = 3 s and, generous to the estimator, T = 15 s (the whole run as if steady). The merged set's d
+// bounds either set alone (fewer channels: a smaller d); the paper set's noise is its file's density,
+// the suite runs it noise-free. Asserted: the summed miss chance > 0.5 at 3 s and > 0.2 at 15 s
+// (floors under the measured 0.67 / 0.34 and 0.71 / 0.41), and half the load spread, the miss of an
+// estimator that does not tell the two apart, above 1 % (measured 3.44 %).
 BOOST_AUTO_TEST_CASE(rider_mass_straights_look_alike_to_the_sensors_at_steady_running) {
   const VehicleParams& v = test::gsxr1000();
   const sim::RealisticParams rp = sim::load_realistic_params(test::source_path("data/vehicles/gsxr1000_realistic.toml"), v);
