@@ -19,6 +19,7 @@
 #include <Eigen/Dense>
 #include <nlohmann/json.hpp>
 
+#include "moto/bridge/channel_sets.hpp"
 #include "moto/estimator/dynamics/model.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/design.hpp"
@@ -30,6 +31,9 @@
 #include "moto/io/weights_loader.hpp"
 #include "moto/io/realistic_params_loader.hpp"
 #include "moto/io/sensor_loader.hpp"
+#include "moto/rider/scenario.hpp"
+#include "moto/runs/plant.hpp"
+#include "moto/runs/run_record.hpp"
 #include "moto/suite/paper_suite.hpp"
 #include "test_paths.hpp"
 #include "text_edit.hpp"
@@ -625,7 +629,7 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
 // - rider mass, the loads: the model's mass is fixed and f_z = g for any mass, so the load estimates
 //   barely move (|dF_z_hat| < 10 % of the truth's ~100 N change, measured 0.7 N: the estimated forces
 //   move by ~3 N, their transfer h_m dF / w ~ 1 N) and their error is the truth's change, ~7 % of the
-//   load: not met.
+//   load: not met (and out of any estimator's reach: rider_mass_straights_look_alike_to_the_sensors_at_steady_running).
 BOOST_AUTO_TEST_CASE(off_design_and_rider_mass_straights_on_the_realistic_plant) {
   const std::vector<std::string> sc{"gain80_at_50kph", "gain80_at_100kph", "rider_mass_minus30_50kph", "rider_mass_plus30_50kph",
                                     "straight_100kph", "straight_50kph"};
@@ -765,6 +769,107 @@ BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resist
     BOOST_TEST(spread > 0.01);
     BOOST_TEST(minimax_speed > 2e-3);  // no estimator meets v_x at both ends
     BOOST_TEST(halfway_speed > 2e-3);
+  }
+}
+
+// The rider-mass straights' normal-load must (< 1 % of the static load, docs/paper_suite.md "Where
+// each mismatch must stands"): the sensors cannot tell the rider masses apart well enough, so no
+// estimator meets it. Measured on the realistic plant, since that is what the observers' sensors see
+// (runs::measurements: its own Simbody kinematics; the Jourdain model's equilibrium would make every
+// kinematic channel exactly mass-free and hide the one channel that does move, the rear wheel's slip).
+// The clean channels of both sets (data/sensors/paper.toml, imu.toml) at the end of
+// rider_mass_minus30_50kph, straight_50kph, rider_mass_plus30_50kph (final-window means, T = 3 s):
+// - kinematic channels (v_x_dot, v_y_dot, psi_dot, phi_dot, f, w): at steady straight running the rear
+//   body does not accelerate or rotate, and the plant sets its suspension's static sag for the loads
+//   of its own mass (docs/realistic_plant.md, "Static sag"; the truth's pitch moves by 7e-8 rad), so
+//   the mass leaves them unchanged; what is left is the speed loop's unsettled remainder. Asserted: each change below 1 % of the noise
+//   sigma_T = ND / sqrt(T) of a T-second mean of that channel (white noise of density ND; the biases
+//   are the same in every run and cancel); measured at most 0.14 % (w_y).
+// - wheel speeds: the rear slip kappa_r = F_rx / (C_kappa F_rz) moves with the load (the drive force
+//   by the front resistance's f_r dF_fz, 1.55 N, the load by dF_rz, 118 N), and with it
+//   Omega_r = V (1 + kappa_r) / R_r.
+//   Asserted: the change of Omega_r is the change of the truth's V (1 + kappa_r) / R_r (to 1e-3: the
+//   window mean of the product against the product of the means, V and kappa_r being constant there
+//   to ~1e-5, and kappa's reference and contact speeds taken as v_x, off by the 2e-4 rad pitch's
+//   cosine; measured 4e-5); reported in sigma_T.
+// - the loads: the truth's front load moves by the static split of the mass change (static_loads of
+//   with_rider_mass_change) and the change of the resistances' couple f_r (dF_fz R_f + dF_rz R_r) / w
+//   (paper_sensor_front_load_spread_over_the_undetectable_resistance), asserted to 0.25 N, a third of
+//   the couple's 0.72 N so that a form without it fails (what the form leaves out is the levers'
+//   sub-millimetre change with the tyre deflections and the pitch; measured 0.05 N).
+// The bound: two neighbouring truths A, B (-30 / 0 %, 0 / +30 %) whose channels differ by the whitened
+// distance d = |(y_A - y_B) / sigma| (the T-second means are sufficient for a constant shift in white
+// noise), and whose front loads differ by more than twice 1 % of the static load, so that the two
+// must regions are disjoint: any estimator's chances of missing the must in A and in B sum to at
+// least 1 - TV = 2 Phi(-d / 2) (the best test between two Gaussians of distance d). Evaluated with
+// T = 3 s and, generous to the estimator, T = 15 s (the whole run as if steady). The merged set's d
+// bounds either set alone (fewer channels: a smaller d); the paper set's noise is its file's density,
+// the suite runs it noise-free. Asserted: the summed miss chance > 0.5 at 3 s and > 0.2 at 15 s
+// (floors under the measured 0.67 / 0.34 and 0.71 / 0.41), and half the load spread, the miss of an
+// estimator that does not tell the two apart, above 1 % (measured 3.44 %).
+BOOST_AUTO_TEST_CASE(rider_mass_straights_look_alike_to_the_sensors_at_steady_running) {
+  const VehicleParams& v = test::gsxr1000();
+  const sim::RealisticParams rp = sim::load_realistic_params(test::source_path("data/vehicles/gsxr1000_realistic.toml"), v);
+  const SensorSet merged = bridge::merged_sensor_set(io::load_sensor_set(test::source_path("data/sensors/paper.toml")),
+                                                     io::load_sensor_set(test::source_path("data/sensors/imu.toml")));
+  runs::RunOptions ro;
+  ro.sensors = &merged;
+  struct Steady {
+    Eigen::VectorXd y;  // final-window means of the clean channels, merged order [channel units]
+    double F_fz = 0.0, F_rz = 0.0, kappa_r = 0.0, V = 0.0;  // [N], [N], [-], [m/s]
+    double rider = 0.0, height = 0.0, window = 0.0, duration = 0.0;  // [kg] mass change, [m] its height above G_r, [s], [s]
+  };
+  std::vector<Steady> st;
+  for (const char* name : {"rider_mass_minus30_50kph", "straight_50kph", "rider_mass_plus30_50kph"}) {
+    const rider::Scenario s = rider::load_scenario(test::source_path(std::string("scenarios/paper/") + name + ".toml"));
+    const runs::RunRecord rec = runs::run_plant(runs::PlantKind::realistic, s, ro);
+    BOOST_REQUIRE(rec.status.status == SimStatus::completed);
+    Steady m;
+    m.y = Eigen::VectorXd::Zero(merged.size());
+    m.rider = s.estimation.rider_mass_change * s.estimation.rider_mass, m.height = s.estimation.rider_height;
+    m.window = s.estimation.final_window, m.duration = s.duration;
+    int n = 0;
+    for (const runs::Sample& k : rec.samples)
+      if (k.t >= rec.samples.back().t - m.window) {
+        m.y += k.y, m.V += k.Z(ix::v_x), ++n;
+        m.F_fz += k.extras(runs::icontact::F_fz), m.F_rz += k.extras(runs::icontact::F_rz), m.kappa_r += k.extras(runs::icontact::kappa_r);
+      }
+    m.y /= n, m.V /= n, m.F_fz /= n, m.F_rz /= n, m.kappa_r /= n;
+    st.push_back(m);
+  }
+  const double T = st[1].window, T_run = st[1].duration;  // [s] the final window; the whole run
+  const double F_fz0 = static_loads(v).F_fz, f_r = rp.front_tyre.rolling_resistance, w = v.l_f + v.l_r;  // [N], [-], [m]
+  BOOST_REQUIRE(rp.rear_tyre.rolling_resistance == f_r);
+  const auto Phi = [](double x) { return 0.5 * std::erfc(-x / std::sqrt(2.0)); };  // standard normal CDF
+  for (const int a : {0, 2}) {  // the pair (a, 1): -30 / 0 % and +30 / 0 %
+    const Steady &A = st[static_cast<std::size_t>(a)], &B = st[1];
+    double d2 = 0.0;  // [-] squared whitened distance at T
+    for (int i = 0; i < merged.size(); ++i) {
+      const Channel c = merged.channels[static_cast<std::size_t>(i)].channel;
+      const double sigma = merged.channels[static_cast<std::size_t>(i)].noise_density / std::sqrt(T);  // [channel unit]
+      const double dy = A.y(i) - B.y(i);
+      d2 += std::pow(dy / sigma, 2);
+      BOOST_TEST_MESSAGE(to_string(c) << ": " << A.y(i) << " against " << B.y(i) << ", change " << dy << " = " << dy / sigma << " sigma_T");
+      if (c == Channel::wheel_speed_rear) {
+        const double slip = (A.V * (1.0 + A.kappa_r) - B.V * (1.0 + B.kappa_r)) / v.rear_wheel.radius;  // [rad/s]
+        BOOST_TEST_MESSAGE("  change of V (1 + kappa_r) / R_r: " << slip << " rad/s");
+        BOOST_TEST(std::abs(dy - slip) < 1e-3 * std::abs(slip));
+      } else if (c != Channel::wheel_speed_front) {
+        BOOST_TEST(std::abs(dy) < 0.01 * sigma, to_string(c));
+      }
+    }
+    const double d = std::sqrt(d2), d_run = d * std::sqrt(T_run / T);  // [-]
+    const VehicleParams vm = with_rider_mass_change(v, A.rider - B.rider, A.height);
+    const double dF = A.F_fz - B.F_fz, dF_rz = A.F_rz - B.F_rz;  // [N]
+    const double closed = static_loads(vm).F_fz - F_fz0 - f_r * (dF * v.front_wheel.radius + dF_rz * v.rear_wheel.radius) / w;  // [N]
+    BOOST_TEST_MESSAGE("rider " << A.rider << " kg against none: front load " << A.F_fz << " against " << B.F_fz << " N, change " << dF
+                       << " N (closed form " << closed << " N); half of it " << 0.5 * std::abs(dF) << " N = " << 50 * std::abs(dF) / F_fz0
+                       << " % of the static load; whitened distance " << d << " at " << T << " s, " << d_run << " at " << T_run
+                       << " s: summed miss chance >= " << 2 * Phi(-d / 2) << " / " << 2 * Phi(-d_run / 2));
+    BOOST_TEST(std::abs(dF - closed) < 0.25);
+    BOOST_TEST(0.5 * std::abs(dF) > 0.01 * F_fz0);  // the two must regions are disjoint
+    BOOST_TEST(2 * Phi(-d / 2) > 0.5);
+    BOOST_TEST(2 * Phi(-d_run / 2) > 0.2);
   }
 }
 
