@@ -60,21 +60,15 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   // the time constant sideslip_rate_tau (backward Euler: r += dt / (tau + dt) (dv_y / dt - r), the
   // gain set by reset); 0 at the first sample after a reset. docs/danger.md, "Monitor rules chosen
   // on 55 runs": the roll acceleration, the gyro's w_x differenced and low-passed the same way with
-  // roll_accel_tau. A non-finite input leaves its filter as it was and the next difference 0
-  // ("Monitor rules chosen on 85 runs": one bad sample must not disable the rules that read it).
-  const double v_y = X(ix::v_y), w_x = imu.w_S.x();
-  if (std::isfinite(v_y)) {
-    const double dv_y = dd.have_v_y ? v_y - dd.v_y_prev : 0.0;
-    in.v_y_rate += (dv_y / m.dt - in.v_y_rate) * dd.gain_v_y_rate;
-    dd.v_y_prev = v_y;
-  }
-  dd.have_v_y = std::isfinite(v_y);
-  if (std::isfinite(w_x)) {
-    const double dw_x = dd.have_w_x ? w_x - dd.w_x_prev : 0.0;
-    in.roll_accel += (dw_x / m.dt - in.roll_accel) * dd.gain_roll_accel;
-    dd.w_x_prev = w_x;
-  }
-  dd.have_w_x = std::isfinite(w_x);
+  // roll_accel_tau. Only finite samples come here (danger_step skips the others, "Monitor rules
+  // chosen on 85 runs"), so the difference is to the last finite sample.
+  const double dv_y = dd.have_prev ? X(ix::v_y) - dd.v_y_prev : 0.0;
+  in.v_y_rate += (dv_y / m.dt - in.v_y_rate) * dd.gain_v_y_rate;
+  const double dw_x = dd.have_prev ? imu.w_S.x() - dd.w_x_prev : 0.0;
+  in.roll_accel += (dw_x / m.dt - in.roll_accel) * dd.gain_roll_accel;
+  dd.v_y_prev = X(ix::v_y);
+  dd.w_x_prev = imu.w_S.x();
+  dd.have_prev = true;
   // docs/danger.md, "Indicators": the steady-turn lean of a machine on round tyres at the lateral
   // acceleration a (phi > 0 leans right), rolling about its crown line:
   // phi_ss = atan(a / g) + asin(a r_c / ((h_m - r_c) sqrt(g^2 + a^2))); r_c = 0: tan(phi_ss) = a / g.
@@ -95,9 +89,7 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   }
   // Complementary lean: the gyro's roll rate, pulled towards the steady-turn lean with the time
   // constant lean_filter_tau (explicit Euler at the sample period): phi_c' = w_x + (phi_ss - phi_c) / tau.
-  // A non-finite step (gyro or estimate) is skipped: the filter holds its lean.
-  const double dphi_c = m.dt * (imu.w_S.x() + (in.phi_ss - dd.phi_c) / t.lean_filter_tau);
-  if (std::isfinite(dphi_c)) dd.phi_c += dphi_c;
+  dd.phi_c += m.dt * (imu.w_S.x() + (in.phi_ss - dd.phi_c) / t.lean_filter_tau);
   in.phi_imu = dd.phi_c;
   in.lean_from_imu = std::abs(X(ix::phi) - in.phi_imu) > t.lean_disagree;
   in.phi = in.lean_from_imu ? in.phi_imu : X(ix::phi);
@@ -306,31 +298,31 @@ void DangerData::reset(const DangerModel& m) {
   phi_c = 0.0;
   v_y_prev = 0.0;
   w_x_prev = 0.0;
-  have_v_y = have_w_x = false;
+  have_prev = false;
   warning = {};
   ind = DangerIndicators{};
 }
 
 namespace {
 /// docs/danger.md, "Monitor rules chosen on 85 runs": a sample with a non-finite estimate or IMU
-/// reading carries no evidence for the rules; it updates none (counters, saturation times and latches
-/// hold, as if it had not come) and writes only its roll indicators.
+/// reading carries no evidence for the monitor; it updates nothing (filters, indicators, counters,
+/// saturation times and latches hold, as if it had not come).
 bool finite_sample(const State& X, const ImuSample& imu) {
   return X.allFinite() && imu.w_S.allFinite() && imu.f_S.allFinite();
 }
 }  // namespace
 
 void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu) {
-  roll_indicators(m, dd, X_hat, imu);  // the lean first: the load factor needs it
   if (!finite_sample(X_hat, imu)) return;
+  roll_indicators(m, dd, X_hat, imu);  // the lean first: the load factor needs it
   tyre_indicators(m, dd, X_hat, estimated_tyres(m, dd, X_hat, imu));
   warnings(m, dd);
 }
 
 void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu,
                  const TyreReading& tyres) {
-  roll_indicators(m, dd, X_hat, imu);
   if (!finite_sample(X_hat, imu)) return;
+  roll_indicators(m, dd, X_hat, imu);
   tyre_indicators(m, dd, X_hat, tyres);
   warnings(m, dd);
 }

@@ -1362,6 +1362,10 @@ RuleState rule_state(const DangerData& dd) {
 // the capsize count and the slide's time run on where they were, the capsize's fall comes one
 // sample later (40, as the reference's), the highside at 33. Before the skip the NaN gyro restarted
 // the capsize count (fall at 21 + 39 = 60) and every bad sample counted as a sample of the lock.
+// The low-passed indicators (roll_accel, v_y_rate, the complementary lean phi_imu) are the
+// reference's too, bit for bit, and the bad sample writes none of them: the first finite sample after
+// it differences w_x and v_y to the last finite sample, as the reference does (the gyro ramps, so a
+// filter that advanced on the bad sample's finite part, or fed a difference of 0 after it, differs).
 BOOST_AUTO_TEST_CASE(a_non_finite_sample_holds_the_rules_state) {
   const VehicleParams& p = test::gsxr1000();
   const DangerModel m(p, shipped_rules(), kRate);
@@ -1385,6 +1389,10 @@ BOOST_AUTO_TEST_CASE(a_non_finite_sample_holds_the_rules_state) {
       for (bool bad_gyro : {true, false}) {
         DangerData dd(m), ref(m);
         std::vector<RuleState> ref_states;
+        std::vector<std::array<double, 3>> ref_filters;  // roll_accel, v_y_rate, phi_imu
+        auto filters = [](const DangerData& d) {
+          return std::array<double, 3>{d.ind.roll_accel, d.ind.v_y_rate, d.ind.phi_imu};
+        };
         int k_ref = -1, k_raise = -1;
         for (int k = 0; k < n_steps; ++k) {
           if (k == k_bad) continue;
@@ -1394,6 +1402,7 @@ BOOST_AUTO_TEST_CASE(a_non_finite_sample_holds_the_rules_state) {
           ref.phi_c = X(ix::phi);
           danger_step(m, ref, X, imu);
           ref_states.push_back(rule_state(ref));
+          ref_filters.push_back(filters(ref));
           if (ref.warning[w_want] && k_ref < 0) k_ref = k;
         }
         BOOST_TEST(k_ref == want);
@@ -1407,10 +1416,17 @@ BOOST_AUTO_TEST_CASE(a_non_finite_sample_holds_the_rules_state) {
           }
           dd.phi_c = X(ix::phi);
           const RuleState before = rule_state(dd);
+          const std::array<double, 3> filters_before = filters(dd);
           danger_step(m, dd, X, imu);
-          if (k == k_bad) BOOST_TEST((rule_state(dd) == before), "k " << k);
-          else BOOST_TEST((rule_state(dd) == ref_states[k < k_bad ? k : k - 1]), "k " << k << " side " << side
-                                                                                  << " capsize " << capsize);
+          if (k == k_bad) {
+            BOOST_TEST((rule_state(dd) == before), "k " << k);
+            BOOST_TEST((filters(dd) == filters_before), "k " << k);
+          } else {
+            const int i = k < k_bad ? k : k - 1;
+            BOOST_TEST((rule_state(dd) == ref_states[i]), "k " << k << " side " << side << " capsize " << capsize);
+            BOOST_TEST((filters(dd) == ref_filters[i]), "k " << k << " side " << side << " capsize " << capsize
+                                                             << " gyro " << bad_gyro);
+          }
           if (dd.warning[w_want] && k_raise < 0) k_raise = k;
         }
         BOOST_TEST(k_raise == want, "side " << side << " capsize " << capsize << " gyro " << bad_gyro);

@@ -109,8 +109,7 @@ struct DangerData {
   double phi_c = 0.0;                    ///< [rad] state of the complementary lean filter
   double v_y_prev = 0.0;                 ///< [m/s] the previous sample's v_y (the sideslip rate's difference)
   double w_x_prev = 0.0;                 ///< [rad/s] the previous sample's w_x (the roll acceleration's difference)
-  /// v_y_prev, w_x_prev hold a finite sample (false after reset or a non-finite input: the next rate's difference is 0)
-  bool have_v_y = false, have_w_x = false;
+  bool have_prev = false;                ///< v_y_prev and w_x_prev hold a sample (false after reset: the first rates are 0)
   int saturation_side = 0;               ///< sgn(phi) at the last saturation onset
   bool rear_alone = false;               ///< the last rear saturation began with the front unsaturated (a rear slide)
   /// one unbroken rear saturation of the present rear slide lasted rear_slide_min; the slide is the
@@ -125,9 +124,9 @@ struct DangerData {
 
 /// One sample: indicators (docs/danger.md, "Indicators"), conditions and latches ("Warnings"). The
 /// tyres' loads come from the IMU and their slips from the estimator's kinematics at X_hat.
-/// A sample with a non-finite X_hat or IMU reading updates no rule: the filters hold (see
-/// roll_indicators), the tyre indicators, saturation times, counters and latches keep the last finite
-/// sample's values, only the roll indicators of this sample are written (docs/danger.md, "Monitor
+/// A sample with a non-finite X_hat or IMU reading is skipped as if it had not come: the filters, the
+/// roll and tyre indicators, saturation times, counters and latches keep the last finite sample's
+/// values, and the next finite sample's differences are to that sample (docs/danger.md, "Monitor
 /// rules chosen on 85 runs").
 void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu);
 /// The same with the tyres' loads, slips and camber given (`tyres`, e.g. the plant's truth); the
