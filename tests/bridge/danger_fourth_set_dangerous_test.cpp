@@ -80,22 +80,12 @@ void check_regrip(const rider::Scenario& s, const runs::RunRecord& rec, const da
   const int c_mu = test::extra_column(rec, "road_mu_r");
   BOOST_REQUIRE(c_mu >= 0);
   const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;
-  // |F_ry| over its road's peak at sample k; loaded samples only (F_rz above 500 N, a third of the
-  // rear's static 1.5 kN): near a lift-off the force over a vanishing load is no measure of grip.
-  const auto grip = [&](std::size_t k) {
-    const double Fz = rec.samples[k].extras(runs::icontact::F_rz);
-    return Fz > 500.0 ? std::abs(rec.samples[k].Z[ix::F_ry]) / (rec.samples[k].extras(c_mu) * pdy1 * Fz) : -1.0;
-  };
-  std::size_t k_end = 0;
-  bool locked = false, past_peak = false;
-  for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k)
-    if (rec.samples[k].extras(runs::icontact::kappa_r) <= -0.9) {
-      locked = true;
-      past_peak = past_peak || e.saturated_r[k];
-      k_end = k;
-    }
-  BOOST_TEST_REQUIRE(locked, s.name << ": the rear never locks");
-  BOOST_TEST(past_peak, s.name << ": the rear not past its peak while locked");
+  // |F_ry| over its road's peak at sample k, loaded samples only (test::rear_grip).
+  const auto grip = [&](std::size_t k) { return test::rear_grip(rec, k, pdy1, c_mu); };
+  const test::RearLock lock = test::rear_lock(rec, e, pdy1, c_mu);
+  BOOST_TEST_REQUIRE(lock.locked, s.name << ": the rear never locks");
+  BOOST_TEST(lock.past_peak, s.name << ": the rear not past its peak while locked");
+  const std::size_t k_end = lock.k_end;
   // Roll rate towards the fall side [rad/s] at the lock's last sample and its largest within 0.5 s.
   const double rate_end = e.fall_side * rec.samples[k_end].Z[ix::phi_dot];
   double grip_after = 0.0, rate_after = -1e9;

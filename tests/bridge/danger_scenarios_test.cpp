@@ -14,6 +14,7 @@
 #include "moto/estimator/units.hpp"
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/realistic_plant.hpp"
+#include "plant_truth.hpp"
 #include "test_paths.hpp"
 
 using namespace moto;
@@ -28,18 +29,6 @@ std::vector<rider::Scenario> library() {
   std::vector<rider::Scenario> v;
   for (const auto& f : files) v.push_back(rider::load_scenario(f));
   return v;
-}
-// The plant's record of a scenario and its event truth, as `moto danger` runs it.
-struct Truth {
-  runs::RunRecord rec;
-  danger::EventTruth e;
-};
-Truth plant_truth(const rider::Scenario& s) {
-  runs::RealisticSettings st;
-  st.settle_time = runs::kRealisticSettleTime;
-  Truth t{runs::RealisticPlant(st).run(s, {}), {}};
-  t.e = danger::event_truth(t.rec, s.vehicle);
-  return t;
 }
 }  // namespace
 
@@ -286,41 +275,23 @@ std::size_t sample_at(const runs::RunRecord& rec, double t) {
   while (k + 1 < rec.samples.size() && rec.samples[k].t < t - 1e-9) ++k;
   return k;
 }
-// The index of a truth log's extra column by name (road_mu_f, road_mu_r); -1 if absent.
-int road_mu_column(const runs::RunRecord& rec, const std::string& name) {
-  for (std::size_t i = 0; i < rec.extra_columns.size(); ++i)
-    if (rec.extra_columns[i].name == name) return static_cast<int>(i);
-  return -1;
-}
 // A rear-lock highside is thrown to the outside by the rear regaining its grip: the rear locks
 // (kappa_r <= -0.9; the truth has it past its peak there) and carries little lateral force while
 // locked; after the lock it carries more than twice the most it carried locked, and the roll
 // reverses (the largest lean to the lean side after the lock) within 0.5 s of the lock's end with the
 // rear then carrying more than half its dry-road peak pdy1 F_rz. An over-correction by the rider a
 // second later would reverse the roll later, or with the rear not gripping.
-void check_rear_lock_regrip(const rider::Scenario& s, const Truth& t) {
+void check_rear_lock_regrip(const rider::Scenario& s, const test::Truth& t) {
   const runs::RunRecord& rec = t.rec;
   const danger::EventTruth& e = t.e;
   const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;  // lateral peak factor of the dry road
-  // |F_ry| / (pdy1 F_rz) at sample k; loaded samples only (F_rz above 500 N, a third of the rear's
-  // 1.5 kN in the 0.5 g turns), as in the patch test: near a lift-off the force over a vanishing load
-  // is no measure of grip.
-  const auto grip = [&](std::size_t k) {
-    const double Fz = rec.samples[k].extras(runs::icontact::F_rz);
-    return Fz > 500.0 ? std::abs(rec.samples[k].Z[ix::F_ry]) / (pdy1 * Fz) : -1.0;
-  };
-  std::size_t k_end = 0;  // the lock's last sample
-  bool locked = false, past_peak_locked = false;
-  double grip_locked = 0.0;
-  for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k)
-    if (rec.samples[k].extras(runs::icontact::kappa_r) <= -0.9) {
-      locked = true;
-      past_peak_locked = past_peak_locked || e.saturated_r[k];
-      grip_locked = std::max(grip_locked, grip(k));
-      k_end = k;
-    }
-  BOOST_TEST_REQUIRE(locked, s.name << ": the rear never locks");
-  BOOST_TEST(past_peak_locked, s.name << ": the rear not past its peak while locked");
+  // |F_ry| / (pdy1 F_rz) at sample k, loaded samples only (test::rear_grip), as in the patch test.
+  const auto grip = [&](std::size_t k) { return test::rear_grip(rec, k, pdy1); };
+  const test::RearLock lock = test::rear_lock(rec, e, pdy1);
+  BOOST_TEST_REQUIRE(lock.locked, s.name << ": the rear never locks");
+  BOOST_TEST(lock.past_peak, s.name << ": the rear not past its peak while locked");
+  const std::size_t k_end = lock.k_end;  // the lock's last sample
+  const double grip_locked = lock.grip_max;
   double grip_after = 0.0, lean_peak = 0.0;
   std::size_t k_rev = k_end;
   for (std::size_t k = k_end + 1; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
@@ -340,7 +311,7 @@ void check_rear_lock_regrip(const rider::Scenario& s, const Truth& t) {
 BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
   int rear_locks = 0;
   for (const auto& s : library()) {
-    const Truth t = plant_truth(s);
+    const test::Truth t = test::plant_truth(s);
     const runs::RunRecord& rec = t.rec;
     const danger::EventTruth& e = t.e;
     BOOST_TEST_MESSAGE(s.name << ": " << danger::to_string(e.label) << ", impact " << e.t_impact << " s, saturation "
@@ -442,7 +413,7 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
     if (s.name == "lowside_trail_brake_patch_58kph") {
       // The front saturates on the patch (its road friction is the patch's there), not on the dry
       // road before it, where the same brake stays up (docs/danger.md, "A third fresh held-out set").
-      const int c_mu_f = road_mu_column(rec, "road_mu_f");
+      const int c_mu_f = test::extra_column(rec, "road_mu_f");
       BOOST_REQUIRE(c_mu_f >= 0);
       BOOST_TEST(rec.samples[sample_at(rec, e.t_saturation)].extras(c_mu_f) < 1.0);
     }
@@ -463,11 +434,11 @@ BOOST_AUTO_TEST_CASE(patch_highside_slides_the_rear_on_the_patch_and_regrips_on_
   // takes the rear past its peak on a 2 m patch (lambda_mu 0.2); on the dry road beyond it the rear
   // regains its grip with a large slip angle and the machine falls to the outside.
   const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/highside_patch_rear_brake_60kph.toml"));
-  const Truth t = plant_truth(s);
+  const test::Truth t = test::plant_truth(s);
   const runs::RunRecord& rec = t.rec;
   const danger::EventTruth& e = t.e;
   BOOST_REQUIRE(e.label == danger::EventClass::highside);
-  const int c_mu_r = road_mu_column(rec, "road_mu_r");
+  const int c_mu_r = test::extra_column(rec, "road_mu_r");
   BOOST_REQUIRE(c_mu_r >= 0);
   const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;  // lateral peak factor of the dry road
   const double mu_patch = s.road.patches.at(0).friction;

@@ -1,8 +1,11 @@
 // A danger scenario's plant truth, as `moto danger` runs it (docs/danger.md, "Event truth"): the
 // realistic plant's record with kRealisticSettleTime and event_truth on it; and a truth log's extra
-// column by name. For the plant-truth tests of the danger scenarios; no monitor is involved.
+// column by name; the rear's grip and its lock, read from the record. For the plant-truth tests of
+// the danger scenarios; no monitor is involved.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
 #include <cstddef>
 #include <string>
 
@@ -32,6 +35,37 @@ inline int extra_column(const runs::RunRecord& rec, const std::string& name) {
   for (std::size_t i = 0; i < rec.extra_columns.size(); ++i)
     if (rec.extra_columns[i].name == name) return static_cast<int>(i);
   return -1;
+}
+
+/// The rear's lateral force over its road's lateral peak at sample k of rec, |F_ry| / (mu pdy1 F_rz)
+/// [-]. pdy1: the rear tyre's dry-road lateral peak factor [-]; c_mu: rec's extra column of the
+/// rear road's friction scale mu (road_mu_r, from extra_column), or -1 for the dry road (mu = 1).
+/// Loaded samples only: -1 where F_rz <= 500 N (a third of the rear's static 1.5 kN), since near a
+/// lift-off the force over a vanishing load is no measure of grip.
+inline double rear_grip(const runs::RunRecord& rec, std::size_t k, double pdy1, int c_mu = -1) {
+  const double Fz = rec.samples[k].extras(runs::icontact::F_rz);
+  const double mu = c_mu >= 0 ? rec.samples[k].extras(c_mu) : 1.0;
+  return Fz > 500.0 ? std::abs(rec.samples[k].Z[ix::F_ry]) / (mu * pdy1 * Fz) : -1.0;
+}
+
+/// The rear wheel's lock before the impact: the samples with kappa_r <= -0.9 and t < e.t_impact.
+struct RearLock {
+  bool locked = false;     ///< some sample is locked
+  bool past_peak = false;  ///< the truth has the rear past its peak (saturated_r) on some locked sample
+  std::size_t k_end = 0;   ///< the last locked sample
+  double grip_max = 0.0;   ///< [-] the largest rear_grip on a locked sample (0 if none loaded)
+};
+/// rec, e: a plant record and its event truth; pdy1, c_mu: as rear_grip.
+inline RearLock rear_lock(const runs::RunRecord& rec, const danger::EventTruth& e, double pdy1, int c_mu = -1) {
+  RearLock l;
+  for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k)
+    if (rec.samples[k].extras(runs::icontact::kappa_r) <= -0.9) {
+      l.locked = true;
+      l.past_peak = l.past_peak || e.saturated_r[k];
+      l.grip_max = std::max(l.grip_max, rear_grip(rec, k, pdy1, c_mu));
+      l.k_end = k;
+    }
+  return l;
 }
 
 }  // namespace moto::test
