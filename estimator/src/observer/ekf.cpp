@@ -33,6 +33,7 @@ void ExtendedKalmanFilter::reset(const Eigen::VectorXd& x0, const Eigen::MatrixX
   P_prior_ = P_;
   clock_.have_prev = false;
   have_lin_ = false;
+  nis_ = 0.0;  // no update since the reset (ekf.hpp/ukf.hpp: 0 before the first)
 }
 
 const Eigen::VectorXd& ExtendedKalmanFilter::step(const Eigen::VectorXd& u, const Eigen::VectorXd& y) {

@@ -83,6 +83,7 @@ void UnscentedKalmanFilter::reset(const Eigen::VectorXd& x0, const Eigen::Matrix
   x_ = x0;
   S_prior_ = S_;
   clock_.have_prev = false;
+  nis_ = 0.0;  // no update since the reset (ekf.hpp/ukf.hpp: 0 before the first)
 }
 
 const Eigen::VectorXd& UnscentedKalmanFilter::step(const Eigen::VectorXd& u, const Eigen::VectorXd& y) {

@@ -104,6 +104,13 @@ BOOST_AUTO_TEST_CASE(nis_is_the_innovation_quadratic_form) {
   }
   BOOST_TEST_MESSAGE("max relative difference of e_k: " << worst);
   BOOST_CHECK_LE(worst, 1e-9);
+  // A reset returns to "before the first update": e_k is 0 again (it was the last update's, > 0).
+  BOOST_CHECK_GT(ekf.nis(), 0.0);
+  BOOST_CHECK_GT(ukf.nis(), 0.0);
+  ekf.reset(Eigen::VectorXd::Zero(3), P0);
+  ukf.reset(Eigen::VectorXd::Zero(3), P0);
+  BOOST_CHECK_EQUAL(ekf.nis(), 0.0);
+  BOOST_CHECK_EQUAL(ukf.nis(), 0.0);
 }
 
 BOOST_AUTO_TEST_CASE(a_consistent_filter_is_flagged_at_the_design_rate) {
