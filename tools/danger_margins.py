@@ -11,7 +11,9 @@ section off, so that each rule's condition is counted as the unchanged monitor s
 The thresholds file gives the rules' values (gate, latencies, memory); the monitor's own state
 (time since each tyre's last saturation, the rear slide's onset and time, the side of the last
 saturation onset) is rebuilt from monitor.csv's saturation flags the way estimator/src/danger/
-monitor.cpp's `warnings` does. Python standard library only. Prints, per column:
+monitor.cpp's `warnings` does. Python 3.11 or newer (tomllib), standard library only. Bad input
+(a missing file, an unknown column, a thresholds file without the keys) is one line and exit code 2.
+Prints, per column:
 
 H2 (capsize, fall_stop_imbalance_deg and fall_turn_latency): the capsize condition without its
 gate (leaning, the lean growing, rolling, stops_beyond_impact, no tyre saturated within memory)
@@ -34,15 +36,40 @@ import json
 import math
 import os
 import sys
-import tomllib
+
+if sys.version_info < (3, 11):  # tomllib, the thresholds file's reader, came with 3.11
+    sys.stderr.write("danger_margins.py: needs Python 3.11 or newer (tomllib); this is %d.%d\n" % sys.version_info[:2])
+    sys.exit(2)
+import tomllib  # noqa: E402  (after the version check)
 
 DEG = math.pi / 180.0
 CLASS_OF = {"lowside": 0, "highside": 1, "fall": 2}
 
 
+def fail(msg):
+    """Bad input: one line naming the file or option and what is allowed, exit code 2."""
+    sys.stderr.write(f"danger_margins.py: {msg}\n")
+    sys.exit(2)
+
+
 def load_thresholds(path):
-    with open(path, "rb") as f:
-        t = tomllib.load(f)
+    try:
+        with open(path, "rb") as f:
+            t = tomllib.load(f)
+    except OSError as e:
+        fail(f"--thresholds: cannot read {path!r}: {e.strerror} (allowed: a monitor thresholds file, "
+             "e.g. data/danger/thresholds.toml)")
+    except tomllib.TOMLDecodeError as e:
+        fail(f"--thresholds: {path!r} is not TOML: {e}")
+    try:
+        return thresholds_of(t)
+    except (KeyError, TypeError, AttributeError) as e:
+        fail(f"--thresholds: {path!r} lacks or mistypes {e}: [roll] needs lean_min_deg, roll_rate_deg_s, "
+             "horizon, roll_imbalance_deg and [timing] memory, rear_slide_lowside, all numbers")
+
+
+def thresholds_of(t):
+    """The rules' values from a parsed thresholds file (angles in rad, times in s)."""
     r, tm = t["roll"], t["timing"]
     return {
         "lean_min": r["lean_min_deg"] * DEG,
@@ -63,13 +90,22 @@ def sgn(x):
 
 def read_column(path, col):
     """monitor.csv's rows of one column as dicts of floats (keys without the column prefix and unit)."""
-    with open(path, newline="") as f:
-        rows = list(csv.reader(f))
-    head = [h.split(" [")[0] for h in rows[0]]
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(f))
+    except OSError as e:
+        fail(f"cannot read {path!r}: {e.strerror} (allowed: a moto danger --out directory)")
+    head = [h.split(" [")[0] for h in rows[0]] if rows else []
     pre = col + "_"
     idx = {h[len(pre):]: i for i, h in enumerate(head) if h.startswith(pre)}
+    if "time" not in head or not idx or len(rows) < 2:
+        fail(f"{path!r}: no 'time' column, no '{pre}*' columns or fewer than two samples "
+             "(allowed: a moto danger monitor.csv)")
     t_i = head.index("time")
-    return [dict({k: float(r[i]) for k, i in idx.items()}, time=float(r[t_i])) for r in rows[1:]]
+    try:
+        return [dict({k: float(r[i]) for k, i in idx.items()}, time=float(r[t_i])) for r in rows[1:]]
+    except (ValueError, IndexError):
+        fail(f"{path!r}: a row that is not {len(head)} numbers (allowed: a moto danger monitor.csv)")
 
 
 def walk(rows, thr):
@@ -130,10 +166,24 @@ def main():
     ap.add_argument("--columns", default="ekf,ukf")
     a = ap.parse_args()
     thr = load_thresholds(a.thresholds)
-    with open(os.path.join(a.out, "summary.json")) as f:
-        runs = sorted(json.load(f)["runs"], key=lambda r: r["scenario"])
+    summary = os.path.join(a.out, "summary.json")
+    try:
+        with open(summary) as f:
+            runs = sorted(json.load(f)["runs"], key=lambda r: r["scenario"])
+    except OSError as e:
+        fail(f"cannot read {summary!r}: {e.strerror} (allowed: a moto danger --out directory)")
+    except (ValueError, KeyError, TypeError) as e:
+        fail(f"{summary!r} is not a moto danger summary (a 'runs' list of scenario, label, estimates): {e}")
+    # The columns: the passes every run has in its estimates, and truth when every run has truth_states.
+    allowed = sorted(set.intersection(*(set(r["estimates"]) for r in runs))) if runs else []
+    if runs and all("truth_states" in r for r in runs):
+        allowed.append("truth")
+    columns = a.columns.split(",")
+    for col in columns:
+        if col not in allowed:
+            fail(f"--columns: {col!r} is not a pass of {summary} (allowed: {', '.join(allowed)})")
     gate = thr["gate"]
-    for col in a.columns.split(","):
+    for col in columns:
         near, base_n, near_runs = 0, 0, set()
         cap_safe, cap_danger, episodes, q_safe, q_danger = [], [], [], [], []
         for run in runs:

@@ -92,6 +92,15 @@ def main():
         r = subprocess.run([sys.executable, os.path.join(a.root, "tools", "danger_margins.py"), out, "--thresholds",
                             os.path.join(a.root, "data", "danger", "thresholds.toml")],
                            capture_output=True, text=True)
+        # Bad input: an unknown column is refused with one line naming the option and the allowed
+        # passes (the fixture's ekf and ukf; no truth_states in it), exit code 2, no traceback.
+        bad = subprocess.run([sys.executable, os.path.join(a.root, "tools", "danger_margins.py"), out, "--thresholds",
+                              os.path.join(a.root, "data", "danger", "thresholds.toml"), "--columns", "ekf,ekff"],
+                             capture_output=True, text=True)
+    want_err = f"danger_margins.py: --columns: 'ekff' is not a pass of {os.path.join(out, 'summary.json')} (allowed: ekf, ukf)\n"
+    if bad.returncode != 2 or bad.stderr != want_err or bad.stdout:
+        print(f"danger_margins_test: --columns ekff: rc {bad.returncode}, want 2; stderr {bad.stderr!r}, want {want_err!r}")
+        return 1
     if r.returncode != 0:
         print(r.stdout, r.stderr)
         return 1
