@@ -114,7 +114,9 @@ struct DangerData {
   bool rear_alone = false;               ///< the last rear saturation began with the front unsaturated (a rear slide)
   /// one unbroken rear saturation of the present rear slide lasted rear_slide_min; the slide is the
   /// rear's saturations with gaps of at most memory between them (docs/danger.md, "Monitor rules
-  /// chosen on 85 runs"): a re-saturation within memory of a long slide is still that slide
+  /// chosen on 85 runs"). Only this flag carries over a re-saturation within memory: its onset still
+  /// re-judges rear_alone (the front unsaturated now and within memory), restarts slide_time[1] and
+  /// re-sets saturation_side, as every rear onset does
   bool rear_slide_held = false;
   std::array<bool, kNumWarnings> warning{};  ///< latched warnings after the last step
 
