@@ -56,6 +56,26 @@ State settled_forces(const DangerModel& m, State X) {
   return X;
 }
 
+/// One monitor step of the rule tests: v_x 20 m/s, lean 0.52 rad (30 deg) to `side` (-1 left,
+/// +1 right), the tyre forces settled, the IMU's specific force that of the lean carried (g sin phi,
+/// g cos phi) and roll rate w_x [rad/s]; the rear wheel locked (omega_r 0) when `rear_locked`, the
+/// front braked past its peak (F_fx = -2 F_fz, beyond mu = 1.3 of the data) when `front_braked`.
+/// Steps `dd` once (phi_c the lean); the indicators and warnings land in `dd`.
+void step_leaning(const DangerModel& m, DangerData& dd, double side, bool rear_locked, double w_x,
+                  bool front_braked = false) {
+  const double g = test::gsxr1000().g;
+  State X = straight(20.0);
+  X(ix::phi) = 0.52 * side;
+  if (rear_locked) X(ix::thr_dot) = 0.0;
+  X = settled_forces(m, X);
+  if (front_braked) X(ix::F_fx) = -2.0 * m.model.loads.F_fz;
+  ImuSample imu;
+  imu.f_S << 0.0, g * std::sin(0.52 * side), g * std::cos(0.52 * side);
+  imu.w_S.x() = w_x;
+  dd.phi_c = X(ix::phi);
+  danger_step(m, dd, X, imu);
+}
+
 /// The rules the shipped data/danger/thresholds.toml switches on (docs/danger.md, "Monitor rules
 /// chosen on 55 runs" and "on 85 runs"), on the defaults of the others; the loader lives in the
 /// bridge, so the values are repeated here.
@@ -1024,15 +1044,7 @@ BOOST_AUTO_TEST_CASE(a_highside_needs_the_snaps_roll_rate) {
         DangerData dd(m);
         int k_raise = -1;
         for (int k = 0; k < 30; ++k) {
-          State X = straight(20.0);
-          X(ix::phi) = 0.52 * side;
-          if (k < k_out) X(ix::thr_dot) = 0.0;  // rear locked
-          X = settled_forces(m, X);
-          ImuSample imu;
-          imu.f_S << 0.0, p.g * std::sin(0.52 * side), p.g * std::cos(0.52 * side);
-          imu.w_S.x() = k < k_out ? 0.0 : -side * w;  // rolling out after the release
-          dd.phi_c = X(ix::phi);
-          danger_step(m, dd, X, imu);
+          step_leaning(m, dd, side, k < k_out, k < k_out ? 0.0 : -side * w);  // rolling out after the release
           if (k < k_out) BOOST_TEST(dd.ind.saturated[1]);
           BOOST_TEST(!dd.ind.saturated[0]);
           BOOST_TEST(!dd.warning[kLowside]);
@@ -1140,15 +1152,7 @@ BOOST_AUTO_TEST_CASE(a_brief_rear_saturation_does_not_block_the_front) {
         DangerData dd(m);
         int k_raise = -1;
         for (int k = 0; k < 40; ++k) {
-          State X = straight(20.0);
-          X(ix::phi) = 0.52 * side;
-          if (k < n_r) X(ix::thr_dot) = 0.0;  // rear locked
-          X = settled_forces(m, X);
-          if (k >= k_front) X(ix::F_fx) = -2.0 * m.model.loads.F_fz;
-          ImuSample imu;
-          imu.f_S << 0.0, p.g * std::sin(0.52 * side), p.g * std::cos(0.52 * side);
-          dd.phi_c = X(ix::phi);
-          danger_step(m, dd, X, imu);
+          step_leaning(m, dd, side, k < n_r, 0.0, k >= k_front);
           BOOST_TEST(dd.ind.saturated[1] == (k < n_r));
           BOOST_TEST(dd.ind.saturated[0] == (k >= k_front));
           BOOST_TEST(!dd.warning[kHighside]);
@@ -1184,15 +1188,7 @@ BOOST_AUTO_TEST_CASE(a_long_rear_slides_lowside_follows_the_slide) {
         const int k_roll = n_slide + n_wait;
         int k_raise = -1;
         for (int k = 0; k < k_roll + 20; ++k) {
-          State X = straight(20.0);
-          X(ix::phi) = 0.52 * side;
-          if (k < n_slide) X(ix::thr_dot) = 0.0;  // rear locked
-          X = settled_forces(m, X);
-          ImuSample imu;
-          imu.f_S << 0.0, p.g * std::sin(0.52 * side), p.g * std::cos(0.52 * side);
-          imu.w_S.x() = k >= k_roll ? side * 1.0 : 0.0;
-          dd.phi_c = X(ix::phi);
-          danger_step(m, dd, X, imu);
+          step_leaning(m, dd, side, k < n_slide, k >= k_roll ? side * 1.0 : 0.0);
           BOOST_TEST(dd.ind.saturated[1] == (k < n_slide));
           BOOST_TEST(!dd.ind.saturated[0]);
           if (k >= k_roll) BOOST_TEST(dd.ind.diverging);
@@ -1306,15 +1302,7 @@ BOOST_AUTO_TEST_CASE(a_re_saturation_within_memory_continues_the_rear_slide) {
         int k_raise = -1;
         for (int k = 0; k < k_out + 20; ++k) {
           const bool locked = k < n_slide || (k >= k_again && k < k_out);
-          State X = straight(20.0);
-          X(ix::phi) = 0.52 * side;
-          if (locked) X(ix::thr_dot) = 0.0;
-          X = settled_forces(m, X);
-          ImuSample imu;
-          imu.f_S << 0.0, p.g * std::sin(0.52 * side), p.g * std::cos(0.52 * side);
-          imu.w_S.x() = k < k_out ? 0.0 : -side * 4.0;
-          dd.phi_c = X(ix::phi);
-          danger_step(m, dd, X, imu);
+          step_leaning(m, dd, side, locked, k < k_out ? 0.0 : -side * 4.0);
           BOOST_TEST(dd.ind.saturated[1] == locked);
           BOOST_TEST(!dd.ind.saturated[0]);
           BOOST_TEST(!dd.warning[kLowside]);
