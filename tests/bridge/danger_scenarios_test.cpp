@@ -14,6 +14,7 @@
 #include "moto/estimator/units.hpp"
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/realistic_plant.hpp"
+#include "danger_fifth_set.hpp"
 #include "plant_truth.hpp"
 #include "test_paths.hpp"
 
@@ -33,11 +34,12 @@ std::vector<rider::Scenario> library() {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
-  // The library's runs per split and kind, pinned (docs/danger.md, "A fourth fresh held-out set
-  // (2026-12-16)"): deleting, adding or moving a file fails here. The fourth fresh set was made in two
-  // halves apart, its 21 safe runs and its 22 dangerous runs: tuning 85 runs (43 dangerous, 42 safe),
-  // held-out 43 (22 dangerous, 21 safe).
-  constexpr int kTuningDangerous = 43, kTuningSafe = 42, kHeldDangerous = 22, kHeldSafe = 21;
+  // The library's runs per split and kind, pinned (docs/danger.md, "A fifth fresh held-out set
+  // (2026-12-16)"): deleting, adding or moving a file fails here. The fourth fresh set, seen at its
+  // look, is tuning now (128 tuning runs: 65 dangerous, 63 safe); the fifth fresh set was made in four
+  // parts apart (lowsides with four falls, highsides with seven falls, two safe halves): held-out 65
+  // runs (33 dangerous, 32 safe).
+  constexpr int kTuningDangerous = 65, kTuningSafe = 63, kHeldDangerous = 33, kHeldSafe = 32;
   int danger = 0, danger_held = 0, safe = 0, safe_held = 0;
   for (const auto& s : library()) {
     BOOST_REQUIRE(s.danger.present);
@@ -49,16 +51,24 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   BOOST_TEST(safe - safe_held == kTuningSafe);
   BOOST_TEST(danger_held == kHeldDangerous);
   BOOST_TEST(safe_held == kHeldSafe);
-  // At least a third of each kind held out: 21 of 63 safe runs (3 x 21 >= 63, no room for another safe
-  // tuning run) and 22 of 65 dangerous runs (3 x 22 >= 65, room for one more dangerous tuning run).
+  // At least a third of each kind held out: 32 of 95 safe runs (3 x 32 >= 95) and 33 of 98 dangerous
+  // runs (3 x 33 >= 98); one run fewer of either kind would break it.
   BOOST_TEST(3 * safe_held >= safe);
   BOOST_TEST(3 * danger_held >= danger);
 }
 
 namespace {
-// The fourth fresh held-out set (docs/danger.md, "A fourth fresh held-out set (2026-12-16)"): frozen,
-// with its plant-truth labels, before any monitor ran on it: its 22 dangerous runs ("A fourth fresh
-// held-out set (2026-12-16): dangerous runs") and its 21 safe runs.
+// The fifth fresh held-out set (docs/danger.md, "A fifth fresh held-out set (2026-12-16)"): frozen,
+// with its plant-truth labels, before any monitor ran on it, in four parts made apart.
+std::set<std::string> fifth_fresh() {
+  std::set<std::string> v;
+  for (const auto* part : {&test::kFifthLowsidesAndFalls, &test::kFifthHighsidesAndFalls, &test::kFifthSafeFirst,
+                           &test::kFifthSafeSecond})
+    v.insert(part->begin(), part->end());
+  return v;
+}
+// The fourth fresh held-out set (docs/danger.md, "A fourth fresh held-out set (2026-12-16)"): seen at
+// the look of 2026-12-16, tuning runs from then on.
 const std::set<std::string> kFourthFresh = {
     "lowside_slalom_wet_35kph",
     "lowside_lane_change_wet_46kph",
@@ -205,15 +215,16 @@ std::set<double> frictions(const rider::Scenario& s) {
 }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(the_fourth_fresh_held_out_set_differs_from_every_tuning_run) {
-  // docs/danger.md, "A fourth fresh held-out set (2026-12-16)": the held-out split is exactly the
-  // fourth fresh set's runs (pinned per kind); none of their speeds and none of their friction values
+BOOST_AUTO_TEST_CASE(the_fifth_fresh_held_out_set_differs_from_every_tuning_run) {
+  // docs/danger.md, "A fifth fresh held-out set (2026-12-16)": the held-out split is exactly the
+  // fifth fresh set's runs (pinned per kind); none of their speeds and none of their friction values
   // other than the dry road's 1 occurs in a tuning run; within each half no two runs share a speed
   // (a dangerous and a safe held-out run may: the split asks only that held-out speeds be new against
-  // the tuning runs); the first, second and third fresh sets are all present and all tuning now.
-  constexpr int kHeldLowsides = 9, kHeldHighsides = 6, kHeldFalls = 7, kHeldSafe = 21;
+  // the tuning runs); the first to fourth fresh sets are all present and all tuning now.
+  constexpr int kHeldLowsides = 13, kHeldHighsides = 9, kHeldFalls = 11, kHeldSafe = 32;
+  const std::set<std::string> fifth = fifth_fresh();
   std::map<std::string, int> count;
-  std::set<std::string> held_names, first_tuning, second_tuning, third_tuning;
+  std::set<std::string> held_names, first_tuning, second_tuning, third_tuning, fourth_tuning;
   std::set<double> speeds_tuning, mu_tuning;
   std::vector<rider::Scenario> held;
   for (const auto& s : library()) {
@@ -221,7 +232,8 @@ BOOST_AUTO_TEST_CASE(the_fourth_fresh_held_out_set_differs_from_every_tuning_run
       if (kFirstFresh.count(s.name)) first_tuning.insert(s.name);
       if (kSecondFresh.count(s.name)) second_tuning.insert(s.name);
       if (kThirdFresh.count(s.name)) third_tuning.insert(s.name);
-      BOOST_TEST(!kFourthFresh.count(s.name), s.name << ": a run of the fourth fresh set in the tuning split");
+      if (kFourthFresh.count(s.name)) fourth_tuning.insert(s.name);
+      BOOST_TEST(!fifth.count(s.name), s.name << ": a run of the fifth fresh set in the tuning split");
       speeds_tuning.insert(s.speed);
       for (double m : frictions(s)) mu_tuning.insert(m);
       continue;
@@ -230,10 +242,11 @@ BOOST_AUTO_TEST_CASE(the_fourth_fresh_held_out_set_differs_from_every_tuning_run
     count[s.danger.expect] += 1;
     held.push_back(s);
   }
-  BOOST_TEST((held_names == kFourthFresh));   // the held-out split is the fourth fresh set, every file there
-  BOOST_TEST((first_tuning == kFirstFresh));  // the first fresh set: all present, all tuning
+  BOOST_TEST((held_names == fifth));            // the held-out split is the fifth fresh set, every file there
+  BOOST_TEST((first_tuning == kFirstFresh));    // the first fresh set: all present, all tuning
   BOOST_TEST((second_tuning == kSecondFresh));  // the second fresh set: all present, all tuning
   BOOST_TEST((third_tuning == kThirdFresh));    // the third fresh set: all present, all tuning
+  BOOST_TEST((fourth_tuning == kFourthFresh));  // the fourth fresh set: all present, all tuning
   BOOST_TEST(count["lowside"] == kHeldLowsides);
   BOOST_TEST(count["highside"] == kHeldHighsides);
   BOOST_TEST(count["fall"] == kHeldFalls);
