@@ -1,5 +1,5 @@
 // The dangerous half of the fourth fresh held-out set (docs/danger.md, "A fourth fresh held-out set
-// (2026-12-16): dangerous runs"): the facts each file states about its plant truth, beyond the label
+// (2026-12-16): dangerous runs"; seen at the look of 2026-12-16, tuning runs from then on): the facts each file states about its plant truth, beyond the label
 // that danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto
 // danger` runs it, and event_truth); no monitor, no estimator. 22 plant runs: 10..15 s of CPU, 14..40 s
 // wall at loads of 6..7 on the 2 cores.
@@ -109,7 +109,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
   for (const auto& [name, x] : kRuns) {
     const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;
