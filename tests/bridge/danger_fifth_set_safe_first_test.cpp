@@ -2,7 +2,7 @@
 // (2026-12-16)", "Safe runs, first half"): the facts each file states about its plant truth, beyond the
 // label that danger_scenarios_test checks for every file. Plant truth only (the realistic plant as
 // `moto danger` runs it, and event_truth); no monitor, no estimator. 16 plant runs, 115 s of simulated
-// time: about 15 s of CPU.
+// time: 11.4 s of CPU (measured).
 #define BOOST_TEST_MODULE danger_fifth_set_safe_first_test
 #include <boost/test/unit_test.hpp>
 
