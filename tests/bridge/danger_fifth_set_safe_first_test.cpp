@@ -2,7 +2,7 @@
 // (2026-12-16)", "Safe runs, first half"): the facts each file states about its plant truth, beyond the
 // label that danger_scenarios_test checks for every file. Plant truth only (the realistic plant as
 // `moto danger` runs it, and event_truth); no monitor, no estimator. 16 plant runs, 115 s of simulated
-// time: 11.4 s of CPU (measured).
+// time: 11.5 s of CPU (measured).
 #define BOOST_TEST_MODULE danger_fifth_set_safe_first_test
 #include <boost/test/unit_test.hpp>
 
@@ -31,12 +31,16 @@ namespace {
 //    the window (a steady turn: the window bounds the steady lean from both sides).
 //  - decel: the mean deceleration [g] over the samples with the front brake applied (its ramp
 //    included), the first to the last such sample: the braking runs' demand.
+// A run braked in a turn has two demands, the brake and the turn: its deceleration does not pin the
+// turn (a 0.45 g turn instead of 0.4 g still brakes at 0.609 g, measured), so such a run also has a
+// window on its largest lean, from the turn's neighbours.
 enum class Measure { lean_max, lean_late, decel };
+constexpr double kNone = std::numeric_limits<double>::infinity();
 struct Band {
   Measure m;
-  double lo, hi;  // the open window; see each run
+  double lo, hi;                               // the open window of m [deg or g]; see each run
+  double lean_lo = -kNone, lean_hi = kNone;    // the open window of the largest |phi| [deg]; none by default
 };
-constexpr double kNone = std::numeric_limits<double>::infinity();
 const std::map<std::string, Band> kRuns = {
     // 0.9 g straight-line braking nearly to a stop: at least 0.9 g, the demand the set asks for (measured
     // 0.913 g; 760 N m gives 0.891 g and fails); 800 N m gives 0.935 g with the front past its peak.
@@ -51,11 +55,14 @@ const std::map<std::string, Band> kRuns = {
     // Steady wet turn: above 0.35 g's steady 22.2 deg and below 0.45 g's least late lean, 25.7 deg (it
     // swings there, to 30.1 deg; measured 24.7..25.5 deg).
     {"safe_turn_wet_32kph", {Measure::lean_late, 22.2, 25.7}},
-    // Slaloms: 1.0 and 1.3 m (23.0, 30.5 deg; measured 27.9); 1.7 and 2.2 m (32.3, 38.1; measured
-    // 35.0); 2.4 and 3.0 m (27.3, 35.1; measured 31.8).
-    {"safe_slalom_wet_26kph_right", {Measure::lean_max, 23.0, 30.5}},
-    {"safe_slalom_98kph", {Measure::lean_max, 32.3, 38.1}},
-    {"safe_slalom_146kph_right", {Measure::lean_max, 27.3, 35.1}},
+    // Slaloms, the offset's neighbours -10 and +12 % (+12 %: at least 0.05 g more on the path):
+    // 0.81 and 1.01 m (18.6, 23.3 deg; measured 20.7); 1.35 and 1.68 m (26.5, 32.0; measured 29.1);
+    // 2.16 and 2.69 m (23.9, 29.0; measured 26.3). The period's -10 % gives more lean than the
+    // window's top in each (25.6, 33.0, 32.8 deg, measured), +10 % less than its bottom (17.7, 24.2,
+    // 23.1 deg), so a period moved by 10 % fails too.
+    {"safe_slalom_wet_26kph_right", {Measure::lean_max, 18.6, 23.3}},
+    {"safe_slalom_98kph", {Measure::lean_max, 26.5, 32.0}},
+    {"safe_slalom_146kph_right", {Measure::lean_max, 23.9, 29.0}},
     // Lane changes, the duration's neighbours: 1.85 and 1.75 s (36.7, 41.7 deg; measured 39.0);
     // 2.1 and 1.8 s (33.7, 42.7; measured 39.5); 1.8 and 1.65 s (30.3, 34.7; measured 33.7);
     // 2.0 and 1.8 s (27.1, 33.1; measured 29.7).
@@ -63,19 +70,23 @@ const std::map<std::string, Band> kRuns = {
     {"safe_lane_change_148kph", {Measure::lean_max, 33.7, 42.7}},
     {"safe_lane_change_wet_136kph", {Measure::lean_max, 30.3, 34.7}},
     {"safe_lane_change_wet_106kph_right", {Measure::lean_max, 27.1, 33.1}},
-    // Throttle out of a turn: +150 and +250 N m (41.1, 51.3 deg; measured 46.0); +250 and +350 N m
-    // (36.6, 46.3; measured 41.2).
+    // Throttle out of a turn: +150 and +250 N m (41.1, 51.3 deg; measured 46.0); +270 and +330 N m
+    // (-10, +10 %: 31.9, 36.4 deg; measured 34.1; the turn's 0.2 and 0.3 g give 27.3 and 41.2 deg,
+    // outside too).
     {"safe_throttle_out_of_turn_28kph", {Measure::lean_max, 41.1, 51.3}},
-    {"safe_throttle_exit_wet_24kph_right", {Measure::lean_max, 36.6, 46.3}},
+    {"safe_throttle_exit_wet_24kph_right", {Measure::lean_max, 31.9, 36.4}},
     // Turn-in by a curvature step: 0.7 and 0.8 g overshoot to 46.4 and 53.6 deg (measured 49.5).
     {"safe_turn_in_dry_140kph", {Measure::lean_max, 46.4, 53.6}},
     // Trail brakes into a turn: 400 and 600 N m (0.523, 0.731 g; measured 0.615); 350 and 550 N m
-    // (0.476, 0.669 g; measured 0.579).
-    {"safe_trail_brake_into_turn_138kph_right", {Measure::decel, 0.523, 0.731}},
-    {"safe_trail_brake_into_turn_wet_144kph", {Measure::decel, 0.476, 0.669}},
+    // (0.476, 0.669 g; measured 0.579). Their largest lean, the turn's neighbours -0.05 and +0.05 g:
+    // 0.35 and 0.45 g (18.9, 22.3 deg; measured 21.0); 0.3 and 0.4 g (17.1, 21.8 deg; measured 19.6).
+    {"safe_trail_brake_into_turn_138kph_right", {Measure::decel, 0.523, 0.731, 18.9, 22.3}},
+    {"safe_trail_brake_into_turn_wet_144kph", {Measure::decel, 0.476, 0.669, 17.1, 21.8}},
 };
 
-// The measure m of a run's record rec [deg or g]; g: the vehicle's gravity [m/s^2].
+// The measure m of a run's record rec [deg or g]; g: the vehicle's gravity [m/s^2]; late_lo, if not
+// null: receives the least |phi| over the last 2 s [deg] for lean_late (infinity for lean_max; not
+// written for decel).
 double measure(Measure m, const runs::RunRecord& rec, double g, double* late_lo) {
   double hi = 0.0, lo = kNone;
   const double t_end = rec.samples.back().t;
@@ -148,5 +159,12 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
                             << ", " << kr);
     BOOST_TEST(v < band.hi, name);
     BOOST_TEST((band.m == Measure::lean_late ? late_lo : v) > band.lo, name);
+    if (band.lean_lo > -kNone || band.lean_hi < kNone) {
+      const double lean = measure(Measure::lean_max, rec, s.vehicle.g, nullptr);
+      BOOST_TEST_MESSAGE(name << ": lean " << lean << " deg at most; window (" << band.lean_lo << ", "
+                              << band.lean_hi << ")");
+      BOOST_TEST(lean > band.lean_lo, name);
+      BOOST_TEST(lean < band.lean_hi, name);
+    }
   }
 }
