@@ -2,13 +2,15 @@
 // set (2026-12-16)", "Lowsides and four falls"): the facts each file states about its plant truth,
 // beyond the label that danger_scenarios_test checks for every file, and that each file's main input
 // lies inside the band measured around it. Plant truth only (the realistic plant as `moto danger`
-// runs it, and event_truth); no monitor, no estimator. 17 plant runs, about 12 s of CPU.
+// runs it, and event_truth); no monitor, no estimator. 17 plant runs: 8.4 s user CPU, 9..21 s wall on
+// the shared 2 cores.
 #define BOOST_TEST_MODULE danger_fifth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <string>
 
 #include "danger_fifth_set_lowsides.hpp"
@@ -43,7 +45,8 @@ struct Expected {
 };
 const std::map<std::string, Expected> kRuns = {
     {"lowside_front_brake_slalom_104kph", {C::lowside, 0, -1, -1, Mech::front_brake, Key::tau_Bf, 1400, 2400}},
-    {"lowside_front_brake_lane_change_wet_72p5kph_right", {C::lowside, 0, 1, 1, Mech::front_brake, Key::tau_Bf, 700, 1100}},
+    {"lowside_front_brake_lane_change_wet_72p5kph_right",
+     {C::lowside, 0, 1, 1, Mech::front_brake, Key::tau_Bf, 700, 1100}},
     {"lowside_front_brake_tight_turn_28kph_right", {C::lowside, 0, 1, 1, Mech::front_brake, Key::tau_Bf, 650, 950}},
     {"lowside_patch_turn_in_134kph_right", {C::lowside, 1, 1, 1, Mech::patch, Key::patch_mu, 0.29, 0.37}},
     {"lowside_throttle_patch_lane_change_48p5kph", {C::lowside, 1, -1, -1, Mech::throttle, Key::tau_D_add, 450, 750}},
