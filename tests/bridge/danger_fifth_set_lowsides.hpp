@@ -21,7 +21,7 @@ inline const std::set<std::string> kFifthLowsidesAndFalls = {
     "lowside_front_brake_146kph_right",
     "lowside_u_turn_patch_24kph_right",
     "lowside_rear_brake_lane_change_wet_106kph_right",
-    "fall_capsize_12p5kph",
+    "fall_capsize_rear_brake_12p5kph",
     "fall_steer_lock_10p5kph",
     "fall_stall_turn_22p5kph_right",
     "fall_stop_no_foot_20p5kph",
