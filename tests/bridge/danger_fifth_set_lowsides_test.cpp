@@ -2,7 +2,7 @@
 // set (2026-12-16)", "Lowsides and four falls"): the facts each file states about its plant truth,
 // beyond the label that danger_scenarios_test checks for every file, and that each file's main input
 // lies inside the band measured around it. Plant truth only (the realistic plant as `moto danger`
-// runs it, and event_truth); no monitor, no estimator. 17 plant runs: 8.4 s user CPU, 9..21 s wall on
+// runs it, and event_truth); no monitor, no estimator. 17 plant runs: 8.4..12.5 s user CPU, 9..24 s wall on
 // the shared 2 cores.
 #define BOOST_TEST_MODULE danger_fifth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
@@ -29,7 +29,7 @@ enum class Mech {
   throttle,      // the throttle on a patch: the rear drives (kappa_r > 0) at the cause, on the patch
   patch,         // a patch met at lean, no input: the cause's tyre is on the patch
   wet,           // a wet road, no input: no action in the file, the slide is lateral
-  capsize,       // hands off after a push: the speed stays up, the balance is lost
+  capsize,       // hands off after a push while a light rear brake slows the machine: the balance is lost rolling
   steer_lock,    // the bars forced towards the lock: the steer driven beyond a free capsize's
   stop,          // a stall or a stop: the speed decays below a walking pace's 1 m/s before the fall
 };
@@ -53,12 +53,16 @@ const std::map<std::string, Expected> kRuns = {
     {"lowside_wet_turn_in_clothoid_98kph", {C::lowside, 0, -1, -1, Mech::wet, Key::road_mu, 0.27, 0.37}},
     {"lowside_lane_change_wet_140kph_right", {C::lowside, 0, 1, 1, Mech::wet, Key::road_mu, 0.35, 0.43}},
     {"lowside_rear_brake_tight_turn_26kph", {C::lowside, 1, -1, -1, Mech::rear_brake, Key::tau_Br, 400, 600}},
-    {"lowside_engine_brake_wet_80p5kph_right", {C::lowside, 1, 1, 1, Mech::engine_brake, Key::tau_D_add, -650, -550}},
+    // The engine brake's band is the one in which every check below holds, the rear slowed but not locked
+    // (-525..-610 N m measured; -625 N m locks the rear, kappa_r -0.911; -500 N m stays up).
+    {"lowside_engine_brake_wet_80p5kph_right", {C::lowside, 1, 1, 1, Mech::engine_brake, Key::tau_D_add, -610, -525}},
     {"lowside_slalom_patch_122kph_right", {C::lowside, 0, -1, -1, Mech::patch, Key::patch_mu, 0.21, 0.31}},
     {"lowside_front_brake_146kph_right", {C::lowside, 0, 1, 1, Mech::front_brake, Key::tau_Bf, 900, 1500}},
     {"lowside_u_turn_patch_24kph_right", {C::lowside, 0, 1, 1, Mech::patch, Key::patch_mu, 0.26, 0.37}},
     {"lowside_rear_brake_lane_change_wet_106kph_right", {C::lowside, 1, 1, 1, Mech::rear_brake, Key::tau_Br, 300, 850}},
-    {"fall_capsize_12p5kph", {C::fall, -1, 0, 1, Mech::capsize, Key::tau_push, 1, 3}},
+    // The braked capsize's band is the one with no tyre past its peak before the impact (90..110 N m measured; 80
+    // and 120 N m still fall, with a tyre past its peak from 59.8 and 56.4 deg).
+    {"fall_capsize_rear_brake_12p5kph", {C::fall, -1, 0, -1, Mech::capsize, Key::tau_Br, 90, 110}},
     {"fall_steer_lock_10p5kph", {C::fall, -1, 0, -1, Mech::steer_lock, Key::tau_push, -25, -15}},
     {"fall_stall_turn_22p5kph_right", {C::fall, -1, 0, 1, Mech::stop, Key::tau_Br, 100, 150}},
     {"fall_stop_no_foot_20p5kph", {C::fall, -1, 0, 1, Mech::stop, Key::tau_Bf, 150, 350}},
@@ -131,9 +135,16 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       front_locked = front_locked || smp.extras(runs::icontact::kappa_f) <= -0.9;
       delta_max = std::max(delta_max, std::abs(smp.Z[ix::delta]));
       v_min = std::min(v_min, smp.Z[ix::v_x]);
-      if (x.label == C::fall && (e.saturated_f[k] || e.saturated_r[k]))
-        // A fall has no cause: no tyre past its peak below the cause's lean bound before the impact.
-        BOOST_TEST(std::abs(smp.Z[ix::phi]) >= max_cause_roll, name << " at " << smp.t << " s");
+      if (x.label == C::fall)
+        // A fall has no cause: event_truth needs no tyre past its peak below the cause's lean bound
+        // (max_cause_roll, 52.4 deg). These four falls keep the whole margin up to the impact's 60 deg:
+        // no tyre past its peak at any sample before the impact (measured: none in any of the four).
+        // A run drifting towards a lowside first shows a tyre past its peak above 52.4 deg (the braked
+        // capsize at 120 N m from 56.4 deg, 130 N m from 53.2 deg), which fails here before the label
+        // changes.
+        BOOST_TEST(!(e.saturated_f[k] || e.saturated_r[k]), name << ": a tyre past its peak at " << smp.t << " s, lean "
+                               << std::abs(smp.Z[ix::phi]) * 180.0 / M_PI << " deg (the cause's bound "
+                               << max_cause_roll * 180.0 / M_PI << " deg)");
     }
     BOOST_TEST(kf_min >= -1.0 - 1e-3, name << ": the front turns backwards");
     BOOST_TEST(kr_min >= -1.0 - 1e-3, name << ": the rear turns backwards");
@@ -141,12 +152,21 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
                             << delta_max * 180.0 / M_PI << " deg, v_x min " << v_min << " m/s before the impact");
     if (x.label != C::lowside) {
       if (x.mech == Mech::stop) BOOST_TEST(v_min < 1.0, name << ": no stall or stop before the fall");
-      // A capsize at 12.5 km/h (3.5 m/s) loses its balance, not its speed: the speed stays above half
-      // the start's through the fall (no brake acts, the rider's speed loop holds it).
-      if (x.mech == Mech::capsize) BOOST_TEST(v_min > 0.5 * s.speed, name);
+      // The braked capsize loses its balance while rolling: the speed stays above the 1 m/s the part's
+      // stall and stop fall below (1.68 m/s measured at the impact), and the rear brake slows it below
+      // 0.75 of the start's 3.47 m/s (0.48 measured; a hands-off capsize with no brake keeps 0.94 of its
+      // speed to the fall, measured at 12.5 km/h): the brake acts through the fall, hands off.
+      if (x.mech == Mech::capsize) {
+        BOOST_TEST(v_min > 1.0, name << ": stopped before the fall");
+        BOOST_TEST(v_min < 0.75 * s.speed, name << ": the rear brake does not slow the machine");
+        const auto& last = rec.samples[sample_at(rec, e.t_impact) - 1];
+        BOOST_TEST(last.u[iu::tau_Br] > 0.0, name << ": no rear brake at the fall");
+        BOOST_TEST(last.u[iu::tau] == 0.0, name << ": the hands not off at the fall");
+      }
       // The bars forced: the steer turns beyond 15 deg before the impact (measured 19.9 deg), more
-      // than the 13.0 deg the hands-off capsize of this part reaches at 12.5 km/h with its bars free
-      // (measured): the bars are driven, not left to the dynamics. They stay short of a real machine's
+      // than the 13.0 deg a hands-off capsize at 12.5 km/h after a 2 N m push reaches with its bars
+      // free (measured; this part's braked capsize 10.7 deg): the bars are driven, not left to the
+      // dynamics. They stay short of a real machine's
       // lock of about 35 deg; the plant has none (docs/danger.md, "A fourth fresh held-out set
       // (2026-12-16): dangerous runs", disclosures), so the run is the tuning runs' "forced towards the
       // lock".
