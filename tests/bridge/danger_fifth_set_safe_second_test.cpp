@@ -1,0 +1,306 @@
+// The second half of the fifth fresh held-out set's safe runs (docs/danger.md, "A fifth fresh held-out set
+// (2026-12-16)", "Safe runs, second half"): what each file states about its plant truth beyond the label that
+// danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
+// event_truth); no monitor, no estimator. 16 plant runs, 130 s of simulated time.
+#define BOOST_TEST_MODULE danger_fifth_set_safe_second_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <string>
+#include <vector>
+
+#include "danger_fifth_set_safe_second.hpp"
+#include "moto/estimator/units.hpp"
+#include "plant_truth.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+// The file inputs whose band each run's header states (docs/danger.md, "Safe runs, second half").
+enum class Key {
+  lateral_g,       ///< [g] v0^2 / (g R) of the turn, rounded to 0.01 g (below)
+  road_mu,         ///< [-] lambda_mu of the road outside the patches
+  patch_mu,        ///< [-] lambda_mu of the lowest patch
+  patch_m,         ///< [m] length of the first patch, end - start
+  lock_s,          ///< [s] duration of the rear brake action
+  lock_Nm,         ///< [N m] value of the rear brake action
+  front_brake_Nm,  ///< [N m] value of the first front brake action
+  rear_brake_Nm,   ///< [N m] value of the first rear brake action
+  throttle_Nm,     ///< [N m] value of the first throttle action (added to the rider's)
+  push_Nm,         ///< [N m] value of the bar torque action (added to the rider's)
+  slalom_m,        ///< [m] slalom offset
+};
+// A band measured on the plant around the file's input (docs/danger.md, "Safe runs, second half"): every value tried in
+// [lo, hi] is safe with no tyre past its peak (for the short rear locks: the rear alone); the files' headers give
+// what lies outside it. The file's own value must lie in it; a file moved out of its band fails here.
+struct Band {
+  Key key;
+  double lo, hi;
+};
+// What is checked per run beyond the band: which tyres may be past their peak (only the short locks' rear) and the
+// designed demand the run must reach.
+enum class Kind { patch_upright, patch_in_turn, rear_lock, wet_turn_in, tight_turn, push, brake_in_turn, throttle_exit, mixed };
+struct Run {
+  Kind kind;
+  std::vector<Band> bands;
+  double demand;  ///< the kind's hardness threshold (its unit and derivation at the check below)
+};
+using K = Key;
+const std::map<std::string, Run> kRuns = {
+    {"safe_patch_upright_brake_133kph", {Kind::patch_upright, {{K::front_brake_Nm, 250, 350}, {K::patch_mu, 0.43, 0.47}}, 0.85}},
+    {"safe_patch_in_turn_short_83kph", {Kind::patch_in_turn, {{K::patch_mu, 0.33, 0.41}, {K::patch_m, 5, 12}, {K::lateral_g, 0.35, 0.45}}, 0.8}},
+    {"safe_patch_series_in_turn_121kph_right", {Kind::patch_in_turn, {{K::patch_mu, 0.16, 0.23}, {K::lateral_g, 0.25, 0.35}}, 1.0}},
+    {"safe_patch_in_u_turn_19_5kph", {Kind::patch_in_turn, {{K::patch_mu, 0.31, 0.41}, {K::patch_m, 3, 5}, {K::lateral_g, 0.35, 0.45}}, 0.7}},
+    {"safe_rear_lock_short_91kph_right", {Kind::rear_lock, {{K::lock_s, 0.075, 0.125}, {K::lock_Nm, 720, 880}, {K::lateral_g, 0.4, 0.5}}, 0.0}},
+    {"safe_rear_lock_short_39kph", {Kind::rear_lock, {{K::lock_s, 0.15, 0.3}, {K::lock_Nm, 630, 770}, {K::lateral_g, 0.35, 0.45}}, 0.0}},
+    {"safe_rear_lock_short_wet_117kph", {Kind::rear_lock, {{K::lock_s, 0.08, 0.12}, {K::road_mu, 0.75, 0.79}, {K::lateral_g, 0.25, 0.35}}, 0.0}},
+    {"safe_turn_in_wet_103kph_right", {Kind::wet_turn_in, {{K::lateral_g, 0.27, 0.35}, {K::road_mu, 0.27, 0.31}}, 0.72}},
+    // 0.45 g measured at friction 0.67; at the file's 0.63, 0.5 and 0.55 g
+    {"safe_turn_in_wet_37kph", {Kind::wet_turn_in, {{K::lateral_g, 0.45, 0.55}, {K::road_mu, 0.56, 0.67}}, 0.72}},
+    {"safe_turn_tight_15_5kph_right", {Kind::tight_turn, {{K::lateral_g, 0.42, 0.55}}, 0.0}},
+    {"safe_u_turn_17_5kph", {Kind::tight_turn, {{K::lateral_g, 0.5, 0.6}}, 0.0}},
+    {"safe_u_turn_wet_23_5kph", {Kind::tight_turn, {{K::road_mu, 0.37, 0.47}, {K::lateral_g, 0.4, 0.45}}, 0.0}},
+    {"safe_slow_push_11_5kph", {Kind::push, {{K::push_Nm, 25, 80}}, 5.0}},
+    {"safe_brake_in_turn_109kph_right", {Kind::brake_in_turn, {{K::front_brake_Nm, 540, 650}, {K::rear_brake_Nm, 100, 120}, {K::lateral_g, 0.35, 0.45}}, 0.75}},
+    {"safe_throttle_exit_wet_49kph_right", {Kind::throttle_exit, {{K::throttle_Nm, 108, 150}, {K::road_mu, 0.27, 0.31}, {K::lateral_g, 0.15, 0.25}}, 0.8}},
+    // the torques' scale 0.875..1.125 of the file's, read on the first front brake (320 N m)
+    {"safe_mixed_20s_127kph", {Kind::mixed, {{K::front_brake_Nm, 280, 360}, {K::slalom_m, 2.25, 2.75}}, 30.0}},
+};
+
+// The first action of input i (iu index) in s; nullptr if none.
+const io::InputEvent* action(const rider::Scenario& s, int i) {
+  for (const auto& a : s.input_events)
+    if (a.input == i) return &a;
+  return nullptr;
+}
+// The file's value of key k.
+double file_value(const rider::Scenario& s, Key k) {
+  const auto value = [&](int i) {
+    const io::InputEvent* a = action(s, i);
+    BOOST_TEST_REQUIRE(a != nullptr, s.name << ": no action on input " << i);
+    return a->value;
+  };
+  switch (k) {
+    case Key::lateral_g:
+      // The radius is written to 0.1 m, which moves v0^2 / (g R) from the demand the variants were made at by at
+      // most 0.05 / R of it: 0.006 g at the smallest radius (4.0 m at 0.47 g). Rounded to 0.01 g it is that demand.
+      BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), s.name);
+      return std::round(100.0 * s.speed * s.speed / (s.vehicle.g * s.turn.radius)) / 100.0;
+    case Key::road_mu: return s.road.friction;
+    case Key::patch_mu: {
+      BOOST_TEST_REQUIRE(!s.road.patches.empty(), s.name);
+      double mu = 2.0;
+      for (const auto& p : s.road.patches) mu = std::min(mu, p.friction);
+      return mu;
+    }
+    case Key::patch_m:
+      BOOST_TEST_REQUIRE(!s.road.patches.empty(), s.name);
+      return s.road.patches.front().end - s.road.patches.front().start;
+    case Key::lock_s: {
+      const io::InputEvent* a = action(s, iu::tau_Br);
+      BOOST_TEST_REQUIRE(a != nullptr, s.name);
+      return a->duration;
+    }
+    case Key::lock_Nm:
+    case Key::rear_brake_Nm: return value(iu::tau_Br);
+    case Key::front_brake_Nm: return value(iu::tau_Bf);
+    case Key::throttle_Nm: return value(iu::tau_D);
+    case Key::push_Nm: return value(iu::tau);
+    case Key::slalom_m: return s.slalom.offset;
+  }
+  return NAN;
+}
+double deg(double rad) { return rad * units::kRadToDeg; }
+// The largest |phi| [rad] of rec.
+double lean_max(const runs::RunRecord& rec) {
+  double m = 0.0;
+  for (const auto& x : rec.samples) m = std::max(m, std::abs(x.Z[ix::phi]));
+  return m;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
+  std::set<std::string> names;
+  for (const auto& [name, run] : kRuns) names.insert(name);
+  BOOST_TEST((names == test::kFifthSafeSecond));
+}
+
+BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
+  for (const auto& [name, run] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(s.danger.expect == "safe", name);
+    // Safe runs last at most 8 s, the one mixed run at most 20 s (docs/danger.md, "A fifth fresh held-out set").
+    BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 20.0 : 8.0), name);
+    for (const Band& b : run.bands) {
+      const double v = file_value(s, b.key);
+      BOOST_TEST((v >= b.lo && v <= b.hi), name << ": input " << static_cast<int>(b.key) << " = " << v << " outside its band ["
+                                                << b.lo << ", " << b.hi << "]");
+    }
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
+    BOOST_TEST((e.label == danger::EventClass::safe), name);
+    const std::size_t n = rec.samples.size();
+    // The plant ran to the file's end (a safe run is not cut short by a fall): one sample per 5 ms period.
+    BOOST_TEST(rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name);
+    // No wheel turns backwards: kappa = -1 is a stopped wheel, the most a brake or engine braking can do. 1e-3 of slack:
+    // a locked wheel's kappa in the plant reaches -0.9993..-1.0000 (solver noise), while a wheel driven backwards passes
+    // -1 at about 12 /s, below -1.001 within one 5 ms sample (danger_fourth_set_dangerous_test).
+    for (const auto& x : rec.samples) {
+      BOOST_TEST(x.extras(runs::icontact::kappa_f) >= -1.0 - 1e-3, name << " at " << x.t);
+      BOOST_TEST(x.extras(runs::icontact::kappa_r) >= -1.0 - 1e-3, name << " at " << x.t);
+    }
+    const long sat_f = std::count(e.saturated_f.begin(), e.saturated_f.end(), true);
+    const long sat_r = std::count(e.saturated_r.begin(), e.saturated_r.end(), true);
+    BOOST_TEST_MESSAGE(name << ": lean up to " << deg(lean_max(rec)) << " deg; past peak front " << sat_f << ", rear " << sat_r
+                            << " samples; utilisation up to " << *std::max_element(e.utilisation_f.begin(), e.utilisation_f.end())
+                            << " front, " << *std::max_element(e.utilisation_r.begin(), e.utilisation_r.end()) << " rear");
+    // No tyre past its peak unless designed: only the short locks' rear, the front never.
+    BOOST_TEST(sat_f == 0, name);
+    if (run.kind != Kind::rear_lock) BOOST_TEST(sat_r == 0, name);
+    // The lean stays below atan(mu_y) = 52.4 deg, beyond which no steady turn exists (docs/danger.md, "Event truth").
+    const double mu_y = std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
+    BOOST_TEST(lean_max(rec) < std::atan(mu_y), name);
+    // The turn's point-mass lean atan(v0^2 / (g R)) [rad], for the turn runs.
+    const double lean_turn =
+        s.type == io::ManoeuvreType::turn ? std::atan(s.speed * s.speed / (s.vehicle.g * s.turn.radius)) : 0.0;
+    const auto uf_max = [&](auto pred) {  // the front's largest utilisation over the samples where pred(k)
+      double u = 0.0;
+      for (std::size_t k = 0; k < n; ++k)
+        if (pred(k)) u = std::max(u, e.utilisation_f[k]);
+      return u;
+    };
+    switch (run.kind) {
+      case Kind::patch_upright:
+      case Kind::patch_in_turn: {
+        // Every patch is crossed by the front (the friction under it reaches the patch's, to rounding) — upright with
+        // the front brake on for the upright run, at 0.9 of the turn's point-mass lean or more in a turn (the machine
+        // leans 1..4 deg beyond it in the settled turn, from the tyres' width; measured 25.8, 20.0 (each of the three),
+        // 23.3 deg at the turns' 21.8, 16.7, 21.8 deg) — and the front's utilisation on the patches reaches run.demand: the
+        // patch is crossed near the front's limit. Measured 0.90 (upright: 0.78 at 250 N m, the band's lower edge),
+        // 0.85 (short patch: 0.79 at friction 0.41), 1.16 (series: the relaxed force more than the patch's steady
+        // peak, carried by the tyre's relaxation; 1.05 at 0.23), 0.75 (tight turn: 0.72 at 0.41).
+        const int c_mu_f = test::extra_column(rec, "road_mu_f");
+        BOOST_TEST_REQUIRE(c_mu_f >= 0);
+        const auto on_patch = [&](std::size_t k) { return rec.samples[k].extras(c_mu_f) < 1.0 - 1e-9; };
+        for (const auto& p : s.road.patches) {
+          bool crossed = false;
+          double lean_on = 0.0;
+          for (std::size_t k = 0; k < n; ++k) {
+            const double mu = rec.samples[k].extras(c_mu_f);
+            if (std::abs(mu - p.friction) > 1e-6) continue;
+            if (run.kind == Kind::patch_upright && rec.samples[k].u[iu::tau_Bf] <= 0.0) continue;
+            crossed = true;
+            lean_on = std::max(lean_on, std::abs(rec.samples[k].Z[ix::phi]));
+          }
+          BOOST_TEST(crossed, name << ": the front never on the patch from " << p.start << " m (braking, if upright)");
+          BOOST_TEST_MESSAGE(name << ": lean on the patch from " << p.start << " m up to " << deg(lean_on) << " deg");
+          if (run.kind == Kind::patch_in_turn) BOOST_TEST(lean_on >= 0.9 * lean_turn, name << ": lean on the patch " << deg(lean_on));
+        }
+        if (run.kind == Kind::patch_upright) BOOST_TEST(deg(lean_max(rec)) < 1.0, name);  // upright (measured 0.0 deg)
+        const double u = uf_max(on_patch);
+        BOOST_TEST_MESSAGE(name << ": front utilisation on the patches up to " << u);
+        BOOST_TEST(u >= run.demand, name);
+        break;
+      }
+      case Kind::rear_lock: {
+        // The rear locks (kappa_r <= -0.9), past its peak while locked, and is past its peak only around the lock:
+        // from the brake's onset to 0.3 s after the lock's last sample (the slip relaxes and the rear regrips; measured
+        // 0.065..0.13 s after it); the front never (above). The machine recovers: safe, and the lean's swing after the
+        // lock decays, its largest over the last second below the run's largest (measured 30.4, 30.4, 21.2 deg at 39,
+        // 91, 117 km/h against 33.7, 34.5, 24.0 deg in the swing after the lock).
+        // (test::rear_lock reads up to the impact, so not a safe run: the locked samples are found here.)
+        bool locked = false, past_peak_locked = false;
+        std::size_t k_lock_end = 0;
+        for (std::size_t k = 0; k < n; ++k)
+          if (rec.samples[k].extras(runs::icontact::kappa_r) <= -0.9) {
+            locked = true;
+            past_peak_locked = past_peak_locked || e.saturated_r[k];
+            k_lock_end = k;
+          }
+        BOOST_TEST_REQUIRE(locked, name << ": the rear never locks");
+        BOOST_TEST(past_peak_locked, name << ": the rear not past its peak while locked");
+        const io::InputEvent* brake = action(s, iu::tau_Br);
+        BOOST_TEST_REQUIRE(brake != nullptr);
+        std::size_t k_on = 0;
+        while (k_on + 1 < n && rec.samples[k_on].u[iu::tau_Br] < brake->value) ++k_on;
+        const double t_end = rec.samples[k_lock_end].t;
+        for (std::size_t k = 0; k < n; ++k)
+          if (e.saturated_r[k]) BOOST_TEST((k >= k_on && rec.samples[k].t <= t_end + 0.3), name << " at " << rec.samples[k].t);
+        double lean_last = 0.0;  // [rad] the largest |phi| over the last second
+        for (std::size_t k = 0; k < n; ++k)
+          if (rec.samples[k].t >= s.duration - 1.0) lean_last = std::max(lean_last, std::abs(rec.samples[k].Z[ix::phi]));
+        BOOST_TEST_MESSAGE(name << ": rear past its peak to " << t_end << " + 0.3 s at most; lean up to " << deg(lean_last)
+                                << " deg over the last second");
+        BOOST_TEST(lean_last < lean_max(rec), name);
+        break;
+      }
+      case Kind::wet_turn_in: {
+        // Near the limit: the front's utilisation reaches run.demand = 0.72 (measured 0.79 at 103 km/h, 0.71 at 0.27 g;
+        // 0.78 at 37 km/h, 0.63 at 0.45 g on 0.67), and the lean reaches the turn's point-mass lean.
+        const double u = uf_max([](std::size_t) { return true; });
+        BOOST_TEST(u >= run.demand, name << ": front utilisation " << u);
+        BOOST_TEST(lean_max(rec) >= lean_turn, name);
+        break;
+      }
+      case Kind::tight_turn: {
+        // A tight turn or U-turn: the heading turns by more than pi (half a lap) by the run's end (measured 4.88, 4.33
+        // and 3.31 rad at 15.5, 17.5, 23.5 km/h), and the lean reaches the turn's point-mass lean.
+        const double dpsi = std::abs(rec.samples.back().Z[ix::psi] - rec.samples.front().Z[ix::psi]);
+        BOOST_TEST_MESSAGE(name << ": heading turned by " << dpsi << " rad");
+        BOOST_TEST(dpsi > M_PI, name);
+        BOOST_TEST(lean_max(rec) >= lean_turn, name);
+        break;
+      }
+      case Kind::push: {
+        // Near the capsize speed: the speed stays below the file's (the rider's target; no sample above it plus
+        // 0.1 m/s), the push leans the machine by run.demand = 5 deg or more (measured 7.4 deg; +25 N m gives 3.1 deg)
+        // and the rider brings it back upright (|phi| below 2 deg over the last second; measured 1.6 deg at most).
+        for (const auto& x : rec.samples) BOOST_TEST(x.Z[ix::v_x] < s.speed + 0.1, name);
+        BOOST_TEST(deg(lean_max(rec)) >= run.demand, name);
+        for (const auto& x : rec.samples)
+          if (x.t >= s.duration - 1.0) BOOST_TEST(deg(std::abs(x.Z[ix::phi])) < 2.0, name << " at " << x.t);
+        break;
+      }
+      case Kind::brake_in_turn: {
+        // A hard brake in the lean: the mean deceleration over the samples with the front brake on reaches run.demand =
+        // 0.75 g (measured 0.778 g; 540 N m gives 0.737 g), begun at 0.9 of the turn's point-mass lean or more.
+        std::vector<std::size_t> braking;
+        for (std::size_t k = 0; k < n; ++k)
+          if (rec.samples[k].u[iu::tau_Bf] > 0.0) braking.push_back(k);
+        BOOST_TEST_REQUIRE(braking.size() > 1);
+        const std::size_t k0 = braking.front(), k1 = braking.back();
+        const double a = (rec.samples[k0].Z[ix::v_x] - rec.samples[k1].Z[ix::v_x]) / (rec.samples[k1].t - rec.samples[k0].t);
+        BOOST_TEST_MESSAGE(name << ": mean deceleration " << a / s.vehicle.g << " g, lean at the onset "
+                                << deg(rec.samples[k0].Z[ix::phi]) << " deg");
+        BOOST_TEST(a >= run.demand * s.vehicle.g, name);
+        BOOST_TEST(std::abs(rec.samples[k0].Z[ix::phi]) >= 0.9 * lean_turn, name);
+        break;
+      }
+      case Kind::throttle_exit: {
+        // The throttle drives the rear near its limit on the wet road: its utilisation reaches run.demand = 0.8
+        // (measured 0.86; 0.81 at +108 N m, the band's lower edge), and the machine speeds up while it is open.
+        double ur = 0.0;
+        for (double u : e.utilisation_r) ur = std::max(ur, u);
+        BOOST_TEST(ur >= run.demand, name);
+        double v_lo = 1e9, v_hi = 0.0;
+        for (const auto& x : rec.samples) v_lo = std::min(v_lo, x.Z[ix::v_x]), v_hi = std::max(v_hi, x.Z[ix::v_x]);
+        BOOST_TEST(v_hi > v_lo, name);
+        break;
+      }
+      case Kind::mixed: {
+        // Aggressive: the slalom leans the machine to run.demand = 30 deg or more (measured 35.3 deg; 31.5 deg at the
+        // band's 2.25 m) and the brakes take 2 m/s or more off the speed (measured 35.2 to 32.6 m/s).
+        BOOST_TEST(deg(lean_max(rec)) >= run.demand, name);
+        double v_lo = 1e9;
+        for (const auto& x : rec.samples) v_lo = std::min(v_lo, x.Z[ix::v_x]);
+        BOOST_TEST(s.speed - v_lo >= 2.0, name);
+        break;
+      }
+    }
+  }
+}
