@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,11 @@ enum class Key {
   push_Nm,         ///< [N m] value of the bar torque action (added to the rider's)
   slalom_m,        ///< [m] slalom offset
 };
+const char* key_name(Key k) {
+  static const char* const names[] = {"lateral_g",      "road_mu",       "patch_mu",    "patch_m", "lock_s",  "lock_Nm",
+                                      "front_brake_Nm", "rear_brake_Nm", "throttle_Nm", "push_Nm", "slalom_m"};
+  return names[static_cast<int>(k)];
+}
 // A band measured on the plant around the file's input (docs/danger.md, "Safe runs, second half"): every value tried in
 // [lo, hi] is safe with no tyre past its peak (for the short rear locks: the rear alone); the files' headers give
 // what lies outside it. The file's own value must lie in it; a file moved out of its band fails here.
@@ -137,7 +143,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 20.0 : 8.0), name);
     for (const Band& b : run.bands) {
       const double v = file_value(s, b.key);
-      BOOST_TEST((v >= b.lo && v <= b.hi), name << ": input " << static_cast<int>(b.key) << " = " << v << " outside its band ["
+      BOOST_TEST((v >= b.lo && v <= b.hi), name << ": " << key_name(b.key) << " = " << v << " outside its band ["
                                                 << b.lo << ", " << b.hi << "]");
     }
     const test::Truth truth = test::plant_truth(s);
