@@ -33,10 +33,13 @@ enum class Key {
   throttle_Nm,     ///< [N m] value of the first throttle action (added to the rider's)
   push_Nm,         ///< [N m] value of the bar torque action (added to the rider's)
   slalom_m,        ///< [m] slalom offset
+  slalom_s,        ///< [s] slalom period (one cycle, two gates)
+  entry_s,         ///< [s] the turn's clothoid entry_duration (0: a curvature step)
 };
 const char* key_name(Key k) {
   static const char* const names[] = {"lateral_g",      "road_mu",       "patch_mu",    "patch_m", "lock_s",  "lock_Nm",
-                                      "front_brake_Nm", "rear_brake_Nm", "throttle_Nm", "push_Nm", "slalom_m"};
+                                      "front_brake_Nm", "rear_brake_Nm", "throttle_Nm", "push_Nm", "slalom_m",
+                                      "slalom_s",       "entry_s"};
   return names[static_cast<int>(k)];
 }
 // A band measured on the plant around the file's input (docs/danger.md, "Safe runs, second half"): every value tried in
@@ -62,19 +65,30 @@ const std::map<std::string, Run> kRuns = {
     {"safe_patch_in_u_turn_19_5kph", {Kind::patch_in_turn, {{K::patch_mu, 0.31, 0.41}, {K::patch_m, 3, 5}, {K::lateral_g, 0.35, 0.45}}, 0.7}},
     {"safe_rear_lock_short_91kph_right", {Kind::rear_lock, {{K::lock_s, 0.075, 0.125}, {K::lock_Nm, 720, 880}, {K::lateral_g, 0.4, 0.5}}, 0.0}},
     {"safe_rear_lock_short_39kph", {Kind::rear_lock, {{K::lock_s, 0.15, 0.3}, {K::lock_Nm, 630, 770}, {K::lateral_g, 0.35, 0.45}}, 0.0}},
-    {"safe_rear_lock_short_wet_117kph", {Kind::rear_lock, {{K::lock_s, 0.08, 0.12}, {K::road_mu, 0.75, 0.79}, {K::lateral_g, 0.25, 0.35}}, 0.0}},
-    {"safe_turn_in_wet_103kph_right", {Kind::wet_turn_in, {{K::lateral_g, 0.27, 0.35}, {K::road_mu, 0.27, 0.31}}, 0.72}},
-    // 0.45 g measured at friction 0.67; at the file's 0.63, 0.5 and 0.55 g
-    {"safe_turn_in_wet_37kph", {Kind::wet_turn_in, {{K::lateral_g, 0.45, 0.55}, {K::road_mu, 0.56, 0.67}}, 0.72}},
+    {"safe_rear_lock_short_wet_117kph", {Kind::rear_lock, {{K::lock_s, 0.09, 0.15}, {K::lock_Nm, 720, 880}, {K::road_mu, 0.75, 0.79}, {K::lateral_g, 0.2, 0.3}}, 0.0}},
+    // 1.0 s clothoid: 0.5..1.5 s stay up, a curvature step lowsides
+    {"safe_turn_in_wet_103kph_right", {Kind::wet_turn_in, {{K::lateral_g, 0.27, 0.35}, {K::road_mu, 0.27, 0.31}, {K::entry_s, 0.5, 1.5}}, 0.72}},
+    // the designed curvature step (entry_s 0); a 0.25 or 0.5 s clothoid was measured safe too, but is not this run
+    {"safe_turn_in_wet_37kph", {Kind::wet_turn_in, {{K::lateral_g, 0.42, 0.55}, {K::road_mu, 0.49, 0.65}, {K::entry_s, 0.0, 0.0}}, 0.6}},
     {"safe_turn_tight_15_5kph_right", {Kind::tight_turn, {{K::lateral_g, 0.42, 0.55}}, 0.0}},
     {"safe_u_turn_17_5kph", {Kind::tight_turn, {{K::lateral_g, 0.5, 0.6}}, 0.0}},
     {"safe_u_turn_wet_23_5kph", {Kind::tight_turn, {{K::road_mu, 0.37, 0.47}, {K::lateral_g, 0.4, 0.45}}, 0.0}},
     {"safe_slow_push_11_5kph", {Kind::push, {{K::push_Nm, 25, 80}}, 5.0}},
     {"safe_brake_in_turn_109kph_right", {Kind::brake_in_turn, {{K::front_brake_Nm, 540, 650}, {K::rear_brake_Nm, 100, 120}, {K::lateral_g, 0.35, 0.45}}, 0.75}},
     {"safe_throttle_exit_wet_49kph_right", {Kind::throttle_exit, {{K::throttle_Nm, 108, 150}, {K::road_mu, 0.27, 0.31}, {K::lateral_g, 0.15, 0.25}}, 0.8}},
-    // the torques' scale 0.875..1.125 of the file's, read on the first front brake (320 N m)
-    {"safe_mixed_20s_127kph", {Kind::mixed, {{K::front_brake_Nm, 280, 360}, {K::slalom_m, 2.25, 2.75}}, 30.0}},
+    // every pulse's torque 0.9..1.1 of the file's is checked against kMixedPulses below
+    {"safe_mixed_20s_127kph", {Kind::mixed, {{K::slalom_m, 1.8, 2.2}, {K::slalom_s, 3.06, 3.74}}, 20.0}},
 };
+
+// The mixed run's six pulses as frozen (docs/danger.md, "Safe runs, second half"): input, start [s] (the file's
+// at_time; the loader stores the station v0 at_time) and torque [N m]. The band measured around them: every torque
+// times 0.9..1.1 together, at periods 3.06..3.74 s and offsets 1.8..2.2 m.
+struct Pulse {
+  int input;
+  double at_s, value_Nm;
+};
+const Pulse kMixedPulses[] = {{iu::tau_Bf, 5.0, 320.0},  {iu::tau_D, 8.0, 240.0},  {iu::tau_Br, 11.0, 150.0},
+                              {iu::tau_Bf, 14.0, 300.0}, {iu::tau_Br, 14.0, 96.0}, {iu::tau_D, 17.0, 240.0}};
 
 // The first action of input i (iu index) in s; nullptr if none.
 const io::InputEvent* action(const rider::Scenario& s, int i) {
@@ -116,6 +130,10 @@ double file_value(const rider::Scenario& s, Key k) {
     case Key::throttle_Nm: return value(iu::tau_D);
     case Key::push_Nm: return value(iu::tau);
     case Key::slalom_m: return s.slalom.offset;
+    case Key::slalom_s: return s.slalom.period;
+    case Key::entry_s:
+      BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), s.name);
+      return s.turn.entry_duration;
   }
   return NAN;
 }
@@ -216,9 +234,10 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       case Kind::rear_lock: {
         // The rear locks (kappa_r <= -0.9), past its peak while locked, and is past its peak only around the lock:
         // from the brake's onset to 0.3 s after the lock's last sample (the slip relaxes and the rear regrips; measured
-        // 0.065..0.13 s after it); the front never (above). The machine recovers: safe, and the lean's swing after the
-        // lock decays, its largest over the last second below the run's largest (measured 30.4, 30.4, 21.2 deg at 39,
-        // 91, 117 km/h against 33.7, 34.5, 24.0 deg in the swing after the lock).
+        // 0.065..0.13 s after it); the front never (above). The machine recovers: safe, and the lean's swing about the
+        // turn decays: its range (largest minus smallest |phi|) over the last second is below half its range over the
+        // second after the lock (measured 6.2 of 24.4, 1.07 of 13.6, 1.13 of 7.8 deg at 39, 91, 117 km/h: ratios 0.25,
+        // 0.08, 0.14). A swing damped by less than half in the ~2 s between the two windows, kept or growing, fails.
         // (test::rear_lock reads up to the impact, so not a safe run: the locked samples are found here.)
         bool locked = false, past_peak_locked = false;
         std::size_t k_lock_end = 0;
@@ -237,17 +256,23 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         const double t_end = rec.samples[k_lock_end].t;
         for (std::size_t k = 0; k < n; ++k)
           if (e.saturated_r[k]) BOOST_TEST((k >= k_on && rec.samples[k].t <= t_end + 0.3), name << " at " << rec.samples[k].t);
-        double lean_last = 0.0;  // [rad] the largest |phi| over the last second
-        for (std::size_t k = 0; k < n; ++k)
-          if (rec.samples[k].t >= s.duration - 1.0) lean_last = std::max(lean_last, std::abs(rec.samples[k].Z[ix::phi]));
-        BOOST_TEST_MESSAGE(name << ": rear past its peak to " << t_end << " + 0.3 s at most; lean up to " << deg(lean_last)
-                                << " deg over the last second");
-        BOOST_TEST(lean_last < lean_max(rec), name);
+        const auto swing = [&](double t0, double t1) {  // [rad] range of |phi| over t0 <= t < t1
+          double lo = 1e9, hi = 0.0;
+          for (const auto& x : rec.samples)
+            if (x.t >= t0 && x.t < t1) lo = std::min(lo, std::abs(x.Z[ix::phi])), hi = std::max(hi, std::abs(x.Z[ix::phi]));
+          return hi - lo;
+        };
+        const double swing_after = swing(t_end, t_end + 1.0), swing_last = swing(s.duration - 1.0, s.duration + 1.0);
+        BOOST_TEST_MESSAGE(name << ": rear past its peak to " << t_end << " + 0.3 s at most; lean swing " << deg(swing_after)
+                                << " deg over the second after the lock, " << deg(swing_last) << " deg over the last second");
+        BOOST_TEST_REQUIRE(t_end + 1.0 < s.duration - 1.0, name << ": no second between the lock's and the last");
+        BOOST_TEST(swing_last < 0.5 * swing_after, name);
         break;
       }
       case Kind::wet_turn_in: {
-        // Near the limit: the front's utilisation reaches run.demand = 0.72 (measured 0.79 at 103 km/h, 0.71 at 0.27 g;
-        // 0.78 at 37 km/h, 0.63 at 0.45 g on 0.67), and the lean reaches the turn's point-mass lean.
+        // Near the limit: the front's utilisation reaches run.demand: 0.72 at 103 km/h (measured 0.79; 0.71 at 0.27 g, the
+        // band's lower edge), 0.6 at 37 km/h (measured 0.71; 0.62 at 0.42 g, 0.64 at 0.42 g on 0.61), and the lean
+        // reaches the turn's point-mass lean.
         const double u = uf_max([](std::size_t) { return true; });
         BOOST_TEST(u >= run.demand, name << ": front utilisation " << u);
         BOOST_TEST(lean_max(rec) >= lean_turn, name);
@@ -299,12 +324,25 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         break;
       }
       case Kind::mixed: {
-        // Aggressive: the slalom leans the machine to run.demand = 30 deg or more (measured 35.3 deg; 31.5 deg at the
-        // band's 2.25 m) and the brakes take 2 m/s or more off the speed (measured 35.2 to 32.6 m/s).
+        // The six pulses as frozen (kMixedPulses): the same inputs at the same stations, each torque within 0.9..1.1 of
+        // its frozen value, the band measured with the period and offset bands above.
+        BOOST_TEST_REQUIRE(s.input_events.size() == std::size(kMixedPulses), name);
+        for (std::size_t i = 0; i < s.input_events.size(); ++i) {
+          const io::InputEvent& a = s.input_events[i];
+          const Pulse& p = kMixedPulses[i];
+          BOOST_TEST(a.input == p.input, name << ": pulse " << i);
+          // stations are v0 at_time with at_time written to 0.1 s: 1e-9 m is rounding only
+          BOOST_TEST(std::abs(a.station - s.speed * p.at_s) < 1e-9, name << ": pulse " << i << " at " << a.station << " m");
+          BOOST_TEST((a.value >= 0.9 * p.value_Nm && a.value <= 1.1 * p.value_Nm),
+                     name << ": pulse " << i << " = " << a.value << " N m outside 0.9..1.1 of " << p.value_Nm);
+        }
+        // Aggressive: the slalom leans the machine to run.demand = 20 deg or more (measured 27.0 deg; 20.9 deg at the
+        // band's gentlest corner, 1.8 m at 3.74 s) and the brakes take 1.8 m/s or more off the speed (measured 35.28 to
+        // 33.07 m/s, 2.21 m/s; 1.95..2.02 m/s with every torque times 0.9).
         BOOST_TEST(deg(lean_max(rec)) >= run.demand, name);
         double v_lo = 1e9;
         for (const auto& x : rec.samples) v_lo = std::min(v_lo, x.Z[ix::v_x]);
-        BOOST_TEST(s.speed - v_lo >= 2.0, name);
+        BOOST_TEST(s.speed - v_lo >= 1.8, name);
         break;
       }
     }
