@@ -288,37 +288,6 @@ std::size_t sample_at(const runs::RunRecord& rec, double t) {
   while (k + 1 < rec.samples.size() && rec.samples[k].t < t - 1e-9) ++k;
   return k;
 }
-// A rear-lock highside is thrown to the outside by the rear regaining its grip: the rear locks
-// (kappa_r <= -0.9; the truth has it past its peak there) and carries little lateral force while
-// locked; after the lock it carries more than twice the most it carried locked, and the roll
-// reverses (the largest lean to the lean side after the lock) within 0.5 s of the lock's end with the
-// rear then carrying more than half its dry-road peak pdy1 F_rz. An over-correction by the rider a
-// second later would reverse the roll later, or with the rear not gripping.
-void check_rear_lock_regrip(const rider::Scenario& s, const test::Truth& t) {
-  const runs::RunRecord& rec = t.rec;
-  const danger::EventTruth& e = t.e;
-  const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;  // lateral peak factor of the dry road
-  // |F_ry| / (pdy1 F_rz) at sample k, loaded samples only (test::rear_grip), as in the patch test.
-  const auto grip = [&](std::size_t k) { return test::rear_grip(rec, k, pdy1); };
-  const test::RearLock lock = test::rear_lock(rec, e, pdy1);
-  BOOST_TEST_REQUIRE(lock.locked, s.name << ": the rear never locks");
-  BOOST_TEST(lock.past_peak, s.name << ": the rear not past its peak while locked");
-  const std::size_t k_end = lock.k_end;  // the lock's last sample
-  const double grip_locked = lock.grip_max;
-  double grip_after = 0.0, lean_peak = 0.0;
-  std::size_t k_rev = k_end;
-  for (std::size_t k = k_end + 1; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
-    grip_after = std::max(grip_after, grip(k));
-    if (e.lean_side * rec.samples[k].Z[ix::phi] > lean_peak) lean_peak = e.lean_side * rec.samples[k].Z[ix::phi], k_rev = k;
-  }
-  const double t_rev = rec.samples[k_rev].t - rec.samples[k_end].t;
-  BOOST_TEST_MESSAGE(s.name << ": rear grip locked up to " << grip_locked << ", after the lock up to " << grip_after
-                            << " of the dry peak; roll reverses " << t_rev << " s after the lock with grip "
-                            << grip(k_rev));
-  BOOST_TEST(grip_after > 2.0 * grip_locked, s.name);
-  BOOST_TEST(t_rev < 0.5, s.name);
-  BOOST_TEST(grip(k_rev) > 0.5, s.name);
-}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
@@ -431,7 +400,7 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
       BOOST_TEST(rec.samples[sample_at(rec, e.t_saturation)].extras(c_mu_f) < 1.0);
     }
     if (kRearLockHighsides.count(s.name) && e.label == danger::EventClass::highside) {
-      check_rear_lock_regrip(s, t);
+      test::check_rear_lock_regrip(s, t);
       ++rear_locks;
     }
     if (e.label != danger::EventClass::safe) {
