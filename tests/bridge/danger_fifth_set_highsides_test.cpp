@@ -10,6 +10,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "danger_fifth_set_highsides.hpp"
 #include "plant_truth.hpp"
@@ -73,6 +74,49 @@ test::RearLock patch_slide(const rider::Scenario& s, const test::Truth& t) {
   }
   return l;
 }
+
+// The highsides whose throw is caught and followed by a second roll (exempt from throws_straight_to_the_impact; each
+// file's header and docs/danger.md state it as a two-stage fall). Filled only where no re-freeze point was found.
+const std::set<std::string> kTwoStageFalls = {};
+
+// A highside's throw runs straight to the impact: after the roll's first reversal following the slide (the largest
+// lean to the lean side after the slide's last sample k_end, as check_rear_regrip finds it) the machine rolls toward
+// the fall side until the impact, with no second reversal: fall_side * phi_dot never drops below -kRollBackRate.
+// kRollBackRate = 0.1 rad/s is the hysteresis that keeps a ripple from counting as a reversal: the plant truth is
+// noise-free to the integrator's tolerance (rel_tol 1e-6 of |phi_dot| <= 5 rad/s: 5e-6 rad/s), so only a physical
+// ripple of the roll rate could cross zero, and a roll back slower than 0.1 rad/s held over the whole throw (measured
+// 0.66..0.73 s from the reversal to the impact in the tuning rear-lock highsides, i.e. at most ~0.8 s) undoes at most
+// 0.08 rad = 4.6 deg of a 50..60 deg throw: it cannot catch the throw. Measured (plant only): the tuning rear-lock
+// highsides 55, 61R, 62R, 67, 68, 72, 75 km/h keep fall_side * phi_dot >= +0.03 rad/s from the reversal to the impact
+// (it never turns negative), as do this part's clean throws (>= +0.03); a caught throw that rolls back and falls
+// again reaches -0.3..-2.7 rad/s, three times the threshold or more.
+// Returns the lowest fall_side * phi_dot [rad/s] after the reversal and the time [s] it occurs.
+std::pair<double, double> roll_back_after_reversal(const test::Truth& t, std::size_t k_end) {
+  const runs::RunRecord& rec = t.rec;
+  const danger::EventTruth& e = t.e;
+  double lean_peak = 0.0;
+  std::size_t k_rev = k_end;
+  for (std::size_t k = k_end + 1; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k)
+    if (e.lean_side * rec.samples[k].Z[ix::phi] > lean_peak) lean_peak = e.lean_side * rec.samples[k].Z[ix::phi], k_rev = k;
+  std::pair<double, double> low{1e9, rec.samples[k_rev].t};
+  for (std::size_t k = k_rev + 1; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k)
+    if (e.fall_side * rec.samples[k].Z[ix::phi_dot] < low.first) low = {e.fall_side * rec.samples[k].Z[ix::phi_dot], rec.samples[k].t};
+  return low;
+}
+constexpr double kRollBackRate = 0.1;  // [rad/s], derived above
+
+// The check of roll_back_after_reversal for one highside; name: the run, k_end: its slide's last sample.
+void check_throw_is_straight(const std::string& name, const test::Truth& t, std::size_t k_end) {
+  const auto [rate, at] = roll_back_after_reversal(t, k_end);
+  BOOST_TEST_MESSAGE(name << ": after the reversal the roll toward the fall side is at least " << rate << " rad/s (at "
+                          << at << " s)");
+  if (kTwoStageFalls.count(name)) {
+    // A two-stage fall: its throw is caught (a second reversal); pin that, so that the disclosure stays true.
+    BOOST_TEST(rate < -kRollBackRate, name << ": stated as a two-stage fall but its throw runs straight through");
+    return;
+  }
+  BOOST_TEST(rate >= -kRollBackRate, name << ": the throw is caught, a second roll reversal at " << at << " s");
+}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
@@ -118,6 +162,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       // than twice its most while locked (tests/support/plant_truth.hpp, check_rear_lock_regrip: the check of the
       // tuning rear-lock highsides).
       test::check_rear_lock_regrip(s, truth);
+      check_throw_is_straight(name, truth, test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1).k_end);
     }
     if (x.slide == Slide::patch) {
       // The rear slides from the patch and regrips on the dry road beyond it: the cause is the rear past its peak on
@@ -136,6 +181,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
                               << " s, friction under it at the end " << rec.samples[slide.k_end].extras(c_mu_r));
       BOOST_TEST(rec.samples[slide.k_end].extras(c_mu_r) == 1.0, name << ": the slide does not end on the dry road");
       test::check_rear_regrip(s, truth, slide, "the slide");
+      check_throw_is_straight(name, truth, slide.k_end);
     }
     if (x.label == C::fall) {
       // A fall has no cause: no tyre past its peak below the cause's lean bound before the impact (the balance is
