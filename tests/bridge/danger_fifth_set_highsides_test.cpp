@@ -14,6 +14,7 @@
 
 #include "danger_fifth_set_highsides.hpp"
 #include "plant_truth.hpp"
+#include "rear_regrip_check.hpp"
 #include "test_paths.hpp"
 
 using namespace moto;
@@ -159,7 +160,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     if (x.slide == Slide::lock) {
       // The rear locks under the brake (kappa_r <= -0.9), past its peak, and regrips when released: the roll
       // reverses within 0.5 s of the lock's end, the rear then carrying more than half its dry-road peak, and more
-      // than twice its most while locked (tests/support/plant_truth.hpp, check_rear_lock_regrip: the check of the
+      // than twice its most while locked (tests/support/rear_regrip_check.hpp, check_rear_lock_regrip: the check of the
       // tuning rear-lock highsides).
       test::check_rear_lock_regrip(s, truth);
       check_throw_is_straight(name, truth, test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1).k_end);

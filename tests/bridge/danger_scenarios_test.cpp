@@ -16,6 +16,7 @@
 #include "moto/runs/realistic_plant.hpp"
 #include "danger_fifth_set.hpp"
 #include "plant_truth.hpp"
+#include "rear_regrip_check.hpp"
 #include "test_paths.hpp"
 
 using namespace moto;
