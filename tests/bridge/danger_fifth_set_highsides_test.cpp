@@ -62,7 +62,8 @@ std::size_t sample_at(const runs::RunRecord& rec, double t) {
 
 // The patch highside's rear slide: the run of samples from the cause (the rear's first past-peak sample, on the patch)
 // over which the truth keeps the rear past its peak (saturated_r) without a break, before the impact; the slide ends
-// where the rear is no longer past its peak, i.e. where it has regripped. grip_max is the most rear_grip of the dry
+// where the truth's past-peak flag drops. That is not by itself a regrip (the flag also drops at a full lock, kappa_r
+// -0.998, as in the run's first freeze at 0.25 g); the regrip is what check_rear_regrip asserts after it. grip_max is the most rear_grip of the dry
 // road on those samples, as check_rear_regrip asks.
 test::RearLock patch_slide(const rider::Scenario& s, const test::Truth& t) {
   const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;
@@ -76,9 +77,14 @@ test::RearLock patch_slide(const rider::Scenario& s, const test::Truth& t) {
   return l;
 }
 
-// The highsides whose throw is caught and followed by a second roll (exempt from throws_straight_to_the_impact; each
-// file's header and docs/danger.md state it as a two-stage fall). Filled only where no re-freeze point was found.
-const std::set<std::string> kTwoStageFalls = {};
+// The highsides whose throw is caught and followed by a second roll: exempt from the straight-throw check (and
+// asserted to stay two-stage, so the disclosure stays true). Why: above 100 km/h the plant catches the regrip's throw
+// near upright (+-4..14 deg) in every rear-lock highside found (53 plant-only variants at these three speeds, locks and
+// stabs of 0.2..0.6 s in 0.2..0.45 g turns); the machine rolls back and falls again under the rider's saturated bar
+// torque. No re-freeze point with a straight throw and the regrip exists at their speeds, so each file's header and
+// docs/danger.md ("Highsides and seven falls") state it as a two-stage fall instead.
+const std::set<std::string> kTwoStageFalls = {"highside_rear_lock_103kph", "highside_rear_lock_117kph_right",
+                                              "highside_rear_brake_stab_111kph"};
 
 // A highside's throw runs straight to the impact: after the roll's first reversal following the slide (the largest
 // lean to the lean side after the slide's last sample k_end, as check_rear_regrip finds it) the machine rolls toward
