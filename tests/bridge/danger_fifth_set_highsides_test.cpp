@@ -79,7 +79,7 @@ test::RearLock patch_slide(const rider::Scenario& s, const test::Truth& t) {
 
 // The highsides whose throw is caught and followed by a second roll: exempt from the straight-throw check (and
 // asserted to stay two-stage, so the disclosure stays true). Why: above 100 km/h the plant catches the regrip's throw
-// near upright (+-4..14 deg) in every rear-lock highside found (53 plant-only variants at these three speeds, locks and
+// near upright (+-4..14 deg) in every rear-lock highside found (63 plant-only variants at these three speeds, locks and
 // stabs of 0.2..0.6 s in 0.2..0.45 g turns); the machine rolls back and falls again under the rider's saturated bar
 // torque. No re-freeze point with a straight throw and the regrip exists at their speeds, so each file's header and
 // docs/danger.md ("Highsides and seven falls") state it as a two-stage fall instead.
