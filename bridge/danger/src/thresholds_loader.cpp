@@ -17,6 +17,8 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.deficit_max_lag = f.number("deficit_max_lag", Range::positive(), "s");
   t.lift_fraction = f.number("lift_fraction", Range::closed(0.0, 1.0));
   t.peak_slip_step = f.number("peak_slip_step", Range{0.0, 0.1, false, true});
+  // Key of "Monitor rules chosen on 128 runs": optional, absent = 0 = off.
+  t.slip_min_speed = f.number_or("slip_min_speed", 0.0, Range::closed(0.0, 10.0), "m/s");
   const io::TomlReader r = root.table("roll");
   t.lean_min = r.number("lean_min_deg", Range::closed(0.0, 60.0), "deg") * units::kDeg;
   t.lean_filter_tau = r.number("lean_filter_tau", Range::positive(), "s");
@@ -42,6 +44,7 @@ DangerThresholds load_thresholds(const std::string& path) {
   const io::TomlReader m = root.table("timing");
   t.memory = m.number("memory", Range::non_negative(), "s");
   t.rear_slide_min = m.number_or("rear_slide_min", 0.0, Range::closed(0.0, 1.0), "s");
+  t.front_slide_min = m.number_or("front_slide_min", 0.0, Range::closed(0.0, 1.0), "s");  // 128 runs
   t.rear_slide_lowside_memory = m.number_or("rear_slide_lowside_memory", 0.0, Range::closed(0.0, 10.0), "s");
   t.rear_slide_lowside = m.number("rear_slide_lowside", Range::non_negative(), "s");
   t.rear_lock_lowside = m.number("rear_lock_lowside", Range::non_negative(), "s");

@@ -138,6 +138,10 @@ void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   DangerIndicators& in = dd.ind;
   const DangerThresholds& t = m.thr;
   in.Fz = r.Fz;
+  // docs/danger.md, "Monitor rules chosen on 128 runs" (S): a slip is a speed difference over the
+  // speed, so a wheel-speed error dv is a slip error dv / |v_x|; below slip_min_speed the slips are
+  // no measurement and the slip-based tests (past the peak, locked, spinning) are not read. 0: off.
+  const bool slips_read = t.slip_min_speed <= 0.0 || std::abs(X(ix::v_x)) >= t.slip_min_speed;
   for (int k = 0; k < 2; ++k) {
     const double Fz = std::max(in.Fz[k], 1.0);  // [N] floor: the ratios stay finite when a wheel lifts
     const Eigen::Vector2d D = peaks(m.wheel[k].mfmc, Fz, t.mu_nominal);
@@ -151,7 +155,7 @@ void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const
     // when the relaxation lag sigma_y / |v_x| is short against the motion (at walking pace a
     // fast-growing camber force lags its law by a large part of it: docs/danger.md, "Indicators").
     in.deficit_valid[k] = m.wheel[k].sigma_y <= t.deficit_max_lag * std::abs(X(ix::v_x));
-    in.past_peak[k] = past_peak(m.wheel[k], Fz, law, r.kappa[k], r.beta[k], r.gamma[k], t.peak_slip_step);
+    in.past_peak[k] = slips_read && past_peak(m.wheel[k], Fz, law, r.kappa[k], r.beta[k], r.gamma[k], t.peak_slip_step);
     // A wheel below lift_fraction of its static load is lifting (a stoppie, a wheelie), not sliding:
     // its force ratios divide by a vanishing load.
     const double F_static = k == 0 ? m.model.loads.F_fz : m.model.loads.F_rz;
@@ -160,8 +164,8 @@ void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const
                                  (in.deficit_valid[k] && in.grip_deficit[k] >= t.deficit_sat) || in.past_peak[k]);
     if (k == 1) {  // docs/danger.md, "Warnings": a rear wheel locked by its brake or spun by the drive
       in.kappa_r = r.kappa[1];
-      in.rear_locked = loaded && r.kappa[1] <= -t.kappa_lock;
-      in.rear_spinning = loaded && r.kappa[1] >= t.kappa_spin;
+      in.rear_locked = loaded && slips_read && r.kappa[1] <= -t.kappa_lock;
+      in.rear_spinning = loaded && slips_read && r.kappa[1] >= t.kappa_spin;
     }
   }
 }
@@ -170,13 +174,20 @@ void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const
 void warnings(const DangerModel& m, DangerData& dd) {
   const DangerIndicators& in = dd.ind;
   const DangerThresholds& t = m.thr;
+  // docs/danger.md, "Monitor rules chosen on 128 runs" (F): with front_slide_min > 0 a front
+  // saturation enters the rear-slide judgement only once one unbroken saturation of it has lasted
+  // front_slide_min (since_front_slide); a shorter flag neither cancels a rear slide (common_slide)
+  // nor makes a rear onset within memory of it "not alone". 0: every front saturation does, as before.
+  const bool front_min_on = t.front_slide_min > 0.0;
   for (int k = 0; k < 2; ++k) {
     const bool onset = in.saturated[k] && dd.since_saturation[k] > 0.0;
     if (onset) {
       dd.saturation_side = static_cast<int>(sgn(in.phi));
       dd.slide_time[k] = 0.0;
       // A rear slide of its own: the front neither saturated now nor within the memory.
-      if (k == 1) dd.rear_alone = !in.saturated[0] && dd.since_saturation[0] > t.memory;
+      if (k == 1)
+        dd.rear_alone = front_min_on ? dd.since_front_slide > t.memory
+                                     : !in.saturated[0] && dd.since_saturation[0] > t.memory;
       // A rear re-saturation within memory of its last saturated sample continues that slide: the
       // slide stays "recent" (recent_r) over a gap of up to memory, so its rear_slide_min, once
       // reached, holds over the re-saturation too (docs/danger.md, "Monitor rules chosen on 85 runs").
@@ -185,8 +196,19 @@ void warnings(const DangerModel& m, DangerData& dd) {
     // The front saturating within common_slide of a rear slide's onset: both tyres lost their grip
     // together (the road did), the machine slides out (a lowside), not a rear slide that may regain
     // grip; a front saturating later is the slide's consequence (docs/danger.md, "Warnings").
-    if (k == 0 && in.saturated[0] && in.saturated[1] && dd.slide_time[1] <= t.common_slide) dd.rear_alone = false;
+    if (k == 0 && !front_min_on && in.saturated[0] && in.saturated[1] && dd.slide_time[1] <= t.common_slide)
+      dd.rear_alone = false;
     if (in.saturated[k]) dd.slide_time[k] += m.dt;
+    if (k == 0 && front_min_on) {
+      // The front's unbroken saturation, this sample included, has lasted front_slide_min (half a
+      // sample of slack: slide_time sums dt, so n samples compare as n whatever the rounding). Its
+      // onset lies slide_time[0] - dt after the rear's onset minus the rear's duration before this
+      // sample (slide_time[1], the rear not yet updated): both within common_slide is a common slide.
+      const bool front_slide = in.saturated[0] && dd.slide_time[0] >= t.front_slide_min - 0.5 * m.dt;
+      if (front_slide && in.saturated[1] && dd.slide_time[1] - dd.slide_time[0] + m.dt <= t.common_slide)
+        dd.rear_alone = false;
+      dd.since_front_slide = front_slide ? 0.0 : dd.since_front_slide + m.dt;
+    }
     if (k == 1 && in.saturated[1] && dd.slide_time[1] >= t.rear_slide_min) dd.rear_slide_held = true;
     dd.since_saturation[k] = in.saturated[k] ? 0.0 : dd.since_saturation[k] + m.dt;
   }
@@ -281,6 +303,7 @@ void DangerData::reset(const DangerModel& m) {
     l.reset();
   }
   since_saturation = {1e9, 1e9};
+  since_front_slide = 1e9;
   slide_time = {0.0, 0.0};
   lock_samples = 0;
   lock_needed = samples_of(m.thr.rear_lock_lowside, m.dt);

@@ -1424,3 +1424,85 @@ BOOST_AUTO_TEST_CASE(a_non_finite_sample_holds_the_rules_state) {
     }
   }
 }
+
+// docs/danger.md, "Monitor rules chosen on 128 runs", S: a slip below slip_min_speed is no
+// measurement. The rear wheel locked (omega_r 0: kappa_r = -1) or spun at three times its rolling
+// rate (kappa_r = +2) on a straight at v_x 1.0 and 1.5 m/s (at or above the model's v_min 1 m/s,
+// the floor of the slips' denominator, so kappa_r is exactly that): past its peak, locked
+// (kappa_lock 0.7) or spinning (kappa_spin 0.5) at 1.5 m/s, and at 1.0 m/s with the gate off; at
+// 1.0 m/s below a 1.26 m/s gate neither past its peak nor locked nor spinning, so not saturated (its
+// utilisation, the forces over the peaks, stays below utilisation_sat: a settled locked tyre gives
+// less than its peak).
+BOOST_AUTO_TEST_CASE(slips_below_walking_pace_are_not_read) {
+  const VehicleParams& p = test::gsxr1000();
+  ImuSample level;
+  level.f_S.z() = p.g;
+  for (double gate : {0.0, 1.26}) {
+    DangerThresholds t;
+    t.kappa_lock = 0.7;
+    t.kappa_spin = 0.5;
+    t.slip_min_speed = gate;
+    const DangerModel m(p, t, kRate);
+    for (double V : {1.0, 1.5}) {
+      for (double spin : {0.0, 3.0}) {  // omega_r as a multiple of its rolling rate: locked, spinning
+        DangerData dd(m);
+        State X = straight(20.0);
+        X.segment<7>(ix::v0) *= V / 20.0;  // the straight's velocities scaled (its equilibrium starts at 10 km/h)
+        X(ix::thr_dot) *= spin;
+        X = settled_forces(m, X);
+        danger_step(m, dd, X, level);
+        const bool read = V >= gate;
+        // The slip itself is still read: locked or spinning by its value (-1 and +2 but for the
+        // contact point's speed along the tyre, a few mm/s off v_x in the straight's equilibrium).
+        BOOST_TEST((spin == 0.0 ? dd.ind.kappa_r <= -t.kappa_lock : dd.ind.kappa_r >= t.kappa_spin));
+        BOOST_TEST(dd.ind.past_peak[1] == read, "gate " << gate << " V " << V << " spin " << spin);
+        BOOST_TEST(dd.ind.rear_locked == (read && spin == 0.0));
+        BOOST_TEST(dd.ind.rear_spinning == (read && spin == 3.0));
+        BOOST_TEST(dd.ind.utilisation[1] < t.utilisation_sat);
+        BOOST_TEST(dd.ind.saturated[1] == read);
+      }
+    }
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 128 runs", F: a front flag too short to be a front
+// slide. The shipped rules; the rear locked at samples 0..2 and again from 5 to 39 (a re-saturation
+// within memory, as the 41 km/h lane-change lock in the filters), the front braked past its peak
+// from sample 1 for n_f samples (within common_slide of the rear's onset), then at sample 40 the
+// machine thrown out at 4 rad/s (beyond highside_roll_rate's 3.75 rad/s). With front_slide_min
+// 0.02 s (4 samples) a 2-sample front flag is no front slide: the rear slides alone and the highside
+// is raised at the latency's 4th sample, 40 + 4 - 1 = 43; a 10-sample front is both tyres letting go
+// (no highside), and without the rule either flag cancels the rear slide. The front's lowside: the
+// specific force (0, g sin phi, g cos phi) leaves the 30 deg lean uncarried (force imbalance 30 deg,
+// above the 25 deg gate), and the rear's first 3 samples are no rear slide (rear_slide_min 6), so a
+// 10-sample front raises it at its 4th sample, 1 + 4 - 1 = 4, with the rule or without; a 2-sample
+// flag holds it 2 samples, short of the latency: no lowside.
+BOOST_AUTO_TEST_CASE(a_brief_front_flag_does_not_cancel_a_rear_slide) {
+  const VehicleParams& p = test::gsxr1000();
+  const int on = static_cast<int>(std::lround(shipped_rules().latency * kRate));
+  constexpr int k_out = 40;
+  for (double side : {-1.0, 1.0}) {
+    for (int n_f : {2, 10}) {
+      for (bool rule : {true, false}) {
+        DangerThresholds t = shipped_rules();
+        t.front_slide_min = rule ? 0.02 : 0.0;
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        int k_high = -1, k_low = -1;
+        for (int k = 0; k < k_out + 20; ++k) {
+          const bool locked = k < 3 || (k >= 5 && k < k_out);
+          const bool front = k >= 1 && k < 1 + n_f;
+          step_leaning(m, dd, side, locked, k < k_out ? 0.0 : -side * 4.0, front);
+          BOOST_TEST(dd.ind.saturated[1] == locked);
+          BOOST_TEST(dd.ind.saturated[0] == front);
+          BOOST_TEST(!dd.warning[kFall]);
+          if (dd.warning[kHighside] && k_high < 0) k_high = k;
+          if (dd.warning[kLowside] && k_low < 0) k_low = k;
+        }
+        const bool want = rule && n_f < 4;
+        BOOST_TEST(k_high == (want ? k_out + on - 1 : -1), "side " << side << " n_f " << n_f << " rule " << rule);
+        BOOST_TEST(k_low == (n_f >= on ? 1 + on - 1 : -1), "side " << side << " n_f " << n_f << " rule " << rule);
+      }
+    }
+  }
+}

@@ -97,6 +97,9 @@ struct DangerData {
   DangerIndicators ind;
   std::array<WarningLatch, kNumWarnings> latch;
   std::array<double, 2> since_saturation{{1e9, 1e9}};  ///< [s] time since each tyre was last saturated
+  /// [s] time since the front's last sample in a saturation that had lasted front_slide_min (read only
+  /// with front_slide_min > 0: docs/danger.md, "Monitor rules chosen on 128 runs")
+  double since_front_slide = 1e9;
   std::array<double, 2> slide_time{};    ///< [s] duration of each tyre's current (or last) saturation
   int lock_samples = 0;                  ///< samples the rear wheel has been locked in a row (0 while it is not)
   int lock_needed = 1;                   ///< samples of rear_lock_lowside at the model's dt (set by reset, as the latches' counts)

@@ -18,6 +18,10 @@ struct DangerThresholds {
   double deficit_max_lag = 0.03;  ///< [s] the grip deficit counts only while the relaxation lag sigma_y / |v_x| is within this
   double lift_fraction = 0.15;    ///< [-] a wheel below this fraction of its static load is lifting, never saturated
   double peak_slip_step = 1e-3;   ///< [-, rad] slip increase of the peak test (tyre_peak.hpp), as the event truth's
+  /// [m/s] below this |v_x| of the reading the slip-based tests (past the peak, the rear locked or
+  /// spinning) are not read: a wheel-speed error dv is a slip error dv / |v_x| (0: read at every
+  /// speed, the monitor before "Monitor rules chosen on 128 runs")
+  double slip_min_speed = 0.0;
   double lean_min = 0.17;        ///< [rad] lean below which a saturated tyre is not a lowside threat (upright braking)
   double lean_filter_tau = 0.5;  ///< [s] time constant pulling the gyro-integrated lean to the steady-turn lean
   double lean_disagree = 1.5533430342749535;  ///< [rad] the estimate's lean is replaced by the IMU's when they differ by more (89 deg: never, as the data file)
@@ -51,6 +55,10 @@ struct DangerThresholds {
   /// [s] a rear saturation shorter than this is no rear slide of its own: it does not block the front
   /// branches nor lead to a highside (0: every one is, the monitor before "Monitor rules chosen on 85 runs")
   double rear_slide_min = 0.0;
+  /// [s] a front saturation counts in the rear-slide judgement (common_slide, and a rear onset within
+  /// memory of a front saturation) only once one unbroken saturation of it has lasted this long (0:
+  /// every one does, the monitor before "Monitor rules chosen on 128 runs")
+  double front_slide_min = 0.0;
   /// [s] the long rear slide's inward divergence is a lowside only within this time of the rear's last
   /// saturated sample (0: within memory, the monitor before "Monitor rules chosen on 85 runs")
   double rear_slide_lowside_memory = 0.0;
