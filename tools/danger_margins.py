@@ -29,6 +29,16 @@ diverging, rolling in to the side of the last saturation onset, the rear's slide
 rear_slide_lowside long and the rear saturated within memory); the time since the rear's last
 saturated sample: on the safe runs at the first sample of each stretch of it, the smallest per run;
 on the dangerous runs at every sample it holds (the whole log, to the impact), the largest per run.
+
+S (slip_min_speed, docs/danger.md "Monitor rules chosen on 128 runs"): the samples with a tyre
+saturated at a speed below 1.2 slip_min_speed (20 % above the gate), on the safe runs and on the
+dangerous runs before their first correct warning, and the lowest speed of a saturated sample on a
+safe run. The speed is the plant's v_x of the run's truth.csv: monitor.csv carries no estimated speed
+(the filters' v_x is within a few cm/s of it at walking pace).
+
+F (front_slide_min, the same section): the front saturation episodes that enter the rear-slide
+judgement (begun within common_slide of a rear onset, the rear saturated, or ended within memory
+before a rear onset), their lengths in samples on the safe runs and on the dangerous runs.
 """
 import argparse
 import csv
@@ -78,6 +88,9 @@ def thresholds_of(t):
         "roll_imbalance": r["roll_imbalance_deg"] * DEG,
         "gate": r.get("fall_stop_imbalance_deg", 0.0) * DEG,
         "memory": tm["memory"],
+        "common_slide": tm["common_slide"],
+        "front_slide_min": tm.get("front_slide_min", 0.0),
+        "slip_min_speed": t["friction"].get("slip_min_speed", 0.0),
         "rear_slide_min": tm.get("rear_slide_min", 0.0),
         "rear_slide_lowside": tm["rear_slide_lowside"],
         "fall_turn_latency": tm.get("fall_turn_latency", 0.0),
@@ -111,6 +124,7 @@ def read_column(path, col):
 def walk(rows, thr):
     """Per sample: the monitor's saturation memory rebuilt and the rules' conditions (no latency)."""
     dt = rows[1]["time"] - rows[0]["time"]
+    front_eps = front_episodes(rows, thr, dt)
     since = [1e9, 1e9]
     slide_r = 0.0
     side = 0
@@ -148,7 +162,48 @@ def walk(rows, thr):
                     "long_branch": long_branch, "since_r": since[1], "ended": ended})
     if episode is not None:
         out[-1]["ended"] = episode
-    return out, dt
+    return out, dt, front_eps
+
+
+def front_episodes(rows, thr, dt):
+    """F: (start index, length in samples) of the front's unbroken saturations that enter the
+    rear-slide judgement: begun with the rear saturated within common_slide of its onset, or ended
+    within memory before a rear onset."""
+    sat_f = [s["saturated_f"] > 0.5 for s in rows]
+    sat_r = [s["saturated_r"] > 0.5 for s in rows]
+    rear_on = [i for i in range(len(rows)) if sat_r[i] and (i == 0 or not sat_r[i - 1])]
+    eps, i = [], 0
+    while i < len(rows):
+        if not sat_f[i]:
+            i += 1
+            continue
+        j = i
+        while j < len(rows) and sat_f[j]:
+            j += 1
+        on_before = [r for r in rear_on if r <= i]
+        common = bool(on_before) and all(sat_r[on_before[-1]:i + 1]) and (i - on_before[-1]) * dt <= thr["common_slide"] + 0.5 * dt
+        before_rear = any(j - 1 < r and (r - (j - 1)) * dt <= thr["memory"] for r in rear_on)
+        if common or before_rear:
+            eps.append((i, j - i))
+        i = j
+    return eps
+
+
+def read_speed(path):
+    """truth.csv's plant v_x [m/s] by time rounded to 0.1 ms (None when the file is absent)."""
+    try:
+        with open(path, newline="") as f:
+            rows = list(csv.reader(l for l in f if not l.startswith("#")))
+    except OSError:
+        return None
+    head = [h.split(" [")[0] for h in rows[0]] if rows else []
+    if "time" not in head or "v_x" not in head:
+        fail(f"{path!r}: no 'time' or 'v_x' column (allowed: a moto danger truth.csv)")
+    t_i, v_i = head.index("time"), head.index("v_x")
+    try:
+        return {round(float(r[t_i]), 4): float(r[v_i]) for r in rows[1:]}
+    except (ValueError, IndexError):
+        fail(f"{path!r}: a row that is not {len(head)} numbers (allowed: a moto danger truth.csv)")
 
 
 def longest(flags):
@@ -186,15 +241,31 @@ def main():
     for col in columns:
         near, base_n, near_runs = 0, 0, set()
         cap_safe, cap_danger, episodes, q_safe, q_danger = [], [], [], [], []
+        s_near, s_low, f_safe, f_danger, no_speed = [], [], [], [], 0
         for run in runs:
             name, label = run["scenario"], run["label"]
             est = run["estimates"][col] if col in run["estimates"] else run["truth_states"]
             rows = read_column(os.path.join(a.out, name, "monitor.csv"), col)
-            w, dt = walk(rows, thr)
+            w, dt, f_eps = walk(rows, thr)
+            speed = read_speed(os.path.join(a.out, name, "truth.csv"))
             own = label != "safe" and est["detected"] and est["first_class"] == CLASS_OF[label]
             t_end = est["first_warning_s"] if own else math.inf
             before = [x for x in w if x["time"] < t_end - 0.5 * dt]
             gated = [x["capsize_base"] and x["imbalance"] >= gate for x in before]
+            n_before = len(before)
+            (f_safe if label == "safe" else f_danger).extend(
+                (n, name, rows[i0]["time"]) for i0, n in f_eps if label == "safe" or i0 < n_before)
+            if speed is None:
+                no_speed += 1
+            else:
+                for i0, r in enumerate(rows[:n_before]):
+                    v = speed.get(round(r["time"], 4))
+                    if v is None or not (r["saturated_f"] > 0.5 or r["saturated_r"] > 0.5):
+                        continue
+                    if abs(v) < 1.2 * thr["slip_min_speed"]:
+                        s_near.append((label, name, r["time"], abs(v)))
+                    if label == "safe":
+                        s_low.append((abs(v), name, r["time"]))
             if label == "safe":
                 cap_safe.append((longest(gated), name))
                 for x in w:
@@ -230,6 +301,22 @@ def main():
         print(f"[{col}] Q: long-slide branch starts, time since the rear's last saturation [s]: safe (min per run) " +
               ", ".join(f"{s:.3f} {r}" for s, r in sorted(q_safe)[:4]) + "; dangerous (max per run, of the runs it holds on) " +
               ", ".join(f"{s:.3f} {r}" for s, r in sorted(q_danger, reverse=True)[:4]))
+        v_gate = thr["slip_min_speed"]
+        near_safe = [x for x in s_near if x[0] == "safe"]
+        near_danger = [x for x in s_near if x[0] != "safe"]
+        print(f"[{col}] S: slip_min_speed {v_gate:g} m/s; saturated samples below {1.2 * v_gate:g} m/s: safe "
+              f"{len(near_safe)} on {len({x[1] for x in near_safe})} runs, dangerous before the first correct "
+              f"warning {len(near_danger)} on {len({x[1] for x in near_danger})} runs "
+              f"({', '.join(sorted({x[1] for x in near_danger}))}); lowest speed of a saturated safe sample: " +
+              (f"{min(s_low)[0]:.3f} m/s ({min(s_low)[1]} {min(s_low)[2]:.3f} s)" if s_low else "none") +
+              (f"; {no_speed} runs without truth.csv" if no_speed else ""))
+        n_f = round(thr["front_slide_min"] / dt)
+        for what, eps in (("safe", f_safe), ("dangerous, before the first correct warning", f_danger)):
+            near_f = [e for e in eps if abs(e[0] - n_f) <= 0.2 * n_f]
+            print(f"[{col}] F: front_slide_min {n_f} samples; {what}: {len(eps)} front episodes in the rear-slide "
+                  f"judgement, shortest " + ", ".join(f"{n} ({r} {t:.3f} s)" for n, r, t in sorted(eps)[:6]) +
+                  f"; within 20 % of {n_f} samples: {len(near_f)}" +
+                  "".join(f" ({n} {r} {t:.3f} s)" for n, r, t in near_f[:6]))
     return 0
 
 

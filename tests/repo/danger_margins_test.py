@@ -3,19 +3,26 @@
 variants were run") on a constructed moto danger output directory whose counts are known by hand,
 with the shipped thresholds (data/danger/thresholds.toml: lean_min 10 deg, roll_rate 20 deg/s,
 horizon 1 s, roll_imbalance 10 deg, fall_stop_imbalance 2 deg, memory 1.5 s, rear_slide_min 0.03 s,
-rear_slide_lowside 0.3 s, fall_turn_latency 0.2 s; 200 Hz).
+rear_slide_lowside 0.3 s, fall_turn_latency 0.2 s, slip_min_speed 1.26 m/s, front_slide_min absent
+(0), common_slide 0.1 s; 200 Hz). Every run's truth.csv has v_x 10 m/s but where said.
 
 - safe_fixture (4 s): rear saturations with the front gripping at samples 10..13 (4) and 20..28
   (9); then, more than memory later, the capsize condition (lean 0.5 rad, rolling on at 1 rad/s,
   the impact 0.2 s away, the roll not stopping) at 400..424 with a roll imbalance of 3 deg (25
   samples, the longest), 430..434 at 2.2 deg (5, gated, within 20 % of 2 deg) and 440..442 at 1.7
   deg (3, ungated, within 20 %): 33 samples of the ungated condition, 8 within 20 % on 1 run.
+  S: the first rear saturation (10..13) at v_x 1.4 m/s, below 1.2 x 1.26 = 1.512 m/s: 4 safe samples
+  on 1 run, the lowest speed of a saturated safe sample 1.400 m/s at 0.050 s. F: the front
+  saturated at 22..23, 2 samples after the onset of the rear's 20..28 (0.01 s <= common_slide): one
+  front episode of 2 samples on the safe runs.
 - safe_lock (4 s): the rear saturated at 100..169 (70 samples, 0.35 s >= rear_slide_lowside) at
   lean -0.5 rad, then from 226 (57 samples after its last saturated sample, 0.285 s) the machine
   rolling in at -1 rad/s with a roll imbalance of 0.3 rad, not stopping: Q's branch starts at 0.285
   s; the capsize condition is shut there (the rear saturated within memory): its longest is 0.
 - lowside_fixture (EKF and UKF classed lowside, first warning at 1.5 s, sample 300): the capsize
-  condition at 100..111 (12 samples) before it and at 320..359 (40) after it: 12 counted.
+  condition at 100..111 (12 samples) before it and at 320..359 (40) after it: 12 counted. S: the
+  rear saturated at 290..291 at v_x 0.5 m/s, before the warning: 2 dangerous samples on 1 run; no
+  front episode (F: none on the dangerous runs).
 Both filter columns carry the same data, so both print the same figures.
 """
 import argparse
@@ -41,7 +48,7 @@ def capsize(imbalance_deg):
 
 def safe_fixture(k):
     if 10 <= k <= 13 or 20 <= k <= 28:
-        return dict(quiet(), saturated_r=1)
+        return dict(quiet(), saturated_r=1, saturated_f=int(22 <= k <= 23))
     if 400 <= k <= 424:
         return capsize(3.0)
     if 430 <= k <= 434:
@@ -61,7 +68,13 @@ def safe_lock(k):
 
 
 def lowside_fixture(k):
+    if 290 <= k <= 291:
+        return dict(quiet(), saturated_r=1)
     return capsize(3.0) if 100 <= k <= 111 or 320 <= k <= 359 else quiet()
+
+
+SPEED = {"safe_fixture": lambda k: 1.4 if 10 <= k <= 13 else 10.0, "safe_lock": lambda k: 10.0,
+         "lowside_fixture": lambda k: 0.5 if 290 <= k <= 291 else 10.0}
 
 
 def write_run(out, name, fn, n):
@@ -72,6 +85,10 @@ def write_run(out, name, fn, n):
         for k in range(n):
             s = fn(k)
             f.write(",".join([repr(k * DT)] + [repr(float(s[x])) for _ in (0, 1) for x in FIELDS]) + "\n")
+    with open(os.path.join(out, name, "truth.csv"), "w") as f:
+        f.write("time [s],v_x [m/s]\n")
+        for k in range(n):
+            f.write(f"{k * DT!r},{SPEED[name](k)!r}\n")
 
 
 def main():
@@ -115,6 +132,13 @@ def main():
             "4 (safe_fixture 0.050 s), 9 (safe_fixture 0.100 s), 70 (safe_lock 0.500 s)",
             f"[{col}] Q: long-slide branch starts, time since the rear's last saturation [s]: safe (min per run) "
             "0.285 safe_lock; dangerous (max per run, of the runs it holds on) ",
+            f"[{col}] S: slip_min_speed 1.26 m/s; saturated samples below 1.512 m/s: safe 4 on 1 runs, dangerous "
+            "before the first correct warning 2 on 1 runs (lowside_fixture); lowest speed of a saturated safe "
+            "sample: 1.400 m/s (safe_fixture 0.050 s)",
+            f"[{col}] F: front_slide_min 0 samples; safe: 1 front episodes in the rear-slide judgement, shortest "
+            "2 (safe_fixture 0.110 s); within 20 % of 0 samples: 0",
+            f"[{col}] F: front_slide_min 0 samples; dangerous, before the first correct warning: 0 front episodes "
+            "in the rear-slide judgement, shortest ; within 20 % of 0 samples: 0",
         ]
     got = r.stdout.split("\n")[:-1]
     bad = [(w, g) for w, g in zip(want, got) if w != g]
