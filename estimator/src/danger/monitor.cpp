@@ -138,9 +138,9 @@ void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   DangerIndicators& in = dd.ind;
   const DangerThresholds& t = m.thr;
   in.Fz = r.Fz;
-  // docs/danger.md, "Monitor rules chosen on 128 runs" (S): a slip is a speed difference over the
-  // speed, so a wheel-speed error dv is a slip error dv / |v_x|; below slip_min_speed the slips are
-  // no measurement and the slip-based tests (past the peak, locked, spinning) are not read. 0: off.
+  // docs/danger.md, "Monitor rules chosen on 128 runs" (S): the slip is (omega R - v) / max(|v_x|, v_min), v_min = 1 m/s, so a
+  // wheel-speed error dv (0.042 m/s per sample) is a slip error dv / max(|v_x|, 1 m/s): three sigma stay below the 0.1 peak slip
+  // only above 1.26 m/s (the data file's value); below slip_min_speed the slip-based tests are not read. 0: off.
   const bool slips_read = t.slip_min_speed <= 0.0 || std::abs(X(ix::v_x)) >= t.slip_min_speed;
   for (int k = 0; k < 2; ++k) {
     const double Fz = std::max(in.Fz[k], 1.0);  // [N] floor: the ratios stay finite when a wheel lifts
