@@ -33,8 +33,8 @@ on the dangerous runs at every sample it holds (the whole log, to the impact), t
 S (slip_min_speed, docs/danger.md "Monitor rules chosen on 128 runs"): the samples with a tyre
 saturated at a speed below 1.2 slip_min_speed (20 % above the gate), on the safe runs and on the
 dangerous runs before their first correct warning, and the lowest speed of a saturated sample on a
-safe run. The speed is the plant's v_x of the run's truth.csv: monitor.csv carries no estimated speed
-(the filters' v_x is within a few cm/s of it at walking pace).
+safe run. The speed is the one the gate reads, the column's own |v_x| (monitor.csv's `<col>_speed`);
+a monitor.csv without that column (written before it) is counted as a run without a speed.
 
 F (front_slide_min, the same section): the front saturation episodes that enter the rear-slide
 judgement (begun within common_slide of a rear onset, the rear saturated, or ended within memory
@@ -189,23 +189,6 @@ def front_episodes(rows, thr, dt):
     return eps
 
 
-def read_speed(path):
-    """truth.csv's plant v_x [m/s] by time rounded to 0.1 ms (None when the file is absent)."""
-    try:
-        with open(path, newline="") as f:
-            rows = list(csv.reader(l for l in f if not l.startswith("#")))
-    except OSError:
-        return None
-    head = [h.split(" [")[0] for h in rows[0]] if rows else []
-    if "time" not in head or "v_x" not in head:
-        fail(f"{path!r}: no 'time' or 'v_x' column (allowed: a moto danger truth.csv)")
-    t_i, v_i = head.index("time"), head.index("v_x")
-    try:
-        return {round(float(r[t_i]), 4): float(r[v_i]) for r in rows[1:]}
-    except (ValueError, IndexError):
-        fail(f"{path!r}: a row that is not {len(head)} numbers (allowed: a moto danger truth.csv)")
-
-
 def longest(flags):
     best = cur = 0
     for f in flags:
@@ -247,7 +230,6 @@ def main():
             est = run["estimates"][col] if col in run["estimates"] else run["truth_states"]
             rows = read_column(os.path.join(a.out, name, "monitor.csv"), col)
             w, dt, f_eps = walk(rows, thr)
-            speed = read_speed(os.path.join(a.out, name, "truth.csv"))
             own = label != "safe" and est["detected"] and est["first_class"] == CLASS_OF[label]
             t_end = est["first_warning_s"] if own else math.inf
             before = [x for x in w if x["time"] < t_end - 0.5 * dt]
@@ -255,12 +237,12 @@ def main():
             n_before = len(before)
             (f_safe if label == "safe" else f_danger).extend(
                 (n, name, rows[i0]["time"]) for i0, n in f_eps if label == "safe" or i0 < n_before)
-            if speed is None:
+            if "speed" not in rows[0]:
                 no_speed += 1
             else:
-                for i0, r in enumerate(rows[:n_before]):
-                    v = speed.get(round(r["time"], 4))
-                    if v is None or not (r["saturated_f"] > 0.5 or r["saturated_r"] > 0.5):
+                for r in rows[:n_before]:
+                    v = r["speed"]  # [m/s] the column's |v_x|, what slip_min_speed gates
+                    if not (r["saturated_f"] > 0.5 or r["saturated_r"] > 0.5):
                         continue
                     if abs(v) < 1.2 * thr["slip_min_speed"]:
                         s_near.append((label, name, r["time"], abs(v)))
@@ -309,7 +291,7 @@ def main():
               f"warning {len(near_danger)} on {len({x[1] for x in near_danger})} runs "
               f"({', '.join(sorted({x[1] for x in near_danger}))}); lowest speed of a saturated safe sample: " +
               (f"{min(s_low)[0]:.3f} m/s ({min(s_low)[1]} {min(s_low)[2]:.3f} s)" if s_low else "none") +
-              (f"; {no_speed} runs without truth.csv" if no_speed else ""))
+              (f"; {no_speed} runs without a '{col}_speed' column" if no_speed else ""))
         n_f = round(thr["front_slide_min"] / dt)
         for what, eps in (("safe", f_safe), ("dangerous, before the first correct warning", f_danger)):
             near_f = [e for e in eps if abs(e[0] - n_f) <= 0.2 * n_f]

@@ -210,19 +210,32 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     BOOST_TEST((p != std::string::npos && p >= at), c);
     at = p == std::string::npos ? at : p;
   }
+  // Last, after the four blocks, each pass's |v_x| [m/s], the speed slip_min_speed gates.
+  const std::string speeds = ",imu_speed [m/s],ekf_speed [m/s],ukf_speed [m/s],truth_speed [m/s]";
+  BOOST_TEST(header.size() >= speeds.size());
+  BOOST_TEST(header.compare(header.size() - speeds.size(), speeds.size(), speeds) == 0);
   // The imu and ekf lean estimates differ (two estimators on the same noise): column 5 of a pass
-  // block is phi; blocks are 20 columns wide after the time column.
-  std::istringstream rows(csv);
-  std::string line;
+  // block is phi; blocks are 20 columns wide after the time column. The truth pass's speed (the
+  // last column) is |v_x| of the plant's states, truth.csv's v_x (column 4) of the same sample,
+  // both written with 17 digits, so equal as numbers.
+  std::istringstream rows(csv), plant(bytes_of(dir / "a" / "safe_lane_change_100kph" / "truth.csv"));
+  std::string line, plant_row;
   std::getline(rows, line);
+  std::getline(plant, plant_row);
   bool differ = false;
-  while (std::getline(rows, line) && !differ) {
-    std::vector<std::string> f;
-    std::istringstream ls(line);
+  std::size_t n_rows = 0;
+  while (std::getline(rows, line) && std::getline(plant, plant_row)) {
+    std::vector<std::string> f, g;
+    std::istringstream ls(line), ps(plant_row);
     for (std::string x; std::getline(ls, x, ',');) f.push_back(x);
-    BOOST_REQUIRE(f.size() == 1u + 4u * 20u);
-    differ = f[1 + 4] != f[1 + 20 + 4];
+    for (std::string x; std::getline(ps, x, ',');) g.push_back(x);
+    BOOST_REQUIRE(f.size() == 1u + 4u * 20u + 4u);
+    BOOST_REQUIRE(g.size() > 4u);
+    differ = differ || f[1 + 4] != f[1 + 20 + 4];
+    BOOST_TEST(std::stod(f.back()) == std::abs(std::stod(g[4])));
+    ++n_rows;
   }
+  BOOST_TEST(n_rows > 100u);
   BOOST_TEST(differ);
   // health.csv (the Kalman columns only, in column order) and summary.json's count read from it:
   // per run, the ekf / ukf rows flagged with t in [arm time, impact) (a safe run: to the end) are

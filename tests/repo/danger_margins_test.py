@@ -3,15 +3,17 @@
 variants were run") on a constructed moto danger output directory whose counts are known by hand,
 with the shipped thresholds (data/danger/thresholds.toml: lean_min 10 deg, roll_rate 20 deg/s,
 horizon 1 s, roll_imbalance 10 deg, fall_stop_imbalance 2 deg, memory 1.5 s, rear_slide_min 0.03 s,
-rear_slide_lowside 0.3 s, fall_turn_latency 0.2 s, slip_min_speed 0.42 m/s, front_slide_min absent
-(0), common_slide 0.1 s; 200 Hz). Every run's truth.csv has v_x 10 m/s but where said.
+rear_slide_lowside 0.3 s, fall_turn_latency 0.2 s, slip_min_speed 1.26 m/s, front_slide_min absent
+(0), common_slide 0.1 s; 200 Hz). Every run's monitor.csv speed column (the filter's |v_x|, what the
+gate reads) is 10 m/s but where said; every run's truth.csv has the plant's v_x 10 m/s everywhere, so
+a tool reading the plant's speed instead of the column's finds no sample below the gate.
 
 - safe_fixture (4 s): rear saturations with the front gripping at samples 10..13 (4) and 20..28
   (9); then, more than memory later, the capsize condition (lean 0.5 rad, rolling on at 1 rad/s,
   the impact 0.2 s away, the roll not stopping) at 400..424 with a roll imbalance of 3 deg (25
   samples, the longest), 430..434 at 2.2 deg (5, gated, within 20 % of 2 deg) and 440..442 at 1.7
   deg (3, ungated, within 20 %): 33 samples of the ungated condition, 8 within 20 % on 1 run.
-  S: the first rear saturation (10..13) at v_x 0.45 m/s, below 1.2 x 0.42 = 0.504 m/s: 4 safe samples
+  S: the first rear saturation (10..13) at |v_x| 0.45 m/s, below 1.2 x 1.26 = 1.512 m/s: 4 safe samples
   on 1 run, the lowest speed of a saturated safe sample 0.450 m/s at 0.050 s. F: the front
   saturated at 22..23, 2 samples after the onset of the rear's 20..28 (0.01 s <= common_slide): one
   front episode of 2 samples on the safe runs.
@@ -21,7 +23,7 @@ rear_slide_lowside 0.3 s, fall_turn_latency 0.2 s, slip_min_speed 0.42 m/s, fron
   s; the capsize condition is shut there (the rear saturated within memory): its longest is 0.
 - lowside_fixture (EKF and UKF classed lowside, first warning at 1.5 s, sample 300): the capsize
   condition at 100..111 (12 samples) before it and at 320..359 (40) after it: 12 counted. S: the
-  rear saturated at 290..291 at v_x 0.3 m/s, before the warning: 2 dangerous samples on 1 run; no
+  rear saturated at 290..291 at |v_x| 0.3 m/s, before the warning: 2 dangerous samples on 1 run; no
   front episode (F: none on the dangerous runs).
 Both filter columns carry the same data, so both print the same figures.
 """
@@ -79,16 +81,18 @@ SPEED = {"safe_fixture": lambda k: 0.45 if 10 <= k <= 13 else 10.0, "safe_lock":
 
 def write_run(out, name, fn, n):
     os.makedirs(os.path.join(out, name))
-    cols = ["time [s]"] + [f"{c}_{f} [-]" for c in ("ekf", "ukf") for f in FIELDS]
+    # The pass blocks, then (last, as moto danger writes them) each pass's speed column.
+    cols = ["time [s]"] + [f"{c}_{f} [-]" for c in ("ekf", "ukf") for f in FIELDS] + ["ekf_speed [m/s]", "ukf_speed [m/s]"]
     with open(os.path.join(out, name, "monitor.csv"), "w") as f:
         f.write(",".join(cols) + "\n")
         for k in range(n):
             s = fn(k)
-            f.write(",".join([repr(k * DT)] + [repr(float(s[x])) for _ in (0, 1) for x in FIELDS]) + "\n")
+            f.write(",".join([repr(k * DT)] + [repr(float(s[x])) for _ in (0, 1) for x in FIELDS] +
+                             [repr(SPEED[name](k))] * 2) + "\n")
     with open(os.path.join(out, name, "truth.csv"), "w") as f:
         f.write("time [s],v_x [m/s]\n")
         for k in range(n):
-            f.write(f"{k * DT!r},{SPEED[name](k)!r}\n")
+            f.write(f"{k * DT!r},10.0\n")
 
 
 def main():
@@ -132,7 +136,7 @@ def main():
             "4 (safe_fixture 0.050 s), 9 (safe_fixture 0.100 s), 70 (safe_lock 0.500 s)",
             f"[{col}] Q: long-slide branch starts, time since the rear's last saturation [s]: safe (min per run) "
             "0.285 safe_lock; dangerous (max per run, of the runs it holds on) ",
-            f"[{col}] S: slip_min_speed 0.42 m/s; saturated samples below 0.504 m/s: safe 4 on 1 runs, dangerous "
+            f"[{col}] S: slip_min_speed 1.26 m/s; saturated samples below 1.512 m/s: safe 4 on 1 runs, dangerous "
             "before the first correct warning 2 on 1 runs (lowside_fixture); lowest speed of a saturated safe "
             "sample: 0.450 m/s (safe_fixture 0.050 s)",
             f"[{col}] F: front_slide_min 0 samples; safe: 1 front episodes in the rear-slide judgement, shortest "

@@ -1,5 +1,6 @@
 // Per-run file monitor.csv of the danger benchmark (danger_internal.hpp); the figure: danger_figure.cpp.
 #include <algorithm>
+#include <cmath>
 
 #include "danger_internal.hpp"
 #include "moto/io/atomic_file.hpp"
@@ -30,10 +31,14 @@ void write_monitor_csv(const std::string& path, const std::vector<double>& t, co
   io::write_file_atomic(path, [&](std::ostream& os) {
     os << "time [s]";
     for (const NamedPass& p : passes) os << pass_header(p.name + "_");
+    // Last, after every pass's block (the columns before keep their places): each pass's |v_x| of
+    // the states it read, the speed slip_min_speed gates (docs/danger.md, "Monitor rules chosen on 128 runs").
+    for (const NamedPass& p : passes) os << "," << p.name << "_speed [m/s]";
     os << "\n";
     for (std::size_t k = 0; k < t.size(); ++k) {
       os << io::format_number(t[k]);
       for (const NamedPass& p : passes) put_pass(os, *p.trace, k);
+      for (const NamedPass& p : passes) os << ',' << io::format_number(std::abs((*p.X)[k](ix::v_x)));
       os << "\n";
     }
   });
