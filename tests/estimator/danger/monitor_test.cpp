@@ -59,10 +59,12 @@ State settled_forces(const DangerModel& m, State X) {
 /// One monitor step of the rule tests: v_x 20 m/s, lean 0.52 rad (30 deg) to `side` (-1 left,
 /// +1 right), the tyre forces settled, the IMU's specific force that of the lean carried (g sin phi,
 /// g cos phi) and roll rate w_x [rad/s]; the rear wheel locked (omega_r 0) when `rear_locked`, the
-/// front braked past its peak (F_fx = -2 F_fz, beyond mu = 1.3 of the data) when `front_braked`.
+/// front braked past its peak (F_fx = -2 F_fz, beyond mu = 1.3 of the data) when `front_braked`;
+/// with `carried` the specific force is instead that of a steady turn carrying the lean, (0, 0,
+/// g / cos phi) in the rolled axes (no force imbalance: no front lowside by it).
 /// Steps `dd` once (phi_c the lean); the indicators and warnings land in `dd`.
 void step_leaning(const DangerModel& m, DangerData& dd, double side, bool rear_locked, double w_x,
-                  bool front_braked = false) {
+                  bool front_braked = false, bool carried = false) {
   const double g = test::gsxr1000().g;
   State X = straight(20.0);
   X(ix::phi) = 0.52 * side;
@@ -71,14 +73,15 @@ void step_leaning(const DangerModel& m, DangerData& dd, double side, bool rear_l
   if (front_braked) X(ix::F_fx) = -2.0 * m.model.loads.F_fz;
   ImuSample imu;
   imu.f_S << 0.0, g * std::sin(0.52 * side), g * std::cos(0.52 * side);
+  if (carried) imu.f_S << 0.0, 0.0, g / std::cos(0.52);
   imu.w_S.x() = w_x;
   dd.phi_c = X(ix::phi);
   danger_step(m, dd, X, imu);
 }
 
 /// The rules the shipped data/danger/thresholds.toml switches on (docs/danger.md, "Monitor rules
-/// chosen on 55 runs" and "on 85 runs"), on the defaults of the others; the loader lives in the
-/// bridge, so the values are repeated here.
+/// chosen on 55 runs", "on 85 runs" and "on 128 runs": slip_min_speed), on the defaults of the
+/// others; the loader lives in the bridge, so the values are repeated here.
 DangerThresholds shipped_rules() {
   DangerThresholds t;
   t.front_force_imbalance = 25.0 * units::kDeg;
@@ -88,6 +91,7 @@ DangerThresholds shipped_rules() {
   t.fall_turn_latency = 0.2;
   t.rear_slide_min = 0.03;
   t.rear_slide_lowside_memory = 0.2;
+  t.slip_min_speed = 1.26;  // m/s
   return t;
 }
 
@@ -1426,24 +1430,28 @@ BOOST_AUTO_TEST_CASE(a_non_finite_sample_holds_the_rules_state) {
 }
 
 // docs/danger.md, "Monitor rules chosen on 128 runs", S: a slip below slip_min_speed is no
-// measurement. The rear wheel locked (omega_r 0: kappa_r = -1) or spun at three times its rolling
-// rate (kappa_r = +2) on a straight at v_x 1.0 and 1.5 m/s (at or above the model's v_min 1 m/s,
-// the floor of the slips' denominator, so kappa_r is exactly that): past its peak, locked
-// (kappa_lock 0.7) or spinning (kappa_spin 0.5) at 1.5 m/s, and at 1.0 m/s with the gate off; at
-// 1.0 m/s below a 1.26 m/s gate neither past its peak nor locked nor spinning, so not saturated (its
-// utilisation, the forces over the peaks, stays below utilisation_sat: a settled locked tyre gives
-// less than its peak).
+// measurement. The shipped gate (shipped_rules(), 1.26 m/s) and the gate off; the rear wheel locked
+// (omega_r 0) or spun at three times its rolling rate on a straight at v_x 0.6 m/s and at 0.95 and
+// 1.05 x the gate (a gate misplaced by 5 % or more, e.g. at 0.8 x, fails at 0.95 x). The slip is
+// (omega R - v) / max(|v_x|, v_min = 1 m/s): locked -V / max(V, 1), spun +2 V / max(V, 1) (but for
+// the contact point's speed along the tyre, a few mm/s off v_x in the straight's equilibrium).
+// So below v_min a locked wheel reads -0.6 at 0.6 m/s, above -kappa_lock 0.7: a lock is already
+// self-gated below 0.7 m/s by the floor, gate or no gate; the spun wheel reads +1.2 >= kappa_spin 0.5.
+// Read (V >= gate): past its peak, locked where its value says so, spinning, saturated. Not read:
+// none of them; but the utilisation, the forces over the peaks, is still read below the gate: the
+// rear braked to F_rx = -2 F_rz (beyond the data's mu 1.3 x its static load) is saturated there.
 BOOST_AUTO_TEST_CASE(slips_below_walking_pace_are_not_read) {
   const VehicleParams& p = test::gsxr1000();
   ImuSample level;
   level.f_S.z() = p.g;
-  for (double gate : {0.0, 1.26}) {
+  const double g_ship = shipped_rules().slip_min_speed;
+  for (double gate : {0.0, g_ship}) {
     DangerThresholds t;
     t.kappa_lock = 0.7;
     t.kappa_spin = 0.5;
     t.slip_min_speed = gate;
     const DangerModel m(p, t, kRate);
-    for (double V : {1.0, 1.5}) {
+    for (double V : {0.6, 0.95 * g_ship, 1.05 * g_ship}) {
       for (double spin : {0.0, 3.0}) {  // omega_r as a multiple of its rolling rate: locked, spinning
         DangerData dd(m);
         State X = straight(20.0);
@@ -1452,14 +1460,21 @@ BOOST_AUTO_TEST_CASE(slips_below_walking_pace_are_not_read) {
         X = settled_forces(m, X);
         danger_step(m, dd, X, level);
         const bool read = V >= gate;
-        // The slip itself is still read: locked or spinning by its value (-1 and +2 but for the
-        // contact point's speed along the tyre, a few mm/s off v_x in the straight's equilibrium).
-        BOOST_TEST((spin == 0.0 ? dd.ind.kappa_r <= -t.kappa_lock : dd.ind.kappa_r >= t.kappa_spin));
+        const double kappa = (spin - 1.0) * V / std::max(V, 1.0);  // [-] the slip by hand, v_min 1 m/s
+        const bool by_value = spin == 0.0 ? kappa <= -t.kappa_lock : kappa >= t.kappa_spin;
+        BOOST_TEST((dd.ind.kappa_r <= -t.kappa_lock) == (spin == 0.0 && by_value));  // the slip itself is read
+        BOOST_TEST((dd.ind.kappa_r >= t.kappa_spin) == (spin == 3.0));
         BOOST_TEST(dd.ind.past_peak[1] == read, "gate " << gate << " V " << V << " spin " << spin);
-        BOOST_TEST(dd.ind.rear_locked == (read && spin == 0.0));
-        BOOST_TEST(dd.ind.rear_spinning == (read && spin == 3.0));
+        BOOST_TEST(dd.ind.rear_locked == (read && spin == 0.0 && by_value), "gate " << gate << " V " << V);
+        BOOST_TEST(dd.ind.rear_spinning == (read && spin == 3.0), "gate " << gate << " V " << V);
         BOOST_TEST(dd.ind.utilisation[1] < t.utilisation_sat);
-        BOOST_TEST(dd.ind.saturated[1] == read);
+        BOOST_TEST(dd.ind.saturated[1] == read, "gate " << gate << " V " << V << " spin " << spin);
+        // The utilisation below the gate: the rear's force beyond its peak saturates it still.
+        DangerData db(m);
+        X(ix::F_rx) = -2.0 * m.model.loads.F_rz;
+        danger_step(m, db, X, level);
+        BOOST_TEST(db.ind.utilisation[1] >= t.utilisation_sat);
+        BOOST_TEST(db.ind.saturated[1], "gate " << gate << " V " << V << " spin " << spin);
       }
     }
   }
@@ -1502,6 +1517,55 @@ BOOST_AUTO_TEST_CASE(a_brief_front_flag_does_not_cancel_a_rear_slide) {
         const bool want = rule && n_f < 4;
         BOOST_TEST(k_high == (want ? k_out + on - 1 : -1), "side " << side << " n_f " << n_f << " rule " << rule);
         BOOST_TEST(k_low == (n_f >= on ? 1 + on - 1 : -1), "side " << side << " n_f " << n_f << " rule " << rule);
+      }
+    }
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 128 runs", F, with the rear saturated without a break (no
+// re-onset re-judging rear_alone) and the lean carried by the specific force (step_leaning's
+// `carried`: no force imbalance, so no front lowside). The shipped rules, front_slide_min 0.02 s (4
+// samples) and off; the rear locked from sample 0 to 39, the machine thrown out at 4 rad/s from
+// sample 40. The front braked past its peak from sample k_f for n_f samples:
+// - k_f 1, n_f 2 (within common_slide 0.1 s of the rear's onset, shorter than front_slide_min): with
+//   F the rear slides alone throughout and the highside comes at 40 + 4 - 1 = 43; without F the
+//   front's first sample ends rear_alone (the common slide), no highside;
+// - k_f 1, n_f 6: with F rear_alone ends at the front's 4th sample (k 4: it has lasted
+//   front_slide_min and began 1 sample, 5 ms, after the rear's onset); without F at its 1st (k 1);
+//   no highside either way;
+// - k_f 25, n_f 6 (0.125 s after the rear's onset, past common_slide: the slide's consequence):
+//   rear_alone holds in both, the highside at 43.
+BOOST_AUTO_TEST_CASE(a_front_flag_judged_in_a_continuous_rear_slide) {
+  const VehicleParams& p = test::gsxr1000();
+  const int on = static_cast<int>(std::lround(shipped_rules().latency * kRate));
+  constexpr int k_out = 40;
+  struct Front { int k_f, n_f; };
+  for (double side : {-1.0, 1.0}) {
+    for (Front fr : {Front{1, 2}, Front{1, 6}, Front{25, 6}}) {
+      for (bool rule : {true, false}) {
+        DangerThresholds t = shipped_rules();
+        t.front_slide_min = rule ? 0.02 : 0.0;
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        const bool common = fr.k_f * m.dt <= t.common_slide;
+        // The sample from which the rear no longer slides alone (none: k_out + 20).
+        const int n_min = 4;  // front_slide_min 0.02 s at 200 Hz, in samples
+        const int k_end = !common ? k_out + 20 : !rule ? fr.k_f : fr.n_f >= n_min ? fr.k_f + n_min - 1 : k_out + 20;
+        int k_high = -1;
+        for (int k = 0; k < k_out + 20; ++k) {
+          const bool front = k >= fr.k_f && k < fr.k_f + fr.n_f;
+          step_leaning(m, dd, side, k < k_out, k < k_out ? 0.0 : -side * 4.0, front, true);
+          BOOST_TEST(dd.ind.saturated[1] == (k < k_out));
+          BOOST_TEST(dd.ind.saturated[0] == front);
+          if (k < k_out)
+            BOOST_TEST(dd.rear_alone == (k < k_end), "side " << side << " k_f " << fr.k_f << " n_f " << fr.n_f
+                                                             << " rule " << rule << " k " << k);
+          BOOST_TEST(!dd.warning[kLowside]);
+          BOOST_TEST(!dd.warning[kFall]);
+          if (dd.warning[kHighside] && k_high < 0) k_high = k;
+        }
+        BOOST_TEST(k_high == (k_end > k_out ? k_out + on - 1 : -1),
+                   "side " << side << " k_f " << fr.k_f << " n_f " << fr.n_f << " rule " << rule);
       }
     }
   }
