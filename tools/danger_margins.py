@@ -37,8 +37,8 @@ safe run. The speed is the one the gate reads, the column's own |v_x| (monitor.c
 a monitor.csv without that column (written before it) is counted as a run without a speed.
 
 F (front_slide_min, the same section): the front saturation episodes that enter the rear-slide
-judgement (begun within common_slide of a rear onset, the rear saturated, or ended within memory
-before a rear onset), their lengths in samples on the safe runs and on the dangerous runs.
+judgement (begun within common_slide of a rear onset, the rear saturated; saturated at a rear
+onset; or ended within memory before a rear onset), their lengths in samples on the safe runs and on the dangerous runs.
 """
 import argparse
 import csv
@@ -75,7 +75,8 @@ def load_thresholds(path):
         return thresholds_of(t)
     except (KeyError, TypeError, AttributeError) as e:
         fail(f"--thresholds: {path!r} lacks or mistypes {e}: [roll] needs lean_min_deg, roll_rate_deg_s, "
-             "horizon, roll_imbalance_deg and [timing] memory, rear_slide_lowside, all numbers")
+             "horizon, roll_imbalance_deg, [timing] memory, common_slide, rear_slide_lowside, all numbers, "
+             "and a [friction] table")
 
 
 def thresholds_of(t):
@@ -167,8 +168,8 @@ def walk(rows, thr):
 
 def front_episodes(rows, thr, dt):
     """F: (start index, length in samples) of the front's unbroken saturations that enter the
-    rear-slide judgement: begun with the rear saturated within common_slide of its onset, or ended
-    within memory before a rear onset."""
+    rear-slide judgement: begun with the rear saturated within common_slide of its onset, saturated
+    at a rear onset (the onset's "front saturated now"), or ended within memory before a rear onset."""
     sat_f = [s["saturated_f"] > 0.5 for s in rows]
     sat_r = [s["saturated_r"] > 0.5 for s in rows]
     rear_on = [i for i in range(len(rows)) if sat_r[i] and (i == 0 or not sat_r[i - 1])]
@@ -183,7 +184,8 @@ def front_episodes(rows, thr, dt):
         on_before = [r for r in rear_on if r <= i]
         common = bool(on_before) and all(sat_r[on_before[-1]:i + 1]) and (i - on_before[-1]) * dt <= thr["common_slide"] + 0.5 * dt
         before_rear = any(j - 1 < r and (r - (j - 1)) * dt <= thr["memory"] for r in rear_on)
-        if common or before_rear:
+        spanning = any(i < r <= j - 1 for r in rear_on)
+        if common or before_rear or spanning:
             eps.append((i, j - i))
         i = j
     return eps

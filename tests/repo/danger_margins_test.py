@@ -21,6 +21,13 @@ a tool reading the plant's speed instead of the column's finds no sample below t
   lean -0.5 rad, then from 226 (57 samples after its last saturated sample, 0.285 s) the machine
   rolling in at -1 rad/s with a roll imbalance of 0.3 rad, not stopping: Q's branch starts at 0.285
   s; the capsize condition is shut there (the rear saturated within memory): its longest is 0.
+- safe_front (4 s): the front saturated at 50..59 (10 samples) with the rear saturated at 55..57,
+  its onset within the front's episode (a front episode spanning a rear onset); the front at
+  500..502 (3 samples) ended 7 samples (0.035 s, within memory) before the rear's onset at 510..512
+  (before a rear onset). Neither rear onset is a rear slide of its own (W unchanged); F: two more
+  safe front episodes, 3 (2.500 s) and 10 (0.250 s). With front_slide_min 0.015 s (3 samples, a
+  second run on a copy of the thresholds file): the 3-sample episode lies on it (within 20 %: 1),
+  the 2-sample one 33 % and the 10-sample one 233 % away.
 - lowside_fixture (EKF and UKF classed lowside, first warning at 1.5 s, sample 300): the capsize
   condition at 100..111 (12 samples) before it and at 320..359 (40) after it: 12 counted. S: the
   rear saturated at 290..291 at |v_x| 0.3 m/s, before the warning: 2 dangerous samples on 1 run; no
@@ -69,13 +76,17 @@ def safe_lock(k):
     return s
 
 
+def safe_front(k):
+    return dict(quiet(), saturated_f=int(50 <= k <= 59 or 500 <= k <= 502), saturated_r=int(55 <= k <= 57 or 510 <= k <= 512))
+
+
 def lowside_fixture(k):
     if 290 <= k <= 291:
         return dict(quiet(), saturated_r=1)
     return capsize(3.0) if 100 <= k <= 111 or 320 <= k <= 359 else quiet()
 
 
-SPEED = {"safe_fixture": lambda k: 0.45 if 10 <= k <= 13 else 10.0, "safe_lock": lambda k: 10.0,
+SPEED = {"safe_fixture": lambda k: 0.45 if 10 <= k <= 13 else 10.0, "safe_lock": lambda k: 10.0, "safe_front": lambda k: 10.0,
          "lowside_fixture": lambda k: 0.3 if 290 <= k <= 291 else 10.0}
 
 
@@ -102,17 +113,29 @@ def main():
     with tempfile.TemporaryDirectory() as out:
         write_run(out, "safe_fixture", safe_fixture, 800)
         write_run(out, "safe_lock", safe_lock, 800)
+        write_run(out, "safe_front", safe_front, 800)
         write_run(out, "lowside_fixture", lowside_fixture, 400)
         est_safe = {"detected": False, "first_class": -1, "first_warning_s": -1.0}
         est_low = {"detected": True, "first_class": 0, "first_warning_s": 300 * DT}
         runs = [{"scenario": "safe_fixture", "label": "safe", "estimates": {"ekf": est_safe, "ukf": est_safe}},
                 {"scenario": "safe_lock", "label": "safe", "estimates": {"ekf": est_safe, "ukf": est_safe}},
+                {"scenario": "safe_front", "label": "safe", "estimates": {"ekf": est_safe, "ukf": est_safe}},
                 {"scenario": "lowside_fixture", "label": "lowside", "estimates": {"ekf": est_low, "ukf": est_low}}]
         with open(os.path.join(out, "summary.json"), "w") as f:
             json.dump({"observers": ["ekf", "ukf"], "runs": runs}, f)
         r = subprocess.run([sys.executable, os.path.join(a.root, "tools", "danger_margins.py"), out, "--thresholds",
                             os.path.join(a.root, "data", "danger", "thresholds.toml")],
                            capture_output=True, text=True)
+        # A nonzero front_slide_min: the shipped file with front_slide_min 0.015 s added to [timing].
+        with open(os.path.join(a.root, "data", "danger", "thresholds.toml")) as f:
+            text = f.read()
+        if "\n[timing]\n" not in text:
+            print("danger_margins_test: the thresholds file has no [timing] table")
+            return 1
+        with open(os.path.join(out, "f3.toml"), "w") as f:
+            f.write(text.replace("\n[timing]\n", "\n[timing]\nfront_slide_min = 0.015\n", 1))
+        r3 = subprocess.run([sys.executable, os.path.join(a.root, "tools", "danger_margins.py"), out, "--thresholds",
+                             os.path.join(out, "f3.toml"), "--columns", "ekf"], capture_output=True, text=True)
         # Bad input: an unknown column is refused with one line naming the option and the allowed
         # passes (the fixture's ekf and ukf; no truth_states in it), exit code 2, no traceback.
         bad = subprocess.run([sys.executable, os.path.join(a.root, "tools", "danger_margins.py"), out, "--thresholds",
@@ -129,7 +152,7 @@ def main():
     for col in ("ekf", "ukf"):
         want += [
             f"[{col}] H2: gate 2 deg, fall_turn_latency 40 samples",
-            "  longest capsize condition, safe runs: 25 safe_fixture, 0 safe_lock",
+            "  longest capsize condition, safe runs: 25 safe_fixture, 0 safe_lock, 0 safe_front",
             "  longest before the first correct warning, lowsides and highsides: 12 lowside_fixture",
             "  safe samples of the ungated condition: 33; roll_imbalance within 20 % of the gate: 8 on 1 runs",
             f"[{col}] W: rear_slide_min 6 samples; shortest rear-alone episodes on safe runs: "
@@ -139,8 +162,8 @@ def main():
             f"[{col}] S: slip_min_speed 1.26 m/s; saturated samples below 1.512 m/s: safe 4 on 1 runs, dangerous "
             "before the first correct warning 2 on 1 runs (lowside_fixture); lowest speed of a saturated safe "
             "sample: 0.450 m/s (safe_fixture 0.050 s)",
-            f"[{col}] F: front_slide_min 0 samples; safe: 1 front episodes in the rear-slide judgement, shortest "
-            "2 (safe_fixture 0.110 s); within 20 % of 0 samples: 0",
+            f"[{col}] F: front_slide_min 0 samples; safe: 3 front episodes in the rear-slide judgement, shortest "
+            "2 (safe_fixture 0.110 s), 3 (safe_front 2.500 s), 10 (safe_front 0.250 s); within 20 % of 0 samples: 0",
             f"[{col}] F: front_slide_min 0 samples; dangerous, before the first correct warning: 0 front episodes "
             "in the rear-slide judgement, shortest ; within 20 % of 0 samples: 0",
         ]
@@ -152,6 +175,13 @@ def main():
             print(f"  want: {w}\n  got:  {g}")
         if len(got) != len(want):
             print(f"  {len(got)} lines, want {len(want)}:\n" + r.stdout)
+        return 1
+    want3 = ("[ekf] F: front_slide_min 3 samples; safe: 3 front episodes in the rear-slide judgement, shortest "
+             "2 (safe_fixture 0.110 s), 3 (safe_front 2.500 s), 10 (safe_front 0.250 s); within 20 % of 3 samples: 1 "
+             "(3 safe_front 2.500 s)")
+    got3 = [l for l in r3.stdout.split("\n") if l.startswith("[ekf] F:")][:1]
+    if r3.returncode != 0 or got3 != [want3]:
+        print(f"danger_margins_test: front_slide_min 0.015 s: rc {r3.returncode}\n  want: {want3}\n  got:  {got3}\n{r3.stderr}")
         return 1
     print("danger_margins_test: every count as derived by hand")
     return 0
