@@ -174,6 +174,20 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused"
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad.toml: timing.rear_slide_min: got -0.1; allowed: a finite number in [0, 1] s"
             ${cli_timeout} -P ${cli_run})
+  # The keys of "Monitor rules chosen on 128 runs": a negative slip_min_speed, and a front_slide_min
+  # (absent from the data file: inserted into [timing]) above its 1 s range.
+  add_test(NAME cli_danger_thresholds_slip_min_speed_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nslip_min_speed = [0-9.]+" "-DREPL1=\nslip_min_speed = -0.5" -DIN1=${out}/thresholds_bad_slip.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_slip"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_slip.toml: friction.slip_min_speed: got -0.5; allowed: a finite number in [0, 10] m/s"
+            ${cli_timeout} -P ${cli_run})
+  add_test(NAME cli_danger_thresholds_front_slide_min_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nrear_slide_min = " "-DREPL1=\nfront_slide_min = 1.5\nrear_slide_min = " -DIN1=${out}/thresholds_bad_front.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_front"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_front.toml: timing.front_slide_min: got 1.5; allowed: a finite number in [0, 1] s"
+            ${cli_timeout} -P ${cli_run})
   # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
   # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.
   add_test(NAME cli_danger_kalman_crown_over_half_height
