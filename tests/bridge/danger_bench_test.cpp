@@ -210,14 +210,18 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     BOOST_TEST((p != std::string::npos && p >= at), c);
     at = p == std::string::npos ? at : p;
   }
-  // Last, after the four blocks, each pass's |v_x| [m/s], the speed slip_min_speed gates.
+  // Last, after the four blocks, each pass's speed slip_min_speed gates [m/s]: max(|v_x|, the wheels'
+  // rim speeds |theta_dot| R) of its states.
   const std::string speeds = ",imu_speed [m/s],ekf_speed [m/s],ukf_speed [m/s],truth_speed [m/s]";
   BOOST_TEST(header.size() >= speeds.size());
   BOOST_TEST(header.compare(header.size() - speeds.size(), speeds.size(), speeds) == 0);
   // The imu and ekf lean estimates differ (two estimators on the same noise): column 5 of a pass
   // block is phi; blocks are 20 columns wide after the time column. The truth pass's speed (the
-  // last column) is |v_x| of the plant's states, truth.csv's v_x (column 4) of the same sample,
-  // both written with 17 digits, so equal as numbers.
+  // last column) is max(|v_x|, |theta_f_dot| R_f, |theta_r_dot| R_r) of the plant's states, from
+  // truth.csv's v_x, theta_f_dot, theta_r_dot (columns 4, 9, 10) of the same sample, all written with
+  // 17 digits, so equal as numbers.
+  // The monitor's vehicle: the scenario's (the estimator's model, whose wheel radii the gate reads).
+  const moto::VehicleParams vehicle = moto::io::load_vehicle(moto::test::source_path("data/vehicles/gsxr1000.toml"));
   std::istringstream rows(csv), plant(bytes_of(dir / "a" / "safe_lane_change_100kph" / "truth.csv"));
   std::string line, plant_row;
   std::getline(rows, line);
@@ -232,7 +236,10 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
     BOOST_REQUIRE(f.size() == 1u + 4u * 20u + 4u);
     BOOST_REQUIRE(g.size() > 4u);
     differ = differ || f[1 + 4] != f[1 + 20 + 4];
-    BOOST_TEST(std::stod(f.back()) == std::abs(std::stod(g[4])));
+    BOOST_REQUIRE(g.size() > 10u);
+    const double rim = std::max({std::abs(std::stod(g[4])), std::abs(std::stod(g[9])) * vehicle.front_wheel.radius,
+                                 std::abs(std::stod(g[10])) * vehicle.rear_wheel.radius});
+    BOOST_TEST(std::stod(f.back()) == rim);
     ++n_rows;
   }
   BOOST_TEST(n_rows > 100u);

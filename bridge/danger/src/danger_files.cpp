@@ -31,14 +31,14 @@ void write_monitor_csv(const std::string& path, const std::vector<double>& t, co
   io::write_file_atomic(path, [&](std::ostream& os) {
     os << "time [s]";
     for (const NamedPass& p : passes) os << pass_header(p.name + "_");
-    // Last, after every pass's block (the columns before keep their places): each pass's |v_x| of
-    // the states it read, the speed slip_min_speed gates (docs/danger.md, "Monitor rules chosen on 128 runs").
+    // Last, after every pass's block (the columns before keep their places): each pass's speed that
+    // slip_min_speed gates, max(|v_x|, wheel rim speeds) of the states it read (docs/danger.md, "Monitor rules chosen on 128 runs").
     for (const NamedPass& p : passes) os << "," << p.name << "_speed [m/s]";
     os << "\n";
     for (std::size_t k = 0; k < t.size(); ++k) {
       os << io::format_number(t[k]);
       for (const NamedPass& p : passes) put_pass(os, *p.trace, k);
-      for (const NamedPass& p : passes) os << ',' << io::format_number(std::abs((*p.X)[k](ix::v_x)));
+      for (const NamedPass& p : passes) os << ',' << io::format_number(p.trace->indicators[k].slip_speed);
       os << "\n";
     }
   });

@@ -42,7 +42,8 @@ struct NamedPass {
 /// monitor.csv: time, per pass (prefix "<name>_") the utilisations, grip deficits, phi, the IMU lean,
 /// phi_ss, roll imbalance, time to impact, force imbalance, the rear's kappa, the saturations, the
 /// lean source and the three warnings (0/1); then, last, each pass's "<name>_speed [m/s]", the
-/// |v_x| of its states (what slip_min_speed gates). Atomic.
+/// speed slip_min_speed gates (DangerIndicators::slip_speed: max(|v_x|, the wheels' rim speeds) of its
+/// states). Atomic.
 void write_monitor_csv(const std::string& path, const std::vector<double>& t, const std::vector<NamedPass>& passes);
 
 /// health.csv: time, per Kalman pass (prefix "<name>_") e_k, the window sum E_k, its chi-square

@@ -1432,7 +1432,11 @@ BOOST_AUTO_TEST_CASE(a_non_finite_sample_holds_the_rules_state) {
 // docs/danger.md, "Monitor rules chosen on 128 runs", S: a slip below slip_min_speed is no
 // measurement. The shipped gate (shipped_rules(), 1.26 m/s) and the gate off; the rear wheel locked
 // (omega_r 0) or spun at three times its rolling rate on a straight at v_x 0.6 m/s and at 0.95 and
-// 1.05 x the gate (a gate misplaced by 5 % or more, e.g. at 0.8 x, fails at 0.95 x). The slip is
+// 1.05 x the gate (a gate misplaced by 5 % or more, e.g. at 0.8 x, fails at 0.95 x). The speed gated
+// is the largest of v_x and the wheels' rim speeds omega R (slip_speed): V for the locked rear (the
+// front rolls at V), 3 V for the spun one, so the spun rear at 0.6 m/s (rim speed 1.8 m/s) is read,
+// at 0.95 x the gate too; and a state whose v_x has collapsed to 0.05 m/s while both wheels roll at
+// 15 m/s (the EKF's slalom divergence) keeps its slips read. The slip is
 // (omega R - v) / max(|v_x|, v_min = 1 m/s): locked -V / max(V, 1), spun +2 V / max(V, 1) (but for
 // the contact point's speed along the tyre, a few mm/s off v_x in the straight's equilibrium).
 // So below v_min a locked wheel reads -0.6 at 0.6 m/s, above -kappa_lock 0.7: a lock is already
@@ -1459,7 +1463,13 @@ BOOST_AUTO_TEST_CASE(slips_below_walking_pace_are_not_read) {
         X(ix::thr_dot) *= spin;
         X = settled_forces(m, X);
         danger_step(m, dd, X, level);
-        const bool read = V >= gate;
+        // [m/s] the largest speed by hand: v_x, the front's and the rear's rim speed omega R (about V and
+        // spin V: the straight's equilibrium rolls each wheel within a few mm/s of v_x)
+        const double rim = std::max({std::abs(X(ix::v_x)), std::abs(X(ix::thf_dot)) * p.front_wheel.radius,
+                                     std::abs(X(ix::thr_dot)) * p.rear_wheel.radius});
+        BOOST_TEST(dd.ind.slip_speed == rim);
+        BOOST_TEST(std::abs(rim - std::max(V, spin * V)) < 0.01 * V);  // within 1 %: the 5 % steps stay on their side
+        const bool read = rim >= gate;
         const double kappa = (spin - 1.0) * V / std::max(V, 1.0);  // [-] the slip by hand, v_min 1 m/s
         const bool by_value = spin == 0.0 ? kappa <= -t.kappa_lock : kappa >= t.kappa_spin;
         BOOST_TEST((dd.ind.kappa_r <= -t.kappa_lock) == (spin == 0.0 && by_value));  // the slip itself is read
@@ -1477,6 +1487,17 @@ BOOST_AUTO_TEST_CASE(slips_below_walking_pace_are_not_read) {
         BOOST_TEST(db.ind.saturated[1], "gate " << gate << " V " << V << " spin " << spin);
       }
     }
+    // v_x collapsed, the wheels rolling at 15 m/s: the gate stays open (the slips are read: the
+    // rear's, (omega R - v) / max(v, 1 m/s) = 14.95, is far past its peak and spinning).
+    DangerData dc(m);
+    State X = straight(20.0);
+    X.segment<7>(ix::v0) *= 15.0 / 20.0;
+    X(ix::v_x) = 0.05;
+    X = settled_forces(m, X);
+    danger_step(m, dc, X, level);
+    BOOST_TEST(dc.ind.slip_speed > 14.0);
+    BOOST_TEST(dc.ind.past_peak[1], "gate " << gate);
+    BOOST_TEST(dc.ind.rear_spinning, "gate " << gate);
   }
 }
 
