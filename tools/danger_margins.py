@@ -33,7 +33,8 @@ on the dangerous runs at every sample it holds (the whole log, to the impact), t
 S (slip_min_speed, docs/danger.md "Monitor rules chosen on 128 runs"): the samples with a tyre
 saturated at a speed below 1.2 slip_min_speed (20 % above the gate), on the safe runs and on the
 dangerous runs before their first correct warning, and the lowest speed of a saturated sample on a
-safe run. The speed is the one the gate reads, the column's own |v_x| (monitor.csv's `<col>_speed`);
+safe run. The speed is the one the gate reads, the largest of the column's |v_x| and wheel rim speeds
+(monitor.csv's `<col>_speed`);
 a monitor.csv without that column (written before it) is counted as a run without a speed.
 
 F (front_slide_min, the same section): the front saturation episodes that enter the rear-slide
