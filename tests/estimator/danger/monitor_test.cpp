@@ -59,10 +59,12 @@ State settled_forces(const DangerModel& m, State X) {
 /// One monitor step of the rule tests: v_x 20 m/s, lean 0.52 rad (30 deg) to `side` (-1 left,
 /// +1 right), the tyre forces settled, the IMU's specific force that of the lean carried (g sin phi,
 /// g cos phi) and roll rate w_x [rad/s]; the rear wheel locked (omega_r 0) when `rear_locked`, the
-/// front braked past its peak (F_fx = -2 F_fz, beyond mu = 1.3 of the data) when `front_braked`.
+/// front braked past its peak (F_fx = -2 F_fz, beyond mu = 1.3 of the data) when `front_braked`;
+/// with `carried` the specific force is instead that of a steady turn carrying the lean, (0, 0,
+/// g / cos phi) in the rolled axes (no force imbalance: no front lowside by it).
 /// Steps `dd` once (phi_c the lean); the indicators and warnings land in `dd`.
 void step_leaning(const DangerModel& m, DangerData& dd, double side, bool rear_locked, double w_x,
-                  bool front_braked = false) {
+                  bool front_braked = false, bool carried = false) {
   const double g = test::gsxr1000().g;
   State X = straight(20.0);
   X(ix::phi) = 0.52 * side;
@@ -71,14 +73,15 @@ void step_leaning(const DangerModel& m, DangerData& dd, double side, bool rear_l
   if (front_braked) X(ix::F_fx) = -2.0 * m.model.loads.F_fz;
   ImuSample imu;
   imu.f_S << 0.0, g * std::sin(0.52 * side), g * std::cos(0.52 * side);
+  if (carried) imu.f_S << 0.0, 0.0, g / std::cos(0.52);
   imu.w_S.x() = w_x;
   dd.phi_c = X(ix::phi);
   danger_step(m, dd, X, imu);
 }
 
 /// The rules the shipped data/danger/thresholds.toml switches on (docs/danger.md, "Monitor rules
-/// chosen on 55 runs" and "on 85 runs"), on the defaults of the others; the loader lives in the
-/// bridge, so the values are repeated here.
+/// chosen on 55 runs", "on 85 runs" and "on 128 runs": slip_min_speed), on the defaults of the
+/// others; the loader lives in the bridge, so the values are repeated here.
 DangerThresholds shipped_rules() {
   DangerThresholds t;
   t.front_force_imbalance = 25.0 * units::kDeg;
@@ -88,6 +91,7 @@ DangerThresholds shipped_rules() {
   t.fall_turn_latency = 0.2;
   t.rear_slide_min = 0.03;
   t.rear_slide_lowside_memory = 0.2;
+  t.slip_min_speed = 1.26;  // m/s
   return t;
 }
 
@@ -1420,6 +1424,169 @@ BOOST_AUTO_TEST_CASE(a_non_finite_sample_holds_the_rules_state) {
         BOOST_TEST(k_raise == want, "side " << side << " capsize " << capsize << " gyro " << bad_gyro);
         for (int w = 0; w < kNumWarnings; ++w)
           if (w != w_want) BOOST_TEST(!dd.warning[w]);
+      }
+    }
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 128 runs", S: a slip below slip_min_speed is no
+// measurement. The shipped gate (shipped_rules(), 1.26 m/s) and the gate off; the rear wheel locked
+// (omega_r 0) or spun at three times its rolling rate on a straight at v_x 0.6 m/s and at 0.95 and
+// 1.05 x the gate (a gate misplaced by 5 % or more, e.g. at 0.8 x, fails at 0.95 x). The speed gated
+// is the largest of v_x and the wheels' rim speeds omega R (slip_speed): V for the locked rear (the
+// front rolls at V), 3 V for the spun one, so the spun rear at 0.6 m/s (rim speed 1.8 m/s) is read,
+// at 0.95 x the gate too; and a state whose v_x has collapsed to 0.05 m/s while both wheels roll at
+// 15 m/s (the EKF's slalom divergence) keeps its slips read. The slip is
+// (omega R - v) / max(|v_x|, v_min = 1 m/s): locked -V / max(V, 1), spun +2 V / max(V, 1) (but for
+// the contact point's speed along the tyre, a few mm/s off v_x in the straight's equilibrium).
+// So below v_min a locked wheel reads -0.6 at 0.6 m/s, above -kappa_lock 0.7: a lock is already
+// self-gated below 0.7 m/s by the floor, gate or no gate; the spun wheel reads +1.2 >= kappa_spin 0.5.
+// Read (V >= gate): past its peak, locked where its value says so, spinning, saturated. Not read:
+// none of them; but the utilisation, the forces over the peaks, is still read below the gate: the
+// rear braked to F_rx = -2 F_rz (beyond the data's mu 1.3 x its static load) is saturated there.
+BOOST_AUTO_TEST_CASE(slips_below_walking_pace_are_not_read) {
+  const VehicleParams& p = test::gsxr1000();
+  ImuSample level;
+  level.f_S.z() = p.g;
+  const double g_ship = shipped_rules().slip_min_speed;
+  for (double gate : {0.0, g_ship}) {
+    DangerThresholds t;
+    t.kappa_lock = 0.7;
+    t.kappa_spin = 0.5;
+    t.slip_min_speed = gate;
+    const DangerModel m(p, t, kRate);
+    for (double V : {0.6, 0.95 * g_ship, 1.05 * g_ship}) {
+      for (double spin : {0.0, 3.0}) {  // omega_r as a multiple of its rolling rate: locked, spinning
+        DangerData dd(m);
+        State X = straight(20.0);
+        X.segment<7>(ix::v0) *= V / 20.0;  // the straight's velocities scaled (its equilibrium starts at 10 km/h)
+        X(ix::thr_dot) *= spin;
+        X = settled_forces(m, X);
+        danger_step(m, dd, X, level);
+        // [m/s] the largest speed by hand: v_x, the front's and the rear's rim speed omega R (about V and
+        // spin V: the straight's equilibrium rolls each wheel within a few mm/s of v_x)
+        const double rim = std::max({std::abs(X(ix::v_x)), std::abs(X(ix::thf_dot)) * p.front_wheel.radius,
+                                     std::abs(X(ix::thr_dot)) * p.rear_wheel.radius});
+        BOOST_TEST(dd.ind.slip_speed == rim);
+        BOOST_TEST(std::abs(rim - std::max(V, spin * V)) < 0.01 * V);  // within 1 %: the 5 % steps stay on their side
+        const bool read = rim >= gate;
+        const double kappa = (spin - 1.0) * V / std::max(V, 1.0);  // [-] the slip by hand, v_min 1 m/s
+        const bool by_value = spin == 0.0 ? kappa <= -t.kappa_lock : kappa >= t.kappa_spin;
+        BOOST_TEST((dd.ind.kappa_r <= -t.kappa_lock) == (spin == 0.0 && by_value));  // the slip itself is read
+        BOOST_TEST((dd.ind.kappa_r >= t.kappa_spin) == (spin == 3.0));
+        BOOST_TEST(dd.ind.past_peak[1] == read, "gate " << gate << " V " << V << " spin " << spin);
+        BOOST_TEST(dd.ind.rear_locked == (read && spin == 0.0 && by_value), "gate " << gate << " V " << V);
+        BOOST_TEST(dd.ind.rear_spinning == (read && spin == 3.0), "gate " << gate << " V " << V);
+        BOOST_TEST(dd.ind.utilisation[1] < t.utilisation_sat);
+        BOOST_TEST(dd.ind.saturated[1] == read, "gate " << gate << " V " << V << " spin " << spin);
+        // The utilisation below the gate: the rear's force beyond its peak saturates it still.
+        DangerData db(m);
+        X(ix::F_rx) = -2.0 * m.model.loads.F_rz;
+        danger_step(m, db, X, level);
+        BOOST_TEST(db.ind.utilisation[1] >= t.utilisation_sat);
+        BOOST_TEST(db.ind.saturated[1], "gate " << gate << " V " << V << " spin " << spin);
+      }
+    }
+    // v_x collapsed, the wheels rolling at 15 m/s: the gate stays open (the slips are read: the
+    // rear's, (omega R - v) / max(v, 1 m/s) = 14.95, is far past its peak and spinning).
+    DangerData dc(m);
+    State X = straight(20.0);
+    X.segment<7>(ix::v0) *= 15.0 / 20.0;
+    X(ix::v_x) = 0.05;
+    X = settled_forces(m, X);
+    danger_step(m, dc, X, level);
+    BOOST_TEST(dc.ind.slip_speed > 14.0);
+    BOOST_TEST(dc.ind.past_peak[1], "gate " << gate);
+    BOOST_TEST(dc.ind.rear_spinning, "gate " << gate);
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 128 runs", F: a front flag too short to be a front
+// slide. The shipped rules; the rear locked at samples 0..2 and again from 5 to 39 (a re-saturation
+// within memory, as the 41 km/h lane-change lock in the filters), the front braked past its peak
+// from sample 1 for n_f samples (within common_slide of the rear's onset), then at sample 40 the
+// machine thrown out at 4 rad/s (beyond highside_roll_rate's 3.75 rad/s). With front_slide_min
+// 0.02 s (4 samples) a 2-sample front flag is no front slide: the rear slides alone and the highside
+// is raised at the latency's 4th sample, 40 + 4 - 1 = 43; a 10-sample front is both tyres letting go
+// (no highside), and without the rule either flag cancels the rear slide. The front's lowside: the
+// specific force (0, g sin phi, g cos phi) leaves the 30 deg lean uncarried (force imbalance 30 deg,
+// above the 25 deg gate), and the rear's first 3 samples are no rear slide (rear_slide_min 6), so a
+// 10-sample front raises it at its 4th sample, 1 + 4 - 1 = 4, with the rule or without; a 2-sample
+// flag holds it 2 samples, short of the latency: no lowside.
+BOOST_AUTO_TEST_CASE(a_brief_front_flag_does_not_cancel_a_rear_slide) {
+  const VehicleParams& p = test::gsxr1000();
+  const int on = static_cast<int>(std::lround(shipped_rules().latency * kRate));
+  constexpr int k_out = 40;
+  for (double side : {-1.0, 1.0}) {
+    for (int n_f : {2, 10}) {
+      for (bool rule : {true, false}) {
+        DangerThresholds t = shipped_rules();
+        t.front_slide_min = rule ? 0.02 : 0.0;
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        int k_high = -1, k_low = -1;
+        for (int k = 0; k < k_out + 20; ++k) {
+          const bool locked = k < 3 || (k >= 5 && k < k_out);
+          const bool front = k >= 1 && k < 1 + n_f;
+          step_leaning(m, dd, side, locked, k < k_out ? 0.0 : -side * 4.0, front);
+          BOOST_TEST(dd.ind.saturated[1] == locked);
+          BOOST_TEST(dd.ind.saturated[0] == front);
+          BOOST_TEST(!dd.warning[kFall]);
+          if (dd.warning[kHighside] && k_high < 0) k_high = k;
+          if (dd.warning[kLowside] && k_low < 0) k_low = k;
+        }
+        const bool want = rule && n_f < 4;
+        BOOST_TEST(k_high == (want ? k_out + on - 1 : -1), "side " << side << " n_f " << n_f << " rule " << rule);
+        BOOST_TEST(k_low == (n_f >= on ? 1 + on - 1 : -1), "side " << side << " n_f " << n_f << " rule " << rule);
+      }
+    }
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 128 runs", F, with the rear saturated without a break (no
+// re-onset re-judging rear_alone) and the lean carried by the specific force (step_leaning's
+// `carried`: no force imbalance, so no front lowside). The shipped rules, front_slide_min 0.02 s (4
+// samples) and off; the rear locked from sample 0 to 39, the machine thrown out at 4 rad/s from
+// sample 40. The front braked past its peak from sample k_f for n_f samples:
+// - k_f 1, n_f 2 (within common_slide 0.1 s of the rear's onset, shorter than front_slide_min): with
+//   F the rear slides alone throughout and the highside comes at 40 + 4 - 1 = 43; without F the
+//   front's first sample ends rear_alone (the common slide), no highside;
+// - k_f 1, n_f 6: with F rear_alone ends at the front's 4th sample (k 4: it has lasted
+//   front_slide_min and began 1 sample, 5 ms, after the rear's onset); without F at its 1st (k 1);
+//   no highside either way;
+// - k_f 25, n_f 6 (0.125 s after the rear's onset, past common_slide: the slide's consequence):
+//   rear_alone holds in both, the highside at 43.
+BOOST_AUTO_TEST_CASE(a_front_flag_judged_in_a_continuous_rear_slide) {
+  const VehicleParams& p = test::gsxr1000();
+  const int on = static_cast<int>(std::lround(shipped_rules().latency * kRate));
+  constexpr int k_out = 40;
+  struct Front { int k_f, n_f; };
+  for (double side : {-1.0, 1.0}) {
+    for (Front fr : {Front{1, 2}, Front{1, 6}, Front{25, 6}}) {
+      for (bool rule : {true, false}) {
+        DangerThresholds t = shipped_rules();
+        t.front_slide_min = rule ? 0.02 : 0.0;
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        const bool common = fr.k_f * m.dt <= t.common_slide;
+        // The sample from which the rear no longer slides alone (none: k_out + 20).
+        const int n_min = 4;  // front_slide_min 0.02 s at 200 Hz, in samples
+        const int k_end = !common ? k_out + 20 : !rule ? fr.k_f : fr.n_f >= n_min ? fr.k_f + n_min - 1 : k_out + 20;
+        int k_high = -1;
+        for (int k = 0; k < k_out + 20; ++k) {
+          const bool front = k >= fr.k_f && k < fr.k_f + fr.n_f;
+          step_leaning(m, dd, side, k < k_out, k < k_out ? 0.0 : -side * 4.0, front, true);
+          BOOST_TEST(dd.ind.saturated[1] == (k < k_out));
+          BOOST_TEST(dd.ind.saturated[0] == front);
+          if (k < k_out)
+            BOOST_TEST(dd.rear_alone == (k < k_end), "side " << side << " k_f " << fr.k_f << " n_f " << fr.n_f
+                                                             << " rule " << rule << " k " << k);
+          BOOST_TEST(!dd.warning[kLowside]);
+          BOOST_TEST(!dd.warning[kFall]);
+          if (dd.warning[kHighside] && k_high < 0) k_high = k;
+        }
+        BOOST_TEST(k_high == (k_end > k_out ? k_out + on - 1 : -1),
+                   "side " << side << " k_f " << fr.k_f << " n_f " << fr.n_f << " rule " << rule);
       }
     }
   }

@@ -65,6 +65,8 @@ struct DangerIndicators {
   /// utilisation >= utilisation_sat, or a valid grip_deficit >= deficit_sat, or past_peak
   std::array<bool, 2> saturated{};
   double kappa_r = 0.0;                  ///< [-] the rear tyre's longitudinal slip read (the reading's kappa[1])
+  /// [m/s] the speed slip_min_speed gates: max(|v_x|, |theta_f_dot| R_f, |theta_r_dot| R_r) of the states read
+  double slip_speed = 0.0;
   bool rear_locked = false;              ///< the rear wheel is loaded and kappa_r <= -kappa_lock
   bool rear_spinning = false;            ///< the rear wheel is loaded and kappa_r >= kappa_spin
   double phi_imu = 0.0;                  ///< [rad] the monitor's own lean: IMU roll rate pulled to phi_ss (complementary)
@@ -97,6 +99,9 @@ struct DangerData {
   DangerIndicators ind;
   std::array<WarningLatch, kNumWarnings> latch;
   std::array<double, 2> since_saturation{{1e9, 1e9}};  ///< [s] time since each tyre was last saturated
+  /// [s] time since the front's last sample in a saturation that had lasted front_slide_min (read only
+  /// with front_slide_min > 0: docs/danger.md, "Monitor rules chosen on 128 runs")
+  double since_front_slide = 1e9;
   std::array<double, 2> slide_time{};    ///< [s] duration of each tyre's current (or last) saturation
   int lock_samples = 0;                  ///< samples the rear wheel has been locked in a row (0 while it is not)
   int lock_needed = 1;                   ///< samples of rear_lock_lowside at the model's dt (set by reset, as the latches' counts)
