@@ -141,10 +141,12 @@ void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   // docs/danger.md, "Monitor rules chosen on 128 runs" (S): the slip is (omega R - v) / max(|v_x|, v_min), v_min = 1 m/s, so a
   // wheel-speed error dv (0.042 m/s per sample) is a slip error dv / max(|v_x|, 1 m/s): three sigma stay below the 0.1 peak slip
   // only above 1.26 m/s (the data file's value); below slip_min_speed the slip-based tests are not read. 0: off.
-  // The speed gated is the largest of the estimate's v_x and the two wheels' rim speeds: a machine is at walking
-  // pace only when all three are, and a filter whose v_x collapses while its wheel speeds hold (the EKF's slalom
-  // divergence) must not close the gate on a machine still riding; a wheel spun well above the gate has a slip far
-  // beyond the noise, so it is read.
+  // That derivation is for |v_x|. The speed gated is the largest of v_x and the two wheels' rim speeds omega R
+  // (R the upright radius: at lean it overstates the crowned tyre's rolling radius, by 7 / 10 % front / rear at
+  // 45 deg): a heuristic added after the 128-run variants (docs/danger.md, "Monitor rules chosen on 128 runs", S'),
+  // so that the gate means "the machine is at walking pace", all three speeds low, and a filter whose v_x
+  // collapses while its wheel speeds hold (the EKF's slalom divergence) keeps the slips it read before the gate
+  // existed; those slips are that diverged filter's, no measurement.
   in.slip_speed = std::max({std::abs(X(ix::v_x)), std::abs(X(ix::thf_dot)) * m.wheel[0].radius,
                             std::abs(X(ix::thr_dot)) * m.wheel[1].radius});
   const bool slips_read = t.slip_min_speed <= 0.0 || in.slip_speed >= t.slip_min_speed;

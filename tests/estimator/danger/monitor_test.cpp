@@ -1487,17 +1487,24 @@ BOOST_AUTO_TEST_CASE(slips_below_walking_pace_are_not_read) {
         BOOST_TEST(db.ind.saturated[1], "gate " << gate << " V " << V << " spin " << spin);
       }
     }
-    // v_x collapsed, the wheels rolling at 15 m/s: the gate stays open (the slips are read: the
-    // rear's, (omega R - v) / max(v, 1 m/s) = 14.95, is far past its peak and spinning).
-    DangerData dc(m);
-    State X = straight(20.0);
-    X.segment<7>(ix::v0) *= 15.0 / 20.0;
-    X(ix::v_x) = 0.05;
-    X = settled_forces(m, X);
-    danger_step(m, dc, X, level);
-    BOOST_TEST(dc.ind.slip_speed > 14.0);
-    BOOST_TEST(dc.ind.past_peak[1], "gate " << gate);
-    BOOST_TEST(dc.ind.rear_spinning, "gate " << gate);
+    // v_x collapsed to 0.05 m/s (a diverged filter's), one wheel or both still rolling at 15 m/s, the
+    // other stopped: the gate stays open on either wheel's rim speed, and the rolling wheel's slip,
+    // (omega R - v) / max(v, 1 m/s) = 14.95, is read: far past its peak (and, the rear, spinning). Each
+    // wheel's term is needed: without the front's, the front-only case closes the gate.
+    for (int rolling : {0, 1, 2}) {  // the front rolling, the rear rolling, both
+      DangerData dc(m);
+      State X = straight(20.0);
+      X.segment<7>(ix::v0) *= 15.0 / 20.0;
+      X(ix::v_x) = 0.05;
+      if (rolling == 1) X(ix::thf_dot) = 0.0;
+      if (rolling == 0) X(ix::thr_dot) = 0.0;
+      X = settled_forces(m, X);
+      danger_step(m, dc, X, level);
+      BOOST_TEST(dc.ind.slip_speed > 14.0);
+      if (rolling != 1) BOOST_TEST(dc.ind.past_peak[0], "gate " << gate << " rolling " << rolling);
+      if (rolling != 0) BOOST_TEST(dc.ind.past_peak[1], "gate " << gate << " rolling " << rolling);
+      if (rolling != 0) BOOST_TEST(dc.ind.rear_spinning, "gate " << gate << " rolling " << rolling);
+    }
   }
 }
 

@@ -65,7 +65,7 @@ struct DangerIndicators {
   /// utilisation >= utilisation_sat, or a valid grip_deficit >= deficit_sat, or past_peak
   std::array<bool, 2> saturated{};
   double kappa_r = 0.0;                  ///< [-] the rear tyre's longitudinal slip read (the reading's kappa[1])
-  /// [m/s] the speed slip_min_speed gates: max(|v_x|, |theta_f_dot| R_f, |theta_r_dot| R_r) of the states read
+  /// [m/s] the speed slip_min_speed gates: max(|v_x|, |theta_f_dot| R_f, |theta_r_dot| R_r) of the states read (R upright)
   double slip_speed = 0.0;
   bool rear_locked = false;              ///< the rear wheel is loaded and kappa_r <= -kappa_lock
   bool rear_spinning = false;            ///< the rear wheel is loaded and kappa_r >= kappa_spin

@@ -20,7 +20,8 @@ struct DangerThresholds {
   double peak_slip_step = 1e-3;   ///< [-, rad] slip increase of the peak test (tyre_peak.hpp), as the event truth's
   /// [m/s] below this speed of the reading (DangerIndicators::slip_speed, the largest of |v_x| and the wheels' rim speeds)
   /// the slip-based tests (past the peak, locked, spinning) are not read: a wheel-speed
-  /// error dv is a slip error dv / max(|v_x|, v_min = 1 m/s); 3 x 0.042 m/s noise / 0.1 peak slip = 1.26 m/s, the data file's
+  /// error dv is a slip error dv / max(|v_x|, v_min = 1 m/s); 3 x 0.042 m/s noise / 0.1 peak slip = 1.26 m/s of |v_x| (the
+  /// rim-speed terms a heuristic: docs/danger.md, "Monitor rules chosen on 128 runs", S'), the data file's
   /// value (0: read at every speed, the monitor before docs/danger.md "Monitor rules chosen on 128 runs")
   double slip_min_speed = 0.0;
   double lean_min = 0.17;        ///< [rad] lean below which a saturated tyre is not a lowside threat (upright braking)
