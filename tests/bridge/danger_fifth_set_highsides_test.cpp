@@ -53,12 +53,6 @@ const std::map<std::string, Expected> kRuns = {
 // capsizes are slow enough; measured: no saturated sample at all).
 const std::set<std::string> kNoSaturationAtAll = {"fall_u_turn_hands_off_11_5kph", "fall_stall_turn_13_5kph_right"};
 
-// The first sample at or after t [s] (the record's samples are in time order).
-std::size_t sample_at(const runs::RunRecord& rec, double t) {
-  std::size_t k = 0;
-  while (k + 1 < rec.samples.size() && rec.samples[k].t < t - 1e-9) ++k;
-  return k;
-}
 
 // The patch highside's rear slide: the run of samples from the cause (the rear's first past-peak sample, on the patch)
 // over which the truth keeps the rear past its peak (saturated_r) without a break, before the impact; the slide ends
@@ -68,7 +62,7 @@ std::size_t sample_at(const runs::RunRecord& rec, double t) {
 test::RearLock patch_slide(const rider::Scenario& s, const test::Truth& t) {
   const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;
   test::RearLock l;
-  for (std::size_t k = sample_at(t.rec, t.e.t_saturation);
+  for (std::size_t k = test::sample_at(t.rec, t.e.t_saturation);
        k < t.rec.samples.size() && t.rec.samples[k].t < t.e.t_impact && t.e.saturated_r[k]; ++k) {
     l.locked = l.past_peak = true;
     l.grip_max = std::max(l.grip_max, test::rear_grip(t.rec, k, pdy1));
@@ -181,7 +175,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       const int c_mu_r = test::extra_column(rec, "road_mu_r");
       BOOST_REQUIRE(c_mu_r >= 0);
       const double mu_mid = 0.5 * (s.road.patches.at(0).friction + 1.0);
-      BOOST_TEST(rec.samples[sample_at(rec, e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause off the patch");
+      BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause off the patch");
       const test::RearLock slide = patch_slide(s, truth);
       BOOST_TEST_REQUIRE(slide.locked, name << ": the rear not past its peak at the cause");
       BOOST_TEST_MESSAGE(name << ": the rear slides from " << e.t_saturation << " s to " << rec.samples[slide.k_end].t

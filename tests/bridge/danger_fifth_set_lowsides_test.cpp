@@ -85,12 +85,6 @@ double main_input(const rider::Scenario& s, Key key) {
   }
   return std::nan("");
 }
-// The first sample at or after time t.
-std::size_t sample_at(const runs::RunRecord& rec, double t) {
-  std::size_t k = 0;
-  while (k + 1 < rec.samples.size() && rec.samples[k].t < t - 1e-9) ++k;
-  return k;
-}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
@@ -159,7 +153,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       if (x.mech == Mech::capsize) {
         BOOST_TEST(v_min > 1.0, name << ": stopped before the fall");
         BOOST_TEST(v_min < 0.75 * s.speed, name << ": the rear brake does not slow the machine");
-        const auto& last = rec.samples[sample_at(rec, e.t_impact) - 1];
+        const auto& last = rec.samples[test::sample_at(rec, e.t_impact) - 1];
         BOOST_TEST(last.u[iu::tau_Br] > 0.0, name << ": no rear brake at the fall");
         BOOST_TEST(last.u[iu::tau] == 0.0, name << ": the hands not off at the fall");
       }
@@ -173,7 +167,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       if (x.mech == Mech::steer_lock) BOOST_TEST(delta_max * 180.0 / M_PI > 15.0, name);
       continue;
     }
-    const std::size_t kc = sample_at(rec, e.t_saturation);
+    const std::size_t kc = test::sample_at(rec, e.t_saturation);
     const auto& c = rec.samples[kc];
     const double kappa_f = c.extras(runs::icontact::kappa_f), kappa_r = c.extras(runs::icontact::kappa_r);
     BOOST_TEST_MESSAGE(name << ": at the cause kappa_f " << kappa_f << ", kappa_r " << kappa_r << ", u = ["

@@ -283,12 +283,6 @@ const std::set<std::string> kShortRearLocks = {
 const std::set<std::string> kRightFalls = {"fall_hands_off_turn_23kph_right", "fall_steer_forced_27kph_right"};
 // The third fresh set's wet-road turn-ins whose front slides at the turn-in.
 const std::set<std::string> kWetTurnIns = {"lowside_wet_turn_in_66kph", "lowside_wet_turn_in_84kph_right"};
-// The first sample at or after t [s] (the record's samples are in time order).
-std::size_t sample_at(const runs::RunRecord& rec, double t) {
-  std::size_t k = 0;
-  while (k + 1 < rec.samples.size() && rec.samples[k].t < t - 1e-9) ++k;
-  return k;
-}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
@@ -328,7 +322,7 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
       // measured): with the measured band inside the [44, 46] deg window, a change of about 0.01 g
       // upwards (the top reaching 46 deg) or about 0.02 g downwards (the bottom reaching 44 deg) fails.
       double lo = 90.0, hi = 0.0;
-      for (std::size_t k = sample_at(rec, 8.0); k < rec.samples.size(); ++k) {
+      for (std::size_t k = test::sample_at(rec, 8.0); k < rec.samples.size(); ++k) {
         lo = std::min(lo, rec.samples[k].Z[ix::phi] * units::kRadToDeg);
         hi = std::max(hi, rec.samples[k].Z[ix::phi] * units::kRadToDeg);
       }
@@ -386,7 +380,7 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
       // +0.005 s from the entry).
       BOOST_REQUIRE(s.type == io::ManoeuvreType::turn);
       const double lean_steady = std::atan(s.speed * s.speed / (s.vehicle.g * s.turn.radius));
-      const std::size_t k = sample_at(rec, e.t_saturation);
+      const std::size_t k = test::sample_at(rec, e.t_saturation);
       BOOST_TEST_MESSAGE(s.name << ": lean at the front's saturation " << rec.samples[k].Z[ix::phi] * units::kRadToDeg
                                 << " deg, steady turn's " << lean_steady * units::kRadToDeg << " deg, "
                                 << e.t_saturation - s.turn.entry_time << " s from the entry");
@@ -398,7 +392,7 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
       // road before it, where the same brake stays up (docs/danger.md, "A third fresh held-out set").
       const int c_mu_f = test::extra_column(rec, "road_mu_f");
       BOOST_REQUIRE(c_mu_f >= 0);
-      BOOST_TEST(rec.samples[sample_at(rec, e.t_saturation)].extras(c_mu_f) < 1.0);
+      BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_f) < 1.0);
     }
     if (kRearLockHighsides.count(s.name) && e.label == danger::EventClass::highside) {
       test::check_rear_lock_regrip(s, t);

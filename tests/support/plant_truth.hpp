@@ -30,6 +30,13 @@ inline Truth plant_truth(const rider::Scenario& s) {
   return t;
 }
 
+/// The first sample of rec at or after t [s] (the samples are in time order; the last one if none is).
+inline std::size_t sample_at(const runs::RunRecord& rec, double t) {
+  std::size_t k = 0;
+  while (k + 1 < rec.samples.size() && rec.samples[k].t < t - 1e-9) ++k;
+  return k;
+}
+
 /// The index of rec's extra column called name (e.g. road_mu_f, road_mu_r); -1 if absent.
 inline int extra_column(const runs::RunRecord& rec, const std::string& name) {
   for (std::size_t i = 0; i < rec.extra_columns.size(); ++i)
