@@ -238,17 +238,10 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         // turn decays: its range (largest minus smallest |phi|) over the last second is below half its range over the
         // second after the lock (measured 6.2 of 24.4, 1.07 of 13.6, 1.13 of 7.8 deg at 39, 91, 117 km/h: ratios 0.25,
         // 0.08, 0.14). A swing damped by less than half in the ~2 s between the two windows, kept or growing, fails.
-        // (test::rear_lock reads up to the impact, so not a safe run: the locked samples are found here.)
-        bool locked = false, past_peak_locked = false;
-        std::size_t k_lock_end = 0;
-        for (std::size_t k = 0; k < n; ++k)
-          if (rec.samples[k].extras(runs::icontact::kappa_r) <= -0.9) {
-            locked = true;
-            past_peak_locked = past_peak_locked || e.saturated_r[k];
-            k_lock_end = k;
-          }
-        BOOST_TEST_REQUIRE(locked, name << ": the rear never locks");
-        BOOST_TEST(past_peak_locked, name << ": the rear not past its peak while locked");
+        const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);  // a safe run: every sample
+        BOOST_TEST_REQUIRE(lock.locked, name << ": the rear never locks");
+        BOOST_TEST(lock.past_peak, name << ": the rear not past its peak while locked");
+        const std::size_t k_lock_end = lock.k_end;
         const io::InputEvent* brake = action(s, iu::tau_Br);
         BOOST_TEST_REQUIRE(brake != nullptr);
         std::size_t k_on = 0;

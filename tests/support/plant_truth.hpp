@@ -55,7 +55,8 @@ inline double rear_grip(const runs::RunRecord& rec, std::size_t k, double pdy1, 
   return Fz > 500.0 ? std::abs(rec.samples[k].Z[ix::F_ry]) / (mu * pdy1 * Fz) : -1.0;
 }
 
-/// The rear wheel's lock before the impact: the samples with kappa_r <= -0.9 and t < e.t_impact.
+/// The rear wheel's lock before the impact: the samples with kappa_r <= -0.9 and t < e.t_impact (on a
+/// safe run, t_impact < 0, every sample of the record).
 struct RearLock {
   bool locked = false;     ///< some sample is locked
   bool past_peak = false;  ///< the truth has the rear past its peak (saturated_r) on some locked sample
@@ -65,7 +66,7 @@ struct RearLock {
 /// rec, e: a plant record and its event truth; pdy1, c_mu: as rear_grip.
 inline RearLock rear_lock(const runs::RunRecord& rec, const danger::EventTruth& e, double pdy1, int c_mu = -1) {
   RearLock l;
-  for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k)
+  for (std::size_t k = 0; k < rec.samples.size() && (e.t_impact < 0.0 || rec.samples[k].t < e.t_impact); ++k)
     if (rec.samples[k].extras(runs::icontact::kappa_r) <= -0.9) {
       l.locked = true;
       l.past_peak = l.past_peak || e.saturated_r[k];
