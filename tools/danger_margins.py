@@ -40,6 +40,20 @@ a monitor.csv without that column (written before it) is counted as a run withou
 F (front_slide_min, the same section): the front saturation episodes that enter the rear-slide
 judgement (begun within common_slide of a rear onset, the rear saturated; saturated at a rear
 onset; or ended within memory before a rear onset), their lengths in samples on the safe runs and on the dangerous runs.
+
+K (rear_lock_roll_rate_deg_s and rear_lock_class_bound, docs/danger.md "Monitor rules chosen on 193
+runs"): the rear-lock lowside's condition without K (leaning, rolling in to the side leaned at the
+lock's onset, the rear locked, kappa_r <= -kappa_lock at a speed the slip gate reads, for
+rear_lock_lowside); on the safe runs its samples, their largest inward roll rate and longest lock; on
+the highsides, before their first correct warning (else to the impact), the largest inward roll rate
+and longest lock of its samples, and the longest unbroken run of the condition with K (the rate
+reached or the lock held the bound), against the latency. The wheel's load (lift_fraction) is not in
+monitor.csv: every wheel counts as loaded.
+
+G (fall_saturation_min, the same section): the unbroken saturation episodes of either tyre, their
+lengths in samples, on the safe runs; those within 20 % of fall_saturation_min, and of them those
+followed within memory by the fall condition without its saturation bar (leaning, the lean growing,
+diverging, or the capsize condition's other parts), the episodes the threshold decides.
 """
 import argparse
 import csv
@@ -96,6 +110,12 @@ def thresholds_of(t):
         "rear_slide_min": tm.get("rear_slide_min", 0.0),
         "rear_slide_lowside": tm["rear_slide_lowside"],
         "fall_turn_latency": tm.get("fall_turn_latency", 0.0),
+        "kappa_lock": t["friction"]["kappa_lock"],
+        "rear_lock_lowside": tm["rear_lock_lowside"],
+        "latency": tm["latency"],
+        "rear_lock_roll_rate": r.get("rear_lock_roll_rate_deg_s", 0.0) * DEG,
+        "rear_lock_class_bound": tm.get("rear_lock_class_bound", 0.0),
+        "fall_saturation_min": tm.get("fall_saturation_min", 0.0),
     }
 
 
@@ -164,7 +184,54 @@ def walk(rows, thr):
                     "long_branch": long_branch, "since_r": since[1], "ended": ended})
     if episode is not None:
         out[-1]["ended"] = episode
+    lock_walk(rows, thr, dt, out)
     return out, dt, front_eps
+
+
+def lock_walk(rows, thr, dt, out):
+    """K and G: per sample, the rear-lock lowside's condition without K ("lock_base"), its inward roll
+    rate and lock length, the condition with K ("lock_k"); the fall condition without its saturation
+    bar ("fall_free"). monitor.cpp's `warnings` rebuilt from monitor.csv (every wheel loaded)."""
+    lock, side = 0, 0
+    n_lock = max(1, round(thr["rear_lock_lowside"] / dt))
+    n_bound = max(1, round(thr["rear_lock_class_bound"] / dt))
+    for s, x in zip(rows, out):
+        read = "speed" not in s or s["speed"] >= thr["slip_min_speed"]
+        lock = lock + 1 if read and s["kappa_r"] <= -thr["kappa_lock"] else 0
+        if lock == 1:
+            side = sgn(s["phi"])
+        phi, rate = s["phi"], s["phi_dot"]
+        leaning = abs(phi) >= thr["lean_min"]
+        rolling = abs(rate) >= thr["roll_rate"] and s["time_to_impact"] <= thr["horizon"]
+        base = leaning and rolling and sgn(rate) != 0 and sgn(rate) == side and lock >= n_lock
+        decided = (thr["rear_lock_roll_rate"] <= 0.0 or abs(rate) >= thr["rear_lock_roll_rate"] or
+                   (thr["rear_lock_class_bound"] > 0.0 and lock >= n_bound))
+        growing = phi * rate > 0.0
+        capsize_free = leaning and growing and rolling and s["stops_beyond_impact"] > 0.5 and thr["gate"] > 0.0 and \
+            s["roll_imbalance"] >= thr["gate"]
+        diverging = rolling and s["roll_imbalance"] >= thr["roll_imbalance"]
+        x.update(lock_base=base, lock_k=base and decided, lock=lock, rate_in=abs(rate),
+                 fall_free=leaning and growing and (diverging or capsize_free))
+
+
+def saturation_episodes(rows, w, thr, dt):
+    """G: (length in samples, start index, followed within memory by the free fall condition) of
+    each tyre's unbroken saturations."""
+    eps = []
+    n_mem = round(thr["memory"] / dt)
+    for key in ("saturated_f", "saturated_r"):
+        sat = [r[key] > 0.5 for r in rows]
+        i = 0
+        while i < len(rows):
+            if not sat[i]:
+                i += 1
+                continue
+            j = i
+            while j < len(rows) and sat[j]:
+                j += 1
+            eps.append((j - i, i, any(x["fall_free"] for x in w[i:j + n_mem])))
+            i = j
+    return eps
 
 
 def front_episodes(rows, thr, dt):
@@ -228,6 +295,7 @@ def main():
         near, base_n, near_runs = 0, 0, set()
         cap_safe, cap_danger, episodes, q_safe, q_danger = [], [], [], [], []
         s_near, s_low, f_safe, f_danger, no_speed = [], [], [], [], 0
+        k_safe, k_high, g_eps = [], [], []
         for run in runs:
             name, label = run["scenario"], run["label"]
             est = run["estimates"][col] if col in run["estimates"] else run["truth_states"]
@@ -251,6 +319,13 @@ def main():
                         s_near.append((label, name, r["time"], abs(v)))
                     if label == "safe":
                         s_low.append((abs(v), name, r["time"]))
+            lk = [x for x in before if x["lock_base"]]
+            if label == "safe":
+                k_safe.extend((x["rate_in"], x["lock"], name, x["time"]) for x in lk)
+                g_eps.extend((n, name, rows[i0]["time"], fall) for n, i0, fall in saturation_episodes(rows, w, thr, dt))
+            elif label == "highside" and lk:
+                k_high.append((max(x["rate_in"] for x in lk), max(x["lock"] for x in lk),
+                               longest([x["lock_k"] for x in before]), name))
             if label == "safe":
                 cap_safe.append((longest(gated), name))
                 for x in w:
@@ -302,6 +377,21 @@ def main():
                   f"judgement, shortest " + ", ".join(f"{n} ({r} {t:.3f} s)" for n, r, t in sorted(eps)[:6]) +
                   f"; within 20 % of {n_f} samples: {len(near_f)}" +
                   "".join(f" ({n} {r} {t:.3f} s)" for n, r, t in near_f[:6]))
+        n_lat = max(1, round(thr["latency"] / dt))
+        rate, n_bound = thr["rear_lock_roll_rate"], round(thr["rear_lock_class_bound"] / dt)
+        print(f"[{col}] K: rear_lock_roll_rate {rate / DEG:g} deg/s, rear_lock_class_bound {n_bound} samples; safe: "
+              f"{len(k_safe)} samples of the lock condition" +
+              (f", largest inward roll rate {max(k_safe)[0] / DEG:.1f} deg/s, longest lock {max(x[1] for x in k_safe)}"
+               if k_safe else ""))
+        print(f"[{col}] K: highsides with the lock condition before their first correct warning: {len(k_high)}; "
+              f"largest inward roll rate, longest lock, longest run with K (latency {n_lat}): " +
+              ", ".join(f"{r / DEG:.1f} deg/s {n} {m} {name}" for r, n, m, name in sorted(k_high, reverse=True)[:12]))
+        n_g = round(thr["fall_saturation_min"] / dt)
+        near_g = [e for e in g_eps if abs(e[0] - n_g) <= 0.2 * n_g]
+        print(f"[{col}] G: fall_saturation_min {n_g} samples; safe: {len(g_eps)} saturation episodes; within 20 % of "
+              f"{n_g} samples: {len(near_g)}, of them followed within memory by the fall condition: "
+              f"{sum(1 for e in near_g if e[3])}" +
+              "".join(f" ({n} {r} {t:.3f} s)" for n, r, t, fall in near_g if fall)[:600])
     return 0
 
 

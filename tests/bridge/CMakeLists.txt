@@ -192,6 +192,20 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_front"
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_front.toml: timing.front_slide_min: got 1.5; allowed: a finite number in [0, 1] s"
             ${cli_timeout} -P ${cli_run})
+  # The keys of "Monitor rules chosen on 193 runs": a rear_lock_class_bound above its 10 s range, and a
+  # fall_saturation_min (absent from the data file: inserted into [timing]) above its 1 s range.
+  add_test(NAME cli_danger_thresholds_lock_class_bound_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nrear_lock_class_bound = [0-9.]+" "-DREPL1=\nrear_lock_class_bound = 12.5" -DIN1=${out}/thresholds_bad_lock.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_lock"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_lock.toml: timing.rear_lock_class_bound: got 12.5; allowed: a finite number in [0, 10] s"
+            ${cli_timeout} -P ${cli_run})
+  add_test(NAME cli_danger_thresholds_fall_saturation_min_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nrear_slide_min = " "-DREPL1=\nfall_saturation_min = 1.5\nrear_slide_min = " -DIN1=${out}/thresholds_bad_fall_sat.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_fall_sat"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_fall_sat.toml: timing.fall_saturation_min: got 1.5; allowed: a finite number in [0, 1] s"
+            ${cli_timeout} -P ${cli_run})
   # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
   # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.
   add_test(NAME cli_danger_kalman_crown_over_half_height

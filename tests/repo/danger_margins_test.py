@@ -32,6 +32,20 @@ a tool reading the plant's speed instead of the column's finds no sample below t
   condition at 100..111 (12 samples) before it and at 320..359 (40) after it: 12 counted. S: the
   rear saturated at 290..291 at |v_x| 0.3 m/s, before the warning: 2 dangerous samples on 1 run; no
   front episode (F: none on the dangerous runs).
+- K and G (docs/danger.md, "Monitor rules chosen on 193 runs"): safe_lock's rear locked (kappa_r -1)
+  at 180..240 (61 samples) at lean -0.5 rad, the lock's side -1, rolling in at -1 rad/s from 226:
+  the lock condition (locked 50 samples, rear_lock_lowside 0.25 s) at 229..240, 12 safe samples,
+  largest inward roll rate 57.3 deg/s, longest lock 61. highside_fixture (a lowside first, so counted
+  to its end): the rear locked at 100..179 (80 samples) at lean 0.5 rad, rolling in at 1 rad/s, at 1.6
+  rad/s (91.7 deg/s) from 170: the condition at 149..179 (31 samples); with rear_lock_roll_rate 90
+  deg/s and rear_lock_class_bound 0.5 s (100 samples, a third run on a copy of the thresholds file)
+  only at 170..179 (10 samples: the lock never reaches 100). G: 8 unbroken saturation episodes on the
+  safe runs (3 safe_fixture, 1 safe_lock, 4 safe_front); safe_front's capsize condition at 520..530
+  (lean 0.5 rad, 1 rad/s, 3 deg: the fall condition without its saturation bar) follows its front's
+  500..502 and rear's 510..512 (3 samples each) within memory, its rear's 55..57 (3) not; with
+  fall_saturation_min 0.015 s (3 samples, the third run) all three lie on it, two followed by the fall
+  condition. None of these samples moves a count above (the capsize condition at 520..530 is shut by
+  the saturations within memory; the locks saturate nothing).
 Both filter columns carry the same data, so both print the same figures.
 """
 import argparse
@@ -42,13 +56,14 @@ import sys
 import tempfile
 
 DT = 0.005
-FIELDS = ["saturated_f", "saturated_r", "phi", "phi_dot", "roll_imbalance", "time_to_impact", "stops_beyond_impact"]
+FIELDS = ["saturated_f", "saturated_r", "phi", "phi_dot", "roll_imbalance", "time_to_impact", "stops_beyond_impact",
+          "kappa_r"]
 DEG = 3.141592653589793 / 180.0
 
 
 def quiet():
     return {"saturated_f": 0, "saturated_r": 0, "phi": 0.5, "phi_dot": 0.0, "roll_imbalance": 0.0,
-            "time_to_impact": 1e9, "stops_beyond_impact": 0}
+            "time_to_impact": 1e9, "stops_beyond_impact": 0, "kappa_r": 0.0}
 
 
 def capsize(imbalance_deg):
@@ -73,11 +88,20 @@ def safe_lock(k):
         s["saturated_r"] = 1
     if 226 <= k <= 240:
         s.update(phi_dot=-1.0, roll_imbalance=0.3, time_to_impact=0.2, stops_beyond_impact=1)
+    if 180 <= k <= 240:
+        s["kappa_r"] = -1.0
     return s
 
 
 def safe_front(k):
-    return dict(quiet(), saturated_f=int(50 <= k <= 59 or 500 <= k <= 502), saturated_r=int(55 <= k <= 57 or 510 <= k <= 512))
+    s = capsize(3.0) if 520 <= k <= 530 else quiet()
+    return dict(s, saturated_f=int(50 <= k <= 59 or 500 <= k <= 502), saturated_r=int(55 <= k <= 57 or 510 <= k <= 512))
+
+
+def highside_fixture(k):
+    if 100 <= k <= 179:
+        return dict(quiet(), kappa_r=-1.0, phi_dot=1.6 if k >= 170 else 1.0, time_to_impact=0.2)
+    return quiet()
 
 
 def lowside_fixture(k):
@@ -87,7 +111,7 @@ def lowside_fixture(k):
 
 
 SPEED = {"safe_fixture": lambda k: 0.45 if 10 <= k <= 13 else 10.0, "safe_lock": lambda k: 10.0, "safe_front": lambda k: 10.0,
-         "lowside_fixture": lambda k: 0.3 if 290 <= k <= 291 else 10.0}
+         "lowside_fixture": lambda k: 0.3 if 290 <= k <= 291 else 10.0, "highside_fixture": lambda k: 10.0}
 
 
 def write_run(out, name, fn, n):
@@ -115,12 +139,15 @@ def main():
         write_run(out, "safe_lock", safe_lock, 800)
         write_run(out, "safe_front", safe_front, 800)
         write_run(out, "lowside_fixture", lowside_fixture, 400)
+        write_run(out, "highside_fixture", highside_fixture, 400)
         est_safe = {"detected": False, "first_class": -1, "first_warning_s": -1.0}
         est_low = {"detected": True, "first_class": 0, "first_warning_s": 300 * DT}
+        est_high = {"detected": False, "first_class": 0, "first_warning_s": 180 * DT}  # a lowside first
         runs = [{"scenario": "safe_fixture", "label": "safe", "estimates": {"ekf": est_safe, "ukf": est_safe}},
                 {"scenario": "safe_lock", "label": "safe", "estimates": {"ekf": est_safe, "ukf": est_safe}},
                 {"scenario": "safe_front", "label": "safe", "estimates": {"ekf": est_safe, "ukf": est_safe}},
-                {"scenario": "lowside_fixture", "label": "lowside", "estimates": {"ekf": est_low, "ukf": est_low}}]
+                {"scenario": "lowside_fixture", "label": "lowside", "estimates": {"ekf": est_low, "ukf": est_low}},
+                {"scenario": "highside_fixture", "label": "highside", "estimates": {"ekf": est_high, "ukf": est_high}}]
         with open(os.path.join(out, "summary.json"), "w") as f:
             json.dump({"observers": ["ekf", "ukf"], "runs": runs}, f)
         r = subprocess.run([sys.executable, os.path.join(a.root, "tools", "danger_margins.py"), out, "--thresholds",
@@ -136,6 +163,15 @@ def main():
             f.write(text.replace("\n[timing]\n", "\n[timing]\nfront_slide_min = 0.015\n", 1))
         r3 = subprocess.run([sys.executable, os.path.join(a.root, "tools", "danger_margins.py"), out, "--thresholds",
                              os.path.join(out, "f3.toml"), "--columns", "ekf"], capture_output=True, text=True)
+        # K and G set: the shipped file with the 193-run keys at the values of the fixture's counts.
+        if "\n[roll]\n" not in text:
+            print("danger_margins_test: the thresholds file has no [roll] table")
+            return 1
+        k_text = text.replace("\n[roll]\n", "\n[roll]\nrear_lock_roll_rate_deg_s = 90.0\n", 1)
+        with open(os.path.join(out, "kg.toml"), "w") as f:
+            f.write(k_text.replace("\n[timing]\n", "\n[timing]\nrear_lock_class_bound = 0.5\nfall_saturation_min = 0.015\n", 1))
+        r4 = subprocess.run([sys.executable, os.path.join(a.root, "tools", "danger_margins.py"), out, "--thresholds",
+                             os.path.join(out, "kg.toml"), "--columns", "ekf"], capture_output=True, text=True)
         # Bad input: an unknown column is refused with one line naming the option and the allowed
         # passes (the fixture's ekf and ukf; no truth_states in it), exit code 2, no traceback.
         bad = subprocess.run([sys.executable, os.path.join(a.root, "tools", "danger_margins.py"), out, "--thresholds",
@@ -153,7 +189,7 @@ def main():
         want += [
             f"[{col}] H2: gate 2 deg, fall_turn_latency 40 samples",
             "  longest capsize condition, safe runs: 25 safe_fixture, 0 safe_lock, 0 safe_front",
-            "  longest before the first correct warning, lowsides and highsides: 12 lowside_fixture",
+            "  longest before the first correct warning, lowsides and highsides: 12 lowside_fixture, 0 highside_fixture",
             "  safe samples of the ungated condition: 33; roll_imbalance within 20 % of the gate: 8 on 1 runs",
             f"[{col}] W: rear_slide_min 6 samples; shortest rear-alone episodes on safe runs: "
             "4 (safe_fixture 0.050 s), 9 (safe_fixture 0.100 s), 70 (safe_lock 0.500 s)",
@@ -166,6 +202,12 @@ def main():
             "2 (safe_fixture 0.110 s), 3 (safe_front 2.500 s), 10 (safe_front 0.250 s); within 20 % of 0 samples: 0",
             f"[{col}] F: front_slide_min 0 samples; dangerous, before the first correct warning: 0 front episodes "
             "in the rear-slide judgement, shortest ; within 20 % of 0 samples: 0",
+            f"[{col}] K: rear_lock_roll_rate 0 deg/s, rear_lock_class_bound 0 samples; safe: 12 samples of the lock "
+            "condition, largest inward roll rate 57.3 deg/s, longest lock 61",
+            f"[{col}] K: highsides with the lock condition before their first correct warning: 1; largest inward roll "
+            "rate, longest lock, longest run with K (latency 4): 91.7 deg/s 80 31 highside_fixture",
+            f"[{col}] G: fall_saturation_min 0 samples; safe: 8 saturation episodes; within 20 % of 0 samples: 0, of "
+            "them followed within memory by the fall condition: 0",
         ]
     got = r.stdout.split("\n")[:-1]
     bad = [(w, g) for w, g in zip(want, got) if w != g]
@@ -182,6 +224,16 @@ def main():
     got3 = [l for l in r3.stdout.split("\n") if l.startswith("[ekf] F:")][:1]
     if r3.returncode != 0 or got3 != [want3]:
         print(f"danger_margins_test: front_slide_min 0.015 s: rc {r3.returncode}\n  want: {want3}\n  got:  {got3}\n{r3.stderr}")
+        return 1
+    want4 = ["[ekf] K: rear_lock_roll_rate 90 deg/s, rear_lock_class_bound 100 samples; safe: 12 samples of the lock "
+             "condition, largest inward roll rate 57.3 deg/s, longest lock 61",
+             "[ekf] K: highsides with the lock condition before their first correct warning: 1; largest inward roll "
+             "rate, longest lock, longest run with K (latency 4): 91.7 deg/s 80 10 highside_fixture",
+             "[ekf] G: fall_saturation_min 3 samples; safe: 8 saturation episodes; within 20 % of 3 samples: 3, of "
+             "them followed within memory by the fall condition: 2 (3 safe_front 2.500 s) (3 safe_front 2.550 s)"]
+    got4 = [l for l in r4.stdout.split("\n") if l.startswith(("[ekf] K:", "[ekf] G:"))]
+    if r4.returncode != 0 or got4 != want4:
+        print(f"danger_margins_test: K and G set: rc {r4.returncode}\n  want: {want4}\n  got:  {got4}\n{r4.stderr}")
         return 1
     print("danger_margins_test: every count as derived by hand")
     return 0

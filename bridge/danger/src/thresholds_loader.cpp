@@ -33,6 +33,8 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.front_force_imbalance = r.number("front_force_imbalance_deg", Range::closed(-90.0, 90.0), "deg") * units::kDeg;
   t.roll_rate = r.number("roll_rate_deg_s", Range::positive(), "deg/s") * units::kDeg;
   t.front_slide_roll_rate = r.number("front_slide_roll_rate_deg_s", Range::closed(0.0, 1000.0), "deg/s") * units::kDeg;
+  // Keys of "Monitor rules chosen on 193 runs": optional, absent = 0 = off.
+  t.rear_lock_roll_rate = r.number_or("rear_lock_roll_rate_deg_s", 0.0, Range::closed(0.0, 1000.0), "deg/s") * units::kDeg;
   t.roll_accel_tau = r.number("roll_accel_tau", Range::non_negative(), "s");
   t.highside_roll_rate = r.number("highside_roll_rate_deg_s", Range::closed(0.0, 1000.0), "deg/s") * units::kDeg;
   // Keys of "Monitor rules chosen on 85 runs": optional, absent = 0 = off (an older file keeps its monitor).
@@ -48,10 +50,12 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.rear_slide_lowside_memory = m.number_or("rear_slide_lowside_memory", 0.0, Range::closed(0.0, 10.0), "s");
   t.rear_slide_lowside = m.number("rear_slide_lowside", Range::non_negative(), "s");
   t.rear_lock_lowside = m.number("rear_lock_lowside", Range::non_negative(), "s");
+  t.rear_lock_class_bound = m.number_or("rear_lock_class_bound", 0.0, Range::closed(0.0, 10.0), "s");  // 193 runs
   t.common_slide = m.number("common_slide", Range::non_negative(), "s");
   t.latency = m.number("latency", Range::non_negative(), "s");
   t.fall_latency = m.number("fall_latency", Range::non_negative(), "s");
   t.fall_turn_latency = m.number_or("fall_turn_latency", 0.0, Range::closed(0.0, 2.0), "s");
+  t.fall_saturation_min = m.number_or("fall_saturation_min", 0.0, Range::closed(0.0, 1.0), "s");  // 193 runs
   t.release = m.number("release", Range::non_negative(), "s");
   root.reject_unknown_keys();
   return t;

@@ -219,6 +219,10 @@ void warnings(const DangerModel& m, DangerData& dd) {
     }
     if (k == 1 && in.saturated[1] && dd.slide_time[1] >= t.rear_slide_min) dd.rear_slide_held = true;
     dd.since_saturation[k] = in.saturated[k] ? 0.0 : dd.since_saturation[k] + m.dt;
+    // docs/danger.md, "Monitor rules chosen on 193 runs" (G): the tyre's unbroken saturation, this
+    // sample included, has lasted fall_saturation_min (half a sample of slack, as front_slide_min's).
+    const bool fall_bar = in.saturated[k] && dd.slide_time[k] >= t.fall_saturation_min - 0.5 * m.dt;
+    dd.since_fall_bar[k] = fall_bar ? 0.0 : dd.since_fall_bar[k] + m.dt;
   }
   dd.lock_samples = in.rear_locked ? dd.lock_samples + 1 : 0;
   dd.spin_samples = in.rear_spinning ? dd.spin_samples + 1 : 0;
@@ -252,7 +256,14 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // its lateral grip while the drive or the brake acts (the highside's snap needs that grip): the
   // machine rolling in towards the impact lean, to the side it leaned when the rear let go, is a
   // lowside (docs/danger.md, "Warnings").
-  const bool rear_held = in.rear_spinning || dd.lock_samples >= dd.lock_needed;
+  // docs/danger.md, "Monitor rules chosen on 193 runs" (K): a lock of rear_lock_lowside reads the
+  // same whether the brake will be held (a lowside) or released while the rear slides (a highside);
+  // with rear_lock_roll_rate > 0 it is a held brake only once the machine rolls in that fast (the
+  // released locks' machines roll in more slowly) or the lock has lasted rear_lock_class_bound.
+  const bool lock_class_on = t.rear_lock_roll_rate > 0.0;
+  const bool lock_decided = !lock_class_on || std::abs(in.phi_dot) >= t.rear_lock_roll_rate ||
+                            (t.rear_lock_class_bound > 0.0 && dd.lock_samples >= dd.lock_bound_needed);
+  const bool rear_held = in.rear_spinning || (dd.lock_samples >= dd.lock_needed && lock_decided);
   const bool rear_inward = dir != 0 && dir == dd.rear_side;
   // A front slide below the gate's lean (docs/danger.md, "Monitor rules chosen on 55 runs"): the
   // saturated front has no lateral force left to arrest a fast inward roll, and the roll, slowing
@@ -269,14 +280,19 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // A fall is a growing lean: the roll away from upright (a lane change's counter-roll diverges from
   // the steady-turn lean while rolling towards upright and through it).
   const bool growing = in.phi * in.phi_dot > 0.0;
+  // "No tyre saturated within memory" of the fall rules; with fall_saturation_min > 0 only
+  // saturations that lasted it count (docs/danger.md, "Monitor rules chosen on 193 runs", G).
+  const bool fall_min_on = t.fall_saturation_min > 0.0;
+  const bool unsaturated = fall_min_on ? dd.since_fall_bar[0] > t.memory && dd.since_fall_bar[1] > t.memory
+                                       : !recent_f && !recent_r;
   // A capsize out of a steady turn (docs/danger.md, "Monitor rules chosen on 85 runs"): the turn's
   // steady lean follows the lean a few degrees behind, so the roll imbalance stays below its
   // threshold; the roll growing, away from upright, that would not stop before the impact lean
   // (stops_beyond_impact), beyond fall_stop_imbalance for fall_turn_latency, is a fall. Off at 0.
   const bool capsize = t.fall_stop_imbalance > 0.0 && leaning && growing && in.rolling && in.stops_beyond_impact &&
-                       in.roll_imbalance >= t.fall_stop_imbalance && !recent_f && !recent_r;
+                       in.roll_imbalance >= t.fall_stop_imbalance && unsaturated;
   dd.capsize_samples = capsize ? dd.capsize_samples + 1 : 0;
-  const bool fall = leaning && growing && !recent_f && !recent_r && (in.diverging || dd.capsize_samples >= dd.capsize_needed);
+  const bool fall = leaning && growing && unsaturated && (in.diverging || dd.capsize_samples >= dd.capsize_needed);
   // The first class raised holds: while one warning is up, the others are not raised (one event).
   const bool cond[kNumWarnings] = {lowside && !highside, highside, fall};
   const bool any = dd.warning[kLowside] || dd.warning[kHighside] || dd.warning[kFall];
@@ -315,6 +331,8 @@ void DangerData::reset(const DangerModel& m) {
   slide_time = {0.0, 0.0};
   lock_samples = 0;
   lock_needed = samples_of(m.thr.rear_lock_lowside, m.dt);
+  lock_bound_needed = samples_of(m.thr.rear_lock_class_bound, m.dt);
+  since_fall_bar = {1e9, 1e9};
   // The capsize condition raises the fall condition after capsize_needed samples, and the fall latch
   // after its own on_samples more, counted from the same first sample: fall_turn_latency in all.
   capsize_samples = 0;

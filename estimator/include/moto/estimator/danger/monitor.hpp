@@ -103,8 +103,13 @@ struct DangerData {
   /// with front_slide_min > 0: docs/danger.md, "Monitor rules chosen on 128 runs")
   double since_front_slide = 1e9;
   std::array<double, 2> slide_time{};    ///< [s] duration of each tyre's current (or last) saturation
+  /// [s] time since each tyre's last sample in a saturation that had lasted fall_saturation_min (read
+  /// only with fall_saturation_min > 0: docs/danger.md, "Monitor rules chosen on 193 runs")
+  std::array<double, 2> since_fall_bar{{1e9, 1e9}};
   int lock_samples = 0;                  ///< samples the rear wheel has been locked in a row (0 while it is not)
   int lock_needed = 1;                   ///< samples of rear_lock_lowside at the model's dt (set by reset, as the latches' counts)
+  /// samples of rear_lock_class_bound (set by reset; read only with rear_lock_roll_rate > 0 and the bound > 0)
+  int lock_bound_needed = 1;
   int spin_samples = 0;                  ///< samples the rear wheel has been spinning in a row (0 while it is not)
   int rear_side = 0;                     ///< sgn(phi) at the onset of the rear's last lock or spin (the side it rolls in to)
   int capsize_samples = 0;               ///< samples the capsize condition (fall_stop_imbalance) has held in a row

@@ -39,6 +39,12 @@ struct DangerThresholds {
   /// the impact lean, is a lowside whatever the force imbalance (0: off, the monitor before "Monitor
   /// rules chosen on 55 runs")
   double front_slide_roll_rate = 0.0;
+  /// [rad/s] K of docs/danger.md, "Monitor rules chosen on 193 runs": a rear wheel locked for
+  /// rear_lock_lowside is a lowside only once the machine rolls in (to the side leaned at the lock's
+  /// onset) this fast, or the lock has lasted rear_lock_class_bound: a lock still to be released into
+  /// a highside rolls in more slowly (0: off, every lock of rear_lock_lowside rolling in is a lowside,
+  /// the monitor before that section)
+  double rear_lock_roll_rate = 0.0;
   double roll_accel_tau = 0.02;  ///< [s] low-pass time constant of the roll acceleration (the gyro's w_x differenced)
   /// [rad/s] outward roll rate of a highside's snap: a rear slide's outward roll counts as a highside
   /// only at this rate or faster (0: any rate, the monitor before "Monitor rules chosen on 55 runs")
@@ -66,11 +72,18 @@ struct DangerThresholds {
   double rear_slide_lowside_memory = 0.0;
   double rear_slide_lowside = 0.3;  ///< [s] a rear slide this long no longer recovers into a highside: its inward roll is a lowside
   double rear_lock_lowside = 0.25;  ///< [s] a rear wheel locked this long is not released into a highside: its inward roll is a lowside
+  /// [s] with rear_lock_roll_rate > 0: a lock held this long is a held brake, a lowside at any inward
+  /// roll rate (the bound on the class's delay; 0: no bound, the roll rate alone decides)
+  double rear_lock_class_bound = 0.0;
   double common_slide = 0.1;     ///< [s] a front saturating this soon after a rear slide's onset makes both tyres slide: a lowside
   double latency = 0.02;         ///< [s] a saturation condition must hold this long before its warning is raised
   double fall_latency = 0.15;    ///< [s] a divergence without saturation must hold this long (counter-steer transients are shorter; the data file's value)
   /// [s] the capsize condition (fall_stop_imbalance) must hold this long; below fall_latency it holds fall_latency
   double fall_turn_latency = 0.0;
+  /// [s] G of docs/danger.md, "Monitor rules chosen on 193 runs": a tyre saturation bars the fall
+  /// rules ("no tyre saturated within memory") only once one unbroken saturation of it has lasted
+  /// this long (0: every saturated sample does, the monitor before that section)
+  double fall_saturation_min = 0.0;
   double release = 0.5;          ///< [s] a raised warning stays until its condition has been false this long
 };
 
