@@ -80,8 +80,8 @@ void step_leaning(const DangerModel& m, DangerData& dd, double side, bool rear_l
 }
 
 /// The rules the shipped data/danger/thresholds.toml switches on (docs/danger.md, "Monitor rules
-/// chosen on 55 runs", "on 85 runs" and "on 128 runs": slip_min_speed), on the defaults of the
-/// others; the loader lives in the bridge, so the values are repeated here.
+/// chosen on 55 runs", "on 85 runs", "on 128 runs": slip_min_speed, and "on 193 runs": K), on the
+/// defaults of the others; the loader lives in the bridge, so the values are repeated here.
 DangerThresholds shipped_rules() {
   DangerThresholds t;
   t.front_force_imbalance = 25.0 * units::kDeg;
@@ -92,6 +92,8 @@ DangerThresholds shipped_rules() {
   t.rear_slide_min = 0.03;
   t.rear_slide_lowside_memory = 0.2;
   t.slip_min_speed = 1.26;  // m/s
+  t.rear_lock_roll_rate = 90.0 * units::kDeg;
+  t.rear_lock_class_bound = 0.5;  // s
   return t;
 }
 
@@ -760,6 +762,12 @@ BOOST_AUTO_TEST_CASE(front_saturation_is_a_lowside_only_while_the_lean_is_uncarr
 // before). A lock released for one sample at 0.2 s and held again counts afresh from its new onset
 // (50 more samples): the rule asks for one unbroken lock, not 50 locked samples in all. The right
 // lean (phi, f_y, w_x -> -phi, -f_y, -w_x) warns at the same samples.
+// docs/danger.md, "Monitor rules chosen on 193 runs", K (rear_lock_roll_rate 90 deg/s = 1.571 rad/s,
+// rear_lock_class_bound 0.5 s = 100 samples): rolling in at 1 rad/s (57 deg/s, below the rate) the
+// held lock is a lowside only at its 100th sample in a row plus the latency (sample 99 + 3 = 102), the
+// lock after the blip (from sample 41) not within the 130 samples (its 100th would be sample 140),
+// and with the bound off never; rolling in at 2 rad/s (115 deg/s, above the rate) every case warns
+// where it does without K. The impact lean is 0.22 s away at 2 rad/s: still rolling.
 BOOST_AUTO_TEST_CASE(a_held_rear_lock_rolling_in_is_a_lowside_a_released_one_is_not) {
   const VehicleParams& p = test::gsxr1000();
   DangerThresholds thr;
@@ -768,36 +776,48 @@ BOOST_AUTO_TEST_CASE(a_held_rear_lock_rolling_in_is_a_lowside_a_released_one_is_
   thr.rear_slide_lowside = 10.0;  // the slide-and-divergence path out of the way
   const int on = static_cast<int>(std::lround(thr.latency * kRate));
   const int n_lock = static_cast<int>(std::lround(thr.rear_lock_lowside * kRate));
+  const int n_bound = 100;  // 0.5 s at 200 Hz
   enum Lock { held, released, blip };
+  enum Class { k_off, k_bound, k_rate_only };  // K off; rate and bound; rate without the bound
   for (double side : {-1.0, 1.0}) {  // sgn of the lean: left, right
-    ImuSample imu;
-    imu.f_S << 0.0, p.g * std::sin(0.6 * side), p.g * std::cos(0.6 * side);  // load factor 1
-    imu.w_S.x() = side;  // rolling further to the side leaned, in
-    for (Lock lock : {held, released, blip}) {
-      for (bool rule : {true, false}) {
-        DangerThresholds t = thr;
-        if (!rule) t.kappa_lock = DangerThresholds{}.kappa_lock;
-        const DangerModel m(p, t, kRate);
-        DangerData dd(m);
-        int k_raise = -1;
-        for (int k = 0; k < 100; ++k) {
-          State X = straight(20.0);
-          X(ix::phi) = 0.6 * side;
-          const bool locked = lock == held || (lock == released && k < 40) || (lock == blip && k != 40);
-          if (locked) X(ix::thr_dot) = 0.0;
-          X = settled_forces(m, X);
-          dd.phi_c = X(ix::phi);
-          danger_step(m, dd, X, imu);
-          BOOST_TEST(dd.ind.rear_locked == (rule && locked));
-          BOOST_TEST(dd.ind.rolling);
-          BOOST_TEST(!dd.ind.saturated[0]);
-          BOOST_TEST(!dd.warning[kHighside]);
-          if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+    for (double rate : {1.0, 2.0}) {  // [rad/s] inward roll rate
+      ImuSample imu;
+      imu.f_S << 0.0, p.g * std::sin(0.6 * side), p.g * std::cos(0.6 * side);  // load factor 1
+      imu.w_S.x() = rate * side;  // rolling further to the side leaned, in
+      for (Class cls : {k_off, k_bound, k_rate_only}) {
+        for (Lock lock : {held, released, blip}) {
+          for (bool rule : {true, false}) {
+            DangerThresholds t = thr;
+            if (!rule) t.kappa_lock = DangerThresholds{}.kappa_lock;
+            if (cls != k_off) t.rear_lock_roll_rate = 90.0 * units::kDeg;
+            if (cls == k_bound) t.rear_lock_class_bound = 0.5;
+            const DangerModel m(p, t, kRate);
+            DangerData dd(m);
+            int k_raise = -1;
+            for (int k = 0; k < 130; ++k) {
+              State X = straight(20.0);
+              X(ix::phi) = 0.6 * side;
+              const bool locked = lock == held || (lock == released && k < 40) || (lock == blip && k != 40);
+              if (locked) X(ix::thr_dot) = 0.0;
+              X = settled_forces(m, X);
+              dd.phi_c = X(ix::phi);
+              danger_step(m, dd, X, imu);
+              BOOST_TEST(dd.ind.rear_locked == (rule && locked));
+              BOOST_TEST(dd.ind.rolling);
+              BOOST_TEST(!dd.ind.saturated[0]);
+              BOOST_TEST(!dd.warning[kHighside]);
+              if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+            }
+            // the lock's 50th sample in a row: 49 (held), 41 + 49 = 90 (after the blip), none (released);
+            // below K's rate its 100th: 99 (held), 140 (after the blip: beyond the run), none without the bound
+            const bool decided_by_rate = cls == k_off || rate > 1.5;
+            const int n_need = decided_by_rate ? n_lock : cls == k_bound ? n_bound : 1000;
+            const int k_held = lock == held ? n_need - 1 : lock == blip ? 41 + n_need - 1 : -1;
+            const bool want = rule && k_held >= 0 && k_held + on - 1 < 130;
+            BOOST_TEST(k_raise == (want ? k_held + on - 1 : -1),
+                       "side " << side << " rate " << rate << " K " << cls << " lock " << lock << " rule " << rule);
+          }
         }
-        // the lock's 50th sample in a row: 49 (held), 41 + 49 = 90 (after the blip), none (released)
-        const int k_held = lock == held ? n_lock - 1 : lock == blip ? 41 + n_lock - 1 : -1;
-        const bool want = rule && k_held >= 0;
-        BOOST_TEST(k_raise == (want ? k_held + on - 1 : -1), "side " << side << " lock " << lock << " rule " << rule);
       }
     }
   }
@@ -1131,6 +1151,54 @@ BOOST_AUTO_TEST_CASE(a_capsize_out_of_a_steady_turn_is_a_fall) {
       }
       BOOST_TEST(k_raise == cs.want, "side " << side << " below " << cs.below << " w0 " << cs.w0 << " c " << cs.c
                                              << " latency " << cs.turn_latency << " rule " << cs.rule);
+    }
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 193 runs", G: at 30 deg of lean, no yaw (phi_ss 0, the
+// roll imbalance 30 deg) and rolling on into the lean at 1 rad/s (the impact lean 0.52 s away), the
+// fall condition holds from sample 0 and the fall is raised at fall_latency's 30th sample (29). A rear
+// saturation (the wheel locked, past its peak; kappa_lock off, so no lock rule) of n samples from
+// sample 20, inside that latency: without G every saturated sample bars the fall (none within the
+// 60 samples, the memory 300 samples); with fall_saturation_min 0.02 s (4 samples) a 2- or 3-sample
+// saturation does not (the fall at 29), a 4-sample one bars it from its 4th sample (23: none); with
+// 0.03 s (6 samples) the 4-sample one does not bar either (29). No lowside or highside: the front
+// grips and the rear is no rear slide (rear_slide_min 0.03 s, shipped_rules). Left and right alike.
+BOOST_AUTO_TEST_CASE(a_saturation_too_short_does_not_bar_a_fall) {
+  const VehicleParams& p = test::gsxr1000();
+  struct Case {
+    double fall_min;  // [s] fall_saturation_min
+    int n_sat;        // samples of the rear's saturation from sample 20
+    int want;         // sample of the fall warning, -1: none
+  };
+  const Case cases[] = {{0.0, 2, -1}, {0.0, 0, 29}, {0.02, 2, 29}, {0.02, 3, 29},
+                        {0.02, 4, -1}, {0.03, 4, 29}, {0.03, 6, -1}};
+  for (double side : {-1.0, 1.0}) {
+    for (const Case& cs : cases) {
+      DangerThresholds t = shipped_rules();
+      t.fall_saturation_min = cs.fall_min;
+      const DangerModel m(p, t, kRate);
+      DangerData dd(m);
+      int k_raise = -1;
+      for (int k = 0; k < 60; ++k) {
+        const bool sat = k >= 20 && k < 20 + cs.n_sat;
+        State X = straight(20.0);
+        X(ix::phi) = 0.52 * side;
+        if (sat) X(ix::thr_dot) = 0.0;
+        X = settled_forces(m, X);
+        ImuSample imu;
+        imu.f_S << 0.0, p.g * std::sin(0.52 * side), p.g * std::cos(0.52 * side);
+        imu.w_S.x() = side;
+        dd.phi_c = X(ix::phi);
+        danger_step(m, dd, X, imu);
+        BOOST_TEST(dd.ind.saturated[1] == sat);
+        BOOST_TEST(!dd.ind.saturated[0]);
+        BOOST_TEST(dd.ind.diverging);
+        BOOST_TEST(!dd.warning[kLowside]);
+        BOOST_TEST(!dd.warning[kHighside]);
+        if (dd.warning[kFall] && k_raise < 0) k_raise = k;
+      }
+      BOOST_TEST(k_raise == cs.want, "side " << side << " fall_saturation_min " << cs.fall_min << " n " << cs.n_sat);
     }
   }
 }
