@@ -4,7 +4,8 @@ variants were run") on a constructed moto danger output directory whose counts a
 with the shipped thresholds (data/danger/thresholds.toml: lean_min 10 deg, roll_rate 20 deg/s,
 horizon 1 s, roll_imbalance 10 deg, fall_stop_imbalance 2 deg, memory 1.5 s, rear_slide_min 0.03 s,
 rear_slide_lowside 0.3 s, fall_turn_latency 0.2 s, slip_min_speed 1.26 m/s, front_slide_min absent
-(0), common_slide 0.1 s; 200 Hz). Every run's monitor.csv speed column (the filter's |v_x|, what the
+(0), common_slide 0.1 s, rear_lock_roll_rate 100 deg/s, rear_lock_class_bound 0.5 s, fall_saturation_min
+absent (0); 200 Hz). Every run's monitor.csv speed column (the filter's |v_x|, what the
 gate reads) is 10 m/s but where said; every run's truth.csv has the plant's v_x 10 m/s everywhere, so
 a tool reading the plant's speed instead of the column's finds no sample below the gate.
 
@@ -36,10 +37,11 @@ a tool reading the plant's speed instead of the column's finds no sample below t
   at 180..240 (61 samples) at lean -0.5 rad, the lock's side -1, rolling in at -1 rad/s from 226:
   the lock condition (locked 50 samples, rear_lock_lowside 0.25 s) at 229..240, 12 safe samples,
   largest inward roll rate 57.3 deg/s, longest lock 61. highside_fixture (a lowside first, so counted
-  to its end): the rear locked at 100..179 (80 samples) at lean 0.5 rad, rolling in at 1 rad/s, at 1.6
-  rad/s (91.7 deg/s) from 170: the condition at 149..179 (31 samples); with rear_lock_roll_rate 90
-  deg/s and rear_lock_class_bound 0.5 s (100 samples, a third run on a copy of the thresholds file)
-  only at 170..179 (10 samples: the lock never reaches 100). G: 8 unbroken saturation episodes on the
+  to its end): the rear locked at 100..179 (80 samples) at lean 0.5 rad, rolling in at 1 rad/s, at 1.8
+  rad/s (103.1 deg/s) from 170: the condition at 149..179 (31 samples); with rear_lock_roll_rate 100
+  deg/s and rear_lock_class_bound 0.5 s (100 samples, shipped) only at 170..179 (10 samples: the lock
+  never reaches 100); with rear_lock_roll_rate 0 (K off, a third run on a copy of the thresholds
+  file) at all 31. G: 8 unbroken saturation episodes on the
   safe runs (3 safe_fixture, 1 safe_lock, 4 safe_front); safe_front's capsize condition at 520..530
   (lean 0.5 rad, 1 rad/s, 3 deg: the fall condition without its saturation bar) follows its front's
   500..502 and rear's 510..512 (3 samples each) within memory, its rear's 55..57 (3) not; with
@@ -51,6 +53,7 @@ Both filter columns carry the same data, so both print the same figures.
 import argparse
 import json
 import os
+import re
 import subprocess
 import sys
 import tempfile
@@ -100,7 +103,7 @@ def safe_front(k):
 
 def highside_fixture(k):
     if 100 <= k <= 179:
-        return dict(quiet(), kappa_r=-1.0, phi_dot=1.6 if k >= 170 else 1.0, time_to_impact=0.2)
+        return dict(quiet(), kappa_r=-1.0, phi_dot=1.8 if k >= 170 else 1.0, time_to_impact=0.2)
     return quiet()
 
 
@@ -163,13 +166,14 @@ def main():
             f.write(text.replace("\n[timing]\n", "\n[timing]\nfront_slide_min = 0.015\n", 1))
         r3 = subprocess.run([sys.executable, os.path.join(a.root, "tools", "danger_margins.py"), out, "--thresholds",
                              os.path.join(out, "f3.toml"), "--columns", "ekf"], capture_output=True, text=True)
-        # K and G set: the shipped file with the 193-run keys at the values of the fixture's counts.
-        if "\n[roll]\n" not in text:
-            print("danger_margins_test: the thresholds file has no [roll] table")
+        # K off and G set: the shipped file with rear_lock_roll_rate_deg_s 0 and fall_saturation_min
+        # 0.015 s added to [timing].
+        k_text, n_k = re.subn(r"\nrear_lock_roll_rate_deg_s = [0-9.]+", "\nrear_lock_roll_rate_deg_s = 0.0", text)
+        if n_k != 1:
+            print("danger_margins_test: the thresholds file has no rear_lock_roll_rate_deg_s line")
             return 1
-        k_text = text.replace("\n[roll]\n", "\n[roll]\nrear_lock_roll_rate_deg_s = 90.0\n", 1)
         with open(os.path.join(out, "kg.toml"), "w") as f:
-            f.write(k_text.replace("\n[timing]\n", "\n[timing]\nrear_lock_class_bound = 0.5\nfall_saturation_min = 0.015\n", 1))
+            f.write(k_text.replace("\n[timing]\n", "\n[timing]\nfall_saturation_min = 0.015\n", 1))
         r4 = subprocess.run([sys.executable, os.path.join(a.root, "tools", "danger_margins.py"), out, "--thresholds",
                              os.path.join(out, "kg.toml"), "--columns", "ekf"], capture_output=True, text=True)
         # Bad input: an unknown column is refused with one line naming the option and the allowed
@@ -202,10 +206,10 @@ def main():
             "2 (safe_fixture 0.110 s), 3 (safe_front 2.500 s), 10 (safe_front 0.250 s); within 20 % of 0 samples: 0",
             f"[{col}] F: front_slide_min 0 samples; dangerous, before the first correct warning: 0 front episodes "
             "in the rear-slide judgement, shortest ; within 20 % of 0 samples: 0",
-            f"[{col}] K: rear_lock_roll_rate 0 deg/s, rear_lock_class_bound 0 samples; safe: 12 samples of the lock "
+            f"[{col}] K: rear_lock_roll_rate 100 deg/s, rear_lock_class_bound 100 samples; safe: 12 samples of the lock "
             "condition, largest inward roll rate 57.3 deg/s, longest lock 61",
             f"[{col}] K: highsides with the lock condition before their first correct warning: 1; largest inward roll "
-            "rate, longest lock, longest run with K (latency 4): 91.7 deg/s 80 31 highside_fixture",
+            "rate, longest lock, longest run with K (latency 4): 103.1 deg/s 80 10 highside_fixture",
             f"[{col}] G: fall_saturation_min 0 samples; safe: 8 saturation episodes; within 20 % of 0 samples: 0, of "
             "them followed within memory by the fall condition: 0",
         ]
@@ -225,15 +229,15 @@ def main():
     if r3.returncode != 0 or got3 != [want3]:
         print(f"danger_margins_test: front_slide_min 0.015 s: rc {r3.returncode}\n  want: {want3}\n  got:  {got3}\n{r3.stderr}")
         return 1
-    want4 = ["[ekf] K: rear_lock_roll_rate 90 deg/s, rear_lock_class_bound 100 samples; safe: 12 samples of the lock "
+    want4 = ["[ekf] K: rear_lock_roll_rate 0 deg/s, rear_lock_class_bound 100 samples; safe: 12 samples of the lock "
              "condition, largest inward roll rate 57.3 deg/s, longest lock 61",
              "[ekf] K: highsides with the lock condition before their first correct warning: 1; largest inward roll "
-             "rate, longest lock, longest run with K (latency 4): 91.7 deg/s 80 10 highside_fixture",
+             "rate, longest lock, longest run with K (latency 4): 103.1 deg/s 80 31 highside_fixture",
              "[ekf] G: fall_saturation_min 3 samples; safe: 8 saturation episodes; within 20 % of 3 samples: 3, of "
              "them followed within memory by the fall condition: 2 (3 safe_front 2.500 s) (3 safe_front 2.550 s)"]
     got4 = [l for l in r4.stdout.split("\n") if l.startswith(("[ekf] K:", "[ekf] G:"))]
     if r4.returncode != 0 or got4 != want4:
-        print(f"danger_margins_test: K and G set: rc {r4.returncode}\n  want: {want4}\n  got:  {got4}\n{r4.stderr}")
+        print(f"danger_margins_test: K off, G set: rc {r4.returncode}\n  want: {want4}\n  got:  {got4}\n{r4.stderr}")
         return 1
     print("danger_margins_test: every count as derived by hand")
     return 0

@@ -92,7 +92,7 @@ DangerThresholds shipped_rules() {
   t.rear_slide_min = 0.03;
   t.rear_slide_lowside_memory = 0.2;
   t.slip_min_speed = 1.26;  // m/s
-  t.rear_lock_roll_rate = 90.0 * units::kDeg;
+  t.rear_lock_roll_rate = 100.0 * units::kDeg;
   t.rear_lock_class_bound = 0.5;  // s
   return t;
 }
