@@ -100,6 +100,15 @@ void count_unhealthy(const EstimatePass& e, const std::vector<double>& t, double
   r.has_health.push_back(!e.unhealthy.empty());
 }
 
+// Longest first, ties by index (danger_internal.hpp).
+std::vector<std::size_t> dispatch_order(const std::vector<rider::Scenario>& scenarios) {
+  std::vector<std::size_t> order(scenarios.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(),
+                   [&](std::size_t a, std::size_t b) { return scenarios[a].duration > scenarios[b].duration; });
+  return order;
+}
+
 namespace {
 
 /// Whether the setting is one of the Kalman filters, whose model is kalman_vehicle's (weights.hpp).
@@ -265,10 +274,12 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
 
   res.runs.resize(sh.scenarios.size());
   std::vector<std::string> errors(sh.scenarios.size());
+  const std::vector<std::size_t> order = dispatch_order(sh.scenarios);
   std::atomic<std::size_t> next{0};
   std::mutex say;
   auto worker = [&] {
-    for (std::size_t i = next++; i < sh.scenarios.size(); i = next++) {
+    for (std::size_t n = next++; n < order.size(); n = next++) {
+      const std::size_t i = order[n];
       try {
         res.runs[i] = run_one(sh, i);
         std::lock_guard<std::mutex> lock(say);

@@ -26,6 +26,12 @@ struct EstimatePass {
 EstimatePass estimate_pass(const runs::RunRecord& rec, const std::vector<Eigen::VectorXd>& y_clean, obs::Observer& ob,
                            bridge::SensorNoise& noise, const State& X_hat_0);
 
+/// The order the parallel jobs take the runs in (danger_bench.cpp, run_danger): the indices
+/// 0 .. scenarios.size() - 1 of `scenarios`, the longest duration [s] first, equal durations in index
+/// order (deterministic). A long run taken last would leave the other threads idle at the end; each
+/// run's outputs are its own and the results stay in index order, so the order changes no output.
+std::vector<std::size_t> dispatch_order(const std::vector<rider::Scenario>& scenarios);
+
 /// Appends to r the over-bound count of pass e (EstimatePass::unhealthy) over the samples t_k in
 /// [arm_time, t_stop) (t_stop: the impact, or the end), the first such t_k [s] (< 0: none) and
 /// whether e has a health record; t: sample times [s] (at least e.unhealthy's length), arm_time,
