@@ -12,6 +12,13 @@ namespace moto::sim {
 
 struct RealisticSimulation::Impl : detail::PlantWithSimulator<RealisticPlant, RealisticSimulator> {
   using PlantWithSimulator::PlantWithSimulator;
+  /// measure's state: make_state's on the first call, then the same state with set_state and
+  /// set_inputs, which write every variable make_state sets (the rest keep the model state's
+  /// values, as in a fresh copy), so that a sample costs no copy of the whole State (its cache
+  /// and per-subsystem tables: ~4 % of a danger run, docs/benchmarks.md "The danger library's
+  /// cost"); the values measured are the same to the last bit.
+  SimTK::State measured;
+  bool have_measured = false;
 };
 
 RealisticSimulation::RealisticSimulation(const RealisticParams& p, const RealisticConfig& cfg,
@@ -35,7 +42,15 @@ RealisticPose RealisticSimulation::pose() const { return impl_->plant.get_pose(i
 
 Eigen::VectorXd RealisticSimulation::measure(const State& X, const Input& u, const RealisticPose& pose,
                                              const SensorSet& set) const {
-  return sim::measure(impl_->plant, impl_->plant.make_state(X, u, pose), set);
+  Impl& m = *impl_;
+  if (!m.have_measured) {
+    m.measured = m.plant.make_state(X, u, pose);
+    m.have_measured = true;
+  } else {
+    m.plant.set_state(m.measured, X, pose);
+    m.plant.set_inputs(m.measured, u);
+  }
+  return sim::measure(m.plant, m.measured, set);
 }
 
 }  // namespace moto::sim
