@@ -10,4 +10,5 @@ moto_add_test(NAME log_csv_test SOURCES log_csv_test.cpp LIBS moto::estimator_io
 moto_add_test(NAME campaign_loader_test SOURCES campaign_loader_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME scenario_test SOURCES scenario_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME atomic_file_test SOURCES atomic_file_test.cpp LIBS moto::estimator_io)
+moto_add_test(NAME number_format_test SOURCES number_format_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME augmentation_io_test SOURCES augmentation_io_test.cpp LIBS moto::estimator_io nlohmann_json::nlohmann_json)

@@ -35,10 +35,11 @@ std::string toml_escape(const std::string& s) {
 
 /// One row: t, Z (16), u (4), extras, 17 significant digits, comma separated.
 void put_row(std::string& line, const Sample& s) {
-  line = io::format_number(s.t);
+  line.clear();
+  io::append_number(line, s.t);
   auto put = [&line](double v) {
     line += ',';
-    line += io::format_number(v);
+    io::append_number(line, v);
   };
   for (int i = 0; i < ifull::n; ++i) put(s.Z(i));
   for (int i = 0; i < iu::n; ++i) put(s.u(i));

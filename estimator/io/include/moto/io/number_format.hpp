@@ -3,17 +3,36 @@
 // (strtod) is bit-identical, e.g. a recorded input series replays exactly (rider/replay.hpp).
 #pragma once
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string>
 
 namespace moto::io {
 
-/// v as "%.17g" (round trip exact).
+/// Enough for any double in "%.17g": sign, 17 digits, point, "e-308" (24), with room to spare.
+constexpr std::size_t kNumberChars = 32;
+
+/// Writes v as "%.17g" into [first, first + kNumberChars) and returns the end (no terminator).
+/// std::to_chars(general, 17) is printf's "%.17g" by the standard's definition (C++17
+/// [charconv.to.chars]: "as if by printf in the C locale"), nan, inf and signs included
+/// (tests/io/number_format_test.cpp checks it against snprintf), but without printf's format
+/// parsing or a string per number: the CSV writers' hot path (docs/benchmarks.md, "The danger
+/// library's cost").
+inline char* put_number(char* first, double v) {
+  return std::to_chars(first, first + kNumberChars, v, std::chars_format::general, 17).ptr;
+}
+
+/// Appends v as "%.17g" to `out` (put_number).
+inline void append_number(std::string& out, double v) {
+  char buf[kNumberChars];
+  out.append(buf, put_number(buf, v));
+}
+
+/// v as "%.17g" (round trip exact; put_number).
 inline std::string format_number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.17g", v);
-  return buf;
+  char buf[kNumberChars];
+  return std::string(buf, put_number(buf, v));
 }
 
 /// v with `digits` significant digits ("%.*g"), for a value quoted in a message to a person
