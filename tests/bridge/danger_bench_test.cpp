@@ -393,6 +393,19 @@ BOOST_AUTO_TEST_CASE(summary_json_carries_the_filters_health) {
 // to the stop (the impact, excluded; a safe run: the end) and the first one. Times 0.25 k s, exact
 // in binary, so every comparison with the arm time 0.75 s and the stop 1.75 s is exact: flags at
 // 0.25 (before the arm time), 0.75 (the arm time), 1.25, 1.75 (the stop), 2.25 (after).
+// dispatch_order: every index once (complete), the longest duration first, equal durations in
+// index order (deterministic: the same order on every call); the outputs do not depend on it
+// (report_files_and_determinism: the same bytes on 2 threads and on 1).
+BOOST_AUTO_TEST_CASE(dispatch_order_is_longest_first_complete_and_deterministic) {
+  std::vector<moto::rider::Scenario> s(6);
+  const double durations[] = {2.0, 8.0, 2.0, 60.0, 8.0, 0.25};  // [s]
+  for (std::size_t i = 0; i < s.size(); ++i) s[i].duration = durations[i];
+  const std::vector<std::size_t> order = moto::danger::dispatch_order(s);
+  BOOST_TEST((order == std::vector<std::size_t>{3, 1, 4, 0, 2, 5}), boost::test_tools::per_element());
+  BOOST_TEST((moto::danger::dispatch_order(s) == order));
+  BOOST_TEST(moto::danger::dispatch_order({}).empty());
+}
+
 BOOST_AUTO_TEST_CASE(count_unhealthy_counts_from_the_arm_time_to_the_stop) {
   std::vector<double> t;
   for (int k = 0; k < 10; ++k) t.push_back(0.25 * k);
