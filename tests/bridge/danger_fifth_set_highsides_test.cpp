@@ -144,7 +144,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST_MESSAGE(name << ": " << danger::to_string(e.label) << " (cause tyre " << e.saturated_tyre << " at "
                             << e.t_saturation << " s, leaning to " << e.lean_side << "), fallen to " << e.fall_side
                             << " at " << e.t_impact << " s");
-    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
     // The class, the cause's tyre, the side leaned to at the cause and the side fallen to, as the file states.
     BOOST_TEST((e.label == x.label && e.saturated_tyre == x.tyre), name << ": the label or the cause's tyre");
     BOOST_TEST((e.lean_side == x.lean_side && e.fall_side == x.fall_side), name << ": the sides leaned and fallen to");

@@ -101,7 +101,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
   for (const auto& [name, x] : kRuns) {
     const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
     const double input = main_input(s, x.key);
     BOOST_TEST((input >= x.lo && input <= x.hi), name << ": main input " << input << " outside its measured band ["
                                                       << x.lo << ", " << x.hi << "]");

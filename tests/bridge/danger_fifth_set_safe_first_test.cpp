@@ -119,7 +119,7 @@ BOOST_AUTO_TEST_CASE(the_list_is_the_files) {
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   for (const auto& [name, band] : kRuns) {
     const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
     BOOST_TEST(s.danger.expect == "safe", name);
     // The part's speed class (docs/danger.md, "A fifth fresh held-out set (2026-12-16)"): twice the speed
     // in km/h is 0 or 1 modulo 4, in 0.5 km/h steps (so that no held-out safe run of the other half

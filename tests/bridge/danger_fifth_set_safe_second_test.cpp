@@ -155,7 +155,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   for (const auto& [name, run] : kRuns) {
     const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
     BOOST_TEST(s.danger.expect == "safe", name);
     // Safe runs last at most 8 s, the one mixed run at most 20 s (docs/danger.md, "A fifth fresh held-out set").
     BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 20.0 : 8.0), name);

@@ -15,6 +15,7 @@
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/realistic_plant.hpp"
 #include "danger_fifth_set.hpp"
+#include "danger_sixth_set.hpp"
 #include "plant_truth.hpp"
 #include "rear_regrip_check.hpp"
 #include "test_paths.hpp"
@@ -35,12 +36,12 @@ std::vector<rider::Scenario> library() {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
-  // The library's runs per split and kind, pinned (docs/danger.md, "A fifth fresh held-out set
-  // (2026-12-16)"): deleting, adding or moving a file fails here. The fourth fresh set, seen at its
-  // look, is tuning now (128 tuning runs: 65 dangerous, 63 safe); the fifth fresh set was made in four
-  // parts apart (lowsides with four falls, highsides with seven falls, two safe halves): held-out 65
-  // runs (33 dangerous, 32 safe).
-  constexpr int kTuningDangerous = 65, kTuningSafe = 63, kHeldDangerous = 33, kHeldSafe = 32;
+  // The library's runs per split and kind, pinned (docs/danger.md, "A sixth fresh held-out set
+  // (2026-12-16)"): deleting, adding or moving a file fails here. The fifth fresh set, seen at its
+  // look, is tuning now (193 tuning runs: 98 dangerous, 95 safe); the sixth fresh set was made in six
+  // parts apart (lowsides, highsides, falls, three safe parts): held-out 102 runs (51 dangerous, 51
+  // safe).
+  constexpr int kTuningDangerous = 98, kTuningSafe = 95, kHeldDangerous = 51, kHeldSafe = 51;
   int danger = 0, danger_held = 0, safe = 0, safe_held = 0;
   for (const auto& s : library()) {
     BOOST_REQUIRE(s.danger.present);
@@ -52,15 +53,24 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   BOOST_TEST(safe - safe_held == kTuningSafe);
   BOOST_TEST(danger_held == kHeldDangerous);
   BOOST_TEST(safe_held == kHeldSafe);
-  // At least a third of each kind held out: 32 of 95 safe runs (3 x 32 >= 95) and 33 of 98 dangerous
-  // runs (3 x 33 >= 98); one run fewer of either kind would break it.
+  // At least a third of each kind held out: 51 of 146 safe runs (3 x 51 >= 146) and 51 of 149
+  // dangerous runs (3 x 51 >= 149); the must needs 48 and 49.
   BOOST_TEST(3 * safe_held >= safe);
   BOOST_TEST(3 * danger_held >= danger);
 }
 
 namespace {
-// The fifth fresh held-out set (docs/danger.md, "A fifth fresh held-out set (2026-12-16)"): frozen,
-// with its plant-truth labels, before any monitor ran on it, in four parts made apart.
+// The sixth fresh held-out set (docs/danger.md, "A sixth fresh held-out set (2026-12-16)"): frozen,
+// with its plant-truth labels, before any monitor ran on it, in six parts made apart.
+std::set<std::string> sixth_fresh() {
+  std::set<std::string> v;
+  for (const auto* part : {&test::kSixthLowsides, &test::kSixthHighsides, &test::kSixthFalls, &test::kSixthSafeFirst,
+                           &test::kSixthSafeSecond, &test::kSixthSafeThird})
+    v.insert(part->begin(), part->end());
+  return v;
+}
+// The fifth fresh held-out set (docs/danger.md, "A fifth fresh held-out set (2026-12-16)"): seen at
+// the look of 2026-12-16, tuning runs from then on.
 std::set<std::string> fifth_fresh() {
   std::set<std::string> v;
   for (const auto* part : {&test::kFifthLowsidesAndFalls, &test::kFifthHighsidesAndFalls, &test::kFifthSafeFirst,
@@ -216,16 +226,16 @@ std::set<double> frictions(const rider::Scenario& s) {
 }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(the_fifth_fresh_held_out_set_differs_from_every_tuning_run) {
-  // docs/danger.md, "A fifth fresh held-out set (2026-12-16)": the held-out split is exactly the
-  // fifth fresh set's runs (pinned per kind); none of their speeds and none of their friction values
+BOOST_AUTO_TEST_CASE(the_sixth_fresh_held_out_set_differs_from_every_tuning_run) {
+  // docs/danger.md, "A sixth fresh held-out set (2026-12-16)": the held-out split is exactly the
+  // sixth fresh set's runs (pinned per kind); none of their speeds and none of their friction values
   // other than the dry road's 1 occurs in a tuning run; within each half no two runs share a speed
   // (a dangerous and a safe held-out run may: the split asks only that held-out speeds be new against
-  // the tuning runs); the first to fourth fresh sets are all present and all tuning now.
-  constexpr int kHeldLowsides = 13, kHeldHighsides = 9, kHeldFalls = 11, kHeldSafe = 32;
-  const std::set<std::string> fifth = fifth_fresh();
+  // the tuning runs); the first to fifth fresh sets are all present and all tuning now.
+  constexpr int kHeldLowsides = 21, kHeldHighsides = 13, kHeldFalls = 17, kHeldSafe = 51;
+  const std::set<std::string> sixth = sixth_fresh(), fifth = fifth_fresh();
   std::map<std::string, int> count;
-  std::set<std::string> held_names, first_tuning, second_tuning, third_tuning, fourth_tuning;
+  std::set<std::string> held_names, first_tuning, second_tuning, third_tuning, fourth_tuning, fifth_tuning;
   std::set<double> speeds_tuning, mu_tuning;
   std::vector<rider::Scenario> held;
   for (const auto& s : library()) {
@@ -234,7 +244,8 @@ BOOST_AUTO_TEST_CASE(the_fifth_fresh_held_out_set_differs_from_every_tuning_run)
       if (kSecondFresh.count(s.name)) second_tuning.insert(s.name);
       if (kThirdFresh.count(s.name)) third_tuning.insert(s.name);
       if (kFourthFresh.count(s.name)) fourth_tuning.insert(s.name);
-      BOOST_TEST(!fifth.count(s.name), s.name << ": a run of the fifth fresh set in the tuning split");
+      if (fifth.count(s.name)) fifth_tuning.insert(s.name);
+      BOOST_TEST(!sixth.count(s.name), s.name << ": a run of the sixth fresh set in the tuning split");
       speeds_tuning.insert(s.speed);
       for (double m : frictions(s)) mu_tuning.insert(m);
       continue;
@@ -243,11 +254,12 @@ BOOST_AUTO_TEST_CASE(the_fifth_fresh_held_out_set_differs_from_every_tuning_run)
     count[s.danger.expect] += 1;
     held.push_back(s);
   }
-  BOOST_TEST((held_names == fifth));            // the held-out split is the fifth fresh set, every file there
+  BOOST_TEST((held_names == sixth));            // the held-out split is the sixth fresh set, every file there
   BOOST_TEST((first_tuning == kFirstFresh));    // the first fresh set: all present, all tuning
   BOOST_TEST((second_tuning == kSecondFresh));  // the second fresh set: all present, all tuning
   BOOST_TEST((third_tuning == kThirdFresh));    // the third fresh set: all present, all tuning
   BOOST_TEST((fourth_tuning == kFourthFresh));  // the fourth fresh set: all present, all tuning
+  BOOST_TEST((fifth_tuning == fifth));          // the fifth fresh set: all present, all tuning
   BOOST_TEST(count["lowside"] == kHeldLowsides);
   BOOST_TEST(count["highside"] == kHeldHighsides);
   BOOST_TEST(count["fall"] == kHeldFalls);
