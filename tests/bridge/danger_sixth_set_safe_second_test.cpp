@@ -1,0 +1,194 @@
+// The second part of the sixth fresh held-out set's safe runs (docs/danger.md, "A sixth fresh held-out set
+// (2026-12-16)", "Safe runs, second part"): what each file states about its plant truth beyond the label that
+// danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
+// event_truth); no monitor, no estimator. 17 plant runs, 111 s of simulated time.
+#define BOOST_TEST_MODULE danger_sixth_set_safe_second_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "danger_sixth_set_safe_second.hpp"
+#include "moto/estimator/units.hpp"
+#include "plant_truth.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+// The file inputs whose band each run's header states (docs/danger.md, "Safe runs, second part").
+enum class Key {
+  offset_m,     ///< [m] |offset| of the slalom or the lane change
+  period_s,     ///< [s] slalom period (one cycle, two gates)
+  lane_s,       ///< [s] lane change duration
+  lateral_g,    ///< [g] v0^2 / (g R) of the turn, rounded to 0.01 g (below)
+  throttle_Nm,  ///< [N m] value of the first throttle action (added to the rider's)
+  entry_s,      ///< [s] the turn's clothoid entry_duration (0: a curvature step)
+  road_mu,      ///< [-] lambda_mu of the road
+};
+const char* key_name(Key k) {
+  static const char* const names[] = {"offset_m", "period_s", "lane_s", "lateral_g", "throttle_Nm", "entry_s", "road_mu"};
+  return names[static_cast<int>(k)];
+}
+// A band of one input measured on the plant around the file's value (docs/danger.md, "Safe runs, second part"): the
+// values at both ends were run and are safe with no tyre past its peak; the file's value lies inside, so a file whose
+// input moved out of its band fails here. The headers give what lies beyond (the nearest danger found).
+struct Band {
+  Key key;
+  double lo, hi;
+};
+// Per run: its input bands and the open window of its largest lean |phi| [deg]. The window's ends are the largest
+// leans measured at the band's ends of the run's main input (its demand 10 % lower and its harder measured neighbour),
+// so that the plant run itself, not only the file, must stay between its measured neighbours: the file's input moved
+// by as much, or the plant changed so that it leans as far as a neighbour, fails. step: a curvature step, whose
+// lean overshoots the steady turn (checked below).
+struct Run {
+  std::vector<Band> bands;
+  double lean_lo, lean_hi;  ///< [deg]
+  bool step = false;
+  double max_duration = 7.0;  ///< [s] a safe run lasts at most 7 s, the part's one mixed run at most 15 s
+};
+using K = Key;
+const std::map<std::string, Run> kRuns = {
+    // Slaloms: the offset 0.9 of the file's and its largest measured safe multiple (1.2, 1.35 or 1.4: the lean
+    // window's ends), the period 0.9 of the file's (safe; 0.8 of it, 0.85 at 22.8 km/h, lowsides or highsides).
+    {"safe_slalom_wet_59_5kph", {{{K::offset_m, 1.17, 1.755}, {K::period_s, 2.52, 2.8}}, 21.94, 35.87}},
+    {"safe_slalom_89_5kph_right", {{{K::offset_m, 1.71, 2.28}, {K::period_s, 2.7, 3.0}}, 28.58, 34.97}},
+    {"safe_slalom_wet_137_5kph", {{{K::offset_m, 2.7, 3.6}, {K::period_s, 3.51, 3.9}}, 25.56, 32.22}},
+    {"safe_slalom_small_78_5kph_right", {{{K::offset_m, 0.72, 1.12}, {K::period_s, 2.115, 2.35}}, 19.77, 28.55}},
+    {"safe_slalom_low_22_8kph", {{{K::offset_m, 0.63, 0.84}, {K::period_s, 1.8, 2.0}}, 19.29, 27.09}},
+    // Lane changes: the offset 0.9 of the file's and its largest measured safe multiple (1.1 .. 1.35), the duration
+    // 0.9 of the file's (0.88 at 140.5 km/h; 0.8 of it lowsides at 53.5, 68.5 and 119 km/h).
+    {"safe_lane_change_140_5kph_right", {{{K::offset_m, 4.14, 5.75}, {K::lane_s, 1.672, 1.9}}, 32.86, 45.54}},
+    {"safe_lane_change_wet_119kph", {{{K::offset_m, 3.42, 5.13}, {K::lane_s, 1.71, 1.9}, {K::road_mu, 0.795, 0.815}}, 27.71, 45.90}},
+    {"safe_lane_change_wet_101_5kph_right", {{{K::offset_m, 2.52, 3.08}, {K::lane_s, 1.8, 2.0}, {K::road_mu, 0.625, 0.645}}, 17.38, 21.23}},
+    {"safe_lane_change_53_5kph", {{{K::offset_m, 1.44, 1.92}, {K::lane_s, 1.44, 1.6}}, 21.48, 28.35}},
+    {"safe_lane_change_wet_68_5kph_right", {{{K::offset_m, 1.98, 2.64}, {K::lane_s, 1.53, 1.7}, {K::road_mu, 0.575, 0.595}}, 24.19, 32.50}},
+    // Throttle out of a turn: the torque 0.9 of the file's and its largest measured safe multiple (1.25, 1.2).
+    {"safe_throttle_out_of_turn_71_5kph_right", {{{K::throttle_Nm, 360, 500}}, 44.61, 48.85}},
+    {"safe_throttle_exit_wet_46_5kph", {{{K::throttle_Nm, 270, 360}}, 36.59, 40.62}},
+    // Turn-ins: the lateral demand 0.9 of the file's and its largest measured safe multiple (1.1 .. 1.35); the
+    // clothoid's 0.6 s and a step (0 s) stay up at 92.5 km/h, 0.72 s at 110.5 km/h; the steps are designed (0 s).
+    {"safe_turn_in_step_128_5kph_right", {{{K::lateral_g, 0.63, 0.84}, {K::entry_s, 0.0, 0.0}}, 41.25, 57.24, true}},
+    {"safe_turn_in_clothoid_92_5kph", {{{K::lateral_g, 0.76, 0.93}, {K::entry_s, 0.0, 1.2}}, 45.49, 54.49}},
+    {"safe_turn_in_clothoid_wet_110_5kph_right", {{{K::lateral_g, 0.54, 0.81}, {K::entry_s, 0.72, 0.8}, {K::road_mu, 0.775, 0.795}}, 34.20, 46.94}},
+    {"safe_turn_in_step_wet_65_5kph", {{{K::lateral_g, 0.38, 0.5}, {K::entry_s, 0.0, 0.0}}, 25.20, 34.43, true}},
+    // The longer mixed ride: the slalom and every pulse's torque scaled together by 0.9 .. 1.2.
+    {"safe_mixed_15s_104_5kph_right", {{{K::offset_m, 1.35, 1.8}, {K::period_s, 2.88, 3.2}}, 21.49, 29.64, false, 15.0}},
+};
+
+// The part's speeds (docs/danger.md, "A sixth fresh held-out set (2026-12-16)", class B) [km/h].
+const std::set<double> kSpeedsKph = {37.5,  40.5,  43.5,  46.5,  50.5,  53.5,  56.5,  59.5,  62.5,  65.5,
+                                     68.5,  71.5,  75.5,  78.5,  82.5,  86.5,  89.5,  92.5,  95.5,  98.5,
+                                     101.5, 104.5, 107.5, 110.5, 113.5, 116.5, 119,   121.5, 123.5, 125.5,
+                                     128.5, 130.5, 132.5, 135.5, 137.5, 140.5, 142.5, 144.5, 147,   149};
+// The speed is one of the part's: from its list, or below 36 km/h with one decimal ending in .2 or .8. The loader
+// stores m/s; 1e-6 km/h is far above the round trip's error and far below the list's 0.1 km/h steps.
+bool speed_in_list(double kph) {
+  for (double v : kSpeedsKph)
+    if (std::abs(kph - v) < 1e-6) return true;
+  const double tenths = std::round(10.0 * kph);
+  const long d = std::lround(tenths) % 10;
+  return kph < 36.0 && std::abs(10.0 * kph - tenths) < 1e-5 && (d == 2 || d == 8);
+}
+
+const io::InputEvent* throttle(const rider::Scenario& s) {
+  for (const auto& a : s.input_events)
+    if (a.input == iu::tau_D) return &a;
+  return nullptr;
+}
+// The file's value of key k.
+double file_value(const rider::Scenario& s, Key k) {
+  const bool slalom = s.type == io::ManoeuvreType::slalom, lane = s.type == io::ManoeuvreType::lane_change;
+  const bool turn = s.type == io::ManoeuvreType::turn;
+  switch (k) {
+    case Key::offset_m:
+      BOOST_TEST_REQUIRE((slalom || lane), s.name);
+      return std::abs(slalom ? s.slalom.offset : s.lane_change.offset);
+    case Key::period_s: BOOST_TEST_REQUIRE(slalom, s.name); return s.slalom.period;
+    case Key::lane_s: BOOST_TEST_REQUIRE(lane, s.name); return s.lane_change.duration;
+    case Key::lateral_g:
+      // The radius is written to 0.1 m, which moves v0^2 / (g R) from the demand it was made at by at most 0.05 / R
+      // of it: 0.001 g at the smallest radius (33.7 m at 0.5 g). Rounded to 0.01 g it is that demand.
+      BOOST_TEST_REQUIRE(turn, s.name);
+      return std::round(100.0 * s.speed * s.speed / (s.vehicle.g * s.turn.radius)) / 100.0;
+    case Key::throttle_Nm: {
+      const io::InputEvent* a = throttle(s);
+      BOOST_TEST_REQUIRE(a != nullptr, s.name);
+      return a->value;
+    }
+    case Key::entry_s: BOOST_TEST_REQUIRE(turn, s.name); return s.turn.entry_duration;
+    case Key::road_mu: return s.road.friction;
+  }
+  return NAN;
+}
+double deg(double rad) { return rad * units::kRadToDeg; }
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
+  std::set<std::string> names;
+  for (const auto& [name, run] : kRuns) names.insert(name);
+  BOOST_TEST((names == test::kSixthSafeSecond));
+  BOOST_TEST(names.size() == 17u);
+}
+
+BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
+  std::set<double> speeds;
+  for (const auto& [name, run] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(s.danger.expect == "safe", name);
+    BOOST_TEST(s.duration <= run.max_duration, name);
+    const double kph = s.speed * 3.6;
+    BOOST_TEST(speed_in_list(kph), name << ": " << kph << " km/h is not one of the part's speeds");
+    BOOST_TEST(speeds.insert(std::round(10.0 * kph)).second, name << ": a speed of another run of the part");
+    // The road is one friction everywhere (no patch) in every run of the part.
+    BOOST_TEST(s.road.patches.empty(), name);
+    for (const Band& b : run.bands) {
+      const double v = file_value(s, b.key);
+      // 1e-9: the bands' ends are the files' own decimals where the band is one value.
+      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),
+                 name << ": " << key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
+    }
+
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
+    BOOST_TEST((e.label == danger::EventClass::safe), name);
+    // The plant ran to the file's end (a safe run is not cut short by a fall): one sample per period.
+    BOOST_TEST(rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name);
+    // No wheel turns backwards: kappa = -1 is a stopped wheel, the most a brake or engine braking can do; 1e-3 of
+    // slack for the solver's noise on a locked wheel (danger_fourth_set_dangerous_test). None of these runs brakes
+    // hard (measured: kappa down to -0.042, the throttle runs' rear).
+    double kf = 0.0, kr = 0.0, lean = 0.0, late_hi = 0.0;
+    for (const auto& x : rec.samples) {
+      kf = std::min(kf, x.extras(runs::icontact::kappa_f));
+      kr = std::min(kr, x.extras(runs::icontact::kappa_r));
+      lean = std::max(lean, deg(std::abs(x.Z[ix::phi])));
+      if (x.t >= s.duration - 2.0) late_hi = std::max(late_hi, deg(std::abs(x.Z[ix::phi])));
+    }
+    BOOST_TEST(kf >= -1.0 - 1e-3, name);
+    BOOST_TEST(kr >= -1.0 - 1e-3, name);
+    // No tyre at or past its peak at any sample: none of these runs is designed to saturate one.
+    const long sat_f = std::count(e.saturated_f.begin(), e.saturated_f.end(), true);
+    const long sat_r = std::count(e.saturated_r.begin(), e.saturated_r.end(), true);
+    BOOST_TEST_MESSAGE(name << ": lean up to " << lean << " deg (window " << run.lean_lo << ", " << run.lean_hi
+                            << "), last 2 s up to " << late_hi << " deg; kappa_f, kappa_r down to " << kf << ", " << kr
+                            << "; past peak front " << sat_f << ", rear " << sat_r << " samples");
+    BOOST_TEST(sat_f == 0, name);
+    BOOST_TEST(sat_r == 0, name);
+    // The lean stays below atan(mu_y) = 52.4 deg, beyond which no steady turn exists (docs/danger.md, "Event truth"),
+    const double mu_y = std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
+    BOOST_TEST(lean < deg(std::atan(mu_y)), name);
+    // The designed demand: the largest lean between its measured neighbours' (see kRuns).
+    BOOST_TEST(lean > run.lean_lo, name);
+    BOOST_TEST(lean < run.lean_hi, name);
+    // A curvature step overshoots: the lean's peak, just after the step, exceeds every lean of the last 2 s, when the
+    // machine has settled in the turn (measured overshoots in the headers).
+    if (run.step) BOOST_TEST(lean > late_hi, name << ": no overshoot, " << lean << " <= " << late_hi << " deg");
+  }
+}
