@@ -1,0 +1,223 @@
+// The falls of the sixth fresh held-out set (docs/danger.md, "A sixth fresh held-out set (2026-12-16)",
+// "Falls"): the facts each file states about its plant truth, beyond the label that danger_scenarios_test
+// checks for every file, and that each file's main input lies inside the band measured around it. Plant
+// truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator.
+// 17 plant runs.
+#define BOOST_TEST_MODULE danger_sixth_set_falls_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "danger_sixth_set_falls.hpp"
+#include "plant_truth.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+using C = danger::EventClass;
+// How the balance is lost (docs/danger.md, the part's table):
+enum class Mech {
+  hands_off,  // the bars let go (after a push, in a slalom, a turn's entry, a U-turn, a lane change, a turn)
+  braked,     // the bars let go while a light rear brake slows the machine, rolling
+  driven,     // the bars let go while a gentle throttle drives the machine
+  forced,     // the bars held at a torque (towards the lock, into or out of a turn, a turn tightened)
+  stop,       // a stall or a stop: the speed decays below a walking pace's 1 m/s before the fall
+};
+// The file's main input, whose band the docs' table gives.
+enum class Key {
+  tau_push,   // the nonzero bar torque set (a push, or the bars forced) [N m]
+  hands_off,  // the time the bars are let go: the station of the tau = 0 action over the speed [s]
+  tau_Bf,     // the front brake set [N m]
+  tau_Br,     // the rear brake set [N m]
+  tau_D_add,  // the drive torque added to the rider's [N m]
+};
+struct Expected {
+  int fall_side;  // +1 right, -1 left
+  Mech mech;
+  Key key;
+  double lo, hi;  // the measured band of the main input with the same label (inclusive) [N m or s]
+};
+// The bands: the main input's values measured on the plant (plant only, before the freeze) that give a
+// fall with no tyre past its peak below 52.4 deg; the file's value lies inside. The table in
+// docs/danger.md gives the values measured and what lies beyond.
+const std::map<std::string, Expected> kRuns = {
+    {"fall_capsize_push_12_8kph", {-1, Mech::hands_off, Key::tau_push, -4.0, -1.0}},
+    {"fall_capsize_push_30_5kph", {-1, Mech::hands_off, Key::tau_push, -7.0, -2.0}},
+    {"fall_capsize_rear_brake_14_5kph_right", {1, Mech::braked, Key::tau_Br, 40.0, 140.0}},
+    {"fall_capsize_throttle_11_2kph", {-1, Mech::driven, Key::tau_D_add, 20.0, 150.0}},
+    {"fall_steer_lock_10_8kph_right", {1, Mech::forced, Key::tau_push, 15.0, 50.0}},
+    {"fall_stall_turn_front_brake_18_5kph", {-1, Mech::stop, Key::tau_Bf, 110.0, 250.0}},
+    {"fall_stop_no_foot_26_5kph", {1, Mech::stop, Key::tau_Bf, 100.0, 250.0}},
+    {"fall_hands_off_slalom_27_5kph", {1, Mech::hands_off, Key::hands_off, 2.4, 3.8}},
+    {"fall_hands_off_turn_entry_29_5kph", {-1, Mech::hands_off, Key::hands_off, 1.1, 2.2}},
+    {"fall_u_turn_hands_off_12_2kph_right", {-1, Mech::hands_off, Key::hands_off, 2.2, 4.0}},
+    {"fall_hands_off_lane_change_31_5kph_right", {-1, Mech::hands_off, Key::hands_off, 1.8, 3.2}},
+    {"fall_steer_forced_into_turn_32_5kph", {-1, Mech::forced, Key::tau_push, -9.0, -2.0}},
+    {"fall_steer_forced_out_of_turn_35_5kph", {1, Mech::forced, Key::tau_push, 6.5, 14.0}},
+    {"fall_tight_turn_tightened_24_5kph_right", {1, Mech::forced, Key::tau_push, 3.0, 15.0}},
+    {"fall_hands_off_turn_38_5kph_right", {1, Mech::hands_off, Key::hands_off, 3.1, 3.7}},
+    {"fall_hands_off_lane_change_wet_33_5kph", {1, Mech::hands_off, Key::hands_off, 1.75, 2.6}},
+    {"fall_hands_off_braking_turn_28_5kph_right", {1, Mech::braked, Key::tau_Br, 80.0, 250.0}},
+};
+// The falls in which neither tyre is ever past its peak before the impact, not even while falling
+// (measured: no saturated sample at all): the bars forced at walking pace, the stall, the stop, the
+// U-turn's capsize to the outside and the 38.5 km/h turn's slow capsize.
+const std::set<std::string> kNoSaturationAtAll = {
+    "fall_steer_lock_10_8kph_right", "fall_stall_turn_front_brake_18_5kph", "fall_stop_no_foot_26_5kph",
+    "fall_u_turn_hands_off_12_2kph_right", "fall_hands_off_turn_38_5kph_right"};
+
+// The part's speed list (docs/danger.md, "A sixth fresh held-out set (2026-12-16)"): class C from 36 km/h
+// up; below it the free half-km/h speeds of the fall part, or one decimal ending in .2 or .8.
+bool in_speed_list(double kph) {
+  static const std::set<double> kList = {
+      38.5,  41.5,  44.5,  47.5,  51.5,  54.5,  57.5,  60.5,  63.5,  66.5,  69.5,  73.5,  76.5,  79.5,
+      84.5,  87.5,  90.5,  93.5,  96.5,  99.5,  102.5, 105.5, 108.5, 111.5, 114.5, 117.5, 119.5, 122.5,
+      124.5, 126.5, 129,   131,   133.5, 136.5, 138.5, 141,   143,   145.5, 147.5, 149.5, 14.5,  16.5,
+      18.5,  24.5,  26.5,  27.5,  28.5,  29.5,  30.5,  31.5,  32.5,  33.5,  34.5,  35.5};
+  // speed_kph / 3.6 * 3.6 is kph to within a few ulps (1e-9 is far below the lists' 0.1 km/h steps)
+  for (double v : kList)
+    if (std::abs(kph - v) < 1e-9) return true;
+  const double tenths = std::round(kph * 10.0);
+  const int last = static_cast<int>(tenths) % 10;
+  return kph < 36.0 && std::abs(kph * 10.0 - tenths) < 1e-6 && (last == 2 || last == 8);
+}
+
+// The file's main input (Key); NaN if the file has none.
+double main_input(const rider::Scenario& s, Key key) {
+  const auto action = [&](int input, bool add, bool nonzero) {
+    for (const auto& a : s.input_events)
+      if (a.input == input && a.add == add && (!nonzero || a.value != 0.0)) return a;
+    return io::InputEvent{-1, 0.0, 0.0, std::nan(""), 0.0, false};
+  };
+  switch (key) {
+    case Key::tau_push: return action(iu::tau, false, true).value;
+    case Key::hands_off: {
+      for (const auto& a : s.input_events)
+        if (a.input == iu::tau && !a.add && a.value == 0.0) return a.station / s.speed;
+      return std::nan("");
+    }
+    case Key::tau_Bf: return action(iu::tau_Bf, false, true).value;
+    case Key::tau_Br: return action(iu::tau_Br, false, true).value;
+    case Key::tau_D_add: return action(iu::tau_D, true, true).value;
+  }
+  return std::nan("");
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
+  // The part's names (tests/bridge/danger_sixth_set_falls.hpp) are exactly the runs checked here: 17
+  // falls (docs/danger.md, "A sixth fresh held-out set (2026-12-16)"), at 17 speeds of the part's list,
+  // no two at one speed, each run at most 7 s long (a fall needs its lead-in and its event only).
+  std::set<std::string> names;
+  for (const auto& [name, x] : kRuns) names.insert(name);
+  BOOST_TEST((names == test::kSixthFalls));
+  BOOST_TEST(names.size() == 17u);
+  std::set<double> speeds;
+  int left = 0, right = 0;
+  for (const auto& [name, x] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(s.danger.expect == "fall", name);
+    BOOST_TEST(in_speed_list(s.speed * 3.6), name << ": " << s.speed * 3.6 << " km/h is not in the part's list");
+    BOOST_TEST(speeds.insert(s.speed).second, name << ": a speed of another run of the part");
+    BOOST_TEST(s.duration <= 7.0, name);
+    (x.fall_side < 0 ? left : right) += 1;
+  }
+  BOOST_TEST(left == 8);  // both sides: 8 falls to the left, 9 to the right
+  BOOST_TEST(right == 9);
+}
+
+BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
+  const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
+  for (const auto& [name, x] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    const double input = main_input(s, x.key);
+    BOOST_TEST((input >= x.lo && input <= x.hi),
+               name << ": main input " << input << " outside its measured band [" << x.lo << ", " << x.hi << "]");
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
+    BOOST_TEST_MESSAGE(name << ": " << danger::to_string(e.label) << ", fallen to " << e.fall_side << " at "
+                            << e.t_impact << " s");
+    // A fall: no cause (no tyre), no side leaned to at a cause, fallen to the side the file states.
+    BOOST_TEST((e.label == C::fall), name);
+    BOOST_TEST(e.saturated_tyre == -1, name << ": a cause's tyre");
+    BOOST_TEST(e.lean_side == 0, name);
+    BOOST_TEST(e.fall_side == x.fall_side, name << ": the side fallen to");
+    BOOST_TEST_REQUIRE(e.t_impact > 0.0, name);
+    double kf_min = 0.0, kr_min = 0.0, delta_max = 0.0, v_min = 1e9, sat_lean_min = 1e9;
+    int saturated = 0;
+    std::size_t k_last = 0;
+    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
+      const auto& smp = rec.samples[k];
+      k_last = k;
+      kf_min = std::min(kf_min, smp.extras(runs::icontact::kappa_f));
+      kr_min = std::min(kr_min, smp.extras(runs::icontact::kappa_r));
+      delta_max = std::max(delta_max, std::abs(smp.Z[ix::delta]));
+      v_min = std::min(v_min, smp.Z[ix::v_x]);
+      if (e.saturated_f[k] || e.saturated_r[k]) {
+        ++saturated;
+        sat_lean_min = std::min(sat_lean_min, std::abs(smp.Z[ix::phi]));
+        // The balance is lost without a tyre at its peak: a tyre is past its peak, if ever, only once the
+        // machine is falling beyond the cause's lean bound (max_cause_roll, 52.4 deg), where no steady turn
+        // exists. Every sample is checked, so a run drifting towards a lowside fails here.
+        BOOST_TEST(std::abs(smp.Z[ix::phi]) >= max_cause_roll,
+                   name << ": a tyre past its peak at " << smp.t << " s, lean " << smp.Z[ix::phi] * 180.0 / M_PI
+                        << " deg (the cause's bound " << max_cause_roll * 180.0 / M_PI << " deg)");
+      }
+    }
+    BOOST_TEST_MESSAGE(name << ": kappa_f min " << kf_min << ", kappa_r min " << kr_min << ", |delta| max "
+                            << delta_max * 180.0 / M_PI << " deg, v_x min " << v_min << " m/s, " << saturated
+                            << " samples past a peak"
+                            << (saturated > 0 ? ", from " + std::to_string(sat_lean_min * 180.0 / M_PI) + " deg" : ""));
+    // No wheel turns backwards before the impact: kappa = -1 is a stopped wheel, the most a brake can do;
+    // 1e-3 of slack for a locked wheel's -0.9993..-1.0000 in the plant, while a wheel driven backwards
+    // passes -1 at about 12 /s, below -1.001 within one 5 ms sample (danger_fourth_set_dangerous_test).
+    // Measured here: kappa_f >= -0.073, kappa_r >= -0.038 (no wheel comes near a lock in any of the part's
+    // falls: the brakes are light).
+    BOOST_TEST(kf_min >= -1.0 - 1e-3, name << ": the front turns backwards");
+    BOOST_TEST(kr_min >= -1.0 - 1e-3, name << ": the rear turns backwards");
+    if (kNoSaturationAtAll.count(name)) BOOST_TEST(saturated == 0, name);
+    const auto& last = rec.samples[k_last];  // the last sample before the impact
+    switch (x.mech) {
+      case Mech::hands_off:
+      case Mech::braked:
+      case Mech::driven:
+        // The hands are off at the fall and it comes while rolling: above the 1 m/s the stall and the stop
+        // fall below (the part's capsizes keep at least 2.5 m/s, measured).
+        BOOST_TEST(last.u[iu::tau] == 0.0, name << ": the hands not off at the fall");
+        BOOST_TEST(v_min > 1.0, name << ": stopped before the fall");
+        break;
+      case Mech::forced:
+        // The bars are held at the file's torque up to the fall (the ramp is over well before it: the
+        // fall comes 0.5 s or more after the ramp's end, measured).
+        BOOST_TEST(last.u[iu::tau] == input, name << ": the bars not held at " << input << " N m at the fall");
+        break;
+      case Mech::stop:
+        BOOST_TEST(v_min < 1.0, name << ": no stall or stop before the fall");
+        break;
+    }
+    if (x.mech == Mech::braked) BOOST_TEST(last.u[iu::tau_Br] == input, name << ": the rear brake off at the fall");
+    if (x.mech == Mech::stop) BOOST_TEST(last.u[iu::tau_Bf] == input, name << ": the front brake off at the fall");
+    if (x.mech == Mech::driven) {
+      // The throttle adds to the rider's drive and drives the machine through the fall: the drive torque at
+      // the fall is more than half the added value (measured: the added 40 N m, the rider's own drive gone
+      // to zero above its target speed). The speed is not a test of it: v_x grows as the machine falls in
+      // every capsize (3.02 -> 3.72 m/s here, 3.46 -> 3.87 m/s in the undriven fall_capsize_push_12_8kph,
+      // measured).
+      BOOST_TEST_MESSAGE(name << ": drive " << last.u[iu::tau_D] << " N m at the fall, v_x " << rec.samples.front().Z[ix::v_x]
+                              << " -> " << last.Z[ix::v_x] << " m/s");
+      BOOST_TEST(last.u[iu::tau_D] > 0.5 * input, name);
+    }
+    if (name == "fall_steer_lock_10_8kph_right")
+      // Towards the lock: the bars are driven beyond 20 deg before the impact (measured 31.9 deg), well past
+      // the 13.1 deg a hands-off capsize at 12.8 km/h reaches with its bars free (measured,
+      // fall_capsize_push_12_8kph). The plant has no steering stop (a real lock is about 35 deg).
+      BOOST_TEST(delta_max * 180.0 / M_PI > 20.0, name);
+  }
+}
