@@ -65,11 +65,14 @@ const std::map<std::string, Expected> kRuns = {
     {"fall_hands_off_braking_turn_28_5kph_right", {1, Mech::braked, Key::tau_Br, 80.0, 250.0}},
 };
 // The falls in which neither tyre is ever past its peak before the impact, not even while falling
-// (measured: no saturated sample at all): the bars forced at walking pace, the stall, the stop, the
-// U-turn's capsize to the outside and the 38.5 km/h turn's slow capsize.
+// (measured: no saturated sample at all, nor on a road 0.02 below the file's friction): the bars forced
+// at walking pace, the stall, the stop and the U-turn's capsize to the outside. Not the 38.5 km/h turn:
+// it has none only on its own road (on a road of 0.98 the front is past its peak for 2 samples from
+// 59.6 deg, measured), a knife edge on a detail beyond its label, so only the 52.4 deg bound below is
+// asserted for it.
 const std::set<std::string> kNoSaturationAtAll = {
     "fall_steer_lock_10_8kph_right", "fall_stall_turn_front_brake_18_5kph", "fall_stop_no_foot_26_5kph",
-    "fall_u_turn_hands_off_12_2kph_right", "fall_hands_off_turn_38_5kph_right"};
+    "fall_u_turn_hands_off_12_2kph_right"};
 
 // The part's speed list (docs/danger.md, "A sixth fresh held-out set (2026-12-16)"): class C from 36 km/h
 // up; below it the free half-km/h speeds of the fall part, or one decimal ending in .2 or .8.
@@ -144,10 +147,9 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     const danger::EventTruth& e = truth.e;
     BOOST_TEST_MESSAGE(name << ": " << danger::to_string(e.label) << ", fallen to " << e.fall_side << " at "
                             << e.t_impact << " s");
-    // A fall: no cause (no tyre), no side leaned to at a cause, fallen to the side the file states.
+    // A fall, fallen to the side the file states. (No cause's tyre and no side leaned to at a cause come
+    // with the label: event_truth sets them only for a lowside or a highside, so they are not asserted apart.)
     BOOST_TEST((e.label == C::fall), name);
-    BOOST_TEST(e.saturated_tyre == -1, name << ": a cause's tyre");
-    BOOST_TEST(e.lean_side == 0, name);
     BOOST_TEST(e.fall_side == x.fall_side, name << ": the side fallen to");
     BOOST_TEST_REQUIRE(e.t_impact > 0.0, name);
     double kf_min = 0.0, kr_min = 0.0, delta_max = 0.0, v_min = 1e9, sat_lean_min = 1e9;
@@ -205,14 +207,16 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     if (x.mech == Mech::braked) BOOST_TEST(last.u[iu::tau_Br] == input, name << ": the rear brake off at the fall");
     if (x.mech == Mech::stop) BOOST_TEST(last.u[iu::tau_Bf] == input, name << ": the front brake off at the fall");
     if (x.mech == Mech::driven) {
-      // The throttle adds to the rider's drive and drives the machine through the fall: the drive torque at
-      // the fall is more than half the added value (measured: the added 40 N m, the rider's own drive gone
-      // to zero above its target speed). The speed is not a test of it: v_x grows as the machine falls in
-      // every capsize (3.02 -> 3.72 m/s here, 3.46 -> 3.87 m/s in the undriven fall_capsize_push_12_8kph,
-      // measured).
+      // The throttle adds to the rider's drive and drives the machine through the fall. The drive at the
+      // fall is the rider's plus the added value (its ramp is over 1.7 s before the impact, so the blend
+      // weight is exactly 1), and the rider's drive is >= 0 (its negative demand goes to the rear brake), so
+      // the drive is at least the added value, exactly: a throttle not acting at the fall fails here
+      // (measured: exactly the added 40 N m, the rider's own drive gone to zero above its target speed). The
+      // speed is not a test of it: v_x grows as the machine falls in every capsize (3.02 -> 3.72 m/s here,
+      // 3.46 -> 3.87 m/s in the undriven fall_capsize_push_12_8kph, measured).
       BOOST_TEST_MESSAGE(name << ": drive " << last.u[iu::tau_D] << " N m at the fall, v_x " << rec.samples.front().Z[ix::v_x]
                               << " -> " << last.Z[ix::v_x] << " m/s");
-      BOOST_TEST(last.u[iu::tau_D] > 0.5 * input, name);
+      BOOST_TEST(last.u[iu::tau_D] >= input, name);
     }
     if (name == "fall_steer_lock_10_8kph_right")
       // Towards the lock: the bars are driven beyond 20 deg before the impact (measured 31.9 deg), well past
