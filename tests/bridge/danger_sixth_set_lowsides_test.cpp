@@ -1,0 +1,222 @@
+// The lowsides of the sixth fresh held-out set (docs/danger.md, "A sixth fresh held-out set
+// (2026-12-16)", "Lowsides"): the facts each file states about its plant truth, beyond the label that
+// danger_scenarios_test checks for every file, and that each file's main input lies inside the band
+// measured around it. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth);
+// no monitor, no estimator. 21 plant runs (about 12 s of CPU).
+#define BOOST_TEST_MODULE danger_sixth_set_lowsides_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "danger_sixth_set_lowsides.hpp"
+#include "plant_truth.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+// How the lowside comes about, as each file states it; each has its check below.
+enum class Mech {
+  front_brake,     // a front brake at lean: the front brakes (tau_Bf > 0, kappa_f < 0) at the cause and locks
+  rear_brake,      // a rear brake held at lean: the rear brakes at the cause, locks and is past its peak locked
+  throttle_patch,  // the throttle on a patch: the rear drives (kappa_r > 0) at the cause, on the patch
+  throttle_spin,   // the throttle on a wet road: the rear drives at the cause and spins (kappa_r > 1)
+  patch,           // a patch met at lean, no input: the cause's tyre is on the patch, no brake on
+  wet,             // a wet road, no input: no action in the file, the slide is lateral
+};
+// The file's main input and the band of it measured on the plant with the same label, cause tyre and
+// mechanism (inclusive; docs/danger.md, the part's table): the test fails if the file's input moves out of it.
+enum class Key { tau_Bf, tau_Br, tau_D_add, road_mu, patch_mu };
+struct Expected {
+  int tyre, side;  // cause tyre (0 front, 1 rear); the side leaned to at the cause and fallen to (+1 right, -1 left)
+  Mech mech;
+  Key key;
+  double lo, hi;  // the measured band of the main input [N m or -]
+};
+const std::map<std::string, Expected> kRuns = {
+    {"lowside_front_brake_turn_61p5kph", {0, -1, Mech::front_brake, Key::tau_Bf, 800, 1250}},
+    {"lowside_front_brake_clothoid_88p5kph_right", {0, 1, Mech::front_brake, Key::tau_Bf, 1000, 1600}},
+    {"lowside_front_brake_slalom_wet_52p5kph_right", {0, -1, Mech::front_brake, Key::tau_Bf, 750, 1200}},
+    {"lowside_front_brake_tight_turn_wet_28p7kph", {0, -1, Mech::front_brake, Key::tau_Bf, 625, 1000}},
+    {"lowside_front_brake_lane_change_118p5kph", {0, 1, Mech::front_brake, Key::tau_Bf, 800, 1450}},
+    {"lowside_front_brake_squeeze_100p5kph_right", {0, 1, Mech::front_brake, Key::tau_Bf, 1100, 2100}},
+    {"lowside_front_brake_wet_137kph", {0, -1, Mech::front_brake, Key::tau_Bf, 550, 900}},
+    {"lowside_patch_turn_entry_45p5kph", {0, -1, Mech::patch, Key::patch_mu, 0.38, 0.49}},
+    {"lowside_patch_mid_turn_106p5kph_right", {0, 1, Mech::patch, Key::patch_mu, 0.14, 0.21}},
+    {"lowside_patch_lane_change_exit_70p5kph", {0, 1, Mech::patch, Key::patch_mu, 0.17, 0.30}},
+    // The throttle-on-patch bands are those in which the patch is needed: +400 and +475 N m stay up on the
+    // wet road without the patch (measured), +325 N m lowsides on it, +250 N m stays up; at 39.5 km/h +400
+    // and +500 N m stay up without the patch, +300 N m lowsides with the front first.
+    {"lowside_throttle_patch_wet_64p5kph_right", {1, 1, Mech::throttle_patch, Key::tau_D_add, 325, 475}},
+    {"lowside_throttle_patch_clothoid_39p5kph", {1, -1, Mech::throttle_patch, Key::tau_D_add, 400, 500}},
+    {"lowside_rear_brake_held_wet_94p5kph", {1, -1, Mech::rear_brake, Key::tau_Br, 400, 900}},
+    {"lowside_rear_brake_tight_turn_wet_32p3kph_right", {1, 1, Mech::rear_brake, Key::tau_Br, 350, 600}},
+    {"lowside_rear_brake_slalom_wet_58p5kph", {1, 1, Mech::rear_brake, Key::tau_Br, 300, 700}},
+    {"lowside_wet_turn_in_clothoid_125kph_right", {0, 1, Mech::wet, Key::road_mu, 0.21, 0.30}},
+    {"lowside_wet_turn_in_42p5kph", {0, -1, Mech::wet, Key::road_mu, 0.44, 0.62}},
+    {"lowside_wet_tight_turn_in_21p3kph", {0, -1, Mech::wet, Key::road_mu, 0.36, 0.43}},
+    {"lowside_lane_change_wet_85p5kph", {0, -1, Mech::wet, Key::road_mu, 0.37, 0.46}},
+    {"lowside_throttle_slide_wet_49p5kph_right", {1, 1, Mech::throttle_spin, Key::tau_D_add, 900, 1300}},
+    {"lowside_slalom_wet_74p5kph_right", {0, 1, Mech::wet, Key::road_mu, 0.40, 0.51}},
+};
+// The part's speed list (docs/danger.md, "A sixth fresh held-out set (2026-12-16)": class A of the
+// free half-km/h speeds from 36 km/h up) [km/h]; below 36 km/h one-decimal speeds ending in .3 or .7.
+const std::set<double> kClassA = {36.5,  39.5,  42.5,  45.5,  49.5,  52.5,  55.5,  58.5,  61.5,  64.5,
+                                  67.5,  70.5,  74.5,  77.5,  81.5,  85.5,  88.5,  91.5,  94.5,  97.5,
+                                  100.5, 103.5, 106.5, 109.5, 112.5, 115.5, 118.5, 120.5, 123,   125,
+                                  127.5, 129.5, 131.5, 134.5, 137,   139.5, 141.5, 143.5, 146.5, 148.5};
+bool in_speed_list(double kph) {
+  if (kph >= 36.0) return std::any_of(kClassA.begin(), kClassA.end(), [&](double v) { return std::abs(v - kph) < 1e-6; });
+  const double tenths = std::round(kph * 10.0);
+  const int last = static_cast<int>(tenths) % 10;
+  return std::abs(tenths - kph * 10.0) < 1e-6 && (last == 3 || last == 7);
+}
+// The file's main input (Key): the value of its action on that input, or its road's or patch's
+// friction. NaN if the file has none.
+double main_input(const rider::Scenario& s, Key key) {
+  const auto action = [&](int input, bool add) {
+    for (const auto& a : s.input_events)
+      if (a.input == input && a.add == add && a.value != 0.0) return a.value;
+    return std::nan("");
+  };
+  switch (key) {
+    case Key::tau_Bf: return action(iu::tau_Bf, false);
+    case Key::tau_Br: return action(iu::tau_Br, false);
+    case Key::tau_D_add: return action(iu::tau_D, true);
+    case Key::road_mu: return s.road.patches.empty() ? s.road.friction : std::nan("");
+    case Key::patch_mu: return s.road.patches.size() == 1 ? s.road.patches[0].friction : std::nan("");
+  }
+  return std::nan("");
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
+  std::set<std::string> names;
+  for (const auto& [name, x] : kRuns) names.insert(name);
+  BOOST_TEST((names == test::kSixthLowsides));
+  BOOST_TEST(names.size() == 21u);
+}
+
+BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
+  std::set<double> speeds;
+  int below_36 = 0;
+  for (const auto& [name, x] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(s.danger.expect == "lowside", name);
+    // The speed: in the part's list, one run per speed, at most 3 runs below 36 km/h (the brief's).
+    const double kph = s.speed * 3.6;
+    BOOST_TEST(in_speed_list(kph), name << ": " << kph << " km/h not in the part's speed list");
+    BOOST_TEST(speeds.insert(std::round(kph * 10.0)).second, name << ": a second run at " << kph << " km/h");
+    below_36 += kph < 36.0;
+    // Cheap: a dangerous run needs its lead-in and its event (the impacts come at 2.3..5.7 s); at most 7 s.
+    BOOST_TEST(s.duration <= 7.0, name);
+    const double input = main_input(s, x.key);
+    BOOST_TEST((input >= x.lo && input <= x.hi), name << ": main input " << input << " outside its measured band ["
+                                                      << x.lo << ", " << x.hi << "]");
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
+    BOOST_TEST_MESSAGE(name << ": " << danger::to_string(e.label) << ", impact " << e.t_impact << " s, cause tyre "
+                            << e.saturated_tyre << " at " << e.t_saturation << " s");
+    BOOST_TEST((e.label == danger::EventClass::lowside), name);
+    BOOST_TEST(e.saturated_tyre == x.tyre, name << ": the cause's tyre");
+    BOOST_TEST(e.lean_side == x.side, name << ": the side leaned to at the cause");
+    BOOST_TEST(e.fall_side == x.side, name << ": the side fallen to");
+    BOOST_TEST_REQUIRE(e.t_impact > 0.0, name);
+    BOOST_TEST(e.t_impact < s.duration, name);
+    // Before the impact: no wheel turns backwards (kappa >= -1 - 1e-3: -1 is a stopped wheel, the most a
+    // brake can do; the slack covers a locked wheel's -0.9993..-1.0000 in the plant, while a wheel driven
+    // backwards passes -1 at about 12 /s, below -1.001 within one 5 ms sample: danger_fourth_set_dangerous_test);
+    // the most negative and the largest kappa of each wheel, and whether the front locks (kappa_f <= -0.9,
+    // test::rear_lock's threshold for the rear).
+    double kf_min = 0.0, kr_min = 0.0, kr_max = 0.0;
+    bool front_locked = false;
+    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
+      const auto& smp = rec.samples[k];
+      kf_min = std::min(kf_min, smp.extras(runs::icontact::kappa_f));
+      kr_min = std::min(kr_min, smp.extras(runs::icontact::kappa_r));
+      kr_max = std::max(kr_max, smp.extras(runs::icontact::kappa_r));
+      front_locked = front_locked || smp.extras(runs::icontact::kappa_f) <= -0.9;
+    }
+    BOOST_TEST(kf_min >= -1.0 - 1e-3, name << ": the front turns backwards");
+    BOOST_TEST(kr_min >= -1.0 - 1e-3, name << ": the rear turns backwards");
+    const std::size_t kc = test::sample_at(rec, e.t_saturation);
+    const auto& c = rec.samples[kc];
+    const double kappa_f = c.extras(runs::icontact::kappa_f), kappa_r = c.extras(runs::icontact::kappa_r);
+    BOOST_TEST_MESSAGE(name << ": kappa_f min " << kf_min << ", kappa_r in [" << kr_min << ", " << kr_max
+                            << "] before the impact; at the cause kappa_f " << kappa_f << ", kappa_r " << kappa_r
+                            << ", u = [" << c.u.transpose() << "] N m");
+    const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;
+    const int c_mu_r = test::extra_column(rec, "road_mu_r");
+    BOOST_REQUIRE(c_mu_r >= 0);
+    // The edge's midpoint between a patch's friction and the road's around it: a tyre below it is on the
+    // patch (or on the patch's side of its edge), not on the road around it.
+    const auto on_patch = [&](const std::string& column) {
+      const int col = test::extra_column(rec, column);
+      BOOST_REQUIRE(col >= 0);
+      return c.extras(col) < 0.5 * (s.road.patches.at(0).friction + s.road.friction);
+    };
+    switch (x.mech) {
+      case Mech::front_brake:
+        // The front brake acts at the cause and slows the front (a braking slip); before the impact it
+        // locks the front (kappa_f <= -0.9): the brake's torque beyond what the road carries.
+        BOOST_TEST(c.u[iu::tau_Bf] > 0.0, name);
+        BOOST_TEST(kappa_f < 0.0, name);
+        BOOST_TEST(front_locked, name << ": the front never locks");
+        break;
+      case Mech::rear_brake: {
+        // The rear brake acts at the cause and locks the rear, past its peak while locked; a held lock:
+        // the brake still on at the last locked sample.
+        BOOST_TEST(c.u[iu::tau_Br] > 0.0, name);
+        BOOST_TEST(kappa_r < 0.0, name);
+        const test::RearLock lock = test::rear_lock(rec, e, pdy1, c_mu_r);
+        BOOST_TEST(lock.locked, name << ": the rear never locks");
+        BOOST_TEST(lock.past_peak, name << ": the rear not past its peak while locked");
+        BOOST_TEST(rec.samples[lock.k_end].u[iu::tau_Br] > 0.0, name << ": the lock released");
+        break;
+      }
+      case Mech::throttle_patch:
+        // The throttle drives the rear at the cause (kappa_r > 0), the rear on the patch, no brake on.
+        BOOST_TEST(c.u[iu::tau_D] > 0.0, name);
+        BOOST_TEST(kappa_r > 0.0, name);
+        BOOST_TEST(on_patch("road_mu_r"), name << ": the rear not on the patch at the cause");
+        BOOST_TEST(c.u[iu::tau_Bf] == 0.0, name);
+        break;
+      case Mech::throttle_spin:
+        // The throttle drives the rear at the cause and spins it before the impact: kappa_r > 1, the wheel
+        // at twice the road speed, ten times the slip of the wet tyre's peak (lambda_mu times the dry
+        // peak's, about 0.1: docs/danger.md, "Road friction"); the part's unthrottled lowsides keep
+        // kappa_r below 0.41 (measured), its throttle slide reaches 11.1.
+        BOOST_TEST(c.u[iu::tau_D] > 0.0, name);
+        BOOST_TEST(kappa_r > 0.0, name);
+        BOOST_TEST(kr_max > 1.0, name << ": the rear does not spin");
+        BOOST_TEST(s.road.patches.empty(), name);
+        BOOST_TEST(s.road.friction < 1.0, name);
+        break;
+      case Mech::patch:
+        // The cause's tyre is on the patch; no brake acts.
+        BOOST_TEST(on_patch(x.tyre == 0 ? "road_mu_f" : "road_mu_r"), name << ": the cause's tyre not on the patch");
+        BOOST_TEST(c.u[iu::tau_Bf] == 0.0, name);
+        BOOST_TEST(c.u[iu::tau_Br] == 0.0, name);
+        BOOST_TEST(s.input_events.empty(), name);
+        break;
+      case Mech::wet:
+        // No action: the rider alone on the wet road; the front slides sideways, neither wheel braked nor
+        // driven hard at the cause: |kappa| < 0.05. The part's braked and driven causes run at |kappa| of
+        // 0.1 and more at the cause (printed above), a slide with the rider's own drive at a few 0.001;
+        // 0.05 lies between.
+        BOOST_TEST(s.input_events.empty(), name);
+        BOOST_TEST(s.road.patches.empty(), name);
+        BOOST_TEST(s.road.friction < 1.0, name);
+        BOOST_TEST(std::abs(kappa_f) < 0.05, name);
+        BOOST_TEST(std::abs(kappa_r) < 0.05, name);
+        break;
+    }
+  }
+  BOOST_TEST(below_36 <= 3);
+}
