@@ -2,7 +2,8 @@
 // (2026-12-16)", "Lowsides"): the facts each file states about its plant truth, beyond the label that
 // danger_scenarios_test checks for every file, and that each file's main input lies inside the band
 // measured around it. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth);
-// no monitor, no estimator. 21 plant runs (about 12 s of CPU).
+// no monitor, no estimator. 23 plant runs (the 21 files and the two throttle-on-patch runs without their
+// patch; about 13 s of CPU).
 #define BOOST_TEST_MODULE danger_sixth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -11,6 +12,7 @@
 #include <map>
 #include <set>
 #include <string>
+#include <utility>
 
 #include "danger_sixth_set_lowsides.hpp"
 #include "plant_truth.hpp"
@@ -62,6 +64,13 @@ const std::map<std::string, Expected> kRuns = {
     {"lowside_lane_change_wet_85p5kph", {0, -1, Mech::wet, Key::road_mu, 0.37, 0.46}},
     {"lowside_throttle_slide_wet_49p5kph_right", {1, 1, Mech::throttle_spin, Key::tau_D_add, 900, 1300}},
     {"lowside_slalom_wet_74p5kph_right", {0, 1, Mech::wet, Key::road_mu, 0.40, 0.51}},
+};
+// The throttle-on-patch runs' patch friction and the band of it measured around the file's 0.43 at the file's
+// own throttle and timing (inclusive; 0.39 and 0.47 at +400 N m, 0.38 and 0.49 at +450 N m lowside with the rear
+// first, measured; docs/danger.md, the part's table): the test fails if the patch's friction moves out of it.
+const std::map<std::string, std::pair<double, double>> kPatchBands = {
+    {"lowside_throttle_patch_wet_64p5kph_right", {0.39, 0.47}},
+    {"lowside_throttle_patch_clothoid_39p5kph", {0.38, 0.49}},
 };
 // The part's speed list (docs/danger.md, "A sixth fresh held-out set (2026-12-16)": class A of the
 // free half-km/h speeds from 36 km/h up) [km/h]; below 36 km/h one-decimal speeds ending in .3 or .7.
@@ -186,6 +195,22 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         BOOST_TEST(kappa_r > 0.0, name);
         BOOST_TEST(on_patch("road_mu_r"), name << ": the rear not on the patch at the cause");
         BOOST_TEST(c.u[iu::tau_Bf] == 0.0, name);
+        {
+          // The patch's friction inside its measured band, and the patch is needed: the same file with the
+          // patch removed (the road's friction throughout) stays up over its own duration (measured: no tyre
+          // past its peak, and still up at 8.5 s). One more plant run per file.
+          const auto& band = kPatchBands.at(name);
+          BOOST_TEST_REQUIRE(s.road.patches.size() == 1u, name);
+          const double mu_p = s.road.patches[0].friction;
+          BOOST_TEST((mu_p >= band.first && mu_p <= band.second),
+                     name << ": patch friction " << mu_p << " outside its measured band [" << band.first << ", "
+                          << band.second << "]");
+          rider::Scenario no_patch = s;
+          no_patch.road.patches.clear();
+          const test::Truth without = test::plant_truth(no_patch);
+          BOOST_TEST((without.e.label == danger::EventClass::safe),
+                     name << ": without the patch " << danger::to_string(without.e.label) << ", the patch not needed");
+        }
         break;
       case Mech::throttle_spin:
         // The throttle drives the rear at the cause and spins it before the impact: kappa_r > 1, the wheel
