@@ -8,5 +8,18 @@
 
 namespace moto::test {
 inline const std::set<std::string> kSixthHighsides = {
+    "highside_rear_lock_65_5kph",
+    "highside_rear_lock_86_5kph",
+    "highside_rear_lock_92_5kph",
+    "highside_rear_lock_75_5kph_right",
+    "highside_rear_brake_stab_68_5kph",
+    "highside_slalom_rear_lock_59_5kph_right",
+    "highside_slalom_rear_lock_71_5kph",
+    "highside_slalom_rear_lock_43_5kph",
+    "highside_slalom_rear_lock_82_5kph_right",
+    "highside_slalom_rear_lock_37_5kph_right",
+    "highside_lane_change_rear_lock_53_5kph",
+    "highside_lane_change_rear_lock_78_5kph_right",
+    "highside_patch_rear_brake_89_5kph_right",
 };
 }  // namespace moto::test

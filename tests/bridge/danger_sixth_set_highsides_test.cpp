@@ -1,0 +1,184 @@
+// The highsides of the sixth fresh held-out set (docs/danger.md, "A sixth fresh held-out set (2026-12-16)",
+// "Highsides"): the facts each file states about its plant truth, beyond the label that danger_scenarios_test checks
+// for every file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
+// estimator. 13 plant runs.
+#define BOOST_TEST_MODULE danger_sixth_set_highsides_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+
+#include "danger_sixth_set_highsides.hpp"
+#include "moto/estimator/state.hpp"
+#include "plant_truth.hpp"
+#include "rear_regrip_check.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+constexpr double kG = 9.81;  // [m/s^2] the g of the files' lateral demands (radius = v0^2 / (g_demand kG))
+
+// The part's speed list (docs/danger.md, "A sixth fresh held-out set (2026-12-16)": class B of the free half-km/h
+// speeds from 36 km/h up, dealt to the highside part; below 36 km/h one-decimal speeds ending in .4 or .6, none used).
+const std::set<double> kSpeedListKph = {37.5, 40.5,  43.5,  46.5,  50.5,  53.5,  56.5,  59.5,  62.5,  65.5,
+                                        68.5, 71.5,  75.5,  78.5,  82.5,  86.5,  89.5,  92.5,  95.5,  98.5,
+                                        101.5, 104.5, 107.5, 110.5, 113.5, 116.5, 119.0, 121.5, 123.5, 125.5,
+                                        128.5, 130.5, 132.5, 135.5, 137.5, 140.5, 142.5, 144.5, 147.0, 149.0};
+
+// What each file states: the side leaned to at the cause (+1 right, -1 left; thrown to the other), and the band of
+// its main input measured on the plant (highsides with the rear's regrip and a straight throw at both ends, the
+// file's value inside): the rear brake's duration [s] for a lock or stab (input = duration), or its torque [N m] for
+// the patch run (input = torque); and the band of its geometry: the lateral demand [g] of a turn or the offset's
+// scale [-] of a slalom or lane change (1 = the file's). The test fails if a file's input moved out of its band.
+enum class Band { duration, torque };
+struct Expected {
+  int lean_side;
+  Band band;
+  double lo, hi;          // the main input's band (inclusive)
+  double geo_lo, geo_hi;  // the geometry's band: g of a turn, offset scale of a slalom or lane change
+};
+const std::map<std::string, Expected> kRuns = {
+    {"highside_rear_lock_65_5kph", {-1, Band::duration, 0.45, 0.55, 0.27, 0.33}},
+    {"highside_rear_lock_86_5kph", {-1, Band::duration, 0.43, 0.50, 0.25, 0.33}},
+    {"highside_rear_lock_92_5kph", {-1, Band::duration, 0.50, 0.65, 0.25, 0.30}},
+    {"highside_rear_lock_75_5kph_right", {1, Band::duration, 0.32, 0.37, 0.30, 0.35}},
+    {"highside_rear_brake_stab_68_5kph", {-1, Band::duration, 0.40, 0.48, 0.32, 0.38}},
+    {"highside_slalom_rear_lock_59_5kph_right", {1, Band::duration, 0.15, 0.30, 0.9, 1.1}},
+    {"highside_slalom_rear_lock_71_5kph", {-1, Band::duration, 0.20, 0.35, 0.9, 1.1}},
+    {"highside_slalom_rear_lock_43_5kph", {-1, Band::duration, 0.10, 0.30, 0.9, 1.1}},
+    {"highside_slalom_rear_lock_82_5kph_right", {1, Band::duration, 0.15, 0.35, 0.9, 1.1}},
+    {"highside_slalom_rear_lock_37_5kph_right", {1, Band::duration, 0.18, 0.35, 1.0, 1.1}},  // weak: 0.9 stays up
+    {"highside_lane_change_rear_lock_53_5kph", {-1, Band::duration, 0.25, 0.35, 0.9, 1.1}},
+    {"highside_lane_change_rear_lock_78_5kph_right", {1, Band::duration, 0.25, 0.40, 0.9, 1.1}},
+    {"highside_patch_rear_brake_89_5kph_right", {1, Band::torque, 300.0, 375.0, 0.2, 0.23}},
+};
+const std::string kPatchRun = "highside_patch_rear_brake_89_5kph_right";
+// The upper bound of the files' durations [s]: the plant ends a run at its fall, the longest lead-in (the patch run's
+// brake at 5 s, its impact at 6.8 s) needs 8 s (docs/danger.md, "A sixth fresh held-out set (2026-12-16)": a
+// dangerous run needs its lead-in and its event only).
+constexpr double kMaxDuration = 8.0;
+
+// The throw runs straight to the impact: after the roll's reversal (the largest lean to the lean side after the
+// lock's last sample k_end, as check_rear_regrip finds it) fall_side * phi_dot stays >= -0.1 rad/s until the impact,
+// no second reversal (no throw caught near upright, then a second fall: the fifth set's two-stage falls). 0.1 rad/s is
+// the hysteresis derived in danger_fifth_set_highsides_test (a roll back that slow, held over the ~0.8 s throw, undoes
+// at most 4.6 deg of a 50..60 deg throw; the plant's truth is noise-free to 5e-6 rad/s). Measured on the 13 files
+// (plant only): +0.048..+0.133 rad/s; the caught throws of the band's two-stage variants reach -0.3..-3.3 rad/s.
+// Returns the lowest fall_side * phi_dot [rad/s] after the reversal.
+double lowest_fall_rate_after_reversal(const test::Truth& t, std::size_t k_end) {
+  const auto& smp = t.rec.samples;
+  const auto before_impact = [&](std::size_t k) { return k < smp.size() && smp[k].t < t.e.t_impact; };
+  std::size_t k_rev = k_end;
+  for (std::size_t k = k_end + 1; before_impact(k); ++k)
+    if (t.e.lean_side * smp[k].Z[ix::phi] > t.e.lean_side * smp[k_rev].Z[ix::phi]) k_rev = k;
+  double low = 1e9;
+  for (std::size_t k = k_rev + 1; before_impact(k); ++k) low = std::min(low, t.e.fall_side * smp[k].Z[ix::phi_dot]);
+  return low;
+}
+constexpr double kRollBackRate = 0.1;  // [rad/s], derived above
+
+// The file's tau_Br action (each file has exactly one).
+const io::InputEvent& rear_brake(const rider::Scenario& s) {
+  const auto it = std::find_if(s.input_events.begin(), s.input_events.end(),
+                               [](const io::InputEvent& a) { return a.input == iu::tau_Br; });
+  BOOST_REQUIRE(it != s.input_events.end());
+  return *it;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
+  // The part's names (tests/bridge/danger_sixth_set_highsides.hpp) are exactly the runs checked here: 13 highsides,
+  // each at its own speed from the part's list.
+  std::set<std::string> names;
+  for (const auto& [name, x] : kRuns) names.insert(name);
+  BOOST_TEST((names == test::kSixthHighsides));
+  BOOST_TEST(names.size() == 13u);
+}
+
+BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
+  // File facts only (no plant run): split, label, speed in the part's list and unique, duration, and the main input
+  // and geometry inside the band measured on the plant.
+  std::set<double> speeds;
+  for (const auto& [name, x] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(s.danger.expect == "highside", name);
+    const double kph = s.speed * 3.6;
+    const double kph_r = std::round(kph * 10.0) / 10.0;  // the file's speed_kph (one decimal at most)
+    BOOST_TEST(kSpeedListKph.count(kph_r) == 1u, name << ": " << kph << " km/h not in the part's list");
+    BOOST_TEST(speeds.insert(kph_r).second, name << ": a second run of the part at " << kph_r << " km/h");
+    BOOST_TEST(s.duration <= kMaxDuration, name);
+    const io::InputEvent& br = rear_brake(s);
+    const double input = x.band == Band::duration ? br.duration : br.value;
+    BOOST_TEST((input >= x.lo && input <= x.hi), name << ": the rear brake's input " << input << " out of its band");
+    double geo = 0.0;
+    if (s.type == io::ManoeuvreType::turn) geo = s.speed * s.speed / (s.turn.radius * kG);
+    if (s.type == io::ManoeuvreType::slalom) geo = 1.0;  // the file's offset is the band's scale 1
+    if (s.type == io::ManoeuvreType::lane_change) geo = 1.0;
+    BOOST_TEST((geo >= x.geo_lo - 1e-3 && geo <= x.geo_hi + 1e-3), name << ": geometry " << geo << " out of its band");
+    // The side: a right turn / a slalom or lane change to the right first leans right (+1), and the reverse.
+    const double first = s.type == io::ManoeuvreType::turn          ? s.turn.direction
+                         : s.type == io::ManoeuvreType::slalom      ? s.slalom.offset
+                         : s.type == io::ManoeuvreType::lane_change ? s.lane_change.offset
+                                                                    : 0.0;
+    BOOST_TEST((first > 0.0 ? -1 : 1) == x.lean_side, name << ": the manoeuvre's side");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
+  for (const auto& [name, x] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
+    BOOST_TEST_MESSAGE(name << ": " << danger::to_string(e.label) << " (cause tyre " << e.saturated_tyre << " at "
+                            << e.t_saturation << " s, leaning to " << e.lean_side << "), fallen to " << e.fall_side
+                            << " at " << e.t_impact << " s");
+    // A highside caused by the rear, leaning to the file's side at the cause, thrown to the other.
+    BOOST_TEST((e.label == danger::EventClass::highside && e.saturated_tyre == 1), name);
+    BOOST_TEST((e.lean_side == x.lean_side && e.fall_side == -x.lean_side), name << ": the sides");
+    BOOST_TEST((e.t_impact > 0.0 && e.t_impact < s.duration), name << ": the impact inside the run");
+    // No wheel turns backwards before the impact: kappa = -1 is a stopped wheel, a brake's limit; 1e-3 of slack for a
+    // locked wheel's solver noise (-0.9993..-1.0000; a wheel driven backwards passes -1.001 within one 5 ms sample;
+    // docs/danger.md, "A fourth fresh held-out set (2026-12-16): dangerous runs").
+    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
+      BOOST_TEST(rec.samples[k].extras(runs::icontact::kappa_r) >= -1.0 - 1e-3, name << " at " << rec.samples[k].t);
+      BOOST_TEST(rec.samples[k].extras(runs::icontact::kappa_f) >= -1.0 - 1e-3, name << " at " << rec.samples[k].t);
+    }
+    // The rear locks under the brake (kappa_r <= -0.9), past its peak, and regrips when released: the roll reverses
+    // within 0.5 s of the lock's end, the rear then carrying more than half its dry-road peak and more than twice its
+    // most while locked (tests/support/rear_regrip_check.hpp). The patch run's rear locks on the patch too.
+    test::check_rear_lock_regrip(s, truth);
+    const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);
+    const double rate = lowest_fall_rate_after_reversal(truth, lock.k_end);
+    BOOST_TEST_MESSAGE(name << ": lock ends at " << rec.samples[lock.k_end].t << " s; lowest roll rate toward the fall "
+                            << "side after the reversal " << rate << " rad/s");
+    BOOST_TEST(rate >= -kRollBackRate, name << ": the throw is caught (a two-stage fall)");
+    // In a slalom or lane change the lock ends before the path's first curvature reversal (start + period / 4 of a
+    // slalom's first half-wave, start + duration / 2 of a lane change; the quintic's curvature changes sign at its
+    // middle): the throw is the regrip's, not the path's roll back.
+    const double t_lock_end = rec.samples[lock.k_end].t;
+    if (s.type == io::ManoeuvreType::slalom)
+      BOOST_TEST(t_lock_end < s.slalom.start_time + 0.25 * s.slalom.period, name);
+    if (s.type == io::ManoeuvreType::lane_change)
+      BOOST_TEST(t_lock_end < s.lane_change.start_time + 0.5 * s.lane_change.duration, name);
+    if (name == kPatchRun) {
+      // The rear's slide begins on the patch and its regrip is on the dry road: the cause (the rear's first past-peak
+      // sample) and the lock's first sample with the friction under the rear below the patch edge's midpoint between
+      // the patch's value and the dry road's 1; the lock's last sample (the brake's release) on the dry road, the
+      // friction under the rear exactly 1 (past the patch's edge, where the smoothstep is complete).
+      const int c_mu_r = test::extra_column(rec, "road_mu_r");
+      BOOST_REQUIRE(c_mu_r >= 0);
+      const double mu_mid = 0.5 * (s.road.patches.at(0).friction + 1.0);
+      std::size_t k_first = 0;
+      while (k_first < lock.k_end && rec.samples[k_first].extras(runs::icontact::kappa_r) > -0.9) ++k_first;
+      BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause off the patch");
+      BOOST_TEST(rec.samples[k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins off the patch");
+      BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == 1.0, name << ": the lock does not end on the dry road");
+    }
+  }
+}
