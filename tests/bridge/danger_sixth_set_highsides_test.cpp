@@ -129,15 +129,15 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
+BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
   for (const auto& [name, x] : kRuns) {
     const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;
-    BOOST_TEST_MESSAGE(name << ": " << danger::to_string(e.label) << " (cause tyre " << e.saturated_tyre << " at "
-                            << e.t_saturation << " s, leaning to " << e.lean_side << "), fallen to " << e.fall_side
-                            << " at " << e.t_impact << " s");
+    BOOST_TEST_MESSAGE(name << ": plant truth " << danger::to_string(e.label) << ", the cause tyre " << e.saturated_tyre
+                            << " at " << e.t_saturation << " s leaning to " << e.lean_side << ", the impact at "
+                            << e.t_impact << " s to " << e.fall_side);
     // A highside caused by the rear, leaning to the file's side at the cause, thrown to the other.
     BOOST_TEST((e.label == danger::EventClass::highside && e.saturated_tyre == 1), name);
     BOOST_TEST((e.lean_side == x.lean_side && e.fall_side == -x.lean_side), name << ": the sides");
