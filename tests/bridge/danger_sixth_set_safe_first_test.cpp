@@ -29,7 +29,8 @@ const double kSpeedList[] = {36.5,  39.5,  42.5,  45.5,  49.5,  52.5,  55.5,  58
                              34.5,  35.5};
 
 // A file input whose band the file's header states; the file's value must lie in [lo, hi], the nearest values
-// measured on either side (all safe with no tyre past its peak, unless the header says otherwise for the edge).
+// measured on either side (all safe; with no tyre past its peak, except the two dry stops' upper edges, 820 and
+// 800 N m, where the front passes its peak: there the deceleration window below is the sharper check).
 enum class In {
   front_Nm,     ///< [N m] value of the first front brake action
   rear_Nm,      ///< [N m] value of the first rear brake action
@@ -59,7 +60,7 @@ struct Run {
   std::vector<FigWindow> fig;
 };
 const std::map<std::string, Run> kRuns = {
-    // 0.9 g stop: at least the designed 0.9 g (measured 0.913); 820 N m gives 0.95 g with the front past its peak.
+    // 0.9 g stop: at least the designed 0.9 g (measured 0.906); 820 N m gives 0.95 g with the front past its peak.
     {"safe_brake_09g_123kph", {0, {{In::front_Nm, 740, 820}}, {{Fig::decel_g, 0.9, 0.95}}}},
     // The front's limit at 85.5 km/h: 740 and 800 N m give 0.84 and 0.90 g (800: the front past its peak).
     {"safe_brake_hard_85_5kph", {0, {{In::front_Nm, 740, 800}}, {{Fig::decel_g, 0.84, 0.90}}}},
