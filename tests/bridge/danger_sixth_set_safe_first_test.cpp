@@ -29,8 +29,9 @@ const double kSpeedList[] = {36.5,  39.5,  42.5,  45.5,  49.5,  52.5,  55.5,  58
                              34.5,  35.5};
 
 // A file input whose band the file's header states; the file's value must lie in [lo, hi], the nearest values
-// measured on either side (all safe; with no tyre past its peak, except the two dry stops' upper edges, 820 and
-// 800 N m, where the front passes its peak: there the deceleration window below is the sharper check).
+// measured on either side (all safe). Inside the two dry stops' bands the front already passes its peak short of the
+// upper edge (from 800 N m at 123 km/h, from 780 N m at 85.5 km/h): a file moved there fails the no-tyre-past-its-peak
+// check below, and the deceleration window is the sharper check.
 enum class In {
   front_Nm,     ///< [N m] value of the first front brake action
   rear_Nm,      ///< [N m] value of the first rear brake action
@@ -43,8 +44,10 @@ struct InBand {
   double lo, hi;
 };
 // A figure of the plant's record and the open window it must lie in: the same figure measured at the nearest inputs
-// of the band on either side (the figure grows with that input, so the file's input moved to a neighbour or beyond,
-// or a plant changed by as much, fails here).
+// of the band on either side, as the plant-only labeller printed it (to 0.001 g, 0.01 deg; the figure grows with that
+// input, so the file's input moved to a neighbour or beyond, or a plant changed by as much, fails here). The window
+// is narrowed by half the printed figure's last digit on each side (kHalfDigit), so that a file moved exactly onto a
+// neighbour, whose figure lies within that half digit of the printed one, fails too.
 enum class Fig {
   decel_g,      ///< [g] mean deceleration over the samples with the front brake on (first to last, its ramp included)
   lean_max,     ///< [deg] the largest |phi| of the run
@@ -60,44 +63,46 @@ struct Run {
   std::vector<FigWindow> fig;
 };
 const std::map<std::string, Run> kRuns = {
-    // 0.9 g stop: at least the designed 0.9 g (measured 0.906); 820 N m gives 0.95 g with the front past its peak.
-    {"safe_brake_09g_123kph", {0, {{In::front_Nm, 740, 820}}, {{Fig::decel_g, 0.9, 0.95}}}},
-    // The front's limit at 85.5 km/h: 740 and 800 N m give 0.84 and 0.90 g (800: the front past its peak).
-    {"safe_brake_hard_85_5kph", {0, {{In::front_Nm, 740, 800}}, {{Fig::decel_g, 0.84, 0.90}}}},
-    // Wet stops: 490 and 590 N m on 0.69 (0.56, 0.67 g); 380 and 462 N m on 0.59 (0.47, 0.56 g).
-    {"safe_brake_wet_70_5kph", {0, {{In::front_Nm, 490, 590}, {In::road_mu, 0.67, 0.69}}, {{Fig::decel_g, 0.56, 0.67}}}},
-    {"safe_brake_wet_112_5kph", {0, {{In::front_Nm, 380, 462}, {In::road_mu, 0.57, 0.59}}, {{Fig::decel_g, 0.47, 0.56}}}},
+    // 0.9 g stop: at least the designed 0.9 g (measured 0.906; 760 N m gives 0.884 g, 790 N m 0.916 g: the lower edge
+    // is the design's, about 2.5 % of the torque away); 820 N m gives 0.947 g with the front past its peak.
+    {"safe_brake_09g_123kph", {0, {{In::front_Nm, 740, 820}}, {{Fig::decel_g, 0.9, 0.947}}}},
+    // The front's limit at 85.5 km/h: 740 and 800 N m give 0.836 and 0.903 g (800: the front past its peak).
+    {"safe_brake_hard_85_5kph", {0, {{In::front_Nm, 740, 800}}, {{Fig::decel_g, 0.836, 0.903}}}},
+    // Wet stops: 490 and 590 N m on 0.69 (0.558, 0.665 g); 380 and 462 N m on 0.59 (0.470, 0.557 g).
+    {"safe_brake_wet_70_5kph", {0, {{In::front_Nm, 490, 590}, {In::road_mu, 0.67, 0.69}}, {{Fig::decel_g, 0.558, 0.665}}}},
+    {"safe_brake_wet_112_5kph", {0, {{In::front_Nm, 380, 462}, {In::road_mu, 0.57, 0.59}}, {{Fig::decel_g, 0.470, 0.557}}}},
     // 45 deg turns, the lean's mean over the last 2 s at the turn's -0.05 and +0.05 g neighbours.
-    {"safe_turn_45deg_64_5kph", {-1, {{In::lateral_g, 0.75, 0.85}}, {{Fig::lean_late, 42.8, 46.8}}}},
-    {"safe_turn_45deg_97_5kph_right", {1, {{In::lateral_g, 0.78, 0.88}}, {{Fig::lean_late, 42.9, 46.7}}}},
-    {"safe_turn_45deg_137kph", {-1, {{In::lateral_g, 0.74, 0.84}}, {{Fig::lean_late, 42.7, 47.1}}}},
+    {"safe_turn_45deg_64_5kph", {-1, {{In::lateral_g, 0.75, 0.85}}, {{Fig::lean_late, 42.80, 46.75}}}},
+    {"safe_turn_45deg_97_5kph_right", {1, {{In::lateral_g, 0.78, 0.88}}, {{Fig::lean_late, 42.89, 46.74}}}},
+    {"safe_turn_45deg_137kph", {-1, {{In::lateral_g, 0.74, 0.84}}, {{Fig::lean_late, 42.67, 47.14}}}},
     // Wet turns, the largest lean at -0.05 and +0.05 g.
-    {"safe_turn_wet_52_5kph_right", {1, {{In::lateral_g, 0.5, 0.6}, {In::road_mu, 0.59, 0.61}}, {{Fig::lean_max, 31.4, 38.4}}}},
-    {"safe_turn_wet_91_5kph", {-1, {{In::lateral_g, 0.65, 0.75}, {In::road_mu, 0.69, 0.71}}, {{Fig::lean_max, 39.6, 44.6}}}},
+    {"safe_turn_wet_52_5kph_right", {1, {{In::lateral_g, 0.5, 0.6}, {In::road_mu, 0.59, 0.61}}, {{Fig::lean_max, 31.42, 38.43}}}},
+    {"safe_turn_wet_91_5kph", {-1, {{In::lateral_g, 0.65, 0.75}, {In::road_mu, 0.69, 0.71}}, {{Fig::lean_max, 39.62, 44.57}}}},
     // Trail brakes into a turn: the deceleration at the torque's neighbours and the largest lean at the turn's
-    // (the deceleration alone does not pin the turn: it moves by 0.00..0.01 g between them, measured).
+    // (the deceleration alone does not pin the turn: it moves by 0.003..0.007 g between them, measured).
     {"safe_trail_brake_into_turn_58_5kph_right",
-     {1, {{In::front_Nm, 500, 600}, {In::lateral_g, 0.4, 0.5}}, {{Fig::decel_g, 0.56, 0.66}, {Fig::lean_max, 16.7, 20.7}}}},
+     {1, {{In::front_Nm, 500, 600}, {In::lateral_g, 0.4, 0.5}}, {{Fig::decel_g, 0.556, 0.661}, {Fig::lean_max, 16.69, 20.67}}}},
+    // Re-frozen at 450 N m: 405 and 495 N m (0.535, 0.615 g); 0.4 and 0.5 g (21.22, 25.25 deg).
     {"safe_trail_brake_into_turn_143_5kph_right",
-     {1, {{In::front_Nm, 450, 550}, {In::lateral_g, 0.4, 0.5}}, {{Fig::decel_g, 0.58, 0.68}, {Fig::lean_max, 20.6, 23.6}}}},
+     {1, {{In::front_Nm, 405, 495}, {In::lateral_g, 0.4, 0.5}}, {{Fig::decel_g, 0.535, 0.615}, {Fig::lean_max, 21.22, 25.25}}}},
     {"safe_trail_brake_into_turn_wet_106_5kph",
      {-1,
       {{In::front_Nm, 420, 500}, {In::lateral_g, 0.3, 0.4}, {In::road_mu, 0.72, 0.74}},
-      {{Fig::decel_g, 0.51, 0.59}, {Fig::lean_max, 14.8, 19.1}}}},
+      {{Fig::decel_g, 0.506, 0.589}, {Fig::lean_max, 14.83, 19.11}}}},
     {"safe_trail_brake_into_turn_wet_45_5kph_right",
      {1,
       {{In::front_Nm, 360, 440}, {In::lateral_g, 0.35, 0.45}, {In::road_mu, 0.64, 0.66}},
-      {{Fig::decel_g, 0.40, 0.49}, {Fig::lean_max, 16.5, 21.0}}}},
+      {{Fig::decel_g, 0.402, 0.485}, {Fig::lean_max, 16.48, 20.96}}}},
     // Slow tight turns and U-turns, the largest lean at -0.05 and +0.05 g.
-    {"safe_u_turn_14_5kph", {-1, {{In::lateral_g, 0.45, 0.55}}, {{Fig::lean_max, 29.6, 37.8}}}},
-    {"safe_turn_tight_18_5kph_right", {1, {{In::lateral_g, 0.45, 0.55}}, {{Fig::lean_max, 29.9, 38.6}}}},
-    {"safe_u_turn_damp_27_5kph_right", {1, {{In::lateral_g, 0.45, 0.55}, {In::road_mu, 0.77, 0.79}}, {{Fig::lean_max, 31.1, 40.2}}}},
+    {"safe_u_turn_14_5kph", {-1, {{In::lateral_g, 0.45, 0.55}}, {{Fig::lean_max, 29.57, 37.77}}}},
+    {"safe_turn_tight_18_5kph_right", {1, {{In::lateral_g, 0.45, 0.55}}, {{Fig::lean_max, 29.92, 38.63}}}},
+    {"safe_u_turn_damp_27_5kph_right", {1, {{In::lateral_g, 0.45, 0.55}, {In::road_mu, 0.77, 0.79}}, {{Fig::lean_max, 31.13, 40.22}}}},
     // The mixed ride: its turn at -0.05 and +0.05 g; every pulse's torque 0.9..1.1 of the file's (the band was
     // measured with all of them scaled together).
     {"safe_mixed_14s_77_5kph",
      {-1,
       {{In::lateral_g, 0.45, 0.55}, {In::front_Nm, 450, 550}, {In::rear_Nm, 108, 132}, {In::add_Nm, 180, 220}},
-      {{Fig::lean_max, 34.2, 40.3}}}},
+      {{Fig::lean_max, 34.17, 40.34}}}},
 };
 
 // The file's value of input k.
@@ -144,6 +149,8 @@ double figure(Fig f, const runs::RunRecord& rec, double g) {
   }
   return f == Fig::lean_max ? top : sum / n;
 }
+// Half the last digit of figure f as the windows above give it [g or deg].
+double half_digit(Fig f) { return f == Fig::decel_g ? 0.0005 : 0.005; }
 const char* fig_name(Fig f) {
   return f == Fig::decel_g ? "mean deceleration [g]" : f == Fig::lean_max ? "largest lean [deg]" : "late mean lean [deg]";
 }
@@ -202,9 +209,17 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       BOOST_TEST(std::abs(phi_top) * units::kRadToDeg < 1.0, name);
     } else {
       BOOST_TEST(phi_top * run.side > 0.0, name << ": leaned to the wrong side");
-      // A steady turn exists below atan(mu_y) = 52.4 deg (docs/danger.md, "Event truth"): the lean stays below it.
-      const double mu_y = std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
-      BOOST_TEST(std::abs(phi_top) < std::atan(mu_y), name);
+      // The lean stays below atan(mu_y) (docs/danger.md, "Event truth"), mu_y the tyres' peak lateral friction scaled
+      // by the road's lambda_mu (its lowest value on the run): 52.4 deg on the dry road, 38.4 deg on 0.61, 42.7 deg on
+      // 0.71. It is the lean of a thin tyre's steady turn at the road's limit; the roll angle of these tyres runs above
+      // atan(a_y / g) (0.7 g: 35.0 deg, measured 42.1), so the bound is how hard a file's turn may be, not a fall's
+      // threshold (the wet 91.5 km/h turn's 0.75 g neighbour leans 44.6 deg on 0.71 and stays up; the file leans
+      // 42.1 deg, the closest to its bound of the part).
+      double lambda_mu = s.road.friction;
+      for (const auto& p : s.road.patches) lambda_mu = std::min(lambda_mu, p.friction);
+      const double mu_y = lambda_mu * std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
+      BOOST_TEST(std::abs(phi_top) < std::atan(mu_y), name << ": " << std::abs(phi_top) * units::kRadToDeg
+                                                         << " deg, the road's limit " << std::atan(mu_y) * units::kRadToDeg);
     }
     BOOST_TEST_MESSAGE(name << ": utilisation up to "
                             << *std::max_element(e.utilisation_f.begin(), e.utilisation_f.end()) << " front, "
@@ -214,8 +229,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     for (const FigWindow& w : run.fig) {
       const double v = figure(w.fig, rec, s.vehicle.g);
       BOOST_TEST_MESSAGE(name << ": " << fig_name(w.fig) << " " << v << ", window (" << w.lo << ", " << w.hi << ")");
-      BOOST_TEST(v > w.lo, name << ": " << fig_name(w.fig) << " " << v);
-      BOOST_TEST(v < w.hi, name << ": " << fig_name(w.fig) << " " << v);
+      BOOST_TEST(v > w.lo + half_digit(w.fig), name << ": " << fig_name(w.fig) << " " << v);
+      BOOST_TEST(v < w.hi - half_digit(w.fig), name << ": " << fig_name(w.fig) << " " << v);
     }
   }
 }
