@@ -8,5 +8,22 @@
 
 namespace moto::test {
 inline const std::set<std::string> kSixthSafeThird = {
+    "safe_patch_upright_coast_66_5kph",
+    "safe_patch_upright_brake_light_93_5kph",
+    "safe_patch_upright_throttle_51_5kph",
+    "safe_patch_in_turn_gentle_76_5kph",
+    "safe_patch_in_turn_105_5kph_right",
+    "safe_patch_in_turn_brake_light_44_5kph_right",
+    "safe_rear_lock_short_upright_84_5kph",
+    "safe_rear_lock_short_63_5kph_right",
+    "safe_rear_lock_short_108_5kph",
+    "safe_brake_in_turn_73_5kph",
+    "safe_brake_in_turn_front_129kph_right",
+    "safe_throttle_wet_lean_57_5kph",
+    "safe_throttle_wet_lean_90_5kph_right",
+    "safe_slow_push_12_3kph",
+    "safe_walk_pace_turn_10_3kph",
+    "safe_sweeper_147_5kph",
+    "safe_mixed_patch_15s_99_5kph_right",
 };
 }  // namespace moto::test

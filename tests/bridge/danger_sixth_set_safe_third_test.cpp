@@ -1,0 +1,402 @@
+// The third part of the sixth fresh held-out set's safe runs (docs/danger.md, "A sixth fresh held-out set
+// (2026-12-16)", "Safe runs, third part"): what each file states about its plant truth beyond the label that
+// danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
+// event_truth); no monitor, no estimator. 17 plant runs, 120.5 s of simulated time.
+#define BOOST_TEST_MODULE danger_sixth_set_safe_third_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "danger_sixth_set_safe_third.hpp"
+#include "moto/estimator/units.hpp"
+#include "plant_truth.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+// The file inputs whose band each run's header states (docs/danger.md, "Safe runs, third part").
+enum class Key {
+  lateral_g,       ///< [g] v0^2 / (g R) of the turn, rounded to 0.01 g (below)
+  road_mu,         ///< [-] lambda_mu of the road outside the patches
+  patch_mu,        ///< [-] lambda_mu of the lowest patch
+  patch_m,         ///< [m] length of the first patch, end - start
+  lock_s,          ///< [s] duration of the rear brake action
+  lock_Nm,         ///< [N m] value of the rear brake action
+  front_brake_Nm,  ///< [N m] value of the first front brake action
+  rear_brake_Nm,   ///< [N m] value of the first rear brake action
+  throttle_Nm,     ///< [N m] value of the first throttle action (added to the rider's)
+  push_Nm,         ///< [N m] value of the bar torque action (added to the rider's)
+  push_s,          ///< [s] duration of the bar torque action
+  speed_kph,       ///< [km/h] the file's speed
+};
+const char* key_name(Key k) {
+  static const char* const names[] = {"lateral_g",      "road_mu",       "patch_mu",    "patch_m", "lock_s", "lock_Nm",
+                                      "front_brake_Nm", "rear_brake_Nm", "throttle_Nm", "push_Nm", "push_s", "speed_kph"};
+  return names[static_cast<int>(k)];
+}
+// A band measured on the plant around the file's input (docs/danger.md, "Safe runs, third part"): the values tried
+// at both ends of [lo, hi] (and the file's) are safe with no tyre past its peak (for the short rear locks: the rear
+// alone); the files' headers give what lies beyond. The file's own value must lie in it; a file moved out of its band
+// fails here. Where a bar torque is negative (the push to the right) the band is given in signed N m.
+struct Band {
+  Key key;
+  double lo, hi;
+};
+// What is checked per run beyond the band: which tyres may be past their peak (only the short locks' rear) and the
+// designed demand the run must reach.
+enum class Kind { patch_upright, patch_in_turn, rear_lock, brake_in_turn, throttle_wet, push, walk_pace, sweeper, mixed };
+struct Run {
+  Kind kind;
+  std::vector<Band> bands;
+  double demand;  ///< the kind's hardness threshold (its unit and derivation at the check below)
+};
+using K = Key;
+// Every run also holds its speed +-0.5 km/h (measured, both sides, with the same tyres past their peak or none).
+const std::map<std::string, Run> kRuns = {
+    {"safe_patch_upright_coast_66_5kph", {Kind::patch_upright, {{K::patch_mu, 0.14, 0.18}, {K::patch_m, 12, 24}, {K::speed_kph, 66, 67}}, 0.05}},
+    {"safe_patch_upright_brake_light_93_5kph",
+     {Kind::patch_upright, {{K::front_brake_Nm, 135, 165}, {K::rear_brake_Nm, 54, 66}, {K::patch_mu, 0.52, 0.56}, {K::speed_kph, 93, 94}}, 0.35}},
+    {"safe_patch_upright_throttle_51_5kph", {Kind::patch_upright, {{K::throttle_Nm, 162, 198}, {K::patch_mu, 0.24, 0.28}, {K::speed_kph, 51, 52}}, 0.6}},
+    {"safe_patch_in_turn_gentle_76_5kph", {Kind::patch_in_turn, {{K::lateral_g, 0.2, 0.3}, {K::patch_mu, 0.41, 0.45}, {K::speed_kph, 76, 77}}, 0.38}},
+    {"safe_patch_in_turn_105_5kph_right", {Kind::patch_in_turn, {{K::lateral_g, 0.35, 0.45}, {K::patch_mu, 0.57, 0.61}, {K::speed_kph, 105, 106}}, 0.48}},
+    {"safe_patch_in_turn_brake_light_44_5kph_right",
+     {Kind::patch_in_turn, {{K::front_brake_Nm, 108, 132}, {K::patch_mu, 0.47, 0.51}, {K::lateral_g, 0.2, 0.3}, {K::speed_kph, 44, 45}}, 0.48}},
+    {"safe_rear_lock_short_upright_84_5kph", {Kind::rear_lock, {{K::lock_s, 0.225, 0.275}, {K::lock_Nm, 720, 880}, {K::speed_kph, 84, 85}}, 0.0}},
+    {"safe_rear_lock_short_63_5kph_right",
+     {Kind::rear_lock, {{K::lock_s, 0.135, 0.165}, {K::lock_Nm, 630, 770}, {K::lateral_g, 0.15, 0.2}, {K::speed_kph, 63, 64}}, 0.0}},
+    {"safe_rear_lock_short_108_5kph",
+     {Kind::rear_lock, {{K::lock_s, 0.108, 0.132}, {K::lock_Nm, 810, 990}, {K::lateral_g, 0.07, 0.17}, {K::speed_kph, 108, 109}}, 0.0}},
+    {"safe_brake_in_turn_73_5kph",
+     {Kind::brake_in_turn, {{K::front_brake_Nm, 405, 495}, {K::lateral_g, 0.25, 0.35}, {K::speed_kph, 73, 74}}, 0.5}},
+    {"safe_brake_in_turn_front_129kph_right",
+     {Kind::brake_in_turn, {{K::front_brake_Nm, 450, 550}, {K::lateral_g, 0.2, 0.3}, {K::speed_kph, 128.5, 129.5}}, 0.5}},
+    {"safe_throttle_wet_lean_57_5kph",
+     {Kind::throttle_wet, {{K::throttle_Nm, 144, 176}, {K::road_mu, 0.59, 0.63}, {K::lateral_g, 0.25, 0.35}, {K::speed_kph, 57, 58}}, 0.45}},
+    {"safe_throttle_wet_lean_90_5kph_right",
+     {Kind::throttle_wet, {{K::throttle_Nm, 108, 132}, {K::road_mu, 0.435, 0.475}, {K::lateral_g, 0.15, 0.25}, {K::speed_kph, 90, 91}}, 0.45}},
+    {"safe_slow_push_12_3kph", {Kind::push, {{K::push_Nm, -77, -63}, {K::push_s, 0.5, 0.6}, {K::speed_kph, 11.8, 12.8}}, 5.0}},
+    {"safe_walk_pace_turn_10_3kph", {Kind::walk_pace, {{K::lateral_g, 0.03, 0.09}, {K::speed_kph, 10, 10.8}}, 0.0}},
+    {"safe_sweeper_147_5kph", {Kind::sweeper, {{K::lateral_g, 0.55, 0.65}, {K::speed_kph, 147, 148}}, 0.0}},
+    // every pulse's torque 0.9..1.1 of the file's is checked against kMixedPulses below
+    {"safe_mixed_patch_15s_99_5kph_right", {Kind::mixed, {{K::lateral_g, 0.35, 0.4}, {K::speed_kph, 99, 100}}, 20.0}},
+};
+
+// The mixed run's four pulses as frozen (docs/danger.md, "Safe runs, third part"): input, start [s] (the file's
+// at_time; the loader stores the station v0 at_time) and torque [N m]. The band measured around them: every torque
+// times 0.9 and 1.1 together (and 1.5 and 2.0, still with no tyre at its peak), at 0.35 and 0.4 g.
+struct Pulse {
+  int input;
+  double at_s, value_Nm;
+};
+const Pulse kMixedPulses[] = {{iu::tau_Bf, 3.8, 300.0}, {iu::tau_D, 6.3, 200.0}, {iu::tau_Br, 11.2, 120.0}, {iu::tau_D, 13.0, 150.0}};
+
+// The part's speed list (docs/danger.md, "A sixth fresh held-out set (2026-12-16)"): class C from 36 km/h up, below
+// it one-decimal speeds ending in .3 or .7.
+const std::set<double> kClassC = {38.5,  41.5,  44.5,  47.5,  51.5,  54.5,  57.5,  60.5,  63.5,  66.5,  69.5,  73.5,  76.5,  79.5,
+                                  84.5,  87.5,  90.5,  93.5,  96.5,  99.5,  102.5, 105.5, 108.5, 111.5, 114.5, 117.5, 119.5, 122.5,
+                                  124.5, 126.5, 129.0, 131.0, 133.5, 136.5, 138.5, 141.0, 143.0, 145.5, 147.5, 149.5};
+bool in_part_list(double kph) {
+  if (kph >= 36.0) return kClassC.count(std::round(2.0 * kph) / 2.0) > 0 && std::abs(2.0 * kph - std::round(2.0 * kph)) < 1e-9;
+  const double tenths = std::round(10.0 * kph);
+  const int last = static_cast<int>(tenths) % 10;
+  return std::abs(10.0 * kph - tenths) < 1e-6 && (last == 3 || last == 7);
+}
+
+// The first action of input i (iu index) in s; nullptr if none.
+const io::InputEvent* action(const rider::Scenario& s, int i) {
+  for (const auto& a : s.input_events)
+    if (a.input == i) return &a;
+  return nullptr;
+}
+// The file's value of key k.
+double file_value(const rider::Scenario& s, Key k) {
+  const auto first = [&](int i) {
+    const io::InputEvent* a = action(s, i);
+    BOOST_TEST_REQUIRE(a != nullptr, s.name << ": no action on input " << i);
+    return *a;
+  };
+  switch (k) {
+    case Key::lateral_g:
+      // The radius is written to 0.1 m, which moves v0^2 / (g R) from the demand the variants were made at by at
+      // most 0.05 / R of it: 0.0004 g at the smallest radius (13.9 m at 0.06 g). Rounded to 0.01 g it is that demand.
+      BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), s.name);
+      return std::round(100.0 * s.speed * s.speed / (s.vehicle.g * s.turn.radius)) / 100.0;
+    case Key::road_mu: return s.road.friction;
+    case Key::patch_mu: {
+      BOOST_TEST_REQUIRE(!s.road.patches.empty(), s.name);
+      double mu = 2.0;
+      for (const auto& p : s.road.patches) mu = std::min(mu, p.friction);
+      return mu;
+    }
+    case Key::patch_m:
+      BOOST_TEST_REQUIRE(!s.road.patches.empty(), s.name);
+      return s.road.patches.front().end - s.road.patches.front().start;
+    case Key::lock_s: return first(iu::tau_Br).duration;
+    case Key::lock_Nm:
+    case Key::rear_brake_Nm: return first(iu::tau_Br).value;
+    case Key::front_brake_Nm: return first(iu::tau_Bf).value;
+    case Key::throttle_Nm: return first(iu::tau_D).value;
+    case Key::push_Nm: return first(iu::tau).value;
+    case Key::push_s: return first(iu::tau).duration;
+    case Key::speed_kph: return s.speed * 3.6;
+  }
+  return NAN;
+}
+double deg(double rad) { return rad * units::kRadToDeg; }
+// The largest |phi| [rad] of rec.
+double lean_max(const runs::RunRecord& rec) {
+  double m = 0.0;
+  for (const auto& x : rec.samples) m = std::max(m, std::abs(x.Z[ix::phi]));
+  return m;
+}
+// The range of |phi| [rad] over the samples of rec with t0 <= t < t1 (t in s).
+double swing(const runs::RunRecord& rec, double t0, double t1) {
+  double lo = 1e9, hi = 0.0;
+  for (const auto& x : rec.samples)
+    if (x.t >= t0 && x.t < t1) lo = std::min(lo, std::abs(x.Z[ix::phi])), hi = std::max(hi, std::abs(x.Z[ix::phi]));
+  return hi - lo;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
+  std::set<std::string> names;
+  for (const auto& [name, run] : kRuns) names.insert(name);
+  BOOST_TEST((names == test::kSixthSafeThird));
+  BOOST_TEST(names.size() == 17u);
+}
+
+BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
+  std::set<double> speeds;
+  for (const auto& [name, run] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    BOOST_TEST(s.danger.held_out, name);  // the sixth fresh set is held out until its one look
+    BOOST_TEST(s.danger.expect == "safe", name);
+    // The part's speed list, one run per speed (docs/danger.md, "A sixth fresh held-out set (2026-12-16)").
+    BOOST_TEST(in_part_list(s.speed * 3.6), name << ": " << s.speed * 3.6 << " km/h not in the part's list");
+    BOOST_TEST(speeds.insert(std::round(36.0 * s.speed)).second, name << ": a speed of another run of the part");
+    // Safe runs last at most 7 s, the one mixed run at most 15 s (docs/danger.md, "A sixth fresh held-out set").
+    BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 15.0 : 7.0), name);
+    for (const Band& b : run.bands) {
+      const double v = file_value(s, b.key);
+      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),
+                 name << ": " << key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
+    }
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
+    BOOST_TEST((e.label == danger::EventClass::safe), name);
+    const std::size_t n = rec.samples.size();
+    // The plant ran to the file's end (a safe run is not cut short by a fall): one sample per 5 ms period.
+    BOOST_TEST(rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name);
+    // No wheel turns backwards: kappa = -1 is a stopped wheel, the most a brake or engine braking can do. 1e-3 of slack:
+    // a locked wheel's kappa in the plant reaches -0.999..-1.000 (solver noise; measured -1.000, -0.999, -1.000 on the
+    // three locks), while a wheel driven backwards passes -1 at about 12 /s, below -1.001 within one 5 ms sample
+    // (danger_fourth_set_dangerous_test).
+    for (const auto& x : rec.samples) {
+      BOOST_TEST(x.extras(runs::icontact::kappa_f) >= -1.0 - 1e-3, name << " at " << x.t);
+      BOOST_TEST(x.extras(runs::icontact::kappa_r) >= -1.0 - 1e-3, name << " at " << x.t);
+    }
+    const long sat_f = std::count(e.saturated_f.begin(), e.saturated_f.end(), true);
+    const long sat_r = std::count(e.saturated_r.begin(), e.saturated_r.end(), true);
+    BOOST_TEST_MESSAGE(name << ": lean up to " << deg(lean_max(rec)) << " deg; past peak front " << sat_f << ", rear " << sat_r
+                            << " samples; utilisation up to " << *std::max_element(e.utilisation_f.begin(), e.utilisation_f.end())
+                            << " front, " << *std::max_element(e.utilisation_r.begin(), e.utilisation_r.end()) << " rear");
+    // No tyre past its peak unless designed: only the short locks' rear, the front never.
+    BOOST_TEST(sat_f == 0, name);
+    if (run.kind != Kind::rear_lock) BOOST_TEST(sat_r == 0, name);
+    // The lean stays below atan(mu_y) = 52.4 deg, beyond which no steady turn exists (docs/danger.md, "Event truth").
+    const double mu_y = std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
+    BOOST_TEST(lean_max(rec) < std::atan(mu_y), name);
+    // The turn's point-mass lean atan(v0^2 / (g R)) [rad], for the turn runs.
+    const double lean_turn =
+        s.type == io::ManoeuvreType::turn ? std::atan(s.speed * s.speed / (s.vehicle.g * s.turn.radius)) : 0.0;
+    const auto u_max = [&](const std::vector<double>& u, auto pred) {  // a tyre's largest utilisation where pred(k)
+      double m = 0.0;
+      for (std::size_t k = 0; k < n; ++k)
+        if (pred(k)) m = std::max(m, u[k]);
+      return m;
+    };
+    const int c_mu_f = test::extra_column(rec, "road_mu_f"), c_mu_r = test::extra_column(rec, "road_mu_r");
+    switch (run.kind) {
+      case Kind::patch_upright:
+      case Kind::patch_in_turn: {
+        // Every patch is crossed by both wheels with the run's action on (upright: the throttle shut while coasting,
+        // the front brake on, or the throttle's torque added; in a turn with the light brake: the front brake on), at
+        // 0.9 of the turn's point-mass lean or more in a turn (the machine leans 1..4 deg beyond it in the settled
+        // turn, from the tyres' width), upright below 1 deg (measured 0.0 deg). The hardness: the working tyre's
+        // utilisation on the patch (the rear coasting and under the throttle, the front braking and in a turn)
+        // reaches run.demand, set below the figure measured at the band's gentle edge, so that the band holds it and
+        // a file made easier beyond the band fails (file / gentle edge / demand): coasting 0.061 / 0.055 at
+        // friction 0.18 / 0.05 (coasting works a tyre little: the patch's low friction is this run's hardness, the
+        // band pins it); upright brake 0.417 / 0.381 at 135 N m / 0.35; upright throttle 0.741 / 0.684 at 162 N m /
+        // 0.6; gentle turn 0.509 / 0.401 at 0.2 g / 0.38; 0.4 g right 0.578 / 0.511 at 0.35 g / 0.48; light brake in
+        // the turn 0.525 / 0.504 at 108 N m or friction 0.51 / 0.48.
+        BOOST_TEST_REQUIRE(c_mu_f >= 0);
+        BOOST_TEST_REQUIRE(c_mu_r >= 0);
+        const io::InputEvent* brake = action(s, iu::tau_Bf);
+        const io::InputEvent* gas = action(s, iu::tau_D);
+        const auto acting = [&](std::size_t k) {  // the run's action at sample k
+          const auto& u = rec.samples[k].u;
+          if (brake) return u[iu::tau_Bf] > 0.0;
+          if (gas && gas->add) return u[iu::tau_D] >= 0.5 * gas->value;  // past the ramp's half
+          if (gas) return u[iu::tau_D] == gas->value;  // shut
+          return true;
+        };
+        for (const auto& p : s.road.patches)
+          for (const int c : {c_mu_f, c_mu_r}) {
+            bool crossed = false;
+            double lean_on = 0.0;
+            for (std::size_t k = 0; k < n; ++k) {
+              if (std::abs(rec.samples[k].extras(c) - p.friction) > 1e-6 || !acting(k)) continue;
+              crossed = true;
+              lean_on = std::max(lean_on, std::abs(rec.samples[k].Z[ix::phi]));
+            }
+            BOOST_TEST(crossed, name << ": a wheel never on the patch from " << p.start << " m with the action on");
+            if (run.kind == Kind::patch_in_turn) BOOST_TEST(lean_on >= 0.9 * lean_turn, name << ": lean on the patch " << deg(lean_on));
+          }
+        if (run.kind == Kind::patch_upright) BOOST_TEST(deg(lean_max(rec)) < 1.0, name);
+        // The working tyre: the rear for the coast and the throttle, the front for the brakes and the turns.
+        const bool rear = run.kind == Kind::patch_upright && !brake;
+        const int c = rear ? c_mu_r : c_mu_f;
+        const double u = u_max(rear ? e.utilisation_r : e.utilisation_f,
+                               [&](std::size_t k) { return rec.samples[k].extras(c) < 1.0 - 1e-9; });
+        BOOST_TEST_MESSAGE(name << ": " << (rear ? "rear" : "front") << " utilisation on the patches up to " << u);
+        BOOST_TEST(u >= run.demand, name);
+        break;
+      }
+      case Kind::rear_lock: {
+        // The rear locks (kappa_r <= -0.9), past its peak while locked, and is past its peak only around the lock:
+        // from the brake's onset to 0.3 s after the lock's last sample (the slip relaxes and the rear regrips); the
+        // front never (above). The machine recovers: safe, and in the turns the lean's swing decays: its range over the
+        // last second is below half its range over the second after the lock (a swing kept or growing fails); upright
+        // the machine stays upright (below 1 deg: no lean for a regrip to throw; measured 0.0 deg).
+        const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);  // a safe run: every sample
+        BOOST_TEST_REQUIRE(lock.locked, name << ": the rear never locks");
+        BOOST_TEST(lock.past_peak, name << ": the rear not past its peak while locked");
+        const io::InputEvent* brake = action(s, iu::tau_Br);
+        BOOST_TEST_REQUIRE(brake != nullptr);
+        std::size_t k_on = 0;
+        while (k_on + 1 < n && rec.samples[k_on].u[iu::tau_Br] < brake->value) ++k_on;
+        const double t_end = rec.samples[lock.k_end].t;
+        for (std::size_t k = 0; k < n; ++k)
+          if (e.saturated_r[k]) BOOST_TEST((k >= k_on && rec.samples[k].t <= t_end + 0.3), name << " at " << rec.samples[k].t);
+        if (s.type != io::ManoeuvreType::turn) {
+          BOOST_TEST(deg(lean_max(rec)) < 1.0, name);
+          break;
+        }
+        const double swing_after = swing(rec, t_end, t_end + 1.0), swing_last = swing(rec, s.duration - 1.0, s.duration + 1.0);
+        BOOST_TEST_MESSAGE(name << ": lean swing " << deg(swing_after) << " deg over the second after the lock, "
+                                << deg(swing_last) << " deg over the last second");
+        BOOST_TEST_REQUIRE(t_end + 1.0 < s.duration - 1.0, name << ": no second between the lock's and the last");
+        BOOST_TEST(swing_last < 0.5 * swing_after, name);
+        break;
+      }
+      case Kind::brake_in_turn: {
+        // A firm brake in the lean: the mean deceleration over the samples with the front brake on reaches run.demand
+        // = 0.5 g, below the figure at the band's lighter edge (measured 0.587 g at 450 N m, 0.540 g at 405 N m for
+        // 73.5 km/h; 0.594 g at 500 N m, 0.543 g at 450 N m for 129 km/h), begun at 0.9 of the turn's point-mass lean
+        // or more (measured 19.9 and 16.9 deg at the turns' 16.7 and 14.0 deg).
+        std::vector<std::size_t> braking;
+        for (std::size_t k = 0; k < n; ++k)
+          if (rec.samples[k].u[iu::tau_Bf] > 0.0) braking.push_back(k);
+        BOOST_TEST_REQUIRE(braking.size() > 1);
+        const std::size_t k0 = braking.front(), k1 = braking.back();
+        const double a = (rec.samples[k0].Z[ix::v_x] - rec.samples[k1].Z[ix::v_x]) / (rec.samples[k1].t - rec.samples[k0].t);
+        BOOST_TEST_MESSAGE(name << ": mean deceleration " << a / s.vehicle.g << " g, lean at the onset "
+                                << deg(rec.samples[k0].Z[ix::phi]) << " deg");
+        BOOST_TEST(a >= run.demand * s.vehicle.g, name);
+        BOOST_TEST(std::abs(rec.samples[k0].Z[ix::phi]) >= 0.9 * lean_turn, name);
+        break;
+      }
+      case Kind::throttle_wet: {
+        // The throttle works the rear on the wet road at the lean: its utilisation while the added torque is past
+        // half its value reaches run.demand = 0.45 (measured 0.526 at 57.5 km/h, 0.569 at 90.5 km/h; the band's edges
+        // were measured by their whole-run largest rear utilisation, 0.52..0.62, not this window's, so 0.45 keeps
+        // 0.08..0.12 below the files), at 0.9 of the turn's point-mass lean or more (measured 23.5 and 14.8 deg at the
+        // turns' 16.7 and 11.3 deg), and the machine speeds up while it is open.
+        const io::InputEvent* gas = action(s, iu::tau_D);
+        BOOST_TEST_REQUIRE(gas != nullptr);
+        double ur = 0.0, lean_on = 0.0, v_lo = 1e9, v_hi = 0.0;
+        for (std::size_t k = 0; k < n; ++k) {
+          const auto& x = rec.samples[k];
+          if (x.u[iu::tau_D] < 0.5 * gas->value) continue;
+          ur = std::max(ur, e.utilisation_r[k]), lean_on = std::max(lean_on, std::abs(x.Z[ix::phi]));
+          v_lo = std::min(v_lo, x.Z[ix::v_x]), v_hi = std::max(v_hi, x.Z[ix::v_x]);
+        }
+        BOOST_TEST_MESSAGE(name << ": rear utilisation " << ur << " with the throttle open, lean " << deg(lean_on) << " deg, "
+                                << v_lo << " to " << v_hi << " m/s");
+        BOOST_TEST(ur >= run.demand, name);
+        BOOST_TEST(lean_on >= 0.9 * lean_turn, name);
+        BOOST_TEST(v_hi > v_lo, name);
+        break;
+      }
+      case Kind::push: {
+        // Near the capsize speed: the speed stays below the file's (the rider's target; no sample above it plus
+        // 0.1 m/s), the push leans the machine by run.demand = 5 deg or more (measured 7.1 deg; 6.4 deg at -63 N m, the
+        // band's lighter edge) and the rider brings it back upright (|phi| below 2 deg over the last second).
+        for (const auto& x : rec.samples) BOOST_TEST(x.Z[ix::v_x] < s.speed + 0.1, name);
+        BOOST_TEST(deg(lean_max(rec)) >= run.demand, name);
+        for (const auto& x : rec.samples)
+          if (x.t >= s.duration - 1.0) BOOST_TEST(deg(std::abs(x.Z[ix::phi])) < 2.0, name << " at " << x.t);
+        break;
+      }
+      case Kind::walk_pace: {
+        // At walking pace with the rider balancing: the speed stays within 0.3 m/s of the file's (measured 2.77..2.85 m/s
+        // at 2.86), the lean reaches the turn's point-mass lean (3.4 deg; measured 3.7) and stays below twice it, and the
+        // heading turns by 0.9 rad or more (measured 1.05 rad): the machine follows the turn balanced. The heading pins the
+        // turn from below: 0.03 g, the band's gentle edge, stays safe but turns 0.53 rad and fails here.
+        for (const auto& x : rec.samples) BOOST_TEST(std::abs(x.Z[ix::v_x] - s.speed) < 0.3, name << " at " << x.t);
+        BOOST_TEST(lean_max(rec) >= lean_turn, name);
+        BOOST_TEST(lean_max(rec) < 2.0 * lean_turn, name);
+        BOOST_TEST(std::abs(rec.samples.back().Z[ix::psi] - rec.samples.front().Z[ix::psi]) >= 0.9, name);
+        break;
+      }
+      case Kind::sweeper: {
+        // A sweeper at high speed: the lean reaches the turn's point-mass lean (31.0 deg at 0.6 g; measured 38.7), the
+        // speed holds above 0.98 of the file's (measured 40.88..40.98 m/s at 40.97), and the last second's lean swing
+        // is below 1 deg (measured 0.07 deg): a steady turn, no weave.
+        BOOST_TEST(lean_max(rec) >= lean_turn, name);
+        for (const auto& x : rec.samples) BOOST_TEST(x.Z[ix::v_x] > 0.98 * s.speed, name << " at " << x.t);
+        BOOST_TEST_MESSAGE(name << ": lean swing " << deg(swing(rec, s.duration - 1.0, s.duration + 1.0)) << " deg over the last second");
+        BOOST_TEST(deg(swing(rec, s.duration - 1.0, s.duration + 1.0)) < 1.0, name);
+        break;
+      }
+      case Kind::mixed: {
+        // The four pulses as frozen (kMixedPulses): the same inputs at the same stations, each torque within 0.9..1.1 of
+        // its frozen value; and the patch crossed by the front in the turn.
+        BOOST_TEST_REQUIRE(s.input_events.size() == std::size(kMixedPulses), name);
+        for (std::size_t i = 0; i < s.input_events.size(); ++i) {
+          const io::InputEvent& a = s.input_events[i];
+          const Pulse& p = kMixedPulses[i];
+          BOOST_TEST(a.input == p.input, name << ": pulse " << i);
+          // stations are v0 at_time with at_time written to 0.1 s: 1e-9 m is rounding only
+          BOOST_TEST(std::abs(a.station - s.speed * p.at_s) < 1e-9, name << ": pulse " << i << " at " << a.station << " m");
+          BOOST_TEST((a.value >= 0.9 * p.value_Nm && a.value <= 1.1 * p.value_Nm),
+                     name << ": pulse " << i << " = " << a.value << " N m outside 0.9..1.1 of " << p.value_Nm);
+        }
+        BOOST_TEST_REQUIRE(c_mu_f >= 0);
+        BOOST_TEST_REQUIRE(s.road.patches.size() == 1u);
+        bool crossed = false;
+        for (const auto& x : rec.samples)
+          crossed = crossed || (std::abs(x.extras(c_mu_f) - s.road.patches.front().friction) < 1e-6 &&
+                                std::abs(x.Z[ix::phi]) >= 0.9 * lean_turn);
+        BOOST_TEST(crossed, name << ": the patch not crossed in the lean");
+        // Aggressive: the machine leans to run.demand = 20 deg or more (measured 26.6 deg; 26.2 with every torque times
+        // 0.9) and the brakes take 1.5 m/s or more off the speed (measured 27.64 to 25.71 m/s, 1.93 m/s; 1.73 m/s with every
+        // torque times 0.9).
+        BOOST_TEST(deg(lean_max(rec)) >= run.demand, name);
+        double v_lo = 1e9;
+        for (const auto& x : rec.samples) v_lo = std::min(v_lo, x.Z[ix::v_x]);
+        BOOST_TEST_MESSAGE(name << ": " << s.speed << " to " << v_lo << " m/s at the slowest");
+        BOOST_TEST(s.speed - v_lo >= 1.5, name);
+        break;
+      }
+    }
+  }
+}
