@@ -1,7 +1,7 @@
 // The third part of the sixth fresh held-out set's safe runs (docs/danger.md, "A sixth fresh held-out set
 // (2026-12-16)", "Safe runs, third part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
-// event_truth); no monitor, no estimator. 17 plant runs, 120.5 s of simulated time.
+// event_truth); no monitor, no estimator. 17 plant runs, 122.5 s of simulated time.
 #define BOOST_TEST_MODULE danger_sixth_set_safe_third_test
 #include <boost/test/unit_test.hpp>
 
@@ -59,7 +59,7 @@ struct Run {
 using K = Key;
 // Every run also holds its speed +-0.5 km/h (measured, both sides, with the same tyres past their peak or none).
 const std::map<std::string, Run> kRuns = {
-    {"safe_patch_upright_coast_66_5kph", {Kind::patch_upright, {{K::patch_mu, 0.14, 0.18}, {K::patch_m, 12, 24}, {K::speed_kph, 66, 67}}, 0.05}},
+    {"safe_patch_upright_coast_66_5kph", {Kind::patch_upright, {{K::patch_mu, 0.14, 0.18}, {K::patch_m, 8, 24}, {K::speed_kph, 66, 67}}, 0.05}},
     {"safe_patch_upright_brake_light_93_5kph",
      {Kind::patch_upright, {{K::front_brake_Nm, 135, 165}, {K::rear_brake_Nm, 54, 66}, {K::patch_mu, 0.52, 0.56}, {K::speed_kph, 93, 94}}, 0.35}},
     {"safe_patch_upright_throttle_51_5kph", {Kind::patch_upright, {{K::throttle_Nm, 162, 198}, {K::patch_mu, 0.24, 0.28}, {K::speed_kph, 51, 52}}, 0.6}},
@@ -69,7 +69,7 @@ const std::map<std::string, Run> kRuns = {
      {Kind::patch_in_turn, {{K::front_brake_Nm, 108, 132}, {K::patch_mu, 0.47, 0.51}, {K::lateral_g, 0.2, 0.3}, {K::speed_kph, 44, 45}}, 0.48}},
     {"safe_rear_lock_short_upright_84_5kph", {Kind::rear_lock, {{K::lock_s, 0.225, 0.275}, {K::lock_Nm, 720, 880}, {K::speed_kph, 84, 85}}, 0.0}},
     {"safe_rear_lock_short_63_5kph_right",
-     {Kind::rear_lock, {{K::lock_s, 0.135, 0.165}, {K::lock_Nm, 630, 770}, {K::lateral_g, 0.15, 0.2}, {K::speed_kph, 63, 64}}, 0.0}},
+     {Kind::rear_lock, {{K::lock_s, 0.135, 0.165}, {K::lock_Nm, 630, 770}, {K::lateral_g, 0.1, 0.2}, {K::speed_kph, 63, 64}}, 0.0}},
     {"safe_rear_lock_short_108_5kph",
      {Kind::rear_lock, {{K::lock_s, 0.108, 0.132}, {K::lock_Nm, 810, 990}, {K::lateral_g, 0.07, 0.17}, {K::speed_kph, 108, 109}}, 0.0}},
     {"safe_brake_in_turn_73_5kph",
@@ -84,12 +84,12 @@ const std::map<std::string, Run> kRuns = {
     {"safe_walk_pace_turn_10_3kph", {Kind::walk_pace, {{K::lateral_g, 0.03, 0.09}, {K::speed_kph, 10, 10.8}}, 0.0}},
     {"safe_sweeper_147_5kph", {Kind::sweeper, {{K::lateral_g, 0.55, 0.65}, {K::speed_kph, 147, 148}}, 0.0}},
     // every pulse's torque 0.9..1.1 of the file's is checked against kMixedPulses below
-    {"safe_mixed_patch_15s_99_5kph_right", {Kind::mixed, {{K::lateral_g, 0.35, 0.4}, {K::speed_kph, 99, 100}}, 20.0}},
+    {"safe_mixed_patch_15s_99_5kph_right", {Kind::mixed, {{K::lateral_g, 0.3, 0.4}, {K::speed_kph, 99, 100}}, 20.0}},
 };
 
 // The mixed run's four pulses as frozen (docs/danger.md, "Safe runs, third part"): input, start [s] (the file's
 // at_time; the loader stores the station v0 at_time) and torque [N m]. The band measured around them: every torque
-// times 0.9 and 1.1 together (and 1.5 and 2.0, still with no tyre at its peak), at 0.35 and 0.4 g.
+// times 0.9 and 1.1 together (and 1.5 and 2.0, still with no tyre at its peak), at 0.3, 0.35 and 0.4 g.
 struct Pulse {
   int input;
   double at_s, value_Nm;
