@@ -128,15 +128,14 @@ double file_value(const rider::Scenario& s, Key k) {
       BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), s.name);
       return std::round(100.0 * s.speed * s.speed / (s.vehicle.g * s.turn.radius)) / 100.0;
     case Key::road_mu: return s.road.friction;
-    case Key::patch_mu: {
-      BOOST_TEST_REQUIRE(!s.road.patches.empty(), s.name);
-      double mu = 2.0;
-      for (const auto& p : s.road.patches) mu = std::min(mu, p.friction);
-      return mu;
+    case Key::patch_mu:
+    case Key::patch_m: {
+      const auto& patches = s.road.patches;
+      BOOST_TEST_REQUIRE(!patches.empty(), s.name << ": no patch");
+      if (k == Key::patch_m) return patches.front().end - patches.front().start;
+      return std::min_element(patches.begin(), patches.end(), [](const auto& a, const auto& b) { return a.friction < b.friction; })
+          ->friction;
     }
-    case Key::patch_m:
-      BOOST_TEST_REQUIRE(!s.road.patches.empty(), s.name);
-      return s.road.patches.front().end - s.road.patches.front().start;
     case Key::lock_s: return first(iu::tau_Br).duration;
     case Key::lock_Nm:
     case Key::rear_brake_Nm: return first(iu::tau_Br).value;
@@ -198,21 +197,23 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     // a locked wheel's kappa in the plant reaches -0.999..-1.000 (solver noise; measured -1.000, -0.999, -1.000 on the
     // three locks), while a wheel driven backwards passes -1 at about 12 /s, below -1.001 within one 5 ms sample
     // (danger_fourth_set_dangerous_test).
-    for (const auto& x : rec.samples) {
-      BOOST_TEST(x.extras(runs::icontact::kappa_f) >= -1.0 - 1e-3, name << " at " << x.t);
-      BOOST_TEST(x.extras(runs::icontact::kappa_r) >= -1.0 - 1e-3, name << " at " << x.t);
+    double kappa_min = 0.0;  // the least slip ratio of either wheel over the run
+    long sat_f = 0, sat_r = 0;  // the samples with the front, the rear past its peak
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto& x = rec.samples[k];
+      kappa_min = std::min({kappa_min, x.extras(runs::icontact::kappa_f), x.extras(runs::icontact::kappa_r)});
+      sat_f += e.saturated_f[k] ? 1 : 0;
+      sat_r += e.saturated_r[k] ? 1 : 0;
     }
-    const long sat_f = std::count(e.saturated_f.begin(), e.saturated_f.end(), true);
-    const long sat_r = std::count(e.saturated_r.begin(), e.saturated_r.end(), true);
-    BOOST_TEST_MESSAGE(name << ": lean up to " << deg(lean_max(rec)) << " deg; past peak front " << sat_f << ", rear " << sat_r
-                            << " samples; utilisation up to " << *std::max_element(e.utilisation_f.begin(), e.utilisation_f.end())
-                            << " front, " << *std::max_element(e.utilisation_r.begin(), e.utilisation_r.end()) << " rear");
-    // No tyre past its peak unless designed: only the short locks' rear, the front never.
+    BOOST_TEST(kappa_min >= -1.0 - 1e-3, name << ": a wheel turning backwards, kappa " << kappa_min);
+    BOOST_TEST_MESSAGE(name << ": lean up to " << deg(lean_max(rec)) << " deg; past peak front " << sat_f << ", rear "
+                            << sat_r << " samples; kappa down to " << kappa_min);
+    // No tyre past its peak unless designed: the front never, the rear only on the short locks.
     BOOST_TEST(sat_f == 0, name);
-    if (run.kind != Kind::rear_lock) BOOST_TEST(sat_r == 0, name);
-    // The lean stays below atan(mu_y) = 52.4 deg, beyond which no steady turn exists (docs/danger.md, "Event truth").
-    const double mu_y = std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
-    BOOST_TEST(lean_max(rec) < std::atan(mu_y), name);
+    BOOST_TEST((sat_r == 0 || run.kind == Kind::rear_lock), name);
+    // The lean stays below atan(mu_y) = 52.4 deg, beyond which no steady turn exists (docs/danger.md, "Event truth"):
+    // mu_y the smaller of the two tyres' lateral peak factors pdy1.
+    BOOST_TEST(lean_max(rec) < std::atan(std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1)), name);
     // The turn's point-mass lean atan(v0^2 / (g R)) [rad], for the turn runs.
     const double lean_turn =
         s.type == io::ManoeuvreType::turn ? std::atan(s.speed * s.speed / (s.vehicle.g * s.turn.radius)) : 0.0;
@@ -302,16 +303,16 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         // = 0.5 g, below the figure at the band's lighter edge (measured 0.587 g at 450 N m, 0.540 g at 405 N m for
         // 73.5 km/h; 0.594 g at 500 N m, 0.543 g at 450 N m for 129 km/h), begun at 0.9 of the turn's point-mass lean
         // or more (measured 19.9 and 16.9 deg at the turns' 16.7 and 14.0 deg).
-        std::vector<std::size_t> braking;
+        std::size_t k0 = n, k1 = 0;  // the first and the last sample with the front brake on
         for (std::size_t k = 0; k < n; ++k)
-          if (rec.samples[k].u[iu::tau_Bf] > 0.0) braking.push_back(k);
-        BOOST_TEST_REQUIRE(braking.size() > 1);
-        const std::size_t k0 = braking.front(), k1 = braking.back();
-        const double a = (rec.samples[k0].Z[ix::v_x] - rec.samples[k1].Z[ix::v_x]) / (rec.samples[k1].t - rec.samples[k0].t);
-        BOOST_TEST_MESSAGE(name << ": mean deceleration " << a / s.vehicle.g << " g, lean at the onset "
-                                << deg(rec.samples[k0].Z[ix::phi]) << " deg");
-        BOOST_TEST(a >= run.demand * s.vehicle.g, name);
-        BOOST_TEST(std::abs(rec.samples[k0].Z[ix::phi]) >= 0.9 * lean_turn, name);
+          if (rec.samples[k].u[iu::tau_Bf] > 0.0) k0 = std::min(k0, k), k1 = k;
+        BOOST_TEST_REQUIRE((k0 < k1), name << ": the front brake never on");
+        const auto& x0 = rec.samples[k0];
+        const auto& x1 = rec.samples[k1];
+        const double decel_g = (x0.Z[ix::v_x] - x1.Z[ix::v_x]) / (x1.t - x0.t) / s.vehicle.g;
+        BOOST_TEST_MESSAGE(name << ": mean deceleration " << decel_g << " g from a lean of " << deg(x0.Z[ix::phi]) << " deg");
+        BOOST_TEST(decel_g >= run.demand, name);
+        BOOST_TEST(std::abs(x0.Z[ix::phi]) >= 0.9 * lean_turn, name);
         break;
       }
       case Kind::throttle_wet: {
