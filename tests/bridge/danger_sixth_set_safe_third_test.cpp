@@ -273,10 +273,17 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       }
       case Kind::rear_lock: {
         // The rear locks (kappa_r <= -0.9), past its peak while locked, and is past its peak only around the lock:
-        // from the brake's onset to 0.3 s after the lock's last sample (the slip relaxes and the rear regrips); the
-        // front never (above). The machine recovers: safe, and in the turns the lean's swing decays: its range over the
-        // last second is below half its range over the second after the lock (a swing kept or growing fails); upright
-        // the machine stays upright (below 1 deg: no lean for a regrip to throw; measured 0.0 deg).
+        // from the brake's onset to kTail after the lock's last sample (the slip relaxes and the rear regrips); the
+        // front never (above). kTail = 0.15 s: the measured tails are 0.060, 0.055 and 0.070 s (84.5, 63.5, 108.5 km/h;
+        // 0.055, 0.055 and 0.065 s at the bands' harder corners, 880 N m for 0.275 s, 770 N m for 0.165 s, 990 N m
+        // for 0.132 s), so 0.15 s is about twice the longest, and a rear past its peak again later (a second slide)
+        // fails. The machine
+        // recovers: safe, and in the turns the lean's swing decays: its range over the last second is below half its
+        // range over the second after the lock. 0.5 asks the swing to at least halve; a swing kept gives 1, a growing
+        // one more, and the measured ratios are 0.050 and 0.095 (63.5 and 108.5 km/h; 0.052 and 0.107 at the harder corners), five
+        // times inside it. Upright the
+        // machine stays upright (below 1 deg: no lean for a regrip to throw; measured 0.0 deg).
+        constexpr double kTail = 0.15;  // s
         const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);  // a safe run: every sample
         BOOST_TEST_REQUIRE(lock.locked, name << ": the rear never locks");
         BOOST_TEST(lock.past_peak, name << ": the rear not past its peak while locked");
@@ -285,8 +292,13 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         std::size_t k_on = 0;
         while (k_on + 1 < n && rec.samples[k_on].u[iu::tau_Br] < brake->value) ++k_on;
         const double t_end = rec.samples[lock.k_end].t;
+        double t_last = t_end;  // the last sample with the rear past its peak
         for (std::size_t k = 0; k < n; ++k)
-          if (e.saturated_r[k]) BOOST_TEST((k >= k_on && rec.samples[k].t <= t_end + 0.3), name << " at " << rec.samples[k].t);
+          if (e.saturated_r[k]) {
+            BOOST_TEST((k >= k_on && rec.samples[k].t <= t_end + kTail), name << " at " << rec.samples[k].t);
+            t_last = std::max(t_last, rec.samples[k].t);
+          }
+        BOOST_TEST_MESSAGE(name << ": the rear past its peak until " << t_last - t_end << " s after the lock's end");
         if (s.type != io::ManoeuvreType::turn) {
           BOOST_TEST(deg(lean_max(rec)) < 1.0, name);
           break;
@@ -295,6 +307,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         BOOST_TEST_MESSAGE(name << ": lean swing " << deg(swing_after) << " deg over the second after the lock, "
                                 << deg(swing_last) << " deg over the last second");
         BOOST_TEST_REQUIRE(t_end + 1.0 < s.duration - 1.0, name << ": no second between the lock's and the last");
+        BOOST_TEST_MESSAGE(name << ": swing ratio " << swing_last / swing_after);
         BOOST_TEST(swing_last < 0.5 * swing_after, name);
         break;
       }
@@ -317,34 +330,50 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       }
       case Kind::throttle_wet: {
         // The throttle works the rear on the wet road at the lean: its utilisation while the added torque is past
-        // half its value reaches run.demand = 0.45 (measured 0.526 at 57.5 km/h, 0.569 at 90.5 km/h; the band's edges
-        // were measured by their whole-run largest rear utilisation, 0.52..0.62, not this window's, so 0.45 keeps
-        // 0.08..0.12 below the files), at 0.9 of the turn's point-mass lean or more (measured 23.5 and 14.8 deg at the
-        // turns' 16.7 and 11.3 deg), and the machine speeds up while it is open.
+        // half its value reaches run.demand = 0.45 (measured 0.526 at 57.5 km/h, 0.569 at 90.5 km/h; over the same
+        // window with no throttle added 0.383 and 0.376, so a throttle taken away fails. The band's edges were judged
+        // by the whole run's largest rear utilisation, which comes from the turn's entry, not from this window; 0.45
+        // keeps 0.08..0.12 below the files), at 0.9 of the turn's point-mass lean or more (measured 23.5 and 14.8 deg at
+        // the turns' 16.7 and 11.3 deg), and the machine speeds up while it is open: v_x at the window's last sample
+        // exceeds its first by kGain = 0.5 m/s or more (measured 16.00 to 17.20 and 25.11 to 26.05 m/s, gains of 1.20
+        // and 0.94; 1.08 and 0.84 at the bands' lighter edges, +144 and +108 N m, with the window's rear utilisation
+        // 0.507 and 0.547; with no throttle added the speed stays within 0.13 m/s over the whole run, 15.88..16.01 and
+        // 25.05..25.13 m/s): about half the smaller gain, four times the drift without the throttle.
+        constexpr double kGain = 0.5;  // m/s
         const io::InputEvent* gas = action(s, iu::tau_D);
         BOOST_TEST_REQUIRE(gas != nullptr);
-        double ur = 0.0, lean_on = 0.0, v_lo = 1e9, v_hi = 0.0;
+        double ur = 0.0, lean_on = 0.0, v_first = NAN, v_last = NAN;  // v_x [m/s] at the window's first, last sample
         for (std::size_t k = 0; k < n; ++k) {
           const auto& x = rec.samples[k];
           if (x.u[iu::tau_D] < 0.5 * gas->value) continue;
           ur = std::max(ur, e.utilisation_r[k]), lean_on = std::max(lean_on, std::abs(x.Z[ix::phi]));
-          v_lo = std::min(v_lo, x.Z[ix::v_x]), v_hi = std::max(v_hi, x.Z[ix::v_x]);
+          if (std::isnan(v_first)) v_first = x.Z[ix::v_x];
+          v_last = x.Z[ix::v_x];
         }
         BOOST_TEST_MESSAGE(name << ": rear utilisation " << ur << " with the throttle open, lean " << deg(lean_on) << " deg, "
-                                << v_lo << " to " << v_hi << " m/s");
+                                << v_first << " to " << v_last << " m/s");
         BOOST_TEST(ur >= run.demand, name);
         BOOST_TEST(lean_on >= 0.9 * lean_turn, name);
-        BOOST_TEST(v_hi > v_lo, name);
+        BOOST_TEST(v_last - v_first >= kGain, name << ": " << v_first << " to " << v_last << " m/s with the throttle open");
         break;
       }
       case Kind::push: {
-        // Near the capsize speed: the speed stays below the file's (the rider's target; no sample above it plus
-        // 0.1 m/s), the push leans the machine by run.demand = 5 deg or more (measured 7.1 deg; 6.4 deg at -63 N m, the
-        // band's lighter edge) and the rider brings it back upright (|phi| below 2 deg over the last second).
-        for (const auto& x : rec.samples) BOOST_TEST(x.Z[ix::v_x] < s.speed + 0.1, name);
+        // Near the capsize speed: the speed stays at the file's, the rider's target, or below: no sample above it plus
+        // 0.1 m/s (measured 3.412 m/s at most against 3.417: the machine does not speed up; 0.1 m/s, 3 % of it, is the
+        // slack for the rider's speed control, which the push does not engage), the push leans the machine by
+        // run.demand = 5 deg or more (measured 7.1 deg; 6.4 deg at -63 N m, the band's lighter edge) and the rider
+        // brings it back upright: |phi| below 2 deg over the last second (measured 0.93 deg), under a third of
+        // the push's 7.1 deg, so a machine still leaning into the push or weaving fails.
+        double v_top = 0.0, lean_end = 0.0;  // the largest v_x [m/s]; the largest |phi| [deg] over the last second
+        for (const auto& x : rec.samples) {
+          v_top = std::max(v_top, x.Z[ix::v_x]);
+          if (x.t >= s.duration - 1.0) lean_end = std::max(lean_end, deg(std::abs(x.Z[ix::phi])));
+        }
+        BOOST_TEST_MESSAGE(name << ": v_x up to " << v_top << " m/s at " << s.speed << "; |lean| up to " << lean_end
+                                << " deg over the last second");
+        BOOST_TEST(v_top < s.speed + 0.1, name);
         BOOST_TEST(deg(lean_max(rec)) >= run.demand, name);
-        for (const auto& x : rec.samples)
-          if (x.t >= s.duration - 1.0) BOOST_TEST(deg(std::abs(x.Z[ix::phi])) < 2.0, name << " at " << x.t);
+        BOOST_TEST(lean_end < 2.0, name);
         break;
       }
       case Kind::walk_pace: {
