@@ -42,8 +42,13 @@ const char* key_name(Key k) {
 }
 // A band measured on the plant around the file's input (docs/danger.md, "Safe runs, third part"): the values tried
 // at both ends of [lo, hi] (and the file's) are safe with no tyre past its peak (for the short rear locks: the rear
-// alone); the files' headers give what lies beyond. The file's own value must lie in it; a file moved out of its band
-// fails here. Where a bar torque is negative (the push to the right) the band is given in signed N m.
+// alone); the files' headers give what lies beyond. Each band here is the neighbourhood tried around the file's value,
+// inside the band its header and the docs' table state (which reach further where more was run, e.g. the light brake
+// in the 44.5 km/h turn to 250 N m, the gentle patch turn's patch down to 0.21, the 105.5 km/h turn's down to 0.35):
+// +-10 % of a torque or a lock's length, +-0.02 of friction, +-0.05 g of demand (the walk-pace turn +-0.03 g),
+// +-0.5 km/h of speed; the coast's patch length and the push's length as their headers give them. The file's own
+// value must lie in it; a file moved out of its band fails here. Where a bar torque is negative (the push to the
+// right) the band is given in signed N m.
 struct Band {
   Key key;
   double lo, hi;
