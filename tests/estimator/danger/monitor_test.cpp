@@ -755,6 +755,47 @@ BOOST_AUTO_TEST_CASE(front_saturation_is_a_lowside_only_while_the_lean_is_uncarr
   }
 }
 
+/// Steps a fresh monitor on thresholds `t` for `n` samples at 34 deg (0.6 rad) lean to `side` (-1
+/// left, +1 right), the rear wheel locked (kappa_r = -1) on the samples k where locked(k), the machine
+/// rolling in (to the side leaned) at rate(k) [rad/s] read by the gyro; checks on every sample that
+/// the lock is read as such (kappa_lock below 1: the rule on), the machine rolls, the front is not
+/// saturated and no highside is raised. Returns the first sample with a lowside (-1: none).
+template <class Locked, class Rate>
+int first_rear_lock_lowside(const DangerThresholds& t, double side, int n, Locked locked, Rate rate) {
+  const VehicleParams& p = test::gsxr1000();
+  const DangerModel m(p, t, kRate);
+  DangerData dd(m);
+  const bool rule = t.kappa_lock < 1.0;
+  int k_raise = -1;
+  for (int k = 0; k < n; ++k) {
+    ImuSample imu;
+    imu.f_S << 0.0, p.g * std::sin(0.6 * side), p.g * std::cos(0.6 * side);  // load factor 1
+    imu.w_S.x() = rate(k) * side;  // rolling further to the side leaned, in
+    State X = straight(20.0);
+    X(ix::phi) = 0.6 * side;
+    if (locked(k)) X(ix::thr_dot) = 0.0;
+    X = settled_forces(m, X);
+    dd.phi_c = X(ix::phi);
+    danger_step(m, dd, X, imu);
+    BOOST_TEST(dd.ind.rear_locked == (rule && locked(k)));
+    BOOST_TEST(dd.ind.rolling);
+    BOOST_TEST(!dd.ind.saturated[0]);
+    BOOST_TEST(!dd.warning[kHighside]);
+    if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+  }
+  return k_raise;
+}
+
+/// The lock rule's thresholds of the tests below: kappa_lock 0.7, rear_lock_lowside 0.25 s (50
+/// samples), the slide-and-divergence path (rear_slide_lowside) out of the way; K off.
+DangerThresholds lock_rule() {
+  DangerThresholds thr;
+  thr.kappa_lock = 0.7;
+  thr.rear_lock_lowside = 0.25;
+  thr.rear_slide_lowside = 10.0;
+  return thr;
+}
+
 // docs/danger.md, "Warnings": a rear wheel locked (kappa_r = -1: the wheel stopped) at 34 deg lean
 // while the machine rolls in at 1 rad/s (impact lean in 0.45 s): a lowside once the lock has lasted
 // rear_lock_lowside (50 samples at 200 Hz) in a row, after the latency; a lock released at 0.2 s (a
@@ -762,18 +803,14 @@ BOOST_AUTO_TEST_CASE(front_saturation_is_a_lowside_only_while_the_lean_is_uncarr
 // before). A lock released for one sample at 0.2 s and held again counts afresh from its new onset
 // (50 more samples): the rule asks for one unbroken lock, not 50 locked samples in all. The right
 // lean (phi, f_y, w_x -> -phi, -f_y, -w_x) warns at the same samples.
-// docs/danger.md, "Monitor rules chosen on 193 runs", K (rear_lock_roll_rate 90 deg/s = 1.571 rad/s,
-// rear_lock_class_bound 0.5 s = 100 samples): rolling in at 1 rad/s (57 deg/s, below the rate) the
-// held lock is a lowside only at its 100th sample in a row plus the latency (sample 99 + 3 = 102), the
-// lock after the blip (from sample 41) not within the 130 samples (its 100th would be sample 140),
-// and with the bound off never; rolling in at 2 rad/s (115 deg/s, above the rate) every case warns
-// where it does without K. The impact lean is 0.22 s away at 2 rad/s: still rolling.
+// docs/danger.md, "Monitor rules chosen on 193 runs", K (rear_lock_roll_rate 100 deg/s = 1.745 rad/s
+// as shipped, rear_lock_class_bound 0.5 s = 100 samples): rolling in at 1 rad/s (57 deg/s, below the
+// rate) the held lock is a lowside only at its 100th sample in a row plus the latency (sample 99 + 3
+// = 102), the lock after the blip (from sample 41) not within the 130 samples (its 100th would be
+// sample 140), and with the bound off never; rolling in at 2 rad/s (115 deg/s, above the rate) every
+// case warns where it does without K. The impact lean is 0.22 s away at 2 rad/s: still rolling.
 BOOST_AUTO_TEST_CASE(a_held_rear_lock_rolling_in_is_a_lowside_a_released_one_is_not) {
-  const VehicleParams& p = test::gsxr1000();
-  DangerThresholds thr;
-  thr.kappa_lock = 0.7;
-  thr.rear_lock_lowside = 0.25;
-  thr.rear_slide_lowside = 10.0;  // the slide-and-divergence path out of the way
+  const DangerThresholds thr = lock_rule();
   const int on = static_cast<int>(std::lround(thr.latency * kRate));
   const int n_lock = static_cast<int>(std::lround(thr.rear_lock_lowside * kRate));
   const int n_bound = 100;  // 0.5 s at 200 Hz
@@ -781,33 +818,17 @@ BOOST_AUTO_TEST_CASE(a_held_rear_lock_rolling_in_is_a_lowside_a_released_one_is_
   enum Class { k_off, k_bound, k_rate_only };  // K off; rate and bound; rate without the bound
   for (double side : {-1.0, 1.0}) {  // sgn of the lean: left, right
     for (double rate : {1.0, 2.0}) {  // [rad/s] inward roll rate
-      ImuSample imu;
-      imu.f_S << 0.0, p.g * std::sin(0.6 * side), p.g * std::cos(0.6 * side);  // load factor 1
-      imu.w_S.x() = rate * side;  // rolling further to the side leaned, in
       for (Class cls : {k_off, k_bound, k_rate_only}) {
         for (Lock lock : {held, released, blip}) {
           for (bool rule : {true, false}) {
             DangerThresholds t = thr;
             if (!rule) t.kappa_lock = DangerThresholds{}.kappa_lock;
-            if (cls != k_off) t.rear_lock_roll_rate = 90.0 * units::kDeg;
+            if (cls != k_off) t.rear_lock_roll_rate = 100.0 * units::kDeg;
             if (cls == k_bound) t.rear_lock_class_bound = 0.5;
-            const DangerModel m(p, t, kRate);
-            DangerData dd(m);
-            int k_raise = -1;
-            for (int k = 0; k < 130; ++k) {
-              State X = straight(20.0);
-              X(ix::phi) = 0.6 * side;
-              const bool locked = lock == held || (lock == released && k < 40) || (lock == blip && k != 40);
-              if (locked) X(ix::thr_dot) = 0.0;
-              X = settled_forces(m, X);
-              dd.phi_c = X(ix::phi);
-              danger_step(m, dd, X, imu);
-              BOOST_TEST(dd.ind.rear_locked == (rule && locked));
-              BOOST_TEST(dd.ind.rolling);
-              BOOST_TEST(!dd.ind.saturated[0]);
-              BOOST_TEST(!dd.warning[kHighside]);
-              if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
-            }
+            const auto locked = [lock](int k) {
+              return lock == held || (lock == released && k < 40) || (lock == blip && k != 40);
+            };
+            const int k_raise = first_rear_lock_lowside(t, side, 130, locked, [rate](int) { return rate; });
             // the lock's 50th sample in a row: 49 (held), 41 + 49 = 90 (after the blip), none (released);
             // below K's rate its 100th: 99 (held), 140 (after the blip: beyond the run), none without the bound
             const bool decided_by_rate = cls == k_off || rate > 1.5;
@@ -820,6 +841,27 @@ BOOST_AUTO_TEST_CASE(a_held_rear_lock_rolling_in_is_a_lowside_a_released_one_is_
         }
       }
     }
+  }
+}
+
+// docs/danger.md, "Monitor rules chosen on 193 runs", K at the shipped rate (100 deg/s, bound 0.5 s =
+// 100 samples), a held lock: rolling in at 0.95 x the rate (95 deg/s) it is decided only by the bound,
+// the lowside at sample 99 + 3 = 102; at 1.05 x (105 deg/s) and at exactly the rate (the test is >=,
+// not >) by the rate, at the lock's 50th sample plus the latency, 49 + 3 = 52. The decision is read on
+// every sample, not latched: at 105 deg/s with one sample (51, inside the latency after the 50th
+// locked sample) at 95 deg/s the condition breaks there and holds again from 52, so the lowside comes
+// 4 samples later, at 52 + 3 = 55 (a decision latched at sample 49 would give 52). Both leans alike.
+BOOST_AUTO_TEST_CASE(the_lock_class_rate_is_read_while_the_lock_holds) {
+  DangerThresholds t = lock_rule();
+  t.rear_lock_roll_rate = 100.0 * units::kDeg;
+  t.rear_lock_class_bound = 0.5;
+  const double r = t.rear_lock_roll_rate;  // [rad/s]
+  const auto held = [](int) { return true; };
+  for (double side : {-1.0, 1.0}) {
+    BOOST_TEST(first_rear_lock_lowside(t, side, 130, held, [r](int) { return 0.95 * r; }) == 102);
+    BOOST_TEST(first_rear_lock_lowside(t, side, 130, held, [r](int) { return 1.05 * r; }) == 52);
+    BOOST_TEST(first_rear_lock_lowside(t, side, 130, held, [r](int) { return r; }) == 52);
+    BOOST_TEST(first_rear_lock_lowside(t, side, 130, held, [r](int k) { return k == 51 ? 0.95 * r : 1.05 * r; }) == 55);
   }
 }
 
