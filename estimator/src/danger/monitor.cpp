@@ -258,8 +258,9 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // lowside (docs/danger.md, "Warnings").
   // docs/danger.md, "Monitor rules chosen on 193 runs" (K): a lock of rear_lock_lowside reads the
   // same whether the brake will be held (a lowside) or released while the rear slides (a highside);
-  // with rear_lock_roll_rate > 0 it is a held brake only once the machine rolls in that fast (the
-  // released locks' machines roll in more slowly) or the lock has lasted rear_lock_class_bound.
+  // with rear_lock_roll_rate > 0 the lock branch is deferred to rear_lock_class_bound unless the
+  // machine rolls in that fast: decided while the rate holds (read on every sample, not latched) or
+  // once the lock has lasted the bound.
   const bool lock_class_on = t.rear_lock_roll_rate > 0.0;
   const bool lock_decided = !lock_class_on || std::abs(in.phi_dot) >= t.rear_lock_roll_rate ||
                             (t.rear_lock_class_bound > 0.0 && dd.lock_samples >= dd.lock_bound_needed);

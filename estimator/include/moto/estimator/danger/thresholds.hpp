@@ -39,11 +39,11 @@ struct DangerThresholds {
   /// the impact lean, is a lowside whatever the force imbalance (0: off, the monitor before "Monitor
   /// rules chosen on 55 runs")
   double front_slide_roll_rate = 0.0;
-  /// [rad/s] K of docs/danger.md, "Monitor rules chosen on 193 runs": a rear wheel locked for
-  /// rear_lock_lowside is a lowside only once the machine rolls in (to the side leaned at the lock's
-  /// onset) this fast, or the lock has lasted rear_lock_class_bound: a lock still to be released into
-  /// a highside rolls in more slowly (0: off, every lock of rear_lock_lowside rolling in is a lowside,
-  /// the monitor before that section)
+  /// [rad/s] K of docs/danger.md, "Monitor rules chosen on 193 runs": the lowside of a rear wheel
+  /// locked for rear_lock_lowside is deferred to rear_lock_class_bound unless the machine rolls in (to
+  /// the side leaned at the lock's onset) this fast: decided while the rate holds (every sample, not
+  /// latched) or once the lock has lasted the bound (0: off, every lock of rear_lock_lowside rolling
+  /// in is a lowside, the monitor before that section)
   double rear_lock_roll_rate = 0.0;
   double roll_accel_tau = 0.02;  ///< [s] low-pass time constant of the roll acceleration (the gyro's w_x differenced)
   /// [rad/s] outward roll rate of a highside's snap: a rear slide's outward roll counts as a highside
