@@ -389,10 +389,6 @@ BOOST_AUTO_TEST_CASE(summary_json_carries_the_filters_health) {
   fs::remove(path);
 }
 
-// count_unhealthy (danger_internal.hpp): the flagged samples of a pass from the arm time (included)
-// to the stop (the impact, excluded; a safe run: the end) and the first one. Times 0.25 k s, exact
-// in binary, so every comparison with the arm time 0.75 s and the stop 1.75 s is exact: flags at
-// 0.25 (before the arm time), 0.75 (the arm time), 1.25, 1.75 (the stop), 2.25 (after).
 // dispatch_order: every index once (complete), the longest duration first, equal durations in
 // index order (deterministic: the same order on every call); the outputs do not depend on it
 // (report_files_and_determinism: the same bytes on 2 threads and on 1).
@@ -406,6 +402,10 @@ BOOST_AUTO_TEST_CASE(dispatch_order_is_longest_first_complete_and_deterministic)
   BOOST_TEST(moto::danger::dispatch_order({}).empty());
 }
 
+// count_unhealthy (danger_internal.hpp): the flagged samples of a pass from the arm time (included)
+// to the stop (the impact, excluded; a safe run: the end) and the first one. Times 0.25 k s, exact
+// in binary, so every comparison with the arm time 0.75 s and the stop 1.75 s is exact: flags at
+// 0.25 (before the arm time), 0.75 (the arm time), 1.25, 1.75 (the stop), 2.25 (after).
 BOOST_AUTO_TEST_CASE(count_unhealthy_counts_from_the_arm_time_to_the_stop) {
   std::vector<double> t;
   for (int k = 0; k < 10; ++k) t.push_back(0.25 * k);
