@@ -37,6 +37,8 @@ moto_add_realistic_test(realistic_simulator_falls_test moto::runs moto::rider)
 moto_add_realistic_test(plant_sensors_test moto::runs)
 # Budgets of the Simbody runs and the status line of a stopped run's truth log.
 moto_add_realistic_test(sampled_loop_budget_test moto::runs moto::rider)
+# The facade's measure on one object reusing its scratch State: the same bits as a fresh object's.
+moto_add_realistic_test(realistic_simulation_measure_test)
 
 # No header of estimator/, bridge/ or reference_sim/include includes a Simbody header (the NDEBUG
 # boundary of docs/architecture.md): a source scan, no build needed.
