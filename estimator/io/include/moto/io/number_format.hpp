@@ -3,10 +3,12 @@
 // (strtod) is bit-identical, e.g. a recorded input series replays exactly (rider/replay.hpp).
 #pragma once
 
+#include <cassert>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string>
+#include <system_error>
 
 namespace moto::io {
 
@@ -19,8 +21,12 @@ constexpr std::size_t kNumberChars = 32;
 /// (tests/io/number_format_test.cpp checks it against snprintf), but without printf's format
 /// parsing or a string per number: the CSV writers' hot path (docs/benchmarks.md, "The danger
 /// library's cost").
+/// It cannot fail (at most 24 chars, tests/io/number_format_test.cpp checks the longest): the
+/// assert states it, since on failure .ptr would be the buffer's end.
 inline char* put_number(char* first, double v) {
-  return std::to_chars(first, first + kNumberChars, v, std::chars_format::general, 17).ptr;
+  const std::to_chars_result r = std::to_chars(first, first + kNumberChars, v, std::chars_format::general, 17);
+  assert(r.ec == std::errc{});
+  return r.ptr;
 }
 
 /// Appends v as "%.17g" to `out` (put_number).
