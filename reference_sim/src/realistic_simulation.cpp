@@ -41,7 +41,7 @@ IntegratorStats RealisticSimulation::stats() const { return impl_->simulator.sta
 RealisticPose RealisticSimulation::pose() const { return impl_->plant.get_pose(impl_->simulator.state()); }
 
 Eigen::VectorXd RealisticSimulation::measure(const State& X, const Input& u, const RealisticPose& pose,
-                                             const SensorSet& set) const {
+                                             const SensorSet& set) {
   Impl& m = *impl_;
   if (!m.have_measured) {
     m.measured = m.plant.make_state(X, u, pose);

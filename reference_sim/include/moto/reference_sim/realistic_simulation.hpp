@@ -36,8 +36,8 @@ class RealisticSimulation {
   /// The pose of the simulator's current state (RealisticPlant::get_pose).
   RealisticPose pose() const;
   /// measure(plant, make_state(X, u, pose), set) (moto/simbody/plant_sensors.hpp): size set.size().
-  /// Reuses one scratch State of this object: not for concurrent calls on the same object.
-  Eigen::VectorXd measure(const State& X, const Input& u, const RealisticPose& pose, const SensorSet& set) const;
+  /// Non-const: it reuses one scratch State of this object, so not for concurrent calls on it.
+  Eigen::VectorXd measure(const State& X, const Input& u, const RealisticPose& pose, const SensorSet& set);
 
  private:
   struct Impl;
