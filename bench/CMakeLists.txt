@@ -7,6 +7,7 @@ add_executable(moto_bench
   bm_danger.cpp
   bm_augmented.cpp
   bm_kalman_aug.cpp
+  bm_number_format.cpp
 )
 target_compile_definitions(moto_bench PRIVATE MOTO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 target_link_libraries(moto_bench PRIVATE moto::estimator moto::estimator_io moto::runs moto::suite benchmark::benchmark_main moto::warnings)
