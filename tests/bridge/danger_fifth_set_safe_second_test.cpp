@@ -15,40 +15,16 @@
 #include "danger_fifth_set_safe_second.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
 #include "test_paths.hpp"
 
 using namespace moto;
 
 namespace {
-// The file inputs whose band each run's header states (docs/danger.md, "Safe runs, second half").
-enum class Key {
-  lateral_g,       ///< [g] v0^2 / (g R) of the turn, rounded to 0.01 g (below)
-  road_mu,         ///< [-] lambda_mu of the road outside the patches
-  patch_mu,        ///< [-] lambda_mu of the lowest patch
-  patch_m,         ///< [m] length of the first patch, end - start
-  lock_s,          ///< [s] duration of the rear brake action
-  lock_Nm,         ///< [N m] value of the rear brake action
-  front_brake_Nm,  ///< [N m] value of the first front brake action
-  rear_brake_Nm,   ///< [N m] value of the first rear brake action
-  throttle_Nm,     ///< [N m] value of the first throttle action (added to the rider's)
-  push_Nm,         ///< [N m] value of the bar torque action (added to the rider's)
-  slalom_m,        ///< [m] slalom offset
-  slalom_s,        ///< [s] slalom period (one cycle, two gates)
-  entry_s,         ///< [s] the turn's clothoid entry_duration (0: a curvature step)
-};
-const char* key_name(Key k) {
-  static const char* const names[] = {"lateral_g",      "road_mu",       "patch_mu",    "patch_m", "lock_s",  "lock_Nm",
-                                      "front_brake_Nm", "rear_brake_Nm", "throttle_Nm", "push_Nm", "slalom_m",
-                                      "slalom_s",       "entry_s"};
-  return names[static_cast<int>(k)];
-}
 // A band measured on the plant around the file's input (docs/danger.md, "Safe runs, second half"): every value tried in
 // [lo, hi] is safe with no tyre past its peak (for the short rear locks: the rear alone); the files' headers give
 // what lies outside it. The file's own value must lie in it; a file moved out of its band fails here.
-struct Band {
-  Key key;
-  double lo, hi;
-};
+using Band = test::InputBand;
 // What is checked per run beyond the band: which tyres may be past their peak (only the short locks' rear) and the
 // designed demand the run must reach.
 enum class Kind { patch_upright, patch_in_turn, rear_lock, wet_turn_in, tight_turn, push, brake_in_turn, throttle_exit, mixed };
@@ -57,7 +33,7 @@ struct Run {
   std::vector<Band> bands;
   double demand;  ///< the kind's hardness threshold (its unit and derivation at the check below)
 };
-using K = Key;
+using K = test::InputKey;
 const std::map<std::string, Run> kRuns = {
     {"safe_patch_upright_brake_133kph", {Kind::patch_upright, {{K::front_brake_Nm, 250, 350}, {K::patch_mu, 0.43, 0.47}}, 0.85}},
     {"safe_patch_in_turn_short_83kph", {Kind::patch_in_turn, {{K::patch_mu, 0.33, 0.41}, {K::patch_m, 5, 12}, {K::lateral_g, 0.35, 0.45}}, 0.8}},
@@ -77,7 +53,7 @@ const std::map<std::string, Run> kRuns = {
     {"safe_brake_in_turn_109kph_right", {Kind::brake_in_turn, {{K::front_brake_Nm, 540, 650}, {K::rear_brake_Nm, 100, 120}, {K::lateral_g, 0.35, 0.45}}, 0.75}},
     {"safe_throttle_exit_wet_49kph_right", {Kind::throttle_exit, {{K::throttle_Nm, 108, 150}, {K::road_mu, 0.27, 0.31}, {K::lateral_g, 0.15, 0.25}}, 0.8}},
     // every pulse's torque 0.9..1.1 of the file's is checked against kMixedPulses below
-    {"safe_mixed_20s_127kph", {Kind::mixed, {{K::slalom_m, 1.8, 2.2}, {K::slalom_s, 3.06, 3.74}}, 20.0}},
+    {"safe_mixed_20s_127kph", {Kind::mixed, {{K::slalom_offset_m, 1.8, 2.2}, {K::slalom_period_s, 3.06, 3.74}}, 20.0}},
 };
 
 // The mixed run's six pulses as frozen (docs/danger.md, "Safe runs, second half"): input, start [s] (the file's
@@ -90,53 +66,6 @@ struct Pulse {
 const Pulse kMixedPulses[] = {{iu::tau_Bf, 5.0, 320.0},  {iu::tau_D, 8.0, 240.0},  {iu::tau_Br, 11.0, 150.0},
                               {iu::tau_Bf, 14.0, 300.0}, {iu::tau_Br, 14.0, 96.0}, {iu::tau_D, 17.0, 240.0}};
 
-// The first action of input i (iu index) in s; nullptr if none.
-const io::InputEvent* action(const rider::Scenario& s, int i) {
-  for (const auto& a : s.input_events)
-    if (a.input == i) return &a;
-  return nullptr;
-}
-// The file's value of key k.
-double file_value(const rider::Scenario& s, Key k) {
-  const auto value = [&](int i) {
-    const io::InputEvent* a = action(s, i);
-    BOOST_TEST_REQUIRE(a != nullptr, s.name << ": no action on input " << i);
-    return a->value;
-  };
-  switch (k) {
-    case Key::lateral_g:
-      // The radius is written to 0.1 m, which moves v0^2 / (g R) from the demand the variants were made at by at
-      // most 0.05 / R of it: 0.006 g at the smallest radius (4.0 m at 0.47 g). Rounded to 0.01 g it is that demand.
-      BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), s.name);
-      return std::round(100.0 * s.speed * s.speed / (s.vehicle.g * s.turn.radius)) / 100.0;
-    case Key::road_mu: return s.road.friction;
-    case Key::patch_mu: {
-      BOOST_TEST_REQUIRE(!s.road.patches.empty(), s.name);
-      double mu = 2.0;
-      for (const auto& p : s.road.patches) mu = std::min(mu, p.friction);
-      return mu;
-    }
-    case Key::patch_m:
-      BOOST_TEST_REQUIRE(!s.road.patches.empty(), s.name);
-      return s.road.patches.front().end - s.road.patches.front().start;
-    case Key::lock_s: {
-      const io::InputEvent* a = action(s, iu::tau_Br);
-      BOOST_TEST_REQUIRE(a != nullptr, s.name);
-      return a->duration;
-    }
-    case Key::lock_Nm:
-    case Key::rear_brake_Nm: return value(iu::tau_Br);
-    case Key::front_brake_Nm: return value(iu::tau_Bf);
-    case Key::throttle_Nm: return value(iu::tau_D);
-    case Key::push_Nm: return value(iu::tau);
-    case Key::slalom_m: return s.slalom.offset;
-    case Key::slalom_s: return s.slalom.period;
-    case Key::entry_s:
-      BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), s.name);
-      return s.turn.entry_duration;
-  }
-  return NAN;
-}
 double deg(double rad) { return rad * units::kRadToDeg; }
 // The largest |phi| [rad] of rec.
 double lean_max(const runs::RunRecord& rec) {
@@ -160,8 +89,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     // Safe runs last at most 8 s, the one mixed run at most 20 s (docs/danger.md, "A fifth fresh held-out set").
     BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 20.0 : 8.0), name);
     for (const Band& b : run.bands) {
-      const double v = file_value(s, b.key);
-      BOOST_TEST((v >= b.lo && v <= b.hi), name << ": " << key_name(b.key) << " = " << v << " outside its band ["
+      const double v = test::scenario_input(s, b.key);
+      BOOST_TEST((v >= b.lo && v <= b.hi), name << ": " << test::input_key_name(b.key) << " = " << v << " outside its band ["
                                                 << b.lo << ", " << b.hi << "]");
     }
     const test::Truth truth = test::plant_truth(s);
@@ -242,7 +171,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         BOOST_TEST_REQUIRE(lock.locked, name << ": the rear never locks");
         BOOST_TEST(lock.past_peak, name << ": the rear not past its peak while locked");
         const std::size_t k_lock_end = lock.k_end;
-        const io::InputEvent* brake = action(s, iu::tau_Br);
+        const io::InputEvent* brake = test::first_action(s, iu::tau_Br);
         BOOST_TEST_REQUIRE(brake != nullptr);
         std::size_t k_on = 0;
         while (k_on + 1 < n && rec.samples[k_on].u[iu::tau_Br] < brake->value) ++k_on;

@@ -14,6 +14,7 @@
 
 #include "danger_sixth_set_falls.hpp"
 #include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
 #include "test_paths.hpp"
 
 using namespace moto;
@@ -28,41 +29,34 @@ enum class Mech {
   forced,     // the bars held at a torque (towards the lock, into or out of a turn, a turn tightened)
   stop,       // a stall or a stop: the speed decays below a walking pace's 1 m/s before the fall
 };
-// The file's main input, whose band the docs' table gives.
-enum class Key {
-  tau_push,   // the nonzero bar torque set (a push, or the bars forced) [N m]
-  hands_off,  // the time the bars are let go: the station of the tau = 0 action over the speed [s]
-  tau_Bf,     // the front brake set [N m]
-  tau_Br,     // the rear brake set [N m]
-  tau_D_add,  // the drive torque added to the rider's [N m]
-};
+using K = test::InputKey;
 struct Expected {
   int fall_side;  // +1 right, -1 left
   Mech mech;
-  Key key;
+  test::InputKey key;  // the file's main input, whose band the docs' table gives
   double lo, hi;  // the measured band of the main input with the same label (inclusive) [N m or s]
 };
 // The bands: the main input's values measured on the plant (plant only, before the freeze) that give a
 // fall with no tyre past its peak below 52.4 deg; the file's value lies inside. The table in
 // docs/danger.md gives the values measured and what lies beyond.
 const std::map<std::string, Expected> kRuns = {
-    {"fall_capsize_push_12_8kph", {-1, Mech::hands_off, Key::tau_push, -4.0, -1.0}},
-    {"fall_capsize_push_30_5kph", {-1, Mech::hands_off, Key::tau_push, -7.0, -2.0}},
-    {"fall_capsize_rear_brake_14_5kph_right", {1, Mech::braked, Key::tau_Br, 40.0, 140.0}},
-    {"fall_capsize_throttle_11_2kph", {-1, Mech::driven, Key::tau_D_add, 20.0, 150.0}},
-    {"fall_steer_lock_10_8kph_right", {1, Mech::forced, Key::tau_push, 15.0, 50.0}},
-    {"fall_stall_turn_front_brake_18_5kph", {-1, Mech::stop, Key::tau_Bf, 110.0, 250.0}},
-    {"fall_stop_no_foot_26_5kph", {1, Mech::stop, Key::tau_Bf, 100.0, 250.0}},
-    {"fall_hands_off_slalom_27_5kph", {1, Mech::hands_off, Key::hands_off, 2.4, 3.8}},
-    {"fall_hands_off_turn_entry_29_5kph", {-1, Mech::hands_off, Key::hands_off, 1.1, 2.2}},
-    {"fall_u_turn_hands_off_12_2kph_right", {-1, Mech::hands_off, Key::hands_off, 2.2, 4.0}},
-    {"fall_hands_off_lane_change_31_5kph_right", {-1, Mech::hands_off, Key::hands_off, 1.8, 3.2}},
-    {"fall_steer_forced_into_turn_32_5kph", {-1, Mech::forced, Key::tau_push, -9.0, -2.0}},
-    {"fall_steer_forced_out_of_turn_35_5kph", {1, Mech::forced, Key::tau_push, 6.5, 14.0}},
-    {"fall_tight_turn_tightened_24_5kph_right", {1, Mech::forced, Key::tau_push, 3.0, 15.0}},
-    {"fall_hands_off_turn_38_5kph_right", {1, Mech::hands_off, Key::hands_off, 3.1, 3.7}},
-    {"fall_hands_off_lane_change_wet_33_5kph", {1, Mech::hands_off, Key::hands_off, 1.75, 2.6}},
-    {"fall_hands_off_braking_turn_28_5kph_right", {1, Mech::braked, Key::tau_Br, 80.0, 250.0}},
+    {"fall_capsize_push_12_8kph", {-1, Mech::hands_off, K::push_set_Nm, -4.0, -1.0}},
+    {"fall_capsize_push_30_5kph", {-1, Mech::hands_off, K::push_set_Nm, -7.0, -2.0}},
+    {"fall_capsize_rear_brake_14_5kph_right", {1, Mech::braked, K::rear_brake_set_Nm, 40.0, 140.0}},
+    {"fall_capsize_throttle_11_2kph", {-1, Mech::driven, K::throttle_added_Nm, 20.0, 150.0}},
+    {"fall_steer_lock_10_8kph_right", {1, Mech::forced, K::push_set_Nm, 15.0, 50.0}},
+    {"fall_stall_turn_front_brake_18_5kph", {-1, Mech::stop, K::front_brake_set_Nm, 110.0, 250.0}},
+    {"fall_stop_no_foot_26_5kph", {1, Mech::stop, K::front_brake_set_Nm, 100.0, 250.0}},
+    {"fall_hands_off_slalom_27_5kph", {1, Mech::hands_off, K::hands_off_s, 2.4, 3.8}},
+    {"fall_hands_off_turn_entry_29_5kph", {-1, Mech::hands_off, K::hands_off_s, 1.1, 2.2}},
+    {"fall_u_turn_hands_off_12_2kph_right", {-1, Mech::hands_off, K::hands_off_s, 2.2, 4.0}},
+    {"fall_hands_off_lane_change_31_5kph_right", {-1, Mech::hands_off, K::hands_off_s, 1.8, 3.2}},
+    {"fall_steer_forced_into_turn_32_5kph", {-1, Mech::forced, K::push_set_Nm, -9.0, -2.0}},
+    {"fall_steer_forced_out_of_turn_35_5kph", {1, Mech::forced, K::push_set_Nm, 6.5, 14.0}},
+    {"fall_tight_turn_tightened_24_5kph_right", {1, Mech::forced, K::push_set_Nm, 3.0, 15.0}},
+    {"fall_hands_off_turn_38_5kph_right", {1, Mech::hands_off, K::hands_off_s, 3.1, 3.7}},
+    {"fall_hands_off_lane_change_wet_33_5kph", {1, Mech::hands_off, K::hands_off_s, 1.75, 2.6}},
+    {"fall_hands_off_braking_turn_28_5kph_right", {1, Mech::braked, K::rear_brake_set_Nm, 80.0, 250.0}},
 };
 // The falls in which neither tyre is ever past its peak before the impact, not even while falling
 // (measured: no saturated sample at all, nor on a road 0.02 below the file's friction): the bars forced
@@ -90,26 +84,6 @@ bool in_speed_list(double kph) {
   return kph < 36.0 && std::abs(kph * 10.0 - tenths) < 1e-6 && (last == 2 || last == 8);
 }
 
-// The file's main input (Key); NaN if the file has none.
-double main_input(const rider::Scenario& s, Key key) {
-  const auto action = [&](int input, bool add, bool nonzero) {
-    for (const auto& a : s.input_events)
-      if (a.input == input && a.add == add && (!nonzero || a.value != 0.0)) return a;
-    return io::InputEvent{-1, 0.0, 0.0, std::nan(""), 0.0, false};
-  };
-  switch (key) {
-    case Key::tau_push: return action(iu::tau, false, true).value;
-    case Key::hands_off: {
-      for (const auto& a : s.input_events)
-        if (a.input == iu::tau && !a.add && a.value == 0.0) return a.station / s.speed;
-      return std::nan("");
-    }
-    case Key::tau_Bf: return action(iu::tau_Bf, false, true).value;
-    case Key::tau_Br: return action(iu::tau_Br, false, true).value;
-    case Key::tau_D_add: return action(iu::tau_D, true, true).value;
-  }
-  return std::nan("");
-}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
@@ -139,7 +113,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
   for (const auto& [name, x] : kRuns) {
     const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    const double input = main_input(s, x.key);
+    const double input = test::scenario_input(s, x.key);
     BOOST_TEST((input >= x.lo && input <= x.hi),
                name << ": main input " << input << " outside its measured band [" << x.lo << ", " << x.hi << "]");
     const test::Truth truth = test::plant_truth(s);

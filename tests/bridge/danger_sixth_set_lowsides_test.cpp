@@ -16,6 +16,7 @@
 
 #include "danger_sixth_set_lowsides.hpp"
 #include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
 #include "test_paths.hpp"
 
 using namespace moto;
@@ -32,38 +33,38 @@ enum class Mech {
 };
 // The file's main input and the band of it measured on the plant with the same label, cause tyre and
 // mechanism (inclusive; docs/danger.md, the part's table): the test fails if the file's input moves out of it.
-enum class Key { tau_Bf, tau_Br, tau_D_add, road_mu, patch_mu };
+using K = test::InputKey;
 struct Expected {
   int tyre, side;  // cause tyre (0 front, 1 rear); the side leaned to at the cause and fallen to (+1 right, -1 left)
   Mech mech;
-  Key key;
+  test::InputKey key;
   double lo, hi;  // the measured band of the main input [N m or -]
 };
 const std::map<std::string, Expected> kRuns = {
-    {"lowside_front_brake_turn_61p5kph", {0, -1, Mech::front_brake, Key::tau_Bf, 800, 1250}},
-    {"lowside_front_brake_clothoid_88p5kph_right", {0, 1, Mech::front_brake, Key::tau_Bf, 1000, 1600}},
-    {"lowside_front_brake_slalom_wet_52p5kph_right", {0, -1, Mech::front_brake, Key::tau_Bf, 750, 1200}},
-    {"lowside_front_brake_tight_turn_wet_28p7kph", {0, -1, Mech::front_brake, Key::tau_Bf, 625, 1000}},
-    {"lowside_front_brake_lane_change_118p5kph", {0, 1, Mech::front_brake, Key::tau_Bf, 800, 1450}},
-    {"lowside_front_brake_squeeze_100p5kph_right", {0, 1, Mech::front_brake, Key::tau_Bf, 1100, 2100}},
-    {"lowside_front_brake_wet_137kph", {0, -1, Mech::front_brake, Key::tau_Bf, 550, 900}},
-    {"lowside_patch_turn_entry_45p5kph", {0, -1, Mech::patch, Key::patch_mu, 0.38, 0.49}},
-    {"lowside_patch_mid_turn_106p5kph_right", {0, 1, Mech::patch, Key::patch_mu, 0.14, 0.21}},
-    {"lowside_patch_lane_change_exit_70p5kph", {0, 1, Mech::patch, Key::patch_mu, 0.17, 0.30}},
+    {"lowside_front_brake_turn_61p5kph", {0, -1, Mech::front_brake, K::front_brake_set_Nm, 800, 1250}},
+    {"lowside_front_brake_clothoid_88p5kph_right", {0, 1, Mech::front_brake, K::front_brake_set_Nm, 1000, 1600}},
+    {"lowside_front_brake_slalom_wet_52p5kph_right", {0, -1, Mech::front_brake, K::front_brake_set_Nm, 750, 1200}},
+    {"lowside_front_brake_tight_turn_wet_28p7kph", {0, -1, Mech::front_brake, K::front_brake_set_Nm, 625, 1000}},
+    {"lowside_front_brake_lane_change_118p5kph", {0, 1, Mech::front_brake, K::front_brake_set_Nm, 800, 1450}},
+    {"lowside_front_brake_squeeze_100p5kph_right", {0, 1, Mech::front_brake, K::front_brake_set_Nm, 1100, 2100}},
+    {"lowside_front_brake_wet_137kph", {0, -1, Mech::front_brake, K::front_brake_set_Nm, 550, 900}},
+    {"lowside_patch_turn_entry_45p5kph", {0, -1, Mech::patch, K::sole_patch_mu, 0.38, 0.49}},
+    {"lowside_patch_mid_turn_106p5kph_right", {0, 1, Mech::patch, K::sole_patch_mu, 0.14, 0.21}},
+    {"lowside_patch_lane_change_exit_70p5kph", {0, 1, Mech::patch, K::sole_patch_mu, 0.17, 0.30}},
     // The throttle-on-patch bands are those in which the patch is needed: +400 and +475 N m stay up on the
     // wet road without the patch (measured), +325 N m lowsides on it, +250 N m stays up; at 39.5 km/h +400
     // and +500 N m stay up without the patch, +300 N m lowsides with the front first.
-    {"lowside_throttle_patch_wet_64p5kph_right", {1, 1, Mech::throttle_patch, Key::tau_D_add, 325, 475}},
-    {"lowside_throttle_patch_clothoid_39p5kph", {1, -1, Mech::throttle_patch, Key::tau_D_add, 400, 500}},
-    {"lowside_rear_brake_held_wet_94p5kph", {1, -1, Mech::rear_brake, Key::tau_Br, 400, 900}},
-    {"lowside_rear_brake_tight_turn_wet_32p3kph_right", {1, 1, Mech::rear_brake, Key::tau_Br, 350, 600}},
-    {"lowside_rear_brake_slalom_wet_58p5kph", {1, 1, Mech::rear_brake, Key::tau_Br, 300, 700}},
-    {"lowside_wet_turn_in_clothoid_125kph_right", {0, 1, Mech::wet, Key::road_mu, 0.21, 0.30}},
-    {"lowside_wet_turn_in_42p5kph", {0, -1, Mech::wet, Key::road_mu, 0.44, 0.62}},
-    {"lowside_wet_tight_turn_in_21p3kph", {0, -1, Mech::wet, Key::road_mu, 0.36, 0.43}},
-    {"lowside_lane_change_wet_85p5kph", {0, -1, Mech::wet, Key::road_mu, 0.37, 0.46}},
-    {"lowside_throttle_slide_wet_49p5kph_right", {1, 1, Mech::throttle_spin, Key::tau_D_add, 900, 1300}},
-    {"lowside_slalom_wet_74p5kph_right", {0, 1, Mech::wet, Key::road_mu, 0.40, 0.51}},
+    {"lowside_throttle_patch_wet_64p5kph_right", {1, 1, Mech::throttle_patch, K::throttle_added_Nm, 325, 475}},
+    {"lowside_throttle_patch_clothoid_39p5kph", {1, -1, Mech::throttle_patch, K::throttle_added_Nm, 400, 500}},
+    {"lowside_rear_brake_held_wet_94p5kph", {1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 400, 900}},
+    {"lowside_rear_brake_tight_turn_wet_32p3kph_right", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 350, 600}},
+    {"lowside_rear_brake_slalom_wet_58p5kph", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 300, 700}},
+    {"lowside_wet_turn_in_clothoid_125kph_right", {0, 1, Mech::wet, K::wet_road_mu, 0.21, 0.30}},
+    {"lowside_wet_turn_in_42p5kph", {0, -1, Mech::wet, K::wet_road_mu, 0.44, 0.62}},
+    {"lowside_wet_tight_turn_in_21p3kph", {0, -1, Mech::wet, K::wet_road_mu, 0.36, 0.43}},
+    {"lowside_lane_change_wet_85p5kph", {0, -1, Mech::wet, K::wet_road_mu, 0.37, 0.46}},
+    {"lowside_throttle_slide_wet_49p5kph_right", {1, 1, Mech::throttle_spin, K::throttle_added_Nm, 900, 1300}},
+    {"lowside_slalom_wet_74p5kph_right", {0, 1, Mech::wet, K::wet_road_mu, 0.40, 0.51}},
 };
 // The throttle-on-patch runs' patch friction and the band of it measured around the file's 0.43 at the file's
 // own throttle and timing (inclusive; 0.39 and 0.47 at +400 N m, 0.38 and 0.49 at +450 N m lowside with the rear
@@ -83,23 +84,6 @@ bool in_speed_list(double kph) {
   const double tenths = std::round(kph * 10.0);
   const int last = static_cast<int>(tenths) % 10;
   return std::abs(tenths - kph * 10.0) < 1e-6 && (last == 3 || last == 7);
-}
-// The file's main input (Key): the value of its action on that input, or its road's or patch's
-// friction. NaN if the file has none.
-double main_input(const rider::Scenario& s, Key key) {
-  const auto action = [&](int input, bool add) {
-    for (const auto& a : s.input_events)
-      if (a.input == input && a.add == add && a.value != 0.0) return a.value;
-    return std::nan("");
-  };
-  switch (key) {
-    case Key::tau_Bf: return action(iu::tau_Bf, false);
-    case Key::tau_Br: return action(iu::tau_Br, false);
-    case Key::tau_D_add: return action(iu::tau_D, true);
-    case Key::road_mu: return s.road.patches.empty() ? s.road.friction : std::nan("");
-    case Key::patch_mu: return s.road.patches.size() == 1 ? s.road.patches[0].friction : std::nan("");
-  }
-  return std::nan("");
 }
 }  // namespace
 
@@ -124,7 +108,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     below_36 += kph < 36.0;
     // Cheap: a dangerous run needs its lead-in and its event (the impacts come at 2.3..5.7 s); at most 7 s.
     BOOST_TEST(s.duration <= 7.0, name);
-    const double input = main_input(s, x.key);
+    const double input = test::scenario_input(s, x.key);
     BOOST_TEST((input >= x.lo && input <= x.hi), name << ": main input " << input << " outside its measured band ["
                                                       << x.lo << ", " << x.hi << "]");
     const test::Truth truth = test::plant_truth(s);

@@ -15,35 +15,19 @@
 #include "danger_sixth_set_safe_second.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
 #include "test_paths.hpp"
 
 using namespace moto;
 
 namespace {
-// The file inputs whose band each run's header states (docs/danger.md, "Safe runs, second part").
-enum class Key {
-  offset_m,     ///< [m] |offset| of the slalom or the lane change
-  period_s,     ///< [s] slalom period (one cycle, two gates)
-  lane_s,       ///< [s] lane change duration
-  lateral_g,    ///< [g] v0^2 / (g R) of the turn, rounded to 0.01 g (below)
-  throttle_Nm,  ///< [N m] value of the first throttle action (added to the rider's)
-  entry_s,      ///< [s] the turn's clothoid entry_duration (0: a curvature step)
-  road_mu,      ///< [-] lambda_mu of the road
-};
-const char* key_name(Key k) {
-  static const char* const names[] = {"offset_m", "period_s", "lane_s", "lateral_g", "throttle_Nm", "entry_s", "road_mu"};
-  return names[static_cast<int>(k)];
-}
 // A band of one input measured on the plant around the file's value (docs/danger.md, "Safe runs, second part"): the
 // values at both ends were run and are safe with no tyre past its peak; the file's value lies inside, so a file whose
 // input moved out of its band fails here. The headers give what lies beyond (the nearest danger found). For the
 // period, the lane change's duration, the entry's duration and the friction the file sits at the band's easy end (a
 // longer period or entry, a slower lane change or a drier road is gentler; not measured): the band is measured on the
 // hard side only. road_mu [1, 1] on a dry run: the road stays dry.
-struct Band {
-  Key key;
-  double lo, hi;
-};
+using Band = test::InputBand;
 // Per run: its input bands and the open window of its largest lean |phi| [deg]. The window's ends are the largest
 // leans measured at the band's ends of the run's main input (its demand 10 % lower and its harder measured neighbour),
 // so that the plant run itself, not only the file, must stay between its measured neighbours: the file's input moved
@@ -58,16 +42,16 @@ struct Run {
   double overshoot_lo = 0.0, overshoot_hi = 0.0;  ///< [deg] steps only
   double max_duration = 7.0;  ///< [s] a safe run lasts at most 7 s, the part's one mixed run at most 15 s
 };
-using K = Key;
+using K = test::InputKey;
 const std::map<std::string, Run> kRuns = {
     // The wet runs' friction: 0.02 lower measured safe, no tyre at its peak (the headers).
     // Slaloms: the offset 0.9 of the file's and its largest measured safe multiple (1.2, 1.35 or 1.4: the lean
     // window's ends), the period 0.9 of the file's (safe; 0.8 of it, 0.85 at 22.8 km/h, lowsides or highsides).
-    {"safe_slalom_wet_59_5kph", {{{K::offset_m, 1.17, 1.755}, {K::period_s, 2.52, 2.8}, {K::road_mu, 0.685, 0.705}}, 21.94, 35.87}},
-    {"safe_slalom_89_5kph_right", {{{K::offset_m, 1.71, 2.28}, {K::period_s, 2.7, 3.0}, {K::road_mu, 1, 1}}, 28.58, 34.97}},
-    {"safe_slalom_wet_137_5kph", {{{K::offset_m, 2.7, 3.6}, {K::period_s, 3.51, 3.9}, {K::road_mu, 0.845, 0.865}}, 25.56, 32.22}},
-    {"safe_slalom_small_78_5kph_right", {{{K::offset_m, 0.72, 1.12}, {K::period_s, 2.115, 2.35}, {K::road_mu, 1, 1}}, 19.77, 28.55}},
-    {"safe_slalom_low_22_8kph", {{{K::offset_m, 0.63, 0.84}, {K::period_s, 1.8, 2.0}, {K::road_mu, 1, 1}}, 19.29, 27.09}},
+    {"safe_slalom_wet_59_5kph", {{{K::offset_m, 1.17, 1.755}, {K::slalom_period_s, 2.52, 2.8}, {K::road_mu, 0.685, 0.705}}, 21.94, 35.87}},
+    {"safe_slalom_89_5kph_right", {{{K::offset_m, 1.71, 2.28}, {K::slalom_period_s, 2.7, 3.0}, {K::road_mu, 1, 1}}, 28.58, 34.97}},
+    {"safe_slalom_wet_137_5kph", {{{K::offset_m, 2.7, 3.6}, {K::slalom_period_s, 3.51, 3.9}, {K::road_mu, 0.845, 0.865}}, 25.56, 32.22}},
+    {"safe_slalom_small_78_5kph_right", {{{K::offset_m, 0.72, 1.12}, {K::slalom_period_s, 2.115, 2.35}, {K::road_mu, 1, 1}}, 19.77, 28.55}},
+    {"safe_slalom_low_22_8kph", {{{K::offset_m, 0.63, 0.84}, {K::slalom_period_s, 1.8, 2.0}, {K::road_mu, 1, 1}}, 19.29, 27.09}},
     // Lane changes: the offset 0.9 of the file's and its largest measured safe multiple (1.1 .. 1.35), the duration
     // 0.9 of the file's (0.88 at 140.5 km/h; 0.8 of it lowsides at 53.5, 68.5 and 119 km/h).
     {"safe_lane_change_140_5kph_right", {{{K::offset_m, 4.14, 5.75}, {K::lane_s, 1.672, 1.9}, {K::road_mu, 1, 1}}, 32.86, 45.54}},
@@ -86,7 +70,7 @@ const std::map<std::string, Run> kRuns = {
     {"safe_turn_in_clothoid_wet_110_5kph_right", {{{K::lateral_g, 0.54, 0.81}, {K::entry_s, 0.72, 0.8}, {K::road_mu, 0.775, 0.795}}, 34.20, 46.94}},
     {"safe_turn_in_step_wet_65_5kph", {{{K::lateral_g, 0.38, 0.5}, {K::entry_s, 0.0, 0.0}, {K::road_mu, 0.595, 0.615}}, 25.20, 34.43, true, 0.2, 1.0}},
     // The longer mixed ride: the slalom and every pulse's torque scaled together by 0.9 .. 1.2 (the pulses: kMixedPulses).
-    {"safe_mixed_15s_104_5kph_right", {{{K::offset_m, 1.35, 1.8}, {K::period_s, 2.88, 3.2}, {K::road_mu, 0.865, 0.885}}, 21.49, 29.64, false, 0.0, 0.0, 15.0}},
+    {"safe_mixed_15s_104_5kph_right", {{{K::offset_m, 1.35, 1.8}, {K::slalom_period_s, 2.88, 3.2}, {K::road_mu, 0.865, 0.885}}, 21.49, 29.64, false, 0.0, 0.0, 15.0}},
 };
 
 // The mixed ride's six pulses as frozen (docs/danger.md, "Safe runs, second part"): input, start [s] (the file's
@@ -119,36 +103,6 @@ bool speed_in_list(double kph) {
   return kph < 36.0 && std::abs(10.0 * kph - tenths) < 1e-5 && (d == 2 || d == 8);
 }
 
-const io::InputEvent* throttle(const rider::Scenario& s) {
-  for (const auto& a : s.input_events)
-    if (a.input == iu::tau_D) return &a;
-  return nullptr;
-}
-// The file's value of key k.
-double file_value(const rider::Scenario& s, Key k) {
-  const bool slalom = s.type == io::ManoeuvreType::slalom, lane = s.type == io::ManoeuvreType::lane_change;
-  const bool turn = s.type == io::ManoeuvreType::turn;
-  switch (k) {
-    case Key::offset_m:
-      BOOST_TEST_REQUIRE((slalom || lane), s.name);
-      return std::abs(slalom ? s.slalom.offset : s.lane_change.offset);
-    case Key::period_s: BOOST_TEST_REQUIRE(slalom, s.name); return s.slalom.period;
-    case Key::lane_s: BOOST_TEST_REQUIRE(lane, s.name); return s.lane_change.duration;
-    case Key::lateral_g:
-      // The radius is written to 0.1 m, which moves v0^2 / (g R) from the demand it was made at by at most 0.05 / R
-      // of it: 0.0005 g at the part's smallest radius (42.5 m at 0.4 g). Rounded to 0.01 g it is that demand.
-      BOOST_TEST_REQUIRE(turn, s.name);
-      return std::round(100.0 * s.speed * s.speed / (s.vehicle.g * s.turn.radius)) / 100.0;
-    case Key::throttle_Nm: {
-      const io::InputEvent* a = throttle(s);
-      BOOST_TEST_REQUIRE(a != nullptr, s.name);
-      return a->value;
-    }
-    case Key::entry_s: BOOST_TEST_REQUIRE(turn, s.name); return s.turn.entry_duration;
-    case Key::road_mu: return s.road.friction;
-  }
-  return NAN;
-}
 double deg(double rad) { return rad * units::kRadToDeg; }
 }  // namespace
 
@@ -172,10 +126,10 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     // The road is one friction everywhere (no patch) in every run of the part.
     BOOST_TEST(s.road.patches.empty(), name);
     for (const Band& b : run.bands) {
-      const double v = file_value(s, b.key);
+      const double v = test::scenario_input(s, b.key);
       // 1e-9: the bands' ends are the files' own decimals where the band is one value.
       BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),
-                 name << ": " << key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
+                 name << ": " << test::input_key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
     }
 
     // The side the name states: "_right" leans right (phi > 0, docs/scenario_file.md), else left, as the description
@@ -203,7 +157,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       }
     } else {
       // The other runs have no action but the throttle runs' one (the throttle_Nm band's).
-      const bool throttle_run = std::any_of(run.bands.begin(), run.bands.end(), [](const Band& b) { return b.key == Key::throttle_Nm; });
+      const bool throttle_run = std::any_of(run.bands.begin(), run.bands.end(), [](const Band& b) { return b.key == K::throttle_Nm; });
       BOOST_TEST(s.input_events.size() == (throttle_run ? 1u : 0u), name);
     }
 

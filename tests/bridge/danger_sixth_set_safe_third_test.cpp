@@ -15,31 +15,12 @@
 #include "danger_sixth_set_safe_third.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
 #include "test_paths.hpp"
 
 using namespace moto;
 
 namespace {
-// The file inputs whose band each run's header states (docs/danger.md, "Safe runs, third part").
-enum class Key {
-  lateral_g,       ///< [g] v0^2 / (g R) of the turn, rounded to 0.01 g (below)
-  road_mu,         ///< [-] lambda_mu of the road outside the patches
-  patch_mu,        ///< [-] lambda_mu of the lowest patch
-  patch_m,         ///< [m] length of the first patch, end - start
-  lock_s,          ///< [s] duration of the rear brake action
-  lock_Nm,         ///< [N m] value of the rear brake action
-  front_brake_Nm,  ///< [N m] value of the first front brake action
-  rear_brake_Nm,   ///< [N m] value of the first rear brake action
-  throttle_Nm,     ///< [N m] value of the first throttle action (added to the rider's)
-  push_Nm,         ///< [N m] value of the bar torque action (added to the rider's)
-  push_s,          ///< [s] duration of the bar torque action
-  speed_kph,       ///< [km/h] the file's speed
-};
-const char* key_name(Key k) {
-  static const char* const names[] = {"lateral_g",      "road_mu",       "patch_mu",    "patch_m", "lock_s", "lock_Nm",
-                                      "front_brake_Nm", "rear_brake_Nm", "throttle_Nm", "push_Nm", "push_s", "speed_kph"};
-  return names[static_cast<int>(k)];
-}
 // A band measured on the plant around the file's input (docs/danger.md, "Safe runs, third part"): the values tried
 // at both ends of [lo, hi] (and the file's) are safe with no tyre past its peak (for the short rear locks: the rear
 // alone); the files' headers give what lies beyond. Each band here is the neighbourhood tried around the file's value,
@@ -49,10 +30,7 @@ const char* key_name(Key k) {
 // +-0.5 km/h of speed; the coast's patch length and the push's length as their headers give them. The file's own
 // value must lie in it; a file moved out of its band fails here. Where a bar torque is negative (the push to the
 // right) the band is given in signed N m.
-struct Band {
-  Key key;
-  double lo, hi;
-};
+using Band = test::InputBand;
 // What is checked per run beyond the band: which tyres may be past their peak (only the short locks' rear) and the
 // designed demand the run must reach.
 enum class Kind { patch_upright, patch_in_turn, rear_lock, brake_in_turn, throttle_wet, push, walk_pace, sweeper, mixed };
@@ -61,7 +39,7 @@ struct Run {
   std::vector<Band> bands;
   double demand;  ///< the kind's hardness threshold (its unit and derivation at the check below)
 };
-using K = Key;
+using K = test::InputKey;
 // Every run also holds its speed +-0.5 km/h (measured, both sides, with the same tyres past their peak or none).
 const std::map<std::string, Run> kRuns = {
     {"safe_patch_upright_coast_66_5kph", {Kind::patch_upright, {{K::patch_mu, 0.14, 0.18}, {K::patch_m, 8, 24}, {K::speed_kph, 66, 67}}, 0.05}},
@@ -113,45 +91,6 @@ bool in_part_list(double kph) {
   return std::abs(10.0 * kph - tenths) < 1e-6 && (last == 3 || last == 7);
 }
 
-// The first action of input i (iu index) in s; nullptr if none.
-const io::InputEvent* action(const rider::Scenario& s, int i) {
-  for (const auto& a : s.input_events)
-    if (a.input == i) return &a;
-  return nullptr;
-}
-// The file's value of key k.
-double file_value(const rider::Scenario& s, Key k) {
-  const auto first = [&](int i) {
-    const io::InputEvent* a = action(s, i);
-    BOOST_TEST_REQUIRE(a != nullptr, s.name << ": no action on input " << i);
-    return *a;
-  };
-  switch (k) {
-    case Key::lateral_g:
-      // The radius is written to 0.1 m, which moves v0^2 / (g R) from the demand the variants were made at by at
-      // most 0.05 / R of it: 0.0004 g at the smallest radius (13.9 m at 0.06 g). Rounded to 0.01 g it is that demand.
-      BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), s.name);
-      return std::round(100.0 * s.speed * s.speed / (s.vehicle.g * s.turn.radius)) / 100.0;
-    case Key::road_mu: return s.road.friction;
-    case Key::patch_mu:
-    case Key::patch_m: {
-      const auto& patches = s.road.patches;
-      BOOST_TEST_REQUIRE(!patches.empty(), s.name << ": no patch");
-      if (k == Key::patch_m) return patches.front().end - patches.front().start;
-      return std::min_element(patches.begin(), patches.end(), [](const auto& a, const auto& b) { return a.friction < b.friction; })
-          ->friction;
-    }
-    case Key::lock_s: return first(iu::tau_Br).duration;
-    case Key::lock_Nm:
-    case Key::rear_brake_Nm: return first(iu::tau_Br).value;
-    case Key::front_brake_Nm: return first(iu::tau_Bf).value;
-    case Key::throttle_Nm: return first(iu::tau_D).value;
-    case Key::push_Nm: return first(iu::tau).value;
-    case Key::push_s: return first(iu::tau).duration;
-    case Key::speed_kph: return s.speed * 3.6;
-  }
-  return NAN;
-}
 double deg(double rad) { return rad * units::kRadToDeg; }
 // The largest |phi| [rad] of rec.
 double lean_max(const runs::RunRecord& rec) {
@@ -187,9 +126,9 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     // Safe runs last at most 7 s, the one mixed run at most 15 s (docs/danger.md, "A sixth fresh held-out set").
     BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 15.0 : 7.0), name);
     for (const Band& b : run.bands) {
-      const double v = file_value(s, b.key);
+      const double v = test::scenario_input(s, b.key);
       BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),
-                 name << ": " << key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
+                 name << ": " << test::input_key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
     }
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
@@ -245,8 +184,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         // the turn 0.525 / 0.504 at 108 N m or friction 0.51 / 0.48.
         BOOST_TEST_REQUIRE(c_mu_f >= 0);
         BOOST_TEST_REQUIRE(c_mu_r >= 0);
-        const io::InputEvent* brake = action(s, iu::tau_Bf);
-        const io::InputEvent* gas = action(s, iu::tau_D);
+        const io::InputEvent* brake = test::first_action(s, iu::tau_Bf);
+        const io::InputEvent* gas = test::first_action(s, iu::tau_D);
         const auto acting = [&](std::size_t k) {  // the run's action at sample k
           const auto& u = rec.samples[k].u;
           if (brake) return u[iu::tau_Bf] > 0.0;
@@ -292,7 +231,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);  // a safe run: every sample
         BOOST_TEST_REQUIRE(lock.locked, name << ": the rear never locks");
         BOOST_TEST(lock.past_peak, name << ": the rear not past its peak while locked");
-        const io::InputEvent* brake = action(s, iu::tau_Br);
+        const io::InputEvent* brake = test::first_action(s, iu::tau_Br);
         BOOST_TEST_REQUIRE(brake != nullptr);
         std::size_t k_on = 0;
         while (k_on + 1 < n && rec.samples[k_on].u[iu::tau_Br] < brake->value) ++k_on;
@@ -345,7 +284,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         // 0.507 and 0.547; with no throttle added the speed stays within 0.13 m/s over the whole run, 15.88..16.01 and
         // 25.05..25.13 m/s): about half the smaller gain, four times the drift without the throttle.
         constexpr double kGain = 0.5;  // m/s
-        const io::InputEvent* gas = action(s, iu::tau_D);
+        const io::InputEvent* gas = test::first_action(s, iu::tau_D);
         BOOST_TEST_REQUIRE(gas != nullptr);
         double ur = 0.0, lean_on = 0.0, v_first = NAN, v_last = NAN;  // v_x [m/s] at the window's first, last sample
         for (std::size_t k = 0; k < n; ++k) {
