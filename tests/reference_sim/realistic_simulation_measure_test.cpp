@@ -24,6 +24,7 @@
 #include "moto/estimator/sensors.hpp"
 #include "moto/reference_sim/realistic_simulation.hpp"
 #include "realistic_test_support.hpp"
+#include "sensor_sets.hpp"
 
 namespace ix = moto::ix;
 namespace iu = moto::iu;
@@ -31,19 +32,8 @@ using moto::Channel;
 
 namespace {
 
-/// Every channel (accelerations included), IMU 0.30 m ahead, 0.10 m right, 0.25 m above G_r,
-/// axes turned 0.7 rad about a skew axis (the lever-arm and rotation terms non-zero).
-moto::SensorSet with_accelerations() {
-  moto::SensorSet s;
-  s.name = "all channels";
-  for (Channel c : {Channel::v_x_dot, Channel::v_y_dot, Channel::psi_dot, Channel::phi_dot, Channel::f_x, Channel::f_y,
-                    Channel::f_z, Channel::w_x, Channel::w_y, Channel::w_z, Channel::wheel_speed_front,
-                    Channel::wheel_speed_rear, Channel::steer_angle})
-    s.channels.push_back({c, 0.0, 0.0});
-  s.p_GrS_Gr = Eigen::Vector3d(0.30, -0.10, 0.25);
-  s.R_GrS = Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
-  return s;
-}
+/// Every channel (accelerations included), the offset and rotated mount (the lever-arm and rotation terms non-zero).
+moto::SensorSet with_accelerations() { return moto::test::all_channels_offset_mount(); }
 
 /// The rate and copy channels only: measure realizes to Velocity.
 moto::SensorSet without_accelerations() {
