@@ -94,7 +94,7 @@ BENCHMARK(BM_DangerMonitorShipped);
 
 /// BM_DangerMonitorFrontSlide: the front saturated (F_fx = -2 F_fz, utilisation 2) while the machine
 /// rolls in to the left at 2.3 rad/s, above front_slide_roll_rate (1.92 rad/s), the roll not slowing:
-/// the front-slide rule latches the lowside (docs/danger.md, "Monitor rules chosen on 55 runs").
+/// the front-slide rule latches the lowside (docs/danger_history.md, "Monitor rules chosen on 55 runs").
 void BM_DangerMonitorFrontSlide(benchmark::State& st) {
   const moto::VehicleParams p = nominal();
   const moto::danger::DangerThresholds thr = shipped();

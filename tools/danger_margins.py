@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Margins of criterion (3) of docs/danger.md, "Monitor rules chosen on 85 runs", re-derived from a
+"""Margins of criterion (3) of docs/danger_history.md, "Monitor rules chosen on 85 runs", re-derived from a
 `moto danger` output directory (its summary.json and every run's monitor.csv).
 
 Usage (from the repository root, on a run with the new keys absent, i.e. every rule of that
@@ -30,7 +30,7 @@ rear_slide_lowside long and the rear saturated within memory); the time since th
 saturated sample: on the safe runs at the first sample of each stretch of it, the smallest per run;
 on the dangerous runs at every sample it holds (the whole log, to the impact), the largest per run.
 
-S (slip_min_speed, docs/danger.md "Monitor rules chosen on 128 runs"): the samples with a tyre
+S (slip_min_speed, docs/danger_history.md "Monitor rules chosen on 128 runs"): the samples with a tyre
 saturated at a speed below 1.2 slip_min_speed (20 % above the gate), on the safe runs and on the
 dangerous runs before their first correct warning, and the lowest speed of a saturated sample on a
 safe run. The speed is the one the gate reads, the largest of the column's |v_x| and wheel rim speeds
@@ -41,7 +41,7 @@ F (front_slide_min, the same section): the front saturation episodes that enter 
 judgement (begun within common_slide of a rear onset, the rear saturated; saturated at a rear
 onset; or ended within memory before a rear onset), their lengths in samples on the safe runs and on the dangerous runs.
 
-K (rear_lock_roll_rate_deg_s and rear_lock_class_bound, docs/danger.md "Monitor rules chosen on 193
+K (rear_lock_roll_rate_deg_s and rear_lock_class_bound, docs/danger_history.md "Monitor rules chosen on 193
 runs"): the rear-lock lowside's condition without K (leaning, rolling in to the side leaned at the
 lock's onset, the rear locked, kappa_r <= -kappa_lock at a speed the slip gate reads, for
 rear_lock_lowside); on the safe runs its samples, their largest inward roll rate and longest lock; on

@@ -74,7 +74,7 @@ BOOST_AUTO_TEST_CASE(danger_scoring_in_draws_and_report) {
   }
   BOOST_TEST(dangerous == 2);  // the lowside in both draws
   BOOST_TEST(safe == 2);
-  BOOST_TEST(detected > 0);    // the imu observer's warnings detect it (docs/danger.md, "Figures")
+  BOOST_TEST(detected > 0);    // the imu observer's warnings detect it (docs/danger_history.md, "Figures with the static-load filters")
 
   moto::campaign::ReportOptions o;
   o.dirs = {dir.string()};

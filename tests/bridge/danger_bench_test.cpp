@@ -39,7 +39,7 @@ moto::danger::DangerOptions options(const fs::path& out) {
   moto::danger::DangerOptions o = moto::test::shipped_danger_options(out.string());
   o.observers = {"imu", "ekf", "ukf"};
   // A fall, a safe run a pass warns on (the 2 m patch with the rear brake: both plant tyres past
-  // their peak; the imu pass warns a lowside there, docs/danger.md "Leads and false warnings on the
+  // their peak; the imu pass warns a lowside there, docs/danger_history.md "Leads and false warnings on the
   // 35 tuning runs", where every run is a tuning run; the 35 deg turn no longer warns) and a safe run
   // without any warning: every branch of the figure set.
   o.only = {"fall_capsize_10kph", "safe_patch_rear_brake_65kph", "safe_lane_change_100kph"};
@@ -200,7 +200,7 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   const std::string header = csv.substr(0, csv.find('\n'));
   std::size_t at = 0;
   // Every pass writes the monitor's own IMU lean, each tyre's saturation and the lean source.
-  // And the indicators of "Monitor rules chosen on 85 runs" (docs/danger.md): roll rate, roll
+  // And the indicators of "Monitor rules chosen on 85 runs" (docs/danger_history.md): roll rate, roll
   // acceleration, the stopping-lean test.
   for (const char* c : {"truth_phi_imu [rad]", "truth_saturated_f [-]", "truth_saturated_r [-]", "ekf_lean_from_imu [-]",
                         "ukf_phi_dot [rad/s]", "ekf_roll_accel [rad/s^2]", "truth_stops_beyond_impact [-]"})
@@ -246,8 +246,8 @@ BOOST_AUTO_TEST_CASE(report_files_and_determinism) {
   BOOST_TEST(differ);
   // health.csv (the Kalman columns only, in column order) and summary.json's count read from it:
   // per run, the ekf / ukf rows flagged with t in [arm time, impact) (a safe run: to the end) are
-  // unhealthy_samples, the first of them t_unhealthy_s (docs/danger.md "Filter health and the
-  // roll-reversal divergence"); the bound column is the window's chi-square bound, > 0 at every
+  // unhealthy_samples, the first of them t_unhealthy_s (docs/danger.md "Filter health
+  // record"); the bound column is the window's chi-square bound, > 0 at every
   // sample the filter updated on (from the first); the only sample without an update, the
   // off-grid last one at a fall's impact (estimate_pass.cpp), records zeros and no flag.
   for (const auto& x : j.at("runs")) {
@@ -359,7 +359,7 @@ BOOST_AUTO_TEST_CASE(summary_json_carries_the_truths_saturation) {
   fs::remove(path);
 }
 
-// summary.json's health record (docs/danger.md "Filter health and the roll-reversal divergence"): a
+// summary.json's health record (docs/danger.md "Filter health record"): a
 // Kalman column carries its flagged-sample count and first flagged time; a column without a health
 // record (has_health false, or a constructed run without one) carries neither key.
 BOOST_AUTO_TEST_CASE(summary_json_carries_the_filters_health) {

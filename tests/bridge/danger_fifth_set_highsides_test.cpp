@@ -1,4 +1,4 @@
-// The highsides and seven falls of the fifth fresh held-out set (docs/danger.md, "A fifth fresh held-out set
+// The highsides and seven falls of the fifth fresh held-out set (docs/danger_history.md, "A fifth fresh held-out set
 // (2026-12-16)", "Highsides and seven falls"): the facts each file states about its plant truth, beyond the label
 // that danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it,
 // and event_truth); no monitor, no estimator. 16 plant runs.
@@ -76,7 +76,7 @@ test::RearLock patch_slide(const rider::Scenario& s, const test::Truth& t) {
 // near upright (+-4..14 deg) in every rear-lock highside found (63 plant-only variants at these three speeds, locks and
 // stabs of 0.2..0.6 s in 0.2..0.45 g turns); the machine rolls back and falls again under the rider's saturated bar
 // torque. No re-freeze point with a straight throw and the regrip exists at their speeds, so each file's header and
-// docs/danger.md ("Highsides and seven falls") state it as a two-stage fall instead.
+// docs/danger_history.md ("Highsides and seven falls") state it as a two-stage fall instead.
 const std::set<std::string> kTwoStageFalls = {"highside_rear_lock_103kph", "highside_rear_lock_117kph_right",
                                               "highside_rear_brake_stab_111kph"};
 
@@ -122,7 +122,7 @@ void check_throw_is_straight(const std::string& name, const test::Truth& t, std:
 
 BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
   // The part's names (tests/bridge/danger_fifth_set_highsides.hpp) are exactly the runs checked here: 9 highsides and
-  // 7 falls (docs/danger.md, "A fifth fresh held-out set (2026-12-16)").
+  // 7 falls (docs/danger_history.md, "A fifth fresh held-out set (2026-12-16)").
   std::set<std::string> names;
   int highsides = 0, falls = 0;
   for (const auto& [name, x] : kRuns) {
@@ -150,7 +150,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST((e.lean_side == x.lean_side && e.fall_side == x.fall_side), name << ": the sides leaned and fallen to");
     // No wheel turns backwards before the impact: kappa = -1 is a stopped wheel, the limit of a brake (it only slows
     // a wheel). 1e-3 of slack: a locked wheel's kappa in the plant reaches -0.9993..-1.0000 (solver noise); a wheel
-    // driven backwards passes -1 at about 12 /s, so it is below -1.001 within one 5 ms sample (docs/danger.md, "A
+    // driven backwards passes -1 at about 12 /s, so it is below -1.001 within one 5 ms sample (docs/danger_history.md, "A
     // fourth fresh held-out set (2026-12-16): dangerous runs"). Also a check of the highsides' throws: at 700 N m
     // the 103 km/h lock's front wheel turns backwards in the throw (kappa_f -12), so the file's band stops there.
     for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {

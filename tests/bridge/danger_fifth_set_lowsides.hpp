@@ -1,4 +1,4 @@
-// The lowsides and four falls of the fifth fresh held-out danger set (docs/danger.md, "A fifth fresh held-out set
+// The lowsides and four falls of the fifth fresh held-out danger set (docs/danger_history.md, "A fifth fresh held-out set
 // (2026-12-16)", "Lowsides and four falls"): the scenario names, frozen with their plant-truth labels before any monitor
 // ran on them. One of four parts made apart; danger_fifth_set.hpp joins them.
 #pragma once

@@ -1,4 +1,4 @@
-// The lowsides and four falls of the fifth fresh held-out set (docs/danger.md, "A fifth fresh held-out
+// The lowsides and four falls of the fifth fresh held-out set (docs/danger_history.md, "A fifth fresh held-out
 // set (2026-12-16)", "Lowsides and four falls"): the facts each file states about its plant truth,
 // beyond the label that danger_scenarios_test checks for every file, and that each file's main input
 // lies inside the band measured around it. Plant truth only (the realistic plant as `moto danger`
@@ -34,7 +34,7 @@ enum class Mech {
   stop,          // a stall or a stop: the speed decays below a walking pace's 1 m/s before the fall
 };
 // The file's main input and the band of it measured on the plant with the same label (inclusive;
-// docs/danger.md, the part's table): the test fails if the file's input moves out of it.
+// docs/danger_history.md, the part's table): the test fails if the file's input moves out of it.
 enum class Key { tau_Bf, tau_Br, tau_D_add, tau_push, road_mu, patch_mu };
 struct Expected {
   C label;
@@ -161,7 +161,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       // than the 13.0 deg a hands-off capsize at 12.5 km/h after a 2 N m push reaches with its bars
       // free (measured; this part's braked capsize 10.7 deg): the bars are driven, not left to the
       // dynamics. They stay short of a real machine's
-      // lock of about 35 deg; the plant has none (docs/danger.md, "A fourth fresh held-out set
+      // lock of about 35 deg; the plant has none (docs/danger_history.md, "A fourth fresh held-out set
       // (2026-12-16): dangerous runs", disclosures), so the run is the tuning runs' "forced towards the
       // lock".
       if (x.mech == Mech::steer_lock) BOOST_TEST(delta_max * 180.0 / M_PI > 15.0, name);

@@ -1,4 +1,4 @@
-// The first safe half of the fifth fresh held-out set (docs/danger.md, "A fifth fresh held-out set
+// The first safe half of the fifth fresh held-out set (docs/danger_history.md, "A fifth fresh held-out set
 // (2026-12-16)", "Safe runs, first half"): the facts each file states about its plant truth, beyond the
 // label that danger_scenarios_test checks for every file. Plant truth only (the realistic plant as
 // `moto danger` runs it, and event_truth); no monitor, no estimator. 16 plant runs, 115 s of simulated
@@ -121,7 +121,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
     BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
     BOOST_TEST(s.danger.expect == "safe", name);
-    // The part's speed class (docs/danger.md, "A fifth fresh held-out set (2026-12-16)"): twice the speed
+    // The part's speed class (docs/danger_history.md, "A fifth fresh held-out set (2026-12-16)"): twice the speed
     // in km/h is 0 or 1 modulo 4, in 0.5 km/h steps (so that no held-out safe run of the other half
     // shares it). 1e-6 km/h: the m/s the loader stores, converted back.
     const double two_kph = 2.0 * s.speed * 3.6;

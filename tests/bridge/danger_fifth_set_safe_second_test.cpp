@@ -1,4 +1,4 @@
-// The second half of the fifth fresh held-out set's safe runs (docs/danger.md, "A fifth fresh held-out set
+// The second half of the fifth fresh held-out set's safe runs (docs/danger_history.md, "A fifth fresh held-out set
 // (2026-12-16)", "Safe runs, second half"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
 // event_truth); no monitor, no estimator. 16 plant runs, 130 s of simulated time.
@@ -21,7 +21,7 @@
 using namespace moto;
 
 namespace {
-// A band measured on the plant around the file's input (docs/danger.md, "Safe runs, second half"): every value tried in
+// A band measured on the plant around the file's input (docs/danger_history.md, "Safe runs, second half"): every value tried in
 // [lo, hi] is safe with no tyre past its peak (for the short rear locks: the rear alone); the files' headers give
 // what lies outside it. The file's own value must lie in it; a file moved out of its band fails here.
 using Band = test::InputBand;
@@ -56,7 +56,7 @@ const std::map<std::string, Run> kRuns = {
     {"safe_mixed_20s_127kph", {Kind::mixed, {{K::slalom_offset_m, 1.8, 2.2}, {K::slalom_period_s, 3.06, 3.74}}, 20.0}},
 };
 
-// The mixed run's six pulses as frozen (docs/danger.md, "Safe runs, second half"): input, start [s] (the file's
+// The mixed run's six pulses as frozen (docs/danger_history.md, "Safe runs, second half"): input, start [s] (the file's
 // at_time; the loader stores the station v0 at_time) and torque [N m]. The band measured around them: every torque
 // times 0.9..1.1 together, at periods 3.06..3.74 s and offsets 1.8..2.2 m.
 struct Pulse {
@@ -86,7 +86,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
     BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
     BOOST_TEST(s.danger.expect == "safe", name);
-    // Safe runs last at most 8 s, the one mixed run at most 20 s (docs/danger.md, "A fifth fresh held-out set").
+    // Safe runs last at most 8 s, the one mixed run at most 20 s (docs/danger_history.md, "A fifth fresh held-out set").
     BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 20.0 : 8.0), name);
     for (const Band& b : run.bands) {
       const double v = test::scenario_input(s, b.key);

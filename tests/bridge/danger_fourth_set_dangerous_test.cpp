@@ -1,4 +1,4 @@
-// The dangerous half of the fourth fresh held-out set (docs/danger.md, "A fourth fresh held-out set
+// The dangerous half of the fourth fresh held-out set (docs/danger_history.md, "A fourth fresh held-out set
 // (2026-12-16): dangerous runs"; seen at the look of 2026-12-16, tuning runs from then on): the facts each file states about its plant truth, beyond the label
 // that danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto
 // danger` runs it, and event_truth); no monitor, no estimator. 22 plant runs: 10..15 s of CPU, 14..40 s

@@ -36,7 +36,7 @@ std::vector<rider::Scenario> library() {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
-  // The library's runs per split and kind, pinned (docs/danger.md, "A sixth fresh held-out set
+  // The library's runs per split and kind, pinned (docs/danger_history.md, "A sixth fresh held-out set
   // (2026-12-16)"): deleting, adding or moving a file fails here. The fifth fresh set, seen at its
   // look, is tuning now (193 tuning runs: 98 dangerous, 95 safe); the sixth fresh set was made in six
   // parts apart (lowsides, highsides, falls, three safe parts): held-out 102 runs (51 dangerous, 51
@@ -60,7 +60,7 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
 }
 
 namespace {
-// The sixth fresh held-out set (docs/danger.md, "A sixth fresh held-out set (2026-12-16)"): frozen,
+// The sixth fresh held-out set (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)"): frozen,
 // with its plant-truth labels, before any monitor ran on it, in six parts made apart.
 std::set<std::string> sixth_fresh() {
   std::set<std::string> v;
@@ -69,7 +69,7 @@ std::set<std::string> sixth_fresh() {
     v.insert(part->begin(), part->end());
   return v;
 }
-// The fifth fresh held-out set (docs/danger.md, "A fifth fresh held-out set (2026-12-16)"): seen at
+// The fifth fresh held-out set (docs/danger_history.md, "A fifth fresh held-out set (2026-12-16)"): seen at
 // the look of 2026-12-16, tuning runs from then on.
 std::set<std::string> fifth_fresh() {
   std::set<std::string> v;
@@ -78,7 +78,7 @@ std::set<std::string> fifth_fresh() {
     v.insert(part->begin(), part->end());
   return v;
 }
-// The fourth fresh held-out set (docs/danger.md, "A fourth fresh held-out set (2026-12-16)"): seen at
+// The fourth fresh held-out set (docs/danger_history.md, "A fourth fresh held-out set (2026-12-16)"): seen at
 // the look of 2026-12-16, tuning runs from then on.
 const std::set<std::string> kFourthFresh = {
     "lowside_slalom_wet_35kph",
@@ -125,7 +125,7 @@ const std::set<std::string> kFourthFresh = {
     "safe_brake_in_turn_79kph",
     "safe_mixed_30s_113kph_right",
 };
-// The third fresh held-out set (docs/danger.md, "A third fresh held-out set (2026-12-16)"):
+// The third fresh held-out set (docs/danger_history.md, "A third fresh held-out set (2026-12-16)"):
 // seen at the look of 2026-12-16, tuning runs from then on.
 const std::set<std::string> kThirdFresh = {
     "lowside_wet_turn_in_66kph",
@@ -159,7 +159,7 @@ const std::set<std::string> kThirdFresh = {
     "safe_turn_wet_67kph",
     "safe_throttle_out_of_turn_wet_43kph_right",
 };
-// The second fresh held-out set (docs/danger.md, "A second fresh held-out set (2026-12-16)"):
+// The second fresh held-out set (docs/danger_history.md, "A second fresh held-out set (2026-12-16)"):
 // seen at the look of 2026-12-16, tuning runs from then on.
 const std::set<std::string> kSecondFresh = {
     "lowside_front_brake_95kph",
@@ -183,7 +183,7 @@ const std::set<std::string> kSecondFresh = {
     "safe_rear_lock_short_82kph",
     "safe_turn_wet_38kph_right",
 };
-// The first fresh held-out set (docs/danger.md, "A fresh held-out set"): seen at the first and
+// The first fresh held-out set (docs/danger_history.md, "A fresh held-out set"): seen at the first and
 // second looks, tuning runs from 2026-12-16 on.
 const std::set<std::string> kFirstFresh = {
     "lowside_throttle_slide_40kph",
@@ -227,7 +227,7 @@ std::set<double> frictions(const rider::Scenario& s) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_sixth_fresh_held_out_set_differs_from_every_tuning_run) {
-  // docs/danger.md, "A sixth fresh held-out set (2026-12-16)": the held-out split is exactly the
+  // docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)": the held-out split is exactly the
   // sixth fresh set's runs (pinned per kind); none of their speeds and none of their friction values
   // other than the dry road's 1 occurs in a tuning run; within each half no two runs share a speed
   // (a dangerous and a safe held-out run may: the split asks only that held-out speeds be new against
@@ -274,7 +274,7 @@ BOOST_AUTO_TEST_CASE(the_sixth_fresh_held_out_set_differs_from_every_tuning_run)
 }
 
 namespace {
-// The rear-lock highsides (docs/danger.md, "A second fresh held-out set (2026-12-16)" and "A third
+// The rear-lock highsides (docs/danger_history.md, "A second fresh held-out set (2026-12-16)" and "A third
 // fresh held-out set (2026-12-16)"): the six tuning rear locks on dry road and the tuning lock on a
 // patch (the second set's three among them), the third set's three on dry road and its one on a patch.
 const std::set<std::string> kRearLockHighsides = {
@@ -308,26 +308,26 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
     BOOST_TEST(danger::to_string(e.label) == s.danger.expect, s.name);
     if (s.name == "safe_patch_rear_brake_65kph") {
       // The hard safe run of the first fresh set: both tyres past their peak on the patch, and
-      // the machine recovers (docs/danger.md, "A fresh held-out set").
+      // the machine recovers (docs/danger_history.md, "A fresh held-out set").
       BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) > 0);
       BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) > 0);
     }
     if (kShortRearLocks.count(s.name)) {
       // The hard safe runs of the second, third and fourth fresh sets: the rear past its peak during
-      // the short lock, the front never, and the machine recovers (docs/danger.md, "A second fresh
+      // the short lock, the front never, and the machine recovers (docs/danger_history.md, "A second fresh
       // held-out set", "A third fresh held-out set", "A fourth fresh held-out set").
       BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) > 0, s.name);
       BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) == 0, s.name);
     }
     if (kFourthFresh.count(s.name) && s.danger.expect == "safe" && !kShortRearLocks.count(s.name)) {
       // The fourth fresh set's safe runs other than the short rear locks hold no event that was not
-      // designed (docs/danger.md, "A fourth fresh held-out set"): neither tyre is ever at or past its
+      // designed (docs/danger_history.md, "A fourth fresh held-out set"): neither tyre is ever at or past its
       // peak (no burnout after a stop, no slide at a brake's release).
       BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) == 0, s.name);
       BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) == 0, s.name);
     }
     if (s.name == "safe_turn_45deg_142kph_right") {
-      // A steady turn at about 45 deg lean (docs/danger.md, "A fourth fresh held-out set"): over the last
+      // A steady turn at about 45 deg lean (docs/danger_history.md, "A fourth fresh held-out set"): over the last
       // 2 s (from 8 s, once the overshoot at the clothoid's end, 46.7 deg, and the dip after it, 41.2 deg,
       // have settled) the lean stays within 1 deg of 45 deg (measured 44.8..45.5 deg). The steady lean
       // grows by about 0.42 deg per 0.01 g of lateral demand (0.72 g: 43.2 deg, 0.78 g: 45.7 deg,
@@ -343,7 +343,7 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
       BOOST_TEST(hi < 46.0);
     }
     if (s.name == "safe_brake_09g_145kph") {
-      // 0.9 g straight-line braking (docs/danger.md, "A fourth fresh held-out set"): the mean
+      // 0.9 g straight-line braking (docs/danger_history.md, "A fourth fresh held-out set"): the mean
       // deceleration over the samples with the front brake applied (its ramp included) is at least
       // 0.9 g, the kind of run the benchmark asks for (measured 0.912 g; 740 N m gives 0.88 g, so a
       // brake 30 N m weaker fails here).
@@ -370,16 +370,16 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
       BOOST_TEST(e.saturated_tyre == c->second, s.name << ": the cause's tyre");
     if (kRightTurnHighsides.count(s.name)) {
       // The right-turn highsides: leaning right (phi > 0) at the rear's saturation, thrown over to
-      // the left (docs/danger.md, "A second fresh held-out set", "A third fresh held-out set").
+      // the left (docs/danger_history.md, "A second fresh held-out set", "A third fresh held-out set").
       BOOST_TEST(e.lean_side == 1, s.name);
       BOOST_TEST(e.fall_side == -1, s.name);
     }
     if (kRightFalls.count(s.name)) {
-      // Thrown to the right, as the file's name says (docs/danger.md, "A third fresh held-out set").
+      // Thrown to the right, as the file's name says (docs/danger_history.md, "A third fresh held-out set").
       BOOST_TEST(e.fall_side == 1, s.name);
     }
     if (kWetTurnIns.count(s.name)) {
-      // The low-lean front slides of the third fresh set (docs/danger.md, "A third fresh held-out
+      // The low-lean front slides of the third fresh set (docs/danger_history.md, "A third fresh held-out
       // set"): the front saturates during the turn-in, before the steady turn's lean is reached.
       // The steady turn's lean is the run's own, atan(v0^2 / (g R)) from its speed and radius (21.8
       // deg at 66 km/h on 85.7 m, 20.8 deg at 84 km/h on 146 m); the lean at the cause must be below
@@ -401,7 +401,7 @@ BOOST_AUTO_TEST_CASE(each_scenario_shows_its_label) {
     }
     if (s.name == "lowside_trail_brake_patch_58kph") {
       // The front saturates on the patch (its road friction is the patch's there), not on the dry
-      // road before it, where the same brake stays up (docs/danger.md, "A third fresh held-out set").
+      // road before it, where the same brake stays up (docs/danger_history.md, "A third fresh held-out set").
       const int c_mu_f = test::extra_column(rec, "road_mu_f");
       BOOST_REQUIRE(c_mu_f >= 0);
       BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_f) < 1.0);

@@ -1,4 +1,4 @@
-// The sixth fresh held-out danger set (docs/danger.md, "A sixth fresh held-out set (2026-12-16)"):
+// The sixth fresh held-out danger set (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)"):
 // its six parts, each made by an engineer who did not see the others' runs: lowsides, highsides,
 // falls, and three thirds of the safe runs.
 #pragma once

@@ -1,4 +1,4 @@
-// The falls of the sixth fresh held-out set (docs/danger.md, "A sixth fresh held-out set (2026-12-16)",
+// The falls of the sixth fresh held-out set (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)",
 // "Falls"): the facts each file states about its plant truth, beyond the label that danger_scenarios_test
 // checks for every file, and that each file's main input lies inside the band measured around it. Plant
 // truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator.
@@ -21,7 +21,7 @@ using namespace moto;
 
 namespace {
 using C = danger::EventClass;
-// How the balance is lost (docs/danger.md, the part's table):
+// How the balance is lost (docs/danger_history.md, the part's table):
 enum class Mech {
   hands_off,  // the bars let go (after a push, in a slalom, a turn's entry, a U-turn, a lane change, a turn)
   braked,     // the bars let go while a light rear brake slows the machine, rolling
@@ -68,7 +68,7 @@ const std::set<std::string> kNoSaturationAtAll = {
     "fall_steer_lock_10_8kph_right", "fall_stall_turn_front_brake_18_5kph", "fall_stop_no_foot_26_5kph",
     "fall_u_turn_hands_off_12_2kph_right"};
 
-// The part's speed list (docs/danger.md, "A sixth fresh held-out set (2026-12-16)"): class C from 36 km/h
+// The part's speed list (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)"): class C from 36 km/h
 // up; below it the free half-km/h speeds of the fall part, or one decimal ending in .2 or .8.
 bool in_speed_list(double kph) {
   static const std::set<double> kList = {
@@ -88,7 +88,7 @@ bool in_speed_list(double kph) {
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   // The part's names (tests/bridge/danger_sixth_set_falls.hpp) are exactly the runs checked here: 17
-  // falls (docs/danger.md, "A sixth fresh held-out set (2026-12-16)"), at 17 speeds of the part's list,
+  // falls (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)"), at 17 speeds of the part's list,
   // no two at one speed, each run at most 7 s long (a fall needs its lead-in and its event only).
   std::set<std::string> names;
   for (const auto& [name, x] : kRuns) names.insert(name);

@@ -1,4 +1,4 @@
-// The highsides of the sixth fresh held-out set (docs/danger.md, "A sixth fresh held-out set (2026-12-16)",
+// The highsides of the sixth fresh held-out set (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)",
 // "Highsides"): the facts each file states about its plant truth, beyond the label that danger_scenarios_test checks
 // for every file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
 // estimator. 13 plant runs.
@@ -22,7 +22,7 @@ using namespace moto;
 namespace {
 constexpr double kG = 9.81;  // [m/s^2] the g of the files' lateral demands (radius = v0^2 / (g_demand kG))
 
-// The part's speed list (docs/danger.md, "A sixth fresh held-out set (2026-12-16)": class B of the free half-km/h
+// The part's speed list (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)": class B of the free half-km/h
 // speeds from 36 km/h up, dealt to the highside part; below 36 km/h one-decimal speeds ending in .4 or .6, none used).
 const std::set<double> kSpeedListKph = {37.5, 40.5,  43.5,  46.5,  50.5,  53.5,  56.5,  59.5,  62.5,  65.5,
                                         68.5, 71.5,  75.5,  78.5,  82.5,  86.5,  89.5,  92.5,  95.5,  98.5,
@@ -68,7 +68,7 @@ constexpr double kPatchFriction = 0.305, kPatchFrictionLo = 0.26, kPatchFriction
 constexpr double kPatchLength = 5.0, kPatchLengthLo = 4.5, kPatchLengthHi = 5.5;
 const std::string kPatchRun = "highside_patch_rear_brake_89_5kph_right";
 // The upper bound of the files' durations [s]: the plant ends a run at its fall; the latest impact (the patch run's,
-// its brake at 5 s, its impact at 6.83 s) fits in 7.5 s (docs/danger.md, "A sixth fresh held-out set (2026-12-16)":
+// its brake at 5 s, its impact at 6.83 s) fits in 7.5 s (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)":
 // a dangerous run needs its lead-in and its event only).
 constexpr double kMaxDuration = 7.5;
 
@@ -175,7 +175,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
     BOOST_TEST((e.t_impact > 0.0 && e.t_impact < s.duration), name << ": the impact inside the run");
     // No wheel turns backwards before the impact: kappa = -1 is a stopped wheel, a brake's limit; 1e-3 of slack for a
     // locked wheel's solver noise (-0.9993..-1.0000; a wheel driven backwards passes -1.001 within one 5 ms sample;
-    // docs/danger.md, "A fourth fresh held-out set (2026-12-16): dangerous runs").
+    // docs/danger_history.md, "A fourth fresh held-out set (2026-12-16): dangerous runs").
     for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
       BOOST_TEST(rec.samples[k].extras(runs::icontact::kappa_r) >= -1.0 - 1e-3, name << " at " << rec.samples[k].t);
       BOOST_TEST(rec.samples[k].extras(runs::icontact::kappa_f) >= -1.0 - 1e-3, name << " at " << rec.samples[k].t);
@@ -192,7 +192,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
     // In a slalom or lane change the lock ends before the path's first curvature reversal (start + period / 4 of a
     // slalom's first half-wave, start + duration / 2 of a lane change; the quintic's curvature changes sign at its
     // middle). This alone does not show that the throw is the regrip's: the rider's own roll back is already under
-    // way at the release (docs/danger.md, "A sixth fresh held-out set (2026-12-16)", "Highsides"). What does is
+    // way at the release (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)", "Highsides"). What does is
     // check_rear_lock_regrip above (the roll reversing within 0.5 s of the release with the rear regripped) and the
     // straight throw to the fall limit, past the path's own lean.
     const double t_lock_end = rec.samples[lock.k_end].t;

@@ -1,4 +1,4 @@
-// The lowsides of the sixth fresh held-out set (docs/danger.md, "A sixth fresh held-out set
+// The lowsides of the sixth fresh held-out set (docs/danger_history.md, "A sixth fresh held-out set
 // (2026-12-16)", "Lowsides"): the facts each file states about its plant truth, beyond the label that
 // danger_scenarios_test checks for every file, and that each file's main input lies inside the band
 // measured around it. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth);
@@ -32,7 +32,7 @@ enum class Mech {
   wet,             // a wet road, no input: no action in the file, the slide is lateral
 };
 // The file's main input and the band of it measured on the plant with the same label, cause tyre and
-// mechanism (inclusive; docs/danger.md, the part's table): the test fails if the file's input moves out of it.
+// mechanism (inclusive; docs/danger_history.md, the part's table): the test fails if the file's input moves out of it.
 using K = test::InputKey;
 struct Expected {
   int tyre, side;  // cause tyre (0 front, 1 rear); the side leaned to at the cause and fallen to (+1 right, -1 left)
@@ -68,12 +68,12 @@ const std::map<std::string, Expected> kRuns = {
 };
 // The throttle-on-patch runs' patch friction and the band of it measured around the file's 0.43 at the file's
 // own throttle and timing (inclusive; 0.39 and 0.47 at +400 N m, 0.38 and 0.49 at +450 N m lowside with the rear
-// first, measured; docs/danger.md, the part's table): the test fails if the patch's friction moves out of it.
+// first, measured; docs/danger_history.md, the part's table): the test fails if the patch's friction moves out of it.
 const std::map<std::string, std::pair<double, double>> kPatchBands = {
     {"lowside_throttle_patch_wet_64p5kph_right", {0.39, 0.47}},
     {"lowside_throttle_patch_clothoid_39p5kph", {0.38, 0.49}},
 };
-// The part's speed list (docs/danger.md, "A sixth fresh held-out set (2026-12-16)": class A of the
+// The part's speed list (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)": class A of the
 // free half-km/h speeds from 36 km/h up) [km/h]; below 36 km/h one-decimal speeds ending in .3 or .7.
 const std::set<double> kClassA = {36.5,  39.5,  42.5,  45.5,  49.5,  52.5,  55.5,  58.5,  61.5,  64.5,
                                   67.5,  70.5,  74.5,  77.5,  81.5,  85.5,  88.5,  91.5,  94.5,  97.5,

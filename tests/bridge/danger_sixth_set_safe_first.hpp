@@ -1,4 +1,4 @@
-// The first part of the safe runs of the sixth fresh held-out danger set (docs/danger.md, "A sixth fresh held-out set
+// The first part of the safe runs of the sixth fresh held-out danger set (docs/danger_history.md, "A sixth fresh held-out set
 // (2026-12-16)", "Safe runs, first part"): the scenario names, frozen with their plant-truth labels before any monitor
 // ran on them. One of six parts made apart; danger_sixth_set.hpp joins them.
 #pragma once

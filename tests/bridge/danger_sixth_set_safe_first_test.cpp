@@ -1,4 +1,4 @@
-// The first part of the sixth fresh held-out set's safe runs (docs/danger.md, "A sixth fresh held-out set
+// The first part of the sixth fresh held-out set's safe runs (docs/danger_history.md, "A sixth fresh held-out set
 // (2026-12-16)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
 // event_truth); no monitor, no estimator. 17 plant runs, 116 s of simulated time.
@@ -20,7 +20,7 @@
 using namespace moto;
 
 namespace {
-// The part's speed list [km/h] (docs/danger.md, "A sixth fresh held-out set (2026-12-16)": class A from 36 km/h up
+// The part's speed list [km/h] (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)": class A from 36 km/h up
 // and the free half-km/h speeds below 36 km/h, shared with the fall part).
 const double kSpeedList[] = {36.5,  39.5,  42.5,  45.5,  49.5,  52.5,  55.5,  58.5,  61.5,  64.5,  67.5,  70.5,  74.5,
                              77.5,  81.5,  85.5,  88.5,  91.5,  94.5,  97.5,  100.5, 103.5, 106.5, 109.5, 112.5, 115.5,
@@ -174,7 +174,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST(std::any_of(std::begin(kSpeedList), std::end(kSpeedList), [&](double v) { return std::abs(v - kph) < 1e-6; }),
                name << ": " << kph << " km/h is not in the part's list");
     BOOST_TEST(speeds.insert(std::lround(10.0 * kph)).second, name << ": a second run at " << kph << " km/h");
-    // A safe run lasts at most 7 s, the part's one longer run at most 15 s (docs/danger.md, "A sixth fresh held-out
+    // A safe run lasts at most 7 s, the part's one longer run at most 15 s (docs/danger_history.md, "A sixth fresh held-out
     // set (2026-12-16)").
     const bool longer = name.rfind("safe_mixed_", 0) == 0;
     BOOST_TEST(s.duration <= (longer ? 15.0 : 7.0), name);

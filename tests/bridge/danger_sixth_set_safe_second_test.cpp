@@ -1,4 +1,4 @@
-// The second part of the sixth fresh held-out set's safe runs (docs/danger.md, "A sixth fresh held-out set
+// The second part of the sixth fresh held-out set's safe runs (docs/danger_history.md, "A sixth fresh held-out set
 // (2026-12-16)", "Safe runs, second part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
 // event_truth); no monitor, no estimator. 17 plant runs, 111 s of simulated time.
@@ -21,7 +21,7 @@
 using namespace moto;
 
 namespace {
-// A band of one input measured on the plant around the file's value (docs/danger.md, "Safe runs, second part"): the
+// A band of one input measured on the plant around the file's value (docs/danger_history.md, "Safe runs, second part"): the
 // values at both ends were run and are safe with no tyre past its peak; the file's value lies inside, so a file whose
 // input moved out of its band fails here. The headers give what lies beyond (the nearest danger found). For the
 // period, the lane change's duration, the entry's duration and the friction the file sits at the band's easy end (a
@@ -73,7 +73,7 @@ const std::map<std::string, Run> kRuns = {
     {"safe_mixed_15s_104_5kph_right", {{{K::offset_m, 1.35, 1.8}, {K::slalom_period_s, 2.88, 3.2}, {K::road_mu, 0.865, 0.885}}, 21.49, 29.64, false, 0.0, 0.0, 15.0}},
 };
 
-// The mixed ride's six pulses as frozen (docs/danger.md, "Safe runs, second part"): input, start [s] (the file's
+// The mixed ride's six pulses as frozen (docs/danger_history.md, "Safe runs, second part"): input, start [s] (the file's
 // at_time; the loader stores the station v0 at_time), duration [s], ramp [s], added (else set) and torque [N m]. The
 // band measured around them: every torque times 0.9, 1.1 and 1.2 together with the slalom's offset, safe; so each
 // torque is held within 0.9 .. 1.2 of its frozen value, and the times, durations, ramps and modes as frozen.
@@ -88,7 +88,7 @@ const Pulse kMixedPulses[] = {{iu::tau_Bf, 3.7, 0.9, 0.2, false, 300.0}, {iu::ta
                               {iu::tau_Br, 11.3, 0.8, 0.2, false, 90.0}, {iu::tau_D, 13.2, 1.0, 0.3, true, 200.0}};
 const char* const kMixedRide = "safe_mixed_15s_104_5kph_right";
 
-// The part's speeds (docs/danger.md, "A sixth fresh held-out set (2026-12-16)", class B) [km/h].
+// The part's speeds (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)", class B) [km/h].
 const std::set<double> kSpeedsKph = {37.5,  40.5,  43.5,  46.5,  50.5,  53.5,  56.5,  59.5,  62.5,  65.5,
                                      68.5,  71.5,  75.5,  78.5,  82.5,  86.5,  89.5,  92.5,  95.5,  98.5,
                                      101.5, 104.5, 107.5, 110.5, 113.5, 116.5, 119,   121.5, 123.5, 125.5,

@@ -1,4 +1,4 @@
-// The third part of the sixth fresh held-out set's safe runs (docs/danger.md, "A sixth fresh held-out set
+// The third part of the sixth fresh held-out set's safe runs (docs/danger_history.md, "A sixth fresh held-out set
 // (2026-12-16)", "Safe runs, third part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
 // event_truth); no monitor, no estimator. 17 plant runs, 122.5 s of simulated time.
@@ -21,7 +21,7 @@
 using namespace moto;
 
 namespace {
-// A band measured on the plant around the file's input (docs/danger.md, "Safe runs, third part"): the values tried
+// A band measured on the plant around the file's input (docs/danger_history.md, "Safe runs, third part"): the values tried
 // at both ends of [lo, hi] (and the file's) are safe with no tyre past its peak (for the short rear locks: the rear
 // alone); the files' headers give what lies beyond. Each band here is the neighbourhood tried around the file's value,
 // inside the band its header and the docs' table state (which reach further where more was run, e.g. the light brake
@@ -70,7 +70,7 @@ const std::map<std::string, Run> kRuns = {
     {"safe_mixed_patch_15s_99_5kph_right", {Kind::mixed, {{K::lateral_g, 0.3, 0.4}, {K::speed_kph, 99, 100}}, 20.0}},
 };
 
-// The mixed run's four pulses as frozen (docs/danger.md, "Safe runs, third part"): input, start [s] (the file's
+// The mixed run's four pulses as frozen (docs/danger_history.md, "Safe runs, third part"): input, start [s] (the file's
 // at_time; the loader stores the station v0 at_time) and torque [N m]. The band measured around them: every torque
 // times 0.9 and 1.1 together (and 1.5 and 2.0, still with no tyre at its peak), at 0.3, 0.35 and 0.4 g.
 struct Pulse {
@@ -79,7 +79,7 @@ struct Pulse {
 };
 const Pulse kMixedPulses[] = {{iu::tau_Bf, 3.8, 300.0}, {iu::tau_D, 6.3, 200.0}, {iu::tau_Br, 11.2, 120.0}, {iu::tau_D, 13.0, 150.0}};
 
-// The part's speed list (docs/danger.md, "A sixth fresh held-out set (2026-12-16)"): class C from 36 km/h up, below
+// The part's speed list (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)"): class C from 36 km/h up, below
 // it one-decimal speeds ending in .3 or .7.
 const std::set<double> kClassC = {38.5,  41.5,  44.5,  47.5,  51.5,  54.5,  57.5,  60.5,  63.5,  66.5,  69.5,  73.5,  76.5,  79.5,
                                   84.5,  87.5,  90.5,  93.5,  96.5,  99.5,  102.5, 105.5, 108.5, 111.5, 114.5, 117.5, 119.5, 122.5,
@@ -120,10 +120,10 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
     BOOST_TEST(s.danger.held_out, name);  // the sixth fresh set is held out until its one look
     BOOST_TEST(s.danger.expect == "safe", name);
-    // The part's speed list, one run per speed (docs/danger.md, "A sixth fresh held-out set (2026-12-16)").
+    // The part's speed list, one run per speed (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)").
     BOOST_TEST(in_part_list(s.speed * 3.6), name << ": " << s.speed * 3.6 << " km/h not in the part's list");
     BOOST_TEST(speeds.insert(std::round(36.0 * s.speed)).second, name << ": a speed of another run of the part");
-    // Safe runs last at most 7 s, the one mixed run at most 15 s (docs/danger.md, "A sixth fresh held-out set").
+    // Safe runs last at most 7 s, the one mixed run at most 15 s (docs/danger_history.md, "A sixth fresh held-out set").
     BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 15.0 : 7.0), name);
     for (const Band& b : run.bands) {
       const double v = test::scenario_input(s, b.key);

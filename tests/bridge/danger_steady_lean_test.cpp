@@ -1,4 +1,4 @@
-// The danger Kalman filters' lean in a steady hard turn (docs/danger.md "Lean in a steady turn",
+// The danger Kalman filters' lean in a steady hard turn (docs/danger_history.md "Lean in a steady turn",
 // "Round tyres in the filters"): on the tuning split's 35 deg turn (realistic plant, 0.7 g, plant
 // lean 41.2 deg, IMU with noise and bias) the EKF and the UKF with data/danger/kalman.toml (the
 // Jourdain model with the plant's round tyres, wheel speeds at their sensor noise) hold the lean

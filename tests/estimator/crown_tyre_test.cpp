@@ -126,7 +126,7 @@ BOOST_AUTO_TEST_CASE(free_rolling_wheel_at_lean_turns_at_V_over_R_P) {
   // at V x_V, so V_cx = V, and kappa = (Omega R_P - V) / V vanishes at Omega = V / R_P with
   // R_P = (R - r_c) + r_c cos(gamma), gamma = phi at delta = 0 (docs/model.md sec. 8.1). Round-off:
   // a few ulp of 1: 1e-14. The thin-disc model at the same spin reads kappa = R / R_P - 1 (the drive
-  // slip it sees on a round tyre; docs/danger.md "Lean in a steady turn").
+  // slip it sees on a round tyre; docs/danger_history.md "Lean in a steady turn").
   const VehicleParams& p = test::gsxr1000_round();
   const double V = 20.0;
   for (double phi : {0.0, 0.3, 41.2 * units::kDeg, 0.9}) {

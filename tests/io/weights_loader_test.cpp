@@ -78,7 +78,7 @@ BOOST_AUTO_TEST_CASE(weights_file_overrides_and_refusals) {
 }
 
 BOOST_AUTO_TEST_CASE(kalman_crown_radii) {
-  // [model] crown_radius_front / _rear [m] (docs/danger.md "Round tyres in the filters"): absent
+  // [model] crown_radius_front / _rear [m] (docs/danger_history.md "Round tyres in the filters"): absent
   // (< 0) keeps the vehicle's own, a value replaces it, a negative value is refused by key, one not
   // below the wheel radius is refused where the vehicle is known (obs::kalman_vehicle).
   auto refuse = [](const std::string& text, const std::string& key) {

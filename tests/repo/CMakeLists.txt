@@ -15,7 +15,13 @@ if(MOTO_PYTHON3)
   add_test(NAME repo_text
            COMMAND ${MOTO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_repo_text.py
                    --root ${PROJECT_SOURCE_DIR} ${MOTO_REPO_TEXT_SCOPE})
-  # tools/danger_margins.py (docs/danger.md, "Monitor rules chosen on 85 runs") on a constructed
+  # The danger pages' section links and every citation of a danger page's section by name in the tree
+  # (check_danger_doc_links.py): each must name a heading or a bold paragraph label of that page.
+  add_test(NAME danger_doc_links_selftest
+           COMMAND ${MOTO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_danger_doc_links.py --self-test)
+  add_test(NAME danger_doc_links
+           COMMAND ${MOTO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_danger_doc_links.py --root ${PROJECT_SOURCE_DIR})
+  # tools/danger_margins.py (docs/danger_history.md, "Monitor rules chosen on 85 runs") on a constructed
   # moto danger output with hand-counted margins.
   add_test(NAME danger_margins_test
            COMMAND ${MOTO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/danger_margins_test.py --root ${PROJECT_SOURCE_DIR})

@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Test of tools/danger_margins.py (docs/danger.md, "Monitor rules chosen on 85 runs", "How the
+"""Test of tools/danger_margins.py (docs/danger_history.md, "Monitor rules chosen on 85 runs", "How the
 variants were run") on a constructed moto danger output directory whose counts are known by hand,
 with the shipped thresholds (data/danger/thresholds.toml: lean_min 10 deg, roll_rate 20 deg/s,
 horizon 1 s, roll_imbalance 10 deg, fall_stop_imbalance 2 deg, memory 1.5 s, rear_slide_min 0.03 s,
@@ -33,7 +33,7 @@ a tool reading the plant's speed instead of the column's finds no sample below t
   condition at 100..111 (12 samples) before it and at 320..359 (40) after it: 12 counted. S: the
   rear saturated at 290..291 at |v_x| 0.3 m/s, before the warning: 2 dangerous samples on 1 run; no
   front episode (F: none on the dangerous runs).
-- K and G (docs/danger.md, "Monitor rules chosen on 193 runs"): safe_lock's rear locked (kappa_r -1)
+- K and G (docs/danger_history.md, "Monitor rules chosen on 193 runs"): safe_lock's rear locked (kappa_r -1)
   at 180..240 (61 samples) at lean -0.5 rad, the lock's side -1, rolling in at -1 rad/s from 226:
   the lock condition (locked 50 samples, rear_lock_lowside 0.25 s) at 229..240, 12 safe samples,
   largest inward roll rate 57.3 deg/s, longest lock 61. highside_fixture (a lowside first, so counted

@@ -1,4 +1,4 @@
-// The input quantities of a danger scenario file whose measured band a scenario-set test checks (docs/danger.md, the
+// The input quantities of a danger scenario file whose measured band a scenario-set test checks (docs/danger_history.md, the
 // parts' tables): one key per quantity, its name for the messages, and one reader of it from a loaded Scenario.
 // Inputs: a rider::Scenario as rider::load_scenario gives it (speeds in m/s, stations in m, torques in N m) and a
 // key. Output: the key's value in the unit its documentation states. Two families of keys:

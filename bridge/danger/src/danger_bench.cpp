@@ -172,7 +172,7 @@ DangerRun run_one(const Shared& sh, std::size_t i) {
   const double t_judge = r.cause_after_impact ? -1.0 : r.t_cause;
   const std::vector<Eigen::VectorXd> y = runs::measurements(rec);
   // The monitor reads each pass's states with that observer's own vehicle: the Kalman filters' with
-  // their tyres (round with crown radii, docs/danger.md "Round tyres in the filters"), the others'
+  // their tyres (round with crown radii, docs/danger_history.md "Round tyres in the filters"), the others'
   // the nominal one; a thin-disc reading of a round-tyre estimate sees its spins as drive slip.
   const DangerModel m(s.nominal_vehicle, sh.thr, s.sample_rate);
   std::optional<DangerModel> m_kalman;  // only with a Kalman column (its tyres checked by check_kalman_tyres)

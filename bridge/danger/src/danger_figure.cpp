@@ -1,4 +1,4 @@
-// The figure of one danger-benchmark run (danger_internal.hpp, docs/danger.md "Figures"), on the
+// The figure of one danger-benchmark run (danger_internal.hpp, docs/danger.md "Run figures"), on the
 // project's figure layout (moto/bridge/figure_layout.hpp) and drawn as PNG and SVG by one gnuplot
 // process (moto/bridge/gnuplot.hpp): the verdict of every pass in the title; the lean phi (plant
 // truth on top of each observer's estimate), the lean error, the friction utilisation of each tyre

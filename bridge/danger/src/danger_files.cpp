@@ -38,7 +38,7 @@ void write_monitor_csv(const std::string& path, const std::vector<double>& t, co
     os << "time [s]";
     for (const NamedPass& p : passes) os << pass_header(p.name + "_");
     // Last, after every pass's block (the columns before keep their places): each pass's speed that
-    // slip_min_speed gates, max(|v_x|, wheel rim speeds) of the states it read (docs/danger.md, "Monitor rules chosen on 128 runs").
+    // slip_min_speed gates, max(|v_x|, wheel rim speeds) of the states it read (docs/danger_history.md, "Monitor rules chosen on 128 runs").
     for (const NamedPass& p : passes) os << "," << p.name << "_speed [m/s]";
     os << "\n";
     std::string row;  // one row, written at once

@@ -61,7 +61,7 @@ void write_health_csv(const std::string& path, const std::vector<double>& t, con
 /// Whether run r gets a figure: every dangerous run, and a safe run on which any pass warned (a
 /// false warning, what an engineer must look at).
 bool needs_figure(const DangerRun& r);
-/// danger.png and danger.svg (danger_figure.cpp, docs/danger.md "Figures") of run r: lean [deg] and
+/// danger.png and danger.svg (danger_figure.cpp, docs/danger.md "Run figures") of run r: lean [deg] and
 /// lean error of each estimate, both tyres' utilisation, the warnings of every pass, the impact
 /// and the first correct warnings; t: sample times [s]; passes: the estimate passes in the order
 /// of r.estimated, then the truth-state pass (last); arm_time [s]: warnings before it ignored.

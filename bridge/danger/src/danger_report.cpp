@@ -122,7 +122,7 @@ void runs_table(std::ostream& os, const DangerResult& r) {
         "factorization, a non-finite estimate) holds its last estimate from the stated time; a Kalman filter whose "
         "windowed normalised innovation squared was above its chi-square bound (health.csv) is marked \"NIS over "
         "bound\" with the flagged samples and the first one: a diagnostic, not yet a health verdict (on the "
-        "realistic plant it is up on every run, docs/danger.md \"Filter health and the roll-reversal divergence\")"
+        "realistic plant it is up on every run, docs/danger_history.md \"Filter health and the roll-reversal divergence\")"
         ".\n\n"
      << "| scenario | split | expected | truth label | impact [s] | saturation | cause [s] / bound [ms] |";
   for (const auto& pn : passes(r)) os << " " << pn.second << " |";
@@ -175,8 +175,8 @@ std::string danger_report(const DangerResult& r, const DangerOptions& opt) {
         safe += is_safe ? 1 : 0;
         if (i < x.unhealthy_samples.size() && x.unhealthy_samples[i] > 0) ++flagged, flagged_safe += is_safe ? 1 : 0;
       }
-      os << "; NIS over its bound (windowed, a diagnostic: docs/danger.md \"Filter health and the roll-reversal "
-            "divergence\") after the arm time in "
+      os << "; NIS over its bound (windowed, a diagnostic: docs/danger.md \"Filter health "
+            "record\") after the arm time in "
          << flagged << " of " << r.runs.size() << " runs (" << flagged_safe << " of " << safe << " safe runs)";
     }
     os << "\n";

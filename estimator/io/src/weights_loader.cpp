@@ -30,7 +30,7 @@ obs::DesignWeights read(const TomlReader& root) {
     w.load_transfer = model->boolean_or("load_transfer", false);
     // c_theta [rad/N]; 1e-3 rad/N is 57 deg of pitch per kN of transfer, beyond any suspension.
     w.pitch_compliance = model->number_or("pitch_compliance", 0.0, Range::closed(0.0, 1e-3), "rad/N");
-    // The filters' toroidal tyres (docs/danger.md "Round tyres in the filters"); absent: the vehicle's own.
+    // The filters' toroidal tyres (docs/danger_history.md "Round tyres in the filters"); absent: the vehicle's own.
     // Below each wheel's radius: checked where the vehicle is known (obs::kalman_vehicle).
     w.crown_radius_front = model->number_or("crown_radius_front", -1.0, Range::non_negative(), "m");
     w.crown_radius_rear = model->number_or("crown_radius_rear", -1.0, Range::non_negative(), "m");

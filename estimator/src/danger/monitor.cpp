@@ -34,7 +34,7 @@ double steady_lean(const DangerModel& m, double a, double g_v) {
   return std::atan(a / g_v) + std::asin(std::clamp(a * m.crown_ss / ((m.h_m - m.crown_ss) * std::hypot(g_v, a)), -1.0, 1.0));
 }
 
-/// docs/danger.md, "Leads and false warnings on the 35 tuning runs": the lean [rad] the ground's
+/// docs/danger_history.md, "Leads and false warnings on the 35 tuning runs": the lean [rad] the ground's
 /// force carries. The specific force f_S is the ground's force on the machine per unit mass; rotated
 /// by the lean phi [rad] into the horizontal (V axes) it is a = f_z sin(phi) - f_y cos(phi) across
 /// and f_v = f_y sin(phi) + f_z cos(phi) up, and steady_lean at (a, f_v) is the lean at which that
@@ -55,10 +55,10 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   // (0, psi_dot sin phi, psi_dot cos phi) at small pitch, so |psi_dot| = hypot(w_y, w_z), its sign
   // that of w_z (|phi| < 90 deg): no estimated state enters.
   const double psi_dot = std::copysign(std::hypot(imu.w_S.y(), imu.w_S.z()), imu.w_S.z());
-  // docs/danger.md, "A rear-slide steady-turn reference": the sideslip rate dv_y/dt of the
+  // docs/danger_history.md, "A rear-slide steady-turn reference": the sideslip rate dv_y/dt of the
   // estimate (v_y of point V in V axes, docs/model.md sec. 2), the sample difference low-passed with
   // the time constant sideslip_rate_tau (backward Euler: r += dt / (tau + dt) (dv_y / dt - r), the
-  // gain set by reset); 0 at the first sample after a reset. docs/danger.md, "Monitor rules chosen
+  // gain set by reset); 0 at the first sample after a reset. docs/danger_history.md, "Monitor rules chosen
   // on 55 runs": the roll acceleration, the gyro's w_x differenced and low-passed the same way with
   // roll_accel_tau. Only finite samples come here (danger_step skips the others, "Monitor rules
   // chosen on 85 runs"), so the difference is to the last finite sample.
@@ -72,7 +72,7 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   // docs/danger.md, "Indicators": the steady-turn lean of a machine on round tyres at the lateral
   // acceleration a (phi > 0 leans right), rolling about its crown line:
   // phi_ss = atan(a / g) + asin(a r_c / ((h_m - r_c) sqrt(g^2 + a^2))); r_c = 0: tan(phi_ss) = a / g.
-  // a (docs/danger.md, "A rear-slide steady-turn reference"): yaw_rate -v_x psi_dot; course_rate
+  // a (docs/danger_history.md, "A rear-slide steady-turn reference"): yaw_rate -v_x psi_dot; course_rate
   // the path's centripetal acceleration -(v_x psi_dot + dv_y/dt) (the lateral acceleration of V in
   // V axes, v times the course rate psi_dot + d(beta)/dt); tyre_forces -(F_fy + F_ry) / m, the
   // lateral acceleration of the centre of mass by Newton's law (the ground's lateral forces are the
@@ -102,7 +102,7 @@ void roll_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   in.rolling = rate >= t.roll_rate && in.time_to_impact <= t.horizon;
   // Constant deceleration a = -roll_accel sgn(phi_dot) stops the roll after phi_dot^2 / (2 a) more
   // lean: at or beyond the impact lean when phi_dot^2 >= 2 a (impact_roll - phi sgn(phi_dot)); a roll
-  // that does not slow (a <= 0) never stops (docs/danger.md, "Monitor rules chosen on 55 runs").
+  // that does not slow (a <= 0) never stops (docs/danger_history.md, "Monitor rules chosen on 55 runs").
   const double decel = -in.roll_accel * dir;
   in.stops_beyond_impact = rate * rate >= 2.0 * std::max(decel, 0.0) * (t.impact_roll - in.phi * dir);
   in.diverging = in.rolling && in.roll_imbalance >= t.roll_imbalance;
@@ -138,12 +138,12 @@ void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   DangerIndicators& in = dd.ind;
   const DangerThresholds& t = m.thr;
   in.Fz = r.Fz;
-  // docs/danger.md, "Monitor rules chosen on 128 runs" (S): the slip is (omega R - v) / max(|v_x|, v_min), v_min = 1 m/s, so a
+  // docs/danger_history.md, "Monitor rules chosen on 128 runs" (S): the slip is (omega R - v) / max(|v_x|, v_min), v_min = 1 m/s, so a
   // wheel-speed error dv (0.042 m/s per sample) is a slip error dv / max(|v_x|, 1 m/s): three sigma stay below the 0.1 peak slip
   // only above 1.26 m/s (the data file's value); below slip_min_speed the slip-based tests are not read. 0: off.
   // That derivation is for |v_x|. The speed gated is the largest of v_x and the two wheels' rim speeds omega R
   // (R the upright radius: at lean it overstates the crowned tyre's rolling radius, by 7 / 10 % front / rear at
-  // 45 deg): a heuristic added after the 128-run variants (docs/danger.md, "Monitor rules chosen on 128 runs", S'),
+  // 45 deg): a heuristic added after the 128-run variants (docs/danger_history.md, "Monitor rules chosen on 128 runs", S'),
   // so that the gate means "the machine is at walking pace", all three speeds low, and a filter whose v_x
   // collapses while its wheel speeds hold (the EKF's slalom divergence) keeps the slips it read before the gate
   // existed; those slips are that diverged filter's, no measurement.
@@ -182,7 +182,7 @@ void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const
 void warnings(const DangerModel& m, DangerData& dd) {
   const DangerIndicators& in = dd.ind;
   const DangerThresholds& t = m.thr;
-  // docs/danger.md, "Monitor rules chosen on 128 runs" (F): with front_slide_min > 0 a front
+  // docs/danger_history.md, "Monitor rules chosen on 128 runs" (F): with front_slide_min > 0 a front
   // saturation enters the rear-slide judgement only once one unbroken saturation of it has lasted
   // front_slide_min (since_front_slide); a shorter flag neither cancels a rear slide (common_slide)
   // nor makes a rear onset within memory of it "not alone". 0: every front saturation does, as before.
@@ -198,7 +198,7 @@ void warnings(const DangerModel& m, DangerData& dd) {
                                      : !in.saturated[0] && dd.since_saturation[0] > t.memory;
       // A rear re-saturation within memory of its last saturated sample continues that slide: the
       // slide stays "recent" (recent_r) over a gap of up to memory, so its rear_slide_min, once
-      // reached, holds over the re-saturation too (docs/danger.md, "Monitor rules chosen on 85 runs").
+      // reached, holds over the re-saturation too (docs/danger_history.md, "Monitor rules chosen on 85 runs").
       if (k == 1 && dd.since_saturation[1] > t.memory) dd.rear_slide_held = false;
     }
     // The front saturating within common_slide of a rear slide's onset: both tyres lost their grip
@@ -219,7 +219,7 @@ void warnings(const DangerModel& m, DangerData& dd) {
     }
     if (k == 1 && in.saturated[1] && dd.slide_time[1] >= t.rear_slide_min) dd.rear_slide_held = true;
     dd.since_saturation[k] = in.saturated[k] ? 0.0 : dd.since_saturation[k] + m.dt;
-    // docs/danger.md, "Monitor rules chosen on 193 runs" (G): the tyre's unbroken saturation, this
+    // docs/danger_history.md, "Monitor rules chosen on 193 runs" (G): the tyre's unbroken saturation, this
     // sample included, has lasted fall_saturation_min (half a sample of slack, as front_slide_min's).
     const bool fall_bar = in.saturated[k] && dd.slide_time[k] >= t.fall_saturation_min - 0.5 * m.dt;
     dd.since_fall_bar[k] = fall_bar ? 0.0 : dd.since_fall_bar[k] + m.dt;
@@ -238,7 +238,7 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // machine, sliding for rear_slide_lowside or longer, diverges to the side it leaned (a lowside).
   // Outside a rear slide a front tyre saturated in a lean, or a divergence to the side the machine
   // leaned when the front saturated, is a lowside; a divergence without saturation is a fall.
-  // A rear saturation shorter than rear_slide_min is no slide of its own (docs/danger.md, "Monitor
+  // A rear saturation shorter than rear_slide_min is no slide of its own (docs/danger_history.md, "Monitor
   // rules chosen on 85 runs": the rear unloading under a hard front brake crosses the filters'
   // saturation for a sample or two; 0: every one is). One unbroken saturation of the slide, its
   // re-saturations within memory included, must have lasted it (rear_slide_held). The long slide's
@@ -247,7 +247,7 @@ void warnings(const DangerModel& m, DangerData& dd) {
   const bool long_rear_slide = recent_r && dd.slide_time[1] >= t.rear_slide_lowside &&
                                (t.rear_slide_lowside_memory <= 0.0 || dd.since_saturation[1] <= t.rear_slide_lowside_memory);
   // A front saturation is a lowside only while the ground's force leaves the lean uncarried by
-  // front_force_imbalance to the side leaned at the onset (docs/danger.md, "Leads and false warnings
+  // front_force_imbalance to the side leaned at the onset (docs/danger_history.md, "Leads and false warnings
   // on the 35 tuning runs": a short patch saturates the front and the machine recovers).
   // At -90 deg (or below) the gate is off: every saturation counts, as before the gate.
   const bool uncarried = t.front_force_imbalance <= -90.0 * units::kDeg ||
@@ -256,7 +256,7 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // its lateral grip while the drive or the brake acts (the highside's snap needs that grip): the
   // machine rolling in towards the impact lean, to the side it leaned when the rear let go, is a
   // lowside (docs/danger.md, "Warnings").
-  // docs/danger.md, "Monitor rules chosen on 193 runs" (K): a lock of rear_lock_lowside reads the
+  // docs/danger_history.md, "Monitor rules chosen on 193 runs" (K): a lock of rear_lock_lowside reads the
   // same whether the brake will be held (a lowside) or released while the rear slides (a highside);
   // with rear_lock_roll_rate > 0 the lock branch is deferred to rear_lock_class_bound unless the
   // machine rolls in that fast: decided while the rate holds (read on every sample, not latched) or
@@ -266,7 +266,7 @@ void warnings(const DangerModel& m, DangerData& dd) {
                             (t.rear_lock_class_bound > 0.0 && dd.lock_samples >= dd.lock_bound_needed);
   const bool rear_held = in.rear_spinning || (dd.lock_samples >= dd.lock_needed && lock_decided);
   const bool rear_inward = dir != 0 && dir == dd.rear_side;
-  // A front slide below the gate's lean (docs/danger.md, "Monitor rules chosen on 55 runs"): the
+  // A front slide below the gate's lean (docs/danger_history.md, "Monitor rules chosen on 55 runs"): the
   // saturated front has no lateral force left to arrest a fast inward roll, and the roll, slowing
   // as it does now, would not stop before the impact lean. Off at front_slide_roll_rate 0.
   const bool front_slide = t.front_slide_roll_rate > 0.0 && in.saturated[0] && inward && in.rolling &&
@@ -276,17 +276,17 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // The snap of a highside: after the rear slide the roll reverses to the outside; the rear is
   // then at its lateral peak throwing the machine over, so its saturation is not asked. The throw
   // rolls the machine out at highside_roll_rate or faster; a regrip the rider survives stands the
-  // machine up more slowly (docs/danger.md, "Monitor rules chosen on 55 runs").
+  // machine up more slowly (docs/danger_history.md, "Monitor rules chosen on 55 runs").
   const bool highside = rear_slide && in.rolling && outward && std::abs(in.phi_dot) >= t.highside_roll_rate;
   // A fall is a growing lean: the roll away from upright (a lane change's counter-roll diverges from
   // the steady-turn lean while rolling towards upright and through it).
   const bool growing = in.phi * in.phi_dot > 0.0;
   // "No tyre saturated within memory" of the fall rules; with fall_saturation_min > 0 only
-  // saturations that lasted it count (docs/danger.md, "Monitor rules chosen on 193 runs", G).
+  // saturations that lasted it count (docs/danger_history.md, "Monitor rules chosen on 193 runs", G).
   const bool fall_min_on = t.fall_saturation_min > 0.0;
   const bool unsaturated = fall_min_on ? dd.since_fall_bar[0] > t.memory && dd.since_fall_bar[1] > t.memory
                                        : !recent_f && !recent_r;
-  // A capsize out of a steady turn (docs/danger.md, "Monitor rules chosen on 85 runs"): the turn's
+  // A capsize out of a steady turn (docs/danger_history.md, "Monitor rules chosen on 85 runs"): the turn's
   // steady lean follows the lean a few degrees behind, so the roll imbalance stays below its
   // threshold; the roll growing, away from upright, that would not stop before the impact lean
   // (stops_beyond_impact), beyond fall_stop_imbalance for fall_turn_latency, is a fall. Off at 0.
@@ -354,7 +354,7 @@ void DangerData::reset(const DangerModel& m) {
 }
 
 namespace {
-/// docs/danger.md, "Monitor rules chosen on 85 runs": a sample with a non-finite estimate or IMU
+/// docs/danger_history.md, "Monitor rules chosen on 85 runs": a sample with a non-finite estimate or IMU
 /// reading carries no evidence for the monitor; it updates nothing (filters, indicators, counters,
 /// saturation times and latches hold, as if it had not come).
 bool finite_sample(const State& X, const ImuSample& imu) {

@@ -79,7 +79,7 @@ void step_leaning(const DangerModel& m, DangerData& dd, double side, bool rear_l
   danger_step(m, dd, X, imu);
 }
 
-/// The rules the shipped data/danger/thresholds.toml switches on (docs/danger.md, "Monitor rules
+/// The rules the shipped data/danger/thresholds.toml switches on (docs/danger_history.md, "Monitor rules
 /// chosen on 55 runs", "on 85 runs", "on 128 runs": slip_min_speed, and "on 193 runs": K), on the
 /// defaults of the others; the loader lives in the bridge, so the values are repeated here.
 DangerThresholds shipped_rules() {
@@ -346,7 +346,7 @@ BOOST_AUTO_TEST_CASE(steady_turn_crown_is_below_half_the_com_height) {
 }
 
 BOOST_AUTO_TEST_CASE(steady_turn_lean_at_the_course_rate_by_hand) {
-  // docs/danger.md, "A rear-slide steady-turn reference": with turn_reference course_rate, phi_ss is taken at the
+  // docs/danger_history.md, "A rear-slide steady-turn reference": with turn_reference course_rate, phi_ss is taken at the
   // path's centripetal acceleration a = -(v_x psi_dot + r), r the sample difference of v_y
   // low-passed by backward Euler, r_k = r_{k-1} + dt / (tau + dt) ((v_y,k - v_y,k-1) / dt - r_{k-1}).
   // Thin discs (the closed form tan(phi_ss) = a / g), the fixed state of roll_indicators_by_hand:
@@ -412,7 +412,7 @@ BOOST_AUTO_TEST_CASE(steady_turn_lean_at_the_course_rate_by_hand) {
 }
 
 BOOST_AUTO_TEST_CASE(steady_turn_lean_at_the_tyre_forces_by_hand) {
-  // docs/danger.md, "A rear-slide steady-turn reference": with turn_reference tyre_forces, phi_ss is
+  // docs/danger_history.md, "A rear-slide steady-turn reference": with turn_reference tyre_forces, phi_ss is
   // taken at the centre of mass's lateral acceleration a = -(F_fy + F_ry) / m (Newton's law, the
   // ground's lateral forces the only lateral forces), whatever the gyros say. Thin discs, the fixed
   // state of roll_indicators_by_hand (v_x 20 m/s, a left turn at 0.3 rad/s, a = -6 m/s^2 by the yaw
@@ -655,7 +655,7 @@ BOOST_AUTO_TEST_CASE(front_saturating_during_a_rear_slide_is_a_lowside_at_once) 
   BOOST_TEST(k_raise == 1 + on - 1);  // raised at the on-th sample of the front's saturation
 }
 
-// docs/danger.md, "Leads and false warnings on the 35 tuning runs": the force imbalance, the lean
+// docs/danger_history.md, "Leads and false warnings on the 35 tuning runs": the force imbalance, the lean
 // beyond what the ground's force carries. The specific force (0, f_y, f_z) in the rolled rear-body
 // axes points atan(f_y / f_z) away from the body's vertical; on thin discs the ground force passes
 // through the CoM when it lies along the body's vertical, so the imbalance is atan(f_y / f_z) at
@@ -803,7 +803,7 @@ DangerThresholds lock_rule() {
 // before). A lock released for one sample at 0.2 s and held again counts afresh from its new onset
 // (50 more samples): the rule asks for one unbroken lock, not 50 locked samples in all. The right
 // lean (phi, f_y, w_x -> -phi, -f_y, -w_x) warns at the same samples.
-// docs/danger.md, "Monitor rules chosen on 193 runs", K (rear_lock_roll_rate 100 deg/s = 1.745 rad/s
+// docs/danger_history.md, "Monitor rules chosen on 193 runs", K (rear_lock_roll_rate 100 deg/s = 1.745 rad/s
 // as shipped, rear_lock_class_bound 0.5 s = 100 samples): rolling in at 1 rad/s (57 deg/s, below the
 // rate) the held lock is a lowside only at its 100th sample in a row plus the latency (sample 99 + 3
 // = 102), the lock after the blip (from sample 41) not within the 130 samples (its 100th would be
@@ -844,7 +844,7 @@ BOOST_AUTO_TEST_CASE(a_held_rear_lock_rolling_in_is_a_lowside_a_released_one_is_
   }
 }
 
-// docs/danger.md, "Monitor rules chosen on 193 runs", K at the shipped rate (100 deg/s, bound 0.5 s =
+// docs/danger_history.md, "Monitor rules chosen on 193 runs", K at the shipped rate (100 deg/s, bound 0.5 s =
 // 100 samples), a held lock: rolling in at 0.95 x the rate (95 deg/s) it is decided only by the bound,
 // the lowside at sample 99 + 3 = 102; at 1.05 x (105 deg/s) and at exactly the rate (the test is >=,
 // not >) by the rate, at the lock's 50th sample plus the latency, 49 + 3 = 52. The decision is read on
@@ -944,7 +944,7 @@ BOOST_AUTO_TEST_CASE(a_spinning_rear_rolling_in_is_a_lowside) {
   }
 }
 
-// docs/danger.md, "Monitor rules chosen on 55 runs": the roll acceleration is the sample difference
+// docs/danger_history.md, "Monitor rules chosen on 55 runs": the roll acceleration is the sample difference
 // of w_x low-passed by backward Euler with roll_accel_tau, r_k = r_{k-1} + (dw_x / dt - r_{k-1}) a,
 // a = dt / (tau + dt), 0 at the first sample; for w_x growing at c from k = 1 on, r_k = c (1 - (1 -
 // a)^k). The stopping test is phi_dot^2 >= 2 max(0, decel) (impact_roll - phi sgn(phi_dot)) with
@@ -988,7 +988,7 @@ BOOST_AUTO_TEST_CASE(roll_acceleration_and_stopping_lean_by_hand) {
   }
 }
 
-// docs/danger.md, "Monitor rules chosen on 55 runs": a front saturated at 15 deg of lean with the
+// docs/danger_history.md, "Monitor rules chosen on 55 runs": a front saturated at 15 deg of lean with the
 // ground's force along the body's vertical (force imbalance 0: the 25 deg gate shut) is a lowside
 // after the latency when the machine rolls in at front_slide_roll_rate or faster and the roll would
 // not stop before the impact lean (steady, or slowing at 1 rad/s^2); not when it slows at 4 rad/s^2
@@ -1039,7 +1039,7 @@ BOOST_AUTO_TEST_CASE(a_saturated_front_rolling_in_fast_is_a_lowside_below_the_ga
   }
 }
 
-// docs/danger.md, "Monitor rules chosen on 55 runs": the front-slide rule's guards. With the gate
+// docs/danger_history.md, "Monitor rules chosen on 55 runs": the front-slide rule's guards. With the gate
 // shut (force imbalance 0), a front saturated from sample 25 on while the machine rolls in at 2.2
 // rad/s (steady: the roll would not stop before the impact lean) is no lowside (1) during a rear
 // slide of its own (the rear locked, past its peak, from sample 0, the front gripping for 25 samples,
@@ -1090,7 +1090,7 @@ BOOST_AUTO_TEST_CASE(the_front_slide_rule_is_off_in_a_rear_slide_and_below_lean_
   }
 }
 
-// docs/danger.md, "Monitor rules chosen on 55 runs": a rear slide of its own (the rear locked, past
+// docs/danger_history.md, "Monitor rules chosen on 55 runs": a rear slide of its own (the rear locked, past
 // its peak, for 5 samples at 30 deg of lean, the front gripping), then the rear released and the
 // machine rolling out (to the other side) at w: a highside after the latency only at w >=
 // highside_roll_rate (215 deg/s, 3.75 rad/s): at 4 rad/s, not at 3 rad/s (a regrip the rider
@@ -1138,7 +1138,7 @@ double yaw_rate_for(const DangerModel& m, double phi, double below) {
 }
 }  // namespace
 
-// docs/danger.md, "Monitor rules chosen on 85 runs", H: a machine at 30 deg of lean in a steady turn
+// docs/danger_history.md, "Monitor rules chosen on 85 runs", H: a machine at 30 deg of lean in a steady turn
 // whose steady lean follows 4 deg behind (roll imbalance 4 deg: below roll_imbalance's 10, the old
 // fall rule shut), rolling on into the turn at 1 rad/s (the impact lean 0.53 s away), tyres gripping:
 // a fall after fall_turn_latency (0.2 s, 40 samples: raised at sample 39) when the roll does not
@@ -1197,7 +1197,7 @@ BOOST_AUTO_TEST_CASE(a_capsize_out_of_a_steady_turn_is_a_fall) {
   }
 }
 
-// docs/danger.md, "Monitor rules chosen on 193 runs", G: at 30 deg of lean, no yaw (phi_ss 0, the
+// docs/danger_history.md, "Monitor rules chosen on 193 runs", G: at 30 deg of lean, no yaw (phi_ss 0, the
 // roll imbalance 30 deg) and rolling on into the lean at 1 rad/s (the impact lean 0.52 s away), the
 // fall condition holds from sample 0 and the fall is raised at fall_latency's 30th sample (29). A rear
 // saturation (the wheel locked, past its peak; kappa_lock off, so no lock rule) of n samples from
@@ -1245,7 +1245,7 @@ BOOST_AUTO_TEST_CASE(a_saturation_too_short_does_not_bar_a_fall) {
   }
 }
 
-// docs/danger.md, "Monitor rules chosen on 85 runs", W: at 30 deg of lean the rear saturates (locked,
+// docs/danger_history.md, "Monitor rules chosen on 85 runs", W: at 30 deg of lean the rear saturates (locked,
 // past its peak) for n_r samples with the front gripping, then grips; the front saturates at sample
 // 12 (outside common_slide's escape, the rear no longer saturated then). With rear_slide_min 0.03 s
 // (6 samples) a 2-sample rear saturation is no rear slide: the front's lowside after the latency
@@ -1280,7 +1280,7 @@ BOOST_AUTO_TEST_CASE(a_brief_rear_saturation_does_not_block_the_front) {
   }
 }
 
-// docs/danger.md, "Monitor rules chosen on 85 runs", Q: a rear slide of its own 0.35 s long (locked,
+// docs/danger_history.md, "Monitor rules chosen on 85 runs", Q: a rear slide of its own 0.35 s long (locked,
 // past its peak, beyond rear_slide_lowside 0.3 s) at 30 deg of lean on a straight path (phi_ss 0),
 // the rear gripping again, and n_wait samples later the machine rolling in at 1 rad/s (diverging,
 // the roll imbalance 30 deg): a lowside after the latency while the roll starts within
@@ -1391,7 +1391,7 @@ BOOST_AUTO_TEST_CASE(a_capsize_fall_is_released_after_the_release_time) {
   }
 }
 
-// docs/danger.md, "Monitor rules chosen on 85 runs", W: the rear locked for 50 samples at 30 deg of
+// docs/danger_history.md, "Monitor rules chosen on 85 runs", W: the rear locked for 50 samples at 30 deg of
 // lean (a rear slide of its own, 0.25 s >= rear_slide_min 0.03 s), gripping for n_gap samples, locked
 // again for 3 (0.015 s, below rear_slide_min), then gripping while the machine snaps out at 4 rad/s
 // (above highside_roll_rate 3.75): the re-saturation continues the slide while the gap is within
@@ -1453,7 +1453,7 @@ RuleState rule_state(const DangerData& dd) {
 }
 }  // namespace
 
-// docs/danger.md, "Monitor rules chosen on 85 runs", hygiene: a non-finite sample updates no rule.
+// docs/danger_history.md, "Monitor rules chosen on 85 runs", hygiene: a non-finite sample updates no rule.
 // Shipped rules on, two sequences with a varying gyro: (capsize) the steady-turn capsize of
 // a_capsize_out_of_a_steady_turn_is_a_fall with its roll accelerating, w_x = 1 + 2 t rad/s (fall at
 // sample 39 when every sample is finite); (highside) the rear locked for 30 samples, the gyro
@@ -1539,7 +1539,7 @@ BOOST_AUTO_TEST_CASE(a_non_finite_sample_holds_the_rules_state) {
   }
 }
 
-// docs/danger.md, "Monitor rules chosen on 128 runs", S: a slip below slip_min_speed is no
+// docs/danger_history.md, "Monitor rules chosen on 128 runs", S: a slip below slip_min_speed is no
 // measurement. The shipped gate (shipped_rules(), 1.26 m/s) and the gate off; the rear wheel locked
 // (omega_r 0) or spun at three times its rolling rate on a straight at v_x 0.6 m/s and at 0.95 and
 // 1.05 x the gate (a gate misplaced by 5 % or more, e.g. at 0.8 x, fails at 0.95 x). The speed gated
@@ -1618,7 +1618,7 @@ BOOST_AUTO_TEST_CASE(slips_below_walking_pace_are_not_read) {
   }
 }
 
-// docs/danger.md, "Monitor rules chosen on 128 runs", F: a front flag too short to be a front
+// docs/danger_history.md, "Monitor rules chosen on 128 runs", F: a front flag too short to be a front
 // slide. The shipped rules; the rear locked at samples 0..2 and again from 5 to 39 (a re-saturation
 // within memory, as the 41 km/h lane-change lock in the filters), the front braked past its peak
 // from sample 1 for n_f samples (within common_slide of the rear's onset), then at sample 40 the
@@ -1660,7 +1660,7 @@ BOOST_AUTO_TEST_CASE(a_brief_front_flag_does_not_cancel_a_rear_slide) {
   }
 }
 
-// docs/danger.md, "Monitor rules chosen on 128 runs", F, with the rear saturated without a break (no
+// docs/danger_history.md, "Monitor rules chosen on 128 runs", F, with the rear saturated without a break (no
 // re-onset re-judging rear_alone) and the lean carried by the specific force (step_leaning's
 // `carried`: no force imbalance, so no front lowside). The shipped rules, front_slide_min 0.02 s (4
 // samples) and off; the rear locked from sample 0 to 39, the machine thrown out at 4 rad/s from

@@ -1,5 +1,5 @@
 // Tests of the filter-health flag (estimator/src/observer/nis_health.cpp, ekf.cpp, ukf.cpp;
-// docs/danger.md "Filter health and the roll-reversal divergence"): the filters' e_k is the
+// docs/danger.md "Filter health record"): the filters' e_k is the
 // innovation's quadratic form, a consistent filter is flagged at the design rate and its window sum
 // is chi-square distributed (median and 90 % quantile), a mis-modelled one
 // nearly always, one outlier does not flag, and the flag is deterministic.

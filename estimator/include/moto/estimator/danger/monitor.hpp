@@ -86,7 +86,7 @@ struct DangerIndicators {
   double phi_ss = 0.0;
   double roll_imbalance = 0.0;           ///< [rad] (phi - phi_ss) sgn(phi_dot)
   /// [rad] the lean beyond what the ground's force carries: phi minus the steady lean at the
-  /// specific force rotated by phi (docs/danger.md, "Leads and false warnings on the 35 tuning runs")
+  /// specific force rotated by phi (docs/danger_history.md, "Leads and false warnings on the 35 tuning runs")
   double force_imbalance = 0.0;
   double time_to_impact = 1e9;           ///< [s] (impact_roll - phi sgn(phi_dot)) / |phi_dot| (1e9 when still)
   bool rolling = false;                  ///< roll rate beyond its threshold, impact lean within the horizon
@@ -100,11 +100,11 @@ struct DangerData {
   std::array<WarningLatch, kNumWarnings> latch;
   std::array<double, 2> since_saturation{{1e9, 1e9}};  ///< [s] time since each tyre was last saturated
   /// [s] time since the front's last sample in a saturation that had lasted front_slide_min (read only
-  /// with front_slide_min > 0: docs/danger.md, "Monitor rules chosen on 128 runs")
+  /// with front_slide_min > 0: docs/danger_history.md, "Monitor rules chosen on 128 runs")
   double since_front_slide = 1e9;
   std::array<double, 2> slide_time{};    ///< [s] duration of each tyre's current (or last) saturation
   /// [s] time since each tyre's last sample in a saturation that had lasted fall_saturation_min (read
-  /// only with fall_saturation_min > 0: docs/danger.md, "Monitor rules chosen on 193 runs")
+  /// only with fall_saturation_min > 0: docs/danger_history.md, "Monitor rules chosen on 193 runs")
   std::array<double, 2> since_fall_bar{{1e9, 1e9}};
   int lock_samples = 0;                  ///< samples the rear wheel has been locked in a row (0 while it is not)
   int lock_needed = 1;                   ///< samples of rear_lock_lowside at the model's dt (set by reset, as the latches' counts)
@@ -123,7 +123,7 @@ struct DangerData {
   int saturation_side = 0;               ///< sgn(phi) at the last saturation onset
   bool rear_alone = false;               ///< the last rear saturation began with the front unsaturated (a rear slide)
   /// one unbroken rear saturation of the present rear slide lasted rear_slide_min; the slide is the
-  /// rear's saturations with gaps of at most memory between them (docs/danger.md, "Monitor rules
+  /// rear's saturations with gaps of at most memory between them (docs/danger_history.md, "Monitor rules
   /// chosen on 85 runs"). Only this flag carries over a re-saturation within memory: its onset still
   /// re-judges rear_alone (the front unsaturated now and within memory), restarts slide_time[1] and
   /// re-sets saturation_side, as every rear onset does
@@ -138,7 +138,7 @@ struct DangerData {
 /// tyres' loads come from the IMU and their slips from the estimator's kinematics at X_hat.
 /// A sample with a non-finite X_hat or IMU reading is skipped as if it had not come: the filters, the
 /// roll and tyre indicators, saturation times, counters and latches keep the last finite sample's
-/// values, and the next finite sample's differences are to that sample (docs/danger.md, "Monitor
+/// values, and the next finite sample's differences are to that sample (docs/danger_history.md, "Monitor
 /// rules chosen on 85 runs").
 void danger_step(const DangerModel& m, DangerData& dd, const State& X_hat, const ImuSample& imu);
 /// The same with the tyres' loads, slips and camber given (`tyres`, e.g. the plant's truth); the

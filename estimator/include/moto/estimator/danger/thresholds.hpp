@@ -5,10 +5,10 @@
 
 namespace moto::danger {
 
-/// The lateral acceleration a the steady-turn lean phi_ss is taken at (docs/danger.md, "A rear-slide
+/// The lateral acceleration a the steady-turn lean phi_ss is taken at (docs/danger_history.md, "A rear-slide
 /// steady-turn reference"): the yaw rate's v_x psi_dot, the path's v_x psi_dot + dv_y/dt (the
 /// course rate), the estimate's lateral tyre forces (F_fy + F_ry) / m, or the accelerometer's specific
-/// force rotated into the horizontal (docs/danger.md, "Leads and false warnings on the 35 tuning runs").
+/// force rotated into the horizontal (docs/danger_history.md, "Leads and false warnings on the 35 tuning runs").
 enum class TurnReference { yaw_rate, course_rate, tyre_forces, specific_force };
 
 struct DangerThresholds {
@@ -21,8 +21,8 @@ struct DangerThresholds {
   /// [m/s] below this speed of the reading (DangerIndicators::slip_speed, the largest of |v_x| and the wheels' rim speeds)
   /// the slip-based tests (past the peak, locked, spinning) are not read: a wheel-speed
   /// error dv is a slip error dv / max(|v_x|, v_min = 1 m/s); 3 x 0.042 m/s noise / 0.1 peak slip = 1.26 m/s of |v_x| (the
-  /// rim-speed terms a heuristic: docs/danger.md, "Monitor rules chosen on 128 runs", S'), the data file's
-  /// value (0: read at every speed, the monitor before docs/danger.md "Monitor rules chosen on 128 runs")
+  /// rim-speed terms a heuristic: docs/danger_history.md, "Monitor rules chosen on 128 runs", S'), the data file's
+  /// value (0: read at every speed, the monitor before docs/danger_history.md "Monitor rules chosen on 128 runs")
   double slip_min_speed = 0.0;
   double lean_min = 0.17;        ///< [rad] lean below which a saturated tyre is not a lowside threat (upright braking)
   double lean_filter_tau = 0.5;  ///< [s] time constant pulling the gyro-integrated lean to the steady-turn lean
@@ -39,7 +39,7 @@ struct DangerThresholds {
   /// the impact lean, is a lowside whatever the force imbalance (0: off, the monitor before "Monitor
   /// rules chosen on 55 runs")
   double front_slide_roll_rate = 0.0;
-  /// [rad/s] K of docs/danger.md, "Monitor rules chosen on 193 runs": the lowside of a rear wheel
+  /// [rad/s] K of docs/danger_history.md, "Monitor rules chosen on 193 runs": the lowside of a rear wheel
   /// locked for rear_lock_lowside is deferred to rear_lock_class_bound unless the machine rolls in (to
   /// the side leaned at the lock's onset) this fast: decided while the rate holds (every sample, not
   /// latched) or once the lock has lasted the bound (0: off, every lock of rear_lock_lowside rolling
@@ -80,7 +80,7 @@ struct DangerThresholds {
   double fall_latency = 0.15;    ///< [s] a divergence without saturation must hold this long (counter-steer transients are shorter; the data file's value)
   /// [s] the capsize condition (fall_stop_imbalance) must hold this long; below fall_latency it holds fall_latency
   double fall_turn_latency = 0.0;
-  /// [s] G of docs/danger.md, "Monitor rules chosen on 193 runs": a tyre saturation bars the fall
+  /// [s] G of docs/danger_history.md, "Monitor rules chosen on 193 runs": a tyre saturation bars the fall
   /// rules ("no tyre saturated within memory") only once one unbroken saturation of it has lasted
   /// this long (0: every saturated sample does, the monitor before that section)
   double fall_saturation_min = 0.0;

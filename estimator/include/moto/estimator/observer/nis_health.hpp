@@ -1,6 +1,6 @@
 // Filter health by the normalised innovation squared over a sliding window: a per-step flag that a
 // Kalman filter's innovations are larger than its own covariance explains. docs/observer.md sec.
-// "Filter health" and docs/danger.md "Filter health and the roll-reversal divergence".
+// "Filter health" and docs/danger.md "Filter health record".
 //
 // Equation, per update k (k = 0 the first after construction or reset):
 //   e_k = nu_k^T S_k^-1 nu_k      nu_k = y_k - g(x_{k|k-1}, u_k) the innovation, S_k its covariance

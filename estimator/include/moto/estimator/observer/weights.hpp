@@ -32,7 +32,7 @@ struct DesignWeights {
   /// The Kalman filters' IMU measurement model (ModelConfig::pitch_compliance, docs/observer.md
   /// sec. 12.2): c_theta [rad/N] of the quasi-static suspension pitch theta = c_theta dF_z; 0: none.
   double pitch_compliance = 0.0;
-  /// The Kalman filters' tyre shape (docs/danger.md "Round tyres in the filters"): the crown radii r_c [m] (front,
+  /// The Kalman filters' tyre shape (docs/danger_history.md "Round tyres in the filters"): the crown radii r_c [m] (front,
   /// rear; WheelParams::crown_radius) of the toroidal tyres of the filters' Jourdain model; a value
   /// < 0 keeps the vehicle file's own. Read by the builders of the Kalman models only.
   double crown_radius_front = -1.0;
