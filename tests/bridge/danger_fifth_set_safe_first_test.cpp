@@ -25,7 +25,7 @@ namespace {
 //  - lean_max: the largest |phi| of the run [deg]. It grows with the manoeuvre's demand (the rider
 //    leans to the path's lateral acceleration; the throttle out of a turn raises the speed and with it
 //    the lean), so the window is the largest leans of the nearest inputs measured on either side of the
-//    file's (its band, docs/danger.md): the file's input moved to a measured neighbour or beyond, or the
+//    file's (its band, docs/danger_history.md): the file's input moved to a measured neighbour or beyond, or the
 //    plant changed by as much, fails here.
 //  - lean_late: the lean over the run's last 2 s [deg], both its least and its largest value within
 //    the window (a steady turn: the window bounds the steady lean from both sides).

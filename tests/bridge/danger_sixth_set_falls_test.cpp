@@ -38,7 +38,7 @@ struct Expected {
 };
 // The bands: the main input's values measured on the plant (plant only, before the freeze) that give a
 // fall with no tyre past its peak below 52.4 deg; the file's value lies inside. The table in
-// docs/danger.md gives the values measured and what lies beyond.
+// docs/danger_history.md gives the values measured and what lies beyond.
 const std::map<std::string, Expected> kRuns = {
     {"fall_capsize_push_12_8kph", {-1, Mech::hands_off, K::push_set_Nm, -4.0, -1.0}},
     {"fall_capsize_push_30_5kph", {-1, Mech::hands_off, K::push_set_Nm, -7.0, -2.0}},
