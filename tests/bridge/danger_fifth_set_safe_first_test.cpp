@@ -1,4 +1,4 @@
-// The first safe half of the fifth fresh held-out set (docs/danger.md, "A fifth fresh held-out set
+// The first safe half of the fifth fresh held-out set (docs/danger_history.md, "A fifth fresh held-out set
 // (2026-12-16)", "Safe runs, first half"): the facts each file states about its plant truth, beyond the
 // label that danger_scenarios_test checks for every file. Plant truth only (the realistic plant as
 // `moto danger` runs it, and event_truth); no monitor, no estimator. 16 plant runs, 115 s of simulated
@@ -25,7 +25,7 @@ namespace {
 //  - lean_max: the largest |phi| of the run [deg]. It grows with the manoeuvre's demand (the rider
 //    leans to the path's lateral acceleration; the throttle out of a turn raises the speed and with it
 //    the lean), so the window is the largest leans of the nearest inputs measured on either side of the
-//    file's (its band, docs/danger.md): the file's input moved to a measured neighbour or beyond, or the
+//    file's (its band, docs/danger_history.md): the file's input moved to a measured neighbour or beyond, or the
 //    plant changed by as much, fails here.
 //  - lean_late: the lean over the run's last 2 s [deg], both its least and its largest value within
 //    the window (a steady turn: the window bounds the steady lean from both sides).
@@ -121,7 +121,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
     BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
     BOOST_TEST(s.danger.expect == "safe", name);
-    // The part's speed class (docs/danger.md, "A fifth fresh held-out set (2026-12-16)"): twice the speed
+    // The part's speed class (docs/danger_history.md, "A fifth fresh held-out set (2026-12-16)"): twice the speed
     // in km/h is 0 or 1 modulo 4, in 0.5 km/h steps (so that no held-out safe run of the other half
     // shares it). 1e-6 km/h: the m/s the loader stores, converted back.
     const double two_kph = 2.0 * s.speed * 3.6;
