@@ -14,9 +14,9 @@
 // chi_square_upper there: < 0.3 % above the exact value at c m >= 24, conservative).
 //   alpha = kNisFalseAlarm = 1e-3: one flagged sample in 1000 (5 s at 200 Hz) on a consistent filter
 //     (the Wilson-Hilferty bound at c m = 160 is the exact quantile of level 0.99e-3);
-//   T_w = kHealthWindow = 0.1 s: the window over which the flag integrates. It is the danger
-//     monitor's shortest accumulation (its common_slide window 0.1 s; the fall latency is 0.15 s),
-//     so a sustained inconsistency is flagged before a decision of the monitor that rests on it,
+//   T_w = kHealthWindow = 0.1 s: the window over which the flag integrates. It is as long as the
+//     monitor's common_slide (0.1 s) and shorter than its fall latency (0.15 s); its latency (0.02 s)
+//     and rear_slide_min (0.03 s) are shorter: a lowside or highside may rest on less than 0.1 s,
 //     while c m averages over samples: with the IMU set (m = 8: 6 inertial channels, 2 wheel speeds)
 //     N = 20 at 200 Hz, c m = 160, the bound 221.1 lies 61.1 above the mean 160, and one outlier
 //     sample of e = 40 (mean 8) lifts E by 32 only: it alone does not flag.
