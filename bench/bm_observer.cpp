@@ -115,6 +115,7 @@ BENCHMARK(BM_ExtendedObserverStep)->Unit(benchmark::kMicrosecond);
 #include "moto/estimator/observer/ekf.hpp"
 #include "moto/estimator/observer/observability_report.hpp"
 #include "moto/estimator/observer/ukf.hpp"
+#include "moto/io/weights_loader.hpp"
 
 namespace {
 
@@ -167,6 +168,35 @@ void BM_EkfStepRound(benchmark::State& st) { run_filter<moto::obs::ExtendedKalma
 BENCHMARK(BM_EkfStepRound)->Unit(benchmark::kMicrosecond);
 void BM_UkfStepRound(benchmark::State& st) { run_filter<moto::obs::UnscentedKalmanFilter>(st, jourdain_model(true, true)); }
 BENCHMARK(BM_UkfStepRound)->Unit(benchmark::kMicrosecond);
+
+/// The filters as `moto danger` runs them (data/danger/kalman.toml: its Q, R and [model] table, i.e.
+/// load transfer, the quasi-static suspension pitch in the IMU model and round tyres; P0 = diag(N^2)
+/// of the nominal excursions, as bridge/suite's design_imu), at the 80 km/h equilibrium.
+std::shared_ptr<const moto::obs::JourdainKalmanModel> danger_model() {
+  const moto::obs::DesignWeights w = moto::io::load_weights(std::string(MOTO_SOURCE_DIR) + "/data/danger/kalman.toml");
+  moto::ModelConfig cfg;
+  cfg.load_transfer = w.load_transfer;
+  cfg.pitch_compliance = w.pitch_compliance;
+  return std::make_shared<const moto::obs::JourdainKalmanModel>(vehicle(), cfg, imu_set(), w);
+}
+template <class Filter>
+void run_danger_filter(benchmark::State& st) {
+  const auto model = danger_model();
+  Filter f(model, eq80().X, Eigen::MatrixXd(moto::obs::nominal_state_scale(vehicle()).cwiseAbs2().asDiagonal()));
+  const Eigen::VectorXd u = eq80().u;
+  Eigen::VectorXd y = model->measure(eq80().X, u);
+  for (auto _ : st) {
+    y(0) += 1e-9;  // a changing measurement
+    benchmark::DoNotOptimize(y.data());
+    const Eigen::VectorXd& x = f.step(u, y);
+    benchmark::DoNotOptimize(x.data());
+  }
+  st.SetLabel("danger filters (data/danger/kalman.toml)");
+}
+void BM_EkfStepDanger(benchmark::State& st) { run_danger_filter<moto::obs::ExtendedKalmanFilter>(st); }
+BENCHMARK(BM_EkfStepDanger)->Unit(benchmark::kMicrosecond);
+void BM_UkfStepDanger(benchmark::State& st) { run_danger_filter<moto::obs::UnscentedKalmanFilter>(st); }
+BENCHMARK(BM_UkfStepDanger)->Unit(benchmark::kMicrosecond);
 
 /// The Jacobians of one EKF step through detail::jacobians: arg 0 = A, B (prediction), arg 1 =
 /// C, D of the IMU set (update).

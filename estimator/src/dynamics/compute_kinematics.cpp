@@ -12,6 +12,7 @@
 #include <cmath>
 
 #include "moto/estimator/dynamics/cross.hpp"
+#include "moto/estimator/dynamics/h_workspace.hpp"
 
 namespace moto {
 
@@ -131,23 +132,36 @@ template <class T> void rates(const Model& m, Data<T>& d) {
 
 }  // namespace
 
-template <class T> void compute_kinematics(const Model& m, Data<T>& d, const Vec7<T>& q, const Vec7<T>& v) {
-  using std::cos; using std::sin;
+template <class T> void compute_configuration(const Model& m, Data<T>& d, const Vec7<T>& q) {
   d.q = q;
+  poses(m, d, q);
+  partial_velocities(m, d);
+}
+
+template <class T> void compute_rates(const Model& m, Data<T>& d, const Vec7<T>& v) {
+  using std::cos; using std::sin;
   d.v = v;
   d.q_dot = v;  // dq/dt = Tq(psi) v, docs/model.md sec. 2
   if (m.cfg.formulation == Formulation::body) {
-    const T c = cos(q(iq::psi)), s = sin(q(iq::psi));
+    const T c = cos(d.q(iq::psi)), s = sin(d.q(iq::psi));
     d.q_dot(iq::x) = c * v(0) - s * v(1);
     d.q_dot(iq::y) = s * v(0) + c * v(1);
   }
-  poses(m, d, q);
-  partial_velocities(m, d);
   rates(m, d);
 }
 
-template void compute_kinematics<double>(const Model&, Data<double>&, const Vec7<double>&, const Vec7<double>&);
-template void compute_kinematics<LinScalar>(const Model&, Data<LinScalar>&, const Vec7<LinScalar>&, const Vec7<LinScalar>&);
-template void compute_kinematics<JacScalar>(const Model&, Data<JacScalar>&, const Vec7<JacScalar>&, const Vec7<JacScalar>&);
+template <class T> void compute_kinematics(const Model& m, Data<T>& d, const Vec7<T>& q, const Vec7<T>& v) {
+  compute_configuration(m, d, q);  // q alone (h_workspace.hpp keeps it across equal q)
+  compute_rates(m, d, v);
+}
+
+#define MOTO_INSTANTIATE_KINEMATICS(T)                                                  \
+  template void compute_configuration<T>(const Model&, Data<T>&, const Vec7<T>&);       \
+  template void compute_rates<T>(const Model&, Data<T>&, const Vec7<T>&);               \
+  template void compute_kinematics<T>(const Model&, Data<T>&, const Vec7<T>&, const Vec7<T>&);
+MOTO_INSTANTIATE_KINEMATICS(double)
+MOTO_INSTANTIATE_KINEMATICS(LinScalar)
+MOTO_INSTANTIATE_KINEMATICS(JacScalar)
+#undef MOTO_INSTANTIATE_KINEMATICS
 
 }  // namespace moto

@@ -1,14 +1,34 @@
 // Stage 6 of docs/model.md sec. 15 (the solve of eq. (5)), the whole pipeline, and h of eq. (40c).
 #include "moto/estimator/dynamics/algorithms.hpp"
 
+#include <cstring>
+
+#include "moto/estimator/dynamics/h_workspace.hpp"
 #include "moto/estimator/dynamics/spd_solve.hpp"
 
 namespace moto {
 
-template <class T> void solve_accelerations(const Model&, Data<T>& d) {
-  d.L = cholesky_factor(d.M);
+namespace {
+/// The solve of solve_accelerations with the factor d.L of d.M already in place.
+template <class T> void solve_with_factor(Data<T>& d) {
   d.v_dot = cholesky_solve(d.L, Vec7<T>(d.Q_a - d.Q_r));  // eq. (5)
   d.kinetic_energy = T(0.5) * d.v.dot(d.M * d.v);
+}
+
+/// X_dot of eq. (40c) from the stages' results (the tail of h).
+template <class T> const StateT<T>& write_state_derivative(Data<T>& d) {
+  d.X_dot(ix::psi) = d.q_dot(iq::psi);
+  d.X_dot(ix::phi) = d.q_dot(iq::phi);
+  d.X_dot(ix::delta) = d.q_dot(iq::delta);
+  d.X_dot.template segment<7>(ix::v0) = d.v_dot;
+  d.X_dot.template segment<4>(ix::F_fx) = d.F_dot;
+  return d.X_dot;
+}
+}  // namespace
+
+template <class T> void solve_accelerations(const Model&, Data<T>& d) {
+  d.L = cholesky_factor(d.M);
+  solve_with_factor(d);
 }
 
 template <class T>
@@ -31,12 +51,29 @@ template <class T> Vec7<T> coordinates_of(const StateT<T>& X, const T& x, const 
 template <class T> const StateT<T>& h(const Model& m, Data<T>& d, const StateT<T>& X, const InputT<T>& u) {
   forward_dynamics<T>(m, d, coordinates_of<T>(X, T(0.0), T(0.0)), X.template segment<7>(ix::v0),
                       X.template segment<4>(ix::F_fx), u);
-  d.X_dot(ix::psi) = d.q_dot(iq::psi);
-  d.X_dot(ix::phi) = d.q_dot(iq::phi);
-  d.X_dot(ix::delta) = d.q_dot(iq::delta);
-  d.X_dot.template segment<7>(ix::v0) = d.v_dot;
-  d.X_dot.template segment<4>(ix::F_fx) = d.F_dot;
-  return d.X_dot;
+  return write_state_derivative(d);
+}
+
+// h_workspace.hpp: forward_dynamics' stages in its order, the configuration ones only on a new q.
+const State& h(const Model& m, HWorkspace& w, const State& X, const Input& u) {
+  Data<double>& d = w.d;
+  const Vec7<double> q = coordinates_of<double>(X, 0.0, 0.0);
+  const bool keep = w.configured && std::memcmp(q.data(), d.q.data(), sizeof(double) * iq::n) == 0;
+  if (keep) {
+    ++w.kept;
+  } else {
+    w.configured = false;  // until L is in place (a throw below leaves it false)
+    compute_configuration(m, d, q);
+  }
+  compute_rates(m, d, Vec7<double>(X.segment<7>(ix::v0)));
+  if (!keep) compute_mass_matrix(m, d);
+  compute_velocity_terms(m, d);
+  compute_applied_forces(m, d, u);
+  compute_tyre_forces(m, d, TyreForces4<double>(X.segment<4>(ix::F_fx)));
+  if (!keep) d.L = cholesky_factor(d.M);
+  solve_with_factor(d);
+  w.configured = true;
+  return write_state_derivative(d);
 }
 
 #define MOTO_INSTANTIATE_FORWARD_DYNAMICS(T)                                                                   \

@@ -8,6 +8,7 @@
 
 #include "exp_discretize.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
+#include "moto/estimator/dynamics/h_workspace.hpp"
 #include "moto/estimator/dynamics/output_jacobian.hpp"
 #include "moto/estimator/linear/discretize.hpp"
 #include "moto/estimator/observer/observability_report.hpp"
@@ -196,13 +197,13 @@ void AugmentedJourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, co
   Eigen::MatrixXd Gamma;  // n x n of the mean (header)
   discretize(pt, x, l, true, &Gamma);
   Y.resize(X.rows(), X.cols());
-  Data<double> d;
-  d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
+  HWorkspace w;  // one workspace for every point: its configuration stages kept across equal (psi, phi, delta)
+  w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   Eigen::VectorXd a(ix::n + k);
   for (Eigen::Index i = 0; i < X.cols(); ++i) {
     const State chi = X.col(i).head<ix::n>();
     const bool centre = (X.col(i) - x).isZero(0.0);  // the mean itself: h(x, u) is lin.h0
-    a.head<ix::n>() = centre ? pt.lin.h0 : h<double>(base_.model_, d, chi, u);
+    a.head<ix::n>() = centre ? pt.lin.h0 : h(base_.model_, w, chi, u);
     a.head<ix::n>() += pt.E * X.col(i).tail(k);  // + E(x) d_chi
     a.tail(k) = lambda_.cwiseProduct(X.col(i).tail(k));
     Y.col(i) = X.col(i) + Gamma * a;
@@ -218,12 +219,12 @@ void AugmentedJourdainKalmanModel::measure_points(const Eigen::MatrixXd& X, cons
   Z.resize(set_.size(), X.cols());
   Eigen::Matrix<double, ix::n, Eigen::Dynamic> E = Eigen::Matrix<double, ix::n, Eigen::Dynamic>::Zero(ix::n, k);
   if (coupled_) E = disturbance_state_columns(p_, base_.model_, aug_, State(X.col(0).head<ix::n>()));  // E of the centre point (header)
-  Data<double> d;
-  d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
+  HWorkspace w;  // one workspace for every point: its configuration stages kept across equal (psi, phi, delta)
+  w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   for (Eigen::Index i = 0; i < X.cols(); ++i) {
     const State chi = X.col(i).head<ix::n>();
     State Xd = State::Zero();
-    if (set_.needs_state_derivative(cfg_) || coupled_) Xd = h<double>(base_.model_, d, chi, u) + E * X.col(i).tail(k);
+    if (set_.needs_state_derivative(cfg_) || coupled_) Xd = h(base_.model_, w, chi, u) + E * X.col(i).tail(k);
     Eigen::VectorXd y = output_map<double>(p_, cfg_, set_, chi, Xd);  // = moto::measure with X_dot + E d
     add_output_disturbances(X.col(i).tail(k), y);
     Z.col(i) = y;

@@ -11,6 +11,7 @@
 
 #include "exp_discretize.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
+#include "moto/estimator/dynamics/h_workspace.hpp"
 #include "moto/estimator/dynamics/jacobian.hpp"
 #include "moto/estimator/dynamics/output_jacobian.hpp"
 #include "moto/estimator/linear/discretize.hpp"
@@ -192,38 +193,38 @@ void JourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, const Eigen
   jacobian_pass(x, u, lin, nullptr);
   const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, nullptr);
   Y.resize(X.rows(), X.cols());
-  Data<double> d;
-  d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
+  HWorkspace w;  // one workspace for every point: its configuration stages kept across equal (psi, phi, delta)
+  w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   for (Eigen::Index i = 0; i < X.cols(); ++i) {
     const State chi = X.col(i);
     const bool centre = (X.col(i) - x).isZero(0.0);  // the mean itself: h(x, u) is lin.h0
-    Y.col(i) = chi + e.Gamma * (centre ? lin.h0 : h<double>(model_, d, chi, u));  // chi + Gamma(x) h(chi, u) (header)
+    Y.col(i) = chi + e.Gamma * (centre ? lin.h0 : h(model_, w, chi, u));  // chi + Gamma(x) h(chi, u) (header)
   }
   Qd = e.Qd;
 }
 
 namespace {
-/// g(X, h(X, u)) of `set` on the held model with the workspace d: X 14 [state units], u 4 [N m].
-Eigen::VectorXd measure_on(const Model& model, Data<double>& d, const VehicleParams& p, const ModelConfig& cfg,
+/// g(X, h(X, u)) of `set` on the held model with the workspace w: X 14 [state units], u 4 [N m].
+Eigen::VectorXd measure_on(const Model& model, HWorkspace& w, const VehicleParams& p, const ModelConfig& cfg,
                            const SensorSet& set, const State& X, const Input& u) {
   State Xd = State::Zero();
-  if (set.needs_state_derivative(cfg)) Xd = h<double>(model, d, X, u);  // X_dot = h(X, u) on the held model
+  if (set.needs_state_derivative(cfg)) Xd = h(model, w, X, u);  // X_dot = h(X, u) on the held model
   return output_map<double>(p, cfg, set, X, Xd);                     // = moto::measure (sensors.hpp)
 }
 }  // namespace
 
 Eigen::VectorXd JourdainKalmanModel::measure(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
-  Data<double> d;
-  d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
-  return measure_on(model_, d, p_, cfg_, set_, State(x), Input(u));
+  HWorkspace w;
+  w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
+  return measure_on(model_, w, p_, cfg_, set_, State(x), Input(u));
 }
 
 void JourdainKalmanModel::measure_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& u_, Eigen::MatrixXd& Z) const {
   const Input u = u_;
   Z.resize(set_.size(), X.cols());
-  Data<double> d;  // one workspace for every point
-  d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
-  for (Eigen::Index i = 0; i < X.cols(); ++i) Z.col(i) = measure_on(model_, d, p_, cfg_, set_, State(X.col(i)), u);
+  HWorkspace w;  // one workspace for every point: its configuration stages kept across equal (psi, phi, delta)
+  w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
+  for (Eigen::Index i = 0; i < X.cols(); ++i) Z.col(i) = measure_on(model_, w, p_, cfg_, set_, State(X.col(i)), u);
 }
 
 KalmanOutput JourdainKalmanModel::output(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
