@@ -37,3 +37,4 @@ moto_add_test(NAME augmentation_text_test SOURCES observer/augmentation_text_tes
 moto_add_test(NAME normal_loads_test SOURCES observer/normal_loads_test.cpp LIBS moto::estimator_io)
 # Quasi-static load transfer in the model (ModelConfig::load_transfer, docs/observer.md sec. 12.1).
 moto_add_test(NAME normal_load_transfer_test SOURCES observer/normal_load_transfer_test.cpp LIBS moto::estimator_io)
+moto_add_test(NAME h_workspace_test SOURCES observer/h_workspace_test.cpp LIBS moto::estimator_io)

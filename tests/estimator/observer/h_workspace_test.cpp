@@ -1,0 +1,174 @@
+// Tests of h on an HWorkspace (dynamics/h_workspace.hpp) and of the sigma-point passes that use it
+// (kalman_model.cpp, kalman_augmented_model.cpp): a workspace reused across points, steps and
+// models of different sizes gives bit for bit what a fresh evaluation gives, keeps the
+// configuration stages exactly when the coordinates are bitwise equal, and forgets them when an
+// evaluation throws. Bitwise, not to a tolerance: the reuse must not move one byte of any output
+// (docs/model.md sec. 15.3).
+#define BOOST_TEST_MODULE h_workspace_test
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <stdexcept>
+
+#include "kalman_fixtures.hpp"
+#include "../model_samples.hpp"
+#include "moto/estimator/dynamics/algorithms.hpp"
+#include "moto/estimator/dynamics/h_workspace.hpp"
+#include "moto/estimator/observer/kalman_augmented_model.hpp"
+#include "moto/io/augmentation_loader.hpp"
+#include "moto/io/weights_loader.hpp"
+
+using namespace moto;
+
+namespace {
+
+template <class A, class B> bool same_bits(const A& a, const B& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+}
+
+/// h at X on a fresh Data (the reference).
+State fresh_h(const Model& m, const State& X, const Input& u) {
+  Data<double> d;
+  d.want_force_directions = false;
+  return h<double>(m, d, X, u);
+}
+
+/// The danger filters' noise model and switches (data/danger/kalman.toml: load transfer, the
+/// suspension pitch in the IMU model, round tyres): every branch the library's runs take.
+obs::DesignWeights danger_weights() { return io::load_weights(test::source_path("data/danger/kalman.toml")); }
+ModelConfig danger_config(const obs::DesignWeights& w) {
+  ModelConfig cfg;
+  cfg.load_transfer = w.load_transfer;
+  cfg.pitch_compliance = w.pitch_compliance;
+  return cfg;
+}
+
+/// Sigma points of (x, S) (n x (2 n + 1)) as ukf.cpp forms them, S a random lower factor with
+/// positive diagonal of entries ~ scale.
+Eigen::MatrixXd sigma_points(const Eigen::VectorXd& x, const Eigen::VectorXd& scale, double gamma, test::StateSampler& s) {
+  const Eigen::Index n = x.size();
+  Eigen::MatrixXd S = Eigen::MatrixXd::Zero(n, n);
+  for (Eigen::Index j = 0; j < n; ++j)
+    for (Eigen::Index i = j; i < n; ++i) S(i, j) = (i == j ? s.uniform(0.5, 1.0) : s.uniform(-0.3, 0.3)) * scale(i);
+  Eigen::MatrixXd X(n, 2 * n + 1);
+  X.col(0) = x;
+  X.middleCols(1, n) = (gamma * S).colwise() + x;
+  X.middleCols(n + 1, n) = (-gamma * S).colwise() + x;
+  return X;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(reused_workspace_equals_fresh_h_bitwise_and_keeps_only_equal_coordinates) {
+  // Per vehicle (thin discs, round tyres) x the 8 formulation/profile/contact configurations x load
+  // transfer off/on: 30 random states, each followed by 3 states with its coordinates and new
+  // speeds, forces and inputs (kept), one with phi moved by one ulp, one with psi alone moved by one
+  // ulp (both redone: bitwise, not approximately, equal coordinates) and the base state again
+  // (redone).
+  test::StateSampler s(20261217);
+  long evaluations = 0, kept = 0;
+  for (const VehicleParams* p : {&test::gsxr1000(), &test::gsxr1000_round()}) {
+    for (ModelConfig cfg : test::all_configs()) {
+      for (bool lt : {false, true}) {
+        cfg.load_transfer = lt;
+        const Model m(*p, cfg);
+        HWorkspace w;
+        w.d.want_force_directions = false;
+        long expect_kept = 0;
+        for (int k = 0; k < 30; ++k) {
+          const State X0 = s.state();
+          std::vector<State> seq{X0};
+          for (int r = 0; r < 3; ++r) {
+            State X = s.state();
+            X.head<3>() = X0.head<3>();  // same (psi, phi, delta)
+            seq.push_back(X);
+          }
+          State X1 = s.state();
+          X1.head<3>() = X0.head<3>();
+          X1(ix::phi) = std::nextafter(X0(ix::phi), 1.0);
+          seq.push_back(X1);
+          State X2 = X1;
+          X2.head<3>() = X0.head<3>();
+          X2(ix::psi) = std::nextafter(X0(ix::psi), 4.0);  // psi alone moved (heading axes, poses)
+          seq.push_back(X2);
+          seq.push_back(X0);
+          expect_kept += 3;
+          for (const State& X : seq) {
+            const Input u = s.input();
+            const State ref = fresh_h(m, X, u);
+            const State& got = h(m, w, X, u);
+            ++evaluations;
+            if (!same_bits(got, ref)) BOOST_ERROR("h on a reused workspace differs from h at state " << evaluations);
+            BOOST_CHECK(same_bits(w.d.X_dot, ref));
+          }
+        }
+        BOOST_CHECK_EQUAL(w.kept, expect_kept);
+        kept += w.kept;
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE(kept << " of " << evaluations << " evaluations kept the configuration stages");
+  BOOST_CHECK_EQUAL(kept, 2L * 8 * 2 * 30 * 3);
+}
+
+BOOST_AUTO_TEST_CASE(signed_zero_coordinates_are_not_equal_and_a_throw_forgets_the_configuration) {
+  // +0 and -0 compare equal as numbers but are different inputs (sin(-0) = -0): the workspace keeps
+  // the configuration only for equal bits. A throw (a non-finite mass matrix) clears `configured`,
+  // so the stale factor of the failed evaluation is never reused.
+  const Model m(test::gsxr1000_round(), ModelConfig{});
+  test::StateSampler s(7);
+  HWorkspace w;
+  State X = s.state();
+  const Input u = s.input();
+  X(ix::psi) = 0.0;
+  h(m, w, X, u);
+  State Xm = X;
+  Xm(ix::psi) = -0.0;
+  BOOST_CHECK(same_bits(h(m, w, Xm, u), fresh_h(m, Xm, u)));
+  BOOST_CHECK_EQUAL(w.kept, 0);
+  State Xn = X;
+  Xn(ix::phi) = std::numeric_limits<double>::quiet_NaN();
+  BOOST_CHECK_THROW(h(m, w, Xn, u), std::domain_error);
+  BOOST_CHECK(!w.configured);
+  BOOST_CHECK(same_bits(h(m, w, X, u), fresh_h(m, X, u)));
+  BOOST_CHECK_EQUAL(w.kept, 0);
+  BOOST_CHECK(same_bits(h(m, w, X, u), fresh_h(m, X, u)));
+  BOOST_CHECK_EQUAL(w.kept, 1);
+}
+
+BOOST_AUTO_TEST_CASE(sigma_point_passes_equal_one_point_at_a_time_for_14_and_17_states) {
+  // propagate_points / measure_points over all 2 n + 1 points share one workspace; the same pass
+  // on each point alone (a one-column X: a fresh workspace) is the reference, bitwise. The
+  // 14-state danger model and its 17-state augmentation with the IMU biases (data/augmentation/
+  // kalman_imu_bias.toml), alternated on 5 random means each, so no state carries over between
+  // calls or sizes. gamma = sqrt(14), the UKF's default (ukf.hpp).
+  const obs::DesignWeights wts = danger_weights();
+  const ModelConfig cfg = danger_config(wts);
+  const auto base = std::make_shared<const obs::JourdainKalmanModel>(test::gsxr1000(), cfg, test::imu_set(), wts);
+  const obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/kalman_imu_bias.toml"));
+  const auto augd = std::make_shared<const obs::AugmentedJourdainKalmanModel>(test::gsxr1000(), cfg, test::imu_set(), wts, aug);
+  test::StateSampler s(17);
+  for (int k = 0; k < 5; ++k) {
+    for (const obs::KalmanModel* model : {static_cast<const obs::KalmanModel*>(base.get()),
+                                          static_cast<const obs::KalmanModel*>(augd.get())}) {
+      const int n = model->states();
+      Eigen::VectorXd x = Eigen::VectorXd::Zero(n), scale = Eigen::VectorXd::Constant(n, 1e-3);
+      x.head<ix::n>() = s.state();
+      scale.head<ix::n>() = 0.01 * obs::nominal_state_scale(test::gsxr1000());
+      const Eigen::VectorXd u = s.input();
+      const Eigen::MatrixXd X = sigma_points(x, scale, std::sqrt(14.0), s);
+      Eigen::MatrixXd Y, Qd, Z, Y1, Qd1, Z1;
+      model->propagate_points(X, x, u, Y, Qd);
+      model->measure_points(X, u, Z);
+      for (Eigen::Index i = 0; i < X.cols(); ++i) {
+        model->propagate_points(X.col(i), x, u, Y1, Qd1);
+        model->measure_points(X.col(i), u, Z1);
+        if (!same_bits(Eigen::VectorXd(Y.col(i)), Y1)) BOOST_ERROR("propagate_points, n = " << n << ", point " << i);
+        if (!same_bits(Eigen::VectorXd(Z.col(i)), Z1)) BOOST_ERROR("measure_points, n = " << n << ", point " << i);
+        BOOST_CHECK(same_bits(Qd, Qd1));
+      }
+    }
+  }
+}
