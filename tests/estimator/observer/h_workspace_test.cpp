@@ -3,7 +3,7 @@
 // models of different sizes gives bit for bit what a fresh evaluation gives, keeps the
 // configuration stages exactly when the coordinates are bitwise equal, and forgets them when an
 // evaluation throws. Bitwise, not to a tolerance: the reuse must not move one byte of any output
-// (docs/model.md sec. 15.3).
+// (docs/model.md sec. 15.5).
 #define BOOST_TEST_MODULE h_workspace_test
 #include <boost/test/unit_test.hpp>
 

@@ -8,7 +8,7 @@
 // so h on an HWorkspace keeps them when q = (0, 0, psi, phi, delta, 0, 0) equals the q of its last
 // evaluation bit for bit, and runs the rest (rates, Q_r, Q_a, tyres, v_dot = L^-T L^-1 (Q_a - Q_r))
 // as h does. The operations are h's, in h's order: the result equals h<double> bit for bit
-// (h_workspace_test). docs/model.md sec. 15.3.
+// (h_workspace_test). docs/model.md sec. 15.5.
 #pragma once
 
 #include "moto/estimator/dynamics/model.hpp"
