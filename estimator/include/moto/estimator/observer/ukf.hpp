@@ -24,7 +24,9 @@
 
 #include <memory>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <Eigen/QR>
 
 #include "moto/estimator/observer/kalman_model.hpp"
 
@@ -45,6 +47,12 @@ struct UkfOptions {
 namespace detail {
 /// (S S^T + (S S^T)^T) / 2 for a factor S (n x n).
 Eigen::MatrixXd gram(const Eigen::MatrixXd& S);
+/// Workspace of psd_factor (below): the LDLT, sqrt(max(D, 0)), its unit-lower L and L sqrt(D).
+struct PsdFactorWork {
+  Eigen::LDLT<Eigen::MatrixXd> ldlt;
+  Eigen::VectorXd d;
+  Eigen::MatrixXd L, LD;
+};
 }  // namespace detail
 
 class UnscentedKalmanFilter {
@@ -71,10 +79,14 @@ class UnscentedKalmanFilter {
   const KalmanModel& model() const { return *model_; }
 
  private:
-  Eigen::MatrixXd sigma_points(const Eigen::VectorXd& x, const Eigen::MatrixXd& S) const;
-  Eigen::VectorXd weighted_mean(const Eigen::MatrixXd& Y) const;
-  Eigen::MatrixXd sqrt_sum(const Eigen::MatrixXd& Y, const Eigen::VectorXd& mean, const Eigen::MatrixXd& sqrt_noise,
-                           const char* step) const;
+  /// X (n x (2 n + 1)) <- the sigma points of (x, S) (header).
+  void sigma_points(const Eigen::VectorXd& x, const Eigen::MatrixXd& S, Eigen::MatrixXd& X) const;
+  /// mean <- sum_i Wm_i Y_i (Y: r x (2 n + 1)).
+  void weighted_mean(const Eigen::MatrixXd& Y, Eigen::VectorXd& mean) const;
+  /// L (r x r lower) <- qr([sqrt(W_1) (Y_{1..2n} - mean), sqrt_noise]) with the rank-1 update of the
+  /// centre point (header); throws naming `step`. Uses work_.M, work_.qr, work_.v.
+  void sqrt_sum(const Eigen::MatrixXd& Y, const Eigen::VectorXd& mean, const Eigen::MatrixXd& sqrt_noise,
+                const char* step, Eigen::MatrixXd& L);
   void predict();
   void update(const Eigen::VectorXd& u, const Eigen::VectorXd& y);
 
@@ -86,16 +98,37 @@ class UnscentedKalmanFilter {
   Eigen::MatrixXd K_;              ///< n x m
   detail::SampleClock clock_;      ///< u_{k-1}, sample count
   double nis_ = 0.0;               ///< e_k
+  /// Scratch of one step (n states, m outputs, N = 2 n + 1 points), sized at the first step and
+  /// reused: no allocation afterwards beyond the model's. Nothing in it carries over between
+  /// steps (each step overwrites what it reads), so copies and resets need not clear it.
+  struct UkfWork {
+    Eigen::MatrixXd X, Y, Z;            ///< n x N sigma points, n x N and m x N their images
+    Eigen::MatrixXd Qd, sqrt_Qd;        ///< n x n, Qd and its factor
+    detail::PsdFactorWork psd;          ///< psd_factor of Qd
+    Eigen::MatrixXd M;                  ///< r x (N - 1 + r) compound matrix of sqrt_sum
+    Eigen::HouseholderQR<Eigen::MatrixXd> qr;  ///< its QR
+    Eigen::VectorXd v;                  ///< r, the rank-1 update's (or downdate's) vector
+    Eigen::VectorXd z, nu, e;           ///< m: predicted output, innovation, S_y^-1 nu
+    Eigen::MatrixXd Sy;                 ///< m x m lower
+    Eigen::MatrixXd dX, dZ;             ///< n x N, m x N deviations from the means
+    Eigen::MatrixXd Pxz, Kt, U;         ///< n x m, m x n, n x m
+  } work_;
 };
 
 namespace detail {
 /// Lower-triangular L, diagonal >= 0, with L L^T = M M^T (M: n x N, N >= n), by Householder QR of M^T.
 Eigen::MatrixXd lower_factor(const Eigen::MatrixXd& M);
+/// The same into L (n x n) on the workspace qr (the same operations: bitwise the same L).
+void lower_factor(const Eigen::MatrixXd& M, Eigen::HouseholderQR<Eigen::MatrixXd>& qr, Eigen::MatrixXd& L);
 /// Rank-1 Cholesky update (sign = +1) or downdate (-1) in place: L L^T <- L L^T + sign v v^T.
 /// Returns false if a downdate would leave the matrix not positive definite.
 bool cholesky_rank1(Eigen::MatrixXd& L, Eigen::VectorXd v, double sign);
+/// The same with v (n) used as scratch (overwritten): no copy of v.
+bool cholesky_rank1_in_place(Eigen::MatrixXd& L, Eigen::VectorXd& v, double sign);
 /// Factor F with F F^T = M for a symmetric PSD M (LDLT with the pivots; negative pivots clamped to 0).
 Eigen::MatrixXd psd_factor(const Eigen::MatrixXd& M);
+/// The same into F (n x n) on the workspace w (the same operations: bitwise the same F).
+void psd_factor(const Eigen::MatrixXd& M, PsdFactorWork& w, Eigen::MatrixXd& F);
 }  // namespace detail
 
 }  // namespace moto::obs
