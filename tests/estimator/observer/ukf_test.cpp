@@ -5,6 +5,8 @@
 #define BOOST_TEST_MODULE ukf_test
 #include <boost/test/unit_test.hpp>
 
+#include <cstring>
+
 #include "kalman_braking_case.hpp"
 #include "kalman_consistency_cases.hpp"
 #include "kalman_linear_cases.hpp"
@@ -67,4 +69,54 @@ BOOST_AUTO_TEST_CASE(ukf_keeps_the_lean_under_a_hard_brake_step_with_load_transf
 
 BOOST_AUTO_TEST_CASE(ukf_keeps_the_lean_under_a_09g_stop_with_suspension_pitch) {
   test::check_pitch_stop_lean<Ukf>(44);
+}
+
+BOOST_AUTO_TEST_CASE(workspace_helpers_equal_fresh_ones_bitwise_across_sizes) {
+  // The filter's scratch (ukf.hpp UkfWork) is reused across steps; its factorizations run on one
+  // QR / LDLT workspace whatever the size. Here one qr, one PsdFactorWork and one vector serve
+  // sizes 14, 17, 3 and 14 again (the 14-state filter, its 17-state augmentation, a small model):
+  // every result equals the allocating helper's on fresh objects bit for bit, and a copied filter
+  // (workspace included) steps exactly as its original.
+  std::mt19937_64 rng(20261217);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  Eigen::HouseholderQR<Eigen::MatrixXd> qr;
+  obs::detail::PsdFactorWork pw;
+  Eigen::MatrixXd L, F;
+  Eigen::VectorXd v;
+  const auto bits = [](const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
+    return a.rows() == b.rows() && a.cols() == b.cols() &&
+           std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
+  };
+  for (int n : {14, 17, 3, 14}) {
+    Eigen::MatrixXd M(n, 3 * n), G(n, n);
+    for (Eigen::Index i = 0; i < M.size(); ++i) M.data()[i] = U(rng);
+    for (Eigen::Index i = 0; i < G.size(); ++i) G.data()[i] = U(rng);
+    const Eigen::MatrixXd P = G * G.transpose();
+    obs::detail::lower_factor(M, qr, L);
+    BOOST_CHECK(bits(L, obs::detail::lower_factor(M)));
+    obs::detail::psd_factor(P, pw, F);
+    BOOST_CHECK(bits(F, obs::detail::psd_factor(P)));
+    Eigen::MatrixXd L1 = L, L2 = L;
+    v = 0.3 * L.col(0);
+    const Eigen::VectorXd v0 = v;
+    BOOST_REQUIRE(obs::detail::cholesky_rank1_in_place(L1, v, -1.0));
+    BOOST_REQUIRE(obs::detail::cholesky_rank1(L2, v0, -1.0));
+    BOOST_CHECK(bits(L1, L2));
+  }
+  const auto model = std::make_shared<const obs::JourdainKalmanModel>(test::gsxr1000(), ModelConfig{}, test::imu_set(),
+                                                                      test::consistency_weights());
+  const Equilibrium eq = straight_running_equilibrium(test::gsxr1000(), ModelConfig{}, units::kph_to_mps(80.0));
+  const Eigen::MatrixXd P0 = (0.1 * obs::nominal_state_scale(test::gsxr1000())).cwiseAbs2().asDiagonal();
+  Ukf a(model, eq.X, P0);
+  Eigen::VectorXd y = model->measure(eq.X, eq.u);
+  for (int k = 0; k < 5; ++k) a.step(eq.u, y);
+  Ukf b = a;  // a copy mid-run: its workspace is sized, its estimate forked
+  for (int k = 0; k < 5; ++k) {
+    y(0) += 1e-3;
+    a.step(eq.u, y);
+    b.step(eq.u, y);
+    BOOST_CHECK(bits(a.estimate(), b.estimate()));
+    BOOST_CHECK(bits(a.sqrt_covariance(), b.sqrt_covariance()));
+    BOOST_CHECK_EQUAL(a.nis(), b.nis());
+  }
 }

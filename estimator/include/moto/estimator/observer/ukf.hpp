@@ -99,8 +99,8 @@ class UnscentedKalmanFilter {
   detail::SampleClock clock_;      ///< u_{k-1}, sample count
   double nis_ = 0.0;               ///< e_k
   /// Scratch of one step (n states, m outputs, N = 2 n + 1 points), sized at the first step and
-  /// reused: no allocation afterwards beyond the model's. Nothing in it carries over between
-  /// steps (each step overwrites what it reads), so copies and resets need not clear it.
+  /// reused, not reallocated (the model's passes keep their own temporaries). Nothing in it carries
+  /// over between steps (each step overwrites what it reads), so copies and resets need not clear it.
   struct UkfWork {
     Eigen::MatrixXd X, Y, Z;            ///< n x N sigma points, n x N and m x N their images
     Eigen::MatrixXd Qd, sqrt_Qd;        ///< n x n, Qd and its factor
