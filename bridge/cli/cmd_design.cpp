@@ -73,11 +73,15 @@ void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::Obser
         "header (--schedule-header)");
   const std::vector<double> speeds = schedule_speeds(a);
   const obs::Augmentation aug = io::load_augmentation(a.augmentation);
-  const obs::AugmentedDesign ad = obs::design_augmented(p, d, aug);
+  // The augmentation's resistance prior is the model's added rolling resistance (docs/observer.md
+  // sec. 11.7): with one, the base design is redone on that model vehicle (the file's hash stays p's).
+  const VehicleParams pm = obs::with_resistance_prior(p, aug);
+  const obs::AugmentedDesign ad =
+      obs::design_augmented(pm, aug.resistance_prior.on() ? obs::design_observer(pm, a.model, set, d.speed, w, opt) : d, aug);
   if (ad.L.size() > 0) io::require_adaptation_window(aug, ad.dt, a.augmentation);  // the runtime needs window >= dt
   std::vector<obs::AugmentedDesign> schedule;
   for (double v : speeds)
-    schedule.push_back(obs::design_augmented(p, obs::design_observer(p, a.model, set, v, w, opt), aug));
+    schedule.push_back(obs::design_augmented(pm, obs::design_observer(pm, a.model, set, v, w, opt), aug));
   // Every matrix a runtime reads is checked finite before anything is staged (as run_design's
   // require_finite_design): a NaN would otherwise be written as JSON null.
   io::require_finite_design(a.out + ": base", ad.base);

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -147,6 +148,12 @@ double paper_sensor_speed_tolerance(const VehicleParams& v, double V, double rat
   return ratio * (std::abs(F_fx_hat) + 0.6) / (2.0 * D_hat);
 }
 
+/// The shipped paper+aug augmentation (its rolling-resistance prior, docs/observer.md sec. 11.7).
+const obs::Augmentation& suite_paper_augmentation() {
+  static const obs::Augmentation a = io::load_augmentation(test::source_path("data/augmentation/paper_aug.toml"));
+  return a;
+}
+
 /// The suite's options for `scenarios` on the realistic plant with the shipped inputs.
 suite::SuiteOptions realistic_options(const std::vector<std::string>& scenarios, const char* tag) {
   suite::SuiteOptions o;
@@ -216,20 +223,30 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
     const bool aug = s.setting == suite::Setting::paper_aug || s.setting == suite::Setting::imu_aug;
     const double d_hat = aug ? s.static_disturbances.head(s.setting == suite::Setting::imu_aug ? 2 : 1).sum() : 0.0;
     if (s.setting == suite::Setting::corrected || s.setting == suite::Setting::paper_aug) {
-      // Paper sensors (no speed, no wheel speeds; docs/observer.md sec. 12). The model (f_r = 0) closes its
-      // balance tau_D / R_r = D(v_hat) + d_hat with the plant's tau_D = R_r (D(v) + f_r (F_fz + F_rz)):
-      // v_hat / v = sqrt(1 + (f_r (F_fz + F_rz) - d_hat) / D(v)), +21 % at 80 km/h. Bound on v_hat / v:
-      // paper_sensor_speed_tolerance, the neglected |F_fx_hat| + 0.6 N in D(v_hat) ~ 137 N (below 0.01).
-      // Measured within 0.002.
-      const double ratio = paper_sensor_speed_ratio(v, s.static_truth[ix::v_x], fr_Fz, d_hat);
+      // Paper sensors (no speed, no wheel speeds; docs/observer.md sec. 12). The model closes its balance
+      // tau_D / R_r = D(v_hat) + d0 + d_hat with the plant's tau_D = R_r (D(v) + f_r (F_fz + F_rz)), d0 =
+      // f_r0 m g the resistance of paper+aug's prior (sec. 11.7, the model's rolling resistance at the
+      // static loads; 0 for corrected): v_hat / v = sqrt(1 + (f_r (F_fz + F_rz) - d0 - d_hat) / D(v)), +21 %
+      // at 80 km/h for corrected. Bound on v_hat / v: paper_sensor_speed_tolerance, the neglected
+      // |F_fx_hat + f_r0 F_fz,static| + 0.6 N in D(v_hat) ~ 137 N (below 0.01). Measured within 0.002.
+      const obs::ResistancePrior& prior = suite_paper_augmentation().resistance_prior;
+      const double f_r0 = s.setting == suite::Setting::paper_aug ? prior.rolling_resistance : 0.0;  // [-]
+      const StaticLoads sl = static_loads(v);
+      const double d0 = f_r0 * (sl.F_fz + sl.F_rz), d0_f = f_r0 * sl.F_fz;  // [N]
+      const double ratio = paper_sensor_speed_ratio(v, s.static_truth[ix::v_x], fr_Fz, d0 + d_hat);
       BOOST_TEST(std::abs(1.0 + m[ix::v_x].static_error_rel - ratio) <
-                 paper_sensor_speed_tolerance(v, s.static_truth[ix::v_x], ratio, s.static_estimate[ix::F_fx]));
-      BOOST_TEST(m[ix::v_x].static_error_rel > 0.1);  // far outside 0.2 %: not met
-      // The model's free front wheel carries no force: F_fx_hat ~ 0, error +f_r F_fz (not met, > 5 N).
-      BOOST_TEST(std::abs(s.static_estimate[ix::F_fx]) < 0.1 * fr_Fzf);
-      BOOST_TEST(m[ix::F_fx].static_error > 5.0);
-      // The speed error's drag moves load to the rear in the estimate: the front load is not met either.
-      BOOST_TEST(s.load_static_error(0) / F_fz < -0.01);
+                 paper_sensor_speed_tolerance(v, s.static_truth[ix::v_x], ratio, s.static_estimate[ix::F_fx] + d0_f));
+      // The model's free front wheel carries its own rolling resistance: F_fx_hat ~ -f_r0 F_fz,static (0
+      // without the prior).
+      BOOST_TEST(std::abs(s.static_estimate[ix::F_fx] + d0_f) < 0.1 * fr_Fzf);
+      if (s.setting == suite::Setting::corrected) {
+        BOOST_TEST(m[ix::v_x].static_error_rel > 0.1);  // far outside 0.2 %: not met
+        BOOST_TEST(m[ix::F_fx].static_error > 5.0);     // error +f_r F_fz: not met
+        // The speed error's drag moves load to the rear in the estimate: the front load is not met either.
+        BOOST_TEST(s.load_static_error(0) / F_fz < -0.01);
+      }
+      // paper+aug here sits at its prior, the plant's own f_r: its figures are no evidence either way
+      // (its musts are judged at the ends of the prior's range, paper_aug_over_the_prior_range_on_the_realistic_plant).
     } else {
       // IMU sensors (imu, imu+aug): the wheel speeds pin the speed: v_x within 0.2 % (met), loads within 1 %.
       BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3);
@@ -542,6 +559,10 @@ double max_change_but_psi(const State& a, const State& b, const State& scale) {
 // other reading, an observer without f_r on a plant with it, is the realistic plant's straights above
 // and augmentation_test/resistance_step_from_rolling_resistance_is_estimated (the Jourdain plant: d
 // reaches f_r F_z), out of reach with the paper sensors (augmentation_test/paper_sensors_cannot_see_the_resistance).
+// paper+aug runs here without the shipped file's rolling-resistance prior (paper_aug.toml without its
+// prior_rolling_resistance lines): the prior stands for a resistance the model's data lack (sec. 11.7,
+// added to the vehicle file's own f_r), while here the model's file has it; the prior's own model is
+// the same added f_r (augmentation_test/resistance_prior_is_the_total_resistance_at_its_mean).
 BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_settings_exact) {
   const fs::path dir = fs::temp_directory_path() / ("moto_aug_suite_rolling_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -550,7 +571,12 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
   fs::create_directories(dir);
   {
     std::ofstream(rolling) << test::replace_n(test::read_text(shipped), "rolling_resistance = 0.0 ", "rolling_resistance = 0.015 ", 2);
+    std::ifstream in(test::source_path("data/augmentation/paper_aug.toml"));
+    std::ofstream out(dir / "paper_aug_without_prior.toml");
+    for (std::string line; std::getline(in, line);)
+      if (line.rfind("prior_rolling_resistance", 0) != 0) out << line << "\n";
   }
+  BOOST_REQUIRE(!io::load_augmentation((dir / "paper_aug_without_prior.toml").string()).resistance_prior.on());
   const std::string scenario = test::read_text(test::source_path("scenarios/paper/straight_80kph.toml"));
   std::vector<suite::SuiteResult> r;
   std::vector<std::string> out;
@@ -560,6 +586,7 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
         << test::replace_once(scenario, "\"data/vehicles/gsxr1000.toml\"", "\"" + (tag == "on" ? rolling.string() : shipped) + "\"");
     suite::SuiteOptions o = realistic_options({"straight_80kph"}, ("rolling_" + tag + "_").c_str());
     o.scenario_dir = (dir / tag).string();
+    o.paper_augmentation = (dir / "paper_aug_without_prior.toml").string();
     o.plants = {"matched"};
     o.settings = {suite::Setting::corrected, suite::Setting::imu, suite::Setting::paper_aug, suite::Setting::imu_aug};
     r.push_back(suite::run_paper_suite(o, nullptr));
@@ -611,14 +638,14 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
 // them and on the rider-mass straights, and the rider-mass claim (estimates change < 0.1 % against
 // straight_50kph, max over the states but psi). Read from metrics.json. What is asserted, and why:
 // - imu+aug v_x: met (the wheel speeds fix the speed; measured -0.000 / -0.016 %).
-// - paper+aug v_x: not met, by the undetectable resistance read as drag (augmentation_test/
-//   paper_sensors_cannot_see_the_resistance): v_hat / v = sqrt(1 + (f_r (F_fz + F_rz) - d_hat) / D(v)),
-//   bound paper_sensor_speed_tolerance of each run (0.018 at 50 km/h, 0.0032 at 100; measured residuals
-//   -0.0053 / -0.0012), also on the rider-mass straights, where the undetectable resistance grows with the
-//   load (measured +46.4 / +13.8 %; the aug settings carry no fixed gain, so gain80_at_* are the straights
-//   again for paper+aug and imu+aug's on another noise draw); on straight_50kph and straight_100kph (80 km/h:
-//   the first case) also F_fx > 5 N and the front load below -1 % (measured +20.6 / +20.4 N, -1.16 /
-//   -1.03 %): the undetected resistance read as drag at the drag's height (docs/observer.md sec. 12).
+// - paper+aug v_x: the undetectable resistance beyond the prior's d0 = f_r0 m g read as drag
+//   (augmentation_test/paper_sensors_cannot_see_the_resistance; docs/observer.md sec. 11.7):
+//   v_hat / v = sqrt(1 + (f_r (F_fz + F_rz) - d0 - d_hat) / D(v)), bound paper_sensor_speed_tolerance of
+//   each run, also on the rider-mass straights, where the plant's resistance moves with the load (the
+//   aug settings carry no fixed gain, so gain80_at_* are the straights again for paper+aug and imu+aug's
+//   on another noise draw). These nominal-plant runs sit at the prior (f_r = f_r0 = 0.015), so paper+aug's
+//   F_fx, v_x and loads here are no evidence: its musts are judged at the ends of the prior's range
+//   (paper_aug_over_the_prior_range_on_the_realistic_plant).
 // - rider mass, the truth itself: the plant's rolling resistance is proportional to the load, so its
 //   F_fx = -f_r F_fz moves by -f_r dF_fz (bound 2 % of f_r F_fz: the 1 % of the 80 km/h case, twice);
 //   an exact estimator's estimates change as the truth does, and that change exceeds 0.1 % of the
@@ -670,22 +697,18 @@ BOOST_AUTO_TEST_CASE(off_design_and_rider_mass_straights_on_the_realistic_plant)
                                     m.at("normal_loads").at("F_rz").at("static_truth").get<double>());
         const double V = m.at("states").at("v_x").at("static_truth").get<double>();
         const double F_fx_hat = m.at("states").at("F_fx").at("static_truth").get<double>() + m.at("states").at("F_fx").at("static_error").get<double>();
-        const double ratio = paper_sensor_speed_ratio(v, V, fr_Fz, m.at("static_disturbances").at(0).get<double>());
-        const double tol = paper_sensor_speed_tolerance(v, V, ratio, F_fx_hat);
+        const double f_r0 = suite_paper_augmentation().resistance_prior.rolling_resistance;  // [-] the prior (sec. 11.7)
+        const StaticLoads sl = static_loads(v);
+        const double ratio = paper_sensor_speed_ratio(v, V, fr_Fz, f_r0 * (sl.F_fz + sl.F_rz) + m.at("static_disturbances").at(0).get<double>());
+        const double tol = paper_sensor_speed_tolerance(v, V, ratio, F_fx_hat + f_r0 * sl.F_fz);
         BOOST_TEST_MESSAGE("  speed ratio " << 1.0 + vx << ", formula " << ratio << " (tolerance " << tol << ")");
         BOOST_TEST(std::abs(1.0 + vx - ratio) < tol, s);
-        BOOST_TEST(vx > 0.1, s);
       }
       if (s.rfind("rider_mass", 0) != 0) {
         if (setting == suite::Setting::imu_aug) {
           BOOST_TEST(std::abs(vx) < 2e-3, s);
           for (int k = 0; k < 2; ++k) BOOST_TEST(std::abs(load[k]) < 0.01, s << " load " << k);
-        } else {
-          if (s.rfind("straight", 0) == 0) {  // the design-speed must and the front load, not met (sec. 12, item 2)
-            BOOST_TEST(m.at("states").at("F_fx").at("static_error").get<double>() > 5.0, s);
-            BOOST_TEST(load[0] < -0.01, s);
-          }
-        }
+        }  // paper+aug on these nominal-plant straights sits at its prior: its musts are judged at the range's ends
         continue;
       }
       // rider mass
@@ -770,6 +793,94 @@ BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resist
     BOOST_TEST(minimax_speed > 2e-3);  // no estimator meets v_x at both ends
     BOOST_TEST(halfway_speed > 2e-3);
   }
+}
+
+namespace {
+/// The plant of one end of the prior's range, under `dir`: a copy of the realistic plant's data file
+/// with rolling resistance `f_r` [-] on both tyres (the shipped file's 0.015 replaced, nothing else),
+/// beside a copy of the paper's vehicle file (its [realistic] companion is named relative to it; the
+/// observers' Table 1 data unchanged), and the straights at 50 / 80 / 100 km/h pointing at that copy.
+/// Returns the scenario directory.
+std::string realistic_plant_with_rolling_resistance(const fs::path& dir, double f_r) {
+  fs::create_directories(dir / "scenarios");
+  fs::copy_file(test::source_path("data/vehicles/gsxr1000.toml"), dir / "gsxr1000.toml", fs::copy_options::overwrite_existing);
+  std::ostringstream value;
+  value.precision(17);
+  value << "rolling_resistance = " << f_r << " ";
+  std::ofstream(dir / "gsxr1000_realistic.toml")
+      << test::replace_n(test::read_text(test::source_path("data/vehicles/gsxr1000_realistic.toml")), "rolling_resistance = 0.015 ",
+                         value.str(), 2);
+  for (const char* sc : {"straight_50kph", "straight_80kph", "straight_100kph"})
+    std::ofstream(dir / "scenarios" / (std::string(sc) + ".toml"))
+        << test::replace_once(test::read_text(test::source_path("scenarios/paper/" + std::string(sc) + ".toml")),
+                              "\"data/vehicles/gsxr1000.toml\"", "\"" + (dir / "gsxr1000.toml").string() + "\"");
+  return (dir / "scenarios").string();
+}
+}  // namespace
+
+// The must of paper+aug's normal loads (docs/paper_suite.md "Where each mismatch must stands"; docs/observer.md
+// sec. 11.7, 12): static error < 1 % of the static load, front and rear, on the realistic plant at 50 / 80 /
+// 100 km/h, over the published range of the rolling resistance its prior stands for. The resistance is not
+// detectable with the paper sensors (augmentation_test/paper_sensors_cannot_see_the_resistance), so the estimate
+// rests on the prior; paper_aug.toml puts it at the range's centre, f_r0 = 0.015, which is also the realistic
+// plant's own value (both from Cossalter's 0.01..0.02), so a run on the shipped plant proves nothing. The claim
+// is the worst case over the range: the plant is run with f_r = 0.010 and 0.020 (the file's range ends, a test
+// copy of its data), the prior at the centre. Required at both ends and all three speeds: |F_fz|, |F_rz|
+// static error < 1 % (the must itself; predicted from paper_sensor_front_load_spread_over_the_undetectable_resistance,
+// the estimate's front load moves by 1.28..1.34 % over f_r = 0..0.015, so a third of that at an end, plus the
+// formula's own residual on this plant, up to 0.26 %); and the plant ran the end: its free front wheel brakes
+// with -f_r F_fz (within 1 %, as above). Also required, as the other side of the same undetectability: the
+// longitudinal musts stay out of reach over the range, worst of the two ends |F_fx| > 5 N (the truth's -f_r F_fz
+// moves by (0.02 - 0.01) / 2 F_fz = 7.3 N while the estimate cannot) and |v_x| > 0.2 %, each end's v_x following
+// the balance v_hat / v = sqrt(1 + (f_r (F_fz + F_rz) - d0 - d_hat) / D(v)) (paper_sensor_speed_tolerance).
+// A prior ignored or applied with the wrong sign fails the loads at the ends (checked once by breaking
+// obs::with_resistance_prior both ways).
+BOOST_AUTO_TEST_CASE(paper_aug_over_the_prior_range_on_the_realistic_plant) {
+  const obs::ResistancePrior& prior = suite_paper_augmentation().resistance_prior;
+  BOOST_REQUIRE(prior.on());
+  const VehicleParams& v = test::gsxr1000();
+  const sim::RealisticParams rp = sim::load_realistic_params(test::source_path("data/vehicles/gsxr1000_realistic.toml"), v);
+  BOOST_TEST(rp.front_tyre.rolling_resistance == prior.rolling_resistance);  // the shipped plant sits at the prior
+  BOOST_REQUIRE(prior.low < prior.rolling_resistance && prior.rolling_resistance < prior.high);
+  const StaticLoads sl = static_loads(v);
+  const double d0 = prior.rolling_resistance * (sl.F_fz + sl.F_rz), d0_f = prior.rolling_resistance * sl.F_fz;  // [N]
+  const fs::path dir = fs::temp_directory_path() / ("moto_aug_suite_range_" + std::to_string(::getpid()));
+  std::map<std::string, double> worst_F_fx, worst_v_x;  // per scenario, over the two ends [N], [-]
+  for (const double f_r : {prior.low, prior.high}) {
+    const std::string tag = f_r < prior.rolling_resistance ? "low" : "high";
+    suite::SuiteOptions o = realistic_options({"straight_50kph", "straight_80kph", "straight_100kph"}, ("range_" + tag + "_").c_str());
+    o.scenario_dir = realistic_plant_with_rolling_resistance(dir / tag, f_r);
+    o.settings = {suite::Setting::paper_aug};
+    const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
+    BOOST_REQUIRE_EQUAL(r.scenarios.size(), 3u);
+    for (const suite::ScenarioOutcome& so : r.scenarios) {
+      BOOST_REQUIRE_EQUAL(so.runs.size(), 1u);
+      const suite::RunSummary& s = so.runs.front();
+      const auto& m = s.metrics;
+      const double F_fz = s.load_static_truth(0), F_rz = s.load_static_truth(1);  // [N] the plant's loads
+      const double front = s.load_static_error(0) / F_fz, rear = s.load_static_error(1) / F_rz;  // [-]
+      const double V = s.static_truth[ix::v_x], d_hat = s.static_disturbances(0);
+      const double ratio = paper_sensor_speed_ratio(v, V, f_r * (F_fz + F_rz), d0 + d_hat);
+      const double tol = paper_sensor_speed_tolerance(v, V, ratio, s.static_estimate[ix::F_fx] + d0_f);
+      BOOST_TEST_MESSAGE("f_r " << f_r << ", " << so.scenario.name << ": F_fz " << 100 * front << " %, F_rz " << 100 * rear
+                         << " %, F_fx " << m[ix::F_fx].static_error << " N, F_rx " << m[ix::F_rx].static_error << " N, v_x "
+                         << 100 * m[ix::v_x].static_error_rel << " % (formula " << 100 * (ratio - 1.0) << " %), d_hat " << d_hat << " N");
+      BOOST_TEST(std::abs(s.static_truth[ix::F_fx] + f_r * F_fz) < 0.01 * f_r * F_fz, so.scenario.name);
+      BOOST_TEST(std::abs(front) < 0.01, so.scenario.name << " f_r " << f_r);
+      BOOST_TEST(std::abs(rear) < 0.01, so.scenario.name << " f_r " << f_r);
+      BOOST_TEST(std::abs(1.0 + m[ix::v_x].static_error_rel - ratio) < tol, so.scenario.name << " f_r " << f_r);
+      worst_F_fx[so.scenario.name] = std::max(worst_F_fx[so.scenario.name], std::abs(m[ix::F_fx].static_error));
+      worst_v_x[so.scenario.name] = std::max(worst_v_x[so.scenario.name], std::abs(m[ix::v_x].static_error_rel));
+    }
+    fs::remove_all(o.out_dir);
+  }
+  BOOST_REQUIRE_EQUAL(worst_F_fx.size(), 3u);
+  for (const auto& [name, F] : worst_F_fx) {
+    BOOST_TEST_MESSAGE(name << ": worst case over the range |F_fx| " << F << " N, |v_x| " << 100 * worst_v_x[name] << " %");
+    BOOST_TEST(F > 5.0, name);                  // out of reach: not met over the range
+    BOOST_TEST(worst_v_x[name] > 2e-3, name);  // likewise
+  }
+  fs::remove_all(dir);
 }
 
 // The rider-mass straights' normal-load must (< 1 % of the static load, docs/paper_suite.md "Where

@@ -16,7 +16,7 @@
 # Usage: cmake -DMOTO=<moto> -DOUT=<scratch dir> -DAUG=<augmentation file> -DPAPER_AUG=<paper-set
 #        augmentation file> [-DTIMEOUT=s] -P cli_paper_report_text.cmake
 include(${CMAKE_CURRENT_LIST_DIR}/cli_paper_cases.cmake)  # moto_paper_case, TIMEOUT
-set(paper_aug_default "`paper+aug`: the corrected observer with the disturbance states of `data/augmentation/paper_aug.toml` (a total resistance state);")
+set(paper_aug_default "`paper+aug`: the corrected observer with the disturbance states of `data/augmentation/paper_aug.toml` (a total resistance state about a rolling-resistance prior f_r0 = 0.015, range 0.01..0.02);")
 set(paper_aug_given "${paper_aug_default}")
 set(paper_aug_paper "`paper+aug`: the corrected observer with the disturbance states of `${PAPER_AUG}` (a total resistance state and the psi_dot bias; prior_std not used (steady gain));")
 set(tail "and the longitudinal specific-force offset, f_x bias plus g times a static pitch), time-varying gain (Riccati recursion from the augmentation's prior_std, docs/observer.md sec. 11.1)")

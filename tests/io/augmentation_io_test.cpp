@@ -15,6 +15,7 @@
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/augmented_gain_io.hpp"
+#include "moto/io/gain_header.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "test_paths.hpp"
 #include "vehicles.hpp"
@@ -511,4 +512,69 @@ BOOST_AUTO_TEST_CASE(gains_json_carries_the_alarm_fall_time) {
     bad["augmentation"]["adaptation"]["alarm_fall_time"] = value;
     expect_gain_refusal(bad, "augmentation.adaptation.alarm_fall_time", found);
   }
+}
+
+// The rolling-resistance prior (docs/observer.md sec. 11.7) of data/augmentation/paper_aug.toml is read,
+// and every bad form refused on one line naming the file and the key: a coefficient or range end
+// outside [0, 0.05], f_r0 outside its range, a range of another length, one key without the other,
+// the keys on a kind other than resistance_total.
+BOOST_AUTO_TEST_CASE(resistance_prior_is_read_and_bad_values_are_refused) {
+  const obs::Augmentation shipped = io::load_augmentation(test::source_path("data/augmentation/paper_aug.toml"));
+  BOOST_TEST(shipped.resistance_prior.on());
+  BOOST_TEST(shipped.resistance_prior.rolling_resistance == 0.015);
+  BOOST_TEST(shipped.resistance_prior.low == 0.010);
+  BOOST_TEST(shipped.resistance_prior.high == 0.020);
+  BOOST_TEST(!io::load_augmentation_from_string(kGood, "good.toml").resistance_prior.on());  // absent: d reverts to 0
+  const std::string with = replace(kGood, "process_weight = 10.0",
+                                   "process_weight = 10.0\nprior_rolling_resistance = 0.015\nprior_rolling_resistance_range = [0.01, 0.02]");
+  const obs::ResistancePrior r = io::load_augmentation_from_string(with, "good.toml").resistance_prior;
+  BOOST_TEST((r.on() && r.rolling_resistance == 0.015 && r.low == 0.01 && r.high == 0.02));
+  expect_refusal(replace(with, "= 0.015", "= 0.06"), "disturbance[0].prior_rolling_resistance");
+  expect_refusal(replace(with, "= 0.015", "= -0.001"), "disturbance[0].prior_rolling_resistance");
+  expect_refusal(replace(with, "[0.01, 0.02]", "[0.01, 0.051]"), "disturbance[0].prior_rolling_resistance_range");
+  expect_refusal(replace(with, "[0.01, 0.02]", "[0.016, 0.02]"), "disturbance[0].prior_rolling_resistance_range");
+  expect_refusal(replace(with, "[0.01, 0.02]", "[0.01]"), "disturbance[0].prior_rolling_resistance_range");
+  expect_refusal(replace(with, "\nprior_rolling_resistance_range = [0.01, 0.02]", ""), "disturbance[0].prior_rolling_resistance_range");
+  expect_refusal(replace(with, "prior_rolling_resistance = 0.015\n", ""), "disturbance[0].prior_rolling_resistance");
+  expect_refusal(replace(with, "\"resistance_total\"", "\"resistance_front\""), "disturbance[0].prior_rolling_resistance");
+}
+
+// The gains JSON and the C header carry the prior: version 5 with augmentation.resistance_prior, read
+// back to the same prior and to matrices and equilibrium bit for bit (the design on the model vehicle
+// obs::with_resistance_prior, as `moto design --augmentation` and the suite make it); a version 1..4
+// file with the key and a version-5 file without it refused, and the prior's values checked as the
+// augmentation file checks them. The header names f_r0 and its range.
+BOOST_AUTO_TEST_CASE(gains_json_and_header_carry_the_resistance_prior) {
+  const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/paper.toml"));
+  const obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/paper_aug.toml"));
+  const VehicleParams p = obs::with_resistance_prior(test::gsxr1000(), aug);
+  BOOST_TEST(p.front_wheel.rolling_resistance == 0.015);  // the paper's data set has none: f_r0 alone
+  BOOST_TEST(p.rear_wheel.rolling_resistance == 0.015);
+  const obs::AugmentedDesign d = obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, 80 / 3.6), aug);
+  const std::string text = io::augmented_gain_json(d);
+  BOOST_TEST(nlohmann::json::parse(text)["version"] == 5);
+  const obs::AugmentedDesign r = io::parse_augmented_gain_json(text, "prior.json");
+  const obs::ResistancePrior& rp = r.augmentation.resistance_prior;
+  BOOST_TEST((rp.on() && rp.rolling_resistance == 0.015 && rp.low == 0.010 && rp.high == 0.020));
+  BOOST_TEST((r.base.X_star.array() == d.base.X_star.array()).all());
+  BOOST_TEST((r.base.u_star.array() == d.base.u_star.array()).all());
+  BOOST_TEST((r.base.y_star.array() == d.base.y_star.array()).all());
+  BOOST_TEST((r.L.array() == d.L.array()).all());
+  BOOST_TEST((r.Ad.array() == d.Ad.array()).all());
+  nlohmann::json bad = nlohmann::json::parse(text);
+  for (const int v : {1, 2, 3, 4}) {
+    bad["version"] = v;
+    expect_gain_refusal(bad, "version", std::to_string(v) + " with augmentation.resistance_prior; allowed: 5");
+  }
+  bad = nlohmann::json::parse(text);
+  bad["augmentation"].erase("resistance_prior");
+  expect_gain_refusal(bad, "version", "5 without augmentation.resistance_prior; allowed: 1..4");
+  bad = nlohmann::json::parse(text);
+  bad["augmentation"]["resistance_prior"]["rolling_resistance"] = 0.06;
+  expect_gain_refusal(bad, "augmentation.resistance_prior.rolling_resistance", "0.06");
+  bad = nlohmann::json::parse(text);
+  bad["augmentation"]["resistance_prior"]["range"] = {0.016, 0.02};
+  expect_gain_refusal(bad, "augmentation.resistance_prior.range");
+  const std::string h = io::augmented_gain_header(d, "MOTO_OBS", "prior.h");
+  BOOST_TEST(contains(h, "Rolling-resistance prior f_r0 = 0.015 (range 0.01..0.02)"), h.substr(0, 2000));
 }

@@ -70,7 +70,7 @@ void normal_load_metrics(const rider::Scenario& s, const runs::RunRecord& rec, c
     // X_hat[k] is the estimate of sample k, the tap's entry k (one update per sample).
     const std::size_t j = k;
     const double res = j < n_steps ? tap.resistance_moment()[j] : 0.0;
-    const obs::NormalLoads L = obs::estimate_normal_loads(s.nominal_vehicle, e.X_hat[k], res, aero);
+    const obs::NormalLoads L = obs::estimate_normal_loads(tap.vehicle(), e.X_hat[k], res, aero);
     const Eigen::Vector2d est(L.F_fz, L.F_rz);
     const Eigen::Vector2d truth(rec.samples[k].extras(runs::icontact::F_fz), rec.samples[k].extras(runs::icontact::F_rz));
     sq += (est - truth).cwiseAbs2();

@@ -33,6 +33,8 @@ class DisturbanceTap final : public obs::Observer {
   const std::vector<double>& noise_scale() const { return s_; }
   const std::vector<char>& nis_alarm() const { return alarm_; }
   double noise_floor() const { return floor_; }
+  /// The observer's model vehicle: the one its normal loads are estimated on (with its rolling resistance).
+  const VehicleParams& vehicle() const { return p_; }
 
  private:
   void start(const obs::SensorSample& s) override { forward(s); }

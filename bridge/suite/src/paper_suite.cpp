@@ -156,7 +156,19 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
                             bridge::seed_from_label(s.name + "/" + plant + "/" + (spec.imu ? "imu" : to_string(setting)),
                                                     sh.opt->seed),
                             /*enabled=*/spec.imu);
-  DisturbanceTap tap(*ob, s.nominal_vehicle);  // records the resistance estimates for the normal loads
+  // The observer's model vehicle (with an augmentation's resistance prior, docs/observer.md sec. 11.7):
+  // the tap records the resistance estimates on it, and the normal loads are estimated on it.
+  const VehicleDesigns& vd = sh.designs.at(s.vehicle_file);
+  DisturbanceTap tap(*ob, setting == Setting::paper_aug ? vd.aug_paper_vehicle
+                          : setting == Setting::imu_aug ? vd.aug_imu_vehicle
+                                                        : s.nominal_vehicle);
+  const std::vector<obs::AugmentedDesign>* aug = setting == Setting::paper_aug ? &vd.aug_paper
+                                                 : setting == Setting::imu_aug ? &vd.aug_imu
+                                                                               : nullptr;
+  if (aug && !aug->empty() && aug->front().augmentation.resistance_prior.on()) {
+    const obs::ResistancePrior& p = aug->front().augmentation.resistance_prior;
+    r.resistance_prior = {true, p.rolling_resistance, p.low, p.high};
+  }
   const bridge::EstimationResult e = bridge::run_estimation(rec, y_clean, tap, noise, X0, r.final_window, r.scales);
   normal_load_metrics(s, rec, e, tap, r);
   if (const obs::DisturbanceStates* t = ob->disturbance_states(); t && r.adaptation.alarms >= 0) {

@@ -67,6 +67,21 @@ ClaimResult rider_mass_claim(const rider::EstimationSpec& e, const RunSummary& r
   return c;
 }
 
+/// A longitudinal claim (F_x, v_x) met by a run whose observer has a rolling-resistance prior is not
+/// counted as met (docs/observer.md sec. 11.7): without a speed or wheel-speed sensor the resistance is
+/// undetectable, so the figure is the prior's and holds where the plant's f_r is f_r0, not over the range
+/// the prior stands for (the nominal realistic plant's f_r is the range's centre, where the prior sits).
+ClaimResult at_prior_only(ClaimResult c, const RunSummary& r) {
+  if (!c.met || !r.resistance_prior.given) return c;
+  c.met = false;
+  c.qualifier = "met only at the prior's value";
+  c.detail += " at the prior's rolling resistance f_r0 = " + num(r.resistance_prior.value) +
+              " only, which the resistance being undetectable with these sensors makes the figure's source: not met "
+              "over the prior's range " + num(r.resistance_prior.low) + ".." + num(r.resistance_prior.high) +
+              " (docs/observer.md sec. 11.7)";
+  return c;
+}
+
 /// The scenario's claim on one run; evaluated == false without a claim or without the reference run.
 ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, const RunSummary& r) {
   switch (e.claim) {
@@ -75,13 +90,13 @@ ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, con
       ClaimResult c{true, std::max(a, b) < e.claim_value, std::max(a, b), "N", "", {ix::F_fx, ix::F_rx}};
       c.detail = "F_fx " + num_floored(a, r.scales(ix::F_fx)) + " N, F_rx " + num_floored(b, r.scales(ix::F_rx)) +
                  " N: " + within(c.met);
-      return c;
+      return at_prior_only(c, r);
     }
     case rider::PaperClaim::off_design: {  // met: |v_x static error| no larger than the paper's
       const double a = std::abs(r.metrics[ix::v_x].static_error_rel);
       ClaimResult c{true, a <= e.claim_value, 100.0 * a, "%", "", {ix::v_x}};
       c.detail = "v_x " + pct_floored(a) + " (paper: " + pct(e.claim_value) + ")";
-      return c;
+      return at_prior_only(c, r);
     }
     case rider::PaperClaim::rider_mass: {
       const RunSummary* ref = reference_run(res, e, r);
@@ -134,7 +149,7 @@ std::vector<int> claimed_states(const ScenarioOutcome& so) {
 
 std::string claim_cell(const rider::EstimationSpec& e, const RunSummary& r) {
   if (!r.claim.evaluated) return "n/a: " + r.claim.detail;
-  const std::string verdict = r.claim.met ? "met" : "**not met**";
+  const std::string verdict = r.claim.met ? "met" : "**not met**" + (r.claim.qualifier.empty() ? "" : " (" + r.claim.qualifier + ")");
   // The rider-mass sentence names the worst states and the plant's own change: more than the figure.
   return verdict + ", " + (e.claim == rider::PaperClaim::rider_mass ? r.claim.detail : claim_figure(r));
 }
@@ -178,11 +193,15 @@ void claims_summary(std::ostream& md, const SuiteResult& res, const SuiteOptions
       for (Setting s : opt.settings) {
         const RunSummary* r = find_run(res.scenarios, so->scenario.name, plant, s);
         if (!r || !r->claim.evaluated) md << " n/a |";
-        else md << ' ' << (r->claim.met ? "met" : "**not met**") << ", " << claim_figure(*r) << " |";
+        else
+          md << ' ' << (r->claim.met ? "met" : "**not met**")
+             << (r->claim.qualifier.empty() ? "" : " (" + r->claim.qualifier + ")") << ", " << claim_figure(*r) << " |";
       }
     md << "\n";
   }
-  md << "\nMet: below the paper's bound (off-design: a static v_x error no larger than the paper's); `< 1e-9`: "
+  md << "\nMet: below the paper's bound (off-design: a static v_x error no larger than the paper's); \"met only at "
+        "the prior's value\": within the bound with a rolling-resistance prior that the plant's own f_r equals, not "
+        "counted (the paper sensors cannot see the resistance, docs/observer.md sec. 11.7); `< 1e-9`: "
         "below the numerical floor (1e-9 of the state's scale). "
         "Per scenario below: the claimed states' static error and RMSE per plant and setting; every "
         "other number in the scenario's `metrics.json`.\n\n";

@@ -257,11 +257,14 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
       d.schedule_paper = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, paper_set, grid, w, dopt);
       design_imu(d, s.nominal_vehicle, imu_set, grid, w, kalman_w, dopt);
       // Augmented schedules: the base designs discrete at the sensor rate (DesignOptions default).
+      // Each on its model vehicle: the scenario's with the augmentation's resistance prior (sec. 11.7).
+      d.aug_paper_vehicle = obs::with_resistance_prior(s.nominal_vehicle, paper_aug);
+      d.aug_imu_vehicle = obs::with_resistance_prior(s.nominal_vehicle, imu_aug);
       for (double V : grid) {
-        const VehicleParams& p = s.nominal_vehicle;
-        d.aug_paper.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, paper_set, V, w), paper_aug));
+        const VehicleParams &pp = d.aug_paper_vehicle, &pi = d.aug_imu_vehicle;
+        d.aug_paper.push_back(obs::design_augmented(pp, obs::design_observer(pp, ModelConfig{}, paper_set, V, w), paper_aug));
         if (imu_aug_on)
-          d.aug_imu.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, imu_set, V, w_imu_aug), imu_aug));
+          d.aug_imu.push_back(obs::design_augmented(pi, obs::design_observer(pi, ModelConfig{}, imu_set, V, w_imu_aug), imu_aug));
       }
     }
     const long key = speed_key(s.estimation.design_speed);

@@ -35,6 +35,10 @@ struct VehicleDesigns {
   /// Settings paper+aug, imu+aug: discrete augmented designs at the sensor rate, one per schedule
   /// speed, corrected profile (docs/observer.md sec. 11).
   std::vector<obs::AugmentedDesign> aug_paper, aug_imu;
+  /// Their model vehicles, obs::with_resistance_prior of the scenario's vehicle and the augmentation
+  /// (the vehicle itself without a rolling-resistance prior, docs/observer.md sec. 11.7): the designs'
+  /// and the normal-load estimates' (normal_load_metrics.hpp).
+  VehicleParams aug_paper_vehicle, aug_imu_vehicle;
 };
 
 /// The augmentation of the settings ekf+aug, ukf+aug (the filters' physical bias model).

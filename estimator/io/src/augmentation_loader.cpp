@@ -10,6 +10,30 @@
 namespace moto::io {
 
 namespace {
+/// The prior on the rolling resistance (docs/observer.md sec. 11.7) of one [[disturbance]] t of kind k:
+/// prior_rolling_resistance f_r0 [-] and prior_rolling_resistance_range [low, high] [-], together or
+/// neither, on resistance_total only, every value in [0, kMaxRollingResistancePrior] (0.05, twice the
+/// top of the published 0.01..0.02 for road tyres: a larger coefficient is no tyre on a road), low <=
+/// f_r0 <= high.
+void read_resistance_prior(const TomlReader& t, obs::Disturbance k, obs::Augmentation& a) {
+  const bool coef = t.has("prior_rolling_resistance"), range = t.has("prior_rolling_resistance_range");
+  if (!coef && !range) return;
+  if (k != obs::Disturbance::resistance_total)
+    t.fail(coef ? "prior_rolling_resistance" : "prior_rolling_resistance_range",
+           "allowed only on kind = \"resistance_total\" (a prior mean f_r0 (F_fz + F_rz) of the total resistance)");
+  if (coef != range)
+    t.fail(coef ? "prior_rolling_resistance_range" : "prior_rolling_resistance",
+           "missing; allowed: prior_rolling_resistance and prior_rolling_resistance_range together or neither");
+  const Range allowed = Range::closed(0.0, obs::kMaxRollingResistancePrior);
+  obs::ResistancePrior& p = a.resistance_prior;
+  p.given = true;
+  p.rolling_resistance = t.number("prior_rolling_resistance", allowed);
+  const std::vector<double> lh = t.numbers("prior_rolling_resistance_range", allowed, "", 2, 2);
+  p.low = lh[0], p.high = lh[1];
+  if (!(p.low <= p.rolling_resistance && p.rolling_resistance <= p.high))
+    t.fail("prior_rolling_resistance_range", "allowed: [low, high] with low <= prior_rolling_resistance <= high");
+}
+
 obs::Augmentation read(const TomlReader& root) {
   obs::Augmentation a;
   const TomlReader head = root.table("augmentation");
@@ -31,6 +55,7 @@ obs::Augmentation read(const TomlReader& root) {
     s.prior_std = t.number_or("prior_std", 0.0, Range::positive(), unit);
     if ((s.prior_std > 0.0) != (a.states.empty() ? s.prior_std > 0.0 : a.states.front().prior_std > 0.0))
       t.fail("prior_std", "given for some disturbances only; allowed: on every [[disturbance]] or on none");
+    read_resistance_prior(t, s.kind, a);
     a.states.push_back(s);
   }
   if (const std::optional<TomlReader> t = root.optional_table("adaptation")) {  // augmented_tv_observer.hpp

@@ -29,7 +29,11 @@ constexpr const char* kFormat = "moto.augmented_gain";
 // docs/observer.md sec. 11.6), so a version-3 reader refuses it; versions 1..4 are read. The version
 // and the key go together as for version 3: a version 1..3 file with it, a version-4 file without it,
 // are refused.
-constexpr int kVersion = 1, kVersionAdaptive = 2, kVersionInputTrigger = 3, kVersionAlarmFall = 4;
+// Version 5: the augmentation carries resistance_prior {rolling_resistance, range} (written only then,
+// docs/observer.md sec. 11.7), so a version-4 reader refuses it instead of running a design whose
+// equilibrium holds a rolling resistance it does not know of; versions 1..5 are read. Version 5 allows
+// any of the adaptation keys; the version and the prior go together as above.
+constexpr int kVersion = 1, kVersionAdaptive = 2, kVersionInputTrigger = 3, kVersionAlarmFall = 4, kVersionPrior = 5;
 /// Whether the gains JSON j has augmentation.adaptation.<key> (r names the file when "augmentation" is
 /// missing): the keys that fix the version (above).
 bool has_adaptation_key(const JsonReader& r, const json& j, const char* key) {
@@ -69,6 +73,9 @@ json augmentation_object(const obs::Augmentation& a) {
   }
   if (a.adaptation.on() && a.adaptation.alarm_fall_time > 0.0)  // version 4
     o["adaptation"]["alarm_fall_time"] = a.adaptation.alarm_fall_time;
+  if (a.resistance_prior.on())  // version 5
+    o["resistance_prior"] = {{"rolling_resistance", a.resistance_prior.rolling_resistance},
+                             {"range", {a.resistance_prior.low, a.resistance_prior.high}}};
   return o;
 }
 
@@ -98,6 +105,24 @@ obs::Augmentation augmentation_from(const JsonReader& r, const json& j, const st
     if (!a.states.empty() && (s.prior_std > 0.0) != (a.states.front().prior_std > 0.0))
       r.fail(p + "prior_std", "given for some disturbances only; allowed: > 0 on every disturbance or on none");
     a.states.push_back(s);
+  }
+  if (j.contains("resistance_prior")) {  // version 5 (checked by the caller); as the augmentation file
+    const std::string p = path + "resistance_prior.";
+    const json& t = j["resistance_prior"];
+    if (!t.is_object()) r.fail(path + "resistance_prior", "expected an object with rolling_resistance, range");
+    const std::string allowed = "allowed: a coefficient in [0, " + json(obs::kMaxRollingResistancePrior).dump() + "]";
+    obs::ResistancePrior& pr = a.resistance_prior;
+    pr.given = true;
+    pr.rolling_resistance = r.number(t, "rolling_resistance", p);
+    const Eigen::VectorXd lh = r.vector(t, "range", 2, p);
+    pr.low = lh(0), pr.high = lh(1);
+    for (const auto& [key, v] : {std::pair<const char*, double>{"rolling_resistance", pr.rolling_resistance}, {"range", pr.low}, {"range", pr.high}})
+      if (!(v >= 0.0 && v <= obs::kMaxRollingResistancePrior)) r.fail(p + key, "found " + json(v).dump() + "; " + allowed);
+    if (!(pr.low <= pr.rolling_resistance && pr.rolling_resistance <= pr.high))
+      r.fail(p + "range", "allowed: [low, high] with low <= rolling_resistance <= high");
+    bool total = false;
+    for (const obs::DisturbanceSpec& s : a.states) total = total || s.kind == obs::Disturbance::resistance_total;
+    if (!total) r.fail(path + "resistance_prior", "allowed only with a resistance_total disturbance");
   }
   if (j.contains("adaptation")) {  // absent in older files and when off: the fixed Qd
     const std::string p = path + "adaptation.";
@@ -145,7 +170,8 @@ std::string augmented_gain_json(const obs::AugmentedDesign& d, const std::string
   json j;
   j["format"] = kFormat;
   const obs::NoiseAdaptation& ad = d.augmentation.adaptation;
-  j["version"] = !ad.on()                    ? kVersion
+  j["version"] = d.augmentation.resistance_prior.on() ? kVersionPrior
+                 : !ad.on()                    ? kVersion
                  : ad.alarm_fall_time > 0.0 ? kVersionAlarmFall
                  : ad.input_trigger()       ? kVersionInputTrigger
                                             : kVersionAdaptive;
@@ -192,21 +218,28 @@ obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const st
   const std::string fmt = r.string(j, "format");
   if (fmt != kFormat) r.fail("format", "found '" + fmt + "'; allowed: '" + std::string(kFormat) + "'");
   const double version = r.number(j, "version");
-  if (version != kVersion && version != kVersionAdaptive && version != kVersionInputTrigger && version != kVersionAlarmFall)
-    r.fail("version", "allowed: 1, 2, 3 or 4");
+  if (version != kVersion && version != kVersionAdaptive && version != kVersionInputTrigger && version != kVersionAlarmFall &&
+      version != kVersionPrior)
+    r.fail("version", "allowed: 1, 2, 3, 4 or 5");
+  const bool prior = r.at(j, "augmentation", "").contains("resistance_prior");
+  if (prior != (version == kVersionPrior))
+    r.fail("version", "found " + std::to_string(static_cast<int>(version)) +
+                          (prior ? " with augmentation.resistance_prior; allowed: 5" : " without augmentation.resistance_prior; allowed: 1..4"));
   // The version the keys allow (the writer's choice above): 4 with alarm_fall_time (with or without the
   // trigger), else 3 with input_threshold, else 1 or 2; each refusal names the version the file's keys allow.
   const bool trigger = has_adaptation_key(r, j, "input_threshold"), alarm_fall = has_adaptation_key(r, j, "alarm_fall_time");
-  const std::string found = "found " + std::to_string(static_cast<int>(version));  // one of 1..4 (checked above)
-  if (alarm_fall && version != kVersionAlarmFall)
-    r.fail("version", found + " with augmentation.adaptation.alarm_fall_time; allowed: 4");
-  if (!alarm_fall && version == kVersionAlarmFall)
-    r.fail("version", found + " without augmentation.adaptation.alarm_fall_time; allowed: " +
-                          (trigger ? "3 (with input_threshold)" : "1 or 2"));
-  if (!alarm_fall && trigger && version != kVersionInputTrigger)
-    r.fail("version", found + " with augmentation.adaptation.input_threshold; allowed: 3 (4 with alarm_fall_time)");
-  if (!alarm_fall && !trigger && version == kVersionInputTrigger)
-    r.fail("version", found + " without augmentation.adaptation.input_threshold; allowed: 1 or 2");
+  const std::string found = "found " + std::to_string(static_cast<int>(version));  // one of 1..5 (checked above)
+  if (!prior) {  // versions 1..4: the adaptation keys fix the version (version 5 allows any)
+    if (alarm_fall && version != kVersionAlarmFall)
+      r.fail("version", found + " with augmentation.adaptation.alarm_fall_time; allowed: 4");
+    else if (!alarm_fall && version == kVersionAlarmFall)
+      r.fail("version", found + " without augmentation.adaptation.alarm_fall_time; allowed: " +
+                            (trigger ? "3 (with input_threshold)" : "1 or 2"));
+    else if (!alarm_fall && trigger && version != kVersionInputTrigger)
+      r.fail("version", found + " with augmentation.adaptation.input_threshold; allowed: 3 (4 with alarm_fall_time)");
+    else if (!alarm_fall && !trigger && version == kVersionInputTrigger)
+      r.fail("version", found + " without augmentation.adaptation.input_threshold; allowed: 1 or 2");
+  }
   obs::AugmentedDesign d;
   d.base = parse_gain_json(r.at(j, "base", "").dump(), source_name + " (base)");
   d.augmentation = augmentation_from(r, r.at(j, "augmentation", ""), "augmentation.");

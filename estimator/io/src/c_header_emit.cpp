@@ -4,7 +4,9 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <iomanip>
 #include <ostream>
+#include <sstream>
 #include <stdexcept>
 
 #include "moto/estimator/state.hpp"
@@ -37,9 +39,18 @@ Labels augmented_state_labels(const obs::Augmentation& a) {
   return l;
 }
 
-std::string steady_gain_note(const obs::Augmentation& a) {
-  if (!a.has_prior()) return "";
-  return std::string(" * Steady gain L only: the time-varying (Riccati) start from the augmentation's prior_std"
+std::string augmentation_note(const obs::Augmentation& a) {
+  std::string out;
+  if (a.resistance_prior.on()) {
+    std::ostringstream os;  // the file's values, as written there (6 digits); the design's numbers below are exact
+    os << std::setprecision(6) << " * Rolling-resistance prior f_r0 = " << a.resistance_prior.rolling_resistance << " (range "
+       << a.resistance_prior.low << ".." << a.resistance_prior.high
+       << ") in the design's model: X*, u*, y* and the matrices include it, and resistance_total is the resistance\n"
+          " * beyond f_r0 (F_fz + F_rz) (docs/observer.md sec. 11.7).\n";
+    out = os.str();
+  }
+  if (!a.has_prior()) return out;
+  return out + std::string(" * Steady gain L only: the time-varying (Riccati) start from the augmentation's prior_std"
                      " (docs/observer.md sec. 11.1)") +
          (a.adaptation.on() ? " and its adaptive process-noise scale (sec. 11.2) are" : " is") +
          " not representable in this header.\n";

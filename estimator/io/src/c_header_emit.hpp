@@ -23,9 +23,12 @@ struct Labels {
 };
 Labels state_labels();                                     ///< the 14 states
 Labels augmented_state_labels(const obs::Augmentation& a);  ///< 14 states, then the disturbances
-/// One comment line when the augmentation asks for the time-varying gain (prior_std, docs/observer.md
-/// sec. 11.1), which a header does not carry: it runs the steady gain L. Empty otherwise.
-std::string steady_gain_note(const obs::Augmentation& a);
+/// The augmentation's comment lines: with a rolling-resistance prior (docs/observer.md sec. 11.7) the
+/// f_r0 and range that the header's X*, u*, y* and matrices were designed with (the model's added
+/// rolling resistance; the disturbance is the resistance beyond f_r0 (F_fz + F_rz)); when the
+/// augmentation asks for the time-varying gain (prior_std, sec. 11.1), which a header does not carry,
+/// that it runs the steady gain L. Empty for neither.
+std::string augmentation_note(const obs::Augmentation& a);
 Labels input_labels();
 Labels output_labels(const SensorSet& s);
 Labels speed_labels(const std::vector<double>& speeds, const std::string& unit);  ///< "80 km/h [unit]" per grid speed [m/s]

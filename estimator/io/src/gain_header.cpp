@@ -179,7 +179,7 @@ std::string augmented_gain_header(const obs::AugmentedDesign& d, const std::stri
     intro << "\n *   " << obs::to_string(s.kind) << " [" << obs::unit_of(s.kind) << "]"
           << (s.time_constant > 0.0 ? ", tau " + cheader::num(s.time_constant) + " s" : ", random walk");
   intro << ".\n * Augmented slowest observer pole " << cheader::num(d.slowest_pole()) << " 1/s.\n"
-        << cheader::steady_gain_note(d.augmentation);
+        << cheader::augmentation_note(d.augmentation);
   v.intro = intro.str();
   v.S = cheader::augmented_state_labels(d.augmentation);
   v.U = cheader::input_labels();

@@ -207,7 +207,7 @@ std::string schedule_gain_header(const std::vector<obs::AugmentedDesign>& s, con
   check_grid(speeds, dts);
   const obs::AugmentedDesign& d0 = s.front();
   v.intro = grid_intro("Gain schedule of the augmented discrete observer '" + d0.augmentation.name + "'", d0.base, speeds) +
-            cheader::steady_gain_note(d0.augmentation);
+            cheader::augmentation_note(d0.augmentation);
   v.S = cheader::augmented_state_labels(d0.augmentation), v.U = cheader::input_labels();
   v.Y = cheader::output_labels(d0.base.sensors);
   v.dims.ny = d0.base.outputs(), v.dims.na = d0.augmentation.size(), v.dims.ns = static_cast<int>(speeds.size());

@@ -103,6 +103,16 @@ bool Augmentation::has_prior() const {
   return true;
 }
 
+VehicleParams with_resistance_prior(const VehicleParams& p, const Augmentation& a) {
+  VehicleParams m = p;
+  if (!a.resistance_prior.on()) return m;
+  // docs/observer.md sec. 11.7: d0 = f_r0 (F_fz + F_rz) split as the static loads is the model's own
+  // rolling resistance f_r0 on each wheel (augmentation.hpp, ResistancePrior).
+  m.front_wheel.rolling_resistance += a.resistance_prior.rolling_resistance;
+  m.rear_wheel.rolling_resistance += a.resistance_prior.rolling_resistance;
+  return m;
+}
+
 bool is_resistance(Disturbance k) {
   return k == Disturbance::resistance_front || k == Disturbance::resistance_rear || k == Disturbance::resistance_total;
 }

@@ -1,6 +1,8 @@
 #include "moto/estimator/observer/augmentation_text.hpp"
 
 #include <algorithm>
+#include <iomanip>
+#include <sstream>
 #include <vector>
 
 namespace moto::obs {
@@ -33,7 +35,14 @@ AugmentationText describe(const Augmentation& a, const SensorSet& set) {
   std::vector<std::string> parts;
   const std::string res = pair_text(has(a, Disturbance::resistance_front), has(a, Disturbance::resistance_rear), "resistance");
   if (!res.empty()) parts.push_back(res);
-  if (has(a, Disturbance::resistance_total)) parts.push_back("a total resistance state");
+  if (has(a, Disturbance::resistance_total)) {
+    std::ostringstream t;  // the prior as the file gives it (docs/observer.md sec. 11.7)
+    t << std::setprecision(6) << "a total resistance state";
+    if (a.resistance_prior.on())
+      t << " about a rolling-resistance prior f_r0 = " << a.resistance_prior.rolling_resistance << ", range "
+        << a.resistance_prior.low << ".." << a.resistance_prior.high;
+    parts.push_back(t.str());
+  }
   // Each bias named by the channel it acts on in `set` (disturbance_channel: w_x or phi_dot, f_x or
   // v_x_dot, ...); an f_x bias apart below. A kind without a channel in the set keeps its own name.
   const auto channel_of = [&set](Disturbance k) -> std::string {

@@ -10,7 +10,10 @@
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
 
+#include "moto/estimator/dynamics/algorithms.hpp"
 #include "moto/estimator/dynamics/model.hpp"
+#include "moto/estimator/dynamics/model_data.hpp"
+#include "moto/estimator/equilibrium.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
@@ -257,6 +260,43 @@ BOOST_AUTO_TEST_CASE(resistance_step_from_rolling_resistance_is_estimated) {
   for (const int i : {ix::F_fx, ix::n, ix::n + 1}) {
     BOOST_CHECK_MESSAGE(std::abs(c.e_ss(i)) <= curvature, "state " << i << " e_ss " << c.e_ss(i));
     BOOST_CHECK_MESSAGE(std::abs(c.error(i)) <= curvature + c.transient * c.scale(i), "state " << i << " error " << c.error(i));
+  }
+}
+
+// The rolling-resistance prior of paper_aug.toml (docs/observer.md sec. 11.7) is carried as the model's
+// added rolling resistance f_r0 (obs::with_resistance_prior), which must be the resistance_total state held
+// at its mean d0 = f_r0 (F_fz + F_rz), and must retard. At the equilibrium (X*, u*) of the model with the
+// prior at 50 / 80 / 100 km/h (paper sensors, corrected profile, as the suite designs paper+aug):
+// - h_prior(X*, u*) = h_0(X*, u*) + e d0, e the resistance_total column of the model without it
+//   (disturbance_state_column): the moments -f_r0 F_kz R_k tanh(Omega_k R_k / v_s) are -w_k d0 R_k,
+//   tanh = 1 - 2 exp(-2 Omega R / v_s) = 1 to double precision at these rim speeds (> 13 m/s, v_s =
+//   0.1 m/s). Bound 1e-9 of |e d0| (rounding of two evaluation paths; h_prior itself is the
+//   equilibrium's residual, below that);
+// - the drive torque holding the speed grows by R_r d0 = R_r f_r0 m g (eq. (10): F_fz + F_rz = m g), the
+//   sign a prior applied the wrong way round would flip. Bound 1e-9 relative (the equilibrium solve).
+BOOST_AUTO_TEST_CASE(resistance_prior_is_the_total_resistance_at_its_mean) {
+  const VehicleParams& p0 = test::gsxr1000();
+  const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/paper_aug.toml"));
+  BOOST_REQUIRE(a.resistance_prior.on() && a.states.front().kind == Disturbance::resistance_total);
+  BOOST_REQUIRE(p0.front_wheel.rolling_resistance == 0.0 && p0.rear_wheel.rolling_resistance == 0.0);
+  const VehicleParams p = with_resistance_prior(p0, a);
+  const StaticLoads sl = static_loads(p0);
+  const double d0 = a.resistance_prior.rolling_resistance * (sl.F_fz + sl.F_rz);  // [N] 44.6
+  const Model m0(p0, ModelConfig{}), mp(p, ModelConfig{});
+  for (const double kph : {50.0, 80.0, 100.0}) {
+    const double V = units::kph_to_mps(kph);
+    const Equilibrium e0 = straight_running_equilibrium(p0, ModelConfig{}, V), ep = straight_running_equilibrium(p, ModelConfig{}, V);
+    Data<double> dp, d0d;
+    const State hp = h(mp, dp, ep.X, ep.u);
+    const State h0 = h(m0, d0d, ep.X, ep.u);
+    const State ed = disturbance_state_column(p0, ModelConfig{}, Disturbance::resistance_total, ep.X) * d0;
+    const double gap = (hp - h0 - ed).cwiseAbs().maxCoeff(), size = ed.cwiseAbs().maxCoeff();
+    const double dtau = ep.u(iu::tau_D) - e0.u(iu::tau_D), want = p0.rear_wheel.radius * d0;  // [N m]
+    BOOST_TEST_MESSAGE(kph << " km/h: |h_prior - h_0 - e d0| " << gap << " of |e d0| " << size << "; drive torque +" << dtau
+                           << " N m (R_r d0 " << want << ")");
+    BOOST_TEST(size > 1.0);  // the column acts (rad/s^2 on the wheel speeds)
+    BOOST_TEST(gap < 1e-9 * size);
+    BOOST_TEST(std::abs(dtau - want) < 1e-9 * want);
   }
 }
 

@@ -39,6 +39,10 @@ BOOST_AUTO_TEST_CASE(kinds_listed_in_fixed_order) {
   BOOST_TEST(describe(of({D::accel_bias_x, D::accel_bias_y, D::gyro_bias_z, D::gyro_bias_x, D::resistance_rear,
                           D::resistance_front}), imu).states == expect);
   BOOST_TEST(describe(of({D::resistance_total}), imu).states == "a total resistance state");
+  Augmentation prior = of({D::resistance_total, D::gyro_bias_z});  // the rolling-resistance prior (docs/observer.md sec. 11.7)
+  prior.resistance_prior = {true, 0.015, 0.01, 0.02};
+  BOOST_TEST(describe(prior, paper).states ==
+             "a total resistance state about a rolling-resistance prior f_r0 = 0.015, range 0.01..0.02 and the psi_dot bias");
   BOOST_TEST(describe(of({D::resistance_rear, D::gyro_bias_y}), imu).states == "a rear resistance and the w_y bias");
   BOOST_TEST(describe(of({D::accel_bias_z, D::wheel_scale_front}), imu).states == "the f_z bias and a front wheel-speed scale factor");
   BOOST_TEST(describe(of({D::wheel_scale_rear, D::wheel_scale_front}), imu).states == "front and rear wheel-speed scale factors");

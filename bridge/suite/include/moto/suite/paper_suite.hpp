@@ -80,6 +80,9 @@ struct ClaimResult {
   std::string unit;      ///< "N" or "%"
   std::string detail;    ///< the report's per-scenario sentence
   std::vector<int> states;  ///< the states the figure is about (eq. (3e) indices, ascending): the report's per-scenario table
+  /// Why a figure within the bound is not counted as met (empty: it is): with a rolling-resistance prior
+  /// the longitudinal figures are the prior's (docs/observer.md sec. 11.7), "met only at the prior's value".
+  std::string qualifier;
 };
 
 /// An input file the suite read (SuiteResult::inputs, RunSummary::inputs; metrics.json "inputs",
@@ -127,6 +130,9 @@ struct RunSummary {
   double nees_mean = 0.0;     ///< mean NEES over the run
   double cpu_per_update = 0.0;  ///< [s] thread CPU time per observer update
   ClaimResult claim;          ///< filled after every run finished (it may compare with another scenario)
+  /// The observer's rolling-resistance prior (paper+aug, imu+aug with one, docs/observer.md sec. 11.7):
+  /// f_r0 [-] and the range [low, high] [-] it stands for; given == false without one.
+  struct ResistancePrior { bool given = false; double value = 0.0, low = 0.0, high = 0.0; } resistance_prior;
   /// the files this run's observer was built from (SettingSpec::inputs), then the run's scenario
   /// and vehicle file(s) (scenario_inputs)
   std::vector<InputFile> inputs;

@@ -66,11 +66,27 @@ struct NoiseAdaptation {
   bool input_trigger() const { return input_threshold > 0.0; }
 };
 
+/// An engineer's prior on the rolling resistance the model's data lack (docs/observer.md sec. 11.7), on
+/// a `resistance_total` state: d reverts to d0 = f_r0 (F_fz + F_rz) at the static loads instead of 0,
+/// i.e. the state is d - d0, Gauss-Markov about 0. Carried by the model as a rolling resistance
+/// f_r0 added on both wheels (with_resistance_prior): its moments -f_r0 F_kz R_k tanh(Omega_k R_k / v_s)
+/// are the split -w_k d0 R_k of the total (w_k = F_kz / (F_fz + F_rz), eq. (10)) wherever the rim speed
+/// exceeds a few v_s (tanh = 1 to double precision above 4 m/s with v_s = 0.1 m/s).
+struct ResistancePrior {
+  bool given = false;               ///< the file gave a prior (else d reverts to 0, as before)
+  double rolling_resistance = 0.0;  ///< [-] f_r0, the prior's coefficient, in [0, kMaxRollingResistancePrior]
+  double low = 0.0, high = 0.0;     ///< [-] the published range f_r0 stands for (low <= f_r0 <= high), the claim's worst case
+  bool on() const { return given; }
+};
+/// [-] Largest prior coefficient or range end a file may give (io::load_augmentation refuses more).
+constexpr double kMaxRollingResistancePrior = 0.05;
+
 /// A selection of disturbance states (loaded from data/augmentation/*.toml, io/augmentation_loader.hpp).
 struct Augmentation {
   std::string name;
   std::vector<DisturbanceSpec> states;
   NoiseAdaptation adaptation;  ///< the file's [adaptation] (needs prior_std); off by default
+  ResistancePrior resistance_prior;  ///< on the resistance_total state; off by default
   int size() const { return static_cast<int>(states.size()); }
   /// True when every state has a prior_std > 0: the file asks for the time-varying gain (the loader
   /// refuses a partial set).
@@ -122,6 +138,12 @@ bool is_resistance(Disturbance kind);
 /// wheel radii): the resistances' moments on the wheels, -d_i w_ik R_k, total its negative. The
 /// couple they put on the machine (obs::estimate_normal_loads).
 double resistance_moment(const VehicleParams& p, const Augmentation& a, const Eigen::VectorXd& d);
+
+/// The model vehicle of a design with augmentation a (docs/observer.md sec. 11.7): p with
+/// a.resistance_prior's f_r0 added to both wheels' rolling_resistance [-], p itself without a prior.
+/// Both the base design (equilibrium, linearization) and the normal-load estimate
+/// (obs::estimate_normal_loads) of that augmentation run on it.
+VehicleParams with_resistance_prior(const VehicleParams& p, const Augmentation& a);
 
 /// Builds the augmented pair from a design's exact linearization. The resistance columns are
 /// exact: the wheel moment enters the speed rows through the mass matrix at the design point and no

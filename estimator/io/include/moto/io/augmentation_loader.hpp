@@ -7,6 +7,10 @@
 //                   prior_std = sigma_0    [unit], > 0 (optional; on every disturbance or on none):
 //                                          the time-varying Kalman gain from this prior
 //                                          (obs::AugmentedTimeVaryingObserver); absent: the steady gain
+//                   prior_rolling_resistance = f_r0 [-], prior_rolling_resistance_range = [low, high] [-]
+//                                          (optional, together, on resistance_total only; each in
+//                                          [0, 0.05], low <= f_r0 <= high): d reverts to f_r0 (F_fz + F_rz)
+//                                          (obs::ResistancePrior, docs/observer.md sec. 11.7)
 //   [adaptation]    (optional; only with prior_std) the adaptive process-noise scale of the
 //                   time-varying gain (obs::NoiseAdaptation, docs/observer.md sec. 11.2):
 //                   floor = s_min in (0, 1), window = T_w [s] > 0, fall_time = T_f [s] > 0 (all required);

@@ -3,7 +3,9 @@
 // input trigger, so that readers of version 2 refuse it; a version-3 file without the
 // trigger and a version-1 or -2 file with it refused; 4 when it carries alarm_fall_time [s],
 // sec. 11.6, with or without the trigger, a version 1..3 file with it and a version-4 file without it
-// refused; versions 1..4 read; docs/observer.md sec. 11): the base design's
+// refused; 5 when the augmentation carries a rolling-resistance prior, "resistance_prior"
+// {rolling_resistance, range} (sec. 11.7), a version 1..4 file with it and a version-5 file without it
+// refused; versions 1..5 read; docs/observer.md sec. 11): the base design's
 // gain object under "base", the augmentation (kinds, units, time constants, process weights,
 // prior_std; "adaptation" {floor, window, fall_time} when on, sec. 11.2, absent in older files: the
 // fixed Qd; with input_threshold [N m], input_hold [s] in version 3, sec. 11.3), the augmented A, B,
