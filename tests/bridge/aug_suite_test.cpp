@@ -1,8 +1,10 @@
 // The Musts of the augmented settings (docs/observer.md sec. 11, 12; docs/paper_suite.md, "Where each
 // mismatch must stands") measured by `moto paper` (the full 15 s scenarios, final window 3 s): on the
 // realistic plant the straights at 50 / 80 / 100 km/h, the off-design and rider-mass straights and the
-// overtaking; on the matched plant straight_80kph with and without rolling resistance; and, with no
-// suite run, the paper sensors' spread over the undetectable resistance (the bound behind "out of reach").
+// overtaking; on the matched plant straight_80kph with and without rolling resistance; on the realistic
+// plant with its rolling resistance at the ends of paper+aug's prior range (docs/observer.md sec. 11.7);
+// and, with no suite run, the paper sensors' spread over the undetectable resistance (the bound behind
+// "out of reach").
 #define BOOST_TEST_MODULE aug_suite_test
 #include <boost/test/unit_test.hpp>
 
@@ -755,7 +757,8 @@ BOOST_AUTO_TEST_CASE(off_design_and_rider_mass_straights_on_the_realistic_plant)
 // (V + V_B) equalises them), measured 19.8 / 9.8 / 6.7 %, asserted > 0.2 %: no estimator meets v_x at
 // both ends while f_r is unknown within 0..0.015 (the halfway state's 27 / 11 / 7.4 % is one estimator,
 // an illustration). Likewise the truth's F_fx is -d_f or 0: the worst case of any estimator is at
-// least d_f / 2 = 10.7 N, above the 5 N must (asserted).
+// least d_f / 2 = 10.7 N, above the 5 N must (asserted). Both bounds are asserted also over the range
+// 0.010..0.020 of paper+aug's prior (docs/observer.md sec. 11.7): speed 2.6 % at 80 km/h, F_fx 7.3 N.
 BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resistance) {
   const VehicleParams& v = test::gsxr1000();
   const sim::RealisticParams rp = sim::load_realistic_params(test::source_path("data/vehicles/gsxr1000_realistic.toml"), v);
@@ -792,7 +795,19 @@ BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resist
     BOOST_TEST(spread > 0.01);
     BOOST_TEST(minimax_speed > 2e-3);  // no estimator meets v_x at both ends
     BOOST_TEST(halfway_speed > 2e-3);
+    // Over the range of paper+aug's prior (paper_aug.toml, 0.010..0.020, docs/observer.md sec. 11.7) the
+    // same holds: the ends at V (f_r = high) and V_L (f_r = low, D(V_L) = D(V) + (high - low) m g) look
+    // alike, so any estimator's worst-case v_x error over the range is at least (V_L - V) / (V_L + V).
+    const obs::ResistancePrior& prior = suite_paper_augmentation().resistance_prior;
+    const double V_L = V * std::sqrt(1.0 + (prior.high - prior.low) * (sl.F_fz + sl.F_rz) / drag(V));  // [m/s]
+    BOOST_TEST_MESSAGE("  over the prior's range " << prior.low << ".." << prior.high << ": least worst-case speed error "
+                       << 100 * (V_L - V) / (V_L + V) << " %");
+    BOOST_TEST((V_L - V) / (V_L + V) > 2e-3);
   }
+  // F_fx over the prior's range: the truth's -f_r F_fz spans (high - low) F_fz, so any estimator's worst
+  // case there is at least half that, 7.3 N: out of reach with the prior too.
+  const obs::ResistancePrior& prior = suite_paper_augmentation().resistance_prior;
+  BOOST_TEST(0.5 * (prior.high - prior.low) * sl.F_fz > 5.0);
 }
 
 namespace {
