@@ -758,7 +758,7 @@ BOOST_AUTO_TEST_CASE(off_design_and_rider_mass_straights_on_the_realistic_plant)
 // both ends while f_r is unknown within 0..0.015 (the halfway state's 27 / 11 / 7.4 % is one estimator,
 // an illustration). Likewise the truth's F_fx is -d_f or 0: the worst case of any estimator is at
 // least d_f / 2 = 10.7 N, above the 5 N must (asserted). Both bounds are asserted also over the range
-// 0.010..0.020 of paper+aug's prior (docs/observer.md sec. 11.7): speed 2.6 % at 80 km/h, F_fx 7.3 N.
+// 0.010..0.020 of paper+aug's prior (docs/observer.md sec. 11.7): speed 14.8 / 6.9 / 4.7 % at 50 / 80 / 100 km/h, F_fx 7.3 N.
 BOOST_AUTO_TEST_CASE(paper_sensor_front_load_spread_over_the_undetectable_resistance) {
   const VehicleParams& v = test::gsxr1000();
   const sim::RealisticParams rp = sim::load_realistic_params(test::source_path("data/vehicles/gsxr1000_realistic.toml"), v);
