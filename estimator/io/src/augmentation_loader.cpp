@@ -12,8 +12,8 @@ namespace moto::io {
 namespace {
 /// The prior on the rolling resistance (docs/observer.md sec. 11.7) of one [[disturbance]] t of kind k:
 /// prior_rolling_resistance f_r0 [-] and prior_rolling_resistance_range [low, high] [-], together or
-/// neither, on resistance_total only, every value in [0, kMaxRollingResistancePrior] (0.05, twice the
-/// top of the published 0.01..0.02 for road tyres: a larger coefficient is no tyre on a road), low <=
+/// neither, on resistance_total only, every value in [0, kMaxRollingResistancePrior] (0.05, 2.5 times
+/// the top of the published 0.01..0.02 for road tyres: a larger coefficient is no tyre on a road), low <=
 /// f_r0 <= high.
 void read_resistance_prior(const TomlReader& t, obs::Disturbance k, obs::Augmentation& a) {
   const bool coef = t.has("prior_rolling_resistance"), range = t.has("prior_rolling_resistance_range");
