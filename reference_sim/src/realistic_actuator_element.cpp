@@ -43,15 +43,15 @@ RealisticActuatorSample RealisticActuatorElement::evaluate(const State& s) const
 void RealisticActuatorElement::applyForces(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                                            SimTK::Vector& mobility_forces) const {
   const RealisticActuatorSample a = evaluate(s);
-  const MobilizedBody& rear = body(bodies_.rear_body);
-  const MobilizedBody& rw = body(bodies_.rear_wheel);
   add_mobility_force(bodies_.front_assembly, a.steer_torque, mobility_forces);
   add_mobility_force(bodies_.front_wheel, a.front_brake_torque, mobility_forces);
   add_mobility_force(bodies_.rear_wheel, a.rear_brake_torque, mobility_forces);
-  const Vec3 k_r(rw.getBodyRotation(s).y());
-  rw.applyBodyTorque(s, a.drive_torque * k_r, body_forces);
-  rear.applyBodyTorque(s, -a.drive_torque * k_r, body_forces);
-  rear.applyForceToBodyPoint(s, p_GroCp_Gr_, a.F_drag_O + a.F_lift_O, body_forces);
+  // MobilizedBody::applyBodyTorque and applyForceToBodyPoint without their look-ups (docs/simbody.md sec. 6).
+  const Vec3 k_r(body(bodies_.rear_wheel).getBodyRotation(s).y());
+  detail::add_body_torque(bodies_.rear_wheel, a.drive_torque * k_r, body_forces);
+  detail::add_body_torque(bodies_.rear_body, -a.drive_torque * k_r, body_forces);
+  detail::add_force_at_station(bodies_.rear_body, body(bodies_.rear_body).getBodyRotation(s), p_GroCp_Gr_,
+                               a.F_drag_O + a.F_lift_O, body_forces);
 }
 
 }  // namespace moto::sim

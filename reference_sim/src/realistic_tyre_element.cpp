@@ -24,13 +24,12 @@ RealisticTyreElement::RealisticTyreElement(const SimTK::GeneralForceSubsystem& f
       wheel_params_{p.vehicle.front_wheel, p.vehicle.rear_wheel}, carcass_{p.front_tyre, p.rear_tyre},
       roll_sign_speed_(p.rolling_sign_speed), F_static_{F_fz_static, F_rz_static}, cfg_(cfg) {}
 
-void RealisticTyreElement::carcass_contact(const State& s, const MobilizedBody& w_body, int k,
+void RealisticTyreElement::carcass_contact(const Vec3& C, const SimTK::SpatialVec& V_OW, int k,
                                            RealisticContact& c) const {
   const TyreCarcassParams& tc = carcass_[k];
   const Vec3 z(0, 0, 1);
-  const Vec3& C = w_body.getBodyOriginLocation(s);      // [m] wheel centre, ground
-  const Vec3& C_dot = w_body.getBodyOriginVelocity(s);  // [m/s]
-  const Vec3& w_OW_O = w_body.getBodyAngularVelocity(s);  // [rad/s] wheel, ground axes
+  const Vec3& C_dot = V_OW[1];   // [m/s] wheel centre, ground
+  const Vec3& w_OW_O = V_OW[0];  // [rad/s] wheel, ground axes
   const double kz = c.k_w_O[2];
   const double dz = std::sqrt(std::max(1.0 - kz * kz, 1e-12));  // = |z - kz k_w| = cos(camber)
   const Vec3 d = (z - kz * c.k_w_O) / dz;
@@ -71,13 +70,16 @@ void RealisticTyreElement::realizeTopology(State& s) const {
 }
 
 RealisticContact RealisticTyreElement::contact_kinematics(const State& s, int k) const {
-  const WheelParams& w = wheel_params_[k];
-  const MobilizedBody& w_body = wheel(k);  // one lookup each: body look-ups are checked casts with -UNDEBUG
+  // Each body's pose and velocity looked up once: every look-up is a checked cast with -UNDEBUG (docs/simbody.md sec. 6).
+  const SimTK::Transform& X_OW = wheel(k).getBodyTransform(s);  // wheel centre C = X_OW.p(), ground
+  const SimTK::SpatialVec& V_OW = wheel(k).getBodyVelocity(s);
+  const MobilizedBody& carrier_body = carrier(k);
   RealisticContact c;
-  detail::contact_frame(s, w_body, c);
-  carcass_contact(s, w_body, k, c);
+  detail::contact_frame(X_OW.R(), c);
+  carcass_contact(X_OW.p(), V_OW, k, c);
   // At P on the crown with its own lever: the slip velocity of the material point the force acts at.
-  detail::contact_slips(s, w_body, carrier(k), c.rolling_radius, cfg_.model.v_min, c);
+  detail::contact_slips(carrier_body.getBodyTransform(s), carrier_body.getBodyVelocity(s), wheel_speed(s, k),
+                        c.rolling_radius, cfg_.model.v_min, c);
   c.gamma = -std::asin(std::clamp(c.k_w_O[2], -1.0, 1.0));
   slip_forces(k, c);
   return c;
@@ -114,9 +116,10 @@ void RealisticTyreElement::applyContactForces(const State& s, SimTK::Vector_<Sim
   for (int k = 0; k < 2; ++k) {
     // At the wheel's material point P on the crown, the point whose velocity the slips are
     // (docs/realistic_plant.md, "Tyre contact point"): the contact force does the slip's work and no more.
-    const MobilizedBody& w_body = wheel(k);
-    w_body.applyForceToBodyPoint(s, w_body.findStationAtGroundPoint(s, c[k].p_OP_O), c[k].F_O, body_forces);
-    w_body.applyBodyTorque(s, c[k].M_roll * c[k].k_w_O, body_forces);  // rolling resistance, reaction on the ground
+    // MobilizedBody::applyForceToBodyPoint at findStationAtGroundPoint, and applyBodyTorque, on one pose look-up.
+    const SimTK::Transform& X_OW = wheel(k).getBodyTransform(s);
+    detail::add_force_at_station(wheel_index(k), X_OW.R(), ~X_OW * c[k].p_OP_O, c[k].F_O, body_forces);
+    detail::add_body_torque(wheel_index(k), c[k].M_roll * c[k].k_w_O, body_forces);  // rolling resistance, reaction on the ground
   }
 }
 

@@ -37,8 +37,9 @@ class RealisticTyreElement : public detail::RelaxedTyreElement {
   RealisticContact contact_kinematics(const SimTK::State& s, int k) const;
   /// Completes tyre k's record with the relaxed forces F [N] (X order): rates, rolling-resistance moment, F_O.
   void apply_relaxed(const SimTK::Vec4& F, int k, RealisticContact& c) const;
-  /// Contact point on the crown, penetration and its rate, normal load and spring energy of tyre k.
-  void carcass_contact(const SimTK::State& s, const SimTK::MobilizedBody& w_body, int k, RealisticContact& c) const;
+  /// Contact point on the crown, penetration and its rate, normal load and spring energy of tyre k from its
+  /// wheel's centre C [m] and spatial velocity V_OW [rad/s, m/s] (ground) and the contact frame of c.
+  void carcass_contact(const SimTK::Vec3& C, const SimTK::SpatialVec& V_OW, int k, RealisticContact& c) const;
   /// Steady-state slip forces of tyre k at the law's load (dynamic or eq. (10)); the law is specified in tyre.hpp.
   void slip_forces(int k, RealisticContact& c) const;
 

@@ -31,6 +31,8 @@ class RelaxedTyreElement : public SimTK::Force::Custom::Implementation {
                      SimTK::MobilizedBodyIndex front_carrier, SimTK::MobilizedBodyIndex rear_carrier);
 
   void realizeTopology(SimTK::State& s) const override;         ///< allocateZ(4), zero forces
+  /// The wheels' speed indices (BodyTable::index_coordinates).
+  void realizeModel(SimTK::State& s) const override { body_table_.index_coordinates(s); }
   void realizeDynamics(const SimTK::State& s) const override;  ///< zdot = relaxedForceRatesOf(s)
   /// Simbody's hook: tyres apply body forces only (applyContactForces).
   void calcForce(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces, SimTK::Vector_<SimTK::Vec3>&,
@@ -52,6 +54,9 @@ class RelaxedTyreElement : public SimTK::Force::Custom::Implementation {
 
   const SimTK::MobilizedBody& wheel(int k) const { return body_table_[wheel_[k]]; }
   const SimTK::MobilizedBody& carrier(int k) const { return body_table_[carrier_[k]]; }
+  SimTK::MobilizedBodyIndex wheel_index(int k) const { return wheel_[k]; }
+  /// [rad/s] Wheel k's Pin speed (relative to its carrier), MobilizedBody::getOneU(s, 0) without its look-up.
+  double wheel_speed(const SimTK::State& s, int k) const { return body_table_.u(s, wheel_[k]); }
 
   const SimTK::GeneralForceSubsystem* forces_;
   const SimTK::SimbodyMatterSubsystem* matter_;
@@ -63,11 +68,12 @@ class RelaxedTyreElement : public SimTK::Force::Custom::Implementation {
 };
 
 /// Axle k_w [-] and contact frame (docs/model.md sec. 8) of a contact record c: sets c.k_w_O from the wheel's
-/// body y axis, c.t_O = unit(k_w x z) forward, c.n_O = z x t left.
+/// body y axis (R_OW: the wheel body's rotation, body to ground axes), c.t_O = unit(k_w x z) forward, c.n_O = z x t
+/// left. The callers look each body's pose and velocity up once per evaluation (docs/simbody.md sec. 6).
 template <class Contact>
-void contact_frame(const SimTK::State& s, const SimTK::MobilizedBody& wheel, Contact& c) {
+void contact_frame(const SimTK::Rotation& R_OW, Contact& c) {
   const SimTK::Vec3 z(0, 0, 1);  // ground up (docs/model.md sec. 1)
-  c.k_w_O = SimTK::Vec3(wheel.getBodyRotation(s).y());
+  c.k_w_O = SimTK::Vec3(R_OW.y());
   const SimTK::Vec3 t_raw = SimTK::cross(c.k_w_O, z);
   c.t_O = t_raw / t_raw.norm();
   c.n_O = SimTK::cross(z, c.t_O);
@@ -79,13 +85,18 @@ void contact_frame(const SimTK::State& s, const SimTK::MobilizedBody& wheel, Con
 /// max(|V_cx|, v_min); kappa = (Omega R - V_cx)/V_ref, beta = -V_cy/V_ref. R [m] the rolling radius,
 /// P's lever about the axle (k_w x (P - C) = -R t): Omega R - V_cx is then minus the forward slip velocity
 /// of the wheel's material point at P, where the force must act (the disc: R; the torus: R_P).
+/// X_OC, V_OC: the carrier's pose [m] and spatial velocity [rad/s, m/s] in ground (MobilizedBody::getBodyTransform,
+/// getBodyVelocity); V_c is MobilizedBody::findStationVelocityInGround of findStationAtGroundPoint, the same
+/// arithmetic on the pose the caller holds.
 template <class Contact>
-void contact_slips(const SimTK::State& s, const SimTK::MobilizedBody& wheel, const SimTK::MobilizedBody& carrier,
-                   double R, double v_min, Contact& c) {
-  c.V_c_O = carrier.findStationVelocityInGround(s, carrier.findStationAtGroundPoint(s, c.p_OP_O));
+void contact_slips(const SimTK::Transform& X_OC, const SimTK::SpatialVec& V_OC, double Omega, double R, double v_min,
+                   Contact& c) {
+  const SimTK::Vec3 p_CP_C = ~X_OC * c.p_OP_O;  // [m] P as a station of the carrier
+  const SimTK::Vec3 p_CP_O = X_OC.R() * p_CP_C;  // [m] the same, ground axes
+  c.V_c_O = V_OC[1] + V_OC[0] % p_CP_O;
   c.V_cx = SimTK::dot(c.V_c_O, c.t_O);
   c.V_cy = SimTK::dot(c.V_c_O, c.n_O);
-  c.Omega = wheel.getOneU(s, 0);
+  c.Omega = Omega;
   c.V_ref = std::max(std::abs(c.V_cx), v_min);
   c.kappa = (c.Omega * R - c.V_cx) / c.V_ref;
   c.beta = -c.V_cy / c.V_ref;

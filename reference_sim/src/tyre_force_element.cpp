@@ -27,7 +27,6 @@ TyreForceElement::TyreForceElement(const SimTK::GeneralForceSubsystem& forces,
 }
 
 ContactSample TyreForceElement::evaluate_one(const State& s, int k, const Vec4& F) const {
-  const MobilizedBody& w_body = wheel(k);
   const WheelParams& w = wheel_params_[k];
   const Vec3 z(0, 0, 1);  // ground up
 
@@ -36,8 +35,10 @@ ContactSample TyreForceElement::evaluate_one(const State& s, int k, const Vec4& 
   // origin), axle k_w (body y), in the contact frame t, n, z. Thin disc: P = C - R d, lever R. Toroidal
   // tyre of crown radius r_c: P = C - (R - r_c) d - r_c z on the crown, lever R_P = (R - r_c) + r_c
   // cos(gamma) (|d_raw| = cos(gamma)), the slip's rolling radius at the wheel's material point at P.
-  detail::contact_frame(s, w_body, c);
-  const Vec3& C = w_body.getBodyOriginLocation(s);
+  // Each body's pose and velocity looked up once: every look-up is a checked cast with -UNDEBUG (docs/simbody.md sec. 6).
+  const SimTK::Transform& X_OW = wheel(k).getBodyTransform(s);
+  detail::contact_frame(X_OW.R(), c);
+  const Vec3& C = X_OW.p();
   const double kz = SimTK::dot(z, c.k_w_O);
   const Vec3 d_raw = z - kz * c.k_w_O;
   const double cos_gamma = d_raw.norm();
@@ -50,7 +51,9 @@ ContactSample TyreForceElement::evaluate_one(const State& s, int k, const Vec4& 
     c.p_OP_O = C - (w.radius - r_c) * d - r_c * z;
     c.R_P = (w.radius - r_c) + r_c * cos_gamma;
   }
-  detail::contact_slips(s, w_body, carrier(k), c.R_P, cfg_.v_min, c);
+  const MobilizedBody& carrier_body = carrier(k);
+  detail::contact_slips(carrier_body.getBodyTransform(s), carrier_body.getBodyVelocity(s), wheel_speed(s, k), c.R_P,
+                        cfg_.v_min, c);
   c.gamma = -std::asin(kz);
   // eq. (10) static load, then the shared steady-state law (tyre.hpp).
   c.Fz = k == kFrontTyre ? loads_->F_fz : loads_->F_rz;
@@ -78,9 +81,10 @@ Vec4 TyreForceElement::relaxedForceRatesOf(const State& s) const {
 void TyreForceElement::applyContactForces(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
   const std::array<ContactSample, 2> c = evaluate(s);
   for (int k = 0; k < 2; ++k) {
-    const MobilizedBody& w_body = wheel(k);
-    w_body.applyForceToBodyPoint(s, w_body.findStationAtGroundPoint(s, c[k].p_OP_O), c[k].F_O, body_forces);
-    w_body.applyBodyTorque(s, c[k].M_roll * c[k].k_w_O, body_forces);  // reaction on the ground
+    // MobilizedBody::applyForceToBodyPoint at findStationAtGroundPoint, and applyBodyTorque, on one pose look-up.
+    const SimTK::Transform& X_OW = wheel(k).getBodyTransform(s);
+    detail::add_force_at_station(wheel_index(k), X_OW.R(), ~X_OW * c[k].p_OP_O, c[k].F_O, body_forces);
+    detail::add_body_torque(wheel_index(k), c[k].M_roll * c[k].k_w_O, body_forces);  // reaction on the ground
   }
 }
 
