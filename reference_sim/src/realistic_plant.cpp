@@ -243,13 +243,20 @@ void RealisticPlant::set_state(SimTK::State& s, const State& X, const RealisticP
 }
 
 namespace {
+/// phi [rad] of R_OGr = Rz(psi) Rx(phi) Ry(mu) (header).
+double roll_of(const Rotation& R_OGr) { return std::asin(std::max(-1.0, std::min(1.0, R_OGr.asMat33()(2, 1)))); }
 /// psi, phi, mu [rad] of R_OGr = Rz(psi) Rx(phi) Ry(mu) (header).
 Vec3 attitude(const Rotation& R_OGr) {
   const SimTK::Mat33& R = R_OGr.asMat33();
-  const double phi = std::asin(std::max(-1.0, std::min(1.0, R(2, 1))));
-  return Vec3(std::atan2(-R(0, 1), R(1, 1)), phi, std::atan2(-R(2, 0), R(2, 2)));
+  return Vec3(std::atan2(-R(0, 1), R(1, 1)), roll_of(R_OGr), std::atan2(-R(2, 0), R(2, 2)));
 }
 }  // namespace
+
+double RealisticPlant::roll(const SimTK::State& s) const {
+  const Impl& m = *impl_;
+  m.sys.system.realize(s, SimTK::Stage::Position);
+  return roll_of(m.mb(m.bodies.rear_body).getBodyRotation(s));
+}
 
 State RealisticPlant::get_X(const SimTK::State& s) const {
   const Impl& m = *impl_;
@@ -371,10 +378,11 @@ SimTK::Vec3 RealisticPlant::mass_centre_acceleration(const SimTK::State& s) cons
 std::pair<double, int> RealisticPlant::lowest_touch_point(const SimTK::State& s) const {
   const Impl& m = *impl_;
   m.sys.system.realize(s, SimTK::Stage::Position);
-  const MobilizedBody& rear = m.mb(m.bodies.rear_body);
+  // MobilizedBody::findStationLocationInGround of each point on one look-up of the pose (docs/simbody.md sec. 6).
+  const Transform& X_OGr = m.mb(m.bodies.rear_body).getBodyTransform(s);
   std::pair<double, int> best{std::numeric_limits<double>::infinity(), -1};
   for (std::size_t i = 0; i < m.p.touch_points.size(); ++i) {
-    const double z = rear.findStationLocationInGround(s, to_vec3(m.p.touch_points[i].p_GroP_Gr))[2];
+    const double z = (X_OGr * to_vec3(m.p.touch_points[i].p_GroP_Gr))[2];
     if (z < best.first) best = {z, static_cast<int>(i)};
   }
   return best;

@@ -57,10 +57,10 @@ struct RealisticSimulator::Impl {
         return "non-finite state at t = " + std::to_string(s.getTime()) + " s";
       }
     if (!fall_checks) return {};
-    const State X = plant->get_X(s);
-    if (std::abs(X[ix::phi]) > plant->params().fall_roll) {
+    const double phi = plant->roll(s);  // [rad] get_X's, without the rest of X
+    if (std::abs(phi) > plant->params().fall_roll) {
       status = SimStatus::fall;
-      return "roll angle " + std::to_string(X[ix::phi] * units::kRadToDeg) + " deg beyond the fall limit at t = " +
+      return "roll angle " + std::to_string(phi * units::kRadToDeg) + " deg beyond the fall limit at t = " +
              std::to_string(s.getTime()) + " s";
     }
     const auto lowest = plant->lowest_touch_point(s);
