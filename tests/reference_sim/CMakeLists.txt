@@ -39,6 +39,8 @@ moto_add_realistic_test(plant_sensors_test moto::runs)
 moto_add_realistic_test(sampled_loop_budget_test moto::runs moto::rider)
 # The facade's measure on one object reusing its scratch State: the same bits as a fresh object's.
 moto_add_realistic_test(realistic_simulation_measure_test)
+# The force elements' and the fall check's single look-ups against the Simbody calls, bit for bit.
+moto_add_realistic_test(realistic_plant_lookups_test)
 
 # No header of estimator/, bridge/ or reference_sim/include includes a Simbody header (the NDEBUG
 # boundary of docs/architecture.md): a source scan, no build needed.
