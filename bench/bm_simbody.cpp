@@ -6,7 +6,10 @@
 
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/reference_sim/crosscheck.hpp"
+#include "moto/io/realistic_params_loader.hpp"
 #include "moto/simbody/plant.hpp"
+#include "moto/simbody/realistic_plant.hpp"
+#include "moto/simbody/realistic_start.hpp"
 #include "moto/runs/jourdain_plant.hpp"
 #include "moto/runs/matched_plant.hpp"
 
@@ -31,6 +34,28 @@ void BM_SimbodyDerivative(benchmark::State& st) {
   }
 }
 BENCHMARK(BM_SimbodyDerivative)->Unit(benchmark::kMicrosecond);
+
+// One realization of the `realistic` plant to Acceleration (the unit of its cost: a danger run
+// makes about 20 per 5 ms sample), from Position up, at the 20 m/s straight start leaned by 0.2
+// rad and with relaxed tyre forces: Simbody's stages, the tyre, suspension, actuator and gravity
+// elements (docs/benchmarks.md, "The realistic plant's cost (2026-12-17)").
+void BM_RealisticDerivative(benchmark::State& st) {
+  const moto::sim::RealisticParams p = moto::sim::load_realistic_params(
+      std::string(MOTO_SOURCE_DIR) + "/data/vehicles/gsxr1000_realistic.toml", vehicle());
+  const moto::sim::RealisticPlant plant(p, moto::sim::RealisticConfig{});
+  const moto::sim::RealisticStart start = moto::sim::realistic_straight_start(plant, 20.0);
+  moto::State X = start.Z.head<moto::ix::n>();
+  X[moto::ix::phi] = 0.2;
+  X[moto::ix::F_fy] = 300.0;
+  X[moto::ix::F_ry] = 400.0;
+  SimTK::State s = plant.make_state(X, start.u, start.pose);
+  for (auto _ : st) {
+    s.updQ()[0] += 1e-12;  // a new configuration: every stage from Position up
+    plant.system().realize(s, SimTK::Stage::Acceleration);
+    benchmark::DoNotOptimize(plant.matter().getMobilizedBody(plant.bodies().rear_body).getBodyAcceleration(s));
+  }
+}
+BENCHMARK(BM_RealisticDerivative)->Unit(benchmark::kMicrosecond);
 
 void BM_SimbodyLaneChange(benchmark::State& st) {
   moto::rider::Scenario s = moto::rider::load_scenario(std::string(MOTO_SOURCE_DIR) + "/scenarios/lane_change_100kph.toml");
