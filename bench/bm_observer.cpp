@@ -4,6 +4,9 @@
 // observability report and ZOH + DARE); one extended-observer step (nonlinear model, RK4).
 #include <benchmark/benchmark.h>
 
+#include <string>
+#include <utility>
+
 #include "moto/estimator/linear/care.hpp"
 #include "moto/estimator/linear/observability.hpp"
 #include "moto/estimator/observer/observer.hpp"
@@ -142,9 +145,14 @@ std::shared_ptr<const moto::obs::JourdainKalmanModel> jourdain_model(bool load_t
 }
 Eigen::MatrixXd prior() { return (0.1 * moto::obs::nominal_state_scale(vehicle())).cwiseAbs2().asDiagonal(); }
 
+/// One filter step per iteration, started at X0 = eq80().X with covariance P0 (14 x 14) [state
+/// units^2]; y = h_y(X0, u) (model->measure), y(0) moved by 1e-9 per step. eq80 is the thin-disc,
+/// no-load-transfer equilibrium at 80 km/h: the start state of every model here, also of the
+/// load-transfer, round-tyre and danger models, for which it is not an equilibrium (the label says so).
 template <class Filter>
-void run_filter(benchmark::State& st, std::shared_ptr<const moto::obs::KalmanModel> model) {
-  Filter f(model, eq80().X, prior());
+void run_filter(benchmark::State& st, std::shared_ptr<const moto::obs::KalmanModel> model, const Eigen::MatrixXd& P0,
+                const std::string& what) {
+  Filter f(model, eq80().X, P0);
   const Eigen::VectorXd u = eq80().u;
   Eigen::VectorXd y = model->measure(eq80().X, u);
   for (auto _ : st) {
@@ -153,7 +161,11 @@ void run_filter(benchmark::State& st, std::shared_ptr<const moto::obs::KalmanMod
     const Eigen::VectorXd& x = f.step(u, y);
     benchmark::DoNotOptimize(x.data());
   }
-  st.SetLabel("exact ZOH of the linearization");
+  st.SetLabel(what + "; start: 80 km/h equilibrium of thin discs without load transfer");
+}
+template <class Filter>
+void run_filter(benchmark::State& st, std::shared_ptr<const moto::obs::KalmanModel> model) {
+  run_filter<Filter>(st, std::move(model), prior(), "exact ZOH of the linearization");
 }
 
 void BM_EkfStep(benchmark::State& st) { run_filter<moto::obs::ExtendedKalmanFilter>(st, jourdain_model()); }
@@ -171,7 +183,7 @@ BENCHMARK(BM_UkfStepRound)->Unit(benchmark::kMicrosecond);
 
 /// The filters as `moto danger` runs them (data/danger/kalman.toml: its Q, R and [model] table, i.e.
 /// load transfer, the quasi-static suspension pitch in the IMU model and round tyres; P0 = diag(N^2)
-/// of the nominal excursions, as bridge/suite's design_imu), at the 80 km/h equilibrium.
+/// of the nominal excursions, as bridge/suite's design_imu), started at eq80 (run_filter).
 std::shared_ptr<const moto::obs::JourdainKalmanModel> danger_model() {
   const moto::obs::DesignWeights w = moto::io::load_weights(std::string(MOTO_SOURCE_DIR) + "/data/danger/kalman.toml");
   moto::ModelConfig cfg;
@@ -181,17 +193,8 @@ std::shared_ptr<const moto::obs::JourdainKalmanModel> danger_model() {
 }
 template <class Filter>
 void run_danger_filter(benchmark::State& st) {
-  const auto model = danger_model();
-  Filter f(model, eq80().X, Eigen::MatrixXd(moto::obs::nominal_state_scale(vehicle()).cwiseAbs2().asDiagonal()));
-  const Eigen::VectorXd u = eq80().u;
-  Eigen::VectorXd y = model->measure(eq80().X, u);
-  for (auto _ : st) {
-    y(0) += 1e-9;  // a changing measurement
-    benchmark::DoNotOptimize(y.data());
-    const Eigen::VectorXd& x = f.step(u, y);
-    benchmark::DoNotOptimize(x.data());
-  }
-  st.SetLabel("danger filters (data/danger/kalman.toml)");
+  const Eigen::MatrixXd P0 = moto::obs::nominal_state_scale(vehicle()).cwiseAbs2().asDiagonal();
+  run_filter<Filter>(st, danger_model(), P0, "danger filters (data/danger/kalman.toml)");
 }
 void BM_EkfStepDanger(benchmark::State& st) { run_danger_filter<moto::obs::ExtendedKalmanFilter>(st); }
 BENCHMARK(BM_EkfStepDanger)->Unit(benchmark::kMicrosecond);

@@ -58,7 +58,8 @@ template <class T> const StateT<T>& h(const Model& m, Data<T>& d, const StateT<T
 const State& h(const Model& m, HWorkspace& w, const State& X, const Input& u) {
   Data<double>& d = w.d;
   const Vec7<double> q = coordinates_of<double>(X, 0.0, 0.0);
-  const bool keep = w.configured && std::memcmp(q.data(), d.q.data(), sizeof(double) * iq::n) == 0;
+  const bool keep =
+      w.configured && w.model == &m && std::memcmp(q.data(), d.q.data(), sizeof(double) * iq::n) == 0;
   if (keep) {
     ++w.kept;
   } else {
@@ -72,6 +73,7 @@ const State& h(const Model& m, HWorkspace& w, const State& X, const Input& u) {
   compute_tyre_forces(m, d, TyreForces4<double>(X.segment<4>(ix::F_fx)));
   if (!keep) d.L = cholesky_factor(d.M);
   solve_with_factor(d);
+  w.model = &m;
   w.configured = true;
   return write_state_derivative(d);
 }

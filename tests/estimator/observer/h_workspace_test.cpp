@@ -1,8 +1,8 @@
 // Tests of h on an HWorkspace (dynamics/h_workspace.hpp) and of the sigma-point passes that use it
-// (kalman_model.cpp, kalman_augmented_model.cpp): a workspace reused across points, steps and
-// models of different sizes gives bit for bit what a fresh evaluation gives, keeps the
-// configuration stages exactly when the coordinates are bitwise equal, and forgets them when an
-// evaluation throws. Bitwise, not to a tolerance: the reuse must not move one byte of any output
+// (kalman_model.cpp, kalman_augmented_model.cpp): a workspace reused across points, steps,
+// Models and models of different sizes gives bit for bit what a fresh evaluation gives, keeps the
+// configuration stages exactly when the Model is the same and the coordinates are bitwise equal,
+// and forgets them when an evaluation throws. Bitwise, not to a tolerance: the reuse must not move one byte of any output
 // (docs/model.md sec. 15.5).
 #define BOOST_TEST_MODULE h_workspace_test
 #include <boost/test/unit_test.hpp>
@@ -64,9 +64,11 @@ Eigen::MatrixXd sigma_points(const Eigen::VectorXd& x, const Eigen::VectorXd& sc
 BOOST_AUTO_TEST_CASE(reused_workspace_equals_fresh_h_bitwise_and_keeps_only_equal_coordinates) {
   // Per vehicle (thin discs, round tyres) x the 8 formulation/profile/contact configurations x load
   // transfer off/on: 30 random states, each followed by 3 states with its coordinates and new
-  // speeds, forces and inputs (kept), one with phi moved by one ulp, one with psi alone moved by one
-  // ulp (both redone: bitwise, not approximately, equal coordinates) and the base state again
-  // (redone).
+  // speeds, forces and inputs (kept), then three states that each move one more coordinate by one
+  // ulp from the state before them: phi alone, then psi alone, then delta alone (each redone:
+  // bitwise, not approximately, equal coordinates), and the base state again (redone). A key that
+  // ignores any one of psi, phi, delta keeps a stale configuration at that coordinate's step and
+  // fails the bitwise comparison and the kept count.
   test::StateSampler s(20261217);
   long evaluations = 0, kept = 0;
   for (const VehicleParams* p : {&test::gsxr1000(), &test::gsxr1000_round()}) {
@@ -87,12 +89,14 @@ BOOST_AUTO_TEST_CASE(reused_workspace_equals_fresh_h_bitwise_and_keeps_only_equa
           }
           State X1 = s.state();
           X1.head<3>() = X0.head<3>();
-          X1(ix::phi) = std::nextafter(X0(ix::phi), 1.0);
+          X1(ix::phi) = std::nextafter(X0(ix::phi), 1.0);  // phi alone moved from X0's
           seq.push_back(X1);
           State X2 = X1;
-          X2.head<3>() = X0.head<3>();
-          X2(ix::psi) = std::nextafter(X0(ix::psi), 4.0);  // psi alone moved (heading axes, poses)
+          X2(ix::psi) = std::nextafter(X1(ix::psi), 4.0);  // psi alone moved from X1's (heading axes, poses)
           seq.push_back(X2);
+          State X3 = X2;
+          X3(ix::delta) = std::nextafter(X2(ix::delta), 1.0);  // delta alone moved from X2's (front poses)
+          seq.push_back(X3);
           seq.push_back(X0);
           expect_kept += 3;
           for (const State& X : seq) {
@@ -135,6 +139,31 @@ BOOST_AUTO_TEST_CASE(signed_zero_coordinates_are_not_equal_and_a_throw_forgets_t
   BOOST_CHECK(same_bits(h(m, w, X, u), fresh_h(m, X, u)));
   BOOST_CHECK_EQUAL(w.kept, 0);
   BOOST_CHECK(same_bits(h(m, w, X, u), fresh_h(m, X, u)));
+  BOOST_CHECK_EQUAL(w.kept, 1);
+}
+
+BOOST_AUTO_TEST_CASE(a_second_model_on_the_same_coordinates_recomputes_the_configuration) {
+  // The key covers the Model: one workspace, the same X, alternately the thin-disc and the round-tyre
+  // vehicle (their poses, M and L differ at equal coordinates: the round tyres' crown radii move the
+  // contact geometry). Each evaluation must equal its own model's fresh h bitwise, so none may keep
+  // the other model's stages (kept stays 0); the same model twice in a row keeps them (kept 1).
+  const Model thin(test::gsxr1000(), ModelConfig{});
+  const Model round(test::gsxr1000_round(), ModelConfig{});
+  test::StateSampler s(20261218);
+  HWorkspace w;
+  w.d.want_force_directions = false;
+  const State X = s.state();
+  const Input u = s.input();
+  const State ref_thin = fresh_h(thin, X, u), ref_round = fresh_h(round, X, u);
+  BOOST_REQUIRE(!same_bits(ref_thin, ref_round));  // the case means something only if they differ
+  for (int k = 0; k < 2; ++k) {
+    BOOST_CHECK(same_bits(h(thin, w, X, u), ref_thin));
+    BOOST_CHECK(w.model == &thin);
+    BOOST_CHECK(same_bits(h(round, w, X, u), ref_round));
+    BOOST_CHECK(w.model == &round);
+  }
+  BOOST_CHECK_EQUAL(w.kept, 0);
+  BOOST_CHECK(same_bits(h(round, w, X, u), ref_round));
   BOOST_CHECK_EQUAL(w.kept, 1);
 }
 

@@ -6,6 +6,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cstring>
+#include <limits>
 
 #include "kalman_braking_case.hpp"
 #include "kalman_consistency_cases.hpp"
@@ -74,9 +75,11 @@ BOOST_AUTO_TEST_CASE(ukf_keeps_the_lean_under_a_09g_stop_with_suspension_pitch) 
 BOOST_AUTO_TEST_CASE(workspace_helpers_equal_fresh_ones_bitwise_across_sizes) {
   // The filter's scratch (ukf.hpp UkfWork) is reused across steps; its factorizations run on one
   // QR / LDLT workspace whatever the size. Here one qr, one PsdFactorWork and one vector serve
-  // sizes 14, 17, 3 and 14 again (the 14-state filter, its 17-state augmentation, a small model):
-  // every result equals the allocating helper's on fresh objects bit for bit, and a copied filter
-  // (workspace included) steps exactly as its original.
+  // sizes 14, 17, 3 and 14 again (the 14-state filter, its 17-state augmentation, a small model),
+  // each size twice in a row with new matrices, and the outputs L and F are filled with NaN before
+  // every in-place call, so an entry left from the previous call of the same size (not written)
+  // shows: every result equals the allocating helper's on fresh objects bit for bit, and a copied
+  // filter (workspace included) steps exactly as its original.
   std::mt19937_64 rng(20261217);
   std::uniform_real_distribution<double> U(-1.0, 1.0);
   Eigen::HouseholderQR<Eigen::MatrixXd> qr;
@@ -87,13 +90,16 @@ BOOST_AUTO_TEST_CASE(workspace_helpers_equal_fresh_ones_bitwise_across_sizes) {
     return a.rows() == b.rows() && a.cols() == b.cols() &&
            std::memcmp(a.data(), b.data(), sizeof(double) * a.size()) == 0;
   };
-  for (int n : {14, 17, 3, 14}) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int n : {14, 14, 17, 17, 3, 3, 14, 14}) {
     Eigen::MatrixXd M(n, 3 * n), G(n, n);
     for (Eigen::Index i = 0; i < M.size(); ++i) M.data()[i] = U(rng);
     for (Eigen::Index i = 0; i < G.size(); ++i) G.data()[i] = U(rng);
     const Eigen::MatrixXd P = G * G.transpose();
+    L.setConstant(nan);  // the previous size's (or same size's) result, all NaN
     obs::detail::lower_factor(M, qr, L);
     BOOST_CHECK(bits(L, obs::detail::lower_factor(M)));
+    F.setConstant(nan);
     obs::detail::psd_factor(P, pw, F);
     BOOST_CHECK(bits(F, obs::detail::psd_factor(P)));
     Eigen::MatrixXd L1 = L, L2 = L;
