@@ -20,6 +20,7 @@
 #include "moto/estimator/observer/design.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
+#include "moto/estimator/observer/resistance_prior.hpp"
 #include "moto/io/atomic_file.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/augmented_gain_io.hpp"
@@ -72,9 +73,11 @@ void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::Obser
         "--augmentation: --schedule-out is the 14-state schedule JSON; the augmented schedule is written as a C "
         "header (--schedule-header)");
   const std::vector<double> speeds = schedule_speeds(a);
-  const obs::Augmentation aug = io::load_augmentation(a.augmentation);
-  // The augmentation's resistance prior is the model's added rolling resistance (docs/observer.md
-  // sec. 11.7): with one, the base design is redone on that model vehicle (the file's hash stays p's).
+  // The augmentation's resistance prior is the model's total rolling resistance, acting only when the
+  // vehicle file gives none (docs/observer.md sec. 11.7; dropped otherwise, so the gains JSON and the
+  // headers carry it only when it acted): then the base design is redone on that model vehicle (the
+  // file's hash stays p's).
+  const obs::Augmentation aug = obs::prior_as_applied(p, io::load_augmentation(a.augmentation));
   const VehicleParams pm = obs::with_resistance_prior(p, aug);
   const obs::AugmentedDesign ad =
       obs::design_augmented(pm, aug.resistance_prior.on() ? obs::design_observer(pm, a.model, set, d.speed, w, opt) : d, aug);

@@ -61,6 +61,16 @@ bridge::EstimateOptions estimate_options(const EstimateArgs& a) {
   return opt;
 }
 
+/// With a rolling-resistance prior that acted (the gains JSON's augmentation.resistance_prior,
+/// docs/observer.md sec. 11.7) the resistance_total state is the resistance beyond the prior's d0 =
+/// f_r0 (F_fz + F_rz): the words said after its name; empty for every other state.
+std::string beyond_prior(const obs::Augmentation& aug, obs::Disturbance kind) {
+  if (kind != obs::Disturbance::resistance_total || !aug.resistance_prior.on()) return "";
+  std::ostringstream os;
+  os << "beyond the prior's d0 = f_r0 (F_fz + F_rz), f_r0 = " << aug.resistance_prior.rolling_resistance;
+  return os.str();
+}
+
 void print_summary(const EstimateArgs& a, const bridge::EstimateRun& r, const std::string& stem) {
   const bridge::EstimateSeries& s = r.series;
   const State& X = s.X_hat.back();
@@ -70,9 +80,12 @@ void print_summary(const EstimateArgs& a, const bridge::EstimateRun& r, const st
             << X(ix::F_rx) << " N, phi " << X(ix::phi) << " rad\n";
   if (s.augmentation.size() > 0) {
     std::cout << "final disturbance estimates:";
-    for (int i = 0; i < s.augmentation.size(); ++i)
-      std::cout << " " << obs::to_string(s.augmentation.states[static_cast<std::size_t>(i)].kind) << " "
-                << s.disturbances(i) << " " << obs::unit_of(s.augmentation.states[static_cast<std::size_t>(i)].kind);
+    for (int i = 0; i < s.augmentation.size(); ++i) {
+      const obs::Disturbance kind = s.augmentation.states[static_cast<std::size_t>(i)].kind;
+      const std::string beyond = beyond_prior(s.augmentation, kind);
+      std::cout << " " << obs::to_string(kind) << (beyond.empty() ? "" : " (" + beyond + ")") << " " << s.disturbances(i)
+                << " " << obs::unit_of(kind);
+    }
     std::cout << "\n";
   }
   std::cout << "wrote " << a.out << ", " << stem << ".report.md"
@@ -97,6 +110,7 @@ nlohmann::ordered_json summary_json(const EstimateArgs& a, const bridge::Estimat
   for (int i = 0; i < s.augmentation.size(); ++i) {
     const auto kind = s.augmentation.states[static_cast<std::size_t>(i)].kind;
     dist.push_back({{"name", obs::to_string(kind)}, {"value", s.disturbances(i)}, {"unit", obs::unit_of(kind)}});
+    if (const std::string beyond = beyond_prior(s.augmentation, kind); !beyond.empty()) dist.back()["meaning"] = beyond;
   }
   j["final_disturbances"] = dist;
   std::vector<std::string> files{a.out, stem + ".report.md"};

@@ -275,6 +275,11 @@ endif()
 add_test(NAME cli_augmented_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_augmented_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_augmented_test)
+# moto design --augmentation with paper_aug.toml's rolling-resistance prior: in the numbers, and only
+# for a vehicle file without f_r (docs/observer.md sec. 11.7).
+add_test(NAME cli_augmentation_prior_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_augmentation_prior_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_augmentation_prior_test)
 # moto modes: --speeds-kph, several --vehicle, the PNG and SVG plot (docs/modes.md).
 add_test(NAME cli_modes_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_modes_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}

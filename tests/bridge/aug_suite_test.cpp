@@ -249,6 +249,19 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
       }
       // paper+aug here sits at its prior, the plant's own f_r: its figures are no evidence either way
       // (its musts are judged at the ends of the prior's range, paper_aug_over_the_prior_range_on_the_realistic_plant).
+      // So its design-speed claim, within the bound here (measured 1.03 N < 2 N), is counted not met
+      // (report_claims.cpp, at_prior_only), and the plant's f_r (0.015) is inside the prior's range.
+      if (s.setting == suite::Setting::paper_aug) {
+        BOOST_TEST(s.resistance_prior.given);
+        BOOST_TEST(s.resistance_prior.plant_front == p.front_tyre.rolling_resistance);
+        BOOST_TEST(!s.resistance_prior.plant_outside());
+        BOOST_TEST(s.claim.evaluated);
+        BOOST_TEST(!s.claim.met);
+        BOOST_TEST(s.claim.qualifier == "met only at the prior's value");
+        BOOST_TEST(s.claim.detail.find("within") != std::string::npos);  // it did land within the bound
+      } else {
+        BOOST_TEST(!s.resistance_prior.given);  // corrected has no augmentation
+      }
     } else {
       // IMU sensors (imu, imu+aug): the wheel speeds pin the speed: v_x within 0.2 % (met), loads within 1 %.
       BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3);
@@ -283,6 +296,12 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
       BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0);
       BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0);
     }
+  }
+  {  // the claims table shows paper+aug's cell as not met, with the rule's words (report_claims.cpp)
+    const std::string md = test::read_text((fs::path(o.out_dir) / "report.md").string());
+    BOOST_TEST(md.find("| **not met** (met only at the prior's value), ") != std::string::npos);
+    BOOST_TEST(md.find("| met (met only at the prior's value)") == std::string::npos);
+    BOOST_TEST(md.find("outside 0.01..0.02") == std::string::npos);  // the plant's 0.015 is inside the range
   }
   fs::remove_all(o.out_dir);
   fs::remove_all(o.out_dir + "_in");
@@ -561,10 +580,13 @@ double max_change_but_psi(const State& a, const State& b, const State& scale) {
 // other reading, an observer without f_r on a plant with it, is the realistic plant's straights above
 // and augmentation_test/resistance_step_from_rolling_resistance_is_estimated (the Jourdain plant: d
 // reaches f_r F_z), out of reach with the paper sensors (augmentation_test/paper_sensors_cannot_see_the_resistance).
-// paper+aug runs here without the shipped file's rolling-resistance prior (paper_aug.toml without its
-// prior_rolling_resistance lines): the prior stands for a resistance the model's data lack (sec. 11.7,
-// added to the vehicle file's own f_r), while here the model's file has it; the prior's own model is
-// the same added f_r (augmentation_test/resistance_prior_is_the_total_resistance_at_its_mean).
+// paper+aug runs the shipped paper_aug.toml: its rolling-resistance prior is the model's total f_r,
+// used only for a vehicle file without one (sec. 11.7, obs::prior_as_applied). With f_r on, the file's
+// 0.015 wins and no prior acts (metrics.json without resistance_prior), so paper+aug is read against
+// corrected (f_r off, no prior): its F_x and v_x errors within corrected's plus the bounds above and
+// its resistance beyond the model's f_r within the force bound of 0. With f_r off (the paper data) the
+// prior acts on a plant without resistance, outside its range: that run is the mismatch the report names
+// (metrics.json's plant_rolling_resistance [0, 0], the claim's detail and a Limitations bullet).
 BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_settings_exact) {
   const fs::path dir = fs::temp_directory_path() / ("moto_aug_suite_rolling_" + std::to_string(::getpid()));
   fs::remove_all(dir);
@@ -573,12 +595,8 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
   fs::create_directories(dir);
   {
     std::ofstream(rolling) << test::replace_n(test::read_text(shipped), "rolling_resistance = 0.0 ", "rolling_resistance = 0.015 ", 2);
-    std::ifstream in(test::source_path("data/augmentation/paper_aug.toml"));
-    std::ofstream out(dir / "paper_aug_without_prior.toml");
-    for (std::string line; std::getline(in, line);)
-      if (line.rfind("prior_rolling_resistance", 0) != 0) out << line << "\n";
   }
-  BOOST_REQUIRE(!io::load_augmentation((dir / "paper_aug_without_prior.toml").string()).resistance_prior.on());
+  BOOST_REQUIRE(suite_paper_augmentation().resistance_prior.on());  // the shipped file gives a prior
   const std::string scenario = test::read_text(test::source_path("scenarios/paper/straight_80kph.toml"));
   std::vector<suite::SuiteResult> r;
   std::vector<std::string> out;
@@ -588,7 +606,6 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
         << test::replace_once(scenario, "\"data/vehicles/gsxr1000.toml\"", "\"" + (tag == "on" ? rolling.string() : shipped) + "\"");
     suite::SuiteOptions o = realistic_options({"straight_80kph"}, ("rolling_" + tag + "_").c_str());
     o.scenario_dir = (dir / tag).string();
-    o.paper_augmentation = (dir / "paper_aug_without_prior.toml").string();
     o.plants = {"matched"};
     o.settings = {suite::Setting::corrected, suite::Setting::imu, suite::Setting::paper_aug, suite::Setting::imu_aug};
     r.push_back(suite::run_paper_suite(o, nullptr));
@@ -609,9 +626,30 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
     BOOST_TEST(std::abs(F_fx_on + fr_Fzf) < 0.01 * fr_Fzf);
     BOOST_TEST(std::abs(off.at("states").at("F_fx").at("static_truth").get<double>()) < 1e-3);
   }
+  {  // the prior acted only where the vehicle file had no f_r, and that run names the mismatch
+    const nlohmann::json on = metrics_entry(out[1], "straight_80kph", "matched", suite::Setting::paper_aug);
+    const nlohmann::json off = metrics_entry(out[0], "straight_80kph", "matched", suite::Setting::paper_aug);
+    BOOST_TEST(!on.contains("resistance_prior"));
+    BOOST_TEST(on.at("claim").at("detail").get<std::string>().find("prior") == std::string::npos);
+    BOOST_REQUIRE(off.contains("resistance_prior"));
+    BOOST_TEST(off.at("resistance_prior").at("plant_rolling_resistance") == nlohmann::json::array({0.0, 0.0}));
+    const std::string detail = off.at("claim").at("detail").get<std::string>();
+    BOOST_TEST_MESSAGE("paper+aug, matched plant with the paper data: " << detail);
+    BOOST_TEST(!off.at("claim").at("met").get<bool>());  // -21.3 N at f_r0 = 0.015 against 0 (sec. 11.7)
+    BOOST_TEST(detail.find("(prior f_r0 = 0.015 against the plant's f_r = 0, outside 0.01..0.02: a model mismatch") !=
+               std::string::npos);
+    const std::string md_off = test::read_text((fs::path(out[0]) / "report.md").string());
+    const std::string md_on = test::read_text((fs::path(out[1]) / "report.md").string());
+    const std::string bullet = "- On the `matched` plant, the `paper+aug` observer's rolling-resistance prior f_r0 = 0.015";
+    BOOST_TEST(md_off.find(bullet) != std::string::npos);
+    BOOST_TEST(md_on.find(bullet) == std::string::npos);
+    BOOST_TEST(md_on.find("its rolling-resistance prior not used: the vehicle file gives f_r") != std::string::npos);
+  }
   const double v_bound = 0.01 * 2e-3 * imu_on.at("states").at("v_x").at("static_truth").get<double>();  // [m/s]
   for (const suite::Setting s : {suite::Setting::corrected, suite::Setting::paper_aug, suite::Setting::imu_aug}) {
-    const nlohmann::json off = metrics_entry(out[0], "straight_80kph", "matched", s);
+    // paper+aug's f_r-off run carries the prior's mismatch (above): read against corrected's instead
+    const suite::Setting s_off = s == suite::Setting::paper_aug ? suite::Setting::corrected : s;
+    const nlohmann::json off = metrics_entry(out[0], "straight_80kph", "matched", s_off);
     const nlohmann::json on = metrics_entry(out[1], "straight_80kph", "matched", s);
     for (const char* key : {"F_fx", "F_rx", "v_x"}) {
       const double a = error(on, key), b = error(off, key);
@@ -626,7 +664,8 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
     if (s == suite::Setting::corrected) continue;
     const int n_res = s == suite::Setting::imu_aug ? 2 : 1;  // imu_aug.toml: front, rear first; paper_aug.toml: total
     for (int k = 0; k < n_res; ++k) {
-      const double a = on.at("static_disturbances").at(k).get<double>(), b = off.at("static_disturbances").at(k).get<double>();
+      const double a = on.at("static_disturbances").at(k).get<double>();
+      const double b = s == suite::Setting::paper_aug ? 0.0 : off.at("static_disturbances").at(k).get<double>();
       BOOST_TEST_MESSAGE(suite::to_string(s) << " resistance " << k << ": f_r on " << a << " N, off " << b << " N");
       BOOST_TEST(std::abs(a - b) <= bound, suite::to_string(s) << " resistance " << k);
     }

@@ -166,8 +166,17 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
                                                  : setting == Setting::imu_aug ? &vd.aug_imu
                                                                                : nullptr;
   if (aug && !aug->empty() && aug->front().augmentation.resistance_prior.on()) {
+    // The prior acted (settings.cpp design_all, obs::prior_as_applied); the plant's own f_r per wheel [-]:
+    // the realistic plant's tyre carcasses (the default RealisticSettings, as plant_inputs), else the
+    // scenario's vehicle, which the matched plant runs.
     const obs::ResistancePrior& p = aug->front().augmentation.resistance_prior;
-    r.resistance_prior = {true, p.rolling_resistance, p.low, p.high};
+    double f_f = s.nominal_vehicle.front_wheel.rolling_resistance, f_r = s.nominal_vehicle.rear_wheel.rolling_resistance;
+    if (job.plant == runs::PlantKind::realistic) {
+      const sim::RealisticParams rp = runs::realistic_params_for(s);
+      f_f = rp.front_tyre.rolling_resistance;
+      f_r = rp.rear_tyre.rolling_resistance;
+    }
+    r.resistance_prior = {true, p.rolling_resistance, p.low, p.high, f_f, f_r};
   }
   const bridge::EstimationResult e = bridge::run_estimation(rec, y_clean, tap, noise, X0, r.final_window, r.scales);
   normal_load_metrics(s, rec, e, tap, r);
@@ -423,7 +432,16 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   r.imu_noise_summary = noise_summary(sh.imu_set, sh.scenarios.front().sample_rate);
   // The files loaded, not the defaults, on the sets they run on; paper+aug always runs the steady
   // gain (settings.cpp make_paper_aug), so a paper file's prior_std / [adaptation] is said unused.
-  r.paper_aug_states = obs::describe(sh.paper_aug, sh.paper_set).states + obs::unused_text(sh.paper_aug, "steady gain");
+  // The resistance prior is described where it acted (on a vehicle file without f_r, sec. 11.7), else
+  // said unused: the designs carry it only then (design_all, obs::prior_as_applied).
+  obs::Augmentation paper_aug = sh.paper_aug;
+  paper_aug.resistance_prior = obs::ResistancePrior{};
+  for (const auto& [file, d] : sh.designs)
+    if (!d.aug_paper.empty() && d.aug_paper.front().augmentation.resistance_prior.on())
+      paper_aug.resistance_prior = d.aug_paper.front().augmentation.resistance_prior;
+  r.paper_aug_states = obs::describe(paper_aug, sh.paper_set).states + obs::unused_text(sh.paper_aug, "steady gain");
+  if (sh.paper_aug.resistance_prior.on() && !paper_aug.resistance_prior.on())
+    r.paper_aug_states += "; its rolling-resistance prior not used: the vehicle file gives f_r";
   const obs::AugmentationText imu_aug_text = obs::describe(sh.imu_aug, sh.imu_set);
   r.imu_aug_states = imu_aug_text.states;
   r.imu_aug_runtime = imu_aug_text.runtime;

@@ -208,6 +208,19 @@ std::string report_markdown(const SuiteResult& res, const SuiteOptions& opt) {
      << "- The Luenberger settings run continuous observers on the sample stream (sample k-1 held over "
         "[t_{k-1}, t_k]); the Kalman filters are discrete (prediction, then the update with y_k); the timing of "
         "every observer is the sample record of docs/observer.md sec. 5.\n";
+  // A rolling-resistance prior that acted on a plant whose own f_r is outside its range (report_claims.cpp,
+  // at_prior_only): said once per plant, since its claims then carry that model mismatch.
+  std::vector<std::string> said;
+  for (const auto& so : res.scenarios)
+    for (const auto& r : so.runs) {
+      const RunSummary::ResistancePrior& rp = r.resistance_prior;
+      if (!rp.given || !rp.plant_outside() || std::find(said.begin(), said.end(), r.plant) != said.end()) continue;
+      said.push_back(r.plant);
+      md << "- On the `" << r.plant << "` plant, the `" << to_string(r.setting) << "` observer's rolling-resistance prior f_r0 = "
+         << rp.value << " (the model's total f_r, used because the vehicle file gives none) meets a plant f_r of "
+         << rp.plant_front << " / " << rp.plant_rear << " (front / rear), outside the prior's range " << rp.low << ".."
+         << rp.high << ": a model mismatch that its longitudinal figures carry (docs/observer.md sec. 11.7).\n";
+    }
   return md.str();
 }
 

@@ -67,14 +67,24 @@ ClaimResult rider_mass_claim(const rider::EstimationSpec& e, const RunSummary& r
   return c;
 }
 
-/// A longitudinal claim (F_x, v_x) met by a run whose observer has a rolling-resistance prior is not
-/// counted as met (docs/observer.md sec. 11.7): without a speed or wheel-speed sensor the resistance is
-/// undetectable, so the figure is the prior's and holds where the plant's f_r is f_r0, not over the range
-/// the prior stands for (the nominal realistic plant's f_r is the range's centre, where the prior sits).
+/// A claim met by a run whose observer's rolling-resistance prior acted is not counted as met
+/// (docs/observer.md sec. 11.7): the only settings with a prior (paper+aug) have no speed or wheel-speed
+/// sensor, so the resistance is undetectable and the figure is the prior's; it holds where the plant's f_r
+/// is f_r0, not over the range the prior stands for (the nominal realistic plant sits at the prior). The
+/// rule checks only that a prior acted. A plant whose own f_r lies outside the prior's range is named in
+/// the detail and the cell, met or not: the prior is then a model mismatch of its own.
 ClaimResult at_prior_only(ClaimResult c, const RunSummary& r) {
-  if (!c.met || !r.resistance_prior.given) return c;
+  const RunSummary::ResistancePrior& rp = r.resistance_prior;
+  if (rp.given && rp.plant_outside()) {
+    const std::string f = rp.plant_front == rp.plant_rear ? num(rp.plant_front)
+                                                         : num(rp.plant_front) + " / " + num(rp.plant_rear);
+    c.qualifier = "prior f_r0 = " + num(rp.value) + " against the plant's f_r = " + f + ", outside " + num(rp.low) +
+                  ".." + num(rp.high) + ": a model mismatch, docs/observer.md sec. 11.7";
+    c.detail += " (" + c.qualifier + ")";
+  }
+  if (!c.met || !rp.given) return c;
   c.met = false;
-  c.qualifier = "met only at the prior's value";
+  c.qualifier = "met only at the prior's value" + (c.qualifier.empty() ? "" : "; " + c.qualifier);
   c.detail += " at the prior's rolling resistance f_r0 = " + num(r.resistance_prior.value) +
               " only, which the resistance being undetectable with these sensors makes the figure's source: not met "
               "over the prior's range " + num(r.resistance_prior.low) + ".." + num(r.resistance_prior.high) +
@@ -100,7 +110,7 @@ ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, con
     }
     case rider::PaperClaim::rider_mass: {
       const RunSummary* ref = reference_run(res, e, r);
-      if (ref) return rider_mass_claim(e, r, *ref);
+      if (ref) return at_prior_only(rider_mass_claim(e, r, *ref), r);
       ClaimResult c;
       c.detail = "reference `" + e.reference + "` not in this run";
       return c;
@@ -200,7 +210,7 @@ void claims_summary(std::ostream& md, const SuiteResult& res, const SuiteOptions
     md << "\n";
   }
   md << "\nMet: below the paper's bound (off-design: a static v_x error no larger than the paper's); \"met only at "
-        "the prior's value\": within the bound with a rolling-resistance prior that the plant's own f_r equals, not "
+        "the prior's value\": within the bound in a run whose observer's rolling-resistance prior acted, not "
         "counted (the paper sensors cannot see the resistance, docs/observer.md sec. 11.7); `< 1e-9`: "
         "below the numerical floor (1e-9 of the state's scale). "
         "Per scenario below: the claimed states' static error and RMSE per plant and setting; every "

@@ -74,9 +74,10 @@ nlohmann::json metrics_json(const RunSummary& s) {
   nlohmann::json inputs = nlohmann::json::object();  // which file each input of the run's observer was (InputFile)
   for (const InputFile& f : s.inputs) inputs[f.key] = {{"file", f.file}, {"fnv1a64", f.fnv1a64}};
   j["inputs"] = inputs;
-  if (s.resistance_prior.given)  // the observer's rolling-resistance prior (docs/observer.md sec. 11.7)
+  if (s.resistance_prior.given)  // the observer's rolling-resistance prior, where it acted (docs/observer.md sec. 11.7)
     j["resistance_prior"] = {{"rolling_resistance", s.resistance_prior.value},
-                             {"range", {s.resistance_prior.low, s.resistance_prior.high}}};
+                             {"range", {s.resistance_prior.low, s.resistance_prior.high}},
+                             {"plant_rolling_resistance", {s.resistance_prior.plant_front, s.resistance_prior.plant_rear}}};
   if (s.claim.evaluated) {  // the scenario's paper claim on this run (report_claims.cpp)
     std::vector<std::string> states;
     for (const int i : s.claim.states) states.push_back(kStateNames[i]);

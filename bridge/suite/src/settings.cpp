@@ -10,6 +10,7 @@
 
 #include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/estimator/observer/augmentation_text.hpp"
+#include "moto/estimator/observer/resistance_prior.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/estimator/observer/kalman_observer.hpp"
 #include "moto/estimator/observer/observability_report.hpp"
@@ -257,14 +258,17 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
       d.schedule_paper = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, paper_set, grid, w, dopt);
       design_imu(d, s.nominal_vehicle, imu_set, grid, w, kalman_w, dopt);
       // Augmented schedules: the base designs discrete at the sensor rate (DesignOptions default).
-      // Each on its model vehicle: the scenario's with the augmentation's resistance prior (sec. 11.7).
-      d.aug_paper_vehicle = obs::with_resistance_prior(s.nominal_vehicle, paper_aug);
-      d.aug_imu_vehicle = obs::with_resistance_prior(s.nominal_vehicle, imu_aug);
+      // Each on its model vehicle: the scenario's with the augmentation's resistance prior where the
+      // vehicle file gives no f_r (sec. 11.7); the designs carry the prior only where it acted.
+      const obs::Augmentation pa = obs::prior_as_applied(s.nominal_vehicle, paper_aug);
+      const obs::Augmentation ia = obs::prior_as_applied(s.nominal_vehicle, imu_aug);
+      d.aug_paper_vehicle = obs::with_resistance_prior(s.nominal_vehicle, pa);
+      d.aug_imu_vehicle = obs::with_resistance_prior(s.nominal_vehicle, ia);
       for (double V : grid) {
         const VehicleParams &pp = d.aug_paper_vehicle, &pi = d.aug_imu_vehicle;
-        d.aug_paper.push_back(obs::design_augmented(pp, obs::design_observer(pp, ModelConfig{}, paper_set, V, w), paper_aug));
+        d.aug_paper.push_back(obs::design_augmented(pp, obs::design_observer(pp, ModelConfig{}, paper_set, V, w), pa));
         if (imu_aug_on)
-          d.aug_imu.push_back(obs::design_augmented(pi, obs::design_observer(pi, ModelConfig{}, imu_set, V, w_imu_aug), imu_aug));
+          d.aug_imu.push_back(obs::design_augmented(pi, obs::design_observer(pi, ModelConfig{}, imu_set, V, w_imu_aug), ia));
       }
     }
     const long key = speed_key(s.estimation.design_speed);

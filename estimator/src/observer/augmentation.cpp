@@ -1,5 +1,6 @@
 // Disturbance kinds and the augmented pair (docs/observer.md sec. 11). See augmentation.hpp.
 #include "moto/estimator/observer/augmentation.hpp"
+#include "moto/estimator/observer/resistance_prior.hpp"
 
 #include <cmath>
 #include <stdexcept>
@@ -103,13 +104,23 @@ bool Augmentation::has_prior() const {
   return true;
 }
 
+bool resistance_prior_acts(const VehicleParams& p, const Augmentation& a) {
+  // docs/observer.md sec. 11.7: the prior is the total f_r, used only where the file gives none.
+  return a.resistance_prior.on() && p.front_wheel.rolling_resistance == 0.0 && p.rear_wheel.rolling_resistance == 0.0;
+}
+
+Augmentation prior_as_applied(const VehicleParams& p, Augmentation a) {
+  if (!resistance_prior_acts(p, a)) a.resistance_prior = ResistancePrior{};
+  return a;
+}
+
 VehicleParams with_resistance_prior(const VehicleParams& p, const Augmentation& a) {
   VehicleParams m = p;
-  if (!a.resistance_prior.on()) return m;
+  if (!resistance_prior_acts(p, a)) return m;
   // docs/observer.md sec. 11.7: d0 = f_r0 (F_fz + F_rz) split as the static loads is the model's own
-  // rolling resistance f_r0 on each wheel (augmentation.hpp, ResistancePrior).
-  m.front_wheel.rolling_resistance += a.resistance_prior.rolling_resistance;
-  m.rear_wheel.rolling_resistance += a.resistance_prior.rolling_resistance;
+  // rolling resistance f_r0 on each wheel (augmentation.hpp, ResistancePrior), in place of the 0 of p.
+  m.front_wheel.rolling_resistance = a.resistance_prior.rolling_resistance;
+  m.rear_wheel.rolling_resistance = a.resistance_prior.rolling_resistance;
   return m;
 }
 

@@ -17,6 +17,7 @@
 #include "moto/estimator/units.hpp"
 #include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
+#include "moto/estimator/observer/resistance_prior.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/weights_loader.hpp"
@@ -298,6 +299,38 @@ BOOST_AUTO_TEST_CASE(resistance_prior_is_the_total_resistance_at_its_mean) {
     BOOST_TEST(gap < 1e-9 * size);
     BOOST_TEST(std::abs(dtau - want) < 1e-9 * want);
   }
+}
+
+// The prior is the model's total f_r, used only for a vehicle file without one (docs/observer.md sec.
+// 11.7): on the paper's data set (f_r = 0) it acts and sets both wheels to f_r0 (not f_r0 added to
+// anything); on a file with its own f_r (0.015 on both wheels, or on one wheel only) it does not act,
+// with_resistance_prior returns the file's values and prior_as_applied drops the prior, so nothing
+// downstream carries it; an augmentation without a prior never acts.
+BOOST_AUTO_TEST_CASE(resistance_prior_acts_only_on_a_vehicle_without_rolling_resistance) {
+  const VehicleParams& p0 = test::gsxr1000();
+  const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/paper_aug.toml"));
+  const double f_r0 = a.resistance_prior.rolling_resistance;  // [-] 0.015
+  BOOST_REQUIRE(a.resistance_prior.on() && f_r0 > 0.0);
+  BOOST_TEST(resistance_prior_acts(p0, a));
+  const VehicleParams pm = with_resistance_prior(p0, a);
+  BOOST_TEST(pm.front_wheel.rolling_resistance == f_r0);
+  BOOST_TEST(pm.rear_wheel.rolling_resistance == f_r0);
+  BOOST_TEST(prior_as_applied(p0, a).resistance_prior.on());
+  VehicleParams both = p0, rear_only = p0;
+  both.front_wheel.rolling_resistance = both.rear_wheel.rolling_resistance = 0.012;  // [-] the file's own, != f_r0
+  rear_only.rear_wheel.rolling_resistance = 0.012;
+  for (const VehicleParams* p : {&both, &rear_only}) {
+    BOOST_TEST(!resistance_prior_acts(*p, a));
+    const VehicleParams m = with_resistance_prior(*p, a);
+    BOOST_TEST(m.front_wheel.rolling_resistance == p->front_wheel.rolling_resistance);
+    BOOST_TEST(m.rear_wheel.rolling_resistance == p->rear_wheel.rolling_resistance);
+    BOOST_TEST(!prior_as_applied(*p, a).resistance_prior.on());
+    BOOST_TEST(prior_as_applied(*p, a).states.size() == a.states.size());  // only the prior is dropped
+  }
+  Augmentation none = a;
+  none.resistance_prior = ResistancePrior{};
+  BOOST_TEST(!resistance_prior_acts(p0, none));
+  BOOST_TEST(with_resistance_prior(p0, none).front_wheel.rolling_resistance == 0.0);
 }
 
 namespace {

@@ -130,9 +130,14 @@ struct RunSummary {
   double nees_mean = 0.0;     ///< mean NEES over the run
   double cpu_per_update = 0.0;  ///< [s] thread CPU time per observer update
   ClaimResult claim;          ///< filled after every run finished (it may compare with another scenario)
-  /// The observer's rolling-resistance prior (paper+aug, imu+aug with one, docs/observer.md sec. 11.7):
-  /// f_r0 [-] and the range [low, high] [-] it stands for; given == false without one.
-  struct ResistancePrior { bool given = false; double value = 0.0, low = 0.0, high = 0.0; } resistance_prior;
+  /// The observer's rolling-resistance prior where it acted (paper+aug, imu+aug with one, on a vehicle
+  /// file without f_r, docs/observer.md sec. 11.7): f_r0 [-], the range [low, high] [-] it stands for and
+  /// the plant's own f_r [-] per wheel (plant_front, plant_rear); given == false when no prior acted.
+  struct ResistancePrior {
+    bool given = false;
+    double value = 0.0, low = 0.0, high = 0.0, plant_front = 0.0, plant_rear = 0.0;
+    bool plant_outside() const { return plant_front < low || plant_front > high || plant_rear < low || plant_rear > high; }
+  } resistance_prior;
   /// the files this run's observer was built from (SettingSpec::inputs), then the run's scenario
   /// and vehicle file(s) (scenario_inputs)
   std::vector<InputFile> inputs;

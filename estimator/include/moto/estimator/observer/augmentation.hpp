@@ -69,7 +69,7 @@ struct NoiseAdaptation {
 /// An engineer's prior on the rolling resistance the model's data lack (docs/observer.md sec. 11.7), on
 /// a `resistance_total` state: d reverts to d0 = f_r0 (F_fz + F_rz) at the static loads instead of 0,
 /// i.e. the state is d - d0, Gauss-Markov about 0. Carried by the model as a rolling resistance
-/// f_r0 added on both wheels (with_resistance_prior): its moments -f_r0 F_kz R_k tanh(Omega_k R_k / v_s)
+/// f_r0 on both wheels of a file without f_r (with_resistance_prior): moments -f_r0 F_kz R_k tanh(Omega_k R_k / v_s)
 /// are the split -w_k d0 R_k of the total (w_k = F_kz / (F_fz + F_rz), eq. (10)) wherever the rim speed
 /// exceeds a few v_s (tanh = 1 to double precision above 4 m/s with v_s = 0.1 m/s).
 struct ResistancePrior {
@@ -139,8 +139,8 @@ bool is_resistance(Disturbance kind);
 /// couple they put on the machine (obs::estimate_normal_loads).
 double resistance_moment(const VehicleParams& p, const Augmentation& a, const Eigen::VectorXd& d);
 
-/// The model vehicle of a design with augmentation a (docs/observer.md sec. 11.7): p with
-/// a.resistance_prior's f_r0 added to both wheels' rolling_resistance [-], p itself without a prior.
+/// The model vehicle of a design with augmentation a (docs/observer.md sec. 11.7): p with a.resistance_prior's
+/// f_r0 as both wheels' rolling_resistance [-] when p has none (both 0), else p itself (resistance_prior.hpp).
 /// Both the base design (equilibrium, linearization) and the normal-load estimate
 /// (obs::estimate_normal_loads) of that augmentation run on it.
 VehicleParams with_resistance_prior(const VehicleParams& p, const Augmentation& a);
