@@ -9,6 +9,10 @@
 #  3. --paper-augmentation PAPER_AUG (tests/bridge/data/paper_aug_yaw_bias.toml: resistance_total plus
 #     gyro_bias_z, with prior_std): paper+aug's sentence names PAPER_AUG, the psi_dot bias (the paper
 #     set's channel, no w_z) and that prior_std is not used (steady gain); imu+aug's is the default.
+# With the shipped paper_aug.toml (cases 1 and 2) its rolling-resistance prior acts (the paper's data
+# set has f_r = 0) on a plant whose f_r is 0, outside the prior's range: paper+aug's claim cell names
+# the mismatch and Limitations has the plant's bullet (report_claims.cpp, report.cpp; docs/observer.md
+# sec. 11.7); PAPER_AUG has no prior, so case 3 has neither.
 # In every case, ekf+aug's and ukf+aug's observer strings (metrics.json) and report.md's sentence on
 # them name the IMU channel of each disturbance kind data/augmentation/kalman_imu_bias.toml lists
 # (read from the file here: accel_bias_<a> acts on f_<a>, gyro_bias_<a> on w_<a>), by obs::describe
@@ -64,6 +68,15 @@ foreach(case default given paper)
       endif()
     endforeach()
   endforeach()
+  string(FIND "${md}" "(prior f_r0 = 0.015 against the plant's f_r = 0, outside 0.01..0.02: a model mismatch, docs/observer.md sec. 11.7), " at_cell)
+  string(FIND "${md}" "- On the `jourdain` plant, the `paper+aug` observer's rolling-resistance prior f_r0 = 0.015" at_limit)
+  if(case STREQUAL "paper")
+    if(NOT at_cell EQUAL -1 OR NOT at_limit EQUAL -1)
+      message(FATAL_ERROR "${case}: report.md names a prior mismatch for a file without a prior")
+    endif()
+  elseif(at_cell EQUAL -1 OR at_limit EQUAL -1)
+    message(FATAL_ERROR "${case}: report.md lacks paper+aug's prior-mismatch cell or its Limitations bullet")
+  endif()
   string(FIND "${md}" "${adaptive}" at_adaptive)
   if(NOT case STREQUAL "given" AND NOT at_adaptive EQUAL -1)
     message(FATAL_ERROR "${case}: report.md names an adaptation imu_aug.toml does not have")
