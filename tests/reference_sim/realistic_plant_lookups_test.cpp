@@ -15,13 +15,18 @@
 //     added with applyForceToBodyPoint / applyBodyTorque in the force elements' order;
 //   - RealisticPlant::roll against get_X's phi, lowest_touch_point against findStationLocationInGround.
 // Suspension on (slider and pin mobilizers) and off (welded).
+// The matched plant's tyre element does the same (tyre_force_element.cpp): its records' carrier velocity of P and
+// wheel speed, and the rigid-body forces on both wheels (gravity, tyre force at P, rolling-resistance moment; the
+// matched actuator acts on the wheels through mobility forces only) against the same calls, thin-disc and round tyres.
 #define BOOST_TEST_MODULE realistic_plant_lookups_test
 #include <boost/test/data/test_case.hpp>
 #include <boost/test/unit_test.hpp>
 
 #include <limits>
 
+#include "moto/simbody/plant.hpp"
 #include "realistic_test_support.hpp"
+#include "vehicles.hpp"
 
 namespace ix = moto::ix;
 namespace iu = moto::iu;
@@ -31,55 +36,36 @@ using SimTK::Vec3;
 
 namespace {
 
-/// The straight start at V [m/s] moved by `sign` times offsets, distinct per field (a few degrees,
-/// centimetres, tenths of rad/s, tyre forces of a few hundred N), tyres compressed.
+/// The realistic straight start at V [m/s] moved in every field (realistic_test_support.hpp): a lean of 0.35 rad
+/// (times sign), tyres compressed by 10 mm (+-2 mm) below the settled pose.
 SimTK::State state(const moto::sim::RealisticPlant& plant, double V, double sign) {
-  const moto::sim::RealisticStart st = moto::sim::realistic_straight_start(plant, V);
-  moto::State X = st.Z.head<ix::n>();
-  moto::Input u = st.u;
-  moto::sim::RealisticPose pose = st.pose;
-  X[ix::psi] += 0.3 * sign;
-  X[ix::phi] += 0.35 * sign;
-  X[ix::delta] += 0.02 * sign;
-  X[ix::v_y] += 0.3 * sign;
-  X[ix::psi_dot] += 0.2 * sign;
-  X[ix::phi_dot] += 0.15 * sign;
-  X[ix::delta_dot] += 0.5 * sign;
-  X[ix::thf_dot] += 0.7 * sign;
-  X[ix::thr_dot] -= 0.9 * sign;
-  X[ix::F_fx] = -150.0 * sign;
-  X[ix::F_rx] = 300.0 + 100.0 * sign;
-  X[ix::F_fy] = 400.0 * sign;
-  X[ix::F_ry] = -250.0 * sign;
-  u[iu::tau] = 5.0 * sign;
-  u[iu::tau_D] += 100.0 + 40.0 * sign;
-  u[iu::tau_Bf] = 30.0 + 10.0 * sign;
-  u[iu::tau_Br] = 20.0 - 8.0 * sign;
-  pose.x += 3.0 * sign;
-  pose.y -= 1.5 * sign;
-  pose.theta_f += 0.4 * sign;
-  pose.theta_r -= 0.6 * sign;
-  pose.heave_Gro -= 0.01 + 0.002 * sign;
-  pose.pitch += 0.003 * sign;
-  pose.fork += 0.006 * sign;
-  pose.arm -= 0.01 * sign;
-  pose.heave_Gro_rate += 0.05 * sign;
-  pose.pitch_rate -= 0.04 * sign;
-  pose.fork_rate += 0.08 * sign;
-  pose.arm_rate -= 0.12 * sign;
-  return plant.make_state(X, u, pose);
+  const moto::test::PerturbedState x =
+      moto::test::perturbed_state(moto::sim::realistic_straight_start(plant, V), sign, 0.35, 0.01);
+  return plant.make_state(x.X, x.u, x.pose);
+}
+
+/// A matched-plant state at V [m/s] with every field set by `sign` (+1 or -1), not an equilibrium: lean, steer,
+/// sideslip, rates of tenths of rad/s, wheel spins off rolling, relaxed tyre forces of a few hundred N, inputs.
+SimTK::State matched_state(const moto::sim::Plant& plant, double V, double sign) {
+  moto::State X;  // in X order (psi, phi, delta, v_x, v_y, rates, wheel spins, F_fx, F_rx, F_fy, F_ry)
+  X << 0.3 * sign, 0.35 * sign, 0.02 * sign, V, 0.3 * sign, 0.2 * sign, 0.15 * sign, 0.5 * sign,
+      V / plant.params().front_wheel.radius + 0.7 * sign, V / plant.params().rear_wheel.radius - 0.9 * sign,
+      -150.0 * sign, 300.0 + 100.0 * sign, 400.0 * sign, -250.0 * sign;
+  const moto::Input u(5.0 * sign, 100.0 + 40.0 * sign, 30.0 + 10.0 * sign, 20.0 - 8.0 * sign);
+  return plant.make_state(X, u, moto::sim::PlantPose{3.0 * sign, -1.5 * sign, 0.4 * sign, -0.6 * sign});
 }
 
 Vec3 vec3(const Eigen::Vector3d& v) { return Vec3(v[0], v[1], v[2]); }
 
 bool same(const SpatialVec& a, const SpatialVec& b) { return a[0] == b[0] && a[1] == b[1]; }
 
-/// What the gravity element adds to body b (Force::Gravity's arithmetic): m g at the mass centre.
-void add_gravity(const moto::sim::RealisticPlant& plant, const SimTK::State& s, SimTK::MobilizedBodyIndex b,
-                 SimTK::Vector_<SpatialVec>& F) {
-  const MobilizedBody& body = plant.matter().getMobilizedBody(b);
+/// What the gravity element adds to body b of `matter` (Force::Gravity's arithmetic): m g at the mass centre, g
+/// [m/s^2] along -z.
+void add_gravity(const SimTK::SimbodyMatterSubsystem& matter, double g_O, const SimTK::State& s,
+                 SimTK::MobilizedBodyIndex b, SimTK::Vector_<SpatialVec>& F) {
+  const MobilizedBody& body = matter.getMobilizedBody(b);
   const SimTK::MassProperties& mp = body.getBodyMassProperties(s);
-  const Vec3 g = plant.params().vehicle.g * SimTK::UnitVec3(-SimTK::ZAxis);
+  const Vec3 g = g_O * SimTK::UnitVec3(-SimTK::ZAxis);
   const Vec3 F_G = mp.getMass() * g;
   F[b] += SpatialVec((body.getBodyTransform(s).R() * mp.getMassCenter()) % F_G, F_G);
 }
@@ -124,7 +110,7 @@ BOOST_DATA_TEST_CASE(force_elements_compute_what_the_simbody_calls_compute, boos
 
     // Rigid-body forces in the elements' order: gravity, tyres, (suspension: mobility forces only), actuator.
     SimTK::Vector_<SpatialVec> F(plant.matter().getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
-    for (const SimTK::MobilizedBodyIndex i : {b.rear_body, b.front_wheel, b.rear_wheel}) add_gravity(plant, s, i, F);
+    for (const SimTK::MobilizedBodyIndex i : {b.rear_body, b.front_wheel, b.rear_wheel}) add_gravity(plant.matter(), plant.params().vehicle.g, s, i, F);
     for (int k = 0; k < 2; ++k) {
       const MobilizedBody& w = *wheels[k];
       w.applyForceToBodyPoint(s, w.findStationAtGroundPoint(s, c[k].p_OP_O), c[k].F_O, F);
@@ -149,5 +135,44 @@ BOOST_DATA_TEST_CASE(force_elements_compute_what_the_simbody_calls_compute, boos
     BOOST_REQUIRE_GE(lowest.second, 0);
     BOOST_TEST(plant.lowest_touch_point(s).first == lowest.first, "sign " << sign);
     BOOST_TEST(plant.lowest_touch_point(s).second == lowest.second, "sign " << sign);
+  }
+}
+
+// The matched tyre element (tyre_force_element.cpp): thin discs (P = C - R d) and round tyres (the crown branch),
+// both with rolling resistance so that the moment term is non-zero.
+BOOST_DATA_TEST_CASE(matched_tyre_element_computes_what_the_simbody_calls_compute, boost::unit_test::data::make({0, 1}),
+                     round) {
+  const moto::VehicleParams& p = round ? moto::test::gsxr1000_round_rolling() : moto::test::gsxr1000_rolling();
+  const moto::sim::Plant plant(p);
+  const moto::sim::PlantBodies& b = plant.bodies();
+  const MobilizedBody* wheels[2] = {&plant.matter().getMobilizedBody(b.front_wheel),
+                                    &plant.matter().getMobilizedBody(b.rear_wheel)};
+  const MobilizedBody* carriers[2] = {&plant.matter().getMobilizedBody(b.front_assembly),
+                                      &plant.matter().getMobilizedBody(b.rear_body)};
+  for (const double sign : {1.0, -1.0}) {
+    const SimTK::State s = matched_state(plant, 20.0 + 2.5 * sign, sign);
+    plant.system().realize(s, SimTK::Stage::Dynamics);
+    const std::array<moto::sim::ContactSample, 2> c = plant.contacts(s);
+    SimTK::Vector_<SpatialVec> F(plant.matter().getNumBodies(), SpatialVec(Vec3(0), Vec3(0)));
+    for (int k = 0; k < 2; ++k) {
+      const MobilizedBody& w = *wheels[k];
+      const MobilizedBody& carrier = *carriers[k];
+      // Not vacuous: loaded, force in both directions, a rolling-resistance moment, wheel spinning, P moving.
+      BOOST_REQUIRE_GT(c[k].Fz, 0.0);
+      BOOST_REQUIRE_NE(c[k].Fx, 0.0);
+      BOOST_REQUIRE_NE(c[k].Fy, 0.0);
+      BOOST_REQUIRE_NE(c[k].M_roll, 0.0);
+      BOOST_REQUIRE_NE(c[k].Omega, 0.0);
+      BOOST_TEST(c[k].Omega == w.getOneU(s, 0), "sign " << sign << ", tyre " << k << ": wheel speed");
+      const Vec3 V_c = carrier.findStationVelocityInGround(s, carrier.findStationAtGroundPoint(s, c[k].p_OP_O));
+      BOOST_TEST((c[k].V_c_O == V_c), "sign " << sign << ", tyre " << k << ": carrier velocity at P");
+      // Rigid-body forces on the wheel in the elements' order: gravity, then the tyre.
+      add_gravity(plant.matter(), p.g, s, w.getMobilizedBodyIndex(), F);
+      w.applyForceToBodyPoint(s, w.findStationAtGroundPoint(s, c[k].p_OP_O), c[k].F_O, F);
+      w.applyBodyTorque(s, c[k].M_roll * c[k].k_w_O, F);
+    }
+    const SimTK::Vector_<SpatialVec>& sum = plant.system().getRigidBodyForces(s, SimTK::Stage::Dynamics);
+    for (const SimTK::MobilizedBodyIndex i : {b.front_wheel, b.rear_wheel})
+      BOOST_TEST(same(sum[i], F[i]), "sign " << sign << ", body " << i << ": sum - Simbody calls " << sum[i] - F[i]);
   }
 }

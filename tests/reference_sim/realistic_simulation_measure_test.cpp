@@ -46,49 +46,12 @@ moto::SensorSet without_accelerations() {
   return s;
 }
 
-struct Sample {
-  moto::State X;
-  moto::Input u;
-  moto::sim::RealisticPose pose;
-};
+using Sample = moto::test::PerturbedState;
 
-/// The straight start at V [m/s] moved by `sign` (+1 or -1) times offsets, distinct per field, so
-/// that the two samples (V 20 m/s, sign +1; V 25 m/s, sign -1) differ in every field of X, u and
-/// the pose. Offsets: a few degrees, centimetres, tenths of rad/s; tyre forces of a few hundred N
-/// (the relaxed-force states Z); a moderate lean and steer, tyres compressed (heave < settled).
+/// Two samples (V 20 m/s, sign +1; V 25 m/s, sign -1) that differ in every field of X, u and the pose: a moderate
+/// lean (0.12 rad) and steer, tyres compressed (heave 4 mm below the settled pose, +-2 mm).
 Sample sample(const moto::sim::RealisticSimulation& sim, double V, double sign) {
-  const moto::sim::RealisticStart st = sim.straight_start(V);
-  Sample x{st.Z.head<ix::n>(), st.u, st.pose};
-  x.X[ix::psi] += 0.3 * sign;
-  x.X[ix::phi] += 0.12 * sign;
-  x.X[ix::delta] += 0.02 * sign;
-  x.X[ix::v_y] += 0.3 * sign;
-  x.X[ix::psi_dot] += 0.2 * sign;
-  x.X[ix::phi_dot] += 0.15 * sign;
-  x.X[ix::delta_dot] += 0.5 * sign;
-  x.X[ix::thf_dot] += 0.7 * sign;
-  x.X[ix::thr_dot] -= 0.9 * sign;
-  x.X[ix::F_fx] = -150.0 * sign;
-  x.X[ix::F_rx] = 300.0 + 100.0 * sign;
-  x.X[ix::F_fy] = 400.0 * sign;
-  x.X[ix::F_ry] = -250.0 * sign;
-  x.u[iu::tau] = 5.0 * sign;
-  x.u[iu::tau_D] += 100.0 + 40.0 * sign;
-  x.u[iu::tau_Bf] = 30.0 + 10.0 * sign;
-  x.u[iu::tau_Br] = 20.0 - 8.0 * sign;
-  x.pose.x += 3.0 * sign;
-  x.pose.y -= 1.5 * sign;
-  x.pose.theta_f += 0.4 * sign;
-  x.pose.theta_r -= 0.6 * sign;
-  x.pose.heave_Gro -= 0.004 + 0.002 * sign;
-  x.pose.pitch += 0.003 * sign;
-  x.pose.fork += 0.006 * sign;
-  x.pose.arm -= 0.01 * sign;
-  x.pose.heave_Gro_rate += 0.05 * sign;
-  x.pose.pitch_rate -= 0.04 * sign;
-  x.pose.fork_rate += 0.08 * sign;
-  x.pose.arm_rate -= 0.12 * sign;
-  return x;
+  return moto::test::perturbed_state(sim.straight_start(V), sign, 0.12, 0.004);
 }
 
 }  // namespace

@@ -64,7 +64,7 @@ class RealisticPlant {
   void set_state(SimTK::State& s, const State& X, const RealisticPose& pose) const;
   /// X with psi in (-pi, pi] (the simulator unwraps it).
   State get_X(const SimTK::State& s) const;
-  /// [rad] The roll phi of get_X alone (Position stage; the fall check after every step).
+  /// [rad] The roll phi of get_X alone (the fall check after every step). s: a State of this plant's system (realized to Position here).
   double roll(const SimTK::State& s) const;
   FullState get_full(const SimTK::State& s) const;  ///< [X; x; y]
   RealisticPose get_pose(const SimTK::State& s) const;
