@@ -61,12 +61,12 @@ bool same(const SpatialVec& a, const SpatialVec& b) { return a[0] == b[0] && a[1
 
 /// What the gravity element adds to body b of `matter` (Force::Gravity's arithmetic): m g at the mass centre, g
 /// [m/s^2] along -z.
-void add_gravity(const SimTK::SimbodyMatterSubsystem& matter, double g_O, const SimTK::State& s,
+void add_gravity(const SimTK::SimbodyMatterSubsystem& matter, double g, const SimTK::State& s,
                  SimTK::MobilizedBodyIndex b, SimTK::Vector_<SpatialVec>& F) {
   const MobilizedBody& body = matter.getMobilizedBody(b);
   const SimTK::MassProperties& mp = body.getBodyMassProperties(s);
-  const Vec3 g = g_O * SimTK::UnitVec3(-SimTK::ZAxis);
-  const Vec3 F_G = mp.getMass() * g;
+  const Vec3 g_O = g * SimTK::UnitVec3(-SimTK::ZAxis);
+  const Vec3 F_G = mp.getMass() * g_O;
   F[b] += SpatialVec((body.getBodyTransform(s).R() * mp.getMassCenter()) % F_G, F_G);
 }
 
