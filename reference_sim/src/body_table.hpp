@@ -51,14 +51,14 @@ class BodyTable {
 
 /// Adds the force F_O [N] (ground axes) at the station p_BS_B [m] (body axes) of body b to the body forces [N m, N]
 /// (ground axes, about the body origin), on the rotation R_OB the caller holds (applyForceToBodyPoint looks it and the
-/// body count up again, each a checked cast: docs/simbody.md sec. 6). The expressions are those of MobilizedBody.cpp
+/// body count up again, each a checked cast: docs/simbody.md sec. 6). The expressions are those of Simbody's MobilizedBody
 /// (Simbody 3.7), compiled without FMA on both sides; realistic_plant_lookups_test compares with the library call (==).
 inline void add_force_at_station(SimTK::MobilizedBodyIndex b, const SimTK::Rotation& R_OB, const SimTK::Vec3& p_BS_B,
                                  const SimTK::Vec3& F_O, SimTK::Vector_<SimTK::SpatialVec>& body_forces) {
   body_forces[b] += SimTK::SpatialVec((R_OB * p_BS_B) % F_O, F_O);
 }
 
-/// Adds the torque M_O [N m] (ground axes) on body b: MobilizedBody.cpp's applyBodyTorque without its check of the
+/// Adds the torque M_O [N m] (ground axes) on body b: Simbody's MobilizedBody::applyBodyTorque without its check of the
 /// body count (the same test is the guard).
 inline void add_body_torque(SimTK::MobilizedBodyIndex b, const SimTK::Vec3& M_O,
                             SimTK::Vector_<SimTK::SpatialVec>& body_forces) {

@@ -51,6 +51,13 @@ void write_text(const fs::path& p, const std::string& text) {
   out << text;
 }
 
+/// A claim cell's verdict is "not met": "**not met**, figure", or "**not met** (qualifier), figure"
+/// when the claim landed within its bound for a reason that does not count (docs/paper_suite.md,
+/// "Claims summary": met only at a rolling-resistance prior's value, or a prior outside the plant's f_r).
+bool cell_not_met(const std::string& c) {
+  return c.rfind("**not met**, ", 0) == 0 || c.rfind("**not met** (", 0) == 0;
+}
+
 std::string replace(std::string t, const std::string& from, const std::string& to) {
   const auto pos = t.find(from);
   BOOST_REQUIRE_MESSAGE(pos != std::string::npos, "not found: " << from);
@@ -124,7 +131,7 @@ void check_claims_summary(const std::string& report, const fs::path& out, const 
       });
       BOOST_REQUIRE_MESSAGE(m != all.end(), head[k]);
       BOOST_CHECK_EQUAL(c[k].rfind("met, ", 0) == 0, (*m)["claim"]["met"].get<bool>());
-      BOOST_CHECK_EQUAL(c[k].rfind("**not met**, ", 0) == 0, !(*m)["claim"]["met"].get<bool>());
+      BOOST_CHECK_EQUAL(cell_not_met(c[k]), !(*m)["claim"]["met"].get<bool>());
     }
   }
 }
@@ -145,7 +152,7 @@ int check_claimed_table(const std::string& report, const fs::path& out, const st
   for (std::size_t row = 1; row < table.size(); ++row) {
     const nlohmann::json& claim = run_of(all, table[row][0], table[row][1])["claim"];
     BOOST_CHECK_EQUAL(table[row][2].rfind("met, ", 0) == 0, claim["met"].get<bool>());
-    BOOST_CHECK_EQUAL(table[row][2].rfind("**not met**, ", 0) == 0, !claim["met"].get<bool>());
+    BOOST_CHECK_EQUAL(cell_not_met(table[row][2]), !claim["met"].get<bool>());
     std::vector<std::string> named;
     for (const auto& st : claim["states"]) named.push_back(st.get<std::string>());
     const std::string run = table[row][0] + " / " + table[row][1];
