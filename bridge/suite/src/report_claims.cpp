@@ -52,7 +52,7 @@ ClaimResult rider_mass_claim(const rider::EstimationSpec& e, const RunSummary& r
     if (d_truth > dt) dt = d_truth, worst_truth = i;
     derr = std::max(derr, std::abs(r.metrics[i].static_error - ref.metrics[i].static_error) / r.scales(i));
   }
-  ClaimResult c{true, de < e.claim_value, 100.0 * de, "%", "", {}};
+  ClaimResult c{true, de < e.claim_value, 100.0 * de, "%", "", {}, ""};
   // A state is named (in the sentence and in c.states, the report's table) only where its change
   // is a result, i.e. above the numerical floor; below it the worst state is rounding's choice.
   if (de >= kNumericalFloor) c.states.push_back(worst);
@@ -97,14 +97,14 @@ ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, con
   switch (e.claim) {
     case rider::PaperClaim::design_speed: {  // |F_fx|, |F_rx| static error below claim_value [N]
       const double a = std::abs(r.metrics[ix::F_fx].static_error), b = std::abs(r.metrics[ix::F_rx].static_error);
-      ClaimResult c{true, std::max(a, b) < e.claim_value, std::max(a, b), "N", "", {ix::F_fx, ix::F_rx}};
+      ClaimResult c{true, std::max(a, b) < e.claim_value, std::max(a, b), "N", "", {ix::F_fx, ix::F_rx}, ""};
       c.detail = "F_fx " + num_floored(a, r.scales(ix::F_fx)) + " N, F_rx " + num_floored(b, r.scales(ix::F_rx)) +
                  " N: " + within(c.met);
       return at_prior_only(c, r);
     }
     case rider::PaperClaim::off_design: {  // met: |v_x static error| no larger than the paper's
       const double a = std::abs(r.metrics[ix::v_x].static_error_rel);
-      ClaimResult c{true, a <= e.claim_value, 100.0 * a, "%", "", {ix::v_x}};
+      ClaimResult c{true, a <= e.claim_value, 100.0 * a, "%", "", {ix::v_x}, ""};
       c.detail = "v_x " + pct_floored(a) + " (paper: " + pct(e.claim_value) + ")";
       return at_prior_only(c, r);
     }
@@ -115,7 +115,7 @@ ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, con
       c.detail = "reference `" + e.reference + "` not in this run";
       return c;
     }
-    default: return ClaimResult{false, false, 0.0, "", "—", {}};
+    default: return ClaimResult{false, false, 0.0, "", "—", {}, ""};
   }
 }
 
@@ -142,6 +142,13 @@ std::string claim_label(const rider::Scenario& s) {
   }
 }
 
+/// The verdict word of a claim cell: "met", "**not met**", or "**not met** (qualifier)" when the claim
+/// landed within its bound for a reason that does not count (at_prior_only).
+std::string claim_verdict(const ClaimResult& c) {
+  if (c.met) return "met";
+  return "**not met**" + (c.qualifier.empty() ? "" : " (" + c.qualifier + ")");
+}
+
 }  // namespace
 
 void evaluate_claims(SuiteResult& res) {
@@ -159,7 +166,7 @@ std::vector<int> claimed_states(const ScenarioOutcome& so) {
 
 std::string claim_cell(const rider::EstimationSpec& e, const RunSummary& r) {
   if (!r.claim.evaluated) return "n/a: " + r.claim.detail;
-  const std::string verdict = r.claim.met ? "met" : "**not met**" + (r.claim.qualifier.empty() ? "" : " (" + r.claim.qualifier + ")");
+  const std::string verdict = claim_verdict(r.claim);
   // The rider-mass sentence names the worst states and the plant's own change: more than the figure.
   return verdict + ", " + (e.claim == rider::PaperClaim::rider_mass ? r.claim.detail : claim_figure(r));
 }
@@ -203,9 +210,7 @@ void claims_summary(std::ostream& md, const SuiteResult& res, const SuiteOptions
       for (Setting s : opt.settings) {
         const RunSummary* r = find_run(res.scenarios, so->scenario.name, plant, s);
         if (!r || !r->claim.evaluated) md << " n/a |";
-        else
-          md << ' ' << (r->claim.met ? "met" : "**not met**")
-             << (r->claim.qualifier.empty() ? "" : " (" + r->claim.qualifier + ")") << ", " << claim_figure(*r) << " |";
+        else md << ' ' << claim_verdict(r->claim) << ", " << claim_figure(*r) << " |";
       }
     md << "\n";
   }
