@@ -169,6 +169,15 @@ set_tests_properties(cli_campaign_report_failed_rerun PROPERTIES FIXTURES_REQUIR
 if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
   moto_cli_json(danger "danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--json|--out|${out}/json_danger"
                 "\"runs\": 1,.*\"report\": \"[^\"]*json_danger/report.md\"")
+  # --only with names no scenario of the library has (one known name among them): exit 2 before
+  # anything is written, one line naming --only, the unknown names in the given order (not the known
+  # one) and where the allowed names are (the library is too long to list).
+  add_test(NAME cli_danger_only_unknown
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+            "-DARGS=danger|--only|no_such_run,fall_capsize_10kph,fall_capsize_10kphx|--no-figures|--quiet|--out|${out}/only_unknown"
+            "-DPREFIX=moto danger: --only: no_such_run, fall_capsize_10kphx: no danger scenario of that name; allowed: one of the "
+            "-DCONTAINS=scenario names in ${PROJECT_SOURCE_DIR}/scenarios/danger (each *.toml's [scenario] name"
+            -DNO_PATH=${out}/only_unknown -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
   # A Kalman crown radius not below its wheel's radius: exit 2 before any run, one line naming the
   # weights file and the key with its allowed range (not the --observers option).
   add_test(NAME cli_danger_kalman_crown_refused

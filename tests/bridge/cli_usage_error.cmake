@@ -1,9 +1,13 @@
 # ctest script: runs the moto CLI with a bad command line and requires the usage-error contract of
 # bridge/cli/main.cpp: exit code 2 and exactly one line on stderr, beginning with PREFIX
 # ("moto <command>: <option>: "), nothing on stdout.
-# Optional: CONTAINS, a text the line must contain; FORBID, a text it must not contain.
+# Optional: CONTAINS, a text the line must contain; FORBID, a text it must not contain; NO_PATH, a
+# path (the command's output directory) removed before the call that must not exist after it.
 # Usage: cmake -DMOTO=<path of moto> -DARGS=<arguments separated by |> -DPREFIX=<text> -P cli_usage_error.cmake
 string(REPLACE "|" ";" args "${ARGS}")
+if(DEFINED NO_PATH)
+  file(REMOVE_RECURSE "${NO_PATH}")
+endif()
 execute_process(COMMAND "${MOTO}" ${args} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 2)
   message(FATAL_ERROR "moto ${args}: exit code '${rc}', expected 2; stderr: ${err}")
@@ -28,6 +32,9 @@ if(DEFINED FORBID)
   if(NOT at EQUAL -1)
     message(FATAL_ERROR "moto ${args}: stderr '${err}' contains '${FORBID}'")
   endif()
+endif()
+if(DEFINED NO_PATH AND EXISTS "${NO_PATH}")
+  message(FATAL_ERROR "moto ${args}: refused but wrote ${NO_PATH}")
 endif()
 if(NOT out STREQUAL "")
   message(FATAL_ERROR "moto ${args}: wrote to stdout: '${out}'")

@@ -53,18 +53,40 @@ struct Shared {
   fs::path out;
 };
 
+}  // namespace
+
+// Every --only name a scenario of the library (danger_internal.hpp).
+void check_only(const std::vector<std::string>& only, const std::vector<std::string>& names, const std::string& dir) {
+  std::string unknown;
+  for (const std::string& n : only)
+    if (std::find(names.begin(), names.end(), n) == names.end()) unknown += (unknown.empty() ? "" : ", ") + n;
+  if (unknown.empty()) return;
+  std::string allowed;
+  if (names.size() <= kOnlyNamesListed)
+    for (const std::string& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
+  else
+    allowed = "one of the " + std::to_string(names.size()) + " scenario names in " + dir +
+              " (each *.toml's [scenario] name; the shipped library's: docs/danger.md, \"Scenario library\")";
+  throw InputError("--only", unknown, "no danger scenario of that name; allowed: " + allowed);
+}
+
+namespace {
+
 std::vector<rider::Scenario> load_library(const DangerOptions& opt, const std::string& dir) {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   std::vector<rider::Scenario> out;
+  std::vector<std::string> names;  // every scenario's, for the --only check
   for (const auto& f : files) {
     rider::Scenario s = rider::load_scenario(f);
     if (!s.danger.present) throw InputError(f, "danger", "missing; allowed: every danger scenario has a [danger] table");
+    names.push_back(s.name);
     if (!opt.only.empty() && std::find(opt.only.begin(), opt.only.end(), s.name) == opt.only.end()) continue;
     out.push_back(std::move(s));
   }
+  check_only(opt.only, names, dir);
   if (out.empty()) throw InputError(dir, "", "no danger scenario (*.toml with [danger]) selected");
   return out;
 }

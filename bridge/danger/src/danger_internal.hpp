@@ -32,6 +32,14 @@ EstimatePass estimate_pass(const runs::RunRecord& rec, const std::vector<Eigen::
 /// run's outputs are its own and the results stay in index order, so the order changes no output.
 std::vector<std::size_t> dispatch_order(const std::vector<rider::Scenario>& scenarios);
 
+/// Most library scenario names an --only refusal lists; a larger library is named by its directory.
+constexpr std::size_t kOnlyNamesListed = 12;
+
+/// Throws InputError on "--only" naming, comma separated, every name of `only` that is not in
+/// `names` (the [scenario] names of every *.toml in the library directory `dir`) and what is allowed:
+/// those names when at most kOnlyNamesListed, else where to find them (docs/danger.md, "Running it").
+void check_only(const std::vector<std::string>& only, const std::vector<std::string>& names, const std::string& dir);
+
 /// Appends to r the over-bound count of pass e (EstimatePass::unhealthy) over the samples t_k in
 /// [arm_time, t_stop) (t_stop: the impact, or the end), the first such t_k [s] (< 0: none) and
 /// whether e has a health record; t: sample times [s] (at least e.unhealthy's length), arm_time,
