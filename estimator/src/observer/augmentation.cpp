@@ -192,8 +192,7 @@ Eigen::Matrix<double, ix::n, Eigen::Dynamic> disturbance_state_columns(const Veh
 }
 
 Eigen::VectorXd disturbance_output_column(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set,
-                                          const State& X, Disturbance kind, const Eigen::Matrix<double, ix::n, ix::n>& A,
-                                          const Eigen::VectorXd& y) {
+                                          const State& X, Disturbance kind, const Eigen::VectorXd& y) {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(set.size());
   if (is_resistance(kind))  // dg/dX_dot e: g is affine in X_dot, so of the column e itself
     return resistance_output_column(p, cfg, set, X, ix::F_fx, disturbance_state_column(p, cfg, kind, X));
@@ -240,7 +239,7 @@ AugmentedModel augment(const VehicleParams& p, const ObserverDesign& d, const Au
     a.Q(c, c) = s.process_weight;
     a.state_scale(c) = nominal_scale(s.kind);
     const State e = disturbance_state_column(p, d.cfg, s.kind, d.X_star);  // docs/observer.md sec. 11, table
-    const Eigen::VectorXd f = disturbance_output_column(p, d.cfg, d.sensors, d.X_star, s.kind, d.A, d.y_star);
+    const Eigen::VectorXd f = disturbance_output_column(p, d.cfg, d.sensors, d.X_star, s.kind, d.y_star);
     a.A.block(0, c, n0, 1) = e;
     a.C.col(c) = f;
   }

@@ -115,12 +115,11 @@ void AugmentedJourdainKalmanModel::discretize(const Point& pt, const Eigen::Vect
 
 void AugmentedJourdainKalmanModel::add_output_disturbances(const Eigen::VectorXd& d, Eigen::VectorXd& y) const {
   // y + sum f_i d_i over the biases and scale factors, f_i of the one definition at the channel
-  // values y (resistances act through X_dot, already in y; their X and A arguments are unused here).
-  static const Eigen::Matrix<double, ix::n, ix::n> unused = Eigen::Matrix<double, ix::n, ix::n>::Zero();
+  // values y (resistances act through X_dot, already in y; the X argument is unused here).
   const Eigen::VectorXd y_base = y;
   for (int i = 0; i < aug_.size(); ++i) {
     const Disturbance kind = aug_.states[static_cast<std::size_t>(i)].kind;
-    if (!is_resistance(kind)) y += disturbance_output_column(p_, cfg_, set_, State::Zero(), kind, unused, y_base) * d(i);
+    if (!is_resistance(kind)) y += disturbance_output_column(p_, cfg_, set_, State::Zero(), kind, y_base) * d(i);
   }
 }
 
@@ -138,7 +137,7 @@ void AugmentedJourdainKalmanModel::outputs_at(const Point& pt, const Eigen::Vect
     C->leftCols(ix::n) = o.C;
     for (int i = 0; i < k; ++i) {
       const Disturbance kind = aug_.states[static_cast<std::size_t>(i)].kind;
-      C->col(ix::n + i) = disturbance_output_column(p_, cfg_, set_, X, kind, pt.lin.A, o.y0);  // F_i
+      C->col(ix::n + i) = disturbance_output_column(p_, cfg_, set_, X, kind, o.y0);  // F_i
       if (is_scale(kind)) C->row(disturbance_channel(set_, kind)).head(ix::n) *= 1.0 + x(ix::n + i);  // d(y_i (1 + s))/dX
     }
   }

@@ -6,6 +6,7 @@
 
 #include <array>
 #include <atomic>
+#include <cerrno>
 #include <cmath>
 #include <cstdlib>
 #include <limits>
@@ -23,15 +24,42 @@
 using namespace moto;
 using namespace moto::danger;
 
-// Every heap allocation of this test program is counted (the monitor must not allocate per step).
+// Every heap allocation of this test program is counted (the monitor must not allocate per step),
+// at the C allocator: operator new (every form) ends in malloc or aligned_alloc, and Eigen's
+// dynamic matrices call std::malloc directly (aligned_malloc), which a replaced operator new never
+// sees. The definitions below take the place of glibc's (Debian, the project's platform) for the
+// whole program and forward to glibc's own entry points; free is glibc's, so nothing is mismatched.
 static std::atomic<long> g_allocations{0};
-void* operator new(std::size_t n) {
+void* volatile g_allocation_sink = nullptr;  // a block stored here escapes: its allocation cannot be elided
+extern "C" {
+void* __libc_malloc(std::size_t n);
+void* __libc_calloc(std::size_t n, std::size_t size);
+void* __libc_realloc(void* p, std::size_t n);
+void* __libc_memalign(std::size_t alignment, std::size_t n);
+void* malloc(std::size_t n) noexcept {
   ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
+  return __libc_malloc(n);
 }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+void* calloc(std::size_t n, std::size_t size) noexcept {
+  ++g_allocations;
+  return __libc_calloc(n, size);
+}
+void* realloc(void* p, std::size_t n) noexcept {
+  ++g_allocations;
+  return __libc_realloc(p, n);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t n) noexcept {
+  ++g_allocations;
+  return __libc_memalign(alignment, n);
+}
+int posix_memalign(void** out, std::size_t alignment, std::size_t n) noexcept {
+  ++g_allocations;
+  void* p = __libc_memalign(alignment, n);
+  if (p == nullptr) return ENOMEM;
+  *out = p;
+  return 0;
+}
+}
 
 namespace {
 constexpr double kRate = 200.0;  // Hz, the IMU rate
@@ -583,6 +611,35 @@ BOOST_AUTO_TEST_CASE(warnings_on_constructed_sequences) {
     }
     BOOST_TEST(dd.ind.saturated[0]);
     BOOST_TEST(n_on == 1);  // raised exactly at the on-th sample
+  }
+}
+
+// The counter sees the allocations the monitor could make: operator new, new[], an over-aligned
+// new and an Eigen dynamic vector (std::malloc through Eigen's aligned_malloc) each count.
+BOOST_AUTO_TEST_CASE(allocation_counter_sees_new_and_eigen) {
+  struct alignas(64) Wide {
+    double v[8];
+  };
+  long n = g_allocations.load();
+  auto* i = new int(1);
+  g_allocation_sink = i;
+  BOOST_TEST(g_allocations.load() > n);
+  delete i;
+  n = g_allocations.load();
+  auto* a = new double[3];
+  g_allocation_sink = a;
+  BOOST_TEST(g_allocations.load() > n);
+  delete[] a;
+  n = g_allocations.load();
+  auto* w = new Wide;
+  g_allocation_sink = w;
+  BOOST_TEST(g_allocations.load() > n);
+  delete w;
+  n = g_allocations.load();
+  {
+    Eigen::VectorXd v = Eigen::VectorXd::Zero(64);
+    g_allocation_sink = v.data();
+    BOOST_TEST(g_allocations.load() > n);
   }
 }
 

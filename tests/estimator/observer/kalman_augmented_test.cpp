@@ -379,13 +379,14 @@ BOOST_AUTO_TEST_CASE(kalman_observer_exposes_the_14_states_and_the_disturbances)
   BOOST_CHECK_EQUAL(o.covariance()->rows(), ix::n);
   BOOST_CHECK_EQUAL(o.disturbances().size(), bias_aug().size());
   BOOST_CHECK_EQUAL(o.disturbances()(0), 0.01);
-  const obs::Augmentation bad{"bad", {{obs::Disturbance::accel_bias_x, -1.0, 1.0}}};
+  // (the last two members: no noise adaptation, no resistance prior, their defaults)
+  const obs::Augmentation bad{"bad", {{obs::Disturbance::accel_bias_x, -1.0, 1.0}}, {}, {}};
   BOOST_CHECK_THROW(obs::AugmentedJourdainKalmanModel(test::gsxr1000(), ModelConfig{}, test::imu_set(), kalman_weights(), bad),
                     std::invalid_argument);  // negative time constant
   // A resistance state with load transfer: its load chain is not modelled, so refused; a bias is fine.
   ModelConfig transfer;
   transfer.load_transfer = true;
-  const obs::Augmentation res{"res", {{obs::Disturbance::resistance_rear, 0.0, 10.0}}};
+  const obs::Augmentation res{"res", {{obs::Disturbance::resistance_rear, 0.0, 10.0}}, {}, {}};
   BOOST_CHECK_THROW(obs::AugmentedJourdainKalmanModel(test::gsxr1000(), transfer, test::imu_set(), kalman_weights(), res),
                     std::invalid_argument);
   BOOST_CHECK_NO_THROW(obs::AugmentedJourdainKalmanModel(test::gsxr1000(), transfer, test::imu_set(), kalman_weights(),

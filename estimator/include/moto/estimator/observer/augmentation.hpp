@@ -118,7 +118,7 @@ struct AugmentedModel {
 ///    X_dot); bias: 1 on its channel (y + b); wheel-speed scale factor: y_i on its channel, with
 ///    y the channel values at the point (y = (1 + s) y_i, exact in s). Throws std::invalid_argument
 ///    if a bias or scale factor has no channel in `set`.
-/// A: 14 x 14 [1/s]; X: 14 [state units]; y: m [output units]; e: 14 [state unit/s per unit d].
+/// X: 14 [state units]; y: m [output units]; e: 14 [state unit/s per unit d]; f: m [output unit per unit d].
 Eigen::Matrix<double, ix::n, 1> disturbance_state_column(const VehicleParams& p, const ModelConfig& cfg,
                                                          Disturbance kind, const State& X);
 /// The columns e_i of every state of `aug` at X (14 x aug.size(), zero for biases and scale
@@ -126,7 +126,7 @@ Eigen::Matrix<double, ix::n, 1> disturbance_state_column(const VehicleParams& p,
 Eigen::Matrix<double, ix::n, Eigen::Dynamic> disturbance_state_columns(const VehicleParams& p, const Model& m,
                                                                        const Augmentation& aug, const State& X);
 Eigen::VectorXd disturbance_output_column(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set,
-                                          const State& X, Disturbance kind, const Eigen::Matrix<double, ix::n, ix::n>& A,
+                                          const State& X, Disturbance kind,
                                           const Eigen::VectorXd& y);
 /// Output row of the channel a bias or scale factor acts on in `set`, -1 if the set has none or
 /// the kind is a resistance.
