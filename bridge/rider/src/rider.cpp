@@ -8,9 +8,14 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
+#include <map>
+#include <mutex>
 #include <stdexcept>
 #include <string>
+#include <vector>
 
 namespace moto::rider {
 
@@ -52,19 +57,11 @@ ModelConfig body_config(ModelConfig c) {
   return c;
 }
 
-SteeringDesign design_at_speed(const VehicleParams& p, const ModelConfig& cfg, const RiderOptions& o, double V) {
-  const LateralModel m = lateral_model(p, cfg, V);
+/// The LQR design and steady turn of lateral model m at speed V [m/s] with the Bryson weights Q (11 x 11)
+/// and R (1 x 1) (design_at_speed's).
+SteeringDesign solve_design(const LateralModel& m, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, double V) {
   SteeringDesign d;
   d.speed = V;
-
-  // Bryson weights: each state's cost is 1 at its acceptable excursion, the torque's at its scale.
-  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(ilat::n, ilat::n);
-  Q(ilat::e_psi, ilat::e_psi) = 1.0 / (o.heading_error_scale * o.heading_error_scale);
-  Q(ilat::phi, ilat::phi) = 1.0 / (o.roll_error_scale * o.roll_error_scale);
-  Q(ilat::e_y, ilat::e_y) = 1.0 / (o.lateral_error_scale * o.lateral_error_scale);
-  Q(ilat::int_e_y, ilat::int_e_y) = 1.0 / (o.lateral_integral_scale * o.lateral_integral_scale);
-  Eigen::MatrixXd R(1, 1);
-  R(0, 0) = 1.0 / (o.steer_torque_scale * o.steer_torque_scale);
   const linear::RiccatiResult res = linear::solve_care_control(m.A, m.B, Q, R);
   d.K = res.G;
   d.closed_loop_eigenvalues = res.closed_loop_eigenvalues;
@@ -87,6 +84,56 @@ SteeringDesign design_at_speed(const VehicleParams& p, const ModelConfig& cfg, c
   d.x_per_kappa(ilat::e_psi) = -w(ilat::v_y - 1) / V;
   d.tau_per_kappa = w(8);
   return d;
+}
+
+/// solve_design's results by the bit patterns of its inputs (A, B, the diagonal of Q, R, V), for the
+/// whole process: every scenario of a library on the same vehicle designs the same grid, a CARE per
+/// speed (about 0.16e9 instructions per rider). A hit returns the stored copy of what the same
+/// inputs gave, bit for bit (solve_design is a deterministic function of them).
+class DesignMemo {
+ public:
+  SteeringDesign get(const LateralModel& m, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, double V) {
+    std::vector<std::uint64_t> key;
+    key.reserve(ilat::n * ilat::n + 2 * ilat::n + 2);
+    auto put = [&key](double x) {
+      std::uint64_t b = 0;
+      std::memcpy(&b, &x, sizeof b);
+      key.push_back(b);
+    };
+    for (int j = 0; j < ilat::n; ++j)
+      for (int i = 0; i < ilat::n; ++i) put(m.A(i, j));
+    for (int i = 0; i < ilat::n; ++i) put(m.B(i));
+    for (int i = 0; i < ilat::n; ++i) put(Q(i, i));  // Q is diagonal (design_at_speed)
+    put(R(0, 0));
+    put(V);
+    {
+      std::lock_guard<std::mutex> lock(mutex_);
+      const auto it = designs_.find(key);
+      if (it != designs_.end()) return it->second;
+    }
+    SteeringDesign d = solve_design(m, Q, R, V);
+    std::lock_guard<std::mutex> lock(mutex_);
+    designs_.emplace(std::move(key), d);
+    return d;
+  }
+
+ private:
+  std::mutex mutex_;
+  std::map<std::vector<std::uint64_t>, SteeringDesign> designs_;
+};
+
+SteeringDesign design_at_speed(const VehicleParams& p, const ModelConfig& cfg, const RiderOptions& o, double V) {
+  const LateralModel m = lateral_model(p, cfg, V);
+  // Bryson weights: each state's cost is 1 at its acceptable excursion, the torque's at its scale.
+  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(ilat::n, ilat::n);
+  Q(ilat::e_psi, ilat::e_psi) = 1.0 / (o.heading_error_scale * o.heading_error_scale);
+  Q(ilat::phi, ilat::phi) = 1.0 / (o.roll_error_scale * o.roll_error_scale);
+  Q(ilat::e_y, ilat::e_y) = 1.0 / (o.lateral_error_scale * o.lateral_error_scale);
+  Q(ilat::int_e_y, ilat::int_e_y) = 1.0 / (o.lateral_integral_scale * o.lateral_integral_scale);
+  Eigen::MatrixXd R(1, 1);
+  R(0, 0) = 1.0 / (o.steer_torque_scale * o.steer_torque_scale);
+  static DesignMemo memo;
+  return memo.get(m, Q, R, V);
 }
 
 }  // namespace
