@@ -159,6 +159,35 @@ BOOST_AUTO_TEST_CASE(sampled_closed_loop_stable_over_schedule) {
   BOOST_TEST_MESSAGE("largest sampled closed-loop spectral radius over 10..250 km/h: " << worst);
 }
 
+// The designs are kept for the process by the bit patterns of their inputs (A, B, Q, R, V): a second
+// schedule with the same vehicle and weights is the first one bit for bit, while another vehicle
+// (twice the steering damper K_delta: another A) or another weight (twice the heading-error scale:
+// another Q) gets a design of its own at every grid speed (a key without A or Q would hand back the
+// first grid).
+BOOST_AUTO_TEST_CASE(designs_reused_only_for_the_same_inputs) {
+  const VehicleParams& p = test::gsxr1000();
+  VehicleParams damped = p;
+  damped.K_delta *= 2.0;
+  RiderOptions o, heading;
+  heading.heading_error_scale *= 2.0;
+  const SteeringSchedule first(p, ModelConfig{}, o);
+  const SteeringSchedule other_vehicle(damped, ModelConfig{}, o);
+  const SteeringSchedule other_weight(p, ModelConfig{}, heading);
+  const SteeringSchedule again(p, ModelConfig{}, o);
+  BOOST_REQUIRE_EQUAL(again.grid().size(), first.grid().size());
+  for (std::size_t i = 0; i < first.grid().size(); ++i) {
+    const SteeringDesign &a = first.grid()[i], &b = again.grid()[i];
+    BOOST_TEST(b.speed == a.speed);
+    BOOST_TEST((b.K.array() == a.K.array()).all());
+    BOOST_TEST((b.x_per_kappa.array() == a.x_per_kappa.array()).all());
+    BOOST_TEST(b.tau_per_kappa == a.tau_per_kappa);
+    BOOST_TEST(b.riccati_residual == a.riccati_residual);
+    BOOST_TEST((b.closed_loop_eigenvalues.array() == a.closed_loop_eigenvalues.array()).all());
+    BOOST_TEST((other_vehicle.grid()[i].K.array() != a.K.array()).any());
+    BOOST_TEST((other_weight.grid()[i].K.array() != a.K.array()).any());
+  }
+}
+
 // Steady-turn feed-forward of the linear model: psi_dot = V kappa exactly, and the lean is close to
 // the point-mass -V^2 kappa / g (sign: a left turn, kappa > 0, needs phi < 0). The 10 % band covers
 // the multi-body corrections (steered front assembly, CoM heights); a sign or factor error fails.
