@@ -17,7 +17,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iostream>
 #include <sstream>
 #include <string>
 
@@ -260,36 +259,6 @@ BOOST_AUTO_TEST_CASE(crown_radius_is_optional_per_wheel) {
       replace_once(good_text(), "radius = 0.297", "radius = 0.297\ncrown_radius = 0.09"), "inline.toml");
   BOOST_TEST(round.rear_wheel.crown_radius == 0.09);
   BOOST_TEST(round.front_wheel.crown_radius == 0.0);
-}
-
-// load_vehicle keeps each parse by (path, bytes) for the process: a second load of the same file
-// gives the same vehicle and prints its warnings again; new bytes under the same path are parsed
-// anew (a memo keyed on the path alone would return the stale 0.285 m radius, or no warning).
-BOOST_AUTO_TEST_CASE(repeated_loads_follow_the_files_bytes_and_repeat_the_warnings) {
-  const TempDir tmp;
-  const std::string path = tmp.write("v.toml", replace_once(good_text(), "radius = 0.282", "radius = 0.285"));
-  auto load_and_capture = [&path](std::string& err) {
-    std::ostringstream captured;
-    std::streambuf* old = std::cerr.rdbuf(captured.rdbuf());
-    const moto::VehicleParams v = moto::io::load_vehicle(path);
-    std::cerr.rdbuf(old);
-    err = captured.str();
-    return v;
-  };
-  std::string err1, err2, err3;
-  const moto::VehicleParams a = load_and_capture(err1);
-  const moto::VehicleParams b = load_and_capture(err2);
-  BOOST_TEST(a.front_wheel.radius == 0.285);
-  BOOST_TEST(b.front_wheel.radius == 0.285);
-  BOOST_REQUIRE_EQUAL(a.load_warnings.size(), 1u);
-  BOOST_TEST(err1 == a.load_warnings[0] + "\n");
-  BOOST_TEST(err2 == err1);  // a repeated load says it again
-  BOOST_TEST(b.source_file == path);
-  tmp.write("v.toml", good_text());  // the same path, the shipped bytes: parsed again
-  const moto::VehicleParams c = load_and_capture(err3);
-  BOOST_TEST(c.front_wheel.radius == 0.282);
-  BOOST_TEST(c.load_warnings.empty());
-  BOOST_TEST(err3.empty());
 }
 
 BOOST_AUTO_TEST_CASE(string_loader_matches_file_loader) {

@@ -5,7 +5,6 @@
 #include "moto/io/number_format.hpp"
 #include "moto/io/vehicle_loader.hpp"
 
-#include "moto/io/input_file.hpp"
 #include "moto/io/toml_reader.hpp"
 #include "moto/io/vehicle_geometry.hpp"
 
@@ -14,10 +13,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
-#include <map>
-#include <mutex>
 #include <optional>
-#include <utility>
 
 namespace moto::io {
 
@@ -222,30 +218,7 @@ VehicleParams read_vehicle(const TomlReader& root) {
 
 }  // namespace
 
-// A library of scenarios names the same few vehicle files hundreds of times (moto danger: 295
-// scenarios, about 0.8e9 instructions of TOML parsing and checks for them). The file is still read
-// on every call; its parse is taken from a process-wide memo when the path (as given) and the bytes
-// are those of an earlier successful load: VehicleParams is a function of those two alone (the
-// realistic file is resolved lexically from the path), and a hit repeats the load's warnings on
-// stderr, so every call returns and prints what a fresh parse would. Failures are not memoised.
-VehicleParams load_vehicle(const std::string& path) {
-  const std::string text = read_input_file(path);  // directory, missing file, BOM: input_file.hpp
-  static std::mutex mutex;
-  static std::map<std::pair<std::string, std::string>, VehicleParams> loaded;
-  std::pair<std::string, std::string> key{path, text};
-  {
-    std::lock_guard<std::mutex> lock(mutex);
-    const auto it = loaded.find(key);
-    if (it != loaded.end()) {
-      for (const std::string& w : it->second.load_warnings) std::cerr << w << "\n";  // as read_vehicle
-      return it->second;
-    }
-  }
-  VehicleParams p = read_vehicle(TomlReader::from_string(text, path));
-  std::lock_guard<std::mutex> lock(mutex);
-  loaded.emplace(std::move(key), p);
-  return p;
-}
+VehicleParams load_vehicle(const std::string& path) { return read_vehicle(TomlReader::from_file(path)); }
 
 VehicleParams load_vehicle_from_string(const std::string& text, const std::string& source_name) {
   return read_vehicle(TomlReader::from_string(text, source_name));
