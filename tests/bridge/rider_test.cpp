@@ -25,6 +25,9 @@
 #include <fstream>
 #include <memory>
 #include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <unistd.h>
 
@@ -159,33 +162,98 @@ BOOST_AUTO_TEST_CASE(sampled_closed_loop_stable_over_schedule) {
   BOOST_TEST_MESSAGE("largest sampled closed-loop spectral radius over 10..250 km/h: " << worst);
 }
 
-// The designs are kept for the process by the bit patterns of their inputs (A, B, Q, R, V): a second
-// schedule with the same vehicle and weights is the first one bit for bit, while another vehicle
-// (twice the steering damper K_delta: another A) or another weight (twice the heading-error scale:
-// another Q) gets a design of its own at every grid speed (a key without A or Q would hand back the
-// first grid).
-BOOST_AUTO_TEST_CASE(designs_reused_only_for_the_same_inputs) {
+namespace {
+/// Whether two schedules are the same bit for bit: grid speeds, gains, steady turn, residuals, eigenvalues.
+bool same_bits(const SteeringSchedule& x, const SteeringSchedule& y) {
+  if (x.grid().size() != y.grid().size()) return false;
+  for (std::size_t i = 0; i < x.grid().size(); ++i) {
+    const SteeringDesign &a = x.grid()[i], &b = y.grid()[i];
+    if (!(b.speed == a.speed && (b.K.array() == a.K.array()).all() &&
+          (b.x_per_kappa.array() == a.x_per_kappa.array()).all() && b.tau_per_kappa == a.tau_per_kappa &&
+          b.riccati_residual == a.riccati_residual &&
+          b.closed_loop_eigenvalues.size() == a.closed_loop_eigenvalues.size() &&
+          (b.closed_loop_eigenvalues.array() == a.closed_loop_eigenvalues.array()).all()))
+      return false;
+  }
+  return true;
+}
+}  // namespace
+
+// A ScheduleCache hands a second rider with the same inputs the first one's schedule (the same
+// object, reused), which is what designing anew gives, bit for bit.
+BOOST_AUTO_TEST_CASE(schedule_cache_reuses_the_same_inputs_bit_for_bit) {
   const VehicleParams& p = test::gsxr1000();
+  const RiderTarget tg{make_straight_path(), units::kph_to_mps(60.0)};
+  const RiderOptions o;
+  ScheduleCache cache;
+  const Rider first(p, ModelConfig{}, tg, o, &cache);
+  const Rider second(p, ModelConfig{}, tg, o, &cache);
+  BOOST_TEST(&second.schedule() == &first.schedule());
+  BOOST_TEST(cache.size() == 1u);
+  BOOST_TEST(cache.hits() == 1);
+  BOOST_TEST(same_bits(first.schedule(), SteeringSchedule(p, ModelConfig{}, o)));
+}
+
+// Each input of the designs changed alone gives a schedule designed anew: another A (twice the
+// steering damper K_delta), each of Q's four weights, R (steer_torque_scale) and the speed grid
+// (its step, its top speed). A key missing any of them would hand back the first schedule, which
+// differs bit for bit from the fresh design checked here (same_bits below fails, and the count).
+BOOST_AUTO_TEST_CASE(schedule_cache_designs_anew_for_each_changed_input) {
+  const VehicleParams& p = test::gsxr1000();
+  const RiderTarget tg{make_straight_path(), units::kph_to_mps(60.0)};
+  const RiderOptions o;
+  ScheduleCache cache;
+  const Rider base(p, ModelConfig{}, tg, o, &cache);
   VehicleParams damped = p;
   damped.K_delta *= 2.0;
-  RiderOptions o, heading;
-  heading.heading_error_scale *= 2.0;
-  const SteeringSchedule first(p, ModelConfig{}, o);
-  const SteeringSchedule other_vehicle(damped, ModelConfig{}, o);
-  const SteeringSchedule other_weight(p, ModelConfig{}, heading);
-  const SteeringSchedule again(p, ModelConfig{}, o);
-  BOOST_REQUIRE_EQUAL(again.grid().size(), first.grid().size());
-  for (std::size_t i = 0; i < first.grid().size(); ++i) {
-    const SteeringDesign &a = first.grid()[i], &b = again.grid()[i];
-    BOOST_TEST(b.speed == a.speed);
-    BOOST_TEST((b.K.array() == a.K.array()).all());
-    BOOST_TEST((b.x_per_kappa.array() == a.x_per_kappa.array()).all());
-    BOOST_TEST(b.tau_per_kappa == a.tau_per_kappa);
-    BOOST_TEST(b.riccati_residual == a.riccati_residual);
-    BOOST_TEST((b.closed_loop_eigenvalues.array() == a.closed_loop_eigenvalues.array()).all());
-    BOOST_TEST((other_vehicle.grid()[i].K.array() != a.K.array()).any());
-    BOOST_TEST((other_weight.grid()[i].K.array() != a.K.array()).any());
+  std::vector<std::pair<std::string, RiderOptions>> changed;
+  auto with = [&o, &changed](const std::string& name, double RiderOptions::*field, double factor) {
+    RiderOptions c = o;
+    c.*field *= factor;
+    changed.emplace_back(name, c);
+  };
+  with("heading_error_scale", &RiderOptions::heading_error_scale, 2.0);
+  with("roll_error_scale", &RiderOptions::roll_error_scale, 2.0);
+  with("lateral_error_scale", &RiderOptions::lateral_error_scale, 2.0);
+  with("lateral_integral_scale", &RiderOptions::lateral_integral_scale, 2.0);
+  with("steer_torque_scale", &RiderOptions::steer_torque_scale, 2.0);
+  with("schedule_step", &RiderOptions::schedule_step, 2.0);
+  with("schedule_max_speed", &RiderOptions::schedule_max_speed, 0.8);
+  std::size_t stored = 1;
+  {
+    const Rider r(damped, ModelConfig{}, tg, o, &cache);
+    BOOST_TEST(&r.schedule() != &base.schedule());
+    BOOST_TEST(cache.size() == ++stored);
+    BOOST_TEST(same_bits(r.schedule(), SteeringSchedule(damped, ModelConfig{}, o)));
+    BOOST_TEST(!same_bits(r.schedule(), base.schedule()));
   }
+  for (const auto& [name, c] : changed) {
+    BOOST_TEST_CONTEXT(name) {
+      const Rider r(p, ModelConfig{}, tg, c, &cache);
+      BOOST_TEST(&r.schedule() != &base.schedule());
+      BOOST_TEST(cache.size() == ++stored);
+      BOOST_TEST(same_bits(r.schedule(), SteeringSchedule(p, ModelConfig{}, c)));
+      BOOST_TEST(!same_bits(r.schedule(), base.schedule()));
+    }
+  }
+  BOOST_TEST(cache.hits() == 0);
+}
+
+// Without a cache every rider designs its own schedule, as before the cache; the loaders give a
+// scenario none, and make_policy's rider takes the scenario's when it has one.
+BOOST_AUTO_TEST_CASE(no_schedule_cache_designs_anew) {
+  const VehicleParams& p = test::gsxr1000();
+  const RiderTarget tg{make_straight_path(), units::kph_to_mps(60.0)};
+  const Rider a(p, ModelConfig{}, tg), b(p, ModelConfig{}, tg);
+  BOOST_TEST(&a.schedule() != &b.schedule());
+  BOOST_TEST(same_bits(a.schedule(), b.schedule()));
+  Scenario s = load_scenario(test::source_path("scenarios/danger/fall_capsize_10kph.toml"));
+  BOOST_TEST(!s.schedule_cache);
+  s.schedule_cache = std::make_shared<ScheduleCache>();
+  (void)make_policy(s);
+  (void)make_policy(s);
+  BOOST_TEST(s.schedule_cache->size() == 1u);
+  BOOST_TEST(s.schedule_cache->hits() == 1);
 }
 
 // Steady-turn feed-forward of the linear model: psi_dot = V kappa exactly, and the lean is close to

@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <ostream>
@@ -43,6 +44,9 @@ std::string find_input(const std::string& given, const char* what) {
 struct Shared {
   const DangerOptions* opt = nullptr;
   std::vector<rider::Scenario> scenarios;
+  /// The riders' steering schedules (rider::ScheduleCache), handed to every scenario: the runs on one
+  /// vehicle with the same weights design one grid (about 0.16e9 instructions per further rider).
+  std::shared_ptr<rider::ScheduleCache> schedules = std::make_shared<rider::ScheduleCache>();
   SensorSet imu;
   DangerThresholds thr;
   std::vector<suite::Setting> settings;                    ///< the estimate columns
@@ -72,7 +76,10 @@ void check_only(const std::vector<std::string>& only, const std::vector<std::str
 
 namespace {
 
-std::vector<rider::Scenario> load_library(const DangerOptions& opt, const std::string& dir) {
+/// The danger scenarios of directory `dir` (its *.toml, by file name) that opt.only selects, each
+/// with the run context's schedule cache `schedules` (rider::Scenario::schedule_cache).
+std::vector<rider::Scenario> load_library(const DangerOptions& opt, const std::string& dir,
+                                          const std::shared_ptr<rider::ScheduleCache>& schedules) {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path().string());
@@ -84,6 +91,7 @@ std::vector<rider::Scenario> load_library(const DangerOptions& opt, const std::s
     if (!s.danger.present) throw InputError(f, "danger", "missing; allowed: every danger scenario has a [danger] table");
     names.push_back(s.name);
     if (!opt.only.empty() && std::find(opt.only.begin(), opt.only.end(), s.name) == opt.only.end()) continue;
+    s.schedule_cache = schedules;
     out.push_back(std::move(s));
   }
   check_only(opt.only, names, dir);
@@ -252,7 +260,7 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
   const auto t0 = std::chrono::steady_clock::now();
   Shared sh;
   sh.opt = &opt;
-  sh.scenarios = load_library(opt, find_input(opt.scenario_dir, "danger scenario directory"));
+  sh.scenarios = load_library(opt, find_input(opt.scenario_dir, "danger scenario directory"), sh.schedules);
   sh.imu = io::load_sensor_set(find_input(opt.imu_sensors, "IMU sensor set"));
   sh.thr = load_thresholds(find_input(opt.thresholds, "danger thresholds file"));
   for (const std::string& name : opt.observers) {

@@ -11,8 +11,6 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
-#include <map>
-#include <mutex>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -58,7 +56,7 @@ ModelConfig body_config(ModelConfig c) {
 }
 
 /// The LQR design and steady turn of lateral model m at speed V [m/s] with the Bryson weights Q (11 x 11)
-/// and R (1 x 1) (design_at_speed's).
+/// and R (1 x 1) (bryson_weights).
 SteeringDesign solve_design(const LateralModel& m, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, double V) {
   SteeringDesign d;
   d.speed = V;
@@ -86,57 +84,90 @@ SteeringDesign solve_design(const LateralModel& m, const Eigen::MatrixXd& Q, con
   return d;
 }
 
-/// solve_design's results by the bit patterns of its inputs (A, B, the diagonal of Q, R, V), for the
-/// whole process: every scenario of a library on the same vehicle designs the same grid, a CARE per
-/// speed (about 0.16e9 instructions per rider). A hit returns the stored copy of what the same
-/// inputs gave, bit for bit (solve_design is a deterministic function of them).
-class DesignMemo {
- public:
-  SteeringDesign get(const LateralModel& m, const Eigen::MatrixXd& Q, const Eigen::MatrixXd& R, double V) {
-    std::vector<std::uint64_t> key;
-    key.reserve(ilat::n * ilat::n + 2 * ilat::n + 2);
-    auto put = [&key](double x) {
-      std::uint64_t b = 0;
-      std::memcpy(&b, &x, sizeof b);
-      key.push_back(b);
-    };
-    for (int j = 0; j < ilat::n; ++j)
-      for (int i = 0; i < ilat::n; ++i) put(m.A(i, j));
-    for (int i = 0; i < ilat::n; ++i) put(m.B(i));
-    for (int i = 0; i < ilat::n; ++i) put(Q(i, i));  // Q is diagonal (design_at_speed)
-    put(R(0, 0));
-    put(V);
-    {
-      std::lock_guard<std::mutex> lock(mutex_);
-      const auto it = designs_.find(key);
-      if (it != designs_.end()) return it->second;
-    }
-    SteeringDesign d = solve_design(m, Q, R, V);
-    std::lock_guard<std::mutex> lock(mutex_);
-    designs_.emplace(std::move(key), d);
-    return d;
-  }
-
- private:
-  std::mutex mutex_;
-  std::map<std::vector<std::uint64_t>, SteeringDesign> designs_;
+/// The Bryson weights of the steering LQR (docs/rider.md): each state's cost is 1 at its acceptable
+/// excursion, the torque's at its scale. Q: 11 x 11, R: 1 x 1.
+struct Weights {
+  Eigen::MatrixXd Q, R;
 };
+Weights bryson_weights(const RiderOptions& o) {
+  Weights w{Eigen::MatrixXd::Zero(ilat::n, ilat::n), Eigen::MatrixXd(1, 1)};
+  w.Q(ilat::e_psi, ilat::e_psi) = 1.0 / (o.heading_error_scale * o.heading_error_scale);
+  w.Q(ilat::phi, ilat::phi) = 1.0 / (o.roll_error_scale * o.roll_error_scale);
+  w.Q(ilat::e_y, ilat::e_y) = 1.0 / (o.lateral_error_scale * o.lateral_error_scale);
+  w.Q(ilat::int_e_y, ilat::int_e_y) = 1.0 / (o.lateral_integral_scale * o.lateral_integral_scale);
+  w.R(0, 0) = 1.0 / (o.steer_torque_scale * o.steer_torque_scale);
+  return w;
+}
 
-SteeringDesign design_at_speed(const VehicleParams& p, const ModelConfig& cfg, const RiderOptions& o, double V) {
-  const LateralModel m = lateral_model(p, cfg, V);
-  // Bryson weights: each state's cost is 1 at its acceptable excursion, the torque's at its scale.
-  Eigen::MatrixXd Q = Eigen::MatrixXd::Zero(ilat::n, ilat::n);
-  Q(ilat::e_psi, ilat::e_psi) = 1.0 / (o.heading_error_scale * o.heading_error_scale);
-  Q(ilat::phi, ilat::phi) = 1.0 / (o.roll_error_scale * o.roll_error_scale);
-  Q(ilat::e_y, ilat::e_y) = 1.0 / (o.lateral_error_scale * o.lateral_error_scale);
-  Q(ilat::int_e_y, ilat::int_e_y) = 1.0 / (o.lateral_integral_scale * o.lateral_integral_scale);
-  Eigen::MatrixXd R(1, 1);
-  R(0, 0) = 1.0 / (o.steer_torque_scale * o.steer_torque_scale);
-  static DesignMemo memo;
-  return memo.get(m, Q, R, V);
+/// The lateral models of the schedule's grid (10..250 km/h every schedule_step by default; the last
+/// point is schedule_max_speed), in grid order; checks opt first (throws std::invalid_argument).
+std::vector<LateralModel> grid_models(const VehicleParams& p, const ModelConfig& design_cfg, const RiderOptions& opt) {
+  check_options(opt);
+  const ModelConfig cfg = body_config(design_cfg);
+  const double span = opt.schedule_max_speed - opt.schedule_min_speed;
+  const int n = std::max(1, static_cast<int>(std::ceil(span / opt.schedule_step - 1e-9))) + 1;
+  std::vector<LateralModel> models;
+  for (int i = 0; i < n; ++i) {
+    const double V = (i == n - 1) ? opt.schedule_max_speed : opt.schedule_min_speed + i * opt.schedule_step;
+    models.push_back(lateral_model(p, cfg, V));
+  }
+  return models;
+}
+
+/// The schedule's designs, one per grid model (solve_design).
+std::vector<SteeringDesign> design_grid(const std::vector<LateralModel>& models, const Weights& w) {
+  std::vector<SteeringDesign> grid;
+  for (const LateralModel& m : models) grid.push_back(solve_design(m, w.Q, w.R, m.speed));
+  return grid;
 }
 
 }  // namespace
+
+std::shared_ptr<const SteeringSchedule> ScheduleCache::get(const VehicleParams& p, const ModelConfig& design_cfg,
+                                                           const RiderOptions& opt) {
+  const std::vector<LateralModel> models = grid_models(p, design_cfg, opt);
+  const Weights w = bryson_weights(opt);
+  // The key: every input of design_grid, as bit patterns (exact: no two doubles that differ share one).
+  std::vector<std::uint64_t> key;
+  key.reserve(models.size() * (1 + ilat::n * ilat::n + ilat::n) + ilat::n * ilat::n + 1);
+  auto put = [&key](double x) {
+    std::uint64_t b = 0;
+    std::memcpy(&b, &x, sizeof b);
+    key.push_back(b);
+  };
+  for (const LateralModel& m : models) {
+    put(m.speed);
+    for (int j = 0; j < ilat::n; ++j)
+      for (int i = 0; i < ilat::n; ++i) put(m.A(i, j));
+    for (int i = 0; i < ilat::n; ++i) put(m.B(i));
+  }
+  for (int j = 0; j < ilat::n; ++j)
+    for (int i = 0; i < ilat::n; ++i) put(w.Q(i, j));
+  put(w.R(0, 0));
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    const auto it = schedules_.find(key);
+    if (it != schedules_.end()) {
+      ++hits_;
+      return it->second;
+    }
+  }
+  // Designed outside the lock (a CARE failure throws before anything is stored). Two threads missing
+  // the same key design the same schedule; the first stored is the one both get.
+  std::shared_ptr<const SteeringSchedule> made(new SteeringSchedule(design_grid(models, w)));
+  std::lock_guard<std::mutex> lock(mutex_);
+  return schedules_.emplace(std::move(key), std::move(made)).first->second;
+}
+
+std::size_t ScheduleCache::size() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return schedules_.size();
+}
+
+long ScheduleCache::hits() const {
+  std::lock_guard<std::mutex> lock(mutex_);
+  return hits_;
+}
 
 LateralModel lateral_model(const VehicleParams& p, const ModelConfig& design_cfg, double V) {
   const ModelConfig cfg = body_config(design_cfg);
@@ -156,16 +187,8 @@ LateralModel lateral_model(const VehicleParams& p, const ModelConfig& design_cfg
   return m;
 }
 
-SteeringSchedule::SteeringSchedule(const VehicleParams& p, const ModelConfig& design_cfg, const RiderOptions& opt) {
-  check_options(opt);
-  const ModelConfig cfg = body_config(design_cfg);
-  const double span = opt.schedule_max_speed - opt.schedule_min_speed;
-  const int n = std::max(1, static_cast<int>(std::ceil(span / opt.schedule_step - 1e-9))) + 1;
-  for (int i = 0; i < n; ++i) {
-    const double V = (i == n - 1) ? opt.schedule_max_speed : opt.schedule_min_speed + i * opt.schedule_step;
-    grid_.push_back(design_at_speed(p, cfg, opt, V));
-  }
-}
+SteeringSchedule::SteeringSchedule(const VehicleParams& p, const ModelConfig& design_cfg, const RiderOptions& opt)
+    : grid_(design_grid(grid_models(p, design_cfg, opt), bryson_weights(opt))) {}
 
 SteeringDesign SteeringSchedule::at(double v) const {
   if (v <= grid_.front().speed) return grid_.front();
@@ -190,7 +213,8 @@ Eigen::Vector2d body_speeds(const FullState& Z, Formulation f) {
   return Eigen::Vector2d(c * Z(ix::v_x) + s * Z(ix::v_y), -s * Z(ix::v_x) + c * Z(ix::v_y));
 }
 
-Rider::Rider(const VehicleParams& p, const ModelConfig& design_cfg, RiderTarget target, const RiderOptions& opt)
+Rider::Rider(const VehicleParams& p, const ModelConfig& design_cfg, RiderTarget target, const RiderOptions& opt,
+             ScheduleCache* cache)
     : opt_(opt), target_(std::move(target)) {
   check_options(opt_);
   require(target_.path != nullptr, "target path is null");
@@ -198,7 +222,7 @@ Rider::Rider(const VehicleParams& p, const ModelConfig& design_cfg, RiderTarget 
           "target speed " + std::to_string(units::mps_to_kph(target_.speed)) + " km/h outside " +
               std::to_string(std::lround(units::mps_to_kph(kMinEquilibriumSpeed))) + ".." +
               std::to_string(std::lround(units::mps_to_kph(kMaxEquilibriumSpeed))) + " km/h");
-  schedule_ = std::make_shared<const SteeringSchedule>(p, design_cfg, opt_);
+  schedule_ = cache ? cache->get(p, design_cfg, opt_) : std::make_shared<const SteeringSchedule>(p, design_cfg, opt_);
   dt_ = 1.0 / opt_.sample_rate;
   // Feed-forward: the drive torque that holds v_ref on a straight (docs/model.md sec. 11).
   tau_D_ff_ = straight_running_equilibrium(p, body_config(design_cfg), target_.speed).u(iu::tau_D);

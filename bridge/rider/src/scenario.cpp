@@ -81,7 +81,7 @@ InputPolicy make_policy(const Scenario& s, const ModelConfig& design_cfg) {
   }
   RiderOptions o = s.rider;
   o.state_formulation = design_cfg.formulation;
-  return with_input_events(as_policy(std::make_shared<Rider>(s.vehicle, design_cfg, rider_target(s), o)),
+  return with_input_events(as_policy(std::make_shared<Rider>(s.vehicle, design_cfg, rider_target(s), o, s.schedule_cache.get())),
                            s.input_events);
 }
 

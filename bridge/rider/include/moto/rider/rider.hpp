@@ -21,7 +21,10 @@
 
 #include <Eigen/Core>
 
+#include <cstdint>
+#include <map>
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace moto::rider {
@@ -95,7 +98,31 @@ class SteeringSchedule {
   const std::vector<SteeringDesign>& grid() const { return grid_; }
 
  private:
+  friend class ScheduleCache;
+  explicit SteeringSchedule(std::vector<SteeringDesign> grid) : grid_(std::move(grid)) {}
   std::vector<SteeringDesign> grid_;
+};
+
+/// Whole steering schedules, kept by the bit patterns of every input the designs are computed from:
+/// the grid speeds V, each speed's lateral model (A, B), all of Q (11 x 11) and R (1 x 1) (the
+/// RiderOptions' scales). A schedule is a deterministic function of those, so a stored one is what
+/// designing anew gives, bit for bit; the 49 linearizations are still computed to build the key.
+/// Owned by whoever runs many riders on the same vehicle (moto danger's run context) and handed to
+/// each Rider; a Rider built without one designs anew. Thread safe. Grows by one schedule per distinct
+/// key (~40 KB each) for as long as its owner keeps it.
+class ScheduleCache {
+ public:
+  /// The schedule of (p, design_cfg, opt) (SteeringSchedule's constructor): the stored one for the
+  /// same inputs, else designed now and stored. Throws as SteeringSchedule's constructor.
+  std::shared_ptr<const SteeringSchedule> get(const VehicleParams& p, const ModelConfig& design_cfg,
+                                              const RiderOptions& opt);
+  std::size_t size() const;  ///< schedules stored
+  long hits() const;         ///< get() calls answered by a stored schedule
+
+ private:
+  mutable std::mutex mutex_;
+  std::map<std::vector<std::uint64_t>, std::shared_ptr<const SteeringSchedule>> schedules_;
+  long hits_ = 0;
 };
 
 /// What the rider is asked to do: follow `path` at forward speed `speed`.
@@ -123,7 +150,9 @@ class Rider {
   /// design_cfg: the Jourdain model configuration used for the rider's internal linearizations
   /// (its formulation is ignored: the design is always in body axes). Throws std::invalid_argument
   /// on a bad option or a target speed outside the equilibrium solver's range.
-  Rider(const VehicleParams& p, const ModelConfig& design_cfg, RiderTarget target, const RiderOptions& opt = {});
+  /// cache: where the steering schedule is taken from (ScheduleCache::get); nullptr: designed anew.
+  Rider(const VehicleParams& p, const ModelConfig& design_cfg, RiderTarget target, const RiderOptions& opt = {},
+        ScheduleCache* cache = nullptr);
 
   /// u at time t from the true state Z. Recomputed at each new sample index k = floor(t f_s + 1e-6)
   /// and held otherwise (so a plant may call it as often as it likes; if it skips samples, the

@@ -14,6 +14,7 @@
 #include "moto/rider/replay.hpp"
 #include "moto/rider/rider.hpp"
 
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,9 @@ using io::TurnSpec;
 /// A loaded scenario: the file's data (io::ScenarioSpec) and the rider's options built from it.
 struct Scenario : io::ScenarioSpec {
   RiderOptions rider;  ///< RiderOptions defaults, [rider] keys applied, sample_rate copied from the scenario
+  /// Where make_policy's rider takes its steering schedule from (ScheduleCache); nullptr (what the
+  /// loaders give): designed anew. Set by a caller running many scenarios (moto danger).
+  std::shared_ptr<ScheduleCache> schedule_cache;
 };
 
 /// The scenario of a loaded file: the rider's options are its defaults with the [rider] keys
