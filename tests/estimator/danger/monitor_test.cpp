@@ -27,10 +27,34 @@ using namespace moto::danger;
 // Every heap allocation of this test program is counted (the monitor must not allocate per step),
 // at the C allocator: operator new (every form) ends in malloc or aligned_alloc, and Eigen's
 // dynamic matrices call std::malloc directly (aligned_malloc), which a replaced operator new never
-// sees. The definitions below take the place of glibc's (Debian, the project's platform) for the
-// whole program and forward to glibc's own entry points; free is glibc's, so nothing is mismatched.
+// sees.
 static std::atomic<long> g_allocations{0};
 void* volatile g_allocation_sink = nullptr;  // a block stored here escapes: its allocation cannot be elided
+
+#if defined(__SANITIZE_ADDRESS__)
+#define MOTO_TEST_ASAN 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define MOTO_TEST_ASAN 1
+#endif
+#endif
+
+#ifdef MOTO_TEST_ASAN
+// Under AddressSanitizer (the sanitize presets) its interceptors own malloc and free: a malloc of
+// ours forwarding to glibc would hand ASan's free a block it never allocated. The sanitizer's own
+// allocation hook counts instead; it runs on every allocation of ASan's allocator (malloc, calloc,
+// realloc, the aligned forms and every operator new), installed before main by a static object.
+#include <sanitizer/allocator_interface.h>
+namespace {
+void count_allocation(const volatile void*, std::size_t) { ++g_allocations; }
+void ignore_free(const volatile void*) {}
+const int g_hooks_installed = __sanitizer_install_malloc_and_free_hooks(count_allocation, ignore_free);
+}  // namespace
+#else
+// The definitions below take the place of glibc's (Debian, the project's platform) for the whole
+// program and forward to glibc's own entry points; free is glibc's, so nothing is mismatched.
+// Counted: malloc, calloc, realloc, aligned_alloc, posix_memalign, memalign (all that libstdc++'s
+// operator new and Eigen use); the obsolete valloc, pvalloc and reallocarray are not.
 extern "C" {
 void* __libc_malloc(std::size_t n);
 void* __libc_calloc(std::size_t n, std::size_t size);
@@ -52,14 +76,21 @@ void* aligned_alloc(std::size_t alignment, std::size_t n) noexcept {
   ++g_allocations;
   return __libc_memalign(alignment, n);
 }
+void* memalign(std::size_t alignment, std::size_t n) noexcept {
+  ++g_allocations;
+  return __libc_memalign(alignment, n);
+}
 int posix_memalign(void** out, std::size_t alignment, std::size_t n) noexcept {
   ++g_allocations;
+  // POSIX: the alignment a power of two multiple of sizeof(void*), else EINVAL (nothing allocated).
+  if (alignment < sizeof(void*) || (alignment & (alignment - 1)) != 0) return EINVAL;
   void* p = __libc_memalign(alignment, n);
   if (p == nullptr) return ENOMEM;
   *out = p;
   return 0;
 }
 }
+#endif
 
 namespace {
 constexpr double kRate = 200.0;  // Hz, the IMU rate
@@ -620,6 +651,9 @@ BOOST_AUTO_TEST_CASE(allocation_counter_sees_new_and_eigen) {
   struct alignas(64) Wide {
     double v[8];
   };
+#ifdef MOTO_TEST_ASAN
+  BOOST_TEST_REQUIRE(g_hooks_installed != 0);  // the sanitizer took the counting hook
+#endif
   long n = g_allocations.load();
   auto* i = new int(1);
   g_allocation_sink = i;
