@@ -175,9 +175,16 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
   add_test(NAME cli_danger_only_unknown
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
             "-DARGS=danger|--only|no_such_run,fall_capsize_10kph,fall_capsize_10kphx|--no-figures|--quiet|--out|${out}/only_unknown"
-            "-DPREFIX=moto danger: --only: no_such_run, fall_capsize_10kphx: no danger scenario of that name; allowed: one of the "
+            "-DPREFIX=moto danger: --only: no_such_run, fall_capsize_10kphx: no danger scenario of these names; allowed: one of the "
             "-DCONTAINS=scenario names in ${PROJECT_SOURCE_DIR}/scenarios/danger (each *.toml's [scenario] name"
             -DNO_PATH=${out}/only_unknown -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  # One unknown name: the singular form, and the section of docs/danger.md that lists the names.
+  add_test(NAME cli_danger_only_unknown_one
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
+            "-DARGS=danger|--only|no_such_run|--no-figures|--quiet|--out|${out}/only_unknown_one"
+            "-DPREFIX=moto danger: --only: no_such_run: no danger scenario of that name; allowed: one of the "
+            "-DCONTAINS=docs/danger.md, "
+            -DNO_PATH=${out}/only_unknown_one -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
   # A Kalman crown radius not below its wheel's radius: exit 2 before any run, one line naming the
   # weights file and the key with its allowed range (not the --observers option).
   add_test(NAME cli_danger_kalman_crown_refused

@@ -62,8 +62,12 @@ struct Shared {
 // Every --only name a scenario of the library (danger_internal.hpp).
 void check_only(const std::vector<std::string>& only, const std::vector<std::string>& names, const std::string& dir) {
   std::string unknown;
+  std::size_t n_unknown = 0;
   for (const std::string& n : only)
-    if (std::find(names.begin(), names.end(), n) == names.end()) unknown += (unknown.empty() ? "" : ", ") + n;
+    if (std::find(names.begin(), names.end(), n) == names.end()) {
+      unknown += (unknown.empty() ? "" : ", ") + n;
+      ++n_unknown;
+    }
   if (unknown.empty()) return;
   std::string allowed;
   if (names.size() <= kOnlyNamesListed)
@@ -71,7 +75,9 @@ void check_only(const std::vector<std::string>& only, const std::vector<std::str
   else
     allowed = "one of the " + std::to_string(names.size()) + " scenario names in " + dir +
               " (each *.toml's [scenario] name; the shipped library's: docs/danger.md, \"Scenario library\")";
-  throw InputError("--only", unknown, "no danger scenario of that name; allowed: " + allowed);
+  throw InputError("--only", unknown,
+                   std::string(n_unknown == 1 ? "no danger scenario of that name" : "no danger scenario of these names") +
+                       "; allowed: " + allowed);
 }
 
 namespace {

@@ -37,7 +37,7 @@ constexpr std::size_t kOnlyNamesListed = 12;
 
 /// Throws InputError on "--only" naming, comma separated, every name of `only` that is not in
 /// `names` (the [scenario] names of every *.toml in the library directory `dir`) and what is allowed:
-/// those names when at most kOnlyNamesListed, else where to find them (docs/danger.md, "Running it").
+/// those names when at most kOnlyNamesListed, else where to find them (docs/danger.md, "Scenario library").
 void check_only(const std::vector<std::string>& only, const std::vector<std::string>& names, const std::string& dir);
 
 /// Appends to r the over-bound count of pass e (EstimatePass::unhealthy) over the samples t_k in
