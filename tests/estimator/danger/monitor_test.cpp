@@ -44,7 +44,10 @@ void* volatile g_allocation_sink = nullptr;  // a block stored here escapes: its
 // ours forwarding to glibc would hand ASan's free a block it never allocated. The sanitizer's own
 // allocation hook counts instead; it runs on every allocation of ASan's allocator (malloc, calloc,
 // realloc, the aligned forms and every operator new), installed before main by a static object.
-#include <sanitizer/allocator_interface.h>
+// Declared here as in the sanitizers' <sanitizer/allocator_interface.h> (g++ on Debian does not
+// ship that header; libasan exports the function).
+extern "C" int __sanitizer_install_malloc_and_free_hooks(void (*malloc_hook)(const volatile void*, std::size_t),
+                                                         void (*free_hook)(const volatile void*));
 namespace {
 void count_allocation(const volatile void*, std::size_t) { ++g_allocations; }
 void ignore_free(const volatile void*) {}
