@@ -26,6 +26,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <thread>
 #include <utility>
 #include <vector>
 
@@ -192,6 +193,23 @@ BOOST_AUTO_TEST_CASE(schedule_cache_reuses_the_same_inputs_bit_for_bit) {
   BOOST_TEST(cache.size() == 1u);
   BOOST_TEST(cache.hits() == 1);
   BOOST_TEST(same_bits(first.schedule(), SteeringSchedule(p, ModelConfig{}, o)));
+}
+
+// Two threads asking one cache for the same inputs at once (moto danger --jobs 2) get the same
+// schedule object, stored once, bit for bit the fresh design: whether both missed or one hit.
+BOOST_AUTO_TEST_CASE(schedule_cache_shared_by_two_threads) {
+  const VehicleParams& p = test::gsxr1000();
+  const RiderOptions o;
+  ScheduleCache cache;
+  std::shared_ptr<const SteeringSchedule> got[2];
+  std::thread a([&] { got[0] = cache.get(p, ModelConfig{}, o); });
+  std::thread b([&] { got[1] = cache.get(p, ModelConfig{}, o); });
+  a.join();
+  b.join();
+  BOOST_REQUIRE(got[0] && got[1]);
+  BOOST_TEST(got[0] == got[1]);
+  BOOST_TEST(cache.size() == 1u);
+  BOOST_TEST(same_bits(*got[0], SteeringSchedule(p, ModelConfig{}, o)));
 }
 
 // Each input of the designs changed alone gives a schedule designed anew: another A (twice the
