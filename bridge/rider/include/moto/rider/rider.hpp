@@ -109,7 +109,7 @@ class SteeringSchedule {
 /// designing anew gives, bit for bit; the 49 linearizations are still computed to build the key.
 /// Owned by whoever runs many riders on the same vehicle (moto danger's run context) and handed to
 /// each Rider; a Rider built without one designs anew. Thread safe. Grows by one schedule per distinct
-/// key (~40 KB each) for as long as its owner keeps it.
+/// key (the default 49-speed grid: ~72 KB, the key 53 KB and the designs 19 KB) while its owner keeps it.
 class ScheduleCache {
  public:
   /// The schedule of (p, design_cfg, opt) (SteeringSchedule's constructor): the stored one for the
