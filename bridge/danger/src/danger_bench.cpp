@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <mutex>
 #include <optional>
 #include <ostream>
@@ -43,6 +44,9 @@ std::string find_input(const std::string& given, const char* what) {
 struct Shared {
   const DangerOptions* opt = nullptr;
   std::vector<rider::Scenario> scenarios;
+  /// The riders' steering schedules (rider::ScheduleCache), handed to every scenario: the runs on one
+  /// vehicle with the same weights design one grid (about 0.16e9 instructions per further rider).
+  std::shared_ptr<rider::ScheduleCache> schedules = std::make_shared<rider::ScheduleCache>();
   SensorSet imu;
   DangerThresholds thr;
   std::vector<suite::Setting> settings;                    ///< the estimate columns
@@ -53,18 +57,50 @@ struct Shared {
   fs::path out;
 };
 
-std::vector<rider::Scenario> load_library(const DangerOptions& opt, const std::string& dir) {
+}  // namespace
+
+// Every --only name a scenario of the library (danger_internal.hpp).
+void check_only(const std::vector<std::string>& only, const std::vector<std::string>& names, const std::string& dir) {
+  std::string unknown;
+  std::size_t n_unknown = 0;
+  for (const std::string& n : only)
+    if (std::find(names.begin(), names.end(), n) == names.end()) {
+      unknown += (unknown.empty() ? "" : ", ") + n;
+      ++n_unknown;
+    }
+  if (unknown.empty()) return;
+  std::string allowed;
+  if (names.size() <= kOnlyNamesListed)
+    for (const std::string& n : names) allowed += (allowed.empty() ? "" : ", ") + n;
+  else
+    allowed = "one of the " + std::to_string(names.size()) + " scenario names in " + dir +
+              " (each *.toml's [scenario] name; the shipped library's: docs/danger.md, \"Scenario library\")";
+  throw InputError("--only", unknown,
+                   std::string(n_unknown == 1 ? "no danger scenario of that name" : "no danger scenario of these names") +
+                       "; allowed: " + allowed);
+}
+
+namespace {
+
+/// The danger scenarios of directory `dir` (its *.toml, by file name) that opt.only selects, each
+/// with the run context's schedule cache `schedules` (rider::Scenario::schedule_cache).
+std::vector<rider::Scenario> load_library(const DangerOptions& opt, const std::string& dir,
+                                          const std::shared_ptr<rider::ScheduleCache>& schedules) {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(dir))
     if (e.is_regular_file() && e.path().extension() == ".toml") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   std::vector<rider::Scenario> out;
+  std::vector<std::string> names;  // every scenario's, for the --only check
   for (const auto& f : files) {
     rider::Scenario s = rider::load_scenario(f);
     if (!s.danger.present) throw InputError(f, "danger", "missing; allowed: every danger scenario has a [danger] table");
+    names.push_back(s.name);
     if (!opt.only.empty() && std::find(opt.only.begin(), opt.only.end(), s.name) == opt.only.end()) continue;
+    s.schedule_cache = schedules;
     out.push_back(std::move(s));
   }
+  check_only(opt.only, names, dir);
   if (out.empty()) throw InputError(dir, "", "no danger scenario (*.toml with [danger]) selected");
   return out;
 }
@@ -230,7 +266,7 @@ DangerResult run_danger(const DangerOptions& opt, std::ostream* progress) {
   const auto t0 = std::chrono::steady_clock::now();
   Shared sh;
   sh.opt = &opt;
-  sh.scenarios = load_library(opt, find_input(opt.scenario_dir, "danger scenario directory"));
+  sh.scenarios = load_library(opt, find_input(opt.scenario_dir, "danger scenario directory"), sh.schedules);
   sh.imu = io::load_sensor_set(find_input(opt.imu_sensors, "IMU sensor set"));
   sh.thr = load_thresholds(find_input(opt.thresholds, "danger thresholds file"));
   for (const std::string& name : opt.observers) {
