@@ -38,6 +38,10 @@ double RealisticSimulation::time() const { return impl_->simulator.time(); }
 
 IntegratorStats RealisticSimulation::stats() const { return impl_->simulator.stats(); }
 
+void RealisticSimulation::switch_integration(double accuracy, double max_step) {
+  impl_->simulator.switch_integration(accuracy, max_step);
+}
+
 RealisticPose RealisticSimulation::pose() const { return impl_->plant.get_pose(impl_->simulator.state()); }
 
 Eigen::VectorXd RealisticSimulation::measure(const State& X, const Input& u, const RealisticPose& pose,

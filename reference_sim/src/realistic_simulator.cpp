@@ -155,4 +155,11 @@ double RealisticSimulator::time() const { return impl_->loop.integrator().getTim
 const SimTK::State& RealisticSimulator::state() const { return impl_->loop.integrator().getState(); }
 IntegratorStats RealisticSimulator::stats() const { return impl_->loop.stats(); }
 
+void RealisticSimulator::switch_integration(double accuracy, double max_step) {
+  SimulatorOptions o = impl_->loop.options();
+  o.accuracy = accuracy;
+  o.max_step = max_step;
+  impl_->loop.switch_integrator(realistic_integrator_options(o));
+}
+
 }  // namespace moto::sim

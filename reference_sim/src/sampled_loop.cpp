@@ -39,17 +39,50 @@ IntegratorStats integrator_stats(const SimTK::Integrator& i, long reinitializati
   return st;
 }
 
-SampledLoop::SampledLoop(const SimTK::MultibodySystem& system, const SimulatorOptions& opt, bool every_internal_step)
-    : opt_(opt), integ_(make_integrator(system, opt)), budget_(opt) {
+namespace {
+/// How the loop's integrator returns: after every internal step, or after kStepsPerReturn at the latest.
+void set_returns(SimTK::Integrator& integ, bool every_internal_step) {
   if (every_internal_step)
-    integ_->setReturnEveryInternalStep(true);
+    integ.setReturnEveryInternalStep(true);
   else
-    integ_->setInternalStepLimit(kStepsPerReturn);  // stepTo returns ReachedStepLimit: the loop goes on
+    integ.setInternalStepLimit(SampledLoop::kStepsPerReturn);  // stepTo returns ReachedStepLimit: the loop goes on
+}
+}  // namespace
+
+SampledLoop::SampledLoop(const SimTK::MultibodySystem& system, const SimulatorOptions& opt, bool every_internal_step)
+    : system_(&system), every_internal_step_(every_internal_step), opt_(opt), integ_(make_integrator(system, opt)),
+      budget_(opt) {
+  set_returns(*integ_, every_internal_step);
+}
+
+IntegratorStats SampledLoop::stats() const {
+  IntegratorStats st = integrator_stats(*integ_, reinits_);
+  st.steps_taken += carried_.steps_taken;
+  st.steps_attempted += carried_.steps_attempted;
+  st.realizations += carried_.realizations;
+  st.error_test_failures += carried_.error_test_failures;
+  st.convergence_test_failures += carried_.convergence_test_failures;
+  return st;
+}
+
+void SampledLoop::switch_integrator(const SimulatorOptions& opt) {
+  SimulatorOptions o = opt_;
+  o.integrator = opt.integrator;
+  o.accuracy = opt.accuracy;
+  o.max_step = opt.max_step;
+  std::unique_ptr<SimTK::Integrator> fresh = make_integrator(*system_, o);
+  set_returns(*fresh, every_internal_step_);
+  fresh->initialize(integ_->getAdvancedState());
+  carried_ = stats();
+  carried_.reinitializations = 0;  // reinits_ goes on counting
+  integ_ = std::move(fresh);
+  opt_ = o;
 }
 
 void SampledLoop::initialize(const SimTK::State& s) {
   t0_ = s.getTime();
   next_sample_ = next_control_ = reinits_ = 0;
+  carried_ = IntegratorStats{};
   integ_->initialize(s);
   integ_->resetAllStatistics();
   budget_.start();
@@ -82,7 +115,7 @@ LoopEnd SampledLoop::run(double t_end, const LoopHooks& hooks) {
     if ((ts <= t_end || same_time(ts, t_end)) && same_time(t, ts)) {
       hooks.sample(integ.getState());
       ++next_sample_;
-      budget_.next_interval(integ.getNumRealizations());
+      budget_.next_interval(realizations());
     }
     if (hooks.stop && hooks.stop(integ.getState())) return LoopEnd::stopped;
     if (t >= t_end || same_time(t, t_end)) return LoopEnd::reached_t_end;
@@ -92,7 +125,7 @@ LoopEnd SampledLoop::run(double t_end, const LoopHooks& hooks) {
     double scheduled = hooks.control ? std::min(control_time(next_control_), t_end) : t_end;
     scheduled = std::max(scheduled, t);
     const SimTK::Integrator::SuccessfulStepStatus status = integ.stepTo(report, scheduled);
-    budget_.check(integ.getTime(), integ.getNumRealizations());
+    budget_.check(integ.getTime(), realizations());
     if (status == SimTK::Integrator::EndOfSimulation &&
         integ.getTerminationReason() != SimTK::Integrator::ReachedFinalTime)
       return LoopEnd::integrator_ended;

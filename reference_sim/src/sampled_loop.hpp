@@ -53,20 +53,30 @@ class SampledLoop {
   /// internal step with every_internal_step, else at least every kStepsPerReturn steps and at every
   /// sample and control instant); exceeding one throws BudgetExceeded.
   LoopEnd run(double t_end, const LoopHooks& hooks);
+  /// Goes on from the current time with the integrator of `opt` (its integrator, accuracy and
+  /// max_step; the grids and budgets stay the loop's): a new integrator initialized on the
+  /// advanced state, which is the state at the time reached when the last run ended on a control
+  /// instant or t_end (run never steps past either). The step size restarts from Simbody's initial
+  /// guess, as at initialize(); the statistics go on counting from the old integrator's.
+  void switch_integrator(const SimulatorOptions& opt);
 
   /// Internal steps after which the integrator returns to the loop at the latest (so that the
   /// budgets are checked inside a long sample interval); a normal interval takes a few steps.
   static constexpr int kStepsPerReturn = 1000;
 
   const SimTK::Integrator& integrator() const { return *integ_; }
-  IntegratorStats stats() const { return integrator_stats(*integ_, reinits_); }
+  IntegratorStats stats() const;
   const SimulatorOptions& options() const { return opt_; }
 
  private:
   double sample_time(long k) const { return t0_ + static_cast<double>(k) * opt_.sample_period; }
   double control_time(long k) const { return t0_ + static_cast<double>(k) * opt_.control_period; }
   void skip_passed_instants(double t_start);
+  /// Realizations since initialize(), over every integrator of the run [-].
+  long realizations() const { return carried_.realizations + integ_->getNumRealizations(); }
 
+  const SimTK::MultibodySystem* system_;
+  bool every_internal_step_;
   SimulatorOptions opt_;
   std::unique_ptr<SimTK::Integrator> integ_;
   RunBudget budget_;
@@ -74,6 +84,7 @@ class SampledLoop {
   long next_sample_ = 0;   ///< index k of the next sample instant t0 + k Ts
   long next_control_ = 0;  ///< index k of the next control instant t0 + k Tc
   long reinits_ = 0;
+  IntegratorStats carried_;  ///< counts of the integrators replaced by switch_integrator since initialize()
 };
 
 }  // namespace moto::sim::detail

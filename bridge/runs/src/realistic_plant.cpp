@@ -97,8 +97,16 @@ RunRecord RealisticPlant::run(const rider::Scenario& s, const RunOptions& opt) c
   p.fall_roll = s.fall_roll;
   sim::RealisticConfig cfg = settings_.config;
   cfg.road = road_friction_for(s);
-  sim::RealisticSimulation simulator(p, cfg, detail::simulator_options(s, settings_.accuracy, opt));
   const long n_settle = settle_samples(s, settings_.settle_time);  // samples run before the log
+  // The settling's own integration (settle_accuracy, settle_max_step), switched to the logged one at
+  // the log's start; the same as the logged one (no switch) by default.
+  const RealisticSettings& g = settings_;
+  const double settle_accuracy = g.settle_accuracy > 0.0 ? g.settle_accuracy : g.accuracy;
+  const double settle_max_step = g.settle_max_step > 0.0 ? g.settle_max_step : g.max_step;
+  const bool switch_at_log = n_settle > 0 && (settle_accuracy != g.accuracy || settle_max_step != g.max_step);
+  sim::SimulatorOptions so = detail::simulator_options(s, switch_at_log ? settle_accuracy : g.accuracy, opt);
+  so.max_step = switch_at_log ? settle_max_step : g.max_step;
+  sim::RealisticSimulation simulator(p, cfg, so);
   const double t_settle = static_cast<double>(n_settle) / s.sample_rate;  // on the sample grid
   sim::RealisticStart start = simulator.straight_start(s.speed);
   start.Z(ifull::x) = -s.speed * t_settle;
@@ -138,8 +146,10 @@ RunRecord RealisticPlant::run(const rider::Scenario& s, const RunOptions& opt) c
   const long n = std::lround(s.duration * s.sample_rate) + n_settle;
   try {
     if (take(simulator.run(0.0, rider), n_settle == 0))
-      for (long k = 1; k <= n; ++k)
+      for (long k = 1; k <= n; ++k) {
         if (!take(simulator.run(static_cast<double>(k) / s.sample_rate, rider), k >= n_settle)) break;
+        if (switch_at_log && k == n_settle) simulator.switch_integration(g.accuracy, g.max_step);  // the log's start
+      }
   } catch (const std::logic_error&) {
     throw;
   } catch (const std::exception& e) {  // the simulator catches Simbody's own; this is the rider's or ours

@@ -1,6 +1,8 @@
 // Integrator settings of the `realistic` plant (docs/simbody.md sec. 5, docs/benchmarks.md
-// "Realistic plant: fewer realizations"): RK-Merson at a loose accuracy with the internal step
-// capped at a third of the control period. Free of Simbody types.
+// "Realistic plant: fewer realizations" and "The realistic plant's integration at 200 Hz"):
+// RK-Merson with the internal step capped at a third of the control period; the logged run at
+// accuracy 1e-6, the settling before a log (runs::RealisticSettings::settle_time) at a looser
+// 1e-4 with steps up to 5 ms, switched to the logged setting at the log's start. Free of Simbody types.
 //
 // Why the cap: the rider changes the inputs at every control instant (100 Hz lane change: 1099
 // times in 11 s) and the integrator is reinitialized there. Uncapped, the step controller grows
@@ -10,7 +12,9 @@
 // interval end on the next instant without a sliver step, and the carried step fails less often
 // after the input change (611 rejections at 5e-6, 58 at 1e-4). Simbody 3.7 exposes no limit on
 // the growth after a rejection (its AbstractIntegratorRep::adjustStepSize constants are fixed),
-// and its initial step size applies at initialize() only, not after reinitialize().
+// and its initial step size applies at initialize() only, not after reinitialize(). At 200 Hz
+// (every danger run) a larger cap saves 11 % of the realizations (2.5 ms or 5 ms at 5e-6) but
+// moves the impact times by up to 1.9 ms (2.5 ms) or 3.4 ms (5 ms): the step the fall ends on.
 //
 // The budget the accuracy was chosen against, by measurement on the runs named below (not an a
 // priori derivation): the integration error of the truth must stay below 1 % of the smallest
@@ -23,12 +27,16 @@
 //     sec. 12);
 //   - impact and lead times of the danger benchmark: 1.5 ms, 1 % of the 150 ms minimum-lead must
 //     (docs/danger.md, "Benchmark").
-// Measured against RK-Merson at accuracy 1e-10 (lane change) and 1e-9 (danger scenarios), max
-// over the run of |delta| (docs/benchmarks.md, "Realistic plant: fewer realizations"): at 5e-6 with
-// the cap, lane change F_rx 9.9e-4 N, lean 2.2e-8 deg; danger slips <= 6.8e-6 (safe_brake_09g);
-// danger lean <= 1.9e-5 deg; impact times <= 0.85 ms (the impact and lead times are measured, not
-// re-checked by a test). Looser settings break the slip bound on the 0.9 g braking run (1e-5:
-// 2.9e-5, 1e-4: 2.0e-4). Cost: 22,998 realizations for the 11 s lane change instead of 29,681.
+// Measured on all 295 danger runs and the 16 suite scenarios at 200 Hz, plant only, against
+// RK-Merson at accuracy 1e-9 uncapped, max over the run of |delta| (for a fall up to 0.5 s before
+// the impact; docs/benchmarks.md "The realistic plant's integration at 200 Hz"): the previous
+// 5e-6 breaks the budget on three runs (slip 1.6e-5 on safe_brake_116kph at the end of its
+// braking, lean 2.8e-4 deg on safe_patch_rear_brake_65kph, impact 1.53 ms on
+// highside_rear_lock_37kph_right), 2e-6 on one (slip 1.9e-5); 1e-6 with the loose settling meets
+// all four: slips <= 2.5e-6, lean <= 6.9e-6 deg, impact times <= 1.34 ms, suite forces <= 0.026 N
+// (the settling's share: the log's start moves by that much), every label, cause and side
+// unchanged, at 11.16 M realizations for the library against 10.87 M before (+2.7 %; the settling
+// at 1e-4 and 5 ms saves 1.25 M of them, 1e-6 in the log costs 1.55 M more).
 #pragma once
 
 #include "moto/reference_sim/sim_types.hpp"  // SimulatorOptions
@@ -37,7 +45,15 @@ namespace moto::sim {
 
 /// [-] Default Simbody accuracy (relative local error target) of the realistic plant's runs
 /// (moto::runs::RealisticSettings::accuracy); the bound above.
-inline constexpr double kRealisticAccuracy = 5e-6;
+inline constexpr double kRealisticAccuracy = 1e-6;
+
+/// [-] Accuracy of the settling before a log (runs::RealisticSettings::settle_accuracy): never
+/// logged nor judged but through the state it ends in, which the budget above covers.
+inline constexpr double kRealisticSettleAccuracy = 1e-4;
+
+/// [s] Step cap of the settling (runs::RealisticSettings::settle_max_step): the 200 Hz control period
+/// it was measured with, in seconds so that a 100 Hz run settles on the same steps.
+inline constexpr double kRealisticSettleMaxStep = 5e-3;
 
 /// Internal steps per control period at least: the realistic simulator caps the step at
 /// control_period / kRealisticStepsPerControlPeriod unless SimulatorOptions::max_step is set.

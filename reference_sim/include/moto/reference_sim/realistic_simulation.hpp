@@ -33,6 +33,9 @@ class RealisticSimulation {
   RealisticRun run(double t_end, const Rider& rider = Rider{});
   double time() const;  ///< [s]
   IntegratorStats stats() const;
+  /// RealisticSimulator::switch_integration: from the time reached on, integrates at `accuracy` [-]
+  /// with the step cap max_step [s] (0: realistic_integrator_options' rule).
+  void switch_integration(double accuracy, double max_step);
   /// The pose of the simulator's current state (RealisticPlant::get_pose).
   RealisticPose pose() const;
   /// measure(plant, make_state(X, u, pose), set) (moto/simbody/plant_sensors.hpp): size set.size().

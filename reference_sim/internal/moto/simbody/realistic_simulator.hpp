@@ -33,6 +33,10 @@ class RealisticSimulator {
   double time() const;
   const SimTK::State& state() const;
   IntegratorStats stats() const;
+  /// Goes on from the time reached (a control instant: the end of the last run) integrating at
+  /// `accuracy` [-] with the step cap of realistic_integrator_options(max_step [s], 0: the rule):
+  /// SampledLoop::switch_integrator, a new integrator initialized on the current state.
+  void switch_integration(double accuracy, double max_step);
   /// Disable the fall checks (energy tests in which the machine may pass through the ground).
   void set_fall_checks(bool on);
 

@@ -10,7 +10,7 @@
 #include <string>
 
 #include "moto/reference_sim/realistic_config.hpp"
-#include "moto/reference_sim/realistic_integration.hpp"  // kRealisticAccuracy
+#include "moto/reference_sim/realistic_integration.hpp"  // kRealisticAccuracy, the settling's
 #include "moto/reference_sim/realistic_params.hpp"
 #include "moto/reference_sim/realistic_types.hpp"  // RealisticRun
 #include "moto/runs/plant.hpp"
@@ -22,9 +22,18 @@ namespace moto::runs {
 constexpr double kRealisticSettleTime = 3.0;
 
 struct RealisticSettings {
-  /// [-] Simbody integrator accuracy (RK-Merson, step <= control period / 3): the bound of
-  /// moto/reference_sim/realistic_integration.hpp.
+  /// [-] Simbody integrator accuracy of the logged run (RK-Merson, step capped by the rule of
+  /// moto/reference_sim/realistic_integration.hpp): the bound derived there.
   double accuracy = sim::kRealisticAccuracy;
+  /// [s] Cap on the internal step of the logged run (SimulatorOptions::max_step); 0 (default): the
+  /// rule of sim::realistic_integrator_options.
+  double max_step = 0.0;
+  /// [-] Accuracy during the settling (settle_time > 0); 0: `accuracy`. With a settling setting
+  /// that differs from the logged one, the plant switches to the logged setting at the log's start
+  /// (RealisticSimulation::switch_integration, right after the sample at t_0).
+  double settle_accuracy = sim::kRealisticSettleAccuracy;
+  /// [s] Step cap during the settling; 0: `max_step`.
+  double settle_max_step = sim::kRealisticSettleMaxStep;
   /// Realistic data completing the scenario's vehicle (load_realistic_params). Empty (default):
   /// the vehicle file's own companion, its [realistic] file key (VehicleParams::realistic_file);
   /// a vehicle without one is refused (moto::InputError naming the vehicle file and the key).
