@@ -98,8 +98,9 @@ RunRecord RealisticPlant::run(const rider::Scenario& s, const RunOptions& opt) c
   sim::RealisticConfig cfg = settings_.config;
   cfg.road = road_friction_for(s);
   const long n_settle = settle_samples(s, settings_.settle_time);  // samples run before the log
-  // The settling's own integration (settle_accuracy, settle_max_step), switched to the logged one at
-  // the log's start; the same as the logged one (no switch) by default.
+  // The settling's own integration (settle_accuracy, settle_max_step; by default looser than the log's,
+  // moto/reference_sim/realistic_integration.hpp), switched to the logged one right after the sample at
+  // the log's start; no switch when the two are the same or there is no settling.
   const RealisticSettings& g = settings_;
   const double settle_accuracy = g.settle_accuracy > 0.0 ? g.settle_accuracy : g.accuracy;
   const double settle_max_step = g.settle_max_step > 0.0 ? g.settle_max_step : g.max_step;
