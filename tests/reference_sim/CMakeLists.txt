@@ -29,7 +29,7 @@ moto_add_realistic_test(realistic_plant_energy_test)
 moto_add_realistic_test(realistic_tyre_radius_test)
 moto_add_realistic_test(realistic_simulator_lane_change_test moto::runs moto::rider)
 moto_time_scaled(realistic_simulator_lane_change_test)  # its real-time assert
-# Integrator settings of the realistic plant: step cap, slip bound of the default accuracy.
+# Integrator settings of the realistic plant: step cap, slip bound of the default accuracy, the settling switch.
 moto_add_realistic_test(realistic_integration_test moto::runs moto::rider)
 moto_add_realistic_test(realistic_plant_turn_test moto::rider)
 moto_add_realistic_test(realistic_simulator_falls_test moto::runs moto::rider)
