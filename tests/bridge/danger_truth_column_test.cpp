@@ -47,8 +47,7 @@ double peak_y(const MfmcCoeffs& c, double Fz) { return c.pdy1 * Fz; }
 BOOST_AUTO_TEST_CASE(truth_column_reads_the_plant_tyres) {
   const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/safe_turn_35deg_72kph.toml"));
   const SensorSet imu_set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
-  runs::RealisticSettings st;
-  st.settle_time = runs::kRealisticSettleTime;  // as `moto danger` runs it
+  const runs::RealisticSettings st = runs::danger_truth_settings();  // as `moto danger` runs it
   runs::RunOptions ro;
   ro.sensors = &imu_set;
   const runs::RunRecord rec = runs::RealisticPlant(st).run(s, ro);

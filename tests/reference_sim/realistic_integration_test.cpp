@@ -1,5 +1,6 @@
 // The realistic plant's integrator settings (moto/reference_sim/realistic_integration.hpp): the
-// step cap of the options; the slip bound of the default setting on the danger library's hardest
+// step cap of the options; the registry's realistic plant on the default accuracy; the slip bound of
+// the danger truth's setting (runs::danger_truth_settings) on the danger library's hardest
 // integration cases (the two braking runs with the largest slip errors, docs/benchmarks.md "The
 // realistic plant's integration at 200 Hz"); the settling's own setting, switched at the log's start.
 #define BOOST_TEST_MODULE realistic_integration_test
@@ -7,9 +8,11 @@
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 
 #include "moto/reference_sim/realistic_integration.hpp"
 #include "moto/rider/scenario.hpp"
+#include "moto/runs/plant.hpp"
 #include "moto/runs/realistic_plant.hpp"
 #include "test_paths.hpp"
 
@@ -28,18 +31,40 @@ BOOST_AUTO_TEST_CASE(options_cap_the_step_at_a_third_of_the_control_period) {
   BOOST_TEST(sim::realistic_integrator_options(o).max_step == 1e-3);
 }
 
+// Exact: the registry's realistic plant (the suite's, `moto paper`) logs at the default accuracy
+// kRealisticAccuracy = 5e-6 after its settling, on the loose settling setting; the danger truth
+// differs from it in the logged accuracy only (kDangerTruthAccuracy = 1e-6, finer).
+BOOST_AUTO_TEST_CASE(the_registry_plant_runs_the_default_and_the_danger_truth_its_own_accuracy) {
+  const std::unique_ptr<runs::Plant> p = runs::make_plant(runs::PlantKind::realistic);
+  const auto* rp = dynamic_cast<const runs::RealisticPlant*>(p.get());
+  BOOST_REQUIRE(rp != nullptr);
+  const runs::RealisticSettings& reg = rp->settings();
+  BOOST_TEST(sim::kRealisticAccuracy == 5e-6);
+  BOOST_TEST(reg.accuracy == sim::kRealisticAccuracy);
+  BOOST_TEST(reg.settle_time == runs::kRealisticSettleTime);
+  BOOST_TEST(reg.settle_accuracy == sim::kRealisticSettleAccuracy);
+  BOOST_TEST(reg.settle_max_step == sim::kRealisticSettleMaxStep);
+  const runs::RealisticSettings dt = runs::danger_truth_settings();
+  BOOST_TEST(sim::kDangerTruthAccuracy < sim::kRealisticAccuracy);
+  BOOST_TEST(dt.accuracy == sim::kDangerTruthAccuracy);
+  BOOST_TEST(dt.settle_time == reg.settle_time);
+  BOOST_TEST(dt.max_step == reg.max_step);
+  BOOST_TEST(dt.settle_accuracy == reg.settle_accuracy);
+  BOOST_TEST(dt.settle_max_step == reg.settle_max_step);
+}
+
 // The bound: slips within 1 % of the saturation test's 0.001 increment (1e-5) on the danger library's
 // two hardest integration cases, the 0.9 g braking run and the end of the 116 km/h braking (the largest
-// slip error of the 295 runs at the previous 5e-6: 1.6e-5, docs/benchmarks.md "The realistic plant's
+// slip error of the 295 runs at the default 5e-6: 1.6e-5, docs/benchmarks.md "The realistic plant's
 // integration at 200 Hz"), against the same plant at accuracy 1e-8 throughout (settling included, so
-// the loose settling's share is in the difference; 1e-8 is two decades below the default, its own
-// error against 1e-9 negligible against 1e-5). Run as `moto danger` runs it (3 s settling, 200 Hz rider).
-BOOST_AUTO_TEST_CASE(default_accuracy_keeps_the_braking_slips_within_the_bound) {
+// the loose settling's share is in the difference; 1e-8 is two decades below the danger truth's 1e-6,
+// its own error against 1e-9 negligible against 1e-5). Run on the danger truth's settings, as
+// `moto danger` runs it (runs::danger_truth_settings: 3 s settling, 1e-6 logged; 200 Hz rider).
+BOOST_AUTO_TEST_CASE(danger_truth_accuracy_keeps_the_braking_slips_within_the_bound) {
   for (const char* file : {"scenarios/danger/safe_brake_09g_100kph.toml", "scenarios/danger/safe_brake_116kph.toml"}) {
     const rider::Scenario s = rider::load_scenario(test::source_path(file));
-    runs::RealisticSettings st;
-    st.settle_time = runs::kRealisticSettleTime;
-    BOOST_TEST(st.accuracy == sim::kRealisticAccuracy);
+    runs::RealisticSettings st = runs::danger_truth_settings();
+    BOOST_TEST(st.accuracy == sim::kDangerTruthAccuracy);
     BOOST_TEST(st.settle_accuracy == sim::kRealisticSettleAccuracy);
     BOOST_TEST(st.settle_max_step == sim::kRealisticSettleMaxStep);
     const runs::RunRecord run = runs::RealisticPlant(st).run(s, {});

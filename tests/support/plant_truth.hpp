@@ -1,5 +1,5 @@
 // A danger scenario's plant truth, as `moto danger` runs it (docs/danger.md, "Event truth"): the
-// realistic plant's record with kRealisticSettleTime and event_truth on it; and a truth log's extra
+// realistic plant's record on runs::danger_truth_settings and event_truth on it; and a truth log's extra
 // column by name; the rear's grip and its lock, read from the record. For the plant-truth tests of
 // the danger scenarios; no monitor is involved.
 #pragma once
@@ -23,9 +23,7 @@ struct Truth {
 
 /// Runs s on the realistic plant as `moto danger` does. s: a loaded danger scenario.
 inline Truth plant_truth(const rider::Scenario& s) {
-  runs::RealisticSettings st;
-  st.settle_time = runs::kRealisticSettleTime;
-  Truth t{runs::RealisticPlant(st).run(s, {}), {}};
+  Truth t{runs::RealisticPlant(runs::danger_truth_settings()).run(s, {}), {}};
   t.e = danger::event_truth(t.rec, s.vehicle);
   return t;
 }

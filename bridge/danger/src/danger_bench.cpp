@@ -153,8 +153,7 @@ DangerRun run_one(const Shared& sh, std::size_t i) {
   DangerRun r;
   r.scenario = s;
   r.inputs = sh.inputs[i];
-  runs::RealisticSettings st;
-  st.settle_time = runs::kRealisticSettleTime;
+  const runs::RealisticSettings st = runs::danger_truth_settings();
   runs::RunOptions ro;
   ro.sensors = &sh.imu;
   const runs::RunRecord rec = runs::RealisticPlant(st).run(s, ro);

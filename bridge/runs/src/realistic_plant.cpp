@@ -167,6 +167,13 @@ RunRecord RealisticPlant::run(const rider::Scenario& s, const RunOptions& opt) c
   return r;
 }
 
+RealisticSettings danger_truth_settings() {
+  RealisticSettings st;
+  st.settle_time = kRealisticSettleTime;
+  st.accuracy = sim::kDangerTruthAccuracy;
+  return st;
+}
+
 RunRecord realistic_record(const sim::RealisticRun& run) {
   RunRecord r;
   r.plant = PlantKind::realistic;

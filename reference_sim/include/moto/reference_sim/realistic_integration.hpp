@@ -1,8 +1,10 @@
 // Integrator settings of the `realistic` plant (docs/simbody.md sec. 5, docs/benchmarks.md
 // "Realistic plant: fewer realizations" and "The realistic plant's integration at 200 Hz"):
 // RK-Merson with the internal step capped at a third of the control period; the logged run at
-// accuracy 1e-6, the settling before a log (runs::RealisticSettings::settle_time) at a looser
-// 1e-4 with steps up to 5 ms, switched to the logged setting at the log's start. Free of Simbody types.
+// accuracy 5e-6 (kRealisticAccuracy: the registry's plant, the suite, the benchmarks), the danger
+// truth's logged run at 1e-6 (kDangerTruthAccuracy: its slip, lean and impact-time items need it);
+// the settling before a log (runs::RealisticSettings::settle_time) at a looser 1e-4 with steps up to
+// 5 ms, switched to the logged setting at the log's start. Free of Simbody types.
 //
 // Why the cap: the rider changes the inputs at every control instant (100 Hz lane change: 1099
 // times in 11 s) and the integrator is reinitialized there. Uncapped, the step controller grows
@@ -29,14 +31,19 @@
 //     (docs/danger.md, "Benchmark").
 // Measured on all 295 danger runs and the 16 suite scenarios at 200 Hz, plant only, against
 // RK-Merson at accuracy 1e-9 uncapped, max over the run of |delta| (for a fall up to 0.5 s before
-// the impact; docs/benchmarks.md "The realistic plant's integration at 200 Hz"): the previous
-// 5e-6 breaks the budget on three runs (slip 1.6e-5 on safe_brake_116kph at the end of its
-// braking, lean 2.8e-4 deg on safe_patch_rear_brake_65kph, impact 1.53 ms on
-// highside_rear_lock_37kph_right), 2e-6 on one (slip 1.9e-5); 1e-6 with the loose settling meets
-// all four: slips <= 2.5e-6, lean <= 6.9e-6 deg, impact times <= 1.34 ms, suite forces <= 0.026 N
-// (the settling's share: the log's start moves by that much), every label, cause and side
-// unchanged, at 11.16 M realizations for the library against 10.87 M before (+2.7 %; the settling
-// at 1e-4 and 5 ms saves 1.25 M of them, 1e-6 in the log costs 1.55 M more).
+// the impact; docs/benchmarks.md "The realistic plant's integration at 200 Hz"): 5e-6 breaks
+// the budget on three runs, all of them items of the danger truth (slip 1.6e-5 on
+// safe_brake_116kph at the end of its braking, lean 2.8e-4 deg on safe_patch_rear_brake_65kph,
+// impact 1.53 ms on highside_rear_lock_37kph_right), 2e-6 on one (slip 1.9e-5); 1e-6 with the
+// loose settling meets all four on every run: slips <= 2.5e-6, lean <= 6.9e-6 deg, impact times
+// <= 1.34 ms, every label, cause and side unchanged, at 11.16 M realizations for the library
+// against 10.87 M at 5e-6 without the loose settling (+2.7 %; the settling at 1e-4 and 5 ms saves
+// 1.25 M of them, 1e-6 in the log costs 1.55 M more). The suite's items hold at 5e-6 on every
+// suite run (200 Hz tyre forces within 1.5e-4 N, the 100 Hz lane change 9.9e-4 N, against 0.05 N;
+// with the loose settling 0.026 N, its share: the log's start moves by that much), where 1e-6
+// would cost a run without settling 47 % more realizations (the 8 s lane change: 26,419 against
+// 17,948). Hence two constants: kRealisticAccuracy for every realistic run, kDangerTruthAccuracy
+// for the danger truth only (runs::danger_truth_settings).
 #pragma once
 
 #include "moto/reference_sim/sim_types.hpp"  // SimulatorOptions
@@ -44,8 +51,12 @@
 namespace moto::sim {
 
 /// [-] Default Simbody accuracy (relative local error target) of the realistic plant's runs
-/// (moto::runs::RealisticSettings::accuracy); the bound above.
-inline constexpr double kRealisticAccuracy = 1e-6;
+/// (moto::runs::RealisticSettings::accuracy): the suite's items of the bound above.
+inline constexpr double kRealisticAccuracy = 5e-6;
+
+/// [-] Accuracy of the danger truth's logged run (runs::danger_truth_settings, `moto danger`): the
+/// slip, lean and impact-time items above, which 5e-6 breaks on three of the 295 danger runs.
+inline constexpr double kDangerTruthAccuracy = 1e-6;
 
 /// [-] Accuracy of the settling before a log (runs::RealisticSettings::settle_accuracy): never
 /// logged nor judged but through the state it ends in, which the budget above covers.

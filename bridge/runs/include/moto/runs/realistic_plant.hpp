@@ -10,7 +10,7 @@
 #include <string>
 
 #include "moto/reference_sim/realistic_config.hpp"
-#include "moto/reference_sim/realistic_integration.hpp"  // kRealisticAccuracy, the settling's
+#include "moto/reference_sim/realistic_integration.hpp"  // kRealisticAccuracy, kDangerTruthAccuracy, the settling's
 #include "moto/reference_sim/realistic_params.hpp"
 #include "moto/reference_sim/realistic_types.hpp"  // RealisticRun
 #include "moto/runs/plant.hpp"
@@ -69,6 +69,10 @@ class RealisticPlant final : public Plant {
  private:
   RealisticSettings settings_;
 };
+
+/// The danger truth's plant settings (`moto danger`, docs/danger.md "Event truth"): settle_time
+/// kRealisticSettleTime, the logged run at sim::kDangerTruthAccuracy, the rest default.
+RealisticSettings danger_truth_settings();
 
 /// The realistic parameters of a run: the vehicle's [realistic] companion, or
 /// settings.realistic_params_file when set (resolved as documented above), merged with the
