@@ -81,7 +81,7 @@ moto::sim::RealisticRun run_realistic(const moto::sim::RealisticParams& p, const
 // 1 % of the smallest figure judged on: 0.05 N on the tyre forces (1 % of the 5 N design-speed
 // claim), 1e-4 deg on lean and steer (1 % of the 0.01 deg static-lean goal). The 1e-8 run is itself within ~1e-6 N of accuracy 1e-10
 // (docs/benchmarks.md, "Realistic plant: fewer realizations"), far below that bound. Measured:
-// 6.0e-4 N, 1.7e-8 deg (80x and 6e3x inside).
+// 2.4e-4 N, 1.4e-8 deg (200x and 7e3x inside; 19,458 realizations).
 BOOST_AUTO_TEST_CASE(lane_change_runs_faster_than_real_time_and_logs) {
   double cpu = 0, cpu8 = 0;
   moto::sim::IntegratorStats stats;

@@ -39,11 +39,11 @@
 // <= 1.34 ms, every label, cause and side unchanged, at 11.16 M realizations for the library
 // against 10.87 M at 5e-6 without the loose settling (+2.7 %; the settling at 1e-4 and 5 ms saves
 // 1.25 M of them, 1e-6 in the log costs 1.55 M more). The suite's items hold at 5e-6 on every
-// suite run (200 Hz tyre forces within 1.5e-4 N, the 100 Hz lane change 9.9e-4 N, against 0.05 N;
-// with the loose settling 0.026 N, its share: the log's start moves by that much), where 1e-6
-// would cost a run without settling 47 % more realizations (the 8 s lane change: 26,419 against
-// 17,948). Hence two constants: kRealisticAccuracy for every realistic run, kDangerTruthAccuracy
-// for the danger truth only (runs::danger_truth_settings).
+// suite run (200 Hz tyre forces within 1.5e-4 N, the 100 Hz lane change 9.9e-4 N in the study of
+// 2026-12-15, against 0.05 N; with the loose settling 0.026 N, its share: the log's start moves by
+// that much), where 1e-6 would cost a run without settling 36 % more realizations (the 8 s lane
+// change: 26,419 against 19,458, BM_RealisticLaneChange's 20x must). Hence two constants: kRealisticAccuracy
+// for every realistic run, kDangerTruthAccuracy for the danger truth only (runs::danger_truth_settings).
 #pragma once
 
 #include "moto/reference_sim/sim_types.hpp"  // SimulatorOptions
