@@ -50,6 +50,24 @@ set(imu ${PROJECT_SOURCE_DIR}/data/sensors/imu.toml)
 set(gain ${PROJECT_SOURCE_DIR}/data/logs/example_gain_80kph_imu.json)
 set(log ${PROJECT_SOURCE_DIR}/data/logs/example_straight_80kph_imu.csv)
 set(out ${CMAKE_CURRENT_BINARY_DIR})
+# A usage-error test (cli_usage_error.cmake: exit code 2, exactly one line on stderr beginning with
+# PREFIX, nothing on stdout). ARGS: the command line, '|'-separated; CONTAINS, FORBID, NO_PATH: the
+# script's optional checks; PROGRAM: the executable target (default moto).
+function(moto_cli_usage_error name)
+  cmake_parse_arguments(PARSE_ARGV 1 U "" "PROGRAM;ARGS;PREFIX;CONTAINS;FORBID;NO_PATH" "")
+  if(NOT DEFINED U_PROGRAM)
+    set(U_PROGRAM moto)
+  endif()
+  set(defs "")
+  foreach(k CONTAINS FORBID NO_PATH)
+    if(DEFINED U_${k})
+      list(APPEND defs "-D${k}=${U_${k}}")
+    endif()
+  endforeach()
+  add_test(NAME ${name}
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:${U_PROGRAM}> "-DARGS=${U_ARGS}" "-DPREFIX=${U_PREFIX}" ${defs}
+            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+endfunction()
 foreach(case
     "unknown_option|simulate|--out|unused.csv|--bogus|moto simulate: --bogus: "
     "out_of_range|simulate|--speed-kph|5|moto simulate: --speed-kph: "
@@ -74,9 +92,9 @@ foreach(case
   list(GET parts ${last} prefix)
   list(SUBLIST parts 1 ${nargs} args)
   string(REPLACE ";" "|" args "${args}")
-  add_test(NAME cli_usage_error_${name}
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=${args}" "-DPREFIX=${prefix}"
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  moto_cli_usage_error(cli_usage_error_${name}
+    ARGS "${args}"
+    PREFIX "${prefix}")
 endforeach()
 # moto --version: "moto <project version>" on stdout, exit 0.
 add_test(NAME cli_version
@@ -172,26 +190,23 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
   # --only with names no scenario of the library has (one known name among them): exit 2 before
   # anything is written, one line naming --only, the unknown names in the given order (not the known
   # one) and where the allowed names are (the library is too long to list).
-  add_test(NAME cli_danger_only_unknown
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
-            "-DARGS=danger|--only|no_such_run,fall_capsize_10kph,fall_capsize_10kphx|--no-figures|--quiet|--out|${out}/only_unknown"
-            "-DPREFIX=moto danger: --only: no_such_run, fall_capsize_10kphx: no danger scenario of these names; allowed: one of the "
-            "-DCONTAINS=scenario names in ${PROJECT_SOURCE_DIR}/scenarios/danger (each *.toml's [scenario] name"
-            -DNO_PATH=${out}/only_unknown -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  moto_cli_usage_error(cli_danger_only_unknown
+    ARGS "danger|--only|no_such_run,fall_capsize_10kph,fall_capsize_10kphx|--no-figures|--quiet|--out|${out}/only_unknown"
+    PREFIX "moto danger: --only: no_such_run, fall_capsize_10kphx: no danger scenario of these names; allowed: one of the "
+    CONTAINS "scenario names in ${PROJECT_SOURCE_DIR}/scenarios/danger (each *.toml's [scenario] name"
+    NO_PATH "${out}/only_unknown")
   # One unknown name: the singular form, and the section of docs/danger.md that lists the names.
-  add_test(NAME cli_danger_only_unknown_one
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
-            "-DARGS=danger|--only|no_such_run|--no-figures|--quiet|--out|${out}/only_unknown_one"
-            "-DPREFIX=moto danger: --only: no_such_run: no danger scenario of that name; allowed: one of the "
-            "-DCONTAINS=docs/danger.md, "
-            -DNO_PATH=${out}/only_unknown_one -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  moto_cli_usage_error(cli_danger_only_unknown_one
+    ARGS "danger|--only|no_such_run|--no-figures|--quiet|--out|${out}/only_unknown_one"
+    PREFIX "moto danger: --only: no_such_run: no danger scenario of that name; allowed: one of the "
+    CONTAINS "docs/danger.md, "
+    NO_PATH "${out}/only_unknown_one")
   # A Kalman crown radius not below its wheel's radius: exit 2 before any run, one line naming the
   # weights file and the key with its allowed range (not the --observers option).
-  add_test(NAME cli_danger_kalman_crown_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|ekf|--no-figures|--quiet|--kalman-weights|${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_too_big.toml|--out|${out}/crown_refused"
-            "-DPREFIX=moto danger: ${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_too_big.toml: weights 'crown_too_big': model.crown_radius_rear = 0.5 m; allowed: 0 <= model.crown_radius_rear < "
-            -DFORBID=--observers -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  moto_cli_usage_error(cli_danger_kalman_crown_refused
+    ARGS "danger|--only|fall_capsize_10kph|--observers|ekf|--no-figures|--quiet|--kalman-weights|${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_too_big.toml|--out|${out}/crown_refused"
+    PREFIX "moto danger: ${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_too_big.toml: weights 'crown_too_big': model.crown_radius_rear = 0.5 m; allowed: 0 <= model.crown_radius_rear < "
+    FORBID "--observers")
   # A thresholds file with a key of "Monitor rules chosen on 85 runs" out of range (a negative
   # rear_slide_min): exit 2 before any run, one line naming the file, the key and its allowed range.
   add_test(NAME cli_danger_thresholds_refused
@@ -230,11 +245,10 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             ${cli_timeout} -P ${cli_run})
   # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
   # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.
-  add_test(NAME cli_danger_kalman_crown_over_half_height
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|ekf|--no-figures|--quiet|--kalman-weights|${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_over_half_height.toml|--out|${out}/crown_half_height"
-            "-DPREFIX=moto danger: ${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_over_half_height.toml: model.crown_radius_front / model.crown_radius_rear: DangerModel: the load-weighted crown radius 0.27"
-            -DFORBID=--observers -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  moto_cli_usage_error(cli_danger_kalman_crown_over_half_height
+    ARGS "danger|--only|fall_capsize_10kph|--observers|ekf|--no-figures|--quiet|--kalman-weights|${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_over_half_height.toml|--out|${out}/crown_half_height"
+    PREFIX "moto danger: ${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_over_half_height.toml: model.crown_radius_front / model.crown_radius_rear: DangerModel: the load-weighted crown radius 0.27"
+    FORBID "--observers")
 endif()
 # A vehicle file with [geometry_from] (the GSX-R's measured quantities) gives the same report as
 # gsxr1000.toml: mass, centre of mass, static loads, wheelbase, trail, tyre stiffnesses (lines
@@ -324,29 +338,24 @@ add_test(NAME campaign_cli_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/campaign_cli_test.sh $<TARGET_FILE:moto>
           ${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_campaign.toml ${CMAKE_CURRENT_BINARY_DIR}/campaign_cli_test)
 # A refused campaign file: exit 2, one line naming the file and the key (docs/campaigns.md).
-add_test(NAME cli_campaign_refused
-  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
-          "-DARGS=campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad_campaign_out"
-          "-DPREFIX=moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml: parameters.rolling_resistance.apply: plant 'jourdain' does not apply"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+moto_cli_usage_error(cli_campaign_refused
+  ARGS "campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad_campaign_out"
+  PREFIX "moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml: parameters.rolling_resistance.apply: plant 'jourdain' does not apply")
 # A setting the suite's table does not know: exit 2, one line naming the file and the key.
-add_test(NAME cli_campaign_bad_setting
-  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
-          "-DARGS=campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_setting_campaign.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad_setting_out"
-          "-DPREFIX=moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_setting_campaign.toml: campaign.settings: 'ekff' is not a setting of the suite"
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+moto_cli_usage_error(cli_campaign_bad_setting
+  ARGS "campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_setting_campaign.toml|--out|${CMAKE_CURRENT_BINARY_DIR}/bad_setting_out"
+  PREFIX "moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_setting_campaign.toml: campaign.settings: 'ekff' is not a setting of the suite")
 if(MOTO_WITH_SIMBODY)  # moto crosscheck exists only with the Simbody plant
   # Scenario runs: the integrator choice (RunOptions::integrator) is the jourdain plant's only.
   foreach(engine matched realistic)
-    add_test(NAME cli_simulate_integrator_refused_${engine}
-      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
-              "-DARGS=simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--engine|${engine}|--integrator|rosenbrock|--out|${out}/integrator_refused_${engine}"
-              "-DPREFIX=moto simulate: --integrator rosenbrock: " "-DCONTAINS=--engine jourdain"
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+    moto_cli_usage_error(cli_simulate_integrator_refused_${engine}
+      ARGS "simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--engine|${engine}|--integrator|rosenbrock|--out|${out}/integrator_refused_${engine}"
+      PREFIX "moto simulate: --integrator rosenbrock: "
+      CONTAINS "--engine jourdain")
   endforeach()
-  add_test(NAME cli_usage_error_crosscheck_directory
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=crosscheck|--vehicle|${data}"
-            "-DPREFIX=moto crosscheck: --vehicle: " -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  moto_cli_usage_error(cli_usage_error_crosscheck_directory
+    ARGS "crosscheck|--vehicle|${data}"
+    PREFIX "moto crosscheck: --vehicle: ")
 endif()
 # All or nothing (moto/io/atomic_file.hpp, StagedFiles): the header cannot be written (its
 # directory does not exist), so the gains JSON staged before it must not appear either.
@@ -385,15 +394,13 @@ add_test(NAME cli_estimate_overflow_refused
 foreach(opt profile|paper tol|1e-9 rate-hz|100)
   string(REPLACE "|" ";" _o "${opt}")
   list(GET _o 0 _name)
-  add_test(NAME cli_simulate_scenario_refuses_${_name}
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
-            "-DARGS=simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--engine|jourdain|--${opt}|--out|${out}/scenario_refuses_${_name}"
-            "-DPREFIX=moto simulate: --${_name}: an open-loop option" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+  moto_cli_usage_error(cli_simulate_scenario_refuses_${_name}
+    ARGS "simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--engine|jourdain|--${opt}|--out|${out}/scenario_refuses_${_name}"
+    PREFIX "moto simulate: --${_name}: an open-loop option")
 endforeach()
-add_test(NAME cli_simulate_seed_needs_noise
-  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
-          "-DARGS=simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--engine|jourdain|--sensors|${PROJECT_SOURCE_DIR}/data/sensors/imu.toml|--seed|7|--out|${out}/seed_needs_noise"
-          "-DPREFIX=moto simulate: --seed: seeds the noise of --noise" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+moto_cli_usage_error(cli_simulate_seed_needs_noise
+  ARGS "simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--engine|jourdain|--sensors|${PROJECT_SOURCE_DIR}/data/sensors/imu.toml|--seed|7|--out|${out}/seed_needs_noise"
+  PREFIX "moto simulate: --seed: seeds the noise of --noise")
 # A scenario run on the jourdain plant with the stiff integrator: exit 0 (the integrators'
 # agreement: jourdain_plant_options_test).
 add_test(NAME cli_simulate_scenario_rosenbrock
@@ -423,16 +430,17 @@ add_test(NAME cli_estimate_gain_number_overflow
           -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_bounded_run.cmake)
 # An option the user gave, not the internal function that checked it: `--horizon`, never
 # `analyze_observability`.
-add_test(NAME cli_usage_error_observability_horizon
-  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> "-DARGS=observability|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--horizon|-1"
-          "-DPREFIX=moto observability: " -DCONTAINS=--horizon -DFORBID=analyze_observability
-          -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+moto_cli_usage_error(cli_usage_error_observability_horizon
+  ARGS "observability|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--horizon|-1"
+  PREFIX "moto observability: "
+  CONTAINS "--horizon"
+  FORBID "analyze_observability")
 # A path the file system refuses (an output directory under a regular file): the path and the
 # system's reason, without the library's "filesystem error:" wording (OutputDirectory::create).
-add_test(NAME cli_usage_error_campaign_out_under_a_file
-  COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto>
-          "-DARGS=campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_campaign.toml|--out|${veh}/x"
-          "-DPREFIX=moto campaign: --out: ${veh}/x: cannot create the output directory (${veh}: not a directory)" -DFORBID=filesystem -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+moto_cli_usage_error(cli_usage_error_campaign_out_under_a_file
+  ARGS "campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/tiny_campaign.toml|--out|${veh}/x"
+  PREFIX "moto campaign: --out: ${veh}/x: cannot create the output directory (${veh}: not a directory)"
+  FORBID "filesystem")
 # moto paper's input files (bridge/cli/suite_options.cpp): a non-default --imu-augmentation reaches
 # imu+aug and metrics.json / --json record which file each setting used.
 add_test(NAME cli_paper_inputs WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}  # the other inputs: the suite's defaults
@@ -551,9 +559,10 @@ endif()
 if(TARGET moto_adaptation_tuning)
   # One refusal case: the tool run with ARGS ('|'-separated) must print one line starting PREFIX, exit 2.
   function(moto_tool_refusal name args prefix)
-    add_test(NAME tool_adaptation_tuning_${name}
-      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto_adaptation_tuning> "-DARGS=${args}" "-DPREFIX=${prefix}"
-              -P ${CMAKE_CURRENT_SOURCE_DIR}/cli_usage_error.cmake)
+    moto_cli_usage_error(tool_adaptation_tuning_${name}
+      PROGRAM moto_adaptation_tuning
+      ARGS "${args}"
+      PREFIX "${prefix}")
     set_tests_properties(tool_adaptation_tuning_${name} PROPERTIES TIMEOUT ${tool_seconds})
   endfunction()
   set(_tool_out "${PROJECT_SOURCE_DIR}/README.md/x")
