@@ -15,14 +15,9 @@
 # nothing else in that row (v, hence D(v), is the design's; the loads' sum is m g).
 # Usage: cli_augmentation_prior_test.sh <moto> <source root> <work dir>
 set -euo pipefail
-moto=$1
-src=$2
-work=$3
-rm -rf "$work"
-mkdir -p "$work"
+. "$(dirname "${BASH_SOURCE[0]}")/cli_test_setup.sh"
 veh=$src/data/vehicles/gsxr1000.toml
 aug=$src/data/augmentation/paper_aug.toml
-fail() { echo "FAIL: $*" >&2; exit 1; }
 grep -v '^prior_rolling_resistance' "$aug" > "$work/paper_aug_no_prior.toml"
 sed 's/^rolling_resistance = 0.0 /rolling_resistance = 0.015 /' "$veh" > "$work/gsxr1000_rolling.toml"
 [ "$(grep -c '^rolling_resistance = 0.015 ' "$work/gsxr1000_rolling.toml")" -eq 2 ] || fail "vehicle copy: f_r not set on both wheels"

@@ -14,15 +14,10 @@
 #     nothing written); its C headers are tested in tests/cheader/cli_header_test.sh.
 # Usage: cli_augmented_test.sh <moto> <source root> <work dir>
 set -euo pipefail
-moto=$1
-src=$2
-work=$3
-rm -rf "$work"
-mkdir -p "$work"
+. "$(dirname "${BASH_SOURCE[0]}")/cli_test_setup.sh"
 veh=$src/data/vehicles/gsxr1000.toml
 imu=$src/data/sensors/imu.toml
 log=$src/data/logs/example_straight_80kph_imu.csv
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --weights "$src/data/weights/default.toml" \
   --augmentation "$src/data/augmentation/imu_aug.toml" --out "$work/aug.json" > "$work/design.txt"

@@ -14,12 +14,7 @@
 # are the same, so every static error, RMSE and peak must be equal as doubles.
 # Usage: cli_estimate_roundtrip_test.sh <moto> <source root> <work dir>
 set -euo pipefail
-moto=$1
-src=$2
-work=$3
-rm -rf "$work"
-mkdir -p "$work"
-fail() { echo "FAIL: $*" >&2; exit 1; }
+. "$(dirname "${BASH_SOURCE[0]}")/cli_test_setup.sh"
 cd "$src"  # moto paper finds scenarios/paper from the working directory
 
 "$moto" paper --only straight_80kph --plant jourdain --no-figures --quiet --out "$work/paper" > /dev/null

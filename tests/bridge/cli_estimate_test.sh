@@ -13,16 +13,11 @@
 #  8. moto simulate --sensors without --scenario is refused.
 # Usage: cli_estimate_test.sh <moto> <source root> <work dir>
 set -euo pipefail
-moto=$1
-src=$2
-work=$3
-rm -rf "$work"
-mkdir -p "$work"
+. "$(dirname "${BASH_SOURCE[0]}")/cli_test_setup.sh"
 veh=$src/data/vehicles/gsxr1000.toml
 imu=$src/data/sensors/imu.toml
 log=$src/data/logs/example_straight_80kph_imu.csv
 truth=$src/data/logs/example_straight_80kph_imu_truth.csv
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 # refused <tag> <text expected in the one stderr line> <moto args...>: exit 2, one line, no $work/<tag>.*
 refused() {

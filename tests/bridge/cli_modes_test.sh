@@ -8,14 +8,9 @@
 #     vehicles and the marked stability boundary.
 # Usage: cli_modes_test.sh <moto> <source root> <work dir>
 set -euo pipefail
-moto=$1
-src=$2
-work=$3
-rm -rf "$work"
-mkdir -p "$work"
+. "$(dirname "${BASH_SOURCE[0]}")/cli_test_setup.sh"
 a=$src/data/vehicles/gsxr1000.toml
 b=$src/data/vehicles/gsxr1000_paper.toml
-fail() { echo "FAIL: $*" >&2; exit 1; }
 
 "$moto" modes --vehicle "$a" --vehicle "$b" --speeds-kph 36:72:18 --json --plot "$work/modes.png" > "$work/kph.json" \
   2> "$work/kph.err"
