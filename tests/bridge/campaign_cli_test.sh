@@ -6,7 +6,7 @@
 #     draw files and report.
 # Usage: campaign_cli_test.sh <moto> <campaign file> <work dir>
 set -euo pipefail
-. "$(dirname "${BASH_SOURCE[0]}")/cli_test_setup.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/../support/cli_test_setup.sh"
 # 24 draws of the tiny campaign: enough that the kill below lands before the end.
 sed 's/^draws = 6$/draws = 24/' "$src" > "$work/c.toml"
 c="$work/c.toml"

@@ -15,7 +15,7 @@
 # nothing else in that row (v, hence D(v), is the design's; the loads' sum is m g).
 # Usage: cli_augmentation_prior_test.sh <moto> <source root> <work dir>
 set -euo pipefail
-. "$(dirname "${BASH_SOURCE[0]}")/cli_test_setup.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/../support/cli_test_setup.sh"
 veh=$src/data/vehicles/gsxr1000.toml
 aug=$src/data/augmentation/paper_aug.toml
 grep -v '^prior_rolling_resistance' "$aug" > "$work/paper_aug_no_prior.toml"

@@ -14,7 +14,7 @@
 # are the same, so every static error, RMSE and peak must be equal as doubles.
 # Usage: cli_estimate_roundtrip_test.sh <moto> <source root> <work dir>
 set -euo pipefail
-. "$(dirname "${BASH_SOURCE[0]}")/cli_test_setup.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/../support/cli_test_setup.sh"
 cd "$src"  # moto paper finds scenarios/paper from the working directory
 
 "$moto" paper --only straight_80kph --plant jourdain --no-figures --quiet --out "$work/paper" > /dev/null

@@ -13,7 +13,7 @@
 #  8. moto simulate --sensors without --scenario is refused.
 # Usage: cli_estimate_test.sh <moto> <source root> <work dir>
 set -euo pipefail
-. "$(dirname "${BASH_SOURCE[0]}")/cli_test_setup.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/../support/cli_test_setup.sh"
 veh=$src/data/vehicles/gsxr1000.toml
 imu=$src/data/sensors/imu.toml
 log=$src/data/logs/example_straight_80kph_imu.csv

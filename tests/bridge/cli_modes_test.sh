@@ -8,7 +8,7 @@
 #     vehicles and the marked stability boundary.
 # Usage: cli_modes_test.sh <moto> <source root> <work dir>
 set -euo pipefail
-. "$(dirname "${BASH_SOURCE[0]}")/cli_test_setup.sh"
+. "$(dirname "${BASH_SOURCE[0]}")/../support/cli_test_setup.sh"
 a=$src/data/vehicles/gsxr1000.toml
 b=$src/data/vehicles/gsxr1000_paper.toml
 

@@ -10,13 +10,8 @@
 # The step arithmetic itself is checked against the C++ runtimes by cheader_step_test.
 # Usage: cli_header_test.sh <moto> <source root> <work dir> <C compiler>
 set -euo pipefail
-moto=$1
-src=$2
-work=$3
+. "$(dirname "${BASH_SOURCE[0]}")/../support/cli_test_setup.sh"
 cc=$4
-rm -rf "$work"
-mkdir -p "$work"
-fail() { echo "FAIL: $*" >&2; exit 1; }
 common=(design --vehicle "$src/data/vehicles/gsxr1000.toml" --speed-kph 80 --sensors "$src/data/sensors/imu.toml"
         --weights "$src/data/weights/default.toml" --schedule-kph 50,80,100)
 
