@@ -195,11 +195,12 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
     PREFIX "moto danger: --only: no_such_run, fall_capsize_10kphx: no danger scenario of these names; allowed: one of the "
     CONTAINS "scenario names in ${PROJECT_SOURCE_DIR}/scenarios/danger (each *.toml's [scenario] name"
     NO_PATH "${out}/only_unknown")
-  # One unknown name: the singular form, and the section of docs/danger.md that lists the names.
+  # One unknown name: the singular form, and the section of docs/danger.md that lists the names (the
+  # message cites it as docs/danger.md, "Scenario library").
   moto_cli_usage_error(cli_danger_only_unknown_one
     ARGS "danger|--only|no_such_run|--no-figures|--quiet|--out|${out}/only_unknown_one"
     PREFIX "moto danger: --only: no_such_run: no danger scenario of that name; allowed: one of the "
-    CONTAINS "docs/danger.md, "
+    CONTAINS "docs/danger.md, \"Scenario library\")"
     NO_PATH "${out}/only_unknown_one")
   # A Kalman crown radius not below its wheel's radius: exit 2 before any run, one line naming the
   # weights file and the key with its allowed range (not the --observers option).
