@@ -21,6 +21,12 @@ if(MOTO_PYTHON3)
            COMMAND ${MOTO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_danger_doc_links.py --self-test)
   add_test(NAME danger_doc_links
            COMMAND ${MOTO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_danger_doc_links.py --root ${PROJECT_SOURCE_DIR})
+  # Every markdown table row has its header's cell count (check_doc_tables.py): an unescaped `|` in a
+  # cell or two rows run together by a merge would render shifted or cut.
+  add_test(NAME doc_tables_selftest
+           COMMAND ${MOTO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_tables.py --self-test)
+  add_test(NAME doc_tables
+           COMMAND ${MOTO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/check_doc_tables.py --root ${PROJECT_SOURCE_DIR})
   # tools/danger_margins.py (docs/danger_history.md, "Monitor rules chosen on 85 runs") on a constructed
   # moto danger output with hand-counted margins.
   add_test(NAME danger_margins_test
