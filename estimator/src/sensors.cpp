@@ -6,6 +6,7 @@
 #include "moto/estimator/dual.hpp"
 #include "moto/estimator/dynamics/output_jacobian.hpp"
 #include "moto/estimator/kinematics.hpp"
+#include "moto/estimator/output_map_loads.hpp"
 #include "moto/estimator/suspension_pitch.hpp"
 
 namespace moto {
@@ -47,9 +48,10 @@ template <class T> Vec3<T> vee(const Mat3<T>& W) {
 /// (q, q_dot, q_ddot), so a_S includes the v_dot-dependent part, not only the residual one. With
 /// cfg.pitch_compliance the rear body is pitched by theta about its y axis, R_OGr Ry(theta), and
 /// turns at theta_dot more (docs/observer.md sec. 12.2).
+/// loads: static_loads(p), or null to have the suspension pitch compute them.
 template <class T>
-void imu_kinematics(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set, const StateT<T>& X,
-                    const StateT<T>& X_dot, Vec3<T>& f_S, Vec3<T>& w_S) {
+void imu_kinematics(const VehicleParams& p, const StaticLoads* loads, const ModelConfig& cfg, const SensorSet& set,
+                    const StateT<T>& X, const StateT<T>& X_dot, Vec3<T>& f_S, Vec3<T>& w_S) {
   using std::cos; using std::sin;
   const Vec7<T> v = X.template segment<7>(ix::v0);
   const Vec7<T> vd = X_dot.template segment<7>(ix::v0);
@@ -83,7 +85,8 @@ void imu_kinematics(const VehicleParams& p, const ModelConfig& cfg, const Sensor
   const bool pitched = cfg.pitch_compliance != 0.0;
   Vec3<T> w_pitch;  // [rad/s] pitch rate theta_dot y_Gr in sensor axes (pitched only)
   if (pitched) {  // docs/observer.md sec. 12.2: R_OGr Ry(theta), quasi-static
-    const SuspensionPitch<T> sp = suspension_pitch<T>(p, cfg, X, X_dot);
+    const SuspensionPitch<T> sp =
+        loads != nullptr ? suspension_pitch<T>(p, *loads, cfg, X, X_dot) : suspension_pitch<T>(p, cfg, X, X_dot);
     const T c = cos(sp.theta), s = sin(sp.theta);
     Mat3<T> Ry;
     Ry << c, T(0.0), s, T(0.0), T(1.0), T(0.0), -s, T(0.0), c;  // positive nose down (x towards -z)
@@ -143,14 +146,16 @@ SensorSet paper_sensor_set(double accel_noise, double rate_noise) {
   return s;
 }
 
+namespace {
+/// output_map of the header; loads: static_loads(p), or null to compute them where needed.
 template <class T>
-VecX<T> output_map(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set, const StateT<T>& X,
-                   const StateT<T>& X_dot) {
+VecX<T> output_map_on(const VehicleParams& p, const StaticLoads* loads, const ModelConfig& cfg, const SensorSet& set,
+                      const StateT<T>& X, const StateT<T>& X_dot) {
   VecX<T> y(set.size());
   bool need_imu = false;
   for (const auto& c : set.channels) need_imu |= (c.channel >= Channel::f_x && c.channel <= Channel::w_z);
   Vec3<T> f_S = Vec3<T>::Zero(), w_S = Vec3<T>::Zero();  // set below when the set has IMU channels
-  if (need_imu) imu_kinematics<T>(p, cfg, set, X, X_dot, f_S, w_S);
+  if (need_imu) imu_kinematics<T>(p, loads, cfg, set, X, X_dot, f_S, w_S);
   for (int i = 0; i < set.size(); ++i) {
     switch (set.channels[i].channel) {
       case Channel::v_x_dot: y(i) = X_dot(ix::v_x); break;
@@ -170,6 +175,19 @@ VecX<T> output_map(const VehicleParams& p, const ModelConfig& cfg, const SensorS
   }
   return y;
 }
+}  // namespace
+
+template <class T>
+VecX<T> output_map(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set, const StateT<T>& X,
+                   const StateT<T>& X_dot) {
+  return output_map_on<T>(p, nullptr, cfg, set, X, X_dot);
+}
+
+template <class T>
+VecX<T> output_map(const VehicleParams& p, const StaticLoads& loads, const ModelConfig& cfg, const SensorSet& set,
+                   const StateT<T>& X, const StateT<T>& X_dot) {
+  return output_map_on<T>(p, &loads, cfg, set, X, X_dot);
+}
 
 Eigen::VectorXd measure(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set, const State& X,
                         const Input& u) {
@@ -187,5 +205,9 @@ OutputLinearization linearize_outputs(const VehicleParams& p, const ModelConfig&
 template VecX<double> output_map<double>(const VehicleParams&, const ModelConfig&, const SensorSet&, const State&, const State&);
 template VecX<LinScalar> output_map<LinScalar>(const VehicleParams&, const ModelConfig&, const SensorSet&,
                                                const StateT<LinScalar>&, const StateT<LinScalar>&);
+template VecX<double> output_map<double>(const VehicleParams&, const StaticLoads&, const ModelConfig&, const SensorSet&,
+                                         const State&, const State&);
+template VecX<LinScalar> output_map<LinScalar>(const VehicleParams&, const StaticLoads&, const ModelConfig&,
+                                               const SensorSet&, const StateT<LinScalar>&, const StateT<LinScalar>&);
 
 }  // namespace moto

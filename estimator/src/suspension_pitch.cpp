@@ -43,8 +43,13 @@ void rolling_couple(const VehicleParams& p, const StaticLoads& s, const StateT<T
 template <class T>
 SuspensionPitch<T> suspension_pitch(const VehicleParams& p, const ModelConfig& cfg, const StateT<T>& X,
                                     const StateT<T>& X_dot) {
+  return suspension_pitch<T>(p, static_loads(p), cfg, X, X_dot);  // m, h_m, F_fz^s, F_rz^s of eq. (10)
+}
+
+template <class T>
+SuspensionPitch<T> suspension_pitch(const VehicleParams& p, const StaticLoads& s, const ModelConfig& cfg,
+                                    const StateT<T>& X, const StateT<T>& X_dot) {
   using std::abs; using std::cos; using std::sin;
-  const StaticLoads s = static_loads(p);  // m, h_m, F_fz^s, F_rz^s of eq. (10)
   const double w = p.l_f + p.l_r;         // [m] wheelbase, as static_loads
   const double c_d = 0.5 * p.rho_air * p.C_d * p.A_v;  // [kg/m] drag coefficient, as the model's
   T v, v_dot, M, M_dot;
@@ -75,5 +80,10 @@ template SuspensionPitch<double> suspension_pitch<double>(const VehicleParams&, 
                                                           const State&);
 template SuspensionPitch<LinScalar> suspension_pitch<LinScalar>(const VehicleParams&, const ModelConfig&,
                                                                 const StateT<LinScalar>&, const StateT<LinScalar>&);
+template SuspensionPitch<double> suspension_pitch<double>(const VehicleParams&, const StaticLoads&, const ModelConfig&,
+                                                          const State&, const State&);
+template SuspensionPitch<LinScalar> suspension_pitch<LinScalar>(const VehicleParams&, const StaticLoads&,
+                                                                const ModelConfig&, const StateT<LinScalar>&,
+                                                                const StateT<LinScalar>&);
 
 }  // namespace moto

@@ -7,6 +7,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <string>
 
@@ -15,6 +16,7 @@
 #include "moto/estimator/dynamics/model.hpp"
 #include "moto/estimator/dynamics/model_data.hpp"
 #include "moto/estimator/equilibrium.hpp"
+#include "moto/estimator/output_map_loads.hpp"
 #include "moto/estimator/sensors.hpp"
 #include "moto/estimator/suspension_pitch.hpp"
 #include "moto/io/sensor_loader.hpp"
@@ -212,6 +214,52 @@ BOOST_AUTO_TEST_CASE(gyro_only_set_with_pitch_reads_the_state_derivative) {
       // The pitch rate is not zero at these states (the difference the X_dot chain makes).
       BOOST_TEST(std::abs(suspension_pitch<double>(p, cfg, X, h<double>(p, cfg, X, u)).theta_dot) > 0.0);
       check_output_jacobian(p, cfg, set, X, u, std::string(to_string(f)) + " gyro-only");
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(output_map_with_given_static_loads_is_output_map_bitwise) {
+  // output_map with p's eq. (10) loads given (output_map_loads.hpp, the Kalman models' sigma-point
+  // passes: a Model's `loads`) against output_map deriving them (static_loads(p) per call): bitwise
+  // equal, pitch on and off, both formulations, both vehicles, double and the LinScalar pass of the
+  // output Jacobian (values and all 18 derivative directions). And the loads given are the ones
+  // read: a front static load 1 N off moves the pitched outputs (an overload that ignored them
+  // and derived its own would pass the first check only).
+  const SensorSet set = imu_set();
+  test::StateSampler smp(75);
+  for (const VehicleParams* p : {&test::gsxr1000(), &test::gsxr1000_rolling()}) {
+    const Model model(*p, ModelConfig{});
+    for (const Formulation f : {Formulation::body, Formulation::inertial}) {
+      for (const bool pitch : {false, true}) {
+        ModelConfig cfg = pitch ? pitched() : ModelConfig{};
+        cfg.formulation = f;
+        for (int i = 0; i < 4; ++i) {
+          const State X = smp.state();
+          const Input u = smp.input();
+          const State Xd = h<double>(*p, cfg, X, u);
+          const Eigen::VectorXd want = output_map<double>(*p, cfg, set, X, Xd);
+          const Eigen::VectorXd got = output_map<double>(*p, model.loads, cfg, set, X, Xd);
+          BOOST_REQUIRE_EQUAL(got.size(), want.size());
+          BOOST_CHECK(std::memcmp(got.data(), want.data(), sizeof(double) * want.size()) == 0);
+          StateT<LinScalar> Xl, Xdl;
+          for (int k = 0; k < ix::n; ++k) {
+            Xl(k) = LinScalar::variable(X(k), k);
+            Xdl(k) = LinScalar(Xd(k));
+            Xdl(k).d[k] = 0.5;  // a tangent on X_dot too, so the pitch rate's chain is carried
+          }
+          const VecX<LinScalar> wl = output_map<LinScalar>(*p, cfg, set, Xl, Xdl);
+          const VecX<LinScalar> gl = output_map<LinScalar>(*p, model.loads, cfg, set, Xl, Xdl);
+          for (int r = 0; r < wl.size(); ++r) {
+            BOOST_CHECK(std::memcmp(&gl(r).v, &wl(r).v, sizeof(double)) == 0);
+            BOOST_CHECK(std::memcmp(gl(r).d.data(), wl(r).d.data(), sizeof(double) * gl(r).d.size()) == 0);
+          }
+          StaticLoads off = model.loads;
+          off.F_fz += 1.0;
+          const Eigen::VectorXd moved = output_map<double>(*p, off, cfg, set, X, Xd);
+          if (pitch) BOOST_CHECK(std::memcmp(moved.data(), want.data(), sizeof(double) * want.size()) != 0);
+          else BOOST_CHECK(std::memcmp(moved.data(), want.data(), sizeof(double) * want.size()) == 0);  // not read
+        }
+      }
     }
   }
 }

@@ -6,9 +6,11 @@
 #include "moto/estimator/dynamics/algorithms.hpp"
 
 #include <cmath>
+#include <cstring>
 #include <type_traits>
 
 #include "moto/estimator/dynamics/cross.hpp"
+#include "moto/estimator/dynamics/h_workspace.hpp"
 #include "moto/estimator/dynamics/load_transfer.hpp"
 #include "moto/estimator/tyre.hpp"
 
@@ -134,14 +136,34 @@ template <class T> void compute_contacts(const Model& m, Data<T>& d) {
 }
 
 template <class T> void compute_tyre_forces(const Model& m, Data<T>& d, const TyreForces4<T>& F) {
-  const Vec3<T> z_O(T(0.0), T(0.0), T(1.0));
   compute_contacts(m, d);
+  compute_tyre_forces_at_contacts(m, d, F, nullptr);
+}
+
+template <class T>
+void compute_tyre_forces_at_contacts(const Model& m, Data<T>& d, const TyreForces4<T>& F, TyreLawMemo* memo) {
+  const Vec3<T> z_O(T(0.0), T(0.0), T(1.0));
   if (m.cfg.load_transfer) transfer_loads(m, d, F);
   for (int w = 0; w < 2; ++w) {
     const TyreConstants& tc = m.tyre[w];
     TyreState<T>& ts = d.tyre[w];
-    const TyreForce<T> ss = steady_state_force<T>(tc.wheel, m.cfg.tyre_law, m.cfg.combined_slip, ts.Fz, ts.kappa,
-                                                  ts.beta, ts.gamma);
+    TyreForce<T> ss;
+    if constexpr (std::is_same<T, double>::value) {
+      if (memo != nullptr && memo->valid[w] && std::memcmp(&memo->Fz[w], &ts.Fz, sizeof(double)) == 0) {
+        ss = {memo->Fx_ss[w], memo->Fy_ss[w]};  // the law at these contacts and this load, bit for bit
+        ++memo->reused;
+      } else {
+        ss = steady_state_force<T>(tc.wheel, m.cfg.tyre_law, m.cfg.combined_slip, ts.Fz, ts.kappa, ts.beta, ts.gamma);
+        if (memo != nullptr) {
+          memo->valid[w] = true;
+          memo->Fz[w] = ts.Fz;
+          memo->Fx_ss[w] = ss.Fx;
+          memo->Fy_ss[w] = ss.Fy;
+        }
+      }
+    } else {
+      ss = steady_state_force<T>(tc.wheel, m.cfg.tyre_law, m.cfg.combined_slip, ts.Fz, ts.kappa, ts.beta, ts.gamma);
+    }
     ts.Fx_ss = ss.Fx;
     ts.Fy_ss = ss.Fy;
     const int ix_ = w, iy_ = 2 + w;  // F_fx, F_rx, F_fy, F_ry
@@ -169,6 +191,8 @@ template <class T> void compute_tyre_forces(const Model& m, Data<T>& d, const Ty
 
 template void compute_tyre_forces<double>(const Model&, Data<double>&, const TyreForces4<double>&);
 template void compute_contacts<double>(const Model&, Data<double>&);
+template void compute_tyre_forces_at_contacts<double>(const Model&, Data<double>&, const TyreForces4<double>&,
+                                                      TyreLawMemo*);
 template void compute_tyre_forces<LinScalar>(const Model&, Data<LinScalar>&, const TyreForces4<LinScalar>&);
 template void compute_tyre_forces<JacScalar>(const Model&, Data<JacScalar>&, const TyreForces4<JacScalar>&);
 

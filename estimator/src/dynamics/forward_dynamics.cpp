@@ -54,23 +54,43 @@ template <class T> const StateT<T>& h(const Model& m, Data<T>& d, const StateT<T
   return write_state_derivative(d);
 }
 
-// h_workspace.hpp: forward_dynamics' stages in its order, the configuration ones only on a new q.
+// h_workspace.hpp: forward_dynamics' stages in its order, the configuration ones only on a new q,
+// the speeds ones (rates, Q_r, applied forces, contacts) only on a new q, v or u.
 const State& h(const Model& m, HWorkspace& w, const State& X, const Input& u) {
   Data<double>& d = w.d;
   const Vec7<double> q = coordinates_of<double>(X, 0.0, 0.0);
+  const Vec7<double> v = X.segment<7>(ix::v0);
   const bool keep =
       w.configured && w.model == &m && std::memcmp(q.data(), d.q.data(), sizeof(double) * iq::n) == 0;
+  const bool keep_rates = keep && w.rates_valid && std::memcmp(v.data(), d.v.data(), sizeof(double) * iq::n) == 0 &&
+                          std::memcmp(u.data(), w.u.data(), sizeof(double) * iu::n) == 0;
   if (keep) {
     ++w.kept;
   } else {
     w.configured = false;  // until L is in place (a throw below leaves it false)
     compute_configuration(m, d, q);
   }
-  compute_rates(m, d, Vec7<double>(X.segment<7>(ix::v0)));
+  if (keep_rates) {
+    ++w.kept_rates;
+  } else {
+    w.rates_valid = false;  // until the stages below are saved
+    compute_rates(m, d, v);
+  }
   if (!keep) compute_mass_matrix(m, d);
-  compute_velocity_terms(m, d);
-  compute_applied_forces(m, d, u);
-  compute_tyre_forces(m, d, TyreForces4<double>(X.segment<4>(ix::F_fx)));
+  if (keep_rates) {  // d holds the rates and Q_r of (q, v); Q_a and the tyres as the stages left them
+    d.Q_a = w.Q_a_applied;
+    d.tyre = w.contacts;
+  } else {
+    compute_velocity_terms(m, d);
+    compute_applied_forces(m, d, u);
+    compute_contacts(m, d);
+    w.Q_a_applied = d.Q_a;
+    w.contacts = d.tyre;
+    w.u = u;
+    w.law.valid[0] = w.law.valid[1] = false;  // new contacts: no law result applies
+    w.rates_valid = true;
+  }
+  compute_tyre_forces_at_contacts(m, d, TyreForces4<double>(X.segment<4>(ix::F_fx)), &w.law);
   if (!keep) d.L = cholesky_factor(d.M);
   solve_with_factor(d);
   w.model = &m;

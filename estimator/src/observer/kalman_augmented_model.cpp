@@ -7,6 +7,7 @@
 #include <string>
 
 #include "exp_discretize.hpp"
+#include "sigma_order.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
 #include "moto/estimator/dynamics/h_workspace.hpp"
 #include "moto/estimator/dynamics/output_jacobian.hpp"
@@ -196,10 +197,11 @@ void AugmentedJourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, co
   Eigen::MatrixXd Gamma;  // n x n of the mean (header)
   discretize(pt, x, l, true, &Gamma);
   Y.resize(X.rows(), X.cols());
-  HWorkspace w;  // one workspace for every point: its configuration stages kept across equal (psi, phi, delta)
+  HWorkspace w;  // one workspace for every point: its stages kept across equal (psi, phi, delta) and speeds
   w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   Eigen::VectorXd a(ix::n + k);
-  for (Eigen::Index i = 0; i < X.cols(); ++i) {
+  for (Eigen::Index c = 0; c < X.cols(); ++c) {
+    const Eigen::Index i = detail::sigma_column(c, X.rows(), X.cols());  // pairs sharing stages in a row (sigma_order.hpp)
     const State chi = X.col(i).head<ix::n>();
     const bool centre = (X.col(i) - x).isZero(0.0);  // the mean itself: h(x, u) is lin.h0
     a.head<ix::n>() = centre ? pt.lin.h0 : h(base_.model_, w, chi, u);
@@ -218,9 +220,10 @@ void AugmentedJourdainKalmanModel::measure_points(const Eigen::MatrixXd& X, cons
   Z.resize(set_.size(), X.cols());
   Eigen::Matrix<double, ix::n, Eigen::Dynamic> E = Eigen::Matrix<double, ix::n, Eigen::Dynamic>::Zero(ix::n, k);
   if (coupled_) E = disturbance_state_columns(p_, base_.model_, aug_, State(X.col(0).head<ix::n>()));  // E of the centre point (header)
-  HWorkspace w;  // one workspace for every point: its configuration stages kept across equal (psi, phi, delta)
+  HWorkspace w;  // one workspace for every point: its stages kept across equal (psi, phi, delta) and speeds
   w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
-  for (Eigen::Index i = 0; i < X.cols(); ++i) {
+  for (Eigen::Index c = 0; c < X.cols(); ++c) {
+    const Eigen::Index i = detail::sigma_column(c, X.rows(), X.cols());  // pairs sharing stages in a row (sigma_order.hpp)
     const State chi = X.col(i).head<ix::n>();
     State Xd = State::Zero();
     if (set_.needs_state_derivative(cfg_) || coupled_) Xd = h(base_.model_, w, chi, u) + E * X.col(i).tail(k);

@@ -10,11 +10,13 @@
 #include <string>
 
 #include "exp_discretize.hpp"
+#include "sigma_order.hpp"
 #include "moto/estimator/dynamics/algorithms.hpp"
 #include "moto/estimator/dynamics/h_workspace.hpp"
 #include "moto/estimator/dynamics/jacobian.hpp"
 #include "moto/estimator/dynamics/output_jacobian.hpp"
 #include "moto/estimator/linear/discretize.hpp"
+#include "moto/estimator/output_map_loads.hpp"
 
 namespace moto::obs {
 
@@ -193,9 +195,10 @@ void JourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, const Eigen
   jacobian_pass(x, u, lin, nullptr);
   const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, nullptr);
   Y.resize(X.rows(), X.cols());
-  HWorkspace w;  // one workspace for every point: its configuration stages kept across equal (psi, phi, delta)
+  HWorkspace w;  // one workspace for every point: its stages kept across equal (psi, phi, delta) and speeds
   w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
-  for (Eigen::Index i = 0; i < X.cols(); ++i) {
+  for (Eigen::Index c = 0; c < X.cols(); ++c) {
+    const Eigen::Index i = detail::sigma_column(c, X.rows(), X.cols());  // pairs sharing stages in a row (sigma_order.hpp)
     const State chi = X.col(i);
     const bool centre = (X.col(i) - x).isZero(0.0);  // the mean itself: h(x, u) is lin.h0
     Y.col(i) = chi + e.Gamma * (centre ? lin.h0 : h(model_, w, chi, u));  // chi + Gamma(x) h(chi, u) (header)
@@ -209,7 +212,7 @@ Eigen::VectorXd measure_on(const Model& model, HWorkspace& w, const VehicleParam
                            const SensorSet& set, const State& X, const Input& u) {
   State Xd = State::Zero();
   if (set.needs_state_derivative(cfg)) Xd = h(model, w, X, u);  // X_dot = h(X, u) on the held model
-  return output_map<double>(p, cfg, set, X, Xd);                     // = moto::measure (sensors.hpp)
+  return output_map<double>(p, model.loads, cfg, set, X, Xd);  // = moto::measure (sensors.hpp); model.loads = static_loads(p)
 }
 }  // namespace
 
@@ -222,9 +225,12 @@ Eigen::VectorXd JourdainKalmanModel::measure(const Eigen::VectorXd& x, const Eig
 void JourdainKalmanModel::measure_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& u_, Eigen::MatrixXd& Z) const {
   const Input u = u_;
   Z.resize(set_.size(), X.cols());
-  HWorkspace w;  // one workspace for every point: its configuration stages kept across equal (psi, phi, delta)
+  HWorkspace w;  // one workspace for every point: its stages kept across equal (psi, phi, delta) and speeds
   w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
-  for (Eigen::Index i = 0; i < X.cols(); ++i) Z.col(i) = measure_on(model_, w, p_, cfg_, set_, State(X.col(i)), u);
+  for (Eigen::Index c = 0; c < X.cols(); ++c) {
+    const Eigen::Index i = detail::sigma_column(c, X.rows(), X.cols());  // pairs sharing stages in a row (sigma_order.hpp)
+    Z.col(i) = measure_on(model_, w, p_, cfg_, set_, State(X.col(i)), u);
+  }
 }
 
 KalmanOutput JourdainKalmanModel::output(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {

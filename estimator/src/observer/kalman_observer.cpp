@@ -26,8 +26,17 @@ void KalmanObserver<Filter>::step(const SensorSample& s) {
   const Eigen::VectorXd u = s.u;
   const Eigen::VectorXd& x = filter_.step(u, s.y);  // prediction with the u_{k-1} the filter holds (k >= 1), update with y_k, u_k
   X_hat_ = x.head(ix::n);
-  P_ = filter_.covariance().topLeftCorner(ix::n, ix::n);
+  P_stale_ = true;  // formed from the filter when read (covariance())
   health_.push(filter_.nis());  // reads the innovation only (header)
+}
+
+template <class Filter>
+const Eigen::MatrixXd* KalmanObserver<Filter>::covariance() const {
+  if (P_stale_) {
+    P_ = filter_.covariance().topLeftCorner(ix::n, ix::n);
+    P_stale_ = false;
+  }
+  return &P_;
 }
 
 template <class Filter>
@@ -46,6 +55,7 @@ void KalmanObserver<Filter>::restart(const State& X_hat_0) {
   health_.reset();
   X_hat_ = X_hat_0;
   P_ = P0_.topLeftCorner(ix::n, ix::n);
+  P_stale_ = false;
 }
 
 template class KalmanObserver<ExtendedKalmanFilter>;

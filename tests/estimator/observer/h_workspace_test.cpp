@@ -11,6 +11,8 @@
 #include <cstring>
 #include <limits>
 #include <stdexcept>
+#include <utility>
+#include <vector>
 
 #include "kalman_fixtures.hpp"
 #include "../model_samples.hpp"
@@ -115,6 +117,90 @@ BOOST_AUTO_TEST_CASE(reused_workspace_equals_fresh_h_bitwise_and_keeps_only_equa
   }
   BOOST_TEST_MESSAGE(kept << " of " << evaluations << " evaluations kept the configuration stages");
   BOOST_CHECK_EQUAL(kept, 2L * 8 * 2 * 30 * 3);
+}
+
+BOOST_AUTO_TEST_CASE(speeds_stages_are_kept_only_for_equal_coordinates_speeds_and_input) {
+  // The speeds stages (rates, Q_r, applied forces, contacts) are kept when q, v and u all equal the
+  // last evaluation's bit for bit: a state with the same (psi, phi, delta) and speeds and new tyre
+  // forces F (the UKF's points of columns 10..13) keeps them, and with load transfer on, F_fx and
+  // F_rx move the loads, which the kept contacts must not freeze (the loads are recomputed from
+  // them), nor the laws at the old loads (a law reused at a new load gives the old forces). A
+  // state moving F_fy, F_ry alone keeps the loads: both laws reused. Then one ulp on each speed in
+  // turn, on each input in turn and on phi, each alone from the base: each must recompute (the
+  // result differs from the stale one's otherwise, and the counts say so). Both vehicles, every
+  // configuration, load transfer off/on, force directions off/on.
+  test::StateSampler s(20261219);
+  long kept_rates = 0, evaluations = 0;
+  for (const VehicleParams* p : {&test::gsxr1000(), &test::gsxr1000_round()}) {
+    for (ModelConfig cfg : test::all_configs()) {
+      for (bool lt : {false, true}) {
+        cfg.load_transfer = lt;
+        const Model m(*p, cfg);
+        for (bool directions : {false, true}) {
+          HWorkspace w;
+          w.d.want_force_directions = directions;
+          long expect_kept_rates = 0, expect_kept = 0, expect_laws = 0;
+          for (int k = 0; k < 6; ++k) {
+            const State X0 = s.state();
+            const Input u0 = s.input();
+            std::vector<std::pair<State, Input>> seq{{X0, u0}};
+            State Xy = X0;  // new lateral forces only: kept, and the loads are X0's (the laws reused)
+            Xy.segment<2>(ix::F_fy) = s.state().segment<2>(ix::F_fy);
+            seq.emplace_back(Xy, u0);
+            for (int r = 0; r < 2; ++r) {  // all four F new: kept; with load transfer new loads (laws redone)
+              State X = X0;
+              X.segment<4>(ix::F_fx) = s.state().segment<4>(ix::F_fx);
+              seq.emplace_back(X, u0);
+            }
+            for (int j = ix::v0; j < ix::v0 + 7; ++j) {  // one speed moved: configuration kept, speeds redone
+              State X = X0;
+              X(j) = std::nextafter(X0(j), 1e3);
+              seq.emplace_back(X, u0);
+              seq.emplace_back(X0, u0);  // back to the base: redone (the last evaluation had the moved speed)
+            }
+            for (int j = 0; j < iu::n; ++j) {  // one input moved
+              Input u = u0;
+              u(j) = std::nextafter(u0(j), 1e4);
+              seq.emplace_back(X0, u);
+              seq.emplace_back(X0, u0);
+            }
+            State Xq = X0;  // phi moved: everything redone
+            Xq(ix::phi) = std::nextafter(X0(ix::phi), 1.0);
+            seq.emplace_back(Xq, u0);
+            seq.emplace_back(X0, u0);
+            expect_kept_rates += 3;
+            expect_laws += lt ? 2 : 6;  // both tyres: after Xy; without load transfer also after the other two
+            expect_kept += 3 + 2 * 7 + 2 * iu::n;  // the speed and input steps keep the configuration
+            for (const auto& [X, u] : seq) {
+              Data<double> fresh;
+              fresh.want_force_directions = directions;
+              const State ref = h<double>(m, fresh, X, u);
+              const State& got = h(m, w, X, u);
+              ++evaluations;
+              if (!same_bits(got, ref)) BOOST_ERROR("h with kept speeds stages differs from h at evaluation " << evaluations);
+              BOOST_CHECK(same_bits(w.d.Q_a, fresh.Q_a));  // the tyres' forces added once, to the kept Q_a
+              for (int t = 0; t < 2; ++t) {
+                BOOST_CHECK_EQUAL(w.d.tyre[t].Fz, fresh.tyre[t].Fz);
+                BOOST_CHECK_EQUAL(w.d.tyre[t].M_roll, fresh.tyre[t].M_roll);
+                BOOST_CHECK_EQUAL(w.d.tyre[t].Fx_ss, fresh.tyre[t].Fx_ss);
+                BOOST_CHECK_EQUAL(w.d.tyre[t].Fy_ss, fresh.tyre[t].Fy_ss);
+              }
+              if (directions) {
+                BOOST_CHECK(same_bits(w.d.G_F, fresh.G_F));
+                BOOST_CHECK(same_bits(w.d.G_u, fresh.G_u));
+              }
+            }
+          }
+          BOOST_CHECK_EQUAL(w.kept_rates, expect_kept_rates);
+          BOOST_CHECK_EQUAL(w.kept, expect_kept);
+          BOOST_CHECK_EQUAL(w.law.reused, expect_laws);
+          kept_rates += w.kept_rates;
+        }
+      }
+    }
+  }
+  BOOST_TEST_MESSAGE(kept_rates << " of " << evaluations << " evaluations kept the speeds stages");
+  BOOST_CHECK_EQUAL(kept_rates, 2L * 8 * 2 * 2 * 6 * 3);
 }
 
 BOOST_AUTO_TEST_CASE(signed_zero_coordinates_are_not_equal_and_a_throw_forgets_the_configuration) {

@@ -291,3 +291,40 @@ BOOST_AUTO_TEST_CASE(kalman_observer_is_its_filter_on_the_sample_stream) {
   MOTO_CHECK_CLOSE(b.lo, 5.6287, Tol{4e-3, 0.0}, "chi2 lower quantile");
   MOTO_CHECK_CLOSE(b.hi, 26.1189, Tol{4e-3, 0.0}, "chi2 upper quantile");
 }
+
+BOOST_AUTO_TEST_CASE(kalman_observer_covariance_formed_on_read_is_the_filters_at_every_sample) {
+  // covariance() forms the 14 x 14 block of P_{k|k} when read (kalman_observer.hpp): read after
+  // some updates only (after 0, 1, 3 and 4, not after 2), it must be the filter's P_{k|k} of the
+  // last update bit for bit, for the UKF (P = S S^T, formed) and the EKF (P held), and after a
+  // reset the prior's block P0 (as before the first update). A covariance kept from an earlier
+  // update, or never refreshed, fails at sample 3 (two updates since the last read).
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet imu = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  const auto model = std::make_shared<const obs::JourdainKalmanModel>(p, ModelConfig{}, imu, obs::DesignWeights{});
+  const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, kV80);
+  const Eigen::MatrixXd P0 = (0.1 * obs::nominal_state_scale(p)).cwiseAbs2().asDiagonal();
+  const State X0 = obs::paper_initial_estimate(p, kV80);
+  obs::UnscentedKalmanFilter raw_u(model, X0, P0);
+  obs::UkfObserver ob_u(obs::UnscentedKalmanFilter(model, X0, P0));
+  obs::ExtendedKalmanFilter raw_e(model, X0, P0);
+  obs::EkfObserver ob_e(obs::ExtendedKalmanFilter(model, X0, P0));
+  BOOST_CHECK(*ob_u.covariance() == P0);
+  const double dt = model->dt();
+  for (int k = 0; k < 5; ++k) {
+    Input u = eq.u;
+    u(iu::tau) = 0.5 * k;
+    const Eigen::VectorXd y = model->measure(eq.X, u);
+    raw_u.step(u, y);
+    raw_e.step(u, y);
+    ob_u.update({k * dt, u, y});
+    ob_e.update({k * dt, u, y});
+    if (k == 2) continue;  // not read: the next read must still give the newest
+    const Eigen::MatrixXd want_u = raw_u.covariance(), want_e = raw_e.covariance();
+    BOOST_REQUIRE(ob_u.covariance() != nullptr);
+    BOOST_CHECK(*ob_u.covariance() == want_u);
+    BOOST_CHECK(*ob_u.covariance() == want_u);  // a second read: the same
+    BOOST_CHECK(*ob_e.covariance() == want_e);
+  }
+  ob_u.reset(X0);
+  BOOST_CHECK(*ob_u.covariance() == P0);
+}

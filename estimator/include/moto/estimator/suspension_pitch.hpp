@@ -28,6 +28,8 @@
 
 namespace moto {
 
+struct StaticLoads;  // dynamics/model.hpp
+
 template <class T> struct SuspensionPitch {
   T dF_z;       ///< [N] front load gained by the transfer (rear loses as much)
   T theta;      ///< [rad] pitch, positive nose down (rear-body y axis, left)
@@ -39,5 +41,10 @@ template <class T> struct SuspensionPitch {
 template <class T>
 SuspensionPitch<T> suspension_pitch(const VehicleParams& p, const ModelConfig& cfg, const StateT<T>& X,
                                     const StateT<T>& X_dot);
+/// The same with the eq. (10) loads s given: s must be static_loads(p) (a Model's `loads`, computed
+/// once for its p), and then the result is the one above bit for bit, without recomputing them.
+template <class T>
+SuspensionPitch<T> suspension_pitch(const VehicleParams& p, const StaticLoads& s, const ModelConfig& cfg,
+                                    const StateT<T>& X, const StateT<T>& X_dot);
 
 }  // namespace moto

@@ -42,7 +42,10 @@ class KalmanObserver final : public Observer {
   double gain_speed() const override { return X_hat_(ix::v_x); }
   int outputs() const override { return outputs_; }
   SampleUse sample_use() const override { return SampleUse::current; }
-  const Eigen::MatrixXd* covariance() const override { return &P_; }
+  /// The 14 x 14 block of the filter's P_{k|k}, formed on the first call after an update (the UKF's
+  /// is a product, S S^T, that a run not reading it need not pay per sample): the same matrix, bit
+  /// for bit, as forming it at every update. Not for concurrent calls on one observer.
+  const Eigen::MatrixXd* covariance() const override;
   const Filter& filter() const { return filter_; }
   const NisHealth& health() const { return health_; }  ///< of the last update (header)
   /// Augmentation-state estimates (k entries, units of the model's augmentation; empty for k = 0).
@@ -60,7 +63,8 @@ class KalmanObserver final : public Observer {
   double dt_;           ///< [s] the model's sample time
   int outputs_;
   State X_hat_;
-  Eigen::MatrixXd P_;   ///< 14 x 14 block of P_{k|k}
+  mutable Eigen::MatrixXd P_;   ///< 14 x 14 block of P_{k|k} (when not P_stale_)
+  mutable bool P_stale_ = false;  ///< an update since P_ was formed (covariance() forms it)
   NisHealth health_;    ///< the window of the filter's e_k (m outputs, dt)
 };
 
