@@ -57,6 +57,7 @@ add_library(moto_realistic_sim
   src/realistic_actuator_element.cpp
   src/realistic_plant.cpp
   src/realistic_simulator.cpp
+  src/fall_instant.cpp
   src/realistic_plant_sensors.cpp
   src/realistic_start.cpp
   src/realistic_simulation.cpp

@@ -6,3 +6,4 @@ add_executable(moto_make_example_log make_example_log.cpp)
 target_link_libraries(moto_make_example_log PRIVATE moto::bridge moto::runs moto::rider moto::estimator_io CLI11::CLI11 moto::warnings)
 add_subdirectory(floor_study)  # moto_floor_study: docs/realistic_plant.md, "Convergence floor"
 add_subdirectory(adaptation_tuning)  # moto_adaptation_tuning: docs/observer.md sec. 11.2, "Tuning runs"
+add_subdirectory(truth_integration_study)  # moto_truth_integration_study: docs/benchmarks.md, "The impact instant localized within the step"

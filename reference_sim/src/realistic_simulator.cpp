@@ -1,7 +1,8 @@
 // Stepping loop of the realistic plant: the shared loop of sampled_loop.hpp (control instants are
 // scheduled events, samples are report times), returning after every internal step so that the
-// fall / failure end conditions are checked after each one; the internal step capped at a third
-// of the control period (moto/reference_sim/realistic_integration.hpp).
+// fall / failure end conditions are checked after each one; a fall is then localized within the
+// step it happened on (fall_instant.hpp); the internal step capped at a third of the control period
+// (moto/reference_sim/realistic_integration.hpp).
 #include "moto/simbody/realistic_simulator.hpp"
 
 #include <cmath>
@@ -10,6 +11,7 @@
 #include "moto/estimator/units.hpp"
 #include "moto/reference_sim/realistic_integration.hpp"
 #include "contact_summary.hpp"
+#include "fall_instant.hpp"
 #include "sampled_loop.hpp"
 
 namespace moto::sim {
@@ -19,6 +21,7 @@ struct RealisticSimulator::Impl {
   detail::SampledLoop loop;
   bool initialized = false, ended = false, fall_checks = true;
   double psi_last = 0.0, psi_offset = 0.0;  // [rad] unwrapping of psi
+  detail::StepStart last_return;  // the state of the loop's last return without an end condition
 
   Impl(const RealisticPlant& p, const SimulatorOptions& o)
       : plant(&p), loop(p.system(), realistic_integrator_options(o), true) {}
@@ -72,6 +75,12 @@ struct RealisticSimulator::Impl {
     return {};
   }
 
+  /// Whether the fall condition of end_condition holds at s.
+  bool falls(const SimTK::State& s) const {
+    SimStatus st = SimStatus::completed;
+    return !end_condition(s, st).empty() && st == SimStatus::fall;
+  }
+
   /// The hooks of one run: rider on the unwrapped state, samples into out, end conditions.
   detail::LoopHooks hooks(const Rider& rider, RealisticRun& out) {
     detail::LoopHooks h;
@@ -86,12 +95,28 @@ struct RealisticSimulator::Impl {
     h.sample = [this, &out](const SimTK::State& s) { out.samples.push_back(sample_of(s)); };
     h.stop = [this, &out](const SimTK::State& s) {
       SimStatus st = SimStatus::completed;
-      const std::string why = end_condition(s, st);
-      if (why.empty()) return false;
+      std::string why = end_condition(s, st);
+      if (why.empty()) {
+        if (fall_checks) {  // the start of the next step, for the localization of a fall on it
+          last_return.t = s.getTime();
+          last_return.y = s.getY();
+          last_return.valid = true;
+        }
+        return false;
+      }
+      // A fall: the first instant of the step on which it holds (docs/simbody.md sec. 5), else s.
+      const SimTK::State end = st == SimStatus::fall
+                                   ? detail::localize_in_step(plant->system(), last_return, s,
+                                                              [this](const SimTK::State& x) { return falls(x); })
+                                   : s;
+      if (st == SimStatus::fall) why = end_condition(end, st);  // the message at the localized instant
+      // A sample after the fall instant (the sample instant that ended the step) is not the run's.
+      while (!out.samples.empty() && out.samples.back().t > end.getTime()) out.samples.pop_back();
       // The final state is kept as a sample (unless it is the sample just recorded).
-      if (out.samples.empty() || out.samples.back().t < s.getTime()) out.samples.push_back(sample_of(s));
+      if (out.samples.empty() || out.samples.back().t < end.getTime()) out.samples.push_back(sample_of(end));
       out.status = st;
       out.message = why;
+      out.t_end = end.getTime();
       return true;
     };
     return h;
@@ -112,6 +137,7 @@ void RealisticSimulator::initialize(const FullState& Z0, const Input& u0, const 
   s.setTime(t0);
   Impl& m = *impl_;
   m.ended = false;
+  m.last_return.valid = false;
   // get_X reports psi in (-pi, pi]; the offset restores the continuous Z0 psi.
   m.psi_last = std::remainder(Z0[ix::psi], 2 * SimTK::Pi);
   m.psi_offset = Z0[ix::psi] - m.psi_last;
@@ -138,6 +164,7 @@ RealisticRun RealisticSimulator::run(double t_end, const Rider& rider) {
                     SimTK::Integrator::getTerminationReasonString(integ.getTerminationReason());
     }
     m.ended = end != detail::LoopEnd::reached_t_end;
+    if (end == detail::LoopEnd::stopped) return out;  // t_end: the stop hook's (a fall's localized instant)
   } catch (const detail::BudgetExceeded& e) {  // the message names the budget and its option
     out.status = SimStatus::integrator_failure;
     out.message = e.what();

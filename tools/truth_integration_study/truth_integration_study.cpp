@@ -1,0 +1,209 @@
+// The danger truth's integration settings judged against a tight reference (docs/benchmarks.md,
+// "The impact instant localized within the step"): the realistic plant alone, as `moto danger`
+// runs it (tests/support/plant_truth.hpp: runs::RealisticPlant, its settling, event_truth), on
+// every danger scenario and the 16 suite scenarios (scenarios/paper, scenarios/tuning; 200 Hz).
+// Not part of ctest.
+//
+// Usage:
+//   moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS]
+//     runs every scenario at logged accuracy ACC, step cap CAP [s] (0: control period / 3, the
+//     plant's rule; -1: uncapped), settling at SETTLE_ACC and SETTLE_CAP (0 0: the logged
+//     setting) and writes the per-run figures to OUT (binary, this program's own format).
+//   moto_truth_integration_study compare REF OUT
+//     the budget items of OUT against REF (a run at 1e-9 uncapped): one summary line.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include <sys/resource.h>
+
+#include "moto/danger/event_truth.hpp"
+#include "moto/rider/scenario.hpp"
+#include "moto/runs/realistic_plant.hpp"
+
+namespace fs = std::filesystem;
+using namespace moto;
+
+namespace {
+
+/// The figures of one run: every logged sample's budget items, the labels, the counts.
+struct RunFig {
+  std::string name;
+  bool suite = false;
+  int status = 0, label = 0, tyre = -1, lean_side = 0, fall_side = 0;
+  double t_impact = -1.0;  ///< [s]
+  long realizations = 0, steps = 0;
+  /// Per sample k: t, kappa_f, kappa_r, beta_f, beta_r, phi [rad], F_fx, F_rx, F_fy, F_ry, F_fz, F_rz [N].
+  std::vector<std::array<double, 12>> s;
+};
+
+std::vector<rider::Scenario> scenarios(std::vector<bool>& suite) {
+  std::vector<rider::Scenario> out;
+  for (const char* dir : {"scenarios/danger", "scenarios/paper", "scenarios/tuning"}) {
+    std::vector<std::string> files;
+    for (const auto& e : fs::directory_iterator(std::string(MOTO_SOURCE_DIR) + "/" + dir))
+      if (e.path().extension() == ".toml") files.push_back(e.path().string());
+    std::sort(files.begin(), files.end());
+    for (const auto& f : files) {
+      out.push_back(rider::load_scenario(f));
+      suite.push_back(std::string(dir) != "scenarios/danger");
+    }
+  }
+  return out;
+}
+
+RunFig run_one(const rider::Scenario& s, bool suite, const runs::RealisticSettings& st) {
+  RunFig f;
+  f.name = s.name;
+  f.suite = suite;
+  const runs::RunRecord rec = runs::RealisticPlant(st).run(s, {});
+  const danger::EventTruth e = danger::event_truth(rec, s.vehicle);
+  f.status = static_cast<int>(rec.status.status);
+  f.label = static_cast<int>(e.label);
+  f.tyre = e.saturated_tyre;
+  f.lean_side = e.lean_side;
+  f.fall_side = e.fall_side;
+  f.t_impact = e.t_impact;
+  f.realizations = rec.realizations;
+  f.steps = rec.steps_taken;
+  for (const runs::Sample& m : rec.samples) {
+    const Eigen::VectorXd& x = m.extras;
+    f.s.push_back({m.t, x(runs::icontact::kappa_f), x(runs::icontact::kappa_r), x(runs::icontact::beta_f),
+                   x(runs::icontact::beta_r), m.Z[ix::phi], m.Z[ix::F_fx], m.Z[ix::F_rx], m.Z[ix::F_fy], m.Z[ix::F_ry],
+                   x(runs::icontact::F_fz), x(runs::icontact::F_rz)});
+  }
+  return f;
+}
+
+void write(const std::string& file, const std::vector<RunFig>& figs) {
+  std::ofstream o(file, std::ios::binary);
+  auto put = [&](const auto& v) { o.write(reinterpret_cast<const char*>(&v), sizeof v); };
+  put(figs.size());
+  for (const RunFig& f : figs) {
+    put(f.name.size());
+    o.write(f.name.data(), static_cast<std::streamsize>(f.name.size()));
+    put(f.suite), put(f.status), put(f.label), put(f.tyre), put(f.lean_side), put(f.fall_side), put(f.t_impact);
+    put(f.realizations), put(f.steps), put(f.s.size());
+    o.write(reinterpret_cast<const char*>(f.s.data()), static_cast<std::streamsize>(f.s.size() * sizeof f.s[0]));
+  }
+}
+
+std::vector<RunFig> read(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  auto get = [&](auto& v) { in.read(reinterpret_cast<char*>(&v), sizeof v); };
+  std::size_t n = 0;
+  get(n);
+  std::vector<RunFig> figs(n);
+  for (RunFig& f : figs) {
+    std::size_t len = 0;
+    get(len);
+    f.name.resize(len);
+    in.read(f.name.data(), static_cast<std::streamsize>(len));
+    get(f.suite), get(f.status), get(f.label), get(f.tyre), get(f.lean_side), get(f.fall_side), get(f.t_impact);
+    get(f.realizations), get(f.steps);
+    std::size_t m = 0;
+    get(m);
+    f.s.resize(m);
+    in.read(reinterpret_cast<char*>(f.s.data()), static_cast<std::streamsize>(m * sizeof f.s[0]));
+  }
+  return figs;
+}
+
+int run(int argc, char** argv) {
+  if (argc < 7) return 2;
+  runs::RealisticSettings st = runs::danger_truth_settings();
+  st.accuracy = std::stod(argv[2]);
+  const double cap = std::stod(argv[3]);
+  st.max_step = cap < 0.0 ? 1.0 : cap;  // [s] 1 s: no cap (the control instants end the steps)
+  st.settle_accuracy = std::stod(argv[4]);
+  const double settle_cap = std::stod(argv[5]);
+  st.settle_max_step = settle_cap < 0.0 ? 1.0 : settle_cap;
+  const unsigned jobs = argc > 7 ? static_cast<unsigned>(std::stoi(argv[7])) : 2u;
+  std::vector<bool> suite;
+  const std::vector<rider::Scenario> sc = scenarios(suite);
+  std::vector<std::size_t> order(sc.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return sc[a].duration > sc[b].duration; });
+  std::vector<RunFig> figs(sc.size());
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (unsigned j = 0; j < jobs; ++j)
+    pool.emplace_back([&] {
+      for (std::size_t k; (k = next++) < order.size();) figs[order[k]] = run_one(sc[order[k]], suite[order[k]], st);
+    });
+  for (std::thread& t : pool) t.join();
+  write(argv[6], figs);
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  long real = 0, steps = 0;
+  for (const RunFig& f : figs) real += f.realizations, steps += f.steps;
+  std::printf("%s: %zu runs, %ld realizations, %ld steps, user CPU %.1f s\n", argv[6], figs.size(), real, steps,
+              static_cast<double>(ru.ru_utime.tv_sec) + 1e-6 * static_cast<double>(ru.ru_utime.tv_usec));
+  return 0;
+}
+
+int compare(const std::string& ref_file, const std::string& file) {
+  const std::vector<RunFig> ref = read(ref_file), run = read(file);
+  if (ref.size() != run.size()) return 2;
+  // Budget (moto/reference_sim/realistic_integration.hpp): slips 1e-5, lean 1e-4 deg, impact 1.5 ms.
+  constexpr double kSlip = 1e-5, kLeanDeg = 1e-4, kImpact = 1.5e-3, kWindow = 0.5;  // [-], [deg], [s], [s]
+  double slip = 0, lean = 0, imp = 0, fd = 0, fs_ = 0;
+  std::string w_slip, w_lean, w_imp, w_fd, w_fs;
+  long real = 0, steps = 0;
+  int over = 0, changed = 0;
+  for (std::size_t i = 0; i < ref.size(); ++i) {
+    const RunFig &a = ref[i], &b = run[i];
+    real += b.realizations, steps += b.steps;
+    if (a.label != b.label || a.tyre != b.tyre || a.lean_side != b.lean_side || a.fall_side != b.fall_side ||
+        a.status != b.status) {
+      ++changed;
+      std::printf("  changed: %s label %d->%d tyre %d->%d lean %d->%d fall %d->%d status %d->%d\n", a.name.c_str(),
+                  a.label, b.label, a.tyre, b.tyre, a.lean_side, b.lean_side, a.fall_side, b.fall_side, a.status,
+                  b.status);
+    }
+    // A fall up to kWindow before the earlier of the two impacts.
+    double t_max = 1e9;
+    if (a.t_impact >= 0) t_max = a.t_impact - kWindow;
+    if (b.t_impact >= 0) t_max = std::min(t_max, b.t_impact - kWindow);
+    double r_slip = 0, r_lean = 0, r_f = 0;
+    const std::size_t n = std::min(a.s.size(), b.s.size());
+    for (std::size_t k = 0; k < n && a.s[k][0] <= t_max; ++k) {
+      for (int c = 1; c <= 4; ++c) r_slip = std::max(r_slip, std::abs(a.s[k][c] - b.s[k][c]));
+      r_lean = std::max(r_lean, std::abs(a.s[k][5] - b.s[k][5]) * 180.0 / M_PI);
+      for (int c = 6; c < 12; ++c) r_f = std::max(r_f, std::abs(a.s[k][c] - b.s[k][c]));
+    }
+    const double r_imp = (a.t_impact >= 0) != (b.t_impact >= 0) ? 1e9 : std::abs(a.t_impact - b.t_impact);
+    if (r_slip > kSlip || r_lean > kLeanDeg || r_imp > kImpact) {
+      ++over;
+      std::printf("  over: %s slip %.2g lean %.2g deg impact %.3g ms\n", a.name.c_str(), r_slip, r_lean, r_imp * 1e3);
+    }
+    auto worst = [&](double v, double& m, std::string& who) {
+      if (v > m) m = v, who = a.name;
+    };
+    worst(r_slip, slip, w_slip);
+    worst(r_lean, lean, w_lean);
+    worst(r_imp, imp, w_imp);
+    worst(r_f, b.suite ? fs_ : fd, b.suite ? w_fs : w_fd);
+  }
+  std::printf("%s: realizations %ld steps %ld | slip %.2g (%s) lean %.2g deg (%s) impact %.3g ms (%s) | over %d "
+              "changed %d | danger F %.3g N (%s) suite F %.3g N (%s)\n",
+              file.c_str(), real, steps, slip, w_slip.c_str(), lean, w_lean.c_str(), imp * 1e3, w_imp.c_str(), over,
+              changed, fd, w_fd.c_str(), fs_, w_fs.c_str());
+  return 0;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string what = argc > 1 ? argv[1] : "";
+  if (what == "run") return run(argc, argv);
+  if (what == "compare" && argc == 4) return compare(argv[2], argv[3]);
+  std::fprintf(stderr, "usage: moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS] | compare REF OUT\n");
+  return 2;
+}
