@@ -34,7 +34,7 @@ moto_add_realistic_test(realistic_integration_test moto::runs moto::rider)
 moto_add_realistic_test(realistic_plant_turn_test moto::rider)
 moto_add_realistic_test(realistic_simulator_falls_test moto::runs moto::rider)
 # The fall instant localized within the step: roll limit and touch point, against a reference and across step caps.
-moto_add_realistic_test(realistic_fall_instant_test moto::rider)
+moto_add_realistic_test(realistic_fall_instant_test moto::runs moto::rider)
 # Sensor signals from the plants' own kinematics; drives both plants through moto::runs.
 moto_add_realistic_test(plant_sensors_test moto::runs)
 # Budgets of the Simbody runs and the status line of a stopped run's truth log.

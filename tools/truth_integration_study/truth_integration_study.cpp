@@ -198,10 +198,25 @@ int compare(const std::string& ref_file, const std::string& file) {
   return 0;
 }
 
+/// One scenario file at accuracy acc and cap cap [s]: its end, for choosing test scenarios.
+int probe(const std::string& file, double acc, double cap) {
+  runs::RealisticSettings st = runs::danger_truth_settings();
+  st.accuracy = acc;
+  st.max_step = cap < 0.0 ? 1.0 : cap;
+  const rider::Scenario s = rider::load_scenario(file);
+  const runs::RunRecord rec = runs::RealisticPlant(st).run(s, {});
+  const runs::Sample& z = rec.samples.back();
+  std::printf("%s: %s | t_end %.9f s, phi %.6f deg, phi_dot %.4f rad/s, %zu samples, %ld realizations\n",
+              s.name.c_str(), rec.status.message.c_str(), z.t, z.Z[ix::phi] * 180.0 / M_PI, z.Z[ix::phi_dot],
+              rec.samples.size(), rec.realizations);
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   const std::string what = argc > 1 ? argv[1] : "";
+  if (what == "probe" && argc == 5) return probe(argv[2], std::stod(argv[3]), std::stod(argv[4]));
   if (what == "run") return run(argc, argv);
   if (what == "compare" && argc == 4) return compare(argv[2], argv[3]);
   std::fprintf(stderr, "usage: moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS] | compare REF OUT\n");
