@@ -49,6 +49,7 @@ std::pair<double, double> fall_of(const runs::RunRecord& r, const std::string& c
   BOOST_REQUIRE(r.samples.size() >= 2);
   const runs::Sample& last = r.samples.back();
   BOOST_TEST(last.t > r.samples[r.samples.size() - 2].t);  // the samples stay in time order
+  BOOST_TEST(std::abs(r.status.t_end - last.t) < 1e-9);  // the status line's end is the fall instant
   return {last.t, last.Z[ix::phi_dot]};
 }
 
