@@ -19,8 +19,8 @@
 using namespace moto;
 
 // Exact: the cap is control_period / 3 unless the caller set a max step: 3.33 ms at 100 Hz (the lane
-// change it was chosen on), 1.67 ms at 200 Hz (every danger run; docs/benchmarks.md "The realistic
-// plant's integration at 200 Hz" kept it against larger caps).
+// change it was chosen on), 1.67 ms at 200 Hz (the plant's at 200 Hz, the suite's; the danger truth
+// sets its own cap, kDangerTruthMaxStep).
 BOOST_AUTO_TEST_CASE(options_cap_the_step_at_a_third_of_the_control_period) {
   sim::SimulatorOptions o;
   o.control_period = 0.01;
@@ -33,7 +33,9 @@ BOOST_AUTO_TEST_CASE(options_cap_the_step_at_a_third_of_the_control_period) {
 
 // Exact: the registry's realistic plant (the suite's, `moto paper`) logs at the default accuracy
 // kRealisticAccuracy = 5e-6 after its settling, on the loose settling setting; the danger truth
-// differs from it in the logged accuracy only (kDangerTruthAccuracy = 1e-6, finer).
+// differs from it in the logged run only: accuracy kDangerTruthAccuracy = 2e-6 (finer), steps up to
+// kDangerTruthMaxStep = 5 ms (the 200 Hz control period; docs/benchmarks.md "The impact instant
+// localized within the step") instead of the plant's T_c / 3.
 BOOST_AUTO_TEST_CASE(the_registry_plant_runs_the_default_and_the_danger_truth_its_own_accuracy) {
   const std::unique_ptr<runs::Plant> p = runs::make_plant(runs::PlantKind::realistic);
   const auto* rp = dynamic_cast<const runs::RealisticPlant*>(p.get());
@@ -45,10 +47,13 @@ BOOST_AUTO_TEST_CASE(the_registry_plant_runs_the_default_and_the_danger_truth_it
   BOOST_TEST(reg.settle_accuracy == sim::kRealisticSettleAccuracy);
   BOOST_TEST(reg.settle_max_step == sim::kRealisticSettleMaxStep);
   const runs::RealisticSettings dt = runs::danger_truth_settings();
+  BOOST_TEST(sim::kDangerTruthAccuracy == 2e-6);
   BOOST_TEST(sim::kDangerTruthAccuracy < sim::kRealisticAccuracy);
   BOOST_TEST(dt.accuracy == sim::kDangerTruthAccuracy);
   BOOST_TEST(dt.settle_time == reg.settle_time);
-  BOOST_TEST(dt.max_step == reg.max_step);
+  BOOST_TEST(reg.max_step == 0.0);  // the plant's rule, T_c / 3
+  BOOST_TEST(sim::kDangerTruthMaxStep == 5e-3);
+  BOOST_TEST(dt.max_step == sim::kDangerTruthMaxStep);
   BOOST_TEST(dt.settle_accuracy == reg.settle_accuracy);
   BOOST_TEST(dt.settle_max_step == reg.settle_max_step);
 }
@@ -57,9 +62,10 @@ BOOST_AUTO_TEST_CASE(the_registry_plant_runs_the_default_and_the_danger_truth_it
 // two hardest integration cases, the 0.9 g braking run and the end of the 116 km/h braking (the largest
 // slip error of the 295 runs at the default 5e-6: 1.6e-5, docs/benchmarks.md "The realistic plant's
 // integration at 200 Hz"), against the same plant at accuracy 1e-8 throughout (settling included, so
-// the loose settling's share is in the difference; 1e-8 is two decades below the danger truth's 1e-6,
+// the loose settling's share is in the difference; 1e-8 is over two decades below the danger truth's 2e-6,
 // its own error against 1e-9 negligible against 1e-5). Run on the danger truth's settings, as
-// `moto danger` runs it (runs::danger_truth_settings: 3 s settling, 1e-6 logged; 200 Hz rider).
+// `moto danger` runs it (runs::danger_truth_settings: 3 s settling, 2e-6 logged with steps up to 5 ms;
+// 200 Hz rider).
 BOOST_AUTO_TEST_CASE(danger_truth_accuracy_keeps_the_braking_slips_within_the_bound) {
   for (const char* file : {"scenarios/danger/safe_brake_09g_100kph.toml", "scenarios/danger/safe_brake_116kph.toml"}) {
     const rider::Scenario s = rider::load_scenario(test::source_path(file));
@@ -69,7 +75,8 @@ BOOST_AUTO_TEST_CASE(danger_truth_accuracy_keeps_the_braking_slips_within_the_bo
     BOOST_TEST(st.settle_max_step == sim::kRealisticSettleMaxStep);
     const runs::RunRecord run = runs::RealisticPlant(st).run(s, {});
     st.accuracy = 1e-8;
-    st.settle_accuracy = 0.0;  // as the log: 1e-8 with the default cap
+    st.max_step = 0.0;         // the plant's cap, T_c / 3
+    st.settle_accuracy = 0.0;  // as the log: 1e-8 with that cap
     st.settle_max_step = 0.0;
     const runs::RunRecord ref = runs::RealisticPlant(st).run(s, {});
     BOOST_REQUIRE(run.status.status == SimStatus::completed);

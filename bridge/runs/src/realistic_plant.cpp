@@ -171,6 +171,7 @@ RealisticSettings danger_truth_settings() {
   RealisticSettings st;
   st.settle_time = kRealisticSettleTime;
   st.accuracy = sim::kDangerTruthAccuracy;
+  st.max_step = sim::kDangerTruthMaxStep;
   return st;
 }
 

@@ -71,7 +71,8 @@ class RealisticPlant final : public Plant {
 };
 
 /// The danger truth's plant settings (`moto danger`, docs/danger.md "Event truth"): settle_time
-/// kRealisticSettleTime, the logged run at sim::kDangerTruthAccuracy, the rest default.
+/// kRealisticSettleTime, the logged run at sim::kDangerTruthAccuracy with steps up to
+/// sim::kDangerTruthMaxStep, the rest default.
 RealisticSettings danger_truth_settings();
 
 /// The realistic parameters of a run: the vehicle's [realistic] companion, or
