@@ -22,8 +22,6 @@ struct RealisticSimulator::Impl {
   bool initialized = false, ended = false, fall_checks = true;
   double psi_last = 0.0, psi_offset = 0.0;  // [rad] unwrapping of psi
   detail::StepStart last_return;  // the state of the loop's last return without an end condition
-  bool stopped = false;             // the stop hook ended the run, at t_stop
-  double t_stop = 0.0;              // [s] the end of that run (a fall's localized instant)
 
   Impl(const RealisticPlant& p, const SimulatorOptions& o)
       : plant(&p), loop(p.system(), realistic_integrator_options(o), true) {}
@@ -118,8 +116,7 @@ struct RealisticSimulator::Impl {
       if (out.samples.empty() || out.samples.back().t < end.getTime()) out.samples.push_back(sample_of(end));
       out.status = st;
       out.message = why;
-      out.t_end = t_stop = end.getTime();
-      stopped = true;
+      out.t_end = end.getTime();
       return true;
     };
     return h;
@@ -141,7 +138,6 @@ void RealisticSimulator::initialize(const FullState& Z0, const Input& u0, const 
   Impl& m = *impl_;
   m.ended = false;
   m.last_return.valid = false;
-  m.stopped = false;
   // get_X reports psi in (-pi, pi]; the offset restores the continuous Z0 psi.
   m.psi_last = std::remainder(Z0[ix::psi], 2 * SimTK::Pi);
   m.psi_offset = Z0[ix::psi] - m.psi_last;
@@ -182,9 +178,7 @@ RealisticRun RealisticSimulator::run(double t_end, const Rider& rider) {
   return out;
 }
 
-double RealisticSimulator::time() const {
-  return impl_->stopped ? impl_->t_stop : impl_->loop.integrator().getTime();
-}
+double RealisticSimulator::time() const { return impl_->loop.integrator().getTime(); }
 const SimTK::State& RealisticSimulator::state() const { return impl_->loop.integrator().getState(); }
 IntegratorStats RealisticSimulator::stats() const { return impl_->loop.stats(); }
 
