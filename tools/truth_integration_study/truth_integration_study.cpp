@@ -11,6 +11,8 @@
 //     setting) and writes the per-run figures to OUT (binary, this program's own format).
 //   moto_truth_integration_study compare REF OUT
 //     the budget items of OUT against REF (a run at 1e-9 uncapped): one summary line.
+//   moto_truth_integration_study probe FILE ACC CAP
+//     one scenario file at ACC and CAP: its end message, last sample and realizations.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -219,6 +221,8 @@ int main(int argc, char** argv) {
   if (what == "probe" && argc == 5) return probe(argv[2], std::stod(argv[3]), std::stod(argv[4]));
   if (what == "run") return run(argc, argv);
   if (what == "compare" && argc == 4) return compare(argv[2], argv[3]);
-  std::fprintf(stderr, "usage: moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS] | compare REF OUT\n");
+  std::fprintf(stderr,
+               "usage: moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS] | compare REF OUT | "
+               "probe FILE ACC CAP\n");
   return 2;
 }
