@@ -520,3 +520,56 @@ BOOST_AUTO_TEST_CASE(report_states_the_nis_over_bound_counts) {
   BOOST_TEST(imu.size() > 0u);
   BOOST_TEST(imu.find("NIS") == std::string::npos, imu);
 }
+
+// The musts line of report.md judges the unrounded leads and prints them to 0.01 ms with a verdict:
+// a held-out median of 299.96 ms (half a sample below the 300 ms must, which whole milliseconds would
+// print as "300") reads "299.96 ms (must >= 300: NOT met", 300 ms exactly "met"; the minimum and the
+// false warnings likewise. Constructed: three held-out lowsides detected with the leads below, one
+// safe run with `fw` warning onsets; ekf only.
+BOOST_AUTO_TEST_CASE(report_musts_line_judges_the_unrounded_leads) {
+  const struct {
+    double leads[3];  // [s]
+    int fw;
+    const char* expect;
+  } cases[] = {
+      {{0.1499, 0.29996, 0.9}, 1,
+       "held-out lead time minimum 149.90 ms (must >= 150: NOT met), median 299.96 ms (must >= 300: NOT met;"},
+      {{0.15, 0.3, 0.9}, 0, "held-out lead time minimum 150.00 ms (must >= 150: met), median 300.00 ms (must >= 300: met;"},
+  };
+  for (const auto& c : cases) {
+    moto::danger::DangerResult r;
+    r.observer_names = {"ekf"};
+    r.observers = {"ekf: constructed"};
+    auto run = [&](const std::string& name, moto::danger::EventClass label, double lead, int onsets) {
+      moto::danger::DangerRun x;
+      x.scenario.name = name;
+      x.scenario.danger.expect = moto::danger::to_string(label);
+      x.scenario.danger.held_out = true;
+      x.truth.label = label;
+      x.truth.t_impact = label == moto::danger::EventClass::safe ? -1.0 : 5.5;
+      x.riding_time = 5.0;
+      moto::danger::Detection d;
+      d.detected = lead > 0.0;
+      d.lead = lead;
+      d.onsets = onsets;
+      x.estimated = {d};
+      x.t_failure = {-1.0};
+      x.lean_error_max = {0.0};
+      x.cpu_seconds = {0.0};
+      x.unhealthy_samples = {0};
+      x.t_unhealthy = {-1.0};
+      x.has_health = {false};
+      r.runs.push_back(x);
+    };
+    for (int i = 0; i < 3; ++i) run("lowside_" + std::to_string(i), moto::danger::EventClass::lowside, c.leads[i], 1);
+    run("safe_0", moto::danger::EventClass::safe, -1.0, c.fw);
+    const std::string md = moto::danger::danger_report(r, moto::danger::DangerOptions{});
+    const std::size_t p = md.find("- **ekf**: ");
+    BOOST_REQUIRE(p != std::string::npos);
+    const std::string line = md.substr(p, md.find('\n', p) - p);
+    BOOST_TEST(line.find(c.expect) != std::string::npos, line);
+    BOOST_TEST(line.find(c.fw == 0 ? "false warnings on all safe runs: 0 (must 0: met)"
+                                   : "false warnings on all safe runs: 1 (must 0: NOT met)") != std::string::npos,
+               line);
+  }
+}

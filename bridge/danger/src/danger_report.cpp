@@ -2,6 +2,7 @@
 // every run, the figures.
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <sstream>
 #include <utility>
 
@@ -13,6 +14,22 @@ namespace moto::danger {
 namespace {
 
 std::string ms(double s) { return s < 0.0 ? "-" : std::to_string(static_cast<long>(s * 1000.0 + 0.5)); }
+
+/// [s] The lead-time musts the report judges (docs/danger.md, "Where it stands"): minimum and median
+/// over the detected held-out dangerous runs.
+constexpr double kLeadMinMust = 0.150, kLeadMedianMust = 0.300;
+
+/// s [s] in ms to 0.01 ms ("-" when negative): the musts line's figures, fine enough that a lead
+/// rounded onto its must (299.96 ms) is not printed as the must itself.
+std::string ms_fine(double s) {
+  if (s < 0.0) return "-";
+  char b[32];
+  std::snprintf(b, sizeof b, "%.2f", s * 1000.0);
+  return b;
+}
+
+/// "met" or "NOT met", as the unrounded figure stands against its must.
+const char* verdict(bool met) { return met ? "met" : "NOT met"; }
 /// The cause onset [s] and physical lead bound [ms] of a run ("-": none).
 std::string cause_cell(const DangerRun& x) {
   if (x.t_cause < 0.0) return "- / -";
@@ -94,10 +111,11 @@ void musts_of(std::ostream& os, const DangerResult& r, int pass) {
   }
   os << "- **" << r.observer_names[static_cast<std::size_t>(pass)]
      << "**: held-out dangerous runs all detected and correctly classed: " << (all ? "yes" : "NO")
-     << "; held-out lead time minimum " << ms(lead_min) << " ms (must >= 150), median " << ms(med)
-     << " ms (must >= 300; the held-out physical lead bound's median "
+     << "; held-out lead time minimum " << ms_fine(lead_min) << " ms (must >= 150: "
+     << verdict(lead_min >= kLeadMinMust) << "), median " << ms_fine(med) << " ms (must >= 300: "
+     << verdict(med >= kLeadMedianMust) << "; the held-out physical lead bound's median "
      << (bound_med < 0.0 ? std::string("none") : ms(bound_med) + " ms") << "); false warnings on all safe runs: " << fw
-     << " (must 0); on dangerous runs before the cause onset: " << early << "\n";
+     << " (must 0: " << verdict(fw == 0) << "); on dangerous runs before the cause onset: " << early << "\n";
 }
 
 void musts(std::ostream& os, const DangerResult& r) {
