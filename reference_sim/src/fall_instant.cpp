@@ -13,21 +13,23 @@ SimTK::Vector ydot_at(const SimTK::MultibodySystem& system, SimTK::State& s) {
 
 SimTK::State localize_in_step(const SimTK::MultibodySystem& system, const StepStart& start,
                               const SimTK::State& end, const std::function<bool(const SimTK::State&)>& holds,
-                              double tol) {
+                              const std::function<void(SimTK::State&)>& step_inputs, double tol) {
   const double t0 = start.t, t1 = end.getTime();
   if (!start.valid || !(t0 < t1)) return end;
-  SimTK::State s = end;  // the discrete state (inputs) of the step
+  SimTK::State base = end;  // the discrete state of the step: end's, with the step's inputs
+  step_inputs(base);
+  SimTK::State s = base;
   s.updY() = start.y;
   s.updTime() = t0;
   const SimTK::Vector y0 = start.y, yd0 = ydot_at(system, s);  // [Y], [dY/dt] at t0
-  s = end;
+  s = base;
   const SimTK::Vector y1 = end.getY(), yd1 = ydot_at(system, s);  // at t1
   const double h = t1 - t0;                                        // [s]
   // Cubic Hermite on [t0, t1] with theta = (t - t0) / h (Simbody's interpolateOrder3).
   auto at = [&](double t) {
     const double th = (t - t0) / h, th2 = th * th, th3 = th2 * th;
     const double h00 = 2 * th3 - 3 * th2 + 1, h10 = th3 - 2 * th2 + th, h01 = -2 * th3 + 3 * th2, h11 = th3 - th2;
-    SimTK::State m = end;
+    SimTK::State m = base;
     m.updY() = h00 * y0 + (h10 * h) * yd0 + h01 * y1 + (h11 * h) * yd1;
     m.updTime() = t;
     system.realize(m, SimTK::Stage::Time);
@@ -35,7 +37,7 @@ SimTK::State localize_in_step(const SimTK::MultibodySystem& system, const StepSt
     return m;
   };
   double lo = t0, hi = t1;  // holds is false at lo, true at hi
-  SimTK::State s_hi = end;
+  SimTK::State s_hi = base;
   while (hi - lo > tol) {
     const double mid = 0.5 * (lo + hi);
     SimTK::State m = at(mid);

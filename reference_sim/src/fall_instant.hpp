@@ -30,8 +30,12 @@ struct StepStart {
 /// normalized (as Simbody's interpolated states). holds(end) must be true and holds at start
 /// false; one crossing within the step (a step is at most a third of the control period).
 /// Returns end itself when start is not valid or not before end. `system`: end's system.
+/// step_inputs: applied to every state made from end (both ends' derivatives, the interpolated
+/// states): sets the inputs the step was integrated with, which end lacks when a control instant
+/// ended the step (its control hook runs first).
 SimTK::State localize_in_step(const SimTK::MultibodySystem& system, const StepStart& start,
                               const SimTK::State& end, const std::function<bool(const SimTK::State&)>& holds,
+                              const std::function<void(SimTK::State&)>& step_inputs,
                               double tol = kFallInstantTolerance);
 
 }  // namespace moto::sim::detail

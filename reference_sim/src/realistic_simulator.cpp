@@ -6,6 +6,7 @@
 #include "moto/simbody/realistic_simulator.hpp"
 
 #include <cmath>
+#include <optional>
 #include <stdexcept>
 
 #include "moto/estimator/units.hpp"
@@ -22,6 +23,8 @@ struct RealisticSimulator::Impl {
   bool initialized = false, ended = false, fall_checks = true;
   double psi_last = 0.0, psi_offset = 0.0;  // [rad] unwrapping of psi
   detail::StepStart last_return;  // the state of the loop's last return without an end condition
+  Input last_u = Input::Zero();   // [N m] the inputs there: the step's after it (they change at control instants only)
+  std::optional<SimTK::State> fall_state;  // a fall's localized final state (time() and state() after it)
 
   Impl(const RealisticPlant& p, const SimulatorOptions& o)
       : plant(&p), loop(p.system(), realistic_integrator_options(o), true) {}
@@ -101,13 +104,19 @@ struct RealisticSimulator::Impl {
           last_return.t = s.getTime();
           last_return.y = s.getY();
           last_return.valid = true;
+          last_u = plant->get_inputs(s);  // after this instant's control hook: the next step's inputs
+        } else {
+          last_return.valid = false;  // no bracket across a stretch without checks
         }
         return false;
       }
       // A fall: the first instant of the step on which it holds (docs/simbody.md sec. 5), else s.
       const SimTK::State end = st == SimStatus::fall
-                                   ? detail::localize_in_step(plant->system(), last_return, s,
-                                                              [this](const SimTK::State& x) { return falls(x); })
+                                   ? detail::localize_in_step(
+                                         plant->system(), last_return, s,
+                                         [this](const SimTK::State& x) { return falls(x); },
+                                         // s may carry the inputs of a control instant that ended the step
+                                         [this](SimTK::State& x) { plant->set_inputs(x, last_u); })
                                    : s;
       if (st == SimStatus::fall) why = end_condition(end, st);  // the message at the localized instant
       // A sample after the fall instant (the sample instant that ended the step) is not the run's.
@@ -117,6 +126,7 @@ struct RealisticSimulator::Impl {
       out.status = st;
       out.message = why;
       out.t_end = end.getTime();
+      if (st == SimStatus::fall) fall_state = end;
       return true;
     };
     return h;
@@ -127,7 +137,10 @@ RealisticSimulator::RealisticSimulator(const RealisticPlant& plant, const Simula
     : impl_(std::make_unique<Impl>(plant, opt)) {}
 RealisticSimulator::~RealisticSimulator() = default;
 
-void RealisticSimulator::set_fall_checks(bool on) { impl_->fall_checks = on; }
+void RealisticSimulator::set_fall_checks(bool on) {
+  impl_->fall_checks = on;
+  impl_->last_return.valid = false;
+}
 
 void RealisticSimulator::initialize(const FullState& Z0, const Input& u0, const RealisticPose& pose, double t0) {
   RealisticPose p = pose;
@@ -138,6 +151,7 @@ void RealisticSimulator::initialize(const FullState& Z0, const Input& u0, const 
   Impl& m = *impl_;
   m.ended = false;
   m.last_return.valid = false;
+  m.fall_state.reset();
   // get_X reports psi in (-pi, pi]; the offset restores the continuous Z0 psi.
   m.psi_last = std::remainder(Z0[ix::psi], 2 * SimTK::Pi);
   m.psi_offset = Z0[ix::psi] - m.psi_last;
@@ -153,7 +167,7 @@ RealisticRun RealisticSimulator::run(double t_end, const Rider& rider) {
   if (m.ended) {
     out.status = SimStatus::integrator_failure;
     out.message = "run already ended";
-    out.t_end = integ.getTime();
+    out.t_end = time();
     return out;
   }
   try {
@@ -178,8 +192,10 @@ RealisticRun RealisticSimulator::run(double t_end, const Rider& rider) {
   return out;
 }
 
-double RealisticSimulator::time() const { return impl_->loop.integrator().getTime(); }
-const SimTK::State& RealisticSimulator::state() const { return impl_->loop.integrator().getState(); }
+double RealisticSimulator::time() const { return state().getTime(); }
+const SimTK::State& RealisticSimulator::state() const {
+  return impl_->fall_state ? *impl_->fall_state : impl_->loop.integrator().getState();
+}
 IntegratorStats RealisticSimulator::stats() const { return impl_->loop.stats(); }
 
 void RealisticSimulator::switch_integration(double accuracy, double max_step) {

@@ -521,11 +521,12 @@ BOOST_AUTO_TEST_CASE(report_states_the_nis_over_bound_counts) {
   BOOST_TEST(imu.find("NIS") == std::string::npos, imu);
 }
 
-// The musts line of report.md judges the unrounded leads and prints them to 0.01 ms with a verdict:
-// a held-out median of 299.96 ms (half a sample below the 300 ms must, which whole milliseconds would
-// print as "300") reads "299.96 ms (must >= 300: NOT met", 300 ms exactly "met"; the minimum and the
-// false warnings likewise. Constructed: three held-out lowsides detected with the leads below, one
-// safe run with `fw` warning onsets; ekf only.
+// The musts line of report.md judges the unrounded leads and prints them truncated to 0.01 ms with a
+// verdict: a held-out median of 299.96 ms (which whole milliseconds would print as "300") reads
+// "299.96 ms (must >= 300: NOT met", 299.996 ms "299.99 ms (... NOT met" (rounding would print
+// 300.00), and a lead of 60 samples formed as a difference of sample times (5.5 - 5.2, a few 1e-16 s
+// short of 0.3) "300.00 ms (... met"; the minimum and the false warnings likewise. Constructed: three
+// held-out lowsides detected with the leads below, one safe run with `fw` warning onsets; ekf only.
 BOOST_AUTO_TEST_CASE(report_musts_line_judges_the_unrounded_leads) {
   const struct {
     double leads[3];  // [s]
@@ -535,6 +536,9 @@ BOOST_AUTO_TEST_CASE(report_musts_line_judges_the_unrounded_leads) {
       {{0.1499, 0.29996, 0.9}, 1,
        "held-out lead time minimum 149.90 ms (must >= 150: NOT met), median 299.96 ms (must >= 300: NOT met;"},
       {{0.15, 0.3, 0.9}, 0, "held-out lead time minimum 150.00 ms (must >= 150: met), median 300.00 ms (must >= 300: met;"},
+      {{0.1, 0.299996, 0.9}, 0, "minimum 100.00 ms (must >= 150: NOT met), median 299.99 ms (must >= 300: NOT met;"},
+      {{5.5 - 5.35, 5.5 - 5.2, 0.9}, 0,
+       "minimum 150.00 ms (must >= 150: met), median 300.00 ms (must >= 300: met;"},
   };
   for (const auto& c : cases) {
     moto::danger::DangerResult r;

@@ -32,6 +32,16 @@ moto::sim::RealisticRun run_with(std::function<moto::Input(double, const moto::I
   RealisticSimulator sim(plant);
   sim.initialize(st.Z, st.u, st.pose);
   auto run = sim.run(kEvent + 6.0, moto::test::turn_rider(kV, radius(), kV * 1.0, override_u));
+  if (run.status == moto::SimStatus::fall) {
+    // After a fall the simulator's time and state are the localized final sample's (a pose or a
+    // measurement read from state() belongs to that sample), and a further run reports that end.
+    BOOST_TEST(sim.time() == run.t_end);
+    BOOST_TEST(sim.state().getTime() == run.samples.back().t);
+    const moto::State X = plant.get_X(sim.state());
+    BOOST_TEST(X[ix::phi] == run.samples.back().Z[ix::phi]);
+    BOOST_TEST(X[ix::v_x] == run.samples.back().Z[ix::v_x]);
+    BOOST_TEST(sim.run(kEvent + 7.0).t_end == run.t_end);
+  }
   const std::string log = (std::filesystem::temp_directory_path() / log_name).string();
   moto::runs::write_truth_log(log, moto::runs::realistic_record(run));
   BOOST_TEST(std::filesystem::exists(log));

@@ -19,12 +19,21 @@ std::string ms(double s) { return s < 0.0 ? "-" : std::to_string(static_cast<lon
 /// over the detected held-out dangerous runs.
 constexpr double kLeadMinMust = 0.150, kLeadMedianMust = 0.300;
 
-/// s [s] in ms to 0.01 ms ("-" when negative): the musts line's figures, fine enough that a lead
-/// rounded onto its must (299.96 ms) is not printed as the must itself.
+/// [s] A lead is a difference of two times of order 10 s: a lead of a whole number of 5 ms samples
+/// comes out up to a few 1e-16 s short of it (5.5 - 5.2 = 0.29999999999999982), so leads are judged
+/// and printed with this much added, far below any lead that matters (the sample is 5e-3 s, the
+/// fall instant is localized to 1e-6 s).
+constexpr double kLeadSlack = 1e-9;
+
+/// Whether a lead s [s] meets the must [s].
+bool meets(double s, double must) { return s + kLeadSlack >= must; }
+
+/// s [s] in ms, truncated to 0.01 ms ("-" when negative): the musts line's figures, truncated so that
+/// a lead below its must (299.96 or 299.996 ms) is never printed as the must itself.
 std::string ms_fine(double s) {
   if (s < 0.0) return "-";
   char b[32];
-  std::snprintf(b, sizeof b, "%.2f", s * 1000.0);
+  std::snprintf(b, sizeof b, "%.2f", std::floor((s + kLeadSlack) * 1e5) / 100.0);
   return b;
 }
 
@@ -112,8 +121,8 @@ void musts_of(std::ostream& os, const DangerResult& r, int pass) {
   os << "- **" << r.observer_names[static_cast<std::size_t>(pass)]
      << "**: held-out dangerous runs all detected and correctly classed: " << (all ? "yes" : "NO")
      << "; held-out lead time minimum " << ms_fine(lead_min) << " ms (must >= 150: "
-     << verdict(lead_min >= kLeadMinMust) << "), median " << ms_fine(med) << " ms (must >= 300: "
-     << verdict(med >= kLeadMedianMust) << "; the held-out physical lead bound's median "
+     << verdict(meets(lead_min, kLeadMinMust)) << "), median " << ms_fine(med) << " ms (must >= 300: "
+     << verdict(meets(med, kLeadMedianMust)) << "; the held-out physical lead bound's median "
      << (bound_med < 0.0 ? std::string("none") : ms(bound_med) + " ms") << "); false warnings on all safe runs: " << fw
      << " (must 0: " << verdict(fw == 0) << "); on dangerous runs before the cause onset: " << early << "\n";
 }

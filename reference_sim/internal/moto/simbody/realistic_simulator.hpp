@@ -5,7 +5,8 @@
 // `integrator_failure` when Simbody throws or the state becomes non-finite. The samples up to the
 // end (including the final state) are kept; a fall's final state is the state at the first instant
 // of its step at which the fall condition holds, to within 1e-6 s (docs/simbody.md sec. 5), and
-// RealisticRun::t_end is that instant (time() and state() stay the integrator's, at the step's end). psi is unwrapped (continuous) in the samples. The
+// RealisticRun::t_end is that instant, and so are time() and state() after it (a pose or a measurement
+// read from state() is the final sample's). psi is unwrapped (continuous) in the samples. The
 // internal step is at most control_period / 3 unless SimulatorOptions::max_step is set
 // (sim::realistic_integrator_options, moto/reference_sim/realistic_integration.hpp).
 #pragma once
