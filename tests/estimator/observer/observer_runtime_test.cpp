@@ -13,6 +13,7 @@
 #include <boost/test/unit_test.hpp>
 
 #include <cmath>
+#include <tuple>
 
 #include "check_close.hpp"
 #include "moto/estimator/linear/discretize.hpp"
@@ -50,6 +51,18 @@ State perturbation() {
   dx << 0.0, 0.05, -0.02, 0.5, 0.1, -0.05, 0.08, 0.1, 2.0, -1.5, 50.0, -80.0, 60.0, -40.0;
   return dx;
 }
+/// The Kalman observers' fixture: the Jourdain Kalman model of the imu set at 80 km/h, its
+/// equilibrium, the prior P0 = diag((0.1 N)^2) (N: the nominal state scale) and the paper's initial
+/// estimate.
+struct KalmanSetup {
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet imu = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  const std::shared_ptr<const obs::JourdainKalmanModel> model =
+      std::make_shared<const obs::JourdainKalmanModel>(p, ModelConfig{}, imu, obs::DesignWeights{});
+  const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, kV80);
+  const Eigen::MatrixXd P0 = (0.1 * obs::nominal_state_scale(p)).cwiseAbs2().asDiagonal();
+  const State X0 = obs::paper_initial_estimate(p, kV80);
+};
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(linear_observer_converges_at_the_slowest_pole_rate) {
@@ -254,12 +267,8 @@ BOOST_AUTO_TEST_CASE(kalman_observer_is_its_filter_on_the_sample_stream) {
   // EkfObserver / UkfObserver consume the sample record and must give exactly the filter's own
   // recursion (step(u_k, y_k), which holds u_{k-1} itself): bitwise equal estimates and
   // covariances; sample 0 is an update without prediction; the sample time is the model's.
-  const VehicleParams& p = test::gsxr1000();
-  const SensorSet imu = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
-  const auto model = std::make_shared<const obs::JourdainKalmanModel>(p, ModelConfig{}, imu, obs::DesignWeights{});
-  const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, kV80);
-  const Eigen::MatrixXd P0 = (0.1 * obs::nominal_state_scale(p)).cwiseAbs2().asDiagonal();
-  const State X0 = obs::paper_initial_estimate(p, kV80);
+  const KalmanSetup ks;
+  const auto& [p, imu, model, eq, P0, X0] = std::tie(ks.p, ks.imu, ks.model, ks.eq, ks.P0, ks.X0);
   obs::ExtendedKalmanFilter raw(model, X0, P0);
   obs::EkfObserver ob(obs::ExtendedKalmanFilter(model, X0, P0));
   BOOST_CHECK(ob.sample_use() == obs::SampleUse::current);
@@ -298,12 +307,8 @@ BOOST_AUTO_TEST_CASE(kalman_observer_covariance_formed_on_read_is_the_filters_at
   // last update bit for bit, for the UKF (P = S S^T, formed) and the EKF (P held), and after a
   // reset the prior's block P0 (as before the first update). A covariance kept from an earlier
   // update, or never refreshed, fails at sample 3 (two updates since the last read).
-  const VehicleParams& p = test::gsxr1000();
-  const SensorSet imu = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
-  const auto model = std::make_shared<const obs::JourdainKalmanModel>(p, ModelConfig{}, imu, obs::DesignWeights{});
-  const Equilibrium eq = straight_running_equilibrium(p, ModelConfig{}, kV80);
-  const Eigen::MatrixXd P0 = (0.1 * obs::nominal_state_scale(p)).cwiseAbs2().asDiagonal();
-  const State X0 = obs::paper_initial_estimate(p, kV80);
+  const KalmanSetup ks;
+  const auto& [p, imu, model, eq, P0, X0] = std::tie(ks.p, ks.imu, ks.model, ks.eq, ks.P0, ks.X0);
   obs::UnscentedKalmanFilter raw_u(model, X0, P0);
   obs::UkfObserver ob_u(obs::UnscentedKalmanFilter(model, X0, P0));
   obs::ExtendedKalmanFilter raw_e(model, X0, P0);
