@@ -1,6 +1,9 @@
 // The fall instant of the realistic plant localized within the last step (docs/simbody.md sec. 5):
 // bisection of the end condition on the cubic Hermite interpolant of the step, the interpolant
-// Simbody's explicit integrators use for their report times (private to reference_sim).
+// Simbody's explicit integrators use for their report times (when the bracket starts at a report
+// time inside an internal step, its start is Simbody's interpolated state there, so the cubic is of
+// the same order but not Simbody's own; the runs layer's steps never straddle a report time).
+// Private to reference_sim.
 #pragma once
 
 #include <functional>
@@ -28,8 +31,9 @@ struct StepStart {
 /// `tol` [s] (holds(result) is true, holds is false at t* - tol on the interpolant): bisection on
 /// the cubic Hermite interpolant of Y between start (Y, Ydot) and end (Y, Ydot), quaternions
 /// normalized (as Simbody's interpolated states). holds(end) must be true and holds at start
-/// false; one crossing within the step (a step is at most a third of the control period).
-/// Returns end itself when start is not valid or not before end. `system`: end's system.
+/// false; one crossing within the step (a step is at most one control period, 5 ms for the danger
+/// truth). Returns end itself when start is not valid or not before end, else a state with end's
+/// discrete variables and step_inputs applied. `system`: end's system.
 /// step_inputs: applied to every state made from end (both ends' derivatives, the interpolated
 /// states): sets the inputs the step was integrated with, which end lacks when a control instant
 /// ended the step (its control hook runs first).
