@@ -9,6 +9,7 @@ add_library(moto_bridge
   src/channel_sets.cpp
   src/estimation_run.cpp
   src/gnuplot.cpp
+  src/gnuplot_session.cpp
   src/figure_layout.cpp
   src/display_units.cpp
   src/unmeasured_inputs.cpp

@@ -4,12 +4,14 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <memory>
 #include <sstream>
 #include <stdexcept>
 #include <unistd.h>
 #include <utility>
 #include <vector>
 
+#include "gnuplot_session.hpp"
 #include "moto/io/atomic_file.hpp"
 
 namespace moto::bridge {
@@ -31,10 +33,51 @@ struct Output {
   std::string tmp, target;
 };
 
-/// Runs gnuplot on `script` (written next to `first`, the figure named in messages); then moves
-/// every output's temporary to its target through the atomic writer. Temporaries are removed on
-/// every path.
-void run_gnuplot(const std::string& first, const std::string& script_text, const std::vector<Output>& outputs) {
+/// How a script file is run: gnuplot's status (0: success) and everything it printed.
+struct Ran {
+  int status = -1;
+  std::string messages;
+};
+
+/// A gnuplot process of its own for `script` (draw_png: its caller's setup sets the terminal).
+Ran run_alone(const std::string& script) {
+  Ran r;
+  const std::string cmd = "gnuplot " + gnuplot_quote(script) + " 2>&1";
+  if (FILE* p = ::popen(cmd.c_str(), "r")) {
+    char buf[512];
+    while (std::fgets(buf, sizeof buf, p)) r.messages += buf;
+    r.status = ::pclose(p);
+  }
+  return r;
+}
+
+/// The calling thread's long-lived gnuplot (gnuplot_session.hpp), started on first use and
+/// dropped after a failure (a failed script may leave it in any state; the next one starts anew).
+thread_local std::unique_ptr<detail::GnuplotSession> t_session;
+
+/// `script` in the calling thread's gnuplot; status: gnuplot's error number (GPVAL_ERRNO), or
+/// its wait status when it died, or 127 (as a shell's) when it cannot be started.
+Ran run_in_session(const std::string& script) {
+  Ran r;
+  try {
+    if (!t_session) t_session = std::make_unique<detail::GnuplotSession>();
+  } catch (const std::runtime_error& e) {
+    r.status = 127;
+    r.messages = e.what();
+    return r;
+  }
+  int died_status = 0;
+  r.status = t_session->run(script, r.messages, died_status);
+  if (r.status < 0) r.status = died_status != 0 ? died_status : -1;
+  if (r.status != 0) t_session.reset();
+  return r;
+}
+
+/// Runs `script_text` (written to a temporary script next to `first`, the figure named in
+/// messages) by `runner`; then moves every output's temporary to its target through the atomic
+/// writer. Temporaries are removed on every path.
+void run_gnuplot(const std::string& first, const std::string& script_text, const std::vector<Output>& outputs,
+                 Ran (*runner)(const std::string&)) {
   const std::string script = first + ".tmp." + std::to_string(::getpid()) + ".gp";
   std::error_code ec;
   auto remove_tmps = [&] {
@@ -46,21 +89,21 @@ void run_gnuplot(const std::string& first, const std::string& script_text, const
     gp << script_text;
     if (!gp) throw std::runtime_error("cannot write the gnuplot script " + script);
   }
-  const std::string cmd = "gnuplot " + gnuplot_quote(script) + " 2>&1";
-  std::string out;
-  int status = -1;
-  if (FILE* p = ::popen(cmd.c_str(), "r")) {
-    char buf[512];
-    while (std::fgets(buf, sizeof buf, p)) out += buf;
-    status = ::pclose(p);
+  Ran r;
+  try {
+    r = runner(script);
+  } catch (...) {
+    fs::remove(script, ec);
+    remove_tmps();
+    throw;
   }
   fs::remove(script, ec);
   bool all = true;
   for (const Output& o : outputs) all = all && fs::exists(o.tmp);
-  if (status != 0 || !all) {
+  if (r.status != 0 || !all) {
     remove_tmps();
-    throw std::runtime_error("gnuplot failed (status " + std::to_string(status) + ") drawing " + first +
-                             (out.empty() ? std::string() : ": " + out) +
+    throw std::runtime_error("gnuplot failed (status " + std::to_string(r.status) + ") drawing " + first +
+                             (r.messages.empty() ? std::string() : ": " + r.messages) +
                              "; install gnuplot (Debian package gnuplot-nox; scripts/setup.sh does)");
   }
   // gnuplot's own outputs are the temporaries; the figures reach their targets through the one atomic writer.
@@ -83,19 +126,53 @@ std::string tmp_name(const std::string& target, const char* ext) {
 
 void draw_png(const std::string& png, const std::string& setup, const std::string& body) {
   const Output o{tmp_name(png, ".png"), png};
-  run_gnuplot(png, setup + "set output " + gnuplot_quote(o.tmp) + "\n" + body + "set output\n", {o});
+  run_gnuplot(png, setup + "set output " + gnuplot_quote(o.tmp) + "\n" + body + "set output\n", {o}, run_alone);
 }
+
+namespace {
+
+// What a figure drawn in a long-lived gnuplot (gnuplot_session.hpp) starts with, so that its bytes
+// are those of the figure drawn by a fresh gnuplot whatever that gnuplot drew before (gnuplot
+// 5.4's terminals keep state from one output to the next; docs/benchmarks.md, "One gnuplot per
+// worker thread"; tests/bridge/gnuplot_session_test.cpp draws figures in both orders):
+// - `reset session`: every setting, variable and datablock as at start-up (also between the svg
+//   neutraliser and the figure, whose settings it leaves);
+// - the svg neutraliser, an output to /dev/null: the svg terminal's drawing state is kept in the
+//   driver and `set terminal svg` resets none of it. Its plot leaves the current colour black
+//   (red, green, blue 0, no alpha), line width 1 and solid, text left-aligned and upright, as a
+//   fresh process has them; its empty page (`set multiplot` / `unset multiplot`: the page's start
+//   sets the default colour mode, nothing is drawn after) leaves the colour mode at the default,
+//   which the next page's first group is drawn with.
+const char* const kFreshState =
+    "reset session\n"
+    "set terminal svg size 100,100 fixed font 'sans,11' enhanced butt linewidth 1 dashlength 1 fontscale 1\n"
+    "set output '/dev/null'\n"
+    "unset border\nunset tics\nunset key\nset xrange [0:1]\nset yrange [0:1]\n"
+    "set label 1 'x' at graph 0.5, graph 0.5 left norotate tc rgb '#000000' front\n"
+    "plot 0.5 with lines lw 1 dt solid lc rgb '#000000' notitle\n"
+    "set multiplot\nunset multiplot\n"
+    "set output\n"
+    "reset session\n";
+
+// Every option of each terminal, at its default but the size and font: `set terminal` keeps an
+// option it is not given from the terminal's previous use (the svg terminal's background
+// excepted, which no option resets: no figure may set it).
+const char* const kPngOptions = " enhanced color solid notransparent nocrop background '#ffffff' butt linewidth 1 dashlength 1 pointscale 1 fontscale 1";
+const char* const kSvgOptions = " enhanced butt linewidth 1 dashlength 1 fontscale 1";
+
+}  // namespace
 
 void draw_png_and_svg(const std::string& png, const FigureCanvas& c, const std::string& data, const std::string& body) {
   const Output p{tmp_name(png, ".png"), png}, s{tmp_name(png, ".svg"), svg_path(png)};
   const std::string size = " size " + std::to_string(c.width) + "," + std::to_string(c.height);
+  const std::string font = " font 'sans," + std::to_string(c.font_pt) + "'";
   std::ostringstream gp;
-  gp << data << "set terminal pngcairo" << size << " font 'sans," << c.font_pt << "'\n"
+  gp << kFreshState << data << "set terminal pngcairo" << size << font << kPngOptions << "\n"
      << "set output " << gnuplot_quote(p.tmp) << "\n" << body << "set output\n"
      // The svg terminal: fixed size (the PNG's), the same font; `body` is drawn again from the parsed data.
-     << "set terminal svg" << size << " fixed font 'sans," << c.font_pt << "'\n"
+     << "set terminal svg" << size << " fixed" << font << kSvgOptions << "\n"
      << "set output " << gnuplot_quote(s.tmp) << "\n" << body << "set output\n";
-  run_gnuplot(png, gp.str(), {p, s});
+  run_gnuplot(png, gp.str(), {p, s}, run_in_session);
 }
 
 }  // namespace moto::bridge

@@ -1,0 +1,107 @@
+#include "gnuplot_session.hpp"
+
+#include <cerrno>
+#include <cstring>
+#include <fcntl.h>
+#include <spawn.h>
+#include <stdexcept>
+#include <sys/socket.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "moto/bridge/gnuplot.hpp"
+
+extern char** environ;
+
+namespace moto::bridge::detail {
+
+namespace {
+
+void close_fd(int& fd) {
+  if (fd >= 0) ::close(fd);
+  fd = -1;
+}
+
+}  // namespace
+
+GnuplotSession::GnuplotSession() {
+  // Every descriptor is close-on-exec, so a gnuplot started by another thread never holds this
+  // one's input open (which would keep it from seeing the end of its input).
+  int in[2], out[2];
+  if (::socketpair(AF_UNIX, SOCK_STREAM | SOCK_CLOEXEC, 0, in) != 0)
+    throw std::runtime_error(std::string("cannot create a socket for gnuplot: ") + std::strerror(errno));
+  if (::pipe2(out, O_CLOEXEC) != 0) {
+    const int e = errno;
+    ::close(in[0]), ::close(in[1]);
+    throw std::runtime_error(std::string("cannot create a pipe for gnuplot: ") + std::strerror(e));
+  }
+  posix_spawn_file_actions_t fa;
+  posix_spawn_file_actions_init(&fa);
+  posix_spawn_file_actions_adddup2(&fa, in[1], 0);
+  posix_spawn_file_actions_adddup2(&fa, out[1], 1);
+  posix_spawn_file_actions_adddup2(&fa, out[1], 2);
+  char name[] = "gnuplot";
+  char* argv[] = {name, nullptr};
+  const int rc = ::posix_spawnp(&pid_, name, &fa, nullptr, argv, environ);
+  posix_spawn_file_actions_destroy(&fa);
+  ::close(in[1]), ::close(out[1]);
+  in_ = in[0], out_ = out[0];
+  if (rc != 0) {
+    pid_ = -1;
+    close_fd(in_), close_fd(out_);
+    throw std::runtime_error(std::string("cannot run gnuplot: ") + std::strerror(rc));
+  }
+}
+
+GnuplotSession::~GnuplotSession() {
+  close_fd(in_);  // gnuplot exits at the end of its input
+  close_fd(out_);
+  if (pid_ > 0) {
+    int status = 0;
+    while (::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+  }
+}
+
+int GnuplotSession::run(const std::string& script, std::string& messages, int& died_status) {
+  const std::string marker = "moto-end-of-script-" + std::to_string(++scripts_) + " ";
+  // `load` stops at a script's first error (the rest of it is skipped); gnuplot, reading commands
+  // from a non-terminal, then goes on with the next line: the marker with the error number.
+  const std::string cmd = "load " + gnuplot_quote(script) + "\nprint sprintf('" + marker + "%d', GPVAL_ERRNO)\n";
+  messages.clear();
+  died_status = 0;
+  auto died = [&] {
+    close_fd(in_), close_fd(out_);
+    int status = 0;
+    while (pid_ > 0 && ::waitpid(pid_, &status, 0) < 0 && errno == EINTR) {
+    }
+    pid_ = -1;
+    died_status = status;
+    return -1;
+  };
+  for (std::size_t sent = 0; sent < cmd.size();) {
+    const ssize_t n = ::send(in_, cmd.data() + sent, cmd.size() - sent, MSG_NOSIGNAL);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) return died();
+    sent += static_cast<std::size_t>(n);
+  }
+  char buf[4096];
+  for (;;) {
+    for (std::size_t eol; (eol = pending_.find('\n')) != std::string::npos;) {
+      const std::string line = pending_.substr(0, eol);
+      pending_.erase(0, eol + 1);
+      if (line.compare(0, marker.size(), marker) == 0) return std::stoi(line.substr(marker.size()));
+      messages += line + "\n";
+    }
+    const ssize_t n = ::read(out_, buf, sizeof buf);
+    if (n < 0 && errno == EINTR) continue;
+    if (n <= 0) {
+      messages += pending_;
+      pending_.clear();
+      return died();
+    }
+    pending_.append(buf, static_cast<std::size_t>(n));
+  }
+}
+
+}  // namespace moto::bridge::detail
