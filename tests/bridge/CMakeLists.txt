@@ -39,6 +39,8 @@ moto_add_test(NAME paper_suite_test SOURCES paper_suite_test.cpp LIBS moto::suit
 target_include_directories(paper_suite_test PRIVATE ${PROJECT_SOURCE_DIR}/bridge/suite/src)  # report_claims.hpp
 # The figure helpers: envelope decimation, y axes, styles, display units.
 moto_add_test(NAME figure_layout_test SOURCES figure_layout_test.cpp LIBS moto::bridge)
+# The gnuplot driver's long-lived process: a figure's bytes do not depend on what it drew before.
+moto_add_test(NAME gnuplot_session_test SOURCES gnuplot_session_test.cpp LIBS moto::bridge)
 # The error contract itself (bridge/cli/error_contract.cpp): exit 2 / exit 3 mapping, one line.
 moto_add_test(NAME cli_error_contract_test SOURCES cli_error_contract_test.cpp LIBS moto::cli_errors moto::estimator_io)
 # The output directory a refused or failed command does not leave behind (bridge/cli/output_directory.cpp).

@@ -135,30 +135,22 @@ namespace {
 // are those of the figure drawn by a fresh gnuplot whatever that gnuplot drew before (gnuplot
 // 5.4's terminals keep state from one output to the next; docs/benchmarks.md, "One gnuplot per
 // worker thread"; tests/bridge/gnuplot_session_test.cpp draws figures in both orders):
-// - `reset session`: every setting, variable and datablock as at start-up (also between the svg
-//   neutraliser and the figure, whose settings it leaves);
-// - the svg neutraliser, an output to /dev/null: the svg terminal's drawing state is kept in the
-//   driver and `set terminal svg` resets none of it. Its plot leaves the current colour black
-//   (red, green, blue 0, no alpha), line width 1 and solid, text left-aligned and upright, as a
-//   fresh process has them; its empty page (`set multiplot` / `unset multiplot`: the page's start
-//   sets the default colour mode, nothing is drawn after) leaves the colour mode at the default,
-//   which the next page's first group is drawn with.
+// - `reset session`: every setting, variable and datablock as at start-up;
+// - an empty svg page to /dev/null (`set multiplot` / `unset multiplot`: nothing drawn). The svg
+//   terminal draws a page's first group in the colour mode the previous page ended with (an rgb
+//   or line-type stroke instead of currentColor), and its page start sets the default mode: the
+//   empty page leaves it at the default, as a fresh process has it. Its `set terminal svg` gives
+//   every option the figure's own `set terminal svg` keeps from the terminal's previous use
+//   (a body's `set termoption` included) at its default; the background excepted, which no
+//   option resets: no figure may set it.
 const char* const kFreshState =
     "reset session\n"
     "set terminal svg size 100,100 fixed font 'sans,11' enhanced butt linewidth 1 dashlength 1 fontscale 1\n"
-    "set output '/dev/null'\n"
-    "unset border\nunset tics\nunset key\nset xrange [0:1]\nset yrange [0:1]\n"
-    "set label 1 'x' at graph 0.5, graph 0.5 left norotate tc rgb '#000000' front\n"
-    "plot 0.5 with lines lw 1 dt solid lc rgb '#000000' notitle\n"
-    "set multiplot\nunset multiplot\n"
-    "set output\n"
-    "reset session\n";
+    "set output '/dev/null'\nset multiplot\nunset multiplot\nset output\n";
 
-// Every option of each terminal, at its default but the size and font: `set terminal` keeps an
-// option it is not given from the terminal's previous use (the svg terminal's background
-// excepted, which no option resets: no figure may set it).
+// Every option of the png terminal at its default but the size and font: `set terminal` keeps an
+// option it is not given from the terminal's previous use (a body's `set termoption` included).
 const char* const kPngOptions = " enhanced color solid notransparent nocrop background '#ffffff' butt linewidth 1 dashlength 1 pointscale 1 fontscale 1";
-const char* const kSvgOptions = " enhanced butt linewidth 1 dashlength 1 fontscale 1";
 
 }  // namespace
 
@@ -170,7 +162,7 @@ void draw_png_and_svg(const std::string& png, const FigureCanvas& c, const std::
   gp << kFreshState << data << "set terminal pngcairo" << size << font << kPngOptions << "\n"
      << "set output " << gnuplot_quote(p.tmp) << "\n" << body << "set output\n"
      // The svg terminal: fixed size (the PNG's), the same font; `body` is drawn again from the parsed data.
-     << "set terminal svg" << size << " fixed" << font << kSvgOptions << "\n"
+     << "set terminal svg" << size << " fixed" << font << "\n"
      << "set output " << gnuplot_quote(s.tmp) << "\n" << body << "set output\n";
   run_gnuplot(png, gp.str(), {p, s}, run_in_session);
 }

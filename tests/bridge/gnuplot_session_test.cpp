@@ -1,0 +1,182 @@
+// Tests of the gnuplot driver's long-lived process (bridge/core/src/gnuplot.cpp, draw_png_and_svg;
+// gnuplot_session.hpp): a figure drawn after another one in the same gnuplot has the bytes (PNG and
+// SVG) of the same figure drawn by a fresh gnuplot, in both orders of two figures of different
+// kinds; a failing script throws one error naming the figure, leaves no file behind, and the next
+// figure of the thread is drawn as by a fresh gnuplot. Each std::thread has a gnuplot of its own,
+// so a figure drawn first in a new thread is a figure drawn alone.
+#define BOOST_TEST_MODULE gnuplot_session_test
+#include <boost/test/unit_test.hpp>
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <stdexcept>
+#include <string>
+#include <thread>
+#include <unistd.h>
+#include <utility>
+#include <vector>
+
+#include "../support/figure_files.hpp"
+#include "moto/bridge/gnuplot.hpp"
+
+namespace fs = std::filesystem;
+using moto::test::file_bytes;
+
+namespace {
+
+/// One figure: its datablocks and body (the driver's arguments), drawn to `<dir>/<name>.png`.
+struct Figure {
+  std::string name, data, body;
+  moto::bridge::FigureCanvas canvas;
+};
+
+/// A danger-like figure: two panels of a multiplot, translucent rgb curves, dashed lines, labels
+/// in colour, an arrow, markers, a shaded rectangle; everything it sets stays set at its end.
+Figure panels() {
+  Figure f;
+  f.name = "panels";
+  f.canvas.width = 700, f.canvas.height = 500;
+  f.data = "$a << EOD\n0 0\n1 0.8\n2 0.2\n3 1.5\n4 -0.3\nEOD\n$w << EOD\n1 1 0.5 0\n2.5 1 1 1\nEOD\n";
+  f.body =
+      "set termoption noenhanced\nset multiplot\n"
+      "set origin 0,0.5\nset size 1,0.5\nset title 'lean phi' font ',14'\nset xrange [0:4]\n"
+      "set arrow from first 2, graph 0 to first 2, graph 1 nohead front lw 2.5 lc rgb '#B00000' dt 1\n"
+      "set label 1 'impact' at first 2, graph 0.9 right front tc rgb '#B00000'\n"
+      "plot $a using 1:2 with lines lw 1.3 lc rgb '#8C0072B2' dt 2 notitle, 1 with lines lw 1.5 lc rgb '#B00000' dt 3 notitle\n"
+      "unset label\nset origin 0,0\nset size 1,0.5\nset yrange [0.5:1.5]\nset ytics ('imu' 1)\n"
+      "set object 1 rect from graph 0, graph 0 to first 1, graph 1 behind fc rgb '#e8e8e8' fs solid noborder\n"
+      "plot $w using 1:2:3:(0) with vectors nohead lw 5 lc rgb '#0072B2' notitle, "
+      "$w using 1:2 with points pt 11 ps 1.4 lc rgb '#0072B2' notitle\n"
+      "unset multiplot\n";
+  return f;
+}
+
+/// A figure of another kind, meant to leave gnuplot's state as unlike a fresh one as a body may:
+/// enhanced text, a rotated right-aligned boxed label, default line-type colours (its last colour
+/// a line type's, not an rgb one), a filled pattern, wide dashed lines, changed terminal options
+/// (line width, dash length, font scale), axis settings, a label and a wide translucent arrow (drawn
+/// last, in front) left set.
+Figure other_kind() {
+  Figure f;
+  f.name = "other";
+  f.data = "$b << EOD\n0 1\n1 3\n2 2\nEOD\n";
+  f.body =
+      "set termoption linewidth 2\nset termoption dashlength 2\nset termoption fontscale 1.3\n"
+      "set xlabel 'x_{1}^2' enhanced\nset logscale y\nset grid\nset key top left box\n"
+      "set label 2 'R^2' at graph 0.5, graph 0.5 right rotate by 90 tc rgb '#80FF0000' front boxed\n"
+      "set arrow 3 from graph 0, graph 0 to graph 1, graph 1 nohead front lw 3 lc rgb '#40FF8000' dt 2\n"
+      "plot $b using 1:2 with filledcurves y1=1 fs pattern 3 title 'fill', $b using 1:2 with linespoints lw 3 dt 4 pt 7 title 'a_b', "
+      "x + 1 title 'line'\n";
+  return f;
+}
+
+/// The PNG and SVG bytes of `figures` drawn in this order by one new thread (one gnuplot) in `dir`.
+std::vector<std::pair<std::string, std::string>> draw_in_one_gnuplot(const fs::path& dir, const std::vector<Figure>& figures) {
+  fs::remove_all(dir);
+  fs::create_directories(dir);
+  std::vector<std::pair<std::string, std::string>> bytes;
+  std::string error;
+  std::thread t([&] {
+    try {
+      for (const Figure& f : figures) {
+        const std::string png = (dir / (f.name + ".png")).string();
+        moto::bridge::draw_png_and_svg(png, f.canvas, f.data, f.body);
+        bytes.emplace_back(file_bytes(png), file_bytes(moto::bridge::svg_path(png)));
+      }
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  });
+  t.join();
+  BOOST_REQUIRE_MESSAGE(error.empty(), error);
+  return bytes;
+}
+
+/// The PNG and SVG bytes of `f` drawn by a fresh gnuplot process from the driver's script of one
+/// process per figure (the datablocks, then per terminal: terminal, output, body, "set output"),
+/// without any preamble: the bytes every figure had before the driver reused its gnuplot.
+std::pair<std::string, std::string> draw_by_fresh_gnuplot(const fs::path& dir, const Figure& f) {
+  fs::create_directories(dir);
+  const std::string size = " size " + std::to_string(f.canvas.width) + "," + std::to_string(f.canvas.height);
+  const std::string font = " font 'sans," + std::to_string(f.canvas.font_pt) + "'\n";
+  const fs::path png = dir / (f.name + ".png"), svg = dir / (f.name + ".svg"), gp = dir / (f.name + ".gp");
+  {
+    std::ofstream s(gp);
+    s << f.data << "set terminal pngcairo" << size << font << "set output " << moto::bridge::gnuplot_quote(png.string()) << "\n"
+      << f.body << "set output\nset terminal svg" << size << " fixed" << font << "set output "
+      << moto::bridge::gnuplot_quote(svg.string()) << "\n" << f.body << "set output\n";
+  }
+  BOOST_REQUIRE(std::system(("gnuplot " + moto::bridge::gnuplot_quote(gp.string()) + " 2> /dev/null").c_str()) == 0);
+  return {file_bytes(png), file_bytes(svg)};
+}
+
+bool have_gnuplot() { return std::system("command -v gnuplot > /dev/null 2>&1") == 0; }
+
+const fs::path kDir = fs::temp_directory_path() / ("moto_gnuplot_session_test_" + std::to_string(::getpid()));
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(a_figure_after_another_has_the_bytes_of_the_figure_drawn_alone) {
+  if (!have_gnuplot()) {
+    BOOST_TEST_MESSAGE("no gnuplot on PATH: skipped");
+    return;
+  }
+  const Figure a = panels(), b = other_kind();
+  const auto a_alone = draw_in_one_gnuplot(kDir / "a", {a}), b_alone = draw_in_one_gnuplot(kDir / "b", {b});
+  // Drawn first by the driver's gnuplot: as by a fresh gnuplot without the driver's preamble.
+  BOOST_TEST((a_alone[0] == draw_by_fresh_gnuplot(kDir / "fresh", a)));
+  BOOST_TEST((b_alone[0] == draw_by_fresh_gnuplot(kDir / "fresh", b)));
+  BOOST_REQUIRE(moto::test::is_png(a_alone[0].first) && moto::test::is_svg(a_alone[0].second));
+  BOOST_REQUIRE(moto::test::is_png(b_alone[0].first) && moto::test::is_svg(b_alone[0].second));
+  BOOST_REQUIRE(a_alone[0].second != b_alone[0].second);  // two different figures
+  const auto ab = draw_in_one_gnuplot(kDir / "ab", {a, b}), ba = draw_in_one_gnuplot(kDir / "ba", {b, a});
+  // Exact bytes: the outputs must not depend on what the process drew before (--jobs, --only).
+  BOOST_TEST((ab[1].first == b_alone[0].first), "PNG of the other kind after the panels");
+  BOOST_TEST((ab[1].second == b_alone[0].second), "SVG of the other kind after the panels");
+  BOOST_TEST((ba[1].first == a_alone[0].first), "PNG of the panels after the other kind");
+  BOOST_TEST((ba[1].second == a_alone[0].second), "SVG of the panels after the other kind");
+  // The same figure twice in one gnuplot: the second as the first.
+  const auto aa = draw_in_one_gnuplot(kDir / "aa", {a, a});
+  BOOST_TEST((aa[1] == a_alone[0]));
+  // No temporary (script, outputs) left next to the figures.
+  for (const char* d : {"a", "b", "ab", "ba", "aa"})
+    for (const auto& e : fs::directory_iterator(kDir / d))
+      BOOST_TEST(e.path().string().find(".tmp.") == std::string::npos, e.path().string());
+  fs::remove_all(kDir);
+}
+
+BOOST_AUTO_TEST_CASE(a_failing_script_names_the_figure_and_the_next_figure_is_drawn_as_alone) {
+  if (!have_gnuplot()) {
+    BOOST_TEST_MESSAGE("no gnuplot on PATH: skipped");
+    return;
+  }
+  const Figure a = panels();
+  const auto a_alone = draw_in_one_gnuplot(kDir / "a", {a});
+  const fs::path dir = kDir / "fail";
+  fs::create_directories(dir);
+  std::string error;
+  std::pair<std::string, std::string> after;
+  std::thread t([&] {
+    const std::string bad = (dir / "bad.png").string();
+    try {
+      // Half a multiplot, then an undefined variable: gnuplot stops the script there.
+      moto::bridge::draw_png_and_svg(bad, a.canvas, a.data, "set multiplot\nplot $a using 1:2 with lines\nplot no_such_variable\n");
+    } catch (const std::runtime_error& e) {
+      error = e.what();
+    }
+    const std::string png = (dir / "panels.png").string();
+    moto::bridge::draw_png_and_svg(png, a.canvas, a.data, a.body);
+    after = {file_bytes(png), file_bytes(moto::bridge::svg_path(png))};
+  });
+  t.join();
+  BOOST_TEST(error.find("gnuplot failed") != std::string::npos, error);
+  BOOST_TEST(error.find((dir / "bad.png").string()) != std::string::npos, error);  // names the figure
+  BOOST_TEST(error.find("no_such_variable") != std::string::npos, error);          // and gnuplot's message
+  BOOST_TEST(!fs::exists(dir / "bad.png"));
+  BOOST_TEST(!fs::exists(dir / "bad.svg"));
+  for (const auto& e : fs::directory_iterator(dir))
+    BOOST_TEST(e.path().string().find(".tmp.") == std::string::npos, e.path().string());
+  BOOST_TEST((after == a_alone[0]));
+  fs::remove_all(kDir);
+}
