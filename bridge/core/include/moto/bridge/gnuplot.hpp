@@ -4,6 +4,11 @@
 // a temporary file next to its target, which is written to the target (moto::io::write_file_atomic)
 // only when gnuplot succeeded, so a figure on disk is complete.
 // Data travel inside the script as datablocks ($name << EOD ... EOD), parsed once by gnuplot.
+// draw_png_and_svg runs its figures in one long-lived gnuplot per calling thread (a worker draws
+// all its figures in one process: half a figure's gnuplot CPU is a process's start-up), each
+// after a preamble that brings gnuplot to a fresh process's state, so a figure's bytes do not
+// depend on what its process drew before (docs/benchmarks.md, "One gnuplot per worker thread");
+// draw_png, whose caller sets the terminal, runs a gnuplot of its own.
 #pragma once
 
 #include <string>
@@ -28,10 +33,12 @@ struct FigureCanvas {
 /// `png` with its extension replaced by ".svg" (the SVG drawn beside the PNG).
 std::string svg_path(const std::string& png);
 
-/// Draws the same `body` to `png` (pngcairo) and to svg_path(png) (svg) from ONE gnuplot process:
-/// `data` (datablocks) is parsed once, then per terminal: terminal, output, `body`, "set output".
-/// The body must not set the terminal. Both files are written atomically after gnuplot succeeded;
-/// errors as draw_png.
+/// Draws the same `body` to `png` (pngcairo) and to svg_path(png) (svg) in the calling thread's
+/// gnuplot: `data` (datablocks) is parsed once, then per terminal: terminal, output, `body`,
+/// "set output". The body must not set the terminal nor the svg background (`set termoption`
+/// of anything else is undone for the next figure). Both files are written atomically after
+/// gnuplot succeeded; errors as draw_png (a failed figure's gnuplot is ended, the thread's next
+/// figure starts a new one).
 void draw_png_and_svg(const std::string& png, const FigureCanvas& canvas, const std::string& data,
                       const std::string& body);
 
