@@ -66,8 +66,9 @@ GnuplotSession::~GnuplotSession() {
 int GnuplotSession::run(const std::string& script, std::string& messages, int& died_status) {
   const std::string marker = "moto-end-of-script-" + std::to_string(++scripts_) + " ";
   // `load` stops at a script's first error (the rest of it is skipped); gnuplot, reading commands
-  // from a non-terminal, then goes on with the next line: the marker with the error number.
-  const std::string cmd = "load " + gnuplot_quote(script) + "\nprint sprintf('" + marker + "%d', GPVAL_ERRNO)\n";
+  // from a non-terminal, then goes on with the next line: the marker with the error number, on
+  // stderr (`set print` without a file) whatever the script did with `set print`.
+  const std::string cmd = "load " + gnuplot_quote(script) + "\nset print\nprint sprintf('" + marker + "%d', GPVAL_ERRNO)\n";
   messages.clear();
   died_status = 0;
   auto died = [&] {
