@@ -53,10 +53,10 @@ Figure panels() {
 }
 
 /// A figure of another kind, meant to leave gnuplot's state as unlike a fresh one as a body may:
-/// enhanced text, a rotated right-aligned boxed label, default line-type colours (its last colour
-/// a line type's, not an rgb one), a filled pattern, wide dashed lines, changed terminal options
-/// (line width, dash length, font scale), axis settings, a label and a wide translucent arrow (drawn
-/// last, in front) left set.
+/// enhanced text, a rotated right-aligned boxed rgba label, default line-type colours (its last
+/// curve's a line type's, not an rgb one), a filled pattern, wide dashed lines, changed terminal
+/// options (line width, dash length, font scale), axis settings and a wide translucent dashed
+/// arrow in front, all left set.
 Figure other_kind() {
   Figure f;
   f.name = "other";
