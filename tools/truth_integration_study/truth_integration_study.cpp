@@ -5,12 +5,21 @@
 // Not part of ctest.
 //
 // Usage:
-//   moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS]
+//   moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS [SETTLE_TIME [SET]]]
 //     runs every scenario at logged accuracy ACC, step cap CAP [s] (0: control period / 3, the
-//     plant's rule; -1: uncapped), settling at SETTLE_ACC and SETTLE_CAP (0 0: the logged
-//     setting) and writes the per-run figures to OUT (binary, this program's own format).
+//     plant's rule; -1: uncapped), settling for SETTLE_TIME [s] (default: the danger truth's) at
+//     SETTLE_ACC and SETTLE_CAP (0 0: the logged setting) and writes the per-run figures to OUT
+//     (binary, this program's own format). SET: all (default: danger and suite) or danger.
 //   moto_truth_integration_study compare REF OUT
-//     the budget items of OUT against REF (a run at 1e-9 uncapped): one summary line.
+//     the budget items of OUT against REF (a tight or long-settled run of the same scenarios,
+//     matched by name): one summary line, the runs over the budget and the log start's share.
+//   moto_truth_integration_study settle SETTLE_ACC SETTLE_CAP SETTLE_TIME [JOBS]
+//     the settling's own realizations over the danger scenarios (each run with duration 0: the
+//     settling and the log's first sample).
+//   moto_truth_integration_study trace FILE DURATION
+//     the settling transient of one scenario: its straight run without [[input]] actions from the
+//     realistic start (no settling), logged at the danger truth's setting for DURATION [s]; prints
+//     the envelope max_{t' >= t} |y(t') - y(end)| of the budget items every 0.5 s.
 //   moto_truth_integration_study probe FILE ACC CAP
 //     one scenario file at ACC and CAP: its end message, last sample and realizations.
 #include <algorithm>
@@ -45,9 +54,10 @@ struct RunFig {
   std::vector<std::array<double, 12>> s;
 };
 
-std::vector<rider::Scenario> scenarios(std::vector<bool>& suite) {
+std::vector<rider::Scenario> scenarios(std::vector<bool>& suite, bool danger_only = false) {
   std::vector<rider::Scenario> out;
   for (const char* dir : {"scenarios/danger", "scenarios/paper", "scenarios/tuning"}) {
+    if (danger_only && std::string(dir) != "scenarios/danger") continue;
     std::vector<std::string> files;
     for (const auto& e : fs::directory_iterator(std::string(MOTO_SOURCE_DIR) + "/" + dir))
       if (e.path().extension() == ".toml") files.push_back(e.path().string());
@@ -117,6 +127,28 @@ std::vector<RunFig> read(const std::string& file) {
   return figs;
 }
 
+/// [s] user CPU of this process so far.
+double user_cpu() {
+  rusage ru{};
+  getrusage(RUSAGE_SELF, &ru);
+  return static_cast<double>(ru.ru_utime.tv_sec) + 1e-6 * static_cast<double>(ru.ru_utime.tv_usec);
+}
+
+/// f(sc[i], i) for every scenario on `jobs` threads, the longest first.
+template <class F>
+void for_each_run(const std::vector<rider::Scenario>& sc, unsigned jobs, F f) {
+  std::vector<std::size_t> order(sc.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return sc[a].duration > sc[b].duration; });
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (unsigned j = 0; j < jobs; ++j)
+    pool.emplace_back([&] {
+      for (std::size_t k; (k = next++) < order.size();) f(sc[order[k]], order[k]);
+    });
+  for (std::thread& t : pool) t.join();
+}
+
 int run(int argc, char** argv) {
   if (argc < 7) return 2;
   runs::RealisticSettings st = runs::danger_truth_settings();
@@ -127,36 +159,112 @@ int run(int argc, char** argv) {
   const double settle_cap = std::stod(argv[5]);
   st.settle_max_step = settle_cap < 0.0 ? 1.0 : settle_cap;
   const unsigned jobs = argc > 7 ? static_cast<unsigned>(std::stoi(argv[7])) : 2u;
+  if (argc > 8) st.settle_time = std::stod(argv[8]);
+  const std::string set = argc > 9 ? argv[9] : "all";
+  if (set != "all" && set != "danger") {
+    std::fprintf(stderr, "run: SET is '%s'; allowed: all, danger\n", set.c_str());
+    return 2;
+  }
   std::vector<bool> suite;
-  const std::vector<rider::Scenario> sc = scenarios(suite);
-  std::vector<std::size_t> order(sc.size());
-  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
-  std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return sc[a].duration > sc[b].duration; });
+  const std::vector<rider::Scenario> sc = scenarios(suite, set == "danger");
   std::vector<RunFig> figs(sc.size());
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> pool;
-  for (unsigned j = 0; j < jobs; ++j)
-    pool.emplace_back([&] {
-      for (std::size_t k; (k = next++) < order.size();) figs[order[k]] = run_one(sc[order[k]], suite[order[k]], st);
-    });
-  for (std::thread& t : pool) t.join();
+  for_each_run(sc, jobs, [&](const rider::Scenario& s, std::size_t i) { figs[i] = run_one(s, suite[i], st); });
   write(argv[6], figs);
-  rusage ru{};
-  getrusage(RUSAGE_SELF, &ru);
   long real = 0, steps = 0;
   for (const RunFig& f : figs) real += f.realizations, steps += f.steps;
-  std::printf("%s: %zu runs, %ld realizations, %ld steps, user CPU %.1f s\n", argv[6], figs.size(), real, steps,
-              static_cast<double>(ru.ru_utime.tv_sec) + 1e-6 * static_cast<double>(ru.ru_utime.tv_usec));
+  std::printf("%s: %zu runs, settling %.3g s, %ld realizations, %ld steps, user CPU %.1f s\n", argv[6], figs.size(),
+              st.settle_time, real, steps, user_cpu());
+  return 0;
+}
+
+/// The settling's own cost over the danger scenarios: each run with duration 0 (the settling, then
+/// the log's first sample), so the realizations are the settling's (and the first sample's, none
+/// once the settling has run: the log starts at the settling's last instant).
+int settle(int argc, char** argv) {
+  if (argc < 5) return 2;
+  runs::RealisticSettings st = runs::danger_truth_settings();
+  st.settle_accuracy = std::stod(argv[2]);
+  const double settle_cap = std::stod(argv[3]);
+  st.settle_max_step = settle_cap < 0.0 ? 1.0 : settle_cap;
+  st.settle_time = std::stod(argv[4]);
+  const unsigned jobs = argc > 5 ? static_cast<unsigned>(std::stoi(argv[5])) : 2u;
+  std::vector<bool> suite;
+  std::vector<rider::Scenario> sc = scenarios(suite, true);
+  for (rider::Scenario& s : sc) s.duration = 0.0;
+  std::vector<long> real(sc.size()), steps(sc.size());
+  for_each_run(sc, jobs, [&](const rider::Scenario& s, std::size_t i) {
+    const runs::RunRecord rec = runs::RealisticPlant(st).run(s, {});
+    real[i] = rec.realizations, steps[i] = rec.steps_taken;
+  });
+  long r = 0, n = 0;
+  for (std::size_t i = 0; i < sc.size(); ++i) r += real[i], n += steps[i];
+  std::printf("settling %.3g s at %g, cap %g s: %zu danger runs, %ld realizations, %ld steps, user CPU %.1f s\n",
+              st.settle_time, st.settle_accuracy, st.settle_max_step, sc.size(), r, n, user_cpu());
+  return 0;
+}
+
+/// The settling transient of one scenario (its straight run from the realistic start, without its
+/// [[input]] actions, at the danger truth's logged setting): the envelope of every budget item's
+/// distance to its value at the end, from which the slowest settling mode's rate is read.
+int trace(const std::string& file, double duration) {
+  rider::Scenario s = rider::load_scenario(file);
+  if (s.type != rider::ManoeuvreType::straight) {
+    std::fprintf(stderr, "trace: %s is a %s scenario; allowed: straight\n", file.c_str(), rider::to_string(s.type));
+    return 2;
+  }
+  s.input_events.clear();
+  s.duration = duration;
+  runs::RealisticSettings st = runs::danger_truth_settings();
+  st.settle_time = 0.0;
+  const RunFig f = run_one(s, false, st);
+  // The raw transient (the slow modes' shape): speed error, the rear slip and drive force, the loads, the drive torque.
+  const runs::RunRecord rec = runs::RealisticPlant(st).run(s, {});
+  std::printf("   t [s]  v_x - V [m/s]  kappa_r      F_rx [N]     F_fz [N]     F_rz [N]     tau_D [N m]  pitch [rad]\n");
+  for (std::size_t k = 0; k < rec.samples.size(); k += static_cast<std::size_t>(std::lround(0.5 * s.sample_rate))) {
+    const runs::Sample& m = rec.samples[k];
+    std::printf("%8.2f  %12.5e  %11.5e  %11.5e  %11.5e  %11.5e  %11.5e  %11.5e\n", m.t, m.Z[ix::v_x] - s.speed,
+                m.extras(runs::icontact::kappa_r), m.Z[ix::F_rx], m.extras(runs::icontact::F_fz),
+                m.extras(runs::icontact::F_rz), m.u[iu::tau_D], m.extras(runs::icontact::n));
+  }
+  const std::size_t n = f.s.size();
+  if (n < 2) return 1;
+  // env[k][c]: max over k' >= k of |y_c(k') - y_c(end)|; c as RunFig::s (phi in deg).
+  std::vector<std::array<double, 12>> env(n);
+  std::array<double, 12> m{};
+  for (std::size_t k = n; k-- > 0;) {
+    for (int c = 1; c < 12; ++c) {
+      const double scale = c == 5 ? 180.0 / M_PI : 1.0;
+      m[c] = std::max(m[c], std::abs(f.s[k][c] - f.s[n - 1][c]) * scale);
+    }
+    env[k] = m;
+  }
+  std::printf("%s, %s, %.1f km/h, straight without inputs from the realistic start: %zu samples, %ld realizations\n",
+              s.name.c_str(), s.vehicle_file.c_str(), s.speed * 3.6, n, f.realizations);
+  std::printf("   t [s]  kappa_f   kappa_r   beta_f    beta_r    phi[deg]  F_fx[N]   F_rx[N]   F_fy[N]   F_ry[N]   F_fz[N]   F_rz[N]\n");
+  const auto every = static_cast<std::size_t>(std::lround(0.5 * s.sample_rate));
+  for (std::size_t k = 0; k < n; k += every) {
+    std::printf("%8.2f", f.s[k][0]);
+    for (int c = 1; c < 12; ++c) std::printf("  %8.2e", env[k][c]);
+    std::printf("\n");
+  }
   return 0;
 }
 
 int compare(const std::string& ref_file, const std::string& file) {
-  const std::vector<RunFig> ref = read(ref_file), run = read(file);
-  if (ref.size() != run.size()) return 2;
+  const std::vector<RunFig> ref_all = read(ref_file), run = read(file);
+  std::vector<RunFig> ref;  // ref_all's run of each of run's names
+  for (const RunFig& b : run) {
+    const auto it = std::find_if(ref_all.begin(), ref_all.end(), [&](const RunFig& a) { return a.name == b.name; });
+    if (it == ref_all.end()) {
+      std::fprintf(stderr, "compare: %s has no run %s\n", ref_file.c_str(), b.name.c_str());
+      return 2;
+    }
+    ref.push_back(*it);
+  }
   // Budget (moto/reference_sim/realistic_integration.hpp): slips 1e-5, lean 1e-4 deg, impact 1.5 ms.
   constexpr double kSlip = 1e-5, kLeanDeg = 1e-4, kImpact = 1.5e-3, kWindow = 0.5;  // [-], [deg], [s], [s]
-  double slip = 0, lean = 0, imp = 0, fd = 0, fs_ = 0;
-  std::string w_slip, w_lean, w_imp, w_fd, w_fs;
+  double slip = 0, lean = 0, imp = 0, fd = 0, fs_ = 0, slip0 = 0, f0 = 0, t_slip = 0;
+  std::string w_slip, w_lean, w_imp, w_fd, w_fs, w_slip0, w_f0;
   long real = 0, steps = 0;
   int over = 0, changed = 0;
   for (std::size_t i = 0; i < ref.size(); ++i) {
@@ -173,10 +281,16 @@ int compare(const std::string& ref_file, const std::string& file) {
     double t_max = 1e9;
     if (a.t_impact >= 0) t_max = a.t_impact - kWindow;
     if (b.t_impact >= 0) t_max = std::min(t_max, b.t_impact - kWindow);
-    double r_slip = 0, r_lean = 0, r_f = 0;
+    double r_slip = 0, r_lean = 0, r_f = 0, r_t = 0, r_slip0 = 0, r_f0 = 0;
     const std::size_t n = std::min(a.s.size(), b.s.size());
     for (std::size_t k = 0; k < n && a.s[k][0] <= t_max; ++k) {
-      for (int c = 1; c <= 4; ++c) r_slip = std::max(r_slip, std::abs(a.s[k][c] - b.s[k][c]));
+      for (int c = 1; c <= 4; ++c) {
+        const double d = std::abs(a.s[k][c] - b.s[k][c]);
+        if (d > r_slip) r_slip = d, r_t = a.s[k][0];
+        if (k == 0) r_slip0 = std::max(r_slip0, d);  // the log's start: the settling's share
+      }
+      if (k == 0)
+        for (int c = 6; c < 12; ++c) r_f0 = std::max(r_f0, std::abs(a.s[k][c] - b.s[k][c]));
       r_lean = std::max(r_lean, std::abs(a.s[k][5] - b.s[k][5]) * 180.0 / M_PI);
       for (int c = 6; c < 12; ++c) r_f = std::max(r_f, std::abs(a.s[k][c] - b.s[k][c]));
     }
@@ -188,7 +302,10 @@ int compare(const std::string& ref_file, const std::string& file) {
     auto worst = [&](double v, double& m, std::string& who) {
       if (v > m) m = v, who = a.name;
     };
+    if (r_slip > slip) t_slip = r_t;
     worst(r_slip, slip, w_slip);
+    worst(r_slip0, slip0, w_slip0);
+    worst(r_f0, f0, w_f0);
     worst(r_lean, lean, w_lean);
     worst(r_imp, imp, w_imp);
     worst(r_f, b.suite ? fs_ : fd, b.suite ? w_fs : w_fd);
@@ -197,6 +314,8 @@ int compare(const std::string& ref_file, const std::string& file) {
               "changed %d | danger F %.3g N (%s) suite F %.3g N (%s)\n",
               file.c_str(), real, steps, slip, w_slip.c_str(), lean, w_lean.c_str(), imp * 1e3, w_imp.c_str(), over,
               changed, fd, w_fd.c_str(), fs_, w_fs.c_str());
+  std::printf("  worst slip at t = %.3f s; at the log's start: slip %.2g (%s), F %.3g N (%s)\n", t_slip, slip0,
+              w_slip0.c_str(), f0, w_f0.c_str());
   return 0;
 }
 
@@ -220,9 +339,11 @@ int main(int argc, char** argv) {
   const std::string what = argc > 1 ? argv[1] : "";
   if (what == "probe" && argc == 5) return probe(argv[2], std::stod(argv[3]), std::stod(argv[4]));
   if (what == "run") return run(argc, argv);
+  if (what == "settle") return settle(argc, argv);
+  if (what == "trace" && argc == 4) return trace(argv[2], std::stod(argv[3]));
   if (what == "compare" && argc == 4) return compare(argv[2], argv[3]);
   std::fprintf(stderr,
                "usage: moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS] | compare REF OUT | "
-               "probe FILE ACC CAP\n");
+               "probe FILE ACC CAP | settle SETTLE_ACC SETTLE_CAP SETTLE_TIME [JOBS] | trace FILE DURATION\n");
   return 2;
 }
