@@ -1,5 +1,6 @@
 // The danger truth's integration settings judged against a tight reference (docs/benchmarks.md,
-// "The impact instant localized within the step"): the realistic plant alone, as `moto danger`
+// "The impact instant localized within the step"), and its settling against a long one ("The danger
+// truth's settling against a settled start"): the realistic plant alone, as `moto danger`
 // runs it (tests/support/plant_truth.hpp: runs::RealisticPlant, its settling, event_truth), on
 // every danger scenario and the 16 suite scenarios (scenarios/paper, scenarios/tuning; 200 Hz).
 // Not part of ctest.
@@ -9,7 +10,8 @@
 //     runs every scenario at logged accuracy ACC, step cap CAP [s] (0: control period / 3, the
 //     plant's rule; -1: uncapped), settling for SETTLE_TIME [s] (default: the danger truth's) at
 //     SETTLE_ACC and SETTLE_CAP (0 0: the logged setting) and writes the per-run figures to OUT
-//     (binary, this program's own format). SET: all (default: danger and suite) or danger.
+//     (binary, this program's own format). SET: all (default: danger and suite), danger, or @FILE
+//     (the danger scenarios named in FILE, one a line).
 //   moto_truth_integration_study compare REF OUT
 //     the budget items of OUT against REF (a tight or long-settled run of the same scenarios,
 //     matched by name): one summary line, the runs over the budget and the log start's share.
@@ -161,12 +163,29 @@ int run(int argc, char** argv) {
   const unsigned jobs = argc > 7 ? static_cast<unsigned>(std::stoi(argv[7])) : 2u;
   if (argc > 8) st.settle_time = std::stod(argv[8]);
   const std::string set = argc > 9 ? argv[9] : "all";
-  if (set != "all" && set != "danger") {
-    std::fprintf(stderr, "run: SET is '%s'; allowed: all, danger\n", set.c_str());
+  if (set != "all" && set != "danger" && set.rfind('@', 0) != 0) {
+    std::fprintf(stderr, "run: SET is '%s'; allowed: all, danger, @FILE (danger scenario names, one a line)\n",
+                 set.c_str());
     return 2;
   }
   std::vector<bool> suite;
-  const std::vector<rider::Scenario> sc = scenarios(suite, set == "danger");
+  std::vector<rider::Scenario> sc = scenarios(suite, set != "all");
+  if (set[0] == '@') {  // the named danger runs only
+    std::ifstream in(set.substr(1));
+    std::vector<std::string> names;
+    for (std::string line; std::getline(in, line);)
+      if (!line.empty()) names.push_back(line);
+    std::vector<rider::Scenario> kept;
+    for (const rider::Scenario& s : sc)
+      if (std::find(names.begin(), names.end(), s.name) != names.end()) kept.push_back(s);
+    if (kept.size() != names.size()) {
+      std::fprintf(stderr, "run: %s names %zu runs, %zu of them danger scenarios\n", set.c_str() + 1, names.size(),
+                   kept.size());
+      return 2;
+    }
+    sc = kept;
+    suite.assign(sc.size(), false);
+  }
   std::vector<RunFig> figs(sc.size());
   for_each_run(sc, jobs, [&](const rider::Scenario& s, std::size_t i) { figs[i] = run_one(s, suite[i], st); });
   write(argv[6], figs);
@@ -217,14 +236,15 @@ int trace(const std::string& file, double duration) {
   runs::RealisticSettings st = runs::danger_truth_settings();
   st.settle_time = 0.0;
   const RunFig f = run_one(s, false, st);
-  // The raw transient (the slow modes' shape): speed error, the rear slip and drive force, the loads, the drive torque.
+  // The raw transient (the slow modes' shape): speed error, the distance behind x = V t (where a manoeuvre
+  // placed by distance meets the run), the rear slip and drive force, the loads, the drive torque.
   const runs::RunRecord rec = runs::RealisticPlant(st).run(s, {});
-  std::printf("   t [s]  v_x - V [m/s]  kappa_r      F_rx [N]     F_fz [N]     F_rz [N]     tau_D [N m]  pitch [rad]\n");
+  std::printf("   t [s]  v_x - V [m/s]  x - V t [m]  kappa_r      F_rx [N]     F_fz [N]     F_rz [N]     tau_D [N m]  pitch [rad]\n");
   for (std::size_t k = 0; k < rec.samples.size(); k += static_cast<std::size_t>(std::lround(0.5 * s.sample_rate))) {
     const runs::Sample& m = rec.samples[k];
-    std::printf("%8.2f  %12.5e  %11.5e  %11.5e  %11.5e  %11.5e  %11.5e  %11.5e\n", m.t, m.Z[ix::v_x] - s.speed,
-                m.extras(runs::icontact::kappa_r), m.Z[ix::F_rx], m.extras(runs::icontact::F_fz),
-                m.extras(runs::icontact::F_rz), m.u[iu::tau_D], m.extras(runs::icontact::n));
+    std::printf("%8.2f  %12.5e  %11.5e  %11.5e  %11.5e  %11.5e  %11.5e  %11.5e  %11.5e\n", m.t, m.Z[ix::v_x] - s.speed,
+                m.Z[ifull::x] - s.speed * m.t, m.extras(runs::icontact::kappa_r), m.Z[ix::F_rx],
+                m.extras(runs::icontact::F_fz), m.extras(runs::icontact::F_rz), m.u[iu::tau_D], m.extras(runs::icontact::n));
   }
   const std::size_t n = f.s.size();
   if (n < 2) return 1;
@@ -251,16 +271,19 @@ int trace(const std::string& file, double duration) {
 }
 
 int compare(const std::string& ref_file, const std::string& file) {
-  const std::vector<RunFig> ref_all = read(ref_file), run = read(file);
-  std::vector<RunFig> ref;  // ref_all's run of each of run's names
-  for (const RunFig& b : run) {
+  const std::vector<RunFig> ref_all = read(ref_file), run_all = read(file);
+  std::vector<RunFig> ref, run;  // the runs of both files, matched by name (a subset run: its names)
+  for (const RunFig& b : run_all) {
     const auto it = std::find_if(ref_all.begin(), ref_all.end(), [&](const RunFig& a) { return a.name == b.name; });
-    if (it == ref_all.end()) {
-      std::fprintf(stderr, "compare: %s has no run %s\n", ref_file.c_str(), b.name.c_str());
-      return 2;
-    }
-    ref.push_back(*it);
+    if (it != ref_all.end()) ref.push_back(*it), run.push_back(b);
   }
+  if (run.empty()) {
+    std::fprintf(stderr, "compare: %s and %s share no run\n", ref_file.c_str(), file.c_str());
+    return 2;
+  }
+  if (run.size() != run_all.size() || run.size() != ref_all.size())
+    std::printf("  %zu runs in both (%zu in %s, %zu in %s)\n", run.size(), ref_all.size(), ref_file.c_str(),
+                run_all.size(), file.c_str());
   // Budget (moto/reference_sim/realistic_integration.hpp): slips 1e-5, lean 1e-4 deg, impact 1.5 ms.
   constexpr double kSlip = 1e-5, kLeanDeg = 1e-4, kImpact = 1.5e-3, kWindow = 0.5;  // [-], [deg], [s], [s]
   double slip = 0, lean = 0, imp = 0, fd = 0, fs_ = 0, slip0 = 0, f0 = 0, t_slip = 0;
@@ -343,7 +366,7 @@ int main(int argc, char** argv) {
   if (what == "trace" && argc == 4) return trace(argv[2], std::stod(argv[3]));
   if (what == "compare" && argc == 4) return compare(argv[2], argv[3]);
   std::fprintf(stderr,
-               "usage: moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS] | compare REF OUT | "
+               "usage: moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS [SETTLE_TIME [SET]]] | compare REF OUT | "
                "probe FILE ACC CAP | settle SETTLE_ACC SETTLE_CAP SETTLE_TIME [JOBS] | trace FILE DURATION\n");
   return 2;
 }

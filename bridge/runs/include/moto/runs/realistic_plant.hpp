@@ -17,8 +17,14 @@
 
 namespace moto::runs {
 
-/// [s] Settling of the registry's realistic plant before its log (make_plant): ~15 time constants
-/// of the slowest settling mode (docs/paper_suite.md).
+/// [s] Settling of the registry's realistic plant and of the danger truth before its log
+/// (make_plant, danger_truth_settings): the load transfer of the start (70-80 N, docs/paper_suite.md)
+/// settles within it, the rider's speed loop does not. Its PI (bandwidth 1 rad/s, zero at a quarter
+/// of it) winds up the ~13 N m of drive torque the realistic plant needs beyond the matched
+/// feed-forward on the slowest mode, time constant 2.2 s (10 km/h) to 2.7 s (145 km/h): after 3 s
+/// the speed is 0.09 m/s low, kappa_r ~1e-4 off, and the run 0.31 m ahead of where a settled run
+/// meets a manoeuvre placed by distance (docs/benchmarks.md, "The danger truth's settling against a
+/// settled start (2026-12-17)").
 constexpr double kRealisticSettleTime = 3.0;
 
 struct RealisticSettings {
