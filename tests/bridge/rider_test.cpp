@@ -444,6 +444,28 @@ BOOST_AUTO_TEST_CASE(speed_steps) {
   }
 }
 
+// speed_integral_start: the speed PI's integral starts there (a start on a plant that needs more drive
+// torque than the feed-forward), so on the equilibrium state at the target speed (speed error 0) the
+// first tau_D is the feed-forward (the equilibrium's) plus it, to the round-off of the sum; the
+// default is 0.
+BOOST_AUTO_TEST_CASE(speed_integral_starts_at_its_option) {
+  const VehicleParams& p = test::gsxr1000();
+  const double V = units::kph_to_mps(80);
+  const FullState Z = equilibrium_state(V);
+  const double ff = straight_running_equilibrium(p, ModelConfig{}, V).u(iu::tau_D);  // [N m]
+  BOOST_CHECK_EQUAL(RiderOptions{}.speed_integral_start, 0.0);
+  for (double start : {0.0, 13.2, -5.0}) {  // [N m]; 13.2: the realistic plant's need at 10 km/h
+    RiderOptions o;
+    o.speed_integral_start = start;
+    Rider r(p, ModelConfig{}, RiderTarget{make_straight_path(), V}, o);
+    const Input u = r(0.0, Z);
+    MOTO_CHECK_CLOSE(u(iu::tau_D), ff + start, (Tol{1e-12, 1e-12}), "first tau_D with the integral at its start");
+  }
+  RiderOptions bad;
+  bad.speed_integral_start = std::nan("");
+  BOOST_CHECK_THROW(Rider(p, ModelConfig{}, RiderTarget{make_straight_path(), V}, bad), std::invalid_argument);
+}
+
 // A roll disturbance (0.3 rad/s roll rate at 100 km/h) is recovered: back upright on y = 0.
 BOOST_AUTO_TEST_CASE(roll_disturbance_recovered) {
   const VehicleParams& p = test::gsxr1000();

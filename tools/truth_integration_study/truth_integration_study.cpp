@@ -6,20 +6,21 @@
 // Not part of ctest.
 //
 // Usage:
-//   moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS [SETTLE_TIME [SET]]]
+//   moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS [SETTLE_TIME [SET [preload]]]]
 //     runs every scenario at logged accuracy ACC, step cap CAP [s] (0: control period / 3, the
 //     plant's rule; -1: uncapped), settling for SETTLE_TIME [s] (default: the danger truth's) at
 //     SETTLE_ACC and SETTLE_CAP (0 0: the logged setting) and writes the per-run figures to OUT
 //     (binary, this program's own format). SET: all (default: danger and suite), danger, or @FILE
-//     (the danger scenarios named in FILE, one a line).
+//     (the danger scenarios named in FILE, one a line). preload: the rider's speed integral starts at
+//     its value on the plant's own straight-running state (speed_integral_settled), not at 0.
 //   moto_truth_integration_study compare REF OUT
 //     the budget items of OUT against REF (a tight or long-settled run of the same scenarios,
 //     matched by name): one summary line, the runs over the budget and the log start's share.
 //   moto_truth_integration_study settle SETTLE_ACC SETTLE_CAP SETTLE_TIME [JOBS]
 //     the settling's own realizations over the danger scenarios (each run with duration 0: the
 //     settling and the log's first sample).
-//   moto_truth_integration_study trace FILE DURATION
-//     the settling transient of one scenario: its straight run without [[input]] actions from the
+//   moto_truth_integration_study trace FILE DURATION [preload]
+//     the settling transient of one scenario (preload: the speed integral as for run): its straight run without [[input]] actions from the
 //     realistic start (no settling), logged at the danger truth's setting for DURATION [s]; prints
 //     the envelope max_{t' >= t} |y(t') - y(end)| of the budget items every 0.5 s.
 //   moto_truth_integration_study probe FILE ACC CAP
@@ -151,6 +152,19 @@ void for_each_run(const std::vector<rider::Scenario>& sc, unsigned jobs, F f) {
   for (std::thread& t : pool) t.join();
 }
 
+/// [N m] The speed PI's integral on the realistic plant's own straight-running state at the scenario's
+/// speed, read from a 40 s settling (15 time constants of the speed loop's slowest mode, 2.7 s): the
+/// rider's tau_D there (feed-forward + integral, the speed error ~1e-8 m/s) less its tau_D at the
+/// realistic start (the feed-forward alone). A study's stand-in for the integral solved from the
+/// plant's derivatives (v_x' = 0 for tau_D on the settled pose).
+double speed_integral_settled(rider::Scenario s, runs::RealisticSettings st) {
+  s.duration = 0.0;
+  st.settle_time = 0.0;
+  const double ff = runs::RealisticPlant(st).run(s, {}).samples.front().u[iu::tau_D];
+  st.settle_time = 40.0;
+  return runs::RealisticPlant(st).run(s, {}).samples.front().u[iu::tau_D] - ff;
+}
+
 int run(int argc, char** argv) {
   if (argc < 7) return 2;
   runs::RealisticSettings st = runs::danger_truth_settings();
@@ -186,8 +200,18 @@ int run(int argc, char** argv) {
     sc = kept;
     suite.assign(sc.size(), false);
   }
+  const bool preload = argc > 10 && std::string(argv[10]) == "preload";
+  if (argc > 10 && !preload) {
+    std::fprintf(stderr, "run: START is '%s'; allowed: preload\n", argv[10]);
+    return 2;
+  }
   std::vector<RunFig> figs(sc.size());
-  for_each_run(sc, jobs, [&](const rider::Scenario& s, std::size_t i) { figs[i] = run_one(s, suite[i], st); });
+  for_each_run(sc, jobs, [&](const rider::Scenario& s, std::size_t i) {
+    if (!preload) return void(figs[i] = run_one(s, suite[i], st));
+    rider::Scenario p = s;
+    p.rider.speed_integral_start = speed_integral_settled(s, st);
+    figs[i] = run_one(p, suite[i], st);
+  });
   write(argv[6], figs);
   long real = 0, steps = 0;
   for (const RunFig& f : figs) real += f.realizations, steps += f.steps;
@@ -225,7 +249,7 @@ int settle(int argc, char** argv) {
 /// The settling transient of one scenario (its straight run from the realistic start, without its
 /// [[input]] actions, at the danger truth's logged setting): the envelope of every budget item's
 /// distance to its value at the end, from which the slowest settling mode's rate is read.
-int trace(const std::string& file, double duration) {
+int trace(const std::string& file, double duration, bool preload) {
   rider::Scenario s = rider::load_scenario(file);
   if (s.type != rider::ManoeuvreType::straight) {
     std::fprintf(stderr, "trace: %s is a %s scenario; allowed: straight\n", file.c_str(), rider::to_string(s.type));
@@ -234,6 +258,7 @@ int trace(const std::string& file, double duration) {
   s.input_events.clear();
   s.duration = duration;
   runs::RealisticSettings st = runs::danger_truth_settings();
+  if (preload) s.rider.speed_integral_start = speed_integral_settled(s, st);
   st.settle_time = 0.0;
   const RunFig f = run_one(s, false, st);
   // The raw transient (the slow modes' shape): speed error, the distance behind x = V t (where a manoeuvre
@@ -363,10 +388,11 @@ int main(int argc, char** argv) {
   if (what == "probe" && argc == 5) return probe(argv[2], std::stod(argv[3]), std::stod(argv[4]));
   if (what == "run") return run(argc, argv);
   if (what == "settle") return settle(argc, argv);
-  if (what == "trace" && argc == 4) return trace(argv[2], std::stod(argv[3]));
+  if (what == "trace" && (argc == 4 || (argc == 5 && std::string(argv[4]) == "preload")))
+    return trace(argv[2], std::stod(argv[3]), argc == 5);
   if (what == "compare" && argc == 4) return compare(argv[2], argv[3]);
   std::fprintf(stderr,
-               "usage: moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS [SETTLE_TIME [SET]]] | compare REF OUT | "
-               "probe FILE ACC CAP | settle SETTLE_ACC SETTLE_CAP SETTLE_TIME [JOBS] | trace FILE DURATION\n");
+               "usage: moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS [SETTLE_TIME [SET [preload]]]] | compare REF OUT | "
+               "probe FILE ACC CAP | settle SETTLE_ACC SETTLE_CAP SETTLE_TIME [JOBS] | trace FILE DURATION [preload]\n");
   return 2;
 }

@@ -36,6 +36,7 @@ void check_options(const RiderOptions& o) {
   require(pos(o.sample_rate), "sample_rate must be > 0 Hz");
   require(pos(o.speed_bandwidth), "speed_bandwidth must be > 0 rad/s");
   require(std::isfinite(o.speed_integral_ratio) && o.speed_integral_ratio >= 0.0, "speed_integral_ratio must be >= 0");
+  require(std::isfinite(o.speed_integral_start), "speed_integral_start must be finite");
   require(pos(o.drive_torque_limit) && pos(o.brake_torque_limit), "torque limits must be > 0 N m");
   require(pos(o.lateral_error_scale) && pos(o.heading_error_scale) && pos(o.roll_error_scale) &&
               pos(o.lateral_integral_scale) && pos(o.steer_torque_scale),
@@ -244,7 +245,7 @@ void Rider::reset() {
   k_last_ = 0;
   station_ = 0.0;
   int_e_y_ = 0.0;
-  int_speed_ = 0.0;
+  int_speed_ = opt_.speed_integral_start;
   rate_int_e_y_ = 0.0;
   rate_int_speed_ = 0.0;
   v_ref_ = target_.speed;

@@ -51,6 +51,9 @@ struct RiderOptions {
   // --- speed loop (tau_D / tau_Br) ---
   double speed_bandwidth = 1.0;       ///< [rad/s] crossover of the proportional part, Kp = m_eff R_r * this
   double speed_integral_ratio = 0.25; ///< [-] PI zero / bandwidth: Ki = Kp * bandwidth * this
+  /// [N m] the speed PI's integral at the start (reset): 0, or the drive torque a plant needs at the
+  /// target speed beyond the feed-forward (a start on that plant's own straight-running state).
+  double speed_integral_start = 0.0;
   double drive_torque_limit = 500.0;  ///< [N m] tau_D <= this (rear-wheel torque)
   double brake_torque_limit = 1000.0; ///< [N m] tau_Br <= this
 
