@@ -22,9 +22,10 @@ namespace moto::runs {
 /// settles within it, the rider's speed loop does not. Its PI (bandwidth 1 rad/s, zero at a quarter
 /// of it) winds up the ~13 N m of drive torque the realistic plant needs beyond the matched
 /// feed-forward on the slowest mode, time constant 2.2 s (10 km/h) to 2.7 s (145 km/h): after 3 s
-/// the speed is 0.09 m/s low, kappa_r ~1e-4 off, and the run 0.31 m ahead of where a settled run
-/// meets a manoeuvre placed by distance (docs/benchmarks.md, "The danger truth's settling against a
-/// settled start (2026-12-17)").
+/// the speed is 0.09 m/s low, kappa_r ~1e-4 off, and a manoeuvre placed by distance comes 0.31 m
+/// earlier in the log than after a full settling; labels, causes and sides are those of a 20 s
+/// settling, samples and event times are not within the integration budget of it (docs/benchmarks.md,
+/// "The danger truth's settling against a settled start (2026-12-17)").
 constexpr double kRealisticSettleTime = 3.0;
 
 struct RealisticSettings {
