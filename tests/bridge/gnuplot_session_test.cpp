@@ -118,10 +118,8 @@ const fs::path kDir = fs::temp_directory_path() / ("moto_gnuplot_session_test_" 
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(a_figure_after_another_has_the_bytes_of_the_figure_drawn_alone) {
-  if (!have_gnuplot()) {
-    BOOST_TEST_MESSAGE("no gnuplot on PATH: skipped");
-    return;
-  }
+  // scripts/setup.sh installs gnuplot; a machine without it fails here rather than passing unseen.
+  BOOST_REQUIRE_MESSAGE(have_gnuplot(), "no gnuplot on PATH (Debian package gnuplot-nox)");
   const Figure a = panels(), b = other_kind();
   const auto a_alone = draw_in_one_gnuplot(kDir / "a", {a}), b_alone = draw_in_one_gnuplot(kDir / "b", {b});
   // Drawn first by the driver's gnuplot: as by a fresh gnuplot without the driver's preamble.
@@ -147,10 +145,8 @@ BOOST_AUTO_TEST_CASE(a_figure_after_another_has_the_bytes_of_the_figure_drawn_al
 }
 
 BOOST_AUTO_TEST_CASE(a_failing_script_names_the_figure_and_the_next_figure_is_drawn_as_alone) {
-  if (!have_gnuplot()) {
-    BOOST_TEST_MESSAGE("no gnuplot on PATH: skipped");
-    return;
-  }
+  // scripts/setup.sh installs gnuplot; a machine without it fails here rather than passing unseen.
+  BOOST_REQUIRE_MESSAGE(have_gnuplot(), "no gnuplot on PATH (Debian package gnuplot-nox)");
   const Figure a = panels();
   const auto a_alone = draw_in_one_gnuplot(kDir / "a", {a});
   const fs::path dir = kDir / "fail";
@@ -165,9 +161,13 @@ BOOST_AUTO_TEST_CASE(a_failing_script_names_the_figure_and_the_next_figure_is_dr
     } catch (const std::runtime_error& e) {
       error = e.what();
     }
-    const std::string png = (dir / "panels.png").string();
-    moto::bridge::draw_png_and_svg(png, a.canvas, a.data, a.body);
-    after = {file_bytes(png), file_bytes(moto::bridge::svg_path(png))};
+    try {  // an exception must not escape the thread (std::terminate); an empty `after` fails below
+      const std::string png = (dir / "panels.png").string();
+      moto::bridge::draw_png_and_svg(png, a.canvas, a.data, a.body);
+      after = {file_bytes(png), file_bytes(moto::bridge::svg_path(png))};
+    } catch (const std::exception& e) {
+      BOOST_TEST_MESSAGE(std::string("the figure after the failure threw: ") + e.what());
+    }
   });
   t.join();
   BOOST_TEST(error.find("gnuplot failed") != std::string::npos, error);

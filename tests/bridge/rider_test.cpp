@@ -459,7 +459,9 @@ BOOST_AUTO_TEST_CASE(speed_integral_starts_at_its_option) {
     o.speed_integral_start = start;
     Rider r(p, ModelConfig{}, RiderTarget{make_straight_path(), V}, o);
     const Input u = r(0.0, Z);
-    MOTO_CHECK_CLOSE(u(iu::tau_D), ff + start, (Tol{1e-12, 1e-12}), "first tau_D with the integral at its start");
+    // [N m] the sum's rounding (eps |ff + start| ~ 1e-14) plus Kp times the speed's rounding
+    // (Kp = m_eff R_r speed_bandwidth ~ 1e2 N m s/m, eps V ~ 5e-15 m/s: ~5e-13).
+    MOTO_CHECK_CLOSE(u(iu::tau_D), ff + start, (Tol{0.0, 1e-12}), "first tau_D with the integral at its start");
   }
   RiderOptions bad;
   bad.speed_integral_start = std::nan("");

@@ -67,8 +67,17 @@ Ran run_in_session(const std::string& script) {
     return r;
   }
   int died_status = 0;
-  r.status = t_session->run(script, r.messages, died_status);
-  if (r.status < 0) r.status = died_status != 0 ? died_status : -1;
+  try {
+    r.status = t_session->run(script, r.messages, died_status);
+  } catch (...) {  // a session in an unknown state is never reused
+    t_session.reset();
+    throw;
+  }
+  if (r.status < 0) {
+    r.status = died_status != 0 ? died_status : -1;
+    r.messages = "gnuplot ended during the figure (wait status " + std::to_string(r.status) + ")" +
+                 (r.messages.empty() ? std::string() : "; " + r.messages);
+  }
   if (r.status != 0) t_session.reset();
   return r;
 }
@@ -87,7 +96,11 @@ void run_gnuplot(const std::string& first, const std::string& script_text, const
     std::ofstream gp(script);
     if (!gp) throw std::runtime_error("cannot write the gnuplot script " + script);
     gp << script_text;
-    if (!gp) throw std::runtime_error("cannot write the gnuplot script " + script);
+    if (!gp) {
+      gp.close();
+      fs::remove(script, ec);
+      throw std::runtime_error("cannot write the gnuplot script " + script);
+    }
   }
   Ran r;
   try {
@@ -107,13 +120,18 @@ void run_gnuplot(const std::string& first, const std::string& script_text, const
                              "; install gnuplot (Debian package gnuplot-nox; scripts/setup.sh does)");
   }
   // gnuplot's own outputs are the temporaries; the figures reach their targets through the one atomic writer.
-  for (const Output& o : outputs) {
-    std::string bytes;
-    {
-      std::ifstream in(o.tmp, std::ios::binary);
-      bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  try {
+    for (const Output& o : outputs) {
+      std::string bytes;
+      {
+        std::ifstream in(o.tmp, std::ios::binary);
+        bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+      }
+      io::write_file_atomic(o.target, [&bytes](std::ostream& os) { os.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
     }
-    io::write_file_atomic(o.target, [&bytes](std::ostream& os) { os.write(bytes.data(), static_cast<std::streamsize>(bytes.size())); });
+  } catch (...) {
+    remove_tmps();
+    throw;
   }
   remove_tmps();
 }
@@ -135,7 +153,10 @@ namespace {
 // are those of the figure drawn by a fresh gnuplot whatever that gnuplot drew before (gnuplot
 // 5.4's terminals keep state from one output to the next; docs/benchmarks.md, "One gnuplot per
 // worker thread"; tests/bridge/gnuplot_session_test.cpp draws figures in both orders):
-// - `reset session`: every setting, variable and datablock as at start-up;
+// - `reset session`: every setting, variable and datablock as at start-up, except what gnuplot's
+//   `reset` leaves (the line types' other properties, encoding, decimal sign, locale, fit
+//   settings, load path), the working directory and an open `set table`: no figure touches them
+//   (the header's rule);
 // - an empty svg page to /dev/null (`set multiplot` / `unset multiplot`: nothing drawn). The svg
 //   terminal draws a page's first group in the colour mode the previous page ended with (an rgb
 //   or line-type stroke instead of currentColor), and its page start sets the default mode: the

@@ -40,6 +40,9 @@ GnuplotSession::GnuplotSession() {
   posix_spawn_file_actions_adddup2(&fa, in[1], 0);
   posix_spawn_file_actions_adddup2(&fa, out[1], 1);
   posix_spawn_file_actions_adddup2(&fa, out[1], 2);
+  // Nothing else reaches gnuplot: a descriptor another thread opened without close-on-exec (an
+  // std::ofstream's) would otherwise stay open in it for the thread's whole life.
+  posix_spawn_file_actions_addclosefrom_np(&fa, 3);
   char name[] = "gnuplot";
   char* argv[] = {name, nullptr};
   const int rc = ::posix_spawnp(&pid_, name, &fa, nullptr, argv, environ);

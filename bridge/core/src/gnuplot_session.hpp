@@ -28,7 +28,8 @@ class GnuplotSession {
  private:
   pid_t pid_ = -1;
   int in_ = -1;   // our end of gnuplot's stdin (a socket: writes to a dead gnuplot fail, no SIGPIPE)
-  int out_ = -1;  // our end of gnuplot's stdout and stderr (one pipe, in gnuplot's order)
+  int out_ = -1;  // our end of gnuplot's stdout and stderr (one pipe; stdout is block-buffered, so its
+                  // text may come after the end marker: messages are for people, never parsed)
   unsigned long scripts_ = 0;  // scripts run: each end marker is unique
   std::string pending_;        // bytes read past the last complete line
 };

@@ -36,8 +36,11 @@ std::string svg_path(const std::string& png);
 /// Draws the same `body` to `png` (pngcairo) and to svg_path(png) (svg) in the calling thread's
 /// gnuplot: `data` (datablocks) is parsed once, then per terminal: terminal, output, `body`,
 /// "set output". The body must not set the terminal nor the svg background (`set termoption`
-/// of anything else is undone for the next figure). Both files are written atomically after
-/// gnuplot succeeded; errors as draw_png (a failed figure's gnuplot is ended, the thread's next
+/// of anything else is undone for the next figure), nor what `reset session` leaves for the next
+/// figure: `set linetype`, `set encoding`, `set decimalsign`, `set locale`, `set fit`,
+/// `set loadpath`, `cd`, or a `set table` left open. Both files are written atomically after
+/// gnuplot succeeded; errors as draw_png, the status being gnuplot's error number, 127 when it
+/// cannot be started or its wait status when it ended during the figure (a failed figure's gnuplot is ended, the thread's next
 /// figure starts a new one).
 void draw_png_and_svg(const std::string& png, const FigureCanvas& canvas, const std::string& data,
                       const std::string& body);
