@@ -264,12 +264,19 @@ int trace(const std::string& file, double duration, bool preload) {
   // The raw transient (the slow modes' shape): speed error, the distance behind x = V t (where a manoeuvre
   // placed by distance meets the run), the rear slip and drive force, the loads, the drive torque.
   const runs::RunRecord rec = runs::RealisticPlant(st).run(s, {});
+  int i_pitch = -1;  // the realistic plant's own "pitch" column, found by name (not by its position)
+  for (std::size_t c = 0; c < rec.extra_columns.size(); ++c)
+    if (rec.extra_columns[c].name == "pitch") i_pitch = static_cast<int>(c);
+  if (i_pitch < 0) {
+    std::fprintf(stderr, "trace: the plant's record has no pitch column\n");
+    return 1;
+  }
   std::printf("   t [s]  v_x - V [m/s]  x - V t [m]  kappa_r      F_rx [N]     F_fz [N]     F_rz [N]     tau_D [N m]  pitch [rad]\n");
   for (std::size_t k = 0; k < rec.samples.size(); k += static_cast<std::size_t>(std::lround(0.5 * s.sample_rate))) {
     const runs::Sample& m = rec.samples[k];
     std::printf("%8.2f  %12.5e  %11.5e  %11.5e  %11.5e  %11.5e  %11.5e  %11.5e  %11.5e\n", m.t, m.Z[ix::v_x] - s.speed,
                 m.Z[ifull::x] - s.speed * m.t, m.extras(runs::icontact::kappa_r), m.Z[ix::F_rx],
-                m.extras(runs::icontact::F_fz), m.extras(runs::icontact::F_rz), m.u[iu::tau_D], m.extras(runs::icontact::n));
+                m.extras(runs::icontact::F_fz), m.extras(runs::icontact::F_rz), m.u[iu::tau_D], m.extras(i_pitch));
   }
   const std::size_t n = f.s.size();
   if (n < 2) return 1;
