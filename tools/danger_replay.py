@@ -1,0 +1,521 @@
+#!/usr/bin/env python3
+"""The danger monitor's warning logic replayed from a `moto danger` output directory (its summary.json
+and every run's monitor.csv and truth.csv): a second implementation, in Python, of `warnings()` of
+estimator/src/danger/monitor.cpp with its `WarningLatch` (estimator/include/moto/estimator/danger/
+warning_latch.hpp) and of `judge()` of bridge/danger/src/monitor_pass.cpp (docs/danger.md, "Warnings"),
+to screen a change of the monitor's rules on saved runs before a real run is made.
+
+Usage (from the repository root; Python 3.11 or newer for tomllib, and numpy):
+
+    python3 tools/danger_replay.py validate <moto danger --out directory> [--thresholds data/danger/thresholds.toml]
+    python3 tools/danger_replay.py screen <moto danger --out directory> [--thresholds ...] [--set key=value ...]
+
+validate: replays every run's warnings in each pass (imu, ekf, ukf, truth) with the thresholds file's
+values, compares them sample for sample with monitor.csv's own warning columns and, per dangerous or
+safe run, the detection, lead (within 1e-9 s), first class, wrong-class flag, onsets and early
+warnings with summary.json's. One line per pass; exit code 1 if the ekf, ukf or truth pass differs on
+any run or sample (the imu pass is reported, not judged: see below), else 0.
+
+screen: the same replay with candidate keys set (absent: the shipped monitor), per pass: the classed
+runs per class, the minimum and median lead per class and per split (summary.json's "tuning" and
+"held_out"), the runs warned less than 150 ms ahead with the sub-condition that bound their warning,
+and the false-warning onsets and runs on the safe runs with each safe run's closest margin to firing.
+Keys (--set, repeatable):
+  fall_needs_stops_beyond_impact=true  the fall rule's divergence branch also asks stops_beyond_impact
+                                       (the roll, slowing as it does now, would not stop before the
+                                       impact lean; docs/danger.md, "Indicators")
+  class_hold=S                         after a warning's release no other class is raised for S seconds
+                                       (one event, one class)
+  front_slide_roll_rate_deg_s=X        the front-slide branch's inward roll rate (the file's key, moved)
+  fall_lean_min_deg=X                  the fall rules' lean gate (absent: [roll] lean_min_deg)
+and any other number of the thresholds file's [roll] or [timing] tables that this replay reads.
+
+Inputs per pass and sample, from monitor.csv: <pass>_saturated_f/_r, _phi, _phi_dot, _roll_imbalance,
+_force_imbalance, _time_to_impact, _stops_beyond_impact, _kappa_r and _speed (the slip-speed gate's
+reading, slip_min_speed). One gate is not in monitor.csv: the rear's "loaded" test of its locked /
+spinning flags (its load at least lift_fraction of the static load, `tyre_indicators()`). The replay
+takes it from truth.csv's plant F_rz against the static rear load, the median of truth.csv's first
+F_rz over the runs (every run starts upright at its cruising speed). For the truth-state pass that is
+the monitor's own gate. For the estimate passes it is an approximation: each reads its own load
+estimate, which is not saved. On the 295 runs of the seventh `moto danger` run the ekf and ukf passes
+matched with it on every run and sample; the imu pass (whose rear load comes from its raw specific
+force) differed on 30 runs (every rear lock or spin run), their warnings from 4 samples after kappa_r
+crossed kappa_lock or kappa_spin. A key that changes the saturation flags themselves (utilisation_sat,
+deficit_sat, ...) cannot be replayed from these columns and is refused, as are front_slide_min and
+fall_saturation_min set above 0 (rules this replay does not carry).
+
+Bad input (a missing file, a column or key missing, an unknown --set key or value) is one line and
+exit code 2.
+"""
+import argparse
+import json
+import math
+import os
+import sys
+
+if sys.version_info < (3, 11):  # tomllib, the thresholds file's reader, came with 3.11
+    sys.stderr.write("danger_replay.py: needs Python 3.11 or newer (tomllib); this is %d.%d\n" % sys.version_info[:2])
+    sys.exit(2)
+import tomllib  # noqa: E402  (after the version check)
+
+try:
+    import numpy as np  # noqa: E402
+except ImportError:
+    sys.stderr.write("danger_replay.py: needs numpy (Debian: python3-numpy, installed by scripts/setup.sh)\n")
+    sys.exit(2)
+
+DEG = math.pi / 180.0
+PASSES = ("imu", "ekf", "ukf", "truth")
+JUDGED = ("ekf", "ukf", "truth")  # the passes whose replay is exact (module docstring)
+CLASSES = ("lowside", "highside", "fall")
+WANT = {"lowside": 0, "highside": 1, "fall": 2}
+LEAD_TOL = 1e-9  # s: leads are t_impact - t_k of the same printed sample times; differences are rounding only
+SHORT_LEAD = 0.150  # s: the lead the runs under it are listed against (the musts line of docs/danger.md)
+COLUMNS = ("saturated_f", "saturated_r", "phi", "phi_dot", "roll_imbalance", "force_imbalance", "time_to_impact",
+           "stops_beyond_impact", "kappa_r", "speed", "warn_lowside", "warn_highside", "warn_fall")
+# [roll] keys in degrees (or deg/s) and [timing] / [friction] keys in SI units the replay reads
+ROLL_DEG = ("lean_min_deg", "roll_rate_deg_s", "roll_imbalance_deg", "front_force_imbalance_deg",
+            "highside_roll_rate_deg_s", "front_slide_roll_rate_deg_s", "rear_lock_roll_rate_deg_s",
+            "fall_stop_imbalance_deg", "impact_roll_deg")
+ROLL_SI = ("horizon",)
+TIMING = ("memory", "rear_slide_min", "rear_slide_lowside_memory", "rear_slide_lowside", "rear_lock_lowside",
+          "rear_lock_class_bound", "common_slide", "latency", "fall_latency", "fall_turn_latency", "release")
+FRICTION = ("kappa_lock", "kappa_spin", "lift_fraction", "slip_min_speed")
+OPTIONAL_ZERO = ("rear_slide_min", "rear_slide_lowside_memory", "rear_lock_class_bound", "fall_turn_latency",
+                 "rear_lock_roll_rate_deg_s", "fall_stop_imbalance_deg", "highside_roll_rate_deg_s",
+                 "front_slide_roll_rate_deg_s", "slip_min_speed")  # the file's optional keys, absent = 0 = off
+NOT_REPLAYED = ("front_slide_min", "fall_saturation_min")  # rules this replay does not carry: must be 0 / absent
+CANDIDATES = {"fall_needs_stops_beyond_impact": "bool", "class_hold": "s", "fall_lean_min_deg": "deg"}
+
+
+def fail(msg):
+    """Bad input: one line naming the file or option and what is allowed, exit code 2."""
+    sys.stderr.write(f"danger_replay.py: {msg}\n")
+    sys.exit(2)
+
+
+def load_thresholds(path):
+    """The rules' values (angles in rad, times in s) from a thresholds file, by the monitor's names."""
+    try:
+        with open(path, "rb") as f:
+            t = tomllib.load(f)
+    except OSError as e:
+        fail(f"--thresholds: cannot read {path!r}: {e.strerror} (allowed: a monitor thresholds file, "
+             "e.g. data/danger/thresholds.toml)")
+    except tomllib.TOMLDecodeError as e:
+        fail(f"--thresholds: {path!r} is not TOML: {e}")
+    thr = {}
+    for table, keys in (("roll", ROLL_DEG + ROLL_SI), ("timing", TIMING), ("friction", FRICTION)):
+        tab = t.get(table, {})
+        for k in keys:
+            v = tab.get(k, 0.0 if k in OPTIONAL_ZERO else None)
+            if not isinstance(v, (int, float)) or isinstance(v, bool):
+                fail(f"--thresholds: {path!r} [{table}] {k} is missing or not a number (allowed: a monitor "
+                     "thresholds file with every key the monitor reads)")
+            thr[k] = float(v) * (DEG if k in ROLL_DEG else 1.0)
+    for table in ("timing", "friction", "roll"):
+        for k in NOT_REPLAYED:
+            v = t.get(table, {}).get(k, 0.0)
+            if v:
+                fail(f"--thresholds: {path!r} [{table}] {k} = {v}: this replay does not carry that rule "
+                     "(allowed: absent or 0)")
+    thr.update(fall_needs_stops_beyond_impact=False, class_hold=None, fall_lean_min_deg=None)
+    return thr
+
+
+def apply_sets(thr, sets):
+    """--set key=value: a candidate key, or a number of the file's [roll] / [timing] keys the replay reads."""
+    for s in sets:
+        key, eq, val = s.partition("=")
+        if not eq:
+            fail(f"--set {s!r}: not key=value")
+        if key in CANDIDATES and CANDIDATES[key] == "bool":
+            if val not in ("true", "false"):
+                fail(f"--set {key}: {val!r} (allowed: true or false)")
+            thr[key] = val == "true"
+            continue
+        if key not in CANDIDATES and key not in ROLL_DEG + ROLL_SI + TIMING:
+            fail(f"--set {key}: unknown or not replayable (allowed: {', '.join(CANDIDATES)}, or a [roll] / [timing] "
+                 "key of the thresholds file; the saturation flags' keys cannot be replayed from monitor.csv)")
+        try:
+            x = float(val)
+        except ValueError:
+            fail(f"--set {key}: {val!r} is not a number")
+        if not math.isfinite(x) or x < 0.0:
+            fail(f"--set {key}: {val!r} (allowed: a finite number >= 0)")
+        thr[key] = x * DEG if key in ROLL_DEG or key == "fall_lean_min_deg" else x
+    return thr
+
+
+def read_csv(path, need):
+    """A CSV's columns by name (the header's name before its unit) as float arrays, only those in need."""
+    try:
+        with open(path) as f:
+            head = [h.split(" [")[0] for h in f.readline().strip().split(",")]
+        data = np.loadtxt(path, delimiter=",", skiprows=1, ndmin=2)
+    except OSError as e:
+        fail(f"cannot read {path!r}: {e.strerror} (allowed: a moto danger --out directory)")
+    except ValueError:
+        fail(f"{path!r}: a row that is not {len(head)} numbers (allowed: a moto danger CSV)")
+    col = {h: i for i, h in enumerate(head)}
+    miss = [c for c in need if c not in col]
+    if miss or data.shape[0] < 2 or data.shape[1] != len(head):
+        fail(f"{path!r}: no column {miss[0]!r}" if miss else f"{path!r}: fewer than two samples or ragged rows")
+    return {c: data[:, col[c]] for c in need}
+
+
+def load_runs(run_dir):
+    """summary.json's runs (by scenario) with each run's monitor.csv and truth.csv columns."""
+    path = os.path.join(run_dir, "summary.json")
+    try:
+        with open(path) as f:
+            runs = json.load(f)["runs"]
+    except OSError as e:
+        fail(f"cannot read {path!r}: {e.strerror} (allowed: a moto danger --out directory)")
+    except (ValueError, KeyError, TypeError):
+        fail(f"{path!r}: not a moto danger summary.json (no 'runs' list)")
+    need_m = ["time"] + [p + "_" + c for p in PASSES for c in COLUMNS]
+    out = {}
+    for r in runs:
+        try:
+            name = r["scenario"]
+            r["label"], r["split"], r["t_impact_s"]  # noqa: B018  (present in every run)
+        except (KeyError, TypeError):
+            fail(f"{path!r}: a run without scenario, label, split or t_impact_s")
+        d = os.path.join(run_dir, name)
+        m = read_csv(os.path.join(d, "monitor.csv"), need_m)
+        tr = read_csv(os.path.join(d, "truth.csv"), ["time", "F_rz"])
+        if len(tr["time"]) != len(m["time"]) or np.any(np.abs(tr["time"] - m["time"]) > 1e-9):
+            fail(f"{os.path.join(d, 'truth.csv')!r}: its samples are not monitor.csv's")
+        out[name] = (r, m, tr)
+    if not out:
+        fail(f"{path!r}: no runs")
+    return out
+
+
+def samples_of(seconds, dt):
+    """monitor.cpp's samples_of: max(1, lround(seconds / dt))."""
+    x = seconds / dt
+    return max(1, int(math.floor(x + 0.5)))  # lround for x >= 0
+
+
+def sgn(x):
+    return int(x > 0) - int(x < 0)
+
+
+def replay(m, rear_load, f_rz_static, p, thr, dt):
+    """The warnings (n, 3) of pass p and per sample the rules' sub-conditions (dict of bool lists).
+    monitor.cpp `warnings()` (docs/danger.md, "Warnings"); roll indicators of `roll_indicators()`
+    ("Indicators"): rolling = |phi_dot| >= roll_rate and time_to_impact <= horizon, diverging = rolling
+    and roll_imbalance >= roll_imbalance_deg."""
+    g = lambda c: m[p + "_" + c]  # noqa: E731
+    n = len(m["time"])
+    sat = np.stack([g("saturated_f") > 0.5, g("saturated_r") > 0.5], 1)
+    phi, phid, rimb, fimb, tti, kr = (g(c) for c in ("phi", "phi_dot", "roll_imbalance", "force_imbalance",
+                                                     "time_to_impact", "kappa_r"))
+    sbi = g("stops_beyond_impact") > 0.5
+    # tyre_indicators(): the rear's locked / spinning flags need it loaded and its slips read
+    loaded = rear_load >= thr["lift_fraction"] * f_rz_static
+    sread = g("speed") >= thr["slip_min_speed"]
+    locked = loaded & sread & (kr <= -thr["kappa_lock"])
+    spinning = loaded & sread & (kr >= thr["kappa_spin"])
+    # DangerData::reset(): latch latencies, release, lock and capsize counts
+    on = [samples_of(thr["latency"], dt), samples_of(thr["latency"], dt), samples_of(thr["fall_latency"], dt)]
+    off = samples_of(thr["release"], dt)
+    lock_needed = samples_of(thr["rear_lock_lowside"], dt)
+    lock_bound = samples_of(thr["rear_lock_class_bound"], dt)
+    capsize_needed = max(1, samples_of(thr["fall_turn_latency"], dt) - on[2] + 1)
+    hold_n = None if thr["class_hold"] is None else samples_of(thr["class_hold"], dt)
+    fall_lean = thr["lean_min_deg"] if thr["fall_lean_min_deg"] is None else thr["fall_lean_min_deg"]
+    mem = thr["memory"]
+    since = [1e9, 1e9]
+    slide = [0.0, 0.0]
+    lock_s = spin_s = caps = 0
+    rear_side = sat_side = 0
+    rear_alone = held = False
+    run = [0, 0, 0]
+    act = [False, False, False]
+    last_w, last_off = -1, -10**9
+    W = np.zeros((n, 3), bool)
+    tr = {k: [] for k in ("low", "high", "fall", "A", "B", "C", "D", "E", "fallD", "fallC", "leaning", "fleaning",
+                          "not_rear_slide", "uncarried", "sat_f", "rolling", "diverging", "inward", "outward",
+                          "recent_f", "long_rs", "rear_inward", "rear_held", "rate_front_slide", "sbi", "rear_slide",
+                          "rate_highside", "growing", "unsat", "capsize")}
+    for k in range(n):
+        s0 = bool(sat[k, 0])
+        for w in (0, 1):  # the saturation memory, in monitor.cpp's order (front first)
+            sw = bool(sat[k, w])
+            if sw and since[w] > 0.0:
+                sat_side = sgn(phi[k])
+                slide[w] = 0.0
+                if w == 1:
+                    rear_alone = (not s0) and since[0] > mem
+                    if since[1] > mem:
+                        held = False
+            if w == 0 and s0 and sat[k, 1] and slide[1] <= thr["common_slide"]:
+                rear_alone = False  # common_slide: both tyres let go together
+            if sw:
+                slide[w] += dt
+            if w == 1 and sw and slide[1] >= thr["rear_slide_min"]:
+                held = True
+            since[w] = 0.0 if sw else since[w] + dt
+        lock_s = lock_s + 1 if locked[k] else 0
+        spin_s = spin_s + 1 if spinning[k] else 0
+        if lock_s == 1 or spin_s == 1:
+            rear_side = sgn(phi[k])
+        rate = abs(phid[k])
+        rolling = rate >= thr["roll_rate_deg_s"] and tti[k] <= thr["horizon"]
+        diverging = rolling and rimb[k] >= thr["roll_imbalance_deg"]
+        leaning = abs(phi[k]) >= thr["lean_min_deg"]
+        recent_f, recent_r = since[0] <= mem, since[1] <= mem
+        d = sgn(phid[k])
+        inward, outward = d != 0 and d == sat_side, d != 0 and d == -sat_side
+        rear_slide = recent_r and rear_alone and held
+        long_rs = recent_r and slide[1] >= thr["rear_slide_lowside"] and (
+            thr["rear_slide_lowside_memory"] <= 0.0 or since[1] <= thr["rear_slide_lowside_memory"])
+        uncarried = thr["front_force_imbalance_deg"] <= -90.0 * DEG or fimb[k] * sat_side >= thr["front_force_imbalance_deg"]
+        lock_decided = (thr["rear_lock_roll_rate_deg_s"] <= 0.0 or rate >= thr["rear_lock_roll_rate_deg_s"] or
+                        (thr["rear_lock_class_bound"] > 0.0 and lock_s >= lock_bound))
+        rear_held = bool(spinning[k]) or (lock_s >= lock_needed and lock_decided)
+        rear_inward = d != 0 and d == rear_side
+        rate_fs = rate >= thr["front_slide_roll_rate_deg_s"]
+        front_slide = thr["front_slide_roll_rate_deg_s"] > 0.0 and s0 and inward and rolling and rate_fs and bool(sbi[k])
+        bA = (not rear_slide) and uncarried and s0  # front saturated, the ground's force leaving the lean uncarried
+        bB = (not rear_slide) and uncarried and diverging and inward and recent_f  # diverging to the front's side
+        bC = (not rear_slide) and front_slide  # front slide
+        bD = diverging and inward and long_rs  # long rear slide
+        bE = rolling and rear_inward and rear_held  # rear locked or spinning
+        lowside = leaning and (bA or bB or bC or bD or bE)
+        rate_hs = rate >= thr["highside_roll_rate_deg_s"]
+        highside = rear_slide and rolling and outward and rate_hs
+        growing = phi[k] * phid[k] > 0.0
+        unsat = (not recent_f) and (not recent_r)
+        fleaning = abs(phi[k]) >= fall_lean
+        capsize = (thr["fall_stop_imbalance_deg"] > 0.0 and fleaning and growing and rolling and bool(sbi[k]) and
+                   rimb[k] >= thr["fall_stop_imbalance_deg"] and unsat)
+        caps = caps + 1 if capsize else 0
+        fall_div = diverging and (not thr["fall_needs_stops_beyond_impact"] or bool(sbi[k]))  # candidate FS
+        fall = fleaning and growing and unsat and (fall_div or caps >= capsize_needed)
+        cond = [lowside and not highside, highside, fall]
+        # the first class raised holds (one event); candidate H: and for class_hold after its release
+        anyw = act[0] or act[1] or act[2]
+        block = last_w if (hold_n is not None and not anyw and last_w >= 0 and k - last_off <= hold_n) else -1
+        for w in range(3):  # WarningLatch::update
+            c = cond[w] and (not anyw or act[w]) and (block < 0 or w == block)
+            if c != act[w]:
+                run[w] += 1
+                if run[w] >= (on[w] if c else off):
+                    act[w] = c
+                    run[w] = 0
+            else:
+                run[w] = 0
+        for w in range(3):
+            if act[w]:
+                last_w, last_off = w, k
+        W[k] = act
+        for key, v in (("low", cond[0]), ("high", cond[1]), ("fall", cond[2]), ("A", leaning and bA),
+                       ("B", leaning and bB), ("C", leaning and bC), ("D", leaning and bD), ("E", leaning and bE),
+                       ("fallD", fall and fall_div), ("fallC", fall and not fall_div), ("leaning", leaning),
+                       ("fleaning", fleaning), ("not_rear_slide", not rear_slide), ("uncarried", uncarried),
+                       ("sat_f", s0), ("rolling", rolling), ("diverging", diverging), ("inward", inward),
+                       ("outward", outward), ("recent_f", recent_f), ("long_rs", long_rs),
+                       ("rear_inward", rear_inward), ("rear_held", rear_held), ("rate_front_slide", rate_fs),
+                       ("sbi", bool(sbi[k])), ("rear_slide", rear_slide), ("rate_highside", rate_hs),
+                       ("growing", growing), ("unsat", unsat), ("capsize", caps >= capsize_needed)):
+            tr[key].append(bool(v))
+    return W, tr
+
+
+# sub-conditions of each branch whose latest rise is the binding gate (replay()'s trace keys)
+GATES = {"A": ("leaning", "not_rear_slide", "uncarried", "sat_f"),
+         "B": ("leaning", "not_rear_slide", "uncarried", "diverging", "inward", "recent_f"),
+         "C": ("leaning", "not_rear_slide", "sat_f", "inward", "rolling", "rate_front_slide", "sbi"),
+         "D": ("leaning", "diverging", "inward", "long_rs"),
+         "E": ("leaning", "rolling", "rear_inward", "rear_held"),
+         "high": ("rear_slide", "rolling", "outward", "rate_highside"),
+         "fallD": ("fleaning", "growing", "unsat", "diverging", "sbi"),
+         "fallC": ("fleaning", "growing", "unsat", "capsize")}
+
+
+def judge(W, t, r, arm):
+    """bridge/danger/src/monitor_pass.cpp `judge()`: onsets from arm on, before the impact; before the
+    cause onset they are early (false) warnings."""
+    safe = r["label"] == "safe"
+    t_stop = 1e300 if safe else r["t_impact_s"]
+    tc = r.get("t_cause_s")
+    t_c = -1e300 if safe else (tc if tc is not None and not r.get("cause_after_impact") else -1.0)
+    want = WANT.get(r["label"], -1)
+    d = dict(detected=False, lead=-1.0, first_class=-1, wrong=False, onsets=0, early=0, k_warn=-1)
+    prev = [False] * 3
+    for k in range(len(t)):
+        if not t[k] < t_stop:
+            break
+        for w in range(3):
+            on = bool(W[k, w]) and t[k] >= arm
+            if on and not prev[w]:
+                d["onsets"] += 1
+                if t[k] < t_c:
+                    d["early"] += 1
+                else:
+                    if d["first_class"] < 0:
+                        d["first_class"] = w
+                    if w == want and not d["detected"]:
+                        d["detected"], d["lead"], d["k_warn"] = True, r["t_impact_s"] - t[k], k
+                    if w != want:
+                        d["wrong"] = True
+            prev[w] = on
+    return d
+
+
+def binding(tr, d, want):
+    """The branch true where the unbroken condition that raised the first correct warning began, and
+    its sub-condition that became true last (the binding gate) with its time index."""
+    key = ("low", "high", "fall")[want]
+    kc = d["k_warn"]
+    while kc > 0 and tr[key][kc - 1]:
+        kc -= 1
+    br = [b for b in (("A", "B", "C", "D", "E"), ("high",), ("fallD", "fallC"))[want] if tr[b][kc]]
+    if not br:
+        return "?", "?", kc
+    best, kb = None, -1
+    for g in GATES[br[0]]:
+        j = kc
+        while j > 0 and tr[g][j - 1]:
+            j -= 1
+        if j > kb:
+            best, kb = g, j
+    return "+".join(br), best, kb
+
+
+def longest(mask):
+    best = cur = 0
+    for v in mask:
+        cur = cur + 1 if v else 0
+        best = max(best, cur)
+    return best
+
+
+class Replay:
+    def __init__(self, run_dir, thr, arm):
+        self.runs = load_runs(run_dir)
+        self.thr, self.arm = thr, arm
+        # the static rear load the loaded gate compares with (module docstring)
+        self.f_rz_static = float(np.median([tr["F_rz"][0] for _, _, tr in self.runs.values()]))
+
+    def one(self, name, p, thr=None):
+        r, m, tr = self.runs[name]
+        t = m["time"]
+        # the monitor's step 1 / sample_rate_hz (DangerModel::dt) from the log's whole-hertz rate
+        dt = 1.0 / round((len(t) - 1) / (t[-1] - t[0]))
+        W, trace = replay(m, tr["F_rz"], self.f_rz_static, p, thr or self.thr, dt)
+        return W, trace, judge(W, t, r, self.arm)
+
+
+def cmd_validate(rp):
+    bad = False
+    total = 0
+    for p in PASSES:
+        runs_ok = samp_bad = judge_bad = 0
+        first = None
+        for name in sorted(rp.runs):
+            r, m, _ = rp.runs[name]
+            W, _, d = rp.one(name, p)
+            ref = np.stack([m[f"{p}_warn_{c}"] > 0.5 for c in CLASSES], 1)
+            nb = int(np.count_nonzero((W != ref).any(1)))
+            s = r["truth_states"] if p == "truth" else r["estimates"][p]
+            jd = (s["detected"] != d["detected"] or s["first_class"] != d["first_class"] or
+                  s["wrong_class"] != d["wrong"] or s["onsets"] != d["onsets"] or s["early"] != d["early"] or
+                  (d["detected"] and abs(s["lead_s"] - d["lead"]) > LEAD_TOL))
+            samp_bad += nb
+            judge_bad += jd
+            runs_ok += nb == 0 and not jd
+            if (nb or jd) and first is None:
+                first = name
+            total += len(W)
+        n = len(rp.runs)
+        print(f"{p:5s}: {runs_ok}/{n} runs match (warning columns sample for sample and summary.json's detection, "
+              f"lead, first class, wrong class, onsets, early); {samp_bad} samples differ, {judge_bad} runs' summary differs"
+              + (f"; first: {first}" if first else "")
+              + ("" if p in JUDGED else " (not judged: its rear's load gate is its own estimate's)"))
+        bad |= p in JUDGED and runs_ok != n
+    print(f"{total} samples replayed over {len(PASSES)} passes; static rear load {rp.f_rz_static:.2f} N")
+    return 1 if bad else 0
+
+
+def fms(x):
+    return "-" if x is None else "%.2f" % (1000.0 * x)
+
+
+def cmd_screen(rp):
+    thr = rp.thr
+    shown = {k: v for k, v in thr.items() if k in CANDIDATES and v not in (None, False)}
+    print("keys: " + (", ".join(f"{k}={v}" for k, v in shown.items()) or "none (the shipped monitor)")
+          + f"; front_slide_roll_rate_deg_s={thr['front_slide_roll_rate_deg_s'] / DEG:g}")
+    lat = [samples_of(thr["latency"], 0.005), samples_of(thr["latency"], 0.005), samples_of(thr["fall_latency"], 0.005)]
+    for p in PASSES:
+        res = {}
+        for name in sorted(rp.runs):
+            W, tr, d = rp.one(name, p)
+            res[name] = (W, tr, d)
+        note = "" if p in JUDGED else " (approximate: the rear's load gate from the plant)"
+        print(f"== {p}{note}")
+        for split in ("all", "tuning", "held_out"):
+            parts = []
+            for c in CLASSES + ("all",):
+                rs = [n_ for n_ in rp.runs if rp.runs[n_][0]["label"] != "safe" and
+                      (c == "all" or rp.runs[n_][0]["label"] == c) and (split == "all" or rp.runs[n_][0]["split"] == split)]
+                cl = [n_ for n_ in rs if res[n_][2]["detected"] and res[n_][2]["first_class"] == WANT[rp.runs[n_][0]["label"]]
+                      and not res[n_][2]["wrong"]]
+                leads = [res[n_][2]["lead"] for n_ in rs if res[n_][2]["detected"]]
+                parts.append(f"{c} {len(cl)}/{len(rs)} classed, lead min {fms(min(leads) if leads else None)} "
+                             f"med {fms(float(np.median(leads)) if leads else None)} ms")
+            print(f"  {split:8s}: " + "; ".join(parts))
+        short = []
+        for n_ in sorted(rp.runs):
+            r = rp.runs[n_][0]
+            W, tr, d = res[n_]
+            if r["label"] == "safe" or not d["detected"] or d["lead"] >= SHORT_LEAD - LEAD_TOL:
+                continue
+            br, gate, kb = binding(tr, d, WANT[r["label"]])
+            t = rp.runs[n_][1]["time"]
+            short.append(f"{n_} ({r['split']}) {fms(d['lead'])} ms: {br}, {gate} from {fms(r['t_impact_s'] - t[kb])} ms")
+        print(f"  under 150 ms ({len(short)}): " + "; ".join(short))
+        safe = [n_ for n_ in sorted(rp.runs) if rp.runs[n_][0]["label"] == "safe"]
+        fw = sum(res[n_][2]["onsets"] for n_ in safe)
+        fired = [n_ for n_ in safe if res[n_][2]["onsets"]]
+        print(f"  safe runs: {fw} false-warning onsets on {len(fired)} of {len(safe)} runs" +
+              (": " + ", ".join(fired) if fired else ""))
+        marg = []
+        for n_ in safe:
+            W, tr, d = res[n_]
+            armed = rp.runs[n_][1]["time"] >= rp.arm
+            row = []
+            for w, key in enumerate(("low", "high", "fall")):
+                others = W[:, [j for j in range(3) if j != w]].any(1)
+                row.append(longest(np.array(tr[key]) & armed & ~others))
+            i = max(range(3), key=lambda j: row[j] / lat[j])
+            marg.append((row[i] / lat[i], n_, CLASSES[i], row[i], lat[i], bool(d["onsets"])))
+        marg.sort(key=lambda x: -x[0])
+        print("  safe runs' closest margins (longest unbroken condition after the arm time, no other warning up, / "
+              "latency samples): " + "; ".join(f"{n_} {c} {a}/{b}{' FIRED' if f else ''}" for _, n_, c, a, b, f in marg))
+    return 0
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("command", choices=("validate", "screen"))
+    ap.add_argument("run_dir", help="a moto danger --out directory")
+    ap.add_argument("--thresholds", default="data/danger/thresholds.toml")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="screen only: a candidate key")
+    ap.add_argument("--arm-time", type=float, default=1.0, help="s: warnings before it are not counted "
+                    "(DangerOptions::arm_time, the benchmark's arming)")
+    a = ap.parse_args()
+    if a.set and a.command != "screen":
+        fail("--set: only with screen")
+    thr = apply_sets(load_thresholds(a.thresholds), a.set)
+    rp = Replay(a.run_dir, thr, a.arm_time)
+    sys.exit(cmd_validate(rp) if a.command == "validate" else cmd_screen(rp))
+
+
+if __name__ == "__main__":
+    main()
