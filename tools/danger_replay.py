@@ -28,7 +28,8 @@ Keys (--set, repeatable):
                                        (one event, one class)
   front_slide_roll_rate_deg_s=X        the front-slide branch's inward roll rate (the file's key, moved)
   fall_lean_min_deg=X                  the fall rules' lean gate (absent: [roll] lean_min_deg)
-and any other number of the thresholds file's [roll] or [timing] tables that this replay reads.
+and any other number of the thresholds file's [roll] or [timing] tables, or kappa_lock, kappa_spin,
+lift_fraction and slip_min_speed of [friction], that this replay reads (by the file's names and units).
 
 Inputs per pass and sample, from monitor.csv: <pass>_saturated_f/_r, _phi, _phi_dot, _roll_imbalance,
 _force_imbalance, _time_to_impact, _stops_beyond_impact, _kappa_r and _speed (the slip-speed gate's
@@ -37,10 +38,12 @@ spinning flags (its load at least lift_fraction of the static load, `tyre_indica
 takes it from truth.csv's plant F_rz against the static rear load, the median of truth.csv's first
 F_rz over the runs (every run starts upright at its cruising speed). For the truth-state pass that is
 the monitor's own gate. For the estimate passes it is an approximation: each reads its own load
-estimate, which is not saved. On the 295 runs of the seventh `moto danger` run the ekf and ukf passes
-matched with it on every run and sample; the imu pass (whose rear load comes from its raw specific
-force) differed on 30 runs (every rear lock or spin run), their warnings from 4 samples after kappa_r
-crossed kappa_lock or kappa_spin. A key that changes the saturation flags themselves (utilisation_sat,
+estimate, which is not saved. On a `moto danger` output of all 295 runs of scenarios/danger
+(380 027 samples per pass) the ekf and ukf passes matched with it on every run and sample, an
+empirical match, not an identity; the imu pass (whose rear load comes from its raw specific force)
+differed on 30 runs (every rear lock or spin run; 1272 samples, 15 runs' detection, lead or class),
+its warnings from 4 samples (the latency) after kappa_r crossed kappa_lock or kappa_spin. Its screen
+figures are therefore approximate and validate does not judge it. A key that changes the saturation flags themselves (utilisation_sat,
 deficit_sat, ...) cannot be replayed from these columns and is refused, as are front_slide_min and
 fall_saturation_min set above 0 (rules this replay does not carry).
 
@@ -134,9 +137,10 @@ def apply_sets(thr, sets):
                 fail(f"--set {key}: {val!r} (allowed: true or false)")
             thr[key] = val == "true"
             continue
-        if key not in CANDIDATES and key not in ROLL_DEG + ROLL_SI + TIMING:
-            fail(f"--set {key}: unknown or not replayable (allowed: {', '.join(CANDIDATES)}, or a [roll] / [timing] "
-                 "key of the thresholds file; the saturation flags' keys cannot be replayed from monitor.csv)")
+        if key not in CANDIDATES and key not in ROLL_DEG + ROLL_SI + TIMING + FRICTION:
+            fail(f"--set {key}: unknown or not replayable (allowed: {', '.join(CANDIDATES)}, a [roll] or [timing] "
+                 f"key of the thresholds file, or {', '.join(FRICTION)}; the saturation flags' keys cannot be "
+                 "replayed from monitor.csv)")
         try:
             x = float(val)
         except ValueError:
@@ -337,6 +341,19 @@ GATES = {"A": ("leaning", "not_rear_slide", "uncarried", "sat_f"),
          "fallC": ("fleaning", "growing", "unsat", "capsize")}
 
 
+# the thresholds (or state) each trace key stands for, as the screen prints them
+GATE_NAMES = {"leaning": "lean_min_deg", "fleaning": "lean_min_deg or fall_lean_min_deg (the fall lean gate)", "not_rear_slide": "no rear slide",
+              "uncarried": "front_force_imbalance_deg", "sat_f": "the front's saturation flag",
+              "rolling": "roll_rate_deg_s / horizon", "diverging": "roll_imbalance_deg (diverging)",
+              "inward": "rolling in to the saturation's side", "outward": "rolling out",
+              "recent_f": "front saturated within memory", "long_rs": "rear_slide_lowside (long rear slide)",
+              "rear_inward": "rolling in to the rear's side", "rear_held": "rear_lock_lowside / K (rear held)",
+              "rate_front_slide": "front_slide_roll_rate_deg_s", "sbi": "stops_beyond_impact",
+              "rear_slide": "a rear slide of its own", "rate_highside": "highside_roll_rate_deg_s",
+              "growing": "the lean growing", "unsat": "no tyre saturated within memory",
+              "capsize": "fall_stop_imbalance_deg / fall_turn_latency (capsize)"}
+
+
 def judge(W, t, r, arm):
     """bridge/danger/src/monitor_pass.cpp `judge()`: onsets from arm on, before the impact; before the
     cause onset they are early (false) warnings."""
@@ -379,6 +396,8 @@ def binding(tr, d, want):
         return "?", "?", kc
     best, kb = None, -1
     for g in GATES[br[0]]:
+        if not tr[g][kc]:  # not part of the branch here (sbi of fallD without the FS key)
+            continue
         j = kc
         while j > 0 and tr[g][j - 1]:
             j -= 1
@@ -478,8 +497,11 @@ def cmd_screen(rp):
                 continue
             br, gate, kb = binding(tr, d, WANT[r["label"]])
             t = rp.runs[n_][1]["time"]
-            short.append(f"{n_} ({r['split']}) {fms(d['lead'])} ms: {br}, {gate} from {fms(r['t_impact_s'] - t[kb])} ms")
-        print(f"  under 150 ms ({len(short)}): " + "; ".join(short))
+            short.append(f"{n_} ({r['split']}) {fms(d['lead'])} ms: {br}, {GATE_NAMES.get(gate, gate)} "
+                         f"(true from {fms(r['t_impact_s'] - t[kb])} ms)")
+        print(f"  under 150 ms ({len(short)}; rule, binding gate, ms before the impact):")
+        for line in short:
+            print("    " + line)
         safe = [n_ for n_ in sorted(rp.runs) if rp.runs[n_][0]["label"] == "safe"]
         fw = sum(res[n_][2]["onsets"] for n_ in safe)
         fired = [n_ for n_ in safe if res[n_][2]["onsets"]]
