@@ -8,12 +8,13 @@ to screen a change of the monitor's rules on saved runs before a real run is mad
 Usage (from the repository root; Python 3.11 or newer for tomllib, and numpy):
 
     python3 tools/danger_replay.py validate <moto danger --out directory> [--thresholds data/danger/thresholds.toml]
+        [--set key=value ...]
     python3 tools/danger_replay.py screen <moto danger --out directory> [--thresholds ...] [--set key=value ...]
 
 validate: replays every run's warnings in each pass (imu, ekf, ukf, truth) with the thresholds file's
 values, compares them sample for sample with monitor.csv's own warning columns and, per dangerous or
 safe run, the detection, lead (within 1e-9 s), first class, wrong-class flag, onsets and early
-warnings with summary.json's. One line per pass; exit code 1 if the ekf, ukf or truth pass differs on
+warnings with summary.json's (with --set: against a run made with those rules). One line per pass; exit code 1 if the ekf, ukf or truth pass differs on
 any run or sample (the imu pass is reported, not judged: see below), else 0.
 
 screen: the same replay with candidate keys set (absent: the shipped monitor), per pass: the classed
@@ -122,7 +123,21 @@ def load_thresholds(path):
             if v:
                 fail(f"--thresholds: {path!r} [{table}] {k} = {v}: this replay does not carry that rule "
                      "(allowed: absent or 0)")
+    # the candidate keys, absent = the shipped monitor; read from any table of the file, should a
+    # monitor with them write them there (validate then replays the run's own rules)
     thr.update(fall_needs_stops_beyond_impact=False, class_hold=None, fall_lean_min_deg=None)
+    for table in ("roll", "timing", "friction"):
+        for k, kind in CANDIDATES.items():
+            if k not in t.get(table, {}):
+                continue
+            v = t[table][k]
+            if kind == "bool" and isinstance(v, bool):
+                thr[k] = v
+            elif kind != "bool" and isinstance(v, (int, float)) and not isinstance(v, bool) and v >= 0:
+                thr[k] = float(v) * (DEG if kind == "deg" else 1.0)
+            else:
+                fail(f"--thresholds: {path!r} [{table}] {k} = {v!r} (allowed: "
+                     + ("true or false)" if kind == "bool" else "a number >= 0)"))
     return thr
 
 
@@ -528,12 +543,11 @@ def main():
     ap.add_argument("command", choices=("validate", "screen"))
     ap.add_argument("run_dir", help="a moto danger --out directory")
     ap.add_argument("--thresholds", default="data/danger/thresholds.toml")
-    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE", help="screen only: a candidate key")
+    ap.add_argument("--set", action="append", default=[], metavar="KEY=VALUE",
+                    help="a candidate key or a replayed threshold (module docstring); repeatable")
     ap.add_argument("--arm-time", type=float, default=1.0, help="s: warnings before it are not counted "
                     "(DangerOptions::arm_time, the benchmark's arming)")
     a = ap.parse_args()
-    if a.set and a.command != "screen":
-        fail("--set: only with screen")
     thr = apply_sets(load_thresholds(a.thresholds), a.set)
     rp = Replay(a.run_dir, thr, a.arm_time)
     sys.exit(cmd_validate(rp) if a.command == "validate" else cmd_screen(rp))
