@@ -272,11 +272,11 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
                     if since[1] > mem:
                         held = False
             if w == 0 and s0 and sat[k, 1] and slide[1] <= thr["common_slide"]:
-                rear_alone = False  # common_slide: both tyres let go together
+                rear_alone = False  # common_slide: both tyres let go together (docs/danger.md, "Warnings")
             if sw:
                 slide[w] += dt
             if w == 1 and sw and slide[1] >= thr["rear_slide_min"]:
-                held = True
+                held = True  # rear_slide_held (docs/danger_history.md, "Monitor rules chosen on 85 runs")
             since[w] = 0.0 if sw else since[w] + dt
         lock_s = lock_s + 1 if locked[k] else 0
         spin_s = spin_s + 1 if spinning[k] else 0
@@ -292,11 +292,14 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
         rear_slide = recent_r and rear_alone and held
         long_rs = recent_r and slide[1] >= thr["rear_slide_lowside"] and (
             thr["rear_slide_lowside_memory"] <= 0.0 or since[1] <= thr["rear_slide_lowside_memory"])
+        # front_force_imbalance (docs/danger_history.md, "Leads and false warnings on the 35 tuning runs")
         uncarried = thr["front_force_imbalance_deg"] <= -90.0 * DEG or fimb[k] * sat_side >= thr["front_force_imbalance_deg"]
+        # K: the lock deferred unless rolling in fast (docs/danger_history.md, "Monitor rules chosen on 193 runs")
         lock_decided = (thr["rear_lock_roll_rate_deg_s"] <= 0.0 or rate >= thr["rear_lock_roll_rate_deg_s"] or
                         (thr["rear_lock_class_bound"] > 0.0 and lock_s >= lock_bound))
         rear_held = bool(spinning[k]) or (lock_s >= lock_needed and lock_decided)
         rear_inward = d != 0 and d == rear_side
+        # the front slide and the highside's snap rate (docs/danger_history.md, "Monitor rules chosen on 55 runs")
         rate_fs = rate >= thr["front_slide_roll_rate_deg_s"]
         front_slide = thr["front_slide_roll_rate_deg_s"] > 0.0 and s0 and inward and rolling and rate_fs and bool(sbi[k])
         bA = (not rear_slide) and uncarried and s0  # front saturated, the ground's force leaving the lean uncarried
@@ -310,6 +313,7 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
         growing = phi[k] * phid[k] > 0.0
         unsat = (not recent_f) and (not recent_r)
         fleaning = abs(phi[k]) >= fall_lean
+        # the capsize out of a steady turn (docs/danger_history.md, "Monitor rules chosen on 85 runs")
         capsize = (thr["fall_stop_imbalance_deg"] > 0.0 and fleaning and growing and rolling and bool(sbi[k]) and
                    rimb[k] >= thr["fall_stop_imbalance_deg"] and unsat)
         caps = caps + 1 if capsize else 0
@@ -480,11 +484,12 @@ def fms(x):
     return "-" if x is None else "%.2f" % (1000.0 * x)
 
 
-def cmd_screen(rp):
+def cmd_screen(rp, sets):
     thr = rp.thr
-    shown = {k: v for k, v in thr.items() if k in CANDIDATES and v not in (None, False)}
-    print("keys: " + (", ".join(f"{k}={v}" for k, v in shown.items()) or "none (the shipped monitor)")
-          + f"; front_slide_roll_rate_deg_s={thr['front_slide_roll_rate_deg_s'] / DEG:g}")
+    shown = [f"{k}={'true' if v is True else '%g' % (v / DEG if CANDIDATES[k] == 'deg' else v)}"
+             for k, v in thr.items() if k in CANDIDATES and v not in (None, False)]
+    print("candidate keys: " + (", ".join(shown) or "none (the shipped monitor)") + "; --set: "
+          + (" ".join(sets) or "none") + f"; front_slide_roll_rate_deg_s {thr['front_slide_roll_rate_deg_s'] / DEG:g}")
     lat = [samples_of(thr["latency"], 0.005), samples_of(thr["latency"], 0.005), samples_of(thr["fall_latency"], 0.005)]
     for p in PASSES:
         res = {}
@@ -550,7 +555,7 @@ def main():
     a = ap.parse_args()
     thr = apply_sets(load_thresholds(a.thresholds), a.set)
     rp = Replay(a.run_dir, thr, a.arm_time)
-    sys.exit(cmd_validate(rp) if a.command == "validate" else cmd_screen(rp))
+    sys.exit(cmd_validate(rp) if a.command == "validate" else cmd_screen(rp, a.set))
 
 
 if __name__ == "__main__":
