@@ -440,12 +440,15 @@ class Replay:
         # the static rear load the loaded gate compares with (module docstring)
         self.f_rz_static = float(np.median([tr["F_rz"][0] for _, _, tr in self.runs.values()]))
 
+    def dt(self, name):
+        """The monitor's step 1 / sample_rate_hz (DangerModel::dt) from the log's whole-hertz rate."""
+        t = self.runs[name][1]["time"]
+        return 1.0 / round((len(t) - 1) / (t[-1] - t[0]))
+
     def one(self, name, p, thr=None):
         r, m, tr = self.runs[name]
         t = m["time"]
-        # the monitor's step 1 / sample_rate_hz (DangerModel::dt) from the log's whole-hertz rate
-        dt = 1.0 / round((len(t) - 1) / (t[-1] - t[0]))
-        W, trace = replay(m, tr["F_rz"], self.f_rz_static, p, thr or self.thr, dt)
+        W, trace = replay(m, tr["F_rz"], self.f_rz_static, p, thr or self.thr, self.dt(name))
         return W, trace, judge(W, t, r, self.arm)
 
 
@@ -490,7 +493,6 @@ def cmd_screen(rp, sets):
              for k, v in thr.items() if k in CANDIDATES and v not in (None, False)]
     print("candidate keys: " + (", ".join(shown) or "none (the shipped monitor)") + "; --set: "
           + (" ".join(sets) or "none") + f"; front_slide_roll_rate_deg_s {thr['front_slide_roll_rate_deg_s'] / DEG:g}")
-    lat = [samples_of(thr["latency"], 0.005), samples_of(thr["latency"], 0.005), samples_of(thr["fall_latency"], 0.005)]
     for p in PASSES:
         res = {}
         for name in sorted(rp.runs):
@@ -531,6 +533,7 @@ def cmd_screen(rp, sets):
         for n_ in safe:
             W, tr, d = res[n_]
             armed = rp.runs[n_][1]["time"] >= rp.arm
+            lat = [samples_of(thr[k], rp.dt(n_)) for k in ("latency", "latency", "fall_latency")]
             row = []
             for w, key in enumerate(("low", "high", "fall")):
                 others = W[:, [j for j in range(3) if j != w]].any(1)
