@@ -62,10 +62,8 @@ import math
 import os
 import sys
 
-if sys.version_info < (3, 11):  # tomllib, the thresholds file's reader, came with 3.11
-    sys.stderr.write("danger_margins.py: needs Python 3.11 or newer (tomllib); this is %d.%d\n" % sys.version_info[:2])
-    sys.exit(2)
-import tomllib  # noqa: E402  (after the version check)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import danger_tool_io  # noqa: E402  (bad input and the thresholds file, shared with the other danger tool)
 
 DEG = math.pi / 180.0
 CLASS_OF = {"lowside": 0, "highside": 1, "fall": 2}
@@ -73,19 +71,11 @@ CLASS_OF = {"lowside": 0, "highside": 1, "fall": 2}
 
 def fail(msg):
     """Bad input: one line naming the file or option and what is allowed, exit code 2."""
-    sys.stderr.write(f"danger_margins.py: {msg}\n")
-    sys.exit(2)
+    danger_tool_io.fail("danger_margins.py", msg)
 
 
 def load_thresholds(path):
-    try:
-        with open(path, "rb") as f:
-            t = tomllib.load(f)
-    except OSError as e:
-        fail(f"--thresholds: cannot read {path!r}: {e.strerror} (allowed: a monitor thresholds file, "
-             "e.g. data/danger/thresholds.toml)")
-    except tomllib.TOMLDecodeError as e:
-        fail(f"--thresholds: {path!r} is not TOML: {e}")
+    t = danger_tool_io.read_thresholds_toml(path, "danger_margins.py")
     try:
         return thresholds_of(t)
     except (KeyError, TypeError, AttributeError) as e:

@@ -57,10 +57,8 @@ import math
 import os
 import sys
 
-if sys.version_info < (3, 11):  # tomllib, the thresholds file's reader, came with 3.11
-    sys.stderr.write("danger_replay.py: needs Python 3.11 or newer (tomllib); this is %d.%d\n" % sys.version_info[:2])
-    sys.exit(2)
-import tomllib  # noqa: E402  (after the version check)
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import danger_tool_io  # noqa: E402  (bad input and the thresholds file, shared with the other danger tool)
 
 try:
     import numpy as np  # noqa: E402
@@ -94,20 +92,12 @@ CANDIDATES = {"fall_needs_stops_beyond_impact": "bool", "class_hold": "s", "fall
 
 def fail(msg):
     """Bad input: one line naming the file or option and what is allowed, exit code 2."""
-    sys.stderr.write(f"danger_replay.py: {msg}\n")
-    sys.exit(2)
+    danger_tool_io.fail("danger_replay.py", msg)
 
 
 def load_thresholds(path):
     """The rules' values (angles in rad, times in s) from a thresholds file, by the monitor's names."""
-    try:
-        with open(path, "rb") as f:
-            t = tomllib.load(f)
-    except OSError as e:
-        fail(f"--thresholds: cannot read {path!r}: {e.strerror} (allowed: a monitor thresholds file, "
-             "e.g. data/danger/thresholds.toml)")
-    except tomllib.TOMLDecodeError as e:
-        fail(f"--thresholds: {path!r} is not TOML: {e}")
+    t = danger_tool_io.read_thresholds_toml(path, "danger_replay.py")
     thr = {}
     for table, keys in (("roll", ROLL_DEG + ROLL_SI), ("timing", TIMING), ("friction", FRICTION)):
         tab = t.get(table, {})
