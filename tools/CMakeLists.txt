@@ -7,3 +7,4 @@ target_link_libraries(moto_make_example_log PRIVATE moto::bridge moto::runs moto
 add_subdirectory(floor_study)  # moto_floor_study: docs/realistic_plant.md, "Convergence floor"
 add_subdirectory(adaptation_tuning)  # moto_adaptation_tuning: docs/observer.md sec. 11.2, "Tuning runs"
 add_subdirectory(truth_integration_study)  # moto_truth_integration_study: docs/benchmarks.md, "The impact instant localized within the step"
+add_subdirectory(danger_label)  # moto_danger_label: docs/danger.md, "Held-out protocol"

@@ -1,0 +1,112 @@
+// The plant-truth label of danger scenario files, as `moto danger` labels them (docs/danger.md,
+// "Event truth"): the realistic plant on runs::danger_truth_settings, its settling included, and
+// event_truth on its record. No monitor and no estimator runs: this is the tool that freezes a fresh
+// held-out scenario from the plant's truth alone (docs/danger.md, "Held-out protocol"). Not part of ctest.
+//
+// Usage: moto_danger_label [--jobs N] FILE.toml...
+//   one line per file, in the order given: name, label, cause tyre, lean and fall side, impact and
+//   saturation times, the largest lean, the largest combined utilisation per tyre, the largest
+//   |kappa_r| and the lowest normal load per tyre before the impact (or the run's end), realizations.
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "moto/danger/event_truth.hpp"
+#include "moto/rider/scenario.hpp"
+#include "moto/runs/realistic_plant.hpp"
+
+namespace {
+
+using namespace moto;
+
+constexpr double kDeg = 180.0 / 3.14159265358979323846;
+
+/// One file's line, or its error (the file could not be loaded or run).
+struct Line {
+  std::string text, error;
+};
+
+const char* side(int s) { return s > 0 ? "right" : s < 0 ? "left" : "-"; }
+
+Line label_one(const std::string& file) {
+  Line out;
+  try {
+    const rider::Scenario s = rider::load_scenario(file);
+    const runs::RunRecord rec = runs::RealisticPlant(runs::danger_truth_settings()).run(s, {});
+    const danger::EventTruth e = danger::event_truth(rec, s.vehicle);
+    double phi_max = 0.0, u_f = 0.0, u_r = 0.0, kr = 0.0, fz_f = 1e300, fz_r = 1e300;
+    for (std::size_t k = 0; k < rec.samples.size(); ++k) {
+      const runs::Sample& m = rec.samples[k];
+      if (e.t_impact >= 0.0 && m.t > e.t_impact) break;
+      phi_max = std::max(phi_max, std::abs(m.Z[ix::phi]));
+      u_f = std::max(u_f, e.utilisation_f[k]);
+      u_r = std::max(u_r, e.utilisation_r[k]);
+      kr = std::max(kr, std::abs(m.extras(runs::icontact::kappa_r)));
+      fz_f = std::min(fz_f, m.extras(runs::icontact::F_fz));
+      fz_r = std::min(fz_r, m.extras(runs::icontact::F_rz));
+    }
+    char buf[512];
+    std::snprintf(buf, sizeof buf,
+                  "%s: %s | tyre %s | lean %s fall %s | impact %.4f s | saturation %.4f s | max lean %.2f deg | "
+                  "max util f %.3f r %.3f | max |kappa_r| %.3f | min F_fz %.0f N F_rz %.0f N | %s | %ld realizations",
+                  s.name.c_str(), danger::to_string(e.label),
+                  e.saturated_tyre == 0 ? "front" : e.saturated_tyre == 1 ? "rear" : "-", side(e.lean_side),
+                  side(e.fall_side), e.t_impact, e.t_saturation, phi_max * kDeg, u_f, u_r, kr, fz_f, fz_r,
+                  rec.status.message.c_str(), rec.realizations);
+    out.text = buf;
+  } catch (const std::exception& ex) {
+    out.error = ex.what();  // names the file and what is allowed
+  }
+  return out;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::vector<std::string> files;
+  unsigned jobs = std::max(1u, std::thread::hardware_concurrency());
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--jobs" && i + 1 < argc) {
+      const int j = std::atoi(argv[++i]);
+      if (j < 1 || j > 256) {
+        std::fprintf(stderr, "moto_danger_label: --jobs: expected 1..256, got %s\n", argv[i]);
+        return 2;
+      }
+      jobs = static_cast<unsigned>(j);
+    } else if (!a.empty() && a[0] == '-') {
+      std::fprintf(stderr, "moto_danger_label: unknown option %s (allowed: --jobs N)\n", a.c_str());
+      return 2;
+    } else {
+      files.push_back(a);
+    }
+  }
+  if (files.empty()) {
+    std::fprintf(stderr, "usage: moto_danger_label [--jobs N] FILE.toml...\n");
+    return 2;
+  }
+  std::vector<Line> lines(files.size());
+  std::atomic<std::size_t> next{0};
+  std::vector<std::thread> pool;
+  for (unsigned t = 0; t < std::min<std::size_t>(jobs, files.size()); ++t)
+    pool.emplace_back([&] {
+      for (std::size_t i; (i = next++) < files.size();) lines[i] = label_one(files[i]);
+    });
+  for (std::thread& t : pool) t.join();
+  int rc = 0;
+  for (const Line& l : lines) {
+    if (!l.error.empty()) {
+      std::fprintf(stderr, "moto_danger_label: %s\n", l.error.c_str());
+      rc = 2;
+    } else {
+      std::printf("%s\n", l.text.c_str());
+    }
+  }
+  return rc;
+}
