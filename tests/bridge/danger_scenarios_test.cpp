@@ -15,6 +15,7 @@
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/realistic_plant.hpp"
 #include "danger_fifth_set.hpp"
+#include "danger_seventh_set.hpp"
 #include "danger_sixth_set.hpp"
 #include "plant_truth.hpp"
 #include "rear_regrip_check.hpp"
@@ -24,24 +25,28 @@ using namespace moto;
 namespace fs = std::filesystem;
 
 namespace {
-std::vector<rider::Scenario> library() {
+// The scenarios of a directory of the source tree, by file name. dir: "scenarios/danger" (the library,
+// what `moto danger` runs by default) or "scenarios/danger_retired" (the retired runs, docs/danger.md).
+std::vector<rider::Scenario> scenarios_in(const std::string& dir) {
   std::vector<std::string> files;
-  for (const auto& e : fs::directory_iterator(test::source_path("scenarios/danger")))
+  for (const auto& e : fs::directory_iterator(test::source_path(dir)))
     if (e.path().extension() == ".toml") files.push_back(e.path().string());
   std::sort(files.begin(), files.end());
   std::vector<rider::Scenario> v;
   for (const auto& f : files) v.push_back(rider::load_scenario(f));
   return v;
 }
+std::vector<rider::Scenario> library() { return scenarios_in("scenarios/danger"); }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
-  // The library's runs per split and kind, pinned (docs/danger_history.md, "A sixth fresh held-out set
-  // (2026-12-16)"): deleting, adding or moving a file fails here. The fifth fresh set, seen at its
-  // look, is tuning now (193 tuning runs: 98 dangerous, 95 safe); the sixth fresh set was made in six
-  // parts apart (lowsides, highsides, falls, three safe parts): held-out 102 runs (51 dangerous, 51
-  // safe).
-  constexpr int kTuningDangerous = 98, kTuningSafe = 95, kHeldDangerous = 51, kHeldSafe = 51;
+  // The library's runs per split and kind, pinned (docs/danger_history.md, "A seventh fresh held-out set
+  // (2026-12-17)"): deleting, adding or moving a file fails here. The sixth fresh set, seen at its look,
+  // is retired from the library (scenarios/danger_retired, docs/danger.md "Retired runs"), so that the
+  // library keeps its size; the 193 tuning runs (98 dangerous, 95 safe) are the first to fifth sets'
+  // and the runs before them; the seventh fresh set was made in six parts apart (lowsides, highsides,
+  // falls, three safe parts).
+  constexpr int kTuningDangerous = 98, kTuningSafe = 95, kHeldDangerous = SEVENTH_DANGEROUS, kHeldSafe = SEVENTH_SAFE;
   int danger = 0, danger_held = 0, safe = 0, safe_held = 0;
   for (const auto& s : library()) {
     BOOST_REQUIRE(s.danger.present);
@@ -53,15 +58,16 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   BOOST_TEST(safe - safe_held == kTuningSafe);
   BOOST_TEST(danger_held == kHeldDangerous);
   BOOST_TEST(safe_held == kHeldSafe);
-  // At least a third of each kind held out: 51 of 146 safe runs (3 x 51 >= 146) and 51 of 149
-  // dangerous runs (3 x 51 >= 149); the must needs 48 and 49.
+  // At least a third of each kind held out: the must needs 49 of 98 + 49 dangerous and 48 of 95 + 48
+  // safe runs.
   BOOST_TEST(3 * safe_held >= safe);
   BOOST_TEST(3 * danger_held >= danger);
 }
 
 namespace {
 // The sixth fresh held-out set (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)"): frozen,
-// with its plant-truth labels, before any monitor ran on it, in six parts made apart.
+// with its plant-truth labels, before any monitor ran on it, in six parts made apart; seen at the look of
+// 2026-12-16 and retired from the library on 2026-12-17 (scenarios/danger_retired).
 std::set<std::string> sixth_fresh() {
   std::set<std::string> v;
   for (const auto* part : {&test::kSixthLowsides, &test::kSixthHighsides, &test::kSixthFalls, &test::kSixthSafeFirst,
@@ -226,35 +232,45 @@ std::set<double> frictions(const rider::Scenario& s) {
 }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(the_sixth_fresh_held_out_set_differs_from_every_tuning_run) {
-  // docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)": the held-out split is exactly the
-  // sixth fresh set's runs (pinned per kind); none of their speeds and none of their friction values
-  // other than the dry road's 1 occurs in a tuning run; within each half no two runs share a speed
-  // (a dangerous and a safe held-out run may: the split asks only that held-out speeds be new against
-  // the tuning runs); the first to fifth fresh sets are all present and all tuning now.
-  constexpr int kHeldLowsides = 21, kHeldHighsides = 13, kHeldFalls = 17, kHeldSafe = 51;
-  const std::set<std::string> sixth = sixth_fresh(), fifth = fifth_fresh();
+BOOST_AUTO_TEST_CASE(the_seventh_fresh_held_out_set_differs_from_every_tuning_and_retired_run) {
+  // docs/danger_history.md, "A seventh fresh held-out set (2026-12-17)": the held-out split is exactly the
+  // seventh fresh set's runs (pinned per kind); none of their speeds and none of their friction values
+  // other than the dry road's 1 occurs in a tuning run or a retired one (the sixth set, seen at its
+  // look); within each half no two runs share a speed (a dangerous and a safe held-out run may: the
+  // split asks only that held-out speeds be new against the runs seen); the first to fifth fresh sets
+  // are all present and all tuning, the sixth all retired and tuning.
+  constexpr int kHeldLowsides = SEVENTH_LOWSIDES, kHeldHighsides = SEVENTH_HIGHSIDES, kHeldFalls = SEVENTH_FALLS,
+                kHeldSafe = SEVENTH_SAFE;
+  const std::set<std::string> seventh = test::seventh_fresh(), sixth = sixth_fresh(), fifth = fifth_fresh();
   std::map<std::string, int> count;
-  std::set<std::string> held_names, first_tuning, second_tuning, third_tuning, fourth_tuning, fifth_tuning;
-  std::set<double> speeds_tuning, mu_tuning;
+  std::set<std::string> held_names, first_tuning, second_tuning, third_tuning, fourth_tuning, fifth_tuning, retired;
+  std::set<double> speeds_seen, mu_seen;
   std::vector<rider::Scenario> held;
+  for (const auto& s : scenarios_in("scenarios/danger_retired")) {
+    BOOST_TEST(!s.danger.held_out, s.name << ": a retired run in the held-out split");
+    retired.insert(s.name);
+    speeds_seen.insert(s.speed);
+    for (double m : frictions(s)) mu_seen.insert(m);
+  }
   for (const auto& s : library()) {
+    BOOST_TEST(!sixth.count(s.name), s.name << ": a run of the sixth fresh set still in the library");
     if (!s.danger.held_out) {
       if (kFirstFresh.count(s.name)) first_tuning.insert(s.name);
       if (kSecondFresh.count(s.name)) second_tuning.insert(s.name);
       if (kThirdFresh.count(s.name)) third_tuning.insert(s.name);
       if (kFourthFresh.count(s.name)) fourth_tuning.insert(s.name);
       if (fifth.count(s.name)) fifth_tuning.insert(s.name);
-      BOOST_TEST(!sixth.count(s.name), s.name << ": a run of the sixth fresh set in the tuning split");
-      speeds_tuning.insert(s.speed);
-      for (double m : frictions(s)) mu_tuning.insert(m);
+      BOOST_TEST(!seventh.count(s.name), s.name << ": a run of the seventh fresh set in the tuning split");
+      speeds_seen.insert(s.speed);
+      for (double m : frictions(s)) mu_seen.insert(m);
       continue;
     }
     held_names.insert(s.name);
     count[s.danger.expect] += 1;
     held.push_back(s);
   }
-  BOOST_TEST((held_names == sixth));            // the held-out split is the sixth fresh set, every file there
+  BOOST_TEST((held_names == seventh));          // the held-out split is the seventh fresh set, every file there
+  BOOST_TEST((retired == sixth));               // the sixth fresh set: all retired, nothing else is
   BOOST_TEST((first_tuning == kFirstFresh));    // the first fresh set: all present, all tuning
   BOOST_TEST((second_tuning == kSecondFresh));  // the second fresh set: all present, all tuning
   BOOST_TEST((third_tuning == kThirdFresh));    // the third fresh set: all present, all tuning
@@ -266,10 +282,11 @@ BOOST_AUTO_TEST_CASE(the_sixth_fresh_held_out_set_differs_from_every_tuning_run)
   BOOST_TEST(count["safe"] == kHeldSafe);
   std::set<double> speeds_held_danger, speeds_held_safe;
   for (const auto& s : held) {
-    BOOST_TEST(!speeds_tuning.count(s.speed), s.name << ": a speed of a tuning run, " << s.speed << " m/s");
+    BOOST_TEST(!speeds_seen.count(s.speed), s.name << ": a speed of a tuning or retired run, " << s.speed << " m/s");
     auto& half = s.danger.expect == "safe" ? speeds_held_safe : speeds_held_danger;
     BOOST_TEST(half.insert(s.speed).second, s.name << ": a speed of another held-out run of its half, " << s.speed << " m/s");
-    for (double m : frictions(s)) BOOST_TEST(!mu_tuning.count(m), s.name << ": a friction of a tuning run, " << m);
+    for (double m : frictions(s))
+      BOOST_TEST(!mu_seen.count(m), s.name << ": a friction of a tuning or retired run, " << m);
   }
 }
 

@@ -3,6 +3,8 @@
 // checks for every file, and that each file's main input lies inside the band measured around it. Plant
 // truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator.
 // 17 plant runs.
+// Seen at the sixth look (2026-12-16) and retired from the library on 2026-12-17: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_sixth_set_falls_test
 #include <boost/test/unit_test.hpp>
 
@@ -97,8 +99,8 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   std::set<double> speeds;
   int left = 0, right = 0;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the sixth look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "fall", name);
     BOOST_TEST(in_speed_list(s.speed * 3.6), name << ": " << s.speed * 3.6 << " km/h is not in the part's list");
     BOOST_TEST(speeds.insert(s.speed).second, name << ": a speed of another run of the part");
@@ -112,7 +114,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
     const double input = test::scenario_input(s, x.key);
     BOOST_TEST((input >= x.lo && input <= x.hi),
                name << ": main input " << input << " outside its measured band [" << x.lo << ", " << x.hi << "]");

@@ -2,6 +2,8 @@
 // "Highsides"): the facts each file states about its plant truth, beyond the label that danger_scenarios_test checks
 // for every file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
 // estimator. 13 plant runs.
+// Seen at the sixth look (2026-12-16) and retired from the library on 2026-12-17: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_sixth_set_highsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -109,13 +111,13 @@ BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
   BOOST_TEST(names.size() == 13u);
 }
 
-BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
+BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
   // File facts only (no plant run): split, label, speed in the part's list and unique, duration, and the speed, main
   // input, geometry (and the patch run's patch) at their frozen values and inside the bands measured on the plant.
   std::set<double> speeds;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the sixth look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "highside", name);
     const double kph = std::round(s.speed * 3.6 * 10.0) / 10.0;  // the file's speed_kph (one decimal at most)
     BOOST_TEST(kSpeedListKph.count(kph) == 1u, name << ": " << kph << " km/h not in the part's list");
@@ -162,7 +164,7 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
 
 BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;

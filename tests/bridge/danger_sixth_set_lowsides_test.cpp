@@ -4,6 +4,8 @@
 // measured around it. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth);
 // no monitor, no estimator. 23 plant runs (the 21 files and the two throttle-on-patch runs without their
 // patch; about 13 s of CPU).
+// Seen at the sixth look (2026-12-16) and retired from the library on 2026-12-17: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_sixth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -98,8 +100,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<double> speeds;
   int below_36 = 0;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the sixth look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "lowside", name);
     // The speed: in the part's list, one run per speed, at most 3 runs below 36 km/h (the brief's).
     const double kph = s.speed * 3.6;

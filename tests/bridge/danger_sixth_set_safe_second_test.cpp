@@ -2,6 +2,8 @@
 // (2026-12-16)", "Safe runs, second part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
 // event_truth); no monitor, no estimator. 17 plant runs, 111 s of simulated time.
+// Seen at the sixth look (2026-12-16) and retired from the library on 2026-12-17: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_sixth_set_safe_second_test
 #include <boost/test/unit_test.hpp>
 
@@ -116,8 +118,8 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<double> speeds;
   for (const auto& [name, run] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the sixth look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "safe", name);
     BOOST_TEST(s.duration <= run.max_duration, name);
     const double kph = s.speed * 3.6;
