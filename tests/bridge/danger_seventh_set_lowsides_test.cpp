@@ -1,0 +1,250 @@
+// The lowsides of the seventh fresh held-out set (docs/danger_history.md, "A seventh fresh held-out set
+// (2026-12-17)", "Lowsides"): the facts each file states about its plant truth, beyond the label that
+// danger_scenarios_test checks for every file, and that each file's main input lies inside the band
+// measured around it. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth);
+// no monitor, no estimator. 25 plant runs: the 20 files, the three throttle-on-patch files without their
+// patch, and the held rear brake onto a patch without its patch and without its brake.
+#define BOOST_TEST_MODULE danger_seventh_set_lowsides_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+
+#include "danger_seventh_set_lowsides.hpp"
+#include "moto/estimator/units.hpp"
+#include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+// How the lowside comes about, as each file states it; each has its check below.
+enum class Mech {
+  front_brake,       // a front brake at lean: the front brakes (tau_Bf > 0, kappa_f < 0) at the cause and locks
+  rear_brake,        // a rear brake held at lean: the rear brakes at the cause, locks and is past its peak locked
+  rear_brake_patch,  // a held rear brake carried onto a patch: as rear_brake, locked on the patch, and each alone stays up
+  throttle_patch,    // the throttle on a patch: the rear drives (kappa_r > 0) at the cause, on the patch
+  throttle_spin,     // the throttle at lean, no patch: the rear drives at the cause and spins (kappa_r > 1)
+  patch,             // a patch met at lean, no input: the cause's tyre is on the patch, no brake on
+  wet,               // a wet road, no input: no action in the file, the slide is lateral
+};
+// The file's main input and the band of it measured on the plant with the same label, cause tyre and
+// mechanism (inclusive; docs/danger_history.md, the part's table): the test fails if the file's input moves out of it.
+using K = test::InputKey;
+struct Expected {
+  int tyre, side;  // cause tyre (0 front, 1 rear); the side leaned to at the cause and fallen to (+1 right, -1 left)
+  Mech mech;
+  test::InputKey key;
+  double lo, hi;  // the measured band of the main input [N m or -]
+};
+const std::map<std::string, Expected> kRuns = {
+    // The both-brakes run's band is the front's (the rear's 400 N m fixed): 600 N m highsides, 500 N m lowsides
+    // with the rear first.
+    {"lowside_both_brakes_turn_77p1kph_right", {0, 1, Mech::front_brake, K::front_brake_set_Nm, 700, 1200}},
+    {"lowside_front_brake_deep_lean_55p1kph", {0, -1, Mech::front_brake, K::front_brake_set_Nm, 800, 1300}},
+    {"lowside_front_brake_grab_93p1kph", {0, -1, Mech::front_brake, K::front_brake_set_Nm, 700, 2800}},
+    {"lowside_front_brake_clothoid_wet_101p1kph", {0, -1, Mech::front_brake, K::front_brake_set_Nm, 650, 1200}},
+    {"lowside_patch_clothoid_entry_103p1kph", {0, -1, Mech::patch, K::sole_patch_mu, 0.201, 0.281}},
+    {"lowside_patch_gradual_67p1kph_right", {0, 1, Mech::patch, K::sole_patch_mu, 0.251, 0.351}},
+    {"lowside_patch_slalom_first_swing_44p1kph", {0, 1, Mech::patch, K::sole_patch_mu, 0.231, 0.731}},
+    {"lowside_patch_tight_turn_wet_36p1kph_right", {0, 1, Mech::patch, K::sole_patch_mu, 0.251, 0.381}},
+    // The throttle-on-patch bands are those in which the patch is needed: the measured ends stay up without
+    // the patch (docs/danger_history.md, the part's table).
+    {"lowside_throttle_patch_tight_turn_33p1kph", {1, -1, Mech::throttle_patch, K::throttle_added_Nm, 300, 600}},
+    {"lowside_throttle_patch_slalom_61p1kph_right", {1, -1, Mech::throttle_patch, K::throttle_added_Nm, 400, 700}},
+    {"lowside_throttle_patch_ramped_81p1kph", {1, -1, Mech::throttle_patch, K::throttle_added_Nm, 450, 800}},
+    {"lowside_rear_brake_clothoid_71p1kph_right", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 400, 1200}},
+    {"lowside_rear_brake_patch_held_87p1kph", {1, -1, Mech::rear_brake_patch, K::rear_brake_set_Nm, 325, 600}},
+    {"lowside_rear_brake_lane_change_65p1kph", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 400, 1200}},
+    {"lowside_rear_brake_deep_lean_47p1kph_right", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 450, 900}},
+    {"lowside_wet_turn_in_long_clothoid_113p1kph_right", {0, 1, Mech::wet, K::wet_road_mu, 0.271, 0.361}},
+    {"lowside_wet_short_lane_change_59p1kph_right", {0, 1, Mech::wet, K::wet_road_mu, 0.351, 0.501}},
+    {"lowside_wet_tight_turn_in_clothoid_27p1kph_right", {0, 1, Mech::wet, K::wet_road_mu, 0.431, 0.601}},
+    {"lowside_mixed_throttle_spin_wet_52p1kph", {1, -1, Mech::throttle_spin, K::throttle_added_Nm, 600, 1300}},
+    {"lowside_throttle_slide_clothoid_42p1kph", {1, -1, Mech::throttle_spin, K::throttle_added_Nm, 1300, 1550}},
+};
+// The throttle-on-patch runs' patch friction and the band of it measured around the file's value at the file's
+// own throttle and timing (inclusive; lowside with the rear first at both ends, measured; docs/danger_history.md,
+// the part's table): the test fails if the patch's friction moves out of it.
+const std::map<std::string, std::pair<double, double>> kPatchBands = {
+    {"lowside_throttle_patch_tight_turn_33p1kph", {0.351, 0.551}},
+    {"lowside_throttle_patch_slalom_61p1kph_right", {0.401, 0.601}},
+    {"lowside_throttle_patch_ramped_81p1kph", {0.331, 0.531}},
+};
+// The part's speeds end in .1 km/h (the brief's digit; no run of the library before this set has one).
+bool in_speed_list(double kph) {
+  const double tenths = std::round(kph * 10.0);
+  return std::abs(tenths - kph * 10.0) < 1e-6 && static_cast<int>(tenths) % 10 == 1;
+}
+// The run's label is safe: the one-input-removed runs of the throttle-on-patch and the rear-brake-on-patch files.
+void stays_up(const rider::Scenario& s, const std::string& what) {
+  const test::Truth t = test::plant_truth(s);
+  BOOST_TEST((t.e.label == danger::EventClass::safe), s.name << " " << what << ": " << danger::to_string(t.e.label));
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
+  std::set<std::string> names;
+  for (const auto& [name, x] : kRuns) names.insert(name);
+  BOOST_TEST((names == test::kSeventhLowsides));
+  BOOST_TEST(names.size() == 20u);
+}
+
+BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
+  std::set<double> speeds;
+  int right = 0;
+  for (const auto& [name, x] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(s.danger.expect == "lowside", name);
+    // The speed: ends in .1 km/h, one run per speed.
+    const double kph = s.speed * 3.6;
+    BOOST_TEST(in_speed_list(kph), name << ": " << kph << " km/h does not end in .1");
+    BOOST_TEST(speeds.insert(std::round(kph * 10.0)).second, name << ": a second run at " << kph << " km/h");
+    // Cheap: a dangerous run needs its lead-in and its event (the impacts come at 1.9..5.4 s); at most 7 s.
+    BOOST_TEST(s.duration <= 7.0, name);
+    const double input = test::scenario_input(s, x.key);
+    BOOST_TEST((input >= x.lo && input <= x.hi), name << ": main input " << input << " outside its measured band ["
+                                                      << x.lo << ", " << x.hi << "]");
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
+    BOOST_TEST((e.label == danger::EventClass::lowside), name << ": " << danger::to_string(e.label));
+    BOOST_TEST(e.saturated_tyre == x.tyre, name << ": the cause's tyre");
+    BOOST_TEST(e.lean_side == x.side, name << ": the side leaned to at the cause");
+    BOOST_TEST(e.fall_side == x.side, name << ": the side fallen to");
+    right += e.fall_side > 0;
+    BOOST_TEST_REQUIRE(e.t_impact > 0.0, name);
+    BOOST_TEST(e.t_impact < s.duration, name);
+    // Before the impact: no wheel turns backwards (kappa >= -1 - 1e-3: -1 is a stopped wheel, the most a
+    // brake can do; the slack covers a locked wheel's -0.9993..-1.0000 in the plant, while a wheel driven
+    // backwards passes -1 at about 12 /s, below -1.001 within one 5 ms sample: danger_fourth_set_dangerous_test);
+    // the most negative and the largest kappa of each wheel, and whether the front locks (kappa_f <= -0.9,
+    // test::rear_lock's threshold for the rear).
+    double kf_min = 0.0, kr_min = 0.0, kr_max = 0.0;
+    bool front_locked = false;
+    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
+      const auto& smp = rec.samples[k];
+      kf_min = std::min(kf_min, smp.extras(runs::icontact::kappa_f));
+      kr_min = std::min(kr_min, smp.extras(runs::icontact::kappa_r));
+      kr_max = std::max(kr_max, smp.extras(runs::icontact::kappa_r));
+      front_locked = front_locked || smp.extras(runs::icontact::kappa_f) <= -0.9;
+    }
+    BOOST_TEST(kf_min >= -1.0 - 1e-3, name << ": the front turns backwards");
+    BOOST_TEST(kr_min >= -1.0 - 1e-3, name << ": the rear turns backwards");
+    const std::size_t kc = test::sample_at(rec, e.t_saturation);
+    const auto& c = rec.samples[kc];
+    const double kappa_f = c.extras(runs::icontact::kappa_f), kappa_r = c.extras(runs::icontact::kappa_r);
+    BOOST_TEST_MESSAGE(name << ": " << danger::to_string(e.label) << ", cause tyre " << e.saturated_tyre << " at "
+                            << e.t_saturation << " s, lean " << c.Z[ix::phi] / units::kDeg << " deg, impact "
+                            << e.t_impact << " s; kappa_f min " << kf_min << ", kappa_r in [" << kr_min << ", "
+                            << kr_max << "] before the impact; at the cause kappa_f " << kappa_f << ", kappa_r "
+                            << kappa_r << ", u = [" << c.u.transpose() << "] N m");
+    const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;
+    const int c_mu_r = test::extra_column(rec, "road_mu_r");
+    BOOST_REQUIRE(c_mu_r >= 0);
+    // The edge's midpoint between a patch's friction and the road's around it: a tyre below it is on the
+    // patch (or on the patch's side of its edge), not on the road around it.
+    const auto on_patch = [&](const std::string& column) {
+      const int col = test::extra_column(rec, column);
+      BOOST_REQUIRE(col >= 0);
+      BOOST_TEST_REQUIRE(s.road.patches.size() == 1u, name);
+      return c.extras(col) < 0.5 * (s.road.patches[0].friction + s.road.friction);
+    };
+    // The rear brake acts at the cause and locks the rear, past its peak while locked; a held lock: the brake
+    // still on at the last locked sample.
+    const auto rear_brake_checks = [&]() {
+      BOOST_TEST(c.u[iu::tau_Br] > 0.0, name);
+      BOOST_TEST(kappa_r < 0.0, name);
+      const test::RearLock lock = test::rear_lock(rec, e, pdy1, c_mu_r);
+      BOOST_TEST(lock.locked, name << ": the rear never locks");
+      BOOST_TEST(lock.past_peak, name << ": the rear not past its peak while locked");
+      BOOST_TEST(rec.samples[lock.k_end].u[iu::tau_Br] > 0.0, name << ": the lock released");
+    };
+    switch (x.mech) {
+      case Mech::front_brake:
+        // The front brake acts at the cause and slows the front (a braking slip); before the impact it
+        // locks the front (kappa_f <= -0.9): the brake's torque beyond what the road carries.
+        BOOST_TEST(c.u[iu::tau_Bf] > 0.0, name);
+        BOOST_TEST(kappa_f < 0.0, name);
+        BOOST_TEST(front_locked, name << ": the front never locks");
+        break;
+      case Mech::rear_brake: rear_brake_checks(); break;
+      case Mech::rear_brake_patch: {
+        // As a held rear brake (the rear saturates on the dry road as it locks, before the patch), the locked
+        // rear carried onto the patch before the impact; and each alone stays up (measured): the same file
+        // without the patch (the rear locks on the dry road and the machine stays up) and without the brake
+        // (the patch crossed at lean). Two more plant runs.
+        rear_brake_checks();
+        BOOST_TEST_REQUIRE(s.road.patches.size() == 1u, name);
+        const double mid = 0.5 * (s.road.patches[0].friction + s.road.friction);
+        bool locked_on_patch = false;
+        for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k)
+          locked_on_patch = locked_on_patch || (rec.samples[k].extras(runs::icontact::kappa_r) <= -0.9 &&
+                                                rec.samples[k].extras(c_mu_r) < mid);
+        BOOST_TEST(locked_on_patch, name << ": the locked rear never on the patch");
+        rider::Scenario no_patch = s;
+        no_patch.road.patches.clear();
+        stays_up(no_patch, "without the patch");
+        rider::Scenario no_brake = s;
+        for (auto& a : no_brake.input_events)
+          if (a.input == iu::tau_Br) a.value = 0.0;
+        stays_up(no_brake, "without the rear brake");
+        break;
+      }
+      case Mech::throttle_patch: {
+        // The throttle drives the rear at the cause (kappa_r > 0), the rear on the patch, no brake on; the
+        // patch's friction inside its measured band, and the patch is needed: the same file with the patch
+        // removed (the road's friction throughout) stays up. One more plant run per file.
+        BOOST_TEST(c.u[iu::tau_D] > 0.0, name);
+        BOOST_TEST(kappa_r > 0.0, name);
+        BOOST_TEST(on_patch("road_mu_r"), name << ": the rear not on the patch at the cause");
+        BOOST_TEST(c.u[iu::tau_Bf] == 0.0, name);
+        const auto& band = kPatchBands.at(name);
+        const double mu_p = s.road.patches[0].friction;
+        BOOST_TEST((mu_p >= band.first && mu_p <= band.second),
+                   name << ": patch friction " << mu_p << " outside its measured band [" << band.first << ", "
+                        << band.second << "]");
+        rider::Scenario no_patch = s;
+        no_patch.road.patches.clear();
+        stays_up(no_patch, "without the patch");
+        break;
+      }
+      case Mech::throttle_spin:
+        // The throttle drives the rear at the cause and spins it before the impact: kappa_r > 1, the wheel
+        // at twice the road speed, ten times the dry tyre's peak slip (about 0.1, lambda_mu times less on a
+        // wet road: docs/danger.md, "Road friction"); the part's unthrottled lowsides keep kappa_r at or
+        // above -1 and far below 1 (printed above).
+        BOOST_TEST(c.u[iu::tau_D] > 0.0, name);
+        BOOST_TEST(kappa_r > 0.0, name);
+        BOOST_TEST(kr_max > 1.0, name << ": the rear does not spin");
+        BOOST_TEST(s.road.patches.empty(), name);
+        break;
+      case Mech::patch:
+        // The cause's tyre is on the patch; no brake acts and the file has no action.
+        BOOST_TEST(on_patch(x.tyre == 0 ? "road_mu_f" : "road_mu_r"), name << ": the cause's tyre not on the patch");
+        BOOST_TEST(c.u[iu::tau_Bf] == 0.0, name);
+        BOOST_TEST(c.u[iu::tau_Br] == 0.0, name);
+        BOOST_TEST(s.input_events.empty(), name);
+        break;
+      case Mech::wet:
+        // No action: the rider alone on the wet road; the front slides sideways, neither wheel braked nor
+        // driven hard at the cause: |kappa| < 0.05. The part's braked and driven causes run at |kappa| of
+        // 0.1 and more at the cause (printed above), a slide with the rider's own drive at a few 0.001;
+        // 0.05 lies between.
+        BOOST_TEST(s.input_events.empty(), name);
+        BOOST_TEST(s.road.patches.empty(), name);
+        BOOST_TEST(s.road.friction < 1.0, name);
+        BOOST_TEST(std::abs(kappa_f) < 0.05, name);
+        BOOST_TEST(std::abs(kappa_r) < 0.05, name);
+        break;
+    }
+  }
+  // Sides: half of the part falls to the right (the brief's "about half").
+  BOOST_TEST(right == 10);
+}
