@@ -18,7 +18,7 @@ inline const std::set<std::string> kSeventhLowsides = {
     "lowside_patch_slalom_first_swing_44p1kph",
     "lowside_patch_tight_turn_wet_36p1kph_right",
     "lowside_rear_brake_clothoid_71p1kph_right",
-    "lowside_rear_brake_deep_lean_47p1kph_right",
+    "lowside_rear_brake_hard_turn_47p1kph_right",
     "lowside_rear_brake_lane_change_65p1kph",
     "lowside_rear_brake_patch_held_87p1kph",
     "lowside_throttle_patch_ramped_81p1kph",

@@ -61,7 +61,7 @@ const std::map<std::string, Expected> kRuns = {
     {"lowside_rear_brake_clothoid_71p1kph_right", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 400, 1200}},
     {"lowside_rear_brake_patch_held_87p1kph", {1, -1, Mech::rear_brake_patch, K::rear_brake_set_Nm, 325, 600}},
     {"lowside_rear_brake_lane_change_65p1kph", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 400, 1200}},
-    {"lowside_rear_brake_deep_lean_47p1kph_right", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 450, 900}},
+    {"lowside_rear_brake_hard_turn_47p1kph_right", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 450, 900}},
     {"lowside_wet_turn_in_long_clothoid_113p1kph_right", {0, 1, Mech::wet, K::wet_road_mu, 0.271, 0.361}},
     {"lowside_wet_short_lane_change_59p1kph_right", {0, 1, Mech::wet, K::wet_road_mu, 0.351, 0.501}},
     {"lowside_wet_tight_turn_in_clothoid_27p1kph_right", {0, 1, Mech::wet, K::wet_road_mu, 0.431, 0.601}},
