@@ -218,8 +218,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       case Mech::throttle_spin:
         // The throttle drives the rear at the cause and spins it before the impact: kappa_r > 1, the wheel
         // at twice the road speed, ten times the dry tyre's peak slip (about 0.1, lambda_mu times less on a
-        // wet road: docs/danger.md, "Road friction"); the part's unthrottled lowsides keep kappa_r at or
-        // above -1 and far below 1 (printed above).
+        // wet road: docs/danger.md, "Road friction"); the part's runs without an added throttle keep kappa_r
+        // at most 0.12 before the impact (measured, printed above), these two reach 6.6 and 11.8.
         BOOST_TEST(c.u[iu::tau_D] > 0.0, name);
         BOOST_TEST(kappa_r > 0.0, name);
         BOOST_TEST(kr_max > 1.0, name << ": the rear does not spin");
