@@ -5,9 +5,9 @@
 //  - the safe parts' band keys (lateral_g .. lane_s): the file must have what the key reads (a turn, a patch, an
 //    action on the input); a file without it fails with BOOST_TEST_REQUIRE, naming the file;
 //  - the dangerous parts' main-input keys (front_brake_set_Nm .. sole_patch_mu): NaN if the file has none, which lies
-//    outside every band.
-// Test-only: include it in a Boost.Test module (after <boost/test/unit_test.hpp>). Used by the danger_fifth_set and
-// danger_sixth_set plant-only tests.
+//    outside every band; rider_steer_limit_Nm always has a value (the rider's default without a [rider] limit).
+// Test-only: include it in a Boost.Test module (after <boost/test/unit_test.hpp>). Used by the danger_fifth_set,
+// danger_sixth_set and danger_seventh_set plant-only tests.
 #pragma once
 
 #include <boost/test/unit_test.hpp>
@@ -50,6 +50,7 @@ enum class InputKey {
   hands_off_s,         ///< [s] when the bars are let go: the station of the first bar torque action setting 0, over v0
   wet_road_mu,         ///< [-] road.friction of a file with no patch (NaN with a patch)
   sole_patch_mu,       ///< [-] lambda_mu of the file's one patch (NaN unless it has exactly one)
+  rider_steer_limit_Nm,  ///< [N m] the rider's bar torque limit (`[rider]` steer_torque_limit; the default 100 without one)
 };
 
 /// The key's name as written above, for the messages.
@@ -79,6 +80,7 @@ inline const char* input_key_name(InputKey k) {
     case InputKey::hands_off_s: return "hands_off_s";
     case InputKey::wet_road_mu: return "wet_road_mu";
     case InputKey::sole_patch_mu: return "sole_patch_mu";
+    case InputKey::rider_steer_limit_Nm: return "rider_steer_limit_Nm";
   }
   return "?";
 }
@@ -153,6 +155,7 @@ inline double scenario_input(const rider::Scenario& s, InputKey k) {
       return std::nan("");
     case InputKey::wet_road_mu: return s.road.patches.empty() ? s.road.friction : std::nan("");
     case InputKey::sole_patch_mu: return s.road.patches.size() == 1 ? s.road.patches[0].friction : std::nan("");
+    case InputKey::rider_steer_limit_Nm: return s.rider.steer_torque_limit;
   }
   return std::nan("");
 }
