@@ -66,7 +66,7 @@ const std::map<std::string, Expected> kRuns = {
 };
 // The falls in which neither tyre is ever past its peak before the impact, not even while falling (measured): those
 // whose friction utilisation stays below 1 (0.35..0.64, measured), also on a road 0.046 below theirs (0.954: at most
-// 0.60). Not the other three without a saturated sample on their own road (the flick, the lock while braking, the
+// 0.66). Not the other three without a saturated sample on their own road (the flick, the lock while braking, the
 // forced U-turn exit): their front's utilisation passes 1 as its load vanishes (2.2..2.8, measured), a knife edge
 // on a detail beyond their label, so only the 52.4 deg bound is asserted for them.
 const std::set<std::string> kNoSaturationAtAll = {
@@ -201,8 +201,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       // plant has no steering stop (a real lock is about 35 deg).
       BOOST_TEST(delta_max * 180.0 / M_PI > 20.0, name);
     if (name == "fall_walk_pace_capsize_10p4kph_right") {
-      // A capsize at walking pace: from the push on, below the 10 km/h no other run of the library falls at
-      // (the loader's lowest speed), and still rolling (above 1 m/s, checked above).
+      // A capsize at walking pace: from the push on, below the loader's lowest start speed of 10 km/h (measured
+      // 5.8 km/h at most), and still rolling (above 1 m/s, checked above; 5.1 km/h at the fall, measured).
       BOOST_TEST(pushed, name);
       BOOST_TEST(v_walk_max < 10.0 / 3.6, name << ": " << v_walk_max * 3.6 << " km/h from the push on");
     }
