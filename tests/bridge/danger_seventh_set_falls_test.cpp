@@ -74,8 +74,8 @@ const std::set<std::string> kNoSaturationAtAll = {
     "fall_stop_lane_change_15p4kph_right", "fall_stop_forced_bars_20p4kph_right"};
 
 // The part's speeds (docs/danger_history.md, "A seventh fresh held-out set (2026-12-17)"): one decimal ending in .4.
-// The walking-pace speeds below 10 km/h the brief also offers are refused by the scenario loader (speed_kph >= 10);
-// the walking pace is reached by braking (fall_walk_pace_capsize_10p4kph_right).
+// Speeds below 10 km/h are refused by the scenario loader (docs/scenario_file.md: speed_kph in [10, 250]); the walking
+// pace is reached by braking (fall_walk_pace_capsize_10p4kph_right).
 bool in_speed_list(double kph) {
   const double tenths = std::round(kph * 10.0);
   // speed_kph / 3.6 * 3.6 is kph to within a few ulps (1e-6 of a tenth is far below the 0.1 km/h step)
