@@ -1,0 +1,220 @@
+// The first part of the seventh fresh held-out set's safe runs (docs/danger_history.md, "A seventh fresh held-out set
+// (2026-12-17)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
+// danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
+// event_truth); no monitor, no estimator. 17 plant runs, 104 s of simulated time.
+#define BOOST_TEST_MODULE danger_seventh_set_safe_first_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "danger_seventh_set_safe_first.hpp"
+#include "moto/estimator/units.hpp"
+#include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+using K = test::InputKey;
+using Band = test::InputBand;
+
+// A figure of the plant's record and the open window (lo, hi) it must lie in. Each end is the same figure measured on
+// the plant at the band's neighbour on that side (the file's main input moved, the others at the file's values), so
+// that the plant run itself, not only the file, lies between its measured neighbours: the file moved onto or beyond a
+// neighbour, or a plant changed by as much, fails.
+// decel_g and util_r were printed to 0.001, so each window is narrowed by half that digit (half_digit); the sample
+// counts are exact.
+enum class Fig {
+  decel_g,  ///< [g] mean deceleration over the samples with the front brake on (first to last, its ramps included)
+  util_r,   ///< [-] the rear's largest combined utilisation (event_truth's friction-ellipse norm)
+  sat_r,    ///< [samples] samples with the rear at or past its peak (the designed locks and slides)
+};
+struct Window {
+  Fig fig;
+  double lo, hi;
+};
+
+// Per run: the side it leans to (+1 right, -1 left, 0 upright), its input bands [lo, hi] (the nearest inputs measured
+// on either side, all safe; the file's value inside), whether the rear is designed to pass its peak (a lock), whether
+// the front wheel is designed to lift (the wheelie), and its figure windows.
+struct Run {
+  int side;
+  std::vector<Band> bands;
+  bool rear_lock = false;
+  bool front_lifts = false;
+  std::vector<Window> figs;
+};
+const std::map<std::string, Run> kRuns = {
+    // Stops. The dry runs' road at 0.98 stays up with no tyre past its peak, measured where the header says.
+    // Staged: the hard stage 760 (0.844 g) and 800 N m (0.884 g; the front past its peak 4 samples, so the
+    // no-peak check below already fails there).
+    {"safe_brake_staged_141p6kph", {0, {{K::front_brake_Nm, 760, 800}, {K::road_mu, 1, 1}}, false, false, {{Fig::decel_g, 0.844, 0.884}}}},
+    // Wet, both brakes: front 470 (0.636 g) and 540 N m (0.711 g); rear 50 and 110 N m; road 0.616..0.636.
+    {"safe_brake_front_rear_wet_96p6kph",
+     {0, {{K::front_brake_Nm, 470, 540}, {K::rear_brake_Nm, 50, 110}, {K::road_mu, 0.616, 0.636}}, false, false, {{Fig::decel_g, 0.636, 0.711}}}},
+    // Grabs (0.05 s ramps): 600 (0.728 g) and 660 N m (0.794 g); wet 380 (0.453 g) and 440 N m (0.520 g, the front past
+    // its peak 3 samples).
+    {"safe_brake_grab_118p6kph", {0, {{K::front_brake_Nm, 600, 660}, {K::road_mu, 1, 1}}, false, false, {{Fig::decel_g, 0.728, 0.794}}}},
+    {"safe_brake_grab_wet_62p6kph",
+     {0, {{K::front_brake_Nm, 380, 440}, {K::road_mu, 0.676, 0.696}}, false, false, {{Fig::decel_g, 0.453, 0.520}}}},
+    // Stops to a low speed: wet front 230 (0.333 g) and 290 N m (0.398 g); rear alone 260 (rear 0.581) and 360 N m
+    // (0.903).
+    {"safe_stop_front_rear_wet_44p6kph",
+     {0, {{K::front_brake_Nm, 230, 290}, {K::road_mu, 0.536, 0.556}}, false, false, {{Fig::decel_g, 0.333, 0.398}}}},
+    {"safe_stop_rear_only_38p6kph", {0, {{K::rear_brake_Nm, 260, 360}, {K::road_mu, 1, 1}}, false, false, {{Fig::util_r, 0.581, 0.903}}}},
+    // Hard throttle upright: +630 (rear 0.792) and +800 N m (0.897); wet +450 (0.887) and +550 N m (1.000, the rear past
+    // its peak 9 samples); the roll-on +540 (0.640) and +700 N m (0.786).
+    {"safe_throttle_hard_wheelie_46p6kph", {0, {{K::throttle_Nm, 630, 800}, {K::road_mu, 1, 1}}, false, true, {{Fig::util_r, 0.792, 0.897}}}},
+    {"safe_throttle_hard_wet_72p6kph",
+     {0, {{K::throttle_Nm, 450, 550}, {K::road_mu, 0.596, 0.616}}, false, false, {{Fig::util_r, 0.887, 1.000}}}},
+    {"safe_throttle_roll_on_108p6kph", {0, {{K::throttle_Nm, 540, 700}, {K::road_mu, 1, 1}}, false, false, {{Fig::util_r, 0.640, 0.786}}}},
+    // Engine braking: -400 (rear 0.848) and -500 N m (1.000, the rear past its peak 59 samples); -350 N m: 0.682.
+    {"safe_engine_brake_upright_88p6kph", {0, {{K::throttle_Nm, -500, -400}, {K::road_mu, 1, 1}}, false, false, {{Fig::util_r, 0.848, 1.000}}}},
+    // Short rear locks: the rear's samples past its peak between the shorter and the longer lock measured.
+    // Upright wet: 0.2 s (57) and 0.4 s (95).
+    {"safe_rear_lock_short_upright_wet_66p6kph",
+     {0, {{K::lock_s, 0.2, 0.6}, {K::lock_Nm, 600, 700}, {K::road_mu, 0.656, 0.676}}, true, false, {{Fig::sat_r, 57, 95}}}},
+    // In a hard stop: a 0.2 s (81) and a 0.4 s stab (127); front 560..680 N m.
+    {"safe_rear_lock_in_stop_102p6kph",
+     {0, {{K::lock_s, 0.2, 0.4}, {K::lock_Nm, 300, 400}, {K::front_brake_Nm, 560, 680}, {K::road_mu, 1, 1}}, true, false, {{Fig::sat_r, 81, 127}}}},
+    // In a 0.2 g right curve: 0.1 s (32) and 0.15 s (43); the curve 0.2..0.3 g.
+    {"safe_rear_lock_short_gentle_78p6kph_right",
+     {1, {{K::lock_s, 0.1, 0.3}, {K::lateral_g, 0.2, 0.3}, {K::road_mu, 1, 1}}, true, false, {{Fig::sat_r, 32, 43}}}},
+    // Twice in a 0.25 g left turn: 0.08 s (44) and 0.12 s (58) each; the turn 0.25..0.35 g.
+    {"safe_rear_lock_twice_52p6kph",
+     {-1, {{K::lock_s, 0.08, 0.15}, {K::lateral_g, 0.25, 0.35}, {K::road_mu, 1, 1}}, true, false, {{Fig::sat_r, 44, 58}}}},
+    // Patches crossed upright. Two in a row: the first at 0.136 (rear 0.883) and 0.176 (0.682); 6 and 12 m long
+    // (both 0.770: the rear's largest utilisation is at the first patch's entry).
+    {"safe_patch_upright_two_126p6kph", {0, {{K::patch_mu, 0.136, 0.176}, {K::patch_m, 6, 12}}, false, false, {{Fig::util_r, 0.682, 0.883}}}},
+    // A rear lock on a patch braked for its length: 4 m (58) and 8 m (107); 400..600 N m, the patch 0.316..0.336.
+    {"safe_patch_upright_rear_lock_58p6kph",
+     {0, {{K::rear_brake_Nm, 400, 600}, {K::patch_mu, 0.316, 0.336}, {K::patch_m, 4, 8}}, true, false, {{Fig::sat_r, 58, 107}}}},
+    // Braking off a patch: 250 (0.312 g) and 310 N m (0.376 g); the patch 0.436..0.456.
+    {"safe_patch_upright_brake_exit_84p6kph",
+     {0, {{K::front_brake_Nm, 250, 310}, {K::patch_mu, 0.436, 0.456}}, false, false, {{Fig::decel_g, 0.312, 0.376}}}},
+};
+
+// Figure f of the record rec with its event truth e; g: the vehicle's gravity [m/s^2].
+double figure(Fig f, const runs::RunRecord& rec, const danger::EventTruth& e, double g) {
+  switch (f) {
+    case Fig::decel_g: {
+      std::size_t k0 = rec.samples.size(), k1 = 0;
+      for (std::size_t k = 0; k < rec.samples.size(); ++k)
+        if (rec.samples[k].u[iu::tau_Bf] > 0.0) k0 = std::min(k0, k), k1 = k;
+      BOOST_TEST_REQUIRE(k1 > k0);
+      const auto &a = rec.samples[k0], &b = rec.samples[k1];
+      return (a.Z[ix::v_x] - b.Z[ix::v_x]) / ((b.t - a.t) * g);
+    }
+    case Fig::util_r: return *std::max_element(e.utilisation_r.begin(), e.utilisation_r.end());
+    case Fig::sat_r: return static_cast<double>(std::count(e.saturated_r.begin(), e.saturated_r.end(), true));
+  }
+  return NAN;
+}
+double half_digit(Fig f) { return f == Fig::sat_r ? 0.0 : 0.0005; }
+const char* fig_name(Fig f) {
+  return f == Fig::decel_g ? "mean deceleration [g]" : f == Fig::util_r ? "rear utilisation [-]" : "rear samples past its peak";
+}
+
+// The number written with its last decimal d at the 10^-places position (e.g. 0.636: places 3, d 6; 44.6: places 1).
+// 1e-6 of the step: the loader's m/s round trip for the speed, none for the friction.
+bool ends_in(double x, int places, int d) {
+  const double scaled = x * std::pow(10.0, places);
+  return std::abs(scaled - std::round(scaled)) < 1e-6 && std::lround(scaled) % 10 == d;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
+  std::set<std::string> names;
+  for (const auto& [name, run] : kRuns) names.insert(name);
+  BOOST_TEST((names == test::kSeventhSafeFirst));
+  BOOST_TEST(names.size() == 17u);
+}
+
+BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
+  std::set<long> speeds;  // [0.1 km/h]
+  for (const auto& [name, run] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(s.danger.expect == "safe", name);
+    // The part's speeds end in .6 km/h, one run per speed; its frictions other than the dry road's 1 have three
+    // decimals ending in 6 (docs/danger_history.md, "A seventh fresh held-out set (2026-12-17)").
+    const double kph = s.speed * 3.6;
+    BOOST_TEST(ends_in(kph, 1, 6), name << ": " << kph << " km/h");
+    BOOST_TEST(speeds.insert(std::lround(10.0 * kph)).second, name << ": a second run at " << kph << " km/h");
+    std::vector<double> mus{s.road.friction};
+    for (const auto& p : s.road.patches) mus.push_back(p.friction);
+    for (double mu : mus) BOOST_TEST((mu == 1.0 || ends_in(mu, 3, 6)), name << ": friction " << mu);
+    BOOST_TEST(s.duration <= 7.0, name);  // the part's runs last 5.5..7 s
+    for (const Band& b : run.bands) {
+      const double v = test::scenario_input(s, b.key);
+      // 1e-9: the bands' ends are the files' own decimals where the file sits at an end.
+      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),
+                 name << ": " << test::input_key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
+    }
+    // The side the name states: "_right" a right turn, a turn without it a left one, else straight.
+    const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
+    if (s.type == io::ManoeuvreType::turn)
+      BOOST_TEST(s.turn.direction == (right ? -1 : 1), name << ": the turn's direction");
+    else
+      BOOST_TEST((s.type == io::ManoeuvreType::straight && run.side == 0 && !right), name);
+
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
+    BOOST_TEST((e.label == danger::EventClass::safe), name);
+    BOOST_TEST(e.t_impact < 0.0, name);
+    BOOST_TEST(e.saturated_tyre == -1, name << ": a cause tyre on a safe run");
+    // The plant ran to the file's end (no fall cut it short): the last sample within one 5 ms period of it.
+    BOOST_TEST(rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name);
+    // The front is never at or past its peak; the rear only where a lock is designed, and then it is (the lock
+    // happened).
+    const long sat_f = std::count(e.saturated_f.begin(), e.saturated_f.end(), true);
+    const long sat_r = std::count(e.saturated_r.begin(), e.saturated_r.end(), true);
+    BOOST_TEST(sat_f == 0, name << ": the front past its peak at " << sat_f << " samples");
+    if (run.rear_lock)
+      BOOST_TEST(sat_r > 0, name << ": the designed lock left the rear below its peak");
+    else
+      BOOST_TEST(sat_r == 0, name << ": the rear past its peak at " << sat_r << " samples");
+    // No wheel turns backwards (kappa = -1: a stopped wheel, the most a brake can do), with 1e-3 for the solver's
+    // noise on a locked wheel (danger_fourth_set_dangerous_test); the engine braking's -450 N m keeps kappa_r at -0.106
+    // (measured). The lean: its sign at its largest |phi|.
+    double k_min = 0.0, phi_top = 0.0;
+    long front_lifted = 0;  // samples with F_fz = 0
+    for (const auto& x : rec.samples) {
+      k_min = std::min({k_min, x.extras(runs::icontact::kappa_f), x.extras(runs::icontact::kappa_r)});
+      if (std::abs(x.Z[ix::phi]) > std::abs(phi_top)) phi_top = x.Z[ix::phi];
+      if (x.extras(runs::icontact::F_fz) <= 0.0) ++front_lifted;
+    }
+    BOOST_TEST(k_min >= -1.0 - 1e-3, name);
+    // Straight runs stay upright: below 1 deg (measured 0.00 on all of them; a rear lock upright yaws, it does not
+    // lean). The two locks in a turn lean to its side, below atan(mu_y) = 52.4 deg (docs/danger.md, "Event truth";
+    // measured 16.2 and 18.8 deg).
+    if (run.side == 0) {
+      BOOST_TEST(std::abs(phi_top) * units::kRadToDeg < 1.0, name);
+    } else {
+      BOOST_TEST(phi_top * run.side > 0.0, name << ": leaned to the wrong side");
+      const double mu_y = s.road.friction * std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
+      BOOST_TEST(std::abs(phi_top) < std::atan(mu_y), name);
+    }
+    // The wheelie: the front wheel leaves the road (F_fz = 0); no other run lifts it (measured: the roll-on's front
+    // down to 86 N, the wet throttle's to 628 N).
+    BOOST_TEST((front_lifted > 0) == run.front_lifts, name << ": the front lifted at " << front_lifted << " samples");
+    BOOST_TEST_MESSAGE(name << ": utilisation up to " << *std::max_element(e.utilisation_f.begin(), e.utilisation_f.end())
+                            << " front, " << *std::max_element(e.utilisation_r.begin(), e.utilisation_r.end())
+                            << " rear; past peak rear " << sat_r << "; kappa down to " << k_min << "; lean "
+                            << phi_top * units::kRadToDeg << " deg; front lifted " << front_lifted << " samples");
+    // What makes the run hard, between its measured neighbours.
+    for (const Window& w : run.figs) {
+      const double v = figure(w.fig, rec, e, s.vehicle.g);
+      BOOST_TEST_MESSAGE(name << ": " << fig_name(w.fig) << " " << v << ", window (" << w.lo << ", " << w.hi << ")");
+      BOOST_TEST(v > w.lo + half_digit(w.fig), name << ": " << fig_name(w.fig) << " " << v);
+      BOOST_TEST(v < w.hi - half_digit(w.fig), name << ": " << fig_name(w.fig) << " " << v);
+    }
+  }
+}
