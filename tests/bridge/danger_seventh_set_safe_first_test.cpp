@@ -83,9 +83,10 @@ const std::map<std::string, Run> kRuns = {
     // In a hard stop: a 0.2 s (81) and a 0.4 s stab (127); front 560..680 N m.
     {"safe_rear_lock_in_stop_102p6kph",
      {0, {{K::lock_s, 0.2, 0.4}, {K::lock_Nm, 300, 400}, {K::front_brake_Nm, 560, 680}, {K::road_mu, 1, 1}}, true, false, {{Fig::sat_r, 81, 127}}}},
-    // In a 0.2 g right curve: 0.1 s (32) and 0.15 s (43); the curve 0.2..0.3 g.
-    {"safe_rear_lock_short_gentle_78p6kph_right",
-     {1, {{K::lock_s, 0.1, 0.3}, {K::lateral_g, 0.2, 0.3}, {K::road_mu, 1, 1}}, true, false, {{Fig::sat_r, 32, 43}}}},
+    // In the turn-in of a 0.3 g right turn: 0.1 s (31) and 0.15 s (43); 0.25 s, 900 N m, the turn 0.25..0.4 g safe.
+    {"safe_rear_lock_turn_in_78p6kph_right",
+     {1, {{K::lock_s, 0.1, 0.25}, {K::lock_Nm, 800, 900}, {K::lateral_g, 0.25, 0.4}, {K::entry_s, 1.5, 1.5}, {K::road_mu, 1, 1}},
+      true, false, {{Fig::sat_r, 31, 43}}}},
     // Twice in a 0.25 g left turn: 0.08 s (44) and 0.12 s (58) each; the turn 0.25..0.35 g.
     {"safe_rear_lock_twice_52p6kph",
      {-1, {{K::lock_s, 0.08, 0.15}, {K::lateral_g, 0.25, 0.35}, {K::road_mu, 1, 1}}, true, false, {{Fig::sat_r, 44, 58}}}},
@@ -194,7 +195,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST(k_min >= -1.0 - 1e-3, name);
     // Straight runs stay upright: below 1 deg (measured 0.00 on all of them; a rear lock upright yaws, it does not
     // lean). The two locks in a turn lean to its side, below atan(mu_y) = 52.4 deg (docs/danger.md, "Event truth";
-    // measured 16.2 and 18.8 deg).
+    // measured 20.4 and 18.8 deg).
     if (run.side == 0) {
       BOOST_TEST(std::abs(phi_top) * units::kRadToDeg < 1.0, name);
     } else {
