@@ -158,6 +158,13 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),
                  name << ": " << test::input_key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
     }
+    // The two-patch run's second patch, which patch_mu (the lowest) does not read: 0.186 and 0.246 measured safe with no
+    // tyre at its peak (the rear's largest utilisation stays the first patch's 0.770).
+    if (name == "safe_patch_upright_two_126p6kph") {
+      BOOST_TEST_REQUIRE(s.road.patches.size() == 2u, name);
+      const double mu2 = s.road.patches[1].friction;
+      BOOST_TEST((mu2 >= 0.186 && mu2 <= 0.246), name << ": the second patch's friction " << mu2 << " outside [0.186, 0.246]");
+    }
     // The side the name states: "_right" a right turn, a turn without it a left one, else straight.
     const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
     if (s.type == io::ManoeuvreType::turn)
