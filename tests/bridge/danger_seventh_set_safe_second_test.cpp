@@ -22,7 +22,7 @@ using namespace moto;
 
 namespace {
 // A band of one input measured on the plant around the file's value (the file's header): the values at both ends were
-// run, the other inputs at the file's, and stayed up; the file's value lies inside, so a file whose input moved out
+// run, the other inputs at the file's, and stayed up with no tyre past its peak at any sample; the file's value lies inside, so a file whose input moved out
 // of its band fails here. A band of one value (entry_s of the steps, road_mu [1, 1] on a dry road) pins the input as
 // designed. The 52.2 km/h turn's entry_s [2.0, 2.5]: 2.0 and 2.2 s stay up, the file's 2.5 s is the band's gentle end.
 using Band = test::InputBand;
@@ -64,17 +64,18 @@ const std::map<std::string, Run> kRuns = {
     {"safe_turn_in_clothoid_short_61p2kph_right",
      {{{K::lateral_g, 0.675, 0.8}, {K::entry_s, 0.4, 0.4}, {K::road_mu, 1, 1}}, {{Fig::lean_max, 42.87, 55.67}}, 0}},
     // Tight turns: the U-turn's demand at 0.6 and 0.7 g and its rear drag at 72 and 88 N m (the drag slows the
-    // machine, which leans less); the front brake at 360 and 440 N m and the turn at 0.45 and 0.55 g.
+    // machine, which leans less); the front brake at 360 and 420 N m (at 440 N m the front is past its peak for one
+    // sample: the band's upper end is the last measured with none) and the turn at 0.45 and 0.55 g.
     {"safe_u_turn_rear_drag_21p2kph",
      {{{K::lateral_g, 0.6, 0.7}, {K::rear_brake_Nm, 72, 88}, {K::road_mu, 1, 1}},
       {{Fig::lean_max, 36.24, 45.91}, {Fig::lean_max, 40.26, 42.72}},
       1}},
     {"safe_brake_in_tight_turn_29p2kph_right",
-     {{{K::front_brake_Nm, 360, 440}, {K::lateral_g, 0.45, 0.55}, {K::road_mu, 1, 1}},
-      {{Fig::util_max, 0.742, 0.810}, {Fig::lean_max, 31.48, 39.07}},
+     {{{K::front_brake_Nm, 360, 420}, {K::lateral_g, 0.45, 0.55}, {K::road_mu, 1, 1}},
+      {{Fig::util_max, 0.742, 0.793}, {Fig::lean_max, 31.48, 39.07}},
       2}},
     // Trail brakes: the front torque 0.9 and 1.1 of the file's (the stepped release: all three steps scaled
-    // together; the band names the first); the rear of the two-wheel trail brake at 99 and 121 N m. The lean falls
+    // together; the band names the first; into the tight turn 1.044, as 1.1 has the front past its peak for a sample); the rear of the two-wheel trail brake at 99 and 121 N m. The lean falls
     // as the brake grows (the speed is lower where the turn tightens), the front's utilisation grows; with the rear
     // brake the front's share, and the largest utilisation, fall.
     {"safe_trail_brake_into_clothoid_102p2kph_right",
@@ -88,7 +89,7 @@ const std::map<std::string, Run> kRuns = {
     {"safe_trail_brake_stepped_release_88p2kph_right",
      {{{K::front_brake_Nm, 486, 594}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.761, 0.817}, {Fig::lean_max, 18.78, 19.84}}, 4}},
     {"safe_trail_brake_into_tight_turn_34p2kph",
-     {{{K::front_brake_Nm, 405, 495}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.623, 0.679}, {Fig::lean_max, 18.02, 19.90}}, 2}},
+     {{{K::front_brake_Nm, 405, 470}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.623, 0.663}, {Fig::lean_max, 18.51, 19.90}}, 2}},
     // Throttle out of a turn: +342 and +418 N m; on the patch +162 and +198 N m, and the patch's friction 0.432 and
     // 0.472. The rear's utilisation is the largest.
     {"safe_throttle_out_of_turn_108p2kph_right",
