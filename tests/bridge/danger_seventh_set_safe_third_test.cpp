@@ -2,7 +2,7 @@
 // (2026-12-17)", "Safe runs, third part"): transients (slaloms, lane changes at 100..150 km/h, chicanes, a short mixed
 // ride), what each file states about its plant truth beyond the label that danger_scenarios_test checks for every
 // file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator.
-// 17 plant runs, 107 s of simulated time.
+// 17 plant runs, 110 s of simulated time.
 #define BOOST_TEST_MODULE danger_seventh_set_safe_third_test
 #include <boost/test/unit_test.hpp>
 
@@ -199,7 +199,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST(speeds.insert(std::lround(36.0 * s.speed)).second, name << ": a speed of another run of the part");
     BOOST_TEST((s.road.friction == 1.0 || ends_in(s.road.friction, 1000.0, 8)), name);
     for (const auto& p : s.road.patches) BOOST_TEST(ends_in(p.friction, 1000.0, 8), name);
-    // Runs last at most 7 s, the mixed ride at most 20 s (docs/danger_history.md, "A seventh fresh held-out set").
+    // Runs last at most 7 s, the mixed ride at most 20 s (docs/danger_history.md, "A seventh fresh held-out set (2026-12-17)").
     BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 20.0 : 7.0), name);
     BOOST_TEST((s.type == (run.kind == Kind::lane_change ? io::ManoeuvreType::lane_change : io::ManoeuvreType::slalom)), name);
     for (const Band& b : run.bands) {
