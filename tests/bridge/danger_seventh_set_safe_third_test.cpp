@@ -145,17 +145,19 @@ std::pair<std::size_t, std::size_t> window(const runs::RunRecord& rec, const io:
 //   4 deg over the last second (measured 1.1..1.3 deg, 2.5 deg after the cosine's curvature step): it runs straight
 //   again, under a sixth of its peak lean (25..31 deg).
 // - kDecelPerNm: a brake's mean deceleration over its action reaches 4e-4 g per N m of its torque; measured 4.9e-4 (the
-//   rear brakes) to 6.4e-4 (front), below the point mass's 1.4e-3 (T / (r m g)) since the rider's speed loop opens the
-//   throttle against it; a brake taken away gives none.
+//   rear brakes) to 6.4e-4 (front), about half the point mass's 1.2e-3 (1 / (R_f m g), R_f = 0.282 m, m = 303 kg),
+//   since the rider's speed loop opens the throttle against the brake. It checks that the brake acts on the plant as
+//   its torque says (the torque itself is pinned by its band): a brake that decelerates at half the rate fails.
 // - kGainPerNms: an added throttle's speed gain over its action reaches 3e-3 m/s per N m s (torque times duration);
 //   measured 3.6e-3 (the slalom's 2 s) to 6.8e-3 (the wet chicane's 1.2 s), the rider's speed loop taking back more of
-//   a longer pulse; a throttle taken away gives none.
+//   a longer pulse; as for the brakes, a throttle that gains at under half the rate fails.
 // - kPatchLeanDeg: both wheels cross each patch leaning 5 deg or more (measured 19.6 deg, the mixed ride, to 30.6 deg):
 //   the patch is met in the transient, not upright.
-// - kMixedDrop: the mixed ride's brakes take 1.2 m/s or more off the speed (measured 1.89 m/s; about 1.7 with every
-//   torque times 0.9, the drop scaling with the brakes).
+// - kMixedDrop: the mixed ride's brakes take 1.2 m/s or more off the speed (measured 1.89 m/s; about 1.7 expected
+//   with every torque times 0.9, the drop scaling with the brakes, not run through this check).
 constexpr double kLeanMax = 0.85, kLeanBoth = 0.5, kReach = 0.9, kLane = 0.3, kStraightDeg = 4.0;
 constexpr double kDecelPerNm = 4e-4, kGainPerNms = 3e-3, kPatchLeanDeg = 5.0, kMixedDrop = 1.2;
+
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
   std::set<std::string> names;
   for (const auto& [name, run] : kRuns) names.insert(name);
