@@ -23,17 +23,13 @@ if(MOTO_WITH_SIMBODY)
   moto_add_test(NAME danger_sixth_set_falls_test SOURCES danger_sixth_set_falls_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_sixth_set_lowsides_test SOURCES danger_sixth_set_lowsides_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_sixth_set_highsides_test SOURCES danger_sixth_set_highsides_test.cpp LIBS moto::danger_bench moto::estimator_io)
-  moto_add_test(NAME danger_seventh_set_highsides_test SOURCES danger_seventh_set_highsides_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_sixth_set_safe_first_test SOURCES danger_sixth_set_safe_first_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_sixth_set_safe_third_test SOURCES danger_sixth_set_safe_third_test.cpp LIBS moto::danger_bench moto::estimator_io)
-  moto_add_test(NAME danger_seventh_set_lowsides_test SOURCES danger_seventh_set_lowsides_test.cpp LIBS moto::danger_bench moto::estimator_io)
-
   moto_add_test(NAME danger_seventh_set_falls_test SOURCES danger_seventh_set_falls_test.cpp LIBS moto::danger_bench moto::estimator_io)
-
+  moto_add_test(NAME danger_seventh_set_highsides_test SOURCES danger_seventh_set_highsides_test.cpp LIBS moto::danger_bench moto::estimator_io)
+  moto_add_test(NAME danger_seventh_set_lowsides_test SOURCES danger_seventh_set_lowsides_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_seventh_set_safe_first_test SOURCES danger_seventh_set_safe_first_test.cpp LIBS moto::danger_bench moto::estimator_io)
-
   moto_add_test(NAME danger_seventh_set_safe_second_test SOURCES danger_seventh_set_safe_second_test.cpp LIBS moto::danger_bench moto::estimator_io)
-
   moto_add_test(NAME danger_seventh_set_safe_third_test SOURCES danger_seventh_set_safe_third_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_cause_onset_test SOURCES danger_cause_onset_test.cpp LIBS moto::danger_bench)
   moto_add_test(NAME danger_bench_test SOURCES danger_bench_test.cpp LIBS moto::danger_bench nlohmann_json::nlohmann_json)
