@@ -6,7 +6,9 @@
 // Usage: moto_danger_label [--jobs N] FILE.toml...
 //   one line per file, in the order given: name, label, cause tyre, lean and fall side, impact and
 //   saturation times, the largest lean, the largest combined utilisation per tyre, the largest
-//   |kappa_r| and the lowest normal load per tyre before the impact (or the run's end), realizations.
+//   |kappa_r|, the first locked-rear sample (kappa_r <= -0.9; -1 if none), the first and last samples braking the
+//   rear (a rear brake torque > 0 or a drive torque < 0, an engine brake; -1 if none) and the lowest normal load per tyre before the impact (or the run's end),
+//   realizations.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -41,6 +43,7 @@ Line label_one(const std::string& file) {
     const runs::RunRecord rec = runs::RealisticPlant(runs::danger_truth_settings()).run(s, {});
     const danger::EventTruth e = danger::event_truth(rec, s.vehicle);
     double phi_max = 0.0, u_f = 0.0, u_r = 0.0, kr = 0.0, fz_f = 1e300, fz_r = 1e300;
+    double t_lock = -1.0, t_brake_r0 = -1.0, t_brake_r_end = -1.0;  // [s] first kappa_r <= -0.9; first, last rear braking
     for (std::size_t k = 0; k < rec.samples.size(); ++k) {
       const runs::Sample& m = rec.samples[k];
       if (e.t_impact >= 0.0 && m.t > e.t_impact) break;
@@ -50,14 +53,19 @@ Line label_one(const std::string& file) {
       kr = std::max(kr, std::abs(m.extras(runs::icontact::kappa_r)));
       fz_f = std::min(fz_f, m.extras(runs::icontact::F_fz));
       fz_r = std::min(fz_r, m.extras(runs::icontact::F_rz));
+      if (t_lock < 0.0 && m.extras(runs::icontact::kappa_r) <= -0.9) t_lock = m.t;
+      const bool braking_r = m.u[iu::tau_Br] > 0.0 || m.u[iu::tau_D] < 0.0;  // a rear brake or an engine brake
+      if (braking_r && t_brake_r0 < 0.0) t_brake_r0 = m.t;
+      if (braking_r) t_brake_r_end = m.t;  // u applies over [t_k, t_k+1)
     }
     char buf[512];
     std::snprintf(buf, sizeof buf,
                   "%s: %s | tyre %s | lean %s fall %s | impact %.4f s | saturation %.4f s | max lean %.2f deg | "
-                  "max util f %.3f r %.3f | max |kappa_r| %.3f | min F_fz %.0f N F_rz %.0f N | %s | %ld realizations",
+                  "max util f %.3f r %.3f | max |kappa_r| %.3f | rear lock %.4f s | rear brake %.4f..%.4f s | "
+                  "min F_fz %.0f N F_rz %.0f N | %s | %ld realizations",
                   s.name.c_str(), danger::to_string(e.label),
                   e.saturated_tyre == 0 ? "front" : e.saturated_tyre == 1 ? "rear" : "-", side(e.lean_side),
-                  side(e.fall_side), e.t_impact, e.t_saturation, phi_max * kDeg, u_f, u_r, kr, fz_f, fz_r,
+                  side(e.fall_side), e.t_impact, e.t_saturation, phi_max * kDeg, u_f, u_r, kr, t_lock, t_brake_r0, t_brake_r_end, fz_f, fz_r,
                   rec.status.message.c_str(), rec.realizations);
     out.text = buf;
   } catch (const std::exception& ex) {

@@ -1,0 +1,144 @@
+#!/usr/bin/env python3
+"""The rider's release bound of a rear-brake (or engine-brake) lowside, from the plant's truth alone.
+
+A held rear brake in a lean ends in a lowside; the same brake released earlier may end safe or in a
+highside. Up to the instant of a release the two runs are the same run (the same inputs, the same
+motion, the same IMU samples), so no causal monitor that reads the machine's motion can tell them
+apart before it. A monitor that warns "lowside" on the held run at a time t therefore warns it on
+every variant released after t as well; if one of those variants is safe (a false warning) or a
+highside (the wrong class first), the monitor fails on it. Hence, for a monitor that must be right on
+every rider, the first lowside warning of the held run cannot come before the latest release whose
+run is not a lowside, and
+
+    lead <= t_impact(held) - t_release*,   t_release* = the latest release with another label.
+
+This tool measures t_release* on the realistic plant: for each scenario it cuts the duration of its
+rear-braking inputs ([[input]] tau_Br with a value > 0, or tau_D with a value < 0) so that the braking
+ends at t_ref + d, d = 0, step, 2 step, ... up to the run's own end of braking or its impact, t_ref
+being the first locked-rear sample (kappa_r <= -0.9) or, without a lock, the braking's first sample;
+and labels every variant with moto_danger_label (the realistic plant as `moto danger` runs it and
+event_truth: no monitor, no estimator). docs/danger.md, "Physical lead bound".
+
+Usage (from the repository root):
+    tools/danger_release_sweep.py [--labeller PATH] [--step S] [--jobs N] FILE.toml...
+"""
+import argparse
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+NUM = r'(-?[0-9.]+)'
+
+
+def fail(msg):
+    print('danger_release_sweep: ' + msg, file=sys.stderr)
+    sys.exit(2)
+
+
+def label(labeller, files, jobs):
+    """{name: figures} from moto_danger_label's lines for files."""
+    r = subprocess.run([labeller, '--jobs', str(jobs)] + files, capture_output=True, text=True)
+    if r.returncode:
+        fail(r.stderr.strip().splitlines()[0] if r.stderr.strip() else 'the labeller failed')
+    out = {}
+    for line in r.stdout.splitlines():
+        name, rest = line.split(': ', 1)
+        g = lambda pat: float(re.search(pat, rest).group(1))
+        out[name] = {
+            'label': rest.split(' | ')[0],
+            'impact': g(r'impact ' + NUM + ' s'),
+            'lock': g(r'rear lock ' + NUM + ' s'),
+            'b0': g(r'rear brake ' + NUM + r'\.\.'),
+            'b1': g(r'rear brake -?[0-9.]+\.\.' + NUM + ' s'),
+        }
+    return out
+
+
+def braking_blocks(text):
+    """Indices of the [[input]] blocks of text that brake the rear (split on '[[input]]')."""
+    blocks = text.split('[[input]]')
+    idx = []
+    for i, b in enumerate(blocks[1:], start=1):
+        inp = re.search(r'^input\s*=\s*"([^"]+)"', b, re.M)
+        val = re.search(r'^value\s*=\s*' + NUM, b, re.M)
+        if inp and val and ((inp.group(1) == 'tau_Br' and float(val.group(1)) > 0.0) or
+                            (inp.group(1) == 'tau_D' and float(val.group(1)) < 0.0)):
+            idx.append(i)
+    return blocks, idx
+
+
+def variant(text, root, extra, tag, tmp):
+    """The scenario text with its rear-braking durations lengthened by extra [s] (negative: cut)."""
+    blocks, idx = braking_blocks(text)
+    for i in idx:
+        dur = float(re.search(r'^duration\s*=\s*' + NUM, blocks[i], re.M).group(1))
+        if dur + extra < 0.005:  # less than one 200 Hz sample of braking: no braking at all
+            return None
+        blocks[i] = re.sub(r'^duration\s*=\s*' + NUM, 'duration = %.6f' % (dur + extra), blocks[i], count=1, flags=re.M)
+    t = '[[input]]'.join(blocks)
+    name = re.search(r'^name\s*=\s*"([^"]+)"', t, re.M).group(1) + '__' + tag
+    t = re.sub(r'^name\s*=\s*"[^"]+"', 'name = "%s"' % name, t, count=1, flags=re.M)
+    # the variant lives in a temporary directory: its vehicle files by absolute path
+    t = re.sub(r'^(vehicle\w*\s*=\s*")(?!/)', lambda m: m.group(1) + root + '/', t, flags=re.M)
+    f = os.path.join(tmp, name + '.toml')
+    with open(f, 'w') as o:
+        o.write(t)
+    return name, f
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split('\n')[0])
+    ap.add_argument('--labeller', default='build/bin/moto_danger_label')
+    ap.add_argument('--step', type=float, default=0.025, help='release grid [s] (default 0.025)')
+    ap.add_argument('--jobs', type=int, default=2)
+    ap.add_argument('files', nargs='+')
+    a = ap.parse_args()
+    if not (0.005 <= a.step <= 0.5):
+        fail('--step: expected 0.005..0.5 s, got %g' % a.step)
+    if not os.access(a.labeller, os.X_OK):
+        fail('--labeller: %s is not an executable (build the target moto_danger_label)' % a.labeller)
+    root = os.getcwd()
+    base = label(a.labeller, a.files, a.jobs)
+    print('| run | label | impact [s] | t_ref [s] | braking ends [s] | releases (d [ms] from t_ref: label) | latest other label | bound [ms] |')
+    print('|---|---|---|---|---|---|---|---|')
+    with tempfile.TemporaryDirectory() as tmp:
+        for f in a.files:
+            text = open(f).read()
+            name = re.search(r'^name\s*=\s*"([^"]+)"', text, re.M).group(1)
+            _, idx = braking_blocks(text)
+            if not idx:
+                fail('%s: [[input]]: no rear brake (tau_Br > 0) or engine brake (tau_D < 0) to release' % f)
+            b = base[name]
+            t_ref = b['lock'] if b['lock'] >= 0.0 else b['b0']
+            # The first braking block's nominal end in log time: its first sample b0 plus its duration (the
+            # record's last braking sample is no measure of it: a held brake is cut by the impact).
+            blocks, _ = braking_blocks(text)
+            first = min(idx, key=lambda i: float(re.search(r'^at_time\s*=\s*' + NUM, blocks[i], re.M).group(1)))
+            end0 = b['b0'] + float(re.search(r'^duration\s*=\s*' + NUM, blocks[first], re.M).group(1))
+            t_end = min(end0, b['impact'])  # the run's own release, or its impact
+            runs, d = [], (0.0 if b['lock'] >= 0.0 else a.step)  # without a lock, d = 0 is no braking
+            while t_ref + d < t_end - 1e-9:
+                v = variant(text, root, (t_ref + d) - end0, 'd%04d' % round(d * 1000), tmp)
+                if v:
+                    runs.append((d, v))
+                d += a.step
+            lab = label(a.labeller, [v[1] for _, v in runs], a.jobs) if runs else {}
+            seq = [(d, lab[v[0]]['label']) for d, v in runs]
+            other = [d for d, l in seq if l != b['label']]
+            if other:
+                t_star = t_ref + max(other)
+                bound = '%.0f..%.0f' % ((b['impact'] - t_star - a.step) * 1e3, (b['impact'] - t_star) * 1e3)
+                latest = '%.3f s (%s)' % (t_star, dict(seq)[max(other)])
+            else:
+                bound = '>= %.0f' % ((b['impact'] - t_ref) * 1e3)
+                latest = 'none after t_ref'
+            cells = ', '.join('%d: %s' % (round(d * 1e3), l) for d, l in seq)
+            print('| %s | %s | %.4f | %.4f | %.4f | %s | %s | %s |' % (name, b['label'], b['impact'], t_ref, t_end, cells,
+                                                                    latest, bound))
+            sys.stdout.flush()
+
+
+if __name__ == '__main__':
+    main()
