@@ -22,7 +22,7 @@ inline const std::set<std::string> kSeventhFalls = {
     "fall_hands_off_slalom_31p4kph_right",
     "fall_stop_lane_change_15p4kph_right",
     "fall_steer_forced_out_of_u_turn_12p4kph",
-    "fall_weak_rider_u_turn_21p4kph_right",
+    "fall_weak_rider_turn_entry_21p4kph_right",
     "fall_stop_forced_bars_20p4kph_right",
     "fall_hands_off_braking_lane_change_29p4kph",
     "fall_hands_off_turn_step_33p4kph_right",

@@ -59,7 +59,7 @@ const std::map<std::string, Expected> kRuns = {
     {"fall_hands_off_slalom_31p4kph_right", {-1, Mech::hands_off, K::hands_off_s, 2.6, 3.05, kNone}},
     {"fall_stop_lane_change_15p4kph_right", {-1, Mech::stop, K::front_brake_set_Nm, 60.0, 130.0, kNone}},
     {"fall_steer_forced_out_of_u_turn_12p4kph", {1, Mech::forced, K::push_set_Nm, 4.0, 14.0, 10.0}},
-    {"fall_weak_rider_u_turn_21p4kph_right", {1, Mech::weak, K::rider_steer_limit_Nm, 1.0, 5.0, kNone}},
+    {"fall_weak_rider_turn_entry_21p4kph_right", {1, Mech::weak, K::rider_steer_limit_Nm, 1.0, 5.0, kNone}},
     {"fall_stop_forced_bars_20p4kph_right", {1, Mech::stop, K::push_set_Nm, 1.0, 6.0, 3.0}},
     {"fall_hands_off_braking_lane_change_29p4kph", {1, Mech::braked, K::rear_brake_set_Nm, 60.0, 220.0, kNone}},
     {"fall_hands_off_turn_step_33p4kph_right", {1, Mech::hands_off, K::hands_off_s, 1.8, 3.0, kNone}},
@@ -212,7 +212,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
 BOOST_AUTO_TEST_CASE(the_weak_riders_stay_up_with_the_default_rider) {
   // What makes the two weak-rider runs fall is the cap on the rider's torque: the same files with the rider's
   // default limit (100 N m) stay up (measured: safe). Two plant runs.
-  for (const std::string name : {"fall_weak_rider_slalom_18p4kph", "fall_weak_rider_u_turn_21p4kph_right"}) {
+  for (const std::string name : {"fall_weak_rider_slalom_18p4kph", "fall_weak_rider_turn_entry_21p4kph_right"}) {
     rider::Scenario s = load(name);
     s.rider.steer_torque_limit = rider::RiderOptions{}.steer_torque_limit;
     const test::Truth truth = test::plant_truth(s);
