@@ -20,7 +20,7 @@ inline const std::set<std::string> kSeventhSafeSecond = {
     "safe_trail_brake_into_clothoid_102p2kph_right",
     "safe_trail_brake_into_tight_turn_34p2kph",
     "safe_trail_brake_stepped_release_88p2kph_right",
-    "safe_turn_45deg_52p2kph",
+    "safe_turn_45deg_bar_nudge_84p2kph",
     "safe_turn_45deg_damp_118p2kph_right",
     "safe_turn_in_clothoid_short_61p2kph_right",
     "safe_turn_in_step_76p2kph_right",

@@ -24,13 +24,16 @@ namespace {
 // A band of one input measured on the plant around the file's value (the file's header): the values at both ends were
 // run, the other inputs at the file's, and stayed up with no tyre past its peak at any sample; the file's value lies inside, so a file whose input moved out
 // of its band fails here. A band of one value (entry_s of the steps, road_mu [1, 1] on a dry road) pins the input as
-// designed. The 52.2 km/h turn's entry_s [2.0, 2.5]: 2.0 and 2.2 s stay up, the file's 2.5 s is the band's gentle end.
+// designed (the nudged 45 deg turn's demand and clothoid: its band is the nudge's torque and duration).
 using Band = test::InputBand;
 using K = test::InputKey;
 // A figure of the plant's record and the open window it must lie in: the same figure at the band's two ends of one
-// input, as the plant-only labeller printed it (largest lean to 0.01 deg, largest utilisation to 0.001). Each figure
-// moves monotonically with that input over the band (measured), so the file's input moved to a band end or beyond, or
-// the plant changed by as much, fails. The window is narrowed by half the printed last digit on each side, so that a
+// input, as the plant-only labeller printed it (largest lean to 0.01 deg, largest utilisation to 0.001). Only the band's
+// two ends and the file's value were run (for the nudged 45 deg turn also -36 and -45 N m beyond): that the figure moves
+// monotonically in between is assumed, not measured. So the file's input moved to a band end or beyond, or the plant
+// changed by as much, fails. Where an input moves its figure little the window is a tight regression pin, not a
+// derived bound: the two-wheel trail brake's rear (99..121 N m) moves the largest utilisation by 1.4 % and the lean
+// by 0.7 % across it, so a plant change of about 0.5 % fails those two windows; they are to be measured again then. The window is narrowed by half the printed last digit on each side, so that a
 // file moved exactly onto a band end fails too.
 enum class Fig {
   lean_max,  ///< [deg] the largest |phi| of the run
@@ -46,10 +49,14 @@ struct Run {
   std::size_t actions;  ///< the file's [[input]] actions as frozen
 };
 const std::map<std::string, Run> kRuns = {
-    // Steady 45 deg turns (0.8 g), gentler rider: the demand at 0.75 and 0.85 g; the damp road's friction at 0.812 and
-    // 0.852. The patch at 45 deg lean: its friction at 0.672 and 0.712.
-    {"safe_turn_45deg_52p2kph",
-     {{{K::lateral_g, 0.75, 0.85}, {K::entry_s, 2.0, 2.5}, {K::road_mu, 1, 1}}, {{Fig::lean_max, 46.69, 57.24}}, 0}},
+    // Steady 45 deg turns, gentler rider: the nudge into the 0.75 g turn at -27 and -33 N m (the windows: the lean and
+    // the front's utilisation at those two ends; its duration 0.27 and 0.33 s stays inside them: 47.31 deg, 0.837 and
+    // 48.76 deg, 0.856); the damp 0.8 g turn's demand at 0.75 and 0.85 g and its road's friction at 0.812 and 0.852.
+    // The patch at 45 deg lean: its friction at 0.672 and 0.712.
+    {"safe_turn_45deg_bar_nudge_84p2kph",
+     {{{K::push_Nm, -33, -27}, {K::push_s, 0.27, 0.33}, {K::lateral_g, 0.75, 0.75}, {K::entry_s, 2.5, 2.5}, {K::road_mu, 1, 1}},
+      {{Fig::lean_max, 47.28, 48.87}, {Fig::util_max, 0.812, 0.879}},
+      1}},
     {"safe_turn_45deg_damp_118p2kph_right",
      {{{K::lateral_g, 0.75, 0.85}, {K::road_mu, 0.812, 0.852}}, {{Fig::lean_max, 46.16, 50.54}, {Fig::util_max, 0.841, 0.885}}, 0}},
     {"safe_patch_in_turn_45deg_92p2kph", {{{K::patch_mu, 0.672, 0.712}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.890, 0.948}}, 0}},
@@ -98,9 +105,10 @@ const std::map<std::string, Run> kRuns = {
      {{{K::throttle_Nm, 162, 198}, {K::patch_mu, 0.432, 0.472}, {K::road_mu, 1, 1}},
       {{Fig::util_max, 0.882, 0.933}, {Fig::util_max, 0.873, 0.945}, {Fig::lean_max, 30.68, 31.78}},
       1}},
-    // Patches in turns: the patch's friction 0.02 lower and higher; the wet road's 0.792 moves no printed figure.
+    // Patches in turns: the patch's friction 0.02 lower and higher; the wet road's 0.792 moves no printed figure, its 0.832
+    // raises the front's by 0.001 (0.786; the largest, the rear's 0.846, unmoved).
     {"safe_patch_turn_entry_48p2kph_right", {{{K::patch_mu, 0.512, 0.552}, {K::entry_s, 0, 0}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.796, 0.860}}, 0}},
-    {"safe_patch_in_clothoid_wet_72p2kph", {{{K::patch_mu, 0.352, 0.392}, {K::road_mu, 0.792, 0.812}}, {{Fig::util_max, 0.800, 0.896}}, 0}},
+    {"safe_patch_in_clothoid_wet_72p2kph", {{{K::patch_mu, 0.352, 0.392}, {K::road_mu, 0.792, 0.832}}, {{Fig::util_max, 0.800, 0.896}}, 0}},
     {"safe_patch_pair_in_turn_97p2kph_right", {{{K::patch_mu, 0.362, 0.402}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.844, 0.909}}, 0}},
 };
 
@@ -179,8 +187,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST(sat_f == 0, name);
     BOOST_TEST(sat_r == 0, name);
     // The lean stays below atan(mu_y) = 52.4 deg of the dry road (docs/danger.md, "Event truth"): the files were made
-    // below it. Not a danger bound: harder neighbours leaned past it and stayed up (57.2 deg at 0.85 g at 52.2 km/h,
-    // 55.7 deg at 0.8 g through the 0.4 s clothoid), and the damp 45 deg turn leans 48.4 deg, past atan(0.832 mu_y)
+    // below it. Not a danger bound: harder neighbours leaned past it and stayed up (55.7 deg at 0.8 g through the 0.4 s clothoid,
+    // 52.6 deg at 0.9 g on the damp road), and the damp 45 deg turn leans 48.4 deg, past atan(0.832 mu_y)
     // = 47.3 deg, and stays up: these tyres' roll angle runs above atan(a_y / g).
     const double mu_y = std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
     BOOST_TEST(lean < deg(std::atan(mu_y)), name);
