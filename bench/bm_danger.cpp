@@ -8,7 +8,8 @@
 // front-slide rule's branch and its stopping-lean test decide the lowside) and a rear sliding alone
 // while the machine rolls out at 4 rad/s (the highside's snap-rate branch decides); and a capsize out
 // of a steady turn (no tyre saturated, the roll imbalance 7 deg: the capsize branch of "Monitor rules
-// chosen on 85 runs" decides the fall).
+// chosen on 85 runs" decides the fall). The last four again with the candidate keys FS, H and C100
+// (docs/danger.md, "Warnings"), paired with them in one run.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -16,6 +17,7 @@
 #include "moto/estimator/danger/monitor.hpp"
 #include "moto/estimator/equilibrium.hpp"
 #include "moto/estimator/observer/weights.hpp"
+#include "moto/estimator/units.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/io/weights_loader.hpp"
 #ifdef MOTO_BENCH_DANGER_FILE
@@ -125,6 +127,49 @@ void BM_DangerMonitorCapsize(benchmark::State& st) {
   danger_monitor_on(st, p, shipped(), X, -1.0, moto::danger::kFall);
 }
 BENCHMARK(BM_DangerMonitorCapsize);
+
+/// The candidate keys of docs/danger.md, "Warnings" (FS, H and C100, not adopted) on the shipped file:
+/// the four benchmarks above again with fall_needs_stops_beyond_impact, class_hold 1.5 s and
+/// front_slide_roll_rate_deg_s 100, paired with them in one run (the cost of the keys as a ratio).
+moto::danger::DangerThresholds with_keys() {
+  moto::danger::DangerThresholds t = shipped();
+  t.fall_needs_stops_beyond_impact = true;
+  t.class_hold = 1.5;                                 // s
+  t.front_slide_roll_rate = 100.0 * moto::units::kDeg;  // rad/s
+  return t;
+}
+
+void BM_DangerMonitorShippedKeys(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  danger_monitor_on(st, p, with_keys(), leaning_state(p), -0.1, -1);
+}
+BENCHMARK(BM_DangerMonitorShippedKeys);
+
+void BM_DangerMonitorFrontSlideKeys(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  const moto::danger::DangerThresholds thr = with_keys();
+  moto::State X = leaning_state(p);
+  X(moto::ix::F_fx) = -2.0 * moto::danger::DangerModel(p, thr, 200.0).model.loads.F_fz;
+  danger_monitor_on(st, p, thr, X, -2.3, moto::danger::kLowside);
+}
+BENCHMARK(BM_DangerMonitorFrontSlideKeys);
+
+void BM_DangerMonitorSnapKeys(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  const moto::danger::DangerThresholds thr = with_keys();
+  moto::State X = leaning_state(p);
+  X(moto::ix::F_rx) = -2.0 * moto::danger::DangerModel(p, thr, 200.0).model.loads.F_rz;
+  danger_monitor_on(st, p, thr, X, 4.0, moto::danger::kHighside);
+}
+BENCHMARK(BM_DangerMonitorSnapKeys);
+
+void BM_DangerMonitorCapsizeKeys(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  moto::State X = leaning_state(p);
+  X(moto::ix::phi) = -0.6;
+  danger_monitor_on(st, p, with_keys(), X, -1.0, moto::danger::kFall);
+}
+BENCHMARK(BM_DangerMonitorCapsizeKeys);
 #endif
 
 }  // namespace

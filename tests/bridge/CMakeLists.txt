@@ -246,6 +246,26 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_fall_sat"
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_fall_sat.toml: timing.fall_saturation_min: got 1.5; allowed: a finite number in [0, 1] s"
             ${cli_timeout} -P ${cli_run})
+  # The candidate keys of docs/danger.md, "Warnings" (absent from the data file: inserted): a class_hold
+  # above its 10 s range, a negative one, and a fall_needs_stops_beyond_impact that is not true or false.
+  add_test(NAME cli_danger_thresholds_class_hold_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nrear_slide_min = " "-DREPL1=\nclass_hold = 12.5\nrear_slide_min = " -DIN1=${out}/thresholds_bad_hold.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_hold"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_hold.toml: timing.class_hold: got 12.5; allowed: a finite number in [0, 10] s"
+            ${cli_timeout} -P ${cli_run})
+  add_test(NAME cli_danger_thresholds_class_hold_negative_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nrear_slide_min = " "-DREPL1=\nclass_hold = -1.5\nrear_slide_min = " -DIN1=${out}/thresholds_neg_hold.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_neg_hold"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_neg_hold.toml: timing.class_hold: got -1.5; allowed: a finite number in [0, 10] s"
+            ${cli_timeout} -P ${cli_run})
+  add_test(NAME cli_danger_thresholds_fall_stops_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nhorizon = " "-DREPL1=\nfall_needs_stops_beyond_impact = 1\nhorizon = " -DIN1=${out}/thresholds_bad_fs.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_fs"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_fs.toml: roll.fall_needs_stops_beyond_impact: got an integer; allowed: true or false"
+            ${cli_timeout} -P ${cli_run})
   # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
   # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.
   moto_cli_usage_error(cli_danger_kalman_crown_over_half_height

@@ -39,6 +39,8 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.highside_roll_rate = r.number("highside_roll_rate_deg_s", Range::closed(0.0, 1000.0), "deg/s") * units::kDeg;
   // Keys of "Monitor rules chosen on 85 runs": optional, absent = 0 = off (an older file keeps its monitor).
   t.fall_stop_imbalance = r.number_or("fall_stop_imbalance_deg", 0.0, Range::closed(0.0, 60.0), "deg") * units::kDeg;
+  // Candidate keys of docs/danger.md, "Warnings" (FS and H, not adopted): optional, absent = off.
+  t.fall_needs_stops_beyond_impact = r.boolean_or("fall_needs_stops_beyond_impact", false);
   t.horizon = r.number("horizon", Range::positive(), "s");
   t.impact_roll = r.number("impact_roll_deg", Range::open(0.0, 90.0), "deg") * units::kDeg;
   t.kappa_lock = f.number("kappa_lock", Range::positive());
@@ -57,6 +59,7 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.fall_turn_latency = m.number_or("fall_turn_latency", 0.0, Range::closed(0.0, 2.0), "s");
   t.fall_saturation_min = m.number_or("fall_saturation_min", 0.0, Range::closed(0.0, 1.0), "s");  // 193 runs
   t.release = m.number("release", Range::non_negative(), "s");
+  t.class_hold = m.number_or("class_hold", 0.0, Range::closed(0.0, 10.0), "s");
   root.reject_unknown_keys();
   return t;
 }

@@ -19,6 +19,10 @@ double sgn(double x) { return x > 0.0 ? 1.0 : (x < 0.0 ? -1.0 : 0.0); }
 
 int samples_of(double seconds, double dt) { return std::max(1, static_cast<int>(std::lround(seconds / dt))); }
 
+/// [samples] DangerData::since_warning stops counting here: far beyond any class_hold the reader allows
+/// (10 s at 1 kHz), and no overflow on an endless stream.
+constexpr int kSinceCap = 1 << 30;
+
 /// Peak factors D_x, D_y [N] of the MF-MC law at load Fz [N] (tyre.hpp), times mu.
 Eigen::Vector2d peaks(const MfmcCoeffs& c, double Fz, double mu) {
   const double dfz = (Fz - c.Fz0) / c.Fz0;
@@ -293,11 +297,26 @@ void warnings(const DangerModel& m, DangerData& dd) {
   const bool capsize = t.fall_stop_imbalance > 0.0 && leaning && growing && in.rolling && in.stops_beyond_impact &&
                        in.roll_imbalance >= t.fall_stop_imbalance && unsaturated;
   dd.capsize_samples = capsize ? dd.capsize_samples + 1 : 0;
-  const bool fall = leaning && growing && unsaturated && (in.diverging || dd.capsize_samples >= dd.capsize_needed);
+  // FS (docs/danger.md, "Warnings"; a candidate, off by default): the divergence branch also asks
+  // that the roll, slowing as it does now, would not stop before the impact lean.
+  const bool fall_diverging = in.diverging && (!t.fall_needs_stops_beyond_impact || in.stops_beyond_impact);
+  const bool fall = leaning && growing && unsaturated && (fall_diverging || dd.capsize_samples >= dd.capsize_needed);
   // The first class raised holds: while one warning is up, the others are not raised (one event).
+  // H (docs/danger.md, "Warnings"; a candidate, off at class_hold 0): and, with none up, within
+  // class_hold of the last sample one was up, only that one's class may be raised.
   const bool cond[kNumWarnings] = {lowside && !highside, highside, fall};
   const bool any = dd.warning[kLowside] || dd.warning[kHighside] || dd.warning[kFall];
-  for (int w = 0; w < kNumWarnings; ++w) dd.warning[w] = dd.latch[w].update(cond[w] && (!any || dd.warning[w]));
+  if (dd.since_warning < kSinceCap) ++dd.since_warning;
+  const int held = t.class_hold > 0.0 && !any && dd.last_class >= 0 && dd.since_warning <= dd.hold_needed
+                       ? dd.last_class
+                       : -1;
+  for (int w = 0; w < kNumWarnings; ++w)
+    dd.warning[w] = dd.latch[w].update(cond[w] && (!any || dd.warning[w]) && (held < 0 || w == held));
+  for (int w = 0; w < kNumWarnings; ++w)
+    if (dd.warning[w]) {
+      dd.last_class = w;
+      dd.since_warning = 0;
+    }
 }
 
 }  // namespace
@@ -349,6 +368,9 @@ void DangerData::reset(const DangerModel& m) {
   v_y_prev = 0.0;
   w_x_prev = 0.0;
   have_prev = false;
+  last_class = -1;
+  since_warning = kSinceCap;
+  hold_needed = samples_of(m.thr.class_hold, m.dt);
   warning = {};
   ind = DangerIndicators{};
 }

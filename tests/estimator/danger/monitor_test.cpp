@@ -1802,3 +1802,120 @@ BOOST_AUTO_TEST_CASE(a_front_flag_judged_in_a_continuous_rear_slide) {
     }
   }
 }
+
+namespace {
+/// One step of the candidate-key tests: v_x 20 m/s, lean 0.52 rad (30 deg) to `side`, no yaw (phi_ss
+/// 0: the roll imbalance is the lean, 30 deg, beyond roll_imbalance's 10), the tyre forces settled,
+/// the IMU's specific force that of the lean carried (g sin phi, g cos phi: load factor 1) and roll
+/// rate w_x [rad/s]; the front braked past its peak (F_fx = -2 F_fz, beyond mu = 1.3 of the data)
+/// when `front_braked` (as a_saturation_too_short_does_not_bar_a_fall's samples, without the rear).
+void step_no_yaw(const DangerModel& m, DangerData& dd, double side, double w_x, bool front_braked) {
+  State X = straight(20.0);
+  X(ix::phi) = 0.52 * side;
+  X = settled_forces(m, X);
+  if (front_braked) X(ix::F_fx) = -2.0 * m.model.loads.F_fz;
+  ImuSample imu;
+  const double g = test::gsxr1000().g;
+  imu.f_S << 0.0, g * std::sin(0.52 * side), g * std::cos(0.52 * side);
+  imu.w_S.x() = w_x;
+  dd.phi_c = X(ix::phi);
+  danger_step(m, dd, X, imu);
+}
+}  // namespace
+
+// docs/danger.md, "Warnings", FS (fall_needs_stops_beyond_impact): at 30 deg of lean, no yaw (roll
+// imbalance 30 deg: diverging) and rolling on into the lean at 1 rad/s, tyres gripping, the fall
+// condition's divergence branch holds from sample 0 and the fall is raised at fall_latency's 30th
+// sample (29), with or without FS, when the roll does not slow. Slowing at 2 rad/s^2 it would stop
+// after 1 / (2 x 2) = 0.25 rad more, at 44 deg, short of the 60 deg impact lean: stops_beyond_impact
+// falls once the roll-acceleration filter (gain 0.2) reads 0.95 rad/s^2 of it (sample 3: 2 (1 -
+// 0.8^3) = 0.98), and with FS the fall is never raised, without it at sample 29 (1 - 0.01 x 29 = 0.71
+// rad/s there: still rolling, the impact 0.74 s away within the 1 s horizon). The capsize branch is
+// off (fall_stop_imbalance 0) so that the divergence branch alone decides. Left and right alike.
+BOOST_AUTO_TEST_CASE(fs_a_roll_that_stops_before_the_impact_lean_is_no_fall) {
+  const VehicleParams& p = test::gsxr1000();
+  const int n_fall = static_cast<int>(std::lround(DangerThresholds{}.fall_latency * kRate));
+  for (double side : {-1.0, 1.0}) {
+    for (double c : {0.0, -2.0}) {  // [rad/s^2] the roll's rate of change (< 0 slowing)
+      for (bool fs : {false, true}) {
+        DangerThresholds t;
+        t.fall_needs_stops_beyond_impact = fs;
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        int k_raise = -1;
+        for (int k = 0; k < 40; ++k) {
+          step_no_yaw(m, dd, side, side * (1.0 + c * m.dt * k), false);
+          BOOST_TEST(!dd.ind.saturated[0]);
+          BOOST_TEST(!dd.ind.saturated[1]);
+          BOOST_TEST(dd.ind.diverging);  // the divergence branch's own gate holds throughout
+          if (c < 0.0) BOOST_TEST(dd.ind.stops_beyond_impact == (k < 3), "k " << k);
+          BOOST_TEST(!dd.warning[kLowside]);
+          BOOST_TEST(!dd.warning[kHighside]);
+          if (dd.warning[kFall] && k_raise < 0) k_raise = k;
+        }
+        const int want = fs && c < 0.0 ? -1 : n_fall - 1;
+        BOOST_TEST(k_raise == want, "side " << side << " c " << c << " fs " << fs);
+      }
+    }
+  }
+}
+
+// docs/danger.md, "Warnings", H (class_hold): a fall raised at sample 29 (the construction of the FS
+// test, steady roll) is released, its condition false from sample 40 (no roll), after release's 100
+// samples at sample 139, its last sample up 138, with or without H (latency and hysteresis
+// unchanged). From sample k_low on, the front saturates at the lean (a lowside condition: the
+// force-imbalance gate off, as its default); without H the lowside is raised after latency's 4
+// samples at k_low + 3. With class_hold 1.5 s (300 samples) no other class is raised while
+// k - 138 <= 300: the lowside is raised at max(k_low, 439) + 3, not later (k_low 200 -> 442, k_low 500
+// -> 503 as without H); with class_hold 0.5 s (100 samples) at max(k_low, 239) + 3 (200 -> 242). The
+// fall's own class stays free: its condition back at sample 200 (no front saturation) raises it
+// after fall_latency at 229 with H. Left and right alike.
+BOOST_AUTO_TEST_CASE(h_a_released_event_keeps_its_class_for_class_hold_and_not_beyond) {
+  const VehicleParams& p = test::gsxr1000();
+  const DangerThresholds t0;
+  const int on = static_cast<int>(std::lround(t0.latency * kRate));
+  const int n_fall = static_cast<int>(std::lround(t0.fall_latency * kRate));
+  const int n_off = static_cast<int>(std::lround(t0.release * kRate));
+  constexpr int k_quiet = 40;  // the fall condition false from here (no roll)
+  const int k_last_up = k_quiet + n_off - 2;  // 138: the release falls on the n_off-th false sample (139)
+  struct Case {
+    double hold;  // [s] class_hold (0: off)
+    int k_second;  // the second condition's first sample
+    bool second_fall;  // the second condition a fall (else a front saturation: a lowside)
+    int want;  // the sample the second warning is raised at
+  };
+  const Case cases[] = {{0.0, 200, false, 200 + on - 1},
+                        {1.5, 200, false, k_last_up + 300 + 1 + on - 1},
+                        {1.5, 500, false, 500 + on - 1},
+                        {0.5, 200, false, k_last_up + 100 + 1 + on - 1},
+                        {1.5, 200, true, 200 + n_fall - 1},
+                        {0.0, 200, true, 200 + n_fall - 1}};
+  for (double side : {-1.0, 1.0}) {
+    for (const Case& cs : cases) {
+      DangerThresholds t;
+      t.class_hold = cs.hold;
+      const DangerModel m(p, t, kRate);
+      DangerData dd(m);
+      int k_fall = -1, k_release = -1, k_second = -1;
+      for (int k = 0; k < 700; ++k) {
+        const bool second = k >= cs.k_second;
+        const bool rolling = k < k_quiet || (second && cs.second_fall);
+        step_no_yaw(m, dd, side, rolling ? side * 1.0 : 0.0, second && !cs.second_fall);
+        if (k < cs.k_second) {
+          if (dd.warning[kFall] && k_fall < 0) k_fall = k;
+          if (k_fall >= 0 && !dd.warning[kFall] && k_release < 0) k_release = k;
+          BOOST_TEST(!dd.warning[kLowside]);
+        } else {
+          const int w = cs.second_fall ? kFall : kLowside;
+          if (dd.warning[w] && k_second < 0) k_second = k;
+          BOOST_TEST(!dd.warning[cs.second_fall ? kLowside : kFall]);
+        }
+        BOOST_TEST(!dd.warning[kHighside]);
+      }
+      BOOST_TEST(k_fall == n_fall - 1);
+      BOOST_TEST(k_release == k_last_up + 1);
+      BOOST_TEST(k_second == cs.want, "side " << side << " hold " << cs.hold << " k_second " << cs.k_second
+                                               << " fall " << cs.second_fall);
+    }
+  }
+}

@@ -128,6 +128,12 @@ struct DangerData {
   /// re-judges rear_alone (the front unsaturated now and within memory), restarts slide_time[1] and
   /// re-sets saturation_side, as every rear onset does
   bool rear_slide_held = false;
+  /// class_hold (H): the class of the last warning up (-1: none since reset), the samples since the
+  /// last step a warning was up (counted on finite samples only, capped), and class_hold in samples
+  /// (set by reset; read only with class_hold > 0)
+  int last_class = -1;
+  int since_warning = 0;
+  int hold_needed = 1;
   std::array<bool, kNumWarnings> warning{};  ///< latched warnings after the last step
 
   explicit DangerData(const DangerModel& m);

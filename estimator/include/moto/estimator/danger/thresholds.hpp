@@ -54,6 +54,11 @@ struct DangerThresholds {
   /// reaches this and the condition has held fall_turn_latency (0: off, the monitor before "Monitor
   /// rules chosen on 85 runs")
   double fall_stop_imbalance = 0.0;
+  /// FS of docs/danger.md, "Warnings" (a candidate, not adopted): the fall rule's divergence branch
+  /// also asks stops_beyond_impact, a roll that, slowing as it does now, would not stop before the
+  /// impact lean (a turn-in's or a lane change's roll is arrested before its lean; false: off, the
+  /// shipped monitor)
+  bool fall_needs_stops_beyond_impact = false;
   double horizon = 1.0;          ///< [s] warn when the roll at this rate reaches the impact lean within this time
   double impact_roll = 1.0471975511965976;  ///< [rad] lean of the impact (60 deg)
   /// [-] a loaded rear wheel with kappa <= -kappa_lock is locked (2: never, the monitor before the
@@ -85,6 +90,11 @@ struct DangerThresholds {
   /// this long (0: every saturated sample does, the monitor before that section)
   double fall_saturation_min = 0.0;
   double release = 0.5;          ///< [s] a raised warning stays until its condition has been false this long
+  /// [s] H of docs/danger.md, "Warnings" (a candidate, not adopted): one event, one class. For this
+  /// long after the last sample a warning was up, only that warning's class may be raised again (the
+  /// fall or slide of a thrown machine is its highside's consequence, not a new event; 0: off, the
+  /// shipped monitor)
+  double class_hold = 0.0;
 };
 
 }  // namespace moto::danger
