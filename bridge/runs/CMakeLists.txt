@@ -18,7 +18,7 @@ target_include_directories(moto_runs PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(moto_runs PUBLIC moto::rider moto::estimator moto::estimator_io PRIVATE moto::warnings)
 target_compile_features(moto_runs PUBLIC cxx_std_17)
 if(MOTO_WITH_SIMBODY)
-  target_sources(moto_runs PRIVATE src/matched_plant.cpp src/realistic_plant.cpp)
+  target_sources(moto_runs PRIVATE src/matched_plant.cpp src/realistic_plant.cpp src/realistic_drive_torque.cpp)
   target_link_libraries(moto_runs PUBLIC moto::reference_sim moto::realistic_sim)
   # PUBLIC: the availability of the Simbody plants is visible to consumers (their CLI options).
   target_compile_definitions(moto_runs PUBLIC MOTO_HAVE_SIMBODY)

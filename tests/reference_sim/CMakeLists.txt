@@ -31,6 +31,8 @@ moto_add_realistic_test(realistic_simulator_lane_change_test moto::runs moto::ri
 moto_time_scaled(realistic_simulator_lane_change_test)  # its real-time assert
 # Integrator settings of the realistic plant: step cap, slip bound of the default accuracy, the settling switch.
 moto_add_realistic_test(realistic_integration_test moto::runs moto::rider)
+# The straight-running drive torque solved from the plant's laws against its long settling.
+moto_add_realistic_test(realistic_drive_torque_test moto::runs moto::rider)
 moto_add_realistic_test(realistic_plant_turn_test moto::rider)
 moto_add_realistic_test(realistic_simulator_falls_test moto::runs moto::rider)
 # The fall instant localized within the step: roll limit and touch point, against a reference and across step caps.

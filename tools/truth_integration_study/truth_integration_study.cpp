@@ -12,13 +12,19 @@
 //     SETTLE_ACC and SETTLE_CAP (0 0: the logged setting) and writes the per-run figures to OUT
 //     (binary, this program's own format). SET: all (default: danger and suite), danger, or @FILE
 //     (the danger scenarios named in FILE, one a line). preload: the rider's speed integral starts at
-//     its value on the plant's own straight-running state (speed_integral_settled), not at 0.
+//     the drive torque the plant needs beyond the feed-forward (runs::realistic_speed_integral_start,
+//     RealisticSettings::solved_speed_integral), not at 0.
 //   moto_truth_integration_study compare REF OUT
 //     the budget items of OUT against REF (a tight or long-settled run of the same scenarios,
 //     matched by name): one summary line, the runs over the budget and the log start's share.
-//   moto_truth_integration_study settle SETTLE_ACC SETTLE_CAP SETTLE_TIME [JOBS]
+//   moto_truth_integration_study items REF OUT
+//     as compare, with one line a run: "run NAME slip lean[deg] impact[s] F[N] label tyre lean_side
+//     fall_side status" (the per-run items, for a run-by-run rule).
+//   moto_truth_integration_study settle SETTLE_ACC SETTLE_CAP SETTLE_TIME [JOBS [preload]]
 //     the settling's own realizations over the danger scenarios (each run with duration 0: the
 //     settling and the log's first sample).
+//   moto_truth_integration_study start FILE...
+//     each scenario's solved speed-integral start against the one read from a 40 s settling.
 //   moto_truth_integration_study trace FILE DURATION [preload]
 //     the settling transient of one scenario (preload: the speed integral as for run): its straight run without [[input]] actions from the
 //     realistic start (no settling), logged at the danger truth's setting for DURATION [s]; prints
@@ -39,6 +45,7 @@
 
 #include "moto/danger/event_truth.hpp"
 #include "moto/rider/scenario.hpp"
+#include "moto/runs/realistic_drive_torque.hpp"
 #include "moto/runs/realistic_plant.hpp"
 
 namespace fs = std::filesystem;
@@ -159,6 +166,7 @@ void for_each_run(const std::vector<rider::Scenario>& sc, unsigned jobs, F f) {
 /// plant's derivatives (v_x' = 0 for tau_D on the settled pose).
 double speed_integral_settled(rider::Scenario s, runs::RealisticSettings st) {
   s.duration = 0.0;
+  st.solved_speed_integral = false;
   st.settle_time = 0.0;
   const double ff = runs::RealisticPlant(st).run(s, {}).samples.front().u[iu::tau_D];
   st.settle_time = 40.0;
@@ -205,13 +213,9 @@ int run(int argc, char** argv) {
     std::fprintf(stderr, "run: START is '%s'; allowed: preload\n", argv[10]);
     return 2;
   }
+  st.solved_speed_integral = preload;
   std::vector<RunFig> figs(sc.size());
-  for_each_run(sc, jobs, [&](const rider::Scenario& s, std::size_t i) {
-    if (!preload) return void(figs[i] = run_one(s, suite[i], st));
-    rider::Scenario p = s;
-    p.rider.speed_integral_start = speed_integral_settled(s, st);
-    figs[i] = run_one(p, suite[i], st);
-  });
+  for_each_run(sc, jobs, [&](const rider::Scenario& s, std::size_t i) { figs[i] = run_one(s, suite[i], st); });
   write(argv[6], figs);
   long real = 0, steps = 0;
   for (const RunFig& f : figs) real += f.realizations, steps += f.steps;
@@ -231,6 +235,7 @@ int settle(int argc, char** argv) {
   st.settle_max_step = settle_cap < 0.0 ? 1.0 : settle_cap;
   st.settle_time = std::stod(argv[4]);
   const unsigned jobs = argc > 5 ? static_cast<unsigned>(std::stoi(argv[5])) : 2u;
+  st.solved_speed_integral = argc > 6 && std::string(argv[6]) == "preload";
   std::vector<bool> suite;
   std::vector<rider::Scenario> sc = scenarios(suite, true);
   for (rider::Scenario& s : sc) s.duration = 0.0;
@@ -258,7 +263,7 @@ int trace(const std::string& file, double duration, bool preload) {
   s.input_events.clear();
   s.duration = duration;
   runs::RealisticSettings st = runs::danger_truth_settings();
-  if (preload) s.rider.speed_integral_start = speed_integral_settled(s, st);
+  st.solved_speed_integral = preload;
   st.settle_time = 0.0;
   const RunFig f = run_one(s, false, st);
   // The raw transient (the slow modes' shape): speed error, the distance behind x = V t (where a manoeuvre
@@ -302,7 +307,7 @@ int trace(const std::string& file, double duration, bool preload) {
   return 0;
 }
 
-int compare(const std::string& ref_file, const std::string& file) {
+int compare(const std::string& ref_file, const std::string& file, bool per_run) {
   const std::vector<RunFig> ref_all = read(ref_file), run_all = read(file);
   std::vector<RunFig> ref, run;  // the runs of both files, matched by name (a subset run: its names)
   for (const RunFig& b : run_all) {
@@ -350,6 +355,9 @@ int compare(const std::string& ref_file, const std::string& file) {
       for (int c = 6; c < 12; ++c) r_f = std::max(r_f, std::abs(a.s[k][c] - b.s[k][c]));
     }
     const double r_imp = (a.t_impact >= 0) != (b.t_impact >= 0) ? 1e9 : std::abs(a.t_impact - b.t_impact);
+    if (per_run)  // one line a run: name, slip, lean [deg], impact [s], F [N], labels as in the files
+      std::printf("run %s %.17g %.17g %.17g %.17g %d %d %d %d %d\n", a.name.c_str(), r_slip, r_lean, r_imp, r_f, b.label,
+                  b.tyre, b.lean_side, b.fall_side, b.status);
     if (r_slip > kSlip || r_lean > kLeanDeg || r_imp > kImpact) {
       ++over;
       std::printf("  over: %s slip %.2g lean %.2g deg impact %.3g ms\n", a.name.c_str(), r_slip, r_lean, r_imp * 1e3);
@@ -374,6 +382,20 @@ int compare(const std::string& ref_file, const std::string& file) {
   return 0;
 }
 
+/// The solved speed-integral start (runs::realistic_speed_integral_start) of each scenario file
+/// against the value read from its 40 s settling (speed_integral_settled).
+int start(int argc, char** argv) {
+  runs::RealisticSettings st = runs::danger_truth_settings();
+  std::printf("%-44s %9s %14s %14s %11s\n", "scenario", "V [km/h]", "solved [N m]", "40 s [N m]", "diff [N m]");
+  for (int i = 2; i < argc; ++i) {
+    const rider::Scenario s = rider::load_scenario(argv[i]);
+    const double solved = runs::realistic_speed_integral_start(s, runs::realistic_params_for(s, st), st.config);
+    const double settled = speed_integral_settled(s, st);
+    std::printf("%-44s %9.3f %14.8f %14.8f %11.3e\n", s.name.c_str(), s.speed * 3.6, solved, settled, solved - settled);
+  }
+  return 0;
+}
+
 /// One scenario file at accuracy acc and cap cap [s]: its end, for choosing test scenarios.
 int probe(const std::string& file, double acc, double cap) {
   runs::RealisticSettings st = runs::danger_truth_settings();
@@ -395,11 +417,14 @@ int main(int argc, char** argv) {
   if (what == "probe" && argc == 5) return probe(argv[2], std::stod(argv[3]), std::stod(argv[4]));
   if (what == "run") return run(argc, argv);
   if (what == "settle") return settle(argc, argv);
+  if (what == "start" && argc > 2) return start(argc, argv);
   if (what == "trace" && (argc == 4 || (argc == 5 && std::string(argv[4]) == "preload")))
     return trace(argv[2], std::stod(argv[3]), argc == 5);
-  if (what == "compare" && argc == 4) return compare(argv[2], argv[3]);
+  if (what == "compare" && argc == 4) return compare(argv[2], argv[3], false);
+  if (what == "items" && argc == 4) return compare(argv[2], argv[3], true);
   std::fprintf(stderr,
-               "usage: moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS [SETTLE_TIME [SET [preload]]]] | compare REF OUT | "
-               "probe FILE ACC CAP | settle SETTLE_ACC SETTLE_CAP SETTLE_TIME [JOBS] | trace FILE DURATION [preload]\n");
+               "usage: moto_truth_integration_study run ACC CAP SETTLE_ACC SETTLE_CAP OUT [JOBS [SETTLE_TIME [SET [preload]]]] | compare REF OUT | items REF OUT | "
+               "probe FILE ACC CAP | settle SETTLE_ACC SETTLE_CAP SETTLE_TIME [JOBS [preload]] | trace FILE DURATION [preload] | "
+               "start FILE...\n");
   return 2;
 }

@@ -214,6 +214,10 @@ Eigen::Vector2d body_speeds(const FullState& Z, Formulation f) {
   return Eigen::Vector2d(c * Z(ix::v_x) + s * Z(ix::v_y), -s * Z(ix::v_x) + c * Z(ix::v_y));
 }
 
+double drive_feed_forward(const VehicleParams& p, const ModelConfig& design_cfg, double speed) {
+  return straight_running_equilibrium(p, body_config(design_cfg), speed).u(iu::tau_D);
+}
+
 Rider::Rider(const VehicleParams& p, const ModelConfig& design_cfg, RiderTarget target, const RiderOptions& opt,
              ScheduleCache* cache)
     : opt_(opt), target_(std::move(target)) {
@@ -226,7 +230,7 @@ Rider::Rider(const VehicleParams& p, const ModelConfig& design_cfg, RiderTarget 
   schedule_ = cache ? cache->get(p, design_cfg, opt_) : std::make_shared<const SteeringSchedule>(p, design_cfg, opt_);
   dt_ = 1.0 / opt_.sample_rate;
   // Feed-forward: the drive torque that holds v_ref on a straight (docs/model.md sec. 11).
-  tau_D_ff_ = straight_running_equilibrium(p, body_config(design_cfg), target_.speed).u(iu::tau_D);
+  tau_D_ff_ = drive_feed_forward(p, design_cfg, target_.speed);
   // Longitudinal plant for the PI: v_x' = tau_D / (m_eff R_r), m_eff including the wheels' spin
   // inertias reflected to the road (J/R^2). Kp puts the crossover at speed_bandwidth.
   const double Rr = p.rear_wheel.radius, Rf = p.front_wheel.radius;

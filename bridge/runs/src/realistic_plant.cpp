@@ -11,6 +11,7 @@
 
 #include "moto/io/input_error.hpp"
 #include "moto/io/realistic_params_loader.hpp"  // sim::load_realistic_params
+#include "moto/runs/realistic_drive_torque.hpp"
 #include "moto/runs/realistic_params_path.hpp"
 #include "moto/reference_sim/realistic_simulation.hpp"
 #include "sampled_rider.hpp"
@@ -92,9 +93,17 @@ sim::RealisticParams realistic_params_for(const rider::Scenario& s, const Realis
   return sim::load_realistic_params(realistic_params_path(s, settings.realistic_params_file), s.vehicle);
 }
 
-RunRecord RealisticPlant::run(const rider::Scenario& s, const RunOptions& opt) const {
-  sim::RealisticParams p = settings_.params ? *settings_.params : realistic_params_for(s, settings_);
-  p.fall_roll = s.fall_roll;
+RunRecord RealisticPlant::run(const rider::Scenario& s_in, const RunOptions& opt) const {
+  sim::RealisticParams p = settings_.params ? *settings_.params : realistic_params_for(s_in, settings_);
+  p.fall_roll = s_in.fall_roll;
+  // The solved start of the rider's speed integral (realistic_drive_torque.hpp); a replay has no rider.
+  const bool solve = settings_.solved_speed_integral && s_in.type != rider::ManoeuvreType::replay;
+  rider::Scenario solved;
+  if (solve) {
+    solved = s_in;
+    solved.rider.speed_integral_start = realistic_speed_integral_start(s_in, p, settings_.config);
+  }
+  const rider::Scenario& s = solve ? solved : s_in;
   sim::RealisticConfig cfg = settings_.config;
   cfg.road = road_friction_for(s);
   const long n_settle = settle_samples(s, settings_.settle_time);  // samples run before the log

@@ -148,6 +148,13 @@ struct RiderDiagnostics {
   bool drive_saturated = false;
 };
 
+/// [N m] The rider's drive feed-forward: the drive torque tau_D that holds the design model's straight
+/// running at speed [m/s] (docs/model.md sec. 11), design_cfg as for Rider (in body axes). The speed
+/// PI's integral adds to it; a plant that needs more starts settled with RiderOptions::speed_integral_start
+/// at its own drive torque less this. Throws std::invalid_argument for a speed outside the equilibrium
+/// solver's range.
+double drive_feed_forward(const VehicleParams& p, const ModelConfig& design_cfg, double speed);
+
 class Rider {
  public:
   /// design_cfg: the Jourdain model configuration used for the rider's internal linearizations

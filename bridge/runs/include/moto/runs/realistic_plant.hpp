@@ -60,6 +60,11 @@ struct RealisticSettings {
   /// distance) is where it would be; the log then starts at t_0 = 0 at the end of the settling,
   /// the rider's state carried over. 0 (default): log from the realistic start.
   double settle_time = 0.0;
+  /// The rider's speed integral starts at the drive torque this plant needs at the scenario's speed
+  /// beyond the rider's feed-forward (realistic_speed_integral_start, closed form from the plant's
+  /// resistance laws; replaces the scenario's RiderOptions::speed_integral_start), so that the
+  /// settling starts with the speed loop wound up. false (default): the scenario's own start.
+  bool solved_speed_integral = false;
 };
 
 class RealisticPlant final : public Plant {
