@@ -13,6 +13,7 @@
 #include <set>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "danger_seventh_set_lowsides.hpp"
 #include "moto/estimator/units.hpp"
@@ -76,7 +77,21 @@ const std::map<std::string, std::pair<double, double>> kPatchBands = {
     {"lowside_throttle_patch_slalom_61p1kph_right", {0.401, 0.601}},
     {"lowside_throttle_patch_ramped_81p1kph", {0.331, 0.531}},
 };
-// The part's speeds end in .1 km/h (the brief's digit; no run of the library before this set has one).
+// The brakes beside the main input that a file's mechanism names, as frozen: the input, its start [s] (the file's
+// at_time; the loader stores the station v0 at_time), its length [s] and its set torque [N m]. The main input's band
+// was measured with these fixed, so each must stay as frozen: the both-brakes run's rear brake, the grab's 0.25 s
+// front brake (its length, the grab, is what the file states), the mixed ride's trail brake and rear dab.
+struct Action {
+  int input;
+  double at_s, dur_s, value_Nm;
+};
+const std::map<std::string, std::vector<Action>> kActions = {
+    {"lowside_both_brakes_turn_77p1kph_right", {{iu::tau_Br, 3.5, 1.0, 400.0}}},
+    {"lowside_front_brake_grab_93p1kph", {{iu::tau_Bf, 3.5, 0.25, 2000.0}}},
+    {"lowside_mixed_throttle_spin_wet_52p1kph", {{iu::tau_Bf, 1.0, 1.2, 300.0}, {iu::tau_Br, 3.0, 0.4, 150.0}}},
+};
+// The part's speeds end in .1 km/h (docs/danger_history.md, "A seventh fresh held-out set (2026-12-17)": the part's
+// digit; no run of the library before this set has one).
 bool in_speed_list(double kph) {
   const double tenths = std::round(kph * 10.0);
   return std::abs(tenths - kph * 10.0) < 1e-6 && static_cast<int>(tenths) % 10 == 1;
@@ -166,6 +181,39 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       BOOST_TEST(lock.past_peak, name << ": the rear not past its peak while locked");
       BOOST_TEST(rec.samples[lock.k_end].u[iu::tau_Br] > 0.0, name << ": the lock released");
     };
+    // The brakes beside the main input (kActions): in the file as frozen (the same input, station, length and
+    // torque; stations are v0 at_time with at_time written to 0.1 s, so 1e-9 m is rounding only), and acting on the
+    // plant: the input held at the action's torque over one unbroken span of the action's length, or up to the
+    // impact if that comes first. The span is counted in samples of 1 / sample_rate (5 ms); the action starts and
+    // ends between samples, so the span is its length to within one sample at each end: 2 / sample_rate.
+    if (const auto it = kActions.find(name); it != kActions.end()) {
+      for (const Action& want : it->second) {
+        const io::InputEvent* a = nullptr;
+        for (const auto& ev : s.input_events)
+          if (ev.input == want.input && !ev.add && std::abs(ev.station - s.speed * want.at_s) < 1e-9) a = &ev;
+        BOOST_TEST_REQUIRE(a != nullptr, name << ": no action on input " << want.input << " at " << want.at_s << " s");
+        BOOST_TEST(a->duration == want.dur_s, name << ": input " << want.input << " lasts " << a->duration << " s");
+        BOOST_TEST(a->value == want.value_Nm, name << ": input " << want.input << " = " << a->value << " N m");
+        std::size_t k_on = 0;  // the first sample at the action's torque from the action's time on
+        while (k_on < rec.samples.size() &&
+               (rec.samples[k_on].t < want.at_s - 1e-9 || std::abs(rec.samples[k_on].u[want.input] - want.value_Nm) > 1e-9))
+          ++k_on;
+        BOOST_TEST_REQUIRE(k_on < rec.samples.size(), name << ": input " << want.input << " never at " << want.value_Nm);
+        std::size_t k_off = k_on;
+        while (k_off < rec.samples.size() && std::abs(rec.samples[k_off].u[want.input] - want.value_Nm) <= 1e-9) ++k_off;
+        const double t_on = rec.samples[k_on].t, span = (k_off - k_on) / s.sample_rate;
+        const double expect_span = std::min(want.dur_s, e.t_impact - t_on);
+        BOOST_TEST_MESSAGE(name << ": input " << want.input << " at " << want.value_Nm << " N m from " << t_on << " s for "
+                                << span << " s (the file's " << want.dur_s << " s; impact " << e.t_impact << " s)");
+        BOOST_TEST(std::abs(span - expect_span) <= 2.0 / s.sample_rate,
+                   name << ": input " << want.input << " held " << span << " s, not " << expect_span << " s");
+        // The both-brakes run's rear brake locks the rear before the impact (kappa_r -1.000, the file's header;
+        // the part's runs without a rear brake action keep kappa_r >= -0.06, their headers): a rear brake that
+        // does not act fails.
+        if (want.input == iu::tau_Br && x.mech == Mech::front_brake)
+          BOOST_TEST(kr_min <= -0.9, name << ": the rear brake does not lock the rear (kappa_r >= " << kr_min << ")");
+      }
+    }
     switch (x.mech) {
       case Mech::front_brake:
         // The front brake acts at the cause and slows the front (a braking slip); before the impact it
@@ -245,6 +293,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         break;
     }
   }
-  // Sides: half of the part falls to the right (the brief's "about half").
+  // Sides: half of the part falls to the right (docs/danger_history.md, "A seventh fresh held-out set (2026-12-17)",
+  // "Lowsides": 10 to each side).
   BOOST_TEST(right == 10);
 }
