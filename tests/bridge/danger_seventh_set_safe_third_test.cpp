@@ -83,6 +83,23 @@ const std::map<std::string, Run> kRuns = {
      {Kind::mixed, {{K::offset_m, 1.26, 1.54}, {K::slalom_period_s, 2.7, 3.3}, {K::patch_mu, 0.718, 0.758}, {K::speed_kph, 76.3, 77.3}}}},
 };
 
+// The side of each run's offset as frozen (+1: to the left, or left first; -1: to the right, or right first; the sign
+// of the file's offset, docs/scenario_file.md, "lane_change", "slalom") and the lane changes' shape: the bands above
+// are of |offset| and were measured on this side and shape, so a mirrored file or a lane change of another shape
+// fails here. The name's "_right" says the same side.
+const std::map<std::string, int> kSide = {
+    {"safe_slalom_throttle_68p8kph", +1},          {"safe_slalom_front_brake_84p8kph_right", -1},
+    {"safe_slalom_rear_brake_wet_56p8kph", +1},    {"safe_slalom_patch_116p8kph_right", -1},
+    {"safe_slalom_quick_40p8kph_right", -1},       {"safe_slalom_wide_134p8kph", +1},
+    {"safe_lane_change_cosine_126p8kph", +1},      {"safe_lane_change_front_brake_104p8kph_right", -1},
+    {"safe_lane_change_throttle_112p8kph", +1},    {"safe_lane_change_patch_144p8kph_right", -1},
+    {"safe_lane_change_rear_brake_138p8kph_right", -1}, {"safe_lane_change_wet_front_brake_120p8kph", +1},
+    {"safe_chicane_62p8kph", +1},                  {"safe_chicane_wet_46p8kph_right", -1},
+    {"safe_chicane_92p8kph_right", -1},            {"safe_chicane_slow_30p8kph", +1},
+    {"safe_mixed_slalom_patch_14s_76p8kph", +1},
+};
+const std::set<std::string> kCosine = {"safe_lane_change_cosine_126p8kph"};  // the rest of the lane changes: quintic
+
 // The mixed run's six pulses as frozen: input, start [s] (the file's at_time; the loader stores the station v0
 // at_time) and torque [N m]. The band measured around them: every torque times 0.9 and 1.1 together.
 struct Pulse {
@@ -243,6 +260,25 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST(std::max(left, right) >= kLeanMax * path_lean(s), name);
     BOOST_TEST(std::min(left, right) >= kLeanBoth * path_lean(s), name);
     const double off = run.kind == Kind::lane_change ? s.lane_change.offset : s.slalom.offset;
+    // The side and shape as frozen (kSide, kCosine), and ridden on that side: the first sample leaning past half the
+    // path's point-mass lean (kLeanBoth, 10.3..16.8 deg measured) leans to the offset's side (phi < 0 to the left).
+    // Before it the 17 runs lean to the other side by 4e-15 deg at most (printed: the path follower leans straight
+    // into the swing); a mirrored run's first large lean is to the other side.
+    BOOST_TEST(std::copysign(1.0, off) == kSide.at(name), name << ": offset " << off << " m on the other side");
+    BOOST_TEST((name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0) == (off < 0.0), name);
+    if (run.kind == Kind::lane_change)
+      BOOST_TEST(((s.lane_change.shape == io::LaneChangeShape::cosine) == (kCosine.count(name) == 1)), name << ": the shape");
+    double phi_first = 0.0, phi_opposite = 0.0;  // [rad] the first lean past kLeanBoth of the path's; the largest before it on the other side
+    for (const auto& x : rec.samples) {
+      if (std::abs(x.Z[ix::phi]) >= kLeanBoth * path_lean(s)) {
+        phi_first = x.Z[ix::phi];
+        break;
+      }
+      phi_opposite = std::max(phi_opposite, std::copysign(1.0, off) * x.Z[ix::phi]);
+    }
+    BOOST_TEST_MESSAGE(name << ": first lean past half the path's " << deg(phi_first) << " deg; before it "
+                            << deg(phi_opposite) << " deg at most to the other side");
+    BOOST_TEST(std::copysign(1.0, off) * phi_first < 0.0, name << ": the first swing leans away from the offset's side");
     double reach = 0.0;  // the largest lateral position [m] on the offset's side
     for (const auto& x : rec.samples) reach = std::max(reach, std::copysign(1.0, off) * x.Z[ifull::y]);
     BOOST_TEST_MESSAGE(name << ": reaches " << reach << " m of the offset's " << off << " m; y from " << rec.samples.front().Z[ifull::y]
