@@ -24,12 +24,12 @@ namespace {
 using test::InputKey;
 
 // Where on its path each run's rear locks (docs/danger_history.md, "A seventh fresh held-out set (2026-12-17)",
-// "Highsides", "What is new"): inside a turn's clothoid entry; in a steady turn (on a wet road, or with the rider's
-// throttle kept on, or tight); on a slalom's second swing; in a lane change's second half.
+// "Highsides", "What is new"): inside a turn's clothoid entry; in a steady turn (on a wet or damp road, or at 0.4 g);
+// on a slalom's second swing; in a lane change's second half.
 enum class Where { clothoid, steady, slalom_second, lane_back };
 
-// What each file states: the side leaned to at the cause (+1 right, -1 left; thrown to the other); where the lock is;
-// whether the file shuts the throttle while braking (a tau_D action of 0) or keeps the rider's on (no tau_D action);
+// What each file states: the side leaned to at the cause (+1 right, -1 left; thrown to the other); where the lock is
+// (every file shuts the throttle while braking: a tau_D action of 0);
 // its main input and the band of it measured on the plant (highsides with the rear's regrip and a straight throw at
 // both ends, the file's value inside): the lock's duration [s] (lock_s); its geometry and the band measured (highsides at both ends; a weak side's end is the file's own value):
 // a turn's lateral demand [g] (lateral_g) or the |offset| [m] of a slalom or lane change (offset_m); the road's
@@ -38,7 +38,6 @@ enum class Where { clothoid, steady, slalom_second, lane_back };
 struct Expected {
   int lean_side;
   Where where;
-  bool throttle_shut;
   InputKey main;
   double input, lo, hi;        // the main input as frozen and its band (inclusive)
   double geo, geo_lo, geo_hi;  // the geometry as frozen and its band
@@ -49,34 +48,34 @@ constexpr InputKey kLock = InputKey::lock_s;
 const std::map<std::string, Expected> kRuns = {
     // weak: +0.03 g lowsides, so the demand's band ends at the file's 0.35 g
     {"highside_rear_lock_clothoid_74p9kph",
-     {-1, Where::clothoid, true, kLock, 0.48, 0.42, 0.52, 0.35, 0.32, 0.35, 1.0, 1.0, 1.0, 74.9}},
+     {-1, Where::clothoid, kLock, 0.48, 0.42, 0.52, 0.35, 0.32, 0.35, 1.0, 1.0, 1.0, 74.9}},
     // weak: -+0.03 g lowside, so the demand's band is the file's 0.35 g alone; the lock's band is -+5 %
     {"highside_rear_lock_clothoid_61p9kph_right",
-     {1, Where::clothoid, true, kLock, 0.40, 0.38, 0.42, 0.35, 0.35, 0.35, 1.0, 1.0, 1.0, 61.9}},
+     {1, Where::clothoid, kLock, 0.40, 0.38, 0.42, 0.35, 0.35, 0.35, 1.0, 1.0, 1.0, 61.9}},
     {"highside_rear_lock_wet_81p9kph",
-     {-1, Where::steady, true, kLock, 0.41, 0.37, 0.45, 0.30, 0.27, 0.30, 0.929, 0.909, 0.949, 81.9}},
+     {-1, Where::steady, kLock, 0.41, 0.37, 0.45, 0.30, 0.27, 0.30, 0.929, 0.909, 0.949, 81.9}},
     {"highside_slalom_second_swing_rear_lock_56p9kph",
-     {-1, Where::slalom_second, true, kLock, 0.25, 0.19, 0.31, 1.4, 1.26, 1.54, 1.0, 1.0, 1.0, 56.9}},
+     {-1, Where::slalom_second, kLock, 0.25, 0.19, 0.31, 1.4, 1.26, 1.54, 1.0, 1.0, 1.0, 56.9}},
     {"highside_slalom_second_swing_rear_lock_78p9kph_right",
-     {1, Where::slalom_second, true, kLock, 0.27, 0.21, 0.33, 1.6, 1.44, 1.76, 1.0, 1.0, 1.0, 78.9}},
+     {1, Where::slalom_second, kLock, 0.27, 0.21, 0.33, 1.6, 1.44, 1.76, 1.0, 1.0, 1.0, 78.9}},
     {"highside_slalom_second_swing_rear_lock_wet_64p9kph",
-     {-1, Where::slalom_second, true, kLock, 0.25, 0.19, 0.31, 1.3, 1.17, 1.43, 0.919, 0.899, 0.939, 64.9}},
+     {-1, Where::slalom_second, kLock, 0.25, 0.19, 0.31, 1.3, 1.17, 1.43, 0.919, 0.899, 0.939, 64.9}},
     // weak: a 10 % larger offset lowsides
     {"highside_lane_change_lean_back_rear_lock_66p9kph_right",
-     {1, Where::lane_back, true, kLock, 0.37, 0.33, 0.39, 3.5, 3.15, 3.5, 1.0, 1.0, 1.0, 66.9}},
-    // weak: +0.03 g stays up
-    {"highside_rear_lock_throttle_on_71p9kph_right",
-     {1, Where::steady, false, kLock, 0.38, 0.34, 0.40, 0.30, 0.27, 0.30, 1.0, 1.0, 1.0, 71.9}},
-    {"highside_rear_lock_throttle_on_84p9kph",
-     {-1, Where::steady, false, kLock, 0.45, 0.41, 0.51, 0.30, 0.27, 0.33, 1.0, 1.0, 1.0, 84.9}},
+     {1, Where::lane_back, kLock, 0.37, 0.33, 0.39, 3.5, 3.15, 3.5, 1.0, 1.0, 1.0, 66.9}},
+    // damp roads: the same lock on a dry road (and on 0.929) lowsides, so the road's band is measured on both sides
+    {"highside_rear_lock_damp_76p9kph",
+     {-1, Where::steady, kLock, 0.45, 0.40, 0.50, 0.25, 0.23, 0.26, 0.849, 0.829, 0.869, 76.9}},
+    {"highside_rear_lock_damp_68p9kph",
+     {-1, Where::steady, kLock, 0.45, 0.40, 0.50, 0.25, 0.22, 0.27, 0.809, 0.799, 0.849, 68.9}},
     // weak: -+10 % of the offset stays up / lowsides
     {"highside_lane_change_lean_back_rear_lock_45p9kph",
-     {-1, Where::lane_back, true, kLock, 0.35, 0.32, 0.39, 3.0, 3.0, 3.0, 1.0, 1.0, 1.0, 45.9}},
+     {-1, Where::lane_back, kLock, 0.35, 0.32, 0.39, 3.0, 3.0, 3.0, 1.0, 1.0, 1.0, 45.9}},
     // weak: -+0.03 g stays up / lowsides in both tight turns; the 33.9 km/h lock's band is -+5 %
     {"highside_rear_lock_tight_turn_33p9kph_right",
-     {1, Where::steady, true, kLock, 0.285, 0.27, 0.30, 0.4, 0.4, 0.4, 1.0, 1.0, 1.0, 33.9}},
+     {1, Where::steady, kLock, 0.285, 0.27, 0.30, 0.4, 0.4, 0.4, 1.0, 1.0, 1.0, 33.9}},
     {"highside_rear_lock_tight_turn_39p9kph",
-     {-1, Where::steady, true, kLock, 0.32, 0.30, 0.34, 0.4, 0.4, 0.4, 1.0, 1.0, 1.0, 39.9}},
+     {-1, Where::steady, kLock, 0.32, 0.30, 0.34, 0.4, 0.4, 0.4, 1.0, 1.0, 1.0, 39.9}},
 };
 // Every file's speed was measured 2 km/h either side of its own (highside at both).
 constexpr double kSpeedBandKph = 2.0;
@@ -123,7 +122,7 @@ BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
 
 BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
   // File facts only (no plant run): split, label, speed (one decimal ending in the part's .9, one run per speed),
-  // duration, the throttle's handling, no patch, and the speed, main input, geometry and road friction at their
+  // duration, the throttle shut while braking, no patch, and the speed, main input, geometry and road friction at their
   // frozen values and inside the bands measured on the plant.
   std::set<double> speeds;
   for (const auto& [name, x] : kRuns) {
@@ -161,12 +160,9 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
     if (x.where == Where::slalom_second)
       BOOST_TEST((s.type == io::ManoeuvreType::slalom), name << ": not a slalom");
     if (x.where == Where::lane_back) BOOST_TEST((s.type == io::ManoeuvreType::lane_change), name << ": not a lane change");
-    // The throttle: shut (a tau_D action setting 0) while braking, or the rider's kept on (no tau_D action).
+    // The throttle: shut (a tau_D action setting 0) while braking.
     const io::InputEvent* drive = test::first_action(s, iu::tau_D);
-    if (x.throttle_shut)
-      BOOST_TEST((drive != nullptr && !drive->add && drive->value == 0.0), name << ": the throttle is not shut");
-    else
-      BOOST_TEST(drive == nullptr, name << ": the throttle is not the rider's");
+    BOOST_TEST((drive != nullptr && !drive->add && drive->value == 0.0), name << ": the throttle is not shut");
     BOOST_TEST(s.road.patches.empty(), name);
     // The side: a turn leans to its own side; a slalom's second swing and a lane change's second half lean to the
     // side opposite the manoeuvre's first.
