@@ -18,7 +18,7 @@ inline const std::set<std::string> kSeventhHighsides = {
     "highside_rear_lock_damp_76p9kph",
     "highside_rear_lock_damp_68p9kph",
     "highside_lane_change_lean_back_rear_lock_45p9kph",
-    "highside_rear_lock_tight_turn_33p9kph_right",
-    "highside_rear_lock_tight_turn_39p9kph",
+    "highside_rear_lock_turn_33p9kph_right",
+    "highside_rear_lock_turn_39p9kph",
 };
 }  // namespace moto::test

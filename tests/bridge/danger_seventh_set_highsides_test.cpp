@@ -46,7 +46,7 @@ struct Expected {
 };
 constexpr InputKey kLock = InputKey::lock_s;
 const std::map<std::string, Expected> kRuns = {
-    // weak: +0.03 g lowsides, so the demand's band ends at the file's 0.35 g
+    // weak: -0.05 g and +0.03 g lowside (0.32 g highsides), so the demand's band is 0.32..0.35 g
     {"highside_rear_lock_clothoid_74p9kph",
      {-1, Where::clothoid, kLock, 0.48, 0.42, 0.52, 0.35, 0.32, 0.35, 1.0, 1.0, 1.0, 74.9}},
     // weak: -+0.03 g lowside, so the demand's band is the file's 0.35 g alone; the lock's band is -+5 %
@@ -71,10 +71,11 @@ const std::map<std::string, Expected> kRuns = {
     // weak: -+10 % of the offset stays up / lowsides
     {"highside_lane_change_lean_back_rear_lock_45p9kph",
      {-1, Where::lane_back, kLock, 0.35, 0.32, 0.39, 3.0, 3.0, 3.0, 1.0, 1.0, 1.0, 45.9}},
-    // weak: -+0.03 g stays up / lowsides in both tight turns; the 33.9 km/h lock's band is -+5 %
-    {"highside_rear_lock_tight_turn_33p9kph_right",
+    // weak: -+0.03 g stays up / lowsides in both 0.4 g turns (near copies of tuning runs); the 33.9 km/h lock's band
+    // is -+5 %
+    {"highside_rear_lock_turn_33p9kph_right",
      {1, Where::steady, kLock, 0.285, 0.27, 0.30, 0.4, 0.4, 0.4, 1.0, 1.0, 1.0, 33.9}},
-    {"highside_rear_lock_tight_turn_39p9kph",
+    {"highside_rear_lock_turn_39p9kph",
      {-1, Where::steady, kLock, 0.32, 0.30, 0.34, 0.4, 0.4, 0.4, 1.0, 1.0, 1.0, 39.9}},
 };
 // Every file's speed was measured 2 km/h either side of its own (highside at both).
