@@ -15,10 +15,10 @@ inline const std::set<std::string> kSeventhHighsides = {
     "highside_slalom_second_swing_rear_lock_78p9kph_right",
     "highside_slalom_second_swing_rear_lock_wet_64p9kph",
     "highside_lane_change_lean_back_rear_lock_66p9kph_right",
-    "highside_rear_lock_throttle_on_71p9kph_right",
-    "highside_rear_lock_throttle_on_84p9kph",
+    "highside_rear_lock_damp_76p9kph",
+    "highside_rear_lock_damp_68p9kph",
     "highside_lane_change_lean_back_rear_lock_45p9kph",
-    "highside_rear_lock_tight_turn_33p9kph_right",
-    "highside_rear_lock_tight_turn_39p9kph",
+    "highside_rear_lock_turn_33p9kph_right",
+    "highside_rear_lock_turn_39p9kph",
 };
 }  // namespace moto::test
