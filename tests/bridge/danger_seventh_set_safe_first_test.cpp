@@ -226,3 +226,55 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     }
   }
 }
+
+namespace {
+// The actions on input i (iu index) in s, in the order of their start stations.
+std::vector<io::InputEvent> actions_on(const rider::Scenario& s, int i) {
+  std::vector<io::InputEvent> out;
+  for (const auto& a : s.input_events)
+    if (a.input == i) out.push_back(a);
+  std::sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.station < b.station; });
+  return out;
+}
+// An action's start [s] on the path's clock: the file's at_time, placed at the station v0 at_time.
+double start_s(const rider::Scenario& s, const io::InputEvent& a) { return a.station / s.speed; }
+// 1e-9 s: the files' decimals, through the loader's station = v0 at_time round trip only.
+constexpr double kTimeTol = 1e-9;
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_features_that_make_runs_new_are_in_their_files) {
+  // File facts only (no plant run): what each file's "what is new" rests on (docs/danger_history.md, "A seventh fresh
+  // held-out set (2026-12-17)", "Safe runs, first part").
+  const auto load = [](const std::string& name) {
+    return rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+  };
+  // The grabs: one front brake action reaching its value in 0.05 s (every tuning hard stop ramps over 0.2 s).
+  for (const std::string name : {"safe_brake_grab_118p6kph", "safe_brake_grab_wet_62p6kph"}) {
+    const auto front = actions_on(load(name), iu::tau_Bf);
+    BOOST_TEST_REQUIRE(front.size() == 1u, name);
+    BOOST_TEST(std::abs(front[0].ramp - 0.05) <= kTimeTol, name << ": the grab's ramp " << front[0].ramp << " s");
+  }
+  // The staged stop: a first stage (300 N m for 0.3 s from 1.5 s) that ends where the hard stage (780 N m) begins.
+  {
+    const rider::Scenario s = load("safe_brake_staged_141p6kph");
+    const auto front = actions_on(s, iu::tau_Bf);
+    BOOST_TEST_REQUIRE(front.size() == 2u, "two stages");
+    BOOST_TEST(front[0].value == 300.0);
+    BOOST_TEST(std::abs(front[0].duration - 0.3) <= kTimeTol);
+    BOOST_TEST(std::abs(start_s(s, front[0]) - 1.5) <= kTimeTol);
+    BOOST_TEST(std::abs(start_s(s, front[0]) + front[0].duration - start_s(s, front[1])) <= kTimeTol,
+               "the hard stage follows the first at once");
+    BOOST_TEST(front[1].value == 780.0);
+    BOOST_TEST(front[0].value < front[1].value);
+  }
+  // The double lock: two equal rear locks (800 N m for 0.1 s), the second 0.6 s after the first ends (0.4 s apart was
+  // measured safe too, but is not this file).
+  {
+    const rider::Scenario s = load("safe_rear_lock_twice_52p6kph");
+    const auto rear = actions_on(s, iu::tau_Br);
+    BOOST_TEST_REQUIRE(rear.size() == 2u, "two rear locks");
+    for (const auto& a : rear) BOOST_TEST((a.value == 800.0 && std::abs(a.duration - 0.1) <= kTimeTol));
+    const double gap = start_s(s, rear[1]) - (start_s(s, rear[0]) + rear[0].duration);
+    BOOST_TEST(std::abs(gap - 0.6) <= kTimeTol, "the locks " << gap << " s apart");
+  }
+}
