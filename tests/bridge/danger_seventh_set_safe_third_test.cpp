@@ -184,7 +184,8 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
 
 BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictions) {
   // Every speed of the part, and every friction other than 1, is new to the library (docs/danger_history.md, "A
-  // seventh fresh held-out set (2026-12-17)"): no file of scenarios/danger outside the part has one of them.
+  // seventh fresh held-out set (2026-12-17)"): no file of scenarios/danger outside the part, and no retired file,
+  // has one of them.
   std::set<long> speeds, frictions;  // km/h times 10, friction times 1000, of the part's files
   const auto frictions_of = [](const rider::Scenario& s) {
     std::vector<double> f{s.road.friction};
@@ -198,14 +199,17 @@ BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictio
       if (f != 1.0) frictions.insert(std::lround(1000.0 * f));
   }
   std::size_t others = 0;
-  for (const auto& entry : std::filesystem::directory_iterator(test::source_path("scenarios/danger"))) {
-    if (entry.path().extension() != ".toml" || test::kSeventhSafeThird.count(entry.path().stem().string())) continue;
-    const rider::Scenario s = rider::load_scenario(entry.path().string());
-    ++others;
-    BOOST_TEST(!speeds.count(std::lround(36.0 * s.speed)), s.name << ": a speed of the part");
-    for (const double f : frictions_of(s)) BOOST_TEST(!(f != 1.0 && frictions.count(std::lround(1000.0 * f))), s.name << ": a friction of the part");
-  }
-  BOOST_TEST(others >= 295u);  // the library's tuning runs at least
+  // The library and the retired runs (the sixth set, seen at its look: docs/danger.md, "Retired runs").
+  for (const char* dir : {"scenarios/danger", "scenarios/danger_retired"})
+    for (const auto& entry : std::filesystem::directory_iterator(test::source_path(dir))) {
+      if (entry.path().extension() != ".toml" || test::kSeventhSafeThird.count(entry.path().stem().string())) continue;
+      const rider::Scenario s = rider::load_scenario(entry.path().string());
+      ++others;
+      BOOST_TEST(!speeds.count(std::lround(36.0 * s.speed)), s.name << ": a speed of the part");
+      for (const double f : frictions_of(s))
+        BOOST_TEST(!(f != 1.0 && frictions.count(std::lround(1000.0 * f))), s.name << ": a friction of the part");
+    }
+  BOOST_TEST(others >= 295u);  // the 295 runs seen (193 tuning, 102 retired) at least
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
