@@ -17,7 +17,13 @@ rear-braking inputs ([[input]] tau_Br with a value > 0, or tau_D with a value < 
 ends at t_ref + d, d = 0, step, 2 step, ... up to the run's own end of braking or its impact, t_ref
 being the first locked-rear sample (kappa_r <= -0.9) or, without a lock, the braking's first sample;
 and labels every variant with moto_danger_label (the realistic plant as `moto danger` runs it and
-event_truth: no monitor, no estimator). docs/danger.md, "Physical lead bound".
+event_truth: no monitor, no estimator); after the latest release with another label it refines on the
+5 ms sample grid up to the next coarse point. The bound printed is (impact - t* - 5 ms, impact - t*]:
+its upper end is certain (the release at t* is not a lowside), its lower end assumes that no other
+label hides in a window narrower than the step later on. One rear-braking action per file (others
+are refused); its start is the labeller's, placed by the travelled station as the rider places it
+(the rider's own speed loop may brake the rear before it: that is no release of the action).
+docs/danger.md, "The rider's release bound (rear brakes)".
 
 Usage (from the repository root):
     tools/danger_release_sweep.py [--labeller PATH] [--step S] [--jobs N] FILE.toml...
@@ -28,6 +34,7 @@ import re
 import subprocess
 import sys
 import tempfile
+import tomllib
 
 NUM = r'(-?[0-9.]+)'
 
@@ -52,13 +59,15 @@ def label(labeller, files, jobs):
             'lock': g(r'rear lock ' + NUM + ' s'),
             'b0': g(r'rear brake ' + NUM + r'\.\.'),
             'b1': g(r'rear brake -?[0-9.]+\.\.' + NUM + ' s'),
+            'starts': [float(x) for x in re.search(r'rear-braking actions start ([-0-9. ]+) s', rest).group(1).split()]
+            if 'rear-braking actions start -' not in rest else [],
         }
     return out
 
 
 def braking_blocks(text):
-    """Indices of the [[input]] blocks of text that brake the rear (split on '[[input]]')."""
-    blocks = text.split('[[input]]')
+    """Indices of the [[input]] blocks of text that brake the rear (split on the lines opening '[[input]]')."""
+    blocks = re.split(r'(?m)^\[\[input\]\]', text)  # the tables, not a comment's mention of them
     idx = []
     for i, b in enumerate(blocks[1:], start=1):
         inp = re.search(r'^input\s*=\s*"([^"]+)"', b, re.M)
@@ -105,20 +114,34 @@ def main():
     print('|---|---|---|---|---|---|---|---|')
     with tempfile.TemporaryDirectory() as tmp:
         for f in a.files:
-            text = open(f).read()
-            name = re.search(r'^name\s*=\s*"([^"]+)"', text, re.M).group(1)
+            try:
+                text = open(f).read()
+                spec = tomllib.loads(text)
+                name = spec['scenario']['name']
+            except (OSError, tomllib.TOMLDecodeError, KeyError, TypeError) as ex:
+                fail('%s: cannot read scenario.name (%s)' % (f, ex))
             _, idx = braking_blocks(text)
             if not idx:
                 fail('%s: [[input]]: no rear brake (tau_Br > 0) or engine brake (tau_D < 0) to release' % f)
+            if name not in base:
+                fail('%s: the labeller printed no line for scenario %s' % (f, name))
             b = base[name]
-            t_ref = b['lock'] if b['lock'] >= 0.0 else b['b0']
-            # The first braking block's nominal end in log time: its first sample b0 plus its duration (the
-            # record's last braking sample is no measure of it: a held brake is cut by the impact).
-            blocks, _ = braking_blocks(text)
-            first = min(idx, key=lambda i: float(re.search(r'^at_time\s*=\s*' + NUM, blocks[i], re.M).group(1)))
-            end0 = b['b0'] + float(re.search(r'^duration\s*=\s*' + NUM, blocks[first], re.M).group(1))
+            if len(idx) != 1 or len(b['starts']) != 1:
+                fail('%s: [[input]]: exactly one rear-braking action (tau_Br > 0 or tau_D < 0) is supported, found %d'
+                     % (f, len(idx)))
+            start = b['starts'][0]  # [s] the action's first sample, placed by the travelled station as the rider does
+            if start < 0.0:
+                fail('%s: [[input]]: the rear-braking action never starts within the run' % f)
+            # t_ref: the first locked-rear sample at or after the action's start, or without one the action's start
+            # (the rider's own speed loop may brake the rear earlier: that is no release of this action).
+            t_ref = b['lock'] if b['lock'] >= start else start
+            dur = float(spec['input'][idx[0] - 1]['duration'])
+            end0 = start + dur  # the action's nominal end in log time
             t_end = min(end0, b['impact'])  # the run's own release, or its impact
-            runs, d = [], (0.0 if b['lock'] >= 0.0 else a.step)  # without a lock, d = 0 is no braking
+            if t_ref >= t_end:
+                fail('%s: the rear locks at %.4f s, at or after its brake ends or the impact (%.4f s): nothing to release'
+                     % (f, t_ref, t_end))
+            runs, d = [], (0.0 if t_ref > start else a.step)  # d = 0 at the action's start is no braking
             while t_ref + d < t_end - 1e-9:
                 v = variant(text, root, (t_ref + d) - end0, 'd%04d' % round(d * 1000), tmp)
                 if v:
@@ -128,9 +151,22 @@ def main():
             seq = [(d, lab[v[0]]['label']) for d, v in runs]
             other = [d for d, l in seq if l != b['label']]
             if other:
-                t_star = t_ref + max(other)
-                bound = '%.0f..%.0f' % ((b['impact'] - t_star - a.step) * 1e3, (b['impact'] - t_star) * 1e3)
-                latest = '%.3f s (%s)' % (t_star, dict(seq)[max(other)])
+                # Refine after the latest other label on the 5 ms sample grid, up to the next coarse point.
+                d0 = max(other)
+                fine = [(d0 + k * 0.005, variant(text, root, (t_ref + d0 + k * 0.005) - end0, 'r%04d' % round((d0 + k * 0.005) * 1000), tmp))
+                        for k in range(1, int(round(a.step / 0.005))) if t_ref + d0 + k * 0.005 < t_end - 1e-9]
+                fine = [(d, v) for d, v in fine if v]
+                flab = label(a.labeller, [v[1] for _, v in fine], a.jobs) if fine else {}
+                lab_of = dict(seq)
+                for d, v in fine:
+                    lab_of[d] = flab[v[0]]['label']
+                    if flab[v[0]]['label'] != b['label']:
+                        d0 = max(d0, d)
+                t_star = t_ref + d0
+                # The upper end is certain (a release at t_star is not a lowside); the lower end assumes no other
+                # label in a window narrower than the coarse step later than the refined interval.
+                bound = '%.0f..%.0f' % ((b['impact'] - t_star - 0.005) * 1e3, (b['impact'] - t_star) * 1e3)
+                latest = '%.3f s (%s)' % (t_star, lab_of[d0])
             else:
                 bound = '>= %.0f' % ((b['impact'] - t_ref) * 1e3)
                 latest = 'none after t_ref'

@@ -35,6 +35,7 @@ if(MOTO_WITH_SIMBODY)
   moto_add_test(NAME danger_bench_test SOURCES danger_bench_test.cpp LIBS moto::danger_bench nlohmann_json::nlohmann_json)
   target_include_directories(danger_bench_test PRIVATE ${PROJECT_SOURCE_DIR}/bridge/danger/src)  # write_summary_json
   moto_add_test(NAME danger_truth_column_test SOURCES danger_truth_column_test.cpp LIBS moto::danger_bench moto::estimator_io)
+  moto_add_test(NAME danger_thresholds_keys_test SOURCES danger_thresholds_keys_test.cpp LIBS moto::danger_bench)
   moto_add_test(NAME danger_steady_lean_test SOURCES danger_steady_lean_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME ekf_vs_schedule_test SOURCES ekf_vs_schedule_test.cpp LIBS moto::suite moto::estimator_io)
 endif()

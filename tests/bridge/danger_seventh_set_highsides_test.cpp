@@ -185,13 +185,10 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
     BOOST_TEST((e.label == danger::EventClass::highside && e.saturated_tyre == 1), name);
     BOOST_TEST((e.lean_side == x.lean_side && e.fall_side == -x.lean_side), name << ": the sides");
     BOOST_TEST((e.t_impact > 0.0 && e.t_impact < s.duration), name << ": the impact inside the run");
-    // No wheel turns backwards before the impact: kappa = -1 is a stopped wheel, a brake's limit; 1e-3 of slack for a
-    // locked wheel's solver noise (-0.9993..-1.0000; a wheel driven backwards passes -1.001 within one 5 ms sample;
-    // docs/danger_history.md, "A fourth fresh held-out set (2026-12-16): dangerous runs").
-    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
-      BOOST_TEST(rec.samples[k].extras(runs::icontact::kappa_r) >= -1.0 - 1e-3, name << " at " << rec.samples[k].t);
-      BOOST_TEST(rec.samples[k].extras(runs::icontact::kappa_f) >= -1.0 - 1e-3, name << " at " << rec.samples[k].t);
-    }
+    // No wheel turns backwards before the impact (test::kBackwardsSlack).
+    const test::SlipExtremes sx = test::slip_extremes(rec, e.t_impact);
+    BOOST_TEST(sx.kr_min >= -1.0 - test::kBackwardsSlack, name << ": the rear turns backwards, kappa_r " << sx.kr_min);
+    BOOST_TEST(sx.kf_min >= -1.0 - test::kBackwardsSlack, name << ": the front turns backwards, kappa_f " << sx.kf_min);
     // The rear locks under the brake (kappa_r <= -0.9), past its peak, and regrips when released: the roll reverses
     // within 0.5 s of the lock's end, the rear then carrying more than half its dry-road peak and more than twice its
     // most while locked (tests/support/rear_regrip_check.hpp).

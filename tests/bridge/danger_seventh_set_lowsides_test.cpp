@@ -136,22 +136,13 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     right += e.fall_side > 0;
     BOOST_TEST_REQUIRE(e.t_impact > 0.0, name);
     BOOST_TEST(e.t_impact < s.duration, name);
-    // Before the impact: no wheel turns backwards (kappa >= -1 - 1e-3: -1 is a stopped wheel, the most a
-    // brake can do; the slack covers a locked wheel's -0.9993..-1.0000 in the plant, while a wheel driven
-    // backwards passes -1 at about 12 /s, below -1.001 within one 5 ms sample: danger_fourth_set_dangerous_test);
-    // the most negative and the largest kappa of each wheel, and whether the front locks (kappa_f <= -0.9,
-    // test::rear_lock's threshold for the rear).
-    double kf_min = 0.0, kr_min = 0.0, kr_max = 0.0;
-    bool front_locked = false;
-    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
-      const auto& smp = rec.samples[k];
-      kf_min = std::min(kf_min, smp.extras(runs::icontact::kappa_f));
-      kr_min = std::min(kr_min, smp.extras(runs::icontact::kappa_r));
-      kr_max = std::max(kr_max, smp.extras(runs::icontact::kappa_r));
-      front_locked = front_locked || smp.extras(runs::icontact::kappa_f) <= -0.9;
-    }
-    BOOST_TEST(kf_min >= -1.0 - 1e-3, name << ": the front turns backwards");
-    BOOST_TEST(kr_min >= -1.0 - 1e-3, name << ": the rear turns backwards");
+    // Before the impact: no wheel turns backwards (test::kBackwardsSlack); the extremes of each wheel's slip and
+    // whether the front locks (test::slip_extremes).
+    const test::SlipExtremes sx = test::slip_extremes(rec, e.t_impact);
+    const double kf_min = sx.kf_min, kr_min = sx.kr_min, kr_max = sx.kr_max;
+    const bool front_locked = sx.front_locked;
+    BOOST_TEST(kf_min >= -1.0 - test::kBackwardsSlack, name << ": the front turns backwards");
+    BOOST_TEST(kr_min >= -1.0 - test::kBackwardsSlack, name << ": the rear turns backwards");
     const std::size_t kc = test::sample_at(rec, e.t_saturation);
     const auto& c = rec.samples[kc];
     const double kappa_f = c.extras(runs::icontact::kappa_f), kappa_r = c.extras(runs::icontact::kappa_r);

@@ -5,6 +5,7 @@
 // 17 plant runs.
 // Seen at the sixth look (2026-12-16) and retired from the library on 2026-12-17: the files live in
 // scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
+// danger_scenarios_test reads the library only now: the label of each retired file is this test's to check.
 #define BOOST_TEST_MODULE danger_sixth_set_falls_test
 #include <boost/test/unit_test.hpp>
 

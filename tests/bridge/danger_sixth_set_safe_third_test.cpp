@@ -4,6 +4,7 @@
 // event_truth); no monitor, no estimator. 17 plant runs, 122.5 s of simulated time.
 // Seen at the sixth look (2026-12-16) and retired from the library on 2026-12-17: the files live in
 // scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
+// danger_scenarios_test reads the library only now: the label of each retired file is this test's to check.
 #define BOOST_TEST_MODULE danger_sixth_set_safe_third_test
 #include <boost/test/unit_test.hpp>
 

@@ -242,7 +242,7 @@ BOOST_AUTO_TEST_CASE(refuses_bad_estimation_tables) {
                  "estimation.design_speed_kph", "250");
 }
 
-// --- every shipped scenario (top level, paper/, danger/) -------------------------------------
+// --- every shipped scenario (top level, paper/, danger/, danger_retired/) ----------------------
 
 BOOST_AUTO_TEST_CASE(every_shipped_scenario_loads) {
   int top = 0, paper = 0, danger = 0;  // files per directory; each directory must have some
@@ -261,7 +261,7 @@ BOOST_AUTO_TEST_CASE(every_shipped_scenario_loads) {
       if (dir == "paper") {
         ++paper;
         BOOST_CHECK(s.estimation.present);
-      } else if (dir == "danger") {
+      } else if (dir == "danger" || dir == "danger_retired") {  // the library, and the runs it retired
         ++danger;
         // The library's files are named after the event they expect: <expect>_<what>_<speed>.
         BOOST_CHECK(s.danger.present);

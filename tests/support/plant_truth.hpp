@@ -53,6 +53,28 @@ inline double rear_grip(const runs::RunRecord& rec, std::size_t k, double pdy1, 
   return Fz > 500.0 ? std::abs(rec.samples[k].Z[ix::F_ry]) / (mu * pdy1 * Fz) : -1.0;
 }
 
+/// Slack below kappa = -1 of the no-wheel-turns-backwards checks [-]: -1 is a stopped wheel, the most a
+/// brake can do; the slack covers a locked wheel's -0.9993..-1.0000 in the plant, while a wheel driven
+/// backwards passes -1 at about 12 /s, below -1.001 within one 5 ms sample (danger_fourth_set_dangerous_test).
+constexpr double kBackwardsSlack = 1e-3;
+
+/// The wheels' longitudinal slips before t_end [s] (a run's impact; the samples with t < t_end):
+/// the extremes and whether the front locks (kappa_f <= -0.9, rear_lock's threshold for the rear).
+struct SlipExtremes {
+  double kf_min = 0.0, kf_max = 0.0, kr_min = 0.0, kr_max = 0.0;  ///< [-] (0 when no sample counts)
+  bool front_locked = false;
+};
+inline SlipExtremes slip_extremes(const runs::RunRecord& rec, double t_end) {
+  SlipExtremes x;
+  for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < t_end; ++k) {
+    const double kf = rec.samples[k].extras(runs::icontact::kappa_f), kr = rec.samples[k].extras(runs::icontact::kappa_r);
+    x.kf_min = std::min(x.kf_min, kf), x.kf_max = std::max(x.kf_max, kf);
+    x.kr_min = std::min(x.kr_min, kr), x.kr_max = std::max(x.kr_max, kr);
+    x.front_locked = x.front_locked || kf <= -0.9;
+  }
+  return x;
+}
+
 /// The rear wheel's lock before the impact: the samples with kappa_r <= -0.9 and t < e.t_impact (on a
 /// safe run, t_impact < 0, every sample of the record).
 struct RearLock {

@@ -7,8 +7,10 @@
 //   one line per file, in the order given: name, label, cause tyre, lean and fall side, impact and
 //   saturation times, the largest lean, the largest combined utilisation per tyre, the largest
 //   |kappa_r|, the first locked-rear sample (kappa_r <= -0.9; -1 if none), the first and last samples braking the
-//   rear (a rear brake torque > 0 or a drive torque < 0, an engine brake; -1 if none) and the lowest normal load per tyre before the impact (or the run's end),
-//   realizations.
+//   rear (a rear brake torque > 0 or a drive torque < 0, an engine brake, the rider's own speed loop's
+//   included; -1 if none), the start of each of the file's rear-braking [[input]] actions (placed by the
+//   travelled station as the rider places it), the lowest normal load per tyre before the impact (or
+//   the run's end), realizations.
 #include <algorithm>
 #include <atomic>
 #include <cmath>
@@ -20,6 +22,7 @@
 #include <vector>
 
 #include "moto/danger/event_truth.hpp"
+#include "moto/rider/travelled_station.hpp"
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/realistic_plant.hpp"
 
@@ -44,6 +47,22 @@ Line label_one(const std::string& file) {
     const danger::EventTruth e = danger::event_truth(rec, s.vehicle);
     double phi_max = 0.0, u_f = 0.0, u_r = 0.0, kr = 0.0, fz_f = 1e300, fz_r = 1e300;
     double t_lock = -1.0, t_brake_r0 = -1.0, t_brake_r_end = -1.0;  // [s] first kappa_r <= -0.9; first, last rear braking
+    // [s] the start of each [[input]] action that brakes the rear (tau_Br > 0, or tau_D < 0: an engine
+    // brake), by the file's order: the first sample whose travelled station reaches the action's, as
+    // rider::with_input_events places it (danger::cause_onset's rule); -1 if it never starts.
+    std::vector<double> t_action;
+    std::vector<double> station_action;
+    for (const io::InputEvent& a : s.input_events)
+      if ((a.input == iu::tau_Br && a.value > 0.0) || (a.input == iu::tau_D && a.value < 0.0)) {
+        t_action.push_back(-1.0);
+        station_action.push_back(a.station);
+      }
+    rider::TravelledStation station;
+    for (const runs::Sample& m : rec.samples) {
+      const double at = station.add(m.Z[ifull::x], m.Z[ifull::y]);
+      for (std::size_t i = 0; i < t_action.size(); ++i)
+        if (t_action[i] < 0.0 && at >= station_action[i]) t_action[i] = m.t;
+    }
     for (std::size_t k = 0; k < rec.samples.size(); ++k) {
       const runs::Sample& m = rec.samples[k];
       if (e.t_impact >= 0.0 && m.t > e.t_impact) break;
@@ -58,14 +77,21 @@ Line label_one(const std::string& file) {
       if (braking_r && t_brake_r0 < 0.0) t_brake_r0 = m.t;
       if (braking_r) t_brake_r_end = m.t;  // u applies over [t_k, t_k+1)
     }
-    char buf[512];
+    std::string actions;
+    for (double ta : t_action) {
+      char a[32];
+      std::snprintf(a, sizeof a, "%s%.4f", actions.empty() ? "" : " ", ta);
+      actions += a;
+    }
+    char buf[640];
     std::snprintf(buf, sizeof buf,
                   "%s: %s | tyre %s | lean %s fall %s | impact %.4f s | saturation %.4f s | max lean %.2f deg | "
                   "max util f %.3f r %.3f | max |kappa_r| %.3f | rear lock %.4f s | rear brake %.4f..%.4f s | "
+                  "rear-braking actions start %s s | "
                   "min F_fz %.0f N F_rz %.0f N | %s | %ld realizations",
                   s.name.c_str(), danger::to_string(e.label),
                   e.saturated_tyre == 0 ? "front" : e.saturated_tyre == 1 ? "rear" : "-", side(e.lean_side),
-                  side(e.fall_side), e.t_impact, e.t_saturation, phi_max * kDeg, u_f, u_r, kr, t_lock, t_brake_r0, t_brake_r_end, fz_f, fz_r,
+                  side(e.fall_side), e.t_impact, e.t_saturation, phi_max * kDeg, u_f, u_r, kr, t_lock, t_brake_r0, t_brake_r_end, actions.empty() ? "-" : actions.c_str(), fz_f, fz_r,
                   rec.status.message.c_str(), rec.realizations);
     out.text = buf;
   } catch (const std::exception& ex) {

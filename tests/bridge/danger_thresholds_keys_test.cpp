@@ -1,0 +1,56 @@
+// The thresholds reader and the candidate keys FS (`fall_needs_stops_beyond_impact`, [roll]) and H
+// (`class_hold`, [timing]) (docs/danger.md, "Thresholds file"): absent from the shipped file, they read as
+// off; present, each lands in its field with its value. The refusals are the cli_danger_thresholds_*
+// tests'; the monitor's use of the fields is monitor_test's.
+#define BOOST_TEST_MODULE danger_thresholds_keys_test
+#include <boost/test/unit_test.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+#include "moto/danger/thresholds_loader.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+std::string shipped_text() {
+  std::ifstream in(test::source_path("data/danger/thresholds.toml"));
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+// The shipped text with `line` inserted right after the header of `table` (e.g. "[timing]").
+std::string with_line(std::string text, const std::string& table, const std::string& line) {
+  const std::size_t at = text.find("\n" + table + "\n");
+  BOOST_REQUIRE(at != std::string::npos);
+  return text.insert(at + table.size() + 2, line + "\n");
+}
+danger::DangerThresholds load_text(const std::string& text, const std::string& name) {
+  const std::filesystem::path p = std::filesystem::temp_directory_path() / name;
+  std::ofstream(p) << text;
+  const danger::DangerThresholds t = danger::load_thresholds(p.string());
+  std::filesystem::remove(p);
+  return t;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(absent_keys_read_as_off) {
+  const danger::DangerThresholds t = danger::load_thresholds(test::source_path("data/danger/thresholds.toml"));
+  BOOST_TEST(!t.fall_needs_stops_beyond_impact);
+  BOOST_TEST(t.class_hold == 0.0);  // 0: off (the monitor's H needs class_hold > 0)
+}
+
+BOOST_AUTO_TEST_CASE(present_keys_land_in_their_fields) {
+  std::string text = with_line(shipped_text(), "[roll]", "fall_needs_stops_beyond_impact = true");
+  text = with_line(text, "[timing]", "class_hold = 1.5");
+  const danger::DangerThresholds t = load_text(text, "moto_danger_thresholds_keys_test.toml");
+  BOOST_TEST(t.fall_needs_stops_beyond_impact);
+  BOOST_TEST(t.class_hold == 1.5);
+  // The other fields as the shipped file's: the keys add, they move nothing else.
+  const danger::DangerThresholds s = danger::load_thresholds(test::source_path("data/danger/thresholds.toml"));
+  BOOST_TEST(t.front_slide_roll_rate == s.front_slide_roll_rate);
+  BOOST_TEST(t.release == s.release);
+}
