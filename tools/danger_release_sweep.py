@@ -15,7 +15,8 @@ run is not a lowside, and
 This tool measures t_release* on the realistic plant: for each scenario it cuts the duration of its
 rear-braking inputs ([[input]] tau_Br with a value > 0, or tau_D with a value < 0) so that the braking
 ends at t_ref + d, d = 0, step, 2 step, ... up to the run's own end of braking or its impact, t_ref
-being the first locked-rear sample (kappa_r <= -0.9) or, without a lock, the braking's first sample;
+being the first locked-rear sample (kappa_r <= -0.9) after the action's start or, without one, the
+action's start;
 and labels every variant with moto_danger_label (the realistic plant as `moto danger` runs it and
 event_truth: no monitor, no estimator); after the latest release with another label it refines on the
 5 ms sample grid up to the next coarse point. The bound printed is (impact - t* - 5 ms, impact - t*]:
@@ -57,38 +58,31 @@ def label(labeller, files, jobs):
             'label': rest.split(' | ')[0],
             'impact': g(r'impact ' + NUM + ' s'),
             'lock': g(r'rear lock ' + NUM + ' s'),
-            'b0': g(r'rear brake ' + NUM + r'\.\.'),
-            'b1': g(r'rear brake -?[0-9.]+\.\.' + NUM + ' s'),
             'starts': [float(x) for x in re.search(r'rear-braking actions start ([-0-9. ]+) s', rest).group(1).split()]
             if 'rear-braking actions start -' not in rest else [],
         }
     return out
 
 
-def braking_blocks(text):
-    """Indices of the [[input]] blocks of text that brake the rear (split on the lines opening '[[input]]')."""
+def braking_actions(spec):
+    """Indices (in file order) of the scenario's [[input]] actions that brake the rear: tau_Br > 0 or tau_D < 0."""
+    return [i for i, a in enumerate(spec.get('input', []))
+            if (a.get('input') == 'tau_Br' and a.get('value', 0) > 0) or (a.get('input') == 'tau_D' and a.get('value', 0) < 0)]
+
+
+def variant(text, spec, idx, root, extra, tag, tmp):
+    """The scenario text with the durations of its rear-braking actions idx lengthened by extra [s]
+    (negative: cut); None when less than one 200 Hz sample of braking would be left."""
     blocks = re.split(r'(?m)^\[\[input\]\]', text)  # the tables, not a comment's mention of them
-    idx = []
-    for i, b in enumerate(blocks[1:], start=1):
-        inp = re.search(r'^input\s*=\s*"([^"]+)"', b, re.M)
-        val = re.search(r'^value\s*=\s*' + NUM, b, re.M)
-        if inp and val and ((inp.group(1) == 'tau_Br' and float(val.group(1)) > 0.0) or
-                            (inp.group(1) == 'tau_D' and float(val.group(1)) < 0.0)):
-            idx.append(i)
-    return blocks, idx
-
-
-def variant(text, root, extra, tag, tmp):
-    """The scenario text with its rear-braking durations lengthened by extra [s] (negative: cut)."""
-    blocks, idx = braking_blocks(text)
     for i in idx:
-        dur = float(re.search(r'^duration\s*=\s*' + NUM, blocks[i], re.M).group(1))
-        if dur + extra < 0.005:  # less than one 200 Hz sample of braking: no braking at all
+        dur = float(spec['input'][i]['duration'])
+        if dur + extra < 0.005:
             return None
-        blocks[i] = re.sub(r'^duration\s*=\s*' + NUM, 'duration = %.6f' % (dur + extra), blocks[i], count=1, flags=re.M)
+        # block i + 1 is action i (block 0 is what precedes the first table)
+        blocks[i + 1] = re.sub(r'(?m)^duration\s*=\s*\S+', 'duration = %.6f' % (dur + extra), blocks[i + 1], count=1)
     t = '[[input]]'.join(blocks)
-    name = re.search(r'^name\s*=\s*"([^"]+)"', t, re.M).group(1) + '__' + tag
-    t = re.sub(r'^name\s*=\s*"[^"]+"', 'name = "%s"' % name, t, count=1, flags=re.M)
+    name = spec['scenario']['name'] + '__' + tag
+    t = re.sub(r'(?m)^name\s*=\s*"[^"]+"', 'name = "%s"' % name, t, count=1)
     # the variant lives in a temporary directory: its vehicle files by absolute path
     t = re.sub(r'^(vehicle\w*\s*=\s*")(?!/)', lambda m: m.group(1) + root + '/', t, flags=re.M)
     f = os.path.join(tmp, name + '.toml')
@@ -120,7 +114,7 @@ def main():
                 name = spec['scenario']['name']
             except (OSError, tomllib.TOMLDecodeError, KeyError, TypeError) as ex:
                 fail('%s: cannot read scenario.name (%s)' % (f, ex))
-            _, idx = braking_blocks(text)
+            idx = braking_actions(spec)
             if not idx:
                 fail('%s: [[input]]: no rear brake (tau_Br > 0) or engine brake (tau_D < 0) to release' % f)
             if name not in base:
@@ -135,7 +129,7 @@ def main():
             # t_ref: the first locked-rear sample at or after the action's start, or without one the action's start
             # (the rider's own speed loop may brake the rear earlier: that is no release of this action).
             t_ref = b['lock'] if b['lock'] >= start else start
-            dur = float(spec['input'][idx[0] - 1]['duration'])
+            dur = float(spec['input'][idx[0]]['duration'])
             end0 = start + dur  # the action's nominal end in log time
             t_end = min(end0, b['impact'])  # the run's own release, or its impact
             if t_ref >= t_end:
@@ -143,7 +137,7 @@ def main():
                      % (f, t_ref, t_end))
             runs, d = [], (0.0 if t_ref > start else a.step)  # d = 0 at the action's start is no braking
             while t_ref + d < t_end - 1e-9:
-                v = variant(text, root, (t_ref + d) - end0, 'd%04d' % round(d * 1000), tmp)
+                v = variant(text, spec, idx, root, (t_ref + d) - end0, 'd%04d' % round(d * 1000), tmp)
                 if v:
                     runs.append((d, v))
                 d += a.step
@@ -153,7 +147,7 @@ def main():
             if other:
                 # Refine after the latest other label on the 5 ms sample grid, up to the next coarse point.
                 d0 = max(other)
-                fine = [(d0 + k * 0.005, variant(text, root, (t_ref + d0 + k * 0.005) - end0, 'r%04d' % round((d0 + k * 0.005) * 1000), tmp))
+                fine = [(d0 + k * 0.005, variant(text, spec, idx, root, (t_ref + d0 + k * 0.005) - end0, 'r%04d' % round((d0 + k * 0.005) * 1000), tmp))
                         for k in range(1, int(round(a.step / 0.005))) if t_ref + d0 + k * 0.005 < t_end - 1e-9]
                 fine = [(d, v) for d, v in fine if v]
                 flab = label(a.labeller, [v[1] for _, v in fine], a.jobs) if fine else {}

@@ -22,7 +22,7 @@
 #include <vector>
 
 #include "moto/danger/event_truth.hpp"
-#include "moto/rider/travelled_station.hpp"
+#include "moto/danger/cause_onset.hpp"
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/realistic_plant.hpp"
 
@@ -48,20 +48,12 @@ Line label_one(const std::string& file) {
     double phi_max = 0.0, u_f = 0.0, u_r = 0.0, kr = 0.0, fz_f = 1e300, fz_r = 1e300;
     double t_lock = -1.0, t_brake_r0 = -1.0, t_brake_r_end = -1.0;  // [s] first kappa_r <= -0.9; first, last rear braking
     // [s] the start of each [[input]] action that brakes the rear (tau_Br > 0, or tau_D < 0: an engine
-    // brake), by the file's order: the first sample whose travelled station reaches the action's, as
-    // rider::with_input_events places it (danger::cause_onset's rule); -1 if it never starts.
+    // brake), by the file's order, placed as the rider places it (danger::action_starts).
     std::vector<double> t_action;
-    std::vector<double> station_action;
-    for (const io::InputEvent& a : s.input_events)
-      if ((a.input == iu::tau_Br && a.value > 0.0) || (a.input == iu::tau_D && a.value < 0.0)) {
-        t_action.push_back(-1.0);
-        station_action.push_back(a.station);
-      }
-    rider::TravelledStation station;
-    for (const runs::Sample& m : rec.samples) {
-      const double at = station.add(m.Z[ifull::x], m.Z[ifull::y]);
-      for (std::size_t i = 0; i < t_action.size(); ++i)
-        if (t_action[i] < 0.0 && at >= station_action[i]) t_action[i] = m.t;
+    const std::vector<double> starts = danger::action_starts(rec, s);
+    for (std::size_t i = 0; i < starts.size(); ++i) {
+      const io::InputEvent& a = s.input_events[i];
+      if ((a.input == iu::tau_Br && a.value > 0.0) || (a.input == iu::tau_D && a.value < 0.0)) t_action.push_back(starts[i]);
     }
     for (std::size_t k = 0; k < rec.samples.size(); ++k) {
       const runs::Sample& m = rec.samples[k];

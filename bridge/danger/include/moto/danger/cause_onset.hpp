@@ -5,6 +5,8 @@
 // can warn of a danger before its cause exists.
 #pragma once
 
+#include <vector>
+
 #include "moto/io/scenario_spec.hpp"
 #include "moto/runs/run_record.hpp"
 
@@ -28,5 +30,10 @@ namespace moto::danger {
 /// exactly at the patch's start). Throws std::invalid_argument when s has patches and rec lacks the
 /// road columns.
 double cause_onset(const runs::RunRecord& rec, const io::ScenarioSpec& s);
+
+/// [s] The start of each `[[input]]` action of s in rec, in s.input_events' order: the first sample
+/// whose travelled station reaches the action's (the rule above); -1 for an action the run never
+/// reaches. rec, s: as for cause_onset.
+std::vector<double> action_starts(const runs::RunRecord& rec, const io::ScenarioSpec& s);
 
 }  // namespace moto::danger
