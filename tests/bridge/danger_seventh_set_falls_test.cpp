@@ -3,6 +3,8 @@
 // every file, and that each file's main input lies inside the band measured around it. Plant truth only (the
 // realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 20 plant runs (the 18 files
 // and the two weak-rider files with the default rider).
+// Seen at the seventh look (2026-12-17) and retired from the library on 2026-12-17: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_seventh_set_falls_test
 #include <boost/test/unit_test.hpp>
 
@@ -83,7 +85,7 @@ bool in_speed_list(double kph) {
 }
 
 rider::Scenario load(const std::string& name) {
-  return rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+  return rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
 }
 
 }  // namespace
@@ -99,7 +101,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   int left = 0, right = 0;
   for (const auto& [name, x] : kRuns) {
     const rider::Scenario s = load(name);
-    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the seventh look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "fall", name);
     BOOST_TEST(in_speed_list(s.speed * 3.6), name << ": " << s.speed * 3.6 << " km/h does not end in .4");
     BOOST_TEST(speeds.insert(s.speed).second, name << ": a speed of another run of the part");

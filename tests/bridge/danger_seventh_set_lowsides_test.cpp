@@ -4,6 +4,8 @@
 // measured around it. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth);
 // no monitor, no estimator. 25 plant runs: the 20 files, the three throttle-on-patch files without their
 // patch, and the held rear brake onto a patch without its patch and without its brake.
+// Seen at the seventh look (2026-12-17) and retired from the library on 2026-12-17: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_seventh_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -114,8 +116,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<double> speeds;
   int right = 0;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the seventh look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "lowside", name);
     // The speed: ends in .1 km/h, one run per speed.
     const double kph = s.speed * 3.6;

@@ -2,6 +2,8 @@
 // (2026-12-17)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
 // event_truth); no monitor, no estimator. 17 plant runs, 104 s of simulated time.
+// Seen at the seventh look (2026-12-17) and retired from the library on 2026-12-17: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_seventh_set_safe_first_test
 #include <boost/test/unit_test.hpp>
 
@@ -140,8 +142,8 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;  // [0.1 km/h]
   for (const auto& [name, run] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the seventh look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "safe", name);
     // The part's speeds end in .6 km/h, one run per speed; its frictions other than the dry road's 1 have three
     // decimals ending in 6 (docs/danger_history.md, "A seventh fresh held-out set (2026-12-17)").
@@ -246,7 +248,7 @@ BOOST_AUTO_TEST_CASE(the_features_that_make_runs_new_are_in_their_files) {
   // File facts only (no plant run): what each file's "what is new" rests on (docs/danger_history.md, "A seventh fresh
   // held-out set (2026-12-17)", "Safe runs, first part").
   const auto load = [](const std::string& name) {
-    return rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    return rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
   };
   // The grabs: one front brake action reaching its value in 0.05 s (every tuning hard stop ramps over 0.2 s).
   for (const std::string name : {"safe_brake_grab_118p6kph", "safe_brake_grab_wet_62p6kph"}) {

@@ -2,6 +2,8 @@
 // (2026-12-17)", "Safe runs, second part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
 // event_truth); no monitor, no estimator. 17 plant runs, 101 s of simulated time.
+// Seen at the seventh look (2026-12-17) and retired from the library on 2026-12-17: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_seventh_set_safe_second_test
 #include <boost/test/unit_test.hpp>
 
@@ -134,8 +136,8 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;  // [0.1 km/h]
   for (const auto& [name, run] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the seventh look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "safe", name);
     BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
     // The part's speed digit .2, one run per speed. 1e-6 km/h: the m/s the loader stores, converted back.

@@ -3,6 +3,8 @@
 // ride), what each file states about its plant truth beyond the label that danger_scenarios_test checks for every
 // file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator.
 // 17 plant runs, 110 s of simulated time.
+// Seen at the seventh look (2026-12-17) and retired from the library on 2026-12-17: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_seventh_set_safe_third_test
 #include <boost/test/unit_test.hpp>
 
@@ -193,7 +195,7 @@ BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictio
     return f;
   };
   for (const auto& name : test::kSeventhSafeThird) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
     speeds.insert(std::lround(36.0 * s.speed));
     for (const double f : frictions_of(s))
       if (f != 1.0) frictions.insert(std::lround(1000.0 * f));
@@ -215,8 +217,8 @@ BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictio
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;
   for (const auto& [name, run] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);  // the seventh fresh set is held out until its one look
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the seventh look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "safe", name);
     BOOST_TEST(ends_in(s.speed * 3.6, 10.0, 8), name << ": " << s.speed * 3.6 << " km/h does not end in .8");
     BOOST_TEST(speeds.insert(std::lround(36.0 * s.speed)).second, name << ": a speed of another run of the part");
