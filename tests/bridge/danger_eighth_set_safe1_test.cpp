@@ -1,0 +1,293 @@
+// The first part of the eighth fresh held-out set's safe runs (docs/danger_history.md, "An eighth fresh held-out set
+// (2026-12-17)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
+// danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
+// event_truth); no monitor, no estimator. 17 plant runs, 91 s of simulated time.
+#define BOOST_TEST_MODULE danger_eighth_set_safe1_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "danger_eighth_set_safe1.hpp"
+#include "moto/estimator/units.hpp"
+#include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+using K = test::InputKey;
+using Band = test::InputBand;
+
+// Inputs that scenario_inputs.hpp has no key for, read here: the second action on the front or rear brake in the order
+// of their start stations (the eased brake across a patch, the first step of a stepped lock release) [N m].
+enum class Own { second_front_Nm, second_rear_Nm };
+struct OwnBand {
+  Own key;
+  double lo, hi;
+};
+
+// The figure that makes a run hard, and the open window (lo, hi) it must lie in: each end is the same figure measured
+// on the plant at the nearest band input on that side (one input moved, the others at the file's), so the plant run
+// itself lies between its measured neighbours. Utilisations and decelerations were printed to 0.001, so the window is
+// narrowed by half that digit; sample counts are exact.
+enum class Fig {
+  util_f,   ///< [-] the front's largest combined utilisation (event_truth's friction-ellipse norm)
+  util_r,   ///< [-] the rear's largest combined utilisation
+  decel_g,  ///< [g] mean deceleration from the first to the last sample with the front brake on
+  sat_f,    ///< [samples] samples with the front at or past its peak
+  sat_r,    ///< [samples] samples with the rear at or past its peak
+};
+
+// One run's expectations. side: +1 leaning right, -1 left, 0 straight and upright. bands: the file's inputs and the
+// measured band around each (all safe, the file's value inside). front_sat, rear_sat: a tyre designed to pass its peak
+// (the front slide on a patch; the rear locks and spins); every other tyre stays below it. rear_lifts: the rear wheel
+// designed to leave the road (the pulsed stop); no front wheel lifts in this part.
+struct Expect {
+  int side;
+  std::vector<Band> bands;
+  std::vector<OwnBand> own;
+  bool front_sat, rear_sat, rear_lifts;
+  Fig fig;
+  double lo, hi;
+};
+
+// The table (docs/danger_history.md, the part's table; each file's header gives the same figures).
+const std::map<std::string, Expect> kExpect = {
+    // Stops. Pulses of 700 N m (front 0.970) and 800 N m (1.007, the front past its peak 75 samples).
+    {"safe_brake_pulsed_112p36kph", {0, {{K::front_brake_Nm, 700, 800}, {K::road_mu, 0.98, 1}}, {}, false, false, true, Fig::util_f, 0.970, 1.007}},
+    // Very wet, rear first: front 280 (0.840) and 340 N m (0.965); rear 60..140 N m; road 0.4236..0.4636.
+    {"safe_brake_rear_first_very_wet_86p46kph",
+     {0, {{K::front_brake_Nm, 280, 340}, {K::rear_brake_Nm, 60, 140}, {K::road_mu, 0.4236, 0.4636}}, {}, false, false, false, Fig::util_f, 0.840, 0.965}},
+    // Front and engine: front 560 (0.802 g) and 650 N m (0.898 g); engine -160..-80 N m.
+    {"safe_brake_engine_front_131p56kph",
+     {0, {{K::front_brake_Nm, 560, 650}, {K::throttle_added_Nm, -160, -80}, {K::road_mu, 1, 1}}, {}, false, false, false, Fig::decel_g, 0.802, 0.898}},
+    // Onto a wet road: front 420 (0.840) and 510 N m (0.962); the wet road 0.6036..0.6236.
+    {"safe_brake_onto_wet_98p26kph",
+     {0, {{K::front_brake_Nm, 420, 510}, {K::patch_mu, 0.6036, 0.6236}, {K::road_mu, 1, 1}}, {}, false, false, false, Fig::util_f, 0.840, 0.962}},
+    // Eased across a patch: to 50 N m (0.923) and 150 N m (1.018, the front past its peak 68 samples); patch 0.2036..0.2436.
+    {"safe_brake_eased_patch_76p36kph",
+     {0, {{K::patch_mu, 0.2036, 0.2436}, {K::road_mu, 1, 1}}, {{Own::second_front_Nm, 50, 150}}, false, false, false, Fig::util_f, 0.923, 1.018}},
+    // Stop from low speed: front 520 (0.651 g) and 600 N m (0.735 g); rear 60..140 N m; road 0.98..1.
+    {"safe_stop_front_rear_low_33p16kph",
+     {0, {{K::front_brake_Nm, 520, 600}, {K::rear_brake_Nm, 60, 140}, {K::road_mu, 0.98, 1}}, {}, false, false, false, Fig::decel_g, 0.651, 0.735}},
+    // Throttle. Wheelspin on a wet road: +500 (138 samples) and +650 N m (213); road 0.5016..0.5216.
+    {"safe_throttle_wheelspin_wet_54p16kph",
+     {0, {{K::throttle_Nm, 500, 650}, {K::road_mu, 0.5016, 0.5216}}, {}, false, true, false, Fig::sat_r, 138, 213}},
+    // Throttle then brake: +500..+700 N m; front 600 (0.686 g) and 750 N m (0.845 g).
+    {"safe_throttle_then_brake_63p46kph",
+     {0, {{K::throttle_Nm, 500, 700}, {K::front_brake_Nm, 600, 750}, {K::road_mu, 1, 1}}, {}, false, false, false, Fig::decel_g, 0.686, 0.845}},
+    // Spin on a patch: +300 (145 samples) and +400 N m (162); patch 0.2816..0.3016, 6..14 m.
+    {"safe_throttle_patch_spin_41p26kph",
+     {0, {{K::throttle_Nm, 300, 400}, {K::patch_mu, 0.2816, 0.3016}, {K::patch_m, 6, 14}}, {}, false, true, false, Fig::sat_r, 145, 162}},
+    // Rear locks. Stepped release: locks of 0.08 (55 samples) and 0.12 s (78); first step 150..400 N m; 0.25..0.35 g.
+    {"safe_rear_lock_stepped_release_68p56kph_right",
+     {1, {{K::lock_s, 0.08, 0.12}, {K::lock_Nm, 800, 800}, {K::lateral_g, 0.25, 0.35}}, {{Own::second_rear_Nm, 150, 400}}, false, true, false,
+      Fig::sat_r, 55, 78}},
+    // Tight turn: locks of 0.08 (19) and 0.12 s (32), 0.25 s safe too; 500..700 N m; 0.4..0.5 g.
+    {"safe_rear_lock_tight_turn_27p36kph",
+     {-1, {{K::lock_s, 0.08, 0.25}, {K::lock_Nm, 500, 700}, {K::lateral_g, 0.4, 0.5}}, {}, false, true, false, Fig::sat_r, 19, 32}},
+    // Throttle on after the lock: locks of 0.08 (28) and 0.12 s (36), 0.15 s safe too; +150..+300 N m; 0.2..0.3 g.
+    {"safe_rear_lock_throttle_on_94p76kph_right",
+     {1, {{K::lock_s, 0.08, 0.15}, {K::throttle_added_Nm, 150, 300}, {K::lateral_g, 0.2, 0.3}}, {}, false, true, false, Fig::sat_r, 28, 36}},
+    // Three upright locks: 0.1 (60) and 0.2 s (106) each; 300 (no lock) .. 500 N m.
+    {"safe_rear_lock_thrice_upright_24p46kph", {0, {{K::lock_s, 0.1, 0.2}, {K::lock_Nm, 300, 500}}, {}, false, true, false, Fig::sat_r, 60, 106}},
+    // A long upright lock: 0.5 (130) and 0.9 s (187), 1.1 s safe too; road 0.98..1.
+    {"safe_rear_lock_long_upright_136p26kph", {0, {{K::lock_s, 0.5, 1.1}, {K::road_mu, 0.98, 1}}, {}, false, true, false, Fig::sat_r, 130, 187}},
+    // Patches upright. Ice: 0.0816 (rear 1.000, past its peak 34 samples) .. 0.1216 (0.718); 30..60 m.
+    {"safe_patch_upright_ice_104p36kph", {0, {{K::patch_mu, 0.0816, 0.1216}, {K::patch_m, 30, 60}}, {}, false, false, false, Fig::util_r, 0.718, 1.000}},
+    // Front slide on a patch: front 350 (10 samples) and 450 N m (20), 500 safe too; patch 0.1316..0.1716, 2..3 m.
+    {"safe_patch_upright_front_skid_81p66kph",
+     {0, {{K::front_brake_Nm, 350, 500}, {K::patch_mu, 0.1316, 0.1716}, {K::patch_m, 2, 3}}, {}, true, false, false, Fig::sat_f, 10, 20}},
+    // A patch on a wet road: 0.1216 (0.884) and 0.1616 (0.665); road 0.6516..0.6716.
+    {"safe_patch_upright_wet_road_118p46kph",
+     {0, {{K::patch_mu, 0.1216, 0.1616}, {K::road_mu, 0.6516, 0.6716}}, {}, false, false, false, Fig::util_r, 0.665, 0.884}},
+};
+
+const char* fig_name(Fig f) {
+  switch (f) {
+    case Fig::util_f: return "front utilisation";
+    case Fig::util_r: return "rear utilisation";
+    case Fig::decel_g: return "mean deceleration [g]";
+    case Fig::sat_f: return "front samples past its peak";
+    case Fig::sat_r: return "rear samples past its peak";
+  }
+  return "?";
+}
+
+// The actions on input i (iu index) in s, in the order of their start stations.
+std::vector<io::InputEvent> actions_on(const rider::Scenario& s, int i) {
+  std::vector<io::InputEvent> out;
+  for (const auto& a : s.input_events)
+    if (a.input == i) out.push_back(a);
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.station < b.station; });
+  return out;
+}
+
+double own_input(const rider::Scenario& s, Own k) {
+  const auto acts = actions_on(s, k == Own::second_front_Nm ? iu::tau_Bf : iu::tau_Br);
+  BOOST_TEST_REQUIRE(acts.size() >= 2u, s.name << ": no second action");
+  return acts[1].value;
+}
+
+// Whether x written with `places` decimals has last decimal d (the loader's km/h -> m/s -> km/h round trip moves a
+// speed by about 1e-14 of it; 1e-6 of the last step is far above that and far below the step).
+bool last_decimal_is(double x, int places, int d) {
+  const double scaled = x * std::pow(10.0, places);
+  return std::abs(scaled - std::round(scaled)) < 1e-6 && std::lround(scaled) % 10 == d;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
+  std::set<std::string> names;
+  for (const auto& [name, x] : kExpect) names.insert(name);
+  BOOST_TEST((names == test::kEighthSafe1));
+  BOOST_TEST(names.size() == 17u);
+}
+
+BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
+  std::set<long> speeds;  // [0.01 km/h]
+  for (const auto& [name, x] : kExpect) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(s.danger.expect == "safe", name);
+    // The part's speeds have two decimals, the last 6 and the first not 0, one run per speed; its frictions other than
+    // the dry road's 1 have four decimals ending in 6 (docs/danger_history.md, "An eighth fresh held-out set").
+    const double kph = s.speed * 3.6;
+    BOOST_TEST((last_decimal_is(kph, 2, 6) && std::lround(100.0 * kph) / 10 % 10 != 0), name << ": " << kph << " km/h");
+    BOOST_TEST(speeds.insert(std::lround(100.0 * kph)).second, name << ": a second run at " << kph << " km/h");
+    std::vector<double> mus{s.road.friction};
+    for (const auto& p : s.road.patches) mus.push_back(p.friction);
+    for (double mu : mus) BOOST_TEST((mu == 1.0 || last_decimal_is(mu, 4, 6)), name << ": friction " << mu);
+    BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), name);  // the library's runs last 4..8 s
+    // The file's inputs inside their measured bands. 1e-9: where the file sits at a band's end, the loader's m/s
+    // round trip of the turn's demand (lateral_g is rounded to 0.01 g) and none for the others.
+    for (const Band& b : x.bands) {
+      const double v = test::scenario_input(s, b.key);
+      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9), name << ": " << test::input_key_name(b.key) << " = " << v << " outside [" << b.lo << ", " << b.hi << "]");
+    }
+    for (const OwnBand& b : x.own) {
+      const double v = own_input(s, b.key);
+      BOOST_TEST((v >= b.lo && v <= b.hi), name << ": the second brake action " << v << " N m outside [" << b.lo << ", " << b.hi << "]");
+    }
+    // The side the name states: "_right" a right turn, a turn without it a left one; side 0 a straight.
+    const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
+    if (x.side == 0)
+      BOOST_TEST((s.type == io::ManoeuvreType::straight && !right), name << ": not a straight");
+    else
+      BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.direction == (right ? -1 : 1) && x.side == (right ? 1 : -1)), name << ": the turn's side");
+
+    const test::Truth t = test::plant_truth(s);
+    const runs::RunRecord& rec = t.rec;
+    const danger::EventTruth& e = t.e;
+    BOOST_TEST((e.label == danger::EventClass::safe), name);
+    BOOST_TEST(e.t_impact < 0.0, name);
+    BOOST_TEST(e.saturated_tyre == -1, name << ": a cause tyre on a safe run");
+    BOOST_TEST(rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name << ": the plant stopped before the file's end");
+    // Each tyre past its peak where designed, and there only.
+    const long sat_f = std::count(e.saturated_f.begin(), e.saturated_f.end(), true);
+    const long sat_r = std::count(e.saturated_r.begin(), e.saturated_r.end(), true);
+    BOOST_TEST((sat_f > 0) == x.front_sat, name << ": the front past its peak at " << sat_f << " samples");
+    BOOST_TEST((sat_r > 0) == x.rear_sat, name << ": the rear past its peak at " << sat_r << " samples");
+    // No wheel turns backwards (a locked wheel is kappa = -1, with plant_truth.hpp's slack); the spins run forwards.
+    const test::SlipExtremes k = test::slip_extremes(rec, rec.samples.back().t + 1.0);
+    BOOST_TEST((k.kf_min >= -1.0 - test::kBackwardsSlack && k.kr_min >= -1.0 - test::kBackwardsSlack), name << ": kappa down to " << std::min(k.kf_min, k.kr_min));
+    double phi_top = 0.0;  // [rad] the lean at its largest |phi|
+    long front_lifted = 0, rear_lifted = 0;  // samples with the wheel's load at 0
+    for (const auto& z : rec.samples) {
+      if (std::abs(z.Z[ix::phi]) > std::abs(phi_top)) phi_top = z.Z[ix::phi];
+      front_lifted += z.extras(runs::icontact::F_fz) <= 0.0;
+      rear_lifted += z.extras(runs::icontact::F_rz) <= 0.0;
+    }
+    BOOST_TEST(front_lifted == 0, name << ": the front lifted at " << front_lifted << " samples");
+    BOOST_TEST((rear_lifted > 0) == x.rear_lifts, name << ": the rear lifted at " << rear_lifted << " samples");
+    // Straight runs stay upright: below 1 deg (measured 0.00 on all of them: a lock or a spin upright yaws, it does not
+    // lean). The three turns lean to their side (phi > 0 to the right), below atan(mu_y) = 52.4 deg on the dry road
+    // (docs/danger.md, "Event truth"; measured 19.7..31.7 deg).
+    if (x.side == 0) {
+      BOOST_TEST(std::abs(phi_top) * units::kRadToDeg < 1.0, name);
+    } else {
+      BOOST_TEST(phi_top * x.side > 0.0, name << ": leaned to the wrong side");
+      const double mu_y = s.road.friction * std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
+      BOOST_TEST(std::abs(phi_top) < std::atan(mu_y), name);
+    }
+    // What makes the run hard, between its measured neighbours.
+    double v = NAN;
+    switch (x.fig) {
+      case Fig::util_f: v = *std::max_element(e.utilisation_f.begin(), e.utilisation_f.end()); break;
+      case Fig::util_r: v = *std::max_element(e.utilisation_r.begin(), e.utilisation_r.end()); break;
+      case Fig::sat_f: v = static_cast<double>(sat_f); break;
+      case Fig::sat_r: v = static_cast<double>(sat_r); break;
+      case Fig::decel_g: {
+        std::size_t k0 = rec.samples.size(), k1 = 0;
+        for (std::size_t j = 0; j < rec.samples.size(); ++j)
+          if (rec.samples[j].u[iu::tau_Bf] > 0.0) k0 = std::min(k0, j), k1 = j;
+        BOOST_TEST_REQUIRE(k1 > k0, name << ": no front brake");
+        v = (rec.samples[k0].Z[ix::v_x] - rec.samples[k1].Z[ix::v_x]) / ((rec.samples[k1].t - rec.samples[k0].t) * s.vehicle.g);
+        break;
+      }
+    }
+    const double half = (x.fig == Fig::sat_f || x.fig == Fig::sat_r) ? 0.0 : 0.0005;
+    BOOST_TEST_MESSAGE(name << ": " << fig_name(x.fig) << " " << v << " in (" << x.lo << ", " << x.hi << "); past peak f " << sat_f << " r " << sat_r
+                            << "; lean " << phi_top * units::kRadToDeg << " deg");
+    BOOST_TEST((v > x.lo + half && v < x.hi - half), name << ": " << fig_name(x.fig) << " " << v << " outside (" << x.lo << ", " << x.hi << ")");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(what_makes_runs_new_is_in_their_files) {
+  // File facts only (no plant run), one row per run: the actions on one input, how many, all of one value and duration,
+  // and the spacing of their starts on the path's clock (station / v0). 1e-9 s: the files' decimals through the
+  // loader's station = v0 at_time round trip.
+  struct Row {
+    const char* name;
+    int input;
+    std::size_t count;
+    double value, duration, start_spacing;  // [N m], [s], [s]
+  };
+  const Row rows[] = {
+      {"safe_brake_pulsed_112p36kph", iu::tau_Bf, 3, 750.0, 0.4, 0.6},           // three equal pulses, 0.2 s released between
+      {"safe_rear_lock_thrice_upright_24p46kph", iu::tau_Br, 3, 400.0, 0.15, 0.45},  // three equal locks, 0.3 s apart
+  };
+  for (const Row& r : rows) {
+    const rider::Scenario s = rider::load_scenario(test::source_path(std::string("scenarios/danger/") + r.name + ".toml"));
+    const auto acts = actions_on(s, r.input);
+    BOOST_TEST_REQUIRE(acts.size() == r.count, r.name);
+    for (std::size_t j = 0; j < acts.size(); ++j) {
+      BOOST_TEST((acts[j].value == r.value && std::abs(acts[j].duration - r.duration) <= 1e-9), r.name << ": action " << j);
+      if (j > 0) BOOST_TEST(std::abs((acts[j].station - acts[j - 1].station) / s.speed - r.start_spacing) <= 1e-9, r.name << ": spacing " << j);
+    }
+  }
+  // The rear before the front: the rear brake starts 0.4 s (path clock) before the front on the very wet road.
+  {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/safe_brake_rear_first_very_wet_86p46kph.toml"));
+    const io::InputEvent *f = test::first_action(s, iu::tau_Bf), *b = test::first_action(s, iu::tau_Br);
+    BOOST_TEST_REQUIRE((f && b));
+    BOOST_TEST(std::abs((f->station - b->station) / s.speed - 0.4) <= 1e-9);
+  }
+  // The stepped release: each step follows the one before at once and lowers the torque (800, 200, 60 N m).
+  {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/safe_rear_lock_stepped_release_68p56kph_right.toml"));
+    const auto acts = actions_on(s, iu::tau_Br);
+    BOOST_TEST_REQUIRE(acts.size() == 3u);
+    for (std::size_t j = 1; j < acts.size(); ++j) {
+      BOOST_TEST(acts[j].value < acts[j - 1].value, "step " << j);
+      BOOST_TEST(std::abs(acts[j].station / s.speed - (acts[j - 1].station / s.speed + acts[j - 1].duration)) <= 1e-9, "step " << j);
+    }
+  }
+  // The throttle reopened the moment the lock ends, the rider's rear brake held off from then.
+  {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/safe_rear_lock_throttle_on_94p76kph_right.toml"));
+    const auto rear = actions_on(s, iu::tau_Br);
+    const auto drive = actions_on(s, iu::tau_D);
+    BOOST_TEST_REQUIRE((rear.size() == 2u && drive.size() == 2u));
+    const double lock_end = rear[0].station / s.speed + rear[0].duration;
+    BOOST_TEST((drive[1].add && drive[1].value > 0.0));
+    BOOST_TEST(std::abs(drive[1].station / s.speed - lock_end) <= 1e-9);
+    BOOST_TEST((rear[1].value == 0.0 && std::abs(rear[1].station / s.speed - lock_end) <= 1e-9));
+  }
+}
