@@ -157,7 +157,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
     BOOST_TEST(s.danger.held_out, name);
     BOOST_TEST(s.danger.expect == "safe", name);
     // The part's speeds have two decimals, the last 6 and the first not 0, one run per speed; its frictions other than
-    // the dry road's 1 have four decimals ending in 6 (docs/danger_history.md, "An eighth fresh held-out set").
+    // the dry road's 1 have four decimals ending in 6 (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)").
     const double kph = s.speed * 3.6;
     BOOST_TEST((last_decimal_is(kph, 2, 6) && std::lround(100.0 * kph) / 10 % 10 != 0), name << ": " << kph << " km/h");
     BOOST_TEST(speeds.insert(std::lround(100.0 * kph)).second, name << ": a second run at " << kph << " km/h");
