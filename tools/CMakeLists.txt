@@ -8,3 +8,4 @@ add_subdirectory(floor_study)  # moto_floor_study: docs/realistic_plant.md, "Con
 add_subdirectory(adaptation_tuning)  # moto_adaptation_tuning: docs/observer.md sec. 11.2, "Tuning runs"
 add_subdirectory(truth_integration_study)  # moto_truth_integration_study: docs/benchmarks.md, "The impact instant localized within the step"
 add_subdirectory(danger_label)  # moto_danger_label: docs/danger.md, "Held-out protocol"
+add_subdirectory(lateral_modes)  # moto_lateral_modes: docs/observer.md sec. 11.8, "Lateral offset modes"
