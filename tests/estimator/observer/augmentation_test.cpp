@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/LU>
@@ -344,14 +345,10 @@ std::vector<int> states_but_psi(const AugmentedDesign& d) {
 
 /// Slowest rate [1/s] over the modes of the discrete closed loop the suite runs (the filter form
 /// z_k|k = (I - L C_a) A_d z_k-1|k-1 + ..., augmented_observer.cpp, at the sensor rate 1 / dt; psi
-/// removed) in which the longitudinal offset b_x (the augmentation's accel_bias_x state) takes part:
-/// its scaled eigenvector component at least 10 % of the mode's largest scaled component. A mode z
-/// of (I - L C_a) A_d decays as |z|^(t / dt): rate ln|z| / dt.
-double slowest_offset_mode(const AugmentedDesign& d) {
-  int ib = -1;
-  for (int i = 0; i < d.augmentation.size(); ++i)
-    if (d.augmentation.states[static_cast<std::size_t>(i)].kind == Disturbance::accel_bias_x) ib = ix::n + i;
-  BOOST_REQUIRE(ib >= 0);
+/// removed) in which one of `states` (augmented indices) takes part: its scaled eigenvector component
+/// at least 10 % of the mode's largest scaled component. A mode z of (I - L C_a) A_d decays as
+/// |z|^(t / dt): rate ln|z| / dt.
+double slowest_mode_of(const AugmentedDesign& d, const std::vector<int>& states) {
   const std::vector<int> keep = states_but_psi(d);
   const int r = static_cast<int>(keep.size());
   const Eigen::MatrixXd M = (Eigen::MatrixXd::Identity(d.states(), d.states()) - d.L * d.model.C) * d.Ad;  // n x n [-]
@@ -359,14 +356,30 @@ double slowest_offset_mode(const AugmentedDesign& d) {
   for (int i = 0; i < r; ++i)
     for (int j = 0; j < r; ++j)
       Ms(i, j) = M(keep[i], keep[j]) * d.model.state_scale(keep[j]) / d.model.state_scale(keep[i]);
+  std::vector<int> js;  // positions of `states` among the kept ones
+  for (int st : states) js.push_back(static_cast<int>(std::find(keep.begin(), keep.end(), st) - keep.begin()));
+  BOOST_REQUIRE(std::all_of(js.begin(), js.end(), [r](int j) { return j < r; }));
   const Eigen::EigenSolver<Eigen::MatrixXd> es(Ms);
-  const int jb = static_cast<int>(std::find(keep.begin(), keep.end(), ib) - keep.begin());
   double slowest = -1e300;
   for (int k = 0; k < r; ++k) {
     const Eigen::VectorXd mag = es.eigenvectors().col(k).cwiseAbs();
-    if (mag(jb) >= 0.1 * mag.maxCoeff()) slowest = std::max(slowest, std::log(std::abs(es.eigenvalues()(k))) / d.dt);
+    for (int j : js)
+      if (mag(j) >= 0.1 * mag.maxCoeff()) slowest = std::max(slowest, std::log(std::abs(es.eigenvalues()(k))) / d.dt);
   }
   return slowest;
+}
+
+/// The augmented index of the disturbance of `kind` in d (required present).
+int disturbance_index(const AugmentedDesign& d, Disturbance kind) {
+  for (int i = 0; i < d.augmentation.size(); ++i)
+    if (d.augmentation.states[static_cast<std::size_t>(i)].kind == kind) return ix::n + i;
+  BOOST_FAIL("disturbance missing");
+  return -1;
+}
+
+/// Slowest rate [1/s] of the modes the longitudinal offset b_x (accel_bias_x) takes part in.
+double slowest_offset_mode(const AugmentedDesign& d) {
+  return slowest_mode_of(d, {disturbance_index(d, Disturbance::accel_bias_x)});
 }
 }  // namespace
 
@@ -411,6 +424,111 @@ BOOST_AUTO_TEST_CASE(imu_aug_weights_settle_the_longitudinal_offset_within_the_r
       slowest_offset_mode(design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(30.0), w_hi), a));
   BOOST_TEST_MESSAGE("  v_x weight 1.5e-3, 30 km/h: " << lam_hi << " 1/s");
   BOOST_TEST(lam_hi > -3.0 / 13.5);
+}
+
+namespace {
+/// The lean and the lateral biases (gyro_bias_x, gyro_bias_z, accel_bias_y) of imu_aug.toml in d.
+std::vector<int> lateral_offset_states(const AugmentedDesign& d) {
+  return {ix::phi, disturbance_index(d, Disturbance::gyro_bias_x), disturbance_index(d, Disturbance::gyro_bias_z),
+          disturbance_index(d, Disturbance::accel_bias_y)};
+}
+
+/// w with the eight lateral base weights (phi, delta, v_y, psi_dot, phi_dot, delta_dot, F_fy, F_ry) times s.
+DesignWeights lateral_scaled(DesignWeights w, double s) {
+  for (int i : {ix::phi, ix::delta, ix::v_y, ix::psi_dot, ix::phi_dot, ix::delta_dot, ix::F_fy, ix::F_ry}) w.q(i) *= s;
+  return w;
+}
+
+/// a with the lateral bias weights (gyro_bias_x, gyro_bias_z, accel_bias_y) times f.
+Augmentation lateral_biases_scaled(Augmentation a, double f) {
+  for (DisturbanceSpec& st : a.states)
+    if (st.kind == Disturbance::gyro_bias_x || st.kind == Disturbance::gyro_bias_z || st.kind == Disturbance::accel_bias_y)
+      st.process_weight *= f;
+  return a;
+}
+
+/// Slowest open-loop pole [1/s] (max real part of the base 14-state A at X*, psi removed) in which the
+/// lean takes part with a scaled share >= 10 %: the model's own slow lean mode (capsize above ~40 km/h).
+double slowest_open_loop_lean_pole(const AugmentedDesign& d) {
+  std::vector<int> keep;
+  for (int i = 0; i < ix::n; ++i)
+    if (i != ix::psi) keep.push_back(i);
+  const int r = static_cast<int>(keep.size());
+  Eigen::MatrixXd As(r, r);  // r x r [1/s], scaled: S^-1 A S
+  for (int i = 0; i < r; ++i)
+    for (int j = 0; j < r; ++j) As(i, j) = d.model.A(keep[i], keep[j]) * d.model.state_scale(keep[j]) / d.model.state_scale(keep[i]);
+  const Eigen::EigenSolver<Eigen::MatrixXd> es(As);
+  const int jp = static_cast<int>(std::find(keep.begin(), keep.end(), ix::phi) - keep.begin());
+  double slowest = -1e300;
+  for (int k = 0; k < r; ++k) {
+    const Eigen::VectorXd mag = es.eigenvectors().col(k).cwiseAbs();
+    if (mag(jp) >= 0.1 * mag.maxCoeff()) slowest = std::max(slowest, es.eigenvalues()(k).real());
+  }
+  return slowest;
+}
+}  // namespace
+
+// imu+aug's lateral offset modes (docs/observer.md sec. 11.8): the longitudinal requirement applied to
+// the lean and the lateral biases (every mode one of them takes part in with a share >= 10 % decays at
+// <= -3 / 13.5 s = -0.222 1/s at every schedule speed, discrete 200 Hz design) cannot be met by any
+// process weights at 50..130 km/h. Asserted:
+// - today's weights miss it by four to five orders: the slowest is a yaw-gyro-bias mode (b_z with the
+//   lean and the lateral forces of the steady turn it mimics), -4.9e-6 1/s at 80 km/h, bounded here
+//   by -1e-3 (two orders below the old b_x mode's -0.0086, every speed, measured -6e-6..-3e-5);
+// - the law: its rate scales as sqrt(q_b / q_lat) (q_lat the eight lateral base weights, q_b the three
+//   lateral bias weights): 100x smaller lateral weights or 100x larger bias weights make it 10x faster
+//   (bound [8, 12] as the b_x law's; 1 / q would give 100x);
+// - the ceiling: as q_lat / q_b falls the mode's rate tends to the model's own slowest lean pole, the
+//   capsize mode (-0.061 / -0.024 / -0.045 / -0.083 1/s at 50 / 80 / 100 / 130 km/h), which a filter
+//   that trusts the model cannot beat: at q_lat x 1e-8, q_b x 100 (past the knee: a further 1e4 moves
+//   it < 1 %) the slowest lateral mode is that pole within 1 % (measured 0.05..0.46 %, the residual of
+//   the limit; 1 % identifies the pole, the next lateral mode being 17 to 100 times faster) and slower than
+//   -0.222 1/s at 50..130 km/h; at 30 km/h, where the slowest lean pole is the weave's -0.32 1/s, it
+//   is met at both points (-1.16 and -0.32 1/s). The b_x requirement is untouched by the lateral weights (longitudinal and lateral decouple
+//   on the straight).
+BOOST_AUTO_TEST_CASE(imu_aug_lateral_offset_modes_are_bounded_by_the_capsize_mode) {
+  const VehicleParams& p = test::gsxr1000();
+  const SensorSet set = sensors("imu");
+  const Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  const DesignWeights w = io::load_weights(test::source_path("data/weights/imu_aug.toml"));
+  const auto design = [&](double kph, const DesignWeights& wq, const Augmentation& aq) {
+    return design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(kph), wq), aq);
+  };
+  constexpr double kRequired = -3.0 / 13.5;  // [1/s]
+  for (double kph : {30.0, 50.0, 80.0, 100.0, 130.0}) {
+    const AugmentedDesign d = design(kph, w, a);
+    const double lam = slowest_mode_of(d, lateral_offset_states(d));
+    const double lam_bz = slowest_mode_of(d, {disturbance_index(d, Disturbance::gyro_bias_z)});
+    const AugmentedDesign dc = design(kph, lateral_scaled(w, 1e-8), lateral_biases_scaled(a, 100.0));
+    const double ceiling = slowest_mode_of(dc, lateral_offset_states(dc)), pole = slowest_open_loop_lean_pole(dc);
+    const AugmentedDesign dd = design(kph, lateral_scaled(w, 1e-10), lateral_biases_scaled(a, 1e4));
+    const double further = slowest_mode_of(dd, lateral_offset_states(dd)), lam_bx = slowest_offset_mode(dc);
+    BOOST_TEST_MESSAGE("  " << kph << " km/h: slowest lateral mode " << lam << " 1/s (b_z " << lam_bz << "); at q_lat x 1e-8, q_b x 100 "
+                       << ceiling << " (x 1e-10, x 1e4: " << further << "), open-loop lean pole " << pole << "; b_x " << lam_bx);
+    BOOST_TEST(lam > kRequired);
+    BOOST_TEST(lam == lam_bz);  // the yaw-gyro-bias mode is the slowest
+    BOOST_TEST(lam > -1e-3);
+    BOOST_TEST(lam_bx <= kRequired);  // the longitudinal requirement still holds
+    if (kph == 30.0) {  // the slowest lean pole is the weave's, -0.32 1/s: met
+      BOOST_TEST(ceiling <= kRequired);
+      BOOST_TEST(further <= kRequired);
+    } else {
+      BOOST_TEST(std::abs(further - ceiling) <= 0.01 * std::abs(ceiling));  // past the knee
+      BOOST_TEST(std::abs(ceiling - pole) <= 0.01 * std::abs(pole));
+      BOOST_TEST(ceiling > kRequired);
+    }
+  }
+  // The law at 80 km/h: 100x smaller lateral weights, or 100x larger lateral bias weights, give a 10x faster mode.
+  const AugmentedDesign d0 = design(80.0, w, a);
+  const double lam0 = slowest_mode_of(d0, lateral_offset_states(d0));
+  const AugmentedDesign dl = design(80.0, lateral_scaled(w, 1e-2), a), db = design(80.0, w, lateral_biases_scaled(a, 100.0));
+  const double ratio_lat = slowest_mode_of(dl, lateral_offset_states(dl)) / lam0;
+  const double ratio_b = slowest_mode_of(db, lateral_offset_states(db)) / lam0;
+  BOOST_TEST_MESSAGE("  80 km/h: ratio " << ratio_lat << " (q_lat / 100), " << ratio_b << " (q_b x 100)");
+  for (double ratio : {ratio_lat, ratio_b}) {
+    BOOST_TEST(ratio >= 8.0);
+    BOOST_TEST(ratio <= 12.0);
+  }
 }
 
 namespace {
