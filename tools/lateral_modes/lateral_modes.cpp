@@ -204,6 +204,12 @@ int main(int argc, char** argv) {
   for (std::size_t i = 0; i < a0.states.size(); ++i)
     row(std::string("q ") + to_string(a0.states[i].kind),
         [i](DesignWeights&, Augmentation& a, double f) { a.states[i].process_weight *= f; });
+  // The measurement weights: R's scale, and each channel's R_ii alone (r_override = factor * noise_density^2).
+  row("R scale", [](DesignWeights& w, Augmentation&, double f) { w.r_scale *= f; });
+  for (const ChannelSpec& c : set.channels)
+    row(std::string("R ") + to_string(c.channel), [&c, &w0](DesignWeights& w, Augmentation&, double f) {
+      w.r_override.emplace_back(c.channel, f * w0.r_scale * c.noise_density * c.noise_density);
+    });
   // The model's own modes (continuous A_a on the kept states) the lean takes part in, slower than 1 1/s:
   // what a filter that trusts the model (process weights -> 0) is left with.
   std::printf("\nopen loop: eigenvalues of A_a [1/s] with a lean share >= 10 %% and |Re| < 1 1/s, and the discrete design's\n"
