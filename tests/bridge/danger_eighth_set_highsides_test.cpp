@@ -1,0 +1,239 @@
+// The highsides of the eighth fresh held-out set (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)",
+// "Highsides"): the facts each file states about its plant truth, beyond the label that danger_scenarios_test checks
+// for every file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
+// estimator. One plant run per file.
+#define BOOST_TEST_MODULE danger_eighth_set_highsides_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "danger_eighth_set_highsides.hpp"
+#include "moto/estimator/state.hpp"
+#include "plant_truth.hpp"
+#include "rear_regrip_check.hpp"
+#include "scenario_inputs.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+using test::InputKey;
+
+// A frozen value and the band measured around it on the plant, one input moved at a time (inclusive; a weak side's
+// end is the file's own value).
+struct Band {
+  double value, lo, hi;
+};
+
+// What each file states (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)", "Highsides", the table):
+// the side leaned to at the cause (+1 right, -1 left; thrown to the other); where on the path the rear brake acts, as
+// the fractions [from, to] of the manoeuvre's length (a slalom's period or a lane change's duration) after its start
+// within which the lock's first and last samples lie (the patch run: none, its patch checks instead); and the inputs
+// with their bands: the brake's duration [s] (lock_s) and torque [N m] (lock_Nm), the geometry (a slalom's or lane
+// change's |offset| [m], a turn's demand [g]), the road's friction, the speed [km/h] (every file measured 2 km/h either
+// side of its own, highside at both) and the patch's friction and length [m] (the patch run only). "Highside" in a band
+// means a highside with the rear as the cause, passing the regrip and straight-throw checks below.
+struct Expected {
+  int lean_side;
+  double from, to;  // [-] of the manoeuvre's length; NaN for the patch run
+  Band lock_s, lock_Nm, geo, mu;
+  double kph;
+  Band patch_mu{}, patch_m{};
+};
+const double kNoWindow = std::nan("");
+// Every file shuts the throttle while braking (a tau_D action of 0 over the brake's interval). A 900 N m set is a
+// lock; a 1400 N m set ramped over 0.1 s is a stab; the patch run's 300 N m locks the rear on the patch only.
+const std::map<std::string, Expected> kRuns = {
+    // slalom third swing: after the path's second curvature reversal (start + 3 period / 4), ended before its third
+    {"highside_slalom_third_swing_rear_lock_57p59kph_right",
+     {1, 0.75, 1.25, {0.25, 0.20, 0.30}, {900, 700, 1100}, {1.4, 1.26, 1.54}, {1, 1, 1}, 57.59}},
+    {"highside_slalom_third_swing_rear_lock_48p39kph",
+     {-1, 0.75, 1.25, {0.25, 0.20, 0.30}, {900, 700, 1100}, {1.2, 1.08, 1.32}, {1, 1, 1}, 48.39}},
+    // weak: the stab's band is 0.3..0.35 s (0.27 and 0.4 s highside without passing the regrip check, 0.25 s
+    // lowsides); -10 % of the offset stays up
+    {"highside_slalom_third_swing_rear_brake_stab_wet_59p39kph",
+     {-1, 0.75, 1.25, {0.33, 0.30, 0.35}, {1400, 1200, 1600}, {1.3, 1.3, 1.43}, {0.8819, 0.8619, 0.9019}, 59.39}},
+    // slalom second swing on a wet road: after the first reversal (start + period / 4), ended before the second
+    {"highside_slalom_second_swing_rear_lock_wet_55p89kph_right",
+     {1, 0.25, 0.75, {0.22, 0.15, 0.27}, {900, 700, 1100}, {1.4, 1.26, 1.54}, {0.8319, 0.8119, 0.8519}, 55.89}},
+    {"highside_slalom_second_swing_rear_brake_stab_wet_47p69kph_right",
+     {1, 0.25, 0.75, {0.35, 0.30, 0.45}, {1400, 1200, 1600}, {1.3, 1.17, 1.43}, {0.8919, 0.8719, 0.9119}, 47.69}},
+    {"highside_slalom_second_swing_rear_brake_stab_wet_53p49kph",
+     {-1, 0.25, 0.75, {0.35, 0.25, 0.40}, {1400, 1200, 1600}, {1.3, 1.17, 1.43}, {0.8719, 0.8519, 0.8919}, 53.49}},
+    // lane change first half: after its start, ended before its curvature reversal (start + duration / 2).
+    // weak: a 10 % larger offset lowsides
+    {"highside_lane_change_rear_lock_wet_58p29kph_right",
+     {1, 0.0, 0.5, {0.27, 0.20, 0.30}, {900, 700, 1100}, {3.5, 3.15, 3.5}, {0.8219, 0.8019, 0.8419}, 58.29}},
+    {"highside_lane_change_rear_lock_wet_51p19kph",
+     {-1, 0.0, 0.5, {0.25, 0.20, 0.30}, {900, 700, 1100}, {2.5, 2.25, 2.75}, {0.8719, 0.8519, 0.8919}, 51.19}},
+    {"highside_lane_change_rear_brake_stab_62p49kph_right",
+     {1, 0.0, 0.5, {0.35, 0.30, 0.45}, {1400, 1200, 1600}, {3.0, 2.7, 3.3}, {1, 1, 1}, 62.49}},
+    // lane change second half (the lean back): after the reversal, ended before the lane change ends.
+    // weak: -10 % of the offset stays up, +10 % lowsides; the stab's band is 0.3..0.35 s
+    {"highside_lane_change_lean_back_rear_brake_stab_49p29kph_right",
+     {1, 0.5, 1.0, {0.33, 0.30, 0.35}, {1400, 1200, 1600}, {3.0, 3.0, 3.0}, {1, 1, 1}, 49.29}},
+    // weak: +10 % of the offset lowsides
+    {"highside_lane_change_lean_back_rear_brake_stab_wet_57p79kph",
+     {-1, 0.5, 1.0, {0.33, 0.30, 0.36}, {1400, 1200, 1600}, {3.0, 2.7, 3.0}, {0.8619, 0.8419, 0.8819}, 57.79}},
+    // the patch run: weak on the demand (0.27 g highsides without the regrip check, 0.33 g stays up), the brake
+    // (350 and 375 N m highside without passing the regrip check; 250 N m stays up) and the patch's friction
+    // (0.2309 highsides with the front as the cause)
+    {"highside_patch_rear_brake_74p19kph",
+     {-1, kNoWindow, kNoWindow, {1.0, 1.0, 1.0}, {300, 275, 325}, {0.3, 0.3, 0.3}, {1, 1, 1}, 74.19,
+      {0.2509, 0.2509, 0.2709}, {4.0, 3.5, 4.5}}},
+};
+constexpr double kSpeedBandKph = 2.0;
+// The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall; the latest
+// impact, the patch run's 7.43 s, fits in 8 s).
+constexpr double kMinDuration = 4.0, kMaxDuration = 8.0;
+
+// The part's digit (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)"): speeds with two decimals,
+// the last 9 and the first not 0; frictions other than the dry road's 1 with four decimals, the last 9.
+bool has_digits(double x, double scale, bool first_decimal_nonzero) {
+  const long n = std::lround(x * scale);
+  if (std::abs(x * scale - static_cast<double>(n)) > 1e-6 || n % 10 != 9) return false;
+  return !first_decimal_nonzero || (n / 10) % 10 != 0;
+}
+
+bool inside(double x, const Band& b) { return x >= b.lo - 1e-9 && x <= b.hi + 1e-9; }
+bool frozen(double x, const Band& b) { return std::abs(x - b.value) <= 1e-9; }
+
+// The throw runs straight to the impact: from the roll's reversal after the lock (the largest lean to the lean side
+// after the lock's last sample, as check_rear_regrip finds it) the roll rate toward the fall side never drops below
+// -0.1 rad/s before the impact. A throw caught near upright and then a second fall (a two-stage fall) reverses the roll
+// faster than that; 0.1 rad/s held over the ~0.8 s throw undoes at most 4.6 deg of a 50..60 deg throw (the hysteresis
+// of docs/danger_history.md, "A fifth fresh held-out set (2026-12-16)", "Highsides and seven falls"). Returns the lowest
+// fall_side * phi_dot [rad/s] from the reversal on. (The seventh set's part test has the same check in its own file;
+// tests/support is shared and not edited by a part.)
+double lowest_fall_rate_from_reversal(const test::Truth& t, std::size_t k_end) {
+  const auto& smp = t.rec.samples;
+  std::size_t k_impact = k_end;
+  while (k_impact + 1 < smp.size() && smp[k_impact + 1].t < t.e.t_impact) ++k_impact;
+  const auto lean = [&](std::size_t k) { return t.e.lean_side * smp[k].Z[ix::phi]; };
+  std::size_t k_rev = k_end;
+  for (std::size_t k = k_end; k <= k_impact; ++k) k_rev = lean(k) > lean(k_rev) ? k : k_rev;
+  double low = 1e9;
+  for (std::size_t k = k_rev + 1; k <= k_impact; ++k) low = std::min(low, t.e.fall_side * smp[k].Z[ix::phi_dot]);
+  return low;
+}
+constexpr double kRollBackRate = 0.1;  // [rad/s], derived above
+
+// The manoeuvre's start [s] and length [s] on the path's clock: a slalom's period, a lane change's duration.
+std::pair<double, double> manoeuvre_clock(const rider::Scenario& s) {
+  if (s.type == io::ManoeuvreType::slalom) return {s.slalom.start_time, s.slalom.period};
+  return {s.lane_change.start_time, s.lane_change.duration};
+}
+// The manoeuvre's first side: +1 a slalom or lane change to the left first (a left turn), -1 the reverse.
+double first_side(const rider::Scenario& s) {
+  if (s.type == io::ManoeuvreType::slalom) return s.slalom.offset > 0.0 ? 1.0 : -1.0;
+  if (s.type == io::ManoeuvreType::lane_change) return s.lane_change.offset > 0.0 ? 1.0 : -1.0;
+  return s.turn.direction > 0 ? 1.0 : -1.0;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
+  std::set<std::string> names;
+  for (const auto& [name, x] : kRuns) names.insert(name);
+  BOOST_TEST((names == test::kEighthHighsides));
+}
+
+BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
+  // File facts only (no plant run): split, label, the part's digits, one run per speed, duration, the throttle shut
+  // while braking, the lean side the manoeuvre gives, and each input at its frozen value and inside its band.
+  std::set<long> speeds;
+  for (const auto& [name, x] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(s.danger.expect == "highside", name);
+    const double kph = test::scenario_input(s, InputKey::speed_kph);
+    BOOST_TEST(has_digits(kph, 100.0, true), name << ": " << kph << " km/h is not of the part's digits (x.y9)");
+    BOOST_TEST(speeds.insert(std::lround(kph * 100.0)).second, name << ": a second run of the part at " << kph);
+    BOOST_TEST(std::abs(kph - x.kph) <= 1e-9, name << ": speed " << kph << " km/h, frozen at " << x.kph);
+    BOOST_TEST((s.duration >= kMinDuration && s.duration <= kMaxDuration), name << ": duration " << s.duration);
+    // Inputs and frictions are written to the digits they were frozen with: compared to 1e-9 (the parser's rounding).
+    const InputKey geo_key = s.type == io::ManoeuvreType::turn ? InputKey::lateral_g : InputKey::offset_m;
+    const std::vector<std::pair<InputKey, Band>> checks = {
+        {InputKey::lock_s, x.lock_s}, {InputKey::lock_Nm, x.lock_Nm}, {geo_key, x.geo}, {InputKey::road_mu, x.mu}};
+    for (const auto& [key, band] : checks) {
+      const double v = test::scenario_input(s, key);
+      BOOST_TEST(frozen(v, band), name << ": " << test::input_key_name(key) << " " << v << ", frozen at " << band.value);
+      BOOST_TEST(inside(v, band), name << ": " << test::input_key_name(key) << " " << v << " out of its band");
+    }
+    const double mu = test::scenario_input(s, InputKey::road_mu);
+    BOOST_TEST((mu == 1.0 || has_digits(mu, 1e4, false)), name << ": road friction " << mu << " not of the part's digits");
+    // The throttle: shut (a tau_D action setting 0) over the brake's interval.
+    const io::InputEvent* drive = test::first_action(s, iu::tau_D);
+    const io::InputEvent* brake = test::first_action(s, iu::tau_Br);
+    BOOST_TEST_REQUIRE((drive != nullptr && brake != nullptr), name);
+    BOOST_TEST((!drive->add && drive->value == 0.0 && drive->station == brake->station &&
+                drive->duration == brake->duration),
+               name << ": the throttle is not shut while braking");
+    if (std::isnan(x.from)) {
+      // The patch run: one patch, of the part's digits, at its frozen friction and length, inside their bands.
+      BOOST_TEST_REQUIRE(s.road.patches.size() == 1u, name);
+      const double pmu = test::scenario_input(s, InputKey::patch_mu), plen = test::scenario_input(s, InputKey::patch_m);
+      BOOST_TEST(has_digits(pmu, 1e4, false), name << ": patch friction " << pmu);
+      BOOST_TEST((frozen(pmu, x.patch_mu) && inside(pmu, x.patch_mu)), name << ": patch friction " << pmu);
+      BOOST_TEST((std::abs(plen - x.patch_m.value) <= 1e-6 && inside(plen, x.patch_m)), name << ": patch " << plen << " m");
+      BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.entry_duration == 0.0), name << ": not a steady turn");
+    } else {
+      BOOST_TEST(s.road.patches.empty(), name);
+      BOOST_TEST((s.type == io::ManoeuvreType::slalom || s.type == io::ManoeuvreType::lane_change), name);
+    }
+    // The side: a turn leans to its own side; a slalom's odd swings (the first, the third) and a lane change's first
+    // half lean to the manoeuvre's first side, its second swing and a lane change's second half to the other.
+    const bool turn = s.type == io::ManoeuvreType::turn;
+    const bool other_side = !turn && (x.from == 0.25 || x.from == 0.5);
+    const double side = (other_side ? 1.0 : -1.0) * first_side(s);
+    BOOST_TEST(side == x.lean_side, name << ": the manoeuvre's side");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
+  for (const auto& [name, x] : kRuns) {
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
+    BOOST_TEST_MESSAGE(name << ": plant truth " << danger::to_string(e.label) << ", the cause tyre " << e.saturated_tyre
+                            << " at " << e.t_saturation << " s leaning to " << e.lean_side << ", the impact at "
+                            << e.t_impact << " s to " << e.fall_side);
+    BOOST_TEST((e.label == danger::EventClass::highside && e.saturated_tyre == 1), name);
+    BOOST_TEST((e.lean_side == x.lean_side && e.fall_side == -x.lean_side), name << ": the sides");
+    BOOST_TEST((e.t_impact > 0.0 && e.t_impact < s.duration), name << ": the impact inside the run");
+    const test::SlipExtremes sx = test::slip_extremes(rec, e.t_impact);
+    BOOST_TEST(sx.kr_min >= -1.0 - test::kBackwardsSlack, name << ": the rear turns backwards, kappa_r " << sx.kr_min);
+    BOOST_TEST(sx.kf_min >= -1.0 - test::kBackwardsSlack, name << ": the front turns backwards, kappa_f " << sx.kf_min);
+    // The rear locks (kappa_r <= -0.9) past its peak and regrips when released (tests/support/rear_regrip_check.hpp).
+    test::check_rear_lock_regrip(s, truth);
+    const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);
+    const double rate = lowest_fall_rate_from_reversal(truth, lock.k_end);
+    BOOST_TEST_MESSAGE(name << ": lock ends at " << rec.samples[lock.k_end].t << " s; lowest roll rate toward the fall "
+                            << "side from the reversal " << rate << " rad/s");
+    BOOST_TEST(rate >= -kRollBackRate, name << ": the throw is caught (a two-stage fall)");
+    std::size_t k_first = 0;  // the lock's first sample
+    while (k_first < lock.k_end && rec.samples[k_first].extras(runs::icontact::kappa_r) > -0.9) ++k_first;
+    const double t_first = rec.samples[k_first].t, t_end = rec.samples[lock.k_end].t;
+    if (!std::isnan(x.from)) {
+      // Where the lock is, on the path's own clock (the actions are placed by station, within a sample of it here).
+      const auto [t0, len] = manoeuvre_clock(s);
+      BOOST_TEST((t_first > t0 + x.from * len && t_end < t0 + x.to * len),
+                 name << ": the lock (" << t_first << ".." << t_end << " s) outside its place on the path");
+    } else {
+      // The patch run: the cause and the lock's first sample on the patch (the friction under the rear below the
+      // midpoint between the patch's value and the dry road's 1), the lock's last sample (the release) on the dry road
+      // (the friction under the rear exactly 1: past the patch's edge, where the smoothstep is complete).
+      const int c_mu_r = test::extra_column(rec, "road_mu_r");
+      BOOST_TEST_REQUIRE(c_mu_r >= 0);
+      const double mu_mid = 0.5 * (s.road.patches.at(0).friction + 1.0);
+      BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause off the patch");
+      BOOST_TEST(rec.samples[k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins off the patch");
+      BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == 1.0, name << ": the lock does not end on the dry road");
+    }
+  }
+}
