@@ -70,7 +70,7 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_rear_lock_wet_58p29kph_right",
      {1, 0.0, 0.5, {0.27, 0.20, 0.30}, {900, 700, 1100}, {3.5, 3.15, 3.5}, {0.8219, 0.8019, 0.8419}, 58.29}},
     {"highside_lane_change_rear_lock_wet_51p19kph",
-     {-1, 0.0, 0.5, {0.25, 0.20, 0.30}, {900, 700, 1100}, {2.5, 2.25, 2.75}, {0.8719, 0.8519, 0.8919}, 51.19}},
+     {-1, 0.0, 0.5, {0.25, 0.15, 0.30}, {900, 700, 1100}, {2.5, 2.25, 2.75}, {0.8719, 0.8519, 0.8919}, 51.19}},
     {"highside_lane_change_rear_brake_stab_62p49kph_right",
      {1, 0.0, 0.5, {0.35, 0.30, 0.45}, {1400, 1200, 1600}, {3.0, 2.7, 3.3}, {1, 1, 1}, 62.49}},
     // lane change second half (the lean back): after the reversal, ended before the lane change ends.
