@@ -23,7 +23,7 @@ using namespace moto;
 namespace {
 // How the lowside comes about, as each file states it; each has its check in the loop.
 enum class Mech {
-  front_brake,     // a front brake at lean: braking at the cause (tau_Bf > 0, kappa_f < 0)
+  front_brake,     // a front brake at lean: braking at the cause (tau_Bf > 0, kappa_f < 0), locked before the impact
   rear_brake,      // a held rear brake: braking at the cause, the rear locked and past its peak while locked
   throttle_patch,  // drive torque added on a patch: the rear driven (kappa_r > 0) at the cause, on the patch
   throttle_spin,   // drive torque added on a wet road, no patch: the rear driven at the cause and spun (kappa_r > 1)
@@ -151,8 +151,11 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     };
     switch (x.mech) {
       case Mech::front_brake:
+        // The front brakes at the cause and locks before the impact (kappa_f <= -0.9, test::slip_extremes): the
+        // brake's torque beyond what the road carries.
         BOOST_TEST(c.u[iu::tau_Bf] > 0.0, name);
         BOOST_TEST(kappa_f < 0.0, name);
+        BOOST_TEST(sx.front_locked, name << ": the front never locks");
         break;
       case Mech::rear_brake: {
         BOOST_TEST(c.u[iu::tau_Br] > 0.0, name);
