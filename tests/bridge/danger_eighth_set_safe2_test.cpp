@@ -181,7 +181,7 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth) {
       BOOST_TEST((s.road.transition >= x.transition_lo && s.road.transition <= x.transition_hi), name << ": transition_m " << s.road.transition);
     // "_right" turns right (direction -1, phi > 0: docs/scenario_file.md), else left.
     const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
-    left += right ? 0 : 1;
+    left += s.turn.direction == 1 ? 1 : 0;  // the file's own side, so a mirrored file fails here too
     BOOST_TEST(s.turn.direction == (right ? -1 : 1), name << ": the turn's direction");
 
     const test::Truth t = test::plant_truth(s);
@@ -206,5 +206,5 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth) {
                  name << ": " << (lean ? "largest lean [deg] " : "largest utilisation [-] ") << v << " outside (" << w.lo << ", " << w.hi << ")");
     }
   }
-  BOOST_TEST(left == 9, "9 of the 17 turn left, 8 right");
+  BOOST_TEST(left == 9, "9 of the 17 files turn left, 8 right");
 }
