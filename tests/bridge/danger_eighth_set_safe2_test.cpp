@@ -1,7 +1,7 @@
 // The second part of the eighth fresh held-out set's safe runs (docs/danger_history.md, "An eighth fresh held-out set
 // (2026-12-17)", "Safe runs, second part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
-// event_truth); no monitor, no estimator. 17 plant runs, 99 s of simulated time.
+// event_truth); no monitor, no estimator. 17 plant runs, 98 s of simulated time.
 #define BOOST_TEST_MODULE danger_eighth_set_safe2_test
 #include <boost/test/unit_test.hpp>
 
