@@ -38,7 +38,7 @@ struct Window {
 };
 
 // One run's expectations. bands: each input's band measured on the plant around the file's value (both ends run, the
-// other inputs at the file's, and safe with every printed utilisation below 1); a band of one value pins an input the
+// other inputs at the file's: safe, no tyre past its peak at any sample, no wheel locked); a band of one value pins an input the
 // run was designed at (the demand and clothoid of the runs whose band is an action's torque). transition_m: the band of
 // the road's edge length [m] (road.transition, a key scenario_inputs.hpp lacks, read here); NaN where not measured.
 struct Expect {
