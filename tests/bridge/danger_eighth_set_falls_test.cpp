@@ -1,0 +1,210 @@
+// The falls of the eighth fresh held-out set (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)",
+// "Falls"): what each file states about its plant truth, beyond the label danger_scenarios_test checks for every
+// file, and that each file's main input lies inside the band measured around it. Plant truth only (the realistic
+// plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 19 plant runs (the 18 files and the
+// weak rider's file with the default rider).
+#define BOOST_TEST_MODULE danger_eighth_set_falls_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "danger_eighth_set_falls.hpp"
+#include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+using C = danger::EventClass;
+using K = test::InputKey;
+
+// What holds at the last sample before the impact, by how the balance is lost (docs/danger_history.md, the part's
+// table):
+enum class AtFall {
+  hands_off,    // the bars let go (u_tau = 0), rolling above 1 m/s
+  bars_held,    // the bars held at the file's set torque (`bars`), rolling above 1 m/s
+  overpowered,  // a bar torque added to the rider's (`bars`), the rider at his 100 N m limit against it
+  weak,         // the rider's own torque, never above the file's cap and at it at some sample
+  stopped,      // a stop: the speed below a walking pace's 1 m/s, the front brake still on
+};
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+
+struct Expected {
+  const char* name;
+  int fall_side;  // +1 right, -1 left
+  AtFall at_fall;
+  K key;           // the file's main input (tests/support/scenario_inputs.hpp)
+  double lo, hi;   // its band measured on the plant: every value in it falls to the file's side (inclusive)
+  double bars;     // [N m] the bar torque (set or added) at the fall; NaN when none is held
+  double rear;     // [N m] the rear brake at the fall (a braked hands-off or forced run); NaN when not asserted
+  double drive;    // [N m] the least drive torque at the fall (an added throttle, or the engine braking's
+                   // -60 N m, which is exact: the throttle set to 0 and -60 added); NaN when not asserted
+  double walk_kph; // [km/h] the most speed from the action on (a walking pace); NaN when not asserted
+};
+
+// One table (docs/danger_history.md, the part's table gives the values measured and what lies beyond each band).
+const std::vector<Expected> kRuns = {
+    {"fall_walk_pace_turn_capsize_12p34kph_right", 1, AtFall::hands_off, K::rear_brake_set_Nm, 70, 130, 0.0, kNone, kNone, 7.0},
+    {"fall_walk_pace_steer_lock_13p14kph_right", 1, AtFall::bars_held, K::push_set_Nm, 10, 40, 25.0, kNone, kNone, 7.0},
+    {"fall_stop_slalom_16p74kph", -1, AtFall::stopped, K::front_brake_set_Nm, 60, 130, kNone, kNone, kNone, kNone},
+    {"fall_hands_off_engine_brake_18p64kph", -1, AtFall::hands_off, K::throttle_added_Nm, -150, -20, 0.0, kNone, -60.0, kNone},
+    {"fall_weak_rider_lane_change_22p74kph_right", 1, AtFall::weak, K::rider_steer_limit_Nm, 1, 5, kNone, kNone, kNone, kNone},
+    // The wobble's key reads its first push (+3 N m); the band moves the three pushes together (+a, -a, +a).
+    {"fall_bar_wobble_hands_off_19p24kph_right", 1, AtFall::hands_off, K::push_set_Nm, 1.5, 5, 0.0, kNone, kNone, kNone},
+    {"fall_steer_forced_slow_ramp_24p14kph", -1, AtFall::bars_held, K::push_set_Nm, -10, -3, -6.0, kNone, kNone, kNone},
+    {"fall_steer_forced_into_turn_wet_21p94kph_right", 1, AtFall::bars_held, K::push_set_Nm, 3, 10, 6.0, kNone, kNone, kNone},
+    {"fall_hands_off_braking_u_turn_12p94kph", -1, AtFall::hands_off, K::rear_brake_set_Nm, 40, 80, 0.0, 60.0, kNone, kNone},
+    {"fall_hands_off_throttle_lane_change_26p34kph", -1, AtFall::hands_off, K::throttle_added_Nm, 20, 160, 0.0, kNone, 80.0, kNone},
+    {"fall_steer_forced_braking_turn_27p54kph_right", 1, AtFall::bars_held, K::push_set_Nm, 5, 12, 8.0, 100.0, kNone, kNone},
+    {"fall_steer_overpowered_rider_28p14kph_right", 1, AtFall::overpowered, K::push_Nm, 110, 160, 140.0, kNone, kNone, kNone},
+    {"fall_steer_overpowered_into_turn_11p64kph", -1, AtFall::overpowered, K::push_Nm, -150, -110, -130.0, kNone, kNone, kNone},
+    {"fall_steer_overpowered_out_of_turn_17p34kph", -1, AtFall::overpowered, K::push_Nm, -130, -100, -120.0, kNone, kNone, kNone},
+    {"fall_stop_turn_wet_15p84kph_right", 1, AtFall::stopped, K::front_brake_set_Nm, 60, 160, kNone, kNone, kNone, kNone},
+    {"fall_hands_off_braking_slalom_23p44kph", -1, AtFall::hands_off, K::rear_brake_set_Nm, 50, 200, 0.0, 100.0, kNone, kNone},
+    {"fall_hands_off_long_clothoid_25p74kph", -1, AtFall::hands_off, K::hands_off_s, 1.0, 3.5, 0.0, kNone, kNone, kNone},
+    {"fall_steer_forced_throttle_turn_29p64kph_right", 1, AtFall::bars_held, K::push_set_Nm, 3, 15, 6.0, kNone, 100.0, kNone},
+};
+
+// The brief's speeds: two decimals, the last one the part's 4, the first one not 0 (12.34, not 12.04).
+bool part_speed(double kph) {
+  const double hundredths = std::round(kph * 100.0);
+  // speed_kph / 3.6 * 3.6 is kph to within a few ulps: 1e-6 of a hundredth is far below the 0.01 km/h step
+  const long h = static_cast<long>(hundredths);
+  return std::abs(kph * 100.0 - hundredths) < 1e-6 && h % 10 == 4 && (h / 10) % 10 != 0;
+}
+// A friction other than the dry road's 1: four decimals ending in the part's 4 (0.9134).
+bool part_friction(double mu) {
+  const double tenths_of_milli = std::round(mu * 1e4);
+  return mu == 1.0 || (std::abs(mu * 1e4 - tenths_of_milli) < 1e-6 && static_cast<long>(tenths_of_milli) % 10 == 4);
+}
+
+rider::Scenario load(const std::string& name) {
+  return rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
+  // The part's names (tests/bridge/danger_eighth_set_falls.hpp) are the table's: 18 held-out falls at 18 speeds of
+  // the part, frictions of the part, 9 to each side, each run 4..8 s long (the library's run time).
+  std::set<std::string> names;
+  std::set<double> speeds;
+  int left = 0, right = 0;
+  for (const Expected& x : kRuns) {
+    BOOST_TEST(names.insert(x.name).second, x.name << " twice in the table");
+    const rider::Scenario s = load(x.name);
+    BOOST_TEST(s.danger.held_out, x.name);
+    BOOST_TEST(s.danger.expect == "fall", x.name);
+    BOOST_TEST(part_speed(s.speed * 3.6), x.name << ": " << s.speed * 3.6 << " km/h is not a speed of the part");
+    BOOST_TEST(speeds.insert(s.speed).second, x.name << ": the speed of another run of the part");
+    BOOST_TEST(part_friction(s.road.friction), x.name << ": road friction " << s.road.friction);
+    BOOST_TEST(s.road.patches.empty(), x.name);
+    BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), x.name);
+    (x.fall_side < 0 ? left : right) += 1;
+  }
+  BOOST_TEST((names == test::kEighthFalls));
+  BOOST_TEST(names.size() == 18u);
+  BOOST_TEST(left == 9);
+  BOOST_TEST(right == 9);
+}
+
+BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
+  const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
+  const double rider_limit = rider::RiderOptions{}.steer_torque_limit;       // 100 N m, the default rider's
+  for (const Expected& x : kRuns) {
+    const rider::Scenario s = load(x.name);
+    const double input = test::scenario_input(s, x.key);
+    BOOST_TEST((input >= x.lo && input <= x.hi), x.name << ": " << test::input_key_name(x.key) << " " << input
+                                                        << " outside its measured band [" << x.lo << ", " << x.hi << "]");
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
+    // A fall to the file's side (event_truth gives no cause tyre nor lean side for a fall).
+    BOOST_TEST((e.label == C::fall), x.name << ": " << danger::to_string(e.label));
+    BOOST_TEST(e.fall_side == x.fall_side, x.name << ": the side fallen to");
+    BOOST_TEST_REQUIRE(e.t_impact > 0.0, x.name);
+    const test::SlipExtremes slip = test::slip_extremes(rec, e.t_impact);
+    BOOST_TEST(slip.kf_min >= -1.0 - test::kBackwardsSlack, x.name << ": the front turns backwards");
+    BOOST_TEST(slip.kr_min >= -1.0 - test::kBackwardsSlack, x.name << ": the rear turns backwards");
+
+    // The walking-pace runs' action (the hands off, the bars forced): the first bar-torque action setting x.bars; its
+    // nominal time, station over v0, comes before the slowed machine reaches it.
+    double t_action = kNone;
+    for (const auto& a : s.input_events)
+      if (std::isnan(t_action) && a.input == iu::tau && !a.add && a.value == x.bars) t_action = a.station / s.speed;
+    std::size_t k_last = 0;  // the last sample before the impact
+    double v_min = 1e9, v_walk = 0.0, lean_sat = 1e9, tau_max = 0.0;
+    bool acting = false;  // from the first sample at the action's value on (the hands off, the bars at the lock)
+    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
+      const auto& smp = rec.samples[k];
+      k_last = k;
+      const double phi = std::abs(smp.Z[ix::phi]), tau = smp.u[iu::tau];
+      v_min = std::min(v_min, smp.Z[ix::v_x]);
+      tau_max = std::max(tau_max, std::abs(tau));
+      acting = acting || (!std::isnan(x.walk_kph) && smp.t >= t_action && tau == x.bars);
+      if (acting) v_walk = std::max(v_walk, smp.Z[ix::v_x]);
+      // The balance is lost without a tyre at its peak: a tyre may be past it only once the machine is falling
+      // beyond the cause's lean bound (docs/danger.md, "Event truth"). Every sample before the impact is checked.
+      if (e.saturated_f[k] || e.saturated_r[k]) {
+        lean_sat = std::min(lean_sat, phi);
+        BOOST_TEST(phi >= max_cause_roll, x.name << ": a tyre past its peak at " << smp.t << " s, lean "
+                                                 << phi * 180.0 / M_PI << " deg");
+      }
+    }
+    const auto& last = rec.samples[k_last];
+    BOOST_TEST_MESSAGE(x.name << ": fall " << e.fall_side << " at " << e.t_impact << " s; v_x min " << v_min
+                              << " m/s; |tau| max " << tau_max << " N m; first past a peak at "
+                              << (lean_sat < 1e9 ? lean_sat * 180.0 / M_PI : 0.0) << " deg (0: never); kappa_f min "
+                              << slip.kf_min << ", kappa_r min " << slip.kr_min << "; v_x from the action on at most "
+                              << v_walk * 3.6 << " km/h; at the fall u = [" << last.u[iu::tau] << ", " << last.u[iu::tau_D]
+                              << ", " << last.u[iu::tau_Bf] << ", " << last.u[iu::tau_Br] << "]");
+    switch (x.at_fall) {
+      case AtFall::hands_off:
+      case AtFall::bars_held:
+        // Every ramp is over long before the fall (at most 2.5 s from the action, the fall 3.0..5.4 s after it,
+        // measured), so the bars are at the file's value exactly.
+        BOOST_TEST(last.u[iu::tau] == x.bars, x.name << ": the bars at " << last.u[iu::tau] << " N m at the fall");
+        BOOST_TEST(v_min > 1.0, x.name << ": stopped before the fall");
+        break;
+      case AtFall::overpowered:
+        // The rider fights the added torque at his limit: at the fall (the ramp long over) his own torque, u_tau less
+        // the added value, is his 100 N m against it (the rider clamps to it, docs/rider.md), and the bars turn the
+        // file's way by the difference.
+        BOOST_TEST(last.u[iu::tau] - x.bars == -std::copysign(rider_limit, x.bars), x.name << ": the rider's torque "
+                                                                                         << last.u[iu::tau] - x.bars);
+        BOOST_TEST(v_min > 1.0, x.name << ": stopped before the fall");
+        break;
+      case AtFall::weak:
+        BOOST_TEST(tau_max <= input, x.name << ": the rider's torque above the cap");
+        BOOST_TEST(tau_max == input, x.name << ": the cap never binds");
+        BOOST_TEST(v_min > 1.0, x.name << ": stopped before the fall");
+        break;
+      case AtFall::stopped:
+        BOOST_TEST(v_min < 1.0, x.name << ": no stop before the fall");
+        BOOST_TEST(last.u[iu::tau_Bf] == input, x.name << ": the front brake not on at the fall");
+        break;
+    }
+    if (!std::isnan(x.rear)) BOOST_TEST(last.u[iu::tau_Br] == x.rear, x.name << ": the rear brake at the fall");
+    if (!std::isnan(x.drive)) BOOST_TEST(last.u[iu::tau_D] >= x.drive, x.name << ": the drive at the fall");
+    // A walking pace: from the action on below 7 km/h (a brisk walk), reached by braking from the file's speed.
+    if (!std::isnan(x.walk_kph)) {
+      BOOST_TEST(acting, x.name << ": the action never reached");
+      BOOST_TEST(v_walk * 3.6 < x.walk_kph, x.name << ": " << v_walk * 3.6 << " km/h from the action on");
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(the_weak_rider_stays_up_with_the_default_rider) {
+  // What makes the weak rider's lane change fall is the cap on his torque: the same file with the default limit
+  // (100 N m) stays up (measured: safe). One plant run.
+  rider::Scenario s = load("fall_weak_rider_lane_change_22p74kph_right");
+  s.rider.steer_torque_limit = rider::RiderOptions{}.steer_torque_limit;
+  const test::Truth truth = test::plant_truth(s);
+  BOOST_TEST((truth.e.label == C::safe), danger::to_string(truth.e.label));
+}
