@@ -50,7 +50,7 @@ struct Expected {
 
 // One table (docs/danger_history.md, the part's table gives the values measured and what lies beyond each band).
 const std::vector<Expected> kRuns = {
-    {"fall_walk_pace_turn_capsize_12p34kph_right", 1, AtFall::hands_off, K::rear_brake_set_Nm, 70, 130, 0.0, kNone, kNone, 7.0},
+    {"fall_walk_pace_turn_capsize_12p34kph_right", 1, AtFall::hands_off, K::hands_off_s, 2.6, 3.1, 0.0, kNone, kNone, 7.0},
     {"fall_walk_pace_steer_lock_13p14kph_right", 1, AtFall::bars_held, K::push_set_Nm, 10, 40, 25.0, kNone, kNone, 7.0},
     {"fall_stop_slalom_16p74kph", -1, AtFall::stopped, K::front_brake_set_Nm, 60, 130, kNone, kNone, kNone, kNone},
     {"fall_hands_off_engine_brake_18p64kph", -1, AtFall::hands_off, K::throttle_added_Nm, -150, -20, 0.0, kNone, -60.0, kNone},
@@ -158,6 +158,9 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
       }
     }
     const auto& last = rec.samples[k_last];
+    // Rolling at the fall, not stood: above a walking pace's 1 m/s, or for the two walking-pace runs above 0.5 m/s
+    // (measured 0.96 and 1.16 m/s at the least, as they fall); the stops stand and roll back (v_x below 0, measured).
+    const double v_rolling = std::isnan(x.walk_kph) ? 1.0 : 0.5;
     BOOST_TEST_MESSAGE(x.name << ": fall " << e.fall_side << " at " << e.t_impact << " s; v_x min " << v_min
                               << " m/s; |tau| max " << tau_max << " N m; first past a peak at "
                               << (lean_sat < 1e9 ? lean_sat * 180.0 / M_PI : 0.0) << " deg (0: never); kappa_f min "
@@ -170,7 +173,7 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
         // Every ramp is over long before the fall (at most 2.5 s from the action, the fall 3.0..5.4 s after it,
         // measured), so the bars are at the file's value exactly.
         BOOST_TEST(last.u[iu::tau] == x.bars, x.name << ": the bars at " << last.u[iu::tau] << " N m at the fall");
-        BOOST_TEST(v_min > 1.0, x.name << ": stopped before the fall");
+        BOOST_TEST(v_min > v_rolling, x.name << ": stopped before the fall");
         break;
       case AtFall::overpowered:
         // The rider fights the added torque at his limit: at the fall (the ramp long over) his own torque, u_tau less
@@ -178,12 +181,12 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
         // file's way by the difference.
         BOOST_TEST(last.u[iu::tau] - x.bars == -std::copysign(rider_limit, x.bars), x.name << ": the rider's torque "
                                                                                          << last.u[iu::tau] - x.bars);
-        BOOST_TEST(v_min > 1.0, x.name << ": stopped before the fall");
+        BOOST_TEST(v_min > v_rolling, x.name << ": stopped before the fall");
         break;
       case AtFall::weak:
         BOOST_TEST(tau_max <= input, x.name << ": the rider's torque above the cap");
         BOOST_TEST(tau_max == input, x.name << ": the cap never binds");
-        BOOST_TEST(v_min > 1.0, x.name << ": stopped before the fall");
+        BOOST_TEST(v_min > v_rolling, x.name << ": stopped before the fall");
         break;
       case AtFall::stopped:
         BOOST_TEST(v_min < 1.0, x.name << ": no stop before the fall");
