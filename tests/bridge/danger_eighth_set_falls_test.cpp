@@ -128,7 +128,8 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
     // A fall to the file's side (event_truth gives no cause tyre nor lean side for a fall).
     BOOST_TEST((e.label == C::fall), x.name << ": " << danger::to_string(e.label));
     BOOST_TEST(e.fall_side == x.fall_side, x.name << ": the side fallen to");
-    BOOST_TEST_REQUIRE(e.t_impact > 0.0, x.name);
+    BOOST_TEST(e.t_impact > 0.0, x.name);
+    if (!(e.t_impact > 0.0)) continue;  // no fall: the checks below need the impact; the other runs still run
     const test::SlipExtremes slip = test::slip_extremes(rec, e.t_impact);
     BOOST_TEST(slip.kf_min >= -1.0 - test::kBackwardsSlack, x.name << ": the front turns backwards");
     BOOST_TEST(slip.kr_min >= -1.0 - test::kBackwardsSlack, x.name << ": the rear turns backwards");
