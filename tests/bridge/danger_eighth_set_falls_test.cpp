@@ -43,8 +43,9 @@ struct Expected {
   double lo, hi;   // its band measured on the plant: every value in it falls to the file's side (inclusive)
   double bars;     // [N m] the bar torque (set or added) at the fall; NaN when none is held
   double rear;     // [N m] the rear brake at the fall (a braked hands-off or forced run); NaN when not asserted
-  double drive;    // [N m] the least drive torque at the fall (an added throttle, or the engine braking's
-                   // -60 N m, which is exact: the throttle set to 0 and -60 added); NaN when not asserted
+  double drive;    // [N m] the drive torque at the fall: at least an added throttle (the rider's drive, >= 0, plus
+                   // it), or exactly a negative one (the engine braking: the throttle set to 0 and -60 N m added);
+                   // NaN when not asserted
   double walk_kph; // [km/h] the most speed from the action on (a walking pace); NaN when not asserted
 };
 
@@ -171,8 +172,8 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
     switch (x.at_fall) {
       case AtFall::hands_off:
       case AtFall::bars_held:
-        // Every ramp is over long before the fall (at most 2.5 s from the action, the fall 3.0..5.4 s after it,
-        // measured), so the bars are at the file's value exactly.
+        // Every ramp is over before the fall (the slow ramp's 2.5 s ends 0.9 s before its fall, the others' 0.25..0.5 s
+        // ramps 0.85 s or more before theirs, measured), so the bars are at the file's value exactly.
         BOOST_TEST(last.u[iu::tau] == x.bars, x.name << ": the bars at " << last.u[iu::tau] << " N m at the fall");
         BOOST_TEST(v_min > v_rolling, x.name << ": stopped before the fall");
         break;
@@ -195,7 +196,9 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
         break;
     }
     if (!std::isnan(x.rear)) BOOST_TEST(last.u[iu::tau_Br] == x.rear, x.name << ": the rear brake at the fall");
-    if (!std::isnan(x.drive)) BOOST_TEST(last.u[iu::tau_D] >= x.drive, x.name << ": the drive at the fall");
+    if (!std::isnan(x.drive))
+      BOOST_TEST((x.drive < 0.0 ? last.u[iu::tau_D] == x.drive : last.u[iu::tau_D] >= x.drive),
+                 x.name << ": the drive " << last.u[iu::tau_D] << " N m at the fall");
     // A walking pace: from the action on below 7 km/h (a brisk walk), reached by braking from the file's speed.
     if (!std::isnan(x.walk_kph)) {
       BOOST_TEST(acting, x.name << ": the action never reached");
