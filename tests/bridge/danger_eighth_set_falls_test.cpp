@@ -126,9 +126,13 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;
-    // A fall to the file's side (event_truth gives no cause tyre nor lean side for a fall).
+    // A fall to the file's side, with no cause: no tyre's saturation counted, so no cause tyre and no side leaned to
+    // at a cause (docs/danger.md, "Event truth").
     BOOST_TEST((e.label == C::fall), x.name << ": " << danger::to_string(e.label));
     BOOST_TEST(e.fall_side == x.fall_side, x.name << ": the side fallen to");
+    BOOST_TEST(e.saturated_tyre == -1, x.name << ": a cause tyre " << e.saturated_tyre);
+    BOOST_TEST(e.t_saturation < 0.0, x.name << ": a cause's saturation at " << e.t_saturation << " s");
+    BOOST_TEST(e.lean_side == 0, x.name << ": a side leaned to at a cause");
     BOOST_TEST(e.t_impact > 0.0, x.name);
     if (!(e.t_impact > 0.0)) continue;  // no fall: the checks below need the impact; the other runs still run
     const test::SlipExtremes slip = test::slip_extremes(rec, e.t_impact);
