@@ -123,18 +123,24 @@ double deg(double rad) { return rad * units::kRadToDeg; }
 
 // Thresholds of the plant checks, from the figures measured on the 17 frozen files (printed by this test; the table
 // of docs/danger_history.md, "Safe runs, third part"):
-// - kLeanEach: the lean to each side reaches this fraction of the path's point-mass lean (measured: see the doc);
-//   the transient is ridden both ways, a run that swings one way only fails.
-// - kReach: the lateral position on the offset's side reaches this fraction of |offset|.
-// - kLaneEnd [m]: a lane change ends this close to its new lane.
-// - kDecelPerNm [g / N m]: the speed lost over a brake action's window, per N m of the brake torque of the actions
-//   starting with it; about half the point mass's 1 / (R m g) = 1.2e-3 is measured, the rider's speed loop opening
-//   the throttle against the brake. A brake acting at a third of that rate fails.
-// - kGainPerNms [m/s / N m s]: the speed gained over a throttle action's window per N m s of its torque times its
-//   duration; a throttle acting at a third of the measured rate fails.
-// - kPatchLeanDeg: both wheels cross each patch leaning this much or more: met in the transient, not upright.
+// - kLeanEach: the lean to each side reaches half the path's point-mass lean; measured 0.63 (the braked lane change
+//   at 108.48 km/h, 18.9 of 30.2 deg on its second side: the brakes take speed off before it leans back) to 1.38: the
+//   transient is ridden both ways, a run that swings one way only fails. The same fraction marks the first large
+//   lean (10.1..15.4 deg measured), whose side must be the offset's.
+// - kReach: the lateral position on the offset's side reaches 0.9 of |offset|; measured 1.02 (the damp lane change
+//   with two patches) to 1.42 (the slow chicane's overshoot).
+// - kLaneEnd [m]: a lane change ends within 0.3 m of its new lane; measured 0.15 m at most (the later rider).
+// - kDecelPerNm [g / N m]: a brake action's mean deceleration over its window per N m of the brake torque of the
+//   actions starting with it reaches half the smallest measured (5.4e-4..7.3e-4, about half the point mass's
+//   1 / (R_f m g) = 1.2e-3, the rider's speed loop opening the throttle against the brake): a brake that decelerates
+//   at half the rate it did fails; the torque itself is pinned by its band.
+// - kGainPerNms [m/s / N m s]: a throttle action's speed gain over its window per N m s of its torque times its
+//   duration reaches half the smallest measured (4.2e-3, the damp lane change's 1.8 s, to 9.8e-3, the slow chicane's
+//   1 s: the speed loop takes back more of a longer pulse).
+// - kPatchLeanDeg: both wheels cross each patch leaning 5 deg or more (measured 21.5 deg and above): the patch is met
+//   in the transient, not upright.
 constexpr double kLeanEach = 0.5, kReach = 0.9, kLaneEnd = 0.3;
-constexpr double kDecelPerNm = 2e-4, kGainPerNms = 1.5e-3, kPatchLeanDeg = 5.0;
+constexpr double kDecelPerNm = 2.7e-4, kGainPerNms = 2.1e-3, kPatchLeanDeg = 5.0;
 
 BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
   std::set<std::string> names;
