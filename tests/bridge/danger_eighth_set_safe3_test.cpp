@@ -2,7 +2,7 @@
 // (2026-12-17)", "Safe runs, third part"): transients (slaloms, lane changes at 100..150 km/h, chicanes, a short mixed
 // ride) and what each file states about its plant truth beyond the label that danger_scenarios_test checks for every
 // file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator.
-// 17 plant runs, 117 s of simulated time. One table of expectations (kRuns), one loop over it.
+// 17 plant runs, 109 s of simulated time. One table of expectations (kRuns), one loop over it.
 #define BOOST_TEST_MODULE danger_eighth_set_safe3_test
 #include <boost/test/unit_test.hpp>
 
