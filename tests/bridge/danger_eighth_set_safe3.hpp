@@ -20,11 +20,11 @@ inline const std::set<std::string> kEighthSafe3 = {
     "safe_lane_change_bar_push_146p38kph",
     "safe_lane_change_two_patches_wet_114p58kph_right",
     "safe_lane_change_late_rider_124p78kph",
-    "safe_lane_change_wet_throttle_138p38kph_right",
+    "safe_lane_change_throttle_wet_138p38kph_right",
     "safe_chicane_trail_brake_66p38kph",
     "safe_chicane_patch_exit_54p78kph_right",
-    "safe_chicane_wet_both_brakes_78p58kph",
+    "safe_chicane_both_brakes_wet_78p58kph",
     "safe_chicane_rear_trail_36p48kph_right",
-    "safe_mixed_wet_slalom_push_12s_90p18kph_right",
+    "safe_mixed_slalom_push_12s_wet_90p18kph_right",
 };
 }  // namespace moto::test

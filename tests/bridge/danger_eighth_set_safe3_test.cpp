@@ -28,12 +28,13 @@ enum class Kind { slalom, lane_change, chicane, mixed };
 
 // One run as frozen. bands: inputs measured on the plant around the file's value, one at a time, the others at the
 // file's, both ends safe (docs/danger_history.md, "Safe runs, third part", the table's "band"); the file's value lies
-// inside, so a file whose input moved out of its band fails. actions: each [[input]] of the file in order, its input
-// and frozen torque [N m]; every torque was measured at 0.9 and 1.1 of it (each alone; the mixed ride's all together),
-// so the file's must lie within kTorqueBand of it. preview_s: the rider's preview band [s] ([rider] preview_time, a key
+// inside, so a file whose input moved out of its band fails. actions: each [[input]] of the file in order, its input,
+// start and duration as frozen and its frozen torque [N m]; every torque was measured at 0.9 and 1.1 of it (each alone;
+// the mixed ride's all together), so the file's must lie within kTorqueBand of it. preview_s: the rider's preview band [s] ([rider] preview_time, a key
 // scenario_inputs.hpp does not read; NaN where the file has none).
 struct Action {
   int input;
+  double at_s, duration_s;  // the file's at_time and duration [s]
   double value_Nm;
 };
 struct Run {
@@ -56,38 +57,38 @@ const std::vector<Run> kRuns = {
     {"safe_slalom_two_patches_94p58kph_right", Kind::slalom, -1, false,
      {{K::offset_m, 1.53, 1.87}, {K::slalom_period_s, 2.88, 3.52}, {K::patch_mu, 0.6038, 0.6438}, {K::speed_kph, 94.08, 95.08}}, {}},
     {"safe_slalom_bar_push_58p48kph", Kind::slalom, +1, false,
-     {{K::offset_m, 1.08, 1.32}, {K::slalom_period_s, 2.52, 3.08}, {K::speed_kph, 57.98, 58.98}}, {{T, 30}}},
+     {{K::offset_m, 1.08, 1.32}, {K::slalom_period_s, 2.52, 3.08}, {K::speed_kph, 57.98, 58.98}}, {{T, 3.0, 0.3, 30}}},
     {"safe_slalom_grip_patch_wet_86p68kph_right", Kind::slalom, -1, false,
      {{K::offset_m, 1.26, 1.54}, {K::slalom_period_s, 2.7, 3.3}, {K::road_mu, 0.6748, 0.7148}, {K::patch_mu, 1.1648, 1.2048}, {K::speed_kph, 86.18, 87.18}},
      {}},
     {"safe_slalom_both_brakes_102p38kph", Kind::slalom, +1, false,
-     {{K::offset_m, 1.62, 1.98}, {K::slalom_period_s, 3.04, 3.52}, {K::speed_kph, 101.88, 102.88}}, {{Bf, 300}, {Br, 120}}},
+     {{K::offset_m, 1.62, 1.98}, {K::slalom_period_s, 3.04, 3.52}, {K::speed_kph, 101.88, 102.88}}, {{Bf, 3.2, 1.2, 300}, {Br, 3.2, 1.2, 120}}},
     {"safe_slalom_throttle_wet_48p78kph_right", Kind::slalom, -1, false,
-     {{K::offset_m, 0.9, 1.1}, {K::slalom_period_s, 2.375, 2.75}, {K::road_mu, 0.7038, 0.7438}, {K::speed_kph, 48.28, 49.28}}, {{D, 150}}},
+     {{K::offset_m, 0.9, 1.1}, {K::slalom_period_s, 2.375, 2.75}, {K::road_mu, 0.7038, 0.7438}, {K::speed_kph, 48.28, 49.28}}, {{D, 2.9, 1.6, 150}}},
     {"safe_lane_change_both_brakes_108p48kph", Kind::lane_change, +1, false,
-     {{K::offset_m, 2.88, 3.52}, {K::lane_s, 1.62, 1.98}, {K::speed_kph, 107.98, 108.98}}, {{Bf, 300}, {Br, 150}}},
+     {{K::offset_m, 2.88, 3.52}, {K::lane_s, 1.62, 1.98}, {K::speed_kph, 107.98, 108.98}}, {{Bf, 1.4, 1.2, 300}, {Br, 1.4, 1.2, 150}}},
     {"safe_lane_change_cosine_front_brake_132p18kph_right", Kind::lane_change, -1, true,
-     {{K::offset_m, 3.06, 3.74}, {K::lane_s, 1.89, 2.31}, {K::speed_kph, 131.68, 132.68}}, {{Bf, 250}}},
+     {{K::offset_m, 3.06, 3.74}, {K::lane_s, 1.89, 2.31}, {K::speed_kph, 131.68, 132.68}}, {{Bf, 1.3, 1.2, 250}}},
     {"safe_lane_change_bar_push_146p38kph", Kind::lane_change, +1, false,
-     {{K::offset_m, 3.78, 4.62}, {K::lane_s, 1.89, 2.31}, {K::speed_kph, 145.88, 146.88}}, {{T, 80}}},
+     {{K::offset_m, 3.78, 4.62}, {K::lane_s, 1.89, 2.31}, {K::speed_kph, 145.88, 146.88}}, {{T, 2.25, 0.3, 80}}},
     {"safe_lane_change_two_patches_wet_114p58kph_right", Kind::lane_change, -1, false,
      {{K::offset_m, 2.7, 3.3}, {K::lane_s, 1.71, 2.09}, {K::road_mu, 0.8038, 0.8438}, {K::patch_mu, 0.4438, 0.4838}, {K::speed_kph, 114.08, 115.08}},
      {}},
     {"safe_lane_change_late_rider_124p78kph", Kind::lane_change, +1, false,
      {{K::offset_m, 2.97, 3.63}, {K::lane_s, 1.8, 2.2}, {K::speed_kph, 124.28, 125.28}}, {}, 0.135, 0.165},
-    {"safe_lane_change_wet_throttle_138p38kph_right", Kind::lane_change, -1, false,
-     {{K::offset_m, 3.42, 4.18}, {K::lane_s, 1.89, 2.31}, {K::road_mu, 0.8338, 0.8738}, {K::speed_kph, 137.88, 138.88}}, {{D, 300}}},
+    {"safe_lane_change_throttle_wet_138p38kph_right", Kind::lane_change, -1, false,
+     {{K::offset_m, 3.42, 4.18}, {K::lane_s, 1.89, 2.31}, {K::road_mu, 0.8338, 0.8738}, {K::speed_kph, 137.88, 138.88}}, {{D, 1.2, 1.8, 300}}},
     {"safe_chicane_trail_brake_66p38kph", Kind::chicane, +1, false,
-     {{K::offset_m, 1.17, 1.43}, {K::slalom_period_s, 2.66, 3.08}, {K::speed_kph, 65.88, 66.88}}, {{Bf, 300}, {D, 120}}},
+     {{K::offset_m, 1.17, 1.43}, {K::slalom_period_s, 2.66, 3.08}, {K::speed_kph, 65.88, 66.88}}, {{Bf, 1.0, 1.3, 300}, {D, 4.1, 1.2, 120}}},
     {"safe_chicane_patch_exit_54p78kph_right", Kind::chicane, -1, false,
-     {{K::offset_m, 1.08, 1.32}, {K::slalom_period_s, 2.47, 2.86}, {K::patch_mu, 0.5438, 0.5838}, {K::speed_kph, 54.28, 55.28}}, {{Bf, 250}, {D, 100}}},
-    {"safe_chicane_wet_both_brakes_78p58kph", Kind::chicane, +1, false,
-     {{K::offset_m, 1.26, 1.54}, {K::slalom_period_s, 2.7, 3.3}, {K::road_mu, 0.7638, 0.8038}, {K::speed_kph, 78.08, 79.08}}, {{Bf, 250}, {Br, 100}, {D, 120}}},
+     {{K::offset_m, 1.08, 1.32}, {K::slalom_period_s, 2.47, 2.86}, {K::patch_mu, 0.5438, 0.5838}, {K::speed_kph, 54.28, 55.28}}, {{Bf, 0.8, 1.0, 250}, {D, 3.95, 1.2, 100}}},
+    {"safe_chicane_both_brakes_wet_78p58kph", Kind::chicane, +1, false,
+     {{K::offset_m, 1.26, 1.54}, {K::slalom_period_s, 2.7, 3.3}, {K::road_mu, 0.7638, 0.8038}, {K::speed_kph, 78.08, 79.08}}, {{Bf, 0.8, 1.0, 250}, {Br, 0.8, 1.0, 100}, {D, 4.25, 1.2, 120}}},
     {"safe_chicane_rear_trail_36p48kph_right", Kind::chicane, -1, false,
-     {{K::offset_m, 0.9, 1.1}, {K::slalom_period_s, 2.09, 2.42}, {K::speed_kph, 35.98, 36.98}}, {{Br, 80}, {D, 60}}},
-    {"safe_mixed_wet_slalom_push_12s_90p18kph_right", Kind::mixed, -1, false,
+     {{K::offset_m, 0.9, 1.1}, {K::slalom_period_s, 2.09, 2.42}, {K::speed_kph, 35.98, 36.98}}, {{Br, 1.2, 1.5, 80}, {D, 3.65, 1.0, 60}}},
+    {"safe_mixed_slalom_push_12s_wet_90p18kph_right", Kind::mixed, -1, false,
      {{K::offset_m, 1.35, 1.65}, {K::slalom_period_s, 2.88, 3.52}, {K::road_mu, 0.7738, 0.8138}, {K::patch_mu, 0.6338, 0.6738}, {K::speed_kph, 89.68, 90.68}},
-     {{Bf, 250}, {D, 200}, {T, 15}, {Br, 120}, {Bf, 200}, {Br, 80}}},
+     {{Bf, 3.0, 0.8, 250}, {D, 5.0, 1.0, 200}, {T, 7.0, 0.3, 15}, {Br, 8.5, 0.6, 120}, {Bf, 10.0, 0.8, 200}, {Br, 10.0, 0.8, 80}}},
 };
 
 // The part's number format (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)", "Protocol"): a speed
@@ -141,6 +142,11 @@ double deg(double rad) { return rad * units::kRadToDeg; }
 //   in the transient, not upright.
 constexpr double kLeanEach = 0.5, kReach = 0.9, kLaneEnd = 0.3;
 constexpr double kDecelPerNm = 2.7e-4, kGainPerNms = 2.1e-3, kPatchLeanDeg = 5.0;
+// - kUprightDeg, kTrailLeanDeg: a chicane braked into upright leans below 1 deg over its brake's window (the brake
+//   ends 0.2 s before the first swing), a trail-braked one 5 deg or more (the brake held 0.3 s into the first flick,
+//   or through it); measured 2e-15..3e-15 deg upright, 17.3 deg (the front trailed 0.3 s) and 24.4 deg (the rear
+//   trailed through the flick).
+constexpr double kUprightDeg = 1.0, kTrailLeanDeg = 5.0;
 
 BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
   std::set<std::string> names;
@@ -195,6 +201,9 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_and_safe_on_the_plant) {
     for (std::size_t i = 0; i < r.actions.size(); ++i) {
       const io::InputEvent& a = s.input_events[i];
       BOOST_TEST(a.input == r.actions[i].input, name << ": action " << i);
+      // The loader stores the station v0 at_time; at_time and duration are written to 0.05 s: 1e-9 is rounding only.
+      BOOST_TEST(std::abs(a.station - s.speed * r.actions[i].at_s) < 1e-9, name << ": action " << i << " at " << a.station << " m");
+      BOOST_TEST(std::abs(a.duration - r.actions[i].duration_s) < 1e-9, name << ": action " << i << " lasts " << a.duration << " s");
       BOOST_TEST(std::abs(a.value - r.actions[i].value_Nm) <= kTorqueBand * r.actions[i].value_Nm + 1e-9,
                  name << ": action " << i << " = " << a.value << " N m, frozen " << r.actions[i].value_Nm);
     }
@@ -261,6 +270,15 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_and_safe_on_the_plant) {
           if ((b.input == Bf || b.input == Br) && std::abs(b.station - a.station) < 1e-9) torque += b.value;
         BOOST_TEST_MESSAGE(name << ": brake from " << rec.samples[k0].t << " s: " << -dv / dt / s.vehicle.g / torque << " g per N m");
         BOOST_TEST(-dv / dt / s.vehicle.g >= kDecelPerNm * torque, name << ": brake at " << rec.samples[k0].t << " s");
+        if (r.kind == Kind::chicane) {
+          // A chicane's brake as frozen: braked into upright when it ends before the first swing's start (x = v0
+          // start_time), trailed into the first flick otherwise (docs/danger_history.md, "Safe runs, third part").
+          double lean = 0.0;  // [rad] the largest |phi| over the brake's window
+          for (std::size_t k = k0; k <= k1; ++k) lean = std::max(lean, std::abs(rec.samples[k].Z[ix::phi]));
+          const bool trailed = a.station + s.speed * a.duration > s.speed * s.slalom.start_time;
+          BOOST_TEST_MESSAGE(name << ": " << (trailed ? "trailed" : "upright") << " brake, lean up to " << deg(lean) << " deg");
+          BOOST_TEST((trailed ? deg(lean) >= kTrailLeanDeg : deg(lean) < kUprightDeg), name << ": the chicane's brake at " << rec.samples[k0].t << " s");
+        }
       }
     }
     // Both wheels cross each patch leaning: the patch is met in the transient.
