@@ -49,8 +49,10 @@ struct Run {
 constexpr double kTorqueBand = 0.1;  // every torque measured at -10 % and +10 %
 constexpr int Bf = iu::tau_Bf, Br = iu::tau_Br, D = iu::tau_D, T = iu::tau;
 
-// The bands: offset, period or lane change duration +-10 % (-5 % on the short side where -10 % is a danger or
-// was not measured safe: each row says), friction +-0.02, speed +-0.5 km/h; the rider's key +-10 %.
+// The bands: offset, period or lane change duration +-10 %, friction +-0.02, speed +-0.5 km/h, the rider's key
+// +-10 %; the period's short side at -5 % where -10 % is a danger (the weak rider's, the both-brakes and the wet
+// throttle slaloms, the rear-trail chicane) or leaves the front past its peak (safe_chicane_trail_brake_66p38kph and
+// the patch-exit chicane; the bar push slalom's -10 % is in its band with the front past its peak and recovering, as its file says).
 const std::vector<Run> kRuns = {
     {"safe_slalom_weak_rider_72p38kph", Kind::slalom, +1, false,
      {{K::offset_m, 1.26, 1.54}, {K::slalom_period_s, 2.85, 3.3}, {K::rider_steer_limit_Nm, 36, 44}, {K::speed_kph, 71.88, 72.88}}, {}},
