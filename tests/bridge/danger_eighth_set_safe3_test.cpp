@@ -52,7 +52,8 @@ constexpr int Bf = iu::tau_Bf, Br = iu::tau_Br, D = iu::tau_D, T = iu::tau;
 // The bands: offset, period or lane change duration +-10 %, friction +-0.02, speed +-0.5 km/h, the rider's key
 // +-10 %; the period's short side at -5 % where -10 % is a danger (the weak rider's, the both-brakes and the wet
 // throttle slaloms, the rear-trail chicane) or leaves the front past its peak (safe_chicane_trail_brake_66p38kph and
-// the patch-exit chicane; the bar push slalom's -10 % is in its band with the front past its peak and recovering, as its file says).
+// the patch-exit chicane; the bar push slalom's -10 % is in its band with the front past its peak and recovering, as
+// its file says).
 const std::vector<Run> kRuns = {
     {"safe_slalom_weak_rider_72p38kph", Kind::slalom, +1, false,
      {{K::offset_m, 1.26, 1.54}, {K::slalom_period_s, 2.85, 3.3}, {K::rider_steer_limit_Nm, 36, 44}, {K::speed_kph, 71.88, 72.88}}, {}},
@@ -83,9 +84,11 @@ const std::vector<Run> kRuns = {
     {"safe_chicane_trail_brake_66p38kph", Kind::chicane, +1, false,
      {{K::offset_m, 1.17, 1.43}, {K::slalom_period_s, 2.66, 3.08}, {K::speed_kph, 65.88, 66.88}}, {{Bf, 1.0, 1.3, 300}, {D, 4.1, 1.2, 120}}},
     {"safe_chicane_patch_exit_54p78kph_right", Kind::chicane, -1, false,
-     {{K::offset_m, 1.08, 1.32}, {K::slalom_period_s, 2.47, 2.86}, {K::patch_mu, 0.5438, 0.5838}, {K::speed_kph, 54.28, 55.28}}, {{Bf, 0.8, 1.0, 250}, {D, 3.95, 1.2, 100}}},
+     {{K::offset_m, 1.08, 1.32}, {K::slalom_period_s, 2.47, 2.86}, {K::patch_mu, 0.5438, 0.5838}, {K::speed_kph, 54.28, 55.28}},
+     {{Bf, 0.8, 1.0, 250}, {D, 3.95, 1.2, 100}}},
     {"safe_chicane_both_brakes_wet_78p58kph", Kind::chicane, +1, false,
-     {{K::offset_m, 1.26, 1.54}, {K::slalom_period_s, 2.7, 3.3}, {K::road_mu, 0.7638, 0.8038}, {K::speed_kph, 78.08, 79.08}}, {{Bf, 0.8, 1.0, 250}, {Br, 0.8, 1.0, 100}, {D, 4.25, 1.2, 120}}},
+     {{K::offset_m, 1.26, 1.54}, {K::slalom_period_s, 2.7, 3.3}, {K::road_mu, 0.7638, 0.8038}, {K::speed_kph, 78.08, 79.08}},
+     {{Bf, 0.8, 1.0, 250}, {Br, 0.8, 1.0, 100}, {D, 4.25, 1.2, 120}}},
     {"safe_chicane_rear_trail_36p48kph_right", Kind::chicane, -1, false,
      {{K::offset_m, 0.9, 1.1}, {K::slalom_period_s, 2.09, 2.42}, {K::speed_kph, 35.98, 36.98}}, {{Br, 1.2, 1.5, 80}, {D, 3.65, 1.0, 60}}},
     {"safe_mixed_slalom_push_12s_wet_90p18kph_right", Kind::mixed, -1, false,
@@ -195,7 +198,8 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_and_safe_on_the_plant) {
     BOOST_TEST((s.type == (lane ? io::ManoeuvreType::lane_change : io::ManoeuvreType::slalom)), name);
     for (const test::InputBand& b : r.bands) {
       const double x = test::scenario_input(s, b.key);
-      BOOST_TEST((x >= b.lo - 1e-9 && x <= b.hi + 1e-9), name << ": " << test::input_key_name(b.key) << " = " << x << " outside [" << b.lo << ", " << b.hi << "]");
+      BOOST_TEST((x >= b.lo - 1e-9 && x <= b.hi + 1e-9),
+                 name << ": " << test::input_key_name(b.key) << " = " << x << " outside [" << b.lo << ", " << b.hi << "]");
     }
     if (!std::isnan(r.preview_lo))
       BOOST_TEST((s.rider.preview_time >= r.preview_lo - 1e-9 && s.rider.preview_time <= r.preview_hi + 1e-9), name << ": preview " << s.rider.preview_time);
