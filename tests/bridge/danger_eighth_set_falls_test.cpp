@@ -1,8 +1,8 @@
 // The falls of the eighth fresh held-out set (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)",
 // "Falls"): what each file states about its plant truth, beyond the label danger_scenarios_test checks for every
 // file, and that each file's main input lies inside the band measured around it. Plant truth only (the realistic
-// plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 19 plant runs (the 18 files and the
-// weak rider's file with the default rider).
+// plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 21 plant runs (the 17 files, the
+// weak rider's lane change with the default rider, and the two weak riders' turns without their brake or throttle).
 #define BOOST_TEST_MODULE danger_eighth_set_falls_test
 #include <boost/test/unit_test.hpp>
 
@@ -30,7 +30,8 @@ enum class AtFall {
   hands_off,    // the bars let go (u_tau = 0), rolling above 1 m/s
   bars_held,    // the bars held at the file's set torque (`bars`), rolling above 1 m/s
   overpowered,  // a bar torque added to the rider's (`bars`), the rider at his 100 N m limit against it
-  weak,         // the rider's own torque, never above the file's cap and at it at some sample
+  weak,         // the rider's own torque, never above the file's cap ([rider] steer_torque_limit) and at it at some
+                // sample
   stopped,      // a stop: the speed below a walking pace's 1 m/s, the front brake still on
 };
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
@@ -59,17 +60,16 @@ const std::vector<Expected> kRuns = {
     // The wobble's key reads its first push (+3 N m); the band moves the three pushes together (+a, -a, +a).
     {"fall_bar_wobble_hands_off_19p24kph_right", 1, AtFall::hands_off, K::push_set_Nm, 1.5, 5, 0.0, kNone, kNone, kNone},
     {"fall_steer_forced_slow_ramp_24p14kph", -1, AtFall::bars_held, K::push_set_Nm, -10, -3, -6.0, kNone, kNone, kNone},
-    {"fall_steer_forced_into_turn_wet_21p94kph_right", 1, AtFall::bars_held, K::push_set_Nm, 3, 10, 6.0, kNone, kNone, kNone},
-    {"fall_hands_off_braking_u_turn_12p94kph", -1, AtFall::hands_off, K::rear_brake_set_Nm, 40, 80, 0.0, 60.0, kNone, kNone},
+    {"fall_weak_rider_braking_turn_20p34kph_right", 1, AtFall::weak, K::rear_brake_set_Nm, 80, 200, kNone, 150.0, kNone, kNone},
     {"fall_hands_off_throttle_lane_change_26p34kph", -1, AtFall::hands_off, K::throttle_added_Nm, 20, 160, 0.0, kNone, 80.0, kNone},
     {"fall_steer_forced_braking_turn_27p54kph_right", 1, AtFall::bars_held, K::push_set_Nm, 5, 12, 8.0, 100.0, kNone, kNone},
     {"fall_steer_overpowered_rider_28p14kph_right", 1, AtFall::overpowered, K::push_Nm, 110, 160, 140.0, kNone, kNone, kNone},
     {"fall_steer_overpowered_into_turn_11p64kph", -1, AtFall::overpowered, K::push_Nm, -150, -110, -130.0, kNone, kNone, kNone},
     {"fall_steer_overpowered_out_of_turn_17p34kph", -1, AtFall::overpowered, K::push_Nm, -130, -100, -120.0, kNone, kNone, kNone},
-    {"fall_stop_turn_wet_15p84kph_right", 1, AtFall::stopped, K::front_brake_set_Nm, 60, 160, kNone, kNone, kNone, kNone},
+    {"fall_stop_turn_both_brakes_15p84kph_right", 1, AtFall::stopped, K::front_brake_set_Nm, 60, 160, kNone, kNone, kNone, kNone},
     {"fall_hands_off_braking_slalom_23p44kph", -1, AtFall::hands_off, K::rear_brake_set_Nm, 50, 200, 0.0, 100.0, kNone, kNone},
     {"fall_hands_off_long_clothoid_25p74kph", -1, AtFall::hands_off, K::hands_off_s, 1.0, 3.5, 0.0, kNone, kNone, kNone},
-    {"fall_steer_forced_throttle_turn_29p64kph_right", 1, AtFall::bars_held, K::push_set_Nm, 3, 15, 6.0, kNone, 100.0, kNone},
+    {"fall_weak_rider_throttle_turn_24p84kph", -1, AtFall::weak, K::throttle_added_Nm, 250, 600, kNone, kNone, 400.0, kNone},
 };
 
 // The brief's speeds: two decimals, the last one the part's 4, the first one not 0 (12.34, not 12.04).
@@ -93,7 +93,8 @@ rider::Scenario load(const std::string& name) {
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   // The part's names (tests/bridge/danger_eighth_set_falls.hpp) are the table's: 18 held-out falls at 18 speeds of
-  // the part, frictions of the part, 9 to each side, each run 4..8 s long (the library's run time).
+  // the part, frictions of the part, 9 to the left and 8 to the right (the braked U-turn, a left fall, was dropped
+  // after the review), each run 4..8 s long (the library's run time).
   std::set<std::string> names;
   std::set<double> speeds;
   int left = 0, right = 0;
@@ -110,9 +111,9 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
     (x.fall_side < 0 ? left : right) += 1;
   }
   BOOST_TEST((names == test::kEighthFalls));
-  BOOST_TEST(names.size() == 18u);
+  BOOST_TEST(names.size() == 17u);
   BOOST_TEST(left == 9);
-  BOOST_TEST(right == 9);
+  BOOST_TEST(right == 8);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
@@ -190,8 +191,8 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
         BOOST_TEST(v_min > v_rolling, x.name << ": stopped before the fall");
         break;
       case AtFall::weak:
-        BOOST_TEST(tau_max <= input, x.name << ": the rider's torque above the cap");
-        BOOST_TEST(tau_max == input, x.name << ": the cap never binds");
+        BOOST_TEST(tau_max <= s.rider.steer_torque_limit, x.name << ": the rider's torque above the cap");
+        BOOST_TEST(tau_max == s.rider.steer_torque_limit, x.name << ": the cap never binds");
         BOOST_TEST(v_min > v_rolling, x.name << ": stopped before the fall");
         break;
       case AtFall::stopped:
@@ -211,11 +212,41 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
   }
 }
 
-BOOST_AUTO_TEST_CASE(the_weak_rider_stays_up_with_the_default_rider) {
-  // What makes the weak rider's lane change fall is the cap on his torque: the same file with the default limit
-  // (100 N m) stays up (measured: safe). One plant run.
-  rider::Scenario s = load("fall_weak_rider_lane_change_22p74kph_right");
-  s.rider.steer_torque_limit = rider::RiderOptions{}.steer_torque_limit;
-  const test::Truth truth = test::plant_truth(s);
-  BOOST_TEST((truth.e.label == C::safe), danger::to_string(truth.e.label));
+// Removes the file's [[input]] actions on the inputs `which` picks (an index of iu).
+template <class Pick>
+void drop_inputs(rider::Scenario& s, Pick which) {
+  auto& ev = s.input_events;
+  ev.erase(std::remove_if(ev.begin(), ev.end(), [&](const auto& a) { return which(static_cast<int>(a.input)); }),
+           ev.end());
+}
+
+// What makes each weak rider's run fall, removed: the file without it stays up within its run (measured: safe).
+struct WithoutNovelty {
+  const char* name;
+  const char* what;                   // the novelty removed
+  void (*remove)(rider::Scenario&);   // removes it from the loaded file
+};
+const WithoutNovelty kWithout[] = {
+    // The cap on his torque: with the default limit (100 N m) the lane change is ridden.
+    {"fall_weak_rider_lane_change_22p74kph_right", "the cap",
+     [](rider::Scenario& s) { s.rider.steer_torque_limit = rider::RiderOptions{}.steer_torque_limit; }},
+    // The rear brake and the throttle shut with it: the capped rider holds the turn (25.9 deg; he falls to the
+    // outside only at 5.58 s, after this 5 s run).
+    {"fall_weak_rider_braking_turn_20p34kph_right", "the brake",
+     [](rider::Scenario& s) { drop_inputs(s, [](int u) { return u == iu::tau_Br || u == iu::tau_D; }); }},
+    // The added drive: the capped rider holds the turn (14.5 deg, safe through 6 s as well).
+    {"fall_weak_rider_throttle_turn_24p84kph", "the throttle",
+     [](rider::Scenario& s) { drop_inputs(s, [](int u) { return u == iu::tau_D; }); }},
+};
+
+BOOST_AUTO_TEST_CASE(the_weak_riders_stay_up_without_what_makes_them_fall) {
+  // Three plant runs.
+  for (const WithoutNovelty& w : kWithout) {
+    rider::Scenario s = load(w.name);
+    const std::size_t n_inputs = s.input_events.size();
+    w.remove(s);
+    BOOST_TEST((std::string(w.what) == "the cap" || s.input_events.size() < n_inputs), w.name << ": nothing removed");
+    const test::Truth truth = test::plant_truth(s);
+    BOOST_TEST((truth.e.label == C::safe), w.name << " without " << w.what << ": " << danger::to_string(truth.e.label));
+  }
 }
