@@ -10,10 +10,10 @@
 namespace moto::test {
 inline const std::set<std::string> kEighthSafe2 = {
     "safe_patch_gradual_in_turn_118p42kph_right",
-    "safe_patch_grippy_on_wet_turn_71p82kph",
     "safe_patch_in_tight_turn_wet_33p12kph",
     "safe_patch_in_trail_brake_entry_82p72kph_right",
     "safe_throttle_out_of_turn_45deg_67p92kph_right",
+    "safe_throttle_pulse_on_grippy_strip_wet_78p42kph",
     "safe_throttle_pulses_in_turn_86p32kph_right",
     "safe_tight_turn_bar_push_out_28p92kph",
     "safe_trail_brake_into_tight_turn_wet_39p72kph_right",

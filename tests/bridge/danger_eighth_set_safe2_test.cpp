@@ -40,12 +40,14 @@ struct Window {
 // One run's expectations. bands: each input's band measured on the plant around the file's value (both ends run, the
 // other inputs at the file's: safe, no tyre past its peak at any sample, no wheel locked); a band of one value pins an input the
 // run was designed at (the demand and clothoid of the runs whose band is an action's torque). transition_m: the band of
-// the road's edge length [m] (road.transition, a key scenario_inputs.hpp lacks, read here); NaN where not measured.
+// the road's edge length [m] (road.transition, a key scenario_inputs.hpp lacks, read here); start_s: the band of the
+// first action's start [s] (its station over v0, as the file's at_time; read here too); NaN where not measured.
 struct Expect {
   std::vector<test::InputBand> bands;
   std::vector<Window> windows;
   std::size_t actions;  ///< the file's [[input]] actions as frozen
   double transition_lo = std::nan(""), transition_hi = std::nan("");
+  double start_lo = std::nan(""), start_hi = std::nan("");
 };
 
 // The part's one table (the figures at the band ends as the labeller printed them; the files' headers give them too).
@@ -95,11 +97,16 @@ const std::map<std::string, Expect> kExpect = {
     // Throttle pulses: the torque moves the rear's utilisation and the lean.
     {"safe_throttle_pulses_in_turn_86p32kph_right",
      {{{K::throttle_Nm, 540, 660}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.822, 0.911}, {Fig::lean_max, 40.32, 41.75}}, 2}},
-    // Patches in turns: the patch's friction (or the wet road's) 0.02 lower and higher. The grippy patch's own friction
-    // (0.8812..1.0812) leaves the largest utilisation at 0.829 at both ends, and the wet tight turn's road (0.7612..0.8012)
-    // moves it by 0.004: no window is made from them. The long-edged patch's edges measured at 6 and 10 m.
-    {"safe_patch_grippy_on_wet_turn_71p82kph",
-     {{{K::road_mu, 0.4312, 0.4712}, {K::patch_mu, 0.8812, 1.0812}}, {{Fig::util_max, 0.790, 0.873}}, 0}},
+    // A throttle pulse on a grippy strip of a wet road (the strip removed, it lowsides): the torque moves the rear's
+    // utilisation and the lean, the road's friction the rear's. The strip's friction (0.9212..0.9612: rear 0.875, 0.864)
+    // and the pulse's start (3.9..4.1 s: 0.858, 0.849) leave the file's 0.862 outside their ends: no window from them.
+    {"safe_throttle_pulse_on_grippy_strip_wet_78p42kph",
+     {{{K::throttle_Nm, 540, 660}, {K::patch_mu, 0.9212, 0.9612}, {K::road_mu, 0.5212, 0.5612}, {K::lateral_g, 0.4, 0.4}, {K::entry_s, 1.0, 1.0}},
+      {{Fig::util_max, 0.832, 0.905}, {Fig::lean_max, 30.81, 31.94}, {Fig::util_max, 0.857, 0.887}},
+      1, std::nan(""), std::nan(""), 3.9, 4.1}},
+    // Patches in turns: the patch's friction (or the wet road's) 0.02 lower and higher. The wet tight turn's road
+    // (0.7612..0.8012) moves the largest utilisation by 0.004: no window is made from it. The long-edged patch's edges
+    // measured at 6 and 10 m.
     {"safe_patch_gradual_in_turn_118p42kph_right", {{{K::patch_mu, 0.3712, 0.4112}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.783, 0.873}}, 0, 6.0, 10.0}},
     {"safe_patch_in_trail_brake_entry_82p72kph_right",
      {{{K::front_brake_Nm, 315, 385}, {K::patch_mu, 0.5312, 0.5712}, {K::road_mu, 1, 1}},
@@ -179,6 +186,10 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth) {
     }
     if (!std::isnan(x.transition_lo))
       BOOST_TEST((s.road.transition >= x.transition_lo && s.road.transition <= x.transition_hi), name << ": transition_m " << s.road.transition);
+    if (!std::isnan(x.start_lo)) {
+      const double start = s.input_events.front().station / s.speed;  // [s] at_time, as the loader placed it
+      BOOST_TEST((start >= x.start_lo - 1e-9 && start <= x.start_hi + 1e-9), name << ": start_s " << start);  // 1e-9: the m/s rounding
+    }
     // "_right" turns right (direction -1, phi > 0: docs/scenario_file.md), else left.
     const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
     left += s.turn.direction == 1 ? 1 : 0;  // the file's own side, so a mirrored file fails here too
