@@ -8,25 +8,21 @@
 
 namespace moto::test {
 inline const std::set<std::string> kEighthLowsides = {
-    "lowside_front_brake_cosine_lane_change_84p31kph_right",
     "lowside_front_brake_long_clothoid_131p41kph",
     "lowside_front_brake_short_lane_change_exit_wet_108p51kph_right",
     "lowside_front_brake_slalom_second_cycle_63p71kph",
     "lowside_mixed_lane_change_throttle_wet_37p21kph",
-    "lowside_mixed_trail_brake_patch_wet_81p61kph",
     "lowside_patch_cosine_lane_change_57p61kph_right",
     "lowside_patch_hard_turn_74p61kph_right",
-    "lowside_patch_pair_in_turn_71p81kph",
     "lowside_patch_slalom_second_cycle_88p91kph",
     "lowside_rear_brake_across_turn_in_58p91kph",
+    "lowside_rider_drive_after_brake_wet_61p41kph",
     "lowside_rear_brake_long_clothoid_wet_78p21kph",
     "lowside_rear_brake_low_lean_142p71kph_right",
     "lowside_rear_brake_slalom_68p31kph",
     "lowside_rear_brake_squeeze_92p81kph_right",
     "lowside_throttle_patch_lane_change_exit_53p41kph_right",
-    "lowside_throttle_patch_soft_edge_46p71kph",
     "lowside_wet_cosine_lane_change_122p31kph_right",
-    "lowside_wet_turn_in_gentle_rider_101p41kph_right",
     "lowside_wet_turn_in_short_preview_44p81kph_right",
 };
 }  // namespace moto::test

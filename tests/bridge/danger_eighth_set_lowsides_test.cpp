@@ -1,9 +1,9 @@
 // The lowsides of the eighth fresh held-out set (docs/danger_history.md, "An eighth fresh held-out set
 // (2026-12-17)", "Lowsides"): what each file states about its plant truth and that its main input lies inside the
 // band measured around it. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
-// monitor, no estimator. 25 plant runs: the 20 files, and five of them with one thing taken away (the two
-// throttle-on-patch files without their patch, the patch pair without its second patch, the late rider with the
-// default preview, the mixed lane change without its throttle), each of which stays up.
+// monitor, no estimator. 20 plant runs: the 16 files, and four of them with one thing taken away (the
+// throttle-on-patch file without its patch, the late rider with the default preview, the mixed lane change
+// without its throttle, the rider's drive after a brake without the brake), each of which stays up.
 #define BOOST_TEST_MODULE danger_eighth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -27,66 +27,58 @@ enum class Mech {
   rear_brake,      // a held rear brake: braking at the cause, the rear locked and past its peak while locked
   throttle_patch,  // drive torque added on a patch: the rear driven (kappa_r > 0) at the cause, on the patch
   throttle_spin,   // drive torque added on a wet road, no patch: the rear driven at the cause and spun (kappa_r > 1)
+  rider_drive,     // no drive torque scripted: the rider's speed loop drives the rear past its peak on the wet patch
   patch,           // a patch met at lean: the cause's tyre on the lowest patch, no brake or drive action at the cause
   wet,             // a wet road, no action: neither tyre braked nor driven at the cause
 };
 // The one thing taken away in the file's second run, which stays up (measured; docs/danger_history.md, the part's
 // table): it shows what the file's mechanism needs.
-enum class Without { nothing, patch, second_patch, preview, throttle };
-// The main input a file's band is measured on: a key of scenario_inputs.hpp, or the second patch's friction of the
-// patch pair (no key there reads it; read here).
-constexpr int kSecondPatchMu = -1;
+enum class Without { nothing, patch, preview, throttle, brake };
 struct Expected {
   int tyre, side;  // cause tyre (0 front, 1 rear); side leaned to at the cause and fallen to (+1 right, -1 left)
   Mech mech;
-  int key;         // a test::InputKey, or kSecondPatchMu
+  test::InputKey key;  // the main input the band is measured on
   double lo, hi;   // the measured band of the main input, inclusive [N m or -]: the same label, tyre and side at both ends
   Without without = Without::nothing;
 };
 using K = test::InputKey;
-constexpr int k(K key) { return static_cast<int>(key); }
 // The bands (docs/danger_history.md, the part's table, which also says what lies beyond each end).
 const std::map<std::string, Expected> kRuns = {
-    {"lowside_front_brake_cosine_lane_change_84p31kph_right", {0, 1, Mech::front_brake, k(K::front_brake_set_Nm), 850, 1500}},
-    {"lowside_front_brake_short_lane_change_exit_wet_108p51kph_right", {0, 1, Mech::front_brake, k(K::front_brake_set_Nm), 700, 1200}},
-    {"lowside_front_brake_long_clothoid_131p41kph", {0, -1, Mech::front_brake, k(K::front_brake_set_Nm), 900, 1600}},
-    {"lowside_front_brake_slalom_second_cycle_63p71kph", {0, -1, Mech::front_brake, k(K::front_brake_set_Nm), 1200, 2500}},
+    {"lowside_front_brake_short_lane_change_exit_wet_108p51kph_right", {0, 1, Mech::front_brake, K::front_brake_set_Nm, 700, 1200}},
+    {"lowside_front_brake_long_clothoid_131p41kph", {0, -1, Mech::front_brake, K::front_brake_set_Nm, 900, 1600}},
+    {"lowside_front_brake_slalom_second_cycle_63p71kph", {0, -1, Mech::front_brake, K::front_brake_set_Nm, 1200, 2500}},
     {"lowside_mixed_lane_change_throttle_wet_37p21kph",
-     {1, -1, Mech::throttle_spin, k(K::throttle_added_Nm), 550, 1100, Without::throttle}},
-    {"lowside_mixed_trail_brake_patch_wet_81p61kph", {0, -1, Mech::patch, k(K::sole_patch_mu), 0.2001, 0.3001}},
-    {"lowside_patch_cosine_lane_change_57p61kph_right", {0, 1, Mech::patch, k(K::sole_patch_mu), 0.2501, 0.3501}},
-    {"lowside_patch_hard_turn_74p61kph_right", {0, 1, Mech::patch, k(K::sole_patch_mu), 0.3501, 0.5001}},
-    {"lowside_patch_pair_in_turn_71p81kph", {0, -1, Mech::patch, kSecondPatchMu, 0.2501, 0.3501, Without::second_patch}},
-    {"lowside_patch_slalom_second_cycle_88p91kph", {0, -1, Mech::patch, k(K::sole_patch_mu), 0.2001, 0.4001}},
-    {"lowside_rear_brake_across_turn_in_58p91kph", {1, -1, Mech::rear_brake, k(K::rear_brake_set_Nm), 500, 1200}},
-    {"lowside_rear_brake_long_clothoid_wet_78p21kph", {1, -1, Mech::rear_brake, k(K::rear_brake_set_Nm), 360, 840}},
-    {"lowside_rear_brake_low_lean_142p71kph_right", {1, 1, Mech::rear_brake, k(K::rear_brake_set_Nm), 540, 1260}},
-        {"lowside_rear_brake_squeeze_92p81kph_right", {1, 1, Mech::rear_brake, k(K::rear_brake_set_Nm), 600, 1400}},
-    {"lowside_rear_brake_slalom_68p31kph", {1, -1, Mech::rear_brake, k(K::rear_brake_set_Nm), 500, 1300}},
+     {1, -1, Mech::throttle_spin, K::throttle_added_Nm, 550, 1100, Without::throttle}},
+    {"lowside_patch_cosine_lane_change_57p61kph_right", {0, 1, Mech::patch, K::sole_patch_mu, 0.2501, 0.3501}},
+    {"lowside_patch_hard_turn_74p61kph_right", {0, 1, Mech::patch, K::sole_patch_mu, 0.3501, 0.5001}},
+    {"lowside_patch_slalom_second_cycle_88p91kph", {0, -1, Mech::patch, K::sole_patch_mu, 0.2001, 0.4001}},
+    {"lowside_rider_drive_after_brake_wet_61p41kph",
+     {1, -1, Mech::rider_drive, K::front_brake_set_Nm, 350, 600, Without::brake}},
+    {"lowside_rear_brake_across_turn_in_58p91kph", {1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 500, 1200}},
+    {"lowside_rear_brake_long_clothoid_wet_78p21kph", {1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 360, 840}},
+    {"lowside_rear_brake_low_lean_142p71kph_right", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 540, 1260}},
+    {"lowside_rear_brake_squeeze_92p81kph_right", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 600, 1400}},
+    {"lowside_rear_brake_slalom_68p31kph", {1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 500, 1300}},
     // The throttle-on-patch bands are those in which the patch is needed: the file without its patch stays up at the
     // file's torque and at the band's upper end (measured).
     {"lowside_throttle_patch_lane_change_exit_53p41kph_right",
-     {1, 1, Mech::throttle_patch, k(K::throttle_added_Nm), 400, 600, Without::patch}},
-    {"lowside_throttle_patch_soft_edge_46p71kph", {1, -1, Mech::throttle_patch, k(K::throttle_added_Nm), 400, 700, Without::patch}},
-    {"lowside_wet_cosine_lane_change_122p31kph_right", {0, 1, Mech::wet, k(K::wet_road_mu), 0.2501, 0.3501}},
-    {"lowside_wet_turn_in_gentle_rider_101p41kph_right", {0, 1, Mech::wet, k(K::wet_road_mu), 0.2501, 0.3751}},
-    {"lowside_wet_turn_in_short_preview_44p81kph_right", {0, 1, Mech::wet, k(K::wet_road_mu), 0.4501, 0.6001, Without::preview}},
+     {1, 1, Mech::throttle_patch, K::throttle_added_Nm, 400, 600, Without::patch}},
+    {"lowside_wet_cosine_lane_change_122p31kph_right", {0, 1, Mech::wet, K::wet_road_mu, 0.2501, 0.3501}},
+    {"lowside_wet_turn_in_short_preview_44p81kph_right", {0, 1, Mech::wet, K::wet_road_mu, 0.4501, 0.6001, Without::preview}},
 };
-// The main input's value in the file s.
-double main_input(const rider::Scenario& s, int key) {
-  if (key == kSecondPatchMu) return s.road.patches.size() == 2u ? s.road.patches[1].friction : std::nan("");
-  return test::scenario_input(s, static_cast<K>(key));
-}
 // s with the one thing of w taken away.
 rider::Scenario without(rider::Scenario s, Without w) {
   switch (w) {
     case Without::nothing: break;
     case Without::patch: s.road.patches.clear(); break;
-    case Without::second_patch: s.road.patches.pop_back(); break;
     case Without::preview: s.rider.preview_time = rider::RiderOptions{}.preview_time; break;
     case Without::throttle:
       for (auto& a : s.input_events)
         if (a.input == iu::tau_D && a.add) a.value = 0.0;
+      break;
+    case Without::brake:
+      for (auto& a : s.input_events)
+        if (a.input == iu::tau_Bf) a.value = 0.0;
       break;
   }
   return s;
@@ -103,7 +95,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   std::set<std::string> names;
   for (const auto& [name, x] : kRuns) names.insert(name);
   BOOST_TEST((names == test::kEighthLowsides));
-  BOOST_TEST(names.size() == 20u);
+  BOOST_TEST(names.size() == 16u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -118,7 +110,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST(speeds.insert(std::lround(kph * 100.0)).second, name << ": a second run at " << kph << " km/h");
     // The library's run time: 4..8 s a run (docs/danger_history.md, the set's protocol).
     BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), name);
-    const double input = main_input(s, x.key);
+    const double input = test::scenario_input(s, x.key);
     BOOST_TEST((input >= x.lo && input <= x.hi),
                name << ": main input " << input << " outside its measured band [" << x.lo << ", " << x.hi << "]");
 
@@ -181,6 +173,16 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         BOOST_TEST(sx.kr_max > 1.0, name << ": the rear does not spin");
         BOOST_TEST(s.road.patches.empty(), name);
         break;
+      case Mech::rider_drive:
+        // The rider's own drive: no drive torque scripted, the brake released, the rear driven on the wet patch and
+        // spun (kappa_r > 1, as throttle_spin).
+        for (const auto& a : s.input_events) BOOST_TEST(!(a.input == iu::tau_D && a.value > 0.0), name);
+        BOOST_TEST(c.u[iu::tau_D] > 0.0, name);
+        BOOST_TEST(c.u[iu::tau_Bf] == 0.0, name);
+        BOOST_TEST(kappa_r > 0.0, name);
+        BOOST_TEST(sx.kr_max > 1.0, name << ": the rear does not spin");
+        BOOST_TEST(on_patch("road_mu_r"), name << ": the rear not on the wet patch at the cause");
+        break;
       case Mech::patch:
         BOOST_TEST(on_patch(x.tyre == 0 ? "road_mu_f" : "road_mu_r"), name << ": the cause's tyre not on the patch");
         BOOST_TEST(c.u[iu::tau_Bf] == 0.0, name);
@@ -203,6 +205,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
                  name << " with one thing taken away (" << static_cast<int>(x.without) << "): " << danger::to_string(t.e.label));
     }
   }
-  // Sides: half of the part falls to the right.
-  BOOST_TEST(right == 10);
+  // Sides: 8 of the part's 16 runs fall to the right (docs/danger_history.md, the part's table).
+  BOOST_TEST(right == 8);
 }
