@@ -83,11 +83,12 @@ rider::Scenario without(rider::Scenario s, Without w) {
   }
   return s;
 }
-// The part's speeds have two decimals, the last one 1 (docs/danger_history.md, "An eighth fresh held-out set
-// (2026-12-17)": the part's digit; no run seen before this set has a second decimal).
+// The part's speeds have two decimals, the last one 1 and the first one not 0 (docs/danger_history.md, "An eighth
+// fresh held-out set (2026-12-17)": the part's digit; no run seen before this set has a second decimal).
 bool has_part_digit(double kph) {
   const double hundredths = std::round(kph * 100.0);
-  return std::abs(hundredths - kph * 100.0) < 1e-6 && static_cast<long>(hundredths) % 10 == 1;
+  const long h = static_cast<long>(hundredths);
+  return std::abs(hundredths - kph * 100.0) < 1e-6 && h % 10 == 1 && (h / 10) % 10 != 0;
 }
 }  // namespace
 
