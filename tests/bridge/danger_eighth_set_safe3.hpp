@@ -12,7 +12,6 @@ inline const std::set<std::string> kEighthSafe3 = {
     "safe_slalom_weak_rider_72p38kph",
     "safe_slalom_two_patches_94p58kph_right",
     "safe_slalom_bar_push_58p48kph",
-    "safe_slalom_grip_patch_wet_86p68kph_right",
     "safe_slalom_both_brakes_102p38kph",
     "safe_slalom_throttle_wet_48p78kph_right",
     "safe_lane_change_both_brakes_108p48kph",

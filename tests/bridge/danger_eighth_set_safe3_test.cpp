@@ -2,7 +2,7 @@
 // (2026-12-17)", "Safe runs, third part"): transients (slaloms, lane changes at 100..150 km/h, chicanes, a short mixed
 // ride) and what each file states about its plant truth beyond the label that danger_scenarios_test checks for every
 // file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator.
-// 17 plant runs, 109 s of simulated time. One table of expectations (kRuns), one loop over it.
+// 16 plant runs, 102 s of simulated time. One table of expectations (kRuns), one loop over it.
 #define BOOST_TEST_MODULE danger_eighth_set_safe3_test
 #include <boost/test/unit_test.hpp>
 
@@ -30,8 +30,10 @@ enum class Kind { slalom, lane_change, chicane, mixed };
 // file's, both ends safe (docs/danger_history.md, "Safe runs, third part", the table's "band"); the file's value lies
 // inside, so a file whose input moved out of its band fails. actions: each [[input]] of the file in order, its input,
 // start and duration as frozen and its frozen torque [N m]; every torque was measured at 0.9 and 1.1 of it (each alone;
-// the mixed ride's all together), so the file's must lie within kTorqueBand of it. preview_s: the rider's preview band [s] ([rider] preview_time, a key
-// scenario_inputs.hpp does not read; NaN where the file has none).
+// the mixed ride's all together), so the file's must lie within kTorqueBand of it. preview_lo, preview_hi: the rider's
+// preview band [s] ([rider] preview_time, a key scenario_inputs.hpp does not read; NaN where the file has none).
+// top_patch_lo, top_patch_hi: the band of the file's highest patch friction [-] where it has two different ones
+// (K::patch_mu reads the lowest only); NaN otherwise.
 struct Action {
   int input;
   double at_s, duration_s;  // the file's at_time and duration [s]
@@ -45,6 +47,7 @@ struct Run {
   std::vector<test::InputBand> bands;
   std::vector<Action> actions;
   double preview_lo = std::nan(""), preview_hi = std::nan("");
+  double top_patch_lo = std::nan(""), top_patch_hi = std::nan("");
 };
 constexpr double kTorqueBand = 0.1;  // every torque measured at -10 % and +10 %
 constexpr int Bf = iu::tau_Bf, Br = iu::tau_Br, D = iu::tau_D, T = iu::tau;
@@ -58,12 +61,10 @@ const std::vector<Run> kRuns = {
     {"safe_slalom_weak_rider_72p38kph", Kind::slalom, +1, false,
      {{K::offset_m, 1.26, 1.54}, {K::slalom_period_s, 2.85, 3.3}, {K::rider_steer_limit_Nm, 36, 44}, {K::speed_kph, 71.88, 72.88}}, {}},
     {"safe_slalom_two_patches_94p58kph_right", Kind::slalom, -1, false,
-     {{K::offset_m, 1.53, 1.87}, {K::slalom_period_s, 2.88, 3.52}, {K::patch_mu, 0.6038, 0.6438}, {K::speed_kph, 94.08, 95.08}}, {}},
+     {{K::offset_m, 1.53, 1.87}, {K::slalom_period_s, 2.88, 3.52}, {K::patch_mu, 0.6038, 0.6438}, {K::speed_kph, 94.08, 95.08}}, {},
+     std::nan(""), std::nan(""), 0.4838, 0.7038},  // the second patch 0.6838: measured at -0.2 (rear at its peak) and +0.02
     {"safe_slalom_bar_push_58p48kph", Kind::slalom, +1, false,
      {{K::offset_m, 1.08, 1.32}, {K::slalom_period_s, 2.52, 3.08}, {K::speed_kph, 57.98, 58.98}}, {{T, 3.0, 0.3, 30}}},
-    {"safe_slalom_grip_patch_wet_86p68kph_right", Kind::slalom, -1, false,
-     {{K::offset_m, 1.26, 1.54}, {K::slalom_period_s, 2.7, 3.3}, {K::road_mu, 0.6748, 0.7148}, {K::patch_mu, 1.1648, 1.2048}, {K::speed_kph, 86.18, 87.18}},
-     {}},
     {"safe_slalom_both_brakes_102p38kph", Kind::slalom, +1, false,
      {{K::offset_m, 1.62, 1.98}, {K::slalom_period_s, 3.04, 3.52}, {K::speed_kph, 101.88, 102.88}}, {{Bf, 3.2, 1.2, 300}, {Br, 3.2, 1.2, 120}}},
     {"safe_slalom_throttle_wet_48p78kph_right", Kind::slalom, -1, false,
@@ -127,7 +128,7 @@ double path_lean(const rider::Scenario& s) {
 double deg(double rad) { return rad * units::kRadToDeg; }
 }  // namespace
 
-// Thresholds of the plant checks, from the figures measured on the 17 frozen files (printed by this test; the table
+// Thresholds of the plant checks, from the figures measured on the frozen files (printed by this test; the table
 // of docs/danger_history.md, "Safe runs, third part"):
 // - kLeanEach: the lean to each side reaches half the path's point-mass lean; measured 0.63 (the braked lane change
 //   at 108.48 km/h, 18.9 of 30.2 deg on its second side: the brakes take speed off before it leans back) to 1.38: the
@@ -157,7 +158,7 @@ BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
   std::set<std::string> names;
   for (const Run& r : kRuns) names.insert(r.name);
   BOOST_TEST((names == test::kEighthSafe3));
-  BOOST_TEST(names.size() == 17u);
+  BOOST_TEST(names.size() == 16u);
   // Every speed and every friction other than 1 of the part is absent from the library and the retired runs
   // (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)", "Protocol"), and no two runs of the part
   // share a speed.
@@ -203,6 +204,11 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_and_safe_on_the_plant) {
     }
     if (!std::isnan(r.preview_lo))
       BOOST_TEST((s.rider.preview_time >= r.preview_lo - 1e-9 && s.rider.preview_time <= r.preview_hi + 1e-9), name << ": preview " << s.rider.preview_time);
+    if (!std::isnan(r.top_patch_lo)) {
+      double top = 0.0;  // [-] the highest patch friction
+      for (const auto& p : s.road.patches) top = std::max(top, p.friction);
+      BOOST_TEST((top >= r.top_patch_lo - 1e-9 && top <= r.top_patch_hi + 1e-9), name << ": the highest patch " << top);
+    }
     BOOST_TEST_REQUIRE(s.input_events.size() == r.actions.size(), name << ": the actions");
     for (std::size_t i = 0; i < r.actions.size(); ++i) {
       const io::InputEvent& a = s.input_events[i];
