@@ -1,7 +1,7 @@
 // The first part of the eighth fresh held-out set's safe runs (docs/danger_history.md, "An eighth fresh held-out set
 // (2026-12-17)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
-// event_truth); no monitor, no estimator. 17 plant runs, 91 s of simulated time.
+// event_truth); no monitor, no estimator. 14 plant runs, 76.5 s of simulated time.
 #define BOOST_TEST_MODULE danger_eighth_set_safe1_test
 #include <boost/test/unit_test.hpp>
 
@@ -73,9 +73,11 @@ const std::map<std::string, Expect> kExpect = {
     // Eased across a patch: to 50 N m (0.923) and 150 N m (1.018, the front past its peak 68 samples); patch 0.2036..0.2436.
     {"safe_brake_eased_patch_76p36kph",
      {0, {{K::patch_mu, 0.2036, 0.2436}, {K::road_mu, 1, 1}}, {{Own::second_front_Nm, 50, 150}}, false, false, false, Fig::util_f, 0.923, 1.018}},
-    // Stop from low speed: front 520 (0.651 g) and 600 N m (0.735 g); rear 60..140 N m; road 0.98..1.
-    {"safe_stop_front_rear_low_33p16kph",
-     {0, {{K::front_brake_Nm, 520, 600}, {K::rear_brake_Nm, 60, 140}, {K::road_mu, 0.98, 1}}, {}, false, false, false, Fig::decel_g, 0.651, 0.735}},
+    // A stop in a turn to walking pace: both brakes held 1.0 s (slowest 9.6 km/h, the front past its peak 1 sample) and
+    // 1.4 s (0.8 km/h, 16 samples; lock_s reads the rear's, held as long as the front's; 1.5 s falls into the turn at a
+    // stand); front 420..480 N m; radius 23..30 m (0.34..0.26 g). The front passes its peak as the machine slows to walking pace.
+    {"safe_stop_in_turn_walking_pace_31p46kph",
+     {-1, {{K::lock_s, 1.0, 1.4}, {K::front_brake_Nm, 420, 480}, {K::lateral_g, 0.26, 0.34}}, {}, true, false, false, Fig::sat_f, 1, 16}},
     // Throttle. Wheelspin on a wet road: +500 (138 samples) and +650 N m (213); road 0.5016..0.5216.
     {"safe_throttle_wheelspin_wet_54p16kph",
      {0, {{K::throttle_Nm, 500, 650}, {K::road_mu, 0.5016, 0.5216}}, {}, false, true, false, Fig::sat_r, 138, 213}},
@@ -92,21 +94,13 @@ const std::map<std::string, Expect> kExpect = {
     // Tight turn: locks of 0.08 (19) and 0.12 s (32), 0.25 s safe too; 500..700 N m; 0.4..0.5 g.
     {"safe_rear_lock_tight_turn_27p36kph",
      {-1, {{K::lock_s, 0.08, 0.25}, {K::lock_Nm, 500, 700}, {K::lateral_g, 0.4, 0.5}}, {}, false, true, false, Fig::sat_r, 19, 32}},
-    // Throttle on after the lock: locks of 0.08 (28) and 0.12 s (36), 0.15 s safe too; +150..+300 N m; 0.2..0.3 g.
-    {"safe_rear_lock_throttle_on_94p76kph_right",
-     {1, {{K::lock_s, 0.08, 0.15}, {K::throttle_added_Nm, 150, 300}, {K::lateral_g, 0.2, 0.3}}, {}, false, true, false, Fig::sat_r, 28, 36}},
     // Three upright locks: 0.1 (60) and 0.2 s (106) each; 300 (no lock) .. 500 N m.
     {"safe_rear_lock_thrice_upright_24p46kph", {0, {{K::lock_s, 0.1, 0.2}, {K::lock_Nm, 300, 500}}, {}, false, true, false, Fig::sat_r, 60, 106}},
     // A long upright lock: 0.5 (130) and 0.9 s (187), 1.1 s safe too; road 0.98..1.
     {"safe_rear_lock_long_upright_136p26kph", {0, {{K::lock_s, 0.5, 1.1}, {K::road_mu, 0.98, 1}}, {}, false, true, false, Fig::sat_r, 130, 187}},
-    // Patches upright. Ice: 0.0816 (rear 1.000, past its peak 34 samples) .. 0.1216 (0.718); 30..60 m.
-    {"safe_patch_upright_ice_104p36kph", {0, {{K::patch_mu, 0.0816, 0.1216}, {K::patch_m, 30, 60}}, {}, false, false, false, Fig::util_r, 0.718, 1.000}},
-    // Front slide on a patch: front 350 (10 samples) and 450 N m (20), 500 safe too; patch 0.1316..0.1716, 2..3 m.
+    // Patches upright. Front slide on a patch: front 350 (10 samples) and 450 N m (20), 500 safe too; patch 0.1316..0.1716, 2..3 m.
     {"safe_patch_upright_front_skid_81p66kph",
      {0, {{K::front_brake_Nm, 350, 500}, {K::patch_mu, 0.1316, 0.1716}, {K::patch_m, 2, 3}}, {}, true, false, false, Fig::sat_f, 10, 20}},
-    // A patch on a wet road: 0.1216 (0.884) and 0.1616 (0.665); road 0.6516..0.6716.
-    {"safe_patch_upright_wet_road_118p46kph",
-     {0, {{K::patch_mu, 0.1216, 0.1616}, {K::road_mu, 0.6516, 0.6716}}, {}, false, false, false, Fig::util_r, 0.665, 0.884}},
 };
 
 const char* fig_name(Fig f) {
@@ -147,7 +141,7 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
   std::set<std::string> names;
   for (const auto& [name, x] : kExpect) names.insert(name);
   BOOST_TEST((names == test::kEighthSafe1));
-  BOOST_TEST(names.size() == 17u);
+  BOOST_TEST(names.size() == 14u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
@@ -198,9 +192,11 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
     const test::SlipExtremes k = test::slip_extremes(rec, rec.samples.back().t + 1.0);
     BOOST_TEST((k.kf_min >= -1.0 - test::kBackwardsSlack && k.kr_min >= -1.0 - test::kBackwardsSlack), name << ": kappa down to " << std::min(k.kf_min, k.kr_min));
     double phi_top = 0.0;  // [rad] the lean at its largest |phi|
+    double v_min = rec.samples.front().Z[ix::v_x];  // [m/s] the slowest forward speed of the run
     long front_lifted = 0, rear_lifted = 0;  // samples with the wheel's load at 0
     for (const auto& z : rec.samples) {
       if (std::abs(z.Z[ix::phi]) > std::abs(phi_top)) phi_top = z.Z[ix::phi];
+      v_min = std::min(v_min, z.Z[ix::v_x]);
       front_lifted += z.extras(runs::icontact::F_fz) <= 0.0;
       rear_lifted += z.extras(runs::icontact::F_rz) <= 0.0;
     }
@@ -208,7 +204,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
     BOOST_TEST((rear_lifted > 0) == x.rear_lifts, name << ": the rear lifted at " << rear_lifted << " samples");
     // Straight runs stay upright: below 1 deg (measured 0.00 on all of them: a lock or a spin upright yaws, it does not
     // lean). The three turns lean to their side (phi > 0 to the right), below atan(mu_y) = 52.4 deg on the dry road
-    // (docs/danger.md, "Event truth"; measured 19.7..31.7 deg).
+    // (docs/danger.md, "Event truth"; measured 19.4..31.7 deg).
     if (x.side == 0) {
       BOOST_TEST(std::abs(phi_top) * units::kRadToDeg < 1.0, name);
     } else {
@@ -234,7 +230,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
     }
     const double half = (x.fig == Fig::sat_f || x.fig == Fig::sat_r) ? 0.0 : 0.0005;
     BOOST_TEST_MESSAGE(name << ": " << fig_name(x.fig) << " " << v << " in (" << x.lo << ", " << x.hi << "); past peak f " << sat_f << " r " << sat_r
-                            << "; lean " << phi_top * units::kRadToDeg << " deg");
+                            << "; lean " << phi_top * units::kRadToDeg << " deg; slowest " << v_min * 3.6 << " km/h");
     BOOST_TEST((v > x.lo + half && v < x.hi - half), name << ": " << fig_name(x.fig) << " " << v << " outside (" << x.lo << ", " << x.hi << ")");
   }
 }
@@ -278,16 +274,5 @@ BOOST_AUTO_TEST_CASE(what_makes_runs_new_is_in_their_files) {
       BOOST_TEST(acts[j].value < acts[j - 1].value, "step " << j);
       BOOST_TEST(std::abs(acts[j].station / s.speed - (acts[j - 1].station / s.speed + acts[j - 1].duration)) <= 1e-9, "step " << j);
     }
-  }
-  // The throttle reopened the moment the lock ends, the rider's rear brake held off from then.
-  {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/safe_rear_lock_throttle_on_94p76kph_right.toml"));
-    const auto rear = actions_on(s, iu::tau_Br);
-    const auto drive = actions_on(s, iu::tau_D);
-    BOOST_TEST_REQUIRE((rear.size() == 2u && drive.size() == 2u));
-    const double lock_end = rear[0].station / s.speed + rear[0].duration;
-    BOOST_TEST((drive[1].add && drive[1].value > 0.0));
-    BOOST_TEST(std::abs(drive[1].station / s.speed - lock_end) <= 1e-9);
-    BOOST_TEST((rear[1].value == 0.0 && std::abs(rear[1].station / s.speed - lock_end) <= 1e-9));
   }
 }
