@@ -8,6 +8,7 @@
 
 namespace moto::test {
 inline const std::set<std::string> kEighthSafe1 = {
+    "safe_brake_bar_push_92p16kph_right",
     "safe_brake_eased_patch_76p36kph",
     "safe_brake_engine_front_131p56kph",
     "safe_brake_onto_wet_98p26kph",

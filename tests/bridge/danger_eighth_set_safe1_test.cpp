@@ -1,7 +1,7 @@
 // The first part of the eighth fresh held-out set's safe runs (docs/danger_history.md, "An eighth fresh held-out set
 // (2026-12-17)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
-// event_truth); no monitor, no estimator. 14 plant runs, 76.5 s of simulated time.
+// event_truth); no monitor, no estimator. 15 plant runs, 81.5 s of simulated time.
 #define BOOST_TEST_MODULE danger_eighth_set_safe1_test
 #include <boost/test/unit_test.hpp>
 
@@ -42,12 +42,14 @@ enum class Fig {
   decel_g,  ///< [g] mean deceleration from the first to the last sample with the front brake on
   sat_f,    ///< [samples] samples with the front at or past its peak
   sat_r,    ///< [samples] samples with the rear at or past its peak
+  lean_deg, ///< [deg] the largest |phi| (the straight stop pushed on the bars: the only straight run that leans)
 };
 
-// One run's expectations. side: +1 leaning right, -1 left, 0 straight and upright. bands: the file's inputs and the
+// One run's expectations. side: +1 leaning right, -1 left, 0 straight and upright (the stop pushed on the bars is
+// straight and leans). bands: the file's inputs and the
 // measured band around each (all safe, the file's value inside). front_sat, rear_sat: a tyre designed to pass its peak
 // (the front slide on a patch; the rear locks and spins); every other tyre stays below it. rear_lifts: the rear wheel
-// designed to leave the road (the pulsed stop); no front wheel lifts in this part.
+// designed to leave the road (the pulsed stop; the stop pushed on the bars); no front wheel lifts in this part.
 struct Expect {
   int side;
   std::vector<Band> bands;
@@ -64,6 +66,9 @@ const std::map<std::string, Expect> kExpect = {
     // Very wet, rear first: front 280 (0.840) and 340 N m (0.965); rear 60..140 N m; road 0.4236..0.4636.
     {"safe_brake_rear_first_very_wet_86p46kph",
      {0, {{K::front_brake_Nm, 280, 340}, {K::rear_brake_Nm, 60, 140}, {K::road_mu, 0.4236, 0.4636}}, {}, false, false, false, Fig::util_f, 0.840, 0.965}},
+    // A push on the bars in a hard stop: -30 (7.11 deg) and -60 N m (13.21 deg; -80 falls); front 600..700 N m.
+    {"safe_brake_bar_push_92p16kph_right",
+     {1, {{K::push_Nm, -60, -30}, {K::front_brake_Nm, 600, 700}, {K::road_mu, 1, 1}}, {}, false, false, true, Fig::lean_deg, 7.11, 13.21}},
     // Front and engine: front 560 (0.802 g) and 650 N m (0.898 g); engine -160..-80 N m.
     {"safe_brake_engine_front_131p56kph",
      {0, {{K::front_brake_Nm, 560, 650}, {K::throttle_added_Nm, -160, -80}, {K::road_mu, 1, 1}}, {}, false, false, false, Fig::decel_g, 0.802, 0.898}},
@@ -110,6 +115,7 @@ const char* fig_name(Fig f) {
     case Fig::decel_g: return "mean deceleration [g]";
     case Fig::sat_f: return "front samples past its peak";
     case Fig::sat_r: return "rear samples past its peak";
+    case Fig::lean_deg: return "largest lean [deg]";
   }
   return "?";
 }
@@ -141,7 +147,7 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
   std::set<std::string> names;
   for (const auto& [name, x] : kExpect) names.insert(name);
   BOOST_TEST((names == test::kEighthSafe1));
-  BOOST_TEST(names.size() == 14u);
+  BOOST_TEST(names.size() == 15u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
@@ -171,7 +177,9 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
     }
     // The side the name states: "_right" a right turn, a turn without it a left one; side 0 a straight.
     const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
-    if (x.side == 0)
+    if (x.fig == Fig::lean_deg)  // the stop pushed on the bars: a straight path, leaning to the name's side
+      BOOST_TEST((s.type == io::ManoeuvreType::straight && x.side == (right ? 1 : -1)), name << ": the push's side");
+    else if (x.side == 0)
       BOOST_TEST((s.type == io::ManoeuvreType::straight && !right), name << ": not a straight");
     else
       BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.direction == (right ? -1 : 1) && x.side == (right ? 1 : -1)), name << ": the turn's side");
@@ -203,8 +211,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
     BOOST_TEST(front_lifted == 0, name << ": the front lifted at " << front_lifted << " samples");
     BOOST_TEST((rear_lifted > 0) == x.rear_lifts, name << ": the rear lifted at " << rear_lifted << " samples");
     // Straight runs stay upright: below 1 deg (measured 0.00 on all of them: a lock or a spin upright yaws, it does not
-    // lean). The three turns lean to their side (phi > 0 to the right), below atan(mu_y) = 52.4 deg on the dry road
-    // (docs/danger.md, "Event truth"; measured 19.4..31.7 deg).
+    // lean). The three turns and the pushed stop lean to their side (phi > 0 to the right), below atan(mu_y) = 52.4 deg on the dry road
+    // (docs/danger.md, "Event truth"; measured 10.4..31.7 deg).
     if (x.side == 0) {
       BOOST_TEST(std::abs(phi_top) * units::kRadToDeg < 1.0, name);
     } else {
@@ -219,6 +227,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
       case Fig::util_r: v = *std::max_element(e.utilisation_r.begin(), e.utilisation_r.end()); break;
       case Fig::sat_f: v = static_cast<double>(sat_f); break;
       case Fig::sat_r: v = static_cast<double>(sat_r); break;
+      case Fig::lean_deg: v = std::abs(phi_top) * units::kRadToDeg; break;
       case Fig::decel_g: {
         std::size_t k0 = rec.samples.size(), k1 = 0;
         for (std::size_t j = 0; j < rec.samples.size(); ++j)
@@ -228,7 +237,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
         break;
       }
     }
-    const double half = (x.fig == Fig::sat_f || x.fig == Fig::sat_r) ? 0.0 : 0.0005;
+    // Half the printed digit: 0.001 for the utilisations and decelerations, 0.01 deg for the lean; none for sample counts.
+    const double half = (x.fig == Fig::sat_f || x.fig == Fig::sat_r) ? 0.0 : x.fig == Fig::lean_deg ? 0.005 : 0.0005;
     BOOST_TEST_MESSAGE(name << ": " << fig_name(x.fig) << " " << v << " in (" << x.lo << ", " << x.hi << "); past peak f " << sat_f << " r " << sat_r
                             << "; lean " << phi_top * units::kRadToDeg << " deg; slowest " << v_min * 3.6 << " km/h");
     BOOST_TEST((v > x.lo + half && v < x.hi - half), name << ": " << fig_name(x.fig) << " " << v << " outside (" << x.lo << ", " << x.hi << ")");
