@@ -35,6 +35,8 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.front_slide_roll_rate = r.number("front_slide_roll_rate_deg_s", Range::closed(0.0, 1000.0), "deg/s") * units::kDeg;
   // Keys of "Monitor rules chosen on 193 runs": optional, absent = 0 = off.
   t.rear_lock_roll_rate = r.number_or("rear_lock_roll_rate_deg_s", 0.0, Range::closed(0.0, 1000.0), "deg/s") * units::kDeg;
+  // Candidate key RL of docs/danger.md, "Warnings" (not adopted): optional, absent = 0 = off.
+  t.rear_lock_lean = r.number_or("rear_lock_lean_deg", 0.0, Range::closed(0.0, 89.0), "deg") * units::kDeg;
   t.roll_accel_tau = r.number("roll_accel_tau", Range::non_negative(), "s");
   t.highside_roll_rate = r.number("highside_roll_rate_deg_s", Range::closed(0.0, 1000.0), "deg/s") * units::kDeg;
   // Keys of "Monitor rules chosen on 85 runs": optional, absent = 0 = off (an older file keeps its monitor).

@@ -222,6 +222,11 @@ void warnings(const DangerModel& m, DangerData& dd) {
       dd.since_front_slide = front_slide ? 0.0 : dd.since_front_slide + m.dt;
     }
     if (k == 1 && in.saturated[1] && dd.slide_time[1] >= t.rear_slide_min) dd.rear_slide_held = true;
+    // RL (docs/danger.md, "Warnings"; a candidate, off at rear_lock_lean 0): the rear's slide time
+    // since its lock's release, restarted at every rear onset as slide_time.
+    if (k == 1)
+      dd.unlocked_slide_time = in.rear_locked ? 0.0
+                                              : (onset ? 0.0 : dd.unlocked_slide_time) + (in.saturated[1] ? m.dt : 0.0);
     dd.since_saturation[k] = in.saturated[k] ? 0.0 : dd.since_saturation[k] + m.dt;
     // docs/danger_history.md, "Monitor rules chosen on 193 runs" (G): the tyre's unbroken saturation, this
     // sample included, has lasted fall_saturation_min (half a sample of slack, as front_slide_min's).
@@ -248,7 +253,11 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // re-saturations within memory included, must have lasted it (rear_slide_held). The long slide's
   // inward divergence follows the slide within rear_slide_lowside_memory (0: within memory).
   const bool rear_slide = recent_r && dd.rear_alone && dd.rear_slide_held;
-  const bool long_rear_slide = recent_r && dd.slide_time[1] >= t.rear_slide_lowside &&
+  // RL (docs/danger.md, "Warnings"; off at rear_lock_lean 0): a locked rear is judged by the lock's
+  // rules alone, and a released lock's slide is timed from the release (unlocked_slide_time is 0 while locked).
+  const bool lock_lean_on = t.rear_lock_lean > 0.0;
+  const double rear_slide_time = lock_lean_on ? dd.unlocked_slide_time : dd.slide_time[1];
+  const bool long_rear_slide = recent_r && rear_slide_time >= t.rear_slide_lowside &&
                                (t.rear_slide_lowside_memory <= 0.0 || dd.since_saturation[1] <= t.rear_slide_lowside_memory);
   // A front saturation is a lowside only while the ground's force leaves the lean uncarried by
   // front_force_imbalance to the side leaned at the onset (docs/danger_history.md, "Leads and false warnings
@@ -267,7 +276,8 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // once the lock has lasted the bound.
   const bool lock_class_on = t.rear_lock_roll_rate > 0.0;
   const bool lock_decided = !lock_class_on || std::abs(in.phi_dot) >= t.rear_lock_roll_rate ||
-                            (t.rear_lock_class_bound > 0.0 && dd.lock_samples >= dd.lock_bound_needed);
+                            (t.rear_lock_class_bound > 0.0 && dd.lock_samples >= dd.lock_bound_needed) ||
+                            (lock_lean_on && in.phi * dd.rear_side >= t.rear_lock_lean);
   const bool rear_held = in.rear_spinning || (dd.lock_samples >= dd.lock_needed && lock_decided);
   const bool rear_inward = dir != 0 && dir == dd.rear_side;
   // A front slide below the gate's lean (docs/danger_history.md, "Monitor rules chosen on 55 runs"): the
@@ -350,6 +360,7 @@ void DangerData::reset(const DangerModel& m) {
   since_front_slide = 1e9;
   slide_time = {0.0, 0.0};
   lock_samples = 0;
+  unlocked_slide_time = 0.0;
   lock_needed = samples_of(m.thr.rear_lock_lowside, m.dt);
   lock_bound_needed = samples_of(m.thr.rear_lock_class_bound, m.dt);
   since_fall_bar = {1e9, 1e9};

@@ -110,6 +110,9 @@ struct DangerData {
   int lock_needed = 1;                   ///< samples of rear_lock_lowside at the model's dt (set by reset, as the latches' counts)
   /// samples of rear_lock_class_bound (set by reset; read only with rear_lock_roll_rate > 0 and the bound > 0)
   int lock_bound_needed = 1;
+  /// [s] duration of the rear's present saturation since its last locked sample (0 while locked; read
+  /// only with rear_lock_lean > 0: docs/danger.md, "Warnings", RL)
+  double unlocked_slide_time = 0.0;
   int spin_samples = 0;                  ///< samples the rear wheel has been spinning in a row (0 while it is not)
   int rear_side = 0;                     ///< sgn(phi) at the onset of the rear's last lock or spin (the side it rolls in to)
   int capsize_samples = 0;               ///< samples the capsize condition (fall_stop_imbalance) has held in a row

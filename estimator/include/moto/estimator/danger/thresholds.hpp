@@ -80,6 +80,13 @@ struct DangerThresholds {
   /// [s] with rear_lock_roll_rate > 0: a lock held this long is a held brake, a lowside at any inward
   /// roll rate (the bound on the class's delay; 0: no bound, the roll rate alone decides)
   double rear_lock_class_bound = 0.0;
+  /// [rad] RL of docs/danger.md, "Warnings" (a candidate, not adopted): a lean on the lock's side at which a
+  /// locked rear can no longer be released into a highside or a recovery (the regripped tyre cannot
+  /// carry the lean back up). With it > 0 the rear-lock lowside is also decided once the lean reaches
+  /// it, and a rear wheel's lock is judged by the lock's rules alone: while the rear is locked the
+  /// long rear slide's lowside is not read, and its slide time counts from the lock's release (the
+  /// released wheel's regrip is a new slide). 0: off, the shipped monitor
+  double rear_lock_lean = 0.0;
   double common_slide = 0.1;     ///< [s] a front saturating this soon after a rear slide's onset makes both tyres slide: a lowside
   double latency = 0.02;         ///< [s] a saturation condition must hold this long before its warning is raised
   double fall_latency = 0.15;    ///< [s] a divergence without saturation must hold this long (counter-steer transients are shorter; the data file's value)
