@@ -959,6 +959,98 @@ BOOST_AUTO_TEST_CASE(the_lock_class_rate_is_read_while_the_lock_holds) {
   }
 }
 
+/// Steps a fresh monitor on thresholds `t` for `n` samples at 34 deg (0.6 rad) lean to `side`, rolling
+/// in at 1 rad/s (57 deg/s: below K's 100 deg/s; the impact lean in 0.45 s; the roll imbalance 34 deg
+/// on the straight path, diverging), the rear sliding on every sample: locked (the wheel stopped,
+/// kappa_r = -1) while locked(k), else turning at half its rolling speed (kappa_r about -0.5: past its
+/// peak, saturated, not locked at kappa_lock 0.7). Checks that reading on every sample; returns the
+/// first sample with a lowside (-1: none).
+template <class Locked>
+int first_rear_slide_lowside(const DangerThresholds& t, double side, int n, Locked locked) {
+  const VehicleParams& p = test::gsxr1000();
+  const DangerModel m(p, t, kRate);
+  DangerData dd(m);
+  int k_raise = -1;
+  for (int k = 0; k < n; ++k) {
+    ImuSample imu;
+    imu.f_S << 0.0, p.g * std::sin(0.6 * side), p.g * std::cos(0.6 * side);
+    imu.w_S.x() = 1.0 * side;
+    State X = straight(20.0);
+    X(ix::phi) = 0.6 * side;
+    X(ix::thr_dot) = locked(k) ? 0.0 : 0.5 * X(ix::thr_dot);
+    X = settled_forces(m, X);
+    dd.phi_c = X(ix::phi);
+    danger_step(m, dd, X, imu);
+    BOOST_TEST(dd.ind.rear_locked == locked(k));
+    BOOST_TEST(dd.ind.saturated[1]);
+    BOOST_TEST(!dd.ind.saturated[0]);
+    BOOST_TEST(dd.ind.diverging);
+    BOOST_TEST(!dd.warning[kHighside]);
+    if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+  }
+  return k_raise;
+}
+
+/// [samples] the index of the first sample at which a slide begun at sample 0 has lasted `seconds`:
+/// slide_time sums dt per saturated sample, so the sum is compared as the monitor compares it.
+int slide_sample(double seconds) {
+  double s = 0.0;
+  int k = 0;
+  for (s += 1.0 / kRate; s < seconds; s += 1.0 / kRate) ++k;
+  return k;
+}
+
+// RL of docs/danger.md, "Warnings" (rear_lock_lean_deg; a candidate), with K as shipped (100 deg/s,
+// bound 0.5 s = 100 samples): a held lock at 34 deg (0.6 rad) rolling in at 57 deg/s, below K's rate,
+// is decided by the bound (sample 99 + 3 = 102) without RL and with a lean key above the lean (40 deg);
+// with the key at or below the lean (30 deg; 0.6 rad exactly: the test is >=) at the lock's 50th
+// sample plus the latency, 49 + 3 = 52. Both leans alike.
+BOOST_AUTO_TEST_CASE(the_lock_lean_decides_a_held_lock) {
+  DangerThresholds t = lock_rule();
+  t.rear_lock_roll_rate = 100.0 * units::kDeg;
+  t.rear_lock_class_bound = 0.5;
+  const auto held = [](int) { return true; };
+  const double rate = 1.0;  // [rad/s]
+  for (double side : {-1.0, 1.0}) {
+    for (double lean : {0.0, 40.0 * units::kDeg, 30.0 * units::kDeg, 0.6}) {
+      t.rear_lock_lean = lean;
+      const int want = lean > 0.0 && lean <= 0.6 ? 52 : 102;
+      BOOST_TEST(first_rear_lock_lowside(t, side, 130, held, [rate](int) { return rate; }) == want,
+                 "side " << side << " lean key " << lean);
+    }
+  }
+}
+
+// RL: a locked rear is judged by the lock's rules alone. With rear_slide_lowside as shipped (0.3 s) a
+// rear locked from sample 0 while the machine rolls in, diverging, is a lowside of the long rear slide
+// once the slide has lasted 0.3 s (sample slide_sample(0.3) plus the latency) without RL; with RL (the
+// lean key 80 deg, never reached) the long slide is not read while the rear is locked and the lock's
+// bound decides (102); with the key at 30 deg the lean does (52). A lock released at sample 40 (the
+// rear sliding on, unlocked, its saturation unbroken): without RL the same long-slide sample; with
+// RL the slide counts from the release, a lowside at 40 + slide_sample(0.3) plus the latency (the lock
+// was too short for the lock branch). Both leans alike.
+BOOST_AUTO_TEST_CASE(a_locked_rear_is_judged_by_the_lock_and_its_slide_is_timed_from_the_release) {
+  DangerThresholds t = lock_rule();
+  t.rear_slide_lowside = 0.3;
+  t.rear_lock_roll_rate = 100.0 * units::kDeg;
+  t.rear_lock_class_bound = 0.5;
+  const int on = static_cast<int>(std::lround(t.latency * kRate));
+  const int k_long = slide_sample(t.rear_slide_lowside) + on - 1;
+  BOOST_TEST(k_long < 102);  // the long slide (62) comes before the lock's bound: the test separates them
+  const auto held = [](int) { return true; };
+  const auto released = [](int k) { return k < 40; };
+  for (double side : {-1.0, 1.0}) {
+    t.rear_lock_lean = 0.0;
+    BOOST_TEST(first_rear_slide_lowside(t, side, 130, held) == k_long, "side " << side);
+    BOOST_TEST(first_rear_slide_lowside(t, side, 130, released) == k_long, "side " << side);
+    t.rear_lock_lean = 80.0 * units::kDeg;
+    BOOST_TEST(first_rear_slide_lowside(t, side, 130, held) == 102, "side " << side);
+    BOOST_TEST(first_rear_slide_lowside(t, side, 130, released) == 40 + k_long, "side " << side);
+    t.rear_lock_lean = 30.0 * units::kDeg;
+    BOOST_TEST(first_rear_slide_lowside(t, side, 130, held) == 52, "side " << side);
+  }
+}
+
 // docs/danger.md, "Warnings": the lock rule's inward side is the lean's at the lock's onset, not the
 // lean's at the last saturation onset. Samples 0..1: the front and the rear saturate (forces at twice
 // the load) at 17 deg to the right, the machine not rolling (too short for the latency: no warning),
