@@ -9,7 +9,8 @@
 // while the machine rolls out at 4 rad/s (the highside's snap-rate branch decides); and a capsize out
 // of a steady turn (no tyre saturated, the roll imbalance 7 deg: the capsize branch of "Monitor rules
 // chosen on 85 runs" decides the fall). The last four again with the candidate keys FS, H and C100
-// (docs/danger.md, "Warnings"), paired with them in one run.
+// (docs/danger.md, "Warnings"), paired with them in one run; and the leaning state and a held rear lock
+// on the shipped file with and without the candidate key RL (rear_lock_lean_deg 52), paired.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -170,6 +171,35 @@ void BM_DangerMonitorCapsizeKeys(benchmark::State& st) {
   danger_monitor_on(st, p, with_keys(), X, -1.0, moto::danger::kFall);
 }
 BENCHMARK(BM_DangerMonitorCapsizeKeys);
+
+/// RL of docs/danger.md, "Warnings" (rear_lock_lean_deg 52, not adopted) on the shipped file.
+moto::danger::DangerThresholds with_rl() {
+  moto::danger::DangerThresholds t = shipped();
+  t.rear_lock_lean = 52.0 * moto::units::kDeg;  // rad
+  return t;
+}
+
+void BM_DangerMonitorShippedRL(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  danger_monitor_on(st, p, with_rl(), leaning_state(p), -0.1, -1);
+}
+BENCHMARK(BM_DangerMonitorShippedRL);
+
+/// BM_DangerMonitorRearLock: the rear wheel stopped (locked, kappa_r = -1) at 34 deg (phi = -0.6 rad)
+/// while the machine rolls in at 1 rad/s (57 deg/s, below K's rate): the lock's branch latches the lowside
+/// at K's bound (100 samples) in the timed loop, with RL too (34 deg is below its 52 deg). No expected
+/// warning is checked: the library's first call may run a single iteration, short of the bound.
+void rear_lock_on(benchmark::State& st, const moto::danger::DangerThresholds& thr) {
+  const moto::VehicleParams p = nominal();
+  moto::State X = leaning_state(p);
+  X(moto::ix::phi) = -0.6;
+  X(moto::ix::thr_dot) = 0.0;
+  danger_monitor_on(st, p, thr, X, -1.0, -1);
+}
+void BM_DangerMonitorRearLock(benchmark::State& st) { rear_lock_on(st, shipped()); }
+BENCHMARK(BM_DangerMonitorRearLock);
+void BM_DangerMonitorRearLockRL(benchmark::State& st) { rear_lock_on(st, with_rl()); }
+BENCHMARK(BM_DangerMonitorRearLockRL);
 #endif
 
 }  // namespace
