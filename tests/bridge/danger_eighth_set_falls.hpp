@@ -25,5 +25,7 @@ inline const std::set<std::string> kEighthFalls = {
     "fall_hands_off_braking_slalom_23p44kph",
     "fall_hands_off_long_clothoid_25p74kph",
     "fall_weak_rider_throttle_turn_24p84kph",
+    // added after the part's review
+    "fall_walk_pace_lane_change_hands_off_13p54kph_right",
 };
 }  // namespace moto::test

@@ -1,7 +1,7 @@
 // The falls of the eighth fresh held-out set (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)",
 // "Falls"): what each file states about its plant truth, beyond the label danger_scenarios_test checks for every
 // file, and that each file's main input lies inside the band measured around it. Plant truth only (the realistic
-// plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 21 plant runs (the 17 files, the
+// plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 22 plant runs (the 18 files, the
 // weak rider's lane change with the default rider, and the two weak riders' turns without their brake or throttle).
 #define BOOST_TEST_MODULE danger_eighth_set_falls_test
 #include <boost/test/unit_test.hpp>
@@ -70,6 +70,8 @@ const std::vector<Expected> kRuns = {
     {"fall_hands_off_braking_slalom_23p44kph", -1, AtFall::hands_off, K::rear_brake_set_Nm, 50, 200, 0.0, 100.0, kNone, kNone},
     {"fall_hands_off_long_clothoid_25p74kph", -1, AtFall::hands_off, K::hands_off_s, 1.0, 3.5, 0.0, kNone, kNone, kNone},
     {"fall_weak_rider_throttle_turn_24p84kph", -1, AtFall::weak, K::throttle_added_Nm, 250, 600, kNone, kNone, 400.0, kNone},
+    // Added after the review: hands off at a walking pace in a lane change's second half.
+    {"fall_walk_pace_lane_change_hands_off_13p54kph_right", 1, AtFall::hands_off, K::hands_off_s, 2.8, 3.3, 0.0, kNone, kNone, 7.0},
 };
 
 // The brief's speeds: two decimals, the last one the part's 4, the first one not 0 (12.34, not 12.04).
@@ -93,8 +95,8 @@ rider::Scenario load(const std::string& name) {
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   // The part's names (tests/bridge/danger_eighth_set_falls.hpp) are the table's: 18 held-out falls at 18 speeds of
-  // the part, frictions of the part, 9 to the left and 8 to the right (the braked U-turn, a left fall, was dropped
-  // after the review), each run 4..8 s long (the library's run time).
+  // the part, frictions of the part, 9 to the left and 9 to the right (the braked U-turn, a left fall, was dropped
+  // after the review; the runs added after it fall to the right), each run 4..8 s long (the library's run time).
   std::set<std::string> names;
   std::set<double> speeds;
   int left = 0, right = 0;
@@ -111,9 +113,9 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
     (x.fall_side < 0 ? left : right) += 1;
   }
   BOOST_TEST((names == test::kEighthFalls));
-  BOOST_TEST(names.size() == 17u);
+  BOOST_TEST(names.size() == 18u);
   BOOST_TEST(left == 9);
-  BOOST_TEST(right == 8);
+  BOOST_TEST(right == 9);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
@@ -165,8 +167,8 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
       }
     }
     const auto& last = rec.samples[k_last];
-    // Rolling at the fall, not stood: above a walking pace's 1 m/s, or for the two walking-pace runs above 0.5 m/s
-    // (measured 0.96 and 1.16 m/s at the least, as they fall); the stops stand and roll back (v_x below 0, measured).
+    // Rolling at the fall, not stood: above a walking pace's 1 m/s, or for the walking-pace runs above 0.5 m/s
+    // (measured 0.96, 1.16 and, for the lane change's, 0.60 m/s at the least, as they fall); the stops stand and roll back (v_x below 0, measured).
     const double v_rolling = std::isnan(x.walk_kph) ? 1.0 : 0.5;
     BOOST_TEST_MESSAGE(x.name << ": fall " << e.fall_side << " at " << e.t_impact << " s; v_x min " << v_min
                               << " m/s; |tau| max " << tau_max << " N m; first past a peak at "
