@@ -1,6 +1,7 @@
 // The highsides of the eighth fresh held-out danger set (docs/danger_history.md, "An eighth fresh held-out set
 // (2026-12-17)", "Highsides"): the scenario names, frozen with their plant-truth labels before any monitor ran on
-// them. One of six parts made apart.
+// them. One of six parts made apart. Five of the 12 frozen runs were dropped after the set's review: their claimed
+// novelty (a stab for the lock, a wet road) did not act on the plant (docs/danger_history.md, the same section).
 #pragma once
 
 #include <set>
@@ -11,12 +12,7 @@ inline const std::set<std::string> kEighthHighsides = {
     "highside_slalom_third_swing_rear_lock_57p59kph_right",
     "highside_slalom_third_swing_rear_lock_48p39kph",
     "highside_slalom_third_swing_rear_brake_stab_wet_59p39kph",
-    "highside_slalom_second_swing_rear_lock_wet_55p89kph_right",
-    "highside_slalom_second_swing_rear_brake_stab_wet_47p69kph_right",
-    "highside_slalom_second_swing_rear_brake_stab_wet_53p49kph",
-    "highside_lane_change_rear_lock_wet_58p29kph_right",
     "highside_lane_change_rear_lock_wet_51p19kph",
-    "highside_lane_change_rear_brake_stab_62p49kph_right",
     "highside_lane_change_lean_back_rear_brake_stab_49p29kph_right",
     "highside_lane_change_lean_back_rear_brake_stab_wet_57p79kph",
     "highside_patch_rear_brake_74p19kph",

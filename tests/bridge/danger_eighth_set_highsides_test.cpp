@@ -35,8 +35,9 @@ struct Band {
 // the fractions [from, to] of the manoeuvre's length (a slalom's period or a lane change's duration) after its start
 // within which the lock's first and last samples lie (the patch run: none, its patch checks instead); and the inputs
 // with their bands: the brake's duration [s] (lock_s) and torque [N m] (lock_Nm), the geometry (a slalom's or lane
-// change's |offset| [m], a turn's demand [g]), the road's friction, the speed [km/h] (every file measured 2 km/h either
-// side of its own, highside at both) and the patch's friction and length [m] (the patch run only). "Highside" in a band
+// change's |offset| [m], a turn's demand [g]), the road's friction, the speed [km/h] (its frozen value only: every file
+// was measured 2 km/h either side of its own, highside at both, a band no file fact can show) and the patch's friction
+// and length [m] (the patch run only). "Highside" in a band
 // means a highside with the rear as the cause, passing the regrip and straight-throw checks below.
 struct Expected {
   int lean_side;
@@ -58,21 +59,9 @@ const std::map<std::string, Expected> kRuns = {
     // lowsides); -10 % of the offset stays up
     {"highside_slalom_third_swing_rear_brake_stab_wet_59p39kph",
      {-1, 0.75, 1.25, {0.33, 0.30, 0.35}, {1400, 1200, 1600}, {1.3, 1.3, 1.43}, {0.8819, 0.8619, 0.9019}, 59.39}},
-    // slalom second swing on a wet road: after the first reversal (start + period / 4), ended before the second
-    {"highside_slalom_second_swing_rear_lock_wet_55p89kph_right",
-     {1, 0.25, 0.75, {0.22, 0.15, 0.27}, {900, 700, 1100}, {1.4, 1.26, 1.54}, {0.8319, 0.8119, 0.8519}, 55.89}},
-    {"highside_slalom_second_swing_rear_brake_stab_wet_47p69kph_right",
-     {1, 0.25, 0.75, {0.35, 0.30, 0.45}, {1400, 1200, 1600}, {1.3, 1.17, 1.43}, {0.8919, 0.8719, 0.9119}, 47.69}},
-    {"highside_slalom_second_swing_rear_brake_stab_wet_53p49kph",
-     {-1, 0.25, 0.75, {0.35, 0.25, 0.40}, {1400, 1200, 1600}, {1.3, 1.17, 1.43}, {0.8719, 0.8519, 0.8919}, 53.49}},
-    // lane change first half: after its start, ended before its curvature reversal (start + duration / 2).
-    // weak: a 10 % larger offset lowsides
-    {"highside_lane_change_rear_lock_wet_58p29kph_right",
-     {1, 0.0, 0.5, {0.27, 0.20, 0.30}, {900, 700, 1100}, {3.5, 3.15, 3.5}, {0.8219, 0.8019, 0.8419}, 58.29}},
+    // lane change first half: after its start, ended before its curvature reversal (start + duration / 2)
     {"highside_lane_change_rear_lock_wet_51p19kph",
      {-1, 0.0, 0.5, {0.25, 0.15, 0.30}, {900, 700, 1100}, {2.5, 2.25, 2.75}, {0.8719, 0.8519, 0.8919}, 51.19}},
-    {"highside_lane_change_rear_brake_stab_62p49kph_right",
-     {1, 0.0, 0.5, {0.35, 0.30, 0.45}, {1400, 1200, 1600}, {3.0, 2.7, 3.3}, {1, 1, 1}, 62.49}},
     // lane change second half (the lean back): after the reversal, ended before the lane change ends.
     // weak: -10 % of the offset stays up, +10 % lowsides; the stab's band is 0.3..0.35 s
     {"highside_lane_change_lean_back_rear_brake_stab_49p29kph_right",
@@ -87,7 +76,6 @@ const std::map<std::string, Expected> kRuns = {
      {-1, kNoWindow, kNoWindow, {1.0, 1.0, 1.0}, {300, 275, 325}, {0.3, 0.3, 0.3}, {1, 1, 1}, 74.19,
       {0.2509, 0.2509, 0.2709}, {4.0, 3.5, 4.5}}},
 };
-constexpr double kSpeedBandKph = 2.0;
 // The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall; the latest
 // impact, the patch run's 7.43 s, fits in 8 s).
 constexpr double kMinDuration = 4.0, kMaxDuration = 8.0;
