@@ -16,5 +16,7 @@ inline const std::set<std::string> kEighthHighsides = {
     "highside_lane_change_lean_back_rear_brake_stab_49p29kph_right",
     "highside_lane_change_lean_back_rear_brake_stab_wet_57p79kph",
     "highside_patch_rear_brake_74p19kph",
+    // added after the review: a run whose novelty acts (the dry patch at the release; without it a lowside)
+    "highside_rear_lock_dry_patch_release_wet_64p29kph_right",
 };
 }  // namespace moto::test

@@ -45,6 +45,9 @@ struct Expected {
   Band lock_s, lock_Nm, geo, mu;
   double kph;
   Band patch_mu{}, patch_m{};
+  // The release-on-patch run: the lock begins on the wet road and is released on a dry patch (friction 1), where the
+  // rear regrips; without the patch the same lock lowsides (the file's header).
+  bool release_on_patch = false;
 };
 const double kNoWindow = std::nan("");
 // Every file shuts the throttle while braking (a tau_D action of 0 over the brake's interval). A 900 N m set is a
@@ -75,6 +78,12 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_patch_rear_brake_74p19kph",
      {-1, kNoWindow, kNoWindow, {1.0, 1.0, 1.0}, {300, 275, 325}, {0.3, 0.3, 0.3}, {1, 1, 1}, 74.19,
       {0.2509, 0.2509, 0.2709}, {4.0, 3.5, 4.5}}},
+    // added after the set's review: the lock on a wet road of 0.7819 released on a dry patch of 8.93 m (the road
+    // station v0 4.25..4.75 s); patches ending at v0 4.6 and 5.0 s (6.25, 13.39 m) highside, at v0 4.4 s lowside; a
+    // patch of 0.9519 highsides, 0.9019 lowsides; locks of 0.26, 0.27 s and 0.35 s lowside
+    {"highside_rear_lock_dry_patch_release_wet_64p29kph_right",
+     {1, kNoWindow, kNoWindow, {0.30, 0.28, 0.33}, {900, 700, 1100}, {0.35, 0.33, 0.37}, {0.7819, 0.7619, 0.8019},
+      64.29, {1.0, 0.9519, 1.0}, {8.93, 6.25, 13.39}, true}},
 };
 // The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall; the latest
 // impact, the patch run's 7.43 s, fits in 8 s).
@@ -165,7 +174,7 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
       // The patch run: one patch, of the part's digits, at its frozen friction and length, inside their bands.
       BOOST_TEST_REQUIRE(s.road.patches.size() == 1u, name);
       const double pmu = test::scenario_input(s, InputKey::patch_mu), plen = test::scenario_input(s, InputKey::patch_m);
-      BOOST_TEST(has_digits(pmu, 1e4, false), name << ": patch friction " << pmu);
+      BOOST_TEST((x.release_on_patch ? pmu == 1.0 : has_digits(pmu, 1e4, false)), name << ": patch friction " << pmu);
       BOOST_TEST((frozen(pmu, x.patch_mu) && inside(pmu, x.patch_mu)), name << ": patch friction " << pmu);
       BOOST_TEST((std::abs(plen - x.patch_m.value) <= 1e-6 && inside(plen, x.patch_m)), name << ": patch " << plen << " m");
       BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.entry_duration == 0.0), name << ": not a steady turn");
@@ -212,6 +221,16 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
       const auto [t0, len] = manoeuvre_clock(s);
       BOOST_TEST((t_first > t0 + x.from * len && t_end < t0 + x.to * len),
                  name << ": the lock (" << t_first << ".." << t_end << " s) outside its place on the path");
+    } else if (x.release_on_patch) {
+      // The release on the dry patch: the cause and the lock's first sample on the wet road (the friction under the
+      // rear below the midpoint between the road's value and the patch's), the lock's last sample (the release) on
+      // the patch (exactly the patch's value: past its edge, where the smoothstep is complete).
+      const int c_mu_r = test::extra_column(rec, "road_mu_r");
+      BOOST_TEST_REQUIRE(c_mu_r >= 0);
+      const double mu_patch = s.road.patches.at(0).friction, mu_mid = 0.5 * (s.road.friction + mu_patch);
+      BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause on the patch");
+      BOOST_TEST(rec.samples[k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins on the patch");
+      BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == mu_patch, name << ": the lock is not released on the patch");
     } else {
       // The patch run: the cause and the lock's first sample on the patch (the friction under the rear below the
       // midpoint between the patch's value and the dry road's 1), the lock's last sample (the release) on the dry road
