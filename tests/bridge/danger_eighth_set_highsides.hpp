@@ -18,5 +18,7 @@ inline const std::set<std::string> kEighthHighsides = {
     "highside_patch_rear_brake_74p19kph",
     // added after the review: a run whose novelty acts (the dry patch at the release; without it a lowside)
     "highside_rear_lock_dry_patch_release_wet_64p29kph_right",
+    // added after the review: a run whose novelty acts (the trailing front brake; without it a lowside)
+    "highside_rear_lock_front_brake_trailing_66p49kph_right",
 };
 }  // namespace moto::test

@@ -48,6 +48,9 @@ struct Expected {
   // The release-on-patch run: the lock begins on the wet road and is released on a dry patch (friction 1), where the
   // rear regrips; without the patch the same lock lowsides (the file's header).
   bool release_on_patch = false;
+  // The trailing-front run: a steady turn without a patch, the front brake [N m] set with the lock at the same station
+  // and held past its release; without it the same lock lowsides (the file's header). {0, 0, 0}: no front brake.
+  Band front_Nm{0.0, 0.0, 0.0};
 };
 const double kNoWindow = std::nan("");
 // Every file shuts the throttle while braking (a tau_D action of 0 over the brake's interval). A 900 N m set is a
@@ -84,6 +87,11 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_rear_lock_dry_patch_release_wet_64p29kph_right",
      {1, kNoWindow, kNoWindow, {0.30, 0.28, 0.33}, {900, 700, 1100}, {0.35, 0.33, 0.37}, {0.7819, 0.7619, 0.8019},
       64.29, {1.0, 0.9519, 1.0}, {8.93, 6.25, 13.39}, true}},
+    // added after the set's review: a 900 N m lock of 0.35 s with the front brake at 200 N m held 0.7 s from the same
+    // station. Weak: 0.37 s lowsides, a front hold of 0.5 s lowsides, 0.42 g and a road of 0.97 lowside
+    {"highside_rear_lock_front_brake_trailing_66p49kph_right",
+     {1, kNoWindow, kNoWindow, {0.35, 0.33, 0.36}, {900, 700, 1100}, {0.40, 0.38, 0.40}, {1, 0.99, 1}, 66.49, {}, {},
+      false, {200, 150, 250}}},
 };
 // The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall; the latest
 // impact, the patch run's 7.43 s, fits in 8 s).
@@ -170,7 +178,17 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
     BOOST_TEST((!drive->add && drive->value == 0.0 && drive->station == brake->station &&
                 drive->duration == brake->duration),
                name << ": the throttle is not shut while braking");
-    if (std::isnan(x.from)) {
+    const io::InputEvent* front = test::first_action(s, iu::tau_Bf);
+    if (x.front_Nm.value > 0.0) {
+      // The trailing front: set (not added) at the lock's station, held longer than the lock, its torque in its band.
+      BOOST_TEST_REQUIRE(front != nullptr, name);
+      const double f = test::scenario_input(s, InputKey::front_brake_Nm);
+      BOOST_TEST((!front->add && front->station == brake->station && front->duration > brake->duration), name);
+      BOOST_TEST((frozen(f, x.front_Nm) && inside(f, x.front_Nm)), name << ": front brake " << f << " N m");
+      BOOST_TEST(s.road.patches.empty(), name);
+      BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.entry_duration == 0.0), name << ": not a steady turn");
+    } else if (std::isnan(x.from)) {
+      BOOST_TEST(front == nullptr, name << ": a front brake");
       // The patch run: one patch, of the part's digits, at its frozen friction and length, inside their bands.
       BOOST_TEST_REQUIRE(s.road.patches.size() == 1u, name);
       const double pmu = test::scenario_input(s, InputKey::patch_mu), plen = test::scenario_input(s, InputKey::patch_m);
@@ -179,6 +197,7 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
       BOOST_TEST((std::abs(plen - x.patch_m.value) <= 1e-6 && inside(plen, x.patch_m)), name << ": patch " << plen << " m");
       BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.entry_duration == 0.0), name << ": not a steady turn");
     } else {
+      BOOST_TEST(front == nullptr, name << ": a front brake");
       BOOST_TEST(s.road.patches.empty(), name);
       BOOST_TEST((s.type == io::ManoeuvreType::slalom || s.type == io::ManoeuvreType::lane_change), name);
     }
@@ -221,6 +240,8 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
       const auto [t0, len] = manoeuvre_clock(s);
       BOOST_TEST((t_first > t0 + x.from * len && t_end < t0 + x.to * len),
                  name << ": the lock (" << t_first << ".." << t_end << " s) outside its place on the path");
+    } else if (x.front_Nm.value > 0.0) {
+      // The trailing front: a steady turn, no place on a path or patch to check (its front brake: the file facts).
     } else if (x.release_on_patch) {
       // The release on the dry patch: the cause and the lock's first sample on the wet road (the friction under the
       // rear below the midpoint between the road's value and the patch's), the lock's last sample (the release) on
