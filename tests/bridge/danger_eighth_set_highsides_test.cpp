@@ -35,8 +35,9 @@ struct Band {
 // the fractions [from, to] of the manoeuvre's length (a slalom's period or a lane change's duration) after its start
 // within which the lock's first and last samples lie (the patch run: none, its patch checks instead); and the inputs
 // with their bands: the brake's duration [s] (lock_s) and torque [N m] (lock_Nm), the geometry (a slalom's or lane
-// change's |offset| [m], a turn's demand [g]), the road's friction, the speed [km/h] (every file measured 2 km/h either
-// side of its own, highside at both) and the patch's friction and length [m] (the patch run only). "Highside" in a band
+// change's |offset| [m], a turn's demand [g]), the road's friction, the speed [km/h] (its frozen value only: every file
+// was measured 2 km/h either side of its own, highside at both, a band no file fact can show) and the patch's friction
+// and length [m] (the patch run only). "Highside" in a band
 // means a highside with the rear as the cause, passing the regrip and straight-throw checks below.
 struct Expected {
   int lean_side;
@@ -44,6 +45,12 @@ struct Expected {
   Band lock_s, lock_Nm, geo, mu;
   double kph;
   Band patch_mu{}, patch_m{};
+  // The release-on-patch run: the lock begins on the wet road and is released on a dry patch (friction 1), where the
+  // rear regrips; without the patch the same lock lowsides (the file's header).
+  bool release_on_patch = false;
+  // The trailing-front run: a steady turn without a patch, the front brake [N m] set with the lock at the same station
+  // and held past its release; without it the same lock lowsides (the file's header). {0, 0, 0}: no front brake.
+  Band front_Nm{0.0, 0.0, 0.0};
 };
 const double kNoWindow = std::nan("");
 // Every file shuts the throttle while braking (a tau_D action of 0 over the brake's interval). A 900 N m set is a
@@ -58,21 +65,9 @@ const std::map<std::string, Expected> kRuns = {
     // lowsides); -10 % of the offset stays up
     {"highside_slalom_third_swing_rear_brake_stab_wet_59p39kph",
      {-1, 0.75, 1.25, {0.33, 0.30, 0.35}, {1400, 1200, 1600}, {1.3, 1.3, 1.43}, {0.8819, 0.8619, 0.9019}, 59.39}},
-    // slalom second swing on a wet road: after the first reversal (start + period / 4), ended before the second
-    {"highside_slalom_second_swing_rear_lock_wet_55p89kph_right",
-     {1, 0.25, 0.75, {0.22, 0.15, 0.27}, {900, 700, 1100}, {1.4, 1.26, 1.54}, {0.8319, 0.8119, 0.8519}, 55.89}},
-    {"highside_slalom_second_swing_rear_brake_stab_wet_47p69kph_right",
-     {1, 0.25, 0.75, {0.35, 0.30, 0.45}, {1400, 1200, 1600}, {1.3, 1.17, 1.43}, {0.8919, 0.8719, 0.9119}, 47.69}},
-    {"highside_slalom_second_swing_rear_brake_stab_wet_53p49kph",
-     {-1, 0.25, 0.75, {0.35, 0.25, 0.40}, {1400, 1200, 1600}, {1.3, 1.17, 1.43}, {0.8719, 0.8519, 0.8919}, 53.49}},
-    // lane change first half: after its start, ended before its curvature reversal (start + duration / 2).
-    // weak: a 10 % larger offset lowsides
-    {"highside_lane_change_rear_lock_wet_58p29kph_right",
-     {1, 0.0, 0.5, {0.27, 0.20, 0.30}, {900, 700, 1100}, {3.5, 3.15, 3.5}, {0.8219, 0.8019, 0.8419}, 58.29}},
+    // lane change first half: after its start, ended before its curvature reversal (start + duration / 2)
     {"highside_lane_change_rear_lock_wet_51p19kph",
      {-1, 0.0, 0.5, {0.25, 0.15, 0.30}, {900, 700, 1100}, {2.5, 2.25, 2.75}, {0.8719, 0.8519, 0.8919}, 51.19}},
-    {"highside_lane_change_rear_brake_stab_62p49kph_right",
-     {1, 0.0, 0.5, {0.35, 0.30, 0.45}, {1400, 1200, 1600}, {3.0, 2.7, 3.3}, {1, 1, 1}, 62.49}},
     // lane change second half (the lean back): after the reversal, ended before the lane change ends.
     // weak: -10 % of the offset stays up, +10 % lowsides; the stab's band is 0.3..0.35 s
     {"highside_lane_change_lean_back_rear_brake_stab_49p29kph_right",
@@ -86,8 +81,18 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_patch_rear_brake_74p19kph",
      {-1, kNoWindow, kNoWindow, {1.0, 1.0, 1.0}, {300, 275, 325}, {0.3, 0.3, 0.3}, {1, 1, 1}, 74.19,
       {0.2509, 0.2509, 0.2709}, {4.0, 3.5, 4.5}}},
+    // added after the set's review: the lock on a wet road of 0.7819 released on a dry patch of 8.93 m (the road
+    // station v0 4.25..4.75 s); patches ending at v0 4.6 and 5.0 s (6.25, 13.39 m) highside, at v0 4.4 s lowside; a
+    // patch of 0.9519 highsides, 0.9019 lowsides; locks of 0.26, 0.27 s and 0.35 s lowside
+    {"highside_rear_lock_dry_patch_release_wet_64p29kph_right",
+     {1, kNoWindow, kNoWindow, {0.30, 0.28, 0.33}, {900, 700, 1100}, {0.35, 0.33, 0.37}, {0.7819, 0.7619, 0.8019},
+      64.29, {1.0, 0.9519, 1.0}, {8.93, 6.25, 13.39}, true}},
+    // added after the set's review: a 900 N m lock of 0.35 s with the front brake at 200 N m held 0.7 s from the same
+    // station. Weak: 0.37 s lowsides, a front hold of 0.5 s lowsides, 0.42 g and a road of 0.97 lowside
+    {"highside_rear_lock_front_brake_trailing_66p49kph_right",
+     {1, kNoWindow, kNoWindow, {0.35, 0.33, 0.36}, {900, 700, 1100}, {0.40, 0.38, 0.40}, {1, 0.99, 1}, 66.49, {}, {},
+      false, {200, 150, 250}}},
 };
-constexpr double kSpeedBandKph = 2.0;
 // The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall; the latest
 // impact, the patch run's 7.43 s, fits in 8 s).
 constexpr double kMinDuration = 4.0, kMaxDuration = 8.0;
@@ -173,15 +178,26 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
     BOOST_TEST((!drive->add && drive->value == 0.0 && drive->station == brake->station &&
                 drive->duration == brake->duration),
                name << ": the throttle is not shut while braking");
-    if (std::isnan(x.from)) {
+    const io::InputEvent* front = test::first_action(s, iu::tau_Bf);
+    if (x.front_Nm.value > 0.0) {
+      // The trailing front: set (not added) at the lock's station, held longer than the lock, its torque in its band.
+      BOOST_TEST_REQUIRE(front != nullptr, name);
+      const double f = test::scenario_input(s, InputKey::front_brake_Nm);
+      BOOST_TEST((!front->add && front->station == brake->station && front->duration > brake->duration), name);
+      BOOST_TEST((frozen(f, x.front_Nm) && inside(f, x.front_Nm)), name << ": front brake " << f << " N m");
+      BOOST_TEST(s.road.patches.empty(), name);
+      BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.entry_duration == 0.0), name << ": not a steady turn");
+    } else if (std::isnan(x.from)) {
+      BOOST_TEST(front == nullptr, name << ": a front brake");
       // The patch run: one patch, of the part's digits, at its frozen friction and length, inside their bands.
       BOOST_TEST_REQUIRE(s.road.patches.size() == 1u, name);
       const double pmu = test::scenario_input(s, InputKey::patch_mu), plen = test::scenario_input(s, InputKey::patch_m);
-      BOOST_TEST(has_digits(pmu, 1e4, false), name << ": patch friction " << pmu);
+      BOOST_TEST((x.release_on_patch ? pmu == 1.0 : has_digits(pmu, 1e4, false)), name << ": patch friction " << pmu);
       BOOST_TEST((frozen(pmu, x.patch_mu) && inside(pmu, x.patch_mu)), name << ": patch friction " << pmu);
       BOOST_TEST((std::abs(plen - x.patch_m.value) <= 1e-6 && inside(plen, x.patch_m)), name << ": patch " << plen << " m");
       BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.entry_duration == 0.0), name << ": not a steady turn");
     } else {
+      BOOST_TEST(front == nullptr, name << ": a front brake");
       BOOST_TEST(s.road.patches.empty(), name);
       BOOST_TEST((s.type == io::ManoeuvreType::slalom || s.type == io::ManoeuvreType::lane_change), name);
     }
@@ -224,6 +240,18 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
       const auto [t0, len] = manoeuvre_clock(s);
       BOOST_TEST((t_first > t0 + x.from * len && t_end < t0 + x.to * len),
                  name << ": the lock (" << t_first << ".." << t_end << " s) outside its place on the path");
+    } else if (x.front_Nm.value > 0.0) {
+      // The trailing front: a steady turn, no place on a path or patch to check (its front brake: the file facts).
+    } else if (x.release_on_patch) {
+      // The release on the dry patch: the cause and the lock's first sample on the wet road (the friction under the
+      // rear below the midpoint between the road's value and the patch's), the lock's last sample (the release) on
+      // the patch (exactly the patch's value: past its edge, where the smoothstep is complete).
+      const int c_mu_r = test::extra_column(rec, "road_mu_r");
+      BOOST_TEST_REQUIRE(c_mu_r >= 0);
+      const double mu_patch = s.road.patches.at(0).friction, mu_mid = 0.5 * (s.road.friction + mu_patch);
+      BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause on the patch");
+      BOOST_TEST(rec.samples[k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins on the patch");
+      BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == mu_patch, name << ": the lock is not released on the patch");
     } else {
       // The patch run: the cause and the lock's first sample on the patch (the friction under the rear below the
       // midpoint between the patch's value and the dry road's 1), the lock's last sample (the release) on the dry road
