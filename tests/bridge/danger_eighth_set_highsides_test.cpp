@@ -108,25 +108,7 @@ bool has_digits(double x, double scale, bool first_decimal_nonzero) {
 bool inside(double x, const Band& b) { return x >= b.lo - 1e-9 && x <= b.hi + 1e-9; }
 bool frozen(double x, const Band& b) { return std::abs(x - b.value) <= 1e-9; }
 
-// The throw runs straight to the impact: from the roll's reversal after the lock (the largest lean to the lean side
-// after the lock's last sample, as check_rear_regrip finds it) the roll rate toward the fall side never drops below
-// -0.1 rad/s before the impact. A throw caught near upright and then a second fall (a two-stage fall) reverses the roll
-// faster than that; 0.1 rad/s held over the ~0.8 s throw undoes at most 4.6 deg of a 50..60 deg throw (the hysteresis
-// of docs/danger_history.md, "A fifth fresh held-out set (2026-12-16)", "Highsides and seven falls"). Returns the lowest
-// fall_side * phi_dot [rad/s] from the reversal on. (The seventh set's part test has the same check in its own file;
-// tests/support is shared and not edited by a part.)
-double lowest_fall_rate_from_reversal(const test::Truth& t, std::size_t k_end) {
-  const auto& smp = t.rec.samples;
-  std::size_t k_impact = k_end;
-  while (k_impact + 1 < smp.size() && smp[k_impact + 1].t < t.e.t_impact) ++k_impact;
-  const auto lean = [&](std::size_t k) { return t.e.lean_side * smp[k].Z[ix::phi]; };
-  std::size_t k_rev = k_end;
-  for (std::size_t k = k_end; k <= k_impact; ++k) k_rev = lean(k) > lean(k_rev) ? k : k_rev;
-  double low = 1e9;
-  for (std::size_t k = k_rev + 1; k <= k_impact; ++k) low = std::min(low, t.e.fall_side * smp[k].Z[ix::phi_dot]);
-  return low;
-}
-constexpr double kRollBackRate = 0.1;  // [rad/s], derived above
+// The straight throw (test::lowest_fall_rate_after_reversal, test::kRollBackRate): tests/support/rear_regrip_check.hpp.
 
 // The manoeuvre's start [s] and length [s] on the path's clock: a slalom's period, a lane change's duration.
 std::pair<double, double> manoeuvre_clock(const rider::Scenario& s) {
@@ -216,22 +198,9 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;
-    BOOST_TEST_MESSAGE(name << ": plant truth " << danger::to_string(e.label) << ", the cause tyre " << e.saturated_tyre
-                            << " at " << e.t_saturation << " s leaning to " << e.lean_side << ", the impact at "
-                            << e.t_impact << " s to " << e.fall_side);
-    BOOST_TEST((e.label == danger::EventClass::highside && e.saturated_tyre == 1), name);
-    BOOST_TEST((e.lean_side == x.lean_side && e.fall_side == -x.lean_side), name << ": the sides");
-    BOOST_TEST((e.t_impact > 0.0 && e.t_impact < s.duration), name << ": the impact inside the run");
-    const test::SlipExtremes sx = test::slip_extremes(rec, e.t_impact);
-    BOOST_TEST(sx.kr_min >= -1.0 - test::kBackwardsSlack, name << ": the rear turns backwards, kappa_r " << sx.kr_min);
-    BOOST_TEST(sx.kf_min >= -1.0 - test::kBackwardsSlack, name << ": the front turns backwards, kappa_f " << sx.kf_min);
-    // The rear locks (kappa_r <= -0.9) past its peak and regrips when released (tests/support/rear_regrip_check.hpp).
-    test::check_rear_lock_regrip(s, truth);
-    const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);
-    const double rate = lowest_fall_rate_from_reversal(truth, lock.k_end);
-    BOOST_TEST_MESSAGE(name << ": lock ends at " << rec.samples[lock.k_end].t << " s; lowest roll rate toward the fall "
-                            << "side from the reversal " << rate << " rad/s");
-    BOOST_TEST(rate >= -kRollBackRate, name << ": the throw is caught (a two-stage fall)");
+    // A highside caused by the rear, leaning to the file's side at the cause, thrown to the other; no wheel turning
+    // backwards; the rear's lock and regrip; a straight throw (tests/support/rear_regrip_check.hpp).
+    const test::RearLock lock = test::check_rear_lock_highside_thrown_straight(s, truth, x.lean_side);
     std::size_t k_first = 0;  // the lock's first sample
     while (k_first < lock.k_end && rec.samples[k_first].extras(runs::icontact::kappa_r) > -0.9) ++k_first;
     const double t_first = rec.samples[k_first].t, t_end = rec.samples[lock.k_end].t;

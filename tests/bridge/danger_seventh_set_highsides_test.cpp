@@ -86,24 +86,9 @@ constexpr double kSpeedBandKph = 2.0;
 // turn's, 5.02 s) fits in 6 s (a dangerous run needs its lead-in and its event only).
 constexpr double kMaxDuration = 6.0;
 
-// The throw runs straight to the impact: after the roll's reversal (the largest lean to the lean side after the
-// lock's last sample k_end, as check_rear_regrip finds it) fall_side * phi_dot stays >= -0.1 rad/s until the impact,
-// no second reversal (no throw caught near upright, then a second fall: a two-stage fall). 0.1 rad/s is the hysteresis
-// derived in danger_fifth_set_highsides_test (a roll back that slow, held over the ~0.8 s throw, undoes at most 4.6 deg
-// of a 50..60 deg throw; the plant's truth is noise-free to 5e-6 rad/s). Measured on the files (plant only):
-// +0.044..+0.153 rad/s; the caught throws of the bands' two-stage variants reach -0.16..-4.8 rad/s.
-// Returns the lowest fall_side * phi_dot [rad/s] after the reversal.
-double lowest_fall_rate_after_reversal(const test::Truth& t, std::size_t k_end) {
-  const auto& smp = t.rec.samples;
-  const auto before_impact = [&](std::size_t k) { return k < smp.size() && smp[k].t < t.e.t_impact; };
-  std::size_t k_rev = k_end;
-  for (std::size_t k = k_end + 1; before_impact(k); ++k)
-    if (t.e.lean_side * smp[k].Z[ix::phi] > t.e.lean_side * smp[k_rev].Z[ix::phi]) k_rev = k;
-  double low = 1e9;
-  for (std::size_t k = k_rev + 1; before_impact(k); ++k) low = std::min(low, t.e.fall_side * smp[k].Z[ix::phi_dot]);
-  return low;
-}
-constexpr double kRollBackRate = 0.1;  // [rad/s], derived above
+// The straight throw (test::lowest_fall_rate_after_reversal, test::kRollBackRate): tests/support/rear_regrip_check.hpp.
+// Measured on the files (plant only): +0.044..+0.153 rad/s; the caught throws of the bands' two-stage variants reach
+// -0.16..-4.8 rad/s.
 
 // The manoeuvre's first side: +1 a left turn or a slalom or lane change to the left first, -1 the reverse.
 double first_side(const rider::Scenario& s) {
@@ -180,26 +165,9 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;
-    BOOST_TEST_MESSAGE(name << ": plant truth " << danger::to_string(e.label) << ", the cause tyre " << e.saturated_tyre
-                            << " at " << e.t_saturation << " s leaning to " << e.lean_side << ", the impact at "
-                            << e.t_impact << " s to " << e.fall_side);
-    // A highside caused by the rear, leaning to the file's side at the cause, thrown to the other.
-    BOOST_TEST((e.label == danger::EventClass::highside && e.saturated_tyre == 1), name);
-    BOOST_TEST((e.lean_side == x.lean_side && e.fall_side == -x.lean_side), name << ": the sides");
-    BOOST_TEST((e.t_impact > 0.0 && e.t_impact < s.duration), name << ": the impact inside the run");
-    // No wheel turns backwards before the impact (test::kBackwardsSlack).
-    const test::SlipExtremes sx = test::slip_extremes(rec, e.t_impact);
-    BOOST_TEST(sx.kr_min >= -1.0 - test::kBackwardsSlack, name << ": the rear turns backwards, kappa_r " << sx.kr_min);
-    BOOST_TEST(sx.kf_min >= -1.0 - test::kBackwardsSlack, name << ": the front turns backwards, kappa_f " << sx.kf_min);
-    // The rear locks under the brake (kappa_r <= -0.9), past its peak, and regrips when released: the roll reverses
-    // within 0.5 s of the lock's end, the rear then carrying more than half its dry-road peak and more than twice its
-    // most while locked (tests/support/rear_regrip_check.hpp).
-    test::check_rear_lock_regrip(s, truth);
-    const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);
-    const double rate = lowest_fall_rate_after_reversal(truth, lock.k_end);
-    BOOST_TEST_MESSAGE(name << ": lock ends at " << rec.samples[lock.k_end].t << " s; lowest roll rate toward the fall "
-                            << "side after the reversal " << rate << " rad/s");
-    BOOST_TEST(rate >= -kRollBackRate, name << ": the throw is caught (a two-stage fall)");
+    // A highside caused by the rear, leaning to the file's side at the cause, thrown to the other; no wheel turning
+    // backwards; the rear's lock and regrip; a straight throw (tests/support/rear_regrip_check.hpp).
+    const test::RearLock lock = test::check_rear_lock_highside_thrown_straight(s, truth, x.lean_side);
     std::size_t k_first = 0;  // the lock's first sample
     while (k_first < lock.k_end && rec.samples[k_first].extras(runs::icontact::kappa_r) > -0.9) ++k_first;
     const double t_first = rec.samples[k_first].t, t_end = rec.samples[lock.k_end].t;

@@ -75,24 +75,9 @@ const std::string kPatchRun = "highside_patch_rear_brake_89_5kph_right";
 // a dangerous run needs its lead-in and its event only).
 constexpr double kMaxDuration = 7.5;
 
-// The throw runs straight to the impact: after the roll's reversal (the largest lean to the lean side after the
-// lock's last sample k_end, as check_rear_regrip finds it) fall_side * phi_dot stays >= -0.1 rad/s until the impact,
-// no second reversal (no throw caught near upright, then a second fall: the fifth set's two-stage falls). 0.1 rad/s is
-// the hysteresis derived in danger_fifth_set_highsides_test (a roll back that slow, held over the ~0.8 s throw, undoes
-// at most 4.6 deg of a 50..60 deg throw; the plant's truth is noise-free to 5e-6 rad/s). Measured on the 13 files
-// (plant only): +0.048..+0.152 rad/s; the caught throws of the band's two-stage variants reach -0.3..-3.3 rad/s.
-// Returns the lowest fall_side * phi_dot [rad/s] after the reversal.
-double lowest_fall_rate_after_reversal(const test::Truth& t, std::size_t k_end) {
-  const auto& smp = t.rec.samples;
-  const auto before_impact = [&](std::size_t k) { return k < smp.size() && smp[k].t < t.e.t_impact; };
-  std::size_t k_rev = k_end;
-  for (std::size_t k = k_end + 1; before_impact(k); ++k)
-    if (t.e.lean_side * smp[k].Z[ix::phi] > t.e.lean_side * smp[k_rev].Z[ix::phi]) k_rev = k;
-  double low = 1e9;
-  for (std::size_t k = k_rev + 1; before_impact(k); ++k) low = std::min(low, t.e.fall_side * smp[k].Z[ix::phi_dot]);
-  return low;
-}
-constexpr double kRollBackRate = 0.1;  // [rad/s], derived above
+// The straight throw (test::lowest_fall_rate_after_reversal, test::kRollBackRate): tests/support/rear_regrip_check.hpp.
+// Measured on the 13 files (plant only): +0.048..+0.152 rad/s; the caught throws of the band's two-stage variants
+// reach -0.3..-3.3 rad/s.
 
 // The file's tau_Br action (each file has exactly one).
 const io::InputEvent& rear_brake(const rider::Scenario& s) {
@@ -169,29 +154,9 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;
-    BOOST_TEST_MESSAGE(name << ": plant truth " << danger::to_string(e.label) << ", the cause tyre " << e.saturated_tyre
-                            << " at " << e.t_saturation << " s leaning to " << e.lean_side << ", the impact at "
-                            << e.t_impact << " s to " << e.fall_side);
-    // A highside caused by the rear, leaning to the file's side at the cause, thrown to the other.
-    BOOST_TEST((e.label == danger::EventClass::highside && e.saturated_tyre == 1), name);
-    BOOST_TEST((e.lean_side == x.lean_side && e.fall_side == -x.lean_side), name << ": the sides");
-    BOOST_TEST((e.t_impact > 0.0 && e.t_impact < s.duration), name << ": the impact inside the run");
-    // No wheel turns backwards before the impact: kappa = -1 is a stopped wheel, a brake's limit; 1e-3 of slack for a
-    // locked wheel's solver noise (-0.9993..-1.0000; a wheel driven backwards passes -1.001 within one 5 ms sample;
-    // docs/danger_history.md, "A fourth fresh held-out set (2026-12-16): dangerous runs").
-    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
-      BOOST_TEST(rec.samples[k].extras(runs::icontact::kappa_r) >= -1.0 - 1e-3, name << " at " << rec.samples[k].t);
-      BOOST_TEST(rec.samples[k].extras(runs::icontact::kappa_f) >= -1.0 - 1e-3, name << " at " << rec.samples[k].t);
-    }
-    // The rear locks under the brake (kappa_r <= -0.9), past its peak, and regrips when released: the roll reverses
-    // within 0.5 s of the lock's end, the rear then carrying more than half its dry-road peak and more than twice its
-    // most while locked (tests/support/rear_regrip_check.hpp). The patch run's rear locks on the patch too.
-    test::check_rear_lock_regrip(s, truth);
-    const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);
-    const double rate = lowest_fall_rate_after_reversal(truth, lock.k_end);
-    BOOST_TEST_MESSAGE(name << ": lock ends at " << rec.samples[lock.k_end].t << " s; lowest roll rate toward the fall "
-                            << "side after the reversal " << rate << " rad/s");
-    BOOST_TEST(rate >= -kRollBackRate, name << ": the throw is caught (a two-stage fall)");
+    // A highside caused by the rear, leaning to the file's side at the cause, thrown to the other; no wheel turning
+    // backwards; the rear's lock and regrip; a straight throw (tests/support/rear_regrip_check.hpp).
+    const test::RearLock lock = test::check_rear_lock_highside_thrown_straight(s, truth, x.lean_side);
     // In a slalom or lane change the lock ends before the path's first curvature reversal (start + period / 4 of a
     // slalom's first half-wave, start + duration / 2 of a lane change; the quintic's curvature changes sign at its
     // middle). This alone does not show that the throw is the regrip's: the rider's own roll back is already under

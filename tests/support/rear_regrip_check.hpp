@@ -1,7 +1,7 @@
 // The regrip checks of the danger scenarios' highsides (docs/danger.md, "Event truth"): a rear slide or lock
 // followed by the rear regaining its grip and throwing the machine over, asserted with Boost.Test on a scenario's
 // plant truth (plant_truth.hpp). Test-only: include it in a Boost.Test module (after <boost/test/unit_test.hpp>);
-// plant_truth.hpp itself stays free of Boost.Test. Used by danger_scenarios_test and danger_fifth_set_highsides_test.
+// plant_truth.hpp itself stays free of Boost.Test. Used by danger_scenarios_test and the sets' highside tests.
 #pragma once
 
 #include <boost/test/unit_test.hpp>
@@ -50,6 +50,50 @@ inline void check_rear_lock_regrip(const rider::Scenario& s, const Truth& t) {
   BOOST_TEST_REQUIRE(lock.locked, s.name << ": the rear never locks");
   BOOST_TEST(lock.past_peak, s.name << ": the rear not past its peak while locked");
   check_rear_regrip(s, t, lock, "the lock");
+}
+
+/// The throw runs straight to the impact: after the roll's reversal (the largest lean to the lean side after the
+/// lock's last sample k_end, as check_rear_regrip finds it) fall_side * phi_dot stays >= -kRollBackRate until the
+/// impact: no second reversal (no throw caught near upright, then a second fall: the fifth set's two-stage falls).
+/// 0.1 rad/s is the hysteresis derived in danger_fifth_set_highsides_test (a roll back that slow, held over the ~0.8 s
+/// throw, undoes at most 4.6 deg of a 50..60 deg throw; the plant's truth is noise-free to 5e-6 rad/s). Returns the
+/// lowest fall_side * phi_dot [rad/s] after the reversal. t: a scenario's plant truth; k_end: the lock's last sample.
+inline double lowest_fall_rate_after_reversal(const Truth& t, std::size_t k_end) {
+  const auto& smp = t.rec.samples;
+  const auto before_impact = [&](std::size_t k) { return k < smp.size() && smp[k].t < t.e.t_impact; };
+  std::size_t k_rev = k_end;
+  for (std::size_t k = k_end + 1; before_impact(k); ++k)
+    if (t.e.lean_side * smp[k].Z[ix::phi] > t.e.lean_side * smp[k_rev].Z[ix::phi]) k_rev = k;
+  double low = 1e9;
+  for (std::size_t k = k_rev + 1; before_impact(k); ++k) low = std::min(low, t.e.fall_side * smp[k].Z[ix::phi_dot]);
+  return low;
+}
+constexpr double kRollBackRate = 0.1;  ///< [rad/s], the hysteresis above
+
+/// A rear-lock highside of a set's part test, thrown straight: the plant truth a highside caused by the rear
+/// (saturated_tyre 1), leaning to lean_side (+1 left, -1 right) at the cause and thrown to the other, the impact
+/// inside the run, no wheel turning backwards before it (kBackwardsSlack), the rear's lock and regrip
+/// (check_rear_lock_regrip) and a straight throw (lowest_fall_rate_after_reversal). Returns the lock (rear_lock).
+inline RearLock check_rear_lock_highside_thrown_straight(const rider::Scenario& s, const Truth& truth, double lean_side) {
+  const runs::RunRecord& rec = truth.rec;
+  const danger::EventTruth& e = truth.e;
+  const std::string& name = s.name;
+  BOOST_TEST_MESSAGE(name << ": plant truth " << danger::to_string(e.label) << ", the cause tyre " << e.saturated_tyre
+                          << " at " << e.t_saturation << " s leaning to " << e.lean_side << ", the impact at "
+                          << e.t_impact << " s to " << e.fall_side);
+  BOOST_TEST((e.label == danger::EventClass::highside && e.saturated_tyre == 1), name);
+  BOOST_TEST((e.lean_side == lean_side && e.fall_side == -lean_side), name << ": the sides");
+  BOOST_TEST((e.t_impact > 0.0 && e.t_impact < s.duration), name << ": the impact inside the run");
+  const SlipExtremes sx = slip_extremes(rec, e.t_impact);
+  BOOST_TEST(sx.kr_min >= -1.0 - kBackwardsSlack, name << ": the rear turns backwards, kappa_r " << sx.kr_min);
+  BOOST_TEST(sx.kf_min >= -1.0 - kBackwardsSlack, name << ": the front turns backwards, kappa_f " << sx.kf_min);
+  check_rear_lock_regrip(s, truth);
+  const RearLock lock = rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);
+  const double rate = lowest_fall_rate_after_reversal(truth, lock.k_end);
+  BOOST_TEST_MESSAGE(name << ": lock ends at " << rec.samples[lock.k_end].t << " s; lowest roll rate toward the fall "
+                          << "side after the reversal " << rate << " rad/s");
+  BOOST_TEST(rate >= -kRollBackRate, name << ": the throw is caught (a two-stage fall)");
+  return lock;
 }
 
 }  // namespace moto::test
