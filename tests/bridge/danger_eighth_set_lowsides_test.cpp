@@ -1,9 +1,10 @@
 // The lowsides of the eighth fresh held-out set (docs/danger_history.md, "An eighth fresh held-out set
 // (2026-12-17)", "Lowsides"): what each file states about its plant truth and that its main input lies inside the
 // band measured around it. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
-// monitor, no estimator. 20 plant runs: the 16 files, and four of them with one thing taken away (the
+// monitor, no estimator. 22 plant runs: the 17 files, and five of them with one thing taken away (the
 // throttle-on-patch file without its patch, the late rider with the default preview, the mixed lane change
-// without its throttle, the rider's drive after a brake without the brake), each of which stays up.
+// without its throttle, the rider's drive after a brake without the brake, the rider's rear brake after a throttle
+// held off from the throttle's end), each of which stays up.
 #define BOOST_TEST_MODULE danger_eighth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -28,12 +29,13 @@ enum class Mech {
   throttle_patch,  // drive torque added on a patch: the rear driven (kappa_r > 0) at the cause, on the patch
   throttle_spin,   // drive torque added on a wet road, no patch: the rear driven at the cause and spun (kappa_r > 1)
   rider_drive,     // no drive torque scripted: the rider's speed loop drives the rear past its peak on the wet patch
+  rider_brake,     // no brake torque scripted: the rider's speed loop brakes the rear after an added throttle and locks it
   patch,           // a patch met at lean: the cause's tyre on the lowest patch, no brake or drive action at the cause
   wet,             // a wet road, no action: neither tyre braked nor driven at the cause
 };
 // The one thing taken away in the file's second run, which stays up (measured; docs/danger_history.md, the part's
 // table): it shows what the file's mechanism needs.
-enum class Without { nothing, patch, preview, throttle, brake };
+enum class Without { nothing, patch, preview, throttle, brake, rider_rear_brake_after_throttle };
 struct Expected {
   int tyre, side;  // cause tyre (0 front, 1 rear); side leaned to at the cause and fallen to (+1 right, -1 left)
   Mech mech;
@@ -54,6 +56,9 @@ const std::map<std::string, Expected> kRuns = {
     {"lowside_patch_slalom_second_cycle_88p91kph", {0, -1, Mech::patch, K::sole_patch_mu, 0.2001, 0.4001}},
     {"lowside_rider_drive_after_brake_wet_61p41kph",
      {1, -1, Mech::rider_drive, K::front_brake_set_Nm, 350, 600, Without::brake}},
+    // Added after the review: the rider's own rear brake after a throttle (the band's throttle; +450 N m stays up).
+    {"lowside_rider_rear_brake_after_throttle_71p81kph",
+     {1, -1, Mech::rider_brake, K::throttle_added_Nm, 500, 1000, Without::rider_rear_brake_after_throttle}},
     {"lowside_rear_brake_across_turn_in_58p91kph", {1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 500, 1200}},
     {"lowside_rear_brake_long_clothoid_wet_78p21kph", {1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 360, 840}},
     {"lowside_rear_brake_low_lean_142p71kph_right", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 540, 1260}},
@@ -80,6 +85,16 @@ rider::Scenario without(rider::Scenario s, Without w) {
       for (auto& a : s.input_events)
         if (a.input == iu::tau_Bf) a.value = 0.0;
       break;
+    case Without::rider_rear_brake_after_throttle: {
+      // The rider coasts after the throttle: the rear brake set to 0 N m from the station v0 (at_time + duration) of
+      // the added throttle to past the run's end, as the file's header measured it.
+      for (const auto& a : s.input_events)
+        if (a.input == iu::tau_D && a.add && a.value > 0.0) {
+          s.input_events.push_back({iu::tau_Br, a.station + s.speed * a.duration, s.duration, 0.0, 0.0, false});
+          break;
+        }
+      break;
+    }
   }
   return s;
 }
@@ -96,7 +111,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   std::set<std::string> names;
   for (const auto& [name, x] : kRuns) names.insert(name);
   BOOST_TEST((names == test::kEighthLowsides));
-  BOOST_TEST(names.size() == 16u);
+  BOOST_TEST(names.size() == 17u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -184,6 +199,20 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         BOOST_TEST(sx.kr_max > 1.0, name << ": the rear does not spin");
         BOOST_TEST(on_patch("road_mu_r"), name << ": the rear not on the wet patch at the cause");
         break;
+      case Mech::rider_brake: {
+        // The rider's own rear brake: no brake torque scripted, the throttle over at the cause (the rider's drive 0),
+        // the rear braked and locked past its peak while locked (as rear_brake).
+        for (const auto& a : s.input_events) BOOST_TEST(!(a.input == iu::tau_Br || a.input == iu::tau_Bf), name);
+        BOOST_TEST(c.u[iu::tau_D] == 0.0, name);
+        BOOST_TEST(c.u[iu::tau_Br] > 0.0, name);
+        BOOST_TEST(kappa_r < 0.0, name);
+        const int c_mu_r = test::extra_column(rec, "road_mu_r");
+        BOOST_TEST_REQUIRE(c_mu_r >= 0);
+        const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1, c_mu_r);
+        BOOST_TEST(lock.locked, name << ": the rear never locks");
+        BOOST_TEST(lock.past_peak, name << ": the rear not past its peak while locked");
+        break;
+      }
       case Mech::patch:
         BOOST_TEST(on_patch(x.tyre == 0 ? "road_mu_f" : "road_mu_r"), name << ": the cause's tyre not on the patch");
         BOOST_TEST(c.u[iu::tau_Bf] == 0.0, name);
@@ -206,6 +235,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
                  name << " with one thing taken away (" << static_cast<int>(x.without) << "): " << danger::to_string(t.e.label));
     }
   }
-  // Sides: 8 of the part's 16 runs fall to the right (docs/danger_history.md, the part's table).
+  // Sides: 8 of the part's 17 runs fall to the right (docs/danger_history.md, the part's table).
   BOOST_TEST(right == 8);
 }
