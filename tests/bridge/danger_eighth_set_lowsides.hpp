@@ -18,6 +18,7 @@ inline const std::set<std::string> kEighthLowsides = {
     "lowside_rear_brake_across_turn_in_58p91kph",
     "lowside_rider_drive_after_brake_wet_61p41kph",
     "lowside_rider_rear_brake_after_throttle_71p81kph",
+    "lowside_rider_rear_brake_steady_turn_86p51kph_right",
     "lowside_rear_brake_long_clothoid_wet_78p21kph",
     "lowside_rear_brake_low_lean_142p71kph_right",
     "lowside_rear_brake_slalom_68p31kph",

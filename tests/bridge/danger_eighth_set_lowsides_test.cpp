@@ -1,10 +1,10 @@
 // The lowsides of the eighth fresh held-out set (docs/danger_history.md, "An eighth fresh held-out set
 // (2026-12-17)", "Lowsides"): what each file states about its plant truth and that its main input lies inside the
 // band measured around it. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
-// monitor, no estimator. 22 plant runs: the 17 files, and five of them with one thing taken away (the
+// monitor, no estimator. 24 plant runs: the 18 files, and six of them with one thing taken away (the
 // throttle-on-patch file without its patch, the late rider with the default preview, the mixed lane change
-// without its throttle, the rider's drive after a brake without the brake, the rider's rear brake after a throttle
-// held off from the throttle's end), each of which stays up.
+// without its throttle, the rider's drive after a brake without the brake, the two rider's rear brakes after a
+// throttle held off from the throttle's end), each of which stays up.
 #define BOOST_TEST_MODULE danger_eighth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -59,6 +59,8 @@ const std::map<std::string, Expected> kRuns = {
     // Added after the review: the rider's own rear brake after a throttle (the band's throttle; +450 N m stays up).
     {"lowside_rider_rear_brake_after_throttle_71p81kph",
      {1, -1, Mech::rider_brake, K::throttle_added_Nm, 500, 1000, Without::rider_rear_brake_after_throttle}},
+    {"lowside_rider_rear_brake_steady_turn_86p51kph_right",
+     {1, 1, Mech::rider_brake, K::throttle_added_Nm, 500, 1000, Without::rider_rear_brake_after_throttle}},
     {"lowside_rear_brake_across_turn_in_58p91kph", {1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 500, 1200}},
     {"lowside_rear_brake_long_clothoid_wet_78p21kph", {1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 360, 840}},
     {"lowside_rear_brake_low_lean_142p71kph_right", {1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 540, 1260}},
@@ -111,7 +113,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   std::set<std::string> names;
   for (const auto& [name, x] : kRuns) names.insert(name);
   BOOST_TEST((names == test::kEighthLowsides));
-  BOOST_TEST(names.size() == 17u);
+  BOOST_TEST(names.size() == 18u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -235,6 +237,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
                  name << " with one thing taken away (" << static_cast<int>(x.without) << "): " << danger::to_string(t.e.label));
     }
   }
-  // Sides: 8 of the part's 17 runs fall to the right (docs/danger_history.md, the part's table).
-  BOOST_TEST(right == 8);
+  // Sides: 9 of the part's 18 runs fall to the right (docs/danger_history.md, the part's table).
+  BOOST_TEST(right == 9);
 }
