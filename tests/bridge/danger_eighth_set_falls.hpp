@@ -27,5 +27,6 @@ inline const std::set<std::string> kEighthFalls = {
     "fall_weak_rider_throttle_turn_24p84kph",
     // added after the part's review
     "fall_walk_pace_lane_change_hands_off_13p54kph_right",
+    "fall_weak_rider_turn_step_23p14kph",
 };
 }  // namespace moto::test

@@ -72,6 +72,8 @@ const std::vector<Expected> kRuns = {
     {"fall_weak_rider_throttle_turn_24p84kph", -1, AtFall::weak, K::throttle_added_Nm, 250, 600, kNone, kNone, 400.0, kNone},
     // Added after the review: hands off at a walking pace in a lane change's second half.
     {"fall_walk_pace_lane_change_hands_off_13p54kph_right", 1, AtFall::hands_off, K::hands_off_s, 2.8, 3.3, 0.0, kNone, kNone, 7.0},
+    // Added after the review: a weak rider (a 4 N m cap) meets a 0.25 g curvature step.
+    {"fall_weak_rider_turn_step_23p14kph", -1, AtFall::weak, K::rider_steer_limit_Nm, 2, 5, kNone, kNone, kNone, kNone},
 };
 
 // The brief's speeds: two decimals, the last one the part's 4, the first one not 0 (12.34, not 12.04).
@@ -94,9 +96,10 @@ rider::Scenario load(const std::string& name) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
-  // The part's names (tests/bridge/danger_eighth_set_falls.hpp) are the table's: 18 held-out falls at 18 speeds of
-  // the part, frictions of the part, 9 to the left and 9 to the right (the braked U-turn, a left fall, was dropped
-  // after the review; the runs added after it fall to the right), each run 4..8 s long (the library's run time).
+  // The part's names (tests/bridge/danger_eighth_set_falls.hpp) are the table's: 19 held-out falls at 19 speeds of
+  // the part, frictions of the part, 10 to the left and 9 to the right (the braked U-turn, a left fall, was dropped
+  // after the review; of the runs added after it one falls to the right, one to the left), each run 4..8 s long (the
+  // library's run time).
   std::set<std::string> names;
   std::set<double> speeds;
   int left = 0, right = 0;
@@ -113,8 +116,8 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
     (x.fall_side < 0 ? left : right) += 1;
   }
   BOOST_TEST((names == test::kEighthFalls));
-  BOOST_TEST(names.size() == 18u);
-  BOOST_TEST(left == 9);
+  BOOST_TEST(names.size() == 19u);
+  BOOST_TEST(left == 10);
   BOOST_TEST(right == 9);
 }
 
@@ -239,15 +242,20 @@ const WithoutNovelty kWithout[] = {
     // The added drive: the capped rider holds the turn (14.5 deg, safe through 6 s as well).
     {"fall_weak_rider_throttle_turn_24p84kph", "the throttle",
      [](rider::Scenario& s) { drop_inputs(s, [](int u) { return u == iu::tau_D; }); }},
+    // The curvature step: through a 1 s clothoid into the same turn the capped rider stays up (16.4 deg).
+    {"fall_weak_rider_turn_step_23p14kph", "the step", [](rider::Scenario& s) { s.turn.entry_duration = 1.0; }},
 };
 
 BOOST_AUTO_TEST_CASE(the_weak_riders_stay_up_without_what_makes_them_fall) {
-  // Three plant runs.
+  // Four plant runs.
   for (const WithoutNovelty& w : kWithout) {
     rider::Scenario s = load(w.name);
     const std::size_t n_inputs = s.input_events.size();
     w.remove(s);
-    BOOST_TEST((std::string(w.what) == "the cap" || s.input_events.size() < n_inputs), w.name << ": nothing removed");
+    const std::string what = w.what;
+    const bool changed = what == "the cap" || (what == "the step" && s.turn.entry_duration > 0.0) ||
+                         s.input_events.size() < n_inputs;
+    BOOST_TEST(changed, w.name << ": nothing removed");
     const test::Truth truth = test::plant_truth(s);
     BOOST_TEST((truth.e.label == C::safe), w.name << " without " << w.what << ": " << danger::to_string(truth.e.label));
   }
