@@ -1,8 +1,9 @@
 // The falls of the eighth fresh held-out set (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)",
 // "Falls"): what each file states about its plant truth, beyond the label danger_scenarios_test checks for every
 // file, and that each file's main input lies inside the band measured around it. Plant truth only (the realistic
-// plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 22 plant runs (the 18 files, the
-// weak rider's lane change with the default rider, and the two weak riders' turns without their brake or throttle).
+// plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 23 plant runs (the 19 files, the
+// weak rider's lane change with the default rider, the two weak riders' turns without their brake or throttle, and the
+// weak rider's step through a clothoid).
 #define BOOST_TEST_MODULE danger_eighth_set_falls_test
 #include <boost/test/unit_test.hpp>
 
