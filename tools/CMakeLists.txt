@@ -9,3 +9,4 @@ add_subdirectory(adaptation_tuning)  # moto_adaptation_tuning: docs/observer.md 
 add_subdirectory(truth_integration_study)  # moto_truth_integration_study: docs/benchmarks.md, "The impact instant localized within the step"
 add_subdirectory(danger_label)  # moto_danger_label: docs/danger.md, "Held-out protocol"
 add_subdirectory(lateral_modes)  # moto_lateral_modes: docs/observer.md sec. 11.8, "Lateral offset modes"
+add_subdirectory(standstill_calibration)  # moto_standstill_compare: docs/observer.md sec. 11.9, "Standstill calibration"

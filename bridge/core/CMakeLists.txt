@@ -6,6 +6,7 @@ add_library(moto_bridge
   src/sensor_log.cpp
   src/offline_estimate.cpp
   src/sensor_noise.cpp
+  src/standstill_calibration.cpp
   src/channel_sets.cpp
   src/estimation_run.cpp
   src/gnuplot.cpp

@@ -612,3 +612,6 @@ if(TARGET moto_adaptation_tuning)
   moto_tool_refusal(out_is_a_file "${PROJECT_SOURCE_DIR}/README.md|--select2|${_wy_fz}"
     "moto_adaptation_tuning: OUT_DIR '${PROJECT_SOURCE_DIR}/README.md': cannot be created")
 endif()
+# The standstill gyro calibration (docs/observer.md sec. 11.9): closed form, its stream, the observer's
+# start, and two Jourdain-plant straights through the suite (no Simbody).
+moto_add_test(NAME standstill_calibration_test SOURCES standstill_calibration_test.cpp LIBS moto::suite moto::estimator_io)

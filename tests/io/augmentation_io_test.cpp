@@ -578,3 +578,37 @@ BOOST_AUTO_TEST_CASE(gains_json_and_header_carry_the_resistance_prior) {
   const std::string h = io::augmented_gain_header(d, "MOTO_OBS", "prior.h");
   BOOST_TEST(contains(h, "Rolling-resistance prior f_r0 = 0.015 (range 0.01..0.02)"), h.substr(0, 2000));
 }
+
+namespace {
+const std::string kCalibration = "\n[calibration]\nstandstill_s = 10.0\n";
+}  // namespace
+
+// [calibration] (the standstill gyro calibration, docs/observer.md sec. 11.9): read with prior_std and a
+// random-walk gyro bias, off when absent (the shipped imu_aug.toml: the run as before), on in the
+// exploratory imu_aug_standstill.toml at 10 s; refused, one line naming the file and the key, without
+// prior_std (the steady gain has no prior to set), without a gyro-bias state, with a Gauss-Markov gyro
+// bias (the prior std is derived for a random walk), with standstill_s <= 0, beyond 600 s, not a number,
+// missing, and an unknown key.
+BOOST_AUTO_TEST_CASE(calibration_is_read_and_bad_values_are_refused) {
+  const obs::Augmentation a = io::load_augmentation_from_string(with_prior() + kCalibration, "good.toml");
+  BOOST_TEST(a.calibration.on());
+  BOOST_TEST(a.calibration.standstill_s == 10.0);
+  BOOST_TEST(!io::load_augmentation_from_string(with_prior(), "good.toml").calibration.on());
+  BOOST_TEST(!io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml")).calibration.on());
+  const obs::Augmentation x =
+      io::load_augmentation(test::source_path("data/augmentation/exploratory/imu_aug_standstill.toml"));
+  BOOST_TEST(x.calibration.standstill_s == 10.0);
+  BOOST_TEST(io::load_augmentation_from_string(replace(with_prior() + kCalibration, "standstill_s = 10.0", "standstill_s = 600.0"), "cap.toml")
+                 .calibration.standstill_s == obs::kMaxStandstill);  // the cap itself is allowed
+  expect_refusal(kGood + kCalibration, "bad.toml: calibration: ");  // no prior_std
+  expect_refusal(replace(with_prior(), "prior_std = 0.01", "prior_std = 0.01\ntime_constant = 100.0") + kCalibration,
+                 "bad.toml: calibration: ");  // a Gauss-Markov gyro bias
+  expect_refusal(replace(replace(with_prior(), "gyro_bias_z", "accel_bias_y"), "prior_std = 0.01", "prior_std = 0.1") +
+                     kCalibration,
+                 "bad.toml: calibration: ");  // no gyro bias to calibrate
+  for (const char* t : {"standstill_s = 0.0", "standstill_s = -1.0", "standstill_s = 600.001", "standstill_s = 1e300",
+                        "standstill_s = \"ten\""})
+    expect_refusal(replace(with_prior() + kCalibration, "standstill_s = 10.0", t), "calibration.standstill_s");
+  expect_refusal(replace(with_prior() + kCalibration, "standstill_s = 10.0\n", ""), "calibration.standstill_s");
+  expect_refusal(with_prior() + kCalibration + "seconds = 3.0\n", "calibration.seconds");
+}

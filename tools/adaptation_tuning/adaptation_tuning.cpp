@@ -103,6 +103,7 @@
 #include "moto/estimator/units.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/suite/paper_suite.hpp"
+#include "bias_variants.hpp"
 
 using namespace moto;
 namespace fs = std::filesystem;
@@ -133,11 +134,8 @@ struct Point {
   double alarm_fall = 0.0;                            ///< [s] alarm_fall_time (sec. 11.6); 0: absent
 };
 
-struct Variant {
-  std::string name;
-  std::uint64_t seed;
-  bool draw;  ///< false: imu.toml's biases
-};
+using tools::Variant;
+using tools::all_variants;
 
 /// One run's figures per (plant, scenario), in the order the suite returns them.
 struct Row {
@@ -148,44 +146,12 @@ struct Row {
   int alarms = -1;
 };
 
-/// Every variant of the measurement stream (header): A the suite's; B..E seen (sec. 11.3, 11.4); F, G, H
-/// new for the ship rule of sec. 11.5, drawn as B..E.
-const std::vector<Variant>& all_variants() {
-  static const std::vector<Variant> v{{"A", 20241010, false}, {"B", 20261216, true}, {"C", 20261217, true},
-                                      {"D", 20261218, true},  {"E", 20261219, true}, {"F", 20261220, true},
-                                      {"G", 20261221, true},  {"H", 20261222, true}};
-  return v;
-}
-
 bool is_straight(const std::string& n) { return n.rfind("straight_", 0) == 0; }
 bool is_rider_mass(const std::string& n) { return n.rfind("rider_mass_", 0) == 0; }
 
-/// imu.toml with the six biases replaced by the variant's draw (header), written to dir.
+/// imu.toml with the six biases replaced by the variant's draw (bias_variants.hpp), written to dir.
 std::string sensor_file(const fs::path& dir, const Variant& v, std::vector<double>& biases) {
-  const std::string src = kSource + "/data/sensors/imu.toml";
-  biases.clear();
-  if (!v.draw) return src;
-  std::mt19937_64 g(v.seed);
-  for (int i = 0; i < 6; ++i) {
-    const double u = static_cast<double>(g() >> 11) * 0x1.0p-53;  // [0, 1)
-    const double b = i < 3 ? 0.03 : 0.003;                        // [m/s^2], [rad/s]
-    biases.push_back(b * (2.0 * u - 1.0));
-  }
-  std::ifstream in(src);
-  const fs::path path = dir / ("imu_" + v.name + ".toml");
-  std::ofstream out(path);
-  std::size_t next = 0;
-  for (std::string line; std::getline(in, line);) {
-    if (line.rfind("bias = ", 0) == 0 && next < biases.size()) {
-      std::ostringstream s;
-      s.precision(17);
-      s << "bias = " << biases[next++];
-      line = s.str();
-    }
-    out << line << "\n";
-  }
-  if (next != biases.size()) throw std::runtime_error("imu.toml: expected six 'bias = ' lines");
-  return path.string();
+  return tools::sensor_file(kSource + "/data/sensors/imu.toml", dir, v, biases);
 }
 
 /// base (default imu_aug.toml) with its [adaptation] replaced by the point's (none for floor 0),

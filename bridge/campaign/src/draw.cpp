@@ -90,9 +90,10 @@ void run_settings(const Setup& su, const rider::Scenario& nominal, const rider::
     const bool imu = uses_imu(setting);
     const std::string label = run["scenario"].get<std::string>() + "/" + run["plant"].get<std::string>() + "/" +
                               (imu ? std::string("imu") : setting);
-    bridge::SensorNoise noise(imu ? imu_true : su.paper_set, nominal.sample_rate,
-                              bridge::seed_from_label(label, d.noise_seed), /*enabled=*/imu);
-    auto ob = make_observer(su, nominal, setting, X0);
+    const std::uint64_t seed = bridge::seed_from_label(label, d.noise_seed);
+    bridge::SensorNoise noise(imu ? imu_true : su.paper_set, nominal.sample_rate, seed, /*enabled=*/imu);
+    const bridge::RideSensors ride{&imu_true, nominal.sample_rate, seed};  // a standstill calibration's (sec. 11.9)
+    auto ob = make_observer(su, nominal, setting, X0, ride);
     const auto e = bridge::run_estimation(rec, imu ? y_imu : y_paper, *ob, noise, X0, window, scales);
     nlohmann::json r = run;
     r["setting"] = setting;

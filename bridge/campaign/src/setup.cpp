@@ -155,11 +155,11 @@ bool uses_imu(const std::string& setting) {
 }
 
 std::unique_ptr<obs::Observer> make_observer(const Setup& su, const rider::Scenario& s, const std::string& setting,
-                                             const State& X0) {
+                                             const State& X0, const bridge::RideSensors& ride) {
   const suite::SettingSpec* spec = suite::find_setting(setting);
   if (!spec) throw std::invalid_argument("no setting '" + setting + "'");
   std::string description;  // the suite's one-line text; a campaign's results carry the setting name
-  return spec->make({su.designs->at(s.vehicle_file), s, X0}, description);
+  return spec->make({su.designs->at(s.vehicle_file), s, X0, &ride}, description);
 }
 
 }  // namespace moto::campaign

@@ -149,13 +149,13 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
       if ((spec.inputs & bit) && f.key == input_key(static_cast<InputFlag>(bit))) r.inputs.push_back(f);
   for (const InputFile& f : plant_inputs(sh.scenario_files.at(job.scenario), job.plant == runs::PlantKind::realistic))
     r.inputs.push_back(f);
-  std::unique_ptr<obs::Observer> ob = spec.make({sh.designs.at(s.vehicle_file), s, X0}, r.observer);
   // Sensors are sampled on the scenario's sample grid; the paper-set settings are noise-free, as in
   // the paper. Every IMU setting of the run gets the same noise realisation (label ".../imu").
-  bridge::SensorNoise noise(spec.imu ? sh.imu_set : sh.paper_set, s.sample_rate,
-                            bridge::seed_from_label(s.name + "/" + plant + "/" + (spec.imu ? "imu" : to_string(setting)),
-                                                    sh.opt->seed),
-                            /*enabled=*/spec.imu);
+  const std::uint64_t seed =
+      bridge::seed_from_label(s.name + "/" + plant + "/" + (spec.imu ? "imu" : to_string(setting)), sh.opt->seed);
+  const bridge::RideSensors ride{&sh.imu_set, s.sample_rate, seed};  // a standstill calibration's sensor model
+  std::unique_ptr<obs::Observer> ob = spec.make({sh.designs.at(s.vehicle_file), s, X0, &ride}, r.observer);
+  bridge::SensorNoise noise(spec.imu ? sh.imu_set : sh.paper_set, s.sample_rate, seed, /*enabled=*/spec.imu);
   // The observer's model vehicle (with an augmentation's resistance prior, docs/observer.md sec. 11.7):
   // the tap records the resistance estimates on it, and the normal loads are estimated on it.
   const VehicleDesigns& vd = sh.designs.at(s.vehicle_file);

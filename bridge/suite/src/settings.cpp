@@ -118,9 +118,20 @@ std::unique_ptr<obs::Observer> make_paper_aug(const ObserverInputs& in, std::str
 }
 std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::string& d) {
   d = augmented_text(in.designs.aug_imu) + ", IMU sensors with noise and bias";
-  if (in.designs.aug_imu.front().augmentation.has_prior()) {  // the file's prior_std: the Kalman gain from P_0
-    d += obs::describe(in.designs.aug_imu.front().augmentation, in.designs.aug_imu.front().base.sensors).runtime;
-    return std::make_unique<obs::AugmentedTimeVaryingObserver>(in.designs.aug_imu);
+  const obs::AugmentedDesign& front = in.designs.aug_imu.front();
+  if (front.augmentation.has_prior()) {  // the file's prior_std: the Kalman gain from P_0
+    d += obs::describe(front.augmentation, front.base.sensors).runtime;
+    auto ob = std::make_unique<obs::AugmentedTimeVaryingObserver>(in.designs.aug_imu);
+    if (front.augmentation.calibration.on()) {  // docs/observer.md sec. 11.9: from the ride's sensor model only
+      if (!in.ride) throw std::invalid_argument("imu+aug: the standstill calibration needs the ride's sensor model");
+      const bridge::StandstillCalibration c = bridge::standstill_calibration(front.augmentation, *in.ride);
+      bridge::apply_standstill_calibration(front, c, *ob);
+      std::ostringstream t;
+      t.precision(3);
+      t << "; gyro biases from a " << front.augmentation.calibration.standstill_s << " s standstill calibration";
+      d += t.str();
+    }
+    return ob;
   }
   return std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_imu);
 }

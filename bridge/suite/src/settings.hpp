@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "moto/bridge/standstill_calibration.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/kalman_augmented_model.hpp"
 #include "moto/estimator/observer/kalman_model.hpp"
@@ -57,6 +58,9 @@ struct ObserverInputs {
   const VehicleDesigns& designs;
   const rider::Scenario& scenario;
   const State& X0;  ///< the prior (paper initial estimate)
+  /// The ride's sensor model (its set, rate, noise seed), for an augmentation's standstill calibration
+  /// (docs/observer.md sec. 11.9); null: a calibrated augmentation is refused.
+  const bridge::RideSensors* ride = nullptr;
 };
 
 /// The input files of the suite a setting's observer is built from (bit flags of

@@ -75,6 +75,24 @@ obs::Augmentation read(const TomlReader& root) {
     // The fall after an alarm (docs/observer.md sec. 11.6): optional; absent = fall_time throughout.
     a.adaptation.alarm_fall_time = t->number_or("alarm_fall_time", 0.0, Range::positive(), "s");
   }
+  if (const std::optional<TomlReader> t = root.optional_table("calibration")) {  // docs/observer.md sec. 11.9
+    // The calibrated states start from a prior std N / sqrt(T) combined with the walk over T: the
+    // time-varying gain's P_0 (a steady gain has no prior to set).
+    if (!a.has_prior())
+      root.fail("calibration", "the calibration sets the time-varying gain's prior; allowed only with prior_std on every [[disturbance]]");
+    bool gyro = false;
+    for (const obs::DisturbanceSpec& s : a.states) {
+      if (!obs::is_gyro_bias(s.kind)) continue;
+      gyro = true;
+      // The prior std of sec. 11.9 is derived for a random walk (a Gauss-Markov bias would revert over T).
+      if (s.time_constant != 0.0)
+        root.fail("calibration", std::string("the calibration's prior is derived for random-walk gyro biases; ") +
+                                     obs::to_string(s.kind) + " has time_constant > 0");
+    }
+    if (!gyro)
+      root.fail("calibration", "calibrates the gyro biases; allowed only with a gyro_bias_x, gyro_bias_y or gyro_bias_z [[disturbance]]");
+    a.calibration.standstill_s = t->number("standstill_s", Range{0.0, obs::kMaxStandstill, false, true}, "s");
+  }
   root.reject_unknown_keys();
   return a;
 }

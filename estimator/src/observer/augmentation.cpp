@@ -127,6 +127,9 @@ VehicleParams with_resistance_prior(const VehicleParams& p, const Augmentation& 
 bool is_resistance(Disturbance k) {
   return k == Disturbance::resistance_front || k == Disturbance::resistance_rear || k == Disturbance::resistance_total;
 }
+bool is_gyro_bias(Disturbance k) {
+  return k == Disturbance::gyro_bias_x || k == Disturbance::gyro_bias_y || k == Disturbance::gyro_bias_z;
+}
 
 double resistance_moment(const VehicleParams& p, const Augmentation& a, const Eigen::VectorXd& d) {
   double sum = 0.0;  // [N m]

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "moto/bridge/standstill_calibration.hpp"
 #include "moto/estimator/danger/thresholds.hpp"
 #include "moto/estimator/observer/observer.hpp"
 #include "moto/io/campaign_loader.hpp"
@@ -45,8 +46,9 @@ Setup make_setup(const std::string& campaign_file);
 bool uses_imu(const std::string& setting);
 
 /// The observer of `setting` for scenario s with prior X0, built by the suite's table row
-/// (nominal vehicle, the setting's gain or filter; docs/paper_suite.md).
+/// (nominal vehicle, the setting's gain or filter; docs/paper_suite.md); ride: the run's sensor model
+/// (for an augmentation's standstill calibration, docs/observer.md sec. 11.9).
 std::unique_ptr<obs::Observer> make_observer(const Setup& su, const rider::Scenario& s, const std::string& setting,
-                                             const State& X0);
+                                             const State& X0, const bridge::RideSensors& ride);
 
 }  // namespace moto::campaign

@@ -81,12 +81,26 @@ struct ResistancePrior {
 /// [-] Largest prior coefficient or range end a file may give (io::load_augmentation refuses more).
 constexpr double kMaxRollingResistancePrior = 0.05;
 
+/// A zero-rate gyro calibration at standstill before the ride (docs/observer.md sec. 11.9): the run starts
+/// the gyro-bias states at the mean of standstill_s seconds of standstill gyro samples of the ride's own
+/// sensor model (bridge/standstill_calibration.hpp). standstill_s = 0: off (the prior of the file).
+struct GyroCalibration {
+  double standstill_s = 0.0;  ///< [s] T, the standstill time averaged, in (0, kMaxStandstill]; 0 = off
+  bool on() const { return standstill_s > 0.0; }
+};
+/// [s] Longest standstill a file may give (io::load_augmentation refuses more): ten minutes, far beyond
+/// an ignition-on wait, so the sample count T f_s stays bounded.
+constexpr double kMaxStandstill = 600.0;
+/// True for gyro_bias_x, gyro_bias_y, gyro_bias_z (the states a standstill calibration sets).
+bool is_gyro_bias(Disturbance kind);
+
 /// A selection of disturbance states (loaded from data/augmentation/*.toml, io/augmentation_loader.hpp).
 struct Augmentation {
   std::string name;
   std::vector<DisturbanceSpec> states;
   NoiseAdaptation adaptation;  ///< the file's [adaptation] (needs prior_std); off by default
   ResistancePrior resistance_prior;  ///< on the resistance_total state; off by default
+  GyroCalibration calibration;       ///< the file's [calibration] (needs prior_std); off by default
   int size() const { return static_cast<int>(states.size()); }
   /// True when every state has a prior_std > 0: the file asks for the time-varying gain (the loader
   /// refuses a partial set).

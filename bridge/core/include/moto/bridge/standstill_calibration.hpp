@@ -1,0 +1,63 @@
+// A zero-rate gyro calibration at standstill before the ride (docs/observer.md sec. 11.9; the
+// augmentation file's [calibration] standstill_s = T, obs::GyroCalibration).
+//
+// With ignition on and the machine still, each gyro reads its bias plus white noise (the earth's
+// rotation is absent from the plant and from this calibration alike). The calibration synthesises
+// n = round(T f_s) such samples with the ride's own sensor model (SensorNoise on the ride's sensor set:
+// its biases, its noise densities, at the ride's rate) from a noise stream of its own, seeded by
+// standstill_seed(ride seed), and takes each gyro channel's mean:
+//   b_hat_i = (1 / n) sum_j y_ij,   y_ij = b_i + sigma_i n_ij,   sigma_i = N_i sqrt(f_s),
+//   var(b_hat_i - b_i) = sigma_i^2 / n = N_i^2 / T   (n = T f_s).
+// The observer's bias state is a random walk of intensity q_i (the file's process_weight); the ride starts
+// at the end of the standstill, where the walk has moved from its mean over [0, T] by
+//   b(T) - (1 / T) int_0^T b(t) dt,   variance q_i T / 3   (the integral of a Brownian motion over [0, T], / T).
+// The two are independent, so the prior std of the calibrated state is
+//   sigma_0,i = sqrt(N_i^2 / T + q_i T / 3)   (sampled: sigma_i^2 / n in the first term),
+// with zero covariance to every other state (independent channels). Nothing of the plant's truth is
+// read: only synthesised sensor readings, as a real calibration sees.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "moto/estimator/observer/augmentation.hpp"
+#include "moto/estimator/sensors.hpp"
+
+namespace moto::obs {
+class AugmentedTimeVaryingObserver;
+}  // namespace moto::obs
+
+namespace moto::bridge {
+
+/// The sensor model of a ride's samples, as the run synthesises them (SensorNoise's arguments).
+struct RideSensors {
+  const SensorSet* set = nullptr;  ///< the ride's sensor set (its biases and noise densities)
+  double rate_hz = 0.0;            ///< [Hz] the ride's sample rate
+  std::uint64_t seed = 0;          ///< the ride's noise seed
+};
+
+/// The calibration's result: one entry per calibrated (gyro-bias) state of the augmentation.
+struct StandstillCalibration {
+  std::vector<int> states;  ///< indices into Augmentation::states (its gyro biases, file order)
+  Eigen::VectorXd mean;     ///< states.size() [rad/s] b_hat, the standstill mean
+  Eigen::VectorXd std;      ///< states.size() [rad/s] sigma_0, the prior std (header)
+  int samples = 0;          ///< n = round(T f_s)
+};
+
+/// The calibration's own noise stream, from the ride's seed (deterministic, apart from the ride's).
+std::uint64_t standstill_seed(std::uint64_t ride_seed);
+
+/// The calibration of `a` (a.calibration on) with the ride's sensor model r (header). Throws
+/// std::invalid_argument if the calibration is off, r has no set or a rate <= 0, T f_s rounds to no
+/// sample, or a gyro-bias state has no channel in the set.
+StandstillCalibration standstill_calibration(const obs::Augmentation& a, const RideSensors& r);
+
+/// Starts ob at the calibration: its disturbance estimates d (0 but the calibrated states: b_hat) and
+/// its prior time_varying_prior(d) with the calibrated states' variances sigma_0^2 (rows and columns
+/// otherwise zero for them). d is the first of ob's designs.
+void apply_standstill_calibration(const obs::AugmentedDesign& d, const StandstillCalibration& c,
+                                  obs::AugmentedTimeVaryingObserver& ob);
+
+}  // namespace moto::bridge

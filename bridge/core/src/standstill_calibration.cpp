@@ -1,0 +1,71 @@
+// Standstill gyro calibration (standstill_calibration.hpp, docs/observer.md sec. 11.9).
+#include "moto/bridge/standstill_calibration.hpp"
+
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+#include "moto/bridge/sensor_noise.hpp"
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
+
+namespace moto::bridge {
+
+std::uint64_t standstill_seed(std::uint64_t ride_seed) { return seed_from_label("standstill", ride_seed); }
+
+StandstillCalibration standstill_calibration(const obs::Augmentation& a, const RideSensors& r) {
+  if (!a.calibration.on()) throw std::invalid_argument("standstill calibration: the augmentation has none");
+  if (r.set == nullptr || !(r.rate_hz > 0.0) || !std::isfinite(r.rate_hz))
+    throw std::invalid_argument("standstill calibration: needs the ride's sensor set and a positive rate");
+  const double T = a.calibration.standstill_s;  // [s]
+  const long n = std::lround(T * r.rate_hz);
+  if (n < 1)
+    throw std::invalid_argument("standstill calibration: standstill_s = " + std::to_string(T) + " s is no sample at " +
+                                std::to_string(r.rate_hz) + " Hz");
+  StandstillCalibration c;
+  std::vector<int> channel;  // output row of each calibrated state in r.set
+  for (int i = 0; i < a.size(); ++i) {
+    if (!obs::is_gyro_bias(a.states[i].kind)) continue;
+    const int ch = obs::disturbance_channel(*r.set, a.states[i].kind);
+    if (ch < 0)
+      throw std::invalid_argument(std::string("standstill calibration: ") + obs::to_string(a.states[i].kind) +
+                                  " has no channel in sensor set '" + r.set->name + "'");
+    c.states.push_back(i);
+    channel.push_back(ch);
+  }
+  const Eigen::Index k = static_cast<Eigen::Index>(c.states.size());
+  // The machine still: the clean gyro reading is 0 (no earth rotation, as in the plant); the same
+  // SensorNoise as the ride's adds each channel's bias and white noise.
+  SensorNoise noise(*r.set, r.rate_hz, standstill_seed(r.seed));
+  const Eigen::VectorXd still = Eigen::VectorXd::Zero(r.set->size());  // m [output units]
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(k);                        // k [rad/s]
+  for (long j = 0; j < n; ++j) {
+    const Eigen::VectorXd y = noise.apply(still);
+    for (Eigen::Index s = 0; s < k; ++s) sum(s) += y(channel[s]);
+  }
+  c.samples = static_cast<int>(n);
+  c.mean = sum / static_cast<double>(n);
+  c.std.resize(k);
+  for (Eigen::Index s = 0; s < k; ++s) {
+    const double white = noise.sigma()(channel[s]) * noise.sigma()(channel[s]) / static_cast<double>(n);  // N^2 / T
+    const double walk = a.states[c.states[s]].process_weight * T / 3.0;                                   // q T / 3
+    c.std(s) = std::sqrt(white + walk);
+  }
+  return c;
+}
+
+void apply_standstill_calibration(const obs::AugmentedDesign& d, const StandstillCalibration& c,
+                                  obs::AugmentedTimeVaryingObserver& ob) {
+  Eigen::MatrixXd P0 = obs::time_varying_prior(d);          // n x n [state unit^2]
+  Eigen::VectorXd d0 = Eigen::VectorXd::Zero(d.augmentation.size());  // k [unit_of(kind)]
+  for (std::size_t s = 0; s < c.states.size(); ++s) {
+    const Eigen::Index z = ix::n + c.states[s];  // augmented index of the state
+    P0.row(z).setZero();
+    P0.col(z).setZero();
+    P0(z, z) = c.std(static_cast<Eigen::Index>(s)) * c.std(static_cast<Eigen::Index>(s));
+    d0(c.states[s]) = c.mean(static_cast<Eigen::Index>(s));
+  }
+  ob.set_prior(P0);
+  ob.set_disturbances(d0);
+}
+
+}  // namespace moto::bridge

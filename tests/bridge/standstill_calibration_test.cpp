@@ -1,0 +1,187 @@
+// Tests of bridge/core/src/standstill_calibration.cpp (docs/observer.md sec. 11.9): the standstill gyro
+// calibration's mean and prior std against the closed form, its own seeded stream, the observer's
+// start from it, and on a Jourdain-plant straight the lean error it removes: the yaw-gyro bias read as a
+// turn (sec. 11.8, lean v b_z / g).
+#define BOOST_TEST_MODULE standstill_calibration_test
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <string>
+#include <vector>
+#include <unistd.h>
+
+#include "moto/bridge/standstill_calibration.hpp"
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
+#include "moto/estimator/observer/design.hpp"
+#include "moto/estimator/units.hpp"
+#include "moto/io/augmentation_loader.hpp"
+#include "moto/io/sensor_loader.hpp"
+#include "moto/io/weights_loader.hpp"
+#include "moto/suite/paper_suite.hpp"
+#include "test_paths.hpp"
+#include "vehicles.hpp"
+
+using namespace moto;
+namespace fs = std::filesystem;
+
+namespace {
+const std::string kCalibrated = "data/augmentation/exploratory/imu_aug_standstill.toml";
+const SensorSet& imu_set() {
+  static const SensorSet s = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  return s;
+}
+const obs::Augmentation& calibrated() {
+  static const obs::Augmentation a = io::load_augmentation(test::source_path(kCalibrated));
+  return a;
+}
+/// The channel row of a gyro-bias kind in the imu set.
+int channel(obs::Disturbance k) { return obs::disturbance_channel(imu_set(), k); }
+}  // namespace
+
+// b_hat = mean of n = T f_s samples b + sigma n_j, sigma = N sqrt(f_s): b_hat - b ~ N(0, N^2 / T). One draw
+// is within 4 sigma (two-sided false failure 6.3e-5 per channel); over K = 400 seeds the mean error is
+// within 4 sigma / sqrt(K) of 0 and the sample variance within 4 standard deviations of the chi-square
+// ratio, 1 +- 4 sqrt(2 / (K - 1)) = 1 +- 0.283. The prior std is the header's sqrt(N^2 / T + q T / 3)
+// (relative 1e-12: the same operations up to sigma^2 / n against N^2 / T).
+BOOST_AUTO_TEST_CASE(mean_and_prior_std_match_the_closed_form) {
+  const obs::Augmentation& a = calibrated();
+  const double T = a.calibration.standstill_s, fs_hz = imu_set().rate_hz;  // [s], [Hz]
+  BOOST_REQUIRE(T == 10.0);
+  const bridge::StandstillCalibration c = bridge::standstill_calibration(a, {&imu_set(), fs_hz, 12345});
+  BOOST_TEST(c.samples == 2000);
+  BOOST_REQUIRE(c.states.size() == 2u);  // gyro_bias_x, gyro_bias_z of the file
+  BOOST_TEST(std::string(obs::to_string(a.states[c.states[0]].kind)) == "gyro_bias_x");
+  BOOST_TEST(std::string(obs::to_string(a.states[c.states[1]].kind)) == "gyro_bias_z");
+  const int K = 400;
+  for (std::size_t s = 0; s < c.states.size(); ++s) {
+    const obs::DisturbanceSpec& spec = a.states[c.states[s]];
+    const ChannelSpec& ch = imu_set().channels[channel(spec.kind)];
+    const double N = ch.noise_density, sigma = N / std::sqrt(T);  // [(rad/s)/sqrt(Hz)], [rad/s]
+    BOOST_TEST(std::abs(c.mean(s) - ch.bias) < 4.0 * sigma);
+    const double expected = std::sqrt(N * N / T + spec.process_weight * T / 3.0);
+    BOOST_TEST(std::abs(c.std(s) - expected) < 1e-12 * expected);
+    double sum = 0.0, sq = 0.0;
+    for (int k = 0; k < K; ++k) {
+      const double e = bridge::standstill_calibration(a, {&imu_set(), fs_hz, 1000u + k}).mean(s) - ch.bias;
+      sum += e, sq += e * e;
+    }
+    const double mean = sum / K, var = (sq - K * mean * mean) / (K - 1);
+    BOOST_TEST_MESSAGE(obs::to_string(spec.kind) << ": mean error " << mean << " rad/s, std " << std::sqrt(var)
+                                                 << " against N / sqrt(T) = " << sigma);
+    BOOST_TEST(std::abs(mean) < 4.0 * sigma / std::sqrt(K));
+    BOOST_TEST(std::abs(var / (sigma * sigma) - 1.0) < 4.0 * std::sqrt(2.0 / (K - 1)));
+  }
+}
+
+// Deterministic, and its own stream: the same ride seed gives the same calibration bit for bit, another
+// seed another, and the stream's seed is not the ride's (standstill_seed).
+BOOST_AUTO_TEST_CASE(calibration_is_deterministic_on_its_own_stream) {
+  const bridge::RideSensors r{&imu_set(), imu_set().rate_hz, 777};
+  const bridge::StandstillCalibration a = bridge::standstill_calibration(calibrated(), r);
+  const bridge::StandstillCalibration b = bridge::standstill_calibration(calibrated(), r);
+  BOOST_TEST((a.mean.array() == b.mean.array()).all());
+  const bridge::StandstillCalibration o = bridge::standstill_calibration(calibrated(), {&imu_set(), imu_set().rate_hz, 778});
+  BOOST_TEST((a.mean.array() != o.mean.array()).all());
+  BOOST_TEST(bridge::standstill_seed(777) != 777u);
+  obs::Augmentation off = calibrated();
+  off.calibration.standstill_s = 0.0;
+  BOOST_CHECK_THROW(bridge::standstill_calibration(off, r), std::invalid_argument);
+}
+
+// The observer starts at the calibration: d = b_hat on the gyro biases and 0 elsewhere; P_0 the file's
+// prior (time_varying_prior) but for the calibrated states, sigma_0^2 on their diagonal and 0 off it.
+BOOST_AUTO_TEST_CASE(the_observer_starts_at_the_calibration) {
+  const VehicleParams& p = test::gsxr1000();
+  const obs::DesignWeights w = io::load_weights(test::source_path("data/weights/imu_aug.toml"));
+  const obs::AugmentedDesign d =
+      obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, imu_set(), units::kph_to_mps(80.0), w), calibrated());
+  obs::AugmentedTimeVaryingObserver ob({d});
+  const Eigen::MatrixXd before = ob.full_covariance();
+  const bridge::StandstillCalibration c = bridge::standstill_calibration(calibrated(), {&imu_set(), imu_set().rate_hz, 5});
+  bridge::apply_standstill_calibration(d, c, ob);
+  const Eigen::MatrixXd after = ob.full_covariance();  // P_{k|k} = P_0 before any update
+  const Eigen::VectorXd dist = ob.disturbances();
+  Eigen::MatrixXd expected = before;
+  for (std::size_t s = 0; s < c.states.size(); ++s) {
+    const Eigen::Index z = ix::n + c.states[s];
+    expected.row(z).setZero();
+    expected.col(z).setZero();
+    expected(z, z) = c.std(s) * c.std(s);
+    BOOST_TEST(dist(c.states[s]) == c.mean(s));
+  }
+  BOOST_TEST((after - expected).cwiseAbs().maxCoeff() == 0.0);
+  for (int i = 0; i < calibrated().size(); ++i)
+    if (!obs::is_gyro_bias(calibrated().states[i].kind)) BOOST_TEST(dist(i) == 0.0);
+}
+
+namespace {
+/// data/sensors/imu.toml with the roll gyro's bias 0 (the yaw gyro's alone: its share isolated), in dir.
+std::string imu_without_roll_bias(const std::string& dir) {
+  std::ifstream in(test::source_path("data/sensors/imu.toml"));
+  fs::create_directories(dir);
+  const std::string path = (fs::path(dir) / "imu_wz_bias_only.toml").string();
+  std::ofstream out(path);
+  bool wx = false;
+  for (std::string line; std::getline(in, line);) {
+    if (line.find("name = \"w_x\"") != std::string::npos) wx = true;
+    if (wx && line.rfind("bias", 0) == 0) {
+      out << "bias = 0.0\n";
+      wx = false;
+      continue;
+    }
+    out << line << "\n";
+  }
+  return path;
+}
+suite::SuiteOptions jourdain_options(const std::string& augmentation, const std::string& tag, const std::string& imu) {
+  suite::SuiteOptions o;
+  o.scenario_dir = test::source_path("scenarios/paper");
+  o.only = {"straight_80kph"};
+  o.plants = {"jourdain"};
+  o.out_dir = (fs::temp_directory_path() / ("moto_standstill_" + tag + std::to_string(::getpid()))).string();
+  o.paper_sensors = test::source_path("data/sensors/paper.toml");
+  o.imu_sensors = imu;
+  o.weights = test::source_path("data/weights/default.toml");
+  o.paper_augmentation = test::source_path("data/augmentation/paper_aug.toml");
+  o.imu_augmentation = test::source_path(augmentation);
+  o.settings = {suite::Setting::imu_aug};
+  o.figures = false;
+  o.jobs = 1;
+  return o;
+}
+}  // namespace
+
+// On the Jourdain plant (the model itself) at 80 km/h with the yaw gyro's bias alone (0.0015 rad/s; the
+// roll gyro's set to 0), the uncalibrated filter reads b_z as a steady turn of lean k v b_z / g
+// (docs/observer.md sec. 11.8: k = 1.017..1.021, the wheels' gyroscopic share), a mode of -2.4e-7 1/s
+// with the time-varying gain at 13.5 s that resolves none of it within the run. Calibrated, what is left
+// of b_z is b_hat_z - b_z (N / sqrt(T) = 6.3e-5 rad/s: 0.0083 deg of lean at 80 km/h). So the static
+// lean error falls by k v b_hat_z / g: asserted within k in [1.0, 1.03] times, +- 4 sigma of the
+// calibration (0.033 deg) and a further 0.01 deg (the tie margin) for what the two filters' different
+// priors do to the rest of the estimate.
+BOOST_AUTO_TEST_CASE(jourdain_straight_lean_error_falls_by_the_yaw_gyro_bias_share) {
+  const std::string tmp = (fs::temp_directory_path() / ("moto_standstill_in_" + std::to_string(::getpid()))).string();
+  const std::string imu = imu_without_roll_bias(tmp);
+  const SensorSet set = io::load_sensor_set(imu);
+  BOOST_REQUIRE(set.channels[channel(obs::Disturbance::gyro_bias_x)].bias == 0.0);
+  const double b_z = set.channels[channel(obs::Disturbance::gyro_bias_z)].bias;  // [rad/s]
+  const suite::SuiteOptions uo = jourdain_options("data/augmentation/imu_aug.toml", "off_", imu);
+  const suite::SuiteOptions co = jourdain_options(kCalibrated, "on_", imu);
+  const suite::SuiteResult u = suite::run_paper_suite(uo, nullptr), c = suite::run_paper_suite(co, nullptr);
+  BOOST_REQUIRE(u.scenarios.size() == 1u && c.scenarios.size() == 1u);
+  const suite::RunSummary& ru = u.scenarios.front().runs.front();
+  const suite::RunSummary& rc = c.scenarios.front().runs.front();
+  const double v = ru.static_truth[ix::v_x], g = 9.81;                           // [m/s], [m/s^2]
+  const double e_u = ru.metrics[ix::phi].static_error, e_c = rc.metrics[ix::phi].static_error;  // [rad]
+  const double fall = std::abs(e_u) - std::abs(e_c);                                            // [rad]
+  const double sigma = set.channels[channel(obs::Disturbance::gyro_bias_z)].noise_density / std::sqrt(10.0);  // [rad/s]
+  BOOST_TEST_MESSAGE("static lean error: uncalibrated " << e_u / units::kDeg << " deg, calibrated " << e_c / units::kDeg
+                                                        << " deg; v b_z / g = " << v * b_z / g / units::kDeg << " deg");
+  const double lo = 1.0 * v * b_z / g - v * 4.0 * sigma / g - 0.01 * units::kDeg;
+  const double hi = 1.03 * v * b_z / g + v * 4.0 * sigma / g + 0.01 * units::kDeg;
+  BOOST_TEST(fall > lo);
+  BOOST_TEST(fall < hi);
+  for (const std::string& d : {uo.out_dir, co.out_dir, tmp}) fs::remove_all(d);
+}
