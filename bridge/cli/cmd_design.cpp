@@ -78,10 +78,6 @@ void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::Obser
   // headers carry it only when it acted): then the base design is redone on that model vehicle (the
   // file's hash stays p's).
   const obs::Augmentation aug = obs::prior_as_applied(p, io::load_augmentation(a.augmentation));
-  if (aug.calibration.on())  // docs/observer.md sec. 11.9: a gains file does not carry it
-    throw InputError(a.augmentation, "calibration",
-                     "a gains file does not carry the standstill calibration (moto estimate reads no standstill "
-                     "segment yet); allowed: the file without [calibration]");
   const VehicleParams pm = obs::with_resistance_prior(p, aug);
   const obs::AugmentedDesign ad =
       obs::design_augmented(pm, aug.resistance_prior.on() ? obs::design_observer(pm, a.model, set, d.speed, w, opt) : d, aug);
@@ -118,6 +114,9 @@ void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::Obser
   if (ad.dt > 0.0) std::cout << ", discrete at " << 1.0 / ad.dt << " Hz";
   std::cout << "\nwrote " << a.out << (a.header.empty() ? "" : ", " + a.header)
             << (a.schedule_header.empty() ? "" : ", " + a.schedule_header) << "\n";
+  if (aug.calibration.on())  // docs/observer.md sec. 11.9: the gains file does not carry it
+    std::cout << "note: " << a.augmentation << ": [calibration] (the standstill gyro calibration) is not in the gains "
+              << "file; moto estimate starts the gyro biases at 0 with their prior_std (it reads no standstill segment)\n";
 }
 
 void run_design(const DesignArgs& a) {

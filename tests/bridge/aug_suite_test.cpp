@@ -175,15 +175,33 @@ suite::SuiteOptions realistic_options(const std::vector<std::string>& scenarios,
 }  // namespace
 
 namespace {
-/// imu_aug.toml without its prior_std lines (the steady gain, as before the time-varying runtime),
-/// written to `dir`; returns its path.
+/// imu_aug.toml without its prior_std lines and its [calibration] (the steady gain, as before the
+/// time-varying runtime), written to `dir`; returns its path.
 std::string steady_imu_augmentation(const std::string& dir) {
   std::ifstream in(test::source_path("data/augmentation/imu_aug.toml"));
   fs::create_directories(dir);
   const std::string path = (fs::path(dir) / "imu_aug_steady.toml").string();
   std::ofstream out(path);
   for (std::string line; std::getline(in, line);)
-    if (line.rfind("prior_std", 0) != 0) out << line << "\n";
+    if (line.rfind("prior_std", 0) != 0 && line.rfind("[calibration]", 0) != 0 && line.rfind("standstill_s", 0) != 0)
+      out << line << "\n";  // the steady gain has no prior for a calibration to set (sec. 11.9)
+  return path;
+}
+}  // namespace
+
+namespace {
+/// imu_aug.toml without its [calibration] table (the suite's imu+aug before docs/observer.md sec. 11.9),
+/// written to `dir`; returns its path.
+std::string uncalibrated_imu_augmentation(const std::string& dir) {
+  std::ifstream in(test::source_path("data/augmentation/imu_aug.toml"));
+  fs::create_directories(dir);
+  const std::string path = (fs::path(dir) / "imu_aug_uncalibrated.toml").string();
+  std::ofstream out(path);
+  bool skip = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '[') skip = line.rfind("[calibration]", 0) == 0;
+    if (!skip) out << line << "\n";
+  }
   return path;
 }
 }  // namespace
@@ -376,11 +394,51 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
 // metrics.json "adaptation"), measured: overtaking 691 alarms (2 resets), the last at 8.705 s, s at
 // the floor 0 % of the final window; straight 100 km/h 4 alarms, the last at 10.635 s, floor 30 % of
 // the final window; 50 and 80 km/h no alarm, floor 100 %. Asserted as measured (one stream).
+//
+// The time-varying gain, the steady gain and the adaptation are compared without the standstill
+// calibration (imu_aug.toml without [calibration], the opt-in file has none either). The shipped default
+// with it (docs/observer.md sec. 11.9) is run on the same scenarios and asserted as measured (one stream):
+// the lean must not met at 50 / 80 / 100 km/h (-0.080 / -0.058 / -0.082 deg), F_fy < 2 N met at all three
+// (1.26 / 0.46 / 1.04 N), F_ry < 2 N met at 80 km/h only (2.01 / 1.40 / 2.02 N), each lateral static error
+// below the uncalibrated one's, the longitudinal musts kept, and the overtaking's lean, F_fy, F_ry RMSE
+// within the ship rule's 1.2x of the uncalibrated (measured 0.80 / 0.76 / 0.91x).
 BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_opt_in_adaptation) {
   const std::vector<std::string> sc{"straight_50kph", "straight_80kph", "straight_100kph", "overtaking_100kph"};
   suite::SuiteOptions o = realistic_options(sc, "tv_");
   o.settings = {suite::Setting::imu_aug};
+  o.imu_augmentation = uncalibrated_imu_augmentation(o.out_dir + "_in");
   const suite::SuiteResult tv = suite::run_paper_suite(o, nullptr);
+  suite::SuiteOptions oc = realistic_options(sc, "calibrated_");  // the shipped imu_aug.toml
+  oc.settings = {suite::Setting::imu_aug};
+  const suite::SuiteResult cal = suite::run_paper_suite(oc, nullptr);
+  BOOST_REQUIRE(io::load_augmentation(oc.imu_augmentation).calibration.on());
+  BOOST_REQUIRE(!io::load_augmentation(o.imu_augmentation).calibration.on());
+  BOOST_REQUIRE_EQUAL(cal.scenarios.size(), 4u);
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::string& name = cal.scenarios[i].scenario.name;
+    BOOST_REQUIRE(tv.scenarios[i].scenario.name == name);
+    const auto& u = tv.scenarios[i].runs.front().metrics;
+    const suite::RunSummary& c = cal.scenarios[i].runs.front();
+    const auto& m = c.metrics;
+    BOOST_REQUIRE(c.observer.find("standstill calibration") != std::string::npos);
+    BOOST_TEST_MESSAGE(name << " imu+aug calibrated (uncalibrated): phi " << m[ix::phi].static_error / units::kDeg << " ("
+                       << u[ix::phi].static_error / units::kDeg << ") deg, F_fy " << m[ix::F_fy].static_error << " ("
+                       << u[ix::F_fy].static_error << ") N, F_ry " << m[ix::F_ry].static_error << " (" << u[ix::F_ry].static_error
+                       << ") N; RMSE phi " << m[ix::phi].rmse / units::kDeg << " (" << u[ix::phi].rmse / units::kDeg << ") deg");
+    if (name == "overtaking_100kph") {
+      for (const int st : {int(ix::phi), int(ix::F_fy), int(ix::F_ry)}) BOOST_TEST(m[st].rmse <= 1.2 * u[st].rmse, name << " state " << st);
+      continue;
+    }
+    for (const int st : {int(ix::phi), int(ix::F_fy), int(ix::F_ry)})
+      BOOST_TEST(std::abs(m[st].static_error) < std::abs(u[st].static_error), name << " state " << st);
+    BOOST_TEST(std::abs(m[ix::phi].static_error) > 0.05 * units::kDeg, name);  // the lean must: not met
+    BOOST_TEST(std::abs(m[ix::F_fy].static_error) < 2.0, name);                // F_fy: met
+    BOOST_TEST((std::abs(m[ix::F_ry].static_error) < 2.0) == (name == "straight_80kph"), name);  // F_ry: at 80 km/h
+    BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0);
+    BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0);
+    BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3);
+  }
+  fs::remove_all(oc.out_dir);
   suite::SuiteOptions oa = realistic_options(sc, "adaptive_");
   oa.settings = {suite::Setting::imu_aug};
   oa.imu_augmentation = test::source_path("data/augmentation/imu_aug_adaptive.toml");
@@ -389,7 +447,7 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
   os.settings = {suite::Setting::imu_aug};
   os.imu_augmentation = steady_imu_augmentation(os.out_dir + "_in");
   const suite::SuiteResult ss = suite::run_paper_suite(os, nullptr);
-  {  // the opt-in file is imu_aug.toml plus [adaptation]
+  {  // the opt-in file is imu_aug.toml plus [adaptation] (without [calibration])
     const obs::Augmentation f = io::load_augmentation(o.imu_augmentation), g = io::load_augmentation(oa.imu_augmentation);
     BOOST_TEST(!f.adaptation.on());
     BOOST_TEST(g.adaptation.on());
@@ -506,6 +564,7 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
   }
   for (const suite::SuiteOptions* x : {&o, &oa, &os}) fs::remove_all(x->out_dir);
   fs::remove_all(os.out_dir + "_in");
+  fs::remove_all(o.out_dir + "_in");
 }
 
 // The input trigger through the suite (docs/observer.md sec. 11.3; the adaptation record's resets by

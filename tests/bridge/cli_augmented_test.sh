@@ -11,7 +11,9 @@
 #     design's dt, an input trigger without its hold or with a negative one) and a gains JSON with a bad or non-finite window are refused (exit 2, one line
 #     naming file and key); a copy of imu_aug.toml without prior_std runs the steady discrete gain;
 #  3. --augmentation with --schedule-out (the 14-state schedule JSON) is refused (exit 2, one line,
-#     nothing written); its C headers are tested in tests/cheader/cli_header_test.sh.
+#     nothing written); its C headers are tested in tests/cheader/cli_header_test.sh;
+#  4. imu_aug.toml's [calibration] (docs/observer.md sec. 11.9) is not carried by the gains file: the
+#     design's summary says so.
 # Usage: cli_augmented_test.sh <moto> <source root> <work dir>
 set -euo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/../support/cli_test_setup.sh"
@@ -23,6 +25,8 @@ log=$src/data/logs/example_straight_80kph_imu.csv
   --augmentation "$src/data/augmentation/imu_aug.toml" --out "$work/aug.json" > "$work/design.txt"
 grep -q '"format": "moto.augmented_gain"' "$work/aug.json" || fail "aug.json is not an augmented gains JSON"
 grep -q "20 states" "$work/design.txt" || fail "design summary: $(cat "$work/design.txt")"
+grep -q "\[calibration\] (the standstill gyro calibration) is not in the gains file" "$work/design.txt" ||
+  fail "design summary lacks the calibration note: $(cat "$work/design.txt")"
 
 "$moto" estimate --vehicle "$veh" --observer "$work/aug.json" --log "$log" --out "$work/est.csv" > "$work/est.txt"
 grep -q "augmented 'imu+aug', every logged period is the design's dt; discrete" "$work/est.txt" ||
@@ -60,7 +64,7 @@ grep -q "final disturbance estimates: resistance_front .* accel_bias_y .* m/s^2"
 
 # The steady on-grid path end to end: imu_aug.toml without its prior_std lines (a scratch copy here)
 # designs a file with no prior, and estimate runs the steady discrete gain (no time-varying note).
-grep -v '^prior_std' "$src/data/augmentation/imu_aug.toml" > "$work/imu_aug_steady.toml"
+grep -v -e '^prior_std' -e '^\[calibration\]' -e '^standstill_s' "$src/data/augmentation/imu_aug.toml" > "$work/imu_aug_steady.toml"
 "$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --weights "$src/data/weights/default.toml" \
   --augmentation "$work/imu_aug_steady.toml" --out "$work/aug_steady.json" > /dev/null
 "$moto" estimate --vehicle "$veh" --observer "$work/aug_steady.json" --log "$log" --out "$work/est_steady.csv" \

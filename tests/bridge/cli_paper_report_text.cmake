@@ -24,7 +24,7 @@ set(paper_aug_default "`paper+aug`: the corrected observer with the disturbance 
 set(paper_aug_given "${paper_aug_default}")
 set(paper_aug_paper "`paper+aug`: the corrected observer with the disturbance states of `${PAPER_AUG}` (a total resistance state and the psi_dot bias; prior_std not used (steady gain));")
 set(tail "and the longitudinal specific-force offset, f_x bias plus g times a static pitch), time-varying gain (Riccati recursion from the augmentation's prior_std, docs/observer.md sec. 11.1)")
-set(expect_default "those of `data/augmentation/imu_aug.toml` (front and rear resistances, the w_x, w_z, f_y biases ${tail}, designed with")
+set(expect_default "those of `data/augmentation/imu_aug.toml` (front and rear resistances, the w_x, w_z, f_y biases ${tail}, gyro biases from a 10 s standstill calibration before the ride (sec. 11.9), designed with")
 set(expect_given "those of `${AUG}` (front and rear resistances, the w_x, w_y, w_z, f_y, f_z biases ${tail}, adaptive process noise (NIS window, docs/observer.md sec. 11.2), designed with")
 set(expect_paper "${expect_default}")
 set(adaptive "adaptive process noise")

@@ -27,7 +27,7 @@ using namespace moto;
 namespace fs = std::filesystem;
 
 namespace {
-const std::string kCalibrated = "data/augmentation/exploratory/imu_aug_standstill.toml";
+const std::string kCalibrated = "data/augmentation/imu_aug.toml";  // [calibration] standstill_s = 10 s
 const SensorSet& imu_set() {
   static const SensorSet s = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
   return s;
@@ -135,6 +135,19 @@ std::string imu_without_roll_bias(const std::string& dir) {
   }
   return path;
 }
+/// imu_aug.toml without its [calibration] table (the file as before sec. 11.9), in dir.
+std::string uncalibrated(const std::string& dir) {
+  std::ifstream in(test::source_path(kCalibrated));
+  fs::create_directories(dir);
+  const std::string path = (fs::path(dir) / "imu_aug_uncalibrated.toml").string();
+  std::ofstream out(path);
+  bool skip = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '[') skip = line.rfind("[calibration]", 0) == 0;
+    if (!skip) out << line << "\n";
+  }
+  return path;
+}
 suite::SuiteOptions jourdain_options(const std::string& augmentation, const std::string& tag, const std::string& imu) {
   suite::SuiteOptions o;
   o.scenario_dir = test::source_path("scenarios/paper");
@@ -145,7 +158,7 @@ suite::SuiteOptions jourdain_options(const std::string& augmentation, const std:
   o.imu_sensors = imu;
   o.weights = test::source_path("data/weights/default.toml");
   o.paper_augmentation = test::source_path("data/augmentation/paper_aug.toml");
-  o.imu_augmentation = test::source_path(augmentation);
+  o.imu_augmentation = augmentation;
   o.settings = {suite::Setting::imu_aug};
   o.figures = false;
   o.jobs = 1;
@@ -167,8 +180,10 @@ BOOST_AUTO_TEST_CASE(jourdain_straight_lean_error_falls_by_the_yaw_gyro_bias_sha
   const SensorSet set = io::load_sensor_set(imu);
   BOOST_REQUIRE(set.channels[channel(obs::Disturbance::gyro_bias_x)].bias == 0.0);
   const double b_z = set.channels[channel(obs::Disturbance::gyro_bias_z)].bias;  // [rad/s]
-  const suite::SuiteOptions uo = jourdain_options("data/augmentation/imu_aug.toml", "off_", imu);
-  const suite::SuiteOptions co = jourdain_options(kCalibrated, "on_", imu);
+  const std::string off = uncalibrated(tmp);
+  BOOST_REQUIRE(!io::load_augmentation(off).calibration.on());
+  const suite::SuiteOptions uo = jourdain_options(off, "off_", imu);
+  const suite::SuiteOptions co = jourdain_options(test::source_path(kCalibrated), "on_", imu);
   const suite::SuiteResult u = suite::run_paper_suite(uo, nullptr), c = suite::run_paper_suite(co, nullptr);
   BOOST_REQUIRE(u.scenarios.size() == 1u && c.scenarios.size() == 1u);
   const suite::RunSummary& ru = u.scenarios.front().runs.front();

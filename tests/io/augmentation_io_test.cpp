@@ -584,8 +584,8 @@ const std::string kCalibration = "\n[calibration]\nstandstill_s = 10.0\n";
 }  // namespace
 
 // [calibration] (the standstill gyro calibration, docs/observer.md sec. 11.9): read with prior_std and a
-// random-walk gyro bias, off when absent (the shipped imu_aug.toml: the run as before), on in the
-// exploratory imu_aug_standstill.toml at 10 s; refused, one line naming the file and the key, without
+// random-walk gyro bias, off when absent (imu_aug_adaptive.toml), on in the shipped imu_aug.toml at 10 s;
+// refused, one line naming the file and the key, without
 // prior_std (the steady gain has no prior to set), without a gyro-bias state, with a Gauss-Markov gyro
 // bias (the prior std is derived for a random walk), with standstill_s <= 0, beyond 600 s, not a number,
 // missing, and an unknown key.
@@ -594,10 +594,9 @@ BOOST_AUTO_TEST_CASE(calibration_is_read_and_bad_values_are_refused) {
   BOOST_TEST(a.calibration.on());
   BOOST_TEST(a.calibration.standstill_s == 10.0);
   BOOST_TEST(!io::load_augmentation_from_string(with_prior(), "good.toml").calibration.on());
-  BOOST_TEST(!io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml")).calibration.on());
-  const obs::Augmentation x =
-      io::load_augmentation(test::source_path("data/augmentation/exploratory/imu_aug_standstill.toml"));
-  BOOST_TEST(x.calibration.standstill_s == 10.0);
+  const obs::Augmentation x = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  BOOST_TEST(x.calibration.standstill_s == 10.0);  // shipped by sec. 11.9's rule
+  BOOST_TEST(!io::load_augmentation(test::source_path("data/augmentation/imu_aug_adaptive.toml")).calibration.on());
   BOOST_TEST(io::load_augmentation_from_string(replace(with_prior() + kCalibration, "standstill_s = 10.0", "standstill_s = 600.0"), "cap.toml")
                  .calibration.standstill_s == obs::kMaxStandstill);  // the cap itself is allowed
   expect_refusal(kGood + kCalibration, "bad.toml: calibration: ");  // no prior_std

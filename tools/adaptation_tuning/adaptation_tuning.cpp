@@ -154,7 +154,7 @@ std::string sensor_file(const fs::path& dir, const Variant& v, std::vector<doubl
   return tools::sensor_file(kSource + "/data/sensors/imu.toml", dir, v, biases);
 }
 
-/// base (default imu_aug.toml) with its [adaptation] replaced by the point's (none for floor 0),
+/// base (default imu_aug.toml) with its [adaptation] replaced by the point's (none for floor 0) and without its [calibration],
 /// written to dir. The point's values are written to 6 significant digits (the stream's default, now
 /// explicit): the runs of sec. 11.5 and 11.6 used T_f, T_a so rounded (e.g. T_a 0.962959, 1.92592,
 /// 2.88888 s, 1e-6 relative from T_settle / ln(1 / s_min)), and a rerun must reproduce them.
@@ -165,7 +165,8 @@ std::string augmentation_file(const fs::path& dir, const Point& p, int index,
   std::ofstream out(path);
   bool skip = false;
   for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] == '[') skip = line.rfind("[adaptation]", 0) == 0;
+    // [calibration] too (docs/observer.md sec. 11.9, shipped after these studies): F0 stays the file they ran.
+    if (!line.empty() && line[0] == '[') skip = line.rfind("[adaptation]", 0) == 0 || line.rfind("[calibration]", 0) == 0;
     if (!skip) out << line << "\n";
   }
   if (p.floor > 0.0) {

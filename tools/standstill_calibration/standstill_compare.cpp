@@ -1,9 +1,11 @@
-// moto_standstill_compare: imu+aug with the standstill gyro calibration (data/augmentation/exploratory/
-// imu_aug_standstill.toml) against the shipped imu_aug.toml on the same runs, and the ship rule of
-// docs/observer.md sec. 11.9 (written by the lead before any run):
+// moto_standstill_compare: imu+aug with the standstill gyro calibration (data/augmentation/imu_aug.toml,
+// shipped by the rule below; measured before it shipped as an exploratory file, the same but for its
+// name) against the same file without its [calibration] (the
+// imu_aug.toml before) on the same runs, and the ship rule of docs/observer.md sec. 11.9 (written by the
+// lead before any run):
 //   (a) on both plants no straight's (the speed, rider-mass and off-design straights of scenarios/paper)
 //       static lean, F_fy or F_ry error grows by more than the tie margins 0.01 deg / 0.25 N;
-//   (b) the overtaking's lean, F_fy, F_ry RMSE within 1.2x the shipped file's;
+//   (b) the overtaking's lean, F_fy, F_ry RMSE within 1.2x the uncalibrated file's;
 //   (c) no imu+aug claim verdict goes from met to not met;
 //   (d) on the new bias draws F, G, H (seeds 20261220..20261222, bias_variants.hpp; never run before),
 //       straights only (scenarios/tuning), the calibrated |lean| error below the uncalibrated one on
@@ -17,6 +19,7 @@
 #include <cstdlib>
 #include <exception>
 #include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -32,8 +35,20 @@ namespace fs = std::filesystem;
 namespace {
 
 const std::string kSource = MOTO_SOURCE_DIR;
-const std::string kShipped = kSource + "/data/augmentation/imu_aug.toml";
-const std::string kCalibrated = kSource + "/data/augmentation/exploratory/imu_aug_standstill.toml";
+const std::string kCalibrated = kSource + "/data/augmentation/imu_aug.toml";
+
+/// imu_aug.toml without its [calibration] table (the file before sec. 11.9), written to dir.
+std::string uncalibrated(const fs::path& dir) {
+  std::ifstream in(kCalibrated);
+  const fs::path path = dir / "imu_aug_uncalibrated.toml";
+  std::ofstream out(path);
+  bool skip = false;
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '[') skip = line.rfind("[calibration]", 0) == 0;
+    if (!skip) out << line << "\n";
+  }
+  return path.string();
+}
 constexpr double kTiePhi = 0.01, kTieForce = 0.25;  // (a) [deg], [N]
 constexpr double kRmseRatio = 1.2;                  // (b) [-]
 
@@ -75,7 +90,7 @@ std::vector<Row> run(const fs::path& out, const std::string& tag, const std::str
 bool is_manoeuvre(const std::string& n) { return n.rfind("overtaking", 0) == 0; }
 
 void print(const std::vector<Row>& b, const std::vector<Row>& c) {
-  std::printf("| plant | scenario | phi [deg] shipped / calibrated | F_fy [N] | F_ry [N] | RMSE phi [deg] | RMSE F_fy [N] | "
+  std::printf("| plant | scenario | phi [deg] uncalibrated / calibrated | F_fy [N] | F_ry [N] | RMSE phi [deg] | RMSE F_fy [N] | "
               "RMSE F_ry [N] | claim figure (met) |\n|---|---|---|---|---|---|---|---|---|\n");
   for (std::size_t i = 0; i < b.size(); ++i) {
     std::printf("| %s | %s | %+.3f / %+.3f | %+.2f / %+.2f | %+.2f / %+.2f | %.3f / %.3f | %.2f / %.2f | %.2f / %.2f |",
@@ -95,7 +110,7 @@ void require_same_runs(const std::vector<Row>& b, const std::vector<Row>& c) {
 
 int suite_mode(const fs::path& out, int jobs) {
   const std::string sensors = kSource + "/data/sensors/imu.toml";
-  const std::vector<Row> b = run(out, "shipped", "scenarios/paper", {}, kShipped, sensors, bridge::kSuiteNoiseSeed, jobs);
+  const std::vector<Row> b = run(out, "uncalibrated", "scenarios/paper", {}, uncalibrated(out), sensors, bridge::kSuiteNoiseSeed, jobs);
   const std::vector<Row> c = run(out, "calibrated", "scenarios/paper", {}, kCalibrated, sensors, bridge::kSuiteNoiseSeed, jobs);
   require_same_runs(b, c);
   print(b, c);
@@ -135,7 +150,7 @@ int variants_mode(const fs::path& out, int jobs) {
                 static_cast<unsigned long long>(v.seed));
     for (double x : bias) std::printf(" %+.6f", x);
     std::printf("\n\n");
-    const std::vector<Row> b = run(out, v.name + "_shipped", "scenarios/tuning", straights, kShipped, sensors, v.seed, jobs);
+    const std::vector<Row> b = run(out, v.name + "_uncalibrated", "scenarios/tuning", straights, uncalibrated(out), sensors, v.seed, jobs);
     const std::vector<Row> c = run(out, v.name + "_calibrated", "scenarios/tuning", straights, kCalibrated, sensors, v.seed, jobs);
     require_same_runs(b, c);
     print(b, c);

@@ -125,11 +125,7 @@ std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::strin
     if (front.augmentation.calibration.on()) {  // docs/observer.md sec. 11.9: from the ride's sensor model only
       if (!in.ride) throw std::invalid_argument("imu+aug: the standstill calibration needs the ride's sensor model");
       const bridge::StandstillCalibration c = bridge::standstill_calibration(front.augmentation, *in.ride);
-      bridge::apply_standstill_calibration(front, c, *ob);
-      std::ostringstream t;
-      t.precision(3);
-      t << "; gyro biases from a " << front.augmentation.calibration.standstill_s << " s standstill calibration";
-      d += t.str();
+      bridge::apply_standstill_calibration(front, c, *ob);  // described by obs::describe's runtime text
     }
     return ob;
   }

@@ -74,6 +74,11 @@ AugmentationText describe(const Augmentation& a, const SensorSet& set) {
     if (a.adaptation.on()) t.runtime += ", adaptive process noise (NIS window, docs/observer.md sec. 11.2)";
     if (a.adaptation.input_trigger()) t.runtime += ", steering-torque trigger (sec. 11.3)";
     if (a.adaptation.alarm_fall_time > 0.0) t.runtime += ", a slower fall after the first NIS alarm (sec. 11.6)";
+    if (a.calibration.on()) {  // the loader allows it only with prior_std
+      std::ostringstream c;
+      c << ", gyro biases from a " << a.calibration.standstill_s << " s standstill calibration before the ride (sec. 11.9)";
+      t.runtime += c.str();
+    }
   }
   return t;
 }

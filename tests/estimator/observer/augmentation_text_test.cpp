@@ -66,6 +66,10 @@ BOOST_AUTO_TEST_CASE(runtime_follows_prior_and_adaptation) {
   a.adaptation.input_threshold = 0.0;
   BOOST_TEST(describe(a, imu).runtime ==
              tv + ", adaptive process noise (NIS window, docs/observer.md sec. 11.2), a slower fall after the first NIS alarm (sec. 11.6)");
+  // The standstill gyro calibration (sec. 11.9) is named after the rest, with its time.
+  Augmentation c = of({D::gyro_bias_z}, 0.01);
+  c.calibration.standstill_s = 10.0;
+  BOOST_TEST(describe(c, imu).runtime == tv + ", gyro biases from a 10 s standstill calibration before the ride (sec. 11.9)");
 }
 
 BOOST_AUTO_TEST_CASE(paper_set_names_its_own_channels) {

@@ -19,7 +19,8 @@ struct AugmentationText {
   std::string states;
   /// "" without prior_std (the steady-state gain); else ", time-varying gain (...)" followed by
   /// ", adaptive process noise (...)" when adaptation.on() and ", steering-torque trigger (...)"
-  /// when adaptation.input_trigger() (docs/observer.md sec. 11.1 to 11.3).
+  /// when adaptation.input_trigger() (docs/observer.md sec. 11.1 to 11.3), and ", gyro biases from a T s
+  /// standstill calibration before the ride (sec. 11.9)" when calibration.on().
   std::string runtime;
 };
 
