@@ -28,10 +28,13 @@ done
 grep -q "Steady gain L only: the time-varying (Riccati) start from the augmentation's prior_std .* is not representable" \
   "$work/a.h" || fail "a.h lacks the prior_std note"
 ! grep -q "adaptive process-noise" "$work/a.h" || fail "a.h names an adaptation imu_aug.toml does not have"
+# imu_aug.toml's [calibration] (docs/observer.md sec. 11.9) is named as not in the header; the opt-in file has none.
+grep -q "Nor is the standstill gyro calibration" "$work/a.h" || fail "a.h lacks the calibration note"
 "$moto" "${common[@]}" --augmentation "$src/data/augmentation/imu_aug_adaptive.toml" --out "$work/ad.json" \
   --header "$work/ad.h" --schedule-header "$work/ads.h" > /dev/null
 grep -q "prior_std (docs/observer.md sec. 11.1) and its adaptive process-noise scale (sec. 11.2) are not representable" \
   "$work/ad.h" || fail "ad.h lacks the adaptation note"
+! grep -q "standstill gyro calibration" "$work/ad.h" || fail "ad.h names a calibration imu_aug_adaptive.toml does not have"
 
 # Fixed form: prior X* (z = 0), u = U_STAR, y = Y_STAR for 10 samples: X_hat == X_STAR exactly.
 cat > "$work/fixed.c" <<'C'

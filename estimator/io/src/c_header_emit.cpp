@@ -50,10 +50,14 @@ std::string augmentation_note(const obs::Augmentation& a) {
     out = os.str();
   }
   if (!a.has_prior()) return out;
-  return out + std::string(" * Steady gain L only: the time-varying (Riccati) start from the augmentation's prior_std"
+  out += std::string(" * Steady gain L only: the time-varying (Riccati) start from the augmentation's prior_std"
                      " (docs/observer.md sec. 11.1)") +
          (a.adaptation.on() ? " and its adaptive process-noise scale (sec. 11.2) are" : " is") +
          " not representable in this header.\n";
+  if (a.calibration.on())  // the loader allows it only with prior_std
+    out += " * Nor is the standstill gyro calibration ([calibration], sec. 11.9): the calling code may start the\n"
+           " * gyro-bias entries of z at its own standstill mean of the gyro channels.\n";
+  return out;
 }
 
 Labels input_labels() {
