@@ -1,10 +1,11 @@
 // The lowsides of the eighth fresh held-out set (docs/danger_history.md, "An eighth fresh held-out set
 // (2026-12-17)", "Lowsides"): what each file states about its plant truth and that its main input lies inside the
 // band measured around it. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
-// monitor, no estimator. 24 plant runs: the 18 files, and six of them with one thing taken away (the
+// monitor, no estimator. 26 plant runs: the 19 files, and seven of them with one thing taken away (the
 // throttle-on-patch file without its patch, the late rider with the default preview, the mixed lane change
 // without its throttle, the rider's drive after a brake without the brake, the two rider's rear brakes after a
-// throttle held off from the throttle's end), each of which stays up.
+// throttle held off from the throttle's end, the bar push in a wet turn without its push), each of which stays
+// up.
 #define BOOST_TEST_MODULE danger_eighth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -32,10 +33,11 @@ enum class Mech {
   rider_brake,     // no brake torque scripted: the rider's speed loop brakes the rear after an added throttle and locks it
   patch,           // a patch met at lean: the cause's tyre on the lowest patch, no brake or drive action at the cause
   wet,             // a wet road, no action: neither tyre braked nor driven at the cause
+  bar_push,        // a bar torque added to the rider's: no brake or drive scripted, the front past its peak
 };
 // The one thing taken away in the file's second run, which stays up (measured; docs/danger_history.md, the part's
 // table): it shows what the file's mechanism needs.
-enum class Without { nothing, patch, preview, throttle, brake, rider_rear_brake_after_throttle };
+enum class Without { nothing, patch, preview, throttle, brake, rider_rear_brake_after_throttle, push };
 struct Expected {
   int tyre, side;  // cause tyre (0 front, 1 rear); side leaned to at the cause and fallen to (+1 right, -1 left)
   Mech mech;
@@ -72,6 +74,9 @@ const std::map<std::string, Expected> kRuns = {
      {1, 1, Mech::throttle_patch, K::throttle_added_Nm, 400, 600, Without::patch}},
     {"lowside_wet_cosine_lane_change_122p31kph_right", {0, 1, Mech::wet, K::wet_road_mu, 0.2501, 0.3501}},
     {"lowside_wet_turn_in_short_preview_44p81kph_right", {0, 1, Mech::wet, K::wet_road_mu, 0.4501, 0.6001, Without::preview}},
+    // Added after the review (second round): a bar push added to the rider's steering (the band's push in N m, signed
+    // as the file writes it; -40 N m and no push stay up).
+    {"lowside_bar_push_wet_turn_66p31kph", {0, -1, Mech::bar_push, K::push_Nm, -130, -50, Without::push}},
 };
 // s with the one thing of w taken away.
 rider::Scenario without(rider::Scenario s, Without w) {
@@ -86,6 +91,10 @@ rider::Scenario without(rider::Scenario s, Without w) {
     case Without::brake:
       for (auto& a : s.input_events)
         if (a.input == iu::tau_Bf) a.value = 0.0;
+      break;
+    case Without::push:
+      for (auto& a : s.input_events)
+        if (a.input == iu::tau && a.add) a.value = 0.0;
       break;
     case Without::rider_rear_brake_after_throttle: {
       // The rider coasts after the throttle: the rear brake set to 0 N m from the station v0 (at_time + duration) of
@@ -113,7 +122,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   std::set<std::string> names;
   for (const auto& [name, x] : kRuns) names.insert(name);
   BOOST_TEST((names == test::kEighthLowsides));
-  BOOST_TEST(names.size() == 18u);
+  BOOST_TEST(names.size() == 19u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -230,6 +239,14 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         BOOST_TEST(std::abs(kappa_f) < 0.05, name);
         BOOST_TEST(std::abs(kappa_r) < 0.05, name);
         break;
+      case Mech::bar_push:
+        // Only the bar torque scripted (added to the rider's); the front past its peak with no brake on, no patch.
+        for (const auto& a : s.input_events) BOOST_TEST((a.input == iu::tau && a.add), name);
+        BOOST_TEST(!s.input_events.empty(), name);
+        BOOST_TEST(s.road.patches.empty(), name);
+        BOOST_TEST(c.u[iu::tau_Bf] == 0.0, name);
+        BOOST_TEST(std::abs(kappa_f) < 0.05, name << ": the front braked or driven at the cause");
+        break;
     }
     if (x.without != Without::nothing) {
       const test::Truth t = test::plant_truth(without(s, x.without));
@@ -237,6 +254,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
                  name << " with one thing taken away (" << static_cast<int>(x.without) << "): " << danger::to_string(t.e.label));
     }
   }
-  // Sides: 9 of the part's 18 runs fall to the right (docs/danger_history.md, the part's table).
+  // Sides: 9 of the part's 19 runs fall to the right (docs/danger_history.md, the part's table).
   BOOST_TEST(right == 9);
 }
