@@ -8,6 +8,7 @@
 
 namespace moto::test {
 inline const std::set<std::string> kEighthLowsides = {
+    "lowside_bar_push_lane_change_wet_77p41kph_right",
     "lowside_bar_push_wet_turn_66p31kph",
     "lowside_front_brake_long_clothoid_131p41kph",
     "lowside_front_brake_short_lane_change_exit_wet_108p51kph_right",

@@ -1,10 +1,10 @@
 // The lowsides of the eighth fresh held-out set (docs/danger_history.md, "An eighth fresh held-out set
 // (2026-12-17)", "Lowsides"): what each file states about its plant truth and that its main input lies inside the
 // band measured around it. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
-// monitor, no estimator. 26 plant runs: the 19 files, and seven of them with one thing taken away (the
+// monitor, no estimator. 28 plant runs: the 20 files, and eight of them with one thing taken away (the
 // throttle-on-patch file without its patch, the late rider with the default preview, the mixed lane change
 // without its throttle, the rider's drive after a brake without the brake, the two rider's rear brakes after a
-// throttle held off from the throttle's end, the bar push in a wet turn without its push), each of which stays
+// throttle held off from the throttle's end, the two bar pushes without their push), each of which stays
 // up.
 #define BOOST_TEST_MODULE danger_eighth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
@@ -77,6 +77,7 @@ const std::map<std::string, Expected> kRuns = {
     // Added after the review (second round): a bar push added to the rider's steering (the band's push in N m, signed
     // as the file writes it; -40 N m and no push stay up).
     {"lowside_bar_push_wet_turn_66p31kph", {0, -1, Mech::bar_push, K::push_Nm, -130, -50, Without::push}},
+    {"lowside_bar_push_lane_change_wet_77p41kph_right", {0, 1, Mech::bar_push, K::push_Nm, 100, 150, Without::push}},
 };
 // s with the one thing of w taken away.
 rider::Scenario without(rider::Scenario s, Without w) {
@@ -122,7 +123,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   std::set<std::string> names;
   for (const auto& [name, x] : kRuns) names.insert(name);
   BOOST_TEST((names == test::kEighthLowsides));
-  BOOST_TEST(names.size() == 19u);
+  BOOST_TEST(names.size() == 20u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -254,6 +255,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
                  name << " with one thing taken away (" << static_cast<int>(x.without) << "): " << danger::to_string(t.e.label));
     }
   }
-  // Sides: 9 of the part's 19 runs fall to the right (docs/danger_history.md, the part's table).
-  BOOST_TEST(right == 9);
+  // Sides: 10 of the part's 20 runs fall to the right (docs/danger_history.md, the part's table).
+  BOOST_TEST(right == 10);
 }
