@@ -20,5 +20,7 @@ inline const std::set<std::string> kEighthHighsides = {
     "highside_rear_lock_dry_patch_release_wet_64p29kph_right",
     // added after the review: a run whose novelty acts (the trailing front brake; without it a lowside)
     "highside_rear_lock_front_brake_trailing_66p49kph_right",
+    // added after the review (the second time): the dry-patch release in a lane change (without the patch a lowside)
+    "highside_lane_change_rear_lock_dry_patch_release_wet_61p39kph_right",
 };
 }  // namespace moto::test

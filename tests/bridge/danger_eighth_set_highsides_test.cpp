@@ -41,7 +41,7 @@ struct Band {
 // means a highside with the rear as the cause, passing the regrip and straight-throw checks below.
 struct Expected {
   int lean_side;
-  double from, to;  // [-] of the manoeuvre's length; NaN for the patch run
+  double from, to;  // [-] of the manoeuvre's length; NaN for the steady turns (the patch runs there, the trailing front)
   Band lock_s, lock_Nm, geo, mu;
   double kph;
   Band patch_mu{}, patch_m{};
@@ -92,6 +92,13 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_rear_lock_front_brake_trailing_66p49kph_right",
      {1, kNoWindow, kNoWindow, {0.35, 0.33, 0.36}, {900, 700, 1100}, {0.40, 0.38, 0.40}, {1, 0.99, 1}, 66.49, {}, {},
       false, {200, 150, 250}}},
+    // added after the set's review (the second time): the dry-patch release in a lane change's first half, 3 m to the
+    // right in 2 s on a wet road of 0.7719, the patch of 8.53 m from the road station v0 2.45 s. Its band by the
+    // labeller's label, sides and cause alone (the regrip and straight-throw checks run on the file only): patches
+    // ending at v0 2.7 and 3.2 s (4.26, 12.79 m) highside, at v0 2.6 s lowside; patches of 0.9019 and 0.9519 highside
+    {"highside_lane_change_rear_lock_dry_patch_release_wet_61p39kph_right",
+     {1, 0.0, 0.5, {0.30, 0.20, 0.40}, {900, 700, 1100}, {3.0, 2.7, 3.3}, {0.7719, 0.7519, 0.7919}, 61.39,
+      {1.0, 0.9019, 1.0}, {8.53, 4.26, 12.79}, true}},
 };
 // The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall; the latest
 // impact, the patch run's 7.43 s, fits in 8 s).
@@ -187,7 +194,7 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
       BOOST_TEST((frozen(f, x.front_Nm) && inside(f, x.front_Nm)), name << ": front brake " << f << " N m");
       BOOST_TEST(s.road.patches.empty(), name);
       BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.entry_duration == 0.0), name << ": not a steady turn");
-    } else if (std::isnan(x.from)) {
+    } else if (std::isnan(x.from) || x.release_on_patch) {
       BOOST_TEST(front == nullptr, name << ": a front brake");
       // The patch run: one patch, of the part's digits, at its frozen friction and length, inside their bands.
       BOOST_TEST_REQUIRE(s.road.patches.size() == 1u, name);
@@ -195,7 +202,10 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
       BOOST_TEST((x.release_on_patch ? pmu == 1.0 : has_digits(pmu, 1e4, false)), name << ": patch friction " << pmu);
       BOOST_TEST((frozen(pmu, x.patch_mu) && inside(pmu, x.patch_mu)), name << ": patch friction " << pmu);
       BOOST_TEST((std::abs(plen - x.patch_m.value) <= 1e-6 && inside(plen, x.patch_m)), name << ": patch " << plen << " m");
-      BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.entry_duration == 0.0), name << ": not a steady turn");
+      // A patch run with a place on the path is a lane change; the others are steady turns.
+      BOOST_TEST((std::isnan(x.from) ? s.type == io::ManoeuvreType::turn && s.turn.entry_duration == 0.0
+                                     : s.type == io::ManoeuvreType::lane_change),
+                 name << ": not a steady turn or not a lane change");
     } else {
       BOOST_TEST(front == nullptr, name << ": a front brake");
       BOOST_TEST(s.road.patches.empty(), name);
@@ -240,6 +250,9 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
       const auto [t0, len] = manoeuvre_clock(s);
       BOOST_TEST((t_first > t0 + x.from * len && t_end < t0 + x.to * len),
                  name << ": the lock (" << t_first << ".." << t_end << " s) outside its place on the path");
+    }
+    if (!std::isnan(x.from) && !x.release_on_patch) {
+      // A slalom or lane change without a patch: its place on the path is all there is to check.
     } else if (x.front_Nm.value > 0.0) {
       // The trailing front: a steady turn, no place on a path or patch to check (its front brake: the file facts).
     } else if (x.release_on_patch) {
