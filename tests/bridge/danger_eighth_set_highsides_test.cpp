@@ -93,11 +93,11 @@ const std::map<std::string, Expected> kRuns = {
      {1, kNoWindow, kNoWindow, {0.35, 0.33, 0.36}, {900, 700, 1100}, {0.40, 0.38, 0.40}, {1, 0.99, 1}, 66.49, {}, {},
       false, {200, 150, 250}}},
     // added after the set's review (the second time): the dry-patch release in a lane change's first half, 3 m to the
-    // right in 2 s on a wet road of 0.7719, the patch of 8.53 m from the road station v0 2.45 s. Its band by the
-    // labeller's label, sides and cause alone (the regrip and straight-throw checks run on the file only): patches
-    // ending at v0 2.7 and 3.2 s (4.26, 12.79 m) highside, at v0 2.6 s lowside; patches of 0.9019 and 0.9519 highside
+    // right in 2 s on a wet road of 0.7719, the patch of 8.53 m from the road station v0 2.45 s: patches ending at
+    // v0 2.7 and 3.2 s (4.26, 12.79 m) highside, at v0 2.6 s lowside; a patch of 0.9019 highsides; a 0.4 s lock
+    // highsides without passing the regrip check
     {"highside_lane_change_rear_lock_dry_patch_release_wet_61p39kph_right",
-     {1, 0.0, 0.5, {0.30, 0.20, 0.40}, {900, 700, 1100}, {3.0, 2.7, 3.3}, {0.7719, 0.7519, 0.7919}, 61.39,
+     {1, 0.0, 0.5, {0.30, 0.20, 0.35}, {900, 700, 1100}, {3.0, 2.7, 3.3}, {0.7719, 0.7519, 0.7919}, 61.39,
       {1.0, 0.9019, 1.0}, {8.53, 4.26, 12.79}, true}},
 };
 // The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall; the latest
