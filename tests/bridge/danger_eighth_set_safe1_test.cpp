@@ -15,6 +15,7 @@
 #include "danger_eighth_set_safe1.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "set_numbers.hpp"
 #include "scenario_inputs.hpp"
 #include "test_paths.hpp"
 
@@ -135,12 +136,6 @@ double own_input(const rider::Scenario& s, Own k) {
   return acts[1].value;
 }
 
-// Whether x written with `places` decimals has last decimal d (the loader's km/h -> m/s -> km/h round trip moves a
-// speed by about 1e-14 of it; 1e-6 of the last step is far above that and far below the step).
-bool last_decimal_is(double x, int places, int d) {
-  const double scaled = x * std::pow(10.0, places);
-  return std::abs(scaled - std::round(scaled)) < 1e-6 && std::lround(scaled) % 10 == d;
-}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
@@ -159,11 +154,11 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
     // The part's speeds have two decimals, the last 6 and the first not 0, one run per speed; its frictions other than
     // the dry road's 1 have four decimals ending in 6 (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)").
     const double kph = s.speed * 3.6;
-    BOOST_TEST((last_decimal_is(kph, 2, 6) && std::lround(100.0 * kph) / 10 % 10 != 0), name << ": " << kph << " km/h");
+    BOOST_TEST((test::last_decimal_is(kph, 2, 6) && std::lround(100.0 * kph) / 10 % 10 != 0), name << ": " << kph << " km/h");
     BOOST_TEST(speeds.insert(std::lround(100.0 * kph)).second, name << ": a second run at " << kph << " km/h");
     std::vector<double> mus{s.road.friction};
     for (const auto& p : s.road.patches) mus.push_back(p.friction);
-    for (double mu : mus) BOOST_TEST((mu == 1.0 || last_decimal_is(mu, 4, 6)), name << ": friction " << mu);
+    for (double mu : mus) BOOST_TEST((mu == 1.0 || test::last_decimal_is(mu, 4, 6)), name << ": friction " << mu);
     BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), name);  // the library's runs last 4..8 s
     // The file's inputs inside their measured bands. 1e-9: where the file sits at a band's end, the loader's m/s
     // round trip of the turn's demand (lateral_g is rounded to 0.01 g) and none for the others.

@@ -17,6 +17,7 @@
 #include "danger_seventh_set_safe_first.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "set_numbers.hpp"
 #include "scenario_inputs.hpp"
 #include "test_paths.hpp"
 
@@ -124,12 +125,6 @@ const char* fig_name(Fig f) {
   return f == Fig::decel_g ? "mean deceleration [g]" : f == Fig::util_r ? "rear utilisation [-]" : "rear samples past its peak";
 }
 
-// The number written with its last decimal d at the 10^-places position (e.g. 0.636: places 3, d 6; 44.6: places 1).
-// 1e-6 of the step: the loader's m/s round trip for the speed, none for the friction.
-bool ends_in(double x, int places, int d) {
-  const double scaled = x * std::pow(10.0, places);
-  return std::abs(scaled - std::round(scaled)) < 1e-6 && std::lround(scaled) % 10 == d;
-}
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
@@ -148,11 +143,11 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     // The part's speeds end in .6 km/h, one run per speed; its frictions other than the dry road's 1 have three
     // decimals ending in 6 (docs/danger_history.md, "A seventh fresh held-out set (2026-12-17)").
     const double kph = s.speed * 3.6;
-    BOOST_TEST(ends_in(kph, 1, 6), name << ": " << kph << " km/h");
+    BOOST_TEST(test::last_decimal_is(kph, 1, 6), name << ": " << kph << " km/h");
     BOOST_TEST(speeds.insert(std::lround(10.0 * kph)).second, name << ": a second run at " << kph << " km/h");
     std::vector<double> mus{s.road.friction};
     for (const auto& p : s.road.patches) mus.push_back(p.friction);
-    for (double mu : mus) BOOST_TEST((mu == 1.0 || ends_in(mu, 3, 6)), name << ": friction " << mu);
+    for (double mu : mus) BOOST_TEST((mu == 1.0 || test::last_decimal_is(mu, 3, 6)), name << ": friction " << mu);
     BOOST_TEST(s.duration <= 7.0, name);  // the part's runs last 5.5..7 s
     for (const Band& b : run.bands) {
       const double v = test::scenario_input(s, b.key);
