@@ -12,6 +12,7 @@
 #include <vector>
 #include <unistd.h>
 
+#include "moto/bridge/sensor_noise.hpp"
 #include "moto/bridge/standstill_calibration.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/estimator/observer/design.hpp"
@@ -49,7 +50,7 @@ BOOST_AUTO_TEST_CASE(mean_and_prior_std_match_the_closed_form) {
   const obs::Augmentation& a = calibrated();
   const double T = a.calibration.standstill_s, fs_hz = imu_set().rate_hz;  // [s], [Hz]
   BOOST_REQUIRE(T == 10.0);
-  const bridge::StandstillCalibration c = bridge::standstill_calibration(a, {&imu_set(), fs_hz, 12345});
+  const bridge::StandstillCalibration c = bridge::standstill_calibration(a, imu_set(), {&imu_set(), fs_hz, 12345});
   BOOST_TEST(c.samples == 2000);
   BOOST_REQUIRE(c.states.size() == 2u);  // gyro_bias_x, gyro_bias_z of the file
   BOOST_TEST(std::string(obs::to_string(a.states[c.states[0]].kind)) == "gyro_bias_x");
@@ -64,7 +65,7 @@ BOOST_AUTO_TEST_CASE(mean_and_prior_std_match_the_closed_form) {
     BOOST_TEST(std::abs(c.std(s) - expected) < 1e-12 * expected);
     double sum = 0.0, sq = 0.0;
     for (int k = 0; k < K; ++k) {
-      const double e = bridge::standstill_calibration(a, {&imu_set(), fs_hz, 1000u + k}).mean(s) - ch.bias;
+      const double e = bridge::standstill_calibration(a, imu_set(), {&imu_set(), fs_hz, 1000u + k}).mean(s) - ch.bias;
       sum += e, sq += e * e;
     }
     const double mean = sum / K, var = (sq - K * mean * mean) / (K - 1);
@@ -79,15 +80,69 @@ BOOST_AUTO_TEST_CASE(mean_and_prior_std_match_the_closed_form) {
 // seed another, and the stream's seed is not the ride's (standstill_seed).
 BOOST_AUTO_TEST_CASE(calibration_is_deterministic_on_its_own_stream) {
   const bridge::RideSensors r{&imu_set(), imu_set().rate_hz, 777};
-  const bridge::StandstillCalibration a = bridge::standstill_calibration(calibrated(), r);
-  const bridge::StandstillCalibration b = bridge::standstill_calibration(calibrated(), r);
+  const bridge::StandstillCalibration a = bridge::standstill_calibration(calibrated(), imu_set(), r);
+  const bridge::StandstillCalibration b = bridge::standstill_calibration(calibrated(), imu_set(), r);
   BOOST_TEST((a.mean.array() == b.mean.array()).all());
-  const bridge::StandstillCalibration o = bridge::standstill_calibration(calibrated(), {&imu_set(), imu_set().rate_hz, 778});
+  const bridge::StandstillCalibration o = bridge::standstill_calibration(calibrated(), imu_set(), {&imu_set(), imu_set().rate_hz, 778});
   BOOST_TEST((a.mean.array() != o.mean.array()).all());
   BOOST_TEST(bridge::standstill_seed(777) != 777u);
   obs::Augmentation off = calibrated();
   off.calibration.standstill_s = 0.0;
-  BOOST_CHECK_THROW(bridge::standstill_calibration(off, r), std::invalid_argument);
+  BOOST_CHECK_THROW(bridge::standstill_calibration(off, imu_set(), r), std::invalid_argument);
+}
+
+// The samples are the world, the prior is the filter's: with a true set whose gyro noise densities are
+// 10x the design's (a campaign's gyro_noise draw), the prior std is the design's sqrt(N_d^2 / T + q T / 3)
+// (relative 1e-12, as above) and not the true set's (white term 100x: sqrt(4e-7 + 3.3e-8) = 6.6e-4 against
+// 1.93e-4 rad/s, required > 1.5x apart so the check can tell them). The mean's spread follows the true
+// set: over K = 400 seeds its variance is within the chi-square bound of N_true^2 / T (1 +- 0.283 as
+// above), far from the design's 1/100 of it.
+BOOST_AUTO_TEST_CASE(prior_std_is_the_design_sets_the_samples_the_rides) {
+  const obs::Augmentation& a = calibrated();
+  const double T = a.calibration.standstill_s, fs_hz = imu_set().rate_hz;  // [s], [Hz]
+  SensorSet truth = imu_set();
+  for (ChannelSpec& ch : truth.channels) ch.noise_density *= 10.0;
+  const bridge::StandstillCalibration c = bridge::standstill_calibration(a, imu_set(), {&truth, fs_hz, 4242});
+  const int K = 400;
+  for (std::size_t s = 0; s < c.states.size(); ++s) {
+    const obs::DisturbanceSpec& spec = a.states[c.states[s]];
+    const ChannelSpec& ch = imu_set().channels[channel(spec.kind)];
+    const double N = ch.noise_density, Nt = truth.channels[channel(spec.kind)].noise_density;
+    const double design = std::sqrt(N * N / T + spec.process_weight * T / 3.0);
+    const double wrong = std::sqrt(Nt * Nt / T + spec.process_weight * T / 3.0);
+    BOOST_REQUIRE(wrong > 1.5 * design);
+    BOOST_TEST(std::abs(c.std(s) - design) < 1e-12 * design);
+    double sum = 0.0, sq = 0.0;
+    for (int k = 0; k < K; ++k) {
+      const double e = bridge::standstill_calibration(a, imu_set(), {&truth, fs_hz, 3000u + k}).mean(s) - ch.bias;
+      sum += e, sq += e * e;
+    }
+    const double mean = sum / K, var = (sq - K * mean * mean) / (K - 1), sigma_t = Nt / std::sqrt(T);
+    BOOST_TEST(std::abs(var / (sigma_t * sigma_t) - 1.0) < 4.0 * std::sqrt(2.0 / (K - 1)));
+  }
+}
+
+// The calibration's noise is not the ride's first T s of noise: its mean equals, bit for bit, the mean of
+// n samples of SensorNoise(set, f_s, standstill_seed(ride seed)) on a still reading, and differs from the
+// mean of the first n samples of SensorNoise(set, f_s, ride seed), the stream the ride itself draws
+// (equal only if the calibration reused the ride's seed; two independent means tie with probability 0).
+BOOST_AUTO_TEST_CASE(calibration_noise_is_not_the_rides_first_samples) {
+  const double fs_hz = imu_set().rate_hz;  // [Hz]
+  const std::uint64_t ride_seed = 20241010;
+  const bridge::StandstillCalibration c = bridge::standstill_calibration(calibrated(), imu_set(), {&imu_set(), fs_hz, ride_seed});
+  const auto stream_mean = [&](std::uint64_t seed) {
+    bridge::SensorNoise noise(imu_set(), fs_hz, seed);
+    const Eigen::VectorXd still = Eigen::VectorXd::Zero(imu_set().size());  // m [output units]
+    Eigen::VectorXd sum = Eigen::VectorXd::Zero(imu_set().size());         // m [output units]
+    for (int j = 0; j < c.samples; ++j) sum += noise.apply(still);
+    return Eigen::VectorXd(sum / static_cast<double>(c.samples));
+  };
+  const Eigen::VectorXd own = stream_mean(bridge::standstill_seed(ride_seed)), ride = stream_mean(ride_seed);
+  for (std::size_t s = 0; s < c.states.size(); ++s) {
+    const int ch = channel(calibrated().states[c.states[s]].kind);
+    BOOST_TEST(c.mean(s) == own(ch));
+    BOOST_TEST(c.mean(s) != ride(ch));
+  }
 }
 
 // The observer starts at the calibration: d = b_hat on the gyro biases and 0 elsewhere; P_0 the file's
@@ -99,7 +154,7 @@ BOOST_AUTO_TEST_CASE(the_observer_starts_at_the_calibration) {
       obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, imu_set(), units::kph_to_mps(80.0), w), calibrated());
   obs::AugmentedTimeVaryingObserver ob({d});
   const Eigen::MatrixXd before = ob.full_covariance();
-  const bridge::StandstillCalibration c = bridge::standstill_calibration(calibrated(), {&imu_set(), imu_set().rate_hz, 5});
+  const bridge::StandstillCalibration c = bridge::standstill_calibration(calibrated(), imu_set(), {&imu_set(), imu_set().rate_hz, 5});
   bridge::apply_standstill_calibration(d, c, ob);
   const Eigen::MatrixXd after = ob.full_covariance();  // P_{k|k} = P_0 before any update
   const Eigen::VectorXd dist = ob.disturbances();

@@ -12,7 +12,7 @@ namespace moto::bridge {
 
 std::uint64_t standstill_seed(std::uint64_t ride_seed) { return seed_from_label("standstill", ride_seed); }
 
-StandstillCalibration standstill_calibration(const obs::Augmentation& a, const RideSensors& r) {
+StandstillCalibration standstill_calibration(const obs::Augmentation& a, const SensorSet& model, const RideSensors& r) {
   if (!a.calibration.on()) throw std::invalid_argument("standstill calibration: the augmentation has none");
   if (r.set == nullptr || !(r.rate_hz > 0.0) || !std::isfinite(r.rate_hz))
     throw std::invalid_argument("standstill calibration: needs the ride's sensor set and a positive rate");
@@ -22,15 +22,18 @@ StandstillCalibration standstill_calibration(const obs::Augmentation& a, const R
     throw std::invalid_argument("standstill calibration: standstill_s = " + std::to_string(T) + " s is no sample at " +
                                 std::to_string(r.rate_hz) + " Hz");
   StandstillCalibration c;
-  std::vector<int> channel;  // output row of each calibrated state in r.set
+  std::vector<int> channel;        // output row of each calibrated state in r.set (the samples)
+  std::vector<int> model_channel;  // its row in model (the prior std)
   for (int i = 0; i < a.size(); ++i) {
     if (!obs::is_gyro_bias(a.states[i].kind)) continue;
     const int ch = obs::disturbance_channel(*r.set, a.states[i].kind);
-    if (ch < 0)
+    const int mch = obs::disturbance_channel(model, a.states[i].kind);
+    if (ch < 0 || mch < 0)
       throw std::invalid_argument(std::string("standstill calibration: ") + obs::to_string(a.states[i].kind) +
-                                  " has no channel in sensor set '" + r.set->name + "'");
+                                  " has no channel in sensor set '" + (ch < 0 ? r.set->name : model.name) + "'");
     c.states.push_back(i);
     channel.push_back(ch);
+    model_channel.push_back(mch);
   }
   const Eigen::Index k = static_cast<Eigen::Index>(c.states.size());
   // The machine still: the clean gyro reading is 0 (no earth rotation, as in the plant); the same
@@ -45,8 +48,11 @@ StandstillCalibration standstill_calibration(const obs::Augmentation& a, const R
   c.samples = static_cast<int>(n);
   c.mean = sum / static_cast<double>(n);
   c.std.resize(k);
+  // The prior std is the estimator's own belief: its design sensor model's N (never the ride's, which a
+  // campaign may draw), sampled at the rate it calibrates at: sigma^2 / n = N^2 f_s / n (= N^2 / T).
   for (Eigen::Index s = 0; s < k; ++s) {
-    const double white = noise.sigma()(channel[s]) * noise.sigma()(channel[s]) / static_cast<double>(n);  // N^2 / T
+    const double N = model.channels[static_cast<std::size_t>(model_channel[s])].noise_density;  // [(rad/s)/sqrt(Hz)]
+    const double white = N * N * r.rate_hz / static_cast<double>(n);                               // N^2 / T [rad^2/s^2]
     const double walk = a.states[c.states[s]].process_weight * T / 3.0;                                   // q T / 3
     c.std(s) = std::sqrt(white + walk);
   }

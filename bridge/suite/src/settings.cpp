@@ -122,9 +122,11 @@ std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::strin
   if (front.augmentation.has_prior()) {  // the file's prior_std: the Kalman gain from P_0
     d += obs::describe(front.augmentation, front.base.sensors).runtime;
     auto ob = std::make_unique<obs::AugmentedTimeVaryingObserver>(in.designs.aug_imu);
-    if (front.augmentation.calibration.on()) {  // docs/observer.md sec. 11.9: from the ride's sensor model only
+    if (front.augmentation.calibration.on()) {  // docs/observer.md sec. 11.9: samples from the ride's sensor model,
+      // the prior std from the design's own (front.base.sensors), never the ride's true set
       if (!in.ride) throw std::invalid_argument("imu+aug: the standstill calibration needs the ride's sensor model");
-      const bridge::StandstillCalibration c = bridge::standstill_calibration(front.augmentation, *in.ride);
+      const bridge::StandstillCalibration c =
+          bridge::standstill_calibration(front.augmentation, front.base.sensors, *in.ride);
       bridge::apply_standstill_calibration(front, c, *ob);  // described by obs::describe's runtime text
     }
     return ob;

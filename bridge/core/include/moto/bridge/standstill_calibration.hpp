@@ -12,7 +12,9 @@
 // at the end of the standstill, where the walk has moved from its mean over [0, T] by
 //   b(T) - (1 / T) int_0^T b(t) dt,   variance q_i T / 3   (the integral of a Brownian motion over [0, T], / T).
 // The two are independent, so the prior std of the calibrated state is
-//   sigma_0,i = sqrt(N_i^2 / T + q_i T / 3)   (sampled: sigma_i^2 / n in the first term),
+//   sigma_0,i = sqrt(N_i^2 / T + q_i T / 3)   (sampled: N_i^2 f_s / n in the first term),
+// where N_i is the estimator's own (design) sensor model's noise density, never the ride's: the samples
+// are the world (a campaign may draw the ride's noise densities), the prior is what the filter believes.
 // with zero covariance to every other state (independent channels). Nothing of the plant's truth is
 // read: only synthesised sensor readings, as a real calibration sees.
 #pragma once
@@ -42,17 +44,18 @@ struct RideSensors {
 struct StandstillCalibration {
   std::vector<int> states;  ///< indices into Augmentation::states (its gyro biases, file order)
   Eigen::VectorXd mean;     ///< states.size() [rad/s] b_hat, the standstill mean
-  Eigen::VectorXd std;      ///< states.size() [rad/s] sigma_0, the prior std (header)
+  Eigen::VectorXd std;      ///< states.size() [rad/s] sigma_0, the prior std (header; the design set's N)
   int samples = 0;          ///< n = round(T f_s)
 };
 
 /// The calibration's own noise stream, from the ride's seed (deterministic, apart from the ride's).
 std::uint64_t standstill_seed(std::uint64_t ride_seed);
 
-/// The calibration of `a` (a.calibration on) with the ride's sensor model r (header). Throws
-/// std::invalid_argument if the calibration is off, r has no set or a rate <= 0, T f_s rounds to no
-/// sample, or a gyro-bias state has no channel in the set.
-StandstillCalibration standstill_calibration(const obs::Augmentation& a, const RideSensors& r);
+/// The calibration of `a` (a.calibration on): its samples from the ride's sensor model r, its prior std
+/// from `model`, the estimator's design sensor set (header). Throws std::invalid_argument if the
+/// calibration is off, r has no set or a rate <= 0, T f_s rounds to no sample, or a gyro-bias state has
+/// no channel in either set.
+StandstillCalibration standstill_calibration(const obs::Augmentation& a, const SensorSet& model, const RideSensors& r);
 
 /// Starts ob at the calibration: its disturbance estimates d (0 but the calibrated states: b_hat) and
 /// its prior time_varying_prior(d) with the calibrated states' variances sigma_0^2 (rows and columns
