@@ -636,6 +636,33 @@ if(TARGET moto_adaptation_tuning)
   moto_tool_refusal(out_is_a_file "${PROJECT_SOURCE_DIR}/README.md|--select2|${_wy_fz}"
     "moto_adaptation_tuning: OUT_DIR '${PROJECT_SOURCE_DIR}/README.md': cannot be created")
 endif()
+# The exploratory tools of docs/observer.md sec. 11.8 and 11.9 (built with MOTO_BUILD_TOOLS): bad input is
+# one line naming the file or argument and what is allowed, exit 2, before any design or run (their
+# analyses are not part of ctest). OUT_DIR under a file cannot be created, so a regressed check fails
+# at once instead of running the suite inside ctest.
+if(TARGET moto_lateral_modes)
+  moto_cli_usage_error(tool_lateral_modes_missing_weights
+    PROGRAM moto_lateral_modes ARGS "${PROJECT_SOURCE_DIR}/no_such_weights.toml"
+    PREFIX "moto_lateral_modes: ${PROJECT_SOURCE_DIR}/no_such_weights.toml: ")
+  moto_cli_usage_error(tool_lateral_modes_two_arguments
+    PROGRAM moto_lateral_modes ARGS "a.toml|b.toml" PREFIX "moto_lateral_modes: at most one argument")
+  set_tests_properties(tool_lateral_modes_missing_weights tool_lateral_modes_two_arguments PROPERTIES TIMEOUT ${tool_seconds})
+endif()
+if(TARGET moto_standstill_compare)
+  foreach(case
+      "jobs_not_a_number|${PROJECT_SOURCE_DIR}/README.md/x|suite|abc|moto_standstill_compare: JOBS 'abc': "
+      "jobs_zero|${PROJECT_SOURCE_DIR}/README.md/x|suite|0|moto_standstill_compare: JOBS '0': "
+      "jobs_trailing|${PROJECT_SOURCE_DIR}/README.md/x|variants|2x|moto_standstill_compare: JOBS '2x': "
+      "unknown_mode|${PROJECT_SOURCE_DIR}/README.md/x|all|moto_standstill_compare: usage: "
+      "out_is_under_a_file|${PROJECT_SOURCE_DIR}/README.md/x|suite|1|moto_standstill_compare: OUT_DIR '${PROJECT_SOURCE_DIR}/README.md/x': cannot be created")
+    string(REPLACE "|" ";" parts "${case}")
+    list(POP_FRONT parts name)
+    list(POP_BACK parts prefix)
+    string(REPLACE ";" "|" args "${parts}")
+    moto_cli_usage_error(tool_standstill_compare_${name} PROGRAM moto_standstill_compare ARGS "${args}" PREFIX "${prefix}")
+    set_tests_properties(tool_standstill_compare_${name} PROPERTIES TIMEOUT ${tool_seconds})
+  endforeach()
+endif()
 # The standstill gyro calibration (docs/observer.md sec. 11.9): closed form, its stream, the observer's
 # start, and two Jourdain-plant straights through the suite (no Simbody).
 moto_add_test(NAME standstill_calibration_test SOURCES standstill_calibration_test.cpp LIBS moto::suite moto::estimator_io)

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <complex>
 #include <cstdio>
+#include <exception>
 #include <string>
 #include <vector>
 
@@ -49,13 +50,28 @@ struct Tracked {
   int bx = -1;
 };
 
+/// The lateral biases: the gyro x, z and accelerometer y biases (the lean's modes, docs/observer.md sec. 11.8).
+bool is_lateral_bias(Disturbance k) {
+  return k == Disturbance::gyro_bias_x || k == Disturbance::gyro_bias_z || k == Disturbance::accel_bias_y;
+}
+/// The eight lateral base states whose process weights the sweeps scale together ("lateral 8").
+constexpr int kLateral8[8] = {ix::phi, ix::delta, ix::v_y, ix::psi_dot, ix::phi_dot, ix::delta_dot, ix::F_fy, ix::F_ry};
+void scale_lateral(DesignWeights& w, double f) {
+  for (int s : kLateral8) w.q(s) *= f;
+}
+/// The lateral biases' process weights times f.
+void scale_lateral_biases(Augmentation& a, double f) {
+  for (DisturbanceSpec& st : a.states)
+    if (is_lateral_bias(st.kind)) st.process_weight *= f;
+}
+
 Tracked tracked(const AugmentedDesign& d) {
   Tracked t;
   t.lateral.push_back(ix::phi);
   t.names.push_back("phi");
   for (int i = 0; i < d.augmentation.size(); ++i) {
     const Disturbance k = d.augmentation.states[static_cast<std::size_t>(i)].kind;
-    if (k == Disturbance::gyro_bias_x || k == Disturbance::gyro_bias_z || k == Disturbance::accel_bias_y) {
+    if (is_lateral_bias(k)) {
       t.lateral.push_back(ix::n + i);
       t.names.push_back(to_string(k));
     }
@@ -148,11 +164,13 @@ void print_modes(const char* what, const AugmentedDesign& d, const std::vector<M
 
 }  // namespace
 
-int main(int argc, char** argv) {
+namespace {
+/// The analysis of WEIGHTS (main's argument; the shipped file by default).
+int run(const std::string& weights) {
   const VehicleParams p = io::load_vehicle(kSource + "/data/vehicles/gsxr1000.toml");
   const SensorSet set = io::load_sensor_set(kSource + "/data/sensors/imu.toml");
   const Augmentation a0 = io::load_augmentation(kSource + "/data/augmentation/imu_aug.toml");
-  const DesignWeights w0 = io::load_weights(argc > 1 ? argv[1] : kSource + "/data/weights/imu_aug.toml");
+  const DesignWeights w0 = io::load_weights(weights);
   const std::vector<double> speeds{30.0, 50.0, 80.0, 100.0, 130.0};  // [km/h] the suite's schedule
   const auto design = [&](double kph, const DesignWeights& w, const Augmentation& a) {
     return design_augmented(p, design_observer(p, ModelConfig{}, set, units::kph_to_mps(kph), w), a);
@@ -199,7 +217,7 @@ int main(int argc, char** argv) {
     row(kStateNames[static_cast<std::size_t>(s)], [s](DesignWeights& w, Augmentation&, double f) { w.q(s) *= f; });
   row("all 14", [](DesignWeights& w, Augmentation&, double f) { w.q *= f; });
   row("lateral 8", [](DesignWeights& w, Augmentation&, double f) {
-    for (int s : {ix::phi, ix::delta, ix::v_y, ix::psi_dot, ix::phi_dot, ix::delta_dot, ix::F_fy, ix::F_ry}) w.q(s) *= f;
+    scale_lateral(w, f);
   });
   for (std::size_t i = 0; i < a0.states.size(); ++i)
     row(std::string("q ") + to_string(a0.states[i].kind),
@@ -217,10 +235,8 @@ int main(int argc, char** argv) {
   for (double kph : speeds) {
     DesignWeights w = w0;
     Augmentation a = a0;
-    for (int s : {ix::phi, ix::delta, ix::v_y, ix::psi_dot, ix::phi_dot, ix::delta_dot, ix::F_fy, ix::F_ry}) w.q(s) *= 1e-8;
-    for (DisturbanceSpec& st : a.states)
-      if (st.kind == Disturbance::gyro_bias_x || st.kind == Disturbance::gyro_bias_z || st.kind == Disturbance::accel_bias_y)
-        st.process_weight *= 100.0;
+    scale_lateral(w, 1e-8);
+    scale_lateral_biases(a, 100.0);
     const AugmentedDesign d = design(kph, w, a);
     const std::vector<Eigen::Index> keep = kept_states(d);
     const int r = static_cast<int>(keep.size());
@@ -245,10 +261,8 @@ int main(int argc, char** argv) {
     for (double s_lat : {1e-2, 1e-4, 1e-6, 1e-8, 1e-10}) {
       DesignWeights w = w0;
       Augmentation a = a0;
-      for (int s : {ix::phi, ix::delta, ix::v_y, ix::psi_dot, ix::phi_dot, ix::delta_dot, ix::F_fy, ix::F_ry}) w.q(s) *= s_lat;
-      for (DisturbanceSpec& st : a.states)
-        if (st.kind == Disturbance::gyro_bias_x || st.kind == Disturbance::gyro_bias_z || st.kind == Disturbance::accel_bias_y)
-          st.process_weight *= f_b;
+      scale_lateral(w, s_lat);
+      scale_lateral_biases(a, f_b);
       std::printf("f_b %-6g s_lat %-6g", f_b, s_lat);
       for (double kph : speeds) {
         try {
@@ -265,4 +279,18 @@ int main(int argc, char** argv) {
       std::fflush(stdout);
     }
   return 0;
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  if (argc > 2) {
+    std::fprintf(stderr, "moto_lateral_modes: at most one argument (WEIGHTS_FILE), got %d\n", argc - 1);
+    return 2;
+  }
+  try {
+    return run(argc > 1 ? argv[1] : kSource + "/data/weights/imu_aug.toml");
+  } catch (const std::exception& e) {  // the loaders' one line names the file, the key and what is allowed
+    std::fprintf(stderr, "moto_lateral_modes: %s\n", e.what());
+    return 2;
+  }
 }

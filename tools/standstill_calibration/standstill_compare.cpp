@@ -16,15 +16,16 @@
 // Usage (from the repository root): moto_standstill_compare OUT_DIR suite|variants [JOBS]
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "../adaptation_tuning/bias_variants.hpp"
 #include "moto/bridge/sensor_noise.hpp"
+#include "moto/io/input_error.hpp"
 #include "moto/estimator/state.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/suite/paper_suite.hpp"
@@ -166,16 +167,35 @@ int variants_mode(const fs::path& out, int jobs) {
 
 }  // namespace
 
+/// JOBS as a whole positive decimal number, else 0 (refused by main).
+int parse_jobs(const std::string& text) {
+  if (text.empty() || text.size() > 4 || text.find_first_not_of("0123456789") != std::string::npos) return 0;
+  return std::stoi(text);
+}
+
 int main(int argc, char** argv) {
-  if (argc < 3 || (std::string(argv[2]) != "suite" && std::string(argv[2]) != "variants")) {
-    std::fprintf(stderr, "usage: moto_standstill_compare OUT_DIR suite|variants [JOBS]\n");
+  if (argc < 3 || argc > 4 || (std::string(argv[2]) != "suite" && std::string(argv[2]) != "variants")) {
+    std::fprintf(stderr, "moto_standstill_compare: usage: moto_standstill_compare OUT_DIR suite|variants [JOBS]\n");
+    return 2;
+  }
+  const int jobs = argc > 3 ? parse_jobs(argv[3]) : 1;
+  if (jobs < 1) {
+    std::fprintf(stderr, "moto_standstill_compare: JOBS '%s': allowed a whole number 1..9999\n", argv[3]);
+    return 2;
+  }
+  const fs::path out = argv[1];
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) {
+    std::fprintf(stderr, "moto_standstill_compare: OUT_DIR '%s': cannot be created (%s)\n", argv[1],
+                 ec ? ec.message().c_str() : "not a directory");
     return 2;
   }
   try {
-    const fs::path out = argv[1];
-    fs::create_directories(out);
-    const int jobs = argc > 3 ? std::atoi(argv[3]) : 1;
     return std::string(argv[2]) == "suite" ? suite_mode(out, jobs) : variants_mode(out, jobs);
+  } catch (const InputError& e) {  // the loaders' one line names the file, the key and what is allowed
+    std::fprintf(stderr, "moto_standstill_compare: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "moto_standstill_compare: %s\n", e.what());
     return 1;
