@@ -192,16 +192,9 @@ std::string imu_without_roll_bias(const std::string& dir) {
 }
 /// imu_aug.toml without its [calibration] table (the file as before sec. 11.9), in dir.
 std::string uncalibrated(const std::string& dir) {
-  std::ifstream in(test::source_path(kCalibrated));
   fs::create_directories(dir);
-  const std::string path = (fs::path(dir) / "imu_aug_uncalibrated.toml").string();
-  std::ofstream out(path);
-  bool skip = false;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] == '[') skip = line.rfind("[calibration]", 0) == 0;
-    if (!skip) out << line << "\n";
-  }
-  return path;
+  return io::write_augmentation_without(test::source_path(kCalibrated), "calibration",
+                                        (fs::path(dir) / "imu_aug_uncalibrated.toml").string());
 }
 suite::SuiteOptions jourdain_options(const std::string& augmentation, const std::string& tag, const std::string& imu) {
   suite::SuiteOptions o;

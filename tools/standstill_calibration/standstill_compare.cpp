@@ -25,6 +25,7 @@
 
 #include "../adaptation_tuning/bias_variants.hpp"
 #include "moto/bridge/sensor_noise.hpp"
+#include "moto/io/augmentation_loader.hpp"
 #include "moto/io/input_error.hpp"
 #include "moto/estimator/state.hpp"
 #include "moto/estimator/units.hpp"
@@ -40,15 +41,7 @@ const std::string kCalibrated = kSource + "/data/augmentation/imu_aug.toml";
 
 /// imu_aug.toml without its [calibration] table (the file before sec. 11.9), written to dir.
 std::string uncalibrated(const fs::path& dir) {
-  std::ifstream in(kCalibrated);
-  const fs::path path = dir / "imu_aug_uncalibrated.toml";
-  std::ofstream out(path);
-  bool skip = false;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] == '[') skip = line.rfind("[calibration]", 0) == 0;
-    if (!skip) out << line << "\n";
-  }
-  return path.string();
+  return io::write_augmentation_without(kCalibrated, "calibration", (dir / "imu_aug_uncalibrated.toml").string());
 }
 constexpr double kTiePhi = 0.01, kTieForce = 0.25;  // (a) [deg], [N]
 constexpr double kRmseRatio = 1.2;                  // (b) [-]

@@ -1,10 +1,12 @@
 // Augmentation file -> Augmentation (format: augmentation_loader.hpp, docs/observer.md sec. 11).
 #include "moto/io/augmentation_loader.hpp"
 
+#include <fstream>
 #include <optional>
 #include <stdexcept>
 
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
+#include "moto/io/input_error.hpp"
 #include "moto/io/toml_reader.hpp"
 
 namespace moto::io {
@@ -107,6 +109,20 @@ void require_adaptation_window(const obs::Augmentation& a, double dt, const std:
 }
 obs::Augmentation load_augmentation_from_string(const std::string& text, const std::string& source_name) {
   return read(TomlReader::from_string(text, source_name));
+}
+std::string write_augmentation_without(const std::string& path, const std::string& table, const std::string& out) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot be read");
+  std::ofstream o(out);
+  if (!o) throw InputError(out, "", "cannot be written");
+  const std::string header = "[" + table + "]";
+  bool skip = false;  // inside [table], up to the next table header
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '[') skip = line.rfind(header, 0) == 0;
+    if (!skip) o << line << "\n";
+  }
+  if (!o) throw InputError(out, "", "cannot be written");
+  return out;
 }
 
 }  // namespace moto::io
