@@ -193,16 +193,9 @@ namespace {
 /// imu_aug.toml without its [calibration] table (the suite's imu+aug before docs/observer.md sec. 11.9),
 /// written to `dir`; returns its path.
 std::string uncalibrated_imu_augmentation(const std::string& dir) {
-  std::ifstream in(test::source_path("data/augmentation/imu_aug.toml"));
   fs::create_directories(dir);
-  const std::string path = (fs::path(dir) / "imu_aug_uncalibrated.toml").string();
-  std::ofstream out(path);
-  bool skip = false;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] == '[') skip = line.rfind("[calibration]", 0) == 0;
-    if (!skip) out << line << "\n";
-  }
-  return path;
+  return io::write_augmentation_without(test::source_path("data/augmentation/imu_aug.toml"), "calibration",
+                                        (fs::path(dir) / "imu_aug_uncalibrated.toml").string());
 }
 }  // namespace
 
@@ -399,7 +392,8 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
 // calibration (imu_aug.toml without [calibration], the opt-in file has none either). The shipped default
 // with it (docs/observer.md sec. 11.9) is run on the same scenarios and asserted as measured (one stream):
 // the lean must not met at 50 / 80 / 100 km/h (-0.080 / -0.058 / -0.082 deg), F_fy < 2 N met at all three
-// (1.26 / 0.46 / 1.04 N), F_ry < 2 N met at 80 km/h only (2.01 / 1.40 / 2.02 N), each lateral static error
+// (1.26 / 0.46 / 1.04 N), F_ry < 2 N met at 80 km/h (2.01 / 1.40 / 2.02 N: at 50 / 100 km/h a miss of
+// 0.01 / 0.02 N, not pinned as a verdict, only within 0.25 N of the must), each lateral static error
 // below the uncalibrated one's, the longitudinal musts kept, and the overtaking's lean, F_fy, F_ry RMSE
 // within the ship rule's 1.2x of the uncalibrated (measured 0.80 / 0.76 / 0.91x).
 BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_opt_in_adaptation) {
@@ -433,7 +427,14 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
       BOOST_TEST(std::abs(m[st].static_error) < std::abs(u[st].static_error), name << " state " << st);
     BOOST_TEST(std::abs(m[ix::phi].static_error) > 0.05 * units::kDeg, name);  // the lean must: not met
     BOOST_TEST(std::abs(m[ix::F_fy].static_error) < 2.0, name);                // F_fy: met
-    BOOST_TEST((std::abs(m[ix::F_ry].static_error) < 2.0) == (name == "straight_80kph"), name);  // F_ry: at 80 km/h
+    // F_ry < 2 N: met at 80 km/h (1.40 N, 0.6 N inside). At 50 / 100 km/h it misses by 0.01 / 0.02 N
+    // (2.01 / 2.02 N, 0.5..1 %), a knife edge no derived tolerance here covers (a change in the filter's
+    // later digits flips it): there the verdict is not pinned, only that F_ry stays within the ship rule's
+    // force tie margin (0.25 N, docs/observer.md sec. 11.9) of the must.
+    if (name == "straight_80kph")
+      BOOST_TEST(std::abs(m[ix::F_ry].static_error) < 2.0, name);
+    else
+      BOOST_TEST(std::abs(m[ix::F_ry].static_error) < 2.0 + 0.25, name);
     BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0);
     BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0);
     BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3);
