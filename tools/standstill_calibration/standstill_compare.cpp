@@ -11,7 +11,8 @@
 //       straights only (scenarios/tuning), the calibrated |lean| error below the uncalibrated one on
 //       every straight, both plants.
 // `suite` runs (a)..(c) (scenarios/paper, matched and realistic, the suite's seed and imu.toml);
-// `variants` runs (d). Both print every figure and the items' verdicts. Exploratory: not in ctest.
+// `variants` runs (d). Both print every figure and the items' verdicts. Exploratory: its runs are not in ctest (its refusals are:
+// bad input is one line, exit 2).
 //
 // Usage (from the repository root): moto_standstill_compare OUT_DIR suite|variants [JOBS]
 #include <cmath>
