@@ -11,20 +11,23 @@
 //       straights only (scenarios/tuning), the calibrated |lean| error below the uncalibrated one on
 //       every straight, both plants.
 // `suite` runs (a)..(c) (scenarios/paper, matched and realistic, the suite's seed and imu.toml);
-// `variants` runs (d). Both print every figure and the items' verdicts. Exploratory: not in ctest.
+// `variants` runs (d). Both print every figure and the items' verdicts. Exploratory: its runs are not in ctest (its refusals are:
+// bad input is one line, exit 2).
 //
 // Usage (from the repository root): moto_standstill_compare OUT_DIR suite|variants [JOBS]
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <exception>
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include "../adaptation_tuning/bias_variants.hpp"
 #include "moto/bridge/sensor_noise.hpp"
+#include "moto/io/augmentation_loader.hpp"
+#include "moto/io/input_error.hpp"
 #include "moto/estimator/state.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/suite/paper_suite.hpp"
@@ -39,15 +42,7 @@ const std::string kCalibrated = kSource + "/data/augmentation/imu_aug.toml";
 
 /// imu_aug.toml without its [calibration] table (the file before sec. 11.9), written to dir.
 std::string uncalibrated(const fs::path& dir) {
-  std::ifstream in(kCalibrated);
-  const fs::path path = dir / "imu_aug_uncalibrated.toml";
-  std::ofstream out(path);
-  bool skip = false;
-  for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] == '[') skip = line.rfind("[calibration]", 0) == 0;
-    if (!skip) out << line << "\n";
-  }
-  return path.string();
+  return io::write_augmentation_without(kCalibrated, "calibration", (dir / "imu_aug_uncalibrated.toml").string());
 }
 constexpr double kTiePhi = 0.01, kTieForce = 0.25;  // (a) [deg], [N]
 constexpr double kRmseRatio = 1.2;                  // (b) [-]
@@ -166,16 +161,35 @@ int variants_mode(const fs::path& out, int jobs) {
 
 }  // namespace
 
+/// JOBS as a whole positive decimal number, else 0 (refused by main).
+int parse_jobs(const std::string& text) {
+  if (text.empty() || text.size() > 4 || text.find_first_not_of("0123456789") != std::string::npos) return 0;
+  return std::stoi(text);
+}
+
 int main(int argc, char** argv) {
-  if (argc < 3 || (std::string(argv[2]) != "suite" && std::string(argv[2]) != "variants")) {
-    std::fprintf(stderr, "usage: moto_standstill_compare OUT_DIR suite|variants [JOBS]\n");
+  if (argc < 3 || argc > 4 || (std::string(argv[2]) != "suite" && std::string(argv[2]) != "variants")) {
+    std::fprintf(stderr, "moto_standstill_compare: usage: moto_standstill_compare OUT_DIR suite|variants [JOBS]\n");
+    return 2;
+  }
+  const int jobs = argc > 3 ? parse_jobs(argv[3]) : 1;
+  if (jobs < 1) {
+    std::fprintf(stderr, "moto_standstill_compare: JOBS '%s': allowed a whole number 1..9999\n", argv[3]);
+    return 2;
+  }
+  const fs::path out = argv[1];
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) {
+    std::fprintf(stderr, "moto_standstill_compare: OUT_DIR '%s': cannot be created (%s)\n", argv[1],
+                 ec ? ec.message().c_str() : "not a directory");
     return 2;
   }
   try {
-    const fs::path out = argv[1];
-    fs::create_directories(out);
-    const int jobs = argc > 3 ? std::atoi(argv[3]) : 1;
     return std::string(argv[2]) == "suite" ? suite_mode(out, jobs) : variants_mode(out, jobs);
+  } catch (const InputError& e) {  // the loaders' one line names the file, the key and what is allowed
+    std::fprintf(stderr, "moto_standstill_compare: %s\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     std::fprintf(stderr, "moto_standstill_compare: %s\n", e.what());
     return 1;
