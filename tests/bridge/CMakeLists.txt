@@ -27,10 +27,20 @@ if(MOTO_WITH_SIMBODY)
   moto_add_test(NAME danger_sixth_set_safe_third_test SOURCES danger_sixth_set_safe_third_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_seventh_set_falls_test SOURCES danger_seventh_set_falls_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_seventh_set_highsides_test SOURCES danger_seventh_set_highsides_test.cpp LIBS moto::danger_bench moto::estimator_io)
+  moto_add_test(NAME danger_eighth_set_highsides_test SOURCES danger_eighth_set_highsides_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_seventh_set_lowsides_test SOURCES danger_seventh_set_lowsides_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_seventh_set_safe_first_test SOURCES danger_seventh_set_safe_first_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_seventh_set_safe_second_test SOURCES danger_seventh_set_safe_second_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_seventh_set_safe_third_test SOURCES danger_seventh_set_safe_third_test.cpp LIBS moto::danger_bench moto::estimator_io)
+  moto_add_test(NAME danger_eighth_set_safe1_test SOURCES danger_eighth_set_safe1_test.cpp LIBS moto::danger_bench moto::estimator_io)
+
+  moto_add_test(NAME danger_eighth_set_lowsides_test SOURCES danger_eighth_set_lowsides_test.cpp LIBS moto::danger_bench moto::estimator_io)
+
+  moto_add_test(NAME danger_eighth_set_safe2_test SOURCES danger_eighth_set_safe2_test.cpp LIBS moto::danger_bench moto::estimator_io)
+
+  moto_add_test(NAME danger_eighth_set_falls_test SOURCES danger_eighth_set_falls_test.cpp LIBS moto::danger_bench moto::estimator_io)
+
+  moto_add_test(NAME danger_eighth_set_safe3_test SOURCES danger_eighth_set_safe3_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_cause_onset_test SOURCES danger_cause_onset_test.cpp LIBS moto::danger_bench)
   moto_add_test(NAME danger_bench_test SOURCES danger_bench_test.cpp LIBS moto::danger_bench nlohmann_json::nlohmann_json)
   target_include_directories(danger_bench_test PRIVATE ${PROJECT_SOURCE_DIR}/bridge/danger/src)  # write_summary_json
@@ -272,6 +282,20 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             "-DREGEX1=\nhorizon = " "-DREPL1=\nfall_needs_stops_beyond_impact = 1\nhorizon = " -DIN1=${out}/thresholds_bad_fs.toml
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_fs"
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_fs.toml: roll.fall_needs_stops_beyond_impact: got an integer; allowed: true or false"
+            ${cli_timeout} -P ${cli_run})
+  # The candidate key RL of docs/danger.md, "Warnings" (absent from the data file: inserted into [roll]):
+  # a rear_lock_lean_deg above its 89 deg range, and a negative one.
+  add_test(NAME cli_danger_thresholds_lock_lean_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_lean_deg = 95\nhorizon = " -DIN1=${out}/thresholds_bad_lock_lean.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_lock_lean"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_lock_lean.toml: roll.rear_lock_lean_deg: got 95; allowed: a finite number in [0, 89] deg"
+            ${cli_timeout} -P ${cli_run})
+  add_test(NAME cli_danger_thresholds_lock_lean_negative_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_lean_deg = -50\nhorizon = " -DIN1=${out}/thresholds_neg_lock_lean.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_neg_lock_lean"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_neg_lock_lean.toml: roll.rear_lock_lean_deg: got -50; allowed: a finite number in [0, 89] deg"
             ${cli_timeout} -P ${cli_run})
   # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
   # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.
@@ -612,3 +636,33 @@ if(TARGET moto_adaptation_tuning)
   moto_tool_refusal(out_is_a_file "${PROJECT_SOURCE_DIR}/README.md|--select2|${_wy_fz}"
     "moto_adaptation_tuning: OUT_DIR '${PROJECT_SOURCE_DIR}/README.md': cannot be created")
 endif()
+# The exploratory tools of docs/observer.md sec. 11.8 and 11.9 (built with MOTO_BUILD_TOOLS): bad input is
+# one line naming the file or argument and what is allowed, exit 2, before any design or run (their
+# analyses are not part of ctest). OUT_DIR under a file cannot be created, so a regressed check fails
+# at once instead of running the suite inside ctest.
+if(TARGET moto_lateral_modes)
+  moto_cli_usage_error(tool_lateral_modes_missing_weights
+    PROGRAM moto_lateral_modes ARGS "${PROJECT_SOURCE_DIR}/no_such_weights.toml"
+    PREFIX "moto_lateral_modes: ${PROJECT_SOURCE_DIR}/no_such_weights.toml: ")
+  moto_cli_usage_error(tool_lateral_modes_two_arguments
+    PROGRAM moto_lateral_modes ARGS "a.toml|b.toml" PREFIX "moto_lateral_modes: at most one argument")
+  set_tests_properties(tool_lateral_modes_missing_weights tool_lateral_modes_two_arguments PROPERTIES TIMEOUT ${tool_seconds})
+endif()
+if(TARGET moto_standstill_compare)
+  foreach(case
+      "jobs_not_a_number|${PROJECT_SOURCE_DIR}/README.md/x|suite|abc|moto_standstill_compare: JOBS 'abc': "
+      "jobs_zero|${PROJECT_SOURCE_DIR}/README.md/x|suite|0|moto_standstill_compare: JOBS '0': "
+      "jobs_trailing|${PROJECT_SOURCE_DIR}/README.md/x|variants|2x|moto_standstill_compare: JOBS '2x': "
+      "unknown_mode|${PROJECT_SOURCE_DIR}/README.md/x|all|moto_standstill_compare: usage: "
+      "out_is_under_a_file|${PROJECT_SOURCE_DIR}/README.md/x|suite|1|moto_standstill_compare: OUT_DIR '${PROJECT_SOURCE_DIR}/README.md/x': cannot be created")
+    string(REPLACE "|" ";" parts "${case}")
+    list(POP_FRONT parts name)
+    list(POP_BACK parts prefix)
+    string(REPLACE ";" "|" args "${parts}")
+    moto_cli_usage_error(tool_standstill_compare_${name} PROGRAM moto_standstill_compare ARGS "${args}" PREFIX "${prefix}")
+    set_tests_properties(tool_standstill_compare_${name} PROPERTIES TIMEOUT ${tool_seconds})
+  endforeach()
+endif()
+# The standstill gyro calibration (docs/observer.md sec. 11.9): closed form, its stream, the observer's
+# start, and two Jourdain-plant straights through the suite (no Simbody).
+moto_add_test(NAME standstill_calibration_test SOURCES standstill_calibration_test.cpp LIBS moto::suite moto::estimator_io)

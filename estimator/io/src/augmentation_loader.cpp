@@ -1,10 +1,12 @@
 // Augmentation file -> Augmentation (format: augmentation_loader.hpp, docs/observer.md sec. 11).
 #include "moto/io/augmentation_loader.hpp"
 
+#include <fstream>
 #include <optional>
 #include <stdexcept>
 
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
+#include "moto/io/input_error.hpp"
 #include "moto/io/toml_reader.hpp"
 
 namespace moto::io {
@@ -75,6 +77,24 @@ obs::Augmentation read(const TomlReader& root) {
     // The fall after an alarm (docs/observer.md sec. 11.6): optional; absent = fall_time throughout.
     a.adaptation.alarm_fall_time = t->number_or("alarm_fall_time", 0.0, Range::positive(), "s");
   }
+  if (const std::optional<TomlReader> t = root.optional_table("calibration")) {  // docs/observer.md sec. 11.9
+    // The calibrated states start from a prior std N / sqrt(T) combined with the walk over T: the
+    // time-varying gain's P_0 (a steady gain has no prior to set).
+    if (!a.has_prior())
+      root.fail("calibration", "the calibration sets the time-varying gain's prior; allowed only with prior_std on every [[disturbance]]");
+    bool gyro = false;
+    for (const obs::DisturbanceSpec& s : a.states) {
+      if (!obs::is_gyro_bias(s.kind)) continue;
+      gyro = true;
+      // The prior std of sec. 11.9 is derived for a random walk (a Gauss-Markov bias would revert over T).
+      if (s.time_constant != 0.0)
+        root.fail("calibration", std::string("the calibration's prior is derived for random-walk gyro biases; ") +
+                                     obs::to_string(s.kind) + " has time_constant > 0");
+    }
+    if (!gyro)
+      root.fail("calibration", "calibrates the gyro biases; allowed only with a gyro_bias_x, gyro_bias_y or gyro_bias_z [[disturbance]]");
+    a.calibration.standstill_s = t->number("standstill_s", Range{0.0, obs::kMaxStandstill, false, true}, "s");
+  }
   root.reject_unknown_keys();
   return a;
 }
@@ -89,6 +109,20 @@ void require_adaptation_window(const obs::Augmentation& a, double dt, const std:
 }
 obs::Augmentation load_augmentation_from_string(const std::string& text, const std::string& source_name) {
   return read(TomlReader::from_string(text, source_name));
+}
+std::string write_augmentation_without(const std::string& path, const std::string& table, const std::string& out) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path, "", "cannot be read");
+  std::ofstream o(out);
+  if (!o) throw InputError(out, "", "cannot be written");
+  const std::string header = "[" + table + "]";
+  bool skip = false;  // inside [table], up to the next table header
+  for (std::string line; std::getline(in, line);) {
+    if (!line.empty() && line[0] == '[') skip = line.rfind(header, 0) == 0;
+    if (!skip) o << line << "\n";
+  }
+  if (!o) throw InputError(out, "", "cannot be written");
+  return out;
 }
 
 }  // namespace moto::io

@@ -19,6 +19,11 @@
 //                   alarm_fall_time = T_a [s] > 0 (optional): the fall's time constant once an NIS
 //                   alarm has fired (docs/observer.md sec. 11.6); absent: fall_time throughout;
 //                   [adaptation] absent: the fixed Qd
+//   [calibration]   (optional; only with prior_std and at least one gyro-bias state, each a random walk)
+//                   standstill_s = T [s] in (0, 600] (required): the run starts the gyro-bias states at the
+//                   mean of T s of standstill gyro samples with prior std sqrt(N^2 / T + q T / 3)
+//                   (obs::GyroCalibration, bridge/standstill_calibration.hpp, docs/observer.md sec. 11.9);
+//                   absent: the file's prior (d_0 = 0, prior_std)
 // Unknown keys, unknown kinds, a kind listed twice, bad values: moto::InputError naming file and key.
 #pragma once
 
@@ -38,5 +43,11 @@ obs::Augmentation load_augmentation_from_string(const std::string& text, const s
 /// window >= dt (N = window / dt >= 1 samples), else InputError(file, "adaptation.window", ...).
 /// Nothing to check when the adaptation is off.
 void require_adaptation_window(const obs::Augmentation& a, double dt, const std::string& file);
+
+/// The augmentation file `path` without its top-level table [table] (its header line to the next
+/// header), written to `out`: the file as before that table was added (e.g. "calibration": imu_aug.toml
+/// before docs/observer.md sec. 11.9), for comparisons against it. Returns `out`. InputError(path, "", ...)
+/// if `path` cannot be read, InputError(out, "", ...) if `out` cannot be written.
+std::string write_augmentation_without(const std::string& path, const std::string& table, const std::string& out);
 
 }  // namespace moto::io
