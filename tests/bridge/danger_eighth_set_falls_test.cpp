@@ -77,7 +77,8 @@ const std::vector<Expected> kRuns = {
     {"fall_weak_rider_turn_step_23p14kph", -1, AtFall::weak, K::rider_steer_limit_Nm, 2, 5, kNone, kNone, kNone, kNone},
 };
 
-// The brief's speeds: two decimals, the last one the part's 4, the first one not 0 (12.34, not 12.04).
+// The set's speeds (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)"): two decimals, the last
+// one the part's 4, the first one not 0 (12.34, not 12.04).
 bool part_speed(double kph) {
   const double hundredths = std::round(kph * 100.0);
   // speed_kph / 3.6 * 3.6 is kph to within a few ulps: 1e-6 of a hundredth is far below the 0.01 km/h step

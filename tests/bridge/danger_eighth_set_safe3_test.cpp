@@ -194,7 +194,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_and_safe_on_the_plant) {
     // --- The file as frozen.
     BOOST_TEST(s.danger.held_out, name);  // held out until the set's one look
     BOOST_TEST(s.danger.expect == "safe", name);
-    BOOST_TEST(s.duration <= (r.kind == Kind::mixed ? 20.0 : 8.0), name);  // the brief: 4..8 s, the mixed ride <= 20 s
+    BOOST_TEST(s.duration <= (r.kind == Kind::mixed ? 20.0 : 8.0), name);  // the set: 4..8 s, the mixed ride <= 20 s
     const bool lane = r.kind == Kind::lane_change;
     BOOST_TEST((s.type == (lane ? io::ManoeuvreType::lane_change : io::ManoeuvreType::slalom)), name);
     for (const test::InputBand& b : r.bands) {
