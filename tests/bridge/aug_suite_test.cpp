@@ -194,7 +194,7 @@ namespace {
 /// written to `dir`; returns its path.
 std::string uncalibrated_imu_augmentation(const std::string& dir) {
   fs::create_directories(dir);
-  return io::write_augmentation_without(test::source_path("data/augmentation/imu_aug.toml"), "calibration",
+  return io::write_augmentation_without(test::source_path("data/augmentation/imu_aug.toml"), {"calibration"},
                                         (fs::path(dir) / "imu_aug_uncalibrated.toml").string());
 }
 }  // namespace

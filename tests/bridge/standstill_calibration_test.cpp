@@ -193,7 +193,7 @@ std::string imu_without_roll_bias(const std::string& dir) {
 /// imu_aug.toml without its [calibration] table (the file as before sec. 11.9), in dir.
 std::string uncalibrated(const std::string& dir) {
   fs::create_directories(dir);
-  return io::write_augmentation_without(test::source_path(kCalibrated), "calibration",
+  return io::write_augmentation_without(test::source_path(kCalibrated), {"calibration"},
                                         (fs::path(dir) / "imu_aug_uncalibrated.toml").string());
 }
 suite::SuiteOptions jourdain_options(const std::string& augmentation, const std::string& tag, const std::string& imu) {

@@ -160,15 +160,10 @@ std::string sensor_file(const fs::path& dir, const Variant& v, std::vector<doubl
 /// 2.88888 s, 1e-6 relative from T_settle / ln(1 / s_min)), and a rerun must reproduce them.
 std::string augmentation_file(const fs::path& dir, const Point& p, int index,
                               const std::string& base = kSource + "/data/augmentation/imu_aug.toml") {
-  std::ifstream in(base);
   const fs::path path = dir / ("imu_aug_" + std::to_string(index) + ".toml");
-  std::ofstream out(path);
-  bool skip = false;
-  for (std::string line; std::getline(in, line);) {
-    // [calibration] too (docs/observer.md sec. 11.9, shipped after these studies): F0 stays the file they ran.
-    if (!line.empty() && line[0] == '[') skip = line.rfind("[adaptation]", 0) == 0 || line.rfind("[calibration]", 0) == 0;
-    if (!skip) out << line << "\n";
-  }
+  // [calibration] too (docs/observer.md sec. 11.9, shipped after these studies): F0 stays the file they ran.
+  io::write_augmentation_without(base, {"adaptation", "calibration"}, path.string());
+  std::ofstream out(path, std::ios::app);
   if (p.floor > 0.0) {
     out.precision(6);
     out << "[adaptation]\nfloor = " << p.floor << "\nwindow = " << p.window << "\nfall_time = " << p.fall_time << "\n";

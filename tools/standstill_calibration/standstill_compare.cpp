@@ -42,7 +42,7 @@ const std::string kCalibrated = kSource + "/data/augmentation/imu_aug.toml";
 
 /// imu_aug.toml without its [calibration] table (the file before sec. 11.9), written to dir.
 std::string uncalibrated(const fs::path& dir) {
-  return io::write_augmentation_without(kCalibrated, "calibration", (dir / "imu_aug_uncalibrated.toml").string());
+  return io::write_augmentation_without(kCalibrated, {"calibration"}, (dir / "imu_aug_uncalibrated.toml").string());
 }
 constexpr double kTiePhi = 0.01, kTieForce = 0.25;  // (a) [deg], [N]
 constexpr double kRmseRatio = 1.2;                  // (b) [-]

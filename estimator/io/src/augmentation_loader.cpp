@@ -4,6 +4,7 @@
 #include <fstream>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/io/input_error.hpp"
@@ -110,15 +111,18 @@ void require_adaptation_window(const obs::Augmentation& a, double dt, const std:
 obs::Augmentation load_augmentation_from_string(const std::string& text, const std::string& source_name) {
   return read(TomlReader::from_string(text, source_name));
 }
-std::string write_augmentation_without(const std::string& path, const std::string& table, const std::string& out) {
+std::string write_augmentation_without(const std::string& path, const std::vector<std::string>& tables,
+                                       const std::string& out) {
   std::ifstream in(path);
   if (!in) throw InputError(path, "", "cannot be read");
   std::ofstream o(out);
   if (!o) throw InputError(out, "", "cannot be written");
-  const std::string header = "[" + table + "]";
-  bool skip = false;  // inside [table], up to the next table header
+  bool skip = false;  // inside one of the tables, up to the next table header
   for (std::string line; std::getline(in, line);) {
-    if (!line.empty() && line[0] == '[') skip = line.rfind(header, 0) == 0;
+    if (!line.empty() && line[0] == '[') {
+      skip = false;
+      for (const std::string& t : tables) skip = skip || line.rfind("[" + t + "]", 0) == 0;
+    }
     if (!skip) o << line << "\n";
   }
   if (!o) throw InputError(out, "", "cannot be written");

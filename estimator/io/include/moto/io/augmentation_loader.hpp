@@ -27,6 +27,8 @@
 // Unknown keys, unknown kinds, a kind listed twice, bad values: moto::InputError naming file and key.
 #pragma once
 
+#include <vector>
+
 #include <string>
 
 #include "moto/estimator/observer/augmentation.hpp"
@@ -44,10 +46,11 @@ obs::Augmentation load_augmentation_from_string(const std::string& text, const s
 /// Nothing to check when the adaptation is off.
 void require_adaptation_window(const obs::Augmentation& a, double dt, const std::string& file);
 
-/// The augmentation file `path` without its top-level table [table] (its header line to the next
-/// header), written to `out`: the file as before that table was added (e.g. "calibration": imu_aug.toml
-/// before docs/observer.md sec. 11.9), for comparisons against it. Returns `out`. InputError(path, "", ...)
-/// if `path` cannot be read, InputError(out, "", ...) if `out` cannot be written.
-std::string write_augmentation_without(const std::string& path, const std::string& table, const std::string& out);
+/// The augmentation file `path` without its top-level tables `tables` (each from its header line to the
+/// next header), written to `out`: the file as before those tables were added (e.g. {"calibration"}:
+/// imu_aug.toml before docs/observer.md sec. 11.9), for comparisons against it. Returns `out`.
+/// InputError(path, "", ...) if `path` cannot be read, InputError(out, "", ...) if `out` cannot be written.
+std::string write_augmentation_without(const std::string& path, const std::vector<std::string>& tables,
+                                       const std::string& out);
 
 }  // namespace moto::io
