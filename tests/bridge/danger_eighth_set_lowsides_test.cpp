@@ -157,6 +157,16 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST(sx.kf_min >= -1.0 - test::kBackwardsSlack, name << ": the front turns backwards");
     BOOST_TEST(sx.kr_min >= -1.0 - test::kBackwardsSlack, name << ": the rear turns backwards");
     const auto& c = rec.samples[test::sample_at(rec, e.t_saturation)];
+    // The rear locked (kappa_r <= -0.9) and past its peak while locked, on the road's own friction (rear_lock).
+    const auto locked_rear = [&] {
+      const int c_mu_r = test::extra_column(rec, "road_mu_r");
+      BOOST_TEST_REQUIRE(c_mu_r >= 0);
+      const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1, c_mu_r);
+      // s.name, not name: a structured binding cannot be captured in C++17.
+      BOOST_TEST(lock.locked, s.name << ": the rear never locks");
+      BOOST_TEST(lock.past_peak, s.name << ": the rear not past its peak while locked");
+      return lock;
+    };
     const double kappa_f = c.extras(runs::icontact::kappa_f), kappa_r = c.extras(runs::icontact::kappa_r);
     BOOST_TEST_MESSAGE(name << ": cause tyre " << e.saturated_tyre << " at " << e.t_saturation << " s, lean "
                             << c.Z[ix::phi] / units::kDeg << " deg, impact " << e.t_impact << " s; kappa_f in ["
@@ -180,11 +190,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       case Mech::rear_brake: {
         BOOST_TEST(c.u[iu::tau_Br] > 0.0, name);
         BOOST_TEST(kappa_r < 0.0, name);
-        const int c_mu_r = test::extra_column(rec, "road_mu_r");
-        BOOST_TEST_REQUIRE(c_mu_r >= 0);
-        const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1, c_mu_r);
-        BOOST_TEST(lock.locked, name << ": the rear never locks");
-        BOOST_TEST(lock.past_peak, name << ": the rear not past its peak while locked");
+        const test::RearLock lock = locked_rear();
         BOOST_TEST(rec.samples[lock.k_end].u[iu::tau_Br] > 0.0, name << ": the lock released");
         break;
       }
@@ -218,11 +224,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         BOOST_TEST(c.u[iu::tau_D] == 0.0, name);
         BOOST_TEST(c.u[iu::tau_Br] > 0.0, name);
         BOOST_TEST(kappa_r < 0.0, name);
-        const int c_mu_r = test::extra_column(rec, "road_mu_r");
-        BOOST_TEST_REQUIRE(c_mu_r >= 0);
-        const test::RearLock lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1, c_mu_r);
-        BOOST_TEST(lock.locked, name << ": the rear never locks");
-        BOOST_TEST(lock.past_peak, name << ": the rear not past its peak while locked");
+        locked_rear();
         break;
       }
       case Mech::patch:
