@@ -211,9 +211,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
     // A highside caused by the rear, leaning to the file's side at the cause, thrown to the other; no wheel turning
     // backwards; the rear's lock and regrip; a straight throw (tests/support/rear_regrip_check.hpp).
     const test::RearLock lock = test::check_rear_lock_highside_thrown_straight(s, truth, x.lean_side);
-    std::size_t k_first = 0;  // the lock's first sample
-    while (k_first < lock.k_end && rec.samples[k_first].extras(runs::icontact::kappa_r) > -0.9) ++k_first;
-    const double t_first = rec.samples[k_first].t, t_end = rec.samples[lock.k_end].t;
+    const double t_first = rec.samples[lock.k_first].t, t_end = rec.samples[lock.k_end].t;
     if (!std::isnan(x.from)) {
       // Where the lock is, on the path's own clock (the actions are placed by station, within a sample of it here).
       const auto [t0, len] = manoeuvre_clock(s);
@@ -232,7 +230,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
       BOOST_TEST_REQUIRE(c_mu_r >= 0);
       const double mu_patch = s.road.patches.at(0).friction, mu_mid = 0.5 * (s.road.friction + mu_patch);
       BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause on the patch");
-      BOOST_TEST(rec.samples[k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins on the patch");
+      BOOST_TEST(rec.samples[lock.k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins on the patch");
       BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == mu_patch, name << ": the lock is not released on the patch");
     } else {
       // The patch run: the cause and the lock's first sample on the patch (the friction under the rear below the
@@ -242,7 +240,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
       BOOST_TEST_REQUIRE(c_mu_r >= 0);
       const double mu_mid = 0.5 * (s.road.patches.at(0).friction + 1.0);
       BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause off the patch");
-      BOOST_TEST(rec.samples[k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins off the patch");
+      BOOST_TEST(rec.samples[lock.k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins off the patch");
       BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == 1.0, name << ": the lock does not end on the dry road");
     }
   }

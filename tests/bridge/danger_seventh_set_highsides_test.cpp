@@ -168,9 +168,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
     // A highside caused by the rear, leaning to the file's side at the cause, thrown to the other; no wheel turning
     // backwards; the rear's lock and regrip; a straight throw (tests/support/rear_regrip_check.hpp).
     const test::RearLock lock = test::check_rear_lock_highside_thrown_straight(s, truth, x.lean_side);
-    std::size_t k_first = 0;  // the lock's first sample
-    while (k_first < lock.k_end && rec.samples[k_first].extras(runs::icontact::kappa_r) > -0.9) ++k_first;
-    const double t_first = rec.samples[k_first].t, t_end = rec.samples[lock.k_end].t;
+    const double t_first = rec.samples[lock.k_first].t, t_end = rec.samples[lock.k_end].t;
     // Where the lock is, on the path's own clock (the actions are placed by station, within a sample of it here):
     if (x.where == Where::clothoid) {
       // the cause and the lock's start inside the clothoid entry, the curvature still ramping

@@ -176,10 +176,8 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
       const int c_mu_r = test::extra_column(rec, "road_mu_r");
       BOOST_REQUIRE(c_mu_r >= 0);
       const double mu_mid = 0.5 * (s.road.patches.at(0).friction + 1.0);
-      std::size_t k_first = 0;
-      while (k_first < lock.k_end && rec.samples[k_first].extras(runs::icontact::kappa_r) > -0.9) ++k_first;
       BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause off the patch");
-      BOOST_TEST(rec.samples[k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins off the patch");
+      BOOST_TEST(rec.samples[lock.k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins off the patch");
       BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == 1.0, name << ": the lock does not end on the dry road");
     }
   }

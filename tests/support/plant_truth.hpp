@@ -80,6 +80,7 @@ inline SlipExtremes slip_extremes(const runs::RunRecord& rec, double t_end) {
 struct RearLock {
   bool locked = false;     ///< some sample is locked
   bool past_peak = false;  ///< the truth has the rear past its peak (saturated_r) on some locked sample
+  std::size_t k_first = 0; ///< the first locked sample
   std::size_t k_end = 0;   ///< the last locked sample
   double grip_max = 0.0;   ///< [-] the largest rear_grip on a locked sample (0 if none loaded)
 };
@@ -88,6 +89,7 @@ inline RearLock rear_lock(const runs::RunRecord& rec, const danger::EventTruth& 
   RearLock l;
   for (std::size_t k = 0; k < rec.samples.size() && (e.t_impact < 0.0 || rec.samples[k].t < e.t_impact); ++k)
     if (rec.samples[k].extras(runs::icontact::kappa_r) <= -0.9) {
+      if (!l.locked) l.k_first = k;
       l.locked = true;
       l.past_peak = l.past_peak || e.saturated_r[k];
       l.grip_max = std::max(l.grip_max, rear_grip(rec, k, pdy1, c_mu));
