@@ -10,3 +10,4 @@ add_subdirectory(truth_integration_study)  # moto_truth_integration_study: docs/
 add_subdirectory(danger_label)  # moto_danger_label: docs/danger.md, "Held-out protocol"
 add_subdirectory(lateral_modes)  # moto_lateral_modes: docs/observer.md sec. 11.8, "Lateral offset modes"
 add_subdirectory(standstill_calibration)  # moto_standstill_compare: docs/observer.md sec. 11.9, "Standstill calibration"
+add_subdirectory(lean_remainder)  # moto_lean_remainder: docs/observer.md sec. 11.10, "The lean remainder"

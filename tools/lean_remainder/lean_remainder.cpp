@@ -1,0 +1,610 @@
+// moto_lean_remainder: exploratory measurement of what makes imu+aug's static lean, F_fy and F_ry
+// errors on the straights after the standstill gyro calibration (docs/observer.md sec. 11.10). Not part
+// of ctest (its refusals are: one line, exit 2).
+//
+//   predict  the linear prediction: the time-varying filter's error recursion on the design's own
+//            discrete pair (the suite's imu+aug design at 50 / 80 / 100 km/h, data/weights/imu_aug.toml,
+//            data/augmentation/imu_aug.toml, its P_0 with the calibrated gyro states' sigma_0),
+//              e_0 = (I - K_0 C) e_prior + K_0 o,   e_k = (I - K_k C) A_d e_{k-1} + K_k o   (k >= 1),
+//            e_prior = z_hat_0 - z: the estimated biases' truth against their start (0, or the
+//            calibration's b_hat), o the offsets of the channels without a state (w_y, f_z); the mean of e
+//            over the final window 12..15 s per bias of imu.toml alone, the calibration's residual
+//            (b_hat - b, computed with the suite's seeds) and the ride's own noise (SensorNoise on the
+//            suite's seed through the same recursion), per plant label (the seeds differ);
+//   runs     the suite's imu+aug on straight_50/80/100kph of scenarios/paper, both plants, per variant:
+//            each bias of imu.toml zeroed in the RIDE's sensor file (the observer's design reads no
+//            bias), all zeroed, the realistic plant's features switched off in a copy of its companion
+//            file (tyre crown, rolling resistance, aerodynamic lift and centre of pressure), and the
+//            straights run 30 s (the final window 27..30 s) for whether the remainder still decays;
+//   sweep    the accel_bias_y process weight times a factor: the f_y bias step's remaining fraction in
+//            the final window per schedule speed and the noise spread of the window means (sec. 11.10);
+//   rule     the ship rule of sec. 11.10 (rule_mode below; written before its runs): AUG_FILE, the
+//            candidate, against the shipped imu_aug.toml.
+// AUG_FILE replaces data/augmentation/imu_aug.toml (predict, sweep, runs: a candidate).
+//
+// Usage (from anywhere): moto_lean_remainder OUT_DIR predict|sweep|runs|rule [AUG_FILE] [JOBS]
+#include <cmath>
+#include <cstdio>
+#include <exception>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <system_error>
+#include <vector>
+
+#include "../adaptation_tuning/bias_variants.hpp"
+#include "moto/bridge/sensor_noise.hpp"
+#include "moto/bridge/standstill_calibration.hpp"
+#include "moto/estimator/observer/augmentation.hpp"
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
+#include "moto/estimator/observer/design.hpp"
+#include "moto/estimator/state.hpp"
+#include "moto/estimator/units.hpp"
+#include "moto/io/augmentation_loader.hpp"
+#include "moto/io/input_error.hpp"
+#include "moto/io/sensor_loader.hpp"
+#include "moto/io/vehicle_loader.hpp"
+#include "moto/io/weights_loader.hpp"
+#include "moto/suite/paper_suite.hpp"
+
+using namespace moto;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = MOTO_SOURCE_DIR;
+const std::string kImu = kSource + "/data/sensors/imu.toml";
+const std::vector<double> kSpeeds{50.0, 80.0, 100.0};  // [km/h] the suite's straights
+const char* kBiasNames[6] = {"f_x", "f_y", "f_z", "w_x", "w_y", "w_z"};  // imu.toml's bias order
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error("cannot read " + path);
+  std::stringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+void write(const fs::path& path, const std::string& text) {
+  std::ofstream out(path);
+  out << text;
+  if (!out) throw std::runtime_error("cannot write " + path.string());
+}
+/// text with every line starting with `key =` (after indentation) replaced by `key = value`; count checked.
+std::string replace_key(const std::string& text, const std::string& key, const std::string& value, int count) {
+  std::istringstream in(text);
+  std::ostringstream out;
+  int n = 0;
+  for (std::string line; std::getline(in, line);) {
+    const std::size_t b = line.find_first_not_of(' ');
+    if (b != std::string::npos && line.compare(b, key.size() + 2, key + " =") == 0) {
+      line = key + " = " + value;
+      ++n;
+    }
+    out << line << "\n";
+  }
+  if (n != count) throw std::runtime_error("replace_key " + key + ": " + std::to_string(n) + " lines, expected " + std::to_string(count));
+  return out.str();
+}
+
+/// imu.toml with the six biases (imu.toml's order) replaced, written to dir/name.
+std::string sensor_file(const fs::path& dir, const std::string& name, const std::vector<double>& bias) {
+  std::istringstream in(read(kImu));
+  std::ostringstream out;
+  std::size_t next = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("bias = ", 0) == 0 && next < bias.size()) {
+      std::ostringstream s;
+      s.precision(17);
+      s << "bias = " << bias[next++];
+      line = s.str();
+    }
+    out << line << "\n";
+  }
+  if (next != 6) throw std::runtime_error("imu.toml: expected six 'bias = ' lines");
+  const fs::path p = dir / name;
+  write(p, out.str());
+  return p.string();
+}
+std::vector<double> imu_biases() {
+  const SensorSet set = io::load_sensor_set(kImu);
+  std::vector<double> b;
+  for (const char* n : kBiasNames)
+    for (const ChannelSpec& c : set.channels)
+      if (std::string(to_string(c.channel)) == n) b.push_back(c.bias);
+  return b;
+}
+
+// ---------------------------------------------------------------------------------------------- predict
+
+struct Design {
+  obs::AugmentedDesign d;
+  std::vector<Eigen::Index> keep;
+};
+Design design_at(double kph, const std::string& aug_file) {
+  const VehicleParams p = io::load_vehicle(kSource + "/data/vehicles/gsxr1000.toml");
+  const SensorSet set = io::load_sensor_set(kImu);
+  const obs::Augmentation a = io::load_augmentation(aug_file);
+  const obs::DesignWeights w = io::load_weights(kSource + "/data/weights/imu_aug.toml");
+  Design r{obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, units::kph_to_mps(kph), w), a), {}};
+  r.keep = obs::kept_states(r.d);
+  return r;
+}
+
+/// The kept blocks of A_d, C_a and the time-varying gains K_k (k = 0..N-1) from P_0 (docs/observer.md sec. 11.1).
+struct Gains {
+  Eigen::MatrixXd A, C;          ///< r x r [-], m x r
+  std::vector<Eigen::MatrixXd> K;  ///< N of r x m
+};
+Gains gains(const Design& D, const Eigen::MatrixXd& P0n, int N) {
+  const obs::AugmentedDesign& d = D.d;
+  const int r = static_cast<int>(D.keep.size()), m = static_cast<int>(d.model.C.rows());
+  Gains g{Eigen::MatrixXd(r, r), Eigen::MatrixXd(m, r), {}};
+  Eigen::MatrixXd Q(r, r), P(r, r);  // kept blocks of Q_d, P_0
+  for (int i = 0; i < r; ++i) {
+    for (int j = 0; j < r; ++j) {
+      g.A(i, j) = d.Ad(D.keep[i], D.keep[j]);
+      Q(i, j) = d.Qd(D.keep[i], D.keep[j]);
+      P(i, j) = P0n(D.keep[i], D.keep[j]);
+    }
+    g.C.col(i) = d.model.C.col(D.keep[i]);
+  }
+  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(r, r);
+  for (int k = 0; k < N; ++k) {  // P is P_{k|k-1}
+    if (k > 0) P = g.A * P * g.A.transpose() + Q;
+    g.K.push_back(P * g.C.transpose() * (g.C * P * g.C.transpose() + d.Rd).inverse());
+    const Eigen::MatrixXd IKC = I - g.K.back() * g.C;
+    P = IKC * P * IKC.transpose() + g.K.back() * d.Rd * g.K.back().transpose();
+    P = 0.5 * (P + P.transpose());
+  }
+  return g;
+}
+
+/// Final-window (t >= t_end - window) mean of the error e over the kept states, expanded to n (decoupled:
+/// 0): e_0 = e_prior + K_0 (o + v_0 - C e_prior), e_k = A e_{k-1} + K_k (o + v_k - C A e_{k-1}).
+/// e_prior: n [state units], o: m [output units] constant, noise v: per sample m-vectors (empty: none).
+Eigen::VectorXd respond(const Design& D, const Gains& g, const Eigen::VectorXd& e_prior, const Eigen::VectorXd& o,
+                        const std::vector<Eigen::VectorXd>& noise, double window) {
+  const int r = static_cast<int>(D.keep.size()), N = static_cast<int>(g.K.size());
+  Eigen::VectorXd e(r);
+  for (int i = 0; i < r; ++i) e(i) = e_prior(D.keep[i]);
+  Eigen::VectorXd sum = Eigen::VectorXd::Zero(r);
+  int count = 0;
+  const double dt = D.d.dt, t_end = (N - 1) * dt;
+  for (int k = 0; k < N; ++k) {
+    if (k > 0) e = g.A * e;
+    const Eigen::VectorXd y = noise.empty() ? Eigen::VectorXd(o) : Eigen::VectorXd(o + noise[static_cast<std::size_t>(k)]);
+    e += g.K[static_cast<std::size_t>(k)] * (y - g.C * e);
+    if (k * dt >= t_end - window - 1e-9) {
+      sum += e;
+      ++count;
+    }
+  }
+  Eigen::VectorXd out = Eigen::VectorXd::Zero(D.d.states());
+  for (int i = 0; i < r; ++i) out(D.keep[i]) = sum(i) / count;
+  return out;
+}
+/// n samples of the noise of SensorNoise(set, 200 Hz, seed) (the bias removed).
+std::vector<Eigen::VectorXd> ride_noise(const SensorSet& set, std::uint64_t seed, int n) {
+  bridge::SensorNoise noise(set, 200.0, seed, true);
+  std::vector<Eigen::VectorXd> v;
+  for (int k = 0; k < n; ++k) v.push_back(noise.apply(Eigen::VectorXd::Zero(set.size())) - noise.bias());
+  return v;
+}
+
+int aug_index(const obs::AugmentedDesign& d, obs::Disturbance k) {
+  for (int i = 0; i < d.augmentation.size(); ++i)
+    if (d.augmentation.states[static_cast<std::size_t>(i)].kind == k) return ix::n + i;
+  return -1;
+}
+int channel_row(const obs::AugmentedDesign& d, const std::string& name) {
+  for (int i = 0; i < d.base.sensors.size(); ++i)
+    if (std::string(to_string(d.base.sensors.channels[static_cast<std::size_t>(i)].channel)) == name) return i;
+  return -1;
+}
+/// The state of a bias channel (w_x -> gyro_bias_x, ...) or -1 (no state: an output offset).
+int bias_state(const obs::AugmentedDesign& d, const std::string& ch) {
+  using obs::Disturbance;
+  const std::map<std::string, Disturbance> m{{"f_x", Disturbance::accel_bias_x}, {"f_y", Disturbance::accel_bias_y},
+                                             {"f_z", Disturbance::accel_bias_z}, {"w_x", Disturbance::gyro_bias_x},
+                                             {"w_y", Disturbance::gyro_bias_y},  {"w_z", Disturbance::gyro_bias_z}};
+  return aug_index(d, m.at(ch));
+}
+
+void print_row(const char* what, const Eigen::VectorXd& e, int by) {
+  std::printf("  %-34s phi %+8.4f deg  F_fy %+7.3f N  F_ry %+7.3f N  b_y err %+9.5f m/s^2\n", what,
+              e(ix::phi) / units::kDeg, e(ix::F_fy), e(ix::F_ry), by >= 0 ? e(by) : 0.0);
+}
+
+/// P_0 of the suite's imu+aug with the standstill calibration applied (bridge::apply_standstill_calibration:
+/// the calibrated gyro states' variance sigma_0^2, no covariance to the others) for the ride seed; resid:
+/// n, b_hat - b on the calibrated states (bias: imu.toml's order), calibrated: n flags.
+Eigen::MatrixXd calibrated_prior(const obs::AugmentedDesign& d, const obs::Augmentation& a, const SensorSet& set,
+                                 std::uint64_t seed, const std::vector<double>& bias, Eigen::VectorXd& resid,
+                                 std::vector<bool>& calibrated) {
+  const int n = d.states();
+  Eigen::MatrixXd P0 = obs::time_varying_prior(d);
+  resid = Eigen::VectorXd::Zero(n);
+  calibrated.assign(static_cast<std::size_t>(n), false);
+  if (!a.calibration.on()) return P0;
+  const bridge::RideSensors ride{&set, 200.0, seed};
+  const bridge::StandstillCalibration c = bridge::standstill_calibration(a, set, ride);
+  for (std::size_t j = 0; j < c.states.size(); ++j) {
+    const int s = ix::n + c.states[j];
+    calibrated[static_cast<std::size_t>(s)] = true;
+    P0.row(s).setZero();
+    P0.col(s).setZero();
+    P0(s, s) = c.std(static_cast<Eigen::Index>(j)) * c.std(static_cast<Eigen::Index>(j));
+    const obs::Disturbance k = a.states[static_cast<std::size_t>(c.states[j])].kind;
+    const std::string ch = k == obs::Disturbance::gyro_bias_x ? "w_x" : k == obs::Disturbance::gyro_bias_y ? "w_y" : "w_z";
+    for (int i = 0; i < 6; ++i)
+      if (ch == kBiasNames[i]) resid(s) = c.mean(static_cast<Eigen::Index>(j)) - bias[static_cast<std::size_t>(i)];
+  }
+  return P0;
+}
+
+int predict_mode(const std::string& aug_file) {
+  const obs::Augmentation a = io::load_augmentation(aug_file);
+  const std::vector<double> bias = imu_biases();
+  const SensorSet set = io::load_sensor_set(kImu);
+  constexpr double kDuration = 15.0, kWindow = 3.0;  // [s] scenarios/paper's straights
+  for (double kph : kSpeeds) {
+    const Design D = design_at(kph, aug_file);
+    const obs::AugmentedDesign& d = D.d;
+    const int n = d.states(), m = static_cast<int>(d.model.C.rows());
+    const int N = static_cast<int>(std::lround(kDuration / d.dt)) + 1;
+    const int by = aug_index(d, obs::Disturbance::accel_bias_y);
+    std::printf("\n%g km/h (%d samples, window %.0f s)\n", kph, N, kWindow);
+    for (const std::string plant : {"matched", "realistic"}) {
+      const std::string scenario = "straight_" + std::to_string(static_cast<int>(kph)) + "kph";
+      const std::uint64_t seed = bridge::run_noise_seed(scenario, plant, bridge::kSuiteNoiseSeed);
+      Eigen::VectorXd resid;                // b_hat - b on the calibrated states
+      std::vector<bool> calibrated_state;  // per augmented state
+      const Eigen::MatrixXd P0 = calibrated_prior(d, a, set, seed, bias, resid, calibrated_state);
+      std::printf(" %s (seed %llu)\n", plant.c_str(), static_cast<unsigned long long>(seed));
+      const Gains g = gains(D, P0, N);
+      Eigen::VectorXd total = Eigen::VectorXd::Zero(n);
+      for (int i = 0; i < 6; ++i) {
+        const std::string ch = kBiasNames[i];
+        const double b = bias[static_cast<std::size_t>(i)];
+        Eigen::VectorXd e0 = Eigen::VectorXd::Zero(n), o = Eigen::VectorXd::Zero(m);
+        const int s = bias_state(d, ch);
+        const bool calibrated = s >= 0 && calibrated_state[static_cast<std::size_t>(s)];
+        if (s >= 0) e0(s) = calibrated ? 0.0 : -b;  // start (0 or b_hat = b + resid) minus truth b; resid below
+        else o(channel_row(d, ch)) = b;             // no state: an output offset
+        const Eigen::VectorXd e = respond(D, g, e0, o, {}, kWindow);
+        total += e;
+        print_row((ch + " bias " + std::to_string(b) + (calibrated ? " (calibrated)" : "")).c_str(), e, by);
+      }
+      const Eigen::VectorXd ec = respond(D, g, resid, Eigen::VectorXd::Zero(m), {}, kWindow);
+      print_row("calibration residual", ec, by);
+      std::printf("    residual [rad/s]:");
+      for (int i = ix::n; i < n; ++i)
+        if (resid(i) != 0.0) std::printf(" %s %+.3e", to_string(a.states[static_cast<std::size_t>(i - ix::n)].kind), resid(i));
+      std::printf("\n");
+      // The ride's noise: the suite's SensorNoise on this seed, the bias removed.
+      const Eigen::VectorXd en = respond(D, g, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(m), ride_noise(set, seed, N), kWindow);
+      print_row("ride noise", en, by);
+      total += ec + en;
+      print_row("sum (linear: biases + residual + noise)", total, by);
+    }
+  }
+  return 0;
+}
+
+
+/// The accel_bias_y process weight times f (sec. 11.10's sweep): per schedule speed the f_y bias step's
+/// remaining fraction (final-window mean of the b_y error over its initial error), the lean per unit bias
+/// and, at 50 / 80 / 100 km/h, the spread of the final-window means over kSeeds noise draws of imu.toml's
+/// noise (seeds seed_from_label("sweep/<i>", 1), none of the suite's).
+int sweep_mode(const std::string& aug_file) {
+  constexpr int kSeeds = 100;
+  constexpr double kWindow = 3.0, kRequired = 0.049787;  // [s]; e^-3 (header)
+  const SensorSet set = io::load_sensor_set(kImu);
+  const std::vector<double> bias = imu_biases();
+  std::printf("| q_by factor | km/h | b_y left [-] | lean per b_y [deg/(m/s^2)] | F_ry per b_y [N/(m/s^2)] | noise std phi [deg] | F_fy [N] | F_ry [N] |\n"
+              "|---|---|---|---|---|---|---|---|\n");
+  for (double f : {1.0, 10.0, 100.0, 1e3, 2e3, 5e3, 1e4, 2e4, 5e4, 1e5}) {
+    obs::Augmentation a = io::load_augmentation(aug_file);
+    for (obs::DisturbanceSpec& st : a.states)
+      if (st.kind == obs::Disturbance::accel_bias_y) st.process_weight *= f;
+    bool all = true;
+    for (double kph : {30.0, 50.0, 80.0, 100.0, 130.0}) {
+      const VehicleParams p = io::load_vehicle(kSource + "/data/vehicles/gsxr1000.toml");
+      const obs::DesignWeights w = io::load_weights(kSource + "/data/weights/imu_aug.toml");
+      Design D{obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, units::kph_to_mps(kph), w), a), {}};
+      D.keep = obs::kept_states(D.d);
+      const int n = D.d.states(), m = set.size(), N = 3001;
+      Eigen::VectorXd resid;
+      std::vector<bool> cal;
+      const Eigen::MatrixXd P0 = calibrated_prior(D.d, a, set, 1, bias, resid, cal);  // the std only: no seed dependence
+      const Gains g = gains(D, P0, N);
+      const int by = aug_index(D.d, obs::Disturbance::accel_bias_y);
+      Eigen::VectorXd e0 = Eigen::VectorXd::Zero(n);
+      e0(by) = -1.0;  // truth 1 m/s^2, start 0
+      const Eigen::VectorXd e = respond(D, g, e0, Eigen::VectorXd::Zero(m), {}, kWindow);
+      const double left = e(by) / e0(by);
+      all = all && std::abs(left) <= kRequired;
+      std::printf("| %g | %g | %+.4f | %+.4f | %+.3f |", f, kph, left, e(ix::phi) / units::kDeg, e(ix::F_ry));
+      if (kph == 50.0 || kph == 80.0 || kph == 100.0) {
+        Eigen::Vector3d s1 = Eigen::Vector3d::Zero(), s2 = Eigen::Vector3d::Zero();
+        for (int i = 0; i < kSeeds; ++i) {
+          const Eigen::VectorXd en = respond(D, g, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(m),
+                                             ride_noise(set, bridge::seed_from_label("sweep/" + std::to_string(i), 1), N), kWindow);
+          const Eigen::Vector3d x(en(ix::phi) / units::kDeg, en(ix::F_fy), en(ix::F_ry));
+          s1 += x;
+          s2 += x.cwiseProduct(x);
+        }
+        const Eigen::Vector3d sd = ((s2 - s1.cwiseProduct(s1) / kSeeds) / (kSeeds - 1)).cwiseSqrt();
+        std::printf(" %.4f | %.3f | %.3f |\n", sd(0), sd(1), sd(2));
+      } else {
+        std::printf(" - | - | - |\n");
+      }
+      std::fflush(stdout);
+    }
+    std::printf("| %g | all | %s | | | | | |\n", f, all ? "meets e^-3 at every speed" : "misses e^-3 at some speed");
+  }
+  return 0;
+}
+
+// ------------------------------------------------------------------------------------------------- runs
+
+struct Row {
+  std::string plant, scenario;
+  double phi = 0, F_fy = 0, F_ry = 0, b_y = 0;  ///< static errors [deg], [N], [N]; b_y_hat [m/s^2]
+};
+
+std::vector<Row> run(const fs::path& out, const std::string& tag, const std::string& scenario_dir,
+                     const std::vector<std::string>& plants, const std::string& aug, const std::string& sensors, int jobs) {
+  suite::SuiteOptions o;
+  o.scenario_dir = scenario_dir;
+  o.only = {"straight_50kph", "straight_80kph", "straight_100kph"};
+  o.plants = plants;
+  o.settings = {suite::Setting::imu_aug};
+  o.out_dir = (out / ("run_" + tag)).string();
+  o.imu_augmentation = aug;
+  o.imu_sensors = sensors;
+  o.imu_aug_weights = kSource + "/data/weights/imu_aug.toml";
+  o.seed = bridge::kSuiteNoiseSeed;
+  o.figures = false;
+  o.jobs = jobs;
+  const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
+  const obs::Augmentation a = io::load_augmentation(aug);
+  int by = -1;
+  for (int i = 0; i < a.size(); ++i)
+    if (a.states[static_cast<std::size_t>(i)].kind == obs::Disturbance::accel_bias_y) by = i;
+  std::vector<Row> rows;
+  for (const suite::ScenarioOutcome& s : r.scenarios)
+    for (const suite::RunSummary& u : s.runs) {
+      const auto& m = u.metrics;
+      rows.push_back(Row{u.plant, s.scenario.name, m[ix::phi].static_error / units::kDeg, m[ix::F_fy].static_error,
+                         m[ix::F_ry].static_error, by >= 0 && u.static_disturbances.size() > by ? u.static_disturbances(by) : 0.0});
+    }
+  fs::remove_all(o.out_dir);
+  return rows;
+}
+
+void print(const std::string& variant, const std::vector<Row>& rows) {
+  for (const Row& r : rows)
+    std::printf("| %s | %s | %s | %+.4f | %+.3f | %+.3f | %+.5f |\n", variant.c_str(), r.plant.c_str(), r.scenario.c_str(),
+                r.phi, r.F_fy, r.F_ry, r.b_y);
+  std::fflush(stdout);
+}
+
+/// scenarios/paper's three straights with the vehicle `vehicle` and duration `duration` [s], in dir.
+std::string scenario_dir(const fs::path& dir, const std::string& vehicle, double duration) {
+  fs::create_directories(dir);
+  for (const char* s : {"straight_50kph", "straight_80kph", "straight_100kph"}) {
+    std::string t = read(kSource + "/scenarios/paper/" + s + ".toml");
+    t = replace_key(t, "vehicle", "\"" + vehicle + "\"", 1);
+    std::ostringstream d;
+    d << duration;
+    t = replace_key(t, "duration", d.str(), 1);
+    write(dir / (std::string(s) + ".toml"), t);
+  }
+  return dir.string();
+}
+/// A copy of gsxr1000.toml whose realistic companion is gsxr1000_realistic.toml with `edits` applied, in dir.
+std::string vehicle_copy(const fs::path& dir, const std::vector<std::pair<std::string, std::string>>& edits,
+                         const std::vector<int>& counts) {
+  fs::create_directories(dir);
+  fs::copy_file(kSource + "/data/vehicles/gsxr1000.toml", dir / "gsxr1000.toml", fs::copy_options::overwrite_existing);
+  std::string t = read(kSource + "/data/vehicles/gsxr1000_realistic.toml");
+  for (std::size_t i = 0; i < edits.size(); ++i) t = replace_key(t, edits[i].first, edits[i].second, counts[i]);
+  write(dir / "gsxr1000_realistic.toml", t);
+  return (dir / "gsxr1000.toml").string();
+}
+
+int runs_mode(const fs::path& out, const std::string& aug, int jobs) {
+  const std::vector<double> bias = imu_biases();
+  const std::string paper = kSource + "/scenarios/paper";
+  std::printf("augmentation %s\n| variant | plant | scenario | phi [deg] | F_fy [N] | F_ry [N] | b_y_hat [m/s^2] |\n"
+              "|---|---|---|---|---|---|---|\n", aug.c_str());
+  print("suite", run(out, "suite", paper, {"matched", "realistic"}, aug, kImu, jobs));
+  for (int i = 0; i < 6; ++i) {
+    std::vector<double> b = bias;
+    b[static_cast<std::size_t>(i)] = 0.0;
+    const std::string f = sensor_file(out, std::string("imu_no_") + kBiasNames[i] + ".toml", b);
+    print(std::string(kBiasNames[i]) + " bias 0", run(out, kBiasNames[i], paper, {"matched", "realistic"}, aug, f, jobs));
+  }
+  print("all biases 0", run(out, "nobias", paper, {"matched", "realistic"}, aug,
+                            sensor_file(out, "imu_no_bias.toml", std::vector<double>(6, 0.0)), jobs));
+  // The realistic plant's features the model lacks, one at a time (the suite's biases).
+  struct Feature {
+    std::string name;
+    std::vector<std::pair<std::string, std::string>> edits;
+    std::vector<int> counts;
+  };
+  const std::vector<Feature> features{
+      {"crown 0", {{"crown_radius", "0.0"}}, {2}},
+      {"rolling resistance 0", {{"rolling_resistance", "0.0"}}, {2}},
+      {"lift 0, pressure at G_r", {{"C_L", "0.0"}, {"centre_of_pressure", "[0.0, 0.0, 0.5712]"}}, {1, 1}},
+  };
+  for (const Feature& f : features) {
+    const fs::path dir = out / ("plant_" + std::to_string(&f - features.data()));
+    const std::string v = vehicle_copy(dir, f.edits, f.counts);
+    print(f.name, run(out, "feature", scenario_dir(dir / "scenarios", v, 15.0), {"realistic"}, aug, kImu, jobs));
+  }
+  // The final window: the same runs 30 s long (window 27..30 s; the first 15 s's noise is the same).
+  print("30 s run", run(out, "long", scenario_dir(out / "long", kSource + "/data/vehicles/gsxr1000.toml", 30.0),
+                        {"matched", "realistic"}, aug, kImu, jobs));
+  return 0;
+}
+
+
+// ------------------------------------------------------------------------------------------------- rule
+
+/// The ship rule of docs/observer.md sec. 11.10 (written and committed before its runs): the candidate
+/// AUG_FILE against the shipped imu_aug.toml, imu+aug only, both plants:
+///   (a) no straight of scenarios/paper (speed, rider-mass, off-design) has its static |lean|, |F_fy| or
+///       |F_ry| error grow by more than the tie margins 0.01 deg / 0.25 N (sec. 11.9's);
+///   (b) the overtaking's lean, F_fy and F_ry RMSE within 1.2x the shipped file's;
+///   (c) no imu+aug claim verdict goes from met to not met;
+///   (d) on the new bias draws I, J, K (seeds 20261223..20261225, bias_variants.hpp's generator, never run
+///       before) on scenarios/tuning's three straights: no |lean| grows by more than 0.01 deg and the mean
+///       |lean| over the 18 runs falls.
+struct RuleRow {
+  std::string plant, scenario;
+  double phi = 0, F_fy = 0, F_ry = 0, phi_rms = 0, F_fy_rms = 0, F_ry_rms = 0;  ///< [deg], [N]
+  bool claim = false, met = false;
+  double figure = 0;
+};
+std::vector<RuleRow> rule_run(const fs::path& out, const std::string& tag, const std::string& scenarios,
+                              const std::vector<std::string>& only, const std::string& aug, const std::string& sensors,
+                              std::uint64_t seed, int jobs) {
+  suite::SuiteOptions o;
+  o.scenario_dir = kSource + "/" + scenarios;
+  o.only = only;
+  o.plants = {"matched", "realistic"};
+  o.settings = {suite::Setting::imu_aug};
+  o.out_dir = (out / ("rule_" + tag)).string();
+  o.imu_augmentation = aug;
+  o.imu_sensors = sensors;
+  o.imu_aug_weights = kSource + "/data/weights/imu_aug.toml";
+  o.seed = seed;
+  o.figures = false;
+  o.jobs = jobs;
+  const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
+  std::vector<RuleRow> rows;
+  for (const suite::ScenarioOutcome& s : r.scenarios)
+    for (const suite::RunSummary& u : s.runs) {
+      const auto& m = u.metrics;
+      rows.push_back(RuleRow{u.plant, s.scenario.name, m[ix::phi].static_error / units::kDeg, m[ix::F_fy].static_error,
+                             m[ix::F_ry].static_error, m[ix::phi].rmse / units::kDeg, m[ix::F_fy].rmse, m[ix::F_ry].rmse,
+                             u.claim.evaluated, u.claim.met, u.claim.figure});
+    }
+  fs::remove_all(o.out_dir);
+  return rows;
+}
+void rule_print(const std::vector<RuleRow>& b, const std::vector<RuleRow>& c) {
+  if (b.size() != c.size()) throw std::runtime_error("the two runs have different run lists");
+  std::printf("| plant | scenario | phi [deg] shipped / candidate | F_fy [N] | F_ry [N] | RMSE phi [deg] | RMSE F_fy [N] | "
+              "RMSE F_ry [N] | claim figure (met) |\n|---|---|---|---|---|---|---|---|---|\n");
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b[i].plant != c[i].plant || b[i].scenario != c[i].scenario) throw std::runtime_error("run order differs");
+    std::printf("| %s | %s | %+.4f / %+.4f | %+.3f / %+.3f | %+.3f / %+.3f | %.3f / %.3f | %.2f / %.2f | %.2f / %.2f |",
+                b[i].plant.c_str(), b[i].scenario.c_str(), b[i].phi, c[i].phi, b[i].F_fy, c[i].F_fy, b[i].F_ry, c[i].F_ry,
+                b[i].phi_rms, c[i].phi_rms, b[i].F_fy_rms, c[i].F_fy_rms, b[i].F_ry_rms, c[i].F_ry_rms);
+    if (b[i].claim) std::printf(" %.4g (%s) / %.4g (%s) |\n", b[i].figure, b[i].met ? "met" : "not met", c[i].figure,
+                                c[i].met ? "met" : "not met");
+    else std::printf(" - |\n");
+  }
+  std::fflush(stdout);
+}
+int rule_mode(const fs::path& out, const std::string& candidate, int jobs) {
+  constexpr double kTiePhi = 0.01, kTieForce = 0.25, kRmseRatio = 1.2;  // (a), (d) [deg], [N]; (b) [-]
+  const std::string shipped = kSource + "/data/augmentation/imu_aug.toml";
+  std::printf("candidate %s against %s\n\n", candidate.c_str(), shipped.c_str());
+  const std::vector<RuleRow> b = rule_run(out, "shipped", "scenarios/paper", {}, shipped, kImu, bridge::kSuiteNoiseSeed, jobs);
+  const std::vector<RuleRow> c = rule_run(out, "candidate", "scenarios/paper", {}, candidate, kImu, bridge::kSuiteNoiseSeed, jobs);
+  rule_print(b, c);
+  bool a_ok = true, b_ok = true, c_ok = true, d_ok = true;
+  for (std::size_t i = 0; i < b.size(); ++i) {
+    if (b[i].scenario.rfind("overtaking", 0) == 0) {
+      const bool ok = c[i].phi_rms <= kRmseRatio * b[i].phi_rms && c[i].F_fy_rms <= kRmseRatio * b[i].F_fy_rms &&
+                      c[i].F_ry_rms <= kRmseRatio * b[i].F_ry_rms;
+      std::printf("(b) %s %s: RMSE ratios phi %.3f, F_fy %.3f, F_ry %.3f: %s\n", b[i].plant.c_str(), b[i].scenario.c_str(),
+                  c[i].phi_rms / b[i].phi_rms, c[i].F_fy_rms / b[i].F_fy_rms, c[i].F_ry_rms / b[i].F_ry_rms, ok ? "pass" : "FAIL");
+      b_ok = b_ok && ok;
+    } else {
+      const bool ok = std::abs(c[i].phi) <= std::abs(b[i].phi) + kTiePhi && std::abs(c[i].F_fy) <= std::abs(b[i].F_fy) + kTieForce &&
+                      std::abs(c[i].F_ry) <= std::abs(b[i].F_ry) + kTieForce;
+      if (!ok) std::printf("(a) FAIL %s %s\n", b[i].plant.c_str(), b[i].scenario.c_str());
+      a_ok = a_ok && ok;
+    }
+    if (b[i].claim && b[i].met && !(c[i].claim && c[i].met)) {
+      std::printf("(c) FAIL %s %s: met -> not met\n", b[i].plant.c_str(), b[i].scenario.c_str());
+      c_ok = false;
+    }
+  }
+  double sum_b = 0, sum_c = 0;
+  int count = 0;
+  const std::vector<std::string> straights{"straight_60kph", "straight_90kph", "straight_100kph_tuning"};
+  for (const tools::Variant& v : {tools::Variant{"I", 20261223, true}, tools::Variant{"J", 20261224, true},
+                                  tools::Variant{"K", 20261225, true}}) {
+    std::vector<double> bias;
+    const std::string sensors = tools::sensor_file(kImu, out, v, bias);
+    std::printf("\nvariant %s: seed %llu, biases f_x f_y f_z [m/s^2] w_x w_y w_z [rad/s] =", v.name.c_str(),
+                static_cast<unsigned long long>(v.seed));
+    for (double x : bias) std::printf(" %+.6f", x);
+    std::printf("\n\n");
+    const std::vector<RuleRow> vb = rule_run(out, v.name + "_shipped", "scenarios/tuning", straights, shipped, sensors, v.seed, jobs);
+    const std::vector<RuleRow> vc = rule_run(out, v.name + "_candidate", "scenarios/tuning", straights, candidate, sensors, v.seed, jobs);
+    rule_print(vb, vc);
+    for (std::size_t i = 0; i < vb.size(); ++i) {
+      sum_b += std::abs(vb[i].phi);
+      sum_c += std::abs(vc[i].phi);
+      ++count;
+      if (std::abs(vc[i].phi) > std::abs(vb[i].phi) + kTiePhi) {
+        std::printf("(d) FAIL %s %s %s\n", v.name.c_str(), vb[i].plant.c_str(), vb[i].scenario.c_str());
+        d_ok = false;
+      }
+    }
+  }
+  std::printf("(d) mean |lean| over %d straights: shipped %.4f, candidate %.4f deg\n", count, sum_b / count, sum_c / count);
+  d_ok = d_ok && sum_c < sum_b;
+  std::printf("\nship rule (a) %s, (b) %s, (c) %s, (d) %s\n", a_ok ? "pass" : "FAIL", b_ok ? "pass" : "FAIL", c_ok ? "pass" : "FAIL",
+              d_ok ? "pass" : "FAIL");
+  return 0;
+}
+
+int parse_jobs(const std::string& text) {
+  if (text.empty() || text.size() > 4 || text.find_first_not_of("0123456789") != std::string::npos) return 0;
+  return std::stoi(text);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::string mode = argc > 2 ? argv[2] : "";
+  if (argc < 3 || argc > 5 || (mode != "predict" && mode != "runs" && mode != "sweep" && mode != "rule")) {
+    std::fprintf(stderr, "moto_lean_remainder: usage: moto_lean_remainder OUT_DIR predict|sweep|runs|rule [AUG_FILE] [JOBS]\n");
+    return 2;
+  }
+  const std::string aug = argc > 3 ? argv[3] : kSource + "/data/augmentation/imu_aug.toml";
+  const int jobs = argc > 4 ? parse_jobs(argv[4]) : 2;
+  if (jobs < 1) {
+    std::fprintf(stderr, "moto_lean_remainder: JOBS '%s': allowed a whole number 1..9999\n", argv[4]);
+    return 2;
+  }
+  const fs::path out = argv[1];
+  std::error_code ec;
+  fs::create_directories(out, ec);
+  if (ec || !fs::is_directory(out)) {
+    std::fprintf(stderr, "moto_lean_remainder: OUT_DIR '%s': cannot be created\n", argv[1]);
+    return 2;
+  }
+  try {
+    if (mode == "predict") return predict_mode(aug);
+    if (mode == "sweep") return sweep_mode(aug);
+    if (mode == "rule") return rule_mode(fs::absolute(out), aug, jobs);
+    return runs_mode(fs::absolute(out), aug, jobs);
+  } catch (const InputError& e) {
+    std::fprintf(stderr, "moto_lean_remainder: %s\n", e.what());
+    return 2;
+  } catch (const std::exception& e) {
+    std::fprintf(stderr, "moto_lean_remainder: %s\n", e.what());
+    return 1;
+  }
+}
