@@ -666,3 +666,7 @@ endif()
 # The standstill gyro calibration (docs/observer.md sec. 11.9): closed form, its stream, the observer's
 # start, and two Jourdain-plant straights through the suite (no Simbody).
 moto_add_test(NAME standstill_calibration_test SOURCES standstill_calibration_test.cpp LIBS moto::suite moto::estimator_io)
+# What is left of imu+aug's static lean error after the standstill calibration (docs/observer.md sec. 11.10):
+# the time-varying filter's linear static response against Jourdain-plant straights through the suite (no
+# Simbody), one input at a time, and the accel_bias_y weight's requirement.
+moto_add_test(NAME lean_remainder_test SOURCES lean_remainder_test.cpp LIBS moto::suite moto::estimator_io)

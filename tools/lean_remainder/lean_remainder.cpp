@@ -40,6 +40,7 @@
 #include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/estimator/observer/design.hpp"
+#include "moto/estimator/observer/tv_static_response.hpp"
 #include "moto/estimator/state.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/augmentation_loader.hpp"
@@ -132,59 +133,6 @@ Design design_at(double kph, const std::string& aug_file) {
   return r;
 }
 
-/// The kept blocks of A_d, C_a and the time-varying gains K_k (k = 0..N-1) from P_0 (docs/observer.md sec. 11.1).
-struct Gains {
-  Eigen::MatrixXd A, C;          ///< r x r [-], m x r
-  std::vector<Eigen::MatrixXd> K;  ///< N of r x m
-};
-Gains gains(const Design& D, const Eigen::MatrixXd& P0n, int N) {
-  const obs::AugmentedDesign& d = D.d;
-  const int r = static_cast<int>(D.keep.size()), m = static_cast<int>(d.model.C.rows());
-  Gains g{Eigen::MatrixXd(r, r), Eigen::MatrixXd(m, r), {}};
-  Eigen::MatrixXd Q(r, r), P(r, r);  // kept blocks of Q_d, P_0
-  for (int i = 0; i < r; ++i) {
-    for (int j = 0; j < r; ++j) {
-      g.A(i, j) = d.Ad(D.keep[i], D.keep[j]);
-      Q(i, j) = d.Qd(D.keep[i], D.keep[j]);
-      P(i, j) = P0n(D.keep[i], D.keep[j]);
-    }
-    g.C.col(i) = d.model.C.col(D.keep[i]);
-  }
-  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(r, r);
-  for (int k = 0; k < N; ++k) {  // P is P_{k|k-1}
-    if (k > 0) P = g.A * P * g.A.transpose() + Q;
-    g.K.push_back(P * g.C.transpose() * (g.C * P * g.C.transpose() + d.Rd).inverse());
-    const Eigen::MatrixXd IKC = I - g.K.back() * g.C;
-    P = IKC * P * IKC.transpose() + g.K.back() * d.Rd * g.K.back().transpose();
-    P = 0.5 * (P + P.transpose());
-  }
-  return g;
-}
-
-/// Final-window (t >= t_end - window) mean of the error e over the kept states, expanded to n (decoupled:
-/// 0): e_0 = e_prior + K_0 (o + v_0 - C e_prior), e_k = A e_{k-1} + K_k (o + v_k - C A e_{k-1}).
-/// e_prior: n [state units], o: m [output units] constant, noise v: per sample m-vectors (empty: none).
-Eigen::VectorXd respond(const Design& D, const Gains& g, const Eigen::VectorXd& e_prior, const Eigen::VectorXd& o,
-                        const std::vector<Eigen::VectorXd>& noise, double window) {
-  const int r = static_cast<int>(D.keep.size()), N = static_cast<int>(g.K.size());
-  Eigen::VectorXd e(r);
-  for (int i = 0; i < r; ++i) e(i) = e_prior(D.keep[i]);
-  Eigen::VectorXd sum = Eigen::VectorXd::Zero(r);
-  int count = 0;
-  const double dt = D.d.dt, t_end = (N - 1) * dt;
-  for (int k = 0; k < N; ++k) {
-    if (k > 0) e = g.A * e;
-    const Eigen::VectorXd y = noise.empty() ? Eigen::VectorXd(o) : Eigen::VectorXd(o + noise[static_cast<std::size_t>(k)]);
-    e += g.K[static_cast<std::size_t>(k)] * (y - g.C * e);
-    if (k * dt >= t_end - window - 1e-9) {
-      sum += e;
-      ++count;
-    }
-  }
-  Eigen::VectorXd out = Eigen::VectorXd::Zero(D.d.states());
-  for (int i = 0; i < r; ++i) out(D.keep[i]) = sum(i) / count;
-  return out;
-}
 /// n samples of the noise of SensorNoise(set, 200 Hz, seed) (the bias removed).
 std::vector<Eigen::VectorXd> ride_noise(const SensorSet& set, std::uint64_t seed, int n) {
   bridge::SensorNoise noise(set, 200.0, seed, true);
@@ -224,24 +172,22 @@ Eigen::MatrixXd calibrated_prior(const obs::AugmentedDesign& d, const obs::Augme
                                  std::uint64_t seed, const std::vector<double>& bias, Eigen::VectorXd& resid,
                                  std::vector<bool>& calibrated) {
   const int n = d.states();
-  Eigen::MatrixXd P0 = obs::time_varying_prior(d);
   resid = Eigen::VectorXd::Zero(n);
   calibrated.assign(static_cast<std::size_t>(n), false);
-  if (!a.calibration.on()) return P0;
+  if (!a.calibration.on()) return obs::time_varying_prior(d);
   const bridge::RideSensors ride{&set, 200.0, seed};
   const bridge::StandstillCalibration c = bridge::standstill_calibration(a, set, ride);
+  std::vector<int> states;
   for (std::size_t j = 0; j < c.states.size(); ++j) {
     const int s = ix::n + c.states[j];
+    states.push_back(s);
     calibrated[static_cast<std::size_t>(s)] = true;
-    P0.row(s).setZero();
-    P0.col(s).setZero();
-    P0(s, s) = c.std(static_cast<Eigen::Index>(j)) * c.std(static_cast<Eigen::Index>(j));
     const obs::Disturbance k = a.states[static_cast<std::size_t>(c.states[j])].kind;
     const std::string ch = k == obs::Disturbance::gyro_bias_x ? "w_x" : k == obs::Disturbance::gyro_bias_y ? "w_y" : "w_z";
     for (int i = 0; i < 6; ++i)
       if (ch == kBiasNames[i]) resid(s) = c.mean(static_cast<Eigen::Index>(j)) - bias[static_cast<std::size_t>(i)];
   }
-  return P0;
+  return obs::time_varying_prior_with(d, states, c.std);
 }
 
 int predict_mode(const std::string& aug_file) {
@@ -256,14 +202,14 @@ int predict_mode(const std::string& aug_file) {
     const int N = static_cast<int>(std::lround(kDuration / d.dt)) + 1;
     const int by = aug_index(d, obs::Disturbance::accel_bias_y);
     std::printf("\n%g km/h (%d samples, window %.0f s)\n", kph, N, kWindow);
-    for (const std::string plant : {"matched", "realistic"}) {
+    for (const std::string plant : {"jourdain", "matched", "realistic"}) {
       const std::string scenario = "straight_" + std::to_string(static_cast<int>(kph)) + "kph";
       const std::uint64_t seed = bridge::run_noise_seed(scenario, plant, bridge::kSuiteNoiseSeed);
       Eigen::VectorXd resid;                // b_hat - b on the calibrated states
       std::vector<bool> calibrated_state;  // per augmented state
       const Eigen::MatrixXd P0 = calibrated_prior(d, a, set, seed, bias, resid, calibrated_state);
       std::printf(" %s (seed %llu)\n", plant.c_str(), static_cast<unsigned long long>(seed));
-      const Gains g = gains(D, P0, N);
+      const obs::TimeVaryingGains g = obs::time_varying_gains(D.d, P0, N);
       Eigen::VectorXd total = Eigen::VectorXd::Zero(n);
       for (int i = 0; i < 6; ++i) {
         const std::string ch = kBiasNames[i];
@@ -273,18 +219,18 @@ int predict_mode(const std::string& aug_file) {
         const bool calibrated = s >= 0 && calibrated_state[static_cast<std::size_t>(s)];
         if (s >= 0) e0(s) = calibrated ? 0.0 : -b;  // start (0 or b_hat = b + resid) minus truth b; resid below
         else o(channel_row(d, ch)) = b;             // no state: an output offset
-        const Eigen::VectorXd e = respond(D, g, e0, o, {}, kWindow);
+        const Eigen::VectorXd e = obs::time_varying_window_error(D.d, g, e0, o, {}, kWindow);
         total += e;
         print_row((ch + " bias " + std::to_string(b) + (calibrated ? " (calibrated)" : "")).c_str(), e, by);
       }
-      const Eigen::VectorXd ec = respond(D, g, resid, Eigen::VectorXd::Zero(m), {}, kWindow);
+      const Eigen::VectorXd ec = obs::time_varying_window_error(D.d, g, resid, Eigen::VectorXd::Zero(m), {}, kWindow);
       print_row("calibration residual", ec, by);
       std::printf("    residual [rad/s]:");
       for (int i = ix::n; i < n; ++i)
         if (resid(i) != 0.0) std::printf(" %s %+.3e", to_string(a.states[static_cast<std::size_t>(i - ix::n)].kind), resid(i));
       std::printf("\n");
       // The ride's noise: the suite's SensorNoise on this seed, the bias removed.
-      const Eigen::VectorXd en = respond(D, g, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(m), ride_noise(set, seed, N), kWindow);
+      const Eigen::VectorXd en = obs::time_varying_window_error(D.d, g, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(m), ride_noise(set, seed, N), kWindow);
       print_row("ride noise", en, by);
       total += ec + en;
       print_row("sum (linear: biases + residual + noise)", total, by);
@@ -319,18 +265,18 @@ int sweep_mode(const std::string& aug_file) {
       Eigen::VectorXd resid;
       std::vector<bool> cal;
       const Eigen::MatrixXd P0 = calibrated_prior(D.d, a, set, 1, bias, resid, cal);  // the std only: no seed dependence
-      const Gains g = gains(D, P0, N);
+      const obs::TimeVaryingGains g = obs::time_varying_gains(D.d, P0, N);
       const int by = aug_index(D.d, obs::Disturbance::accel_bias_y);
       Eigen::VectorXd e0 = Eigen::VectorXd::Zero(n);
       e0(by) = -1.0;  // truth 1 m/s^2, start 0
-      const Eigen::VectorXd e = respond(D, g, e0, Eigen::VectorXd::Zero(m), {}, kWindow);
+      const Eigen::VectorXd e = obs::time_varying_window_error(D.d, g, e0, Eigen::VectorXd::Zero(m), {}, kWindow);
       const double left = e(by) / e0(by);
       all = all && std::abs(left) <= kRequired;
       std::printf("| %g | %g | %+.4f | %+.4f | %+.3f |", f, kph, left, e(ix::phi) / units::kDeg, e(ix::F_ry));
       if (kph == 50.0 || kph == 80.0 || kph == 100.0) {
         Eigen::Vector3d s1 = Eigen::Vector3d::Zero(), s2 = Eigen::Vector3d::Zero();
         for (int i = 0; i < kSeeds; ++i) {
-          const Eigen::VectorXd en = respond(D, g, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(m),
+          const Eigen::VectorXd en = obs::time_varying_window_error(D.d, g, Eigen::VectorXd::Zero(n), Eigen::VectorXd::Zero(m),
                                              ride_noise(set, bridge::seed_from_label("sweep/" + std::to_string(i), 1), N), kWindow);
           const Eigen::Vector3d x(en(ix::phi) / units::kDeg, en(ix::F_fy), en(ix::F_ry));
           s1 += x;
@@ -421,14 +367,14 @@ int runs_mode(const fs::path& out, const std::string& aug, int jobs) {
   const std::string paper = kSource + "/scenarios/paper";
   std::printf("augmentation %s\n| variant | plant | scenario | phi [deg] | F_fy [N] | F_ry [N] | b_y_hat [m/s^2] |\n"
               "|---|---|---|---|---|---|---|\n", aug.c_str());
-  print("suite", run(out, "suite", paper, {"matched", "realistic"}, aug, kImu, jobs));
+  print("suite", run(out, "suite", paper, {"jourdain", "matched", "realistic"}, aug, kImu, jobs));
   for (int i = 0; i < 6; ++i) {
     std::vector<double> b = bias;
     b[static_cast<std::size_t>(i)] = 0.0;
     const std::string f = sensor_file(out, std::string("imu_no_") + kBiasNames[i] + ".toml", b);
-    print(std::string(kBiasNames[i]) + " bias 0", run(out, kBiasNames[i], paper, {"matched", "realistic"}, aug, f, jobs));
+    print(std::string(kBiasNames[i]) + " bias 0", run(out, kBiasNames[i], paper, {"jourdain", "matched", "realistic"}, aug, f, jobs));
   }
-  print("all biases 0", run(out, "nobias", paper, {"matched", "realistic"}, aug,
+  print("all biases 0", run(out, "nobias", paper, {"jourdain", "matched", "realistic"}, aug,
                             sensor_file(out, "imu_no_bias.toml", std::vector<double>(6, 0.0)), jobs));
   // The realistic plant's features the model lacks, one at a time (the suite's biases).
   struct Feature {
@@ -448,7 +394,7 @@ int runs_mode(const fs::path& out, const std::string& aug, int jobs) {
   }
   // The final window: the same runs 30 s long (window 27..30 s; the first 15 s's noise is the same).
   print("30 s run", run(out, "long", scenario_dir(out / "long", kSource + "/data/vehicles/gsxr1000.toml", 30.0),
-                        {"matched", "realistic"}, aug, kImu, jobs));
+                        {"jourdain", "matched", "realistic"}, aug, kImu, jobs));
   return 0;
 }
 
