@@ -1,6 +1,8 @@
 // docs/observer.md sec. 11.10: the linear static response of the time-varying augmented filter.
 #include "moto/estimator/observer/tv_static_response.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
