@@ -2,16 +2,15 @@
 // errors on the straights after the standstill gyro calibration (docs/observer.md sec. 11.10). Not part
 // of ctest (its refusals are: one line, exit 2).
 //
-//   predict  the linear prediction: the time-varying filter's error recursion on the design's own
-//            discrete pair (the suite's imu+aug design at 50 / 80 / 100 km/h, data/weights/imu_aug.toml,
-//            data/augmentation/imu_aug.toml, its P_0 with the calibrated gyro states' sigma_0),
-//              e_0 = (I - K_0 C) e_prior + K_0 o,   e_k = (I - K_k C) A_d e_{k-1} + K_k o   (k >= 1),
-//            e_prior = z_hat_0 - z: the estimated biases' truth against their start (0, or the
-//            calibration's b_hat), o the offsets of the channels without a state (w_y, f_z); the mean of e
-//            over the final window 12..15 s per bias of imu.toml alone, the calibration's residual
-//            (b_hat - b, computed with the suite's seeds) and the ride's own noise (SensorNoise on the
-//            suite's seed through the same recursion), per plant label (the seeds differ);
-//   runs     the suite's imu+aug on straight_50/80/100kph of scenarios/paper, both plants, per variant:
+//   predict  the linear prediction (obs::time_varying_window_error, tv_static_response.hpp): the
+//            time-varying filter's error recursion on the design's own discrete pair (the suite's imu+aug
+//            design at 50 / 80 / 100 km/h, data/weights/imu_aug.toml, the augmentation file, its P_0 with
+//            the calibrated gyro states' sigma_0); the final-window mean (12..15 s) per bias of imu.toml
+//            alone (a state's start minus its truth, or an output offset for a channel without a state:
+//            w_y, f_z), the calibration's residual (b_hat - b, computed with the suite's seeds) and the
+//            ride's own noise (SensorNoise on the suite's seed), per plant label (the seeds differ);
+//   runs     the suite's imu+aug on straight_50/80/100kph of scenarios/paper, the Jourdain, matched and
+//            realistic plants, per variant:
 //            each bias of imu.toml zeroed in the RIDE's sensor file (the observer's design reads no
 //            bias), all zeroed, the realistic plant's features switched off in a copy of its companion
 //            file (tyre crown, rolling resistance, aerodynamic lift and centre of pressure), and the
