@@ -114,9 +114,10 @@ void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::Obser
   if (ad.dt > 0.0) std::cout << ", discrete at " << 1.0 / ad.dt << " Hz";
   std::cout << "\nwrote " << a.out << (a.header.empty() ? "" : ", " + a.header)
             << (a.schedule_header.empty() ? "" : ", " + a.schedule_header) << "\n";
-  if (aug.calibration.on())  // docs/observer.md sec. 11.9: the gains file does not carry it
+  if (aug.calibration.on())  // docs/observer.md sec. 11.9: the gains file does not carry it (a log's record gives T)
     std::cout << "note: " << a.augmentation << ": [calibration] (the standstill gyro calibration) is not in the gains "
-              << "file; moto estimate starts the gyro biases at 0 with their prior_std (it reads no standstill segment)\n";
+              << "file; moto estimate calibrates from a logged standstill record with --standstill FILE, without it it "
+              << "starts the gyro biases at 0 with their prior_std\n";
 }
 
 void run_design(const DesignArgs& a) {

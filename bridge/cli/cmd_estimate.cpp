@@ -1,10 +1,10 @@
 // `moto estimate --vehicle FILE --observer GAIN --log LOG.csv --out EST.csv [--initial-speed-kph V]
 //  [--unmeasured-inputs tau,tau_D,...] [--resample-hz R] [--truth TRUTH.csv [--final-window-s W]
-//  [--no-figure]]`: offline estimation from a recorded log (README, "Offline estimation"). The work
+//  [--no-figure]] [--standstill STILL.csv]`: offline estimation from a recorded log (README, "Offline estimation"). The work
 // is in bridge/core (offline_estimate.hpp: gains of every format through Observer::update, the
 // gain-vehicle hash check, unmeasured inputs held at u*; sensor_log.hpp: units, unmeasured input
 // columns, resampling; unmeasured_inputs.hpp: what they cost; truth_compare.hpp: metrics and the
-// error figure); this file parses options, writes the files and prints the summary.
+// error figure; standstill_record.hpp: the standstill gyro calibration); this file parses options, writes the files and prints the summary.
 // Outputs, beside --out (EST = --out without its .csv): EST.csv, EST.report.md (always), and
 // with --truth EST.metrics.json and EST.errors.png.
 // Errors: one line `moto estimate: <file or option>: <column or key>: <message>` on stderr, exit
@@ -21,6 +21,7 @@
 #include "output.hpp"
 #include "moto/bridge/estimate_report.hpp"
 #include "moto/bridge/offline_estimate.hpp"
+#include "moto/bridge/standstill_record.hpp"
 #include "moto/bridge/truth_compare.hpp"
 #include "moto/bridge/unmeasured_inputs.hpp"
 #include "moto/estimator/equilibrium.hpp"
@@ -34,7 +35,7 @@ namespace moto::cli {
 
 namespace {
 struct EstimateArgs {
-  std::string vehicle, observer, log, out, unmeasured, truth;
+  std::string vehicle, observer, log, out, unmeasured, truth, standstill;
   double initial_speed_kph = 0.0;
   double resample_hz = 0.0;
   double final_window = 1.0;
@@ -88,6 +89,9 @@ void print_summary(const EstimateArgs& a, const bridge::EstimateRun& r, const st
     }
     std::cout << "\n";
   }
+  if (r.standstill)
+    std::cout << "standstill calibration: "
+              << bridge::describe(*r.standstill, r.gain.augmented.augmentation, r.gain.augmented.augmentation.has_prior()) << "\n";
   std::cout << "wrote " << a.out << ", " << stem << ".report.md"
             << (a.truth.empty() ? "" : ", " + stem + ".metrics.json" + (a.no_figure ? "" : ", " + stem + ".errors.png")) << "\n";
 }
@@ -113,6 +117,20 @@ nlohmann::ordered_json summary_json(const EstimateArgs& a, const bridge::Estimat
     if (const std::string beyond = beyond_prior(s.augmentation, kind); !beyond.empty()) dist.back()["meaning"] = beyond;
   }
   j["final_disturbances"] = dist;
+  if (r.standstill) {  // docs/observer.md sec. 11.9
+    const bridge::StandstillRecord& st = *r.standstill;
+    const obs::Augmentation& aug = r.gain.augmented.augmentation;
+    nlohmann::ordered_json states = nlohmann::ordered_json::array();
+    for (std::size_t i = 0; i < st.calibration.states.size(); ++i) {
+      const auto k = static_cast<Eigen::Index>(i);
+      nlohmann::ordered_json e{{"name", obs::to_string(aug.states[static_cast<std::size_t>(st.calibration.states[i])].kind)},
+                               {"mean", st.calibration.mean(k)}, {"unit", "rad/s"}};
+      if (aug.has_prior()) e["prior_std"] = st.calibration.std(k);  // the steady gain has no prior
+      states.push_back(e);
+    }
+    j["standstill_calibration"] = {{"file", st.path}, {"duration_s", st.duration}, {"samples", st.samples},
+                                   {"rate_hz", st.rate_hz}, {"states", states}};
+  }
   std::vector<std::string> files{a.out, stem + ".report.md"};
   if (!a.truth.empty()) files.push_back(stem + ".metrics.json");
   if (!a.truth.empty() && !a.no_figure) files.push_back(stem + ".errors.png");
@@ -129,7 +147,8 @@ void run_estimate(const EstimateArgs& a) {
     outs.push_back({"--out (metrics)", metrics});
     if (!a.no_figure) outs.push_back({"--out (figure)", png});
   }
-  io::check_outputs_distinct(outs, {{"--vehicle", a.vehicle}, {"--observer", a.observer}, {"--log", a.log}, {"--truth", a.truth}});
+  io::check_outputs_distinct(outs, {{"--vehicle", a.vehicle}, {"--observer", a.observer}, {"--log", a.log}, {"--truth", a.truth},
+                                    {"--standstill", a.standstill}});
   if (!(a.resample_hz >= 0.0 && a.resample_hz <= 1e5))
     throw std::invalid_argument("--resample-hz " + std::to_string(a.resample_hz) + ": allowed (0, 1e5] Hz");
   if (!(a.final_window >= 0.0) || (a.final_window != 1.0 && a.truth.empty()))
@@ -137,6 +156,7 @@ void run_estimate(const EstimateArgs& a) {
   bridge::EstimateFiles f{a.vehicle, a.observer, a.log, a.out};
   if (!a.unmeasured.empty()) f.log_options.unmeasured = bridge::parse_input_list("--unmeasured-inputs", a.unmeasured);
   f.log_options.resample_hz = a.resample_hz;
+  f.standstill = a.standstill;
   const bridge::EstimateRun r = bridge::run_estimate_files(f, estimate_options(a));
   const auto unmeasured = bridge::analyze_unmeasured_inputs(r.p, r.gain.design, f.log_options.unmeasured);
   // The estimate rows are formatted (and refused if not finite) before the figure is drawn, so a
@@ -192,6 +212,9 @@ void register_estimate(CLI::App& app) {
                   "Truth CSV of a simulated run (`time [s]` and the 14 states): writes EST.metrics.json and EST.errors.png");
   cmd->add_option("--final-window-s", args->final_window, "With --truth: static-error window [s] at the end of the run (default 1)");
   cmd->add_flag("--no-figure", args->no_figure, "With --truth: no EST.errors.png (no gnuplot needed)");
+  cmd->add_option("--standstill", args->standstill,
+                  "Standstill record CSV (ignition on, machine still, before the ride): `time [s]` and the log's channel "
+                  "columns; starts an augmented gain's gyro-bias states at their means (docs/observer.md sec. 11.9)");
   cmd->add_flag("--json", args->json, "Machine-readable summary on stdout (one JSON object)");
   cmd->callback([args] {
     try {

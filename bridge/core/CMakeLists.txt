@@ -7,6 +7,7 @@ add_library(moto_bridge
   src/offline_estimate.cpp
   src/sensor_noise.cpp
   src/standstill_calibration.cpp
+  src/standstill_record.cpp
   src/channel_sets.cpp
   src/estimation_run.cpp
   src/gnuplot.cpp

@@ -373,6 +373,13 @@ add_test(NAME cli_modes_test
 add_test(NAME cli_estimate_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_estimate_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_estimate_test)
+# moto estimate --standstill on moto_make_example_log's noisy log and standstill record (docs/observer.md
+# sec. 11.9): the lean error it removes, the report, byte-identical without it, the refusals.
+if(TARGET moto_make_example_log)
+  add_test(NAME cli_estimate_standstill_test
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_estimate_standstill_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/cli_estimate_standstill_test $<TARGET_FILE:moto_make_example_log>)
+endif()
 add_test(NAME cli_estimate_roundtrip_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_estimate_roundtrip_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_estimate_roundtrip_test)
@@ -666,3 +673,5 @@ endif()
 # The standstill gyro calibration (docs/observer.md sec. 11.9): closed form, its stream, the observer's
 # start, and two Jourdain-plant straights through the suite (no Simbody).
 moto_add_test(NAME standstill_calibration_test SOURCES standstill_calibration_test.cpp LIBS moto::suite moto::estimator_io)
+# moto estimate --standstill's record (docs/observer.md sec. 11.9): the suite's calibration, every refusal.
+moto_add_test(NAME standstill_record_test SOURCES standstill_record_test.cpp LIBS moto::bridge moto::estimator_io)

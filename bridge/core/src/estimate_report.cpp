@@ -33,7 +33,11 @@ void inputs_section(std::ostringstream& os, const EstimateFiles& f, const Estima
   }
   os << "- unmeasured inputs (held at u*): " << (unmeasured.empty() ? "none" : unmeasured) << "\n";
   if (!ignored.empty()) os << "- input columns present but ignored (declared unmeasured): " << ignored << "\n";
-  os << "- observer: " << r.series.form_reason << "\n"
+  os << "- observer: " << r.series.form_reason << "\n";
+  if (r.standstill)  // docs/observer.md sec. 11.9
+    os << "- standstill calibration: " << describe(*r.standstill, r.gain.augmented.augmentation, r.gain.augmented.augmentation.has_prior())
+       << "\n";
+  os
      << "- initial estimate: the paper's at " << display_speed(r.series.initial_speed) << " km/h\n"
      << "- estimate: " << f.out << ", " << r.series.t.size() << " rows\n";
 }

@@ -219,13 +219,24 @@ EstimateSeries estimate_augmented(const VehicleParams& p, const GainFile& g, con
   // the gains loader requires with prior_std (no silent fall-back to the steady gain).
   const bool time_varying = on_grid && d.augmentation.has_prior();
   const obs::AugmentationText text = obs::describe(d.augmentation, d.base.sensors);  // the file's own states and runtime
+  if (opt.calibration != nullptr && !on_grid)  // AugmentedLinearObserver has no disturbance start
+    throw InputError("--standstill", "log",
+                     "the log is not on the design's sample grid (continuous form); allowed: a log every period of which is the "
+                     "design's dt (the discrete augmented observer)");
   if (time_varying) {
     s.form_reason += text.runtime;
     obs::AugmentedTimeVaryingObserver o({d});
+    if (opt.calibration != nullptr) apply_standstill_calibration(d, *opt.calibration, o);  // docs/observer.md sec. 11.9
     step_over_log(o, p, log, s, held);
     s.disturbances = o.disturbances();
   } else if (on_grid) {
     obs::AugmentedDiscreteObserver o(d);
+    if (opt.calibration != nullptr) {  // the steady gain has no prior: only the means start d
+      Eigen::VectorXd d0 = Eigen::VectorXd::Zero(d.augmentation.size());  // k [unit_of(kind)]
+      for (std::size_t i = 0; i < opt.calibration->states.size(); ++i)
+        d0(opt.calibration->states[i]) = opt.calibration->mean(static_cast<Eigen::Index>(i));
+      o.set_disturbances(d0);
+    }
     step_over_log(o, p, log, s, held);
     s.disturbances = o.disturbances();
   } else {
@@ -247,7 +258,8 @@ EstimateSeries estimate_gain(const VehicleParams& p, const GainFile& g, const Se
 }
 
 EstimateRun run_estimate_files(const EstimateFiles& f, const EstimateOptions& opt) {
-  io::check_output_not_input({"--out", f.out}, {{"--vehicle", f.vehicle}, {"--observer", f.gain}, {"--log", f.log}});
+  io::check_output_not_input({"--out", f.out},
+                             {{"--vehicle", f.vehicle}, {"--observer", f.gain}, {"--log", f.log}, {"--standstill", f.standstill}});
   EstimateRun r;
   r.p = io::load_vehicle(f.vehicle);
   r.gain = load_gain_file(f.gain);
@@ -255,7 +267,15 @@ EstimateRun run_estimate_files(const EstimateFiles& f, const EstimateOptions& op
   if (r.gain.kind == GainFile::Kind::schedule && opt.initial_speed > 0.0)
     r.gain.design = r.gain.schedule.designs[nearest_design(r.gain.schedule, opt.initial_speed)];
   r.log = read_sensor_log(f.log, r.gain.design.sensors, f.log_options);
-  r.series = estimate_gain(r.p, r.gain, r.log, opt);
+  EstimateOptions o = opt;
+  if (!f.standstill.empty()) {
+    if (r.gain.kind != GainFile::Kind::augmented)
+      throw InputError("--standstill", "observer",
+                       f.gain + " is not an augmented gains JSON; allowed: `moto design --augmentation` with a gyro-bias state");
+    r.standstill = read_standstill_record(f.standstill, r.gain.augmented, r.p.g);
+    o.calibration = &r.standstill->calibration;
+  }
+  r.series = estimate_gain(r.p, r.gain, r.log, o);
   return r;
 }
 

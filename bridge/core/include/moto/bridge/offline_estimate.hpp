@@ -47,8 +47,10 @@
 
 #include <functional>
 #include <memory>
+#include <optional>
 
 #include "moto/bridge/sensor_log.hpp"
+#include "moto/bridge/standstill_record.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/design.hpp"
 #include "moto/estimator/observer/observer.hpp"
@@ -63,6 +65,10 @@ const char* to_string(ObserverForm);
 struct EstimateOptions {
   /// [m/s] speed V of the paper's initial estimate; <= 0 (default): the design speed.
   double initial_speed = 0.0;
+  /// A standstill calibration of the augmented gains' gyro biases (standstill_record.hpp, docs/observer.md
+  /// sec. 11.9): the time-varying gain starts at it (apply_standstill_calibration), the steady discrete gain
+  /// at its means; null: the file's prior (d = 0). Refused for the continuous form and other gains.
+  const StandstillCalibration* calibration = nullptr;
 };
 
 /// A gains file of any format `moto design` writes.
@@ -141,6 +147,7 @@ struct EstimateFiles {
   std::string log;       ///< sensor log CSV (read_sensor_log, for the gain's sensor set)
   std::string out;       ///< estimate CSV to write
   SensorLogOptions log_options = {};  ///< unmeasured inputs, resampling
+  std::string standstill;  ///< standstill record CSV (read_standstill_record); "" for none
 };
 
 /// The loaded inputs of one run, estimated (estimate_files keeps them for the report).
@@ -150,9 +157,12 @@ struct EstimateRun {
   SensorLog log;
   EstimateSeries series;
   std::string vehicle_warning;  ///< check_gain_vehicle's warning, "" when none
+  std::optional<StandstillRecord> standstill;  ///< EstimateFiles::standstill read, checked and calibrated
 };
 
-/// Loads and checks everything and estimates, writing nothing.
+/// Loads and checks everything and estimates, writing nothing. With f.standstill the record calibrates
+/// the run (opt.calibration is replaced); refused ("--standstill: observer: ...") unless the gains file
+/// is augmented with a gyro-bias state.
 EstimateRun run_estimate_files(const EstimateFiles& f, const EstimateOptions& opt = {});
 
 /// The whole command without report: run_estimate_files, then `out` (atomically), so any refusal

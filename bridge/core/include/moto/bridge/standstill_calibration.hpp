@@ -51,6 +51,24 @@ struct StandstillCalibration {
 /// The calibration's own noise stream, from the ride's seed (deterministic, apart from the ride's).
 std::uint64_t standstill_seed(std::uint64_t ride_seed);
 
+/// The clean reading of `set` on a still, upright machine on level ground: each accelerometer the
+/// specific force of gravity in sensor axes, R_GrS^T (0, 0, g) (estimator/src/sensors.cpp with a = 0 and
+/// the rear body level), every other channel 0 (rates, wheel speeds, accelerations). g [m/s^2].
+Eigen::VectorXd standstill_reading(const SensorSet& set, double g);
+
+/// n standstill samples of r's sensor model: `still` (set.size() [output units]) through SensorNoise on
+/// r.set at r.rate_hz seeded by standstill_seed(r.seed), in sample order. The suite's calibration and
+/// `moto_make_example_log`'s standstill record are this one stream.
+std::vector<Eigen::VectorXd> synthesise_standstill(const RideSensors& r, const Eigen::VectorXd& still, long n);
+
+/// The calibration's numbers from standstill samples y (each samples_set.size() [output units], read at
+/// rate_hz [Hz] over T [s]): the mean of every gyro-bias state's channel of samples_set, and the prior std
+/// sqrt(N^2 rate_hz / n + q T / 3) with N from `model` (the design set) and q the state's process_weight.
+/// Shared by the suite (synthesised samples) and `moto estimate --standstill` (a logged record). Throws
+/// std::invalid_argument if y is empty or a gyro-bias state has no channel in either set.
+StandstillCalibration calibrate_standstill(const obs::Augmentation& a, const SensorSet& model, const SensorSet& samples_set,
+                                           const std::vector<Eigen::VectorXd>& y, double rate_hz, double T);
+
 /// The calibration of `a` (a.calibration on): its samples from the ride's sensor model r, its prior std
 /// from `model`, the estimator's design sensor set (header). Throws std::invalid_argument if the
 /// calibration is off, r has no set or a rate <= 0, T f_s rounds to no sample, or a gyro-bias state has

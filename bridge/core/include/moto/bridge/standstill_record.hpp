@@ -1,0 +1,66 @@
+// A logged standstill record for `moto estimate --standstill FILE` (docs/observer.md sec. 11.9, README
+// "Offline estimation"): the gyro calibration of the suite (standstill_calibration.hpp) on samples a
+// data logger recorded with ignition on and the machine still, before the ride.
+//
+// The file is a sensor log of the gains' sensor set (sensor_log.hpp: `time [s]` and one column per
+// channel, the same names and units; input columns are not read). It is refused (moto::InputError
+// "file: column: message") unless it is a standstill the calibration's numbers describe. With n samples
+// at the median rate f_s (T = n / f_s), N a channel's design noise density (the gains file's sensor
+// set, the observer's own model), sigma^2 = N^2 f_s its white-noise variance and q the random walk of
+// its bias state (0 for a channel without one):
+//  - samples: n >= kMinStandstillSamples (the spread test below must resolve a variance 1.5x the
+//    design's: 5 sqrt(2 / (n - 1)) <= 0.5) and T <= obs::kMaxStandstill (the key's range);
+//  - every value finite, times uniform (read_sensor_log's own refusals);
+//  - each gyro (w_x, w_y, w_z; the paper set's psi_dot, phi_dot): the sample variance s^2 within 5 of its standard deviations of its
+//    expectation, |s^2 - e| <= 5 e sqrt(2 / (n - 1)), e = sigma^2 + q T / 6 (the white noise and the
+//    walk's mean spread about its mean over [0, T]); a machine that moves or an engine that shakes
+//    reads more, a sensor other than the design's reads otherwise;
+//  - each gyro: the means of the record's two halves (n1 = n / 2 and n2 = n - n1 samples) within 5
+//    standard deviations of each other, |m2 - m1| <= 5 sqrt(sigma^2 (1 / n1 + 1 / n2) + q T / 3) (the
+//    walk: the difference of a Brownian motion's means over the two halves of [0, T]): a slow roll or a
+//    turn of the machine (a rate that changes) is refused;
+//  - with all three accelerometers: the norm of the mean specific force within
+//    sqrt(3) kAccelOffsetBound + 5 max(N) sqrt(f_s / n) of the vehicle's g (a still machine reads
+//    gravity at any tilt of the stand; the bound is each axis's zero-g offset plus the mean's noise);
+//  - each wheel speed: |mean| <= 5 N sqrt(f_s / n) (a still wheel reads 0 plus noise).
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "moto/bridge/sensor_log.hpp"
+#include "moto/bridge/standstill_calibration.hpp"
+#include "moto/estimator/observer/augmentation.hpp"
+
+namespace moto::bridge {
+
+/// Fewest samples of a standstill record (header: 5 sqrt(2 / 200) = 0.5).
+constexpr long kMinStandstillSamples = 201;
+/// [m/s^2] zero-g offset bound of an automotive MEMS accelerometer per axis, ~10 mg (the accelerometer
+/// bias prior_std of data/augmentation/imu_aug.toml).
+constexpr double kAccelOffsetBound = 0.1;
+
+/// A checked standstill record and its calibration.
+struct StandstillRecord {
+  std::string path;
+  long samples = 0;       ///< n
+  double rate_hz = 0.0;   ///< [Hz] f_s, 1 / the median logged period
+  double duration = 0.0;  ///< [s] T = n / f_s
+  StandstillCalibration calibration;  ///< the gyro-bias states of d's augmentation (calibrate_standstill)
+};
+
+/// Reads the record at path for the augmented design d (its base sensor set, its gyro-bias states), checks
+/// it by the header's rules against the vehicle's g [m/s^2] and calibrates. Throws moto::InputError
+/// "path: column: message" on a refusal, "--standstill: observer: ..." when d has no gyro-bias state.
+StandstillRecord read_standstill_record(const std::string& path, const obs::AugmentedDesign& d, double g);
+/// The checks and calibration of read_standstill_record on a log already read for d.base.sensors
+/// (`path` names it in the refusals).
+StandstillRecord standstill_record(const std::string& path, const obs::AugmentedDesign& d, double g, const SensorLog& log);
+
+/// One line naming the calibration for the run's report and summary: the record, T, n, f_s, and per
+/// calibrated state its mean and prior std (with_prior false: the steady gain, which has no prior).
+std::string describe(const StandstillRecord& r, const obs::Augmentation& a, bool with_prior);
+
+}  // namespace moto::bridge
