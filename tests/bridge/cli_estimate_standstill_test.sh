@@ -23,10 +23,11 @@ grep -q "moto estimate calibrates from a logged standstill record with --standst
   --noise-seed 20261217 --standstill "$work/still.csv" --out "$work/log.csv" --truth "$work/truth.csv" 2> /dev/null
 [ "$(wc -l < "$work/still.csv")" -eq 2001 ] || fail "standstill record rows: $(wc -l < "$work/still.csv")"
 
-est() {  # est NAME [options...]: estimate on the noisy log with --truth
+gain=$work/aug.json
+est() {  # est NAME [options...]: estimate with $gain on the noisy log with --truth
   local name=$1
   shift
-  "$moto" estimate --vehicle "$veh" --observer "$work/aug.json" --log "$work/log.csv" --truth "$work/truth.csv" \
+  "$moto" estimate --vehicle "$veh" --observer "$gain" --log "$work/log.csv" --truth "$work/truth.csv" \
     --no-figure --out "$work/$name.csv" "$@"
 }
 est plain > "$work/plain.txt"
@@ -52,11 +53,10 @@ grep -q "^- standstill calibration: gyro biases from a 10 s standstill record" "
 # error, the mean's N / sqrt(T) = 6.3e-5 rad/s, a lean of 0.0082 deg at one sigma. Bounds: the fall
 # within [1.0 * 0.195 - 4 sigma - 0.01, 1.03 * 0.195 + 4 sigma + 0.01] deg (0.01 deg the tie margin of
 # standstill_calibration_test), and |calibrated| < |uncalibrated|.
-python3 - "$work/plain.metrics.json" "$work/cal.metrics.json" "$work/cal.json" <<'PY'
+cat > "$work/check_fall.py" <<'PY'
 import json, math, sys
 plain = json.load(open(sys.argv[1]))["states"]["phi"]["static_error"]
 cal = json.load(open(sys.argv[2]))["states"]["phi"]["static_error"]
-j = json.load(open(sys.argv[3]))
 v, g, bz, N, T = 80 / 3.6, 9.81, 0.0015, 2e-4, 10.0
 lean = math.degrees(v * bz / g)
 sigma = math.degrees(v * N / math.sqrt(T) / g)
@@ -68,6 +68,12 @@ if not abs(cal) < abs(plain):
     sys.exit("FAIL: the calibrated lean error is not smaller")
 if not lo <= fall <= hi:
     sys.exit("FAIL: the fall of the lean error is outside its bounds")
+PY
+python3 "$work/check_fall.py" "$work/plain.metrics.json" "$work/cal.metrics.json"
+python3 - "$work/cal.json" <<'PY'
+import json, math, sys
+j = json.load(open(sys.argv[1]))
+N, T = 2e-4, 10.0
 c = j["standstill_calibration"]
 # T = n / f_s, f_s = 1 / the median of the logged periods (17-digit times: ~1e-14 relative from 10 s)
 if abs(c["duration_s"] - 10.0) > 1e-9 or c["samples"] != 2000 or [s["name"] for s in c["states"]] != ["gyro_bias_x", "gyro_bias_z"]:
@@ -77,6 +83,20 @@ for s, b in zip(c["states"], (0.002, 0.0015)):  # imu.toml's w_x, w_z biases: th
     if abs(s["prior_std"] - prior) > 1e-9 * prior or abs(s["mean"] - b) > 5 * N / math.sqrt(T):
         sys.exit("FAIL: --json state %r (prior %g, bias %g)" % (s, prior, b))
 PY
+
+# The steady discrete gain (imu_aug.toml without prior_std, a scratch copy): the means start the states,
+# there is no prior to set (the summary says so, --json has no prior_std); the fall has the same bounds.
+grep -v -e '^prior_std' -e '^\[calibration\]' -e '^standstill_s' "$src/data/augmentation/imu_aug.toml" > "$work/steady.toml"
+"$moto" design --vehicle "$veh" --speed-kph 80 --sensors "$imu" --weights "$src/data/weights/imu_aug.toml" \
+  --augmentation "$work/steady.toml" --out "$work/steady.json" > /dev/null
+gain=$work/steady.json
+est steady_plain > /dev/null
+est steady_cal --standstill "$work/still.csv" > "$work/steady_cal.txt"
+est steady_json --standstill "$work/still.csv" --json > "$work/steady_cal.json"
+grep -q "gyro_bias_z [0-9.e-]* rad/s; the steady gain has no prior, so only the means start the states$" "$work/steady_cal.txt" ||
+  fail "steady summary: $(cat "$work/steady_cal.txt")"
+grep -q '"mean"' "$work/steady_cal.json" && ! grep -q '"prior_std"' "$work/steady_cal.json" || fail "steady --json: $(cat "$work/steady_cal.json")"
+python3 "$work/check_fall.py" "$work/steady_plain.metrics.json" "$work/steady_cal.metrics.json"
 
 refused() {  # refused NAME REGEX [options...]: exit 2, one stderr line matching REGEX, no output file
   local name=$1 regex=$2

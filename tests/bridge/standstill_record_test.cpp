@@ -101,10 +101,13 @@ BOOST_AUTO_TEST_CASE(genuine_records_are_accepted) {
   BOOST_TEST(refused == 0);
 }
 
-// Too short: kMinStandstillSamples = 201 passes, 200 is refused; longer than the key's 600 s is refused.
+// Too short: kMinStandstillSamples = 201 passes, 200 is refused; longer than the key's 600 s is refused,
+// 600 s itself passes (the spread test's band is then 2 %, and the walk's allowance q T / 6 = 1e-6 rad^2/s^2,
+// 12 % of sigma^2, must not be required of a bias that holds still, as the stream's does).
 BOOST_AUTO_TEST_CASE(too_short_or_too_long_is_refused) {
   BOOST_TEST(refusal(record(7, 201)) == "");
   BOOST_TEST(refusal(record(7, 200)) == "time [s]");
+  BOOST_TEST(refusal(record(7, 600 * 200)) == "");
   BOOST_TEST(refusal(record(7, 600 * 200 + 1)) == "time [s]");
 }
 

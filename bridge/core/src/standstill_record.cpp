@@ -86,12 +86,13 @@ StandstillRecord standstill_record(const std::string& path, const obs::Augmented
       for (long j = 0; j < n; ++j) ss += std::pow(log.y[static_cast<std::size_t>(j)](row) - mean, 2);
       const double s2 = ss / static_cast<double>(n - 1);
       const double q = walk_of(a, set, static_cast<int>(i));
-      const double e = sigma2 + q * T / 6.0;
-      const double band = 5.0 * e * std::sqrt(2.0 / static_cast<double>(n - 1));
-      if (!(std::abs(s2 - e) <= band))
+      // The walk may add up to q T / 6 (its model intensity is a bound: a part whose bias holds still adds none).
+      const double b = 5.0 * std::sqrt(2.0 / static_cast<double>(n - 1));
+      const double lo = sigma2 * (1.0 - b), hi = (sigma2 + q * T / 6.0) * (1.0 + b);
+      if (!(s2 >= lo && s2 <= hi))
         throw InputError(path, column_of(c),
                          "sample std " + num(std::sqrt(s2)) + " rad/s is not a still machine's; allowed: " +
-                             num(std::sqrt(std::max(e - band, 0.0))) + " to " + num(std::sqrt(e + band)) +
+                             num(std::sqrt(std::max(lo, 0.0))) + " to " + num(std::sqrt(hi)) +
                              " rad/s (the design noise density " + num(c.noise_density) + " (rad/s)/sqrt(Hz) at " + num(fs) +
                              " Hz, 5 sigma)");
       const double m1 = sum1 / static_cast<double>(n1), m2 = (sum - sum1) / static_cast<double>(n2);

@@ -11,10 +11,11 @@
 //  - samples: n >= kMinStandstillSamples (the spread test below must resolve a variance 1.5x the
 //    design's: 5 sqrt(2 / (n - 1)) <= 0.5) and T <= obs::kMaxStandstill (the key's range);
 //  - every value finite, times uniform (read_sensor_log's own refusals);
-//  - each gyro (w_x, w_y, w_z; the paper set's psi_dot, phi_dot): the sample variance s^2 within 5 of its standard deviations of its
-//    expectation, |s^2 - e| <= 5 e sqrt(2 / (n - 1)), e = sigma^2 + q T / 6 (the white noise and the
-//    walk's mean spread about its mean over [0, T]); a machine that moves or an engine that shakes
-//    reads more, a sensor other than the design's reads otherwise;
+//  - each gyro (w_x, w_y, w_z; the paper set's psi_dot, phi_dot): the sample variance s^2 within 5 of its
+//    standard deviations (b = 5 sqrt(2 / (n - 1)) relative) of the white noise's sigma^2, allowing on top
+//    the walk's mean spread about its mean over [0, T], q T / 6 (the walk's intensity is a bound: a bias
+//    that holds still adds nothing): sigma^2 (1 - b) <= s^2 <= (sigma^2 + q T / 6) (1 + b); a machine that
+//    moves or an engine that shakes reads more, a sensor other than the design's reads otherwise;
 //  - each gyro: the means of the record's two halves (n1 = n / 2 and n2 = n - n1 samples) within 5
 //    standard deviations of each other, |m2 - m1| <= 5 sqrt(sigma^2 (1 / n1 + 1 / n2) + q T / 3) (the
 //    walk: the difference of a Brownian motion's means over the two halves of [0, T]): a slow roll or a
