@@ -51,9 +51,11 @@ int main(int argc, char** argv) {
   app.add_option("--out", out, "Sensor log CSV to write")->required();
   app.add_option("--truth", truth, "True-state CSV to write (time and the 14 states)")->required();
   CLI::Option* seed_opt = app.add_option("--noise-seed", noise_seed, "Noise and bias of the sensor set, seeded (default: noise-free)");
-  app.add_option("--standstill", standstill, "Standstill record CSV to write (needs --noise-seed)")->needs(seed_opt);
+  CLI::Option* still_opt =
+      app.add_option("--standstill", standstill, "Standstill record CSV to write (needs --noise-seed)")->needs(seed_opt);
   app.add_option("--standstill-s", standstill_s, "Standstill record length T [s] (default 10, the imu_aug.toml calibration's)")
-      ->check(CLI::Range(0.0, 600.0));
+      ->check(CLI::Range(0.0, 600.0))
+      ->needs(still_opt);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
