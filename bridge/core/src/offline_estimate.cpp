@@ -252,6 +252,8 @@ EstimateSeries estimate_augmented(const VehicleParams& p, const GainFile& g, con
 }  // namespace
 
 EstimateSeries estimate_gain(const VehicleParams& p, const GainFile& g, const SensorLog& log, const EstimateOptions& opt) {
+  if (opt.calibration != nullptr && g.kind != GainFile::Kind::augmented)  // no gyro-bias state (run_estimate_files says so first)
+    throw InputError("--standstill", "observer", g.path + " is not an augmented gains JSON; allowed: `moto design --augmentation`");
   if (g.kind == GainFile::Kind::schedule) return estimate_schedule(p, g, log, opt);
   if (g.kind == GainFile::Kind::augmented) return estimate_augmented(p, g, log, opt);
   return estimate_log(p, g.design, log, opt);
