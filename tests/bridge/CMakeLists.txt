@@ -214,6 +214,23 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
     PREFIX "moto danger: --only: no_such_run, fall_capsize_10kphx: no danger scenario of these names; allowed: one of the "
     CONTAINS "scenario names in ${PROJECT_SOURCE_DIR}/scenarios/danger (each *.toml's [scenario] name"
     NO_PATH "${out}/only_unknown")
+  # tools/danger_replay.py (docs/danger.md, "Warnings") on four short tuning runs of moto danger, one of
+  # each label: validate matches them (exit 0) and not a run of other rules (exit 1); its refusals
+  # (the RL key, a bad --set, a missing directory: one line, exit 2). Python 3.11 with NumPy: the
+  # system interpreter, where scripts/setup.sh installs python3-numpy (a python3 earlier on PATH, pyenv
+  # or venv, may lack it). About 4 s of CPU (danger_replay_test.py).
+  if(EXISTS /usr/bin/python3)
+    execute_process(COMMAND /usr/bin/python3 -c "import numpy, tomllib" RESULT_VARIABLE _moto_replay_py
+                    OUTPUT_QUIET ERROR_QUIET)
+  endif()
+  if(_moto_replay_py EQUAL 0)
+    add_test(NAME danger_replay_test
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/danger_replay_test.py --moto $<TARGET_FILE:moto>
+              --root ${PROJECT_SOURCE_DIR} --out ${out}/danger_replay)
+    set_tests_properties(danger_replay_test PROPERTIES TIMEOUT ${cli_seconds})
+  else()
+    message(STATUS "danger_replay_test skipped: no /usr/bin/python3 3.11 with numpy (apt-get install python3-numpy)")
+  endif()
   # One unknown name: the singular form, and the section of docs/danger.md that lists the names (the
   # message cites it as docs/danger.md, "Scenario library").
   moto_cli_usage_error(cli_danger_only_unknown_one
