@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace moto::obs::detail {
 
@@ -127,7 +128,7 @@ SeriesPlan plan_series(double theta_dt, int per_doubling) {
 }
 }  // namespace
 
-void exp_discretize(const Mat14& A, const Mat14& Q, double dt, const Vec14* c, ExpDiscretization& out) {
+void exp_discretize(const Mat14& A, const Mat14& Q, double dt, const Vec14* c, bool want_phi, ExpDiscretization& out) {
   Mat14 B = A;
   const Vec14 d = balance(B);  // B = D^-1 A D
   const Vec14 dinv = d.cwiseInverse();
@@ -168,11 +169,15 @@ void exp_discretize(const Mat14& A, const Mat14& Q, double dt, const Vec14* c, E
       mul(Phi, Gamma, T);
       Gamma += T;
     }
+    if (!want_phi && j + 1 == plan.k) break;  // Phi(dt) itself is not asked for (header)
     mul(Phi, Phi, T);
     Phi = T;
   }
 
-  out.Phi = d.asDiagonal() * Phi * dinv.asDiagonal();
+  if (want_phi)
+    out.Phi = d.asDiagonal() * Phi * dinv.asDiagonal();
+  else
+    out.Phi.setConstant(std::numeric_limits<double>::quiet_NaN());
   if (c != nullptr) {
     out.Gamma_c = d.cwiseProduct(g);
   } else {

@@ -17,7 +17,7 @@ using Vec14 = Eigen::Matrix<double, ix::n, 1>;
 
 /// Phi, Gamma, Qd of one sample and the work done.
 struct ExpDiscretization {
-  Mat14 Phi;       ///< e^{A dt} [-]
+  Mat14 Phi;       ///< e^{A dt} [-] (NaN when not asked for: exp_discretize's want_phi)
   Mat14 Gamma;     ///< int_0^dt e^{A s} ds [s] (only when no vector c is given)
   Vec14 Gamma_c;   ///< Gamma c for the given vector c (zero without it)
   Mat14 Qd;        ///< int_0^dt e^{A s} Q e^{A^T s} ds [units of Q times s], symmetric
@@ -50,7 +50,9 @@ constexpr double kNoiseSeriesTolerance = 1e-8;
 ///  5. back-scaling Phi = D Phi_b D^-1, Gamma = D Gamma_b D^-1, Qd = D W_b D.
 /// PS(N_E) + N_W + 1 + 3 k products of 14 x 14 matrices with c (4 k without): 30 at 80 km/h (k = 5,
 /// N_E = 10 in 5 products). The products run in an AVX2 clone where the CPU has it (exp_discretize.cpp).
-/// c: optional 14-vector (units of x per s), null for the Gamma matrix.
-void exp_discretize(const Mat14& A, const Mat14& Q, double dt, const Vec14* c, ExpDiscretization& out);
+/// c: optional 14-vector (units of x per s), null for the Gamma matrix. want_phi false (the sigma-point
+/// prediction and the mean's step read Gamma and Qd only): the last doubling's Phi(t)^2, needed for Phi
+/// alone, is not formed (one product fewer) and out.Phi is NaN; Gamma, Gamma c and Qd are the same bits.
+void exp_discretize(const Mat14& A, const Mat14& Q, double dt, const Vec14* c, bool want_phi, ExpDiscretization& out);
 
 }  // namespace moto::obs::detail

@@ -79,8 +79,9 @@ void AugmentedJourdainKalmanModel::discretize(const Point& pt, const Eigen::Vect
   if (!coupled_) {  // exact block decoupling (header): the base model's step, scalar steps for d
     detail::ExpDiscretization e;
     // With the Gamma matrix asked for (sigma points) the vector Gamma h is not formed: x_next is then
-    // not the step (propagate_points forms it per point).
-    detail::exp_discretize(pt.lin.A, detail::Mat14(base_.Q_), base_.dt(), gamma_matrix ? nullptr : &pt.lin.h0, e);
+    // not the step (propagate_points forms it per point), and Phi, which it does not read, is NaN.
+    detail::exp_discretize(pt.lin.A, detail::Mat14(base_.Q_), base_.dt(), gamma_matrix ? nullptr : &pt.lin.h0,
+                           !gamma_matrix, e);
     out.x_next.head<ix::n>() = x.head<ix::n>() + e.Gamma_c;
     out.x_next.tail(k) = phi_.cwiseProduct(d);
     out.Phi = Eigen::MatrixXd::Zero(n, n);

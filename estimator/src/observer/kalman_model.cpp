@@ -148,12 +148,12 @@ void JourdainKalmanModel::jacobian_pass(const State& x, const Input& u, Lineariz
 }
 
 namespace {
-/// Phi, Qd and Gamma c (or the matrix Gamma without c) of A (14 x 14 [1/s]) with Q (n x n) over dt
-/// (exp_discretize.hpp).
+/// Phi (when want_phi), Qd and Gamma c (or the matrix Gamma without c) of A (14 x 14 [1/s]) with Q
+/// (n x n) over dt (exp_discretize.hpp).
 detail::ExpDiscretization discretize_jacobian(const Eigen::Matrix<double, ix::n, ix::n>& A, const Eigen::MatrixXd& Q,
-                                              double dt, const State* c) {
+                                              double dt, const State* c, bool want_phi) {
   detail::ExpDiscretization e;
-  detail::exp_discretize(A, detail::Mat14(Q), dt, c, e);
+  detail::exp_discretize(A, detail::Mat14(Q), dt, c, want_phi, e);
   return e;
 }
 }  // namespace
@@ -161,14 +161,14 @@ detail::ExpDiscretization discretize_jacobian(const Eigen::Matrix<double, ix::n,
 Eigen::VectorXd JourdainKalmanModel::propagate(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   Linearization lin;
   jacobian_pass(x, u, lin, nullptr);
-  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, &lin.h0);
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, &lin.h0, false);
   return x + e.Gamma_c;  // x + Gamma h(x, u): exact ZOH step of the linearization at x (header)
 }
 
 KalmanTransition JourdainKalmanModel::transition(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   Linearization lin;
   jacobian_pass(x, u, lin, nullptr);
-  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, &lin.h0);
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, &lin.h0, true);
   return {e.Phi, e.Qd};
 }
 
@@ -180,7 +180,7 @@ void JourdainKalmanModel::linearize(const Eigen::VectorXd& x, const Eigen::Vecto
   Linearization lin;
   OutputLinearization o;
   jacobian_pass(x, u, lin, &o);
-  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, &lin.h0);
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, &lin.h0, true);
   out.x_next = x + e.Gamma_c;
   out.Phi = e.Phi;
   out.Qd = e.Qd;
@@ -193,7 +193,7 @@ void JourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, const Eigen
   const Input u = u_;
   Linearization lin;
   jacobian_pass(x, u, lin, nullptr);
-  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, nullptr);
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, nullptr, false);  // the UKF reads Gamma and Qd only
   Y.resize(X.rows(), X.cols());
   HWorkspace w;  // one workspace for every point: its stages kept across equal (psi, phi, delta) and speeds
   w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
