@@ -43,4 +43,4 @@ target_sources(moto_estimator PRIVATE src/observer/kalman_model.cpp src/observer
 target_sources(moto_estimator PRIVATE src/danger/monitor.cpp src/danger/tyre_peak.cpp)
 # Augmented observers: disturbance states, their design and runtimes (docs/observer.md sec. 11).
 target_sources(moto_estimator PRIVATE src/observer/augmentation.cpp src/observer/augmented_design.cpp src/observer/augmented_observer.cpp src/observer/augmented_tv_observer.cpp src/observer/normal_loads.cpp
-                                      src/observer/augmentation_text.cpp)
+                                      src/observer/augmentation_text.cpp src/observer/lateral_modes.cpp)

@@ -5,7 +5,8 @@
 // gyro_bias_z, accel_bias_y) takes part with a share >= 10 % (scaled eigenvector component against
 // the mode's largest), for K = the steady gain L and for K_k of the time-varying gain at 13.5 s (the
 // centre of the suite's final window, docs/observer.md sec. 11.1, from its prior P_0 at a fixed
-// speed); then the slowest such rate against each process weight and each bias weight.
+// speed); then the slowest such rate against each process weight and each bias weight. The modes and
+// the sweeps' weights: moto/estimator/observer/lateral_modes.hpp.
 //
 // Usage (from anywhere): moto_lateral_modes [WEIGHTS_FILE]   (default data/weights/imu_aug.toml)
 #include <algorithm>
@@ -21,6 +22,7 @@
 #include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/estimator/observer/design.hpp"
+#include "moto/estimator/observer/lateral_modes.hpp"
 #include "moto/estimator/state.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/augmentation_loader.hpp"
@@ -37,77 +39,27 @@ const std::string kSource = MOTO_SOURCE_DIR;
 constexpr double kShare = 0.1;             // [-] a state takes part in a mode at >= 10 % of its largest component
 constexpr double kRequired = -3.0 / 13.5;  // [1/s] e^-3 at the centre of the final window (imu_aug.toml)
 
-struct Mode {
-  double rate = 0;           ///< [1/s] ln|z| / dt
-  double im = 0;             ///< [rad/s] arg(z) / dt
-  Eigen::VectorXd share;     ///< r [-]: |v_j| / max |v| in scaled states
-};
-
 /// Indices of phi and the lateral biases in the augmented state (n), and of b_x.
 struct Tracked {
-  std::vector<int> lateral;  ///< phi, then gyro_bias_x, gyro_bias_z, accel_bias_y as present
+  std::vector<int> lateral;  ///< lateral_offset_states: phi, then gyro_bias_x, gyro_bias_z, accel_bias_y as present
   std::vector<std::string> names;
   int bx = -1;
 };
 
-/// The lateral biases: the gyro x, z and accelerometer y biases (the lean's modes, docs/observer.md sec. 11.8).
-bool is_lateral_bias(Disturbance k) {
-  return k == Disturbance::gyro_bias_x || k == Disturbance::gyro_bias_z || k == Disturbance::accel_bias_y;
-}
-/// The eight lateral base states whose process weights the sweeps scale together ("lateral 8").
-constexpr int kLateral8[8] = {ix::phi, ix::delta, ix::v_y, ix::psi_dot, ix::phi_dot, ix::delta_dot, ix::F_fy, ix::F_ry};
-void scale_lateral(DesignWeights& w, double f) {
-  for (int s : kLateral8) w.q(s) *= f;
-}
-/// The lateral biases' process weights times f.
-void scale_lateral_biases(Augmentation& a, double f) {
-  for (DisturbanceSpec& st : a.states)
-    if (is_lateral_bias(st.kind)) st.process_weight *= f;
-}
-
 Tracked tracked(const AugmentedDesign& d) {
   Tracked t;
-  t.lateral.push_back(ix::phi);
-  t.names.push_back("phi");
-  for (int i = 0; i < d.augmentation.size(); ++i) {
-    const Disturbance k = d.augmentation.states[static_cast<std::size_t>(i)].kind;
-    if (is_lateral_bias(k)) {
-      t.lateral.push_back(ix::n + i);
-      t.names.push_back(to_string(k));
-    }
-    if (k == Disturbance::accel_bias_x) t.bx = ix::n + i;
-  }
+  t.lateral = lateral_offset_states(d);
+  for (int st : t.lateral)
+    t.names.push_back(st < ix::n ? kStateNames[static_cast<std::size_t>(st)]
+                                 : to_string(d.augmentation.states[static_cast<std::size_t>(st - ix::n)].kind));
+  for (int i = 0; i < d.augmentation.size(); ++i)
+    if (d.augmentation.states[static_cast<std::size_t>(i)].kind == Disturbance::accel_bias_x) t.bx = ix::n + i;
   return t;
 }
 
-/// Modes of (I - K C_a) A_d on the kept states, scaled by the nominal state scales. K: n x m.
-std::vector<Mode> modes(const AugmentedDesign& d, const Eigen::MatrixXd& K, const std::vector<Eigen::Index>& keep) {
-  const int n = d.states(), r = static_cast<int>(keep.size());
-  const Eigen::MatrixXd M = (Eigen::MatrixXd::Identity(n, n) - K * d.model.C) * d.Ad;  // n x n [-]
-  Eigen::MatrixXd Ms(r, r);  // r x r [-]: S^-1 M S
-  for (int i = 0; i < r; ++i)
-    for (int j = 0; j < r; ++j) Ms(i, j) = M(keep[i], keep[j]) * d.model.state_scale(keep[j]) / d.model.state_scale(keep[i]);
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(Ms);
-  std::vector<Mode> out;
-  for (int k = 0; k < r; ++k) {
-    const Eigen::VectorXd mag = es.eigenvectors().col(k).cwiseAbs();
-    out.push_back({std::log(std::abs(es.eigenvalues()(k))) / d.dt, std::arg(es.eigenvalues()(k)) / d.dt, mag / mag.maxCoeff()});
-  }
-  std::sort(out.begin(), out.end(), [](const Mode& a, const Mode& b) { return a.rate > b.rate; });
-  return out;
-}
-
-int position(const std::vector<Eigen::Index>& keep, int state) {
-  return static_cast<int>(std::find(keep.begin(), keep.end(), state) - keep.begin());
-}
-
 /// Slowest rate [1/s] over the modes a state of `states` takes part in (share >= kShare).
-double slowest(const std::vector<Mode>& ms, const std::vector<Eigen::Index>& keep, const std::vector<int>& states) {
-  double s = -1e300;
-  for (const Mode& m : ms)
-    for (int st : states)
-      if (m.share(position(keep, st)) >= kShare) s = std::max(s, m.rate);
-  return s;
+double slowest(const std::vector<ClosedLoopMode>& ms, const std::vector<Eigen::Index>& keep, const std::vector<int>& states) {
+  return slowest_rate(ms, keep, states, kShare);
 }
 
 /// K_k of the time-varying gain after t [s] at a fixed speed, from time_varying_prior (docs/observer.md
@@ -139,18 +91,18 @@ Eigen::MatrixXd tv_gain(const AugmentedDesign& d, const std::vector<Eigen::Index
   return Kn;
 }
 
-void print_modes(const char* what, const AugmentedDesign& d, const std::vector<Mode>& ms,
+void print_modes(const char* what, const AugmentedDesign& d, const std::vector<ClosedLoopMode>& ms,
                  const std::vector<Eigen::Index>& keep, const Tracked& t) {
   std::printf("  %s: modes with a lateral share >= 10 %% (rate [1/s], freq [rad/s], shares", what);
   for (const std::string& s : t.names) std::printf(" %s", s.c_str());
   std::printf(" b_x; largest other states)\n");
-  for (const Mode& m : ms) {
+  for (const ClosedLoopMode& m : ms) {
     bool in = false;
-    for (int st : t.lateral) in = in || m.share(position(keep, st)) >= kShare;
+    for (int st : t.lateral) in = in || m.share(position_in(keep, st)) >= kShare;
     if (!in) continue;
-    std::printf("    %10.4g %8.3g |", m.rate, m.im);
-    for (int st : t.lateral) std::printf(" %5.3f", m.share(position(keep, st)));
-    std::printf(" %5.3f |", t.bx >= 0 ? m.share(position(keep, t.bx)) : 0.0);
+    std::printf("    %10.4g %8.3g |", m.rate, m.frequency);
+    for (int st : t.lateral) std::printf(" %5.3f", m.share(position_in(keep, st)));
+    std::printf(" %5.3f |", t.bx >= 0 ? m.share(position_in(keep, t.bx)) : 0.0);
     for (int j = 0; j < static_cast<int>(keep.size()); ++j) {
       const int st = static_cast<int>(keep[j]);
       if (m.share(j) >= 0.3 && std::find(t.lateral.begin(), t.lateral.end(), st) == t.lateral.end())
@@ -181,9 +133,9 @@ int run(const std::string& weights) {
     const std::vector<Eigen::Index> keep = kept_states(d);
     const Tracked t = tracked(d);
     std::printf("\n%g km/h\n", kph);
-    const std::vector<Mode> ms = modes(d, d.L, keep);
+    const std::vector<ClosedLoopMode> ms = closed_loop_modes(d, d.L, keep);
     print_modes("steady L", d, ms, keep, t);
-    const std::vector<Mode> mt = modes(d, tv_gain(d, keep, 13.5), keep);
+    const std::vector<ClosedLoopMode> mt = closed_loop_modes(d, tv_gain(d, keep, 13.5), keep);
     print_modes("time-varying K at 13.5 s", d, mt, keep, t);
     std::printf("  slowest lateral: steady %.4g, time-varying %.4g; slowest b_x: steady %.4g 1/s\n",
                 slowest(ms, keep, t.lateral), slowest(mt, keep, t.lateral), slowest(ms, keep, {t.bx}));
@@ -202,7 +154,7 @@ int run(const std::string& weights) {
         try {
           const AugmentedDesign d = design(kph, w, a);
           const std::vector<Eigen::Index> keep = kept_states(d);
-          const std::vector<Mode> ms = modes(d, d.L, keep);
+          const std::vector<ClosedLoopMode> ms = closed_loop_modes(d, d.L, keep);
           std::printf(" %9.3g", slowest(ms, keep, tracked(d).lateral));
         } catch (const std::exception&) {
           std::printf(" %9s", "refused");
@@ -216,9 +168,7 @@ int run(const std::string& weights) {
                 ix::F_fx, ix::F_rx, ix::F_fy, ix::F_ry})
     row(kStateNames[static_cast<std::size_t>(s)], [s](DesignWeights& w, Augmentation&, double f) { w.q(s) *= f; });
   row("all 14", [](DesignWeights& w, Augmentation&, double f) { w.q *= f; });
-  row("lateral 8", [](DesignWeights& w, Augmentation&, double f) {
-    scale_lateral(w, f);
-  });
+  row("lateral 8", [](DesignWeights& w, Augmentation&, double f) { w = lateral_weights_scaled(w, f); });
   for (std::size_t i = 0; i < a0.states.size(); ++i)
     row(std::string("q ") + to_string(a0.states[i].kind),
         [i](DesignWeights&, Augmentation& a, double f) { a.states[i].process_weight *= f; });
@@ -233,42 +183,31 @@ int run(const std::string& weights) {
   std::printf("\nopen loop: eigenvalues of A_a [1/s] with a lean share >= 10 %% and |Re| < 1 1/s, and the discrete design's\n"
               "lateral modes at lateral 8 x 1e-8, lateral bias weights x 100 (steady L)\n");
   for (double kph : speeds) {
-    DesignWeights w = w0;
-    Augmentation a = a0;
-    scale_lateral(w, 1e-8);
-    scale_lateral_biases(a, 100.0);
-    const AugmentedDesign d = design(kph, w, a);
+    const AugmentedDesign d = design(kph, lateral_weights_scaled(w0, 1e-8), lateral_bias_weights_scaled(a0, 100.0));
     const std::vector<Eigen::Index> keep = kept_states(d);
-    const int r = static_cast<int>(keep.size());
-    Eigen::MatrixXd As(r, r);  // r x r [1/s], scaled
-    for (int i = 0; i < r; ++i)
-      for (int j = 0; j < r; ++j) As(i, j) = d.model.A(keep[i], keep[j]) * d.model.state_scale(keep[j]) / d.model.state_scale(keep[i]);
-    const Eigen::EigenSolver<Eigen::MatrixXd> es(As);
     std::printf("%g km/h open loop:", kph);
-    for (int k = 0; k < r; ++k) {
-      const Eigen::VectorXd mag = es.eigenvectors().col(k).cwiseAbs();
-      const std::complex<double> l = es.eigenvalues()(k);
-      if (mag(position(keep, ix::phi)) >= kShare * mag.maxCoeff() && std::abs(l.real()) < 1.0)
-        std::printf(" %.4g%+.3gi (phi %.2f)", l.real(), l.imag(), mag(position(keep, ix::phi)) / mag.maxCoeff());
+    const int jp = position_in(keep, ix::phi);
+    for (const ScaledEigen& e : scaled_eigen(d, d.model.A, keep)) {  // A_a [1/s], scaled
+      const std::complex<double> l = e.value;
+      if (e.share(jp) >= kShare && std::abs(l.real()) < 1.0)
+        std::printf(" %.4g%+.3gi (phi %.2f)", l.real(), l.imag(), e.share(jp));
     }
     std::printf("\n");
-    print_modes("design", d, modes(d, d.L, keep), keep, tracked(d));
+    print_modes("design", d, closed_loop_modes(d, d.L, keep), keep, tracked(d));
   }
   // Joint: the eight lateral base weights times s_lat and the three lateral bias weights times f_b;
   // slowest lateral and slowest b_x mode at every schedule speed (steady L).
   std::printf("\njoint: lateral 8 x s_lat, lateral bias weights x f_b: slowest lateral / b_x rate [1/s] at 30 / 50 / 80 / 100 / 130 km/h\n");
   for (double f_b : {1.0, 1e2, 1e4})
     for (double s_lat : {1e-2, 1e-4, 1e-6, 1e-8, 1e-10}) {
-      DesignWeights w = w0;
-      Augmentation a = a0;
-      scale_lateral(w, s_lat);
-      scale_lateral_biases(a, f_b);
+      const DesignWeights w = lateral_weights_scaled(w0, s_lat);
+      const Augmentation a = lateral_bias_weights_scaled(a0, f_b);
       std::printf("f_b %-6g s_lat %-6g", f_b, s_lat);
       for (double kph : speeds) {
         try {
           const AugmentedDesign d = design(kph, w, a);
           const std::vector<Eigen::Index> keep = kept_states(d);
-          const std::vector<Mode> ms = modes(d, d.L, keep);
+          const std::vector<ClosedLoopMode> ms = closed_loop_modes(d, d.L, keep);
           const Tracked t = tracked(d);
           std::printf(" | %9.3g %8.3g", slowest(ms, keep, t.lateral), slowest(ms, keep, {t.bx}));
         } catch (const std::exception& e) {

@@ -18,6 +18,7 @@
 #include "moto/estimator/units.hpp"
 #include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
+#include "moto/estimator/observer/lateral_modes.hpp"
 #include "moto/estimator/observer/resistance_prior.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/sensor_loader.hpp"
@@ -346,27 +347,13 @@ std::vector<int> states_but_psi(const AugmentedDesign& d) {
 /// Slowest rate [1/s] over the modes of the discrete closed loop the suite runs (the filter form
 /// z_k|k = (I - L C_a) A_d z_k-1|k-1 + ..., augmented_observer.cpp, at the sensor rate 1 / dt; psi
 /// removed) in which one of `states` (augmented indices) takes part: its scaled eigenvector component
-/// at least 10 % of the mode's largest scaled component. A mode z of (I - L C_a) A_d decays as
-/// |z|^(t / dt): rate ln|z| / dt.
+/// at least 10 % of the mode's largest scaled component (lateral_modes.hpp). A mode z of
+/// (I - L C_a) A_d decays as |z|^(t / dt): rate ln|z| / dt.
 double slowest_mode_of(const AugmentedDesign& d, const std::vector<int>& states) {
-  const std::vector<int> keep = states_but_psi(d);
-  const int r = static_cast<int>(keep.size());
-  const Eigen::MatrixXd M = (Eigen::MatrixXd::Identity(d.states(), d.states()) - d.L * d.model.C) * d.Ad;  // n x n [-]
-  Eigen::MatrixXd Ms(r, r);  // r x r [-], scaled: S^-1 M S
-  for (int i = 0; i < r; ++i)
-    for (int j = 0; j < r; ++j)
-      Ms(i, j) = M(keep[i], keep[j]) * d.model.state_scale(keep[j]) / d.model.state_scale(keep[i]);
-  std::vector<int> js;  // positions of `states` among the kept ones
-  for (int st : states) js.push_back(static_cast<int>(std::find(keep.begin(), keep.end(), st) - keep.begin()));
-  BOOST_REQUIRE(std::all_of(js.begin(), js.end(), [r](int j) { return j < r; }));
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(Ms);
-  double slowest = -1e300;
-  for (int k = 0; k < r; ++k) {
-    const Eigen::VectorXd mag = es.eigenvectors().col(k).cwiseAbs();
-    for (int j : js)
-      if (mag(j) >= 0.1 * mag.maxCoeff()) slowest = std::max(slowest, std::log(std::abs(es.eigenvalues()(k))) / d.dt);
-  }
-  return slowest;
+  const std::vector<Eigen::Index> keep = kept_states(d);
+  const std::vector<int> but_psi = states_but_psi(d);
+  BOOST_REQUIRE(std::equal(keep.begin(), keep.end(), but_psi.begin(), but_psi.end()));  // psi alone decoupled
+  return slowest_rate(closed_loop_modes(d, d.L, keep), keep, states, 0.1);
 }
 
 /// The augmented index of the disturbance of `kind` in d (required present).
@@ -427,43 +414,16 @@ BOOST_AUTO_TEST_CASE(imu_aug_weights_settle_the_longitudinal_offset_within_the_r
 }
 
 namespace {
-/// The lean and the lateral biases (gyro_bias_x, gyro_bias_z, accel_bias_y) of imu_aug.toml in d.
-std::vector<int> lateral_offset_states(const AugmentedDesign& d) {
-  return {ix::phi, disturbance_index(d, Disturbance::gyro_bias_x), disturbance_index(d, Disturbance::gyro_bias_z),
-          disturbance_index(d, Disturbance::accel_bias_y)};
-}
-
-/// w with the eight lateral base weights (phi, delta, v_y, psi_dot, phi_dot, delta_dot, F_fy, F_ry) times s.
-DesignWeights lateral_scaled(DesignWeights w, double s) {
-  for (int i : {ix::phi, ix::delta, ix::v_y, ix::psi_dot, ix::phi_dot, ix::delta_dot, ix::F_fy, ix::F_ry}) w.q(i) *= s;
-  return w;
-}
-
-/// a with the lateral bias weights (gyro_bias_x, gyro_bias_z, accel_bias_y) times f.
-Augmentation lateral_biases_scaled(Augmentation a, double f) {
-  for (DisturbanceSpec& st : a.states)
-    if (st.kind == Disturbance::gyro_bias_x || st.kind == Disturbance::gyro_bias_z || st.kind == Disturbance::accel_bias_y)
-      st.process_weight *= f;
-  return a;
-}
-
 /// Slowest open-loop pole [1/s] (max real part of the base 14-state A at X*, psi removed) in which the
 /// lean takes part with a scaled share >= 10 %: the model's own slow lean mode (capsize above ~40 km/h).
 double slowest_open_loop_lean_pole(const AugmentedDesign& d) {
-  std::vector<int> keep;
+  std::vector<Eigen::Index> keep;
   for (int i = 0; i < ix::n; ++i)
     if (i != ix::psi) keep.push_back(i);
-  const int r = static_cast<int>(keep.size());
-  Eigen::MatrixXd As(r, r);  // r x r [1/s], scaled: S^-1 A S
-  for (int i = 0; i < r; ++i)
-    for (int j = 0; j < r; ++j) As(i, j) = d.model.A(keep[i], keep[j]) * d.model.state_scale(keep[j]) / d.model.state_scale(keep[i]);
-  const Eigen::EigenSolver<Eigen::MatrixXd> es(As);
-  const int jp = static_cast<int>(std::find(keep.begin(), keep.end(), ix::phi) - keep.begin());
+  const int jp = position_in(keep, ix::phi);
   double slowest = -1e300;
-  for (int k = 0; k < r; ++k) {
-    const Eigen::VectorXd mag = es.eigenvectors().col(k).cwiseAbs();
-    if (mag(jp) >= 0.1 * mag.maxCoeff()) slowest = std::max(slowest, es.eigenvalues()(k).real());
-  }
+  for (const ScaledEigen& e : scaled_eigen(d, d.model.A, keep))  // S^-1 A S [1/s] on the base states
+    if (e.share(jp) >= 0.1) slowest = std::max(slowest, e.value.real());
   return slowest;
 }
 }  // namespace
@@ -497,11 +457,12 @@ BOOST_AUTO_TEST_CASE(imu_aug_lateral_offset_modes_are_bounded_by_the_capsize_mod
   constexpr double kRequired = -3.0 / 13.5;  // [1/s]
   for (double kph : {30.0, 50.0, 80.0, 100.0, 130.0}) {
     const AugmentedDesign d = design(kph, w, a);
+    BOOST_REQUIRE_EQUAL(lateral_offset_states(d).size(), 4u);  // phi, gyro_bias_x, gyro_bias_z, accel_bias_y
     const double lam = slowest_mode_of(d, lateral_offset_states(d));
     const double lam_bz = slowest_mode_of(d, {disturbance_index(d, Disturbance::gyro_bias_z)});
-    const AugmentedDesign dc = design(kph, lateral_scaled(w, 1e-8), lateral_biases_scaled(a, 100.0));
+    const AugmentedDesign dc = design(kph, lateral_weights_scaled(w, 1e-8), lateral_bias_weights_scaled(a, 100.0));
     const double ceiling = slowest_mode_of(dc, lateral_offset_states(dc)), pole = slowest_open_loop_lean_pole(dc);
-    const AugmentedDesign dd = design(kph, lateral_scaled(w, 1e-10), lateral_biases_scaled(a, 1e4));
+    const AugmentedDesign dd = design(kph, lateral_weights_scaled(w, 1e-10), lateral_bias_weights_scaled(a, 1e4));
     const double further = slowest_mode_of(dd, lateral_offset_states(dd)), lam_bx = slowest_offset_mode(dc);
     BOOST_TEST_MESSAGE("  " << kph << " km/h: slowest lateral mode " << lam << " 1/s (b_z " << lam_bz << "); at q_lat x 1e-8, q_b x 100 "
                        << ceiling << " (x 1e-10, x 1e4: " << further << "), open-loop lean pole " << pole << "; b_x " << lam_bx);
@@ -521,7 +482,7 @@ BOOST_AUTO_TEST_CASE(imu_aug_lateral_offset_modes_are_bounded_by_the_capsize_mod
   // The law at 80 km/h: 100x smaller lateral weights, or 100x larger lateral bias weights, give a 10x faster mode.
   const AugmentedDesign d0 = design(80.0, w, a);
   const double lam0 = slowest_mode_of(d0, lateral_offset_states(d0));
-  const AugmentedDesign dl = design(80.0, lateral_scaled(w, 1e-2), a), db = design(80.0, w, lateral_biases_scaled(a, 100.0));
+  const AugmentedDesign dl = design(80.0, lateral_weights_scaled(w, 1e-2), a), db = design(80.0, w, lateral_bias_weights_scaled(a, 100.0));
   const double ratio_lat = slowest_mode_of(dl, lateral_offset_states(dl)) / lam0;
   const double ratio_b = slowest_mode_of(db, lateral_offset_states(db)) / lam0;
   BOOST_TEST_MESSAGE("  80 km/h: ratio " << ratio_lat << " (q_lat / 100), " << ratio_b << " (q_b x 100)");
