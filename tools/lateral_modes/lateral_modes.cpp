@@ -6,7 +6,8 @@
 // the mode's largest), for K = the steady gain L and for K_k of the time-varying gain at 13.5 s (the
 // centre of the suite's final window, docs/observer.md sec. 11.1, from its prior P_0 at a fixed
 // speed); then the slowest such rate against each process weight and each bias weight. The modes and
-// the sweeps' weights: moto/estimator/observer/lateral_modes.hpp.
+// the sweeps' weights: moto/estimator/observer/lateral_modes.hpp; K_k: AugmentedTimeVaryingObserver's own
+// recursion.
 //
 // Usage (from anywhere): moto_lateral_modes [WEIGHTS_FILE]   (default data/weights/imu_aug.toml)
 #include <algorithm>
@@ -62,33 +63,23 @@ double slowest(const std::vector<ClosedLoopMode>& ms, const std::vector<Eigen::I
   return slowest_rate(ms, keep, states, kShare);
 }
 
-/// K_k of the time-varying gain after t [s] at a fixed speed, from time_varying_prior (docs/observer.md
-/// sec. 11.1), on the kept states, expanded to n x m with zero rows on the decoupled ones.
-Eigen::MatrixXd tv_gain(const AugmentedDesign& d, const std::vector<Eigen::Index>& keep, double t) {
-  const int r = static_cast<int>(keep.size()), m = static_cast<int>(d.model.C.rows());
-  Eigen::MatrixXd A(r, r), Q(r, r), C(m, r), P(r, r);  // kept-state blocks of A_d, Q_d, C_a, P_0
-  const Eigen::MatrixXd P0 = time_varying_prior(d);
-  for (int i = 0; i < r; ++i) {
-    for (int j = 0; j < r; ++j) {
-      A(i, j) = d.Ad(keep[i], keep[j]);
-      Q(i, j) = d.Qd(keep[i], keep[j]);
-      P(i, j) = P0(keep[i], keep[j]);
-    }
-    C.col(i) = d.model.C.col(keep[i]);
-  }
-  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(r, r);
+/// K_k of the time-varying gain after t [s] at a fixed speed (docs/observer.md sec. 11.1): the
+/// observer's own recursion from its prior P_0 = time_varying_prior(d), fed the operating point's
+/// samples (y*, u*: the covariance recursion does not depend on the data without [adaptation], which
+/// is switched off here), n x m with zero rows on the decoupled states.
+Eigen::MatrixXd tv_gain(const AugmentedDesign& d, double t) {
+  AugmentedDesign fixed = d;
+  fixed.augmentation.adaptation = NoiseAdaptation{};  // s_k = 1: the plain recursion
+  AugmentedTimeVaryingObserver ob({fixed});
+  SensorSample s;
+  s.u = d.base.u_star;
+  s.y = d.base.y_star;
   const int N = static_cast<int>(std::lround(t / d.dt));
-  Eigen::MatrixXd K(r, m);
-  for (int k = 0; k <= N; ++k) {  // P is P_{k|k-1}
-    if (k > 0) P = A * P * A.transpose() + Q;
-    K = P * C.transpose() * (C * P * C.transpose() + d.Rd).inverse();
-    const Eigen::MatrixXd IKC = I - K * C;
-    P = IKC * P * IKC.transpose() + K * d.Rd * K.transpose();
-    P = 0.5 * (P + P.transpose());
+  for (int k = 0; k <= N; ++k) {  // K_N after N + 1 updates (sample 0: the prior)
+    s.t = k * d.dt;
+    ob.update(s);
   }
-  Eigen::MatrixXd Kn = Eigen::MatrixXd::Zero(d.states(), m);
-  for (int i = 0; i < r; ++i) Kn.row(keep[i]) = K.row(i);
-  return Kn;
+  return ob.gain();
 }
 
 void print_modes(const char* what, const AugmentedDesign& d, const std::vector<ClosedLoopMode>& ms,
@@ -135,7 +126,7 @@ int run(const std::string& weights) {
     std::printf("\n%g km/h\n", kph);
     const std::vector<ClosedLoopMode> ms = closed_loop_modes(d, d.L, keep);
     print_modes("steady L", d, ms, keep, t);
-    const std::vector<ClosedLoopMode> mt = closed_loop_modes(d, tv_gain(d, keep, 13.5), keep);
+    const std::vector<ClosedLoopMode> mt = closed_loop_modes(d, tv_gain(d, 13.5), keep);
     print_modes("time-varying K at 13.5 s", d, mt, keep, t);
     std::printf("  slowest lateral: steady %.4g, time-varying %.4g; slowest b_x: steady %.4g 1/s\n",
                 slowest(ms, keep, t.lateral), slowest(mt, keep, t.lateral), slowest(ms, keep, {t.bx}));
