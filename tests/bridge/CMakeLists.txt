@@ -400,6 +400,9 @@ moto_add_test(NAME campaign_perturb_test SOURCES campaign_perturb_test.cpp LIBS 
 # The suite's settings table in campaigns (it is internal to moto::suite: bridge/suite/src).
 moto_add_test(NAME campaign_settings_test SOURCES campaign_settings_test.cpp LIBS moto::campaign moto::suite)
 target_include_directories(campaign_settings_test PRIVATE ${PROJECT_SOURCE_DIR}/bridge/suite/src)
+# imu+aug's standstill calibration with a drawn gyro_noise: the drawn set for the samples, the design's
+# for the prior (docs/observer.md sec. 11.9).
+moto_add_test(NAME campaign_calibration_test SOURCES campaign_calibration_test.cpp LIBS moto::campaign)
 if(MOTO_WITH_SIMBODY)  # danger scoring needs the realistic plant
   moto_add_test(NAME campaign_danger_test SOURCES campaign_danger_test.cpp LIBS moto::campaign)
 endif()
