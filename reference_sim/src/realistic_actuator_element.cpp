@@ -8,7 +8,6 @@
 
 namespace moto::sim {
 
-using SimTK::MobilizedBody;
 using SimTK::State;
 using SimTK::Vec3;
 using SimTK::Vec4;
@@ -23,6 +22,10 @@ RealisticActuatorElement::RealisticActuatorElement(const SimTK::GeneralForceSubs
       K_delta_(cfg.damping ? p.vehicle.K_delta : 0.0), sign_speed_(cfg.model.brake_sign_speed) {}
 
 RealisticActuatorSample RealisticActuatorElement::evaluate(const State& s) const {
+  return evaluate_on(s, body(bodies_.rear_body).getBodyRotation(s));
+}
+
+RealisticActuatorSample RealisticActuatorElement::evaluate_on(const State& s, const SimTK::Rotation& R_OGr) const {
   const Vec4& u = getInputs(s);  // [tau, tau_D, tau_Bf, tau_Br]
   RealisticActuatorSample a;
   const double Omega_f = speed(s, bodies_.front_wheel), Omega_r = speed(s, bodies_.rear_wheel);  // relative to carrier
@@ -31,10 +34,9 @@ RealisticActuatorSample RealisticActuatorElement::evaluate(const State& s) const
   a.rear_brake_torque = detail::brake_torque(u[3], Omega_r, sign_speed_);
   a.front_brake_torque = detail::brake_torque(u[2], Omega_f, sign_speed_);
   // Heading axis x_h = unit horizontal projection of the rear-body x axis; V moves with Gro.
-  const MobilizedBody& rear = body(bodies_.rear_body);
-  const Vec3 x_Gr(rear.getBodyRotation(s).x());
+  const Vec3 x_Gr(R_OGr.x());
   const Vec3 x_h = Vec3(x_Gr[0], x_Gr[1], 0).normalize();
-  a.v_x = SimTK::dot(rear.getBodyOriginVelocity(s), x_h);  // v_OGro_O . x_h
+  a.v_x = SimTK::dot(body(bodies_.rear_body).getBodyOriginVelocity(s), x_h);  // v_OGro_O . x_h
   a.F_drag_O = -drag_coef_ * a.v_x * std::abs(a.v_x) * x_h;
   a.F_lift_O = Vec3(0, 0, lift_coef_ * a.v_x * a.v_x);
   return a;
@@ -42,7 +44,8 @@ RealisticActuatorSample RealisticActuatorElement::evaluate(const State& s) const
 
 void RealisticActuatorElement::applyForces(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,
                                            SimTK::Vector& mobility_forces) const {
-  const RealisticActuatorSample a = evaluate(s);
+  const SimTK::Rotation& R_OGr = body(bodies_.rear_body).getBodyRotation(s);
+  const RealisticActuatorSample a = evaluate_on(s, R_OGr);
   add_mobility_force(bodies_.front_assembly, a.steer_torque, mobility_forces);
   add_mobility_force(bodies_.front_wheel, a.front_brake_torque, mobility_forces);
   add_mobility_force(bodies_.rear_wheel, a.rear_brake_torque, mobility_forces);
@@ -50,7 +53,7 @@ void RealisticActuatorElement::applyForces(const State& s, SimTK::Vector_<SimTK:
   const Vec3 k_r(body(bodies_.rear_wheel).getBodyRotation(s).y());
   detail::add_body_torque(bodies_.rear_wheel, a.drive_torque * k_r, body_forces);
   detail::add_body_torque(bodies_.rear_body, -a.drive_torque * k_r, body_forces);
-  detail::add_force_at_station(bodies_.rear_body, body(bodies_.rear_body).getBodyRotation(s), p_GroCp_Gr_,
+  detail::add_force_at_station(bodies_.rear_body, R_OGr, p_GroCp_Gr_,
                                a.F_drag_O + a.F_lift_O, body_forces);
 }
 

@@ -19,6 +19,9 @@ class RealisticActuatorElement : public detail::InputActuatorElement {
   RealisticActuatorSample evaluate(const SimTK::State& s) const;  ///< Velocity stage
 
  private:
+  /// evaluate on the rear body's rotation R_OGr (getBodyRotation), which applyForces uses again: one
+  /// look-up per realization instead of two (a checked cast each: docs/simbody.md sec. 6).
+  RealisticActuatorSample evaluate_on(const SimTK::State& s, const SimTK::Rotation& R_OGr) const;
   /// Steer torque and brakes as Pin mobility forces, the drive as a torque pair between rear wheel
   /// and rear body, drag and lift at the centre of pressure.
   void applyForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces,

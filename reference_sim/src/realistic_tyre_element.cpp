@@ -69,9 +69,9 @@ void RealisticTyreElement::realizeTopology(State& s) const {
   kinematics_.allocate(*forces_, s);
 }
 
-RealisticContact RealisticTyreElement::contact_kinematics(const State& s, int k) const {
+RealisticContact RealisticTyreElement::contact_kinematics(const State& s, const SimTK::Transform& X_OW, int k) const {
   // Each body's pose and velocity looked up once: every look-up is a checked cast with -UNDEBUG (docs/simbody.md sec. 6).
-  const SimTK::Transform& X_OW = wheel(k).getBodyTransform(s);  // wheel centre C = X_OW.p(), ground
+  // The wheel centre C = X_OW.p(), ground.
   const SimTK::SpatialVec& V_OW = wheel(k).getBodyVelocity(s);
   const MobilizedBody& carrier_body = carrier(k);
   RealisticContact c;
@@ -97,14 +97,23 @@ void RealisticTyreElement::apply_relaxed(const Vec4& F, int k, RealisticContact&
   c.F_O = Fx_applied * c.t_O + Fy_applied * c.n_O + c.Fz * z;
 }
 
-std::array<RealisticContact, 2> RealisticTyreElement::evaluate(const State& s) const {
-  std::array<RealisticContact, 2> c = kinematics_.get(s, [&](std::array<RealisticContact, 2>& kin) {
-    kin = {contact_kinematics(s, kFrontTyre), contact_kinematics(s, kRearTyre)};
+const RealisticTyreElement::Kinematics& RealisticTyreElement::kinematics(const State& s) const {
+  return kinematics_.get(s, [&](Kinematics& kin) {
+    for (int k = 0; k < 2; ++k) {
+      kin.X_OW[k] = wheel(k).getBodyTransform(s);
+      kin.contact[k] = contact_kinematics(s, kin.X_OW[k], k);
+    }
   });
+}
+
+std::array<RealisticContact, 2> RealisticTyreElement::relaxed(const State& s, const Kinematics& kin) const {
+  std::array<RealisticContact, 2> c = kin.contact;
   const Vec4 F = getRelaxedForces(s);  // Z states: Stage::Dynamics, so not in the cache
   for (int k = 0; k < 2; ++k) apply_relaxed(F, k, c[k]);
   return c;
 }
+
+std::array<RealisticContact, 2> RealisticTyreElement::evaluate(const State& s) const { return relaxed(s, kinematics(s)); }
 
 Vec4 RealisticTyreElement::relaxedForceRatesOf(const State& s) const {
   const std::array<RealisticContact, 2> c = evaluate(s);
@@ -112,12 +121,14 @@ Vec4 RealisticTyreElement::relaxedForceRatesOf(const State& s) const {
 }
 
 void RealisticTyreElement::applyContactForces(const State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const {
-  const std::array<RealisticContact, 2> c = evaluate(s);
+  const Kinematics& kin = kinematics(s);
+  const std::array<RealisticContact, 2> c = relaxed(s, kin);
   for (int k = 0; k < 2; ++k) {
     // At the wheel's material point P on the crown, the point whose velocity the slips are
     // (docs/realistic_plant.md, "Tyre contact point"): the contact force does the slip's work and no more.
-    // MobilizedBody::applyForceToBodyPoint at findStationAtGroundPoint, and applyBodyTorque, on one pose look-up.
-    const SimTK::Transform& X_OW = wheel(k).getBodyTransform(s);
+    // MobilizedBody::applyForceToBodyPoint at findStationAtGroundPoint, and applyBodyTorque, on the pose the
+    // kinematics looked up (the same q, so the same bits).
+    const SimTK::Transform& X_OW = kin.X_OW[k];
     detail::add_force_at_station(wheel_index(k), X_OW.R(), ~X_OW * c[k].p_OP_O, c[k].F_O, body_forces);
     detail::add_body_torque(wheel_index(k), c[k].M_roll * c[k].k_w_O, body_forces);  // rolling resistance, reaction on the ground
   }

@@ -29,12 +29,22 @@ class RealisticTyreElement : public detail::RelaxedTyreElement {
   std::array<RealisticContact, 2> evaluate(const SimTK::State& s) const;  ///< front, rear (Velocity stage)
 
  private:
+  /// What depends on q and u only, once per state (kinematics_): the two records before relaxation and
+  /// each wheel's pose, which applyContactForces needs again (a second getBodyTransform per wheel
+  /// and realization otherwise, a checked cast each: docs/simbody.md sec. 6).
+  struct Kinematics {
+    std::array<RealisticContact, 2> contact;  ///< front, rear: contact_kinematics
+    std::array<SimTK::Transform, 2> X_OW;     ///< [-, m] front, rear wheel pose in ground (getBodyTransform)
+  };
+  const Kinematics& kinematics(const SimTK::State& s) const;  ///< Velocity stage
+  /// The records of kin completed with the relaxed forces of s (Z states: Stage::Dynamics, not cached).
+  std::array<RealisticContact, 2> relaxed(const SimTK::State& s, const Kinematics& kin) const;
   SimTK::Vec4 relaxedForceRatesOf(const SimTK::State& s) const override;
   /// Each tyre's force at the wheel's material point at P, its rolling-resistance moment on the wheel.
   void applyContactForces(const SimTK::State& s, SimTK::Vector_<SimTK::SpatialVec>& body_forces) const override;
   /// The part of tyre k's record that depends on q and u only (geometry, load, slips, steady-state
-  /// forces), evaluated once per state through kinematics_.
-  RealisticContact contact_kinematics(const SimTK::State& s, int k) const;
+  /// forces), evaluated once per state through kinematics_; X_OW: the wheel's pose.
+  RealisticContact contact_kinematics(const SimTK::State& s, const SimTK::Transform& X_OW, int k) const;
   /// Completes tyre k's record with the relaxed forces F [N] (X order): rates, rolling-resistance moment, F_O.
   void apply_relaxed(const SimTK::Vec4& F, int k, RealisticContact& c) const;
   /// Contact point on the crown, penetration and its rate, normal load and spring energy of tyre k from its
@@ -48,7 +58,7 @@ class RealisticTyreElement : public detail::RelaxedTyreElement {
   double roll_sign_speed_;        ///< [m/s] smooth sign of Omega R_P in the rolling resistance
   double F_static_[2];            ///< [N] eq. (10) loads, used by the law when cfg.static_law_loads
   RealisticConfig cfg_;
-  mutable detail::VelocityCache<std::array<RealisticContact, 2>> kinematics_;  ///< front, rear
+  mutable detail::VelocityCache<Kinematics> kinematics_;
 };
 
 }  // namespace moto::sim
