@@ -87,16 +87,13 @@ StandstillCalibration standstill_calibration(const obs::Augmentation& a, const S
 
 void apply_standstill_calibration(const obs::AugmentedDesign& d, const StandstillCalibration& c,
                                   obs::AugmentedTimeVaryingObserver& ob) {
-  Eigen::MatrixXd P0 = obs::time_varying_prior(d);          // n x n [state unit^2]
+  std::vector<int> z(c.states.size());                               // augmented index of each state
   Eigen::VectorXd d0 = Eigen::VectorXd::Zero(d.augmentation.size());  // k [unit_of(kind)]
   for (std::size_t s = 0; s < c.states.size(); ++s) {
-    const Eigen::Index z = ix::n + c.states[s];  // augmented index of the state
-    P0.row(z).setZero();
-    P0.col(z).setZero();
-    P0(z, z) = c.std(static_cast<Eigen::Index>(s)) * c.std(static_cast<Eigen::Index>(s));
+    z[s] = ix::n + c.states[s];
     d0(c.states[s]) = c.mean(static_cast<Eigen::Index>(s));
   }
-  ob.set_prior(P0);
+  ob.set_prior(obs::time_varying_prior_with(d, z, c.std));  // the design's P_0, these rows at std^2
   ob.set_disturbances(d0);
 }
 

@@ -26,6 +26,20 @@ Eigen::MatrixXd time_varying_prior(const AugmentedDesign& d) {
   return sigma.cwiseAbs2().asDiagonal();
 }
 
+Eigen::MatrixXd time_varying_prior_with(const AugmentedDesign& d, const std::vector<int>& states, const Eigen::VectorXd& std) {
+  if (static_cast<Eigen::Index>(states.size()) != std.size())
+    throw std::invalid_argument("time_varying_prior_with: one std per state");
+  Eigen::MatrixXd P0 = time_varying_prior(d);
+  for (std::size_t j = 0; j < states.size(); ++j) {
+    const int s = states[j];
+    if (s < ix::n || s >= d.states()) throw std::invalid_argument("time_varying_prior_with: a disturbance state index");
+    P0.row(s).setZero();
+    P0.col(s).setZero();
+    P0(s, s) = std(static_cast<Eigen::Index>(j)) * std(static_cast<Eigen::Index>(j));
+  }
+  return P0;
+}
+
 double chi_square_upper(double dof, double z) {
   if (!(dof > 0.0)) throw std::invalid_argument("chi_square_upper: degrees of freedom must be > 0");
   const double a = 2.0 / (9.0 * dof);  // Wilson-Hilferty (header)

@@ -67,18 +67,4 @@ Eigen::VectorXd time_varying_window_error(const AugmentedDesign& d, const TimeVa
   return out;
 }
 
-Eigen::MatrixXd time_varying_prior_with(const AugmentedDesign& d, const std::vector<int>& states, const Eigen::VectorXd& std) {
-  if (static_cast<Eigen::Index>(states.size()) != std.size())
-    throw std::invalid_argument("time_varying_prior_with: one std per state");
-  Eigen::MatrixXd P0 = time_varying_prior(d);
-  for (std::size_t j = 0; j < states.size(); ++j) {
-    const int s = states[j];
-    if (s < ix::n || s >= d.states()) throw std::invalid_argument("time_varying_prior_with: a disturbance state index");
-    P0.row(s).setZero();
-    P0.col(s).setZero();
-    P0(s, s) = std(static_cast<Eigen::Index>(j)) * std(static_cast<Eigen::Index>(j));
-  }
-  return P0;
-}
-
 }  // namespace moto::obs

@@ -90,6 +90,11 @@ namespace moto::obs {
 /// Throws std::invalid_argument if the augmentation has no prior_std (Augmentation::has_prior()).
 Eigen::MatrixXd time_varying_prior(const AugmentedDesign& d);
 
+/// time_varying_prior(d) with the states `states` (augmented indices in [14, n)) given the variances
+/// std^2 and no covariance to any other state: the prior a standstill calibration sets (docs/observer.md
+/// sec. 11.9).
+Eigen::MatrixXd time_varying_prior_with(const AugmentedDesign& d, const std::vector<int>& states, const Eigen::VectorXd& std);
+
 /// Kept (not decoupled, d.observability.decoupled) state indices of d, ascending: r entries in [0, n),
 /// the states the recursion's covariance runs on.
 std::vector<Eigen::Index> kept_states(const AugmentedDesign& d);

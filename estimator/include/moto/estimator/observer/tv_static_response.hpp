@@ -37,9 +37,4 @@ TimeVaryingGains time_varying_gains(const AugmentedDesign& d, const Eigen::Matri
 Eigen::VectorXd time_varying_window_error(const AugmentedDesign& d, const TimeVaryingGains& g, const Eigen::VectorXd& e_prior,
                                           const Eigen::VectorXd& o, const std::vector<Eigen::VectorXd>& noise, double window);
 
-/// time_varying_prior(d) with the states `states` (augmented indices in [14, n)) given the variances
-/// std^2 and no covariance to any other state: the prior a standstill calibration sets (docs/observer.md
-/// sec. 11.9).
-Eigen::MatrixXd time_varying_prior_with(const AugmentedDesign& d, const std::vector<int>& states, const Eigen::VectorXd& std);
-
 }  // namespace moto::obs
