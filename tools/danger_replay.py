@@ -86,7 +86,7 @@ FRICTION = ("kappa_lock", "kappa_spin", "lift_fraction", "slip_min_speed")
 OPTIONAL_ZERO = ("rear_slide_min", "rear_slide_lowside_memory", "rear_lock_class_bound", "fall_turn_latency",
                  "rear_lock_roll_rate_deg_s", "fall_stop_imbalance_deg", "highside_roll_rate_deg_s",
                  "front_slide_roll_rate_deg_s", "slip_min_speed")  # the file's optional keys, absent = 0 = off
-NOT_REPLAYED = ("front_slide_min", "fall_saturation_min", "rear_lock_lean_deg")  # rules this replay does not carry: must be 0 / absent
+NOT_REPLAYED = ("front_slide_min", "fall_saturation_min", "rear_lock_lean_deg", "rear_lock_onset_lean_deg")  # rules this replay does not carry: must be 0 / absent
 CANDIDATES = {"fall_needs_stops_beyond_impact": "bool", "class_hold": "s", "fall_lean_min_deg": "deg"}
 
 

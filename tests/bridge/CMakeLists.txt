@@ -297,6 +297,20 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_neg_lock_lean"
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_neg_lock_lean.toml: roll.rear_lock_lean_deg: got -50; allowed: a finite number in [0, 89] deg"
             ${cli_timeout} -P ${cli_run})
+  # The candidate key LO of docs/danger.md, "Warnings" (absent from the data file: inserted into [roll]):
+  # a rear_lock_onset_lean_deg above its 89 deg range, and a negative one.
+  add_test(NAME cli_danger_thresholds_lock_onset_lean_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_onset_lean_deg = 95\nhorizon = " -DIN1=${out}/thresholds_bad_lock_onset.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_lock_onset"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_lock_onset.toml: roll.rear_lock_onset_lean_deg: got 95; allowed: a finite number in [0, 89] deg"
+            ${cli_timeout} -P ${cli_run})
+  add_test(NAME cli_danger_thresholds_lock_onset_lean_negative_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_onset_lean_deg = -36\nhorizon = " -DIN1=${out}/thresholds_neg_lock_onset.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_neg_lock_onset"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_neg_lock_onset.toml: roll.rear_lock_onset_lean_deg: got -36; allowed: a finite number in [0, 89] deg"
+            ${cli_timeout} -P ${cli_run})
   # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
   # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.
   moto_cli_usage_error(cli_danger_kalman_crown_over_half_height

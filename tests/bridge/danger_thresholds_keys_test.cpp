@@ -1,5 +1,5 @@
 // The thresholds reader and the candidate keys FS (`fall_needs_stops_beyond_impact`, [roll]) and H
-// (`class_hold`, [timing]) and RL (`rear_lock_lean_deg`, [roll]) (docs/danger.md, "Thresholds file"): absent from the shipped file, they read as
+// (`class_hold`, [timing]), RL (`rear_lock_lean_deg`, [roll]) and LO (`rear_lock_onset_lean_deg`, [roll]) (docs/danger.md, "Thresholds file"): absent from the shipped file, they read as
 // off; present, each lands in its field with its value. The refusals are the cli_danger_thresholds_*
 // tests'; the monitor's use of the fields is monitor_test's.
 #define BOOST_TEST_MODULE danger_thresholds_keys_test
@@ -42,16 +42,19 @@ BOOST_AUTO_TEST_CASE(absent_keys_read_as_off) {
   BOOST_TEST(!t.fall_needs_stops_beyond_impact);
   BOOST_TEST(t.class_hold == 0.0);  // 0: off (the monitor's H needs class_hold > 0)
   BOOST_TEST(t.rear_lock_lean == 0.0);  // 0: off (RL needs rear_lock_lean > 0)
+  BOOST_TEST(t.rear_lock_onset_lean == 0.0);  // 0: off (LO needs rear_lock_onset_lean > 0)
 }
 
 BOOST_AUTO_TEST_CASE(present_keys_land_in_their_fields) {
   std::string text = with_line(shipped_text(), "[roll]", "fall_needs_stops_beyond_impact = true");
   text = with_line(text, "[timing]", "class_hold = 1.5");
   text = with_line(text, "[roll]", "rear_lock_lean_deg = 50.0");
+  text = with_line(text, "[roll]", "rear_lock_onset_lean_deg = 36.0");
   const danger::DangerThresholds t = load_text(text, "moto_danger_thresholds_keys_test.toml");
   BOOST_TEST(t.fall_needs_stops_beyond_impact);
   BOOST_TEST(t.class_hold == 1.5);
   BOOST_TEST(t.rear_lock_lean == 50.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
+  BOOST_TEST(t.rear_lock_onset_lean == 36.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
   // The other fields as the shipped file's: the keys add, they move nothing else.
   const danger::DangerThresholds s = danger::load_thresholds(test::source_path("data/danger/thresholds.toml"));
   BOOST_TEST(t.front_slide_roll_rate == s.front_slide_roll_rate);

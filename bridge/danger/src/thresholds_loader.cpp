@@ -62,6 +62,8 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.fall_saturation_min = m.number_or("fall_saturation_min", 0.0, Range::closed(0.0, 1.0), "s");  // 193 runs
   t.release = m.number("release", Range::non_negative(), "s");
   t.class_hold = m.number_or("class_hold", 0.0, Range::closed(0.0, 10.0), "s");
+  // Candidate key LO of docs/danger.md, "Warnings" (not adopted): optional, absent = 0 = off.
+  t.rear_lock_onset_lean = r.number_or("rear_lock_onset_lean_deg", 0.0, Range::closed(0.0, 89.0), "deg") * units::kDeg;
   root.reject_unknown_keys();
   return t;
 }

@@ -182,6 +182,15 @@ void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   }
 }
 
+/// LO (docs/danger.md, "Warnings"; a candidate, off at rear_lock_onset_lean 0): a lock's first locked
+/// sample at rear_lock_onset_lean or more of lean, the machine rolling in to that side. The regripped
+/// rear carries at most about atan(mu) of steady lean (45 deg at mu 1), and a machine already at 40
+/// deg rolling in passes it within the time a release takes to regrip: a lock that starts there is
+/// a held lean's (docs/danger_history.md, "The locked rear's onset lean").
+bool steep_lock_onset(const DangerThresholds& t, const DangerIndicators& in) {
+  return t.rear_lock_onset_lean > 0.0 && std::abs(in.phi) >= t.rear_lock_onset_lean && in.phi_dot * sgn(in.phi) > 0.0;
+}
+
 /// docs/danger.md, "Warnings": saturation memory, the three conditions and their latches.
 void warnings(const DangerModel& m, DangerData& dd) {
   const DangerIndicators& in = dd.ind;
@@ -238,6 +247,8 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // The side the machine leaned when the rear let go (its lock's or spin's onset): the side it rolls
   // in to, whatever tyre saturated last and when (docs/danger.md, "Warnings").
   if (dd.lock_samples == 1 || dd.spin_samples == 1) dd.rear_side = static_cast<int>(sgn(in.phi));
+  // LO: judged once, at the lock's first locked sample; it lasts while the lock does.
+  if (dd.lock_samples <= 1) dd.lock_onset_steep = dd.lock_samples == 1 && steep_lock_onset(t, in);
   const bool leaning = std::abs(in.phi) >= t.lean_min;
   const bool recent_f = dd.since_saturation[0] <= t.memory, recent_r = dd.since_saturation[1] <= t.memory;
   const int dir = static_cast<int>(sgn(in.phi_dot));
@@ -278,7 +289,8 @@ void warnings(const DangerModel& m, DangerData& dd) {
   const bool lock_decided = !lock_class_on || std::abs(in.phi_dot) >= t.rear_lock_roll_rate ||
                             (t.rear_lock_class_bound > 0.0 && dd.lock_samples >= dd.lock_bound_needed) ||
                             (lock_lean_on && in.phi * dd.rear_side >= t.rear_lock_lean);
-  const bool rear_held = in.rear_spinning || (dd.lock_samples >= dd.lock_needed && lock_decided);
+  // LO (off at rear_lock_onset_lean 0): a lock begun at a steep lean, rolling in, is decided from its onset.
+  const bool rear_held = in.rear_spinning || (dd.lock_samples >= dd.lock_needed && lock_decided) || dd.lock_onset_steep;
   const bool rear_inward = dir != 0 && dir == dd.rear_side;
   // A front slide below the gate's lean (docs/danger_history.md, "Monitor rules chosen on 55 runs"): the
   // saturated front has no lateral force left to arrest a fast inward roll, and the roll, slowing
@@ -382,6 +394,7 @@ void DangerData::reset(const DangerModel& m) {
   last_class = -1;
   since_warning = kSinceCap;
   hold_needed = samples_of(m.thr.class_hold, m.dt);
+  lock_onset_steep = false;
   warning = {};
   ind = DangerIndicators{};
 }

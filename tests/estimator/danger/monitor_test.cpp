@@ -1051,6 +1051,69 @@ BOOST_AUTO_TEST_CASE(a_locked_rear_is_judged_by_the_lock_and_its_slide_is_timed_
   }
 }
 
+/// LO of docs/danger.md, "Warnings": steps a fresh monitor on thresholds `t` for `n` samples leaning
+/// lean(k) [rad] to `side`, rolling at rate(k) [rad/s] (positive: in, to the side leaned; the gyro's
+/// w_x is rate(k) side), the rear wheel locked (kappa_r = -1) where locked(k), else rolling freely.
+/// Checks that the lock is read as such and that no front saturation nor highside enters. Returns the
+/// first sample with a lowside (-1: none).
+template <class Lean, class Rate, class Locked>
+int first_lock_onset_lowside(const DangerThresholds& t, double side, int n, Lean lean, Rate rate, Locked locked) {
+  const VehicleParams& p = test::gsxr1000();
+  const DangerModel m(p, t, kRate);
+  DangerData dd(m);
+  int k_raise = -1;
+  for (int k = 0; k < n; ++k) {
+    ImuSample imu;
+    imu.f_S << 0.0, p.g * std::sin(lean(k) * side), p.g * std::cos(lean(k) * side);  // load factor 1
+    imu.w_S.x() = rate(k) * side;
+    State X = straight(20.0);
+    X(ix::phi) = lean(k) * side;
+    if (locked(k)) X(ix::thr_dot) = 0.0;
+    X = settled_forces(m, X);
+    dd.phi_c = X(ix::phi);
+    danger_step(m, dd, X, imu);
+    BOOST_TEST(dd.ind.rear_locked == locked(k));
+    BOOST_TEST(!dd.ind.saturated[0]);
+    BOOST_TEST(!dd.warning[kHighside]);
+    if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+  }
+  return k_raise;
+}
+
+// LO (rear_lock_onset_lean_deg; a candidate), with K as shipped (100 deg/s, bound 0.5 s = 100 samples):
+// a lock held from sample 0 at 40 deg rolling in at 1 rad/s (57 deg/s, below K's rate; the impact lean
+// in 0.35 s, rolling) is decided by the bound, 99 + 3 = 102, without LO and with the key above the
+// lean (45 deg); with the key at or below it (36 deg; 40 deg exactly: the test is >=) from the lock's
+// first sample, the lowside after the latency alone, 0 + 3 = 3. The onset is judged once, at the
+// lock's first sample: begun rolling out (sample 0 at -1 rad/s, in from sample 1) or at 30 deg (40 deg
+// from sample 1), the lock waits the bound (102; judged on every sample it would be 4). A lock at 40
+// deg released at sample 2 (before the latency) and locked again from sample 10 at 30 deg is judged
+// at its new onset: not steep, its bound at 10 + 102 = 112 (a flag kept over the release: 13). Both leans alike.
+BOOST_AUTO_TEST_CASE(a_lock_begun_at_a_steep_lean_rolling_in_is_decided_at_its_onset) {
+  DangerThresholds t = lock_rule();
+  t.rear_lock_roll_rate = 100.0 * units::kDeg;
+  t.rear_lock_class_bound = 0.5;
+  const double steep = 40.0 * units::kDeg, shallow = 30.0 * units::kDeg;  // [rad]
+  const auto held = [](int) { return true; };
+  const auto in = [](int) { return 1.0; };  // [rad/s]
+  const auto at = [](double phi) { return [phi](int) { return phi; }; };
+  for (double side : {-1.0, 1.0}) {
+    for (double key : {0.0, 45.0 * units::kDeg, 36.0 * units::kDeg, steep}) {
+      t.rear_lock_onset_lean = key;
+      const int want = key > 0.0 && key <= steep ? 3 : 102;
+      BOOST_TEST(first_lock_onset_lowside(t, side, 130, at(steep), in, held) == want, "side " << side << " key " << key);
+    }
+    t.rear_lock_onset_lean = 36.0 * units::kDeg;
+    BOOST_TEST(first_lock_onset_lowside(t, side, 130, at(steep), [](int k) { return k == 0 ? -1.0 : 1.0; }, held) == 102,
+               "side " << side);
+    const auto late_steep = [steep, shallow](int k) { return k == 0 ? shallow : steep; };
+    BOOST_TEST(first_lock_onset_lowside(t, side, 130, late_steep, in, held) == 102, "side " << side);
+    const auto relean = [steep, shallow](int k) { return k < 10 ? steep : shallow; };
+    const auto relocked = [](int k) { return k < 2 || k >= 10; };
+    BOOST_TEST(first_lock_onset_lowside(t, side, 140, relean, in, relocked) == 112, "side " << side);
+  }
+}
+
 // docs/danger.md, "Warnings": the lock rule's inward side is the lean's at the lock's onset, not the
 // lean's at the last saturation onset. Samples 0..1: the front and the rear saturate (forces at twice
 // the load) at 17 deg to the right, the machine not rolling (too short for the latency: no warning),

@@ -137,6 +137,9 @@ struct DangerData {
   int last_class = -1;
   int since_warning = 0;
   int hold_needed = 1;
+  /// LO (docs/danger.md, "Warnings"; read only with rear_lock_onset_lean > 0): the present lock's first
+  /// locked sample read a lean of rear_lock_onset_lean or more, rolling in to its side (false while unlocked)
+  bool lock_onset_steep = false;
   std::array<bool, kNumWarnings> warning{};  ///< latched warnings after the last step
 
   explicit DangerData(const DangerModel& m);

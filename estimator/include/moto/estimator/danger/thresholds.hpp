@@ -102,6 +102,11 @@ struct DangerThresholds {
   /// fall or slide of a thrown machine is its highside's consequence, not a new event; 0: off, the
   /// shipped monitor)
   double class_hold = 0.0;
+  /// [rad] LO of docs/danger.md, "Warnings" (a candidate, not adopted): a rear lock whose first locked
+  /// sample reads at least this lean, the machine rolling in to the lean's side, is a held lean's lock
+  /// (a lock at a lean the regripped rear could not carry back up): its lowside waits neither
+  /// rear_lock_lowside nor K's deferral (0: off, the shipped monitor)
+  double rear_lock_onset_lean = 0.0;
 };
 
 }  // namespace moto::danger
