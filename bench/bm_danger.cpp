@@ -10,7 +10,8 @@
 // of a steady turn (no tyre saturated, the roll imbalance 7 deg: the capsize branch of "Monitor rules
 // chosen on 85 runs" decides the fall). The last four again with the candidate keys FS, H and C100
 // (docs/danger.md, "Warnings"), paired with them in one run; and the leaning state and a held rear lock
-// on the shipped file with and without the candidate key RL (rear_lock_lean_deg 52), paired.
+// on the shipped file with and without the candidate key RL (rear_lock_lean_deg 52), paired; and the
+// same two with the candidate key LO (rear_lock_onset_lean_deg), paired.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -200,6 +201,22 @@ void BM_DangerMonitorRearLock(benchmark::State& st) { rear_lock_on(st, shipped()
 BENCHMARK(BM_DangerMonitorRearLock);
 void BM_DangerMonitorRearLockRL(benchmark::State& st) { rear_lock_on(st, with_rl()); }
 BENCHMARK(BM_DangerMonitorRearLockRL);
+
+/// LO of docs/danger.md, "Warnings" (rear_lock_onset_lean_deg 36, not adopted) on the shipped file: the
+/// leaning state, and the held lock above at 34 deg with the key at 30 deg (the lock begun rolling in
+/// at a lean above it: decided at its onset, the lowside latched after the latency).
+moto::danger::DangerThresholds with_lo(double deg) {
+  moto::danger::DangerThresholds t = shipped();
+  t.rear_lock_onset_lean = deg * moto::units::kDeg;  // rad
+  return t;
+}
+void BM_DangerMonitorShippedLO(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  danger_monitor_on(st, p, with_lo(36.0), leaning_state(p), -0.1, -1);
+}
+BENCHMARK(BM_DangerMonitorShippedLO);
+void BM_DangerMonitorRearLockLO(benchmark::State& st) { rear_lock_on(st, with_lo(30.0)); }
+BENCHMARK(BM_DangerMonitorRearLockLO);
 #endif
 
 }  // namespace

@@ -1088,7 +1088,7 @@ int first_lock_onset_lowside(const DangerThresholds& t, double side, int n, Lean
 // lock's first sample: begun rolling out (sample 0 at -1 rad/s, in from sample 1) or at 30 deg (40 deg
 // from sample 1), the lock waits the bound (102; judged on every sample it would be 4). A lock at 40
 // deg released at sample 2 (before the latency) and locked again from sample 10 at 30 deg is judged
-// at its new onset: not steep, its bound at 10 + 102 = 112 (a flag kept over the release: 13). Both leans alike.
+// at its new onset: not steep, its bound at 10 + 102 = 112 (a flag kept over the release: 3). Both leans alike.
 BOOST_AUTO_TEST_CASE(a_lock_begun_at_a_steep_lean_rolling_in_is_decided_at_its_onset) {
   DangerThresholds t = lock_rule();
   t.rear_lock_roll_rate = 100.0 * units::kDeg;
