@@ -60,3 +60,28 @@ BOOST_AUTO_TEST_CASE(present_keys_land_in_their_fields) {
   BOOST_TEST(t.front_slide_roll_rate == s.front_slide_roll_rate);
   BOOST_TEST(t.release == s.release);
 }
+
+// The LO candidate file (data/danger/exploratory/thresholds_lock_onset.toml, docs/danger.md "Warnings") is the
+// shipped file with one key added: its text without its header's comment lines and the key's line is the
+// shipped text, and the key reads 36 deg.
+BOOST_AUTO_TEST_CASE(the_lo_candidate_file_is_the_shipped_file_plus_its_key) {
+  const std::string path = test::source_path("data/danger/exploratory/thresholds_lock_onset.toml");
+  std::ifstream in(path);
+  std::string line, rest;
+  bool header = true;
+  int keys = 0;
+  while (std::getline(in, line)) {
+    if (header && line.rfind("# The candidate LO", 0) == 0) continue;
+    if (header && (line.rfind("# onset lean", 0) == 0 || line.rfind("# not adopted", 0) == 0 || line == "#")) continue;
+    header = false;
+    if (line.rfind("rear_lock_onset_lean_deg = ", 0) == 0) {
+      ++keys;
+      continue;
+    }
+    rest += line + "\n";
+  }
+  BOOST_TEST(keys == 1);
+  BOOST_TEST(rest == shipped_text());
+  const danger::DangerThresholds t = danger::load_thresholds(path);
+  BOOST_TEST(t.rear_lock_onset_lean == 36.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
+}
