@@ -10,7 +10,8 @@
 // of a steady turn (no tyre saturated, the roll imbalance 7 deg: the capsize branch of "Monitor rules
 // chosen on 85 runs" decides the fall). The last four again with the candidate keys FS, H and C100
 // (docs/danger.md, "Warnings"), paired with them in one run; and the leaning state and a held rear lock
-// on the shipped file with and without the candidate key RL (rear_lock_lean_deg 52), paired.
+// on the shipped file with and without the candidate key RL (rear_lock_lean_deg 52), paired; and the
+// leaning state, the capsize and a slow fall (5 m/s) with the candidate keys SC, paired with the shipped file.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -200,6 +201,43 @@ void BM_DangerMonitorRearLock(benchmark::State& st) { rear_lock_on(st, shipped()
 BENCHMARK(BM_DangerMonitorRearLock);
 void BM_DangerMonitorRearLockRL(benchmark::State& st) { rear_lock_on(st, with_rl()); }
 BENCHMARK(BM_DangerMonitorRearLockRL);
+
+/// SC of docs/danger.md, "Warnings" (slow_capsize_speed 6.7 m/s, slow_capsize_latency 0.3 s, the
+/// candidate file data/danger/exploratory/thresholds_slow_fall.toml; not adopted) on the shipped file.
+moto::danger::DangerThresholds with_sc() {
+  moto::danger::DangerThresholds t = shipped();
+  t.slow_capsize_speed = 6.7;  // m/s
+  t.slow_capsize_latency = 0.3;  // s
+  return t;
+}
+
+void BM_DangerMonitorShippedSC(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  danger_monitor_on(st, p, with_sc(), leaning_state(p), -0.1, -1);
+}
+BENCHMARK(BM_DangerMonitorShippedSC);
+
+void BM_DangerMonitorCapsizeSC(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  moto::State X = leaning_state(p);
+  X(moto::ix::phi) = -0.6;
+  danger_monitor_on(st, p, with_sc(), X, -1.0, moto::danger::kFall);
+}
+BENCHMARK(BM_DangerMonitorCapsizeSC);
+
+/// BM_DangerMonitorSlowFall: at 5 m/s (below SC's 6.7 m/s) and 34 deg of lean (phi = -0.6 rad), rolling
+/// on into the lean at 1 rad/s with no tyre saturated: the fall is raised (the divergence branch; with SC
+/// its count runs on every sample too), without and with SC, paired.
+void slow_fall_on(benchmark::State& st, const moto::danger::DangerThresholds& thr) {
+  const moto::VehicleParams p = nominal();
+  moto::State X = moto::straight_running_equilibrium(p, moto::ModelConfig{}, 5.0).X;
+  X(moto::ix::phi) = -0.6;
+  danger_monitor_on(st, p, thr, X, -1.0, moto::danger::kFall);
+}
+void BM_DangerMonitorSlowFall(benchmark::State& st) { slow_fall_on(st, shipped()); }
+BENCHMARK(BM_DangerMonitorSlowFall);
+void BM_DangerMonitorSlowFallSC(benchmark::State& st) { slow_fall_on(st, with_sc()); }
+BENCHMARK(BM_DangerMonitorSlowFallSC);
 #endif
 
 }  // namespace

@@ -79,13 +79,15 @@ COLUMNS = ("saturated_f", "saturated_r", "phi", "phi_dot", "roll_imbalance", "fo
 ROLL_DEG = ("lean_min_deg", "roll_rate_deg_s", "roll_imbalance_deg", "front_force_imbalance_deg",
             "highside_roll_rate_deg_s", "front_slide_roll_rate_deg_s", "rear_lock_roll_rate_deg_s",
             "fall_stop_imbalance_deg", "impact_roll_deg")
-ROLL_SI = ("horizon",)
+ROLL_SI = ("horizon", "slow_capsize_speed")
 TIMING = ("memory", "rear_slide_min", "rear_slide_lowside_memory", "rear_slide_lowside", "rear_lock_lowside",
-          "rear_lock_class_bound", "common_slide", "latency", "fall_latency", "fall_turn_latency", "release")
+          "rear_lock_class_bound", "common_slide", "latency", "fall_latency", "fall_turn_latency", "release",
+          "slow_capsize_latency")
 FRICTION = ("kappa_lock", "kappa_spin", "lift_fraction", "slip_min_speed")
 OPTIONAL_ZERO = ("rear_slide_min", "rear_slide_lowside_memory", "rear_lock_class_bound", "fall_turn_latency",
                  "rear_lock_roll_rate_deg_s", "fall_stop_imbalance_deg", "highside_roll_rate_deg_s",
-                 "front_slide_roll_rate_deg_s", "slip_min_speed")  # the file's optional keys, absent = 0 = off
+                 "front_slide_roll_rate_deg_s", "slip_min_speed",
+                 "slow_capsize_speed", "slow_capsize_latency")  # the file's optional keys, absent = 0 = off
 NOT_REPLAYED = ("front_slide_min", "fall_saturation_min", "rear_lock_lean_deg")  # rules this replay does not carry: must be 0 / absent
 CANDIDATES = {"fall_needs_stops_beyond_impact": "bool", "class_hold": "s", "fall_lean_min_deg": "deg"}
 
@@ -234,12 +236,14 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
     lock_needed = samples_of(thr["rear_lock_lowside"], dt)
     lock_bound = samples_of(thr["rear_lock_class_bound"], dt)
     capsize_needed = max(1, samples_of(thr["fall_turn_latency"], dt) - on[2] + 1)
+    slow_needed = max(1, samples_of(thr["slow_capsize_latency"], dt) - on[2] + 1)  # SC, as capsize_needed
+    speed = g("speed")
     hold_n = None if thr["class_hold"] is None else samples_of(thr["class_hold"], dt)
     fall_lean = thr["lean_min_deg"] if thr["fall_lean_min_deg"] is None else thr["fall_lean_min_deg"]
     mem = thr["memory"]
     since = [1e9, 1e9]
     slide = [0.0, 0.0]
-    lock_s = spin_s = caps = 0
+    lock_s = spin_s = caps = slow_s = 0
     rear_side = sat_side = 0
     rear_alone = held = False
     run = [0, 0, 0]
@@ -249,7 +253,7 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
     tr = {k: [] for k in ("low", "high", "fall", "A", "B", "C", "D", "E", "fallD", "fallC", "leaning", "fleaning",
                           "not_rear_slide", "uncarried", "sat_f", "rolling", "diverging", "inward", "outward",
                           "recent_f", "long_rs", "rear_inward", "rear_held", "rate_front_slide", "sbi", "rear_slide",
-                          "rate_highside", "growing", "unsat", "capsize")}
+                          "rate_highside", "growing", "unsat", "capsize", "slowcap_raw", "slowcap")}
     for k in range(n):
         s0 = bool(sat[k, 0])
         for w in (0, 1):  # the saturation memory, in monitor.cpp's order (front first)
@@ -307,8 +311,13 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
         capsize = (thr["fall_stop_imbalance_deg"] > 0.0 and fleaning and growing and rolling and bool(sbi[k]) and
                    rimb[k] >= thr["fall_stop_imbalance_deg"] and unsat)
         caps = caps + 1 if capsize else 0
+        # SC, the slow capsize (docs/danger_history.md, "A slow-capsize fall rule"): below
+        # slow_capsize_speed the capsize's condition at any roll imbalance, held slow_capsize_latency
+        slowcap = (thr["slow_capsize_speed"] > 0.0 and speed[k] < thr["slow_capsize_speed"] and fleaning and
+                   growing and rolling and bool(sbi[k]) and unsat)
+        slow_s = slow_s + 1 if slowcap else 0
         fall_div = diverging and (not thr["fall_needs_stops_beyond_impact"] or bool(sbi[k]))  # candidate FS
-        fall = fleaning and growing and unsat and (fall_div or caps >= capsize_needed)
+        fall = fleaning and growing and unsat and (fall_div or caps >= capsize_needed or slow_s >= slow_needed)
         cond = [lowside and not highside, highside, fall]
         # the first class raised holds (one event); candidate H: and for class_hold after its release
         anyw = act[0] or act[1] or act[2]
@@ -334,7 +343,8 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
                        ("outward", outward), ("recent_f", recent_f), ("long_rs", long_rs),
                        ("rear_inward", rear_inward), ("rear_held", rear_held), ("rate_front_slide", rate_fs),
                        ("sbi", bool(sbi[k])), ("rear_slide", rear_slide), ("rate_highside", rate_hs),
-                       ("growing", growing), ("unsat", unsat), ("capsize", caps >= capsize_needed)):
+                       ("growing", growing), ("unsat", unsat), ("capsize", caps >= capsize_needed),
+                       ("slowcap_raw", slowcap), ("slowcap", slow_s >= slow_needed)):
             tr[key].append(bool(v))
     return W, tr
 
@@ -347,7 +357,7 @@ GATES = {"A": ("leaning", "not_rear_slide", "uncarried", "sat_f"),
          "E": ("leaning", "rolling", "rear_inward", "rear_held"),
          "high": ("rear_slide", "rolling", "outward", "rate_highside"),
          "fallD": ("fleaning", "growing", "unsat", "diverging", "sbi"),
-         "fallC": ("fleaning", "growing", "unsat", "capsize")}
+         "fallC": ("fleaning", "growing", "unsat", "capsize", "slowcap")}
 
 
 # the thresholds (or state) each trace key stands for, as the screen prints them
@@ -360,7 +370,8 @@ GATE_NAMES = {"leaning": "lean_min_deg", "fleaning": "lean_min_deg or fall_lean_
               "rate_front_slide": "front_slide_roll_rate_deg_s", "sbi": "stops_beyond_impact",
               "rear_slide": "a rear slide of its own", "rate_highside": "highside_roll_rate_deg_s",
               "growing": "the lean growing", "unsat": "no tyre saturated within memory",
-              "capsize": "fall_stop_imbalance_deg / fall_turn_latency (capsize)"}
+              "capsize": "fall_stop_imbalance_deg / fall_turn_latency (capsize)",
+              "slowcap": "slow_capsize_speed / slow_capsize_latency (slow capsize)"}
 
 
 def judge(W, t, r, arm):
@@ -531,6 +542,10 @@ def cmd_screen(rp, sets):
             i = max(range(3), key=lambda j: row[j] / lat[j])
             marg.append((row[i] / lat[i], n_, CLASSES[i], row[i], lat[i], bool(d["onsets"])))
         marg.sort(key=lambda x: -x[0])
+        if thr["slow_capsize_speed"] > 0.0:  # SC's margin: its raw condition's longest unbroken run on a safe run
+            sc = max((longest(np.array(res[n_][1]["slowcap_raw"]) & (rp.runs[n_][1]["time"] >= rp.arm)), n_) for n_ in safe)
+            print(f"  slow capsize: longest unbroken condition on a safe run {sc[0]} samples ({sc[1]}); "
+                  f"latency {samples_of(thr['slow_capsize_latency'], rp.dt(safe[0]))} samples")
         print("  safe runs' closest margins (longest unbroken condition after the arm time, no other warning up, / "
               "latency samples): " + "; ".join(f"{n_} {c} {a}/{b}{' FIRED' if f else ''}" for _, n_, c, a, b, f in marg))
     return 0

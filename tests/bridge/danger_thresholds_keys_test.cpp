@@ -1,5 +1,6 @@
 // The thresholds reader and the candidate keys FS (`fall_needs_stops_beyond_impact`, [roll]) and H
-// (`class_hold`, [timing]) and RL (`rear_lock_lean_deg`, [roll]) (docs/danger.md, "Thresholds file"): absent from the shipped file, they read as
+// (`class_hold`, [timing]) and RL (`rear_lock_lean_deg`, [roll]) and SC (`slow_capsize_speed`, [roll];
+// `slow_capsize_latency`, [timing]) (docs/danger.md, "Thresholds file"): absent from the shipped file, they read as
 // off; present, each lands in its field with its value. The refusals are the cli_danger_thresholds_*
 // tests'; the monitor's use of the fields is monitor_test's.
 #define BOOST_TEST_MODULE danger_thresholds_keys_test
@@ -42,6 +43,26 @@ BOOST_AUTO_TEST_CASE(absent_keys_read_as_off) {
   BOOST_TEST(!t.fall_needs_stops_beyond_impact);
   BOOST_TEST(t.class_hold == 0.0);  // 0: off (the monitor's H needs class_hold > 0)
   BOOST_TEST(t.rear_lock_lean == 0.0);  // 0: off (RL needs rear_lock_lean > 0)
+  BOOST_TEST(t.slow_capsize_speed == 0.0);  // 0: off (SC needs slow_capsize_speed > 0)
+  BOOST_TEST(t.slow_capsize_latency == 0.0);
+}
+
+// SC's two keys, each in its own table, land in their fields (SI units: no conversion); the candidate
+// file data/danger/exploratory/thresholds_slow_fall.toml is the shipped file plus these two keys.
+BOOST_AUTO_TEST_CASE(slow_capsize_keys_land_in_their_fields) {
+  std::string text = with_line(shipped_text(), "[roll]", "slow_capsize_speed = 7.5");
+  text = with_line(text, "[timing]", "slow_capsize_latency = 0.35");
+  const danger::DangerThresholds t = load_text(text, "moto_danger_thresholds_sc_test.toml");
+  BOOST_TEST(t.slow_capsize_speed == 7.5);
+  BOOST_TEST(t.slow_capsize_latency == 0.35);
+  const danger::DangerThresholds c =
+      danger::load_thresholds(test::source_path("data/danger/exploratory/thresholds_slow_fall.toml"));
+  const danger::DangerThresholds s = danger::load_thresholds(test::source_path("data/danger/thresholds.toml"));
+  BOOST_TEST(c.slow_capsize_speed > 0.0);
+  BOOST_TEST(c.slow_capsize_latency > 0.0);
+  BOOST_TEST(c.fall_turn_latency == s.fall_turn_latency);  // the shipped values otherwise
+  BOOST_TEST(c.fall_stop_imbalance == s.fall_stop_imbalance);
+  BOOST_TEST(c.rear_lock_lean == 0.0);
 }
 
 BOOST_AUTO_TEST_CASE(present_keys_land_in_their_fields) {

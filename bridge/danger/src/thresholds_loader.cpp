@@ -62,6 +62,9 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.fall_saturation_min = m.number_or("fall_saturation_min", 0.0, Range::closed(0.0, 1.0), "s");  // 193 runs
   t.release = m.number("release", Range::non_negative(), "s");
   t.class_hold = m.number_or("class_hold", 0.0, Range::closed(0.0, 10.0), "s");
+  // Candidate keys SC of docs/danger.md, "Warnings" (not adopted): optional, absent = 0 = off.
+  t.slow_capsize_speed = r.number_or("slow_capsize_speed", 0.0, Range::closed(0.0, 30.0), "m/s");
+  t.slow_capsize_latency = m.number_or("slow_capsize_latency", 0.0, Range::closed(0.0, 2.0), "s");
   root.reject_unknown_keys();
   return t;
 }

@@ -182,6 +182,19 @@ void tyre_indicators(const DangerModel& m, DangerData& dd, const State& X, const
   }
 }
 
+/// SC (docs/danger.md, "Warnings"; a candidate, off at slow_capsize_speed 0): below slow_capsize_speed
+/// the free machine is not self-stable and its steady-turn lean follows its lean, so no roll imbalance
+/// is asked: a growing lean, rolling, that would stop only at or beyond the impact lean, with no tyre
+/// saturated within memory (base: leaning, growing and unsaturated), held slow_capsize_latency, is a
+/// fall. Counts its condition's samples in a row; true once they raise the fall condition.
+bool slow_capsize(const DangerModel& m, DangerData& dd, bool base) {
+  const DangerIndicators& in = dd.ind;
+  if (m.thr.slow_capsize_speed <= 0.0) return false;
+  const bool cond = base && in.slip_speed < m.thr.slow_capsize_speed && in.rolling && in.stops_beyond_impact;
+  dd.slow_capsize_samples = cond ? dd.slow_capsize_samples + 1 : 0;
+  return dd.slow_capsize_samples >= dd.slow_capsize_needed;
+}
+
 /// docs/danger.md, "Warnings": saturation memory, the three conditions and their latches.
 void warnings(const DangerModel& m, DangerData& dd) {
   const DangerIndicators& in = dd.ind;
@@ -310,7 +323,9 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // FS (docs/danger.md, "Warnings"; a candidate, off by default): the divergence branch also asks
   // that the roll, slowing as it does now, would not stop before the impact lean.
   const bool fall_diverging = in.diverging && (!t.fall_needs_stops_beyond_impact || in.stops_beyond_impact);
-  const bool fall = leaning && growing && unsaturated && (fall_diverging || dd.capsize_samples >= dd.capsize_needed);
+  const bool slow_capsized = slow_capsize(m, dd, leaning && growing && unsaturated);  // counted on every sample
+  const bool fall = leaning && growing && unsaturated &&
+                    (fall_diverging || dd.capsize_samples >= dd.capsize_needed || slow_capsized);
   // The first class raised holds: while one warning is up, the others are not raised (one event).
   // H (docs/danger.md, "Warnings"; a candidate, off at class_hold 0): and, with none up, within
   // class_hold of the last sample one was up, only that one's class may be raised.
@@ -368,6 +383,9 @@ void DangerData::reset(const DangerModel& m) {
   // after its own on_samples more, counted from the same first sample: fall_turn_latency in all.
   capsize_samples = 0;
   capsize_needed = std::max(1, samples_of(m.thr.fall_turn_latency, m.dt) - latch[kFall].on_samples + 1);
+  // SC (docs/danger.md, "Warnings"): counted from the same first sample as the fall latch, as the capsize's.
+  slow_capsize_samples = 0;
+  slow_capsize_needed = std::max(1, samples_of(m.thr.slow_capsize_latency, m.dt) - latch[kFall].on_samples + 1);
   gain_v_y_rate = m.dt / (m.thr.sideslip_rate_tau + m.dt);
   gain_roll_accel = m.dt / (m.thr.roll_accel_tau + m.dt);
   spin_samples = 0;

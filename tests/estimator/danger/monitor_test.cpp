@@ -2011,3 +2011,95 @@ BOOST_AUTO_TEST_CASE(h_a_released_event_keeps_its_class_for_class_hold_and_not_b
     }
   }
 }
+
+namespace {
+/// SC's tests: the yaw rate psi_dot [rad/s] at which one monitor step at v_x V [m/s] (straight(V):
+/// v_y 0, so the course rate is the yaw rate's) and lean phi [rad] reads phi_ss = phi - below sgn(phi) [rad]
+/// (secant from the thin-disc guess, as yaw_rate_for at 20 m/s).
+double slow_yaw_rate_for(const DangerModel& m, double V, double phi, double below) {
+  const auto phi_ss = [&](double psi_dot) {
+    DangerData dd(m);
+    State X = straight(V);
+    X(ix::phi) = phi;
+    ImuSample imu;
+    imu.w_S.y() = psi_dot * std::sin(phi);
+    imu.w_S.z() = psi_dot * std::cos(phi);
+    danger_step(m, dd, X, imu);
+    return dd.ind.phi_ss;
+  };
+  const double target = phi - below * (phi > 0.0 ? 1.0 : -1.0);  // below < 0: phi_ss beyond the lean
+  double x0 = -std::tan(target) * m.g / V, x1 = 1.05 * x0;
+  double f0 = phi_ss(x0) - target, f1 = phi_ss(x1) - target;
+  for (int i = 0; i < 30 && std::abs(f1) > 1e-12; ++i) {
+    const double x2 = x1 - f1 * (x1 - x0) / (f1 - f0);
+    x0 = x1, f0 = f1, x1 = x2, f1 = phi_ss(x1) - target;
+  }
+  return x1;
+}
+}  // namespace
+
+// docs/danger.md, "Warnings", SC (slow_capsize_speed, slow_capsize_latency): the shipped rules (the
+// capsize's 2 deg gate on) plus SC at 7.97 m/s and 0.25 s (50 samples). A machine at 5 m/s (below the
+// weave's 7.97 m/s) at 30 deg of lean whose steady-turn lean follows 0.5 deg behind (roll imbalance
+// 0.5 deg: below the capsize's 2 deg and the divergence's 10, both shut), rolling on into the lean at
+// 1 rad/s (the impact lean 0.52 s away, within the 1 s horizon), tyres gripping: a fall raised at
+// sample 49 when the roll does not slow, and at any imbalance (phi_ss 3 deg beyond the lean: -3 deg);
+// none with SC off (speed 0), at 10 m/s (above the bound; the same lean and imbalance), when the roll
+// slows at 1 rad/s^2 (from 1 rad/s it would stop after 1 / 2 rad = 28.6 deg more, at 58.6 deg, short of
+// the 60 deg impact lean: stops_beyond_impact false once the roll-acceleration filter reads 0.96 rad/s^2
+// of it, sample 10, while the roll, above 0.52 rad/s to sample 95, still reaches the impact lean within
+// the horizon), or rolling towards upright; with slow_capsize_latency 0.1 s (below fall_latency) at the
+// fall latency's sample 29. Left and right: the same samples.
+BOOST_AUTO_TEST_CASE(sc_a_slow_machines_unslowed_roll_is_a_fall_at_any_imbalance) {
+  const VehicleParams& p = test::gsxr1000();
+  DangerThresholds thr = shipped_rules();
+  thr.slow_capsize_speed = 7.97;  // m/s
+  thr.slow_capsize_latency = 0.25;  // s
+  const int n_slow = static_cast<int>(std::lround(thr.slow_capsize_latency * kRate));
+  const int n_fall = static_cast<int>(std::lround(thr.fall_latency * kRate));
+  struct Case {
+    double V, below, w0, c, speed, latency;  // [m/s]; [rad] phi - phi_ss; [rad/s]; [rad/s^2]; [m/s] key; [s] key
+    int want;  // sample of the fall warning, -1: none
+  };
+  const double d05 = 0.5 * units::kDeg, dm3 = -3.0 * units::kDeg;
+  const Case cases[] = {{5.0, d05, 1.0, 0.0, 7.97, 0.25, n_slow - 1}, {5.0, dm3, 1.0, 0.0, 7.97, 0.25, n_slow - 1},
+                        {5.0, d05, 1.0, 0.0, 0.0, 0.25, -1},           {10.0, d05, 1.0, 0.0, 7.97, 0.25, -1},
+                        {5.0, d05, 1.0, -1.0, 7.97, 0.25, -1},         {5.0, d05, -1.0, 0.0, 7.97, 0.25, -1},
+                        {5.0, d05, 1.0, 0.0, 7.97, 0.1, n_fall - 1}};
+  for (double side : {-1.0, 1.0}) {
+    for (const Case& cs : cases) {
+      DangerThresholds t = thr;
+      t.slow_capsize_speed = cs.speed;
+      t.slow_capsize_latency = cs.latency;
+      const DangerModel m(p, t, kRate);
+      const double phi = 0.52 * side;
+      const double psi_dot = slow_yaw_rate_for(m, cs.V, phi, cs.below);
+      DangerData dd(m);
+      int k_raise = -1;
+      for (int k = 0; k < 80; ++k) {
+        State X = straight(cs.V);
+        X(ix::phi) = phi;
+        X = settled_forces(m, X);
+        ImuSample imu;
+        imu.f_S << 0.0, p.g * std::sin(phi), p.g * std::cos(phi);
+        imu.w_S << side * (cs.w0 + cs.c * m.dt * k), psi_dot * std::sin(phi), psi_dot * std::cos(phi);
+        dd.phi_c = X(ix::phi);
+        danger_step(m, dd, X, imu);
+        BOOST_TEST(!dd.ind.saturated[0]);
+        BOOST_TEST(!dd.ind.saturated[1]);
+        BOOST_TEST(!dd.ind.diverging);  // the divergence branch stays shut
+        if (cs.c < 0.0 && k >= 20) BOOST_TEST(!dd.ind.stops_beyond_impact);  // past sample 10 with a margin
+        if (cs.c < 0.0) BOOST_TEST(dd.ind.rolling);  // only the stopping lean shuts SC
+        // the slip speed is the machine's speed: straight(V)'s wheels roll at v_x (upright radius, no slip)
+        BOOST_TEST(std::abs(dd.ind.slip_speed - cs.V) < 1e-3 * cs.V);
+        // slow_yaw_rate_for's secant stops at 1e-12 rad; the monitor's closed form as the helper's (kTol)
+        if (cs.w0 > 0.0) BOOST_TEST(std::abs(dd.ind.roll_imbalance - cs.below) < kTol);
+        BOOST_TEST(!dd.warning[kLowside]);
+        BOOST_TEST(!dd.warning[kHighside]);
+        if (dd.warning[kFall] && k_raise < 0) k_raise = k;
+      }
+      BOOST_TEST(k_raise == cs.want, "side " << side << " V " << cs.V << " below " << cs.below << " w0 " << cs.w0
+                                             << " c " << cs.c << " speed " << cs.speed << " latency " << cs.latency);
+    }
+  }
+}

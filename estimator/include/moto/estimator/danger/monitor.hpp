@@ -117,6 +117,10 @@ struct DangerData {
   int rear_side = 0;                     ///< sgn(phi) at the onset of the rear's last lock or spin (the side it rolls in to)
   int capsize_samples = 0;               ///< samples the capsize condition (fall_stop_imbalance) has held in a row
   int capsize_needed = 1;                ///< samples of it that raise the fall condition (set by reset from fall_turn_latency)
+  /// SC (docs/danger.md, "Warnings"; read only with slow_capsize_speed > 0): samples the slow capsize's
+  /// condition has held in a row, and the samples of it that raise the fall condition (set by reset)
+  int slow_capsize_samples = 0;
+  int slow_capsize_needed = 1;
   /// [-] backward-Euler gains dt / (tau + dt) of the sideslip-rate and roll-acceleration low-passes (set by reset)
   double gain_v_y_rate = 1.0, gain_roll_accel = 1.0;
   double phi_c = 0.0;                    ///< [rad] state of the complementary lean filter

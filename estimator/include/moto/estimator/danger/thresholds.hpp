@@ -102,6 +102,15 @@ struct DangerThresholds {
   /// fall or slide of a thrown machine is its highside's consequence, not a new event; 0: off, the
   /// shipped monitor)
   double class_hold = 0.0;
+  /// [m/s] SC of docs/danger.md, "Warnings" (a candidate, not adopted): below this speed of the reading
+  /// (DangerIndicators::slip_speed) the free machine is not self-stable (the weave is unstable below 7.97
+  /// m/s, docs/modes.md "Results"), its steady-turn lean follows its lean and the roll imbalance closes: a
+  /// growing lean, rolling, whose roll would stop only at or beyond the impact lean (stops_beyond_impact),
+  /// with no tyre saturated within memory, is a fall at any roll imbalance once it has held
+  /// slow_capsize_latency (0: off, the shipped monitor)
+  double slow_capsize_speed = 0.0;
+  /// [s] SC: the slow capsize's condition must hold this long (below fall_latency it holds fall_latency)
+  double slow_capsize_latency = 0.0;
 };
 
 }  // namespace moto::danger
