@@ -202,12 +202,12 @@ BENCHMARK(BM_DangerMonitorRearLock);
 void BM_DangerMonitorRearLockRL(benchmark::State& st) { rear_lock_on(st, with_rl()); }
 BENCHMARK(BM_DangerMonitorRearLockRL);
 
-/// SC of docs/danger.md, "Warnings" (slow_capsize_speed 6.7 m/s, slow_capsize_latency 0.3 s, the
+/// SC of docs/danger.md, "Warnings" (slow_capsize_speed 6.7 m/s, slow_capsize_latency 0.25 s, the
 /// candidate file data/danger/exploratory/thresholds_slow_fall.toml; not adopted) on the shipped file.
 moto::danger::DangerThresholds with_sc() {
   moto::danger::DangerThresholds t = shipped();
   t.slow_capsize_speed = 6.7;  // m/s
-  t.slow_capsize_latency = 0.3;  // s
+  t.slow_capsize_latency = 0.25;  // s
   return t;
 }
 
