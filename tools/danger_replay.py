@@ -34,9 +34,8 @@ Keys (--set, repeatable):
                                        [timing] keys of the file, absent = 0 = off): below V m/s of the
                                        pass's speed column a growing, rolling lean whose roll would not stop
                                        before the impact lean, no tyre saturated within memory, held S s, is
-                                       a fall at any roll imbalance; validated against a real run with the
-                                       keys on the 74 runs whose speed falls below 7.97 m/s (exact in the
-                                       ekf, ukf and truth passes)
+                                       a fall at any roll imbalance; validated against a real run of all
+                                       290 runs with the keys (exact in the ekf, ukf and truth passes)
 and any other number of the thresholds file's [roll] or [timing] tables, or kappa_lock, kappa_spin,
 lift_fraction and slip_min_speed of [friction], that this replay reads (by the file's names and units).
 
