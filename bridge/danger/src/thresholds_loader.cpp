@@ -64,6 +64,10 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.class_hold = m.number_or("class_hold", 0.0, Range::closed(0.0, 10.0), "s");
   // Candidate key LO of docs/danger.md, "Warnings" (not adopted): optional, absent = 0 = off.
   t.rear_lock_onset_lean = r.number_or("rear_lock_onset_lean_deg", 0.0, Range::closed(0.0, 89.0), "deg") * units::kDeg;
+
+  // Candidate keys SC of docs/danger.md, "Warnings" (not adopted): optional, absent = 0 = off.
+  t.slow_capsize_speed = r.number_or("slow_capsize_speed", 0.0, Range::closed(0.0, 30.0), "m/s");
+  t.slow_capsize_latency = m.number_or("slow_capsize_latency", 0.0, Range::closed(0.0, 2.0), "s");
   root.reject_unknown_keys();
   return t;
 }
