@@ -327,6 +327,7 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_onset_lean_deg = -36\nhorizon = " -DIN1=${out}/thresholds_neg_lock_onset.toml
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_neg_lock_onset"
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_neg_lock_onset.toml: roll.rear_lock_onset_lean_deg: got -36; allowed: a finite number in [0, 89] deg"
+            ${cli_timeout} -P ${cli_run})
 
   # The candidate keys SC of docs/danger.md, "Warnings" (absent from the data file: inserted into [roll]
   # and [timing]): a slow_capsize_speed above its 30 m/s range, and a negative slow_capsize_latency.
