@@ -2,7 +2,9 @@
 // gnuplot_session.hpp): a figure drawn after another one in the same gnuplot has the bytes (PNG and
 // SVG) of the same figure drawn by a fresh gnuplot, in both orders of two figures of different
 // kinds; a failing script throws one error naming the figure, leaves no file behind, and the next
-// figure of the thread is drawn as by a fresh gnuplot. Each std::thread has a gnuplot of its own,
+// figure of the thread is drawn as by a fresh gnuplot; the figure header's legend, sampled at two
+// points (figure_layout.cpp, PanelGrid::begin), has the bytes of the legend sampled at gnuplot's
+// 100, and the panels after it are sampled at 100 again. Each std::thread has a gnuplot of its own,
 // so a figure drawn first in a new thread is a figure drawn alone.
 #define BOOST_TEST_MODULE gnuplot_session_test
 #include <boost/test/unit_test.hpp>
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "../support/figure_files.hpp"
+#include "moto/bridge/figure_layout.hpp"
 #include "moto/bridge/gnuplot.hpp"
 
 namespace fs = std::filesystem;
@@ -178,5 +181,34 @@ BOOST_AUTO_TEST_CASE(a_failing_script_names_the_figure_and_the_next_figure_is_dr
   for (const auto& e : fs::directory_iterator(dir))
     BOOST_TEST(e.path().string().find(".tmp.") == std::string::npos, e.path().string());
   BOOST_TEST((after == a_alone[0]));
+  fs::remove_all(kDir);
+}
+
+BOOST_AUTO_TEST_CASE(the_legend_sampled_at_two_points_has_the_bytes_of_the_legend_sampled_at_100) {
+  // scripts/setup.sh installs gnuplot; a machine without it fails here rather than passing unseen.
+  BOOST_REQUIRE_MESSAGE(have_gnuplot(), "no gnuplot on PATH (Debian package gnuplot-nox)");
+  Figure f;
+  f.name = "legend";
+  f.canvas.width = 700, f.canvas.height = 500;
+  f.data = "$a << EOD\n0 0.2\n1 0.8\n2 0.4\nEOD\n";
+  // A legend of both kinds of entry (a dashed line, a marker) over one panel whose constant
+  // function is in range: its path has one point per sample, so the panel's SVG shows the sampling.
+  const std::vector<moto::bridge::LegendEntry> legend{{"a dashed curve", "lw 2 lc rgb '#0072B2' dt 2"},
+                                                      {"a marker", "pt 11 ps 1.4 lc rgb 'black'", "points"}};
+  const moto::bridge::PanelGrid grid(f.canvas, {moto::bridge::GridRow{}}, 1, legend);
+  f.body = grid.begin("legend over one panel") + grid.place(0, 0) +
+           "plot $a using 1:2 with lines notitle, 0.5 with lines lw 1.5 lc rgb '#B00000' dt 3 notitle\n" +
+           moto::bridge::PanelGrid::end();
+  // The same figure with gnuplot's sampling (100) throughout, every `set samples` line taken out:
+  // the header as it was drawn before.
+  BOOST_REQUIRE(f.body.find("set samples 2\n") != std::string::npos);
+  Figure at_100 = f;
+  for (std::size_t at; (at = at_100.body.find("set samples ")) != std::string::npos;)
+    at_100.body.erase(at, at_100.body.find('\n', at) + 1 - at);
+  const auto drawn = draw_in_one_gnuplot(kDir / "legend", {f});
+  BOOST_REQUIRE(moto::test::is_png(drawn[0].first) && moto::test::is_svg(drawn[0].second));
+  const auto fresh = draw_by_fresh_gnuplot(kDir / "fresh", at_100);
+  BOOST_TEST((drawn[0].first == fresh.first), "PNG");
+  BOOST_TEST((drawn[0].second == fresh.second), "SVG");
   fs::remove_all(kDir);
 }

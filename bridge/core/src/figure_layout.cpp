@@ -103,7 +103,11 @@ std::string PanelGrid::begin(const std::string& title) const {
   const std::size_t cols = per_line(canvas_.width, canvas_.font_pt, legend);
   std::ostringstream s;
   // Header: an empty plot (no border, no tics) whose key is the figure's legend; every entry is
-  // the constant 2 on [0, 1]: outside the y range, so only its key sample is drawn.
+  // the constant 2 on [0, 1]: outside the y range, so only its key sample is drawn. Sampled at 2
+  // points instead of gnuplot's 100: a curve entirely outside the range draws nothing at any
+  // sampling, so the bytes are the same, and each sample is an expression evaluation (three
+  // system calls in gnuplot 5.4: about 9 % of a danger figure's gnuplot CPU; docs/benchmarks.md,
+  // "Where a danger run's CPU goes"). Then back to 100, the start-up value (no figure sets it).
   s << "set termoption noenhanced\nset multiplot\n"
     << "set origin 0," << fixed(1.0 - header_) << "\nset size 1," << fixed(header_) << "\n"
     << "set lmargin 0\nset rmargin 0\nset bmargin 0\nset tmargin " << fixed(title_px(title_lines_) / (1.3 * canvas_.font_pt)) << "\n"
@@ -111,10 +115,11 @@ std::string PanelGrid::begin(const std::string& title) const {
     << "set title " << quote_lines(title) << " noenhanced font '," << canvas_.font_pt + 3 << "'\n"
     << "set key inside center center horizontal maxcols " << cols
     << " samplen 5 spacing 1.2 noenhanced\n"
-    << "plot ";
+    << "set samples 2\nplot ";
   for (std::size_t i = 0; i < legend.size(); ++i)
     s << (i ? ", " : "") << "2 with " << legend[i].with << " " << legend[i].style << " title " << gnuplot_quote(legend[i].title);
   if (legend.empty()) s << "2 notitle";
+  s << "\nset samples 100";
   // Panel defaults: x = the data's range, y = the data's range and 5 % of it each side (never
   // from 0 unless the data reach 0), no per-panel key.
   s << "\nunset key\nset border\nset tics\nset grid\nset title font ',' noenhanced\n"
