@@ -9,6 +9,8 @@
 #define BOOST_TEST_MODULE gnuplot_session_test
 #include <boost/test/unit_test.hpp>
 
+#include <chrono>
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -210,5 +212,65 @@ BOOST_AUTO_TEST_CASE(the_legend_sampled_at_two_points_has_the_bytes_of_the_legen
   const auto fresh = draw_by_fresh_gnuplot(kDir / "fresh", at_100);
   BOOST_TEST((drawn[0].first == fresh.first), "PNG");
   BOOST_TEST((drawn[0].second == fresh.second), "SVG");
+  fs::remove_all(kDir);
+}
+
+// A hung gnuplot (here a script looping for minutes: no child process, as a gnuplot stuck in its own
+// code) is killed at the figure's bound, in the long-lived session (draw_png_and_svg) and in a gnuplot
+// of its own (draw_png): the figure fails naming the bound, nothing is left half-written, and the
+// thread's next figure is drawn as alone. The bound, 1 s here, is met within 1 s + 2 s of slack (the
+// poll's millisecond rounding, the kill and the reap take milliseconds; a loaded machine's scheduling
+// up to a second or two), far below the loop's minutes.
+BOOST_AUTO_TEST_CASE(a_hung_gnuplot_is_killed_at_the_figure_bound) {
+  BOOST_REQUIRE_MESSAGE(have_gnuplot(), "no gnuplot on PATH (Debian package gnuplot-nox)");
+  BOOST_TEST(moto::bridge::figure_timeout() == moto::bridge::kFigureTimeoutDefault);
+  BOOST_CHECK_THROW(moto::bridge::set_figure_timeout(0.0), std::invalid_argument);
+  BOOST_CHECK_THROW(moto::bridge::set_figure_timeout(std::nan("")), std::invalid_argument);
+  const Figure a = panels();
+  const auto a_alone = draw_in_one_gnuplot(kDir / "a", {a});
+  const fs::path dir = kDir / "hung";
+  fs::create_directories(dir);
+  const std::string hang = "do for [i=1:2000000000] { x = i }\n";
+  moto::bridge::set_figure_timeout(1.0);
+  std::string session_error, alone_error;
+  double session_s = 0.0, alone_s = 0.0;
+  std::pair<std::string, std::string> after;
+  std::thread t([&] {
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      moto::bridge::draw_png_and_svg((dir / "hung.png").string(), a.canvas, a.data, hang + a.body);
+    } catch (const std::runtime_error& e) {
+      session_error = e.what();
+    }
+    const auto t1 = std::chrono::steady_clock::now();
+    try {
+      moto::bridge::draw_png((dir / "alone.png").string(), "set terminal pngcairo size 100,100\n", hang + "plot x\n");
+    } catch (const std::runtime_error& e) {
+      alone_error = e.what();
+    }
+    const auto t2 = std::chrono::steady_clock::now();
+    session_s = std::chrono::duration<double>(t1 - t0).count();
+    alone_s = std::chrono::duration<double>(t2 - t1).count();
+    moto::bridge::set_figure_timeout(moto::bridge::kFigureTimeoutDefault);
+    try {
+      const std::string png = (dir / "panels.png").string();
+      moto::bridge::draw_png_and_svg(png, a.canvas, a.data, a.body);
+      after = {file_bytes(png), file_bytes(moto::bridge::svg_path(png))};
+    } catch (const std::exception& e) {
+      BOOST_TEST_MESSAGE(std::string("the figure after the hung one threw: ") + e.what());
+    }
+  });
+  t.join();
+  moto::bridge::set_figure_timeout(moto::bridge::kFigureTimeoutDefault);
+  for (const std::string* e : {&session_error, &alone_error}) {
+    BOOST_TEST(e->find("gnuplot killed after 1 s") != std::string::npos, *e);
+    BOOST_TEST(e->find((dir).string()) != std::string::npos, *e);  // names the figure
+  }
+  BOOST_TEST(session_s < 3.0, session_s);
+  BOOST_TEST(alone_s < 3.0, alone_s);
+  for (const char* f : {"hung.png", "hung.svg", "alone.png"}) BOOST_TEST(!fs::exists(dir / f), f);
+  for (const auto& e : fs::directory_iterator(dir))
+    BOOST_TEST(e.path().string().find(".tmp.") == std::string::npos, e.path().string());
+  BOOST_TEST((after == a_alone[0]));
   fs::remove_all(kDir);
 }

@@ -1,5 +1,7 @@
 #include "moto/bridge/gnuplot.hpp"
 
+#include <atomic>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -7,6 +9,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <sys/wait.h>
 #include <unistd.h>
 #include <utility>
 #include <vector>
@@ -39,14 +42,28 @@ struct Ran {
   std::string messages;
 };
 
-/// A gnuplot process of its own for `script` (draw_png: its caller's setup sets the terminal).
+/// [s] The bound on a figure's gnuplot (set_figure_timeout), read by every drawing thread.
+std::atomic<double> g_figure_timeout{kFigureTimeoutDefault};
+
+std::string killed_after(double timeout_s) {
+  std::ostringstream os;
+  os << "gnuplot killed after " << timeout_s << " s without finishing the figure (the bound set_figure_timeout() sets)";
+  return os.str();
+}
+
+/// A gnuplot process of its own for `script` (draw_png: its caller's setup sets the terminal), under
+/// coreutils' timeout: killed (SIGKILL; timeout's exit status 137) at the figure's bound.
 Ran run_alone(const std::string& script) {
   Ran r;
-  const std::string cmd = "gnuplot " + gnuplot_quote(script) + " 2>&1";
-  if (FILE* p = ::popen(cmd.c_str(), "r")) {
+  const double bound = g_figure_timeout.load();
+  std::ostringstream cmd;
+  cmd.precision(17);
+  cmd << "timeout --signal=KILL " << bound << " gnuplot " << gnuplot_quote(script) << " 2>&1";
+  if (FILE* p = ::popen(cmd.str().c_str(), "r")) {
     char buf[512];
     while (std::fgets(buf, sizeof buf, p)) r.messages += buf;
     r.status = ::pclose(p);
+    if (WIFEXITED(r.status) && WEXITSTATUS(r.status) == 137) r.messages = killed_after(bound) + (r.messages.empty() ? "" : "; " + r.messages);
   }
   return r;
 }
@@ -67,15 +84,17 @@ Ran run_in_session(const std::string& script) {
     return r;
   }
   int died_status = 0;
+  bool timed_out = false;
+  const double bound = g_figure_timeout.load();
   try {
-    r.status = t_session->run(script, r.messages, died_status);
+    r.status = t_session->run(script, r.messages, died_status, bound, timed_out);
   } catch (...) {  // a session in an unknown state is never reused
     t_session.reset();
     throw;
   }
   if (r.status < 0) {
     r.status = died_status != 0 ? died_status : -1;
-    r.messages = "gnuplot ended during the figure (wait status " + std::to_string(r.status) + ")" +
+    r.messages = (timed_out ? killed_after(bound) : "gnuplot ended during the figure (wait status " + std::to_string(r.status) + ")") +
                  (r.messages.empty() ? std::string() : "; " + r.messages);
   }
   if (r.status != 0) t_session.reset();
@@ -117,7 +136,9 @@ void run_gnuplot(const std::string& first, const std::string& script_text, const
     remove_tmps();
     throw std::runtime_error("gnuplot failed (status " + std::to_string(r.status) + ") drawing " + first +
                              (r.messages.empty() ? std::string() : ": " + r.messages) +
-                             "; install gnuplot (Debian package gnuplot-nox; scripts/setup.sh does)");
+                             (r.status == 127 || (WIFEXITED(r.status) && WEXITSTATUS(r.status) == 127)  // not started (a shell's 127)
+                                  ? "; install gnuplot (Debian package gnuplot-nox; scripts/setup.sh does)"
+                                  : ""));
   }
   // gnuplot's own outputs are the temporaries; the figures reach their targets through the one atomic writer.
   try {
@@ -141,6 +162,14 @@ std::string tmp_name(const std::string& target, const char* ext) {
 }
 
 }  // namespace
+
+void set_figure_timeout(double seconds) {
+  if (!(std::isfinite(seconds) && seconds > 0.0))
+    throw std::invalid_argument("set_figure_timeout: a finite number of seconds > 0, got " + std::to_string(seconds));
+  g_figure_timeout.store(seconds);
+}
+
+double figure_timeout() { return g_figure_timeout.load(); }
 
 void draw_png(const std::string& png, const std::string& setup, const std::string& body) {
   const Output o{tmp_name(png, ".png"), png};

@@ -1,6 +1,10 @@
 #include "gnuplot_session.hpp"
 
 #include <cerrno>
+#include <cmath>
+#include <chrono>
+#include <csignal>
+#include <poll.h>
 #include <cstring>
 #include <fcntl.h>
 #include <spawn.h>
@@ -66,7 +70,8 @@ GnuplotSession::~GnuplotSession() {
   }
 }
 
-int GnuplotSession::run(const std::string& script, std::string& messages, int& died_status) {
+int GnuplotSession::run(const std::string& script, std::string& messages, int& died_status, double timeout_s,
+                        bool& timed_out) {
   const std::string marker = "moto-end-of-script-" + std::to_string(++scripts_) + " ";
   // `load` stops at a script's first error (the rest of it is skipped); gnuplot, reading commands
   // from a non-terminal, then goes on with the next line: the marker with the error number, on
@@ -74,6 +79,8 @@ int GnuplotSession::run(const std::string& script, std::string& messages, int& d
   const std::string cmd = "load " + gnuplot_quote(script) + "\nset print\nprint sprintf('" + marker + "%d', GPVAL_ERRNO)\n";
   messages.clear();
   died_status = 0;
+  timed_out = false;
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
   auto died = [&] {
     close_fd(in_), close_fd(out_);
     int status = 0;
@@ -96,6 +103,16 @@ int GnuplotSession::run(const std::string& script, std::string& messages, int& d
       pending_.erase(0, eol + 1);
       if (line.compare(0, marker.size(), marker) == 0) return std::stoi(line.substr(marker.size()));
       messages += line + "\n";
+    }
+    // Wait for gnuplot's output no longer than the deadline: a hung gnuplot is killed, not waited on.
+    const double left = std::chrono::duration<double>(deadline - std::chrono::steady_clock::now()).count();
+    pollfd pfd{out_, POLLIN, 0};
+    const int ready = left > 0.0 ? ::poll(&pfd, 1, static_cast<int>(std::ceil(left * 1e3))) : 0;
+    if (ready < 0 && errno == EINTR) continue;
+    if (ready == 0) {
+      timed_out = true;
+      ::kill(pid_, SIGKILL);
+      return died();
     }
     const ssize_t n = ::read(out_, buf, sizeof buf);
     if (n < 0 && errno == EINTR) continue;

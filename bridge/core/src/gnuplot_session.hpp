@@ -23,7 +23,9 @@ class GnuplotSession {
   /// Runs the script file `script` (`load`) and waits until gnuplot has finished it. Returns
   /// gnuplot's error number after it (GPVAL_ERRNO: 0 when no command failed; -1 when gnuplot
   /// died, its wait status in `died_status`); `messages` gets everything gnuplot printed meanwhile.
-  int run(const std::string& script, std::string& messages, int& died_status);
+  /// A gnuplot that has not finished the script within `timeout_s` seconds is killed (SIGKILL):
+  /// -1 too, `timed_out` set.
+  int run(const std::string& script, std::string& messages, int& died_status, double timeout_s, bool& timed_out);
 
  private:
   pid_t pid_ = -1;

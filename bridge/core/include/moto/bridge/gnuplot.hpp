@@ -15,13 +15,28 @@
 
 namespace moto::bridge {
 
+/// [s] Default bound on one figure's gnuplot (draw_png, draw_png_and_svg): a gnuplot that has not
+/// finished the figure by then is killed (SIGKILL) and the figure fails as any failed figure. The
+/// costliest figures, the paper suite's, take about 0.5 s of gnuplot CPU (docs/paper_suite.md,
+/// "Figures"; a danger figure 0.12 s, docs/benchmarks.md); 16 runnable jobs on 2 cores stretch that
+/// 8-fold to 4 s of wall: 60 s is 15 times that, so only a hung gnuplot reaches it, and no worker is
+/// blocked for longer.
+inline constexpr double kFigureTimeoutDefault = 60.0;
+
+/// Sets the bound [s] on each figure's gnuplot drawn after the call, in every thread (a finite
+/// seconds > 0; kFigureTimeoutDefault until set). Throws std::invalid_argument otherwise.
+void set_figure_timeout(double seconds);
+/// The bound [s] in force.
+double figure_timeout();
+
 /// s as a gnuplot single-quoted string ('' stands for one quote).
 std::string gnuplot_quote(const std::string& s);
 
 /// Draws `png`: writes `setup` (datablocks, terminal: everything before the output is set), then
 /// "set output <temporary png>", `body`, "set output" to a temporary script next to png and runs
 /// gnuplot on it. Temporaries are removed on every path. Throws std::runtime_error naming png,
-/// gnuplot's exit status and its messages when gnuplot is missing or fails.
+/// gnuplot's exit status and its messages when gnuplot is missing or fails, or is killed after
+/// figure_timeout() seconds without finishing (the message says so).
 void draw_png(const std::string& png, const std::string& setup, const std::string& body);
 
 /// Canvas of a figure: size [px] (the SVG's size in its own pixel units) and the base font size [pt].
