@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <vector>
 #include <unistd.h>
 
@@ -93,8 +94,9 @@ BOOST_AUTO_TEST_CASE(file_round_trip_and_determinism) {
   fs::remove_all(dir);
 }
 
-// A genuine record passes every check: each is 5 sigma (two-sided false refusal 5.7e-7 per test, ~13 tests
-// per record, 100 records: 7.5e-4 in all).
+// A genuine record passes every check: each is 5 sigma (header: the spread test one-sided, its exact
+// chi-square tail 2.9e-7; the drift, wheel and norm tests two-sided normal, 5.7e-7 at most; 3 + 3 + 2 + 1
+// tests per record of the imu set, 100 records: < 5.2e-4 in all).
 BOOST_AUTO_TEST_CASE(genuine_records_are_accepted) {
   int refused = 0;
   for (std::uint64_t k = 0; k < 100; ++k) refused += refusal(record(5000 + k)) != "";
@@ -118,18 +120,38 @@ BOOST_AUTO_TEST_CASE(non_finite_is_refused) {
   BOOST_CHECK_THROW(bridge::standstill_record("still.csv", design(), kG, log), InputError);
 }
 
-// The gyro spread against the design's noise density (the test's sigma at n = 2000: sqrt(2 / 1999) =
-// 0.0316 of the variance): a part with 1.5x the design's density (variance 2.25x, 40 sigma) and one with
-// 0.6x (0.36x, 20 sigma) are refused on the column by the spread test; 1.15x (1.32x, 10 sigma) too;
-// 1.02x (1.04x, 1.3 sigma) is accepted.
+// The gyro spread against the design's noise density (header): only the upper side is a band, the white
+// noise's chi-square 5 sigma quantile times sigma^2 + q T / 6 (q = 1e-8 (rad/s)^2/s, sigma^2 = 8e-6 (rad/s)^2):
+// 1.166 (1 + 0.002) sigma^2 = 1.168 sigma^2 at n = 2000 (10 s), 1.021 (1 + 0.125) sigma^2 = 1.148 sigma^2 at
+// n = 120000 (600 s); a part quieter than its data sheet is accepted at any length. At 10 s: 1.5x the design's
+// density (variance 2.25x) and 1.15x (1.32x) are refused by the spread test, 1.02x (1.04x, 1.3 sigma of
+// sqrt(2 / 1999) = 0.0316) accepted; at 600 s 1.1x (1.21x, 15 sigma of 0.0041 above the edge) is refused.
+// 0.5x and 0.9x are accepted at both lengths.
 BOOST_AUTO_TEST_CASE(gyro_spread_is_checked_against_the_design) {
-  for (const auto& [factor, key] : std::vector<std::pair<double, std::string>>{
-           {1.5, "w_x [rad/s]"}, {0.6, "w_x [rad/s]"}, {1.15, "w_x [rad/s]"}, {1.02, ""}}) {
+  for (const auto& [n, factor, key] : std::vector<std::tuple<long, double, std::string>>{
+           {2000, 1.5, "w_x [rad/s]"}, {2000, 1.15, "w_x [rad/s]"}, {2000, 1.02, ""}, {2000, 0.9, ""}, {2000, 0.5, ""},
+           {120000, 1.1, "w_x [rad/s]"}, {120000, 0.9, ""}, {120000, 0.5, ""}}) {
     SensorSet s = imu();
     s.channels[static_cast<std::size_t>(row(Channel::w_x))].noise_density *= factor;
     std::string message;
-    BOOST_TEST(refusal(record(9, 2000, &s), &message) == key, "noise density x " << factor);
+    BOOST_TEST(refusal(record(9, n, &s), &message) == key, "n " << n << ", noise density x " << factor);
     if (!key.empty()) BOOST_TEST(message.find("sample std") == 0u, message);
+  }
+}
+
+// A channel that does not vary (a dead or disconnected gyro) is refused: a constant w_x, and one whose
+// noise is 5e-4 of the design's density, below the floor kDeadGyroFraction = 1e-3; 2e-3 of it (a part 500x
+// quieter than its data sheet, twice the floor) is accepted, so the floor is where the header puts it.
+BOOST_AUTO_TEST_CASE(a_channel_that_does_not_vary_is_refused) {
+  bridge::SensorLog constant = record(14);
+  for (Eigen::VectorXd& y : constant.y) y(row(Channel::w_x)) = 0.002;
+  std::string message;
+  BOOST_TEST(refusal(constant, &message) == "w_x [rad/s]");
+  BOOST_TEST(message.find("dead or disconnected") != std::string::npos, message);
+  for (const auto& [factor, key] : std::vector<std::pair<double, std::string>>{{5e-4, "w_x [rad/s]"}, {2e-3, ""}}) {
+    SensorSet s = imu();
+    s.channels[static_cast<std::size_t>(row(Channel::w_x))].noise_density *= factor;
+    BOOST_TEST(refusal(record(14, 2000, &s)) == key, "noise density x " << factor);
   }
 }
 

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "moto/bridge/sensor_log.hpp"
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/io/input_error.hpp"
 
 namespace moto::bridge {
@@ -87,14 +88,17 @@ StandstillRecord standstill_record(const std::string& path, const obs::Augmented
       const double s2 = ss / static_cast<double>(n - 1);
       const double q = walk_of(a, set, static_cast<int>(i));
       // The walk may add up to q T / 6 (its model intensity is a bound: a part whose bias holds still adds none).
-      const double b = 5.0 * std::sqrt(2.0 / static_cast<double>(n - 1));
-      const double lo = sigma2 * (1.0 - b), hi = (sigma2 + q * T / 6.0) * (1.0 + b);
-      if (!(s2 >= lo && s2 <= hi))
+      // Upper: the white noise's chi-square 5 sigma quantile (one-sided, Wilson-Hilferty); lower: only a channel
+      // that does not vary (header: a part quieter than its data sheet is calibrated, not refused).
+      const double k = static_cast<double>(n - 1);
+      const double lo = kDeadGyroFraction * kDeadGyroFraction * sigma2;
+      const double hi = (sigma2 + q * T / 6.0) * obs::chi_square_upper(k, 5.0) / k;
+      if (!(s2 > lo && s2 <= hi))
         throw InputError(path, column_of(c),
-                         "sample std " + num(std::sqrt(s2)) + " rad/s is not a still machine's; allowed: " +
-                             num(std::sqrt(std::max(lo, 0.0))) + " to " + num(std::sqrt(hi)) +
-                             " rad/s (the design noise density " + num(c.noise_density) + " (rad/s)/sqrt(Hz) at " + num(fs) +
-                             " Hz, 5 sigma)");
+                         "sample std " + num(std::sqrt(s2)) + " rad/s is not a still machine's; allowed: above " +
+                             num(std::sqrt(lo)) + " (a channel that varies: less is a dead or disconnected sensor) and at most " +
+                             num(std::sqrt(hi)) + " rad/s (the design noise density " + num(c.noise_density) +
+                             " (rad/s)/sqrt(Hz) at " + num(fs) + " Hz and the bias walk, chi-square 5 sigma: more is a machine that moves or an engine that shakes)");
       const double m1 = sum1 / static_cast<double>(n1), m2 = (sum - sum1) / static_cast<double>(n2);
       const double drift = 5.0 * std::sqrt(sigma2 * (1.0 / static_cast<double>(n1) + 1.0 / static_cast<double>(n2)) + q * T / 3.0);
       if (!(std::abs(m2 - m1) <= drift))

@@ -8,14 +8,18 @@
 // at the median rate f_s (T = n / f_s), N a channel's design noise density (the gains file's sensor
 // set, the observer's own model), sigma^2 = N^2 f_s its white-noise variance and q the random walk of
 // its bias state (0 for a channel without one):
-//  - samples: n >= kMinStandstillSamples (the spread test below must resolve a variance 1.5x the
-//    design's: 5 sqrt(2 / (n - 1)) <= 0.5) and T <= obs::kMaxStandstill (the key's range);
+//  - samples: n >= kMinStandstillSamples (the spread test below must tell a variance well above the
+//    design's: its upper edge at n = 201 is 1.58 sigma^2) and T <= obs::kMaxStandstill (the key's range);
 //  - every value finite, times uniform (read_sensor_log's own refusals);
-//  - each gyro (w_x, w_y, w_z; the paper set's psi_dot, phi_dot): the sample variance s^2 within 5 of its
-//    standard deviations (b = 5 sqrt(2 / (n - 1)) relative) of the white noise's sigma^2, allowing on top
-//    the walk's mean spread about its mean over [0, T], q T / 6 (the walk's intensity is a bound: a bias
-//    that holds still adds nothing): sigma^2 (1 - b) <= s^2 <= (sigma^2 + q T / 6) (1 + b); a machine that
-//    moves or an engine that shakes reads more, a sensor other than the design's reads otherwise;
+//  - each gyro (w_x, w_y, w_z; the paper set's psi_dot, phi_dot): the sample variance s^2 at most the
+//    white noise's one-sided 5 sigma chi-square quantile with n - 1 degrees of freedom
+//    (obs::chi_square_upper(n - 1, 5) / (n - 1): 1.58 at n = 201, 1.166 at 2000, 1.021 at 120000; false
+//    refusal 2.7e-7..2.9e-7 by the exact tail), allowing on top the walk's mean spread about its mean over [0, T], q T / 6 (the
+//    walk's intensity is a bound: a bias that holds still adds nothing): s^2 <= (sigma^2 + q T / 6)
+//    chi2 / (n - 1); a machine that moves or an engine that shakes reads more. There is no lower
+//    band: a part quieter than its data sheet is a better part, and the calibration's prior std (from the
+//    design's N) is then conservative. Only a channel that does not vary is refused, s^2 <= (kDeadGyroFraction
+//    N)^2 f_s (a dead or disconnected sensor, or a logger writing a constant);
 //  - each gyro: the means of the record's two halves (n1 = n / 2 and n2 = n - n1 samples) within 5
 //    standard deviations of each other, |m2 - m1| <= 5 sqrt(sigma^2 (1 / n1 + 1 / n2) + q T / 3) (the
 //    walk: the difference of a Brownian motion's means over the two halves of [0, T]): a slow roll or a
@@ -39,6 +43,12 @@ namespace moto::bridge {
 
 /// Fewest samples of a standstill record (header: 5 sqrt(2 / 200) = 0.5).
 constexpr long kMinStandstillSamples = 201;
+/// [-] A gyro whose sample std is at most this fraction of the design's white-noise std N sqrt(f_s) does
+/// not vary: no working part is a thousand times quieter than its data sheet (MEMS gyros of one family
+/// spread by a few times at most), while a constant channel's computed variance is the mean's rounding,
+/// below (n eps |mean|)^2 = (6e5 2.2e-16 1 rad/s)^2 = 1.8e-20 (rad/s)^2 for any record the key allows
+/// at up to 1 kHz and 1 rad/s, far under (1e-3 2e-4 sqrt(200))^2 = 8e-12 (rad/s)^2 of the imu set.
+constexpr double kDeadGyroFraction = 1e-3;
 /// [m/s^2] zero-g offset bound of an automotive MEMS accelerometer per axis, ~10 mg (the accelerometer
 /// bias prior_std of data/augmentation/imu_aug.toml).
 constexpr double kAccelOffsetBound = 0.1;
