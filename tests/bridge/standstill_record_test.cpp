@@ -168,9 +168,15 @@ BOOST_AUTO_TEST_CASE(a_changing_rate_is_refused) {
   BOOST_TEST(message.find("the mean moves by") == 0u, message);
 }
 
-// The accelerometers' norm against g: bound sqrt(3) 0.1 + 5 0.002 sqrt(200 / 2000) = 0.176 m/s^2. A stand
-// tilted 10 deg keeps the norm (accepted); 0.3 m/s^2 more on f_z (a machine pushed, or another g) is refused.
+// The accelerometers' norm against g (header): bound 5 0.11 (imu_aug.toml's largest accelerometer-bias
+// prior_std, accel_bias_x) + 0.03 9.81 (kAccelScaleTolerance g) + 5 0.002 sqrt(200 / 2000) = 0.8475 m/s^2. A
+// stand tilted 10 deg keeps the norm (accepted); the three axes scaled so that the norm lies 0.005 m/s^2 inside
+// either edge are accepted, 0.005 outside refused (the mean is the record's, so the edge is exact to rounding);
+// a 2 % sensitivity error is accepted; a record in g instead of m/s^2 and 1 m/s^2 more on f_z (a machine pushed)
+// are refused. A design without an accelerometer-bias prior takes kAccelOffsetBound = 0.1: bound 0.7975 m/s^2,
+// so g + 0.82 m/s^2 is refused there and accepted with the imu design.
 BOOST_AUTO_TEST_CASE(accelerometer_norm_is_checked_against_g) {
+  const std::string key = "f_x [m/s^2], f_y [m/s^2], f_z [m/s^2]";
   bridge::SensorLog tilted = record(11);
   const double a = 10.0 * M_PI / 180.0;
   for (Eigen::VectorXd& y : tilted.y) {  // rotate f about x: the norm is kept
@@ -179,9 +185,35 @@ BOOST_AUTO_TEST_CASE(accelerometer_norm_is_checked_against_g) {
     y(row(Channel::f_z)) = std::sin(a) * fy + std::cos(a) * fz;
   }
   BOOST_TEST(refusal(tilted) == "");
+  const std::vector<int> f{row(Channel::f_x), row(Channel::f_y), row(Channel::f_z)};
+  const auto scaled = [&](double k) {  // the three accelerometers times k
+    bridge::SensorLog log = record(11);
+    for (Eigen::VectorXd& y : log.y)
+      for (int i : f) y(i) *= k;
+    return log;
+  };
+  const bridge::SensorLog base = record(11);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();  // [m/s^2] the record's mean specific force
+  for (const Eigen::VectorXd& y : base.y) mean += Eigen::Vector3d(y(f[0]), y(f[1]), y(f[2])) / static_cast<double>(base.y.size());
+  const double bound = 5.0 * 0.11 + 0.03 * kG + 5.0 * 0.002 * std::sqrt(200.0 / 2000.0);  // [m/s^2]
+  const auto to_norm = [&](double target) { return scaled(target / mean.norm()); };
+  BOOST_TEST(refusal(to_norm(kG + bound - 0.005)) == "");
+  BOOST_TEST(refusal(to_norm(kG + bound + 0.005)) == key);
+  BOOST_TEST(refusal(to_norm(kG - bound + 0.005)) == "");
+  BOOST_TEST(refusal(to_norm(kG - bound - 0.005)) == key);
+  BOOST_TEST(refusal(scaled(1.02)) == "");
+  BOOST_TEST(refusal(scaled(1.0 / kG)) == key);
   bridge::SensorLog pushed = record(11);
-  for (Eigen::VectorXd& y : pushed.y) y(row(Channel::f_z)) += 0.3;
-  BOOST_TEST(refusal(pushed) == "f_x [m/s^2], f_y [m/s^2], f_z [m/s^2]");
+  for (Eigen::VectorXd& y : pushed.y) y(row(Channel::f_z)) += 1.0;
+  BOOST_TEST(refusal(pushed) == key);
+  obs::AugmentedDesign d = design();
+  std::vector<obs::DisturbanceSpec> kept;
+  for (const obs::DisturbanceSpec& s : d.augmentation.states)
+    if (!(s.kind >= obs::Disturbance::accel_bias_x && s.kind <= obs::Disturbance::accel_bias_z)) kept.push_back(s);
+  d.augmentation.states = kept;
+  const bridge::SensorLog far = to_norm(kG + 0.82);
+  BOOST_TEST(refusal(far) == "");
+  BOOST_CHECK_THROW(bridge::standstill_record("still.csv", d, kG, far), InputError);
 }
 
 // A wheel that turns: bound 5 0.01 sqrt(200 / 2000) = 0.0158 rad/s; 0.05 rad/s on the rear wheel (a walk

@@ -25,6 +25,15 @@ bool is_rate(Channel c) {
   return (c >= Channel::w_x && c <= Channel::w_z) || c == Channel::psi_dot || c == Channel::phi_dot;
 }
 
+/// [m/s^2] one sigma of an accelerometer's zero-g offset along g (header): the largest prior_std of a's
+/// accelerometer-bias states, kAccelOffsetBound when it has none with a prior.
+double accel_offset_std(const obs::Augmentation& a) {
+  double sb = 0.0;
+  for (const obs::DisturbanceSpec& s : a.states)
+    if (s.kind >= obs::Disturbance::accel_bias_x && s.kind <= obs::Disturbance::accel_bias_z) sb = std::max(sb, s.prior_std);
+  return sb > 0.0 ? sb : kAccelOffsetBound;
+}
+
 /// q of the random walk of the bias state on channel ch of set (0 when d has none).
 double walk_of(const obs::Augmentation& a, const SensorSet& set, int ch) {
   for (const obs::DisturbanceSpec& s : a.states)
@@ -118,12 +127,14 @@ StandstillRecord standstill_record(const std::string& path, const obs::Augmented
     }
   }
   if (accels == 3) {
-    const double bound = std::sqrt(3.0) * kAccelOffsetBound + 5.0 * accel_noise * std::sqrt(fs / static_cast<double>(n));
+    const double sb = accel_offset_std(a);
+    const double bound = 5.0 * sb + kAccelScaleTolerance * g + 5.0 * accel_noise * std::sqrt(fs / static_cast<double>(n));
     const double norm = f_mean.norm();
     if (!(std::abs(norm - g) <= bound))
       throw InputError(path, "f_x [m/s^2], f_y [m/s^2], f_z [m/s^2]",
                        "mean specific force " + num(norm) + " m/s^2 is not gravity; allowed: " + num(g - bound) + " to " +
-                           num(g + bound) + " m/s^2 (the vehicle's g " + num(g) + ", the zero-g offset bounds and 5 sigma)");
+                           num(g + bound) + " m/s^2 (the vehicle's g " + num(g) + ", 5 sigma of the zero-g offset " + num(sb) +
+                           " m/s^2, a " + num(100.0 * kAccelScaleTolerance) + " % sensitivity tolerance and 5 sigma of the mean's noise)");
   }
   r.calibration = calibrate_standstill(a, set, set, log.y, fs, T);
   return r;

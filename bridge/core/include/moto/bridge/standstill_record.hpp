@@ -25,8 +25,13 @@
 //    walk: the difference of a Brownian motion's means over the two halves of [0, T]): a slow roll or a
 //    turn of the machine (a rate that changes) is refused;
 //  - with all three accelerometers: the norm of the mean specific force within
-//    sqrt(3) kAccelOffsetBound + 5 max(N) sqrt(f_s / n) of the vehicle's g (a still machine reads
-//    gravity at any tilt of the stand; the bound is each axis's zero-g offset plus the mean's noise);
+//    5 sigma_b + kAccelScaleTolerance g + 5 max(N) sqrt(f_s / n) of the vehicle's g (a still machine reads
+//    gravity at any tilt of the stand). To first order the norm moves by the offset along g, u . b, whose
+//    variance sum u_i^2 sigma_i^2 is at most max sigma_i^2 = sigma_b^2 at any tilt u: sigma_b is the largest
+//    prior_std of the design's accelerometer-bias states (imu_aug.toml: accel_bias_x's 0.11 m/s^2), or
+//    kAccelOffsetBound for a design without one; a sensitivity error s moves it by s g, bounded by the
+//    tolerance; the last term is 5 sigma of the mean's white noise (imu set, 10 s at 200 Hz: 0.55 + 0.294 +
+//    0.003 = 0.847 m/s^2). A machine being pushed or a wrong unit (both >> 1 m/s^2) is refused;
 //  - each wheel speed: |mean| <= 5 N sqrt(f_s / n) (a still wheel reads 0 plus noise).
 #pragma once
 
@@ -49,9 +54,14 @@ constexpr long kMinStandstillSamples = 201;
 /// below (n eps |mean|)^2 = (6e5 2.2e-16 1 rad/s)^2 = 1.8e-20 (rad/s)^2 for any record the key allows
 /// at up to 1 kHz and 1 rad/s, far under (1e-3 2e-4 sqrt(200))^2 = 8e-12 (rad/s)^2 of the imu set.
 constexpr double kDeadGyroFraction = 1e-3;
-/// [m/s^2] zero-g offset bound of an automotive MEMS accelerometer per axis, ~10 mg (the accelerometer
-/// bias prior_std of data/augmentation/imu_aug.toml).
+/// [m/s^2] one sigma of the zero-g offset of an automotive MEMS accelerometer per axis, ~10 mg (as the
+/// accelerometer-bias prior_std of data/augmentation/imu_aug.toml), for a design without an
+/// accelerometer-bias prior (header).
 constexpr double kAccelOffsetBound = 0.1;
+/// [-] Sensitivity (scale-factor) tolerance of an automotive MEMS accelerometer, a bound, not a sigma: the
+/// sensor files carry none, so this is a data-sheet-typical value, +-3 % (initial tolerance of 1..2 % plus its
+/// drift over temperature and life).
+constexpr double kAccelScaleTolerance = 0.03;
 
 /// A checked standstill record and its calibration.
 struct StandstillRecord {
