@@ -139,8 +139,13 @@ BOOST_AUTO_TEST_CASE(fy_bias_step_is_left_by_the_shipped_weight_and_settled_by_t
 // their difference is the f_y bias's share alone, the second run the residual's and the noise's.
 // Tolerance: what the linear recursion leaves out is second order in the run's excursion (lean ~2e-3 rad,
 // relative ~1e-3) and the schedule's interpolation at the estimated speed (within 1e-4 of v*: gains
-// differ by about as much): 2 % of the predicted value, plus 1e-4 deg / 2e-3 N for the window means of
-// the integrator's and the filter's rounding (rel_tol 1e-8, 600 samples).
+// differ by about as much), both relative to the run's whole linear response in that state, not to one
+// term of it (a term near 0, as 80 km/h's lean rest, is not exact to 1e-3 of itself): 2e-3 (the 1e-3
+// estimate, an order of magnitude, times a safety factor 2) of S = |f_y share| + |rest| predicted, plus
+// the integrator's rounding in the two runs' window means, 2 x rel_tol 1e-8 of the state's scale (1 rad of
+// lean: 1.2e-6 deg; the ~1.5 kN static wheel load the forces sit beside: 3e-5 N). Measured agreement at
+// most 1.6e-4 S (50 km/h F_fy rest); a 1 % error of either term fails somewhere (the 50 km/h lean: 1 % of the
+// share, 6.2e-4 deg, and of the rest, 3.3e-4 deg, against 2e-3 S = 1.9e-4 deg).
 BOOST_AUTO_TEST_CASE(jourdain_straight_errors_are_the_predicted_linear_response) {
   const std::string tmp = (fs::temp_directory_path() / ("moto_lean_remainder_in_" + std::to_string(::getpid()))).string();
   const std::string no_fy = imu_without_fy_bias(tmp);
@@ -148,8 +153,8 @@ BOOST_AUTO_TEST_CASE(jourdain_straight_errors_are_the_predicted_linear_response)
   BOOST_REQUIRE(a.calibration.on());
   const double b_y = imu_set().channels[static_cast<std::size_t>(row_of(obs::Disturbance::accel_bias_y))].bias;  // [m/s^2]
   BOOST_REQUIRE(b_y != 0.0);
-  const auto near = [](double measured, double predicted, double abs_tol) {
-    return std::abs(measured - predicted) <= 0.02 * std::abs(predicted) + abs_tol;
+  const auto near = [](double measured, double predicted, double scale, double abs_tol) {
+    return std::abs(measured - predicted) <= 2e-3 * scale + abs_tol;
   };
   for (int kph : {50, 80, 100}) {
     const std::string scenario = "straight_" + std::to_string(kph) + "kph";
@@ -181,14 +186,15 @@ BOOST_AUTO_TEST_CASE(jourdain_straight_errors_are_the_predicted_linear_response)
     std::vector<Eigen::VectorXd> v;
     for (int k = 0; k < N; ++k) v.push_back(noise.apply(Eigen::VectorXd::Zero(m)) - noise.bias());
     const Eigen::VectorXd p_rest = obs::time_varying_window_error(d, g, resid, zero_o, v, kWindow);
-    for (const auto& [state, unit, abs_tol] : {std::tuple<int, double, double>{ix::phi, units::kDeg, 1e-4},
-                                               {ix::F_fy, 1.0, 2e-3}, {ix::F_ry, 1.0, 2e-3}}) {
+    for (const auto& [state, unit, abs_tol] : {std::tuple<int, double, double>{ix::phi, units::kDeg, 1.2e-6},
+                                               {ix::F_fy, 1.0, 3e-5}, {ix::F_ry, 1.0, 3e-5}}) {
       const double share = (rw.metrics[state].static_error - ro.metrics[state].static_error) / unit;
       const double rest = ro.metrics[state].static_error / unit;
       BOOST_TEST_MESSAGE(kph << " km/h state " << state << ": f_y share measured " << share << " predicted " << p_fy(state) / unit
                              << "; rest measured " << rest << " predicted " << p_rest(state) / unit);
-      BOOST_TEST(near(share, p_fy(state) / unit, abs_tol));
-      BOOST_TEST(near(rest, p_rest(state) / unit, abs_tol));
+      const double scale = (std::abs(p_fy(state)) + std::abs(p_rest(state))) / unit;  // S (above)
+      BOOST_TEST(near(share, p_fy(state) / unit, scale, abs_tol));
+      BOOST_TEST(near(rest, p_rest(state) / unit, scale, abs_tol));
     }
   }
   fs::remove_all(tmp);
