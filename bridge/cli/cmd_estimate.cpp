@@ -212,12 +212,15 @@ void register_estimate(CLI::App& app) {
                   "Truth CSV of a simulated run (`time [s]` and the 14 states): writes EST.metrics.json and EST.errors.png");
   cmd->add_option("--final-window-s", args->final_window, "With --truth: static-error window [s] at the end of the run (default 1)");
   cmd->add_flag("--no-figure", args->no_figure, "With --truth: no EST.errors.png (no gnuplot needed)");
-  cmd->add_option("--standstill", args->standstill,
+  CLI::Option* standstill = cmd->add_option("--standstill", args->standstill,
                   "Standstill record CSV (ignition on, machine still, before the ride): `time [s]` and the log's channel "
                   "columns; starts an augmented gain's gyro-bias states at their means (docs/observer.md sec. 11.9)");
   cmd->add_flag("--json", args->json, "Machine-readable summary on stdout (one JSON object)");
-  cmd->callback([args] {
+  cmd->callback([args, standstill] {
     try {
+      // An empty value (an unset shell variable) would run uncalibrated without a word.
+      if (standstill->count() > 0 && args->standstill.empty())
+        throw std::invalid_argument("--standstill: empty file name; allowed: a standstill record CSV");
       run_estimate(*args);
     } catch (const std::exception& e) {
       // The command's own one-line format; CLI::RuntimeError carries the exit code silently.
