@@ -7,7 +7,8 @@
 #  3. without --standstill the run is the uncalibrated one, byte for byte; the same inputs twice give
 #     byte-identical files;
 #  4. refusals, exit 2, one line naming the file or option, nothing written: a plain gains JSON, a log off
-#     the design's grid (continuous form), a NaN cell, a record too short, a turning wheel.
+#     the design's grid (continuous form), a NaN cell, a record too short, a turning wheel, a jittered time
+#     (the record's own advice, not --resample-hz), an empty --standstill.
 # Usage: cli_estimate_standstill_test.sh <moto> <source root> <work dir> <moto_make_example_log>
 set -euo pipefail
 . "$(dirname "${BASH_SOURCE[0]}")/../support/cli_test_setup.sh"
@@ -120,4 +121,9 @@ refused short "[^:]*still_short.csv: time \[s\]: 100 samples over 0.5 s; allowed
 awk -F, -v OFS=, 'NR > 1 { $9 = $9 + 1.0 } { print }' "$work/still.csv" > "$work/still_rolling.csv"
 refused rolling "[^:]*still_rolling.csv: wheel_speed_rear \[rad/s\]: mean .* the wheel turns" \
   --observer "$work/aug.json" --log "$work/log.csv" --standstill "$work/still_rolling.csv"
+awk -F, -v OFS=, 'NR == 500 { $1 = $1 + 0.002 } { print }' "$work/still.csv" > "$work/still_jitter.csv"
+refused jitter "[^:]*still_jitter.csv: row 500, column 'time': .*; the standstill record's times must be uniform \(--resample-hz applies to --log only\)$" \
+  --observer "$work/aug.json" --log "$work/log.csv" --standstill "$work/still_jitter.csv"
+refused empty "--standstill: empty file name; allowed: a standstill record CSV$" \
+  --observer "$work/aug.json" --log "$work/log.csv" --standstill ""
 echo "cli_estimate_standstill_test: ok"

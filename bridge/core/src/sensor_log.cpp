@@ -79,7 +79,7 @@ SensorLog read_sensor_log(const std::string& path, const SensorSet& set, const S
   for (int i = 0; i < iu::n; ++i) cols[static_cast<std::size_t>(m + i)].optional = true;  // absence checked below
   io::LogReadOptions ro;
   ro.require_uniform = !(opt.resample_hz > 0.0);
-  ro.resample_hint = "moto estimate --resample-hz R";
+  ro.resample_hint = opt.uniform_hint;
   const io::LogTable table = io::read_log_csv(path, cols, ro);
   const std::size_t n = table.time.size();
   SensorLog log;

@@ -54,6 +54,7 @@ StandstillRecord read_standstill_record(const std::string& path, const obs::Augm
   require_gyro_bias(d.augmentation);  // before the file is read
   SensorLogOptions opt;
   opt.unmeasured.fill(true);  // a standstill record's inputs are not read
+  opt.uniform_hint = "the standstill record's times must be uniform (--resample-hz applies to --log only)";
   return standstill_record(path, d, g, read_sensor_log(path, d.base.sensors, opt));
 }
 

@@ -110,8 +110,8 @@ void check_periods(const std::string& path, const std::vector<long>& file_row, c
     if (opt.require_uniform && rel > kMaxRelativeJitter) {
       std::ostringstream os;
       os << "sample period " << dts[k] << " s differs from the median " << out.dt << " s by more than "
-         << kMaxRelativeJitter * 100 << " %; resample the log to a uniform rate"
-         << (opt.resample_hint.empty() ? "" : " (" + opt.resample_hint + ")");
+         << kMaxRelativeJitter * 100 << " %; "
+         << (opt.resample_hint.empty() ? std::string("resample the log to a uniform rate") : opt.resample_hint);
       // dts[k] ends at sample k + 1: that sample is the one off the grid.
       fail(path, "row " + std::to_string(file_row[k + 1]) + ", column 'time'", os.str());
     }

@@ -58,6 +58,8 @@ constexpr double kMaxResampleGap = 3.0;
 struct SensorLogOptions {
   std::array<bool, iu::n> unmeasured{};  ///< per input (kInputNames order): declared unmeasured
   double resample_hz = 0.0;              ///< [Hz] > 0: resample onto that grid (header); 0: the log must be uniform
+  /// The way out named when a time is off the uniform grid (the file's own: a standstill record is not resampled).
+  std::string uniform_hint = "resample the log to a uniform rate (moto estimate --resample-hz R)";
 };
 
 /// The indices (kInputNames order) of a comma-separated list such as "tau,tau_D" as flags; throws

@@ -35,7 +35,8 @@ struct LogReadOptions {
   /// true (default): a period off the median by more than kMaxRelativeJitter is refused. false:
   /// accepted (the caller resamples, and reads max_relative_jitter and max_period).
   bool require_uniform = true;
-  /// Named in the jitter refusal as the way out (e.g. "--resample-hz R"); empty: generic advice.
+  /// The jitter refusal's way out (e.g. "resample the log to a uniform rate (--resample-hz R)"); empty:
+  /// "resample the log to a uniform rate".
   std::string resample_hint;
 };
 
