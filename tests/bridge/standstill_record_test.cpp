@@ -173,7 +173,7 @@ BOOST_AUTO_TEST_CASE(a_changing_rate_is_refused) {
 // stand tilted 10 deg keeps the norm (accepted); the three axes scaled so that the norm lies 0.005 m/s^2 inside
 // either edge are accepted, 0.005 outside refused (the mean is the record's, so the edge is exact to rounding);
 // a 2 % sensitivity error is accepted; a record in g instead of m/s^2 and 1 m/s^2 more on f_z (a machine pushed)
-// are refused. A design without an accelerometer-bias prior takes kAccelOffsetBound = 0.1: bound 0.7975 m/s^2,
+// are refused; 1e-4 m/s^2 outside, the message shows the value above its upper bound. A design without an accelerometer-bias prior takes kAccelOffsetBound = 0.1: bound 0.7975 m/s^2,
 // so g + 0.82 m/s^2 is refused there and accepted with the imu design.
 BOOST_AUTO_TEST_CASE(accelerometer_norm_is_checked_against_g) {
   const std::string key = "f_x [m/s^2], f_y [m/s^2], f_z [m/s^2]";
@@ -201,6 +201,14 @@ BOOST_AUTO_TEST_CASE(accelerometer_norm_is_checked_against_g) {
   BOOST_TEST(refusal(to_norm(kG + bound + 0.005)) == key);
   BOOST_TEST(refusal(to_norm(kG - bound + 0.005)) == "");
   BOOST_TEST(refusal(to_norm(kG - bound - 0.005)) == key);
+  // Just outside (1e-4 m/s^2): the message prints the value and the bounds with the digits that tell them apart.
+  std::string message;
+  BOOST_TEST(refusal(to_norm(kG + bound + 1e-4), &message) == key);
+  const std::size_t at = message.find("force "), to = message.find(" to ");
+  BOOST_REQUIRE(at != std::string::npos && to != std::string::npos);
+  const double shown = std::stod(message.substr(at + 6)), upper = std::stod(message.substr(to + 4));
+  BOOST_TEST(shown > upper, message);
+  BOOST_TEST(std::abs(upper - (kG + bound)) < 1e-4, message);
   BOOST_TEST(refusal(scaled(1.02)) == "");
   BOOST_TEST(refusal(scaled(1.0 / kG)) == key);
   bridge::SensorLog pushed = record(11);

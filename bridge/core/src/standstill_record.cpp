@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <sstream>
 
 #include "moto/bridge/sensor_log.hpp"
@@ -17,6 +18,26 @@ std::string num(double v) {
   os.precision(4);
   os << v;
   return os.str();
+}
+std::string fixed(double v, int decimals) {
+  std::ostringstream os;
+  os << std::fixed << std::setprecision(decimals) << v;
+  return os.str();
+}
+/// A refused value v and its bounds as text with one number of decimals: 6 significant digits of the
+/// largest bound, more until |v| prints unlike every |bound| (the message must show the value outside
+/// them, never rounded onto one); [0] is v, [1..] the bounds in order.
+std::vector<std::string> apart(double v, const std::vector<double>& bounds) {
+  double big = 0.0;
+  for (double b : bounds) big = std::max(big, std::abs(b));
+  int d = std::max(0, 5 - static_cast<int>(std::floor(std::log10(big > 0.0 ? big : 1.0))));
+  const auto differs = [&](int dd) {
+    return std::all_of(bounds.begin(), bounds.end(), [&](double b) { return fixed(std::abs(v), dd) != fixed(std::abs(b), dd); });
+  };
+  while (d < 20 && !differs(d)) ++d;
+  std::vector<std::string> out{fixed(v, d)};
+  for (double b : bounds) out.push_back(fixed(b, d));
+  return out;
 }
 std::string column_of(const ChannelSpec& c) { return std::string(to_string(c.channel)) + " [" + unit_of(c.channel) + "]"; }
 
@@ -103,39 +124,45 @@ StandstillRecord standstill_record(const std::string& path, const obs::Augmented
       const double k = static_cast<double>(n - 1);
       const double lo = kDeadGyroFraction * kDeadGyroFraction * sigma2;
       const double hi = (sigma2 + q * T / 6.0) * obs::chi_square_upper(k, 5.0) / k;
-      if (!(s2 > lo && s2 <= hi))
+      if (!(s2 > lo && s2 <= hi)) {
+        const std::vector<std::string> t = apart(std::sqrt(s2), {std::sqrt(lo), std::sqrt(hi)});
         throw InputError(path, column_of(c),
-                         "sample std " + num(std::sqrt(s2)) + " rad/s is not a still machine's; allowed: above " +
-                             num(std::sqrt(lo)) + " (a channel that varies: less is a dead or disconnected sensor) and at most " +
-                             num(std::sqrt(hi)) + " rad/s (the design noise density " + num(c.noise_density) +
+                         "sample std " + t[0] + " rad/s is not a still machine's; allowed: above " + t[1] +
+                             " (a channel that varies: less is a dead or disconnected sensor) and at most " + t[2] + " rad/s (the design noise density " + num(c.noise_density) +
                              " (rad/s)/sqrt(Hz) at " + num(fs) + " Hz and the bias walk, chi-square 5 sigma: more is a machine that moves or an engine that shakes)");
+      }
       const double m1 = sum1 / static_cast<double>(n1), m2 = (sum - sum1) / static_cast<double>(n2);
       const double drift = 5.0 * std::sqrt(sigma2 * (1.0 / static_cast<double>(n1) + 1.0 / static_cast<double>(n2)) + q * T / 3.0);
-      if (!(std::abs(m2 - m1) <= drift))
+      if (!(std::abs(m2 - m1) <= drift)) {
+        const std::vector<std::string> t = apart(m2 - m1, {drift});
         throw InputError(path, column_of(c),
-                         "the mean moves by " + num(m2 - m1) + " rad/s from the first half to the second; allowed: |change| <= " +
-                             num(drift) + " rad/s (5 sigma of the design noise and bias walk)");
+                         "the mean moves by " + t[0] + " rad/s from the first half to the second; allowed: |change| <= " + t[1] +
+                             " rad/s (5 sigma of the design noise and bias walk)");
+      }
     } else if (c.channel >= Channel::f_x && c.channel <= Channel::f_z) {
       f_mean(static_cast<int>(c.channel) - static_cast<int>(Channel::f_x)) = mean;
       accel_noise = std::max(accel_noise, c.noise_density);
       ++accels;
     } else if (c.channel == Channel::wheel_speed_front || c.channel == Channel::wheel_speed_rear) {
       const double bound = 5.0 * std::sqrt(sigma2 / static_cast<double>(n));
-      if (!(std::abs(mean) <= bound))
+      if (!(std::abs(mean) <= bound)) {
+        const std::vector<std::string> t = apart(mean, {bound});
         throw InputError(path, column_of(c),
-                         "mean " + num(mean) + " rad/s: the wheel turns; allowed: |mean| <= " + num(bound) +
+                         "mean " + t[0] + " rad/s: the wheel turns; allowed: |mean| <= " + t[1] +
                              " rad/s (a still wheel, 5 sigma of the design noise)");
+      }
     }
   }
   if (accels == 3) {
     const double sb = accel_offset_std(a);
     const double bound = 5.0 * sb + kAccelScaleTolerance * g + 5.0 * accel_noise * std::sqrt(fs / static_cast<double>(n));
     const double norm = f_mean.norm();
-    if (!(std::abs(norm - g) <= bound))
+    if (!(std::abs(norm - g) <= bound)) {
+      const std::vector<std::string> t = apart(norm, {g - bound, g + bound});
       throw InputError(path, "f_x [m/s^2], f_y [m/s^2], f_z [m/s^2]",
-                       "mean specific force " + num(norm) + " m/s^2 is not gravity; allowed: " + num(g - bound) + " to " +
-                           num(g + bound) + " m/s^2 (the vehicle's g " + num(g) + ", 5 sigma of the zero-g offset " + num(sb) +
+                       "mean specific force " + t[0] + " m/s^2 is not gravity; allowed: " + t[1] + " to " + t[2] + " m/s^2 (the vehicle's g " + num(g) + ", 5 sigma of the zero-g offset " + num(sb) +
                            " m/s^2, a " + num(100.0 * kAccelScaleTolerance) + " % sensitivity tolerance and 5 sigma of the mean's noise)");
+    }
   }
   r.calibration = calibrate_standstill(a, set, set, log.y, fs, T);
   return r;
