@@ -18,22 +18,26 @@ TimeVaryingGains time_varying_gains(const AugmentedDesign& d, const Eigen::Matri
   const int r = static_cast<int>(g.keep.size());
   g.A.resize(r, r);
   g.C.resize(m, r);
-  Eigen::MatrixXd Q(r, r), P(r, r);  // r x r: kept blocks of Q_d, P_0 [state units^2]
   for (int i = 0; i < r; ++i) {
-    for (int j = 0; j < r; ++j) {
-      g.A(i, j) = d.Ad(g.keep[i], g.keep[j]);
-      Q(i, j) = d.Qd(g.keep[i], g.keep[j]);
-      P(i, j) = P0(g.keep[i], g.keep[j]);
-    }
+    for (int j = 0; j < r; ++j) g.A(i, j) = d.Ad(g.keep[i], g.keep[j]);
     g.C.col(i) = d.model.C.col(g.keep[i]);
   }
-  const Eigen::MatrixXd I = Eigen::MatrixXd::Identity(r, r);
-  for (int k = 0; k < samples; ++k) {  // P is P_{k|k-1} (docs/observer.md sec. 11.1)
-    if (k > 0) P = g.A * P * g.A.transpose() + Q;
-    g.K.push_back(P * g.C.transpose() * (g.C * P * g.C.transpose() + d.Rd).inverse());
-    const Eigen::MatrixXd IKC = I - g.K.back() * g.C;
-    P = IKC * P * IKC.transpose() + g.K.back() * d.Rd * g.K.back().transpose();
-    P = 0.5 * (P + P.transpose());
+  // K_k from the runtime's own recursion (one implementation, docs/observer.md sec. 11.1): the observer on
+  // d alone (no schedule to interpolate) with s_k = 1 (no [adaptation]: the covariance recursion then does
+  // not depend on the data), from P0, fed the operating point's samples.
+  AugmentedDesign fixed = d;
+  fixed.augmentation.adaptation = NoiseAdaptation{};
+  AugmentedTimeVaryingObserver ob({fixed});
+  ob.set_prior(P0);
+  SensorSample s;
+  s.u = d.base.u_star;
+  s.y = d.base.y_star;
+  Eigen::MatrixXd K(r, m);  // r x m: kept rows of the observer's K_k
+  for (int k = 0; k < samples; ++k) {  // sample 0: the prior (K_0)
+    s.t = k * d.dt;
+    ob.update(s);
+    for (int i = 0; i < r; ++i) K.row(i) = ob.gain().row(g.keep[static_cast<std::size_t>(i)]);
+    g.K.push_back(K);
   }
   return g;
 }

@@ -6,7 +6,7 @@
 //   e_0 = e_prior + K_0 (o + v_0 - C_a e_prior),   e_k = A_d e_{k-1} + K_k (o + v_k - C_a A_d e_{k-1})  (k >= 1)
 // with e_prior = z_hat_{0|-1} - z (the estimated disturbances' start against their truth), o the constant
 // output offsets no state explains (a bias of a channel without its bias state), v_k the sensor noise,
-// and K_k the filter's gains from P_0 (the same recursion as the runtime's, on the kept states; the
+// and K_k the filter's gains from P_0 (the runtime's own, read from it, on the kept states; the
 // decoupled psi has no gain and its error is not predicted). Linear in (e_prior, o, v): each input's
 // share of a run's static error is its own term.
 #pragma once
@@ -26,9 +26,10 @@ struct TimeVaryingGains {
   std::vector<Eigen::MatrixXd> K;  ///< samples entries, each r x m: K_k
 };
 
-/// K_0 .. K_{samples-1} of the filter on d from the prior P0 (n x n, d.states()), the recursion of
-/// AugmentedTimeVaryingObserver (Joseph form, symmetrized). Throws std::invalid_argument if P0 is not
-/// n x n or samples < 1.
+/// K_0 .. K_{samples-1} of the filter on d from the prior P0 (n x n, d.states()): read from an
+/// AugmentedTimeVaryingObserver on d alone, its adaptation off, stepped at the operating point (its own
+/// recursion, not a copy). d's augmentation must carry prior_std (the observer's requirement). Throws
+/// std::invalid_argument if P0 is not n x n, samples < 1 or the observer refuses d.
 TimeVaryingGains time_varying_gains(const AugmentedDesign& d, const Eigen::MatrixXd& P0, int samples);
 
 /// The mean of e_k over the samples with t_k >= t_end - window (t_k = k dt; the suite's final window,
