@@ -173,7 +173,8 @@ BOOST_AUTO_TEST_CASE(a_changing_rate_is_refused) {
 // stand tilted 10 deg keeps the norm (accepted); the three axes scaled so that the norm lies 0.005 m/s^2 inside
 // either edge are accepted, 0.005 outside refused (the mean is the record's, so the edge is exact to rounding);
 // a 2 % sensitivity error is accepted; a record in g instead of m/s^2 and 1 m/s^2 more on f_z (a machine pushed)
-// are refused; 1e-4 m/s^2 outside, the message shows the value above its upper bound. A design without an accelerometer-bias prior takes kAccelOffsetBound = 0.1: bound 0.7975 m/s^2,
+// are refused; 1e-4 m/s^2 outside, the message shows the value above its upper bound. A design without an
+// accelerometer-bias prior takes kAccelOffsetBound = 0.1: bound 0.7975 m/s^2,
 // so g + 0.82 m/s^2 is refused there and accepted with the imu design.
 BOOST_AUTO_TEST_CASE(accelerometer_norm_is_checked_against_g) {
   const std::string key = "f_x [m/s^2], f_y [m/s^2], f_z [m/s^2]";

@@ -14,8 +14,8 @@
 //  - each gyro (w_x, w_y, w_z; the paper set's psi_dot, phi_dot): the sample variance s^2 at most the
 //    white noise's one-sided 5 sigma chi-square quantile with n - 1 degrees of freedom
 //    (obs::chi_square_upper(n - 1, 5) / (n - 1): 1.58 at n = 201, 1.166 at 2000, 1.021 at 120000; false
-//    refusal 2.7e-7..2.9e-7 by the exact tail), allowing on top the walk's mean spread about its mean over [0, T], q T / 6 (the
-//    walk's intensity is a bound: a bias that holds still adds nothing): s^2 <= (sigma^2 + q T / 6)
+//    refusal 2.7e-7..2.9e-7 by the exact tail), allowing on top the walk's mean spread about its mean
+//    over [0, T], q T / 6 (the walk's intensity is a bound: a bias that holds still adds nothing): s^2 <= (sigma^2 + q T / 6)
 //    chi2 / (n - 1); a machine that moves or an engine that shakes reads more. There is no lower
 //    band: a part quieter than its data sheet is a better part, and the calibration's prior std (from the
 //    design's N) is then conservative. Only a channel that does not vary is refused, s^2 <= (kDeadGyroFraction
