@@ -8,6 +8,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <tuple>
 #include <vector>
 #include <unistd.h>
 
@@ -93,8 +94,9 @@ BOOST_AUTO_TEST_CASE(file_round_trip_and_determinism) {
   fs::remove_all(dir);
 }
 
-// A genuine record passes every check: each is 5 sigma (two-sided false refusal 5.7e-7 per test, ~13 tests
-// per record, 100 records: 7.5e-4 in all).
+// A genuine record passes every check: each is 5 sigma (header: the spread test one-sided, its exact
+// chi-square tail 2.9e-7; the drift, wheel and norm tests two-sided normal, 5.7e-7 at most; 3 + 3 + 2 + 1
+// tests per record of the imu set, 100 records: < 5.2e-4 in all).
 BOOST_AUTO_TEST_CASE(genuine_records_are_accepted) {
   int refused = 0;
   for (std::uint64_t k = 0; k < 100; ++k) refused += refusal(record(5000 + k)) != "";
@@ -118,18 +120,38 @@ BOOST_AUTO_TEST_CASE(non_finite_is_refused) {
   BOOST_CHECK_THROW(bridge::standstill_record("still.csv", design(), kG, log), InputError);
 }
 
-// The gyro spread against the design's noise density (the test's sigma at n = 2000: sqrt(2 / 1999) =
-// 0.0316 of the variance): a part with 1.5x the design's density (variance 2.25x, 40 sigma) and one with
-// 0.6x (0.36x, 20 sigma) are refused on the column by the spread test; 1.15x (1.32x, 10 sigma) too;
-// 1.02x (1.04x, 1.3 sigma) is accepted.
+// The gyro spread against the design's noise density (header): only the upper side is a band, the white
+// noise's chi-square 5 sigma quantile times sigma^2 + q T / 6 (q = 1e-8 (rad/s)^2/s, sigma^2 = 8e-6 (rad/s)^2):
+// 1.166 (1 + 0.002) sigma^2 = 1.168 sigma^2 at n = 2000 (10 s), 1.021 (1 + 0.125) sigma^2 = 1.148 sigma^2 at
+// n = 120000 (600 s); a part quieter than its data sheet is accepted at any length. At 10 s: 1.5x the design's
+// density (variance 2.25x) and 1.15x (1.32x) are refused by the spread test, 1.02x (1.04x, 1.3 sigma of
+// sqrt(2 / 1999) = 0.0316) accepted; at 600 s 1.1x (1.21x, 15 sigma of 0.0041 above the edge) is refused.
+// 0.5x and 0.9x are accepted at both lengths.
 BOOST_AUTO_TEST_CASE(gyro_spread_is_checked_against_the_design) {
-  for (const auto& [factor, key] : std::vector<std::pair<double, std::string>>{
-           {1.5, "w_x [rad/s]"}, {0.6, "w_x [rad/s]"}, {1.15, "w_x [rad/s]"}, {1.02, ""}}) {
+  for (const auto& [n, factor, key] : std::vector<std::tuple<long, double, std::string>>{
+           {2000, 1.5, "w_x [rad/s]"}, {2000, 1.15, "w_x [rad/s]"}, {2000, 1.02, ""}, {2000, 0.9, ""}, {2000, 0.5, ""},
+           {120000, 1.1, "w_x [rad/s]"}, {120000, 0.9, ""}, {120000, 0.5, ""}}) {
     SensorSet s = imu();
     s.channels[static_cast<std::size_t>(row(Channel::w_x))].noise_density *= factor;
     std::string message;
-    BOOST_TEST(refusal(record(9, 2000, &s), &message) == key, "noise density x " << factor);
+    BOOST_TEST(refusal(record(9, n, &s), &message) == key, "n " << n << ", noise density x " << factor);
     if (!key.empty()) BOOST_TEST(message.find("sample std") == 0u, message);
+  }
+}
+
+// A channel that does not vary (a dead or disconnected gyro) is refused: a constant w_x, and one whose
+// noise is 5e-4 of the design's density, below the floor kDeadGyroFraction = 1e-3; 2e-3 of it (a part 500x
+// quieter than its data sheet, twice the floor) is accepted, so the floor is where the header puts it.
+BOOST_AUTO_TEST_CASE(a_channel_that_does_not_vary_is_refused) {
+  bridge::SensorLog constant = record(14);
+  for (Eigen::VectorXd& y : constant.y) y(row(Channel::w_x)) = 0.002;
+  std::string message;
+  BOOST_TEST(refusal(constant, &message) == "w_x [rad/s]");
+  BOOST_TEST(message.find("dead or disconnected") != std::string::npos, message);
+  for (const auto& [factor, key] : std::vector<std::pair<double, std::string>>{{5e-4, "w_x [rad/s]"}, {2e-3, ""}}) {
+    SensorSet s = imu();
+    s.channels[static_cast<std::size_t>(row(Channel::w_x))].noise_density *= factor;
+    BOOST_TEST(refusal(record(14, 2000, &s)) == key, "noise density x " << factor);
   }
 }
 
@@ -146,9 +168,16 @@ BOOST_AUTO_TEST_CASE(a_changing_rate_is_refused) {
   BOOST_TEST(message.find("the mean moves by") == 0u, message);
 }
 
-// The accelerometers' norm against g: bound sqrt(3) 0.1 + 5 0.002 sqrt(200 / 2000) = 0.176 m/s^2. A stand
-// tilted 10 deg keeps the norm (accepted); 0.3 m/s^2 more on f_z (a machine pushed, or another g) is refused.
+// The accelerometers' norm against g (header): bound 5 0.11 (imu_aug.toml's largest accelerometer-bias
+// prior_std, accel_bias_x) + 0.03 9.81 (kAccelScaleTolerance g) + 5 0.002 sqrt(200 / 2000) = 0.8475 m/s^2. A
+// stand tilted 10 deg keeps the norm (accepted); the three axes scaled so that the norm lies 0.005 m/s^2 inside
+// either edge are accepted, 0.005 outside refused (the mean is the record's, so the edge is exact to rounding);
+// a 2 % sensitivity error is accepted; a record in g instead of m/s^2 and 1 m/s^2 more on f_z (a machine pushed)
+// are refused; 1e-4 m/s^2 outside, the message shows the value above its upper bound. A design without an
+// accelerometer-bias prior takes kAccelOffsetBound = 0.1: bound 0.7975 m/s^2,
+// so g + 0.82 m/s^2 is refused there and accepted with the imu design.
 BOOST_AUTO_TEST_CASE(accelerometer_norm_is_checked_against_g) {
+  const std::string key = "f_x [m/s^2], f_y [m/s^2], f_z [m/s^2]";
   bridge::SensorLog tilted = record(11);
   const double a = 10.0 * M_PI / 180.0;
   for (Eigen::VectorXd& y : tilted.y) {  // rotate f about x: the norm is kept
@@ -157,9 +186,43 @@ BOOST_AUTO_TEST_CASE(accelerometer_norm_is_checked_against_g) {
     y(row(Channel::f_z)) = std::sin(a) * fy + std::cos(a) * fz;
   }
   BOOST_TEST(refusal(tilted) == "");
+  const std::vector<int> f{row(Channel::f_x), row(Channel::f_y), row(Channel::f_z)};
+  const auto scaled = [&](double k) {  // the three accelerometers times k
+    bridge::SensorLog log = record(11);
+    for (Eigen::VectorXd& y : log.y)
+      for (int i : f) y(i) *= k;
+    return log;
+  };
+  const bridge::SensorLog base = record(11);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();  // [m/s^2] the record's mean specific force
+  for (const Eigen::VectorXd& y : base.y) mean += Eigen::Vector3d(y(f[0]), y(f[1]), y(f[2])) / static_cast<double>(base.y.size());
+  const double bound = 5.0 * 0.11 + 0.03 * kG + 5.0 * 0.002 * std::sqrt(200.0 / 2000.0);  // [m/s^2]
+  const auto to_norm = [&](double target) { return scaled(target / mean.norm()); };
+  BOOST_TEST(refusal(to_norm(kG + bound - 0.005)) == "");
+  BOOST_TEST(refusal(to_norm(kG + bound + 0.005)) == key);
+  BOOST_TEST(refusal(to_norm(kG - bound + 0.005)) == "");
+  BOOST_TEST(refusal(to_norm(kG - bound - 0.005)) == key);
+  // Just outside (1e-4 m/s^2): the message prints the value and the bounds with the digits that tell them apart.
+  std::string message;
+  BOOST_TEST(refusal(to_norm(kG + bound + 1e-4), &message) == key);
+  const std::size_t at = message.find("force "), to = message.find(" to ");
+  BOOST_REQUIRE(at != std::string::npos && to != std::string::npos);
+  const double shown = std::stod(message.substr(at + 6)), upper = std::stod(message.substr(to + 4));
+  BOOST_TEST(shown > upper, message);
+  BOOST_TEST(std::abs(upper - (kG + bound)) < 1e-4, message);
+  BOOST_TEST(refusal(scaled(1.02)) == "");
+  BOOST_TEST(refusal(scaled(1.0 / kG)) == key);
   bridge::SensorLog pushed = record(11);
-  for (Eigen::VectorXd& y : pushed.y) y(row(Channel::f_z)) += 0.3;
-  BOOST_TEST(refusal(pushed) == "f_x [m/s^2], f_y [m/s^2], f_z [m/s^2]");
+  for (Eigen::VectorXd& y : pushed.y) y(row(Channel::f_z)) += 1.0;
+  BOOST_TEST(refusal(pushed) == key);
+  obs::AugmentedDesign d = design();
+  std::vector<obs::DisturbanceSpec> kept;
+  for (const obs::DisturbanceSpec& s : d.augmentation.states)
+    if (!(s.kind >= obs::Disturbance::accel_bias_x && s.kind <= obs::Disturbance::accel_bias_z)) kept.push_back(s);
+  d.augmentation.states = kept;
+  const bridge::SensorLog far = to_norm(kG + 0.82);
+  BOOST_TEST(refusal(far) == "");
+  BOOST_CHECK_THROW(bridge::standstill_record("still.csv", d, kG, far), InputError);
 }
 
 // A wheel that turns: bound 5 0.01 sqrt(200 / 2000) = 0.0158 rad/s; 0.05 rad/s on the rear wheel (a walk
