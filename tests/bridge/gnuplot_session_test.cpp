@@ -226,6 +226,7 @@ BOOST_AUTO_TEST_CASE(a_hung_gnuplot_is_killed_at_the_figure_bound) {
   BOOST_TEST(moto::bridge::figure_timeout() == moto::bridge::kFigureTimeoutDefault);
   BOOST_CHECK_THROW(moto::bridge::set_figure_timeout(0.0), std::invalid_argument);
   BOOST_CHECK_THROW(moto::bridge::set_figure_timeout(std::nan("")), std::invalid_argument);
+  BOOST_CHECK_THROW(moto::bridge::set_figure_timeout(moto::bridge::kFigureTimeoutMax * 2), std::invalid_argument);
   const Figure a = panels();
   const auto a_alone = draw_in_one_gnuplot(kDir / "a", {a});
   const fs::path dir = kDir / "hung";
@@ -264,6 +265,7 @@ BOOST_AUTO_TEST_CASE(a_hung_gnuplot_is_killed_at_the_figure_bound) {
   moto::bridge::set_figure_timeout(moto::bridge::kFigureTimeoutDefault);
   for (const std::string* e : {&session_error, &alone_error}) {
     BOOST_TEST(e->find("gnuplot killed after 1 s") != std::string::npos, *e);
+    BOOST_TEST(e->find("; Killed") == std::string::npos, *e);  // the shell's own line (timeout without --foreground)
     BOOST_TEST(e->find((dir).string()) != std::string::npos, *e);  // names the figure
   }
   BOOST_TEST(session_s < 3.0, session_s);

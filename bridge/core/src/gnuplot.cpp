@@ -52,13 +52,14 @@ std::string killed_after(double timeout_s) {
 }
 
 /// A gnuplot process of its own for `script` (draw_png: its caller's setup sets the terminal), under
-/// coreutils' timeout: killed (SIGKILL; timeout's exit status 137) at the figure's bound.
+/// coreutils' timeout: killed (SIGKILL; timeout's exit status 137) at the figure's bound; --foreground
+/// keeps gnuplot in the caller's process group, so a Ctrl-C still reaches it.
 Ran run_alone(const std::string& script) {
   Ran r;
   const double bound = g_figure_timeout.load();
   std::ostringstream cmd;
   cmd.precision(17);
-  cmd << "timeout --signal=KILL " << bound << " gnuplot " << gnuplot_quote(script) << " 2>&1";
+  cmd << "timeout --foreground --signal=KILL " << bound << " gnuplot " << gnuplot_quote(script) << " 2>&1";
   if (FILE* p = ::popen(cmd.str().c_str(), "r")) {
     char buf[512];
     while (std::fgets(buf, sizeof buf, p)) r.messages += buf;
@@ -164,8 +165,9 @@ std::string tmp_name(const std::string& target, const char* ext) {
 }  // namespace
 
 void set_figure_timeout(double seconds) {
-  if (!(std::isfinite(seconds) && seconds > 0.0))
-    throw std::invalid_argument("set_figure_timeout: a finite number of seconds > 0, got " + std::to_string(seconds));
+  if (!(std::isfinite(seconds) && seconds > 0.0 && seconds <= kFigureTimeoutMax))
+    throw std::invalid_argument("set_figure_timeout: seconds in (0, " + std::to_string(kFigureTimeoutMax) + "], got " +
+                                std::to_string(seconds));
   g_figure_timeout.store(seconds);
 }
 

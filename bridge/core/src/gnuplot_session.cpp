@@ -21,6 +21,9 @@ namespace moto::bridge::detail {
 
 namespace {
 
+/// [bytes] The most of gnuplot's messages one figure keeps (a figure's error is a few lines).
+constexpr std::size_t kMaxMessages = 1 << 16;
+
 void close_fd(int& fd) {
   if (fd >= 0) ::close(fd);
   fd = -1;
@@ -109,8 +112,8 @@ int GnuplotSession::run(const std::string& script, std::string& messages, int& d
     pollfd pfd{out_, POLLIN, 0};
     const int ready = left > 0.0 ? ::poll(&pfd, 1, static_cast<int>(std::ceil(left * 1e3))) : 0;
     if (ready < 0 && errno == EINTR) continue;
-    if (ready == 0) {
-      timed_out = true;
+    if (ready <= 0) {  // the bound reached, or poll itself failed: never fall back to a blocking read
+      timed_out = ready == 0;
       ::kill(pid_, SIGKILL);
       return died();
     }
@@ -122,6 +125,10 @@ int GnuplotSession::run(const std::string& script, std::string& messages, int& d
       return died();
     }
     pending_.append(buf, static_cast<std::size_t>(n));
+    // A gnuplot printing without end (a script in a loop of prints) must not grow the messages
+    // without bound either: keep the first kMaxMessages bytes of them.
+    if (messages.size() > kMaxMessages) messages.resize(kMaxMessages);
+    if (pending_.size() > kMaxMessages) pending_.erase(0, pending_.size() - kMaxMessages);  // a line without end: its tail
   }
 }
 

@@ -23,8 +23,11 @@ namespace moto::bridge {
 /// blocked for longer.
 inline constexpr double kFigureTimeoutDefault = 60.0;
 
-/// Sets the bound [s] on each figure's gnuplot drawn after the call, in every thread (a finite
-/// seconds > 0; kFigureTimeoutDefault until set). Throws std::invalid_argument otherwise.
+/// [s] The largest bound set_figure_timeout takes: a day (the poll's millisecond count stays an int).
+inline constexpr double kFigureTimeoutMax = 86400.0;
+
+/// Sets the bound [s] on each figure's gnuplot drawn after the call, in every thread (seconds in
+/// (0, kFigureTimeoutMax]; kFigureTimeoutDefault until set). Throws std::invalid_argument otherwise.
 void set_figure_timeout(double seconds);
 /// The bound [s] in force.
 double figure_timeout();
