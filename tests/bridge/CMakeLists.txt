@@ -343,6 +343,13 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_slow_latency"
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_slow_latency.toml: timing.slow_capsize_latency: got -0.2; allowed: a finite number in [0, 2] s"
             ${cli_timeout} -P ${cli_run})
+  # SC's latency without its speed would be read and do nothing: refused, naming both keys.
+  add_test(NAME cli_danger_thresholds_slow_capsize_latency_alone_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nrear_slide_min = " "-DREPL1=\nslow_capsize_latency = 0.25\nrear_slide_min = " -DIN1=${out}/thresholds_slow_latency_alone.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_slow_latency_alone"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_slow_latency_alone.toml: timing.slow_capsize_latency: set without roll.slow_capsize_speed; allowed: with it (SC), or absent"
+            ${cli_timeout} -P ${cli_run})
   # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
   # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.
   moto_cli_usage_error(cli_danger_kalman_crown_over_half_height

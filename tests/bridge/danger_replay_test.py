@@ -81,6 +81,9 @@ def main():
     rl = os.path.join("data", "danger", "exploratory", "thresholds_rear_lock_lean.toml")
     refused(root, "the RL key", ["validate", run_dir, "--thresholds", rl],
             f"danger_replay.py: --thresholds: {rl!r} [roll] rear_lock_lean_deg = 52.0: ", "this replay does not carry that rule")
+    lo = os.path.join("data", "danger", "exploratory", "thresholds_lock_onset.toml")
+    refused(root, "the LO key", ["validate", run_dir, "--thresholds", lo],
+            f"danger_replay.py: --thresholds: {lo!r} [roll] rear_lock_onset_lean_deg = 36.0: ", "this replay does not carry that rule")
     refused(root, "a saturation key", ["screen", run_dir, "--set", "utilisation_sat=0.9"],
             "danger_replay.py: --set utilisation_sat: unknown or not replayable", "cannot be replayed from monitor.csv")
     refused(root, "a value not a number", ["screen", run_dir, "--set", "class_hold=soon"],

@@ -61,8 +61,8 @@ BOOST_AUTO_TEST_CASE(slow_capsize_keys_land_in_their_fields) {
   const danger::DangerThresholds c =
       danger::load_thresholds(test::source_path("data/danger/exploratory/thresholds_slow_fall.toml"));
   const danger::DangerThresholds s = danger::load_thresholds(test::source_path("data/danger/thresholds.toml"));
-  BOOST_TEST(c.slow_capsize_speed > 0.0);
-  BOOST_TEST(c.slow_capsize_latency > 0.0);
+  BOOST_TEST(c.slow_capsize_speed == 6.7);  // the candidate's values (docs/danger.md, "Warnings", SC)
+  BOOST_TEST(c.slow_capsize_latency == 0.25);
   BOOST_TEST(c.fall_turn_latency == s.fall_turn_latency);  // the shipped values otherwise
   BOOST_TEST(c.fall_stop_imbalance == s.fall_stop_imbalance);
   BOOST_TEST(c.rear_lock_lean == 0.0);

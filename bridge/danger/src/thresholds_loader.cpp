@@ -68,6 +68,9 @@ DangerThresholds load_thresholds(const std::string& path) {
   // Candidate keys SC of docs/danger.md, "Warnings" (not adopted): optional, absent = 0 = off.
   t.slow_capsize_speed = r.number_or("slow_capsize_speed", 0.0, Range::closed(0.0, 30.0), "m/s");
   t.slow_capsize_latency = m.number_or("slow_capsize_latency", 0.0, Range::closed(0.0, 2.0), "s");
+  // SC's latency acts only with its speed: alone it would be read and silently do nothing.
+  if (t.slow_capsize_latency > 0.0 && t.slow_capsize_speed == 0.0)
+    m.fail("slow_capsize_latency", "set without roll.slow_capsize_speed; allowed: with it (SC), or absent");
   root.reject_unknown_keys();
   return t;
 }

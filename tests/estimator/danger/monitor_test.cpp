@@ -1054,7 +1054,7 @@ BOOST_AUTO_TEST_CASE(a_locked_rear_is_judged_by_the_lock_and_its_slide_is_timed_
 /// LO of docs/danger.md, "Warnings": steps a fresh monitor on thresholds `t` for `n` samples leaning
 /// lean(k) [rad] to `side`, rolling at rate(k) [rad/s] (positive: in, to the side leaned; the gyro's
 /// w_x is rate(k) side), the rear wheel locked (kappa_r = -1) where locked(k), else rolling freely.
-/// Checks that the lock is read as such and that no front saturation nor highside enters. Returns the
+/// Checks that the lock is read as such and that no front saturation, highside nor fall enters. Returns the
 /// first sample with a lowside (-1: none).
 template <class Lean, class Rate, class Locked>
 int first_lock_onset_lowside(const DangerThresholds& t, double side, int n, Lean lean, Rate rate, Locked locked) {
@@ -1075,6 +1075,7 @@ int first_lock_onset_lowside(const DangerThresholds& t, double side, int n, Lean
     BOOST_TEST(dd.ind.rear_locked == locked(k));
     BOOST_TEST(!dd.ind.saturated[0]);
     BOOST_TEST(!dd.warning[kHighside]);
+    BOOST_TEST(!dd.warning[kFall]);  // nor a fall (SC's keys set or not: the locked rear reads saturated)
     if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
   }
   return k_raise;
@@ -1097,20 +1098,27 @@ BOOST_AUTO_TEST_CASE(a_lock_begun_at_a_steep_lean_rolling_in_is_decided_at_its_o
   const auto held = [](int) { return true; };
   const auto in = [](int) { return 1.0; };  // [rad/s]
   const auto at = [](double phi) { return [phi](int) { return phi; }; };
-  for (double side : {-1.0, 1.0}) {
-    for (double key : {0.0, 45.0 * units::kDeg, 36.0 * units::kDeg, steep}) {
-      t.rear_lock_onset_lean = key;
-      const int want = key > 0.0 && key <= steep ? 3 : 102;
-      BOOST_TEST(first_lock_onset_lowside(t, side, 130, at(steep), in, held) == want, "side " << side << " key " << key);
+  // With SC's keys set too (its speed gate open above these runs' speed), the same samples: a locked
+  // rear reads saturated and SC asks no saturation within memory, so the two candidates meet only
+  // through the class latch, which LO's lowside reaches first (docs/danger.md, "Warnings").
+  for (double sc_speed : {0.0, 25.0}) {  // [m/s]
+    t.slow_capsize_speed = sc_speed;
+    t.slow_capsize_latency = sc_speed > 0.0 ? 0.25 : 0.0;
+    for (double side : {-1.0, 1.0}) {
+      for (double key : {0.0, 45.0 * units::kDeg, 36.0 * units::kDeg, steep}) {
+        t.rear_lock_onset_lean = key;
+        const int want = key > 0.0 && key <= steep ? 3 : 102;
+        BOOST_TEST(first_lock_onset_lowside(t, side, 130, at(steep), in, held) == want, "side " << side << " key " << key << " SC " << sc_speed);
+      }
+      t.rear_lock_onset_lean = 36.0 * units::kDeg;
+      BOOST_TEST(first_lock_onset_lowside(t, side, 130, at(steep), [](int k) { return k == 0 ? -1.0 : 1.0; }, held) == 102,
+                 "side " << side);
+      const auto late_steep = [steep, shallow](int k) { return k == 0 ? shallow : steep; };
+      BOOST_TEST(first_lock_onset_lowside(t, side, 130, late_steep, in, held) == 102, "side " << side);
+      const auto relean = [steep, shallow](int k) { return k < 10 ? steep : shallow; };
+      const auto relocked = [](int k) { return k < 2 || k >= 10; };
+      BOOST_TEST(first_lock_onset_lowside(t, side, 140, relean, in, relocked) == 112, "side " << side);
     }
-    t.rear_lock_onset_lean = 36.0 * units::kDeg;
-    BOOST_TEST(first_lock_onset_lowside(t, side, 130, at(steep), [](int k) { return k == 0 ? -1.0 : 1.0; }, held) == 102,
-               "side " << side);
-    const auto late_steep = [steep, shallow](int k) { return k == 0 ? shallow : steep; };
-    BOOST_TEST(first_lock_onset_lowside(t, side, 130, late_steep, in, held) == 102, "side " << side);
-    const auto relean = [steep, shallow](int k) { return k < 10 ? steep : shallow; };
-    const auto relocked = [](int k) { return k < 2 || k >= 10; };
-    BOOST_TEST(first_lock_onset_lowside(t, side, 140, relean, in, relocked) == 112, "side " << side);
   }
 }
 
@@ -2122,13 +2130,20 @@ BOOST_AUTO_TEST_CASE(sc_a_slow_machines_unslowed_roll_is_a_fall_at_any_imbalance
   const int n_fall = static_cast<int>(std::lround(thr.fall_latency * kRate));
   struct Case {
     double V, below, w0, c, speed, latency;  // [m/s]; [rad] phi - phi_ss; [rad/s]; [rad/s^2]; [m/s] key; [s] key
-    int want;  // sample of the fall warning, -1: none
+    int want;       // sample of the fall warning, -1: none
+    int blip = -1;  // the one sample at which the machine runs at 2 V (above the gate), -1: none
   };
   const double d05 = 0.5 * units::kDeg, dm3 = -3.0 * units::kDeg;
   const Case cases[] = {{5.0, d05, 1.0, 0.0, 7.97, 0.25, n_slow - 1}, {5.0, dm3, 1.0, 0.0, 7.97, 0.25, n_slow - 1},
                         {5.0, d05, 1.0, 0.0, 0.0, 0.25, -1},           {10.0, d05, 1.0, 0.0, 7.97, 0.25, -1},
                         {5.0, d05, 1.0, -1.0, 7.97, 0.25, -1},         {5.0, d05, -1.0, 0.0, 7.97, 0.25, -1},
-                        {5.0, d05, 1.0, 0.0, 7.97, 0.1, n_fall - 1}};
+                        {5.0, d05, 1.0, 0.0, 7.97, 0.1, n_fall - 1},
+                        // one sample above the gate at sample 20 restarts the count: the fall n_slow
+                        // samples after sample 21, not at n_slow - 1 (a count that is not reset)
+                        {5.0, d05, 1.0, 0.0, 7.97, 0.25, 21 + n_slow - 1, 20},
+                        // growing but not rolling (0.2 rad/s: the impact lean 0.53 rad away, beyond the
+                        // horizon): no fall (SC asks `rolling`)
+                        {5.0, d05, 0.2, 0.0, 7.97, 0.25, -1}};
   for (double side : {-1.0, 1.0}) {
     for (const Case& cs : cases) {
       DangerThresholds t = thr;
@@ -2140,7 +2155,8 @@ BOOST_AUTO_TEST_CASE(sc_a_slow_machines_unslowed_roll_is_a_fall_at_any_imbalance
       DangerData dd(m);
       int k_raise = -1;
       for (int k = 0; k < 80; ++k) {
-        State X = straight(cs.V);
+        const double V = k == cs.blip ? 2.0 * cs.V : cs.V;  // [m/s] this sample's speed
+        State X = straight(V);
         X(ix::phi) = phi;
         X = settled_forces(m, X);
         ImuSample imu;
@@ -2154,9 +2170,9 @@ BOOST_AUTO_TEST_CASE(sc_a_slow_machines_unslowed_roll_is_a_fall_at_any_imbalance
         if (cs.c < 0.0 && k >= 20) BOOST_TEST(!dd.ind.stops_beyond_impact);  // past sample 10 with a margin
         if (cs.c < 0.0) BOOST_TEST(dd.ind.rolling);  // only the stopping lean shuts SC
         // the slip speed is the machine's speed: straight(V)'s wheels roll at v_x (upright radius, no slip)
-        BOOST_TEST(std::abs(dd.ind.slip_speed - cs.V) < 1e-3 * cs.V);
+        BOOST_TEST(std::abs(dd.ind.slip_speed - V) < 1e-3 * V);
         // slow_yaw_rate_for's secant stops at 1e-12 rad; the monitor's closed form as the helper's (kTol)
-        if (cs.w0 > 0.0) BOOST_TEST(std::abs(dd.ind.roll_imbalance - cs.below) < kTol);
+        if (cs.w0 > 0.0 && k != cs.blip) BOOST_TEST(std::abs(dd.ind.roll_imbalance - cs.below) < kTol);
         BOOST_TEST(!dd.warning[kLowside]);
         BOOST_TEST(!dd.warning[kHighside]);
         if (dd.warning[kFall] && k_raise < 0) k_raise = k;
