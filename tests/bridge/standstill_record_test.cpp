@@ -172,8 +172,9 @@ BOOST_AUTO_TEST_CASE(a_changing_rate_is_refused) {
 // prior_std, accel_bias_x) + 0.03 9.81 (kAccelScaleTolerance g) + 5 0.002 sqrt(200 / 2000) = 0.8475 m/s^2. A
 // stand tilted 10 deg keeps the norm (accepted); the three axes scaled so that the norm lies 0.005 m/s^2 inside
 // either edge are accepted, 0.005 outside refused (the mean is the record's, so the edge is exact to rounding);
-// a 2 % sensitivity error is accepted; a record in g instead of m/s^2 and 1 m/s^2 more on f_z (a machine pushed)
-// are refused; 1e-4 m/s^2 outside, the message shows the value above its upper bound. A design without an
+// a 2 % sensitivity error is accepted; a record in g instead of m/s^2 and 1 m/s^2 more on f_z (an offset
+// beyond the bound) are refused, while a steady horizontal push of 1 m/s^2 on f_x moves the norm by only about
+// a^2 / 2g = 0.05 m/s^2 and passes the norm (the gyros and wheel speeds tell a push, not this test); 1e-4 m/s^2 outside, the message shows the value above its upper bound. A design without an
 // accelerometer-bias prior takes kAccelOffsetBound = 0.1: bound 0.7975 m/s^2,
 // so g + 0.82 m/s^2 is refused there and accepted with the imu design.
 BOOST_AUTO_TEST_CASE(accelerometer_norm_is_checked_against_g) {
@@ -212,9 +213,12 @@ BOOST_AUTO_TEST_CASE(accelerometer_norm_is_checked_against_g) {
   BOOST_TEST(std::abs(upper - (kG + bound)) < 1e-4, message);
   BOOST_TEST(refusal(scaled(1.02)) == "");
   BOOST_TEST(refusal(scaled(1.0 / kG)) == key);
+  bridge::SensorLog offset = record(11);
+  for (Eigen::VectorXd& y : offset.y) y(row(Channel::f_z)) += 1.0;
+  BOOST_TEST(refusal(offset) == key);
   bridge::SensorLog pushed = record(11);
-  for (Eigen::VectorXd& y : pushed.y) y(row(Channel::f_z)) += 1.0;
-  BOOST_TEST(refusal(pushed) == key);
+  for (Eigen::VectorXd& y : pushed.y) y(row(Channel::f_x)) += 1.0;
+  BOOST_TEST(refusal(pushed) == "");
   obs::AugmentedDesign d = design();
   std::vector<obs::DisturbanceSpec> kept;
   for (const obs::DisturbanceSpec& s : d.augmentation.states)

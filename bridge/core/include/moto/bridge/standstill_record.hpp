@@ -31,7 +31,9 @@
 //    prior_std of the design's accelerometer-bias states (imu_aug.toml: accel_bias_x's 0.11 m/s^2), or
 //    kAccelOffsetBound for a design without one; a sensitivity error s moves it by s g, bounded by the
 //    tolerance; the last term is 5 sigma of the mean's white noise (imu set, 10 s at 200 Hz: 0.55 + 0.294 +
-//    0.003 = 0.847 m/s^2). A machine being pushed or a wrong unit (both >> 1 m/s^2) is refused;
+//    0.003 = 0.847 m/s^2). A wrong unit (a record in g: 9.81 m/s^2 off) is refused; a machine pushed is not
+//    told by the norm (a horizontal push of a moves it by about a^2 / 2g, 0.05 m/s^2 at 1 m/s^2) but by the
+//    gyros' spread and drift and the wheel speeds below;
 //  - each wheel speed: |mean| <= 5 N sqrt(f_s / n) (a still wheel reads 0 plus noise).
 #pragma once
 
