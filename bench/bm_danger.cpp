@@ -255,6 +255,32 @@ void BM_DangerMonitorSlowFall(benchmark::State& st) { slow_fall_on(st, shipped()
 BENCHMARK(BM_DangerMonitorSlowFall);
 void BM_DangerMonitorSlowFallSC(benchmark::State& st) { slow_fall_on(st, with_sc()); }
 BENCHMARK(BM_DangerMonitorSlowFallSC);
+
+/// SG of docs/danger.md, "Warnings" (slip_min_speed 2.5 m/s instead of 1.26, the candidate file
+/// data/danger/exploratory/thresholds_slip_gate.toml; not adopted) on the shipped file.
+moto::danger::DangerThresholds with_sg() {
+  moto::danger::DangerThresholds t = shipped();
+  t.slip_min_speed = 2.5;  // m/s
+  return t;
+}
+
+/// BM_DangerMonitorWalk: the leaning state at 2 m/s (between the shipped gate and SG's: the shipped file
+/// reads the slip tests, SG does not), paired with SG; the leaning state at 25 m/s reads them in both.
+void walk_on(benchmark::State& st, const moto::danger::DangerThresholds& thr) {
+  const moto::VehicleParams p = nominal();
+  moto::State X = moto::straight_running_equilibrium(p, moto::ModelConfig{}, 2.0).X;
+  X(moto::ix::phi) = -0.4;
+  danger_monitor_on(st, p, thr, X, -0.1, -1);
+}
+void BM_DangerMonitorWalk(benchmark::State& st) { walk_on(st, shipped()); }
+BENCHMARK(BM_DangerMonitorWalk);
+void BM_DangerMonitorWalkSG(benchmark::State& st) { walk_on(st, with_sg()); }
+BENCHMARK(BM_DangerMonitorWalkSG);
+void BM_DangerMonitorShippedSG(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  danger_monitor_on(st, p, with_sg(), leaning_state(p), -0.1, -1);
+}
+BENCHMARK(BM_DangerMonitorShippedSG);
 #endif
 
 }  // namespace
