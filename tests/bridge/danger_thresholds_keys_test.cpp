@@ -108,3 +108,35 @@ BOOST_AUTO_TEST_CASE(the_lo_candidate_file_is_the_shipped_file_plus_its_key) {
   const danger::DangerThresholds t = danger::load_thresholds(path);
   BOOST_TEST(t.rear_lock_onset_lean == 36.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
 }
+
+// The SG candidate file (data/danger/exploratory/thresholds_slip_gate.toml, docs/danger.md "Warnings") is the
+// shipped file with one value changed and no key added: its text without its header's comment lines and with
+// the slip_min_speed line replaced by the shipped one is the shipped text, and the gate reads 2.5 m/s
+// (the shipped 1.26 m/s).
+BOOST_AUTO_TEST_CASE(the_sg_candidate_file_is_the_shipped_file_with_its_gate) {
+  const std::string path = test::source_path("data/danger/exploratory/thresholds_slip_gate.toml");
+  const std::string shipped = shipped_text();
+  const std::size_t at = shipped.find("\nslip_min_speed = ");
+  BOOST_REQUIRE(at != std::string::npos);
+  const std::string shipped_line = shipped.substr(at + 1, shipped.find('\n', at + 1) - at - 1);
+  const std::string first = shipped.substr(0, shipped.find('\n'));  // the shipped file's first line
+  std::ifstream in(path);
+  std::string line, rest;
+  bool header = true;  // the candidate's own comment lines before the shipped text
+  int gates = 0;
+  while (std::getline(in, line)) {
+    if (header && line != first) continue;
+    header = false;
+    if (line.rfind("slip_min_speed = ", 0) == 0) {
+      ++gates;
+      line = shipped_line;
+    }
+    rest += line + "\n";
+  }
+  BOOST_TEST(gates == 1);
+  BOOST_TEST(rest == shipped);
+  const danger::DangerThresholds t = danger::load_thresholds(path);
+  const danger::DangerThresholds s = danger::load_thresholds(test::source_path("data/danger/thresholds.toml"));
+  BOOST_TEST(t.slip_min_speed == 2.5);
+  BOOST_TEST(s.slip_min_speed == 1.26);
+}
