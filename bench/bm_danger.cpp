@@ -268,8 +268,10 @@ moto::danger::DangerThresholds with_sg() {
 /// reads the slip tests, SG does not), paired with SG; the leaning state at 25 m/s reads them in both.
 void walk_on(benchmark::State& st, const moto::danger::DangerThresholds& thr) {
   const moto::VehicleParams p = nominal();
-  moto::State X = moto::straight_running_equilibrium(p, moto::ModelConfig{}, 2.0).X;
-  X(moto::ix::phi) = -0.4;
+  // The equilibrium is defined from 10 km/h: the leaning state with its speeds scaled to 2 m/s (slips kept).
+  moto::State X = leaning_state(p);
+  const double k = 2.0 / X(moto::ix::v_x);
+  for (int i : {moto::ix::v_x, moto::ix::thf_dot, moto::ix::thr_dot}) X(i) *= k;
   danger_monitor_on(st, p, thr, X, -0.1, -1);
 }
 void BM_DangerMonitorWalk(benchmark::State& st) { walk_on(st, shipped()); }
