@@ -36,8 +36,14 @@ Keys (--set, repeatable):
                                        before the impact lean, no tyre saturated within memory, held S s, is
                                        a fall at any roll imbalance; validated against a real run of all
                                        290 runs with the keys (exact in the ekf, ukf and truth passes)
-and any other number of the thresholds file's [roll] or [timing] tables, or kappa_lock, kappa_spin,
-lift_fraction and slip_min_speed of [friction], that this replay reads (by the file's names and units).
+  slip_min_speed=X                     SG: the slip gate raised from the file's (the runs' own) up to
+                                       6 m/s: the past-peak flags below X m/s of the pass's speed column at
+                                       a utilisation (_u_f, _u_r) under utilisation_sat are removed (below
+                                       the grip deficit's 6.67 m/s no other test raises them), and the
+                                       locked / spinning tests gated; validated against a real run of all
+                                       290 runs at 2.5 m/s (exact in the ekf, ukf and truth passes)
+and any other number of the thresholds file's [roll] or [timing] tables, or kappa_lock, kappa_spin and
+lift_fraction of [friction], that this replay reads (by the file's names and units).
 
 Inputs per pass and sample, from monitor.csv: <pass>_saturated_f/_r, _phi, _phi_dot, _roll_imbalance,
 _force_imbalance, _time_to_impact, _stops_beyond_impact, _kappa_r and _speed (the slip-speed gate's
@@ -81,7 +87,7 @@ WANT = {"lowside": 0, "highside": 1, "fall": 2}
 LEAD_TOL = 1e-9  # s: leads are t_impact - t_k of the same printed sample times; differences are rounding only
 SHORT_LEAD = 0.150  # s: the lead the runs under it are listed against (the musts line of docs/danger.md)
 COLUMNS = ("saturated_f", "saturated_r", "phi", "phi_dot", "roll_imbalance", "force_imbalance", "time_to_impact",
-           "stops_beyond_impact", "kappa_r", "speed", "warn_lowside", "warn_highside", "warn_fall")
+           "stops_beyond_impact", "kappa_r", "speed", "warn_lowside", "warn_highside", "warn_fall", "u_f", "u_r")
 # [roll] keys in degrees (or deg/s) and [timing] / [friction] keys in SI units the replay reads
 ROLL_DEG = ("lean_min_deg", "roll_rate_deg_s", "roll_imbalance_deg", "front_force_imbalance_deg",
             "highside_roll_rate_deg_s", "front_slide_roll_rate_deg_s", "rear_lock_roll_rate_deg_s",
@@ -97,6 +103,10 @@ OPTIONAL_ZERO = ("rear_slide_min", "rear_slide_lowside_memory", "rear_lock_class
                  "slow_capsize_speed", "slow_capsize_latency")  # the file's optional keys, absent = 0 = off
 NOT_REPLAYED = ("front_slide_min", "fall_saturation_min", "rear_lock_lean_deg", "rear_lock_onset_lean_deg")  # rules this replay does not carry: must be 0 / absent
 CANDIDATES = {"fall_needs_stops_beyond_impact": "bool", "class_hold": "s", "fall_lean_min_deg": "deg"}
+# m/s: the largest slip gate replayed (SG): the grip deficit is read only at |v_x| >= sigma_y / deficit_max_lag
+# = 0.2 m / 0.03 s = 6.67 m/s (data/vehicles/gsxr1000.toml, the thresholds file), so below it a saturation
+# flag at a utilisation under utilisation_sat is the past-peak test's; 6 m/s keeps clear of that speed
+SLIP_GATE_MAX = 6.0
 
 
 def fail(msg):
@@ -125,6 +135,9 @@ def load_thresholds(path):
     # the candidate keys, absent = the shipped monitor; read from any table of the file, should a
     # monitor with them write them there (validate then replays the run's own rules)
     thr.update(fall_needs_stops_beyond_impact=False, class_hold=None, fall_lean_min_deg=None)
+    # SG: the run's own slip gate and saturation utilisation (a higher --set slip_min_speed removes flags)
+    thr["run_slip_min_speed"] = thr["slip_min_speed"]
+    thr["utilisation_sat"] = float(t.get("friction", {}).get("utilisation_sat", 0.0))
     for table in ("roll", "timing", "friction"):
         for k, kind in CANDIDATES.items():
             if k not in t.get(table, {}):
@@ -161,6 +174,10 @@ def apply_sets(thr, sets):
             fail(f"--set {key}: {val!r} is not a number")
         if not math.isfinite(x) or x < 0.0:
             fail(f"--set {key}: {val!r} (allowed: a finite number >= 0)")
+        if key == "slip_min_speed" and not thr["run_slip_min_speed"] <= x <= SLIP_GATE_MAX:
+            fail(f"--set slip_min_speed: {val!r} (allowed: from the thresholds file's {thr['run_slip_min_speed']:g} "
+                 f"m/s, the runs' own gate, to {SLIP_GATE_MAX:g} m/s: a past-peak flag below the runs' gate was never "
+                 "computed, and above the grip deficit's speed a flag may be the deficit's)")
         thr[key] = x * DEG if key in ROLL_DEG or key == "fall_lean_min_deg" else x
     return thr
 
@@ -229,6 +246,13 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
     g = lambda c: m[p + "_" + c]  # noqa: E731
     n = len(m["time"])
     sat = np.stack([g("saturated_f") > 0.5, g("saturated_r") > 0.5], 1)
+    # SG (docs/danger.md, "Warnings"): a slip gate above the run's own is a past-peak flag removed where the
+    # reading's speed is below it and the utilisation below utilisation_sat (SLIP_GATE_MAX); a no-op at the
+    # run's own gate
+    if thr["slip_min_speed"] > thr.get("run_slip_min_speed", thr["slip_min_speed"]):
+        below = g("speed") < thr["slip_min_speed"]
+        for w, c in enumerate(("u_f", "u_r")):
+            sat[:, w] &= ~(below & (g(c) < thr["utilisation_sat"]))
     phi, phid, rimb, fimb, tti, kr = (g(c) for c in ("phi", "phi_dot", "roll_imbalance", "force_imbalance",
                                                      "time_to_impact", "kappa_r"))
     sbi = g("stops_beyond_impact") > 0.5

@@ -11,7 +11,8 @@ a safe run; 4 to 7.5 s, about 4 s of CPU in all).
 - refusals, each one line on stderr naming the file or option and exit code 2: a thresholds file with
   the RL key rear_lock_lean_deg (data/danger/exploratory/thresholds_rear_lock_lean.toml, a rule the replay
   does not carry), a --set of a saturation key (not replayable from monitor.csv), a --set whose value is
-  not a number, and a directory that does not exist.
+  not a number, a --set slip_min_speed below the file's gate or above 6 m/s (SG's replay removes past-peak
+  flags only), and a directory that does not exist.
 
 Usage: danger_replay_test.py --moto <moto binary> --root <repository root> --out <scratch directory>
 (Python 3.11 or newer with numpy, as the tool.)
@@ -85,6 +86,11 @@ def main():
             "danger_replay.py: --set utilisation_sat: unknown or not replayable", "cannot be replayed from monitor.csv")
     refused(root, "a value not a number", ["screen", run_dir, "--set", "class_hold=soon"],
             "danger_replay.py: --set class_hold: 'soon' is not a number", "")
+    # SG (a slip gate above the runs' own): below the file's gate a past-peak flag was never computed, above
+    # 6 m/s a flag may be the grip deficit's: both refused
+    for x in ("1.0", "6.5"):
+        refused(root, f"a slip gate of {x} m/s", ["screen", run_dir, "--set", f"slip_min_speed={x}"],
+                f"danger_replay.py: --set slip_min_speed: '{x}' (allowed: from the thresholds file's 1.26 m/s", "to 6 m/s")
     missing = os.path.join(a.out, "no_such_directory")
     refused(root, "a missing directory", ["validate", missing],
             f"danger_replay.py: cannot read {os.path.join(missing, 'summary.json')!r}: ", "a moto danger --out directory")
