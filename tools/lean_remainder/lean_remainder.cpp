@@ -34,6 +34,7 @@
 #include <vector>
 
 #include "../adaptation_tuning/bias_variants.hpp"
+#include "../standstill_calibration/imu_aug_rows.hpp"
 #include "moto/bridge/sensor_noise.hpp"
 #include "moto/bridge/standstill_calibration.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
@@ -409,38 +410,20 @@ int runs_mode(const fs::path& out, const std::string& aug, int jobs) {
 ///   (d) on the new bias draws I, J, K (seeds 20261223..20261225, bias_variants.hpp's generator, never run
 ///       before) on scenarios/tuning's three straights: no |lean| grows by more than 0.01 deg and the mean
 ///       |lean| over the 18 runs falls.
-struct RuleRow {
-  std::string plant, scenario;
-  double phi = 0, F_fy = 0, F_ry = 0, phi_rms = 0, F_fy_rms = 0, F_ry_rms = 0;  ///< [deg], [N]
-  bool claim = false, met = false;
-  double figure = 0;
-};
+using RuleRow = tools::ImuAugRow;
 std::vector<RuleRow> rule_run(const fs::path& out, const std::string& tag, const std::string& scenarios,
                               const std::vector<std::string>& only, const std::string& aug, const std::string& sensors,
                               std::uint64_t seed, int jobs) {
   suite::SuiteOptions o;
   o.scenario_dir = kSource + "/" + scenarios;
   o.only = only;
-  o.plants = {"matched", "realistic"};
-  o.settings = {suite::Setting::imu_aug};
   o.out_dir = (out / ("rule_" + tag)).string();
   o.imu_augmentation = aug;
   o.imu_sensors = sensors;
   o.imu_aug_weights = kSource + "/data/weights/imu_aug.toml";
   o.seed = seed;
-  o.figures = false;
   o.jobs = jobs;
-  const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
-  std::vector<RuleRow> rows;
-  for (const suite::ScenarioOutcome& s : r.scenarios)
-    for (const suite::RunSummary& u : s.runs) {
-      const auto& m = u.metrics;
-      rows.push_back(RuleRow{u.plant, s.scenario.name, m[ix::phi].static_error / units::kDeg, m[ix::F_fy].static_error,
-                             m[ix::F_ry].static_error, m[ix::phi].rmse / units::kDeg, m[ix::F_fy].rmse, m[ix::F_ry].rmse,
-                             u.claim.evaluated, u.claim.met, u.claim.figure});
-    }
-  fs::remove_all(o.out_dir);
-  return rows;
+  return tools::imu_aug_rows(o);
 }
 void rule_print(const std::vector<RuleRow>& b, const std::vector<RuleRow>& c) {
   if (b.size() != c.size()) throw std::runtime_error("the two runs have different run lists");

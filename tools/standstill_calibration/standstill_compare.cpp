@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "../adaptation_tuning/bias_variants.hpp"
+#include "imu_aug_rows.hpp"
 #include "moto/bridge/sensor_noise.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/input_error.hpp"
@@ -47,13 +48,7 @@ std::string uncalibrated(const fs::path& dir) {
 constexpr double kTiePhi = 0.01, kTieForce = 0.25;  // (a) [deg], [N]
 constexpr double kRmseRatio = 1.2;                  // (b) [-]
 
-struct Row {
-  std::string plant, scenario;
-  double phi = 0, F_fy = 0, F_ry = 0;              ///< static errors [deg], [N], [N]
-  double phi_rms = 0, F_fy_rms = 0, F_ry_rms = 0;  ///< RMSE [deg], [N], [N]
-  bool claim = false, met = false;                 ///< claim evaluated, met
-  double figure = 0;                               ///< claim figure
-};
+using Row = tools::ImuAugRow;
 
 std::vector<Row> run(const fs::path& out, const std::string& tag, const std::string& scenarios,
                      const std::vector<std::string>& only, const std::string& augmentation, const std::string& sensors,
@@ -61,25 +56,12 @@ std::vector<Row> run(const fs::path& out, const std::string& tag, const std::str
   suite::SuiteOptions o;
   o.scenario_dir = kSource + "/" + scenarios;
   o.only = only;
-  o.plants = {"matched", "realistic"};
-  o.settings = {suite::Setting::imu_aug};
   o.out_dir = (out / ("run_" + tag)).string();
   o.imu_augmentation = augmentation;
   o.imu_sensors = sensors;
   o.seed = seed;
-  o.figures = false;
   o.jobs = jobs;
-  const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
-  std::vector<Row> rows;
-  for (const suite::ScenarioOutcome& s : r.scenarios)
-    for (const suite::RunSummary& u : s.runs) {
-      const auto& m = u.metrics;
-      rows.push_back(Row{u.plant, s.scenario.name, m[ix::phi].static_error / units::kDeg, m[ix::F_fy].static_error,
-                         m[ix::F_ry].static_error, m[ix::phi].rmse / units::kDeg, m[ix::F_fy].rmse, m[ix::F_ry].rmse,
-                         u.claim.evaluated, u.claim.met, u.claim.figure});
-    }
-  fs::remove_all(o.out_dir);
-  return rows;
+  return tools::imu_aug_rows(o);
 }
 
 bool is_manoeuvre(const std::string& n) { return n.rfind("overtaking", 0) == 0; }
