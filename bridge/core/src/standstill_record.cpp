@@ -9,16 +9,12 @@
 #include "moto/bridge/sensor_log.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/io/input_error.hpp"
+#include "moto/io/number_format.hpp"
 
 namespace moto::bridge {
 
 namespace {
-std::string num(double v) {
-  std::ostringstream os;
-  os.precision(4);
-  os << v;
-  return os.str();
-}
+std::string num(double v) { return io::format_short(v, 4); }  // a value quoted in a message
 std::string fixed(double v, int decimals) {
   std::ostringstream os;
   os << std::fixed << std::setprecision(decimals) << v;
