@@ -4,6 +4,7 @@
 #define BOOST_TEST_MODULE danger_monitor_test
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <array>
 #include <atomic>
 #include <cerrno>
@@ -2120,7 +2121,10 @@ double slow_yaw_rate_for(const DangerModel& m, double V, double phi, double belo
 // the 60 deg impact lean: stops_beyond_impact false once the roll-acceleration filter reads 0.96 rad/s^2
 // of it, sample 10, while the roll, above 0.52 rad/s to sample 95, still reaches the impact lean within
 // the horizon), or rolling towards upright; with slow_capsize_latency 0.1 s (below fall_latency) at the
-// fall latency's sample 29. Left and right: the same samples.
+// fall latency's sample 29 (and none at 10 m/s: the count's floor of one sample, not zero, keeps the
+// speed gate). The gate's comparison is strict: with the gate at the reading's slip speed s exactly none,
+// with the gate one double above s (s one step of its representation under the gate) at sample 49.
+// Left and right: the same samples.
 BOOST_AUTO_TEST_CASE(sc_a_slow_machines_unslowed_roll_is_a_fall_at_any_imbalance) {
   const VehicleParams& p = test::gsxr1000();
   DangerThresholds thr = shipped_rules();
@@ -2132,6 +2136,10 @@ BOOST_AUTO_TEST_CASE(sc_a_slow_machines_unslowed_roll_is_a_fall_at_any_imbalance
     double V, below, w0, c, speed, latency;  // [m/s]; [rad] phi - phi_ss; [rad/s]; [rad/s^2]; [m/s] key; [s] key
     int want;       // sample of the fall warning, -1: none
     int blip = -1;  // the one sample at which the machine runs at 2 V (above the gate), -1: none
+    // >= 0: the gate is not `speed` but the reading's slip speed s (every sample's: the state is the same)
+    // moved up this many doubles: 0 the gate at s exactly, 1 the gate the next double above s (s the
+    // largest double under the gate: the smallest step the reading carries). -1: `speed`
+    int gate_step = -1;
   };
   const double d05 = 0.5 * units::kDeg, dm3 = -3.0 * units::kDeg;
   const Case cases[] = {{5.0, d05, 1.0, 0.0, 7.97, 0.25, n_slow - 1}, {5.0, dm3, 1.0, 0.0, 7.97, 0.25, n_slow - 1},
@@ -2143,12 +2151,29 @@ BOOST_AUTO_TEST_CASE(sc_a_slow_machines_unslowed_roll_is_a_fall_at_any_imbalance
                         {5.0, d05, 1.0, 0.0, 7.97, 0.25, 21 + n_slow - 1, 20},
                         // growing but not rolling (0.2 rad/s: the impact lean 0.53 rad away, beyond the
                         // horizon): no fall (SC asks `rolling`)
-                        {5.0, d05, 0.2, 0.0, 7.97, 0.25, -1}};
+                        {5.0, d05, 0.2, 0.0, 7.97, 0.25, -1},
+                        // above the gate with the latency below fall_latency: slow_capsize_needed's floor
+                        // is one sample (a floor of zero would count a fall at every speed)
+                        {10.0, d05, 1.0, 0.0, 7.97, 0.1, -1},
+                        // the speed at the gate: `slip_speed < slow_capsize_speed` shut (`<=` would raise
+                        // the fall at n_slow - 1); one double under it: open, the fall at n_slow - 1
+                        {5.0, d05, 1.0, 0.0, 0.0, 0.25, -1, -1, 0},
+                        {5.0, d05, 1.0, 0.0, 0.0, 0.25, n_slow - 1, -1, 1}};
   for (double side : {-1.0, 1.0}) {
     for (const Case& cs : cases) {
       DangerThresholds t = thr;
       t.slow_capsize_speed = cs.speed;
       t.slow_capsize_latency = cs.latency;
+      // [m/s] the reading's slip speed of every sample (tyre_indicators(): the largest of |v_x| and the
+      // wheels' rim speeds |theta_dot| R; the lean and the settled forces leave them as straight(V)'s)
+      const State X0 = straight(cs.V);
+      const double s = std::max({std::abs(X0(ix::v_x)), std::abs(X0(ix::thf_dot)) * p.front_wheel.radius,
+                                 std::abs(X0(ix::thr_dot)) * p.rear_wheel.radius});
+      if (cs.gate_step >= 0) {
+        t.slow_capsize_speed = s;
+        for (int i = 0; i < cs.gate_step; ++i)
+          t.slow_capsize_speed = std::nextafter(t.slow_capsize_speed, std::numeric_limits<double>::infinity());
+      }
       const DangerModel m(p, t, kRate);
       const double phi = 0.52 * side;
       const double psi_dot = slow_yaw_rate_for(m, cs.V, phi, cs.below);
@@ -2171,6 +2196,7 @@ BOOST_AUTO_TEST_CASE(sc_a_slow_machines_unslowed_roll_is_a_fall_at_any_imbalance
         if (cs.c < 0.0) BOOST_TEST(dd.ind.rolling);  // only the stopping lean shuts SC
         // the slip speed is the machine's speed: straight(V)'s wheels roll at v_x (upright radius, no slip)
         BOOST_TEST(std::abs(dd.ind.slip_speed - V) < 1e-3 * V);
+        if (k != cs.blip) BOOST_TEST(dd.ind.slip_speed == s);  // the same operations on the same numbers
         // slow_yaw_rate_for's secant stops at 1e-12 rad; the monitor's closed form as the helper's (kTol)
         if (cs.w0 > 0.0 && k != cs.blip) BOOST_TEST(std::abs(dd.ind.roll_imbalance - cs.below) < kTol);
         BOOST_TEST(!dd.warning[kLowside]);
@@ -2178,7 +2204,8 @@ BOOST_AUTO_TEST_CASE(sc_a_slow_machines_unslowed_roll_is_a_fall_at_any_imbalance
         if (dd.warning[kFall] && k_raise < 0) k_raise = k;
       }
       BOOST_TEST(k_raise == cs.want, "side " << side << " V " << cs.V << " below " << cs.below << " w0 " << cs.w0
-                                             << " c " << cs.c << " speed " << cs.speed << " latency " << cs.latency);
+                                             << " c " << cs.c << " speed " << cs.speed << " latency " << cs.latency
+                                             << " gate_step " << cs.gate_step);
     }
   }
 }
