@@ -13,6 +13,9 @@ a safe run; 4 to 7.5 s, about 4 s of CPU in all).
   does not carry), a --set of a saturation key (not replayable from monitor.csv), a --set whose value is
   not a number, a --set slip_min_speed below the file's gate or above 6 m/s (SG's replay removes past-peak
   flags only), and a directory that does not exist.
+- SG's flag removal (--set slip_min_speed above the runs' gate), on a short synthetic record in the
+  format the tool reads (none of the four runs reads below 2.5 m/s; the slowest, 3.1 m/s): see
+  slip_gate_removal().
 
 Usage: danger_replay_test.py --moto <moto binary> --root <repository root> --out <scratch directory>
 (Python 3.11 or newer with numpy, as the tool.)
@@ -20,8 +23,10 @@ Usage: danger_replay_test.py --moto <moto binary> --root <repository root> --out
 import argparse
 import os
 import shutil
+import json
 import subprocess
 import sys
+import tomllib
 
 RUNS = ("lowside_front_brake_slalom_104kph", "highside_rear_lock_39kph", "fall_steer_forced_21kph",
         "safe_slow_push_11_5kph")
@@ -46,6 +51,75 @@ def refused(root, what, args, prefix, contains):
     lines = r.stderr.splitlines()
     check(r.returncode == 2 and not r.stdout and len(lines) == 1 and lines[0].startswith(prefix) and contains in lines[0],
           f"{what}: exit 2, one line '{prefix}...{contains}...' (got exit {r.returncode}, stderr {r.stderr!r})")
+
+
+def slip_gate_removal(root, out):
+    """SG (docs/danger_history.md, "Saturation readings the plant does not have"): validate of a record
+    written here, three fall runs at 200 Hz, 2 s, every pass alike. Upright and still to sample A = 220
+    (1.1 s, after the 1 s arm time); from A a lean of 0.52 rad growing at 1 rad/s, 0.3 s from the impact
+    lean, 0.3 rad of roll imbalance (rolling and diverging: the fall rule's divergence branch), every
+    speed 2 m/s, both tyres' utilisation 0.3. Each run has both tyres' saturation flag at sample A only:
+      sg_below_gate      at 2 m/s and utilisation 0.3: under --set slip_min_speed=2.5 both flags are
+                         removed, the fall is raised after fall_latency, at sample A + n - 1
+                         (n = fall_latency x 200 Hz samples of the latch, the first one included);
+      sg_at_utilisation  at utilisation_sat exactly (the removal asks a utilisation below it): kept;
+      sg_at_gate         at 2.5 m/s exactly (the removal asks a speed below the gate): kept.
+    A kept flag is a tyre saturated within memory: no fall within the record (it ends 0.9 s after A,
+    within the 1.5 s memory), and nothing else (one sample is no rear slide, the force imbalance 0
+    carries the lean, no lock). The record's warning columns and summary.json are those; validate
+    with the --set matches them (exit 0), and without it (the runs' own 1.26 m/s gate, the flags read)
+    sg_below_gate's fall is not raised: exit 1, so the flags matter. A replay without the removal, or
+    whose removal forgets either tyre, the utilisation or the strict speed test, fails the first."""
+    with open(os.path.join(root, "data", "danger", "thresholds.toml"), "rb") as f:
+        thr = tomllib.load(f)
+    rate, n_rec, A, gate = 200, 400, 220, 2.5  # Hz, samples, the lean's first sample, m/s (the --set)
+    u_sat = thr["friction"]["utilisation_sat"]
+    n_fall = round(thr["timing"]["fall_latency"] * rate)  # the fall latch's samples (samples_of)
+    check(thr["friction"]["slip_min_speed"] < 2.0 < gate <= 6.0 and (n_rec - A) / rate < thr["timing"]["memory"],
+          "SG record: the speed 2 m/s between the runs' gate and the --set one; the record within memory of A")
+    d = os.path.join(os.path.abspath(out), "sg_record")
+    shutil.rmtree(d, ignore_errors=True)
+    sys.path.insert(0, os.path.join(root, "tools"))
+    import danger_replay  # noqa: E402  (the columns the tool reads, per pass: its COLUMNS and PASSES)
+    cols, passes = danger_replay.COLUMNS, danger_replay.PASSES
+    runs = []
+    for name, u_flag, v_flag, k_warn in (("sg_below_gate", 0.3, 2.0, A + n_fall - 1),
+                                         ("sg_at_utilisation", u_sat, 2.0, None), ("sg_at_gate", 0.3, gate, None)):
+        os.makedirs(os.path.join(d, name))
+        rows = []
+        for k in range(n_rec):
+            lean = k >= A
+            v = dict(saturated_f=float(k == A), saturated_r=float(k == A), phi=0.52 if lean else 0.0,
+                     phi_dot=1.0 if lean else 0.0, roll_imbalance=0.3 if lean else 0.0, force_imbalance=0.0,
+                     time_to_impact=0.3 if lean else 10.0, stops_beyond_impact=float(lean), kappa_r=0.0,
+                     speed=v_flag if k == A else 2.0, warn_lowside=0.0, warn_highside=0.0,
+                     warn_fall=float(k_warn is not None and k >= k_warn), u_f=u_flag if k == A else 0.3,
+                     u_r=u_flag if k == A else 0.3)
+            rows.append([k / rate] + [v[c] for p in passes for c in cols])
+        with open(os.path.join(d, name, "monitor.csv"), "w") as f:
+            f.write(",".join(["time [s]"] + [f"{p}_{c} [-]" for p in passes for c in cols]) + "\n")
+            f.writelines(",".join(repr(x) for x in r) + "\n" for r in rows)
+        with open(os.path.join(d, name, "truth.csv"), "w") as f:
+            f.write("time [s],F_rz [N]\n")
+            f.writelines(f"{k / rate!r},1000.0\n" for k in range(n_rec))
+        t_impact = 1.9  # s, after the warning
+        res = dict(detected=k_warn is not None, lead_s=t_impact - k_warn / rate if k_warn is not None else -1.0,
+                   first_class=2 if k_warn is not None else -1, wrong_class=False, onsets=int(k_warn is not None),
+                   early=0)
+        runs.append(dict(scenario=name, label="fall", split="tuning", t_impact_s=t_impact, t_cause_s=A / rate,
+                         cause_after_impact=False, truth_states=res, estimates={p: res for p in passes if p != "truth"}))
+    with open(os.path.join(d, "summary.json"), "w") as f:
+        json.dump({"runs": runs}, f)
+
+    g = replay(root, "validate", d, "--set", f"slip_min_speed={gate}")
+    print(g.stdout, end="")
+    check(g.returncode == 0 and all(f"{p:5s}: 3/3 runs match" in g.stdout for p in JUDGED),
+          f"SG record, --set slip_min_speed={gate}: every run matched in every judged pass, exit 0 (got "
+          f"{g.returncode}; stderr {g.stderr!r})")
+    o = replay(root, "validate", d)
+    check(o.returncode == 1 and all(f"{p:5s}: 2/3 runs match" in o.stdout and "first: sg_below_gate" in o.stdout
+                                    for p in JUDGED),
+          f"SG record at the runs' own gate: sg_below_gate alone differs (its flags read), exit 1 (got {o.returncode})")
 
 
 def main():
@@ -97,6 +171,7 @@ def main():
     missing = os.path.join(a.out, "no_such_directory")
     refused(root, "a missing directory", ["validate", missing],
             f"danger_replay.py: cannot read {os.path.join(missing, 'summary.json')!r}: ", "a moto danger --out directory")
+    slip_gate_removal(root, a.out)
     print(f"{len(failures)} failed" if failures else "all passed")
     return 1 if failures else 0
 
