@@ -1,11 +1,16 @@
 // Tests of the sampled models of the Kalman filters (estimator/src/observer/kalman_model.cpp;
 // docs/observer.md sec. 10.1): the noise mapping from the design weights to Qd and Rd, the
 // substep rule, the Jourdain model's f, g and Jacobians against the model functions, and the
-// fixed-size discretisation against van_loan / zoh and the reference flow (docs/observer.md sec. 10.6).
+// fixed-size discretisation against van_loan / zoh and the reference flow, and exp_discretize itself
+// without Phi against with it (docs/observer.md sec. 10.6).
 #define BOOST_TEST_MODULE kalman_model_test
 #include <boost/test/unit_test.hpp>
 
+#include <cmath>
+#include <limits>
+
 #include "check_close.hpp"
+#include "exp_discretize.hpp"  // estimator/src/observer: private to the filters (tests/estimator/CMakeLists.txt)
 #include "kalman_fixtures.hpp"
 #include "moto/estimator/linear/discretize.hpp"
 
@@ -107,6 +112,65 @@ BOOST_AUTO_TEST_CASE(exponential_discretization_matches_van_loan_and_zoh) {
       const double e_id = (Ni * (lhs - rhs)).norm() / (Ni * rhs).norm();
       BOOST_TEST_MESSAGE("  A Gamma h = (Phi - I) h: " << e_id);
       BOOST_CHECK_LE(e_id, 1e-11);
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(exp_discretize_without_phi_gives_the_same_bits_and_a_nan_phi) {
+  // want_phi false (the UKF's sigma-point prediction and the mean's step; exp_discretize.hpp) leaves out
+  // the last doubling's Phi(t)^2, which only Phi reads; every other output is the same operations in the
+  // same order, so Gamma (or Gamma c), Qd, the doublings and the series order are bit-for-bit those of
+  // want_phi true, and Phi is NaN in every entry (out.Phi is filled with zeros before, so a Phi left
+  // untouched fails). Stiff: the Jourdain Jacobian at 80 km/h off the equilibrium (||A dt||_1 ~ 1.6e4
+  // unbalanced, doublings k >= 1, the skipped squaring reached). Non-stiff: a dense 14 x 14 A of entries
+  // of at most 0.5 1/s at dt 0.005 s (||A dt||_1 <= 14 0.5 0.005 = 0.035: one short step, k = 0, the
+  // ladder not entered) and at dt 0.5 s (||A dt||_1 <= 3.5: k >= 1). Each with the vector c and with the
+  // Gamma matrix (c null).
+  const obs::DesignWeights w = test::consistency_weights();
+  const obs::JourdainKalmanModel m(test::gsxr1000(), ModelConfig{}, test::imu_set(), w);
+  const Equilibrium eq = straight_running_equilibrium(test::gsxr1000(), ModelConfig{}, units::kph_to_mps(80.0));
+  const State N = obs::nominal_state_scale(test::gsxr1000());
+  const State X = eq.X + 0.1 * N.cwiseProduct(State::LinSpaced(-1.0, 1.0));  // as the van Loan test's "off"
+  const Linearization lin = linearize(test::gsxr1000(), ModelConfig{}, X, eq.u);
+  const obs::detail::Mat14 Q = obs::process_weights(w);  // 14 x 14 [state unit^2 / s]
+  obs::detail::Mat14 A_mild;  // 14 x 14 [1/s], |A_ij| <= 0.5, not symmetric, no structure
+  for (int i = 0; i < ix::n; ++i)
+    for (int j = 0; j < ix::n; ++j) A_mild(i, j) = 0.5 * std::sin(1.0 + i + 2.0 * j);
+  const obs::detail::Vec14 c_mild = obs::detail::Vec14::LinSpaced(-1.0, 1.0);  // [state unit / s]
+  struct Example {
+    const char* name;
+    const obs::detail::Mat14& A;
+    double dt;  // [s]
+    const obs::detail::Vec14& c;
+    bool doubled;  // k >= 1 (else k = 0)
+  };
+  const Example examples[] = {{"stiff, Jacobian at 80 km/h", lin.A, m.dt(), lin.h0, true},
+                              {"non-stiff, dt 0.005 s", A_mild, 0.005, c_mild, false},
+                              {"non-stiff, dt 0.5 s", A_mild, 0.5, c_mild, true}};
+  const auto same = [](const auto& a, const auto& b) { return (a.array() == b.array()).all(); };
+  for (const Example& ex : examples) {
+    for (const bool with_c : {true, false}) {
+      const obs::detail::Vec14* c = with_c ? &ex.c : nullptr;
+      obs::detail::ExpDiscretization full, lean;
+      obs::detail::exp_discretize(ex.A, Q, ex.dt, c, true, full);
+      lean.Phi.setZero();
+      obs::detail::exp_discretize(ex.A, Q, ex.dt, c, false, lean);
+      BOOST_TEST_CONTEXT(ex.name << (with_c ? ", Gamma c" : ", Gamma matrix") << ": k " << full.squarings
+                                 << ", N_W " << full.terms) {
+        BOOST_TEST(full.squarings == lean.squarings);
+        BOOST_TEST(full.terms == lean.terms);
+        BOOST_TEST((full.squarings >= 1) == ex.doubled);
+        BOOST_TEST(same(full.Qd, lean.Qd));
+        if (with_c)
+          BOOST_TEST(same(full.Gamma_c, lean.Gamma_c));
+        else
+          BOOST_TEST(same(full.Gamma, lean.Gamma));
+        BOOST_TEST(full.Phi.allFinite());
+        BOOST_TEST(lean.Phi.array().isNaN().all());
+        // the outputs compared are not trivially equal: Qd is Q dt to first order, Gamma c nonzero
+        BOOST_TEST(full.Qd.norm() > 0.0);
+        if (with_c) BOOST_TEST(full.Gamma_c.norm() > 0.0);
+      }
     }
   }
 }
