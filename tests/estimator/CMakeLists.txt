@@ -23,7 +23,8 @@ moto_add_test(NAME ekf_test SOURCES observer/ekf_test.cpp LIBS moto::estimator_i
 moto_add_test(NAME ukf_test SOURCES observer/ukf_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME nis_health_test SOURCES observer/nis_health_test.cpp LIBS moto::estimator_io)
 moto_add_test(NAME kalman_model_test SOURCES observer/kalman_model_test.cpp LIBS moto::estimator_io)
-target_include_directories(kalman_model_test PRIVATE ${PROJECT_SOURCE_DIR}/estimator/src/observer)  # exp_discretize.hpp
+# exp_discretize.hpp is private to the filters (estimator/src/observer); the test calls it directly
+target_include_directories(kalman_model_test PRIVATE ${PROJECT_SOURCE_DIR}/estimator/src/observer)
 moto_add_test(NAME kalman_augmented_test SOURCES observer/kalman_augmented_test.cpp LIBS moto::estimator_io)
 
 moto_add_test(NAME model_data_test SOURCES model_data_test.cpp reference/jourdain_reference.cpp LIBS moto::estimator_io)
