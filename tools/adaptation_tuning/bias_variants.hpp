@@ -31,6 +31,18 @@ inline const std::vector<Variant>& all_variants() {
   return v;
 }
 
+/// The six biases of a draw (header): 6 entries [m/s^2 x3, rad/s x3], imu.toml's order.
+inline std::vector<double> bias_draw(std::uint64_t seed) {
+  std::vector<double> biases;
+  std::mt19937_64 g(seed);
+  for (int i = 0; i < 6; ++i) {
+    const double u = static_cast<double>(g() >> 11) * 0x1.0p-53;  // [0, 1)
+    const double b = i < 3 ? 0.03 : 0.003;                        // [m/s^2], [rad/s]
+    biases.push_back(b * (2.0 * u - 1.0));
+  }
+  return biases;
+}
+
 /// src (data/sensors/imu.toml) with the six biases replaced by the variant's draw (header), written to
 /// dir as imu_<name>.toml; biases gets the draw (6 entries [m/s^2 x3, rad/s x3]; empty for A, which
 /// returns src itself).
@@ -38,12 +50,7 @@ inline std::string sensor_file(const std::string& src, const std::filesystem::pa
                                std::vector<double>& biases) {
   biases.clear();
   if (!v.draw) return src;
-  std::mt19937_64 g(v.seed);
-  for (int i = 0; i < 6; ++i) {
-    const double u = static_cast<double>(g() >> 11) * 0x1.0p-53;  // [0, 1)
-    const double b = i < 3 ? 0.03 : 0.003;                        // [m/s^2], [rad/s]
-    biases.push_back(b * (2.0 * u - 1.0));
-  }
+  biases = bias_draw(v.seed);
   std::ifstream in(src);
   const std::filesystem::path path = dir / ("imu_" + v.name + ".toml");
   std::ofstream out(path);

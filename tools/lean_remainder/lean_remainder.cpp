@@ -18,16 +18,18 @@
 //   sweep    the accel_bias_y process weight times a factor: the f_y bias step's remaining fraction in
 //            the final window per schedule speed and the noise spread of the window means (sec. 11.10);
 //   rule     the ship rule of sec. 11.10 (rule_mode below; written before its runs): AUG_FILE, the
-//            candidate, against the shipped imu_aug.toml.
+//            candidate, against the shipped imu_aug.toml;
+//   expected rule E of sec. 11.11 (expected_mode below; the lead's, written before its runs): the
+//            accel_bias_y weight F x 1e-6, F in 1e3..2e4, against the shipped, by expected error.
 // AUG_FILE replaces data/augmentation/imu_aug.toml (predict, sweep, runs: a candidate).
 //
-// Usage (from anywhere): moto_lean_remainder OUT_DIR predict|sweep|runs|rule [AUG_FILE] [JOBS]
+// Usage (from anywhere): moto_lean_remainder OUT_DIR predict|sweep|runs|rule|expected [AUG_FILE] [JOBS]
 #include <cmath>
 #include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <fstream>
-#include <map>
+#include <array>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -35,6 +37,7 @@
 
 #include "../adaptation_tuning/bias_variants.hpp"
 #include "../standstill_calibration/imu_aug_rows.hpp"
+#include "bias_inputs.hpp"
 #include "moto/bridge/sensor_noise.hpp"
 #include "moto/bridge/standstill_calibration.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
@@ -45,6 +48,7 @@
 #include "moto/estimator/units.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/input_error.hpp"
+#include "moto/io/scenario_loader.hpp"
 #include "moto/io/sensor_loader.hpp"
 #include "moto/io/vehicle_loader.hpp"
 #include "moto/io/weights_loader.hpp"
@@ -58,7 +62,7 @@ namespace {
 const std::string kSource = MOTO_SOURCE_DIR;
 const std::string kImu = kSource + "/data/sensors/imu.toml";
 const std::vector<double> kSpeeds{50.0, 80.0, 100.0};  // [km/h] the suite's straights
-const char* kBiasNames[6] = {"f_x", "f_y", "f_z", "w_x", "w_y", "w_z"};  // imu.toml's bias order
+using tools::kBiasNames;  // imu.toml's bias order
 
 std::string read(const std::string& path) {
   std::ifstream in(path);
@@ -123,14 +127,18 @@ struct Design {
   obs::AugmentedDesign d;
   std::vector<Eigen::Index> keep;
 };
-Design design_at(double kph, const std::string& aug_file) {
+/// The suite's imu+aug design (gsxr1000.toml, imu.toml, data/weights/imu_aug.toml) at speed v [m/s] with
+/// augmentation a.
+Design design_with(const obs::Augmentation& a, double v) {
   const VehicleParams p = io::load_vehicle(kSource + "/data/vehicles/gsxr1000.toml");
   const SensorSet set = io::load_sensor_set(kImu);
-  const obs::Augmentation a = io::load_augmentation(aug_file);
   const obs::DesignWeights w = io::load_weights(kSource + "/data/weights/imu_aug.toml");
-  Design r{obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, units::kph_to_mps(kph), w), a), {}};
+  Design r{obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, v, w), a), {}};
   r.keep = obs::kept_states(r.d);
   return r;
+}
+Design design_at(double kph, const std::string& aug_file) {
+  return design_with(io::load_augmentation(aug_file), units::kph_to_mps(kph));
 }
 
 /// n samples of the noise of SensorNoise(set, 200 Hz, seed) (the bias removed).
@@ -141,24 +149,7 @@ std::vector<Eigen::VectorXd> ride_noise(const SensorSet& set, std::uint64_t seed
   return v;
 }
 
-int aug_index(const obs::AugmentedDesign& d, obs::Disturbance k) {
-  for (int i = 0; i < d.augmentation.size(); ++i)
-    if (d.augmentation.states[static_cast<std::size_t>(i)].kind == k) return ix::n + i;
-  return -1;
-}
-int channel_row(const obs::AugmentedDesign& d, const std::string& name) {
-  for (int i = 0; i < d.base.sensors.size(); ++i)
-    if (std::string(to_string(d.base.sensors.channels[static_cast<std::size_t>(i)].channel)) == name) return i;
-  return -1;
-}
-/// The state of a bias channel (w_x -> gyro_bias_x, ...) or -1 (no state: an output offset).
-int bias_state(const obs::AugmentedDesign& d, const std::string& ch) {
-  using obs::Disturbance;
-  const std::map<std::string, Disturbance> m{{"f_x", Disturbance::accel_bias_x}, {"f_y", Disturbance::accel_bias_y},
-                                             {"f_z", Disturbance::accel_bias_z}, {"w_x", Disturbance::gyro_bias_x},
-                                             {"w_y", Disturbance::gyro_bias_y},  {"w_z", Disturbance::gyro_bias_z}};
-  return aug_index(d, m.at(ch));
-}
+using tools::aug_index;
 
 void print_row(const char* what, const Eigen::VectorXd& e, int by) {
   std::printf("  %-34s phi %+8.4f deg  F_fy %+7.3f N  F_ry %+7.3f N  b_y err %+9.5f m/s^2\n", what,
@@ -215,10 +206,7 @@ int predict_mode(const std::string& aug_file) {
         const std::string ch = kBiasNames[i];
         const double b = bias[static_cast<std::size_t>(i)];
         Eigen::VectorXd e0 = Eigen::VectorXd::Zero(n), o = Eigen::VectorXd::Zero(m);
-        const int s = bias_state(d, ch);
-        const bool calibrated = s >= 0 && calibrated_state[static_cast<std::size_t>(s)];
-        if (s >= 0) e0(s) = calibrated ? 0.0 : -b;  // start (0 or b_hat = b + resid) minus truth b; resid below
-        else o(channel_row(d, ch)) = b;             // no state: an output offset
+        const bool calibrated = tools::add_bias_input(d, ch, b, calibrated_state, e0, o);  // resid below
         const Eigen::VectorXd e = obs::time_varying_window_error(D.d, g, e0, o, {}, kWindow);
         total += e;
         print_row((ch + " bias " + std::to_string(b) + (calibrated ? " (calibrated)" : "")).c_str(), e, by);
@@ -257,10 +245,7 @@ int sweep_mode(const std::string& aug_file) {
       if (st.kind == obs::Disturbance::accel_bias_y) st.process_weight *= f;
     bool all = true;
     for (double kph : {30.0, 50.0, 80.0, 100.0, 130.0}) {
-      const VehicleParams p = io::load_vehicle(kSource + "/data/vehicles/gsxr1000.toml");
-      const obs::DesignWeights w = io::load_weights(kSource + "/data/weights/imu_aug.toml");
-      Design D{obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, units::kph_to_mps(kph), w), a), {}};
-      D.keep = obs::kept_states(D.d);
+      const Design D = design_with(a, units::kph_to_mps(kph));
       const int n = D.d.states(), m = set.size(), N = 3001;
       Eigen::VectorXd resid;
       std::vector<bool> cal;
@@ -497,6 +482,201 @@ int rule_mode(const fs::path& out, const std::string& candidate, int jobs) {
   return 0;
 }
 
+// --------------------------------------------------------------------------------------------- expected
+
+/// Rule E of docs/observer.md sec. 11.11 (the lead's, written before its runs): the accel_bias_y process
+/// weight F x 1e-6 (m/s^2)^2/s, F in kFactors (1: the shipped file, the reference), judged by
+///   straights  the RMS over M = 200 paired draws (seeds 20261300..20261499) of the linear prediction's
+///              final-window static lean, F_fy, F_ry at scenarios/paper's and scenarios/tuning's three
+///              straights; each draw's biases from bias_variants.hpp's generator (tools::bias_draw, the
+///              one of sec. 11.5's draws: each bias uniform in +-1.5x imu.toml's largest of its kind), its
+///              ride noise and calibration residual from the seed the suite gives that straight on the
+///              realistic plant (bridge::run_noise_seed(straight, "realistic", draw seed));
+///   overtaking scenarios/paper's overtaking_100kph through the suite on the matched and realistic plants,
+///              N = 10 draws (seeds 20261500..20261509; sensors and suite seed as sec. 11.10's rule (d)):
+///              the means over the draws of |static lean|, |static F_ry| and the RMSE of lean, F_fy, F_ry.
+/// (1)..(3) are applied here; (4), the claim verdicts of `moto paper`, is a separate run.
+const std::vector<double> kFactors{1.0, 1e3, 2e3, 5e3, 1e4, 2e4};  // [-] F; 1 the shipped file
+constexpr std::uint64_t kStraightSeed0 = 20261300, kOvertakingSeed0 = 20261500;
+constexpr int kStraightDraws = 200, kOvertakingDraws = 10;
+constexpr double kOvertakingRatio = 1.2;  // (3): sec. 11.10's rule (b) factor
+constexpr double kChoiceTie = 0.001;      // [deg] the choice's tie (smaller F)
+
+/// base (an augmentation file) with accel_bias_y's process_weight F x 1e-6 (m/s^2)^2/s, in dir; its path.
+std::string candidate_file(const fs::path& dir, const std::string& base, double F) {
+  std::istringstream in(read(base));
+  std::ostringstream out;
+  bool in_by = false;
+  int replaced = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("kind = ", 0) == 0) in_by = line.find("\"accel_bias_y\"") != std::string::npos;
+    if (in_by && line.rfind("process_weight = ", 0) == 0) {
+      char v[128];
+      std::snprintf(v, sizeof v, "process_weight = %.6g  # (m/s^2)^2/s: rule E candidate F = %g", F * 1e-6, F);
+      line = v;
+      ++replaced;
+      in_by = false;
+    }
+    out << line << "\n";
+  }
+  if (replaced != 1) throw std::runtime_error(base + ": expected one accel_bias_y process_weight line");
+  char name[64];
+  std::snprintf(name, sizeof name, "imu_aug_F%g.toml", F);
+  const fs::path p = dir / name;
+  write(p, out.str());
+  return p.string();
+}
+
+/// imu.toml's set with the six biases (imu.toml's order) replaced.
+SensorSet with_biases(const std::vector<double>& bias) {
+  SensorSet set = io::load_sensor_set(kImu);
+  for (int i = 0; i < 6; ++i)
+    for (ChannelSpec& c : set.channels)
+      if (std::string(to_string(c.channel)) == kBiasNames[i]) c.bias = bias[static_cast<std::size_t>(i)];
+  return set;
+}
+
+/// One draw's inputs to the prediction at one straight: e0 (n), o (m), the noise (samples x m) and P_0.
+struct DrawInput {
+  Eigen::VectorXd e0, o;
+  std::vector<Eigen::VectorXd> noise;
+  Eigen::MatrixXd P0;
+};
+
+/// The straights' table and per candidate the mean over the straights of the RMS lean (returned).
+std::vector<std::array<Eigen::Vector3d, 6>> expected_straights(const std::vector<obs::Augmentation>& cand,
+                                                               const std::vector<std::string>& straights) {
+  std::vector<std::array<Eigen::Vector3d, 6>> rms(cand.size());  // [candidate][straight]: lean deg, F_fy N, F_ry N
+  for (std::size_t s = 0; s < straights.size(); ++s) {
+    const io::ScenarioSpec spec = io::load_scenario_spec(kSource + "/" + straights[s]);
+    if (spec.sample_rate != 200.0) throw std::runtime_error(straights[s] + ": the prediction's noise is 200 Hz");
+    // The draws' inputs, the same for every candidate (their state layout is the shipped design's).
+    const Design D0 = design_with(cand[0], spec.estimation.design_speed);
+    const int n = D0.d.states(), m = static_cast<int>(D0.d.model.C.rows());
+    const int N = static_cast<int>(std::lround(spec.duration / D0.d.dt)) + 1;
+    std::vector<DrawInput> in;
+    for (int k = 0; k < kStraightDraws; ++k) {
+      const std::uint64_t draw = kStraightSeed0 + static_cast<std::uint64_t>(k);
+      const std::vector<double> bias = tools::bias_draw(draw);
+      const SensorSet set = with_biases(bias);
+      const std::uint64_t seed = bridge::run_noise_seed(spec.name, "realistic", draw);
+      DrawInput x;
+      std::vector<bool> calibrated;
+      x.P0 = calibrated_prior(D0.d, cand[0], set, seed, bias, x.e0, calibrated);  // x.e0: the residual
+      x.o = Eigen::VectorXd::Zero(m);
+      for (int i = 0; i < 6; ++i) tools::add_bias_input(D0.d, kBiasNames[i], bias[static_cast<std::size_t>(i)], calibrated, x.e0, x.o);
+      x.noise = ride_noise(set, seed, N);
+      in.push_back(std::move(x));
+    }
+    for (std::size_t c = 0; c < cand.size(); ++c) {
+      const Design D = design_with(cand[c], spec.estimation.design_speed);
+      if (D.d.states() != n) throw std::runtime_error("candidate state layout differs");
+      const obs::TimeVaryingGains g = obs::time_varying_gains(D.d, in[0].P0, N);
+      std::vector<Eigen::Vector3d> x;
+      for (const DrawInput& d : in) {
+        // P_0 is the calibration's sigma_0 (noise densities and duration), the same for every draw.
+        if (d.P0 != in[0].P0) throw std::runtime_error("the calibrated P_0 differs between draws");
+        const Eigen::VectorXd e = obs::time_varying_window_error(D.d, g, d.e0, d.o, d.noise, spec.estimation.final_window);
+        x.emplace_back(e(ix::phi) / units::kDeg, e(ix::F_fy), e(ix::F_ry));
+      }
+      rms[c][s] = tools::rms_over_draws(x);
+    }
+    std::fprintf(stderr, "expected: %s done\n", spec.name.c_str());
+  }
+  return rms;
+}
+
+int expected_mode(const fs::path& out, const std::string& base, int jobs) {
+  const std::vector<std::string> straights{"scenarios/paper/straight_50kph.toml",  "scenarios/paper/straight_80kph.toml",
+                                           "scenarios/paper/straight_100kph.toml", "scenarios/tuning/straight_60kph.toml",
+                                           "scenarios/tuning/straight_90kph.toml", "scenarios/tuning/straight_100kph_tuning.toml"};
+  std::vector<std::string> files;
+  std::vector<obs::Augmentation> cand;
+  for (double F : kFactors) {
+    files.push_back(F == 1.0 ? base : candidate_file(out, base, F));
+    cand.push_back(io::load_augmentation(files.back()));
+  }
+  std::printf("rule E (docs/observer.md sec. 11.11), base %s\n\n", base.c_str());
+  const auto rms = expected_straights(cand, straights);
+  std::printf("straights: RMS over %d paired draws (seeds %llu..%llu) of the predicted static error\n\n"
+              "| F | straight | RMS lean [deg] | RMS F_fy [N] | RMS F_ry [N] |\n|---|---|---|---|---|\n",
+              kStraightDraws, static_cast<unsigned long long>(kStraightSeed0),
+              static_cast<unsigned long long>(kStraightSeed0 + kStraightDraws - 1));
+  std::vector<double> mean_lean(cand.size(), 0.0);
+  for (std::size_t c = 0; c < cand.size(); ++c) {
+    for (std::size_t s = 0; s < straights.size(); ++s) {
+      std::printf("| %g | %s | %.4f | %.3f | %.3f |\n", kFactors[c], fs::path(straights[s]).stem().c_str(), rms[c][s](0),
+                  rms[c][s](1), rms[c][s](2));
+      mean_lean[c] += rms[c][s](0) / static_cast<double>(straights.size());
+    }
+  }
+  std::printf("\n| F | mean RMS lean over the six straights [deg] |\n|---|---|\n");
+  for (std::size_t c = 0; c < cand.size(); ++c) std::printf("| %g | %.4f |\n", kFactors[c], mean_lean[c]);
+  std::fflush(stdout);
+
+  // Overtaking: [candidate][plant matched, realistic] sums of |lean|, |F_ry|, RMSE lean, F_fy, F_ry.
+  std::vector<std::array<std::array<double, 5>, 2>> ov(cand.size(), {{{0, 0, 0, 0, 0}, {0, 0, 0, 0, 0}}});
+  const std::array<std::string, 2> plants{"matched", "realistic"};
+  for (int k = 0; k < kOvertakingDraws; ++k) {
+    const tools::Variant v{"O" + std::to_string(k), kOvertakingSeed0 + static_cast<std::uint64_t>(k), true};
+    std::vector<double> bias;
+    const std::string sensors = tools::sensor_file(kImu, out, v, bias);
+    for (std::size_t c = 0; c < cand.size(); ++c) {
+      char tag[64];
+      std::snprintf(tag, sizeof tag, "%s_F%g", v.name.c_str(), kFactors[c]);
+      const std::vector<RuleRow> r = rule_run(out, tag, "scenarios/paper", {"overtaking_100kph"}, files[c], sensors, v.seed, jobs);
+      if (r.size() != 2) throw std::runtime_error("overtaking: expected two runs");
+      for (const RuleRow& u : r) {
+        const std::size_t p = u.plant == plants[0] ? 0 : 1;
+        const double x[5] = {std::abs(u.phi), std::abs(u.F_ry), u.phi_rms, u.F_fy_rms, u.F_ry_rms};
+        for (int q = 0; q < 5; ++q) ov[c][p][static_cast<std::size_t>(q)] += x[q] / kOvertakingDraws;
+      }
+    }
+    std::fprintf(stderr, "expected: overtaking draw %d done\n", k);
+  }
+  std::printf("\novertaking_100kph: means over %d draws (seeds %llu..%llu) through the suite\n\n"
+              "| F | plant | static lean [deg] | static F_ry [N] | RMSE lean [deg] | RMSE F_fy [N] | RMSE F_ry [N] |\n"
+              "|---|---|---|---|---|---|---|\n",
+              kOvertakingDraws, static_cast<unsigned long long>(kOvertakingSeed0),
+              static_cast<unsigned long long>(kOvertakingSeed0 + kOvertakingDraws - 1));
+  for (std::size_t c = 0; c < cand.size(); ++c)
+    for (std::size_t p = 0; p < 2; ++p)
+      std::printf("| %g | %s | %.4f | %.3f | %.4f | %.3f | %.3f |\n", kFactors[c], plants[p].c_str(), ov[c][p][0], ov[c][p][1],
+                  ov[c][p][2], ov[c][p][3], ov[c][p][4]);
+
+  // The rule, mechanically; candidate 0 is the shipped file.
+  std::printf("\n| F | (1) | (2) | (3) | passes (1)-(3) |\n|---|---|---|---|---|\n");
+  int chosen = -1;
+  for (std::size_t c = 1; c < cand.size(); ++c) {
+    bool r1 = mean_lean[c] < mean_lean[0], r2 = true, r3 = true;
+    std::string why;
+    for (std::size_t s = 0; s < straights.size(); ++s) {
+      const std::string st = fs::path(straights[s]).stem().string();
+      if (rms[c][s](0) > rms[0][s](0)) { r1 = false; why += " (1) " + st; }
+      if (rms[c][s](1) > rms[0][s](1) || rms[c][s](2) > rms[0][s](2)) { r2 = false; why += " (2) " + st; }
+    }
+    if (!(mean_lean[c] < mean_lean[0])) why += " (1) mean";
+    const char* q_names[5] = {"static lean", "static F_ry", "RMSE lean", "RMSE F_fy", "RMSE F_ry"};
+    for (std::size_t p = 0; p < 2; ++p)
+      for (std::size_t q = 0; q < 5; ++q)
+        if (ov[c][p][q] > kOvertakingRatio * ov[0][p][q]) {
+          r3 = false;
+          char b[96];
+          std::snprintf(b, sizeof b, " (3) %s %s %.2fx", plants[p].c_str(), q_names[q], ov[c][p][q] / ov[0][p][q]);
+          why += b;
+        }
+    const bool pass = r1 && r2 && r3;
+    std::printf("| %g | %s | %s | %s | %s%s |\n", kFactors[c], r1 ? "pass" : "FAIL", r2 ? "pass" : "FAIL", r3 ? "pass" : "FAIL",
+                pass ? "yes" : "no:", why.c_str());
+    // Smallest mean RMS lean; within kChoiceTie the smaller F (kFactors ascends, so the earlier one).
+    if (pass && (chosen < 0 || mean_lean[c] < mean_lean[static_cast<std::size_t>(chosen)] - kChoiceTie)) chosen = static_cast<int>(c);
+  }
+  if (chosen < 0) std::printf("\nno candidate passes (1)-(3): imu_aug.toml stays as it is\n");
+  else std::printf("\nchosen by (1)-(3): F = %g (mean RMS lean %.4f deg); (4), moto paper's imu+aug claim verdicts, to be checked\n",
+                   kFactors[static_cast<std::size_t>(chosen)], mean_lean[static_cast<std::size_t>(chosen)]);
+  return 0;
+}
+
 int parse_jobs(const std::string& text) {
   if (text.empty() || text.size() > 4 || text.find_first_not_of("0123456789") != std::string::npos) return 0;
   return std::stoi(text);
@@ -506,8 +686,8 @@ int parse_jobs(const std::string& text) {
 
 int main(int argc, char** argv) {
   const std::string mode = argc > 2 ? argv[2] : "";
-  if (argc < 3 || argc > 5 || (mode != "predict" && mode != "runs" && mode != "sweep" && mode != "rule")) {
-    std::fprintf(stderr, "moto_lean_remainder: usage: moto_lean_remainder OUT_DIR predict|sweep|runs|rule [AUG_FILE] [JOBS]\n");
+  if (argc < 3 || argc > 5 || (mode != "predict" && mode != "runs" && mode != "sweep" && mode != "rule" && mode != "expected")) {
+    std::fprintf(stderr, "moto_lean_remainder: usage: moto_lean_remainder OUT_DIR predict|sweep|runs|rule|expected [AUG_FILE] [JOBS]\n");
     return 2;
   }
   const std::string aug = argc > 3 ? argv[3] : kSource + "/data/augmentation/imu_aug.toml";
@@ -527,6 +707,7 @@ int main(int argc, char** argv) {
     if (mode == "predict") return predict_mode(aug);
     if (mode == "sweep") return sweep_mode(aug);
     if (mode == "rule") return rule_mode(fs::absolute(out), aug, jobs);
+    if (mode == "expected") return expected_mode(fs::absolute(out), aug, jobs);
     return runs_mode(fs::absolute(out), aug, jobs);
   } catch (const InputError& e) {
     std::fprintf(stderr, "moto_lean_remainder: %s\n", e.what());
