@@ -733,6 +733,9 @@ moto_add_test(NAME standstill_calibration_test SOURCES standstill_calibration_te
 # the time-varying filter's linear static response against Jourdain-plant straights through the suite (no
 # Simbody), one input at a time, and the accel_bias_y weight's requirement.
 moto_add_test(NAME lean_remainder_test SOURCES lean_remainder_test.cpp LIBS moto::suite moto::estimator_io)
+# Rule E's expected error (docs/observer.md sec. 11.11): the bias inputs of moto_lean_remainder's prediction
+# (tools/lean_remainder/bias_inputs.hpp) and the RMS over draws, hand-computed and in closed form.
+moto_add_test(NAME lean_expected_test SOURCES lean_expected_test.cpp LIBS moto::estimator_io)
 
 # moto estimate --standstill's record (docs/observer.md sec. 11.9): the suite's calibration, every refusal.
 moto_add_test(NAME standstill_record_test SOURCES standstill_record_test.cpp LIBS moto::bridge moto::estimator_io)
