@@ -543,9 +543,11 @@ struct DrawInput {
   Eigen::MatrixXd P0;
 };
 
-/// The straights' table and per candidate the mean over the straights of the RMS lean (returned).
+/// Per candidate and straight (six scenario files, relative to the source tree) the RMS over the draws of
+/// the predicted static lean [deg], F_fy [N], F_ry [N].
 std::vector<std::array<Eigen::Vector3d, 6>> expected_straights(const std::vector<obs::Augmentation>& cand,
                                                                const std::vector<std::string>& straights) {
+  if (straights.size() != 6) throw std::runtime_error("rule E has six straights");
   std::vector<std::array<Eigen::Vector3d, 6>> rms(cand.size());  // [candidate][straight]: lean deg, F_fy N, F_ry N
   for (std::size_t s = 0; s < straights.size(); ++s) {
     const io::ScenarioSpec spec = io::load_scenario_spec(kSource + "/" + straights[s]);
