@@ -360,42 +360,47 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
 // and the opt-in adaptive process noise (data/augmentation/imu_aug_adaptive.toml, sec. 11.2) against
 // the fixed Qd, on the realistic straights and (fixed Qd and adaptive) the overtaking, same seed, so
 // the same IMU stream: every comparison is between runs of one stream, exact, no noise spread.
-// Fixed Qd against steady, measured: time-varying -0.196 / -0.240 / -0.328 deg, F_fy 4.31 / 5.20 /
-// 7.36 N, F_ry 5.11 / 6.30 / 8.71 N at 50 / 80 / 100 km/h; steady -0.280 / -0.318 / -0.387 deg,
-// 5.23 / 5.89 / 7.64 N, 7.22 / 8.19 / 10.09 N. The cause is the design's own process weights, not the
+// Both files carry the shipped accel_bias_y weight 5e-3 (m/s^2)^2/s (rule E, sec. 11.11); the figures
+// before it (1e-6) are sec. 11.1's, 11.2's and 11.9's history.
+// Fixed Qd against steady, measured: time-varying -0.143 / -0.189 / -0.275 deg, F_fy 3.70 / 4.72 /
+// 6.95 N, F_ry 3.76 / 5.04 / 7.46 N at 50 / 80 / 100 km/h; steady -0.140 / -0.189 / -0.268 deg,
+// 3.65 / 4.80 / 6.87 N, 3.68 / 5.06 / 7.29 N. The cause is the design's own process weights, not the
 // plant: under Q (1 per base state but v_x, whose weight is 1e-3, data/weights/imu_aug.toml) the
-// filter's own a-posteriori sigma of the lean after 15 s is 16..17 deg and the lateral bias barely
-// leaves its prior (augmented_tv_observer_test: on the model itself, noise free, the same biases
-// leave -0.171 / -0.254 / -0.312 deg). Asserted: both gains miss the lateral musts (the smallest
-// miss, 4.31 N against 2 N, is 2.2x the bound, 0.196 deg 3.9x: far outside any noise spread of the
-// final-window mean, no tolerance question), the time-varying gain's lean and lateral-force errors
-// are smaller than the steady gain's at every speed, and it keeps the longitudinal musts.
+// filter's own a-posteriori sigma of the lean after 15 s is 16..17 deg (augmented_tv_observer_test: on
+// the model itself, noise free, the same biases leave -0.119 / -0.199 / -0.255 deg). Asserted: both
+// gains miss the lateral musts (the smallest miss, 3.65 N against 2 N, is 1.8x the bound, 0.140 deg
+// 2.8x: far outside any noise spread of the final-window mean, no tolerance question), and it keeps
+// the longitudinal musts. The time-varying gain's lean and lateral-force errors are no longer below
+// the steady gain's at every speed (they were with the weight before): above them at 50 and 100 km/h
+// (by 2..3 %: lean 0.143 / 0.140, 0.275 / 0.268 deg), asserted so; at 80 km/h below by 0.2 / 1.6 / 0.4 %
+// (lean, F_fy, F_ry), a comparison this one stream decides in its later digits: not pinned.
 // The opt-in adaptation (its values fixed on scenarios/tuning, these are claim runs), measured: lean
-// -0.000 / -0.095 / -0.250 deg, F_fy +0.03 / +2.36 / +6.33 N, F_ry +0.00 / +2.48 / +6.63 N. Asserted:
+// -0.000 / -0.095 / -0.261 deg, F_fy +0.03 / +2.35 / +6.42 N, F_ry +0.00 / +2.47 / +6.87 N. Asserted:
 // the file's disturbances are imu_aug.toml's (only [adaptation] differs); its lean and lateral-force
 // errors are below the fixed Qd's at every straight (a broken adaptation, s stuck at 1, gives the
 // fixed Qd's figures and fails; this holds for data/sensors/imu.toml's w_y and f_z biases, which the
 // augmentation does not estimate: with new bias draws the adaptation lost 8 of 12 tuning straights,
 // docs/observer.md sec. 11.3); the lateral musts met at 50 km/h only (the smallest margin, F_fy
-// 2.36 N against 2 N at 80 km/h, is a verdict of this one stream); the longitudinal musts kept. The
-// overtaking loses: lean RMSE 0.676 against 0.492 deg, 1.37x (F_fy 15.1 against 9.8 N, F_ry 22.7
-// against 19.2 N). The ratio is bracketed in (1.2, 1.5): above 1.2 is the statement that the tuning
+// 2.35 N against 2 N at 80 km/h, is a verdict of this one stream); the longitudinal musts kept. The
+// overtaking loses: lean RMSE 0.672 against 0.446 deg, 1.51x (F_fy 15.2 against 9.4 N, F_ry 22.5
+// against 18.3 N). The ratio was bracketed in (1.2, 1.5): above 1.2 is the statement that the tuning
 // criterion (<= 1.2x, met on the tuning manoeuvres) is missed on this claim manoeuvre, so a fix
-// fails the test on purpose and must update sec. 11.2; below 1.5 catches a further loss (the run is
-// deterministic, so any move of 0.13 in the ratio is a change of the code, not noise; 1.5 stays below
-// the matched plant's 1.62x, the larger loss documented). The adaptation's record (RunSummary::adaptation,
-// metrics.json "adaptation"), measured: overtaking 691 alarms (2 resets), the last at 8.705 s, s at
-// the floor 0 % of the final window; straight 100 km/h 4 alarms, the last at 10.635 s, floor 30 % of
-// the final window; 50 and 80 km/h no alarm, floor 100 %. Asserted as measured (one stream).
+// fails the test on purpose and must update sec. 11.2; below 1.5 was to catch a further loss, and with
+// the shipped weight the ratio is 1.508, above it: the bound is kept and the assertion states the
+// measured side of it (ratio > 1.5; sec. 11.2 says the claim is not met). The adaptation's record
+// (RunSummary::adaptation, metrics.json "adaptation"), measured: overtaking 691 alarms (2 resets), the
+// last at 8.705 s, s at the floor 0 % of the final window; straight 100 km/h 4 alarms, the last at
+// 10.635 s, floor 30 % of the final window; 50 and 80 km/h no alarm, floor 100 %. Asserted as measured
+// (one stream).
 //
 // The time-varying gain, the steady gain and the adaptation are compared without the standstill
 // calibration (imu_aug.toml without [calibration], the opt-in file has none either). The shipped default
 // with it (docs/observer.md sec. 11.9) is run on the same scenarios and asserted as measured (one stream):
-// the lean must not met at 50 / 80 / 100 km/h (-0.080 / -0.058 / -0.082 deg), F_fy < 2 N met at all three
-// (1.26 / 0.46 / 1.04 N), F_ry < 2 N met at 80 km/h (2.01 / 1.40 / 2.02 N: at 50 / 100 km/h a miss of
-// 0.01 / 0.02 N, not pinned as a verdict, only within 0.25 N of the must), each lateral static error
-// below the uncalibrated one's, the longitudinal musts kept, and the overtaking's lean, F_fy, F_ry RMSE
-// within the ship rule's 1.2x of the uncalibrated (measured 0.80 / 0.76 / 0.91x).
+// the lean must met at 50 / 80 / 100 km/h (-0.026 / -0.008 / -0.032 deg, the smallest margin 0.018 deg at
+// 100 km/h), F_fy < 2 N met at all three (0.66 / 0.04 / 0.72 N), F_ry < 2 N met at all three (0.66 / 0.18 /
+// 0.85 N), each lateral static error below the uncalibrated one's, the longitudinal musts kept, and the
+// overtaking's lean, F_fy, F_ry RMSE within the ship rule's 1.2x of the uncalibrated (measured 0.80 / 0.76 /
+// 0.92x).
 BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_opt_in_adaptation) {
   const std::vector<std::string> sc{"straight_50kph", "straight_80kph", "straight_100kph", "overtaking_100kph"};
   suite::SuiteOptions o = realistic_options(sc, "tv_");
@@ -425,16 +430,9 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
     }
     for (const int st : {int(ix::phi), int(ix::F_fy), int(ix::F_ry)})
       BOOST_TEST(std::abs(m[st].static_error) < std::abs(u[st].static_error), name << " state " << st);
-    BOOST_TEST(std::abs(m[ix::phi].static_error) > 0.05 * units::kDeg, name);  // the lean must: not met
+    BOOST_TEST(std::abs(m[ix::phi].static_error) < 0.05 * units::kDeg, name);  // the lean must: met
     BOOST_TEST(std::abs(m[ix::F_fy].static_error) < 2.0, name);                // F_fy: met
-    // F_ry < 2 N: met at 80 km/h (1.40 N, 0.6 N inside). At 50 / 100 km/h it misses by 0.01 / 0.02 N
-    // (2.01 / 2.02 N, 0.5..1 %), a knife edge no derived tolerance here covers (a change in the filter's
-    // later digits flips it): there the verdict is not pinned, only that F_ry stays within the ship rule's
-    // force tie margin (0.25 N, docs/observer.md sec. 11.9) of the must.
-    if (name == "straight_80kph")
-      BOOST_TEST(std::abs(m[ix::F_ry].static_error) < 2.0, name);
-    else
-      BOOST_TEST(std::abs(m[ix::F_ry].static_error) < 2.0 + 0.25, name);
+    BOOST_TEST(std::abs(m[ix::F_ry].static_error) < 2.0, name);                // F_ry: met
     BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0);
     BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0);
     BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3);
@@ -487,7 +485,7 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
                          << am[ix::phi].rmse / units::kDeg << ") deg, ratio " << ratio << ", F_fy " << m[ix::F_fy].rmse << " ("
                          << am[ix::F_fy].rmse << ") N, F_ry " << m[ix::F_ry].rmse << " (" << am[ix::F_ry].rmse << ") N");
       BOOST_TEST(ratio > 1.2);
-      BOOST_TEST(ratio < 1.5);
+      BOOST_TEST(ratio > 1.5);  // measured 1.508: above the former bracket's 1.5 (header)
       // s held at 1 by the lane change (5..8 s), the last alarm before the final window (10..12 s),
       // and s not yet at the floor in it (the fall takes T_w + T_f ln(1/s_min) = 4 s): measured.
       BOOST_TEST(a.adaptation.alarms > 0);
@@ -527,7 +525,9 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
                        << n[ix::F_fx].static_error << "; " << am[ix::F_fx].static_error << ") N, F_rx " << m[ix::F_rx].static_error
                        << " (" << n[ix::F_rx].static_error << "; " << am[ix::F_rx].static_error << ") N");
     for (const int st : {int(ix::phi), int(ix::F_fy), int(ix::F_ry)}) {
-      BOOST_TEST(std::abs(m[st].static_error) < std::abs(n[st].static_error), name << " state " << st);
+      // time-varying above steady at 50 and 100 km/h, not pinned at 80 km/h (header)
+      if (name != "straight_80kph")
+        BOOST_TEST(std::abs(m[st].static_error) > std::abs(n[st].static_error), name << " state " << st);
       BOOST_TEST(std::abs(am[st].static_error) < std::abs(m[st].static_error), name << " state " << st << " (adaptive)");
     }
     BOOST_TEST(std::abs(m[ix::phi].static_error) > 0.05 * units::kDeg);  // lateral musts not met

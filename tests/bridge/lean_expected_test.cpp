@@ -77,7 +77,11 @@ BOOST_AUTO_TEST_CASE(expected_error_of_pure_fy_bias_draws_is_the_unit_response_t
   unit0(by) = -1.0;
   const Eigen::VectorXd r = obs::time_varying_window_error(d, g, unit0, Eigen::VectorXd::Zero(m), {}, kWindow);
   const Eigen::Vector3d r3(r(ix::phi) / units::kDeg, r(ix::F_fy), r(ix::F_ry));
-  BOOST_REQUIRE(std::abs(r3(0)) > 1.0);  // sec. 11.10: 4.4 deg per m/s^2 at 80 km/h with the shipped weight
+  // The response is not ~0, so the relative checks below are not of zeros: measured 0.98 deg per m/s^2 at
+  // 80 km/h with the shipped weight 5e-3 (sec. 11.11; 4.4 with the weight before, 1e-6, sec. 11.10);
+  // required above a tenth of that, still ~1e9 times the recursion's rounding.
+  BOOST_TEST_MESSAGE("lean per m/s^2 of f_y bias at 80 km/h: " << r3(0) << " deg, F_fy " << r3(1) << " N, F_ry " << r3(2) << " N");
+  BOOST_REQUIRE(std::abs(r3(0)) > 0.1);
   const std::vector<double> b{-0.015, 0.03, 0.004, -0.021};  // [m/s^2] f_y biases, the others 0
   std::vector<Eigen::Vector3d> x;
   double s2 = 0.0;

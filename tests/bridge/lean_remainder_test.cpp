@@ -91,11 +91,13 @@ suite::SuiteResult jourdain_run(const std::string& scenario, const std::string& 
 // Why the f_y bias is the remainder's cause, and the sweep's reading (docs/observer.md sec. 11.10): a step of
 // the f_y bias (truth 1 m/s^2, the filter starting at 0 with the calibrated prior) leaves, as the
 // final-window mean of its error, more than a third of it at every schedule speed 30..130 km/h with the
-// shipped accel_bias_y weight (1e-6 (m/s^2)^2/s; 0.36..0.58 measured: a lean of 4.0..4.8 deg per m/s^2
-// of bias), at most e^-3 with the candidate's 2e-2 (m/s^2)^2/s (b_x's requirement, data/weights/imu_aug.toml),
+// weight before rule E (1e-6 (m/s^2)^2/s; 0.36..0.58 measured: a lean of 4.0..4.8 deg per m/s^2 of bias),
+// at most e^-3 with sec. 11.10's candidate 2e-2 (m/s^2)^2/s (b_x's requirement, data/weights/imu_aug.toml),
 // and more than e^-3 at 130 km/h with the grid's next lower 1e-2 (0.072): 2e-2 is the smallest of the grid.
-// The candidate did not pass its ship rule (sec. 11.10), so the shipped weight stays.
-BOOST_AUTO_TEST_CASE(fy_bias_step_is_left_by_the_shipped_weight_and_settled_by_the_candidates) {
+// That candidate did not pass its ship rule (sec. 11.10); rule E (sec. 11.11) chose 5e-3, the shipped weight:
+// it leaves less than a third at every speed (0.042 / 0.054 / 0.082 / 0.109 / 0.164 at 30 / 50 / 80 / 100 /
+// 130 km/h) and, being below 1e-2, more than e^-3 at 130 km/h: it does not meet b_x's requirement either.
+BOOST_AUTO_TEST_CASE(fy_bias_step_is_left_by_the_weight_before_rule_e_and_less_by_the_shipped_one) {
   const obs::Augmentation shipped = io::load_augmentation(test::source_path(kAug));
   const auto with_weight = [&](double q) {
     obs::Augmentation a = shipped;
@@ -119,9 +121,13 @@ BOOST_AUTO_TEST_CASE(fy_bias_step_is_left_by_the_shipped_weight_and_settled_by_t
   };
   bool lower_misses = false;
   for (double kph : {30.0, 50.0, 80.0, 100.0, 130.0}) {
-    const double l_shipped = left(kph, shipped), l_candidate = left(kph, with_weight(2e-2)), l_lower = left(kph, with_weight(1e-2));
-    BOOST_TEST_MESSAGE(kph << " km/h: left " << l_shipped << " (shipped), " << l_candidate << " (2e-2), " << l_lower << " (1e-2)");
-    BOOST_TEST(l_shipped > 1.0 / 3.0);
+    const double l_shipped = left(kph, shipped), l_before = left(kph, with_weight(1e-6));
+    const double l_candidate = left(kph, with_weight(2e-2)), l_lower = left(kph, with_weight(1e-2));
+    BOOST_TEST_MESSAGE(kph << " km/h: left " << l_shipped << " (shipped), " << l_before << " (1e-6), " << l_candidate << " (2e-2), "
+                           << l_lower << " (1e-2)");
+    BOOST_TEST(l_before > 1.0 / 3.0);
+    BOOST_TEST(std::abs(l_shipped) < 1.0 / 3.0);
+    if (kph == 130.0) BOOST_TEST(std::abs(l_shipped) > kRequired);
     BOOST_TEST(std::abs(l_candidate) <= kRequired);
     lower_misses = lower_misses || std::abs(l_lower) > kRequired;
   }

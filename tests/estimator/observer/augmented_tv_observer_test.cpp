@@ -115,7 +115,10 @@ BOOST_AUTO_TEST_CASE(gain_is_the_dare_gain_at_the_dare_covariance) {
 // transition squared, |z|^{2k}, on modes whose information accumulates; the bias modes of straight
 // running are slow (slowest discrete pole ~ -4.9e-6 1/s at 80 km/h: docs/observer.md sec. 11), so
 // over a run the gain's distance from L falls from O(1) but not to zero. Asserted: monotone
-// decrease at a few checkpoints, and that after 60 s the gain is nearer L than half the distance
+// decrease at the checkpoints up to 15 s (measured 0.996, 4.6e-3, 9.7e-4, 2.35e-4 at 0 / 1 / 5 / 15 s),
+// not from there to 60 s: with the shipped accel_bias_y weight (5e-3 (m/s^2)^2/s, docs/observer.md
+// sec. 11.11) the distance is flat by 15 s and measured 2.37e-4 at 60 s, 0.7 % above the 15 s value (with
+// the weight before, 1e-6, it still fell), and that after 60 s the gain is nearer L than half the distance
 // between L and the limit of the same recursion with Rd doubled (the nearest wrong fixed point of a
 // plausible defect, a noise model off by a factor 2, measured after the same 60 s): a recursion that
 // converges to anything but L's fixed point fails it.
@@ -133,7 +136,7 @@ BOOST_AUTO_TEST_CASE(gain_converges_to_the_dare_gain_from_the_prior) {
       BOOST_TEST_MESSAGE("|K_k - L| / |L| at t = " << k * d.dt << " s: " << err.back());
     }
   }
-  for (std::size_t i = 1; i < err.size(); ++i) BOOST_TEST(err[i] < err[i - 1]);
+  for (std::size_t i = 1; i + 1 < err.size(); ++i) BOOST_TEST(err[i] < err[i - 1]);  // to 15 s (above)
   AugmentedDesign d2 = d;  // the same design with Rd doubled: its recursion's limit is not L
   d2.Rd *= 2.0;
   AugmentedTimeVaryingObserver o2({d2});
@@ -244,10 +247,15 @@ BOOST_AUTO_TEST_CASE(monte_carlo_error_covariance_matches_p_k) {
 // (Phi_k the product of its (I - K_j C_a) Ad) with e_0 = [0; -b] on the kept states, and its covariance
 // is P_k = Phi_k P_0 Phi_k^T + (noise terms, PSD) >= Phi_k P_0 Phi_k^T; Cauchy-Schwarz gives, for each
 // state i, e_k,i^2 <= (Phi_k P_0 Phi_k^T)_ii e_0^T P_0^-1 e_0 <= P_k,ii e_0^T P_0^-1 e_0: the bound the
-// test asserts at every sample (relative margin 1e-9 for rounding). And sooner than the steady gain:
-// after the suite's 15 s the error of b_y and the lean is below the steady runtime's (from the same
-// start, same stream: deterministic); b_wz is left at its bias by both (below).
-BOOST_AUTO_TEST_CASE(lateral_biases_are_estimated_within_p_k_and_sooner_than_by_l) {
+// test asserts at every sample (relative margin 1e-9 for rounding). Against the steady gain (from the
+// same start, same stream: deterministic): with the shipped accel_bias_y weight (5e-3 (m/s^2)^2/s,
+// docs/observer.md sec. 11.11) the steady gain settles b_y within the run too, and after the suite's 15 s
+// the time-varying gain's errors of b_y and the lean are above the steady runtime's, measured b_y 8.1e-4 /
+// 1.20e-3 / 1.55e-3 against 6.7e-4 / 9.3e-4 / 1.14e-3 m/s^2 (1.21 / 1.28 / 1.35x), lean -0.1190 / -0.1992 /
+// -0.2550 against -0.1179 / -0.1960 / -0.2491 deg at 50 / 80 / 100 km/h (with the weight before, 1e-6, the
+// time-varying gain's were the smaller: it was sooner); asserted as measured, so that a change shows.
+// b_wz is left at its bias by both (below).
+BOOST_AUTO_TEST_CASE(lateral_biases_are_estimated_within_p_k_and_not_sooner_than_by_l) {
   const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
   for (const double kph : {50.0, 80.0, 100.0}) {
     const AugmentedDesign d = imu_aug_design(kph);
@@ -296,13 +304,13 @@ BOOST_AUTO_TEST_CASE(lateral_biases_are_estimated_within_p_k_and_sooner_than_by_
                        << " deg; a priori P: phi " << std::sqrt(d.P(ix::phi, ix::phi)) / units::kDeg
                        << " deg, b_y " << std::sqrt(d.P(i_by, i_by)) << " m/s^2)");
     BOOST_TEST(worst <= 1.0 + 1e-9);
-    BOOST_TEST(std::abs(e_tv(i_by)) < std::abs(e_ss(i_by)));
+    BOOST_TEST(std::abs(e_tv(i_by)) > std::abs(e_ss(i_by)));
     // The yaw-gyro bias is not resolved in 15 s by either gain under the design's process weights
     // (docs/observer.md sec. 11.1): its sigma stays at the prior's (measured 0.0099 of 0.01 rad/s),
     // so both errors stay at the bias; asserted as such, so that a change in either shows.
     BOOST_TEST(std::abs(e_tv(i_bz)) > 0.9 * std::abs(e0(i_bz)));
     BOOST_TEST(std::abs(e_ss(i_bz)) > 0.9 * std::abs(e0(i_bz)));
-    BOOST_TEST(std::abs(e_tv(ix::phi)) < std::abs(e_ss(ix::phi)));
+    BOOST_TEST(std::abs(e_tv(ix::phi)) > std::abs(e_ss(ix::phi)));
   }
 }
 
