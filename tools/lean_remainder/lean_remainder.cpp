@@ -18,9 +18,9 @@
 //   sweep    the accel_bias_y process weight times a factor: the f_y bias step's remaining fraction in
 //            the final window per schedule speed and the noise spread of the window means (sec. 11.10);
 //   rule     the ship rule of sec. 11.10 (rule_mode below; written before its runs): AUG_FILE, the
-//            candidate, against the shipped imu_aug.toml;
+//            candidate, against the shipped imu_aug.toml as it was then (accel_bias_y weight 1e-6);
 //   expected rule E of sec. 11.11 (expected_mode below; the lead's, written before its runs): the
-//            accel_bias_y weight F x 1e-6, F in 1e3..2e4, against the shipped, by expected error.
+//            accel_bias_y weight F x 1e-6, F in 1e3..2e4, against F = 1 (shipped then), by expected error.
 // AUG_FILE replaces data/augmentation/imu_aug.toml (predict, sweep, runs: a candidate).
 //
 // Usage (from anywhere): moto_lean_remainder OUT_DIR predict|sweep|runs|rule|expected [AUG_FILE] [JOBS]
@@ -228,7 +228,9 @@ int predict_mode(const std::string& aug_file) {
 }
 
 
-/// The accel_bias_y process weight times f (sec. 11.10's sweep): per schedule speed the f_y bias step's
+/// The accel_bias_y process weight f x 1e-6 (m/s^2)^2/s (sec. 11.10's sweep, whose factor 1 was the shipped
+/// weight then; since sec. 11.11 shipped 5e-3 the factor stays on 1e-6, so the sweep reproduces): per
+/// schedule speed the f_y bias step's
 /// remaining fraction (final-window mean of the b_y error over its initial error), the lean per unit bias
 /// and, at 50 / 80 / 100 km/h, the spread of the final-window means over kSeeds noise draws of imu.toml's
 /// noise (seeds seed_from_label("sweep/<i>", 1), none of the suite's).
@@ -242,7 +244,7 @@ int sweep_mode(const std::string& aug_file) {
   for (double f : {1.0, 10.0, 100.0, 1e3, 2e3, 5e3, 1e4, 2e4, 5e4, 1e5}) {
     obs::Augmentation a = io::load_augmentation(aug_file);
     for (obs::DisturbanceSpec& st : a.states)
-      if (st.kind == obs::Disturbance::accel_bias_y) st.process_weight *= f;
+      if (st.kind == obs::Disturbance::accel_bias_y) st.process_weight = f * 1e-6;
     bool all = true;
     for (double kph : {30.0, 50.0, 80.0, 100.0, 130.0}) {
       const Design D = design_with(a, units::kph_to_mps(kph));
@@ -386,8 +388,11 @@ int runs_mode(const fs::path& out, const std::string& aug, int jobs) {
 
 // ------------------------------------------------------------------------------------------------- rule
 
+std::string candidate_file(const fs::path& dir, const std::string& base, double F);  // (expected, below)
+
 /// The ship rule of docs/observer.md sec. 11.10 (written and committed before its runs): the candidate
-/// AUG_FILE against the shipped imu_aug.toml, imu+aug only, both plants:
+/// AUG_FILE against the shipped imu_aug.toml as it was then (its accel_bias_y weight 1e-6, written into
+/// OUT_DIR; sec. 11.11 has since shipped 5e-3), imu+aug only, both plants:
 ///   (a) no straight of scenarios/paper (speed, rider-mass, off-design) has its static |lean|, |F_fy| or
 ///       |F_ry| error grow by more than the tie margins 0.01 deg / 0.25 N (sec. 11.9's);
 ///   (b) the overtaking's lean, F_fy and F_ry RMSE within 1.2x the shipped file's;
@@ -427,7 +432,7 @@ void rule_print(const std::vector<RuleRow>& b, const std::vector<RuleRow>& c) {
 }
 int rule_mode(const fs::path& out, const std::string& candidate, int jobs) {
   constexpr double kTiePhi = 0.01, kTieForce = 0.25, kRmseRatio = 1.2;  // (a), (d) [deg], [N]; (b) [-]
-  const std::string shipped = kSource + "/data/augmentation/imu_aug.toml";
+  const std::string shipped = candidate_file(out, kSource + "/data/augmentation/imu_aug.toml", 1.0);  // 1e-6 (above)
   std::printf("candidate %s against %s\n\n", candidate.c_str(), shipped.c_str());
   const std::vector<RuleRow> b = rule_run(out, "shipped", "scenarios/paper", {}, shipped, kImu, bridge::kSuiteNoiseSeed, jobs);
   const std::vector<RuleRow> c = rule_run(out, "candidate", "scenarios/paper", {}, candidate, kImu, bridge::kSuiteNoiseSeed, jobs);
@@ -485,7 +490,8 @@ int rule_mode(const fs::path& out, const std::string& candidate, int jobs) {
 // --------------------------------------------------------------------------------------------- expected
 
 /// Rule E of docs/observer.md sec. 11.11 (the lead's, written before its runs): the accel_bias_y process
-/// weight F x 1e-6 (m/s^2)^2/s, F in kFactors (1: the shipped file, the reference), judged by
+/// weight F x 1e-6 (m/s^2)^2/s, F in kFactors (1: the shipped weight when the rule ran, the reference;
+/// every F, 1 too, is written from AUG_FILE, so the runs reproduce with 5e-3 shipped since), judged by
 ///   straights  the RMS over M = 200 paired draws (seeds 20261300..20261499) of the linear prediction's
 ///              final-window static lean, F_fy, F_ry at scenarios/paper's and scenarios/tuning's three
 ///              straights; each draw's biases from bias_variants.hpp's generator (tools::bias_draw, the
@@ -496,7 +502,7 @@ int rule_mode(const fs::path& out, const std::string& candidate, int jobs) {
 ///              N = 10 draws (seeds 20261500..20261509; sensors and suite seed as sec. 11.10's rule (d)):
 ///              the means over the draws of |static lean|, |static F_ry| and the RMSE of lean, F_fy, F_ry.
 /// (1)..(3) are applied here; (4), the claim verdicts of `moto paper`, is a separate run.
-const std::vector<double> kFactors{1.0, 1e3, 2e3, 5e3, 1e4, 2e4};  // [-] F; 1 the shipped file
+const std::vector<double> kFactors{1.0, 1e3, 2e3, 5e3, 1e4, 2e4};  // [-] F; 1 the reference (1e-6)
 constexpr std::uint64_t kStraightSeed0 = 20261300, kOvertakingSeed0 = 20261500;
 constexpr int kStraightDraws = 200, kOvertakingDraws = 10;
 constexpr double kOvertakingRatio = 1.2;  // (3): sec. 11.10's rule (b) factor
@@ -595,7 +601,7 @@ int expected_mode(const fs::path& out, const std::string& base, int jobs) {
   std::vector<std::string> files;
   std::vector<obs::Augmentation> cand;
   for (double F : kFactors) {
-    files.push_back(F == 1.0 ? base : candidate_file(out, base, F));
+    files.push_back(candidate_file(out, base, F));
     cand.push_back(io::load_augmentation(files.back()));
   }
   std::printf("rule E (docs/observer.md sec. 11.11), base %s\n\n", base.c_str());
@@ -646,7 +652,7 @@ int expected_mode(const fs::path& out, const std::string& base, int jobs) {
       std::printf("| %g | %s | %.4f | %.3f | %.4f | %.3f | %.3f |\n", kFactors[c], plants[p].c_str(), ov[c][p][0], ov[c][p][1],
                   ov[c][p][2], ov[c][p][3], ov[c][p][4]);
 
-  // The rule, mechanically; candidate 0 is the shipped file.
+  // The rule, mechanically; candidate 0 is the reference (F = 1, the weight shipped when the rule ran).
   std::printf("\n| F | (1) | (2) | (3) | passes (1)-(3) |\n|---|---|---|---|---|\n");
   int chosen = -1;
   for (std::size_t c = 1; c < cand.size(); ++c) {
