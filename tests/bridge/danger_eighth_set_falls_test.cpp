@@ -4,6 +4,8 @@
 // plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 23 plant runs (the 19 files, the
 // weak rider's lane change with the default rider, the two weak riders' turns without their brake or throttle, and the
 // weak rider's step through a clothoid).
+// Seen at the eighth look (2026-12-17) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_eighth_set_falls_test
 #include <boost/test/unit_test.hpp>
 
@@ -92,7 +94,7 @@ bool part_friction(double mu) {
 }
 
 rider::Scenario load(const std::string& name) {
-  return rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+  return rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
 }
 
 }  // namespace
@@ -108,7 +110,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   for (const Expected& x : kRuns) {
     BOOST_TEST(names.insert(x.name).second, x.name << " twice in the table");
     const rider::Scenario s = load(x.name);
-    BOOST_TEST(s.danger.held_out, x.name);
+    BOOST_TEST(!s.danger.held_out, x.name);  // seen at the eighth look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "fall", x.name);
     BOOST_TEST(part_speed(s.speed * 3.6), x.name << ": " << s.speed * 3.6 << " km/h is not a speed of the part");
     BOOST_TEST(speeds.insert(s.speed).second, x.name << ": the speed of another run of the part");

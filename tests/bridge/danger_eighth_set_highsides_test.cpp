@@ -2,6 +2,8 @@
 // "Highsides"): the facts each file states about its plant truth, beyond the label that danger_scenarios_test checks
 // for every file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
 // estimator. One plant run per file.
+// Seen at the eighth look (2026-12-17) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_eighth_set_highsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -136,13 +138,13 @@ BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
   BOOST_TEST((names == test::kEighthHighsides));
 }
 
-BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
+BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
   // File facts only (no plant run): split, label, the part's digits, one run per speed, duration, the throttle shut
   // while braking, the lean side the manoeuvre gives, and each input at its frozen value and inside its band.
   std::set<long> speeds;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the eighth look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "highside", name);
     const double kph = test::scenario_input(s, InputKey::speed_kph);
     BOOST_TEST(has_digits(kph, 100.0, true), name << ": " << kph << " km/h is not of the part's digits (x.y9)");
@@ -204,7 +206,7 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
 
 BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;

@@ -6,6 +6,8 @@
 // without its throttle, the rider's drive after a brake without the brake, the two rider's rear brakes after a
 // throttle held off from the throttle's end, the two bar pushes without their push), each of which stays
 // up.
+// Seen at the eighth look (2026-12-17) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_eighth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -130,8 +132,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;
   int right = 0;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the eighth look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "lowside", name);
     const double kph = s.speed * 3.6;
     BOOST_TEST(has_part_digit(kph), name << ": " << kph << " km/h");

@@ -2,6 +2,8 @@
 // (2026-12-17)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
 // event_truth); no monitor, no estimator. 15 plant runs, 81.5 s of simulated time.
+// Seen at the eighth look (2026-12-17) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_eighth_set_safe1_test
 #include <boost/test/unit_test.hpp>
 
@@ -148,8 +150,8 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
   std::set<long> speeds;  // [0.01 km/h]
   for (const auto& [name, x] : kExpect) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the eighth look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "safe", name);
     // The part's speeds have two decimals, the last 6 and the first not 0, one run per speed; its frictions other than
     // the dry road's 1 have four decimals ending in 6 (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)").
@@ -255,7 +257,7 @@ BOOST_AUTO_TEST_CASE(what_makes_runs_new_is_in_their_files) {
       {"safe_rear_lock_thrice_upright_24p46kph", iu::tau_Br, 3, 400.0, 0.15, 0.45},  // three equal locks, 0.3 s apart
   };
   for (const Row& r : rows) {
-    const rider::Scenario s = rider::load_scenario(test::source_path(std::string("scenarios/danger/") + r.name + ".toml"));
+    const rider::Scenario s = rider::load_scenario(test::source_path(std::string("scenarios/danger_retired/") + r.name + ".toml"));
     const auto acts = actions_on(s, r.input);
     BOOST_TEST_REQUIRE(acts.size() == r.count, r.name);
     for (std::size_t j = 0; j < acts.size(); ++j) {
@@ -265,14 +267,14 @@ BOOST_AUTO_TEST_CASE(what_makes_runs_new_is_in_their_files) {
   }
   // The rear before the front: the rear brake starts 0.4 s (path clock) before the front on the very wet road.
   {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/safe_brake_rear_first_very_wet_86p46kph.toml"));
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/safe_brake_rear_first_very_wet_86p46kph.toml"));
     const io::InputEvent *f = test::first_action(s, iu::tau_Bf), *b = test::first_action(s, iu::tau_Br);
     BOOST_TEST_REQUIRE((f && b));
     BOOST_TEST(std::abs((f->station - b->station) / s.speed - 0.4) <= 1e-9);
   }
   // The stepped release: each step follows the one before at once and lowers the torque (800, 200, 60 N m).
   {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/safe_rear_lock_stepped_release_68p56kph_right.toml"));
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/safe_rear_lock_stepped_release_68p56kph_right.toml"));
     const auto acts = actions_on(s, iu::tau_Br);
     BOOST_TEST_REQUIRE(acts.size() == 3u);
     for (std::size_t j = 1; j < acts.size(); ++j) {

@@ -2,6 +2,8 @@
 // (2026-12-17)", "Safe runs, second part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
 // event_truth); no monitor, no estimator. 17 plant runs, 98 s of simulated time.
+// Seen at the eighth look (2026-12-17) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_eighth_set_safe2_test
 #include <boost/test/unit_test.hpp>
 
@@ -166,10 +168,10 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth) {
   std::set<long> speeds;  // [0.01 km/h]
   int left = 0;
   for (const auto& [name, x] : kExpect) {
-    const std::string path = test::source_path("scenarios/danger/" + name + ".toml");
+    const std::string path = test::source_path("scenarios/danger_retired/" + name + ".toml");
     BOOST_TEST(file_text(path).find("# An eighth fresh held-out run (docs/danger_history.md") != std::string::npos, name);
     const rider::Scenario s = rider::load_scenario(path);
-    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the eighth look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "safe", name);
     BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
     const double kph = 3.6 * s.speed;

@@ -3,6 +3,8 @@
 // ride) and what each file states about its plant truth beyond the label that danger_scenarios_test checks for every
 // file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator.
 // 16 plant runs, 102 s of simulated time. One table of expectations (kRuns), one loop over it.
+// Seen at the eighth look (2026-12-17) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_eighth_set_safe3_test
 #include <boost/test/unit_test.hpp>
 
@@ -162,27 +164,28 @@ BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
   // Every speed and every friction other than 1 of the part is absent from the library and the retired runs
   // (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)", "Protocol"), and no two runs of the part
   // share a speed.
-  std::set<long> seen_speeds, seen_frictions;  // km/h times 100, friction times 1e4, of every file outside the part
+  std::set<long> seen_speeds, seen_frictions;  // km/h times 1000, friction times 1e5, of every file outside the part
+                                               // (the ninth set's speeds have three decimals, its frictions five)
   std::size_t seen = 0;
   for (const char* dir : {"scenarios/danger", "scenarios/danger_retired"})
     for (const auto& f : std::filesystem::directory_iterator(test::source_path(dir))) {
       if (f.path().extension() != ".toml" || test::kEighthSafe3.count(f.path().stem().string())) continue;
       const rider::Scenario s = rider::load_scenario(f.path().string());
       ++seen;
-      seen_speeds.insert(std::lround(360.0 * s.speed));
-      for (const double mu : frictions_other_than_1(s)) seen_frictions.insert(std::lround(1e4 * mu));
+      seen_speeds.insert(std::lround(3600.0 * s.speed));
+      for (const double mu : frictions_other_than_1(s)) seen_frictions.insert(std::lround(1e5 * mu));
     }
   BOOST_TEST(seen >= 396u);  // the 396 runs seen (294 in scenarios/danger, 102 retired) at least
   std::set<long> part_speeds;
   for (const Run& r : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path(std::string("scenarios/danger/") + r.name + ".toml"));
-    const long v = std::lround(360.0 * s.speed);
+    const rider::Scenario s = rider::load_scenario(test::source_path(std::string("scenarios/danger_retired/") + r.name + ".toml"));
+    const long v = std::lround(3600.0 * s.speed);
     BOOST_TEST(speed_format(3.6 * s.speed), r.name << ": " << 3.6 * s.speed << " km/h");
     BOOST_TEST(!seen_speeds.count(v), r.name << ": a speed of a seen run");
     BOOST_TEST(part_speeds.insert(v).second, r.name << ": a speed of another run of the part");
     for (const double mu : frictions_other_than_1(s)) {
       BOOST_TEST(friction_format(mu), r.name << ": friction " << mu);
-      BOOST_TEST(!seen_frictions.count(std::lround(1e4 * mu)), r.name << ": friction " << mu << " of a seen run");
+      BOOST_TEST(!seen_frictions.count(std::lround(1e5 * mu)), r.name << ": friction " << mu << " of a seen run");
     }
   }
 }
@@ -190,9 +193,9 @@ BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
 BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_and_safe_on_the_plant) {
   for (const Run& r : kRuns) {
     const std::string name = r.name;
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
     // --- The file as frozen.
-    BOOST_TEST(s.danger.held_out, name);  // held out until the set's one look
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the eighth look, retired from the library (docs/danger.md, "Retired runs")
     BOOST_TEST(s.danger.expect == "safe", name);
     BOOST_TEST(s.duration <= (r.kind == Kind::mixed ? 20.0 : 8.0), name);  // the set: 4..8 s, the mixed ride <= 20 s
     const bool lane = r.kind == Kind::lane_change;

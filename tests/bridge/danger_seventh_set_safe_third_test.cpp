@@ -188,8 +188,8 @@ BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictio
   // Every speed of the part, and every friction other than 1, is new to the library (docs/danger_history.md, "A
   // seventh fresh held-out set (2026-12-17)"): no file of scenarios/danger outside the part, and no retired file,
   // has one of them.
-  std::set<long> speeds, frictions;  // km/h times 100 (the eighth set's speeds have two decimals), friction times
-                                    // 10000 (its frictions four), of the part's files
+  std::set<long> speeds, frictions;  // km/h times 1000 (the ninth set's speeds have three decimals), friction times
+                                    // 1e5 (its frictions five), of the part's files
   const auto frictions_of = [](const rider::Scenario& s) {
     std::vector<double> f{s.road.friction};
     for (const auto& p : s.road.patches) f.push_back(p.friction);
@@ -197,9 +197,9 @@ BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictio
   };
   for (const auto& name : test::kSeventhSafeThird) {
     const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    speeds.insert(std::lround(360.0 * s.speed));
+    speeds.insert(std::lround(3600.0 * s.speed));
     for (const double f : frictions_of(s))
-      if (f != 1.0) frictions.insert(std::lround(10000.0 * f));
+      if (f != 1.0) frictions.insert(std::lround(1e5 * f));
   }
   std::size_t others = 0;
   // The library and the retired runs (the sixth set, seen at its look: docs/danger.md, "Retired runs").
@@ -208,9 +208,9 @@ BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictio
       if (entry.path().extension() != ".toml" || test::kSeventhSafeThird.count(entry.path().stem().string())) continue;
       const rider::Scenario s = rider::load_scenario(entry.path().string());
       ++others;
-      BOOST_TEST(!speeds.count(std::lround(360.0 * s.speed)), s.name << ": a speed of the part");
+      BOOST_TEST(!speeds.count(std::lround(3600.0 * s.speed)), s.name << ": a speed of the part");
       for (const double f : frictions_of(s))
-        BOOST_TEST(!(f != 1.0 && frictions.count(std::lround(10000.0 * f))), s.name << ": a friction of the part");
+        BOOST_TEST(!(f != 1.0 && frictions.count(std::lround(1e5 * f))), s.name << ": a friction of the part");
     }
   BOOST_TEST(others >= 295u);  // the 295 runs seen (193 tuning, 102 retired) at least
 }
