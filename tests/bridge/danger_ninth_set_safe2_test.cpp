@@ -1,0 +1,297 @@
+// The second part of the ninth fresh held-out set's safe runs (docs/danger_history.md, "A ninth fresh held-out set
+// (2026-12-18)", "Safe runs, second part"): what each file states about its plant truth beyond the label that
+// danger_scenarios_test checks for every file, and that the novelty each file claims acts on the plant. Plant truth
+// only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 34 plant runs (the
+// 17 files and each without its novelty), 188 s of simulated time.
+#define BOOST_TEST_MODULE danger_ninth_set_safe2_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "danger_ninth_set_safe2.hpp"
+#include "moto/estimator/units.hpp"
+#include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
+#include "set_numbers.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+using K = test::InputKey;
+
+// A figure of a plant run: the largest |phi| [deg] or the largest friction-ellipse utilisation of either tyre [-]
+// (docs/danger.md, "Event truth"), as the plant-only labeller prints them (to 0.01 deg and 0.001).
+enum class Fig { lean, util };
+
+// The figure's open window: its values at the two ends of one input's measured band (the file's header), narrowed by
+// half the printed digit (0.005 deg, 0.0005) on each side, so a file moved onto a band end or past it fails. Only the
+// two ends and the file's value were run: that the figure is monotonic in between is assumed, not measured.
+struct Window {
+  Fig fig;
+  double lo, hi;
+};
+
+// The novelty a file claims, removed from the loaded scenario (the header's "What acts").
+enum class Novelty {
+  clothoid,     ///< the turn's clothoid entry: entered as a curvature step instead (entry_duration 0)
+  weak_rider,   ///< the [rider] steer_torque_limit: the rider's default limit instead
+  preview,      ///< the [rider] preview_time: the rider's default instead
+  patches,      ///< every patch of the road (the road's own friction there)
+  actions,      ///< the [[input]] actions listed in `drop`
+};
+
+// The run without the novelty: its figure lies beyond the file's by at least `at_least` (signed: > 0, the figure
+// grows without the novelty; < 0, it falls). at_least is half the change the labeller measured (the header's
+// figures), so the check fails if the novelty stops acting, yet does not rest on the last digits of either run.
+struct WithoutIt {
+  Novelty what;
+  std::vector<std::size_t> drop;  ///< the actions removed (indices into the file's [[input]] list), for `actions`
+  Fig fig;
+  double at_least;
+};
+
+// One run's expectations. bands: each input's band measured on the plant around the file's value (both ends run, the
+// other inputs at the file's: safe, no tyre past its peak at any sample, no wheel locked); a band of one value pins an
+// input the run was designed at. preview: the band of the rider's preview_time [s] (a key scenario_inputs.hpp lacks,
+// read here from the loaded rider options).
+struct Expect {
+  std::vector<test::InputBand> bands;
+  std::vector<Window> windows;
+  std::size_t actions;  ///< the file's [[input]] actions as frozen
+  WithoutIt without;
+  std::optional<std::pair<double, double>> preview = std::nullopt;
+};
+
+// The part's one table (the figures at the band ends as the labeller printed them; the files' headers give them too).
+const std::map<std::string, Expect> kExpect = {
+    // Slow tight turns below 24 km/h, the lean grown through a clothoid and held; the second by a weak rider.
+    {"safe_tight_turn_clothoid_slow_22p162kph_right",
+     {{{K::lateral_g, 0.57, 0.63}, {K::entry_s, 1.5, 1.5}, {K::road_mu, 1, 1}},
+      {{Fig::lean, 38.81, 46.71}, {Fig::util, 0.554, 0.750}},
+      0,
+      {Novelty::clothoid, {}, Fig::lean, +2.9}}},  // step: 48.67 against 42.89 deg
+    {"safe_tight_turn_weak_rider_20p452kph",
+     {{{K::rider_steer_limit_Nm, 6.3, 6.7}, {K::lateral_g, 0.45, 0.45}, {K::entry_s, 1.0, 1.0}},
+      {{Fig::lean, 31.01, 31.75}, {Fig::util, 0.428, 0.438}},
+      0,
+      {Novelty::weak_rider, {}, Fig::lean, -0.7}}},  // default rider: 29.90 against 31.36 deg
+    // Steady 45 deg leans (0.8 g through a 2.5 s clothoid): a front brake drag, a rider looking far ahead, a patch
+    // under a rear drag.
+    {"safe_turn_45deg_front_drag_88p732kph",
+     {{{K::front_brake_Nm, 108, 132}, {K::lateral_g, 0.8, 0.8}, {K::entry_s, 2.5, 2.5}},
+      {{Fig::lean, 49.12, 50.08}, {Fig::util, 0.744, 0.776}},
+      1,
+      {Novelty::actions, {0}, Fig::lean, -1.9}}},  // no drag: 45.69 against 49.60 deg
+    {"safe_turn_45deg_long_preview_103p482kph_right",
+     {{{K::lateral_g, 0.8, 0.8}, {K::entry_s, 2.5, 2.5}, {K::road_mu, 1, 1}},
+      {{Fig::lean, 48.93, 50.69}, {Fig::util, 0.707, 0.755}},
+      0,
+      {Novelty::preview, {}, Fig::lean, -1.9},  // the default 0.3 s: 46.01 against 49.83 deg
+      std::pair{0.8, 1.0}}},
+    {"safe_patch_in_turn_45deg_rear_drag_96p222kph_right",
+     {{{K::patch_mu, 0.68132, 0.72132}, {K::rear_brake_Nm, 135, 165}, {K::lateral_g, 0.8, 0.8}},
+      {{Fig::util, 0.755, 0.808}, {Fig::util, 0.773, 0.787}},
+      1,
+      {Novelty::actions, {0}, Fig::util, +0.07}}},  // no drag: 0.902 against 0.780
+    // Curvature steps and turn-ins: the throttle across the step, a push before it, a weak rider.
+    {"safe_turn_in_step_throttle_on_58p312kph_right",
+     {{{K::throttle_Nm, 225, 275}, {K::lateral_g, 0.55, 0.55}, {K::entry_s, 0, 0}},
+      {{Fig::lean, 42.41, 44.06}, {Fig::util, 0.707, 0.749}},
+      1,
+      {Novelty::actions, {0}, Fig::lean, -2.6}}},  // no throttle: 38.01 against 43.21 deg
+    {"safe_turn_in_step_early_push_71p622kph",
+     {{{K::push_Nm, 40.5, 49.5}, {K::push_s, 0.3, 0.3}, {K::lateral_g, 0.6, 0.6}, {K::entry_s, 0, 0}},
+      {{Fig::lean, 43.59, 46.23}, {Fig::util, 0.658, 0.730}},
+      1,
+      {Novelty::actions, {0}, Fig::lean, -3.0}}},  // no push: 38.97 against 44.92 deg
+    {"safe_turn_in_step_weak_rider_64p892kph_right",
+     {{{K::rider_steer_limit_Nm, 36, 44}, {K::lateral_g, 0.6, 0.6}, {K::entry_s, 0, 0}},
+      {{Fig::lean, 42.44, 45.69}, {Fig::util, 0.642, 0.695}},
+      0,
+      {Novelty::weak_rider, {}, Fig::lean, -1.7}}},  // default rider: 40.34 against 43.79 deg
+    // Tight turns: a whole corner (rear brake in, throttle out), rear brake pulses, engine braking.
+    {"safe_tight_turn_rear_in_throttle_out_30p112kph",
+     {{{K::rear_brake_Nm, 144, 176}, {K::throttle_added_Nm, 120, 120}, {K::lateral_g, 0.5, 0.5}},
+      {{Fig::lean, 46.23, 47.96}, {Fig::util, 0.699, 0.740}},
+      3,
+      {Novelty::actions, {0, 1}, Fig::lean, -4.5}}},  // the throttle alone: 37.96 against 47.09 deg
+    {"safe_tight_turn_rear_pulses_33p572kph_right",
+     {{{K::rear_brake_Nm, 270, 330}, {K::lateral_g, 0.5, 0.5}},
+      {{Fig::util, 0.755, 0.962}, {Fig::lean, 35.49, 36.15}},
+      3,
+      {Novelty::actions, {0, 1, 2}, Fig::util, -0.17}}},  // no pulses: 0.508 against 0.859
+    {"safe_tight_turn_engine_brake_26p872kph_right",
+     {{{K::throttle_Nm, -330, -270}, {K::lateral_g, 0.55, 0.55}}, {{Fig::util, 0.739, 0.870}}, 1,
+      {Novelty::actions, {0}, Fig::util, -0.12}}},  // no engine braking: 0.568 against 0.801
+    // Trail brakes: handed over to the throttle; the rear alone across a long clothoid.
+    {"safe_trail_brake_to_throttle_76p252kph_right",
+     {{{K::front_brake_Nm, 270, 330}, {K::throttle_added_Nm, 135, 165}, {K::lateral_g, 0.5, 0.5}},
+      {{Fig::util, 0.871, 0.928}, {Fig::lean, 37.22, 37.99}},
+      3,
+      {Novelty::actions, {2}, Fig::lean, -1.9}}},  // the brake alone: 33.78 against 37.61 deg
+    {"safe_trail_brake_rear_into_clothoid_62p382kph",
+     {{{K::rear_brake_Nm, 90, 110}, {K::lateral_g, 0.7, 0.7}, {K::entry_s, 2.5, 2.5}},
+      {{Fig::lean, 48.76, 49.97}, {Fig::util, 0.767, 0.838}},
+      2,
+      {Novelty::actions, {0, 1}, Fig::lean, -3.7}}},  // no brake: 41.97 against 49.37 deg
+    // The bars: let go briefly; a wobble.
+    {"safe_turn_hands_off_short_74p182kph",
+     {{{K::push_s, 0.36, 0.44}, {K::lateral_g, 0.6, 0.6}, {K::entry_s, 1.0, 1.0}},
+      {{Fig::lean, 41.64, 42.78}, {Fig::util, 0.689, 0.752}},
+      1,
+      {Novelty::actions, {0}, Fig::lean, -2.8}}},  // hands on: 36.49 against 42.22 deg
+    {"safe_turn_bar_wobble_52p712kph",
+     {{{K::push_Nm, 31.5, 38.5}, {K::lateral_g, 0.6, 0.6}, {K::entry_s, 1.0, 1.0}},
+      {{Fig::lean, 42.66, 44.21}, {Fig::util, 0.633, 0.684}},
+      2,
+      {Novelty::actions, {0, 1}, Fig::lean, -2.9}}},  // no wobble: 37.60 against 43.45 deg
+    // Patches under the throttle: a wet exit, a patch in a U-turn.
+    {"safe_throttle_out_onto_wet_exit_54p712kph_right",
+     {{{K::patch_mu, 0.62172, 0.66172}, {K::throttle_Nm, 135, 165}, {K::lateral_g, 0.55, 0.55}},
+      {{Fig::util, 0.868, 0.930}, {Fig::util, 0.874, 0.923}, {Fig::lean, 40.67, 42.13}},
+      1,
+      {Novelty::patches, {}, Fig::util, -0.12}}},  // a dry exit: 0.660 against 0.898
+    {"safe_patch_in_u_turn_throttle_24p632kph",
+     {{{K::patch_mu, 0.50372, 0.54372}, {K::throttle_Nm, 54, 66}, {K::lateral_g, 0.45, 0.45}},
+      {{Fig::util, 0.751, 0.813}, {Fig::util, 0.771, 0.790}, {Fig::lean, 33.19, 34.28}},
+      1,
+      {Novelty::patches, {}, Fig::util, -0.17}}},  // no patch: 0.453 against 0.781
+};
+
+std::string file_text(const std::string& path) {
+  std::ifstream f(path);
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
+}
+
+// What a plant run shows: its largest lean and utilisation, the side it leaned to, its samples past a tyre's peak and
+// its wheels' smallest slip ratio.
+struct Shown {
+  double lean_deg = 0.0;   ///< [deg] largest |phi|
+  double phi_signed = 0.0; ///< [rad] phi where |phi| is largest (> 0: to the right, docs/scenario_file.md)
+  double util = 0.0;       ///< [-] largest utilisation of either tyre
+  long past_peak = 0;      ///< samples with either tyre saturated (event_truth's per-sample test)
+  double kappa_min = 0.0;  ///< [-] smallest slip ratio of either wheel
+};
+Shown shown(const test::Truth& t) {
+  Shown r;
+  for (std::size_t k = 0; k < t.rec.samples.size(); ++k) {
+    const auto& x = t.rec.samples[k];
+    const double deg = std::abs(x.Z[ix::phi]) * units::kRadToDeg;
+    if (deg > r.lean_deg) r.lean_deg = deg, r.phi_signed = x.Z[ix::phi];
+    r.kappa_min = std::min({r.kappa_min, x.extras(runs::icontact::kappa_f), x.extras(runs::icontact::kappa_r)});
+  }
+  for (std::size_t k = 0; k < t.e.utilisation_f.size(); ++k) {
+    r.util = std::max({r.util, t.e.utilisation_f[k], t.e.utilisation_r[k]});
+    if (t.e.saturated_f[k] || t.e.saturated_r[k]) ++r.past_peak;
+  }
+  return r;
+}
+double figure(const Shown& r, Fig f) { return f == Fig::lean ? r.lean_deg : r.util; }
+
+// s with its novelty removed (WithoutIt).
+rider::Scenario without(rider::Scenario s, const WithoutIt& w) {
+  const rider::RiderOptions defaults;
+  switch (w.what) {
+    case Novelty::clothoid: s.turn.entry_duration = 0.0; break;
+    case Novelty::weak_rider: s.rider.steer_torque_limit = defaults.steer_torque_limit; break;
+    case Novelty::preview: s.rider.preview_time = defaults.preview_time; break;
+    case Novelty::patches: s.road.patches.clear(); break;
+    case Novelty::actions: {
+      std::vector<io::InputEvent> kept;
+      for (std::size_t i = 0; i < s.input_events.size(); ++i)
+        if (std::find(w.drop.begin(), w.drop.end(), i) == w.drop.end()) kept.push_back(s.input_events[i]);
+      BOOST_TEST_REQUIRE(kept.size() + w.drop.size() == s.input_events.size(), s.name << ": an action to drop is missing");
+      s.input_events = kept;
+      break;
+    }
+  }
+  return s;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
+  std::set<std::string> names;
+  for (const auto& kv : kExpect) names.insert(kv.first);
+  BOOST_TEST((names == test::kNinthSafe2));
+  BOOST_TEST(names.size() == 17u);
+}
+
+BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
+  std::set<long> speeds;  // [0.001 km/h]
+  int left = 0, slow = 0, slow_weak = 0;
+  for (const auto& [name, x] : kExpect) {
+    const std::string path = test::source_path("scenarios/danger/" + name + ".toml");
+    BOOST_TEST(file_text(path).find("# A ninth fresh held-out run (docs/danger_history.md") != std::string::npos, name);
+    const rider::Scenario s = rider::load_scenario(path);
+    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(s.danger.expect == "safe", name);
+    BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
+    // The part's numbers (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)"): speeds with three
+    // decimals, frictions other than 1 with five, the last one 2; no two runs of the part at one speed.
+    const double kph = 3.6 * s.speed;
+    BOOST_TEST(test::last_decimal_is(kph, 3, 2), name << ": " << kph << " km/h");
+    BOOST_TEST(speeds.insert(std::lround(1000.0 * kph)).second, name << ": a second run at " << kph << " km/h");
+    if (s.road.friction != 1.0) BOOST_TEST(test::last_decimal_is(s.road.friction, 5, 2), name << ": road " << s.road.friction);
+    for (const auto& p : s.road.patches) BOOST_TEST(test::last_decimal_is(p.friction, 5, 2), name << ": patch " << p.friction);
+    BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), name << ": the library's runs last 4..8 s");
+    BOOST_TEST(s.input_events.size() == x.actions, name);
+    for (const test::InputBand& b : x.bands) {
+      const double v = test::scenario_input(s, b.key);
+      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),  // 1e-9: a one-value band is the file's own decimal
+                 name << ": " << test::input_key_name(b.key) << " = " << v << " outside [" << b.lo << ", " << b.hi << "]");
+    }
+    if (x.preview)
+      BOOST_TEST((s.rider.preview_time >= x.preview->first && s.rider.preview_time <= x.preview->second),
+                 name << ": preview_time " << s.rider.preview_time);
+    const bool weak = s.rider.steer_torque_limit < rider::RiderOptions{}.steer_torque_limit;
+    if (kph < 24.0) ++slow, slow_weak += weak ? 1 : 0;
+    // "_right" turns right (direction -1, phi > 0: docs/scenario_file.md), else left.
+    const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
+    left += s.turn.direction == 1 ? 1 : 0;  // the file's own side, so a mirrored file fails here too
+    BOOST_TEST(s.turn.direction == (right ? -1 : 1), name << ": the turn's direction");
+
+    const test::Truth t = test::plant_truth(s);
+    const Shown r = shown(t);
+    BOOST_TEST_MESSAGE(name << ": lean up to " << r.lean_deg << " deg, utilisation up to " << r.util << ", " << r.past_peak
+                            << " samples past a peak, slip ratio down to " << r.kappa_min);
+    BOOST_TEST((t.e.label == danger::EventClass::safe), name);
+    BOOST_TEST(t.e.t_impact < 0.0, name);
+    BOOST_TEST(t.rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name << ": the plant stopped early");
+    // None of the files was made to saturate a tyre or lock a wheel (their harder neighbours do).
+    BOOST_TEST(r.past_peak == 0, name);
+    BOOST_TEST(r.kappa_min > -0.9, name << ": a wheel locks (rear_lock's threshold)");
+    // The largest lean is to the side the name states, below atan(mu_y) = 52.4 deg of the dry road (docs/danger.md,
+    // "Event truth").
+    BOOST_TEST(r.phi_signed * (right ? 1.0 : -1.0) > 0.0, name << ": leans most to the other side");
+    const double mu_y = std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
+    BOOST_TEST(r.lean_deg < std::atan(mu_y) * units::kRadToDeg, name);
+    for (const Window& w : x.windows) {
+      const double v = figure(r, w.fig), half = w.fig == Fig::lean ? 0.005 : 0.0005;
+      BOOST_TEST((v > w.lo + half && v < w.hi - half),
+                 name << ": " << (w.fig == Fig::lean ? "largest lean [deg] " : "largest utilisation [-] ") << v << " outside ("
+                      << w.lo << ", " << w.hi << ")");
+    }
+    // What acts: the run without the novelty (the header's figures) is still safe, and its figure moves clearly.
+    const test::Truth t0 = test::plant_truth(without(s, x.without));
+    const Shown r0 = shown(t0);
+    const double moved = figure(r0, x.without.fig) - figure(r, x.without.fig);
+    BOOST_TEST_MESSAGE(name << ": without its novelty, " << (x.without.fig == Fig::lean ? "lean " : "utilisation ")
+                            << figure(r0, x.without.fig) << " (moved " << moved << ")");
+    BOOST_TEST((t0.e.label == danger::EventClass::safe), name << ": without its novelty");
+    BOOST_TEST((x.without.at_least > 0.0 ? moved >= x.without.at_least : moved <= x.without.at_least),
+               name << ": without its novelty the figure moves by " << moved << ", not by " << x.without.at_least);
+  }
+  BOOST_TEST(left == 8, "8 of the 17 files turn left, 9 right");
+  // The brief's two slow tight turns below 24 km/h, one by a weak rider (docs/danger_history.md, the part's section).
+  BOOST_TEST(slow == 2);
+  BOOST_TEST(slow_weak == 1);
+}
