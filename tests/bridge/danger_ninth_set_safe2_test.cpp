@@ -2,7 +2,7 @@
 // (2026-12-18)", "Safe runs, second part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file, and that the novelty each file claims acts on the plant. Plant truth
 // only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 34 plant runs (the
-// 17 files and each without its novelty), 188 s of simulated time.
+// 17 files and each without its novelty), 195 s of simulated time.
 #define BOOST_TEST_MODULE danger_ninth_set_safe2_test
 #include <boost/test/unit_test.hpp>
 
