@@ -10,6 +10,7 @@ namespace moto::test {
 inline const std::set<std::string> kNinthLowsides = {
     "lowside_bar_push_wet_long_clothoid_92p131kph_right",
     "lowside_bar_push_wet_slalom_second_swing_61p271kph",
+    "lowside_front_brake_fast_lane_change_148p611kph_right",
     "lowside_front_brake_fast_slalom_151p891kph",
     "lowside_front_brake_turn_in_step_83p411kph_right",
     "lowside_mixed_bar_push_patch_68p551kph_right",

@@ -2,7 +2,7 @@
 // (2026-12-18)", "Lowsides"): what each file states about its plant truth, that its main input lies inside the band
 // measured around it, and, for each run, what its file says acts: the same file with one thing taken away and its
 // plant-truth label then. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
-// monitor, no estimator. 47 plant runs: the 20 files and 27 of them with one thing taken away.
+// monitor, no estimator. 49 plant runs: the 21 files and 28 of them with one thing taken away.
 #define BOOST_TEST_MODULE danger_ninth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -66,6 +66,8 @@ const std::map<std::string, Expected> kRuns = {
      {1, -1, Mech::rider_brake, K::throttle_added_Nm, 500, 800,
       {{Without::throttle, E::safe}, {Without::rider_rear_brake_after_throttle, E::lowside, 0}}}},
     {"lowside_front_brake_fast_slalom_151p891kph", {0, -1, Mech::front_brake, K::front_brake_set_Nm, 800, 2000, {{Without::brake, E::safe}}}},
+    {"lowside_front_brake_fast_lane_change_148p611kph_right",
+     {0, 1, Mech::front_brake, K::front_brake_set_Nm, 800, 2000, {{Without::brake, E::safe}}}},
     {"lowside_front_brake_turn_in_step_83p411kph_right",
      {0, 1, Mech::front_brake, K::front_brake_set_Nm, 700, 1200, {{Without::brake, E::safe}}}},
     {"lowside_patch_ice_sweeper_151p231kph_right", {1, 1, Mech::patch, K::sole_patch_mu, 0.07001, 0.15001, {{Without::patch, E::safe}}}},
@@ -120,7 +122,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   std::set<std::string> names;
   for (const auto& [name, x] : kRuns) names.insert(name);
   BOOST_TEST((names == test::kNinthLowsides));
-  BOOST_TEST(names.size() == 20u);
+  BOOST_TEST(names.size() == 21u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -252,6 +254,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       if (a.label == E::lowside) BOOST_TEST(t.e.saturated_tyre == a.tyre, name << " with one thing taken away: the cause's tyre");
     }
   }
-  // Sides: 10 of the part's 20 runs fall to the right (docs/danger_history.md, the part's table).
-  BOOST_TEST(right == 10);
+  // Sides: 11 of the part's 21 runs fall to the right (docs/danger_history.md, the part's table).
+  BOOST_TEST(right == 11);
 }
