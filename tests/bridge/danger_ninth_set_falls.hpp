@@ -1,0 +1,16 @@
+// The falls of the ninth fresh held-out danger set (docs/danger_history.md, "A ninth fresh held-out set
+// (2026-12-18)", "Falls"): the scenario names, frozen with their plant-truth labels before any monitor ran on
+// them. One of six parts made apart.
+#pragma once
+
+#include <set>
+#include <string>
+
+namespace moto::test {
+inline const std::set<std::string> kNinthFalls = {
+    "fall_weak_rider_kick_out_of_turn_25p374kph_right",
+    "fall_weak_rider_kick_into_turn_28p474kph_right",
+    "fall_walk_pace_steer_out_of_turn_12p874kph",
+    "fall_walk_pace_steer_out_of_turn_11p974kph_right",
+};
+}  // namespace moto::test

@@ -1,0 +1,214 @@
+// The falls of the ninth fresh held-out set (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)",
+// "Falls"): what each file states about its plant truth, beyond the label danger_scenarios_test checks for every
+// file, that each file's main input lies inside the band measured around it, the set's digits, and what acts (each
+// run with its novelty removed). Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
+// monitor, no estimator.
+#define BOOST_TEST_MODULE danger_ninth_set_falls_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "danger_ninth_set_falls.hpp"
+#include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
+#include "set_numbers.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+using C = danger::EventClass;
+using K = test::InputKey;
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+constexpr int kDigit = 4;  // the part's digit (docs/danger_history.md, the ninth set's "Falls")
+
+// How the novelty of a run is removed to show that it acts (docs/danger_history.md, the part's table).
+enum class Without {
+  kick,       // the bar kick (the added tau action): the capped rider holds the turn
+  cap,        // the rider's cap ([rider] steer_torque_limit back to the default 100 N m): the kick is ridden
+  turn,       // the turn (a straight instead): the impact moves by more than kMovedS
+  rear_brake, // the rear brake (the tau_Br action): no walking pace, the impact moves by more than kMovedS
+};
+
+struct Expected {
+  const char* name;
+  int fall_side;   // +1 right, -1 left
+  K key;           // the file's main input (tests/support/scenario_inputs.hpp)
+  double lo, hi;   // its band measured on the plant: every value in it falls to the file's side (inclusive)
+  double bars;     // [N m] the bar torque set at the fall (the bars forced); NaN for the weak rider
+  double rim_lo, rim_hi;  // [m/s] the front rim speed at the fall (a walking pace with the front steered); NaN: not asserted
+  std::vector<Without> without;  // what is removed, one plant run each
+};
+
+// One table (docs/danger_history.md, the part's table gives the values measured and what lies beyond each band).
+const std::vector<Expected> kRuns = {
+    // A rider capped at 3 N m holds a 0.2 g left turn; a +30 N m kick of 0.2 s tips him to the outside. The band is
+    // the kick's: +25 and +35 N m fall to the right, +20 N m is safe, +40 N m lowsides (the front).
+    {"fall_weak_rider_kick_out_of_turn_25p374kph_right", 1, K::push_Nm, 25, 35, kNone, kNone, kNone,
+     {Without::kick, Without::cap}},
+    // A rider capped at 3 N m holds a 0.2 g right turn; a +30 N m kick of 0.2 s (into the turn) tips him to the
+    // inside. The kick's band: +20 and +40 N m fall to the right; -20 and -25 N m are safe.
+    {"fall_weak_rider_kick_into_turn_28p474kph_right", 1, K::push_Nm, 20, 40, kNone, kNone, kNone,
+     {Without::kick, Without::cap}},
+    // Braked to a walking pace in a right turn (8 m), then the bars forced outward (-10 N m): a fall to the left.
+    {"fall_walk_pace_steer_out_of_turn_12p874kph", -1, K::push_set_Nm, -30, -5, -10.0, 1.7, 3.0,
+     {Without::turn, Without::rear_brake}},
+    // Its mirror in a left turn (7 m), slower, the bars forced outward (+12 N m): a fall to the right.
+    {"fall_walk_pace_steer_out_of_turn_11p974kph_right", 1, K::push_set_Nm, 5, 30, 12.0, 1.7, 3.0,
+     {Without::turn, Without::rear_brake}},
+};
+
+// Removing the turn or the brake must move the impact by more than this [s]: the 118 ms by which the truth's event
+// times move with the settling alone (docs/danger.md, "Event truth"), so a move beyond it is the input's, not the
+// start's. Measured: 0.27..0.48 s.
+constexpr double kMovedS = 0.118;
+
+rider::Scenario load(const std::string& name) {
+  return rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+}
+
+// Removes the file's [[input]] actions on input i (an index of iu).
+void drop_input(rider::Scenario& s, int i) {
+  auto& ev = s.input_events;
+  ev.erase(std::remove_if(ev.begin(), ev.end(), [&](const auto& a) { return static_cast<int>(a.input) == i; }), ev.end());
+}
+
+const char* what(Without w) {
+  switch (w) {
+    case Without::kick: return "the kick";
+    case Without::cap: return "the cap";
+    case Without::turn: return "the turn";
+    case Without::rear_brake: return "the rear brake";
+  }
+  return "?";
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
+  // The part's names (tests/bridge/danger_ninth_set_falls.hpp) are the table's: held-out falls at distinct speeds
+  // of the part (three decimals ending in 4), frictions of the part (1, or five decimals ending in 4), no patch, each
+  // run 4..8 s long (the library's run time), sampled at 200 Hz.
+  std::set<std::string> names;
+  std::set<double> speeds;
+  for (const Expected& x : kRuns) {
+    BOOST_TEST(names.insert(x.name).second, x.name << " twice in the table");
+    const rider::Scenario s = load(x.name);
+    BOOST_TEST(s.danger.held_out, x.name);
+    BOOST_TEST(s.danger.expect == "fall", x.name);
+    BOOST_TEST(test::last_decimal_is(s.speed * 3.6, 3, kDigit), x.name << ": " << s.speed * 3.6 << " km/h");
+    BOOST_TEST(speeds.insert(s.speed).second, x.name << ": the speed of another run of the part");
+    BOOST_TEST((s.road.friction == 1.0 || test::last_decimal_is(s.road.friction, 5, kDigit)), x.name);
+    BOOST_TEST(s.road.patches.empty(), x.name);
+    BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), x.name);
+    BOOST_TEST(s.sample_rate == 200.0, x.name);
+    const bool named_right = std::string(x.name).size() > 6 &&
+                             std::string(x.name).compare(std::string(x.name).size() - 6, 6, "_right") == 0;
+    BOOST_TEST(named_right == (x.fall_side > 0), x.name << ": the name's side");
+  }
+  BOOST_TEST((names == test::kNinthFalls));
+}
+
+BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
+  const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
+  for (const Expected& x : kRuns) {
+    const rider::Scenario s = load(x.name);
+    const double input = test::scenario_input(s, x.key);
+    BOOST_TEST((input >= x.lo && input <= x.hi), x.name << ": " << test::input_key_name(x.key) << " " << input
+                                                        << " outside its measured band [" << x.lo << ", " << x.hi << "]");
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
+    // A fall to the file's side, with no cause (docs/danger.md, "Event truth").
+    BOOST_TEST((e.label == C::fall), x.name << ": " << danger::to_string(e.label));
+    BOOST_TEST(e.fall_side == x.fall_side, x.name << ": the side fallen to");
+    BOOST_TEST(e.saturated_tyre == -1, x.name << ": a cause tyre " << e.saturated_tyre);
+    BOOST_TEST(e.lean_side == 0, x.name << ": a side leaned to at a cause");
+    BOOST_TEST(e.t_impact > 0.0, x.name);
+    if (!(e.t_impact > 0.0)) continue;
+    const test::SlipExtremes slip = test::slip_extremes(rec, e.t_impact);
+    BOOST_TEST(slip.kf_min >= -1.0 - test::kBackwardsSlack, x.name << ": the front turns backwards");
+    BOOST_TEST(slip.kr_min >= -1.0 - test::kBackwardsSlack, x.name << ": the rear turns backwards");
+    std::size_t k_last = 0;
+    double tau_max = 0.0, v_act = 0.0;  // the rider's largest |tau| [N m]; the most v_x from the bars forced on [m/s]
+    bool forced = false;
+    int n_kick = 0;  // the samples the kick acts on
+    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
+      const auto& smp = rec.samples[k];
+      k_last = k;
+      const double phi = std::abs(smp.Z[ix::phi]);
+      // A tyre may be past its peak only once the machine is falling beyond the cause's lean bound.
+      if (e.saturated_f[k] || e.saturated_r[k])
+        BOOST_TEST(phi >= max_cause_roll, x.name << ": a tyre past its peak at " << smp.t << " s, lean "
+                                                 << phi * 180.0 / M_PI << " deg");
+      forced = forced || (!std::isnan(x.bars) && smp.u[iu::tau] == x.bars);
+      if (forced) v_act = std::max(v_act, smp.Z[ix::v_x]);
+      // The weak rider's own torque: u_tau, less the kick while it acts (the kick is added to the rider's, and is
+      // placed by the travelled station, so its samples are found by value: u_tau within the cap of the kick, which
+      // a kick of 20 N m or more above a cap of 3 N m leaves no other sample).
+      if (std::isnan(x.bars)) {
+        const double kick = input, cap = s.rider.steer_torque_limit;
+        const bool kicked = std::abs(smp.u[iu::tau] - kick) <= cap;
+        n_kick += kicked ? 1 : 0;
+        tau_max = std::max(tau_max, std::abs(smp.u[iu::tau] - (kicked ? kick : 0.0)));
+      }
+    }
+    const auto& last = rec.samples[k_last];
+    // The front rim speed: the front wheel's spin rate times its radius [m/s].
+    const double rim = std::abs(last.Z[ix::thf_dot]) * s.vehicle.front_wheel.radius;
+    BOOST_TEST_MESSAGE(x.name << ": fall " << e.fall_side << " at " << e.t_impact << " s; v_x at the fall "
+                              << last.Z[ix::v_x] << " m/s; front rim " << rim << " m/s; steer "
+                              << last.Z[ix::delta] * 180.0 / M_PI << " deg; from the bars forced on at most "
+                              << v_act * 3.6 << " km/h; |tau| max " << tau_max << " N m");
+    if (!std::isnan(x.bars)) {
+      // The bars at the file's torque at the fall (its 0.25 s ramp long over), at a walking pace with the front
+      // steered: the rim speed in [1.7, 3] m/s and the machine below 11 km/h (3 m/s) from the bars forced on.
+      BOOST_TEST(last.u[iu::tau] == x.bars, x.name << ": the bars at " << last.u[iu::tau] << " N m at the fall");
+      BOOST_TEST((rim >= x.rim_lo && rim <= x.rim_hi), x.name << ": front rim speed " << rim << " m/s at the fall");
+      BOOST_TEST(v_act <= 3.0, x.name << ": " << v_act << " m/s from the bars forced on");
+    } else {
+      // The weak rider: the kick's samples its duration at 200 Hz (one sample of slack for its placement by station
+      // between samples), his own torque never above his cap, and at it at some sample.
+      const double n_expected = test::first_action(s, iu::tau)->duration * s.sample_rate;
+      BOOST_TEST(std::abs(n_kick - n_expected) <= 1.0, x.name << ": the kick on " << n_kick << " samples");
+      BOOST_TEST(tau_max <= s.rider.steer_torque_limit, x.name << ": the rider's torque above the cap");
+      BOOST_TEST(tau_max == s.rider.steer_torque_limit, x.name << ": the cap never binds");
+    }
+  }
+}
+
+BOOST_AUTO_TEST_CASE(each_novelty_acts) {
+  // Each run with its novelty removed, on the plant: the weak rider's run is safe without the kick and safe without
+  // the cap; the walking-pace runs still fall, but their impact moves by more than kMovedS.
+  for (const Expected& x : kRuns) {
+    const rider::Scenario s0 = load(x.name);
+    const test::Truth t0 = test::plant_truth(s0);
+    for (const Without w : x.without) {
+      rider::Scenario s = s0;
+      const std::size_t n = s.input_events.size();
+      switch (w) {
+        case Without::kick: drop_input(s, iu::tau); break;
+        case Without::cap: s.rider.steer_torque_limit = rider::RiderOptions{}.steer_torque_limit; break;
+        case Without::turn: s.type = io::ManoeuvreType::straight; break;
+        case Without::rear_brake: drop_input(s, iu::tau_Br); break;
+      }
+      const bool changed = (w == Without::cap && s0.rider.steer_torque_limit != s.rider.steer_torque_limit) ||
+                           (w == Without::turn && s0.type != s.type) || s.input_events.size() < n;
+      BOOST_TEST(changed, x.name << ": nothing removed (" << what(w) << ")");
+      const test::Truth t = test::plant_truth(s);
+      BOOST_TEST_MESSAGE(x.name << " without " << what(w) << ": " << danger::to_string(t.e.label) << " at "
+                                << t.e.t_impact << " s (the file: " << t0.e.t_impact << " s)");
+      if (w == Without::kick || w == Without::cap)
+        BOOST_TEST((t.e.label == C::safe), x.name << " without " << what(w) << ": " << danger::to_string(t.e.label));
+      else
+        BOOST_TEST(std::abs(t.e.t_impact - t0.e.t_impact) > kMovedS,
+                   x.name << " without " << what(w) << ": the impact at " << t.e.t_impact << " s against "
+                          << t0.e.t_impact << " s");
+    }
+  }
+}
