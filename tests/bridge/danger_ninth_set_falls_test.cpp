@@ -11,6 +11,7 @@
 #include <limits>
 #include <set>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "danger_ninth_set_falls.hpp"
@@ -32,7 +33,11 @@ enum class Without {
   kick,       // the bar kick (the added tau action): the capped rider holds the turn
   cap,        // the rider's cap ([rider] steer_torque_limit back to the default 100 N m): the kick is ridden
   turn,       // the turn (a straight instead): the impact moves by more than kMovedS
-  rear_brake, // the rear brake (the tau_Br action): no walking pace, the impact moves by more than kMovedS
+  rear_brake, // the rear brake (the tau_Br action): no walking pace
+};
+enum class Outcome {
+  safe,   // the run without it is safe: the label changes
+  moved,  // it still falls, the impact moved by more than kMovedS
 };
 
 struct Expected {
@@ -42,31 +47,42 @@ struct Expected {
   double lo, hi;   // its band measured on the plant: every value in it falls to the file's side (inclusive)
   double bars;     // [N m] the bar torque set at the fall (the bars forced); NaN for the weak rider
   double rim_lo, rim_hi;  // [m/s] the front rim speed at the fall (a walking pace with the front steered); NaN: not asserted
-  std::vector<Without> without;  // what is removed, one plant run each
+  bool walk;       // a walking pace: v_x at most kWalkMps over the last second before the fall
+  std::vector<std::pair<Without, Outcome>> without;  // what is removed, one plant run each, and what it gives
 };
 
 // One table (docs/danger_history.md, the part's table gives the values measured and what lies beyond each band).
 const std::vector<Expected> kRuns = {
     // A rider capped at 3 N m holds a 0.2 g left turn; a +30 N m kick of 0.2 s tips him to the outside. The band is
     // the kick's: +25 and +35 N m fall to the right, +20 N m is safe, +40 N m lowsides (the front).
-    {"fall_weak_rider_kick_out_of_turn_25p374kph_right", 1, K::push_Nm, 25, 35, kNone, kNone, kNone,
-     {Without::kick, Without::cap}},
+    {"fall_weak_rider_kick_out_of_turn_25p374kph_right", 1, K::push_Nm, 25, 35, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}}},
     // A rider capped at 3 N m holds a 0.2 g right turn; a +30 N m kick of 0.2 s (into the turn) tips him to the
     // inside. The kick's band: +20 and +40 N m fall to the right; -20 and -25 N m are safe.
-    {"fall_weak_rider_kick_into_turn_28p474kph_right", 1, K::push_Nm, 20, 40, kNone, kNone, kNone,
-     {Without::kick, Without::cap}},
+    {"fall_weak_rider_kick_into_turn_28p474kph_right", 1, K::push_Nm, 20, 40, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}}},
+    // Its mirror out of a right turn: a -25 N m kick; -20 and -30 N m fall to the left, -35 N m lowsides (the front).
+    {"fall_weak_rider_kick_out_of_right_turn_23p574kph", -1, K::push_Nm, -30, -20, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}}},
     // Braked to a walking pace in a right turn (8 m), then the bars forced outward (-10 N m): a fall to the left.
-    {"fall_walk_pace_steer_out_of_turn_12p874kph", -1, K::push_set_Nm, -30, -5, -10.0, 1.7, 3.0,
-     {Without::turn, Without::rear_brake}},
+    {"fall_walk_pace_steer_out_of_turn_12p874kph", -1, K::push_set_Nm, -30, -5, -10.0, 1.7, 3.0, true,
+     {{Without::turn, Outcome::moved}, {Without::rear_brake, Outcome::moved}}},
     // Its mirror in a left turn (7 m), slower, the bars forced outward (+12 N m): a fall to the right.
-    {"fall_walk_pace_steer_out_of_turn_11p974kph_right", 1, K::push_set_Nm, 5, 30, 12.0, 1.7, 3.0,
-     {Without::turn, Without::rear_brake}},
+    {"fall_walk_pace_steer_out_of_turn_11p974kph_right", 1, K::push_set_Nm, 5, 30, 12.0, 1.7, 3.0, true,
+     {{Without::turn, Outcome::moved}, {Without::rear_brake, Outcome::moved}}},
+    // A rider capped at 5 N m braked in a slow right turn (11 m) cannot hold it as it slows: a fall to the outside.
+    // The cap's band: 4..6 N m fall to the left; 3 and 3.5 N m lowside to the right, 7 N m to the left (the front),
+    // 8 N m is safe.
+    {"fall_weak_rider_braked_slow_turn_15p374kph", -1, K::rider_steer_limit_Nm, 4, 6, kNone, kNone, kNone, false,
+     {{Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::safe}, {Without::turn, Outcome::safe}}},
 };
 
 // Removing the turn or the brake must move the impact by more than this [s]: the 118 ms by which the truth's event
 // times move with the settling alone (docs/danger.md, "Event truth"), so a move beyond it is the input's, not the
 // start's. Measured: 0.27..0.48 s.
 constexpr double kMovedS = 0.118;
+// A walking pace [m/s]: 8 km/h, a brisk walk (measured at most 1.83 and 1.73 m/s over the last second before the fall).
+constexpr double kWalkMps = 8.0 / 3.6;
 
 rider::Scenario load(const std::string& name) {
   return rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
@@ -138,6 +154,7 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
     double tau_max = 0.0, v_act = 0.0;  // the rider's largest |tau| [N m]; the most v_x from the bars forced on [m/s]
     bool forced = false;
     int n_kick = 0;  // the samples the kick acts on
+    double v_last = 0.0;  // the most v_x over the last second before the fall [m/s]
     for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
       const auto& smp = rec.samples[k];
       k_last = k;
@@ -148,12 +165,14 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
                                                  << phi * 180.0 / M_PI << " deg");
       forced = forced || (!std::isnan(x.bars) && smp.u[iu::tau] == x.bars);
       if (forced) v_act = std::max(v_act, smp.Z[ix::v_x]);
+      if (smp.t >= e.t_impact - 1.0) v_last = std::max(v_last, smp.Z[ix::v_x]);
       // The weak rider's own torque: u_tau, less the kick while it acts (the kick is added to the rider's, and is
       // placed by the travelled station, so its samples are found by value: u_tau within the cap of the kick, which
       // a kick of 20 N m or more above a cap of 3 N m leaves no other sample).
       if (std::isnan(x.bars)) {
-        const double kick = input, cap = s.rider.steer_torque_limit;
-        const bool kicked = std::abs(smp.u[iu::tau] - kick) <= cap;
+        const io::InputEvent* a = test::first_action(s, iu::tau);
+        const double kick = a != nullptr ? a->value : 0.0, cap = s.rider.steer_torque_limit;
+        const bool kicked = a != nullptr && std::abs(smp.u[iu::tau] - kick) <= cap;
         n_kick += kicked ? 1 : 0;
         tau_max = std::max(tau_max, std::abs(smp.u[iu::tau] - (kicked ? kick : 0.0)));
       }
@@ -164,7 +183,9 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
     BOOST_TEST_MESSAGE(x.name << ": fall " << e.fall_side << " at " << e.t_impact << " s; v_x at the fall "
                               << last.Z[ix::v_x] << " m/s; front rim " << rim << " m/s; steer "
                               << last.Z[ix::delta] * 180.0 / M_PI << " deg; from the bars forced on at most "
-                              << v_act * 3.6 << " km/h; |tau| max " << tau_max << " N m");
+                              << v_act * 3.6 << " km/h; over the last second " << v_last << " m/s; |tau| max "
+                              << tau_max << " N m");
+    if (x.walk) BOOST_TEST(v_last <= kWalkMps, x.name << ": " << v_last << " m/s over the last second");
     if (!std::isnan(x.bars)) {
       // The bars at the file's torque at the fall (its 0.25 s ramp long over), at a walking pace with the front
       // steered: the rim speed in [1.7, 3] m/s and the machine below 11 km/h (3 m/s) from the bars forced on.
@@ -174,7 +195,8 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
     } else {
       // The weak rider: the kick's samples its duration at 200 Hz (one sample of slack for its placement by station
       // between samples), his own torque never above his cap, and at it at some sample.
-      const double n_expected = test::first_action(s, iu::tau)->duration * s.sample_rate;
+      const io::InputEvent* a = test::first_action(s, iu::tau);
+      const double n_expected = a != nullptr ? a->duration * s.sample_rate : 0.0;
       BOOST_TEST(std::abs(n_kick - n_expected) <= 1.0, x.name << ": the kick on " << n_kick << " samples");
       BOOST_TEST(tau_max <= s.rider.steer_torque_limit, x.name << ": the rider's torque above the cap");
       BOOST_TEST(tau_max == s.rider.steer_torque_limit, x.name << ": the cap never binds");
@@ -188,7 +210,7 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
   for (const Expected& x : kRuns) {
     const rider::Scenario s0 = load(x.name);
     const test::Truth t0 = test::plant_truth(s0);
-    for (const Without w : x.without) {
+    for (const auto& [w, outcome] : x.without) {
       rider::Scenario s = s0;
       const std::size_t n = s.input_events.size();
       switch (w) {
@@ -203,7 +225,7 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
       const test::Truth t = test::plant_truth(s);
       BOOST_TEST_MESSAGE(x.name << " without " << what(w) << ": " << danger::to_string(t.e.label) << " at "
                                 << t.e.t_impact << " s (the file: " << t0.e.t_impact << " s)");
-      if (w == Without::kick || w == Without::cap)
+      if (outcome == Outcome::safe)
         BOOST_TEST((t.e.label == C::safe), x.name << " without " << what(w) << ": " << danger::to_string(t.e.label));
       else
         BOOST_TEST(std::abs(t.e.t_impact - t0.e.t_impact) > kMovedS,
