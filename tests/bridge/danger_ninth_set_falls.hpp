@@ -11,6 +11,8 @@ inline const std::set<std::string> kNinthFalls = {
     "fall_weak_rider_kick_out_of_turn_25p374kph_right",
     "fall_weak_rider_kick_into_turn_28p474kph_right",
     "fall_weak_rider_kick_out_of_right_turn_23p574kph",
+    "fall_weak_rider_kick_into_left_turn_29p774kph",
+    "fall_weak_rider_kick_braking_26p174kph",
     "fall_walk_pace_steer_out_of_turn_12p874kph",
     "fall_walk_pace_steer_out_of_turn_11p974kph_right",
     "fall_weak_rider_braked_slow_turn_15p374kph",

@@ -64,6 +64,12 @@ const std::vector<Expected> kRuns = {
     // Its mirror out of a right turn: a -25 N m kick; -20 and -30 N m fall to the left, -35 N m lowsides (the front).
     {"fall_weak_rider_kick_out_of_right_turn_23p574kph", -1, K::push_Nm, -30, -20, kNone, kNone, kNone, false,
      {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}}},
+    // The mirror of the kick into a right turn, in a left turn: -20 and -40 N m fall to the left, no other label found.
+    {"fall_weak_rider_kick_into_left_turn_29p774kph", -1, K::push_Nm, -40, -20, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}}},
+    // A rider capped at 3 N m braking on a straight (rear 150 N m) takes a -20 N m kick: -10..-40 N m fall to the left.
+    {"fall_weak_rider_kick_braking_26p174kph", -1, K::push_Nm, -40, -10, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::moved}}},
     // Braked to a walking pace in a right turn (8 m), then the bars forced outward (-10 N m): a fall to the left.
     {"fall_walk_pace_steer_out_of_turn_12p874kph", -1, K::push_set_Nm, -30, -5, -10.0, 1.7, 3.0, true,
      {{Without::turn, Outcome::moved}, {Without::rear_brake, Outcome::moved}}},
