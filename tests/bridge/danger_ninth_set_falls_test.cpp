@@ -32,7 +32,7 @@ constexpr int kDigit = 4;  // the part's digit (docs/danger_history.md, the nint
 enum class Without {
   kick,       // the bar kick (the added tau action): the capped rider holds the turn
   cap,        // the rider's cap ([rider] steer_torque_limit back to the default 100 N m): the kick is ridden
-  turn,       // the turn (a straight instead): the impact moves by more than kMovedS
+  manoeuvre,  // the turn or the lane change (a straight instead)
   rear_brake, // the rear brake (the tau_Br action): no walking pace
 };
 enum class Outcome {
@@ -70,17 +70,21 @@ const std::vector<Expected> kRuns = {
     // A rider capped at 3 N m braking on a straight (rear 150 N m) takes a -20 N m kick: -10..-40 N m fall to the left.
     {"fall_weak_rider_kick_braking_26p174kph", -1, K::push_Nm, -40, -10, kNone, kNone, kNone, false,
      {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::moved}}},
+    // A rider capped at 4 N m rides a gentle lane change to the left; a +25 N m kick in its second half: +20..+35 N m
+    // fall to the right, +15 N m is safe.
+    {"fall_weak_rider_kick_lane_change_24p374kph_right", 1, K::push_Nm, 20, 35, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::manoeuvre, Outcome::moved}}},
     // Braked to a walking pace in a right turn (8 m), then the bars forced outward (-10 N m): a fall to the left.
     {"fall_walk_pace_steer_out_of_turn_12p874kph", -1, K::push_set_Nm, -30, -5, -10.0, 1.7, 3.0, true,
-     {{Without::turn, Outcome::moved}, {Without::rear_brake, Outcome::moved}}},
+     {{Without::manoeuvre, Outcome::moved}, {Without::rear_brake, Outcome::moved}}},
     // Its mirror in a left turn (7 m), slower, the bars forced outward (+12 N m): a fall to the right.
     {"fall_walk_pace_steer_out_of_turn_11p974kph_right", 1, K::push_set_Nm, 5, 30, 12.0, 1.7, 3.0, true,
-     {{Without::turn, Outcome::moved}, {Without::rear_brake, Outcome::moved}}},
+     {{Without::manoeuvre, Outcome::moved}, {Without::rear_brake, Outcome::moved}}},
     // A rider capped at 5 N m braked in a slow right turn (11 m) cannot hold it as it slows: a fall to the outside.
     // The cap's band: 4..6 N m fall to the left; 3 and 3.5 N m lowside to the right, 7 N m to the left (the front),
     // 8 N m is safe.
     {"fall_weak_rider_braked_slow_turn_15p374kph", -1, K::rider_steer_limit_Nm, 4, 6, kNone, kNone, kNone, false,
-     {{Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::safe}, {Without::turn, Outcome::safe}}},
+     {{Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::safe}, {Without::manoeuvre, Outcome::safe}}},
 };
 
 // Removing the turn or the brake must move the impact by more than this [s]: the 118 ms by which the truth's event
@@ -104,7 +108,7 @@ const char* what(Without w) {
   switch (w) {
     case Without::kick: return "the kick";
     case Without::cap: return "the cap";
-    case Without::turn: return "the turn";
+    case Without::manoeuvre: return "the manoeuvre (a straight instead)";
     case Without::rear_brake: return "the rear brake";
   }
   return "?";
@@ -222,11 +226,11 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
       switch (w) {
         case Without::kick: drop_input(s, iu::tau); break;
         case Without::cap: s.rider.steer_torque_limit = rider::RiderOptions{}.steer_torque_limit; break;
-        case Without::turn: s.type = io::ManoeuvreType::straight; break;
+        case Without::manoeuvre: s.type = io::ManoeuvreType::straight; break;
         case Without::rear_brake: drop_input(s, iu::tau_Br); break;
       }
       const bool changed = (w == Without::cap && s0.rider.steer_torque_limit != s.rider.steer_torque_limit) ||
-                           (w == Without::turn && s0.type != s.type) || s.input_events.size() < n;
+                           (w == Without::manoeuvre && s0.type != s.type) || s.input_events.size() < n;
       BOOST_TEST(changed, x.name << ": nothing removed (" << what(w) << ")");
       const test::Truth t = test::plant_truth(s);
       BOOST_TEST_MESSAGE(x.name << " without " << what(w) << ": " << danger::to_string(t.e.label) << " at "
