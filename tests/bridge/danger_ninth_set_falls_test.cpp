@@ -74,6 +74,10 @@ const std::vector<Expected> kRuns = {
     // fall to the right, +15 N m is safe.
     {"fall_weak_rider_kick_lane_change_24p374kph_right", 1, K::push_Nm, 20, 35, kNone, kNone, kNone, false,
      {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::manoeuvre, Outcome::moved}}},
+    // A rider capped at 4 N m braked to a walking pace on a straight takes a +20 N m kick: +12..+30 N m fall to the
+    // right.
+    {"fall_weak_rider_kick_walk_pace_13p374kph_right", 1, K::push_Nm, 12, 30, kNone, kNone, kNone, true,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::moved}}},
     // Braked to a walking pace in a right turn (8 m), then the bars forced outward (-10 N m): a fall to the left.
     {"fall_walk_pace_steer_out_of_turn_12p874kph", -1, K::push_set_Nm, -30, -5, -10.0, 1.7, 3.0, true,
      {{Without::manoeuvre, Outcome::moved}, {Without::rear_brake, Outcome::moved}}},
