@@ -15,6 +15,7 @@ inline const std::set<std::string> kNinthFalls = {
     "fall_weak_rider_kick_braking_26p174kph",
     "fall_weak_rider_kick_lane_change_24p374kph_right",
     "fall_weak_rider_kick_walk_pace_13p374kph_right",
+    "fall_weak_rider_kick_throttle_27p574kph",
     "fall_walk_pace_steer_out_of_turn_12p874kph",
     "fall_walk_pace_steer_out_of_turn_11p974kph_right",
     "fall_weak_rider_braked_slow_turn_15p374kph",

@@ -34,6 +34,7 @@ enum class Without {
   cap,        // the rider's cap ([rider] steer_torque_limit back to the default 100 N m): the kick is ridden
   manoeuvre,  // the turn or the lane change (a straight instead)
   rear_brake, // the rear brake (the tau_Br action): no walking pace
+  throttle,   // the added drive (the tau_D actions)
 };
 enum class Outcome {
   safe,   // the run without it is safe: the label changes
@@ -78,6 +79,10 @@ const std::vector<Expected> kRuns = {
     // right.
     {"fall_weak_rider_kick_walk_pace_13p374kph_right", 1, K::push_Nm, 12, 30, kNone, kNone, kNone, true,
      {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::moved}}},
+    // A rider capped at 3 N m accelerating on a straight (+150 N m added) takes a -35 N m kick: -30..-40 N m fall to
+    // the left, -20 N m is safe.
+    {"fall_weak_rider_kick_throttle_27p574kph", -1, K::push_Nm, -40, -30, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::throttle, Outcome::moved}}},
     // Braked to a walking pace in a right turn (8 m), then the bars forced outward (-10 N m): a fall to the left.
     {"fall_walk_pace_steer_out_of_turn_12p874kph", -1, K::push_set_Nm, -30, -5, -10.0, 1.7, 3.0, true,
      {{Without::manoeuvre, Outcome::moved}, {Without::rear_brake, Outcome::moved}}},
@@ -114,6 +119,7 @@ const char* what(Without w) {
     case Without::cap: return "the cap";
     case Without::manoeuvre: return "the manoeuvre (a straight instead)";
     case Without::rear_brake: return "the rear brake";
+    case Without::throttle: return "the added drive";
   }
   return "?";
 }
@@ -232,6 +238,7 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
         case Without::cap: s.rider.steer_torque_limit = rider::RiderOptions{}.steer_torque_limit; break;
         case Without::manoeuvre: s.type = io::ManoeuvreType::straight; break;
         case Without::rear_brake: drop_input(s, iu::tau_Br); break;
+        case Without::throttle: drop_input(s, iu::tau_D); break;
       }
       const bool changed = (w == Without::cap && s0.rider.steer_torque_limit != s.rider.steer_torque_limit) ||
                            (w == Without::manoeuvre && s0.type != s.type) || s.input_events.size() < n;
