@@ -83,6 +83,17 @@ const std::vector<Expected> kRuns = {
     // the left, -20 N m is safe.
     {"fall_weak_rider_kick_throttle_27p574kph", -1, K::push_Nm, -40, -30, kNone, kNone, kNone, false,
      {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::throttle, Outcome::moved}}},
+    // A rider capped at 3.5 N m in a 2 s clothoid entry of a right turn takes a +25 N m kick half-way: +15..+35 N m
+    // fall to the right.
+    {"fall_weak_rider_kick_turn_entry_27p174kph_right", 1, K::push_Nm, 15, 35, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::manoeuvre, Outcome::moved}}},
+    // The mirror of the walking-pace kick: braked from 14.874 km/h (rear 120 N m for 1.3 s), a -20 N m kick:
+    // -15..-30 N m fall to the left, -12 N m lowsides (the front).
+    {"fall_weak_rider_kick_walk_pace_14p874kph", -1, K::push_Nm, -30, -15, kNone, kNone, kNone, true,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::moved}}},
+    // The mirror of the kick in a clothoid entry, in a left turn: -15..-35 N m fall to the left.
+    {"fall_weak_rider_kick_turn_entry_22p774kph", -1, K::push_Nm, -35, -15, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::manoeuvre, Outcome::moved}}},
     // Braked to a walking pace in a right turn (8 m), then the bars forced outward (-10 N m): a fall to the left.
     {"fall_walk_pace_steer_out_of_turn_12p874kph", -1, K::push_set_Nm, -30, -5, -10.0, 1.7, 3.0, true,
      {{Without::manoeuvre, Outcome::moved}, {Without::rear_brake, Outcome::moved}}},
