@@ -94,6 +94,13 @@ const std::vector<Expected> kRuns = {
     // The mirror of the kick in a clothoid entry, in a left turn: -15..-35 N m fall to the left.
     {"fall_weak_rider_kick_turn_entry_22p774kph", -1, K::push_Nm, -35, -15, kNone, kNone, kNone, false,
      {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::manoeuvre, Outcome::moved}}},
+    // The mirror of the kick while braking, at 28.374 km/h: +10..+40 N m fall to the right.
+    {"fall_weak_rider_kick_braking_28p374kph_right", 1, K::push_Nm, 10, 40, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::moved}}},
+    // The mirror of the kick in a lane change (to the right, a 5 N m cap): -20..-30 N m fall to the left, -15 N m is
+    // safe, -35 N m lowsides (the front).
+    {"fall_weak_rider_kick_lane_change_23p274kph", -1, K::push_Nm, -30, -20, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::manoeuvre, Outcome::moved}}},
     // Braked to a walking pace in a right turn (8 m), then the bars forced outward (-10 N m): a fall to the left.
     {"fall_walk_pace_steer_out_of_turn_12p874kph", -1, K::push_set_Nm, -30, -5, -10.0, 1.7, 3.0, true,
      {{Without::manoeuvre, Outcome::moved}, {Without::rear_brake, Outcome::moved}}},
