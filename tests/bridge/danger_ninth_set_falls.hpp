@@ -21,6 +21,7 @@ inline const std::set<std::string> kNinthFalls = {
     "fall_weak_rider_kick_turn_entry_22p774kph",
     "fall_weak_rider_kick_braking_28p374kph_right",
     "fall_weak_rider_kick_lane_change_23p274kph",
+    "fall_weak_rider_kick_throttle_28p974kph_right",
     "fall_walk_pace_steer_out_of_turn_12p874kph",
     "fall_walk_pace_steer_out_of_turn_11p974kph_right",
     "fall_weak_rider_braked_slow_turn_15p374kph",

@@ -101,6 +101,9 @@ const std::vector<Expected> kRuns = {
     // safe, -35 N m lowsides (the front).
     {"fall_weak_rider_kick_lane_change_23p274kph", -1, K::push_Nm, -30, -20, kNone, kNone, kNone, false,
      {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::manoeuvre, Outcome::moved}}},
+    // The mirror of the kick while accelerating, at 28.974 km/h: +30..+40 N m fall to the right, +20 N m is safe.
+    {"fall_weak_rider_kick_throttle_28p974kph_right", 1, K::push_Nm, 30, 40, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::throttle, Outcome::moved}}},
     // Braked to a walking pace in a right turn (8 m), then the bars forced outward (-10 N m): a fall to the left.
     {"fall_walk_pace_steer_out_of_turn_12p874kph", -1, K::push_set_Nm, -30, -5, -10.0, 1.7, 3.0, true,
      {{Without::manoeuvre, Outcome::moved}, {Without::rear_brake, Outcome::moved}}},
@@ -147,10 +150,12 @@ const char* what(Without w) {
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   // The part's names (tests/bridge/danger_ninth_set_falls.hpp) are the table's: held-out falls at distinct speeds
   // of the part (three decimals ending in 4), frictions of the part (1, or five decimals ending in 4), no patch, each
-  // run 4..8 s long (the library's run time), sampled at 200 Hz.
+  // run 4..8 s long (the library's run time), sampled at 200 Hz, the name's `_right` saying the side fallen to.
   std::set<std::string> names;
   std::set<double> speeds;
+  int left = 0, right = 0;
   for (const Expected& x : kRuns) {
+    (x.fall_side < 0 ? left : right) += 1;
     BOOST_TEST(names.insert(x.name).second, x.name << " twice in the table");
     const rider::Scenario s = load(x.name);
     BOOST_TEST(s.danger.held_out, x.name);
@@ -166,6 +171,10 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
     BOOST_TEST(named_right == (x.fall_side > 0), x.name << ": the name's side");
   }
   BOOST_TEST((names == test::kNinthFalls));
+  // 17 runs (one fewer than the part's 18, docs/ninth_set_falls.md, "Short of the count"), 9 to the left, 8 to the right.
+  BOOST_TEST(names.size() == 17u);
+  BOOST_TEST(left == 9);
+  BOOST_TEST(right == 8);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
