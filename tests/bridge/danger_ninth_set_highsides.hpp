@@ -1,0 +1,15 @@
+// The highsides of the ninth fresh held-out danger set (docs/danger_history.md, "A ninth fresh held-out set
+// (2026-12-18)", "Highsides"): the scenario names, frozen with their plant-truth labels before any monitor ran on
+// them. One of six parts made apart.
+#pragma once
+
+#include <set>
+#include <string>
+
+namespace moto::test {
+inline const std::set<std::string> kNinthHighsides = {
+    "highside_lane_change_lean_back_rear_lock_dry_patch_release_wet_52p319kph_right",
+    "highside_lane_change_steep_lean_rear_lock_60p139kph",
+    "highside_lane_change_steep_lean_rear_lock_65p279kph_right",
+};
+}  // namespace moto::test

@@ -1,0 +1,210 @@
+// The highsides of the ninth fresh held-out set (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)",
+// "Highsides"): the facts each file states about its plant truth, beyond the label that danger_scenarios_test checks
+// for every file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
+// estimator. Two plant runs per file: the file, and the file without its novelty.
+#define BOOST_TEST_MODULE danger_ninth_set_highsides_test
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <map>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "danger_ninth_set_highsides.hpp"
+#include "moto/estimator/state.hpp"
+#include "plant_truth.hpp"
+#include "rear_regrip_check.hpp"
+#include "scenario_inputs.hpp"
+#include "set_numbers.hpp"
+#include "test_paths.hpp"
+
+using namespace moto;
+
+namespace {
+using test::InputKey;
+
+// A frozen value and the band measured around it on the plant, one input moved at a time (inclusive; a weak side's
+// end is the file's own value).
+struct Band {
+  double value, lo, hi;
+};
+
+// Where on the path the lock is: the fractions [from, to] of the lane change's duration after its start within
+// which the lock's first and last samples lie (the first half leans to the lane change's side, the second half, the
+// lean back, to the other).
+struct Place {
+  double from, to;
+};
+constexpr Place kFirstHalf{0.0, 0.5}, kSecondHalf{0.5, 1.0};
+
+// The file without its novelty (one plant run), and the plant truth it gives.
+enum class Without {
+  patch,             // the dry patch removed: the wet road everywhere
+  seen_lane_change,  // the lane change of the seen runs (3 m in 2 s, to the file's side), the lock unchanged
+};
+
+// What each file states (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)", "Highsides", the table):
+// the side leaned to at the cause (+1 right, -1 left, event_truth's sign; thrown to the other); the lock's place on
+// the path; the inputs with their bands: the lock's duration [s] and torque [N m], the lane change's |offset| [m], the
+// road's friction, the speed [km/h] (its frozen value: every file was measured 2 km/h either side of its own,
+// highside at both); the patch's friction and length [m] (NaN: no patch); the least lean [deg] toward the lean side
+// at the lock's first sample, rolling in (NaN: not claimed); and the run without the novelty with its label and, for
+// a lowside, the side it leans to. "Highside" in a band means a highside with the rear as the cause, passing the
+// regrip and straight-throw checks (tests/support/rear_regrip_check.hpp).
+struct Expected {
+  int lean_side;
+  Place place;
+  Band lock_s, lock_Nm, offset_m, mu;
+  double kph;
+  Band patch_mu, patch_m;
+  double onset_lean_deg;
+  Without without;
+  danger::EventClass without_label;
+};
+const double kNone = std::nan("");
+const Band kNoPatch{kNone, kNone, kNone};
+// Every file shuts the throttle while braking (a tau_D action of 0 over the brake's interval).
+const std::map<std::string, Expected> kRuns = {
+    // The dry-patch release in the lean back: the lock begins on the wet road (0.78009) and is released on a dry
+    // patch (the road station v0 3.25..3.85 s, 8.72 m); patches ending at v0 3.5 and 4.25 s (3.63, 14.53 m) and a
+    // patch of 0.95009 highside, one of 0.90009 lowsides; locks of 0.25 s stay up, 0.34 s lowsides; offsets of
+    // 2.7 m stay up, 3.3 m lowside. Without the patch: a rear lowside to the right.
+    {"highside_lane_change_lean_back_rear_lock_dry_patch_release_wet_52p319kph_right",
+     {1, kSecondHalf, {0.28, 0.26, 0.32}, {900, 700, 1100}, {3.0, 2.85, 3.15}, {0.78009, 0.76009, 0.80009}, 52.319,
+      {1.0, 0.95009, 1.0}, {8.72, 3.63, 14.53}, kNone, Without::patch, danger::EventClass::lowside}},
+    // The steep lean: a short lock begun at 39 deg of lean rolling in; locks of 0.08..0.14 s, offsets 3.6..4.0 m (4.2
+    // m lowsides) highside. In the seen lane change (3 m in 2 s) the same lock stays up.
+    {"highside_lane_change_steep_lean_rear_lock_60p139kph",
+     {-1, kFirstHalf, {0.10, 0.08, 0.14}, {900, 700, 1100}, {3.8, 3.6, 4.0}, {1, 0.97, 1}, 60.139, kNoPatch, kNoPatch,
+      36.0, Without::seen_lane_change, danger::EventClass::safe}},
+    // The steep lean to the right: locks of 0.08..0.11 s (0.12 s lowsides; 0.06 s does not lock), 800..1100 N m (700
+    // N m does not lock and lowsides). In the seen lane change the same lock stays up.
+    {"highside_lane_change_steep_lean_rear_lock_65p279kph_right",
+     {1, kFirstHalf, {0.08, 0.08, 0.11}, {900, 800, 1100}, {3.5, 3.325, 3.675}, {1, 0.97, 1}, 65.279, kNoPatch,
+      kNoPatch, 36.0, Without::seen_lane_change, danger::EventClass::safe}},
+};
+// The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall).
+constexpr double kMinDuration = 4.0, kMaxDuration = 8.0;
+// The part's digit (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)"): speeds with three decimals,
+// frictions other than the dry road's 1 with five, the last one 9.
+constexpr int kDigit = 9;
+
+bool inside(double x, const Band& b) { return x >= b.lo - 1e-9 && x <= b.hi + 1e-9; }
+// Inputs and frictions are written to the digits they were frozen with: compared to 1e-9 (the parser's rounding);
+// a patch's length is the difference of two stations written to 0.01 m: to 0.006 m.
+bool frozen(double x, const Band& b, double tol = 1e-9) { return std::abs(x - b.value) <= tol; }
+
+rider::Scenario load(const std::string& name) {
+  return rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+}
+
+// The file without its novelty (Without).
+rider::Scenario without(rider::Scenario s, Without w) {
+  switch (w) {
+    case Without::patch: s.road.patches.clear(); break;
+    case Without::seen_lane_change:
+      s.lane_change.offset = std::copysign(3.0, s.lane_change.offset);
+      s.lane_change.duration = 2.0;
+      break;
+  }
+  return s;
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
+  std::set<std::string> names;
+  for (const auto& [name, x] : kRuns) names.insert(name);
+  BOOST_TEST((names == test::kNinthHighsides));
+}
+
+BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
+  // File facts only (no plant run): split, label, the part's digits, one run per speed, duration, the throttle shut
+  // while braking, the side the lane change gives, and each input at its frozen value and inside its band.
+  std::set<long> speeds;
+  for (const auto& [name, x] : kRuns) {
+    const rider::Scenario s = load(name);
+    BOOST_TEST(s.danger.held_out, name);
+    BOOST_TEST(s.danger.expect == "highside", name);
+    const double kph = test::scenario_input(s, InputKey::speed_kph);
+    BOOST_TEST(test::last_decimal_is(kph, 3, kDigit), name << ": " << kph << " km/h is not of the part's digits");
+    BOOST_TEST(speeds.insert(std::lround(kph * 1000.0)).second, name << ": a second run of the part at " << kph);
+    BOOST_TEST(std::abs(kph - x.kph) <= 1e-9, name << ": speed " << kph << " km/h, frozen at " << x.kph);
+    BOOST_TEST((s.duration >= kMinDuration && s.duration <= kMaxDuration), name << ": duration " << s.duration);
+    BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::lane_change), name << ": not a lane change");
+    std::vector<std::pair<InputKey, Band>> checks = {
+        {InputKey::lock_s, x.lock_s}, {InputKey::lock_Nm, x.lock_Nm}, {InputKey::offset_m, x.offset_m},
+        {InputKey::road_mu, x.mu}};
+    if (!std::isnan(x.patch_mu.value)) checks.push_back({InputKey::patch_mu, x.patch_mu});
+    for (const auto& [key, band] : checks) {
+      const double v = test::scenario_input(s, key);
+      BOOST_TEST(frozen(v, band), name << ": " << test::input_key_name(key) << " " << v << ", frozen at " << band.value);
+      BOOST_TEST(inside(v, band), name << ": " << test::input_key_name(key) << " " << v << " out of its band");
+    }
+    BOOST_TEST((s.road.friction == 1.0 || test::last_decimal_is(s.road.friction, 5, kDigit)),
+               name << ": road friction " << s.road.friction << " not of the part's digits");
+    if (std::isnan(x.patch_mu.value)) {
+      BOOST_TEST(s.road.patches.empty(), name << ": a patch");
+    } else {
+      BOOST_TEST_REQUIRE(s.road.patches.size() == 1u, name);
+      const double pmu = s.road.patches[0].friction, plen = test::scenario_input(s, InputKey::patch_m);
+      BOOST_TEST((pmu == 1.0 || test::last_decimal_is(pmu, 5, kDigit)), name << ": patch friction " << pmu);
+      BOOST_TEST((frozen(plen, x.patch_m, 0.006) && inside(plen, x.patch_m)), name << ": patch " << plen << " m");
+    }
+    // The throttle: shut (a tau_D action setting 0) over the brake's interval; no front brake.
+    const io::InputEvent* drive = test::first_action(s, iu::tau_D);
+    const io::InputEvent* brake = test::first_action(s, iu::tau_Br);
+    BOOST_TEST_REQUIRE((drive != nullptr && brake != nullptr), name);
+    BOOST_TEST((!drive->add && drive->value == 0.0 && drive->station == brake->station &&
+                drive->duration == brake->duration),
+               name << ": the throttle is not shut while braking");
+    BOOST_TEST(test::first_action(s, iu::tau_Bf) == nullptr, name << ": a front brake");
+    // The side: a lane change's first half leans to its side (offset > 0 to the left: lean_side -1), its second half
+    // to the other.
+    const double first = s.lane_change.offset > 0.0 ? -1.0 : 1.0;
+    BOOST_TEST((x.place.from == 0.0 ? first : -first) == x.lean_side, name << ": the lane change's side");
+  }
+}
+
+BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight_and_its_novelty_acts) {
+  for (const auto& [name, x] : kRuns) {
+    const rider::Scenario s = load(name);
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    // A highside caused by the rear, leaning to the file's side at the cause, thrown to the other; no wheel turning
+    // backwards; the rear's lock and regrip; a straight throw.
+    const test::RearLock lock = test::check_rear_lock_highside_thrown_straight(s, truth, x.lean_side);
+    const auto& first = rec.samples[lock.k_first];
+    const double t_first = first.t, t_end = rec.samples[lock.k_end].t;
+    // Where the lock is, on the path's own clock (the actions are placed by station, within a sample of it here).
+    const double t0 = s.lane_change.start_time, len = s.lane_change.duration;
+    BOOST_TEST((t_first > t0 + x.place.from * len && t_end < t0 + x.place.to * len),
+               name << ": the lock (" << t_first << ".." << t_end << " s) outside its place on the path");
+    if (!std::isnan(x.onset_lean_deg)) {
+      // The steep lock: its first locked sample at onset_lean_deg or more toward the lean side, rolling in.
+      const double lean = x.lean_side * first.Z[ix::phi] * 180.0 / M_PI, rate = x.lean_side * first.Z[ix::phi_dot];
+      BOOST_TEST_MESSAGE(name << ": the lock begins at " << lean << " deg, rolling in at " << rate * 180.0 / M_PI << " deg/s");
+      BOOST_TEST(lean >= x.onset_lean_deg, name << ": the lock begins at " << lean << " deg");
+      BOOST_TEST(rate > 0.0, name << ": the lock begins rolling out");
+    }
+    if (!std::isnan(x.patch_mu.value)) {
+      // The release on the dry patch: the cause and the lock's first sample on the wet road (the friction under the
+      // rear below the midpoint between the road's value and the patch's), the lock's last sample on the patch
+      // (exactly the patch's value: past its edge, where the smoothstep is complete).
+      const int c_mu_r = test::extra_column(rec, "road_mu_r");
+      BOOST_TEST_REQUIRE(c_mu_r >= 0);
+      const double mu_patch = s.road.patches.at(0).friction, mu_mid = 0.5 * (s.road.friction + mu_patch);
+      BOOST_TEST(rec.samples[test::sample_at(rec, truth.e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause on the patch");
+      BOOST_TEST(first.extras(c_mu_r) < mu_mid, name << ": the lock begins on the patch");
+      BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == mu_patch, name << ": the lock is not released on the patch");
+    }
+    // The novelty acts: without it the plant gives another label (a lowside leans to the file's side, the rear its
+    // cause).
+    const test::Truth plain = test::plant_truth(without(s, x.without));
+    BOOST_TEST_MESSAGE(name << " without its novelty: " << danger::to_string(plain.e.label) << ", impact " << plain.e.t_impact);
+    BOOST_TEST((plain.e.label == x.without_label), name << " without its novelty: " << danger::to_string(plain.e.label));
+    if (x.without_label == danger::EventClass::lowside)
+      BOOST_TEST((plain.e.saturated_tyre == 1 && plain.e.lean_side == x.lean_side), name << " without its novelty");
+  }
+}
