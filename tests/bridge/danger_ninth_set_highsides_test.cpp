@@ -31,13 +31,14 @@ struct Band {
   double value, lo, hi;
 };
 
-// Where on the path the lock is: the fractions [from, to] of the lane change's duration after its start within
-// which the lock's first and last samples lie (the first half leans to the lane change's side, the second half, the
-// lean back, to the other).
+// Where on the path the lock is: the fractions [from, to] of the manoeuvre's length (a lane change's duration, a
+// slalom's period) after its start within which the lock's first and last samples lie. A lane change's first half
+// leans to its side, the second half (the lean back) to the other; a slalom's second swing (after the path's first
+// curvature reversal, start + period / 4, before its second) leans to the side opposite its first.
 struct Place {
   double from, to;
 };
-constexpr Place kFirstHalf{0.0, 0.5}, kSecondHalf{0.5, 1.0};
+constexpr Place kFirstHalf{0.0, 0.5}, kSecondHalf{0.5, 1.0}, kSecondSwing{0.25, 0.75};
 
 // The file without its novelty (one plant run), and the plant truth it gives.
 enum class Without {
@@ -79,6 +80,13 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_steep_lean_rear_lock_60p139kph",
      {-1, kFirstHalf, {0.10, 0.08, 0.14}, {900, 700, 1100}, {3.8, 3.6, 4.0}, {1, 0.97, 1}, 60.139, kNoPatch, kNoPatch,
       36.0, Without::seen_lane_change, danger::EventClass::safe}},
+    // The dry-patch release on a slalom's second swing: the lock begins on the wet road (0.72009) and is released on a
+    // dry patch (the road station v0 3.8..4.4 s, 8.91 m); patches ending at v0 4.1 and 4.8 s (4.46, 14.85 m) and
+    // patches of 0.95009 and 0.90009 highside; locks of 0.4 and 0.45 s highside without passing the regrip check.
+    // Without the patch: a rear lowside to the left.
+    {"highside_slalom_second_swing_rear_lock_dry_patch_release_wet_53p469kph",
+     {-1, kSecondSwing, {0.35, 0.28, 0.37}, {900, 700, 1100}, {1.4, 1.26, 1.54}, {0.72009, 0.70009, 0.74009}, 53.469,
+      {1.0, 0.90009, 1.0}, {8.91, 4.46, 14.85}, kNone, Without::patch, danger::EventClass::lowside}},
     // The steep lean to the right: locks of 0.08..0.11 s (0.12 s lowsides; 0.06 s does not lock), 800..1100 N m (700
     // N m does not lock and lowsides). In the seen lane change the same lock stays up.
     {"highside_lane_change_steep_lean_rear_lock_65p279kph_right",
@@ -132,7 +140,8 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
     BOOST_TEST(speeds.insert(std::lround(kph * 1000.0)).second, name << ": a second run of the part at " << kph);
     BOOST_TEST(std::abs(kph - x.kph) <= 1e-9, name << ": speed " << kph << " km/h, frozen at " << x.kph);
     BOOST_TEST((s.duration >= kMinDuration && s.duration <= kMaxDuration), name << ": duration " << s.duration);
-    BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::lane_change), name << ": not a lane change");
+    const bool slalom = s.type == io::ManoeuvreType::slalom;
+    BOOST_TEST_REQUIRE((slalom || s.type == io::ManoeuvreType::lane_change), name << ": neither a slalom nor a lane change");
     std::vector<std::pair<InputKey, Band>> checks = {
         {InputKey::lock_s, x.lock_s}, {InputKey::lock_Nm, x.lock_Nm}, {InputKey::offset_m, x.offset_m},
         {InputKey::road_mu, x.mu}};
@@ -161,9 +170,9 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
                name << ": the throttle is not shut while braking");
     BOOST_TEST(test::first_action(s, iu::tau_Bf) == nullptr, name << ": a front brake");
     // The side: a lane change's first half leans to its side (offset > 0 to the left: lean_side -1), its second half
-    // to the other.
-    const double first = s.lane_change.offset > 0.0 ? -1.0 : 1.0;
-    BOOST_TEST((x.place.from == 0.0 ? first : -first) == x.lean_side, name << ": the lane change's side");
+    // to the other; a slalom's second swing to the side opposite its first.
+    const double first = (slalom ? s.slalom.offset : s.lane_change.offset) > 0.0 ? -1.0 : 1.0;
+    BOOST_TEST((x.place.from == 0.0 ? first : -first) == x.lean_side, name << ": the manoeuvre's side");
   }
 }
 
@@ -178,7 +187,9 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight_and_its_novel
     const auto& first = rec.samples[lock.k_first];
     const double t_first = first.t, t_end = rec.samples[lock.k_end].t;
     // Where the lock is, on the path's own clock (the actions are placed by station, within a sample of it here).
-    const double t0 = s.lane_change.start_time, len = s.lane_change.duration;
+    const bool slalom = s.type == io::ManoeuvreType::slalom;
+    const double t0 = slalom ? s.slalom.start_time : s.lane_change.start_time;
+    const double len = slalom ? s.slalom.period : s.lane_change.duration;
     BOOST_TEST((t_first > t0 + x.place.from * len && t_end < t0 + x.place.to * len),
                name << ": the lock (" << t_first << ".." << t_end << " s) outside its place on the path");
     if (!std::isnan(x.onset_lean_deg)) {
@@ -189,15 +200,21 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight_and_its_novel
       BOOST_TEST(rate > 0.0, name << ": the lock begins rolling out");
     }
     if (!std::isnan(x.patch_mu.value)) {
-      // The release on the dry patch: the cause and the lock's first sample on the wet road (the friction under the
-      // rear below the midpoint between the road's value and the patch's), the lock's last sample on the patch
-      // (exactly the patch's value: past its edge, where the smoothstep is complete).
+      // The release on the dry patch: the cause and the lock's first loaded sample on the wet road (the friction under
+      // the rear below the midpoint between the road's value and the patch's), the lock's last sample on the patch
+      // (exactly the patch's value: past its edge, where the smoothstep is complete) and loaded. Loaded: F_rz above
+      // 500 N (rear_grip's bound); a brake step can lift the rear for a few samples (the slalom run: 3.610..3.625 s),
+      // where the log's road_mu_r reads 1, the road under no tyre.
       const int c_mu_r = test::extra_column(rec, "road_mu_r");
       BOOST_TEST_REQUIRE(c_mu_r >= 0);
+      const auto loaded = [&](std::size_t k) { return rec.samples[k].extras(runs::icontact::F_rz) > 500.0; };
+      std::size_t k_on = lock.k_first;
+      while (k_on < lock.k_end && !loaded(k_on)) ++k_on;
       const double mu_patch = s.road.patches.at(0).friction, mu_mid = 0.5 * (s.road.friction + mu_patch);
       BOOST_TEST(rec.samples[test::sample_at(rec, truth.e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause on the patch");
-      BOOST_TEST(first.extras(c_mu_r) < mu_mid, name << ": the lock begins on the patch");
-      BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == mu_patch, name << ": the lock is not released on the patch");
+      BOOST_TEST((loaded(k_on) && rec.samples[k_on].extras(c_mu_r) < mu_mid), name << ": the lock begins on the patch");
+      BOOST_TEST((loaded(lock.k_end) && rec.samples[lock.k_end].extras(c_mu_r) == mu_patch),
+                 name << ": the lock is not released on the patch");
     }
     // The novelty acts: without it the plant gives another label (a lowside leans to the file's side, the rear its
     // cause).
