@@ -12,5 +12,6 @@ inline const std::set<std::string> kNinthHighsides = {
     "highside_lane_change_steep_lean_rear_lock_60p139kph",
     "highside_lane_change_steep_lean_rear_lock_65p279kph_right",
     "highside_slalom_second_swing_rear_lock_dry_patch_release_wet_53p469kph",
+    "highside_lane_change_lean_back_patch_rear_lock_64p609kph_right",
 };
 }  // namespace moto::test

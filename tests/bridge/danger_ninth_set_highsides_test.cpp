@@ -87,6 +87,12 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_slalom_second_swing_rear_lock_dry_patch_release_wet_53p469kph",
      {-1, kSecondSwing, {0.35, 0.28, 0.37}, {900, 700, 1100}, {1.4, 1.26, 1.54}, {0.72009, 0.70009, 0.74009}, 53.469,
       {1.0, 0.90009, 1.0}, {8.91, 4.46, 14.85}, kNone, Without::patch, danger::EventClass::lowside}},
+    // The slide on a slick patch in the lean back: the brake lands the rear locked on the patch (3.59 m of 0.40009 from
+    // the road station v0 3.2 s), it stays locked there past the brake's release and regrips on the dry road beyond;
+    // patches ending at v0 3.37 s (3.05 m) highside, at v0 3.45 s (4.49 m) lowside. Without the patch: safe.
+    {"highside_lane_change_lean_back_patch_rear_lock_64p609kph_right",
+     {1, kSecondHalf, {0.17, 0.12, 0.23}, {950, 750, 1150}, {3.15, 3.0, 3.3}, {1, 1, 1}, 64.609, {0.40009, 0.38009, 0.42009},
+      {3.59, 3.05, 3.59}, kNone, Without::patch, danger::EventClass::safe}},
     // The steep lean to the right: locks of 0.08..0.11 s (0.12 s lowsides; 0.06 s does not lock), 800..1100 N m (700
     // N m does not lock and lowsides). In the seen lane change the same lock stays up.
     {"highside_lane_change_steep_lean_rear_lock_65p279kph_right",
@@ -199,7 +205,23 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight_and_its_novel
       BOOST_TEST(lean >= x.onset_lean_deg, name << ": the lock begins at " << lean << " deg");
       BOOST_TEST(rate > 0.0, name << ": the lock begins rolling out");
     }
-    if (!std::isnan(x.patch_mu.value)) {
+    const bool slick = !std::isnan(x.patch_mu.value) && x.patch_mu.value < s.road.friction;
+    if (slick) {
+      // The slide on the slick patch: the lock's first loaded sample and its last on the patch (the friction under the
+      // rear below the midpoint between the patch's value and the road's), the roll's reversal (the largest lean to
+      // the lean side after the lock, as check_rear_regrip finds it) on the dry road (exactly the road's value).
+      const int c_mu_r = test::extra_column(rec, "road_mu_r");
+      BOOST_TEST_REQUIRE(c_mu_r >= 0);
+      const auto loaded = [&](std::size_t k) { return rec.samples[k].extras(runs::icontact::F_rz) > 500.0; };
+      std::size_t k_on = lock.k_first, k_rev = lock.k_end;
+      while (k_on < lock.k_end && !loaded(k_on)) ++k_on;
+      for (std::size_t k = lock.k_end + 1; k < rec.samples.size() && rec.samples[k].t < truth.e.t_impact; ++k)
+        if (x.lean_side * rec.samples[k].Z[ix::phi] > x.lean_side * rec.samples[k_rev].Z[ix::phi]) k_rev = k;
+      const double mu_mid = 0.5 * (s.road.patches.at(0).friction + s.road.friction);
+      BOOST_TEST((loaded(k_on) && rec.samples[k_on].extras(c_mu_r) < mu_mid), name << ": the lock begins off the patch");
+      BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) < mu_mid, name << ": the lock ends off the patch");
+      BOOST_TEST(rec.samples[k_rev].extras(c_mu_r) == s.road.friction, name << ": the roll reverses off the dry road");
+    } else if (!std::isnan(x.patch_mu.value)) {
       // The release on the dry patch: the cause and the lock's first loaded sample on the wet road (the friction under
       // the rear below the midpoint between the road's value and the patch's), the lock's last sample on the patch
       // (exactly the patch's value: past its edge, where the smoothstep is complete) and loaded. Loaded: F_rz above
