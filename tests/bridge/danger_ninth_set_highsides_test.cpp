@@ -93,6 +93,12 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_lean_back_patch_rear_lock_64p609kph_right",
      {1, kSecondHalf, {0.17, 0.12, 0.23}, {950, 750, 1150}, {3.15, 3.0, 3.3}, {1, 1, 1}, 64.609, {0.40009, 0.38009, 0.42009},
       {3.59, 3.05, 3.59}, kNone, Without::patch, danger::EventClass::safe}},
+    // The slide on a slick patch in a lane change's first half (3.49 m of 0.40009 from the road station v0 2.3 s):
+    // patches ending at v0 2.46 and 2.56 s (2.66, 4.32 m) highside. Weak on the sharper side: 3.3 m, or 3 m in 1.9 s,
+    // lowside with the front as the cause. Without the patch: safe.
+    {"highside_lane_change_patch_rear_lock_59p829kph",
+     {-1, kFirstHalf, {0.21, 0.15, 0.27}, {950, 750, 1150}, {3.0, 2.7, 3.15}, {1, 1, 1}, 59.829, {0.40009, 0.38009, 0.42009},
+      {3.49, 2.66, 4.32}, kNone, Without::patch, danger::EventClass::safe}},
     // The steep lean to the right: locks of 0.08..0.11 s (0.12 s lowsides; 0.06 s does not lock), 800..1100 N m (700
     // N m does not lock and lowsides). In the seen lane change the same lock stays up.
     {"highside_lane_change_steep_lean_rear_lock_65p279kph_right",
