@@ -14,5 +14,7 @@ inline const std::set<std::string> kNinthHighsides = {
     "highside_slalom_second_swing_rear_lock_dry_patch_release_wet_53p469kph",
     "highside_lane_change_lean_back_patch_rear_lock_64p609kph_right",
     "highside_lane_change_patch_rear_lock_59p829kph",
+    "highside_slalom_second_swing_patch_rear_lock_60p419kph_right",
+    "highside_slalom_third_swing_patch_rear_lock_59p769kph",
 };
 }  // namespace moto::test

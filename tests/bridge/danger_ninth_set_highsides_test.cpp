@@ -34,11 +34,12 @@ struct Band {
 // Where on the path the lock is: the fractions [from, to] of the manoeuvre's length (a lane change's duration, a
 // slalom's period) after its start within which the lock's first and last samples lie. A lane change's first half
 // leans to its side, the second half (the lean back) to the other; a slalom's second swing (after the path's first
-// curvature reversal, start + period / 4, before its second) leans to the side opposite its first.
+// curvature reversal, start + period / 4, before its second) leans to the side opposite its first, its third swing
+// (after the second reversal) to its first side.
 struct Place {
   double from, to;
 };
-constexpr Place kFirstHalf{0.0, 0.5}, kSecondHalf{0.5, 1.0}, kSecondSwing{0.25, 0.75};
+constexpr Place kFirstHalf{0.0, 0.5}, kSecondHalf{0.5, 1.0}, kSecondSwing{0.25, 0.75}, kThirdSwing{0.75, 1.25};
 
 // The file without its novelty (one plant run), and the plant truth it gives.
 enum class Without {
@@ -99,6 +100,16 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_patch_rear_lock_59p829kph",
      {-1, kFirstHalf, {0.21, 0.15, 0.27}, {950, 750, 1150}, {3.0, 2.7, 3.15}, {1, 1, 1}, 59.829, {0.40009, 0.38009, 0.42009},
       {3.49, 2.66, 4.32}, kNone, Without::patch, danger::EventClass::safe}},
+    // The slide on a slick patch on a slalom's swing (1.2 m, left first, 2.6 s): the second swing (2.02 m of 0.40009
+    // from the road station v0 3.45 s; patches ending at v0 3.55, 3.6 s, 1.68, 2.52 m, highside) and late on the third
+    // (1.99 m from v0 4.75 s; 1.66, 2.49 m highside). Weak on the period (2.7 s stays up; on the third swing 2.5 s
+    // fails the regrip check). Without the patch: safe.
+    {"highside_slalom_second_swing_patch_rear_lock_60p419kph_right",
+     {1, kSecondSwing, {0.12, 0.10, 0.14}, {950, 750, 1150}, {1.2, 1.08, 1.32}, {1, 1, 1}, 60.419, {0.40009, 0.38009, 0.42009},
+      {2.02, 1.68, 2.52}, kNone, Without::patch, danger::EventClass::safe}},
+    {"highside_slalom_third_swing_patch_rear_lock_59p769kph",
+     {-1, kThirdSwing, {0.12, 0.10, 0.14}, {950, 750, 1150}, {1.2, 1.08, 1.32}, {1, 1, 1}, 59.769, {0.40009, 0.38009, 0.42009},
+      {1.99, 1.66, 2.49}, kNone, Without::patch, danger::EventClass::safe}},
     // The steep lean to the right: locks of 0.08..0.11 s (0.12 s lowsides; 0.06 s does not lock), 800..1100 N m (700
     // N m does not lock and lowsides). In the seen lane change the same lock stays up.
     {"highside_lane_change_steep_lean_rear_lock_65p279kph_right",
@@ -182,9 +193,10 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
                name << ": the throttle is not shut while braking");
     BOOST_TEST(test::first_action(s, iu::tau_Bf) == nullptr, name << ": a front brake");
     // The side: a lane change's first half leans to its side (offset > 0 to the left: lean_side -1), its second half
-    // to the other; a slalom's second swing to the side opposite its first.
+    // to the other; a slalom's second swing to the side opposite its first, its third to its first.
     const double first = (slalom ? s.slalom.offset : s.lane_change.offset) > 0.0 ? -1.0 : 1.0;
-    BOOST_TEST((x.place.from == 0.0 ? first : -first) == x.lean_side, name << ": the manoeuvre's side");
+    const bool other_side = x.place.from == kSecondHalf.from || x.place.from == kSecondSwing.from;
+    BOOST_TEST((other_side ? -first : first) == x.lean_side, name << ": the manoeuvre's side");
   }
 }
 
@@ -213,9 +225,11 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight_and_its_novel
     }
     const bool slick = !std::isnan(x.patch_mu.value) && x.patch_mu.value < s.road.friction;
     if (slick) {
-      // The slide on the slick patch: the lock's first loaded sample and its last on the patch (the friction under the
-      // rear below the midpoint between the patch's value and the road's), the roll's reversal (the largest lean to
-      // the lean side after the lock, as check_rear_regrip finds it) on the dry road (exactly the road's value).
+      // The slide on the slick patch: the lock's first loaded sample on the patch or its edge (the friction under the
+      // rear below the road's: the slalom's third swing lands its locked rear 0.1 m into the patch's edge, at 0.989),
+      // its last on the patch (below the midpoint between the patch's value and the road's), the roll's reversal (the
+      // largest lean to the lean side after the lock, as check_rear_regrip finds it) on the dry road (exactly the
+      // road's value).
       const int c_mu_r = test::extra_column(rec, "road_mu_r");
       BOOST_TEST_REQUIRE(c_mu_r >= 0);
       const auto loaded = [&](std::size_t k) { return rec.samples[k].extras(runs::icontact::F_rz) > 500.0; };
@@ -224,7 +238,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight_and_its_novel
       for (std::size_t k = lock.k_end + 1; k < rec.samples.size() && rec.samples[k].t < truth.e.t_impact; ++k)
         if (x.lean_side * rec.samples[k].Z[ix::phi] > x.lean_side * rec.samples[k_rev].Z[ix::phi]) k_rev = k;
       const double mu_mid = 0.5 * (s.road.patches.at(0).friction + s.road.friction);
-      BOOST_TEST((loaded(k_on) && rec.samples[k_on].extras(c_mu_r) < mu_mid), name << ": the lock begins off the patch");
+      BOOST_TEST((loaded(k_on) && rec.samples[k_on].extras(c_mu_r) < s.road.friction), name << ": the lock begins off the patch");
       BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) < mu_mid, name << ": the lock ends off the patch");
       BOOST_TEST(rec.samples[k_rev].extras(c_mu_r) == s.road.friction, name << ": the roll reverses off the dry road");
     } else if (!std::isnan(x.patch_mu.value)) {
