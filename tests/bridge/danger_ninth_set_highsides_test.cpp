@@ -76,6 +76,13 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_lean_back_rear_lock_dry_patch_release_wet_52p319kph_right",
      {1, kSecondHalf, {0.28, 0.26, 0.32}, {900, 700, 1100}, {3.0, 2.85, 3.15}, {0.78009, 0.76009, 0.80009}, 52.319,
       {1.0, 0.95009, 1.0}, {8.72, 3.63, 14.53}, kNone, Without::patch, danger::EventClass::lowside}},
+    // The dry-patch release in a lane change's first half, to the left (a near copy of the seen run to the right): the
+    // lock begins on the wet road (0.76009), released on a dry patch (v0 2.51..3.13 s, 9.99 m); patches ending at
+    // v0 2.8 and 3.5 s (4.67, 15.95 m) and a patch of 0.90009 highside; a 0.39 s lock highsides without passing the
+    // regrip check. Without the patch: a rear lowside to the left.
+    {"highside_lane_change_rear_lock_dry_patch_release_wet_57p989kph",
+     {-1, kFirstHalf, {0.33, 0.27, 0.36}, {900, 700, 1100}, {3.5, 3.15, 3.85}, {0.76009, 0.74009, 0.78009}, 57.989,
+      {1.0, 0.90009, 1.0}, {9.99, 4.67, 15.95}, kNone, Without::patch, danger::EventClass::lowside}},
     // The steep lean: a short lock begun at 39 deg of lean rolling in; locks of 0.08..0.14 s, offsets 3.6..4.0 m (4.2
     // m lowsides) highside. In the seen lane change (3 m in 2 s) the same lock stays up.
     {"highside_lane_change_steep_lean_rear_lock_60p139kph",
