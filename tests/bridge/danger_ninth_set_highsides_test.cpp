@@ -83,6 +83,11 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_rear_lock_dry_patch_release_wet_57p989kph",
      {-1, kFirstHalf, {0.33, 0.27, 0.36}, {900, 700, 1100}, {3.5, 3.15, 3.85}, {0.76009, 0.74009, 0.78009}, 57.989,
       {1.0, 0.90009, 1.0}, {9.99, 4.67, 15.95}, kNone, Without::patch, danger::EventClass::lowside}},
+    // The same to the right in a 3.5 m lane change in 2.2 s (3.50 m of 0.40009 from the road station v0 2.3 s):
+    // patches ending at v0 2.45 and 2.55 s (2.63, 4.38 m) highside. Without the patch: safe.
+    {"highside_lane_change_patch_rear_lock_63p009kph_right",
+     {1, kFirstHalf, {0.20, 0.15, 0.25}, {950, 750, 1150}, {3.5, 3.15, 3.85}, {1, 1, 1}, 63.009, {0.40009, 0.38009, 0.42009},
+      {3.50, 2.63, 4.38}, kNone, Without::patch, danger::EventClass::safe}},
     // The steep lean: a short lock begun at 39 deg of lean rolling in; locks of 0.08..0.14 s, offsets 3.6..4.0 m (4.2
     // m lowsides) highside. In the seen lane change (3 m in 2 s) the same lock stays up.
     {"highside_lane_change_steep_lean_rear_lock_60p139kph",
