@@ -88,6 +88,12 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_patch_rear_lock_63p009kph_right",
      {1, kFirstHalf, {0.20, 0.15, 0.25}, {950, 750, 1150}, {3.5, 3.15, 3.85}, {1, 1, 1}, 63.009, {0.40009, 0.38009, 0.42009},
       {3.50, 2.63, 4.38}, kNone, Without::patch, danger::EventClass::safe}},
+    // The same on the mirrored slalom (left first, leaning right; a near copy inside the set): the road 0.78009, the
+    // patch from v0 3.72 to 4.32 s (9.38 m); patches ending at v0 4.0 and 4.7 s (4.38, 15.31 m) and a patch of 0.90009
+    // highside. Without the patch: a rear lowside to the right.
+    {"highside_slalom_second_swing_rear_lock_dry_patch_release_wet_56p249kph_right",
+     {1, kSecondSwing, {0.27, 0.22, 0.33}, {900, 700, 1100}, {1.4, 1.26, 1.54}, {0.78009, 0.76009, 0.80009}, 56.249,
+      {1.0, 0.90009, 1.0}, {9.38, 4.38, 15.31}, kNone, Without::patch, danger::EventClass::lowside}},
     // The steep lean: a short lock begun at 39 deg of lean rolling in; locks of 0.08..0.14 s, offsets 3.6..4.0 m (4.2
     // m lowsides) highside. In the seen lane change (3 m in 2 s) the same lock stays up.
     {"highside_lane_change_steep_lean_rear_lock_60p139kph",
