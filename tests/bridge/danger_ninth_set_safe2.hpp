@@ -9,7 +9,7 @@
 
 namespace moto::test {
 inline const std::set<std::string> kNinthSafe2 = {
-    "safe_patch_in_turn_45deg_rear_drag_96p222kph_right",
+    "safe_patch_in_turn_45deg_stiff_rider_93p812kph_right",
     "safe_patch_in_u_turn_throttle_24p632kph",
     "safe_throttle_out_onto_wet_exit_54p712kph_right",
     "safe_tight_turn_clothoid_slow_22p162kph_right",

@@ -45,6 +45,7 @@ enum class Novelty {
   clothoid,     ///< the turn's clothoid entry: entered as a curvature step instead (entry_duration 0)
   weak_rider,   ///< the [rider] steer_torque_limit: the rider's default limit instead
   preview,      ///< the [rider] preview_time: the rider's default instead
+  bar_scale,    ///< the [rider] steer_torque_scale: the rider's default instead
   patches,      ///< every patch of the road (the road's own friction there)
   actions,      ///< the [[input]] actions listed in `drop`
 };
@@ -59,16 +60,22 @@ struct WithoutIt {
   double at_least;
 };
 
+// A band of a [rider] key that scenario_inputs.hpp lacks, read here from the loaded rider options.
+struct RiderBand {
+  double rider::RiderOptions::*key;  ///< preview_time [s] or steer_torque_scale [N m]
+  const char* name;
+  double lo, hi;
+};
+
 // One run's expectations. bands: each input's band measured on the plant around the file's value (both ends run, the
 // other inputs at the file's: safe, no tyre past its peak at any sample, no wheel locked); a band of one value pins an
-// input the run was designed at. preview: the band of the rider's preview_time [s] (a key scenario_inputs.hpp lacks,
-// read here from the loaded rider options).
+// input the run was designed at. rider: the band of one [rider] key (RiderBand).
 struct Expect {
   std::vector<test::InputBand> bands;
   std::vector<Window> windows;
   std::size_t actions;  ///< the file's [[input]] actions as frozen
   WithoutIt without;
-  std::optional<std::pair<double, double>> preview = std::nullopt;
+  std::optional<RiderBand> rider = std::nullopt;
 };
 
 // The part's one table (the figures at the band ends as the labeller printed them; the files' headers give them too).
@@ -85,7 +92,7 @@ const std::map<std::string, Expect> kExpect = {
       0,
       {Novelty::weak_rider, {}, Fig::lean, -0.7}}},  // default rider: 29.90 against 31.36 deg
     // Steady 45 deg leans (0.8 g through a 2.5 s clothoid): a front brake drag, a rider looking far ahead, a patch
-    // under a rear drag.
+    // met by a rider quicker on the bars.
     {"safe_turn_45deg_front_drag_88p732kph",
      {{{K::front_brake_Nm, 108, 132}, {K::lateral_g, 0.8, 0.8}, {K::entry_s, 2.5, 2.5}},
       {{Fig::lean, 49.12, 50.08}, {Fig::util, 0.744, 0.776}},
@@ -96,12 +103,13 @@ const std::map<std::string, Expect> kExpect = {
       {{Fig::lean, 48.93, 50.69}, {Fig::util, 0.707, 0.755}},
       0,
       {Novelty::preview, {}, Fig::lean, -1.9},  // the default 0.3 s: 46.01 against 49.83 deg
-      std::pair{0.8, 1.0}}},
-    {"safe_patch_in_turn_45deg_rear_drag_96p222kph_right",
-     {{{K::patch_mu, 0.68132, 0.72132}, {K::rear_brake_Nm, 135, 165}, {K::lateral_g, 0.8, 0.8}},
-      {{Fig::util, 0.755, 0.808}, {Fig::util, 0.773, 0.787}},
-      1,
-      {Novelty::actions, {0}, Fig::util, +0.07}}},  // no drag: 0.902 against 0.780
+      RiderBand{&rider::RiderOptions::preview_time, "preview_time", 0.8, 1.0}}},
+    {"safe_patch_in_turn_45deg_stiff_rider_93p812kph_right",
+     {{{K::patch_mu, 0.68132, 0.72132}, {K::lateral_g, 0.8, 0.8}, {K::entry_s, 2.5, 2.5}},
+      {{Fig::util, 0.955, 0.985}, {Fig::lean, 46.59, 47.85}, {Fig::util, 0.940, 0.994}},  // bar scale's ends; patch's
+      0,
+      {Novelty::bar_scale, {}, Fig::util, -0.032},  // the default 10 N m: 0.905 (the rear) against 0.970 (the front)
+      RiderBand{&rider::RiderOptions::steer_torque_scale, "steer_torque_scale", 18.0, 22.0}}},
     // Curvature steps and turn-ins: the throttle across the step, a push before it, a weak rider.
     {"safe_turn_in_step_throttle_on_58p312kph_right",
      {{{K::throttle_Nm, 225, 275}, {K::lateral_g, 0.55, 0.55}, {K::entry_s, 0, 0}},
@@ -204,6 +212,7 @@ rider::Scenario without(rider::Scenario s, const WithoutIt& w) {
     case Novelty::clothoid: s.turn.entry_duration = 0.0; break;
     case Novelty::weak_rider: s.rider.steer_torque_limit = defaults.steer_torque_limit; break;
     case Novelty::preview: s.rider.preview_time = defaults.preview_time; break;
+    case Novelty::bar_scale: s.rider.steer_torque_scale = defaults.steer_torque_scale; break;
     case Novelty::patches: s.road.patches.clear(); break;
     case Novelty::actions: {
       std::vector<io::InputEvent> kept;
@@ -249,9 +258,10 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
       BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),  // 1e-9: a one-value band is the file's own decimal
                  name << ": " << test::input_key_name(b.key) << " = " << v << " outside [" << b.lo << ", " << b.hi << "]");
     }
-    if (x.preview)
-      BOOST_TEST((s.rider.preview_time >= x.preview->first && s.rider.preview_time <= x.preview->second),
-                 name << ": preview_time " << s.rider.preview_time);
+    if (x.rider) {
+      const double v = s.rider.*(x.rider->key);
+      BOOST_TEST((v >= x.rider->lo && v <= x.rider->hi), name << ": " << x.rider->name << " " << v);
+    }
     const bool weak = s.rider.steer_torque_limit < rider::RiderOptions{}.steer_torque_limit;
     if (kph < 24.0) ++slow, slow_weak += weak ? 1 : 0;
     // "_right" turns right (direction -1, phi > 0: docs/scenario_file.md), else left.
