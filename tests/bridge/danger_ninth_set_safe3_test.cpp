@@ -30,12 +30,13 @@ using K = test::InputKey;
 constexpr int Bf = iu::tau_Bf, Br = iu::tau_Br, D = iu::tau_D, T = iu::tau;
 
 // Keys scenario_inputs.hpp does not read (tests/support is shared; these are read here): the rider's lateral error
-// scale and steer torque scale ([rider]), and the road's edge transition length ([road] transition_m).
-enum class Own { lateral_error_scale_m, steer_torque_scale_Nm, transition_m };
+// scale, steer torque scale and preview time ([rider]), and the road's edge transition length ([road] transition_m).
+enum class Own { lateral_error_scale_m, steer_torque_scale_Nm, preview_time_s, transition_m };
 double own_input(const rider::Scenario& s, Own k) {
   switch (k) {
     case Own::lateral_error_scale_m: return s.rider.lateral_error_scale;
     case Own::steer_torque_scale_Nm: return s.rider.steer_torque_scale;
+    case Own::preview_time_s: return s.rider.preview_time;
     case Own::transition_m: return s.road.transition;
   }
   return std::nan("");
@@ -44,6 +45,7 @@ const char* own_name(Own k) {
   switch (k) {
     case Own::lateral_error_scale_m: return "lateral_error_scale";
     case Own::steer_torque_scale_Nm: return "steer_torque_scale";
+    case Own::preview_time_s: return "preview_time";
     case Own::transition_m: return "transition_m";
   }
   return "?";
@@ -66,7 +68,9 @@ constexpr double kTorqueBand = 0.1;
 // What the file's novelty does on the plant: the file with it removed (remove) either falls (falls) or moves the
 // largest utilisation of one tyre (front) by d_util (measured: without minus with). The check asks for at least half
 // the measured move, in its sign: a novelty acting half as much as it did fails.
-enum class Removal { hands_off_at_2s, hands_off_at_2p5s, default_rider, all_actions, first_action, patches, sharp_edges };
+enum class Removal { hands_off_at_2s, hands_off_at_2p5s, default_rider, seen_offset, all_actions, first_action, patches, sharp_edges };
+// The largest |offset| of a seen lane change [m] (safe_lane_change_148kph): the two-lane change without its two lanes.
+constexpr double kSeenLaneOffsetM = 5.0;
 struct Novelty {
   Removal remove;
   bool falls;    // without the novelty the machine falls (the slow runs without the rider's steering)
@@ -83,10 +87,12 @@ rider::Scenario without(rider::Scenario s, Removal r) {
       s.input_events.push_back({T, s.speed * t, s.duration - t, 0.0, 0.0, false});
       break;
     }
-    case Removal::default_rider:  // the two [rider] keys of the part at their defaults (each file sets one)
+    case Removal::default_rider:  // the three [rider] keys of the part at their defaults (each file sets one)
       s.rider.lateral_error_scale = rider::RiderOptions{}.lateral_error_scale;
       s.rider.steer_torque_scale = rider::RiderOptions{}.steer_torque_scale;
+      s.rider.preview_time = rider::RiderOptions{}.preview_time;
       break;
+    case Removal::seen_offset: s.lane_change.offset = std::copysign(kSeenLaneOffsetM, s.lane_change.offset); break;
     case Removal::all_actions: s.input_events.clear(); break;
     case Removal::first_action: s.input_events.erase(s.input_events.begin()); break;
     case Removal::patches: s.road.patches.clear(); break;
@@ -126,15 +132,15 @@ const std::vector<Run> kRuns = {
     {"safe_lane_change_brake_into_121p558kph_right", Kind::lane_change, -1,
      {{K::offset_m, 3.24, 3.96}, {K::lane_s, 1.71, 2.09}, {K::speed_kph, 121.058, 122.058}}, {}, {{Bf, 1.0, 0.8, 300}},
      {Removal::all_actions, false, true, -0.248}},
-    {"safe_lane_change_front_brake_exit_129p678kph", Kind::lane_change, +1,
-     {{K::offset_m, 3.96, 4.84}, {K::lane_s, 1.8, 2.2}, {K::speed_kph, 129.178, 130.178}}, {}, {{Bf, 2.4, 1.2, 300}},
-     {Removal::all_actions, false, true, -0.163}},
+    {"safe_lane_change_early_rider_129p308kph", Kind::lane_change, +1,
+     {{K::offset_m, 3.78, 4.62}, {K::lane_s, 2.07, 2.53}, {K::speed_kph, 128.808, 129.808}}, {{Own::preview_time_s, 0.81, 0.99}}, {},
+     {Removal::default_rider, false, false, -0.230}},
     {"safe_lane_change_hands_off_137p948kph_right", Kind::lane_change, -1,
      {{K::offset_m, 4.23, 5.17}, {K::lane_s, 1.89, 2.31}, {K::speed_kph, 137.448, 138.448}}, {}, {{T, 2.15, 0.4, 0}},
      {Removal::all_actions, false, false, -0.207}},
-    {"safe_lane_change_rear_brake_wet_146p128kph", Kind::lane_change, +1,
-     {{K::offset_m, 4.05, 4.95}, {K::lane_s, 1.89, 2.31}, {K::road_mu, 0.78158, 0.82158}, {K::speed_kph, 145.628, 146.628}}, {},
-     {{Br, 1.2, 1.5, 250}}, {Removal::all_actions, false, false, -0.081}},
+    {"safe_lane_change_two_lanes_146p508kph", Kind::lane_change, +1,
+     {{K::offset_m, 7.2, 8.8}, {K::lane_s, 2.43, 2.97}, {K::speed_kph, 146.008, 147.008}}, {}, {},
+     {Removal::seen_offset, false, true, -0.209}},
     {"safe_slalom_gradual_patch_52p368kph_right", Kind::slalom, -1,
      {{K::offset_m, 0.9, 1.1}, {K::slalom_period_s, 2.34, 2.86}, {K::patch_mu, 0.53018, 0.57018}, {K::speed_kph, 51.868, 52.868}},
      {{Own::transition_m, 3.6, 4.4}}, {}, {Removal::sharp_edges, false, true, 0.127}},
@@ -153,9 +159,9 @@ const std::vector<Run> kRuns = {
     {"safe_chicane_bar_push_44p628kph", Kind::chicane, +1,
      {{K::offset_m, 0.81, 0.99}, {K::slalom_period_s, 2.25, 2.75}, {K::speed_kph, 44.128, 45.128}}, {}, {{T, 3.2, 0.3, 40}, {D, 3.8, 1.0, 80}},
      {Removal::first_action, false, true, -0.201}},
-    {"safe_chicane_throttle_wet_58p918kph_right", Kind::chicane, -1,
-     {{K::offset_m, 0.99, 1.21}, {K::slalom_period_s, 2.34, 2.86}, {K::road_mu, 0.68358, 0.72358}, {K::speed_kph, 58.418, 59.418}}, {},
-     {{D, 1.8, 2.8, 150}}, {Removal::all_actions, false, false, -0.115}},
+    {"safe_chicane_late_rider_58p148kph_right", Kind::chicane, -1,
+     {{K::offset_m, 0.99, 1.21}, {K::slalom_period_s, 2.34, 2.86}, {K::speed_kph, 57.648, 58.648}}, {{Own::preview_time_s, 0.18, 0.22}}, {},
+     {Removal::default_rider, false, true, -0.105}},
     {"safe_chicane_patch_middle_69p358kph", Kind::chicane, +1,
      {{K::offset_m, 1.17, 1.43}, {K::slalom_period_s, 2.52, 3.08}, {K::patch_mu, 0.63218, 0.67218}, {K::speed_kph, 68.858, 69.858}}, {},
      {{D, 4.1, 1.2, 100}}, {Removal::patches, false, false, -0.207}},
@@ -192,12 +198,12 @@ rider::Scenario load(const std::string& name) {
 // Thresholds of the plant checks (the figures this test prints on the frozen files; docs/danger_history.md, "Safe runs,
 // third part"):
 // - kEachWay: the least of the largest leans to either side reaches this fraction of the path's point-mass lean;
-//   measured 0.79 (the lane change braked into, which sheds speed before it leans back) to 1.34 (the chicane's push): the
-//   transient is ridden both ways, a run swinging one way only fails. The first lean past
-//   that fraction must be to the offset's side (phi < 0 is a lean to the left).
+//   measured 0.79 (the lane change braked into, which sheds speed before it leans back) to 1.47 (the late rider's
+//   chicane): the transient is ridden both ways, a run swinging one way only fails. The first lean past that fraction
+//   must be to the offset's side (phi < 0 is a lean to the left).
 // - kLaneEnd [m]: a lane change ends nearer its new lane than half the part's smallest offset (1.5 m, the slow lane
-//   change): measured 0.09 m at most, and 0.64 m for the lane change whose bars are let go in its lean-back (still
-//   converging at its end); a run that ends nearer its old lane fails.
+//   change): measured 0.34 m at most (the early rider's), and 0.64 m for the lane change whose bars are let go in its
+//   lean-back (both still converging at the end); a run that ends nearer its old lane fails.
 // - kPatchLeanDeg: both wheels cross each patch leaning 5 deg or more (measured 15.3 deg and above): the
 //   patch is met in the swing, not upright.
 // - the slow runs' speeds: the walking-pace slalom rolls at 10..12 km/h and the slow lane change below 24 km/h at every
