@@ -9,21 +9,20 @@
 namespace moto::test {
 inline const std::set<std::string> kNinthFalls = {
     "fall_weak_rider_kick_out_of_turn_25p374kph_right",
-    "fall_weak_rider_kick_into_turn_28p474kph_right",
     "fall_weak_rider_kick_out_of_right_turn_23p574kph",
-    "fall_weak_rider_kick_into_left_turn_29p774kph",
     "fall_weak_rider_kick_braking_26p174kph",
     "fall_weak_rider_kick_lane_change_24p374kph_right",
     "fall_weak_rider_kick_walk_pace_13p374kph_right",
     "fall_weak_rider_kick_throttle_27p574kph",
     "fall_weak_rider_kick_turn_entry_27p174kph_right",
     "fall_weak_rider_kick_walk_pace_14p874kph",
-    "fall_weak_rider_kick_turn_entry_22p774kph",
-    "fall_weak_rider_kick_braking_28p374kph_right",
     "fall_weak_rider_kick_lane_change_23p274kph",
     "fall_weak_rider_kick_throttle_28p974kph_right",
     "fall_walk_pace_steer_out_of_turn_12p874kph",
     "fall_walk_pace_steer_out_of_turn_11p974kph_right",
     "fall_weak_rider_braked_slow_turn_15p374kph",
+    "fall_stall_lane_change_14p974kph_right",
+    "fall_stall_slalom_15p174kph",
+    "fall_stop_front_brake_slalom_17p674kph_right",
 };
 }  // namespace moto::test

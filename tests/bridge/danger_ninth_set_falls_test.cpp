@@ -35,10 +35,13 @@ enum class Without {
   manoeuvre,  // the turn or the lane change (a straight instead)
   rear_brake, // the rear brake (the tau_Br action): no walking pace
   throttle,   // the added drive (the tau_D actions)
+  stop_brakes,  // the stall's or the front stop's brakes replaced by the seen stops' (front 100, rear 80 N m, set over
+                // the same stretch): the nearest seen runs' brakes in this run's manoeuvre
 };
 enum class Outcome {
   safe,   // the run without it is safe: the label changes
   moved,  // it still falls, the impact moved by more than kMovedS
+  lowside,  // the run without it lowsides: the label changes to another danger
 };
 
 struct Expected {
@@ -58,15 +61,8 @@ const std::vector<Expected> kRuns = {
     // the kick's: +25 and +35 N m fall to the right, +20 N m is safe, +40 N m lowsides (the front).
     {"fall_weak_rider_kick_out_of_turn_25p374kph_right", 1, K::push_Nm, 25, 35, kNone, kNone, kNone, false,
      {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}}},
-    // A rider capped at 3 N m holds a 0.2 g right turn; a +30 N m kick of 0.2 s (into the turn) tips him to the
-    // inside. The kick's band: +20 and +40 N m fall to the right; -20 and -25 N m are safe.
-    {"fall_weak_rider_kick_into_turn_28p474kph_right", 1, K::push_Nm, 20, 40, kNone, kNone, kNone, false,
-     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}}},
     // Its mirror out of a right turn: a -25 N m kick; -20 and -30 N m fall to the left, -35 N m lowsides (the front).
     {"fall_weak_rider_kick_out_of_right_turn_23p574kph", -1, K::push_Nm, -30, -20, kNone, kNone, kNone, false,
-     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}}},
-    // The mirror of the kick into a right turn, in a left turn: -20 and -40 N m fall to the left, no other label found.
-    {"fall_weak_rider_kick_into_left_turn_29p774kph", -1, K::push_Nm, -40, -20, kNone, kNone, kNone, false,
      {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}}},
     // A rider capped at 3 N m braking on a straight (rear 150 N m) takes a -20 N m kick: -10..-40 N m fall to the left.
     {"fall_weak_rider_kick_braking_26p174kph", -1, K::push_Nm, -40, -10, kNone, kNone, kNone, false,
@@ -91,12 +87,6 @@ const std::vector<Expected> kRuns = {
     // -15..-30 N m fall to the left, -12 N m lowsides (the front).
     {"fall_weak_rider_kick_walk_pace_14p874kph", -1, K::push_Nm, -30, -15, kNone, kNone, kNone, true,
      {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::moved}}},
-    // The mirror of the kick in a clothoid entry, in a left turn: -15..-35 N m fall to the left.
-    {"fall_weak_rider_kick_turn_entry_22p774kph", -1, K::push_Nm, -35, -15, kNone, kNone, kNone, false,
-     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::manoeuvre, Outcome::moved}}},
-    // The mirror of the kick while braking, at 28.374 km/h: +10..+40 N m fall to the right.
-    {"fall_weak_rider_kick_braking_28p374kph_right", 1, K::push_Nm, 10, 40, kNone, kNone, kNone, false,
-     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::moved}}},
     // The mirror of the kick in a lane change (to the right, a 5 N m cap): -20..-30 N m fall to the left, -15 N m is
     // safe, -35 N m lowsides (the front).
     {"fall_weak_rider_kick_lane_change_23p274kph", -1, K::push_Nm, -30, -20, kNone, kNone, kNone, false,
@@ -115,11 +105,24 @@ const std::vector<Expected> kRuns = {
     // 8 N m is safe.
     {"fall_weak_rider_braked_slow_turn_15p374kph", -1, K::rider_steer_limit_Nm, 4, 6, kNone, kNone, kNone, false,
      {{Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::safe}, {Without::manoeuvre, Outcome::safe}}},
+    // A stall in a 2 m lane change to the left (rear 120 N m alone, throttle shut): a fall to the right. The brake's
+    // band: 90 and 150 N m fall to the right, no other label found. On a straight safe; the seen stop's brakes 0.63 s
+    // earlier.
+    {"fall_stall_lane_change_14p974kph_right", 1, K::rear_brake_set_Nm, 90, 150, kNone, kNone, kNone, false,
+     {{Without::manoeuvre, Outcome::safe}, {Without::stop_brakes, Outcome::moved}}},
+    // A stall in a 1 m slalom right first (rear 150 N m alone): a fall to the left. The brake's band: 100..150 N m fall
+    // to the left, 200 N m lowsides (the front). On a straight safe; the seen stop's brakes lowside.
+    {"fall_stall_slalom_15p174kph", -1, K::rear_brake_set_Nm, 100, 150, kNone, kNone, kNone, false,
+     {{Without::manoeuvre, Outcome::safe}, {Without::stop_brakes, Outcome::lowside}}},
+    // A stop on the front alone (150 N m) in a 1.2 m slalom left first: a fall to the right. The brake's band:
+    // 100..200 N m fall to the right. On a straight safe; the seen stop's brakes 0.32 s earlier.
+    {"fall_stop_front_brake_slalom_17p674kph_right", 1, K::front_brake_set_Nm, 100, 200, kNone, kNone, kNone, false,
+     {{Without::manoeuvre, Outcome::safe}, {Without::stop_brakes, Outcome::moved}}},
 };
 
 // Removing the turn or the brake must move the impact by more than this [s]: the 118 ms by which the truth's event
 // times move with the settling alone (docs/danger.md, "Event truth"), so a move beyond it is the input's, not the
-// start's. Measured: 0.27..0.48 s.
+// start's. Measured: 0.15..0.96 s.
 constexpr double kMovedS = 0.118;
 // A walking pace [m/s]: 8 km/h, a brisk walk (measured at most 1.83 and 1.73 m/s over the last second before the fall).
 constexpr double kWalkMps = 8.0 / 3.6;
@@ -141,6 +144,7 @@ const char* what(Without w) {
     case Without::manoeuvre: return "the manoeuvre (a straight instead)";
     case Without::rear_brake: return "the rear brake";
     case Without::throttle: return "the added drive";
+    case Without::stop_brakes: return "its brakes (the seen stops' instead)";
   }
   return "?";
 }
@@ -171,9 +175,9 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
     BOOST_TEST(named_right == (x.fall_side > 0), x.name << ": the name's side");
   }
   BOOST_TEST((names == test::kNinthFalls));
-  // 17 runs (one fewer than the part's 18, docs/ninth_set_falls.md, "Short of the count"), 9 to the left, 8 to the right.
-  BOOST_TEST(names.size() == 17u);
-  BOOST_TEST(left == 9);
+  // 16 runs (two fewer than the part's 18, docs/ninth_set_falls.md, "Short of the count"), 8 to the left, 8 to the right.
+  BOOST_TEST(names.size() == 16u);
+  BOOST_TEST(left == 8);
   BOOST_TEST(right == 8);
 }
 
@@ -233,13 +237,15 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
                               << v_act * 3.6 << " km/h; over the last second " << v_last << " m/s; |tau| max "
                               << tau_max << " N m");
     if (x.walk) BOOST_TEST(v_last <= kWalkMps, x.name << ": " << v_last << " m/s over the last second");
+    // A weak rider: a cap below the default rider's (the stalls and the stop ride with the default rider).
+    const bool weak = s.rider.steer_torque_limit < rider::RiderOptions{}.steer_torque_limit;
     if (!std::isnan(x.bars)) {
       // The bars at the file's torque at the fall (its 0.25 s ramp long over), at a walking pace with the front
       // steered: the rim speed in [1.7, 3] m/s and the machine below 11 km/h (3 m/s) from the bars forced on.
       BOOST_TEST(last.u[iu::tau] == x.bars, x.name << ": the bars at " << last.u[iu::tau] << " N m at the fall");
       BOOST_TEST((rim >= x.rim_lo && rim <= x.rim_hi), x.name << ": front rim speed " << rim << " m/s at the fall");
       BOOST_TEST(v_act <= 3.0, x.name << ": " << v_act << " m/s from the bars forced on");
-    } else {
+    } else if (weak) {
       // The weak rider: the kick's samples its duration at 200 Hz (one sample of slack for its placement by station
       // between samples), his own torque never above his cap, and at it at some sample.
       const io::InputEvent* a = test::first_action(s, iu::tau);
@@ -266,15 +272,31 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
         case Without::manoeuvre: s.type = io::ManoeuvreType::straight; break;
         case Without::rear_brake: drop_input(s, iu::tau_Br); break;
         case Without::throttle: drop_input(s, iu::tau_D); break;
+        case Without::stop_brakes: {
+          // The file's first braking action gives the stretch; the seen stops' front 100 and rear 80 N m over it.
+          const io::InputEvent* f = test::first_action(s, iu::tau_Bf);
+          io::InputEvent a = f != nullptr ? *f : *test::first_action(s, iu::tau_Br);
+          drop_input(s, iu::tau_Bf);
+          drop_input(s, iu::tau_Br);
+          a.add = false;
+          a.input = iu::tau_Bf, a.value = 100.0;
+          s.input_events.push_back(a);
+          a.input = iu::tau_Br, a.value = 80.0;
+          s.input_events.push_back(a);
+          break;
+        }
       }
       const bool changed = (w == Without::cap && s0.rider.steer_torque_limit != s.rider.steer_torque_limit) ||
-                           (w == Without::manoeuvre && s0.type != s.type) || s.input_events.size() < n;
+                           (w == Without::manoeuvre && s0.type != s.type) || s.input_events.size() < n ||
+                           (w == Without::stop_brakes && s.input_events.size() == n + 1);
       BOOST_TEST(changed, x.name << ": nothing removed (" << what(w) << ")");
       const test::Truth t = test::plant_truth(s);
       BOOST_TEST_MESSAGE(x.name << " without " << what(w) << ": " << danger::to_string(t.e.label) << " at "
                                 << t.e.t_impact << " s (the file: " << t0.e.t_impact << " s)");
       if (outcome == Outcome::safe)
         BOOST_TEST((t.e.label == C::safe), x.name << " without " << what(w) << ": " << danger::to_string(t.e.label));
+      else if (outcome == Outcome::lowside)
+        BOOST_TEST((t.e.label == C::lowside), x.name << " without " << what(w) << ": " << danger::to_string(t.e.label));
       else
         BOOST_TEST(std::abs(t.e.t_impact - t0.e.t_impact) > kMovedS,
                    x.name << " without " << what(w) << ": the impact at " << t.e.t_impact << " s against "
