@@ -10,6 +10,7 @@ namespace moto::test {
 inline const std::set<std::string> kNinthFalls = {
     "fall_weak_rider_kick_out_of_turn_25p374kph_right",
     "fall_weak_rider_kick_out_of_right_turn_23p574kph",
+    "fall_weak_rider_kick_into_left_turn_29p774kph",
     "fall_weak_rider_kick_braking_26p174kph",
     "fall_weak_rider_kick_lane_change_24p374kph_right",
     "fall_weak_rider_kick_walk_pace_13p374kph_right",

@@ -58,12 +58,18 @@ struct Expected {
 // One table (docs/danger_history.md, the part's table gives the values measured and what lies beyond each band).
 const std::vector<Expected> kRuns = {
     // A rider capped at 3 N m holds a 0.2 g left turn; a +30 N m kick of 0.2 s tips him to the outside. The band is
-    // the kick's: +25 and +35 N m fall to the right, +20 N m is safe, +40 N m lowsides (the front).
+    // the kick's: +25 and +35 N m fall to the right, +20 N m is safe, +40 N m lowsides (the front). On a straight the
+    // kick still fells him, 0.21 s earlier: the turn moves the timing.
     {"fall_weak_rider_kick_out_of_turn_25p374kph_right", 1, K::push_Nm, 25, 35, kNone, kNone, kNone, false,
-     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}}},
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::manoeuvre, Outcome::moved}}},
     // Its mirror out of a right turn: a -25 N m kick; -20 and -30 N m fall to the left, -35 N m lowsides (the front).
+    // On a straight 0.21 s earlier.
     {"fall_weak_rider_kick_out_of_right_turn_23p574kph", -1, K::push_Nm, -30, -20, kNone, kNone, kNone, false,
-     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}}},
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::manoeuvre, Outcome::moved}}},
+    // A rider capped at 3 N m holds a 0.2 g left turn; a -30 N m kick (into the turn) tips him to the inside: -20 and
+    // -40 N m fall to the left, no other label found. On a straight 0.58 s later.
+    {"fall_weak_rider_kick_into_left_turn_29p774kph", -1, K::push_Nm, -40, -20, kNone, kNone, kNone, false,
+     {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::manoeuvre, Outcome::moved}}},
     // A rider capped at 3 N m braking on a straight (rear 150 N m) takes a -20 N m kick: -10..-40 N m fall to the left.
     {"fall_weak_rider_kick_braking_26p174kph", -1, K::push_Nm, -40, -10, kNone, kNone, kNone, false,
      {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}, {Without::rear_brake, Outcome::moved}}},
@@ -122,7 +128,7 @@ const std::vector<Expected> kRuns = {
 
 // Removing the turn or the brake must move the impact by more than this [s]: the 118 ms by which the truth's event
 // times move with the settling alone (docs/danger.md, "Event truth"), so a move beyond it is the input's, not the
-// start's. Measured: 0.15..0.96 s.
+// start's. Measured: 0.21..0.86 s.
 constexpr double kMovedS = 0.118;
 // A walking pace [m/s]: 8 km/h, a brisk walk (measured at most 1.83 and 1.73 m/s over the last second before the fall).
 constexpr double kWalkMps = 8.0 / 3.6;
@@ -175,9 +181,9 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
     BOOST_TEST(named_right == (x.fall_side > 0), x.name << ": the name's side");
   }
   BOOST_TEST((names == test::kNinthFalls));
-  // 16 runs (two fewer than the part's 18, docs/ninth_set_falls.md, "Short of the count"), 8 to the left, 8 to the right.
-  BOOST_TEST(names.size() == 16u);
-  BOOST_TEST(left == 8);
+  // 17 runs (one fewer than the part's 18, docs/ninth_set_falls.md, "Short of the count"), 9 to the left, 8 to the right.
+  BOOST_TEST(names.size() == 17u);
+  BOOST_TEST(left == 9);
   BOOST_TEST(right == 8);
 }
 
