@@ -10,6 +10,8 @@ namespace moto::test {
 inline const std::set<std::string> kNinthLowsides = {
     "lowside_bar_push_wet_long_clothoid_92p131kph_right",
     "lowside_bar_push_wet_slalom_second_swing_61p271kph",
+    "lowside_engine_brake_dry_steep_turn_71p321kph_right",
+    "lowside_engine_brake_patch_turn_58p641kph",
     "lowside_front_brake_fast_lane_change_148p611kph_right",
     "lowside_front_brake_fast_slalom_151p891kph",
     "lowside_front_brake_turn_in_step_83p411kph_right",
@@ -24,8 +26,6 @@ inline const std::set<std::string> kNinthLowsides = {
     "lowside_rider_rear_brake_slalom_76p181kph",
     "lowside_throttle_patch_fast_sweeper_112p341kph",
     "lowside_throttle_patch_hard_turn_49p171kph",
-    "lowside_throttle_patch_slalom_second_cycle_66p831kph_right",
-    "lowside_throttle_patch_turn_in_step_62p531kph",
     "lowside_wet_long_clothoid_hard_turn_101p571kph",
     "lowside_wet_swerve_95p311kph_right",
     "lowside_wet_u_turn_23p151kph",

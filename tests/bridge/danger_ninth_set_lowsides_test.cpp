@@ -2,7 +2,7 @@
 // (2026-12-18)", "Lowsides"): what each file states about its plant truth, that its main input lies inside the band
 // measured around it, and, for each run, what its file says acts: the same file with one thing taken away and its
 // plant-truth label then. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
-// monitor, no estimator. 49 plant runs: the 21 files and 28 of them with one thing taken away.
+// monitor, no estimator. 51 plant runs: the 21 files and 30 of them with one thing taken away.
 #define BOOST_TEST_MODULE danger_ninth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -32,9 +32,10 @@ enum class Mech {
   wet,             // a wet road, no action: neither tyre braked nor driven at the cause
   bar_push,        // a bar torque added to the rider's, no patch: the front past its peak, not braked
   push_patch,      // a bar torque added to the rider's just before a patch: the front past its peak on the patch
+  engine_brake,    // the drive torque lowered (a missed downshift), no brake scripted: the rear slowed at the cause
 };
 // One thing taken away from the file, and the plant-truth label the file then has (measured; the file's header).
-enum class Without { brake, throttle, patch, push, wet, straight, lane_1s, rider_rear_brake_after_throttle };
+enum class Without { brake, throttle, patch, push, wet, straight, lane_1s, rider_rear_brake_after_throttle, turn_07g };
 struct Away {
   Without w;
   danger::EventClass label;
@@ -74,11 +75,12 @@ const std::map<std::string, Expected> kRuns = {
     {"lowside_patch_short_hard_turn_52p611kph", {0, -1, Mech::patch, K::sole_patch_mu, 0.25001, 0.45001, {{Without::patch, E::safe}}}},
     {"lowside_throttle_patch_fast_sweeper_112p341kph",
      {1, -1, Mech::throttle_patch, K::throttle_added_Nm, 250, 400, {{Without::patch, E::safe}}}},
-    {"lowside_throttle_patch_slalom_second_cycle_66p831kph_right",
-     {1, 1, Mech::throttle_patch, K::throttle_added_Nm, 300, 700, {{Without::patch, E::safe}}}},
     {"lowside_throttle_patch_hard_turn_49p171kph", {1, -1, Mech::throttle_patch, K::throttle_added_Nm, 300, 800, {{Without::patch, E::safe}}}},
-    {"lowside_throttle_patch_turn_in_step_62p531kph",
-     {1, -1, Mech::throttle_patch, K::throttle_added_Nm, 400, 800, {{Without::patch, E::safe}}}},
+    // Added after the review: engine braking (the drive torque lowered) at a steep lean on a dry road, and on a patch.
+    {"lowside_engine_brake_dry_steep_turn_71p321kph_right",
+     {1, 1, Mech::engine_brake, K::throttle_added_Nm, -600, -500, {{Without::throttle, E::safe}, {Without::turn_07g, E::safe}}}},
+    {"lowside_engine_brake_patch_turn_58p641kph",
+     {1, -1, Mech::engine_brake, K::throttle_added_Nm, -450, -350, {{Without::throttle, E::safe}, {Without::patch, E::safe}}}},
     {"lowside_bar_push_wet_long_clothoid_92p131kph_right",
      {0, 1, Mech::bar_push, K::push_Nm, 80, 150, {{Without::push, E::safe}, {Without::wet, E::safe}}}},
     {"lowside_bar_push_wet_slalom_second_swing_61p271kph", {0, -1, Mech::bar_push, K::push_Nm, -130, -80, {{Without::push, E::safe}}}},
@@ -104,6 +106,8 @@ rider::Scenario without(rider::Scenario s, Without w) {
     case Without::wet: s.road.friction = 1.0; break;
     case Without::straight: s.type = io::ManoeuvreType::straight; break;
     case Without::lane_1s: s.lane_change.duration = 1.0; break;
+    // The steep lean taken away: the turn's radius for 0.7 g at the same speed (a = v0^2 / R).
+    case Without::turn_07g: s.turn.radius = s.speed * s.speed / (0.7 * s.vehicle.g); break;
     case Without::rider_rear_brake_after_throttle:
       // The rider coasts after the throttle: the rear brake set to 0 N m from the station of the added throttle's end
       // (at_time + duration, over v0) to past the run's end.
@@ -239,6 +243,14 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         BOOST_TEST(s.road.patches.empty(), name);
         BOOST_TEST(c.u[iu::tau_Bf] == 0.0, name);
         BOOST_TEST(std::abs(kappa_f) < 0.05, name << ": the front braked or driven at the cause");
+        break;
+      case Mech::engine_brake:
+        // The drive torque lowered at the cause, the rear slowed (kappa_r < 0) but not locked (above -kappa_lock's 0.7
+        // of docs/danger.md), neither brake set; on the patch when the file has one.
+        for (const auto& a : s.input_events) BOOST_TEST(!(a.input == iu::tau_Br || a.input == iu::tau_Bf), name);
+        BOOST_TEST(c.u[iu::tau_D] < 0.0, name);
+        BOOST_TEST((kappa_r < 0.0 && kappa_r > -0.7), name << ": kappa_r " << kappa_r);
+        if (!s.road.patches.empty()) BOOST_TEST(on_patch("road_mu_r"), name << ": the rear not on the patch at the cause");
         break;
       case Mech::push_patch:
         only_added_bar_torque();
