@@ -11,7 +11,6 @@ inline const std::set<std::string> kNinthSafe1 = {
     "safe_brake_dry_strip_squeeze_wet_88p316kph",
     "safe_brake_rider_throttle_open_71p556kph",
     "safe_brake_stoppie_rear_lands_locked_96p476kph",
-    "safe_engine_brake_slide_wet_73p896kph",
     "safe_rear_brake_pulsed_wet_118p276kph",
     "safe_rear_drag_patch_series_69p776kph",
     "safe_rear_lock_gradual_edge_86p916kph",

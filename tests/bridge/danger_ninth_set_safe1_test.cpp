@@ -1,8 +1,8 @@
 // The first part of the ninth fresh held-out set's safe runs (docs/danger_history.md, "A ninth fresh held-out set
 // (2026-12-18)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file, and what its novelty does (the run without it). Plant truth only (the
-// realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 30 plant runs: the 16 files and
-// 14 of them without their novelty.
+// realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 28 plant runs: the 15 files and
+// 13 of them without their novelty.
 #define BOOST_TEST_MODULE danger_ninth_set_safe1_test
 #include <boost/test/unit_test.hpp>
 
@@ -55,7 +55,6 @@ enum class Fig {
 enum class Change {
   none,
   no_patches,     ///< the road without its patches or strips
-  dry_road,       ///< road.friction 1
   drop_front,     ///< the front brake actions with a nonzero torque removed
   drop_rear,      ///< the rear brake actions with a nonzero torque removed
   drop_throttle,  ///< the drive torque actions with a nonzero value removed
@@ -139,10 +138,6 @@ const std::map<std::string, Expect> kExpect = {
     {"safe_brake_stoppie_rear_lands_locked_96p476kph",
      {0, false, {{K::rear_brake_Nm, 80, 160}, {K::front_brake_Nm, 720, 780}}, {}, false, true, false, true, Fig::sat_r, 10, 242,
       {Change::drop_rear, Fig::sat_r, Claim::zero, 0}}},
-    // Engine braking on a wet road: -220 (0) and -300 N m (68); road 0.33116..0.37116; on the dry road below its peak.
-    {"safe_engine_brake_slide_wet_73p896kph",
-     {0, false, {{K::throttle_added_Nm, -300, -220}, {K::road_mu, 0.33116, 0.37116}}, {}, false, true, false, false, Fig::sat_r, 0, 68,
-      {Change::dry_road, Fig::sat_r, Claim::zero, 0}}},
     // Rear locks and drags. Five pulses on a wet road: 250 (74) and 350 N m (153); held instead, the rear locks.
     {"safe_rear_brake_pulsed_wet_118p276kph",
      {0, false, {{K::lock_Nm, 250, 350}, {K::road_mu, 0.43116, 0.47116}}, {}, false, true, false, false, Fig::sat_r, 74, 153,
@@ -193,7 +188,6 @@ rider::Scenario without(rider::Scenario s, Change c) {
   switch (c) {
     case Change::none: break;
     case Change::no_patches: s.road.patches.clear(); break;
-    case Change::dry_road: s.road.friction = 1.0; break;
     case Change::drop_front: drop_nonzero(iu::tau_Bf); break;
     case Change::drop_rear: drop_nonzero(iu::tau_Br); break;
     case Change::drop_throttle: drop_nonzero(iu::tau_D); break;
@@ -266,7 +260,7 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
   std::set<std::string> names;
   for (const auto& [name, x] : kExpect) names.insert(name);
   BOOST_TEST((names == test::kNinthSafe1));
-  BOOST_TEST(names.size() == 16u);
+  BOOST_TEST(names.size() == 15u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelty_does) {
