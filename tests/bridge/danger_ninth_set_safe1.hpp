@@ -9,6 +9,7 @@
 namespace moto::test {
 inline const std::set<std::string> kNinthSafe1 = {
     "safe_brake_dry_strip_squeeze_wet_88p316kph",
+    "safe_brake_painted_line_102p636kph",
     "safe_brake_rider_throttle_open_71p556kph",
     "safe_brake_stoppie_rear_lands_locked_96p476kph",
     "safe_rear_brake_pulsed_wet_118p276kph",

@@ -1,8 +1,8 @@
 // The first part of the ninth fresh held-out set's safe runs (docs/danger_history.md, "A ninth fresh held-out set
 // (2026-12-18)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file, and what its novelty does (the run without it). Plant truth only (the
-// realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 28 plant runs: the 15 files and
-// 13 of them without their novelty.
+// realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 30 plant runs: the 16 files and
+// 14 of them without their novelty.
 #define BOOST_TEST_MODULE danger_ninth_set_safe1_test
 #include <boost/test/unit_test.hpp>
 
@@ -62,6 +62,7 @@ enum class Change {
   throttle_shut,  ///< the throttle shut (set 0) from the first front brake action to the run's end
   sharp_edge,     ///< road.transition_m 1 (the library's usual edge)
   held_rear,      ///< the rear pulses replaced by the first one held 1.3 s (as long as the five pulses' span)
+  strip_2m,       ///< the first patch made 2 m long from its start (the shortest seen patch)
 };
 // What the run without its novelty must show, against the file's own figure v (Fig as above):
 // zero: w == 0; positive: w > 0; more: w >= v + d; less: w <= v - d. d is half the change measured (the header's
@@ -138,6 +139,11 @@ const std::map<std::string, Expect> kExpect = {
     {"safe_brake_stoppie_rear_lands_locked_96p476kph",
      {0, false, {{K::rear_brake_Nm, 80, 160}, {K::front_brake_Nm, 720, 780}}, {}, false, true, false, true, Fig::sat_r, 10, 242,
       {Change::drop_rear, Fig::sat_r, Claim::zero, 0}}},
+    // A painted line in a hard stop: 0.2 (3 samples) and 0.4 m (17); friction 0.20116..0.30116; front 680..760 N m; as a 2 m strip
+    // the front locks (108 samples: half the change 50).
+    {"safe_brake_painted_line_102p636kph",
+     {0, false, {{K::patch_m, 0.2, 0.4}, {K::patch_mu, 0.20116, 0.30116}, {K::front_brake_Nm, 680, 760}}, {}, true, false, false, true, Fig::sat_f, 3, 17,
+      {Change::strip_2m, Fig::sat_f, Claim::more, 50}}},
     // Rear locks and drags. Five pulses on a wet road: 250 (74) and 350 N m (153); held instead, the rear locks.
     {"safe_rear_brake_pulsed_wet_118p276kph",
      {0, false, {{K::lock_Nm, 250, 350}, {K::road_mu, 0.43116, 0.47116}}, {}, false, true, false, false, Fig::sat_r, 74, 153,
@@ -197,6 +203,7 @@ rider::Scenario without(rider::Scenario s, Change c) {
       break;
     case Change::throttle_shut: ev.push_back({iu::tau_D, actions_on(s, iu::tau_Bf).at(0).station, s.duration, 0.0, 0.0, false}); break;
     case Change::sharp_edge: s.road.transition = 1.0; break;
+    case Change::strip_2m: s.road.patches.at(0).end = s.road.patches.at(0).start + 2.0; break;
     case Change::held_rear: {
       const auto first = std::find_if(ev.begin(), ev.end(), [](const io::InputEvent& a) { return a.input == iu::tau_Br && a.value != 0.0; });
       BOOST_TEST_REQUIRE((first != ev.end()));
@@ -260,7 +267,7 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
   std::set<std::string> names;
   for (const auto& [name, x] : kExpect) names.insert(name);
   BOOST_TEST((names == test::kNinthSafe1));
-  BOOST_TEST(names.size() == 15u);
+  BOOST_TEST(names.size() == 16u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelty_does) {
