@@ -21,6 +21,7 @@ inline const std::set<std::string> kNinthSafe1 = {
     "safe_rider_rear_lock_after_launch_12p316kph",
     "safe_throttle_burnout_front_brake_16p236kph",
     "safe_throttle_oily_strips_37p916kph",
+    "safe_throttle_pulsed_wet_47p356kph",
     "safe_throttle_spin_bar_push_wet_54p596kph",
     "safe_throttle_spin_onto_dry_wet_57p836kph",
     "safe_throttle_wheelie_front_braked_33p136kph",

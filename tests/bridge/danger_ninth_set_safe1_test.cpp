@@ -1,8 +1,8 @@
 // The first part of the ninth fresh held-out set's safe runs (docs/danger_history.md, "A ninth fresh held-out set
 // (2026-12-18)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file, and what its novelty does (the run without it). Plant truth only (the
-// realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 30 plant runs: the 16 files and
-// 14 of them without their novelty.
+// realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 32 plant runs: the 17 files and
+// 15 of them without their novelty.
 #define BOOST_TEST_MODULE danger_ninth_set_safe1_test
 #include <boost/test/unit_test.hpp>
 
@@ -63,6 +63,7 @@ enum class Change {
   sharp_edge,     ///< road.transition_m 1 (the library's usual edge)
   held_rear,      ///< the rear pulses replaced by the first one held 1.3 s (as long as the five pulses' span)
   strip_2m,       ///< the first patch made 2 m long from its start (the shortest seen patch)
+  held_throttle,  ///< the throttle pulses replaced by the first one held 1.55 s (as long as the five pulses' span)
 };
 // What the run without its novelty must show, against the file's own figure v (Fig as above):
 // zero: w == 0; positive: w > 0; more: w >= v + d; less: w <= v - d. d is half the change measured (the header's
@@ -113,6 +114,11 @@ const std::map<std::string, Expect> kExpect = {
     // (the file 12.18 deg: half the change 4.76 deg).
     {"safe_throttle_spin_bar_push_wet_54p596kph",
      {-1, false, {{K::push_Nm, 6, 16}}, {}, false, true, false, false, Fig::lean_deg, 9.99, 16.55, {Change::drop_throttle, Fig::lean_deg, Claim::less, 4.76}}},
+    // Five throttle pulses on a wet road: +400 (175) and +500 N m (278); road 0.46116..0.50116; held instead, the spin lasts to the
+    // run's end (5.000 against 3.545 s: half the change 0.7275 s).
+    {"safe_throttle_pulsed_wet_47p356kph",
+     {0, false, {{K::throttle_Nm, 400, 500}, {K::road_mu, 0.46116, 0.50116}}, {}, false, true, false, false, Fig::sat_r, 175, 278,
+      {Change::held_throttle, Fig::sat_r_end_s, Claim::more, 0.7275}}},
     // Front braked in a wheelie: 250 (9) and 350 N m (113); without the brake no tyre passes its peak.
     {"safe_throttle_wheelie_front_braked_33p136kph",
      {0, false, {{K::front_brake_Nm, 250, 350}, {K::throttle_Nm, 650, 750}}, {}, true, false, true, false, Fig::sat_f, 9, 113,
@@ -191,6 +197,15 @@ rider::Scenario without(rider::Scenario s, Change c) {
   const auto drop_nonzero = [&](int i) {
     ev.erase(std::remove_if(ev.begin(), ev.end(), [&](const io::InputEvent& a) { return a.input == i && a.value != 0.0; }), ev.end());
   };
+  // The pulses on input i replaced by the first one held duration_s.
+  const auto hold_first = [&](int i, double duration_s) {
+    const auto first = std::find_if(ev.begin(), ev.end(), [&](const io::InputEvent& a) { return a.input == i && a.value != 0.0; });
+    BOOST_TEST_REQUIRE((first != ev.end()));
+    io::InputEvent held = *first;
+    held.duration = duration_s;
+    drop_nonzero(i);
+    ev.push_back(held);
+  };
   switch (c) {
     case Change::none: break;
     case Change::no_patches: s.road.patches.clear(); break;
@@ -204,15 +219,8 @@ rider::Scenario without(rider::Scenario s, Change c) {
     case Change::throttle_shut: ev.push_back({iu::tau_D, actions_on(s, iu::tau_Bf).at(0).station, s.duration, 0.0, 0.0, false}); break;
     case Change::sharp_edge: s.road.transition = 1.0; break;
     case Change::strip_2m: s.road.patches.at(0).end = s.road.patches.at(0).start + 2.0; break;
-    case Change::held_rear: {
-      const auto first = std::find_if(ev.begin(), ev.end(), [](const io::InputEvent& a) { return a.input == iu::tau_Br && a.value != 0.0; });
-      BOOST_TEST_REQUIRE((first != ev.end()));
-      io::InputEvent held = *first;
-      held.duration = 1.3;
-      drop_nonzero(iu::tau_Br);
-      ev.push_back(held);
-      break;
-    }
+    case Change::held_rear: hold_first(iu::tau_Br, 1.3); break;
+    case Change::held_throttle: hold_first(iu::tau_D, 1.55); break;
   }
   return s;
 }
@@ -267,7 +275,7 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
   std::set<std::string> names;
   for (const auto& [name, x] : kExpect) names.insert(name);
   BOOST_TEST((names == test::kNinthSafe1));
-  BOOST_TEST(names.size() == 16u);
+  BOOST_TEST(names.size() == 17u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelty_does) {
