@@ -9,9 +9,9 @@
 namespace moto::test {
 inline const std::set<std::string> kNinthSafe1 = {
     "safe_brake_dry_strip_squeeze_wet_88p316kph",
+    "safe_brake_painted_line_102p636kph",
     "safe_brake_rider_throttle_open_71p556kph",
     "safe_brake_stoppie_rear_lands_locked_96p476kph",
-    "safe_engine_brake_slide_wet_73p896kph",
     "safe_rear_brake_pulsed_wet_118p276kph",
     "safe_rear_drag_patch_series_69p776kph",
     "safe_rear_lock_gradual_edge_86p916kph",
@@ -21,6 +21,7 @@ inline const std::set<std::string> kNinthSafe1 = {
     "safe_rider_rear_lock_after_launch_12p316kph",
     "safe_throttle_burnout_front_brake_16p236kph",
     "safe_throttle_oily_strips_37p916kph",
+    "safe_throttle_pulsed_wet_47p356kph",
     "safe_throttle_spin_bar_push_wet_54p596kph",
     "safe_throttle_spin_onto_dry_wet_57p836kph",
     "safe_throttle_wheelie_front_braked_33p136kph",
