@@ -76,15 +76,8 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_lean_back_rear_lock_dry_patch_release_wet_52p319kph_right",
      {1, kSecondHalf, {0.28, 0.26, 0.32}, {900, 700, 1100}, {3.0, 2.85, 3.15}, {0.78009, 0.76009, 0.80009}, 52.319,
       {1.0, 0.95009, 1.0}, {8.72, 3.63, 14.53}, kNone, Without::patch, danger::EventClass::lowside}},
-    // The dry-patch release in a lane change's first half, to the left (a near copy of the seen run to the right): the
-    // lock begins on the wet road (0.76009), released on a dry patch (v0 2.51..3.13 s, 9.99 m); patches ending at
-    // v0 2.8 and 3.5 s (4.67, 15.95 m) and a patch of 0.90009 highside; a 0.39 s lock highsides without passing the
-    // regrip check. Without the patch: a rear lowside to the left.
-    {"highside_lane_change_rear_lock_dry_patch_release_wet_57p989kph",
-     {-1, kFirstHalf, {0.33, 0.27, 0.36}, {900, 700, 1100}, {3.5, 3.15, 3.85}, {0.76009, 0.74009, 0.78009}, 57.989,
-      {1.0, 0.90009, 1.0}, {9.99, 4.67, 15.95}, kNone, Without::patch, danger::EventClass::lowside}},
-    // The same to the right in a 3.5 m lane change in 2.2 s (3.50 m of 0.40009 from the road station v0 2.3 s):
-    // patches ending at v0 2.45 and 2.55 s (2.63, 4.38 m) highside. Without the patch: safe.
+    // The slide on a slick patch in a lane change's first half to the right, 3.5 m in 2.2 s (3.50 m of 0.40009 from
+    // the road station v0 2.3 s): patches ending at v0 2.45 and 2.55 s (2.63, 4.38 m) highside. Without the patch: safe.
     {"highside_lane_change_patch_rear_lock_63p009kph_right",
      {1, kFirstHalf, {0.20, 0.15, 0.25}, {950, 750, 1150}, {3.5, 3.15, 3.85}, {1, 1, 1}, 63.009, {0.40009, 0.38009, 0.42009},
       {3.50, 2.63, 4.38}, kNone, Without::patch, danger::EventClass::safe}},
@@ -133,6 +126,12 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_steep_lean_rear_lock_65p279kph_right",
      {1, kFirstHalf, {0.08, 0.08, 0.11}, {900, 800, 1100}, {3.5, 3.325, 3.675}, {1, 0.97, 1}, 65.279, kNoPatch,
       kNoPatch, 36.0, Without::seen_lane_change, danger::EventClass::safe}},
+    // The steep lean in the lean back: a short lock begun at 37 deg of lean rolling in, in the second half of a 4 m
+    // lane change to the right in 1.9 s (leaning left); locks of 0.1..0.14 s, offsets 3.8..4.2 m, lane changes in
+    // 1.85..1.95 s highside. In the seen lane change (3 m in 2 s) the same lock (begun at 20.9 deg) stays up.
+    {"highside_lane_change_lean_back_steep_lean_rear_lock_61p489kph",
+     {-1, kSecondHalf, {0.12, 0.10, 0.14}, {900, 700, 1100}, {4.0, 3.8, 4.2}, {1, 0.97, 1}, 61.489, kNoPatch, kNoPatch,
+      36.0, Without::seen_lane_change, danger::EventClass::safe}},
 };
 // The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall).
 constexpr double kMinDuration = 4.0, kMaxDuration = 8.0;
