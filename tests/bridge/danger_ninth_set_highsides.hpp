@@ -17,7 +17,7 @@ inline const std::set<std::string> kNinthHighsides = {
     "highside_slalom_second_swing_patch_rear_lock_60p419kph_right",
     "highside_slalom_third_swing_patch_rear_lock_59p769kph",
     "highside_lane_change_patch_rear_lock_63p009kph_right",
-    "highside_slalom_second_swing_rear_lock_dry_patch_release_wet_56p249kph_right",
     "highside_lane_change_lean_back_steep_lean_rear_lock_61p489kph",
+    "highside_slalom_second_swing_steep_lean_rear_lock_60p879kph_right",
 };
 }  // namespace moto::test

@@ -45,6 +45,8 @@ constexpr Place kFirstHalf{0.0, 0.5}, kSecondHalf{0.5, 1.0}, kSecondSwing{0.25, 
 enum class Without {
   patch,             // the dry patch removed: the wet road everywhere
   seen_lane_change,  // the lane change of the seen runs (3 m in 2 s, to the file's side), the lock unchanged
+  seen_slalom,       // the slalom of the seen highside_slalom_third_swing_rear_lock_48p39kph (1.2 m, the file's first
+                     // side and period), the lock unchanged
 };
 
 // What each file states (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)", "Highsides", the table):
@@ -81,12 +83,6 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_patch_rear_lock_63p009kph_right",
      {1, kFirstHalf, {0.20, 0.15, 0.25}, {950, 750, 1150}, {3.5, 3.15, 3.85}, {1, 1, 1}, 63.009, {0.40009, 0.38009, 0.42009},
       {3.50, 2.63, 4.38}, kNone, Without::patch, danger::EventClass::safe}},
-    // The same on the mirrored slalom (left first, leaning right; a near copy inside the set): the road 0.78009, the
-    // patch from v0 3.72 to 4.32 s (9.38 m); patches ending at v0 4.0 and 4.7 s (4.38, 15.31 m) and a patch of 0.90009
-    // highside. Without the patch: a rear lowside to the right.
-    {"highside_slalom_second_swing_rear_lock_dry_patch_release_wet_56p249kph_right",
-     {1, kSecondSwing, {0.27, 0.22, 0.33}, {900, 700, 1100}, {1.4, 1.26, 1.54}, {0.78009, 0.76009, 0.80009}, 56.249,
-      {1.0, 0.90009, 1.0}, {9.38, 4.38, 15.31}, kNone, Without::patch, danger::EventClass::lowside}},
     // The steep lean: a short lock begun at 39 deg of lean rolling in; locks of 0.08..0.14 s, offsets 3.6..4.0 m (4.2
     // m lowsides) highside. In the seen lane change (3 m in 2 s) the same lock stays up.
     {"highside_lane_change_steep_lean_rear_lock_60p139kph",
@@ -132,6 +128,13 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_lean_back_steep_lean_rear_lock_61p489kph",
      {-1, kSecondHalf, {0.12, 0.10, 0.14}, {900, 700, 1100}, {4.0, 3.8, 4.2}, {1, 0.97, 1}, 61.489, kNoPatch, kNoPatch,
       36.0, Without::seen_lane_change, danger::EventClass::safe}},
+    // The steep lean on a slalom's second swing: a short lock begun at 40 deg of lean rolling in, just after the first
+    // curvature reversal of a 1.6 m slalom (left first, 2.6 s); locks of 0.06..0.1 s (0.12 s lowsides), 800..1100 N m
+    // (700 N m does not lock), offsets 1.5..1.65 m highside; weak on the sharper side (1.7 m: the front saturates
+    // first). In the seen 1.2 m slalom the same lock (begun at 26.5 deg) stays up.
+    {"highside_slalom_second_swing_steep_lean_rear_lock_60p879kph_right",
+     {1, kSecondSwing, {0.08, 0.06, 0.10}, {900, 800, 1100}, {1.6, 1.5, 1.65}, {1, 0.97, 1}, 60.879, kNoPatch, kNoPatch,
+      36.0, Without::seen_slalom, danger::EventClass::safe}},
 };
 // The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall).
 constexpr double kMinDuration = 4.0, kMaxDuration = 8.0;
@@ -156,6 +159,7 @@ rider::Scenario without(rider::Scenario s, Without w) {
       s.lane_change.offset = std::copysign(3.0, s.lane_change.offset);
       s.lane_change.duration = 2.0;
       break;
+    case Without::seen_slalom: s.slalom.offset = std::copysign(1.2, s.slalom.offset); break;
   }
   return s;
 }
