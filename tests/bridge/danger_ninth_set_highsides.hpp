@@ -8,7 +8,6 @@
 
 namespace moto::test {
 inline const std::set<std::string> kNinthHighsides = {
-    "highside_lane_change_lean_back_rear_lock_dry_patch_release_wet_52p319kph_right",
     "highside_lane_change_steep_lean_rear_lock_60p139kph",
     "highside_lane_change_steep_lean_rear_lock_65p279kph_right",
     "highside_slalom_second_swing_rear_lock_dry_patch_release_wet_53p469kph",
@@ -19,5 +18,6 @@ inline const std::set<std::string> kNinthHighsides = {
     "highside_lane_change_patch_rear_lock_63p009kph_right",
     "highside_lane_change_lean_back_steep_lean_rear_lock_61p489kph",
     "highside_slalom_second_swing_steep_lean_rear_lock_60p879kph_right",
+    "highside_lane_change_lean_back_hard_rear_lock_wet_58p709kph_right",
 };
 }  // namespace moto::test

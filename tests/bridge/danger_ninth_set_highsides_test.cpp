@@ -45,6 +45,7 @@ constexpr Place kFirstHalf{0.0, 0.5}, kSecondHalf{0.5, 1.0}, kSecondSwing{0.25, 
 enum class Without {
   patch,             // the dry patch removed: the wet road everywhere
   seen_lane_change,  // the lane change of the seen runs (3 m in 2 s, to the file's side), the lock unchanged
+  dry_road,          // the dry road (friction 1) everywhere
   seen_slalom,       // the slalom of the seen highside_slalom_third_swing_rear_lock_48p39kph (1.2 m, the file's first
                      // side and period), the lock unchanged
 };
@@ -71,13 +72,6 @@ const double kNone = std::nan("");
 const Band kNoPatch{kNone, kNone, kNone};
 // Every file shuts the throttle while braking (a tau_D action of 0 over the brake's interval).
 const std::map<std::string, Expected> kRuns = {
-    // The dry-patch release in the lean back: the lock begins on the wet road (0.78009) and is released on a dry
-    // patch (the road station v0 3.25..3.85 s, 8.72 m); patches ending at v0 3.5 and 4.25 s (3.63, 14.53 m) and a
-    // patch of 0.95009 highside, one of 0.90009 lowsides; locks of 0.25 s stay up, 0.34 s lowsides; offsets of
-    // 2.7 m stay up, 3.3 m lowside. Without the patch: a rear lowside to the right.
-    {"highside_lane_change_lean_back_rear_lock_dry_patch_release_wet_52p319kph_right",
-     {1, kSecondHalf, {0.28, 0.26, 0.32}, {900, 700, 1100}, {3.0, 2.85, 3.15}, {0.78009, 0.76009, 0.80009}, 52.319,
-      {1.0, 0.95009, 1.0}, {8.72, 3.63, 14.53}, kNone, Without::patch, danger::EventClass::lowside}},
     // The slide on a slick patch in a lane change's first half to the right, 3.5 m in 2.2 s (3.50 m of 0.40009 from
     // the road station v0 2.3 s): patches ending at v0 2.45 and 2.55 s (2.63, 4.38 m) highside. Without the patch: safe.
     {"highside_lane_change_patch_rear_lock_63p009kph_right",
@@ -135,6 +129,13 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_slalom_second_swing_steep_lean_rear_lock_60p879kph_right",
      {1, kSecondSwing, {0.08, 0.06, 0.10}, {900, 800, 1100}, {1.6, 1.5, 1.65}, {1, 0.97, 1}, 60.879, kNoPatch, kNoPatch,
       36.0, Without::seen_slalom, danger::EventClass::safe}},
+    // The hard lean back on a wet road (0.86009): a very short lock begun at 35 deg of lean rolling in, in the second
+    // half of a 3.8 m lane change to the left in 1.9 s (leaning right); locks of 0.06..0.1 s (0.12 s lowsides), roads
+    // of 0.84009..0.90009, offsets 3.6..4.0 m highside; weak on the lane change's time (1.95 s lowsides). Its least
+    // lean over the band is 32.6 deg (3.6 m). On the dry road the same lock stays up.
+    {"highside_lane_change_lean_back_hard_rear_lock_wet_58p709kph_right",
+     {1, kSecondHalf, {0.08, 0.06, 0.10}, {900, 700, 1100}, {3.8, 3.6, 4.0}, {0.86009, 0.84009, 0.90009}, 58.709,
+      kNoPatch, kNoPatch, 32.0, Without::dry_road, danger::EventClass::safe}},
 };
 // The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall).
 constexpr double kMinDuration = 4.0, kMaxDuration = 8.0;
@@ -159,6 +160,7 @@ rider::Scenario without(rider::Scenario s, Without w) {
       s.lane_change.offset = std::copysign(3.0, s.lane_change.offset);
       s.lane_change.duration = 2.0;
       break;
+    case Without::dry_road: s.road.friction = 1.0; break;
     case Without::seen_slalom: s.slalom.offset = std::copysign(1.2, s.slalom.offset); break;
   }
   return s;
@@ -238,7 +240,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight_and_its_novel
     BOOST_TEST((t_first > t0 + x.place.from * len && t_end < t0 + x.place.to * len),
                name << ": the lock (" << t_first << ".." << t_end << " s) outside its place on the path");
     if (!std::isnan(x.onset_lean_deg)) {
-      // The steep lock: its first locked sample at onset_lean_deg or more toward the lean side, rolling in.
+      // The steep (or hard) lock: its first locked sample at onset_lean_deg or more toward the lean side, rolling in.
       const double lean = x.lean_side * first.Z[ix::phi] * 180.0 / M_PI, rate = x.lean_side * first.Z[ix::phi_dot];
       BOOST_TEST_MESSAGE(name << ": the lock begins at " << lean << " deg, rolling in at " << rate * 180.0 / M_PI << " deg/s");
       BOOST_TEST(lean >= x.onset_lean_deg, name << ": the lock begins at " << lean << " deg");
