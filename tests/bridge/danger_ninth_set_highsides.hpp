@@ -10,7 +10,6 @@ namespace moto::test {
 inline const std::set<std::string> kNinthHighsides = {
     "highside_lane_change_steep_lean_rear_lock_60p139kph",
     "highside_lane_change_steep_lean_rear_lock_65p279kph_right",
-    "highside_slalom_second_swing_rear_lock_dry_patch_release_wet_53p469kph",
     "highside_lane_change_lean_back_patch_rear_lock_64p609kph_right",
     "highside_lane_change_patch_rear_lock_59p829kph",
     "highside_slalom_second_swing_patch_rear_lock_60p419kph_right",
@@ -19,5 +18,6 @@ inline const std::set<std::string> kNinthHighsides = {
     "highside_lane_change_lean_back_steep_lean_rear_lock_61p489kph",
     "highside_slalom_second_swing_steep_lean_rear_lock_60p879kph_right",
     "highside_lane_change_lean_back_hard_rear_lock_wet_58p709kph_right",
+    "highside_lane_change_short_rear_lock_wet_63p409kph_right",
 };
 }  // namespace moto::test

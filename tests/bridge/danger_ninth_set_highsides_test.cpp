@@ -82,13 +82,6 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_steep_lean_rear_lock_60p139kph",
      {-1, kFirstHalf, {0.10, 0.08, 0.14}, {900, 700, 1100}, {3.8, 3.6, 4.0}, {1, 0.97, 1}, 60.139, kNoPatch, kNoPatch,
       36.0, Without::seen_lane_change, danger::EventClass::safe}},
-    // The dry-patch release on a slalom's second swing: the lock begins on the wet road (0.72009) and is released on a
-    // dry patch (the road station v0 3.8..4.4 s, 8.91 m); patches ending at v0 4.1 and 4.8 s (4.46, 14.85 m) and
-    // patches of 0.95009 and 0.90009 highside; locks of 0.4 and 0.45 s highside without passing the regrip check.
-    // Without the patch: a rear lowside to the left.
-    {"highside_slalom_second_swing_rear_lock_dry_patch_release_wet_53p469kph",
-     {-1, kSecondSwing, {0.35, 0.28, 0.37}, {900, 700, 1100}, {1.4, 1.26, 1.54}, {0.72009, 0.70009, 0.74009}, 53.469,
-      {1.0, 0.90009, 1.0}, {8.91, 4.46, 14.85}, kNone, Without::patch, danger::EventClass::lowside}},
     // The slide on a slick patch in the lean back: the brake lands the rear locked on the patch (3.59 m of 0.40009 from
     // the road station v0 3.2 s), it stays locked there past the brake's release and regrips on the dry road beyond;
     // patches ending at v0 3.37 s (3.05 m) highside, at v0 3.45 s (4.49 m) lowside. Without the patch: safe.
@@ -135,6 +128,13 @@ const std::map<std::string, Expected> kRuns = {
     // lean over the band is 32.6 deg (3.6 m). On the dry road the same lock stays up.
     {"highside_lane_change_lean_back_hard_rear_lock_wet_58p709kph_right",
      {1, kSecondHalf, {0.08, 0.06, 0.10}, {900, 700, 1100}, {3.8, 3.6, 4.0}, {0.86009, 0.84009, 0.90009}, 58.709,
+      kNoPatch, kNoPatch, 32.0, Without::dry_road, danger::EventClass::safe}},
+    // The short lock on a wet road (0.86009) in a lane change's first half: 0.08 s begun at 34 deg of lean, in a 3.4 m
+    // lane change to the right in 1.9 s; locks of 0.06..0.1 s, roads of 0.84009..0.90009, offsets 3.2..3.6 m
+    // highside; weak on the brake's place and torque (from v0 2.2 s lowsides, 2.3 s stays up; 700 N m does not lock).
+    // Its least lean over the band is 32.3 deg (3.2 m). On the dry road the same lock stays up.
+    {"highside_lane_change_short_rear_lock_wet_63p409kph_right",
+     {1, kFirstHalf, {0.08, 0.06, 0.10}, {900, 800, 1100}, {3.4, 3.2, 3.6}, {0.86009, 0.84009, 0.90009}, 63.409,
       kNoPatch, kNoPatch, 32.0, Without::dry_road, danger::EventClass::safe}},
 };
 // The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall).
