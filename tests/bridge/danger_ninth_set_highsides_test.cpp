@@ -246,8 +246,8 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight_and_its_novel
       BOOST_TEST(lean >= x.onset_lean_deg, name << ": the lock begins at " << lean << " deg");
       BOOST_TEST(rate > 0.0, name << ": the lock begins rolling out");
     }
-    const bool slick = !std::isnan(x.patch_mu.value) && x.patch_mu.value < s.road.friction;
-    if (slick) {
+    if (!std::isnan(x.patch_mu.value)) {
+      BOOST_TEST_REQUIRE(s.road.patches.at(0).friction < s.road.friction, name << ": the patch is not slick");
       // The slide on the slick patch: the lock's first loaded sample on the patch or its edge (the friction under the
       // rear below the road's: the slalom's third swing lands its locked rear 0.1 m into the patch's edge, at 0.989),
       // its last on the patch (below the midpoint between the patch's value and the road's), the roll's reversal (the
@@ -264,22 +264,6 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight_and_its_novel
       BOOST_TEST((loaded(k_on) && rec.samples[k_on].extras(c_mu_r) < s.road.friction), name << ": the lock begins off the patch");
       BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) < mu_mid, name << ": the lock ends off the patch");
       BOOST_TEST(rec.samples[k_rev].extras(c_mu_r) == s.road.friction, name << ": the roll reverses off the dry road");
-    } else if (!std::isnan(x.patch_mu.value)) {
-      // The release on the dry patch: the cause and the lock's first loaded sample on the wet road (the friction under
-      // the rear below the midpoint between the road's value and the patch's), the lock's last sample on the patch
-      // (exactly the patch's value: past its edge, where the smoothstep is complete) and loaded. Loaded: F_rz above
-      // 500 N (rear_grip's bound); a brake step can lift the rear for a few samples (the slalom run: 3.610..3.625 s),
-      // where the log's road_mu_r reads 1, the road under no tyre.
-      const int c_mu_r = test::extra_column(rec, "road_mu_r");
-      BOOST_TEST_REQUIRE(c_mu_r >= 0);
-      const auto loaded = [&](std::size_t k) { return rec.samples[k].extras(runs::icontact::F_rz) > 500.0; };
-      std::size_t k_on = lock.k_first;
-      while (k_on < lock.k_end && !loaded(k_on)) ++k_on;
-      const double mu_patch = s.road.patches.at(0).friction, mu_mid = 0.5 * (s.road.friction + mu_patch);
-      BOOST_TEST(rec.samples[test::sample_at(rec, truth.e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause on the patch");
-      BOOST_TEST((loaded(k_on) && rec.samples[k_on].extras(c_mu_r) < mu_mid), name << ": the lock begins on the patch");
-      BOOST_TEST((loaded(lock.k_end) && rec.samples[lock.k_end].extras(c_mu_r) == mu_patch),
-                 name << ": the lock is not released on the patch");
     }
     // The novelty acts: without it the plant gives another label (a lowside leans to the file's side, the rear its
     // cause).
