@@ -19,5 +19,6 @@ inline const std::set<std::string> kNinthHighsides = {
     "highside_slalom_second_swing_steep_lean_rear_lock_60p879kph_right",
     "highside_lane_change_lean_back_hard_rear_lock_wet_58p709kph_right",
     "highside_lane_change_short_rear_lock_wet_63p409kph_right",
+    "highside_lane_change_short_rear_lock_wet_55p209kph",
 };
 }  // namespace moto::test

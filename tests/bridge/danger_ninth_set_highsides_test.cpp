@@ -136,6 +136,13 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_short_rear_lock_wet_63p409kph_right",
      {1, kFirstHalf, {0.08, 0.06, 0.10}, {900, 800, 1100}, {3.4, 3.2, 3.6}, {0.86009, 0.84009, 0.90009}, 63.409,
       kNoPatch, kNoPatch, 32.0, Without::dry_road, danger::EventClass::safe}},
+    // The same to the left, sharper and shorter: 0.06 s begun at 34 deg in a 2.7 m lane change in 1.7 s; locks of
+    // 0.05..0.08 s, 800..1100 N m, roads of 0.84009..0.90009, offsets 2.6..2.8 m highside; weak on the lane change's
+    // time (1.75 s stays up) and the torque (700 N m stays up). Its least lean over the band is 31.8 deg (the lock from
+    // v0 2.15 s); the file's own 34.4 deg is asserted >= 32. On the dry road the same lock stays up.
+    {"highside_lane_change_short_rear_lock_wet_55p209kph",
+     {-1, kFirstHalf, {0.06, 0.05, 0.08}, {900, 800, 1100}, {2.7, 2.6, 2.8}, {0.86009, 0.84009, 0.90009}, 55.209,
+      kNoPatch, kNoPatch, 32.0, Without::dry_road, danger::EventClass::safe}},
 };
 // The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall).
 constexpr double kMinDuration = 4.0, kMaxDuration = 8.0;
