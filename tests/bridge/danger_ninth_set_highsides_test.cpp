@@ -43,7 +43,7 @@ constexpr Place kFirstHalf{0.0, 0.5}, kSecondHalf{0.5, 1.0}, kSecondSwing{0.25, 
 
 // The file without its novelty (one plant run), and the plant truth it gives.
 enum class Without {
-  patch,             // the dry patch removed: the wet road everywhere
+  patch,             // the slick patch removed: the dry road everywhere
   seen_lane_change,  // the lane change of the seen runs (3 m in 2 s, to the file's side), the lock unchanged
   dry_road,          // the dry road (friction 1) everywhere
   seen_slalom,       // the slalom of the seen highside_slalom_third_swing_rear_lock_48p39kph (1.2 m, the file's first
