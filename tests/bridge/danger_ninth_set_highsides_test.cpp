@@ -43,8 +43,11 @@ constexpr Place kFirstHalf{0.0, 0.5}, kSecondHalf{0.5, 1.0}, kSecondSwing{0.25, 
 
 // The file without its novelty (one plant run), and the plant truth it gives.
 enum class Without {
-  patch,             // the dry patch removed: the wet road everywhere
+  patch,             // the slick patch removed: the dry road everywhere
   seen_lane_change,  // the lane change of the seen runs (3 m in 2 s, to the file's side), the lock unchanged
+  dry_road,          // the dry road (friction 1) everywhere
+  seen_slalom,       // the slalom of the seen highside_slalom_third_swing_rear_lock_48p39kph (1.2 m, the file's first
+                     // side and period), the lock unchanged
 };
 
 // What each file states (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)", "Highsides", the table):
@@ -69,43 +72,16 @@ const double kNone = std::nan("");
 const Band kNoPatch{kNone, kNone, kNone};
 // Every file shuts the throttle while braking (a tau_D action of 0 over the brake's interval).
 const std::map<std::string, Expected> kRuns = {
-    // The dry-patch release in the lean back: the lock begins on the wet road (0.78009) and is released on a dry
-    // patch (the road station v0 3.25..3.85 s, 8.72 m); patches ending at v0 3.5 and 4.25 s (3.63, 14.53 m) and a
-    // patch of 0.95009 highside, one of 0.90009 lowsides; locks of 0.25 s stay up, 0.34 s lowsides; offsets of
-    // 2.7 m stay up, 3.3 m lowside. Without the patch: a rear lowside to the right.
-    {"highside_lane_change_lean_back_rear_lock_dry_patch_release_wet_52p319kph_right",
-     {1, kSecondHalf, {0.28, 0.26, 0.32}, {900, 700, 1100}, {3.0, 2.85, 3.15}, {0.78009, 0.76009, 0.80009}, 52.319,
-      {1.0, 0.95009, 1.0}, {8.72, 3.63, 14.53}, kNone, Without::patch, danger::EventClass::lowside}},
-    // The dry-patch release in a lane change's first half, to the left (a near copy of the seen run to the right): the
-    // lock begins on the wet road (0.76009), released on a dry patch (v0 2.51..3.13 s, 9.99 m); patches ending at
-    // v0 2.8 and 3.5 s (4.67, 15.95 m) and a patch of 0.90009 highside; a 0.39 s lock highsides without passing the
-    // regrip check. Without the patch: a rear lowside to the left.
-    {"highside_lane_change_rear_lock_dry_patch_release_wet_57p989kph",
-     {-1, kFirstHalf, {0.33, 0.27, 0.36}, {900, 700, 1100}, {3.5, 3.15, 3.85}, {0.76009, 0.74009, 0.78009}, 57.989,
-      {1.0, 0.90009, 1.0}, {9.99, 4.67, 15.95}, kNone, Without::patch, danger::EventClass::lowside}},
-    // The same to the right in a 3.5 m lane change in 2.2 s (3.50 m of 0.40009 from the road station v0 2.3 s):
-    // patches ending at v0 2.45 and 2.55 s (2.63, 4.38 m) highside. Without the patch: safe.
+    // The slide on a slick patch in a lane change's first half to the right, 3.5 m in 2.2 s (3.50 m of 0.40009 from
+    // the road station v0 2.3 s): patches ending at v0 2.45 and 2.55 s (2.63, 4.38 m) highside. Without the patch: safe.
     {"highside_lane_change_patch_rear_lock_63p009kph_right",
      {1, kFirstHalf, {0.20, 0.15, 0.25}, {950, 750, 1150}, {3.5, 3.15, 3.85}, {1, 1, 1}, 63.009, {0.40009, 0.38009, 0.42009},
       {3.50, 2.63, 4.38}, kNone, Without::patch, danger::EventClass::safe}},
-    // The same on the mirrored slalom (left first, leaning right; a near copy inside the set): the road 0.78009, the
-    // patch from v0 3.72 to 4.32 s (9.38 m); patches ending at v0 4.0 and 4.7 s (4.38, 15.31 m) and a patch of 0.90009
-    // highside. Without the patch: a rear lowside to the right.
-    {"highside_slalom_second_swing_rear_lock_dry_patch_release_wet_56p249kph_right",
-     {1, kSecondSwing, {0.27, 0.22, 0.33}, {900, 700, 1100}, {1.4, 1.26, 1.54}, {0.78009, 0.76009, 0.80009}, 56.249,
-      {1.0, 0.90009, 1.0}, {9.38, 4.38, 15.31}, kNone, Without::patch, danger::EventClass::lowside}},
     // The steep lean: a short lock begun at 39 deg of lean rolling in; locks of 0.08..0.14 s, offsets 3.6..4.0 m (4.2
     // m lowsides) highside. In the seen lane change (3 m in 2 s) the same lock stays up.
     {"highside_lane_change_steep_lean_rear_lock_60p139kph",
      {-1, kFirstHalf, {0.10, 0.08, 0.14}, {900, 700, 1100}, {3.8, 3.6, 4.0}, {1, 0.97, 1}, 60.139, kNoPatch, kNoPatch,
       36.0, Without::seen_lane_change, danger::EventClass::safe}},
-    // The dry-patch release on a slalom's second swing: the lock begins on the wet road (0.72009) and is released on a
-    // dry patch (the road station v0 3.8..4.4 s, 8.91 m); patches ending at v0 4.1 and 4.8 s (4.46, 14.85 m) and
-    // patches of 0.95009 and 0.90009 highside; locks of 0.4 and 0.45 s highside without passing the regrip check.
-    // Without the patch: a rear lowside to the left.
-    {"highside_slalom_second_swing_rear_lock_dry_patch_release_wet_53p469kph",
-     {-1, kSecondSwing, {0.35, 0.28, 0.37}, {900, 700, 1100}, {1.4, 1.26, 1.54}, {0.72009, 0.70009, 0.74009}, 53.469,
-      {1.0, 0.90009, 1.0}, {8.91, 4.46, 14.85}, kNone, Without::patch, danger::EventClass::lowside}},
     // The slide on a slick patch in the lean back: the brake lands the rear locked on the patch (3.59 m of 0.40009 from
     // the road station v0 3.2 s), it stays locked there past the brake's release and regrips on the dry road beyond;
     // patches ending at v0 3.37 s (3.05 m) highside, at v0 3.45 s (4.49 m) lowside. Without the patch: safe.
@@ -133,6 +109,40 @@ const std::map<std::string, Expected> kRuns = {
     {"highside_lane_change_steep_lean_rear_lock_65p279kph_right",
      {1, kFirstHalf, {0.08, 0.08, 0.11}, {900, 800, 1100}, {3.5, 3.325, 3.675}, {1, 0.97, 1}, 65.279, kNoPatch,
       kNoPatch, 36.0, Without::seen_lane_change, danger::EventClass::safe}},
+    // The steep lean in the lean back: a short lock begun at 37 deg of lean rolling in, in the second half of a 4 m
+    // lane change to the right in 1.9 s (leaning left); locks of 0.1..0.14 s, offsets 3.8..4.2 m, lane changes in
+    // 1.85..1.95 s highside. In the seen lane change (3 m in 2 s) the same lock (begun at 20.9 deg) stays up.
+    {"highside_lane_change_lean_back_steep_lean_rear_lock_61p489kph",
+     {-1, kSecondHalf, {0.12, 0.10, 0.14}, {900, 700, 1100}, {4.0, 3.8, 4.2}, {1, 0.97, 1}, 61.489, kNoPatch, kNoPatch,
+      36.0, Without::seen_lane_change, danger::EventClass::safe}},
+    // The steep lean on a slalom's second swing: a short lock begun at 40 deg of lean rolling in, just after the first
+    // curvature reversal of a 1.6 m slalom (left first, 2.6 s); locks of 0.06..0.1 s (0.12 s lowsides), 800..1100 N m
+    // (700 N m does not lock), offsets 1.5..1.65 m highside; weak on the sharper side (1.7 m: the front saturates
+    // first). In the seen 1.2 m slalom the same lock (begun at 26.5 deg) stays up.
+    {"highside_slalom_second_swing_steep_lean_rear_lock_60p879kph_right",
+     {1, kSecondSwing, {0.08, 0.06, 0.10}, {900, 800, 1100}, {1.6, 1.5, 1.65}, {1, 0.97, 1}, 60.879, kNoPatch, kNoPatch,
+      36.0, Without::seen_slalom, danger::EventClass::safe}},
+    // The hard lean back on a wet road (0.86009): a very short lock begun at 35 deg of lean rolling in, in the second
+    // half of a 3.8 m lane change to the left in 1.9 s (leaning right); locks of 0.06..0.1 s (0.12 s lowsides), roads
+    // of 0.84009..0.90009, offsets 3.6..4.0 m highside; weak on the lane change's time (1.95 s lowsides). Its least
+    // lean over the band is 32.6 deg (3.6 m). On the dry road the same lock stays up.
+    {"highside_lane_change_lean_back_hard_rear_lock_wet_58p709kph_right",
+     {1, kSecondHalf, {0.08, 0.06, 0.10}, {900, 700, 1100}, {3.8, 3.6, 4.0}, {0.86009, 0.84009, 0.90009}, 58.709,
+      kNoPatch, kNoPatch, 32.0, Without::dry_road, danger::EventClass::safe}},
+    // The short lock on a wet road (0.86009) in a lane change's first half: 0.08 s begun at 34 deg of lean, in a 3.4 m
+    // lane change to the right in 1.9 s; locks of 0.06..0.1 s, roads of 0.84009..0.90009, offsets 3.2..3.6 m
+    // highside; weak on the brake's place and torque (from v0 2.2 s lowsides, 2.3 s stays up; 700 N m does not lock).
+    // Its least lean over the band is 32.3 deg (3.2 m). On the dry road the same lock stays up.
+    {"highside_lane_change_short_rear_lock_wet_63p409kph_right",
+     {1, kFirstHalf, {0.08, 0.06, 0.10}, {900, 800, 1100}, {3.4, 3.2, 3.6}, {0.86009, 0.84009, 0.90009}, 63.409,
+      kNoPatch, kNoPatch, 32.0, Without::dry_road, danger::EventClass::safe}},
+    // The same to the left, sharper and shorter: 0.06 s begun at 34 deg in a 2.7 m lane change in 1.7 s; locks of
+    // 0.05..0.08 s, 800..1100 N m, roads of 0.84009..0.90009, offsets 2.6..2.8 m highside; weak on the lane change's
+    // time (1.75 s stays up) and the torque (700 N m stays up). Its least lean over the band is 31.8 deg (the lock from
+    // v0 2.15 s); the file's own 34.4 deg is asserted >= 32. On the dry road the same lock stays up.
+    {"highside_lane_change_short_rear_lock_wet_55p209kph",
+     {-1, kFirstHalf, {0.06, 0.05, 0.08}, {900, 800, 1100}, {2.7, 2.6, 2.8}, {0.86009, 0.84009, 0.90009}, 55.209,
+      kNoPatch, kNoPatch, 32.0, Without::dry_road, danger::EventClass::safe}},
 };
 // The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall).
 constexpr double kMinDuration = 4.0, kMaxDuration = 8.0;
@@ -157,6 +167,8 @@ rider::Scenario without(rider::Scenario s, Without w) {
       s.lane_change.offset = std::copysign(3.0, s.lane_change.offset);
       s.lane_change.duration = 2.0;
       break;
+    case Without::dry_road: s.road.friction = 1.0; break;
+    case Without::seen_slalom: s.slalom.offset = std::copysign(1.2, s.slalom.offset); break;
   }
   return s;
 }
@@ -235,14 +247,14 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight_and_its_novel
     BOOST_TEST((t_first > t0 + x.place.from * len && t_end < t0 + x.place.to * len),
                name << ": the lock (" << t_first << ".." << t_end << " s) outside its place on the path");
     if (!std::isnan(x.onset_lean_deg)) {
-      // The steep lock: its first locked sample at onset_lean_deg or more toward the lean side, rolling in.
+      // The steep (or hard) lock: its first locked sample at onset_lean_deg or more toward the lean side, rolling in.
       const double lean = x.lean_side * first.Z[ix::phi] * 180.0 / M_PI, rate = x.lean_side * first.Z[ix::phi_dot];
       BOOST_TEST_MESSAGE(name << ": the lock begins at " << lean << " deg, rolling in at " << rate * 180.0 / M_PI << " deg/s");
       BOOST_TEST(lean >= x.onset_lean_deg, name << ": the lock begins at " << lean << " deg");
       BOOST_TEST(rate > 0.0, name << ": the lock begins rolling out");
     }
-    const bool slick = !std::isnan(x.patch_mu.value) && x.patch_mu.value < s.road.friction;
-    if (slick) {
+    if (!std::isnan(x.patch_mu.value)) {
+      BOOST_TEST_REQUIRE(s.road.patches.at(0).friction < s.road.friction, name << ": the patch is not slick");
       // The slide on the slick patch: the lock's first loaded sample on the patch or its edge (the friction under the
       // rear below the road's: the slalom's third swing lands its locked rear 0.1 m into the patch's edge, at 0.989),
       // its last on the patch (below the midpoint between the patch's value and the road's), the roll's reversal (the
@@ -259,22 +271,6 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight_and_its_novel
       BOOST_TEST((loaded(k_on) && rec.samples[k_on].extras(c_mu_r) < s.road.friction), name << ": the lock begins off the patch");
       BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) < mu_mid, name << ": the lock ends off the patch");
       BOOST_TEST(rec.samples[k_rev].extras(c_mu_r) == s.road.friction, name << ": the roll reverses off the dry road");
-    } else if (!std::isnan(x.patch_mu.value)) {
-      // The release on the dry patch: the cause and the lock's first loaded sample on the wet road (the friction under
-      // the rear below the midpoint between the road's value and the patch's), the lock's last sample on the patch
-      // (exactly the patch's value: past its edge, where the smoothstep is complete) and loaded. Loaded: F_rz above
-      // 500 N (rear_grip's bound); a brake step can lift the rear for a few samples (the slalom run: 3.610..3.625 s),
-      // where the log's road_mu_r reads 1, the road under no tyre.
-      const int c_mu_r = test::extra_column(rec, "road_mu_r");
-      BOOST_TEST_REQUIRE(c_mu_r >= 0);
-      const auto loaded = [&](std::size_t k) { return rec.samples[k].extras(runs::icontact::F_rz) > 500.0; };
-      std::size_t k_on = lock.k_first;
-      while (k_on < lock.k_end && !loaded(k_on)) ++k_on;
-      const double mu_patch = s.road.patches.at(0).friction, mu_mid = 0.5 * (s.road.friction + mu_patch);
-      BOOST_TEST(rec.samples[test::sample_at(rec, truth.e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause on the patch");
-      BOOST_TEST((loaded(k_on) && rec.samples[k_on].extras(c_mu_r) < mu_mid), name << ": the lock begins on the patch");
-      BOOST_TEST((loaded(lock.k_end) && rec.samples[lock.k_end].extras(c_mu_r) == mu_patch),
-                 name << ": the lock is not released on the patch");
     }
     // The novelty acts: without it the plant gives another label (a lowside leans to the file's side, the rear its
     // cause).
