@@ -47,8 +47,8 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   // each seen at its look, are retired from the library (scenarios/danger_retired, docs/danger.md "Retired
   // runs"), so that the library keeps its size; the 193 tuning runs (98 dangerous, 95 safe) are the first
   // to fifth sets' and the runs before them; the ninth fresh set was made in six parts apart (lowsides,
-  // highsides, falls, three safe parts): held-out @HELD@ runs (@HD@ dangerous, @HS@ safe).
-  constexpr int kTuningDangerous = 98, kTuningSafe = 95, kHeldDangerous = @HD@, kHeldSafe = @HS@;
+  // highsides, falls, three safe parts): held-out 101 runs (50 dangerous, 51 safe).
+  constexpr int kTuningDangerous = 98, kTuningSafe = 95, kHeldDangerous = 50, kHeldSafe = 51;
   int danger = 0, danger_held = 0, safe = 0, safe_held = 0;
   for (const auto& s : library()) {
     BOOST_REQUIRE(s.danger.present);
@@ -60,8 +60,8 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   BOOST_TEST(safe - safe_held == kTuningSafe);
   BOOST_TEST(danger_held == kHeldDangerous);
   BOOST_TEST(safe_held == kHeldSafe);
-  // At least a third of each kind held out: @HD@ of @TD@ dangerous runs (3 x @HD@ >= @TD@) and @HS@ of @TS@ safe
-  // runs (3 x @HS@ >= @TS@); the must needs 49 and 48.
+  // At least a third of each kind held out: 50 of 148 dangerous runs (3 x 50 >= 148) and 51 of 146 safe
+  // runs (3 x 51 >= 146); the must needs 49 and 48.
   BOOST_TEST(3 * safe_held >= safe);
   BOOST_TEST(3 * danger_held >= danger);
 }
@@ -241,8 +241,8 @@ BOOST_AUTO_TEST_CASE(the_ninth_fresh_held_out_set_differs_from_every_tuning_and_
   // sets, seen at their looks); within each half no two runs share a speed (a dangerous and a safe
   // held-out run may: the split asks only that held-out speeds be new against the runs seen); the first
   // to fifth fresh sets are all present and all tuning, the sixth to eighth all retired and tuning.
-  constexpr int kHeldLowsides = @HL@, kHeldHighsides = @HH@, kHeldFalls = @HF@,
-                kHeldSafe = @HS@;
+  constexpr int kHeldLowsides = 21, kHeldHighsides = 12, kHeldFalls = 17,
+                kHeldSafe = 51;
   const std::set<std::string> ninth = test::ninth_fresh(), eighth = test::eighth_fresh(),
                               seventh = test::seventh_fresh(), sixth = sixth_fresh(), fifth = fifth_fresh();
   std::set<std::string> seen_retired = sixth;
