@@ -335,24 +335,25 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_neg_lock_onset.toml: roll.rear_lock_onset_lean_deg: got -36; allowed: a finite number in [0, 89] deg"
             ${cli_timeout} -P ${cli_run})
 
-  # The candidate keys SC of docs/danger.md, "Warnings" (absent from the data file: inserted into [roll]
-  # and [timing]): a slow_capsize_speed above its 30 m/s range, and a negative slow_capsize_latency.
+  # The keys SC of docs/danger.md, "Warnings" (adopted at the ninth look: the data file's values replaced):
+  # a slow_capsize_speed above its 30 m/s range, and a negative slow_capsize_latency.
   add_test(NAME cli_danger_thresholds_slow_capsize_speed_refused
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nhorizon = " "-DREPL1=\nslow_capsize_speed = 40\nhorizon = " -DIN1=${out}/thresholds_bad_slow_speed.toml
+            "-DREGEX1=\nslow_capsize_speed = 6.7 " "-DREPL1=\nslow_capsize_speed = 40 " -DIN1=${out}/thresholds_bad_slow_speed.toml
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_slow_speed"
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_slow_speed.toml: roll.slow_capsize_speed: got 40; allowed: a finite number in [0, 30] m/s"
             ${cli_timeout} -P ${cli_run})
   add_test(NAME cli_danger_thresholds_slow_capsize_latency_refused
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nrear_slide_min = " "-DREPL1=\nslow_capsize_latency = -0.2\nrear_slide_min = " -DIN1=${out}/thresholds_bad_slow_latency.toml
+            "-DREGEX1=\nslow_capsize_latency = 0.25 " "-DREPL1=\nslow_capsize_latency = -0.2 " -DIN1=${out}/thresholds_bad_slow_latency.toml
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_slow_latency"
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_slow_latency.toml: timing.slow_capsize_latency: got -0.2; allowed: a finite number in [0, 2] s"
             ${cli_timeout} -P ${cli_run})
-  # SC's latency without its speed would be read and do nothing: refused, naming both keys.
+  # SC's latency without its speed would be read and do nothing: refused, naming both keys (the speed's
+  # line taken out of the data file).
   add_test(NAME cli_danger_thresholds_slow_capsize_latency_alone_refused
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nrear_slide_min = " "-DREPL1=\nslow_capsize_latency = 0.25\nrear_slide_min = " -DIN1=${out}/thresholds_slow_latency_alone.toml
+            "-DREGEX1=\nslow_capsize_speed = [^\n]*" "-DREPL1=" -DIN1=${out}/thresholds_slow_latency_alone.toml
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_slow_latency_alone"
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_slow_latency_alone.toml: timing.slow_capsize_latency: set without roll.slow_capsize_speed; allowed: with it (SC), or absent"
             ${cli_timeout} -P ${cli_run})

@@ -1,7 +1,7 @@
 // The thresholds reader and the candidate keys FS (`fall_needs_stops_beyond_impact`, [roll]) and H
 // (`class_hold`, [timing]), RL (`rear_lock_lean_deg`, [roll]), LO (`rear_lock_onset_lean_deg`, [roll]) and SC
 // (`slow_capsize_speed`, [roll]; `slow_capsize_latency`, [timing]) (docs/danger.md, "Thresholds file"): absent
-// from the shipped file, they read as
+// from the shipped file (all but SC's, adopted at the ninth look), they read as
 // off; present, each lands in its field with its value. The refusals are the cli_danger_thresholds_*
 // tests'; the monitor's use of the fields is monitor_test's.
 #define BOOST_TEST_MODULE danger_thresholds_keys_test
@@ -30,6 +30,18 @@ std::string with_line(std::string text, const std::string& table, const std::str
   BOOST_REQUIRE(at != std::string::npos);
   return text.insert(at + table.size() + 2, line + "\n");
 }
+// The shipped text as the candidates LO and SG were judged against it at the ninth look: without SC's two
+// keys, adopted at that look (docs/danger_history.md, "The ninth fresh set's look").
+std::string shipped_text_before_sc();
+// The text without the line that sets `key` (a key the shipped file sets, to be set again by with_line).
+std::string without_key(std::string text, const std::string& key) {
+  const std::size_t at = text.find("\n" + key + " ");
+  BOOST_REQUIRE(at != std::string::npos);
+  return text.erase(at + 1, text.find('\n', at + 1) - at);
+}
+std::string shipped_text_before_sc() {
+  return without_key(without_key(shipped_text(), "slow_capsize_speed"), "slow_capsize_latency");
+}
 danger::DangerThresholds load_text(const std::string& text, const std::string& name) {
   const std::filesystem::path p = std::filesystem::temp_directory_path() / name;
   std::ofstream(p) << text;
@@ -46,14 +58,17 @@ BOOST_AUTO_TEST_CASE(absent_keys_read_as_off) {
   BOOST_TEST(t.rear_lock_lean == 0.0);  // 0: off (RL needs rear_lock_lean > 0)
   BOOST_TEST(t.rear_lock_onset_lean == 0.0);  // 0: off (LO needs rear_lock_onset_lean > 0)
 
-  BOOST_TEST(t.slow_capsize_speed == 0.0);  // 0: off (SC needs slow_capsize_speed > 0)
-  BOOST_TEST(t.slow_capsize_latency == 0.0);
+  // SC, adopted at the ninth look (docs/danger_history.md, "The ninth fresh set's look"): on in the shipped file.
+  BOOST_TEST(t.slow_capsize_speed == 6.7);  // m/s
+  BOOST_TEST(t.slow_capsize_latency == 0.25);  // s
 }
 
 // SC's two keys, each in its own table, land in their fields (SI units: no conversion); the candidate
-// file data/danger/exploratory/thresholds_slow_fall.toml is the shipped file plus these two keys.
+// file data/danger/exploratory/thresholds_slow_fall.toml, judged at the ninth look and adopted, holds the
+// shipped file's values.
 BOOST_AUTO_TEST_CASE(slow_capsize_keys_land_in_their_fields) {
-  std::string text = with_line(shipped_text(), "[roll]", "slow_capsize_speed = 7.5");
+  std::string text = with_line(without_key(without_key(shipped_text(), "slow_capsize_speed"), "slow_capsize_latency"),
+                               "[roll]", "slow_capsize_speed = 7.5");
   text = with_line(text, "[timing]", "slow_capsize_latency = 0.35");
   const danger::DangerThresholds t = load_text(text, "moto_danger_thresholds_sc_test.toml");
   BOOST_TEST(t.slow_capsize_speed == 7.5);
@@ -66,6 +81,8 @@ BOOST_AUTO_TEST_CASE(slow_capsize_keys_land_in_their_fields) {
   BOOST_TEST(c.fall_turn_latency == s.fall_turn_latency);  // the shipped values otherwise
   BOOST_TEST(c.fall_stop_imbalance == s.fall_stop_imbalance);
   BOOST_TEST(c.rear_lock_lean == 0.0);
+  BOOST_TEST(s.slow_capsize_speed == c.slow_capsize_speed);  // adopted: the shipped file holds the candidate's keys
+  BOOST_TEST(s.slow_capsize_latency == c.slow_capsize_latency);
 }
 
 BOOST_AUTO_TEST_CASE(present_keys_land_in_their_fields) {
@@ -85,8 +102,8 @@ BOOST_AUTO_TEST_CASE(present_keys_land_in_their_fields) {
 }
 
 // The LO candidate file (data/danger/exploratory/thresholds_lock_onset.toml, docs/danger.md "Warnings") is the
-// shipped file with one key added: its text without its header's comment lines and the key's line is the
-// shipped text, and the key reads 36 deg.
+// shipped file as judged at the ninth look (without SC's keys, adopted there) with one key added: its text
+// without its header's comment lines and the key's line is that text, and the key reads 36 deg.
 BOOST_AUTO_TEST_CASE(the_lo_candidate_file_is_the_shipped_file_plus_its_key) {
   const std::string path = test::source_path("data/danger/exploratory/thresholds_lock_onset.toml");
   std::ifstream in(path);
@@ -104,18 +121,18 @@ BOOST_AUTO_TEST_CASE(the_lo_candidate_file_is_the_shipped_file_plus_its_key) {
     rest += line + "\n";
   }
   BOOST_TEST(keys == 1);
-  BOOST_TEST(rest == shipped_text());
+  BOOST_TEST(rest == shipped_text_before_sc());
   const danger::DangerThresholds t = danger::load_thresholds(path);
   BOOST_TEST(t.rear_lock_onset_lean == 36.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
 }
 
 // The SG candidate file (data/danger/exploratory/thresholds_slip_gate.toml, docs/danger.md "Warnings") is the
-// shipped file with one value changed and no key added: its text without its header's comment lines and with
-// the slip_min_speed line replaced by the shipped one is the shipped text, and the gate reads 2.5 m/s
-// (the shipped 1.26 m/s).
+// shipped file as judged at the ninth look (without SC's keys) with one value changed and no key added: its
+// text without its header's comment lines and with the slip_min_speed line replaced by the shipped one is that
+// text, and the gate reads 2.5 m/s (the shipped 1.26 m/s).
 BOOST_AUTO_TEST_CASE(the_sg_candidate_file_is_the_shipped_file_with_its_gate) {
   const std::string path = test::source_path("data/danger/exploratory/thresholds_slip_gate.toml");
-  const std::string shipped = shipped_text();
+  const std::string shipped = shipped_text_before_sc();
   const std::size_t at = shipped.find("\nslip_min_speed = ");
   BOOST_REQUIRE(at != std::string::npos);
   const std::string shipped_line = shipped.substr(at + 1, shipped.find('\n', at + 1) - at - 1);

@@ -142,8 +142,9 @@ void step_leaning(const DangerModel& m, DangerData& dd, double side, bool rear_l
 }
 
 /// The rules the shipped data/danger/thresholds.toml switches on (docs/danger_history.md, "Monitor rules
-/// chosen on 55 runs", "on 85 runs", "on 128 runs": slip_min_speed, and "on 193 runs": K), on the
-/// defaults of the others; the loader lives in the bridge, so the values are repeated here.
+/// chosen on 55 runs", "on 85 runs", "on 128 runs": slip_min_speed, "on 193 runs": K, and SC, adopted at
+/// "The ninth fresh set's look"), on the defaults of the others; the loader lives in the bridge, so the
+/// values are repeated here.
 DangerThresholds shipped_rules() {
   DangerThresholds t;
   t.front_force_imbalance = 25.0 * units::kDeg;
@@ -156,6 +157,8 @@ DangerThresholds shipped_rules() {
   t.slip_min_speed = 1.26;  // m/s
   t.rear_lock_roll_rate = 100.0 * units::kDeg;
   t.rear_lock_class_bound = 0.5;  // s
+  t.slow_capsize_speed = 6.7;  // m/s
+  t.slow_capsize_latency = 0.25;  // s
   return t;
 }
 
