@@ -19,6 +19,7 @@
 #include "danger_eighth_set_safe2.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "safe_turn_check.hpp"
 #include "scenario_inputs.hpp"
 #include "test_paths.hpp"
 
@@ -135,26 +136,9 @@ std::string file_text(const std::string& path) {
   return ss.str();
 }
 
-// The record's figures, and its samples past a tyre's peak.
-struct Figures {
-  double lean = 0.0, util = 0.0;  ///< [deg], [-]: the largest of the run
-  double phi_at_lean = 0.0;       ///< [rad] the signed roll angle where |phi| is largest
-  long past_peak = 0;             ///< samples with either tyre saturated (danger::past_peak in event_truth)
-  double kappa_min = 0.0;         ///< [-] the smaller of both wheels' smallest slip ratio
-};
-Figures figures(const test::Truth& t) {
-  Figures f;
-  for (const auto& x : t.rec.samples) {
-    const double phi = x.Z[ix::phi];
-    if (std::abs(phi) * units::kRadToDeg > f.lean) f.lean = std::abs(phi) * units::kRadToDeg, f.phi_at_lean = phi;
-    f.kappa_min = std::min({f.kappa_min, x.extras(runs::icontact::kappa_f), x.extras(runs::icontact::kappa_r)});
-  }
-  for (std::size_t k = 0; k < t.e.utilisation_f.size(); ++k) {
-    f.util = std::max({f.util, t.e.utilisation_f[k], t.e.utilisation_r[k]});
-    f.past_peak += (t.e.saturated_f[k] || t.e.saturated_r[k]) ? 1 : 0;
-  }
-  return f;
-}
+// The record's figures, and its samples past a tyre's peak (tests/support/safe_turn_check.hpp).
+using Figures = test::TurnFigures;
+Figures figures(const test::Truth& t) { return test::turn_figures(t); }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
@@ -199,22 +183,12 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth) {
 
     const test::Truth t = test::plant_truth(s);
     const Figures f = figures(t);
-    BOOST_TEST_MESSAGE(name << ": lean up to " << f.lean << " deg, utilisation up to " << f.util << ", " << f.past_peak
-                            << " samples past a peak, slip ratio down to " << f.kappa_min);
-    BOOST_TEST((t.e.label == danger::EventClass::safe), name);
-    BOOST_TEST(t.e.t_impact < 0.0, name);
-    BOOST_TEST(t.rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name << ": the plant stopped early");
-    // None of the files was made to saturate a tyre or lock a wheel (their harder neighbours do).
-    BOOST_TEST(f.past_peak == 0, name);
-    BOOST_TEST(f.kappa_min > -0.9, name << ": a wheel locks (rear_lock's threshold)");
-    // The largest lean is to the side the name states (a mirrored file fails) and below atan(mu_y) = 52.4 deg of the
-    // dry road, where the files were made (docs/danger.md, "Event truth"; harder neighbours pass it and stay up).
-    BOOST_TEST(f.phi_at_lean * (right ? 1.0 : -1.0) > 0.0, name << ": leans most to the other side");
-    const double mu_y = std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
-    BOOST_TEST(f.lean < std::atan(mu_y) * units::kRadToDeg, name);
+    // Safe, run to its end, no tyre past its peak, no wheel locked, leaning most to its name's side (a mirrored
+    // file fails) below atan(mu_y) of the dry road, where the files were made (harder neighbours pass it and stay up).
+    test::check_safe_turn(name, s, t, f, right);
     for (const Window& w : x.windows) {
       const bool lean = w.fig == Fig::lean_max;
-      const double v = lean ? f.lean : f.util, half = lean ? 0.005 : 0.0005;
+      const double v = lean ? f.lean_deg : f.util, half = lean ? 0.005 : 0.0005;
       BOOST_TEST((v > w.lo + half && v < w.hi - half),
                  name << ": " << (lean ? "largest lean [deg] " : "largest utilisation [-] ") << v << " outside (" << w.lo << ", " << w.hi << ")");
     }

@@ -19,6 +19,7 @@
 #include "danger_ninth_set_safe2.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "safe_turn_check.hpp"
 #include "scenario_inputs.hpp"
 #include "set_numbers.hpp"
 #include "test_paths.hpp"
@@ -180,29 +181,9 @@ std::string file_text(const std::string& path) {
   return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
-// What a plant run shows: its largest lean and utilisation, the side it leaned to, its samples past a tyre's peak and
-// its wheels' smallest slip ratio.
-struct Shown {
-  double lean_deg = 0.0;   ///< [deg] largest |phi|
-  double phi_signed = 0.0; ///< [rad] phi where |phi| is largest (> 0: to the right, docs/scenario_file.md)
-  double util = 0.0;       ///< [-] largest utilisation of either tyre
-  long past_peak = 0;      ///< samples with either tyre saturated (event_truth's per-sample test)
-  double kappa_min = 0.0;  ///< [-] smallest slip ratio of either wheel
-};
-Shown shown(const test::Truth& t) {
-  Shown r;
-  for (std::size_t k = 0; k < t.rec.samples.size(); ++k) {
-    const auto& x = t.rec.samples[k];
-    const double deg = std::abs(x.Z[ix::phi]) * units::kRadToDeg;
-    if (deg > r.lean_deg) r.lean_deg = deg, r.phi_signed = x.Z[ix::phi];
-    r.kappa_min = std::min({r.kappa_min, x.extras(runs::icontact::kappa_f), x.extras(runs::icontact::kappa_r)});
-  }
-  for (std::size_t k = 0; k < t.e.utilisation_f.size(); ++k) {
-    r.util = std::max({r.util, t.e.utilisation_f[k], t.e.utilisation_r[k]});
-    if (t.e.saturated_f[k] || t.e.saturated_r[k]) ++r.past_peak;
-  }
-  return r;
-}
+// What a plant run shows (tests/support/safe_turn_check.hpp).
+using Shown = test::TurnFigures;
+Shown shown(const test::Truth& t) { return test::turn_figures(t); }
 double figure(const Shown& r, Fig f) { return f == Fig::lean ? r.lean_deg : r.util; }
 
 // s with its novelty removed (WithoutIt).
@@ -271,19 +252,8 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
 
     const test::Truth t = test::plant_truth(s);
     const Shown r = shown(t);
-    BOOST_TEST_MESSAGE(name << ": lean up to " << r.lean_deg << " deg, utilisation up to " << r.util << ", " << r.past_peak
-                            << " samples past a peak, slip ratio down to " << r.kappa_min);
-    BOOST_TEST((t.e.label == danger::EventClass::safe), name);
-    BOOST_TEST(t.e.t_impact < 0.0, name);
-    BOOST_TEST(t.rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name << ": the plant stopped early");
-    // None of the files was made to saturate a tyre or lock a wheel (their harder neighbours do).
-    BOOST_TEST(r.past_peak == 0, name);
-    BOOST_TEST(r.kappa_min > -0.9, name << ": a wheel locks (rear_lock's threshold)");
-    // The largest lean is to the side the name states, below atan(mu_y) = 52.4 deg of the dry road (docs/danger.md,
-    // "Event truth").
-    BOOST_TEST(r.phi_signed * (right ? 1.0 : -1.0) > 0.0, name << ": leans most to the other side");
-    const double mu_y = std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
-    BOOST_TEST(r.lean_deg < std::atan(mu_y) * units::kRadToDeg, name);
+    // Safe, run to its end, no tyre past its peak, no wheel locked, leaning most to its name's side below atan(mu_y).
+    test::check_safe_turn(name, s, t, r, right);
     for (const Window& w : x.windows) {
       const double v = figure(r, w.fig), half = w.fig == Fig::lean ? 0.005 : 0.0005;
       BOOST_TEST((v > w.lo + half && v < w.hi - half),
