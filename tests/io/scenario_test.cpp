@@ -268,11 +268,13 @@ BOOST_AUTO_TEST_CASE(every_shipped_scenario_loads) {
         BOOST_CHECK_EQUAL(s.danger.expect, stem.substr(0, stem.find('_')));
         // A friction patch in the name has patches in [road], disjoint and in order (loader's rule); a road with
         // patches says so in the name: "patch", or "strip" or "wet" where the patch is a grippy strip or the
-        // stretch of road that turns wet (the eighth set's runs onto a wet road after a dry straight).
+        // stretch of road that turns wet (the eighth set's runs onto a wet road after a dry straight), or "line"
+        // and "edge" where it is a painted line or a patch named for its gradual edge (the ninth set's).
         const auto named = [&](const char* w) { return stem.find(w) != std::string::npos; };
         if (named("patch")) BOOST_CHECK_MESSAGE(!s.road.patches.empty(), stem << ": 'patch' in the name, none in [road]");
         if (!s.road.patches.empty())
-          BOOST_CHECK_MESSAGE(named("patch") || named("strip") || named("wet"), stem << ": patches the name does not say");
+          BOOST_CHECK_MESSAGE(named("patch") || named("strip") || named("wet") || named("_line") || named("_edge"),
+                              stem << ": patches the name does not say");
         for (std::size_t k = 1; k < s.road.patches.size(); ++k)
           BOOST_CHECK(s.road.patches[k].start >= s.road.patches[k - 1].end);
       } else {
