@@ -30,15 +30,14 @@ std::string with_line(std::string text, const std::string& table, const std::str
   BOOST_REQUIRE(at != std::string::npos);
   return text.insert(at + table.size() + 2, line + "\n");
 }
-// The shipped text as the candidates LO and SG were judged against it at the ninth look: without SC's two
-// keys, adopted at that look (docs/danger_history.md, "The ninth fresh set's look").
-std::string shipped_text_before_sc();
 // The text without the line that sets `key` (a key the shipped file sets, to be set again by with_line).
 std::string without_key(std::string text, const std::string& key) {
   const std::size_t at = text.find("\n" + key + " ");
   BOOST_REQUIRE(at != std::string::npos);
   return text.erase(at + 1, text.find('\n', at + 1) - at);
 }
+// The shipped text as the candidates LO and SG were judged against it at the ninth look: without SC's two
+// keys, adopted at that look (docs/danger_history.md, "The ninth fresh set's look").
 std::string shipped_text_before_sc() {
   return without_key(without_key(shipped_text(), "slow_capsize_speed"), "slow_capsize_latency");
 }
@@ -67,8 +66,7 @@ BOOST_AUTO_TEST_CASE(absent_keys_read_as_off) {
 // file data/danger/exploratory/thresholds_slow_fall.toml, judged at the ninth look and adopted, holds the
 // shipped file's values.
 BOOST_AUTO_TEST_CASE(slow_capsize_keys_land_in_their_fields) {
-  std::string text = with_line(without_key(without_key(shipped_text(), "slow_capsize_speed"), "slow_capsize_latency"),
-                               "[roll]", "slow_capsize_speed = 7.5");
+  std::string text = with_line(shipped_text_before_sc(), "[roll]", "slow_capsize_speed = 7.5");
   text = with_line(text, "[timing]", "slow_capsize_latency = 0.35");
   const danger::DangerThresholds t = load_text(text, "moto_danger_thresholds_sc_test.toml");
   BOOST_TEST(t.slow_capsize_speed == 7.5);
