@@ -42,6 +42,11 @@ Keys (--set, repeatable):
                                        the grip deficit's 6.67 m/s no other test raises them), and the
                                        locked / spinning tests gated; validated against a real run of all
                                        290 runs at 2.5 m/s (exact in the ekf, ukf and truth passes)
+  fall_lean_follow=F                   FL, a candidate (docs/danger.md, "Warnings"; [roll], absent = 0 = off):
+                                       the fall condition holds only while the lean column's rate, low-passed
+                                       over fall_latency, is in the roll's direction at least F times the
+                                       gyro's roll rate low-passed the same way (the lean follows its roll);
+                                       validated against a real run with the key
 and any other number of the thresholds file's [roll] or [timing] tables, or kappa_lock, kappa_spin and
 lift_fraction of [friction], that this replay reads (by the file's names and units).
 
@@ -92,7 +97,7 @@ COLUMNS = ("saturated_f", "saturated_r", "phi", "phi_dot", "roll_imbalance", "fo
 ROLL_DEG = ("lean_min_deg", "roll_rate_deg_s", "roll_imbalance_deg", "front_force_imbalance_deg",
             "highside_roll_rate_deg_s", "front_slide_roll_rate_deg_s", "rear_lock_roll_rate_deg_s",
             "fall_stop_imbalance_deg", "impact_roll_deg")
-ROLL_SI = ("horizon", "slow_capsize_speed")
+ROLL_SI = ("horizon", "slow_capsize_speed", "fall_lean_follow")
 TIMING = ("memory", "rear_slide_min", "rear_slide_lowside_memory", "rear_slide_lowside", "rear_lock_lowside",
           "rear_lock_class_bound", "common_slide", "latency", "fall_latency", "fall_turn_latency", "release",
           "slow_capsize_latency")
@@ -100,7 +105,8 @@ FRICTION = ("kappa_lock", "kappa_spin", "lift_fraction", "slip_min_speed")
 OPTIONAL_ZERO = ("rear_slide_min", "rear_slide_lowside_memory", "rear_lock_class_bound", "fall_turn_latency",
                  "rear_lock_roll_rate_deg_s", "fall_stop_imbalance_deg", "highside_roll_rate_deg_s",
                  "front_slide_roll_rate_deg_s", "slip_min_speed",
-                 "slow_capsize_speed", "slow_capsize_latency")  # the file's optional keys, absent = 0 = off
+                 "slow_capsize_speed", "slow_capsize_latency",
+                 "fall_lean_follow")  # the file's optional keys, absent = 0 = off
 NOT_REPLAYED = ("front_slide_min", "fall_saturation_min", "rear_lock_lean_deg", "rear_lock_onset_lean_deg")  # rules this replay does not carry: must be 0 / absent
 CANDIDATES = {"fall_needs_stops_beyond_impact": "bool", "class_hold": "s", "fall_lean_min_deg": "deg"}
 # m/s: the largest slip gate replayed (SG): the grip deficit is read only at |v_x| >= sigma_y / deficit_max_lag
@@ -272,6 +278,9 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
     hold_n = None if thr["class_hold"] is None else samples_of(thr["class_hold"], dt)
     fall_lean = thr["lean_min_deg"] if thr["fall_lean_min_deg"] is None else thr["fall_lean_min_deg"]
     mem = thr["memory"]
+    # FL: the lean's and the gyro's roll rates low-passed over fall_latency (monitor.cpp, fall_lean_follows)
+    g_follow = dt / (thr["fall_latency"] + dt)
+    lp_lean = lp_roll = 0.0
     since = [1e9, 1e9]
     slide = [0.0, 0.0]
     lock_s = spin_s = caps = slow_s = 0
@@ -284,7 +293,7 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
     tr = {k: [] for k in ("low", "high", "fall", "A", "B", "C", "D", "E", "fallD", "fallC", "leaning", "fleaning",
                           "not_rear_slide", "uncarried", "sat_f", "rolling", "diverging", "inward", "outward",
                           "recent_f", "long_rs", "rear_inward", "rear_held", "rate_front_slide", "sbi", "rear_slide",
-                          "rate_highside", "growing", "unsat", "capsize", "slowcap_raw", "slowcap")}
+                          "rate_highside", "growing", "unsat", "capsize", "slowcap_raw", "slowcap", "follows")}
     for k in range(n):
         s0 = bool(sat[k, 0])
         for w in (0, 1):  # the saturation memory, in monitor.cpp's order (front first)
@@ -348,7 +357,12 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
                    growing and rolling and bool(sbi[k]) and unsat)
         slow_s = slow_s + 1 if slowcap else 0
         fall_div = diverging and (not thr["fall_needs_stops_beyond_impact"] or bool(sbi[k]))  # candidate FS
-        fall = fleaning and growing and unsat and (fall_div or caps >= capsize_needed or slow_s >= slow_needed)
+        if k > 0:  # the first sample has no previous lean: both low-passes stay 0 there
+            lp_lean += g_follow * ((phi[k] - phi[k - 1]) / dt - lp_lean)
+            lp_roll += g_follow * (phid[k] - lp_roll)
+        sr = sgn(phid[k])
+        follows = thr["fall_lean_follow"] <= 0.0 or lp_lean * sr >= thr["fall_lean_follow"] * lp_roll * sr
+        fall = fleaning and growing and unsat and follows and (fall_div or caps >= capsize_needed or slow_s >= slow_needed)
         cond = [lowside and not highside, highside, fall]
         # the first class raised holds (one event); candidate H: and for class_hold after its release
         anyw = act[0] or act[1] or act[2]
@@ -375,7 +389,8 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
                        ("rear_inward", rear_inward), ("rear_held", rear_held), ("rate_front_slide", rate_fs),
                        ("sbi", bool(sbi[k])), ("rear_slide", rear_slide), ("rate_highside", rate_hs),
                        ("growing", growing), ("unsat", unsat), ("capsize", caps >= capsize_needed),
-                       ("slowcap_raw", slowcap), ("slowcap", slow_s >= slow_needed)):
+                       ("slowcap_raw", slowcap), ("slowcap", slow_s >= slow_needed),
+                       ("follows", follows)):
             tr[key].append(bool(v))
     return W, tr
 
@@ -387,8 +402,8 @@ GATES = {"A": ("leaning", "not_rear_slide", "uncarried", "sat_f"),
          "D": ("leaning", "diverging", "inward", "long_rs"),
          "E": ("leaning", "rolling", "rear_inward", "rear_held"),
          "high": ("rear_slide", "rolling", "outward", "rate_highside"),
-         "fallD": ("fleaning", "growing", "unsat", "diverging", "sbi"),
-         "fallC": ("fleaning", "growing", "unsat", "capsize", "slowcap")}
+         "fallD": ("fleaning", "growing", "unsat", "diverging", "sbi", "follows"),
+         "fallC": ("fleaning", "growing", "unsat", "capsize", "slowcap", "follows")}
 
 
 # the thresholds (or state) each trace key stands for, as the screen prints them
@@ -402,7 +417,8 @@ GATE_NAMES = {"leaning": "lean_min_deg", "fleaning": "lean_min_deg or fall_lean_
               "rear_slide": "a rear slide of its own", "rate_highside": "highside_roll_rate_deg_s",
               "growing": "the lean growing", "unsat": "no tyre saturated within memory",
               "capsize": "fall_stop_imbalance_deg / fall_turn_latency (capsize)",
-              "slowcap": "slow_capsize_speed / slow_capsize_latency (slow capsize)"}
+              "slowcap": "slow_capsize_speed / slow_capsize_latency (slow capsize)",
+              "follows": "fall_lean_follow (the lean follows its roll)"}
 
 
 def judge(W, t, r, arm):

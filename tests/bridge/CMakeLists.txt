@@ -357,6 +357,20 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_slow_latency_alone"
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_slow_latency_alone.toml: timing.slow_capsize_latency: set without roll.slow_capsize_speed; allowed: with it (SC), or absent"
             ${cli_timeout} -P ${cli_run})
+  # The candidate key FL of docs/danger.md, "Warnings" (not adopted): a fall_lean_follow above its range
+  # [0, 1] and a negative one (a fraction of the gyro's roll rate).
+  add_test(NAME cli_danger_thresholds_fall_lean_follow_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nhorizon = " "-DREPL1=\nfall_lean_follow = 1.5\nhorizon = " -DIN1=${out}/thresholds_bad_lean_follow.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_lean_follow"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_lean_follow.toml: roll.fall_lean_follow: got 1.5; allowed: a finite number in [0, 1]"
+            ${cli_timeout} -P ${cli_run})
+  add_test(NAME cli_danger_thresholds_fall_lean_follow_negative_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nhorizon = " "-DREPL1=\nfall_lean_follow = -0.3\nhorizon = " -DIN1=${out}/thresholds_neg_lean_follow.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_neg_lean_follow"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_neg_lean_follow.toml: roll.fall_lean_follow: got -0.3; allowed: a finite number in [0, 1]"
+            ${cli_timeout} -P ${cli_run})
   # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
   # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.
   moto_cli_usage_error(cli_danger_kalman_crown_over_half_height

@@ -1,6 +1,7 @@
 // The thresholds reader and the candidate keys FS (`fall_needs_stops_beyond_impact`, [roll]) and H
 // (`class_hold`, [timing]), RL (`rear_lock_lean_deg`, [roll]), LO (`rear_lock_onset_lean_deg`, [roll]) and SC
-// (`slow_capsize_speed`, [roll]; `slow_capsize_latency`, [timing]) (docs/danger.md, "Thresholds file"): absent
+// (`slow_capsize_speed`, [roll]; `slow_capsize_latency`, [timing]) and FL (`fall_lean_follow`, [roll])
+// (docs/danger.md, "Thresholds file"): absent
 // from the shipped file (all but SC's, adopted at the ninth look), they read as
 // off; present, each lands in its field with its value. The refusals are the cli_danger_thresholds_*
 // tests'; the monitor's use of the fields is monitor_test's.
@@ -56,6 +57,7 @@ BOOST_AUTO_TEST_CASE(absent_keys_read_as_off) {
   BOOST_TEST(t.class_hold == 0.0);  // 0: off (the monitor's H needs class_hold > 0)
   BOOST_TEST(t.rear_lock_lean == 0.0);  // 0: off (RL needs rear_lock_lean > 0)
   BOOST_TEST(t.rear_lock_onset_lean == 0.0);  // 0: off (LO needs rear_lock_onset_lean > 0)
+  BOOST_TEST(t.fall_lean_follow == 0.0);  // 0: off (FL needs fall_lean_follow > 0)
 
   // SC, adopted at the ninth look (docs/danger_history.md, "The ninth fresh set's look"): on in the shipped file.
   BOOST_TEST(t.slow_capsize_speed == 6.7);  // m/s
@@ -88,7 +90,9 @@ BOOST_AUTO_TEST_CASE(present_keys_land_in_their_fields) {
   text = with_line(text, "[timing]", "class_hold = 1.5");
   text = with_line(text, "[roll]", "rear_lock_lean_deg = 50.0");
   text = with_line(text, "[roll]", "rear_lock_onset_lean_deg = 36.0");
+  text = with_line(text, "[roll]", "fall_lean_follow = 0.35");
   const danger::DangerThresholds t = load_text(text, "moto_danger_thresholds_keys_test.toml");
+  BOOST_TEST(t.fall_lean_follow == 0.35);  // a fraction: no conversion
   BOOST_TEST(t.fall_needs_stops_beyond_impact);
   BOOST_TEST(t.class_hold == 1.5);
   BOOST_TEST(t.rear_lock_lean == 50.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
@@ -154,4 +158,33 @@ BOOST_AUTO_TEST_CASE(the_sg_candidate_file_is_the_shipped_file_with_its_gate) {
   const danger::DangerThresholds s = danger::load_thresholds(test::source_path("data/danger/thresholds.toml"));
   BOOST_TEST(t.slip_min_speed == 2.5);
   BOOST_TEST(s.slip_min_speed == 1.26);
+}
+
+// The FL candidate file (data/danger/exploratory/thresholds_false_warnings.toml, docs/danger.md "Warnings") is
+// the shipped file with one key added after the existing ones of [roll]: its text without its header's comment
+// lines (before the shipped file's first line) and the key's line is the shipped text, and the key reads its value.
+BOOST_AUTO_TEST_CASE(the_fl_candidate_file_is_the_shipped_file_plus_its_key) {
+  const std::string path = test::source_path("data/danger/exploratory/thresholds_false_warnings.toml");
+  const std::string shipped = shipped_text();
+  const std::string first = shipped.substr(0, shipped.find('\n'));
+  std::ifstream in(path);
+  std::string line, rest;
+  bool header = true;
+  int keys = 0;
+  double value = -1.0;
+  while (std::getline(in, line)) {
+    if (header && line != first) continue;
+    header = false;
+    if (line.rfind("fall_lean_follow = ", 0) == 0) {
+      ++keys;
+      value = std::stod(line.substr(19));
+      continue;
+    }
+    rest += line + "\n";
+  }
+  BOOST_TEST(keys == 1);
+  BOOST_TEST(rest == shipped);
+  const danger::DangerThresholds t = danger::load_thresholds(path);
+  BOOST_TEST(t.fall_lean_follow == value);
+  BOOST_TEST(value > 0.0);
 }

@@ -71,6 +71,8 @@ DangerThresholds load_thresholds(const std::string& path) {
   // SC's latency acts only with its speed: alone it would be read and silently do nothing.
   if (t.slow_capsize_latency > 0.0 && t.slow_capsize_speed == 0.0)
     m.fail("slow_capsize_latency", "set without roll.slow_capsize_speed; allowed: with it (SC), or absent");
+  // Candidate key FL of docs/danger.md, "Warnings" (not adopted): optional, absent = 0 = off.
+  t.fall_lean_follow = r.number_or("fall_lean_follow", 0.0, Range::closed(0.0, 1.0));
   root.reject_unknown_keys();
   return t;
 }

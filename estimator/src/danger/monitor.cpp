@@ -196,6 +196,23 @@ bool steep_lock_onset(const DangerThresholds& t, const DangerIndicators& in) {
 /// is asked: a growing lean, rolling, that would stop only at or beyond the impact lean, with no tyre
 /// saturated within memory (base: leaning, growing and unsaturated), held slow_capsize_latency, is a
 /// fall. Counts its condition's samples in a row; true once they raise the fall condition.
+/// FL (docs/danger.md, "Warnings"; a candidate, off at fall_lean_follow 0): a falling machine's lean grows
+/// by its roll (w_x = phi_dot at small pitch); an estimate whose lean, over the fall's latency, grows by
+/// less than fall_lean_follow of the roll its gyro measures is correcting its lean against its other
+/// measurements. Both rates are low-passed on every sample, whatever the rule's state.
+bool fall_lean_follows(const DangerModel& m, DangerData& dd) {
+  const DangerIndicators& in = dd.ind;
+  if (m.thr.fall_lean_follow <= 0.0) return true;
+  if (dd.follow_have_prev) {
+    dd.follow_lean_rate += dd.gain_follow * ((in.phi - dd.follow_phi_prev) / m.dt - dd.follow_lean_rate);
+    dd.follow_roll_rate += dd.gain_follow * (in.phi_dot - dd.follow_roll_rate);
+  }
+  dd.follow_phi_prev = in.phi;
+  dd.follow_have_prev = true;
+  const double s = sgn(in.phi_dot);
+  return dd.follow_lean_rate * s >= m.thr.fall_lean_follow * dd.follow_roll_rate * s;
+}
+
 bool slow_capsize(const DangerModel& m, DangerData& dd, bool base) {
   const DangerIndicators& in = dd.ind;
   if (m.thr.slow_capsize_speed <= 0.0) return false;
@@ -336,7 +353,8 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // that the roll, slowing as it does now, would not stop before the impact lean.
   const bool fall_diverging = in.diverging && (!t.fall_needs_stops_beyond_impact || in.stops_beyond_impact);
   const bool slow_capsized = slow_capsize(m, dd, leaning && growing && unsaturated);  // counted on every sample
-  const bool fall = leaning && growing && unsaturated &&
+  const bool lean_follows = fall_lean_follows(m, dd);  // FL: low-passed on every sample
+  const bool fall = leaning && growing && unsaturated && lean_follows &&
                     (fall_diverging || dd.capsize_samples >= dd.capsize_needed || slow_capsized);
   // The first class raised holds: while one warning is up, the others are not raised (one event).
   // H (docs/danger.md, "Warnings"; a candidate, off at class_hold 0): and, with none up, within
@@ -413,6 +431,12 @@ void DangerData::reset(const DangerModel& m) {
   since_warning = kSinceCap;
   hold_needed = samples_of(m.thr.class_hold, m.dt);
   lock_onset_steep = false;
+  // FL: the rates' low-pass over the fall's latency, as the roll acceleration's gain.
+  gain_follow = m.dt / (m.thr.fall_latency + m.dt);
+  follow_lean_rate = 0.0;
+  follow_roll_rate = 0.0;
+  follow_phi_prev = 0.0;
+  follow_have_prev = false;
   warning = {};
   ind = DangerIndicators{};
 }

@@ -2212,3 +2212,57 @@ BOOST_AUTO_TEST_CASE(sc_a_slow_machines_unslowed_roll_is_a_fall_at_any_imbalance
     }
   }
 }
+
+// docs/danger.md, "Warnings", FL (fall_lean_follow): the shipped rules at 30 deg of lean, no yaw (phi_ss 0,
+// the roll imbalance 30 deg and more), the gyro rolling on into the lean at 1 rad/s, the estimate's lean
+// growing at c times that rate (c 0: the estimate holds its lean against its gyro). The fall condition
+// holds from sample 0 and the fall is raised at fall_latency's 30th sample (29) with FL off at every c;
+// with fall_lean_follow 0.5 it is raised at 29 while the lean follows at c 1 or 0.6 (the ratio of the two
+// low-passes is c at every sample: the same filter on c w and on w) and never at c 0.4 or 0 (the gate shuts
+// from sample 1). The low-passes themselves by hand: after k updates (none at sample 0, which has no
+// previous lean) of a constant input x the backward-Euler state is x (1 - (1 - a)^k), a = dt / (fall_latency
+// + dt). Left and right alike.
+BOOST_AUTO_TEST_CASE(fl_a_fall_needs_a_lean_that_follows_its_roll) {
+  const VehicleParams& p = test::gsxr1000();
+  struct Case {
+    double follow;  // [-] fall_lean_follow
+    double c;       // [-] the estimate's lean rate over the gyro's roll rate
+    int want;       // sample of the fall warning, -1: none
+  };
+  const Case cases[] = {{0.0, 0.0, 29}, {0.0, 1.0, 29}, {0.5, 1.0, 29}, {0.5, 0.6, 29}, {0.5, 0.4, -1}, {0.5, 0.0, -1}};
+  for (double side : {-1.0, 1.0}) {
+    for (const Case& cs : cases) {
+      DangerThresholds t = shipped_rules();
+      t.fall_lean_follow = cs.follow;
+      const DangerModel m(p, t, kRate);
+      DangerData dd(m);
+      const double a = m.dt / (t.fall_latency + m.dt);
+      int k_raise = -1;
+      for (int k = 0; k < 45; ++k) {
+        const double phi = side * (0.52 + cs.c * 1.0 * m.dt * k);  // [rad]
+        State X = straight(20.0);
+        X(ix::phi) = phi;
+        X = settled_forces(m, X);
+        ImuSample imu;
+        imu.f_S << 0.0, p.g * std::sin(phi), p.g * std::cos(phi);
+        imu.w_S.x() = side * 1.0;  // [rad/s]
+        dd.phi_c = X(ix::phi);
+        danger_step(m, dd, X, imu);
+        BOOST_TEST(!dd.ind.saturated[0]);
+        BOOST_TEST(!dd.ind.saturated[1]);
+        BOOST_TEST(dd.ind.diverging);
+        BOOST_TEST(!dd.warning[kLowside]);
+        BOOST_TEST(!dd.warning[kHighside]);
+        if (cs.follow > 0.0) {
+          // Each update rounds a difference of two ~0.5 rad leans divided by dt (1e-16 / 5e-3 = 2e-14
+          // rad/s); 45 of them stay far below kTol.
+          const double built = 1.0 - std::pow(1.0 - a, k);
+          BOOST_TEST(std::abs(dd.follow_lean_rate - side * cs.c * built) < kTol);
+          BOOST_TEST(std::abs(dd.follow_roll_rate - side * built) < kTol);
+        }
+        if (dd.warning[kFall] && k_raise < 0) k_raise = k;
+      }
+      BOOST_TEST(k_raise == cs.want, "side " << side << " fall_lean_follow " << cs.follow << " c " << cs.c);
+    }
+  }
+}

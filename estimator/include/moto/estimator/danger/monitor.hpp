@@ -144,6 +144,12 @@ struct DangerData {
   /// LO (docs/danger.md, "Warnings"; read only with rear_lock_onset_lean > 0): the present lock's first
   /// locked sample read a lean of rear_lock_onset_lean or more, rolling in to its side (false while unlocked)
   bool lock_onset_steep = false;
+  /// FL (docs/danger.md, "Warnings"; read only with fall_lean_follow > 0): the indicators' lean rate
+  /// [rad/s] and the gyro's roll rate w_x [rad/s], each low-passed by backward Euler over fall_latency
+  /// (gain dt / (fall_latency + dt) [-], set by reset), the previous sample's lean phi [rad], and whether
+  /// there is one (false after reset: both low-passes stay 0 at the first sample)
+  double follow_lean_rate = 0.0, follow_roll_rate = 0.0, gain_follow = 1.0, follow_phi_prev = 0.0;
+  bool follow_have_prev = false;
   std::array<bool, kNumWarnings> warning{};  ///< latched warnings after the last step
 
   explicit DangerData(const DangerModel& m);

@@ -117,6 +117,13 @@ struct DangerThresholds {
   double slow_capsize_speed = 0.0;
   /// [s] SC: the slow capsize's condition must hold this long (below fall_latency it holds fall_latency)
   double slow_capsize_latency = 0.0;
+
+  /// [-] FL of docs/danger.md, "Warnings" (a candidate, not adopted): a fall's lean grows with its roll
+  /// (w_x = phi_dot at small pitch, docs/danger.md "Indicators"). The fall condition (every branch) holds
+  /// only while the lean's rate, low-passed over fall_latency, is in the roll's direction at least this
+  /// fraction of the gyro's roll rate low-passed the same way: a lean that lags its own measured roll is
+  /// an estimate correcting its lean, not a machine falling (0: off, the shipped monitor)
+  double fall_lean_follow = 0.0;
 };
 
 }  // namespace moto::danger
