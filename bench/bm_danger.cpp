@@ -283,6 +283,28 @@ void BM_DangerMonitorShippedSG(benchmark::State& st) {
   danger_monitor_on(st, p, with_sg(), leaning_state(p), -0.1, -1);
 }
 BENCHMARK(BM_DangerMonitorShippedSG);
+/// FL of docs/danger.md, "Warnings" (fall_lean_follow 0.5, the candidate file
+/// data/danger/exploratory/thresholds_false_warnings.toml; not adopted) on the shipped file, paired with
+/// BM_DangerMonitorShipped and BM_DangerMonitorCapsize. In the capsize's state the estimate's lean is held
+/// while the gyro rolls at 1 rad/s: the gate shuts the fall (a lean that does not follow its roll), so
+/// no warning is expected; both low-passes run on every sample either way.
+moto::danger::DangerThresholds with_fl() {
+  moto::danger::DangerThresholds t = shipped();
+  t.fall_lean_follow = 0.5;  // [-]
+  return t;
+}
+void BM_DangerMonitorShippedFL(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  danger_monitor_on(st, p, with_fl(), leaning_state(p), -0.1, -1);
+}
+BENCHMARK(BM_DangerMonitorShippedFL);
+void BM_DangerMonitorCapsizeFL(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  moto::State X = leaning_state(p);
+  X(moto::ix::phi) = -0.6;
+  danger_monitor_on(st, p, with_fl(), X, -1.0, -1);
+}
+BENCHMARK(BM_DangerMonitorCapsizeFL);
 #endif
 
 }  // namespace
