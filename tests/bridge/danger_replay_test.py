@@ -6,6 +6,8 @@ a safe run; 4 to 7.5 s, about 4 s of CPU in all).
 - validate with the shipped thresholds: exit 0 and, for each judged pass (ekf, ukf, truth), every run
   matched sample for sample and in summary.json; the sample count it prints is the runs' monitor.csv
   rows times the four passes (the replay read every sample).
+- validate the same runs made with FL's candidate file (fall_lean_follow, read from the file) against
+  a replay with that file: every judged pass matched.
 - validate against other rules than the run's (--set latency=0.05, 10 samples instead of 4 at 200 Hz):
   exit 1, the warnings then differ. Without it a replay that compared nothing would pass the first check.
 - refusals, each one line on stderr naming the file or option and exit code 2: a thresholds file with
@@ -149,6 +151,20 @@ def main():
               f"validate: the {p} pass matches on every run and sample")
     check(f"\n{4 * rows} samples replayed over 4 passes;" in "\n" + v.stdout,
           f"validate: {4 * rows} samples replayed ({rows} monitor.csv rows x 4 passes)")
+
+    # FL (docs/danger.md, "Warnings"): the same runs made with the candidate file's fall_lean_follow; the replay
+    # reads the key from the file and must match that run on every judged pass
+    fl = os.path.join("data", "danger", "exploratory", "thresholds_false_warnings.toml")
+    fl_dir = run_dir + "_fl"
+    shutil.rmtree(fl_dir, ignore_errors=True)
+    d = subprocess.run([a.moto, "danger", "--only", ",".join(RUNS), "--no-figures", "--quiet", "--jobs", "1",
+                        "--thresholds", fl, "--out", fl_dir], cwd=root, capture_output=True, text=True)
+    check(d.returncode == 0, f"moto danger with the FL file: exit 0 (got {d.returncode}; {d.stderr!r})")
+    v = replay(root, "validate", fl_dir, "--thresholds", fl)
+    for p in JUDGED:
+        line = next((l for l in v.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
+        check(line.startswith(f"{p:5s}: {len(RUNS)}/{len(RUNS)} runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
+              f"validate with the FL file: the {p} pass matches the run made with it on every run and sample")
 
     o = replay(root, "validate", run_dir, "--set", "latency=0.05")
     check(o.returncode == 1, f"validate with latency 0.05 s against the run's 0.02 s: exit 1 (got {o.returncode})")
