@@ -46,7 +46,9 @@ Keys (--set, repeatable):
                                        the fall condition holds only while the lean column's rate, low-passed
                                        over fall_latency, is in the roll's direction at least F times the
                                        gyro's roll rate low-passed the same way (the lean follows its roll);
-                                       validated against a real run with the key
+                                       validated against a real run of all 594 seen runs with the candidate
+                                       file at 0.5 (exact in the ekf and truth passes; the ukf's two other
+                                       runs differ with the shipped thresholds too)
 and any other number of the thresholds file's [roll] or [timing] tables, or kappa_lock, kappa_spin and
 lift_fraction of [friction], that this replay reads (by the file's names and units).
 
