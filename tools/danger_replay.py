@@ -59,7 +59,7 @@ differed on 30 runs (every rear lock or spin run; 1272 samples, 15 runs' detecti
 its warnings from 4 samples (the latency) after kappa_r crossed kappa_lock or kappa_spin. Its screen
 figures are therefore approximate and validate does not judge it. A key that changes the saturation flags themselves (utilisation_sat,
 deficit_sat, ...) cannot be replayed from these columns and is refused, as are front_slide_min and
-fall_saturation_min set above 0 (rules this replay does not carry).
+fall_saturation_min set above 0 and LS's rear_lock_onset_imbalance_deg set above -90 (rules this replay does not carry).
 
 Bad input (a missing file, a column or key missing, an unknown --set key or value) is one line and
 exit code 2.
@@ -101,7 +101,8 @@ OPTIONAL_ZERO = ("rear_slide_min", "rear_slide_lowside_memory", "rear_lock_class
                  "rear_lock_roll_rate_deg_s", "fall_stop_imbalance_deg", "highside_roll_rate_deg_s",
                  "front_slide_roll_rate_deg_s", "slip_min_speed",
                  "slow_capsize_speed", "slow_capsize_latency")  # the file's optional keys, absent = 0 = off
-NOT_REPLAYED = ("front_slide_min", "fall_saturation_min", "rear_lock_lean_deg", "rear_lock_onset_lean_deg")  # rules this replay does not carry: must be 0 / absent
+NOT_REPLAYED = ("front_slide_min", "fall_saturation_min", "rear_lock_lean_deg", "rear_lock_onset_lean_deg",
+                "rear_lock_onset_imbalance_deg")  # rules this replay does not carry: must be absent (LS: or -90, off)
 CANDIDATES = {"fall_needs_stops_beyond_impact": "bool", "class_hold": "s", "fall_lean_min_deg": "deg"}
 # m/s: the largest slip gate replayed (SG): the grip deficit is read only at |v_x| >= sigma_y / deficit_max_lag
 # = 0.2 m / 0.03 s = 6.67 m/s (data/vehicles/gsxr1000.toml, the thresholds file), so below it a saturation
@@ -129,9 +130,10 @@ def load_thresholds(path):
     for table in ("timing", "friction", "roll"):
         for k in NOT_REPLAYED:
             v = t.get(table, {}).get(k, 0.0)
-            if v:
+            off = v == -90 if k == "rear_lock_onset_imbalance_deg" else not v  # LS's off value is -90 deg (0 is on)
+            if k in t.get(table, {}) and not off:
                 fail(f"--thresholds: {path!r} [{table}] {k} = {v}: this replay does not carry that rule "
-                     "(allowed: absent or 0)")
+                     f"(allowed: absent or {-90 if k == 'rear_lock_onset_imbalance_deg' else 0})")
     # the candidate keys, absent = the shipped monitor; read from any table of the file, should a
     # monitor with them write them there (validate then replays the run's own rules)
     thr.update(fall_needs_stops_beyond_impact=False, class_hold=None, fall_lean_min_deg=None)

@@ -335,6 +335,28 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
             -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_neg_lock_onset.toml: roll.rear_lock_onset_lean_deg: got -36; allowed: a finite number in [0, 89] deg"
             ${cli_timeout} -P ${cli_run})
 
+  # The candidate key LS of docs/danger.md, "Warnings" (absent from the data file: inserted into [roll]
+  # with LO's key): a rear_lock_onset_imbalance_deg above its 60 deg range, one below -90 deg, and the key
+  # alone (without LO's, which it gates: it would be read and do nothing).
+  add_test(NAME cli_danger_thresholds_lock_onset_imbalance_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_onset_lean_deg = 36\nrear_lock_onset_imbalance_deg = 61\nhorizon = " -DIN1=${out}/thresholds_bad_onset_imbalance.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_onset_imbalance"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_onset_imbalance.toml: roll.rear_lock_onset_imbalance_deg: got 61; allowed: a finite number in [-90, 60] deg"
+            ${cli_timeout} -P ${cli_run})
+  add_test(NAME cli_danger_thresholds_lock_onset_imbalance_low_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_onset_lean_deg = 36\nrear_lock_onset_imbalance_deg = -91\nhorizon = " -DIN1=${out}/thresholds_low_onset_imbalance.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_low_onset_imbalance"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_low_onset_imbalance.toml: roll.rear_lock_onset_imbalance_deg: got -91; allowed: a finite number in [-90, 60] deg"
+            ${cli_timeout} -P ${cli_run})
+  add_test(NAME cli_danger_thresholds_lock_onset_imbalance_alone_refused
+    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_onset_imbalance_deg = 0\nhorizon = " -DIN1=${out}/thresholds_onset_imbalance_alone.toml
+            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_onset_imbalance_alone"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_onset_imbalance_alone.toml: roll.rear_lock_onset_imbalance_deg: set without roll.rear_lock_onset_lean_deg; allowed: with it (LO), or absent"
+            ${cli_timeout} -P ${cli_run})
+
   # The keys SC of docs/danger.md, "Warnings" (adopted at the ninth look: the data file's values replaced):
   # a slow_capsize_speed above its 30 m/s range, and a negative slow_capsize_latency.
   add_test(NAME cli_danger_thresholds_slow_capsize_speed_refused

@@ -159,6 +159,15 @@ def main():
     lo = os.path.join("data", "danger", "exploratory", "thresholds_lock_onset.toml")
     refused(root, "the LO key", ["validate", run_dir, "--thresholds", lo],
             f"danger_replay.py: --thresholds: {lo!r} [roll] rear_lock_onset_lean_deg = 36.0: ", "this replay does not carry that rule")
+    # LS's key alone (the candidate file is refused at LO's key first): 0 deg is on (its off value is -90 deg)
+    ls = os.path.join(a.out, "thresholds_ls_alone.toml")
+    with open(os.path.join(root, "data", "danger", "thresholds.toml")) as f:
+        text = f.read()
+    with open(ls, "w") as f:
+        f.write(text.replace("\nhorizon = ", "\nrear_lock_onset_imbalance_deg = 0\nhorizon = ", 1))
+    refused(root, "the LS key", ["validate", run_dir, "--thresholds", ls],
+            f"danger_replay.py: --thresholds: {ls!r} [roll] rear_lock_onset_imbalance_deg = 0: ",
+            "this replay does not carry that rule (allowed: absent or -90)")
     refused(root, "a saturation key", ["screen", run_dir, "--set", "utilisation_sat=0.9"],
             "danger_replay.py: --set utilisation_sat: unknown or not replayable", "cannot be replayed from monitor.csv")
     refused(root, "a value not a number", ["screen", run_dir, "--set", "class_hold=soon"],

@@ -1,6 +1,7 @@
 // The thresholds reader and the candidate keys FS (`fall_needs_stops_beyond_impact`, [roll]) and H
-// (`class_hold`, [timing]), RL (`rear_lock_lean_deg`, [roll]), LO (`rear_lock_onset_lean_deg`, [roll]) and SC
-// (`slow_capsize_speed`, [roll]; `slow_capsize_latency`, [timing]) (docs/danger.md, "Thresholds file"): absent
+// (`class_hold`, [timing]), RL (`rear_lock_lean_deg`, [roll]), LO (`rear_lock_onset_lean_deg`, [roll]), SC
+// (`slow_capsize_speed`, [roll]; `slow_capsize_latency`, [timing]) and LS (`rear_lock_onset_imbalance_deg`,
+// [roll]) (docs/danger.md, "Thresholds file"): absent
 // from the shipped file (all but SC's, adopted at the ninth look), they read as
 // off; present, each lands in its field with its value. The refusals are the cli_danger_thresholds_*
 // tests'; the monitor's use of the fields is monitor_test's.
@@ -56,6 +57,7 @@ BOOST_AUTO_TEST_CASE(absent_keys_read_as_off) {
   BOOST_TEST(t.class_hold == 0.0);  // 0: off (the monitor's H needs class_hold > 0)
   BOOST_TEST(t.rear_lock_lean == 0.0);  // 0: off (RL needs rear_lock_lean > 0)
   BOOST_TEST(t.rear_lock_onset_lean == 0.0);  // 0: off (LO needs rear_lock_onset_lean > 0)
+  BOOST_TEST(t.rear_lock_onset_imbalance == -90.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // -90 deg: off (LS)
 
   // SC, adopted at the ninth look (docs/danger_history.md, "The ninth fresh set's look"): on in the shipped file.
   BOOST_TEST(t.slow_capsize_speed == 6.7);  // m/s
@@ -88,11 +90,13 @@ BOOST_AUTO_TEST_CASE(present_keys_land_in_their_fields) {
   text = with_line(text, "[timing]", "class_hold = 1.5");
   text = with_line(text, "[roll]", "rear_lock_lean_deg = 50.0");
   text = with_line(text, "[roll]", "rear_lock_onset_lean_deg = 36.0");
+  text = with_line(text, "[roll]", "rear_lock_onset_imbalance_deg = -5.0");
   const danger::DangerThresholds t = load_text(text, "moto_danger_thresholds_keys_test.toml");
   BOOST_TEST(t.fall_needs_stops_beyond_impact);
   BOOST_TEST(t.class_hold == 1.5);
   BOOST_TEST(t.rear_lock_lean == 50.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
   BOOST_TEST(t.rear_lock_onset_lean == 36.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
+  BOOST_TEST(t.rear_lock_onset_imbalance == -5.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
   // The other fields as the shipped file's: the keys add, they move nothing else.
   const danger::DangerThresholds s = danger::load_thresholds(test::source_path("data/danger/thresholds.toml"));
   BOOST_TEST(t.front_slide_roll_rate == s.front_slide_roll_rate);

@@ -64,6 +64,12 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.class_hold = m.number_or("class_hold", 0.0, Range::closed(0.0, 10.0), "s");
   // Candidate key LO of docs/danger.md, "Warnings" (not adopted): optional, absent = 0 = off.
   t.rear_lock_onset_lean = r.number_or("rear_lock_onset_lean_deg", 0.0, Range::closed(0.0, 89.0), "deg") * units::kDeg;
+  // Candidate key LS of docs/danger.md, "Warnings" (not adopted): optional, absent = -90 = off. It gates
+  // LO's onset, so alone it would be read and silently do nothing.
+  t.rear_lock_onset_imbalance =
+      r.number_or("rear_lock_onset_imbalance_deg", -90.0, Range::closed(-90.0, 60.0), "deg") * units::kDeg;
+  if (t.rear_lock_onset_imbalance > -90.0 * units::kDeg && t.rear_lock_onset_lean == 0.0)
+    r.fail("rear_lock_onset_imbalance_deg", "set without roll.rear_lock_onset_lean_deg; allowed: with it (LO), or absent");
 
   // Candidate keys SC of docs/danger.md, "Warnings" (not adopted): optional, absent = 0 = off.
   t.slow_capsize_speed = r.number_or("slow_capsize_speed", 0.0, Range::closed(0.0, 30.0), "m/s");

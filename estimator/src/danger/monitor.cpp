@@ -191,6 +191,16 @@ bool steep_lock_onset(const DangerThresholds& t, const DangerIndicators& in) {
   return t.rear_lock_onset_lean > 0.0 && std::abs(in.phi) >= t.rear_lock_onset_lean && in.phi_dot * sgn(in.phi) > 0.0;
 }
 
+/// LS (docs/danger.md, "Warnings"; a candidate, off at rear_lock_onset_imbalance -90 deg or below): LO's
+/// steep onset is a held lean's only if the lean is beyond the steady turn's by rear_lock_onset_imbalance
+/// (roll_imbalance: (phi - phi_ss) sgn(phi_dot), the lock's side while rolling in). Beyond it gravity's
+/// roll moment exceeds the turn's and the machine falls in; short of it the turn is ahead of the lean,
+/// a swing's roll-in, whose lock may be released into a highside (docs/danger_history.md, "Steep rear
+/// locks against the steady turn").
+bool steep_lock_beyond_turn(const DangerThresholds& t, const DangerIndicators& in) {
+  return t.rear_lock_onset_imbalance <= -90.0 * units::kDeg || in.roll_imbalance >= t.rear_lock_onset_imbalance;
+}
+
 /// SC (docs/danger.md, "Warnings"; a candidate, off at slow_capsize_speed 0): below slow_capsize_speed
 /// the free machine is not self-stable and its steady-turn lean follows its lean, so no roll imbalance
 /// is asked: a growing lean, rolling, that would stop only at or beyond the impact lean, with no tyre
@@ -261,7 +271,8 @@ void warnings(const DangerModel& m, DangerData& dd) {
   // in to, whatever tyre saturated last and when (docs/danger.md, "Warnings").
   if (dd.lock_samples == 1 || dd.spin_samples == 1) dd.rear_side = static_cast<int>(sgn(in.phi));
   // LO: judged once, at the lock's first locked sample; it lasts while the lock does.
-  if (dd.lock_samples <= 1) dd.lock_onset_steep = dd.lock_samples == 1 && steep_lock_onset(t, in);
+  if (dd.lock_samples <= 1)
+    dd.lock_onset_steep = dd.lock_samples == 1 && steep_lock_onset(t, in) && steep_lock_beyond_turn(t, in);  // LO, LS
   const bool leaning = std::abs(in.phi) >= t.lean_min;
   const bool recent_f = dd.since_saturation[0] <= t.memory, recent_r = dd.since_saturation[1] <= t.memory;
   const int dir = static_cast<int>(sgn(in.phi_dot));

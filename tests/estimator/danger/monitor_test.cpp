@@ -1060,8 +1060,10 @@ BOOST_AUTO_TEST_CASE(a_locked_rear_is_judged_by_the_lock_and_its_slide_is_timed_
 /// w_x is rate(k) side), the rear wheel locked (kappa_r = -1) where locked(k), else rolling freely.
 /// Checks that the lock is read as such and that no front saturation, highside nor fall enters. Returns the
 /// first sample with a lowside (-1: none).
-template <class Lean, class Rate, class Locked>
-int first_lock_onset_lowside(const DangerThresholds& t, double side, int n, Lean lean, Rate rate, Locked locked) {
+/// With yaw(k) [rad/s]: the vertical yaw rate psi_dot of a turn to the lean's side (sign folded in by side),
+/// seen by the gyros in the rolled axes as (psi_dot sin phi, psi_dot cos phi) (LS's runs; 0: no turn).
+template <class Lean, class Rate, class Locked, class Yaw>
+int first_lock_onset_lowside(const DangerThresholds& t, double side, int n, Lean lean, Rate rate, Locked locked, Yaw yaw) {
   const VehicleParams& p = test::gsxr1000();
   const DangerModel m(p, t, kRate);
   DangerData dd(m);
@@ -1070,6 +1072,8 @@ int first_lock_onset_lowside(const DangerThresholds& t, double side, int n, Lean
     ImuSample imu;
     imu.f_S << 0.0, p.g * std::sin(lean(k) * side), p.g * std::cos(lean(k) * side);  // load factor 1
     imu.w_S.x() = rate(k) * side;
+    imu.w_S.y() = yaw(k) * side * std::sin(lean(k) * side);
+    imu.w_S.z() = yaw(k) * side * std::cos(lean(k) * side);
     State X = straight(20.0);
     X(ix::phi) = lean(k) * side;
     if (locked(k)) X(ix::thr_dot) = 0.0;
@@ -1083,6 +1087,10 @@ int first_lock_onset_lowside(const DangerThresholds& t, double side, int n, Lean
     if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
   }
   return k_raise;
+}
+template <class Lean, class Rate, class Locked>
+int first_lock_onset_lowside(const DangerThresholds& t, double side, int n, Lean lean, Rate rate, Locked locked) {
+  return first_lock_onset_lowside(t, side, n, lean, rate, locked, [](int) { return 0.0; });
 }
 
 // LO (rear_lock_onset_lean_deg; a candidate), with K as shipped (100 deg/s, bound 0.5 s = 100 samples):
@@ -1123,6 +1131,70 @@ BOOST_AUTO_TEST_CASE(a_lock_begun_at_a_steep_lean_rolling_in_is_decided_at_its_o
       const auto relocked = [](int k) { return k < 2 || k >= 10; };
       BOOST_TEST(first_lock_onset_lowside(t, side, 140, relean, in, relocked) == 112, "side " << side);
     }
+  }
+}
+
+// LS (rear_lock_onset_imbalance_deg; a candidate) on LO at 36 deg, K as shipped (100 deg/s, bound 100
+// samples): the lock held from sample 0 at 40 deg rolling in at 1 rad/s, as LO's case. Without a turn
+// (phi_ss 0: the lean 40 deg beyond the steady turn's) LO decides it at its onset, 0 + 3 = 3, with LS at
+// 0 deg or off, and waits the bound (102) with LS at 45 deg (the test is >=: at 40 deg, 3). In a turn whose
+// path asks more lean than the machine has, the yaw rate of a steady turn at 52 deg at 20 m/s
+// (psi_dot = g tan(52 deg) / 20 m/s; phi_ss above 50 deg and the imbalance below -10 deg, checked: 52 and
+// -12 deg without a crown term), the lock is LS's swing: 102 with LS at 0 or -5 deg, 3 with LS off or at -30 deg.
+// Judged once, at the lock's first sample: the turn at sample 0 only, 102; the turn from sample 1 only, 3.
+BOOST_AUTO_TEST_CASE(a_steep_lock_short_of_the_steady_turn_is_not_decided_at_its_onset) {
+  DangerThresholds t = lock_rule();
+  t.rear_lock_roll_rate = 100.0 * units::kDeg;
+  t.rear_lock_class_bound = 0.5;
+  t.rear_lock_onset_lean = 36.0 * units::kDeg;
+  const double steep = 40.0 * units::kDeg;  // [rad]
+  const auto held = [](int) { return true; };
+  const auto in = [](int) { return 1.0; };  // [rad/s]
+  const auto at = [steep](int) { return steep; };
+  const double r52 = test::gsxr1000().g * std::tan(52.0 * units::kDeg) / 20.0;  // [rad/s] steady turn at 52 deg
+  // The sign of psi_dot that turns the path to the lean's side: the one whose phi_ss has the lean's sign.
+  double turn = 0.0;
+  for (double s : {-1.0, 1.0}) {
+    const DangerModel m(test::gsxr1000(), t, kRate);
+    DangerData dd(m);
+    ImuSample imu;
+    imu.f_S << 0.0, test::gsxr1000().g * std::sin(steep), test::gsxr1000().g * std::cos(steep);
+    imu.w_S << 1.0, s * r52 * std::sin(steep), s * r52 * std::cos(steep);
+    State X = straight(20.0);
+    X(ix::phi) = steep;
+    X(ix::thr_dot) = 0.0;
+    X = settled_forces(m, X);
+    dd.phi_c = X(ix::phi);
+    danger_step(m, dd, X, imu);
+    if (dd.ind.phi_ss > 0.0) {
+      turn = s * r52;
+      BOOST_TEST(dd.ind.phi_ss > 50.0 * units::kDeg);
+      BOOST_TEST(dd.ind.roll_imbalance < -10.0 * units::kDeg);  // the lean short of the turn's
+    }
+  }
+  BOOST_TEST_REQUIRE(turn != 0.0);
+  const auto none = [](int) { return 0.0; };
+  const auto turning = [turn](int) { return turn; };
+  const auto first_only = [turn](int k) { return k == 0 ? turn : 0.0; };
+  const auto after_first = [turn](int k) { return k == 0 ? 0.0 : turn; };
+  const double off = -90.0 * units::kDeg;
+  for (double side : {-1.0, 1.0}) {
+    for (double key : {off, 0.0, 45.0 * units::kDeg, steep}) {
+      t.rear_lock_onset_imbalance = key;
+      BOOST_TEST(first_lock_onset_lowside(t, side, 130, at, in, held, none) == (key > steep ? 102 : 3), "side " << side << " key " << key);
+    }
+    for (double key : {off, -30.0 * units::kDeg, -5.0 * units::kDeg, 0.0}) {
+      t.rear_lock_onset_imbalance = key;
+      BOOST_TEST(first_lock_onset_lowside(t, side, 130, at, in, held, turning) == (key < -10.0 * units::kDeg ? 3 : 102),
+                 "side " << side << " key " << key);
+    }
+    t.rear_lock_onset_imbalance = 0.0;
+    BOOST_TEST(first_lock_onset_lowside(t, side, 130, at, in, held, first_only) == 102, "side " << side);
+    BOOST_TEST(first_lock_onset_lowside(t, side, 130, at, in, held, after_first) == 3, "side " << side);
+    // LO off: LS reads nothing (the reader refuses the key alone; the monitor ignores it).
+    t.rear_lock_onset_lean = 0.0;
+    BOOST_TEST(first_lock_onset_lowside(t, side, 130, at, in, held, none) == 102, "side " << side);
+    t.rear_lock_onset_lean = 36.0 * units::kDeg;
   }
 }
 

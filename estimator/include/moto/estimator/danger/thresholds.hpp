@@ -3,6 +3,8 @@
 // were set on tuning runs of scenarios/danger (which runs for each key: the data file's header).
 #pragma once
 
+#include "moto/estimator/units.hpp"
+
 namespace moto::danger {
 
 /// The lateral acceleration a the steady-turn lean phi_ss is taken at (docs/danger_history.md, "A rear-slide
@@ -107,6 +109,13 @@ struct DangerThresholds {
   /// (a lock at a lean the regripped rear could not carry back up): its lowside waits neither
   /// rear_lock_lowside nor K's deferral (0: off, the shipped monitor)
   double rear_lock_onset_lean = 0.0;
+  /// [rad] LS of docs/danger.md, "Warnings" (a candidate, not adopted; read only with rear_lock_onset_lean
+  /// > 0): LO decides a lock at its onset only if that sample's roll imbalance (the lean beyond the
+  /// steady-turn lean phi_ss on the lock's side, the machine rolling in) is at least this. A lean beyond
+  /// the steady turn's is one the turn no longer carries (the machine falls in, a held lean's lock); a
+  /// lean short of it is one the turn is still ahead of (a lane change's or slalom's swing, whose lock
+  /// is released into a highside). At -90 deg or below: off, every LO onset decides (the candidate LO)
+  double rear_lock_onset_imbalance = -90.0 * units::kDeg;
 
   /// [m/s] SC of docs/danger.md, "Warnings" (a candidate, not adopted): below this speed of the reading
   /// (DangerIndicators::slip_speed) the free machine is not self-stable (the weave is unstable below 7.97
