@@ -12,7 +12,8 @@
 // (docs/danger.md, "Warnings"), paired with them in one run; and the leaning state and a held rear lock
 // on the shipped file with and without the candidate key RL (rear_lock_lean_deg 52), paired; and the
 // same two with the candidate key LO (rear_lock_onset_lean_deg), paired; and the leaning state, the
-// capsize and a slow fall (5 m/s) with the candidate keys SC, paired with the shipped file.
+// capsize and a slow fall (5 m/s) with the candidate keys SC, paired with the shipped file; and LO's two
+// with the candidate key LS (rear_lock_onset_imbalance_deg) on LO, paired with LO's.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -283,6 +284,23 @@ void BM_DangerMonitorShippedSG(benchmark::State& st) {
   danger_monitor_on(st, p, with_sg(), leaning_state(p), -0.1, -1);
 }
 BENCHMARK(BM_DangerMonitorShippedSG);
+
+/// LS of docs/danger.md, "Warnings" (rear_lock_onset_imbalance_deg 0 on LO, the candidate file
+/// data/danger/exploratory/thresholds_steep_lock.toml; not adopted): the leaning state and the held lock
+/// of LO's pair, whose onset reads a lean 6 deg beyond its steady-turn lean (phi_ss of the gyros' yaw
+/// rate 0.21 rad/s at 25 m/s: 28 deg), so the gate passes and LO decides it; paired with LO's.
+moto::danger::DangerThresholds with_ls(double lo_deg) {
+  moto::danger::DangerThresholds t = with_lo(lo_deg);
+  t.rear_lock_onset_imbalance = 0.0;  // rad
+  return t;
+}
+void BM_DangerMonitorShippedLS(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  danger_monitor_on(st, p, with_ls(36.0), leaning_state(p), -0.1, -1);
+}
+BENCHMARK(BM_DangerMonitorShippedLS);
+void BM_DangerMonitorRearLockLS(benchmark::State& st) { rear_lock_on(st, with_ls(30.0)); }
+BENCHMARK(BM_DangerMonitorRearLockLS);
 #endif
 
 }  // namespace
