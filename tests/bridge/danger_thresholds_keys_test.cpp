@@ -128,6 +128,33 @@ BOOST_AUTO_TEST_CASE(the_lo_candidate_file_is_the_shipped_file_plus_its_key) {
   BOOST_TEST(t.rear_lock_onset_lean == 36.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
 }
 
+// The LS candidate file (data/danger/exploratory/thresholds_steep_lock.toml, docs/danger.md "Warnings") is the
+// shipped file with two keys added (LO's and LS's): its text without its header's five comment lines and the
+// keys' lines is the shipped text, LO reads 36 deg and LS 0 deg.
+BOOST_AUTO_TEST_CASE(the_ls_candidate_file_is_the_shipped_file_plus_its_keys) {
+  const std::string path = test::source_path("data/danger/exploratory/thresholds_steep_lock.toml");
+  std::ifstream in(path);
+  std::string line, rest;
+  int header = 0, keys = 0;
+  while (std::getline(in, line)) {
+    if (header < 5 && line.rfind("#", 0) == 0) {
+      ++header;
+      continue;
+    }
+    header = 5;
+    if (line.rfind("rear_lock_onset_lean_deg = ", 0) == 0 || line.rfind("rear_lock_onset_imbalance_deg = ", 0) == 0) {
+      ++keys;
+      continue;
+    }
+    rest += line + "\n";
+  }
+  BOOST_TEST(keys == 2);
+  BOOST_TEST(rest == shipped_text());
+  const danger::DangerThresholds t = danger::load_thresholds(path);
+  BOOST_TEST(t.rear_lock_onset_lean == 36.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
+  BOOST_TEST(t.rear_lock_onset_imbalance == 0.0);
+}
+
 // The SG candidate file (data/danger/exploratory/thresholds_slip_gate.toml, docs/danger.md "Warnings") is the
 // shipped file as judged at the ninth look (without SC's keys) with one value changed and no key added: its
 // text without its header's comment lines and with the slip_min_speed line replaced by the shipped one is that
