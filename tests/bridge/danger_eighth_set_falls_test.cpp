@@ -17,9 +17,13 @@
 #include <vector>
 
 #include "danger_eighth_set_falls.hpp"
+#include "fall_check.hpp"
 #include "plant_truth.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_numbers.hpp"
+#include "set_part_check.hpp"
+#include "wheels_forward_check.hpp"
+#include "what_acts.hpp"
 
 using namespace moto;
 
@@ -80,22 +84,11 @@ const std::vector<Expected> kRuns = {
 };
 
 // The set's speeds (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)"): two decimals, the last
-// one the part's 4, the first one not 0 (12.34, not 12.04).
-bool part_speed(double kph) {
-  const double hundredths = std::round(kph * 100.0);
-  // speed_kph / 3.6 * 3.6 is kph to within a few ulps: 1e-6 of a hundredth is far below the 0.01 km/h step
-  const long h = static_cast<long>(hundredths);
-  return std::abs(kph * 100.0 - hundredths) < 1e-6 && h % 10 == 4 && (h / 10) % 10 != 0;
-}
-// A friction other than the dry road's 1: four decimals ending in the part's 4 (0.9134).
-bool part_friction(double mu) {
-  const double tenths_of_milli = std::round(mu * 1e4);
-  return mu == 1.0 || (std::abs(mu * 1e4 - tenths_of_milli) < 1e-6 && static_cast<long>(tenths_of_milli) % 10 == 4);
-}
+// one the part's 4, the first one not 0 (12.34, not 12.04; test::eighth_set_speed). A friction other than the dry
+// road's 1: four decimals ending in the part's 4 (0.9134).
+constexpr int kDigit = 4;
 
-rider::Scenario load(const std::string& name) {
-  return rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-}
+rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::retired, name); }
 
 }  // namespace
 
@@ -110,44 +103,33 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   for (const Expected& x : kRuns) {
     BOOST_TEST(names.insert(x.name).second, x.name << " twice in the table");
     const rider::Scenario s = load(x.name);
-    BOOST_TEST(!s.danger.held_out, x.name);  // seen at the eighth look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "fall", x.name);
-    BOOST_TEST(part_speed(s.speed * 3.6), x.name << ": " << s.speed * 3.6 << " km/h is not a speed of the part");
+    test::check_split(x.name, s, test::Split::retired, "fall");
+    BOOST_TEST(test::eighth_set_speed(s.speed * 3.6, kDigit), x.name << ": " << s.speed * 3.6 << " km/h is not a speed of the part");
     BOOST_TEST(speeds.insert(s.speed).second, x.name << ": the speed of another run of the part");
-    BOOST_TEST(part_friction(s.road.friction), x.name << ": road friction " << s.road.friction);
+    BOOST_TEST((s.road.friction == 1.0 || test::last_decimal_is(s.road.friction, 4, kDigit)),
+               x.name << ": road friction " << s.road.friction);
     BOOST_TEST(s.road.patches.empty(), x.name);
-    BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), x.name);
+    test::check_run_time(x.name, s);
     (x.fall_side < 0 ? left : right) += 1;
   }
-  BOOST_TEST((names == test::kEighthFalls));
-  BOOST_TEST(names.size() == 19u);
+  test::check_part_list(names, test::kEighthFalls, 19u);
   BOOST_TEST(left == 10);
   BOOST_TEST(right == 9);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
-  const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
-  const double rider_limit = rider::RiderOptions{}.steer_torque_limit;       // 100 N m, the default rider's
+  const double rider_limit = rider::RiderOptions{}.steer_torque_limit;  // 100 N m, the default rider's
   for (const Expected& x : kRuns) {
     const rider::Scenario s = load(x.name);
-    const double input = test::scenario_input(s, x.key);
-    BOOST_TEST((input >= x.lo && input <= x.hi), x.name << ": " << test::input_key_name(x.key) << " " << input
-                                                        << " outside its measured band [" << x.lo << ", " << x.hi << "]");
+    const double input = test::check_in_band(x.name, s, {x.key, x.lo, x.hi});
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;
-    // A fall to the file's side, with no cause: no tyre's saturation counted, so no cause tyre and no side leaned to
-    // at a cause (docs/danger.md, "Event truth").
-    BOOST_TEST((e.label == C::fall), x.name << ": " << danger::to_string(e.label));
-    BOOST_TEST(e.fall_side == x.fall_side, x.name << ": the side fallen to");
-    BOOST_TEST(e.saturated_tyre == -1, x.name << ": a cause tyre " << e.saturated_tyre);
+    // A fall to the file's side, with no cause (tests/support/fall_check.hpp), and no cause's saturation either.
+    const bool fell = test::check_fall_without_cause(x.name, truth, x.fall_side);
     BOOST_TEST(e.t_saturation < 0.0, x.name << ": a cause's saturation at " << e.t_saturation << " s");
-    BOOST_TEST(e.lean_side == 0, x.name << ": a side leaned to at a cause");
-    BOOST_TEST(e.t_impact > 0.0, x.name);
-    if (!(e.t_impact > 0.0)) continue;  // no fall: the checks below need the impact; the other runs still run
-    const test::SlipExtremes slip = test::slip_extremes(rec, e.t_impact);
-    BOOST_TEST(slip.kf_min >= -1.0 - test::kBackwardsSlack, x.name << ": the front turns backwards");
-    BOOST_TEST(slip.kr_min >= -1.0 - test::kBackwardsSlack, x.name << ": the rear turns backwards");
+    if (!fell) continue;  // no fall: the checks below need the impact; the other runs still run
+    const test::SlipExtremes slip = test::check_wheels_forward(x.name, rec, e.t_impact);
 
     // The walking-pace runs' action (the hands off, the bars forced): the first bar-torque action setting x.bars; its
     // nominal time, station over v0, comes before the slowed machine reaches it.
@@ -165,13 +147,8 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
       tau_max = std::max(tau_max, std::abs(tau));
       acting = acting || (!std::isnan(x.walk_kph) && smp.t >= t_action && tau == x.bars);
       if (acting) v_walk = std::max(v_walk, smp.Z[ix::v_x]);
-      // The balance is lost without a tyre at its peak: a tyre may be past it only once the machine is falling
-      // beyond the cause's lean bound (docs/danger.md, "Event truth"). Every sample before the impact is checked.
-      if (e.saturated_f[k] || e.saturated_r[k]) {
-        lean_sat = std::min(lean_sat, phi);
-        BOOST_TEST(phi >= max_cause_roll, x.name << ": a tyre past its peak at " << smp.t << " s, lean "
-                                                 << phi * 180.0 / M_PI << " deg");
-      }
+      // Every sample before the impact is checked (test::check_peak_only_falling).
+      if (test::check_peak_only_falling(x.name, truth, k)) lean_sat = std::min(lean_sat, phi);
     }
     const auto& last = rec.samples[k_last];
     // Rolling at the fall, not stood: above a walking pace's 1 m/s, or for the walking-pace runs above 0.5 m/s
@@ -221,14 +198,6 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
   }
 }
 
-// Removes the file's [[input]] actions on the inputs `which` picks (an index of iu).
-template <class Pick>
-void drop_inputs(rider::Scenario& s, Pick which) {
-  auto& ev = s.input_events;
-  ev.erase(std::remove_if(ev.begin(), ev.end(), [&](const auto& a) { return which(static_cast<int>(a.input)); }),
-           ev.end());
-}
-
 // What makes each weak rider's run fall, removed: the file without it stays up within its run (measured: safe).
 struct WithoutNovelty {
   const char* name;
@@ -242,10 +211,10 @@ const WithoutNovelty kWithout[] = {
     // The rear brake and the throttle shut with it: the capped rider holds the turn (25.9 deg; he falls to the
     // outside only at 5.58 s, after this 5 s run).
     {"fall_weak_rider_braking_turn_20p34kph_right", "the brake",
-     [](rider::Scenario& s) { drop_inputs(s, [](int u) { return u == iu::tau_Br || u == iu::tau_D; }); }},
+     [](rider::Scenario& s) { test::drop_input(s, iu::tau_Br), test::drop_input(s, iu::tau_D); }},
     // The added drive: the capped rider holds the turn (14.5 deg, safe through 6 s as well).
     {"fall_weak_rider_throttle_turn_24p84kph", "the throttle",
-     [](rider::Scenario& s) { drop_inputs(s, [](int u) { return u == iu::tau_D; }); }},
+     [](rider::Scenario& s) { test::drop_input(s, iu::tau_D); }},
     // The curvature step: through a 1 s clothoid into the same turn the capped rider stays up (16.4 deg).
     {"fall_weak_rider_turn_step_23p14kph", "the step", [](rider::Scenario& s) { s.turn.entry_duration = 1.0; }},
 };
@@ -261,6 +230,6 @@ BOOST_AUTO_TEST_CASE(the_weak_riders_stay_up_without_what_makes_them_fall) {
                          s.input_events.size() < n_inputs;
     BOOST_TEST(changed, w.name << ": nothing removed");
     const test::Truth truth = test::plant_truth(s);
-    BOOST_TEST((truth.e.label == C::safe), w.name << " without " << w.what << ": " << danger::to_string(truth.e.label));
+    test::check_taken_away(w.name, w.what, truth, C::safe);
   }
 }

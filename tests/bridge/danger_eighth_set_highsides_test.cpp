@@ -17,20 +17,21 @@
 #include "danger_eighth_set_highsides.hpp"
 #include "moto/estimator/state.hpp"
 #include "plant_truth.hpp"
+#include "highside_file_check.hpp"
 #include "rear_regrip_check.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_numbers.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
 namespace {
 using test::InputKey;
 
-// A frozen value and the band measured around it on the plant, one input moved at a time (inclusive; a weak side's
-// end is the file's own value).
-struct Band {
-  double value, lo, hi;
-};
+// A frozen value and the band measured around it on the plant (tests/support/highside_file_check.hpp).
+using Band = test::FrozenBand;
+using test::frozen;
+using test::inside;
 
 // What each file states (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)", "Highsides", the table):
 // the side leaned to at the cause (+1 right, -1 left; thrown to the other); where on the path the rear brake acts, as
@@ -102,20 +103,13 @@ const std::map<std::string, Expected> kRuns = {
      {1, 0.0, 0.5, {0.30, 0.20, 0.35}, {900, 700, 1100}, {3.0, 2.7, 3.3}, {0.7719, 0.7519, 0.7919}, 61.39,
       {1.0, 0.9019, 1.0}, {8.53, 4.26, 12.79}, true}},
 };
-// The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall; the latest
-// impact, the patch run's 7.43 s, fits in 8 s).
-constexpr double kMinDuration = 4.0, kMaxDuration = 8.0;
+// The files' durations: the library's run time, 4..8 s, a must (test::check_run_time; the plant ends a run at its
+// fall; the latest impact, the patch run's 7.43 s, fits in 8 s).
 
 // The part's digit (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)"): speeds with two decimals,
-// the last 9 and the first not 0; frictions other than the dry road's 1 with four decimals, the last 9.
-bool has_digits(double x, double scale, bool first_decimal_nonzero) {
-  const long n = std::lround(x * scale);
-  if (std::abs(x * scale - static_cast<double>(n)) > 1e-6 || n % 10 != 9) return false;
-  return !first_decimal_nonzero || (n / 10) % 10 != 0;
-}
-
-bool inside(double x, const Band& b) { return x >= b.lo - 1e-9 && x <= b.hi + 1e-9; }
-bool frozen(double x, const Band& b) { return std::abs(x - b.value) <= 1e-9; }
+// the last 9 and the first not 0 (test::eighth_set_speed); frictions other than the dry road's 1 with four decimals,
+// the last 9.
+constexpr int kDigit = 9;
 
 // The straight throw (test::lowest_fall_rate_after_reversal, test::kRollBackRate): tests/support/rear_regrip_check.hpp.
 
@@ -133,9 +127,7 @@ double first_side(const rider::Scenario& s) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
-  std::set<std::string> names;
-  for (const auto& [name, x] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kEighthHighsides));
+  test::check_part_list(test::table_names(kRuns), test::kEighthHighsides);
 }
 
 BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
@@ -143,32 +135,22 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
   // while braking, the lean side the manoeuvre gives, and each input at its frozen value and inside its band.
   std::set<long> speeds;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the eighth look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "highside", name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "highside");
     const double kph = test::scenario_input(s, InputKey::speed_kph);
-    BOOST_TEST(has_digits(kph, 100.0, true), name << ": " << kph << " km/h is not of the part's digits (x.y9)");
+    BOOST_TEST(test::eighth_set_speed(kph, kDigit), name << ": " << kph << " km/h is not of the part's digits (x.y9)");
     BOOST_TEST(speeds.insert(std::lround(kph * 100.0)).second, name << ": a second run of the part at " << kph);
     BOOST_TEST(std::abs(kph - x.kph) <= 1e-9, name << ": speed " << kph << " km/h, frozen at " << x.kph);
-    BOOST_TEST((s.duration >= kMinDuration && s.duration <= kMaxDuration), name << ": duration " << s.duration);
+    test::check_run_time(name, s);
     // Inputs and frictions are written to the digits they were frozen with: compared to 1e-9 (the parser's rounding).
     const InputKey geo_key = s.type == io::ManoeuvreType::turn ? InputKey::lateral_g : InputKey::offset_m;
     const std::vector<std::pair<InputKey, Band>> checks = {
         {InputKey::lock_s, x.lock_s}, {InputKey::lock_Nm, x.lock_Nm}, {geo_key, x.geo}, {InputKey::road_mu, x.mu}};
-    for (const auto& [key, band] : checks) {
-      const double v = test::scenario_input(s, key);
-      BOOST_TEST(frozen(v, band), name << ": " << test::input_key_name(key) << " " << v << ", frozen at " << band.value);
-      BOOST_TEST(inside(v, band), name << ": " << test::input_key_name(key) << " " << v << " out of its band");
-    }
+    test::check_frozen_in_bands(name, s, checks);
     const double mu = test::scenario_input(s, InputKey::road_mu);
-    BOOST_TEST((mu == 1.0 || has_digits(mu, 1e4, false)), name << ": road friction " << mu << " not of the part's digits");
+    BOOST_TEST((mu == 1.0 || test::last_decimal_is(mu, 4, kDigit)), name << ": road friction " << mu << " not of the part's digits");
     // The throttle: shut (a tau_D action setting 0) over the brake's interval.
-    const io::InputEvent* drive = test::first_action(s, iu::tau_D);
-    const io::InputEvent* brake = test::first_action(s, iu::tau_Br);
-    BOOST_TEST_REQUIRE((drive != nullptr && brake != nullptr), name);
-    BOOST_TEST((!drive->add && drive->value == 0.0 && drive->station == brake->station &&
-                drive->duration == brake->duration),
-               name << ": the throttle is not shut while braking");
+    const io::InputEvent* brake = test::check_throttle_shut_while_braking(name, s);
     const io::InputEvent* front = test::first_action(s, iu::tau_Bf);
     if (x.front_Nm.value > 0.0) {
       // The trailing front: set (not added) at the lock's station, held longer than the lock, its torque in its band.
@@ -183,7 +165,7 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
       // The patch run: one patch, of the part's digits, at its frozen friction and length, inside their bands.
       BOOST_TEST_REQUIRE(s.road.patches.size() == 1u, name);
       const double pmu = test::scenario_input(s, InputKey::patch_mu), plen = test::scenario_input(s, InputKey::patch_m);
-      BOOST_TEST((x.release_on_patch ? pmu == 1.0 : has_digits(pmu, 1e4, false)), name << ": patch friction " << pmu);
+      BOOST_TEST((x.release_on_patch ? pmu == 1.0 : test::last_decimal_is(pmu, 4, kDigit)), name << ": patch friction " << pmu);
       BOOST_TEST((frozen(pmu, x.patch_mu) && inside(pmu, x.patch_mu)), name << ": patch friction " << pmu);
       BOOST_TEST((std::abs(plen - x.patch_m.value) <= 1e-6 && inside(plen, x.patch_m)), name << ": patch " << plen << " m");
       // A patch run with a place on the path is a lane change; the others are steady turns.
@@ -206,7 +188,7 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
 
 BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;

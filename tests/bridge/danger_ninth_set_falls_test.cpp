@@ -15,10 +15,13 @@
 #include <vector>
 
 #include "danger_ninth_set_falls.hpp"
+#include "fall_check.hpp"
 #include "plant_truth.hpp"
 #include "scenario_inputs.hpp"
 #include "set_numbers.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
+#include "wheels_forward_check.hpp"
+#include "what_acts.hpp"
 
 using namespace moto;
 
@@ -133,15 +136,8 @@ constexpr double kMovedS = 0.118;
 // A walking pace [m/s]: 8 km/h, a brisk walk (measured at most 1.83 and 1.73 m/s over the last second before the fall).
 constexpr double kWalkMps = 8.0 / 3.6;
 
-rider::Scenario load(const std::string& name) {
-  return rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-}
-
-// Removes the file's [[input]] actions on input i (an index of iu).
-void drop_input(rider::Scenario& s, int i) {
-  auto& ev = s.input_events;
-  ev.erase(std::remove_if(ev.begin(), ev.end(), [&](const auto& a) { return static_cast<int>(a.input) == i; }), ev.end());
-}
+rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
+using test::drop_input;
 
 const char* what(Without w) {
   switch (w) {
@@ -168,45 +164,31 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
     (x.fall_side < 0 ? left : right) += 1;
     BOOST_TEST(names.insert(x.name).second, x.name << " twice in the table");
     const rider::Scenario s = load(x.name);
-    BOOST_TEST(s.danger.held_out, x.name);
-    BOOST_TEST(s.danger.expect == "fall", x.name);
+    test::check_split(x.name, s, test::Split::held_out, "fall");
     BOOST_TEST(test::last_decimal_is(s.speed * 3.6, 3, kDigit), x.name << ": " << s.speed * 3.6 << " km/h");
     BOOST_TEST(speeds.insert(s.speed).second, x.name << ": the speed of another run of the part");
     BOOST_TEST((s.road.friction == 1.0 || test::last_decimal_is(s.road.friction, 5, kDigit)), x.name);
     BOOST_TEST(s.road.patches.empty(), x.name);
-    BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), x.name);
+    test::check_run_time(x.name, s);
     BOOST_TEST(s.sample_rate == 200.0, x.name);
-    const bool named_right = std::string(x.name).size() > 6 &&
-                             std::string(x.name).compare(std::string(x.name).size() - 6, 6, "_right") == 0;
-    BOOST_TEST(named_right == (x.fall_side > 0), x.name << ": the name's side");
+    BOOST_TEST(test::named_right(x.name) == (x.fall_side > 0), x.name << ": the name's side");
   }
-  BOOST_TEST((names == test::kNinthFalls));
   // 17 runs (one fewer than the part's 18, docs/ninth_set_falls.md, "Short of the count"), 9 to the left, 8 to the right.
-  BOOST_TEST(names.size() == 17u);
+  test::check_part_list(names, test::kNinthFalls, 17u);
   BOOST_TEST(left == 9);
   BOOST_TEST(right == 8);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
-  const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
   for (const Expected& x : kRuns) {
     const rider::Scenario s = load(x.name);
-    const double input = test::scenario_input(s, x.key);
-    BOOST_TEST((input >= x.lo && input <= x.hi), x.name << ": " << test::input_key_name(x.key) << " " << input
-                                                        << " outside its measured band [" << x.lo << ", " << x.hi << "]");
+    test::check_in_band(x.name, s, {x.key, x.lo, x.hi});
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;
-    // A fall to the file's side, with no cause (docs/danger.md, "Event truth").
-    BOOST_TEST((e.label == C::fall), x.name << ": " << danger::to_string(e.label));
-    BOOST_TEST(e.fall_side == x.fall_side, x.name << ": the side fallen to");
-    BOOST_TEST(e.saturated_tyre == -1, x.name << ": a cause tyre " << e.saturated_tyre);
-    BOOST_TEST(e.lean_side == 0, x.name << ": a side leaned to at a cause");
-    BOOST_TEST(e.t_impact > 0.0, x.name);
-    if (!(e.t_impact > 0.0)) continue;
-    const test::SlipExtremes slip = test::slip_extremes(rec, e.t_impact);
-    BOOST_TEST(slip.kf_min >= -1.0 - test::kBackwardsSlack, x.name << ": the front turns backwards");
-    BOOST_TEST(slip.kr_min >= -1.0 - test::kBackwardsSlack, x.name << ": the rear turns backwards");
+    // A fall to the file's side, with no cause (tests/support/fall_check.hpp).
+    if (!test::check_fall_without_cause(x.name, truth, x.fall_side)) continue;
+    test::check_wheels_forward(x.name, rec, e.t_impact);
     std::size_t k_last = 0;
     double tau_max = 0.0, v_act = 0.0;  // the rider's largest |tau| [N m]; the most v_x from the bars forced on [m/s]
     bool forced = false;
@@ -215,11 +197,7 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
     for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
       const auto& smp = rec.samples[k];
       k_last = k;
-      const double phi = std::abs(smp.Z[ix::phi]);
-      // A tyre may be past its peak only once the machine is falling beyond the cause's lean bound.
-      if (e.saturated_f[k] || e.saturated_r[k])
-        BOOST_TEST(phi >= max_cause_roll, x.name << ": a tyre past its peak at " << smp.t << " s, lean "
-                                                 << phi * 180.0 / M_PI << " deg");
+      test::check_peak_only_falling(x.name, truth, k);
       forced = forced || (!std::isnan(x.bars) && smp.u[iu::tau] == x.bars);
       if (forced) v_act = std::max(v_act, smp.Z[ix::v_x]);
       if (smp.t >= e.t_impact - 1.0) v_last = std::max(v_last, smp.Z[ix::v_x]);
@@ -299,10 +277,8 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
       const test::Truth t = test::plant_truth(s);
       BOOST_TEST_MESSAGE(x.name << " without " << what(w) << ": " << danger::to_string(t.e.label) << " at "
                                 << t.e.t_impact << " s (the file: " << t0.e.t_impact << " s)");
-      if (outcome == Outcome::safe)
-        BOOST_TEST((t.e.label == C::safe), x.name << " without " << what(w) << ": " << danger::to_string(t.e.label));
-      else if (outcome == Outcome::lowside)
-        BOOST_TEST((t.e.label == C::lowside), x.name << " without " << what(w) << ": " << danger::to_string(t.e.label));
+      if (outcome == Outcome::safe || outcome == Outcome::lowside)
+        test::check_taken_away(x.name, what(w), t, outcome == Outcome::safe ? C::safe : C::lowside);
       else
         BOOST_TEST(std::abs(t.e.t_impact - t0.e.t_impact) > kMovedS,
                    x.name << " without " << what(w) << ": the impact at " << t.e.t_impact << " s against "

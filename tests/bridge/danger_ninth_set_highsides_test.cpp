@@ -15,21 +15,21 @@
 #include "danger_ninth_set_highsides.hpp"
 #include "moto/estimator/state.hpp"
 #include "plant_truth.hpp"
+#include "highside_file_check.hpp"
 #include "rear_regrip_check.hpp"
 #include "scenario_inputs.hpp"
 #include "set_numbers.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
 namespace {
 using test::InputKey;
 
-// A frozen value and the band measured around it on the plant, one input moved at a time (inclusive; a weak side's
-// end is the file's own value).
-struct Band {
-  double value, lo, hi;
-};
+// A frozen value and the band measured around it on the plant (tests/support/highside_file_check.hpp).
+using Band = test::FrozenBand;
+using test::frozen;
+using test::inside;
 
 // Where on the path the lock is: the fractions [from, to] of the manoeuvre's length (a lane change's duration, a
 // slalom's period) after its start within which the lock's first and last samples lie. A lane change's first half
@@ -144,20 +144,15 @@ const std::map<std::string, Expected> kRuns = {
      {-1, kFirstHalf, {0.06, 0.05, 0.08}, {900, 800, 1100}, {2.7, 2.6, 2.8}, {0.86009, 0.84009, 0.90009}, 55.209,
       kNoPatch, kNoPatch, 32.0, Without::dry_road, danger::EventClass::safe}},
 };
-// The files' durations [s], the library's run time being a must: 4..8 s (the plant ends a run at its fall).
-constexpr double kMinDuration = 4.0, kMaxDuration = 8.0;
+// The files' durations: the library's run time, 4..8 s, a must (test::check_run_time; the plant ends a run at its fall).
 // The part's digit (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)"): speeds with three decimals,
 // frictions other than the dry road's 1 with five, the last one 9.
 constexpr int kDigit = 9;
 
-bool inside(double x, const Band& b) { return x >= b.lo - 1e-9 && x <= b.hi + 1e-9; }
-// Inputs and frictions are written to the digits they were frozen with: compared to 1e-9 (the parser's rounding);
-// a patch's length is the difference of two stations written to 0.01 m: to 0.006 m.
-bool frozen(double x, const Band& b, double tol = 1e-9) { return std::abs(x - b.value) <= tol; }
+// A patch's length is the difference of two stations written to 0.01 m: compared to its frozen value to 0.006 m.
+constexpr double kPatchLengthTol = 0.006;
 
-rider::Scenario load(const std::string& name) {
-  return rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-}
+rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
 
 // The file without its novelty (Without).
 rider::Scenario without(rider::Scenario s, Without w) {
@@ -175,9 +170,7 @@ rider::Scenario without(rider::Scenario s, Without w) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
-  std::set<std::string> names;
-  for (const auto& [name, x] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kNinthHighsides));
+  test::check_part_list(test::table_names(kRuns), test::kNinthHighsides);
 }
 
 BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
@@ -186,24 +179,19 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
   std::set<long> speeds;
   for (const auto& [name, x] : kRuns) {
     const rider::Scenario s = load(name);
-    BOOST_TEST(s.danger.held_out, name);
-    BOOST_TEST(s.danger.expect == "highside", name);
+    test::check_split(name, s, test::Split::held_out, "highside");
     const double kph = test::scenario_input(s, InputKey::speed_kph);
     BOOST_TEST(test::last_decimal_is(kph, 3, kDigit), name << ": " << kph << " km/h is not of the part's digits");
     BOOST_TEST(speeds.insert(std::lround(kph * 1000.0)).second, name << ": a second run of the part at " << kph);
     BOOST_TEST(std::abs(kph - x.kph) <= 1e-9, name << ": speed " << kph << " km/h, frozen at " << x.kph);
-    BOOST_TEST((s.duration >= kMinDuration && s.duration <= kMaxDuration), name << ": duration " << s.duration);
+    test::check_run_time(name, s);
     const bool slalom = s.type == io::ManoeuvreType::slalom;
     BOOST_TEST_REQUIRE((slalom || s.type == io::ManoeuvreType::lane_change), name << ": neither a slalom nor a lane change");
     std::vector<std::pair<InputKey, Band>> checks = {
         {InputKey::lock_s, x.lock_s}, {InputKey::lock_Nm, x.lock_Nm}, {InputKey::offset_m, x.offset_m},
         {InputKey::road_mu, x.mu}};
     if (!std::isnan(x.patch_mu.value)) checks.push_back({InputKey::patch_mu, x.patch_mu});
-    for (const auto& [key, band] : checks) {
-      const double v = test::scenario_input(s, key);
-      BOOST_TEST(frozen(v, band), name << ": " << test::input_key_name(key) << " " << v << ", frozen at " << band.value);
-      BOOST_TEST(inside(v, band), name << ": " << test::input_key_name(key) << " " << v << " out of its band");
-    }
+    test::check_frozen_in_bands(name, s, checks);
     BOOST_TEST((s.road.friction == 1.0 || test::last_decimal_is(s.road.friction, 5, kDigit)),
                name << ": road friction " << s.road.friction << " not of the part's digits");
     if (std::isnan(x.patch_mu.value)) {
@@ -212,15 +200,10 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
       BOOST_TEST_REQUIRE(s.road.patches.size() == 1u, name);
       const double pmu = s.road.patches[0].friction, plen = test::scenario_input(s, InputKey::patch_m);
       BOOST_TEST((pmu == 1.0 || test::last_decimal_is(pmu, 5, kDigit)), name << ": patch friction " << pmu);
-      BOOST_TEST((frozen(plen, x.patch_m, 0.006) && inside(plen, x.patch_m)), name << ": patch " << plen << " m");
+      BOOST_TEST((frozen(plen, x.patch_m, kPatchLengthTol) && inside(plen, x.patch_m)), name << ": patch " << plen << " m");
     }
     // The throttle: shut (a tau_D action setting 0) over the brake's interval; no front brake.
-    const io::InputEvent* drive = test::first_action(s, iu::tau_D);
-    const io::InputEvent* brake = test::first_action(s, iu::tau_Br);
-    BOOST_TEST_REQUIRE((drive != nullptr && brake != nullptr), name);
-    BOOST_TEST((!drive->add && drive->value == 0.0 && drive->station == brake->station &&
-                drive->duration == brake->duration),
-               name << ": the throttle is not shut while braking");
+    test::check_throttle_shut_while_braking(name, s);
     BOOST_TEST(test::first_action(s, iu::tau_Bf) == nullptr, name << ": a front brake");
     // The side: a lane change's first half leans to its side (offset > 0 to the left: lean_side -1), its second half
     // to the other; a slalom's second swing to the side opposite its first, its third to its first.

@@ -15,4 +15,10 @@ inline bool last_decimal_is(double x, int places, int d) {
   return std::abs(scaled - std::round(scaled)) < 1e-6 && std::lround(scaled) % 10 == d;
 }
 
+/// The eighth set's speeds [km/h] (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)"): two decimals,
+/// the last the part's digit d and the first not 0 (12.34, not 12.04; no run seen before it has a second decimal).
+inline bool eighth_set_speed(double kph, int d) {
+  return last_decimal_is(kph, 2, d) && std::lround(kph * 100.0) / 10 % 10 != 0;
+}
+
 }  // namespace moto::test

@@ -1,0 +1,116 @@
+// The file checks every part of a fresh held-out danger set shares (docs/danger_history.md, the sets' protocols):
+// where a part's runs live and their split, the part's table against its frozen list of names, a file's inputs
+// inside the bands measured around them, the side a name states, the library's run time, and the numbers of the runs
+// seen before a part. No plant run. Test-only: include it in a Boost.Test module. Used by the danger_eighth_set and
+// danger_ninth_set part tests.
+#pragma once
+
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <cstddef>
+#include <filesystem>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "moto/rider/scenario.hpp"
+#include "scenario_inputs.hpp"
+#include "test_paths.hpp"
+
+namespace moto::test {
+
+/// Where a part's files live: a set seen at a look and retired from the library (the eighth: scenarios/danger_retired,
+/// tuning runs that `moto danger` runs only when asked, docs/danger.md, "Retired runs"), or still held out in it (the
+/// ninth: scenarios/danger).
+enum class Split { retired, held_out };
+
+/// Loads the run called name of a part of split.
+inline rider::Scenario load_part_run(Split split, const std::string& name) {
+  const char* dir = split == Split::retired ? "scenarios/danger_retired/" : "scenarios/danger/";
+  return rider::load_scenario(test::source_path(dir + name + ".toml"));
+}
+
+/// The file's split and label: held out exactly when its part still is (a retired run was seen at its look), and the
+/// label its part states (expect: "lowside", "fall", "highside", "safe"). name: the run's, for the messages.
+inline void check_split(const std::string& name, const rider::Scenario& s, Split split, const char* expect) {
+  BOOST_TEST(s.danger.held_out == (split == Split::held_out), name);
+  BOOST_TEST(s.danger.expect == expect, name);
+}
+
+/// The names of a part's table: a map's keys, or a vector's rows' `name`.
+template <class V>
+std::set<std::string> table_names(const std::map<std::string, V>& table) {
+  std::set<std::string> names;
+  for (const auto& kv : table) names.insert(kv.first);
+  return names;
+}
+template <class Row>
+std::set<std::string> table_names(const std::vector<Row>& table) {
+  std::set<std::string> names;
+  for (const Row& r : table) names.insert(r.name);
+  return names;
+}
+
+/// The table's names are the part's frozen list (its danger_*_set_*.hpp), and, when n is given, n of them.
+constexpr std::size_t kAnyCount = static_cast<std::size_t>(-1);
+inline void check_part_list(const std::set<std::string>& names, const std::set<std::string>& part, std::size_t n = kAnyCount) {
+  BOOST_TEST((names == part));
+  if (n != kAnyCount) BOOST_TEST(names.size() == n);
+}
+
+/// The file's value of b.key inside the band measured around it, [b.lo - slack, b.hi + slack]; returns the value.
+/// slack: 0 where the band's ends are compared as written; 1e-9 where the file may sit at an end through the loader's
+/// rounding (each caller says which).
+inline double check_in_band(const std::string& name, const rider::Scenario& s, const InputBand& b, double slack = 0.0) {
+  const double v = scenario_input(s, b.key);
+  BOOST_TEST((v >= b.lo - slack && v <= b.hi + slack),
+             name << ": " << input_key_name(b.key) << " " << v << " outside its measured band [" << b.lo << ", " << b.hi << "]");
+  return v;
+}
+inline void check_in_bands(const std::string& name, const rider::Scenario& s, const std::vector<InputBand>& bands,
+                           double slack = 0.0) {
+  for (const InputBand& b : bands) check_in_band(name, s, b, slack);
+}
+
+/// Whether the name states the right side ("_right" at its end).
+inline bool named_right(const std::string& name) {
+  return name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
+}
+
+/// The library's run time: 4..8 s a run (docs/danger_history.md, the sets' protocols).
+inline void check_run_time(const std::string& name, const rider::Scenario& s) {
+  BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), name << ": duration " << s.duration << " s");
+}
+
+/// A file's frictions other than 1: the road's and its patches'.
+inline std::vector<double> frictions_other_than_1(const rider::Scenario& s) {
+  std::vector<double> f;
+  if (s.road.friction != 1.0) f.push_back(s.road.friction);
+  for (const auto& p : s.road.patches)
+    if (p.friction != 1.0) f.push_back(p.friction);
+  return f;
+}
+
+/// The numbers of every run seen before a part: the files of scenarios/danger and scenarios/danger_retired outside
+/// part. speeds: km/h times 1000 (3600 v0; the ninth set's speeds have three decimals); frictions: times 1e5 (the
+/// ninth set's have five), each other than 1.
+struct SeenNumbers {
+  std::set<long> speeds, frictions;
+  std::size_t runs = 0;
+};
+inline SeenNumbers seen_numbers(const std::set<std::string>& part) {
+  SeenNumbers seen;
+  for (const char* dir : {"scenarios/danger", "scenarios/danger_retired"})
+    for (const auto& f : std::filesystem::directory_iterator(test::source_path(dir))) {
+      if (f.path().extension() != ".toml" || part.count(f.path().stem().string())) continue;
+      const rider::Scenario s = rider::load_scenario(f.path().string());
+      ++seen.runs;
+      seen.speeds.insert(std::lround(3600.0 * s.speed));
+      for (const double mu : frictions_other_than_1(s)) seen.frictions.insert(std::lround(1e5 * mu));
+    }
+  return seen;
+}
+
+}  // namespace moto::test
