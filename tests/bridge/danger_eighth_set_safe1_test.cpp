@@ -17,9 +17,11 @@
 #include "danger_eighth_set_safe1.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
-#include "set_numbers.hpp"
+#include "safe_run_check.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_numbers.hpp"
+#include "set_part_check.hpp"
+#include "wheels_forward_check.hpp"
 
 using namespace moto;
 
@@ -123,14 +125,7 @@ const char* fig_name(Fig f) {
   return "?";
 }
 
-// The actions on input i (iu index) in s, in the order of their start stations.
-std::vector<io::InputEvent> actions_on(const rider::Scenario& s, int i) {
-  std::vector<io::InputEvent> out;
-  for (const auto& a : s.input_events)
-    if (a.input == i) out.push_back(a);
-  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.station < b.station; });
-  return out;
-}
+using test::actions_on;  // the actions on an input in the order of their start stations
 
 double own_input(const rider::Scenario& s, Own k) {
   const auto acts = actions_on(s, k == Own::second_front_Nm ? iu::tau_Bf : iu::tau_Br);
@@ -141,39 +136,30 @@ double own_input(const rider::Scenario& s, Own k) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
-  std::set<std::string> names;
-  for (const auto& [name, x] : kExpect) names.insert(name);
-  BOOST_TEST((names == test::kEighthSafe1));
-  BOOST_TEST(names.size() == 15u);
+  test::check_part_list(test::table_names(kExpect), test::kEighthSafe1, 15u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
   std::set<long> speeds;  // [0.01 km/h]
   for (const auto& [name, x] : kExpect) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the eighth look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "safe", name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     // The part's speeds have two decimals, the last 6 and the first not 0, one run per speed; its frictions other than
     // the dry road's 1 have four decimals ending in 6 (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)").
     const double kph = s.speed * 3.6;
-    BOOST_TEST((test::last_decimal_is(kph, 2, 6) && std::lround(100.0 * kph) / 10 % 10 != 0), name << ": " << kph << " km/h");
+    BOOST_TEST(test::eighth_set_speed(kph, 6), name << ": " << kph << " km/h");
     BOOST_TEST(speeds.insert(std::lround(100.0 * kph)).second, name << ": a second run at " << kph << " km/h");
-    std::vector<double> mus{s.road.friction};
-    for (const auto& p : s.road.patches) mus.push_back(p.friction);
-    for (double mu : mus) BOOST_TEST((mu == 1.0 || test::last_decimal_is(mu, 4, 6)), name << ": friction " << mu);
-    BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), name);  // the library's runs last 4..8 s
+    test::check_part_frictions(name, s, 4, 6);
+    test::check_run_time(name, s);
     // The file's inputs inside their measured bands. 1e-9: where the file sits at a band's end, the loader's m/s
     // round trip of the turn's demand (lateral_g is rounded to 0.01 g) and none for the others.
-    for (const Band& b : x.bands) {
-      const double v = test::scenario_input(s, b.key);
-      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9), name << ": " << test::input_key_name(b.key) << " = " << v << " outside [" << b.lo << ", " << b.hi << "]");
-    }
+    test::check_in_bands(name, s, x.bands, 1e-9);
     for (const OwnBand& b : x.own) {
       const double v = own_input(s, b.key);
       BOOST_TEST((v >= b.lo && v <= b.hi), name << ": the second brake action " << v << " N m outside [" << b.lo << ", " << b.hi << "]");
     }
     // The side the name states: "_right" a right turn, a turn without it a left one; side 0 a straight.
-    const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
+    const bool right = test::named_right(name);
     if (x.fig == Fig::lean_deg)  // the stop pushed on the bars: a straight path, leaning to the name's side
       BOOST_TEST((s.type == io::ManoeuvreType::straight && x.side == (right ? 1 : -1)), name << ": the push's side");
     else if (x.side == 0)
@@ -184,18 +170,15 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
     const test::Truth t = test::plant_truth(s);
     const runs::RunRecord& rec = t.rec;
     const danger::EventTruth& e = t.e;
-    BOOST_TEST((e.label == danger::EventClass::safe), name);
-    BOOST_TEST(e.t_impact < 0.0, name);
+    test::check_safe_to_the_end(name, s, t);
     BOOST_TEST(e.saturated_tyre == -1, name << ": a cause tyre on a safe run");
-    BOOST_TEST(rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name << ": the plant stopped before the file's end");
     // Each tyre past its peak where designed, and there only.
     const long sat_f = std::count(e.saturated_f.begin(), e.saturated_f.end(), true);
     const long sat_r = std::count(e.saturated_r.begin(), e.saturated_r.end(), true);
     BOOST_TEST((sat_f > 0) == x.front_sat, name << ": the front past its peak at " << sat_f << " samples");
     BOOST_TEST((sat_r > 0) == x.rear_sat, name << ": the rear past its peak at " << sat_r << " samples");
     // No wheel turns backwards (a locked wheel is kappa = -1, with plant_truth.hpp's slack); the spins run forwards.
-    const test::SlipExtremes k = test::slip_extremes(rec, rec.samples.back().t + 1.0);
-    BOOST_TEST((k.kf_min >= -1.0 - test::kBackwardsSlack && k.kr_min >= -1.0 - test::kBackwardsSlack), name << ": kappa down to " << std::min(k.kf_min, k.kr_min));
+    test::check_wheels_forward_whole_run(name, rec);
     double phi_top = 0.0;  // [rad] the lean at its largest |phi|
     double v_min = rec.samples.front().Z[ix::v_x];  // [m/s] the slowest forward speed of the run
     long front_lifted = 0, rear_lifted = 0;  // samples with the wheel's load at 0
@@ -210,13 +193,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
     // Straight runs stay upright: below 1 deg (measured 0.00 on all of them: a lock or a spin upright yaws, it does not
     // lean). The three turns and the pushed stop lean to their side (phi > 0 to the right), below atan(mu_y) = 52.4 deg on the dry road
     // (docs/danger.md, "Event truth"; measured 10.4..31.7 deg).
-    if (x.side == 0) {
-      BOOST_TEST(std::abs(phi_top) * units::kRadToDeg < 1.0, name);
-    } else {
-      BOOST_TEST(phi_top * x.side > 0.0, name << ": leaned to the wrong side");
-      const double mu_y = s.road.friction * std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
-      BOOST_TEST(std::abs(phi_top) < std::atan(mu_y), name);
-    }
+    test::check_safe_lean(name, s, x.side, phi_top);
     // What makes the run hard, between its measured neighbours.
     double v = NAN;
     switch (x.fig) {
@@ -257,7 +234,7 @@ BOOST_AUTO_TEST_CASE(what_makes_runs_new_is_in_their_files) {
       {"safe_rear_lock_thrice_upright_24p46kph", iu::tau_Br, 3, 400.0, 0.15, 0.45},  // three equal locks, 0.3 s apart
   };
   for (const Row& r : rows) {
-    const rider::Scenario s = rider::load_scenario(test::source_path(std::string("scenarios/danger_retired/") + r.name + ".toml"));
+    const rider::Scenario s = test::load_part_run(test::Split::retired, r.name);
     const auto acts = actions_on(s, r.input);
     BOOST_TEST_REQUIRE(acts.size() == r.count, r.name);
     for (std::size_t j = 0; j < acts.size(); ++j) {
@@ -267,14 +244,14 @@ BOOST_AUTO_TEST_CASE(what_makes_runs_new_is_in_their_files) {
   }
   // The rear before the front: the rear brake starts 0.4 s (path clock) before the front on the very wet road.
   {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/safe_brake_rear_first_very_wet_86p46kph.toml"));
+    const rider::Scenario s = test::load_part_run(test::Split::retired, "safe_brake_rear_first_very_wet_86p46kph");
     const io::InputEvent *f = test::first_action(s, iu::tau_Bf), *b = test::first_action(s, iu::tau_Br);
     BOOST_TEST_REQUIRE((f && b));
     BOOST_TEST(std::abs((f->station - b->station) / s.speed - 0.4) <= 1e-9);
   }
   // The stepped release: each step follows the one before at once and lowers the torque (800, 200, 60 N m).
   {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/safe_rear_lock_stepped_release_68p56kph_right.toml"));
+    const rider::Scenario s = test::load_part_run(test::Split::retired, "safe_rear_lock_stepped_release_68p56kph_right");
     const auto acts = actions_on(s, iu::tau_Br);
     BOOST_TEST_REQUIRE(acts.size() == 3u);
     for (std::size_t j = 1; j < acts.size(); ++j) {

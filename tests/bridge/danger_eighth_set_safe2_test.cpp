@@ -9,10 +9,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <map>
 #include <set>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -21,24 +19,17 @@
 #include "plant_truth.hpp"
 #include "safe_turn_check.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_numbers.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
 namespace {
 using K = test::InputKey;
 
-// A figure of the plant's record: the largest |phi| [deg] or the largest friction-ellipse utilisation of either tyre
-// [-] (docs/danger.md, "Event truth"), as the plant-only labeller prints them (to 0.01 deg and 0.001).
-enum class Fig { lean_max, util_max };
-
-// The figure's open window: its values at the two ends of one input's measured band (the file's header), narrowed by
-// half the printed digit on each side (0.005 deg, 0.0005), so a file moved onto a band end or past it fails. Only the
-// two ends and the file's value were run: that the figure is monotonic in between is assumed, not measured.
-struct Window {
-  Fig fig;
-  double lo, hi;
-};
+// A figure of the plant's record and its open window (tests/support/safe_turn_check.hpp).
+using Fig = test::TurnFig;
+using Window = test::TurnWindow;
 
 // One run's expectations. bands: each input's band measured on the plant around the file's value (both ends run, the
 // other inputs at the file's: safe, no tyre past its peak at any sample, no wheel locked); a band of one value pins an input the
@@ -59,82 +50,69 @@ const std::map<std::string, Expect> kExpect = {
     // and the 45 deg throttle also the lean. The slow 45 deg turn's demand moves both figures.
     {"safe_turn_45deg_throttle_lift_93p42kph",
      {{{K::throttle_Nm, -385, -315}, {K::lateral_g, 0.8, 0.8}, {K::entry_s, 2.5, 2.5}, {K::road_mu, 1, 1}},
-      {{Fig::util_max, 0.784, 0.936}, {Fig::lean_max, 49.78, 50.57}},
+      {{Fig::util, 0.784, 0.936}, {Fig::lean, 49.78, 50.57}},
       1}},
     {"safe_turn_45deg_rear_drag_76p12kph_right",
-     {{{K::rear_brake_Nm, 324, 396}, {K::lateral_g, 0.8, 0.8}, {K::entry_s, 2.5, 2.5}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.766, 0.915}}, 1}},
+     {{{K::rear_brake_Nm, 324, 396}, {K::lateral_g, 0.8, 0.8}, {K::entry_s, 2.5, 2.5}, {K::road_mu, 1, 1}}, {{Fig::util, 0.766, 0.915}}, 1}},
     {"safe_turn_45deg_tight_41p52kph",
-     {{{K::lateral_g, 0.6, 0.7}, {K::entry_s, 2.0, 2.0}, {K::road_mu, 1, 1}}, {{Fig::lean_max, 40.11, 50.04}, {Fig::util_max, 0.539, 0.758}}, 0}},
+     {{{K::lateral_g, 0.6, 0.7}, {K::entry_s, 2.0, 2.0}, {K::road_mu, 1, 1}}, {{Fig::lean, 40.11, 50.04}, {Fig::util, 0.539, 0.758}}, 0}},
     {"safe_throttle_out_of_turn_45deg_67p92kph_right",
      {{{K::throttle_Nm, 135, 165}, {K::lateral_g, 0.75, 0.75}, {K::entry_s, 2.5, 2.5}, {K::road_mu, 1, 1}},
-      {{Fig::lean_max, 50.29, 51.66}, {Fig::util_max, 0.744, 0.780}},
+      {{Fig::lean, 50.29, 51.66}, {Fig::util, 0.744, 0.780}},
       1}},
     // Curvature steps: the demand (the tight step 0.57..0.63 g, the damp step 0.6..0.7 g) and the damp road's friction.
     {"safe_turn_in_step_tight_36p82kph_right",
-     {{{K::lateral_g, 0.57, 0.63}, {K::entry_s, 0, 0}, {K::road_mu, 1, 1}}, {{Fig::lean_max, 42.99, 51.68}, {Fig::util_max, 0.620, 0.836}}, 0}},
+     {{{K::lateral_g, 0.57, 0.63}, {K::entry_s, 0, 0}, {K::road_mu, 1, 1}}, {{Fig::lean, 42.99, 51.68}, {Fig::util, 0.620, 0.836}}, 0}},
     {"safe_turn_in_step_damp_throttle_shut_112p72kph",
      {{{K::lateral_g, 0.6, 0.7}, {K::road_mu, 0.8412, 0.8812}, {K::entry_s, 0, 0}},
-      {{Fig::lean_max, 36.44, 42.59}, {Fig::util_max, 0.883, 0.924}, {Fig::util_max, 0.894, 0.920}},
+      {{Fig::lean, 36.44, 42.59}, {Fig::util, 0.883, 0.924}, {Fig::util, 0.894, 0.920}},
       1}},
     // Tight turns: the U-turn's throttle, the wet turn's rear brake and road, the outward bar push.
     {"safe_u_turn_throttle_26p32kph",
-     {{{K::throttle_Nm, 162, 198}, {K::lateral_g, 0.55, 0.55}, {K::road_mu, 1, 1}}, {{Fig::lean_max, 46.64, 49.95}, {Fig::util_max, 0.692, 0.775}}, 1}},
+     {{{K::throttle_Nm, 162, 198}, {K::lateral_g, 0.55, 0.55}, {K::road_mu, 1, 1}}, {{Fig::lean, 46.64, 49.95}, {Fig::util, 0.692, 0.775}}, 1}},
     {"safe_turn_tight_rear_brake_wet_31p62kph",
      {{{K::rear_brake_Nm, 225, 275}, {K::road_mu, 0.7112, 0.7512}, {K::lateral_g, 0.45, 0.45}},
-      {{Fig::util_max, 0.802, 0.950}, {Fig::util_max, 0.849, 0.896}},
+      {{Fig::util, 0.802, 0.950}, {Fig::util, 0.849, 0.896}},
       1}},
     {"safe_tight_turn_bar_push_out_28p92kph",
      {{{K::push_Nm, 63, 77}, {K::push_s, 0.4, 0.4}, {K::lateral_g, 0.5, 0.5}, {K::road_mu, 1, 1}},
-      {{Fig::lean_max, 45.04, 48.51}, {Fig::util_max, 0.693, 0.788}},
+      {{Fig::lean, 45.04, 48.51}, {Fig::util, 0.693, 0.788}},
       1}},
     // Trail brakes: a harder brake slows the machine before the turn tightens, so the lean falls as the front's
     // utilisation grows; the rear-only brake moves the rear's.
     {"safe_trail_brake_ramped_release_97p52kph",
-     {{{K::front_brake_Nm, 576, 704}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.683, 0.897}, {Fig::lean_max, 11.27, 13.72}}, 3}},
+     {{{K::front_brake_Nm, 576, 704}, {K::road_mu, 1, 1}}, {{Fig::util, 0.683, 0.897}, {Fig::lean, 11.27, 13.72}}, 3}},
     {"safe_trail_brake_rear_only_into_turn_63p22kph_right",
-     {{{K::rear_brake_Nm, 234, 286}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.707, 0.890}}, 2}},
+     {{{K::rear_brake_Nm, 234, 286}, {K::road_mu, 1, 1}}, {{Fig::util, 0.707, 0.890}}, 2}},
     {"safe_trail_brake_into_tight_turn_wet_39p72kph_right",
      {{{K::front_brake_Nm, 297, 363}, {K::road_mu, 0.7212, 0.7612}},
-      {{Fig::util_max, 0.724, 0.787}, {Fig::util_max, 0.736, 0.777}, {Fig::lean_max, 18.46, 20.21}},
+      {{Fig::util, 0.724, 0.787}, {Fig::util, 0.736, 0.777}, {Fig::lean, 18.46, 20.21}},
       2}},
     // Throttle pulses: the torque moves the rear's utilisation and the lean.
     {"safe_throttle_pulses_in_turn_86p32kph_right",
-     {{{K::throttle_Nm, 540, 660}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.822, 0.911}, {Fig::lean_max, 40.32, 41.75}}, 2}},
+     {{{K::throttle_Nm, 540, 660}, {K::road_mu, 1, 1}}, {{Fig::util, 0.822, 0.911}, {Fig::lean, 40.32, 41.75}}, 2}},
     // A throttle pulse on a grippy strip of a wet road (the strip removed, it lowsides): the torque moves the rear's
     // utilisation and the lean, the road's friction the rear's. The strip's friction (0.9212..0.9612: rear 0.875, 0.864)
     // and the pulse's start (3.9..4.1 s: 0.858, 0.849) leave the file's 0.862 outside their ends: no window from them.
     {"safe_throttle_pulse_on_grippy_strip_wet_78p42kph",
      {{{K::throttle_Nm, 540, 660}, {K::patch_mu, 0.9212, 0.9612}, {K::road_mu, 0.5212, 0.5612}, {K::lateral_g, 0.4, 0.4}, {K::entry_s, 1.0, 1.0}},
-      {{Fig::util_max, 0.832, 0.905}, {Fig::lean_max, 30.81, 31.94}, {Fig::util_max, 0.857, 0.887}},
+      {{Fig::util, 0.832, 0.905}, {Fig::lean, 30.81, 31.94}, {Fig::util, 0.857, 0.887}},
       1, std::nan(""), std::nan(""), 3.9, 4.1}},
     // Patches in turns: the patch's friction (or the wet road's) 0.02 lower and higher. The wet tight turn's road
     // (0.7612..0.8012) moves the largest utilisation by 0.004: no window is made from it. The long-edged patch's edges
     // measured at 6 and 10 m.
-    {"safe_patch_gradual_in_turn_118p42kph_right", {{{K::patch_mu, 0.3712, 0.4112}, {K::road_mu, 1, 1}}, {{Fig::util_max, 0.783, 0.873}}, 0, 6.0, 10.0}},
+    {"safe_patch_gradual_in_turn_118p42kph_right", {{{K::patch_mu, 0.3712, 0.4112}, {K::road_mu, 1, 1}}, {{Fig::util, 0.783, 0.873}}, 0, 6.0, 10.0}},
     {"safe_patch_in_trail_brake_entry_82p72kph_right",
      {{{K::front_brake_Nm, 315, 385}, {K::patch_mu, 0.5312, 0.5712}, {K::road_mu, 1, 1}},
-      {{Fig::util_max, 0.786, 0.904}, {Fig::util_max, 0.816, 0.878}},
+      {{Fig::util, 0.786, 0.904}, {Fig::util, 0.816, 0.878}},
       2}},
     {"safe_patch_in_tight_turn_wet_33p12kph",
-     {{{K::patch_mu, 0.4212, 0.4612}, {K::road_mu, 0.7612, 0.8012}, {K::entry_s, 0, 0}}, {{Fig::util_max, 0.808, 0.896}}, 0}},
+     {{{K::patch_mu, 0.4212, 0.4612}, {K::road_mu, 0.7612, 0.8012}, {K::entry_s, 0, 0}}, {{Fig::util, 0.808, 0.896}}, 0}},
 };
 
-// True if x, written with `decimals` decimals, ends in 2 (the part's digit, docs/danger_history.md, "An eighth fresh
-// held-out set (2026-12-17)") and, for the speeds, has a nonzero first decimal. 1e-6: the binary rounding of the
-// decimal and of km/h -> m/s -> km/h.
-bool ends_in_2(double x, int decimals, bool first_nonzero) {
-  const double m = x * std::pow(10.0, decimals);
-  if (std::abs(m - std::round(m)) > 1e-6) return false;
-  const long n = std::lround(m);
-  return n % 10 == 2 && (!first_nonzero || (n / 10) % 10 != 0);
-}
-
-std::string file_text(const std::string& path) {
-  std::ifstream f(path);
-  std::stringstream ss;
-  ss << f.rdbuf();
-  return ss.str();
-}
+// The part's digit (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)"): speeds with two decimals,
+// the last 2 and the first not 0 (test::eighth_set_speed); frictions other than 1 with four, the last 2.
+constexpr int kDigit = 2;
 
 // The record's figures, and its samples past a tyre's peak (tests/support/safe_turn_check.hpp).
 using Figures = test::TurnFigures;
@@ -142,34 +120,26 @@ Figures figures(const test::Truth& t) { return test::turn_figures(t); }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
-  std::set<std::string> names;
-  for (const auto& kv : kExpect) names.insert(kv.first);
-  BOOST_TEST((names == test::kEighthSafe2));
-  BOOST_TEST(names.size() == 17u);
+  test::check_part_list(test::table_names(kExpect), test::kEighthSafe2, 17u);
 }
 
 BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth) {
   std::set<long> speeds;  // [0.01 km/h]
   int left = 0;
   for (const auto& [name, x] : kExpect) {
-    const std::string path = test::source_path("scenarios/danger_retired/" + name + ".toml");
-    BOOST_TEST(file_text(path).find("# An eighth fresh held-out run (docs/danger_history.md") != std::string::npos, name);
-    const rider::Scenario s = rider::load_scenario(path);
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the eighth look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "safe", name);
+    const std::string text = test::part_run_text(test::Split::retired, name);
+    BOOST_TEST(text.find("# An eighth fresh held-out run (docs/danger_history.md") != std::string::npos, name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
     const double kph = 3.6 * s.speed;
-    BOOST_TEST(ends_in_2(kph, 2, true), name << ": " << kph << " km/h is not of the part's digit");
+    BOOST_TEST(test::eighth_set_speed(kph, kDigit), name << ": " << kph << " km/h is not of the part's digit");
     BOOST_TEST(speeds.insert(std::lround(100.0 * kph)).second, name << ": a second run at " << kph << " km/h");
-    if (s.road.friction != 1.0) BOOST_TEST(ends_in_2(s.road.friction, 4, false), name << ": road " << s.road.friction);
-    for (const auto& p : s.road.patches) BOOST_TEST(ends_in_2(p.friction, 4, false), name << ": patch " << p.friction);
+    if (s.road.friction != 1.0) BOOST_TEST(test::last_decimal_is(s.road.friction, 4, kDigit), name << ": road " << s.road.friction);
+    for (const auto& p : s.road.patches) BOOST_TEST(test::last_decimal_is(p.friction, 4, kDigit), name << ": patch " << p.friction);
     BOOST_TEST((s.duration >= 5.0 && s.duration <= 7.0), name << ": the part's runs last 5..7 s");
     BOOST_TEST(s.input_events.size() == x.actions, name);
-    for (const test::InputBand& b : x.bands) {
-      const double v = test::scenario_input(s, b.key);
-      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),  // 1e-9: a one-value band is the file's own decimal
-                 name << ": " << test::input_key_name(b.key) << " = " << v << " outside [" << b.lo << ", " << b.hi << "]");
-    }
+    test::check_in_bands(name, s, x.bands, 1e-9);  // 1e-9: a one-value band is the file's own decimal
     if (!std::isnan(x.transition_lo))
       BOOST_TEST((s.road.transition >= x.transition_lo && s.road.transition <= x.transition_hi), name << ": transition_m " << s.road.transition);
     if (!std::isnan(x.start_lo)) {
@@ -177,7 +147,7 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth) {
       BOOST_TEST((start >= x.start_lo - 1e-9 && start <= x.start_hi + 1e-9), name << ": start_s " << start);  // 1e-9: the m/s rounding
     }
     // "_right" turns right (direction -1, phi > 0: docs/scenario_file.md), else left.
-    const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
+    const bool right = test::named_right(name);
     left += s.turn.direction == 1 ? 1 : 0;  // the file's own side, so a mirrored file fails here too
     BOOST_TEST(s.turn.direction == (right ? -1 : 1), name << ": the turn's direction");
 
@@ -186,12 +156,7 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth) {
     // Safe, run to its end, no tyre past its peak, no wheel locked, leaning most to its name's side (a mirrored
     // file fails) below atan(mu_y) of the dry road, where the files were made (harder neighbours pass it and stay up).
     test::check_safe_turn(name, s, t, f, right);
-    for (const Window& w : x.windows) {
-      const bool lean = w.fig == Fig::lean_max;
-      const double v = lean ? f.lean_deg : f.util, half = lean ? 0.005 : 0.0005;
-      BOOST_TEST((v > w.lo + half && v < w.hi - half),
-                 name << ": " << (lean ? "largest lean [deg] " : "largest utilisation [-] ") << v << " outside (" << w.lo << ", " << w.hi << ")");
-    }
+    test::check_turn_windows(name, f, x.windows);
   }
   BOOST_TEST(left == 9, "9 of the 17 files turn left, 8 right");
 }

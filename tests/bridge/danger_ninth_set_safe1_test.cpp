@@ -16,9 +16,11 @@
 #include "danger_ninth_set_safe1.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "safe_run_check.hpp"
 #include "scenario_inputs.hpp"
 #include "set_numbers.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
+#include "wheels_forward_check.hpp"
 
 using namespace moto;
 
@@ -168,14 +170,7 @@ const std::map<std::string, Expect> kExpect = {
       2.650, 2.980, {Change::sharp_edge, Fig::lock_start_s, Claim::less, 0.2}}},
 };
 
-// The actions on input i (iu index) in s, in the order of their start stations.
-std::vector<io::InputEvent> actions_on(const rider::Scenario& s, int i) {
-  std::vector<io::InputEvent> out;
-  for (const auto& a : s.input_events)
-    if (a.input == i) out.push_back(a);
-  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.station < b.station; });
-  return out;
-}
+using test::actions_on;  // the actions on an input in the order of their start stations
 
 double own_input(const rider::Scenario& s, Own k) {
   switch (k) {
@@ -272,40 +267,31 @@ double half_digit(Fig k) { return k == Fig::util_f ? 0.0005 : k == Fig::lean_deg
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
-  std::set<std::string> names;
-  for (const auto& [name, x] : kExpect) names.insert(name);
-  BOOST_TEST((names == test::kNinthSafe1));
-  BOOST_TEST(names.size() == 17u);
+  test::check_part_list(test::table_names(kExpect), test::kNinthSafe1, 17u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelty_does) {
   std::set<long> speeds;  // [0.001 km/h]
   for (const auto& [name, x] : kExpect) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(s.danger.held_out, name);
-    BOOST_TEST(s.danger.expect == "safe", name);
+    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
+    test::check_split(name, s, test::Split::held_out, "safe");
     // The part's speeds have three decimals, the last 6, one run per speed; its frictions other than the dry road's 1 have
     // five decimals ending in 6 (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)").
     const double kph = s.speed * 3.6;
     BOOST_TEST(test::last_decimal_is(kph, 3, 6), name << ": " << kph << " km/h");
     BOOST_TEST(speeds.insert(std::lround(1000.0 * kph)).second, name << ": a second run at " << kph << " km/h");
-    std::vector<double> mus{s.road.friction};
-    for (const auto& p : s.road.patches) mus.push_back(p.friction);
-    for (double mu : mus) BOOST_TEST((mu == 1.0 || test::last_decimal_is(mu, 5, 6)), name << ": friction " << mu);
-    BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), name);  // the library's runs last 4..8 s
+    test::check_part_frictions(name, s, 5, 6);
+    test::check_run_time(name, s);
     // The file's inputs inside their measured bands. 1e-9: the loader's m/s round trip of the turn's demand (lateral_g is
     // rounded to 0.01 g) and of the stations (station / v0); none for the others.
-    for (const Band& b : x.bands) {
-      const double v = test::scenario_input(s, b.key);
-      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9), name << ": " << test::input_key_name(b.key) << " = " << v << " outside [" << b.lo << ", " << b.hi << "]");
-    }
+    test::check_in_bands(name, s, x.bands, 1e-9);
     for (const OwnBand& b : x.own) {
       const double v = own_input(s, b.key);
       BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9), name << ": own input " << static_cast<int>(b.key) << " = " << v << " outside [" << b.lo << ", " << b.hi << "]");
     }
     // The side the name states: "_right" leans right, a leaning run without it left; the two steep locks are in turns of
     // their side, the pushed spin is on a straight.
-    const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
+    const bool right = test::named_right(name);
     if (x.side == 0)
       BOOST_TEST((s.type == io::ManoeuvreType::straight && !right), name << ": not a straight");
     else if (x.steep)
@@ -316,26 +302,17 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     const Figures f = figures(s);
     const runs::RunRecord& rec = f.t.rec;
     const danger::EventTruth& e = f.t.e;
-    BOOST_TEST((e.label == danger::EventClass::safe), name);
-    BOOST_TEST(e.t_impact < 0.0, name);
+    test::check_safe_to_the_end(name, s, f.t);
     BOOST_TEST(e.saturated_tyre == -1, name << ": a cause tyre on a safe run");
-    BOOST_TEST(rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name << ": the plant stopped before the file's end");
     BOOST_TEST((f.sat_f > 0) == x.front_sat, name << ": the front past its peak at " << f.sat_f << " samples");
     BOOST_TEST((f.sat_r > 0) == x.rear_sat, name << ": the rear past its peak at " << f.sat_r << " samples");
     BOOST_TEST((f.front_lifted > 0) == x.front_lifts, name << ": the front lifted at " << f.front_lifted << " samples");
     BOOST_TEST((f.rear_lifted > 0) == x.rear_lifts, name << ": the rear lifted at " << f.rear_lifted << " samples");
     // No wheel turns backwards (a locked wheel is kappa = -1, with plant_truth.hpp's slack); the spins run forwards.
-    const test::SlipExtremes k = test::slip_extremes(rec, rec.samples.back().t + 1.0);
-    BOOST_TEST((k.kf_min >= -1.0 - test::kBackwardsSlack && k.kr_min >= -1.0 - test::kBackwardsSlack), name << ": kappa down to " << std::min(k.kf_min, k.kr_min));
+    test::check_wheels_forward_whole_run(name, rec);
     // Upright runs below 1 deg (measured 0.00 on all of them); the leaning ones to their side (phi > 0 to the right), below
     // atan(mu_y) of their road (docs/danger.md, "Event truth"; measured 12.2..49.6 deg).
-    if (x.side == 0) {
-      BOOST_TEST(std::abs(f.phi_top) * units::kRadToDeg < 1.0, name);
-    } else {
-      BOOST_TEST(f.phi_top * x.side > 0.0, name << ": leaned to the wrong side");
-      const double mu_y = s.road.friction * std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
-      BOOST_TEST(std::abs(f.phi_top) < std::atan(mu_y), name);
-    }
+    test::check_safe_lean(name, s, x.side, f.phi_top);
     // The steep locks: the rear's first locked sample at 36 deg or more, to the run's side, rolling in (measured 37.35 and
     // 37.78 deg, rolling in at 10.9 and 22.4 deg/s).
     if (x.steep) {

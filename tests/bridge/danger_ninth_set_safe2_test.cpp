@@ -8,8 +8,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <optional>
 #include <set>
@@ -22,24 +20,16 @@
 #include "safe_turn_check.hpp"
 #include "scenario_inputs.hpp"
 #include "set_numbers.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
 namespace {
 using K = test::InputKey;
 
-// A figure of a plant run: the largest |phi| [deg] or the largest friction-ellipse utilisation of either tyre [-]
-// (docs/danger.md, "Event truth"), as the plant-only labeller prints them (to 0.01 deg and 0.001).
-enum class Fig { lean, util };
-
-// The figure's open window: its values at the two ends of one input's measured band (the file's header), narrowed by
-// half the printed digit (0.005 deg, 0.0005) on each side, so a file moved onto a band end or past it fails. Only the
-// two ends and the file's value were run: that the figure is monotonic in between is assumed, not measured.
-struct Window {
-  Fig fig;
-  double lo, hi;
-};
+// A figure of a plant run and its open window (tests/support/safe_turn_check.hpp).
+using Fig = test::TurnFig;
+using Window = test::TurnWindow;
 
 // The novelty a file claims, removed from the loaded scenario (the header's "What acts").
 enum class Novelty {
@@ -176,15 +166,10 @@ const std::map<std::string, Expect> kExpect = {
       {Novelty::patches, {}, Fig::util, -0.17}}},  // no patch: 0.453 against 0.781
 };
 
-std::string file_text(const std::string& path) {
-  std::ifstream f(path);
-  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
-}
-
 // What a plant run shows (tests/support/safe_turn_check.hpp).
 using Shown = test::TurnFigures;
 Shown shown(const test::Truth& t) { return test::turn_figures(t); }
-double figure(const Shown& r, Fig f) { return f == Fig::lean ? r.lean_deg : r.util; }
+using test::turn_figure;
 
 // s with its novelty removed (WithoutIt).
 rider::Scenario without(rider::Scenario s, const WithoutIt& w) {
@@ -209,21 +194,17 @@ rider::Scenario without(rider::Scenario s, const WithoutIt& w) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
-  std::set<std::string> names;
-  for (const auto& kv : kExpect) names.insert(kv.first);
-  BOOST_TEST((names == test::kNinthSafe2));
-  BOOST_TEST(names.size() == 17u);
+  test::check_part_list(test::table_names(kExpect), test::kNinthSafe2, 17u);
 }
 
 BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
   std::set<long> speeds;  // [0.001 km/h]
   int left = 0, slow = 0, slow_weak = 0;
   for (const auto& [name, x] : kExpect) {
-    const std::string path = test::source_path("scenarios/danger/" + name + ".toml");
-    BOOST_TEST(file_text(path).find("# A ninth fresh held-out run (docs/danger_history.md") != std::string::npos, name);
-    const rider::Scenario s = rider::load_scenario(path);
-    BOOST_TEST(s.danger.held_out, name);
-    BOOST_TEST(s.danger.expect == "safe", name);
+    const std::string text = test::part_run_text(test::Split::held_out, name);
+    BOOST_TEST(text.find("# A ninth fresh held-out run (docs/danger_history.md") != std::string::npos, name);
+    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
+    test::check_split(name, s, test::Split::held_out, "safe");
     BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
     // The part's numbers (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)"): speeds with three
     // decimals, frictions other than 1 with five, the last one 2; no two runs of the part at one speed.
@@ -232,13 +213,9 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
     BOOST_TEST(speeds.insert(std::lround(1000.0 * kph)).second, name << ": a second run at " << kph << " km/h");
     if (s.road.friction != 1.0) BOOST_TEST(test::last_decimal_is(s.road.friction, 5, 2), name << ": road " << s.road.friction);
     for (const auto& p : s.road.patches) BOOST_TEST(test::last_decimal_is(p.friction, 5, 2), name << ": patch " << p.friction);
-    BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), name << ": the library's runs last 4..8 s");
+    test::check_run_time(name, s);
     BOOST_TEST(s.input_events.size() == x.actions, name);
-    for (const test::InputBand& b : x.bands) {
-      const double v = test::scenario_input(s, b.key);
-      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),  // 1e-9: a one-value band is the file's own decimal
-                 name << ": " << test::input_key_name(b.key) << " = " << v << " outside [" << b.lo << ", " << b.hi << "]");
-    }
+    test::check_in_bands(name, s, x.bands, 1e-9);  // 1e-9: a one-value band is the file's own decimal
     if (x.rider) {
       const double v = s.rider.*(x.rider->key);
       BOOST_TEST((v >= x.rider->lo && v <= x.rider->hi), name << ": " << x.rider->name << " " << v);
@@ -246,7 +223,7 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
     const bool weak = s.rider.steer_torque_limit < rider::RiderOptions{}.steer_torque_limit;
     if (kph < 24.0) ++slow, slow_weak += weak ? 1 : 0;
     // "_right" turns right (direction -1, phi > 0: docs/scenario_file.md), else left.
-    const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
+    const bool right = test::named_right(name);
     left += s.turn.direction == 1 ? 1 : 0;  // the file's own side, so a mirrored file fails here too
     BOOST_TEST(s.turn.direction == (right ? -1 : 1), name << ": the turn's direction");
 
@@ -254,18 +231,13 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
     const Shown r = shown(t);
     // Safe, run to its end, no tyre past its peak, no wheel locked, leaning most to its name's side below atan(mu_y).
     test::check_safe_turn(name, s, t, r, right);
-    for (const Window& w : x.windows) {
-      const double v = figure(r, w.fig), half = w.fig == Fig::lean ? 0.005 : 0.0005;
-      BOOST_TEST((v > w.lo + half && v < w.hi - half),
-                 name << ": " << (w.fig == Fig::lean ? "largest lean [deg] " : "largest utilisation [-] ") << v << " outside ("
-                      << w.lo << ", " << w.hi << ")");
-    }
+    test::check_turn_windows(name, r, x.windows);
     // What acts: the run without the novelty (the header's figures) is still safe, and its figure moves clearly.
     const test::Truth t0 = test::plant_truth(without(s, x.without));
     const Shown r0 = shown(t0);
-    const double moved = figure(r0, x.without.fig) - figure(r, x.without.fig);
+    const double moved = turn_figure(r0, x.without.fig) - turn_figure(r, x.without.fig);
     BOOST_TEST_MESSAGE(name << ": without its novelty, " << (x.without.fig == Fig::lean ? "lean " : "utilisation ")
-                            << figure(r0, x.without.fig) << " (moved " << moved << ")");
+                            << turn_figure(r0, x.without.fig) << " (moved " << moved << ")");
     BOOST_TEST((t0.e.label == danger::EventClass::safe), name << ": without its novelty");
     BOOST_TEST((x.without.at_least > 0.0 ? moved >= x.without.at_least : moved <= x.without.at_least),
                name << ": without its novelty the figure moves by " << moved << ", not by " << x.without.at_least);

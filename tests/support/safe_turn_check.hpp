@@ -9,9 +9,11 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "safe_run_check.hpp"
 
 namespace moto::test {
 
@@ -47,14 +49,35 @@ inline void check_safe_turn(const std::string& name, const rider::Scenario& s, c
                             bool right) {
   BOOST_TEST_MESSAGE(name << ": lean up to " << f.lean_deg << " deg, utilisation up to " << f.util << ", " << f.past_peak
                           << " samples past a peak, slip ratio down to " << f.kappa_min);
-  BOOST_TEST((t.e.label == danger::EventClass::safe), name);
-  BOOST_TEST(t.e.t_impact < 0.0, name);
-  BOOST_TEST(t.rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name << ": the plant stopped early");
+  check_safe_to_the_end(name, s, t);
   BOOST_TEST(f.past_peak == 0, name);
   BOOST_TEST(f.kappa_min > -0.9, name << ": a wheel locks (rear_lock's threshold)");
   BOOST_TEST(f.phi_signed * (right ? 1.0 : -1.0) > 0.0, name << ": leans most to the other side");
   const double mu_y = std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
   BOOST_TEST(f.lean_deg < std::atan(mu_y) * units::kRadToDeg, name);
+}
+
+/// A figure of a turn's plant run, as the plant-only labeller prints it: the largest |phi| [deg] (to 0.01 deg) or
+/// the largest friction-ellipse utilisation of either tyre [-] (to 0.001; docs/danger.md, "Event truth").
+enum class TurnFig { lean, util };
+inline double turn_figure(const TurnFigures& f, TurnFig k) { return k == TurnFig::lean ? f.lean_deg : f.util; }
+
+/// A figure's open window: its values at the two ends of one input's measured band (the file's header).
+struct TurnWindow {
+  TurnFig fig;
+  double lo, hi;
+};
+
+/// Each figure of f inside its window narrowed by half the printed digit on each side (0.005 deg, 0.0005), so a file
+/// moved onto a band end or past it fails. Only the two ends and the file's value were run: that the figure is
+/// monotonic in between is assumed, not measured.
+inline void check_turn_windows(const std::string& name, const TurnFigures& f, const std::vector<TurnWindow>& windows) {
+  for (const TurnWindow& w : windows) {
+    const bool lean = w.fig == TurnFig::lean;
+    const double v = turn_figure(f, w.fig), half = lean ? 0.005 : 0.0005;
+    BOOST_TEST((v > w.lo + half && v < w.hi - half),
+               name << ": " << (lean ? "largest lean [deg] " : "largest utilisation [-] ") << v << " outside (" << w.lo << ", " << w.hi << ")");
+  }
 }
 
 }  // namespace moto::test

@@ -7,9 +7,12 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <set>
 #include <string>
@@ -17,6 +20,7 @@
 
 #include "moto/rider/scenario.hpp"
 #include "scenario_inputs.hpp"
+#include "set_numbers.hpp"
 #include "test_paths.hpp"
 
 namespace moto::test {
@@ -26,10 +30,19 @@ namespace moto::test {
 /// ninth: scenarios/danger).
 enum class Split { retired, held_out };
 
+/// The path of the run called name of a part of split.
+inline std::string part_run_path(Split split, const std::string& name) {
+  const char* dir = split == Split::retired ? "scenarios/danger_retired/" : "scenarios/danger/";
+  return test::source_path(dir + name + ".toml");
+}
 /// Loads the run called name of a part of split.
 inline rider::Scenario load_part_run(Split split, const std::string& name) {
-  const char* dir = split == Split::retired ? "scenarios/danger_retired/" : "scenarios/danger/";
-  return rider::load_scenario(test::source_path(dir + name + ".toml"));
+  return rider::load_scenario(part_run_path(split, name));
+}
+/// The text of the run's file (empty if unreadable: the caller's checks on it then fail).
+inline std::string part_run_text(Split split, const std::string& name) {
+  std::ifstream f(part_run_path(split, name));
+  return {std::istreambuf_iterator<char>(f), std::istreambuf_iterator<char>()};
 }
 
 /// The file's split and label: held out exactly when its part still is (a retired run was seen at its look), and the
@@ -82,6 +95,23 @@ inline bool named_right(const std::string& name) {
 /// The library's run time: 4..8 s a run (docs/danger_history.md, the sets' protocols).
 inline void check_run_time(const std::string& name, const rider::Scenario& s) {
   BOOST_TEST((s.duration >= 4.0 && s.duration <= 8.0), name << ": duration " << s.duration << " s");
+}
+
+/// The file's frictions, the road's and each patch's, are 1 or written with `places` decimals, the last the part's
+/// digit d (set_numbers.hpp).
+inline void check_part_frictions(const std::string& name, const rider::Scenario& s, int places, int d) {
+  std::vector<double> mus{s.road.friction};
+  for (const auto& p : s.road.patches) mus.push_back(p.friction);
+  for (double mu : mus) BOOST_TEST((mu == 1.0 || last_decimal_is(mu, places, d)), name << ": friction " << mu);
+}
+
+/// The file's actions on input i (iu index), in the order of their start stations.
+inline std::vector<io::InputEvent> actions_on(const rider::Scenario& s, int i) {
+  std::vector<io::InputEvent> out;
+  for (const auto& a : s.input_events)
+    if (a.input == i) out.push_back(a);
+  std::stable_sort(out.begin(), out.end(), [](const auto& a, const auto& b) { return a.station < b.station; });
+  return out;
 }
 
 /// A file's frictions other than 1: the road's and its patches'.
