@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <set>
 #include <string>
@@ -19,8 +18,9 @@
 #include "danger_eighth_set_safe3.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "safe_run_check.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -36,11 +36,8 @@ enum class Kind { slalom, lane_change, chicane, mixed };
 // preview band [s] ([rider] preview_time, a key scenario_inputs.hpp does not read; NaN where the file has none).
 // top_patch_lo, top_patch_hi: the band of the file's highest patch friction [-] where it has two different ones
 // (K::patch_mu reads the lowest only); NaN otherwise.
-struct Action {
-  int input;
-  double at_s, duration_s;  // the file's at_time and duration [s]
-  double value_Nm;
-};
+// An action as frozen: input, the file's at_time and duration [s], value [N m] (tests/support/set_part_check.hpp).
+using Action = test::FrozenAction;
 struct Run {
   const char* name;
   Kind kind;
@@ -109,13 +106,7 @@ bool friction_format(double mu) {
   const double n = std::round(1e4 * mu);
   return std::abs(1e4 * mu - n) < 1e-7 && std::lround(n) % 10 == 8;
 }
-std::vector<double> frictions_other_than_1(const rider::Scenario& s) {  // road and patches, 1 left out
-  std::vector<double> f;
-  if (s.road.friction != 1.0) f.push_back(s.road.friction);
-  for (const auto& p : s.road.patches)
-    if (p.friction != 1.0) f.push_back(p.friction);
-  return f;
-}
+using test::frictions_other_than_1;  // road and patches, 1 left out
 
 // The point-mass lean [rad] of the path's peak lateral acceleration at v0 (docs/scenario_file.md, "lane_change",
 // "slalom"): atan(|offset| c / (T^2 g)), T the lane change's duration or half the slalom's period, c the shape's
@@ -157,35 +148,23 @@ constexpr double kDecelPerNm = 2.7e-4, kGainPerNms = 2.1e-3, kPatchLeanDeg = 5.0
 constexpr double kUprightDeg = 1.0, kTrailLeanDeg = 5.0;
 
 BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
-  std::set<std::string> names;
-  for (const Run& r : kRuns) names.insert(r.name);
-  BOOST_TEST((names == test::kEighthSafe3));
-  BOOST_TEST(names.size() == 16u);
+  test::check_part_list(test::table_names(kRuns), test::kEighthSafe3, 16u);
   // Every speed and every friction other than 1 of the part is absent from the library and the retired runs
   // (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)", "Protocol"), and no two runs of the part
   // share a speed.
-  std::set<long> seen_speeds, seen_frictions;  // km/h times 1000, friction times 1e5, of every file outside the part
-                                               // (the ninth set's speeds have three decimals, its frictions five)
-  std::size_t seen = 0;
-  for (const char* dir : {"scenarios/danger", "scenarios/danger_retired"})
-    for (const auto& f : std::filesystem::directory_iterator(test::source_path(dir))) {
-      if (f.path().extension() != ".toml" || test::kEighthSafe3.count(f.path().stem().string())) continue;
-      const rider::Scenario s = rider::load_scenario(f.path().string());
-      ++seen;
-      seen_speeds.insert(std::lround(3600.0 * s.speed));
-      for (const double mu : frictions_other_than_1(s)) seen_frictions.insert(std::lround(1e5 * mu));
-    }
-  BOOST_TEST(seen >= 396u);  // the 396 runs seen (294 in scenarios/danger, 102 retired) at least
+  // km/h times 1000, friction times 1e5, of every file outside the part (tests/support/set_part_check.hpp)
+  const test::SeenNumbers seen = test::seen_numbers(test::kEighthSafe3);
+  BOOST_TEST(seen.runs >= 396u);  // the 396 runs seen (294 in scenarios/danger, 102 retired) at least
   std::set<long> part_speeds;
   for (const Run& r : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path(std::string("scenarios/danger_retired/") + r.name + ".toml"));
+    const rider::Scenario s = test::load_part_run(test::Split::retired, r.name);
     const long v = std::lround(3600.0 * s.speed);
     BOOST_TEST(speed_format(3.6 * s.speed), r.name << ": " << 3.6 * s.speed << " km/h");
-    BOOST_TEST(!seen_speeds.count(v), r.name << ": a speed of a seen run");
+    BOOST_TEST(!seen.speeds.count(v), r.name << ": a speed of a seen run");
     BOOST_TEST(part_speeds.insert(v).second, r.name << ": a speed of another run of the part");
     for (const double mu : frictions_other_than_1(s)) {
       BOOST_TEST(friction_format(mu), r.name << ": friction " << mu);
-      BOOST_TEST(!seen_frictions.count(std::lround(1e5 * mu)), r.name << ": friction " << mu << " of a seen run");
+      BOOST_TEST(!seen.frictions.count(std::lround(1e5 * mu)), r.name << ": friction " << mu << " of a seen run");
     }
   }
 }
@@ -193,18 +172,13 @@ BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
 BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_and_safe_on_the_plant) {
   for (const Run& r : kRuns) {
     const std::string name = r.name;
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
     // --- The file as frozen.
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the eighth look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "safe", name);
+    test::check_split(name, s, test::Split::retired, "safe");
     BOOST_TEST(s.duration <= (r.kind == Kind::mixed ? 20.0 : 8.0), name);  // the set: 4..8 s, the mixed ride <= 20 s
     const bool lane = r.kind == Kind::lane_change;
     BOOST_TEST((s.type == (lane ? io::ManoeuvreType::lane_change : io::ManoeuvreType::slalom)), name);
-    for (const test::InputBand& b : r.bands) {
-      const double x = test::scenario_input(s, b.key);
-      BOOST_TEST((x >= b.lo - 1e-9 && x <= b.hi + 1e-9),
-                 name << ": " << test::input_key_name(b.key) << " = " << x << " outside [" << b.lo << ", " << b.hi << "]");
-    }
+    test::check_in_bands(name, s, r.bands, 1e-9);
     if (!std::isnan(r.preview_lo))
       BOOST_TEST((s.rider.preview_time >= r.preview_lo - 1e-9 && s.rider.preview_time <= r.preview_hi + 1e-9), name << ": preview " << s.rider.preview_time);
     if (!std::isnan(r.top_patch_lo)) {
@@ -212,20 +186,11 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_and_safe_on_the_plant) {
       for (const auto& p : s.road.patches) top = std::max(top, p.friction);
       BOOST_TEST((top >= r.top_patch_lo - 1e-9 && top <= r.top_patch_hi + 1e-9), name << ": the highest patch " << top);
     }
-    BOOST_TEST_REQUIRE(s.input_events.size() == r.actions.size(), name << ": the actions");
-    for (std::size_t i = 0; i < r.actions.size(); ++i) {
-      const io::InputEvent& a = s.input_events[i];
-      BOOST_TEST(a.input == r.actions[i].input, name << ": action " << i);
-      // The loader stores the station v0 at_time; at_time and duration are written to 0.05 s: 1e-9 is rounding only.
-      BOOST_TEST(std::abs(a.station - s.speed * r.actions[i].at_s) < 1e-9, name << ": action " << i << " at " << a.station << " m");
-      BOOST_TEST(std::abs(a.duration - r.actions[i].duration_s) < 1e-9, name << ": action " << i << " lasts " << a.duration << " s");
-      BOOST_TEST(std::abs(a.value - r.actions[i].value_Nm) <= kTorqueBand * r.actions[i].value_Nm + 1e-9,
-                 name << ": action " << i << " = " << a.value << " N m, frozen " << r.actions[i].value_Nm);
-    }
+    test::check_frozen_actions(name, s, r.actions, kTorqueBand);
     const double off = lane ? s.lane_change.offset : s.slalom.offset;
     // The bands are of |offset|, measured on this side and shape: a mirrored or reshaped file fails here.
     BOOST_TEST(std::copysign(1.0, off) == r.side, name << ": offset " << off);
-    BOOST_TEST((name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0) == (r.side < 0), name);
+    BOOST_TEST(test::named_right(name) == (r.side < 0), name);
     if (lane) BOOST_TEST(((s.lane_change.shape == io::LaneChangeShape::cosine) == r.cosine), name << ": the shape");
 
     // --- The plant's truth.
@@ -235,14 +200,9 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_and_safe_on_the_plant) {
     const std::size_t n = rec.samples.size();
     BOOST_TEST((e.label == danger::EventClass::safe), name);
     BOOST_TEST(rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name);  // ran to its end
-    // No tyre past its peak at any sample: these runs are hard by their transient, not by a slide.
-    const long past_f = std::count(e.saturated_f.begin(), e.saturated_f.end(), true);
-    const long past_r = std::count(e.saturated_r.begin(), e.saturated_r.end(), true);
-    BOOST_TEST(past_f == 0, name);
-    BOOST_TEST(past_r == 0, name);
-    // No wheel locks (kappa <= -0.9, rear_lock's threshold): the brakes stay far below a lock.
-    const test::SlipExtremes slips = test::slip_extremes(rec, std::numeric_limits<double>::infinity());
-    BOOST_TEST((slips.kf_min > -0.9 && slips.kr_min > -0.9), name << ": kappa down to " << std::min(slips.kf_min, slips.kr_min));
+    // No tyre past its peak at any sample and no wheel locked (the brakes stay far below a lock): these runs are hard
+    // by their transient, not by a slide.
+    test::check_no_slide(name, truth);
     double left = 0.0, right = 0.0, reach = 0.0;  // largest lean [rad] to the left (phi < 0), to the right; lateral reach [m] on the offset's side
     double u_f = 0.0, u_r = 0.0;                   // largest utilisations [-]
     double phi_first = 0.0;                        // [rad] the first lean past kLeanEach of the path's
@@ -297,16 +257,6 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_and_safe_on_the_plant) {
       }
     }
     // Both wheels cross each patch leaning: the patch is met in the transient.
-    const int c_f = test::extra_column(rec, "road_mu_f"), c_r = test::extra_column(rec, "road_mu_r");
-    for (const auto& p : s.road.patches) {
-      BOOST_TEST_REQUIRE((c_f >= 0 && c_r >= 0));
-      for (const int c : {c_f, c_r}) {
-        double lean_on = -1.0;  // [rad] the largest |phi| with the wheel on the patch (-1: never on it)
-        for (std::size_t k = 0; k < n; ++k)
-          if (std::abs(rec.samples[k].extras(c) - p.friction) < 1e-9) lean_on = std::max(lean_on, std::abs(rec.samples[k].Z[ix::phi]));
-        BOOST_TEST_MESSAGE(name << ": on the patch from " << p.start << " m (" << (c == c_f ? "front" : "rear") << ") lean up to " << deg(lean_on) << " deg");
-        BOOST_TEST(deg(lean_on) >= kPatchLeanDeg, name << ": patch from " << p.start << " m");
-      }
-    }
+    test::check_patches_met_leaning(name, s, truth, kPatchLeanDeg);
   }
 }

@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <limits>
 #include <set>
 #include <string>
@@ -19,9 +18,10 @@
 #include "danger_ninth_set_safe3.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "safe_run_check.hpp"
 #include "scenario_inputs.hpp"
 #include "set_numbers.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -58,11 +58,7 @@ struct OwnBand {
 // Each [[input]] of a file in order: its input, start and duration as frozen [s] and its frozen value [N m]. Every
 // torque was measured at 0.9 and 1.1 of it (a file's torques all together), so the file's lies within kTorqueBand of
 // it; a value of 0 (the bars let go) is pinned exactly.
-struct Action {
-  int input;
-  double at_s, duration_s;
-  double value_Nm;
-};
+using Action = test::FrozenAction;  // input, at_time and duration [s], value [N m] (tests/support/set_part_check.hpp)
 constexpr double kTorqueBand = 0.1;
 
 // What the file's novelty does on the plant: the file with it removed (remove) either falls (falls) or moves the
@@ -171,14 +167,7 @@ const std::vector<Run> kRuns = {
      {Removal::patches, false, false, -0.248}},
 };
 
-// The frictions of a file other than the dry road's 1 (road and patches).
-std::vector<double> frictions_other_than_1(const rider::Scenario& s) {
-  std::vector<double> f;
-  if (s.road.friction != 1.0) f.push_back(s.road.friction);
-  for (const auto& p : s.road.patches)
-    if (p.friction != 1.0) f.push_back(p.friction);
-  return f;
-}
+using test::frictions_other_than_1;  // road and patches, 1 left out
 
 // The point-mass lean [rad] of the path at v0: atan(a / g), a the path's peak lateral acceleration |offset| c / T^2
 // (docs/scenario_file.md: T the lane change's duration or half the slalom's period; the quintic's max |S''| c =
@@ -190,9 +179,7 @@ double point_mass_lean(const rider::Scenario& s) {
   return std::atan(a / s.vehicle.g);
 }
 double deg(double rad) { return rad * units::kRadToDeg; }
-rider::Scenario load(const std::string& name) {
-  return rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-}
+rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
 }  // namespace
 
 // Thresholds of the plant checks (the figures this test prints on the frozen files; docs/danger_history.md, "Safe runs,
@@ -212,34 +199,23 @@ constexpr double kEachWay = 0.5, kLaneEnd = 0.75, kPatchLeanDeg = 5.0;
 constexpr double kWalkLoKph = 10.0, kWalkHiKph = 12.0, kSlowKph = 24.0;
 
 BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
-  std::set<std::string> names;
-  for (const Run& r : kRuns) names.insert(r.name);
-  BOOST_TEST((names == test::kNinthSafe3));
-  BOOST_TEST(names.size() == 17u);
+  test::check_part_list(test::table_names(kRuns), test::kNinthSafe3, 17u);
   // Every speed of the part has three decimals ending in 8 and every friction other than 1 five ending in 8 (docs/
   // danger_history.md, "A ninth fresh held-out set (2026-12-18)"); no seen run has such a number (checked here against
   // every file outside the part), and no two runs of the part share a speed.
-  std::set<long> seen_speeds, seen_frictions;  // km/h times 1000, friction times 1e5, of every file outside the part
-  std::size_t seen = 0;
-  for (const char* dir : {"scenarios/danger", "scenarios/danger_retired"})
-    for (const auto& f : std::filesystem::directory_iterator(test::source_path(dir))) {
-      if (f.path().extension() != ".toml" || test::kNinthSafe3.count(f.path().stem().string())) continue;
-      const rider::Scenario s = rider::load_scenario(f.path().string());
-      ++seen;
-      seen_speeds.insert(std::lround(3600.0 * s.speed));
-      for (const double mu : frictions_other_than_1(s)) seen_frictions.insert(std::lround(1e5 * mu));
-    }
-  BOOST_TEST(seen >= 493u);  // the 493 runs seen (290 in scenarios/danger, 203 retired) at least
+  // km/h times 1000, friction times 1e5, of every file outside the part (tests/support/set_part_check.hpp)
+  const test::SeenNumbers seen = test::seen_numbers(test::kNinthSafe3);
+  BOOST_TEST(seen.runs >= 493u);  // the 493 runs seen (290 in scenarios/danger, 203 retired) at least
   std::set<long> part_speeds;
   for (const Run& r : kRuns) {
     const rider::Scenario s = load(r.name);
     const long v = std::lround(3600.0 * s.speed);
     BOOST_TEST(test::last_decimal_is(3.6 * s.speed, 3, 8), r.name << ": " << 3.6 * s.speed << " km/h");
-    BOOST_TEST(!seen_speeds.count(v), r.name << ": a speed of a seen run");
+    BOOST_TEST(!seen.speeds.count(v), r.name << ": a speed of a seen run");
     BOOST_TEST(part_speeds.insert(v).second, r.name << ": a speed of another run of the part");
     for (const double mu : frictions_other_than_1(s)) {
       BOOST_TEST(test::last_decimal_is(mu, 5, 8), r.name << ": friction " << mu);
-      BOOST_TEST(!seen_frictions.count(std::lround(1e5 * mu)), r.name << ": friction " << mu << " of a seen run");
+      BOOST_TEST(!seen.frictions.count(std::lround(1e5 * mu)), r.name << ": friction " << mu << " of a seen run");
     }
   }
 }
@@ -249,33 +225,20 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_and_its_novelty_act
     const std::string name = r.name;
     const rider::Scenario s = load(name);
     // --- The file as frozen.
-    BOOST_TEST(s.danger.held_out, name);
-    BOOST_TEST(s.danger.expect == "safe", name);
+    test::check_split(name, s, test::Split::held_out, "safe");
     BOOST_TEST(s.duration <= (r.kind == Kind::mixed ? 20.0 : 8.0), name);  // runs of 4..8 s, the mixed ride <= 20 s
     const bool lane = r.kind == Kind::lane_change;
     BOOST_TEST((s.type == (lane ? io::ManoeuvreType::lane_change : io::ManoeuvreType::slalom)), name);
     if (lane) BOOST_TEST((s.lane_change.shape == io::LaneChangeShape::quintic), name);
-    for (const test::InputBand& b : r.bands) {
-      const double x = test::scenario_input(s, b.key);
-      BOOST_TEST((x >= b.lo - 1e-9 && x <= b.hi + 1e-9), name << ": " << test::input_key_name(b.key) << " = " << x << " outside [" << b.lo << ", " << b.hi << "]");
-    }
+    test::check_in_bands(name, s, r.bands, 1e-9);
     for (const OwnBand& b : r.own) {
       const double x = own_input(s, b.key);
       BOOST_TEST((x >= b.lo - 1e-9 && x <= b.hi + 1e-9), name << ": " << own_name(b.key) << " = " << x << " outside [" << b.lo << ", " << b.hi << "]");
     }
-    BOOST_TEST_REQUIRE(s.input_events.size() == r.actions.size(), name << ": the actions");
-    for (std::size_t i = 0; i < r.actions.size(); ++i) {
-      const io::InputEvent& a = s.input_events[i];
-      const Action& x = r.actions[i];
-      BOOST_TEST(a.input == x.input, name << ": action " << i);
-      // The loader stores the station v0 at_time; at_time and duration are written to 0.05 s: 1e-9 is rounding only.
-      BOOST_TEST(std::abs(a.station - s.speed * x.at_s) < 1e-9, name << ": action " << i << " at " << a.station << " m");
-      BOOST_TEST(std::abs(a.duration - x.duration_s) < 1e-9, name << ": action " << i << " lasts " << a.duration << " s");
-      BOOST_TEST(std::abs(a.value - x.value_Nm) <= kTorqueBand * std::abs(x.value_Nm) + 1e-9, name << ": action " << i << " = " << a.value << " N m");
-    }
+    test::check_frozen_actions(name, s, r.actions, kTorqueBand);
     const double off = lane ? s.lane_change.offset : s.slalom.offset;
     BOOST_TEST(std::copysign(1.0, off) == r.side, name << ": offset " << off);  // a mirrored file fails here
-    BOOST_TEST((name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0) == (r.side < 0), name);
+    BOOST_TEST(test::named_right(name) == (r.side < 0), name);
 
     // --- The plant's truth.
     const test::Truth truth = test::plant_truth(s);
@@ -285,10 +248,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_and_its_novelty_act
     BOOST_TEST(rec.samples.back().t >= s.duration - 1.0 / s.sample_rate, name);  // ran to its end
     // No tyre past its peak at any sample and no wheel locked (kappa <= -0.9, rear_lock's threshold): the runs are
     // hard by their transient, not by a slide.
-    BOOST_TEST(std::count(e.saturated_f.begin(), e.saturated_f.end(), true) == 0, name);
-    BOOST_TEST(std::count(e.saturated_r.begin(), e.saturated_r.end(), true) == 0, name);
-    const test::SlipExtremes slips = test::slip_extremes(rec, std::numeric_limits<double>::infinity());
-    BOOST_TEST((slips.kf_min > -0.9 && slips.kr_min > -0.9), name << ": kappa down to " << std::min(slips.kf_min, slips.kr_min));
+    test::check_no_slide(name, truth);
     double to_left = 0.0, to_right = 0.0;  // [rad] the largest lean to the left (phi < 0) and to the right
     double first = 0.0;                    // [rad] the first lean past kEachWay of the path's
     double u_f = 0.0, u_r = 0.0;           // [-] the largest utilisations
@@ -313,17 +273,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_and_its_novelty_act
     }
     if (3.6 * s.speed < kWalkHiKph) BOOST_TEST((v_lo >= kWalkLoKph && v_hi <= kWalkHiKph), name << ": not at a walking pace");
     else if (3.6 * s.speed < kSlowKph) BOOST_TEST(v_hi < kSlowKph, name);
-    const int c_f = test::extra_column(rec, "road_mu_f"), c_r = test::extra_column(rec, "road_mu_r");
-    for (const auto& p : s.road.patches) {
-      BOOST_TEST_REQUIRE((c_f >= 0 && c_r >= 0));
-      for (const int c : {c_f, c_r}) {
-        double lean_on = -1.0;  // [rad] the largest |phi| with the wheel on the patch's own friction (-1: never on it)
-        for (const auto& x : rec.samples)
-          if (std::abs(x.extras(c) - p.friction) < 1e-9) lean_on = std::max(lean_on, std::abs(x.Z[ix::phi]));
-        BOOST_TEST_MESSAGE(name << ": on the patch from " << p.start << " m (" << (c == c_f ? "front" : "rear") << ") leaning up to " << deg(lean_on) << " deg");
-        BOOST_TEST(deg(lean_on) >= kPatchLeanDeg, name << ": the patch from " << p.start << " m");
-      }
-    }
+    test::check_patches_met_leaning(name, s, truth, kPatchLeanDeg);
 
     // --- What acts: the file without its novelty (docs/danger_history.md, "Safe runs, third part", the table's "what acts").
     const test::Truth bare = test::plant_truth(without(s, r.novelty.remove));

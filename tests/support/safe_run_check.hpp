@@ -8,6 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
+#include <limits>
 #include <string>
 
 #include "moto/estimator/units.hpp"
@@ -33,6 +35,33 @@ inline void check_safe_lean(const std::string& name, const rider::Scenario& s, i
     BOOST_TEST(phi_top * side > 0.0, name << ": leaned to the wrong side");
     const double mu_y = s.road.friction * std::min(s.vehicle.front_wheel.mfmc.pdy1, s.vehicle.rear_wheel.mfmc.pdy1);
     BOOST_TEST(std::abs(phi_top) < std::atan(mu_y), name);
+  }
+}
+
+/// No slide: no tyre past its peak at any sample and no wheel locked (kappa <= -0.9, rear_lock's threshold), for the
+/// runs hard by their transient, not by a slide.
+inline void check_no_slide(const std::string& name, const Truth& t) {
+  BOOST_TEST(std::count(t.e.saturated_f.begin(), t.e.saturated_f.end(), true) == 0, name);
+  BOOST_TEST(std::count(t.e.saturated_r.begin(), t.e.saturated_r.end(), true) == 0, name);
+  const SlipExtremes slips = slip_extremes(t.rec, std::numeric_limits<double>::infinity());
+  BOOST_TEST((slips.kf_min > -0.9 && slips.kr_min > -0.9), name << ": kappa down to " << std::min(slips.kf_min, slips.kr_min));
+}
+
+/// Both wheels cross each of the file's patches leaning min_lean_deg or more: the patch is met in the transient, not
+/// upright. A wheel is on a patch at the samples where the friction under it is the patch's own (to 1e-9: past its
+/// edge); a wheel never on it fails (its lean counted -1 rad).
+inline void check_patches_met_leaning(const std::string& name, const rider::Scenario& s, const Truth& t, double min_lean_deg) {
+  const int c_f = extra_column(t.rec, "road_mu_f"), c_r = extra_column(t.rec, "road_mu_r");
+  for (const auto& p : s.road.patches) {
+    BOOST_TEST_REQUIRE((c_f >= 0 && c_r >= 0));
+    for (const int c : {c_f, c_r}) {
+      double lean_on = -1.0;  // [rad] the largest |phi| with the wheel on the patch (-1: never on it)
+      for (const auto& x : t.rec.samples)
+        if (std::abs(x.extras(c) - p.friction) < 1e-9) lean_on = std::max(lean_on, std::abs(x.Z[ix::phi]));
+      BOOST_TEST_MESSAGE(name << ": on the patch from " << p.start << " m (" << (c == c_f ? "front" : "rear") << ") leaning up to "
+                              << lean_on * units::kRadToDeg << " deg");
+      BOOST_TEST(lean_on * units::kRadToDeg >= min_lean_deg, name << ": the patch from " << p.start << " m");
+    }
   }
 }
 

@@ -114,6 +114,29 @@ inline std::vector<io::InputEvent> actions_on(const rider::Scenario& s, int i) {
   return out;
 }
 
+/// An [[input]] action as a file was frozen with: its input (iu index), at_time and duration [s], value [N m].
+struct FrozenAction {
+  int input;
+  double at_s, duration_s;
+  double value_Nm;
+};
+/// The file's actions are the frozen ones, in order: the same inputs, at_time and duration to 1e-9 s (the loader stores
+/// the station v0 at_time; both are written to 0.05 s, so 1e-9 is rounding only), the value within torque_band of
+/// |value| (the band each torque was measured at, a fraction) plus 1e-9. A file with another count ends the test case.
+inline void check_frozen_actions(const std::string& name, const rider::Scenario& s, const std::vector<FrozenAction>& actions,
+                                 double torque_band) {
+  BOOST_TEST_REQUIRE(s.input_events.size() == actions.size(), name << ": the actions");
+  for (std::size_t i = 0; i < actions.size(); ++i) {
+    const io::InputEvent& a = s.input_events[i];
+    const FrozenAction& x = actions[i];
+    BOOST_TEST(a.input == x.input, name << ": action " << i);
+    BOOST_TEST(std::abs(a.station - s.speed * x.at_s) < 1e-9, name << ": action " << i << " at " << a.station << " m");
+    BOOST_TEST(std::abs(a.duration - x.duration_s) < 1e-9, name << ": action " << i << " lasts " << a.duration << " s");
+    BOOST_TEST(std::abs(a.value - x.value_Nm) <= torque_band * std::abs(x.value_Nm) + 1e-9,
+               name << ": action " << i << " = " << a.value << " N m, frozen " << x.value_Nm);
+  }
+}
+
 /// A file's frictions other than 1: the road's and its patches'.
 inline std::vector<double> frictions_other_than_1(const rider::Scenario& s) {
   std::vector<double> f;
