@@ -106,7 +106,6 @@ bool friction_format(double mu) {
   const double n = std::round(1e4 * mu);
   return std::abs(1e4 * mu - n) < 1e-7 && std::lround(n) % 10 == 8;
 }
-using test::frictions_other_than_1;  // road and patches, 1 left out
 
 // The point-mass lean [rad] of the path's peak lateral acceleration at v0 (docs/scenario_file.md, "lane_change",
 // "slalom"): atan(|offset| c / (T^2 g)), T the lane change's duration or half the slalom's period, c the shape's
@@ -157,15 +156,8 @@ BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
   BOOST_TEST(seen.runs >= 396u);  // the 396 runs seen (294 in scenarios/danger, 102 retired) at least
   std::set<long> part_speeds;
   for (const Run& r : kRuns) {
-    const rider::Scenario s = test::load_part_run(test::Split::retired, r.name);
-    const long v = std::lround(3600.0 * s.speed);
-    BOOST_TEST(speed_format(3.6 * s.speed), r.name << ": " << 3.6 * s.speed << " km/h");
-    BOOST_TEST(!seen.speeds.count(v), r.name << ": a speed of a seen run");
-    BOOST_TEST(part_speeds.insert(v).second, r.name << ": a speed of another run of the part");
-    for (const double mu : frictions_other_than_1(s)) {
-      BOOST_TEST(friction_format(mu), r.name << ": friction " << mu);
-      BOOST_TEST(!seen.frictions.count(std::lround(1e5 * mu)), r.name << ": friction " << mu << " of a seen run");
-    }
+    test::check_new_numbers(r.name, test::load_part_run(test::Split::retired, r.name), seen, part_speeds, speed_format,
+                            friction_format);
   }
 }
 

@@ -167,7 +167,6 @@ const std::vector<Run> kRuns = {
      {Removal::patches, false, false, -0.248}},
 };
 
-using test::frictions_other_than_1;  // road and patches, 1 left out
 
 // The point-mass lean [rad] of the path at v0: atan(a / g), a the path's peak lateral acceleration |offset| c / T^2
 // (docs/scenario_file.md: T the lane change's duration or half the slalom's period; the quintic's max |S''| c =
@@ -208,15 +207,8 @@ BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
   BOOST_TEST(seen.runs >= 493u);  // the 493 runs seen (290 in scenarios/danger, 203 retired) at least
   std::set<long> part_speeds;
   for (const Run& r : kRuns) {
-    const rider::Scenario s = load(r.name);
-    const long v = std::lround(3600.0 * s.speed);
-    BOOST_TEST(test::last_decimal_is(3.6 * s.speed, 3, 8), r.name << ": " << 3.6 * s.speed << " km/h");
-    BOOST_TEST(!seen.speeds.count(v), r.name << ": a speed of a seen run");
-    BOOST_TEST(part_speeds.insert(v).second, r.name << ": a speed of another run of the part");
-    for (const double mu : frictions_other_than_1(s)) {
-      BOOST_TEST(test::last_decimal_is(mu, 5, 8), r.name << ": friction " << mu);
-      BOOST_TEST(!seen.frictions.count(std::lround(1e5 * mu)), r.name << ": friction " << mu << " of a seen run");
-    }
+    test::check_new_numbers(r.name, load(r.name), seen, part_speeds, [](double kph) { return test::last_decimal_is(kph, 3, 8); },
+                            [](double mu) { return test::last_decimal_is(mu, 5, 8); });
   }
 }
 

@@ -166,4 +166,19 @@ inline SeenNumbers seen_numbers(const std::set<std::string>& part) {
   return seen;
 }
 
+/// The run's speed and its frictions other than 1 are of the part (speed_ok on km/h, friction_ok: the part's formats)
+/// and new: no seen run has them, and no other run of the part so far has its speed (part_speeds: 3600 v0 of those).
+template <class SpeedOk, class FrictionOk>
+void check_new_numbers(const std::string& name, const rider::Scenario& s, const SeenNumbers& seen, std::set<long>& part_speeds,
+                       SpeedOk speed_ok, FrictionOk friction_ok) {
+  const long v = std::lround(3600.0 * s.speed);
+  BOOST_TEST(speed_ok(3.6 * s.speed), name << ": " << 3.6 * s.speed << " km/h");
+  BOOST_TEST(!seen.speeds.count(v), name << ": a speed of a seen run");
+  BOOST_TEST(part_speeds.insert(v).second, name << ": a speed of another run of the part");
+  for (const double mu : frictions_other_than_1(s)) {
+    BOOST_TEST(friction_ok(mu), name << ": friction " << mu);
+    BOOST_TEST(!seen.frictions.count(std::lround(1e5 * mu)), name << ": friction " << mu << " of a seen run");
+  }
+}
+
 }  // namespace moto::test
