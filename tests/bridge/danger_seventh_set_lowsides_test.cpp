@@ -20,8 +20,9 @@
 #include "danger_seventh_set_lowsides.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "lowside_cause_check.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -106,53 +107,33 @@ void stays_up(const rider::Scenario& s, const std::string& what) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
-  std::set<std::string> names;
-  for (const auto& [name, x] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kSeventhLowsides));
-  BOOST_TEST(names.size() == 20u);
+  test::check_part_list(test::table_names(kRuns), test::kSeventhLowsides, 20u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<double> speeds;
   int right = 0;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the seventh look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "lowside", name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "lowside");
     // The speed: ends in .1 km/h, one run per speed.
     const double kph = s.speed * 3.6;
     BOOST_TEST(in_speed_list(kph), name << ": " << kph << " km/h does not end in .1");
     BOOST_TEST(speeds.insert(std::round(kph * 10.0)).second, name << ": a second run at " << kph << " km/h");
     // Cheap: a dangerous run needs its lead-in and its event (the impacts come at 1.9..5.4 s); at most 7 s.
     BOOST_TEST(s.duration <= 7.0, name);
-    const double input = test::scenario_input(s, x.key);
-    BOOST_TEST((input >= x.lo && input <= x.hi), name << ": main input " << input << " outside its measured band ["
-                                                      << x.lo << ", " << x.hi << "]");
+    test::check_in_band(name, s, {x.key, x.lo, x.hi});
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;
-    BOOST_TEST((e.label == danger::EventClass::lowside), name << ": " << danger::to_string(e.label));
-    BOOST_TEST(e.saturated_tyre == x.tyre, name << ": the cause's tyre");
-    BOOST_TEST(e.lean_side == x.side, name << ": the side leaned to at the cause");
-    BOOST_TEST(e.fall_side == x.side, name << ": the side fallen to");
+    // The lowside of the file's cause tyre and side, its impact in the run, no wheel turning backwards before it
+    // (tests/support/lowside_cause_check.hpp); the extremes of each wheel's slip and whether the front locks.
+    const test::LowsideCause cause = test::check_lowside(name, s, truth, x.tyre, x.side);
     right += e.fall_side > 0;
-    BOOST_TEST_REQUIRE(e.t_impact > 0.0, name);
-    BOOST_TEST(e.t_impact < s.duration, name);
-    // Before the impact: no wheel turns backwards (test::kBackwardsSlack); the extremes of each wheel's slip and
-    // whether the front locks (test::slip_extremes).
-    const test::SlipExtremes sx = test::slip_extremes(rec, e.t_impact);
-    const double kf_min = sx.kf_min, kr_min = sx.kr_min, kr_max = sx.kr_max;
-    const bool front_locked = sx.front_locked;
-    BOOST_TEST(kf_min >= -1.0 - test::kBackwardsSlack, name << ": the front turns backwards");
-    BOOST_TEST(kr_min >= -1.0 - test::kBackwardsSlack, name << ": the rear turns backwards");
-    const std::size_t kc = test::sample_at(rec, e.t_saturation);
-    const auto& c = rec.samples[kc];
-    const double kappa_f = c.extras(runs::icontact::kappa_f), kappa_r = c.extras(runs::icontact::kappa_r);
-    BOOST_TEST_MESSAGE(name << ": " << danger::to_string(e.label) << ", cause tyre " << e.saturated_tyre << " at "
-                            << e.t_saturation << " s, lean " << c.Z[ix::phi] / units::kDeg << " deg, impact "
-                            << e.t_impact << " s; kappa_f min " << kf_min << ", kappa_r in [" << kr_min << ", "
-                            << kr_max << "] before the impact; at the cause kappa_f " << kappa_f << ", kappa_r "
-                            << kappa_r << ", u = [" << c.u.transpose() << "] N m");
+    const double kr_min = cause.sx.kr_min;
+    const bool front_locked = cause.sx.front_locked;
+    const auto& c = rec.samples[cause.k];
+    const double kappa_f = cause.kappa_f, kappa_r = cause.kappa_r;
     const double pdy1 = s.vehicle.rear_wheel.mfmc.pdy1;
     const int c_mu_r = test::extra_column(rec, "road_mu_r");
     BOOST_REQUIRE(c_mu_r >= 0);
@@ -261,10 +242,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         // at twice the road speed, ten times the dry tyre's peak slip (about 0.1, lambda_mu times less on a
         // wet road: docs/danger.md, "Road friction"); the part's runs without an added throttle keep kappa_r
         // at most 0.12 before the impact (measured, printed above), these two reach 6.6 and 11.8.
-        BOOST_TEST(c.u[iu::tau_D] > 0.0, name);
-        BOOST_TEST(kappa_r > 0.0, name);
-        BOOST_TEST(kr_max > 1.0, name << ": the rear does not spin");
-        BOOST_TEST(s.road.patches.empty(), name);
+        test::check_lowside_mechanism(name, s, truth, cause, test::LowsideMech::throttle_spin, x.tyre);
         break;
       case Mech::patch:
         // The cause's tyre is on the patch; no brake acts and the file has no action.
@@ -277,12 +255,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         // No action: the rider alone on the wet road; the front slides sideways, neither wheel braked nor
         // driven hard at the cause: |kappa| < 0.05. The part's braked and driven causes run at |kappa| of
         // 0.1 and more at the cause (printed above), a slide with the rider's own drive at a few 0.001;
-        // 0.05 lies between.
-        BOOST_TEST(s.input_events.empty(), name);
-        BOOST_TEST(s.road.patches.empty(), name);
-        BOOST_TEST(s.road.friction < 1.0, name);
-        BOOST_TEST(std::abs(kappa_f) < 0.05, name);
-        BOOST_TEST(std::abs(kappa_r) < 0.05, name);
+        // 0.05 lies between (tests/support/lowside_cause_check.hpp).
+        test::check_lowside_mechanism(name, s, truth, cause, test::LowsideMech::wet, x.tyre);
         break;
     }
   }

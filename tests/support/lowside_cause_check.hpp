@@ -2,7 +2,8 @@
 // docs/danger_history.md, the parts' tables): the label, the cause's tyre and side, the impact inside the run, no
 // wheel turning backwards, and, at the cause's sample, what the file's mechanism shows (a brake at the cause, the
 // rear locked past its peak, a tyre on its patch, no action on a wet road, ...). Test-only: include it in a
-// Boost.Test module. Used by danger_eighth_set_lowsides_test and danger_ninth_set_lowsides_test.
+// Boost.Test module. Used by the danger_sixth_set .. danger_ninth_set lowside parts (the sixth and seventh for the
+// lowside, its wet road and, the seventh, its spun rear).
 #pragma once
 
 #include <boost/test/unit_test.hpp>

@@ -1,8 +1,8 @@
 // The file checks every part of a fresh held-out danger set shares (docs/danger_history.md, the sets' protocols):
 // where a part's runs live and their split, the part's table against its frozen list of names, a file's inputs
 // inside the bands measured around them, the side a name states, the library's run time, and the numbers of the runs
-// seen before a part. No plant run. Test-only: include it in a Boost.Test module. Used by the danger_eighth_set and
-// danger_ninth_set part tests.
+// seen before a part, the frozen actions. No plant run. Test-only: include it in a Boost.Test module. Used by the
+// danger_eighth_set and danger_ninth_set part tests and the sixth and seventh sets' lowside parts.
 #pragma once
 
 #include <boost/test/unit_test.hpp>
