@@ -15,7 +15,7 @@
 #include "danger_fifth_set_highsides.hpp"
 #include "plant_truth.hpp"
 #include "rear_regrip_check.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -137,7 +137,7 @@ BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    const rider::Scenario s = test::load_part_run(test::Split::tuning, name);
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;

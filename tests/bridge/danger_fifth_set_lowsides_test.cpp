@@ -15,7 +15,7 @@
 
 #include "danger_fifth_set_lowsides.hpp"
 #include "plant_truth.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -88,9 +88,7 @@ double main_input(const rider::Scenario& s, Key key) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
-  std::set<std::string> names;
-  for (const auto& [name, x] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kFifthLowsidesAndFalls));
+  test::check_part_list(test::table_names(kRuns), test::kFifthLowsidesAndFalls);
   int lowsides = 0, falls = 0;
   for (const auto& [name, x] : kRuns) (x.label == C::lowside ? lowsides : falls) += 1;
   BOOST_TEST(lowsides == 13);
@@ -100,7 +98,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
+    const rider::Scenario s = test::load_part_run(test::Split::tuning, name);
     BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
     const double input = main_input(s, x.key);
     BOOST_TEST((input >= x.lo && input <= x.hi), name << ": main input " << input << " outside its measured band ["

@@ -16,7 +16,7 @@
 #include "danger_fifth_set_safe_first.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -118,9 +118,8 @@ BOOST_AUTO_TEST_CASE(the_list_is_the_files) {
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   for (const auto& [name, band] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
-    BOOST_TEST(s.danger.expect == "safe", name);
+    const rider::Scenario s = test::load_part_run(test::Split::tuning, name);
+    test::check_split(name, s, test::Split::tuning, "safe");
     // The part's speed class (docs/danger_history.md, "A fifth fresh held-out set (2026-12-16)"): twice the speed
     // in km/h is 0 or 1 modulo 4, in 0.5 km/h steps (so that no held-out safe run of the other half
     // shares it). 1e-6 km/h: the m/s the loader stores, converted back.

@@ -16,7 +16,7 @@
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -76,16 +76,13 @@ double lean_max(const runs::RunRecord& rec) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
-  std::set<std::string> names;
-  for (const auto& [name, run] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kFifthSafeSecond));
+  test::check_part_list(test::table_names(kRuns), test::kFifthSafeSecond);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   for (const auto& [name, run] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
-    BOOST_TEST(s.danger.expect == "safe", name);
+    const rider::Scenario s = test::load_part_run(test::Split::tuning, name);
+    test::check_split(name, s, test::Split::tuning, "safe");
     // Safe runs last at most 8 s, the one mixed run at most 20 s (docs/danger_history.md, "A fifth fresh held-out set").
     BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 20.0 : 8.0), name);
     for (const Band& b : run.bands) {

@@ -18,7 +18,7 @@
 #include "danger_seventh_set_falls.hpp"
 #include "plant_truth.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -85,7 +85,7 @@ bool in_speed_list(double kph) {
 }
 
 rider::Scenario load(const std::string& name) {
-  return rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+  return test::load_part_run(test::Split::retired, name);
 }
 
 }  // namespace
@@ -93,10 +93,7 @@ rider::Scenario load(const std::string& name) {
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   // The part's names (tests/bridge/danger_seventh_set_falls.hpp) are exactly the runs checked here: 18 falls, at 18
   // speeds ending in .4, no two at one speed, each run at most 7 s long (a fall needs its lead-in and its event only).
-  std::set<std::string> names;
-  for (const auto& [name, x] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kSeventhFalls));
-  BOOST_TEST(names.size() == 18u);
+  test::check_part_list(test::table_names(kRuns), test::kSeventhFalls, 18u);
   std::set<double> speeds;
   int left = 0, right = 0;
   for (const auto& [name, x] : kRuns) {
@@ -116,9 +113,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
   for (const auto& [name, x] : kRuns) {
     const rider::Scenario s = load(name);
-    const double input = test::scenario_input(s, x.key);
-    BOOST_TEST((input >= x.lo && input <= x.hi),
-               name << ": main input " << input << " outside its measured band [" << x.lo << ", " << x.hi << "]");
+    const double input = test::check_in_band(name, s, {x.key, x.lo, x.hi});
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;

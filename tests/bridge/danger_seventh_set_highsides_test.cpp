@@ -18,7 +18,7 @@
 #include "plant_truth.hpp"
 #include "rear_regrip_check.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -102,10 +102,7 @@ double first_side(const rider::Scenario& s) {
 BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
   // The part's names (tests/bridge/danger_seventh_set_highsides.hpp) are exactly the runs checked here, each at its own
   // speed.
-  std::set<std::string> names;
-  for (const auto& [name, x] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kSeventhHighsides));
-  BOOST_TEST(names.size() == 12u);
+  test::check_part_list(test::table_names(kRuns), test::kSeventhHighsides, 12u);
 }
 
 BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
@@ -114,9 +111,8 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
   // frozen values and inside the bands measured on the plant.
   std::set<double> speeds;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the seventh look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "highside", name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "highside");
     const double kph = test::scenario_input(s, InputKey::speed_kph);
     const long tenths = std::lround(kph * 10.0);
     BOOST_TEST(std::abs(kph * 10.0 - tenths) <= 1e-6, name << ": " << kph << " km/h has more than one decimal");
@@ -161,7 +157,7 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
 
 BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;

@@ -19,7 +19,7 @@
 #include "plant_truth.hpp"
 #include "set_numbers.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -128,18 +128,14 @@ const char* fig_name(Fig f) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
-  std::set<std::string> names;
-  for (const auto& [name, run] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kSeventhSafeFirst));
-  BOOST_TEST(names.size() == 17u);
+  test::check_part_list(test::table_names(kRuns), test::kSeventhSafeFirst, 17u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;  // [0.1 km/h]
   for (const auto& [name, run] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the seventh look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "safe", name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     // The part's speeds end in .6 km/h, one run per speed; its frictions other than the dry road's 1 have three
     // decimals ending in 6 (docs/danger_history.md, "A seventh fresh held-out set (2026-12-17)").
     const double kph = s.speed * 3.6;
@@ -163,7 +159,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       BOOST_TEST((mu2 >= 0.186 && mu2 <= 0.246), name << ": the second patch's friction " << mu2 << " outside [0.186, 0.246]");
     }
     // The side the name states: "_right" a right turn, a turn without it a left one, else straight.
-    const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
+    const bool right = test::named_right(name);
     if (s.type == io::ManoeuvreType::turn)
       BOOST_TEST(s.turn.direction == (right ? -1 : 1), name << ": the turn's direction");
     else
@@ -243,7 +239,7 @@ BOOST_AUTO_TEST_CASE(the_features_that_make_runs_new_are_in_their_files) {
   // File facts only (no plant run): what each file's "what is new" rests on (docs/danger_history.md, "A seventh fresh
   // held-out set (2026-12-17)", "Safe runs, first part").
   const auto load = [](const std::string& name) {
-    return rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    return test::load_part_run(test::Split::retired, name);
   };
   // The grabs: one front brake action reaching its value in 0.05 s (every tuning hard stop ramps over 0.2 s).
   for (const std::string name : {"safe_brake_grab_118p6kph", "safe_brake_grab_wet_62p6kph"}) {

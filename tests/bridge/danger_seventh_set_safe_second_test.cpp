@@ -18,7 +18,7 @@
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -127,18 +127,14 @@ bool friction_digit_2(double mu) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
-  std::set<std::string> names;
-  for (const auto& [name, run] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kSeventhSafeSecond));
-  BOOST_TEST(names.size() == 17u);
+  test::check_part_list(test::table_names(kRuns), test::kSeventhSafeSecond, 17u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;  // [0.1 km/h]
   for (const auto& [name, run] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the seventh look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "safe", name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
     // The part's speed digit .2, one run per speed. 1e-6 km/h: the m/s the loader stores, converted back.
     const double kph = s.speed * 3.6;
@@ -158,7 +154,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
                  name << ": " << test::input_key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
     }
     // The side the name states: "_right" turns right (direction -1, phi > 0, docs/scenario_file.md), else left.
-    const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
+    const bool right = test::named_right(name);
     const int side = right ? 1 : -1;
     BOOST_TEST(s.turn.direction == -side, name << ": the turn's direction");
 

@@ -20,6 +20,7 @@
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
 #include "scenario_inputs.hpp"
+#include "set_part_check.hpp"
 #include "test_paths.hpp"
 
 using namespace moto;
@@ -178,10 +179,7 @@ constexpr double kLeanMax = 0.85, kLeanBoth = 0.5, kReach = 0.9, kLane = 0.3, kS
 constexpr double kDecelPerNm = 4e-4, kGainPerNms = 3e-3, kPatchLeanDeg = 5.0, kMixedDrop = 1.2;
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
-  std::set<std::string> names;
-  for (const auto& [name, run] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kSeventhSafeThird));
-  BOOST_TEST(names.size() == 17u);
+  test::check_part_list(test::table_names(kRuns), test::kSeventhSafeThird, 17u);
 }
 
 BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictions) {
@@ -196,7 +194,7 @@ BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictio
     return f;
   };
   for (const auto& name : test::kSeventhSafeThird) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
     speeds.insert(std::lround(3600.0 * s.speed));
     for (const double f : frictions_of(s))
       if (f != 1.0) frictions.insert(std::lround(1e5 * f));
@@ -218,9 +216,8 @@ BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictio
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;
   for (const auto& [name, run] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the seventh look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "safe", name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     BOOST_TEST(ends_in(s.speed * 3.6, 10.0, 8), name << ": " << s.speed * 3.6 << " km/h does not end in .8");
     BOOST_TEST(speeds.insert(std::lround(36.0 * s.speed)).second, name << ": a speed of another run of the part");
     BOOST_TEST((s.road.friction == 1.0 || ends_in(s.road.friction, 1000.0, 8)), name);
@@ -272,7 +269,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     // Before it the 17 runs lean to the other side by 4e-15 deg at most (printed: the path follower leans straight
     // into the swing); a mirrored run's first large lean is to the other side.
     BOOST_TEST(std::copysign(1.0, off) == kSide.at(name), name << ": offset " << off << " m on the other side");
-    BOOST_TEST((name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0) == (off < 0.0), name);
+    BOOST_TEST(test::named_right(name) == (off < 0.0), name);
     if (run.kind == Kind::lane_change)
       BOOST_TEST(((s.lane_change.shape == io::LaneChangeShape::cosine) == (kCosine.count(name) == 1)), name << ": the shape");
     double phi_first = 0.0, phi_opposite = 0.0;  // [rad] the first lean past kLeanBoth of the path's; the largest before it on the other side

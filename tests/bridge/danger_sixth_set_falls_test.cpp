@@ -18,7 +18,7 @@
 #include "danger_sixth_set_falls.hpp"
 #include "plant_truth.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -93,16 +93,12 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   // The part's names (tests/bridge/danger_sixth_set_falls.hpp) are exactly the runs checked here: 17
   // falls (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)"), at 17 speeds of the part's list,
   // no two at one speed, each run at most 7 s long (a fall needs its lead-in and its event only).
-  std::set<std::string> names;
-  for (const auto& [name, x] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kSixthFalls));
-  BOOST_TEST(names.size() == 17u);
+  test::check_part_list(test::table_names(kRuns), test::kSixthFalls, 17u);
   std::set<double> speeds;
   int left = 0, right = 0;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the sixth look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "fall", name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "fall");
     BOOST_TEST(in_speed_list(s.speed * 3.6), name << ": " << s.speed * 3.6 << " km/h is not in the part's list");
     BOOST_TEST(speeds.insert(s.speed).second, name << ": a speed of another run of the part");
     BOOST_TEST(s.duration <= 7.0, name);
@@ -115,10 +111,8 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    const double input = test::scenario_input(s, x.key);
-    BOOST_TEST((input >= x.lo && input <= x.hi),
-               name << ": main input " << input << " outside its measured band [" << x.lo << ", " << x.hi << "]");
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    const double input = test::check_in_band(name, s, {x.key, x.lo, x.hi});
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;

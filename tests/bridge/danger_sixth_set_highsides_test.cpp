@@ -18,7 +18,7 @@
 #include "moto/estimator/state.hpp"
 #include "plant_truth.hpp"
 #include "rear_regrip_check.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -91,10 +91,7 @@ const io::InputEvent& rear_brake(const rider::Scenario& s) {
 BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
   // The part's names (tests/bridge/danger_sixth_set_highsides.hpp) are exactly the runs checked here: 13 highsides,
   // each at its own speed from the part's list.
-  std::set<std::string> names;
-  for (const auto& [name, x] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kSixthHighsides));
-  BOOST_TEST(names.size() == 13u);
+  test::check_part_list(test::table_names(kRuns), test::kSixthHighsides, 13u);
 }
 
 BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
@@ -102,9 +99,8 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
   // input, geometry (and the patch run's patch) at their frozen values and inside the bands measured on the plant.
   std::set<double> speeds;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the sixth look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "highside", name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "highside");
     const double kph = std::round(s.speed * 3.6 * 10.0) / 10.0;  // the file's speed_kph (one decimal at most)
     BOOST_TEST(kSpeedListKph.count(kph) == 1u, name << ": " << kph << " km/h not in the part's list");
     BOOST_TEST(speeds.insert(kph).second, name << ": a second run of the part at " << kph << " km/h");
@@ -150,7 +146,7 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
 
 BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;

@@ -18,7 +18,7 @@
 #include "danger_sixth_set_safe_first.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -160,18 +160,14 @@ const char* fig_name(Fig f) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
-  std::set<std::string> names;
-  for (const auto& [name, run] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kSixthSafeFirst));
-  BOOST_TEST(names.size() == 17u);
+  test::check_part_list(test::table_names(kRuns), test::kSixthSafeFirst, 17u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;  // [0.1 km/h]
   for (const auto& [name, run] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the sixth look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "safe", name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     // Its speed from the part's list, one run per speed. 1e-6 km/h: the m/s the loader stores, converted back.
     const double kph = s.speed * 3.6;
     BOOST_TEST(std::any_of(std::begin(kSpeedList), std::end(kSpeedList), [&](double v) { return std::abs(v - kph) < 1e-6; }),

@@ -19,7 +19,7 @@
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -110,18 +110,14 @@ double deg(double rad) { return rad * units::kRadToDeg; }
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
-  std::set<std::string> names;
-  for (const auto& [name, run] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kSixthSafeSecond));
-  BOOST_TEST(names.size() == 17u);
+  test::check_part_list(test::table_names(kRuns), test::kSixthSafeSecond, 17u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<double> speeds;
   for (const auto& [name, run] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the sixth look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "safe", name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     BOOST_TEST(s.duration <= run.max_duration, name);
     const double kph = s.speed * 3.6;
     BOOST_TEST(speed_in_list(kph), name << ": " << kph << " km/h is not one of the part's speeds");
@@ -137,7 +133,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
 
     // The side the name states: "_right" leans right (phi > 0, docs/scenario_file.md), else left, as the description
     // and docs/danger.md state. A slalom's or lane change's offset < 0 goes right first; a turn's direction -1 is right.
-    const bool right = name.size() > 6 && name.compare(name.size() - 6, 6, "_right") == 0;
+    const bool right = test::named_right(name);
     const int side = right ? 1 : -1;
     if (s.type == io::ManoeuvreType::turn)
       BOOST_TEST(s.turn.direction == -side, name << ": the turn's direction");

@@ -19,7 +19,7 @@
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
 #include "scenario_inputs.hpp"
-#include "test_paths.hpp"
+#include "set_part_check.hpp"
 
 using namespace moto;
 
@@ -111,18 +111,14 @@ double swing(const runs::RunRecord& rec, double t0, double t1) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
-  std::set<std::string> names;
-  for (const auto& [name, run] : kRuns) names.insert(name);
-  BOOST_TEST((names == test::kSixthSafeThird));
-  BOOST_TEST(names.size() == 17u);
+  test::check_part_list(test::table_names(kRuns), test::kSixthSafeThird, 17u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<double> speeds;
   for (const auto& [name, run] : kRuns) {
-    const rider::Scenario s = rider::load_scenario(test::source_path("scenarios/danger_retired/" + name + ".toml"));
-    BOOST_TEST(!s.danger.held_out, name);  // seen at the sixth look, retired from the library (docs/danger.md, "Retired runs")
-    BOOST_TEST(s.danger.expect == "safe", name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     // The part's speed list, one run per speed (docs/danger_history.md, "A sixth fresh held-out set (2026-12-16)").
     BOOST_TEST(in_part_list(s.speed * 3.6), name << ": " << s.speed * 3.6 << " km/h not in the part's list");
     BOOST_TEST(speeds.insert(std::round(36.0 * s.speed)).second, name << ": a speed of another run of the part");

@@ -25,10 +25,11 @@
 
 namespace moto::test {
 
-/// Where a part's files live: a set seen at a look and retired from the library (the eighth: scenarios/danger_retired,
-/// tuning runs that `moto danger` runs only when asked, docs/danger.md, "Retired runs"), or still held out in it (the
-/// ninth: scenarios/danger).
-enum class Split { retired, held_out };
+/// Where a part's files live and their split: a set seen at a look and retired from the library (the sixth to the
+/// eighth: scenarios/danger_retired, tuning runs that `moto danger` runs only when asked, docs/danger.md, "Retired
+/// runs"), one seen at a look and kept in the library as tuning runs (the fifth: scenarios/danger), or one still held
+/// out in it (the ninth: scenarios/danger).
+enum class Split { retired, tuning, held_out };
 
 /// The path of the run called name of a part of split.
 inline std::string part_run_path(Split split, const std::string& name) {
