@@ -31,6 +31,10 @@ if(MOTO_PYTHON3)
   # moto danger output with hand-counted margins.
   add_test(NAME danger_margins_test
            COMMAND ${MOTO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/danger_margins_test.py --root ${PROJECT_SOURCE_DIR})
+  # tools/danger_lean_lag.py (docs/danger_history.md, "The suspension's heave and the filters' f_z") on a
+  # constructed moto danger output with hand-counted lags.
+  add_test(NAME danger_lean_lag_test
+           COMMAND ${MOTO_PYTHON3} ${CMAKE_CURRENT_SOURCE_DIR}/danger_lean_lag_test.py --root ${PROJECT_SOURCE_DIR})
 else()
   message(STATUS "python3 not found: repo_text tests skipped")
 endif()
