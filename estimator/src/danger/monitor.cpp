@@ -206,6 +206,14 @@ bool steep_lock_beyond_turn(const DangerThresholds& t, const DangerIndicators& i
 /// is asked: a growing lean, rolling, that would stop only at or beyond the impact lean, with no tyre
 /// saturated within memory (base: leaning, growing and unsaturated), held slow_capsize_latency, is a
 /// fall. Counts its condition's samples in a row; true once they raise the fall condition.
+bool slow_capsize(const DangerModel& m, DangerData& dd, bool base) {
+  const DangerIndicators& in = dd.ind;
+  if (m.thr.slow_capsize_speed <= 0.0) return false;
+  const bool cond = base && in.slip_speed < m.thr.slow_capsize_speed && in.rolling && in.stops_beyond_impact;
+  dd.slow_capsize_samples = cond ? dd.slow_capsize_samples + 1 : 0;
+  return dd.slow_capsize_samples >= dd.slow_capsize_needed;
+}
+
 /// FL (docs/danger.md, "Warnings"; a candidate, off at fall_lean_follow 0): a falling machine's lean grows
 /// by its roll (w_x = phi_dot at small pitch); an estimate whose lean, over the fall's latency, grows by
 /// less than fall_lean_follow of the roll its gyro measures is correcting its lean against its other
@@ -221,14 +229,6 @@ bool fall_lean_follows(const DangerModel& m, DangerData& dd) {
   dd.follow_have_prev = true;
   const double s = sgn(in.phi_dot);
   return dd.follow_lean_rate * s >= m.thr.fall_lean_follow * dd.follow_roll_rate * s;
-}
-
-bool slow_capsize(const DangerModel& m, DangerData& dd, bool base) {
-  const DangerIndicators& in = dd.ind;
-  if (m.thr.slow_capsize_speed <= 0.0) return false;
-  const bool cond = base && in.slip_speed < m.thr.slow_capsize_speed && in.rolling && in.stops_beyond_impact;
-  dd.slow_capsize_samples = cond ? dd.slow_capsize_samples + 1 : 0;
-  return dd.slow_capsize_samples >= dd.slow_capsize_needed;
 }
 
 /// docs/danger.md, "Warnings": saturation memory, the three conditions and their latches.
