@@ -42,7 +42,7 @@ Keys (--set, repeatable):
                                        the grip deficit's 6.67 m/s no other test raises them), and the
                                        locked / spinning tests gated; validated against a real run of all
                                        290 runs at 2.5 m/s (exact in the ekf, ukf and truth passes)
-  fall_lean_follow=F                   FL, a candidate (docs/danger.md, "Warnings"; [roll], absent = 0 = off):
+  fall_lean_follow=F                   FL, a candidate (docs/danger.md, "Warnings"; [roll], absent = 0 = off, F in [0, 1]):
                                        the fall condition holds only while the lean column's rate, low-passed
                                        over fall_latency, is in the roll's direction at least F times the
                                        gyro's roll rate low-passed the same way (the lean follows its roll);
@@ -123,6 +123,13 @@ def fail(msg):
     danger_tool_io.fail("danger_replay.py", msg)
 
 
+def check_follow(where, x):
+    """FL's fall_lean_follow is a fraction: the monitor's reader refuses it outside [0, 1]
+    (bridge/danger/src/thresholds_loader.cpp), so a replay outside it would report a rule that cannot run."""
+    if not 0.0 <= x <= 1.0:
+        fail(f"{where} fall_lean_follow: {x:g} (allowed: a number in [0, 1], as the monitor reads it)")
+
+
 def load_thresholds(path):
     """The rules' values (angles in rad, times in s) from a thresholds file, by the monitor's names."""
     t = danger_tool_io.read_thresholds_toml(path, "danger_replay.py")
@@ -135,6 +142,7 @@ def load_thresholds(path):
                 fail(f"--thresholds: {path!r} [{table}] {k} is missing or not a number (allowed: a monitor "
                      "thresholds file with every key the monitor reads)")
             thr[k] = float(v) * (DEG if k in ROLL_DEG else 1.0)
+    check_follow(f"--thresholds: {path!r} [roll]", thr["fall_lean_follow"])
     for table in ("timing", "friction", "roll"):
         for k in NOT_REPLAYED:
             v = t.get(table, {}).get(k, 0.0)
@@ -184,6 +192,8 @@ def apply_sets(thr, sets):
             fail(f"--set {key}: {val!r} is not a number")
         if not math.isfinite(x) or x < 0.0:
             fail(f"--set {key}: {val!r} (allowed: a finite number >= 0)")
+        if key == "fall_lean_follow":
+            check_follow("--set", x)
         if key == "slip_min_speed" and not thr["run_slip_min_speed"] <= x <= SLIP_GATE_MAX:
             fail(f"--set slip_min_speed: {val!r} (allowed: from the thresholds file's {thr['run_slip_min_speed']:g} "
                  f"m/s, the runs' own gate, to {SLIP_GATE_MAX:g} m/s: a past-peak flag below the runs' gate was never "

@@ -224,7 +224,8 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
   # each label: validate matches them (exit 0) and not a run of other rules (exit 1); its refusals
   # (the RL key, a bad --set, a missing directory: one line, exit 2). Python 3.11 with NumPy: the
   # system interpreter, where scripts/setup.sh installs python3-numpy (a python3 earlier on PATH, pyenv
-  # or venv, may lack it). About 4 s of CPU (danger_replay_test.py).
+  # or venv, may lack it). About 12 s of CPU at a load of 3.3; FL's check, on two more runs where FL acts,
+  # makes it 1.25 x the test without them (14.6 against 11.7 s wall in one run: danger_replay_test.py).
   if(EXISTS /usr/bin/python3)
     execute_process(COMMAND /usr/bin/python3 -c "import numpy, tomllib" RESULT_VARIABLE _moto_replay_py
                     OUTPUT_QUIET ERROR_QUIET)
@@ -354,7 +355,7 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
     COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
             "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_onset_imbalance_deg = 0\nhorizon = " -DIN1=${out}/thresholds_onset_imbalance_alone.toml
             "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_onset_imbalance_alone"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_onset_imbalance_alone.toml: roll.rear_lock_onset_imbalance_deg: set without roll.rear_lock_onset_lean_deg; allowed: with it (LO), or absent"
+            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_onset_imbalance_alone.toml: roll.rear_lock_onset_imbalance_deg: above -90 with roll.rear_lock_onset_lean_deg 0 or absent; allowed: with roll.rear_lock_onset_lean_deg above 0 (LO), or -90 or absent (off)"
             ${cli_timeout} -P ${cli_run})
 
   # The keys SC of docs/danger.md, "Warnings" (adopted at the ninth look: the data file's values replaced):

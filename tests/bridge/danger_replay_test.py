@@ -6,15 +6,18 @@ a safe run; 4 to 7.5 s, about 4 s of CPU in all).
 - validate with the shipped thresholds: exit 0 and, for each judged pass (ekf, ukf, truth), every run
   matched sample for sample and in summary.json; the sample count it prints is the runs' monitor.csv
   rows times the four passes (the replay read every sample).
-- validate the same runs made with FL's candidate file (fall_lean_follow, read from the file) against
-  a replay with that file: every judged pass matched.
+- validate the same runs and two safe runs where FL acts (FL_RUNS, 5.3 and 5 s long) made with FL's
+  candidate file (fall_lean_follow, read from the file) against a replay with that file: every judged
+  pass matched; and against the shipped file (FL off): the ekf and ukf passes differ on the two added
+  runs alone, so FL changes those runs and the first check tells FL on from off.
 - validate against other rules than the run's (--set latency=0.05, 10 samples instead of 4 at 200 Hz):
   exit 1, the warnings then differ. Without it a replay that compared nothing would pass the first check.
 - refusals, each one line on stderr naming the file or option and exit code 2: a thresholds file with
   the RL key rear_lock_lean_deg (data/danger/exploratory/thresholds_rear_lock_lean.toml, a rule the replay
   does not carry), a --set of a saturation key (not replayable from monitor.csv), a --set whose value is
-  not a number, a --set slip_min_speed below the file's gate or above 6 m/s (SG's replay removes past-peak
-  flags only), and a directory that does not exist.
+  not a number, fall_lean_follow above 1 (--set and a file: the monitor's reader allows [0, 1]), a --set
+  slip_min_speed below the file's gate or above 6 m/s (SG's replay removes past-peak flags only), and a
+  directory that does not exist.
 - SG's flag removal (--set slip_min_speed above the runs' gate), on a short synthetic record in the
   format the tool reads (none of the four runs reads below 2.5 m/s; the slowest, 3.1 m/s): see
   slip_gate_removal().
@@ -32,6 +35,10 @@ import tomllib
 
 RUNS = ("lowside_front_brake_slalom_104kph", "highside_rear_lock_39kph", "fall_steer_forced_21kph",
         "safe_slow_push_11_5kph")
+# FL's check adds two safe runs where the candidate acts (its gate shuts false falls in the ekf and ukf
+# passes); on RUNS alone FL changes nothing, so the check could not tell FL on from off
+FL_RUNS = RUNS + ("safe_chicane_bar_push_44p628kph", "safe_turn_in_step_early_push_71p622kph")
+FL_ACTS = ("ekf", "ukf")  # the passes whose warnings FL changes on FL_RUNS
 JUDGED = ("ekf", "ukf", "truth")
 failures = []
 
@@ -152,19 +159,32 @@ def main():
     check(f"\n{4 * rows} samples replayed over 4 passes;" in "\n" + v.stdout,
           f"validate: {4 * rows} samples replayed ({rows} monitor.csv rows x 4 passes)")
 
-    # FL (docs/danger.md, "Warnings"): the same runs made with the candidate file's fall_lean_follow; the replay
-    # reads the key from the file and must match that run on every judged pass
+    # FL (docs/danger.md, "Warnings"): FL_RUNS made with the candidate file's fall_lean_follow; the replay
+    # reads the key from the file and must match that run on every judged pass, and replayed with the
+    # shipped file instead (FL off) it must differ in the passes FL acts on: FL changes those runs
     fl = os.path.join("data", "danger", "exploratory", "thresholds_false_warnings.toml")
     fl_dir = run_dir + "_fl"
     shutil.rmtree(fl_dir, ignore_errors=True)
-    d = subprocess.run([a.moto, "danger", "--only", ",".join(RUNS), "--no-figures", "--quiet", "--jobs", "1",
+    d = subprocess.run([a.moto, "danger", "--only", ",".join(FL_RUNS), "--no-figures", "--quiet", "--jobs", "1",
                         "--thresholds", fl, "--out", fl_dir], cwd=root, capture_output=True, text=True)
     check(d.returncode == 0, f"moto danger with the FL file: exit 0 (got {d.returncode}; {d.stderr!r})")
+    n = len(FL_RUNS)
     v = replay(root, "validate", fl_dir, "--thresholds", fl)
+    print(v.stdout, end="")
+    check(v.returncode == 0, f"validate with the FL file: exit 0 (got {v.returncode}; stderr {v.stderr!r})")
     for p in JUDGED:
         line = next((l for l in v.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
-        check(line.startswith(f"{p:5s}: {len(RUNS)}/{len(RUNS)} runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
+        check(line.startswith(f"{p:5s}: {n}/{n} runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
               f"validate with the FL file: the {p} pass matches the run made with it on every run and sample")
+    o = replay(root, "validate", fl_dir)
+    print(o.stdout, end="")
+    check(o.returncode == 1, f"validate of the FL run with the shipped file (FL off): exit 1 (got {o.returncode})")
+    for p in FL_ACTS:
+        line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
+        # RUNS match (FL does nothing there), the two added runs differ in their samples
+        check(line.startswith(f"{p:5s}: {len(RUNS)}/{n} runs match") and "; 0 samples differ" not in line,
+              f"validate of the FL run with FL off: the {p} pass differs on the two added runs alone (FL changes "
+              f"them; got {line!r})")
 
     o = replay(root, "validate", run_dir, "--set", "latency=0.05")
     check(o.returncode == 1, f"validate with latency 0.05 s against the run's 0.02 s: exit 1 (got {o.returncode})")
@@ -184,6 +204,15 @@ def main():
     refused(root, "the LS key", ["validate", run_dir, "--thresholds", ls],
             f"danger_replay.py: --thresholds: {ls!r} [roll] rear_lock_onset_imbalance_deg = 0: ",
             "this replay does not carry that rule (allowed: absent or -90)")
+    # FL outside [0, 1], refused as the monitor's reader refuses it: from --set and from a file
+    refused(root, "FL above 1", ["screen", run_dir, "--set", "fall_lean_follow=1.5"],
+            "danger_replay.py: --set fall_lean_follow: 1.5 (allowed: a number in [0, 1]", "as the monitor reads it")
+    fl_bad = os.path.join(a.out, "thresholds_fl_above_1.toml")
+    with open(fl_bad, "w") as f:
+        f.write(text.replace("\nhorizon = ", "\nfall_lean_follow = 1.5\nhorizon = ", 1))
+    refused(root, "FL above 1 in a file", ["validate", run_dir, "--thresholds", fl_bad],
+            f"danger_replay.py: --thresholds: {fl_bad!r} [roll] fall_lean_follow: 1.5 (allowed: a number in [0, 1]",
+            "as the monitor reads it")
     refused(root, "a saturation key", ["screen", run_dir, "--set", "utilisation_sat=0.9"],
             "danger_replay.py: --set utilisation_sat: unknown or not replayable", "cannot be replayed from monitor.csv")
     refused(root, "a value not a number", ["screen", run_dir, "--set", "class_hold=soon"],

@@ -108,6 +108,30 @@ BOOST_AUTO_TEST_CASE(present_keys_land_in_their_fields) {
   BOOST_TEST(t.release == s.release);
 }
 
+// The ranges' closed ends are read, not refused (docs/danger.md, "Warnings"): LS at -90 deg (off) with LO
+// and alone, LS at 60 deg with LO, FL at 1. An open range at either end would refuse a documented value.
+BOOST_AUTO_TEST_CASE(the_candidate_ranges_closed_ends_are_accepted) {
+  const double deg = 3.14159265358979323846 / 180.0;  // [rad/deg]
+  struct Case {
+    const char* lean;       // rear_lock_onset_lean_deg's line, "" for absent
+    const char* imbalance;  // rear_lock_onset_imbalance_deg's line
+    double want;            // [deg] the imbalance read
+  };
+  const Case cases[] = {{"rear_lock_onset_lean_deg = 36.0", "rear_lock_onset_imbalance_deg = -90.0", -90.0},
+                        {"", "rear_lock_onset_imbalance_deg = -90.0", -90.0},
+                        {"rear_lock_onset_lean_deg = 36.0", "rear_lock_onset_imbalance_deg = 60.0", 60.0}};
+  for (const Case& cs : cases) {
+    std::string text = shipped_text();
+    if (*cs.lean) text = with_line(text, "[roll]", cs.lean);
+    text = with_line(text, "[roll]", cs.imbalance);
+    const danger::DangerThresholds t = load_text(text, "moto_danger_thresholds_ends_test.toml");
+    BOOST_TEST(t.rear_lock_onset_imbalance == cs.want * deg, boost::test_tools::tolerance(1e-15));  // deg -> rad
+  }
+  const danger::DangerThresholds f =
+      load_text(with_line(shipped_text(), "[roll]", "fall_lean_follow = 1.0"), "moto_danger_thresholds_ends_test.toml");
+  BOOST_TEST(f.fall_lean_follow == 1.0);  // a fraction: no conversion
+}
+
 // The LO candidate file (data/danger/exploratory/thresholds_lock_onset.toml, docs/danger.md "Warnings") is the
 // shipped file as judged at the ninth look (without SC's keys, adopted there) with one key added: its text
 // without its header's comment lines and the key's line is that text, and the key reads 36 deg.

@@ -69,7 +69,9 @@ DangerThresholds load_thresholds(const std::string& path) {
   t.rear_lock_onset_imbalance =
       r.number_or("rear_lock_onset_imbalance_deg", -90.0, Range::closed(-90.0, 60.0), "deg") * units::kDeg;
   if (t.rear_lock_onset_imbalance > -90.0 * units::kDeg && t.rear_lock_onset_lean == 0.0)
-    r.fail("rear_lock_onset_imbalance_deg", "set without roll.rear_lock_onset_lean_deg; allowed: with it (LO), or absent");
+    r.fail("rear_lock_onset_imbalance_deg",
+           "above -90 with roll.rear_lock_onset_lean_deg 0 or absent; allowed: with roll.rear_lock_onset_lean_deg "
+           "above 0 (LO), or -90 or absent (off)");
 
   // Candidate keys SC of docs/danger.md, "Warnings" (not adopted): optional, absent = 0 = off.
   t.slow_capsize_speed = r.number_or("slow_capsize_speed", 0.0, Range::closed(0.0, 30.0), "m/s");

@@ -684,11 +684,14 @@ BOOST_AUTO_TEST_CASE(allocation_counter_sees_new_and_eigen) {
   }
 }
 
-// Both with every rule off (the defaults) and with the shipped rules on (shipped_rules).
+// With every rule off (the defaults), with the shipped rules on (shipped_rules) and with those and FL
+// (fall_lean_follow 0.5), whose state reset() must clear too.
 BOOST_AUTO_TEST_CASE(no_allocation_per_step_and_deterministic) {
   const VehicleParams& p = test::gsxr1000();
-  for (bool rules : {false, true}) {
-  const DangerModel m(p, rules ? shipped_rules() : DangerThresholds{}, kRate);
+  for (int variant : {0, 1, 2}) {  // 0 the defaults, 1 the shipped rules, 2 those with FL (fall_lean_follow 0.5)
+  DangerThresholds rules = variant == 0 ? DangerThresholds{} : shipped_rules();
+  if (variant == 2) rules.fall_lean_follow = 0.5;
+  const DangerModel m(p, rules, kRate);
   DangerData a(m), b(m);
   State X = straight(20.0);
   X(ix::phi) = -0.5;
@@ -699,12 +702,14 @@ BOOST_AUTO_TEST_CASE(no_allocation_per_step_and_deterministic) {
   const long before = g_allocations.load();
   for (int k = 0; k < 400; ++k) {
     imu.w_S.x() = -0.3 + 0.002 * k;  // a changing sample: lean, loads and latches move
+    X(ix::phi) = -0.5 + 0.0005 * k;  // [rad] the estimate's lean moves too (FL differences it)
     danger_step(m, a, X, imu);
   }
   BOOST_TEST(g_allocations.load() == before);
   // The same sequence on a fresh workspace gives bit-identical indicators and warnings.
   for (int k = 0; k < 400; ++k) {
     imu.w_S.x() = -0.3 + 0.002 * k;
+    X(ix::phi) = -0.5 + 0.0005 * k;
     danger_step(m, b, X, imu);
   }
   BOOST_TEST(a.ind.phi_imu == b.ind.phi_imu);
@@ -713,11 +718,15 @@ BOOST_AUTO_TEST_CASE(no_allocation_per_step_and_deterministic) {
   BOOST_TEST(a.ind.roll_accel == b.ind.roll_accel);  // the w_x difference's state (reset with the workspace)
   BOOST_TEST(a.ind.roll_accel != 0.0);               // w_x changes every sample: 0.002 rad/s per 5 ms
   BOOST_TEST((a.warning == b.warning));
+  BOOST_TEST(a.follow_lean_rate == b.follow_lean_rate);
+  BOOST_TEST(a.follow_roll_rate == b.follow_roll_rate);
+  if (variant == 2) BOOST_TEST(a.follow_roll_rate != 0.0);  // FL ran: w_x is never 0 for long
   // reset() of the used workspace: the sequence again gives b's figures bit for bit (the filters'
   // and differences' states, have_v_y and have_w_x included, back to a fresh workspace's).
   a.reset(m);
   for (int k = 0; k < 400; ++k) {
     imu.w_S.x() = -0.3 + 0.002 * k;
+    X(ix::phi) = -0.5 + 0.0005 * k;
     danger_step(m, a, X, imu);
   }
   BOOST_TEST(a.ind.phi_imu == b.ind.phi_imu);
@@ -725,6 +734,9 @@ BOOST_AUTO_TEST_CASE(no_allocation_per_step_and_deterministic) {
   BOOST_TEST(a.ind.roll_accel == b.ind.roll_accel);
   BOOST_TEST(a.ind.stops_beyond_impact == b.ind.stops_beyond_impact);
   BOOST_TEST((a.warning == b.warning));
+  // FL's low-passes and previous lean (monitor.cpp's reset): left over, they would differ from b's.
+  BOOST_TEST(a.follow_lean_rate == b.follow_lean_rate);
+  BOOST_TEST(a.follow_roll_rate == b.follow_roll_rate);
   }
 }
 
@@ -2331,6 +2343,65 @@ BOOST_AUTO_TEST_CASE(fl_a_fall_needs_a_lean_that_follows_its_roll) {
           const double built = 1.0 - std::pow(1.0 - a, k);
           BOOST_TEST(std::abs(dd.follow_lean_rate - side * cs.c * built) < kTol);
           BOOST_TEST(std::abs(dd.follow_roll_rate - side * built) < kTol);
+        }
+        if (dd.warning[kFall] && k_raise < 0) k_raise = k;
+      }
+      BOOST_TEST(k_raise == cs.want, "side " << side << " fall_lean_follow " << cs.follow << " c " << cs.c);
+    }
+  }
+}
+
+// docs/danger.md, "Warnings", FL: the low-passes run on every sample, whatever the rule's state. The case
+// above, after K = 20 samples where the fall's base fails: the gyro rolls at 1 rad/s towards upright and
+// the estimate's lean shrinks at c times that rate (not growing: phi phi_dot < 0), then both reverse at
+// sample K + 1 into the case above's roll (the lean at 0.52 rad at K). The base holds from K + 1, so with
+// FL off the fall is raised at K + 30 = 50 at every c. With fall_lean_follow 0.5 both low-passes start the
+// reversal pointing the old way: after K updates of -1 the roll rate's state is -(1 - (1 - a)^K) = -0.4810
+// (a = 0.005 / 0.155), and after j more of +1 it is 1 - 1.4810 (1 - a)^j, which turns past 0 at j = 12
+// (1.4810 x 0.9677^11 = 1.032, x 0.9677^12 = 0.9985). The lean rate's state is c times it, so the gate
+// (c - 0.5) y s >= 0 is shut while y s < 0 at c 1 or 0.6: it opens at K + 12 = 32 and the fall is raised at
+// 32 + 29 = 61. At c 0.4 or 0 it is open only while y s < 0 (11 samples, short of the 30): no fall. A
+// low-pass run only while the base holds would start at K + 1 from 0 and raise the fall at 50. Left and
+// right alike.
+BOOST_AUTO_TEST_CASE(fl_low_passes_run_while_the_fall_base_fails) {
+  const VehicleParams& p = test::gsxr1000();
+  struct Case {
+    double follow;  // [-] fall_lean_follow
+    double c;       // [-] the estimate's lean rate over the gyro's roll rate
+    int want;       // sample of the fall warning, -1: none
+  };
+  const int K = 20;  // samples rolling towards upright before the reversal
+  const Case cases[] = {{0.0, 0.0, 50}, {0.0, 1.0, 50}, {0.5, 1.0, 61}, {0.5, 0.6, 61}, {0.5, 0.4, -1}, {0.5, 0.0, -1}};
+  for (double side : {-1.0, 1.0}) {
+    for (const Case& cs : cases) {
+      DangerThresholds t = shipped_rules();
+      t.fall_lean_follow = cs.follow;
+      const DangerModel m(p, t, kRate);
+      DangerData dd(m);
+      const double a = m.dt / (t.fall_latency + m.dt);
+      int k_raise = -1;
+      for (int k = 0; k < 80; ++k) {
+        const int j = std::abs(k - K);  // samples from the reversal
+        const double phi = side * (0.52 + cs.c * 1.0 * m.dt * j);  // [rad] shrinking to 0.52 at K, then growing
+        State X = straight(20.0);
+        X(ix::phi) = phi;
+        X = settled_forces(m, X);
+        ImuSample imu;
+        imu.f_S << 0.0, p.g * std::sin(phi), p.g * std::cos(phi);
+        imu.w_S.x() = side * (k <= K ? -1.0 : 1.0);  // [rad/s]
+        dd.phi_c = X(ix::phi);
+        danger_step(m, dd, X, imu);
+        BOOST_TEST(!dd.ind.saturated[0]);
+        BOOST_TEST(!dd.ind.saturated[1]);
+        BOOST_TEST(!dd.warning[kLowside]);
+        BOOST_TEST(!dd.warning[kHighside]);
+        if (cs.follow > 0.0) {
+          // The closed form of the backward-Euler state counted from sample 1 (no update at sample 0);
+          // the rounding as in the case above, 80 updates far below kTol.
+          const double y_K = -(1.0 - std::pow(1.0 - a, K));
+          const double y = k <= K ? -(1.0 - std::pow(1.0 - a, k)) : 1.0 + (y_K - 1.0) * std::pow(1.0 - a, k - K);
+          BOOST_TEST(std::abs(dd.follow_lean_rate - side * cs.c * y) < kTol);
+          BOOST_TEST(std::abs(dd.follow_roll_rate - side * y) < kTol);
         }
         if (dd.warning[kFall] && k_raise < 0) k_raise = k;
       }
