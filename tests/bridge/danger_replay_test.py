@@ -21,6 +21,9 @@ a safe run; 4 to 7.5 s, about 4 s of CPU in all).
 - SG's flag removal (--set slip_min_speed above the runs' gate), on a short synthetic record in the
   format the tool reads (none of the four runs reads below 2.5 m/s; the slowest, 3.1 m/s): see
   slip_gate_removal().
+- FL's low-passes (gain, start, the gate's sign) by hand, on a short synthetic record of a roll reversal
+  (the monitor test's closed form; on real runs a wrong gain still gives the same warnings): see
+  fl_low_pass_record().
 
 Usage: danger_replay_test.py --moto <moto binary> --root <repository root> --out <scratch directory>
 (Python 3.11 or newer with numpy, as the tool.)
@@ -62,6 +65,37 @@ def refused(root, what, args, prefix, contains):
           f"{what}: exit 2, one line '{prefix}...{contains}...' (got exit {r.returncode}, stderr {r.stderr!r})")
 
 
+def write_fall_records(root, out, dir_name, rate, n_rec, t_cause_k, records):
+    """A moto danger --out directory written here, in the format the tool reads: for each (name, k_warn,
+    at) of records a fall run of n_rec samples at rate whose every pass has the columns at(k) gives
+    (the tool's COLUMNS), its fall warned from sample k_warn (None: no warning), and summary.json to
+    match. Returns the directory."""
+    d = os.path.join(os.path.abspath(out), dir_name)
+    shutil.rmtree(d, ignore_errors=True)
+    sys.path.insert(0, os.path.join(root, "tools"))
+    import danger_replay  # noqa: E402  (the columns the tool reads, per pass: its COLUMNS and PASSES)
+    cols, passes = danger_replay.COLUMNS, danger_replay.PASSES
+    runs = []
+    for name, k_warn, at in records:
+        os.makedirs(os.path.join(d, name))
+        rows = [[k / rate] + [at(k)[c] for p in passes for c in cols] for k in range(n_rec)]
+        with open(os.path.join(d, name, "monitor.csv"), "w") as f:
+            f.write(",".join(["time [s]"] + [f"{p}_{c} [-]" for p in passes for c in cols]) + "\n")
+            f.writelines(",".join(repr(x) for x in r) + "\n" for r in rows)
+        with open(os.path.join(d, name, "truth.csv"), "w") as f:
+            f.write("time [s],F_rz [N]\n")
+            f.writelines(f"{k / rate!r},1000.0\n" for k in range(n_rec))
+        t_impact = (n_rec - 20) / rate  # s, after the warning, within the record
+        res = dict(detected=k_warn is not None, lead_s=t_impact - k_warn / rate if k_warn is not None else -1.0,
+                   first_class=2 if k_warn is not None else -1, wrong_class=False, onsets=int(k_warn is not None),
+                   early=0)
+        runs.append(dict(scenario=name, label="fall", split="tuning", t_impact_s=t_impact, t_cause_s=t_cause_k / rate,
+                         cause_after_impact=False, truth_states=res, estimates={p: res for p in passes if p != "truth"}))
+    with open(os.path.join(d, "summary.json"), "w") as f:
+        json.dump({"runs": runs}, f)
+    return d
+
+
 def slip_gate_removal(root, out):
     """SG (docs/danger_history.md, "Saturation readings the plant does not have"): validate of a record
     written here, three fall runs at 200 Hz, 2 s, every pass alike. Upright and still to sample A = 220
@@ -86,39 +120,19 @@ def slip_gate_removal(root, out):
     n_fall = round(thr["timing"]["fall_latency"] * rate)  # the fall latch's samples (samples_of)
     check(thr["friction"]["slip_min_speed"] < 2.0 < gate <= 6.0 and (n_rec - A) / rate < thr["timing"]["memory"],
           "SG record: the speed 2 m/s between the runs' gate and the --set one; the record within memory of A")
-    d = os.path.join(os.path.abspath(out), "sg_record")
-    shutil.rmtree(d, ignore_errors=True)
-    sys.path.insert(0, os.path.join(root, "tools"))
-    import danger_replay  # noqa: E402  (the columns the tool reads, per pass: its COLUMNS and PASSES)
-    cols, passes = danger_replay.COLUMNS, danger_replay.PASSES
-    runs = []
-    for name, u_flag, v_flag, k_warn in (("sg_below_gate", 0.3, 2.0, A + n_fall - 1),
-                                         ("sg_at_utilisation", u_sat, 2.0, None), ("sg_at_gate", 0.3, gate, None)):
-        os.makedirs(os.path.join(d, name))
-        rows = []
-        for k in range(n_rec):
+    def columns(u_flag, v_flag, k_warn):
+        def at(k):
             lean = k >= A
-            v = dict(saturated_f=float(k == A), saturated_r=float(k == A), phi=0.52 if lean else 0.0,
-                     phi_dot=1.0 if lean else 0.0, roll_imbalance=0.3 if lean else 0.0, force_imbalance=0.0,
-                     time_to_impact=0.3 if lean else 10.0, stops_beyond_impact=float(lean), kappa_r=0.0,
-                     speed=v_flag if k == A else 2.0, warn_lowside=0.0, warn_highside=0.0,
-                     warn_fall=float(k_warn is not None and k >= k_warn), u_f=u_flag if k == A else 0.3,
-                     u_r=u_flag if k == A else 0.3)
-            rows.append([k / rate] + [v[c] for p in passes for c in cols])
-        with open(os.path.join(d, name, "monitor.csv"), "w") as f:
-            f.write(",".join(["time [s]"] + [f"{p}_{c} [-]" for p in passes for c in cols]) + "\n")
-            f.writelines(",".join(repr(x) for x in r) + "\n" for r in rows)
-        with open(os.path.join(d, name, "truth.csv"), "w") as f:
-            f.write("time [s],F_rz [N]\n")
-            f.writelines(f"{k / rate!r},1000.0\n" for k in range(n_rec))
-        t_impact = 1.9  # s, after the warning
-        res = dict(detected=k_warn is not None, lead_s=t_impact - k_warn / rate if k_warn is not None else -1.0,
-                   first_class=2 if k_warn is not None else -1, wrong_class=False, onsets=int(k_warn is not None),
-                   early=0)
-        runs.append(dict(scenario=name, label="fall", split="tuning", t_impact_s=t_impact, t_cause_s=A / rate,
-                         cause_after_impact=False, truth_states=res, estimates={p: res for p in passes if p != "truth"}))
-    with open(os.path.join(d, "summary.json"), "w") as f:
-        json.dump({"runs": runs}, f)
+            return dict(saturated_f=float(k == A), saturated_r=float(k == A), phi=0.52 if lean else 0.0,
+                        phi_dot=1.0 if lean else 0.0, roll_imbalance=0.3 if lean else 0.0, force_imbalance=0.0,
+                        time_to_impact=0.3 if lean else 10.0, stops_beyond_impact=float(lean), kappa_r=0.0,
+                        speed=v_flag if k == A else 2.0, warn_lowside=0.0, warn_highside=0.0,
+                        warn_fall=float(k_warn is not None and k >= k_warn), u_f=u_flag if k == A else 0.3,
+                        u_r=u_flag if k == A else 0.3)
+        return at
+    d = write_fall_records(root, out, "sg_record", rate, n_rec, A, [
+        ("sg_below_gate", A + n_fall - 1, columns(0.3, 2.0, A + n_fall - 1)),
+        ("sg_at_utilisation", None, columns(u_sat, 2.0, None)), ("sg_at_gate", None, columns(0.3, gate, None))])
 
     g = replay(root, "validate", d, "--set", f"slip_min_speed={gate}")
     print(g.stdout, end="")
@@ -129,6 +143,55 @@ def slip_gate_removal(root, out):
     check(o.returncode == 1 and all(f"{p:5s}: 2/3 runs match" in o.stdout and "first: sg_below_gate" in o.stdout
                                     for p in JUDGED),
           f"SG record at the runs' own gate: sg_below_gate alone differs (its flags read), exit 1 (got {o.returncode})")
+
+
+def fl_low_pass_record(root, out):
+    """FL's low-passes by hand (the closed form of tests/estimator/danger/monitor_test.cpp's reversal case):
+    validate of a record written here, two fall runs at 200 Hz, 2 s, every pass alike, 20 m/s. A lean
+    P = 0.52 + c x 0.22 rad held still to sample A = 110 (close enough to the start that a replay updating
+    at sample 0, from the record's last lean, still carries it; the fall at R + 47 = 201 is after the 1 s
+    arm time); from A + 1 to R = A + 44
+    the gyro rolls at 1 rad/s towards upright (phi_dot -1, roll imbalance -0.3 rad: not growing) and the
+    lean shrinks at c rad/s to 0.52 rad at R; from R + 1 both reverse (phi_dot +1, the lean growing at c,
+    0.3 rad of roll imbalance, 0.3 s from the impact lean: rolling and diverging, the fall's divergence
+    branch). With fall_lean_follow 0.5 the two low-passes (gain a = dt / (fall_latency + dt) = 1 / 31)
+    start the reversal at -(1 - (1 - a)^44) = -0.7637 of the roll (times c for the lean) and turn past 0
+    at j = 18 more samples (1.7637 (1 - a)^j: 1.0101 at 17, 0.9775 at 18), so the gate shuts for c >= 0.5
+    until R + 18 and opens for c < 0.5 only while they point the old way (17 samples):
+      fl_follows  c 1:   the fall raised at R + 18 + n - 1 = R + 47 (n = fall_latency x 200 Hz = 30);
+      fl_lags     c 0.4: no fall.
+    validate with --set fall_lean_follow=0.5 matches both (exit 0); without it (FL off) the fall is
+    raised at R + n = R + 30 in both: exit 1, neither matches. K = 44 puts the turn where a gain of
+    dt / fall_latency (3 % more) turns at 17 (1.0319 at 16, 0.9975 at 17): that replay, one whose
+    low-passes update at the record's first sample, or a 2 x gain, fails the first (each tried)."""
+    with open(os.path.join(root, "data", "danger", "thresholds.toml"), "rb") as f:
+        thr = tomllib.load(f)
+    rate, n_rec, A, K = 200, 400, 110, 44  # Hz, samples, the reversal's start, samples rolling to upright
+    R, n_fall = A + K, round(thr["timing"]["fall_latency"] * rate)
+    check(n_fall == 30 and "fall_lean_follow" not in thr["roll"],
+          "FL record: the shipped fall_latency is 30 samples (the docstring's 18 and 47) and FL off in the file")
+
+    def columns(c, k_warn):
+        def at(k):
+            back, out_ = A < k <= R, k > R  # rolling towards upright, out of the reversal
+            # [rad] P held to A, shrinking to 0.52 at R, then growing at c rad/s
+            phi = 0.52 + c * (K - max(0, k - A)) / rate if k <= R else 0.52 + c * (k - R) / rate
+            return dict(saturated_f=0.0, saturated_r=0.0, phi=phi, phi_dot=-1.0 if back else 1.0 if out_ else 0.0,
+                        roll_imbalance=-0.3 if back else 0.3 if out_ else 0.0, force_imbalance=0.0,
+                        time_to_impact=0.3 if out_ else 10.0, stops_beyond_impact=float(out_), kappa_r=0.0,
+                        speed=20.0, warn_lowside=0.0, warn_highside=0.0,
+                        warn_fall=float(k_warn is not None and k >= k_warn), u_f=0.3, u_r=0.3)
+        return at
+    d = write_fall_records(root, out, "fl_record", rate, n_rec, R, [
+        ("fl_follows", R + 18 + n_fall - 1, columns(1.0, R + 18 + n_fall - 1)), ("fl_lags", None, columns(0.4, None))])
+    g = replay(root, "validate", d, "--set", "fall_lean_follow=0.5")
+    print(g.stdout, end="")
+    check(g.returncode == 0 and all(f"{p:5s}: 2/2 runs match" in g.stdout for p in JUDGED),
+          f"FL record, --set fall_lean_follow=0.5: both runs matched in every judged pass, exit 0 (got "
+          f"{g.returncode}; stderr {g.stderr!r})")
+    o = replay(root, "validate", d)
+    check(o.returncode == 1 and all(f"{p:5s}: 0/2 runs match" in o.stdout for p in JUDGED),
+          f"FL record with FL off: neither run matches (the fall at R + 30), exit 1 (got {o.returncode})")
 
 
 def main():
@@ -226,6 +289,7 @@ def main():
     refused(root, "a missing directory", ["validate", missing],
             f"danger_replay.py: cannot read {os.path.join(missing, 'summary.json')!r}: ", "a moto danger --out directory")
     slip_gate_removal(root, a.out)
+    fl_low_pass_record(root, a.out)
     print(f"{len(failures)} failed" if failures else "all passed")
     return 1 if failures else 0
 
