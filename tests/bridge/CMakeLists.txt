@@ -224,8 +224,8 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
   # each label: validate matches them (exit 0) and not a run of other rules (exit 1); its refusals
   # (the RL key, a bad --set, a missing directory: one line, exit 2). Python 3.11 with NumPy: the
   # system interpreter, where scripts/setup.sh installs python3-numpy (a python3 earlier on PATH, pyenv
-  # or venv, may lack it). About 12 s of CPU at a load of 3.3; FL's check, on two more runs where FL acts,
-  # makes it 1.25 x the test without them (14.6 against 11.7 s wall in one run: danger_replay_test.py).
+  # or venv, may lack it). About 14 s of CPU at a load of 2; FL's checks (two more runs where FL acts, a
+  # synthetic reversal) make it 1.4 x the test without them (15.5 against 10.9 s wall in one run).
   if(EXISTS /usr/bin/python3)
     execute_process(COMMAND /usr/bin/python3 -c "import numpy, tomllib" RESULT_VARIABLE _moto_replay_py
                     OUTPUT_QUIET ERROR_QUIET)
