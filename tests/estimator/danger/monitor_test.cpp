@@ -2297,6 +2297,26 @@ BOOST_AUTO_TEST_CASE(sc_a_slow_machines_unslowed_roll_is_a_fall_at_any_imbalance
   }
 }
 
+namespace {
+/// One sample of the FL cases below: the estimate straight at 20 m/s but leaning phi [rad] with its tyre
+/// forces settled, the accelerometer reading gravity at that lean, the gyro rolling at w_x [rad/s]; one
+/// monitor step, then the checks both cases share (no tyre saturated, no lowside, no highside).
+void fl_step(const VehicleParams& p, const DangerModel& m, DangerData& dd, double phi, double w_x) {
+  State X = straight(20.0);
+  X(ix::phi) = phi;
+  X = settled_forces(m, X);
+  ImuSample imu;
+  imu.f_S << 0.0, p.g * std::sin(phi), p.g * std::cos(phi);
+  imu.w_S.x() = w_x;
+  dd.phi_c = X(ix::phi);
+  danger_step(m, dd, X, imu);
+  BOOST_TEST(!dd.ind.saturated[0]);
+  BOOST_TEST(!dd.ind.saturated[1]);
+  BOOST_TEST(!dd.warning[kLowside]);
+  BOOST_TEST(!dd.warning[kHighside]);
+}
+}  // namespace
+
 // docs/danger.md, "Warnings", FL (fall_lean_follow): the shipped rules at 30 deg of lean, no yaw (phi_ss 0,
 // the roll imbalance 30 deg and more), the gyro rolling on into the lean at 1 rad/s, the estimate's lean
 // growing at c times that rate (c 0: the estimate holds its lean against its gyro). The fall condition
@@ -2324,19 +2344,8 @@ BOOST_AUTO_TEST_CASE(fl_a_fall_needs_a_lean_that_follows_its_roll) {
       int k_raise = -1;
       for (int k = 0; k < 45; ++k) {
         const double phi = side * (0.52 + cs.c * 1.0 * m.dt * k);  // [rad]
-        State X = straight(20.0);
-        X(ix::phi) = phi;
-        X = settled_forces(m, X);
-        ImuSample imu;
-        imu.f_S << 0.0, p.g * std::sin(phi), p.g * std::cos(phi);
-        imu.w_S.x() = side * 1.0;  // [rad/s]
-        dd.phi_c = X(ix::phi);
-        danger_step(m, dd, X, imu);
-        BOOST_TEST(!dd.ind.saturated[0]);
-        BOOST_TEST(!dd.ind.saturated[1]);
+        fl_step(p, m, dd, phi, side * 1.0);  // the gyro at 1 rad/s
         BOOST_TEST(dd.ind.diverging);
-        BOOST_TEST(!dd.warning[kLowside]);
-        BOOST_TEST(!dd.warning[kHighside]);
         if (cs.follow > 0.0) {
           // Each update rounds a difference of two ~0.5 rad leans divided by dt (1e-16 / 5e-3 = 2e-14
           // rad/s); 45 of them stay far below kTol.
@@ -2383,18 +2392,7 @@ BOOST_AUTO_TEST_CASE(fl_low_passes_run_while_the_fall_base_fails) {
       for (int k = 0; k < 80; ++k) {
         const int j = std::abs(k - K);  // samples from the reversal
         const double phi = side * (0.52 + cs.c * 1.0 * m.dt * j);  // [rad] shrinking to 0.52 at K, then growing
-        State X = straight(20.0);
-        X(ix::phi) = phi;
-        X = settled_forces(m, X);
-        ImuSample imu;
-        imu.f_S << 0.0, p.g * std::sin(phi), p.g * std::cos(phi);
-        imu.w_S.x() = side * (k <= K ? -1.0 : 1.0);  // [rad/s]
-        dd.phi_c = X(ix::phi);
-        danger_step(m, dd, X, imu);
-        BOOST_TEST(!dd.ind.saturated[0]);
-        BOOST_TEST(!dd.ind.saturated[1]);
-        BOOST_TEST(!dd.warning[kLowside]);
-        BOOST_TEST(!dd.warning[kHighside]);
+        fl_step(p, m, dd, phi, side * (k <= K ? -1.0 : 1.0));  // the gyro at 1 rad/s, reversed after K
         if (cs.follow > 0.0) {
           // The closed form of the backward-Euler state counted from sample 1 (no update at sample 0);
           // the rounding as in the case above, 80 updates far below kTol.
