@@ -251,149 +251,100 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
     ARGS "danger|--only|fall_capsize_10kph|--observers|ekf|--no-figures|--quiet|--kalman-weights|${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_too_big.toml|--out|${out}/crown_refused"
     PREFIX "moto danger: ${CMAKE_CURRENT_SOURCE_DIR}/data/kalman_crown_too_big.toml: weights 'crown_too_big': model.crown_radius_rear = 0.5 m; allowed: 0 <= model.crown_radius_rear < "
     FORBID "--observers")
+  # One refusal of a thresholds file (docs/danger.md, "Thresholds file"): the shipped
+  # data/danger/thresholds.toml with REGEX replaced by REPL, written to ${out}/NAME.toml; `moto danger` must
+  # stop before any run with exit 2 and the one line "moto danger: <that file>: " PREFIX.
+  function(moto_danger_thresholds_refused name regex repl prefix)
+    add_test(NAME ${name}
+      COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
+              "-DREGEX1=${regex}" "-DREPL1=${repl}" -DIN1=${out}/${name}.toml
+              "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/${name}"
+              -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/${name}.toml: ${prefix}"
+              ${cli_timeout} -P ${cli_run})
+  endfunction()
   # A thresholds file with a key of "Monitor rules chosen on 85 runs" out of range (a negative
   # rear_slide_min): exit 2 before any run, one line naming the file, the key and its allowed range.
-  add_test(NAME cli_danger_thresholds_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nrear_slide_min = [0-9.]+" "-DREPL1=\nrear_slide_min = -0.1" -DIN1=${out}/thresholds_bad.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad.toml: timing.rear_slide_min: got -0.1; allowed: a finite number in [0, 1] s"
-            ${cli_timeout} -P ${cli_run})
+  moto_danger_thresholds_refused(cli_danger_thresholds_refused
+    "\nrear_slide_min = [0-9.]+" "\nrear_slide_min = -0.1"
+    "timing.rear_slide_min: got -0.1; allowed: a finite number in [0, 1] s")
   # The keys of "Monitor rules chosen on 128 runs": a negative slip_min_speed, and a front_slide_min
   # (absent from the data file: inserted into [timing]) above its 1 s range.
-  add_test(NAME cli_danger_thresholds_slip_min_speed_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nslip_min_speed = [0-9.]+" "-DREPL1=\nslip_min_speed = -0.5" -DIN1=${out}/thresholds_bad_slip.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_slip"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_slip.toml: friction.slip_min_speed: got -0.5; allowed: a finite number in [0, 10] m/s"
-            ${cli_timeout} -P ${cli_run})
-  add_test(NAME cli_danger_thresholds_front_slide_min_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nrear_slide_min = " "-DREPL1=\nfront_slide_min = 1.5\nrear_slide_min = " -DIN1=${out}/thresholds_bad_front.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_front"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_front.toml: timing.front_slide_min: got 1.5; allowed: a finite number in [0, 1] s"
-            ${cli_timeout} -P ${cli_run})
+  moto_danger_thresholds_refused(cli_danger_thresholds_slip_min_speed_refused
+    "\nslip_min_speed = [0-9.]+" "\nslip_min_speed = -0.5"
+    "friction.slip_min_speed: got -0.5; allowed: a finite number in [0, 10] m/s")
+  moto_danger_thresholds_refused(cli_danger_thresholds_front_slide_min_refused
+    "\nrear_slide_min = " "\nfront_slide_min = 1.5\nrear_slide_min = "
+    "timing.front_slide_min: got 1.5; allowed: a finite number in [0, 1] s")
   # The keys of "Monitor rules chosen on 193 runs": a rear_lock_class_bound above its 10 s range, and a
   # fall_saturation_min (absent from the data file: inserted into [timing]) above its 1 s range.
-  add_test(NAME cli_danger_thresholds_lock_class_bound_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nrear_lock_class_bound = [0-9.]+" "-DREPL1=\nrear_lock_class_bound = 12.5" -DIN1=${out}/thresholds_bad_lock.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_lock"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_lock.toml: timing.rear_lock_class_bound: got 12.5; allowed: a finite number in [0, 10] s"
-            ${cli_timeout} -P ${cli_run})
-  add_test(NAME cli_danger_thresholds_fall_saturation_min_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nrear_slide_min = " "-DREPL1=\nfall_saturation_min = 1.5\nrear_slide_min = " -DIN1=${out}/thresholds_bad_fall_sat.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_fall_sat"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_fall_sat.toml: timing.fall_saturation_min: got 1.5; allowed: a finite number in [0, 1] s"
-            ${cli_timeout} -P ${cli_run})
+  moto_danger_thresholds_refused(cli_danger_thresholds_lock_class_bound_refused
+    "\nrear_lock_class_bound = [0-9.]+" "\nrear_lock_class_bound = 12.5"
+    "timing.rear_lock_class_bound: got 12.5; allowed: a finite number in [0, 10] s")
+  moto_danger_thresholds_refused(cli_danger_thresholds_fall_saturation_min_refused
+    "\nrear_slide_min = " "\nfall_saturation_min = 1.5\nrear_slide_min = "
+    "timing.fall_saturation_min: got 1.5; allowed: a finite number in [0, 1] s")
   # The candidate keys of docs/danger.md, "Warnings" (absent from the data file: inserted): a class_hold
   # above its 10 s range, a negative one, and a fall_needs_stops_beyond_impact that is not true or false.
-  add_test(NAME cli_danger_thresholds_class_hold_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nrear_slide_min = " "-DREPL1=\nclass_hold = 12.5\nrear_slide_min = " -DIN1=${out}/thresholds_bad_hold.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_hold"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_hold.toml: timing.class_hold: got 12.5; allowed: a finite number in [0, 10] s"
-            ${cli_timeout} -P ${cli_run})
-  add_test(NAME cli_danger_thresholds_class_hold_negative_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nrear_slide_min = " "-DREPL1=\nclass_hold = -1.5\nrear_slide_min = " -DIN1=${out}/thresholds_neg_hold.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_neg_hold"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_neg_hold.toml: timing.class_hold: got -1.5; allowed: a finite number in [0, 10] s"
-            ${cli_timeout} -P ${cli_run})
-  add_test(NAME cli_danger_thresholds_fall_stops_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nhorizon = " "-DREPL1=\nfall_needs_stops_beyond_impact = 1\nhorizon = " -DIN1=${out}/thresholds_bad_fs.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_fs"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_fs.toml: roll.fall_needs_stops_beyond_impact: got an integer; allowed: true or false"
-            ${cli_timeout} -P ${cli_run})
+  moto_danger_thresholds_refused(cli_danger_thresholds_class_hold_refused
+    "\nrear_slide_min = " "\nclass_hold = 12.5\nrear_slide_min = "
+    "timing.class_hold: got 12.5; allowed: a finite number in [0, 10] s")
+  moto_danger_thresholds_refused(cli_danger_thresholds_class_hold_negative_refused
+    "\nrear_slide_min = " "\nclass_hold = -1.5\nrear_slide_min = "
+    "timing.class_hold: got -1.5; allowed: a finite number in [0, 10] s")
+  moto_danger_thresholds_refused(cli_danger_thresholds_fall_stops_refused
+    "\nhorizon = " "\nfall_needs_stops_beyond_impact = 1\nhorizon = "
+    "roll.fall_needs_stops_beyond_impact: got an integer; allowed: true or false")
   # The candidate key RL of docs/danger.md, "Warnings" (absent from the data file: inserted into [roll]):
   # a rear_lock_lean_deg above its 89 deg range, and a negative one.
-  add_test(NAME cli_danger_thresholds_lock_lean_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_lean_deg = 95\nhorizon = " -DIN1=${out}/thresholds_bad_lock_lean.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_lock_lean"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_lock_lean.toml: roll.rear_lock_lean_deg: got 95; allowed: a finite number in [0, 89] deg"
-            ${cli_timeout} -P ${cli_run})
-  add_test(NAME cli_danger_thresholds_lock_lean_negative_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_lean_deg = -50\nhorizon = " -DIN1=${out}/thresholds_neg_lock_lean.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_neg_lock_lean"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_neg_lock_lean.toml: roll.rear_lock_lean_deg: got -50; allowed: a finite number in [0, 89] deg"
-            ${cli_timeout} -P ${cli_run})
+  moto_danger_thresholds_refused(cli_danger_thresholds_lock_lean_refused
+    "\nhorizon = " "\nrear_lock_lean_deg = 95\nhorizon = "
+    "roll.rear_lock_lean_deg: got 95; allowed: a finite number in [0, 89] deg")
+  moto_danger_thresholds_refused(cli_danger_thresholds_lock_lean_negative_refused
+    "\nhorizon = " "\nrear_lock_lean_deg = -50\nhorizon = "
+    "roll.rear_lock_lean_deg: got -50; allowed: a finite number in [0, 89] deg")
   # The candidate key LO of docs/danger.md, "Warnings" (absent from the data file: inserted into [roll]):
   # a rear_lock_onset_lean_deg above its 89 deg range, and a negative one.
-  add_test(NAME cli_danger_thresholds_lock_onset_lean_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_onset_lean_deg = 95\nhorizon = " -DIN1=${out}/thresholds_bad_lock_onset.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_lock_onset"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_lock_onset.toml: roll.rear_lock_onset_lean_deg: got 95; allowed: a finite number in [0, 89] deg"
-            ${cli_timeout} -P ${cli_run})
-  add_test(NAME cli_danger_thresholds_lock_onset_lean_negative_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_onset_lean_deg = -36\nhorizon = " -DIN1=${out}/thresholds_neg_lock_onset.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_neg_lock_onset"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_neg_lock_onset.toml: roll.rear_lock_onset_lean_deg: got -36; allowed: a finite number in [0, 89] deg"
-            ${cli_timeout} -P ${cli_run})
+  moto_danger_thresholds_refused(cli_danger_thresholds_lock_onset_lean_refused
+    "\nhorizon = " "\nrear_lock_onset_lean_deg = 95\nhorizon = "
+    "roll.rear_lock_onset_lean_deg: got 95; allowed: a finite number in [0, 89] deg")
+  moto_danger_thresholds_refused(cli_danger_thresholds_lock_onset_lean_negative_refused
+    "\nhorizon = " "\nrear_lock_onset_lean_deg = -36\nhorizon = "
+    "roll.rear_lock_onset_lean_deg: got -36; allowed: a finite number in [0, 89] deg")
 
   # The candidate key LS of docs/danger.md, "Warnings" (absent from the data file: inserted into [roll]
   # with LO's key): a rear_lock_onset_imbalance_deg above its 60 deg range, one below -90 deg, and the key
   # alone (without LO's, which it gates: it would be read and do nothing).
-  add_test(NAME cli_danger_thresholds_lock_onset_imbalance_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_onset_lean_deg = 36\nrear_lock_onset_imbalance_deg = 61\nhorizon = " -DIN1=${out}/thresholds_bad_onset_imbalance.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_onset_imbalance"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_onset_imbalance.toml: roll.rear_lock_onset_imbalance_deg: got 61; allowed: a finite number in [-90, 60] deg"
-            ${cli_timeout} -P ${cli_run})
-  add_test(NAME cli_danger_thresholds_lock_onset_imbalance_low_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_onset_lean_deg = 36\nrear_lock_onset_imbalance_deg = -91\nhorizon = " -DIN1=${out}/thresholds_low_onset_imbalance.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_low_onset_imbalance"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_low_onset_imbalance.toml: roll.rear_lock_onset_imbalance_deg: got -91; allowed: a finite number in [-90, 60] deg"
-            ${cli_timeout} -P ${cli_run})
-  add_test(NAME cli_danger_thresholds_lock_onset_imbalance_alone_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nhorizon = " "-DREPL1=\nrear_lock_onset_imbalance_deg = 0\nhorizon = " -DIN1=${out}/thresholds_onset_imbalance_alone.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_onset_imbalance_alone"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_onset_imbalance_alone.toml: roll.rear_lock_onset_imbalance_deg: above -90 with roll.rear_lock_onset_lean_deg 0 or absent; allowed: with roll.rear_lock_onset_lean_deg above 0 (LO), or -90 or absent (off)"
-            ${cli_timeout} -P ${cli_run})
+  moto_danger_thresholds_refused(cli_danger_thresholds_lock_onset_imbalance_refused
+    "\nhorizon = " "\nrear_lock_onset_lean_deg = 36\nrear_lock_onset_imbalance_deg = 61\nhorizon = "
+    "roll.rear_lock_onset_imbalance_deg: got 61; allowed: a finite number in [-90, 60] deg")
+  moto_danger_thresholds_refused(cli_danger_thresholds_lock_onset_imbalance_low_refused
+    "\nhorizon = " "\nrear_lock_onset_lean_deg = 36\nrear_lock_onset_imbalance_deg = -91\nhorizon = "
+    "roll.rear_lock_onset_imbalance_deg: got -91; allowed: a finite number in [-90, 60] deg")
+  moto_danger_thresholds_refused(cli_danger_thresholds_lock_onset_imbalance_alone_refused
+    "\nhorizon = " "\nrear_lock_onset_imbalance_deg = 0\nhorizon = "
+    "roll.rear_lock_onset_imbalance_deg: above -90 with roll.rear_lock_onset_lean_deg 0 or absent; allowed: with roll.rear_lock_onset_lean_deg above 0 (LO), or -90 or absent (off)")
 
   # The keys SC of docs/danger.md, "Warnings" (adopted at the ninth look: the data file's values replaced):
   # a slow_capsize_speed above its 30 m/s range, and a negative slow_capsize_latency.
-  add_test(NAME cli_danger_thresholds_slow_capsize_speed_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nslow_capsize_speed = 6.7 " "-DREPL1=\nslow_capsize_speed = 40 " -DIN1=${out}/thresholds_bad_slow_speed.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_slow_speed"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_slow_speed.toml: roll.slow_capsize_speed: got 40; allowed: a finite number in [0, 30] m/s"
-            ${cli_timeout} -P ${cli_run})
-  add_test(NAME cli_danger_thresholds_slow_capsize_latency_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nslow_capsize_latency = 0.25 " "-DREPL1=\nslow_capsize_latency = -0.2 " -DIN1=${out}/thresholds_bad_slow_latency.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_slow_latency"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_slow_latency.toml: timing.slow_capsize_latency: got -0.2; allowed: a finite number in [0, 2] s"
-            ${cli_timeout} -P ${cli_run})
+  moto_danger_thresholds_refused(cli_danger_thresholds_slow_capsize_speed_refused
+    "\nslow_capsize_speed = 6.7 " "\nslow_capsize_speed = 40 "
+    "roll.slow_capsize_speed: got 40; allowed: a finite number in [0, 30] m/s")
+  moto_danger_thresholds_refused(cli_danger_thresholds_slow_capsize_latency_refused
+    "\nslow_capsize_latency = 0.25 " "\nslow_capsize_latency = -0.2 "
+    "timing.slow_capsize_latency: got -0.2; allowed: a finite number in [0, 2] s")
   # SC's latency without its speed would be read and do nothing: refused, naming both keys (the speed's
   # line taken out of the data file).
-  add_test(NAME cli_danger_thresholds_slow_capsize_latency_alone_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nslow_capsize_speed = [^\n]*" "-DREPL1=" -DIN1=${out}/thresholds_slow_latency_alone.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_slow_latency_alone"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_slow_latency_alone.toml: timing.slow_capsize_latency: set without roll.slow_capsize_speed; allowed: with it (SC), or absent"
-            ${cli_timeout} -P ${cli_run})
+  moto_danger_thresholds_refused(cli_danger_thresholds_slow_capsize_latency_alone_refused
+    "\nslow_capsize_speed = [^\n]*" ""
+    "timing.slow_capsize_latency: set without roll.slow_capsize_speed; allowed: with it (SC), or absent")
   # The candidate key FL of docs/danger.md, "Warnings" (not adopted): a fall_lean_follow above its range
   # [0, 1] and a negative one (a fraction of the gyro's roll rate).
-  add_test(NAME cli_danger_thresholds_fall_lean_follow_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nhorizon = " "-DREPL1=\nfall_lean_follow = 1.5\nhorizon = " -DIN1=${out}/thresholds_bad_lean_follow.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_lean_follow"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_bad_lean_follow.toml: roll.fall_lean_follow: got 1.5; allowed: a finite number in [0, 1]"
-            ${cli_timeout} -P ${cli_run})
-  add_test(NAME cli_danger_thresholds_fall_lean_follow_negative_refused
-    COMMAND ${CMAKE_COMMAND} -DMOTO=$<TARGET_FILE:moto> -DSRC1=${PROJECT_SOURCE_DIR}/data/danger/thresholds.toml
-            "-DREGEX1=\nhorizon = " "-DREPL1=\nfall_lean_follow = -0.3\nhorizon = " -DIN1=${out}/thresholds_neg_lean_follow.toml
-            "-DARGS=danger|--only|fall_capsize_10kph|--observers|imu|--no-figures|--quiet|--thresholds|@IN1@|--out|${out}/thresholds_refused_neg_lean_follow"
-            -DEXPECT_RC=2 "-DPREFIX=moto danger: ${out}/thresholds_neg_lean_follow.toml: roll.fall_lean_follow: got -0.3; allowed: a finite number in [0, 1]"
-            ${cli_timeout} -P ${cli_run})
+  moto_danger_thresholds_refused(cli_danger_thresholds_fall_lean_follow_refused
+    "\nhorizon = " "\nfall_lean_follow = 1.5\nhorizon = "
+    "roll.fall_lean_follow: got 1.5; allowed: a finite number in [0, 1]")
+  moto_danger_thresholds_refused(cli_danger_thresholds_fall_lean_follow_negative_refused
+    "\nhorizon = " "\nfall_lean_follow = -0.3\nhorizon = "
+    "roll.fall_lean_follow: got -0.3; allowed: a finite number in [0, 1]")
   # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
   # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.
   moto_cli_usage_error(cli_danger_kalman_crown_over_half_height
