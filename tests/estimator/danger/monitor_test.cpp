@@ -2298,6 +2298,12 @@ BOOST_AUTO_TEST_CASE(sc_a_slow_machines_unslowed_roll_is_a_fall_at_any_imbalance
 }
 
 namespace {
+/// A case of the FL tests below: the key, the estimate's lean rate over its gyro's, the expected raise.
+struct FlCase {
+  double follow;  // [-] fall_lean_follow
+  double c;       // [-] the estimate's lean rate over the gyro's roll rate
+  int want;       // sample of the fall warning, -1: none
+};
 /// One sample of the FL cases below: the estimate straight at 20 m/s but leaning phi [rad] with its tyre
 /// forces settled, the accelerometer reading gravity at that lean, the gyro rolling at w_x [rad/s]; one
 /// monitor step, then the checks both cases share (no tyre saturated, no lowside, no highside).
@@ -2328,14 +2334,9 @@ void fl_step(const VehicleParams& p, const DangerModel& m, DangerData& dd, doubl
 // + dt). Left and right alike.
 BOOST_AUTO_TEST_CASE(fl_a_fall_needs_a_lean_that_follows_its_roll) {
   const VehicleParams& p = test::gsxr1000();
-  struct Case {
-    double follow;  // [-] fall_lean_follow
-    double c;       // [-] the estimate's lean rate over the gyro's roll rate
-    int want;       // sample of the fall warning, -1: none
-  };
-  const Case cases[] = {{0.0, 0.0, 29}, {0.0, 1.0, 29}, {0.5, 1.0, 29}, {0.5, 0.6, 29}, {0.5, 0.4, -1}, {0.5, 0.0, -1}};
+  const FlCase cases[] = {{0.0, 0.0, 29}, {0.0, 1.0, 29}, {0.5, 1.0, 29}, {0.5, 0.6, 29}, {0.5, 0.4, -1}, {0.5, 0.0, -1}};
   for (double side : {-1.0, 1.0}) {
-    for (const Case& cs : cases) {
+    for (const FlCase& cs : cases) {
       DangerThresholds t = shipped_rules();
       t.fall_lean_follow = cs.follow;
       const DangerModel m(p, t, kRate);
@@ -2374,15 +2375,10 @@ BOOST_AUTO_TEST_CASE(fl_a_fall_needs_a_lean_that_follows_its_roll) {
 // right alike.
 BOOST_AUTO_TEST_CASE(fl_low_passes_run_while_the_fall_base_fails) {
   const VehicleParams& p = test::gsxr1000();
-  struct Case {
-    double follow;  // [-] fall_lean_follow
-    double c;       // [-] the estimate's lean rate over the gyro's roll rate
-    int want;       // sample of the fall warning, -1: none
-  };
   const int K = 20;  // samples rolling towards upright before the reversal
-  const Case cases[] = {{0.0, 0.0, 50}, {0.0, 1.0, 50}, {0.5, 1.0, 61}, {0.5, 0.6, 61}, {0.5, 0.4, -1}, {0.5, 0.0, -1}};
+  const FlCase cases[] = {{0.0, 0.0, 50}, {0.0, 1.0, 50}, {0.5, 1.0, 61}, {0.5, 0.6, 61}, {0.5, 0.4, -1}, {0.5, 0.0, -1}};
   for (double side : {-1.0, 1.0}) {
-    for (const Case& cs : cases) {
+    for (const FlCase& cs : cases) {
       DangerThresholds t = shipped_rules();
       t.fall_lean_follow = cs.follow;
       const DangerModel m(p, t, kRate);
