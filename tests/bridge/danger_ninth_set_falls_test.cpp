@@ -3,6 +3,8 @@
 // file, that each file's main input lies inside the band measured around it, the set's digits, and what acts (each
 // run with its novelty removed). Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
 // monitor, no estimator.
+// Seen at the ninth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_ninth_set_falls_test
 #include <boost/test/unit_test.hpp>
 
@@ -136,7 +138,7 @@ constexpr double kMovedS = 0.118;
 // A walking pace [m/s]: 8 km/h, a brisk walk (measured at most 1.83 and 1.73 m/s over the last second before the fall).
 constexpr double kWalkMps = 8.0 / 3.6;
 
-rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
+rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::retired, name); }
 using test::drop_input;
 
 const char* what(Without w) {
@@ -154,7 +156,7 @@ const char* what(Without w) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
-  // The part's names (tests/bridge/danger_ninth_set_falls.hpp) are the table's: held-out falls at distinct speeds
+  // The part's names (tests/bridge/danger_ninth_set_falls.hpp) are the table's: falls (held out until the ninth look) at distinct speeds
   // of the part (three decimals ending in 4), frictions of the part (1, or five decimals ending in 4), no patch, each
   // run 4..8 s long (the library's run time), sampled at 200 Hz, the name's `_right` saying the side fallen to.
   std::set<std::string> names;
@@ -164,7 +166,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
     (x.fall_side < 0 ? left : right) += 1;
     BOOST_TEST(names.insert(x.name).second, x.name << " twice in the table");
     const rider::Scenario s = load(x.name);
-    test::check_split(x.name, s, test::Split::held_out, "fall");
+    test::check_split(x.name, s, test::Split::retired, "fall");
     BOOST_TEST(test::last_decimal_is(s.speed * 3.6, 3, kDigit), x.name << ": " << s.speed * 3.6 << " km/h");
     BOOST_TEST(speeds.insert(s.speed).second, x.name << ": the speed of another run of the part");
     BOOST_TEST((s.road.friction == 1.0 || test::last_decimal_is(s.road.friction, 5, kDigit)), x.name);

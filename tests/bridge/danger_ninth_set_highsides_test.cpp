@@ -2,6 +2,8 @@
 // "Highsides"): the facts each file states about its plant truth, beyond the label that danger_scenarios_test checks
 // for every file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
 // estimator. Two plant runs per file: the file, and the file without its novelty.
+// Seen at the ninth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_ninth_set_highsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -152,7 +154,7 @@ constexpr int kDigit = 9;
 // A patch's length is the difference of two stations written to 0.01 m: compared to its frozen value to 0.006 m.
 constexpr double kPatchLengthTol = 0.006;
 
-rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
+rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::retired, name); }
 
 // The file without its novelty (Without).
 rider::Scenario without(rider::Scenario s, Without w) {
@@ -173,13 +175,13 @@ BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
   test::check_part_list(test::table_names(kRuns), test::kNinthHighsides);
 }
 
-BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
+BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
   // File facts only (no plant run): split, label, the part's digits, one run per speed, duration, the throttle shut
   // while braking, the side the lane change gives, and each input at its frozen value and inside its band.
   std::set<long> speeds;
   for (const auto& [name, x] : kRuns) {
     const rider::Scenario s = load(name);
-    test::check_split(name, s, test::Split::held_out, "highside");
+    test::check_split(name, s, test::Split::retired, "highside");
     const double kph = test::scenario_input(s, InputKey::speed_kph);
     BOOST_TEST(test::last_decimal_is(kph, 3, kDigit), name << ": " << kph << " km/h is not of the part's digits");
     BOOST_TEST(speeds.insert(std::lround(kph * 1000.0)).second, name << ": a second run of the part at " << kph);

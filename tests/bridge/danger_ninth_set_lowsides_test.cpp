@@ -3,6 +3,8 @@
 // measured around it, and, for each run, what its file says acts: the same file with one thing taken away and its
 // plant-truth label then. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
 // monitor, no estimator. 51 plant runs: the 21 files and 30 of them with one thing taken away.
+// Seen at the ninth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_ninth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -110,8 +112,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;
   int right = 0;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
-    test::check_split(name, s, test::Split::held_out, "lowside");
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "lowside");
     // The part's numbers (docs/danger_history.md, the ninth set's protocol): speeds with three decimals ending in 1,
     // one run per speed; frictions other than the dry road's 1 with five decimals ending in 1.
     const double kph = s.speed * 3.6;

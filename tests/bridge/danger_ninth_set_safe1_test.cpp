@@ -3,6 +3,8 @@
 // danger_scenarios_test checks for every file, and what its novelty does (the run without it). Plant truth only (the
 // realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 32 plant runs: the 17 files and
 // 15 of them without their novelty.
+// Seen at the ninth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_ninth_set_safe1_test
 #include <boost/test/unit_test.hpp>
 
@@ -273,8 +275,8 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelty_does) {
   std::set<long> speeds;  // [0.001 km/h]
   for (const auto& [name, x] : kExpect) {
-    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
-    test::check_split(name, s, test::Split::held_out, "safe");
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     // The part's speeds have three decimals, the last 6, one run per speed; its frictions other than the dry road's 1 have
     // five decimals ending in 6 (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)").
     const double kph = s.speed * 3.6;

@@ -3,6 +3,8 @@
 // danger_scenarios_test checks for every file, and that the novelty each file claims acts on the plant. Plant truth
 // only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 34 plant runs (the
 // 17 files and each without its novelty), 195 s of simulated time.
+// Seen at the ninth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_ninth_set_safe2_test
 #include <boost/test/unit_test.hpp>
 
@@ -201,10 +203,10 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
   std::set<long> speeds;  // [0.001 km/h]
   int left = 0, slow = 0, slow_weak = 0;
   for (const auto& [name, x] : kExpect) {
-    const std::string text = test::part_run_text(test::Split::held_out, name);
+    const std::string text = test::part_run_text(test::Split::retired, name);
     BOOST_TEST(text.find("# A ninth fresh held-out run (docs/danger_history.md") != std::string::npos, name);
-    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
-    test::check_split(name, s, test::Split::held_out, "safe");
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
     // The part's numbers (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)"): speeds with three
     // decimals, frictions other than 1 with five, the last one 2; no two runs of the part at one speed.

@@ -5,6 +5,8 @@
 // (the file with it removed). Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
 // monitor, no estimator. 34 plant runs (each file and each file without its novelty). One table of expectations
 // (kRuns), one loop over it.
+// Seen at the ninth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_ninth_set_safe3_test
 #include <boost/test/unit_test.hpp>
 
@@ -178,7 +180,7 @@ double point_mass_lean(const rider::Scenario& s) {
   return std::atan(a / s.vehicle.g);
 }
 double deg(double rad) { return rad * units::kRadToDeg; }
-rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
+rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::retired, name); }
 }  // namespace
 
 // Thresholds of the plant checks (the figures this test prints on the frozen files; docs/danger_history.md, "Safe runs,
@@ -217,7 +219,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_and_its_novelty_act
     const std::string name = r.name;
     const rider::Scenario s = load(name);
     // --- The file as frozen.
-    test::check_split(name, s, test::Split::held_out, "safe");
+    test::check_split(name, s, test::Split::retired, "safe");
     BOOST_TEST(s.duration <= (r.kind == Kind::mixed ? 20.0 : 8.0), name);  // runs of 4..8 s, the mixed ride <= 20 s
     const bool lane = r.kind == Kind::lane_change;
     BOOST_TEST((s.type == (lane ? io::ManoeuvreType::lane_change : io::ManoeuvreType::slalom)), name);

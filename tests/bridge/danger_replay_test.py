@@ -6,10 +6,12 @@ a safe run; 4 to 7.5 s, about 4 s of CPU in all).
 - validate with the shipped thresholds: exit 0 and, for each judged pass (ekf, ukf, truth), every run
   matched sample for sample and in summary.json; the sample count it prints is the runs' monitor.csv
   rows times the four passes (the replay read every sample).
-- validate the same runs and two safe runs where FL acts (FL_RUNS, 5.3 and 5 s long) made with FL's
-  candidate file (fall_lean_follow, read from the file) against a replay with that file: every judged
-  pass matched; and against the shipped file (FL off): the ekf and ukf passes differ on the two added
-  runs alone, so FL changes those runs and the first check tells FL on from off.
+- validate two safe runs where FL acts (FL_RUNS, 5.3 and 5 s long, retired runs of
+  scenarios/danger_retired) made with FL's candidate file (fall_lean_follow, read from the file) against a
+  replay with that file: every judged pass matched; against the shipped file (FL off): the ekf and ukf
+  passes differ on both, so FL changes those runs and the first check tells FL on from off; and the four
+  runs above, made with the shipped file, replayed with FL's: the ekf and ukf passes match on all four
+  (FL changes nothing there).
 - validate against other rules than the run's (--set latency=0.05, 10 samples instead of 4 at 200 Hz):
   exit 1, the warnings then differ. Without it a replay that compared nothing would pass the first check.
 - refusals, each one line on stderr naming the file or option and exit code 2: a thresholds file with
@@ -38,9 +40,11 @@ import tomllib
 
 RUNS = ("lowside_front_brake_slalom_104kph", "highside_rear_lock_39kph", "fall_steer_forced_21kph",
         "safe_slow_push_11_5kph")
-# FL's check adds two safe runs where the candidate acts (its gate shuts false falls in the ekf and ukf
-# passes); on RUNS alone FL changes nothing, so the check could not tell FL on from off
-FL_RUNS = RUNS + ("safe_chicane_bar_push_44p628kph", "safe_turn_in_step_early_push_71p622kph")
+# FL's check runs two safe runs where the candidate acts (its gate shuts false falls in the ekf and ukf
+# passes; the ninth fresh set's, retired since its look); on RUNS FL changes nothing, so RUNS alone could
+# not tell FL on from off
+FL_RUNS = ("safe_chicane_bar_push_44p628kph", "safe_turn_in_step_early_push_71p622kph")
+FL_DIR = os.path.join("scenarios", "danger_retired")  # where FL_RUNS live
 FL_ACTS = ("ekf", "ukf")  # the passes whose warnings FL changes on FL_RUNS
 JUDGED = ("ekf", "ukf", "truth")
 failures = []
@@ -228,8 +232,8 @@ def main():
     fl = os.path.join("data", "danger", "exploratory", "thresholds_false_warnings.toml")
     fl_dir = run_dir + "_fl"
     shutil.rmtree(fl_dir, ignore_errors=True)
-    d = subprocess.run([a.moto, "danger", "--only", ",".join(FL_RUNS), "--no-figures", "--quiet", "--jobs", "1",
-                        "--thresholds", fl, "--out", fl_dir], cwd=root, capture_output=True, text=True)
+    d = subprocess.run([a.moto, "danger", "--scenarios", FL_DIR, "--only", ",".join(FL_RUNS), "--no-figures", "--quiet",
+                        "--jobs", "1", "--thresholds", fl, "--out", fl_dir], cwd=root, capture_output=True, text=True)
     check(d.returncode == 0, f"moto danger with the FL file: exit 0 (got {d.returncode}; {d.stderr!r})")
     n = len(FL_RUNS)
     v = replay(root, "validate", fl_dir, "--thresholds", fl)
@@ -244,10 +248,16 @@ def main():
     check(o.returncode == 1, f"validate of the FL run with the shipped file (FL off): exit 1 (got {o.returncode})")
     for p in FL_ACTS:
         line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
-        # RUNS match (FL does nothing there), the two added runs differ in their samples
-        check(line.startswith(f"{p:5s}: {len(RUNS)}/{n} runs match") and "; 0 samples differ" not in line,
-              f"validate of the FL run with FL off: the {p} pass differs on the two added runs alone (FL changes "
-              f"them; got {line!r})")
+        # both runs differ in their samples: FL changes them
+        check(line.startswith(f"{p:5s}: 0/{n} runs match") and "; 0 samples differ" not in line,
+              f"validate of the FL run with FL off: the {p} pass differs on both runs (FL changes them; got {line!r})")
+    o = replay(root, "validate", run_dir, "--thresholds", fl)
+    print(o.stdout, end="")
+    for p in FL_ACTS:
+        line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
+        # RUNS, made with the shipped file, replayed with FL on: FL does nothing there
+        check(line.startswith(f"{p:5s}: {len(RUNS)}/{len(RUNS)} runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
+              f"validate of the shipped run with FL on: the {p} pass matches on every run (FL changes nothing there; got {line!r})")
 
     o = replay(root, "validate", run_dir, "--set", "latency=0.05")
     check(o.returncode == 1, f"validate with latency 0.05 s against the run's 0.02 s: exit 1 (got {o.returncode})")
