@@ -163,9 +163,15 @@ def fl_low_pass_record(root, out):
     at j = 18 more samples (1.7637 (1 - a)^j: 1.0101 at 17, 0.9775 at 18), so the gate shuts for c >= 0.5
     until R + 18 and opens for c < 0.5 only while they point the old way (17 samples):
       fl_follows  c 1:   the fall raised at R + 18 + n - 1 = R + 47 (n = fall_latency x 200 Hz = 30);
-      fl_lags     c 0.4: no fall.
-    validate with --set fall_lean_follow=0.5 matches both (exit 0); without it (FL off) the fall is
-    raised at R + n = R + 30 in both: exit 1, neither matches. K = 44 puts the turn where a gain of
+      fl_lags     c 0.4: no fall;
+      fl_equal    c 0.5, the gyro's column written as exactly twice the lean's finite difference (the
+                  replay's (phi_k - phi_k-1) / dt): the lean's low-pass is then exactly half the roll's at
+                  every sample (scaling by 2 is exact in binary), the gate's comparison an equality, which
+                  passes (the monitor's >=): the fall at R + n, as with FL off (before the 1 s arm time, so
+                  summary.json's judging counts it from the arm time; monitor.csv's column carries it from
+                  R + n); a replay comparing with > raises none.
+    validate with --set fall_lean_follow=0.5 matches all three (exit 0); without it (FL off) the fall is
+    raised at R + n = R + 30 in each: exit 1, only fl_equal matches. K = 44 puts the turn where a gain of
     dt / fall_latency (3 % more) turns at 17 (1.0319 at 16, 0.9975 at 17): that replay, one whose
     low-passes update at the record's first sample, or a 2 x gain, fails the first (each tried)."""
     with open(os.path.join(root, "data", "danger", "thresholds.toml"), "rb") as f:
@@ -186,16 +192,28 @@ def fl_low_pass_record(root, out):
                         speed=20.0, warn_lowside=0.0, warn_highside=0.0,
                         warn_fall=float(k_warn is not None and k >= k_warn), u_f=0.3, u_r=0.3)
         return at
+
+    def equal_columns(k_warn):
+        base, dt = columns(0.5, k_warn), 1.0 / rate  # dt: the replay's 1 / (the log's whole-hertz rate)
+
+        def at(k):
+            row = base(k)
+            row["phi_dot"] = 0.0 if k == 0 else 2.0 * ((base(k)["phi"] - base(k - 1)["phi"]) / dt)
+            return row
+        return at
     d = write_fall_records(root, out, "fl_record", rate, n_rec, R, [
-        ("fl_follows", R + 18 + n_fall - 1, columns(1.0, R + 18 + n_fall - 1)), ("fl_lags", None, columns(0.4, None))])
+        ("fl_follows", R + 18 + n_fall - 1, columns(1.0, R + 18 + n_fall - 1)), ("fl_lags", None, columns(0.4, None)),
+        # fl_equal's fall at R + 30 = 184 is before the 1 s arm time (sample 200): monitor.csv carries it from
+        # there, summary.json's judging counts its onset at the arm time (the judging's arming)
+        ("fl_equal", rate, equal_columns(R + n_fall))])
     g = replay(root, "validate", d, "--set", "fall_lean_follow=0.5")
     print(g.stdout, end="")
-    check(g.returncode == 0 and all(f"{p:5s}: 2/2 runs match" in g.stdout for p in JUDGED),
-          f"FL record, --set fall_lean_follow=0.5: both runs matched in every judged pass, exit 0 (got "
+    check(g.returncode == 0 and all(f"{p:5s}: 3/3 runs match" in g.stdout for p in JUDGED),
+          f"FL record, --set fall_lean_follow=0.5: the three runs matched in every judged pass, exit 0 (got "
           f"{g.returncode}; stderr {g.stderr!r})")
     o = replay(root, "validate", d)
-    check(o.returncode == 1 and all(f"{p:5s}: 0/2 runs match" in o.stdout for p in JUDGED),
-          f"FL record with FL off: neither run matches (the fall at R + 30), exit 1 (got {o.returncode})")
+    check(o.returncode == 1 and all(f"{p:5s}: 1/3 runs match" in o.stdout for p in JUDGED),
+          f"FL record with FL off: only fl_equal matches (the fall at R + 30 in each), exit 1 (got {o.returncode})")
 
 
 def main():
