@@ -24,5 +24,6 @@ inline const std::set<std::string> kTenthSafe1 = {
     "safe_stop_to_walking_pace_launch_29p7436kph",
     "safe_throttle_painted_line_43p8156kph",
     "safe_throttle_spin_gradual_edge_52p9426kph",
+    "safe_throttle_spin_onto_dry_gradual_edge_wet_54p1836kph",
 };
 }  // namespace moto::test

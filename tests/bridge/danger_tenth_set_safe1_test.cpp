@@ -1,7 +1,7 @@
 // The first part of the tenth fresh held-out set's safe runs (docs/danger_history.md, "A tenth fresh held-out set
 // (2026-12-18)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file, and what its novelty does (the run without it). Plant truth only (the
-// realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 32 plant runs: the 16 files and
+// realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 34 plant runs: the 17 files and
 // each of them without its novelty.
 #define BOOST_TEST_MODULE danger_tenth_set_safe1_test
 #include <boost/test/unit_test.hpp>
@@ -122,6 +122,11 @@ const std::map<std::string, Expect> kExpect = {
     {"safe_throttle_spin_gradual_edge_52p9426kph",
      {0, Steep::none, {{K::throttle_added_Nm, 400, 500}, {K::patch_mu, 0.380006, 0.420006}}, {{Own::transition_m, 10, 17}}, false, true, false, false,
       false, false, Fig::sat_r_start_s, 2.200, 2.470, {Change::sharp_edge, Fig::sat_r_start_s, Claim::less, 0.28}}},
+    // A spin on a wet road that dries over 15 m: edges 10 (the spin's end 3.195 s) and 20 m (3.415 s); with 1 m edges it ends
+    // 0.645 s sooner.
+    {"safe_throttle_spin_onto_dry_gradual_edge_wet_54p1836kph",
+     {0, Steep::none, {{K::throttle_added_Nm, 400, 500}, {K::road_mu, 0.430006, 0.470006}, {K::patch_mu, 1, 1}}, {{Own::transition_m, 10, 20}}, false,
+      true, false, false, false, false, Fig::sat_r_end_s, 3.195, 3.415, {Change::sharp_edge, Fig::sat_r_end_s, Claim::less, 0.32}}},
     // Launches out of a stop. The wheelie: +550 (the front lifted 20 samples) and +650 N m (36); without the stop no lift.
     {"safe_stop_then_launch_wheelie_44p5636kph",
      {0, Steep::none, {{K::throttle_added_Nm, 550, 650}, {K::front_brake_Nm, 450, 550}}, {}, false, true, true, false, false, false, Fig::front_lifted, 20,
@@ -251,7 +256,7 @@ double figure(const Figures& f, Fig k) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
-  test::check_part_list(test::table_names(kExpect), test::kTenthSafe1, 16u);
+  test::check_part_list(test::table_names(kExpect), test::kTenthSafe1, 17u);
 }
 
 // No seen run (scenarios/danger outside the part, scenarios/danger_retired) has a speed or a friction of the part: the
