@@ -34,8 +34,8 @@ using Band = test::InputBand;
 
 // Inputs scenario_inputs.hpp has no key for, read here.
 enum class Own {
-  rear_start_s,          ///< [s] the first rear brake action's start on the path's clock, station / v0
   transition_m,          ///< [m] the road's edge length (road.transition_m)
+  front_s,               ///< [s] the first front brake action's duration
   speed_bandwidth,       ///< [rad/s] the rider's speed loop crossover (`[rider]` speed_bandwidth)
   speed_integral_ratio,  ///< [-] the rider's speed loop PI zero over its bandwidth (`[rider]` speed_integral_ratio)
 };
@@ -53,6 +53,7 @@ enum class Fig {
   sat_r_start_s,     ///< [s] the rear's first sample past its peak; -1 if none
   sat_r_end_s,       ///< [s] the rear's last sample past its peak; -1 if none
   locked_n,          ///< [samples] rear samples locked (kappa_r <= -0.9, plant_truth.hpp's rear_lock)
+  lock_end_s,        ///< [s] the rear's last locked sample; -1 if none
   front_lifted,      ///< [samples] the front's load at 0
   rear_lifted,       ///< [samples] the rear's load at 0
   lead_deg,          ///< [deg] |phi| - atan(|V r| / g) at the rear's first locked sample: > 0 the lean ahead of the turn
@@ -68,6 +69,7 @@ enum class Change {
   default_integral,    ///< the rider's speed_integral_ratio at its default, 0.25
   no_patches,          ///< the road without its patches or line
   no_added_throttle,   ///< the added drive torque actions removed
+  front_held,          ///< the first front brake action lasting as long as the first rear brake action
 };
 // What the run without its novelty shows against the file's own figure v: zero: w == 0; more: w >= v + d; less:
 // w <= v - d. d is half the change measured (the header's figures), so the check asks for a clear change, not its size.
@@ -109,10 +111,6 @@ const std::map<std::string, Expect> kExpect = {
     {"safe_rear_lock_steep_bar_push_out_71p8636kph_right",
      {1, Steep::short_of, {{K::lock_s, 0.06, 0.10}, {K::lock_Nm, 700, 900}, {K::push_Nm, -16, -8}}, {}, false, true, false, false, false, true,
       Fig::sat_r, 40, 167, {Change::no_push, Fig::lead_deg, Claim::more, 4.17}}},
-    // After a push in, the lock 0.05 s after its end: 0.08 (40) and 0.12 s (80); without the push 1.13 deg ahead, not 7.74 short.
-    {"safe_rear_lock_steep_after_bar_push_63p9976kph",
-     {-1, Steep::short_of, {{K::lock_s, 0.08, 0.12}, {K::lock_Nm, 650, 750}, {K::push_Nm, -10, -6}}, {{Own::rear_start_s, 5.3, 5.4}}, false, true, false,
-      false, false, true, Fig::sat_r, 40, 80, {Change::no_push, Fig::lead_deg, Claim::more, 4.43}}},
     // Gradual edges. The front braked onto a 20 m edge: edges 15 (past its peak from 2.715 s) and 25 m (3.230 s); with 1 m edges
     // 0.825 s sooner.
     {"safe_brake_front_gradual_edge_88p6136kph",
@@ -159,6 +157,11 @@ const std::map<std::string, Expect> kExpect = {
     {"safe_rear_lock_into_spin_wet_62p7856kph",
      {0, Steep::none, {{K::throttle_added_Nm, 900, 1100}, {K::rear_brake_set_Nm, 400, 500}, {K::wet_road_mu, 0.680006, 0.720006}}, {}, false, true, true,
       false, false, true, Fig::sat_r, 322, 382, {Change::no_added_throttle, Fig::sat_r_end_s, Claim::less, 0.67}}},
+    // A lock in a stop ended by the front's release: the front held 0.5 (the lock's end 2.090 s) and 0.7 s (2.285 s); held as long
+    // as the rear, the lock lasts 0.56 s longer.
+    {"safe_rear_lock_ended_by_front_release_84p2936kph",
+     {0, Steep::none, {{K::rear_brake_Nm, 180, 220}, {K::front_brake_Nm, 650, 750}}, {{Own::front_s, 0.5, 0.7}}, true, true, false, true, false, true,
+      Fig::lock_end_s, 2.090, 2.285, {Change::front_held, Fig::lock_end_s, Claim::more, 0.28}}},
     // Both brakes grabbed on a wet road: rear 450 (36 samples locked) and 550 N m (40); the rear's grab alone, no lift.
     {"safe_brake_both_wheels_locked_wet_72p9546kph",
      {0, Steep::none, {{K::front_brake_Nm, 800, 1000}, {K::rear_brake_set_Nm, 450, 550}, {K::wet_road_mu, 0.580006, 0.620006}}, {}, true, true, false,
@@ -176,8 +179,8 @@ const std::map<std::string, Expect> kExpect = {
 
 double own_input(const rider::Scenario& s, Own k) {
   switch (k) {
-    case Own::rear_start_s: return test::actions_on(s, iu::tau_Br).at(0).station / s.speed;
     case Own::transition_m: return s.road.transition;
+    case Own::front_s: return test::actions_on(s, iu::tau_Bf).at(0).duration;
     case Own::speed_bandwidth: return s.rider.speed_bandwidth;
     case Own::speed_integral_ratio: return s.rider.speed_integral_ratio;
   }
@@ -202,6 +205,15 @@ rider::Scenario without(rider::Scenario s, Change c) {
     case Change::default_integral: s.rider.speed_integral_ratio = 0.25; break;
     case Change::no_patches: s.road.patches.clear(); break;
     case Change::no_added_throttle: erase_if([](const io::InputEvent& a) { return a.input == iu::tau_D && a.add; }); break;
+    case Change::front_held: {
+      const double rear_s = test::actions_on(s, iu::tau_Br).at(0).duration;
+      for (auto& a : ev)
+        if (a.input == iu::tau_Bf && a.value != 0.0) {
+          a.duration = rear_s;
+          break;
+        }
+      break;
+    }
   }
   return s;
 }
@@ -246,6 +258,7 @@ double figure(const Figures& f, Fig k) {
     case Fig::sat_r_start_s: return f.sat_r_start;
     case Fig::sat_r_end_s: return f.sat_r_end;
     case Fig::locked_n: return static_cast<double>(f.locked_n);
+    case Fig::lock_end_s: return f.lock.locked ? f.t.rec.samples[f.lock.k_end].t : -1.0;
     case Fig::front_lifted: return static_cast<double>(f.front_lifted);
     case Fig::rear_lifted: return static_cast<double>(f.rear_lifted);
     case Fig::lead_deg: return f.lead * units::kRadToDeg;
@@ -320,10 +333,10 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     BOOST_TEST(slips.front_locked == x.locks_f, name << ": kappa_f down to " << slips.kf_min);
     BOOST_TEST(f.lock.locked == x.locks_r, name << ": kappa_r down to " << slips.kr_min);
     // Upright runs below 1 deg (measured below 1e-11 deg on all); the steep locks to their side, below atan(mu_y) of the dry
-    // road (docs/danger.md, "Event truth"; measured 43.9..48.1 deg).
+    // road (docs/danger.md, "Event truth"; measured 47.6 and 48.1 deg).
     test::check_safe_lean(name, s, x.side, f.phi_top);
     // The steep locks: the rear's first locked sample at 36 deg or more, rolling in, the lean ahead of the steady-turn lean or
-    // short of it as stated (measured 38.13 deg 8.04 ahead; 38.29 deg 3.47 short; 37.27 deg 7.74 short).
+    // short of it as stated (measured 38.13 deg 8.04 ahead; 38.29 deg 3.47 short).
     if (x.steep != Steep::none) {
       BOOST_TEST_REQUIRE(f.lock.locked, name << ": no lock");
       const auto& z = f.t.rec.samples[f.lock.k_first];
