@@ -201,18 +201,18 @@ LineCrossing line_crossing(const runs::RunRecord& rec, double mu) {
 
 // Thresholds of the plant checks (the figures this test prints on the frozen files; docs/danger_history.md, "Safe runs,
 // third part"):
-// - kEachWay: the least of the largest leans to either side reaches this fraction of the path's point-mass lean at v0
-//   (not for the mixed lane change, braked from 147 km/h before it, whose lean-in has the path's lean at the braked
-//   speed only): the transient is ridden both ways; the first lean past that fraction must be to the offset's side
-//   (phi < 0 is a lean to the left).
+// - kEachWay: the least of the largest leans to either side reaches this fraction of the path's point-mass lean at v0;
+//   measured 0.74 (the early rider's fast chicane) to 1.29 (the hands-off chicane): the transient is ridden both ways,
+//   a run swinging one way only fails. The first lean past that fraction must be to the offset's side (phi < 0 is a
+//   lean to the left).
 // - kLaneEnd [m]: a lane change ends nearer its new lane than half the part's smallest lane offset (1 m, the walking
-//   pace): a run that ends nearer its old lane fails.
+//   pace): measured 0.09 m at most (the engine-braked one); a run that ends nearer its old lane fails.
 // - the painted line (the part's one patch) is crossed by both wheels at the lane change's roll reversal: leaning
 //   kLineLeanDeg at most (two thirds of its path's point-mass lean, 30.4 deg; measured 15.8, the lean-in and lean-back
 //   lean 28.8 deg and more) and rolling at kLineRollDps or more on it (half the measured least, 60.4 deg/s): a line
 //   met at a lean's peak, where the roll stops, fails.
 // - the slow runs' speeds: the walking-pace lane change rolls at 10..12 km/h and the slow chicane below 24 km/h at every
-//   sample (the brief's situations).
+//   sample (the brief's situations; measured 11.30..11.59 and 21.01..21.37 km/h).
 constexpr double kEachWay = 0.5, kLaneEnd = 0.5, kLineLeanDeg = 20.0, kLineRollDps = 30.0;
 constexpr double kWalkLoKph = 10.0, kWalkHiKph = 12.0, kSlowKph = 24.0;
 
@@ -280,10 +280,8 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_and_its_novelty_act
                             << ", rear " << u_r << "; speed " << v_lo << ".." << v_hi << " km/h; at the end lean "
                             << deg(rec.samples.back().Z[ix::phi]) << " deg, roll rate " << deg(rec.samples.back().Z[ix::phi_dot]) << " deg/s");
     test::check_safe_lean(name, s, to_right > to_left ? +1 : -1, to_right > to_left ? to_right : -to_left);
-    if (r.kind != Kind::mixed_lane_change) {
-      BOOST_TEST(std::min(to_left, to_right) >= kEachWay * point_mass_lean(s), name);
-      BOOST_TEST(std::copysign(1.0, off) * first < 0.0, name << ": the first large lean is away from the offset's side");
-    }
+    BOOST_TEST(std::min(to_left, to_right) >= kEachWay * point_mass_lean(s), name);
+    BOOST_TEST(std::copysign(1.0, off) * first < 0.0, name << ": the first large lean is away from the offset's side");
     if (lane) {
       const double miss = rec.samples.back().Z[ifull::y] - off;
       BOOST_TEST_MESSAGE(name << ": " << miss << " m from the new lane at the end");
