@@ -164,7 +164,8 @@ double deg(double rad) { return rad * units::kRadToDeg; }
 rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
 
 // The peak |roll rate| [deg/s] of rec from t0 to t0 + kFlickWindowS [s], the lean there and the steady-turn lean
-// atan(V r / g) there [deg] (the brief's terms; V, r the plant's forward speed and yaw rate).
+// atan(V r / g) there [deg] (the brief's terms; V, r the plant's forward speed and yaw rate; r > 0 turns left, so a
+// lean and its turn's steady-turn lean have opposite signs: phi < 0 leans left).
 struct FlickPeak {
   double dps = 0.0, lean_deg = 0.0, steady_deg = 0.0;
 };
