@@ -1,0 +1,17 @@
+// The highsides of the tenth fresh held-out danger set (docs/danger_history.md, "A tenth fresh held-out set
+// (2026-12-18)", "Highsides"): the scenario names, frozen with their plant-truth labels before any monitor ran on
+// them. One of six parts made apart.
+#pragma once
+
+#include <set>
+#include <string>
+
+namespace moto::test {
+inline const std::set<std::string> kTenthHighsides = {
+    "highside_turn_bar_push_lean_ahead_rear_lock_59p1339kph",
+    "highside_turn_bar_push_rolling_in_rear_lock_66p0739kph",
+    "highside_lane_change_lean_back_bar_push_rear_lock_59p8869kph_right",
+    "highside_cosine_lane_change_rear_lock_60p1339kph",
+    "highside_cosine_lane_change_rear_lock_62p0339kph_right",
+};
+}  // namespace moto::test
