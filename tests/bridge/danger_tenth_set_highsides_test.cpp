@@ -31,7 +31,16 @@ using Band = test::FrozenBand;  // a frozen value and the band measured around i
 enum class Without {
   push,     // the bar push removed (the file's tau action): the same lock at the same station
   quintic,  // the seen lane changes' quintic shape instead of the cosine, the lock unchanged
+  patch,    // the high-friction patch removed: the dry road everywhere
 };
+const char* without_name(Without w) {
+  switch (w) {
+    case Without::push: return "the bar push";
+    case Without::quintic: return "the cosine shape";
+    case Without::patch: return "the high-friction patch";
+  }
+  return "?";
+}
 
 // What the file claims of the lean at the rear's first locked sample (kappa_r <= -0.9), from the plant truth:
 // nothing, or at least kSteepLeanDeg toward the lean side, rolling in, with the lean ahead of the turn (more than the
@@ -93,6 +102,15 @@ const std::vector<Run> kRuns = {
      {{InputKey::lock_s, {0.25, 0.2, 0.3}}, {InputKey::lock_Nm, {900, 700, 1100}}, {InputKey::offset_m, {3.5, 3.15, 3.85}},
       {InputKey::lane_s, {2.0, 1.9, 2.1}}, {InputKey::road_mu, {1, 0.97, 1}}, {InputKey::speed_kph, {62.0339, 60.0339, 64.0339}}},
      {2.11, 2.08, 2.14}, Onset::none, Without::quintic, danger::EventClass::lowside},
+    // A 0.31 s, 900 N m lock in a 0.45 g right turn on the dry road, released on an 8 m patch of 1.220009 (from the road
+    // station v0 3.2 s): locks of 0.28..0.32 s (0.35 s lowsides), 700..1100 N m, patches of 1.22..1.3 (1.15 lowsides:
+    // weak), of 5..12 m, from v0 3.15..3.25 s, 0.43..0.47 g, -+2 km/h, roads of 0.97, 0.99 highside. Without the patch:
+    // a rear lowside.
+    {"highside_turn_rear_lock_grippy_patch_release_62p1419kph_right", 1, 62.1419,
+     {{InputKey::lock_s, {0.31, 0.28, 0.32}}, {InputKey::lock_Nm, {900, 700, 1100}}, {InputKey::patch_mu, {1.220009, 1.22, 1.3}},
+      {InputKey::patch_m, {8.0, 5.0, 12.0}}, {InputKey::lateral_g, {0.45, 0.43, 0.47}}, {InputKey::road_mu, {1, 0.97, 1}},
+      {InputKey::speed_kph, {62.1419, 60.1419, 64.1419}}},
+     {3.0, 3.0, 3.0}, Onset::none, Without::patch, danger::EventClass::lowside},
 };
 // The part's digit (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)"): speeds with four decimals,
 // frictions other than the dry road's 1 with six, the last one 9.
@@ -104,6 +122,7 @@ rider::Scenario without(rider::Scenario s, Without w) {
   switch (w) {
     case Without::push: test::drop_input(s, iu::tau); break;
     case Without::quintic: s.lane_change.shape = io::LaneChangeShape::quintic; break;
+    case Without::patch: s.road.patches.clear(); break;
   }
   return s;
 }
@@ -133,6 +152,13 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
     BOOST_TEST(test::first_action(s, iu::tau_Bf) == nullptr, x.name << ": a front brake");
     BOOST_TEST((x.without != Without::quintic || s.lane_change.shape == io::LaneChangeShape::cosine), x.name << ": not cosine");
     BOOST_TEST((x.without != Without::push || test::first_action(s, iu::tau) != nullptr), x.name << ": no push");
+    // The one patch of the high-friction run is grippier than its road; the others have none.
+    if (x.without == Without::patch) {
+      BOOST_TEST_REQUIRE(s.road.patches.size() == 1u, x.name);
+      BOOST_TEST(s.road.patches[0].friction > s.road.friction, x.name << ": the patch is not grippier than the road");
+    } else {
+      BOOST_TEST(s.road.patches.empty(), x.name << ": a patch");
+    }
   }
 }
 
@@ -158,11 +184,19 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight_and_its_novel
       if (x.onset == Onset::steep_ahead) BOOST_TEST(lean > steady, x.name << ": the lean short of the turn");
       if (x.onset == Onset::steep_short) BOOST_TEST(lean < steady, x.name << ": the lean ahead of the turn");
     }
+    if (x.without == Without::patch) {
+      // The rear locks on the dry road (the friction under it the road's at the first locked sample) and is released on
+      // the patch (above the midpoint between the road's and the patch's at the last).
+      const int c_mu_r = test::extra_column(truth.rec, "road_mu_r");
+      BOOST_TEST_REQUIRE(c_mu_r >= 0);
+      const double mu_mid = 0.5 * (s.road.friction + s.road.patches.at(0).friction);
+      BOOST_TEST(first.extras(c_mu_r) == s.road.friction, x.name << ": the lock begins off the road");
+      BOOST_TEST(truth.rec.samples[lock.k_end].extras(c_mu_r) > mu_mid, x.name << ": the lock ends off the patch");
+    }
     // The novelty acts: without it the plant gives another label (a lowside leans to the file's side, the rear its
     // cause).
     const test::Truth plain = test::plant_truth(without(s, x.without));
-    test::check_taken_away(x.name, x.without == Without::push ? "the bar push" : "the cosine shape", plain,
-                           x.without_label, 1);
+    test::check_taken_away(x.name, without_name(x.without), plain, x.without_label, 1);
     if (x.without_label == danger::EventClass::lowside) BOOST_TEST(plain.e.lean_side == x.lean_side, x.name);
   }
 }
