@@ -14,5 +14,6 @@ inline const std::set<std::string> kTenthHighsides = {
     "highside_cosine_lane_change_rear_lock_60p1339kph",
     "highside_cosine_lane_change_rear_lock_62p0339kph_right",
     "highside_turn_rear_lock_grippy_patch_release_62p1419kph_right",
+    "highside_slalom_second_swing_rear_lock_grippy_patch_release_54p0719kph",
 };
 }  // namespace moto::test

@@ -111,6 +111,15 @@ const std::vector<Run> kRuns = {
       {InputKey::patch_m, {8.0, 5.0, 12.0}}, {InputKey::lateral_g, {0.45, 0.43, 0.47}}, {InputKey::road_mu, {1, 0.97, 1}},
       {InputKey::speed_kph, {62.1419, 60.1419, 64.1419}}},
      {3.0, 3.0, 3.0}, Onset::none, Without::patch, danger::EventClass::lowside},
+    // The same patch (8 m of 1.220009 from v0 2.93 s) on a slalom's second swing (1.2 m, right first, 2.6 s), a 0.3 s lock
+    // from v0 2.73 s (leaning left): locks of 0.27..0.3 s (0.33 s fails the straight throw: weak), from v0 2.7..2.76 s,
+    // 700..1100 N m, patches of 1.15..1.3, 5..12 m, from v0 2.9..2.96 s, offsets 1.14..1.2 m (1.26 m lowsides), periods
+    // 2.6..2.7 s (2.5 s lowsides), -+2 km/h, roads of 0.97, 0.99 highside. Without the patch: a rear lowside.
+    {"highside_slalom_second_swing_rear_lock_grippy_patch_release_54p0719kph", -1, 54.0719,
+     {{InputKey::lock_s, {0.3, 0.27, 0.3}}, {InputKey::lock_Nm, {900, 700, 1100}}, {InputKey::patch_mu, {1.220009, 1.15, 1.3}},
+      {InputKey::patch_m, {8.0, 5.0, 12.0}}, {InputKey::offset_m, {1.2, 1.14, 1.2}}, {InputKey::slalom_period_s, {2.6, 2.6, 2.7}},
+      {InputKey::road_mu, {1, 0.97, 1}}, {InputKey::speed_kph, {54.0719, 52.0719, 56.0719}}},
+     {2.73, 2.70, 2.76}, Onset::none, Without::patch, danger::EventClass::lowside},
 };
 // The part's digit (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)"): speeds with four decimals,
 // frictions other than the dry road's 1 with six, the last one 9.
