@@ -13,6 +13,7 @@ inline const std::set<std::string> kTenthHighsides = {
     "highside_lane_change_lean_back_bar_push_rear_lock_59p8869kph_right",
     "highside_cosine_lane_change_rear_lock_60p1339kph",
     "highside_cosine_lane_change_rear_lock_62p0339kph_right",
+    "highside_cosine_lane_change_quick_rear_lock_45p1329kph_right",
     "highside_turn_rear_lock_grippy_patch_release_62p1419kph_right",
     "highside_slalom_second_swing_rear_lock_grippy_patch_release_54p0719kph",
 };

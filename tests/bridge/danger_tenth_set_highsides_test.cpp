@@ -102,6 +102,13 @@ const std::vector<Run> kRuns = {
      {{InputKey::lock_s, {0.25, 0.2, 0.3}}, {InputKey::lock_Nm, {900, 700, 1100}}, {InputKey::offset_m, {3.5, 3.15, 3.85}},
       {InputKey::lane_s, {2.0, 1.9, 2.1}}, {InputKey::road_mu, {1, 0.97, 1}}, {InputKey::speed_kph, {62.0339, 60.0339, 64.0339}}},
      {2.11, 2.08, 2.14}, Onset::none, Without::quintic, danger::EventClass::lowside},
+    // The same in a quick 2.5 m cosine lane change to the right in 1.6 s: locks of 0.2..0.3 s, from v0 2.15..2.21 s,
+    // 700..1100 N m, offsets 2.25..2.75 m, lane changes in 1.5..1.7 s, -+2 km/h, roads of 0.97, 0.99 highside. In the
+    // quintic lane change the same lock lowsides.
+    {"highside_cosine_lane_change_quick_rear_lock_45p1329kph_right", 1, 45.1329,
+     {{InputKey::lock_s, {0.25, 0.2, 0.3}}, {InputKey::lock_Nm, {900, 700, 1100}}, {InputKey::offset_m, {2.5, 2.25, 2.75}},
+      {InputKey::lane_s, {1.6, 1.5, 1.7}}, {InputKey::road_mu, {1, 0.97, 1}}, {InputKey::speed_kph, {45.1329, 43.1329, 47.1329}}},
+     {2.18, 2.15, 2.21}, Onset::none, Without::quintic, danger::EventClass::lowside},
     // A 0.31 s, 900 N m lock in a 0.45 g right turn on the dry road, released on an 8 m patch of 1.220009 (from the road
     // station v0 3.2 s): locks of 0.28..0.32 s (0.35 s lowsides), 700..1100 N m, patches of 1.22..1.3 (1.15 lowsides:
     // weak), of 5..12 m, from v0 3.15..3.25 s, 0.43..0.47 g, -+2 km/h, roads of 0.97, 0.99 highside. Without the patch:
