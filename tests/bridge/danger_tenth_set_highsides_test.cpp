@@ -127,6 +127,15 @@ const std::vector<Run> kRuns = {
       {InputKey::patch_m, {8.0, 5.0, 12.0}}, {InputKey::offset_m, {1.2, 1.14, 1.2}}, {InputKey::slalom_period_s, {2.6, 2.6, 2.7}},
       {InputKey::road_mu, {1, 0.97, 1}}, {InputKey::speed_kph, {54.0719, 52.0719, 56.0719}}},
      {2.73, 2.70, 2.76}, Onset::none, Without::patch, danger::EventClass::lowside},
+    // Its mirror on a left-first slalom (leaning right), the lock from v0 2.82 s, the patch from v0 3.02 s: locks of
+    // 0.27..0.33 s, from v0 2.79..2.85 s, 700..1100 N m, patches of 1.15..1.3, 5..12 m, from v0 2.99..3.05 s, offsets
+    // 1.14..1.26 m, periods 2.6..2.7 s (2.5 s fails the straight throw), -+2 km/h, roads of 0.97, 0.99 highside. Without
+    // the patch: a rear lowside.
+    {"highside_slalom_second_swing_rear_lock_grippy_patch_release_56p0489kph_right", 1, 56.0489,
+     {{InputKey::lock_s, {0.3, 0.27, 0.33}}, {InputKey::lock_Nm, {900, 700, 1100}}, {InputKey::patch_mu, {1.220009, 1.15, 1.3}},
+      {InputKey::patch_m, {8.0, 5.0, 12.0}}, {InputKey::offset_m, {1.2, 1.14, 1.26}}, {InputKey::slalom_period_s, {2.6, 2.6, 2.7}},
+      {InputKey::road_mu, {1, 0.97, 1}}, {InputKey::speed_kph, {56.0489, 54.0489, 58.0489}}},
+     {2.82, 2.79, 2.85}, Onset::none, Without::patch, danger::EventClass::lowside},
 };
 // The part's digit (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)"): speeds with four decimals,
 // frictions other than the dry road's 1 with six, the last one 9.
