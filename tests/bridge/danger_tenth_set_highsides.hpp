@@ -15,6 +15,7 @@ inline const std::set<std::string> kTenthHighsides = {
     "highside_cosine_lane_change_rear_lock_62p0339kph_right",
     "highside_cosine_lane_change_quick_rear_lock_45p1329kph_right",
     "highside_lane_change_slow_squeeze_rear_lock_60p2459kph_right",
+    "highside_lane_change_slow_squeeze_rear_lock_59p6559kph",
     "highside_turn_rear_lock_grippy_patch_release_62p1419kph_right",
     "highside_slalom_second_swing_rear_lock_grippy_patch_release_54p0719kph",
     "highside_slalom_second_swing_rear_lock_grippy_patch_release_56p0489kph_right",

@@ -114,6 +114,13 @@ const std::vector<Run> kRuns = {
      {{InputKey::lock_s, {0.35, 0.3, 0.4}}, {InputKey::lock_Nm, {1200, 1000, 1400}}, {InputKey::offset_m, {3.5, 3.15, 3.85}},
       {InputKey::lane_s, {2.0, 1.9, 2.1}}, {InputKey::road_mu, {1, 0.97, 1}}, {InputKey::speed_kph, {60.2459, 58.2459, 62.2459}}},
      {2.24, 2.21, 2.27}, {0.22, 0.18, 0.25}, Onset::none, Without::step, danger::EventClass::lowside},
+    // The same squeeze, 0.3 s in all from v0 2.16 s, in a 3 m lane change to the left in 1.8 s: brakes of 0.27..0.33 s,
+    // ramps of 0.18..0.25 s, from v0 2.13..2.19 s, 1000..1400 N m, offsets 2.7..3.3 m, lane changes in 1.7..1.9 s,
+    // -+2 km/h, roads of 0.97, 0.99 highside. As a step (and ramped over 0.1 s) the same brake lowsides.
+    {"highside_lane_change_slow_squeeze_rear_lock_59p6559kph", -1, 59.6559,
+     {{InputKey::lock_s, {0.3, 0.27, 0.33}}, {InputKey::lock_Nm, {1200, 1000, 1400}}, {InputKey::offset_m, {3.0, 2.7, 3.3}},
+      {InputKey::lane_s, {1.8, 1.7, 1.9}}, {InputKey::road_mu, {1, 0.97, 1}}, {InputKey::speed_kph, {59.6559, 57.6559, 61.6559}}},
+     {2.16, 2.13, 2.19}, {0.22, 0.18, 0.25}, Onset::none, Without::step, danger::EventClass::lowside},
     // The same in a quick 2.5 m cosine lane change to the right in 1.6 s: locks of 0.2..0.3 s, from v0 2.15..2.21 s,
     // 700..1100 N m, offsets 2.25..2.75 m, lane changes in 1.5..1.7 s, -+2 km/h, roads of 0.97, 0.99 highside. In the
     // quintic lane change the same lock lowsides.
