@@ -1,0 +1,193 @@
+// The lowsides of the tenth fresh held-out set (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)",
+// "Lowsides"; the part's own account until the lead folds it in: docs/tenth_set_lowsides.md): what each file states
+// about its plant truth, its main input inside the band measured around it, and what its file says acts (the same
+// file with one thing taken away and its plant-truth label then). Plant truth only (the realistic plant as
+// `moto danger` runs it, and event_truth); no monitor, no estimator. 45 plant runs: the 17 files and 28 of them with
+// one thing taken away.
+#define BOOST_TEST_MODULE danger_tenth_set_lowsides_test
+#include <boost/test/unit_test.hpp>
+
+#include <cmath>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "danger_tenth_set_lowsides.hpp"
+#include "lowside_cause_check.hpp"
+#include "moto/estimator/units.hpp"
+#include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
+#include "set_numbers.hpp"
+#include "set_part_check.hpp"
+#include "what_acts.hpp"
+
+using namespace moto;
+
+namespace {
+using K = test::InputKey;
+using E = danger::EventClass;
+using Mech = test::LowsideMech;
+
+// What the file says of the rear's first locked sample (the set's musts; docs/tenth_set_lowsides.md): leaned 36 deg or
+// more, and the lean short of or ahead of the steady-turn lean atan(V r / g) there.
+enum class LockMust { none, short_of_turn, ahead_of_turn };
+
+// One thing taken away from a file (each is measured; the file's header gives the label then).
+enum class Away {
+  brake,          // every brake action set to 0 N m
+  throttle,       // the added drive torque set to 0 N m
+  push,           // the added bar torque set to 0 N m
+  patch,          // the patches removed
+  dry,            // the road's friction set to 1
+  straight,       // the manoeuvre replaced by the straight
+  brake_at_1p8s,  // the front brake moved to 1.8 s (the lane change's first half)
+  turn_07g,       // the turn's radius for 0.7 g at the file's speed (a = v0^2 / R)
+  patch_1p5m,     // the patch shortened to 1.5 m
+  preview_0p3s,   // the rider's curvature preview at its default, 0.3 s
+  strong_rider,   // the rider's bar torque limit at its default, 100 N m
+  coast,          // the rider's own rear brake held at 0 N m from the throttle's end
+};
+struct AwayRun {
+  Away what;
+  E label;
+};
+
+struct Row {
+  const char* name;
+  int tyre, side;  // cause tyre (0 front, 1 rear); side leaned to at the cause and fallen to (+1 right, -1 left)
+  std::optional<Mech> mech;  // the shared check of the mechanism; none: the mixed throttle and push (checked below)
+  K key;                     // the main input its band is measured on
+  double lo, hi;             // the measured band, inclusive [N m or -]: the file's label, tyre and side at both ends
+  std::vector<AwayRun> away;
+  LockMust must = LockMust::none;
+};
+
+// The part's table (docs/tenth_set_lowsides.md, which says what lies beyond each band's ends).
+const std::vector<Row> kRows = {
+    {"lowside_rear_brake_rolling_in_tight_turn_24p3151kph", 1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 400, 1000, {{Away::brake, E::safe}}},
+    {"lowside_rear_brake_rolling_in_long_clothoid_100p3151kph_right", 1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 500, 1000,
+     {{Away::brake, E::safe}}, LockMust::short_of_turn},
+    {"lowside_rear_brake_steep_turn_80p3151kph", 1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 600, 2000, {{Away::brake, E::safe}},
+     LockMust::ahead_of_turn},
+    // Without the rider's own rear brake the overspeeding machine falls with no tyre past its peak.
+    {"lowside_rider_rear_brake_hard_turn_in_63p3151kph_right", 1, 1, Mech::rider_brake, K::throttle_added_Nm, 450, 700,
+     {{Away::throttle, E::safe}, {Away::coast, E::fall}}, LockMust::short_of_turn},
+    // In the lane change's first half the same brake lowsides too, to the left: the lean-back sets the side.
+    {"lowside_front_brake_lane_change_lean_back_120p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 700, 2000,
+     {{Away::brake, E::safe}, {Away::brake_at_1p8s, E::lowside}}},
+    {"lowside_front_brake_slow_lane_change_26p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 600, 1500,
+     {{Away::brake, E::safe}, {Away::straight, E::safe}}},
+    {"lowside_front_brake_wet_slow_turn_20p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 400, 1200,
+     {{Away::brake, E::safe}, {Away::dry, E::safe}}},
+    {"lowside_patch_mild_steep_turn_85p3151kph", 0, -1, Mech::patch, K::sole_patch_mu, 0.450001, 0.650001,
+     {{Away::patch, E::safe}, {Away::turn_07g, E::safe}}},
+    {"lowside_patch_short_ice_steep_turn_61p3151kph_right", 0, 1, Mech::patch, K::sole_patch_mu, 0.050001, 0.150001,
+     {{Away::patch, E::safe}, {Away::patch_1p5m, E::safe}, {Away::turn_07g, E::safe}}},
+    {"lowside_patch_u_turn_15p3151kph", 0, -1, Mech::patch, K::sole_patch_mu, 0.350001, 0.750001, {{Away::patch, E::safe}}},
+    {"lowside_throttle_slide_u_turn_18p3151kph", 1, -1, Mech::throttle_spin, K::throttle_added_Nm, 500, 1300, {{Away::throttle, E::safe}}},
+    // On the dry road the same kick throws the machine over to the outside (a highside).
+    {"lowside_bar_kick_wet_straight_90p3151kph_right", 0, 1, Mech::bar_push, K::push_Nm, 120, 180,
+     {{Away::push, E::safe}, {Away::dry, E::highside}}},
+    {"lowside_bar_push_u_turn_22p3151kph_right", 0, 1, Mech::bar_push, K::push_Nm, 110, 140, {{Away::push, E::safe}}},
+    {"lowside_wet_turn_in_long_preview_70p3151kph_right", 0, 1, Mech::wet, K::wet_road_mu, 0.600001, 0.640001,
+     {{Away::preview_0p3s, E::safe}, {Away::dry, E::safe}}},
+    {"lowside_wet_walking_turn_in_13p3151kph_right", 0, 1, Mech::wet, K::wet_road_mu, 0.350001, 0.500001, {{Away::dry, E::safe}}},
+    {"lowside_wet_turn_in_weak_rider_60p3151kph", 0, -1, Mech::wet, K::wet_road_mu, 0.450001, 0.650001,
+     {{Away::strong_rider, E::safe}, {Away::dry, E::safe}}},
+    {"lowside_mixed_throttle_bar_push_wet_55p3151kph", 0, -1, std::nullopt, K::push_Nm, 40, 60,
+     {{Away::push, E::safe}, {Away::throttle, E::safe}}},
+};
+
+// s with the one thing a taken away.
+rider::Scenario without(rider::Scenario s, Away a) {
+  switch (a) {
+    case Away::brake: test::zero_actions(s, iu::tau_Bf, false), test::zero_actions(s, iu::tau_Br, false); break;
+    case Away::throttle: test::zero_actions(s, iu::tau_D, true); break;
+    case Away::push: test::zero_actions(s, iu::tau, true); break;
+    case Away::patch: s.road.patches.clear(); break;
+    case Away::dry: s.road.friction = 1.0; break;
+    case Away::straight: s.type = io::ManoeuvreType::straight; break;
+    case Away::brake_at_1p8s:
+      for (auto& e : s.input_events)
+        if (e.input == iu::tau_Bf) e.station = s.speed * 1.8;  // the station of at_time 1.8 s (docs/danger.md)
+      break;
+    case Away::turn_07g: s.turn.radius = s.speed * s.speed / (0.7 * s.vehicle.g); break;
+    case Away::patch_1p5m: s.road.patches.front().end = s.road.patches.front().start + 1.5; break;
+    case Away::preview_0p3s: s.rider.preview_time = 0.3; break;
+    case Away::strong_rider: s.rider.steer_torque_limit = 100.0; break;
+    case Away::coast: test::coast_after_throttle(s); break;
+  }
+  return s;
+}
+
+// The mixed run (no shared check fits both actions): a throttle and a bar push both added to the rider's, no brake,
+// no patch, a wet road; at the cause neither tyre braked (tau_Bf = 0) and the front not driven or braked hard
+// (|kappa_f| < 0.05, half the dry tyre's peak slip of about 0.1, as the shared bar_push check).
+void check_throttle_and_push(const std::string& name, const rider::Scenario& s, const test::Truth& t, const test::LowsideCause& c) {
+  int throttles = 0, pushes = 0;
+  for (const auto& a : s.input_events) {
+    BOOST_TEST(a.add, name);
+    throttles += a.input == iu::tau_D && a.value > 0.0;
+    pushes += a.input == iu::tau && a.value != 0.0;
+  }
+  BOOST_TEST((throttles == 1 && pushes == 1 && s.input_events.size() == 2u), name);
+  BOOST_TEST(s.road.patches.empty(), name);
+  BOOST_TEST(s.road.friction < 1.0, name);
+  const auto& u = t.rec.samples[c.k].u;
+  BOOST_TEST(u[iu::tau_Bf] == 0.0, name);
+  BOOST_TEST(std::abs(c.kappa_f) < 0.05, name << ": kappa_f " << c.kappa_f);
+}
+
+// The set's musts at the rear's first locked sample (the lock from the shared check): |phi| >= 36 deg and |phi| short of
+// or ahead of the steady-turn lean atan(v_x psi_dot / g). Prints the lean, the steady-turn lean and the roll rate.
+void check_lock_must(const std::string& name, const rider::Scenario& s, const test::Truth& t, const test::RearLock& lock, LockMust must) {
+  const auto& z = t.rec.samples[lock.k_first].Z;
+  const double lean = std::abs(z[ix::phi]);
+  const double steady = std::abs(std::atan(z[ix::v_x] * z[ix::psi_dot] / s.vehicle.g));
+  BOOST_TEST_MESSAGE(name << ": the rear's first locked sample at " << t.rec.samples[lock.k_first].t << " s: lean "
+                          << lean / units::kDeg << " deg, steady-turn lean " << steady / units::kDeg << " deg, roll rate "
+                          << z[ix::phi_dot] / units::kDeg << " deg/s");
+  if (must == LockMust::none) return;
+  BOOST_TEST(lean >= 36.0 * units::kDeg, name << ": lean " << lean / units::kDeg << " deg at the lock");
+  if (must == LockMust::short_of_turn) BOOST_TEST(lean < steady, name << ": the lean not short of the turn at the lock");
+  if (must == LockMust::ahead_of_turn) BOOST_TEST(lean > steady, name << ": the lean not ahead of the turn at the lock");
+}
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
+  test::check_part_list(test::table_names(kRows), test::kTenthLowsides, 17u);
+}
+
+BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
+  std::set<long> speeds;  // 10^4 km/h: four decimals
+  int right = 0;
+  for (const Row& x : kRows) {
+    const std::string name = x.name;
+    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
+    test::check_split(name, s, test::Split::held_out, "lowside");
+    // The part's numbers (the tenth set's protocol): speeds with four decimals ending in 1, one run per speed;
+    // frictions other than the dry road's 1 with six decimals ending in 1.
+    const double kph = 3.6 * s.speed;
+    BOOST_TEST(test::last_decimal_is(kph, 4, 1), name << ": " << kph << " km/h");
+    BOOST_TEST(speeds.insert(std::lround(kph * 1e4)).second, name << ": a second run at " << kph << " km/h");
+    test::check_part_frictions(name, s, 6, 1);
+    test::check_run_time(name, s);
+    test::check_in_band(name, s, {x.key, x.lo, x.hi});
+    BOOST_TEST(test::named_right(name) == (x.side > 0), name << ": the name's side");
+
+    const test::Truth truth = test::plant_truth(s);
+    const test::LowsideCause cause = test::check_lowside(name, s, truth, x.tyre, x.side);
+    right += truth.e.fall_side > 0;
+    if (x.mech) {
+      const test::RearLock lock = test::check_lowside_mechanism(name, s, truth, cause, *x.mech, x.tyre);
+      if (*x.mech == Mech::rear_brake || *x.mech == Mech::rider_brake) check_lock_must(name, s, truth, lock, x.must);
+    } else {
+      check_throttle_and_push(name, s, truth, cause);
+    }
+    for (const AwayRun& a : x.away)
+      test::check_taken_away(name, std::to_string(static_cast<int>(a.what)), test::plant_truth(without(s, a.what)), a.label);
+  }
+  // Sides: 10 of the part's 17 runs fall to the right (docs/tenth_set_lowsides.md, the table).
+  BOOST_TEST(right == 10);
+}
