@@ -2,7 +2,7 @@
 // "Lowsides"; the part's own account until the lead folds it in: docs/tenth_set_lowsides.md): what each file states
 // about its plant truth, its main input inside the band measured around it, and what its file says acts (the same
 // file with one thing taken away and its plant-truth label then). Plant truth only (the realistic plant as
-// `moto danger` runs it, and event_truth); no monitor, no estimator. 45 plant runs: the 17 files and 28 of them with
+// `moto danger` runs it, and event_truth); no monitor, no estimator. 53 plant runs: the 19 files and 34 of them with
 // one thing taken away.
 #define BOOST_TEST_MODULE danger_tenth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
@@ -51,6 +51,7 @@ enum class Away {
 struct AwayRun {
   Away what;
   E label;
+  int tyre = -1;  // the cause's tyre then, when the file states it (0 front, 1 rear)
 };
 
 struct Row {
@@ -74,6 +75,9 @@ const std::vector<Row> kRows = {
     {"lowside_rider_rear_brake_hard_turn_in_63p3151kph_right", 1, 1, Mech::rider_brake, K::throttle_added_Nm, 450, 700,
      {{Away::throttle, E::safe}, {Away::coast, E::fall}}, LockMust::short_of_turn},
     // In the lane change's first half the same brake lowsides too, to the left: the lean-back sets the side.
+    // Without the rider's own rear brake the front slides instead (the cause changes); dry, the throttle stays up.
+    {"lowside_rider_rear_brake_wet_turn_in_55p7151kph", 1, -1, Mech::rider_brake, K::throttle_added_Nm, 400, 600,
+     {{Away::throttle, E::safe}, {Away::dry, E::safe}, {Away::coast, E::lowside, 0}}},
     {"lowside_front_brake_lane_change_lean_back_120p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 700, 2000,
      {{Away::brake, E::safe}, {Away::brake_at_1p8s, E::lowside}}},
     {"lowside_front_brake_slow_lane_change_26p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 600, 1500,
@@ -86,6 +90,9 @@ const std::vector<Row> kRows = {
      {{Away::patch, E::safe}, {Away::patch_1p5m, E::safe}, {Away::turn_07g, E::safe}}},
     {"lowside_patch_u_turn_15p3151kph", 0, -1, Mech::patch, K::sole_patch_mu, 0.350001, 0.750001, {{Away::patch, E::safe}}},
     {"lowside_throttle_slide_u_turn_18p3151kph", 1, -1, Mech::throttle_spin, K::throttle_added_Nm, 500, 1300, {{Away::throttle, E::safe}}},
+    // Dry, the same throttle throws the machine to the outside; on the straight it spins the rear upright and stays up.
+    {"lowside_throttle_spin_wet_slow_lane_change_25p3151kph_right", 1, 1, Mech::throttle_spin, K::throttle_added_Nm, 500, 1000,
+     {{Away::throttle, E::safe}, {Away::dry, E::highside}, {Away::straight, E::safe}}},
     // On the dry road the same kick throws the machine over to the outside (a highside).
     {"lowside_bar_kick_wet_straight_90p3151kph_right", 0, 1, Mech::bar_push, K::push_Nm, 120, 180,
      {{Away::push, E::safe}, {Away::dry, E::highside}}},
@@ -156,7 +163,7 @@ void check_lock_must(const std::string& name, const rider::Scenario& s, const te
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
-  test::check_part_list(test::table_names(kRows), test::kTenthLowsides, 17u);
+  test::check_part_list(test::table_names(kRows), test::kTenthLowsides, 19u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -186,8 +193,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       check_throttle_and_push(name, s, truth, cause);
     }
     for (const AwayRun& a : x.away)
-      test::check_taken_away(name, std::to_string(static_cast<int>(a.what)), test::plant_truth(without(s, a.what)), a.label);
+      test::check_taken_away(name, std::to_string(static_cast<int>(a.what)), test::plant_truth(without(s, a.what)), a.label, a.tyre);
   }
-  // Sides: 10 of the part's 17 runs fall to the right (docs/tenth_set_lowsides.md, the table).
-  BOOST_TEST(right == 10);
+  // Sides: 11 of the part's 19 runs fall to the right (docs/tenth_set_lowsides.md, the table).
+  BOOST_TEST(right == 11);
 }
