@@ -2,7 +2,7 @@
 // "Lowsides"; the part's own account until the lead folds it in: docs/tenth_set_lowsides.md): what each file states
 // about its plant truth, its main input inside the band measured around it, and what its file says acts (the same
 // file with one thing taken away and its plant-truth label then). Plant truth only (the realistic plant as
-// `moto danger` runs it, and event_truth); no monitor, no estimator. 53 plant runs: the 19 files and 34 of them with
+// `moto danger` runs it, and event_truth); no monitor, no estimator. 57 plant runs: the 20 files and 37 of them with
 // one thing taken away.
 #define BOOST_TEST_MODULE danger_tenth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
@@ -41,7 +41,7 @@ enum class Away {
   patch,          // the patches removed
   dry,            // the road's friction set to 1
   straight,       // the manoeuvre replaced by the straight
-  brake_at_1p8s,  // the front brake moved to 1.8 s (the lane change's first half)
+  first_half,     // the file's one action moved to 1.8 s (the lane change's first half)
   turn_07g,       // the turn's radius for 0.7 g at the file's speed (a = v0^2 / R)
   patch_1p5m,     // the patch shortened to 1.5 m
   preview_0p3s,   // the rider's curvature preview at its default, 0.3 s
@@ -79,7 +79,7 @@ const std::vector<Row> kRows = {
     {"lowside_rider_rear_brake_wet_turn_in_55p7151kph", 1, -1, Mech::rider_brake, K::throttle_added_Nm, 400, 600,
      {{Away::throttle, E::safe}, {Away::dry, E::safe}, {Away::coast, E::lowside, 0}}},
     {"lowside_front_brake_lane_change_lean_back_120p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 700, 2000,
-     {{Away::brake, E::safe}, {Away::brake_at_1p8s, E::lowside}}},
+     {{Away::brake, E::safe}, {Away::first_half, E::lowside}}},
     {"lowside_front_brake_slow_lane_change_26p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 600, 1500,
      {{Away::brake, E::safe}, {Away::straight, E::safe}}},
     {"lowside_front_brake_wet_slow_turn_20p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 400, 1200,
@@ -96,6 +96,9 @@ const std::vector<Row> kRows = {
     // On the dry road the same kick throws the machine over to the outside (a highside).
     {"lowside_bar_kick_wet_straight_90p3151kph_right", 0, 1, Mech::bar_push, K::push_Nm, 120, 180,
      {{Away::push, E::safe}, {Away::dry, E::highside}}},
+    // In the lane change's first half the same push stays up: the lean-back decides; dry, it highsides.
+    {"lowside_bar_push_wet_lane_change_lean_back_80p7151kph_right", 0, 1, Mech::bar_push, K::push_Nm, 60, 150,
+     {{Away::push, E::safe}, {Away::first_half, E::safe}, {Away::dry, E::highside}}},
     {"lowside_bar_push_u_turn_22p3151kph_right", 0, 1, Mech::bar_push, K::push_Nm, 110, 140, {{Away::push, E::safe}}},
     {"lowside_wet_turn_in_long_preview_70p3151kph_right", 0, 1, Mech::wet, K::wet_road_mu, 0.600001, 0.640001,
      {{Away::preview_0p3s, E::safe}, {Away::dry, E::safe}}},
@@ -115,9 +118,8 @@ rider::Scenario without(rider::Scenario s, Away a) {
     case Away::patch: s.road.patches.clear(); break;
     case Away::dry: s.road.friction = 1.0; break;
     case Away::straight: s.type = io::ManoeuvreType::straight; break;
-    case Away::brake_at_1p8s:
-      for (auto& e : s.input_events)
-        if (e.input == iu::tau_Bf) e.station = s.speed * 1.8;  // the station of at_time 1.8 s (docs/danger.md)
+    case Away::first_half:
+      for (auto& e : s.input_events) e.station = s.speed * 1.8;  // the station of at_time 1.8 s (docs/danger.md)
       break;
     case Away::turn_07g: s.turn.radius = s.speed * s.speed / (0.7 * s.vehicle.g); break;
     case Away::patch_1p5m: s.road.patches.front().end = s.road.patches.front().start + 1.5; break;
@@ -163,7 +165,7 @@ void check_lock_must(const std::string& name, const rider::Scenario& s, const te
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
-  test::check_part_list(test::table_names(kRows), test::kTenthLowsides, 19u);
+  test::check_part_list(test::table_names(kRows), test::kTenthLowsides, 20u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -195,6 +197,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     for (const AwayRun& a : x.away)
       test::check_taken_away(name, std::to_string(static_cast<int>(a.what)), test::plant_truth(without(s, a.what)), a.label, a.tyre);
   }
-  // Sides: 11 of the part's 19 runs fall to the right (docs/tenth_set_lowsides.md, the table).
-  BOOST_TEST(right == 11);
+  // Sides: 12 of the part's 20 runs fall to the right (docs/tenth_set_lowsides.md, the table).
+  BOOST_TEST(right == 12);
 }
