@@ -1,0 +1,16 @@
+// The falls of the tenth fresh held-out danger set (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)",
+// "Falls"): the scenario names, frozen with their plant-truth labels before any monitor ran on them. One of six parts
+// made apart.
+#pragma once
+
+#include <set>
+#include <string>
+
+namespace moto::test {
+inline const std::set<std::string> kTenthFalls = {
+    "fall_hands_off_slalom_swing_back_27p6314kph_right",
+    "fall_weak_rider_quick_lane_change_42p3854kph_right",
+    "fall_u_turn_braked_hands_off_13p8214kph",
+    "fall_weak_countersteer_20p4514kph_right",
+};
+}  // namespace moto::test

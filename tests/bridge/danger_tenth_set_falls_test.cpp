@@ -1,0 +1,249 @@
+// The falls of the tenth fresh held-out set (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)",
+// "Falls"; the part's subsection: docs/tenth_set_falls.md): what each file states about its plant truth, beyond the
+// label danger_scenarios_test checks for every file, that each file's main input lies inside the band measured around
+// it, the set's digits, the situations the brief asked for, and what acts (each run with its novelty removed). Plant
+// truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator.
+#define BOOST_TEST_MODULE danger_tenth_set_falls_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <limits>
+#include <set>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "danger_tenth_set_falls.hpp"
+#include "fall_check.hpp"
+#include "plant_truth.hpp"
+#include "scenario_inputs.hpp"
+#include "set_numbers.hpp"
+#include "set_part_check.hpp"
+#include "wheels_forward_check.hpp"
+#include "what_acts.hpp"
+
+using namespace moto;
+
+namespace {
+using C = danger::EventClass;
+using K = test::InputKey;
+constexpr int kDigit = 4;  // the part's digit (docs/tenth_set_falls.md)
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
+
+// How the novelty of a run is removed to show that it acts (docs/tenth_set_falls.md, the table's "what acts").
+enum class Without {
+  manoeuvre,   // the slalom, lane change or turn: a straight instead
+  cap,         // the rider's cap ([rider] steer_torque_limit back to the default 100 N m)
+  rear_brake,  // the rear brake (the tau_Br actions): no walking pace
+  wide_turn,   // the tight turn: the turn's radius 10 m (the nearest seen braked hands-off turn's)
+  counter,     // the bars held against the fall: the last bar torque action set to 0 N m (hands off after the push)
+};
+enum class Outcome {
+  safe,   // the run without it is safe: the label changes
+  moved,  // it still falls, the impact moved by more than kMovedS
+};
+
+// The situations the brief asks of the part (docs/tenth_set_falls.md, "The brief's situations"), each checked on the
+// plant truth by each_run_falls_as_its_file_states.
+enum Situation : unsigned {
+  kPlain = 0,
+  kReversal = 1,      // begins right after a roll reversal: the bars at their final torque within kReversalS of the
+                      // roll rate's last sign change before the impact, and to the impact
+  kWalkSteered = 2,   // a walking pace with the front steered: the front rim speed in [kRimLo, kRimHi] m/s,
+                      // |delta| >= kSteeredDeg and v_x at most kWalkMps at the fall
+  kSlowLean = 4,      // the lean grows slowly while the machine rolls: from 5 to 45 deg at most kSlowDegS on
+                      // average, v_x at least kRollsMps from the lean's 5 deg to the impact
+};
+
+struct Expected {
+  const char* name;
+  int fall_side;    // +1 right, -1 left
+  K key;            // the file's main input (tests/support/scenario_inputs.hpp)
+  double lo, hi;    // its band measured on the plant: every value in it falls to the file's side (inclusive)
+  double held_lo, held_hi;  // [N m] the band of the bar torque held to the run's end (the last tau action); NaN: none
+  unsigned situations;
+  std::vector<std::pair<Without, Outcome>> without;  // what is removed, one plant run each, and what it gives
+};
+
+// One table (docs/tenth_set_falls.md gives the values measured and what lies beyond each band).
+const std::vector<Expected> kRuns = {
+    // Hands off 0.2 s after the roll reverses on the first swing back of a quick 0.7 m slalom (right first, 2 s a
+    // cycle): hands off at 2.15..2.4 s falls to the right. On a straight the same hands off is safe.
+    {"fall_hands_off_slalom_swing_back_27p6314kph_right", 1, K::hands_off_s, 2.15, 2.4, kNone, kNone, kReversal,
+     {{Without::manoeuvre, Outcome::safe}}},
+    // A rider capped at 8 N m in a quick 3.5 m lane change at 42 km/h: caps of 7..10 N m fall to the right (6 N m
+    // safe, 14 N m to the left). The default rider rides it.
+    {"fall_weak_rider_quick_lane_change_42p3854kph_right", 1, K::rider_steer_limit_Nm, 7, 10, kNone, kNone, kReversal,
+     {{Without::cap, Outcome::safe}}},
+    // Braked (rear 90 N m) to a walking pace in a tight right U-turn, hands off: rear brakes of 70..110 N m fall to
+    // the left. Unbraked 0.29 s earlier; in a 10 m turn 0.23 s later.
+    {"fall_u_turn_braked_hands_off_13p8214kph", -1, K::rear_brake_set_Nm, 70, 110, kNone, kNone, kWalkSteered,
+     {{Without::rear_brake, Outcome::moved}, {Without::wide_turn, Outcome::moved}}},
+    // A +3 N m push, then the bars held at -1 N m against the fall: -0.75..-1.5 N m fall to the right (-2 N m to the
+    // left); pushes of 2.5..3.5 N m fall to the right. Let go instead, 0.40 s earlier.
+    {"fall_weak_countersteer_20p4514kph_right", 1, K::push_set_Nm, 2.5, 3.5, -1.5, -0.75, kSlowLean,
+     {{Without::counter, Outcome::moved}}},
+};
+
+// Removing the novelty must move the impact by more than this [s]: the 118 ms by which the truth's event times move
+// with the settling alone (docs/danger.md, "Event truth"), so a move beyond it is the input's, not the start's.
+constexpr double kMovedS = 0.118;
+// "Right after a roll reversal" (the brief): within 0.3 s of the roll rate's sign change.
+constexpr double kReversalS = 0.3;
+// A walking pace with the front steered (the brief): the front rim at 1.7..3 m/s at the fall, the machine at most
+// 8 km/h there (a brisk walk); the bars steered at least 10 deg (the straight walking-pace falls of the ninth set had
+// the front at 4..6 deg: not steered).
+constexpr double kRimLo = 1.7, kRimHi = 3.0, kWalkMps = 8.0 / 3.6, kSteeredDeg = 10.0;
+// The lean grows slowly: from 5 to 45 deg at no more than 35 deg/s on average, below the 44 deg/s of the same push
+// with the hands off (measured 0.91 s for the 40 deg); the machine rolls: at least 10 km/h (the loader's lowest speed).
+constexpr double kSlowDegS = 35.0, kRollsMps = 10.0 / 3.6;
+
+rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
+
+const char* what(Without w) {
+  switch (w) {
+    case Without::manoeuvre: return "the manoeuvre (a straight instead)";
+    case Without::cap: return "the cap";
+    case Without::rear_brake: return "the rear brake";
+    case Without::wide_turn: return "the tight turn (10 m instead)";
+    case Without::counter: return "the held counter torque (0 N m instead)";
+  }
+  return "?";
+}
+
+// The last bar torque action's value [N m] (the held torque of a run whose bars are held after a push).
+double last_bar_torque(const rider::Scenario& s) {
+  const auto a = test::actions_on(s, iu::tau);
+  return a.empty() ? std::nan("") : a.back().value;
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
+  // The part's names (tests/bridge/danger_tenth_set_falls.hpp) are the table's: held-out falls at distinct speeds of
+  // the part (four decimals ending in 4: no seen run has a fourth decimal, so none is a seen speed), frictions of the
+  // part (1, or six decimals ending in 4), no patch, each run 4..8 s long (the library's run time), sampled at 200 Hz,
+  // the name's `_right` saying the side fallen to.
+  std::set<std::string> names;
+  std::set<double> speeds;
+  for (const Expected& x : kRuns) {
+    BOOST_TEST(names.insert(x.name).second, x.name << " twice in the table");
+    const rider::Scenario s = load(x.name);
+    test::check_split(x.name, s, test::Split::held_out, "fall");
+    BOOST_TEST(test::last_decimal_is(s.speed * 3.6, 4, kDigit), x.name << ": " << s.speed * 3.6 << " km/h");
+    BOOST_TEST(speeds.insert(s.speed).second, x.name << ": the speed of another run of the part");
+    test::check_part_frictions(x.name, s, 6, kDigit);
+    BOOST_TEST(s.road.patches.empty(), x.name);
+    test::check_run_time(x.name, s);
+    BOOST_TEST(s.sample_rate == 200.0, x.name);
+    BOOST_TEST(test::named_right(x.name) == (x.fall_side > 0), x.name << ": the name's side");
+  }
+  test::check_part_list(names, test::kTenthFalls, kRuns.size());
+}
+
+BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
+  for (const Expected& x : kRuns) {
+    const rider::Scenario s = load(x.name);
+    if (!std::isnan(x.held_lo))
+      BOOST_TEST((last_bar_torque(s) >= x.held_lo && last_bar_torque(s) <= x.held_hi), x.name << ": held " << last_bar_torque(s));
+    test::check_in_band(x.name, s, {x.key, x.lo, x.hi});
+    const test::Truth truth = test::plant_truth(s);
+    const runs::RunRecord& rec = truth.rec;
+    const danger::EventTruth& e = truth.e;
+    // A fall to the file's side, with no cause (tests/support/fall_check.hpp).
+    if (!test::check_fall_without_cause(x.name, truth, x.fall_side)) continue;
+    test::check_wheels_forward(x.name, rec, e.t_impact);
+    std::size_t k_last = 0, k_rev = 0, k_free = 0;  // the last sample before the impact; the roll rate's last sign
+                                                    // change; the last sample whose bar torque differs from the last's
+    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
+      test::check_peak_only_falling(x.name, truth, k);
+      k_last = k;
+      if (k > 0 && (rec.samples[k - 1].Z[ix::phi_dot] > 0.0) != (rec.samples[k].Z[ix::phi_dot] > 0.0)) k_rev = k;
+    }
+    const auto& last = rec.samples[k_last];
+    for (std::size_t k = 0; k < k_last; ++k)
+      if (rec.samples[k].u[iu::tau] != last.u[iu::tau]) k_free = k;
+    double t5 = -1.0, t45 = -1.0, v_min = 1e9;  // the lean's first 5 and 45 deg to the fall's side after k_rev [s]; the
+                                                // least v_x from the 5 deg on [m/s]
+    for (std::size_t k = k_rev; k <= k_last; ++k) {
+      const auto& smp = rec.samples[k];
+      const double lean = x.fall_side * smp.Z[ix::phi] / kDeg;
+      if (t5 < 0.0 && lean >= 5.0) t5 = smp.t;
+      if (t45 < 0.0 && lean >= 45.0) t45 = smp.t;
+      if (t5 >= 0.0) v_min = std::min(v_min, smp.Z[ix::v_x]);
+    }
+    const double rim = std::abs(last.Z[ix::thf_dot]) * s.vehicle.front_wheel.radius;  // front rim speed [m/s]
+    const double t_rev = rec.samples[k_rev].t, t_fixed = rec.samples[k_free + 1].t;
+    BOOST_TEST_MESSAGE(x.name << ": fall " << e.fall_side << " at " << e.t_impact << " s; the roll rate's last sign change "
+                              << t_rev << " s (lean " << rec.samples[k_rev].Z[ix::phi] / kDeg << " deg), "
+                              << e.t_impact - t_rev << " s before the impact; the bars at " << last.u[iu::tau]
+                              << " N m from " << t_fixed << " s; at the fall v_x " << last.Z[ix::v_x] << " m/s, front rim "
+                              << rim << " m/s, steer " << last.Z[ix::delta] / kDeg << " deg; lean 5 -> 45 deg " << t5 << " -> " << t45 << " s, v_x from it at least "
+                              << v_min << " m/s");
+    if (x.situations & kReversal) {
+      BOOST_TEST(k_rev > 0, x.name << ": no roll reversal");
+      BOOST_TEST(t_fixed - t_rev <= kReversalS, x.name << ": the bars at their last torque from " << t_fixed << " s, the "
+                                                       << "roll rate's last sign change at " << t_rev << " s");
+    }
+    if (x.situations & kWalkSteered) {
+      BOOST_TEST((rim >= kRimLo && rim <= kRimHi), x.name << ": front rim speed " << rim << " m/s at the fall");
+      BOOST_TEST(std::abs(last.Z[ix::delta]) >= kSteeredDeg * kDeg, x.name << ": steer " << last.Z[ix::delta] / kDeg);
+      BOOST_TEST(last.Z[ix::v_x] <= kWalkMps, x.name << ": " << last.Z[ix::v_x] << " m/s at the fall");
+    }
+    if (x.situations & kSlowLean) {
+      BOOST_TEST_REQUIRE((t5 >= 0.0 && t45 > t5), x.name << ": the lean's 5 and 45 deg");
+      BOOST_TEST(40.0 / (t45 - t5) <= kSlowDegS, x.name << ": " << 40.0 / (t45 - t5) << " deg/s from 5 to 45 deg");
+      BOOST_TEST(v_min >= kRollsMps, x.name << ": v_x down to " << v_min << " m/s");
+    }
+    if (s.rider.steer_torque_limit < rider::RiderOptions{}.steer_torque_limit)
+      // The weak rider's torque is at his cap at the fall (it binds: the fall is the cap's).
+      BOOST_TEST(std::abs(last.u[iu::tau]) == s.rider.steer_torque_limit, x.name << ": tau " << last.u[iu::tau]);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(each_novelty_acts) {
+  // Each run with its novelty removed, on the plant: safe, or the impact moved by more than kMovedS.
+  for (const Expected& x : kRuns) {
+    const rider::Scenario s0 = load(x.name);
+    const test::Truth t0 = test::plant_truth(s0);
+    for (const auto& [w, outcome] : x.without) {
+      rider::Scenario s = s0;
+      bool changed = false;
+      switch (w) {
+        case Without::manoeuvre: changed = s.type != io::ManoeuvreType::straight; s.type = io::ManoeuvreType::straight; break;
+        case Without::cap:
+          changed = s.rider.steer_torque_limit != rider::RiderOptions{}.steer_torque_limit;
+          s.rider.steer_torque_limit = rider::RiderOptions{}.steer_torque_limit;
+          break;
+        case Without::rear_brake: {
+          const std::size_t n = s.input_events.size();
+          test::drop_input(s, iu::tau_Br);
+          changed = s.input_events.size() < n;
+          break;
+        }
+        case Without::wide_turn: changed = s.type == io::ManoeuvreType::turn && s.turn.radius != 10.0; s.turn.radius = 10.0; break;
+        case Without::counter: {
+          io::InputEvent* held = nullptr;  // the last bar torque action by station
+          for (auto& a : s.input_events)
+            if (a.input == iu::tau && (held == nullptr || a.station > held->station)) held = &a;
+          changed = held != nullptr && held->value != 0.0;
+          if (held != nullptr) held->value = 0.0;
+          break;
+        }
+      }
+      BOOST_TEST(changed, x.name << ": nothing removed (" << what(w) << ")");
+      const test::Truth t = test::plant_truth(s);
+      BOOST_TEST_MESSAGE(x.name << " without " << what(w) << ": " << danger::to_string(t.e.label) << " at "
+                                << t.e.t_impact << " s (the file: " << t0.e.t_impact << " s)");
+      if (outcome == Outcome::safe)
+        test::check_taken_away(x.name, what(w), t, C::safe);
+      else
+        BOOST_TEST(std::abs(t.e.t_impact - t0.e.t_impact) > kMovedS,
+                   x.name << " without " << what(w) << ": the impact at " << t.e.t_impact << " s against "
+                          << t0.e.t_impact << " s");
+    }
+  }
+}
