@@ -12,5 +12,7 @@ inline const std::set<std::string> kTenthFalls = {
     "fall_weak_rider_quick_lane_change_42p3854kph_right",
     "fall_u_turn_braked_hands_off_13p8214kph",
     "fall_weak_countersteer_20p4514kph_right",
+    "fall_stop_u_turn_both_brakes_16p1274kph",
+    "fall_hands_off_long_lane_change_34p2974kph",
 };
 }  // namespace moto::test

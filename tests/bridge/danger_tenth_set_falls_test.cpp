@@ -38,7 +38,8 @@ enum class Without {
   manoeuvre,   // the slalom, lane change or turn: a straight instead
   cap,         // the rider's cap ([rider] steer_torque_limit back to the default 100 N m)
   rear_brake,  // the rear brake (the tau_Br actions): no walking pace
-  wide_turn,   // the tight turn: the turn's radius 10 m (the nearest seen braked hands-off turn's)
+  wide_turn,   // the tight turn: the turn's radius the nearest seen run's (Expected::seen)
+  seen_lane,   // the lane change's geometry: the nearest seen run's offset and duration (Expected::seen, seen_s)
   counter,     // the bars held against the fall: the last bar torque action set to 0 N m (hands off after the push)
 };
 enum class Outcome {
@@ -65,6 +66,7 @@ struct Expected {
   double lo, hi;    // its band measured on the plant: every value in it falls to the file's side (inclusive)
   double held_lo, held_hi;  // [N m] the band of the bar torque held to the run's end (the last tau action); NaN: none
   unsigned situations;
+  double seen, seen_s;  // the nearest seen run's radius [m], or its lane change's offset [m] and duration [s]; NaN: none
   std::vector<std::pair<Without, Outcome>> without;  // what is removed, one plant run each, and what it gives
 };
 
@@ -72,20 +74,29 @@ struct Expected {
 const std::vector<Expected> kRuns = {
     // Hands off 0.2 s after the roll reverses on the first swing back of a quick 0.7 m slalom (right first, 2 s a
     // cycle): hands off at 2.15..2.4 s falls to the right. On a straight the same hands off is safe.
-    {"fall_hands_off_slalom_swing_back_27p6314kph_right", 1, K::hands_off_s, 2.15, 2.4, kNone, kNone, kReversal,
+    {"fall_hands_off_slalom_swing_back_27p6314kph_right", 1, K::hands_off_s, 2.15, 2.4, kNone, kNone, kReversal, kNone, kNone,
      {{Without::manoeuvre, Outcome::safe}}},
     // A rider capped at 8 N m in a quick 3.5 m lane change at 42 km/h: caps of 7..10 N m fall to the right (6 N m
     // safe, 14 N m to the left). The default rider rides it.
-    {"fall_weak_rider_quick_lane_change_42p3854kph_right", 1, K::rider_steer_limit_Nm, 7, 10, kNone, kNone, kReversal,
+    {"fall_weak_rider_quick_lane_change_42p3854kph_right", 1, K::rider_steer_limit_Nm, 7, 10, kNone, kNone, kReversal, kNone, kNone,
      {{Without::cap, Outcome::safe}}},
     // Braked (rear 90 N m) to a walking pace in a tight right U-turn, hands off: rear brakes of 70..110 N m fall to
     // the left. Unbraked 0.29 s earlier; in a 10 m turn 0.23 s later.
-    {"fall_u_turn_braked_hands_off_13p8214kph", -1, K::rear_brake_set_Nm, 70, 110, kNone, kNone, kWalkSteered,
+    {"fall_u_turn_braked_hands_off_13p8214kph", -1, K::rear_brake_set_Nm, 70, 110, kNone, kNone, kWalkSteered, 10.0, kNone,
      {{Without::rear_brake, Outcome::moved}, {Without::wide_turn, Outcome::moved}}},
     // A +3 N m push, then the bars held at -1 N m against the fall: -0.75..-1.5 N m fall to the right (-2 N m to the
     // left); pushes of 2.5..3.5 N m fall to the right. Let go instead, 0.40 s earlier.
-    {"fall_weak_countersteer_20p4514kph_right", 1, K::push_set_Nm, 2.5, 3.5, -1.5, -0.75, kSlowLean,
+    {"fall_weak_countersteer_20p4514kph_right", 1, K::push_set_Nm, 2.5, 3.5, -1.5, -0.75, kSlowLean, kNone, kNone,
      {{Without::counter, Outcome::moved}}},
+    // Braking to a stop on both brakes (front 100, rear 80 N m: the nearest seen stop's) in a tight left U-turn (4.5 m):
+    // front brakes of 80..120 N m fall to the left (14.1274 km/h lowsides, the front). In the seen stop's 13.2 m turn
+    // 0.45 s later.
+    {"fall_stop_u_turn_both_brakes_16p1274kph", -1, K::front_brake_set_Nm, 80, 120, kNone, kNone, kPlain, 13.2, kNone,
+     {{Without::wide_turn, Outcome::moved}}},
+    // Hands off in the second half of a long 4.5 m lane change to the right in 3 s: hands off at 2.6..3.2 s falls to
+    // the left (2.3 s safe). On a straight safe; in the seen run's 2.5 m in 2.2 s, safe.
+    {"fall_hands_off_long_lane_change_34p2974kph", -1, K::hands_off_s, 2.6, 3.2, kNone, kNone, kPlain, -2.5, 2.2,
+     {{Without::manoeuvre, Outcome::safe}, {Without::seen_lane, Outcome::safe}}},
 };
 
 // Removing the novelty must move the impact by more than this [s]: the 118 ms by which the truth's event times move
@@ -108,7 +119,8 @@ const char* what(Without w) {
     case Without::manoeuvre: return "the manoeuvre (a straight instead)";
     case Without::cap: return "the cap";
     case Without::rear_brake: return "the rear brake";
-    case Without::wide_turn: return "the tight turn (10 m instead)";
+    case Without::wide_turn: return "the tight turn (the nearest seen run's radius instead)";
+    case Without::seen_lane: return "the lane change's geometry (the nearest seen run's instead)";
     case Without::counter: return "the held counter torque (0 N m instead)";
   }
   return "?";
@@ -224,7 +236,14 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
           changed = s.input_events.size() < n;
           break;
         }
-        case Without::wide_turn: changed = s.type == io::ManoeuvreType::turn && s.turn.radius != 10.0; s.turn.radius = 10.0; break;
+        case Without::wide_turn:
+          changed = s.type == io::ManoeuvreType::turn && s.turn.radius != x.seen;
+          s.turn.radius = x.seen;
+          break;
+        case Without::seen_lane:
+          changed = s.type == io::ManoeuvreType::lane_change && (s.lane_change.offset != x.seen || s.lane_change.duration != x.seen_s);
+          s.lane_change.offset = x.seen, s.lane_change.duration = x.seen_s;
+          break;
         case Without::counter: {
           io::InputEvent* held = nullptr;  // the last bar torque action by station
           for (auto& a : s.input_events)
