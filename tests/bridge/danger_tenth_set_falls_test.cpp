@@ -88,6 +88,10 @@ const std::vector<Expected> kRuns = {
     // left); pushes of 2.5..3.5 N m fall to the right. Let go instead, 0.40 s earlier.
     {"fall_weak_countersteer_20p4514kph_right", 1, K::push_set_Nm, 2.5, 3.5, -1.5, -0.75, kSlowLean, kNone, kNone,
      {{Without::counter, Outcome::moved}}},
+    // In a 0.19 g left turn the rider gives up the steering but holds +0.5 N m against the fall into the turn:
+    // +0.25..+0.75 N m fall to the left (+1 N m safe, +2 N m to the right). Let go instead, 0.42 s earlier.
+    {"fall_turn_weak_countersteer_24p7334kph", -1, K::push_set_Nm, 0.25, 0.75, kNone, kNone, kSlowLean, kNone, kNone,
+     {{Without::counter, Outcome::moved}}},
     // Braking to a stop on both brakes (front 100, rear 80 N m: the nearest seen stop's) in a tight left U-turn (4.5 m):
     // front brakes of 80..120 N m fall to the left (14.1274 km/h lowsides, the front). In the seen stop's 13.2 m turn
     // 0.45 s later.
