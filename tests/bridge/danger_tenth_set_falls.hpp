@@ -16,5 +16,6 @@ inline const std::set<std::string> kTenthFalls = {
     "fall_hands_off_long_lane_change_34p2974kph",
     "fall_turn_weak_countersteer_24p7334kph",
     "fall_u_turn_weak_countersteer_13p6954kph",
+    "fall_stall_u_turn_15p8834kph_right",
 };
 }  // namespace moto::test

@@ -101,6 +101,10 @@ const std::vector<Expected> kRuns = {
     // 0.45 s later.
     {"fall_stop_u_turn_both_brakes_16p1274kph", -1, K::front_brake_set_Nm, 80, 120, kNone, kNone, kPlain, 13.2, kNone,
      {{Without::wide_turn, Outcome::moved}}},
+    // A stall in a tight right U-turn (throttle shut, rear 135 N m alone): rear brakes of 120..150 N m fall to the right
+    // (165 N m and a 3.5 m radius lowside, the front). In the seen stall's 0.2 g turn (7.2 m) 0.32 s later.
+    {"fall_stall_u_turn_15p8834kph_right", 1, K::rear_brake_set_Nm, 120, 150, kNone, kNone, kPlain, 7.2, kNone,
+     {{Without::wide_turn, Outcome::moved}}},
     // Hands off in the second half of a long 4.5 m lane change to the right in 3 s: hands off at 2.6..3.2 s falls to
     // the left (2.3 s safe). On a straight safe; in the seen run's 2.5 m in 2.2 s, safe.
     {"fall_hands_off_long_lane_change_34p2974kph", -1, K::hands_off_s, 2.6, 3.2, kNone, kNone, kPlain, -2.5, 2.2,
