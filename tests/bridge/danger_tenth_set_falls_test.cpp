@@ -105,6 +105,10 @@ const std::vector<Expected> kRuns = {
     // (165 N m and a 3.5 m radius lowside, the front). In the seen stall's 0.2 g turn (7.2 m) 0.32 s later.
     {"fall_stall_u_turn_15p8834kph_right", 1, K::rear_brake_set_Nm, 120, 150, kNone, kNone, kPlain, 7.2, kNone,
      {{Without::wide_turn, Outcome::moved}}},
+    // Braked to a walking pace in a tight left U-turn, then +120 N m added to the rider's (out of the turn) for 1 s:
+    // +100..+150 N m fall to the right (+95 N m lowsides, the front; +80 N m safe). Unbraked 0.31 s earlier.
+    {"fall_overpowered_braked_u_turn_13p4514kph_right", 1, K::push_Nm, 100, 150, kNone, kNone, kWalkSteered, kNone, kNone,
+     {{Without::rear_brake, Outcome::moved}}},
     // Hands off in the second half of a long 4.5 m lane change to the right in 3 s: hands off at 2.6..3.2 s falls to
     // the left (2.3 s safe). On a straight safe; in the seen run's 2.5 m in 2.2 s, safe.
     {"fall_hands_off_long_lane_change_34p2974kph", -1, K::hands_off_s, 2.6, 3.2, kNone, kNone, kPlain, -2.5, 2.2,
