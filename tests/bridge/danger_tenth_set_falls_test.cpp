@@ -222,8 +222,9 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
       BOOST_TEST(last.Z[ix::v_x] <= kWalkMps, x.name << ": " << last.Z[ix::v_x] << " m/s at the fall");
     }
     if (x.situations & kSlowLean) {
-      BOOST_TEST_REQUIRE((t5 >= 0.0 && t45 > t5), x.name << ": the lean's 5 and 45 deg");
-      BOOST_TEST(40.0 / (t45 - t5) <= kSlowDegS, x.name << ": " << 40.0 / (t45 - t5) << " deg/s from 5 to 45 deg");
+      const bool both = t5 >= 0.0 && t45 > t5;  // the lean passes 5 and then 45 deg to the side fallen to
+      BOOST_TEST(both, x.name << ": the lean's 5 and 45 deg");
+      if (both) BOOST_TEST(40.0 / (t45 - t5) <= kSlowDegS, x.name << ": " << 40.0 / (t45 - t5) << " deg/s from 5 to 45 deg");
       BOOST_TEST(v_min >= kRollsMps, x.name << ": v_x down to " << v_min << " m/s");
     }
     if (s.rider.steer_torque_limit < rider::RiderOptions{}.steer_torque_limit)
