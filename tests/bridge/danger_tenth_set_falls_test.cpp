@@ -73,8 +73,9 @@ struct Expected {
 // One table (docs/tenth_set_falls.md gives the values measured and what lies beyond each band).
 const std::vector<Expected> kRuns = {
     // Hands off 0.2 s after the roll reverses on the first swing back of a quick 0.7 m slalom (right first, 2 s a
-    // cycle): hands off at 2.15..2.4 s falls to the right. On a straight the same hands off is safe.
-    {"fall_hands_off_slalom_swing_back_27p6314kph_right", 1, K::hands_off_s, 2.15, 2.4, kNone, kNone, kReversal, kNone, kNone,
+    // cycle): hands off at 2.2..2.6 s falls to the right within the 5 s run (2.15 s only later, 2.7 s safe). On a
+    // straight the same hands off is safe.
+    {"fall_hands_off_slalom_swing_back_27p6314kph_right", 1, K::hands_off_s, 2.2, 2.6, kNone, kNone, kReversal, kNone, kNone,
      {{Without::manoeuvre, Outcome::safe}}},
     // A rider capped at 8 N m in a quick 3.5 m lane change at 42 km/h: caps of 7..10 N m fall to the right (6 N m
     // safe, 14 N m to the left). The default rider rides it.
