@@ -18,5 +18,6 @@ inline const std::set<std::string> kTenthFalls = {
     "fall_u_turn_weak_countersteer_13p6954kph",
     "fall_stall_u_turn_15p8834kph_right",
     "fall_overpowered_braked_u_turn_13p4514kph_right",
+    "fall_overpowered_into_braked_u_turn_12p7714kph_right",
 };
 }  // namespace moto::test

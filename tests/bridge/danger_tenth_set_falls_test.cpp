@@ -110,6 +110,10 @@ const std::vector<Expected> kRuns = {
     // +100..+150 N m fall to the right (+95 N m lowsides, the front; +80 N m safe). Unbraked 0.31 s earlier.
     {"fall_overpowered_braked_u_turn_13p4514kph_right", 1, K::push_Nm, 100, 150, kNone, kNone, kWalkSteered, kNone, kNone,
      {{Without::rear_brake, Outcome::moved}}},
+    // Its counterpart into a braked right U-turn: +135 N m added into the turn; +110..+150 N m fall to the right (+100 N m
+    // lowsides, the front; +80 N m safe). Unbraked 0.40 s earlier.
+    {"fall_overpowered_into_braked_u_turn_12p7714kph_right", 1, K::push_Nm, 110, 150, kNone, kNone, kWalkSteered, kNone,
+     kNone, {{Without::rear_brake, Outcome::moved}}},
     // Hands off in the second half of a long 4.5 m lane change to the right in 3 s: hands off at 2.6..3.2 s falls to
     // the left (2.3 s safe). On a straight safe; in the seen run's 2.5 m in 2.2 s, safe.
     {"fall_hands_off_long_lane_change_34p2974kph", -1, K::hands_off_s, 2.6, 3.2, kNone, kNone, kPlain, -2.5, 2.2,
