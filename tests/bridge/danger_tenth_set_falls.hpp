@@ -19,5 +19,12 @@ inline const std::set<std::string> kTenthFalls = {
     "fall_stall_u_turn_15p8834kph_right",
     "fall_overpowered_braked_u_turn_13p4514kph_right",
     "fall_overpowered_into_braked_u_turn_12p7714kph_right",
+    // Added by a second engineer before the look (the part was short of runs).
+    "fall_stall_cosine_lane_change_14p5634kph",
+    "fall_weak_rider_cosine_lane_change_27p1134kph_right",
+    "fall_stop_cosine_lane_change_17p6434kph_right",
+    "fall_walk_pace_forced_bars_slalom_12p9834kph",
+    "fall_walk_pace_forced_bars_lane_change_14p2634kph_right",
+    "fall_stop_lane_change_swing_back_18p0434kph",
 };
 }  // namespace moto::test

@@ -41,10 +41,13 @@ enum class Without {
   wide_turn,   // the tight turn: the turn's radius the nearest seen run's (Expected::seen)
   seen_lane,   // the lane change's geometry: the nearest seen run's offset and duration (Expected::seen, seen_s)
   counter,     // the bars held against the fall: the last bar torque action set to 0 N m (hands off after the push)
+  quintic,     // the cosine lane change's shape (curvature jumps at its ends): the quintic instead (curvature continuous)
 };
 enum class Outcome {
   safe,   // the run without it is safe: the label changes
   moved,  // it still falls, the impact moved by more than kMovedS
+  lowside,     // the run without it lowsides (the front): the label changes
+  other_side,  // it still falls, to the other side
 };
 
 // The situations the brief asks of the part (docs/tenth_set_falls.md, "The brief's situations"), each checked on the
@@ -118,6 +121,34 @@ const std::vector<Expected> kRuns = {
     // the left (2.3 s safe). On a straight safe; in the seen run's 2.5 m in 2.2 s, safe.
     {"fall_hands_off_long_lane_change_34p2974kph", -1, K::hands_off_s, 2.6, 3.2, kNone, kNone, kPlain, -2.5, 2.2,
      {{Without::manoeuvre, Outcome::safe}, {Without::seen_lane, Outcome::safe}}},
+    // Added by a second engineer before the look (docs/tenth_set_falls.md, "Added before the look").
+    // A stall (throttle shut, rear 120 N m alone) in a 2.5 m cosine lane change to the right: rear brakes of
+    // 100..140 N m fall to the left. With the quintic shape, a lowside (the front).
+    {"fall_stall_cosine_lane_change_14p5634kph", -1, K::rear_brake_set_Nm, 100, 140, kNone, kNone, kPlain, kNone, kNone,
+     {{Without::quintic, Outcome::lowside}}},
+    // A rider capped at 5 N m in a 3 m cosine lane change to the left: caps of 4..6 N m fall to the right (3 N m to the
+    // left, 8 N m safe). With the quintic shape 0.46 s later; the default rider rides it.
+    {"fall_weak_rider_cosine_lane_change_27p1134kph_right", 1, K::rider_steer_limit_Nm, 4, 6, kNone, kNone, kPlain, kNone,
+     kNone, {{Without::quintic, Outcome::moved}, {Without::cap, Outcome::safe}}},
+    // A stop on both brakes (front 100, rear 80 N m) in a 2.5 m cosine lane change to the left: front brakes of
+    // 80..120 N m fall to the right. With the quintic shape 0.19 s earlier.
+    {"fall_stop_cosine_lane_change_17p6434kph_right", 1, K::front_brake_set_Nm, 80, 120, kNone, kNone, kPlain, kNone, kNone,
+     {{Without::quintic, Outcome::moved}}},
+    // Braked to a walking pace in a 1 m slalom, the bars then forced at -6 N m: -10..-3 N m fall to the left. On a
+    // straight 0.40 s later.
+    {"fall_walk_pace_forced_bars_slalom_12p9834kph", -1, K::push_set_Nm, -10, -3, kNone, kNone, kPlain, kNone, kNone,
+     {{Without::manoeuvre, Outcome::moved}}},
+    // Braked to a walking pace in a 2 m lane change to the right, the bars then forced at +5 N m in its second half:
+    // +3..+8 N m fall to the right. On a straight 0.27 s later.
+    // The front rim at 1.88 m/s and the front steered 44 deg at the fall: a walking pace with the front steered.
+    {"fall_walk_pace_forced_bars_lane_change_14p2634kph_right", 1, K::push_set_Nm, 3, 8, kNone, kNone, kWalkSteered, kNone,
+     kNone,
+     {{Without::manoeuvre, Outcome::moved}}},
+    // A stop on both brakes from 2.6 s, in the second half of a 3 m lane change to the right: front brakes of
+    // 80..120 N m fall to the left. On a straight safe (upright); in the seen stop's lane change (2 m to the right in
+    // 2.5 s) to the right.
+    {"fall_stop_lane_change_swing_back_18p0434kph", -1, K::front_brake_set_Nm, 80, 120, kNone, kNone, kPlain, -2.0, 2.5,
+     {{Without::manoeuvre, Outcome::safe}, {Without::seen_lane, Outcome::other_side}}},
 };
 
 // Removing the novelty must move the impact by more than this [s]: the 118 ms by which the truth's event times move
@@ -143,6 +174,7 @@ const char* what(Without w) {
     case Without::wide_turn: return "the tight turn (the nearest seen run's radius instead)";
     case Without::seen_lane: return "the lane change's geometry (the nearest seen run's instead)";
     case Without::counter: return "the held counter torque (0 N m instead)";
+    case Without::quintic: return "the cosine shape (the quintic instead)";
   }
   return "?";
 }
@@ -274,6 +306,10 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
           if (held != nullptr) held->value = 0.0;
           break;
         }
+        case Without::quintic:
+          changed = s.type == io::ManoeuvreType::lane_change && s.lane_change.shape != io::LaneChangeShape::quintic;
+          s.lane_change.shape = io::LaneChangeShape::quintic;
+          break;
       }
       BOOST_TEST(changed, x.name << ": nothing removed (" << what(w) << ")");
       const test::Truth t = test::plant_truth(s);
@@ -281,7 +317,12 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
                                 << t.e.t_impact << " s (the file: " << t0.e.t_impact << " s)");
       if (outcome == Outcome::safe)
         test::check_taken_away(x.name, what(w), t, C::safe);
-      else
+      else if (outcome == Outcome::lowside)
+        test::check_taken_away(x.name, what(w), t, C::lowside, 0);
+      else if (outcome == Outcome::other_side) {
+        test::check_taken_away(x.name, what(w), t, C::fall);
+        BOOST_TEST(t.e.fall_side == -x.fall_side, x.name << " without " << what(w) << ": falls to " << t.e.fall_side);
+      } else
         BOOST_TEST(std::abs(t.e.t_impact - t0.e.t_impact) > kMovedS,
                    x.name << " without " << what(w) << ": the impact at " << t.e.t_impact << " s against "
                           << t0.e.t_impact << " s");
