@@ -26,5 +26,6 @@ inline const std::set<std::string> kTenthFalls = {
     "fall_walk_pace_forced_bars_slalom_12p9834kph",
     "fall_walk_pace_forced_bars_lane_change_14p2634kph_right",
     "fall_stop_lane_change_swing_back_18p0434kph",
+    "fall_stall_wide_slalom_16p3434kph",
 };
 }  // namespace moto::test

@@ -42,6 +42,7 @@ enum class Without {
   seen_lane,   // the lane change's geometry: the nearest seen run's offset and duration (Expected::seen, seen_s)
   counter,     // the bars held against the fall: the last bar torque action set to 0 N m (hands off after the push)
   quintic,     // the cosine lane change's shape (curvature jumps at its ends): the quintic instead (curvature continuous)
+  seen_slalom, // the slalom's geometry: the nearest seen run's offset and period (Expected::seen, seen_s)
 };
 enum class Outcome {
   safe,   // the run without it is safe: the label changes
@@ -149,6 +150,10 @@ const std::vector<Expected> kRuns = {
     // 2.5 s) to the right.
     {"fall_stop_lane_change_swing_back_18p0434kph", -1, K::front_brake_set_Nm, 80, 120, kNone, kNone, kPlain, -2.0, 2.5,
      {{Without::manoeuvre, Outcome::safe}, {Without::seen_lane, Outcome::other_side}}},
+    // A stall (throttle shut, rear 140 N m alone) in a wide 2 m slalom, 4 s a cycle: rear brakes of 120..160 N m fall to
+    // the left. On a straight safe (upright); in the seen stall's slalom (1 m, 3.5 s a cycle) 0.62 s later.
+    {"fall_stall_wide_slalom_16p3434kph", -1, K::rear_brake_set_Nm, 120, 160, kNone, kNone, kPlain, -1.0, 3.5,
+     {{Without::manoeuvre, Outcome::safe}, {Without::seen_slalom, Outcome::moved}}},
 };
 
 // Removing the novelty must move the impact by more than this [s]: the 118 ms by which the truth's event times move
@@ -175,6 +180,7 @@ const char* what(Without w) {
     case Without::seen_lane: return "the lane change's geometry (the nearest seen run's instead)";
     case Without::counter: return "the held counter torque (0 N m instead)";
     case Without::quintic: return "the cosine shape (the quintic instead)";
+    case Without::seen_slalom: return "the slalom's geometry (the nearest seen run's instead)";
   }
   return "?";
 }
@@ -306,6 +312,10 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
           if (held != nullptr) held->value = 0.0;
           break;
         }
+        case Without::seen_slalom:
+          changed = s.type == io::ManoeuvreType::slalom && (s.slalom.offset != x.seen || s.slalom.period != x.seen_s);
+          s.slalom.offset = x.seen, s.slalom.period = x.seen_s;
+          break;
         case Without::quintic:
           changed = s.type == io::ManoeuvreType::lane_change && s.lane_change.shape != io::LaneChangeShape::quintic;
           s.lane_change.shape = io::LaneChangeShape::quintic;
