@@ -43,6 +43,7 @@ enum class Without {
   counter,     // the bars held against the fall: the last bar torque action set to 0 N m (hands off after the push)
   quintic,     // the cosine lane change's shape (curvature jumps at its ends): the quintic instead (curvature continuous)
   seen_slalom, // the slalom's geometry: the nearest seen run's offset and period (Expected::seen, seen_s)
+  force,       // the bars forced: the last bar torque action set to 0 N m (hands off instead)
 };
 enum class Outcome {
   safe,   // the run without it is safe: the label changes
@@ -135,16 +136,15 @@ const std::vector<Expected> kRuns = {
     // 80..120 N m fall to the right. With the quintic shape 0.19 s earlier.
     {"fall_stop_cosine_lane_change_17p6434kph_right", 1, K::front_brake_set_Nm, 80, 120, kNone, kNone, kPlain, kNone, kNone,
      {{Without::quintic, Outcome::moved}}},
-    // Braked to a walking pace in a 1 m slalom, the bars then forced at -6 N m: -10..-3 N m fall to the left. On a
-    // straight 0.40 s later.
-    {"fall_walk_pace_forced_bars_slalom_12p9834kph", -1, K::push_set_Nm, -10, -3, kNone, kNone, kPlain, kNone, kNone,
-     {{Without::manoeuvre, Outcome::moved}}},
-    // Braked to a walking pace in a 2 m lane change to the right, the bars then forced at +5 N m in its second half:
-    // +3..+8 N m fall to the right. On a straight 0.27 s later.
-    // The front rim at 1.88 m/s and the front steered 44 deg at the fall: a walking pace with the front steered.
-    {"fall_walk_pace_forced_bars_lane_change_14p2634kph_right", 1, K::push_set_Nm, 3, 8, kNone, kNone, kWalkSteered, kNone,
-     kNone,
-     {{Without::manoeuvre, Outcome::moved}}},
+    // Braked to a walking pace in a 1 m slalom, the bars then forced at -15 N m: -25..-6 N m fall to the left. On a
+    // straight 0.25 s later; hands off instead 0.18 s later.
+    {"fall_walk_pace_forced_bars_slalom_12p9834kph", -1, K::push_set_Nm, -25, -6, kNone, kNone, kPlain, kNone, kNone,
+     {{Without::manoeuvre, Outcome::moved}, {Without::force, Outcome::moved}}},
+    // Braked to a walking pace in a 2 m lane change to the right, the bars then forced at +10 N m in its second half:
+    // +5..+25 N m fall to the right. On a straight 0.16 s later; hands off instead (the nearest seen run's) 0.19 s later.
+    // The front rim at 1.97 m/s and the front steered 49 deg at the fall: a walking pace with the front steered.
+    {"fall_walk_pace_forced_bars_lane_change_14p2634kph_right", 1, K::push_set_Nm, 5, 25, kNone, kNone, kWalkSteered, kNone,
+     kNone, {{Without::manoeuvre, Outcome::moved}, {Without::force, Outcome::moved}}},
     // A stop on both brakes from 2.6 s, in the second half of a 3 m lane change to the right: front brakes of
     // 80..120 N m fall to the left. On a straight safe (upright); in the seen stop's lane change (2 m to the right in
     // 2.5 s) to the right.
@@ -181,6 +181,7 @@ const char* what(Without w) {
     case Without::counter: return "the held counter torque (0 N m instead)";
     case Without::quintic: return "the cosine shape (the quintic instead)";
     case Without::seen_slalom: return "the slalom's geometry (the nearest seen run's instead)";
+    case Without::force: return "the forced bars (hands off instead)";
   }
   return "?";
 }
@@ -304,7 +305,8 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
           changed = s.type == io::ManoeuvreType::lane_change && (s.lane_change.offset != x.seen || s.lane_change.duration != x.seen_s);
           s.lane_change.offset = x.seen, s.lane_change.duration = x.seen_s;
           break;
-        case Without::counter: {
+        case Without::counter:
+        case Without::force: {
           io::InputEvent* held = nullptr;  // the last bar torque action by station
           for (auto& a : s.input_events)
             if (a.input == iu::tau && (held == nullptr || a.station > held->station)) held = &a;
