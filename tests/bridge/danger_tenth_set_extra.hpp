@@ -1,0 +1,16 @@
+// The extra part of the tenth fresh held-out danger set (docs/danger_history.md, "A tenth fresh held-out set
+// (2026-12-18)", "Extra part: eased releases"): the scenario names, frozen with their plant-truth labels before any
+// monitor ran on them. A seventh part, made apart from the other six: rear locks at lean eased, not released fully.
+#pragma once
+
+#include <set>
+#include <string>
+
+namespace moto::test {
+inline const std::set<std::string> kTenthExtra = {
+    "lowside_eased_rear_lock_release_turn_63p4213kph_right",
+    "lowside_eased_rear_lock_release_lane_change_lean_back_wet_71p2843kph",
+    "lowside_eased_rear_lock_release_lane_change_lean_back_68p6523kph_right",
+    "lowside_eased_rear_lock_release_clothoid_wet_58p7413kph",
+};
+}  // namespace moto::test
