@@ -76,7 +76,7 @@ const std::map<std::string, Expected> kRuns = {
       L::lowside, L::safe}},
     // The 1 s clothoid entry of a 0.5 g left turn, wet (0.880003): residuals of 150..500 N m, clothoids of 0.8..1.2 s,
     // roads of 0.830003..0.930003 lowside; fully released the lock stays up (43.3 deg at most), and so does the
-    // residual alone (35.3 deg).
+    // residual alone (35.6 deg).
     {"lowside_eased_rear_lock_release_clothoid_wet_58p7413kph",
      {L::lowside, -1, Geometry::clothoid, 58.7413, 2.0, 300.0, 1.0, 150.0, 500.0,
       {{InputKey::entry_s, 0.8, 1.2}, {InputKey::road_mu, 0.830003, 0.930003}}, L::safe, L::safe}},
