@@ -190,6 +190,12 @@ BOOST_AUTO_TEST_CASE(each_run_is_its_label_from_the_eased_lock_and_its_novelty_a
                             << " deg/s (toward the side), V " << first.Z[ix::v_x] << " m/s, r "
                             << first.Z[ix::psi_dot] << " rad/s; impact " << truth.e.t_impact << " s");
     BOOST_TEST(lean > 0.0, name << ": the lock begins leaning to the other side");
+    // The same at the lock's first braked sample, before the rear slides (for the header's context).
+    const auto& on = rec.samples[k_on];
+    BOOST_TEST_MESSAGE(name << ": at the lock's first braked sample " << on.t << " s: lean " << x.side * on.Z[ix::phi] / units::kDeg
+                            << " deg, steady-turn lean "
+                            << -x.side * std::atan(on.Z[ix::v_x] * on.Z[ix::psi_dot] / g) / units::kDeg << " deg, roll rate "
+                            << x.side * on.Z[ix::phi_dot] / units::kDeg << " deg/s");
     // What acts: the lock released fully changes the label; so does the residual alone (it is the lock eased, not a
     // held brake).
     const test::Truth released = test::plant_truth(without(s, Away::residual));
