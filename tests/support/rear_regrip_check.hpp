@@ -71,9 +71,10 @@ inline double lowest_fall_rate_after_reversal(const Truth& t, std::size_t k_end)
 constexpr double kRollBackRate = 0.1;  ///< [rad/s], the hysteresis above
 
 /// A rear-lock highside of a set's part test, thrown straight: the plant truth a highside caused by the rear
-/// (saturated_tyre 1), leaning to lean_side (+1 left, -1 right) at the cause and thrown to the other, the impact
-/// inside the run, no wheel turning backwards before it (kBackwardsSlack), the rear's lock and regrip
-/// (check_rear_lock_regrip) and a straight throw (lowest_fall_rate_after_reversal). Returns the lock (rear_lock).
+/// (saturated_tyre 1), leaning to lean_side (event_truth's sign of phi: +1 right, -1 left) at the cause and thrown
+/// to the other, the impact inside the run, no wheel turning backwards before it (kBackwardsSlack), the rear's lock
+/// and regrip (check_rear_lock_regrip) and a straight throw (lowest_fall_rate_after_reversal). Returns the lock
+/// (rear_lock).
 inline RearLock check_rear_lock_highside_thrown_straight(const rider::Scenario& s, const Truth& truth, double lean_side) {
   const runs::RunRecord& rec = truth.rec;
   const danger::EventTruth& e = truth.e;
