@@ -9,6 +9,7 @@
 
 namespace moto::test {
 inline const std::set<std::string> kTenthExtra2 = {
+    "lowside_front_brake_patch_gradual_turn_66p2365kph_right",
     "lowside_patch_gradual_lane_change_exit_88p6145kph",
     "lowside_patch_gradual_long_clothoid_72p4135kph_right",
     "lowside_patch_gradual_steady_turn_95p3215kph",
