@@ -80,7 +80,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     // braked run's one front brake.
     BOOST_TEST(s.road.patches.size() == 1u, x.name);
     BOOST_TEST(s.input_events.size() == (x.mech == M::front_brake ? 1u : 0u), x.name);
-    if (x.mech == M::front_brake) BOOST_TEST(s.input_events[0].input == iu::tau_Bf, x.name);
+    if (x.mech == M::front_brake && !s.input_events.empty()) BOOST_TEST(s.input_events[0].input == iu::tau_Bf, x.name);
     BOOST_TEST((s.road.transition >= 10.0 && s.road.transition <= 40.0), x.name);
 
     const test::Truth truth = test::plant_truth(s);
