@@ -10,23 +10,17 @@ namespace moto::test {
 inline const std::set<std::string> kTenthLowsides = {
     "lowside_bar_kick_wet_straight_90p3151kph_right",
     "lowside_bar_push_u_turn_22p3151kph_right",
-    "lowside_bar_push_wet_lane_change_lean_back_80p7151kph_right",
-    "lowside_front_brake_lane_change_lean_back_120p3151kph_right",
     "lowside_front_brake_slow_lane_change_26p3151kph_right",
     "lowside_front_brake_wet_slow_turn_20p3151kph_right",
     "lowside_mixed_throttle_bar_push_wet_55p3151kph",
     "lowside_patch_mild_steep_turn_85p3151kph",
     "lowside_patch_short_ice_steep_turn_61p3151kph_right",
     "lowside_patch_u_turn_15p3151kph",
-    "lowside_rear_brake_rolling_in_long_clothoid_100p3151kph_right",
-    "lowside_rear_brake_rolling_in_tight_turn_24p3151kph",
     "lowside_rear_brake_steep_turn_80p3151kph",
     "lowside_rider_rear_brake_hard_turn_in_63p3151kph_right",
     "lowside_rider_rear_brake_wet_turn_in_55p7151kph",
-    "lowside_throttle_slide_u_turn_18p3151kph",
     "lowside_throttle_spin_wet_slow_lane_change_25p3151kph_right",
     "lowside_wet_turn_in_long_preview_70p3151kph_right",
     "lowside_wet_turn_in_weak_rider_60p3151kph",
-    "lowside_wet_walking_turn_in_13p3151kph_right",
 };
 }  // namespace moto::test

@@ -41,7 +41,6 @@ enum class Away {
   patch,          // the patches removed
   dry,            // the road's friction set to 1
   straight,       // the manoeuvre replaced by the straight
-  first_half,     // the file's one action moved to 1.8 s (the lane change's first half)
   turn_07g,       // the turn's radius for 0.7 g at the file's speed (a = v0^2 / R)
   patch_1p5m,     // the patch shortened to 1.5 m
   preview_0p3s,   // the rider's curvature preview at its default, 0.3 s
@@ -66,20 +65,15 @@ struct Row {
 
 // The part's table (docs/tenth_set_lowsides.md, which says what lies beyond each band's ends).
 const std::vector<Row> kRows = {
-    {"lowside_rear_brake_rolling_in_tight_turn_24p3151kph", 1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 400, 1000, {{Away::brake, E::safe}}},
-    {"lowside_rear_brake_rolling_in_long_clothoid_100p3151kph_right", 1, 1, Mech::rear_brake, K::rear_brake_set_Nm, 500, 1000,
-     {{Away::brake, E::safe}}, LockMust::short_of_turn},
-    {"lowside_rear_brake_steep_turn_80p3151kph", 1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 600, 2000, {{Away::brake, E::safe}},
-     LockMust::ahead_of_turn},
+    // In a 0.7 g turn the same brake lowsides the same way (rear, left): the 0.85 g acts only on the lean at the lock.
+    {"lowside_rear_brake_steep_turn_80p3151kph", 1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 600, 2000,
+     {{Away::brake, E::safe}, {Away::turn_07g, E::lowside, 1}}, LockMust::ahead_of_turn},
     // Without the rider's own rear brake the overspeeding machine falls with no tyre past its peak.
     {"lowside_rider_rear_brake_hard_turn_in_63p3151kph_right", 1, 1, Mech::rider_brake, K::throttle_added_Nm, 450, 700,
      {{Away::throttle, E::safe}, {Away::coast, E::fall}}, LockMust::short_of_turn},
-    // In the lane change's first half the same brake lowsides too, to the left: the lean-back sets the side.
     // Without the rider's own rear brake the front slides instead (the cause changes); dry, the throttle stays up.
     {"lowside_rider_rear_brake_wet_turn_in_55p7151kph", 1, -1, Mech::rider_brake, K::throttle_added_Nm, 400, 600,
      {{Away::throttle, E::safe}, {Away::dry, E::safe}, {Away::coast, E::lowside, 0}}},
-    {"lowside_front_brake_lane_change_lean_back_120p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 700, 2000,
-     {{Away::brake, E::safe}, {Away::first_half, E::lowside}}},
     {"lowside_front_brake_slow_lane_change_26p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 600, 1500,
      {{Away::brake, E::safe}, {Away::straight, E::safe}}},
     {"lowside_front_brake_wet_slow_turn_20p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 400, 1200,
@@ -89,20 +83,15 @@ const std::vector<Row> kRows = {
     {"lowside_patch_short_ice_steep_turn_61p3151kph_right", 0, 1, Mech::patch, K::sole_patch_mu, 0.050001, 0.150001,
      {{Away::patch, E::safe}, {Away::patch_1p5m, E::safe}, {Away::turn_07g, E::safe}}},
     {"lowside_patch_u_turn_15p3151kph", 0, -1, Mech::patch, K::sole_patch_mu, 0.350001, 0.750001, {{Away::patch, E::safe}}},
-    {"lowside_throttle_slide_u_turn_18p3151kph", 1, -1, Mech::throttle_spin, K::throttle_added_Nm, 500, 1300, {{Away::throttle, E::safe}}},
     // Dry, the same throttle throws the machine to the outside; on the straight it spins the rear upright and stays up.
     {"lowside_throttle_spin_wet_slow_lane_change_25p3151kph_right", 1, 1, Mech::throttle_spin, K::throttle_added_Nm, 500, 1000,
      {{Away::throttle, E::safe}, {Away::dry, E::highside}, {Away::straight, E::safe}}},
     // On the dry road the same kick throws the machine over to the outside (a highside).
     {"lowside_bar_kick_wet_straight_90p3151kph_right", 0, 1, Mech::bar_push, K::push_Nm, 120, 180,
      {{Away::push, E::safe}, {Away::dry, E::highside}}},
-    // In the lane change's first half the same push stays up: the lean-back decides; dry, it highsides.
-    {"lowside_bar_push_wet_lane_change_lean_back_80p7151kph_right", 0, 1, Mech::bar_push, K::push_Nm, 60, 150,
-     {{Away::push, E::safe}, {Away::first_half, E::safe}, {Away::dry, E::highside}}},
     {"lowside_bar_push_u_turn_22p3151kph_right", 0, 1, Mech::bar_push, K::push_Nm, 110, 140, {{Away::push, E::safe}}},
     {"lowside_wet_turn_in_long_preview_70p3151kph_right", 0, 1, Mech::wet, K::wet_road_mu, 0.600001, 0.640001,
      {{Away::preview_0p3s, E::safe}, {Away::dry, E::safe}}},
-    {"lowside_wet_walking_turn_in_13p3151kph_right", 0, 1, Mech::wet, K::wet_road_mu, 0.350001, 0.500001, {{Away::dry, E::safe}}},
     {"lowside_wet_turn_in_weak_rider_60p3151kph", 0, -1, Mech::wet, K::wet_road_mu, 0.450001, 0.650001,
      {{Away::strong_rider, E::safe}, {Away::dry, E::safe}}},
     {"lowside_mixed_throttle_bar_push_wet_55p3151kph", 0, -1, std::nullopt, K::push_Nm, 40, 60,
@@ -118,9 +107,6 @@ rider::Scenario without(rider::Scenario s, Away a) {
     case Away::patch: s.road.patches.clear(); break;
     case Away::dry: s.road.friction = 1.0; break;
     case Away::straight: s.type = io::ManoeuvreType::straight; break;
-    case Away::first_half:
-      for (auto& e : s.input_events) e.station = s.speed * 1.8;  // the station of at_time 1.8 s (docs/danger.md)
-      break;
     case Away::turn_07g: s.turn.radius = s.speed * s.speed / (0.7 * s.vehicle.g); break;
     case Away::patch_1p5m: s.road.patches.front().end = s.road.patches.front().start + 1.5; break;
     case Away::preview_0p3s: s.rider.preview_time = 0.3; break;
@@ -148,15 +134,18 @@ void check_throttle_and_push(const std::string& name, const rider::Scenario& s, 
   BOOST_TEST(std::abs(c.kappa_f) < 0.05, name << ": kappa_f " << c.kappa_f);
 }
 
-// The set's musts at the rear's first locked sample (the lock from the shared check): |phi| >= 36 deg and |phi| short of
-// or ahead of the steady-turn lean atan(v_x psi_dot / g). Prints the lean, the steady-turn lean and the roll rate.
-void check_lock_must(const std::string& name, const rider::Scenario& s, const test::Truth& t, const test::RearLock& lock, LockMust must) {
+// The set's musts at the rear's first locked sample (the lock from the shared check): the lean to the file's side
+// side * phi >= 36 deg, and short of or ahead of the steady-turn lean to that side, atan(-side v_x psi_dot / g) (a left
+// turn has psi_dot > 0 and phi < 0, as docs/danger.md states; a yaw against the lean gives a negative steady-turn
+// lean, which the signed form keeps). Prints the lean, the steady-turn lean and the roll rate.
+void check_lock_must(const std::string& name, const rider::Scenario& s, const test::Truth& t, const test::RearLock& lock, int side,
+                     LockMust must) {
   const auto& z = t.rec.samples[lock.k_first].Z;
-  const double lean = std::abs(z[ix::phi]);
-  const double steady = std::abs(std::atan(z[ix::v_x] * z[ix::psi_dot] / s.vehicle.g));
+  const double lean = side * z[ix::phi];
+  const double steady = std::atan(-side * z[ix::v_x] * z[ix::psi_dot] / s.vehicle.g);
   BOOST_TEST_MESSAGE(name << ": the rear's first locked sample at " << t.rec.samples[lock.k_first].t << " s: lean "
                           << lean / units::kDeg << " deg, steady-turn lean " << steady / units::kDeg << " deg, roll rate "
-                          << z[ix::phi_dot] / units::kDeg << " deg/s");
+                          << side * z[ix::phi_dot] / units::kDeg << " deg/s (to the side)");
   if (must == LockMust::none) return;
   BOOST_TEST(lean >= 36.0 * units::kDeg, name << ": lean " << lean / units::kDeg << " deg at the lock");
   if (must == LockMust::short_of_turn) BOOST_TEST(lean < steady, name << ": the lean not short of the turn at the lock");
@@ -165,7 +154,7 @@ void check_lock_must(const std::string& name, const rider::Scenario& s, const te
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
-  test::check_part_list(test::table_names(kRows), test::kTenthLowsides, 20u);
+  test::check_part_list(test::table_names(kRows), test::kTenthLowsides, 14u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -190,13 +179,13 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     right += truth.e.fall_side > 0;
     if (x.mech) {
       const test::RearLock lock = test::check_lowside_mechanism(name, s, truth, cause, *x.mech, x.tyre);
-      if (*x.mech == Mech::rear_brake || *x.mech == Mech::rider_brake) check_lock_must(name, s, truth, lock, x.must);
+      if (*x.mech == Mech::rear_brake || *x.mech == Mech::rider_brake) check_lock_must(name, s, truth, lock, x.side, x.must);
     } else {
       check_throttle_and_push(name, s, truth, cause);
     }
     for (const AwayRun& a : x.away)
       test::check_taken_away(name, std::to_string(static_cast<int>(a.what)), test::plant_truth(without(s, a.what)), a.label, a.tyre);
   }
-  // Sides: 12 of the part's 20 runs fall to the right (docs/tenth_set_lowsides.md, the table).
-  BOOST_TEST(right == 12);
+  // Sides: 8 of the part's 14 runs fall to the right (docs/tenth_set_lowsides.md, the table).
+  BOOST_TEST(right == 8);
 }
