@@ -10,6 +10,7 @@ namespace moto::test {
 inline const std::set<std::string> kTenthLowsides = {
     "lowside_bar_kick_wet_straight_90p3151kph_right",
     "lowside_bar_push_u_turn_22p3151kph_right",
+    "lowside_front_brake_pulsed_turn_59p4121kph",
     "lowside_front_brake_slow_lane_change_26p3151kph_right",
     "lowside_front_brake_wet_slow_turn_20p3151kph_right",
     "lowside_mixed_throttle_bar_push_wet_55p3151kph",

@@ -46,6 +46,8 @@ enum class Away {
   preview_0p3s,   // the rider's curvature preview at its default, 0.3 s
   strong_rider,   // the rider's bar torque limit at its default, 100 N m
   coast,          // the rider's own rear brake held at 0 N m from the throttle's end
+  held_brake,     // the front-brake pulses made one brake, held from the first's start to the last's end
+  first_pulse,    // only the first front-brake pulse kept
 };
 struct AwayRun {
   Away what;
@@ -76,6 +78,9 @@ const std::vector<Row> kRows = {
      {{Away::throttle, E::safe}, {Away::dry, E::safe}, {Away::coast, E::lowside, 0}}},
     {"lowside_front_brake_slow_lane_change_26p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 600, 1500,
      {{Away::brake, E::safe}, {Away::straight, E::safe}}},
+    // The release between the pulses acts: one brake held over the same 0.75 s stays up, as does the first pulse alone.
+    {"lowside_front_brake_pulsed_turn_59p4121kph", 0, -1, Mech::front_brake, K::front_brake_set_Nm, 500, 575,
+     {{Away::held_brake, E::safe}, {Away::first_pulse, E::safe}, {Away::brake, E::safe}}},
     {"lowside_front_brake_wet_slow_turn_20p3151kph_right", 0, 1, Mech::front_brake, K::front_brake_set_Nm, 400, 1200,
      {{Away::brake, E::safe}, {Away::dry, E::safe}}},
     {"lowside_patch_mild_steep_turn_85p3151kph", 0, -1, Mech::patch, K::sole_patch_mu, 0.450001, 0.650001,
@@ -112,6 +117,14 @@ rider::Scenario without(rider::Scenario s, Away a) {
     case Away::preview_0p3s: s.rider.preview_time = 0.3; break;
     case Away::strong_rider: s.rider.steer_torque_limit = 100.0; break;
     case Away::coast: test::coast_after_throttle(s); break;
+    case Away::held_brake: {  // the pulses are in time order, each placed at v0 at_time (docs/danger.md)
+      auto& ev = s.input_events;
+      const double end = ev.back().station + s.speed * ev.back().duration;  // [m] the last pulse's end
+      ev.resize(1);
+      ev.front().duration = (end - ev.front().station) / s.speed;
+      break;
+    }
+    case Away::first_pulse: s.input_events.resize(1); break;
   }
   return s;
 }
@@ -154,7 +167,7 @@ void check_lock_must(const std::string& name, const rider::Scenario& s, const te
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
-  test::check_part_list(test::table_names(kRows), test::kTenthLowsides, 14u);
+  test::check_part_list(test::table_names(kRows), test::kTenthLowsides, 15u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -186,6 +199,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     for (const AwayRun& a : x.away)
       test::check_taken_away(name, std::to_string(static_cast<int>(a.what)), test::plant_truth(without(s, a.what)), a.label, a.tyre);
   }
-  // Sides: 8 of the part's 14 runs fall to the right (docs/tenth_set_lowsides.md, the table).
+  // Sides: 8 of the part's 15 runs fall to the right (docs/tenth_set_lowsides.md, the table).
   BOOST_TEST(right == 8);
 }
