@@ -2,7 +2,7 @@
 // "Lowsides"; the part's own account until the lead folds it in: docs/tenth_set_lowsides.md): what each file states
 // about its plant truth, its main input inside the band measured around it, and what its file says acts (the same
 // file with one thing taken away and its plant-truth label then). Plant truth only (the realistic plant as
-// `moto danger` runs it, and event_truth); no monitor, no estimator. 57 plant runs: the 20 files and 37 of them with
+// `moto danger` runs it, and event_truth); no monitor, no estimator. 47 plant runs: the 15 files and 32 of them with
 // one thing taken away.
 #define BOOST_TEST_MODULE danger_tenth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
