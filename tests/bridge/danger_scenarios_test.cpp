@@ -47,8 +47,8 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   // (2026-12-18)"): deleting, adding or moving a file fails here. The sixth to ninth fresh sets, each seen at
   // its look, are retired from the library (scenarios/danger_retired, docs/danger.md "Retired runs"), so that
   // the library keeps its size; the 193 tuning runs (98 dangerous, 95 safe) are the first to fifth sets' and the
-  // runs before them; the tenth fresh set was made in six parts apart (lowsides, highsides, falls, three safe
-  // parts): held-out @HELD@ runs (@HD@ dangerous, @HS@ safe).
+  // runs before them; the tenth fresh set was made in eight parts apart (lowsides, two small parts of lowsides,
+  // highsides, falls, three safe parts): held-out @HELD@ runs (@HD@ dangerous, @HS@ safe).
   constexpr int kTuningDangerous = 98, kTuningSafe = 95, kHeldDangerous = @HD@, kHeldSafe = @HS@;
   int danger = 0, danger_held = 0, safe = 0, safe_held = 0;
   for (const auto& s : library()) {
