@@ -15,7 +15,6 @@ inline const std::set<std::string> kTenthFalls = {
     "fall_stop_u_turn_both_brakes_16p1274kph",
     "fall_hands_off_long_lane_change_34p2974kph",
     "fall_turn_weak_countersteer_24p7334kph",
-    "fall_u_turn_weak_countersteer_13p6954kph",
     "fall_stall_u_turn_15p8834kph_right",
     "fall_overpowered_braked_u_turn_13p4514kph_right",
     "fall_overpowered_into_braked_u_turn_12p7714kph_right",

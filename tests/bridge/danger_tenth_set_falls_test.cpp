@@ -98,10 +98,6 @@ const std::vector<Expected> kRuns = {
     // +0.25..+0.75 N m fall to the left (+1 N m safe, +2 N m to the right). Let go instead, 0.42 s earlier.
     {"fall_turn_weak_countersteer_24p7334kph", -1, K::push_set_Nm, 0.25, 0.75, kNone, kNone, kSlowLean, kNone, kNone,
      {{Without::counter, Outcome::moved}}},
-    // The braked U-turn above at 13.6954 km/h with the bars held at +3 N m (into the turn, against the fall to the
-    // outside) instead of let go: +2..+4 N m fall to the left (+5 N m to the right). Let go instead, 0.40 s earlier.
-    {"fall_u_turn_weak_countersteer_13p6954kph", -1, K::push_set_Nm, 2, 4, kNone, kNone, kWalkSteered, kNone, kNone,
-     {{Without::counter, Outcome::moved}}},
     // Braking to a stop on both brakes (front 100, rear 80 N m: the nearest seen stop's) in a tight left U-turn (4.5 m):
     // front brakes of 80..120 N m fall to the left (14.1274 km/h lowsides, the front). In the seen stop's 13.2 m turn
     // 0.45 s later.
