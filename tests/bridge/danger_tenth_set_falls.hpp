@@ -23,8 +23,9 @@ inline const std::set<std::string> kTenthFalls = {
     "fall_weak_rider_cosine_lane_change_27p1134kph_right",
     "fall_stop_cosine_lane_change_17p6434kph_right",
     "fall_walk_pace_forced_bars_slalom_12p9834kph",
-    "fall_walk_pace_forced_bars_lane_change_14p2634kph_right",
     "fall_stop_lane_change_swing_back_18p0434kph",
     "fall_stall_wide_slalom_16p3434kph",
+    // Made after the part's review, before the look (in place of a run whose novelty did not act).
+    "fall_lane_change_weak_countersteer_29p8174kph_right",
 };
 }  // namespace moto::test

@@ -40,10 +40,10 @@ enum class Without {
   rear_brake,  // the rear brake (the tau_Br actions): no walking pace
   wide_turn,   // the tight turn: the turn's radius the nearest seen run's (Expected::seen)
   seen_lane,   // the lane change's geometry: the nearest seen run's offset and duration (Expected::seen, seen_s)
-  counter,     // the bars held against the fall: the last bar torque action set to 0 N m (hands off after the push)
+  counter,     // the bars held against the fall: the last bar torque action set to 0 N m at once (hands off)
   quintic,     // the cosine lane change's shape (curvature jumps at its ends): the quintic instead (curvature continuous)
   seen_slalom, // the slalom's geometry: the nearest seen run's offset and period (Expected::seen, seen_s)
-  force,       // the bars forced: the last bar torque action set to 0 N m (hands off instead)
+  force,       // the bars forced: the last bar torque action set to 0 N m at once (an instant hands off instead)
 };
 enum class Outcome {
   safe,   // the run without it is safe: the label changes
@@ -133,14 +133,9 @@ const std::vector<Expected> kRuns = {
     {"fall_stop_cosine_lane_change_17p6434kph_right", 1, K::front_brake_set_Nm, 80, 120, kNone, kNone, kPlain, kNone, kNone,
      {{Without::quintic, Outcome::moved}}},
     // Braked to a walking pace in a 1 m slalom, the bars then forced at -15 N m: -25..-6 N m fall to the left. On a
-    // straight 0.25 s later; hands off instead 0.18 s later.
+    // straight 0.25 s later; let go at once instead 0.28 s earlier.
     {"fall_walk_pace_forced_bars_slalom_12p9834kph", -1, K::push_set_Nm, -25, -6, kNone, kNone, kPlain, kNone, kNone,
      {{Without::manoeuvre, Outcome::moved}, {Without::force, Outcome::moved}}},
-    // Braked to a walking pace in a 2 m lane change to the right, the bars then forced at +10 N m in its second half:
-    // +5..+25 N m fall to the right. On a straight 0.16 s later; hands off instead (the nearest seen run's) 0.19 s later.
-    // The front rim at 1.97 m/s and the front steered 49 deg at the fall: a walking pace with the front steered.
-    {"fall_walk_pace_forced_bars_lane_change_14p2634kph_right", 1, K::push_set_Nm, 5, 25, kNone, kNone, kWalkSteered, kNone,
-     kNone, {{Without::manoeuvre, Outcome::moved}, {Without::force, Outcome::moved}}},
     // A stop on both brakes from 2.6 s, in the second half of a 3 m lane change to the right: front brakes of
     // 80..120 N m fall to the left. On a straight safe (upright); in the seen stop's lane change (2 m to the right in
     // 2.5 s) to the right.
@@ -150,6 +145,11 @@ const std::vector<Expected> kRuns = {
     // the left. On a straight safe (upright); in the seen stall's slalom (1 m, 3.5 s a cycle) 0.62 s later.
     {"fall_stall_wide_slalom_16p3434kph", -1, K::rear_brake_set_Nm, 120, 160, kNone, kNone, kPlain, -1.0, 3.5,
      {{Without::manoeuvre, Outcome::safe}, {Without::seen_slalom, Outcome::moved}}},
+    // Made after the part's review, before the look (docs/tenth_set_falls.md, "Mended after the review").
+    // In the second half of a 2.5 m lane change to the left (2.2 s) the bars held at -1 N m against the fall from 2.3 s:
+    // -1.75..-0.5 N m fall to the right (-2 N m safe). Let go at once instead (the seen run's hands off) 0.55 s earlier.
+    {"fall_lane_change_weak_countersteer_29p8174kph_right", 1, K::push_set_Nm, -1.75, -0.5, kNone, kNone, kPlain, kNone,
+     kNone, {{Without::counter, Outcome::moved}}},
 };
 
 // Removing the novelty must move the impact by more than this [s]: the 118 ms by which the truth's event times move
@@ -307,7 +307,8 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
           for (auto& a : s.input_events)
             if (a.input == iu::tau && (held == nullptr || a.station > held->station)) held = &a;
           changed = held != nullptr && held->value != 0.0;
-          if (held != nullptr) held->value = 0.0;
+          // Let go at once (ramp 0), as the seen hands-off runs do: a ramped let-go would hold part of the torque.
+          if (held != nullptr) held->value = 0.0, held->ramp = 0.0;
           break;
         }
         case Without::seen_slalom:
