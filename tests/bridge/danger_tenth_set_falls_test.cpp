@@ -56,8 +56,8 @@ enum class Outcome {
 // plant truth by each_run_falls_as_its_file_states.
 enum Situation : unsigned {
   kPlain = 0,
-  kReversal = 1,      // begins right after a roll reversal: the bars at their final torque within kReversalS of the
-                      // roll rate's last sign change before the impact, and to the impact
+  kReversal = 1,      // begins right after a roll reversal: the bars at their final torque within kReversalS after
+                      // the roll rate's last sign change before the impact (not before it), and to the impact
   kWalkSteered = 2,   // a walking pace with the front steered: the front rim speed in [kRimLo, kRimHi] m/s,
                       // |delta| >= kSteeredDeg and v_x at most kWalkMps at the fall
   kSlowLean = 4,      // the lean grows slowly while the machine rolls: from 5 to 45 deg at most kSlowDegS on
@@ -84,7 +84,8 @@ const std::vector<Expected> kRuns = {
      {{Without::manoeuvre, Outcome::safe}}},
     // A rider capped at 8 N m in a quick 3.5 m lane change at 42 km/h: caps of 7..10 N m fall to the right (6 N m
     // safe, 14 N m to the left). The default rider rides it.
-    {"fall_weak_rider_quick_lane_change_42p3854kph_right", 1, K::rider_steer_limit_Nm, 7, 10, kNone, kNone, kReversal, kNone, kNone,
+    // (Not counted as a fall right after a roll reversal: the cap binds before the reversal, the fall 3.16 s after it.)
+    {"fall_weak_rider_quick_lane_change_42p3854kph_right", 1, K::rider_steer_limit_Nm, 7, 10, kNone, kNone, kPlain, kNone, kNone,
      {{Without::cap, Outcome::safe}}},
     // Braked (rear 90 N m) to a walking pace in a tight right U-turn, hands off: rear brakes of 70..110 N m fall to
     // the left. Unbraked 0.29 s earlier; in a 10 m turn 0.23 s later.
@@ -253,8 +254,10 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
                               << v_min << " m/s");
     if (x.situations & kReversal) {
       BOOST_TEST(k_rev > 0, x.name << ": no roll reversal");
-      BOOST_TEST(t_fixed - t_rev <= kReversalS, x.name << ": the bars at their last torque from " << t_fixed << " s, the "
-                                                       << "roll rate's last sign change at " << t_rev << " s");
+      // Bounded on both sides: a torque fixed long before the reversal would not make the fall begin at it.
+      BOOST_TEST((t_fixed >= t_rev && t_fixed - t_rev <= kReversalS),
+                 x.name << ": the bars at their last torque from " << t_fixed << " s, the roll rate's last sign change at "
+                        << t_rev << " s");
     }
     if (x.situations & kWalkSteered) {
       BOOST_TEST((rim >= kRimLo && rim <= kRimHi), x.name << ": front rim speed " << rim << " m/s at the fall");
