@@ -40,10 +40,10 @@ enum class Without {
   rear_brake,  // the rear brake (the tau_Br actions): no walking pace
   wide_turn,   // the tight turn: the turn's radius the nearest seen run's (Expected::seen)
   seen_lane,   // the lane change's geometry: the nearest seen run's offset and duration (Expected::seen, seen_s)
-  counter,     // the bars held against the fall: the last bar torque action set to 0 N m (hands off after the push)
+  counter,     // the bars held against the fall: the last bar torque action set to 0 N m at once (hands off)
   quintic,     // the cosine lane change's shape (curvature jumps at its ends): the quintic instead (curvature continuous)
   seen_slalom, // the slalom's geometry: the nearest seen run's offset and period (Expected::seen, seen_s)
-  force,       // the bars forced: the last bar torque action set to 0 N m (hands off instead)
+  force,       // the bars forced: the last bar torque action set to 0 N m at once (an instant hands off instead)
 };
 enum class Outcome {
   safe,   // the run without it is safe: the label changes
@@ -56,8 +56,8 @@ enum class Outcome {
 // plant truth by each_run_falls_as_its_file_states.
 enum Situation : unsigned {
   kPlain = 0,
-  kReversal = 1,      // begins right after a roll reversal: the bars at their final torque within kReversalS of the
-                      // roll rate's last sign change before the impact, and to the impact
+  kReversal = 1,      // begins right after a roll reversal: the bars at their final torque within kReversalS after
+                      // the roll rate's last sign change before the impact (not before it), and to the impact
   kWalkSteered = 2,   // a walking pace with the front steered: the front rim speed in [kRimLo, kRimHi] m/s,
                       // |delta| >= kSteeredDeg and v_x at most kWalkMps at the fall
   kSlowLean = 4,      // the lean grows slowly while the machine rolls: from 5 to 45 deg at most kSlowDegS on
@@ -84,7 +84,8 @@ const std::vector<Expected> kRuns = {
      {{Without::manoeuvre, Outcome::safe}}},
     // A rider capped at 8 N m in a quick 3.5 m lane change at 42 km/h: caps of 7..10 N m fall to the right (6 N m
     // safe, 14 N m to the left). The default rider rides it.
-    {"fall_weak_rider_quick_lane_change_42p3854kph_right", 1, K::rider_steer_limit_Nm, 7, 10, kNone, kNone, kReversal, kNone, kNone,
+    // (Not counted as a fall right after a roll reversal: the cap binds before the reversal, the fall 3.16 s after it.)
+    {"fall_weak_rider_quick_lane_change_42p3854kph_right", 1, K::rider_steer_limit_Nm, 7, 10, kNone, kNone, kPlain, kNone, kNone,
      {{Without::cap, Outcome::safe}}},
     // Braked (rear 90 N m) to a walking pace in a tight right U-turn, hands off: rear brakes of 70..110 N m fall to
     // the left. Unbraked 0.29 s earlier; in a 10 m turn 0.23 s later.
@@ -97,10 +98,6 @@ const std::vector<Expected> kRuns = {
     // In a 0.19 g left turn the rider gives up the steering but holds +0.5 N m against the fall into the turn:
     // +0.25..+0.75 N m fall to the left (+1 N m safe, +2 N m to the right). Let go instead, 0.42 s earlier.
     {"fall_turn_weak_countersteer_24p7334kph", -1, K::push_set_Nm, 0.25, 0.75, kNone, kNone, kSlowLean, kNone, kNone,
-     {{Without::counter, Outcome::moved}}},
-    // The braked U-turn above at 13.6954 km/h with the bars held at +3 N m (into the turn, against the fall to the
-    // outside) instead of let go: +2..+4 N m fall to the left (+5 N m to the right). Let go instead, 0.40 s earlier.
-    {"fall_u_turn_weak_countersteer_13p6954kph", -1, K::push_set_Nm, 2, 4, kNone, kNone, kWalkSteered, kNone, kNone,
      {{Without::counter, Outcome::moved}}},
     // Braking to a stop on both brakes (front 100, rear 80 N m: the nearest seen stop's) in a tight left U-turn (4.5 m):
     // front brakes of 80..120 N m fall to the left (14.1274 km/h lowsides, the front). In the seen stop's 13.2 m turn
@@ -137,14 +134,9 @@ const std::vector<Expected> kRuns = {
     {"fall_stop_cosine_lane_change_17p6434kph_right", 1, K::front_brake_set_Nm, 80, 120, kNone, kNone, kPlain, kNone, kNone,
      {{Without::quintic, Outcome::moved}}},
     // Braked to a walking pace in a 1 m slalom, the bars then forced at -15 N m: -25..-6 N m fall to the left. On a
-    // straight 0.25 s later; hands off instead 0.18 s later.
+    // straight 0.25 s later; let go at once instead 0.28 s earlier.
     {"fall_walk_pace_forced_bars_slalom_12p9834kph", -1, K::push_set_Nm, -25, -6, kNone, kNone, kPlain, kNone, kNone,
      {{Without::manoeuvre, Outcome::moved}, {Without::force, Outcome::moved}}},
-    // Braked to a walking pace in a 2 m lane change to the right, the bars then forced at +10 N m in its second half:
-    // +5..+25 N m fall to the right. On a straight 0.16 s later; hands off instead (the nearest seen run's) 0.19 s later.
-    // The front rim at 1.97 m/s and the front steered 49 deg at the fall: a walking pace with the front steered.
-    {"fall_walk_pace_forced_bars_lane_change_14p2634kph_right", 1, K::push_set_Nm, 5, 25, kNone, kNone, kWalkSteered, kNone,
-     kNone, {{Without::manoeuvre, Outcome::moved}, {Without::force, Outcome::moved}}},
     // A stop on both brakes from 2.6 s, in the second half of a 3 m lane change to the right: front brakes of
     // 80..120 N m fall to the left. On a straight safe (upright); in the seen stop's lane change (2 m to the right in
     // 2.5 s) to the right.
@@ -154,6 +146,11 @@ const std::vector<Expected> kRuns = {
     // the left. On a straight safe (upright); in the seen stall's slalom (1 m, 3.5 s a cycle) 0.62 s later.
     {"fall_stall_wide_slalom_16p3434kph", -1, K::rear_brake_set_Nm, 120, 160, kNone, kNone, kPlain, -1.0, 3.5,
      {{Without::manoeuvre, Outcome::safe}, {Without::seen_slalom, Outcome::moved}}},
+    // Made after the part's review, before the look (docs/tenth_set_falls.md, "Mended after the review").
+    // In the second half of a 2.5 m lane change to the left (2.2 s) the bars held at -1 N m against the fall from 2.3 s:
+    // -1.75..-0.5 N m fall to the right (-2 N m safe). Let go at once instead (the seen run's hands off) 0.55 s earlier.
+    {"fall_lane_change_weak_countersteer_29p8174kph_right", 1, K::push_set_Nm, -1.75, -0.5, kNone, kNone, kPlain, kNone,
+     kNone, {{Without::counter, Outcome::moved}}},
 };
 
 // Removing the novelty must move the impact by more than this [s]: the 118 ms by which the truth's event times move
@@ -257,8 +254,10 @@ BOOST_AUTO_TEST_CASE(each_run_falls_as_its_file_states) {
                               << v_min << " m/s");
     if (x.situations & kReversal) {
       BOOST_TEST(k_rev > 0, x.name << ": no roll reversal");
-      BOOST_TEST(t_fixed - t_rev <= kReversalS, x.name << ": the bars at their last torque from " << t_fixed << " s, the "
-                                                       << "roll rate's last sign change at " << t_rev << " s");
+      // Bounded on both sides: a torque fixed long before the reversal would not make the fall begin at it.
+      BOOST_TEST((t_fixed >= t_rev && t_fixed - t_rev <= kReversalS),
+                 x.name << ": the bars at their last torque from " << t_fixed << " s, the roll rate's last sign change at "
+                        << t_rev << " s");
     }
     if (x.situations & kWalkSteered) {
       BOOST_TEST((rim >= kRimLo && rim <= kRimHi), x.name << ": front rim speed " << rim << " m/s at the fall");
@@ -311,7 +310,8 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
           for (auto& a : s.input_events)
             if (a.input == iu::tau && (held == nullptr || a.station > held->station)) held = &a;
           changed = held != nullptr && held->value != 0.0;
-          if (held != nullptr) held->value = 0.0;
+          // Let go at once (ramp 0), as the seen hands-off runs do: a ramped let-go would hold part of the torque.
+          if (held != nullptr) held->value = 0.0, held->ramp = 0.0;
           break;
         }
         case Without::seen_slalom:
