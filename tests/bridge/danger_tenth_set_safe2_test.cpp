@@ -1,7 +1,7 @@
 // The second part of the tenth fresh held-out set's safe runs (docs/danger_history.md, "A tenth fresh held-out set
 // (2026-12-18)", "Safe runs, second part"): what each file states about its plant truth beyond the label, that its
 // novelty acts on the plant and that it stays safe with 2 s more. Plant truth only (the realistic plant as
-// `moto danger` runs it, and event_truth); no monitor, no estimator. 51 plant runs (the 17 files, each without its
+// `moto danger` runs it, and event_truth); no monitor, no estimator. 48 plant runs (the 16 files, each without its
 // novelty, each with 2 s more).
 #define BOOST_TEST_MODULE danger_tenth_set_safe2_test
 #include <boost/test/unit_test.hpp>
@@ -72,10 +72,6 @@ struct Expect {
 
 // The part's one table (the figures as the labeller printed them; the files' headers give them too).
 const std::map<std::string, Expect> kExpect = {
-    {"safe_tight_turn_slow_weak_rider_16p4372kph_right",
-     {{{K::rider_steer_limit_Nm, 6.1, 6.3}, {K::lateral_g, 0.49, 0.49}, {K::entry_s, 1.8, 1.8}},
-      {{Fig::lean, 32.9, 33.36}, {Fig::util, 0.475, 0.485}},
-      0, Novelty{Off::rider, {}, &rider::RiderOptions::steer_torque_limit}, Fig::lean, -0.47, 33.08}},  // without: 32.14 against 33.08 deg
     {"safe_tight_turn_slow_throttle_held_21p3852kph",
      {{{K::throttle_Nm, 36, 44}, {K::lateral_g, 0.55, 0.55}, {K::entry_s, 1.5, 1.5}},
       {{Fig::lean, 39.81, 40.78}, {Fig::util, 0.585, 0.599}},
@@ -92,10 +88,10 @@ const std::map<std::string, Expect> kExpect = {
      {{{K::lateral_g, 0.8, 0.8}, {K::entry_s, 2.5, 2.5}, {K::road_mu, 1, 1}},
       {{Fig::lean, 46.76, 47.8}, {Fig::util, 0.668, 0.693}},
       0, Novelty{Off::rider, {}, &rider::RiderOptions::lateral_integral_scale}, Fig::lean, -0.74, 47.22, RiderBand{&rider::RiderOptions::lateral_integral_scale, "lateral_integral_scale", 0.18, 0.22}}},  // without: 45.70 against 47.18 deg
-    {"safe_turn_45deg_rear_pulses_77p2952kph_right",
-     {{{K::rear_brake_Nm, 270, 330}, {K::lateral_g, 0.8, 0.8}, {K::entry_s, 2.5, 2.5}},
-      {{Fig::util, 0.769, 0.914}},
-      3, Novelty{Off::inputs, {iu::tau_Br}}, Fig::util, -0.096, 47.74}},  // without: 0.647 against 0.839
+    {"safe_turn_45deg_brake_with_outward_push_81p3452kph",
+     {{{K::front_brake_Nm, 225, 275}, {K::push_Nm, -22, -18}, {K::speed_kph, 80.8452, 81.8452}, {K::lateral_g, 0.8, 0.8}, {K::entry_s, 2.5, 2.5}},
+      {{Fig::lean, 48.32, 49.66}, {Fig::util, 0.72, 0.761}},
+      2, Novelty{Off::inputs, {iu::tau}}, Fig::lean, 3.45, 49.04}},  // without the push: 55.91 against 49.01 deg
     {"safe_turn_in_step_tight_path_rider_68p5332kph_right",
      {{{K::lateral_g, 0.6, 0.6}, {K::entry_s, 0, 0}, {K::road_mu, 1, 1}},
       {{Fig::lean, 40.77, 41.46}, {Fig::util, 0.847, 0.887}},
@@ -187,7 +183,7 @@ rider::Scenario without(rider::Scenario s, const Novelty& n) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
-  test::check_part_list(test::table_names(kExpect), test::kTenthSafe2, 17u);
+  test::check_part_list(test::table_names(kExpect), test::kTenthSafe2, 16u);
   for (const auto& kv : kRollIns) BOOST_TEST(kExpect.count(kv.first) == 1u, kv.first);
 }
 
@@ -264,8 +260,9 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
     test::check_safe_lean(name + " with 2 s more", longer, right ? 1 : -1, r2.phi_signed);
     BOOST_TEST(std::abs(r2.lean_deg - x.lean_plus2) <= 0.005 + 1e-9, name << " with 2 s more: " << r2.lean_deg << " deg");
   }
-  BOOST_TEST(left == 8, "8 of the 17 files turn left, 9 right");
-  // The brief's two slow tight turns below 24 km/h, one by a weak rider.
-  BOOST_TEST(slow == 2);
-  BOOST_TEST(slow_weak == 1);
+  BOOST_TEST(left == 9, "9 of the 16 files turn left, 7 right");
+  // The brief's slow tight turns below 24 km/h: one since the review (the weak rider's was dropped: its safe label did
+  // not hold in speed), and none by a weak rider.
+  BOOST_TEST(slow == 1);
+  BOOST_TEST(slow_weak == 0);
 }
