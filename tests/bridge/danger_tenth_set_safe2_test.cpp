@@ -156,6 +156,7 @@ constexpr double kHardRollIn_dps = 60.0;  // [deg/s] the brief's hard roll-in
 // The roll rate's peak of a plant run: its sample, |phi_dot| [deg/s], |phi| and the steady-turn lean [deg] there.
 struct RollPeak {
   double t = 0.0, rate_dps = 0.0, lean_deg = 0.0, steady_deg = 0.0;
+  bool lean_side_turn = false;  ///< the yaw rate turns to the lean's side (r > 0 turns left, phi < 0 leans left)
 };
 RollPeak roll_peak(const test::Truth& t, double g) {
   RollPeak p;
@@ -165,6 +166,7 @@ RollPeak roll_peak(const test::Truth& t, double g) {
     p.t = x.t, p.rate_dps = r, p.lean_deg = std::abs(x.Z[ix::phi]) * units::kRadToDeg;
     // A steady turn at this forward speed and yaw rate leans atan(V r / g) (docs/danger_history.md, the tenth set).
     p.steady_deg = std::abs(std::atan(x.Z[ix::v_x] * x.Z[ix::psi_dot] / g)) * units::kRadToDeg;
+    p.lean_side_turn = x.Z[ix::phi] * x.Z[ix::psi_dot] < 0.0;
   }
   return p;
 }
@@ -246,6 +248,8 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
       BOOST_TEST(std::abs(p.t - w.t_s) < 1e-6, name << ": its time");
       BOOST_TEST(std::abs(p.lean_deg - w.lean_deg) <= 0.005 + 1e-9, name << ": the lean there");        // to 0.01
       BOOST_TEST(std::abs(p.steady_deg - w.steady_deg) <= 0.005 + 1e-9, name << ": the steady-turn lean there");
+      // The steady-turn lean compared is of a turn to the lean's side (a counter-steered yaw would make it meaningless).
+      BOOST_TEST(p.lean_side_turn, name << ": the yaw rate at the peak turns to the lean's side");
       BOOST_TEST((p.lean_deg > p.steady_deg) == w.ahead, name << ": the lean ahead of the turn or short of it, as the header states");
       BOOST_TEST(std::abs(p0.rate_dps - w.without_dps) <= 0.05 + 1e-9, name << ": the peak without the push");
       BOOST_TEST(p0.rate_dps < kHardRollIn_dps, name << ": without the push the roll-in is not hard");
