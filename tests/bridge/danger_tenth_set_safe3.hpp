@@ -23,7 +23,7 @@ inline const std::set<std::string> kTenthSafe3 = {
     "safe_chicane_fast_early_rider_124p9778kph",
     "safe_lane_change_cosine_swerve_112p8438kph",
     "safe_slalom_rear_brake_pulses_118p6178kph",
-    "safe_mixed_lane_change_12s_147p1888kph_right",
+    "safe_mixed_lane_change_in_lean_7s_139p4268kph_right",
     "safe_slalom_throttle_chop_84p3558kph",
     "safe_chicane_mid_flick_front_brake_93p6618kph_right",
 };

@@ -38,7 +38,7 @@ constexpr double kTorqueBand = 0.1;
 // What the file's novelty does on the plant: the file with it removed either falls (falls) or stays safe with the
 // largest utilisation of one tyre (front or rear) moved by d_util (measured: without minus with). The check asks for at
 // least kActsFraction of the measured move, in its sign: a novelty acting half as much as it did fails.
-enum class Removal { hands_off_at_2s, hands_off_at_2p5s, default_rider, all_actions, patches, quintic, seen_duration };
+enum class Removal { hands_off_at_2s, hands_off_at_2p5s, default_rider, all_actions, patches, quintic, seen_duration, straight };
 // The shortest safe lane change of the library [s] (safe_lane_change_118kph_right, safe_lane_change_53_5kph): the
 // swerve without its shortness.
 constexpr double kSeenShortestLaneS = 1.6;
@@ -63,6 +63,7 @@ rider::Scenario without(rider::Scenario s, Removal r) {
     case Removal::patches: s.road.patches.clear(); break;
     case Removal::quintic: s.lane_change.shape = io::LaneChangeShape::quintic; break;
     case Removal::seen_duration: s.lane_change.duration = kSeenShortestLaneS; break;
+    case Removal::straight: s.type = io::ManoeuvreType::straight; break;  // the manoeuvre removed, its actions kept (a mixed ride's)
   }
   return s;
 }
@@ -138,9 +139,10 @@ const std::vector<Run> kRuns = {
     {"safe_slalom_rear_brake_pulses_118p6178kph", Kind::slalom, +1,
      {{K::offset_m, 1.62, 1.98}, {K::slalom_period_s, 2.88, 3.52}, {K::speed_kph, 118.1178, 119.1178}}, 0, 0,
      {{Br, 3.0, 0.4, 300}, {Br, 4.6, 0.4, 300}, {Br, 6.2, 0.4, 300}}, {Removal::all_actions, false, false, -0.183}, {0, 0}},
-    {"safe_mixed_lane_change_12s_147p1888kph_right", Kind::mixed_lane_change, -1,
-     {{K::offset_m, 3.24, 3.96}, {K::lane_s, 2.16, 2.64}, {K::speed_kph, 146.6888, 147.6888}}, 0, 0,
-     {{Bf, 1.0, 2.0, 500}, {D, 6.2, 1.5, 250}, {D, 9.0, 1.5, -200}}, {Removal::all_actions, false, true, -0.614}, {0, 0}},
+    // The lane change's duration band from 1.7 s: at 1.62 s (0.9 of the file's) the loader refuses the path (past 45 deg).
+    {"safe_mixed_lane_change_in_lean_7s_139p4268kph_right", Kind::mixed_lane_change, -1,
+     {{K::offset_m, 4.05, 4.95}, {K::lane_s, 1.7, 1.98}, {K::speed_kph, 138.9268, 139.9268}}, 0, 0,
+     {{Bf, 2.9, 1.0, 300}, {D, 3.9, 0.9, 300}, {D, 4.8, 0.8, -250}}, {Removal::straight, false, true, -0.220}, {0, 0}},
     {"safe_slalom_throttle_chop_84p3558kph", Kind::slalom, +1,
      {{K::offset_m, 1.44, 1.76}, {K::slalom_period_s, 2.88, 3.52}, {K::speed_kph, 83.8558, 84.8558}}, 0, 0,
      {{D, 2.25, 0.75, 150}, {D, 3.05, 0.75, -150}, {D, 3.8, 0.75, 150}, {D, 4.6, 0.75, -150}},
