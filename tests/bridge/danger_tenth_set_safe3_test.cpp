@@ -316,6 +316,10 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_and_its_novelty_act
       BOOST_TEST_MESSAGE(name << ": the flick's peak roll rate " << with.dps << " deg/s at a lean of " << with.lean_deg << " deg (steady-turn lean "
                               << with.steady_deg << "); without the push " << no.dps << " deg/s");
       BOOST_TEST(with.dps >= kFlickMinDps, name);
+      // Both flicks' headers: at the peak the lean is short of the steady-turn lean of a turn to its side (r > 0 turns
+      // left, phi < 0 leans left: opposite signs of lean_deg and steady_deg).
+      BOOST_TEST(with.lean_deg * with.steady_deg < 0.0, name << ": the yaw rate at the peak turns to the lean's side");
+      BOOST_TEST(std::abs(with.lean_deg) < std::abs(with.steady_deg), name << ": the lean short of the steady-turn lean");
       BOOST_TEST((with.dps - no.dps) / (r.flick.peak_dps - r.flick.bare_dps) >= kActsFraction, name);
     }
   }
