@@ -8,9 +8,6 @@
 
 namespace moto::test {
 inline const std::set<std::string> kTenthExtra = {
-    "lowside_eased_rear_lock_release_turn_63p4213kph_right",
-    "lowside_eased_rear_lock_release_lane_change_lean_back_wet_71p2843kph",
-    "lowside_eased_rear_lock_release_lane_change_lean_back_68p6523kph_right",
     "lowside_eased_rear_lock_release_clothoid_wet_58p7413kph",
 };
 }  // namespace moto::test

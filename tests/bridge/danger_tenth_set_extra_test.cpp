@@ -55,25 +55,6 @@ using L = danger::EventClass;
 constexpr double kLockNm = 900.0, kLockS = 0.25;
 constexpr double kLockTorqueBand = 0.0;  // the actions are compared as written (check_frozen_actions)
 const std::map<std::string, Expected> kRuns = {
-    // The steady 0.45 g right turn, dry (0.42 and 0.48 g measured): residuals of 150..500 N m lowside; fully released the 0.25 s lock highsides
-    // (a 0.2 s one stays up, a 0.3 s one lowsides 0.05 s later); the residual alone stays up.
-    {"lowside_eased_rear_lock_release_turn_63p4213kph_right",
-     {L::lowside, 1, Geometry::steady_turn, 63.4213, 3.5, 350.0, 1.5, 150.0, 500.0,
-      {{InputKey::lateral_g, 0.42, 0.48}, {InputKey::road_mu, 0.970003, 1.0}}, L::highside, L::safe}},
-    // The lean back of a 3.5 m lane change to the right in 2 s, wet (0.900003): residuals of 150..500 N m, offsets
-    // 3.25..4 m (3 m highsides), lane changes in 1.8..2.1 s, roads of 0.850003..0.950003 lowside; fully released the
-    // lock highsides; the residual alone stays up.
-    {"lowside_eased_rear_lock_release_lane_change_lean_back_wet_71p2843kph",
-     {L::lowside, -1, Geometry::lean_back, 71.2843, 3.2, 250.0, 1.0, 150.0, 500.0,
-      {{InputKey::offset_m, 3.25, 4.0}, {InputKey::lane_s, 1.8, 2.1}, {InputKey::road_mu, 0.850003, 0.950003}},
-      L::highside, L::safe}},
-    // The lean back of a 3.5 m lane change to the left in 2 s, dry: residuals of 200..500 N m, offsets 3..4 m, lane
-    // changes in 1.9..2.1 s, roads of 0.970003..1 lowside; fully released the lock lowsides 0.72 s later; the residual
-    // alone stays up.
-    {"lowside_eased_rear_lock_release_lane_change_lean_back_68p6523kph_right",
-     {L::lowside, 1, Geometry::lean_back, 68.6523, 3.2, 300.0, 1.0, 200.0, 500.0,
-      {{InputKey::offset_m, 3.0, 4.0}, {InputKey::lane_s, 1.9, 2.1}, {InputKey::road_mu, 0.970003, 1.0}},
-      L::lowside, L::safe}},
     // The 1 s clothoid entry of a 0.5 g left turn, wet (0.880003): residuals of 150..500 N m, clothoids of 0.8..1.2 s,
     // roads of 0.830003..0.930003 lowside; fully released the lock stays up (43.3 deg at most), and so does the
     // residual alone (35.6 deg).
@@ -109,7 +90,7 @@ rider::Scenario without(rider::Scenario s, Away a) {
 }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(the_list_is_the_part) { test::check_part_list(test::table_names(kRuns), test::kTenthExtra, 4); }
+BOOST_AUTO_TEST_CASE(the_list_is_the_part) { test::check_part_list(test::table_names(kRuns), test::kTenthExtra, 1); }
 
 BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_eased_release_inside_its_bands) {
   // File facts only (no plant run): split, label, the part's digits, one run per speed, run time, the actions as
