@@ -1,10 +1,11 @@
 // The extra part of the tenth fresh held-out set (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)",
-// "Extra part: eased releases"): rear locks at lean that the rider eases, dropping the brake from the lock's 900 N m
-// to a residual torque instead of to 0. What each file states about its plant truth, that its inputs lie inside the
-// bands measured around them, the lean, steady-turn lean and roll rate at the rear's first locked sample, and what
-// acts: the same lock released fully (the residual taken away) and the residual alone (the lock taken away), each
-// with its plant-truth label. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
-// monitor, no estimator. 12 plant runs: the 4 files and 8 of them with one thing taken away.
+// "Extra part: eased releases"). After the review the part's one run is restated: on the plant its "eased" release is a
+// held rear lock (the residual only keeps the locked wheel locked; the lock's own torque in its place gives the same
+// run), so what acts is measured against the seen held-lock clothoid runs' geometry at the file's speed and road.
+// What the file states about its plant truth, that its inputs lie inside the bands measured around them, the lean,
+// steady-turn lean and roll rate at the rear's first locked sample, the same lock released fully, the residual alone,
+// the lock held in place of the residual, and the seen geometries, each with its plant-truth label. Plant truth only
+// (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 7 plant runs.
 #define BOOST_TEST_MODULE danger_tenth_set_extra_test
 #include <boost/test/unit_test.hpp>
 
@@ -35,6 +36,19 @@ using test::InputBand;
 // back, to the side opposite the lane change's).
 enum class Geometry { steady_turn, clothoid, lean_back };
 
+// A seen held-lock clothoid run's geometry and rear brake, put at the file's speed, road and side (its turn's lateral g,
+// clothoid, brake start, length and torque; the throttle shut over the brake if the seen run shuts it): the same
+// label and cause, the impact more than 0.118 s away (the part's brief), so the file's geometry acts.
+struct SeenGeometry {
+  const char* run;
+  double g;         // [g] the turn's lateral acceleration V^2 / (R g)
+  double entry_s;   // [s] the clothoid's time
+  double at_s;      // [s] the rear brake's at_time (station v0 at_time)
+  double brake_s;   // [s] how long it is held
+  double brake_Nm;  // [N m]
+  bool throttle_shut;
+};
+
 // What each file states (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)", "Extra part: eased
 // releases", the table).
 struct Expected {
@@ -49,6 +63,8 @@ struct Expected {
   std::vector<InputBand> bands;     // the other inputs' measured bands (one input moved at a time; the label at both ends)
   danger::EventClass released;      // the label with the residual taken away: the lock released fully
   danger::EventClass residual_only; // the label with the lock taken away: the residual alone from the lock's station
+  double onset_lean, onset_steady, onset_rate;  // [deg], [deg], [deg/s] at the rear's first locked sample (the header's)
+  std::vector<SeenGeometry> seen;   // the nearest seen held-lock runs' geometry at the file's speed and road
 };
 using L = danger::EventClass;
 // Every file: the lock 900 N m for 0.25 s (locks of 0.2 and 0.3 s, 750 and 1100 N m measured: the same label).
@@ -60,7 +76,11 @@ const std::map<std::string, Expected> kRuns = {
     // residual alone (35.6 deg).
     {"lowside_eased_rear_lock_release_clothoid_wet_58p7413kph",
      {L::lowside, -1, Geometry::clothoid, 58.7413, 2.0, 300.0, 1.0, 150.0, 500.0,
-      {{InputKey::entry_s, 0.8, 1.2}, {InputKey::road_mu, 0.830003, 0.930003}}, L::safe, L::safe}},
+      {{InputKey::entry_s, 0.8, 1.2}, {InputKey::road_mu, 0.830003, 0.930003}}, L::safe, L::safe, 19.3, 9.4, 26.1,
+      // lowside 2.987 s (0.262 s after its brake's first sample, 0.541 s here), 3.300 s (0.670 s), 3.965 s (0.935 s)
+      {{"lowside_rear_brake_rolling_in_steep_clothoid_57p331kph", 0.80, 1.5, 2.7, 1.5, 600.0, false},
+       {"lowside_rear_brake_clothoid_71p1kph_right (mirrored)", 0.45, 2.0, 2.6, 2.0, 800.0, true},
+       {"lowside_rear_brake_long_clothoid_wet_78p21kph", 0.40, 3.0, 3.0, 2.0, 600.0, true}}}},
 };
 // The part's digit (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)"): speeds with four decimals,
 // frictions other than the dry road's 1 with six, the last one 3.
@@ -86,6 +106,33 @@ enum class Away { residual, lock };
 rider::Scenario without(rider::Scenario s, Away a) {
   // input_events[0] is the residual, [1] the lock (frozen_actions, checked by each_file_is_...).
   s.input_events.erase(s.input_events.begin() + (a == Away::residual ? 0 : 1));
+  return s;
+}
+
+// The lock held in place of the residual: input_events[0] (the residual) at the lock's torque over its whole interval.
+rider::Scenario held_lock(rider::Scenario s) {
+  s.input_events[0].value = kLockNm;
+  return s;
+}
+
+// The file at its speed, road and side with a seen run's geometry and rear brake (SeenGeometry), the file's own actions
+// replaced.
+rider::Scenario with_seen_geometry(rider::Scenario s, const SeenGeometry& q) {
+  const double g = 9.81;  // [m/s^2] as the files' "0.50 g" radius comments
+  s.turn.radius = s.speed * s.speed / (q.g * g);
+  s.turn.entry_duration = q.entry_s;
+  io::InputEvent br;
+  br.input = iu::tau_Br;
+  br.station = s.speed * q.at_s;
+  br.duration = q.brake_s;
+  br.value = q.brake_Nm;
+  s.input_events = {br};
+  if (q.throttle_shut) {
+    io::InputEvent thr = br;
+    thr.input = iu::tau_D;
+    thr.value = 0.0;
+    s.input_events.push_back(thr);
+  }
   return s;
 }
 }  // namespace
@@ -171,14 +218,33 @@ BOOST_AUTO_TEST_CASE(each_run_is_its_label_from_the_eased_lock_and_its_novelty_a
                             << " deg/s (toward the side), V " << first.Z[ix::v_x] << " m/s, r "
                             << first.Z[ix::psi_dot] << " rad/s; impact " << truth.e.t_impact << " s");
     BOOST_TEST(lean > 0.0, name << ": the lock begins leaning to the other side");
+    // The header's figures to their printed digit (half of 0.1 either side), and the lean ahead of the turn.
+    BOOST_TEST(std::abs(lean - x.onset_lean) <= 0.05, name << ": lean " << lean << " deg at the lock");
+    BOOST_TEST(std::abs(steady - x.onset_steady) <= 0.05, name << ": steady-turn lean " << steady << " deg at the lock");
+    BOOST_TEST(std::abs(rate - x.onset_rate) <= 0.05, name << ": roll rate " << rate << " deg/s at the lock");
+    BOOST_TEST(lean > steady, name << ": the lean short of the turn at the lock");
     // The same at the lock's first braked sample, before the rear slides (for the header's context).
     const auto& on = rec.samples[k_on];
     BOOST_TEST_MESSAGE(name << ": at the lock's first braked sample " << on.t << " s: lean " << x.side * on.Z[ix::phi] / units::kDeg
                             << " deg, steady-turn lean "
                             << -x.side * std::atan(on.Z[ix::v_x] * on.Z[ix::psi_dot] / g) / units::kDeg << " deg, roll rate "
                             << x.side * on.Z[ix::phi_dot] / units::kDeg << " deg/s");
-    // What acts: the lock released fully changes the label; so does the residual alone (it is the lock eased, not a
-    // held brake).
+    // The lock released fully and the residual alone each change the label (the header's figures). The lock held in
+    // place of the residual gives the same run, to the 5 ms sample: on the plant the file is a held rear lock.
+    const test::Truth held = test::plant_truth(held_lock(s));
+    test::check_taken_away(name, "the residual replaced by the lock's torque: the lock held", held, x.label, 1);
+    BOOST_TEST(std::abs(held.e.t_impact - truth.e.t_impact) <= 0.005, name << " held: impact " << held.e.t_impact << " s");
+    // What acts: the nearest seen held-lock runs' geometry at this file's speed and road gives the same label and cause
+    // with the impact more than 0.118 s away.
+    for (const SeenGeometry& q : x.seen) {
+      const test::Truth t = test::plant_truth(with_seen_geometry(s, q));
+      BOOST_TEST_MESSAGE(name << " with the geometry of " << q.run << ": " << danger::to_string(t.e.label) << ", impact "
+                              << t.e.t_impact << " s");
+      test::check_taken_away(name, std::string("the geometry of ") + q.run, t, x.label, 1);
+      BOOST_TEST(t.e.fall_side == x.side, name << " with the geometry of " << q.run << ": the fall's side");
+      BOOST_TEST(std::abs(t.e.t_impact - truth.e.t_impact) > 0.118, name << " with the geometry of " << q.run
+                                                                        << ": the impact moves " << t.e.t_impact - truth.e.t_impact << " s");
+    }
     const test::Truth released = test::plant_truth(without(s, Away::residual));
     BOOST_TEST_MESSAGE(name << " released fully: " << danger::to_string(released.e.label) << ", impact "
                             << released.e.t_impact << " s");
