@@ -1,6 +1,7 @@
 // The tenth fresh held-out danger set (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)"):
-// its eight parts, each made by an engineer who did not see the others' runs: lowsides, two small parts of
-// lowsides (eased rear-lock releases; gradual grip loss), highsides, falls, and three thirds of the safe runs.
+// its nine parts, each made by an engineer who did not see the others' runs: lowsides, three small parts of
+// lowsides (a held rear lock in a clothoid; gradual grip loss; an engine brake in a lane change), highsides, falls,
+// and three thirds of the safe runs.
 #pragma once
 
 #include <set>
@@ -8,6 +9,7 @@
 
 #include "danger_tenth_set_extra.hpp"
 #include "danger_tenth_set_extra2.hpp"
+#include "danger_tenth_set_extra3.hpp"
 #include "danger_tenth_set_falls.hpp"
 #include "danger_tenth_set_highsides.hpp"
 #include "danger_tenth_set_lowsides.hpp"
@@ -16,11 +18,11 @@
 #include "danger_tenth_set_safe3.hpp"
 
 namespace moto::test {
-/// The names of the tenth fresh set's runs, all eight parts.
+/// The names of the tenth fresh set's runs, all nine parts.
 inline std::set<std::string> tenth_fresh() {
   std::set<std::string> v;
-  for (const auto* part : {&kTenthLowsides, &kTenthExtra, &kTenthExtra2, &kTenthHighsides, &kTenthFalls,
-                           &kTenthSafe1, &kTenthSafe2, &kTenthSafe3})
+  for (const auto* part : {&kTenthLowsides, &kTenthExtra, &kTenthExtra2, &kTenthExtra3, &kTenthHighsides,
+                           &kTenthFalls, &kTenthSafe1, &kTenthSafe2, &kTenthSafe3})
     v.insert(part->begin(), part->end());
   return v;
 }
