@@ -49,6 +49,16 @@ Keys (--set, repeatable):
                                        validated against a real run of all 594 seen runs with the candidate
                                        file at 0.5 (exact in the ekf and truth passes; the ukf's two other
                                        runs differ with the shipped thresholds too)
+  rear_lock_onset_lean_deg=X           LO (docs/danger.md, "Warnings"; [roll], absent = 0 = off): a rear lock
+                                       whose first locked sample reads |phi| >= X rolling in to that side is
+                                       held from its onset (the lock branch's other conditions stay); with
+                                       LS's rear_lock_onset_imbalance_deg (a file key, absent = -90 = off,
+                                       allowed only with LO on, as the monitor's reader allows it) only if
+                                       that sample's roll imbalance is at least that; validated against a real
+                                       run of the 292 library runs with FL, LO and LS (the tenth look's union
+                                       file): exact in the truth and ukf passes, and in the ekf on 291 runs (the
+                                       other differs by one sample with the shipped file too: the estimate
+                                       passes' rear-load approximation, below)
 and any other number of the thresholds file's [roll] or [timing] tables, or kappa_lock, kappa_spin and
 lift_fraction of [friction], that this replay reads (by the file's names and units).
 
@@ -66,7 +76,7 @@ differed on 30 runs (every rear lock or spin run; 1272 samples, 15 runs' detecti
 its warnings from 4 samples (the latency) after kappa_r crossed kappa_lock or kappa_spin. Its screen
 figures are therefore approximate and validate does not judge it. A key that changes the saturation flags themselves (utilisation_sat,
 deficit_sat, ...) cannot be replayed from these columns and is refused, as are front_slide_min and
-fall_saturation_min set above 0 and LS's rear_lock_onset_imbalance_deg set above -90 (rules this replay does not carry).
+fall_saturation_min set above 0 (rules this replay does not carry).
 
 Bad input (a missing file, a column or key missing, an unknown --set key or value) is one line and
 exit code 2.
@@ -98,7 +108,7 @@ COLUMNS = ("saturated_f", "saturated_r", "phi", "phi_dot", "roll_imbalance", "fo
 # [roll] keys in degrees (or deg/s) and [timing] / [friction] keys in SI units the replay reads
 ROLL_DEG = ("lean_min_deg", "roll_rate_deg_s", "roll_imbalance_deg", "front_force_imbalance_deg",
             "highside_roll_rate_deg_s", "front_slide_roll_rate_deg_s", "rear_lock_roll_rate_deg_s",
-            "fall_stop_imbalance_deg", "impact_roll_deg")
+            "fall_stop_imbalance_deg", "impact_roll_deg", "rear_lock_onset_lean_deg", "rear_lock_onset_imbalance_deg")
 ROLL_SI = ("horizon", "slow_capsize_speed", "fall_lean_follow")
 TIMING = ("memory", "rear_slide_min", "rear_slide_lowside_memory", "rear_slide_lowside", "rear_lock_lowside",
           "rear_lock_class_bound", "common_slide", "latency", "fall_latency", "fall_turn_latency", "release",
@@ -108,9 +118,10 @@ OPTIONAL_ZERO = ("rear_slide_min", "rear_slide_lowside_memory", "rear_lock_class
                  "rear_lock_roll_rate_deg_s", "fall_stop_imbalance_deg", "highside_roll_rate_deg_s",
                  "front_slide_roll_rate_deg_s", "slip_min_speed",
                  "slow_capsize_speed", "slow_capsize_latency",
-                 "fall_lean_follow")  # the file's optional keys, absent = 0 = off
-NOT_REPLAYED = ("front_slide_min", "fall_saturation_min", "rear_lock_lean_deg", "rear_lock_onset_lean_deg",
-                "rear_lock_onset_imbalance_deg")  # rules this replay does not carry: must be absent (LS: or -90, off)
+                 "fall_lean_follow", "rear_lock_onset_lean_deg")  # the file's optional keys, absent = 0 = off
+OPTIONAL_OFF = {"rear_lock_onset_imbalance_deg": -90.0}  # optional keys whose absent (off) value is not 0
+NOT_REPLAYED = ("front_slide_min", "fall_saturation_min", "rear_lock_lean_deg")  # rules this replay does not
+# carry: must be absent or 0
 CANDIDATES = {"fall_needs_stops_beyond_impact": "bool", "class_hold": "s", "fall_lean_min_deg": "deg"}
 # m/s: the largest slip gate replayed (SG): the grip deficit is read only at |v_x| >= sigma_y / deficit_max_lag
 # = 0.2 m / 0.03 s = 6.67 m/s (data/vehicles/gsxr1000.toml, the thresholds file), so below it a saturation
@@ -137,19 +148,23 @@ def load_thresholds(path):
     for table, keys in (("roll", ROLL_DEG + ROLL_SI), ("timing", TIMING), ("friction", FRICTION)):
         tab = t.get(table, {})
         for k in keys:
-            v = tab.get(k, 0.0 if k in OPTIONAL_ZERO else None)
+            v = tab.get(k, 0.0 if k in OPTIONAL_ZERO else OPTIONAL_OFF.get(k))
             if not isinstance(v, (int, float)) or isinstance(v, bool):
                 fail(f"--thresholds: {path!r} [{table}] {k} is missing or not a number (allowed: a monitor "
                      "thresholds file with every key the monitor reads)")
             thr[k] = float(v) * (DEG if k in ROLL_DEG else 1.0)
     check_follow(f"--thresholds: {path!r} [roll]", thr["fall_lean_follow"])
+    # LS without LO, refused as the monitor's reader refuses it (its off value -90 deg; 0 is on)
+    if thr["rear_lock_onset_imbalance_deg"] > -90.0 * DEG and thr["rear_lock_onset_lean_deg"] <= 0.0:
+        fail(f"--thresholds: {path!r} [roll] rear_lock_onset_imbalance_deg = "
+             f"{thr['rear_lock_onset_imbalance_deg'] / DEG:g}: LS without LO (allowed: -90, off, while "
+             "rear_lock_onset_lean_deg is absent or 0, as the monitor reads it)")
     for table in ("timing", "friction", "roll"):
         for k in NOT_REPLAYED:
             v = t.get(table, {}).get(k, 0.0)
-            off = v == -90 if k == "rear_lock_onset_imbalance_deg" else not v  # LS's off value is -90 deg (0 is on)
-            if k in t.get(table, {}) and not off:
+            if k in t.get(table, {}) and v:
                 fail(f"--thresholds: {path!r} [{table}] {k} = {v}: this replay does not carry that rule "
-                     f"(allowed: absent or {-90 if k == 'rear_lock_onset_imbalance_deg' else 0})")
+                     "(allowed: absent or 0)")
     # the candidate keys, absent = the shipped monitor; read from any table of the file, should a
     # monitor with them write them there (validate then replays the run's own rules)
     thr.update(fall_needs_stops_beyond_impact=False, class_hold=None, fall_lean_min_deg=None)
@@ -299,7 +314,7 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
     slide = [0.0, 0.0]
     lock_s = spin_s = caps = slow_s = 0
     rear_side = sat_side = 0
-    rear_alone = held = False
+    rear_alone = held = onset_steep = False
     run = [0, 0, 0]
     act = [False, False, False]
     last_w, last_off = -1, -10**9
@@ -330,6 +345,13 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
         spin_s = spin_s + 1 if spinning[k] else 0
         if lock_s == 1 or spin_s == 1:
             rear_side = sgn(phi[k])
+        # LO, LS (monitor.cpp, steep_lock_onset, steep_lock_beyond_turn): judged at the lock's first locked
+        # sample, lasting while the lock does
+        if lock_s <= 1:
+            onset_steep = (lock_s == 1 and thr["rear_lock_onset_lean_deg"] > 0.0 and
+                           abs(phi[k]) >= thr["rear_lock_onset_lean_deg"] and phid[k] * sgn(phi[k]) > 0.0 and
+                           (thr["rear_lock_onset_imbalance_deg"] <= -90.0 * DEG or
+                            rimb[k] >= thr["rear_lock_onset_imbalance_deg"]))
         rate = abs(phid[k])
         rolling = rate >= thr["roll_rate_deg_s"] and tti[k] <= thr["horizon"]
         diverging = rolling and rimb[k] >= thr["roll_imbalance_deg"]
@@ -345,7 +367,7 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
         # K: the lock deferred unless rolling in fast (docs/danger_history.md, "Monitor rules chosen on 193 runs")
         lock_decided = (thr["rear_lock_roll_rate_deg_s"] <= 0.0 or rate >= thr["rear_lock_roll_rate_deg_s"] or
                         (thr["rear_lock_class_bound"] > 0.0 and lock_s >= lock_bound))
-        rear_held = bool(spinning[k]) or (lock_s >= lock_needed and lock_decided)
+        rear_held = bool(spinning[k]) or (lock_s >= lock_needed and lock_decided) or onset_steep
         rear_inward = d != 0 and d == rear_side
         # the front slide and the highside's snap rate (docs/danger_history.md, "Monitor rules chosen on 55 runs")
         rate_fs = rate >= thr["front_slide_roll_rate_deg_s"]
