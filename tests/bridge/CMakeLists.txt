@@ -314,26 +314,26 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
   moto_danger_thresholds_refused(cli_danger_thresholds_lock_lean_negative_refused
     "\nhorizon = " "\nrear_lock_lean_deg = -50\nhorizon = "
     "roll.rear_lock_lean_deg: got -50; allowed: a finite number in [0, 89] deg")
-  # The candidate key LO of docs/danger.md, "Warnings" (absent from the data file: inserted into [roll]):
+  # The key LO of docs/danger.md, "Warnings" (adopted at the tenth look: the data file's value replaced):
   # a rear_lock_onset_lean_deg above its 89 deg range, and a negative one.
   moto_danger_thresholds_refused(cli_danger_thresholds_lock_onset_lean_refused
-    "\nhorizon = " "\nrear_lock_onset_lean_deg = 95\nhorizon = "
+    "\nrear_lock_onset_lean_deg = 36.0 " "\nrear_lock_onset_lean_deg = 95 "
     "roll.rear_lock_onset_lean_deg: got 95; allowed: a finite number in [0, 89] deg")
   moto_danger_thresholds_refused(cli_danger_thresholds_lock_onset_lean_negative_refused
-    "\nhorizon = " "\nrear_lock_onset_lean_deg = -36\nhorizon = "
+    "\nrear_lock_onset_lean_deg = 36.0 " "\nrear_lock_onset_lean_deg = -36 "
     "roll.rear_lock_onset_lean_deg: got -36; allowed: a finite number in [0, 89] deg")
 
-  # The candidate key LS of docs/danger.md, "Warnings" (absent from the data file: inserted into [roll]
-  # with LO's key): a rear_lock_onset_imbalance_deg above its 60 deg range, one below -90 deg, and the key
-  # alone (without LO's, which it gates: it would be read and do nothing).
+  # The key LS of docs/danger.md, "Warnings" (adopted at the tenth look, with LO's key: the data file's value
+  # replaced): a rear_lock_onset_imbalance_deg above its 60 deg range, one below -90 deg, and the key alone
+  # (LO's line taken out of the data file: LS gates LO, alone it would be read and do nothing).
   moto_danger_thresholds_refused(cli_danger_thresholds_lock_onset_imbalance_refused
-    "\nhorizon = " "\nrear_lock_onset_lean_deg = 36\nrear_lock_onset_imbalance_deg = 61\nhorizon = "
+    "\nrear_lock_onset_imbalance_deg = 0.0 " "\nrear_lock_onset_imbalance_deg = 61 "
     "roll.rear_lock_onset_imbalance_deg: got 61; allowed: a finite number in [-90, 60] deg")
   moto_danger_thresholds_refused(cli_danger_thresholds_lock_onset_imbalance_low_refused
-    "\nhorizon = " "\nrear_lock_onset_lean_deg = 36\nrear_lock_onset_imbalance_deg = -91\nhorizon = "
+    "\nrear_lock_onset_imbalance_deg = 0.0 " "\nrear_lock_onset_imbalance_deg = -91 "
     "roll.rear_lock_onset_imbalance_deg: got -91; allowed: a finite number in [-90, 60] deg")
   moto_danger_thresholds_refused(cli_danger_thresholds_lock_onset_imbalance_alone_refused
-    "\nhorizon = " "\nrear_lock_onset_imbalance_deg = 0\nhorizon = "
+    "\nrear_lock_onset_lean_deg = [^\n]*" ""
     "roll.rear_lock_onset_imbalance_deg: above -90 with roll.rear_lock_onset_lean_deg 0 or absent; allowed: with roll.rear_lock_onset_lean_deg above 0 (LO), or -90 or absent (off)")
 
   # The keys SC of docs/danger.md, "Warnings" (adopted at the ninth look: the data file's values replaced):
@@ -349,13 +349,13 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
   moto_danger_thresholds_refused(cli_danger_thresholds_slow_capsize_latency_alone_refused
     "\nslow_capsize_speed = [^\n]*" ""
     "timing.slow_capsize_latency: set without roll.slow_capsize_speed; allowed: with it (SC), or absent")
-  # The candidate key FL of docs/danger.md, "Warnings" (not adopted): a fall_lean_follow above its range
-  # [0, 1] and a negative one (a fraction of the gyro's roll rate).
+  # The key FL of docs/danger.md, "Warnings" (adopted at the tenth look: the data file's value replaced): a
+  # fall_lean_follow above its range [0, 1] and a negative one (a fraction of the gyro's roll rate).
   moto_danger_thresholds_refused(cli_danger_thresholds_fall_lean_follow_refused
-    "\nhorizon = " "\nfall_lean_follow = 1.5\nhorizon = "
+    "\nfall_lean_follow = 0.5 " "\nfall_lean_follow = 1.5 "
     "roll.fall_lean_follow: got 1.5; allowed: a finite number in [0, 1]")
   moto_danger_thresholds_refused(cli_danger_thresholds_fall_lean_follow_negative_refused
-    "\nhorizon = " "\nfall_lean_follow = -0.3\nhorizon = "
+    "\nfall_lean_follow = 0.5 " "\nfall_lean_follow = -0.3 "
     "roll.fall_lean_follow: got -0.3; allowed: a finite number in [0, 1]")
   # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
   # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.

@@ -8,15 +8,19 @@ a safe run; 4 to 7.5 s, about 4 s of CPU in all).
   rows times the four passes (the replay read every sample).
 - validate two safe runs where FL acts (FL_RUNS, 5.3 and 5 s long, retired runs of
   scenarios/danger_retired) made with FL's candidate file (fall_lean_follow, read from the file) against a
-  replay with that file: every judged pass matched; against the shipped file (FL off): the ekf and ukf
-  passes differ on both, so FL changes those runs and the first check tells FL on from off; and the four
-  runs above, made with the shipped file, replayed with FL's: the ekf and ukf passes match on all four
-  (FL changes nothing there).
+  replay with that file: every judged pass matched; with FL off (--set fall_lean_follow=0): the ekf and
+  ukf passes differ on both, so FL changes those runs and the first check tells FL on from off; and the
+  four runs above, made with the shipped file (FL on since the tenth look), replayed with FL off: the ekf
+  and ukf passes match on all four (FL changes nothing there).
+- validate a lowside where LO and LS act (LO_RUNS, made with the shipped file, where they are on since the
+  tenth look): every judged pass matched; with LO off (--set rear_lock_onset_lean_deg=0), and with LS
+  asking 60 deg of roll imbalance at the onset (--set rear_lock_onset_imbalance_deg=60), the ekf and ukf
+  passes differ.
 - validate against other rules than the run's (--set latency=0.05, 10 samples instead of 4 at 200 Hz):
   exit 1, the warnings then differ. Without it a replay that compared nothing would pass the first check.
 - refusals, each one line on stderr naming the file or option and exit code 2: a thresholds file with
   the RL key rear_lock_lean_deg (data/danger/exploratory/thresholds_rear_lock_lean.toml, a rule the replay
-  does not carry), a --set of a saturation key (not replayable from monitor.csv), a --set whose value is
+  does not carry), LS's key without LO's (as the monitor's reader refuses it), a --set of a saturation key (not replayable from monitor.csv), a --set whose value is
   not a number, fall_lean_follow above 1 (--set and a file: the monitor's reader allows [0, 1]), a --set
   slip_min_speed below the file's gate or above 6 m/s (SG's replay removes past-peak flags only), and a
   directory that does not exist.
@@ -46,6 +50,11 @@ RUNS = ("lowside_front_brake_slalom_104kph", "highside_rear_lock_39kph", "fall_s
 FL_RUNS = ("safe_chicane_bar_push_44p628kph", "safe_turn_in_step_early_push_71p622kph")
 FL_DIR = os.path.join("scenarios", "danger_retired")  # where FL_RUNS live
 FL_ACTS = ("ekf", "ukf")  # the passes whose warnings FL changes on FL_RUNS
+# LO's check runs a lowside of the tenth fresh set where the shipped LO and LS act (the rider's own rear
+# lock at 40 deg of lean in a hard turn-in, short of the turn: classed by the ekf and ukf with LO, missed
+# without it at the tenth look)
+LO_RUNS = ("lowside_rider_rear_brake_hard_turn_in_63p3151kph_right",)
+LO_ACTS = ("ekf", "ukf")  # the passes whose warnings LO changes on LO_RUNS
 JUDGED = ("ekf", "ukf", "truth")
 failures = []
 
@@ -116,7 +125,9 @@ def slip_gate_removal(root, out):
     carries the lean, no lock). The record's warning columns and summary.json are those; validate
     with the --set matches them (exit 0), and without it (the runs' own 1.26 m/s gate, the flags read)
     sg_below_gate's fall is not raised: exit 1, so the flags matter. A replay without the removal, or
-    whose removal forgets either tyre, the utilisation or the strict speed test, fails the first."""
+    whose removal forgets either tyre, the utilisation or the strict speed test, fails the first. The
+    record's lean column is held at 0.52 rad (its growth is the gyro column's alone), so FL, on in the
+    shipped file, would shut the fall: both validates run with --set fall_lean_follow=0 (FL off)."""
     with open(os.path.join(root, "data", "danger", "thresholds.toml"), "rb") as f:
         thr = tomllib.load(f)
     rate, n_rec, A, gate = 200, 400, 220, 2.5  # Hz, samples, the lean's first sample, m/s (the --set)
@@ -138,12 +149,12 @@ def slip_gate_removal(root, out):
         ("sg_below_gate", A + n_fall - 1, columns(0.3, 2.0, A + n_fall - 1)),
         ("sg_at_utilisation", None, columns(u_sat, 2.0, None)), ("sg_at_gate", None, columns(0.3, gate, None))])
 
-    g = replay(root, "validate", d, "--set", f"slip_min_speed={gate}")
+    g = replay(root, "validate", d, "--set", f"slip_min_speed={gate}", "--set", "fall_lean_follow=0")
     print(g.stdout, end="")
     check(g.returncode == 0 and all(f"{p:5s}: 3/3 runs match" in g.stdout for p in JUDGED),
           f"SG record, --set slip_min_speed={gate}: every run matched in every judged pass, exit 0 (got "
           f"{g.returncode}; stderr {g.stderr!r})")
-    o = replay(root, "validate", d)
+    o = replay(root, "validate", d, "--set", "fall_lean_follow=0")
     check(o.returncode == 1 and all(f"{p:5s}: 2/3 runs match" in o.stdout and "first: sg_below_gate" in o.stdout
                                     for p in JUDGED),
           f"SG record at the runs' own gate: sg_below_gate alone differs (its flags read), exit 1 (got {o.returncode})")
@@ -170,16 +181,16 @@ def fl_low_pass_record(root, out):
                   passes (the monitor's >=): the fall at R + n, as with FL off (before the 1 s arm time, so
                   summary.json's judging counts it from the arm time; monitor.csv's column carries it from
                   R + n); a replay comparing with > raises none.
-    validate with --set fall_lean_follow=0.5 matches all three (exit 0); without it (FL off) the fall is
-    raised at R + n = R + 30 in each: exit 1, only fl_equal matches. K = 44 puts the turn where a gain of
+    validate with --set fall_lean_follow=0.5 matches all three (exit 0); with --set fall_lean_follow=0 (FL
+    off) the fall is raised at R + n = R + 30 in each: exit 1, only fl_equal matches. K = 44 puts the turn where a gain of
     dt / fall_latency (3 % more) turns at 17 (1.0319 at 16, 0.9975 at 17): that replay, one whose
     low-passes update at the record's first sample, or a 2 x gain, fails the first (each tried)."""
     with open(os.path.join(root, "data", "danger", "thresholds.toml"), "rb") as f:
         thr = tomllib.load(f)
     rate, n_rec, A, K = 200, 400, 110, 44  # Hz, samples, the reversal's start, samples rolling to upright
     R, n_fall = A + K, round(thr["timing"]["fall_latency"] * rate)
-    check(n_fall == 30 and "fall_lean_follow" not in thr["roll"],
-          "FL record: the shipped fall_latency is 30 samples (the docstring's 18 and 47) and FL off in the file")
+    check(n_fall == 30 and thr["roll"].get("fall_lean_follow") == 0.5,
+          "FL record: the shipped fall_latency is 30 samples (the docstring's 18 and 47) and FL at 0.5 in the file")
 
     def columns(c, k_warn):
         def at(k):
@@ -211,7 +222,7 @@ def fl_low_pass_record(root, out):
     check(g.returncode == 0 and all(f"{p:5s}: 3/3 runs match" in g.stdout for p in JUDGED),
           f"FL record, --set fall_lean_follow=0.5: the three runs matched in every judged pass, exit 0 (got "
           f"{g.returncode}; stderr {g.stderr!r})")
-    o = replay(root, "validate", d)
+    o = replay(root, "validate", d, "--set", "fall_lean_follow=0")
     check(o.returncode == 1 and all(f"{p:5s}: 1/3 runs match" in o.stdout for p in JUDGED),
           f"FL record with FL off: only fl_equal matches (the fall at R + 30 in each), exit 1 (got {o.returncode})")
 
@@ -261,21 +272,48 @@ def main():
         line = next((l for l in v.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
         check(line.startswith(f"{p:5s}: {n}/{n} runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
               f"validate with the FL file: the {p} pass matches the run made with it on every run and sample")
-    o = replay(root, "validate", fl_dir)
+    o = replay(root, "validate", fl_dir, "--thresholds", fl, "--set", "fall_lean_follow=0")
     print(o.stdout, end="")
-    check(o.returncode == 1, f"validate of the FL run with the shipped file (FL off): exit 1 (got {o.returncode})")
+    check(o.returncode == 1, f"validate of the FL run with FL off: exit 1 (got {o.returncode})")
     for p in FL_ACTS:
         line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
         # both runs differ in their samples: FL changes them
         check(line.startswith(f"{p:5s}: 0/{n} runs match") and "; 0 samples differ" not in line,
               f"validate of the FL run with FL off: the {p} pass differs on both runs (FL changes them; got {line!r})")
-    o = replay(root, "validate", run_dir, "--thresholds", fl)
+    o = replay(root, "validate", run_dir, "--set", "fall_lean_follow=0")
     print(o.stdout, end="")
     for p in FL_ACTS:
         line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
-        # RUNS, made with the shipped file, replayed with FL on: FL does nothing there
+        # RUNS, made with the shipped file (FL on), replayed with FL off: FL does nothing there
         check(line.startswith(f"{p:5s}: {len(RUNS)}/{len(RUNS)} runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
-              f"validate of the shipped run with FL on: the {p} pass matches on every run (FL changes nothing there; got {line!r})")
+              f"validate of the shipped run with FL off: the {p} pass matches on every run (FL changes nothing there; got {line!r})")
+
+    # LO and LS (docs/danger.md, "Warnings"; on in the shipped file): LO_RUNS made with the shipped file; the
+    # replay must match them on every judged pass, and with LO off (--set rear_lock_onset_lean_deg=0) differ in
+    # the passes LO acts on: LO changes that run, so the first check tells LO on from off
+    lo_dir = run_dir + "_lo"
+    shutil.rmtree(lo_dir, ignore_errors=True)
+    d = subprocess.run([a.moto, "danger", "--only", ",".join(LO_RUNS), "--no-figures", "--quiet", "--jobs", "1",
+                        "--out", lo_dir], cwd=root, capture_output=True, text=True)
+    check(d.returncode == 0, f"moto danger on the LO run: exit 0 (got {d.returncode}; {d.stderr!r})")
+    v = replay(root, "validate", lo_dir)
+    print(v.stdout, end="")
+    for p in JUDGED:
+        line = next((l for l in v.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
+        check(line.startswith(f"{p:5s}: 1/1 runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
+              f"validate of the LO run: the {p} pass matches the run on every sample")
+    o = replay(root, "validate", lo_dir, "--set", "rear_lock_onset_lean_deg=0")
+    print(o.stdout, end="")
+    for p in LO_ACTS:
+        line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
+        check(line.startswith(f"{p:5s}: 0/1 runs match") and "; 0 samples differ" not in line,
+              f"validate of the LO run with LO off: the {p} pass differs (LO changes it; got {line!r})")
+    # LS gates LO: asking a roll imbalance of 60 deg at the lock's onset (the key's range end) shuts LO there
+    o = replay(root, "validate", lo_dir, "--set", "rear_lock_onset_imbalance_deg=60")
+    for p in LO_ACTS:
+        line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
+        check(line.startswith(f"{p:5s}: 0/1 runs match") and "; 0 samples differ" not in line,
+              f"validate of the LO run with LS at 60 deg: the {p} pass differs (LS gates LO; got {line!r})")
 
     o = replay(root, "validate", run_dir, "--set", "latency=0.05")
     check(o.returncode == 1, f"validate with latency 0.05 s against the run's 0.02 s: exit 1 (got {o.returncode})")
@@ -283,24 +321,23 @@ def main():
     rl = os.path.join("data", "danger", "exploratory", "thresholds_rear_lock_lean.toml")
     refused(root, "the RL key", ["validate", run_dir, "--thresholds", rl],
             f"danger_replay.py: --thresholds: {rl!r} [roll] rear_lock_lean_deg = 52.0: ", "this replay does not carry that rule")
-    lo = os.path.join("data", "danger", "exploratory", "thresholds_lock_onset.toml")
-    refused(root, "the LO key", ["validate", run_dir, "--thresholds", lo],
-            f"danger_replay.py: --thresholds: {lo!r} [roll] rear_lock_onset_lean_deg = 36.0: ", "this replay does not carry that rule")
-    # LS's key alone (the candidate file is refused at LO's key first): 0 deg is on (its off value is -90 deg)
+    # LS's key without LO's (LO's line taken out of the shipped file): refused as the monitor's reader
+    # refuses it, 0 deg being on (its off value is -90 deg)
     ls = os.path.join(a.out, "thresholds_ls_alone.toml")
     with open(os.path.join(root, "data", "danger", "thresholds.toml")) as f:
         text = f.read()
+    at = text.index("\nrear_lock_onset_lean_deg = ")
     with open(ls, "w") as f:
-        f.write(text.replace("\nhorizon = ", "\nrear_lock_onset_imbalance_deg = 0\nhorizon = ", 1))
-    refused(root, "the LS key", ["validate", run_dir, "--thresholds", ls],
-            f"danger_replay.py: --thresholds: {ls!r} [roll] rear_lock_onset_imbalance_deg = 0: ",
-            "this replay does not carry that rule (allowed: absent or -90)")
+        f.write(text[:at] + text[text.index("\n", at + 1):])
+    refused(root, "LS without LO", ["validate", run_dir, "--thresholds", ls],
+            f"danger_replay.py: --thresholds: {ls!r} [roll] rear_lock_onset_imbalance_deg = 0: LS without LO",
+            "(allowed: -90, off, while rear_lock_onset_lean_deg is absent or 0")
     # FL outside [0, 1], refused as the monitor's reader refuses it: from --set and from a file
     refused(root, "FL above 1", ["screen", run_dir, "--set", "fall_lean_follow=1.5"],
             "danger_replay.py: --set fall_lean_follow: 1.5 (allowed: a number in [0, 1]", "as the monitor reads it")
     fl_bad = os.path.join(a.out, "thresholds_fl_above_1.toml")
     with open(fl_bad, "w") as f:
-        f.write(text.replace("\nhorizon = ", "\nfall_lean_follow = 1.5\nhorizon = ", 1))
+        f.write(text.replace("\nfall_lean_follow = 0.5 ", "\nfall_lean_follow = 1.5 ", 1))
     refused(root, "FL above 1 in a file", ["validate", run_dir, "--thresholds", fl_bad],
             f"danger_replay.py: --thresholds: {fl_bad!r} [roll] fall_lean_follow: 1.5 (allowed: a number in [0, 1]",
             "as the monitor reads it")

@@ -2,8 +2,8 @@
 // (`class_hold`, [timing]), RL (`rear_lock_lean_deg`, [roll]), LO (`rear_lock_onset_lean_deg`, [roll]), SC
 // (`slow_capsize_speed`, [roll]; `slow_capsize_latency`, [timing]), FL (`fall_lean_follow`, [roll]) and LS
 // (`rear_lock_onset_imbalance_deg`, [roll]) (docs/danger.md, "Thresholds file"): absent
-// from the shipped file (all but SC's, adopted at the ninth look), they read as
-// off; present, each lands in its field with its value. The refusals are the cli_danger_thresholds_*
+// from the shipped file (all but SC's, adopted at the ninth look, and FL's, LO's and LS's, adopted at the tenth),
+// they read as off; present, each lands in its field with its value. The refusals are the cli_danger_thresholds_*
 // tests'; the monitor's use of the fields is monitor_test's.
 #define BOOST_TEST_MODULE danger_thresholds_keys_test
 #include <boost/test/unit_test.hpp>
@@ -37,10 +37,16 @@ std::string without_key(std::string text, const std::string& key) {
   BOOST_REQUIRE(at != std::string::npos);
   return text.erase(at + 1, text.find('\n', at + 1) - at);
 }
-// The shipped text as the candidates LO and SG were judged against it at the ninth look: without SC's two
+// The shipped text as the candidates FL and LS were judged against it at the tenth look: without FL's, LO's and
+// LS's keys, adopted at that look (docs/danger_history.md, "The tenth fresh set's look").
+std::string shipped_text_before_tenth() {
+  return without_key(without_key(without_key(shipped_text(), "rear_lock_onset_lean_deg"), "rear_lock_onset_imbalance_deg"),
+                     "fall_lean_follow");
+}
+// The shipped text as the candidates LO and SG were judged against it at the ninth look: also without SC's two
 // keys, adopted at that look (docs/danger_history.md, "The ninth fresh set's look").
 std::string shipped_text_before_sc() {
-  return without_key(without_key(shipped_text(), "slow_capsize_speed"), "slow_capsize_latency");
+  return without_key(without_key(shipped_text_before_tenth(), "slow_capsize_speed"), "slow_capsize_latency");
 }
 danger::DangerThresholds load_text(const std::string& text, const std::string& name) {
   const std::filesystem::path p = std::filesystem::temp_directory_path() / name;
@@ -56,14 +62,49 @@ BOOST_AUTO_TEST_CASE(absent_keys_read_as_off) {
   BOOST_TEST(!t.fall_needs_stops_beyond_impact);
   BOOST_TEST(t.class_hold == 0.0);  // 0: off (the monitor's H needs class_hold > 0)
   BOOST_TEST(t.rear_lock_lean == 0.0);  // 0: off (RL needs rear_lock_lean > 0)
-  BOOST_TEST(t.rear_lock_onset_lean == 0.0);  // 0: off (LO needs rear_lock_onset_lean > 0)
-  BOOST_TEST(t.fall_lean_follow == 0.0);  // 0: off (FL needs fall_lean_follow > 0)
-
-  BOOST_TEST(t.rear_lock_onset_imbalance == -90.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // -90 deg: off (LS)
+  // FL's, LO's and LS's keys taken out of the shipped file (as before the tenth look): off
+  const danger::DangerThresholds b = load_text(shipped_text_before_tenth(), "moto_danger_thresholds_off_test.toml");
+  BOOST_TEST(b.rear_lock_onset_lean == 0.0);  // 0: off (LO needs rear_lock_onset_lean > 0)
+  BOOST_TEST(b.fall_lean_follow == 0.0);  // 0: off (FL needs fall_lean_follow > 0)
+  BOOST_TEST(b.rear_lock_onset_imbalance == -90.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // -90 deg: off (LS)
 
   // SC, adopted at the ninth look (docs/danger_history.md, "The ninth fresh set's look"): on in the shipped file.
   BOOST_TEST(t.slow_capsize_speed == 6.7);  // m/s
   BOOST_TEST(t.slow_capsize_latency == 0.25);  // s
+  // FL, LO and LS, adopted at the tenth look (docs/danger_history.md, "The tenth fresh set's look"): on.
+  BOOST_TEST(t.fall_lean_follow == 0.5);  // a fraction
+  BOOST_TEST(t.rear_lock_onset_lean == 36.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
+  BOOST_TEST(t.rear_lock_onset_imbalance == 0.0);  // 0 deg: on (off is -90)
+}
+
+// The tenth look's union file (data/danger/exploratory/thresholds_fl_ls.toml, judged at the look and adopted) is
+// the shipped file as judged there with FL's, LO's and LS's keys: its text without its three header lines and
+// the keys' lines is that text, and its three keys read as the shipped file's.
+BOOST_AUTO_TEST_CASE(the_union_file_is_the_shipped_file_as_adopted) {
+  const std::string path = test::source_path("data/danger/exploratory/thresholds_fl_ls.toml");
+  std::ifstream in(path);
+  std::string line, rest;
+  int header = 0, keys = 0;
+  while (std::getline(in, line)) {
+    if (header < 3) {
+      BOOST_TEST(line.rfind("#", 0) == 0);  // the union's own header: comment lines
+      ++header;
+      continue;
+    }
+    if (line.rfind("rear_lock_onset_lean_deg = ", 0) == 0 || line.rfind("rear_lock_onset_imbalance_deg = ", 0) == 0 ||
+        line.rfind("fall_lean_follow = ", 0) == 0) {
+      ++keys;
+      continue;
+    }
+    rest += line + "\n";
+  }
+  BOOST_TEST(keys == 3);
+  BOOST_TEST(rest == shipped_text_before_tenth());
+  const danger::DangerThresholds u = danger::load_thresholds(path);
+  const danger::DangerThresholds s = danger::load_thresholds(test::source_path("data/danger/thresholds.toml"));
+  BOOST_TEST(u.fall_lean_follow == s.fall_lean_follow);
+  BOOST_TEST(u.rear_lock_onset_lean == s.rear_lock_onset_lean);
+  BOOST_TEST(u.rear_lock_onset_imbalance == s.rear_lock_onset_imbalance);
 }
 
 // SC's two keys, each in its own table, land in their fields (SI units: no conversion); the candidate
@@ -88,7 +129,7 @@ BOOST_AUTO_TEST_CASE(slow_capsize_keys_land_in_their_fields) {
 }
 
 BOOST_AUTO_TEST_CASE(present_keys_land_in_their_fields) {
-  std::string text = with_line(shipped_text(), "[roll]", "fall_needs_stops_beyond_impact = true");
+  std::string text = with_line(shipped_text_before_tenth(), "[roll]", "fall_needs_stops_beyond_impact = true");
   text = with_line(text, "[timing]", "class_hold = 1.5");
   text = with_line(text, "[roll]", "rear_lock_lean_deg = 50.0");
   text = with_line(text, "[roll]", "rear_lock_onset_lean_deg = 36.0");
@@ -121,14 +162,14 @@ BOOST_AUTO_TEST_CASE(the_candidate_ranges_closed_ends_are_accepted) {
                         {"", "rear_lock_onset_imbalance_deg = -90.0", -90.0},
                         {"rear_lock_onset_lean_deg = 36.0", "rear_lock_onset_imbalance_deg = 60.0", 60.0}};
   for (const Case& cs : cases) {
-    std::string text = shipped_text();
+    std::string text = shipped_text_before_tenth();
     if (*cs.lean) text = with_line(text, "[roll]", cs.lean);
     text = with_line(text, "[roll]", cs.imbalance);
     const danger::DangerThresholds t = load_text(text, "moto_danger_thresholds_ends_test.toml");
     BOOST_TEST(t.rear_lock_onset_imbalance == cs.want * deg, boost::test_tools::tolerance(1e-15));  // deg -> rad
   }
   const danger::DangerThresholds f =
-      load_text(with_line(shipped_text(), "[roll]", "fall_lean_follow = 1.0"), "moto_danger_thresholds_ends_test.toml");
+      load_text(with_line(shipped_text_before_tenth(), "[roll]", "fall_lean_follow = 1.0"), "moto_danger_thresholds_ends_test.toml");
   BOOST_TEST(f.fall_lean_follow == 1.0);  // a fraction: no conversion
 }
 
@@ -158,8 +199,8 @@ BOOST_AUTO_TEST_CASE(the_lo_candidate_file_is_the_shipped_file_plus_its_key) {
 }
 
 // The LS candidate file (data/danger/exploratory/thresholds_steep_lock.toml, docs/danger.md "Warnings") is the
-// shipped file with two keys added (LO's and LS's): its text without its header's five comment lines and the
-// keys' lines is the shipped text, LO reads 36 deg and LS 0 deg.
+// shipped file as judged at the tenth look with two keys added (LO's and LS's): its text without its header's five
+// comment lines and the keys' lines is that text, LO reads 36 deg and LS 0 deg.
 BOOST_AUTO_TEST_CASE(the_ls_candidate_file_is_the_shipped_file_plus_its_keys) {
   const std::string path = test::source_path("data/danger/exploratory/thresholds_steep_lock.toml");
   std::ifstream in(path);
@@ -178,7 +219,7 @@ BOOST_AUTO_TEST_CASE(the_ls_candidate_file_is_the_shipped_file_plus_its_keys) {
     rest += line + "\n";
   }
   BOOST_TEST(keys == 2);
-  BOOST_TEST(rest == shipped_text());
+  BOOST_TEST(rest == shipped_text_before_tenth());
   const danger::DangerThresholds t = danger::load_thresholds(path);
   BOOST_TEST(t.rear_lock_onset_lean == 36.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
   BOOST_TEST(t.rear_lock_onset_imbalance == 0.0);
@@ -217,11 +258,12 @@ BOOST_AUTO_TEST_CASE(the_sg_candidate_file_is_the_shipped_file_with_its_gate) {
 }
 
 // The FL candidate file (data/danger/exploratory/thresholds_false_warnings.toml, docs/danger.md "Warnings") is
-// the shipped file with one key added after the existing ones of [roll]: its text without its header's comment
-// lines (before the shipped file's first line) and the key's line is the shipped text, and the key reads its value.
+// the shipped file as judged at the tenth look with one key added after the existing ones of [roll]: its text
+// without its header's comment lines (before the shipped file's first line) and the key's line is that text, and
+// the key reads its value.
 BOOST_AUTO_TEST_CASE(the_fl_candidate_file_is_the_shipped_file_plus_its_key) {
   const std::string path = test::source_path("data/danger/exploratory/thresholds_false_warnings.toml");
-  const std::string shipped = shipped_text();
+  const std::string shipped = shipped_text_before_tenth();
   const std::string first = shipped.substr(0, shipped.find('\n'));
   std::ifstream in(path);
   std::string line, rest;
