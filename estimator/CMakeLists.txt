@@ -37,7 +37,7 @@ target_sources(moto_estimator PRIVATE src/linear/care.cpp src/linear/dare.cpp sr
 # One Riccati driver for both equations (docs/linear_algebra.md sec. 2, 3).
 target_sources(moto_estimator PRIVATE src/linear/riccati_core.cpp src/linear/riccati_checks.cpp src/linear/riccati_initial.cpp)
 # Extended and unscented Kalman filters on a generic sampled model (docs/observer.md "Kalman filters").
-target_sources(moto_estimator PRIVATE src/observer/kalman_model.cpp src/observer/kalman_augmented_model.cpp src/observer/exp_discretize.cpp src/observer/small_product.cpp src/observer/ekf.cpp
+target_sources(moto_estimator PRIVATE src/observer/kalman_model.cpp src/observer/kalman_heave_model.cpp src/observer/kalman_augmented_model.cpp src/observer/exp_discretize.cpp src/observer/small_product.cpp src/observer/ekf.cpp
                                       src/observer/ukf.cpp src/observer/kalman_observer.cpp src/observer/nis_health.cpp)
 # Danger monitor: friction utilisation, grip deficit, roll divergence, warnings (docs/danger.md).
 target_sources(moto_estimator PRIVATE src/danger/monitor.cpp src/danger/tyre_peak.cpp)

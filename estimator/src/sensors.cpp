@@ -43,15 +43,17 @@ template <class T> Vec3<T> vee(const Mat3<T>& W) {
   return Vec3<T>(T(0.5) * (W(2, 1) - W(1, 2)), T(0.5) * (W(0, 2) - W(2, 0)), T(0.5) * (W(1, 0) - W(0, 1)));
 }
 
-/// Specific force f_S [m/s^2] and angular rate w_S [rad/s] (sensor axes, 3 each) of the set's IMU at
-/// (X, X_dot) (14 each): a second-order jet of the rear body's pose along the actual motion
-/// (q, q_dot, q_ddot), so a_S includes the v_dot-dependent part, not only the residual one. With
-/// cfg.pitch_compliance the rear body is pitched by theta about its y axis, R_OGr Ry(theta), and
-/// turns at theta_dot more (docs/observer.md sec. 12.2).
-/// loads: static_loads(p), or null to have the suspension pitch compute them.
+/// The rear body's motion along (X, X_dot) (14 each): R_OGr and its first and second time
+/// derivatives [-, 1/s, 1/s^2] and the acceleration of G_r a_G [m/s^2, O axes], from a second-order
+/// jet of its pose along the actual motion (q, q_dot, q_ddot), so they include the v_dot-dependent
+/// part, not only the residual one.
+template <class T> struct RearBodyMotion {
+  Mat3<T> R, R1d, R2d;
+  Vec3<T> a_G;
+};
 template <class T>
-void imu_kinematics(const VehicleParams& p, const StaticLoads* loads, const ModelConfig& cfg, const SensorSet& set,
-                    const StateT<T>& X, const StateT<T>& X_dot, Vec3<T>& f_S, Vec3<T>& w_S) {
+RearBodyMotion<T> rear_body_motion(const VehicleParams& p, const ModelConfig& cfg, const StateT<T>& X,
+                                   const StateT<T>& X_dot) {
   using std::cos; using std::sin;
   const Vec7<T> v = X.template segment<7>(ix::v0);
   const Vec7<T> vd = X_dot.template segment<7>(ix::v0);
@@ -69,16 +71,32 @@ void imu_kinematics(const VehicleParams& p, const StaticLoads* loads, const Mode
   Mat3<Jet<T>> R_OGr;
   Vec3<Jet<T>> p_OGr_O;
   rear_body_pose(p, qj, R_OGr, p_OGr_O);  // only the rear body: a quarter of body_poses' work
-  Mat3<T> R, R1d, R2d;
-  Vec3<T> a_G;
+  RearBodyMotion<T> m;
   for (int r = 0; r < 3; ++r) {
-    a_G(r) = p_OGr_O(r).f2;
+    m.a_G(r) = p_OGr_O(r).f2;
     for (int c = 0; c < 3; ++c) {
-      R(r, c) = R_OGr(r, c).f;
-      R1d(r, c) = R_OGr(r, c).f1;
-      R2d(r, c) = R_OGr(r, c).f2;
+      m.R(r, c) = R_OGr(r, c).f;
+      m.R1d(r, c) = R_OGr(r, c).f1;
+      m.R2d(r, c) = R_OGr(r, c).f2;
     }
   }
+  return m;
+}
+
+/// Specific force f_S [m/s^2] and angular rate w_S [rad/s] (sensor axes, 3 each) of the set's IMU at
+/// (X, X_dot) (14 each), from the rear body's motion (rear_body_motion). With
+/// cfg.pitch_compliance the rear body is pitched by theta about its y axis, R_OGr Ry(theta), and
+/// turns at theta_dot more (docs/observer.md sec. 12.2).
+/// loads: static_loads(p), or null to have the suspension pitch compute them.
+template <class T>
+void imu_kinematics(const VehicleParams& p, const StaticLoads* loads, const ModelConfig& cfg, const SensorSet& set,
+                    const StateT<T>& X, const StateT<T>& X_dot, Vec3<T>& f_S, Vec3<T>& w_S) {
+  using std::cos; using std::sin;
+  const RearBodyMotion<T> mo = rear_body_motion<T>(p, cfg, X, X_dot);
+  const Mat3<T>& R = mo.R;
+  const Mat3<T>& R1d = mo.R1d;
+  const Mat3<T>& R2d = mo.R2d;
+  const Vec3<T>& a_G = mo.a_G;
   const Vec3<T> a_S = a_G + R2d * set.p_GrS_Gr.template cast<T>();  // d2/dt2 (R p_GrS), lever arm and centripetal
   const Mat3<T> R_GrS = set.R_GrS.template cast<T>();
   Mat3<T> R_OS = R * R_GrS;
@@ -99,6 +117,22 @@ void imu_kinematics(const VehicleParams& p, const StaticLoads* loads, const Mode
   if (pitched) w_S += w_pitch;  // Ry^T w_Gr + theta_dot y_Gr: the pitched body's rate
 }
 }  // namespace
+
+template <class T>
+Mat3<T> imu_heave_directions(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set, const StateT<T>& X,
+                             const StateT<T>& X_dot) {
+  const RearBodyMotion<T> mo = rear_body_motion<T>(p, cfg, X, X_dot);
+  const Mat3<T> R_OS = mo.R * set.R_GrS.template cast<T>();  // unpitched (sensors.hpp)
+  Mat3<T> M;
+  M.col(0) = R_OS.transpose() * mo.R2d.col(2);          // z_Gr'' per unit s
+  M.col(1) = T(2.0) * (R_OS.transpose() * mo.R1d.col(2));  // 2 z_Gr' per unit s'
+  M.col(2) = R_OS.transpose() * mo.R.col(2);            // z_Gr per unit s''
+  return M;
+}
+template Mat3<double> imu_heave_directions<double>(const VehicleParams&, const ModelConfig&, const SensorSet&,
+                                                   const State&, const State&);
+template Mat3<LinScalar> imu_heave_directions<LinScalar>(const VehicleParams&, const ModelConfig&, const SensorSet&,
+                                                         const StateT<LinScalar>&, const StateT<LinScalar>&);
 
 const char* to_string(Channel c) {
   for (const auto& i : kChannels)

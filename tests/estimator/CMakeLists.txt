@@ -26,6 +26,7 @@ moto_add_test(NAME kalman_model_test SOURCES observer/kalman_model_test.cpp LIBS
 # exp_discretize.hpp is private to the filters (estimator/src/observer); the test calls it directly
 target_include_directories(kalman_model_test PRIVATE ${PROJECT_SOURCE_DIR}/estimator/src/observer)
 moto_add_test(NAME kalman_augmented_test SOURCES observer/kalman_augmented_test.cpp LIBS moto::estimator_io)
+moto_add_test(NAME kalman_heave_model_test SOURCES observer/kalman_heave_model_test.cpp LIBS moto::estimator_io)
 
 moto_add_test(NAME model_data_test SOURCES model_data_test.cpp reference/jourdain_reference.cpp LIBS moto::estimator_io)
 moto_add_test(NAME jacobian_test SOURCES jacobian_test.cpp reference/jourdain_reference.cpp LIBS moto::estimator_io)

@@ -109,3 +109,49 @@ BOOST_AUTO_TEST_CASE(kalman_crown_radii) {
     BOOST_CHECK_MESSAGE(msg.find('\n') == std::string::npos, msg);
   }
 }
+
+BOOST_AUTO_TEST_CASE(kalman_heave_mode_keys) {
+  // [model] heave_* (docs/observer.md sec. 12.4): absent = off (every shipped weights file), all
+  // five read as given, one missing refused naming it, a value out of its range refused by key.
+  auto refuse = [](const std::string& text, const std::string& key, const std::string& words) {
+    try {
+      io::load_weights_from_string(text, "w.toml");
+      BOOST_ERROR("accepted " << key);
+    } catch (const InputError& e) {
+      const std::string m = e.what();
+      BOOST_CHECK_MESSAGE(m.find("w.toml") != std::string::npos && m.find(key) != std::string::npos &&
+                              m.find(words) != std::string::npos,
+                          m);
+    }
+  };
+  for (const char* f : {"data/weights/kalman.toml", "data/danger/kalman.toml", "data/weights/default.toml"})
+    BOOST_TEST(!io::load_weights(test::source_path(f)).heave.on);
+  const std::string all =
+      "[weights]\nname = \"x\"\n[model]\nheave_frequency = 12.48\nheave_damping_ratio = 0.494\n"
+      "heave_travel = 0.063\nheave_q_travel = 1.25e-5\nheave_q_rate = 1.47e-3\n";
+  const obs::HeaveMode h = io::load_weights_from_string(all, "w.toml").heave;
+  BOOST_TEST(h.on);
+  BOOST_CHECK_EQUAL(h.omega, 12.48);
+  BOOST_CHECK_EQUAL(h.zeta, 0.494);
+  BOOST_CHECK_EQUAL(h.s_0, 0.063);
+  BOOST_CHECK_EQUAL(h.q_s, 1.25e-5);
+  BOOST_CHECK_EQUAL(h.q_s_dot, 1.47e-3);
+  const auto without = [&](const std::string& key) {
+    std::string t = all;
+    const std::size_t at = t.find(key + " = ");
+    t.erase(at, t.find('\n', at) + 1 - at);
+    return t;
+  };
+  for (const char* k : {"heave_frequency", "heave_damping_ratio", "heave_travel", "heave_q_travel", "heave_q_rate"})
+    refuse(without(k), std::string("model.") + k, "missing");
+  const auto with = [&](const std::string& key, const std::string& value) {
+    std::string t = without(key);
+    return t + key + " = " + value + "\n";
+  };
+  refuse(with("heave_frequency", "0.0"), "model.heave_frequency", "rad/s");
+  refuse(with("heave_frequency", "150.0"), "model.heave_frequency", "rad/s");
+  refuse(with("heave_damping_ratio", "-0.5"), "model.heave_damping_ratio", "(0, 5]");
+  refuse(with("heave_travel", "0.6"), "model.heave_travel", "m");
+  refuse(with("heave_q_travel", "0.0"), "model.heave_q_travel", "m^2/s");
+  refuse(with("heave_q_rate", "true"), "model.heave_q_rate", "");
+}

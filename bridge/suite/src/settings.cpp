@@ -12,6 +12,7 @@
 #include "moto/estimator/observer/augmentation_text.hpp"
 #include "moto/estimator/observer/resistance_prior.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
+#include "moto/estimator/observer/kalman_heave_model.hpp"
 #include "moto/estimator/observer/kalman_observer.hpp"
 #include "moto/estimator/observer/observability_report.hpp"
 #include "moto/estimator/units.hpp"
@@ -80,13 +81,30 @@ std::string kalman_text(const VehicleDesigns& d) {
   return std::string(kKalmanText) + (m.config().load_transfer ? ", tyre loads with quasi-static load transfer" : "") +
          (m.config().pitch_compliance != 0.0 ? ", IMU on the quasi-static suspension pitch" : "") + tyres.str();
 }
+/// kalman_text of the settings ekf, ukf: naming the heave mode when their model has it.
+std::string kalman_filter_text(const VehicleDesigns& d) {
+  const auto* hv = dynamic_cast<const obs::HeaveKalmanModel*>(d.kalman_filter.get());
+  if (hv == nullptr) return kalman_text(d);
+  std::ostringstream os;
+  os << ", a suspension heave mode (omega " << hv->mode().omega << " rad/s, zeta " << hv->mode().zeta << ", s_0 "
+     << hv->mode().s_0 << " m; docs/observer.md sec. 12.4)";
+  return kalman_text(d) + os.str();
+}
+/// The prior of the settings ekf, ukf: X0, then zero travel and rate for the heave mode's states.
+Eigen::VectorXd kalman_filter_prior(const ObserverInputs& in) {
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(in.designs.kalman_filter->states());
+  x0.head<ix::n>() = in.X0;
+  return x0;
+}
 std::unique_ptr<obs::Observer> make_ekf(const ObserverInputs& in, std::string& d) {
-  d = std::string("extended Kalman filter") + kalman_text(in.designs);
-  return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
+  d = std::string("extended Kalman filter") + kalman_filter_text(in.designs);
+  return std::make_unique<obs::EkfObserver>(
+      obs::ExtendedKalmanFilter(in.designs.kalman_filter, kalman_filter_prior(in), in.designs.P0_filter));
 }
 std::unique_ptr<obs::Observer> make_ukf(const ObserverInputs& in, std::string& d) {
-  d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kalman_text(in.designs);
-  return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman, in.X0, in.designs.P0));
+  d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kalman_filter_text(in.designs);
+  return std::make_unique<obs::UkfObserver>(
+      obs::UnscentedKalmanFilter(in.designs.kalman_filter, kalman_filter_prior(in), in.designs.P0_filter));
 }
 /// The bias states of ekf+aug, ukf+aug, named from the augmentation loaded (kalman_aug_states).
 std::string kalman_aug_text(const VehicleDesigns& d) {
@@ -164,6 +182,14 @@ void design_imu(VehicleDesigns& d, const VehicleParams& p, const SensorSet& imu_
   // drag and rolling loads, 40..100 N) at about one standard deviation (a tenth of it would
   // make the filters 4..8 sigma sure of wrong forces at t_0; docs/observer.md sec. 10.7).
   d.P0 = obs::nominal_state_scale(p).cwiseAbs2().asDiagonal();
+  d.kalman_filter = d.kalman;
+  d.P0_filter = d.P0;
+  if (kalman_w.heave.on) {  // docs/observer.md sec. 12.4: X, then the travel s and its rate
+    d.kalman_filter = std::make_shared<const obs::HeaveKalmanModel>(p, kalman_cfg, imu_set, kalman_w);
+    Eigen::VectorXd sd(obs::HeaveKalmanModel::kStates);  // prior standard deviations [state units]
+    sd << obs::nominal_state_scale(p), obs::heave_prior_scale(kalman_w.heave);
+    d.P0_filter = sd.cwiseAbs2().asDiagonal();
+  }
   // ekf+aug, ukf+aug: the same model and noise plus the IMU biases, and the same prior rule with
   // each bias's zero-offset bound as its standard deviation (docs/observer.md sec. 10.8).
   const obs::Augmentation aug = io::load_augmentation(find_data_file(kalman_bias_augmentation_file, "Kalman bias augmentation"));

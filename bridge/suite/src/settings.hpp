@@ -28,6 +28,11 @@ struct VehicleDesigns {
   /// The Kalman models' vehicle, obs::kalman_vehicle(p, kalman_w): their tyres (crown radii), for the descriptions.
   VehicleParams kalman_vehicle;
   Eigen::MatrixXd P0;  ///< 14 x 14 prior covariance of the Kalman filters [state units^2]
+  /// The model of the settings ekf, ukf: `kalman` itself, or with the Kalman weights' heave mode the
+  /// 16-state obs::HeaveKalmanModel on it (docs/observer.md sec. 12.4), with its prior P0_filter
+  /// (P0, then the heave's heave_prior_scale squared).
+  std::shared_ptr<const obs::KalmanModel> kalman_filter;
+  Eigen::MatrixXd P0_filter;
   /// Settings ekf+aug, ukf+aug: the Kalman model with the IMU-bias states of
   /// data/augmentation/kalman_imu_bias.toml and its (14 + k) x (14 + k) prior, diag(N^2, b_max^2)
   /// (augmented_prior_scale, docs/observer.md sec. 10.8).

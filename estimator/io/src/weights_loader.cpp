@@ -1,11 +1,45 @@
 // Weights file -> DesignWeights (format: weights_loader.hpp, docs/observer.md).
 #include "moto/io/weights_loader.hpp"
 
+#include <string>
+
 #include "moto/io/toml_reader.hpp"
 
 namespace moto::io {
 
 namespace {
+/// The [model] table's heave_* keys (docs/observer.md sec. 12.4): all five or none. The bounds are
+/// sanity limits, far outside any road machine's suspension: 100 rad/s is a 16 Hz body mode,
+/// zeta 5 a mode damped twentyfold beyond critical, 0.5 m of travel per g four times a fork's stroke.
+void read_heave(const TomlReader& model, obs::HeaveMode& h) {
+  struct Key {
+    const char* name;
+    double* value;
+    Range range;
+    const char* unit;
+  };
+  const Key keys[] = {{"heave_frequency", &h.omega, Range{0.0, 100.0, false, true}, "rad/s"},
+                      {"heave_damping_ratio", &h.zeta, Range{0.0, 5.0, false, true}, ""},
+                      {"heave_travel", &h.s_0, Range{0.0, 0.5, false, true}, "m"},
+                      {"heave_q_travel", &h.q_s, Range{0.0, 1.0, false, true}, "m^2/s"},
+                      {"heave_q_rate", &h.q_s_dot, Range{0.0, 100.0, false, true}, "(m/s)^2/s"}};
+  const char* given = nullptr;
+  const char* missing = nullptr;
+  for (const Key& k : keys) {
+    if (const auto v = model.optional_number(k.name, k.range, k.unit)) {
+      *k.value = *v;
+      given = k.name;
+    } else if (missing == nullptr) {
+      missing = k.name;
+    }
+  }
+  if (given == nullptr) return;  // off: today's filters
+  if (missing != nullptr)
+    model.fail(missing, std::string("missing: the heave mode needs all five keys heave_frequency, heave_damping_ratio, "
+                                    "heave_travel, heave_q_travel, heave_q_rate (") + given + " is given)");
+  h.on = true;
+}
+
 obs::DesignWeights read(const TomlReader& root) {
   obs::DesignWeights w;
   w.name = root.table("weights").string("name");
@@ -34,6 +68,7 @@ obs::DesignWeights read(const TomlReader& root) {
     // Below each wheel's radius: checked where the vehicle is known (obs::kalman_vehicle).
     w.crown_radius_front = model->number_or("crown_radius_front", -1.0, Range::non_negative(), "m");
     w.crown_radius_rear = model->number_or("crown_radius_rear", -1.0, Range::non_negative(), "m");
+    read_heave(*model, w.heave);
   }
   root.reject_unknown_keys();
   return w;

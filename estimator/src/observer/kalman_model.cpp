@@ -178,6 +178,10 @@ Eigen::MatrixXd JourdainKalmanModel::process_covariance(const Eigen::VectorXd& x
 
 void JourdainKalmanModel::linearize(const Eigen::VectorXd& x, const Eigen::VectorXd& u, KalmanLinearization& out) const {
   Linearization lin;
+  linearize_at(State(x), Input(u), out, lin);
+}
+
+void JourdainKalmanModel::linearize_at(const State& x, const Input& u, KalmanLinearization& out, Linearization& lin) const {
   OutputLinearization o;
   jacobian_pass(x, u, lin, &o);
   const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, &lin.h0, true);
@@ -188,38 +192,41 @@ void JourdainKalmanModel::linearize(const Eigen::VectorXd& x, const Eigen::Vecto
   out.D = o.D;
 }
 
-void JourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& x, const Eigen::VectorXd& u_,
+void JourdainKalmanModel::propagate_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& x, const Eigen::VectorXd& u,
                                            Eigen::MatrixXd& Y, Eigen::MatrixXd& Qd) const {
-  const Input u = u_;
-  Linearization lin;
-  jacobian_pass(x, u, lin, nullptr);
-  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, nullptr, false);  // the UKF reads Gamma and Qd only
   Y.resize(X.rows(), X.cols());
+  propagate_points_at(X, x, Input(u), Y, Qd);
+}
+
+void JourdainKalmanModel::propagate_points_at(const Eigen::MatrixXd& X, const Eigen::VectorXd& x, const Input& u,
+                                              Eigen::MatrixXd& Y, Eigen::MatrixXd& Qd) const {
+  Linearization lin;
+  const State x_X = x.head<ix::n>();
+  jacobian_pass(x_X, u, lin, nullptr);
+  const detail::ExpDiscretization e = discretize_jacobian(lin.A, Q_, dt_, nullptr, false);  // the UKF reads Gamma and Qd only
   HWorkspace w;  // one workspace for every point: its stages kept across equal (psi, phi, delta) and speeds
   w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   for (Eigen::Index c = 0; c < X.cols(); ++c) {
     const Eigen::Index i = detail::sigma_column(c, X.rows(), X.cols());  // pairs sharing stages in a row (sigma_order.hpp)
-    const State chi = X.col(i);
-    const bool centre = (X.col(i) - x).isZero(0.0);  // the mean itself: h(x, u) is lin.h0
-    Y.col(i) = chi + e.Gamma * (centre ? lin.h0 : h(model_, w, chi, u));  // chi + Gamma(x) h(chi, u) (header)
+    const State chi = X.col(i).head<ix::n>();
+    const bool centre = (chi - x_X).isZero(0.0);  // the mean's states: h(x, u) is lin.h0
+    Y.col(i).head<ix::n>() = chi + e.Gamma * (centre ? lin.h0 : h(model_, w, chi, u));  // chi + Gamma(x) h(chi, u) (header)
   }
   Qd = e.Qd;
 }
 
-namespace {
-/// g(X, h(X, u)) of `set` on the held model with the workspace w: X 14 [state units], u 4 [N m].
-Eigen::VectorXd measure_on(const Model& model, HWorkspace& w, const VehicleParams& p, const ModelConfig& cfg,
-                           const SensorSet& set, const State& X, const Input& u) {
-  State Xd = State::Zero();
-  if (set.needs_state_derivative(cfg)) Xd = h(model, w, X, u);  // X_dot = h(X, u) on the held model
-  return output_map<double>(p, model.loads, cfg, set, X, Xd);  // = moto::measure (sensors.hpp); model.loads = static_loads(p)
+/// g(X, h(X, u)) of the set on the held model with the workspace w: X 14 [state units], u 4 [N m].
+Eigen::VectorXd JourdainKalmanModel::measure_on(HWorkspace& w, const State& X, const Input& u, State& Xd) const {
+  Xd.setZero();
+  if (set_.needs_state_derivative(cfg_)) Xd = h(model_, w, X, u);  // X_dot = h(X, u) on the held model
+  return output_map<double>(p_, model_.loads, cfg_, set_, X, Xd);  // = moto::measure (sensors.hpp); model.loads = static_loads(p)
 }
-}  // namespace
 
 Eigen::VectorXd JourdainKalmanModel::measure(const Eigen::VectorXd& x, const Eigen::VectorXd& u) const {
   HWorkspace w;
   w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
-  return measure_on(model_, w, p_, cfg_, set_, State(x), Input(u));
+  State Xd;
+  return measure_on(w, State(x), Input(u), Xd);
 }
 
 void JourdainKalmanModel::measure_points(const Eigen::MatrixXd& X, const Eigen::VectorXd& u_, Eigen::MatrixXd& Z) const {
@@ -229,7 +236,8 @@ void JourdainKalmanModel::measure_points(const Eigen::MatrixXd& X, const Eigen::
   w.d.want_force_directions = false;  // h only: no G_F, no load-transfer chain (the Jacobian pass has its own)
   for (Eigen::Index c = 0; c < X.cols(); ++c) {
     const Eigen::Index i = detail::sigma_column(c, X.rows(), X.cols());  // pairs sharing stages in a row (sigma_order.hpp)
-    Z.col(i) = measure_on(model_, w, p_, cfg_, set_, State(X.col(i)), u);
+    State Xd;
+    Z.col(i) = measure_on(w, State(X.col(i)), u, Xd);
   }
 }
 

@@ -61,6 +61,15 @@ template <class T>
 VecX<T> output_map(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set, const StateT<T>& X,
                    const StateT<T>& X_dot);
 
+/// The IMU's specific force per unit of the suspension heave (docs/observer.md sec. 12.4): the rear
+/// body lowered by a travel s along its own z axis moves the sensor by -s z_Gr, whose acceleration
+/// -(s'' z_Gr + 2 s' z_Gr' + s z_Gr'') adds to the specific force. In sensor axes, on the rear body
+/// without the quasi-static pitch (R_OS = R_OGr R_GrS), that is -M (s, s', s''), with
+/// M = R_OS^T [z_Gr'', 2 z_Gr', z_Gr] (3 x 3 [1/s^2, 1/s, -]) at (X, X_dot) (14 each, eq. (3e) order).
+template <class T>
+Mat3<T> imu_heave_directions(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set, const StateT<T>& X,
+                             const StateT<T>& X_dot);
+
 /// Output with X_dot = h(X, u).
 Eigen::VectorXd measure(const VehicleParams& p, const ModelConfig& cfg, const SensorSet& set, const State& X,
                         const Input& u);

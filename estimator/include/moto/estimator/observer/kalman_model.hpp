@@ -23,6 +23,10 @@
 #include "moto/estimator/observer/weights.hpp"
 #include "moto/estimator/sensors.hpp"
 
+namespace moto {
+struct HWorkspace;  // dynamics/h_workspace.hpp
+}
+
 namespace moto::obs {
 
 /// Discrete transition of the linearization over one sample period.
@@ -186,9 +190,19 @@ class JourdainKalmanModel final : public KalmanModel {
   Eigen::MatrixXd Q_, Rd_;
 
   friend class AugmentedJourdainKalmanModel;  // evaluates h, its Jacobian and Q on this model (kalman_augmented_model.hpp)
+  friend class HeaveKalmanModel;              // the same, and the linearization and measurement below (kalman_heave_model.hpp)
 
   /// A, B, h0 at (x, u) on model_; with `out`, also y0, C, D of the sensor set.
   void jacobian_pass(const State& x, const Input& u, Linearization& lin, OutputLinearization* out) const;
+  /// linearize() at (x, u), also returning the Jacobian pass's A, B, h0 in lin.
+  void linearize_at(const State& x, const Input& u, KalmanLinearization& out, Linearization& lin) const;
+  /// g(X, h(X, u)) on model_ with the workspace w; Xd receives X_dot = h(X, u) (zero when the set
+  /// does not need it).
+  Eigen::VectorXd measure_on(HWorkspace& w, const State& X, const Input& u, State& Xd) const;
+  /// propagate_points on the first 14 rows of the points X (n x N, n >= 14, evaluated in
+  /// sigma_column order of n) and of the mean x (n): writes Y's first 14 rows (Y sized n x N) and Qd (14 x 14).
+  void propagate_points_at(const Eigen::MatrixXd& X, const Eigen::VectorXd& x, const Input& u, Eigen::MatrixXd& Y,
+                           Eigen::MatrixXd& Qd) const;
 };
 
 }  // namespace moto::obs

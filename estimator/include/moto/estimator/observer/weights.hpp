@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include "moto/estimator/observer/heave_mode.hpp"
 #include "moto/estimator/sensors.hpp"
 #include "moto/estimator/state.hpp"
 
@@ -37,6 +38,9 @@ struct DesignWeights {
   /// < 0 keeps the vehicle file's own. Read by the builders of the Kalman models only.
   double crown_radius_front = -1.0;
   double crown_radius_rear = -1.0;
+  /// The Kalman filters' suspension heave mode (docs/observer.md sec. 12.4): two states appended to
+  /// the 14 (HeaveKalmanModel); off by default. Read by the builders of the Kalman models only.
+  HeaveMode heave;
 };
 
 /// The vehicle of the Kalman filters built from w: p with w's crown radii (those >= 0) on its

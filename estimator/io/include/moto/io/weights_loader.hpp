@@ -9,6 +9,11 @@
 //                  pitch_compliance = 0.0      Kalman filters only: c_theta [rad/N] of the IMU's quasi-static pitch, [0, 1e-3] (sec. 12.2)
 //                  crown_radius_front = r_c    Kalman filters only: the model's toroidal tyres [m], >= 0 (absent: the vehicle's own;
 //                  crown_radius_rear = r_c     below the wheel radius, checked by obs::kalman_vehicle; docs/model.md sec. 8.1)
+//                  heave_frequency = omega     Kalman filters only: the suspension heave mode (docs/observer.md sec. 12.4),
+//                  heave_damping_ratio = zeta  all five keys or none: omega (0, 100] rad/s, zeta (0, 5], s_0 (0, 0.5] m
+//                  heave_travel = s_0          per unit load factor, the intensities q_s (0, 1] m^2/s and
+//                  heave_q_travel = q_s        q_s_dot (0, 100] (m/s)^2/s on ds/dt and ds_dot/dt
+//                  heave_q_rate = q_s_dot
 // Unknown keys, unknown state or channel names, negative values: moto::InputError naming file and key.
 #pragma once
 
