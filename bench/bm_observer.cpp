@@ -116,6 +116,7 @@ BENCHMARK(BM_ExtendedObserverStep)->Unit(benchmark::kMicrosecond);
 // the Jacobian work, BM_KalmanPieces the discretisation and, for comparison, the RK4 reference flow.
 #include "moto/estimator/linear/discretize.hpp"
 #include "moto/estimator/observer/ekf.hpp"
+#include "moto/estimator/observer/kalman_heave_model.hpp"
 #include "moto/estimator/observer/observability_report.hpp"
 #include "moto/estimator/observer/ukf.hpp"
 #include "moto/io/weights_loader.hpp"
@@ -152,9 +153,11 @@ Eigen::MatrixXd prior() { return (0.1 * moto::obs::nominal_state_scale(vehicle()
 template <class Filter>
 void run_filter(benchmark::State& st, std::shared_ptr<const moto::obs::KalmanModel> model, const Eigen::MatrixXd& P0,
                 const std::string& what) {
-  Filter f(model, eq80().X, P0);
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(model->states());  // eq80's X, then any extra states (heave) at 0
+  x0.head<moto::ix::n>() = eq80().X;
+  Filter f(model, x0, P0);
   const Eigen::VectorXd u = eq80().u;
-  Eigen::VectorXd y = model->measure(eq80().X, u);
+  Eigen::VectorXd y = model->measure(x0, u);
   for (auto _ : st) {
     y(0) += 1e-9;  // a changing measurement
     benchmark::DoNotOptimize(y.data());
@@ -200,6 +203,25 @@ void BM_EkfStepDanger(benchmark::State& st) { run_danger_filter<moto::obs::Exten
 BENCHMARK(BM_EkfStepDanger)->Unit(benchmark::kMicrosecond);
 void BM_UkfStepDanger(benchmark::State& st) { run_danger_filter<moto::obs::UnscentedKalmanFilter>(st); }
 BENCHMARK(BM_UkfStepDanger)->Unit(benchmark::kMicrosecond);
+
+/// The danger filters with the suspension heave mode (HeaveKalmanModel, 16 states; the constants of
+/// docs/observer.md sec. 12.4), prior P0 and heave_prior_scale; paired with BM_*StepDanger above.
+template <class Filter>
+void run_danger_heave_filter(benchmark::State& st) {
+  moto::obs::DesignWeights w = moto::io::load_weights(std::string(MOTO_SOURCE_DIR) + "/data/danger/kalman.toml");
+  w.heave = {true, 12.48, 0.494, 0.0630, 1.25e-5, 1.47e-3};  // docs/observer.md sec. 12.4
+  moto::ModelConfig cfg;
+  cfg.load_transfer = w.load_transfer;
+  cfg.pitch_compliance = w.pitch_compliance;
+  const auto m = std::make_shared<const moto::obs::HeaveKalmanModel>(vehicle(), cfg, imu_set(), w);
+  Eigen::VectorXd sd(moto::obs::HeaveKalmanModel::kStates);
+  sd << moto::obs::nominal_state_scale(vehicle()), moto::obs::heave_prior_scale(w.heave);
+  run_filter<Filter>(st, m, Eigen::MatrixXd(sd.cwiseAbs2().asDiagonal()), "danger filters with the heave mode");
+}
+void BM_EkfStepDangerHeave(benchmark::State& st) { run_danger_heave_filter<moto::obs::ExtendedKalmanFilter>(st); }
+BENCHMARK(BM_EkfStepDangerHeave)->Unit(benchmark::kMicrosecond);
+void BM_UkfStepDangerHeave(benchmark::State& st) { run_danger_heave_filter<moto::obs::UnscentedKalmanFilter>(st); }
+BENCHMARK(BM_UkfStepDangerHeave)->Unit(benchmark::kMicrosecond);
 
 /// The Jacobians of one EKF step through detail::jacobians: arg 0 = A, B (prediction), arg 1 =
 /// C, D of the IMU set (update).

@@ -28,7 +28,7 @@ void read_heave(const TomlReader& model, obs::HeaveMode& h) {
   for (const Key& k : keys) {
     if (const auto v = model.optional_number(k.name, k.range, k.unit)) {
       *k.value = *v;
-      given = k.name;
+      if (given == nullptr) given = k.name;
     } else if (missing == nullptr) {
       missing = k.name;
     }

@@ -99,6 +99,25 @@ BOOST_AUTO_TEST_CASE(heave_reads_minus_its_acceleration_in_f_z_upright) {
   for (int i : {0, 1, 3, 4, 5, 6, 7}) MOTO_CHECK_CLOSE(dy(i), 0.0, (Tol{0.0, 1e-9}), "channel " + std::to_string(i));
 }
 
+BOOST_AUTO_TEST_CASE(heave_directions_in_a_roll_by_hand) {
+  // imu_heave_directions (sensors.hpp) upright, rolling at p = 1 rad/s and accelerating the roll at
+  // 3 rad/s^2, no yaw, sensor axes the rear body's (data/sensors/imu.toml): z_Gr = Rx(phi) e_z =
+  // (0, -sin phi, cos phi), so at phi = 0 z' = (0, -p, 0) and z'' = (0, -phi'', -p^2). By hand
+  // M = [z'', 2 z', z] = [(0, -3, -1), (0, -2, 0), (0, 0, 1)]: the roll's Coriolis term 2 s' z'
+  // reads in f_y, its centripetal s z'' in f_y and f_z. Bound: the jet's rounding, 8 eps x 3.
+  const obs::DesignWeights w = heave_weights();
+  State X = State::Zero(), Xd = State::Zero();
+  X(ix::v_x) = 20.0;
+  X(ix::phi_dot) = 1.0;
+  Xd(ix::phi_dot) = 3.0;
+  const Mat3<double> M = imu_heave_directions<double>(vehicle(), danger_config(w), test::imu_set(), X, Xd);
+  Mat3<double> hand;
+  hand << 0.0, 0.0, 0.0, -3.0, -2.0, 0.0, -1.0, 0.0, 1.0;
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c)
+      MOTO_CHECK_CLOSE(M(r, c), hand(r, c), (Tol{0.0, 8 * kEps * 3.0}), "M(" + std::to_string(r) + ", " + std::to_string(c) + ")");
+}
+
 BOOST_AUTO_TEST_CASE(the_states_rows_are_the_base_models_bit_for_bit) {
   // The heave does not act on the 14-state dynamics (kalman_heave_model.hpp): f, Phi and Qd of X are
   // the base model's, bit for bit, at random states; the travel does not enter them (Phi's upper
