@@ -20,6 +20,27 @@
 using namespace moto;
 using moto::test::Tol;
 
+// Heap allocations of this program counted while g_count is set (glibc: malloc interposed over
+// __libc_malloc, which also serves operator new and Eigen; as augmented_tv_observer_test). Not under
+// a sanitizer, which owns malloc.
+#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__) || !defined(__GLIBC__)
+#define MOTO_NO_MALLOC_COUNT
+#endif
+#if defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer) || __has_feature(thread_sanitizer)
+#define MOTO_NO_MALLOC_COUNT
+#endif
+#endif
+#ifndef MOTO_NO_MALLOC_COUNT
+static long g_mallocs = 0;
+static bool g_count = false;
+extern "C" void* __libc_malloc(std::size_t n);
+extern "C" void* malloc(std::size_t n) {
+  if (g_count) ++g_mallocs;
+  return __libc_malloc(n);
+}
+#endif
+
 namespace {
 constexpr double kEps = std::numeric_limits<double>::epsilon();
 
@@ -231,4 +252,52 @@ BOOST_AUTO_TEST_CASE(filters_run_on_the_heave_model_and_keep_its_states) {
     BOOST_TEST(std::abs(e(14)) < 0.1 * obs::heave_prior_scale(w.heave)(0));
     BOOST_TEST(((e.head<ix::n>() - eq.X).cwiseQuotient(N)).cwiseAbs().maxCoeff() < 1e-3);
   }
+}
+
+#ifndef MOTO_NO_MALLOC_COUNT
+namespace {
+/// Heap allocations of 50 steps of the filter F on model m after 5 warm-up steps (buffers sized),
+/// straight running at 80 km/h with a changing f_x.
+template <class F>
+long allocations(std::shared_ptr<const obs::KalmanModel> m, const Eigen::MatrixXd& P0) {
+  const Equilibrium eq = straight_running_equilibrium(vehicle(), ModelConfig{}, units::kph_to_mps(80.0));
+  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(m->states());
+  x0.head<ix::n>() = eq.X;
+  F f(m, x0, P0);
+  Eigen::VectorXd y = m->measure(x0, eq.u);
+  for (int k = 0; k < 5; ++k) f.step(eq.u, y);
+  g_mallocs = 0;
+  g_count = true;
+  for (int k = 0; k < 50; ++k) {
+    y(0) += 1e-3;
+    f.step(eq.u, y);
+  }
+  g_count = false;
+  return g_mallocs;
+}
+}  // namespace
+#endif
+
+BOOST_AUTO_TEST_CASE(the_heave_adds_no_allocation_per_step) {
+  // The heave's own code allocates nothing per step (its 14-state buffers are thread-local, its
+  // algebra fixed-size): the EKF's step allocates exactly as often as on the base model (the base
+  // filter's own per-step vectors, e.g. measure()'s result), the UKF's once more per extra sigma point
+  // (33 instead of 29: each point's output vector, as the base model's measure_points). Counts are exact.
+#ifdef MOTO_NO_MALLOC_COUNT
+  BOOST_TEST_MESSAGE("allocation count not available in this build (sanitizer or not glibc)");
+#else
+  const obs::DesignWeights w = heave_weights();
+  const ModelConfig cfg = danger_config(w);
+  auto hm = std::make_shared<const obs::HeaveKalmanModel>(vehicle(), cfg, test::imu_set(), w);
+  auto bm = std::make_shared<const obs::JourdainKalmanModel>(vehicle(), cfg, test::imu_set(), w);
+  const State N = obs::nominal_state_scale(vehicle());
+  Eigen::VectorXd sd(16);
+  sd << N, obs::heave_prior_scale(w.heave);
+  const Eigen::MatrixXd P0h = sd.cwiseAbs2().asDiagonal(), P0b = N.cwiseAbs2().asDiagonal();
+  const long eh = allocations<obs::ExtendedKalmanFilter>(hm, P0h), eb = allocations<obs::ExtendedKalmanFilter>(bm, P0b);
+  const long uh = allocations<obs::UnscentedKalmanFilter>(hm, P0h), ub = allocations<obs::UnscentedKalmanFilter>(bm, P0b);
+  BOOST_TEST_MESSAGE("allocations in 50 steps: EKF " << eh << " (base " << eb << "), UKF " << uh << " (base " << ub << ")");
+  BOOST_TEST(eh == eb);
+  BOOST_TEST(uh == ub + 50 * (33 - 29));
+#endif
 }
