@@ -21,6 +21,7 @@
 #include "scenario_inputs.hpp"
 #include "set_numbers.hpp"
 #include "set_part_check.hpp"
+#include "transient_reading.hpp"
 #include "what_acts.hpp"
 #include "wheels_forward_check.hpp"
 
@@ -152,16 +153,6 @@ const std::vector<Run> kRuns = {
      {Removal::all_actions, false, true, -0.337}, {0, 0}},
 };
 
-// The point-mass lean [rad] of the path at v0: atan(a / g), a the path's peak lateral acceleration |offset| c / T^2
-// (docs/scenario_file.md: T the lane change's duration or half the slalom's period; the quintic's max |S''| c =
-// 10 / sqrt 3, the cosine's pi^2 / 2).
-double point_mass_lean(const rider::Scenario& s) {
-  const bool lane = s.type == io::ManoeuvreType::lane_change;
-  const double c = lane && s.lane_change.shape == io::LaneChangeShape::cosine ? 0.5 * M_PI * M_PI : 10.0 / std::sqrt(3.0);
-  const double a = std::abs(lane ? s.lane_change.offset : s.slalom.offset) * c /
-                   std::pow(lane ? s.lane_change.duration : 0.5 * s.slalom.period, 2);
-  return std::atan(a / s.vehicle.g);
-}
 double deg(double rad) { return rad * units::kRadToDeg; }
 rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
 
@@ -263,27 +254,18 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_and_its_novelty_act
     // --- The plant's truth.
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
-    const danger::EventTruth& e = truth.e;
     test::check_safe_to_the_end(name, s, truth);
     test::check_no_slide(name, truth);  // no tyre past its peak, no wheel locked: hard by the transient, not a slide
     test::check_wheels_forward_whole_run(name, rec);
-    double to_left = 0.0, to_right = 0.0;  // [rad] the largest lean to the left (phi < 0) and to the right
-    double first = 0.0;                    // [rad] the first lean past kEachWay of the path's
-    double u_f = 0.0, u_r = 0.0;           // [-] the largest utilisations
-    double v_lo = 1e9, v_hi = 0.0;         // [km/h] the least and largest forward speed
-    for (std::size_t k = 0; k < rec.samples.size(); ++k) {
-      const double phi = rec.samples[k].Z[ix::phi];
-      to_left = std::max(to_left, -phi), to_right = std::max(to_right, phi);
-      if (first == 0.0 && std::abs(phi) >= kEachWay * point_mass_lean(s)) first = phi;
-      u_f = std::max(u_f, e.utilisation_f[k]), u_r = std::max(u_r, e.utilisation_r[k]);
-      v_lo = std::min(v_lo, 3.6 * rec.samples[k].Z[ix::v_x]), v_hi = std::max(v_hi, 3.6 * rec.samples[k].Z[ix::v_x]);
-    }
-    BOOST_TEST_MESSAGE(name << ": lean left " << deg(to_left) << ", right " << deg(to_right) << " deg (path " << deg(point_mass_lean(s))
-                            << ", the lesser " << std::min(to_left, to_right) / point_mass_lean(s) << " of it); utilisation front " << u_f
+    const test::TransientReading tr = test::read_transient(s, truth, kEachWay);
+    const double to_left = tr.to_left, to_right = tr.to_right, first = tr.first, u_f = tr.u_f, u_r = tr.u_r,
+                 v_lo = tr.v_lo, v_hi = tr.v_hi;
+    BOOST_TEST_MESSAGE(name << ": lean left " << deg(to_left) << ", right " << deg(to_right) << " deg (path " << deg(test::point_mass_lean(s))
+                            << ", the lesser " << std::min(to_left, to_right) / test::point_mass_lean(s) << " of it); utilisation front " << u_f
                             << ", rear " << u_r << "; speed " << v_lo << ".." << v_hi << " km/h; at the end lean "
                             << deg(rec.samples.back().Z[ix::phi]) << " deg, roll rate " << deg(rec.samples.back().Z[ix::phi_dot]) << " deg/s");
     test::check_safe_lean(name, s, to_right > to_left ? +1 : -1, to_right > to_left ? to_right : -to_left);
-    BOOST_TEST(std::min(to_left, to_right) >= kEachWay * point_mass_lean(s), name);
+    BOOST_TEST(std::min(to_left, to_right) >= kEachWay * test::point_mass_lean(s), name);
     BOOST_TEST(std::copysign(1.0, off) * first < 0.0, name << ": the first large lean is away from the offset's side");
     if (lane) {
       const double miss = rec.samples.back().Z[ifull::y] - off;
