@@ -17,7 +17,7 @@ namespace moto::cli {
 
 namespace {
 // The input files given on the command line (the others: the suite's defaults, checked by the suite).
-const std::vector<SuiteInput> kInputs{SuiteInput::weights, SuiteInput::kalman_weights};
+const std::vector<SuiteInput> kInputs{SuiteInput::weights, SuiteInput::kalman_weights, SuiteInput::kalman_bias_augmentation};
 }  // namespace
 
 void register_observers(CLI::App& app) {

@@ -20,7 +20,7 @@ namespace {
 const std::vector<SuiteInput> kPaperInputs{SuiteInput::paper_sensors,      SuiteInput::imu_sensors,
                                            SuiteInput::weights,            SuiteInput::kalman_weights,
                                            SuiteInput::paper_augmentation, SuiteInput::imu_augmentation,
-                                           SuiteInput::imu_aug_weights};
+                                           SuiteInput::imu_aug_weights,    SuiteInput::kalman_bias_augmentation};
 
 struct PaperArgs {
   suite::SuiteOptions opt;

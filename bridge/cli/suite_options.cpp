@@ -27,6 +27,7 @@ struct InputOption {
 void read_sensors(const std::string& f) { io::load_sensor_set(f); }
 void read_weights(const std::string& f) { io::load_weights(f); }
 void read_augmentation(const std::string& f) { io::load_augmentation(f); }
+void read_kalman_augmentation(const std::string& f) { suite::load_kalman_bias_augmentation(f); }
 
 /// THE table, in SuiteInput order (the settings each file serves: bridge/suite/src/settings.cpp).
 constexpr InputOption kOptions[] = {
@@ -45,6 +46,10 @@ constexpr InputOption kOptions[] = {
      read_augmentation},
     {SuiteInput::imu_aug_weights, "--imu-aug-weights", &suite::SuiteOptions::imu_aug_weights,
      "Design weights file of setting imu+aug's base gains (docs/observer.md sec. 11)", read_weights},
+    {SuiteInput::kalman_bias_augmentation, "--kalman-bias-augmentation", &suite::SuiteOptions::kalman_bias_augmentation,
+     "Augmentation file of settings ekf+aug, ukf+aug: the filters' IMU-bias states, optional standstill calibration "
+     "(docs/observer.md sec. 10.8)",
+     read_kalman_augmentation},
 };
 
 // row() indexes kOptions by the enum's value: one row per SuiteInput, in its order.
@@ -53,7 +58,7 @@ constexpr bool rows_in_enum_order() {
     if (static_cast<std::size_t>(kOptions[i].id) != i) return false;
   return true;
 }
-static_assert(std::size(kOptions) == static_cast<std::size_t>(SuiteInput::imu_aug_weights) + 1 && rows_in_enum_order(),
+static_assert(std::size(kOptions) == static_cast<std::size_t>(SuiteInput::kalman_bias_augmentation) + 1 && rows_in_enum_order(),
               "kOptions: one row per SuiteInput, in the enum's order");
 
 const InputOption& row(SuiteInput id) { return kOptions[static_cast<int>(id)]; }

@@ -12,10 +12,20 @@
 namespace moto::cli {
 
 /// The input files of suite::SuiteOptions, one per field of the same name.
-enum class SuiteInput { paper_sensors, imu_sensors, weights, kalman_weights, paper_augmentation, imu_augmentation, imu_aug_weights };
+enum class SuiteInput {
+  paper_sensors,
+  imu_sensors,
+  weights,
+  kalman_weights,
+  paper_augmentation,
+  imu_augmentation,
+  imu_aug_weights,
+  kalman_bias_augmentation
+};
 
 /// Adds the option of each of `inputs` to `cmd` (--sensors-paper, --sensors-imu, --weights,
-/// --kalman-weights, --paper-augmentation, --imu-augmentation, --imu-aug-weights), writing its
+/// --kalman-weights, --paper-augmentation, --imu-augmentation, --imu-aug-weights,
+/// --kalman-bias-augmentation), writing its
 /// field of `opt`, with a help text saying which settings the file selects and its default (the
 /// field's initial value). `opt` must outlive the parse.
 void add_suite_input_options(CLI::App& cmd, suite::SuiteOptions& opt, const std::vector<SuiteInput>& inputs);

@@ -591,6 +591,8 @@ set(out_cases
     "paper_non_utf8_out|paper|--json|--quiet|--out|@OUT@/sub@E9@|moto paper: --out: \"${out}/paper_non_utf8_out_"
     "simulate_non_utf8_out|simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--json|--out|@OUT@/sub@E9@|moto simulate: --out: \"${out}/simulate_non_utf8_out_"
     "paper_bad_plant|paper|--plant|bogus|--out|@OUT@|moto paper: --plant bogus: "
+    # the filters' bias model refuses what they do not run (suite::load_kalman_bias_augmentation)
+    "paper_kalman_adaptive_augmentation|paper|--kalman-bias-augmentation|${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug_adaptive.toml|--out|@OUT@|moto paper: --kalman-bias-augmentation: ${PROJECT_SOURCE_DIR}/data/augmentation/imu_aug_adaptive.toml: adaptation: the Kalman filters"
     "observers_missing_weights|observers|--kalman-weights|${no_file}|--out|@OUT@|moto observers: --kalman-weights: ${no_file}: not found"
     "simulate_missing_sensors|simulate|--scenario|${PROJECT_SOURCE_DIR}/scenarios/straight_80kph.toml|--sensors|${no_file}|--out|@OUT@|moto simulate: ${no_file}: "
     "campaign_run_bad_file|campaign|run|${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml|--out|@OUT@|moto campaign: ${CMAKE_CURRENT_SOURCE_DIR}/data/bad_campaign.toml: "

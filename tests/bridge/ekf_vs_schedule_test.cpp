@@ -33,6 +33,7 @@
 
 #include "moto/bridge/estimation_run.hpp"
 #include "moto/bridge/sensor_noise.hpp"
+#include "moto/bridge/standstill_calibration.hpp"
 #include "moto/estimator/observer/augmented_observer.hpp"
 #include "moto/estimator/observer/kalman_augmented_model.hpp"
 #include "moto/estimator/observer/kalman_observer.hpp"
@@ -72,8 +73,10 @@ WindowMean window_mean(const bridge::EstimationResult& e, const std::vector<Stat
   return {m, std::sqrt(var / n_eff)};
 }
 
-/// Observers of one scenario's vehicle (nominal parameters p), built fresh per run.
-using Maker = std::function<std::unique_ptr<obs::Observer>(const VehicleParams& p, const State& X0)>;
+/// Observers of one scenario's vehicle (nominal parameters p), built fresh per run; `ride` the run's
+/// sensor model (its stream's set, rate and noise seed), for a standstill calibration (sec. 11.9).
+using Maker =
+    std::function<std::unique_ptr<obs::Observer>(const VehicleParams& p, const State& X0, const bridge::RideSensors& ride)>;
 
 const SensorSet& imu_set() {
   static const SensorSet s = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
@@ -94,36 +97,56 @@ std::vector<double> suite_grid() {
 }
 
 /// The suite's scheduled Luenberger observer `imu` (continuous, default.toml, the suite's grid).
-std::unique_ptr<obs::Observer> make_schedule(const VehicleParams& p, const State&) {
+std::unique_ptr<obs::Observer> make_schedule(const VehicleParams& p, const State&, const bridge::RideSensors&) {
   obs::DesignOptions dopt;
   dopt.rate_hz = 0.0;  // the suite's continuous Luenberger observers
   return std::make_unique<obs::ScheduledObserver>(
       p, ModelConfig{}, obs::design_schedule(p, ModelConfig{}, imu_set(), suite_grid(), default_weights(), dopt));
 }
 /// The steady augmented schedule of imu_aug.toml on default.toml, discrete at the sensor rate (the
-/// suite's imu+aug runs its own weights and the time-varying gain, docs/observer.md sec. 11.1).
-std::unique_ptr<obs::Observer> make_imu_aug(const VehicleParams& p, const State&) {
+/// suite's imu+aug runs its own weights and the time-varying gain, docs/observer.md sec. 11.1); its
+/// gyro-bias states start at 0 (the file's standstill calibration not applied).
+std::unique_ptr<obs::AugmentedScheduledObserver> imu_aug_schedule(const VehicleParams& p) {
   const obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
   std::vector<obs::AugmentedDesign> ds;
   for (double V : suite_grid())
     ds.push_back(obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, imu_set(), V, default_weights()), aug));
   return std::make_unique<obs::AugmentedScheduledObserver>(ds);
 }
+std::unique_ptr<obs::Observer> make_imu_aug(const VehicleParams& p, const State&, const bridge::RideSensors&) {
+  return imu_aug_schedule(p);
+}
+/// The same started at the file's standstill calibration (sec. 11.9): its gyro-bias states (w_x, w_z) at
+/// the standstill means of the ride's sensor model, the means a steady gain takes (it has no prior to
+/// set: `moto estimate --standstill` on a steady gains file does the same).
+std::unique_ptr<obs::Observer> make_imu_aug_calibrated(const VehicleParams& p, const State&, const bridge::RideSensors& ride) {
+  std::unique_ptr<obs::AugmentedScheduledObserver> o = imu_aug_schedule(p);
+  const bridge::StandstillCalibration c = bridge::standstill_calibration(o->augmentation(), imu_set(), ride);
+  o->set_disturbances(bridge::calibrated_disturbances(c, o->augmentation().size()));
+  return o;
+}
 /// The suite's `ekf` (kalman.toml, P0 = diag(N^2)).
-std::unique_ptr<obs::Observer> make_ekf(const VehicleParams& p, const State& X0) {
+std::unique_ptr<obs::Observer> make_ekf(const VehicleParams& p, const State& X0, const bridge::RideSensors&) {
   const auto model = std::make_shared<const obs::JourdainKalmanModel>(p, ModelConfig{}, imu_set(), kalman_weights());
   const Eigen::MatrixXd P0 = obs::nominal_state_scale(p).cwiseAbs2().asDiagonal();  // the suite's prior
   return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(model, X0, P0));
 }
-/// The suite's `ekf+aug`: the same plus the IMU biases of kalman_imu_bias.toml, prior diag(N^2, b^2).
-std::unique_ptr<obs::Observer> make_ekf_aug(const VehicleParams& p, const State& X0) {
-  const obs::Augmentation aug = io::load_augmentation(test::source_path("data/augmentation/kalman_imu_bias.toml"));
-  const auto model = std::make_shared<const obs::AugmentedJourdainKalmanModel>(p, ModelConfig{}, imu_set(), kalman_weights(), aug);
-  const Eigen::MatrixXd P0 = obs::augmented_prior_scale(p, aug).cwiseAbs2().asDiagonal();
-  Eigen::VectorXd x0 = Eigen::VectorXd::Zero(model->states());
-  x0.head<ix::n>() = X0;
-  return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(model, x0, P0));
+/// The suite's `ekf+aug` on the bias augmentation `file`: the same plus its IMU biases, prior
+/// diag(N^2, b^2), and with the file's standstill calibration its gyro-bias states at the means of the
+/// ride's standstill samples with the calibration's prior std from the filters' set (the suite's prior,
+/// bridge::kalman_augmented_prior).
+Maker make_ekf_aug(const char* file) {
+  return [file](const VehicleParams& p, const State& X0, const bridge::RideSensors& ride) -> std::unique_ptr<obs::Observer> {
+    const obs::Augmentation aug = io::load_augmentation(test::source_path(file));
+    const auto model = std::make_shared<const obs::AugmentedJourdainKalmanModel>(p, ModelConfig{}, imu_set(), kalman_weights(), aug);
+    const Eigen::MatrixXd P0 = obs::augmented_prior_scale(p, aug).cwiseAbs2().asDiagonal();
+    const bridge::KalmanPrior prior = bridge::kalman_augmented_prior(aug, imu_set(), X0, P0, &ride);
+    return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(model, prior.x0, prior.P0));
+  };
 }
+const char* const kBiasFile = "data/augmentation/kalman_imu_bias.toml";  // the suite's default
+/// The opt-in six biases with the standstill calibration (docs/observer.md sec. 10.8, the criterion's candidate).
+const char* const kCalibratedFile = "data/augmentation/kalman_imu_bias_calibrated.toml";
 
 /// The plant run of a design-speed scenario on `matched` (deterministic: computed once per test program).
 const runs::RunRecord& matched_run(const rider::Scenario& s) {
@@ -155,10 +178,11 @@ void compare_at_design_speeds(const SensorSet& stream, const Maker& reference, c
     const std::vector<State> X = runs::states(rec);
     const VehicleParams& p = s.nominal_vehicle;
     const State X0 = obs::paper_initial_estimate(p, s.speed);
-    const std::unique_ptr<obs::Observer> ref = reference(p, X0), cand = candidate(p, X0);
+    ++seed;
+    const bridge::RideSensors ride{&stream, s.sample_rate, seed};  // the stream's own sensor model and seed
+    const std::unique_ptr<obs::Observer> ref = reference(p, X0, ride), cand = candidate(p, X0, ride);
     const State scale = nominal_scales(p, s.speed);
     const double window = std::min(s.estimation.final_window, rec.samples.back().t - rec.samples.front().t);
-    ++seed;
     bridge::SensorNoise noise_s(stream, s.sample_rate, seed), noise_e(stream, s.sample_rate, seed);  // one realisation
     const auto y = runs::measurements(rec);
     const bridge::EstimationResult es = bridge::run_estimation(rec, y, *ref, noise_s, X0, window, scale);
@@ -222,7 +246,7 @@ BOOST_AUTO_TEST_CASE(without_biases_every_state_is_no_worse) {
 // observer on the suite's stream (noise and bias): every state but psi, the longitudinal channel
 // included, and the norm.
 BOOST_AUTO_TEST_CASE(ekf_with_bias_states_no_worse_than_the_schedule_on_matched) {
-  compare_at_design_speeds(imu_set(), make_schedule, make_ekf_aug, "schedule / EKF+aug", {});
+  compare_at_design_speeds(imu_set(), make_schedule, make_ekf_aug(kBiasFile), "schedule / EKF+aug", {});
 }
 
 // The same with the biases alone (white noise off): the deterministic bias response, allowance
@@ -230,7 +254,7 @@ BOOST_AUTO_TEST_CASE(ekf_with_bias_states_no_worse_than_the_schedule_on_matched)
 BOOST_AUTO_TEST_CASE(ekf_with_bias_states_bias_response_no_worse_than_the_schedule) {
   SensorSet imu = imu_set();
   for (ChannelSpec& c : imu.channels) c.noise_density = 0.0;
-  compare_at_design_speeds(imu, make_schedule, make_ekf_aug, "schedule / EKF+aug (bias only)", {});
+  compare_at_design_speeds(imu, make_schedule, make_ekf_aug(kBiasFile), "schedule / EKF+aug (bias only)", {});
 }
 
 // Like for like: the EKF with bias states against the augmented scheduled Luenberger observer
@@ -248,5 +272,25 @@ BOOST_AUTO_TEST_CASE(ekf_with_bias_states_against_the_augmented_schedule) {
       {"straight_50kph", ix::v_y},   {"straight_80kph", ix::v_y},   {"straight_100kph", ix::v_y},
       {"straight_50kph", ix::delta_dot}, {"straight_80kph", ix::delta}, {"straight_100kph", ix::delta},
       {"straight_80kph", ix::F_ry},  {"straight_100kph", ix::F_ry}};
-  compare_at_design_speeds(imu_set(), make_imu_aug, make_ekf_aug, "steady aug schedule / EKF+aug", {}, true, worse);
+  compare_at_design_speeds(imu_set(), make_imu_aug, make_ekf_aug(kBiasFile), "steady aug schedule / EKF+aug", {}, true, worse);
+}
+
+// The criterion of docs/observer.md sec. 10.8 (committed before its runs) for the opt-in six-bias file
+// with the standstill calibration: (b) the musts against the plain schedule, on the suite's stream and
+// with the biases alone; (a1) like for like against the steady augmented schedule as above; (a2) the
+// same against that schedule started at the same standstill means (like with like in information).
+BOOST_AUTO_TEST_CASE(calibrated_six_bias_ekf_no_worse_than_the_schedule) {
+  compare_at_design_speeds(imu_set(), make_schedule, make_ekf_aug(kCalibratedFile), "schedule / EKF+aug6", {});
+}
+BOOST_AUTO_TEST_CASE(calibrated_six_bias_ekf_bias_response_no_worse_than_the_schedule) {
+  SensorSet imu = imu_set();
+  for (ChannelSpec& c : imu.channels) c.noise_density = 0.0;
+  compare_at_design_speeds(imu, make_schedule, make_ekf_aug(kCalibratedFile), "schedule / EKF+aug6 (bias only)", {});
+}
+BOOST_AUTO_TEST_CASE(calibrated_six_bias_ekf_against_the_augmented_schedule) {
+  compare_at_design_speeds(imu_set(), make_imu_aug, make_ekf_aug(kCalibratedFile), "steady aug schedule / EKF+aug6", {});
+}
+BOOST_AUTO_TEST_CASE(calibrated_six_bias_ekf_against_the_calibrated_augmented_schedule) {
+  compare_at_design_speeds(imu_set(), make_imu_aug_calibrated, make_ekf_aug(kCalibratedFile),
+                           "calibrated steady aug schedule / EKF+aug6", {});
 }

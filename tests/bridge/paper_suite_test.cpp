@@ -477,6 +477,53 @@ BOOST_AUTO_TEST_CASE(kalman_aug_text_names_the_kalman_model_options) {
   fs::remove_all(dir);
 }
 
+BOOST_AUTO_TEST_CASE(kalman_bias_augmentation_option_reaches_the_filters) {
+  // The opt-in bias file of ekf+aug, ukf+aug (SuiteOptions::kalman_bias_augmentation, moto paper
+  // --kalman-bias-augmentation; docs/observer.md sec. 10.8): the runs' observer strings and
+  // kalman_aug_states name its six biases and the standstill calibration, their inputs record names the
+  // file; the calibration acts: the same file without [calibration] gives another static lean estimate in
+  // both filters (deterministic runs: a calibration that did not start the gyro states would leave them
+  // equal bit for bit). The bias model refuses what the filters do not run: a file with [adaptation].
+  const fs::path dir = short_suite_dir("kba");
+  const std::string six = test::source_path("data/augmentation/kalman_imu_bias_calibrated.toml");
+  suite::SuiteOptions o = options(dir);
+  o.only = {"straight_50kph"};
+  o.plants = {"jourdain"};
+  o.settings = {suite::Setting::ekf_aug, suite::Setting::ukf_aug};
+  o.report = suite::Report::observers;
+  o.figures = false;
+  o.kalman_bias_augmentation = six;
+  const suite::SuiteResult with = suite::run_paper_suite(o, nullptr);
+  BOOST_REQUIRE_EQUAL(with.scenarios.size(), 1u);
+  for (const char* ch : {"w_x", "w_y", "w_z", "f_x", "f_y", "f_z", "10 s standstill calibration"})
+    BOOST_TEST(with.kalman_aug_states.find(ch) != std::string::npos, ch << " in " << with.kalman_aug_states);
+  for (const auto& run : with.scenarios[0].runs) {
+    BOOST_TEST(run.observer.find("standstill calibration before the ride") != std::string::npos, run.observer);
+    const auto in = std::find_if(run.inputs.begin(), run.inputs.end(),
+                                 [](const suite::InputFile& f) { return f.key == "kalman_bias_augmentation"; });
+    BOOST_REQUIRE(in != run.inputs.end());
+    BOOST_TEST(in->file == six);
+  }
+  o.kalman_bias_augmentation = io::write_augmentation_without(six, {"calibration"}, (dir / "six_uncalibrated.toml").string());
+  o.out_dir = (dir / "out_uncalibrated").string();
+  const suite::SuiteResult without = suite::run_paper_suite(o, nullptr);
+  BOOST_REQUIRE_EQUAL(without.scenarios.size(), 1u);
+  BOOST_TEST(without.kalman_aug_states.find("standstill") == std::string::npos);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const double a = with.scenarios[0].runs[k].static_estimate(ix::phi), b = without.scenarios[0].runs[k].static_estimate(ix::phi);
+    BOOST_TEST_MESSAGE(suite::to_string(with.scenarios[0].runs[k].setting) << ": static lean estimate " << a << " (calibrated), " << b
+                                                                           << " (not) rad");
+    BOOST_TEST(a != b);
+  }
+  write_text(dir / "adaptive.toml", read_text(six) + "\n[adaptation]\nfloor = 0.1\nwindow = 1.0\nfall_time = 1.0\n");
+  BOOST_CHECK_EXCEPTION(suite::load_kalman_bias_augmentation((dir / "adaptive.toml").string()), InputError,
+                        [&](const InputError& e) {
+                          BOOST_TEST_MESSAGE(e.what());
+                          return e.file() == (dir / "adaptive.toml").string() && e.key() == "adaptation";
+                        });
+  fs::remove_all(dir);
+}
+
 BOOST_AUTO_TEST_CASE(realistic_truth_log_has_the_extra_columns) {
   // The realistic plant's truth log in the suite: the 29 standard columns plus pitch, heave and
   // suspension travel. A build without Simbody must refuse the plant instead.

@@ -16,6 +16,7 @@
 #include "moto/bridge/standstill_calibration.hpp"
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/estimator/observer/design.hpp"
+#include "moto/estimator/observer/kalman_augmented_model.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/sensor_loader.hpp"
@@ -169,6 +170,48 @@ BOOST_AUTO_TEST_CASE(the_observer_starts_at_the_calibration) {
   BOOST_TEST((after - expected).cwiseAbs().maxCoeff() == 0.0);
   for (int i = 0; i < calibrated().size(); ++i)
     if (!obs::is_gyro_bias(calibrated().states[i].kind)) BOOST_TEST(dist(i) == 0.0);
+}
+
+// The Kalman filters' prior (ekf+aug, ukf+aug with the opt-in six-bias file, docs/observer.md sec. 10.8):
+// x0 = [X0; d0] with d0 the calibration's means on the three gyro biases (bit for bit those of
+// standstill_calibration on the same ride) and 0 on the accelerometer biases; P0 the given prior but for
+// the calibrated states, sigma_0^2 = N^2 / T + q T / 3 with the filters' q = 2.35e-11 (rad/s)^2/s (6.39e-5
+// rad/s; relative 1e-12) on their diagonal and 0 off it. The default file (no [calibration]) keeps [X0; 0]
+// and P0 exactly, and needs no ride; a calibrated file without one is refused.
+BOOST_AUTO_TEST_CASE(the_kalman_prior_starts_at_the_calibration) {
+  const VehicleParams& p = test::gsxr1000();
+  const obs::Augmentation six = io::load_augmentation(test::source_path("data/augmentation/kalman_imu_bias_calibrated.toml"));
+  const obs::Augmentation three = io::load_augmentation(test::source_path("data/augmentation/kalman_imu_bias.toml"));
+  const State X0 = obs::paper_initial_estimate(p, units::kph_to_mps(80.0));
+  const bridge::RideSensors ride{&imu_set(), imu_set().rate_hz, 77};
+  const Eigen::MatrixXd P0 = obs::augmented_prior_scale(p, six).cwiseAbs2().asDiagonal();
+  const bridge::KalmanPrior k = bridge::kalman_augmented_prior(six, imu_set(), X0, P0, &ride);
+  const bridge::StandstillCalibration c = bridge::standstill_calibration(six, imu_set(), ride);
+  BOOST_REQUIRE(c.states.size() == 3u);  // gyro_bias_x, _y, _z
+  BOOST_TEST((k.x0.head<ix::n>() - X0).cwiseAbs().maxCoeff() == 0.0);
+  Eigen::MatrixXd expected = P0;
+  for (std::size_t s = 0; s < c.states.size(); ++s) {
+    const Eigen::Index z = ix::n + c.states[s];
+    BOOST_TEST(k.x0(z) == c.mean(s));
+    BOOST_TEST(k.x0(z) != 0.0);
+    const double sigma0 = std::sqrt(2e-4 * 2e-4 / 10.0 + 2.35e-11 * 10.0 / 3.0);  // [rad/s] header of the file
+    BOOST_TEST(c.std(s) == sigma0, boost::test_tools::tolerance(1e-12));
+    expected.row(z).setZero();
+    expected.col(z).setZero();
+    expected(z, z) = c.std(s) * c.std(s);
+  }
+  for (int i = 0; i < six.size(); ++i)
+    if (!obs::is_gyro_bias(six.states[i].kind)) BOOST_TEST(k.x0(ix::n + i) == 0.0);
+  BOOST_TEST((k.P0 - expected).cwiseAbs().maxCoeff() == 0.0);
+  // The file's prior_std is the Kalman prior of its states (augmented_prior_scale): the zero-offset bounds.
+  for (int i = 0; i < six.size(); ++i)
+    BOOST_TEST(std::sqrt(P0(ix::n + i, ix::n + i)) == six.states[i].prior_std);
+  const Eigen::MatrixXd P3 = obs::augmented_prior_scale(p, three).cwiseAbs2().asDiagonal();
+  const bridge::KalmanPrior d = bridge::kalman_augmented_prior(three, imu_set(), X0, P3, nullptr);
+  BOOST_TEST(d.x0.tail(three.size()).cwiseAbs().maxCoeff() == 0.0);
+  BOOST_TEST((d.P0 - P3).cwiseAbs().maxCoeff() == 0.0);
+  BOOST_CHECK_THROW(bridge::kalman_augmented_prior(six, imu_set(), X0, P0, nullptr), std::invalid_argument);
+  BOOST_CHECK_THROW(bridge::kalman_augmented_prior(six, imu_set(), X0, P3, &ride), std::invalid_argument);
 }
 
 namespace {

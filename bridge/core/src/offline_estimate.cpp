@@ -231,12 +231,8 @@ EstimateSeries estimate_augmented(const VehicleParams& p, const GainFile& g, con
     s.disturbances = o.disturbances();
   } else if (on_grid) {
     obs::AugmentedDiscreteObserver o(d);
-    if (opt.calibration != nullptr) {  // the steady gain has no prior: only the means start d
-      Eigen::VectorXd d0 = Eigen::VectorXd::Zero(d.augmentation.size());  // k [unit_of(kind)]
-      for (std::size_t i = 0; i < opt.calibration->states.size(); ++i)
-        d0(opt.calibration->states[i]) = opt.calibration->mean(static_cast<Eigen::Index>(i));
-      o.set_disturbances(d0);
-    }
+    if (opt.calibration != nullptr)  // the steady gain has no prior: only the means start d
+      o.set_disturbances(calibrated_disturbances(*opt.calibration, d.augmentation.size()));
     step_over_log(o, p, log, s, held);
     s.disturbances = o.disturbances();
   } else {

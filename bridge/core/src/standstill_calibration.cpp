@@ -85,16 +85,40 @@ StandstillCalibration standstill_calibration(const obs::Augmentation& a, const S
   return calibrate_standstill(a, model, *r.set, y, r.rate_hz, T);
 }
 
-void apply_standstill_calibration(const obs::AugmentedDesign& d, const StandstillCalibration& c,
-                                  obs::AugmentedTimeVaryingObserver& ob) {
-  std::vector<int> z(c.states.size());                               // augmented index of each state
-  Eigen::VectorXd d0 = Eigen::VectorXd::Zero(d.augmentation.size());  // k [unit_of(kind)]
+Eigen::VectorXd calibrated_disturbances(const StandstillCalibration& c, int k) {
+  Eigen::VectorXd d0 = Eigen::VectorXd::Zero(k);  // k [unit_of(kind)]
   for (std::size_t s = 0; s < c.states.size(); ++s) {
-    z[s] = ix::n + c.states[s];
+    if (c.states[s] < 0 || c.states[s] >= k) throw std::invalid_argument("standstill calibration: a state outside the augmentation");
     d0(c.states[s]) = c.mean(static_cast<Eigen::Index>(s));
   }
-  ob.set_prior(obs::time_varying_prior_with(d, z, c.std));  // the design's P_0, these rows at std^2
-  ob.set_disturbances(d0);
+  return d0;
+}
+
+Eigen::MatrixXd calibrated_prior(const StandstillCalibration& c, const Eigen::MatrixXd& P0) {
+  std::vector<int> z(c.states.size());  // augmented index of each state
+  for (std::size_t s = 0; s < c.states.size(); ++s) z[s] = ix::n + c.states[s];
+  return obs::prior_with(P0, z, c.std);  // P0, these rows at std^2
+}
+
+void apply_standstill_calibration(const obs::AugmentedDesign& d, const StandstillCalibration& c,
+                                  obs::AugmentedTimeVaryingObserver& ob) {
+  ob.set_prior(calibrated_prior(c, obs::time_varying_prior(d)));
+  ob.set_disturbances(calibrated_disturbances(c, d.augmentation.size()));
+}
+
+KalmanPrior kalman_augmented_prior(const obs::Augmentation& a, const SensorSet& model, const State& X0,
+                                   const Eigen::MatrixXd& P0, const RideSensors* r) {
+  const int k = a.size();
+  if (P0.rows() != ix::n + k || P0.cols() != ix::n + k)
+    throw std::invalid_argument("Kalman prior: P0 is not (14 + k) x (14 + k) for augmentation '" + a.name + "'");
+  KalmanPrior p{Eigen::VectorXd::Zero(ix::n + k), P0};
+  p.x0.head<ix::n>() = X0;
+  if (!a.calibration.on()) return p;
+  if (r == nullptr) throw std::invalid_argument("Kalman prior: the standstill calibration needs the ride's sensor model");
+  const StandstillCalibration c = standstill_calibration(a, model, *r);  // docs/observer.md sec. 11.9, 10.8
+  p.x0.tail(k) = calibrated_disturbances(c, k);
+  p.P0 = calibrated_prior(c, P0);
+  return p;
 }
 
 }  // namespace moto::bridge

@@ -404,7 +404,7 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   // Recorded only: design_all reads these two itself (imu+aug's weights only when that setting runs).
   if (std::find(opt.settings.begin(), opt.settings.end(), Setting::imu_aug) != opt.settings.end())
     read_input(sh, input_key(in_imu_aug_weights), opt.imu_aug_weights, "imu+aug design weights");
-  read_input(sh, input_key(in_kalman_bias_augmentation), kalman_bias_augmentation_file, "Kalman bias augmentation");
+  read_input(sh, input_key(in_kalman_bias_augmentation), opt.kalman_bias_augmentation, "Kalman bias augmentation");
   design_all(sh.scenarios, opt, sh.paper_set, sh.imu_set, sh.paper_aug, sh.imu_aug, w, kalman_w, sh.designs,
              [&](const std::string& line) { sh.say(line); });
 

@@ -108,19 +108,26 @@ std::unique_ptr<obs::Observer> make_ukf(const ObserverInputs& in, std::string& d
 }
 /// The bias states of ekf+aug, ukf+aug, named from the augmentation loaded (kalman_aug_states).
 std::string kalman_aug_text(const VehicleDesigns& d) {
-  return ", plus random-walk states for " + kalman_aug_states(d) + " (" + kalman_bias_augmentation_file +
+  return ", plus random-walk states for " + kalman_aug_states(d) + " (" + d.kalman_aug_file +
          ": q = B^2 / T_B from the parts' bias instability, prior sigma the zero-offset bound; docs/observer.md sec. 10.8)";
+}
+/// The prior of ekf+aug, ukf+aug: [X0; 0] with P0_aug, and the file's standstill calibration on its gyro-bias
+/// states (docs/observer.md sec. 10.8, 11.9): the samples from the ride's sensor model, the prior std from
+/// the filters' own sensor set, never the ride's.
+bridge::KalmanPrior kalman_aug_prior(const ObserverInputs& in) {
+  const obs::AugmentedJourdainKalmanModel& m = *in.designs.kalman_aug;
+  return bridge::kalman_augmented_prior(m.augmentation(), m.base().sensors(), in.X0, in.designs.P0_aug, in.ride);
 }
 std::unique_ptr<obs::Observer> make_ekf_aug(const ObserverInputs& in, std::string& d) {
   d = std::string("extended Kalman filter") + kalman_text(in.designs) + kalman_aug_text(in.designs);
-  const Eigen::VectorXd x0 = (Eigen::VectorXd(in.designs.P0_aug.rows()) << in.X0, Eigen::VectorXd::Zero(in.designs.P0_aug.rows() - ix::n)).finished();
-  return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(in.designs.kalman_aug, x0, in.designs.P0_aug));
+  const bridge::KalmanPrior p = kalman_aug_prior(in);
+  return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(in.designs.kalman_aug, p.x0, p.P0));
 }
 std::unique_ptr<obs::Observer> make_ukf_aug(const ObserverInputs& in, std::string& d) {
   d = std::string("square-root unscented Kalman filter (alpha 1, beta 2, kappa 0)") + kalman_text(in.designs) +
       kalman_aug_text(in.designs);
-  const Eigen::VectorXd x0 = (Eigen::VectorXd(in.designs.P0_aug.rows()) << in.X0, Eigen::VectorXd::Zero(in.designs.P0_aug.rows() - ix::n)).finished();
-  return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman_aug, x0, in.designs.P0_aug));
+  const bridge::KalmanPrior p = kalman_aug_prior(in);
+  return std::make_unique<obs::UkfObserver>(obs::UnscentedKalmanFilter(in.designs.kalman_aug, p.x0, p.P0));
 }
 std::string augmented_text(const std::vector<obs::AugmentedDesign>& ds) {
   std::ostringstream rate;
@@ -155,7 +162,20 @@ std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::strin
 }  // namespace
 
 std::string kalman_aug_states(const VehicleDesigns& d) {
-  return obs::describe(d.kalman_aug->augmentation(), d.kalman_aug->base().sensors()).states;
+  const obs::AugmentationText t = obs::describe(d.kalman_aug->augmentation(), d.kalman_aug->base().sensors());
+  return t.states + t.calibration;
+}
+
+obs::Augmentation load_kalman_bias_augmentation(const std::string& path) {
+  const obs::Augmentation a = io::load_augmentation(path);
+  // What only the Luenberger runtimes have (docs/observer.md sec. 11.2, 11.7): refused, not dropped silently.
+  if (a.adaptation.on())
+    throw InputError(path, "adaptation",
+                     "the Kalman filters (ekf+aug, ukf+aug) have no adaptive process noise; allowed: a file without [adaptation]");
+  if (a.resistance_prior.on())
+    throw InputError(path, "disturbance.prior_rolling_resistance",
+                     "the Kalman filters (ekf+aug, ukf+aug) start every resistance at 0; allowed: no rolling-resistance prior");
+  return a;
 }
 
 namespace {
@@ -168,9 +188,11 @@ std::string find_data_file(const std::string& name, const std::string& what) {
   return *file.found;
 }
 
-/// The IMU schedule, the Kalman model and P0 of one vehicle (settings imu, ekf, ukf).
+/// The IMU schedule, the Kalman models and their priors of one vehicle (settings imu, ekf, ukf, ekf+aug,
+/// ukf+aug); `kalman_aug_file` the bias augmentation of ekf+aug, ukf+aug (SuiteOptions::kalman_bias_augmentation).
 void design_imu(VehicleDesigns& d, const VehicleParams& p, const SensorSet& imu_set, const std::vector<double>& grid,
-                const obs::DesignWeights& w, const obs::DesignWeights& kalman_w, const obs::DesignOptions& dopt) {
+                const obs::DesignWeights& w, const obs::DesignWeights& kalman_w, const obs::DesignOptions& dopt,
+                const std::string& kalman_aug_file) {
   d.schedule_imu = obs::design_schedule(p, ModelConfig{}, imu_set, grid, w, dopt);
   ModelConfig kalman_cfg;
   kalman_cfg.load_transfer = kalman_w.load_transfer;  // the Kalman weights file's [model] table
@@ -192,7 +214,8 @@ void design_imu(VehicleDesigns& d, const VehicleParams& p, const SensorSet& imu_
   }
   // ekf+aug, ukf+aug: the same model and noise plus the IMU biases, and the same prior rule with
   // each bias's zero-offset bound as its standard deviation (docs/observer.md sec. 10.8).
-  const obs::Augmentation aug = io::load_augmentation(find_data_file(kalman_bias_augmentation_file, "Kalman bias augmentation"));
+  const obs::Augmentation aug = load_kalman_bias_augmentation(find_data_file(kalman_aug_file, "Kalman bias augmentation"));
+  d.kalman_aug_file = kalman_aug_file;
   d.kalman_aug = std::make_shared<const obs::AugmentedJourdainKalmanModel>(p, kalman_cfg, imu_set, kalman_w, aug);
   d.P0_aug = obs::augmented_prior_scale(p, aug).cwiseAbs2().asDiagonal();
 }
@@ -291,7 +314,7 @@ void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOption
     if (d.schedule_paper.designs.empty()) {
       say("moto paper: designing the gain schedules for " + s.vehicle_file);
       d.schedule_paper = obs::design_schedule(s.nominal_vehicle, ModelConfig{}, paper_set, grid, w, dopt);
-      design_imu(d, s.nominal_vehicle, imu_set, grid, w, kalman_w, dopt);
+      design_imu(d, s.nominal_vehicle, imu_set, grid, w, kalman_w, dopt, opt.kalman_bias_augmentation);
       // Augmented schedules: the base designs discrete at the sensor rate (DesignOptions default).
       // Each on its model vehicle: the scenario's with the augmentation's resistance prior where the
       // vehicle file gives no f_r (sec. 11.7); the designs carry the prior only where it acted.
@@ -340,7 +363,8 @@ ImuSettingObservers::ImuSettingObservers(const std::vector<rider::Scenario>& sce
   std::map<std::string, VehicleDesigns> built;
   for (const auto& s : scenarios) {
     VehicleDesigns& d = built[s.vehicle_file];
-    if (d.schedule_imu.designs.empty()) design_imu(d, s.nominal_vehicle, imu_set, grid, w, kalman_w, dopt);
+    if (d.schedule_imu.designs.empty())  // the default bias model: no standstill calibration, so no ride is needed
+      design_imu(d, s.nominal_vehicle, imu_set, grid, w, kalman_w, dopt, SuiteOptions{}.kalman_bias_augmentation);
     if (fixed_gain) design_fixed_imu(d, s, imu_set, w, dopt);
   }
   for (auto& kv : built) designs_.emplace(kv.first, std::make_shared<const VehicleDesigns>(std::move(kv.second)));

@@ -34,10 +34,11 @@ struct VehicleDesigns {
   std::shared_ptr<const obs::KalmanModel> kalman_filter;
   Eigen::MatrixXd P0_filter;
   /// Settings ekf+aug, ukf+aug: the Kalman model with the IMU-bias states of
-  /// data/augmentation/kalman_imu_bias.toml and its (14 + k) x (14 + k) prior, diag(N^2, b_max^2)
-  /// (augmented_prior_scale, docs/observer.md sec. 10.8).
+  /// SuiteOptions::kalman_bias_augmentation and its (14 + k) x (14 + k) prior, diag(N^2, b_max^2)
+  /// (augmented_prior_scale, docs/observer.md sec. 10.8), before a standstill calibration of the run.
   std::shared_ptr<const obs::AugmentedJourdainKalmanModel> kalman_aug;
   Eigen::MatrixXd P0_aug;
+  std::string kalman_aug_file;  ///< its file as given (SuiteOptions::kalman_bias_augmentation), for the descriptions
   /// Settings paper+aug, imu+aug: discrete augmented designs at the sensor rate, one per schedule
   /// speed, corrected profile (docs/observer.md sec. 11).
   std::vector<obs::AugmentedDesign> aug_paper, aug_imu;
@@ -47,12 +48,10 @@ struct VehicleDesigns {
   VehicleParams aug_paper_vehicle, aug_imu_vehicle;
 };
 
-/// The augmentation of the settings ekf+aug, ukf+aug (the filters' physical bias model).
-constexpr const char* kalman_bias_augmentation_file = "data/augmentation/kalman_imu_bias.toml";
-
 /// The states of ekf+aug, ukf+aug in words: obs::describe of the bias augmentation the Kalman
 /// model loaded (VehicleDesigns::kalman_aug) on its sensor set, e.g. "the w_y, f_z biases and the
-/// longitudinal specific-force offset, f_x bias plus g times a static pitch".
+/// longitudinal specific-force offset, f_x bias plus g times a static pitch", followed by the
+/// standstill calibration's words when the file has one (obs::AugmentationText::calibration).
 std::string kalman_aug_states(const VehicleDesigns& d);
 
 /// Design speed key: the speed in mm/s.
@@ -79,7 +78,7 @@ enum InputFlag : unsigned {
   in_paper_augmentation = 1u << 4,
   in_imu_augmentation = 1u << 5,
   in_imu_aug_weights = 1u << 6,
-  in_kalman_bias_augmentation = 1u << 7,  ///< kalman_bias_augmentation_file (not an option)
+  in_kalman_bias_augmentation = 1u << 7,  ///< SuiteOptions::kalman_bias_augmentation (no campaign key)
 };
 /// The key of one flag: "paper_sensors", ..., "imu_aug_weights", "kalman_bias_augmentation".
 const char* input_key(InputFlag f);
@@ -106,7 +105,8 @@ std::vector<std::string> setting_names();
 /// default, docs/observer.md sec. 10.7) and the augmented schedules of the disturbance states
 /// paper_aug (paper set, weights `w`) and, when imu+aug is in opt.settings, imu_aug (IMU set,
 /// opt.imu_aug_weights; InputError if missing), and the Kalman model with the IMU-bias states
-/// (kalman_bias_augmentation_file, found upwards from the working directory); progress through `say`.
+/// (opt.kalman_bias_augmentation, found upwards from the working directory, load_kalman_bias_augmentation);
+/// progress through `say`.
 void design_all(const std::vector<rider::Scenario>& scenarios, const SuiteOptions& opt, const SensorSet& paper_set,
                 const SensorSet& imu_set, const obs::Augmentation& paper_aug, const obs::Augmentation& imu_aug,
                 const obs::DesignWeights& w, const obs::DesignWeights& kalman_w,

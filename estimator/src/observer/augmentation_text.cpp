@@ -69,16 +69,17 @@ AugmentationText describe(const Augmentation& a, const SensorSet& set) {
 
   AugmentationText t;
   t.states = join_and(parts);
+  if (a.calibration.on()) {  // the loader allows it only with prior_std
+    std::ostringstream c;
+    c << ", gyro biases from a " << a.calibration.standstill_s << " s standstill calibration before the ride (sec. 11.9)";
+    t.calibration = c.str();
+  }
   if (a.has_prior()) {  // the file's prior_std: the Kalman gain from P_0 (augmented_tv_observer.hpp)
     t.runtime = ", time-varying gain (Riccati recursion from the augmentation's prior_std, docs/observer.md sec. 11.1)";
     if (a.adaptation.on()) t.runtime += ", adaptive process noise (NIS window, docs/observer.md sec. 11.2)";
     if (a.adaptation.input_trigger()) t.runtime += ", steering-torque trigger (sec. 11.3)";
     if (a.adaptation.alarm_fall_time > 0.0) t.runtime += ", a slower fall after the first NIS alarm (sec. 11.6)";
-    if (a.calibration.on()) {  // the loader allows it only with prior_std
-      std::ostringstream c;
-      c << ", gyro biases from a " << a.calibration.standstill_s << " s standstill calibration before the ride (sec. 11.9)";
-      t.runtime += c.str();
-    }
+    t.runtime += t.calibration;
   }
   return t;
 }

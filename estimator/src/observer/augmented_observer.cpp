@@ -117,6 +117,11 @@ AugmentedScheduledObserver::AugmentedScheduledObserver(const std::vector<Augment
   speed_ = points_.front().speed;
 }
 
+void AugmentedScheduledObserver::set_disturbances(const Eigen::VectorXd& d) {
+  if (d.size() != d_.size()) throw std::invalid_argument("augmented schedule: set_disturbances needs one value per disturbance state");
+  d_ = d;
+}
+
 void AugmentedScheduledObserver::start(const SensorSample& s) { step(nullptr, s); }
 
 void AugmentedScheduledObserver::advance(const SensorSample& prev, const SensorSample& s, double dt) {

@@ -26,18 +26,21 @@ Eigen::MatrixXd time_varying_prior(const AugmentedDesign& d) {
   return sigma.cwiseAbs2().asDiagonal();
 }
 
-Eigen::MatrixXd time_varying_prior_with(const AugmentedDesign& d, const std::vector<int>& states, const Eigen::VectorXd& std) {
-  if (static_cast<Eigen::Index>(states.size()) != std.size())
-    throw std::invalid_argument("time_varying_prior_with: one std per state");
-  Eigen::MatrixXd P0 = time_varying_prior(d);
+Eigen::MatrixXd prior_with(Eigen::MatrixXd P0, const std::vector<int>& states, const Eigen::VectorXd& std) {
+  if (static_cast<Eigen::Index>(states.size()) != std.size() || P0.rows() != P0.cols())
+    throw std::invalid_argument("prior_with: one std per state and a square prior");
   for (std::size_t j = 0; j < states.size(); ++j) {
     const int s = states[j];
-    if (s < ix::n || s >= d.states()) throw std::invalid_argument("time_varying_prior_with: a disturbance state index");
+    if (s < ix::n || s >= P0.rows()) throw std::invalid_argument("prior_with: a disturbance state index");
     P0.row(s).setZero();
     P0.col(s).setZero();
     P0(s, s) = std(static_cast<Eigen::Index>(j)) * std(static_cast<Eigen::Index>(j));
   }
   return P0;
+}
+
+Eigen::MatrixXd time_varying_prior_with(const AugmentedDesign& d, const std::vector<int>& states, const Eigen::VectorXd& std) {
+  return prior_with(time_varying_prior(d), states, std);
 }
 
 double chi_square_upper(double dof, double z) {

@@ -250,7 +250,11 @@ void AugmentedJourdainKalmanModel::continuous(const Eigen::VectorXd& x, const Ei
 Eigen::VectorXd augmented_prior_scale(const VehicleParams& p, const Augmentation& aug) {
   Eigen::VectorXd s(ix::n + aug.size());
   s.head<ix::n>() = nominal_state_scale(p);
-  for (int i = 0; i < aug.size(); ++i) s(ix::n + i) = nominal_scale(aug.states[static_cast<std::size_t>(i)].kind);
+  const bool given = aug.has_prior();  // the file's own prior_std (every state), else the kind's bound (header)
+  for (int i = 0; i < aug.size(); ++i) {
+    const DisturbanceSpec& d = aug.states[static_cast<std::size_t>(i)];
+    s(ix::n + i) = given ? d.prior_std : nominal_scale(d.kind);
+  }
   return s;
 }
 

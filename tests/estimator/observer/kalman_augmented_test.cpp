@@ -29,6 +29,13 @@ const obs::Augmentation& bias_aug() {  // the filters' IMU-bias augmentation (3 
   static const obs::Augmentation a = io::load_augmentation(test::source_path("data/augmentation/kalman_imu_bias.toml"));
   return a;
 }
+/// The opt-in six-bias file with the standstill calibration (docs/observer.md sec. 10.8): its noise model
+/// and prior here; the calibration is the run's (standstill_calibration_test, ekf_vs_schedule_test).
+const obs::Augmentation& calibrated_aug() {
+  static const obs::Augmentation a =
+      io::load_augmentation(test::source_path("data/augmentation/kalman_imu_bias_calibrated.toml"));
+  return a;
+}
 const obs::Augmentation& imu_aug() {  // the Luenberger one, with the resistances (dense path)
   static const obs::Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
   return a;
@@ -234,11 +241,11 @@ namespace {
 /// NEES of the 14 states (their block of P, as the run loop's) at every sample; on_sample(filter,
 /// x_true) after each update.
 template <class Filter>
-test::ConsistencyResult run_augmented(const obs::DesignWeights& w, const Eigen::MatrixXd& P0, double speed,
-                                      double seconds, std::uint64_t seed, const Eigen::VectorXd* bias,
+test::ConsistencyResult run_augmented(const obs::Augmentation& a, const obs::DesignWeights& w, const Eigen::MatrixXd& P0,
+                                      double speed, double seconds, std::uint64_t seed, const Eigen::VectorXd* bias,
                                       const std::function<void(const Filter&, const Eigen::VectorXd&)>& on_sample = {}) {
-  const auto m = model(bias_aug(), w);
-  const int k = bias_aug().size();
+  const auto m = model(a, w);
+  const int k = a.size();
   const Equilibrium eq = straight_running_equilibrium(test::gsxr1000(), ModelConfig{}, speed);
   test::Normal rng(seed);
   const Eigen::VectorXd x_star = with_zero_disturbances(eq.X, k);
@@ -266,15 +273,15 @@ test::ConsistencyResult run_augmented(const obs::DesignWeights& w, const Eigen::
 
 /// The consistency runs' prior: a tenth of a nominal excursion per state (kalman_fixtures.hpp),
 /// the biases' included (0.01 m/s^2, 1e-3 rad/s).
-Eigen::MatrixXd consistency_prior() {
-  return (0.1 * obs::augmented_prior_scale(test::gsxr1000(), bias_aug())).cwiseAbs2().asDiagonal();
+Eigen::MatrixXd consistency_prior(const obs::Augmentation& a) {
+  return (0.1 * obs::augmented_prior_scale(test::gsxr1000(), a)).cwiseAbs2().asDiagonal();
 }
 
 /// The plants' IMU biases (data/sensors/imu.toml) in the augmentation's order.
-Eigen::VectorXd imu_biases() {
-  Eigen::VectorXd b(bias_aug().size());
+Eigen::VectorXd imu_biases(const obs::Augmentation& a) {
+  Eigen::VectorXd b(a.size());
   for (int i = 0; i < b.size(); ++i) {
-    const int row = obs::disturbance_channel(test::imu_set(), bias_aug().states[static_cast<std::size_t>(i)].kind);
+    const int row = obs::disturbance_channel(test::imu_set(), a.states[static_cast<std::size_t>(i)].kind);
     b(i) = test::imu_set().channels[static_cast<std::size_t>(row)].bias;
   }
   return b;
@@ -286,28 +293,31 @@ Eigen::VectorXd imu_biases() {
 // the suite's noise model (kalman.toml, the bias file's q) and prior (P0 = diag(N^2), bias sigma
 // 0.1 m/s^2 / 0.01 rad/s): after 20 s every bias estimate is within 3 sigma of the injected value,
 // and the longitudinal, vertical and pitch biases, which nothing else in the model can explain at
-// straight running, are resolved: sigma below a third of the bias itself.
+// straight running, are resolved: sigma below a third of the bias itself. The opt-in six-bias file
+// (its prior, no calibration: the lateral biases from the ride alone) the same, with the same seed.
 template <class Filter>
-void check_injected_bias() {
-  const Eigen::VectorXd b = imu_biases();
-  const Eigen::MatrixXd P0 = obs::augmented_prior_scale(test::gsxr1000(), bias_aug()).cwiseAbs2().asDiagonal();
+void check_injected_bias(const obs::Augmentation& a) {
+  const Eigen::VectorXd b = imu_biases(a);
+  const Eigen::MatrixXd P0 = obs::augmented_prior_scale(test::gsxr1000(), a).cwiseAbs2().asDiagonal();
   Eigen::VectorXd d_hat, sigma;
-  run_augmented<Filter>(kalman_weights(), P0, units::kph_to_mps(80.0), 20.0, 41, &b,
+  run_augmented<Filter>(a, kalman_weights(), P0, units::kph_to_mps(80.0), 20.0, 41, &b,
                         [&](const Filter& f, const Eigen::VectorXd&) {
                           d_hat = f.estimate().tail(b.size());
                           sigma = f.covariance().diagonal().tail(b.size()).cwiseSqrt();
                         });
   for (int i = 0; i < b.size(); ++i) {
-    const obs::Disturbance kind = bias_aug().states[static_cast<std::size_t>(i)].kind;
-    BOOST_TEST_MESSAGE(obs::to_string(kind) << ": injected " << b(i) << ", estimate " << d_hat(i) << " +- " << sigma(i));
+    const obs::Disturbance kind = a.states[static_cast<std::size_t>(i)].kind;
+    BOOST_TEST_MESSAGE(a.name << " " << obs::to_string(kind) << ": injected " << b(i) << ", estimate " << d_hat(i) << " +- " << sigma(i));
     BOOST_CHECK_LE(std::abs(d_hat(i) - b(i)), 3.0 * sigma(i));
     if (kind == obs::Disturbance::accel_bias_x || kind == obs::Disturbance::accel_bias_z ||
         kind == obs::Disturbance::gyro_bias_y)
       BOOST_CHECK_LE(sigma(i), std::abs(b(i)) / 3.0);
   }
 }
-BOOST_AUTO_TEST_CASE(ekf_estimates_an_injected_constant_bias) { check_injected_bias<Ekf>(); }
-BOOST_AUTO_TEST_CASE(ukf_estimates_an_injected_constant_bias) { check_injected_bias<Ukf>(); }
+BOOST_AUTO_TEST_CASE(ekf_estimates_an_injected_constant_bias) { check_injected_bias<Ekf>(bias_aug()); }
+BOOST_AUTO_TEST_CASE(ukf_estimates_an_injected_constant_bias) { check_injected_bias<Ukf>(bias_aug()); }
+BOOST_AUTO_TEST_CASE(ekf_estimates_injected_biases_of_the_six_bias_file) { check_injected_bias<Ekf>(calibrated_aug()); }
+BOOST_AUTO_TEST_CASE(ukf_estimates_injected_biases_of_the_six_bias_file) { check_injected_bias<Ukf>(calibrated_aug()); }
 
 // 30 s of the noisy augmented plant at 80 km/h (6000 samples): P symmetric and, in nominal units,
 // positive definite (smallest eigenvalue > 0) at every sample, for both filters.
@@ -317,7 +327,7 @@ void check_spd_long_run() {
   const Eigen::MatrixXd Ninv = N.cwiseInverse().asDiagonal();
   double asym = 0.0, min_eig = 1e300;
   const test::ConsistencyResult r = run_augmented<Filter>(
-      test::consistency_weights(), consistency_prior(), units::kph_to_mps(80.0), 30.0, 51, nullptr,
+      bias_aug(), test::consistency_weights(), consistency_prior(bias_aug()), units::kph_to_mps(80.0), 30.0, 51, nullptr,
       [&](const Filter& f, const Eigen::VectorXd&) {
         const Eigen::MatrixXd P = f.covariance();
         asym = std::max(asym, (P - P.transpose()).cwiseAbs().maxCoeff() / P.cwiseAbs().maxCoeff());
@@ -340,19 +350,20 @@ BOOST_AUTO_TEST_CASE(ukf_covariance_spd_over_a_long_noisy_run) { check_spd_long_
 //  - the biases: their errors barely change over a run (q is a drift of 5e-4 m/s^2 per 100 s), so
 //    a run holds one draw of their NEES, not thousands: the end-of-run bias NEES e_b^T P_b^-1 e_b
 //    summed over the runs (independent seeds) ~ chi2(3 runs), inside its two-sided 95 % band.
-// A fraction test over the full 18-state NEES would count that one persistent draw 2000 times.
+// A fraction test over the full 17-state NEES would count that one persistent draw 2000 times.
+// The opt-in six-bias file the same (its q, prior and the same seeds; chi2(18) for its biases).
 template <class Filter>
-void check_augmented_consistency(std::uint64_t seed, const std::vector<double>& speeds_kph) {
-  const int k = bias_aug().size();
+void check_augmented_consistency(const obs::Augmentation& a, std::uint64_t seed, const std::vector<double>& speeds_kph) {
+  const int k = a.size();
   double bias_nees = 0.0;
   for (std::size_t i = 0; i < speeds_kph.size(); ++i) {
     double e_b = 0.0;
     const test::ConsistencyResult r = run_augmented<Filter>(
-        test::consistency_weights(), consistency_prior(), units::kph_to_mps(speeds_kph[i]), 10.0, seed + i, nullptr,
+        a, test::consistency_weights(), consistency_prior(a), units::kph_to_mps(speeds_kph[i]), 10.0, seed + i, nullptr,
         [&](const Filter& f, const Eigen::VectorXd& x) {
           e_b = obs::nees(f.estimate().tail(k), x.tail(k), f.covariance().bottomRightCorner(k, k));
         });
-    BOOST_TEST_MESSAGE(speeds_kph[i] << " km/h: NEES mean " << r.mean_nees << " (14 states), inside 95 % band "
+    BOOST_TEST_MESSAGE(a.name << " " << speeds_kph[i] << " km/h: NEES mean " << r.mean_nees << " (14 states), inside 95 % band "
                                      << r.fraction() << "; end-of-run bias NEES " << e_b << " (dof " << k << ")");
     BOOST_CHECK_GE(r.fraction(), 0.90);
     bias_nees += e_b;
@@ -363,8 +374,14 @@ void check_augmented_consistency(std::uint64_t seed, const std::vector<double>& 
                                                        << "] (dof " << dof << ")");
   BOOST_CHECK(bias_nees >= band.lo && bias_nees <= band.hi);
 }
-BOOST_AUTO_TEST_CASE(ekf_consistent_with_augmentation) { check_augmented_consistency<Ekf>(61, {50.0, 80.0, 100.0}); }
-BOOST_AUTO_TEST_CASE(ukf_consistent_with_augmentation) { check_augmented_consistency<Ukf>(62, {50.0, 80.0, 100.0}); }
+BOOST_AUTO_TEST_CASE(ekf_consistent_with_augmentation) { check_augmented_consistency<Ekf>(bias_aug(), 61, {50.0, 80.0, 100.0}); }
+BOOST_AUTO_TEST_CASE(ukf_consistent_with_augmentation) { check_augmented_consistency<Ukf>(bias_aug(), 62, {50.0, 80.0, 100.0}); }
+BOOST_AUTO_TEST_CASE(ekf_consistent_with_the_six_bias_file) {
+  check_augmented_consistency<Ekf>(calibrated_aug(), 61, {50.0, 80.0, 100.0});
+}
+BOOST_AUTO_TEST_CASE(ukf_consistent_with_the_six_bias_file) {
+  check_augmented_consistency<Ukf>(calibrated_aug(), 62, {50.0, 80.0, 100.0});
+}
 
 // The runtime observer: 14-state estimate and covariance block, the disturbances apart, and
 // reset() keeping the disturbance prior.

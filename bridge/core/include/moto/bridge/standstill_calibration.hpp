@@ -26,6 +26,7 @@
 
 #include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/sensors.hpp"
+#include "moto/estimator/state.hpp"
 
 namespace moto::obs {
 class AugmentedTimeVaryingObserver;
@@ -75,10 +76,31 @@ StandstillCalibration calibrate_standstill(const obs::Augmentation& a, const Sen
 /// no channel in either set.
 StandstillCalibration standstill_calibration(const obs::Augmentation& a, const SensorSet& model, const RideSensors& r);
 
-/// Starts ob at the calibration: its disturbance estimates d (0 but the calibrated states: b_hat) and
-/// its prior time_varying_prior(d) with the calibrated states' variances sigma_0^2 (rows and columns
-/// otherwise zero for them). d is the first of ob's designs.
+/// The calibration's disturbance start of an augmentation of k states: d0 (k [unit_of(kind)]) b_hat on
+/// the calibrated states, 0 on the others. Every start below takes its means from here. Throws
+/// std::invalid_argument if a calibrated state is not below k.
+Eigen::VectorXd calibrated_disturbances(const StandstillCalibration& c, int k);
+
+/// The calibration applied to an augmented estimator's prior P0 ((14 + k) x (14 + k) [state unit^2]):
+/// the calibrated states' rows and columns zero but their variances sigma_0^2 (obs::prior_with).
+Eigen::MatrixXd calibrated_prior(const StandstillCalibration& c, const Eigen::MatrixXd& P0);
+
+/// Starts ob at the calibration: its disturbance estimates d (calibrated_disturbances) and its prior
+/// calibrated_prior(time_varying_prior(d)). d is the first of ob's designs.
 void apply_standstill_calibration(const obs::AugmentedDesign& d, const StandstillCalibration& c,
                                   obs::AugmentedTimeVaryingObserver& ob);
+
+/// The prior of a Kalman filter on the augmented model of `a` (ekf+aug, ukf+aug; docs/observer.md sec.
+/// 10.8): x0 = [X0; 0] and P0 ((14 + k) x (14 + k) [state unit^2], the filters' augmented_prior_scale
+/// squared), and, when a.calibration is on, the calibration's start on them (calibrated_disturbances,
+/// calibrated_prior): samples from the ride's sensor model r, the prior std from `model`, the filters'
+/// own sensor set (standstill_calibration). Throws std::invalid_argument for a P0 of another size than
+/// 14 + k, or, with the calibration on, for a null r or as standstill_calibration.
+struct KalmanPrior {
+  Eigen::VectorXd x0;  ///< 14 + k [state units]
+  Eigen::MatrixXd P0;  ///< (14 + k) x (14 + k) [state unit^2]
+};
+KalmanPrior kalman_augmented_prior(const obs::Augmentation& a, const SensorSet& model, const State& X0,
+                                   const Eigen::MatrixXd& P0, const RideSensors* r);
 
 }  // namespace moto::bridge

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "moto/bridge/metrics.hpp"
+#include "moto/estimator/observer/augmentation.hpp"
 #include "moto/rider/scenario.hpp"
 #include "moto/runs/run_record.hpp"
 
@@ -62,6 +63,10 @@ struct SuiteOptions {
   /// Design weights of setting imu+aug (its v_x weight, docs/observer.md sec. 11); read only when
   /// imu+aug is in `settings`, a relative path found upwards from the working directory.
   std::string imu_aug_weights = "data/weights/imu_aug.toml";
+  /// The IMU-bias states of settings ekf+aug, ukf+aug (the filters' physical bias model, docs/observer.md
+  /// sec. 10.8); the opt-in kalman_imu_bias_calibrated.toml adds the lateral biases with the standstill
+  /// gyro calibration (sec. 11.9). A relative path is found upwards from the working directory.
+  std::string kalman_bias_augmentation = "data/augmentation/kalman_imu_bias.toml";
   std::vector<double> schedule_speeds_kph{30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130};
   std::uint64_t seed = 20241010;  ///< base seed of the IMU noise (per run: seed_from_label)
   bool figures = true;            ///< gnuplot PNGs (gnuplot must be installed)
@@ -69,6 +74,12 @@ struct SuiteOptions {
   std::vector<Setting> settings = paper_settings();  ///< observer settings of every run, in this order
   Report report = Report::paper;
 };
+
+/// The bias augmentation of settings ekf+aug, ukf+aug from `path` (SuiteOptions::kalman_bias_augmentation):
+/// io::load_augmentation, refusing what the Kalman filters do not run (docs/observer.md sec. 10.8): an
+/// [adaptation] table and a rolling-resistance prior (InputError naming the file and the key). A
+/// [calibration] is run (sec. 11.9): the filters' gyro-bias states start at the standstill means.
+obs::Augmentation load_kalman_bias_augmentation(const std::string& path);
 
 /// The scenario's paper claim evaluated on one run (bridge/suite/src/report_claims.cpp): the
 /// verdict, the measured figure in the unit a reader compares with the claim, and the report's
@@ -86,8 +97,8 @@ struct ClaimResult {
 };
 
 /// An input file the suite read (SuiteResult::inputs, RunSummary::inputs; metrics.json "inputs",
-/// report.md): `key` the SuiteOptions field that selects it (the campaign's inputs key), or
-/// "kalman_bias_augmentation" for the fixed bias model of ekf+aug, ukf+aug; `file` the path as
+/// report.md): `key` the SuiteOptions field that selects it (the campaign's inputs key; campaigns
+/// have none for "kalman_bias_augmentation", the bias model of ekf+aug, ukf+aug); `file` the path as
 /// given; `fnv1a64` the FNV-1a 64 hash of its bytes (io::content_hash, 16 hex digits), so that a
 /// reader can tell which content a figure came from.
 struct InputFile {

@@ -46,7 +46,8 @@ struct DisturbanceSpec {
   double time_constant = 0.0;   ///< [s] tau of the Gauss-Markov process; 0 = random walk
   double process_weight = 0.0;  ///< [unit^2/s] q, intensity of w (> 0)
   /// [unit] standard deviation of d at the first sample for the time-varying (Kalman) runtime
-  /// (augmented_tv_observer.hpp); 0 = not given: the steady-state gain (docs/observer.md sec. 11.1).
+  /// (augmented_tv_observer.hpp); 0 = not given: the steady-state gain (docs/observer.md sec. 11.1). The
+  /// Kalman filters' prior takes it too when given (augmented_prior_scale, sec. 10.8).
   double prior_std = 0.0;
 };
 

@@ -19,9 +19,11 @@ struct AugmentationText {
   std::string states;
   /// "" without prior_std (the steady-state gain); else ", time-varying gain (...)" followed by
   /// ", adaptive process noise (...)" when adaptation.on() and ", steering-torque trigger (...)"
-  /// when adaptation.input_trigger() (docs/observer.md sec. 11.1 to 11.3), and ", gyro biases from a T s
-  /// standstill calibration before the ride (sec. 11.9)" when calibration.on().
+  /// when adaptation.input_trigger() (docs/observer.md sec. 11.1 to 11.3), and `calibration` last.
   std::string runtime;
+  /// ", gyro biases from a T s standstill calibration before the ride (sec. 11.9)" when calibration.on(),
+  /// else "" (also said by the Kalman filters on such a file, docs/observer.md sec. 10.8).
+  std::string calibration;
 };
 
 /// The description of `a` on the sensor set `set` it is designed for (any file the loader accepts;

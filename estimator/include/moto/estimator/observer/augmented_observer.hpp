@@ -89,6 +89,9 @@ class AugmentedScheduledObserver final : public Observer, public DisturbanceStat
   SampleUse sample_use() const override { return SampleUse::current; }
   const DisturbanceStates* disturbance_states() const override { return this; }
   Eigen::VectorXd disturbances() const override { return d_; }
+  /// Sets the disturbance prior d (k entries, units of the augmentation; kept by reset), e.g. a
+  /// standstill calibration's means (docs/observer.md sec. 11.9). Throws std::invalid_argument for another size.
+  void set_disturbances(const Eigen::VectorXd& d);
   const Augmentation& augmentation() const override { return aug_; }
 
  private:

@@ -90,9 +90,14 @@ namespace moto::obs {
 /// Throws std::invalid_argument if the augmentation has no prior_std (Augmentation::has_prior()).
 Eigen::MatrixXd time_varying_prior(const AugmentedDesign& d);
 
-/// time_varying_prior(d) with the states `states` (augmented indices in [14, n)) given the variances
-/// std^2 and no covariance to any other state: the prior a standstill calibration sets (docs/observer.md
-/// sec. 11.9).
+/// P0 (n x n [state unit^2], an augmented estimator's prior) with the states `states` (augmented indices in
+/// [14, n)) given the variances std^2 (std: states.size() [state unit]) and no covariance to any other
+/// state: the prior a standstill calibration sets (docs/observer.md sec. 11.9), for the time-varying gain
+/// (time_varying_prior_with) and the Kalman filters (sec. 10.8) alike. Throws std::invalid_argument for a
+/// size mismatch or an index outside [14, n).
+Eigen::MatrixXd prior_with(Eigen::MatrixXd P0, const std::vector<int>& states, const Eigen::VectorXd& std);
+
+/// prior_with(time_varying_prior(d), states, std).
 Eigen::MatrixXd time_varying_prior_with(const AugmentedDesign& d, const std::vector<int>& states, const Eigen::VectorXd& std);
 
 /// Kept (not decoupled, d.observability.decoupled) state indices of d, ascending: r entries in [0, n),

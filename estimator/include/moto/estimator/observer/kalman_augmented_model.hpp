@@ -87,8 +87,9 @@ class AugmentedJourdainKalmanModel final : public KalmanModel {
 };
 
 /// Prior standard deviations of the augmented filters [state units]: nominal_state_scale(p) for the
-/// 14 states (the suite's P0 = diag(N^2), docs/observer.md sec. 10.7) followed by nominal_scale(kind)
-/// of each disturbance (augmentation.hpp: 100 N, 0.01 rad/s, 0.1 m/s^2, 0.01), the data-sheet bound
+/// 14 states (the suite's P0 = diag(N^2), docs/observer.md sec. 10.7) followed, per disturbance, by the
+/// file's prior_std when it gives one (Augmentation::has_prior(): every state has one), else
+/// nominal_scale(kind) (augmentation.hpp: 100 N, 0.01 rad/s, 0.1 m/s^2, 0.01), the data-sheet bound
 /// of an automotive MEMS part's zero offset as one standard deviation (docs/observer.md sec. 10.8).
 Eigen::VectorXd augmented_prior_scale(const VehicleParams& p, const Augmentation& aug);
 
