@@ -122,7 +122,9 @@ std::unique_ptr<obs::Observer> make_imu_aug(const VehicleParams& p, const State&
 std::unique_ptr<obs::Observer> make_imu_aug_calibrated(const VehicleParams& p, const State&, const bridge::RideSensors& ride) {
   std::unique_ptr<obs::AugmentedScheduledObserver> o = imu_aug_schedule(p);
   const bridge::StandstillCalibration c = bridge::standstill_calibration(o->augmentation(), imu_set(), ride);
-  o->set_disturbances(bridge::calibrated_disturbances(c, o->augmentation().size()));
+  const Eigen::VectorXd d0 = bridge::calibrated_disturbances(c, o->augmentation().size());
+  o->set_disturbances(d0);
+  BOOST_REQUIRE(o->disturbances() == d0);  // the start this reference is about
   return o;
 }
 /// The suite's `ekf` (kalman.toml, P0 = diag(N^2)).

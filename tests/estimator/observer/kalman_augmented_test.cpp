@@ -16,6 +16,7 @@
 #include "moto/estimator/linear/observability.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
 #include "moto/estimator/observer/kalman_augmented_model.hpp"
+#include "moto/estimator/observer/observability_report.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/weights_loader.hpp"
 
@@ -94,6 +95,24 @@ BOOST_AUTO_TEST_CASE(augmented_model_linearizes_to_the_augmented_pair) {
     BOOST_CHECK_LE(e_phi, 1e-11);
     BOOST_CHECK_LE(e_qd, 1e-8);
   }
+}
+
+// The filters' prior std per disturbance (augmented_prior_scale): a file's prior_std when every state has
+// one (imu_aug.toml: 30 N, 0.01 rad/s, 0.1 and 0.11 m/s^2, where the kinds' bounds are 100 N, 0.01 rad/s
+// and 0.1 m/s^2), else the kind's nominal scale (kalman_imu_bias.toml); the 14 states' part the same.
+BOOST_AUTO_TEST_CASE(augmented_prior_takes_the_files_prior_std) {
+  const VehicleParams& p = test::gsxr1000();
+  for (const obs::Augmentation* a : {&bias_aug(), &imu_aug()}) {
+    const Eigen::VectorXd s = obs::augmented_prior_scale(p, *a);
+    BOOST_REQUIRE_EQUAL(s.size(), ix::n + a->size());
+    BOOST_TEST((s.head<ix::n>() - obs::nominal_state_scale(p)).cwiseAbs().maxCoeff() == 0.0);
+    for (int i = 0; i < a->size(); ++i) {
+      const obs::DisturbanceSpec& d = a->states[static_cast<std::size_t>(i)];
+      BOOST_TEST(s(ix::n + i) == (a->has_prior() ? d.prior_std : obs::nominal_scale(d.kind)), a->name << " " << i);
+    }
+  }
+  BOOST_REQUIRE(imu_aug().has_prior() && !bias_aug().has_prior());
+  BOOST_TEST(imu_aug().states.front().prior_std != obs::nominal_scale(imu_aug().states.front().kind));  // the case tells them apart
 }
 
 namespace {
