@@ -14,7 +14,8 @@
 # the mismatch and Limitations has the plant's bullet (report_claims.cpp, report.cpp; docs/observer.md
 # sec. 11.7); PAPER_AUG has no prior, so case 3 has neither.
 # In every case, ekf+aug's and ukf+aug's observer strings (metrics.json) and report.md's sentence on
-# them name the IMU channel of each disturbance kind data/augmentation/kalman_imu_bias.toml lists
+# them name the IMU channel of each disturbance kind their default bias file
+# (data/augmentation/kalman_imu_bias_calibrated.toml, SuiteOptions::kalman_bias_augmentation) lists
 # (read from the file here: accel_bias_<a> acts on f_<a>, gyro_bias_<a> on w_<a>), by obs::describe
 # of the augmentation the filters' model loaded.
 # Usage: cmake -DMOTO=<moto> -DOUT=<scratch dir> -DAUG=<augmentation file> -DPAPER_AUG=<paper-set
@@ -29,20 +30,21 @@ set(expect_given "those of `${AUG}` (front and rear resistances, the w_x, w_y, w
 set(expect_paper "${expect_default}")
 set(adaptive "adaptive process noise")
 # The channels of the Kalman bias file's kinds, "the <channels> biases" in describe's words.
-file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/../../data/augmentation/kalman_imu_bias.toml" kinds REGEX "^kind *= *\"")
+set(kalman_file kalman_imu_bias_calibrated.toml)
+file(STRINGS "${CMAKE_CURRENT_LIST_DIR}/../../data/augmentation/${kalman_file}" kinds REGEX "^kind *= *\"")
 set(kalman_channels "")
 foreach(line IN LISTS kinds)
   string(REGEX REPLACE "^kind *= *\"([a-z]+)_bias_([xyz])\".*" "\\1 \\2" kind "${line}")
   string(REPLACE "accel " "f_" kind "${kind}")
   string(REPLACE "gyro " "w_" kind "${kind}")
   if(NOT kind MATCHES "^[fw]_[xyz]$")
-    message(FATAL_ERROR "kalman_imu_bias.toml: '${line}' is not an IMU bias kind this test reads")
+    message(FATAL_ERROR "${kalman_file}: '${line}' is not an IMU bias kind this test reads")
   endif()
   list(APPEND kalman_channels "${kind}")
 endforeach()
 list(LENGTH kalman_channels n_kalman)
 if(n_kalman LESS 1)
-  message(FATAL_ERROR "kalman_imu_bias.toml: no disturbance kind read")
+  message(FATAL_ERROR "${kalman_file}: no disturbance kind read")
 endif()
 set(extra_default "")
 set(extra_given --imu-augmentation "${AUG}")
@@ -64,7 +66,7 @@ foreach(case default given paper)
     foreach(ch IN LISTS kalman_channels)
       string(FIND "${text}" "${ch}" at_ch)
       if(at_ch EQUAL -1 OR text STREQUAL "")
-        message(FATAL_ERROR "${case}: the Kalman bias text '${text}' does not name ${ch} (a kind of kalman_imu_bias.toml)")
+        message(FATAL_ERROR "${case}: the Kalman bias text '${text}' does not name ${ch} (a kind of ${kalman_file})")
       endif()
     endforeach()
   endforeach()

@@ -5,9 +5,12 @@
 // both fed the same IMU stream (one seeded realisation for both): the suite's (noise and bias),
 // the biases alone, the noise alone (the first three cases below: the plain EKF, whose
 // longitudinal channel is left out on streams with biases). Then the must itself: the EKF with the
-// IMU-bias states of data/augmentation/kalman_imu_bias.toml (the suite's ekf+aug) on every state,
-// the longitudinal channel included, against the schedule (suite's stream, biases alone) and,
-// like for like, against the steady augmented Luenberger schedule (docs/observer.md sec. 10.8).
+// six IMU-bias states and the standstill gyro calibration of
+// data/augmentation/kalman_imu_bias_calibrated.toml (the suite's ekf+aug) on every state, the
+// longitudinal channel included, against the schedule (suite's stream, biases alone) and, like for
+// like, against the steady augmented Luenberger schedule, as it starts (gyro biases at 0) and started
+// at the same standstill means (docs/observer.md sec. 10.8); last the three-bias file without a
+// calibration (data/augmentation/kalman_imu_bias.toml, ekf+aug before), as measured.
 //
 // Static error of state i: the mean of e_k = X_hat_k - X_k over the scenario's final window
 // (bridge::run_estimation). "No worse", per state (psi left out: undetectable, open loop in both):
@@ -146,9 +149,9 @@ Maker make_ekf_aug(const char* file) {
     return std::make_unique<obs::EkfObserver>(obs::ExtendedKalmanFilter(model, prior.x0, prior.P0));
   };
 }
-const char* const kBiasFile = "data/augmentation/kalman_imu_bias.toml";  // the suite's default
-/// The opt-in six biases with the standstill calibration (docs/observer.md sec. 10.8, the criterion's candidate).
+/// The suite's default: six biases with the standstill calibration (docs/observer.md sec. 10.8).
 const char* const kCalibratedFile = "data/augmentation/kalman_imu_bias_calibrated.toml";
+const char* const kBiasFile = "data/augmentation/kalman_imu_bias.toml";  // three biases, no calibration
 
 /// The plant run of a design-speed scenario on `matched` (deterministic: computed once per test program).
 const runs::RunRecord& matched_run(const rider::Scenario& s) {
@@ -244,55 +247,59 @@ BOOST_AUTO_TEST_CASE(without_biases_every_state_is_no_worse) {
   compare_at_design_speeds(imu, {});
 }
 
-// The must itself: the EKF with the IMU-bias states (the suite's ekf+aug) against the scheduled
-// observer on the suite's stream (noise and bias): every state but psi, the longitudinal channel
-// included, and the norm.
+// The must itself: the EKF with the IMU-bias states (the suite's ekf+aug: six biases, the standstill
+// gyro calibration) against the scheduled observer on the suite's stream (noise and bias): every state
+// but psi, the longitudinal channel included, and the norm.
 BOOST_AUTO_TEST_CASE(ekf_with_bias_states_no_worse_than_the_schedule_on_matched) {
-  compare_at_design_speeds(imu_set(), make_schedule, make_ekf_aug(kBiasFile), "schedule / EKF+aug", {});
+  compare_at_design_speeds(imu_set(), make_schedule, make_ekf_aug(kCalibratedFile), "schedule / EKF+aug", {});
 }
 
 // The same with the biases alone (white noise off): the deterministic bias response, allowance
-// only the window's ripple.
+// only the window's ripple (the calibration's means are then the gyro biases themselves).
 BOOST_AUTO_TEST_CASE(ekf_with_bias_states_bias_response_no_worse_than_the_schedule) {
   SensorSet imu = imu_set();
   for (ChannelSpec& c : imu.channels) c.noise_density = 0.0;
-  compare_at_design_speeds(imu, make_schedule, make_ekf_aug(kBiasFile), "schedule / EKF+aug (bias only)", {});
+  compare_at_design_speeds(imu, make_schedule, make_ekf_aug(kCalibratedFile), "schedule / EKF+aug (bias only)", {});
 }
 
-// Like for like: the EKF with bias states against the augmented scheduled Luenberger observer
-// (the steady one of imu_aug.toml on default.toml) on the suite's stream. With imu_aug.toml's
-// accel_bias_y weight 5e-3 (m/s^2)^2/s (docs/observer.md sec. 11.11; with the 1e-6 before it the EKF was
-// no worse on every state) the augmented schedule settles the lateral accelerometer bias and the EKF is
-// no longer no worse: measured beyond the allowance on phi (-2.84 / -3.34 / -5.02 against -1.98 / -2.64 /
-// -4.33 mrad at 50 / 80 / 100 km/h), v_y (all three), delta_dot at 50 km/h, delta at 80 and 100 km/h and
-// F_ry at 80 and 100 km/h (5.70 / 8.19 against 4.10 / 6.70 N); asserted as measured on this one stream
-// (those pairs beyond, every other state within; the norm within: 4.74e-3 / 5.56e-3 / 8.33e-3 against
-// 4.68e-3 / 4.93e-3 / 7.84e-3). The must "no worse than imu+aug" is not met (docs/observer.md sec. 10.8).
+// Like for like (docs/observer.md sec. 10.8, its criterion (a), committed before its runs): the EKF with
+// bias states against the augmented scheduled Luenberger observer (the steady one of imu_aug.toml on
+// default.toml, whose accel_bias_y weight 5e-3 (m/s^2)^2/s settles the lateral accelerometer bias, sec.
+// 11.11) on the suite's stream, every state and the norm: (a1) against the schedule as it starts, its gyro
+// biases at 0, where the calibrated EKF knows the yaw-gyro bias the schedule cannot learn (lean phi 0.0005 /
+// +0.77 / +0.29 mrad against -1.98 / -2.64 / -4.33 mrad at 50 / 80 / 100 km/h); (a2) against the schedule
+// started at the same standstill means, like with like in information (phi -0.02 / +0.64 / +0.21 mrad;
+// F_ry -0.02 / -1.15 / -0.51 N against -0.00 / -0.94 / -0.34 N, within the allowance 2.1 / 0.83 / 1.1 N).
 BOOST_AUTO_TEST_CASE(ekf_with_bias_states_against_the_augmented_schedule) {
+  compare_at_design_speeds(imu_set(), make_imu_aug, make_ekf_aug(kCalibratedFile), "steady aug schedule / EKF+aug", {});
+}
+BOOST_AUTO_TEST_CASE(ekf_with_bias_states_against_the_calibrated_augmented_schedule) {
+  compare_at_design_speeds(imu_set(), make_imu_aug_calibrated, make_ekf_aug(kCalibratedFile),
+                           "calibrated steady aug schedule / EKF+aug", {});
+}
+
+// The three-bias file without a calibration (data/augmentation/kalman_imu_bias.toml: f_x, f_z, w_y; the
+// suite's ekf+aug until 2026-12-18, the danger benchmark's still): the musts against the plain schedule
+// pass (suite's stream, biases alone), and like for like against the steady augmented schedule it is
+// not no worse since imu_aug.toml's accel_bias_y weight 5e-3 (with the 1e-6 before it the EKF was no
+// worse on every state): measured beyond the allowance on phi (-2.84 / -3.34 / -5.02 against -1.98 /
+// -2.64 / -4.33 mrad at 50 / 80 / 100 km/h), v_y (all three), delta_dot at 50 km/h, delta at 80 and 100
+// km/h and F_ry at 80 and 100 km/h (5.70 / 8.19 against 4.10 / 6.70 N); asserted as measured on this one
+// stream (those pairs beyond, every other state within; the norm within: 4.74e-3 / 5.56e-3 / 8.33e-3
+// against 4.68e-3 / 4.93e-3 / 7.84e-3): why the lateral biases and the calibration are in the default.
+BOOST_AUTO_TEST_CASE(three_bias_ekf_no_worse_than_the_schedule_on_matched) {
+  compare_at_design_speeds(imu_set(), make_schedule, make_ekf_aug(kBiasFile), "schedule / EKF+aug3", {});
+}
+BOOST_AUTO_TEST_CASE(three_bias_ekf_bias_response_no_worse_than_the_schedule) {
+  SensorSet imu = imu_set();
+  for (ChannelSpec& c : imu.channels) c.noise_density = 0.0;
+  compare_at_design_speeds(imu, make_schedule, make_ekf_aug(kBiasFile), "schedule / EKF+aug3 (bias only)", {});
+}
+BOOST_AUTO_TEST_CASE(three_bias_ekf_against_the_augmented_schedule) {
   const std::vector<std::pair<std::string, int>> worse{
       {"straight_50kph", ix::phi},   {"straight_80kph", ix::phi},   {"straight_100kph", ix::phi},
       {"straight_50kph", ix::v_y},   {"straight_80kph", ix::v_y},   {"straight_100kph", ix::v_y},
       {"straight_50kph", ix::delta_dot}, {"straight_80kph", ix::delta}, {"straight_100kph", ix::delta},
       {"straight_80kph", ix::F_ry},  {"straight_100kph", ix::F_ry}};
-  compare_at_design_speeds(imu_set(), make_imu_aug, make_ekf_aug(kBiasFile), "steady aug schedule / EKF+aug", {}, true, worse);
-}
-
-// The criterion of docs/observer.md sec. 10.8 (committed before its runs) for the opt-in six-bias file
-// with the standstill calibration: (b) the musts against the plain schedule, on the suite's stream and
-// with the biases alone; (a1) like for like against the steady augmented schedule as above; (a2) the
-// same against that schedule started at the same standstill means (like with like in information).
-BOOST_AUTO_TEST_CASE(calibrated_six_bias_ekf_no_worse_than_the_schedule) {
-  compare_at_design_speeds(imu_set(), make_schedule, make_ekf_aug(kCalibratedFile), "schedule / EKF+aug6", {});
-}
-BOOST_AUTO_TEST_CASE(calibrated_six_bias_ekf_bias_response_no_worse_than_the_schedule) {
-  SensorSet imu = imu_set();
-  for (ChannelSpec& c : imu.channels) c.noise_density = 0.0;
-  compare_at_design_speeds(imu, make_schedule, make_ekf_aug(kCalibratedFile), "schedule / EKF+aug6 (bias only)", {});
-}
-BOOST_AUTO_TEST_CASE(calibrated_six_bias_ekf_against_the_augmented_schedule) {
-  compare_at_design_speeds(imu_set(), make_imu_aug, make_ekf_aug(kCalibratedFile), "steady aug schedule / EKF+aug6", {});
-}
-BOOST_AUTO_TEST_CASE(calibrated_six_bias_ekf_against_the_calibrated_augmented_schedule) {
-  compare_at_design_speeds(imu_set(), make_imu_aug_calibrated, make_ekf_aug(kCalibratedFile),
-                           "calibrated steady aug schedule / EKF+aug6", {});
+  compare_at_design_speeds(imu_set(), make_imu_aug, make_ekf_aug(kBiasFile), "steady aug schedule / EKF+aug3", {}, true, worse);
 }

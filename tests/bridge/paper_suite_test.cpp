@@ -396,15 +396,17 @@ BOOST_AUTO_TEST_CASE(observer_benchmark_report) {
   const std::string plant = o.plants.front();
   for (const char* name : {"fixed", "imu", "extended", "ekf", "ukf"})
     BOOST_CHECK_MESSAGE(report.find("| " + plant + " | " + name + " |") != std::string::npos, name);
-  // ekf+aug, ukf+aug are described by obs::describe of the bias file their model loaded: the same
-  // words as describing that file, loaded here on its own, on the IMU set; the report and each
-  // run's observer string carry them.
-  const std::string bias_states =
-      moto::obs::describe(moto::io::load_augmentation(moto::test::source_path("data/augmentation/kalman_imu_bias.toml")),
-                          moto::io::load_sensor_set(moto::test::source_path("data/sensors/imu.toml")))
-          .states;
+  // ekf+aug, ukf+aug are described by obs::describe of the bias file their model loaded (the default,
+  // kalman_imu_bias_calibrated.toml): the same words as describing that file, loaded here on its own,
+  // on the IMU set, its states and its standstill calibration; the report and each run's observer
+  // string carry them.
+  const moto::obs::AugmentationText bias_text = moto::obs::describe(
+      moto::io::load_augmentation(moto::test::source_path("data/augmentation/kalman_imu_bias_calibrated.toml")),
+      moto::io::load_sensor_set(moto::test::source_path("data/sensors/imu.toml")));
+  const std::string bias_states = bias_text.states + bias_text.calibration;
   BOOST_TEST(r.kalman_aug_states == bias_states);
-  for (const char* ch : {"w_y", "f_z", "f_x"}) BOOST_TEST(bias_states.find(ch) != std::string::npos, ch);
+  for (const char* ch : {"w_x", "w_y", "w_z", "f_y", "f_z", "f_x", "10 s standstill calibration"})
+    BOOST_TEST(bias_states.find(ch) != std::string::npos, ch);
   BOOST_TEST(report.find("`ekf+aug`, `ukf+aug`: those filters with random-walk states for " + bias_states + " (") !=
              std::string::npos);
   for (const auto& run : r.scenarios[0].runs)

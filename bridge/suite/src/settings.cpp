@@ -363,8 +363,8 @@ ImuSettingObservers::ImuSettingObservers(const std::vector<rider::Scenario>& sce
   std::map<std::string, VehicleDesigns> built;
   for (const auto& s : scenarios) {
     VehicleDesigns& d = built[s.vehicle_file];
-    if (d.schedule_imu.designs.empty())  // the default bias model: no standstill calibration, so no ride is needed
-      design_imu(d, s.nominal_vehicle, imu_set, grid, w, kalman_w, dopt, SuiteOptions{}.kalman_bias_augmentation);
+    if (d.schedule_imu.designs.empty())  // make() has no ride's sensor model: the bias model without a calibration
+      design_imu(d, s.nominal_vehicle, imu_set, grid, w, kalman_w, dopt, kUncalibratedKalmanBiasFile);
     if (fixed_gain) design_fixed_imu(d, s, imu_set, w, dopt);
   }
   for (auto& kv : built) designs_.emplace(kv.first, std::make_shared<const VehicleDesigns>(std::move(kv.second)));

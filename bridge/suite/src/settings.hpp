@@ -48,6 +48,10 @@ struct VehicleDesigns {
   VehicleParams aug_paper_vehicle, aug_imu_vehicle;
 };
 
+/// The bias augmentation of ekf+aug, ukf+aug for callers without a ride's sensor model (ImuSettingObservers,
+/// the danger benchmark): the three biases without a standstill calibration (docs/observer.md sec. 10.8).
+constexpr const char* kUncalibratedKalmanBiasFile = "data/augmentation/kalman_imu_bias.toml";
+
 /// The states of ekf+aug, ukf+aug in words: obs::describe of the bias augmentation the Kalman
 /// model loaded (VehicleDesigns::kalman_aug) on its sensor set, e.g. "the w_y, f_z biases and the
 /// longitudinal specific-force offset, f_x bias plus g times a static pitch", followed by the

@@ -64,9 +64,10 @@ struct SuiteOptions {
   /// imu+aug is in `settings`, a relative path found upwards from the working directory.
   std::string imu_aug_weights = "data/weights/imu_aug.toml";
   /// The IMU-bias states of settings ekf+aug, ukf+aug (the filters' physical bias model, docs/observer.md
-  /// sec. 10.8); the opt-in kalman_imu_bias_calibrated.toml adds the lateral biases with the standstill
-  /// gyro calibration (sec. 11.9). A relative path is found upwards from the working directory.
-  std::string kalman_bias_augmentation = "data/augmentation/kalman_imu_bias.toml";
+  /// sec. 10.8): the six biases with the standstill gyro calibration (sec. 11.9; the default since it met
+  /// sec. 10.8's like-for-like criterion), or e.g. the three-bias kalman_imu_bias.toml without one. A
+  /// relative path is found upwards from the working directory.
+  std::string kalman_bias_augmentation = "data/augmentation/kalman_imu_bias_calibrated.toml";
   std::vector<double> schedule_speeds_kph{30, 40, 50, 60, 70, 80, 90, 100, 110, 120, 130};
   std::uint64_t seed = 20241010;  ///< base seed of the IMU noise (per run: seed_from_label)
   bool figures = true;            ///< gnuplot PNGs (gnuplot must be installed)

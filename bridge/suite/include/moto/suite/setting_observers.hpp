@@ -1,6 +1,9 @@
 // The observers of the suite's IMU settings for a caller outside the suite (`moto danger`): the
 // same table (bridge/suite/src/settings.cpp) and the same designs as `moto paper` and
-// `moto observers`, so one setting name means one observer everywhere.
+// `moto observers`, so one setting name means one observer everywhere, with one exception: make()
+// has no ride's sensor model, so ekf+aug and ukf+aug here run the three-bias file without a standstill
+// calibration (data/augmentation/kalman_imu_bias.toml), not the suite's default six biases with one
+// (docs/observer.md sec. 10.8).
 #pragma once
 
 #include <map>
