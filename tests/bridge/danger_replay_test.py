@@ -12,6 +12,11 @@ a safe run; 4 to 7.5 s, about 4 s of CPU in all).
   ukf passes differ on both, so FL changes those runs and the first check tells FL on from off; and the
   four runs above, made with the shipped file (FL on since the tenth look), replayed with FL off: the ekf
   and ukf passes match on all four (FL changes nothing there).
+- validate the safe run where FS acts (FS_RUNS, 6 s, a tuning run of scenarios/danger) made with the candidate
+  file FW2 (data/danger/exploratory/thresholds_fw2.toml: the shipped file plus fall_needs_stops_beyond_impact,
+  read from the file) against a replay with that file: every judged pass matched; with FS off (--set
+  fall_needs_stops_beyond_impact=false) the ekf, ukf and truth passes differ (the shipped monitor's false fall
+  comes back), so FS changes that run and the first check tells FS on from off.
 - validate a lowside where LO and LS act (LO_RUNS, made with the shipped file, where they are on since the
   tenth look): every judged pass matched; with LO off (--set rear_lock_onset_lean_deg=0), and with LS
   asking 60 deg of roll imbalance at the onset (--set rear_lock_onset_imbalance_deg=60), the ekf and ukf
@@ -54,6 +59,10 @@ FL_ACTS = ("ekf", "ukf")  # the passes whose warnings FL changes on FL_RUNS
 # lock at 40 deg of lean in a hard turn-in, short of the turn: classed by the ekf and ukf with LO, missed
 # without it at the tenth look)
 LO_RUNS = ("lowside_rider_rear_brake_hard_turn_in_63p3151kph_right",)
+# FS's check (the candidate FW2) runs the 140 km/h turn-in whose weave the shipped monitor's divergence branch
+# reads as a fall in every judged pass, and FS shuts (docs/danger_history.md, "The tuning runs' last false warnings")
+FS_RUNS = ("safe_turn_in_dry_140kph",)
+FS_ACTS = ("ekf", "ukf", "truth")  # the passes whose warnings FS changes on FS_RUNS
 LO_ACTS = ("ekf", "ukf")  # the passes whose warnings LO changes on LO_RUNS
 JUDGED = ("ekf", "ukf", "truth")
 failures = []
@@ -287,6 +296,28 @@ def main():
         # RUNS, made with the shipped file (FL on), replayed with FL off: FL does nothing there
         check(line.startswith(f"{p:5s}: {len(RUNS)}/{len(RUNS)} runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
               f"validate of the shipped run with FL off: the {p} pass matches on every run (FL changes nothing there; got {line!r})")
+
+    # FS (docs/danger.md, "Warnings"; the candidate FW2): FS_RUNS made with FW2's file; the replay reads the key from
+    # the file and must match that run on every judged pass, and with FS off it must differ where FS acts
+    fw2 = os.path.join("data", "danger", "exploratory", "thresholds_fw2.toml")
+    fs_dir = run_dir + "_fs"
+    shutil.rmtree(fs_dir, ignore_errors=True)
+    d = subprocess.run([a.moto, "danger", "--only", ",".join(FS_RUNS), "--no-figures", "--quiet", "--jobs", "1",
+                        "--thresholds", fw2, "--out", fs_dir], cwd=root, capture_output=True, text=True)
+    check(d.returncode == 0, f"moto danger with the FW2 file: exit 0 (got {d.returncode}; {d.stderr!r})")
+    v = replay(root, "validate", fs_dir, "--thresholds", fw2)
+    print(v.stdout, end="")
+    for p in JUDGED:
+        line = next((l for l in v.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
+        check(line.startswith(f"{p:5s}: 1/1 runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
+              f"validate with the FW2 file: the {p} pass matches the run made with it on every sample")
+    o = replay(root, "validate", fs_dir, "--thresholds", fw2, "--set", "fall_needs_stops_beyond_impact=false")
+    print(o.stdout, end="")
+    check(o.returncode == 1, f"validate of the FW2 run with FS off: exit 1 (got {o.returncode})")
+    for p in FS_ACTS:
+        line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
+        check(line.startswith(f"{p:5s}: 0/1 runs match") and "; 0 samples differ" not in line,
+              f"validate of the FW2 run with FS off: the {p} pass differs (FS changes it; got {line!r})")
 
     # LO and LS (docs/danger.md, "Warnings"; on in the shipped file): LO_RUNS made with the shipped file; the
     # replay must match them on every judged pass, and with LO off (--set rear_lock_onset_lean_deg=0) differ in

@@ -4,7 +4,8 @@
 // (`rear_lock_onset_imbalance_deg`, [roll]) (docs/danger.md, "Thresholds file"): absent
 // from the shipped file (all but SC's, adopted at the ninth look, and FL's, LO's and LS's, adopted at the tenth),
 // they read as off; present, each lands in its field with its value. The refusals are the cli_danger_thresholds_*
-// tests'; the monitor's use of the fields is monitor_test's.
+// tests'; the monitor's use of the fields is monitor_test's. The candidate files of data/danger/exploratory/ are
+// checked to be the shipped file (as judged) plus their keys, FW2's (FS alone) among them.
 #define BOOST_TEST_MODULE danger_thresholds_keys_test
 #include <boost/test/unit_test.hpp>
 
@@ -285,4 +286,36 @@ BOOST_AUTO_TEST_CASE(the_fl_candidate_file_is_the_shipped_file_plus_its_key) {
   const danger::DangerThresholds t = danger::load_thresholds(path);
   BOOST_TEST(t.fall_lean_follow == value);
   BOOST_TEST(value > 0.0);
+}
+
+// The FW2 candidate file (data/danger/exploratory/thresholds_fw2.toml, docs/danger_history.md "The tuning runs' last
+// false warnings") is the shipped file with FS's key added after the existing ones of [roll]: its text without its
+// header's comment lines (before the shipped file's first line) and the key's line is the shipped text, the key's
+// value is `true`, and the file reads as the shipped one with FS on.
+BOOST_AUTO_TEST_CASE(the_fw2_candidate_file_is_the_shipped_file_plus_fs) {
+  const std::string path = test::source_path("data/danger/exploratory/thresholds_fw2.toml");
+  const std::string shipped = shipped_text();
+  const std::string first = shipped.substr(0, shipped.find('\n'));
+  const std::string key = "fall_needs_stops_beyond_impact = ";
+  std::ifstream in(path);
+  std::string line, rest;
+  bool header = true;
+  int keys = 0;
+  std::string value;
+  while (std::getline(in, line)) {
+    if (header && line != first) continue;
+    header = false;
+    if (line.rfind(key, 0) == 0) {
+      ++keys;
+      value = line.substr(key.size(), line.find(' ', key.size()) - key.size());
+      continue;
+    }
+    rest += line + "\n";
+  }
+  BOOST_TEST(keys == 1);
+  BOOST_TEST(value == "true");
+  BOOST_TEST(rest == shipped);
+  const danger::DangerThresholds t = danger::load_thresholds(path);
+  BOOST_TEST(t.fall_needs_stops_beyond_impact);
+  BOOST_TEST(!danger::load_thresholds(test::source_path("data/danger/thresholds.toml")).fall_needs_stops_beyond_impact);
 }

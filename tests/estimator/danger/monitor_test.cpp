@@ -2403,3 +2403,41 @@ BOOST_AUTO_TEST_CASE(fl_low_passes_run_while_the_fall_base_fails) {
     }
   }
 }
+
+// docs/danger.md, "Warnings", FS with the shipped rules (the candidate FW2: the shipped file plus FS;
+// docs/danger_history.md, "The tuning runs' last false warnings"): at 30 deg of lean, no yaw (phi_ss 0, the roll
+// imbalance 30 deg and more: diverging), FL on at the shipped 0.5, the capsize branch on. The gyro rolls into the
+// lean at w_k = 1 + c dt k rad/s and the estimate's lean follows it exactly (phi_k = phi_{k-1} + w_k dt: FL's two
+// low-passes see the same input, ratio 1). c = 0: the roll does not slow, stops_beyond_impact holds, and the
+// divergence raises the fall at fall_latency's 30th sample (29) with or without FS. c = -2 rad/s^2: the roll
+// acceleration's filter (gain 0.2) reads 2 (1 - 0.8^k) of deceleration, and stops_beyond_impact (w^2 >= 2 a (60 deg -
+// phi)) holds at k = 0..2 and fails from k = 3 (w 0.97 rad/s: 0.941 against 2 x 0.976 x 0.512 = 0.999; later the
+// deceleration grows and w falls faster than the lean's distance to the impact): without FS the divergence still
+// raises the fall at 29 (w 0.71 rad/s: rolling, the impact 0.6 s away); with FS the divergence branch needs it too,
+// the capsize branch always did, the slow capsize is off at 20 m/s: no fall in the 40 samples. Left and right alike.
+BOOST_AUTO_TEST_CASE(fw2_fs_with_the_shipped_rules_a_slowing_roll_is_no_fall) {
+  const VehicleParams& p = test::gsxr1000();
+  for (double side : {-1.0, 1.0}) {
+    for (double c : {0.0, -2.0}) {  // [rad/s^2] the gyro's roll rate's rate of change (< 0 slowing)
+      for (bool fs : {false, true}) {
+        DangerThresholds t = shipped_rules();
+        t.fall_lean_follow = 0.5;  // the shipped file's FL
+        t.fall_needs_stops_beyond_impact = fs;
+        const DangerModel m(p, t, kRate);
+        DangerData dd(m);
+        double phi = side * 0.52;  // [rad]
+        int k_raise = -1;
+        for (int k = 0; k < 40; ++k) {
+          const double w = side * (1.0 + c * m.dt * k);  // [rad/s]
+          if (k > 0) phi += w * m.dt;
+          fl_step(p, m, dd, phi, w);
+          BOOST_TEST(dd.ind.diverging);  // the divergence branch's own gate holds throughout
+          BOOST_TEST(dd.ind.stops_beyond_impact == (c == 0.0 || k < 3), "k " << k << " c " << c);
+          if (dd.warning[kFall] && k_raise < 0) k_raise = k;
+        }
+        const int want = fs && c < 0.0 ? -1 : static_cast<int>(std::lround(t.fall_latency * kRate)) - 1;
+        BOOST_TEST(k_raise == want, "side " << side << " c " << c << " fs " << fs);
+      }
+    }
+  }
+}
