@@ -13,7 +13,8 @@
 // on the shipped file with and without the candidate key RL (rear_lock_lean_deg 52), paired; and the
 // same two with the candidate key LO (rear_lock_onset_lean_deg), paired; and the leaning state, the
 // capsize and a slow fall (5 m/s) with the candidate keys SC, paired with the shipped file; and LO's two
-// with the candidate key LS (rear_lock_onset_imbalance_deg) on LO, paired with LO's.
+// with the candidate key LS (rear_lock_onset_imbalance_deg) on LO, paired with LO's; and the leaning state and
+// the capsize on the candidate file FW2 (the shipped file with FS), paired with the shipped file's.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -324,6 +325,28 @@ void BM_DangerMonitorShippedLS(benchmark::State& st) {
 BENCHMARK(BM_DangerMonitorShippedLS);
 void BM_DangerMonitorRearLockLS(benchmark::State& st) { rear_lock_on(st, with_ls(30.0)); }
 BENCHMARK(BM_DangerMonitorRearLockLS);
+
+/// FW2 (docs/danger_history.md, "The tuning runs' last false warnings"; not adopted): the candidate file
+/// data/danger/exploratory/thresholds_fw2.toml as frozen (the shipped file with FS, fall_needs_stops_beyond_impact,
+/// on), paired with BM_DangerMonitorShipped and BM_DangerMonitorCapsizeFL (the shipped file's FL 0.5 in the
+/// capsize's state: its held lean shuts the fall, no warning expected; BM_DangerMonitorCapsize, which expects the
+/// fall, predates FL's adoption). The capsize's roll does not slow, so its stopping-lean test holds and FS changes
+/// nothing there.
+moto::danger::DangerThresholds fw2() {
+  return moto::danger::load_thresholds(std::string(MOTO_SOURCE_DIR) + "/data/danger/exploratory/thresholds_fw2.toml");
+}
+void BM_DangerMonitorShippedFW2(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  danger_monitor_on(st, p, fw2(), leaning_state(p), -0.1, -1);
+}
+BENCHMARK(BM_DangerMonitorShippedFW2);
+void BM_DangerMonitorCapsizeFW2(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  moto::State X = leaning_state(p);
+  X(moto::ix::phi) = -0.6;
+  danger_monitor_on(st, p, fw2(), X, -1.0, -1);
+}
+BENCHMARK(BM_DangerMonitorCapsizeFW2);
 #endif
 
 }  // namespace
