@@ -13,7 +13,8 @@
 // on the shipped file with and without the candidate key RL (rear_lock_lean_deg 52), paired; and the
 // same two with the candidate key LO (rear_lock_onset_lean_deg), paired; and the leaning state, the
 // capsize and a slow fall (5 m/s) with the candidate keys SC, paired with the shipped file; and LO's two
-// with the candidate key LS (rear_lock_onset_imbalance_deg) on LO, paired with LO's.
+// with the candidate key LS (rear_lock_onset_imbalance_deg) on LO, paired with LO's; and the leaning state
+// and the snap with the candidate key CL (highside_hold), paired with the shipped file's.
 #include <benchmark/benchmark.h>
 
 #include <string>
@@ -324,6 +325,29 @@ void BM_DangerMonitorShippedLS(benchmark::State& st) {
 BENCHMARK(BM_DangerMonitorShippedLS);
 void BM_DangerMonitorRearLockLS(benchmark::State& st) { rear_lock_on(st, with_ls(30.0)); }
 BENCHMARK(BM_DangerMonitorRearLockLS);
+
+/// CL of docs/danger.md, "Warnings" (highside_hold 0.5 s, the candidate file
+/// data/danger/exploratory/thresholds_cl.toml; not adopted) on the shipped file: the leaning state (no
+/// warning: the hold's test runs to its last term) and the snap (the highside up), paired with
+/// BM_DangerMonitorShipped and BM_DangerMonitorSnap.
+moto::danger::DangerThresholds with_cl() {
+  moto::danger::DangerThresholds t = shipped();
+  t.highside_hold = 0.5;  // s
+  return t;
+}
+void BM_DangerMonitorShippedCL(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  danger_monitor_on(st, p, with_cl(), leaning_state(p), -0.1, -1);
+}
+BENCHMARK(BM_DangerMonitorShippedCL);
+void BM_DangerMonitorSnapCL(benchmark::State& st) {
+  const moto::VehicleParams p = nominal();
+  const moto::danger::DangerThresholds thr = with_cl();
+  moto::State X = leaning_state(p);
+  X(moto::ix::F_rx) = -2.0 * moto::danger::DangerModel(p, thr, 200.0).model.loads.F_rz;
+  danger_monitor_on(st, p, thr, X, 4.0, moto::danger::kHighside);
+}
+BENCHMARK(BM_DangerMonitorSnapCL);
 #endif
 
 }  // namespace

@@ -27,6 +27,10 @@ Keys (--set, repeatable):
                                        impact lean; docs/danger.md, "Indicators")
   class_hold=S                         after a warning's release no other class is raised for S seconds
                                        (one event, one class)
+  highside_hold=S                      CL, a candidate (docs/danger.md, "Warnings"; [timing], absent = 0 = off,
+                                       S in [0, 10] s as the monitor reads it): for S after the last sample a
+                                       highside warning was up, with none up, no lowside or fall is raised
+                                       (the thrown machine's way to the ground is the highside's)
   front_slide_roll_rate_deg_s=X        the front-slide branch's inward roll rate (the file's key, moved)
   fall_lean_min_deg=X                  the fall rules' lean gate (absent: [roll] lean_min_deg)
   slow_capsize_speed=V, slow_capsize_latency=S
@@ -122,7 +126,9 @@ OPTIONAL_ZERO = ("rear_slide_min", "rear_slide_lowside_memory", "rear_lock_class
 OPTIONAL_OFF = {"rear_lock_onset_imbalance_deg": -90.0}  # optional keys whose absent (off) value is not 0
 NOT_REPLAYED = ("front_slide_min", "fall_saturation_min", "rear_lock_lean_deg")  # rules this replay does not
 # carry: must be absent or 0
-CANDIDATES = {"fall_needs_stops_beyond_impact": "bool", "class_hold": "s", "fall_lean_min_deg": "deg"}
+CANDIDATES = {"fall_needs_stops_beyond_impact": "bool", "class_hold": "s", "fall_lean_min_deg": "deg",
+              "highside_hold": "s"}
+HIGHSIDE_HOLD_MAX = 10.0  # s: CL's highside_hold, the largest the monitor's reader allows (thresholds_loader.cpp)
 # m/s: the largest slip gate replayed (SG): the grip deficit is read only at |v_x| >= sigma_y / deficit_max_lag
 # = 0.2 m / 0.03 s = 6.67 m/s (data/vehicles/gsxr1000.toml, the thresholds file), so below it a saturation
 # flag at a utilisation under utilisation_sat is the past-peak test's; 6 m/s keeps clear of that speed
@@ -139,6 +145,13 @@ def check_follow(where, x):
     (bridge/danger/src/thresholds_loader.cpp), so a replay outside it would report a rule that cannot run."""
     if not 0.0 <= x <= 1.0:
         fail(f"{where} fall_lean_follow: {x:g} (allowed: a number in [0, 1], as the monitor reads it)")
+
+
+def check_highside_hold(where, x):
+    """CL's highside_hold: the monitor's reader refuses it outside [0, 10] s (bridge/danger/src/
+    thresholds_loader.cpp), so a replay outside it would report a rule that cannot run."""
+    if not 0.0 <= x <= HIGHSIDE_HOLD_MAX:
+        fail(f"{where} highside_hold: {x:g} (allowed: a number in [0, {HIGHSIDE_HOLD_MAX:g}] s, as the monitor reads it)")
 
 
 def load_thresholds(path):
@@ -167,7 +180,7 @@ def load_thresholds(path):
                      "(allowed: absent or 0)")
     # the candidate keys, absent = the shipped monitor; read from any table of the file, should a
     # monitor with them write them there (validate then replays the run's own rules)
-    thr.update(fall_needs_stops_beyond_impact=False, class_hold=None, fall_lean_min_deg=None)
+    thr.update(fall_needs_stops_beyond_impact=False, class_hold=None, fall_lean_min_deg=None, highside_hold=None)
     # SG: the run's own slip gate and saturation utilisation (a higher --set slip_min_speed removes flags)
     thr["run_slip_min_speed"] = thr["slip_min_speed"]
     thr["utilisation_sat"] = float(t.get("friction", {}).get("utilisation_sat", 0.0))
@@ -183,6 +196,8 @@ def load_thresholds(path):
             else:
                 fail(f"--thresholds: {path!r} [{table}] {k} = {v!r} (allowed: "
                      + ("true or false)" if kind == "bool" else "a number >= 0)"))
+            if k == "highside_hold":
+                check_highside_hold(f"--thresholds: {path!r} [{table}]", thr[k])
     return thr
 
 
@@ -209,6 +224,8 @@ def apply_sets(thr, sets):
             fail(f"--set {key}: {val!r} (allowed: a finite number >= 0)")
         if key == "fall_lean_follow":
             check_follow("--set", x)
+        if key == "highside_hold":
+            check_highside_hold("--set", x)
         if key == "slip_min_speed" and not thr["run_slip_min_speed"] <= x <= SLIP_GATE_MAX:
             fail(f"--set slip_min_speed: {val!r} (allowed: from the thresholds file's {thr['run_slip_min_speed']:g} "
                  f"m/s, the runs' own gate, to {SLIP_GATE_MAX:g} m/s: a past-peak flag below the runs' gate was never "
@@ -305,6 +322,8 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
     slow_needed = max(1, samples_of(thr["slow_capsize_latency"], dt) - on[2] + 1)  # SC, as capsize_needed
     speed = g("speed")
     hold_n = None if thr["class_hold"] is None else samples_of(thr["class_hold"], dt)
+    # CL (monitor.cpp, highside_thrown): highside_hold in samples, off at 0 or absent
+    throw_n = samples_of(thr["highside_hold"], dt) if thr["highside_hold"] else None
     fall_lean = thr["lean_min_deg"] if thr["fall_lean_min_deg"] is None else thr["fall_lean_min_deg"]
     mem = thr["memory"]
     # FL: the lean's and the gyro's roll rates low-passed over fall_latency (monitor.cpp, fall_lean_follows)
@@ -403,8 +422,10 @@ def replay(m, rear_load, f_rz_static, p, thr, dt):
         # the first class raised holds (one event); candidate H: and for class_hold after its release
         anyw = act[0] or act[1] or act[2]
         block = last_w if (hold_n is not None and not anyw and last_w >= 0 and k - last_off <= hold_n) else -1
+        # CL: within highside_hold of the last sample a highside was up, none up, only the highside
+        thrown = throw_n is not None and not anyw and last_w == 1 and k - last_off <= throw_n
         for w in range(3):  # WarningLatch::update
-            c = cond[w] and (not anyw or act[w]) and (block < 0 or w == block)
+            c = cond[w] and (not anyw or act[w]) and (block < 0 or w == block) and (not thrown or w == 1)
             if c != act[w]:
                 run[w] += 1
                 if run[w] >= (on[w] if c else off):

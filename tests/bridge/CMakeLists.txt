@@ -357,6 +357,14 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
   moto_danger_thresholds_refused(cli_danger_thresholds_fall_lean_follow_negative_refused
     "\nfall_lean_follow = 0.5 " "\nfall_lean_follow = -0.3 "
     "roll.fall_lean_follow: got -0.3; allowed: a finite number in [0, 1]")
+  # The candidate key CL of docs/danger.md, "Warnings" (absent from the data file: inserted into [timing]): a
+  # highside_hold above its 10 s range, and a negative one.
+  moto_danger_thresholds_refused(cli_danger_thresholds_highside_hold_refused
+    "\nrear_slide_min = " "\nhighside_hold = 10.5\nrear_slide_min = "
+    "timing.highside_hold: got 10.5; allowed: a finite number in [0, 10] s")
+  moto_danger_thresholds_refused(cli_danger_thresholds_highside_hold_negative_refused
+    "\nrear_slide_min = " "\nhighside_hold = -0.5\nrear_slide_min = "
+    "timing.highside_hold: got -0.5; allowed: a finite number in [0, 10] s")
   # Crown radii below the wheels' but with a load-weighted crown not below half the CoM height (the
   # monitor's steady-turn lean, docs/danger.md "Indicators"): exit 2 before any run, naming the file and keys.
   moto_cli_usage_error(cli_danger_kalman_crown_over_half_height

@@ -30,6 +30,10 @@ a safe run; 4 to 7.5 s, about 4 s of CPU in all).
 - FL's low-passes (gain, start, the gate's sign) by hand, on a short synthetic record of a roll reversal
   (the monitor test's closed form; on real runs a wrong gain still gives the same warnings): see
   fl_low_pass_record().
+- CL (highside_hold, a candidate): a highside whose second stage the shipped monitor warns lowside
+  (CL_RUNS), made with CL's candidate file: every judged pass matched by the replay with that file, and
+  with CL off (--set highside_hold=0) the ekf, ukf and truth passes differ; highside_hold above 10 s
+  refused from --set and from a file (the monitor's reader allows [0, 10] s): see cl_highside_hold().
 
 Usage: danger_replay_test.py --moto <moto binary> --root <repository root> --out <scratch directory>
 (Python 3.11 or newer with numpy, as the tool.)
@@ -55,6 +59,11 @@ FL_ACTS = ("ekf", "ukf")  # the passes whose warnings FL changes on FL_RUNS
 # without it at the tenth look)
 LO_RUNS = ("lowside_rider_rear_brake_hard_turn_in_63p3151kph_right",)
 LO_ACTS = ("ekf", "ukf")  # the passes whose warnings LO changes on LO_RUNS
+# CL's check runs a highside of a retired set whose second stage (the thrown machine's front saturating or rear
+# spinning on its way down) the shipped monitor warns lowside after the highside's release, in every pass
+CL_RUNS = ("highside_rear_lock_92_5kph",)
+CL_DIR = os.path.join("scenarios", "danger_retired")  # where CL_RUNS live
+CL_ACTS = ("ekf", "ukf", "truth")  # the passes whose warnings CL changes on CL_RUNS
 JUDGED = ("ekf", "ukf", "truth")
 failures = []
 
@@ -227,6 +236,44 @@ def fl_low_pass_record(root, out):
           f"FL record with FL off: only fl_equal matches (the fall at R + 30 in each), exit 1 (got {o.returncode})")
 
 
+def cl_highside_hold(root, moto, run_dir, out):
+    """CL (docs/danger.md, "Warnings"): CL_RUNS made with CL's candidate file; the replay reads highside_hold
+    from the file and must match that run on every judged pass, and with CL off (--set highside_hold=0) differ
+    in the passes CL acts on (so the first check tells CL on from off); highside_hold above the reader's 10 s
+    refused from --set and from a file."""
+    cl = os.path.join("data", "danger", "exploratory", "thresholds_cl.toml")
+    cl_dir = run_dir + "_cl"
+    shutil.rmtree(cl_dir, ignore_errors=True)
+    d = subprocess.run([moto, "danger", "--scenarios", CL_DIR, "--only", ",".join(CL_RUNS), "--no-figures", "--quiet",
+                        "--jobs", "1", "--thresholds", cl, "--out", cl_dir], cwd=root, capture_output=True, text=True)
+    check(d.returncode == 0, f"moto danger with the CL file: exit 0 (got {d.returncode}; {d.stderr!r})")
+    n = len(CL_RUNS)
+    v = replay(root, "validate", cl_dir, "--thresholds", cl)
+    print(v.stdout, end="")
+    check(v.returncode == 0, f"validate with the CL file: exit 0 (got {v.returncode}; stderr {v.stderr!r})")
+    for p in JUDGED:
+        line = next((l for l in v.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
+        check(line.startswith(f"{p:5s}: {n}/{n} runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
+              f"validate with the CL file: the {p} pass matches the run made with it on every run and sample")
+    o = replay(root, "validate", cl_dir, "--thresholds", cl, "--set", "highside_hold=0")
+    print(o.stdout, end="")
+    check(o.returncode == 1, f"validate of the CL run with CL off: exit 1 (got {o.returncode})")
+    for p in CL_ACTS:
+        line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
+        check(line.startswith(f"{p:5s}: 0/{n} runs match") and "; 0 samples differ" not in line,
+              f"validate of the CL run with CL off: the {p} pass differs (CL changes it; got {line!r})")
+    refused(root, "CL above 10 s", ["screen", run_dir, "--set", "highside_hold=10.5"],
+            "danger_replay.py: --set highside_hold: 10.5 (allowed: a number in [0, 10] s", "as the monitor reads it")
+    cl_bad = os.path.join(out, "thresholds_cl_above_10.toml")
+    with open(os.path.join(root, cl)) as f:
+        text = f.read()
+    with open(cl_bad, "w") as f:
+        f.write(text.replace("\nhighside_hold = 0.5 ", "\nhighside_hold = 10.5 ", 1))
+    refused(root, "CL above 10 s in a file", ["validate", run_dir, "--thresholds", cl_bad],
+            f"danger_replay.py: --thresholds: {cl_bad!r} [timing] highside_hold: 10.5 (allowed: a number in [0, 10] s",
+            "as the monitor reads it")
+
+
 def main():
     ap = argparse.ArgumentParser()
     ap.add_argument("--moto", required=True)
@@ -355,6 +402,7 @@ def main():
             f"danger_replay.py: cannot read {os.path.join(missing, 'summary.json')!r}: ", "a moto danger --out directory")
     slip_gate_removal(root, a.out)
     fl_low_pass_record(root, a.out)
+    cl_highside_hold(root, a.moto, run_dir, a.out)
     print(f"{len(failures)} failed" if failures else "all passed")
     return 1 if failures else 0
 

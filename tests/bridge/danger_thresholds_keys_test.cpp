@@ -1,7 +1,7 @@
 // The thresholds reader and the candidate keys FS (`fall_needs_stops_beyond_impact`, [roll]) and H
 // (`class_hold`, [timing]), RL (`rear_lock_lean_deg`, [roll]), LO (`rear_lock_onset_lean_deg`, [roll]), SC
 // (`slow_capsize_speed`, [roll]; `slow_capsize_latency`, [timing]), FL (`fall_lean_follow`, [roll]) and LS
-// (`rear_lock_onset_imbalance_deg`, [roll]) (docs/danger.md, "Thresholds file"): absent
+// (`rear_lock_onset_imbalance_deg`, [roll]), CL (`highside_hold`, [timing]) (docs/danger.md, "Thresholds file"): absent
 // from the shipped file (all but SC's, adopted at the ninth look, and FL's, LO's and LS's, adopted at the tenth),
 // they read as off; present, each lands in its field with its value. The refusals are the cli_danger_thresholds_*
 // tests'; the monitor's use of the fields is monitor_test's.
@@ -285,4 +285,41 @@ BOOST_AUTO_TEST_CASE(the_fl_candidate_file_is_the_shipped_file_plus_its_key) {
   const danger::DangerThresholds t = danger::load_thresholds(path);
   BOOST_TEST(t.fall_lean_follow == value);
   BOOST_TEST(value > 0.0);
+}
+
+// CL (`highside_hold`, [timing]; docs/danger.md "Warnings", a candidate): absent from the shipped file, it reads
+// as 0 (off); present, it lands in its field in seconds, the range's closed ends (0, 10 s) read, not refused.
+// The candidate file data/danger/exploratory/thresholds_cl.toml is the shipped file with that one key added:
+// its text without its header's four comment lines and the key's line is the shipped text, and the key reads
+// 0.5 s.
+BOOST_AUTO_TEST_CASE(cl_highside_hold_lands_in_its_field_and_the_cl_file_is_the_shipped_file_plus_it) {
+  const danger::DangerThresholds s = danger::load_thresholds(test::source_path("data/danger/thresholds.toml"));
+  BOOST_TEST(s.highside_hold == 0.0);  // 0: off (CL needs highside_hold > 0)
+  for (double v : {0.0, 0.75, 10.0}) {
+    const danger::DangerThresholds t = load_text(
+        with_line(shipped_text(), "[timing]", "highside_hold = " + std::to_string(v)), "moto_danger_thresholds_cl_test.toml");
+    BOOST_TEST(t.highside_hold == v);  // s: no conversion
+    BOOST_TEST(t.release == s.release);  // the key adds, it moves nothing else
+    BOOST_TEST(t.class_hold == s.class_hold);
+  }
+  const std::string path = test::source_path("data/danger/exploratory/thresholds_cl.toml");
+  std::ifstream in(path);
+  std::string line, rest;
+  int header = 0, keys = 0;
+  while (std::getline(in, line)) {
+    if (header < 4) {
+      BOOST_TEST(line.rfind("#", 0) == 0);  // the candidate's own header: comment lines
+      ++header;
+      continue;
+    }
+    if (line.rfind("highside_hold = ", 0) == 0) {
+      ++keys;
+      continue;
+    }
+    rest += line + "\n";
+  }
+  BOOST_TEST(keys == 1);
+  BOOST_TEST(rest == shipped_text());
+  const danger::DangerThresholds c = danger::load_thresholds(path);
+  BOOST_TEST(c.highside_hold == 0.5);  // s
 }

@@ -81,6 +81,8 @@ DangerThresholds load_thresholds(const std::string& path) {
     m.fail("slow_capsize_latency", "set without roll.slow_capsize_speed; allowed: with it (SC), or absent");
   // Candidate key FL of docs/danger.md, "Warnings" (not adopted): optional, absent = 0 = off.
   t.fall_lean_follow = r.number_or("fall_lean_follow", 0.0, Range::closed(0.0, 1.0));
+  // Candidate key CL of docs/danger.md, "Warnings" (not adopted): optional, absent = 0 = off.
+  t.highside_hold = m.number_or("highside_hold", 0.0, Range::closed(0.0, 10.0), "s");
   root.reject_unknown_keys();
   return t;
 }

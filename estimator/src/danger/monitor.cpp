@@ -231,6 +231,14 @@ bool fall_lean_follows(const DangerModel& m, DangerData& dd) {
   return dd.follow_lean_rate * s >= m.thr.fall_lean_follow * dd.follow_roll_rate * s;
 }
 
+/// CL (docs/danger.md, "Warnings"; a candidate, off at highside_hold 0): within highside_hold of the last
+/// sample a highside warning was up (last_class, since_warning: counted on every step), with none up
+/// (`any` false), the thrown machine's way to the ground is that highside's: only the highside may be
+/// raised (docs/danger_history.md, "Class errors on the seen runs and a highside's second stage").
+bool highside_thrown(const DangerModel& m, const DangerData& dd, bool any) {
+  return m.thr.highside_hold > 0.0 && !any && dd.last_class == kHighside && dd.since_warning <= dd.highside_hold_needed;
+}
+
 /// docs/danger.md, "Warnings": saturation memory, the three conditions and their latches.
 void warnings(const DangerModel& m, DangerData& dd) {
   const DangerIndicators& in = dd.ind;
@@ -376,8 +384,10 @@ void warnings(const DangerModel& m, DangerData& dd) {
   const int held = t.class_hold > 0.0 && !any && dd.last_class >= 0 && dd.since_warning <= dd.hold_needed
                        ? dd.last_class
                        : -1;
+  const bool thrown = highside_thrown(m, dd, any);  // CL
   for (int w = 0; w < kNumWarnings; ++w)
-    dd.warning[w] = dd.latch[w].update(cond[w] && (!any || dd.warning[w]) && (held < 0 || w == held));
+    dd.warning[w] =
+        dd.latch[w].update(cond[w] && (!any || dd.warning[w]) && (held < 0 || w == held) && (!thrown || w == kHighside));
   for (int w = 0; w < kNumWarnings; ++w)
     if (dd.warning[w]) {
       dd.last_class = w;
@@ -441,6 +451,7 @@ void DangerData::reset(const DangerModel& m) {
   last_class = -1;
   since_warning = kSinceCap;
   hold_needed = samples_of(m.thr.class_hold, m.dt);
+  highside_hold_needed = samples_of(m.thr.highside_hold, m.dt);  // CL
   lock_onset_steep = false;
   // FL: the rates' low-pass over the fall's latency, as the roll acceleration's gain.
   gain_follow = m.dt / (m.thr.fall_latency + m.dt);

@@ -2171,6 +2171,81 @@ BOOST_AUTO_TEST_CASE(h_a_released_event_keeps_its_class_for_class_hold_and_not_b
   }
 }
 
+// docs/danger.md, "Warnings", CL (highside_hold): the rear locked for samples 0..4 at 30 deg of lean, then
+// rolling out at 4 rad/s (the snap; the impact 90 deg away, 0.39 s at that rate, within the horizon): the
+// highside is raised after latency's 4 samples at 5 + 3 = 8, with or without CL. No roll from sample 20
+// on: released at the 100th false sample (release 0.5 s), 119, its last sample up 118. From sample 320
+// on (the rear's last saturation, sample 4, out of memory's 300 samples: no rear slide, no saturation
+// barring the fall), a second condition: the front braked past its peak at the lean (a lowside: the
+// force-imbalance gate off, as its default), or the lean rolling on into its side at 1 rad/s with no
+// yaw (a fall: 30 deg beyond phi_ss 0, diverging). Without CL the lowside is raised at 320 + 3 = 323 and
+// the fall after fall_latency's 30 samples at 349. With highside_hold S (n = S x 200 samples) neither
+// is raised while k - 118 <= n: 1.5 s (300) holds them to 418, the lowside raised at 419 + 3 = 422, the
+// fall at 419 + 29 = 448; 2 s (400) to 518, the lowside at 522; 0.5 s (100) ends at 218, before the
+// condition: 323 as without CL. After a fall (not a highside) nothing is held: the fall of H's test
+// (raised at 29, last up 138), then the front braked from 200, is a lowside at 203 with highside_hold
+// 1.5 s (H's class_hold 1.5 s holds it to 442). Left and right alike.
+BOOST_AUTO_TEST_CASE(cl_a_highsides_throw_keeps_its_class_for_highside_hold_and_only_after_a_highside) {
+  const VehicleParams& p = test::gsxr1000();
+  const DangerThresholds t0;
+  const int on = static_cast<int>(std::lround(t0.latency * kRate));
+  const int n_fall = static_cast<int>(std::lround(t0.fall_latency * kRate));
+  const int n_off = static_cast<int>(std::lround(t0.release * kRate));
+  constexpr int k_out = 5, k_quiet = 20, k_second = 320;
+  const int k_last_up = k_quiet + n_off - 2;  // 118
+  struct Case {
+    double hold;  // [s] highside_hold (0: off)
+    bool second_fall;  // the second condition a fall (else a front saturation: a lowside)
+    int want;  // the sample the second warning is raised at
+  };
+  const Case cases[] = {{0.0, false, k_second + on - 1},
+                        {1.5, false, k_last_up + 300 + 1 + on - 1},
+                        {2.0, false, k_last_up + 400 + 1 + on - 1},
+                        {0.5, false, k_second + on - 1},
+                        {0.0, true, k_second + n_fall - 1},
+                        {1.5, true, k_last_up + 300 + 1 + n_fall - 1}};
+  for (double side : {-1.0, 1.0}) {
+    for (const Case& cs : cases) {
+      DangerThresholds t;
+      t.highside_hold = cs.hold;
+      const DangerModel m(p, t, kRate);
+      DangerData dd(m);
+      int k_high = -1, k_release = -1, k_raise = -1;
+      for (int k = 0; k < 700; ++k) {
+        const bool second = k >= k_second;
+        const double w_x = k < k_out ? 0.0 : k < k_quiet ? -side * 4.0 : second && cs.second_fall ? side * 1.0 : 0.0;
+        step_leaning(m, dd, side, k < k_out, w_x, second && !cs.second_fall);
+        if (dd.warning[kHighside] && k_high < 0) k_high = k;
+        if (k_high >= 0 && !dd.warning[kHighside] && k_release < 0) k_release = k;
+        const int w = cs.second_fall ? kFall : kLowside;
+        if (dd.warning[w] && k_raise < 0) k_raise = k;
+        BOOST_TEST(!dd.warning[cs.second_fall ? kLowside : kFall]);
+        if (!second) BOOST_TEST(!dd.warning[w]);
+      }
+      BOOST_TEST(k_high == k_out + on - 1);
+      BOOST_TEST(k_release == k_last_up + 1);
+      BOOST_TEST(k_raise == cs.want, "side " << side << " hold " << cs.hold << " fall " << cs.second_fall);
+    }
+    // After a fall: the fall of H's test, then the front braked from sample 200.
+    constexpr int k_quiet_fall = 40, k_low = 200;
+    for (double hold : {0.0, 1.5}) {
+      DangerThresholds t;
+      t.highside_hold = hold;
+      const DangerModel m(p, t, kRate);
+      DangerData dd(m);
+      int k_fall = -1, k_raise = -1;
+      for (int k = 0; k < 500; ++k) {
+        step_no_yaw(m, dd, side, k < k_quiet_fall ? side * 1.0 : 0.0, k >= k_low);
+        if (dd.warning[kFall] && k_fall < 0) k_fall = k;
+        if (dd.warning[kLowside] && k_raise < 0) k_raise = k;
+        BOOST_TEST(!dd.warning[kHighside]);
+      }
+      BOOST_TEST(k_fall == n_fall - 1);
+      BOOST_TEST(k_raise == k_low + on - 1, "side " << side << " hold " << hold << " after a fall");
+    }
+  }
+}
+
 namespace {
 /// SC's tests: the yaw rate psi_dot [rad/s] at which one monitor step at v_x V [m/s] (straight(V):
 /// v_y 0, so the course rate is the yaw rate's) and lean phi [rad] reads phi_ss = phi - below sgn(phi) [rad]

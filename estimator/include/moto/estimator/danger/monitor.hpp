@@ -141,6 +141,9 @@ struct DangerData {
   int last_class = -1;
   int since_warning = 0;
   int hold_needed = 1;
+  /// CL (docs/danger.md, "Warnings"; read only with highside_hold > 0): highside_hold in samples (set by
+  /// reset); it reads last_class and since_warning, which every step keeps
+  int highside_hold_needed = 1;
   /// LO (docs/danger.md, "Warnings"; read only with rear_lock_onset_lean > 0): the present lock's first
   /// locked sample read a lean of rear_lock_onset_lean or more, rolling in to its side (false while unlocked)
   bool lock_onset_steep = false;

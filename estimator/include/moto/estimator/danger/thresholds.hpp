@@ -133,6 +133,12 @@ struct DangerThresholds {
   /// fraction of the gyro's roll rate low-passed the same way: a lean that lags its own measured roll is
   /// an estimate correcting its lean, not a machine falling (0: off, the shipped monitor)
   double fall_lean_follow = 0.0;
+
+  /// [s] CL of docs/danger.md, "Warnings" (a candidate, not adopted): a highside's throw is one event to
+  /// the ground. For this long after the last sample a highside warning was up, with no warning up, no
+  /// lowside or fall is raised: the thrown machine's slide, spin or fall to the ground (straight, or
+  /// after the throw is caught near upright) is the highside's consequence (0: off, the shipped monitor)
+  double highside_hold = 0.0;
 };
 
 }  // namespace moto::danger
