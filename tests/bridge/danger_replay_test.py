@@ -245,32 +245,44 @@ def fl_low_pass_record(root, out):
           f"FL record with FL off: only fl_equal matches (the fall at R + 30 in each), exit 1 (got {o.returncode})")
 
 
+def rule_on_off(root, moto, run_dir, tag, name, runs, acts, off, thresholds=None, scenarios=None):
+    """One rule's on/off check: `runs` made by `moto danger` with `thresholds` (None: the shipped file) from
+    `scenarios` (None: the library) into run_dir + "_" + tag; the replay, reading the file, must match that run
+    on every judged pass and sample, and with the rule turned off (`off`, a --set key=value) it must differ in
+    each pass of `acts` on every run: so the first check tells the rule on from off. Returns the run's directory."""
+    out = run_dir + "_" + tag
+    shutil.rmtree(out, ignore_errors=True)
+    args = [moto, "danger"] + (["--scenarios", scenarios] if scenarios else []) + [
+        "--only", ",".join(runs), "--no-figures", "--quiet", "--jobs", "1"]
+    args += (["--thresholds", thresholds] if thresholds else []) + ["--out", out]
+    d = subprocess.run(args, cwd=root, capture_output=True, text=True)
+    check(d.returncode == 0, f"moto danger for {name}: exit 0 (got {d.returncode}; {d.stderr!r})")
+    file_args = ["--thresholds", thresholds] if thresholds else []
+    n = len(runs)
+    v = replay(root, "validate", out, *file_args)
+    print(v.stdout, end="")
+    check(v.returncode == 0, f"validate for {name}: exit 0 (got {v.returncode}; stderr {v.stderr!r})")
+    for p in JUDGED:
+        line = next((l for l in v.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
+        check(line.startswith(f"{p:5s}: {n}/{n} runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
+              f"validate for {name}: the {p} pass matches the run made with it on every run and sample")
+    o = replay(root, "validate", out, *file_args, "--set", off)
+    print(o.stdout, end="")
+    check(o.returncode == 1, f"validate for {name} with --set {off}: exit 1 (got {o.returncode})")
+    for p in acts:
+        line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
+        check(line.startswith(f"{p:5s}: 0/{n} runs match") and "; 0 samples differ" not in line,
+              f"validate for {name} with --set {off}: the {p} pass differs on every run (the rule changes it; got {line!r})")
+    return out
+
+
 def cl_highside_hold(root, moto, run_dir, out):
     """CL (docs/danger.md, "Warnings"): CL_RUNS made with CL's candidate file; the replay reads highside_hold
     from the file and must match that run on every judged pass, and with CL off (--set highside_hold=0) differ
     in the passes CL acts on (so the first check tells CL on from off); highside_hold above the reader's 10 s
     refused from --set and from a file."""
     cl = os.path.join("data", "danger", "exploratory", "thresholds_cl.toml")
-    cl_dir = run_dir + "_cl"
-    shutil.rmtree(cl_dir, ignore_errors=True)
-    d = subprocess.run([moto, "danger", "--scenarios", CL_DIR, "--only", ",".join(CL_RUNS), "--no-figures", "--quiet",
-                        "--jobs", "1", "--thresholds", cl, "--out", cl_dir], cwd=root, capture_output=True, text=True)
-    check(d.returncode == 0, f"moto danger with the CL file: exit 0 (got {d.returncode}; {d.stderr!r})")
-    n = len(CL_RUNS)
-    v = replay(root, "validate", cl_dir, "--thresholds", cl)
-    print(v.stdout, end="")
-    check(v.returncode == 0, f"validate with the CL file: exit 0 (got {v.returncode}; stderr {v.stderr!r})")
-    for p in JUDGED:
-        line = next((l for l in v.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
-        check(line.startswith(f"{p:5s}: {n}/{n} runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
-              f"validate with the CL file: the {p} pass matches the run made with it on every run and sample")
-    o = replay(root, "validate", cl_dir, "--thresholds", cl, "--set", "highside_hold=0")
-    print(o.stdout, end="")
-    check(o.returncode == 1, f"validate of the CL run with CL off: exit 1 (got {o.returncode})")
-    for p in CL_ACTS:
-        line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
-        check(line.startswith(f"{p:5s}: 0/{n} runs match") and "; 0 samples differ" not in line,
-              f"validate of the CL run with CL off: the {p} pass differs (CL changes it; got {line!r})")
+    rule_on_off(root, moto, run_dir, "cl", "the CL file", CL_RUNS, CL_ACTS, "highside_hold=0", cl, CL_DIR)
     refused(root, "CL above 10 s", ["screen", run_dir, "--set", "highside_hold=10.5"],
             "danger_replay.py: --set highside_hold: 10.5 (allowed: a number in [0, 10] s", "as the monitor reads it")
     cl_bad = os.path.join(out, "thresholds_cl_above_10.toml")
@@ -315,27 +327,7 @@ def main():
     # reads the key from the file and must match that run on every judged pass, and replayed with the
     # shipped file instead (FL off) it must differ in the passes FL acts on: FL changes those runs
     fl = os.path.join("data", "danger", "exploratory", "thresholds_false_warnings.toml")
-    fl_dir = run_dir + "_fl"
-    shutil.rmtree(fl_dir, ignore_errors=True)
-    d = subprocess.run([a.moto, "danger", "--scenarios", FL_DIR, "--only", ",".join(FL_RUNS), "--no-figures", "--quiet",
-                        "--jobs", "1", "--thresholds", fl, "--out", fl_dir], cwd=root, capture_output=True, text=True)
-    check(d.returncode == 0, f"moto danger with the FL file: exit 0 (got {d.returncode}; {d.stderr!r})")
-    n = len(FL_RUNS)
-    v = replay(root, "validate", fl_dir, "--thresholds", fl)
-    print(v.stdout, end="")
-    check(v.returncode == 0, f"validate with the FL file: exit 0 (got {v.returncode}; stderr {v.stderr!r})")
-    for p in JUDGED:
-        line = next((l for l in v.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
-        check(line.startswith(f"{p:5s}: {n}/{n} runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
-              f"validate with the FL file: the {p} pass matches the run made with it on every run and sample")
-    o = replay(root, "validate", fl_dir, "--thresholds", fl, "--set", "fall_lean_follow=0")
-    print(o.stdout, end="")
-    check(o.returncode == 1, f"validate of the FL run with FL off: exit 1 (got {o.returncode})")
-    for p in FL_ACTS:
-        line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
-        # both runs differ in their samples: FL changes them
-        check(line.startswith(f"{p:5s}: 0/{n} runs match") and "; 0 samples differ" not in line,
-              f"validate of the FL run with FL off: the {p} pass differs on both runs (FL changes them; got {line!r})")
+    rule_on_off(root, a.moto, run_dir, "fl", "the FL file", FL_RUNS, FL_ACTS, "fall_lean_follow=0", fl, FL_DIR)
     o = replay(root, "validate", run_dir, "--set", "fall_lean_follow=0")
     print(o.stdout, end="")
     for p in FL_ACTS:
@@ -347,45 +339,12 @@ def main():
     # FS (docs/danger.md, "Warnings"; the candidate FW2): FS_RUNS made with FW2's file; the replay reads the key from
     # the file and must match that run on every judged pass, and with FS off it must differ where FS acts
     fw2 = os.path.join("data", "danger", "exploratory", "thresholds_fw2.toml")
-    fs_dir = run_dir + "_fs"
-    shutil.rmtree(fs_dir, ignore_errors=True)
-    d = subprocess.run([a.moto, "danger", "--only", ",".join(FS_RUNS), "--no-figures", "--quiet", "--jobs", "1",
-                        "--thresholds", fw2, "--out", fs_dir], cwd=root, capture_output=True, text=True)
-    check(d.returncode == 0, f"moto danger with the FW2 file: exit 0 (got {d.returncode}; {d.stderr!r})")
-    v = replay(root, "validate", fs_dir, "--thresholds", fw2)
-    print(v.stdout, end="")
-    for p in JUDGED:
-        line = next((l for l in v.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
-        check(line.startswith(f"{p:5s}: 1/1 runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
-              f"validate with the FW2 file: the {p} pass matches the run made with it on every sample")
-    o = replay(root, "validate", fs_dir, "--thresholds", fw2, "--set", "fall_needs_stops_beyond_impact=false")
-    print(o.stdout, end="")
-    check(o.returncode == 1, f"validate of the FW2 run with FS off: exit 1 (got {o.returncode})")
-    for p in FS_ACTS:
-        line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
-        check(line.startswith(f"{p:5s}: 0/1 runs match") and "; 0 samples differ" not in line,
-              f"validate of the FW2 run with FS off: the {p} pass differs (FS changes it; got {line!r})")
+    rule_on_off(root, a.moto, run_dir, "fs", "the FW2 file", FS_RUNS, FS_ACTS, "fall_needs_stops_beyond_impact=false", fw2)
 
     # LO and LS (docs/danger.md, "Warnings"; on in the shipped file): LO_RUNS made with the shipped file; the
     # replay must match them on every judged pass, and with LO off (--set rear_lock_onset_lean_deg=0) differ in
     # the passes LO acts on: LO changes that run, so the first check tells LO on from off
-    lo_dir = run_dir + "_lo"
-    shutil.rmtree(lo_dir, ignore_errors=True)
-    d = subprocess.run([a.moto, "danger", "--only", ",".join(LO_RUNS), "--no-figures", "--quiet", "--jobs", "1",
-                        "--out", lo_dir], cwd=root, capture_output=True, text=True)
-    check(d.returncode == 0, f"moto danger on the LO run: exit 0 (got {d.returncode}; {d.stderr!r})")
-    v = replay(root, "validate", lo_dir)
-    print(v.stdout, end="")
-    for p in JUDGED:
-        line = next((l for l in v.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
-        check(line.startswith(f"{p:5s}: 1/1 runs match") and "; 0 samples differ, 0 runs' summary differs" in line,
-              f"validate of the LO run: the {p} pass matches the run on every sample")
-    o = replay(root, "validate", lo_dir, "--set", "rear_lock_onset_lean_deg=0")
-    print(o.stdout, end="")
-    for p in LO_ACTS:
-        line = next((l for l in o.stdout.splitlines() if l.startswith(f"{p:5s}: ")), "")
-        check(line.startswith(f"{p:5s}: 0/1 runs match") and "; 0 samples differ" not in line,
-              f"validate of the LO run with LO off: the {p} pass differs (LO changes it; got {line!r})")
+    lo_dir = rule_on_off(root, a.moto, run_dir, "lo", "the LO run", LO_RUNS, LO_ACTS, "rear_lock_onset_lean_deg=0")
     # LS gates LO: asking a roll imbalance of 60 deg at the lock's onset (the key's range end) shuts LO there
     o = replay(root, "validate", lo_dir, "--set", "rear_lock_onset_imbalance_deg=60")
     for p in LO_ACTS:
