@@ -186,8 +186,8 @@ BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictio
   // Every speed of the part, and every friction other than 1, is new to the library (docs/danger_history.md, "A
   // seventh fresh held-out set (2026-12-17)"): no file of scenarios/danger outside the part, and no retired file,
   // has one of them.
-  std::set<long> speeds, frictions;  // km/h times 1e4 (the tenth set's speeds have four decimals), friction times
-                                    // 1e6 (its frictions six), of the part's files
+  std::set<long> speeds, frictions;  // km/h times 1e5 (the eleventh set's speeds have five decimals), friction
+                                    // times 1e7 (its frictions seven), of the part's files
   const auto frictions_of = [](const rider::Scenario& s) {
     std::vector<double> f{s.road.friction};
     for (const auto& p : s.road.patches) f.push_back(p.friction);
@@ -195,9 +195,9 @@ BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictio
   };
   for (const auto& name : test::kSeventhSafeThird) {
     const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    speeds.insert(std::lround(36000.0 * s.speed));
+    speeds.insert(std::lround(360000.0 * s.speed));
     for (const double f : frictions_of(s))
-      if (f != 1.0) frictions.insert(std::lround(1e6 * f));
+      if (f != 1.0) frictions.insert(std::lround(1e7 * f));
   }
   std::size_t others = 0;
   // The library and the retired runs (the sixth set, seen at its look: docs/danger.md, "Retired runs").
@@ -206,9 +206,9 @@ BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictio
       if (entry.path().extension() != ".toml" || test::kSeventhSafeThird.count(entry.path().stem().string())) continue;
       const rider::Scenario s = rider::load_scenario(entry.path().string());
       ++others;
-      BOOST_TEST(!speeds.count(std::lround(36000.0 * s.speed)), s.name << ": a speed of the part");
+      BOOST_TEST(!speeds.count(std::lround(360000.0 * s.speed)), s.name << ": a speed of the part");
       for (const double f : frictions_of(s))
-        BOOST_TEST(!(f != 1.0 && frictions.count(std::lround(1e6 * f))), s.name << ": a friction of the part");
+        BOOST_TEST(!(f != 1.0 && frictions.count(std::lround(1e7 * f))), s.name << ": a friction of the part");
     }
   BOOST_TEST(others >= 295u);  // the 295 runs seen (193 tuning, 102 retired) at least
 }

@@ -274,13 +274,14 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
 
 // No seen run (scenarios/danger outside the part, scenarios/danger_retired) has a speed or a friction of the part: the
 // part writes speeds with four decimals and frictions with six (docs/danger_history.md, "A tenth fresh held-out set
-// (2026-12-18)"), compared here at those resolutions.
+// (2026-12-18)"), compared here at the eleventh set's finer resolutions (five and seven decimals), so that a later
+// set's number one step past the part's is still told apart.
 BOOST_AUTO_TEST_CASE(no_seen_run_has_a_speed_or_a_friction_of_the_part) {
-  std::set<long> speeds, frictions;  // [1e-4 km/h], [1e-6]
+  std::set<long> speeds, frictions;  // [1e-5 km/h], [1e-7]
   for (const auto& name : test::kTenthSafe1) {
     const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
-    speeds.insert(std::lround(3.6e4 * s.speed));
-    for (const double mu : test::frictions_other_than_1(s)) frictions.insert(std::lround(1e6 * mu));
+    speeds.insert(std::lround(3.6e5 * s.speed));
+    for (const double mu : test::frictions_other_than_1(s)) frictions.insert(std::lround(1e7 * mu));
   }
   std::size_t seen = 0;
   for (const char* dir : {"scenarios/danger", "scenarios/danger_retired"})
@@ -288,9 +289,9 @@ BOOST_AUTO_TEST_CASE(no_seen_run_has_a_speed_or_a_friction_of_the_part) {
       if (f.path().extension() != ".toml" || test::kTenthSafe1.count(f.path().stem().string())) continue;
       const rider::Scenario s = rider::load_scenario(f.path().string());
       ++seen;
-      BOOST_TEST(!speeds.count(std::lround(3.6e4 * s.speed)), f.path().stem().string() << ": a speed of the part");
+      BOOST_TEST(!speeds.count(std::lround(3.6e5 * s.speed)), f.path().stem().string() << ": a speed of the part");
       for (const double mu : test::frictions_other_than_1(s))
-        BOOST_TEST(!frictions.count(std::lround(1e6 * mu)), f.path().stem().string() << ": a friction of the part");
+        BOOST_TEST(!frictions.count(std::lround(1e7 * mu)), f.path().stem().string() << ": a friction of the part");
     }
   BOOST_TEST(seen >= 594u);  // the 594 runs seen before the tenth set, and the other parts' files if present
 }

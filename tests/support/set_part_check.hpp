@@ -148,8 +148,8 @@ inline std::vector<double> frictions_other_than_1(const rider::Scenario& s) {
 }
 
 /// The numbers of every run seen before a part: the files of scenarios/danger and scenarios/danger_retired outside
-/// part. speeds: km/h times 1e4 (36000 v0; the tenth set's speeds have four decimals); frictions: times 1e6 (the
-/// tenth set's have six), each other than 1.
+/// part. speeds: km/h times 1e5 (360000 v0; the eleventh set's speeds have five decimals); frictions: times 1e7 (the
+/// eleventh set's have seven), each other than 1. Finer than every earlier set's numbers, so those stay distinct.
 struct SeenNumbers {
   std::set<long> speeds, frictions;
   std::size_t runs = 0;
@@ -161,24 +161,24 @@ inline SeenNumbers seen_numbers(const std::set<std::string>& part) {
       if (f.path().extension() != ".toml" || part.count(f.path().stem().string())) continue;
       const rider::Scenario s = rider::load_scenario(f.path().string());
       ++seen.runs;
-      seen.speeds.insert(std::lround(36000.0 * s.speed));
-      for (const double mu : frictions_other_than_1(s)) seen.frictions.insert(std::lround(1e6 * mu));
+      seen.speeds.insert(std::lround(360000.0 * s.speed));
+      for (const double mu : frictions_other_than_1(s)) seen.frictions.insert(std::lround(1e7 * mu));
     }
   return seen;
 }
 
 /// The run's speed and its frictions other than 1 are of the part (speed_ok on km/h, friction_ok: the part's formats)
-/// and new: no seen run has them, and no other run of the part so far has its speed (part_speeds: 36000 v0 of those).
+/// and new: no seen run has them, and no other run of the part so far has its speed (part_speeds: 360000 v0 of those).
 template <class SpeedOk, class FrictionOk>
 void check_new_numbers(const std::string& name, const rider::Scenario& s, const SeenNumbers& seen, std::set<long>& part_speeds,
                        SpeedOk speed_ok, FrictionOk friction_ok) {
-  const long v = std::lround(36000.0 * s.speed);
+  const long v = std::lround(360000.0 * s.speed);
   BOOST_TEST(speed_ok(3.6 * s.speed), name << ": " << 3.6 * s.speed << " km/h");
   BOOST_TEST(!seen.speeds.count(v), name << ": a speed of a seen run");
   BOOST_TEST(part_speeds.insert(v).second, name << ": a speed of another run of the part");
   for (const double mu : frictions_other_than_1(s)) {
     BOOST_TEST(friction_ok(mu), name << ": friction " << mu);
-    BOOST_TEST(!seen.frictions.count(std::lround(1e6 * mu)), name << ": friction " << mu << " of a seen run");
+    BOOST_TEST(!seen.frictions.count(std::lround(1e7 * mu)), name << ": friction " << mu << " of a seen run");
   }
 }
 
