@@ -175,7 +175,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
     BOOST_TEST(s.sample_rate == 200.0, x.name);
     BOOST_TEST(test::named_right(x.name) == (x.fall_side > 0), x.name << ": the name's side");
   }
-  // 17 runs (one fewer than the part's 18, docs/ninth_set_falls.md, "Short of the count"), 9 to the left, 8 to the right.
+  // 17 runs (one fewer than the part's 18, docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)", "Falls"), 9 to the left, 8 to the right.
   test::check_part_list(names, test::kNinthFalls, 17u);
   BOOST_TEST(left == 9);
   BOOST_TEST(right == 8);

@@ -59,10 +59,11 @@ RUNS = ("lowside_front_brake_slalom_104kph", "highside_rear_lock_39kph", "fall_s
 FL_RUNS = ("safe_chicane_bar_push_44p628kph", "safe_turn_in_step_early_push_71p622kph")
 FL_DIR = os.path.join("scenarios", "danger_retired")  # where FL_RUNS live
 FL_ACTS = ("ekf", "ukf")  # the passes whose warnings FL changes on FL_RUNS
-# LO's check runs a lowside of the tenth fresh set where the shipped LO and LS act (the rider's own rear
-# lock at 40 deg of lean in a hard turn-in, short of the turn: classed by the ekf and ukf with LO, missed
-# without it at the tenth look)
+# LO's check runs a lowside of the tenth fresh set (retired since its look) where the shipped LO and LS act (the
+# rider's own rear lock at 40 deg of lean in a hard turn-in, short of the turn: classed by the ekf and ukf with
+# LO, missed without it at the tenth look)
 LO_RUNS = ("lowside_rider_rear_brake_hard_turn_in_63p3151kph_right",)
+LO_DIR = os.path.join("scenarios", "danger_retired")  # where LO_RUNS live
 # FS's check (the candidate FW2) runs the 140 km/h turn-in whose weave the shipped monitor's divergence branch
 # reads as a fall in every judged pass, and FS shuts (docs/danger_history.md, "The tuning runs' last false warnings")
 FS_RUNS = ("safe_turn_in_dry_140kph",)
@@ -344,7 +345,8 @@ def main():
     # LO and LS (docs/danger.md, "Warnings"; on in the shipped file): LO_RUNS made with the shipped file; the
     # replay must match them on every judged pass, and with LO off (--set rear_lock_onset_lean_deg=0) differ in
     # the passes LO acts on: LO changes that run, so the first check tells LO on from off
-    lo_dir = rule_on_off(root, a.moto, run_dir, "lo", "the LO run", LO_RUNS, LO_ACTS, "rear_lock_onset_lean_deg=0")
+    lo_dir = rule_on_off(root, a.moto, run_dir, "lo", "the LO run", LO_RUNS, LO_ACTS, "rear_lock_onset_lean_deg=0",
+                         None, LO_DIR)
     # LS gates LO: asking a roll imbalance of 60 deg at the lock's onset (the key's range end) shuts LO there
     o = replay(root, "validate", lo_dir, "--set", "rear_lock_onset_imbalance_deg=60")
     for p in LO_ACTS:

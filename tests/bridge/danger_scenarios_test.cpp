@@ -18,6 +18,7 @@
 #include "danger_eighth_set.hpp"
 #include "danger_ninth_set.hpp"
 #include "danger_tenth_set.hpp"
+#include "danger_eleventh_set.hpp"
 #include "danger_seventh_set.hpp"
 #include "danger_sixth_set.hpp"
 #include "plant_truth.hpp"
@@ -43,13 +44,13 @@ std::vector<rider::Scenario> library() { return scenarios_in("scenarios/danger")
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
-  // The library's runs per split and kind, pinned (docs/danger_history.md, "A tenth fresh held-out set
-  // (2026-12-18)"): deleting, adding or moving a file fails here. The sixth to ninth fresh sets, each seen at
+  // The library's runs per split and kind, pinned (docs/danger_history.md, "An eleventh fresh held-out set
+  // (2026-12-18)"): deleting, adding or moving a file fails here. The sixth to tenth fresh sets, each seen at
   // its look, are retired from the library (scenarios/danger_retired, docs/danger.md "Retired runs"), so that
   // the library keeps its size; the 193 tuning runs (98 dangerous, 95 safe) are the first to fifth sets' and the
-  // runs before them; the tenth fresh set was made in nine parts apart (lowsides, three small parts of lowsides,
-  // highsides, falls, three safe parts): held-out 99 runs (49 dangerous, 50 safe).
-  constexpr int kTuningDangerous = 98, kTuningSafe = 95, kHeldDangerous = 49, kHeldSafe = 50;
+  // runs before them; the eleventh fresh set was made in seven parts apart (front-tyre lowsides, rear-tyre
+  // lowsides, highsides, falls, three safe parts): held-out @HELD@ runs (@HD@ dangerous, @HS@ safe).
+  constexpr int kTuningDangerous = 98, kTuningSafe = 95, kHeldDangerous = @HD@, kHeldSafe = @HS@;
   int danger = 0, danger_held = 0, safe = 0, safe_held = 0;
   for (const auto& s : library()) {
     BOOST_REQUIRE(s.danger.present);
@@ -61,8 +62,8 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   BOOST_TEST(safe - safe_held == kTuningSafe);
   BOOST_TEST(danger_held == kHeldDangerous);
   BOOST_TEST(safe_held == kHeldSafe);
-  // At least a third of each kind held out: 49 of 147 dangerous runs (3 x 49 >= 147) and 50 of 145 safe
-  // runs (3 x 50 >= 145); the must needs 49 and 48.
+  // At least a third of each kind held out: @HD@ of @TD@ dangerous runs (3 x @HD@ >= @TD@) and @HS@ of @TS@ safe
+  // runs (3 x @HS@ >= @TS@); the must needs 49 and 48.
   BOOST_TEST(3 * safe_held >= safe);
   BOOST_TEST(3 * danger_held >= danger);
 }
@@ -235,20 +236,22 @@ std::set<double> frictions(const rider::Scenario& s) {
 }
 }  // namespace
 
-BOOST_AUTO_TEST_CASE(the_tenth_fresh_held_out_set_differs_from_every_tuning_and_retired_run) {
-  // docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)": the held-out split is exactly the
-  // tenth fresh set's runs (pinned per kind); none of their speeds and none of their friction values
-  // other than the dry road's 1 occurs in a tuning run or a retired one (the sixth to ninth sets, seen at
+BOOST_AUTO_TEST_CASE(the_eleventh_fresh_held_out_set_differs_from_every_tuning_and_retired_run) {
+  // docs/danger_history.md, "An eleventh fresh held-out set (2026-12-18)": the held-out split is exactly the
+  // eleventh fresh set's runs (pinned per kind); none of their speeds and none of their friction values
+  // other than the dry road's 1 occurs in a tuning run or a retired one (the sixth to tenth sets, seen at
   // their looks); within each half no two runs share a speed (a dangerous and a safe held-out run may: the
   // split asks only that held-out speeds be new against the runs seen); the first to fifth fresh sets are
-  // all present and all tuning, the sixth to ninth all retired and tuning.
-  constexpr int kHeldLowsides = 21, kHeldHighsides = 11, kHeldFalls = 17, kHeldSafe = 50;
-  const std::set<std::string> tenth = test::tenth_fresh(), ninth = test::ninth_fresh(), eighth = test::eighth_fresh(),
+  // all present and all tuning, the sixth to tenth all retired and tuning.
+  constexpr int kHeldLowsides = @HL@, kHeldHighsides = @HH@, kHeldFalls = @HF@, kHeldSafe = @HS@;
+  const std::set<std::string> eleventh = test::eleventh_fresh(), tenth = test::tenth_fresh(),
+                              ninth = test::ninth_fresh(), eighth = test::eighth_fresh(),
                               seventh = test::seventh_fresh(), sixth = sixth_fresh(), fifth = fifth_fresh();
   std::set<std::string> seen_retired = sixth;
   seen_retired.insert(seventh.begin(), seventh.end());
   seen_retired.insert(eighth.begin(), eighth.end());
   seen_retired.insert(ninth.begin(), ninth.end());
+  seen_retired.insert(tenth.begin(), tenth.end());
   std::map<std::string, int> count;
   std::set<std::string> held_names, first_tuning, second_tuning, third_tuning, fourth_tuning, fifth_tuning, retired;
   std::set<double> speeds_seen, mu_seen;
@@ -260,14 +263,14 @@ BOOST_AUTO_TEST_CASE(the_tenth_fresh_held_out_set_differs_from_every_tuning_and_
     for (double m : frictions(s)) mu_seen.insert(m);
   }
   for (const auto& s : library()) {
-    BOOST_TEST(!seen_retired.count(s.name), s.name << ": a run of the sixth to ninth fresh sets still in the library");
+    BOOST_TEST(!seen_retired.count(s.name), s.name << ": a run of the sixth to tenth fresh sets still in the library");
     if (!s.danger.held_out) {
       if (kFirstFresh.count(s.name)) first_tuning.insert(s.name);
       if (kSecondFresh.count(s.name)) second_tuning.insert(s.name);
       if (kThirdFresh.count(s.name)) third_tuning.insert(s.name);
       if (kFourthFresh.count(s.name)) fourth_tuning.insert(s.name);
       if (fifth.count(s.name)) fifth_tuning.insert(s.name);
-      BOOST_TEST(!tenth.count(s.name), s.name << ": a run of the tenth fresh set in the tuning split");
+      BOOST_TEST(!eleventh.count(s.name), s.name << ": a run of the eleventh fresh set in the tuning split");
       speeds_seen.insert(s.speed);
       for (double m : frictions(s)) mu_seen.insert(m);
       continue;
@@ -276,8 +279,8 @@ BOOST_AUTO_TEST_CASE(the_tenth_fresh_held_out_set_differs_from_every_tuning_and_
     count[s.danger.expect] += 1;
     held.push_back(s);
   }
-  BOOST_TEST((held_names == tenth));            // the held-out split is the tenth fresh set, every file there
-  BOOST_TEST((retired == seen_retired));        // the sixth to ninth fresh sets: all retired, nothing else is
+  BOOST_TEST((held_names == eleventh));         // the held-out split is the eleventh fresh set, every file there
+  BOOST_TEST((retired == seen_retired));        // the sixth to tenth fresh sets: all retired, nothing else is
   BOOST_TEST((first_tuning == kFirstFresh));    // the first fresh set: all present, all tuning
   BOOST_TEST((second_tuning == kSecondFresh));  // the second fresh set: all present, all tuning
   BOOST_TEST((third_tuning == kThirdFresh));    // the third fresh set: all present, all tuning

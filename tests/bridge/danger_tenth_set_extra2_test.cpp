@@ -5,6 +5,8 @@
 // acts: the same file with a short (1 m) transition lowsides clearly earlier (and the braked run without its brake
 // stays up). Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
 // estimator. 9 plant runs: the 4 files, each with a 1 m transition, and the braked one without its brake.
+// Seen at the tenth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_tenth_set_extra2_test
 #include <boost/test/unit_test.hpp>
 
@@ -26,7 +28,7 @@ using namespace moto;
 namespace {
 using K = test::InputKey;
 using M = test::LowsideMech;
-// One run's expectations (docs/tenth_set_extra2.md, the table, which also says what lies beyond each band's ends).
+// One run's expectations (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)", "Extra part: gradual grip loss", its table, which also says what lies beyond each band's ends).
 struct Row {
   std::string name;
   int side;                            // the side leaned to at the cause and fallen to (+1 right, -1 left); the front is the cause
@@ -63,8 +65,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;
   int right = 0;
   for (const Row& x : kRuns) {
-    const rider::Scenario s = test::load_part_run(test::Split::held_out, x.name);
-    test::check_split(x.name, s, test::Split::held_out, "lowside");
+    const rider::Scenario s = test::load_part_run(test::Split::retired, x.name);
+    test::check_split(x.name, s, test::Split::retired, "lowside");
     // The part's numbers (docs/danger_history.md, the tenth set's protocol): speeds with four decimals ending in 5 and
     // frictions other than 1 with six ending in 5. No seen run has a fourth speed decimal or a sixth friction one, and
     // no other part of the set has the digit 5, so these numbers are new by their digits alone.
@@ -115,6 +117,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       test::check_taken_away(x.name, "the front brake", test::plant_truth(unbraked), danger::EventClass::safe);
     }
   }
-  // Sides: 2 of the part's 4 runs fall to the right (docs/tenth_set_extra2.md, the table).
+  // Sides: 2 of the part's 4 runs fall to the right (the part's subsection, its table).
   BOOST_TEST(right == 2);
 }

@@ -3,6 +3,8 @@
 // plant truth, that its main input lies inside the band measured around it, and what its file says acts: the same
 // inputs in the nearest seen run's geometry (a steady turn), where the impact comes clearly sooner after the pulse.
 // Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator.
+// Seen at the tenth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_tenth_set_extra3_test
 #include <boost/test/unit_test.hpp>
 
@@ -37,7 +39,7 @@ struct Expected {
   // The file's own pulse in that steady turn: the rear past its peak at least min_lean_gap_deg more leaned than here.
   double min_lean_gap_deg;
 };
-// The band and figures: docs/tenth_set_extra3.md and each file's header.
+// The band and figures: docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)", "Extra part: engine brake and throttle", and each file's header.
 const std::vector<Expected> kRuns = {
     // -500..-575 N m lowside (rear, right); -450 N m safe; -600 N m drives the wheel backwards. The impact 0.620 s
     // after the pulse's start, 0.477 s in the nearest seen run's steady turn and inputs: 0.143 s; 0.118 s is the set's
@@ -76,8 +78,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;
   for (const Expected& x : kRuns) {
     const std::string& name = x.name;
-    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
-    test::check_split(name, s, test::Split::held_out, "lowside");
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "lowside");
     // The part's numbers (the tenth set's protocol): speeds with four decimals ending in 7, one run per speed;
     // frictions other than the dry road's 1 with six decimals ending in 7.
     const double kph = s.speed * 3.6;

@@ -6,6 +6,8 @@
 // steady-turn lean and roll rate at the rear's first locked sample, the same lock released fully, the residual alone,
 // the lock held in place of the residual, and the seen geometries, each with its plant-truth label. Plant truth only
 // (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 7 plant runs.
+// Seen at the tenth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_tenth_set_extra_test
 #include <boost/test/unit_test.hpp>
 
@@ -88,7 +90,7 @@ constexpr int kDigit = 3;
 // The residual eases the lock to 200..500 N m (the part's brief: a partial release, not to 0 and below the lock).
 constexpr double kResidualMin = 200.0, kResidualMax = 500.0;
 
-rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
+rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::retired, name); }
 
 // The file's actions as frozen: the residual (first, from the lock's station, lasting the lock and the residual's
 // time), the lock (after it: it replaces the residual over its own interval), the throttle shut over the lock only
@@ -146,7 +148,7 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_eased_release_inside_its_bands) {
   std::set<long> speeds;
   for (const auto& [name, x] : kRuns) {
     const rider::Scenario s = load(name);
-    test::check_split(name, s, test::Split::held_out, danger::to_string(x.label));
+    test::check_split(name, s, test::Split::retired, danger::to_string(x.label));
     const double kph = test::scenario_input(s, InputKey::speed_kph);
     BOOST_TEST(test::last_decimal_is(kph, 4, kDigit), name << ": " << kph << " km/h is not of the part's digits");
     BOOST_TEST(std::abs(kph - x.kph) <= 1e-9, name << ": speed " << kph << " km/h, frozen at " << x.kph);

@@ -1,8 +1,10 @@
 // The falls of the tenth fresh held-out set (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)",
-// "Falls"; the part's subsection: docs/tenth_set_falls.md): what each file states about its plant truth, beyond the
+// "Falls"): what each file states about its plant truth, beyond the
 // label danger_scenarios_test checks for every file, that each file's main input lies inside the band measured around
 // it, the set's digits, the situations the brief asked for, and what acts (each run with its novelty removed). Plant
 // truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator.
+// Seen at the tenth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_tenth_set_falls_test
 #include <boost/test/unit_test.hpp>
 
@@ -29,11 +31,11 @@ using namespace moto;
 namespace {
 using C = danger::EventClass;
 using K = test::InputKey;
-constexpr int kDigit = 4;  // the part's digit (docs/tenth_set_falls.md)
+constexpr int kDigit = 4;  // the part's digit (the part's subsection)
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
-// How the novelty of a run is removed to show that it acts (docs/tenth_set_falls.md, the table's "what acts").
+// How the novelty of a run is removed to show that it acts (the part's subsection, its table's "what acts").
 enum class Without {
   manoeuvre,   // the slalom, lane change or turn: a straight instead
   cap,         // the rider's cap ([rider] steer_torque_limit back to the default 100 N m)
@@ -52,7 +54,7 @@ enum class Outcome {
   other_side,  // it still falls, to the other side
 };
 
-// The situations the brief asks of the part (docs/tenth_set_falls.md, "The brief's situations"), each checked on the
+// The situations the brief asks of the part (the part's subsection, "The brief's situations"), each checked on the
 // plant truth by each_run_falls_as_its_file_states.
 enum Situation : unsigned {
   kPlain = 0,
@@ -75,7 +77,7 @@ struct Expected {
   std::vector<std::pair<Without, Outcome>> without;  // what is removed, one plant run each, and what it gives
 };
 
-// One table (docs/tenth_set_falls.md gives the values measured and what lies beyond each band).
+// One table (the part's subsection gives the values measured and what lies beyond each band).
 const std::vector<Expected> kRuns = {
     // Hands off 0.2 s after the roll reverses on the first swing back of a quick 0.7 m slalom (right first, 2 s a
     // cycle): hands off at 2.2..2.6 s falls to the right within the 5 s run (2.15 s only later, 2.7 s safe). On a
@@ -120,7 +122,7 @@ const std::vector<Expected> kRuns = {
     // the left (2.3 s safe). On a straight safe; in the seen run's 2.5 m in 2.2 s, safe.
     {"fall_hands_off_long_lane_change_34p2974kph", -1, K::hands_off_s, 2.6, 3.2, kNone, kNone, kPlain, -2.5, 2.2,
      {{Without::manoeuvre, Outcome::safe}, {Without::seen_lane, Outcome::safe}}},
-    // Added by a second engineer before the look (docs/tenth_set_falls.md, "Added before the look").
+    // Added by a second engineer before the look (the part's subsection, "Added before the look").
     // A stall (throttle shut, rear 120 N m alone) in a 2.5 m cosine lane change to the right: rear brakes of
     // 100..140 N m fall to the left. With the quintic shape, a lowside (the front).
     {"fall_stall_cosine_lane_change_14p5634kph", -1, K::rear_brake_set_Nm, 100, 140, kNone, kNone, kPlain, kNone, kNone,
@@ -146,7 +148,7 @@ const std::vector<Expected> kRuns = {
     // the left. On a straight safe (upright); in the seen stall's slalom (1 m, 3.5 s a cycle) 0.62 s later.
     {"fall_stall_wide_slalom_16p3434kph", -1, K::rear_brake_set_Nm, 120, 160, kNone, kNone, kPlain, -1.0, 3.5,
      {{Without::manoeuvre, Outcome::safe}, {Without::seen_slalom, Outcome::moved}}},
-    // Made after the part's review, before the look (docs/tenth_set_falls.md, "Mended after the review").
+    // Made after the part's review, before the look (the part's subsection, "Mended after the review").
     // In the second half of a 2.5 m lane change to the left (2.2 s) the bars held at -1 N m against the fall from 2.3 s:
     // -1.75..-0.5 N m fall to the right (-2 N m safe). Let go at once instead (the seen run's hands off) 0.55 s earlier.
     {"fall_lane_change_weak_countersteer_29p8174kph_right", 1, K::push_set_Nm, -1.75, -0.5, kNone, kNone, kPlain, kNone,
@@ -166,7 +168,7 @@ constexpr double kRimLo = 1.7, kRimHi = 3.0, kWalkMps = 8.0 / 3.6, kSteeredDeg =
 // with the hands off (measured 0.91 s for the 40 deg); the machine rolls: at least 10 km/h (the loader's lowest speed).
 constexpr double kSlowDegS = 35.0, kRollsMps = 10.0 / 3.6;
 
-rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
+rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::retired, name); }
 
 const char* what(Without w) {
   switch (w) {
@@ -201,7 +203,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
   for (const Expected& x : kRuns) {
     BOOST_TEST(names.insert(x.name).second, x.name << " twice in the table");
     const rider::Scenario s = load(x.name);
-    test::check_split(x.name, s, test::Split::held_out, "fall");
+    test::check_split(x.name, s, test::Split::retired, "fall");
     BOOST_TEST(test::last_decimal_is(s.speed * 3.6, 4, kDigit), x.name << ": " << s.speed * 3.6 << " km/h");
     BOOST_TEST(speeds.insert(s.speed).second, x.name << ": the speed of another run of the part");
     test::check_part_frictions(x.name, s, 6, kDigit);

@@ -2,6 +2,8 @@
 // "Highsides"): the facts each file states about its plant truth, beyond the label that danger_scenarios_test checks
 // for every file. Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
 // estimator. Two plant runs per file: the file, and the file without its novelty.
+// Seen at the tenth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_tenth_set_highsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -160,7 +162,7 @@ const std::vector<Run> kRuns = {
 // frictions other than the dry road's 1 with six, the last one 9.
 constexpr int kDigit = 9;
 
-rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
+rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::retired, name); }
 
 rider::Scenario without(rider::Scenario s, Without w) {
   switch (w) {
@@ -184,7 +186,7 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
   std::set<long> speeds;
   for (const Run& x : kRuns) {
     const rider::Scenario s = load(x.name);
-    test::check_split(x.name, s, test::Split::held_out, "highside");
+    test::check_split(x.name, s, test::Split::retired, "highside");
     const double kph = test::scenario_input(s, InputKey::speed_kph);
     BOOST_TEST(test::last_decimal_is(kph, 4, kDigit), x.name << ": " << kph << " km/h is not of the part's digits");
     BOOST_TEST(speeds.insert(std::lround(kph * 1e4)).second, x.name << ": a second run of the part at " << kph);

@@ -1,9 +1,11 @@
 // The lowsides of the tenth fresh held-out set (docs/danger_history.md, "A tenth fresh held-out set (2026-12-18)",
-// "Lowsides"; the part's own account until the lead folds it in: docs/tenth_set_lowsides.md): what each file states
+// "Lowsides"): what each file states
 // about its plant truth, its main input inside the band measured around it, and what its file says acts (the same
 // file with one thing taken away and its plant-truth label then). Plant truth only (the realistic plant as
 // `moto danger` runs it, and event_truth); no monitor, no estimator. 47 plant runs: the 15 files and 32 of them with
 // one thing taken away.
+// Seen at the tenth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_tenth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -29,7 +31,7 @@ using K = test::InputKey;
 using E = danger::EventClass;
 using Mech = test::LowsideMech;
 
-// What the file says of the rear's first locked sample (the set's musts; docs/tenth_set_lowsides.md): leaned 36 deg or
+// What the file says of the rear's first locked sample (the set's musts; the part's subsection): leaned 36 deg or
 // more, and the lean short of or ahead of the steady-turn lean atan(V r / g) there.
 enum class LockMust { none, short_of_turn, ahead_of_turn };
 
@@ -65,7 +67,7 @@ struct Row {
   LockMust must = LockMust::none;
 };
 
-// The part's table (docs/tenth_set_lowsides.md, which says what lies beyond each band's ends).
+// The part's table (the part's subsection in docs/danger_history.md, which says what lies beyond each band's ends).
 const std::vector<Row> kRows = {
     // In a 0.7 g turn the same brake lowsides the same way (rear, left): the 0.85 g acts only on the lean at the lock.
     {"lowside_rear_brake_steep_turn_80p3151kph", 1, -1, Mech::rear_brake, K::rear_brake_set_Nm, 600, 2000,
@@ -175,8 +177,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   int right = 0;
   for (const Row& x : kRows) {
     const std::string name = x.name;
-    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
-    test::check_split(name, s, test::Split::held_out, "lowside");
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "lowside");
     // The part's numbers (the tenth set's protocol): speeds with four decimals ending in 1, one run per speed;
     // frictions other than the dry road's 1 with six decimals ending in 1.
     const double kph = 3.6 * s.speed;
@@ -199,6 +201,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     for (const AwayRun& a : x.away)
       test::check_taken_away(name, std::to_string(static_cast<int>(a.what)), test::plant_truth(without(s, a.what)), a.label, a.tyre);
   }
-  // Sides: 8 of the part's 15 runs fall to the right (docs/tenth_set_lowsides.md, the table).
+  // Sides: 8 of the part's 15 runs fall to the right (the part's subsection, its table).
   BOOST_TEST(right == 8);
 }

@@ -3,6 +3,8 @@
 // danger_scenarios_test checks for every file, and what its novelty does (the run without it). Plant truth only (the
 // realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 34 plant runs: the 17 files and
 // each of them without its novelty.
+// Seen at the tenth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_tenth_set_safe1_test
 #include <boost/test/unit_test.hpp>
 
@@ -279,7 +281,7 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
 BOOST_AUTO_TEST_CASE(no_seen_run_has_a_speed_or_a_friction_of_the_part) {
   std::set<long> speeds, frictions;  // [1e-5 km/h], [1e-7]
   for (const auto& name : test::kTenthSafe1) {
-    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
     speeds.insert(std::lround(3.6e5 * s.speed));
     for (const double mu : test::frictions_other_than_1(s)) frictions.insert(std::lround(1e7 * mu));
   }
@@ -299,8 +301,8 @@ BOOST_AUTO_TEST_CASE(no_seen_run_has_a_speed_or_a_friction_of_the_part) {
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelty_does) {
   std::set<long> speeds;  // [1e-4 km/h]
   for (const auto& [name, x] : kExpect) {
-    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
-    test::check_split(name, s, test::Split::held_out, "safe");
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     // Speeds with four decimals, the last 6, one run per speed; frictions other than 1 with six decimals ending in 6.
     const double kph = s.speed * 3.6;
     BOOST_TEST(test::last_decimal_is(kph, 4, 6), name << ": " << kph << " km/h");

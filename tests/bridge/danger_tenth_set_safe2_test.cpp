@@ -3,6 +3,8 @@
 // novelty acts on the plant and that it stays safe with 2 s more. Plant truth only (the realistic plant as
 // `moto danger` runs it, and event_truth); no monitor, no estimator. 48 plant runs (the 16 files, each without its
 // novelty, each with 2 s more).
+// Seen at the tenth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_tenth_set_safe2_test
 #include <boost/test/unit_test.hpp>
 
@@ -194,10 +196,10 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
   std::set<long> speeds;  // 3600 v0 of the part's runs so far
   int left = 0, slow = 0, slow_weak = 0;
   for (const auto& [name, x] : kExpect) {
-    const std::string text = test::part_run_text(test::Split::held_out, name);
+    const std::string text = test::part_run_text(test::Split::retired, name);
     BOOST_TEST(text.find("# A tenth fresh held-out run (docs/danger_history.md") != std::string::npos, name);
-    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
-    test::check_split(name, s, test::Split::held_out, "safe");
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
     // The part's numbers (the brief: speeds with four decimals, frictions other than 1 with six, the last one 2), new
     // against every seen run, no two runs of the part at one speed.

@@ -5,6 +5,8 @@
 // digits, and what its novelty does on the plant (the file with it removed). Plant truth only (the realistic plant as
 // `moto danger` runs it, and event_truth); no monitor, no estimator. 34 plant runs (each file and each file without its
 // novelty). One table of expectations (kRuns), one loop over it.
+// Seen at the tenth look (2026-12-18) and retired from the library on 2026-12-18: the files live in
+// scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired runs").
 #define BOOST_TEST_MODULE danger_tenth_set_safe3_test
 #include <boost/test/unit_test.hpp>
 
@@ -154,7 +156,7 @@ const std::vector<Run> kRuns = {
 };
 
 double deg(double rad) { return rad * units::kRadToDeg; }
-rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
+rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::retired, name); }
 
 // The peak |roll rate| [deg/s] of rec from t0 to t0 + kFlickWindowS [s], the lean there and the steady-turn lean
 // atan(V r / g) there [deg] (the brief's terms; V, r the plant's forward speed and yaw rate; r > 0 turns left, so a
@@ -232,7 +234,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_and_its_novelty_act
     const std::string name = r.name;
     const rider::Scenario s = load(name);
     // --- The file as frozen.
-    test::check_split(name, s, test::Split::held_out, "safe");
+    test::check_split(name, s, test::Split::retired, "safe");
     const bool mixed = r.kind == Kind::mixed_slalom || r.kind == Kind::mixed_lane_change;
     if (mixed) BOOST_TEST(s.duration <= 20.0, name);  // a short mixed ride (the brief: 20 s at most)
     else
