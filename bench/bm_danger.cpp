@@ -125,12 +125,16 @@ BENCHMARK(BM_DangerMonitorSnap);
 
 /// BM_DangerMonitorCapsize: the leaning state at 34 deg (phi = -0.6 rad; the gyros' yaw rate reads a
 /// steady lean of about 27 deg) rolling on into the turn at 1 rad/s, no tyre saturated: the capsize
-/// branch (fall_stop_imbalance, fall_turn_latency) latches the fall.
+/// branch (fall_stop_imbalance, fall_turn_latency) latches the fall. FL off (fall_lean_follow 0): the
+/// timed state holds its lean while the gyro rolls, which the shipped FL reads as no fall (that case is
+/// BM_DangerMonitorCapsizeFL), so with FL on the branch would never latch here.
 void BM_DangerMonitorCapsize(benchmark::State& st) {
   const moto::VehicleParams p = nominal();
   moto::State X = leaning_state(p);
   X(moto::ix::phi) = -0.6;
-  danger_monitor_on(st, p, shipped(), X, -1.0, moto::danger::kFall);
+  moto::danger::DangerThresholds t = shipped();
+  t.fall_lean_follow = 0.0;  // [-] FL off
+  danger_monitor_on(st, p, t, X, -1.0, moto::danger::kFall);
 }
 BENCHMARK(BM_DangerMonitorCapsize);
 
@@ -286,9 +290,9 @@ void BM_DangerMonitorShippedSG(benchmark::State& st) {
   danger_monitor_on(st, p, with_sg(), leaning_state(p), -0.1, -1);
 }
 BENCHMARK(BM_DangerMonitorShippedSG);
-/// FL of docs/danger.md, "Warnings" (fall_lean_follow 0.5, the candidate file
-/// data/danger/exploratory/thresholds_false_warnings.toml; not adopted) on the shipped file, paired with
-/// BM_DangerMonitorShipped and BM_DangerMonitorCapsize. In the capsize's state the estimate's lean is held
+/// FL of docs/danger.md, "Warnings" (fall_lean_follow 0.5, first the candidate file
+/// data/danger/exploratory/thresholds_false_warnings.toml; adopted at the tenth look, so the shipped file's
+/// value too) set on the shipped file, paired with BM_DangerMonitorShipped and BM_DangerMonitorCapsize (FL off). In the capsize's state the estimate's lean is held
 /// while the gyro rolls at 1 rad/s: the gate shuts the fall (a lean that does not follow its roll), so
 /// no warning is expected; both low-passes run on every sample either way.
 moto::danger::DangerThresholds with_fl() {
