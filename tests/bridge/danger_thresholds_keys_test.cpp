@@ -9,10 +9,13 @@
 #define BOOST_TEST_MODULE danger_thresholds_keys_test
 #include <boost/test/unit_test.hpp>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "moto/danger/thresholds_loader.hpp"
 #include "test_paths.hpp"
@@ -288,36 +291,70 @@ BOOST_AUTO_TEST_CASE(the_fl_candidate_file_is_the_shipped_file_plus_its_key) {
   BOOST_TEST(value > 0.0);
 }
 
+namespace {
+/// A candidate file read against the shipped one: its lines from the shipped file's first line on (its own header
+/// of comment lines before that skipped), those starting with one of keys (each "name = ") set apart.
+struct CandidateText {
+  std::string rest;                          // the other lines, each with its '\n'
+  std::map<std::string, std::string> lines;  // key -> its whole line
+  std::map<std::string, int> count;          // key -> how many lines start with it
+};
+CandidateText candidate_text(const std::string& path, const std::vector<std::string>& keys) {
+  const std::string shipped = shipped_text();
+  const std::string first = shipped.substr(0, shipped.find('\n'));
+  std::ifstream in(path);
+  std::string line;
+  bool header = true;
+  CandidateText c;
+  while (std::getline(in, line)) {
+    if (header && line != first) continue;
+    header = false;
+    const auto k = std::find_if(keys.begin(), keys.end(), [&](const std::string& key) { return line.rfind(key, 0) == 0; });
+    if (k == keys.end()) {
+      c.rest += line + "\n";
+    } else {
+      ++c.count[*k];
+      c.lines[*k] = line;
+    }
+  }
+  return c;
+}
+}  // namespace
+
 // The FW2 candidate file (data/danger/exploratory/thresholds_fw2.toml, docs/danger_history.md "The tuning runs' last
 // false warnings") is the shipped file with FS's key added after the existing ones of [roll]: its text without its
 // header's comment lines (before the shipped file's first line) and the key's line is the shipped text, the key's
 // value is `true`, and the file reads as the shipped one with FS on.
 BOOST_AUTO_TEST_CASE(the_fw2_candidate_file_is_the_shipped_file_plus_fs) {
   const std::string path = test::source_path("data/danger/exploratory/thresholds_fw2.toml");
-  const std::string shipped = shipped_text();
-  const std::string first = shipped.substr(0, shipped.find('\n'));
   const std::string key = "fall_needs_stops_beyond_impact = ";
-  std::ifstream in(path);
-  std::string line, rest;
-  bool header = true;
-  int keys = 0;
-  std::string value;
-  while (std::getline(in, line)) {
-    if (header && line != first) continue;
-    header = false;
-    if (line.rfind(key, 0) == 0) {
-      ++keys;
-      value = line.substr(key.size(), line.find(' ', key.size()) - key.size());
-      continue;
-    }
-    rest += line + "\n";
-  }
-  BOOST_TEST(keys == 1);
-  BOOST_TEST(value == "true");
-  BOOST_TEST(rest == shipped);
+  const CandidateText c = candidate_text(path, {key});
+  BOOST_TEST(c.count.at(key) == 1);
+  const std::string& line = c.lines.at(key);
+  BOOST_TEST(line.substr(key.size(), line.find(' ', key.size()) - key.size()) == "true");
+  BOOST_TEST(c.rest == shipped_text());
   const danger::DangerThresholds t = danger::load_thresholds(path);
   BOOST_TEST(t.fall_needs_stops_beyond_impact);
   BOOST_TEST(!danger::load_thresholds(test::source_path("data/danger/thresholds.toml")).fall_needs_stops_beyond_impact);
+}
+
+// The union of the candidates FW2 and CL (data/danger/exploratory/thresholds_fw2_cl.toml, for the eleventh look's rule:
+// docs/danger_history.md, "How the eleventh look's candidates will be judged"): the shipped file with both keys, each
+// line byte for byte its candidate file's, the rest the shipped text; it reads as the shipped file with FS on and
+// highside_hold 0.5 s, nothing else moved.
+BOOST_AUTO_TEST_CASE(the_fw2_cl_union_file_is_the_shipped_file_plus_both_candidates_lines) {
+  const std::string fs = "fall_needs_stops_beyond_impact = ", cl = "highside_hold = ";
+  const CandidateText u = candidate_text(test::source_path("data/danger/exploratory/thresholds_fw2_cl.toml"), {fs, cl});
+  const CandidateText f = candidate_text(test::source_path("data/danger/exploratory/thresholds_fw2.toml"), {fs});
+  const CandidateText h = candidate_text(test::source_path("data/danger/exploratory/thresholds_cl.toml"), {cl});
+  BOOST_TEST(u.count.at(fs) == 1);
+  BOOST_TEST(u.count.at(cl) == 1);
+  BOOST_TEST(u.lines.at(fs) == f.lines.at(fs));
+  BOOST_TEST(u.lines.at(cl) == h.lines.at(cl));
+  BOOST_TEST(u.rest == shipped_text());
+  const danger::DangerThresholds t = danger::load_thresholds(test::source_path("data/danger/exploratory/thresholds_fw2_cl.toml"));
+  BOOST_TEST(t.fall_needs_stops_beyond_impact);
+  BOOST_TEST(t.highside_hold == 0.5);  // s
 }
 
 // CL (`highside_hold`, [timing]; docs/danger.md "Warnings", a candidate): absent from the shipped file, it reads
