@@ -155,10 +155,10 @@ rider::Scenario load(const std::string& name) { return test::load_part_run(test:
 // Thresholds of the plant checks (the figures this test prints on the frozen files; docs/danger_history.md, the part's
 // subsection):
 // - kEachWay: the least of the largest leans to either side reaches this fraction of the path's point-mass lean at v0
-//   (THRESH_EACHWAY): the transient is ridden both ways, a run swinging one way only fails. The first lean past that
+//   (measured 0.66..1.40 of it on the frozen files): the transient is ridden both ways, a run swinging one way only fails. The first lean past that
 //   fraction must be to the offset's side (phi < 0 is a lean to the left).
 // - kLaneEnd [m]: a lane change ends nearer its new lane than half the part's smallest lane offset (1.4 m, the cosine
-//   roll-in): THRESH_LANEEND.
+//   roll-in): measured 0.08 m at most (the hands-off lean-in); a run that ends nearer its old lane fails.
 constexpr double kEachWay = 0.5, kLaneEnd = 0.7;
 
 BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
