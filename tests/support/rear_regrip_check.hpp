@@ -70,12 +70,10 @@ inline double lowest_fall_rate_after_reversal(const Truth& t, std::size_t k_end)
 }
 constexpr double kRollBackRate = 0.1;  ///< [rad/s], the hysteresis above
 
-/// A rear-lock highside of a set's part test, thrown straight: the plant truth a highside caused by the rear
-/// (saturated_tyre 1), leaning to lean_side (event_truth's sign of phi: +1 right, -1 left) at the cause and thrown
-/// to the other, the impact inside the run, no wheel turning backwards before it (kBackwardsSlack), the rear's lock
-/// and regrip (check_rear_lock_regrip) and a straight throw (lowest_fall_rate_after_reversal). Returns the lock
-/// (rear_lock).
-inline RearLock check_rear_lock_highside_thrown_straight(const rider::Scenario& s, const Truth& truth, double lean_side) {
+/// The first part of check_rear_lock_highside_thrown_straight, for a part whose throws are not all straight (the
+/// eleventh set's two-stage throws): the plant truth a highside caused by the rear, leaning to lean_side at the cause
+/// and thrown to the other, the impact inside the run, and no wheel turning backwards before it (kBackwardsSlack).
+inline void check_rear_highside_sides_and_wheels(const rider::Scenario& s, const Truth& truth, double lean_side) {
   const runs::RunRecord& rec = truth.rec;
   const danger::EventTruth& e = truth.e;
   const std::string& name = s.name;
@@ -88,8 +86,19 @@ inline RearLock check_rear_lock_highside_thrown_straight(const rider::Scenario& 
   const SlipExtremes sx = slip_extremes(rec, e.t_impact);
   BOOST_TEST(sx.kr_min >= -1.0 - kBackwardsSlack, name << ": the rear turns backwards, kappa_r " << sx.kr_min);
   BOOST_TEST(sx.kf_min >= -1.0 - kBackwardsSlack, name << ": the front turns backwards, kappa_f " << sx.kf_min);
+}
+
+/// A rear-lock highside of a set's part test, thrown straight: the plant truth a highside caused by the rear
+/// (saturated_tyre 1), leaning to lean_side (event_truth's sign of phi: +1 right, -1 left) at the cause and thrown
+/// to the other, the impact inside the run, no wheel turning backwards before it (kBackwardsSlack), the rear's lock
+/// and regrip (check_rear_lock_regrip) and a straight throw (lowest_fall_rate_after_reversal). Returns the lock
+/// (rear_lock).
+inline RearLock check_rear_lock_highside_thrown_straight(const rider::Scenario& s, const Truth& truth, double lean_side) {
+  const runs::RunRecord& rec = truth.rec;
+  const std::string& name = s.name;
+  check_rear_highside_sides_and_wheels(s, truth, lean_side);
   check_rear_lock_regrip(s, truth);
-  const RearLock lock = rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);
+  const RearLock lock = rear_lock(rec, truth.e, s.vehicle.rear_wheel.mfmc.pdy1);
   const double rate = lowest_fall_rate_after_reversal(truth, lock.k_end);
   BOOST_TEST_MESSAGE(name << ": lock ends at " << rec.samples[lock.k_end].t << " s; lowest roll rate toward the fall "
                           << "side after the reversal " << rate << " rad/s");
