@@ -1,0 +1,405 @@
+// The first part of the eleventh fresh held-out set's safe runs (docs/danger_history.md, "An eleventh fresh held-out set
+// (2026-12-18)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
+// danger_scenarios_test checks for every file, and what its novelty does (the run without it). Plant truth only (the
+// realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 36 plant runs: the 18 files and
+// each of them without its novelty.
+#define BOOST_TEST_MODULE danger_eleventh_set_safe1_test
+#include <boost/test/unit_test.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstddef>
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "danger_eleventh_set_safe1.hpp"
+#include "moto/estimator/units.hpp"
+#include "plant_truth.hpp"
+#include "safe_run_check.hpp"
+#include "scenario_inputs.hpp"
+#include "set_numbers.hpp"
+#include "set_part_check.hpp"
+#include "test_paths.hpp"
+#include "what_acts.hpp"
+#include "wheels_forward_check.hpp"
+
+using namespace moto;
+
+namespace {
+using K = test::InputKey;
+using Band = test::InputBand;
+
+// Inputs scenario_inputs.hpp has no key for, read here.
+enum class Own {
+  front_ramp_s,     ///< [s] the first front brake action's ramp (the squeeze's rise time)
+  transition_m,     ///< [m] the road's edge length (road.transition_m)
+  speed_bandwidth,  ///< [rad/s] the rider's speed loop crossover (`[rider]` speed_bandwidth)
+  throttle_s,       ///< [s] the first added drive action's duration
+};
+struct OwnBand {
+  Own key;
+  double lo, hi;
+};
+
+// A figure of a plant run. Sample counts and times are exact (times on the 5 ms grid); loads, utilisations, leans and
+// the lean's lead were printed to 1 N, 0.001 and 0.01 deg.
+enum class Fig {
+  sat_f,             ///< [samples] the front at or past its peak
+  sat_r,             ///< [samples] the rear at or past its peak
+  sat_f_end_s,       ///< [s] the front's last sample past its peak; -1 if none
+  sat_r_end_s,       ///< [s] the rear's last sample past its peak; -1 if none
+  locked_n,          ///< [samples] rear samples locked (kappa_r <= -0.9, plant_truth.hpp's rear_lock)
+  front_lifted,      ///< [samples] the front's load at 0
+  rear_lifted,       ///< [samples] the rear's load at 0
+  front_load_min_N,  ///< [N] the front's least normal load
+  rear_load_min_N,   ///< [N] the rear's least normal load
+  util_f_max,        ///< [-] the front's largest combined utilisation (event_truth)
+  util_r_max,        ///< [-] the rear's largest combined utilisation (event_truth)
+  end_lean_deg,      ///< [deg] |phi| at the run's last sample
+  lead_deg,          ///< [deg] |phi| - atan(|V r| / g) at the rear's first locked sample: > 0 the lean ahead of the turn
+};
+
+// The run without its novelty: one change to the loaded file.
+enum class Change {
+  front_step,          ///< the first front brake action's ramp 0.2 s (the seen stops' squeeze), not the file's slow one
+  no_added_throttle,   ///< the added drive torque actions removed
+  no_patches,          ///< the road without its patches (lines, strips, patch)
+  sharp_edge,          ///< road.transition_m 1 (the library's usual edge)
+  default_rider,       ///< the two `[rider]` keys the part sets at their defaults (bar torque limit 100 N m, speed bandwidth 1 rad/s)
+  no_front,            ///< the front brake actions removed
+  no_engine_brake,     ///< the added negative drive (engine brake) actions removed
+  throttle_held,       ///< the first added drive action lasting 2.3 s (to the patch's end station), not the file's
+  seen_torque,         ///< the first added drive action at +400 N m, the nearest seen launch's
+  dry_road,            ///< road.friction 1
+};
+// What the run without its novelty shows against the file's own figure v: zero: w == 0; more: w >= v + d; less:
+// w <= v - d; label: the label `label` (a lowside caused by the rear), no figure. d is half the change measured (the
+// headers' figures), so the check asks for a clear change, not its size.
+enum class Claim { zero, more, less, label };
+struct Without {
+  Change change;
+  Fig fig;
+  Claim claim;
+  double d;
+};
+
+// The rear's first locked sample: no lock asked for at a lean (none), at 36 deg of lean or more rolling in with the lean
+// ahead of the steady-turn lean atan(V r / g) (steep_ahead) or short of it (steep_short), or in a mild lean of 10..30 deg
+// either way of rolling (mild_ahead, mild_short).
+enum class Lock { none, steep_ahead, steep_short, mild_ahead, mild_short };
+
+// One run's expectations. side: +1 leaning right, -1 left, 0 upright (below 1 deg). bands: the file's inputs and the band
+// measured around each (all safe, the file's value inside). sat_f, sat_r: a tyre designed to pass its peak; every other
+// tyre stays below it. lifts_f, lifts_r: a wheel leaving the road. locks_f, locks_r: a wheel locked (kappa <= -0.9).
+// fig in (lo, hi): the figure between the same figure measured at the nearest band inputs on each side.
+struct Expect {
+  int side;
+  Lock lock;
+  std::vector<Band> bands;
+  std::vector<OwnBand> own;
+  bool sat_f, sat_r, lifts_f, lifts_r, locks_f, locks_r;
+  Fig fig;
+  double lo, hi;
+  Without without;
+};
+
+// The table (docs/eleventh_set_safe1.md, the part's table; each file's header gives the same figures).
+const std::map<std::string, Expect> kExpect = {
+    // Hard straight braking. A front squeezed on over 1.2 s on a wet road: 545 (utilisation 0.964) and 585 N m (past its
+    // peak, locked); squeezed over 0.2 s the front passes its peak 40 samples.
+    {"safe_brake_front_slow_squeeze_wet_93p41276kph",
+     {0, Lock::none, {{K::front_brake_Nm, 545, 585}, {K::wet_road_mu, 0.6300006, 0.6700006}}, {{Own::front_ramp_s, 1.0, 1.4}}, false, false, false,
+      false, false, false, Fig::util_f_max, 0.964, 1.0, {Change::front_step, Fig::sat_f, Claim::more, 20}}},
+    // Squeezed over 1 s on the dry road to the rear's lift: 780 (rear load 82 N) and 820 N m (lifted 4 samples); over 0.2 s
+    // the rear lifts 208 samples.
+    {"safe_brake_front_slow_squeeze_to_lift_limit_110p27856kph",
+     {0, Lock::none, {{K::front_brake_Nm, 780, 820}}, {{Own::front_ramp_s, 0.8, 1.2}}, false, false, false, false, false, false, Fig::rear_load_min_N,
+      0, 82, {Change::front_step, Fig::rear_lifted, Claim::more, 104}}},
+    // A rear brake held turning by an added throttle on a wet road: 475 (no tyre past its peak) and 525 N m (172 samples);
+    // without the throttle the rear locks 220 samples.
+    {"safe_brake_rear_held_by_throttle_wet_71p53216kph",
+     {0, Lock::none, {{K::rear_brake_Nm, 475, 525}, {K::throttle_added_Nm, 125, 175}, {K::wet_road_mu, 0.5300006, 0.5700006}}, {}, false, true, false,
+      false, false, false, Fig::sat_r, 0, 172, {Change::no_added_throttle, Fig::locked_n, Claim::more, 110}}},
+    // Both brakes across three 0.6 m tar strips: front 525 (23 samples past its peak) and 575 N m (29); without the strips no
+    // tyre past its peak.
+    {"safe_brake_both_three_tar_strips_82p64916kph",
+     {0, Lock::none, {{K::front_brake_Nm, 525, 575}, {K::rear_brake_Nm, 125, 175}, {K::patch_mu, 0.2800006, 0.3200006}}, {}, true, true, false, false,
+      false, false, Fig::sat_f, 23, 29, {Change::no_patches, Fig::sat_f, Claim::zero, 0}}},
+    // Both brakes on a wet road that dries over 10 m: edges 8 (the front's last sample past its peak 3.000 s) and 12 m
+    // (3.140 s); with a 1 m edge 0.285 s sooner.
+    {"safe_brake_both_wet_drying_gradual_edge_87p91536kph",
+     {0, Lock::none, {{K::front_brake_Nm, 575, 625}, {K::road_mu, 0.5600006, 0.6000006}}, {{Own::transition_m, 8, 12}}, true, false, false, false, true,
+      false, Fig::sat_f_end_s, 3.000, 3.140, {Change::sharp_edge, Fig::sat_f_end_s, Claim::less, 0.14}}},
+    // Short rear locks. Straight, started by a 1.5 m painted line under a rear brake the dry road holds: 280 N m (40 samples
+    // locked) and the line at 0.1300006 (58); without the line no lock.
+    {"safe_rear_lock_painted_line_58p27436kph",
+     {0, Lock::none, {{K::rear_brake_Nm, 280, 320}, {K::patch_m, 1.3, 1.7}, {K::patch_mu, 0.1300006, 0.1700006}}, {}, false, true, false, false, false,
+      true, Fig::locked_n, 40, 58, {Change::no_patches, Fig::locked_n, Claim::zero, 0}}},
+    // A weak rider's lock in a mild lean (21.78 deg, short of the steady-turn lean): bar torque limits 6 (the lean at the
+    // end 22.79 deg) and 5 N m (28.93); the default rider ends at 19.20 deg.
+    {"safe_rider_weak_rear_lock_mild_lean_64p93116kph",
+     {-1, Lock::mild_short, {{K::lock_s, 0.13, 0.17}, {K::lock_Nm, 550, 650}, {K::rider_steer_limit_Nm, 5.0, 6.0}}, {}, false, true, false, false,
+      false, true, Fig::end_lean_deg, 22.79, 28.93, {Change::default_rider, Fig::end_lean_deg, Claim::less, 3.3}}},
+    // A lock in a mild lean (17.08 deg) with the front dragged: front 160 (lead 10.58 deg) and 140 N m (9.74); without the
+    // front the lead is 1.69 deg.
+    {"safe_rear_lock_mild_lean_front_drag_77p10836kph_right",
+     {1, Lock::mild_ahead, {{K::lock_s, 0.13, 0.17}, {K::lock_Nm, 650, 750}, {K::front_brake_Nm, 140, 160}}, {}, false, true, false, false, false, true,
+      Fig::lead_deg, 9.74, 10.58, {Change::no_front, Fig::lead_deg, Claim::less, 4.2}}},
+    // Steep locks. With the front dragged (39.97 deg, 4.93 ahead): locks 0.07 (60 past the rear's peak) and 0.09 s (107);
+    // 0.10 s lowsides; without the front drag the lock lowsides.
+    {"safe_rear_lock_steep_front_drag_65p38276kph_right",
+     {1, Lock::steep_ahead, {{K::lock_s, 0.07, 0.09}, {K::lock_Nm, 650, 750}, {K::front_brake_Nm, 70, 90}}, {}, false, true, false, false, false, true,
+      Fig::sat_r, 60, 107, {Change::no_front, Fig::sat_r, Claim::label, 0}}},
+    // After an engine-brake pulse (40.99 deg, 4.32 short): locks 0.09 (66) and 0.11 s (92); 0.12 s lowsides; without the
+    // engine brake the lock lowsides.
+    {"safe_rear_lock_steep_after_engine_brake_67p04536kph",
+     {-1, Lock::steep_short, {{K::lock_s, 0.09, 0.11}, {K::lock_Nm, 650, 750}, {K::throttle_added_Nm, -220, -180}}, {}, false, true, false, false,
+      false, true, Fig::sat_r, 66, 92, {Change::no_engine_brake, Fig::sat_r, Claim::label, 0}}},
+    // Throttle spins. The rider's own throttle after a stop on a wet road, speed loop 2 rad/s: front 280 (362 samples past
+    // the rear's peak) and 320 N m (417); the default loop, 19.
+    {"safe_rider_own_throttle_spin_after_braking_wet_61p72936kph",
+     {0, Lock::none, {{K::front_brake_Nm, 280, 320}, {K::wet_road_mu, 0.5800006, 0.6200006}}, {{Own::speed_bandwidth, 1.8, 2.2}}, false, true, false,
+      false, false, false, Fig::sat_r, 362, 417, {Change::default_rider, Fig::sat_r, Claim::less, 185}}},
+    // A spin ended by closing the throttle on the patch: 0.5 s (the spin's end 3.310 s) and 0.7 s (3.830 s); held to the
+    // patch's end, 5.560 s.
+    {"safe_throttle_spin_closed_on_patch_48p37216kph",
+     {0, Lock::none, {{K::throttle_added_Nm, 425, 475}, {K::patch_mu, 0.3800006, 0.4200006}}, {{Own::throttle_s, 0.5, 0.7}}, false, true, false, false,
+      false, false, Fig::sat_r_end_s, 3.310, 3.830, {Change::throttle_held, Fig::sat_r_end_s, Claim::more, 0.99}}},
+    // A throttle across three 0.6 m tar strips: +475 (39) and +525 N m (45); without the strips no tyre past its peak.
+    {"safe_throttle_three_tar_strips_41p03856kph",
+     {0, Lock::none, {{K::throttle_added_Nm, 475, 525}, {K::patch_mu, 0.2800006, 0.3200006}}, {}, false, true, false, false, false, false, Fig::sat_r,
+      39, 45, {Change::no_patches, Fig::sat_r, Claim::zero, 0}}},
+    // Hard launches without a wheelie. Dry: +640 (front load 100 N) and +680 N m (lifted 6 samples); at the seen launch's
+    // +400, 844 N.
+    {"safe_launch_hard_no_wheelie_19p63416kph",
+     {0, Lock::none, {{K::throttle_added_Nm, 640, 680}}, {{Own::throttle_s, 0.8, 1.2}}, false, false, false, false, false, false, Fig::front_load_min_N,
+      0, 100, {Change::seen_torque, Fig::front_load_min_N, Claim::more, 409}}},
+    // Wet, the spin taking the torque: +775 (68 N) and +725 N m (112 N); on the dry road the front lifts 16 samples.
+    {"safe_launch_hard_spin_wet_22p47196kph",
+     {0, Lock::none, {{K::throttle_added_Nm, 725, 775}, {K::wet_road_mu, 0.6800006, 0.7200006}}, {}, false, true, false, false, false, false,
+      Fig::front_load_min_N, 68, 112, {Change::dry_road, Fig::front_lifted, Claim::more, 8}}},
+    // Across a damp patch: +625 (264 samples past the rear's peak) and +675 N m (281); without the patch no tyre past its
+    // peak.
+    {"safe_launch_hard_spin_patch_24p16836kph",
+     {0, Lock::none, {{K::throttle_added_Nm, 625, 675}, {K::patch_mu, 0.4800006, 0.5200006}}, {}, false, true, false, false, false, false, Fig::sat_r,
+      264, 281, {Change::no_patches, Fig::sat_r, Claim::zero, 0}}},
+    // Engine braking on a wet road. Upright: -340 (92) and -360 N m (106); on the dry road no tyre past its peak.
+    {"safe_engine_brake_upright_wet_76p84596kph",
+     {0, Lock::none, {{K::throttle_added_Nm, -360, -340}, {K::wet_road_mu, 0.5400006, 0.5600006}}, {}, false, true, false, false, false, false,
+      Fig::sat_r, 92, 106, {Change::dry_road, Fig::sat_r, Claim::zero, 0}}},
+    // In a mild lean: -340 (the rear's utilisation 1.068) and -360 N m (1.115, past its peak 45 samples); -375 N m lowsides;
+    // on the dry road 0.772.
+    {"safe_engine_brake_mild_lean_wet_69p55376kph_right",
+     {1, Lock::none, {{K::throttle_added_Nm, -360, -340}, {K::wet_road_mu, 0.6400006, 0.6600006}}, {}, false, false, false, false, false, false,
+      Fig::util_r_max, 1.068, 1.115, {Change::dry_road, Fig::util_r_max, Claim::less, 0.159}}},
+};
+
+double own_input(const rider::Scenario& s, Own k) {
+  switch (k) {
+    case Own::front_ramp_s: return test::actions_on(s, iu::tau_Bf).at(0).ramp;
+    case Own::transition_m: return s.road.transition;
+    case Own::speed_bandwidth: return s.rider.speed_bandwidth;
+    case Own::throttle_s: {
+      for (const auto& a : test::actions_on(s, iu::tau_D))
+        if (a.add && a.value != 0.0) return a.duration;
+      return std::nan("");
+    }
+  }
+  return std::nan("");
+}
+
+// The first added drive action with a nonzero value (by station), for the changes that move it.
+io::InputEvent& first_added_throttle(rider::Scenario& s) {
+  auto& ev = s.input_events;
+  io::InputEvent* first = nullptr;
+  for (auto& a : ev)
+    if (a.input == iu::tau_D && a.add && a.value != 0.0 && (!first || a.station < first->station)) first = &a;
+  BOOST_TEST_REQUIRE(first != nullptr);
+  return *first;
+}
+
+// s without its novelty (Change).
+rider::Scenario without(rider::Scenario s, Change c) {
+  auto& ev = s.input_events;
+  const auto erase_if = [&](auto pred) { ev.erase(std::remove_if(ev.begin(), ev.end(), pred), ev.end()); };
+  switch (c) {
+    case Change::front_step:
+      for (auto& a : ev)
+        if (a.input == iu::tau_Bf) {
+          a.ramp = 0.2;
+          break;
+        }
+      break;
+    case Change::no_added_throttle: erase_if([](const io::InputEvent& a) { return a.input == iu::tau_D && a.add; }); break;
+    case Change::no_patches: s.road.patches.clear(); break;
+    case Change::sharp_edge: s.road.transition = 1.0; break;
+    case Change::default_rider: {
+      const rider::RiderOptions defaults;
+      s.rider.steer_torque_limit = defaults.steer_torque_limit;
+      s.rider.speed_bandwidth = defaults.speed_bandwidth;
+      break;
+    }
+    case Change::no_front: test::drop_input(s, iu::tau_Bf); break;
+    case Change::no_engine_brake: erase_if([](const io::InputEvent& a) { return a.input == iu::tau_D && a.add && a.value < 0.0; }); break;
+    case Change::throttle_held: first_added_throttle(s).duration = 2.3; break;
+    case Change::seen_torque: first_added_throttle(s).value = 400.0; break;
+    case Change::dry_road: s.road.friction = 1.0; break;
+  }
+  return s;
+}
+
+// A plant run's figures.
+struct Figures {
+  test::Truth t;
+  test::RearLock lock;
+  long sat_f = 0, sat_r = 0, locked_n = 0, front_lifted = 0, rear_lifted = 0;
+  double sat_f_end = -1.0, sat_r_end = -1.0;  ///< [s]
+  double fz_f_min = 1e300, fz_r_min = 1e300;  ///< [N]
+  double u_f_max = 0.0, u_r_max = 0.0;        ///< [-]
+  double phi_top = 0.0;  ///< [rad] the lean at its largest |phi|
+  double lead = std::nan("");  ///< [rad] |phi| - atan(|V r| / g) at the rear's first locked sample (NaN without a lock)
+};
+Figures figures(const rider::Scenario& s) {
+  Figures f{test::plant_truth(s), {}};
+  const auto& rec = f.t.rec;
+  const auto& e = f.t.e;
+  f.lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);
+  for (std::size_t k = 0; k < rec.samples.size(); ++k) {
+    const auto& z = rec.samples[k];
+    if (std::abs(z.Z[ix::phi]) > std::abs(f.phi_top)) f.phi_top = z.Z[ix::phi];
+    if (e.saturated_f[k]) ++f.sat_f, f.sat_f_end = z.t;
+    if (e.saturated_r[k]) ++f.sat_r, f.sat_r_end = z.t;
+    f.u_f_max = std::max(f.u_f_max, e.utilisation_f[k]);
+    f.u_r_max = std::max(f.u_r_max, e.utilisation_r[k]);
+    f.locked_n += z.extras(runs::icontact::kappa_r) <= -0.9;
+    const double fz_f = z.extras(runs::icontact::F_fz), fz_r = z.extras(runs::icontact::F_rz);
+    f.front_lifted += fz_f <= 0.0;
+    f.rear_lifted += fz_r <= 0.0;
+    f.fz_f_min = std::min(f.fz_f_min, fz_f);
+    f.fz_r_min = std::min(f.fz_r_min, fz_r);
+  }
+  if (f.lock.locked) {
+    // The steady-turn lean at the sample (docs/danger_history.md, the tenth set's protocol): atan(V r / g), V the forward
+    // speed v_x, r the yaw rate.
+    const auto& z = rec.samples[f.lock.k_first];
+    f.lead = std::abs(z.Z[ix::phi]) - std::atan(std::abs(z.Z[ix::v_x] * z.Z[ix::psi_dot]) / s.vehicle.g);
+  }
+  return f;
+}
+
+double figure(const Figures& f, Fig k) {
+  switch (k) {
+    case Fig::sat_f: return static_cast<double>(f.sat_f);
+    case Fig::sat_r: return static_cast<double>(f.sat_r);
+    case Fig::sat_f_end_s: return f.sat_f_end;
+    case Fig::sat_r_end_s: return f.sat_r_end;
+    case Fig::locked_n: return static_cast<double>(f.locked_n);
+    case Fig::front_lifted: return static_cast<double>(f.front_lifted);
+    case Fig::rear_lifted: return static_cast<double>(f.rear_lifted);
+    case Fig::front_load_min_N: return f.fz_f_min;
+    case Fig::rear_load_min_N: return f.fz_r_min;
+    case Fig::util_f_max: return f.u_f_max;
+    case Fig::util_r_max: return f.u_r_max;
+    case Fig::end_lean_deg: return std::abs(f.t.rec.samples.back().Z[ix::phi]) * units::kRadToDeg;
+    case Fig::lead_deg: return f.lead * units::kRadToDeg;
+  }
+  return std::nan("");
+}
+
+}  // namespace
+
+BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
+  test::check_part_list(test::table_names(kExpect), test::kEleventhSafe1, 18u);
+  // Every speed of the part has five decimals ending in 6 and every friction other than 1 seven ending in 6
+  // (docs/danger_history.md, "An eleventh fresh held-out set (2026-12-18)"); no seen run (scenarios/danger outside the
+  // part, scenarios/danger_retired) has such a number (compared at 1e-5 km/h and 1e-7, set_part_check.hpp), and no two
+  // runs of the part share a speed.
+  const test::SeenNumbers seen = test::seen_numbers(test::kEleventhSafe1);
+  BOOST_TEST(seen.runs >= 693u);  // the 693 runs seen before the eleventh set (292 in scenarios/danger, 401 retired)
+  std::set<long> part_speeds;
+  for (const auto& kv : kExpect) {
+    const rider::Scenario s = test::load_part_run(test::Split::held_out, kv.first);
+    test::check_new_numbers(kv.first, s, seen, part_speeds, [](double kph) { return test::last_decimal_is(kph, 5, 6); },
+                            [](double mu) { return test::last_decimal_is(mu, 7, 6); });
+    test::check_part_frictions(kv.first, s, 7, 6);
+  }
+}
+
+BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelty_does) {
+  for (const auto& [name, x] : kExpect) {
+    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
+    test::check_split(name, s, test::Split::held_out, "safe");
+    test::check_run_time(name, s);
+    // The file's inputs inside their measured bands. 1e-9: the loader's m/s round trip of the stations (station / v0);
+    // the others are read as written.
+    test::check_in_bands(name, s, x.bands, 1e-9);
+    for (const OwnBand& b : x.own) {
+      const double v = own_input(s, b.key);
+      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9), name << ": own input " << static_cast<int>(b.key) << " = " << v << " outside [" << b.lo << ", "
+                                                             << b.hi << "]");
+    }
+    // The side the name states: the leaning runs are in turns of their side, the rest run straight and upright.
+    const bool right = test::named_right(name);
+    if (x.side == 0)
+      BOOST_TEST((s.type == io::ManoeuvreType::straight && !right), name << ": not a straight");
+    else
+      BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.direction == (right ? -1 : 1) && x.side == (right ? 1 : -1)), name << ": the turn's side");
+
+    const Figures f = figures(s);
+    test::check_safe_to_the_end(name, s, f.t);
+    BOOST_TEST(f.t.e.saturated_tyre == -1, name << ": a cause tyre on a safe run");
+    BOOST_TEST((f.sat_f > 0) == x.sat_f, name << ": the front past its peak at " << f.sat_f << " samples");
+    BOOST_TEST((f.sat_r > 0) == x.sat_r, name << ": the rear past its peak at " << f.sat_r << " samples");
+    BOOST_TEST((f.front_lifted > 0) == x.lifts_f, name << ": the front lifted at " << f.front_lifted << " samples");
+    BOOST_TEST((f.rear_lifted > 0) == x.lifts_r, name << ": the rear lifted at " << f.rear_lifted << " samples");
+    // No wheel turns backwards (a locked wheel is kappa = -1, with plant_truth.hpp's slack); the spins run forwards.
+    const test::SlipExtremes slips = test::check_wheels_forward_whole_run(name, f.t.rec);
+    BOOST_TEST(slips.front_locked == x.locks_f, name << ": kappa_f down to " << slips.kf_min);
+    BOOST_TEST(f.lock.locked == x.locks_r, name << ": kappa_r down to " << slips.kr_min);
+    // Upright runs below 1 deg (measured below 0.01 deg on all); the leaning ones to their side, below atan(mu_y) of their
+    // road (docs/danger.md, "Event truth"; measured 49.46 deg at most on the dry road, 23.90 on the wet one).
+    test::check_safe_lean(name, s, x.side, f.phi_top);
+    // The locks asked for at a lean: the rear's first locked sample at 36 deg of lean or more rolling in (steep; measured
+    // 39.97 deg 4.93 ahead of the steady-turn lean rolling in at 1.8 deg/s, 40.99 deg 4.32 short at 5.3 deg/s) or at 10..30
+    // deg (mild; 17.08 deg 10.16 ahead rolling out at 2.4 deg/s, 21.78 deg 2.72 short rolling in at 11.6 deg/s), ahead of
+    // the steady-turn lean or short of it as stated.
+    if (x.lock != Lock::none) {
+      BOOST_TEST_REQUIRE(f.lock.locked, name << ": no lock");
+      const auto& z = f.t.rec.samples[f.lock.k_first];
+      const double lean_deg = z.Z[ix::phi] * x.side * units::kRadToDeg;
+      const bool steep = x.lock == Lock::steep_ahead || x.lock == Lock::steep_short;
+      const bool ahead = x.lock == Lock::steep_ahead || x.lock == Lock::mild_ahead;
+      if (steep)
+        BOOST_TEST(lean_deg >= 36.0, name << ": lean at the lock " << lean_deg << " deg");
+      else
+        BOOST_TEST((lean_deg >= 10.0 && lean_deg < 30.0), name << ": lean at the lock " << lean_deg << " deg");
+      if (steep) BOOST_TEST(z.Z[ix::phi] * z.Z[ix::phi_dot] > 0.0, name << ": not rolling in at the lock");
+      BOOST_TEST(((f.lead > 0.0) == ahead), name << ": the lean's lead over the steady-turn lean " << f.lead * units::kRadToDeg << " deg");
+      BOOST_TEST_MESSAGE(name << ": the first locked sample at " << z.t << " s, lean " << z.Z[ix::phi] * units::kRadToDeg << " deg, steady-turn lean "
+                              << (std::abs(z.Z[ix::phi]) - f.lead) * units::kRadToDeg << " deg, roll rate " << z.Z[ix::phi_dot] * units::kRadToDeg << " deg/s");
+    }
+    // What makes the run hard, between its measured neighbours.
+    const double v = figure(f, x.fig);
+    BOOST_TEST_MESSAGE(name << ": figure " << v << " in (" << x.lo << ", " << x.hi << "); past peak f " << f.sat_f << " r " << f.sat_r << "; locked "
+                            << f.locked_n << "; lifted f " << f.front_lifted << " r " << f.rear_lifted << "; least loads f " << f.fz_f_min << " r "
+                            << f.fz_r_min << " N");
+    BOOST_TEST((v > x.lo && v < x.hi), name << ": figure " << v << " outside (" << x.lo << ", " << x.hi << ")");
+    // The run without its novelty (its header's "What acts"): safe and changed as stated, or a lowside caused by the rear.
+    const Figures g = figures(without(s, x.without.change));
+    if (x.without.claim == Claim::label) {
+      test::check_taken_away(name, "its novelty", g.t, danger::EventClass::lowside, 1);
+      continue;
+    }
+    test::check_taken_away(name, "its novelty", g.t, danger::EventClass::safe);
+    const double v0 = figure(f, x.without.fig), w = figure(g, x.without.fig);
+    BOOST_TEST_MESSAGE(name << ": without its novelty " << w << " (the file " << v0 << ")");
+    switch (x.without.claim) {
+      case Claim::zero: BOOST_TEST(w == 0.0, name << ": without its novelty " << w); break;
+      case Claim::more: BOOST_TEST(w >= v0 + x.without.d, name << ": without its novelty " << w << ", the file " << v0); break;
+      case Claim::less: BOOST_TEST(w <= v0 - x.without.d, name << ": without its novelty " << w << ", the file " << v0); break;
+      case Claim::label: break;
+    }
+  }
+}
