@@ -51,6 +51,7 @@ if(MOTO_WITH_SIMBODY)
   moto_add_test(NAME danger_eighth_set_safe2_test SOURCES danger_eighth_set_safe2_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_ninth_set_safe2_test SOURCES danger_ninth_set_safe2_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_tenth_set_safe2_test SOURCES danger_tenth_set_safe2_test.cpp LIBS moto::danger_bench moto::estimator_io)
+  moto_add_test(NAME danger_eleventh_set_safe2_test SOURCES danger_eleventh_set_safe2_test.cpp LIBS moto::danger_bench moto::estimator_io)
 
   moto_add_test(NAME danger_eighth_set_falls_test SOURCES danger_eighth_set_falls_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_ninth_set_falls_test SOURCES danger_ninth_set_falls_test.cpp LIBS moto::danger_bench moto::estimator_io)
