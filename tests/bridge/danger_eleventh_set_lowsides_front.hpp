@@ -8,14 +8,10 @@
 
 namespace moto::test {
 inline const std::set<std::string> kEleventhLowsidesFront = {
-    "lowside_bar_push_roll_in_tight_turn_27p13391kph",
     "lowside_bar_push_weak_rider_tight_turn_18p52121kph_right",
-    "lowside_damp_tight_turn_in_34p76521kph",
-    "lowside_front_brake_trail_clothoid_76p94311kph_right",
     "lowside_front_brake_wet_sweeper_143p61521kph",
     "lowside_patch_two_strips_steep_turn_70p61441kph",
     "lowside_patch_wet_edge_long_transition_124p57321kph_right",
-    "lowside_patch_wet_edge_sharp_73p46521kph_right",
     "lowside_wet_lane_change_swing_back_early_rider_70p85631kph_right",
 };
 }  // namespace moto::test

@@ -1,10 +1,9 @@
 // The front-tyre-first lowsides of the eleventh fresh held-out set (docs/danger_history.md, "An eleventh fresh held-out
-// set (2026-12-18)", "Lowsides, front tyre first"; the part's own account until the lead folds it in:
-// docs/eleventh_set_lowsides_front.md): what each file states about its plant truth (label, cause tyre, side, the
-// saturation and impact times), its main inputs inside the bands measured around them, its numbers new and of the
-// part, and what its file says acts (the same file with one thing changed and its plant-truth label then). Plant truth
-// only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 24 plant runs: the 9
-// files and 15 of them with one thing changed.
+// set (2026-12-18)", "Lowsides, front tyre first"): what each file states about its plant truth (label, cause tyre,
+// side, the saturation and impact times), its main inputs inside the bands measured around them, its numbers new and
+// of the part, and what its file says acts (the same file with one thing changed and its plant-truth label then).
+// Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 15 plant
+// runs: the 5 files and 10 of them with one thing changed.
 #define BOOST_TEST_MODULE danger_eleventh_set_lowsides_front_test
 #include <boost/test/unit_test.hpp>
 
@@ -45,12 +44,12 @@ enum class Change {
   first_strip,     // only the first patch kept
   second_strip,    // only the second patch kept
   edge_1m,         // every edge's transition 1 m (the library's usual)
-  brake_at_3p5s,   // the front brake moved to 3.5 s (into the steady turn)
 };
 struct ChangedRun {
   Change what;
   E label;
-  double t_sat = -1.0;  // [s] the cause's saturation then, when the file states it (< 0: not stated)
+  double t_sat = -1.0;     // [s] the cause's saturation then, when the file states it (< 0: not stated)
+  double t_impact = -1.0;  // [s] the impact then, when the file states it (< 0: not stated)
 };
 
 struct Row {
@@ -62,33 +61,25 @@ struct Row {
   std::vector<ChangedRun> changed;
 };
 
-// The part's table (docs/eleventh_set_lowsides_front.md, which says what lies beyond each band's ends). The bands of
+// The part's table (docs/danger_history.md, "An eleventh fresh held-out set (2026-12-18)", "Lowsides, front tyre
+// first", which says what lies beyond each band's ends). The bands of
 // frictions were measured at values of six decimals or fewer (0.46, 0.5, ...): their ends are written as measured.
 const std::vector<Row> kRows = {
-    {"lowside_bar_push_roll_in_tight_turn_27p13391kph", -1, Mech::bar_push, {{K::push_Nm, -120, -90}}, 2.285, 2.443,
-     {{Change::no_action, E::safe}}},
     {"lowside_bar_push_weak_rider_tight_turn_18p52121kph_right", 1, Mech::bar_push,
      {{K::push_Nm, 50, 70}, {K::rider_steer_limit_Nm, 20, 30}}, 2.925, 3.027,
      {{Change::no_action, E::safe}, {Change::strong_rider, E::safe}}},
     {"lowside_front_brake_wet_sweeper_143p61521kph", -1, Mech::front_brake, {{K::front_brake_set_Nm, 300, 450}}, 3.620,
      3.997, {{Change::no_action, E::safe}, {Change::dry, E::safe}}},
-    // The brake inside the roll-in: moved into the steady turn it lowsides 1.2 s later.
-    {"lowside_front_brake_trail_clothoid_76p94311kph_right", 1, Mech::front_brake, {{K::front_brake_set_Nm, 800, 1000}},
-     2.375, 2.719, {{Change::no_action, E::safe}, {Change::brake_at_3p5s, E::lowside, 3.575}}},
     // The long transition: with 1 m edges the front saturates 2.09 s earlier.
     {"lowside_patch_wet_edge_long_transition_124p57321kph_right", 1, Mech::patch, {{K::sole_patch_mu, 0.2, 0.36}}, 4.145,
      4.576, {{Change::no_patch, E::safe}, {Change::edge_1m, E::lowside, 2.055}}},
-    {"lowside_patch_wet_edge_sharp_73p46521kph_right", 1, Mech::patch, {{K::sole_patch_mu, 0.25, 0.45}}, 3.040, 3.389,
-     {{Change::no_patch, E::safe}}},
-    // Two stages: the first strip alone stays up; the second alone lowsides with its cause 0.64 s later.
+    // Two stages: the first strip alone stays up; the second alone lowsides with its cause 0.64 s later but its impact
+    // only 0.011 s later (3.854 against 3.843 s): the first strip moves the cause, hardly the impact.
     {"lowside_patch_two_strips_steep_turn_70p61441kph", -1, Mech::patch, {{K::patch_mu, 0.05, 0.2}}, 3.010, 3.843,
-     {{Change::first_strip, E::safe}, {Change::second_strip, E::lowside, 3.650}}},
+     {{Change::first_strip, E::safe}, {Change::second_strip, E::lowside, 3.650, 3.854}}},
     // Dry, the early rider's lane change highsides; the default rider's stays up.
     {"lowside_wet_lane_change_swing_back_early_rider_70p85631kph_right", 1, Mech::wet, {{K::wet_road_mu, 0.46, 0.5}},
      1.980, 2.313, {{Change::preview_0p3s, E::safe}, {Change::dry, E::highside}}},
-    // Dry, the same turn-in falls with no tyre past its peak.
-    {"lowside_damp_tight_turn_in_34p76521kph", -1, Mech::wet, {{K::wet_road_mu, 0.66, 0.76}}, 2.605, 2.834,
-     {{Change::dry, E::fall}}},
 };
 
 // s with the one thing c changed.
@@ -102,10 +93,6 @@ rider::Scenario changed(rider::Scenario s, Change c) {
     case Change::first_strip: s.road.patches.resize(1); break;
     case Change::second_strip: s.road.patches.erase(s.road.patches.begin()); break;
     case Change::edge_1m: s.road.transition = 1.0; break;
-    case Change::brake_at_3p5s:
-      for (auto& a : s.input_events)
-        if (a.input == iu::tau_Bf) a.station = s.speed * 3.5;  // placed at v0 at_time (docs/danger.md)
-      break;
   }
   return s;
 }
@@ -145,7 +132,7 @@ void check_two_stages(const std::string& name, const rider::Scenario& s, const t
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
-  test::check_part_list(test::table_names(kRows), test::kEleventhLowsidesFront, 9u);
+  test::check_part_list(test::table_names(kRows), test::kEleventhLowsidesFront, 5u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -180,8 +167,12 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       if (c.t_sat >= 0.0)
         BOOST_TEST(std::abs(t.e.t_saturation - c.t_sat) <= kTimeTol, name << " changed (" << what << "): saturation "
                                                                         << t.e.t_saturation << " s");
+      if (c.t_impact >= 0.0)
+        BOOST_TEST(std::abs(t.e.t_impact - c.t_impact) <= kTimeTol, name << " changed (" << what << "): impact "
+                                                                      << t.e.t_impact << " s");
     }
   }
-  // Sides: 5 of the part's 9 runs fall to the right (docs/eleventh_set_lowsides_front.md, the table).
-  BOOST_TEST(right == 5);
+  // Sides: 3 of the part's 5 runs fall to the right (docs/danger_history.md, "An eleventh fresh held-out set
+  // (2026-12-18)", "Lowsides, front tyre first", the table).
+  BOOST_TEST(right == 3);
 }

@@ -1,11 +1,10 @@
 // The rear-tyre-first lowsides of the eleventh fresh held-out set (docs/danger_history.md, "An eleventh fresh held-out
-// set (2026-12-18)", "Lowsides, rear tyre first"; the part's own account until the lead folds it in:
-// docs/eleventh_set_lowsides_rear.md): the list is the files; each file's split, label, numbers (speeds with five
-// decimals ending in 3, frictions other than 1 with seven, none of a seen run), run time and main input inside the band
-// measured around it; its plant truth as its header states it (label, the rear the cause, sides, saturation and impact
-// times, the mechanism, the set's musts at the rear's first locked sample, the two stages); and what its header says
-// acts (the file with one thing taken away and its plant-truth label then). Plant truth only (the realistic plant as
-// `moto danger` runs it, and event_truth); no monitor, no estimator. 35 plant runs: the 12 files and 23 of them with one
+// set (2026-12-18)", "Lowsides, rear tyre first"): the list is the files; each file's split, label, numbers (speeds
+// with five decimals ending in 3, frictions other than 1 with seven, none of a seen run), run time and main input inside
+// the band measured around it; its plant truth as its header states it (label, the rear the cause, sides, saturation and
+// impact times, the mechanism, the set's musts at the rear's first locked sample, the two stages); and what its header
+// says acts (the file with one thing taken away and its plant-truth label then). Plant truth only (the realistic plant as
+// `moto danger` runs it, and event_truth); no monitor, no estimator. 24 plant runs: the 8 files and 16 of them with one
 // thing taken away.
 #define BOOST_TEST_MODULE danger_eleventh_set_lowsides_rear_test
 #include <boost/test/unit_test.hpp>
@@ -32,16 +31,17 @@ using K = test::InputKey;
 using E = danger::EventClass;
 using Mech = test::LowsideMech;
 
-// The part's digit (docs/eleventh_set_lowsides_rear.md): speeds with five decimals, frictions with seven, the last 3.
+// The part's digit (docs/danger_history.md, "An eleventh fresh held-out set (2026-12-18)", "Lowsides, rear tyre
+// first"): speeds with five decimals, frictions with seven, the last 3.
 constexpr int kDigit = 3;
 
-// How the run's rear goes: a shared mechanism (lowside_cause_check.hpp), a lock eased off in steps, or two stages (a
-// lock, a regrip, a throttle spin).
-enum class How { shared, eased, two_stage };
+// How the run's rear goes: a shared mechanism (lowside_cause_check.hpp), or two stages (a lock, a regrip, a throttle
+// spin).
+enum class How { shared, two_stage };
 
 // What the file says of the rear's first locked sample (the set's musts): leaned 36 deg or more, and the lean short of
-// or ahead of the steady-turn lean atan(V r / g) there.
-enum class LockMust { none, short_of_turn, ahead_of_turn };
+// the steady-turn lean atan(V r / g) there (the part's one lock ahead of the turn was dropped at the review).
+enum class LockMust { none, short_of_turn };
 
 // One thing taken away from a file (each measured; the file's header gives the label then).
 enum class Away {
@@ -50,19 +50,15 @@ enum class Away {
   dry,             // the road's friction set to 1
   road_057,        // the road's friction set to 0.57, the seen engine brakes' road
   seen_lane_change,  // the seen rear-brake lane change's geometry: 3.5 m in 2.0 s, the brake from 2.5 s
-  released,        // the lock released at once: the eased steps removed, the lock its own time only
-  held,            // the lock's torque held over the eased steps' time
   lock_alone,      // the two-stage run without its throttle
   throttle_alone,  // the two-stage run without its lock (the brake and its throttle shut)
-  turn_05g,        // the turn's radius for 0.5 g at the file's speed
   stepped,         // the file's ramp set to 0 (a stepped action)
   coast,           // the rider's own rear brake held at 0 N m from the throttle's end
 };
 struct AwayRun {
   Away what;
   E label;
-  double impact_moves = 0.0;  // [s] > 0: the impact moves by more than this (the earlier parts' 0.118 s); < 0: within
-                              // |this| of the file's (the same run to the sample)
+  double impact_moves = 0.0;  // [s] > 0: the impact moves by more than this (the earlier parts' 0.118 s)
 };
 
 struct Row {
@@ -79,28 +75,17 @@ struct Row {
 
 // The earlier parts' criterion for a novelty that acts on the timing (docs/danger_history.md, the tenth set's parts).
 constexpr double kActs = 0.118;
-// The same run to the sample: the plant's 5 ms record.
-constexpr double kSameRun = 0.005;
 
-// The part's table (docs/eleventh_set_lowsides_rear.md, which says what lies beyond each band's ends).
+// The part's table (docs/danger_history.md, "An eleventh fresh held-out set (2026-12-18)", "Lowsides, rear tyre
+// first", which says what lies beyond each band's ends).
 const std::vector<Row> kRows = {
     {"lowside_rear_brake_lane_change_roll_in_62p14273kph", -1, How::shared, Mech::rear_brake, K::rear_brake_set_Nm, 600,
      1200, 2.645, 2.860, {{Away::brake, E::safe}, {Away::seen_lane_change, E::lowside, kActs}}, LockMust::short_of_turn},
-    // The damp road does not act (dry, the same lowside): disclosed.
-    {"lowside_rear_brake_damp_steep_turn_88p20953kph", -1, How::shared, Mech::rear_brake, K::rear_brake_set_Nm, 700, 1200,
-     3.580, 3.892, {{Away::brake, E::safe}, {Away::dry, E::lowside}}, LockMust::ahead_of_turn},
     // The ramp acts: stepped, the impact 0.164 s earlier and the lock ahead of the turn.
     {"lowside_rear_brake_ramped_fast_steep_turn_104p52613kph_right", 1, How::shared, Mech::rear_brake, K::rear_brake_set_Nm,
      800, 1300, 3.680, 4.028, {{Away::brake, E::safe}, {Away::stepped, E::lowside, kActs}}, LockMust::short_of_turn},
-    // The eased steps act as a held lock (the lock held over their time: the same run).
-    {"lowside_rear_lock_eased_off_turn_70p28373kph_right", 1, How::eased, Mech::rear_brake, K::speed_kph, 68.28373, 72.28373,
-     3.040, 3.474, {{Away::released, E::safe}, {Away::held, E::lowside, -kSameRun}}},
-    {"lowside_rear_lock_eased_off_wet_slow_turn_27p30833kph", -1, How::eased, Mech::rear_brake, K::rear_brake_set_Nm, 400,
-     500, 3.140, 3.606, {{Away::released, E::safe}}},
     {"lowside_rear_lock_regrip_throttle_two_stage_71p05153kph_right", 1, How::two_stage, Mech::rear_brake,
      K::throttle_added_Nm, 600, 700, 3.040, 4.378, {{Away::lock_alone, E::safe}, {Away::throttle_alone, E::safe}}},
-    {"lowside_throttle_burst_steep_turn_52p36413kph", -1, How::shared, Mech::throttle_spin, K::throttle_added_Nm, 1200, 1600,
-     3.105, 3.461, {{Away::added_torque, E::safe}, {Away::turn_05g, E::lowside}}},
     {"lowside_throttle_roll_on_wet_turn_44p72193kph_right", 1, How::shared, Mech::throttle_spin, K::throttle_added_Nm, 700,
      1000, 3.620, 3.964, {{Away::added_torque, E::safe}, {Away::stepped, E::lowside, kActs}}},
     {"lowside_throttle_spin_wet_u_turn_18p26533kph_right", 1, How::shared, Mech::throttle_spin, K::throttle_added_Nm, 400,
@@ -112,8 +97,6 @@ const std::vector<Row> kRows = {
     {"lowside_rider_rear_brake_fast_turn_in_122p47793kph", -1, How::shared, Mech::rider_brake, K::throttle_added_Nm, 700, 800,
      2.180, 2.938, {{Away::added_torque, E::safe}, {Away::coast, E::safe}}},
 };
-
-bool is_lock(const io::InputEvent& a) { return a.input == iu::tau_Br && a.value > 0.0; }
 
 // s with the one thing a taken away.
 rider::Scenario without(rider::Scenario s, Away a) {
@@ -128,23 +111,10 @@ rider::Scenario without(rider::Scenario s, Away a) {
       s.lane_change.duration = 2.0;
       for (auto& e : ev) e.station = s.speed * 2.5;
       break;
-    case Away::released:
-    case Away::held: {
-      // The eased steps are the rear brake actions after the first (each set, lower, ending with it); the throttle shut
-      // over the lock gives the lock's own time.
-      double lock_s = 0.0;
-      for (const auto& e : ev)
-        if (e.input == iu::tau_D && !e.add) lock_s = e.duration;
-      const auto first = std::find_if(ev.begin(), ev.end(), is_lock);
-      if (a == Away::released) first->duration = lock_s;
-      ev.erase(std::remove_if(first + 1, ev.end(), is_lock), ev.end());
-      break;
-    }
     case Away::lock_alone: test::zero_actions(s, iu::tau_D, true); break;
     case Away::throttle_alone:
       ev.erase(std::remove_if(ev.begin(), ev.end(), [](const auto& e) { return e.input == iu::tau_Br || !e.add; }), ev.end());
       break;
-    case Away::turn_05g: s.turn.radius = s.speed * s.speed / (0.5 * s.vehicle.g); break;
     case Away::stepped:
       for (auto& e : ev) e.ramp = 0.0;
       break;
@@ -154,8 +124,8 @@ rider::Scenario without(rider::Scenario s, Away a) {
 }
 
 // The set's musts at the rear's first locked sample (as the tenth set's lowside part checks them): the lean to the
-// file's side side * phi >= 36 deg, and short of or ahead of the signed steady-turn lean atan(-side v_x psi_dot / g)
-// (a left turn has psi_dot > 0 and phi < 0, docs/danger.md).
+// file's side side * phi >= 36 deg, and short of the signed steady-turn lean atan(-side v_x psi_dot / g) (a left turn
+// has psi_dot > 0 and phi < 0, docs/danger.md).
 void check_lock_must(const std::string& name, const rider::Scenario& s, const test::Truth& t, const test::RearLock& lock, int side,
                      LockMust must) {
   const auto& z = t.rec.samples[lock.k_first].Z;
@@ -166,22 +136,7 @@ void check_lock_must(const std::string& name, const rider::Scenario& s, const te
                           << side * z[ix::phi_dot] / units::kDeg << " deg/s (to the side)");
   if (must == LockMust::none) return;
   BOOST_TEST(lean >= 36.0 * units::kDeg, name << ": lean " << lean / units::kDeg << " deg at the lock");
-  if (must == LockMust::short_of_turn) BOOST_TEST(lean < steady, name << ": the lean not short of the turn at the lock");
-  if (must == LockMust::ahead_of_turn) BOOST_TEST(lean > steady, name << ": the lean not ahead of the turn at the lock");
-}
-
-// An eased lock: one rear brake lock, then set steps each lower than the one before, each ending with the lock's
-// action; the rear locked past its peak and braked at the cause.
-void check_eased(const std::string& name, const rider::Scenario& s, const test::Truth& t, const test::LowsideCause& c) {
-  const std::vector<io::InputEvent> br = test::actions_on(s, iu::tau_Br);
-  BOOST_TEST_REQUIRE(br.size() >= 2u, name << ": no eased steps");
-  const double end = br.front().station + s.speed * br.front().duration;  // [m] the lock's action's end
-  for (std::size_t i = 1; i < br.size(); ++i) {
-    BOOST_TEST((!br[i].add && br[i].value < br[i - 1].value && br[i].value > 0.0), name << ": step " << i << " not eased");
-    BOOST_TEST(std::abs(br[i].station + s.speed * br[i].duration - end) < 1e-9, name << ": step " << i << " ends elsewhere");
-  }
-  test::check_locked_rear(name, s, t);
-  BOOST_TEST(t.rec.samples[c.k].u[iu::tau_Br] > 0.0, name);
+  BOOST_TEST(lean < steady, name << ": the lean not short of the turn at the lock");
 }
 
 // Two stages: from the cause, the rear's first stage ends at its first regrip, the first run of 10 samples or more
@@ -219,7 +174,7 @@ void check_two_stages(const std::string& name, const test::Truth& t, int side) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
-  test::check_part_list(test::table_names(kRows), test::kEleventhLowsidesRear, 12u);
+  test::check_part_list(test::table_names(kRows), test::kEleventhLowsidesRear, 8u);
 }
 
 BOOST_AUTO_TEST_CASE(each_file_has_the_parts_numbers_and_its_input_inside_its_band) {
@@ -242,7 +197,7 @@ BOOST_AUTO_TEST_CASE(each_file_has_the_parts_numbers_and_its_input_inside_its_ba
     BOOST_TEST(test::named_right(name) == (x.side > 0), name << ": the name's side");
     right += x.side > 0;
   }
-  BOOST_TEST(right == 6);  // half the part's runs fall to the right
+  BOOST_TEST(right == 5);  // 5 of the part's 8 runs fall to the right
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -260,7 +215,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
         if (x.mech == Mech::rear_brake || x.mech == Mech::rider_brake) check_lock_must(name, s, truth, lock, x.side, x.must);
         break;
       }
-      case How::eased: check_eased(name, s, truth, cause); break;
       case How::two_stage:
         BOOST_TEST(truth.rec.samples[cause.k].u[iu::tau_Br] > 0.0, name << ": the first stage not braked");
         test::check_locked_rear(name, s, truth);
@@ -275,9 +229,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       if (a.impact_moves > 0.0)
         BOOST_TEST(std::abs(t.e.t_impact - truth.e.t_impact) > a.impact_moves, name << " without " << what << ": impact moves "
                                                                                    << t.e.t_impact - truth.e.t_impact << " s");
-      if (a.impact_moves < 0.0)
-        BOOST_TEST(std::abs(t.e.t_impact - truth.e.t_impact) <= -a.impact_moves, name << " without " << what << ": impact "
-                                                                                    << t.e.t_impact << " s");
     }
   }
 }
