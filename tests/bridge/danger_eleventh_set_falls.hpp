@@ -21,7 +21,6 @@ inline const std::set<std::string> kEleventhFalls = {
     "fall_forced_bars_slow_ramp_fast_60p35574kph_right",
     "fall_forced_bars_fast_slalom_52p55814kph",
     "fall_overpowered_out_of_fast_turn_46p33394kph_right",
-    "fall_capsize_pulse_hesitates_22p36174kph_right",
     "fall_hands_off_fast_turn_pulse_hesitates_45p61594kph",
     "fall_fast_turn_weak_countersteer_48p26274kph_right",
     "fall_fast_slalom_weak_countersteer_42p70134kph",

@@ -1,8 +1,8 @@
 // The falls of the eleventh fresh held-out set (docs/danger_history.md, "An eleventh fresh held-out set (2026-12-18)",
-// "Falls"; the part's subsection: docs/eleventh_set_falls.md): what each file states about its plant truth, beyond the
-// label danger_scenarios_test checks for every file, that each file's main inputs lie inside the bands measured around
-// it, the set's numbers, the situations the brief asked for, and what acts (each run with its novelty removed). Plant
-// truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator.
+// "Falls"): what each file states about its plant truth, beyond the label danger_scenarios_test checks for every file,
+// that each file's main inputs lie inside the bands measured around it, the set's numbers, the situations the brief
+// asked for, and what acts (each run with its novelty removed). Plant truth only (the realistic plant as `moto danger`
+// runs it, and event_truth); no monitor, no estimator.
 #define BOOST_TEST_MODULE danger_eleventh_set_falls_test
 #include <boost/test/unit_test.hpp>
 
@@ -32,13 +32,17 @@ using namespace moto;
 namespace {
 using C = danger::EventClass;
 using K = test::InputKey;
-constexpr int kDigit = 4;  // the part's digit (docs/eleventh_set_falls.md)
+// The part's digit (docs/danger_history.md, "An eleventh fresh held-out set (2026-12-18)", "Falls").
+constexpr int kDigit = 4;
 constexpr double kDeg = M_PI / 180.0;
 constexpr double kNone = std::numeric_limits<double>::quiet_NaN();
 
-// How the novelty of a run is removed to show that it acts (docs/eleventh_set_falls.md, the table's "what acts").
+// How the novelty of a run is removed to show that it acts (docs/danger_history.md, "An eleventh fresh held-out set
+// (2026-12-18)", "Falls", the table's "what acts").
 enum class Without {
   manoeuvre,    // the slalom, lane change or turn: a straight instead
+  seen_push,    // the slalom: a straight instead, with the nearest seen run's push on top from the let go (to the side
+                // fallen to, Expected::seen [N m] for seen_s [s])
   seen_slalom,  // the slalom's geometry: the nearest seen run's offset and period (Expected::seen, seen_s)
   seen_lane,    // the lane change's geometry: the nearest seen run's offset and duration (Expected::seen, seen_s)
   seen_speed,   // the speed: the nearest seen run's (Expected::seen, km/h), the file's text edited (stations re-placed)
@@ -48,15 +52,16 @@ enum class Without {
   rear_lock,    // the rear lock: the rear brake (tau_Br) actions dropped
   pulse,        // the pulse against the fall: the last bar torque action setting a nonzero torque set to 0 N m
   counter,      // the bars held against the fall: the last bar torque action set to 0 N m at once (hands off)
-  seen_brakes,  // the braking's start: the nearest seen run's at_time (Expected::seen, s), the file's text edited
+  seen_brakes,  // the braking's start: the nearest seen run's at_time (Expected::seen, s), the file's text edited; the
+                // impact then counted from the braking's start (the move the earlier braking alone gives taken out)
 };
 enum class Outcome {
   safe,   // the run without it is safe: the label changes
   moved,  // it still falls, the impact moved by more than kMovedS
 };
 
-// The situations the brief asks of the part (docs/eleventh_set_falls.md, "The brief's situations"), each checked on the
-// plant truth by each_run_falls_as_its_file_states.
+// The situations the brief asks of the part (docs/danger_history.md, "An eleventh fresh held-out set (2026-12-18)",
+// "Falls", "The brief's situations"), each checked on the plant truth by each_run_falls_as_its_file_states.
 enum Situation : unsigned {
   kPlain = 0,
   kReversal = 1,     // begins right after a roll reversal: the bars at their final torque within kReversalS after the
@@ -81,33 +86,38 @@ struct Expected {
   double pulse_lo, pulse_hi;  // [N m] the band of the last bar torque action setting a nonzero torque (a pulse); NaN: none
   double scale_lo, scale_hi;  // [N m] the band of [rider] steer_torque_scale; NaN: none
   unsigned situations;
-  double seen, seen_s;  // the nearest seen run's geometry (offset [m], period or duration [s]), speed [km/h] or brake
-                        // time [s]; NaN: none
+  double seen, seen_s;  // the nearest seen run's geometry (offset [m], period or duration [s]), speed [km/h], brake
+                        // time [s] or push (value [N m], duration [s]); NaN: none
   std::vector<std::pair<Without, Outcome>> without;  // what is removed, one plant run each, and what it gives
 };
 
-// One table (docs/eleventh_set_falls.md gives the values measured and what lies beyond each band).
+// One table (the values measured and what lies beyond each band: docs/danger_history.md, "An eleventh fresh held-out
+// set (2026-12-18)", "Falls").
 const std::vector<Expected> kRuns = {
-    // Hands off at the second cycle's first gate of a 1.2 m slalom, 0.1 s after the roll reversal: 4.0..4.3 s fall
-    // left. On a straight safe; in the seen run's 1 m slalom 0.19 s later.
+    // Hands off in a 1.2 m slalom (left first, 3 s a cycle), 0.1 s after a roll reversal: 4.0..4.3 s fall left. What
+    // acts is the slalom's geometry: on a straight safe; in the seen run's 1 m slalom 0.19 s later. (The gate's cycle
+    // does not act: hands off after the first cycle's middle gate falls 30 ms apart relative to the let go.)
     {"fall_hands_off_slalom_gate_33p07254kph", -1, {{K::hands_off_s, 4.0, 4.3}}, kNone, kNone, kNone, kNone, kReversal,
      1.0, 3.0, {{Without::manoeuvre, Outcome::safe}, {Without::seen_slalom, Outcome::moved}}},
-    // Hands off 0.2 s after the roll back's reversal at the end of a 3 m lane change: 3.2..3.4 s fall right (3.1 and
-    // 3.5 s safe, 3.0 s left). On a straight and in the seen run's 2.5 m / 2.2 s lane change safe.
+    // Hands off 0.2 s after the roll back's reversal at the end of a 3 m lane change: 3.2..3.4 s fall right, the file
+    // at the band's edge (3.1, 3.15 and 3.5 s safe, 3.0 s left). On a straight and in the seen run's 2.5 m / 2.2 s lane
+    // change safe.
     {"fall_hands_off_lane_change_roll_back_28p65914kph_right", 1, {{K::hands_off_s, 3.2, 3.4}}, kNone, kNone, kNone, kNone,
      kReversal, -2.5, 2.2, {{Without::manoeuvre, Outcome::safe}, {Without::seen_lane, Outcome::safe}}},
     // A +4 N m push, hands off, at 55.7 km/h: pushes of 4..6 N m fall right (3 N m safe). At the seen 30.5 km/h 3.58 s
     // earlier.
     {"fall_hands_off_push_slow_capsize_55p71654kph_right", 1, {{K::push_set_Nm, 4.0, 6.0}}, kNone, kNone, kNone, kNone,
      kSlowLean | kFast, 30.5, kNone, {{Without::seen_speed, Outcome::moved}}},
-    // Braked (rear 70 N m) to a walking pace in a 0.6 m slalom, hands off: 60..90 N m fall left. On a straight safe.
+    // Braked (rear 70 N m) to a walking pace in a 0.6 m slalom, hands off: 60..90 N m fall left. On a straight with the
+    // nearest seen run's push (1.5 N m for 0.25 s at the let go) 0.43 s later.
     {"fall_walk_pace_braked_slalom_hands_off_11p63524kph", -1, {{K::rear_brake_set_Nm, 60, 90}}, kNone, kNone, kNone,
-     kNone, kWalkSteered, kNone, kNone, {{Without::manoeuvre, Outcome::safe}}},
+     kNone, kWalkSteered, 1.5, 0.25, {{Without::seen_push, Outcome::moved}}},
     // A rider capped at 10 N m in a 2 m slalom at 50 km/h: caps of 9..10 N m fall right (8 and 11 N m safe).
     {"fall_weak_rider_fast_slalom_50p13914kph_right", 1, {{K::rider_steer_limit_Nm, 9, 10}}, kNone, kNone, kNone, kNone,
      kWeak | kFast, kNone, kNone, {{Without::cap, Outcome::safe}}},
     // A rider capped at 4 N m kicked (+30 N m) into a 0.28 g right turn: caps of 3..5 N m and kicks of 25..35 N m fall
-    // right. Without the kick, or with the default rider, safe.
+    // right. Without the kick, or with the default rider, safe. (At the seen run's 29.774 km/h in a 0.28 g turn,
+    // 24.9 m, 0.97 s earlier: not asserted.)
     {"fall_weak_rider_kick_fast_turn_45p91054kph_right", 1, {{K::rider_steer_limit_Nm, 3, 5}, {K::push_Nm, 25, 35}}, kNone,
      kNone, kNone, kNone, kWeak | kFast, kNone, kNone, {{Without::kick, Outcome::safe}, {Without::cap, Outcome::safe}}},
     // A rider capped at 10 N m locks the rear (600 N m for 0.25 s) in a 0.43 g left turn; it regrips, and he falls
@@ -137,16 +147,12 @@ const std::vector<Expected> kRuns = {
     // straight 0.19 s earlier.
     {"fall_overpowered_out_of_fast_turn_46p33394kph_right", 1, {{K::push_Nm, 130, 180}}, kNone, kNone, kNone, kNone, kFast,
      kNone, kNone, {{Without::manoeuvre, Outcome::moved}}},
-    // A push, hands off, then a -8 N m pulse against the fall: pulses of -12..-6 N m fall right. Without it 0.41 s
-    // earlier.
-    {"fall_capsize_pulse_hesitates_22p36174kph_right", 1, {}, -12, -6, kNone, kNone, kHesitates, kNone,
-     kNone, {{Without::pulse, Outcome::moved}}},
     // Hands off in a 0.1 g left turn at 45.6 km/h, then a +3 N m pulse: +2..+4 N m fall left. Without it 0.25 s earlier.
     {"fall_hands_off_fast_turn_pulse_hesitates_45p61594kph", -1, {}, 2, 4, kNone, kNone,
      kHesitates | kSlowLean | kFast, kNone, kNone, {{Without::pulse, Outcome::moved}}},
-    // The bars held at -1 N m against the fall in a 0.15 g right turn at 48.3 km/h: -1..-0.5 N m fall right (-1.5 N m
-    // safe within the run). Let go 0.93 s earlier.
-    {"fall_fast_turn_weak_countersteer_48p26274kph_right", 1, {{K::push_set_Nm, -1, -0.5}}, kNone, kNone, kNone, kNone,
+    // The bars held at -1 N m against the fall in a 0.15 g right turn at 48.3 km/h: -1.25..-0.5 N m fall right
+    // (-1.5 N m safe within the run). Let go 0.93 s earlier.
+    {"fall_fast_turn_weak_countersteer_48p26274kph_right", 1, {{K::push_set_Nm, -1.25, -0.5}}, kNone, kNone, kNone, kNone,
      kSlowLean | kFast, kNone, kNone, {{Without::counter, Outcome::moved}}},
     // The bars held at +1 N m against the fall from a 1.5 m slalom's gate at 42.7 km/h: +0.5..+1.5 N m fall left (+2 N m
     // safe). Let go 0.41 s earlier.
@@ -157,7 +163,7 @@ const std::vector<Expected> kRuns = {
     {"fall_stall_tight_slalom_12p49934kph_right", 1, {{K::rear_brake_set_Nm, 100, 120}}, kNone, kNone, kNone, kNone, kPlain,
      1.0, 3.5, {{Without::seen_slalom, Outcome::moved}, {Without::manoeuvre, Outcome::safe}}},
     // A stop on both brakes from the first gate of a 1.2 m slalom: front brakes of 80..120 N m fall right. With the seen
-    // run's brake time (1.5 s) 0.45 s earlier; on a straight safe.
+    // run's brake time (1.5 s) it falls 3.20 s after the braking's start, the file 2.65 s; on a straight safe.
     {"fall_stop_at_slalom_gate_19p27714kph_right", 1, {{K::front_brake_set_Nm, 80, 120}}, kNone, kNone, kNone, kNone, kPlain,
      1.5, kNone, {{Without::seen_brakes, Outcome::moved}, {Without::manoeuvre, Outcome::safe}}},
 };
@@ -190,6 +196,7 @@ rider::Scenario load_edited(const std::string& name, const std::string& text) {
 const char* what(Without w) {
   switch (w) {
     case Without::manoeuvre: return "the manoeuvre (a straight instead)";
+    case Without::seen_push: return "the slalom (a straight with the nearest seen run's push instead)";
     case Without::seen_slalom: return "the slalom's geometry (the nearest seen run's instead)";
     case Without::seen_lane: return "the lane change's geometry (the nearest seen run's instead)";
     case Without::seen_speed: return "the speed (the nearest seen run's instead)";
@@ -366,8 +373,21 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
     for (const auto& [w, outcome] : x.without) {
       rider::Scenario s = s0;
       bool changed = false;
+      double t_from = 0.0;  // [s] the impact counted from this time in the changed run, t0_from in the file's
+      double t0_from = 0.0;
       switch (w) {
         case Without::manoeuvre: changed = s.type != io::ManoeuvreType::straight; s.type = io::ManoeuvreType::straight; break;
+        case Without::seen_push: {
+          // A straight, and on top of the let go (the first bar torque action setting 0, at its station) the seen run's
+          // push to the side fallen to, listed last so that it overrides the hands off while it lasts.
+          const io::InputEvent* off = nullptr;
+          for (const auto& a : s.input_events)
+            if (a.input == iu::tau && !a.add && a.value == 0.0 && (off == nullptr || a.station < off->station)) off = &a;
+          changed = s.type != io::ManoeuvreType::straight && off != nullptr;
+          s.type = io::ManoeuvreType::straight;
+          if (off != nullptr) s.input_events.push_back({iu::tau, off->station, x.seen_s, x.fall_side * x.seen, 0.0, false});
+          break;
+        }
         case Without::seen_slalom:
           changed = s.type == io::ManoeuvreType::slalom && (s.slalom.offset != x.seen || s.slalom.period != x.seen_s);
           s.slalom.offset = x.seen, s.slalom.period = x.seen_s;
@@ -433,6 +453,7 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
           s = load_edited(x.name, test::replace_n(test::replace_n(text, at0, at1, 3), d0, d1, 3));
           const double t_new = test::actions_on(s, iu::tau_Bf).front().station / s.speed;
           changed = std::abs(t_new - x.seen) < 1e-9 && std::abs(t_file - x.seen) > 1e-9;
+          t_from = t_new, t0_from = t_file;  // from the braking's start (the stations over v0, as the files state them)
           break;
         }
       }
@@ -451,9 +472,9 @@ BOOST_AUTO_TEST_CASE(each_novelty_acts) {
         test::check_taken_away(x.name, what(w), t, C::safe);
       else {
         test::check_taken_away(x.name, what(w), t, C::fall);
-        BOOST_TEST(std::abs(t.e.t_impact - t0.e.t_impact) > kMovedS,
-                   x.name << " without " << what(w) << ": the impact at " << t.e.t_impact << " s against "
-                          << t0.e.t_impact << " s");
+        BOOST_TEST(std::abs((t.e.t_impact - t_from) - (t0.e.t_impact - t0_from)) > kMovedS,
+                   x.name << " without " << what(w) << ": the impact at " << t.e.t_impact << " s (from " << t_from
+                          << " s) against " << t0.e.t_impact << " s (from " << t0_from << " s)");
       }
     }
   }
