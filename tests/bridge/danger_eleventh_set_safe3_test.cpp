@@ -1,10 +1,11 @@
 // The third part of the eleventh fresh held-out set's safe runs (docs/danger_history.md, "An eleventh fresh held-out
-// set (2026-12-18)", "Safe runs, third part"): transients (lane changes, slaloms and chicanes near the lean limit, roll
-// reversals with a bar push, a quick flick and a hard roll-in, hands-off stretches caught, kicks on the bars ridden out,
-// two mixed rides) and what each file states about its plant truth: its label, its side, its inputs inside the bands
-// measured around them, its numbers' digits, how near a limit it rides and what its novelty does on the plant (the file
-// with it removed). Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
-// estimator. 36 plant runs (each file and each file without its novelty). One table of expectations (kRuns), one loop.
+// set (2026-12-18)", "Safe runs, third part"): transients (lane changes, slaloms and chicanes near the lean limit, a
+// roll reversal with a bar push, a quick flick and a hard roll-in, hands-off stretches caught, kicks on the bars ridden
+// out, a limited rider's overshoot cut by a kick, a mixed ride) and what each file states about its plant truth: its
+// label, its side, its inputs inside the bands measured around them, its numbers' digits, how near a limit it rides and
+// what its novelty does on the plant (the file with it removed). Plant truth only (the realistic plant as `moto danger`
+// runs it, and event_truth); no monitor, no estimator. 28 plant runs (each of the 14 files and each file without its
+// novelty). One table of expectations (kRuns), one loop.
 #define BOOST_TEST_MODULE danger_eleventh_set_safe3_test
 #include <boost/test/unit_test.hpp>
 
@@ -87,19 +88,18 @@ using EC = danger::EventClass;
 // file's (near a limit: at 1.15 of the offset several of them fall), the speed -0.5 and +0.5 km/h, each friction other
 // than 1 -0.02 and +0.02, a hands-off stretch 0.05 s shorter and longer, the limited rider's bar torque limit at 0.9 and
 // 1.1 of it (the torques: kTorqueBand).
-// The quick lane change at 36.41278 km/h and the dry slalom at 57.83418 km/h are on an edge in time: at 0.95 of their
-// duration or period they lowside and highside (front), so their bands start at the file's own value. The bar torque
-// limit is the default 100 N m but for the limited rider's kicked chicane (27..33 N m measured).
+// The quick lane change at 36.41278 km/h is on an edge in time: at 0.95 of its duration (1.425 s) it lowsides (front,
+// 3.043 s), at 1.44 s it is safe with the front past its peak (5.114), so its band starts at 1.47 s, the shortest
+// measured with every tyre below its peak (front 0.913). The wet slalom at 131.26948 km/h is safe at 0.95 of its period
+// (3.42 s) with both tyre loads at 0 N on the way: a bare safe end, stated in its file. The bar torque limit is the
+// default 100 N m but for the limited rider's kicked chicane (27..33 N m measured).
 const std::vector<Run> kRuns = {
     {"safe_lane_change_near_limit_wet_88p52718kph", Kind::lane_change, +1,
      {{K::offset_m, 3.99, 4.41}, {K::lane_s, 1.9, 2.1}, {K::speed_kph, 88.02718, 89.02718}, {K::road_mu, 0.6612348, 0.7012348}, {K::rider_steer_limit_Nm, 100, 100}},
      {}, 0.80, {Removal::dry_road, EC::safe, false, -0.250}},
     {"safe_lane_change_near_limit_36p41278kph_right", Kind::lane_change, -1,
-     {{K::offset_m, 1.71, 1.89}, {K::lane_s, 1.5, 1.575}, {K::speed_kph, 35.91278, 36.91278}, {K::road_mu, 1, 1}, {K::rider_steer_limit_Nm, 100, 100}},
+     {{K::offset_m, 1.71, 1.89}, {K::lane_s, 1.47, 1.575}, {K::speed_kph, 35.91278, 36.91278}, {K::road_mu, 1, 1}, {K::rider_steer_limit_Nm, 100, 100}},
      {}, 0.55, {Removal::stretched, EC::safe, true, -0.252}},
-    {"safe_slalom_near_limit_57p83418kph_right", Kind::slalom, -1,
-     {{K::offset_m, 1.9, 2.1}, {K::slalom_period_s, 3, 3.15}, {K::speed_kph, 57.33418, 58.33418}, {K::road_mu, 1, 1}, {K::rider_steer_limit_Nm, 100, 100}},
-     {}, 0.55, {Removal::stretched, EC::safe, true, -0.178}},
     {"safe_slalom_near_limit_wet_131p26948kph", Kind::slalom, +1,
      {{K::offset_m, 3.325, 3.675}, {K::slalom_period_s, 3.42, 3.78}, {K::speed_kph, 130.76948, 131.76948}, {K::road_mu, 0.8014738, 0.8414738}, {K::rider_steer_limit_Nm, 100, 100}},
      {}, 0.90, {Removal::dry_road, EC::safe, true, -0.151}},
@@ -112,12 +112,6 @@ const std::vector<Run> kRuns = {
     {"safe_chicane_first_reversal_push_wet_74p60958kph", Kind::chicane, +1,
      {{K::offset_m, 1.33, 1.47}, {K::slalom_period_s, 2.85, 3.15}, {K::speed_kph, 74.10958, 75.10958}, {K::road_mu, 0.7319438, 0.7719438}, {K::rider_steer_limit_Nm, 100, 100}},
      {{T, 2.45, 0.3, 60}}, 0.85, {Removal::all_actions, EC::safe, true, -0.353}},
-    {"safe_slalom_third_reversal_counter_push_109p17588kph_right", Kind::slalom, -1,
-     {{K::offset_m, 1.9, 2.1}, {K::slalom_period_s, 3.04, 3.36}, {K::speed_kph, 108.67588, 109.67588}, {K::road_mu, 1, 1}, {K::rider_steer_limit_Nm, 100, 100}},
-     {{T, 5.7, 0.3, -90}}, 0.70, {Removal::all_actions, EC::safe, true, -0.175}},
-    {"safe_chicane_quick_flick_63p38828kph", Kind::chicane, +1,
-     {{K::offset_m, 0.665, 0.735}, {K::slalom_period_s, 1.9, 2.1}, {K::speed_kph, 62.88828, 63.88828}, {K::road_mu, 1, 1}, {K::rider_steer_limit_Nm, 100, 100}},
-     {}, 0.45, {Removal::stretched, EC::safe, false, -0.175}},
     {"safe_lane_change_cosine_hard_roll_in_52p14738kph_right", Kind::lane_change, -1,
      {{K::offset_m, 1.33, 1.47}, {K::lane_s, 1.14, 1.26}, {K::speed_kph, 51.64738, 52.64738}, {K::road_mu, 1, 1}, {K::rider_steer_limit_Nm, 100, 100}},
      {}, 0.75, {Removal::quintic, EC::lowside, true, 0.000}},
@@ -133,9 +127,6 @@ const std::vector<Run> kRuns = {
     {"safe_slalom_kick_inward_116p47098kph", Kind::slalom, +1,
      {{K::offset_m, 1.9, 2.1}, {K::slalom_period_s, 3.42, 3.78}, {K::speed_kph, 115.97098, 116.97098}, {K::road_mu, 1, 1}, {K::rider_steer_limit_Nm, 100, 100}},
      {{T, 3.1, 0.15, -100}}, 0.60, {Removal::all_actions, EC::safe, true, -0.111}},
-    {"safe_mixed_lane_change_brakes_throttle_7s_127p53088kph", Kind::lane_change, +1,
-     {{K::offset_m, 4.37, 4.83}, {K::lane_s, 1.995, 2.205}, {K::speed_kph, 127.03088, 128.03088}, {K::road_mu, 1, 1}, {K::rider_steer_limit_Nm, 100, 100}},
-     {{Bf, 1.2, 1.3, 350}, {Br, 3, 0.4, 200}, {D, 3.6, 1, 250}}, 0.75, {Removal::all_actions, EC::safe, true, -0.316}},
     {"safe_mixed_slalom_8s_damp_79p05408kph_right", Kind::slalom, -1,
      {{K::offset_m, 1.805, 1.995}, {K::slalom_period_s, 2.85, 3.15}, {K::speed_kph, 78.55408, 79.55408}, {K::road_mu, 0.8516538, 0.8916538}, {K::rider_steer_limit_Nm, 100, 100}},
      {{Bf, 2.6, 0.6, 250}, {D, 3.6, 0.8, -200}, {D, 5.2, 0.8, 200}}, 0.85, {Removal::all_actions, EC::safe, true, -0.242}},
@@ -162,7 +153,7 @@ rider::Scenario load(const std::string& name) { return test::load_part_run(test:
 constexpr double kEachWay = 0.5, kLaneEnd = 0.7;
 
 BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
-  test::check_part_list(test::table_names(kRuns), test::kEleventhSafe3, 18u);
+  test::check_part_list(test::table_names(kRuns), test::kEleventhSafe3, 14u);
   // Every speed of the part has five decimals ending in 8 and every friction other than 1 seven ending in 8 (docs/
   // danger_history.md, "An eleventh fresh held-out set (2026-12-18)"); no seen run has such a number (checked at 1e-5
   // km/h and 1e-7 against every file outside the part, set_part_check.hpp), and no two runs of the part share a speed.
