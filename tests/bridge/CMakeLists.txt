@@ -47,6 +47,7 @@ if(MOTO_WITH_SIMBODY)
   moto_add_test(NAME danger_tenth_set_extra2_test SOURCES danger_tenth_set_extra2_test.cpp LIBS moto::danger_bench moto::estimator_io)
 
   moto_add_test(NAME danger_tenth_set_extra3_test SOURCES danger_tenth_set_extra3_test.cpp LIBS moto::danger_bench moto::estimator_io)
+  moto_add_test(NAME danger_eleventh_set_lowsides_rear2_test SOURCES danger_eleventh_set_lowsides_rear2_test.cpp LIBS moto::danger_bench moto::estimator_io)
 
   moto_add_test(NAME danger_eighth_set_safe2_test SOURCES danger_eighth_set_safe2_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_ninth_set_safe2_test SOURCES danger_ninth_set_safe2_test.cpp LIBS moto::danger_bench moto::estimator_io)

@@ -3,7 +3,7 @@
 // wheel turning backwards, and, at the cause's sample, what the file's mechanism shows (a brake at the cause, the
 // rear locked past its peak, a tyre on its patch, no action on a wet road, ...). Test-only: include it in a
 // Boost.Test module. Used by the danger_sixth_set .. danger_ninth_set lowside parts (the sixth and seventh for the
-// lowside, its wet road and, the seventh, its spun rear).
+// lowside, its wet road and, the seventh, its spun rear) and the eleventh set's second rear-first lowside part.
 #pragma once
 
 #include <boost/test/unit_test.hpp>
@@ -32,6 +32,7 @@ enum class LowsideMech {
   bar_push,        ///< a bar torque added to the rider's, no patch: the front past its peak, not braked
   push_patch,      ///< a bar torque added to the rider's just before a patch: the front past its peak on the patch
   engine_brake,    ///< the drive torque lowered (a missed downshift), no brake scripted: the rear slowed at the cause
+  throttle_drive,  ///< drive torque added, no patch: the rear driven (kappa_r > 0) at the cause, neither wheel braked
 };
 
 /// What the plant shows at a lowside's cause.
@@ -177,8 +178,26 @@ inline RearLock check_lowside_mechanism(const std::string& name, const rider::Sc
       BOOST_TEST((kappa_r < 0.0 && kappa_r > -0.7), name << ": kappa_r " << kappa_r);
       if (!s.road.patches.empty()) BOOST_TEST(on_patch(s, t, cause.k, "road_mu_r"), name << ": the rear not on the patch at the cause");
       break;
+    case LowsideMech::throttle_drive:
+      // Driven past its peak, not necessarily spun (throttle_spin asks kappa_r > 1): an added drive torque at the
+      // cause, the rear driven, neither brake on there (the rider's own speed loop may brake the rear at other times).
+      BOOST_TEST(c.u[iu::tau_D] > 0.0, name);
+      BOOST_TEST(kappa_r > 0.0, name);
+      BOOST_TEST(c.u[iu::tau_Br] == 0.0, name);
+      BOOST_TEST(c.u[iu::tau_Bf] == 0.0, name);
+      BOOST_TEST(s.road.patches.empty(), name);
+      break;
   }
   return lock;
+}
+
+/// The steady-turn lean to side (+1 right, -1 left) at sample k of t, atan(-side v_x psi_dot / g) [rad]: the lean a
+/// steady turn at the sample's speed and yaw rate would have (docs/danger_history.md, the tenth set's musts). A left
+/// turn has psi_dot > 0 and phi < 0 (docs/danger.md); a yaw against the lean gives a negative value, which the signed
+/// form keeps. s: the run's scenario (its g).
+inline double steady_turn_lean(const rider::Scenario& s, const Truth& t, std::size_t k, int side) {
+  const auto& z = t.rec.samples[k].Z;
+  return std::atan(-side * z[ix::v_x] * z[ix::psi_dot] / s.vehicle.g);
 }
 
 }  // namespace moto::test
