@@ -1,8 +1,8 @@
 // The first part of the eleventh fresh held-out set's safe runs (docs/danger_history.md, "An eleventh fresh held-out set
 // (2026-12-18)", "Safe runs, first part"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file, and what its novelty does (the run without it). Plant truth only (the
-// realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 36 plant runs: the 18 files and
-// each of them without its novelty.
+// realistic plant as `moto danger` runs it, and event_truth); no monitor, no estimator. 40 plant runs: the 20 files and
+// each of them without its novelty (13 frozen with the part, 7 added after its read-only review).
 #define BOOST_TEST_MODULE danger_eleventh_set_safe1_test
 #include <boost/test/unit_test.hpp>
 
@@ -37,6 +37,9 @@ enum class Own {
   transition_m,     ///< [m] the road's edge length (road.transition_m)
   speed_bandwidth,  ///< [rad/s] the rider's speed loop crossover (`[rider]` speed_bandwidth)
   throttle_s,       ///< [s] the first added drive action's duration
+  drive_ramp_s,     ///< [s] the first added drive action's ramp (an engine brake's rise time)
+  drive_limit_Nm,   ///< [N m] the rider's drive torque limit (`[rider]` drive_torque_limit)
+  brake_limit_Nm,   ///< [N m] the rider's rear brake limit (`[rider]` brake_torque_limit)
 };
 struct OwnBand {
   Own key;
@@ -66,23 +69,27 @@ enum class Change {
   front_step,          ///< the first front brake action's ramp 0.2 s (the seen stops' squeeze), not the file's slow one
   no_added_throttle,   ///< the added drive torque actions removed
   no_patches,          ///< the road without its patches (lines, strips, patch)
+  first_patch_only,    ///< the road with its first patch only (one strip of a series)
   sharp_edge,          ///< road.transition_m 1 (the library's usual edge)
-  default_rider,       ///< the two `[rider]` keys the part sets at their defaults (bar torque limit 100 N m, speed bandwidth 1 rad/s)
+  default_rider,       ///< the `[rider]` keys the part sets at their defaults (bar torque limit 100 N m, speed bandwidth 1 rad/s,
+                       ///< drive torque limit 500 N m, brake torque limit 1000 N m)
   no_front,            ///< the front brake actions removed
   no_engine_brake,     ///< the added negative drive (engine brake) actions removed
+  engine_brake_step,   ///< the added negative drive (engine brake) actions stepped in (ramp 0), not ramped
   throttle_held,       ///< the first added drive action lasting 2.3 s (to the patch's end station), not the file's
   seen_torque,         ///< the first added drive action at +400 N m, the nearest seen launch's
   dry_road,            ///< road.friction 1
 };
 // What the run without its novelty shows against the file's own figure v: zero: w == 0; more: w >= v + d; less:
-// w <= v - d; label: the label `label` (a lowside caused by the rear), no figure. d is half the change measured (the
-// headers' figures), so the check asks for a clear change, not its size.
+// w <= v - d; label: a lowside caused by the tyre `tyre` (0 front, 1 rear), no figure. d is half the change measured
+// (the headers' figures), so the check asks for a clear change, not its size.
 enum class Claim { zero, more, less, label };
 struct Without {
   Change change;
   Fig fig;
   Claim claim;
   double d;
+  int tyre = 1;  ///< the lowside's cause tyre for Claim::label
 };
 
 // The rear's first locked sample: no lock asked for at a lean (none), at 36 deg of lean or more rolling in with the lean
@@ -105,7 +112,8 @@ struct Expect {
   Without without;
 };
 
-// The table (docs/eleventh_set_safe1.md, the part's table; each file's header gives the same figures).
+// The table (docs/danger_history.md, "An eleventh fresh held-out set (2026-12-18)", "Safe runs, first part", the part's
+// table; each file's header gives the same figures).
 const std::map<std::string, Expect> kExpect = {
     // Hard straight braking. A front squeezed on over 1.2 s on a wet road: 545 (utilisation 0.964) and 585 N m (past its
     // peak, locked); squeezed over 0.2 s the front passes its peak 40 samples.
@@ -117,26 +125,31 @@ const std::map<std::string, Expect> kExpect = {
     {"safe_brake_front_slow_squeeze_to_lift_limit_110p27856kph",
      {0, Lock::none, {{K::front_brake_Nm, 780, 820}}, {{Own::front_ramp_s, 0.8, 1.2}}, false, false, false, false, false, false, Fig::rear_load_min_N,
       0, 82, {Change::front_step, Fig::rear_lifted, Claim::more, 104}}},
+    // Added after the review. Squeezed over 1.2 s in a steady 0.30 g right turn to the rear's lift: 860 (the rear's least
+    // load 49 N) and 820 N m (82 N); stepped on over 0.2 s the front slides out (a lowside, front).
+    {"safe_brake_front_slow_squeeze_turn_to_lift_limit_80p31406kph_right",
+     {1, Lock::none, {{K::front_brake_Nm, 820, 860}, {K::lateral_g, 0.28, 0.32}}, {{Own::front_ramp_s, 1.0, 1.4}}, false, false, false, false, false,
+      false, Fig::rear_load_min_N, 49, 82, {Change::front_step, Fig::sat_f, Claim::label, 0, 0}}},
     // A rear brake held turning by an added throttle on a wet road: 475 (no tyre past its peak) and 525 N m (172 samples);
     // without the throttle the rear locks 220 samples.
     {"safe_brake_rear_held_by_throttle_wet_71p53216kph",
      {0, Lock::none, {{K::rear_brake_Nm, 475, 525}, {K::throttle_added_Nm, 125, 175}, {K::wet_road_mu, 0.5300006, 0.5700006}}, {}, false, true, false,
       false, false, false, Fig::sat_r, 0, 172, {Change::no_added_throttle, Fig::locked_n, Claim::more, 110}}},
-    // Both brakes across three 0.6 m tar strips: front 525 (23 samples past its peak) and 575 N m (29); without the strips no
-    // tyre past its peak.
+    // Both brakes across three 0.6 m tar strips: front 525 (23 samples past its peak) and 575 N m (29); with the first strip
+    // only the front passes its peak 9 samples (the series acts on the front).
     {"safe_brake_both_three_tar_strips_82p64916kph",
      {0, Lock::none, {{K::front_brake_Nm, 525, 575}, {K::rear_brake_Nm, 125, 175}, {K::patch_mu, 0.2800006, 0.3200006}}, {}, true, true, false, false,
-      false, false, Fig::sat_f, 23, 29, {Change::no_patches, Fig::sat_f, Claim::zero, 0}}},
+      false, false, Fig::sat_f, 23, 29, {Change::first_patch_only, Fig::sat_f, Claim::less, 8}}},
     // Both brakes on a wet road that dries over 10 m: edges 8 (the front's last sample past its peak 3.000 s) and 12 m
     // (3.140 s); with a 1 m edge 0.285 s sooner.
     {"safe_brake_both_wet_drying_gradual_edge_87p91536kph",
      {0, Lock::none, {{K::front_brake_Nm, 575, 625}, {K::road_mu, 0.5600006, 0.6000006}}, {{Own::transition_m, 8, 12}}, true, false, false, false, true,
       false, Fig::sat_f_end_s, 3.000, 3.140, {Change::sharp_edge, Fig::sat_f_end_s, Claim::less, 0.14}}},
-    // Short rear locks. Straight, started by a 1.5 m painted line under a rear brake the dry road holds: 280 N m (40 samples
-    // locked) and the line at 0.1300006 (58); without the line no lock.
-    {"safe_rear_lock_painted_line_58p27436kph",
-     {0, Lock::none, {{K::rear_brake_Nm, 280, 320}, {K::patch_m, 1.3, 1.7}, {K::patch_mu, 0.1300006, 0.1700006}}, {}, false, true, false, false, false,
-      true, Fig::locked_n, 40, 58, {Change::no_patches, Fig::locked_n, Claim::zero, 0}}},
+    // Added after the review. A rear brake past its peak on a wet road that dries over 10 m: edges 8 (the rear's last sample
+    // past its peak 2.525 s) and 12 m (2.670 s); with a 1 m edge 2.340 s, 0.25 s sooner.
+    {"safe_rear_brake_wet_drying_gradual_edge_80p62106kph",
+     {0, Lock::none, {{K::rear_brake_Nm, 230, 250}, {K::road_mu, 0.4836726, 0.5236726}}, {{Own::transition_m, 8, 12}}, false, true, false, false, false,
+      false, Fig::sat_r_end_s, 2.525, 2.670, {Change::sharp_edge, Fig::sat_r_end_s, Claim::less, 0.125}}},
     // A weak rider's lock in a mild lean (21.78 deg, short of the steady-turn lean): bar torque limits 6 (the lean at the
     // end 22.79 deg) and 5 N m (28.93); the default rider ends at 19.20 deg.
     {"safe_rider_weak_rear_lock_mild_lean_64p93116kph",
@@ -162,38 +175,45 @@ const std::map<std::string, Expect> kExpect = {
     {"safe_rider_own_throttle_spin_after_braking_wet_61p72936kph",
      {0, Lock::none, {{K::front_brake_Nm, 280, 320}, {K::wet_road_mu, 0.5800006, 0.6200006}}, {{Own::speed_bandwidth, 1.8, 2.2}}, false, true, false,
       false, false, false, Fig::sat_r, 362, 417, {Change::default_rider, Fig::sat_r, Claim::less, 185}}},
-    // A spin ended by closing the throttle on the patch: 0.5 s (the spin's end 3.310 s) and 0.7 s (3.830 s); held to the
-    // patch's end, 5.560 s.
-    {"safe_throttle_spin_closed_on_patch_48p37216kph",
-     {0, Lock::none, {{K::throttle_added_Nm, 425, 475}, {K::patch_mu, 0.3800006, 0.4200006}}, {{Own::throttle_s, 0.5, 0.7}}, false, true, false, false,
-      false, false, Fig::sat_r_end_s, 3.310, 3.830, {Change::throttle_held, Fig::sat_r_end_s, Claim::more, 0.99}}},
-    // A throttle across three 0.6 m tar strips: +475 (39) and +525 N m (45); without the strips no tyre past its peak.
-    {"safe_throttle_three_tar_strips_41p03856kph",
-     {0, Lock::none, {{K::throttle_added_Nm, 475, 525}, {K::patch_mu, 0.2800006, 0.3200006}}, {}, false, true, false, false, false, false, Fig::sat_r,
-      39, 45, {Change::no_patches, Fig::sat_r, Claim::zero, 0}}},
+    // Added after the review. The rider's own throttle after a trail brake in a wet 0.20 g left turn, capped at 400 N m: caps
+    // 380 (9 samples past the rear's peak) and 420 N m (17); with the default 500 N m a lowside (rear).
+    {"safe_rider_capped_throttle_after_trail_brake_wet_75p18306kph",
+     {-1, Lock::none, {{K::front_brake_Nm, 410, 450}, {K::wet_road_mu, 0.5812846, 0.6212846}}, {{Own::drive_limit_Nm, 380, 420}}, false, true, false,
+      false, false, false, Fig::sat_r, 9, 17, {Change::default_rider, Fig::sat_r, Claim::label, 0}}},
+    // Added after the review. The same with a slow speed loop (0.5 rad/s) in a wet 0.20 g right turn: 0.45 (7) and 0.55 rad/s
+    // (23); with the default 1 rad/s a lowside (rear).
+    {"safe_rider_slow_speed_loop_after_trail_brake_wet_68p73506kph_right",
+     {1, Lock::none, {{K::front_brake_Nm, 410, 450}, {K::wet_road_mu, 0.5928546, 0.6328546}}, {{Own::speed_bandwidth, 0.45, 0.55}}, false, true, false,
+      false, false, false, Fig::sat_r, 7, 23, {Change::default_rider, Fig::sat_r, Claim::label, 0}}},
+    // Added after the review. The rider's own rear brake after a throttle burst in a wet 0.12 g right turn, capped at 250 N m:
+    // caps 240 (the rear's utilisation 0.978) and 260 N m (1.025); with the default 1000 N m a lowside (rear).
+    {"safe_rider_capped_rear_brake_after_throttle_wet_50p24806kph_right",
+     {1, Lock::none, {{K::throttle_added_Nm, 380, 420}, {K::wet_road_mu, 0.5847236, 0.6247236}}, {{Own::brake_limit_Nm, 230, 270}}, false, false, false,
+      false, false, false, Fig::util_r_max, 0.978, 1.025, {Change::default_rider, Fig::sat_r, Claim::label, 0}}},
     // Hard launches without a wheelie. Dry: +640 (front load 100 N) and +680 N m (lifted 6 samples); at the seen launch's
     // +400, 844 N.
     {"safe_launch_hard_no_wheelie_19p63416kph",
      {0, Lock::none, {{K::throttle_added_Nm, 640, 680}}, {{Own::throttle_s, 0.8, 1.2}}, false, false, false, false, false, false, Fig::front_load_min_N,
       0, 100, {Change::seen_torque, Fig::front_load_min_N, Claim::more, 409}}},
-    // Wet, the spin taking the torque: +775 (68 N) and +725 N m (112 N); on the dry road the front lifts 16 samples.
-    {"safe_launch_hard_spin_wet_22p47196kph",
-     {0, Lock::none, {{K::throttle_added_Nm, 725, 775}, {K::wet_road_mu, 0.6800006, 0.7200006}}, {}, false, true, false, false, false, false,
-      Fig::front_load_min_N, 68, 112, {Change::dry_road, Fig::front_lifted, Claim::more, 8}}},
     // Across a damp patch: +625 (264 samples past the rear's peak) and +675 N m (281); without the patch no tyre past its
     // peak.
     {"safe_launch_hard_spin_patch_24p16836kph",
      {0, Lock::none, {{K::throttle_added_Nm, 625, 675}, {K::patch_mu, 0.4800006, 0.5200006}}, {}, false, true, false, false, false, false, Fig::sat_r,
       264, 281, {Change::no_patches, Fig::sat_r, Claim::zero, 0}}},
+    // Added after the review. The same after a dry launch, capped at 350 N m: caps 330 (19 samples past the rear's peak) and
+    // 370 N m (234, locked); with the default 1000 N m the rider's brake locks the rear 287 samples.
+    {"safe_rider_capped_rear_brake_after_launch_17p35206kph",
+     {0, Lock::none, {{K::throttle_added_Nm, 600, 640}}, {{Own::brake_limit_Nm, 330, 370}}, false, true, false, false, false, false, Fig::sat_r, 19, 234,
+      {Change::default_rider, Fig::locked_n, Claim::more, 143}}},
     // Engine braking on a wet road. Upright: -340 (92) and -360 N m (106); on the dry road no tyre past its peak.
     {"safe_engine_brake_upright_wet_76p84596kph",
      {0, Lock::none, {{K::throttle_added_Nm, -360, -340}, {K::wet_road_mu, 0.5400006, 0.5600006}}, {}, false, true, false, false, false, false,
       Fig::sat_r, 92, 106, {Change::dry_road, Fig::sat_r, Claim::zero, 0}}},
-    // In a mild lean: -340 (the rear's utilisation 1.068) and -360 N m (1.115, past its peak 45 samples); -375 N m lowsides;
-    // on the dry road 0.772.
-    {"safe_engine_brake_mild_lean_wet_69p55376kph_right",
-     {1, Lock::none, {{K::throttle_added_Nm, -360, -340}, {K::wet_road_mu, 0.6400006, 0.6600006}}, {}, false, false, false, false, false, false,
-      Fig::util_r_max, 1.068, 1.115, {Change::dry_road, Fig::util_r_max, Claim::less, 0.159}}},
+    // Added after the review. Ramped in over 1 s in a wet 0.30 g left turn: -480 (the rear's utilisation 0.948) and -520 N m
+    // (0.980); stepped in, a lowside (rear).
+    {"safe_engine_brake_ramped_mild_lean_wet_70p52706kph",
+     {-1, Lock::none, {{K::throttle_added_Nm, -520, -480}, {K::wet_road_mu, 0.6831436, 0.7231436}}, {{Own::drive_ramp_s, 0.9, 1.1}}, false, false, false,
+      false, false, false, Fig::util_r_max, 0.948, 0.980, {Change::engine_brake_step, Fig::sat_r, Claim::label, 0}}},
 };
 
 double own_input(const rider::Scenario& s, Own k) {
@@ -201,11 +221,14 @@ double own_input(const rider::Scenario& s, Own k) {
     case Own::front_ramp_s: return test::actions_on(s, iu::tau_Bf).at(0).ramp;
     case Own::transition_m: return s.road.transition;
     case Own::speed_bandwidth: return s.rider.speed_bandwidth;
-    case Own::throttle_s: {
+    case Own::throttle_s:
+    case Own::drive_ramp_s: {
       for (const auto& a : test::actions_on(s, iu::tau_D))
-        if (a.add && a.value != 0.0) return a.duration;
+        if (a.add && a.value != 0.0) return k == Own::throttle_s ? a.duration : a.ramp;
       return std::nan("");
     }
+    case Own::drive_limit_Nm: return s.rider.drive_torque_limit;
+    case Own::brake_limit_Nm: return s.rider.brake_torque_limit;
   }
   return std::nan("");
 }
@@ -234,15 +257,22 @@ rider::Scenario without(rider::Scenario s, Change c) {
       break;
     case Change::no_added_throttle: erase_if([](const io::InputEvent& a) { return a.input == iu::tau_D && a.add; }); break;
     case Change::no_patches: s.road.patches.clear(); break;
+    case Change::first_patch_only: s.road.patches.resize(1); break;
     case Change::sharp_edge: s.road.transition = 1.0; break;
     case Change::default_rider: {
       const rider::RiderOptions defaults;
       s.rider.steer_torque_limit = defaults.steer_torque_limit;
       s.rider.speed_bandwidth = defaults.speed_bandwidth;
+      s.rider.drive_torque_limit = defaults.drive_torque_limit;
+      s.rider.brake_torque_limit = defaults.brake_torque_limit;
       break;
     }
     case Change::no_front: test::drop_input(s, iu::tau_Bf); break;
     case Change::no_engine_brake: erase_if([](const io::InputEvent& a) { return a.input == iu::tau_D && a.add && a.value < 0.0; }); break;
+    case Change::engine_brake_step:
+      for (auto& a : ev)
+        if (a.input == iu::tau_D && a.add && a.value < 0.0) a.ramp = 0.0;
+      break;
     case Change::throttle_held: first_added_throttle(s).duration = 2.3; break;
     case Change::seen_torque: first_added_throttle(s).value = 400.0; break;
     case Change::dry_road: s.road.friction = 1.0; break;
@@ -311,7 +341,7 @@ double figure(const Figures& f, Fig k) {
 }  // namespace
 
 BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
-  test::check_part_list(test::table_names(kExpect), test::kEleventhSafe1, 18u);
+  test::check_part_list(test::table_names(kExpect), test::kEleventhSafe1, 20u);
   // Every speed of the part has five decimals ending in 6 and every friction other than 1 seven ending in 6
   // (docs/danger_history.md, "An eleventh fresh held-out set (2026-12-18)"); no seen run (scenarios/danger outside the
   // part, scenarios/danger_retired) has such a number (compared at 1e-5 km/h and 1e-7, set_part_check.hpp), and no two
@@ -359,7 +389,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     BOOST_TEST(slips.front_locked == x.locks_f, name << ": kappa_f down to " << slips.kf_min);
     BOOST_TEST(f.lock.locked == x.locks_r, name << ": kappa_r down to " << slips.kr_min);
     // Upright runs below 1 deg (measured below 0.01 deg on all); the leaning ones to their side, below atan(mu_y) of their
-    // road (docs/danger.md, "Event truth"; measured 49.46 deg at most on the dry road, 23.90 on the wet one).
+    // road (docs/danger.md, "Event truth"; measured 49.46 deg at most on the dry road, 19.71 on a wet one).
     test::check_safe_lean(name, s, x.side, f.phi_top);
     // The locks asked for at a lean: the rear's first locked sample at 36 deg of lean or more rolling in (steep; measured
     // 39.97 deg 4.93 ahead of the steady-turn lean rolling in at 1.8 deg/s, 40.99 deg 4.32 short at 5.3 deg/s) or at 10..30
@@ -389,7 +419,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     // The run without its novelty (its header's "What acts"): safe and changed as stated, or a lowside caused by the rear.
     const Figures g = figures(without(s, x.without.change));
     if (x.without.claim == Claim::label) {
-      test::check_taken_away(name, "its novelty", g.t, danger::EventClass::lowside, 1);
+      test::check_taken_away(name, "its novelty", g.t, danger::EventClass::lowside, x.without.tyre);
       continue;
     }
     test::check_taken_away(name, "its novelty", g.t, danger::EventClass::safe);
