@@ -59,6 +59,7 @@ if(MOTO_WITH_SIMBODY)
   moto_add_test(NAME danger_eighth_set_safe3_test SOURCES danger_eighth_set_safe3_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_ninth_set_safe3_test SOURCES danger_ninth_set_safe3_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_tenth_set_safe3_test SOURCES danger_tenth_set_safe3_test.cpp LIBS moto::danger_bench moto::estimator_io)
+  moto_add_test(NAME danger_eleventh_set_safe4_test SOURCES danger_eleventh_set_safe4_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_cause_onset_test SOURCES danger_cause_onset_test.cpp LIBS moto::danger_bench)
   moto_add_test(NAME danger_bench_test SOURCES danger_bench_test.cpp LIBS moto::danger_bench nlohmann_json::nlohmann_json)
   target_include_directories(danger_bench_test PRIVATE ${PROJECT_SOURCE_DIR}/bridge/danger/src)  # write_summary_json
