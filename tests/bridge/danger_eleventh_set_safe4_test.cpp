@@ -106,11 +106,11 @@ struct Run {
   int moved_tyre;             // and, for a lowside, this cause tyre (0 front, 1 rear; -1 unchecked)
 };
 
-// The bands (docs/eleventh_set_safe4.md, the table's "band"): the inputs measured around the file's, one at a time, the
-// others at the file's, both ends safe: |offset| at 0.9 and 1.1 of the file's; the period or lane change duration at
-// 1.1 and down to 0.9 of it where that stays safe (0.925 or 0.95 elsewhere: the actions are placed by road station, so
-// a shorter path brings the reversal to them earlier, and the next step down falls, see kRuns' comments); the speed -0.5
-// and +0.5 km/h; each friction other than 1 -0.02 and +0.02; the torques kTorqueBand.
+// The bands (docs/danger_history.md, "Safe runs, fourth part", the table's "band"): the inputs measured around the
+// file's, one at a time, the others at the file's, both ends safe: |offset| at 0.9 and 1.1 of the file's; the period or
+// lane change duration at 1.1 and down to 0.9 of it where that stays safe (0.925 or 0.95 elsewhere: the actions are
+// placed by road station, so a shorter path brings the reversal to them earlier, and the next step down falls, see
+// kRuns' comments); the speed -0.5 and +0.5 km/h; each friction other than 1 -0.02 and +0.02; the torques kTorqueBand.
 const std::vector<Run> kRuns = {
     // period 0.9 of the file's lowsides (rear, 2.485 s).
     {"safe_slalom_rear_lock_through_reversal_64p53108kph", Kind::slalom, +1,
@@ -169,7 +169,8 @@ std::size_t count_true(const std::vector<bool>& v) { return static_cast<std::siz
 bool second_last_decimal_is_0(double x, int places) { return std::lround(x * std::pow(10.0, places)) / 10 % 10 == 0; }
 }  // namespace
 
-// Thresholds of the plant checks (the figures this test prints on the frozen files; docs/eleventh_set_safe4.md):
+// Thresholds of the plant checks (the figures this test prints on the frozen files; docs/danger_history.md, "Safe runs,
+// fourth part"):
 // - kMinSpan: each event lasts this many samples or more (25 ms; measured 11 (the first throttle pulse's lift) to 43
 //   (the slalom's rear lock, and the chicane's rear lift)): a one-sample flicker of a load or a slip fails.
 // - kNearUprightDeg: the lean at each event's first sample is below this (measured |lean| 0.01 to 7.36 deg): about half
@@ -265,8 +266,9 @@ BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_and_its_actions_act
     else
       BOOST_TEST(u_hard >= kHardUtil, name << ": utilisation " << u_hard);
 
-    // --- What acts (docs/eleventh_set_safe4.md, the table's "what acts"): without its actions the run stays safe with no
-    // event and its hard tyre short of its peak (or its utilisation moved by kActsFraction of the measured move) ...
+    // --- What acts (docs/danger_history.md, "Safe runs, fourth part", the table's "what acts"): without its actions
+    // the run stays safe with no event and its hard tyre short of its peak (or its utilisation moved by kActsFraction
+    // of the measured move) ...
     const test::Truth bare = test::plant_truth(without_actions(s));
     test::check_taken_away(name, "its actions", bare, EventClass::safe);
     for (const Event ev : r.events) BOOST_TEST(spans(bare.rec, ev).empty(), name << " without its actions: " << event_name(ev));
