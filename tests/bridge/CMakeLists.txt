@@ -45,6 +45,7 @@ if(MOTO_WITH_SIMBODY)
   moto_add_test(NAME danger_tenth_set_extra_test SOURCES danger_tenth_set_extra_test.cpp LIBS moto::danger_bench moto::estimator_io)
 
   moto_add_test(NAME danger_tenth_set_extra2_test SOURCES danger_tenth_set_extra2_test.cpp LIBS moto::danger_bench moto::estimator_io)
+  moto_add_test(NAME danger_eleventh_set_lowsides_front2_test SOURCES danger_eleventh_set_lowsides_front2_test.cpp LIBS moto::danger_bench moto::estimator_io)
 
   moto_add_test(NAME danger_tenth_set_extra3_test SOURCES danger_tenth_set_extra3_test.cpp LIBS moto::danger_bench moto::estimator_io)
 
