@@ -1,6 +1,5 @@
 // The part "Lowsides, front tyre first, second part" of the eleventh fresh held-out set (docs/danger_history.md, "An
-// eleventh fresh held-out set (2026-12-18)", "Lowsides, front tyre first, second part"; the part's own account until
-// the lead folds it in: docs/eleventh_set_lowsides_front2.md): what each file states about its plant truth (a lowside
+// eleventh fresh held-out set (2026-12-18)", "Lowsides, front tyre first, second part"): what each file states about its plant truth (a lowside
 // with the front as the cause, its side, saturation and impact), its numbers new against every seen run, its main inputs
 // inside the bands measured around them, and what acts (the same file with its novelty taken away, and its plant-truth
 // label then). Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
@@ -72,7 +71,7 @@ struct Row {
   std::vector<AwayRun> away;
 };
 
-// The part's table (docs/eleventh_set_lowsides_front2.md, which also says what lies beyond each band's ends). The bands'
+// The part's table (the part's subsection, which also says what lies beyond each band's ends). The bands'
 // ends are written as the files are (five-decimal speeds, seven-decimal frictions, N m, s, m), so each file's value is
 // compared as written (slack 0).
 const std::vector<Row> kRows = {
@@ -138,7 +137,7 @@ rider::Scenario without(rider::Scenario s, Away a) {
   return s;
 }
 
-// What each mechanism's file states at its cause, beyond the shared check (docs/eleventh_set_lowsides_front2.md).
+// What each mechanism's file states at its cause, beyond the shared check (the part's subsection).
 void check_cause_state(const std::string& name, const rider::Scenario& s, const test::Truth& t,
                        const test::LowsideCause& cause, int side) {
   const auto& z = t.rec.samples[cause.k].Z;
@@ -219,6 +218,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       }
     }
   }
-  // Sides: 4 of the part's 6 runs fall to the right (docs/eleventh_set_lowsides_front2.md, the table).
+  // Sides: 4 of the part's 6 runs fall to the right (the part's subsection, its table).
   BOOST_TEST(right == 4);
 }

@@ -1,6 +1,5 @@
 // The part "Lowsides, rear tyre first, second part" of the eleventh fresh held-out danger set (docs/danger_history.md,
-// "An eleventh fresh held-out set (2026-12-18)", "Lowsides, rear tyre first, second part"; the part's own account
-// until the lead folds it in: docs/eleventh_set_lowsides_rear2.md): the scenario names, frozen with their plant-truth
+// "An eleventh fresh held-out set (2026-12-18)", "Lowsides, rear tyre first, second part"): the scenario names, frozen with their plant-truth
 // labels before any monitor ran on them. Six lowsides whose cause is the rear tyre.
 #pragma once
 

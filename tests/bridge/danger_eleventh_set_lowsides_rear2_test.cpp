@@ -1,6 +1,5 @@
 // The part "Lowsides, rear tyre first, second part" of the eleventh fresh held-out set (docs/danger_history.md, "An
-// eleventh fresh held-out set (2026-12-18)", "Lowsides, rear tyre first, second part"; the part's own account until the
-// lead folds it in: docs/eleventh_set_lowsides_rear2.md): what each file states about its plant truth (a lowside with
+// eleventh fresh held-out set (2026-12-18)", "Lowsides, rear tyre first, second part"): what each file states about its plant truth (a lowside with
 // the rear as the cause, its sides and times), its numbers (speeds with five decimals and frictions with seven, each
 // ending in the part's digit 7, new against every seen run), its inputs inside the bands measured around them, its
 // mechanism at the cause, and what its file says acts (the same file with one thing taken away and its plant-truth
@@ -69,7 +68,7 @@ struct Row {
   std::vector<AwayRun> away;
 };
 
-// The part's table (docs/eleventh_set_lowsides_rear2.md, which says what lies beyond each band's end). The bands' ends
+// The part's table (the part's subsection, which says what lies beyond each band's end). The bands' ends
 // are written as the files are (five-decimal speeds, seven-decimal frictions, g rounded to 0.01 as scenario_input
 // reads it), so each file's value is compared as written (slack 0).
 const std::vector<Row> kRows = {
@@ -259,6 +258,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
       }
     }
   }
-  // Sides: 3 of the part's 6 runs fall to the right (docs/eleventh_set_lowsides_rear2.md, the table).
+  // Sides: 3 of the part's 6 runs fall to the right (the part's subsection, its table).
   BOOST_TEST(right == 3);
 }
