@@ -55,6 +55,7 @@ if(MOTO_WITH_SIMBODY)
   moto_add_test(NAME danger_eighth_set_falls_test SOURCES danger_eighth_set_falls_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_ninth_set_falls_test SOURCES danger_ninth_set_falls_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_tenth_set_falls_test SOURCES danger_tenth_set_falls_test.cpp LIBS moto::danger_bench moto::estimator_io)
+  moto_add_test(NAME danger_eleventh_set_falls2_test SOURCES danger_eleventh_set_falls2_test.cpp LIBS moto::danger_bench moto::estimator_io)
 
   moto_add_test(NAME danger_eighth_set_safe3_test SOURCES danger_eighth_set_safe3_test.cpp LIBS moto::danger_bench moto::estimator_io)
   moto_add_test(NAME danger_ninth_set_safe3_test SOURCES danger_ninth_set_safe3_test.cpp LIBS moto::danger_bench moto::estimator_io)
