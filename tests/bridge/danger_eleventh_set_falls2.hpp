@@ -1,5 +1,5 @@
 // The second part of the falls of the eleventh fresh held-out danger set (docs/danger_history.md, "An eleventh fresh
-// held-out set (2026-12-18)", "Falls, second part"; the part's subsection: docs/eleventh_set_falls2.md): the scenario
+// held-out set (2026-12-18)", "Falls, second part"): the scenario
 // names, frozen with their plant-truth labels before any monitor ran on them. One part made apart from the others.
 #pragma once
 

@@ -1,5 +1,5 @@
 // The second part of the falls of the eleventh fresh held-out set (docs/danger_history.md, "An eleventh fresh held-out
-// set (2026-12-18)", "Falls, second part"; the part's subsection: docs/eleventh_set_falls2.md): what each file states
+// set (2026-12-18)", "Falls, second part"): what each file states
 // about its plant truth, beyond the label danger_scenarios_test checks for every file, that each file's main inputs lie
 // inside the bands measured around them, the part's numbers, and what acts (each run with its novelty removed, and in
 // its nearest seen run's form). Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no
@@ -29,10 +29,10 @@ using namespace moto;
 namespace {
 using C = danger::EventClass;
 using K = test::InputKey;
-constexpr int kDigit = 4;  // the part's digit (docs/eleventh_set_falls2.md): the last decimal 4, the one before it 0
+constexpr int kDigit = 4;  // the part's digit (the part's subsection): the last decimal 4, the one before it 0
 
 // How the novelty of a run is taken away to show that it acts, or the run put in its nearest seen run's form
-// (docs/eleventh_set_falls2.md, the table's "what acts").
+// (the part's subsection, its table's "what acts").
 enum class Without {
   front_brake,  // the front brake pulse at 0 N m (the throttle still shut for it, the hands off kept)
   rear_instead, // the brake pulse on the rear instead of the front (the seen hands-off braking runs' brake)
@@ -53,7 +53,7 @@ struct Expected {
   std::vector<std::pair<Without, Outcome>> without;  // one plant run each, and what it gives
 };
 
-// One table (docs/eleventh_set_falls2.md gives the values measured inside and beyond each band).
+// One table (the part's subsection gives the values measured inside and beyond each band).
 const std::vector<Expected> kRuns = {
     // Hands off with a 150 N m front brake pulse in a steady 0.2 g left turn: falls to the outside. Front brakes of
     // 60..300 N m, the let-go at 2.4..3.6 s, 20.6..26.6 km/h all fall to the right (40 N m into the turn).
@@ -99,7 +99,7 @@ constexpr double kBandSlack = 1e-9;
 
 rider::Scenario load(const std::string& name) { return test::load_part_run(test::Split::held_out, name); }
 
-// The part's number format (docs/eleventh_set_falls2.md): `places` decimals, the last one the part's digit, the one
+// The part's number format (the part's subsection): `places` decimals, the last one the part's digit, the one
 // before it 0 (37.12304 km/h; a friction 0.9500004).
 bool part_number(double x, int places) {
   return test::last_decimal_is(x, places, kDigit) && std::lround(x * std::pow(10.0, places)) / 10 % 10 == 0;

@@ -48,9 +48,9 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   // (2026-12-18)"): deleting, adding or moving a file fails here. The sixth to tenth fresh sets, each seen at
   // its look, are retired from the library (scenarios/danger_retired, docs/danger.md "Retired runs"), so that
   // the library keeps its size; the 193 tuning runs (98 dangerous, 95 safe) are the first to fifth sets' and the
-  // runs before them; the eleventh fresh set was made in ten parts apart (two of front-tyre lowsides, two of
-  // rear-tyre lowsides, highsides, falls, four safe parts): held-out 104 runs (49 dangerous, 55 safe).
-  constexpr int kTuningDangerous = 98, kTuningSafe = 95, kHeldDangerous = 49, kHeldSafe = 55;
+  // runs before them; the eleventh fresh set was made in eleven parts apart (two of front-tyre lowsides, two of
+  // rear-tyre lowsides, highsides, two of falls, four safe parts): held-out 109 runs (54 dangerous, 55 safe).
+  constexpr int kTuningDangerous = 98, kTuningSafe = 95, kHeldDangerous = 54, kHeldSafe = 55;
   int danger = 0, danger_held = 0, safe = 0, safe_held = 0;
   for (const auto& s : library()) {
     BOOST_REQUIRE(s.danger.present);
@@ -62,7 +62,7 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   BOOST_TEST(safe - safe_held == kTuningSafe);
   BOOST_TEST(danger_held == kHeldDangerous);
   BOOST_TEST(safe_held == kHeldSafe);
-  // At least a third of each kind held out: 49 of 147 dangerous runs (3 x 49 >= 147) and 55 of 150 safe
+  // At least a third of each kind held out: 54 of 152 dangerous runs (3 x 54 >= 152) and 55 of 150 safe
   // runs (3 x 55 >= 150); the must needs 49 and 48.
   BOOST_TEST(3 * safe_held >= safe);
   BOOST_TEST(3 * danger_held >= danger);
@@ -243,7 +243,7 @@ BOOST_AUTO_TEST_CASE(the_eleventh_fresh_held_out_set_differs_from_every_tuning_a
   // their looks); within each half no two runs share a speed (a dangerous and a safe held-out run may: the
   // split asks only that held-out speeds be new against the runs seen); the first to fifth fresh sets are
   // all present and all tuning, the sixth to tenth all retired and tuning.
-  constexpr int kHeldLowsides = 25, kHeldHighsides = 6, kHeldFalls = 18, kHeldSafe = 55;
+  constexpr int kHeldLowsides = 25, kHeldHighsides = 6, kHeldFalls = 23, kHeldSafe = 55;
   const std::set<std::string> eleventh = test::eleventh_fresh(), tenth = test::tenth_fresh(),
                               ninth = test::ninth_fresh(), eighth = test::eighth_fresh(),
                               seventh = test::seventh_fresh(), sixth = sixth_fresh(), fifth = fifth_fresh();
