@@ -331,12 +331,12 @@ BENCHMARK(BM_DangerMonitorShippedLS);
 void BM_DangerMonitorRearLockLS(benchmark::State& st) { rear_lock_on(st, with_ls(30.0)); }
 BENCHMARK(BM_DangerMonitorRearLockLS);
 
-/// FW2 (docs/danger_history.md, "The tuning runs' last false warnings"; not adopted): the candidate file
+/// FW2 (docs/danger_history.md, "The tuning runs' last false warnings"; adopted at the eleventh look, so the shipped
+/// file now sets FS too and the pair measures the same rules twice): the candidate file
 /// data/danger/exploratory/thresholds_fw2.toml as frozen (the shipped file with FS, fall_needs_stops_beyond_impact,
 /// on), paired with BM_DangerMonitorShipped and BM_DangerMonitorCapsizeFL (the shipped file's FL 0.5 in the
-/// capsize's state: its held lean shuts the fall, no warning expected; BM_DangerMonitorCapsize, which expects the
-/// fall, predates FL's adoption). The capsize's roll does not slow, so its stopping-lean test holds and FS changes
-/// nothing there.
+/// capsize's state: its held lean shuts the fall, no warning expected). The capsize's roll does not slow, so its
+/// stopping-lean test holds and FS changes nothing there.
 moto::danger::DangerThresholds fw2() {
   return moto::danger::load_thresholds(std::string(MOTO_SOURCE_DIR) + "/data/danger/exploratory/thresholds_fw2.toml");
 }

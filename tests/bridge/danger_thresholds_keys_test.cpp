@@ -41,10 +41,14 @@ std::string without_key(std::string text, const std::string& key) {
   BOOST_REQUIRE(at != std::string::npos);
   return text.erase(at + 1, text.find('\n', at + 1) - at);
 }
-// The shipped text as the candidates FL and LS were judged against it at the tenth look: without FL's, LO's and
+// The shipped text as the candidates FW2 and CL were judged against it at the eleventh look: without FS's key,
+// adopted at that look (docs/danger_history.md, "The eleventh fresh set's look").
+std::string shipped_text_before_eleventh() { return without_key(shipped_text(), "fall_needs_stops_beyond_impact"); }
+// The shipped text as the candidates FL and LS were judged against it at the tenth look: also without FL's, LO's and
 // LS's keys, adopted at that look (docs/danger_history.md, "The tenth fresh set's look").
 std::string shipped_text_before_tenth() {
-  return without_key(without_key(without_key(shipped_text(), "rear_lock_onset_lean_deg"), "rear_lock_onset_imbalance_deg"),
+  return without_key(without_key(without_key(shipped_text_before_eleventh(), "rear_lock_onset_lean_deg"),
+                                 "rear_lock_onset_imbalance_deg"),
                      "fall_lean_follow");
 }
 // The shipped text as the candidates LO and SG were judged against it at the ninth look: also without SC's two
@@ -300,7 +304,7 @@ struct CandidateText {
   std::map<std::string, int> count;          // key -> how many lines start with it
 };
 CandidateText candidate_text(const std::string& path, const std::vector<std::string>& keys) {
-  const std::string shipped = shipped_text();
+  const std::string shipped = shipped_text_before_eleventh();
   const std::string first = shipped.substr(0, shipped.find('\n'));
   std::ifstream in(path);
   std::string line;
@@ -322,9 +326,9 @@ CandidateText candidate_text(const std::string& path, const std::vector<std::str
 }  // namespace
 
 // The FW2 candidate file (data/danger/exploratory/thresholds_fw2.toml, docs/danger_history.md "The tuning runs' last
-// false warnings") is the shipped file with FS's key added after the existing ones of [roll]: its text without its
-// header's comment lines (before the shipped file's first line) and the key's line is the shipped text, the key's
-// value is `true`, and the file reads as the shipped one with FS on.
+// false warnings"; adopted at the eleventh look) is the shipped file as judged there with FS's key added after the
+// existing ones of [roll]: its text without its header's comment lines (before the shipped file's first line) and
+// the key's line is that text, the key's value is `true`, and the file reads FS on, as the shipped file now does.
 BOOST_AUTO_TEST_CASE(the_fw2_candidate_file_is_the_shipped_file_plus_fs) {
   const std::string path = test::source_path("data/danger/exploratory/thresholds_fw2.toml");
   const std::string key = "fall_needs_stops_beyond_impact = ";
@@ -332,10 +336,11 @@ BOOST_AUTO_TEST_CASE(the_fw2_candidate_file_is_the_shipped_file_plus_fs) {
   BOOST_TEST(c.count.at(key) == 1);
   const std::string& line = c.lines.at(key);
   BOOST_TEST(line.substr(key.size(), line.find(' ', key.size()) - key.size()) == "true");
-  BOOST_TEST(c.rest == shipped_text());
+  BOOST_TEST(c.rest == shipped_text_before_eleventh());
   const danger::DangerThresholds t = danger::load_thresholds(path);
   BOOST_TEST(t.fall_needs_stops_beyond_impact);
-  BOOST_TEST(!danger::load_thresholds(test::source_path("data/danger/thresholds.toml")).fall_needs_stops_beyond_impact);
+  BOOST_TEST(danger::load_thresholds(test::source_path("data/danger/thresholds.toml")).fall_needs_stops_beyond_impact);
+  BOOST_TEST(!load_text(shipped_text_before_eleventh(), "moto_danger_thresholds_fs_off_test.toml").fall_needs_stops_beyond_impact);
 }
 
 // The union of the candidates FW2 and CL (data/danger/exploratory/thresholds_fw2_cl.toml, for the eleventh look's rule:
@@ -351,7 +356,7 @@ BOOST_AUTO_TEST_CASE(the_fw2_cl_union_file_is_the_shipped_file_plus_both_candida
   BOOST_TEST(u.count.at(cl) == 1);
   BOOST_TEST(u.lines.at(fs) == f.lines.at(fs));
   BOOST_TEST(u.lines.at(cl) == h.lines.at(cl));
-  BOOST_TEST(u.rest == shipped_text());
+  BOOST_TEST(u.rest == shipped_text_before_eleventh());
   const danger::DangerThresholds t = danger::load_thresholds(test::source_path("data/danger/exploratory/thresholds_fw2_cl.toml"));
   BOOST_TEST(t.fall_needs_stops_beyond_impact);
   BOOST_TEST(t.highside_hold == 0.5);  // s
@@ -389,7 +394,7 @@ BOOST_AUTO_TEST_CASE(cl_highside_hold_lands_in_its_field_and_the_cl_file_is_the_
     rest += line + "\n";
   }
   BOOST_TEST(keys == 1);
-  BOOST_TEST(rest == shipped_text());
+  BOOST_TEST(rest == shipped_text_before_eleventh());  // the shipped file as CL was judged against it
   const danger::DangerThresholds c = danger::load_thresholds(path);
   BOOST_TEST(c.highside_hold == 0.5);  // s
 }
