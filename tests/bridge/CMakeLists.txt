@@ -306,8 +306,9 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
   moto_danger_thresholds_refused(cli_danger_thresholds_fall_saturation_min_refused
     "\nrear_slide_min = " "\nfall_saturation_min = 1.5\nrear_slide_min = "
     "timing.fall_saturation_min: got 1.5; allowed: a finite number in [0, 1] s")
-  # The candidate keys of docs/danger.md, "Warnings" (absent from the data file: inserted): a class_hold
-  # above its 10 s range, a negative one, and a fall_needs_stops_beyond_impact that is not true or false.
+  # The candidate keys of docs/danger.md, "Warnings": a class_hold (absent from the data file: inserted)
+  # above its 10 s range, a negative one, and a fall_needs_stops_beyond_impact (FS, in the data file since the
+  # eleventh look: its value replaced) that is not true or false.
   moto_danger_thresholds_refused(cli_danger_thresholds_class_hold_refused
     "\nrear_slide_min = " "\nclass_hold = 12.5\nrear_slide_min = "
     "timing.class_hold: got 12.5; allowed: a finite number in [0, 10] s")
@@ -315,7 +316,7 @@ if(MOTO_WITH_SIMBODY)  # the danger benchmark runs the realistic plant
     "\nrear_slide_min = " "\nclass_hold = -1.5\nrear_slide_min = "
     "timing.class_hold: got -1.5; allowed: a finite number in [0, 10] s")
   moto_danger_thresholds_refused(cli_danger_thresholds_fall_stops_refused
-    "\nhorizon = " "\nfall_needs_stops_beyond_impact = 1\nhorizon = "
+    "\nfall_needs_stops_beyond_impact = true " "\nfall_needs_stops_beyond_impact = 1 "
     "roll.fall_needs_stops_beyond_impact: got an integer; allowed: true or false")
   # The candidate key RL of docs/danger.md, "Warnings" (absent from the data file: inserted into [roll]):
   # a rear_lock_lean_deg above its 89 deg range, and a negative one.

@@ -67,7 +67,6 @@ danger::DangerThresholds load_text(const std::string& text, const std::string& n
 
 BOOST_AUTO_TEST_CASE(absent_keys_read_as_off) {
   const danger::DangerThresholds t = danger::load_thresholds(test::source_path("data/danger/thresholds.toml"));
-  BOOST_TEST(!t.fall_needs_stops_beyond_impact);
   BOOST_TEST(t.class_hold == 0.0);  // 0: off (the monitor's H needs class_hold > 0)
   BOOST_TEST(t.rear_lock_lean == 0.0);  // 0: off (RL needs rear_lock_lean > 0)
   // FL's, LO's and LS's keys taken out of the shipped file (as before the tenth look): off
@@ -75,6 +74,7 @@ BOOST_AUTO_TEST_CASE(absent_keys_read_as_off) {
   BOOST_TEST(b.rear_lock_onset_lean == 0.0);  // 0: off (LO needs rear_lock_onset_lean > 0)
   BOOST_TEST(b.fall_lean_follow == 0.0);  // 0: off (FL needs fall_lean_follow > 0)
   BOOST_TEST(b.rear_lock_onset_imbalance == -90.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // -90 deg: off (LS)
+  BOOST_TEST(!b.fall_needs_stops_beyond_impact);  // FS's key out too (as before the eleventh look): false, off
 
   // SC, adopted at the ninth look (docs/danger_history.md, "The ninth fresh set's look"): on in the shipped file.
   BOOST_TEST(t.slow_capsize_speed == 6.7);  // m/s
@@ -83,6 +83,8 @@ BOOST_AUTO_TEST_CASE(absent_keys_read_as_off) {
   BOOST_TEST(t.fall_lean_follow == 0.5);  // a fraction
   BOOST_TEST(t.rear_lock_onset_lean == 36.0 * 3.14159265358979323846 / 180.0, boost::test_tools::tolerance(1e-15));  // deg -> rad
   BOOST_TEST(t.rear_lock_onset_imbalance == 0.0);  // 0 deg: on (off is -90)
+  // FS, adopted at the eleventh look (docs/danger_history.md, "The eleventh fresh set's look"): on.
+  BOOST_TEST(t.fall_needs_stops_beyond_impact);
 }
 
 // The tenth look's union file (data/danger/exploratory/thresholds_fl_ls.toml, judged at the look and adopted) is
