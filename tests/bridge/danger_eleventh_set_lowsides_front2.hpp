@@ -1,6 +1,6 @@
 // The part "Lowsides, front tyre first, second part" of the eleventh fresh held-out danger set (docs/danger_history.md,
-// "An eleventh fresh held-out set (2026-12-18)", "Lowsides, front tyre first, second part"): the scenario names, frozen with their plant-truth
-// labels before any monitor ran on them.
+// "An eleventh fresh held-out set (2026-12-18)", "Lowsides, front tyre first, second part"): the scenario names, frozen
+// with their plant-truth labels before any monitor ran on them.
 #pragma once
 
 #include <set>

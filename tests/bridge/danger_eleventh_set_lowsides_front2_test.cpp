@@ -1,9 +1,9 @@
 // The part "Lowsides, front tyre first, second part" of the eleventh fresh held-out set (docs/danger_history.md, "An
-// eleventh fresh held-out set (2026-12-18)", "Lowsides, front tyre first, second part"): what each file states about its plant truth (a lowside
-// with the front as the cause, its side, saturation and impact), its numbers new against every seen run, its main inputs
-// inside the bands measured around them, and what acts (the same file with its novelty taken away, and its plant-truth
-// label then). Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
-// estimator. 18 plant runs: the 6 files and 12 of them with one thing taken away.
+// eleventh fresh held-out set (2026-12-18)", "Lowsides, front tyre first, second part"): what each file states about
+// its plant truth (a lowside with the front as the cause, its side, saturation and impact), its numbers new against
+// every seen run, its main inputs inside the bands measured around them, and what acts (the same file with its novelty
+// taken away, and its plant-truth label then). Plant truth only (the realistic plant as `moto danger` runs it, and
+// event_truth); no monitor, no estimator. 18 plant runs: the 6 files and 12 of them with one thing taken away.
 #define BOOST_TEST_MODULE danger_eleventh_set_lowsides_front2_test
 #include <boost/test/unit_test.hpp>
 

@@ -1,6 +1,6 @@
 // The part "Lowsides, rear tyre first, second part" of the eleventh fresh held-out danger set (docs/danger_history.md,
-// "An eleventh fresh held-out set (2026-12-18)", "Lowsides, rear tyre first, second part"): the scenario names, frozen with their plant-truth
-// labels before any monitor ran on them. Six lowsides whose cause is the rear tyre.
+// "An eleventh fresh held-out set (2026-12-18)", "Lowsides, rear tyre first, second part"): the scenario names, frozen
+// with their plant-truth labels before any monitor ran on them. Six lowsides whose cause is the rear tyre.
 #pragma once
 
 #include <set>

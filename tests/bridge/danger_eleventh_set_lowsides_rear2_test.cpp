@@ -1,10 +1,10 @@
 // The part "Lowsides, rear tyre first, second part" of the eleventh fresh held-out set (docs/danger_history.md, "An
-// eleventh fresh held-out set (2026-12-18)", "Lowsides, rear tyre first, second part"): what each file states about its plant truth (a lowside with
-// the rear as the cause, its sides and times), its numbers (speeds with five decimals and frictions with seven, each
-// ending in the part's digit 7, new against every seen run), its inputs inside the bands measured around them, its
-// mechanism at the cause, and what its file says acts (the same file with one thing taken away and its plant-truth
-// label then). Plant truth only (the realistic plant as `moto danger` runs it, and event_truth); no monitor, no
-// estimator. 19 plant runs: the 6 files and 13 of them with one thing taken away.
+// eleventh fresh held-out set (2026-12-18)", "Lowsides, rear tyre first, second part"): what each file states about its
+// plant truth (a lowside with the rear as the cause, its sides and times), its numbers (speeds with five decimals and
+// frictions with seven, each ending in the part's digit 7, new against every seen run), its inputs inside the bands
+// measured around them, its mechanism at the cause, and what its file says acts (the same file with one thing taken
+// away and its plant-truth label then). Plant truth only (the realistic plant as `moto danger` runs it, and
+// event_truth); no monitor, no estimator. 19 plant runs: the 6 files and 13 of them with one thing taken away.
 #define BOOST_TEST_MODULE danger_eleventh_set_lowsides_rear2_test
 #include <boost/test/unit_test.hpp>
 
