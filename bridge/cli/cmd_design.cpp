@@ -117,7 +117,7 @@ void run_augmented(const DesignArgs& a, const VehicleParams& p, const obs::Obser
   if (aug.calibration.on())  // docs/observer.md sec. 11.9: the gains file does not carry it (a log's record gives T)
     std::cout << "note: " << a.augmentation << ": [calibration] (the standstill gyro calibration) is not in the gains "
               << "file; moto estimate calibrates from a logged standstill record with --standstill FILE, without it it "
-              << "starts the gyro biases at 0 with their prior_std\n";
+              << "starts the gyro biases at 0" << (aug.has_prior() ? " with their prior_std" : "") << "\n";
 }
 
 void run_design(const DesignArgs& a) {

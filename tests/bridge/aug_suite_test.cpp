@@ -175,16 +175,19 @@ suite::SuiteOptions realistic_options(const std::vector<std::string>& scenarios,
 }  // namespace
 
 namespace {
-/// imu_aug.toml without its prior_std lines and its [calibration] (the steady gain, as before the
-/// time-varying runtime), written to `dir`; returns its path.
-std::string steady_imu_augmentation(const std::string& dir) {
+/// imu_aug.toml without its prior_std lines (the steady gain, as before the time-varying runtime) and,
+/// unless `calibrated`, without its [calibration] (the steady gain before docs/observer.md sec. 11.12;
+/// with it the gyro biases start at the standstill means, the steady gain having no prior), written to
+/// `dir`; returns its path.
+std::string steady_imu_augmentation(const std::string& dir, bool calibrated = false) {
   std::ifstream in(test::source_path("data/augmentation/imu_aug.toml"));
   fs::create_directories(dir);
-  const std::string path = (fs::path(dir) / "imu_aug_steady.toml").string();
+  const std::string path = (fs::path(dir) / (calibrated ? "imu_aug_steady_calibrated.toml" : "imu_aug_steady.toml")).string();
   std::ofstream out(path);
   for (std::string line; std::getline(in, line);)
-    if (line.rfind("prior_std", 0) != 0 && line.rfind("[calibration]", 0) != 0 && line.rfind("standstill_s", 0) != 0)
-      out << line << "\n";  // the steady gain has no prior for a calibration to set (sec. 11.9)
+    if (line.rfind("prior_std", 0) != 0 &&
+        (calibrated || (line.rfind("[calibration]", 0) != 0 && line.rfind("standstill_s", 0) != 0)))
+      out << line << "\n";
   return path;
 }
 }  // namespace
@@ -355,6 +358,50 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
   fs::remove_all(o.out_dir + "_in");
 }
 
+// docs/observer.md sec. 11.12 (its criterion committed before this run): the steady discrete gain schedule
+// (imu_aug.toml without prior_std) started from the shipped 10 s standstill calibration (the gyro-bias means
+// only: the steady gain has no prior) on the realistic straights at 50 / 80 / 100 km/h. Pass = every must
+// at every speed; the bounds are the musts themselves (no tolerance of this test's own). Measured (one run,
+// the suite's stream; it passes): lean -0.024 / -0.004 / -0.027 deg at 50 / 80 / 100 km/h (the smallest
+// margin 0.023 deg at 100 km/h), F_fy 0.63 / 0.00 / 0.69 N, F_ry 0.60 / 0.09 / 0.74 N, F_fx +0.28 / +1.46 /
+// +3.19 N, F_rx -0.16 / -1.39 / -2.85 N, v_x -0.012 / -0.011 / -0.015 %, normal loads +0.03 / +0.15 / +0.26 %
+// front, -0.03 / -0.14 / -0.23 % rear. Mutation-checked: the start skipped (the steady gain's uncalibrated
+// -0.140 / -0.189 / -0.268 deg, F_fy 3.65 / 4.80 / 6.87 N) and the start given -b_hat (-0.26 / -0.37 /
+// -0.51 deg) each fail the lean, F_fy and F_ry checks at every speed (9 failures).
+BOOST_AUTO_TEST_CASE(imu_aug_steady_gain_with_the_standstill_calibration_on_the_realistic_straights) {
+  suite::SuiteOptions o = realistic_options({"straight_50kph", "straight_80kph", "straight_100kph"}, "steady_cal_");
+  o.imu_augmentation = steady_imu_augmentation(o.out_dir + "_in", true);
+  o.settings = {suite::Setting::imu_aug};
+  const obs::Augmentation a = io::load_augmentation(o.imu_augmentation);
+  BOOST_REQUIRE(!a.has_prior());
+  BOOST_REQUIRE(a.calibration.standstill_s == 10.0);
+  const suite::SuiteResult r = suite::run_paper_suite(o, nullptr);
+  BOOST_REQUIRE_EQUAL(r.scenarios.size(), 3u);
+  for (const suite::ScenarioOutcome& so : r.scenarios) {
+    BOOST_REQUIRE_EQUAL(so.runs.size(), 1u);
+    const suite::RunSummary& s = so.runs.front();
+    const auto& m = s.metrics;
+    const std::string& name = so.scenario.name;
+    BOOST_REQUIRE(s.observer.find("time-varying") == std::string::npos);  // the steady gain
+    BOOST_REQUIRE(s.observer.find("standstill calibration") != std::string::npos);
+    BOOST_TEST_MESSAGE(name << " imu+aug steady calibrated: phi " << m[ix::phi].static_error / units::kDeg << " deg, F_fy "
+                       << m[ix::F_fy].static_error << " N, F_ry " << m[ix::F_ry].static_error << " N, F_fx "
+                       << m[ix::F_fx].static_error << " N, F_rx " << m[ix::F_rx].static_error << " N, v_x "
+                       << 100 * m[ix::v_x].static_error_rel << " %, loads " << 100 * s.load_static_error(0) / s.load_static_truth(0)
+                       << " / " << 100 * s.load_static_error(1) / s.load_static_truth(1) << " %");
+    BOOST_TEST(std::abs(m[ix::phi].static_error) < 0.05 * units::kDeg, name);  // the lean must
+    BOOST_TEST(std::abs(m[ix::F_fy].static_error) < 2.0, name);
+    BOOST_TEST(std::abs(m[ix::F_ry].static_error) < 2.0, name);
+    BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0, name);
+    BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0, name);
+    BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3, name);
+    BOOST_TEST(std::abs(s.load_static_error(0) / s.load_static_truth(0)) < 0.01, name);
+    BOOST_TEST(std::abs(s.load_static_error(1) / s.load_static_truth(1)) < 0.01, name);
+  }
+  fs::remove_all(o.out_dir);
+  fs::remove_all(o.out_dir + "_in");
+}
+
 // imu+aug as the suite runs it, the time-varying gain on the design's fixed Qd (imu_aug.toml's
 // prior_std, docs/observer.md sec. 11.1), against the steady gain (the same file without prior_std),
 // and the opt-in adaptive process noise (data/augmentation/imu_aug_adaptive.toml, sec. 11.2) against
@@ -424,7 +471,9 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
     BOOST_TEST_MESSAGE(name << " imu+aug calibrated (uncalibrated): phi " << m[ix::phi].static_error / units::kDeg << " ("
                        << u[ix::phi].static_error / units::kDeg << ") deg, F_fy " << m[ix::F_fy].static_error << " ("
                        << u[ix::F_fy].static_error << ") N, F_ry " << m[ix::F_ry].static_error << " (" << u[ix::F_ry].static_error
-                       << ") N; RMSE phi " << m[ix::phi].rmse / units::kDeg << " (" << u[ix::phi].rmse / units::kDeg << ") deg");
+                       << ") N; RMSE phi " << m[ix::phi].rmse / units::kDeg << " (" << u[ix::phi].rmse / units::kDeg << ") deg; loads "
+                       << 100 * c.load_static_error(0) / c.load_static_truth(0) << " / "
+                       << 100 * c.load_static_error(1) / c.load_static_truth(1) << " %");
     if (name == "overtaking_100kph") {
       for (const int st : {int(ix::phi), int(ix::F_fy), int(ix::F_ry)}) BOOST_TEST(m[st].rmse <= 1.2 * u[st].rmse, name << " state " << st);
       continue;
@@ -437,6 +486,8 @@ BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_o
     BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0);
     BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0);
     BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3);
+    BOOST_TEST(std::abs(c.load_static_error(0) / c.load_static_truth(0)) < 0.01, name);  // normal loads < 1 %
+    BOOST_TEST(std::abs(c.load_static_error(1) / c.load_static_truth(1)) < 0.01, name);
   }
   fs::remove_all(oc.out_dir);
   suite::SuiteOptions oa = realistic_options(sc, "adaptive_");
@@ -1117,4 +1168,36 @@ BOOST_AUTO_TEST_CASE(imu_aug_weights_are_read_only_for_imu_aug) {
   o.settings = {suite::Setting::paper};
   BOOST_CHECK_NO_THROW(suite::run_paper_suite(o, nullptr));
   fs::remove_all(o.out_dir);
+}
+
+// paper+aug has no standstill start (the suite calibrates imu+aug only, docs/observer.md sec. 11.9, 11.12):
+// a paper augmentation with [calibration] is one InputError naming the file and the key when paper+aug
+// runs, not a calibration dropped silently, and is not refused when only other settings run (one short run
+// on the Jourdain plant with the paper setting).
+BOOST_AUTO_TEST_CASE(paper_aug_refuses_a_standstill_calibration) {
+  suite::SuiteOptions o = realistic_options({"straight_50kph"}, "paper_cal_");
+  o.plants = {"jourdain"};
+  fs::create_directories(o.out_dir + "_in");
+  o.paper_augmentation = (fs::path(o.out_dir + "_in") / "paper_aug_calibrated.toml").string();
+  {
+    std::ifstream in(test::source_path("data/augmentation/paper_aug.toml"));
+    std::ofstream out(o.paper_augmentation);
+    // a yaw-gyro bias (on the paper set's psi_dot) for the loader to accept the table; the refusal is the suite's
+    out << in.rdbuf() << "\n[[disturbance]]\nkind = \"gyro_bias_z\"\nprocess_weight = 1e-8\n[calibration]\nstandstill_s = 10.0\n";
+  }
+  BOOST_REQUIRE(io::load_augmentation(o.paper_augmentation).calibration.on());
+  o.settings = {suite::Setting::paper_aug};
+  try {
+    suite::run_paper_suite(o, nullptr);
+    BOOST_ERROR("a paper augmentation with [calibration] must throw");
+  } catch (const InputError& e) {
+    BOOST_TEST_MESSAGE(e.what());
+    const std::string what = e.what();
+    BOOST_TEST(what.find("paper_aug_calibrated.toml") != std::string::npos);
+    BOOST_TEST(what.find("calibration: paper+aug runs without a standstill calibration") != std::string::npos);
+  }
+  o.settings = {suite::Setting::paper};
+  BOOST_CHECK_NO_THROW(suite::run_paper_suite(o, nullptr));
+  fs::remove_all(o.out_dir);
+  fs::remove_all(o.out_dir + "_in");
 }

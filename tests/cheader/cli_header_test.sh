@@ -6,6 +6,7 @@
 #     headers (MOTO_OBS_NZ 14; MOTO_SCHED_NS 3);
 #  2. --augmentation imu_aug.toml with both: the augmented headers (20 states, NA 6), with the note
 #     that the prior_std start (and, for imu_aug_adaptive.toml, the adaptation) is not in the header;
+#     imu_aug.toml without prior_std (the steady gain with the calibration): the calibration note alone;
 #  3. --schedule-header without --schedule-kph is refused (exit 2, one line, nothing written).
 # The step arithmetic itself is checked against the C++ runtimes by cheader_step_test.
 # Usage: cli_header_test.sh <moto> <source root> <work dir> <C compiler>
@@ -35,6 +36,16 @@ grep -q "Nor is the standstill gyro calibration" "$work/a.h" || fail "a.h lacks 
 grep -q "prior_std (docs/observer.md sec. 11.1) and its adaptive process-noise scale (sec. 11.2) are not representable" \
   "$work/ad.h" || fail "ad.h lacks the adaptation note"
 ! grep -q "standstill gyro calibration" "$work/ad.h" || fail "ad.h names a calibration imu_aug_adaptive.toml does not have"
+# The steady gain with the calibration (imu_aug.toml without prior_std, docs/observer.md sec. 11.12): the
+# header carries no prior_std note, and says the calling code starts the gyro-bias entries of z itself.
+grep -v '^prior_std' "$src/data/augmentation/imu_aug.toml" > "$work/steady_cal.toml"
+"$moto" "${common[@]}" --augmentation "$work/steady_cal.toml" --out "$work/sc.json" --header "$work/sc.h" \
+  --schedule-header "$work/scs.h" > "$work/sc.txt"
+! grep -q "Steady gain L only" "$work/sc.h" || fail "sc.h names a prior_std steady_cal.toml does not have"
+grep -q "The standstill gyro calibration (\[calibration\], sec. 11.9, 11.12) is not in this header" "$work/sc.h" ||
+  fail "sc.h lacks the calibration note"
+grep -q "mean of the gyro channels over 10 s" "$work/sc.h" || fail "sc.h lacks the calibration's standstill time"
+grep -q "starts the gyro biases at 0$" "$work/sc.txt" || fail "the design summary names a prior_std: $(cat "$work/sc.txt")"
 
 # Fixed form: prior X* (z = 0), u = U_STAR, y = Y_STAR for 10 samples: X_hat == X_STAR exactly.
 cat > "$work/fixed.c" <<'C'

@@ -584,11 +584,11 @@ const std::string kCalibration = "\n[calibration]\nstandstill_s = 10.0\n";
 }  // namespace
 
 // [calibration] (the standstill gyro calibration, docs/observer.md sec. 11.9): read with prior_std and a
-// random-walk gyro bias, off when absent (imu_aug_adaptive.toml), on in the shipped imu_aug.toml at 10 s;
-// refused, one line naming the file and the key, without
-// prior_std (the steady gain has no prior to set), without a gyro-bias state, with a Gauss-Markov gyro
-// bias (the prior std is derived for a random walk), with standstill_s <= 0, beyond 600 s, not a number,
-// missing, and an unknown key.
+// random-walk gyro bias, and without prior_std (the steady gain: the means only, sec. 11.12), off when
+// absent (imu_aug_adaptive.toml), on in the shipped imu_aug.toml at 10 s; refused, one line naming the
+// file and the key, without a gyro-bias state, with a Gauss-Markov gyro bias (with or without prior_std:
+// the prior std is derived for a random walk, and the steady gain's bias model would pull the mean back
+// to 0), with standstill_s <= 0, beyond 600 s, not a number, missing, and an unknown key.
 BOOST_AUTO_TEST_CASE(calibration_is_read_and_bad_values_are_refused) {
   const obs::Augmentation a = io::load_augmentation_from_string(with_prior() + kCalibration, "good.toml");
   BOOST_TEST(a.calibration.on());
@@ -599,7 +599,11 @@ BOOST_AUTO_TEST_CASE(calibration_is_read_and_bad_values_are_refused) {
   BOOST_TEST(!io::load_augmentation(test::source_path("data/augmentation/imu_aug_adaptive.toml")).calibration.on());
   BOOST_TEST(io::load_augmentation_from_string(replace(with_prior() + kCalibration, "standstill_s = 10.0", "standstill_s = 600.0"), "cap.toml")
                  .calibration.standstill_s == obs::kMaxStandstill);  // the cap itself is allowed
-  expect_refusal(kGood + kCalibration, "bad.toml: calibration: ");  // no prior_std
+  const std::string steady = replace(kGood, "time_constant = 100.0\n", "");  // random walks, no prior_std
+  const obs::Augmentation st = io::load_augmentation_from_string(steady + kCalibration, "steady.toml");
+  BOOST_TEST(!st.has_prior());
+  BOOST_TEST(st.calibration.standstill_s == 10.0);  // the steady gain with the calibration (sec. 11.12)
+  expect_refusal(kGood + kCalibration, "bad.toml: calibration: ");  // no prior_std, a Gauss-Markov gyro bias
   expect_refusal(replace(with_prior(), "prior_std = 0.01", "prior_std = 0.01\ntime_constant = 100.0") + kCalibration,
                  "bad.toml: calibration: ");  // a Gauss-Markov gyro bias
   expect_refusal(replace(replace(with_prior(), "gyro_bias_z", "accel_bias_y"), "prior_std = 0.01", "prior_std = 0.1") +

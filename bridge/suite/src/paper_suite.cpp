@@ -397,7 +397,13 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
   const bool realistic = std::find(plants.begin(), plants.end(), runs::PlantKind::realistic) != plants.end();
   for (const rider::Scenario& s : sh.scenarios) sh.scenario_files.push_back(scenario_inputs(s, realistic));
   load_sensors(sh);
-  sh.paper_aug = io::load_augmentation(read_input(sh, input_key(in_paper_augmentation), opt.paper_augmentation, "augmentation file"));
+  const std::string paper_aug_file = read_input(sh, input_key(in_paper_augmentation), opt.paper_augmentation, "augmentation file");
+  sh.paper_aug = io::load_augmentation(paper_aug_file);
+  if (sh.paper_aug.calibration.on() &&  // make_paper_aug has no standstill start: refused, not dropped silently
+      std::find(opt.settings.begin(), opt.settings.end(), Setting::paper_aug) != opt.settings.end())
+    throw InputError(paper_aug_file, "calibration",
+                     "paper+aug runs without a standstill calibration (docs/observer.md sec. 11.9 calibrates imu+aug); "
+                     "allowed: a file without [calibration]");
   sh.imu_aug = io::load_augmentation(read_input(sh, input_key(in_imu_augmentation), opt.imu_augmentation, "augmentation file"));
   const obs::DesignWeights w = io::load_weights(read_input(sh, input_key(in_weights), opt.weights, "weights file"));
   const obs::DesignWeights kalman_w = io::load_weights(read_input(sh, input_key(in_kalman_weights), opt.kalman_weights, "Kalman weights file"));

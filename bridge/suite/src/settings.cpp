@@ -141,22 +141,29 @@ std::unique_ptr<obs::Observer> make_paper_aug(const ObserverInputs& in, std::str
   d = augmented_text(in.designs.aug_paper) + ", paper sensors";
   return std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_paper);
 }
+/// imu+aug's standstill calibration (docs/observer.md sec. 11.9): samples from the ride's sensor model, the
+/// prior std from the design's own (front.base.sensors), never the ride's true set.
+bridge::StandstillCalibration imu_aug_calibration(const ObserverInputs& in, const obs::AugmentedDesign& front) {
+  if (!in.ride) throw std::invalid_argument("imu+aug: the standstill calibration needs the ride's sensor model");
+  return bridge::standstill_calibration(front.augmentation, front.base.sensors, *in.ride);
+}
 std::unique_ptr<obs::Observer> make_imu_aug(const ObserverInputs& in, std::string& d) {
   d = augmented_text(in.designs.aug_imu) + ", IMU sensors with noise and bias";
   const obs::AugmentedDesign& front = in.designs.aug_imu.front();
+  const bool calibrated = front.augmentation.calibration.on();
   if (front.augmentation.has_prior()) {  // the file's prior_std: the Kalman gain from P_0
     d += obs::describe(front.augmentation, front.base.sensors).runtime;
     auto ob = std::make_unique<obs::AugmentedTimeVaryingObserver>(in.designs.aug_imu);
-    if (front.augmentation.calibration.on()) {  // docs/observer.md sec. 11.9: samples from the ride's sensor model,
-      // the prior std from the design's own (front.base.sensors), never the ride's true set
-      if (!in.ride) throw std::invalid_argument("imu+aug: the standstill calibration needs the ride's sensor model");
-      const bridge::StandstillCalibration c =
-          bridge::standstill_calibration(front.augmentation, front.base.sensors, *in.ride);
-      bridge::apply_standstill_calibration(front, c, *ob);  // described by obs::describe's runtime text
-    }
+    if (calibrated)  // described by obs::describe's runtime text
+      bridge::apply_standstill_calibration(front, imu_aug_calibration(in, front), *ob);
     return ob;
   }
-  return std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_imu);
+  auto ob = std::make_unique<obs::AugmentedScheduledObserver>(in.designs.aug_imu);
+  if (calibrated) {  // the steady gain has no prior: only the means start d (sec. 11.12, as `moto estimate`)
+    d += obs::describe(front.augmentation, front.base.sensors).calibration;
+    ob->set_disturbances(bridge::calibrated_disturbances(imu_aug_calibration(in, front), front.augmentation.size()));
+  }
+  return ob;
 }
 
 }  // namespace

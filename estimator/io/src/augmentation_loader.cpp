@@ -79,17 +79,17 @@ obs::Augmentation read(const TomlReader& root) {
     a.adaptation.alarm_fall_time = t->number_or("alarm_fall_time", 0.0, Range::positive(), "s");
   }
   if (const std::optional<TomlReader> t = root.optional_table("calibration")) {  // docs/observer.md sec. 11.9
-    // The calibrated states start from a prior std N / sqrt(T) combined with the walk over T: the
-    // time-varying gain's P_0 (a steady gain has no prior to set).
-    if (!a.has_prior())
-      root.fail("calibration", "the calibration sets the time-varying gain's prior; allowed only with prior_std on every [[disturbance]]");
+    // The calibrated states start at the standstill means; with prior_std (the time-varying gain) also
+    // from a prior std N / sqrt(T) combined with the walk over T in P_0; without it (the steady gain,
+    // which has no prior) from the means only (sec. 11.12).
     bool gyro = false;
     for (const obs::DisturbanceSpec& s : a.states) {
       if (!obs::is_gyro_bias(s.kind)) continue;
       gyro = true;
-      // The prior std of sec. 11.9 is derived for a random walk (a Gauss-Markov bias would revert over T).
+      // The prior std of sec. 11.9 is derived for a random walk (a Gauss-Markov bias would revert over T),
+      // and a Gauss-Markov state would pull the steady gain's start back to 0.
       if (s.time_constant != 0.0)
-        root.fail("calibration", std::string("the calibration's prior is derived for random-walk gyro biases; ") +
+        root.fail("calibration", std::string("the calibration is derived for random-walk gyro biases; ") +
                                      obs::to_string(s.kind) + " has time_constant > 0");
     }
     if (!gyro)

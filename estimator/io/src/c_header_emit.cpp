@@ -49,12 +49,21 @@ std::string augmentation_note(const obs::Augmentation& a) {
           " * beyond f_r0 (F_fz + F_rz) (docs/observer.md sec. 11.7).\n";
     out = os.str();
   }
-  if (!a.has_prior()) return out;
+  if (!a.has_prior()) {
+    if (a.calibration.on()) {  // the steady gain's calibration is its start alone (sec. 11.12)
+      std::ostringstream os;
+      os << " * The standstill gyro calibration ([calibration], sec. 11.9, 11.12) is not in this header: the calling\n"
+            " * code starts the gyro-bias entries of z at its own mean of the gyro channels over "
+         << a.calibration.standstill_s << " s\n * of standstill (ignition on, machine still) before sample 0.\n";
+      out += os.str();
+    }
+    return out;
+  }
   out += std::string(" * Steady gain L only: the time-varying (Riccati) start from the augmentation's prior_std"
                      " (docs/observer.md sec. 11.1)") +
          (a.adaptation.on() ? " and its adaptive process-noise scale (sec. 11.2) are" : " is") +
          " not representable in this header.\n";
-  if (a.calibration.on())  // the loader allows it only with prior_std
+  if (a.calibration.on())
     out += " * Nor is the standstill gyro calibration ([calibration], sec. 11.9): the calling code may start the\n"
            " * gyro-bias entries of z at its own standstill mean of the gyro channels.\n";
   return out;

@@ -69,7 +69,7 @@ AugmentationText describe(const Augmentation& a, const SensorSet& set) {
 
   AugmentationText t;
   t.states = join_and(parts);
-  if (a.calibration.on()) {  // the loader allows it only with prior_std
+  if (a.calibration.on()) {  // with prior_std or without (the steady gain: the means only, sec. 11.12)
     std::ostringstream c;
     c << ", gyro biases from a " << a.calibration.standstill_s << " s standstill calibration before the ride (sec. 11.9)";
     t.calibration = c.str();

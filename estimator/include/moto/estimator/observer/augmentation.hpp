@@ -84,7 +84,8 @@ constexpr double kMaxRollingResistancePrior = 0.05;
 
 /// A zero-rate gyro calibration at standstill before the ride (docs/observer.md sec. 11.9): the run starts
 /// the gyro-bias states at the mean of standstill_s seconds of standstill gyro samples of the ride's own
-/// sensor model (bridge/standstill_calibration.hpp). standstill_s = 0: off (the prior of the file).
+/// sensor model (bridge/standstill_calibration.hpp); with prior_std the time-varying gain's prior on them
+/// too, without it (the steady gain) the means only (sec. 11.12). standstill_s = 0: off (the file's start).
 struct GyroCalibration {
   double standstill_s = 0.0;  ///< [s] T, the standstill time averaged, in (0, kMaxStandstill]; 0 = off
   bool on() const { return standstill_s > 0.0; }
@@ -101,7 +102,7 @@ struct Augmentation {
   std::vector<DisturbanceSpec> states;
   NoiseAdaptation adaptation;  ///< the file's [adaptation] (needs prior_std); off by default
   ResistancePrior resistance_prior;  ///< on the resistance_total state; off by default
-  GyroCalibration calibration;       ///< the file's [calibration] (needs prior_std); off by default
+  GyroCalibration calibration;       ///< the file's [calibration]; off by default
   int size() const { return static_cast<int>(states.size()); }
   /// True when every state has a prior_std > 0: the file asks for the time-varying gain (the loader
   /// refuses a partial set).

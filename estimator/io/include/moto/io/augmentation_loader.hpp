@@ -19,11 +19,12 @@
 //                   alarm_fall_time = T_a [s] > 0 (optional): the fall's time constant once an NIS
 //                   alarm has fired (docs/observer.md sec. 11.6); absent: fall_time throughout;
 //                   [adaptation] absent: the fixed Qd
-//   [calibration]   (optional; only with prior_std and at least one gyro-bias state, each a random walk)
+//   [calibration]   (optional; only with at least one gyro-bias state, each a random walk)
 //                   standstill_s = T [s] in (0, 600] (required): the run starts the gyro-bias states at the
-//                   mean of T s of standstill gyro samples with prior std sqrt(N^2 / T + q T / 3)
-//                   (obs::GyroCalibration, bridge/standstill_calibration.hpp, docs/observer.md sec. 11.9);
-//                   absent: the file's prior (d_0 = 0, prior_std)
+//                   mean of T s of standstill gyro samples, with prior_std (the time-varying gain) with prior
+//                   std sqrt(N^2 / T + q T / 3), without it (the steady gain) the means only
+//                   (obs::GyroCalibration, bridge/standstill_calibration.hpp, docs/observer.md sec. 11.9, 11.12);
+//                   absent: the file's start (d_0 = 0, and prior_std if given)
 // Unknown keys, unknown kinds, a kind listed twice, bad values: moto::InputError naming file and key.
 #pragma once
 
