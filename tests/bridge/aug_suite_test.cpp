@@ -365,9 +365,35 @@ BOOST_AUTO_TEST_CASE(imu_aug_at_50_and_100kph_on_the_realistic_plant) {
 // the suite's stream; it passes): lean -0.024 / -0.004 / -0.027 deg at 50 / 80 / 100 km/h (the smallest
 // margin 0.023 deg at 100 km/h), F_fy 0.63 / 0.00 / 0.69 N, F_ry 0.60 / 0.09 / 0.74 N, F_fx +0.28 / +1.46 /
 // +3.19 N, F_rx -0.16 / -1.39 / -2.85 N, v_x -0.012 / -0.011 / -0.015 %, normal loads +0.03 / +0.15 / +0.26 %
-// front, -0.03 / -0.14 / -0.23 % rear. Mutation-checked: the start skipped (the steady gain's uncalibrated
+// front, -0.03 / -0.14 / -0.23 % rear. Then the same with one design at each straight's own speed (a
+// one-point schedule, the gain the 200 ns budget's runtime steps; its criterion written before that run):
+// passes, every figure within 0.01 of the schedule's to the digits above (lean -0.024 / -0.004 / -0.027
+// deg, F_fx +0.28 / +1.46 / +3.19 N). Mutation-checked: the start skipped (the steady gain's uncalibrated
 // -0.140 / -0.189 / -0.268 deg, F_fy 3.65 / 4.80 / 6.87 N) and the start given -b_hat (-0.26 / -0.37 /
-// -0.51 deg) each fail the lean, F_fy and F_ry checks at every speed (9 failures).
+// -0.51 deg) each fail the lean, F_fy and F_ry checks at every speed (9 failures on the schedule; 18 with
+// the one-design runs, the start skipped).
+namespace {
+/// The musts of docs/observer.md sec. 11.12 on one run of the steady calibrated imu+aug (`what` names it).
+void expect_steady_calibrated_musts(const suite::RunSummary& s, const std::string& what) {
+  const auto& m = s.metrics;
+  BOOST_REQUIRE(s.observer.find("time-varying") == std::string::npos);  // the steady gain
+  BOOST_REQUIRE(s.observer.find("standstill calibration") != std::string::npos);
+  BOOST_TEST_MESSAGE(what << " imu+aug steady calibrated: phi " << m[ix::phi].static_error / units::kDeg << " deg, F_fy "
+                     << m[ix::F_fy].static_error << " N, F_ry " << m[ix::F_ry].static_error << " N, F_fx "
+                     << m[ix::F_fx].static_error << " N, F_rx " << m[ix::F_rx].static_error << " N, v_x "
+                     << 100 * m[ix::v_x].static_error_rel << " %, loads " << 100 * s.load_static_error(0) / s.load_static_truth(0)
+                     << " / " << 100 * s.load_static_error(1) / s.load_static_truth(1) << " %");
+  BOOST_TEST(std::abs(m[ix::phi].static_error) < 0.05 * units::kDeg, what);  // the lean must
+  BOOST_TEST(std::abs(m[ix::F_fy].static_error) < 2.0, what);
+  BOOST_TEST(std::abs(m[ix::F_ry].static_error) < 2.0, what);
+  BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0, what);
+  BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0, what);
+  BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3, what);
+  BOOST_TEST(std::abs(s.load_static_error(0) / s.load_static_truth(0)) < 0.01, what);
+  BOOST_TEST(std::abs(s.load_static_error(1) / s.load_static_truth(1)) < 0.01, what);
+}
+}  // namespace
+
 BOOST_AUTO_TEST_CASE(imu_aug_steady_gain_with_the_standstill_calibration_on_the_realistic_straights) {
   suite::SuiteOptions o = realistic_options({"straight_50kph", "straight_80kph", "straight_100kph"}, "steady_cal_");
   o.imu_augmentation = steady_imu_augmentation(o.out_dir + "_in", true);
@@ -379,26 +405,20 @@ BOOST_AUTO_TEST_CASE(imu_aug_steady_gain_with_the_standstill_calibration_on_the_
   BOOST_REQUIRE_EQUAL(r.scenarios.size(), 3u);
   for (const suite::ScenarioOutcome& so : r.scenarios) {
     BOOST_REQUIRE_EQUAL(so.runs.size(), 1u);
-    const suite::RunSummary& s = so.runs.front();
-    const auto& m = s.metrics;
-    const std::string& name = so.scenario.name;
-    BOOST_REQUIRE(s.observer.find("time-varying") == std::string::npos);  // the steady gain
-    BOOST_REQUIRE(s.observer.find("standstill calibration") != std::string::npos);
-    BOOST_TEST_MESSAGE(name << " imu+aug steady calibrated: phi " << m[ix::phi].static_error / units::kDeg << " deg, F_fy "
-                       << m[ix::F_fy].static_error << " N, F_ry " << m[ix::F_ry].static_error << " N, F_fx "
-                       << m[ix::F_fx].static_error << " N, F_rx " << m[ix::F_rx].static_error << " N, v_x "
-                       << 100 * m[ix::v_x].static_error_rel << " %, loads " << 100 * s.load_static_error(0) / s.load_static_truth(0)
-                       << " / " << 100 * s.load_static_error(1) / s.load_static_truth(1) << " %");
-    BOOST_TEST(std::abs(m[ix::phi].static_error) < 0.05 * units::kDeg, name);  // the lean must
-    BOOST_TEST(std::abs(m[ix::F_fy].static_error) < 2.0, name);
-    BOOST_TEST(std::abs(m[ix::F_ry].static_error) < 2.0, name);
-    BOOST_TEST(std::abs(m[ix::F_fx].static_error) < 5.0, name);
-    BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0, name);
-    BOOST_TEST(std::abs(m[ix::v_x].static_error_rel) < 2e-3, name);
-    BOOST_TEST(std::abs(s.load_static_error(0) / s.load_static_truth(0)) < 0.01, name);
-    BOOST_TEST(std::abs(s.load_static_error(1) / s.load_static_truth(1)) < 0.01, name);
+    expect_steady_calibrated_musts(so.runs.front(), so.scenario.name + " (schedule)");
   }
   fs::remove_all(o.out_dir);
+  for (const double kph : {50.0, 80.0, 100.0}) {  // one design at the straight's own speed (sec. 11.12)
+    suite::SuiteOptions o1 = o;
+    o1.only = {"straight_" + std::to_string(static_cast<int>(kph)) + "kph"};
+    o1.schedule_speeds_kph = {kph};
+    const suite::SuiteResult r1 = suite::run_paper_suite(o1, nullptr);
+    BOOST_REQUIRE_EQUAL(r1.scenarios.size(), 1u);
+    const std::string v = std::to_string(static_cast<int>(kph));
+    BOOST_REQUIRE(r1.scenarios.front().runs.front().observer.find("schedule " + v + ".." + v + " km/h") != std::string::npos);
+    expect_steady_calibrated_musts(r1.scenarios.front().runs.front(), o1.only.front() + " (one design)");
+    fs::remove_all(o1.out_dir);
+  }
   fs::remove_all(o.out_dir + "_in");
 }
 
