@@ -466,7 +466,8 @@ BOOST_AUTO_TEST_CASE(imu_aug_steady_gain_with_the_standstill_calibration_on_the_
 // with it (docs/observer.md sec. 11.9) is run on the same scenarios and asserted as measured (one stream):
 // the lean must met at 50 / 80 / 100 km/h (-0.026 / -0.008 / -0.032 deg, the smallest margin 0.018 deg at
 // 100 km/h), F_fy < 2 N met at all three (0.66 / 0.04 / 0.72 N), F_ry < 2 N met at all three (0.66 / 0.18 /
-// 0.85 N), each lateral static error below the uncalibrated one's, the longitudinal musts kept, and the
+// 0.85 N), each lateral static error below the uncalibrated one's, the longitudinal musts kept, the normal
+// loads within 1 % (+0.03 / -0.03, +0.15 / -0.14, +0.27 / -0.24 % front / rear), and the
 // overtaking's lean, F_fy, F_ry RMSE within the ship rule's 1.2x of the uncalibrated (measured 0.80 / 0.76 /
 // 0.92x).
 BOOST_AUTO_TEST_CASE(imu_aug_time_varying_gain_against_the_steady_gain_and_the_opt_in_adaptation) {
