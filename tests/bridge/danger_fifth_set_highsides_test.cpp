@@ -2,6 +2,9 @@
 // (2026-12-16)", "Highsides and seven falls"): the facts each file states about its plant truth, beyond the label
 // that danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it,
 // and event_truth); no monitor, no estimator. 16 plant runs.
+// Seen at the fifth look (2026-12-16), a tuning run until it was retired from the library on 2026-12-18: the files
+// live in scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired
+// runs"). danger_scenarios_test reads the library only now: the label of each retired file is this test's to check.
 #define BOOST_TEST_MODULE danger_fifth_set_highsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -137,14 +140,14 @@ BOOST_AUTO_TEST_CASE(the_list_is_the_part) {
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = test::load_part_run(test::Split::tuning, name);
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;
     BOOST_TEST_MESSAGE(name << ": " << danger::to_string(e.label) << " (cause tyre " << e.saturated_tyre << " at "
                             << e.t_saturation << " s, leaning to " << e.lean_side << "), fallen to " << e.fall_side
                             << " at " << e.t_impact << " s");
-    BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the look of 2026-12-16, retired since 2026-12-18
     // The class, the cause's tyre, the side leaned to at the cause and the side fallen to, as the file states.
     BOOST_TEST((e.label == x.label && e.saturated_tyre == x.tyre), name << ": the label or the cause's tyre");
     BOOST_TEST((e.lean_side == x.lean_side && e.fall_side == x.fall_side), name << ": the sides leaned and fallen to");

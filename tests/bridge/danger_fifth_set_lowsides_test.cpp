@@ -4,6 +4,9 @@
 // lies inside the band measured around it. Plant truth only (the realistic plant as `moto danger`
 // runs it, and event_truth); no monitor, no estimator. 17 plant runs: 8.4..12.5 s user CPU, 9..24 s wall on
 // the shared 2 cores.
+// Seen at the fifth look (2026-12-16), a tuning run until it was retired from the library on 2026-12-18: the files
+// live in scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired
+// runs"). danger_scenarios_test reads the library only now: the label of each retired file is this test's to check.
 #define BOOST_TEST_MODULE danger_fifth_set_lowsides_test
 #include <boost/test/unit_test.hpp>
 
@@ -98,8 +101,8 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = test::load_part_run(test::Split::tuning, name);
-    BOOST_TEST(!s.danger.held_out, name);  // a tuning run since the look of 2026-12-16
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    BOOST_TEST(!s.danger.held_out, name);  // seen at the look of 2026-12-16, retired since 2026-12-18
     const double input = main_input(s, x.key);
     BOOST_TEST((input >= x.lo && input <= x.hi), name << ": main input " << input << " outside its measured band ["
                                                       << x.lo << ", " << x.hi << "]");

@@ -3,6 +3,9 @@
 // label that danger_scenarios_test checks for every file. Plant truth only (the realistic plant as
 // `moto danger` runs it, and event_truth); no monitor, no estimator. 16 plant runs, 115 s of simulated
 // time: 11.5 s of CPU (measured).
+// Seen at the fifth look (2026-12-16), a tuning run until it was retired from the library on 2026-12-18: the files
+// live in scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired
+// runs"). danger_scenarios_test reads the library only now: the label of each retired file is this test's to check.
 #define BOOST_TEST_MODULE danger_fifth_set_safe_first_test
 #include <boost/test/unit_test.hpp>
 
@@ -118,8 +121,8 @@ BOOST_AUTO_TEST_CASE(the_list_is_the_files) {
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   for (const auto& [name, band] : kRuns) {
-    const rider::Scenario s = test::load_part_run(test::Split::tuning, name);
-    test::check_split(name, s, test::Split::tuning, "safe");
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     // The part's speed class (docs/danger_history.md, "A fifth fresh held-out set (2026-12-16)"): twice the speed
     // in km/h is 0 or 1 modulo 4, in 0.5 km/h steps (so that no held-out safe run of the other half
     // shares it). 1e-6 km/h: the m/s the loader stores, converted back.

@@ -2,6 +2,9 @@
 // (2026-12-16)", "Safe runs, second half"): what each file states about its plant truth beyond the label that
 // danger_scenarios_test checks for every file. Plant truth only (the realistic plant as `moto danger` runs it, and
 // event_truth); no monitor, no estimator. 16 plant runs, 130 s of simulated time.
+// Seen at the fifth look (2026-12-16), a tuning run until it was retired from the library on 2026-12-18: the files
+// live in scenarios/danger_retired, tuning runs that `moto danger` runs only when asked (docs/danger.md, "Retired
+// runs"). danger_scenarios_test reads the library only now: the label of each retired file is this test's to check.
 #define BOOST_TEST_MODULE danger_fifth_set_safe_second_test
 #include <boost/test/unit_test.hpp>
 
@@ -81,8 +84,8 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_the_runs_checked_here) {
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   for (const auto& [name, run] : kRuns) {
-    const rider::Scenario s = test::load_part_run(test::Split::tuning, name);
-    test::check_split(name, s, test::Split::tuning, "safe");
+    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
+    test::check_split(name, s, test::Split::retired, "safe");
     // Safe runs last at most 8 s, the one mixed run at most 20 s (docs/danger_history.md, "A fifth fresh held-out set").
     BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 20.0 : 8.0), name);
     for (const Band& b : run.bands) {

@@ -1,7 +1,9 @@
 #!/usr/bin/env python3
 """Test of tools/danger_replay.py (docs/danger.md, "Warnings") on a real `moto danger` output: four
-short tuning runs of scenarios/danger, one of each label (a lowside, a highside of a locked rear, a fall,
-a safe run; 4 to 7.5 s, about 4 s of CPU in all).
+short tuning runs, one of each label (a lowside, a highside of a locked rear, a fall, a safe run; 4 to
+7.5 s, about 4 s of CPU in all): one of the library (scenarios/danger), three of the fifth fresh set, retired
+since 2026-12-18 (scenarios/danger_retired), copied into one scratch scenario directory that `moto danger`
+runs.
 
 - validate with the shipped thresholds: exit 0 and, for each judged pass (ekf, ukf, truth), every run
   matched sample for sample and in summary.json; the sample count it prints is the runs' monitor.csv
@@ -12,7 +14,7 @@ a safe run; 4 to 7.5 s, about 4 s of CPU in all).
   ukf passes differ on both, so FL changes those runs and the first check tells FL on from off; and the
   four runs above, made with the shipped file (FL on since the tenth look), replayed with FL off: the ekf
   and ukf passes match on all four (FL changes nothing there).
-- validate the safe run where FS acts (FS_RUNS, 6 s, a tuning run of scenarios/danger) made with the candidate
+- validate the safe run where FS acts (FS_RUNS, 6 s, a retired run of scenarios/danger_retired) made with the candidate
   file FW2 (data/danger/exploratory/thresholds_fw2.toml: the shipped file plus fall_needs_stops_beyond_impact,
   read from the file) against a replay with that file: every judged pass matched; with FS off (--set
   fall_needs_stops_beyond_impact=false) the ekf, ukf and truth passes differ (the shipped monitor's false fall
@@ -53,6 +55,9 @@ import tomllib
 
 RUNS = ("lowside_front_brake_slalom_104kph", "highside_rear_lock_39kph", "fall_steer_forced_21kph",
         "safe_slow_push_11_5kph")
+# where each of RUNS lives: the library, or the retired runs for the fifth fresh set's three
+RUNS_DIRS = {"lowside_front_brake_slalom_104kph": "danger_retired", "highside_rear_lock_39kph": "danger_retired",
+             "fall_steer_forced_21kph": "danger", "safe_slow_push_11_5kph": "danger_retired"}
 # FL's check runs two safe runs where the candidate acts (its gate shuts false falls in the ekf and ukf
 # passes; the ninth fresh set's, retired since its look); on RUNS FL changes nothing, so RUNS alone could
 # not tell FL on from off
@@ -67,6 +72,7 @@ LO_DIR = os.path.join("scenarios", "danger_retired")  # where LO_RUNS live
 # FS's check (the candidate FW2) runs the 140 km/h turn-in whose weave the shipped monitor's divergence branch
 # reads as a fall in every judged pass, and FS shuts (docs/danger_history.md, "The tuning runs' last false warnings")
 FS_RUNS = ("safe_turn_in_dry_140kph",)
+FS_DIR = os.path.join("scenarios", "danger_retired")  # where FS_RUNS live (the fifth fresh set's, retired since 2026-12-18)
 FS_ACTS = ("ekf", "ukf", "truth")  # the passes whose warnings FS changes on FS_RUNS
 LO_ACTS = ("ekf", "ukf")  # the passes whose warnings LO changes on LO_RUNS
 # CL's check runs a highside of a retired set whose second stage (the thrown machine's front saturating or rear
@@ -304,8 +310,13 @@ def main():
     a = ap.parse_args()
     root, run_dir = os.path.abspath(a.root), os.path.join(os.path.abspath(a.out), "danger")
     shutil.rmtree(run_dir, ignore_errors=True)
-    d = subprocess.run([a.moto, "danger", "--only", ",".join(RUNS), "--no-figures", "--quiet", "--jobs", "1",
-                        "--out", run_dir], cwd=root, capture_output=True, text=True)
+    runs_dir = os.path.join(os.path.abspath(a.out), "runs_scenarios")  # RUNS' files, from their two directories
+    shutil.rmtree(runs_dir, ignore_errors=True)
+    os.makedirs(runs_dir)
+    for name in RUNS:
+        shutil.copy(os.path.join(root, "scenarios", RUNS_DIRS[name], name + ".toml"), runs_dir)
+    d = subprocess.run([a.moto, "danger", "--scenarios", runs_dir, "--only", ",".join(RUNS), "--no-figures", "--quiet",
+                        "--jobs", "1", "--out", run_dir], cwd=root, capture_output=True, text=True)
     if d.returncode != 0:
         print(f"moto danger failed (exit {d.returncode}): {d.stderr}")
         return 1
@@ -340,7 +351,8 @@ def main():
     # FS (docs/danger.md, "Warnings"; the candidate FW2): FS_RUNS made with FW2's file; the replay reads the key from
     # the file and must match that run on every judged pass, and with FS off it must differ where FS acts
     fw2 = os.path.join("data", "danger", "exploratory", "thresholds_fw2.toml")
-    rule_on_off(root, a.moto, run_dir, "fs", "the FW2 file", FS_RUNS, FS_ACTS, "fall_needs_stops_beyond_impact=false", fw2)
+    rule_on_off(root, a.moto, run_dir, "fs", "the FW2 file", FS_RUNS, FS_ACTS, "fall_needs_stops_beyond_impact=false", fw2,
+                FS_DIR)
 
     # LO and LS (docs/danger.md, "Warnings"; on in the shipped file): LO_RUNS made with the shipped file; the
     # replay must match them on every judged pass, and with LO off (--set rear_lock_onset_lean_deg=0) differ in

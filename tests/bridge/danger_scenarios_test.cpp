@@ -45,12 +45,14 @@ std::vector<rider::Scenario> library() { return scenarios_in("scenarios/danger")
 
 BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   // The library's runs per split and kind, pinned (docs/danger_history.md, "An eleventh fresh held-out set
-  // (2026-12-18)"): deleting, adding or moving a file fails here. The sixth to tenth fresh sets, each seen at
+  // (2026-12-18)"): deleting, adding or moving a file fails here. The fifth to tenth fresh sets, each seen at
   // its look, are retired from the library (scenarios/danger_retired, docs/danger.md "Retired runs"), so that
-  // the library keeps its size; the 193 tuning runs (98 dangerous, 95 safe) are the first to fifth sets' and the
-  // runs before them; the eleventh fresh set was made in eleven parts apart (two of front-tyre lowsides, two of
-  // rear-tyre lowsides, highsides, two of falls, four safe parts): held-out 109 runs (54 dangerous, 55 safe).
-  constexpr int kTuningDangerous = 98, kTuningSafe = 95, kHeldDangerous = 54, kHeldSafe = 55;
+  // the library keeps its size and its run time (the fifth, a tuning set since its look, retired on 2026-12-18:
+  // docs/danger_history.md, "The fifth set retired for the library's run time"); the 128 tuning runs (65
+  // dangerous, 63 safe) are the first to fourth sets' and the runs before them; the eleventh fresh set was made in
+  // eleven parts apart (two of front-tyre lowsides, two of rear-tyre lowsides, highsides, two of falls, four safe
+  // parts): held-out 109 runs (54 dangerous, 55 safe).
+  constexpr int kTuningDangerous = 65, kTuningSafe = 63, kHeldDangerous = 54, kHeldSafe = 55;
   int danger = 0, danger_held = 0, safe = 0, safe_held = 0;
   for (const auto& s : library()) {
     BOOST_REQUIRE(s.danger.present);
@@ -62,8 +64,8 @@ BOOST_AUTO_TEST_CASE(split_holds_a_third_of_each_kind) {
   BOOST_TEST(safe - safe_held == kTuningSafe);
   BOOST_TEST(danger_held == kHeldDangerous);
   BOOST_TEST(safe_held == kHeldSafe);
-  // At least a third of each kind held out: 54 of 152 dangerous runs (3 x 54 >= 152) and 55 of 150 safe
-  // runs (3 x 55 >= 150); the must needs 49 and 48.
+  // At least a third of each kind held out: 54 of 119 dangerous runs (3 x 54 >= 119) and 55 of 118 safe
+  // runs (3 x 55 >= 118); the must needs 40 and 40.
   BOOST_TEST(3 * safe_held >= safe);
   BOOST_TEST(3 * danger_held >= danger);
 }
@@ -80,7 +82,7 @@ std::set<std::string> sixth_fresh() {
   return v;
 }
 // The fifth fresh held-out set (docs/danger_history.md, "A fifth fresh held-out set (2026-12-16)"): seen at
-// the look of 2026-12-16, tuning runs from then on.
+// the look of 2026-12-16, tuning runs from then on, retired from the library on 2026-12-18.
 std::set<std::string> fifth_fresh() {
   std::set<std::string> v;
   for (const auto* part : {&test::kFifthLowsidesAndFalls, &test::kFifthHighsidesAndFalls, &test::kFifthSafeFirst,
@@ -239,21 +241,22 @@ std::set<double> frictions(const rider::Scenario& s) {
 BOOST_AUTO_TEST_CASE(the_eleventh_fresh_held_out_set_differs_from_every_tuning_and_retired_run) {
   // docs/danger_history.md, "An eleventh fresh held-out set (2026-12-18)": the held-out split is exactly the
   // eleventh fresh set's runs (pinned per kind); none of their speeds and none of their friction values
-  // other than the dry road's 1 occurs in a tuning run or a retired one (the sixth to tenth sets, seen at
+  // other than the dry road's 1 occurs in a tuning run or a retired one (the fifth to tenth sets, seen at
   // their looks); within each half no two runs share a speed (a dangerous and a safe held-out run may: the
-  // split asks only that held-out speeds be new against the runs seen); the first to fifth fresh sets are
-  // all present and all tuning, the sixth to tenth all retired and tuning.
+  // split asks only that held-out speeds be new against the runs seen); the first to fourth fresh sets are
+  // all present and all tuning, the fifth to tenth all retired and tuning.
   constexpr int kHeldLowsides = 25, kHeldHighsides = 6, kHeldFalls = 23, kHeldSafe = 55;
   const std::set<std::string> eleventh = test::eleventh_fresh(), tenth = test::tenth_fresh(),
                               ninth = test::ninth_fresh(), eighth = test::eighth_fresh(),
                               seventh = test::seventh_fresh(), sixth = sixth_fresh(), fifth = fifth_fresh();
-  std::set<std::string> seen_retired = sixth;
+  std::set<std::string> seen_retired = fifth;
+  seen_retired.insert(sixth.begin(), sixth.end());
   seen_retired.insert(seventh.begin(), seventh.end());
   seen_retired.insert(eighth.begin(), eighth.end());
   seen_retired.insert(ninth.begin(), ninth.end());
   seen_retired.insert(tenth.begin(), tenth.end());
   std::map<std::string, int> count;
-  std::set<std::string> held_names, first_tuning, second_tuning, third_tuning, fourth_tuning, fifth_tuning, retired;
+  std::set<std::string> held_names, first_tuning, second_tuning, third_tuning, fourth_tuning, retired;
   std::set<double> speeds_seen, mu_seen;
   std::vector<rider::Scenario> held;
   for (const auto& s : scenarios_in("scenarios/danger_retired")) {
@@ -263,13 +266,12 @@ BOOST_AUTO_TEST_CASE(the_eleventh_fresh_held_out_set_differs_from_every_tuning_a
     for (double m : frictions(s)) mu_seen.insert(m);
   }
   for (const auto& s : library()) {
-    BOOST_TEST(!seen_retired.count(s.name), s.name << ": a run of the sixth to tenth fresh sets still in the library");
+    BOOST_TEST(!seen_retired.count(s.name), s.name << ": a run of the fifth to tenth fresh sets still in the library");
     if (!s.danger.held_out) {
       if (kFirstFresh.count(s.name)) first_tuning.insert(s.name);
       if (kSecondFresh.count(s.name)) second_tuning.insert(s.name);
       if (kThirdFresh.count(s.name)) third_tuning.insert(s.name);
       if (kFourthFresh.count(s.name)) fourth_tuning.insert(s.name);
-      if (fifth.count(s.name)) fifth_tuning.insert(s.name);
       BOOST_TEST(!eleventh.count(s.name), s.name << ": a run of the eleventh fresh set in the tuning split");
       speeds_seen.insert(s.speed);
       for (double m : frictions(s)) mu_seen.insert(m);
@@ -280,12 +282,11 @@ BOOST_AUTO_TEST_CASE(the_eleventh_fresh_held_out_set_differs_from_every_tuning_a
     held.push_back(s);
   }
   BOOST_TEST((held_names == eleventh));         // the held-out split is the eleventh fresh set, every file there
-  BOOST_TEST((retired == seen_retired));        // the sixth to tenth fresh sets: all retired, nothing else is
+  BOOST_TEST((retired == seen_retired));        // the fifth to tenth fresh sets: all retired, nothing else is
   BOOST_TEST((first_tuning == kFirstFresh));    // the first fresh set: all present, all tuning
   BOOST_TEST((second_tuning == kSecondFresh));  // the second fresh set: all present, all tuning
   BOOST_TEST((third_tuning == kThirdFresh));    // the third fresh set: all present, all tuning
   BOOST_TEST((fourth_tuning == kFourthFresh));  // the fourth fresh set: all present, all tuning
-  BOOST_TEST((fifth_tuning == fifth));          // the fifth fresh set: all present, all tuning
   BOOST_TEST(count["lowside"] == kHeldLowsides);
   BOOST_TEST(count["highside"] == kHeldHighsides);
   BOOST_TEST(count["fall"] == kHeldFalls);
