@@ -1,7 +1,8 @@
 // The Musts of the augmented settings (docs/observer.md sec. 11, 12; docs/paper_suite.md, "Where each
 // mismatch must stands") measured by `moto paper` (the full 15 s scenarios, final window 3 s): on the
 // realistic plant the straights at 50 / 80 / 100 km/h, the off-design and rider-mass straights and the
-// overtaking; on the matched plant straight_80kph with and without rolling resistance; on the realistic
+// overtaking; on the matched plant straight_80kph with and without rolling resistance, and the three
+// straights with rolling resistance in the plant only; on the realistic
 // plant with its rolling resistance at the ends of paper+aug's prior range (docs/observer.md sec. 11.7);
 // and, with no suite run, the paper sensors' spread over the undetectable resistance (the bound behind
 // "out of reach").
@@ -16,6 +17,7 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <tuple>
 #include <vector>
 #include <unistd.h>
 
@@ -23,10 +25,13 @@
 #include <nlohmann/json.hpp>
 
 #include "moto/bridge/channel_sets.hpp"
+#include "moto/bridge/standstill_calibration.hpp"
 #include "moto/estimator/dynamics/model.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
+#include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/estimator/observer/design.hpp"
 #include "moto/estimator/observer/normal_loads.hpp"
+#include "moto/estimator/observer/tv_static_response.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/augmentation_loader.hpp"
 #include "moto/io/vehicle_loader.hpp"
@@ -805,6 +810,135 @@ BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_keeps_the_aug_setting
   }
   for (const std::string& d : out) fs::remove_all(d);
   fs::remove_all(dir);
+}
+
+namespace {
+/// The linear prediction [state units, n + disturbances] of the difference of imu+aug's final-window
+/// errors between a matched plant with rolling resistance `f_r` [-] on both wheels and one without, on
+/// the scenario `file` at `kph` [km/h] (docs/paper_suite.md, "Reading B of the matched-plant must"):
+/// obs::time_varying_window_error of the suite's design (imu_aug.toml, its weights, the imu set, the
+/// standstill calibration's prior) from the difference of the two runs' prior errors, minus the
+/// difference of the plants' starting equilibria on the base states and -f_r F_zk on the resistances.
+Eigen::VectorXd reading_b_prediction(const std::string& file, double kph, double f_r, double window) {
+  const SensorSet set = io::load_sensor_set(test::source_path("data/sensors/imu.toml"));
+  const obs::Augmentation a = io::load_augmentation(test::source_path("data/augmentation/imu_aug.toml"));
+  const obs::DesignWeights w = io::load_weights(test::source_path("data/weights/imu_aug.toml"));
+  const rider::Scenario off = rider::load_scenario(file);
+  rider::Scenario on = off;
+  on.vehicle.front_wheel.rolling_resistance = on.vehicle.rear_wheel.rolling_resistance = f_r;
+  const VehicleParams& p = off.nominal_vehicle;
+  const obs::AugmentedDesign d =
+      obs::design_augmented(p, obs::design_observer(p, ModelConfig{}, set, units::kph_to_mps(kph), w), a);
+  BOOST_REQUIRE(a.states.at(0).kind == obs::Disturbance::resistance_front);  // imu_aug.toml: front, rear first
+  BOOST_REQUIRE(a.states.at(1).kind == obs::Disturbance::resistance_rear);
+  const bridge::RideSensors ride{&set, set.rate_hz, 1};  // the prior std only: any seed
+  const bridge::StandstillCalibration c = bridge::standstill_calibration(a, set, ride);
+  std::vector<int> states;
+  for (int k : c.states) states.push_back(ix::n + k);
+  const int N = static_cast<int>(std::lround(off.duration / d.dt)) + 1;
+  const obs::TimeVaryingGains g = obs::time_varying_gains(d, obs::time_varying_prior_with(d, states, c.std), N);
+  Eigen::VectorXd e0 = Eigen::VectorXd::Zero(d.states());
+  e0.head<ix::n>() = -(rider::initial_state(on, ModelConfig{}) - rider::initial_state(off, ModelConfig{})).head<ix::n>();
+  const StaticLoads L = static_loads(on.vehicle);
+  e0(ix::n + 0) = -f_r * L.F_fz;
+  e0(ix::n + 1) = -f_r * L.F_rz;
+  return obs::time_varying_window_error(d, g, e0, Eigen::VectorXd::Zero(set.size()), {}, window);
+}
+}  // namespace
+
+// Must (model mismatch, matched plant), reading B (criterion: docs/paper_suite.md, "Reading B of the
+// matched-plant must", written before this run): the matched plant carries f_r = 0.015 on both wheels
+// (SuiteOptions::plant_rolling_resistance) while imu+aug, as shipped, stays designed on the paper's data
+// set (f_r = 0); its resistance states must take the plant's f_r F_z per axle. straight_50/80/100kph,
+// each against the same plant without f_r (same run label: the same IMU noise, biases and calibration).
+// Bounds per speed, all from the design: Delta_pred the linear prediction of the two runs' error
+// difference (reading_b_prediction: the transient of a resistance the filter starts at 0); b = 1 % of
+// f_r F_fz, reading A's bound (the linearization's change by f_r); v_x 1 % of its must; lean, F_fy,
+// F_ry unchanged within Delta_pred + 0.1 |error(off)| + 1 % of the must (0.1: a margin of about three
+// times the operating point's relative change f_r (F_fz + F_rz) / F_rz ~ 0.03, chosen in the criterion).
+BOOST_AUTO_TEST_CASE(matched_plant_with_rolling_resistance_in_the_plant_only_is_taken_by_imu_aug) {
+  constexpr double f_r = 0.015, window = 3.0;  // [-] the vehicle file's coefficient (docs/model.md 8.6); [s]
+  const std::vector<std::string> sc{"straight_50kph", "straight_80kph", "straight_100kph"};
+  std::vector<std::string> out;
+  for (const bool b : {false, true}) {
+    suite::SuiteOptions o = realistic_options(sc, b ? "reading_b_on_" : "reading_b_off_");
+    o.plants = {"matched"};
+    o.settings = {suite::Setting::imu_aug};
+    o.imu_aug_weights = test::source_path("data/weights/imu_aug.toml");
+    if (b) o.plant_rolling_resistance = f_r;
+    suite::run_paper_suite(o, nullptr);
+    out.push_back(o.out_dir);
+  }
+  const auto field = [](const nlohmann::json& j, const char* key, const char* what) {
+    return j.at("states").at(key).at(what).get<double>();
+  };
+  const std::vector<std::pair<const char*, int>> longitudinal{{"F_fx", ix::F_fx}, {"F_rx", ix::F_rx}, {"v_x", ix::v_x}};
+  const std::vector<std::tuple<const char*, int, double>> lateral{
+      {"phi", ix::phi, 0.05 * units::kDeg}, {"F_fy", ix::F_fy, 2.0}, {"F_ry", ix::F_ry, 2.0}};  // the musts [rad], [N]
+  for (const std::string& name : sc) {
+    const nlohmann::json off = metrics_entry(out[0], name, "matched", suite::Setting::imu_aug);
+    const nlohmann::json on = metrics_entry(out[1], name, "matched", suite::Setting::imu_aug);
+    BOOST_TEST(!off.contains("plant_rolling_resistance"));
+    BOOST_TEST(on.at("plant_rolling_resistance").get<double>() == f_r);
+    const double kph = std::stod(name.substr(9, name.size() - 12));  // straight_<kph>kph
+    const Eigen::VectorXd pred =
+        reading_b_prediction(test::source_path("scenarios/paper/" + name + ".toml"), kph, f_r, window);
+    const double F_fz = on.at("normal_loads").at("F_fz").at("static_truth").get<double>();
+    const double F_rz = on.at("normal_loads").at("F_rz").at("static_truth").get<double>();
+    const double b = 0.01 * f_r * F_fz;  // [N]
+    // the plant carried f_r (its free front wheel: F_fx = -f_r F_fz), the one without it none
+    BOOST_TEST(std::abs(field(on, "F_fx", "static_truth") + f_r * F_fz) < 0.01 * f_r * F_fz, name);
+    BOOST_TEST(std::abs(field(off, "F_fx", "static_truth")) < 1e-3, name);
+    for (int k = 0; k < 2; ++k) {  // 1. the resistances reach f_r F_z per axle
+      const double truth = f_r * (k == 0 ? F_fz : F_rz);
+      const double d_on = on.at("static_disturbances").at(k).get<double>(), d_off = off.at("static_disturbances").at(k).get<double>();
+      const double diff = d_on - d_off - truth;
+      BOOST_TEST_MESSAGE(name << " resistance " << (k == 0 ? "front" : "rear") << ": " << d_on << " N against f_r F_z " << truth
+                              << " N (error " << d_on - truth << " N; f_r off " << d_off << " N); difference of errors " << diff
+                              << " N, predicted " << pred(ix::n + k) << " N, bound " << std::abs(pred(ix::n + k)) + b << " N");
+      BOOST_TEST(std::abs(diff) <= std::abs(pred(ix::n + k)) + b, name << " resistance " << k);
+    }
+    for (const auto& [key, i] : longitudinal) {  // 2. F_fx, F_rx, v_x as exact as without f_r
+      const double e_on = field(on, key, "static_error"), e_off = field(off, key, "static_error");
+      const double bk = i == ix::v_x ? 0.01 * 2e-3 * field(on, "v_x", "static_truth") : b;
+      BOOST_TEST_MESSAGE(name << " " << key << " static error: f_r in the plant " << e_on << ", without " << e_off << ", predicted difference "
+                              << pred(i) << ", bound " << std::abs(e_off) + std::abs(pred(i)) + bk);
+      BOOST_TEST(std::abs(e_on) <= std::abs(e_off) + std::abs(pred(i)) + bk, name << " " << key);
+    }
+    for (const auto& [key, i, must] : lateral) {  // 3. lean and lateral forces unchanged
+      const double e_on = field(on, key, "static_error"), e_off = field(off, key, "static_error");
+      const double bound = std::abs(pred(i)) + 0.1 * std::abs(e_off) + 0.01 * must;
+      BOOST_TEST_MESSAGE(name << " " << key << " static error: f_r in the plant " << e_on << ", without " << e_off << ", predicted difference "
+                              << pred(i) << ", bound on the change " << bound);
+      BOOST_TEST(std::abs(e_on - e_off) <= bound, name << " " << key);
+    }
+  }
+  for (const std::string& d : out) fs::remove_all(d);
+}
+
+// SuiteOptions::plant_rolling_resistance is refused, before any run or directory, outside 0..0.2 and
+// with the realistic plant (whose tyres carry their own f_r): std::invalid_argument naming the option.
+BOOST_AUTO_TEST_CASE(plant_rolling_resistance_refuses_bad_values_and_the_realistic_plant) {
+  const auto message = [](const suite::SuiteOptions& o) {
+    try {
+      suite::run_paper_suite(o, nullptr);
+    } catch (const std::invalid_argument& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  suite::SuiteOptions o = realistic_options({"straight_80kph"}, "plant_fr_bad_");
+  o.plant_rolling_resistance = 0.015;
+  const std::string realistic = message(o);
+  BOOST_TEST(realistic.find("plant_rolling_resistance with the realistic plant") == 0, realistic);
+  o.plants = {"matched"};
+  for (const double bad : {-0.01, 0.3, std::nan("")}) {
+    o.plant_rolling_resistance = bad;
+    const std::string m = message(o);
+    BOOST_TEST(m.find("plant_rolling_resistance ") == 0, m);
+    BOOST_TEST(m.find("allowed 0..0.2") != std::string::npos, m);
+  }
+  BOOST_TEST(!fs::exists(o.out_dir));
 }
 
 // Musts on the other straights of the suite (realistic plant, final window 3 s): v_x < 0.2 % with the

@@ -130,6 +130,28 @@ std::vector<InputFile> plant_inputs(const std::vector<InputFile>& files, bool re
   return v;
 }
 
+/// The scenario the plant of `kind` runs: `s`, its vehicle's rolling resistance replaced by
+/// SuiteOptions::plant_rolling_resistance on both wheels when that is set (the jourdain and matched
+/// plants run s.vehicle; the observers keep s.nominal_vehicle, docs/paper_suite.md "Reading B").
+rider::Scenario plant_scenario(const SuiteOptions& opt, const rider::Scenario& s) {
+  rider::Scenario p = s;
+  if (opt.plant_rolling_resistance)
+    p.vehicle.front_wheel.rolling_resistance = p.vehicle.rear_wheel.rolling_resistance = *opt.plant_rolling_resistance;
+  return p;
+}
+
+/// Refuses a SuiteOptions::plant_rolling_resistance outside 0..0.2 or with the realistic plant.
+void check_plant_rolling_resistance(const SuiteOptions& opt, const std::vector<runs::PlantKind>& plants) {
+  if (!opt.plant_rolling_resistance) return;
+  const double f = *opt.plant_rolling_resistance;
+  if (!(f >= 0.0 && f <= 0.2))
+    throw std::invalid_argument("plant_rolling_resistance " + std::to_string(f) +
+                                ": allowed 0..0.2 (the vehicle file's rolling_resistance range)");
+  if (std::find(plants.begin(), plants.end(), runs::PlantKind::realistic) != plants.end())
+    throw std::invalid_argument("plant_rolling_resistance with the realistic plant: allowed only the jourdain and matched "
+                                "plants (the realistic plant's tyres carry their own f_r)");
+}
+
 /// One observer setting over the job's record: observer, noise, estimation, files.
 RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::RunRecord& rec, const Job& job,
                        Setting setting, const std::vector<Eigen::VectorXd>& y_clean, std::vector<State>& X_hat) {
@@ -139,6 +161,7 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
   r.plant = plant;
   r.setting = setting;
   r.plant_status = rec.status;
+  r.plant_rolling_resistance = sh.opt->plant_rolling_resistance;
   r.final_window = std::min(s.estimation.final_window, rec.samples.back().t - rec.samples.front().t);
   r.scales = nominal_scales(s.nominal_vehicle, s.speed);
   r.dir = (fs::path(s.name) / plant / to_string(setting)).string();
@@ -168,9 +191,10 @@ RunSummary run_setting(const Shared& sh, const rider::Scenario& s, const runs::R
   if (aug && !aug->empty() && aug->front().augmentation.resistance_prior.on()) {
     // The prior acted (settings.cpp design_all, obs::prior_as_applied); the plant's own f_r per wheel [-]:
     // the realistic plant's tyre carcasses (the default RealisticSettings, as plant_inputs), else the
-    // scenario's vehicle, which the matched plant runs.
+    // vehicle the matched plant ran (plant_scenario).
     const obs::ResistancePrior& p = aug->front().augmentation.resistance_prior;
-    double f_f = s.nominal_vehicle.front_wheel.rolling_resistance, f_r = s.nominal_vehicle.rear_wheel.rolling_resistance;
+    const rider::Scenario ps = plant_scenario(*sh.opt, s);  // the vehicle the plant ran
+    double f_f = ps.vehicle.front_wheel.rolling_resistance, f_r = ps.vehicle.rear_wheel.rolling_resistance;
     if (job.plant == runs::PlantKind::realistic) {
       const sim::RealisticParams rp = runs::realistic_params_for(s);
       f_f = rp.front_tyre.rolling_resistance;
@@ -206,7 +230,7 @@ std::vector<RunSummary> run_job(Shared& sh, const Job& job, std::string& figure)
   const auto t0 = std::chrono::steady_clock::now();
   runs::RunOptions ro;
   ro.sensors = &sh.merged;
-  const runs::RunRecord rec = runs::run_plant(job.plant, s, ro);
+  const runs::RunRecord rec = runs::run_plant(job.plant, plant_scenario(*sh.opt, s), ro);
   const double t_plant = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (rec.samples.size() < 2)
     throw std::runtime_error("the plant run has fewer than 2 samples (" + rec.status.message + ")");
@@ -385,6 +409,7 @@ SuiteResult run_paper_suite(const SuiteOptions& opt, std::ostream* progress) {
 
   // --- everything is loaded and validated before anything runs or is written ---
   const std::vector<runs::PlantKind> plants = suite_plants(opt);
+  check_plant_rolling_resistance(opt, plants);
   load_scenarios(sh, find_input(opt.scenario_dir, "scenario directory"));
 #ifdef MOTO_HAVE_SIMBODY
   // The realistic plant's companion data of every scenario's vehicle (its [realistic] file),

@@ -74,6 +74,8 @@ nlohmann::json metrics_json(const RunSummary& s) {
   nlohmann::json inputs = nlohmann::json::object();  // which file each input of the run's observer was (InputFile)
   for (const InputFile& f : s.inputs) inputs[f.key] = {{"file", f.file}, {"fnv1a64", f.fnv1a64}};
   j["inputs"] = inputs;
+  if (s.plant_rolling_resistance)  // the plant's f_r override, the observers' model keeping the file's (SuiteOptions)
+    j["plant_rolling_resistance"] = *s.plant_rolling_resistance;
   if (s.resistance_prior.given)  // the observer's rolling-resistance prior, where it acted (docs/observer.md sec. 11.7)
     j["resistance_prior"] = {{"rolling_resistance", s.resistance_prior.value},
                              {"range", {s.resistance_prior.low, s.resistance_prior.high}},

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <iosfwd>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -73,6 +74,13 @@ struct SuiteOptions {
   bool figures = true;            ///< gnuplot PNGs (gnuplot must be installed)
   int jobs = 0;                   ///< parallel jobs (0: hardware threads)
   std::vector<Setting> settings = paper_settings();  ///< observer settings of every run, in this order
+  /// A model mismatch of the plant only (docs/paper_suite.md, "Reading B of the matched-plant must"):
+  /// when set, the jourdain and matched plants run the scenario's vehicle with this rolling-resistance
+  /// coefficient f_r [-] on both wheels (docs/model.md sec. 8.6) while every observer stays designed on
+  /// the vehicle file; metrics.json records it (`plant_rolling_resistance`). Allowed: 0..0.2 (the vehicle
+  /// file's range) and no realistic plant in `plants` (its tyres carry their own f_r); otherwise
+  /// std::invalid_argument naming the option.
+  std::optional<double> plant_rolling_resistance;
   Report report = Report::paper;
 };
 
@@ -150,6 +158,9 @@ struct RunSummary {
     double value = 0.0, low = 0.0, high = 0.0, plant_front = 0.0, plant_rear = 0.0;
     bool plant_outside() const { return plant_front < low || plant_front > high || plant_rear < low || plant_rear > high; }
   } resistance_prior;
+  /// The plant's rolling resistance f_r [-] on both wheels when SuiteOptions::plant_rolling_resistance
+  /// overrode the vehicle file's (the observers' model keeps the file's); empty otherwise.
+  std::optional<double> plant_rolling_resistance;
   /// the files this run's observer was built from (SettingSpec::inputs), then the run's scenario
   /// and vehicle file(s) (scenario_inputs)
   std::vector<InputFile> inputs;
