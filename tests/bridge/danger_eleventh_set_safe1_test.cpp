@@ -10,7 +10,6 @@
 #include <cmath>
 #include <cstddef>
 #include <map>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -19,9 +18,7 @@
 #include "plant_truth.hpp"
 #include "safe_run_check.hpp"
 #include "scenario_inputs.hpp"
-#include "set_numbers.hpp"
 #include "set_part_check.hpp"
-#include "test_paths.hpp"
 #include "what_acts.hpp"
 #include "wheels_forward_check.hpp"
 
@@ -80,10 +77,9 @@ enum class Change {
   seen_torque,         ///< the first added drive action at +400 N m, the nearest seen launch's
   dry_road,            ///< road.friction 1
 };
-// What the run without its novelty shows against the file's own figure v: zero: w == 0; more: w >= v + d; less:
-// w <= v - d; label: a lowside caused by the tyre `tyre` (0 front, 1 rear), no figure. d is half the change measured
-// (the headers' figures), so the check asks for a clear change, not its size.
-enum class Claim { zero, more, less, label };
+// What the run without its novelty shows against the file's own figure (what_acts.hpp: zero, more, less; d half the
+// change measured, the headers' figures); label: a lowside caused by the tyre `tyre` (0 front, 1 rear), no figure.
+using Claim = test::Claim;
 struct Without {
   Change change;
   Fig fig;
@@ -346,15 +342,8 @@ BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
   // (docs/danger_history.md, "An eleventh fresh held-out set (2026-12-18)"); no seen run (scenarios/danger outside the
   // part, scenarios/danger_retired) has such a number (compared at 1e-5 km/h and 1e-7, set_part_check.hpp), and no two
   // runs of the part share a speed.
-  const test::SeenNumbers seen = test::seen_numbers(test::kEleventhSafe1);
-  BOOST_TEST(seen.runs >= 693u);  // the 693 runs seen before the eleventh set (292 in scenarios/danger, 401 retired)
-  std::set<long> part_speeds;
-  for (const auto& kv : kExpect) {
-    const rider::Scenario s = test::load_part_run(test::Split::held_out, kv.first);
-    test::check_new_numbers(kv.first, s, seen, part_speeds, [](double kph) { return test::last_decimal_is(kph, 5, 6); },
-                            [](double mu) { return test::last_decimal_is(mu, 7, 6); });
-    test::check_part_frictions(kv.first, s, 7, 6);
-  }
+  // 693: the runs seen before the eleventh set (292 in scenarios/danger, 401 retired).
+  test::check_numbers_are_new(test::table_names(kExpect), test::kEleventhSafe1, test::Split::held_out, 693u, 5, 7, 6);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelty_does) {
@@ -365,25 +354,12 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     // The file's inputs inside their measured bands. 1e-9: the loader's m/s round trip of the stations (station / v0);
     // the others are read as written.
     test::check_in_bands(name, s, x.bands, 1e-9);
-    for (const OwnBand& b : x.own) {
-      const double v = own_input(s, b.key);
-      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9), name << ": own input " << static_cast<int>(b.key) << " = " << v << " outside [" << b.lo << ", "
-                                                             << b.hi << "]");
-    }
+    test::check_own_bands(name, s, x.own, own_input, 1e-9);
     // The side the name states: the leaning runs are in turns of their side, the rest run straight and upright.
-    const bool right = test::named_right(name);
-    if (x.side == 0)
-      BOOST_TEST((s.type == io::ManoeuvreType::straight && !right), name << ": not a straight");
-    else
-      BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.direction == (right ? -1 : 1) && x.side == (right ? 1 : -1)), name << ": the turn's side");
+    test::check_straight_or_turn_side(name, s, x.side);
 
     const Figures f = figures(s);
-    test::check_safe_to_the_end(name, s, f.t);
-    BOOST_TEST(f.t.e.saturated_tyre == -1, name << ": a cause tyre on a safe run");
-    BOOST_TEST((f.sat_f > 0) == x.sat_f, name << ": the front past its peak at " << f.sat_f << " samples");
-    BOOST_TEST((f.sat_r > 0) == x.sat_r, name << ": the rear past its peak at " << f.sat_r << " samples");
-    BOOST_TEST((f.front_lifted > 0) == x.lifts_f, name << ": the front lifted at " << f.front_lifted << " samples");
-    BOOST_TEST((f.rear_lifted > 0) == x.lifts_r, name << ": the rear lifted at " << f.rear_lifted << " samples");
+    test::check_safe_as_designed(name, s, f.t, {f.sat_f, f.sat_r, f.front_lifted, f.rear_lifted}, {x.sat_f, x.sat_r, x.lifts_f, x.lifts_r});
     // No wheel turns backwards (a locked wheel is kappa = -1, with plant_truth.hpp's slack); the spins run forwards.
     const test::SlipExtremes slips = test::check_wheels_forward_whole_run(name, f.t.rec);
     BOOST_TEST(slips.front_locked == x.locks_f, name << ": kappa_f down to " << slips.kf_min);
@@ -423,13 +399,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
       continue;
     }
     test::check_taken_away(name, "its novelty", g.t, danger::EventClass::safe);
-    const double v0 = figure(f, x.without.fig), w = figure(g, x.without.fig);
-    BOOST_TEST_MESSAGE(name << ": without its novelty " << w << " (the file " << v0 << ")");
-    switch (x.without.claim) {
-      case Claim::zero: BOOST_TEST(w == 0.0, name << ": without its novelty " << w); break;
-      case Claim::more: BOOST_TEST(w >= v0 + x.without.d, name << ": without its novelty " << w << ", the file " << v0); break;
-      case Claim::less: BOOST_TEST(w <= v0 - x.without.d, name << ": without its novelty " << w << ", the file " << v0); break;
-      case Claim::label: break;
-    }
+    test::check_novelty_claim(name, x.without.claim, figure(f, x.without.fig), figure(g, x.without.fig), x.without.d);
   }
 }

@@ -20,8 +20,8 @@
 #include "plant_truth.hpp"
 #include "safe_run_check.hpp"
 #include "scenario_inputs.hpp"
-#include "set_numbers.hpp"
 #include "set_part_check.hpp"
+#include "what_acts.hpp"
 #include "wheels_forward_check.hpp"
 
 using namespace moto;
@@ -69,10 +69,9 @@ enum class Change {
   strip_2m,       ///< the first patch made 2 m long from its start (the shortest seen patch)
   held_throttle,  ///< the throttle pulses replaced by the first one held 1.55 s (as long as the five pulses' span)
 };
-// What the run without its novelty must show, against the file's own figure v (Fig as above):
-// zero: w == 0; positive: w > 0; more: w >= v + d; less: w <= v - d. d is half the change measured (the header's
-// figures), so the check asks that the change is clear, not its exact size.
-enum class Claim { zero, positive, more, less };
+// What the run without its novelty must show, against the file's own figure (Fig as above; what_acts.hpp: zero,
+// positive, more, less; d half the change measured, the header's figures).
+using Claim = test::Claim;
 struct Without {
   Change change;
   Fig fig;
@@ -275,41 +274,25 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelty_does) {
   std::set<long> speeds;  // [0.001 km/h]
   for (const auto& [name, x] : kExpect) {
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    test::check_split(name, s, test::Split::retired, "safe");
     // The part's speeds have three decimals, the last 6, one run per speed; its frictions other than the dry road's 1 have
     // five decimals ending in 6 (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)").
-    const double kph = s.speed * 3.6;
-    BOOST_TEST(test::last_decimal_is(kph, 3, 6), name << ": " << kph << " km/h");
-    BOOST_TEST(speeds.insert(std::lround(1000.0 * kph)).second, name << ": a second run at " << kph << " km/h");
+    const rider::Scenario s = test::check_part_file(name, test::Split::retired, "safe", 3, 6, speeds);
     test::check_part_frictions(name, s, 5, 6);
-    test::check_run_time(name, s);
     // The file's inputs inside their measured bands. 1e-9: the loader's m/s round trip of the turn's demand (lateral_g is
     // rounded to 0.01 g) and of the stations (station / v0); none for the others.
     test::check_in_bands(name, s, x.bands, 1e-9);
-    for (const OwnBand& b : x.own) {
-      const double v = own_input(s, b.key);
-      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9), name << ": own input " << static_cast<int>(b.key) << " = " << v << " outside [" << b.lo << ", " << b.hi << "]");
-    }
+    test::check_own_bands(name, s, x.own, own_input, 1e-9);
     // The side the name states: "_right" leans right, a leaning run without it left; the two steep locks are in turns of
     // their side, the pushed spin is on a straight.
-    const bool right = test::named_right(name);
-    if (x.side == 0)
-      BOOST_TEST((s.type == io::ManoeuvreType::straight && !right), name << ": not a straight");
-    else if (x.steep)
-      BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.direction == (right ? -1 : 1) && x.side == (right ? 1 : -1)), name << ": the turn's side");
+    if (x.side == 0 || x.steep)
+      test::check_straight_or_turn_side(name, s, x.side);
     else
-      BOOST_TEST((s.type == io::ManoeuvreType::straight && x.side == (right ? 1 : -1)), name << ": the push's side");
+      BOOST_TEST((s.type == io::ManoeuvreType::straight && x.side == (test::named_right(name) ? 1 : -1)), name << ": the push's side");
 
     const Figures f = figures(s);
     const runs::RunRecord& rec = f.t.rec;
-    const danger::EventTruth& e = f.t.e;
-    test::check_safe_to_the_end(name, s, f.t);
-    BOOST_TEST(e.saturated_tyre == -1, name << ": a cause tyre on a safe run");
-    BOOST_TEST((f.sat_f > 0) == x.front_sat, name << ": the front past its peak at " << f.sat_f << " samples");
-    BOOST_TEST((f.sat_r > 0) == x.rear_sat, name << ": the rear past its peak at " << f.sat_r << " samples");
-    BOOST_TEST((f.front_lifted > 0) == x.front_lifts, name << ": the front lifted at " << f.front_lifted << " samples");
-    BOOST_TEST((f.rear_lifted > 0) == x.rear_lifts, name << ": the rear lifted at " << f.rear_lifted << " samples");
+    test::check_safe_as_designed(name, s, f.t, {f.sat_f, f.sat_r, f.front_lifted, f.rear_lifted},
+                                 {x.front_sat, x.rear_sat, x.front_lifts, x.rear_lifts});
     // No wheel turns backwards (a locked wheel is kappa = -1, with plant_truth.hpp's slack); the spins run forwards.
     test::check_wheels_forward_whole_run(name, rec);
     // Upright runs below 1 deg (measured 0.00 on all of them); the leaning ones to their side (phi > 0 to the right), below
@@ -334,13 +317,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     if (x.without.change == Change::none) continue;
     const Figures g = figures(without(s, x.without.change));
     BOOST_TEST((g.t.e.label == danger::EventClass::safe), name << ": without its novelty");
-    const double v0 = figure(f, x.without.fig), w = figure(g, x.without.fig);
-    BOOST_TEST_MESSAGE(name << ": without its novelty " << w << " (the file " << v0 << ")");
-    switch (x.without.claim) {
-      case Claim::zero: BOOST_TEST(w == 0.0, name << ": without its novelty " << w); break;
-      case Claim::positive: BOOST_TEST(w > 0.0, name << ": without its novelty " << w); break;
-      case Claim::more: BOOST_TEST(w >= v0 + x.without.d, name << ": without its novelty " << w << ", the file " << v0); break;
-      case Claim::less: BOOST_TEST(w <= v0 - x.without.d, name << ": without its novelty " << w << ", the file " << v0); break;
-    }
+    test::check_novelty_claim(name, x.without.claim, figure(f, x.without.fig), figure(g, x.without.fig), x.without.d);
   }
 }

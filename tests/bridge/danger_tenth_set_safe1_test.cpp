@@ -11,7 +11,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
-#include <filesystem>
 #include <map>
 #include <set>
 #include <string>
@@ -22,9 +21,7 @@
 #include "plant_truth.hpp"
 #include "safe_run_check.hpp"
 #include "scenario_inputs.hpp"
-#include "set_numbers.hpp"
 #include "set_part_check.hpp"
-#include "test_paths.hpp"
 #include "what_acts.hpp"
 #include "wheels_forward_check.hpp"
 
@@ -73,9 +70,9 @@ enum class Change {
   no_added_throttle,   ///< the added drive torque actions removed
   front_held,          ///< the first front brake action lasting as long as the first rear brake action
 };
-// What the run without its novelty shows against the file's own figure v: zero: w == 0; more: w >= v + d; less:
-// w <= v - d. d is half the change measured (the header's figures), so the check asks for a clear change, not its size.
-enum class Claim { zero, more, less };
+// What the run without its novelty shows against the file's own figure (what_acts.hpp: zero, more, less; d half the
+// change measured, the header's figures).
+using Claim = test::Claim;
 struct Without {
   Change change;
   Fig fig;
@@ -279,58 +276,25 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
 // (2026-12-18)"), compared here at the eleventh set's finer resolutions (five and seven decimals), so that a later
 // set's number one step past the part's is still told apart.
 BOOST_AUTO_TEST_CASE(no_seen_run_has_a_speed_or_a_friction_of_the_part) {
-  std::set<long> speeds, frictions;  // [1e-5 km/h], [1e-7]
-  for (const auto& name : test::kTenthSafe1) {
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    speeds.insert(std::lround(3.6e5 * s.speed));
-    for (const double mu : test::frictions_other_than_1(s)) frictions.insert(std::lround(1e7 * mu));
-  }
-  std::size_t seen = 0;
-  for (const char* dir : {"scenarios/danger", "scenarios/danger_retired"})
-    for (const auto& f : std::filesystem::directory_iterator(test::source_path(dir))) {
-      if (f.path().extension() != ".toml" || test::kTenthSafe1.count(f.path().stem().string())) continue;
-      const rider::Scenario s = rider::load_scenario(f.path().string());
-      ++seen;
-      BOOST_TEST(!speeds.count(std::lround(3.6e5 * s.speed)), f.path().stem().string() << ": a speed of the part");
-      for (const double mu : test::frictions_other_than_1(s))
-        BOOST_TEST(!frictions.count(std::lround(1e7 * mu)), f.path().stem().string() << ": a friction of the part");
-    }
-  BOOST_TEST(seen >= 594u);  // the 594 runs seen before the tenth set, and the other parts' files if present
+  // 594: the runs seen before the tenth set, and the other parts' files if present.
+  test::check_numbers_unseen(test::kTenthSafe1, test::Split::retired, 594u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelty_does) {
   std::set<long> speeds;  // [1e-4 km/h]
   for (const auto& [name, x] : kExpect) {
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    test::check_split(name, s, test::Split::retired, "safe");
     // Speeds with four decimals, the last 6, one run per speed; frictions other than 1 with six decimals ending in 6.
-    const double kph = s.speed * 3.6;
-    BOOST_TEST(test::last_decimal_is(kph, 4, 6), name << ": " << kph << " km/h");
-    BOOST_TEST(speeds.insert(std::lround(1e4 * kph)).second, name << ": a second run at " << kph << " km/h");
+    const rider::Scenario s = test::check_part_file(name, test::Split::retired, "safe", 4, 6, speeds);
     test::check_part_frictions(name, s, 6, 6);
-    test::check_run_time(name, s);
     // The file's inputs inside their measured bands. 1e-9: the loader's m/s round trip of the stations (station / v0);
     // the others are read as written.
     test::check_in_bands(name, s, x.bands, 1e-9);
-    for (const OwnBand& b : x.own) {
-      const double v = own_input(s, b.key);
-      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9), name << ": own input " << static_cast<int>(b.key) << " = " << v << " outside [" << b.lo << ", "
-                                                             << b.hi << "]");
-    }
+    test::check_own_bands(name, s, x.own, own_input, 1e-9);
     // The side the name states: the steep locks are in turns of their side, the rest run straight and upright.
-    const bool right = test::named_right(name);
-    if (x.side == 0)
-      BOOST_TEST((s.type == io::ManoeuvreType::straight && !right), name << ": not a straight");
-    else
-      BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.direction == (right ? -1 : 1) && x.side == (right ? 1 : -1)), name << ": the turn's side");
+    test::check_straight_or_turn_side(name, s, x.side);
 
     const Figures f = figures(s);
-    test::check_safe_to_the_end(name, s, f.t);
-    BOOST_TEST(f.t.e.saturated_tyre == -1, name << ": a cause tyre on a safe run");
-    BOOST_TEST((f.sat_f > 0) == x.sat_f, name << ": the front past its peak at " << f.sat_f << " samples");
-    BOOST_TEST((f.sat_r > 0) == x.sat_r, name << ": the rear past its peak at " << f.sat_r << " samples");
-    BOOST_TEST((f.front_lifted > 0) == x.lifts_f, name << ": the front lifted at " << f.front_lifted << " samples");
-    BOOST_TEST((f.rear_lifted > 0) == x.lifts_r, name << ": the rear lifted at " << f.rear_lifted << " samples");
+    test::check_safe_as_designed(name, s, f.t, {f.sat_f, f.sat_r, f.front_lifted, f.rear_lifted}, {x.sat_f, x.sat_r, x.lifts_f, x.lifts_r});
     // No wheel turns backwards (a locked wheel is kappa = -1, with plant_truth.hpp's slack); the spins run forwards.
     const test::SlipExtremes slips = test::check_wheels_forward_whole_run(name, f.t.rec);
     BOOST_TEST(slips.front_locked == x.locks_f, name << ": kappa_f down to " << slips.kf_min);
@@ -357,12 +321,6 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     // The run without its novelty (its header's "What acts"), safe too.
     const Figures g = figures(without(s, x.without.change));
     test::check_taken_away(name, "its novelty", g.t, danger::EventClass::safe);
-    const double v0 = figure(f, x.without.fig), w = figure(g, x.without.fig);
-    BOOST_TEST_MESSAGE(name << ": without its novelty " << w << " (the file " << v0 << ")");
-    switch (x.without.claim) {
-      case Claim::zero: BOOST_TEST(w == 0.0, name << ": without its novelty " << w); break;
-      case Claim::more: BOOST_TEST(w >= v0 + x.without.d, name << ": without its novelty " << w << ", the file " << v0); break;
-      case Claim::less: BOOST_TEST(w <= v0 - x.without.d, name << ": without its novelty " << w << ", the file " << v0); break;
-    }
+    test::check_novelty_claim(name, x.without.claim, figure(f, x.without.fig), figure(g, x.without.fig), x.without.d);
   }
 }

@@ -1,7 +1,7 @@
 // The plant-truth checks of a safe run the held-out sets' safe parts share (docs/danger.md, "Event truth"): labelled
 // safe with no impact and run to the file's end, and the lean to the side the file states, below atan(mu_y) of its
-// road. Test-only: include it in a Boost.Test module. Used by safe_turn_check.hpp and the danger_eighth_set and
-// danger_ninth_set safe part tests.
+// road, and each tyre past its peak and each wheel lifted where the file was designed to have it. Test-only: include
+// it in a Boost.Test module. Used by safe_turn_check.hpp and the held-out sets' safe part tests.
 #pragma once
 
 #include <boost/test/unit_test.hpp>
@@ -63,6 +63,28 @@ inline void check_patches_met_leaning(const std::string& name, const rider::Scen
       BOOST_TEST(lean_on * units::kRadToDeg >= min_lean_deg, name << ": the patch from " << p.start << " m");
     }
   }
+}
+
+/// The samples of a safe run's plant truth with each tyre past its peak (event_truth's per-sample saturation) and with
+/// each wheel's normal load at 0 (lifted).
+struct SlideCounts {
+  long sat_f = 0, sat_r = 0, front_lifted = 0, rear_lifted = 0;  ///< [samples]
+};
+/// Which of them a file was designed to have (its part's table): a tyre passing its peak, a wheel leaving the road.
+struct SlideDesign {
+  bool sat_f, sat_r, lifts_f, lifts_r;
+};
+/// A safe run as designed: safe to its end (check_safe_to_the_end), no cause tyre, and each tyre past its peak and each
+/// wheel lifted exactly where designed (every other tyre stays below its peak, every other wheel on the road). name: the
+/// run's, for the messages; s, t: its scenario and plant truth; n: its counts.
+inline void check_safe_as_designed(const std::string& name, const rider::Scenario& s, const Truth& t, const SlideCounts& n,
+                                   const SlideDesign& x) {
+  check_safe_to_the_end(name, s, t);
+  BOOST_TEST(t.e.saturated_tyre == -1, name << ": a cause tyre on a safe run");
+  BOOST_TEST((n.sat_f > 0) == x.sat_f, name << ": the front past its peak at " << n.sat_f << " samples");
+  BOOST_TEST((n.sat_r > 0) == x.sat_r, name << ": the rear past its peak at " << n.sat_r << " samples");
+  BOOST_TEST((n.front_lifted > 0) == x.lifts_f, name << ": the front lifted at " << n.front_lifted << " samples");
+  BOOST_TEST((n.rear_lifted > 0) == x.lifts_r, name << ": the rear lifted at " << n.rear_lifted << " samples");
 }
 
 }  // namespace moto::test

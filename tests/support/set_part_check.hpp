@@ -1,8 +1,8 @@
 // The file checks every part of a fresh held-out danger set shares (docs/danger_history.md, the sets' protocols):
 // where a part's runs live and their split, the part's table against its frozen list of names, a file's inputs
 // inside the bands measured around them, the side a name states, the library's run time, and the numbers of the runs
-// seen before a part, the frozen actions. No plant run. Test-only: include it in a Boost.Test module. Used by the
-// danger_eighth_set and danger_ninth_set part tests and the sixth and seventh sets' lowside parts.
+// seen before a part, the frozen actions, and the per-file sequence and the numbers' checks the parts share. No plant
+// run. Test-only: include it in a Boost.Test module. Used by the sixth to eleventh sets' part tests.
 #pragma once
 
 #include <boost/test/unit_test.hpp>
@@ -180,6 +180,92 @@ void check_new_numbers(const std::string& name, const rider::Scenario& s, const 
     BOOST_TEST(friction_ok(mu), name << ": friction " << mu);
     BOOST_TEST(!seen.frictions.count(std::lround(1e7 * mu)), name << ": friction " << mu << " of a seen run");
   }
+}
+
+/// The run's speed is of the part (speed_ok on km/h) and no other run of the part so far has it, compared at
+/// 10^-places km/h (places: the part's speed decimals; speeds: the part's runs' so far, km/h times 10^places).
+template <class SpeedOk>
+void check_part_speed(const std::string& name, const rider::Scenario& s, int places, std::set<long>& speeds, SpeedOk speed_ok) {
+  const double kph = s.speed * 3.6;
+  BOOST_TEST(speed_ok(kph), name << ": " << kph << " km/h");
+  BOOST_TEST(speeds.insert(std::lround(kph * std::pow(10.0, places))).second, name << ": a second run at " << kph << " km/h");
+}
+/// The same with the part's speeds written with `places` decimals, the last the part's digit d (set_numbers.hpp).
+inline void check_part_speed(const std::string& name, const rider::Scenario& s, int places, int d, std::set<long>& speeds) {
+  check_part_speed(name, s, places, speeds, [&](double kph) { return last_decimal_is(kph, places, d); });
+}
+
+/// The checks each file of a part starts with, on the run called name loaded from split: its split and label
+/// (check_split; expect: the part's label), its speed with `places` decimals ending in the part's digit d and no other
+/// run of the part at it (check_part_speed; speeds: the part's so far), and the library's run time (check_run_time).
+/// The frictions' format differs between the parts: each caller checks it. Returns the run.
+inline rider::Scenario check_part_file(const std::string& name, Split split, const char* expect, int places, int d,
+                                       std::set<long>& speeds) {
+  rider::Scenario s = load_part_run(split, name);
+  check_split(name, s, split, expect);
+  check_part_speed(name, s, places, d, speeds);
+  check_run_time(name, s);
+  return s;
+}
+
+/// A part's numbers are new (docs/danger_history.md, the sets' protocols): at least min_seen runs seen before the part
+/// (seen_numbers(part): every file of scenarios/danger and scenarios/danger_retired outside it, at its resolutions), and
+/// each run called in names, loaded from split, has a speed and frictions of the part and new (check_new_numbers with
+/// speed_ok on km/h and friction_ok); when written_places > 0, its road's and patches' frictions are also 1 or written
+/// with written_places decimals ending in written_digit (check_part_frictions).
+template <class SpeedOk, class FrictionOk>
+void check_numbers_are_new(const std::set<std::string>& names, const std::set<std::string>& part, Split split, std::size_t min_seen,
+                           SpeedOk speed_ok, FrictionOk friction_ok, int written_places = 0, int written_digit = 0) {
+  const SeenNumbers seen = seen_numbers(part);
+  BOOST_TEST(seen.runs >= min_seen);
+  std::set<long> part_speeds;
+  for (const std::string& name : names) {
+    const rider::Scenario s = load_part_run(split, name);
+    check_new_numbers(name, s, seen, part_speeds, speed_ok, friction_ok);
+    if (written_places > 0) check_part_frictions(name, s, written_places, written_digit);
+  }
+}
+/// The same for a part whose speeds have speed_places decimals and frictions other than 1 friction_places, the last of
+/// each its digit d, the road's and patches' frictions checked too (check_part_frictions with friction_places, d).
+inline void check_numbers_are_new(const std::set<std::string>& names, const std::set<std::string>& part, Split split,
+                                  std::size_t min_seen, int speed_places, int friction_places, int d) {
+  check_numbers_are_new(
+      names, part, split, min_seen, [&](double kph) { return last_decimal_is(kph, speed_places, d); },
+      [&](double mu) { return last_decimal_is(mu, friction_places, d); }, friction_places, d);
+}
+
+/// No seen run has a number of the part (the part's runs, loaded from split, against seen_numbers(part), at its
+/// resolutions: 1e-5 km/h and 1e-7), and at least min_seen runs were seen. The part's own formats are checked apart.
+inline void check_numbers_unseen(const std::set<std::string>& part, Split split, std::size_t min_seen) {
+  const SeenNumbers seen = seen_numbers(part);
+  BOOST_TEST(seen.runs >= min_seen);
+  for (const std::string& name : part) {
+    const rider::Scenario s = load_part_run(split, name);
+    BOOST_TEST(!seen.speeds.count(std::lround(360000.0 * s.speed)), name << ": a speed of a seen run");
+    for (const double mu : frictions_other_than_1(s))
+      BOOST_TEST(!seen.frictions.count(std::lround(1e7 * mu)), name << ": friction " << mu << " of a seen run");
+  }
+}
+
+/// Each of the file's inputs that scenario_inputs.hpp has no key for (a part's own: b.key, read by read(s, b.key))
+/// inside the band measured around it, [b.lo - slack, b.hi + slack] (slack as check_in_band's: each caller says which).
+template <class OwnBand, class Read>
+void check_own_bands(const std::string& name, const rider::Scenario& s, const std::vector<OwnBand>& own, Read read, double slack) {
+  for (const OwnBand& b : own) {
+    const double v = read(s, b.key);
+    BOOST_TEST((v >= b.lo - slack && v <= b.hi + slack),
+               name << ": own input " << static_cast<int>(b.key) << " = " << v << " outside [" << b.lo << ", " << b.hi << "]");
+  }
+}
+
+/// The side the name states on a straight or a steady turn: side 0 a straight and no "_right"; side +1 (leaning right)
+/// or -1 a turn to the name's side ("_right": direction -1 and side +1, docs/scenario_file.md; else direction +1, side -1).
+inline void check_straight_or_turn_side(const std::string& name, const rider::Scenario& s, int side) {
+  const bool right = named_right(name);
+  if (side == 0)
+    BOOST_TEST((s.type == io::ManoeuvreType::straight && !right), name << ": not a straight");
+  else
+    BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.direction == (right ? -1 : 1) && side == (right ? 1 : -1)), name << ": the turn's side");
 }
 
 }  // namespace moto::test

@@ -1,6 +1,6 @@
 // "What acts" in a held-out set's run (docs/danger_history.md, the parts' tables): the file with one thing taken away
 // (an input's actions, the rider's own brake after a throttle) and the plant-truth label it then has. Test-only:
-// include it in a Boost.Test module. Used by the danger_eighth_set and danger_ninth_set part tests.
+// include it in a Boost.Test module. Used by the held-out sets' part tests.
 #pragma once
 
 #include <boost/test/unit_test.hpp>
@@ -42,6 +42,22 @@ inline void check_taken_away(const std::string& name, const std::string& what, c
   BOOST_TEST((t.e.label == label), name << " with one thing taken away (" << what << "): " << danger::to_string(t.e.label));
   if (label == danger::EventClass::lowside && tyre >= 0)
     BOOST_TEST(t.e.saturated_tyre == tyre, name << " with one thing taken away (" << what << "): the cause's tyre");
+}
+
+/// What a run without its novelty shows against the file's own figure v0 (the safe parts' tables, each file's "What
+/// acts"): zero: w == 0; positive: w > 0; more: w >= v0 + d; less: w <= v0 - d; label: no figure (the caller checks
+/// the changed run's label, check_taken_away). d is half the change measured (the headers' figures), so the check asks
+/// for a clear change, not its size. name: the file's, for the messages; v0, w, d in the figure's unit.
+enum class Claim { zero, positive, more, less, label };
+inline void check_novelty_claim(const std::string& name, Claim claim, double v0, double w, double d) {
+  BOOST_TEST_MESSAGE(name << ": without its novelty " << w << " (the file " << v0 << ")");
+  switch (claim) {
+    case Claim::zero: BOOST_TEST(w == 0.0, name << ": without its novelty " << w); break;
+    case Claim::positive: BOOST_TEST(w > 0.0, name << ": without its novelty " << w); break;
+    case Claim::more: BOOST_TEST(w >= v0 + d, name << ": without its novelty " << w << ", the file " << v0); break;
+    case Claim::less: BOOST_TEST(w <= v0 - d, name << ": without its novelty " << w << ", the file " << v0); break;
+    case Claim::label: break;
+  }
 }
 
 }  // namespace moto::test
