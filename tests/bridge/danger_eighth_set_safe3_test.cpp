@@ -152,13 +152,8 @@ BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
   // (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)", "Protocol"), and no two runs of the part
   // share a speed.
   // km/h times 1000, friction times 1e5, of every file outside the part (tests/support/set_part_check.hpp)
-  const test::SeenNumbers seen = test::seen_numbers(test::kEighthSafe3);
-  BOOST_TEST(seen.runs >= 396u);  // the 396 runs seen (294 in scenarios/danger, 102 retired) at least
-  std::set<long> part_speeds;
-  for (const Run& r : kRuns) {
-    test::check_new_numbers(r.name, test::load_part_run(test::Split::retired, r.name), seen, part_speeds, speed_format,
-                            friction_format);
-  }
+  // 396: the runs seen (294 in scenarios/danger, 102 retired) at least.
+  test::check_numbers_are_new(test::table_names(kRuns), test::kEighthSafe3, test::Split::retired, 396u, speed_format, friction_format);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_and_safe_on_the_plant) {

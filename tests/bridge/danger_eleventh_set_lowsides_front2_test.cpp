@@ -171,16 +171,9 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
 BOOST_AUTO_TEST_CASE(the_part_numbers_are_its_own_and_new) {
   // Speeds with five decimals and frictions other than 1 with seven, the last the part's digit 5 (no seen run has a
   // fifth speed decimal or a seventh friction one), and none of them a seen run's or another run's of the part.
-  const test::SeenNumbers seen = test::seen_numbers(test::kEleventhLowsidesFront2);
-  BOOST_TEST(seen.runs >= 693u);  // the 693 runs seen (292 in scenarios/danger, 401 retired) at least
-  std::set<long> part_speeds;
-  for (const Row& x : kRows) {
-    const rider::Scenario s = load(x.name);
-    test::check_new_numbers(x.name, s, seen, part_speeds,
-                            [](double kph) { return test::last_decimal_is(kph, kSpeedPlaces, kDigit); },
-                            [](double mu) { return test::last_decimal_is(mu, kFrictionPlaces, kDigit); });
-    test::check_part_frictions(x.name, s, kFrictionPlaces, kDigit);
-  }
+  // 693: the runs seen (292 in scenarios/danger, 401 retired) at least.
+  test::check_numbers_are_new(test::table_names(kRows), test::kEleventhLowsidesFront2, test::Split::held_out, 693u, kSpeedPlaces,
+                              kFrictionPlaces, kDigit);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {

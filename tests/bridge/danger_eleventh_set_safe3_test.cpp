@@ -157,15 +157,8 @@ BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
   // Every speed of the part has five decimals ending in 8 and every friction other than 1 seven ending in 8 (docs/
   // danger_history.md, "An eleventh fresh held-out set (2026-12-18)"); no seen run has such a number (checked at 1e-5
   // km/h and 1e-7 against every file outside the part, set_part_check.hpp), and no two runs of the part share a speed.
-  const test::SeenNumbers seen = test::seen_numbers(test::kEleventhSafe3);
-  BOOST_TEST(seen.runs >= 693u);  // the 693 runs seen (292 in scenarios/danger, 401 retired) at least
-  std::set<long> part_speeds;
-  for (const Run& r : kRuns) {
-    const rider::Scenario s = load(r.name);
-    test::check_new_numbers(r.name, s, seen, part_speeds, [](double kph) { return test::last_decimal_is(kph, 5, 8); },
-                            [](double mu) { return test::last_decimal_is(mu, 7, 8); });
-    test::check_part_frictions(r.name, s, 7, 8);
-  }
+  // 693: the runs seen (292 in scenarios/danger, 401 retired) at least.
+  test::check_numbers_are_new(test::table_names(kRuns), test::kEleventhSafe3, test::Split::held_out, 693u, 5, 7, 8);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_near_a_limit_and_its_novelty_acts) {

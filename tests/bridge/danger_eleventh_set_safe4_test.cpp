@@ -191,17 +191,11 @@ BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
   test::check_part_list(test::table_names(kRuns), test::kEleventhSafe4, 6u);
   // No seen run has such a number (their speeds have four decimals at most, their frictions six; checked at 1e-5 km/h
   // and 1e-7 against every file outside the part), and no two runs of the part share a speed.
-  const test::SeenNumbers seen = test::seen_numbers(test::kEleventhSafe4);
-  BOOST_TEST(seen.runs >= 693u);  // the 693 runs seen (292 in scenarios/danger, 401 retired) at least
-  std::set<long> part_speeds;
-  for (const Run& r : kRuns) {
-    const rider::Scenario s = load(r.name);
-    test::check_new_numbers(
-        r.name, s, seen, part_speeds,
-        [](double kph) { return test::last_decimal_is(kph, 5, 8) && second_last_decimal_is_0(kph, 5); },
-        [](double mu) { return test::last_decimal_is(mu, 7, 8) && second_last_decimal_is_0(mu, 7); });
-    test::check_part_frictions(r.name, s, 7, 8);
-  }
+  // 693: the runs seen (292 in scenarios/danger, 401 retired) at least.
+  test::check_numbers_are_new(
+      test::table_names(kRuns), test::kEleventhSafe4, test::Split::held_out, 693u,
+      [](double kph) { return test::last_decimal_is(kph, 5, 8) && second_last_decimal_is_0(kph, 5); },
+      [](double mu) { return test::last_decimal_is(mu, 7, 8) && second_last_decimal_is_0(mu, 7); }, 7, 8);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_and_its_actions_act_at_the_reversal) {

@@ -197,13 +197,10 @@ BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
   // danger_history.md, "A ninth fresh held-out set (2026-12-18)"); no seen run has such a number (checked here against
   // every file outside the part), and no two runs of the part share a speed.
   // km/h times 1000, friction times 1e5, of every file outside the part (tests/support/set_part_check.hpp)
-  const test::SeenNumbers seen = test::seen_numbers(test::kNinthSafe3);
-  BOOST_TEST(seen.runs >= 493u);  // the 493 runs seen (290 in scenarios/danger, 203 retired) at least
-  std::set<long> part_speeds;
-  for (const Run& r : kRuns) {
-    test::check_new_numbers(r.name, load(r.name), seen, part_speeds, [](double kph) { return test::last_decimal_is(kph, 3, 8); },
-                            [](double mu) { return test::last_decimal_is(mu, 5, 8); });
-  }
+  // 493: the runs seen (290 in scenarios/danger, 203 retired) at least.
+  test::check_numbers_are_new(
+      test::table_names(kRuns), test::kNinthSafe3, test::Split::retired, 493u, [](double kph) { return test::last_decimal_is(kph, 3, 8); },
+      [](double mu) { return test::last_decimal_is(mu, 5, 8); });
 }
 
 BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_and_its_novelty_acts) {

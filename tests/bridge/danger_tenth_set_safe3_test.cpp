@@ -218,15 +218,8 @@ BOOST_AUTO_TEST_CASE(the_table_is_the_part_and_its_numbers_are_new) {
   // danger_history.md, "A tenth fresh held-out set (2026-12-18)"); no seen run has such a number (its speeds have three
   // decimals at most, its frictions five; checked here at those resolutions against every file outside the part, so a
   // seen value that rounds to the part's fails), and no two runs of the part share a speed.
-  const test::SeenNumbers seen = test::seen_numbers(test::kTenthSafe3);
-  BOOST_TEST(seen.runs >= 594u);  // the 594 runs seen (294 in scenarios/danger, 300 retired) at least
-  std::set<long> part_speeds;
-  for (const Run& r : kRuns) {
-    const rider::Scenario s = load(r.name);
-    test::check_new_numbers(r.name, s, seen, part_speeds, [](double kph) { return test::last_decimal_is(kph, 4, 8); },
-                            [](double mu) { return test::last_decimal_is(mu, 6, 8); });
-    test::check_part_frictions(r.name, s, 6, 8);
-  }
+  // 594: the runs seen (294 in scenarios/danger, 300 retired) at least.
+  test::check_numbers_are_new(test::table_names(kRuns), test::kTenthSafe3, test::Split::retired, 594u, 4, 6, 8);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_is_as_frozen_safe_on_the_plant_and_its_novelty_acts) {
