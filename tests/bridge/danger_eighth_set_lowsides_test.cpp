@@ -96,14 +96,10 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;
   int right = 0;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    test::check_split(name, s, test::Split::retired, "lowside");
     // The part's speeds have two decimals, the last one 1 and the first one not 0 (docs/danger_history.md, "An eighth
     // fresh held-out set (2026-12-17)": the part's digit; no run seen before this set has a second decimal).
-    const double kph = s.speed * 3.6;
-    BOOST_TEST(test::eighth_set_speed(kph, 1), name << ": " << kph << " km/h");
-    BOOST_TEST(speeds.insert(std::lround(kph * 100.0)).second, name << ": a second run at " << kph << " km/h");
-    test::check_run_time(name, s);
+    const rider::Scenario s =
+        test::check_part_file(name, test::Split::retired, "lowside", 2, speeds, [](double kph) { return test::eighth_set_speed(kph, 1); });
     test::check_in_band(name, s, {x.key, x.lo, x.hi});
 
     const test::Truth truth = test::plant_truth(s);

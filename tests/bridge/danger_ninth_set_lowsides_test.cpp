@@ -112,16 +112,11 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;
   int right = 0;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    test::check_split(name, s, test::Split::retired, "lowside");
     // The part's numbers (docs/danger_history.md, the ninth set's protocol): speeds with three decimals ending in 1,
     // one run per speed; frictions other than the dry road's 1 with five decimals ending in 1.
-    const double kph = s.speed * 3.6;
-    BOOST_TEST(test::last_decimal_is(kph, 3, 1), name << ": " << kph << " km/h");
-    BOOST_TEST(speeds.insert(std::lround(kph * 1000.0)).second, name << ": a second run at " << kph << " km/h");
+    const rider::Scenario s = test::check_part_file(name, test::Split::retired, "lowside", 3, 1, speeds);
     if (s.road.friction != 1.0) BOOST_TEST(test::last_decimal_is(s.road.friction, 5, 1), name << ": road " << s.road.friction);
     for (const auto& p : s.road.patches) BOOST_TEST(test::last_decimal_is(p.friction, 5, 1), name << ": patch " << p.friction);
-    test::check_run_time(name, s);
     test::check_in_band(name, s, {x.key, x.lo, x.hi});
 
     const test::Truth truth = test::plant_truth(s);

@@ -111,15 +111,13 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
-  std::set<double> speeds;
+  std::set<long> speeds;  // [0.1 km/h]
   int right = 0;
   for (const auto& [name, x] : kRuns) {
     const rider::Scenario s = test::load_part_run(test::Split::retired, name);
     test::check_split(name, s, test::Split::retired, "lowside");
     // The speed: ends in .1 km/h, one run per speed.
-    const double kph = s.speed * 3.6;
-    BOOST_TEST(in_speed_list(kph), name << ": " << kph << " km/h does not end in .1");
-    BOOST_TEST(speeds.insert(std::round(kph * 10.0)).second, name << ": a second run at " << kph << " km/h");
+    test::check_part_speed(name, s, 1, speeds, in_speed_list);
     // Cheap: a dangerous run needs its lead-in and its event (the impacts come at 1.9..5.4 s); at most 7 s.
     BOOST_TEST(s.duration <= 7.0, name);
     test::check_in_band(name, s, {x.key, x.lo, x.hi});

@@ -65,16 +65,11 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;
   int right = 0;
   for (const Row& x : kRuns) {
-    const rider::Scenario s = test::load_part_run(test::Split::retired, x.name);
-    test::check_split(x.name, s, test::Split::retired, "lowside");
     // The part's numbers (docs/danger_history.md, the tenth set's protocol): speeds with four decimals ending in 5 and
     // frictions other than 1 with six ending in 5. No seen run has a fourth speed decimal or a sixth friction one, and
     // no other part of the set has the digit 5, so these numbers are new by their digits alone.
-    const double kph = 3.6 * s.speed;
-    BOOST_TEST(test::last_decimal_is(kph, 4, 5), x.name << ": " << kph << " km/h");
-    BOOST_TEST(speeds.insert(std::lround(kph * 1e4)).second, x.name << ": a second run at " << kph << " km/h");
+    const rider::Scenario s = test::check_part_file(x.name, test::Split::retired, "lowside", 4, 5, speeds);
     test::check_part_frictions(x.name, s, 6, 5);
-    test::check_run_time(x.name, s);
     test::check_in_bands(x.name, s, x.bands);
     BOOST_TEST((s.road.transition >= x.transition_lo && s.road.transition <= x.transition_hi),
                x.name << ": transition " << s.road.transition << " m outside its measured band");

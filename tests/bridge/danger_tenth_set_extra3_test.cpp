@@ -78,15 +78,10 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   std::set<long> speeds;
   for (const Expected& x : kRuns) {
     const std::string& name = x.name;
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    test::check_split(name, s, test::Split::retired, "lowside");
     // The part's numbers (the tenth set's protocol): speeds with four decimals ending in 7, one run per speed;
     // frictions other than the dry road's 1 with six decimals ending in 7.
-    const double kph = s.speed * 3.6;
-    BOOST_TEST(test::last_decimal_is(kph, 4, 7), name << ": " << kph << " km/h");
-    BOOST_TEST(speeds.insert(std::lround(kph * 10000.0)).second, name << ": a second run at " << kph << " km/h");
+    const rider::Scenario s = test::check_part_file(name, test::Split::retired, "lowside", 4, 7, speeds);
     test::check_part_frictions(name, s, 6, 7);
-    test::check_run_time(name, s);
     BOOST_TEST(test::named_right(name) == (x.side > 0), name);
     test::check_in_band(name, s, {x.key, x.lo, x.hi});
 

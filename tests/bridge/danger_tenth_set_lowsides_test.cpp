@@ -177,15 +177,10 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   int right = 0;
   for (const Row& x : kRows) {
     const std::string name = x.name;
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    test::check_split(name, s, test::Split::retired, "lowside");
     // The part's numbers (the tenth set's protocol): speeds with four decimals ending in 1, one run per speed;
     // frictions other than the dry road's 1 with six decimals ending in 1.
-    const double kph = 3.6 * s.speed;
-    BOOST_TEST(test::last_decimal_is(kph, 4, 1), name << ": " << kph << " km/h");
-    BOOST_TEST(speeds.insert(std::lround(kph * 1e4)).second, name << ": a second run at " << kph << " km/h");
+    const rider::Scenario s = test::check_part_file(name, test::Split::retired, "lowside", 4, 1, speeds);
     test::check_part_frictions(name, s, 6, 1);
-    test::check_run_time(name, s);
     test::check_in_band(name, s, {x.key, x.lo, x.hi});
     BOOST_TEST(test::named_right(name) == (x.side > 0), name << ": the name's side");
 

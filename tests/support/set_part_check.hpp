@@ -207,6 +207,16 @@ inline rider::Scenario check_part_file(const std::string& name, Split split, con
   check_run_time(name, s);
   return s;
 }
+/// The same with the part's speed format speed_ok on km/h (e.g. eighth_set_speed), compared at 10^-places km/h.
+template <class SpeedOk>
+rider::Scenario check_part_file(const std::string& name, Split split, const char* expect, int places, std::set<long>& speeds,
+                                SpeedOk speed_ok) {
+  rider::Scenario s = load_part_run(split, name);
+  check_split(name, s, split, expect);
+  check_part_speed(name, s, places, speeds, speed_ok);
+  check_run_time(name, s);
+  return s;
+}
 
 /// A part's numbers are new (docs/danger_history.md, the sets' protocols): at least min_seen runs seen before the part
 /// (seen_numbers(part): every file of scenarios/danger and scenarios/danger_retired outside it, at its resolutions), and
