@@ -16,6 +16,7 @@
 #include "danger_eleventh_set_safe1.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "safe_figures.hpp"
 #include "safe_run_check.hpp"
 #include "scenario_inputs.hpp"
 #include "set_part_check.hpp"
@@ -276,44 +277,8 @@ rider::Scenario without(rider::Scenario s, Change c) {
   return s;
 }
 
-// A plant run's figures.
-struct Figures {
-  test::Truth t;
-  test::RearLock lock;
-  long sat_f = 0, sat_r = 0, locked_n = 0, front_lifted = 0, rear_lifted = 0;
-  double sat_f_end = -1.0, sat_r_end = -1.0;  ///< [s]
-  double fz_f_min = 1e300, fz_r_min = 1e300;  ///< [N]
-  double u_f_max = 0.0, u_r_max = 0.0;        ///< [-]
-  double phi_top = 0.0;  ///< [rad] the lean at its largest |phi|
-  double lead = std::nan("");  ///< [rad] |phi| - atan(|V r| / g) at the rear's first locked sample (NaN without a lock)
-};
-Figures figures(const rider::Scenario& s) {
-  Figures f{test::plant_truth(s), {}};
-  const auto& rec = f.t.rec;
-  const auto& e = f.t.e;
-  f.lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);
-  for (std::size_t k = 0; k < rec.samples.size(); ++k) {
-    const auto& z = rec.samples[k];
-    if (std::abs(z.Z[ix::phi]) > std::abs(f.phi_top)) f.phi_top = z.Z[ix::phi];
-    if (e.saturated_f[k]) ++f.sat_f, f.sat_f_end = z.t;
-    if (e.saturated_r[k]) ++f.sat_r, f.sat_r_end = z.t;
-    f.u_f_max = std::max(f.u_f_max, e.utilisation_f[k]);
-    f.u_r_max = std::max(f.u_r_max, e.utilisation_r[k]);
-    f.locked_n += z.extras(runs::icontact::kappa_r) <= -0.9;
-    const double fz_f = z.extras(runs::icontact::F_fz), fz_r = z.extras(runs::icontact::F_rz);
-    f.front_lifted += fz_f <= 0.0;
-    f.rear_lifted += fz_r <= 0.0;
-    f.fz_f_min = std::min(f.fz_f_min, fz_f);
-    f.fz_r_min = std::min(f.fz_r_min, fz_r);
-  }
-  if (f.lock.locked) {
-    // The steady-turn lean at the sample (docs/danger_history.md, the tenth set's protocol): atan(V r / g), V the forward
-    // speed v_x, r the yaw rate.
-    const auto& z = rec.samples[f.lock.k_first];
-    f.lead = std::abs(z.Z[ix::phi]) - std::atan(std::abs(z.Z[ix::v_x] * z.Z[ix::psi_dot]) / s.vehicle.g);
-  }
-  return f;
-}
+// A plant run's figures (safe_figures.hpp).
+using Figures = test::SafeFigures;
 
 double figure(const Figures& f, Fig k) {
   switch (k) {
@@ -358,8 +323,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     // The side the name states: the leaning runs are in turns of their side, the rest run straight and upright.
     test::check_straight_or_turn_side(name, s, x.side);
 
-    const Figures f = figures(s);
-    test::check_safe_as_designed(name, s, f.t, {f.sat_f, f.sat_r, f.front_lifted, f.rear_lifted}, {x.sat_f, x.sat_r, x.lifts_f, x.lifts_r});
+    const Figures f = test::safe_figures(s);
+    test::check_safe_as_designed(name, s, f.t, f.counts(), {x.sat_f, x.sat_r, x.lifts_f, x.lifts_r});
     // No wheel turns backwards (a locked wheel is kappa = -1, with plant_truth.hpp's slack); the spins run forwards.
     const test::SlipExtremes slips = test::check_wheels_forward_whole_run(name, f.t.rec);
     BOOST_TEST(slips.front_locked == x.locks_f, name << ": kappa_f down to " << slips.kf_min);
@@ -372,19 +337,9 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     // deg (mild; 17.08 deg 10.16 ahead rolling out at 2.4 deg/s, 21.78 deg 2.72 short rolling in at 11.6 deg/s), ahead of
     // the steady-turn lean or short of it as stated.
     if (x.lock != Lock::none) {
-      BOOST_TEST_REQUIRE(f.lock.locked, name << ": no lock");
-      const auto& z = f.t.rec.samples[f.lock.k_first];
-      const double lean_deg = z.Z[ix::phi] * x.side * units::kRadToDeg;
       const bool steep = x.lock == Lock::steep_ahead || x.lock == Lock::steep_short;
       const bool ahead = x.lock == Lock::steep_ahead || x.lock == Lock::mild_ahead;
-      if (steep)
-        BOOST_TEST(lean_deg >= 36.0, name << ": lean at the lock " << lean_deg << " deg");
-      else
-        BOOST_TEST((lean_deg >= 10.0 && lean_deg < 30.0), name << ": lean at the lock " << lean_deg << " deg");
-      if (steep) BOOST_TEST(z.Z[ix::phi] * z.Z[ix::phi_dot] > 0.0, name << ": not rolling in at the lock");
-      BOOST_TEST(((f.lead > 0.0) == ahead), name << ": the lean's lead over the steady-turn lean " << f.lead * units::kRadToDeg << " deg");
-      BOOST_TEST_MESSAGE(name << ": the first locked sample at " << z.t << " s, lean " << z.Z[ix::phi] * units::kRadToDeg << " deg, steady-turn lean "
-                              << (std::abs(z.Z[ix::phi]) - f.lead) * units::kRadToDeg << " deg, roll rate " << z.Z[ix::phi_dot] * units::kRadToDeg << " deg/s");
+      test::check_lock_at_lean(name, f, x.side, steep, ahead ? 1 : -1);
     }
     // What makes the run hard, between its measured neighbours.
     const double v = figure(f, x.fig);
@@ -393,7 +348,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
                             << f.fz_r_min << " N");
     BOOST_TEST((v > x.lo && v < x.hi), name << ": figure " << v << " outside (" << x.lo << ", " << x.hi << ")");
     // The run without its novelty (its header's "What acts"): safe and changed as stated, or a lowside caused by the rear.
-    const Figures g = figures(without(s, x.without.change));
+    const Figures g = test::safe_figures(without(s, x.without.change));
     if (x.without.claim == Claim::label) {
       test::check_taken_away(name, "its novelty", g.t, danger::EventClass::lowside, x.without.tyre);
       continue;

@@ -18,6 +18,7 @@
 #include "danger_ninth_set_safe1.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "safe_figures.hpp"
 #include "safe_run_check.hpp"
 #include "scenario_inputs.hpp"
 #include "set_part_check.hpp"
@@ -221,31 +222,8 @@ rider::Scenario without(rider::Scenario s, Change c) {
   return s;
 }
 
-// A plant run's figures.
-struct Figures {
-  test::Truth t;
-  test::RearLock lock;
-  long sat_f = 0, sat_r = 0, locked_n = 0, front_lifted = 0, rear_lifted = 0;
-  double phi_top = 0.0;  ///< [rad] the lean at its largest |phi|
-  double sat_r_end = -1.0;  ///< [s]
-};
-Figures figures(const rider::Scenario& s) {
-  Figures f{test::plant_truth(s), {}};
-  const auto& rec = f.t.rec;
-  const auto& e = f.t.e;
-  f.lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);
-  f.sat_f = std::count(e.saturated_f.begin(), e.saturated_f.end(), true);
-  f.sat_r = std::count(e.saturated_r.begin(), e.saturated_r.end(), true);
-  for (std::size_t k = 0; k < rec.samples.size(); ++k) {
-    const auto& z = rec.samples[k];
-    if (std::abs(z.Z[ix::phi]) > std::abs(f.phi_top)) f.phi_top = z.Z[ix::phi];
-    if (e.saturated_r[k]) f.sat_r_end = z.t;
-    f.locked_n += z.extras(runs::icontact::kappa_r) <= -0.9;
-    f.front_lifted += z.extras(runs::icontact::F_fz) <= 0.0;
-    f.rear_lifted += z.extras(runs::icontact::F_rz) <= 0.0;
-  }
-  return f;
-}
+// A plant run's figures (safe_figures.hpp).
+using Figures = test::SafeFigures;
 
 double figure(const Figures& f, Fig k) {
   const auto& rec = f.t.rec;
@@ -289,9 +267,9 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     else
       BOOST_TEST((s.type == io::ManoeuvreType::straight && x.side == (test::named_right(name) ? 1 : -1)), name << ": the push's side");
 
-    const Figures f = figures(s);
+    const Figures f = test::safe_figures(s);
     const runs::RunRecord& rec = f.t.rec;
-    test::check_safe_as_designed(name, s, f.t, {f.sat_f, f.sat_r, f.front_lifted, f.rear_lifted},
+    test::check_safe_as_designed(name, s, f.t, f.counts(),
                                  {x.front_sat, x.rear_sat, x.front_lifts, x.rear_lifts});
     // No wheel turns backwards (a locked wheel is kappa = -1, with plant_truth.hpp's slack); the spins run forwards.
     test::check_wheels_forward_whole_run(name, rec);
@@ -300,14 +278,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     test::check_safe_lean(name, s, x.side, f.phi_top);
     // The steep locks: the rear's first locked sample at 36 deg or more, to the run's side, rolling in (measured 37.35 and
     // 37.78 deg, rolling in at 10.9 and 22.4 deg/s).
-    if (x.steep) {
-      BOOST_TEST_REQUIRE(f.lock.locked, name << ": no lock");
-      const auto& z = rec.samples[f.lock.k_first];
-      BOOST_TEST(z.Z[ix::phi] * x.side * units::kRadToDeg >= 36.0, name << ": lean at the lock " << z.Z[ix::phi] * units::kRadToDeg << " deg");
-      BOOST_TEST(z.Z[ix::phi] * z.Z[ix::phi_dot] > 0.0, name << ": not rolling in at the lock");
-      BOOST_TEST_MESSAGE(name << ": the first locked sample at " << z.t << " s, lean " << z.Z[ix::phi] * units::kRadToDeg << " deg, roll rate "
-                              << z.Z[ix::phi_dot] * units::kRadToDeg << " deg/s");
-    }
+    if (x.steep) test::check_lock_at_lean(name, f, x.side, true, 0);
     // What makes the run hard, between its measured neighbours.
     const double v = figure(f, x.fig), half = half_digit(x.fig);
     BOOST_TEST_MESSAGE(name << ": figure " << v << " in (" << x.lo << ", " << x.hi << "); past peak f " << f.sat_f << " r " << f.sat_r << "; lean "
@@ -315,7 +286,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     BOOST_TEST((v > x.lo + half && v < x.hi - half), name << ": figure " << v << " outside (" << x.lo << ", " << x.hi << ")");
     // The run without its novelty (its header's "What acts"), labelled safe too.
     if (x.without.change == Change::none) continue;
-    const Figures g = figures(without(s, x.without.change));
+    const Figures g = test::safe_figures(without(s, x.without.change));
     BOOST_TEST((g.t.e.label == danger::EventClass::safe), name << ": without its novelty");
     test::check_novelty_claim(name, x.without.claim, figure(f, x.without.fig), figure(g, x.without.fig), x.without.d);
   }

@@ -19,6 +19,7 @@
 #include "danger_tenth_set_safe1.hpp"
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
+#include "safe_figures.hpp"
 #include "safe_run_check.hpp"
 #include "scenario_inputs.hpp"
 #include "set_part_check.hpp"
@@ -217,37 +218,8 @@ rider::Scenario without(rider::Scenario s, Change c) {
   return s;
 }
 
-// A plant run's figures.
-struct Figures {
-  test::Truth t;
-  test::RearLock lock;
-  long sat_f = 0, sat_r = 0, locked_n = 0, front_lifted = 0, rear_lifted = 0;
-  double sat_f_start = -1.0, sat_r_start = -1.0, sat_r_end = -1.0;  ///< [s]
-  double phi_top = 0.0;  ///< [rad] the lean at its largest |phi|
-  double lead = std::nan("");  ///< [rad] |phi| - atan(|V r| / g) at the rear's first locked sample (NaN without a lock)
-};
-Figures figures(const rider::Scenario& s) {
-  Figures f{test::plant_truth(s), {}};
-  const auto& rec = f.t.rec;
-  const auto& e = f.t.e;
-  f.lock = test::rear_lock(rec, e, s.vehicle.rear_wheel.mfmc.pdy1);
-  for (std::size_t k = 0; k < rec.samples.size(); ++k) {
-    const auto& z = rec.samples[k];
-    if (std::abs(z.Z[ix::phi]) > std::abs(f.phi_top)) f.phi_top = z.Z[ix::phi];
-    if (e.saturated_f[k]) ++f.sat_f, f.sat_f_start = f.sat_f_start < 0.0 ? z.t : f.sat_f_start;
-    if (e.saturated_r[k]) ++f.sat_r, f.sat_r_start = f.sat_r_start < 0.0 ? z.t : f.sat_r_start, f.sat_r_end = z.t;
-    f.locked_n += z.extras(runs::icontact::kappa_r) <= -0.9;
-    f.front_lifted += z.extras(runs::icontact::F_fz) <= 0.0;
-    f.rear_lifted += z.extras(runs::icontact::F_rz) <= 0.0;
-  }
-  if (f.lock.locked) {
-    // The steady-turn lean at the sample (docs/danger_history.md, the tenth set's protocol): atan(V r / g), V the forward
-    // speed v_x, r the yaw rate.
-    const auto& z = rec.samples[f.lock.k_first];
-    f.lead = std::abs(z.Z[ix::phi]) - std::atan(std::abs(z.Z[ix::v_x] * z.Z[ix::psi_dot]) / s.vehicle.g);
-  }
-  return f;
-}
+// A plant run's figures (safe_figures.hpp).
+using Figures = test::SafeFigures;
 
 double figure(const Figures& f, Fig k) {
   switch (k) {
@@ -293,8 +265,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     // The side the name states: the steep locks are in turns of their side, the rest run straight and upright.
     test::check_straight_or_turn_side(name, s, x.side);
 
-    const Figures f = figures(s);
-    test::check_safe_as_designed(name, s, f.t, {f.sat_f, f.sat_r, f.front_lifted, f.rear_lifted}, {x.sat_f, x.sat_r, x.lifts_f, x.lifts_r});
+    const Figures f = test::safe_figures(s);
+    test::check_safe_as_designed(name, s, f.t, f.counts(), {x.sat_f, x.sat_r, x.lifts_f, x.lifts_r});
     // No wheel turns backwards (a locked wheel is kappa = -1, with plant_truth.hpp's slack); the spins run forwards.
     const test::SlipExtremes slips = test::check_wheels_forward_whole_run(name, f.t.rec);
     BOOST_TEST(slips.front_locked == x.locks_f, name << ": kappa_f down to " << slips.kf_min);
@@ -304,22 +276,14 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_its_plant_truth_and_what_its_novelt
     test::check_safe_lean(name, s, x.side, f.phi_top);
     // The steep locks: the rear's first locked sample at 36 deg or more, rolling in, the lean ahead of the steady-turn lean or
     // short of it as stated (measured 38.13 deg 8.04 ahead; 38.29 deg 3.47 short).
-    if (x.steep != Steep::none) {
-      BOOST_TEST_REQUIRE(f.lock.locked, name << ": no lock");
-      const auto& z = f.t.rec.samples[f.lock.k_first];
-      BOOST_TEST(z.Z[ix::phi] * x.side * units::kRadToDeg >= 36.0, name << ": lean at the lock " << z.Z[ix::phi] * units::kRadToDeg << " deg");
-      BOOST_TEST(z.Z[ix::phi] * z.Z[ix::phi_dot] > 0.0, name << ": not rolling in at the lock");
-      BOOST_TEST(((f.lead > 0.0) == (x.steep == Steep::ahead)), name << ": the lean's lead over the steady-turn lean " << f.lead * units::kRadToDeg << " deg");
-      BOOST_TEST_MESSAGE(name << ": the first locked sample at " << z.t << " s, lean " << z.Z[ix::phi] * units::kRadToDeg << " deg, steady-turn lean "
-                              << (std::abs(z.Z[ix::phi]) - f.lead) * units::kRadToDeg << " deg, roll rate " << z.Z[ix::phi_dot] * units::kRadToDeg << " deg/s");
-    }
+    if (x.steep != Steep::none) test::check_lock_at_lean(name, f, x.side, true, x.steep == Steep::ahead ? 1 : -1);
     // What makes the run hard, between its measured neighbours.
     const double v = figure(f, x.fig);
     BOOST_TEST_MESSAGE(name << ": figure " << v << " in (" << x.lo << ", " << x.hi << "); past peak f " << f.sat_f << " r " << f.sat_r << "; locked "
                             << f.locked_n << "; lifted f " << f.front_lifted << " r " << f.rear_lifted);
     BOOST_TEST((v > x.lo && v < x.hi), name << ": figure " << v << " outside (" << x.lo << ", " << x.hi << ")");
     // The run without its novelty (its header's "What acts"), safe too.
-    const Figures g = figures(without(s, x.without.change));
+    const Figures g = test::safe_figures(without(s, x.without.change));
     test::check_taken_away(name, "its novelty", g.t, danger::EventClass::safe);
     test::check_novelty_claim(name, x.without.claim, figure(f, x.without.fig), figure(g, x.without.fig), x.without.d);
   }
