@@ -142,15 +142,11 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
 BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
   std::set<long> speeds;  // [0.01 km/h]
   for (const auto& [name, x] : kExpect) {
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    test::check_split(name, s, test::Split::retired, "safe");
     // The part's speeds have two decimals, the last 6 and the first not 0, one run per speed; its frictions other than
     // the dry road's 1 have four decimals ending in 6 (docs/danger_history.md, "An eighth fresh held-out set (2026-12-17)").
-    const double kph = s.speed * 3.6;
-    BOOST_TEST(test::eighth_set_speed(kph, 6), name << ": " << kph << " km/h");
-    BOOST_TEST(speeds.insert(std::lround(100.0 * kph)).second, name << ": a second run at " << kph << " km/h");
+    const rider::Scenario s =
+        test::check_part_file(name, test::Split::retired, "safe", 2, speeds, [](double kph) { return test::eighth_set_speed(kph, 6); });
     test::check_part_frictions(name, s, 4, 6);
-    test::check_run_time(name, s);
     // The file's inputs inside their measured bands. 1e-9: where the file sits at a band's end, the loader's m/s
     // round trip of the turn's demand (lateral_g is rounded to 0.01 g) and none for the others.
     test::check_in_bands(name, s, x.bands, 1e-9);
@@ -159,13 +155,10 @@ BOOST_AUTO_TEST_CASE(each_run_shows_its_file_and_its_plant_truth) {
       BOOST_TEST((v >= b.lo && v <= b.hi), name << ": the second brake action " << v << " N m outside [" << b.lo << ", " << b.hi << "]");
     }
     // The side the name states: "_right" a right turn, a turn without it a left one; side 0 a straight.
-    const bool right = test::named_right(name);
     if (x.fig == Fig::lean_deg)  // the stop pushed on the bars: a straight path, leaning to the name's side
-      BOOST_TEST((s.type == io::ManoeuvreType::straight && x.side == (right ? 1 : -1)), name << ": the push's side");
-    else if (x.side == 0)
-      BOOST_TEST((s.type == io::ManoeuvreType::straight && !right), name << ": not a straight");
+      BOOST_TEST((s.type == io::ManoeuvreType::straight && x.side == (test::named_right(name) ? 1 : -1)), name << ": the push's side");
     else
-      BOOST_TEST((s.type == io::ManoeuvreType::turn && s.turn.direction == (right ? -1 : 1) && x.side == (right ? 1 : -1)), name << ": the turn's side");
+      test::check_straight_or_turn_side(name, s, x.side);
 
     const test::Truth t = test::plant_truth(s);
     const runs::RunRecord& rec = t.rec;

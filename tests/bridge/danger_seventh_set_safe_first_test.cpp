@@ -138,19 +138,11 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     test::check_split(name, s, test::Split::retired, "safe");
     // The part's speeds end in .6 km/h, one run per speed; its frictions other than the dry road's 1 have three
     // decimals ending in 6 (docs/danger_history.md, "A seventh fresh held-out set (2026-12-17)").
-    const double kph = s.speed * 3.6;
-    BOOST_TEST(test::last_decimal_is(kph, 1, 6), name << ": " << kph << " km/h");
-    BOOST_TEST(speeds.insert(std::lround(10.0 * kph)).second, name << ": a second run at " << kph << " km/h");
-    std::vector<double> mus{s.road.friction};
-    for (const auto& p : s.road.patches) mus.push_back(p.friction);
-    for (double mu : mus) BOOST_TEST((mu == 1.0 || test::last_decimal_is(mu, 3, 6)), name << ": friction " << mu);
+    test::check_part_speed(name, s, 1, 6, speeds);
+    test::check_part_frictions(name, s, 3, 6);
     BOOST_TEST(s.duration <= 7.0, name);  // the part's runs last 5.5..7 s
-    for (const Band& b : run.bands) {
-      const double v = test::scenario_input(s, b.key);
-      // 1e-9: the bands' ends are the files' own decimals where the file sits at an end.
-      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),
-                 name << ": " << test::input_key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
-    }
+    // 1e-9: the bands' ends are the files' own decimals where the file sits at an end.
+    test::check_in_bands(name, s, run.bands, 1e-9);
     // The two-patch run's second patch, which patch_mu (the lowest) does not read: 0.186 and 0.246 measured safe with no
     // tyre at its peak (the rear's largest utilisation stays the first patch's 0.770).
     if (name == "safe_patch_upright_two_126p6kph") {

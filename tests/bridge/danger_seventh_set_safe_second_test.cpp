@@ -136,23 +136,17 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     const rider::Scenario s = test::load_part_run(test::Split::retired, name);
     test::check_split(name, s, test::Split::retired, "safe");
     BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
-    // The part's speed digit .2, one run per speed. 1e-6 km/h: the m/s the loader stores, converted back.
-    const double kph = s.speed * 3.6;
-    BOOST_TEST((std::abs(10.0 * kph - std::round(10.0 * kph)) < 1e-6 && std::lround(10.0 * kph) % 10 == 2),
-               name << ": " << kph << " km/h does not end in .2");
-    BOOST_TEST(speeds.insert(std::lround(10.0 * kph)).second, name << ": a second run at " << kph << " km/h");
+    // The part's speed digit .2, one run per speed. 1e-6 km/h: the m/s the loader stores, converted back
+    // (set_numbers.hpp's last_decimal_is).
+    test::check_part_speed(name, s, 1, 2, speeds);
     // Frictions other than the dry road's 1 in the part's digit.
     if (s.road.friction != 1.0) BOOST_TEST(friction_digit_2(s.road.friction), name << ": road " << s.road.friction);
     for (const auto& p : s.road.patches) BOOST_TEST(friction_digit_2(p.friction), name << ": patch " << p.friction);
     // A safe run of the part lasts 5..7 s (the sixth set's parts kept runs 4..8 s).
     BOOST_TEST((s.duration >= 5.0 && s.duration <= 7.0), name);
     BOOST_TEST(s.input_events.size() == run.actions, name);
-    for (const Band& b : run.bands) {
-      const double v = test::scenario_input(s, b.key);
-      // 1e-9: the bands' ends are the files' own decimals where the band is one value.
-      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),
-                 name << ": " << test::input_key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
-    }
+    // 1e-9: the bands' ends are the files' own decimals where the band is one value.
+    test::check_in_bands(name, s, run.bands, 1e-9);
     // The side the name states: "_right" turns right (direction -1, phi > 0, docs/scenario_file.md), else left.
     const bool right = test::named_right(name);
     const int side = right ? 1 : -1;

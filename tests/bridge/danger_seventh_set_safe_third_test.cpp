@@ -10,7 +10,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <filesystem>
 #include <map>
 #include <set>
 #include <string>
@@ -21,7 +20,6 @@
 #include "plant_truth.hpp"
 #include "scenario_inputs.hpp"
 #include "set_part_check.hpp"
-#include "test_paths.hpp"
 
 using namespace moto;
 
@@ -186,31 +184,10 @@ BOOST_AUTO_TEST_CASE(no_other_run_of_the_library_has_the_parts_speeds_or_frictio
   // Every speed of the part, and every friction other than 1, is new to the library (docs/danger_history.md, "A
   // seventh fresh held-out set (2026-12-17)"): no file of scenarios/danger outside the part, and no retired file,
   // has one of them.
-  std::set<long> speeds, frictions;  // km/h times 1e5 (the eleventh set's speeds have five decimals), friction
-                                    // times 1e7 (its frictions seven), of the part's files
-  const auto frictions_of = [](const rider::Scenario& s) {
-    std::vector<double> f{s.road.friction};
-    for (const auto& p : s.road.patches) f.push_back(p.friction);
-    return f;
-  };
-  for (const auto& name : test::kSeventhSafeThird) {
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    speeds.insert(std::lround(360000.0 * s.speed));
-    for (const double f : frictions_of(s))
-      if (f != 1.0) frictions.insert(std::lround(1e7 * f));
-  }
-  std::size_t others = 0;
-  // The library and the retired runs (the sixth set, seen at its look: docs/danger.md, "Retired runs").
-  for (const char* dir : {"scenarios/danger", "scenarios/danger_retired"})
-    for (const auto& entry : std::filesystem::directory_iterator(test::source_path(dir))) {
-      if (entry.path().extension() != ".toml" || test::kSeventhSafeThird.count(entry.path().stem().string())) continue;
-      const rider::Scenario s = rider::load_scenario(entry.path().string());
-      ++others;
-      BOOST_TEST(!speeds.count(std::lround(360000.0 * s.speed)), s.name << ": a speed of the part");
-      for (const double f : frictions_of(s))
-        BOOST_TEST(!(f != 1.0 && frictions.count(std::lround(1e7 * f))), s.name << ": a friction of the part");
-    }
-  BOOST_TEST(others >= 295u);  // the 295 runs seen (193 tuning, 102 retired) at least
+  // Compared at 1e-5 km/h and 1e-7 (the eleventh set's speeds have five decimals, its frictions seven); 295: the runs
+  // seen (193 tuning, 102 retired) at least. The library and the retired runs (the sixth set, seen at its look:
+  // docs/danger.md, "Retired runs").
+  test::check_numbers_unseen(test::kSeventhSafeThird, test::Split::retired, 295u);
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
@@ -225,11 +202,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     // Runs last at most 7 s, the mixed ride at most 20 s (docs/danger_history.md, "A seventh fresh held-out set (2026-12-17)").
     BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 20.0 : 7.0), name);
     BOOST_TEST((s.type == (run.kind == Kind::lane_change ? io::ManoeuvreType::lane_change : io::ManoeuvreType::slalom)), name);
-    for (const Band& b : run.bands) {
-      const double v = test::scenario_input(s, b.key);
-      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),
-                 name << ": " << test::input_key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
-    }
+    test::check_in_bands(name, s, run.bands, 1e-9);
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;

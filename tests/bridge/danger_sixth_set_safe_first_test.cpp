@@ -169,10 +169,9 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     const rider::Scenario s = test::load_part_run(test::Split::retired, name);
     test::check_split(name, s, test::Split::retired, "safe");
     // Its speed from the part's list, one run per speed. 1e-6 km/h: the m/s the loader stores, converted back.
-    const double kph = s.speed * 3.6;
-    BOOST_TEST(std::any_of(std::begin(kSpeedList), std::end(kSpeedList), [&](double v) { return std::abs(v - kph) < 1e-6; }),
-               name << ": " << kph << " km/h is not in the part's list");
-    BOOST_TEST(speeds.insert(std::lround(10.0 * kph)).second, name << ": a second run at " << kph << " km/h");
+    test::check_part_speed(name, s, 1, speeds, [](double kph) {
+      return std::any_of(std::begin(kSpeedList), std::end(kSpeedList), [&](double v) { return std::abs(v - kph) < 1e-6; });
+    });
     // A safe run lasts at most 7 s, the part's one longer run at most 15 s (docs/danger_history.md, "A sixth fresh held-out
     // set (2026-12-16)").
     const bool longer = name.rfind("safe_mixed_", 0) == 0;

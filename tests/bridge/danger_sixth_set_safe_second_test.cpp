@@ -124,12 +124,8 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST(speeds.insert(std::round(10.0 * kph)).second, name << ": a speed of another run of the part");
     // The road is one friction everywhere (no patch) in every run of the part.
     BOOST_TEST(s.road.patches.empty(), name);
-    for (const Band& b : run.bands) {
-      const double v = test::scenario_input(s, b.key);
-      // 1e-9: the bands' ends are the files' own decimals where the band is one value.
-      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),
-                 name << ": " << test::input_key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
-    }
+    // 1e-9: the bands' ends are the files' own decimals where the band is one value.
+    test::check_in_bands(name, s, run.bands, 1e-9);
 
     // The side the name states: "_right" leans right (phi > 0, docs/scenario_file.md), else left, as the description
     // and docs/danger.md state. A slalom's or lane change's offset < 0 goes right first; a turn's direction -1 is right.

@@ -124,11 +124,7 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
     BOOST_TEST(speeds.insert(std::round(36.0 * s.speed)).second, name << ": a speed of another run of the part");
     // Safe runs last at most 7 s, the one mixed run at most 15 s (docs/danger_history.md, "A sixth fresh held-out set").
     BOOST_TEST(s.duration <= (run.kind == Kind::mixed ? 15.0 : 7.0), name);
-    for (const Band& b : run.bands) {
-      const double v = test::scenario_input(s, b.key);
-      BOOST_TEST((v >= b.lo - 1e-9 && v <= b.hi + 1e-9),
-                 name << ": " << test::input_key_name(b.key) << " = " << v << " outside its band [" << b.lo << ", " << b.hi << "]");
-    }
+    test::check_in_bands(name, s, run.bands, 1e-9);
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
     const danger::EventTruth& e = truth.e;
