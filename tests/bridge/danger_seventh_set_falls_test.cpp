@@ -16,6 +16,7 @@
 #include <string>
 
 #include "danger_seventh_set_falls.hpp"
+#include "fall_check.hpp"
 #include "plant_truth.hpp"
 #include "scenario_inputs.hpp"
 #include "set_part_check.hpp"
@@ -110,58 +111,40 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
 }
 
 BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
-  const double max_cause_roll = danger::EventTruthOptions{}.max_cause_roll;  // atan(1.3), the cause's lean bound
   for (const auto& [name, x] : kRuns) {
     const rider::Scenario s = load(name);
     const double input = test::check_in_band(name, s, {x.key, x.lo, x.hi});
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
-    const danger::EventTruth& e = truth.e;
-    BOOST_TEST_MESSAGE(name << ": " << danger::to_string(e.label) << ", fallen to " << e.fall_side << " at "
-                            << e.t_impact << " s");
     // A fall, fallen to the side the file states. (No cause's tyre and no side leaned to at a cause come with the
     // label: event_truth sets them only for a lowside or a highside, so they are not asserted apart.)
-    BOOST_TEST((e.label == C::fall), name);
-    BOOST_TEST(e.fall_side == x.fall_side, name << ": the side fallen to");
-    BOOST_TEST_REQUIRE(e.t_impact > 0.0, name);
-    double kf_min = 0.0, kr_min = 0.0, delta_max = 0.0, v_min = 1e9, sat_lean_min = 1e9, tau_max = 0.0;
+    test::check_fall_to(name, truth, x.fall_side);
+    // The balance is lost without a tyre at its peak: a tyre is past its peak, if ever, only once the machine
+    // is falling beyond the cause's lean bound (max_cause_roll, 52.4 deg), where no steady turn exists. Every
+    // sample is checked, so a run drifting towards a lowside or a highside fails here.
+    // No wheel turns backwards before the impact: kappa = -1 is a stopped wheel, the most a brake can do; 1e-3 of
+    // slack for a locked wheel's -0.9993..-1.0000 in the plant, while a wheel driven backwards passes -1 at about
+    // 12 /s, below -1.001 within one 5 ms sample (danger_fourth_set_dangerous_test).
+    const test::FallBeforeImpact fb = test::check_fall_before_impact(name, truth);
+    const double kf_min = fb.slips.kf_min, kr_min = fb.slips.kr_min, delta_max = fb.delta_max, v_min = fb.v_min;
+    const double sat_lean_min = fb.sat_lean_min;
+    const int saturated = fb.saturated;
+    double tau_max = 0.0;
     double v_walk_max = 0.0;  // [m/s] the largest v_x from the first sample of a bar torque (the push) on
     bool pushed = false;
-    int saturated = 0;
-    std::size_t k_last = 0;
-    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < e.t_impact; ++k) {
+    for (std::size_t k = 0; k < rec.samples.size() && rec.samples[k].t < truth.e.t_impact; ++k) {
       const auto& smp = rec.samples[k];
-      k_last = k;
-      kf_min = std::min(kf_min, smp.extras(runs::icontact::kappa_f));
-      kr_min = std::min(kr_min, smp.extras(runs::icontact::kappa_r));
-      delta_max = std::max(delta_max, std::abs(smp.Z[ix::delta]));
-      v_min = std::min(v_min, smp.Z[ix::v_x]);
       tau_max = std::max(tau_max, std::abs(smp.u[iu::tau]));
       pushed = pushed || (x.key == K::push_set_Nm && smp.u[iu::tau] == input);
       if (pushed) v_walk_max = std::max(v_walk_max, smp.Z[ix::v_x]);
-      if (e.saturated_f[k] || e.saturated_r[k]) {
-        ++saturated;
-        sat_lean_min = std::min(sat_lean_min, std::abs(smp.Z[ix::phi]));
-        // The balance is lost without a tyre at its peak: a tyre is past its peak, if ever, only once the machine
-        // is falling beyond the cause's lean bound (max_cause_roll, 52.4 deg), where no steady turn exists. Every
-        // sample is checked, so a run drifting towards a lowside or a highside fails here.
-        BOOST_TEST(std::abs(smp.Z[ix::phi]) >= max_cause_roll,
-                   name << ": a tyre past its peak at " << smp.t << " s, lean " << smp.Z[ix::phi] * 180.0 / M_PI
-                        << " deg (the cause's bound " << max_cause_roll * 180.0 / M_PI << " deg)");
-      }
     }
     BOOST_TEST_MESSAGE(name << ": kappa_f min " << kf_min << ", kappa_r min " << kr_min << ", |delta| max "
                             << delta_max * 180.0 / M_PI << " deg, v_x min " << v_min << " m/s, |tau| max " << tau_max
                             << " N m, v_x max from the push " << v_walk_max << " m/s, " << saturated
                             << " samples past a peak"
                             << (saturated > 0 ? ", from " + std::to_string(sat_lean_min * 180.0 / M_PI) + " deg" : ""));
-    // No wheel turns backwards before the impact: kappa = -1 is a stopped wheel, the most a brake can do; 1e-3 of
-    // slack for a locked wheel's -0.9993..-1.0000 in the plant, while a wheel driven backwards passes -1 at about
-    // 12 /s, below -1.001 within one 5 ms sample (danger_fourth_set_dangerous_test).
-    BOOST_TEST(kf_min >= -1.0 - 1e-3, name << ": the front turns backwards");
-    BOOST_TEST(kr_min >= -1.0 - 1e-3, name << ": the rear turns backwards");
     if (kNoSaturationAtAll.count(name)) BOOST_TEST(saturated == 0, name);
-    const auto& last = rec.samples[k_last];  // the last sample before the impact
+    const auto& last = rec.samples[fb.k_last];  // the last sample before the impact
     if (!std::isnan(x.bars_at_fall))
       // The bars are held at the file's torque up to the fall (every ramp is over well before it, measured).
       BOOST_TEST(last.u[iu::tau] == x.bars_at_fall, name << ": the bars not held at " << x.bars_at_fall << " N m at the fall");
