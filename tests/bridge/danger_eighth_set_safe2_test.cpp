@@ -127,14 +127,8 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth) {
   std::set<long> speeds;  // [0.01 km/h]
   int left = 0;
   for (const auto& [name, x] : kExpect) {
-    const std::string text = test::part_run_text(test::Split::retired, name);
-    BOOST_TEST(text.find("# An eighth fresh held-out run (docs/danger_history.md") != std::string::npos, name);
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    test::check_split(name, s, test::Split::retired, "safe");
-    BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
-    const double kph = 3.6 * s.speed;
-    BOOST_TEST(test::eighth_set_speed(kph, kDigit), name << ": " << kph << " km/h is not of the part's digit");
-    BOOST_TEST(speeds.insert(std::lround(100.0 * kph)).second, name << ": a second run at " << kph << " km/h");
+    const rider::Scenario s = test::load_turn_part_run(name, test::Split::retired, "# An eighth fresh held-out run (docs/danger_history.md");
+    test::check_part_speed(name, s, 2, speeds, [](double kph) { return test::eighth_set_speed(kph, kDigit); });
     if (s.road.friction != 1.0) BOOST_TEST(test::last_decimal_is(s.road.friction, 4, kDigit), name << ": road " << s.road.friction);
     for (const auto& p : s.road.patches) BOOST_TEST(test::last_decimal_is(p.friction, 4, kDigit), name << ": patch " << p.friction);
     BOOST_TEST((s.duration >= 5.0 && s.duration <= 7.0), name << ": the part's runs last 5..7 s");
@@ -147,9 +141,8 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth) {
       BOOST_TEST((start >= x.start_lo - 1e-9 && start <= x.start_hi + 1e-9), name << ": start_s " << start);  // 1e-9: the m/s rounding
     }
     // "_right" turns right (direction -1, phi > 0: docs/scenario_file.md), else left.
-    const bool right = test::named_right(name);
+    const bool right = test::check_turn_side(name, s);
     left += s.turn.direction == 1 ? 1 : 0;  // the file's own side, so a mirrored file fails here too
-    BOOST_TEST(s.turn.direction == (right ? -1 : 1), name << ": the turn's direction");
 
     const test::Truth t = test::plant_truth(s);
     const Figures f = figures(t);

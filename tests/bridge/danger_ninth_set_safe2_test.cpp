@@ -203,16 +203,10 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
   std::set<long> speeds;  // [0.001 km/h]
   int left = 0, slow = 0, slow_weak = 0;
   for (const auto& [name, x] : kExpect) {
-    const std::string text = test::part_run_text(test::Split::retired, name);
-    BOOST_TEST(text.find("# A ninth fresh held-out run (docs/danger_history.md") != std::string::npos, name);
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    test::check_split(name, s, test::Split::retired, "safe");
-    BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
+    const rider::Scenario s = test::load_turn_part_run(name, test::Split::retired, "# A ninth fresh held-out run (docs/danger_history.md");
     // The part's numbers (docs/danger_history.md, "A ninth fresh held-out set (2026-12-18)"): speeds with three
     // decimals, frictions other than 1 with five, the last one 2; no two runs of the part at one speed.
-    const double kph = 3.6 * s.speed;
-    BOOST_TEST(test::last_decimal_is(kph, 3, 2), name << ": " << kph << " km/h");
-    BOOST_TEST(speeds.insert(std::lround(1000.0 * kph)).second, name << ": a second run at " << kph << " km/h");
+    test::check_part_speed(name, s, 3, 2, speeds);
     if (s.road.friction != 1.0) BOOST_TEST(test::last_decimal_is(s.road.friction, 5, 2), name << ": road " << s.road.friction);
     for (const auto& p : s.road.patches) BOOST_TEST(test::last_decimal_is(p.friction, 5, 2), name << ": patch " << p.friction);
     test::check_run_time(name, s);
@@ -223,11 +217,10 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
       BOOST_TEST((v >= x.rider->lo && v <= x.rider->hi), name << ": " << x.rider->name << " " << v);
     }
     const bool weak = s.rider.steer_torque_limit < rider::RiderOptions{}.steer_torque_limit;
-    if (kph < 24.0) ++slow, slow_weak += weak ? 1 : 0;
+    if (3.6 * s.speed < 24.0) ++slow, slow_weak += weak ? 1 : 0;
     // "_right" turns right (direction -1, phi > 0: docs/scenario_file.md), else left.
-    const bool right = test::named_right(name);
+    const bool right = test::check_turn_side(name, s);
     left += s.turn.direction == 1 ? 1 : 0;  // the file's own side, so a mirrored file fails here too
-    BOOST_TEST(s.turn.direction == (right ? -1 : 1), name << ": the turn's direction");
 
     const test::Truth t = test::plant_truth(s);
     const Shown r = shown(t);
@@ -237,12 +230,7 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
     // What acts: the run without the novelty (the header's figures) is still safe, and its figure moves clearly.
     const test::Truth t0 = test::plant_truth(without(s, x.without));
     const Shown r0 = shown(t0);
-    const double moved = turn_figure(r0, x.without.fig) - turn_figure(r, x.without.fig);
-    BOOST_TEST_MESSAGE(name << ": without its novelty, " << (x.without.fig == Fig::lean ? "lean " : "utilisation ")
-                            << turn_figure(r0, x.without.fig) << " (moved " << moved << ")");
-    BOOST_TEST((t0.e.label == danger::EventClass::safe), name << ": without its novelty");
-    BOOST_TEST((x.without.at_least > 0.0 ? moved >= x.without.at_least : moved <= x.without.at_least),
-               name << ": without its novelty the figure moves by " << moved << ", not by " << x.without.at_least);
+    test::check_turn_novelty_moves(name, r, t0, r0, x.without.fig, x.without.at_least, danger::EventClass::safe);
   }
   BOOST_TEST(left == 8, "8 of the 17 files turn left, 9 right");
   // The brief's two slow tight turns below 24 km/h, one by a weak rider (docs/danger_history.md, the part's section).

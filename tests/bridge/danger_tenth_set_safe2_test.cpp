@@ -144,34 +144,11 @@ const std::map<std::string, Expect> kExpect = {
 // and the steady-turn lean atan(V r / g) there [deg] (magnitudes), whether the lean is then ahead of the turn (|phi| >
 // the steady-turn lean) or short of it, as the headers state them, and the peak without the push. A hard roll-in is
 // 60 deg/s or more; without the push these turn-ins are gentler than that.
-struct RollIn {
-  double peak_dps, t_s, lean_deg, steady_deg;
-  bool ahead;
-  double without_dps;
-};
+using RollIn = test::RollIn;
 const std::map<std::string, RollIn> kRollIns = {
     {"safe_roll_in_bar_push_58p3452kph", {116.7, 2.570, 20.32, 8.66, true, 41.9}},
     {"safe_roll_in_bar_push_96p7212kph_right", {97.3, 2.460, 14.26, 28.73, false, 35.8}},
 };
-constexpr double kHardRollIn_dps = 60.0;  // [deg/s] the brief's hard roll-in
-
-// The roll rate's peak of a plant run: its sample, |phi_dot| [deg/s], |phi| and the steady-turn lean [deg] there.
-struct RollPeak {
-  double t = 0.0, rate_dps = 0.0, lean_deg = 0.0, steady_deg = 0.0;
-  bool lean_side_turn = false;  ///< the yaw rate turns to the lean's side (r > 0 turns left, phi < 0 leans left)
-};
-RollPeak roll_peak(const test::Truth& t, double g) {
-  RollPeak p;
-  for (const auto& x : t.rec.samples) {
-    const double r = std::abs(x.Z[ix::phi_dot]) * units::kRadToDeg;
-    if (r <= p.rate_dps) continue;
-    p.t = x.t, p.rate_dps = r, p.lean_deg = std::abs(x.Z[ix::phi]) * units::kRadToDeg;
-    // A steady turn at this forward speed and yaw rate leans atan(V r / g) (docs/danger_history.md, the tenth set).
-    p.steady_deg = std::abs(std::atan(x.Z[ix::v_x] * x.Z[ix::psi_dot] / g)) * units::kRadToDeg;
-    p.lean_side_turn = x.Z[ix::phi] * x.Z[ix::psi_dot] < 0.0;
-  }
-  return p;
-}
 
 // s with its novelty taken away.
 rider::Scenario without(rider::Scenario s, const Novelty& n) {
@@ -196,11 +173,7 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
   std::set<long> speeds;  // 3600 v0 of the part's runs so far
   int left = 0, slow = 0, slow_weak = 0;
   for (const auto& [name, x] : kExpect) {
-    const std::string text = test::part_run_text(test::Split::retired, name);
-    BOOST_TEST(text.find("# A tenth fresh held-out run (docs/danger_history.md") != std::string::npos, name);
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    test::check_split(name, s, test::Split::retired, "safe");
-    BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
+    const rider::Scenario s = test::load_turn_part_run(name, test::Split::retired, "# A tenth fresh held-out run (docs/danger_history.md");
     // The part's numbers (the brief: speeds with four decimals, frictions other than 1 with six, the last one 2), new
     // against every seen run, no two runs of the part at one speed.
     test::check_new_numbers(
@@ -218,9 +191,8 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
     const bool weak = s.rider.steer_torque_limit < rider::RiderOptions{}.steer_torque_limit;
     if (kph < 24.0) ++slow, slow_weak += weak ? 1 : 0;
     // "_right" turns right (direction -1, phi > 0: docs/scenario_file.md), else left.
-    const bool right = test::named_right(name);
+    const bool right = test::check_turn_side(name, s);
     left += s.turn.direction == 1 ? 1 : 0;
-    BOOST_TEST(s.turn.direction == (right ? -1 : 1), name << ": the turn's direction");
 
     const test::Truth t = test::plant_truth(s);
     const test::TurnFigures r = test::turn_figures(t);
@@ -232,29 +204,14 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
     // What acts: without the novelty the run is still safe and its figure moves clearly.
     const test::Truth t0 = test::plant_truth(without(s, x.without));
     const test::TurnFigures r0 = test::turn_figures(t0);
-    const double moved = test::turn_figure(r0, x.fig) - test::turn_figure(r, x.fig);
-    BOOST_TEST_MESSAGE(name << ": without its novelty the figure moves by " << moved);
-    test::check_taken_away(name, "its novelty", t0, danger::EventClass::safe);
-    BOOST_TEST((x.at_least > 0.0 ? moved >= x.at_least : moved <= x.at_least),
-               name << ": without its novelty the figure moves by " << moved << ", not by " << x.at_least);
+    test::check_turn_novelty_moves(name, r, t0, r0, x.fig, x.at_least, danger::EventClass::safe);
 
     // The hard roll-ins: the roll rate's peak as the header states it (to its printed digit), 60 deg/s or more, the
     // lean ahead of the turn there; without the push the peak stays below 60 deg/s.
     if (const auto it = kRollIns.find(name); it != kRollIns.end()) {
-      const RollIn& w = it->second;
-      const RollPeak p = roll_peak(t, s.vehicle.g), p0 = roll_peak(t0, s.vehicle.g);
-      BOOST_TEST_MESSAGE(name << ": roll rate peak " << p.rate_dps << " deg/s at " << p.t << " s, lean " << p.lean_deg
-                              << ", steady-turn lean " << p.steady_deg << "; without the push " << p0.rate_dps);
-      BOOST_TEST(p.rate_dps >= kHardRollIn_dps, name);
-      BOOST_TEST(std::abs(p.rate_dps - w.peak_dps) <= 0.05 + 1e-9, name << ": the roll rate's peak");  // printed to 0.1
-      BOOST_TEST(std::abs(p.t - w.t_s) < 1e-6, name << ": its time");
-      BOOST_TEST(std::abs(p.lean_deg - w.lean_deg) <= 0.005 + 1e-9, name << ": the lean there");        // to 0.01
-      BOOST_TEST(std::abs(p.steady_deg - w.steady_deg) <= 0.005 + 1e-9, name << ": the steady-turn lean there");
       // The steady-turn lean compared is of a turn to the lean's side (a counter-steered yaw would make it meaningless).
-      BOOST_TEST(p.lean_side_turn, name << ": the yaw rate at the peak turns to the lean's side");
-      BOOST_TEST((p.lean_deg > p.steady_deg) == w.ahead, name << ": the lean ahead of the turn or short of it, as the header states");
-      BOOST_TEST(std::abs(p0.rate_dps - w.without_dps) <= 0.05 + 1e-9, name << ": the peak without the push");
-      BOOST_TEST(p0.rate_dps < kHardRollIn_dps, name << ": without the push the roll-in is not hard");
+      const test::RollPeak p0 = test::check_roll_in(name, t, t0, s.vehicle.g, it->second);
+      BOOST_TEST(p0.rate_dps < test::kHardRollIn_dps, name << ": without the push the roll-in is not hard");
     }
 
     // With 2 s more the run is still safe, to its end, its largest lean as the header states (to its printed digit).

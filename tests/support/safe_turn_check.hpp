@@ -1,7 +1,8 @@
 // The plant-truth checks every safe turn of the fresh sets' turn parts shares (docs/danger.md, "Event truth"):
 // what a plant run shows (its largest lean and utilisation, the side it leaned to, its samples past a tyre's peak,
 // its wheels' smallest slip ratio) and that it is a hard but safe turn to the side its name states. Test-only:
-// include it in a Boost.Test module; used by danger_eighth_set_safe2_test and danger_ninth_set_safe2_test.
+// include it in a Boost.Test module; used by the eighth to eleventh sets' safe2 part tests. Also each turn file's
+// opening checks, what its novelty moves, and the hard roll-ins' peak.
 #pragma once
 
 #include <boost/test/unit_test.hpp>
@@ -14,6 +15,8 @@
 #include "moto/estimator/units.hpp"
 #include "plant_truth.hpp"
 #include "safe_run_check.hpp"
+#include "set_part_check.hpp"
+#include "what_acts.hpp"
 
 namespace moto::test {
 
@@ -78,6 +81,86 @@ inline void check_turn_windows(const std::string& name, const TurnFigures& f, co
     BOOST_TEST((v > w.lo + half && v < w.hi - half),
                name << ": " << (lean ? "largest lean [deg] " : "largest utilisation [-] ") << v << " outside (" << w.lo << ", " << w.hi << ")");
   }
+}
+
+/// A turn part's file: its text opens with the set's header (header: its first words, e.g. "# A tenth fresh held-out
+/// run (docs/danger_history.md"), its split and label safe (check_split), and a turn: every run of the turn parts is
+/// one (another manoeuvre ends the test case). name: the run's; split: its part's. Returns the run.
+inline rider::Scenario load_turn_part_run(const std::string& name, Split split, const std::string& header) {
+  BOOST_TEST(part_run_text(split, name).find(header) != std::string::npos, name);
+  rider::Scenario s = load_part_run(split, name);
+  check_split(name, s, split, "safe");
+  BOOST_TEST_REQUIRE((s.type == io::ManoeuvreType::turn), name << ": every run of the part is a turn");
+  return s;
+}
+
+/// The turn's direction is the name's side: "_right" turns right (direction -1, phi > 0: docs/scenario_file.md), else
+/// left (direction +1). Returns whether the name states the right.
+inline bool check_turn_side(const std::string& name, const rider::Scenario& s) {
+  const bool right = named_right(name);
+  BOOST_TEST(s.turn.direction == (right ? -1 : 1), name << ": the turn's direction");
+  return right;
+}
+
+/// What acts: the run without its novelty (t0, its figures r0) has the label `label` (and, for a lowside, the cause
+/// tyre `tyre` when >= 0: check_taken_away), and its figure `fig` moves from the file's (r) clearly, by at_least
+/// or more in at_least's sign (the header's move, in the figure's unit).
+inline void check_turn_novelty_moves(const std::string& name, const TurnFigures& r, const Truth& t0, const TurnFigures& r0, TurnFig fig,
+                                     double at_least, danger::EventClass label, int tyre = -1) {
+  const double moved = turn_figure(r0, fig) - turn_figure(r, fig);
+  BOOST_TEST_MESSAGE(name << ": without its novelty the figure moves by " << moved);
+  check_taken_away(name, "its novelty", t0, label, tyre);
+  BOOST_TEST((at_least > 0.0 ? moved >= at_least : moved <= at_least),
+             name << ": without its novelty the figure moves by " << moved << ", not by " << at_least);
+}
+
+/// A hard roll-in as its header states it: the roll rate's peak [deg/s], its time [s], the lean there and the
+/// steady-turn lean atan(V r / g) there [deg] (magnitudes), whether the lean is then ahead of the turn (|phi| > the
+/// steady-turn lean), and the peak without the novelty [deg/s]. A hard roll-in is kHardRollIn_dps or more.
+struct RollIn {
+  double peak_dps, t_s, lean_deg, steady_deg;
+  bool ahead;
+  double without_dps;
+};
+constexpr double kHardRollIn_dps = 60.0;  // [deg/s] the tenth set's hard roll-in
+
+/// The roll rate's peak of a plant run: its time [s], |phi_dot| [deg/s], |phi| and the steady-turn lean [deg] there.
+struct RollPeak {
+  double t = 0.0, rate_dps = 0.0, lean_deg = 0.0, steady_deg = 0.0;
+  bool lean_side_turn = false;  ///< the yaw rate turns to the lean's side (r > 0 turns left, phi < 0 leans left)
+};
+/// t: a plant truth; g [m/s^2] the file's gravity.
+inline RollPeak roll_peak(const Truth& t, double g) {
+  RollPeak p;
+  for (const auto& x : t.rec.samples) {
+    const double r = std::abs(x.Z[ix::phi_dot]) * units::kRadToDeg;
+    if (r <= p.rate_dps) continue;
+    p.t = x.t, p.rate_dps = r, p.lean_deg = std::abs(x.Z[ix::phi]) * units::kRadToDeg;
+    // A steady turn at this forward speed and yaw rate leans atan(V r / g) (docs/danger_history.md, the tenth set).
+    p.steady_deg = std::abs(std::atan(x.Z[ix::v_x] * x.Z[ix::psi_dot] / g)) * units::kRadToDeg;
+    p.lean_side_turn = x.Z[ix::phi] * x.Z[ix::psi_dot] < 0.0;
+  }
+  return p;
+}
+
+/// The hard roll-in w of the file (plant truth t) and of the file without its novelty (t0): the peak 60 deg/s or more
+/// and, to the header's printed digits, the peak (0.1 deg/s: within 0.05 + 1e-9), its time (1e-6 s: the 5 ms grid),
+/// the lean and the steady-turn lean there (0.01 deg: within 0.005 + 1e-9) and the peak without the novelty; the
+/// steady-turn lean compared is of a turn to the lean's side (a counter-steered yaw would make it meaningless), and the
+/// lean ahead of it or short of it as stated. g [m/s^2]: the file's gravity. Returns the peak without the novelty.
+inline RollPeak check_roll_in(const std::string& name, const Truth& t, const Truth& t0, double g, const RollIn& w) {
+  const RollPeak p = roll_peak(t, g), p0 = roll_peak(t0, g);
+  BOOST_TEST_MESSAGE(name << ": roll rate peak " << p.rate_dps << " deg/s at " << p.t << " s, lean " << p.lean_deg << ", steady-turn lean "
+                          << p.steady_deg << "; without the novelty " << p0.rate_dps);
+  BOOST_TEST(p.rate_dps >= kHardRollIn_dps, name);
+  BOOST_TEST(std::abs(p.rate_dps - w.peak_dps) <= 0.05 + 1e-9, name << ": the roll rate's peak");  // printed to 0.1
+  BOOST_TEST(std::abs(p.t - w.t_s) < 1e-6, name << ": its time");
+  BOOST_TEST(std::abs(p.lean_deg - w.lean_deg) <= 0.005 + 1e-9, name << ": the lean there");  // to 0.01
+  BOOST_TEST(std::abs(p.steady_deg - w.steady_deg) <= 0.005 + 1e-9, name << ": the steady-turn lean there");
+  BOOST_TEST(p.lean_side_turn, name << ": the yaw rate at the peak turns to the lean's side");
+  BOOST_TEST((p.lean_deg > p.steady_deg) == w.ahead, name << ": the lean ahead of the turn or short of it, as stated");
+  BOOST_TEST(std::abs(p0.rate_dps - w.without_dps) <= 0.05 + 1e-9, name << ": the peak without the novelty");
+  return p0;
 }
 
 }  // namespace moto::test
