@@ -135,13 +135,11 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
   // while braking, the lean side the manoeuvre gives, and each input at its frozen value and inside its band.
   std::set<long> speeds;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = test::load_part_run(test::Split::retired, name);
-    test::check_split(name, s, test::Split::retired, "highside");
+    // The part's digits: x.y9 km/h (eighth_set_speed).
+    const rider::Scenario s = test::check_part_file(name, test::Split::retired, "highside", 2, speeds,
+                                                    [](double kph) { return test::eighth_set_speed(kph, kDigit); });
     const double kph = test::scenario_input(s, InputKey::speed_kph);
-    BOOST_TEST(test::eighth_set_speed(kph, kDigit), name << ": " << kph << " km/h is not of the part's digits (x.y9)");
-    BOOST_TEST(speeds.insert(std::lround(kph * 100.0)).second, name << ": a second run of the part at " << kph);
     BOOST_TEST(std::abs(kph - x.kph) <= 1e-9, name << ": speed " << kph << " km/h, frozen at " << x.kph);
-    test::check_run_time(name, s);
     // Inputs and frictions are written to the digits they were frozen with: compared to 1e-9 (the parser's rounding).
     const InputKey geo_key = s.type == io::ManoeuvreType::turn ? InputKey::lateral_g : InputKey::offset_m;
     const std::vector<std::pair<InputKey, Band>> checks = {
@@ -191,7 +189,6 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
     const rider::Scenario s = test::load_part_run(test::Split::retired, name);
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
-    const danger::EventTruth& e = truth.e;
     // A highside caused by the rear, leaning to the file's side at the cause, thrown to the other; no wheel turning
     // backwards; the rear's lock and regrip; a straight throw (tests/support/rear_regrip_check.hpp).
     const test::RearLock lock = test::check_rear_lock_highside_thrown_straight(s, truth, x.lean_side);
@@ -210,22 +207,12 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
       // The release on the dry patch: the cause and the lock's first sample on the wet road (the friction under the
       // rear below the midpoint between the road's value and the patch's), the lock's last sample (the release) on
       // the patch (exactly the patch's value: past its edge, where the smoothstep is complete).
-      const int c_mu_r = test::extra_column(rec, "road_mu_r");
-      BOOST_TEST_REQUIRE(c_mu_r >= 0);
-      const double mu_patch = s.road.patches.at(0).friction, mu_mid = 0.5 * (s.road.friction + mu_patch);
-      BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause on the patch");
-      BOOST_TEST(rec.samples[lock.k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins on the patch");
-      BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == mu_patch, name << ": the lock is not released on the patch");
+      test::check_lock_across_edge(name, truth, lock, s.road.friction, s.road.patches.at(0).friction);
     } else {
       // The patch run: the cause and the lock's first sample on the patch (the friction under the rear below the
       // midpoint between the patch's value and the dry road's 1), the lock's last sample (the release) on the dry road
       // (the friction under the rear exactly 1: past the patch's edge, where the smoothstep is complete).
-      const int c_mu_r = test::extra_column(rec, "road_mu_r");
-      BOOST_TEST_REQUIRE(c_mu_r >= 0);
-      const double mu_mid = 0.5 * (s.road.patches.at(0).friction + 1.0);
-      BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause off the patch");
-      BOOST_TEST(rec.samples[lock.k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins off the patch");
-      BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == 1.0, name << ": the lock does not end on the dry road");
+      test::check_lock_across_edge(name, truth, lock, s.road.patches.at(0).friction, 1.0);
     }
   }
 }

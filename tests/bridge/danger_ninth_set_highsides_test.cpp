@@ -180,13 +180,9 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_retired_highside_inside_its_band) {
   // while braking, the side the lane change gives, and each input at its frozen value and inside its band.
   std::set<long> speeds;
   for (const auto& [name, x] : kRuns) {
-    const rider::Scenario s = load(name);
-    test::check_split(name, s, test::Split::retired, "highside");
+    const rider::Scenario s = test::check_part_file(name, test::Split::retired, "highside", 3, kDigit, speeds);
     const double kph = test::scenario_input(s, InputKey::speed_kph);
-    BOOST_TEST(test::last_decimal_is(kph, 3, kDigit), name << ": " << kph << " km/h is not of the part's digits");
-    BOOST_TEST(speeds.insert(std::lround(kph * 1000.0)).second, name << ": a second run of the part at " << kph);
     BOOST_TEST(std::abs(kph - x.kph) <= 1e-9, name << ": speed " << kph << " km/h, frozen at " << x.kph);
-    test::check_run_time(name, s);
     const bool slalom = s.type == io::ManoeuvreType::slalom;
     BOOST_TEST_REQUIRE((slalom || s.type == io::ManoeuvreType::lane_change), name << ": neither a slalom nor a lane change");
     std::vector<std::pair<InputKey, Band>> checks = {

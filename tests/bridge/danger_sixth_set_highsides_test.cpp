@@ -149,7 +149,6 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
     const rider::Scenario s = test::load_part_run(test::Split::retired, name);
     const test::Truth truth = test::plant_truth(s);
     const runs::RunRecord& rec = truth.rec;
-    const danger::EventTruth& e = truth.e;
     // A highside caused by the rear, leaning to the file's side at the cause, thrown to the other; no wheel turning
     // backwards; the rear's lock and regrip; a straight throw (tests/support/rear_regrip_check.hpp).
     const test::RearLock lock = test::check_rear_lock_highside_thrown_straight(s, truth, x.lean_side);
@@ -169,12 +168,7 @@ BOOST_AUTO_TEST_CASE(each_run_is_a_regrip_highside_thrown_straight) {
       // sample) and the lock's first sample with the friction under the rear below the patch edge's midpoint between
       // the patch's value and the dry road's 1; the lock's last sample (the brake's release) on the dry road, the
       // friction under the rear exactly 1 (past the patch's edge, where the smoothstep is complete).
-      const int c_mu_r = test::extra_column(rec, "road_mu_r");
-      BOOST_REQUIRE(c_mu_r >= 0);
-      const double mu_mid = 0.5 * (s.road.patches.at(0).friction + 1.0);
-      BOOST_TEST(rec.samples[test::sample_at(rec, e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": cause off the patch");
-      BOOST_TEST(rec.samples[lock.k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins off the patch");
-      BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == 1.0, name << ": the lock does not end on the dry road");
+      test::check_lock_across_edge(name, truth, lock, s.road.patches.at(0).friction, 1.0);
     }
   }
 }

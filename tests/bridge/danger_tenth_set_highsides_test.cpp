@@ -185,13 +185,9 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band) {
   // states, the throttle shut while braking, no front brake, and each input at its frozen value inside its band.
   std::set<long> speeds;
   for (const Run& x : kRuns) {
-    const rider::Scenario s = load(x.name);
-    test::check_split(x.name, s, test::Split::retired, "highside");
+    const rider::Scenario s = test::check_part_file(x.name, test::Split::retired, "highside", 4, kDigit, speeds);
     const double kph = test::scenario_input(s, InputKey::speed_kph);
-    BOOST_TEST(test::last_decimal_is(kph, 4, kDigit), x.name << ": " << kph << " km/h is not of the part's digits");
-    BOOST_TEST(speeds.insert(std::lround(kph * 1e4)).second, x.name << ": a second run of the part at " << kph);
     BOOST_TEST(test::frozen(kph, {x.kph, x.kph, x.kph}), x.name << ": speed " << kph << ", frozen at " << x.kph);
-    test::check_run_time(x.name, s);
     test::check_part_frictions(x.name, s, 6, kDigit);
     BOOST_TEST(test::named_right(x.name) == (x.lean_side == 1), x.name << ": the name's side");
     test::check_frozen_in_bands(x.name, s, x.inputs);

@@ -6,6 +6,8 @@
 
 #include <boost/test/unit_test.hpp>
 
+#include <string>
+
 #include "plant_truth.hpp"
 
 namespace moto::test {
@@ -104,6 +106,20 @@ inline RearLock check_rear_lock_highside_thrown_straight(const rider::Scenario& 
                           << "side after the reversal " << rate << " rad/s");
   BOOST_TEST(rate >= -kRollBackRate, name << ": the throw is caught (a two-stage fall)");
   return lock;
+}
+
+/// A lock that crosses a friction edge: the cause (the rear's first past-peak sample, t.e.t_saturation) and the lock's
+/// first sample with the friction under the rear below the midpoint between the friction the lock begins on (mu_from)
+/// and the one it ends on (mu_to, the higher: a patch's edge or the road's), and the lock's last sample (the brake's
+/// release) exactly on mu_to, past the edge where the smoothstep is complete. name: the run's, for the messages.
+inline void check_lock_across_edge(const std::string& name, const Truth& t, const RearLock& lock, double mu_from, double mu_to) {
+  const runs::RunRecord& rec = t.rec;
+  const int c_mu_r = extra_column(rec, "road_mu_r");
+  BOOST_TEST_REQUIRE(c_mu_r >= 0);
+  const double mu_mid = 0.5 * (mu_from + mu_to);
+  BOOST_TEST(rec.samples[sample_at(rec, t.e.t_saturation)].extras(c_mu_r) < mu_mid, name << ": the cause past the edge");
+  BOOST_TEST(rec.samples[lock.k_first].extras(c_mu_r) < mu_mid, name << ": the lock begins past the edge");
+  BOOST_TEST(rec.samples[lock.k_end].extras(c_mu_r) == mu_to, name << ": the lock is not released at " << mu_to);
 }
 
 }  // namespace moto::test
