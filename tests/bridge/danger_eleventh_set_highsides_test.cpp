@@ -243,13 +243,10 @@ BOOST_AUTO_TEST_CASE(each_file_is_a_held_out_highside_inside_its_band_with_new_n
     test::check_split(x.name, s, test::Split::held_out, "highside");
     const double kph = test::scenario_input(s, InputKey::speed_kph);
     BOOST_TEST(test::frozen(kph, {x.kph, x.kph, x.kph}), x.name << ": speed " << kph << ", frozen at " << x.kph);
-    test::check_new_numbers(
-        x.name, s, seen, part_speeds, [](double v) { return test::last_decimal_is(v, 5, kDigit); },
-        [](double mu) { return test::last_decimal_is(mu, 7, kDigit); });
+    test::check_new_part_numbers(x.name, s, seen, part_speeds, 5, 7, kDigit);
     // The fourth decimal 0 exactly on the runs added after the review (five decimals: lround(kph 1e5) is exact).
     BOOST_TEST(((std::lround(kph * 1e5) / 10 % 10 == 0) == x.added), x.name << ": the speed's fourth decimal");
     test::check_run_time(x.name, s);
-    test::check_part_frictions(x.name, s, 7, kDigit);
     BOOST_TEST(test::named_right(x.name) == (x.lean_side == 1), x.name << ": the name's side");
     test::check_frozen_in_bands(x.name, s, x.inputs);
     const io::InputEvent* brake = test::check_throttle_shut_while_braking(x.name, s);

@@ -142,14 +142,9 @@ BOOST_AUTO_TEST_CASE(each_run_shows_what_its_file_states) {
   int right = 0;
   for (const Row& x : kRows) {
     const std::string name = x.name;
-    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
-    test::check_split(name, s, test::Split::held_out, "lowside");
     // The part's numbers (the eleventh set's protocol): speeds with five decimals ending in 1, frictions other than
     // the dry road's 1 with seven ending in 1; none of a seen run, one run a speed.
-    test::check_new_numbers(name, s, seen, speeds, [](double kph) { return test::last_decimal_is(kph, 5, 1); },
-                            [](double mu) { return test::last_decimal_is(mu, 7, 1); });
-    test::check_part_frictions(name, s, 7, 1);
-    test::check_run_time(name, s);
+    const rider::Scenario s = test::check_part_file_new(name, test::Split::held_out, "lowside", seen, speeds, 5, 7, 1);
     test::check_in_bands(name, s, x.bands);
     BOOST_TEST(test::named_right(name) == (x.side > 0), name << ": the name's side");
 

@@ -185,13 +185,7 @@ BOOST_AUTO_TEST_CASE(each_file_has_the_parts_numbers_and_its_input_inside_its_ba
   int right = 0;
   for (const Row& x : kRows) {
     const std::string name = x.name;
-    const rider::Scenario s = test::load_part_run(test::Split::held_out, name);
-    test::check_split(name, s, test::Split::held_out, "lowside");
-    test::check_new_numbers(
-        name, s, seen, speeds, [](double kph) { return test::last_decimal_is(kph, 5, kDigit); },
-        [](double mu) { return test::last_decimal_is(mu, 7, kDigit); });
-    test::check_part_frictions(name, s, 7, kDigit);
-    test::check_run_time(name, s);
+    const rider::Scenario s = test::check_part_file_new(name, test::Split::held_out, "lowside", seen, speeds, 5, 7, kDigit);
     test::check_in_band(name, s, {x.key, x.lo, x.hi}, 1e-9);
     BOOST_TEST(s.road.patches.empty(), name << ": a patch");
     BOOST_TEST(test::named_right(name) == (x.side > 0), name << ": the name's side");

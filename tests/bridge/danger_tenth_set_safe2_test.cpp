@@ -176,10 +176,7 @@ BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth_and_its_novelty_acts) {
     const rider::Scenario s = test::load_turn_part_run(name, test::Split::retired, "# A tenth fresh held-out run (docs/danger_history.md");
     // The part's numbers (the brief: speeds with four decimals, frictions other than 1 with six, the last one 2), new
     // against every seen run, no two runs of the part at one speed.
-    test::check_new_numbers(
-        name, s, seen, speeds, [](double kph) { return test::last_decimal_is(kph, 4, 2); },
-        [](double mu) { return test::last_decimal_is(mu, 6, 2); });
-    test::check_part_frictions(name, s, 6, 2);
+    test::check_new_part_numbers(name, s, seen, speeds, 4, 6, 2);
     test::check_run_time(name, s);
     BOOST_TEST(s.input_events.size() == x.actions, name);
     test::check_in_bands(name, s, x.bands, 1e-9);  // 1e-9: a one-value band is the file's own decimal

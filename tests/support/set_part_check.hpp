@@ -218,6 +218,30 @@ rider::Scenario check_part_file(const std::string& name, Split split, const char
   return s;
 }
 
+/// The run's numbers are the part's and new: its speed [km/h] with speed_places decimals and its frictions other than
+/// 1 with friction_places, the last of each the part's digit d, none of them a seen run's and no other run of the part
+/// so far at its speed (check_new_numbers; part_speeds: 360000 v0 of those), and its road's and patches' frictions 1
+/// or in the part's digits (check_part_frictions).
+inline void check_new_part_numbers(const std::string& name, const rider::Scenario& s, const SeenNumbers& seen, std::set<long>& part_speeds,
+                                   int speed_places, int friction_places, int d) {
+  check_new_numbers(
+      name, s, seen, part_speeds, [&](double kph) { return last_decimal_is(kph, speed_places, d); },
+      [&](double mu) { return last_decimal_is(mu, friction_places, d); });
+  check_part_frictions(name, s, friction_places, d);
+}
+
+/// The checks each file of a part with new numbers starts with, on the run called name loaded from split: its split
+/// and label (check_split; expect: the part's label), its numbers the part's and new (check_new_part_numbers), and the
+/// library's run time (check_run_time). Returns the run.
+inline rider::Scenario check_part_file_new(const std::string& name, Split split, const char* expect, const SeenNumbers& seen,
+                                           std::set<long>& part_speeds, int speed_places, int friction_places, int d) {
+  rider::Scenario s = load_part_run(split, name);
+  check_split(name, s, split, expect);
+  check_new_part_numbers(name, s, seen, part_speeds, speed_places, friction_places, d);
+  check_run_time(name, s);
+  return s;
+}
+
 /// A part's numbers are new (docs/danger_history.md, the sets' protocols): at least min_seen runs seen before the part
 /// (seen_numbers(part): every file of scenarios/danger and scenarios/danger_retired outside it, at its resolutions), and
 /// each run called in names, loaded from split, has a speed and frictions of the part and new (check_new_numbers with
