@@ -124,8 +124,8 @@ BOOST_AUTO_TEST_CASE(the_table_lists_exactly_the_part) {
 }
 
 BOOST_AUTO_TEST_CASE(each_file_states_its_plant_truth) {
+  int left = 0;  // the files turning left
   std::set<long> speeds;  // [0.01 km/h]
-  int left = 0;
   for (const auto& [name, x] : kExpect) {
     const rider::Scenario s = test::load_turn_part_run(name, test::Split::retired, "# An eighth fresh held-out run (docs/danger_history.md");
     test::check_part_speed(name, s, 2, speeds, [](double kph) { return test::eighth_set_speed(kph, kDigit); });
