@@ -140,10 +140,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
     test::check_new_numbers(x.name, s, seen, part_speeds, [](double kph) { return part_number(kph, 5); },
                             [](double mu) { return part_number(mu, 7); });
     test::check_part_frictions(x.name, s, 7, kDigit);
-    BOOST_TEST(s.road.patches.empty(), x.name);
-    test::check_run_time(x.name, s);
-    BOOST_TEST(s.sample_rate == 200.0, x.name);
-    BOOST_TEST(test::named_right(x.name) == (x.fall_side > 0), x.name << ": the name's side");
+    test::check_fall_file(x.name, s, x.fall_side);
     const auto bars = test::actions_on(s, iu::tau);
     BOOST_TEST_REQUIRE(bars.size() == 1u, x.name << ": bar torque actions");
     BOOST_TEST(s.input_events.front().input == iu::tau, x.name << ": the bar action listed first");

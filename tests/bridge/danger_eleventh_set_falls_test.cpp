@@ -263,14 +263,8 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
     BOOST_TEST(names.insert(x.name).second, x.name << " twice in the table");
     const rider::Scenario s = load(x.name);
     test::check_split(x.name, s, test::Split::held_out, "fall");
-    test::check_new_numbers(
-        x.name, s, seen, part_speeds, [](double kph) { return test::last_decimal_is(kph, 5, kDigit); },
-        [](double mu) { return test::last_decimal_is(mu, 7, kDigit); });
-    test::check_part_frictions(x.name, s, 7, kDigit);
-    BOOST_TEST(s.road.patches.empty(), x.name);
-    test::check_run_time(x.name, s);
-    BOOST_TEST(s.sample_rate == 200.0, x.name);
-    BOOST_TEST(test::named_right(x.name) == (x.fall_side > 0), x.name << ": the name's side");
+    test::check_new_part_numbers(x.name, s, seen, part_speeds, 5, 7, kDigit);
+    test::check_fall_file(x.name, s, x.fall_side);
   }
   test::check_part_list(names, test::kEleventhFalls, kRuns.size());
 }

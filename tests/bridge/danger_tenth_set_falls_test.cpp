@@ -207,10 +207,7 @@ BOOST_AUTO_TEST_CASE(the_part_lists_exactly_these_runs) {
     BOOST_TEST(test::last_decimal_is(s.speed * 3.6, 4, kDigit), x.name << ": " << s.speed * 3.6 << " km/h");
     BOOST_TEST(speeds.insert(s.speed).second, x.name << ": the speed of another run of the part");
     test::check_part_frictions(x.name, s, 6, kDigit);
-    BOOST_TEST(s.road.patches.empty(), x.name);
-    test::check_run_time(x.name, s);
-    BOOST_TEST(s.sample_rate == 200.0, x.name);
-    BOOST_TEST(test::named_right(x.name) == (x.fall_side > 0), x.name << ": the name's side");
+    test::check_fall_file(x.name, s, x.fall_side);
   }
   test::check_part_list(names, test::kTenthFalls, kRuns.size());
 }

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "plant_truth.hpp"
+#include "set_part_check.hpp"
 #include "wheels_forward_check.hpp"
 
 namespace moto::test {
@@ -75,6 +76,16 @@ inline FallBeforeImpact check_fall_before_impact(const std::string& name, const 
   }
   f.slips = check_wheels_forward(name, rec, t.e.t_impact);
   return f;
+}
+
+/// A fall part's file beyond its numbers (docs/danger_history.md, the sets' falls parts): no patch, the library's run
+/// time (set_part_check.hpp's check_run_time), sampled at 200 Hz, and the name's "_right" saying the side fallen to
+/// (fall_side: +1 right, -1 left). name: the run's, for the messages.
+inline void check_fall_file(const std::string& name, const rider::Scenario& s, int fall_side) {
+  BOOST_TEST(s.road.patches.empty(), name);
+  check_run_time(name, s);
+  BOOST_TEST(s.sample_rate == 200.0, name);
+  BOOST_TEST(named_right(name) == (fall_side > 0), name << ": the name's side");
 }
 
 }  // namespace moto::test
