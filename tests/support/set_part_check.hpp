@@ -25,10 +25,10 @@
 
 namespace moto::test {
 
-/// Where a part's files live and their split: a set seen at a look and retired from the library (the sixth to the
-/// eighth: scenarios/danger_retired, tuning runs that `moto danger` runs only when asked, docs/danger.md, "Retired
-/// runs"), one seen at a look and kept in the library as tuning runs (the fifth: scenarios/danger), or one still held
-/// out in it (the ninth: scenarios/danger).
+/// Where a part's files live and their split: a set seen at a look and retired from the library (the fifth to the
+/// tenth: scenarios/danger_retired, tuning runs that `moto danger` runs only when asked, docs/danger.md, "Retired
+/// runs"), a tuning run kept in the library (the first to fourth sets' and the runs before them: scenarios/danger),
+/// or one still held out in it (the eleventh: scenarios/danger).
 enum class Split { retired, tuning, held_out };
 
 /// The path of the run called name of a part of split.
