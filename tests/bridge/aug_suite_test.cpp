@@ -276,7 +276,7 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
         BOOST_TEST(!s.resistance_prior.plant_outside());
         BOOST_TEST(s.claim.evaluated);
         BOOST_TEST(!s.claim.met);
-        BOOST_TEST(s.claim.qualifier == "met only at the prior's value");
+        BOOST_TEST(s.claim.reasons == std::vector<std::string>{"met only at the prior's value"}, boost::test_tools::per_element());
         BOOST_TEST(s.claim.detail.find("within") != std::string::npos);  // it did land within the bound
       } else {
         BOOST_TEST(!s.resistance_prior.given);  // corrected has no augmentation
@@ -316,9 +316,13 @@ BOOST_AUTO_TEST_CASE(straight_80kph_on_the_realistic_plant) {
       BOOST_TEST(std::abs(m[ix::F_rx].static_error) < 5.0);
     }
   }
-  {  // the claims table shows paper+aug's cell as not met, with the rule's words (report_claims.cpp)
+  {  // paper+aug's cells show it not met with the rule's words (report_claims.cpp): the per-scenario table's
+     // in full; the summary table's as note 1, written once under the table, and its mark in the cell
     const std::string md = test::read_text((fs::path(o.out_dir) / "report.md").string());
     BOOST_TEST(md.find("| **not met** (met only at the prior's value), ") != std::string::npos);
+    BOOST_TEST(md.find("| **no**¹ ") != std::string::npos);
+    BOOST_TEST(md.find("\n- ¹ met only at the prior's value\n") != std::string::npos);
+    BOOST_TEST(md.find("\n- ²") == std::string::npos);  // no other reason
     BOOST_TEST(md.find("| met (met only at the prior's value)") == std::string::npos);
     BOOST_TEST(md.find("outside 0.01..0.02") == std::string::npos);  // the plant's 0.015 is inside the range
   }

@@ -11,7 +11,7 @@
 #     set's channel, no w_z) and that prior_std is not used (steady gain); imu+aug's is the default.
 # With the shipped paper_aug.toml (cases 1 and 2) its rolling-resistance prior acts (the paper's data
 # set has f_r = 0) on a plant whose f_r is 0, outside the prior's range: paper+aug's claim cell names
-# the mismatch and Limitations has the plant's bullet (report_claims.cpp, report.cpp; docs/observer.md
+# the mismatch (the summary table as its note 1 and the cell's mark) and Limitations has the plant's bullet (report_claims.cpp, report.cpp; docs/observer.md
 # sec. 11.7); PAPER_AUG has no prior, so case 3 has neither.
 # In every case, ekf+aug's and ukf+aug's observer strings (metrics.json) and report.md's sentence on
 # them name the IMU channel of each disturbance kind their default bias file
@@ -71,13 +71,16 @@ foreach(case default given paper)
     endforeach()
   endforeach()
   string(FIND "${md}" "(prior f_r0 = 0.015 against the plant's f_r = 0, outside 0.01..0.02: a model mismatch, docs/observer.md sec. 11.7), " at_cell)
+  # ... and the summary table's note, the same words once, under the table (its only note here)
+  string(FIND "${md}" "\n- ¹ prior f_r0 = 0.015 against the plant's f_r = 0, outside 0.01..0.02: a model mismatch, docs/observer.md sec. 11.7\n" at_note)
+  string(FIND "${md}" "| **no**¹ " at_mark)
   string(FIND "${md}" "- On the `jourdain` plant, the `paper+aug` observer's rolling-resistance prior f_r0 = 0.015" at_limit)
   if(case STREQUAL "paper")
-    if(NOT at_cell EQUAL -1 OR NOT at_limit EQUAL -1)
+    if(NOT at_cell EQUAL -1 OR NOT at_limit EQUAL -1 OR NOT at_note EQUAL -1 OR NOT at_mark EQUAL -1)
       message(FATAL_ERROR "${case}: report.md names a prior mismatch for a file without a prior")
     endif()
-  elseif(at_cell EQUAL -1 OR at_limit EQUAL -1)
-    message(FATAL_ERROR "${case}: report.md lacks paper+aug's prior-mismatch cell or its Limitations bullet")
+  elseif(at_cell EQUAL -1 OR at_limit EQUAL -1 OR at_note EQUAL -1 OR at_mark EQUAL -1)
+    message(FATAL_ERROR "${case}: report.md lacks paper+aug's prior-mismatch cell, its summary note and mark, or its Limitations bullet")
   endif()
   string(FIND "${md}" "${adaptive}" at_adaptive)
   if(NOT case STREQUAL "given" AND NOT at_adaptive EQUAL -1)

@@ -9,6 +9,8 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <set>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -108,32 +110,134 @@ void check_figure(const fs::path& png) {
                       svg);
 }
 
-/// The claims summary is report.md's first table: one row per claim (the two scenarios of the
-/// test, both with a claim), one column per plant / setting, and each cell's verdict is the
-/// claim result of that run's metrics.json.
-void check_claims_summary(const std::string& report, const fs::path& out, const std::string& plant) {
+/// The claims summary's lines: report.md's first table (header, separator, a row per plant / setting).
+std::vector<std::string> summary_lines(const std::string& report) {
   std::istringstream in(report);
   std::vector<std::string> table;
   std::string line;
   while (std::getline(in, line) && line.rfind("|", 0) != 0) BOOST_REQUIRE(line.rfind("Generated", 0) != 0);
   for (; in && line.rfind("|", 0) == 0; std::getline(in, line)) table.push_back(line);
-  BOOST_REQUIRE_EQUAL(table.size(), 2u + 2u);  // header, separator, two claims
+  return table;
+}
+
+/// Characters of a line on a screen: its UTF-8 code points (a note mark, a dash: one each).
+std::size_t screen_width(const std::string& s) {
+  return static_cast<std::size_t>(
+      std::count_if(s.begin(), s.end(), [](char ch) { return (static_cast<unsigned char>(ch) & 0xC0) != 0x80; }));
+}
+
+/// The bound of the claims summary's lines [characters]: "one screen", a terminal or editor pane at full
+/// width on a laptop screen, 160 columns (docs/paper_suite.md, "Claims summary"; the full suite's table
+/// measured 151).
+constexpr std::size_t kSummaryWidth = 160;
+
+/// The superscript of a note number 1..9, as the report marks it.
+const std::vector<std::string> kMarks{"¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+
+/// The summary's notes: the lines "- <mark k> text" right after the table (k = 1, 2, ...), their texts.
+std::vector<std::string> summary_notes(const std::string& report) {
+  const std::vector<std::string> table = summary_lines(report);
+  std::istringstream in(report.substr(report.find(table.back() + "\n") + table.back().size() + 1));
+  std::string line;
+  std::getline(in, line);
+  BOOST_REQUIRE(line.empty());  // a blank line after the table
+  std::vector<std::string> notes;
+  while (std::getline(in, line) && line.rfind("- ", 0) == 0) {
+    BOOST_REQUIRE_LT(notes.size(), kMarks.size());
+    const std::string head = "- " + kMarks[notes.size()] + " ";
+    BOOST_REQUIRE_MESSAGE(line.rfind(head, 0) == 0, line);
+    notes.push_back(line.substr(head.size()));
+  }
+  return notes;
+}
+
+/// A summary cell taken apart: "met" or "**no**", the note numbers of its marks ("¹,²"), the figure.
+struct SummaryCell {
+  std::string verdict, figure;
+  std::vector<std::size_t> notes;
+};
+SummaryCell summary_cell(const std::string& c) {
+  SummaryCell out;
+  out.verdict = c.rfind("met", 0) == 0 ? "met" : c.rfind("**no**", 0) == 0 ? "**no**" : "";
+  BOOST_REQUIRE_MESSAGE(!out.verdict.empty(), c);
+  const auto space = c.find(' ');
+  BOOST_REQUIRE(space != std::string::npos);
+  out.figure = c.substr(space + 1);
+  std::istringstream marks(c.substr(out.verdict.size(), space - out.verdict.size()));
+  for (std::string m; std::getline(marks, m, ',');) {
+    const auto k = std::find(kMarks.begin(), kMarks.end(), m);
+    BOOST_REQUIRE_MESSAGE(k != kMarks.end(), "mark '" << m << "' in " << c);
+    out.notes.push_back(static_cast<std::size_t>(k - kMarks.begin()) + 1);
+  }
+  return out;
+}
+
+/// The summary's columns: header -> scenario, from the line "Columns ...: `<header>` = `<scenario>`: ...".
+std::map<std::string, std::string> summary_columns(const std::string& report) {
+  const auto at = report.find("\nColumns ");
+  BOOST_REQUIRE(at != std::string::npos);
+  const std::string line = report.substr(at + 1, report.find('\n', at + 1) - at - 1);
+  std::map<std::string, std::string> out;
+  for (auto q = line.find(": `"); q != std::string::npos; q = line.find("; `", q + 1)) {
+    const auto h0 = q + 3, h1 = line.find('`', h0);
+    BOOST_REQUIRE(line.compare(h1, 4, "` = ") == 0);
+    const auto s0 = h1 + 5, s1 = line.find('`', s0);
+    out[line.substr(h0, h1 - h0)] = line.substr(s0, s1 - s0);
+  }
+  return out;
+}
+
+/// The claims summary is report.md's first table: a row per plant / setting (one plant here, the
+/// paper settings in order), a column per claim (the two scenarios of the test, both with a claim,
+/// ordered design speed first), and each cell's verdict and figure are the claim result of that run's
+/// metrics.json; each mark names a note under the table, whose words are in the scenario section's
+/// claim cell of that run (nothing lost), each note written once and used. Returns the notes.
+std::vector<std::string> check_claims_summary(const std::string& report, const fs::path& out, const std::string& plant) {
+  const std::vector<std::string> table = summary_lines(report);
+  BOOST_REQUIRE_EQUAL(table.size(), 2u + suite::paper_settings().size());  // header, separator, a row per setting
   const std::vector<std::string> head = cells(table[0]);
-  BOOST_REQUIRE_EQUAL(head.size(), 1u + suite::paper_settings().size());  // claim + one plant x settings
+  BOOST_REQUIRE(head == (std::vector<std::string>{"plant", "setting", "F_x 50", "mass +30 %"}));
+  const std::map<std::string, std::string> scenario_of = summary_columns(report);
+  BOOST_REQUIRE(scenario_of == (std::map<std::string, std::string>{{"F_x 50", "straight_50kph"},
+                                                                    {"mass +30 %", "rider_mass_plus30_50kph"}}));
+  const std::vector<std::string> notes = summary_notes(report);
+  BOOST_CHECK_EQUAL(std::set<std::string>(notes.begin(), notes.end()).size(), notes.size());  // each once
+  std::set<std::size_t> used;
   for (std::size_t row = 2; row < table.size(); ++row) {
     const std::vector<std::string> c = cells(table[row]);
     BOOST_REQUIRE_EQUAL(c.size(), head.size());
-    const std::string scenario = c[0].substr(1, c[0].find('`', 1) - 1);  // label "`name`: ..."
-    const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
-    for (std::size_t k = 1; k < c.size(); ++k) {
-      const auto m = std::find_if(all.begin(), all.end(), [&](const nlohmann::json& j) {
-        return plant + " / " + j["setting"].get<std::string>() == head[k];
-      });
-      BOOST_REQUIRE_MESSAGE(m != all.end(), head[k]);
-      BOOST_CHECK_EQUAL(c[k].rfind("met, ", 0) == 0, (*m)["claim"]["met"].get<bool>());
-      BOOST_CHECK_EQUAL(cell_not_met(c[k]), !(*m)["claim"]["met"].get<bool>());
+    BOOST_CHECK_EQUAL(c[0], plant);
+    BOOST_CHECK_EQUAL(c[1], suite::to_string(suite::paper_settings()[row - 2]));
+    for (std::size_t k = 2; k < c.size(); ++k) {
+      const std::string& scenario = scenario_of.at(head[k]);
+      const nlohmann::json all = nlohmann::json::parse(read_text(out / scenario / "metrics.json"));
+      const nlohmann::json& m = run_of(all, c[0], c[1]);
+      const SummaryCell cell = summary_cell(c[k]);
+      BOOST_CHECK_EQUAL(cell.verdict == "met", m["claim"]["met"].get<bool>());
+      // The figure as before: 3 digits and the unit, or the floor (docs/paper_suite.md, "Numbers": 1e-9
+      // of the longitudinal forces' smaller scale, of 100 % for a relative figure).
+      const double fig = m["claim"]["figure"].get<double>();
+      const std::string unit = m["claim"]["unit"].get<std::string>();
+      const double floor = unit == "N" ? 1e-9 * std::min(m["states"]["F_fx"]["scale"].get<double>(),
+                                                         m["states"]["F_rx"]["scale"].get<double>())
+                                       : 1e-7;
+      BOOST_CHECK_EQUAL(cell.figure, std::abs(fig) < floor ? std::string("< 1e-9") : g3(fig) + " " + unit);
+      // The long form: the scenario section's claim cell of the run, "**not met** (reasons), ..." naming
+      // every note of the marks, "**not met**, ..." without one.
+      std::string long_cell;
+      for (const auto& r : table_of(section(report, scenario), "| plant | setting | claim |"))
+        if (r[0] == c[0] && r[1] == c[1]) long_cell = r[2];
+      BOOST_REQUIRE_MESSAGE(!long_cell.empty(), scenario << ": " << c[0] << " / " << c[1]);
+      if (cell.verdict == "**no**" && cell.notes.empty()) BOOST_CHECK_MESSAGE(long_cell.rfind("**not met**, ", 0) == 0, long_cell);
+      for (std::size_t n : cell.notes) {
+        BOOST_REQUIRE_LE(n, notes.size());
+        used.insert(n);
+        BOOST_CHECK_MESSAGE(long_cell.find(notes[n - 1]) != std::string::npos, long_cell << " lacks note " << n);
+      }
     }
   }
+  BOOST_CHECK_EQUAL(used.size(), notes.size());  // every note marks a cell
+  return notes;
 }
 
 /// The per-scenario table of the paper report: rows plant / setting, a claim column whose verdict
@@ -265,20 +369,71 @@ BOOST_AUTO_TEST_CASE(two_scenarios_report_header) {
   BOOST_CHECK(report.find("## straight_50kph") != std::string::npos);
   BOOST_CHECK(report.find("| " + t.plant + " | corrected | met, ") != std::string::npos);
   BOOST_CHECK(report.find("estimates change") != std::string::npos);  // the rider-mass claim, computed
-  check_claims_summary(report, t.out, t.plant);
-  // The claims summary (header, verdict, table, the "Met:" line after it) is within the report's
-  // first 40 lines: the "Met:" line is line (newlines before it) + 1.
+  // The paper+aug observer's prior f_r0 = 0.015 (paper_aug.toml) acts on a plant with the paper's f_r = 0:
+  // a model mismatch on every paper+aug cell (note 1, first in reading order), and the rider-mass figure,
+  // within the bound, is the prior's (note 2).
+  const std::vector<std::string> notes = check_claims_summary(report, t.out, t.plant);
+  BOOST_CHECK(notes == (std::vector<std::string>{"prior f_r0 = 0.015 against the plant's f_r = 0, outside 0.01..0.02: a "
+                                                 "model mismatch, docs/observer.md sec. 11.7",
+                                                 "met only at the prior's value"}));
+  // The claims summary (header, verdict, table, notes, columns, the "Met:" line after them) is within
+  // the report's first 40 lines: the "Met:" line is line (newlines before it) + 1.
   BOOST_CHECK_LE(std::count(report.begin(), report.begin() + report.find("\nMet: ") + 1, '\n') + 1, 40);
-  BOOST_CHECK(report.find("Vehicle: **") < report.find("| claim |"));  // the vehicle name and file in the header
+  BOOST_CHECK(report.find("Vehicle: **") < report.find("\n| plant "));  // the vehicle name and file in the header
   BOOST_CHECK(report.find("**`< 1e-9`**: below the numerical floor") != std::string::npos);  // the floor, stated
   // The paper setting sees nothing of the rider mass on a plant without mismatch (its sensors,
   // the accelerations and rates of straight running, read zero either way): its estimate change
-  // is rounding, and the summary's cell must show the floor.
-  const auto summary = table_of(report, "| claim |");
-  const auto col = std::find(summary[0].begin(), summary[0].end(), t.plant + " / paper") - summary[0].begin();
-  BOOST_REQUIRE_LT(static_cast<std::size_t>(col), summary[0].size());
-  for (const auto& row : summary)
-    if (row[0].rfind("`rider_mass_plus30_50kph`", 0) == 0) BOOST_CHECK_EQUAL(row[col], "met, < 1e-9");
+  // is rounding, and the summary's cell must show the floor. Beside it a met cell and a not-met cell
+  // with their figures and marks as the report has them.
+  std::map<std::string, std::vector<std::string>> row_of;
+  for (const std::string& line : summary_lines(report)) row_of[cells(line)[1]] = cells(line);
+  BOOST_CHECK_EQUAL(row_of.at("paper").at(3), "met < 1e-9");
+  const nlohmann::json straight = nlohmann::json::parse(read_text(t.out / "straight_50kph" / "metrics.json"));
+  BOOST_CHECK_EQUAL(row_of.at("corrected").at(2),
+                    "met " + g3(run_of(straight, t.plant, "corrected")["claim"]["figure"].get<double>()) + " N");
+  BOOST_CHECK_EQUAL(row_of.at("paper+aug").at(2),
+                    "**no**¹ " + g3(run_of(straight, t.plant, "paper+aug")["claim"]["figure"].get<double>()) + " N");
+  BOOST_CHECK_EQUAL(row_of.at("paper+aug").at(3), "**no**¹,² < 1e-9");
+}
+
+BOOST_AUTO_TEST_CASE(claims_summary_fits_one_screen) {
+  // No line of the summary table is wider than kSummaryWidth: in the two-scenario report, and in the
+  // full suite's shape (7 claims x 2 plants x the 9 paper settings) built from its runs: the three
+  // F_x columns from straight_50kph's, the two v_x columns and the two rider-mass columns from
+  // rider_mass_plus30_50kph's (their widest cells), the second plant named `realistic` (the widest
+  // plant name). The same words make the cells; only the columns are more.
+  const TwoScenarios& t = two_scenarios();
+  for (const std::string& line : summary_lines(t.report))
+    BOOST_CHECK_MESSAGE(screen_width(line) <= kSummaryWidth, screen_width(line) << " characters: " << line);
+  suite::SuiteResult full;
+  full.plants = {t.plant, "realistic"};
+  const auto add = [&](const suite::ScenarioOutcome& from, rider::PaperClaim claim, double kph, double mass_change) {
+    suite::ScenarioOutcome so = from;
+    so.scenario.name = from.scenario.name + "_" + std::to_string(full.scenarios.size());
+    so.scenario.speed = kph / 3.6;
+    so.scenario.estimation.claim = claim;
+    so.scenario.estimation.design_speed = 80.0 / 3.6;
+    so.scenario.estimation.rider_mass_change = mass_change;
+    for (std::size_t k = 0, n = so.runs.size(); k < n; ++k) so.runs.push_back(so.runs[k]), so.runs.back().plant = "realistic";
+    full.scenarios.push_back(so);
+  };
+  const suite::ScenarioOutcome& straight = t.r.scenarios[0].scenario.name == "straight_50kph" ? t.r.scenarios[0] : t.r.scenarios[1];
+  const suite::ScenarioOutcome& mass = t.r.scenarios[0].scenario.name == "straight_50kph" ? t.r.scenarios[1] : t.r.scenarios[0];
+  for (double kph : {50.0, 80.0, 100.0}) add(straight, rider::PaperClaim::design_speed, kph, 0.0);
+  for (double kph : {50.0, 100.0}) add(mass, rider::PaperClaim::off_design, kph, 0.0);
+  for (double change : {-0.3, 0.3}) add(mass, rider::PaperClaim::rider_mass, 50.0, change);
+  std::ostringstream md;
+  suite::claims_summary(md, full, t.o);
+  const std::vector<std::string> lines = summary_lines(md.str());
+  BOOST_REQUIRE_EQUAL(lines.size(), 2u + 2u * suite::paper_settings().size());
+  BOOST_CHECK(cells(lines[0]) == (std::vector<std::string>{"plant", "setting", "F_x 50", "F_x 80", "F_x 100", "v_x gain80@50",
+                                                            "v_x gain80@100", "mass -30 %", "mass +30 %"}));
+  std::size_t widest = 0;
+  for (const std::string& line : lines) {
+    widest = std::max(widest, screen_width(line));
+    BOOST_CHECK_MESSAGE(screen_width(line) <= kSummaryWidth, screen_width(line) << " characters: " << line);
+  }
+  BOOST_TEST_MESSAGE("full-shape summary table: widest line " << widest << " characters\n" << md.str());
 }
 
 BOOST_AUTO_TEST_CASE(two_scenarios_claimed_tables) {

@@ -20,11 +20,15 @@
 
 namespace moto::test {
 
-/// The cells of a markdown table row "| a | b |" (trimmed).
+/// The cells of a markdown table row "| a | b |" (trimmed of the spaces around them, which pad the
+/// claims summary's columns to line up).
 inline std::vector<std::string> cells(const std::string& row) {
   std::vector<std::string> out;
   std::istringstream in(row.substr(1));
-  for (std::string c; std::getline(in, c, '|');) out.push_back(c.substr(1, c.size() - 2));
+  for (std::string c; std::getline(in, c, '|');) {
+    const auto b = c.find_first_not_of(' '), e = c.find_last_not_of(' ');
+    out.push_back(b == std::string::npos ? "" : c.substr(b, e - b + 1));
+  }
   return out;
 }
 

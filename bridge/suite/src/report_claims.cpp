@@ -5,6 +5,9 @@
 #include <algorithm>
 #include <cmath>
 #include <ostream>
+#include <string>
+#include <tuple>
+#include <vector>
 
 #include "moto/estimator/state.hpp"
 #include "moto/estimator/units.hpp"
@@ -52,7 +55,7 @@ ClaimResult rider_mass_claim(const rider::EstimationSpec& e, const RunSummary& r
     if (d_truth > dt) dt = d_truth, worst_truth = i;
     derr = std::max(derr, std::abs(r.metrics[i].static_error - ref.metrics[i].static_error) / r.scales(i));
   }
-  ClaimResult c{true, de < e.claim_value, 100.0 * de, "%", "", {}, ""};
+  ClaimResult c{true, de < e.claim_value, 100.0 * de, "%", "", {}, {}};
   // A state is named (in the sentence and in c.states, the report's table) only where its change
   // is a result, i.e. above the numerical floor; below it the worst state is rounding's choice.
   if (de >= kNumericalFloor) c.states.push_back(worst);
@@ -78,13 +81,13 @@ ClaimResult at_prior_only(ClaimResult c, const RunSummary& r) {
   if (rp.given && rp.plant_outside()) {
     const std::string f = rp.plant_front == rp.plant_rear ? num(rp.plant_front)
                                                          : num(rp.plant_front) + " / " + num(rp.plant_rear);
-    c.qualifier = "prior f_r0 = " + num(rp.value) + " against the plant's f_r = " + f + ", outside " + num(rp.low) +
-                  ".." + num(rp.high) + ": a model mismatch, docs/observer.md sec. 11.7";
-    c.detail += " (" + c.qualifier + ")";
+    c.reasons.push_back("prior f_r0 = " + num(rp.value) + " against the plant's f_r = " + f + ", outside " +
+                        num(rp.low) + ".." + num(rp.high) + ": a model mismatch, docs/observer.md sec. 11.7");
+    c.detail += " (" + c.reasons.back() + ")";
   }
   if (!c.met || !rp.given) return c;
   c.met = false;
-  c.qualifier = "met only at the prior's value" + (c.qualifier.empty() ? "" : "; " + c.qualifier);
+  c.reasons.insert(c.reasons.begin(), "met only at the prior's value");
   c.detail += " at the prior's rolling resistance f_r0 = " + num(r.resistance_prior.value) +
               " only, which the resistance being undetectable with these sensors makes the figure's source: not met "
               "over the prior's range " + num(r.resistance_prior.low) + ".." + num(r.resistance_prior.high) +
@@ -97,14 +100,14 @@ ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, con
   switch (e.claim) {
     case rider::PaperClaim::design_speed: {  // |F_fx|, |F_rx| static error below claim_value [N]
       const double a = std::abs(r.metrics[ix::F_fx].static_error), b = std::abs(r.metrics[ix::F_rx].static_error);
-      ClaimResult c{true, std::max(a, b) < e.claim_value, std::max(a, b), "N", "", {ix::F_fx, ix::F_rx}, ""};
+      ClaimResult c{true, std::max(a, b) < e.claim_value, std::max(a, b), "N", "", {ix::F_fx, ix::F_rx}, {}};
       c.detail = "F_fx " + num_floored(a, r.scales(ix::F_fx)) + " N, F_rx " + num_floored(b, r.scales(ix::F_rx)) +
                  " N: " + within(c.met);
       return at_prior_only(c, r);
     }
     case rider::PaperClaim::off_design: {  // met: |v_x static error| no larger than the paper's
       const double a = std::abs(r.metrics[ix::v_x].static_error_rel);
-      ClaimResult c{true, a <= e.claim_value, 100.0 * a, "%", "", {ix::v_x}, ""};
+      ClaimResult c{true, a <= e.claim_value, 100.0 * a, "%", "", {ix::v_x}, {}};
       c.detail = "v_x " + pct_floored(a) + " (paper: " + pct(e.claim_value) + ")";
       return at_prior_only(c, r);
     }
@@ -115,7 +118,7 @@ ClaimResult evaluate(const SuiteResult& res, const rider::EstimationSpec& e, con
       c.detail = "reference `" + e.reference + "` not in this run";
       return c;
     }
-    default: return ClaimResult{false, false, 0.0, "", "—", {}, ""};
+    default: return ClaimResult{false, false, 0.0, "", "—", {}, {}};
   }
 }
 
@@ -142,11 +145,58 @@ std::string claim_label(const rider::Scenario& s) {
   }
 }
 
-/// The verdict word of a claim cell: "met", "**not met**", or "**not met** (qualifier)" when the claim
-/// landed within its bound for a reason that does not count (at_prior_only).
+/// The verdict word of a per-scenario claim cell: "met", "**not met**", or "**not met** (reasons)" when
+/// the verdict rests on ClaimResult::reasons (at_prior_only), joined by "; ".
 std::string claim_verdict(const ClaimResult& c) {
   if (c.met) return "met";
-  return "**not met**" + (c.qualifier.empty() ? "" : " (" + c.qualifier + ")");
+  std::string why;
+  for (const std::string& r : c.reasons) why += (why.empty() ? "" : "; ") + r;
+  return "**not met**" + (why.empty() ? "" : " (" + why + ")");
+}
+
+/// The summary table's column header of a claim: its quantity and the scenario's case in a few
+/// characters ("F_x 50", "v_x gain80@100", "mass -30 %"); claim_label, under the table, says the rest.
+std::string claim_column(const rider::Scenario& s) {
+  const rider::EstimationSpec& e = s.estimation;
+  const std::string kph = num(units::mps_to_kph(s.speed));
+  switch (e.claim) {
+    case rider::PaperClaim::design_speed: return "F_x " + kph;
+    case rider::PaperClaim::off_design: return "v_x gain" + num(units::mps_to_kph(e.design_speed)) + "@" + kph;
+    case rider::PaperClaim::rider_mass:
+      return std::string("mass ") + (e.rider_mass_change < 0.0 ? "-" : "+") + num(100.0 * std::abs(e.rider_mass_change)) +
+             " %";
+    default: return s.name;
+  }
+}
+
+/// Order of the summary table's columns: by claim, then speed, rider-mass change and gain speed
+/// (the name last, so that the order is total and the table deterministic).
+bool column_before(const ScenarioOutcome* a, const ScenarioOutcome* b) {
+  const rider::EstimationSpec &ea = a->scenario.estimation, &eb = b->scenario.estimation;
+  return std::tie(ea.claim, a->scenario.speed, ea.rider_mass_change, ea.design_speed, a->scenario.name) <
+         std::tie(eb.claim, b->scenario.speed, eb.rider_mass_change, eb.design_speed, b->scenario.name);
+}
+
+/// n in superscript digits (UTF-8): a note mark.
+std::string superscript(std::size_t n) {
+  static const char* const digit[] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+  std::string out;
+  for (char ch : std::to_string(n)) out += digit[ch - '0'];
+  return out;
+}
+
+/// Characters (UTF-8 code points) of s: its width in a monospaced font (the report's marks and
+/// dashes are one column each).
+std::size_t width(const std::string& s) {
+  return static_cast<std::size_t>(
+      std::count_if(s.begin(), s.end(), [](char ch) { return (static_cast<unsigned char>(ch) & 0xC0) != 0x80; }));
+}
+
+/// One row of a Markdown table with its cells padded to `widths`, so the columns line up in the text too.
+void table_row(std::ostream& md, const std::vector<std::string>& row, const std::vector<std::size_t>& widths) {
+  md << '|';
+  for (std::size_t k = 0; k < row.size(); ++k) md << ' ' << row[k] << std::string(widths[k] - width(row[k]), ' ') << " |";
+  md << '\n';
 }
 
 }  // namespace
@@ -190,6 +240,7 @@ void claims_summary(std::ostream& md, const SuiteResult& res, const SuiteOptions
   for (const ScenarioOutcome& so : res.scenarios)
     if (so.scenario.estimation.claim != rider::PaperClaim::none) claimed.push_back(&so);
   if (claimed.empty()) return;
+  std::sort(claimed.begin(), claimed.end(), column_before);
   md << "**Verdict** (paper claims met, of claim x observer setting):";
   for (std::size_t p = 0; p < res.plants.size(); ++p) {
     int met = 0, all = 0;
@@ -198,23 +249,51 @@ void claims_summary(std::ostream& md, const SuiteResult& res, const SuiteOptions
         if (r.plant == res.plants[p] && r.claim.evaluated) met += r.claim.met ? 1 : 0, ++all;
     md << (p ? "; " : " ") << "`" << res.plants[p] << "` " << met << " of " << all;
   }
-  md << ".\n\n| claim |";
+  md << ".\n\n";
+  // The table: a row per plant / setting, a column per claim; a cell is the verdict ("met" or "**no**"),
+  // the marks of its reasons (each reason a note, numbered in reading order) and the claim's figure.
+  std::vector<std::string> header{"plant", "setting"};
+  for (const ScenarioOutcome* so : claimed) header.push_back(claim_column(so->scenario));
+  for (std::size_t k = 2; k < header.size(); ++k)  // two claims of one header (same claim and case): the names
+    if (std::count(header.begin() + 2, header.end(), header[k]) > 1) header[k] = "`" + claimed[k - 2]->scenario.name + "`";
+  std::vector<std::vector<std::string>> rows{header};
+  std::vector<std::string> notes;
   for (const std::string& plant : res.plants)
-    for (Setting s : opt.settings) md << ' ' << plant << " / " << to_string(s) << " |";
-  md << "\n|---|";
-  for (std::size_t k = 0; k < res.plants.size() * opt.settings.size(); ++k) md << "---|";
-  md << "\n";
-  for (const ScenarioOutcome* so : claimed) {
-    md << "| " << claim_label(so->scenario) << " |";
-    for (const std::string& plant : res.plants)
-      for (Setting s : opt.settings) {
+    for (Setting s : opt.settings) {
+      std::vector<std::string> row{plant, to_string(s)};
+      for (const ScenarioOutcome* so : claimed) {
         const RunSummary* r = find_run(res.scenarios, so->scenario.name, plant, s);
-        if (!r || !r->claim.evaluated) md << " n/a |";
-        else md << ' ' << claim_verdict(r->claim) << ", " << claim_figure(*r) << " |";
+        if (!r || !r->claim.evaluated) {
+          row.push_back("n/a");
+          continue;
+        }
+        std::vector<std::size_t> numbers;
+        for (const std::string& why : r->claim.reasons) {
+          numbers.push_back(static_cast<std::size_t>(std::find(notes.begin(), notes.end(), why) - notes.begin()) + 1);
+          if (numbers.back() > notes.size()) notes.push_back(why);
+        }
+        std::sort(numbers.begin(), numbers.end());
+        std::string marks;
+        for (std::size_t n : numbers) marks += (marks.empty() ? "" : ",") + superscript(n);
+        row.push_back((r->claim.met ? "met" : "**no**") + marks + ' ' + claim_figure(*r));
       }
-    md << "\n";
-  }
-  md << "\nMet: below the paper's bound (off-design: a static v_x error no larger than the paper's); \"met only at "
+      rows.push_back(row);
+    }
+  std::vector<std::size_t> widths(header.size(), 3);  // 3: the separator's "---"
+  for (const auto& row : rows)
+    for (std::size_t k = 0; k < row.size(); ++k) widths[k] = std::max(widths[k], width(row[k]));
+  table_row(md, rows.front(), widths);
+  md << '|';
+  for (std::size_t w : widths) md << std::string(w + 2, '-') << '|';
+  md << '\n';
+  for (std::size_t i = 1; i < rows.size(); ++i) table_row(md, rows[i], widths);
+  md << '\n';
+  for (std::size_t k = 0; k < notes.size(); ++k) md << "- " << superscript(k + 1) << ' ' << notes[k] << '\n';
+  md << (notes.empty() ? "" : "\n") << "Columns (each scenario's section below has the claim in full):";
+  for (std::size_t k = 0; k < claimed.size(); ++k)
+    md << (k ? "; " : " ") << '`' << header[k + 2] << "` = " << claim_label(claimed[k]->scenario);
+  md << ".\n\nMet: `met`, below the paper's bound (off-design: a static v_x error no larger than the paper's); "
+        "`**no**`: not met; a superscript: the numbered notes under the table, which the verdict rests on. \"met only at "
         "the prior's value\": within the bound in a run whose observer's rolling-resistance prior acted, not "
         "counted (the paper sensors cannot see the resistance, docs/observer.md sec. 11.7); `< 1e-9`: "
         "below the numerical floor (1e-9 of the state's scale). "

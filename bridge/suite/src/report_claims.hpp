@@ -34,8 +34,10 @@ std::string claim_cell(const rider::EstimationSpec& e, const RunSummary& r);
 /// The paper's claim of a scenario in words (report's per-scenario "Paper claim" table).
 std::string claim_text(const rider::EstimationSpec& e);
 
-/// The one-line verdict (claims met per plant) and the table claim x (plant / setting) with
-/// "met" / "not met" and the measured figure per cell; nothing if no scenario has a claim.
+/// The one-line verdict (claims met per plant) and the table (plant / setting) x claim, each cell
+/// "met" or "**no**", the marks of the numbered notes its verdict rests on (ClaimResult::reasons,
+/// each written once under the table) and the measured figure; then the claims of the columns.
+/// Nothing if no scenario has a claim (docs/paper_suite.md, "Claims summary").
 void claims_summary(std::ostream& md, const SuiteResult& res, const SuiteOptions& opt);
 
 }  // namespace moto::suite

@@ -100,9 +100,12 @@ struct ClaimResult {
   std::string unit;      ///< "N" or "%"
   std::string detail;    ///< the report's per-scenario sentence
   std::vector<int> states;  ///< the states the figure is about (eq. (3e) indices, ascending): the report's per-scenario table
-  /// Why a figure within the bound is not counted as met (empty: it is): with a rolling-resistance prior
-  /// the longitudinal figures are the prior's (docs/observer.md sec. 11.7), "met only at the prior's value".
-  std::string qualifier;
+  /// Why a figure within the bound is not counted as met, and what else the verdict rests on (empty:
+  /// nothing), one reason per entry: with a rolling-resistance prior the longitudinal figures are the
+  /// prior's (docs/observer.md sec. 11.7), "met only at the prior's value"; a prior outside the plant's
+  /// f_r is a model mismatch. The per-scenario cell writes them joined by "; ", the summary table as
+  /// numbered notes (docs/paper_suite.md, "Claims summary").
+  std::vector<std::string> reasons;
 };
 
 /// An input file the suite read (SuiteResult::inputs, RunSummary::inputs; metrics.json "inputs",
