@@ -108,6 +108,21 @@ void require_adaptation_window(const obs::Augmentation& a, double dt, const std:
                      "found " + std::to_string(a.adaptation.window) + " s; allowed: at least the design's sample time " +
                          std::to_string(dt) + " s (one NIS sample)");
 }
+void require_channels(const obs::Augmentation& a, const SensorSet& set, const std::string& file) {
+  for (std::size_t i = 0; i < a.states.size(); ++i) {
+    const obs::Disturbance kind = a.states[i].kind;
+    if (obs::is_resistance(kind) || obs::disturbance_channel(set, kind) >= 0) continue;
+    std::string allowed;
+    for (int k = 0; k <= static_cast<int>(obs::Disturbance::wheel_scale_rear); ++k) {  // the last kind
+      const auto d = static_cast<obs::Disturbance>(k);
+      if (obs::is_resistance(d) || obs::disturbance_channel(set, d) >= 0)
+        allowed += (allowed.empty() ? "" : ", ") + std::string(obs::to_string(d));
+    }
+    throw InputError(file, "disturbance[" + std::to_string(i) + "].kind",
+                     "'" + std::string(obs::to_string(kind)) + "' has no channel in sensor set '" + set.name +
+                         "'; allowed with this set: " + allowed);
+  }
+}
 obs::Augmentation load_augmentation_from_string(const std::string& text, const std::string& source_name) {
   return read(TomlReader::from_string(text, source_name));
 }

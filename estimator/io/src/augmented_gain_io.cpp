@@ -3,6 +3,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -10,6 +11,7 @@
 #include "moto/estimator/observer/augmented_tv_observer.hpp"
 #include "moto/io/atomic_file.hpp"
 #include "moto/io/gain_io.hpp"
+#include "observability_object.hpp"
 
 namespace moto::io {
 
@@ -55,6 +57,23 @@ json cvec(const Eigen::VectorXcd& v) {
   json a = json::array();
   for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(json::array({v(i).real(), v(i).imag()}));
   return a;
+}
+
+/// Kinds of the disturbances `indices` (into a.states) names.
+std::vector<std::string> kinds(const obs::Augmentation& a, const std::vector<int>& indices) {
+  std::vector<std::string> k;
+  for (int i : indices) k.push_back(obs::to_string(a.states[static_cast<std::size_t>(i)].kind));
+  return k;
+}
+
+/// The gains file's "observability" object (augmented_gain_io.hpp); augmented_observability_json
+/// starts from it.
+json observability_summary(const obs::AugmentedObservability& o, const obs::Augmentation& a) {
+  return {{"detectable", o.detectable},
+          {"unobservable_disturbances", kinds(a, o.unobservable_disturbances)},
+          {"decoupled_states", o.decoupled},
+          {"gramian_lambda_min", o.gramian_lambda_min},
+          {"disturbance_information", vec(o.disturbance_information)}};
 }
 
 json augmentation_object(const obs::Augmentation& a) {
@@ -188,15 +207,7 @@ std::string augmented_gain_json(const obs::AugmentedDesign& d, const std::string
   j["G"] = mat(d.G);
   j["observer_eigenvalues"] = cvec(d.observer_eigenvalues);
   j["riccati_residual"] = d.riccati_residual;
-  std::vector<std::string> unobs;
-  for (int i : d.observability.unobservable_disturbances)
-    unobs.push_back(obs::to_string(d.augmentation.states[static_cast<std::size_t>(i)].kind));
-  std::vector<int> decoupled = d.observability.decoupled;
-  j["observability"] = {{"detectable", d.observability.detectable},
-                        {"unobservable_disturbances", unobs},
-                        {"decoupled_states", decoupled},
-                        {"gramian_lambda_min", d.observability.gramian_lambda_min},
-                        {"disturbance_information", vec(d.observability.disturbance_information)}};
+  j["observability"] = observability_summary(d.observability, d.augmentation);
   if (d.L.size() > 0)
     j["discrete"] = {{"dt", d.dt}, {"form", "current_estimate"}, {"Ad", mat(d.Ad)}, {"Bd", mat(d.Bd)},
                      {"L", mat(d.L)}, {"eigenvalues", cvec(d.discrete_eigenvalues)},
@@ -205,6 +216,33 @@ std::string augmented_gain_json(const obs::AugmentedDesign& d, const std::string
                      // and steady a-priori P; its prior is state_scale and the prior_std values.
                      {"Qd", mat(d.Qd)}, {"Rd", mat(d.Rd)}, {"P", mat(d.P)}};
   return j.dump(2) + "\n";
+}
+
+std::string augmented_observability_json(const obs::AugmentedObservability& o, const obs::Augmentation& a) {
+  json j = observability_summary(o, a);
+  j["undetectable_disturbances"] = kinds(a, o.undetectable_disturbances);
+  std::vector<std::string> decoupled, weakest;
+  for (int i : o.decoupled) decoupled.push_back(obs::augmented_state_name(a, i));
+  for (int i : o.gramian_weakest_states) weakest.push_back(obs::augmented_state_name(a, i));
+  j["decoupled_state_names"] = decoupled;
+  j["gramian"] = detail::gramian_object(o.horizon, o.gramian_lambda_min, o.gramian_lambda_max, o.gramian_condition,
+                                        o.gramian_weakest_direction, weakest);
+  json states = json::array();
+  for (int i = 0; i < a.size(); ++i) {
+    const obs::DisturbanceSpec& s = a.states[static_cast<std::size_t>(i)];
+    const auto in = [i](const std::vector<int>& v) { return std::find(v.begin(), v.end(), i) != v.end(); };
+    const bool random_walk = s.time_constant == 0.0;
+    states.push_back({{"kind", obs::to_string(s.kind)},
+                      {"unit", obs::unit_of(s.kind)},
+                      {"process", random_walk ? "random_walk" : "gauss_markov"},
+                      {"time_constant", s.time_constant},
+                      {"eigenvalue", random_walk ? 0.0 : -1.0 / s.time_constant},  // A_d's (augmentation.hpp)
+                      {"observable", !in(o.unobservable_disturbances)},
+                      {"detectable", !in(o.undetectable_disturbances)},
+                      {"information", o.disturbance_information(i)}});
+  }
+  j["disturbances"] = states;
+  return j.dump(2);
 }
 
 void write_augmented_gain_json(const std::string& path, const obs::AugmentedDesign& d, const std::string& vehicle_hash) {

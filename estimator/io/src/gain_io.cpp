@@ -10,6 +10,7 @@
 #include <string>
 
 #include "json_reader.hpp"
+#include "observability_object.hpp"
 #include "moto/estimator/equilibrium.hpp"
 #include "moto/estimator/units.hpp"
 #include "moto/io/atomic_file.hpp"
@@ -70,12 +71,10 @@ json observability_object(const obs::ObservabilityReport& r) {
   j["weakly_observable_states"] = names(r.weak_states);
   j["detectable"] = r.detectable;
   j["detectable_without_decoupled_states"] = r.detectable_reduced;
-  j["gramian"] = {{"horizon_s", r.horizon},
-                  {"lambda_min", r.gramian_lambda_min},
-                  {"lambda_max", r.gramian_lambda_max},
-                  {"condition", num_or_null(r.gramian_condition)},
-                  {"weakest_direction_scaled", vec(r.gramian_weakest_direction)},
-                  {"weakest_states", names(r.gramian_weakest_states)}};
+  std::vector<std::string> weakest;
+  for (int i : r.gramian_weakest_states) weakest.push_back(kStateNames[static_cast<std::size_t>(i)]);
+  j["gramian"] = detail::gramian_object(r.horizon, r.gramian_lambda_min, r.gramian_lambda_max, r.gramian_condition,
+                                        r.gramian_weakest_direction, weakest);
   j["state_scale"] = vec(r.state_scale);
   j["output_scale"] = vec(r.output_scale);
   j["pbh_threshold"] = r.pbh_threshold;
@@ -279,6 +278,18 @@ obs::ObserverDesign design_from(const json& j, const std::string& file, const st
 }
 
 }  // namespace
+
+namespace detail {
+json gramian_object(double horizon, double lambda_min, double lambda_max, double condition,
+                    const Eigen::VectorXd& weakest_direction, const std::vector<std::string>& weakest_states) {
+  return {{"horizon_s", horizon},
+          {"lambda_min", lambda_min},
+          {"lambda_max", lambda_max},
+          {"condition", num_or_null(condition)},
+          {"weakest_direction_scaled", vec(weakest_direction)},
+          {"weakest_states", weakest_states}};
+}
+}  // namespace detail
 
 std::string observability_json(const obs::ObservabilityReport& r) { return observability_object(r).dump(2); }
 

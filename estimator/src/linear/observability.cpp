@@ -84,6 +84,7 @@ PbhReport pbh_test(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C, const Pbh
     for (Eigen::Index i = 0; i < n; ++i)
       if (svn(i) <= tau) ++nullity;
     mode.observable = nullity == 0;
+    mode.detectable = mode.observable || mode.eigenvalue.real() < -lam_tol;
     mode.null_vectors.resize(n, nullity);
     for (Eigen::Index j = 0; j < nullity; ++j) {
       // Back to physical coordinates: x = N x~.
@@ -96,13 +97,15 @@ PbhReport pbh_test(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C, const Pbh
   for (const PbhMode& m : rep.modes) {
     if (m.observable) continue;
     rep.observable = false;
-    if (!(m.eigenvalue.real() < -lam_tol)) rep.detectable = false;
+    if (!m.detectable) rep.detectable = false;
     if (!(std::abs(m.eigenvalue) < 1.0 - lam_tol)) rep.detectable_discrete = false;
     // Merge repeats of one eigenvalue (computed copies agree to within the eigenvalue error).
     bool merged = false;
     for (PbhMode& e : rep.unobservable) {
       if (std::abs(e.eigenvalue - m.eigenvalue) <= lam_tol) {
+        const bool detectable = e.detectable && m.detectable;  // one copy not stable: the merged mode is not
         if (m.null_vectors.cols() > e.null_vectors.cols()) e = m;
+        e.detectable = detectable;
         merged = true;
         break;
       }

@@ -7,11 +7,13 @@
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "moto/estimator/linear/dare.hpp"
 #include "moto/estimator/linear/discretize.hpp"
 #include "moto/estimator/linear/observability.hpp"
 #include "moto/estimator/observer/augmentation.hpp"
+#include "dominant_states.hpp"
 #include "kept_states.hpp"
 
 namespace moto::obs {
@@ -54,27 +56,51 @@ AugmentedObservability analyze_augmented(const AugmentedModel& m, const Eigen::M
   po.output_scale = Ny;
   const linear::PbhReport pbh = linear::pbh_test(red.A, red.C, po);
   r.detectable = pbh.detectable;
-  // A disturbance is named when it carries >= 1 % of a scaled unobservable direction.
-  std::vector<bool> named(static_cast<std::size_t>(m.A.rows()), false);
+  // A disturbance is named when it carries >= 1 % of a scaled unobservable direction; undetectable
+  // when that mode is not stable (linear::PbhMode::detectable).
+  std::vector<bool> named(static_cast<std::size_t>(m.A.rows()), false), unstable(named);
   for (const linear::PbhMode& mode : pbh.unobservable)
     for (Eigen::Index c = 0; c < mode.null_vectors.cols(); ++c) {
       Eigen::VectorXcd v = mode.null_vectors.col(c).cwiseQuotient(Nr.cast<std::complex<double>>());
       v.normalize();
       for (Eigen::Index i = 0; i < v.size(); ++i) {
-        const Eigen::Index full = red.kept[static_cast<std::size_t>(i)];
-        if (full >= n_base && std::norm(v(i)) >= 0.01) named[static_cast<std::size_t>(full)] = true;
+        const std::size_t full = static_cast<std::size_t>(red.kept[static_cast<std::size_t>(i)]);
+        if (static_cast<Eigen::Index>(full) < n_base || std::norm(v(i)) < 0.01) continue;
+        named[full] = true;
+        if (!mode.detectable) unstable[full] = true;
       }
     }
-  for (Eigen::Index i = n_base; i < m.A.rows(); ++i)
+  for (Eigen::Index i = n_base; i < m.A.rows(); ++i) {
     if (named[static_cast<std::size_t>(i)]) r.unobservable_disturbances.push_back(static_cast<int>(i) - n_base);
+    if (unstable[static_cast<std::size_t>(i)]) r.undetectable_disturbances.push_back(static_cast<int>(i) - n_base);
+  }
   const linear::GramianReport g = linear::observability_gramian(red.A, red.C, opt.horizon, Nr, Ny);
+  r.horizon = opt.horizon;
   r.gramian_lambda_min = g.lambda_min;
+  r.gramian_lambda_max = g.lambda_max;
   r.gramian_condition = g.condition;
+  r.gramian_weakest_direction = Eigen::VectorXd::Zero(m.A.rows());
+  for (std::size_t i = 0; i < red.kept.size(); ++i)
+    r.gramian_weakest_direction(red.kept[i]) = g.weakest_direction(static_cast<Eigen::Index>(i));
+  r.gramian_weakest_states = detail::dominant(g.weakest_direction, red.kept, opt.dominant_share);
   r.disturbance_information = Eigen::VectorXd::Zero(m.A.rows() - n_base);
   for (std::size_t i = 0; i < red.kept.size(); ++i)
     if (red.kept[i] >= n_base)
       r.disturbance_information(red.kept[i] - n_base) = g.W(static_cast<Eigen::Index>(i), static_cast<Eigen::Index>(i));
   return r;
+}
+
+std::string augmented_state_name(const Augmentation& aug, int i) {
+  if (i >= 0 && i < ix::n) return kStateNames[static_cast<std::size_t>(i)];
+  if (i >= ix::n && i < ix::n + aug.size()) return to_string(aug.states[static_cast<std::size_t>(i - ix::n)].kind);
+  throw std::out_of_range("augmented_state_name: state " + std::to_string(i) + " outside [0, " +
+                          std::to_string(ix::n + aug.size()) + ")");
+}
+
+std::string augmented_state_list(const Augmentation& aug, const std::vector<int>& states) {
+  std::string s;
+  for (int i : states) s += (s.empty() ? "" : ", ") + augmented_state_name(aug, i);
+  return s.empty() ? "none" : s;
 }
 
 double AugmentedDesign::slowest_pole() const {

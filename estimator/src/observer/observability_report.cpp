@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "moto/estimator/linear/observability.hpp"
+#include "dominant_states.hpp"
 
 namespace moto::obs {
 
@@ -31,20 +32,7 @@ double spectral_norm(const Eigen::MatrixXd& A, const Eigen::MatrixXd& C) {
   return Eigen::JacobiSVD<Eigen::MatrixXd>(AC).singularValues()(0);
 }
 
-/// Indices (mapped through `map`) whose share |v_i|^2 / |v|^2 exceeds `share`, descending share.
-template <class V>
-std::vector<int> dominant(const V& v, const std::vector<Eigen::Index>& map, double share) {
-  const double total = v.squaredNorm();
-  std::vector<std::pair<double, int>> s;
-  for (Eigen::Index i = 0; i < v.size(); ++i) {
-    const double sh = total > 0.0 ? std::norm(v(i)) / total : 0.0;
-    if (sh > share) s.emplace_back(sh, static_cast<int>(map[static_cast<std::size_t>(i)]));
-  }
-  std::sort(s.begin(), s.end(), [](const auto& a, const auto& b) { return a.first > b.first; });
-  std::vector<int> out;
-  for (const auto& e : s) out.push_back(e.second);
-  return out;
-}
+using detail::dominant;
 
 void add_unique(std::vector<int>& to, const std::vector<int>& from) {
   for (int i : from)

@@ -34,6 +34,10 @@ struct PbhMode {
   /// sigma_min([A - lambda I; C]) / ||[A; C]||_2 in the scaled coordinates (dimensionless).
   double sigma_min = 0.0;
   bool observable = true;  ///< sigma_min > rel_threshold
+  /// Continuous-time detectability of this mode: observable, or Re lambda < -tau ||[A; C]||_2 (an
+  /// unobservable eigenvalue within the eigenvalue error bound of the imaginary axis counts as not
+  /// stable). PbhReport::detectable is true when every mode's is.
+  bool detectable = true;
   /// Unobservable directions, n x k (k = number of normalised singular values <= threshold; k = 0
   /// when observable): right singular vectors of [A - lambda I; C], mapped back to physical
   /// coordinates (N v), unit 2-norm, phase fixed so the largest-magnitude entry is real positive.

@@ -168,19 +168,42 @@ VehicleParams with_resistance_prior(const VehicleParams& p, const Augmentation& 
 /// channel in the design's sensor set, or a weight or time constant is invalid.
 AugmentedModel augment(const VehicleParams& p, const ObserverDesign& d, const Augmentation& aug);
 
-/// Observability/detectability of the augmented pair (PBH and scaled Gramian, as for the base pair).
+/// Observability/detectability of the augmented pair (PBH and scaled Gramian, as for the base pair;
+/// docs/observer.md sec. 11, "Observability of the augmented pair"). States scaled by
+/// AugmentedModel::state_scale, outputs by sqrt(R_ii); the decoupled states removed first.
 struct AugmentedObservability {
   bool detectable = false;            ///< (A_a, C_a) detectable with the decoupled states removed
-  std::vector<int> unobservable_disturbances;  ///< indices into Augmentation::states with a share >= 1 % of an unobservable mode
+  /// Indices into Augmentation::states with a share >= 1 % of a scaled unobservable direction of any
+  /// PBH-unobservable mode, stable or not (a Gauss-Markov state's own mode -1/tau may be unobservable
+  /// and the pair still detectable).
+  std::vector<int> unobservable_disturbances;
+  /// The subset of unobservable_disturbances named by an unobservable mode that is not stable
+  /// (linear::PbhMode::detectable false): the disturbances that make the pair undetectable. A random
+  /// walk's eigenvalue 0 is never stable, so a random-walk state here needs observability; a
+  /// Gauss-Markov state is listed only when it shares an unstable or marginal unobservable mode.
+  std::vector<int> undetectable_disturbances;
   std::vector<int> decoupled;         ///< augmented-state indices removed (psi in `body`)
-  double gramian_lambda_min = 0.0;    ///< [s] scaled Gramian of the reduced pair, horizon 5 s
-  double gramian_condition = 0.0;
+  double horizon = 0.0;               ///< [s] Gramian horizon (ObservabilityOptions::horizon)
+  double gramian_lambda_min = 0.0;    ///< [s] scaled Gramian of the reduced pair over the horizon
+  double gramian_lambda_max = 0.0;    ///< [s]
+  double gramian_condition = 0.0;     ///< lambda_max / lambda_min
+  /// n = 14 + k: the Gramian's weakest direction in scaled coordinates, unit norm, 0 on removed states.
+  Eigen::VectorXd gramian_weakest_direction;
+  /// Augmented-state indices with a share > ObservabilityOptions::dominant_share of that direction,
+  /// descending share (augmented_state_name names them).
+  std::vector<int> gramian_weakest_states;
   /// Gramian eigenvalue share of each disturbance: W~_ii of the scaled Gramian [s] (a small value
   /// means the sensors see that disturbance weakly over the horizon).
   Eigen::VectorXd disturbance_information;
 };
+/// m: the augmented pair (n = n_base + k), R: m x m diagonal positive [output unit^2 s].
 AugmentedObservability analyze_augmented(const AugmentedModel& m, const Eigen::MatrixXd& R, int n_base = ix::n,
                                          const ObservabilityOptions& opt = {});
+/// Name of augmented state i of `aug`: kStateNames[i] for i < 14, else the disturbance's kind
+/// (to_string). Throws std::out_of_range for i outside [0, 14 + aug.size()).
+std::string augmented_state_name(const Augmentation& aug, int i);
+/// "psi, resistance_front" for a list of augmented-state indices ("none" for an empty list, as state_list).
+std::string augmented_state_list(const Augmentation& aug, const std::vector<int>& states);
 
 /// Design of an augmented observer at one speed: the base design and the augmented gains.
 struct AugmentedDesign {

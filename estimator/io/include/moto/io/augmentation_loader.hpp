@@ -47,6 +47,12 @@ obs::Augmentation load_augmentation_from_string(const std::string& text, const s
 /// Nothing to check when the adaptation is off.
 void require_adaptation_window(const obs::Augmentation& a, double dt, const std::string& file);
 
+/// Every bias and wheel-speed scale factor of `a` against the sensor set it is designed for (the loader
+/// does not know the set): each needs its channel in `set` (obs::disturbance_channel), else
+/// InputError(file, "disturbance[i].kind", ...) naming the set and the kinds allowed with it (the
+/// resistances and the biases and scale factors with a channel).
+void require_channels(const obs::Augmentation& a, const SensorSet& set, const std::string& file);
+
 /// The augmentation file `path` without its top-level tables `tables` (each from its header line to the
 /// next header), written to `out`: the file as before those tables were added (e.g. {"calibration"}:
 /// imu_aug.toml before docs/observer.md sec. 11.9), for comparisons against it. Returns `out`.

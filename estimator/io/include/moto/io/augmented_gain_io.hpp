@@ -24,6 +24,16 @@ namespace moto::io {
 /// vehicle_hash: the top-level "vehicle_hash" key (moto/io/vehicle_hash.hpp; gain_io.hpp, "Provenance").
 std::string augmented_gain_json(const obs::AugmentedDesign& d, const std::string& vehicle_hash = "");
 void write_augmented_gain_json(const std::string& path, const obs::AugmentedDesign& d, const std::string& vehicle_hash = "");
+/// JSON text of the observability report of the augmented pair (`moto observability --augmentation`,
+/// docs/observer.md sec. 4 and 11): the gains file's "observability" keys (detectable,
+/// unobservable_disturbances [kinds], decoupled_states [augmented-state indices], gramian_lambda_min
+/// [s], disturbance_information [s]) and undetectable_disturbances [kinds], decoupled_state_names,
+/// gramian (the object of observability_json's, gain_io.hpp: horizon_s, lambda_min, lambda_max,
+/// condition, weakest_direction_scaled [n = 14 + k], weakest_states [names]) and disturbances, one
+/// per state of `a` in order: kind, unit, process ("random_walk" or "gauss_markov"), time_constant
+/// [s], eigenvalue [1/s] (its own mode, 0 or -1/tau), observable, detectable, information [s]
+/// (obs::AugmentedObservability's definitions).
+std::string augmented_observability_json(const obs::AugmentedObservability& o, const obs::Augmentation& a);
 /// Throws moto::InputError naming file and key (format, version, shapes, unknown kinds).
 /// The observability summary is restored; the base design's full report is not (as load_gain_json).
 obs::AugmentedDesign parse_augmented_gain_json(const std::string& text, const std::string& source_name);
