@@ -172,6 +172,11 @@ foreach(case
     "equilibrium_bad_law|2|equilibrium|--vehicle|${veh}|--speed-kph|80|--tyre-law|magic|PREFIX=moto equilibrium: --tyre-law: "
     "observability_profile|0|observability|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--profile|corrected|--json|JSON=1"
     "observability_bad_profile|2|observability|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--profile|exact|PREFIX=moto observability: --profile: "
+    # --augmentation's refusals (docs/observer.md sec. 4): the file missing, a kind whose channel the
+    # sensor set lacks (io::require_channels, the kinds allowed with the set listed); an unknown key in
+    # cli_observability_augmented_test.sh. (The line's '; ' would split a CMake list: PREFIX up to it, CONTAINS after.)
+    "observability_augmentation_missing|2|observability|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--augmentation|${out}/no_such_augmentation.toml|PREFIX=moto observability: ${out}/no_such_augmentation.toml: no such file"
+    "observability_augmentation_no_channel|2|observability|--vehicle|${veh}|--speed-kph|80|--sensors|${data}/sensors/paper.toml|--augmentation|${CMAKE_CURRENT_SOURCE_DIR}/data/paper_aug_wheel_scale.toml|PREFIX=moto observability: ${CMAKE_CURRENT_SOURCE_DIR}/data/paper_aug_wheel_scale.toml: disturbance[1].kind: 'wheel_scale_front' has no channel in sensor set 'paper'|CONTAINS=allowed with this set: resistance_front, resistance_rear, resistance_total, gyro_bias_x, gyro_bias_z, accel_bias_x, accel_bias_y"
     "design_contact|0|design|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--out|${out}/contact_gain.json|--contact|paper|--json|JSON=1|STDOUT_REGEX=\"contact\": \"paper\""
     "design_help_defaults|0|design|--help|STDOUT_REGEX=--tyre-law TEXT:{mfmc,linear}=mfmc"
     "design_bad_contact|2|design|--vehicle|${veh}|--speed-kph|80|--sensors|${imu}|--out|${out}/bad.json|--contact|round|PREFIX=moto design: --contact: "
@@ -444,6 +449,10 @@ add_test(NAME cli_augmented_test
 add_test(NAME cli_augmentation_prior_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_augmentation_prior_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
           ${CMAKE_CURRENT_BINARY_DIR}/cli_augmentation_prior_test)
+# moto observability --augmentation: the augmented pair's report, text and JSON (docs/observer.md sec. 4, 11).
+add_test(NAME cli_observability_augmented_test
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_observability_augmented_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
+          ${CMAKE_CURRENT_BINARY_DIR}/cli_observability_augmented_test)
 # moto modes: --speeds-kph, several --vehicle, the PNG and SVG plot (docs/modes.md).
 add_test(NAME cli_modes_test
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli_modes_test.sh $<TARGET_FILE:moto> ${PROJECT_SOURCE_DIR}
