@@ -82,14 +82,20 @@ void print_augmented(const obs::AugmentedObservability& o, const obs::Augmentati
       mode << std::setprecision(4) << -1.0 / s.time_constant;
     }
     info << std::setprecision(4) << o.disturbance_information(i);
-    const std::string verdict = !in(o.unobservable_disturbances, i)    ? "observable"
-                                : !in(o.undetectable_disturbances, i) ? "unobservable, detectable (stable mode)"
-                                                                      : "NOT DETECTABLE";
+    // Named (share >= 1 %) by an unobservable mode, stable or not (obs::AugmentedObservability). A pair
+    // that is not detectable while naming no disturbance (its unstable unobservable directions carry
+    // < 1 % on each, e.g. the paper set's random-walk resistance_total) is not said to observe any.
+    const bool attributed = o.detectable || !o.undetectable_disturbances.empty();
+    const std::string verdict = in(o.undetectable_disturbances, i)   ? "NOT DETECTABLE"
+                                : in(o.unobservable_disturbances, i) ? "unobservable, detectable (stable mode)"
+                                : attributed                         ? "observable"
+                                                                     : "not named (share < 1 %)";
     std::cout << "  " << std::setw(20) << obs::to_string(s.kind) << std::setw(10) << obs::unit_of(s.kind)
               << std::setw(22) << process.str() << std::setw(16) << mode.str() << std::setw(14) << info.str() << verdict
               << "\n";
   }
   std::cout << std::right;
+  std::cout << "unobservable states              " << obs::augmented_state_list(aug, o.unobservable_states) << "\n";
   std::cout << "undetectable disturbances        " << kinds_list(aug, o.undetectable_disturbances) << "\n";
   std::cout << "decoupled (open loop, no gain)   " << obs::augmented_state_list(aug, o.decoupled) << "\n";
   std::cout << "detectable (augmented pair)      " << (o.detectable ? "yes" : "no") << "\n";

@@ -6,6 +6,7 @@
 #     (tests/bridge/data/paper_aug_random_walk.toml) at 50, 80, 100 km/h: both resistances NOT
 #     detectable, the biases observable, the pair not detectable, while the base pair without its
 #     decoupled states is detectable (so a report of the base pair in their place fails here);
+#     the random-walk total resistance: the pair not detectable, no disturbance named (share < 1 %);
 #  2. imu set, data/augmentation/imu_aug.toml (resistances per axle, w_x, w_z, f_y, f_x biases) at 30,
 #     50, 80, 100, 130 km/h: every disturbance observable and detectable, the pair detectable;
 #  3. paper set, the resistances Gauss-Markov (tests/bridge/data/paper_aug_gauss_markov.toml): their
@@ -32,15 +33,15 @@ obs() { "$moto" observability --vehicle "$veh" "$@"; }
 row() { grep -Eq "^  $1 .* $2\$" "$3" || fail "$3: no row '$1 ... $2': $(sed -n '/^augmented pair/,$p' "$3")"; }
 line() { grep -qxF "$1" "$2" || fail "$2: no line '$1': $(sed -n '/^augmented pair/,$p' "$2")"; }
 
-# JSON check: python3 FILE EXPECT (JSON text: per disturbance kind [observable, detectable], the pair's
-# detectable, the base pair's detectable_without_decoupled_states).
+# JSON check: check_json FILE EXPECT (JSON text: per disturbance kind [not in_unobservable_mode, not
+# in_undetectable_mode], the pair's detectable, the base pair's detectable_without_decoupled_states).
 check_json() {
   python3 - "$1" "$2" <<'PY' || fail "JSON $1"
 import json, sys
 j = json.load(open(sys.argv[1]))
 want = json.loads(sys.argv[2])
 a = j["augmentation"]
-keys = {"detectable", "unobservable_disturbances", "undetectable_disturbances", "decoupled_states",
+keys = {"detectable", "unobservable_disturbances", "undetectable_disturbances", "unobservable_states", "decoupled_states",
         "decoupled_state_names", "gramian_lambda_min", "disturbance_information", "gramian", "disturbances",
         "name", "file", "states", "resistance_prior_acts"}
 assert set(a) == keys, sorted(set(a) ^ keys)
@@ -51,13 +52,14 @@ for k in ("modes", "unobservable_states", "decoupled_states", "detectable", "gra
           "reference_slowest_pole"):
     assert k in j, k
 assert a["decoupled_state_names"] == ["psi"] and a["decoupled_states"] == [0], a["decoupled_states"]
-dkeys = {"kind", "unit", "process", "time_constant", "eigenvalue", "observable", "detectable", "information"}
+dkeys = {"kind", "unit", "process", "time_constant", "eigenvalue", "in_unobservable_mode", "in_undetectable_mode",
+         "information"}
 got = {}
 for d in a["disturbances"]:
     assert set(d) == dkeys, sorted(set(d) ^ dkeys)
     assert d["process"] == ("random_walk" if d["time_constant"] == 0 else "gauss_markov"), d
     assert d["eigenvalue"] == (0.0 if d["time_constant"] == 0 else -1.0 / d["time_constant"]), d
-    got[d["kind"]] = [d["observable"], d["detectable"]]
+    got[d["kind"]] = [not d["in_unobservable_mode"], not d["in_undetectable_mode"]]
 assert got == want["states"], (got, want["states"])
 assert a["undetectable_disturbances"] == [k for k, v in want["states"].items() if not v[1]], a["undetectable_disturbances"]
 assert a["unobservable_disturbances"] == [k for k, v in want["states"].items() if not v[0]], a["unobservable_disturbances"]
@@ -80,6 +82,18 @@ for kph in 50 80 100; do
   check_json "$work/paper_rw_$kph.json" '{"states": {"resistance_front": [false, false], "resistance_rear": [false, false],
     "gyro_bias_x": [true, true], "gyro_bias_z": [true, true]}, "detectable": false, "base_detectable": true}'
 done
+
+# 1b. The random-walk total resistance: the pair is not detectable, but its unobservable direction carries
+# < 1 % on the resistance (analyze_augmented's share rule): the report names no disturbance, says so,
+# and lists the direction's states (the wheel speeds and v_x, the resistance-for-speed family).
+printf '[augmentation]\nversion = 1\nname = "total"\n[[disturbance]]\nkind = "resistance_total"\nprocess_weight = 10.0\n' \
+  > "$work/total_rw.toml"
+t=$work/paper_total_rw.txt
+obs --speed-kph 80 --sensors "$paper" --augmentation "$work/total_rw.toml" > "$t"
+row resistance_total "not named \(share < 1 %\)" "$t"
+line "undetectable disturbances        none" "$t"
+line "detectable (augmented pair)      no" "$t"
+grep -Eq "^unobservable states +.*v_x" "$t" || fail "$t: unobservable states lack v_x"
 
 # 2. IMU set with imu_aug.toml: per-axle resistances and the chosen biases are detectable.
 for kph in 30 50 80 100 130; do

@@ -225,6 +225,9 @@ std::string augmented_observability_json(const obs::AugmentedObservability& o, c
   for (int i : o.decoupled) decoupled.push_back(obs::augmented_state_name(a, i));
   for (int i : o.gramian_weakest_states) weakest.push_back(obs::augmented_state_name(a, i));
   j["decoupled_state_names"] = decoupled;
+  std::vector<std::string> unobservable;
+  for (int i : o.unobservable_states) unobservable.push_back(obs::augmented_state_name(a, i));
+  j["unobservable_states"] = unobservable;
   j["gramian"] = detail::gramian_object(o.horizon, o.gramian_lambda_min, o.gramian_lambda_max, o.gramian_condition,
                                         o.gramian_weakest_direction, weakest);
   json states = json::array();
@@ -237,8 +240,8 @@ std::string augmented_observability_json(const obs::AugmentedObservability& o, c
                       {"process", random_walk ? "random_walk" : "gauss_markov"},
                       {"time_constant", s.time_constant},
                       {"eigenvalue", random_walk ? 0.0 : -1.0 / s.time_constant},  // A_d's (augmentation.hpp)
-                      {"observable", !in(o.unobservable_disturbances)},
-                      {"detectable", !in(o.undetectable_disturbances)},
+                      {"in_unobservable_mode", in(o.unobservable_disturbances)},
+                      {"in_undetectable_mode", in(o.undetectable_disturbances)},
                       {"information", o.disturbance_information(i)}});
   }
   j["disturbances"] = states;

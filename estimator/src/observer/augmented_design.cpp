@@ -63,6 +63,9 @@ AugmentedObservability analyze_augmented(const AugmentedModel& m, const Eigen::M
     for (Eigen::Index c = 0; c < mode.null_vectors.cols(); ++c) {
       Eigen::VectorXcd v = mode.null_vectors.col(c).cwiseQuotient(Nr.cast<std::complex<double>>());
       v.normalize();
+      for (int k : detail::dominant(v, red.kept, opt.dominant_share))
+        if (std::find(r.unobservable_states.begin(), r.unobservable_states.end(), k) == r.unobservable_states.end())
+          r.unobservable_states.push_back(k);
       for (Eigen::Index i = 0; i < v.size(); ++i) {
         const std::size_t full = static_cast<std::size_t>(red.kept[static_cast<std::size_t>(i)]);
         if (static_cast<Eigen::Index>(full) < n_base || std::norm(v(i)) < 0.01) continue;

@@ -129,6 +129,13 @@ bool detectable(const VehicleParams& p, const ObserverDesign& d, const Augmentat
   const AugmentedObservability o = analyze_augmented(augment(p, d, a), d.R);
   BOOST_TEST_MESSAGE(d.sensors.name << ": " << report(o, a) << ", information " << o.disturbance_information.transpose());
   if (unobs) *unobs = o.unobservable_disturbances;
+  // The disturbances named by an unobservable mode that is not stable: each one unobservable, and
+  // any one makes the pair undetectable. (Not the converse: paper's random-walk resistance_total
+  // leaves the pair undetectable with a share < 1 % of the mode on it, analyze_augmented's rule.)
+  BOOST_TEST((o.undetectable_disturbances.empty() || !o.detectable));
+  for (int i : o.undetectable_disturbances)
+    BOOST_TEST((std::find(o.unobservable_disturbances.begin(), o.unobservable_disturbances.end(), i) !=
+                o.unobservable_disturbances.end()));
   return o.detectable;
 }
 

@@ -182,6 +182,10 @@ struct AugmentedObservability {
   /// walk's eigenvalue 0 is never stable, so a random-walk state here needs observability; a
   /// Gauss-Markov state is listed only when it shares an unstable or marginal unobservable mode.
   std::vector<int> undetectable_disturbances;
+  /// Augmented-state indices dominant (share > ObservabilityOptions::dominant_share) in the scaled
+  /// directions of the PBH-unobservable modes, as ObservabilityReport::unobservable_states (first
+  /// seen first): what an unobservable mode is made of, also when it carries < 1 % on every disturbance.
+  std::vector<int> unobservable_states;
   std::vector<int> decoupled;         ///< augmented-state indices removed (psi in `body`)
   double horizon = 0.0;               ///< [s] Gramian horizon (ObservabilityOptions::horizon)
   double gramian_lambda_min = 0.0;    ///< [s] scaled Gramian of the reduced pair over the horizon

@@ -31,7 +31,8 @@ void write_augmented_gain_json(const std::string& path, const obs::AugmentedDesi
 /// gramian (the object of observability_json's, gain_io.hpp: horizon_s, lambda_min, lambda_max,
 /// condition, weakest_direction_scaled [n = 14 + k], weakest_states [names]) and disturbances, one
 /// per state of `a` in order: kind, unit, process ("random_walk" or "gauss_markov"), time_constant
-/// [s], eigenvalue [1/s] (its own mode, 0 or -1/tau), observable, detectable, information [s]
+/// [s], eigenvalue [1/s] (its own mode, 0 or -1/tau), in_unobservable_mode, in_undetectable_mode (in
+/// unobservable_disturbances, undetectable_disturbances), information [s]; unobservable_states [names]
 /// (obs::AugmentedObservability's definitions).
 std::string augmented_observability_json(const obs::AugmentedObservability& o, const obs::Augmentation& a);
 /// Throws moto::InputError naming file and key (format, version, shapes, unknown kinds).
